@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(symdyn VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SYMDYN_BUILD_TESTS "Build the test suite" ON)
+option(SYMDYN_BUILD_BENCH "Build the benchmarks (needs libbenchmark-dev)" OFF)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
+set(SYMDYN_WARNINGS -Wall -Wextra)
+
+# Header-only runtime (numeric reference RNEA, Eigen views, checks).
+add_library(symdyn_runtime INTERFACE)
+add_library(symdyn::runtime ALIAS symdyn_runtime)
+target_include_directories(symdyn_runtime INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/runtime/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(symdyn_runtime INTERFACE Eigen3::Eigen)
+target_compile_features(symdyn_runtime INTERFACE cxx_std_17)
+
+add_subdirectory(generator)
+
+if(SYMDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,22 @@
+# The symdyn library (model, loaders, symbolic Newton-Euler, terms, printers, emitters) and
+# the thin CLI on top of it.
+add_library(symdyn_lib STATIC
+  src/symbols.cpp
+  src/yaml_loader.cpp
+  src/sha256.cpp
+  src/kinematics.cpp
+  src/terms.cpp
+  src/printer.cpp
+  src/trig.cpp
+  src/inspect.cpp
+  src/load.cpp
+)
+target_include_directories(symdyn_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(symdyn_lib PUBLIC PkgConfig::GINAC symdyn::runtime fmt::fmt
+                                 PRIVATE yaml-cpp PkgConfig::URDFDOM)
+target_compile_options(symdyn_lib PRIVATE ${SYMDYN_WARNINGS})
+target_compile_definitions(symdyn_lib PUBLIC SYMDYN_VERSION="${PROJECT_VERSION}")
+
+add_executable(symdyn main.cpp)
+target_link_libraries(symdyn PRIVATE symdyn_lib CLI11::CLI11)
+target_compile_options(symdyn PRIVATE ${SYMDYN_WARNINGS})

@@ -1,0 +1,30 @@
+#pragma once
+// Errors in user input. The CLI prints them as `FILE:LINE:COL: error: MESSAGE` and exits with 2.
+
+#include <stdexcept>
+#include <string>
+
+#include "symdyn/model.hpp"
+
+namespace symdyn {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLoc loc, const std::string& message)
+      : std::runtime_error(message), loc_(std::move(loc)) {}
+  const SourceLoc& loc() const { return loc_; }
+  // `FILE:LINE:COL: error: MESSAGE`, dropping the parts of the location that are unknown.
+  std::string formatted() const {
+    std::string out = loc_.file.empty() ? std::string("symdyn") : loc_.file;
+    if (loc_.line > 0) {
+      out += ":" + std::to_string(loc_.line);
+      if (loc_.col > 0) out += ":" + std::to_string(loc_.col);
+    }
+    return out + ": error: " + what();
+  }
+
+ private:
+  SourceLoc loc_;
+};
+
+}  // namespace symdyn

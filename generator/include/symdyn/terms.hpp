@@ -1,0 +1,57 @@
+#pragma once
+// The equations of motion in Craig's form (eq. 6.63):
+//
+//   tau = M(q) qdd + B(q) [qd qd] + C(q) [qd^2] + G(q) + F(qd)
+//
+//  M  n x n           mass matrix, M_ij = d tau_i / d qdd_j (armature on the diagonal)
+//  B  n x n(n-1)/2    Coriolis coefficients of qd_j qd_k, j < k, columns (1,2),(1,3)..(1,n),(2,3)..
+//  C  n x n           centrifugal coefficients of qd_j^2
+//  G  n               gravity, tau at qd = qdd = 0
+//  V  n               V = B[qd qd] + C[qd^2] = tau - M qdd - G
+//  F  n               joint friction (viscous + Coulomb), only when the model declares it
+//
+// Every expression is expanded and in canonical trigonometric form: a polynomial in the
+// abbreviations c_i = cos(theta_i), s_i = sin(theta_i) with s_i of degree at most one
+// (s_i^2 -> 1 - c_i^2), so that identities can be checked by expanding to exactly 0.
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "symdyn/kinematics.hpp"
+#include "symdyn/runtime/newton_euler.hpp"
+#include "symdyn/symbols.hpp"
+
+namespace symdyn {
+
+// Canonical form: expand and replace s_i^2 by 1 - c_i^2 until s_i has degree <= 1.
+GiNaC::ex canonical(const GiNaC::ex& e, const SymbolTable& symbols);
+
+// The `bind` hook of the symbolic Newton-Euler for inspection: each intermediate is brought to
+// canonical form (no new symbols).
+struct CanonicalBind {
+  const SymbolTable& symbols;
+  GiNaC::ex operator()(const GiNaC::ex& e) const { return canonical(e, symbols); }
+};
+
+struct Friction {
+  GiNaC::ex viscous, coulomb_pos, coulomb_neg;  // per joint
+};
+
+struct Terms {
+  int n = 0;
+  std::vector<GiNaC::ex> tau;  // rigid body + armature, friction not included
+  GiNaC::matrix M, B, C;
+  std::vector<GiNaC::ex> G, V;
+  bool has_friction = false;
+  std::vector<Friction> F;
+  std::vector<rt::LinkQuantities<GiNaC::ex>> steps;  // outward and inward quantities per link
+};
+
+// Runs the symbolic Newton-Euler on `tree` and splits tau into Craig's terms.
+Terms compute_terms(const SymTree& tree, const SymbolTable& symbols);
+
+// Column of B for the pair (j, k), 0-based, j < k.
+int coriolis_column(int n, int j, int k);
+
+}  // namespace symdyn

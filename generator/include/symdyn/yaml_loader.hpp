@@ -1,0 +1,18 @@
+#pragma once
+// Loads a model file in format v1 (YAML DH table; see README "Model format").
+
+#include <string>
+
+#include "symdyn/model.hpp"
+
+namespace symdyn {
+
+// Reads and validates `path`. Throws InputError (with file, line and column) on any problem:
+// unreadable file, YAML syntax, missing/unknown/mistyped field, unknown joint type, bad or
+// undeclared expression, negative mass, impossible inertia, zero links.
+Model load_yaml_model(const std::string& path);
+
+// Same, from text already in memory; `path` is used for messages only.
+Model load_yaml_model_from_string(const std::string& text, const std::string& path);
+
+}  // namespace symdyn

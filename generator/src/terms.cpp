@@ -1,0 +1,76 @@
+#include "symdyn/terms.hpp"
+
+namespace symdyn {
+
+using GiNaC::ex;
+
+ex canonical(const ex& e, const SymbolTable& symbols) {
+  ex out = e.expand();
+  for (int i = 0; i < symbols.dof(); ++i) {
+    const GiNaC::symbol& s = symbols.s(i);
+    if (!out.has(s) || out.degree(s) < 2) continue;
+    const GiNaC::symbol& c = symbols.c(i);
+    out = out.subs(GiNaC::pow(s, 2) == 1 - GiNaC::pow(c, 2), GiNaC::subs_options::algebraic)
+              .expand();
+  }
+  return out;
+}
+
+int coriolis_column(int n, int j, int k) {
+  // Columns (0,1),(0,2)..(0,n-1),(1,2)..: pairs before row j, then the offset within row j.
+  return j * n - j * (j + 1) / 2 + (k - j - 1);
+}
+
+Terms compute_terms(const SymTree& tree, const SymbolTable& sym) {
+  const int n = tree.dof();
+  Terms t;
+  t.n = n;
+  std::vector<rt::JointPosition<ex>> pos(n);
+  std::vector<ex> qd(n), qdd(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& b = tree.bodies[i];
+    if (b.kind == rt::JointKind::Revolute) {
+      pos[i].c = sym.c(i);
+      pos[i].s = sym.s(i);
+    } else {
+      pos[i].d = b.offset + sym.q(i);
+    }
+    qd[i] = sym.qd(i);
+    qdd[i] = sym.qdd(i);
+  }
+  t.tau.assign(n, 0);
+  rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), t.tau.data(), CanonicalBind{sym},
+                   rt::NewtonEulerOptions{}, &t.steps);
+
+  GiNaC::exmap zero_rates;
+  for (int i = 0; i < n; ++i) {
+    zero_rates[sym.qd(i)] = 0;
+    zero_rates[sym.qdd(i)] = 0;
+  }
+  t.M = GiNaC::matrix(n, n);
+  t.C = GiNaC::matrix(n, n);
+  t.B = GiNaC::matrix(n, n * (n - 1) / 2);
+  t.G.resize(n);
+  t.V.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const ex& tau = t.tau[i];
+    ex mq = 0;
+    for (int j = 0; j < n; ++j) {
+      t.M(i, j) = tau.coeff(sym.qdd(j), 1);
+      mq += t.M(i, j) * sym.qdd(j);
+    }
+    t.G[i] = tau.subs(zero_rates);
+    t.V[i] = canonical(tau - mq - t.G[i], sym);
+    for (int j = 0; j < n; ++j) {
+      const ex linear = t.V[i].coeff(sym.qd(j), 1);
+      t.C(i, j) = t.V[i].coeff(sym.qd(j), 2);
+      for (int k = j + 1; k < n; ++k)
+        t.B(i, coriolis_column(n, j, k)) = linear.coeff(sym.qd(k), 1);
+    }
+  }
+  t.has_friction = tree.has_friction;
+  for (const auto& b : tree.bodies) t.F.push_back({b.viscous, b.coulomb_pos, b.coulomb_neg});
+  return t;
+}
+
+}  // namespace symdyn

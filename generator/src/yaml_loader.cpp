@@ -1,0 +1,714 @@
+// Loader for model format v1 (YAML DH table). See ARCHITECTURE.md "Model format v1 (YAML)".
+//
+// The loader stops at the first problem and throws InputError at the offending node. Scalars keep
+// their exact source text (node.Scalar(), never as<double>) so that 0.4318 stays exact; every
+// scalar is parsed once here with the model's SymbolTable so that later stages only ever see
+// expressions that parse.
+
+#include "symdyn/yaml_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "symdyn/error.hpp"
+#include "symdyn/sha256.hpp"
+#include "symdyn/symbols.hpp"
+
+namespace symdyn {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Small helpers
+
+bool is_identifier(const std::string& s) {
+  if (s.empty()) return false;
+  const auto first = static_cast<unsigned char>(s[0]);
+  if (!(std::isalpha(first) || s[0] == '_')) return false;
+  for (char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (!(std::isalnum(c) || ch == '_')) return false;
+  }
+  return true;
+}
+
+bool is_cpp_keyword(const std::string& s) {
+  static const std::set<std::string> words = {
+      "alignas",   "alignof",      "and",         "and_eq",     "asm",          "auto",
+      "bitand",    "bitor",        "bool",        "break",      "case",         "catch",
+      "char",      "char8_t",      "char16_t",    "char32_t",   "class",        "compl",
+      "concept",   "const",        "consteval",   "constexpr",  "constinit",    "const_cast",
+      "continue",  "co_await",     "co_return",   "co_yield",   "decltype",     "default",
+      "delete",    "do",           "double",      "dynamic_cast", "else",       "enum",
+      "explicit",  "export",       "extern",      "false",      "float",        "for",
+      "friend",    "goto",         "if",          "inline",     "int",          "long",
+      "mutable",   "namespace",    "new",         "noexcept",   "not",          "not_eq",
+      "nullptr",   "operator",     "or",          "or_eq",      "private",      "protected",
+      "public",    "register",     "reinterpret_cast", "requires", "return",    "short",
+      "signed",    "sizeof",       "static",      "static_assert", "static_cast", "struct",
+      "switch",    "template",     "this",        "thread_local", "throw",      "true",
+      "try",       "typedef",      "typeid",      "typename",   "union",        "unsigned",
+      "using",     "virtual",      "void",        "volatile",   "wchar_t",      "while",
+      "xor",       "xor_eq"};
+  return words.count(s) > 0;
+}
+
+// Names reserved to the implementation: a double underscore anywhere, or _ and a capital.
+bool is_implementation_reserved(const std::string& s) {
+  if (s.find("__") != std::string::npos) return true;
+  return s.size() >= 2 && s[0] == '_' && std::isupper(static_cast<unsigned char>(s[1]));
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t subst = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, subst});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// The closest of `candidates` to `word` if it is at most 2 edits away (first one on ties).
+std::optional<std::string> closest(const std::string& word,
+                                   const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  size_t best_d = 3;
+  for (const auto& c : candidates) {
+    const size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (size_t i = 0; i < words.size(); ++i) out += (i ? ", " : "") + words[i];
+  return out;
+}
+
+std::string kind_of(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar:
+      return "the scalar '" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an empty value";
+  }
+}
+
+// Numeric value of `e` if it evaluates to a real number.
+std::optional<double> numeric_value(const GiNaC::ex& e) {
+  try {
+    const GiNaC::ex v = e.evalf();
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nullopt;
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(v);
+    if (!n.is_real()) return std::nullopt;
+    return n.to_double();
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// True when `e` is decidably negative: a negative number, or negative by GiNaC's sign rules
+// (symbolic parameters are positive symbols).
+bool decidably_negative(const GiNaC::ex& e) {
+  if (auto v = numeric_value(e)) return *v < 0;
+  return e.info(GiNaC::info_flags::negative);
+}
+
+// parse_expression reports an undeclared name; add the loader's advice and a spelling
+// suggestion. Returns if `err` is another kind of error.
+void rethrow_undeclared(const InputError& err, const Expr& e, const std::string& field,
+                        const std::vector<std::string>& declared, const std::string& fix) {
+  static const std::regex not_found("'([A-Za-z_][A-Za-z0-9_]*)' is not a declared parameter");
+  const std::string what = err.what();
+  std::smatch m;
+  if (!std::regex_search(what, m, not_found)) return;
+  const std::string name = m[1].str();
+  std::string msg = "field '" + field + "' = '" + e.text + "': '" + name +
+                    "' is not a declared parameter; " + fix + " (e.g. '" + name +
+                    ": symbolic') or fix the spelling";
+  if (auto guess = closest(name, declared)) msg += "; did you mean '" + *guess + "'?";
+  throw InputError(err.loc(), msg);
+}
+
+// Eigenvalues of a symmetric 3x3 matrix by cyclic Jacobi rotations.
+std::array<double, 3> symmetric_eigenvalues(std::array<std::array<double, 3>, 3> A) {
+  for (int sweep = 0; sweep < 64; ++sweep) {
+    const double off = std::abs(A[0][1]) + std::abs(A[0][2]) + std::abs(A[1][2]);
+    const double diag = std::abs(A[0][0]) + std::abs(A[1][1]) + std::abs(A[2][2]);
+    if (off == 0.0 || off <= 1e-300 || off < 1e-18 * diag) break;
+    for (int p = 0; p < 2; ++p) {
+      for (int q = p + 1; q < 3; ++q) {
+        const double apq = A[p][q];
+        if (apq == 0.0) continue;
+        const double theta = (A[q][q] - A[p][p]) / (2.0 * apq);
+        double t = 1.0 / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        if (theta < 0) t = -t;
+        if (!std::isfinite(t)) t = 0.0;
+        const double c = 1.0 / std::sqrt(t * t + 1.0);
+        const double s = t * c;
+        A[p][p] -= t * apq;
+        A[q][q] += t * apq;
+        A[p][q] = A[q][p] = 0.0;
+        const int r = 3 - p - q;
+        const double arp = A[r][p], arq = A[r][q];
+        A[r][p] = A[p][r] = c * arp - s * arq;
+        A[r][q] = A[q][r] = s * arp + c * arq;
+      }
+    }
+  }
+  std::array<double, 3> ev = {A[0][0], A[1][1], A[2][2]};
+  std::sort(ev.begin(), ev.end());
+  return ev;
+}
+
+std::string fmt_double(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The loader
+
+struct Entry {
+  std::string key;
+  YAML::Node key_node;
+  YAML::Node value;
+};
+
+class Loader {
+ public:
+  explicit Loader(std::string path) : path_(std::move(path)) {}
+
+  Model load(const std::string& text);
+
+ private:
+  // A mapping whose keys have been checked: plain scalars, no duplicates, all known.
+  class MapView {
+   public:
+    MapView(const Loader& L, const YAML::Node& map, std::string where,
+            const std::vector<std::string>& known)
+        : loader_(L), map_(map), where_(std::move(where)) {
+      for (const auto& kv : map) {
+        const YAML::Node k = kv.first;
+        if (!k.IsScalar())
+          throw InputError(L.at(k), "field names must be plain words; found " + kind_of(k) +
+                                        " as a key " + where_);
+        const std::string name = k.Scalar();
+        for (const Entry& e : entries_) {
+          if (e.key == name)
+            throw InputError(L.at(k), "field '" + name + "' is given twice " + where_ +
+                                          " (first on line " +
+                                          std::to_string(L.at(e.key_node).line) +
+                                          "); remove one of them");
+        }
+        if (!known.empty() && std::find(known.begin(), known.end(), name) == known.end()) {
+          std::string msg = "unknown field '" + name + "' " + where_;
+          if (auto guess = closest(name, known))
+            msg += "; did you mean '" + *guess + "'?";
+          else
+            msg += "; valid fields are: " + join(known);
+          throw InputError(L.at(k), msg);
+        }
+        entries_.push_back({name, k, kv.second});
+      }
+    }
+
+    const Entry* get(const std::string& key) const {
+      for (const Entry& e : entries_)
+        if (e.key == key) return &e;
+      return nullptr;
+    }
+
+    const Entry& require(const std::string& key, const std::string& example) const {
+      if (const Entry* e = get(key)) return *e;
+      throw InputError(loader_.at(map_), "missing required field '" + key + "' " + where_ +
+                                             "; add e.g. '" + example + "'");
+    }
+
+    const std::vector<Entry>& entries() const { return entries_; }
+
+   private:
+    const Loader& loader_;
+    YAML::Node map_;
+    std::string where_;
+    std::vector<Entry> entries_;
+  };
+
+  SourceLoc at(const YAML::Node& n) const {
+    const YAML::Mark m = n.Mark();
+    if (m.is_null() || m.line < 0) return SourceLoc{path_, 0, 0};
+    return SourceLoc{path_, m.line + 1, m.column + 1};
+  }
+  // Location of an entry's value; a null value (`mass:`) has no useful mark, so use the key.
+  SourceLoc value_at(const Entry& e) const {
+    if (!e.value.IsDefined() || e.value.IsNull()) return at(e.key_node);
+    return at(e.value);
+  }
+
+  // `label` names the field in messages ("'mass' of link 'link1'"); `field` is the path given to
+  // the expression parser ("links.link1.mass").
+  Expr scalar(const YAML::Node& value, const SourceLoc& loc, const std::string& label,
+              const std::string& field) const {
+    if (!value.IsDefined() || value.IsNull())
+      throw InputError(loc, label + " is empty; write a number or an expression");
+    if (!value.IsScalar())
+      throw InputError(loc, label + " must be a number or an expression, not " + kind_of(value));
+    Expr e(value.Scalar(), loc);
+    parse(e, field);
+    return e;
+  }
+  Expr scalar(const Entry& e, const std::string& label, const std::string& field) const {
+    return scalar(e.value, value_at(e), label, field);
+  }
+
+  template <size_t N>
+  std::array<Expr, N> vec(const Entry& e, const std::string& label, const std::string& field,
+                          const std::string& example) const {
+    const std::string shape =
+        label + " must be a sequence of " + std::to_string(N) + " scalars like " + example;
+    if (!e.value.IsSequence())
+      throw InputError(value_at(e), shape + ", not " + kind_of(e.value));
+    if (e.value.size() != N)
+      throw InputError(value_at(e), shape + ", not " + std::to_string(e.value.size()) +
+                                        (e.value.size() == 1 ? " entry" : " entries"));
+    std::array<Expr, N> out;
+    for (size_t i = 0; i < N; ++i) {
+      const YAML::Node item = e.value[i];
+      const SourceLoc loc = item.IsNull() ? value_at(e) : at(item);
+      const std::string idx = "[" + std::to_string(i) + "]";
+      out[i] = scalar(item, loc, label + " entry " + std::to_string(i), field + idx);
+    }
+    return out;
+  }
+
+  // Parses with the model's symbol table.
+  GiNaC::ex parse(const Expr& e, const std::string& field) const {
+    try {
+      return symbols_->parse(e, field);
+    } catch (const InputError& err) {
+      std::vector<std::string> declared;
+      for (const auto& kv : symbols_->table()) declared.push_back(kv.first);
+      rethrow_undeclared(err, e, field, declared, "add it under 'parameters:'");
+      throw;
+    }
+  }
+
+  void read_parameters(const MapView& top, Model& model);
+  Link read_link(const YAML::Node& node, size_t index, const std::vector<Link>& previous,
+                 const SourceLoc& links_loc) const;
+  void check_inertia(const Inertia& I, bool skip_triangle, const SourceLoc& loc,
+                     const std::string& link_label, const std::string& field) const;
+
+  std::string path_;
+  std::optional<SymbolTable> symbols_;
+};
+
+Model Loader::load(const std::string& text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& err) {
+    SourceLoc loc{path_, 0, 0};
+    if (!err.mark.is_null() && err.mark.line >= 0) {
+      loc.line = err.mark.line + 1;
+      loc.col = err.mark.column + 1;
+    }
+    throw InputError(loc, "YAML syntax error: " + err.msg +
+                              "; check the indentation, colons and brackets near here");
+  }
+
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(SourceLoc{path_, 0, 0},
+                     "the model file is empty; it needs at least 'name', 'gravity' and 'links' "
+                     "(see the model format v1)");
+  if (!root.IsMap())
+    throw InputError(at(root), "the top level of a model file must be a mapping with the fields "
+                               "name, convention, gravity, parameters, links; found " +
+                                   kind_of(root));
+
+  const MapView top(*this, root, "at the top level",
+                    {"name", "convention", "gravity", "parameters", "links"});
+  Model model;
+  model.source_file = path_;
+  model.source_sha256 = sha256_hex(text);
+
+  // name
+  {
+    const Entry& e = top.require("name", "name: my_robot");
+    if (!e.value.IsScalar())
+      throw InputError(value_at(e), "'name' must be a C++ identifier such as 'my_robot', not " +
+                                        kind_of(e.value));
+    const std::string name = e.value.Scalar();
+    if (!is_identifier(name))
+      throw InputError(value_at(e), "'name' = '" + name +
+                                        "' is not a C++ identifier; use letters, digits and '_', "
+                                        "not starting with a digit (e.g. 'my_robot')");
+    if (is_cpp_keyword(name) || is_implementation_reserved(name))
+      throw InputError(value_at(e), "'name' = '" + name +
+                                        "' is a reserved word in C++; choose another name (e.g. '" +
+                                        name + "_robot')");
+    model.name = name;
+  }
+
+  // convention
+  if (const Entry* e = top.get("convention")) {
+    const std::string valid = "use 'modified' (Craig, the default) or 'standard'";
+    if (!e->value.IsScalar())
+      throw InputError(value_at(*e), "'convention' must be a word, not " + kind_of(e->value) +
+                                         "; " + valid);
+    const std::string c = e->value.Scalar();
+    if (c == "modified")
+      model.convention = Convention::Modified;
+    else if (c == "standard")
+      model.convention = Convention::Standard;
+    else
+      throw InputError(value_at(*e), "unknown DH convention '" + c + "'; " + valid);
+  }
+
+  // parameters (before any expression is parsed)
+  read_parameters(top, model);
+
+  // gravity
+  {
+    const Entry& e = top.require("gravity", "gravity: [0, 0, -9.81]");
+    model.gravity = vec<3>(e, "'gravity'", "gravity", "[0, 0, -9.81]");
+  }
+
+  // links
+  {
+    const Entry& e = top.require("links", "links: [{name: link1, joint: revolute, mass: 1}]");
+    if (!e.value.IsSequence())
+      throw InputError(value_at(e), "'links' must be a sequence of links ('- name: link1 ...'), "
+                                    "not " + kind_of(e.value));
+    if (e.value.size() == 0)
+      throw InputError(value_at(e), "'links' is empty; a model needs at least one link "
+                                    "('- name: link1', 'joint: revolute', 'mass: ...')");
+    for (size_t i = 0; i < e.value.size(); ++i)
+      model.links.push_back(read_link(e.value[i], i, model.links, value_at(e)));
+  }
+  return model;
+}
+
+void Loader::read_parameters(const MapView& top, Model& model) {
+  const Entry* e = top.get("parameters");
+  if (e && !e->value.IsNull()) {
+    if (!e->value.IsMap())
+      throw InputError(value_at(*e), "'parameters' must be a mapping of names to 'symbolic' or a "
+                                     "value (e.g. 'l1: symbolic', 'g: 9.81'), not " +
+                                         kind_of(e->value));
+    const MapView params(*this, e->value, "in 'parameters'", {});
+    for (const Entry& entry : params.entries()) {
+      Parameter p;
+      p.name = entry.key;
+      p.loc = at(entry.key_node);
+      if (!is_identifier(p.name) || is_cpp_keyword(p.name) || is_implementation_reserved(p.name))
+        throw InputError(p.loc, "parameter name '" + p.name +
+                                    "' is not a usable C++ identifier; use letters, digits and "
+                                    "'_', not starting with a digit and not a C++ keyword");
+      const YAML::Node& v = entry.value;
+      const std::string label = "parameter '" + p.name + "'";
+      if (!v.IsDefined() || v.IsNull())
+        throw InputError(p.loc, label + " has no value; write 'symbolic' or a number");
+      if (!v.IsScalar())
+        throw InputError(value_at(entry), label + " must be 'symbolic' or a number or an "
+                                          "expression in earlier parameters, not " + kind_of(v));
+      if (v.Scalar() != "symbolic") p.value = Expr(v.Scalar(), at(v));
+      model.parameters.push_back(std::move(p));
+    }
+  }
+  // Checks names (reserved, duplicates) and parses numeric values in declaration order.
+  try {
+    symbols_.emplace(model);
+  } catch (const InputError& err) {
+    std::vector<std::string> earlier;
+    for (const Parameter& p : model.parameters) {
+      if (p.value && p.value->loc.line == err.loc().line && p.value->loc.col == err.loc().col)
+        rethrow_undeclared(err, *p.value, "parameters." + p.name, earlier,
+                           "a parameter's value may use only parameters declared above it; "
+                           "declare it earlier");
+      earlier.push_back(p.name);
+    }
+    throw;
+  }
+}
+
+Link Loader::read_link(const YAML::Node& node, size_t index, const std::vector<Link>& previous,
+                       const SourceLoc& links_loc) const {
+  const std::string ordinal = "link #" + std::to_string(index + 1);
+  if (!node.IsMap())  // an empty entry has no mark of its own: point at the sequence
+    throw InputError(node.IsNull() ? links_loc : at(node), ordinal + " in 'links' must be a mapping (name, joint, mass, ...), "
+                               "not " + kind_of(node));
+
+  // Name first, so that every later message can say which link it is about.
+  std::string where = "in " + ordinal;
+  {
+    const YAML::Node n = node["name"];
+    if (n.IsDefined() && n.IsScalar()) where = "in link '" + n.Scalar() + "'";
+  }
+  static const std::vector<std::string> known = {
+      "name", "joint", "alpha", "a", "d", "theta", "mass", "com", "inertia",
+      "armature", "viscous", "coulomb", "motor", "allow_nonphysical_inertia"};
+  const MapView m(*this, node, where, known);
+
+  Link link;
+  link.loc = at(node);
+  link.parent = static_cast<int>(index) - 1;
+
+  {
+    const Entry& e = m.require("name", "name: link" + std::to_string(index + 1));
+    if (!e.value.IsScalar() || e.value.Scalar().empty())
+      throw InputError(value_at(e), "'name' of " + ordinal + " must be a non-empty word, not " +
+                                        kind_of(e.value));
+    link.name = e.value.Scalar();
+    for (const Link& other : previous) {
+      if (other.name == link.name)
+        throw InputError(value_at(e), "link name '" + link.name + "' is used twice (first on line " +
+                                          std::to_string(other.loc.line) +
+                                          "); give every link its own name");
+    }
+  }
+  const std::string label = "link '" + link.name + "'";
+  const std::string path = "links." + link.name;
+  auto of = [&](const std::string& f) { return "'" + f + "' of " + label; };
+
+  {
+    const Entry& e = m.require("joint", "joint: revolute");
+    const std::vector<std::string> valid = {"revolute", "prismatic", "fixed"};
+    if (!e.value.IsScalar())
+      throw InputError(value_at(e), of("joint") + " must be one of " + join(valid) + ", not " +
+                                        kind_of(e.value));
+    const std::string j = e.value.Scalar();
+    if (j == "revolute")
+      link.joint = JointType::Revolute;
+    else if (j == "prismatic")
+      link.joint = JointType::Prismatic;
+    else if (j == "fixed")
+      link.joint = JointType::Fixed;
+    else {
+      std::string msg = "unknown joint type '" + j + "' in " + label + "; use one of: " +
+                        join(valid);
+      if (auto guess = closest(j, valid)) msg += " (did you mean '" + *guess + "'?)";
+      throw InputError(value_at(e), msg);
+    }
+  }
+
+  // DH row; absent entries are 0, located at the link.
+  const Expr zero("0", link.loc);
+  auto optional_scalar = [&](const MapView& map, const std::string& key, const Expr& fallback,
+                             const std::string& lbl, const std::string& field) {
+    if (const Entry* e = map.get(key)) return scalar(*e, lbl, field);
+    return fallback;
+  };
+  DhParams dh;
+  dh.alpha = optional_scalar(m, "alpha", zero, of("alpha"), path + ".alpha");
+  dh.a = optional_scalar(m, "a", zero, of("a"), path + ".a");
+  dh.d = optional_scalar(m, "d", zero, of("d"), path + ".d");
+  dh.theta = optional_scalar(m, "theta", zero, of("theta"), path + ".theta");
+  link.dh = dh;
+
+  // Mass.
+  {
+    const Entry& e = m.require("mass", "mass: 1.0");
+    link.mass = scalar(e, of("mass"), path + ".mass");
+    if (decidably_negative(parse(link.mass, path + ".mass")))
+      throw InputError(link.mass.loc, of("mass") + " = '" + link.mass.text +
+                                          "' is negative; a mass must be >= 0");
+  }
+
+  // Centre of mass.
+  if (const Entry* e = m.get("com"))
+    link.com = vec<3>(*e, of("com"), path + ".com", "[x, y, z]");
+  else
+    link.com = {zero, zero, zero};
+
+  // Inertia about the COM.
+  link.inertia = Inertia{zero, zero, zero, zero, zero, zero};
+  if (const Entry* e = m.get("inertia")) {
+    if (!e->value.IsMap())
+      throw InputError(value_at(*e), of("inertia") + " must be a mapping like {ixx: .., iyy: .., "
+                                                     "izz: .., ixy: 0, ixz: 0, iyz: 0}, not " +
+                                         kind_of(e->value));
+    const MapView im(*this, e->value, "in 'inertia' of " + label,
+                     {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+    const Expr izero("0", at(e->value));
+    auto req = [&](const std::string& k) {
+      return scalar(im.require(k, k + ": 0"), of("inertia." + k), path + ".inertia." + k);
+    };
+    auto opt = [&](const std::string& k) {
+      return optional_scalar(im, k, izero, of("inertia." + k), path + ".inertia." + k);
+    };
+    link.inertia.ixx = req("ixx");
+    link.inertia.iyy = req("iyy");
+    link.inertia.izz = req("izz");
+    link.inertia.ixy = opt("ixy");
+    link.inertia.ixz = opt("ixz");
+    link.inertia.iyz = opt("iyz");
+    // Published identified parameter sets sometimes violate the triangle inequality (the PUMA
+    // 560 "consensus" link 3); the user must say so explicitly to load them.
+    bool allow = false;
+    if (const Entry* a = m.get("allow_nonphysical_inertia")) {
+      const std::string v = a->value.IsScalar() ? a->value.Scalar() : "";
+      if (v != "true" && v != "false")
+        throw InputError(value_at(*a), of("allow_nonphysical_inertia") + " must be true or false");
+      allow = v == "true";
+    }
+    const bool massless = parse(link.mass, path + ".mass").is_zero();
+    check_inertia(link.inertia, massless || allow, at(e->value), label, path + ".inertia");
+  }
+
+  // Link-side joint terms.
+  const Entry* armature = m.get("armature");
+  const Entry* viscous = m.get("viscous");
+  const Entry* coulomb = m.get("coulomb");
+  if (armature) link.terms.armature = scalar(*armature, of("armature"), path + ".armature");
+  if (viscous) link.terms.viscous = scalar(*viscous, of("viscous"), path + ".viscous");
+  if (coulomb)
+    link.terms.coulomb = vec<2>(*coulomb, of("coulomb"), path + ".coulomb", "[Fc_pos, Fc_neg]");
+
+  // Motor-side block, converted to the link side: G^2 Jm, G^2 B, |G| Tc.
+  if (const Entry* e = m.get("motor")) {
+    if (!e->value.IsMap())
+      throw InputError(value_at(*e), of("motor") + " must be a mapping like {inertia: Jm, "
+                                                   "gear_ratio: G, viscous: B, coulomb: [Tc_pos, "
+                                                   "Tc_neg]}, not " +
+                                         kind_of(e->value));
+    const SourceLoc mloc = at(e->value);
+    const MapView mm(*this, e->value, "in 'motor' of " + label,
+                     {"inertia", "gear_ratio", "viscous", "coulomb"});
+    const std::string mpath = path + ".motor";
+    const Expr G = scalar(mm.require("gear_ratio", "gear_ratio: 100"), of("motor.gear_ratio"),
+                          mpath + ".gear_ratio");
+    auto both = [&](const Entry* link_side, const std::string& key) {
+      const Entry* motor_side = mm.get(key);
+      if (link_side && motor_side)
+        throw InputError(at(motor_side->key_node),
+                         label + " gives both '" + link_side->key + "' (line " +
+                             std::to_string(at(link_side->key_node).line) + ") and 'motor." + key +
+                             "'; give the quantity once, on the link side or on the motor side");
+      return motor_side;
+    };
+    const Entry* jm = both(armature, "inertia");
+    const Entry* b = both(viscous, "viscous");
+    const Entry* tc = both(coulomb, "coulomb");
+    const std::string g = "(" + G.text + ")";
+    if (jm) {
+      const Expr Jm = scalar(*jm, of("motor.inertia"), mpath + ".inertia");
+      link.terms.armature = Expr(g + "^2*(" + Jm.text + ")", mloc);
+      parse(*link.terms.armature, path + ".armature (from motor)");
+    }
+    if (b) {
+      const Expr B = scalar(*b, of("motor.viscous"), mpath + ".viscous");
+      link.terms.viscous = Expr(g + "^2*(" + B.text + ")", mloc);
+      parse(*link.terms.viscous, path + ".viscous (from motor)");
+    }
+    if (tc) {
+      const auto T = vec<2>(*tc, of("motor.coulomb"), mpath + ".coulomb", "[Tc_pos, Tc_neg]");
+      std::array<Expr, 2> c;
+      for (size_t i = 0; i < 2; ++i) {
+        c[i] = Expr("abs(" + G.text + ")*(" + T[i].text + ")", mloc);
+        parse(c[i], path + ".coulomb[" + std::to_string(i) + "] (from motor)");
+      }
+      link.terms.coulomb = c;
+    }
+  }
+  return link;
+}
+
+void Loader::check_inertia(const Inertia& I, bool skip_triangle, const SourceLoc& loc,
+                           const std::string& link_label, const std::string& field) const {
+  const GiNaC::ex xx = parse(I.ixx, field + ".ixx"), yy = parse(I.iyy, field + ".iyy"),
+                  zz = parse(I.izz, field + ".izz"), xy = parse(I.ixy, field + ".ixy"),
+                  xz = parse(I.ixz, field + ".ixz"), yz = parse(I.iyz, field + ".iyz");
+  const std::vector<std::pair<const Expr*, GiNaC::ex>> diag = {
+      {&I.ixx, xx}, {&I.iyy, yy}, {&I.izz, zz}};
+  const char* names[] = {"ixx", "iyy", "izz"};
+  for (size_t i = 0; i < 3; ++i) {
+    if (decidably_negative(diag[i].second))
+      throw InputError(diag[i].first->loc,
+                       "'inertia." + std::string(names[i]) + "' of " + link_label + " = '" +
+                           diag[i].first->text +
+                           "' is negative; moments of inertia about the COM must be >= 0");
+  }
+
+  const std::optional<double> v[6] = {numeric_value(xx), numeric_value(yy), numeric_value(zz),
+                                      numeric_value(xy), numeric_value(xz), numeric_value(yz)};
+  for (const auto& x : v)
+    if (!x) return;  // symbolic: nothing more is decidable here
+  // The tensor as written: [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]].
+  const std::array<std::array<double, 3>, 3> A = {{{*v[0], *v[3], *v[4]},
+                                                   {*v[3], *v[1], *v[5]},
+                                                   {*v[4], *v[5], *v[2]}}};
+  double scale = 0;
+  for (const auto& x : v) scale = std::max(scale, std::abs(*x));
+  if (scale == 0) return;
+  const std::array<double, 3> ev = symmetric_eigenvalues(A);  // ascending
+  const double tol = 1e-12 * scale;
+  const std::string moments =
+      "principal moments " + fmt_double(ev[0]) + ", " + fmt_double(ev[1]) + ", " +
+      fmt_double(ev[2]);
+  if (ev[0] < -tol)
+    throw InputError(loc, "'inertia' of " + link_label + " is not physically possible: " +
+                              moments + " include a negative one; check the signs of the "
+                                        "products of inertia ixy, ixz, iyz and their size");
+  // A massless link with rotational inertia is a lumped rotor, not a rigid body: published
+  // models use it (PUMA 560 link 1: mass 0, Izz 0.35 only), so the triangle inequality is
+  // required of bodies with mass only, unless the link opts out.
+  if (!skip_triangle && ev[2] > ev[0] + ev[1] + tol)
+    throw InputError(loc, "'inertia' of " + link_label + " is not physically possible: " +
+                              moments + " violate the triangle inequality (the largest must not "
+                                        "exceed the sum of the other two); check ixx, iyy, izz, or, "
+                                        "for a published parameter set known to violate it, add "
+                                        "'allow_nonphysical_inertia: true' to the link");
+}
+
+}  // namespace
+
+Model load_yaml_model_from_string(const std::string& text, const std::string& path) {
+  Loader loader(path);
+  return loader.load(text);
+}
+
+Model load_yaml_model(const std::string& path) {
+  const SourceLoc loc{path, 0, 0};
+  std::error_code ec;
+  const std::filesystem::path p(path);
+  if (!std::filesystem::exists(p, ec))
+    throw InputError(loc, "model file '" + path + "' does not exist; check the path");
+  if (std::filesystem::is_directory(p, ec))
+    throw InputError(loc, "'" + path + "' is a directory, not a model file; give the .yaml file");
+  std::ifstream in(p, std::ios::binary);
+  if (!in)
+    throw InputError(loc, "cannot open model file '" + path + "'; check its permissions");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad())
+    throw InputError(loc, "cannot read model file '" + path + "'; check its permissions");
+  return load_yaml_model_from_string(bytes.str(), path);
+}
+
+}  // namespace symdyn

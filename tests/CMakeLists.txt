@@ -1,0 +1,29 @@
+find_package(Catch2 REQUIRED)
+pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
+include(Catch)
+
+# Test support: KDL oracle (an independent numeric implementation) and shared helpers.
+add_library(symdyn_test_support STATIC
+  support/kdl_oracle.cpp
+  support/test_main.cpp
+)
+target_include_directories(symdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(symdyn_test_support PUBLIC symdyn_lib PkgConfig::KDL Catch2::Catch2)
+target_compile_options(symdyn_test_support PRIVATE ${SYMDYN_WARNINGS})
+target_compile_definitions(symdyn_test_support PUBLIC
+  SYMDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SYMDYN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SYMDYN_CLI="$<TARGET_FILE:symdyn>")
+
+function(symdyn_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE symdyn_test_support)
+  target_compile_options(${name} PRIVATE ${SYMDYN_WARNINGS})
+  add_dependencies(${name} symdyn)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+endfunction()
+
+symdyn_test(test_yaml_loader test_yaml_loader.cpp)
+symdyn_test(test_kdl_oracle test_kdl_oracle.cpp)
+symdyn_test(test_newton_euler test_newton_euler.cpp)
+symdyn_test(test_craig_2r test_craig_2r.cpp)

@@ -1,0 +1,8 @@
+# bad: 'com' is a scalar
+name: arm
+gravity: [0, 0, -9.81]
+links:
+  - name: link1
+    joint: revolute
+    mass: 1
+    com: 3

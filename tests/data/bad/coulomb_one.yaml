@@ -1,0 +1,8 @@
+# bad: coulomb has one entry
+name: arm
+gravity: [0, 0, -9.81]
+links:
+  - name: link1
+    joint: revolute
+    mass: 1
+    coulomb: [0.1]

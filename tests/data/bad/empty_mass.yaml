@@ -1,0 +1,7 @@
+# bad: 'mass' has no value
+name: arm
+gravity: [0, 0, -9.81]
+links:
+  - name: link1
+    joint: revolute
+    mass:

@@ -1,0 +1,8 @@
+# bad: an inertia without 'izz'
+name: arm
+gravity: [0, 0, -9.81]
+links:
+  - name: link1
+    joint: revolute
+    mass: 1
+    inertia: {ixx: 1, iyy: 1}

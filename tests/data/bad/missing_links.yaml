@@ -1,0 +1,3 @@
+# bad: no 'links'
+name: arm
+gravity: [0, 0, -9.81]

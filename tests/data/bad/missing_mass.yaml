@@ -1,0 +1,6 @@
+# bad: a link without 'mass'
+name: arm
+gravity: [0, 0, -9.81]
+links:
+  - name: link1
+    joint: revolute

@@ -1,0 +1,6 @@
+# bad: no 'name'
+gravity: [0, 0, -9.81]
+links:
+  - name: link1
+    joint: revolute
+    mass: 1

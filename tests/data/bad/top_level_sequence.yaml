@@ -1,0 +1,2 @@
+# bad: the top level is a sequence
+- name: arm

@@ -1,0 +1,4 @@
+# bad: no links
+name: arm
+gravity: [0, 0, -9.81]
+links: []
