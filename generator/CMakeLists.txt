@@ -1,3 +1,13 @@
+# The templates are compiled into the library, so that the installed CLI needs no data files;
+# a template edit rebuilds it.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp -DNAME=kDynamicsTemplate
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding templates/dynamics.hpp.mustache")
+
 # The symdyn library (model, loaders, symbolic Newton-Euler, terms, printers, emitters) and
 # the thin CLI on top of it.
 add_library(symdyn_lib STATIC
@@ -10,6 +20,11 @@ add_library(symdyn_lib STATIC
   src/trig.cpp
   src/inspect.cpp
   src/load.cpp
+  src/program.cpp
+  src/cpp_printer.cpp
+  src/codegen.cpp
+  src/emit.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
 )
 target_include_directories(symdyn_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(symdyn_lib PUBLIC PkgConfig::GINAC symdyn::runtime fmt::fmt

@@ -4,10 +4,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "symdyn/codegen.hpp"
+#include "symdyn/emit.hpp"
 #include "symdyn/error.hpp"
 #include "symdyn/inspect.hpp"
 #include "symdyn/load.hpp"
@@ -39,6 +44,14 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"text", "latex", "json"}));
   inspect->add_flag("--steps", steps, "print the Newton-Euler derivation link by link");
 
+  CLI::App* generate = app.add_subcommand("generate", "write DIR/<name>_dynamics.hpp");
+  add_model_options(generate);
+  std::string out_dir, ns;
+  bool stats = false;
+  generate->add_option("--out", out_dir, "output directory (created if missing)")->required();
+  generate->add_option("--namespace", ns, "C++ namespace (default: the model's name)");
+  generate->add_flag("--stats", stats, "print the operation counts of every function");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,6 +69,42 @@ int run(int argc, char** argv) {
     const std::string text = symdyn::inspect(model, opt);
     std::fwrite(text.data(), 1, text.size(), stdout);
     return std::fflush(stdout) == 0 ? 0 : 1;
+  }
+  if (*generate) {
+    if (!ns.empty() && !symdyn::is_valid_namespace(ns))
+      throw symdyn::InputError({}, "--namespace '" + ns +
+                                       "' is not a valid C++ namespace; use identifiers "
+                                       "separated by ::, e.g. robots::puma");
+    const bool progress = isatty(fileno(stderr));
+    auto say = [&](const std::string& what) {
+      if (progress) std::fprintf(stderr, "symdyn: %s\n", what.c_str());
+    };
+    say("loading " + load.path);
+    const symdyn::Model model = symdyn::load_model(load);
+    if (ns.empty() && !symdyn::is_valid_namespace(model.name))
+      throw symdyn::InputError({model.source_file, 0, 0},
+                               "the model name '" + model.name +
+                                   "' is not a valid C++ namespace; pass --namespace NS");
+    const symdyn::SymbolTable symbols(model);
+    const symdyn::SymTree tree = symdyn::build_tree(model, symbols);
+    say("generating " + std::to_string(tree.dof()) + "-DOF dynamics");
+    const symdyn::GeneratedModel g = symdyn::generate_model(model, symbols, tree, ns);
+    const std::string text = symdyn::emit_header(g);
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec || !std::filesystem::is_directory(out_dir))
+      throw symdyn::InputError({out_dir, 0, 0}, "cannot create the output directory '" + out_dir +
+                                                    "'; check the path and its permissions");
+    const std::string path = (std::filesystem::path(out_dir) / symdyn::header_file_name(g)).string();
+    try {
+      symdyn::write_file_atomically(path, text);
+    } catch (const std::runtime_error& e) {
+      throw symdyn::InputError({path, 0, 0}, std::string(e.what()) + "; check the permissions of '" +
+                                                 out_dir + "'");
+    }
+    if (stats) std::fputs(symdyn::stats_table(g).c_str(), stdout);
+    say("wrote " + path);
+    return 0;
   }
   return 0;
 }

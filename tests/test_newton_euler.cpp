@@ -1,1 +1,237 @@
+// symdyn's Newton-Euler (the numeric runtime RNEA and the symbolic Terms) against the independent
+// KDL oracle, for every bundled robot.
+//
+// The KDL chains are built from the model files' DH rows by tests/support/model_to_dh.hpp, which
+// evaluates the YAML fields directly and does not use symdyn's kinematics (build_tree), so the
+// frame placement, COM/inertia transforms and the recursion on the KDL side are all KDL's own.
+// Armature (G^2 Jm of the PUMA's motor blocks) is given to KDL as Joint::inertia. Friction is not
+// part of tau in symdyn nor in KDL.
+//
+// Tolerance: |ours - kdl| <= 1e-9 * max(1, |kdl|) for every entry (KDL and symdyn both work in
+// double precision; the observed differences are ~1e-14).
+
 #include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/kdl_oracle.hpp"
+#include "support/model_to_dh.hpp"
+#include "symdyn/kinematics.hpp"
+#include "symdyn/runtime/newton_euler.hpp"
+#include "symdyn/terms.hpp"
+#include "symdyn/yaml_loader.hpp"
+
+using symdyn::test::KdlOracle;
+using symdyn::test::ParameterValues;
+using Vec = std::vector<double>;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRel = 1e-9;
+
+// Values for the symbolic parameters of craig_2r.yaml and lecture_2link.yaml (ignored by the others).
+const ParameterValues kValues = {{"m1", 1.5}, {"m2", 0.8}, {"l1", 0.7}, {"l2", 0.45}, {"g", 9.81}};
+
+const std::vector<std::string> kRobots = {"craig_2r", "lecture_2link", "puma560", "puma560_akb", "stanford_arm"};
+
+struct Robot {
+  std::string name;
+  symdyn::Model model;
+  symdyn::SymbolTable sym;
+  symdyn::rt::Tree<double> tree;  // numeric runtime tree
+  KdlOracle kdl;
+  std::vector<bool> prismatic;
+  std::unique_ptr<symdyn::Terms> terms;  // computed on first use
+
+  explicit Robot(const std::string& n)
+      : name(n),
+        model(symdyn::load_yaml_model(std::string(SYMDYN_SOURCE_DIR) + "/robots/" + n + ".yaml")),
+        sym(model),
+        tree(symdyn::numeric_tree(model, kValues)),
+        kdl(symdyn::test::oracle_from_model(model, kValues)) {
+    for (const auto& l : model.links)
+      if (l.joint != symdyn::JointType::Fixed) prismatic.push_back(l.joint == symdyn::JointType::Prismatic);
+  }
+  int dof() const { return static_cast<int>(prismatic.size()); }
+  const symdyn::Terms& symbolic() {
+    if (!terms) terms = std::make_unique<symdyn::Terms>(symdyn::compute_terms(symdyn::build_tree(model, sym), sym));
+    return *terms;
+  }
+};
+
+Robot& robot(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Robot>> cache;
+  auto& r = cache[name];
+  if (!r) r = std::make_unique<Robot>(name);
+  return *r;
+}
+
+struct State {
+  Vec q, qd, qdd;
+};
+
+// q in [-pi, pi] (revolute) or [0.1, 0.8] (prismatic), qd and qdd in [-2, 2]; fixed seed.
+std::vector<State> random_states(const Robot& r, int count, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), stroke(0.1, 0.8), rate(-2.0, 2.0);
+  std::vector<State> out;
+  for (int k = 0; k < count; ++k) {
+    State s;
+    for (int i = 0; i < r.dof(); ++i) {
+      s.q.push_back(r.prismatic[i] ? stroke(gen) : angle(gen));
+      s.qd.push_back(rate(gen));
+      s.qdd.push_back(rate(gen));
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string show(const Vec& v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "[";
+  for (std::size_t i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v[i];
+  return os.str() + "]";
+}
+
+// Largest |ours_i - kdl_i| / max(1, |kdl_i|); one CHECK per vector, with the worst entry in the message.
+void check_vs_kdl(const Vec& ours, const Vec& kdl, const std::string& what, const State& s) {
+  INFO(what << " at q = " << show(s.q) << ", qd = " << show(s.qd) << ", qdd = " << show(s.qdd));
+  REQUIRE(ours.size() == kdl.size());
+  double worst = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    const double e = std::abs(ours[i] - kdl[i]) / std::max(1.0, std::abs(kdl[i]));
+    if (e > worst) worst = e, at = i;
+  }
+  INFO("worst entry " << at << ": ours " << ours[at] << ", KDL " << kdl[at] << ", relative error " << worst);
+  CHECK(worst <= kRel);
+}
+
+Vec runtime_tau(const Robot& r, const Vec& q, const Vec& qd, const Vec& qdd, bool gravity = true) {
+  Vec tau(r.dof());
+  symdyn::rt::NewtonEulerOptions opt;
+  opt.gravity = gravity;
+  symdyn::rt::rnea(r.tree, q.data(), qd.data(), qdd.data(), tau.data(), opt);
+  return tau;
+}
+
+// M from the runtime: column j = RNEA(q, 0, e_j) without gravity (armature included). Row-major.
+Vec runtime_M(const Robot& r, const Vec& q) {
+  const int n = r.dof();
+  Vec M(n * n);
+  const Vec zero(n, 0.0);
+  for (int j = 0; j < n; ++j) {
+    Vec e(n, 0.0);
+    e[j] = 1.0;
+    const Vec col = runtime_tau(r, q, zero, e, false);
+    for (int i = 0; i < n; ++i) M[i * n + j] = col[i];
+  }
+  return M;
+}
+
+}  // namespace
+
+TEST_CASE("model_to_dh reads the DH rows of the model files") {
+  SECTION("lecture_2link: the massless tool row is skipped") {
+    const auto rows = symdyn::test::model_to_dh(robot("lecture_2link").model, kValues);
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[1].alpha == Approx(kPi / 2).epsilon(1e-15));
+    CHECK(rows[1].a == 0.7);
+    CHECK(rows[1].mass == 0.8);
+    CHECK(rows[1].com[0] == 0.45);
+  }
+  SECTION("puma560: motor inertia becomes the armature G^2 Jm") {
+    const auto rows = symdyn::test::model_to_dh(robot("puma560").model);
+    REQUIRE(rows.size() == 6);
+    CHECK(rows[0].armature == Approx(62.6111 * 62.6111 * 200e-6).epsilon(1e-14));
+    CHECK(rows[2].I[1] == 0.086);
+  }
+  SECTION("stanford_arm: joint 3 is prismatic with theta = -pi/2") {
+    const auto rows = symdyn::test::model_to_dh(robot("stanford_arm").model);
+    REQUIRE(rows.size() == 6);
+    CHECK_FALSE(rows[2].revolute);
+    CHECK(rows[2].theta == Approx(-kPi / 2).epsilon(1e-15));
+  }
+  SECTION("a symbolic parameter without a value is an error") {
+    CHECK_THROWS_WITH(symdyn::test::model_to_dh(robot("craig_2r").model, {{"m1", 1.0}}),
+                      Catch::Contains("has no numeric value"));
+  }
+  SECTION("a fixed row with mass is rejected") {
+    auto model = robot("lecture_2link").model;
+    model.links[2].mass = symdyn::Expr("1");
+    CHECK_THROWS_WITH(symdyn::test::model_to_dh(model, kValues), Catch::Contains("has mass or inertia"));
+  }
+}
+
+TEST_CASE("runtime RNEA equals KDL: tau, M, C(q,qd) qd and G at 100 random states") {
+  for (const std::string& name : kRobots) {
+    DYNAMIC_SECTION(name) {
+      Robot& r = robot(name);
+      REQUIRE(r.kdl.dof() == r.dof());
+      REQUIRE(r.tree.dof() == r.dof());
+      const int n = r.dof();
+      const Vec zero(n, 0.0);
+      for (const State& s : random_states(r, 100, 20240611u)) {
+        check_vs_kdl(runtime_tau(r, s.q, s.qd, s.qdd), r.kdl.tau(s.q, s.qd, s.qdd), name + " tau", s);
+        check_vs_kdl(runtime_M(r, s.q), r.kdl.M(s.q), name + " M", s);
+        check_vs_kdl(runtime_tau(r, s.q, s.qd, zero, false), r.kdl.Cqd(s.q, s.qd), name + " C(q,qd) qd", s);
+        check_vs_kdl(runtime_tau(r, s.q, zero, zero), r.kdl.G(s.q), name + " G", s);
+      }
+    }
+  }
+}
+
+TEST_CASE("symbolic Terms evaluated numerically equal KDL: tau, M, G, V at 10 random states") {
+  for (const std::string& name : kRobots) {
+    DYNAMIC_SECTION(name) {
+      Robot& r = robot(name);
+      const symdyn::Terms& t = r.symbolic();
+      REQUIRE(t.n == r.dof());
+      for (const State& s : random_states(r, 10, 777u)) {
+        const GiNaC::exmap at = symdyn::test::state_substitution(r.model, r.sym, s.q, s.qd, s.qdd, kValues);
+        check_vs_kdl(symdyn::test::evaluate(t.tau, at), r.kdl.tau(s.q, s.qd, s.qdd), name + " symbolic tau", s);
+        check_vs_kdl(symdyn::test::evaluate(t.M, at), r.kdl.M(s.q), name + " symbolic M", s);
+        check_vs_kdl(symdyn::test::evaluate(t.G, at), r.kdl.G(s.q), name + " symbolic G", s);
+        check_vs_kdl(symdyn::test::evaluate(t.V, at), r.kdl.Cqd(s.q, s.qd), name + " symbolic V", s);
+      }
+    }
+  }
+}
+
+TEST_CASE("consistency (symdyn vs symdyn): symbolic tau equals the runtime RNEA") {
+  // Not an independent check (both are symdyn); it localises a disagreement with KDL to one of the
+  // two paths.
+  for (const std::string& name : kRobots) {
+    DYNAMIC_SECTION(name) {
+      Robot& r = robot(name);
+      const symdyn::Terms& t = r.symbolic();
+      for (const State& s : random_states(r, 5, 4242u)) {
+        const GiNaC::exmap at = symdyn::test::state_substitution(r.model, r.sym, s.q, s.qd, s.qdd, kValues);
+        check_vs_kdl(symdyn::test::evaluate(t.tau, at), runtime_tau(r, s.q, s.qd, s.qdd),
+                     name + " symbolic tau vs runtime", s);
+      }
+    }
+  }
+}
+
+TEST_CASE("the comparison can fail: a wrong mass is detected by KDL") {
+  Robot& r = robot("puma560");
+  auto model = r.model;
+  model.links[2].mass = symdyn::Expr("4.9");  // 4.8 in the file
+  const KdlOracle wrong = symdyn::test::oracle_from_model(model);
+  const State s = random_states(r, 1, 99u).front();
+  const Vec ours = runtime_tau(r, s.q, s.qd, s.qdd), kdl = wrong.tau(s.q, s.qd, s.qdd);
+  double worst = 0;
+  for (int i = 0; i < r.dof(); ++i) worst = std::max(worst, std::abs(ours[i] - kdl[i]) / std::max(1.0, std::abs(kdl[i])));
+  CHECK(worst > 1e-3);
+}

@@ -46,6 +46,17 @@ struct IdentityBind {
   }
 };
 
+namespace detail {
+// Calls bind.section(link, outward) when the hook has one (the code generator labels the
+// statements of each link with it).
+template <class B>
+auto section(B& bind, int link, bool outward, int) -> decltype(bind.section(link, outward), void()) {
+  bind.section(link, outward);
+}
+template <class B>
+void section(B&, int, bool, long) {}
+}  // namespace detail
+
 template <class S>
 JointPosition<S> joint_position(const Body<S>& b, const S& q) {
   using std::cos;
@@ -93,6 +104,7 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
   for (int i = 0; i < n; ++i) {
     const Body<S>& b = tree.bodies[i];
     LinkQuantities<S>& li = L[i];
+    detail::section(bind, i, true, 0);
     Mat3<S> R;
     Vec3<S> P;
     joint_transform(b, pos[i], R, P);
@@ -131,6 +143,7 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
   for (int i = n - 1; i >= 0; --i) {
     const Body<S>& b = tree.bodies[i];
     LinkQuantities<S>& li = L[i];
+    detail::section(bind, i, false, 0);
     li.f = bv(li.F + f_acc[i]);
     li.n = bv(li.N + cross(b.com, li.F) + n_acc[i]);
     li.tau = bind(b.kind == JointKind::Revolute ? dot(li.n, b.axis) : dot(li.f, b.axis));  // (6.53)

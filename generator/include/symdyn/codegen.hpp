@@ -1,0 +1,62 @@
+#pragma once
+// Code generation: the functions of the generated header as optimized straight-line programs.
+//
+// Every function comes from the same customized Newton-Euler (runtime/newton_euler.hpp) run
+// with a ProgramBuilder as its `bind` hook, on inputs chosen for the term wanted:
+//   inverse_dynamics      tau(q, qd, qdd) + F(qd)
+//   mass_matrix           column j = tau(q, 0, e_j) without gravity (lower triangle, mirrored)
+//   gravity               tau(q, 0, 0)
+//   coriolis_centrifugal  tau(q, qd, 0) without gravity
+//   craig_centrifugal     column j = tau(q, e_j, 0) without gravity
+//   craig_coriolis        column (j,k) = tau(q, e_j + e_k, 0) - tau(q, e_j, 0) - tau(q, e_k, 0)
+//   coriolis_matrix       C_ij = sum_k Gamma_ijk qd_k, with the Christoffel symbols of the first
+//                         kind Gamma_ijk = B_i,(jk) / 2 (j != k), Gamma_ijj = C_ij, so that
+//                         Mdot - 2 C is skew-symmetric
+//   forward_dynamics      M qdd = tau - (V + G + F), solved by an unrolled LDL^T of M
+// Intermediates shared by several runs in one function are computed once (hash-consing in the
+// builder); exact zeros and ones are folded; dead code is removed.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "symdyn/kinematics.hpp"
+#include "symdyn/model.hpp"
+#include "symdyn/program.hpp"
+#include "symdyn/symbols.hpp"
+
+namespace symdyn {
+
+struct GeneratedFunction {
+  std::string name;
+  std::string doc;         // what the function computes, with its role in tau = M qdd + ...
+  std::string arguments;   // C++ parameter list after the optional Parameters argument
+  Program program;
+  std::vector<std::string> outputs;   // C++ lvalue for each program output, e.g. "tau[0]"
+  std::vector<std::string> prologue;  // statements before the program (e.g. friction call)
+  std::vector<std::string> epilogue;  // statements after the outputs
+  std::vector<int> cos_joints, sin_joints;  // trig values the program uses (0-based joints)
+  std::map<std::string, std::string> names;  // symbol name -> C++ text, beyond cpp_names()
+  OpCount ops;  // of the whole function, trig included
+};
+
+struct GeneratedModel {
+  std::string name;
+  std::string ns;
+  int dof = 0;
+  std::vector<std::string> parameters;  // symbolic parameters, in declaration order
+  bool has_friction = false;
+  std::string source_file, source_sha256;
+  std::vector<std::string> joint_offsets;  // C++ text added to q[i] before sin/cos; "" if none
+  std::vector<GeneratedFunction> functions;
+  std::map<std::string, std::string> names;  // program symbol name -> C++ text
+};
+
+// Builds every function of the header contract for `model`.
+GeneratedModel generate_model(const Model& model, const SymbolTable& symbols, const SymTree& tree,
+                              const std::string& ns);
+
+// The C++ names of the program symbols: q[i], qd[i], qdd[i], tau[i], c1, s1, p.name.
+std::map<std::string, std::string> cpp_names(const SymbolTable& symbols, bool parameters_struct);
+
+}  // namespace symdyn

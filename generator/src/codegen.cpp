@@ -1,0 +1,388 @@
+#include "symdyn/codegen.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+
+#include "symdyn/cpp_printer.hpp"
+#include "symdyn/runtime/newton_euler.hpp"
+
+namespace symdyn {
+
+using GiNaC::ex;
+
+namespace {
+
+struct Inputs {
+  std::vector<ex> qd, qdd;
+  bool gravity = true;
+  bool armature = true;
+};
+
+class Generator {
+ public:
+  Generator(const SymbolTable& sym, const SymTree& tree) : sym_(sym), tree_(tree), n_(tree.dof()) {
+    pos_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      if (tree.bodies[i].kind == rt::JointKind::Revolute) {
+        pos_[i].c = sym.c(i);
+        pos_[i].s = sym.s(i);
+      } else {
+        pos_[i].d = tree.bodies[i].offset + sym.q(i);
+      }
+    }
+  }
+
+  int n() const { return n_; }
+  std::vector<ex> zeros() const { return std::vector<ex>(n_, ex(0)); }
+  std::vector<ex> unit(int j) const {
+    auto v = zeros();
+    v[j] = 1;
+    return v;
+  }
+  std::vector<ex> qd() const {
+    std::vector<ex> v;
+    for (int i = 0; i < n_; ++i) v.push_back(sym_.qd(i));
+    return v;
+  }
+  std::vector<ex> qdd() const {
+    std::vector<ex> v;
+    for (int i = 0; i < n_; ++i) v.push_back(sym_.qdd(i));
+    return v;
+  }
+
+  // One run of the customized Newton-Euler into `b`.
+  std::vector<ex> run(ProgramBuilder& b, const Inputs& in) const {
+    std::vector<ex> tau(n_);
+    rt::NewtonEulerOptions opt;
+    opt.gravity = in.gravity;
+    opt.armature = in.armature;
+    rt::newton_euler(tree_, pos_.data(), in.qd.data(), in.qdd.data(), tau.data(), b, opt);
+    return tau;
+  }
+
+  // Lower triangle of M, row-major (i >= j), computed column by column.
+  std::vector<std::vector<ex>> mass_matrix(ProgramBuilder& b) const {
+    std::vector<std::vector<ex>> M(n_, std::vector<ex>(n_, ex(0)));
+    for (int j = 0; j < n_; ++j) {
+      b.section(fmt::format("Column {} of M: tau(q, 0, e_{}) without gravity", j + 1, j + 1));
+      const auto col = run(b, {zeros(), unit(j), false, true});
+      for (int i = j; i < n_; ++i) M[i][j] = M[j][i] = col[i];
+    }
+    return M;
+  }
+
+  // C_craig columns (coefficient of qd_j^2) and B_craig columns (of qd_j qd_k).
+  void craig_terms(ProgramBuilder& b, std::vector<std::vector<ex>>& C,
+                   std::vector<std::vector<ex>>& B) const {
+    C.assign(n_, std::vector<ex>(n_, ex(0)));
+    B.assign(n_, std::vector<ex>(n_ * (n_ - 1) / 2, ex(0)));
+    std::vector<std::vector<ex>> single(n_);
+    for (int j = 0; j < n_; ++j) {
+      b.section(fmt::format("Centrifugal column {}: tau(q, e_{}, 0) without gravity", j + 1, j + 1));
+      single[j] = run(b, {unit(j), zeros(), false, false});
+      for (int i = 0; i < n_; ++i) C[i][j] = single[j][i];
+    }
+    int col = 0;
+    for (int j = 0; j < n_; ++j)
+      for (int k = j + 1; k < n_; ++k, ++col) {
+        auto v = unit(j);
+        v[k] = 1;
+        b.section(fmt::format("Coriolis column ({},{}): tau(q, e_{} + e_{}, 0) - centrifugal", j + 1,
+                              k + 1, j + 1, k + 1));
+        const auto both = run(b, {v, zeros(), false, false});
+        for (int i = 0; i < n_; ++i) B[i][col] = b(both[i] - single[j][i] - single[k][i]);
+      }
+  }
+
+ private:
+  const SymbolTable& sym_;
+  const SymTree& tree_;
+  int n_;
+  std::vector<rt::JointPosition<ex>> pos_;
+};
+
+void collect_trig(const ex& e, const SymbolTable& sym, std::set<int>& cs, std::set<int>& ss) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    for (int i = 0; i < sym.dof(); ++i) {
+      if (e.is_equal(sym.c(i))) cs.insert(i);
+      if (e.is_equal(sym.s(i))) ss.insert(i);
+    }
+    return;
+  }
+  for (size_t k = 0; k < e.nops(); ++k) collect_trig(e.op(k), sym, cs, ss);
+}
+
+GeneratedFunction finish(std::string name, std::string doc, std::string args,
+                         const ProgramBuilder& b, const std::vector<ex>& outputs,
+                         std::vector<std::string> out_names, const SymbolTable& sym) {
+  GeneratedFunction f;
+  f.name = std::move(name);
+  f.doc = std::move(doc);
+  f.arguments = std::move(args);
+  f.program = b.finish(outputs);
+  f.outputs = std::move(out_names);
+  std::set<int> cs, ss;
+  for (const auto& a : f.program.body) collect_trig(a.rhs, sym, cs, ss);
+  for (const auto& o : f.program.outputs) collect_trig(o, sym, cs, ss);
+  f.cos_joints.assign(cs.begin(), cs.end());
+  f.sin_joints.assign(ss.begin(), ss.end());
+  f.ops = count_ops(f.program);
+  f.ops.trig += static_cast<int>(cs.size() + ss.size());
+  return f;
+}
+
+std::string idx(int i) { return std::to_string(i); }
+
+}  // namespace
+
+std::map<std::string, std::string> cpp_names(const SymbolTable& sym, bool parameters_struct) {
+  std::map<std::string, std::string> names;
+  for (int i = 0; i < sym.dof(); ++i) {
+    names[sym.q(i).get_name()] = "q[" + idx(i) + "]";
+    names[sym.qd(i).get_name()] = "qd[" + idx(i) + "]";
+    names[sym.qdd(i).get_name()] = "qdd[" + idx(i) + "]";
+    names["tau" + std::to_string(i + 1)] = "tau[" + idx(i) + "]";
+  }
+  if (parameters_struct)
+    for (const auto& p : sym.parameter_names()) names[p] = "p." + p;
+  return names;
+}
+
+GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const SymTree& tree,
+                              const std::string& ns) {
+  GeneratedModel g;
+  g.name = model.name;
+  g.ns = ns.empty() ? model.name : ns;
+  g.dof = tree.dof();
+  g.parameters = sym.parameter_names();
+  g.has_friction = tree.has_friction;
+  g.source_file = model.source_file;
+  g.source_sha256 = model.source_sha256;
+  const int n = g.dof;
+  g.names = cpp_names(sym, !g.parameters.empty());
+  const CppPrinter offsets(g.names);
+  for (const auto& b : tree.bodies)
+    g.joint_offsets.push_back(b.kind == rt::JointKind::Revolute && !b.offset.is_zero()
+                                  ? offsets.print(b.offset)
+                                  : "");
+  const Generator gen(sym, tree);
+  auto names = [&](const std::string& array, int count) {
+    std::vector<std::string> v;
+    for (int i = 0; i < count; ++i) v.push_back(array + "[" + idx(i) + "]");
+    return v;
+  };
+  auto friction_lines = [&](const std::string& target, bool add) {
+    std::vector<std::string> lines;
+    if (!g.has_friction) return lines;
+    lines.push_back("Scalar f[dof];");
+    lines.push_back(g.parameters.empty() ? "friction(qd, f);" : "friction(p, qd, f);");
+    for (int i = 0; i < n; ++i)
+      lines.push_back(fmt::format("{}[{}] {}= f[{}];", target, i, add ? "+" : "-", i));
+    return lines;
+  };
+
+  // inverse_dynamics
+  {
+    ProgramBuilder b;
+    const auto tau = gen.run(b, {gen.qd(), gen.qdd(), true, true});
+    auto f = finish("inverse_dynamics",
+                    g.has_friction ? "tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics "
+                                     "(Newton-Euler), armature and friction included."
+                                   : "tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics "
+                                     "(Newton-Euler)" +
+                                         std::string(tree.has_armature ? ", armature included." : "."),
+                    "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau", b, tau,
+                    names("tau", n), sym);
+    f.epilogue = friction_lines("tau", true);
+    if (g.has_friction) f.ops.add += n;
+    g.functions.push_back(std::move(f));
+  }
+  // mass_matrix
+  {
+    ProgramBuilder b;
+    const auto M = gen.mass_matrix(b);
+    std::vector<ex> out;
+    std::vector<std::string> out_names;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) {
+        out.push_back(M[i][j]);
+        out_names.push_back(fmt::format("M[{}]", i * n + j));
+      }
+    auto f = finish("mass_matrix",
+                    "M(q), the joint-space mass matrix (row-major, symmetric" +
+                        std::string(tree.has_armature ? ", armature on the diagonal" : "") + ").",
+                    "const Scalar* q, Scalar* M", b, out, out_names, sym);
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        f.epilogue.push_back(fmt::format("M[{}] = M[{}];", i * n + j, j * n + i));
+    g.functions.push_back(std::move(f));
+  }
+  // gravity
+  {
+    ProgramBuilder b;
+    const auto G = gen.run(b, {gen.zeros(), gen.zeros(), true, false});
+    g.functions.push_back(finish("gravity", "G(q), the gravity torques: tau at qd = qdd = 0.",
+                                 "const Scalar* q, Scalar* g", b, G, names("g", n), sym));
+  }
+  // coriolis_centrifugal
+  {
+    ProgramBuilder b;
+    const auto V = gen.run(b, {gen.qd(), gen.zeros(), false, false});
+    g.functions.push_back(finish("coriolis_centrifugal",
+                                 "V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and "
+                                 "centrifugal torques.",
+                                 "const Scalar* q, const Scalar* qd, Scalar* v", b, V,
+                                 names("v", n), sym));
+  }
+  // coriolis_matrix, craig_coriolis, craig_centrifugal
+  {
+    ProgramBuilder b;
+    std::vector<std::vector<ex>> C, B;
+    gen.craig_terms(b, C, B);
+    const auto qd = gen.qd();
+    std::vector<ex> out;
+    std::vector<std::string> out_names;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        ex cij = C[i][j] * qd[j];
+        for (int k = 0; k < n; ++k) {
+          if (k == j) continue;
+          const int col = j < k ? j * n - j * (j + 1) / 2 + (k - j - 1)
+                                : k * n - k * (k + 1) / 2 + (j - k - 1);
+          cij += B[i][col] * qd[k] / 2;
+        }
+        out.push_back(b(cij));
+        out_names.push_back(fmt::format("C[{}]", i * n + j));
+      }
+    g.functions.push_back(finish(
+        "coriolis_matrix",
+        "C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, "
+        "so that dM/dt - 2 C is skew-symmetric (row-major).",
+        "const Scalar* q, const Scalar* qd, Scalar* C", b, out, out_names, sym));
+  }
+  {
+    ProgramBuilder b;
+    std::vector<std::vector<ex>> C, B;
+    gen.craig_terms(b, C, B);
+    std::vector<ex> out;
+    std::vector<std::string> out_names;
+    const int cols = n * (n - 1) / 2;
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < cols; ++c) {
+        out.push_back(B[i][c]);
+        out_names.push_back(fmt::format("B[{}]", i * cols + c));
+      }
+    if (cols > 0)
+      g.functions.push_back(finish(
+          "craig_coriolis",
+          "B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the "
+          "order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.",
+          "const Scalar* q, Scalar* B", b, out, out_names, sym));
+    else
+      g.functions.push_back(finish("craig_coriolis",
+                                   "B(q), Craig's Coriolis matrix: empty for one joint.",
+                                   "const Scalar* q, Scalar* B", b, {}, {}, sym));
+  }
+  {
+    ProgramBuilder b;
+    std::vector<std::vector<ex>> C, B;
+    gen.craig_terms(b, C, B);
+    std::vector<ex> out;
+    std::vector<std::string> out_names;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        out.push_back(C[i][j]);
+        out_names.push_back(fmt::format("C[{}]", i * n + j));
+      }
+    g.functions.push_back(finish("craig_centrifugal",
+                                 "C(q), Craig's centrifugal matrix, n x n row-major: column j "
+                                 "multiplies qd_j^2.",
+                                 "const Scalar* q, Scalar* C", b, out, out_names, sym));
+  }
+  // friction
+  if (g.has_friction) {
+    GeneratedFunction f;
+    f.name = "friction";
+    f.doc = "F(qd), joint friction: viscous qd + Coulomb (the qd > 0 value, the qd < 0 value, "
+            "0 at rest).";
+    f.arguments = "const Scalar* qd, Scalar* f";
+    const CppPrinter pr(cpp_names(sym, !g.parameters.empty()));
+    for (int i = 0; i < n; ++i) {
+      const auto& body = tree.bodies[i];
+      const std::string q = fmt::format("qd[{}]", i);
+      std::string line = fmt::format("f[{}] = ", i);
+      std::string viscous = body.viscous.is_zero() ? "" : pr.print(body.viscous * sym.qd(i));
+      const bool coulomb = !body.coulomb_pos.is_zero() || !body.coulomb_neg.is_zero();
+      std::string c = coulomb ? fmt::format("({0} > Scalar(0) ? {1} : ({0} < Scalar(0) ? {2} : "
+                                            "Scalar(0)))",
+                                            q, pr.print(body.coulomb_pos), pr.print(body.coulomb_neg))
+                              : "";
+      if (viscous.empty() && c.empty()) viscous = "Scalar(0)";
+      line += viscous + (viscous.empty() || c.empty() ? "" : " + ") + c + ";";
+      f.epilogue.push_back(line);
+      f.ops.mul += body.viscous.is_zero() ? 0 : 1;
+      f.ops.add += (!body.viscous.is_zero() && coulomb) ? 1 : 0;
+    }
+    g.functions.push_back(std::move(f));
+  }
+  // forward_dynamics
+  {
+    ProgramBuilder b;
+    const auto M = gen.mass_matrix(b);
+    b.section("Bias torques h = tau(q, qd, 0) = V + G");
+    const auto h = gen.run(b, {gen.qd(), gen.zeros(), true, false});
+    std::vector<ex> rhs(n);
+    for (int i = 0; i < n; ++i) rhs[i] = GiNaC::symbol("tau" + std::to_string(i + 1)) - h[i];
+    // Unrolled LDL^T of M (exact zeros of M prune the factorisation), then the two solves.
+    b.section("LDL^T factorisation of M");
+    std::vector<std::vector<ex>> L(n, std::vector<ex>(n, ex(0)));
+    std::vector<ex> D(n), invD(n);
+    for (int j = 0; j < n; ++j) {
+      std::vector<ex> W(j);
+      for (int k = 0; k < j; ++k) W[k] = b(L[j][k] * D[k]);
+      ex d = M[j][j];
+      for (int k = 0; k < j; ++k) d -= L[j][k] * W[k];
+      D[j] = b(d);
+      invD[j] = b(1 / D[j]);
+      for (int i = j + 1; i < n; ++i) {
+        ex l = M[i][j];
+        for (int k = 0; k < j; ++k) l -= L[i][k] * W[k];
+        L[i][j] = b(b(l) * invD[j]);
+      }
+    }
+    b.section("Solve L D L^T qdd = tau - h");
+    std::vector<ex> y(n), x(n);
+    for (int i = 0; i < n; ++i) {
+      ex v = rhs[i];
+      for (int k = 0; k < i; ++k) v -= L[i][k] * y[k];
+      y[i] = b(v);
+    }
+    for (int i = n - 1; i >= 0; --i) {
+      ex v = y[i] * invD[i];
+      for (int k = i + 1; k < n; ++k) v -= L[k][i] * x[k];
+      x[i] = b(v);
+    }
+    auto f = finish("forward_dynamics",
+                    "qdd = M(q)^-1 (tau - V(q, qd) - G(q)" +
+                        std::string(g.has_friction ? " - F(qd)" : "") +
+                        "): forward dynamics by an unrolled LDL^T factorisation of M.",
+                    "const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd", b, x,
+                    names("qdd", n), sym);
+    if (g.has_friction) {
+      // tau - F: friction is subtracted from a copy of tau before the program runs.
+      f.prologue = {"Scalar f[dof];", g.parameters.empty() ? "friction(qd, f);"
+                                                           : "friction(p, qd, f);"};
+      f.prologue.push_back("Scalar tau_f[dof];");
+      for (int i = 0; i < n; ++i) {
+        f.prologue.push_back(fmt::format("tau_f[{0}] = tau[{0}] - f[{0}];", i));
+        f.names["tau" + std::to_string(i + 1)] = fmt::format("tau_f[{}]", i);
+      }
+      f.ops.add += n;
+    }
+    g.functions.push_back(std::move(f));
+  }
+  return g;
+}
+
+}  // namespace symdyn

@@ -1,0 +1,124 @@
+#include "symdyn/cpp_printer.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "symdyn/printer.hpp"
+
+namespace symdyn {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+
+std::string CppPrinter::number(const GiNaC::numeric& n) const {
+  if (!n.is_real()) throw std::logic_error("complex number in generated code");
+  std::string s = n.is_integer() ? [&] {
+    std::ostringstream os;
+    os << n;
+    return os.str();
+  }()
+                                 : format_double(n.to_double());
+  return "Scalar(" + s + ")";
+}
+
+std::string CppPrinter::factor(const ex& e) const {
+  if (is_a<GiNaC::add>(e)) return "(" + print(e) + ")";
+  const std::string s = print(e);
+  if (!s.empty() && s[0] == '-') return "(" + s + ")";
+  return s;
+}
+
+CppPrinter::Term CppPrinter::term(const ex& e) const {
+  if (is_a<GiNaC::numeric>(e)) {
+    const auto& n = ex_to<GiNaC::numeric>(e);
+    if (n.is_negative()) return {number(-n), true};
+    return {number(n), false};
+  }
+  if (!is_a<GiNaC::mul>(e)) return {print(e), false};
+  GiNaC::numeric k = 1;
+  std::vector<std::string> num, den;
+  for (size_t i = 0; i < e.nops(); ++i) {
+    const ex f = e.op(i);
+    if (is_a<GiNaC::numeric>(f)) {
+      k *= ex_to<GiNaC::numeric>(f);
+    } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+               ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
+      den.push_back(factor(GiNaC::pow(f.op(0), -f.op(1))));
+    } else {
+      num.push_back(factor(f));
+    }
+  }
+  Term t;
+  t.negative = k.is_negative();
+  if (t.negative) k = -k;
+  std::sort(num.begin(), num.end());
+  std::sort(den.begin(), den.end());
+  if (k != 1 || num.empty()) num.insert(num.begin(), number(k));
+  for (size_t i = 0; i < num.size(); ++i) t.text += (i ? "*" : "") + num[i];
+  if (!den.empty()) {
+    std::string d;
+    for (size_t i = 0; i < den.size(); ++i) d += (i ? "*" : "") + den[i];
+    t.text += "/" + (den.size() > 1 ? "(" + d + ")" : d);
+  }
+  return t;
+}
+
+std::string CppPrinter::print(const ex& e) const {
+  if (is_a<GiNaC::symbol>(e)) {
+    const std::string name = ex_to<GiNaC::symbol>(e).get_name();
+    auto it = names_.find(name);
+    return it == names_.end() ? name : it->second;
+  }
+  if (is_a<GiNaC::numeric>(e)) {
+    const auto& n = ex_to<GiNaC::numeric>(e);
+    return n.is_negative() ? "-" + number(-n) : number(n);
+  }
+  if (e == GiNaC::Pi) return "Scalar(3.141592653589793)";
+  if (is_a<GiNaC::add>(e)) {
+    std::vector<Term> terms;
+    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(term(e.op(i)));
+    std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
+      if (a.negative != b.negative) return !a.negative;  // a positive term first
+      return a.text < b.text;
+    });
+    std::string out;
+    for (const Term& t : terms) {
+      if (out.empty())
+        out = (t.negative ? "-" : "") + t.text;
+      else
+        out += (t.negative ? " - " : " + ") + t.text;
+    }
+    return out;
+  }
+  if (is_a<GiNaC::mul>(e)) {
+    const Term t = term(e);
+    return (t.negative ? "-" : "") + t.text;
+  }
+  if (is_a<GiNaC::power>(e)) {
+    const ex b = e.op(0), x = e.op(1);
+    if (x == GiNaC::numeric(1, 2)) return "sqrt(" + print(b) + ")";
+    if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_integer()) {
+      const int k = ex_to<GiNaC::numeric>(x).to_int();
+      const std::string f = factor(b);
+      std::string p;
+      for (int i = 0; i < std::abs(k); ++i) p += (i ? "*" : "") + f;
+      if (k > 0) return k > 1 ? "(" + p + ")" : p;
+      return "Scalar(1)/" + (std::abs(k) > 1 ? "(" + p + ")" : p);
+    }
+    if (x == GiNaC::numeric(-1, 2)) return "Scalar(1)/sqrt(" + print(b) + ")";
+    throw std::logic_error("unsupported power in generated code");
+  }
+  if (is_a<GiNaC::function>(e)) {
+    const std::string name = ex_to<GiNaC::function>(e).get_name();
+    std::string args;
+    for (size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + print(e.op(i));
+    if (name == "abs") return "abs(" + args + ")";
+    return name + "(" + args + ")";
+  }
+  throw std::logic_error("unsupported expression in generated code");
+}
+
+}  // namespace symdyn

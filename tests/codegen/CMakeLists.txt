@@ -1,0 +1,1 @@
+# Tests that compile generated headers (owned by the codegen tests).
