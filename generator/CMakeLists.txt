@@ -21,9 +21,12 @@ add_library(symdyn_lib STATIC
   src/inspect.cpp
   src/load.cpp
   src/program.cpp
+  src/optimize.cpp
+  src/regroup.cpp
   src/cpp_printer.cpp
   src/codegen.cpp
   src/emit.cpp
+  src/urdf_loader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
 )
 target_include_directories(symdyn_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

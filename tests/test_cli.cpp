@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -117,7 +118,9 @@ std::vector<std::string> split_lines(const std::string& text) {
 }
 
 // Where two outputs first differ, for the failure message.
-std::string first_difference(const std::string& a, const std::string& b) {
+std::string first_difference(const std::string& a, const std::string& b,
+                             const std::string& name_a = "run 1",
+                             const std::string& name_b = "run 2") {
   const auto la = split_lines(a), lb = split_lines(b);
   const size_t n = std::max(la.size(), lb.size());
   auto clip = [](const std::string& s) { return s.size() > 400 ? s.substr(0, 400) + "..." : s; };
@@ -125,8 +128,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
     const std::string x = i < la.size() ? la[i] : "<end of output>";
     const std::string y = i < lb.size() ? lb[i] : "<end of output>";
     if (x != y)
-      return "first difference on line " + std::to_string(i + 1) + ":\n  run 1: " + clip(x) +
-             "\n  run 2: " + clip(y);
+      return "first difference on line " + std::to_string(i + 1) + ":\n  " + name_a + ": " + clip(x) +
+             "\n  " + name_b + ": " + clip(y);
   }
   return "the outputs differ only in the final newline";
 }
@@ -329,8 +332,13 @@ class Evaluator {
   // The value of `text`; fails the test if it does not parse or is not a number.
   double operator()(const std::string& text) const {
     INFO("expression: " << (text.size() > 300 ? text.substr(0, 300) + "..." : text));
-    static const std::regex allowed(R"(^[A-Za-z0-9_ .+\-*/^()]*$)");
-    CHECK(std::regex_match(text, allowed));
+    // Only + - * / ^ ( ), names and numbers (checked by hand: std::regex recurses per
+    // character and can overflow the stack on long expressions).
+    const bool allowed = std::all_of(text.begin(), text.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) ||
+             std::string("_ .+-*/^()").find(c) != std::string::npos;
+    });
+    CHECK(allowed);
     GiNaC::parser reader(table_, /*strict=*/true);
     GiNaC::ex e;
     try {
@@ -415,37 +423,57 @@ void check_latex_structure(const std::string& tex) {
   CHECK(depth == 0);
   CHECK_FALSE(went_negative);
 
-  static const std::regex env(R"(\\(begin|end)\{([A-Za-z*]+)\})");
+  // (std::regex recurses per character and overflows the stack on the long --steps lines,
+  // so the scanning below is done by hand.)
+  auto is_letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  // Occurrences of the control word `word` (e.g. "\\left"), not followed by a letter.
+  auto count_word = [&](const std::string& text, const std::string& word) {
+    long n = 0;
+    for (size_t p = text.find(word); p != std::string::npos; p = text.find(word, p + 1)) {
+      const size_t after = p + word.size();
+      if (after >= text.size() || !is_letter(text[after])) ++n;
+    }
+    return n;
+  };
+
   std::vector<std::string> stack;
-  for (auto it = std::sregex_iterator(body.begin(), body.end(), env); it != std::sregex_iterator();
-       ++it) {
-    const std::string kind = (*it)[1].str(), name = (*it)[2].str();
-    if (kind == "begin") {
+  std::vector<std::string> align_bodies;
+  std::vector<size_t> align_starts;
+  for (size_t p = body.find('\\'); p != std::string::npos; p = body.find('\\', p + 1)) {
+    const bool begin = body.compare(p, 7, "\\begin{") == 0;
+    const bool end = body.compare(p, 5, "\\end{") == 0;
+    if (!begin && !end) {
+      ++p;  // skip the escaped character, so that "\\\\end" is not read as "\\end"
+      continue;
+    }
+    const size_t open = p + (begin ? 7 : 5);
+    const size_t close = body.find('}', open);
+    REQUIRE(close != std::string::npos);
+    const std::string name = body.substr(open, close - open);
+    if (begin) {
       stack.push_back(name);
+      if (name == "align*") align_starts.push_back(close + 1);
     } else {
       INFO("\\end{" << name << "}");
       REQUIRE_FALSE(stack.empty());
       CHECK(stack.back() == name);
       stack.pop_back();
+      if (name == "align*" && !align_starts.empty()) {
+        align_bodies.push_back(body.substr(align_starts.back(), p - align_starts.back()));
+        align_starts.pop_back();
+      }
     }
+    p = close;
   }
   CHECK(stack.empty());
 
-  static const std::regex align(R"(\\begin\{align\*\}([\s\S]*?)\\end\{align\*\})");
-  static const std::regex left(R"(\\left(?![A-Za-z]))"), right(R"(\\right(?![A-Za-z]))");
-  for (auto it = std::sregex_iterator(body.begin(), body.end(), align);
-       it != std::sregex_iterator(); ++it) {
-    const std::string rows = (*it)[1].str();
+  for (const std::string& rows : align_bodies) {
     size_t start = 0;
     for (;;) {
       const size_t end = rows.find("\\\\", start);
       const std::string row = rows.substr(start, end == std::string::npos ? end : end - start);
-      const auto n_left = std::distance(std::sregex_iterator(row.begin(), row.end(), left),
-                                        std::sregex_iterator());
-      const auto n_right = std::distance(std::sregex_iterator(row.begin(), row.end(), right),
-                                         std::sregex_iterator());
       INFO("align row: " << (row.size() > 300 ? row.substr(0, 300) + "..." : row));
-      CHECK(n_left == n_right);
+      CHECK(count_word(row, "\\left") == count_word(row, "\\right"));
       if (end == std::string::npos) break;
       start = end + 2;
     }
@@ -833,17 +861,15 @@ TEST_CASE("the text output of craig_2r matches the golden file (Craig eq. 6.60)"
   const ProcessResult r = run_symdyn({"inspect", "robots/craig_2r.yaml"});
   CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
-  INFO((r.out == golden ? std::string() : first_difference(golden, r.out)));
+  INFO((r.out == golden ? std::string() : first_difference(golden, r.out, "golden", "output")));
   CHECK(r.out == golden);
 }
 
 // ---------------------------------------------------------------------------------------------
-// Known bug, kept visible without failing the suite: a diagnostic that quotes a multi-line
-// scalar from the model prints the newline verbatim, so stderr is no longer one
-// `FILE:LINE:COL: error: ...` line. Remove [!mayfail] once the messages escape newlines.
+// A diagnostic that quotes a multi-line scalar from the model must still be one
+// `FILE:LINE:COL: error: ...` line (InputError::formatted escapes control characters).
 
-TEST_CASE("KNOWN BUG: diagnostics that quote a multi-line scalar stay on one line",
-          "[cli][errors][!mayfail]") {
+TEST_CASE("Diagnostics that quote a multi-line scalar stay on one line", "[cli][errors]") {
   const TempDir tmp;
   const std::vector<std::pair<std::string, std::string>> files = {
       {"top_scalar.yaml", "first line\n\nsecond line\n"},

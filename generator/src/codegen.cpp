@@ -5,6 +5,8 @@
 #include <set>
 
 #include "symdyn/cpp_printer.hpp"
+#include "symdyn/optimize.hpp"
+#include "symdyn/regroup.hpp"
 #include "symdyn/runtime/newton_euler.hpp"
 
 namespace symdyn {
@@ -21,7 +23,8 @@ struct Inputs {
 
 class Generator {
  public:
-  Generator(const SymbolTable& sym, const SymTree& tree) : sym_(sym), tree_(tree), n_(tree.dof()) {
+  Generator(const SymbolTable& sym, const SymTree& tree)
+      : sym_(sym), tree_(regroup(tree)), n_(tree.dof()) {
     pos_.resize(n_);
     for (int i = 0; i < n_; ++i) {
       if (tree.bodies[i].kind == rt::JointKind::Revolute) {
@@ -34,6 +37,7 @@ class Generator {
   }
 
   int n() const { return n_; }
+  bool first_moments_ = true;
   std::vector<ex> zeros() const { return std::vector<ex>(n_, ex(0)); }
   std::vector<ex> unit(int j) const {
     auto v = zeros();
@@ -57,6 +61,7 @@ class Generator {
     rt::NewtonEulerOptions opt;
     opt.gravity = in.gravity;
     opt.armature = in.armature;
+    opt.first_moments = first_moments_;
     rt::newton_euler(tree_, pos_.data(), in.qd.data(), in.qdd.data(), tau.data(), b, opt);
     return tau;
   }
@@ -97,7 +102,7 @@ class Generator {
 
  private:
   const SymbolTable& sym_;
-  const SymTree& tree_;
+  const SymTree tree_;  // regrouped inertial parameters
   int n_;
   std::vector<rt::JointPosition<ex>> pos_;
 };
@@ -120,7 +125,7 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   f.name = std::move(name);
   f.doc = std::move(doc);
   f.arguments = std::move(args);
-  f.program = b.finish(outputs);
+  f.program = optimize(b.finish(outputs));
   f.outputs = std::move(out_names);
   std::set<int> cs, ss;
   for (const auto& a : f.program.body) collect_trig(a.rhs, sym, cs, ss);

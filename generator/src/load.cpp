@@ -1,6 +1,9 @@
 #include "symdyn/load.hpp"
 
+#include <cctype>
+
 #include "symdyn/error.hpp"
+#include "symdyn/urdf_loader.hpp"
 #include "symdyn/yaml_loader.hpp"
 
 namespace symdyn {
@@ -14,8 +17,7 @@ bool is_urdf_path(const std::string& path) {
 }
 
 Model load_model(const LoadOptions& o) {
-  if (is_urdf_path(o.path))
-    throw InputError({o.path, 0, 0}, "URDF input is not supported yet; describe the robot as a DH table in YAML");
+  if (is_urdf_path(o.path)) return load_urdf_model(o);
   if (!o.base.empty() || !o.tip.empty() || !o.name.empty() || !o.gravity.empty())
     throw InputError({o.path, 0, 0},
                      "--base, --tip, --name and --gravity apply to URDF models only; a YAML "

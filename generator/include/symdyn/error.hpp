@@ -20,7 +20,17 @@ class InputError : public std::runtime_error {
       out += ":" + std::to_string(loc_.line);
       if (loc_.col > 0) out += ":" + std::to_string(loc_.col);
     }
-    return out + ": error: " + what();
+    // One line always: control characters from quoted input are escaped, and a very long
+    // message (a whole file quoted by mistake) is cut.
+    std::string msg;
+    for (char ch : std::string(what())) {
+      if (ch == '\n') msg += "\\n";
+      else if (ch == '\t') msg += "\\t";
+      else if (ch == '\r') msg += "\\r";
+      else msg += ch;
+    }
+    if (msg.size() > 400) msg = msg.substr(0, 397) + "...";
+    return out + ": error: " + msg;
   }
 
  private:

@@ -37,6 +37,12 @@ struct LinkQuantities {
 struct NewtonEulerOptions {
   bool gravity = true;   // include the base acceleration -g
   bool armature = true;  // add the link-side armature term armature_i * qdd_i
+  // Take moments about the link frame origin with the first moment h = m c and the inertia
+  // J = I_c + m ((c.c) E - c c^T) (Luh, Walker and Paul's form): F = m vdot + omega_dot x h
+  // + omega x (omega x h), N = J omega_dot + omega x J omega + h x vdot, and n_i has no
+  // Pc x F term. Same torques as Craig's form, fewer operations in generated code; vdot_c is
+  // then not computed and F, N are about the link origin.
+  bool first_moments = false;
 };
 
 struct IdentityBind {
@@ -130,6 +136,22 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
       li.v_dot = bv(v_dot_in + cross(scale(S(2), li.omega), scale(qd[i], b.axis)) +
                     scale(qdd[i], b.axis));                                         // (6.47')
     }
+    if (opt.first_moments) {
+      Vec3<S> h = b.h;
+      Mat3<S> J = b.J;
+      if (!b.has_moments) {
+        h = scale(b.mass, b.com);
+        const S cc = dot(b.com, b.com);
+        J = b.inertia;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c)
+            J[3 * r + c] = J[3 * r + c] + b.mass * ((r == c ? cc : S(0)) - b.com[r] * b.com[c]);
+      }
+      li.F = bv(scale(b.mass, li.v_dot) + cross(li.omega_dot, h) +
+                cross(li.omega, cross(li.omega, h)));
+      li.N = bv(mul(J, li.omega_dot) + cross(li.omega, mul(J, li.omega)) + cross(h, li.v_dot));
+      continue;
+    }
     li.v_dot_c = bv(cross(li.omega_dot, b.com) + cross(li.omega, cross(li.omega, b.com)) +
                     li.v_dot);                                                      // (6.48)
     li.F = bv(scale(b.mass, li.v_dot_c));                                           // (6.49)
@@ -145,7 +167,7 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
     LinkQuantities<S>& li = L[i];
     detail::section(bind, i, false, 0);
     li.f = bv(li.F + f_acc[i]);
-    li.n = bv(li.N + cross(b.com, li.F) + n_acc[i]);
+    li.n = bv(opt.first_moments ? li.N + n_acc[i] : li.N + cross(b.com, li.F) + n_acc[i]);
     li.tau = bind(b.kind == JointKind::Revolute ? dot(li.n, b.axis) : dot(li.f, b.axis));  // (6.53)
     if (opt.armature) li.tau = bind(li.tau + b.armature * qdd[i]);
     tau[i] = li.tau;

@@ -34,6 +34,12 @@ struct Body {
   S mass{};
   Vec3<S> com{};
   Mat3<S> inertia{};  // about the COM, in {i}
+  // Optional: the inertial parameters as moments about the frame origin (used by Newton-Euler
+  // with `first_moments`): mass `mass`, first moment h = m c and inertia J about the origin of
+  // {i}. They may be a regrouped (base-parameter) set that is not a physical body.
+  bool has_moments = false;
+  Vec3<S> h{};
+  Mat3<S> J{};
   // Link-side joint terms (armature G^2 Jm, viscous G^2 B, Coulomb |G| Tc).
   S armature{};
   S viscous{};

@@ -1,0 +1,24 @@
+#pragma once
+// Operation-count optimisation of a straight-line program, after the customized Newton-Euler.
+//
+// Every value is brought to a sum of products of atoms (inputs and named temporaries) with
+// numeric coefficients. Then:
+//  1. temporaries used once are fused into their user, so numeric factors fold (17.4 * (a + b)
+//     costs nothing extra when a and b already carry coefficients) and linear combinations
+//     distribute into the monomials around them;
+//  2. a sum that is a factor of a product, or is used more than once, is named, with its
+//     leading coefficient pulled out so that proportional sums share one temporary;
+//  3. common products: the pair of atoms that occurs in the most monomials is named, repeatedly
+//     (common subexpression elimination across every output of the function);
+//  4. factoring: a x + a y + ... becomes a (x + y + ...) where that saves multiplications;
+//  5. dead code goes; the order follows the original statements so "Link i" comments stay.
+// All decisions depend only on the program's order and names, never on GiNaC's hash order, so
+// the result is the same on every run.
+
+#include "symdyn/program.hpp"
+
+namespace symdyn {
+
+Program optimize(const Program& p, const std::string& prefix = "t");
+
+}  // namespace symdyn

@@ -1,0 +1,524 @@
+#include "symdyn/optimize.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace symdyn {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+namespace {
+
+using Mono = std::vector<int>;          // sorted atom ids, repeated for powers
+using Poly = std::map<Mono, numeric>;   // monomial -> coefficient; {} is the constant term
+
+struct NumericLess {
+  bool operator()(const numeric& a, const numeric& b) const { return a < b; }
+};
+struct PolyLess {
+  bool operator()(const Poly& a, const Poly& b) const {
+    auto ia = a.begin(), ib = b.begin();
+    for (; ia != a.end() && ib != b.end(); ++ia, ++ib) {
+      if (ia->first != ib->first) return ia->first < ib->first;
+      if (ia->second != ib->second) return ia->second < ib->second;
+    }
+    return ia == a.end() && ib != b.end();
+  }
+};
+
+void add_into(Poly& p, const Mono& m, const numeric& k) {
+  if (k.is_zero()) return;
+  auto it = p.find(m);
+  if (it == p.end()) {
+    p.emplace(m, k);
+  } else {
+    it->second += k;
+    if (it->second.is_zero()) p.erase(it);
+  }
+}
+
+Poly constant(const numeric& k) {
+  Poly p;
+  add_into(p, {}, k);
+  return p;
+}
+
+Mono mono_mul(const Mono& a, const Mono& b) {
+  Mono m;
+  m.reserve(a.size() + b.size());
+  std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(m));
+  return m;
+}
+
+int degree(const Poly& p) {
+  int d = 0;
+  for (const auto& [m, k] : p) d = std::max(d, static_cast<int>(m.size()));
+  return d;
+}
+
+// Cost of evaluating p as written: additions between terms, multiplications inside monomials
+// and by non-unit coefficients.
+int cost(const Poly& p) {
+  if (p.empty()) return 0;
+  int c = static_cast<int>(p.size()) - 1;
+  for (const auto& [m, k] : p) {
+    if (m.empty()) continue;
+    c += static_cast<int>(m.size()) - 1;
+    if (k != 1 && k != -1) ++c;
+  }
+  return c;
+}
+
+struct Atom {
+  enum class Kind { Input, Sum, Recip };
+  Kind kind = Kind::Input;
+  ex symbol;          // inputs: the original symbol
+  Poly poly;          // Sum
+  int base = -1;      // Recip: 1 / atom base
+  std::string section;
+};
+
+class Optimizer {
+ public:
+  Optimizer(const Program& p) : p_(p) {}
+
+  Program run(const std::string& prefix) {
+    index_inputs();
+    normalize_all();
+    normalized_atoms_ = atoms_.size();
+    common_pairs();
+    for (size_t a = 0; a < atoms_.size(); ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) factor(static_cast<int>(a));
+    for (auto& out : outputs_) factor_poly(out, "");
+    for (int pass = 0; pass < 3; ++pass) rescale();
+    return emit(prefix);
+  }
+
+ private:
+  // ---- atoms ----
+  int new_atom(Atom a) {
+    atoms_.push_back(std::move(a));
+    return static_cast<int>(atoms_.size() - 1);
+  }
+
+  // Names the sum `p` (coefficient pulled out): returns (k, atom) with p = k * atom.
+  std::pair<numeric, int> atomize(const Poly& p) {
+    if (p.empty()) throw std::logic_error("optimize: naming an empty sum");
+    if (p.size() == 1 && p.begin()->first.size() == 1)
+      return {p.begin()->second, p.begin()->first[0]};
+    const numeric lead = p.begin()->second;
+    Poly q;
+    for (const auto& [m, k] : p) q.emplace(m, k / lead);
+    auto it = sums_.find(q);
+    if (it != sums_.end()) return {lead, it->second};
+    Atom a;
+    a.kind = Atom::Kind::Sum;
+    a.poly = q;
+    a.section = section_;
+    const int id = new_atom(std::move(a));
+    sums_.emplace(q, id);
+    return {lead, id};
+  }
+
+  // ---- 1. normal form of the original program ----
+  void collect_symbols(const ex& e, std::set<std::string>& out) {
+    if (is_a<GiNaC::symbol>(e)) {
+      out.insert(ex_to<GiNaC::symbol>(e).get_name());
+      return;
+    }
+    for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+  }
+  void count_uses(const ex& e) {
+    if (is_a<GiNaC::symbol>(e)) {
+      ++uses_[ex_to<GiNaC::symbol>(e).get_name()];
+      return;
+    }
+    for (size_t i = 0; i < e.nops(); ++i) count_uses(e.op(i));
+  }
+
+  void index_inputs() {
+    std::set<std::string> defined, used;
+    std::map<std::string, ex> by_name;
+    for (const auto& a : p_.body) defined.insert(a.lhs.get_name());
+    auto note = [&](const ex& e) {
+      std::set<std::string> s;
+      collect_symbols(e, s);
+      used.insert(s.begin(), s.end());
+      std::function<void(const ex&)> rec = [&](const ex& x) {
+        if (is_a<GiNaC::symbol>(x)) by_name.emplace(ex_to<GiNaC::symbol>(x).get_name(), x);
+        for (size_t i = 0; i < x.nops(); ++i) rec(x.op(i));
+      };
+      rec(e);
+      count_uses(e);
+    };
+    for (const auto& a : p_.body) note(a.rhs);
+    for (const auto& o : p_.outputs) note(o);
+    for (const std::string& name : used) {  // std::set: sorted by name, deterministic
+      if (defined.count(name)) continue;
+      Atom a;
+      a.kind = Atom::Kind::Input;
+      a.symbol = by_name.at(name);
+      input_of_[name] = new_atom(std::move(a));
+    }
+  }
+
+  Poly multiply(std::vector<Poly> factors) {
+    // Deterministic order: smaller factors first.
+    std::sort(factors.begin(), factors.end(), [](const Poly& a, const Poly& b) {
+      if (a.size() != b.size()) return a.size() < b.size();
+      return PolyLess()(a, b);
+    });
+    Poly acc = constant(1);
+    for (const Poly& f : factors) {
+      if (f.empty() || acc.empty()) return {};
+      Poly g = f;
+      // A sum multiplying something else is named unless both sides are single terms or it
+      // is a short linear combination (then it distributes, which can expose shared products).
+      const bool acc_single = acc.size() == 1;
+      const bool f_single = g.size() == 1;
+      if (!acc_single && !f_single) {
+        auto [k, id] = atomize(degree(g) <= degree(acc) ? g : acc);
+        if (degree(g) <= degree(acc)) g = Poly{{Mono{id}, k}};
+        else acc = Poly{{Mono{id}, k}};
+      } else if (!f_single && !(degree(g) <= 1 && g.size() <= kDistribute)) {
+        auto [k, id] = atomize(g);
+        g = Poly{{Mono{id}, k}};
+      } else if (!acc_single && !(degree(acc) <= 1 && acc.size() <= kDistribute)) {
+        auto [k, id] = atomize(acc);
+        acc = Poly{{Mono{id}, k}};
+      }
+      Poly r;
+      for (const auto& [ma, ka] : acc)
+        for (const auto& [mb, kb] : g) add_into(r, mono_mul(ma, mb), ka * kb);
+      acc = std::move(r);
+    }
+    return acc;
+  }
+
+  Poly norm(const ex& e) {
+    if (is_a<GiNaC::numeric>(e)) return constant(ex_to<numeric>(e));
+    if (is_a<GiNaC::symbol>(e)) {
+      const std::string name = ex_to<GiNaC::symbol>(e).get_name();
+      auto in = input_of_.find(name);
+      if (in != input_of_.end()) return Poly{{Mono{in->second}, numeric(1)}};
+      auto v = value_.find(name);
+      if (v == value_.end()) throw std::logic_error("optimize: '" + name + "' used before it is set");
+      return v->second;
+    }
+    if (is_a<GiNaC::add>(e)) {
+      Poly r;
+      for (size_t i = 0; i < e.nops(); ++i)
+        for (const auto& [m, k] : norm(e.op(i))) add_into(r, m, k);
+      return r;
+    }
+    if (is_a<GiNaC::mul>(e)) {
+      std::vector<Poly> f;
+      for (size_t i = 0; i < e.nops(); ++i) f.push_back(norm(e.op(i)));
+      return multiply(std::move(f));
+    }
+    if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
+        ex_to<numeric>(e.op(1)).is_integer()) {
+      const int n = ex_to<numeric>(e.op(1)).to_int();
+      Poly b = norm(e.op(0));
+      if (n >= 1) return multiply(std::vector<Poly>(static_cast<size_t>(n), b));
+      if (b.size() == 1 && b.begin()->first.empty())
+        return constant(ex_to<numeric>(GiNaC::pow(b.begin()->second, n)));
+      auto [k, id] = atomize(b);
+      auto it = recips_.find(id);
+      int r;
+      if (it != recips_.end()) {
+        r = it->second;
+      } else {
+        Atom a;
+        a.kind = Atom::Kind::Recip;
+        a.base = id;
+        a.section = section_;
+        r = new_atom(std::move(a));
+        recips_.emplace(id, r);
+      }
+      const numeric inv = ex_to<numeric>(GiNaC::pow(k, -1));
+      return multiply(std::vector<Poly>(static_cast<size_t>(-n), Poly{{Mono{r}, inv}}));
+    }
+    // Anything else must be a number in disguise (sqrt(2), cos(pi/5)).
+    const ex v = GiNaC::evalf(e);
+    if (is_a<GiNaC::numeric>(v)) return constant(ex_to<numeric>(v));
+    throw std::logic_error("optimize: cannot handle a non-polynomial expression");
+  }
+
+  void normalize_all() {
+    for (const auto& a : p_.body) {
+      if (!a.comment.empty()) section_ = a.comment;
+      Poly v = norm(a.rhs);
+      const std::string name = a.lhs.get_name();
+      // Used more than once: name it (unless it is a number or k * atom already).
+      if (uses_[name] > 1 && !v.empty() && !(v.size() == 1 && v.begin()->first.size() <= 1)) {
+        auto [k, id] = atomize(v);
+        v = Poly{{Mono{id}, k}};
+      }
+      value_[name] = std::move(v);
+    }
+    section_.clear();
+    for (const auto& o : p_.outputs) outputs_.push_back(norm(o));
+  }
+
+  // ---- 3. common products ----
+  std::vector<Poly*> all_polys() {
+    std::vector<Poly*> v;
+    for (auto& a : atoms_)
+      if (a.kind == Atom::Kind::Sum) v.push_back(&a.poly);
+    for (auto& o : outputs_) v.push_back(&o);
+    return v;
+  }
+
+  void common_pairs() {
+    for (;;) {
+      std::map<std::pair<int, int>, int> count;
+      for (Poly* p : all_polys())
+        for (const auto& [m, k] : *p) {
+          if (m.size() < 2) continue;
+          std::set<std::pair<int, int>> pairs;
+          for (size_t i = 0; i < m.size(); ++i)
+            for (size_t j = i + 1; j < m.size(); ++j) pairs.emplace(m[i], m[j]);
+          for (const auto& pr : pairs) ++count[pr];
+        }
+      std::pair<int, int> best{-1, -1};
+      int best_n = 1;
+      for (const auto& [pr, n] : count)
+        if (n > best_n) best_n = n, best = pr;
+      if (best.first < 0) return;
+      // A monomial that is exactly the pair and already has an atom of its own is left alone.
+      Atom a;
+      a.kind = Atom::Kind::Sum;
+      a.poly = Poly{{Mono{best.first, best.second}, numeric(1)}};
+      const int id = new_atom(std::move(a));
+      for (Poly* p : all_polys()) {
+        if (p == &atoms_[id].poly) continue;
+        Poly r;
+        for (const auto& [m, k] : *p) {
+          Mono mm = m;
+          auto ia = std::find(mm.begin(), mm.end(), best.first);
+          if (ia != mm.end()) {
+            mm.erase(ia);
+            auto ib = std::find(mm.begin(), mm.end(), best.second);
+            if (ib != mm.end()) {
+              mm.erase(ib);
+              mm.insert(std::upper_bound(mm.begin(), mm.end(), id), id);
+              add_into(r, mm, k);
+              continue;
+            }
+          }
+          add_into(r, m, k);
+        }
+        *p = std::move(r);
+      }
+    }
+  }
+
+  // ---- 4. factoring: a x + a y -> a (x + y) ----
+  void factor(int atom) {
+    Poly p = atoms_[atom].poly;
+    section_ = atoms_[atom].section;
+    factor_poly(p, section_);
+    atoms_[atom].poly = std::move(p);
+  }
+
+  void factor_poly(Poly& p, const std::string& section) {
+    section_ = section;
+    for (int guard = 0; guard < 64; ++guard) {
+      std::map<int, int> count;
+      for (const auto& [m, k] : p) {
+        if (m.size() < 2) continue;
+        std::set<int> distinct(m.begin(), m.end());
+        for (int a : distinct) ++count[a];
+      }
+      int best = -1, best_n = 1;
+      for (const auto& [a, n] : count)
+        if (n > best_n) best_n = n, best = a;
+      if (best < 0) return;
+      Poly q, rest;
+      for (const auto& [m, k] : p) {
+        auto it = std::find(m.begin(), m.end(), best);
+        if (m.size() >= 2 && it != m.end()) {
+          Mono mm = m;
+          mm.erase(mm.begin() + (it - m.begin()));
+          add_into(q, mm, k);
+        } else {
+          add_into(rest, m, k);
+        }
+      }
+      const numeric lead = q.begin()->second;
+      Poly qn;
+      for (const auto& [m, k] : q) qn.emplace(m, k / lead);
+      const bool exists = sums_.count(qn) > 0;
+      Poly candidate = rest;
+      add_into(candidate, Mono{best, -2}, lead);  // placeholder atom id -2 for the cost
+      const int new_cost = cost(candidate) + (exists ? 0 : cost(qn));
+      if (new_cost >= cost(p)) return;
+      auto [k, id] = atomize(q);
+      factor(id);  // the factor itself may factor further
+      section_ = section;
+      add_into(rest, mono_mul(Mono{best}, Mono{id}), k);
+      p = std::move(rest);
+    }
+  }
+
+  // ---- 4b. scaling: a named sum is stored as lambda * sum so that most coefficients, in it and
+  // where it is used, are +-1 (each other coefficient costs a multiplication) ----
+  void rescale() {
+    const size_t n = atoms_.size();
+    // Occurrences of each atom: (poly, monomial) pairs.
+    std::vector<std::vector<std::pair<Poly*, Mono>>> occ(n);
+    auto polys = all_polys();
+    for (Poly* p : polys)
+      for (const auto& [m, k] : *p) {
+        std::set<int> distinct(m.begin(), m.end());
+        for (int id : distinct) occ[id].emplace_back(p, m);
+      }
+    std::set<int> reciprocated;  // 1/a is in use: a keeps its scale
+    for (const auto& at : atoms_)
+      if (at.kind == Atom::Kind::Recip) reciprocated.insert(at.base);
+    for (size_t a = 0; a < n; ++a) {
+      if (atoms_[a].kind != Atom::Kind::Sum || occ[a].empty() ||
+          reciprocated.count(static_cast<int>(a)))
+        continue;
+      Poly& own = atoms_[a].poly;
+      auto unit = [](const numeric& k) { return k == 1 || k == -1; };
+      std::vector<numeric> candidates{numeric(1)};
+      for (const auto& [m, k] : own) candidates.push_back(k.is_negative() ? -k : k);
+      for (const auto& [p, m] : occ[a]) {
+        const numeric k = p->at(m);
+        candidates.push_back(k.is_negative() ? -k : k);
+      }
+      auto score = [&](const numeric& lambda) {
+        // own terms become k / lambda, uses become k * lambda
+        int c = 0;
+        for (const auto& [m, k] : own)
+          if (!m.empty() && !unit(k / lambda)) ++c;
+        for (const auto& [p, m] : occ[a]) {
+          const int mult = static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a)));
+          if (!unit(p->at(m) * ex_to<numeric>(GiNaC::pow(lambda, mult)))) ++c;
+        }
+        return c;
+      };
+      numeric best = 1;
+      int best_score = score(best);
+      for (const numeric& l : candidates) {
+        if (l.is_zero()) continue;
+        const int sc = score(l);
+        if (sc < best_score) best_score = sc, best = l;
+      }
+      if (best == 1) continue;
+      // own = lambda * own', uses: k a -> (k lambda^mult) a'
+      for (auto& [m, k] : own) k = k / best;
+      for (const auto& [p, m] : occ[a]) {
+        const int mult = static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a)));
+        p->at(m) = p->at(m) * ex_to<numeric>(GiNaC::pow(best, mult));
+      }
+    }
+  }
+
+  // ---- 5. emission ----
+  Program emit(const std::string& prefix) {
+    Program out;
+    std::vector<ex> sym(atoms_.size());
+    std::vector<bool> done(atoms_.size(), false);
+    for (size_t a = 0; a < atoms_.size(); ++a)
+      if (atoms_[a].kind == Atom::Kind::Input) sym[a] = atoms_[a].symbol, done[a] = true;
+    std::string last_section;
+    auto to_ex = [&](const Poly& p) {
+      ex e = 0;
+      for (const auto& [m, k] : p) {
+        ex t = k;
+        for (int id : m) t *= sym[id];
+        e += t;
+      }
+      return e;
+    };
+    std::function<void(int, const std::string&)> visit = [&](int a, const std::string& user) {
+      if (done[a]) return;
+      done[a] = true;
+      Atom& at = atoms_[a];
+      const std::string section = at.section.empty() ? user : at.section;
+      if (at.kind == Atom::Kind::Recip) {
+        visit(at.base, section);
+      } else {
+        for (const auto& [m, k] : at.poly)
+          for (int id : m) visit(id, section);
+      }
+      GiNaC::symbol t(prefix + std::to_string(out.body.size()));
+      const ex rhs = at.kind == Atom::Kind::Recip ? GiNaC::pow(sym[at.base], -1) : to_ex(at.poly);
+      std::string comment;
+      if (section != last_section) comment = last_section = section;
+      out.body.push_back({t, rhs, comment});
+      sym[a] = t;
+    };
+    // Emit in the order of the original statements: an atom named later (a common product, a
+    // factor) goes where its first user would go.
+    const size_t n = atoms_.size();
+    std::vector<size_t> rank(n);
+    for (size_t a = 0; a < n; ++a) rank[a] = a < normalized_atoms_ ? a : n + n;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t u = 0; u < n; ++u) {
+        if (atoms_[u].kind == Atom::Kind::Input) continue;
+        auto lower = [&](int d) {
+          if (static_cast<size_t>(d) >= normalized_atoms_ && rank[d] > rank[u]) {
+            rank[d] = rank[u];
+            changed = true;
+          }
+        };
+        if (atoms_[u].kind == Atom::Kind::Recip) lower(atoms_[u].base);
+        else
+          for (const auto& [m, k] : atoms_[u].poly)
+            for (int id : m) lower(id);
+      }
+    }
+    std::vector<std::set<int>> used_by_output(n);
+    std::vector<bool> live(n, false);
+    std::function<void(int)> mark = [&](int a) {
+      if (live[a]) return;
+      live[a] = true;
+      if (atoms_[a].kind == Atom::Kind::Recip) mark(atoms_[a].base);
+      else if (atoms_[a].kind == Atom::Kind::Sum)
+        for (const auto& [m, k] : atoms_[a].poly)
+          for (int id : m) mark(id);
+    };
+    for (const Poly& o : outputs_)
+      for (const auto& [m, k] : o)
+        for (int id : m) mark(static_cast<int>(id));
+    std::vector<int> order;
+    for (size_t a = 0; a < n; ++a)
+      if (live[a] && atoms_[a].kind != Atom::Kind::Input) order.push_back(static_cast<int>(a));
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rank[a] < rank[b]; });
+    for (int a : order) visit(a, atoms_[a].section);
+    for (const Poly& o : outputs_) out.outputs.push_back(to_ex(o));
+    return out;
+  }
+
+  static constexpr size_t kDistribute = 2;
+
+  const Program& p_;
+  std::vector<Atom> atoms_;
+  size_t normalized_atoms_ = 0;
+  std::map<std::string, int> input_of_;
+  std::map<std::string, int> uses_;
+  std::map<std::string, Poly> value_;
+  std::map<Poly, int, PolyLess> sums_;
+  std::map<int, int> recips_;
+  std::vector<Poly> outputs_;
+  std::string section_;
+};
+
+}  // namespace
+
+Program optimize(const Program& p, const std::string& prefix) {
+  return Optimizer(p).run(prefix);
+}
+
+}  // namespace symdyn
