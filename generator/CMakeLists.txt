@@ -38,3 +38,18 @@ target_compile_definitions(symdyn_lib PUBLIC SYMDYN_VERSION="${PROJECT_VERSION}"
 add_executable(symdyn main.cpp)
 target_link_libraries(symdyn PRIVATE symdyn_lib CLI11::CLI11)
 target_compile_options(symdyn PRIVATE ${SYMDYN_WARNINGS})
+
+# The checked-in headers of the bundled robots in generated/: `update_generated` refreshes
+# them (each file is written atomically); the test `generated_up_to_date` fails when one is
+# stale.
+set(SYMDYN_BUNDLED_ROBOTS craig_2r lecture_2link puma560 puma560_akb stanford_arm
+    CACHE INTERNAL "bundled robots under robots/, as checked in under generated/")
+string(REPLACE ";" "," SYMDYN_BUNDLED_ROBOTS_CSV "${SYMDYN_BUNDLED_ROBOTS}")
+set(SYMDYN_BUNDLED_ROBOTS_CSV "${SYMDYN_BUNDLED_ROBOTS_CSV}" CACHE INTERNAL "")
+add_custom_target(update_generated
+  COMMAND ${CMAKE_COMMAND} -DSYMDYN=$<TARGET_FILE:symdyn> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${PROJECT_BINARY_DIR}/generated_update -DMODELS=${SYMDYN_BUNDLED_ROBOTS_CSV}
+          -DUPDATE=ON -P ${PROJECT_SOURCE_DIR}/cmake/check_generated.cmake
+  DEPENDS symdyn
+  COMMENT "Regenerating generated/*_dynamics.hpp"
+  VERBATIM)
