@@ -3,7 +3,7 @@
 //
 // Model file: craig_2r.yaml (sha256 1dc7ebccab5f89aeda536a7a231d5068cfb28ae1401b7cfa9bea7f0429653df8)
 // Degrees of freedom: 2. Equations: tau = M(q) qdd + V(q, qd) + G(q).
-// Conventions: joint variables q[0..1] are Craig's q_1..q_2; gravity is built in.
+// Joint variables q[0..1] are Craig's q_1..q_2; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      21 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt
@@ -17,7 +17,8 @@
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
-// autodiff types work.
+// autodiff types work. Each function of q also has an overload taking a State (the sin and cos
+// of every joint, from make_state) so that several terms at the same q share that work.
 #pragma once
 
 #include <cmath>
@@ -36,39 +37,84 @@ struct Parameters {
   Scalar g;
 };
 
+// The per-configuration state: q and the cosine and sine of every revolute joint angle.
 template <class Scalar>
-void inverse_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau);
+struct State {
+  Scalar q[dof];
+  Scalar c[dof];
+  Scalar s[dof];
+};
+
+template <class Scalar>
+void make_state(const Scalar* q, State<Scalar>& x) {
+  using std::cos;
+  using std::sin;
+  x.q[0] = q[0];
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.q[1] = q[1];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+}
+
+template <class Scalar>
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
+    Scalar* tau);
+template <class Scalar>
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau);
+template <class Scalar>
+void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M);
 template <class Scalar>
 void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M);
 template <class Scalar>
+void gravity(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* g);
+template <class Scalar>
 void gravity(const Parameters<Scalar>& p, const Scalar* q, Scalar* g);
 template <class Scalar>
-void coriolis_centrifugal(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v);
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* v);
+template <class Scalar>
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v);
+template <class Scalar>
+void coriolis_matrix(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* C);
 template <class Scalar>
 void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C);
 template <class Scalar>
+void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* B);
+template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B);
+template <class Scalar>
+void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C);
 template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C);
 template <class Scalar>
-void forward_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
+void forward_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
+    Scalar* qdd);
+template <class Scalar>
+void forward_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 21 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt.
+// From a precomputed State (see make_state): 21 mul, 11 add, 0 div, 0 sqrt.
 template <class Scalar>
-void inverse_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
-  using std::cos;
-  using std::sin;
-  const Scalar c1 = cos(q[0]);
-  const Scalar s1 = sin(q[0]);
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
+    Scalar* tau) {
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   // Link 1, outward
   const Scalar t0 = c1*p.g;
-  const Scalar t1 = p.m1 + p.m2;
-  const Scalar t2 = p.l1*t1;
-  const Scalar t3 = (p.l1*p.l1);
-  const Scalar t4 = t1*t3;
+  const Scalar t1 = (p.l1*p.l1);
+  const Scalar t2 = p.m1 + p.m2;
+  const Scalar t3 = t1*t2;
+  const Scalar t4 = p.l1*t2;
   // Link 2, outward
   const Scalar t5 = qdd[0] + qdd[1];
   const Scalar t6 = p.g*s1 - (qd[0]*qd[0])*p.l1;
@@ -81,16 +127,30 @@ void inverse_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar
   const Scalar t13 = p.l2*t12 + t10*t11;
   // Link 2, inward
   const Scalar t14 = c2*t12 - s2*t11*t9;
-  tau[0] = p.l1*t14 + qdd[0]*t4 + t0*t2 + t13;
+  tau[0] = p.l1*t14 + qdd[0]*t3 + t0*t4 + t13;
   tau[1] = t13;
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric).
-// 6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
+// tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
+// 21 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
-void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   using std::cos;
-  const Scalar c2 = cos(q[1]);
+  using std::sin;
+  State<Scalar> x{};
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  inverse_dynamics(p, x, qd, qdd, tau);
+}
+
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// From a precomputed State (see make_state): 6 mul, 4 add, 0 div, 0 sqrt.
+template <class Scalar>
+void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M) {
+  const Scalar c2 = x.c[1];
   // Link 2, outward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = p.l2*t0;
@@ -105,16 +165,24 @@ void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
   M[1] = M[2];
 }
 
-// G(q), the gravity torques: tau at qd = qdd = 0.
-// 8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// 6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
-void gravity(const Parameters<Scalar>& p, const Scalar* q, Scalar* g) {
+void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
   using std::cos;
-  using std::sin;
-  const Scalar c1 = cos(q[0]);
-  const Scalar s1 = sin(q[0]);
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  mass_matrix(p, x, M);
+}
+
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// From a precomputed State (see make_state): 8 mul, 3 add, 0 div, 0 sqrt.
+template <class Scalar>
+void gravity(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* g) {
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   // Link 1, outward
   const Scalar t0 = c1*p.g;
   const Scalar t1 = p.m1 + p.m2;
@@ -126,12 +194,26 @@ void gravity(const Parameters<Scalar>& p, const Scalar* q, Scalar* g) {
   g[1] = t4;
 }
 
-// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt.
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// 8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_centrifugal(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v) {
+void gravity(const Parameters<Scalar>& p, const Scalar* q, Scalar* g) {
+  using std::cos;
   using std::sin;
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  gravity(p, x, g);
+}
+
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// From a precomputed State (see make_state): 7 mul, 2 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* v) {
+  const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = qd[0] + qd[1];
   const Scalar t1 = (t0*t0);
@@ -143,12 +225,23 @@ void coriolis_centrifugal(const Parameters<Scalar>& p, const Scalar* q, const Sc
   v[1] = t5;
 }
 
-// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// 12 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt.
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// 7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v) {
   using std::sin;
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.s[1] = sin(q[1]);
+  coriolis_centrifugal(p, x, qd, v);
+}
+
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// From a precomputed State (see make_state): 12 mul, 6 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_matrix(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* C) {
+  const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
@@ -167,12 +260,21 @@ void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar*
   C[3] = Scalar(0);
 }
 
-// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 5 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// 12 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
+void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::sin;
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.s[1] = sin(q[1]);
+  coriolis_matrix(p, x, qd, C);
+}
+
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// From a precomputed State (see make_state): 5 mul, 4 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* B) {
+  const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
@@ -187,12 +289,21 @@ void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   B[1] = Scalar(0);
 }
 
-// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 4 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt.
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// 5 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) {
+void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   using std::sin;
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.s[1] = sin(q[1]);
+  craig_coriolis(p, x, B);
+}
+
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// From a precomputed State (see make_state): 4 mul, 1 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C) {
+  const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
@@ -206,16 +317,26 @@ void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) 
   C[3] = Scalar(0);
 }
 
-// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 25 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt.
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// 4 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
-void forward_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
-  using std::cos;
+void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) {
   using std::sin;
-  const Scalar c1 = cos(q[0]);
-  const Scalar s1 = sin(q[0]);
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.s[1] = sin(q[1]);
+  craig_centrifugal(p, x, C);
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// From a precomputed State (see make_state): 25 mul, 14 add, 2 div, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
+    Scalar* qdd) {
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = p.l1*t0;
@@ -247,6 +368,21 @@ void forward_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar
   const Scalar t22 = t18*t21;
   qdd[0] = t15*t20 - t16*t22;
   qdd[1] = t22;
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// 25 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  forward_dynamics(p, x, qd, tau, qdd);
 }
 
 }  // namespace craig_2r

@@ -3,7 +3,7 @@
 //
 // Model file: lecture_2link.yaml (sha256 6be064a77b6611291c4d6906aecd60a32ca4ba5574359f8e2d7bbcda0c227f23)
 // Degrees of freedom: 2. Equations: tau = M(q) qdd + V(q, qd) + G(q).
-// Conventions: joint variables q[0..1] are Craig's q_1..q_2; gravity is built in.
+// Joint variables q[0..1] are Craig's q_1..q_2; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      26 mul, 13 add, 0 div, 2 sin/cos, 0 sqrt
@@ -17,7 +17,8 @@
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
-// autodiff types work.
+// autodiff types work. Each function of q also has an overload taking a State (the sin and cos
+// of every joint, from make_state) so that several terms at the same q share that work.
 #pragma once
 
 #include <cmath>
@@ -36,31 +37,76 @@ struct Parameters {
   Scalar g;
 };
 
+// The per-configuration state: q and the cosine and sine of every revolute joint angle.
 template <class Scalar>
-void inverse_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau);
+struct State {
+  Scalar q[dof];
+  Scalar c[dof];
+  Scalar s[dof];
+};
+
+template <class Scalar>
+void make_state(const Scalar* q, State<Scalar>& x) {
+  using std::cos;
+  using std::sin;
+  x.q[0] = q[0];
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.q[1] = q[1];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+}
+
+template <class Scalar>
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
+    Scalar* tau);
+template <class Scalar>
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau);
+template <class Scalar>
+void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M);
 template <class Scalar>
 void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M);
 template <class Scalar>
+void gravity(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* g);
+template <class Scalar>
 void gravity(const Parameters<Scalar>& p, const Scalar* q, Scalar* g);
 template <class Scalar>
-void coriolis_centrifugal(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v);
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* v);
+template <class Scalar>
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v);
+template <class Scalar>
+void coriolis_matrix(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* C);
 template <class Scalar>
 void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C);
 template <class Scalar>
+void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* B);
+template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B);
+template <class Scalar>
+void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C);
 template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C);
 template <class Scalar>
-void forward_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
+void forward_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
+    Scalar* qdd);
+template <class Scalar>
+void forward_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 26 mul, 13 add, 0 div, 2 sin/cos, 0 sqrt.
+// From a precomputed State (see make_state): 26 mul, 13 add, 0 div, 0 sqrt.
 template <class Scalar>
-void inverse_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
-  using std::cos;
-  using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
+    Scalar* tau) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   // Link 1, outward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = p.l2*t0;
@@ -77,24 +123,35 @@ void inverse_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar
   const Scalar t11 = qdd[0]*s2 + t10;
   const Scalar t12 = c2*p.g + p.l1*qd[0]*t5;
   // Link 2, inward
-  const Scalar t13 = t11 - t10;
-  const Scalar t14 = -t1*t13;
+  const Scalar t13 = t9 - t8;
+  const Scalar t14 = -t0*t13;
   const Scalar t15 = p.l1*qdd[0]*t0 - Scalar(2)*t1*t8;
-  const Scalar t16 = t9 - t8;
-  const Scalar t17 = -t0*t16;
+  const Scalar t16 = t11 - t10;
+  const Scalar t17 = -t1*t16;
   const Scalar t18 = qdd[1] + t6*t7;
-  tau[0] = c2*t15 + qdd[0]*t4 + s2*t14 - p.l1*t17;
+  tau[0] = c2*t15 + qdd[0]*t4 + s2*t17 - p.l1*t14;
   tau[1] = t0*t12 + t1*t18;
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric).
-// 9 mul, 4 add, 0 div, 2 sin/cos, 0 sqrt.
+// tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
+// 26 mul, 13 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
-void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
+void inverse_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  inverse_dynamics(p, x, qd, qdd, tau);
+}
+
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// From a precomputed State (see make_state): 9 mul, 4 add, 0 div, 0 sqrt.
+template <class Scalar>
+void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = p.l2*t0;
   const Scalar t2 = (p.l1*p.l1);
@@ -105,24 +162,44 @@ void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
   M[1] = M[2];
 }
 
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// 9 mul, 4 add, 0 div, 2 sin/cos, 0 sqrt.
+template <class Scalar>
+void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  mass_matrix(p, x, M);
+}
+
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// From a precomputed State (see make_state): 3 mul, 0 add, 0 div, 0 sqrt.
+template <class Scalar>
+void gravity(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* g) {
+  const Scalar c2 = x.c[1];
+  g[0] = Scalar(0);
+  g[1] = c2*p.g*p.l2*p.m2;
+}
+
 // G(q), the gravity torques: tau at qd = qdd = 0.
 // 3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Parameters<Scalar>& p, const Scalar* q, Scalar* g) {
   using std::cos;
-  const Scalar c2 = cos(q[1]);
-  g[0] = Scalar(0);
-  g[1] = c2*p.g*p.l2*p.m2;
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  gravity(p, x, g);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 13 mul, 2 add, 0 div, 2 sin/cos, 0 sqrt.
+// From a precomputed State (see make_state): 13 mul, 2 add, 0 div, 0 sqrt.
 template <class Scalar>
-void coriolis_centrifugal(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v) {
-  using std::cos;
-  using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* v) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = t0;
@@ -135,14 +212,26 @@ void coriolis_centrifugal(const Parameters<Scalar>& p, const Scalar* q, const Sc
   v[1] = p.l1*qd[0]*t0*t3 + t2*t5;
 }
 
-// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// 6 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt.
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// 13 mul, 2 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
+void coriolis_centrifugal(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  coriolis_centrifugal(p, x, qd, v);
+}
+
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// From a precomputed State (see make_state): 6 mul, 1 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_matrix(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
@@ -155,14 +244,24 @@ void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar*
   C[3] = Scalar(0);
 }
 
-// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 5 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt.
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// 6 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
+void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  coriolis_matrix(p, x, qd, C);
+}
+
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// From a precomputed State (see make_state): 5 mul, 1 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* B) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
   const Scalar t2 = c2*p.l2 + p.l1;
@@ -170,14 +269,24 @@ void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   B[1] = Scalar(0);
 }
 
-// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 4 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt.
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// 5 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) {
+void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  craig_coriolis(p, x, B);
+}
+
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// From a precomputed State (see make_state): 4 mul, 1 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
   const Scalar t2 = c2*p.l2 + p.l1;
@@ -187,14 +296,26 @@ void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) 
   C[3] = Scalar(0);
 }
 
-// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 26 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt.
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// 4 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
-void forward_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  craig_centrifugal(p, x, C);
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// From a precomputed State (see make_state): 26 mul, 9 add, 2 div, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
+    Scalar* qdd) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = t0;
@@ -218,6 +339,19 @@ void forward_dynamics(const Parameters<Scalar>& p, const Scalar* q, const Scalar
   const Scalar t17 = tau[1] - t16;
   qdd[0] = Scalar(0.5)*t10*tau[0] + t10*t15;
   qdd[1] = t12*t17;
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// 26 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  forward_dynamics(p, x, qd, tau, qdd);
 }
 
 }  // namespace lecture_2link

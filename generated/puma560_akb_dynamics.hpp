@@ -3,7 +3,7 @@
 //
 // Model file: puma560_akb.yaml (sha256 7882ecfcb12162525bba1a5759933399e14e4f5f0e1a7ab912a7cbd3b122a005)
 // Degrees of freedom: 6. Equations: tau = M(q) qdd + V(q, qd) + G(q).
-// Conventions: joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
+// Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      221 mul, 167 add, 0 div, 10 sin/cos, 0 sqrt
@@ -17,7 +17,8 @@
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
-// autodiff types work.
+// autodiff types work. Each function of q also has an overload taking a State (the sin and cos
+// of every joint, from make_state) so that several terms at the same q share that work.
 #pragma once
 
 #include <cmath>
@@ -26,40 +27,85 @@ namespace puma560_akb {
 
 inline constexpr int dof = 6;
 
+// The per-configuration state: q and the cosine and sine of every revolute joint angle.
+template <class Scalar>
+struct State {
+  Scalar q[dof];
+  Scalar c[dof];
+  Scalar s[dof];
+};
 
+template <class Scalar>
+void make_state(const Scalar* q, State<Scalar>& x) {
+  using std::cos;
+  using std::sin;
+  x.q[0] = q[0];
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.q[1] = q[1];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.q[2] = q[2];
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.q[3] = q[3];
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.q[4] = q[4];
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.q[5] = q[5];
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+}
+
+template <class Scalar>
+void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau);
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau);
 template <class Scalar>
+void mass_matrix(const State<Scalar>& x, Scalar* M);
+template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M);
+template <class Scalar>
+void gravity(const State<Scalar>& x, Scalar* g);
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g);
 template <class Scalar>
+void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v);
+template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v);
+template <class Scalar>
+void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C);
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C);
 template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B);
+template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B);
 template <class Scalar>
+void craig_centrifugal(const State<Scalar>& x, Scalar* C);
+template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C);
+template <class Scalar>
+void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 221 mul, 167 add, 0 div, 10 sin/cos, 0 sqrt.
+// From a precomputed State (see make_state): 221 mul, 167 add, 0 div, 0 sqrt.
 template <class Scalar>
-void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
-  using std::cos;
-  using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -81,17 +127,17 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t16 = c3*t4 + qd[2]*t14 + s3*t7;
   const Scalar t17 = c3*t7 - qd[2]*t13 - s3*t4;
   const Scalar t18 = qdd[1] + qdd[2];
-  const Scalar t19 = (qd[1]*qd[1]);
-  const Scalar t20 = (t1*t1);
-  const Scalar t21 = Scalar(0.563918480778138)*t8 + t19 + t20 - Scalar(0.21630384437239464)*t5
-      - Scalar(0.21630384437239464)*t7;
-  const Scalar t22 = t0*t1;
-  const Scalar t23 = Scalar(4.623126338329764)*qdd[1] + Scalar(4.623126338329764)*t22 + t2
+  const Scalar t19 = t0*t1;
+  const Scalar t20 = Scalar(4.623126338329764)*qdd[1] + Scalar(4.623126338329764)*t19 + t2
       - Scalar(105.0321199143469)*t9 - t4;
-  const Scalar t24 = c3*t21 - Scalar(0.21630384437239464)*s3*t23;
-  const Scalar t25 = Scalar(4.623126338329764)*s3*t21 + c3*t23;
+  const Scalar t21 = (qd[1]*qd[1]);
+  const Scalar t22 = (t1*t1);
+  const Scalar t23 = Scalar(0.563918480778138)*t8 + t21 + t22 - Scalar(0.21630384437239464)*t5
+      - Scalar(0.21630384437239464)*t7;
+  const Scalar t24 = c3*t23 - Scalar(0.21630384437239464)*s3*t20;
+  const Scalar t25 = Scalar(4.623126338329764)*s3*t23 + c3*t20;
   const Scalar t26 = (t0*t0);
-  const Scalar t27 = Scalar(0.563918480778138)*t10 + t5 - Scalar(0.21630384437239464)*t20
+  const Scalar t27 = Scalar(0.563918480778138)*t10 + t5 - Scalar(0.21630384437239464)*t22
       - Scalar(0.21630384437239464)*t26 - t7;
   // Link 4, outward
   const Scalar t28 = c4*t13 - s4*t15;
@@ -167,21 +213,21 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t79 = Scalar(0.11349753694581281)*t71 + Scalar(33.962364532019706)*t16
       + Scalar(33.962364532019706)*t38 + t37 - t17;
   // Link 2, inward
-  const Scalar t80 = Scalar(0.027505605189180073)*qdd[1] + Scalar(0.22705165731809812)*t77 + t19
-      + t20 - Scalar(0.027505605189180073)*t22;
-  const Scalar t81 = Scalar(0.027505605189180073)*t19 + Scalar(0.027505605189180073)*t26
-      - Scalar(0.22705165731809812)*t78 - qdd[1] - t22;
-  const Scalar t82 = Scalar(1.5091836734693878)*t7 + Scalar(17.111320790816325)*t78
-      + Scalar(340.5317181122449)*t4 + Scalar(49.72607695578231)*qdd[1] + c3*t74 + s3*t75
-      - Scalar(0.3551020408163265)*t19 - Scalar(1.5091836734693878)*t5
-      - Scalar(371.62287457482995)*t1*t11 - Scalar(5.404209183673469)*t10;
-  const Scalar t83 = c2*t80 - s2*t81;
-  const Scalar t84 = Scalar(2.329278273809524)*t79 + c3*t75 - Scalar(0.3551020408163265)*qdd[1]
+  const Scalar t80 = Scalar(0.027505605189180073)*t21 + Scalar(0.027505605189180073)*t26
+      - Scalar(0.22705165731809812)*t78 - qdd[1] - t19;
+  const Scalar t81 = Scalar(0.027505605189180073)*qdd[1] + Scalar(0.22705165731809812)*t77 + t21
+      + t22 - Scalar(0.027505605189180073)*t19;
+  const Scalar t82 = c2*t81 - s2*t80;
+  const Scalar t83 = Scalar(2.329278273809524)*t79 + c3*t75 - Scalar(0.3551020408163265)*qdd[1]
       - Scalar(1.5091836734693878)*t4 - Scalar(17.111320790816325)*t77
       - Scalar(196.47665072278912)*t10 - Scalar(371.62287457482995)*t0*t11
       - Scalar(49.72607695578231)*qd[1]*t12 - s3*t74;
-  tau[0] = Scalar(0.004704)*c2*t84 + Scalar(0.924226165)*t83 + Scalar(3.153482265)*qdd[0]
-      - Scalar(0.004704)*s2*t82;
+  const Scalar t84 = Scalar(1.5091836734693878)*t7 + Scalar(17.111320790816325)*t78
+      + Scalar(340.5317181122449)*t4 + Scalar(49.72607695578231)*qdd[1] + c3*t74 + s3*t75
+      - Scalar(0.3551020408163265)*t21 - Scalar(1.5091836734693878)*t5
+      - Scalar(371.62287457482995)*t1*t11 - Scalar(5.404209183673469)*t10;
+  tau[0] = Scalar(0.004704)*c2*t83 + Scalar(0.924226165)*t82 + Scalar(3.153482265)*qdd[0]
+      - Scalar(0.004704)*s2*t84;
   tau[1] = Scalar(0.004704)*t76 + Scalar(0.0254214)*t8 + Scalar(0.233911466)*t1*t12
       + Scalar(0.372123081)*t78 + Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t5
       - Scalar(0.0016704)*t7 - Scalar(0.0070992)*t26 - Scalar(0.233911466)*t4
@@ -192,20 +238,38 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   tau[5] = Scalar(4e-05)*t61;
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric).
-// 146 mul, 82 add, 0 div, 8 sin/cos, 0 sqrt.
+// tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
+// 221 mul, 167 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void mass_matrix(const Scalar* q, Scalar* M) {
+void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  inverse_dynamics(x, qd, qdd, tau);
+}
+
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// From a precomputed State (see make_state): 146 mul, 82 add, 0 div, 0 sqrt.
+template <class Scalar>
+void mass_matrix(const State<Scalar>& x, Scalar* M) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -243,11 +307,11 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   const Scalar t22 = c3*t13 + s3*t16;
   const Scalar t23 = Scalar(0.11349753694581281)*t17 + Scalar(33.962364532019706)*t0 - t1;
   // Link 2, inward
-  const Scalar t24 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
+  const Scalar t24 = c2*t21 - s2*t22;
+  const Scalar t25 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
       - Scalar(33.962364532019706)*s3*t18 - t23;
-  const Scalar t25 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
+  const Scalar t26 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
       - Scalar(1.5434027777777777)*s3*t19 - Scalar(52.41760775862069)*c3*t18;
-  const Scalar t26 = c2*t21 - s2*t22;
   // Link 5, outward
   const Scalar t27 = c5*s4;
   const Scalar t28 = Scalar(1.0030106530801297)*c4 + c4*s3;
@@ -276,8 +340,8 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   // Link 4, inward
   const Scalar t44 = Scalar(0.032068549731906926)*t37 + Scalar(0.24051412298930194)*s4 + c5*t41;
   const Scalar t45 = c5*t33;
-  M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t26 - Scalar(0.0070992)*s2*t25
-      - Scalar(0.010956925)*c2*t24;
+  M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t24 - Scalar(0.0070992)*s2*t26
+      - Scalar(0.010956925)*c2*t25;
   M[6] = Scalar(0.00064216)*t20 + Scalar(0.001243584)*t22 + Scalar(0.023751)*c2
       + Scalar(0.690314699)*s2;
   M[7] = Scalar(0.010956925)*t39 + Scalar(1.748114002) - Scalar(0.001243584)*t40;
@@ -317,20 +381,36 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   M[29] = M[34];
 }
 
-// G(q), the gravity torques: tau at qd = qdd = 0.
-// 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// 146 mul, 82 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void gravity(const Scalar* q, Scalar* g) {
+void mass_matrix(const Scalar* q, Scalar* M) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  mass_matrix(x, M);
+}
+
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// From a precomputed State (see make_state): 30 mul, 12 add, 0 div, 0 sqrt.
+template <class Scalar>
+void gravity(const State<Scalar>& x, Scalar* g) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -345,9 +425,9 @@ void gravity(const Scalar* q, Scalar* g) {
   // Link 3, inward
   const Scalar t7 = Scalar(299.234375)*t0 + c4*t3 + s4*t4 - Scalar(8.81076388888889)*t1;
   // Link 2, inward
-  const Scalar t8 = c3*t6 - s3*t5;
-  const Scalar t9 = c3*t5 + s3*t6;
-  g[0] = Scalar(0.0282528)*c2*t9 + Scalar(0.0282528)*s2*t8;
+  const Scalar t8 = c3*t5 + s3*t6;
+  const Scalar t9 = c3*t6 - s3*t5;
+  g[0] = Scalar(0.0282528)*c2*t8 + Scalar(0.0282528)*s2*t9;
   g[1] = Scalar(1.024164)*s2 - Scalar(0.0282528)*t7 - Scalar(37.2347379)*c2;
   g[2] = -Scalar(0.0282528)*t7;
   g[3] = Scalar(0.0282528)*t5;
@@ -355,22 +435,38 @@ void gravity(const Scalar* q, Scalar* g) {
   g[5] = Scalar(0);
 }
 
-// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 200 mul, 140 add, 0 div, 10 sin/cos, 0 sqrt.
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
+void gravity(const Scalar* q, Scalar* g) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  gravity(x, g);
+}
+
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// From a precomputed State (see make_state): 200 mul, 140 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -387,15 +483,15 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t11 = qd[1] + qd[2];
   const Scalar t12 = c3*t3 + qd[2]*t10 - s3*t5;
   const Scalar t13 = c3*t5 + qd[2]*t9 + s3*t3;
-  const Scalar t14 = t0*t1;
-  const Scalar t15 = Scalar(4.623126338329764)*t14 + t2 - t3;
-  const Scalar t16 = (qd[1]*qd[1]);
-  const Scalar t17 = (t1*t1);
-  const Scalar t18 = Scalar(0.21630384437239464)*t5 + t16 + t17 - Scalar(0.21630384437239464)*t4;
-  const Scalar t19 = c3*t18 - Scalar(0.21630384437239464)*s3*t15;
-  const Scalar t20 = Scalar(4.623126338329764)*s3*t18 + c3*t15;
+  const Scalar t14 = (qd[1]*qd[1]);
+  const Scalar t15 = (t1*t1);
+  const Scalar t16 = Scalar(0.21630384437239464)*t5 + t14 + t15 - Scalar(0.21630384437239464)*t4;
+  const Scalar t17 = t0*t1;
+  const Scalar t18 = Scalar(4.623126338329764)*t17 + t2 - t3;
+  const Scalar t19 = c3*t16 - Scalar(0.21630384437239464)*s3*t18;
+  const Scalar t20 = Scalar(4.623126338329764)*s3*t16 + c3*t18;
   const Scalar t21 = (t0*t0);
-  const Scalar t22 = Scalar(0.563918480778138)*t6 + t4 + t5 - Scalar(0.21630384437239464)*t17
+  const Scalar t22 = Scalar(0.563918480778138)*t6 + t4 + t5 - Scalar(0.21630384437239464)*t15
       - Scalar(0.21630384437239464)*t21;
   // Link 4, outward
   const Scalar t23 = c4*t9 - s4*t11;
@@ -403,28 +499,28 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t25 = qd[3] + t10;
   const Scalar t26 = c4*t12 - qd[3]*t24;
   const Scalar t27 = qd[3]*t23 + s4*t12;
-  const Scalar t28 = t11*t9;
-  const Scalar t29 = t10*t11;
-  const Scalar t30 = Scalar(21.334975369458128)*t12 + Scalar(21.334975369458128)*t29 + t13 + t28
+  const Scalar t28 = t10*t9;
+  const Scalar t29 = (t11*t11);
+  const Scalar t30 = (t10*t10);
+  const Scalar t31 = Scalar(21.27093596059113)*t19 + Scalar(21.334975369458128)*t28 - t29 - t30;
+  const Scalar t32 = t11*t9;
+  const Scalar t33 = t10*t11;
+  const Scalar t34 = Scalar(21.334975369458128)*t12 + Scalar(21.334975369458128)*t33 + t13 + t32
       - Scalar(21.27093596059113)*t22;
-  const Scalar t31 = t10*t9;
-  const Scalar t32 = (t11*t11);
-  const Scalar t33 = (t10*t10);
-  const Scalar t34 = Scalar(21.27093596059113)*t19 + Scalar(21.334975369458128)*t31 - t32 - t33;
   // Link 5, outward
   const Scalar t35 = c5*t23 + s5*t25;
   const Scalar t36 = c5*t25 - s5*t23;
   const Scalar t37 = qd[4] + t24;
   const Scalar t38 = c5*t26 + qd[4]*t36 - s5*t13;
   const Scalar t39 = (t9*t9);
-  const Scalar t40 = Scalar(0.2156545832371277)*t20 + t32 + t39 - Scalar(0.04687139228815516)*t31;
-  const Scalar t41 = c4*t34 - s4*t30;
+  const Scalar t40 = Scalar(0.2156545832371277)*t20 + t29 + t39 - Scalar(0.04687139228815516)*t28;
+  const Scalar t41 = c4*t31 - s4*t34;
   const Scalar t42 = t35*t36;
   const Scalar t43 = t27 - t42;
   const Scalar t44 = (t35*t35) + (t37*t37);
   const Scalar t45 = t36*t37;
   const Scalar t46 = t38 + t45;
-  const Scalar t47 = c4*t30 + s4*t34;
+  const Scalar t47 = c4*t34 + s4*t31;
   const Scalar t48 = Scalar(0.04687139228815516)*c5*t41 - s5*t40;
   // Link 6, outward
   const Scalar t49 = qd[5] + t36;
@@ -446,38 +542,38 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t63 = c4*t58 - s4*t46;
   const Scalar t64 = c4*t46 + s4*t58;
   // Link 3, inward
-  const Scalar t65 = t31 - Scalar(0.003341862043757506)*t63 - Scalar(0.029444357416787054)*t32
-      - Scalar(0.029444357416787054)*t33;
-  const Scalar t66 = Scalar(0.003341862043757506)*t59 + t32 + t39
-      - Scalar(0.029444357416787054)*t31;
-  const Scalar t67 = Scalar(0.008503401360544218)*c4*t60 + Scalar(79.10779783163265)*t22 + t33
+  const Scalar t65 = t28 - Scalar(0.003341862043757506)*t63 - Scalar(0.029444357416787054)*t29
+      - Scalar(0.029444357416787054)*t30;
+  const Scalar t66 = Scalar(0.003341862043757506)*t59 + t29 + t39
+      - Scalar(0.029444357416787054)*t28;
+  const Scalar t67 = Scalar(0.008503401360544218)*c4*t60 + Scalar(79.10779783163265)*t22 + t30
       - Scalar(0.26516326530612244)*t64 - Scalar(0.2763605442176871)*s4*t61
-      - Scalar(2.2690558035714288)*t13 - Scalar(2.2690558035714288)*t28
-      - Scalar(63.68516666666667)*t12 - Scalar(66.5614900085034)*t29 - t32;
-  const Scalar t68 = Scalar(2.329278273809524)*t22 + t31 - Scalar(0.012428571428571428)*t64
+      - Scalar(2.2690558035714288)*t13 - Scalar(2.2690558035714288)*t32
+      - Scalar(63.68516666666667)*t12 - Scalar(66.5614900085034)*t33 - t29;
+  const Scalar t68 = Scalar(2.329278273809524)*t22 + t28 - Scalar(0.012428571428571428)*t64
       - Scalar(0.08503401360544217)*t62 - Scalar(2.2690558035714288)*t12
-      - Scalar(2.2690558035714288)*t29 - Scalar(2.8763233418367347)*t28;
+      - Scalar(2.2690558035714288)*t33 - Scalar(2.8763233418367347)*t32;
   const Scalar t69 = Scalar(0.008503401360544218)*s4*t60 + Scalar(0.26516326530612244)*t63
-      + Scalar(0.2763605442176871)*c4*t61 + Scalar(2.2690558035714288)*t33 + t13
+      + Scalar(0.2763605442176871)*c4*t61 + Scalar(2.2690558035714288)*t30 + t13
       - Scalar(0.012428571428571428)*t59 - Scalar(0.5038318452380952)*t20
-      - Scalar(2.2690558035714288)*t39 - Scalar(63.68516666666667)*t31
-      - Scalar(79.10779783163265)*t19 - t28;
+      - Scalar(2.2690558035714288)*t39 - Scalar(63.68516666666667)*t28
+      - Scalar(79.10779783163265)*t19 - t32;
   const Scalar t70 = c3*t65 + s3*t66;
   const Scalar t71 = c3*t66 - s3*t65;
   const Scalar t72 = Scalar(0.11349753694581281)*t64 + Scalar(33.962364532019706)*t12
-      + Scalar(33.962364532019706)*t29 + t13 + t28;
+      + Scalar(33.962364532019706)*t33 + t13 + t32;
   // Link 2, inward
-  const Scalar t73 = Scalar(0.22705165731809812)*t70 + t16 + t17 - Scalar(0.027505605189180073)*t14;
-  const Scalar t74 = t16 + t21 - Scalar(36.356226053639844)*t14 - Scalar(8.254741379310344)*t71;
-  const Scalar t75 = Scalar(2.329278273809524)*t72 + c3*t68 - Scalar(1.5091836734693878)*t3
+  const Scalar t73 = t14 + t21 - Scalar(36.356226053639844)*t17 - Scalar(8.254741379310344)*t71;
+  const Scalar t74 = Scalar(0.22705165731809812)*t70 + t14 + t15 - Scalar(0.027505605189180073)*t17;
+  const Scalar t75 = c2*t74 - Scalar(0.027505605189180073)*s2*t73;
+  const Scalar t76 = Scalar(2.329278273809524)*t72 + c3*t68 - Scalar(1.5091836734693878)*t3
       - Scalar(17.111320790816325)*t70 - Scalar(196.47665072278912)*t6
       - Scalar(371.62287457482995)*t0*t7 - Scalar(49.72607695578231)*qd[1]*t8 - s3*t67;
-  const Scalar t76 = c2*t73 - Scalar(0.027505605189180073)*s2*t74;
   const Scalar t77 = Scalar(17.111320790816325)*t71 + Scalar(340.5317181122449)*t3 + c3*t67 + s3*t68
-      - Scalar(0.3551020408163265)*t16 - Scalar(1.5091836734693878)*t4
+      - Scalar(0.3551020408163265)*t14 - Scalar(1.5091836734693878)*t4
       - Scalar(1.5091836734693878)*t5 - Scalar(371.62287457482995)*t1*t7
       - Scalar(5.404209183673469)*t6;
-  v[0] = Scalar(0.004704)*c2*t75 + Scalar(0.924226165)*t76 - Scalar(0.004704)*s2*t77;
+  v[0] = Scalar(0.004704)*c2*t76 + Scalar(0.924226165)*t75 - Scalar(0.004704)*s2*t77;
   v[1] = Scalar(0.0016704)*t5 + Scalar(0.004704)*t69 + Scalar(0.233911466)*t1*t8
       + Scalar(0.372123081)*t71 - Scalar(0.0016704)*t4 - Scalar(0.0070992)*t21
       - Scalar(0.233911466)*t3;
@@ -487,22 +583,40 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   v[5] = -Scalar(4e-05)*t54;
 }
 
-// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// 1536 mul, 1026 add, 0 div, 10 sin/cos, 0 sqrt.
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// 200 mul, 140 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
+void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  coriolis_centrifugal(x, qd, v);
+}
+
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// From a precomputed State (see make_state): 1536 mul, 1026 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = c2*s2;
   const Scalar t1 = (c2*c2);
@@ -546,9 +660,9 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t35 = c5*t9;
   const Scalar t36 = s5*t24;
   const Scalar t37 = t35 - t36;
-  const Scalar t38 = Scalar(0.2156545832371277)*s4*t14 + c4*t27;
-  const Scalar t39 = Scalar(0.9969983837450935)*t13 + t18 - Scalar(0.04687139228815516)*t15;
-  const Scalar t40 = c5*t38 - s5*t39;
+  const Scalar t38 = Scalar(0.9969983837450935)*t13 + t18 - Scalar(0.04687139228815516)*t15;
+  const Scalar t39 = Scalar(0.2156545832371277)*s4*t14 + c4*t27;
+  const Scalar t40 = c5*t39 - s5*t38;
   const Scalar t41 = t34*t37;
   const Scalar t42 = t41;
   const Scalar t43 = (t26*t26);
@@ -676,12 +790,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t144 = s2*t141;
   const Scalar t145 = Scalar(0.22705165731809812)*t144 + c2 - Scalar(0.006685390150147935)*t143
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t146 = Scalar(2.601220879531581) + c3*t138 - Scalar(0.6228977201943441)*s3*t135
-      - Scalar(125.3451678709356)*t141;
-  const Scalar t147 = Scalar(1) - Scalar(0.001710048707060816)*c3*t135
+  const Scalar t146 = Scalar(1) - Scalar(0.001710048707060816)*c3*t135
       - Scalar(0.0027453121943154337)*s3*t138 - Scalar(0.005316473028303795)*t134
       - Scalar(0.010132145467379526)*t140;
-  const Scalar t148 = c2*t147 - Scalar(0.0027453121943154337)*s2*t146
+  const Scalar t147 = Scalar(2.601220879531581) + c3*t138 - Scalar(0.6228977201943441)*s3*t135
+      - Scalar(125.3451678709356)*t141;
+  const Scalar t148 = c2*t146 - Scalar(0.0027453121943154337)*s2*t147
       - Scalar(3.951179396225066)*t145;
   // Link 5, outward
   const Scalar t149 = c4*c5;
@@ -740,9 +854,9 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t190 = Scalar(31.0896)*t189 + t187;
   // Link 2, inward
   const Scalar t191 = c2*t188 + s2*t189;
-  const Scalar t192 = Scalar(6.7248)*t189 + c3*t185 - s3*t186;
-  const Scalar t193 = Scalar(31.0896)*t184 + Scalar(6.7248)*t188 + c3*t186 + s3*t185;
-  const Scalar t194 = c2*t193 + s2*t192 - Scalar(17.532)*t191;
+  const Scalar t192 = Scalar(31.0896)*t184 + Scalar(6.7248)*t188 + c3*t186 + s3*t185;
+  const Scalar t193 = Scalar(6.7248)*t189 + c3*t185 - s3*t186;
+  const Scalar t194 = c2*t192 + s2*t193 - Scalar(17.532)*t191;
   // Link 4, inward
   const Scalar t195 = c4*s5;
   const Scalar t196 = Scalar(21.334975369458128)*t195 + c5;
@@ -754,10 +868,10 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t200 = c2*t197 + s2*t198;
   const Scalar t201 = c3*t94;
   const Scalar t202 = s3*t94;
-  const Scalar t203 = Scalar(21.334975369458128)*t201 + Scalar(4.600985221674877)*t198 + t202;
-  const Scalar t204 = t201 - Scalar(21.27093596059113)*t94 - Scalar(21.334975369458128)*t202
+  const Scalar t203 = t201 - Scalar(21.27093596059113)*t94 - Scalar(21.334975369458128)*t202
       - Scalar(4.600985221674877)*t197;
-  const Scalar t205 = Scalar(11.995073891625616)*t200 + c2*t204 - s2*t203;
+  const Scalar t204 = Scalar(21.334975369458128)*t201 + Scalar(4.600985221674877)*t198 + t202;
+  const Scalar t205 = Scalar(11.995073891625616)*t200 + c2*t203 - s2*t204;
   // Link 2, outward
   const Scalar t206 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
   const Scalar t207 = Scalar(0.03034994445291536)*c2 + Scalar(1) + Scalar(6.848151693427461)*s2;
@@ -771,9 +885,9 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t213 = c4 + t25;
   const Scalar t214 = c4*t9;
   const Scalar t215 = s4*t9;
-  const Scalar t216 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t211;
-  const Scalar t217 = Scalar(1) + Scalar(21.27093596059113)*t209 + t16
+  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t16
       - Scalar(21.334975369458128)*t15;
+  const Scalar t217 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t211;
   const Scalar t218 = t213*t9 - Scalar(0.1875)*t214;
   const Scalar t219 = t212*t9;
   const Scalar t220 = t8 - Scalar(0.1875)*t212*t213;
@@ -781,16 +895,16 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t221 = c5*t212 + t33;
   const Scalar t222 = t35 - s5*t212;
   const Scalar t223 = c5*t214 - s5*t8;
-  const Scalar t224 = Scalar(2)*s4*t216 + c4*t217;
-  const Scalar t225 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
+  const Scalar t224 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
       + Scalar(21.334975369458128)*t18 - t15;
+  const Scalar t225 = Scalar(2)*s4*t217 + c4*t216;
   const Scalar t226 = t221*t222;
   const Scalar t227 = t215 - t226;
   const Scalar t228 = (t213*t213) + (t221*t221);
   const Scalar t229 = t213*t222;
   const Scalar t230 = t223 + t229;
-  const Scalar t231 = c4*t216 - Scalar(0.5)*s4*t217;
-  const Scalar t232 = c5*t224 + s5*t225;
+  const Scalar t231 = c4*t217 - Scalar(0.5)*s4*t216;
+  const Scalar t232 = c5*t225 + s5*t224;
   // Link 6, outward
   const Scalar t233 = c6*t213 + s6*t221;
   const Scalar t234 = t222*t233;
@@ -838,17 +952,17 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
       - Scalar(0.22705165731809812)*t259 - t0;
   const Scalar t261 = Scalar(1) + t1 - Scalar(0.006685390150147935)*t258
       - Scalar(0.027505605189180073)*t0;
-  const Scalar t262 = Scalar(0.001442315624057293)*s2*t206 + Scalar(0.011682743603035553)*c3*t256
+  const Scalar t262 = c2*t261 - s2*t260;
+  const Scalar t263 = Scalar(0.001442315624057293)*s2*t206 + Scalar(0.011682743603035553)*c3*t256
       + Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(1.3831354401435558)*s2
       - Scalar(0.0020464104926403172)*t258 - Scalar(0.004061693424069389)*s3*t255
       - Scalar(0.018921628495119677)*t254;
-  const Scalar t263 = c2*t261 - s2*t260;
   const Scalar t264 = Scalar(0.0010427869767458168)*c2*t206 + Scalar(0.0029365840149738515)*c3*t255
       + Scalar(0.008446565147533924)*s3*t256 + Scalar(0.008863689302339443)*s2
       + Scalar(0.016912701279096214) - Scalar(0.05024883110940095)*t259 - c2;
   // Link 1, inward
-  const Scalar t265 = Scalar(0.004061693424069389)*t85 + c2*t262 - Scalar(0.20197207977606937)*t148
-      - Scalar(0.7980279202239307)*t263 - Scalar(1.3831354401435558)*s2*t264;
+  const Scalar t265 = Scalar(0.004061693424069389)*t85 + c2*t263 - Scalar(0.20197207977606937)*t148
+      - Scalar(0.7980279202239307)*t262 - Scalar(1.3831354401435558)*s2*t264;
   const Scalar t266 = Scalar(0.001035263487254618)*t142 + Scalar(0.03034994445291536)*t3
       + Scalar(0.03034994445291536)*t79 + c2 - Scalar(0.005557658297947652)*t257
       - Scalar(1.5908714838288431)*t259 - c2*t207;
@@ -856,14 +970,14 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t268 = t69 - t132 - t249;
   const Scalar t269 = Scalar(6.054)*t124 + t60 - t242;
   // Link 4, outward
-  const Scalar t270 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t14;
-  const Scalar t271 = Scalar(1) + t16 - Scalar(21.27093596059113)*t11
+  const Scalar t270 = Scalar(1) + t16 - Scalar(21.27093596059113)*t11
       - Scalar(21.334975369458128)*t15;
+  const Scalar t271 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t14;
   // Link 5, outward
   const Scalar t272 = Scalar(21.27093596059113)*t13 + Scalar(21.334975369458128)
       + Scalar(21.334975369458128)*t18 - t15;
-  const Scalar t273 = Scalar(2)*s4*t270 + c4*t271;
-  const Scalar t274 = c4*t270 - Scalar(0.5)*s4*t271;
+  const Scalar t273 = Scalar(2)*s4*t271 + c4*t270;
+  const Scalar t274 = c4*t271 - Scalar(0.5)*s4*t270;
   const Scalar t275 = c5*t273 + s5*t272;
   // Link 5, inward
   const Scalar t276 = Scalar(0.18208546156721067)*t274 + Scalar(0.3771022798056559)*t223 + t229
@@ -885,15 +999,15 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
       - Scalar(230.44232615384615)*t15 - Scalar(286.24852384615383)*t11
       - Scalar(8.210491153846155)*t18 - Scalar(8.428403846153847)*t13;
   // Link 2, inward
-  const Scalar t284 = Scalar(0.34766605876842405)*c3*t281 + Scalar(17.28806919323219)*t5 + s3*t282
-      - Scalar(5.949025459665305)*t259;
+  const Scalar t284 = Scalar(0.22705165731809812)*s2*t259 + t80 + t81
+      - Scalar(0.006685390150147935)*c2*t258;
   const Scalar t285 = Scalar(0.12345692699123628)*t6 + c3*t282 - Scalar(0.17516523191595115)*t258
       - Scalar(0.34766605876842405)*s3*t281 - Scalar(1.6196219944605503)*t254;
-  const Scalar t286 = Scalar(0.22705165731809812)*s2*t259 + t80 + t81
-      - Scalar(0.006685390150147935)*c2*t258;
+  const Scalar t286 = Scalar(0.34766605876842405)*c3*t281 + Scalar(17.28806919323219)*t5 + s3*t282
+      - Scalar(5.949025459665305)*t259;
   // Link 1, inward
   const Scalar t287 = Scalar(0.34766605876842405)*t85 + c2*t285 - Scalar(0.00432099244469327)*t164
-      - Scalar(68.30826279681233)*t286 - s2*t284;
+      - Scalar(68.30826279681233)*t284 - s2*t286;
   const Scalar t288 = Scalar(0.18311922470137482)*t283 + Scalar(52.41760775862069)*t259 + t7
       - Scalar(52.41760775862069)*t160 - t79;
   const Scalar t289 = t76 - Scalar(0.03076923076923077)*t158 - t283;
@@ -941,15 +1055,15 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t321 = c3*t316 + s3*t317;
   const Scalar t322 = c3*t317 - s3*t316;
   // Link 2, inward
-  const Scalar t323 = Scalar(17.111320790816325)*t322 + c3*t318 + s3*t319
-      - Scalar(49.72607695578231)*t5;
+  const Scalar t323 = Scalar(0.22705165731809812)*c2*t321 + Scalar(0.22705165731809812)*s2*t322
+      + t80 + t81;
   const Scalar t324 = Scalar(0.2643673469387755)*t315 + c3*t319 - Scalar(0.3551020408163265)*t6
       - Scalar(17.111320790816325)*t321 - s3*t318;
-  const Scalar t325 = Scalar(0.22705165731809812)*c2*t321 + Scalar(0.22705165731809812)*s2*t322
-      + t80 + t81;
+  const Scalar t325 = Scalar(17.111320790816325)*t322 + c3*t318 + s3*t319
+      - Scalar(49.72607695578231)*t5;
   // Link 1, inward
-  const Scalar t326 = Scalar(0.008503401360544218)*t194 + Scalar(196.47665072278912)*t325 + c2*t324
-      - s2*t323 - t85;
+  const Scalar t326 = Scalar(0.008503401360544218)*t194 + Scalar(196.47665072278912)*t323 + c2*t324
+      - s2*t325 - t85;
   const Scalar t327 = Scalar(0.18311922470137482)*t320 + Scalar(52.41760775862069)*t322 + t7
       - Scalar(0.005634437683119224)*t190 - t79;
   const Scalar t328 = Scalar(0.03076923076923077)*t187 + t76 - t320;
@@ -990,15 +1104,15 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t354 = c3*t349 + s3*t350;
   const Scalar t355 = c3*t350 - s3*t349;
   // Link 2, inward
-  const Scalar t356 = Scalar(0.2643673469387755)*t348 + c3*t352 - Scalar(0.3551020408163265)*t6
-      - Scalar(17.111320790816325)*t354 - s3*t351;
-  const Scalar t357 = Scalar(17.111320790816325)*t355 + c3*t351 + s3*t352
-      - Scalar(49.72607695578231)*t5;
-  const Scalar t358 = Scalar(0.22705165731809812)*c2*t354 + Scalar(0.22705165731809812)*s2*t355
+  const Scalar t356 = Scalar(0.22705165731809812)*c2*t354 + Scalar(0.22705165731809812)*s2*t355
       + t80 + t81;
+  const Scalar t357 = Scalar(0.2643673469387755)*t348 + c3*t352 - Scalar(0.3551020408163265)*t6
+      - Scalar(17.111320790816325)*t354 - s3*t351;
+  const Scalar t358 = Scalar(17.111320790816325)*t355 + c3*t351 + s3*t352
+      - Scalar(49.72607695578231)*t5;
   // Link 1, inward
-  const Scalar t359 = Scalar(196.47665072278912)*t358 + c2*t356 - Scalar(0.012428571428571428)*t205
-      - s2*t357 - t85;
+  const Scalar t359 = Scalar(196.47665072278912)*t356 + c2*t357 - Scalar(0.012428571428571428)*t205
+      - s2*t358 - t85;
   const Scalar t360 = Scalar(0.17517241379310344)*t199 + Scalar(0.18311922470137482)*t353
       + Scalar(52.41760775862069)*t355 + t7 - t79;
   const Scalar t361 = t76 - Scalar(0.04497230769230769)*t196 - t353;
@@ -1023,12 +1137,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
       - Scalar(0.04497230769230769)*t64 - Scalar(0.9594830769230769)*t70
       - Scalar(8.210491153846155)*t22;
   // Link 2, inward
-  const Scalar t375 = Scalar(17.111320790816325)*t78 + c3*t372 + s3*t373
-      - Scalar(49.72607695578231)*t5;
-  const Scalar t376 = Scalar(0.2643673469387755)*t71 + c3*t373 - Scalar(0.3551020408163265)*t6
+  const Scalar t375 = Scalar(0.2643673469387755)*t71 + c3*t373 - Scalar(0.3551020408163265)*t6
       - Scalar(17.111320790816325)*t77 - s3*t372;
+  const Scalar t376 = Scalar(17.111320790816325)*t78 + c3*t372 + s3*t373
+      - Scalar(49.72607695578231)*t5;
   // Link 1, inward
-  const Scalar t377 = Scalar(196.47665072278912)*t82 + c2*t376 - s2*t375 - t85;
+  const Scalar t377 = Scalar(196.47665072278912)*t82 + c2*t375 - s2*t376 - t85;
   const Scalar t378 = Scalar(0.18311922470137482)*t374 + Scalar(52.41760775862069)*t78 + t7 - t79;
   const Scalar t379 = t76 - t374;
   const Scalar t380 = t69 - t371;
@@ -1051,16 +1165,16 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t391 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t387 + Scalar(2325.76925625)*t86
       + c4*t386 - Scalar(31.1832)*t133;
   // Link 2, inward
-  const Scalar t392 = Scalar(0.09104273078360534)*s3*t389 + Scalar(0.6503052198828952) + c3*t390
-      - Scalar(125.3451678709356)*t141;
+  const Scalar t392 = Scalar(0.9082066292723925)*t144 + c2 - Scalar(0.02674156060059174)*t143
+      - Scalar(0.027505605189180073)*s2;
   const Scalar t393 = Scalar(0.0009997628760960353)*c3*t389 + Scalar(1)
       - Scalar(0.010981248777261735)*s3*t390 - Scalar(0.02126589211321518)*t134
       - Scalar(0.040528581869518104)*t140;
-  const Scalar t394 = Scalar(0.9082066292723925)*t144 + c2 - Scalar(0.02674156060059174)*t143
-      - Scalar(0.027505605189180073)*s2;
+  const Scalar t394 = Scalar(0.09104273078360534)*s3*t389 + Scalar(0.6503052198828952) + c3*t390
+      - Scalar(125.3451678709356)*t141;
   // Link 1, inward
   const Scalar t395 = c2*t393 - Scalar(0.0002499407190240088)*t164
-      - Scalar(0.010981248777261735)*s2*t392 - Scalar(3.951179396225066)*t394 - t148;
+      - Scalar(0.010981248777261735)*s2*t394 - Scalar(3.951179396225066)*t392 - t148;
   const Scalar t396 = t141 - Scalar(0.00010749131683127175)*t391
       - Scalar(0.0001626881080241298)*t142 - Scalar(0.25)*t160;
   const Scalar t397 = Scalar(0.6607201850016517)*t391 + t139 - Scalar(0.16518004625041294)*t158;
@@ -1110,18 +1224,18 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t431 = c3*t427 - Scalar(33.962364532019706)*s3*t428;
   const Scalar t432 = Scalar(0.029444357416787054)*s3*t427 + c3*t428;
   // Link 2, inward
-  const Scalar t433 = Scalar(0.8791578947368421) + c3*t429 - Scalar(0.21052631578947367)*s3*t426
-      - Scalar(42.36402789473684)*t432;
-  const Scalar t434 = Scalar(1) - Scalar(0.001710048707060816)*c3*t426
+  const Scalar t433 = c2*t431;
+  const Scalar t434 = s2*t432;
+  const Scalar t435 = Scalar(0.22705165731809812)*t434 + c2 - Scalar(0.006685390150147935)*t433
+      - Scalar(0.027505605189180073)*s2;
+  const Scalar t436 = Scalar(1) - Scalar(0.001710048707060816)*c3*t426
       - Scalar(0.005316473028303795)*t425 - Scalar(0.008122731358538875)*s3*t429
       - Scalar(0.010132145467379526)*t431;
-  const Scalar t435 = c2*t431;
-  const Scalar t436 = s2*t432;
-  const Scalar t437 = Scalar(0.22705165731809812)*t436 + c2 - Scalar(0.006685390150147935)*t435
-      - Scalar(0.027505605189180073)*s2;
+  const Scalar t437 = Scalar(0.8791578947368421) + c3*t429 - Scalar(0.21052631578947367)*s3*t426
+      - Scalar(42.36402789473684)*t432;
   // Link 1, inward
-  const Scalar t438 = c2*t434 - Scalar(0.00017100487070608158)*t194
-      - Scalar(0.008122731358538875)*s2*t433 - Scalar(3.951179396225066)*t437 - t148;
+  const Scalar t438 = c2*t436 - Scalar(0.00017100487070608158)*t194
+      - Scalar(0.008122731358538875)*s2*t437 - Scalar(3.951179396225066)*t435 - t148;
   const Scalar t439 = Scalar(0.16518004625041294)*t190 + Scalar(5.368351503138421)*t430 + t142
       - Scalar(1536.682693260654)*t432;
   const Scalar t440 = Scalar(0.16518004625041294)*t187 + Scalar(5.368351503138421)*t430 + t139;
@@ -1228,12 +1342,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t507 = Scalar(0.6564884210526316)*t425 + Scalar(2.4757894736842103)
       - Scalar(0.6842105263157895)*s4*t503 - c4*t502;
   // Link 2, inward
-  const Scalar t508 = c3*t505 - Scalar(21.27093596059113)*t425 - Scalar(32.49863163656267)*s3*t507
+  const Scalar t508 = t433 - Scalar(33.962364532019706)*t434;
+  const Scalar t509 = c3*t505 - Scalar(21.27093596059113)*t425 - Scalar(32.49863163656267)*s3*t507
       - Scalar(40.53819444444444)*t431;
-  const Scalar t509 = t435 - Scalar(33.962364532019706)*t436;
   const Scalar t510 = Scalar(32.49863163656267)*c3*t507 + s3*t505 - Scalar(1376.7729371921182)*t432;
   // Link 1, inward
-  const Scalar t511 = Scalar(105.68576388888889)*t509 + c2*t508 - Scalar(0.6841817186644773)*t194
+  const Scalar t511 = Scalar(105.68576388888889)*t508 + c2*t509 - Scalar(0.6841817186644773)*t194
       - s2*t510 - t164;
   const Scalar t512 = Scalar(0.00010749131683127175)*t190 + Scalar(0.003493467797016332)*t506 + t160
       - t432;
@@ -1278,12 +1392,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t537 = Scalar(0.3771022798056559)*s4*t532 + Scalar(1.942394418836427)*t134
       + Scalar(7.325277189485487) + c4*t533;
   // Link 2, inward
-  const Scalar t538 = Scalar(10.983853311439518)*c3*t537 + s3*t535
-      - Scalar(1376.7729371921182)*t141;
-  const Scalar t539 = c3*t535 - Scalar(10.983853311439518)*s3*t537 - Scalar(21.27093596059113)*t134
+  const Scalar t538 = c3*t535 - Scalar(10.983853311439518)*s3*t537 - Scalar(21.27093596059113)*t134
       - Scalar(40.53819444444444)*t140;
+  const Scalar t539 = Scalar(10.983853311439518)*c3*t537 + s3*t535
+      - Scalar(1376.7729371921182)*t141;
   // Link 1, inward
-  const Scalar t540 = Scalar(105.68576388888889)*t161 + c2*t539 - s2*t538 - t164;
+  const Scalar t540 = Scalar(105.68576388888889)*t161 + c2*t538 - s2*t539 - t164;
   const Scalar t541 = Scalar(0.0006507524320965191)*t536 + t141 - t160;
   const Scalar t542 = Scalar(6.054)*t536 + t158;
   const Scalar t543 = t156 - t534;
@@ -1314,13 +1428,13 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t561 = c3*t556 + s3*t553;
   const Scalar t562 = c3*t553 - s3*t556;
   // Link 2, inward
-  const Scalar t563 = Scalar(0.6113454545454545)*t561 + c3*t559 - Scalar(2.009818181818182)*s3*t558
+  const Scalar t563 = c2*t561 + s2*t562;
+  const Scalar t564 = Scalar(0.6113454545454545)*t561 + c3*t559 - Scalar(2.009818181818182)*s3*t558
       - Scalar(5.652654545454546)*t557;
-  const Scalar t564 = Scalar(2.009818181818182)*c3*t558 + s3*t559 - Scalar(0.6113454545454545)*t562;
-  const Scalar t565 = c2*t561 + s2*t562;
+  const Scalar t565 = Scalar(2.009818181818182)*c3*t558 + s3*t559 - Scalar(0.6113454545454545)*t562;
   // Link 1, inward
-  const Scalar t566 = Scalar(0.13287272727272728)*t205 + c2*t563 - Scalar(0.09090909090909091)*t194
-      - Scalar(1.5938181818181818)*t565 - s2*t564;
+  const Scalar t566 = Scalar(0.13287272727272728)*t205 + c2*t564 - Scalar(0.09090909090909091)*t194
+      - Scalar(1.5938181818181818)*t563 - s2*t565;
   const Scalar t567 = t190 - Scalar(31.0896)*t199 - Scalar(31.0896)*t562 - t560;
   const Scalar t568 = t187 - Scalar(1.4616)*t196 - t560;
   const Scalar t569 = t182 - Scalar(11)*t555;
@@ -1360,11 +1474,11 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t592 = t94 - Scalar(0.6841817186644773)*t590;
   const Scalar t593 = Scalar(21.334975369458128)*t195 + c5 - Scalar(0.6841817186644773)*s4*t589;
   // Link 2, inward
-  const Scalar t594 = Scalar(0.6841817186644773)*c3*t591 + Scalar(4.600985221674877)*t198 + s3*t592;
-  const Scalar t595 = c3*t592 - Scalar(0.6841817186644773)*s3*t591 - Scalar(21.27093596059113)*t94
+  const Scalar t594 = c3*t592 - Scalar(0.6841817186644773)*s3*t591 - Scalar(21.27093596059113)*t94
       - Scalar(4.600985221674877)*t197;
+  const Scalar t595 = Scalar(0.6841817186644773)*c3*t591 + Scalar(4.600985221674877)*t198 + s3*t592;
   // Link 1, inward
-  const Scalar t596 = Scalar(11.995073891625616)*t200 + c2*t595 - s2*t594 - t205;
+  const Scalar t596 = Scalar(11.995073891625616)*t200 + c2*t594 - s2*t595 - t205;
   const Scalar t597 = t198 + t199 - Scalar(0.04701250578971746)*t593;
   const Scalar t598 = t196 - t593;
   const Scalar t599 = qd[0]*t237 - qd[3]*t195 - qd[4]*t92;
@@ -1446,22 +1560,40 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   C[35] = Scalar(0);
 }
 
-// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1329 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt.
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// 1536 mul, 1026 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_coriolis(const Scalar* q, Scalar* B) {
+void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  coriolis_matrix(x, qd, C);
+}
+
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// From a precomputed State (see make_state): 1329 mul, 876 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = c2*s2;
   const Scalar t1 = (c2*c2);
@@ -1505,9 +1637,9 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t35 = c5*t9;
   const Scalar t36 = s5*t24;
   const Scalar t37 = t35 - t36;
-  const Scalar t38 = Scalar(0.2156545832371277)*s4*t14 + c4*t27;
-  const Scalar t39 = Scalar(0.9969983837450935)*t13 + t18 - Scalar(0.04687139228815516)*t15;
-  const Scalar t40 = c5*t38 - s5*t39;
+  const Scalar t38 = Scalar(0.9969983837450935)*t13 + t18 - Scalar(0.04687139228815516)*t15;
+  const Scalar t39 = Scalar(0.2156545832371277)*s4*t14 + c4*t27;
+  const Scalar t40 = c5*t39 - s5*t38;
   const Scalar t41 = t34*t37;
   const Scalar t42 = t41;
   const Scalar t43 = (t26*t26);
@@ -1558,11 +1690,11 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t81 = s2*t4;
   const Scalar t82 = Scalar(0.22705165731809812)*c2*t77 + Scalar(0.22705165731809812)*s2*t78 + t80
       + t81;
-  const Scalar t83 = Scalar(17.111320790816325)*t78 + c3*t74 + s3*t75
-      - Scalar(49.72607695578231)*t5;
-  const Scalar t84 = Scalar(0.2643673469387755)*t71 + c3*t75 - Scalar(0.3551020408163265)*t6
+  const Scalar t83 = Scalar(0.2643673469387755)*t71 + c3*t75 - Scalar(0.3551020408163265)*t6
       - Scalar(17.111320790816325)*t77 - s3*t74;
-  const Scalar t85 = Scalar(196.47665072278912)*t82 + c2*t84 - s2*t83;
+  const Scalar t84 = Scalar(17.111320790816325)*t78 + c3*t74 + s3*t75
+      - Scalar(49.72607695578231)*t5;
+  const Scalar t85 = Scalar(196.47665072278912)*t82 + c2*t83 - s2*t84;
   // Link 3, outward
   const Scalar t86 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
@@ -1635,12 +1767,12 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t144 = s2*t141;
   const Scalar t145 = Scalar(0.22705165731809812)*t144 + c2 - Scalar(0.006685390150147935)*t143
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t146 = Scalar(2.601220879531581) + c3*t138 - Scalar(0.6228977201943441)*s3*t135
-      - Scalar(125.3451678709356)*t141;
-  const Scalar t147 = Scalar(1) - Scalar(0.001710048707060816)*c3*t135
+  const Scalar t146 = Scalar(1) - Scalar(0.001710048707060816)*c3*t135
       - Scalar(0.0027453121943154337)*s3*t138 - Scalar(0.005316473028303795)*t134
       - Scalar(0.010132145467379526)*t140;
-  const Scalar t148 = c2*t147 - Scalar(0.0027453121943154337)*s2*t146
+  const Scalar t147 = Scalar(2.601220879531581) + c3*t138 - Scalar(0.6228977201943441)*s3*t135
+      - Scalar(125.3451678709356)*t141;
+  const Scalar t148 = c2*t146 - Scalar(0.0027453121943154337)*s2*t147
       - Scalar(3.951179396225066)*t145;
   // Link 5, outward
   const Scalar t149 = c4*c5;
@@ -1660,11 +1792,11 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t160 = t141 - Scalar(0.00010749131683127175)*t158;
   // Link 2, inward
   const Scalar t161 = t143 - Scalar(33.962364532019706)*t144;
-  const Scalar t162 = Scalar(0.6841817186644773)*c3*t159 + s3*t157
-      - Scalar(1376.7729371921182)*t141;
-  const Scalar t163 = c3*t157 - Scalar(0.6841817186644773)*s3*t159 - Scalar(21.27093596059113)*t134
+  const Scalar t162 = c3*t157 - Scalar(0.6841817186644773)*s3*t159 - Scalar(21.27093596059113)*t134
       - Scalar(40.53819444444444)*t140;
-  const Scalar t164 = Scalar(105.68576388888889)*t161 + c2*t163 - s2*t162;
+  const Scalar t163 = Scalar(0.6841817186644773)*c3*t159 + s3*t157
+      - Scalar(1376.7729371921182)*t141;
+  const Scalar t164 = Scalar(105.68576388888889)*t161 + c2*t162 - s2*t163;
   // Link 5, outward
   const Scalar t165 = c5*s5;
   const Scalar t166 = t165;
@@ -1699,9 +1831,9 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t190 = Scalar(31.0896)*t189 + t187;
   // Link 2, inward
   const Scalar t191 = c2*t188 + s2*t189;
-  const Scalar t192 = Scalar(6.7248)*t189 + c3*t185 - s3*t186;
-  const Scalar t193 = Scalar(31.0896)*t184 + Scalar(6.7248)*t188 + c3*t186 + s3*t185;
-  const Scalar t194 = c2*t193 + s2*t192 - Scalar(17.532)*t191;
+  const Scalar t192 = Scalar(31.0896)*t184 + Scalar(6.7248)*t188 + c3*t186 + s3*t185;
+  const Scalar t193 = Scalar(6.7248)*t189 + c3*t185 - s3*t186;
+  const Scalar t194 = c2*t192 + s2*t193 - Scalar(17.532)*t191;
   // Link 4, inward
   const Scalar t195 = c4*s5;
   const Scalar t196 = Scalar(21.334975369458128)*t195 + c5;
@@ -1730,9 +1862,9 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t213 = c4 + t25;
   const Scalar t214 = c4*t9;
   const Scalar t215 = s4*t9;
-  const Scalar t216 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t211;
-  const Scalar t217 = Scalar(1) + Scalar(21.27093596059113)*t209 + t16
+  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t16
       - Scalar(21.334975369458128)*t15;
+  const Scalar t217 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t211;
   const Scalar t218 = t213*t9 - Scalar(0.1875)*t214;
   const Scalar t219 = t212*t9;
   const Scalar t220 = t8 - Scalar(0.1875)*t212*t213;
@@ -1740,16 +1872,16 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t221 = c5*t212 + t33;
   const Scalar t222 = t35 - s5*t212;
   const Scalar t223 = c5*t214 - s5*t8;
-  const Scalar t224 = Scalar(2)*s4*t216 + c4*t217;
-  const Scalar t225 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
+  const Scalar t224 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
       + Scalar(21.334975369458128)*t18 - t15;
+  const Scalar t225 = Scalar(2)*s4*t217 + c4*t216;
   const Scalar t226 = t221*t222;
   const Scalar t227 = t215 - t226;
   const Scalar t228 = (t213*t213) + (t221*t221);
   const Scalar t229 = t213*t222;
   const Scalar t230 = t223 + t229;
-  const Scalar t231 = c4*t216 - Scalar(0.5)*s4*t217;
-  const Scalar t232 = c5*t224 + s5*t225;
+  const Scalar t231 = c4*t217 - Scalar(0.5)*s4*t216;
+  const Scalar t232 = c5*t225 + s5*t224;
   // Link 6, outward
   const Scalar t233 = c6*t213 + s6*t221;
   const Scalar t234 = t222*t233;
@@ -1794,11 +1926,11 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t258 = c3*t252 - Scalar(33.962364532019706)*s3*t253;
   const Scalar t259 = Scalar(0.029444357416787054)*s3*t252 + c3*t253;
   // Link 2, inward
-  const Scalar t260 = Scalar(1) + t1 - Scalar(0.006685390150147935)*t258
-      - Scalar(0.027505605189180073)*t0;
-  const Scalar t261 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t3
+  const Scalar t260 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t3
       - Scalar(0.22705165731809812)*t259 - t0;
-  const Scalar t262 = c2*t260 - s2*t261;
+  const Scalar t261 = Scalar(1) + t1 - Scalar(0.006685390150147935)*t258
+      - Scalar(0.027505605189180073)*t0;
+  const Scalar t262 = c2*t261 - s2*t260;
   const Scalar t263 = Scalar(0.11764705882352941)*s2*t206 + Scalar(0.9529401200135227)*c3*t256
       + Scalar(112.8198389959432)*s2 + Scalar(81.56817887931034) + c2
       - Scalar(0.166921977124183)*t258 - Scalar(0.33130493576741044)*s3*t255
@@ -1807,14 +1939,14 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
       + Scalar(0.008446565147533924)*s3*t256 + Scalar(0.008863689302339443)*s2
       + Scalar(0.016912701279096214) - Scalar(0.05024883110940095)*t259 - c2;
   // Link 4, outward
-  const Scalar t265 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t14;
-  const Scalar t266 = Scalar(1) + t16 - Scalar(21.27093596059113)*t11
+  const Scalar t265 = Scalar(1) + t16 - Scalar(21.27093596059113)*t11
       - Scalar(21.334975369458128)*t15;
+  const Scalar t266 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t14;
   // Link 5, outward
   const Scalar t267 = Scalar(21.27093596059113)*t13 + Scalar(21.334975369458128)
       + Scalar(21.334975369458128)*t18 - t15;
-  const Scalar t268 = Scalar(2)*s4*t265 + c4*t266;
-  const Scalar t269 = c4*t265 - Scalar(0.5)*s4*t266;
+  const Scalar t268 = Scalar(2)*s4*t266 + c4*t265;
+  const Scalar t269 = c4*t266 - Scalar(0.5)*s4*t265;
   const Scalar t270 = c5*t268 + s5*t267;
   // Link 5, inward
   const Scalar t271 = Scalar(0.18208546156721067)*t269 + Scalar(0.3771022798056559)*t223 + t229
@@ -1837,12 +1969,12 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
       - Scalar(1.0265407620840823)*t13 - Scalar(28.066813767395253)*t15
       - Scalar(34.863751568876914)*t11 - t18;
   // Link 2, inward
-  const Scalar t279 = Scalar(0.12345692699123628)*t6 + c3*t277 - Scalar(0.17516523191595115)*t258
-      - Scalar(0.34766605876842405)*s3*t276 - Scalar(1.6196219944605503)*t254;
-  const Scalar t280 = Scalar(2.8763233418367347)*s3*t277 + Scalar(49.72607695578231)*t5 + c3*t276
-      - Scalar(17.111320790816325)*t259;
-  const Scalar t281 = Scalar(0.22705165731809812)*s2*t259 + t80 + t81
+  const Scalar t279 = Scalar(0.22705165731809812)*s2*t259 + t80 + t81
       - Scalar(0.006685390150147935)*c2*t258;
+  const Scalar t280 = Scalar(0.12345692699123628)*t6 + c3*t277 - Scalar(0.17516523191595115)*t258
+      - Scalar(0.34766605876842405)*s3*t276 - Scalar(1.6196219944605503)*t254;
+  const Scalar t281 = Scalar(2.8763233418367347)*s3*t277 + Scalar(49.72607695578231)*t5 + c3*t276
+      - Scalar(17.111320790816325)*t259;
   // Link 4, outward
   const Scalar t282 = Scalar(1) + t9;
   // Link 5, outward
@@ -1884,13 +2016,13 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t311 = c3*t306 + s3*t307;
   const Scalar t312 = c3*t307 - s3*t306;
   // Link 2, inward
-  const Scalar t313 = Scalar(117.6)*s3*t309 + Scalar(2012.291325)*t312 + c3*t308
-      - Scalar(5847.78665)*t5;
-  const Scalar t314 = Scalar(0.22705165731809812)*c2*t311 + Scalar(0.22705165731809812)*s2*t312
+  const Scalar t313 = Scalar(0.22705165731809812)*c2*t311 + Scalar(0.22705165731809812)*s2*t312
       + t80 + t81;
-  const Scalar t315 = Scalar(0.2643673469387755)*t305 + c3*t309
+  const Scalar t314 = Scalar(0.2643673469387755)*t305 + c3*t309
       - Scalar(0.008503401360544218)*s3*t308 - Scalar(0.3551020408163265)*t6
       - Scalar(17.111320790816325)*t311;
+  const Scalar t315 = Scalar(117.6)*s3*t309 + Scalar(2012.291325)*t312 + c3*t308
+      - Scalar(5847.78665)*t5;
   // Link 5, outward
   const Scalar t316 = Scalar(1) + t26;
   const Scalar t317 = (t316*t316) + t44;
@@ -1925,13 +2057,13 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t339 = c3*t334 + s3*t335;
   const Scalar t340 = c3*t335 - s3*t334;
   // Link 2, inward
-  const Scalar t341 = Scalar(0.2643673469387755)*t333 + c3*t337
+  const Scalar t341 = Scalar(0.22705165731809812)*c2*t339 + Scalar(0.22705165731809812)*s2*t340
+      + t80 + t81;
+  const Scalar t342 = Scalar(0.2643673469387755)*t333 + c3*t337
       - Scalar(0.008503401360544218)*s3*t336 - Scalar(0.3551020408163265)*t6
       - Scalar(17.111320790816325)*t339;
-  const Scalar t342 = Scalar(117.6)*s3*t337 + Scalar(2012.291325)*t340 + c3*t336
+  const Scalar t343 = Scalar(117.6)*s3*t337 + Scalar(2012.291325)*t340 + c3*t336
       - Scalar(5847.78665)*t5;
-  const Scalar t343 = Scalar(0.22705165731809812)*c2*t339 + Scalar(0.22705165731809812)*s2*t340
-      + t80 + t81;
   // Link 6, outward
   const Scalar t344 = Scalar(1) + t37;
   const Scalar t345 = t344*t56;
@@ -1950,11 +2082,11 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
       - Scalar(0.04497230769230769)*t64 - Scalar(0.9594830769230769)*t70
       - Scalar(8.210491153846155)*t22;
   // Link 2, inward
-  const Scalar t355 = Scalar(117.6)*s3*t353 + Scalar(2012.291325)*t78 + c3*t352
-      - Scalar(5847.78665)*t5;
-  const Scalar t356 = Scalar(0.2643673469387755)*t71 + c3*t353
+  const Scalar t355 = Scalar(0.2643673469387755)*t71 + c3*t353
       - Scalar(0.008503401360544218)*s3*t352 - Scalar(0.3551020408163265)*t6
       - Scalar(17.111320790816325)*t77;
+  const Scalar t356 = Scalar(117.6)*s3*t353 + Scalar(2012.291325)*t78 + c3*t352
+      - Scalar(5847.78665)*t5;
   // Link 5, outward
   const Scalar t357 = t95 - Scalar(0.18805002315886984)*c4;
   const Scalar t358 = t87 - Scalar(0.18805002315886984)*s4;
@@ -1973,12 +2105,12 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t366 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t362 + Scalar(2325.76925625)*t86
       + c4*t361 - Scalar(31.1832)*t133;
   // Link 2, inward
-  const Scalar t367 = Scalar(1000.2371801450465) + c3*t364 - Scalar(10.983853311439518)*s3*t365
-      - Scalar(21.27093596059113)*t134 - Scalar(40.53819444444444)*t140;
-  const Scalar t368 = Scalar(0.09104273078360534)*s3*t364 + Scalar(0.6503052198828952) + c3*t365
-      - Scalar(125.3451678709356)*t141;
-  const Scalar t369 = Scalar(0.9082066292723925)*t144 + c2 - Scalar(0.02674156060059174)*t143
+  const Scalar t367 = Scalar(0.9082066292723925)*t144 + c2 - Scalar(0.02674156060059174)*t143
       - Scalar(0.027505605189180073)*s2;
+  const Scalar t368 = Scalar(1000.2371801450465) + c3*t364 - Scalar(10.983853311439518)*s3*t365
+      - Scalar(21.27093596059113)*t134 - Scalar(40.53819444444444)*t140;
+  const Scalar t369 = Scalar(0.09104273078360534)*s3*t364 + Scalar(0.6503052198828952) + c3*t365
+      - Scalar(125.3451678709356)*t141;
   // Link 5, outward
   const Scalar t370 = t91 - s5;
   const Scalar t371 = c5 + t93;
@@ -2023,12 +2155,12 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t401 = c3*t397 - Scalar(33.962364532019706)*s3*t398;
   const Scalar t402 = Scalar(0.029444357416787054)*s3*t397 + c3*t398;
   // Link 2, inward
-  const Scalar t403 = Scalar(584.778665) - Scalar(3.10896)*t395 - Scalar(4.75)*s3*t399
-      - Scalar(5.9250625)*t401 - c3*t396;
-  const Scalar t404 = c2*t401;
-  const Scalar t405 = s2*t402;
-  const Scalar t406 = Scalar(0.22705165731809812)*t405 + c2 - Scalar(0.006685390150147935)*t404
+  const Scalar t403 = c2*t401;
+  const Scalar t404 = s2*t402;
+  const Scalar t405 = Scalar(0.22705165731809812)*t404 + c2 - Scalar(0.006685390150147935)*t403
       - Scalar(0.027505605189180073)*s2;
+  const Scalar t406 = Scalar(584.778665) - Scalar(3.10896)*t395 - Scalar(4.75)*s3*t399
+      - Scalar(5.9250625)*t401 - c3*t396;
   const Scalar t407 = Scalar(0.8791578947368421) + c3*t399 - Scalar(0.21052631578947367)*s3*t396
       - Scalar(42.36402789473684)*t402;
   // Link 5, outward
@@ -2073,10 +2205,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t437 = s2*t435;
   const Scalar t438 = Scalar(0.22705165731809812)*t437 + c2 - Scalar(0.006685390150147935)*t436
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t439 = Scalar(1.3432144511347845) + c3*t432 - Scalar(0.03216509700993258)*s3*t429
-      - Scalar(64.72554568087078)*t435;
-  const Scalar t440 = Scalar(188.09462489063867) - Scalar(0.03216509700993258)*c3*t429
+  const Scalar t439 = Scalar(188.09462489063867) - Scalar(0.03216509700993258)*c3*t429
       - Scalar(1.9058021010241366)*t434 - s3*t432 - t428;
+  const Scalar t440 = Scalar(1.3432144511347845) + c3*t432 - Scalar(0.03216509700993258)*s3*t429
+      - Scalar(64.72554568087078)*t435;
   // Link 6, outward
   const Scalar t441 = Scalar(1) + t94;
   const Scalar t442 = t114*t441;
@@ -2117,11 +2249,11 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t462 = Scalar(0.26516326530612244)*t395 + Scalar(1)
       - Scalar(0.2763605442176871)*s4*t458 - Scalar(0.4039115646258503)*c4*t457;
   // Link 2, inward
-  const Scalar t463 = c3*t460 - Scalar(21.27093596059113)*t395 - Scalar(40.53819444444444)*t401
+  const Scalar t463 = t403 - Scalar(33.962364532019706)*t404;
+  const Scalar t464 = c3*t460 - Scalar(21.27093596059113)*t395 - Scalar(40.53819444444444)*t401
       - Scalar(80.45977011494253)*s3*t462;
-  const Scalar t464 = Scalar(0.012428571428571428)*s3*t460 + c3*t462
+  const Scalar t465 = Scalar(0.012428571428571428)*s3*t460 + c3*t462
       - Scalar(17.111320790816325)*t402;
-  const Scalar t465 = t404 - Scalar(33.962364532019706)*t405;
   // Link 5, inward
   const Scalar t466 = Scalar(0.6841817186644773)*t416 + s4 - Scalar(10.983853311439518)*t410
       - Scalar(4.142036124794745)*t94;
@@ -2136,10 +2268,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t472 = Scalar(21.334975369458128)*t428 + Scalar(4.142036124794745)*s4*t467
       + Scalar(80.45977011494253) - c4*t468;
   // Link 2, inward
-  const Scalar t473 = c3*t470 - Scalar(21.27093596059113)*t428 - Scalar(40.53819444444444)*t434
+  const Scalar t473 = t436 - Scalar(33.962364532019706)*t437;
+  const Scalar t474 = c3*t470 - Scalar(21.27093596059113)*t428 - Scalar(40.53819444444444)*t434
       - s3*t472;
-  const Scalar t474 = c3*t472 + s3*t470 - Scalar(1376.7729371921182)*t435;
-  const Scalar t475 = t436 - Scalar(33.962364532019706)*t437;
+  const Scalar t475 = c3*t472 + s3*t470 - Scalar(1376.7729371921182)*t435;
   // Link 5, inward
   const Scalar t476 = t151 - Scalar(0.062289772019434406)*t444;
   const Scalar t477 = t152 - Scalar(0.16518004625041294)*t445;
@@ -2183,10 +2315,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t501 = c3*t496 + s3*t493;
   const Scalar t502 = c3*t493 - s3*t496;
   // Link 2, inward
-  const Scalar t503 = Scalar(0.497557445268681)*s3*t499 + c3*t498 - Scalar(0.3041794825402569)*t502;
-  const Scalar t504 = c2*t501 + s2*t502;
-  const Scalar t505 = Scalar(0.6113454545454545)*t501 + c3*t499 - Scalar(2.009818181818182)*s3*t498
+  const Scalar t503 = c2*t501 + s2*t502;
+  const Scalar t504 = Scalar(0.6113454545454545)*t501 + c3*t499 - Scalar(2.009818181818182)*s3*t498
       - Scalar(5.652654545454546)*t497;
+  const Scalar t505 = Scalar(0.497557445268681)*s3*t499 + c3*t498 - Scalar(0.3041794825402569)*t502;
   // Link 6, outward
   const Scalar t506 = Scalar(1) + c5;
   const Scalar t507 = t172*t506;
@@ -2215,38 +2347,38 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t522 = t94 - Scalar(0.6841817186644773)*t520;
   const Scalar t523 = Scalar(21.334975369458128)*t195 + c5 - Scalar(0.6841817186644773)*s4*t519;
   // Link 2, inward
-  const Scalar t524 = Scalar(1.4616)*s3*t522 + Scalar(6.7248)*t198 + c3*t521;
-  const Scalar t525 = c3*t522 - Scalar(0.6841817186644773)*s3*t521 - Scalar(21.27093596059113)*t94
+  const Scalar t524 = c3*t522 - Scalar(0.6841817186644773)*s3*t521 - Scalar(21.27093596059113)*t94
       - Scalar(4.600985221674877)*t197;
+  const Scalar t525 = Scalar(1.4616)*s3*t522 + Scalar(6.7248)*t198 + c3*t521;
   B[0] = Scalar(0.233911466)*t148 + Scalar(0.924226165)*t262 + Scalar(1.601861202)*s2*t264
       - Scalar(0.004704)*t85 - Scalar(0.0141984)*c2*t263;
-  B[1] = Scalar(0.004704)*s2*t280 + Scalar(0.924226165)*t281 + Scalar(5.8464e-05)*t164
-      - Scalar(0.004704)*t85 - Scalar(0.013530225)*c2*t279;
-  B[2] = Scalar(0.004704)*c2*t315 + Scalar(0.924226165)*t314 + Scalar(4e-05)*t194
-      - Scalar(0.004704)*t85 - Scalar(4e-05)*s2*t313;
-  B[3] = Scalar(0.004704)*c2*t341 + Scalar(0.924226165)*t343 - Scalar(0.004704)*t85
-      - Scalar(4e-05)*s2*t342 - Scalar(5.8464e-05)*t205;
-  B[4] = Scalar(0.004704)*c2*t356 + Scalar(0.924226165)*t82 - Scalar(0.004704)*t85
-      - Scalar(4e-05)*s2*t355;
-  B[5] = Scalar(0.00256864)*s2*t368 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t369
-      + Scalar(5.8464e-05)*t164 - Scalar(0.000233856)*c2*t367;
-  B[6] = Scalar(0.0019)*s2*t407 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t406
-      + Scalar(4e-05)*t194 - Scalar(0.0004)*c2*t403;
-  B[7] = Scalar(0.001243584)*s2*t439 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t438
-      - Scalar(0.001243584)*c2*t440 - Scalar(5.8464e-05)*t205;
+  B[1] = Scalar(0.004704)*s2*t281 + Scalar(0.924226165)*t279 + Scalar(5.8464e-05)*t164
+      - Scalar(0.004704)*t85 - Scalar(0.013530225)*c2*t280;
+  B[2] = Scalar(0.004704)*c2*t314 + Scalar(0.924226165)*t313 + Scalar(4e-05)*t194
+      - Scalar(0.004704)*t85 - Scalar(4e-05)*s2*t315;
+  B[3] = Scalar(0.004704)*c2*t342 + Scalar(0.924226165)*t341 - Scalar(0.004704)*t85
+      - Scalar(4e-05)*s2*t343 - Scalar(5.8464e-05)*t205;
+  B[4] = Scalar(0.004704)*c2*t355 + Scalar(0.924226165)*t82 - Scalar(0.004704)*t85
+      - Scalar(4e-05)*s2*t356;
+  B[5] = Scalar(0.00256864)*s2*t369 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t367
+      + Scalar(5.8464e-05)*t164 - Scalar(0.000233856)*c2*t368;
+  B[6] = Scalar(0.0019)*s2*t407 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t405
+      + Scalar(4e-05)*t194 - Scalar(0.0004)*c2*t406;
+  B[7] = Scalar(0.001243584)*s2*t440 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t438
+      - Scalar(0.001243584)*c2*t439 - Scalar(5.8464e-05)*t205;
   B[8] = Scalar(0.00064216)*s2*t454 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t145
       - Scalar(5.8464e-05)*c2*t453;
-  B[9] = Scalar(0.004704)*s2*t464 + Scalar(4e-05)*t194 + Scalar(5.8464e-05)*t164
-      - Scalar(0.0061788125)*t465 - Scalar(5.8464e-05)*c2*t463;
-  B[10] = Scalar(5.8464e-05)*s2*t474 + Scalar(5.8464e-05)*t164 - Scalar(0.0061788125)*t475
-      - Scalar(5.8464e-05)*c2*t473 - Scalar(5.8464e-05)*t205;
+  B[9] = Scalar(0.004704)*s2*t465 + Scalar(4e-05)*t194 + Scalar(5.8464e-05)*t164
+      - Scalar(0.0061788125)*t463 - Scalar(5.8464e-05)*c2*t464;
+  B[10] = Scalar(5.8464e-05)*s2*t475 + Scalar(5.8464e-05)*t164 - Scalar(0.0061788125)*t473
+      - Scalar(5.8464e-05)*c2*t474 - Scalar(5.8464e-05)*t205;
   B[11] = Scalar(0.004704)*s2*t484 + Scalar(5.8464e-05)*t164 - Scalar(0.0061788125)*t161
       - Scalar(5.8464e-05)*c2*t483;
-  B[12] = Scalar(0.00070128)*t504 + Scalar(0.00088432)*s2*t503 + Scalar(4e-05)*t194
-      - Scalar(0.00044)*c2*t505 - Scalar(5.8464e-05)*t205;
+  B[12] = Scalar(0.00070128)*t503 + Scalar(0.00088432)*s2*t505 + Scalar(4e-05)*t194
+      - Scalar(0.00044)*c2*t504 - Scalar(5.8464e-05)*t205;
   B[13] = Scalar(0.00070128)*t191 + Scalar(4e-05)*t194 + Scalar(5.8464e-05)*c2*t516
       - Scalar(4e-05)*s2*t517;
-  B[14] = Scalar(0.00070128)*t200 + Scalar(5.8464e-05)*c2*t525 - Scalar(4e-05)*s2*t524
+  B[14] = Scalar(0.00070128)*t200 + Scalar(5.8464e-05)*c2*t524 - Scalar(4e-05)*s2*t525
       - Scalar(5.8464e-05)*t205;
   B[15] = Scalar(0.0070992)*c2*t207 + Scalar(0.0106736385)*t257 + Scalar(0.372123081)*t259
       - Scalar(0.00024216)*t142 - Scalar(0.0070992)*t3 - Scalar(0.0070992)*t79
@@ -2337,22 +2469,40 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   B[89] = Scalar(0);
 }
 
-// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 329 mul, 180 add, 0 div, 10 sin/cos, 0 sqrt.
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// 1329 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_centrifugal(const Scalar* q, Scalar* C) {
+void craig_coriolis(const Scalar* q, Scalar* B) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  craig_coriolis(x, B);
+}
+
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// From a precomputed State (see make_state): 329 mul, 180 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -2371,9 +2521,9 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   // Link 5, outward
   const Scalar t13 = c5*t8 + s5*t1;
   const Scalar t14 = c5*t1 - s5*t8;
-  const Scalar t15 = Scalar(0.2156545832371277)*s4*t7 + c4*t12;
-  const Scalar t16 = (t0*t0);
-  const Scalar t17 = Scalar(0.9969983837450935)*t5 + t16 - Scalar(0.04687139228815516)*t10;
+  const Scalar t15 = (t0*t0);
+  const Scalar t16 = Scalar(0.9969983837450935)*t5 + t15 - Scalar(0.04687139228815516)*t10;
+  const Scalar t17 = Scalar(0.2156545832371277)*s4*t7 + c4*t12;
   const Scalar t18 = t13*t14;
   const Scalar t19 = t18;
   const Scalar t20 = (t13*t13) + (t9*t9);
@@ -2381,7 +2531,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t22 = t21;
   const Scalar t23 = c4*t7 - Scalar(4.637044967880086)*s4*t12;
   const Scalar t24 = t13*t9;
-  const Scalar t25 = c5*t15 - s5*t17;
+  const Scalar t25 = c5*t17 - s5*t16;
   // Link 6, outward
   const Scalar t26 = c6*t9 + s6*t13;
   const Scalar t27 = t14*t26;
@@ -2400,7 +2550,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t38 = c4*t22 - s4*t32;
   // Link 3, inward
   const Scalar t39 = Scalar(0.003341862043757506)*t37 + t10 - Scalar(0.029444357416787054)*t11;
-  const Scalar t40 = Scalar(0.003341862043757506)*t33 + t16 - Scalar(0.029444357416787054)*t10;
+  const Scalar t40 = Scalar(0.003341862043757506)*t33 + t15 - Scalar(0.029444357416787054)*t10;
   const Scalar t41 = Scalar(117.6)*t11 + Scalar(2012.291325)*t7 + c4*t34 - Scalar(31.1832)*t38
       - s4*t35;
   const Scalar t42 = Scalar(0.5038318452380952)*t7 + t10 - Scalar(0.012428571428571428)*t38
@@ -2408,16 +2558,16 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t43 = Scalar(0.0037475505658168956)*c4*t35 + Scalar(0.0037475505658168956)*s4*t34
       + t11 - Scalar(0.005477419906997975)*t33 - Scalar(0.11686061880398142)*t37
       - Scalar(1.0265407620840823)*t5 - Scalar(28.066813767395253)*t10
-      - Scalar(34.863751568876914)*t4 - t16;
+      - Scalar(34.863751568876914)*t4 - t15;
   const Scalar t44 = c3*t39 + s3*t40;
   const Scalar t45 = c3*t40 - s3*t39;
   // Link 2, inward
-  const Scalar t46 = Scalar(0.22705165731809812)*t44 + t2 - Scalar(0.027505605189180073)*t3;
-  const Scalar t47 = Scalar(0.22705165731809812)*t45 + t3 - Scalar(0.027505605189180073)*t6;
-  const Scalar t48 = Scalar(0.008503401360544218)*s3*t41 + Scalar(17.111320790816325)*t44
+  const Scalar t46 = Scalar(0.22705165731809812)*t45 + t3 - Scalar(0.027505605189180073)*t6;
+  const Scalar t47 = Scalar(0.22705165731809812)*t44 + t2 - Scalar(0.027505605189180073)*t3;
+  const Scalar t48 = c2*t47 + s2*t46;
+  const Scalar t49 = Scalar(0.008503401360544218)*s3*t41 + Scalar(17.111320790816325)*t44
       + Scalar(196.47665072278912) - Scalar(0.2643673469387755)*t38 - Scalar(0.3551020408163265)*t3
       - Scalar(49.72607695578231)*t6 - c3*t42;
-  const Scalar t49 = c2*t46 + s2*t47;
   const Scalar t50 = Scalar(635.535) - Scalar(117.6)*s3*t42 - Scalar(2012.291325)*t45
       - Scalar(41.76)*t2 - Scalar(5847.78665)*t3 - c3*t41;
   // Link 4, outward
@@ -2489,9 +2639,9 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t98 = Scalar(0.051479591836734694)*s4*t93 + Scalar(0.13651360544217686)*c4*t94
       + Scalar(0.26516326530612244)*t78 + Scalar(1);
   // Link 2, inward
-  const Scalar t99 = c3*t96 - Scalar(21.27093596059113)*t78 - Scalar(40.53819444444444)*t84
+  const Scalar t99 = t86 - Scalar(33.962364532019706)*t87;
+  const Scalar t100 = c3*t96 - Scalar(21.27093596059113)*t78 - Scalar(40.53819444444444)*t84
       - Scalar(80.45977011494253)*s3*t98;
-  const Scalar t100 = t86 - Scalar(33.962364532019706)*t87;
   const Scalar t101 = Scalar(0.012428571428571428)*s3*t96 + c3*t98 - Scalar(17.111320790816325)*t85;
   // Link 5, outward
   const Scalar t102 = c5*s5;
@@ -2518,8 +2668,8 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t118 = c3*t113 + s3*t110;
   const Scalar t119 = c3*t110 - s3*t113;
   // Link 2, inward
-  const Scalar t120 = Scalar(31.0896)*t114 + Scalar(6.7248)*t118 + c3*t116 + s3*t115;
-  const Scalar t121 = c2*t118 + s2*t119;
+  const Scalar t120 = c2*t118 + s2*t119;
+  const Scalar t121 = Scalar(31.0896)*t114 + Scalar(6.7248)*t118 + c3*t116 + s3*t115;
   const Scalar t122 = Scalar(6.7248)*t119 + c3*t115 - s3*t116;
   // Link 4, inward
   const Scalar t123 = c4*s5;
@@ -2528,17 +2678,17 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t125 = c3*t123 + c5*s3;
   const Scalar t126 = c3*c5 - s3*t123;
   // Link 2, inward
-  const Scalar t127 = c3*t53;
-  const Scalar t128 = s3*t53;
-  const Scalar t129 = Scalar(0.04687139228815516)*t128 + Scalar(0.2156545832371277)*t126 + t127;
-  const Scalar t130 = c2*t125 + s2*t126;
-  const Scalar t131 = t127 - Scalar(21.27093596059113)*t53 - Scalar(21.334975369458128)*t128
+  const Scalar t127 = c2*t125 + s2*t126;
+  const Scalar t128 = c3*t53;
+  const Scalar t129 = s3*t53;
+  const Scalar t130 = t128 - Scalar(21.27093596059113)*t53 - Scalar(21.334975369458128)*t129
       - Scalar(4.600985221674877)*t125;
-  C[0] = Scalar(0.924226165)*t49 + Scalar(4e-05)*s2*t50 - Scalar(0.004704)*c2*t48;
+  const Scalar t131 = Scalar(0.04687139228815516)*t129 + Scalar(0.2156545832371277)*t126 + t128;
+  C[0] = Scalar(0.924226165)*t48 + Scalar(4e-05)*s2*t50 - Scalar(0.004704)*c2*t49;
   C[1] = Scalar(0.00064216)*s2*t90 + Scalar(0.924226165)*t88 - Scalar(0.0004)*c2*t89;
-  C[2] = Scalar(0.004704)*s2*t101 - Scalar(0.0061788125)*t100 - Scalar(5.8464e-05)*c2*t99;
-  C[3] = Scalar(0.00070128)*t121 - Scalar(4e-05)*c2*t120 - Scalar(4e-05)*s2*t122;
-  C[4] = Scalar(0.00070128)*t130 + Scalar(5.8464e-05)*c2*t131 - Scalar(0.001247328)*s2*t129;
+  C[2] = Scalar(0.004704)*s2*t101 - Scalar(0.0061788125)*t99 - Scalar(5.8464e-05)*c2*t100;
+  C[3] = Scalar(0.00070128)*t120 - Scalar(4e-05)*c2*t121 - Scalar(4e-05)*s2*t122;
+  C[4] = Scalar(0.00070128)*t127 + Scalar(5.8464e-05)*c2*t130 - Scalar(0.001247328)*s2*t131;
   C[5] = Scalar(0);
   C[6] = Scalar(0.0070992)*t2 + Scalar(0.0106736385)*t43 + Scalar(0.372123081)*t45
       + Scalar(1.601861202)*t3 - Scalar(0.0070992)*t6;
@@ -2573,22 +2723,40 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   C[35] = Scalar(0);
 }
 
-// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 501 mul, 295 add, 6 div, 10 sin/cos, 0 sqrt.
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// 329 mul, 180 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+void craig_centrifugal(const Scalar* q, Scalar* C) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  craig_centrifugal(x, C);
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// From a precomputed State (see make_state): 501 mul, 295 add, 6 div, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -2626,14 +2794,14 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t22 = c3*t13 + s3*t16;
   const Scalar t23 = Scalar(0.11349753694581281)*t17 + Scalar(33.962364532019706)*t0 - t1;
   // Link 2, inward
-  const Scalar t24 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
+  const Scalar t24 = c2*t21 - s2*t22;
+  const Scalar t25 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
       - Scalar(33.962364532019706)*s3*t18 - t23;
-  const Scalar t25 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
+  const Scalar t26 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
       - Scalar(1.5434027777777777)*s3*t19 - Scalar(52.41760775862069)*c3*t18;
-  const Scalar t26 = c2*t21 - s2*t22;
   // Link 1, inward
-  const Scalar t27 = Scalar(1) - Scalar(0.00022238273155469925)*t26
-      - Scalar(0.0022512255986954157)*s2*t25 - Scalar(0.003474547842430945)*c2*t24;
+  const Scalar t27 = Scalar(1) - Scalar(0.00022238273155469925)*t24
+      - Scalar(0.0022512255986954157)*s2*t26 - Scalar(0.003474547842430945)*c2*t25;
   // Link 5, outward
   const Scalar t28 = c5*s4;
   const Scalar t29 = Scalar(1.0030106530801297)*c4 + c4*s3;
@@ -2677,17 +2845,17 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t57 = qd[1] + qd[2];
   const Scalar t58 = c3*t49 + qd[2]*t56 - s3*t51;
   const Scalar t59 = c3*t51 + qd[2]*t55 + s3*t49;
-  const Scalar t60 = (qd[1]*qd[1]);
-  const Scalar t61 = (t47*t47);
-  const Scalar t62 = Scalar(0.21630384437239464)*t51 + Scalar(22.71885132005558)*s2 + t60 + t61
+  const Scalar t60 = t46*t47;
+  const Scalar t61 = Scalar(0.009520897043832823)*t49 + c2 - Scalar(0.009520897043832823)*t48
+      - Scalar(0.04401630988786952)*t60;
+  const Scalar t62 = (qd[1]*qd[1]);
+  const Scalar t63 = (t47*t47);
+  const Scalar t64 = Scalar(0.21630384437239464)*t51 + Scalar(22.71885132005558)*s2 + t62 + t63
       - Scalar(0.21630384437239464)*t50;
-  const Scalar t63 = t46*t47;
-  const Scalar t64 = Scalar(0.009520897043832823)*t49 + c2 - Scalar(0.009520897043832823)*t48
-      - Scalar(0.04401630988786952)*t63;
-  const Scalar t65 = Scalar(22.71885132005558)*s3*t64 + c3*t62;
-  const Scalar t66 = c3*t64 - Scalar(0.04401630988786952)*s3*t62;
+  const Scalar t65 = Scalar(22.71885132005558)*s3*t61 + c3*t64;
+  const Scalar t66 = c3*t61 - Scalar(0.04401630988786952)*s3*t64;
   const Scalar t67 = (t46*t46);
-  const Scalar t68 = Scalar(0.563918480778138)*t52 + t50 + t51 - Scalar(0.21630384437239464)*t61
+  const Scalar t68 = Scalar(0.563918480778138)*t52 + t50 + t51 - Scalar(0.21630384437239464)*t63
       - Scalar(0.21630384437239464)*t67;
   // Link 4, outward
   const Scalar t69 = c4*t55 - s4*t57;
@@ -2708,16 +2876,16 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t82 = c5*t71 - s5*t69;
   const Scalar t83 = qd[4] + t70;
   const Scalar t84 = c5*t72 + qd[4]*t82 - s5*t59;
-  const Scalar t85 = c4*t77 - s4*t80;
-  const Scalar t86 = (t55*t55);
-  const Scalar t87 = t75 + t86 - Scalar(0.04687139228815516)*t74 - Scalar(22.650658046640498)*t66;
+  const Scalar t85 = (t55*t55);
+  const Scalar t86 = t75 + t85 - Scalar(0.04687139228815516)*t74 - Scalar(22.650658046640498)*t66;
+  const Scalar t87 = c4*t77 - s4*t80;
   const Scalar t88 = t81*t82;
   const Scalar t89 = t73 - t88;
   const Scalar t90 = (t81*t81) + (t83*t83);
   const Scalar t91 = t82*t83;
   const Scalar t92 = t84 + t91;
   const Scalar t93 = c4*t80 + s4*t77;
-  const Scalar t94 = Scalar(0.04687139228815516)*c5*t85 - s5*t87;
+  const Scalar t94 = Scalar(0.04687139228815516)*c5*t87 - s5*t86;
   // Link 6, outward
   const Scalar t95 = qd[5] + t82;
   const Scalar t96 = c6*t83 + s6*t81;
@@ -2741,7 +2909,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   // Link 3, inward
   const Scalar t111 = t74 - Scalar(0.003341862043757506)*t109 - Scalar(0.029444357416787054)*t75
       - Scalar(0.029444357416787054)*t76;
-  const Scalar t112 = Scalar(0.003341862043757506)*t105 + t75 + t86
+  const Scalar t112 = Scalar(0.003341862043757506)*t105 + t75 + t85
       - Scalar(0.029444357416787054)*t74;
   const Scalar t113 = Scalar(0.008503401360544218)*c4*t106 + Scalar(79.10779783163265)*t68 + t76
       - Scalar(0.26516326530612244)*t110 - Scalar(0.2763605442176871)*s4*t107
@@ -2753,24 +2921,24 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t115 = Scalar(0.008503401360544218)*s4*t106 + Scalar(0.26516326530612244)*t109
       + Scalar(0.2763605442176871)*c4*t107 + Scalar(2.2690558035714288)*t76
       + Scalar(52.918526785714285)*t66 + t59 - Scalar(0.012428571428571428)*t105
-      - Scalar(2.2690558035714288)*t86 - Scalar(63.68516666666667)*t74
+      - Scalar(2.2690558035714288)*t85 - Scalar(63.68516666666667)*t74
       - Scalar(79.10779783163265)*t65 - t78;
   const Scalar t116 = c3*t111 + s3*t112;
   const Scalar t117 = c3*t112 - s3*t111;
   const Scalar t118 = Scalar(0.11349753694581281)*t110 + Scalar(33.962364532019706)*t58
       + Scalar(33.962364532019706)*t79 + t59 + t78;
   // Link 2, inward
-  const Scalar t119 = t60 + t67 - Scalar(36.356226053639844)*t63 - Scalar(8.254741379310344)*t117;
-  const Scalar t120 = Scalar(0.22705165731809812)*t116 + t60 + t61
-      - Scalar(0.027505605189180073)*t63;
-  const Scalar t121 = Scalar(2.329278273809524)*t118 + c3*t114 - Scalar(1.5091836734693878)*t49
+  const Scalar t119 = t62 + t67 - Scalar(36.356226053639844)*t60 - Scalar(8.254741379310344)*t117;
+  const Scalar t120 = Scalar(0.22705165731809812)*t116 + t62 + t63
+      - Scalar(0.027505605189180073)*t60;
+  const Scalar t121 = c2*t120 - Scalar(0.027505605189180073)*s2*t119;
+  const Scalar t122 = Scalar(2.329278273809524)*t118 + c3*t114 - Scalar(1.5091836734693878)*t49
       - Scalar(17.111320790816325)*t116 - Scalar(196.47665072278912)*t52
       - Scalar(371.62287457482995)*t46*t53 - Scalar(49.72607695578231)*qd[1]*t54 - s3*t113;
-  const Scalar t122 = Scalar(17.111320790816325)*t117 + Scalar(340.5317181122449)*t49 + c3*t113
-      + s3*t114 - Scalar(0.3551020408163265)*t60 - Scalar(1.5091836734693878)*t50
+  const Scalar t123 = Scalar(17.111320790816325)*t117 + Scalar(340.5317181122449)*t49 + c3*t113
+      + s3*t114 - Scalar(0.3551020408163265)*t62 - Scalar(1.5091836734693878)*t50
       - Scalar(1.5091836734693878)*t51 - Scalar(371.62287457482995)*t47*t53
       - Scalar(5.404209183673469)*t52;
-  const Scalar t123 = c2*t120 - Scalar(0.027505605189180073)*s2*t119;
   // LDL^T factorisation of M
   const Scalar t124 = Scalar(1)/t27;
   const Scalar t125 = Scalar(0.02703717738200497)*t20 + Scalar(0.052359226979916636)*t22
@@ -2838,7 +3006,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
       - Scalar(2.582988398351864e-09)*(t169*t169)*t166;
   const Scalar t171 = Scalar(1)/t170;
   // Solve L D L^T qdd = tau - h
-  const Scalar t172 = Scalar(196.47665072278912)*t123 + c2*t121 - s2*t122;
+  const Scalar t172 = Scalar(196.47665072278912)*t121 + c2*t122 - s2*t123;
   const Scalar t173 = tau[0] - Scalar(0.004704)*t172;
   const Scalar t174 = Scalar(0.007141163400685967)*t50 + Scalar(0.03034994445291536)*t67
       + Scalar(159.1830385091084)*c2 + t49 - Scalar(0.007141163400685967)*t51
@@ -2868,6 +3036,26 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   qdd[3] = Scalar(625)*t182;
   qdd[4] = Scalar(1557.2443004858603)*t181;
   qdd[5] = Scalar(25000)*t180;
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// 501 mul, 295 add, 6 div, 10 sin/cos, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  forward_dynamics(x, qd, tau, qdd);
 }
 
 }  // namespace puma560_akb

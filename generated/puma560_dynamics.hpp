@@ -3,7 +3,7 @@
 //
 // Model file: puma560.yaml (sha256 cf17a75c09472f82e75c3958503a1d9a08da5041aeab4beca7020990fb6d68b0)
 // Degrees of freedom: 6. Equations: tau = M(q) qdd + V(q, qd) + G(q) + F(qd).
-// Conventions: joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
+// Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      203 mul, 162 add, 0 div, 10 sin/cos, 0 sqrt
@@ -18,7 +18,8 @@
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
-// autodiff types work.
+// autodiff types work. Each function of q also has an overload taking a State (the sin and cos
+// of every joint, from make_state) so that several terms at the same q share that work.
 #pragma once
 
 #include <cmath>
@@ -27,42 +28,87 @@ namespace puma560 {
 
 inline constexpr int dof = 6;
 
+// The per-configuration state: q and the cosine and sine of every revolute joint angle.
+template <class Scalar>
+struct State {
+  Scalar q[dof];
+  Scalar c[dof];
+  Scalar s[dof];
+};
 
+template <class Scalar>
+void make_state(const Scalar* q, State<Scalar>& x) {
+  using std::cos;
+  using std::sin;
+  x.q[0] = q[0];
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.q[1] = q[1];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.q[2] = q[2];
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.q[3] = q[3];
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.q[4] = q[4];
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.q[5] = q[5];
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+}
+
+template <class Scalar>
+void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau);
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau);
 template <class Scalar>
+void mass_matrix(const State<Scalar>& x, Scalar* M);
+template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M);
+template <class Scalar>
+void gravity(const State<Scalar>& x, Scalar* g);
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g);
 template <class Scalar>
+void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v);
+template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v);
+template <class Scalar>
+void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C);
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C);
 template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B);
+template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B);
+template <class Scalar>
+void craig_centrifugal(const State<Scalar>& x, Scalar* C);
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C);
 template <class Scalar>
 void friction(const Scalar* qd, Scalar* f);
 template <class Scalar>
+void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd);
+template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction included.
-// 203 mul, 162 add, 0 div, 10 sin/cos, 0 sqrt.
+// From a precomputed State (see make_state): 203 mul, 162 add, 0 div, 0 sqrt.
 template <class Scalar>
-void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
-  using std::cos;
-  using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -95,15 +141,15 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t24 = qd[3] + t9;
   const Scalar t25 = c4*t11 - qd[3]*t23 - s4*t13;
   const Scalar t26 = qdd[3] + t12;
-  const Scalar t27 = t8*t9;
-  const Scalar t28 = (t10*t10);
-  const Scalar t29 = (t9*t9);
-  const Scalar t30 = t27 - Scalar(0.04701250578971746)*t28 - Scalar(0.04701250578971746)*t29 - t13
-      - t18;
-  const Scalar t31 = t10*t8;
-  const Scalar t32 = t10*t9;
-  const Scalar t33 = Scalar(0.04701250578971746)*t31 + t11 + t21 + t32
+  const Scalar t27 = t10*t8;
+  const Scalar t28 = t10*t9;
+  const Scalar t29 = Scalar(0.04701250578971746)*t27 + t11 + t21 + t28
       - Scalar(0.04701250578971746)*t12;
+  const Scalar t30 = t8*t9;
+  const Scalar t31 = (t10*t10);
+  const Scalar t32 = (t9*t9);
+  const Scalar t33 = t30 - Scalar(0.04701250578971746)*t31 - Scalar(0.04701250578971746)*t32 - t13
+      - t18;
   // Link 5, outward
   const Scalar t34 = c5*t22 + s5*t24;
   const Scalar t35 = c5*t24 - s5*t22;
@@ -111,16 +157,16 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t37 = c5*t25 + qd[4]*t35 + s5*t26;
   const Scalar t38 = c4*t13 + qd[3]*t22 + s4*t11;
   const Scalar t39 = qdd[4] + t38;
-  const Scalar t40 = c4*t30 - s4*t33;
+  const Scalar t40 = c4*t33 - s4*t29;
   const Scalar t41 = (t8*t8);
-  const Scalar t42 = t28 + t41 - Scalar(0.04701250578971746)*t13 - Scalar(0.04701250578971746)*t27
+  const Scalar t42 = t31 + t41 - Scalar(0.04701250578971746)*t13 - Scalar(0.04701250578971746)*t30
       - t19;
   const Scalar t43 = t34*t35;
   const Scalar t44 = t43 - t39;
   const Scalar t45 = (t34*t34) + (t36*t36);
   const Scalar t46 = t35*t36;
   const Scalar t47 = t37 + t46;
-  const Scalar t48 = c4*t33 + s4*t30;
+  const Scalar t48 = c4*t29 + s4*t33;
   const Scalar t49 = c5*t40 - s5*t42;
   // Link 6, outward
   const Scalar t50 = qd[5] + t35;
@@ -142,29 +188,29 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t64 = c4*t59 + s4*t47;
   const Scalar t65 = c4*t47 - s4*t59;
   // Link 3, inward
-  const Scalar t66 = Scalar(0.0032311265187977517)*t64 + t27 - Scalar(0.028468692852254496)*t28
-      - Scalar(0.028468692852254496)*t29 - t13;
-  const Scalar t67 = Scalar(0.0032311265187977517)*t60 + t28 + t41
-      - Scalar(0.028468692852254496)*t13 - Scalar(0.028468692852254496)*t27;
-  const Scalar t68 = Scalar(0.008443093549476529)*c4*t61 + Scalar(2.379516843971631)*t12 + t29
+  const Scalar t66 = Scalar(0.0032311265187977517)*t64 + t30 - Scalar(0.028468692852254496)*t31
+      - Scalar(0.028468692852254496)*t32 - t13;
+  const Scalar t67 = Scalar(0.0032311265187977517)*t60 + t31 + t41
+      - Scalar(0.028468692852254496)*t13 - Scalar(0.028468692852254496)*t30;
+  const Scalar t68 = Scalar(0.008443093549476529)*c4*t61 + Scalar(2.379516843971631)*t12 + t32
       - Scalar(0.26249240121580547)*t65 - Scalar(0.27440054035798717)*s4*t62
-      - Scalar(2.379516843971631)*t31 - Scalar(68.62543175869638)*t11
-      - Scalar(75.70290241894631)*t32 - Scalar(81.2386638804458)*t21 - t28;
-  const Scalar t69 = t27 - Scalar(0.012340425531914894)*t65 - Scalar(0.08443093549476528)*t63
+      - Scalar(2.379516843971631)*t27 - Scalar(68.62543175869638)*t11
+      - Scalar(75.70290241894631)*t28 - Scalar(81.2386638804458)*t21 - t31;
+  const Scalar t69 = t30 - Scalar(0.012340425531914894)*t65 - Scalar(0.08443093549476528)*t63
       - Scalar(2.3127585697399526)*t21 - Scalar(2.379516843971631)*t11
-      - Scalar(2.379516843971631)*t32 - Scalar(7.077470660249916)*t31 - t13;
+      - Scalar(2.379516843971631)*t28 - Scalar(7.077470660249916)*t27 - t13;
   const Scalar t70 = Scalar(0.008443093549476529)*s4*t61 + Scalar(0.27440054035798717)*c4*t62
-      + Scalar(2.3127585697399526)*t19 + Scalar(2.379516843971631)*t29
+      + Scalar(2.3127585697399526)*t19 + Scalar(2.379516843971631)*t32
       + Scalar(75.70290241894631)*t13 + Scalar(81.2386638804458)*t18
       - Scalar(0.012340425531914894)*t60 - Scalar(0.26249240121580547)*t64
-      - Scalar(2.379516843971631)*t41 - Scalar(68.62543175869638)*t27 - t12 - t31;
+      - Scalar(2.379516843971631)*t41 - Scalar(68.62543175869638)*t30 - t12 - t27;
   const Scalar t71 = c3*t67 - s3*t66;
-  const Scalar t72 = c3*t66 + s3*t67;
-  const Scalar t73 = Scalar(0.11349753694581281)*t65 + Scalar(35.12630541871921)*t11
-      + Scalar(35.12630541871921)*t32 + t31 - t12;
+  const Scalar t72 = Scalar(0.11349753694581281)*t65 + Scalar(35.12630541871921)*t11
+      + Scalar(35.12630541871921)*t28 + t27 - t12;
+  const Scalar t73 = c3*t66 + s3*t67;
   // Link 2, inward
-  const Scalar t74 = Scalar(28.230341628672747)*t72 + c3*t69 - Scalar(1.4984802431610942)*t3
-      - Scalar(145.7259674729821)*qd[1]*t7 - Scalar(2.3127585697399526)*t73
+  const Scalar t74 = Scalar(28.230341628672747)*t73 + c3*t69 - Scalar(1.4984802431610942)*t3
+      - Scalar(145.7259674729821)*qd[1]*t7 - Scalar(2.3127585697399526)*t72
       - Scalar(368.98725135089495)*t0*t6 - Scalar(5.013297872340425)*qdd[1] - s3*t68;
   const Scalar t75 = Scalar(1.4984802431610942)*t5 + Scalar(145.7259674729821)*qdd[1]
       + Scalar(338.1165995440729)*t3 + c3*t68 + s3*t69 - Scalar(1.4984802431610942)*t4
@@ -189,20 +235,38 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   tau[5] += f[5];
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// 140 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
+// tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction included.
+// 203 mul, 162 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void mass_matrix(const Scalar* q, Scalar* M) {
+void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  inverse_dynamics(x, qd, qdd, tau);
+}
+
+// M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
+// From a precomputed State (see make_state): 140 mul, 80 add, 0 div, 0 sqrt.
+template <class Scalar>
+void mass_matrix(const State<Scalar>& x, Scalar* M) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -312,20 +376,36 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   M[29] = M[34];
 }
 
-// G(q), the gravity torques: tau at qd = qdd = 0.
-// 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
+// 140 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void gravity(const Scalar* q, Scalar* g) {
+void mass_matrix(const Scalar* q, Scalar* M) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  mass_matrix(x, M);
+}
+
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// From a precomputed State (see make_state): 30 mul, 12 add, 0 div, 0 sqrt.
+template <class Scalar>
+void gravity(const State<Scalar>& x, Scalar* g) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -340,9 +420,9 @@ void gravity(const Scalar* q, Scalar* g) {
   // Link 3, inward
   const Scalar t7 = Scalar(309.4895833333333)*t0 + c4*t3 + s4*t4 - Scalar(8.81076388888889)*t1;
   // Link 2, inward
-  const Scalar t8 = c3*t6 - s3*t5;
-  const Scalar t9 = c3*t5 + s3*t6;
-  g[0] = Scalar(0.0282528)*c2*t9 + Scalar(0.0282528)*s2*t8;
+  const Scalar t8 = c3*t5 + s3*t6;
+  const Scalar t9 = c3*t6 - s3*t5;
+  g[0] = Scalar(0.0282528)*c2*t8 + Scalar(0.0282528)*s2*t9;
   g[1] = Scalar(37.2347379)*c2 - Scalar(0.0282528)*t7 - Scalar(1.024164)*s2;
   g[2] = -Scalar(0.0282528)*t7;
   g[3] = Scalar(0.0282528)*t5;
@@ -350,22 +430,38 @@ void gravity(const Scalar* q, Scalar* g) {
   g[5] = Scalar(0);
 }
 
-// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 184 mul, 129 add, 0 div, 10 sin/cos, 0 sqrt.
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
+void gravity(const Scalar* q, Scalar* g) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  gravity(x, g);
+}
+
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// From a precomputed State (see make_state): 184 mul, 129 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -395,28 +491,28 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t23 = qd[3] + t9;
   const Scalar t24 = c4*t11 - qd[3]*t22;
   const Scalar t25 = qd[3]*t21 + s4*t11;
-  const Scalar t26 = t8*t9;
-  const Scalar t27 = (t10*t10);
-  const Scalar t28 = (t9*t9);
-  const Scalar t29 = t26 - Scalar(0.04701250578971746)*t27 - Scalar(0.04701250578971746)*t28 - t17;
-  const Scalar t30 = t10*t8;
-  const Scalar t31 = t10*t9;
-  const Scalar t32 = Scalar(0.04701250578971746)*t12 + Scalar(0.04701250578971746)*t30 + t11 + t20
-      + t31;
+  const Scalar t26 = t10*t8;
+  const Scalar t27 = t10*t9;
+  const Scalar t28 = Scalar(0.04701250578971746)*t12 + Scalar(0.04701250578971746)*t26 + t11 + t20
+      + t27;
+  const Scalar t29 = t8*t9;
+  const Scalar t30 = (t10*t10);
+  const Scalar t31 = (t9*t9);
+  const Scalar t32 = t29 - Scalar(0.04701250578971746)*t30 - Scalar(0.04701250578971746)*t31 - t17;
   // Link 5, outward
   const Scalar t33 = c5*t21 + s5*t23;
   const Scalar t34 = c5*t23 - s5*t21;
   const Scalar t35 = qd[4] + t22;
   const Scalar t36 = c5*t24 + qd[4]*t34 - s5*t12;
-  const Scalar t37 = c4*t29 - s4*t32;
+  const Scalar t37 = c4*t32 - s4*t28;
   const Scalar t38 = (t8*t8);
-  const Scalar t39 = t27 + t38 - Scalar(0.04701250578971746)*t26 - t18;
+  const Scalar t39 = t30 + t38 - Scalar(0.04701250578971746)*t29 - t18;
   const Scalar t40 = t33*t34;
   const Scalar t41 = t25 - t40;
   const Scalar t42 = (t33*t33) + (t35*t35);
   const Scalar t43 = t34*t35;
   const Scalar t44 = t36 + t43;
-  const Scalar t45 = c4*t32 + s4*t29;
+  const Scalar t45 = c4*t28 + s4*t32;
   const Scalar t46 = c5*t37 - s5*t39;
   // Link 6, outward
   const Scalar t47 = qd[5] + t34;
@@ -438,25 +534,25 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t61 = c4*t56 - s4*t44;
   const Scalar t62 = c4*t44 + s4*t56;
   // Link 3, inward
-  const Scalar t63 = t26 - Scalar(0.0032311265187977517)*t61 - Scalar(0.028468692852254496)*t27
-      - Scalar(0.028468692852254496)*t28;
-  const Scalar t64 = Scalar(0.0032311265187977517)*t57 + t27 + t38
-      - Scalar(0.028468692852254496)*t26;
-  const Scalar t65 = Scalar(0.008443093549476529)*c4*t58 + t28 - Scalar(0.26249240121580547)*t62
+  const Scalar t63 = t29 - Scalar(0.0032311265187977517)*t61 - Scalar(0.028468692852254496)*t30
+      - Scalar(0.028468692852254496)*t31;
+  const Scalar t64 = Scalar(0.0032311265187977517)*t57 + t30 + t38
+      - Scalar(0.028468692852254496)*t29;
+  const Scalar t65 = Scalar(0.008443093549476529)*c4*t58 + t31 - Scalar(0.26249240121580547)*t62
       - Scalar(0.27440054035798717)*s4*t59 - Scalar(2.379516843971631)*t12
-      - Scalar(2.379516843971631)*t30 - Scalar(68.62543175869638)*t11
-      - Scalar(75.70290241894631)*t31 - Scalar(81.2386638804458)*t20 - t27;
-  const Scalar t66 = t26 - Scalar(0.012340425531914894)*t62 - Scalar(0.08443093549476528)*t60
+      - Scalar(2.379516843971631)*t26 - Scalar(68.62543175869638)*t11
+      - Scalar(75.70290241894631)*t27 - Scalar(81.2386638804458)*t20 - t30;
+  const Scalar t66 = t29 - Scalar(0.012340425531914894)*t62 - Scalar(0.08443093549476528)*t60
       - Scalar(2.3127585697399526)*t20 - Scalar(2.379516843971631)*t11
-      - Scalar(2.379516843971631)*t31 - Scalar(7.077470660249916)*t30;
+      - Scalar(2.379516843971631)*t27 - Scalar(7.077470660249916)*t26;
   const Scalar t67 = Scalar(0.008443093549476529)*s4*t58 + Scalar(0.26249240121580547)*t61
       + Scalar(0.27440054035798717)*c4*t59 + Scalar(2.3127585697399526)*t18
-      + Scalar(2.379516843971631)*t28 + Scalar(81.2386638804458)*t17 + t12
+      + Scalar(2.379516843971631)*t31 + Scalar(81.2386638804458)*t17 + t12
       - Scalar(0.012340425531914894)*t57 - Scalar(2.379516843971631)*t38
-      - Scalar(68.62543175869638)*t26 - t30;
+      - Scalar(68.62543175869638)*t29 - t26;
   const Scalar t68 = c3*t64 - s3*t63;
   const Scalar t69 = Scalar(0.11349753694581281)*t62 + Scalar(35.12630541871921)*t11
-      + Scalar(35.12630541871921)*t31 + t12 + t30;
+      + Scalar(35.12630541871921)*t27 + t12 + t26;
   const Scalar t70 = c3*t63 + s3*t64;
   // Link 2, inward
   const Scalar t71 = Scalar(28.230341628672747)*t70 + c3*t66 - Scalar(1.4984802431610942)*t3
@@ -475,935 +571,40 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   v[5] = -Scalar(4e-05)*t52;
 }
 
-// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// 1458 mul, 963 add, 0 div, 10 sin/cos, 0 sqrt.
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// 184 mul, 129 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
+void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
-  // Link 2, outward
-  const Scalar t0 = (c2*c2);
-  const Scalar t1 = c2*s2;
-  const Scalar t2 = Scalar(29.06788528904046)*t1 + t0;
-  const Scalar t3 = (s2*s2);
-  const Scalar t4 = Scalar(29.06788528904046)*t3 + t1;
-  const Scalar t5 = Scalar(225.6396779918864)*t1 + t0 - t3;
-  // Link 3, outward
-  const Scalar t6 = c2*s3 + c3*s2;
-  const Scalar t7 = c2*c3 - s2*s3;
-  const Scalar t8 = s3*t1;
-  const Scalar t9 = c3*t0 - t8;
-  const Scalar t10 = c3*t1;
-  const Scalar t11 = s3*t0 + t10;
-  const Scalar t12 = t0 + t3;
-  const Scalar t13 = t6*t7;
-  const Scalar t14 = (t7*t7);
-  const Scalar t15 = t13 - Scalar(0.028468692852254496)*t14;
-  const Scalar t16 = (t6*t6);
-  const Scalar t17 = t16 - Scalar(0.028468692852254496)*t13;
-  const Scalar t18 = Scalar(28.230341628672747)*t12 + t14;
-  const Scalar t19 = Scalar(0.8036809249408984)*t12 + t13;
-  const Scalar t20 = Scalar(28.8400697530488)*t13 + t16 - Scalar(0.9719446095114617)*t11
-      - Scalar(34.14082320377739)*t9 - t14;
-  // Link 4, outward
-  const Scalar t21 = c4*t6;
-  const Scalar t22 = t21;
-  const Scalar t23 = s4*t6;
-  const Scalar t24 = t23;
-  const Scalar t25 = t13 - Scalar(0.04701250578971746)*t14 - t9;
-  const Scalar t26 = c4*t12 - Scalar(2.8777074308563813)*s4*t25;
-  const Scalar t27 = t24*t7;
-  const Scalar t28 = t22*t7;
-  const Scalar t29 = t22*t24;
-  // Link 5, outward
-  const Scalar t30 = c5*t22;
-  const Scalar t31 = s5*t7;
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = c5*t7;
-  const Scalar t34 = s5*t22;
-  const Scalar t35 = t33 - t34;
-  const Scalar t36 = t16 - Scalar(0.04701250578971746)*t13 - t11;
-  const Scalar t37 = Scalar(0.34749884205650766)*s4*t12 + c4*t25;
-  const Scalar t38 = c5*t37 - s5*t36;
-  const Scalar t39 = t32*t35;
-  const Scalar t40 = t39;
-  const Scalar t41 = (t24*t24);
-  const Scalar t42 = (t32*t32);
-  const Scalar t43 = t41 + t42;
-  const Scalar t44 = t24*t35;
-  const Scalar t45 = t44;
-  const Scalar t46 = t44 - Scalar(0.6729537809891616)*t26;
-  const Scalar t47 = t24*t32;
-  const Scalar t48 = Scalar(5.1353815659068385)*t38 + t39;
-  // Link 6, outward
-  const Scalar t49 = c6*t32;
-  const Scalar t50 = s6*t24;
-  const Scalar t51 = t49 - t50;
-  const Scalar t52 = c6*t24;
-  const Scalar t53 = s6*t32;
-  const Scalar t54 = t52 + t53;
-  const Scalar t55 = t35*t54;
-  const Scalar t56 = t35*t51;
-  // Link 5, inward
-  const Scalar t57 = c6*t55 - Scalar(16.054)*t46 - s6*t56;
-  const Scalar t58 = c6*t56 + s6*t55 - Scalar(6.054)*t48;
-  const Scalar t59 = c5*t40;
-  const Scalar t60 = s5*t43 + t59;
-  const Scalar t61 = s5*t40;
-  const Scalar t62 = c5*t43 - t61;
-  // Link 4, inward
-  const Scalar t63 = s5*t47;
-  const Scalar t64 = Scalar(40)*t27 + c5*t57 - Scalar(10)*t63;
-  const Scalar t65 = Scalar(0.03076923076923077)*t58 + t28;
-  const Scalar t66 = c5*t47;
-  const Scalar t67 = Scalar(0.1)*s5*t57 + t66 - Scalar(0.75)*t29;
-  const Scalar t68 = c4*t60 + s4*t45;
-  const Scalar t69 = c4*t45 - s4*t60;
-  // Link 3, inward
-  const Scalar t70 = Scalar(0.0032311265187977517)*t68 + t15;
-  const Scalar t71 = Scalar(0.0032311265187977517)*t62 + t17;
-  const Scalar t72 = Scalar(0.008443093549476529)*c4*t64 + t18 - Scalar(0.26249240121580547)*t69
-      - Scalar(0.27440054035798717)*s4*t65;
-  const Scalar t73 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t67;
-  const Scalar t74 = Scalar(0.03076923076923077)*s4*t64 + c4*t65 - Scalar(0.04497230769230769)*t62
-      - Scalar(0.9566030769230769)*t68 - Scalar(8.671691538461538)*t20;
-  const Scalar t75 = c3*t70 + s3*t71;
-  const Scalar t76 = c3*t71 - s3*t70;
-  // Link 2, inward
-  const Scalar t77 = Scalar(0.18311922470137482)*t74 + t5 - Scalar(54.21403735632184)*t76;
-  const Scalar t78 = Scalar(5.013297872340425)*t2 + c3*t72 + s3*t73
-      - Scalar(28.230341628672747)*t76;
-  const Scalar t79 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t73
-      - Scalar(0.26249240121580547)*t69 - s3*t72;
-  const Scalar t80 = c2*t79 - s2*t78;
-  // Link 3, outward
-  const Scalar t81 = Scalar(0.028468692852254496)*s3 + c3;
-  // Link 4, outward
-  const Scalar t82 = c3*s4;
-  const Scalar t83 = Scalar(0.04701250578971746)*s4 + t82;
-  const Scalar t84 = c4*s4;
-  const Scalar t85 = t84;
-  // Link 5, outward
-  const Scalar t86 = c5*s4;
-  const Scalar t87 = t86;
-  const Scalar t88 = s4*s5;
-  const Scalar t89 = t88;
-  const Scalar t90 = c3*c4;
-  const Scalar t91 = Scalar(0.04701250578971746)*c4 + t90;
-  const Scalar t92 = s3*s5;
-  const Scalar t93 = c5*t91 + s5 - t92;
-  const Scalar t94 = t87*t89;
-  const Scalar t95 = t94;
-  const Scalar t96 = (c4*c4);
-  const Scalar t97 = (t87*t87);
-  const Scalar t98 = t96 + t97;
-  const Scalar t99 = c4*t89;
-  const Scalar t100 = t99;
-  const Scalar t101 = t99 - Scalar(1.936564096175408)*t83;
-  const Scalar t102 = c4*t87;
-  const Scalar t103 = Scalar(5.1353815659068385)*t93 + t94;
-  // Link 6, outward
-  const Scalar t104 = c4*s6;
-  const Scalar t105 = c6*t87;
-  const Scalar t106 = t104 + t105;
-  const Scalar t107 = c4*c6;
-  const Scalar t108 = s6*t87;
-  const Scalar t109 = t107 - t108;
-  const Scalar t110 = t109*t89;
-  const Scalar t111 = t106*t89;
-  // Link 6, inward
-  const Scalar t112 = c6*t110;
-  const Scalar t113 = s6*t111;
-  const Scalar t114 = t112 + t113;
-  const Scalar t115 = c6*t111;
-  const Scalar t116 = s6*t110;
-  const Scalar t117 = t115 - t116;
-  // Link 5, inward
-  const Scalar t118 = t101 - Scalar(0.062289772019434406)*t114;
-  const Scalar t119 = t103 - Scalar(0.16518004625041294)*t117;
-  const Scalar t120 = c5*t95;
-  const Scalar t121 = t120 - s5*t98;
-  const Scalar t122 = s5*t95;
-  const Scalar t123 = c5*t98 + t122;
-  const Scalar t124 = s5*t102;
-  const Scalar t125 = c5*t118 - Scalar(0.6228977201943441)*t124;
-  // Link 4, inward
-  const Scalar t126 = c5*t102;
-  const Scalar t127 = Scalar(1.6054)*s5*t118 + t126 - Scalar(0.75)*t85;
-  const Scalar t128 = c4*t121 - s4*t100;
-  const Scalar t129 = c4*t100 + s4*t121;
-  const Scalar t130 = t127 - Scalar(0.14616)*t129;
-  // Link 3, inward
-  const Scalar t131 = Scalar(0.11349753694581281)*t128 + Scalar(1);
-  const Scalar t132 = Scalar(0.0032311265187977517)*t123 + Scalar(1);
-  const Scalar t133 = Scalar(0.3771022798056559)*s4*t119 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t125;
-  const Scalar t134 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t119
-      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t125;
-  const Scalar t135 = c3*t131 - Scalar(35.12630541871921)*s3*t132;
-  const Scalar t136 = Scalar(0.028468692852254496)*s3*t131 + c3*t132;
-  const Scalar t137 = t134 - Scalar(1589.3471010901883)*t136;
-  // Link 2, inward
-  const Scalar t138 = Scalar(0.0018012740335003926)*t129 + Scalar(0.005515015195146345)*t135
-      + Scalar(1) - Scalar(0.0005793815402901268)*c3*t130 - Scalar(0.0009301391247817695)*s3*t133;
-  const Scalar t139 = Scalar(208.27218528092686)*t136 + Scalar(36.986109380839665) + c3*t133
-      - Scalar(0.6228977201943441)*s3*t130;
-  const Scalar t140 = c2*t138 - Scalar(0.0009301391247817695)*s2*t139;
-  // Link 5, outward
-  const Scalar t141 = c4*c5;
-  const Scalar t142 = Scalar(21.27093596059113)*s5 + t141;
-  const Scalar t143 = t99 - Scalar(0.09104273078360534)*s4;
-  const Scalar t144 = Scalar(0.24142715559960357)*t142 + t94;
-  // Link 5, inward
-  const Scalar t145 = t114 - Scalar(16.054)*t143;
-  const Scalar t146 = t117 - Scalar(6.054)*t144;
-  const Scalar t147 = Scalar(10)*t124 + c5*t145;
-  // Link 4, inward
-  const Scalar t148 = t126 - Scalar(0.1)*s5*t145 - Scalar(0.75)*t85;
-  const Scalar t149 = t129 - Scalar(6.841817186644773)*t148;
-  const Scalar t150 = Scalar(1.4616)*t123 + c4*t146 - Scalar(31.0896)*t128 - s4*t147;
-  // Link 3, inward
-  const Scalar t151 = Scalar(118.44) + Scalar(31.0896)*t129 - c4*t147 - s4*t146;
-  const Scalar t152 = Scalar(0.00010392949792849543)*t150 + t136;
-  // Link 2, inward
-  const Scalar t153 = Scalar(0.6841817186644773)*c3*t151 + Scalar(2287.6311319786537)*t136
-      + s3*t149;
-  const Scalar t154 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t149
-      - Scalar(0.6841817186644773)*s3*t151;
-  const Scalar t155 = c2*t154 - s2*t153;
-  // Link 5, outward
-  const Scalar t156 = c5*s5;
-  const Scalar t157 = t156;
-  const Scalar t158 = (s5*s5);
-  const Scalar t159 = t158;
-  // Link 6, outward
-  const Scalar t160 = c6*s5;
-  const Scalar t161 = t160;
-  const Scalar t162 = s5*s6;
-  const Scalar t163 = t162;
-  const Scalar t164 = c5*t163;
-  const Scalar t165 = c5*t161;
-  // Link 6, inward
-  const Scalar t166 = c6*t164 - s6*t165;
-  // Link 5, inward
-  const Scalar t167 = c6*t165 + s6*t164 - Scalar(6.054)*t157;
-  const Scalar t168 = c5*t157;
-  const Scalar t169 = s5*t159 + t168;
-  const Scalar t170 = s5*t157;
-  const Scalar t171 = c5*t159 - t170;
-  const Scalar t172 = c5*t166;
-  const Scalar t173 = s5*t166;
-  // Link 4, inward
-  const Scalar t174 = c4*t169;
-  const Scalar t175 = s4*t169;
-  const Scalar t176 = Scalar(31.0896)*t175 + c4*t172 - s4*t167;
-  const Scalar t177 = t173 - Scalar(1.4616)*t175;
-  const Scalar t178 = c4*t167 + s4*t172 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
-  // Link 3, inward
-  const Scalar t179 = c3*t174 + s3*t171;
-  const Scalar t180 = c3*t171 - s3*t174;
-  const Scalar t181 = t178 - Scalar(31.0896)*t180;
-  // Link 2, inward
-  const Scalar t182 = c3*t177 + s3*t176 - Scalar(10.8036)*t179 - Scalar(31.0896)*t175;
-  const Scalar t183 = c3*t176 - Scalar(10.8036)*t180 - s3*t177;
-  const Scalar t184 = c2*t182 + s2*t183;
-  // Link 4, inward
-  const Scalar t185 = c4*s5;
-  const Scalar t186 = Scalar(21.27093596059113)*t185 + c5;
-  // Link 3, inward
-  const Scalar t187 = c3*t185 + c5*s3;
-  const Scalar t188 = c3*c5 - s3*t185;
-  const Scalar t189 = Scalar(0.04701250578971746)*t186 + t188;
-  // Link 2, inward
-  const Scalar t190 = c3*t89;
-  const Scalar t191 = s3*t89;
-  const Scalar t192 = Scalar(21.27093596059113)*t190 + t191 - Scalar(7.391625615763547)*t188;
-  const Scalar t193 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + t190
-      - Scalar(21.27093596059113)*t191;
-  const Scalar t194 = c2*t193 - s2*t192;
-  // Link 2, outward
-  const Scalar t195 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
-  const Scalar t196 = Scalar(0.01028286357706917)*c2 + Scalar(1) + Scalar(2.3202220263643847)*s2;
-  // Link 3, outward
-  const Scalar t197 = Scalar(1) + t0;
-  const Scalar t198 = t8 - c3*t197;
-  const Scalar t199 = s3*t197 + t10;
-  const Scalar t200 = t0 + t3 - Scalar(5.7554148617127625)*s2;
-  // Link 4, outward
-  const Scalar t201 = t21 - s4;
-  const Scalar t202 = c4 + t23;
-  const Scalar t203 = c4*t7;
-  const Scalar t204 = s4*t7;
-  const Scalar t205 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t200;
-  const Scalar t206 = Scalar(1) + t14 - Scalar(21.27093596059113)*t13
-      - Scalar(21.27093596059113)*t198;
-  const Scalar t207 = t202*t7 - Scalar(0.1875)*t203;
-  const Scalar t208 = t201*t7;
-  const Scalar t209 = t6 - Scalar(0.1875)*t201*t202;
-  // Link 5, outward
-  const Scalar t210 = c5*t201 + t31;
-  const Scalar t211 = t33 - s5*t201;
-  const Scalar t212 = c5*t203 - s5*t6;
-  const Scalar t213 = Scalar(2)*s4*t205 + c4*t206;
-  const Scalar t214 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t199;
-  const Scalar t215 = t210*t211;
-  const Scalar t216 = t204 - t215;
-  const Scalar t217 = (t202*t202) + (t210*t210);
-  const Scalar t218 = t202*t211;
-  const Scalar t219 = t212 + t218;
-  const Scalar t220 = c4*t205 - Scalar(0.5)*s4*t206;
-  const Scalar t221 = Scalar(21.27093596059113)*s5*t214 + c5*t213;
-  // Link 6, outward
-  const Scalar t222 = c6*t202 + s6*t210;
-  const Scalar t223 = t211*t222;
-  const Scalar t224 = c6*t210 - s6*t202;
-  const Scalar t225 = t211*t224;
-  const Scalar t226 = c5*t6 + s5*t203;
-  // Link 6, inward
-  const Scalar t227 = c6*t223 - s6*t225;
-  const Scalar t228 = c6*t225 + s6*t223;
-  // Link 5, inward
-  const Scalar t229 = Scalar(0.18208546156721067)*t220 + Scalar(0.3771022798056559)*t212 + t218
-      - Scalar(0.062289772019434406)*t227;
-  const Scalar t230 = Scalar(0.1)*t226 + t202*t210;
-  const Scalar t231 = Scalar(1.4616)*t221 + Scalar(16.054)*t204 + t228 - Scalar(6.054)*t215;
-  const Scalar t232 = c5*t216 - s5*t217;
-  const Scalar t233 = c5*t217 + s5*t216;
-  // Link 4, inward
-  const Scalar t234 = s5*t230;
-  const Scalar t235 = Scalar(0.6228977201943441)*t234 + c5*t229 - Scalar(2.4915908807773763)*t207;
-  const Scalar t236 = Scalar(0.03076923076923077)*t231 + t208;
-  const Scalar t237 = c5*t230;
-  const Scalar t238 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t229;
-  const Scalar t239 = c4*t232 - s4*t219;
-  const Scalar t240 = c4*t219 + s4*t232;
-  // Link 3, inward
-  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t14
-      - Scalar(35.12630541871921)*t13;
-  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t16
-      - Scalar(0.028468692852254496)*t13;
-  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t7 + t6;
-  const Scalar t244 = Scalar(0.13554542384329618)*c4*t235 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t7
-      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t200 - t14;
-  const Scalar t245 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t238
-      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t200
-      - Scalar(0.14129341512023852)*t13;
-  const Scalar t246 = Scalar(0.9566030769230769)*t239 + Scalar(8.428403846153847)*t199
-      + Scalar(8.671691538461538)*t14 + c4*t236 - Scalar(0.04497230769230769)*t233
-      - Scalar(0.49396923076923077)*s4*t235 - Scalar(250.09218884615385)*t13
-      - Scalar(296.05868769230767)*t198 - Scalar(8.671691538461538)*t16;
-  const Scalar t247 = c3*t241 - Scalar(35.12630541871921)*s3*t242;
-  const Scalar t248 = Scalar(0.028468692852254496)*s3*t241 + c3*t242;
-  // Link 2, inward
-  const Scalar t249 = Scalar(0.19946949602122016)*c3*t244 + Scalar(0.5978021978021978)*s2
-      + Scalar(1) + Scalar(1.411739505705023)*s3*t245 + Scalar(5.631092017178224)*t248 + c2*t195
-      - Scalar(67.44394770746494)*c2;
-  const Scalar t250 = Scalar(0.005515015195146345)*t247 + Scalar(0.02056572715413834)*c2
-      + Scalar(0.031741200416716985)*t243 + Scalar(0.034402227408577)*s2*t195
-      + Scalar(0.048566983516936287)*c3*t245 + Scalar(1) + Scalar(2.3202220263643847)*s2
-      - Scalar(0.006862194963196262)*s3*t244;
-  // Link 1, inward
-  const Scalar t251 = Scalar(0.006862194963196262)*t80 + c2*t250 - Scalar(0.034402227408577)*s2*t249
-      - t140;
-  const Scalar t252 = Scalar(0.00035075758449164274)*t137 + Scalar(0.01028286357706917)*t3
-      + Scalar(0.01028286357706917)*t77 + Scalar(0.5574755500971892)*t248 + c2
-      - Scalar(0.001882990005942912)*t246 - c2*t196;
-  const Scalar t253 = Scalar(0.1862769230769231)*t134 + t74 - t246;
-  const Scalar t254 = t67 - t127 - t238;
-  const Scalar t255 = Scalar(6.054)*t119 + t58 - t231;
-  // Link 4, outward
-  const Scalar t256 = Scalar(1) + Scalar(21.27093596059113)*t9 + t14
-      - Scalar(21.27093596059113)*t13;
-  const Scalar t257 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t12;
-  // Link 5, outward
-  const Scalar t258 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t11;
-  const Scalar t259 = Scalar(2)*s4*t257 + c4*t256;
-  const Scalar t260 = c4*t257 - Scalar(0.5)*s4*t256;
-  const Scalar t261 = Scalar(21.27093596059113)*s5*t258 + c5*t259;
-  // Link 5, inward
-  const Scalar t262 = Scalar(0.18208546156721067)*t260 + Scalar(0.3771022798056559)*t212 + t218
-      - Scalar(0.062289772019434406)*t227;
-  const Scalar t263 = Scalar(1.4616)*t261 + Scalar(16.054)*t204 + t228 - Scalar(6.054)*t215;
-  // Link 4, inward
-  const Scalar t264 = Scalar(0.6228977201943441)*t234 + c5*t262 - Scalar(2.4915908807773763)*t207;
-  const Scalar t265 = Scalar(0.03076923076923077)*t263 + t208;
-  const Scalar t266 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t262;
-  // Link 3, inward
-  const Scalar t267 = Scalar(0.13554542384329618)*c4*t264 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t265 + Scalar(1) + Scalar(144.3283341776427)*t7
-      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t12 - t14;
-  const Scalar t268 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t266
-      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t12
-      - Scalar(0.14129341512023852)*t13;
-  const Scalar t269 = Scalar(0.9566030769230769)*t239 + Scalar(296.05868769230767)*t9
-      + Scalar(8.428403846153847)*t11 + Scalar(8.671691538461538)*t14 + c4*t265
-      - Scalar(0.04497230769230769)*t233 - Scalar(0.49396923076923077)*s4*t264
-      - Scalar(250.09218884615385)*t13 - Scalar(8.671691538461538)*t16;
-  // Link 2, inward
-  const Scalar t270 = Scalar(0.14129341512023852)*c3*t267 + Scalar(3.988761378726209)*t248 + s3*t268
-      - Scalar(0.7083459773980043)*t2;
-  const Scalar t271 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t268
-      - Scalar(0.14129341512023852)*s3*t267 - Scalar(0.7083459773980043)*t4;
-  // Link 1, inward
-  const Scalar t272 = Scalar(0.14129341512023852)*t80 + c2*t271 - Scalar(0.0017436208674412414)*t155
-      - s2*t270;
-  const Scalar t273 = Scalar(0.18311922470137482)*t269 + Scalar(54.21403735632184)*t152 + t5
-      - Scalar(54.21403735632184)*t248 - t77;
-  const Scalar t274 = t74 - Scalar(0.03076923076923077)*t150 - t269;
-  const Scalar t275 = t67 - t148 - t266;
-  const Scalar t276 = t58 - t146 - t263;
-  // Link 4, outward
-  const Scalar t277 = Scalar(1) + t7;
-  // Link 5, outward
-  const Scalar t278 = s5*t277 + t30;
-  const Scalar t279 = c5*t277 - t34;
-  const Scalar t280 = c5*t24;
-  const Scalar t281 = t278*t279;
-  const Scalar t282 = t22 - t281;
-  const Scalar t283 = (t278*t278) + t41;
-  const Scalar t284 = t24*t279;
-  const Scalar t285 = t284 - t280;
-  // Link 6, outward
-  const Scalar t286 = s6*t278 + t52;
-  const Scalar t287 = t279*t286;
-  const Scalar t288 = c6*t278 - t50;
-  const Scalar t289 = t279*t288;
-  const Scalar t290 = s5*t24;
-  // Link 5, inward
-  const Scalar t291 = Scalar(10.8036)*t26 + Scalar(6.054)*t280 + c6*t287 - Scalar(16.054)*t284
-      - s6*t289;
-  const Scalar t292 = t24*t278 - Scalar(0.1)*t290;
-  const Scalar t293 = Scalar(16.054)*t22 + c6*t289 + s6*t287 - Scalar(31.0896)*t38
-      - Scalar(6.054)*t281;
-  const Scalar t294 = c5*t282 - s5*t283;
-  const Scalar t295 = c5*t283 + s5*t282;
-  // Link 4, inward
-  const Scalar t296 = Scalar(40)*t24*t277 + Scalar(7.5)*t24 + c5*t291 - Scalar(10)*s5*t292;
-  const Scalar t297 = Scalar(0.03076923076923077)*t293 + t22*t277;
-  const Scalar t298 = Scalar(0.1)*s5*t291 + c5*t292 - Scalar(0.75)*t29;
-  const Scalar t299 = c4*t294 - s4*t285;
-  const Scalar t300 = c4*t285 + s4*t294;
-  // Link 3, inward
-  const Scalar t301 = t15 - Scalar(0.0032311265187977517)*t299;
-  const Scalar t302 = Scalar(0.0032311265187977517)*t295 + t17;
-  const Scalar t303 = Scalar(0.008443093549476529)*c4*t296 + t18 - Scalar(0.26249240121580547)*t300
-      - Scalar(0.27440054035798717)*s4*t297;
-  const Scalar t304 = t19 - Scalar(0.012340425531914894)*t300 - Scalar(0.08443093549476528)*t298;
-  const Scalar t305 = Scalar(0.03076923076923077)*s4*t296 + Scalar(0.9566030769230769)*t299
-      + c4*t297 - Scalar(0.04497230769230769)*t295 - Scalar(8.671691538461538)*t20;
-  const Scalar t306 = c3*t302 - s3*t301;
-  const Scalar t307 = c3*t301 + s3*t302;
-  // Link 2, inward
-  const Scalar t308 = Scalar(28.230341628672747)*t307 + Scalar(5.013297872340425)*t4 + c3*t304
-      - Scalar(0.26249240121580547)*t300 - s3*t303;
-  const Scalar t309 = Scalar(5.013297872340425)*t2 + c3*t303 + s3*t304
-      - Scalar(28.230341628672747)*t306;
-  // Link 1, inward
-  const Scalar t310 = Scalar(0.008443093549476529)*t184 + c2*t308 - s2*t309 - t80;
-  const Scalar t311 = Scalar(0.18311922470137482)*t305 + t5 - Scalar(0.005634437683119224)*t181
-      - Scalar(54.21403735632184)*t306 - t77;
-  const Scalar t312 = Scalar(0.03076923076923077)*t178 + t74 - t305;
-  const Scalar t313 = Scalar(0.1)*t173 + t67 - t298;
-  const Scalar t314 = t167 + t58 - t293;
-  // Link 5, outward
-  const Scalar t315 = Scalar(1) + t24;
-  const Scalar t316 = (t315*t315) + t42;
-  const Scalar t317 = t315*t35;
-  const Scalar t318 = t317 + t35;
-  // Link 6, outward
-  const Scalar t319 = c6*t315 + t53;
-  const Scalar t320 = t319*t35;
-  const Scalar t321 = t49 - s6*t315;
-  const Scalar t322 = t321*t35;
-  // Link 5, inward
-  const Scalar t323 = Scalar(10.8036)*t26 + c6*t320 - Scalar(16.054)*t317 - Scalar(6.054)*t35
-      - s6*t322;
-  const Scalar t324 = Scalar(10)*t315*t32 + t32;
-  const Scalar t325 = c6*t322 + s6*t320 - Scalar(6.054)*t48;
-  const Scalar t326 = s5*t316 + t59;
-  const Scalar t327 = c5*t316 - t61;
-  // Link 4, inward
-  const Scalar t328 = Scalar(40)*t27 + c5*t323 - s5*t324;
-  const Scalar t329 = Scalar(0.03076923076923077)*t325 + t28;
-  const Scalar t330 = c5*t324 + s5*t323 - Scalar(7.5)*t29;
-  const Scalar t331 = c4*t326 + s4*t318;
-  const Scalar t332 = c4*t318 - s4*t326;
-  // Link 3, inward
-  const Scalar t333 = Scalar(0.0032311265187977517)*t331 + t15;
-  const Scalar t334 = Scalar(0.0032311265187977517)*t327 + t17;
-  const Scalar t335 = Scalar(0.008443093549476529)*c4*t328 + t18 - Scalar(0.26249240121580547)*t332
-      - Scalar(0.27440054035798717)*s4*t329;
-  const Scalar t336 = t19 - Scalar(0.008443093549476529)*t330 - Scalar(0.012340425531914894)*t332;
-  const Scalar t337 = Scalar(0.03076923076923077)*s4*t328 + c4*t329
-      - Scalar(0.04497230769230769)*t327 - Scalar(0.9566030769230769)*t331
-      - Scalar(8.671691538461538)*t20;
-  const Scalar t338 = c3*t334 - s3*t333;
-  const Scalar t339 = c3*t333 + s3*t334;
-  // Link 2, inward
-  const Scalar t340 = Scalar(5.013297872340425)*t2 + c3*t335 + s3*t336
-      - Scalar(28.230341628672747)*t338;
-  const Scalar t341 = Scalar(28.230341628672747)*t339 + Scalar(5.013297872340425)*t4 + c3*t336
-      - Scalar(0.26249240121580547)*t332 - s3*t335;
-  // Link 1, inward
-  const Scalar t342 = c2*t341 - Scalar(0.012340425531914894)*t194 - s2*t340 - t80;
-  const Scalar t343 = Scalar(0.17517241379310344)*t189 + Scalar(0.18311922470137482)*t337 + t5
-      - Scalar(54.21403735632184)*t338 - t77;
-  const Scalar t344 = t74 - Scalar(0.04497230769230769)*t186 - t337;
-  const Scalar t345 = t67 - Scalar(0.1)*t330;
-  const Scalar t346 = t58 - t325;
-  // Link 6, outward
-  const Scalar t347 = Scalar(1) + t35;
-  const Scalar t348 = t347*t54;
-  const Scalar t349 = t347*t51;
-  // Link 5, inward
-  const Scalar t350 = c6*t348 - Scalar(16.054)*t46 - s6*t349;
-  const Scalar t351 = c6*t349 + s6*t348 - Scalar(6.054)*t48;
-  // Link 4, inward
-  const Scalar t352 = Scalar(40)*t27 + c5*t350 - Scalar(10)*t63;
-  const Scalar t353 = Scalar(0.03076923076923077)*t351 + t28;
-  const Scalar t354 = Scalar(0.1)*s5*t350 + t66 - Scalar(0.75)*t29;
-  // Link 3, inward
-  const Scalar t355 = Scalar(0.008443093549476529)*c4*t352 + t18 - Scalar(0.26249240121580547)*t69
-      - Scalar(0.27440054035798717)*s4*t353;
-  const Scalar t356 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t354;
-  const Scalar t357 = Scalar(0.03076923076923077)*s4*t352 + c4*t353
-      - Scalar(0.04497230769230769)*t62 - Scalar(0.9566030769230769)*t68
-      - Scalar(8.671691538461538)*t20;
-  // Link 2, inward
-  const Scalar t358 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t356
-      - Scalar(0.26249240121580547)*t69 - s3*t355;
-  const Scalar t359 = Scalar(5.013297872340425)*t2 + c3*t355 + s3*t356
-      - Scalar(28.230341628672747)*t76;
-  // Link 1, inward
-  const Scalar t360 = c2*t358 - s2*t359 - t80;
-  const Scalar t361 = Scalar(0.18311922470137482)*t357 + t5 - Scalar(54.21403735632184)*t76 - t77;
-  const Scalar t362 = t74 - t357;
-  const Scalar t363 = t67 - t354;
-  const Scalar t364 = t58 - t351;
-  // Link 5, outward
-  const Scalar t365 = Scalar(0.18805002315886984)*c4 + t90;
-  const Scalar t366 = Scalar(0.18805002315886984)*s4 + t82;
-  const Scalar t367 = Scalar(4)*s5 + c5*t365 - t92;
-  // Link 5, inward
-  const Scalar t368 = t99 - Scalar(0.062289772019434406)*t112 - Scalar(0.062289772019434406)*t113
-      - Scalar(0.484141024043852)*t366;
-  const Scalar t369 = t115 - Scalar(6.054)*t94 - Scalar(7.7724)*t367 - t116;
-  const Scalar t370 = c5*t368 - Scalar(0.6228977201943441)*t124;
-  // Link 4, inward
-  const Scalar t371 = t84 - Scalar(1.3333333333333333)*t126 - Scalar(2.1405333333333334)*s5*t368;
-  const Scalar t372 = Scalar(5.1313628899835795)*t371 + t129;
-  // Link 3, inward
-  const Scalar t373 = Scalar(1.936564096175408)*t129 + Scalar(7.377600597981812) + c4*t370
-      - Scalar(0.062289772019434406)*s4*t369;
-  const Scalar t374 = Scalar(1.4616)*t123 + Scalar(16.054)*s4*t370 + c4*t369
-      - Scalar(2405.4768375)*t81 - Scalar(31.0896)*t128;
-  // Link 2, inward
-  const Scalar t375 = Scalar(0.09104273078360534)*s3*t372 + Scalar(208.27218528092686)*t136
-      + Scalar(9.246527345209916) + c3*t373;
-  const Scalar t376 = Scalar(0.00033872962371521973)*c3*t372 + Scalar(0.0072050961340015705)*t129
-      + Scalar(0.02206006078058538)*t135 + Scalar(1) - Scalar(0.003720556499127078)*s3*t373;
-  // Link 1, inward
-  const Scalar t377 = c2*t376 - Scalar(0.003720556499127078)*s2*t375
-      - Scalar(8.468240592880493e-05)*t155 - t140;
-  const Scalar t378 = Scalar(0.00010392949792849543)*t374 + Scalar(0.00015729729511477784)*t137
-      + t136 - Scalar(0.25)*t152;
-  const Scalar t379 = Scalar(0.6607201850016517)*t374 + t134 - Scalar(0.16518004625041294)*t150;
-  const Scalar t380 = Scalar(3)*t371 + t127 + t148;
-  const Scalar t381 = Scalar(0.6607201850016517)*t369 + t119 - Scalar(0.16518004625041294)*t146;
-  // Link 5, outward
-  const Scalar t382 = t86 - s5;
-  const Scalar t383 = c5 + t88;
-  const Scalar t384 = t141;
-  const Scalar t385 = t382*t383;
-  const Scalar t386 = s4 - t385;
-  const Scalar t387 = (t382*t382) + t96;
-  const Scalar t388 = c4*t383;
-  const Scalar t389 = t388 - t384;
-  // Link 6, outward
-  const Scalar t390 = t107 - s6*t382;
-  const Scalar t391 = t383*t390;
-  const Scalar t392 = c6*t382 + t104;
-  const Scalar t393 = t383*t392;
-  // Link 6, inward
-  const Scalar t394 = c6*t391 + s6*t393;
-  const Scalar t395 = c6*t393 - s6*t391;
-  // Link 5, inward
-  const Scalar t396 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.3771022798056559)*t384
-      - Scalar(1.936564096175408)*t83;
-  const Scalar t397 = Scalar(0.1)*t185 + c4*t382;
-  const Scalar t398 = Scalar(0.16518004625041294)*t395 + Scalar(2.6518004625041294)*s4
-      - Scalar(5.1353815659068385)*t93 - t385;
-  const Scalar t399 = c5*t386 + s5*t387;
-  const Scalar t400 = c5*t387 - s5*t386;
-  // Link 4, inward
-  const Scalar t401 = s5*t397;
-  const Scalar t402 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t396;
-  const Scalar t403 = Scalar(0.1862769230769231)*t398 + s4;
-  const Scalar t404 = c5*t397;
-  const Scalar t405 = Scalar(1.6054)*s5*t396 + t404 - Scalar(0.75)*t85;
-  const Scalar t406 = c4*t399 + s4*t389;
-  const Scalar t407 = c4*t389 - s4*t399;
-  const Scalar t408 = t405 - Scalar(0.14616)*t407;
-  // Link 3, inward
-  const Scalar t409 = Scalar(1) - Scalar(0.11349753694581281)*t406;
-  const Scalar t410 = Scalar(0.0032311265187977517)*t400 + Scalar(1);
-  const Scalar t411 = Scalar(0.6545178947368421)*t407 + Scalar(2.4934736842105263)
-      - Scalar(0.6842105263157895)*s4*t403 - c4*t402;
-  const Scalar t412 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t403
-      - Scalar(1.4615384615384615)*s4*t402 - Scalar(296.05868769230767)*t81;
-  const Scalar t413 = c3*t409 - Scalar(35.12630541871921)*s3*t410;
-  const Scalar t414 = Scalar(0.028468692852254496)*s3*t409 + c3*t410;
-  // Link 2, inward
-  const Scalar t415 = Scalar(0.0018012740335003926)*t407 + Scalar(0.005515015195146345)*t413
-      + Scalar(1) - Scalar(0.0005793815402901268)*c3*t408 - Scalar(0.002752062316378102)*s3*t411;
-  const Scalar t416 = Scalar(12.500526315789473) + Scalar(70.39161394736843)*t414 + c3*t411
-      - Scalar(0.21052631578947367)*s3*t408;
-  // Link 1, inward
-  const Scalar t417 = c2*t415 - Scalar(0.002752062316378102)*s2*t416
-      - Scalar(5.7938154029012675e-05)*t184 - t140;
-  const Scalar t418 = Scalar(0.16518004625041294)*t181 + Scalar(1589.3471010901883)*t414
-      + Scalar(5.368351503138421)*t412 + t137;
-  const Scalar t419 = Scalar(0.16518004625041294)*t178 + Scalar(5.368351503138421)*t412 + t134;
-  const Scalar t420 = t127 - Scalar(0.1)*t173 - t405;
-  const Scalar t421 = Scalar(0.16518004625041294)*t167 + t119 + t398;
-  // Link 5, outward
-  const Scalar t422 = Scalar(1) + c4;
-  const Scalar t423 = (t422*t422) + t97;
-  const Scalar t424 = t422*t89;
-  const Scalar t425 = t424 + t89;
-  // Link 6, outward
-  const Scalar t426 = c6*t422 - t108;
-  const Scalar t427 = t426*t89;
-  const Scalar t428 = s6*t422 + t105;
-  const Scalar t429 = t428*t89;
-  // Link 6, inward
-  const Scalar t430 = c6*t427 + s6*t429;
-  const Scalar t431 = c6*t429 - s6*t427;
-  // Link 5, inward
-  const Scalar t432 = Scalar(0.03216509700993258)*t430 + t83 - Scalar(0.19472749729813185)*t89
-      - Scalar(0.5163784673974576)*t424;
-  const Scalar t433 = Scalar(10)*t422*t87 + t87;
-  const Scalar t434 = t103 - Scalar(0.16518004625041294)*t431;
-  const Scalar t435 = t120 - s5*t423;
-  const Scalar t436 = c5*t423 + t122;
-  const Scalar t437 = s5*t433;
-  const Scalar t438 = Scalar(0.03216509700993258)*t437 + c5*t432;
-  // Link 4, inward
-  const Scalar t439 = c5*t433;
-  const Scalar t440 = t439 - Scalar(31.0896)*s5*t432 - Scalar(7.5)*t85;
-  const Scalar t441 = c4*t435 - s4*t425;
-  const Scalar t442 = c4*t425 + s4*t435;
-  const Scalar t443 = t440 - Scalar(1.4616)*t442;
-  // Link 3, inward
-  const Scalar t444 = Scalar(0.11349753694581281)*t441 + Scalar(1);
-  const Scalar t445 = Scalar(0.0032311265187977517)*t436 + Scalar(1);
-  const Scalar t446 = Scalar(0.19472749729813185)*s4*t434 + Scalar(3.809634089856415) + t442
-      - c4*t438;
-  const Scalar t447 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*s4*t438
-      + Scalar(5.1353815659068385)*t441 + c4*t434 - Scalar(0.24142715559960357)*t436;
-  const Scalar t448 = c3*t444 - Scalar(35.12630541871921)*s3*t445;
-  const Scalar t449 = Scalar(0.028468692852254496)*s3*t444 + c3*t445;
-  // Link 2, inward
-  const Scalar t450 = Scalar(107.54727183688436)*t449 + Scalar(19.09883047707272) + c3*t446
-      - Scalar(0.03216509700993258)*s3*t443;
-  const Scalar t451 = Scalar(3.061730249022181)*t448 + Scalar(555.1626134623797) + t442
-      - Scalar(0.03216509700993258)*c3*t443 - s3*t446;
-  // Link 1, inward
-  const Scalar t452 = Scalar(0.04701250578971746)*t194 + c2*t451 - Scalar(555.1626134623797)*t140
-      - s2*t450;
-  const Scalar t453 = Scalar(1589.3471010901883)*t449 + t137 - Scalar(5.1353815659068385)*t189
-      - t447;
-  const Scalar t454 = t134 - Scalar(0.24142715559960357)*t186 - t447;
-  const Scalar t455 = t127 - Scalar(0.1)*t440;
-  const Scalar t456 = t119 - t434;
-  // Link 6, outward
-  const Scalar t457 = Scalar(1) + t89;
-  const Scalar t458 = t109*t457;
-  const Scalar t459 = t106*t457;
-  // Link 6, inward
-  const Scalar t460 = c6*t458 + s6*t459;
-  const Scalar t461 = c6*t459 - s6*t458;
-  // Link 5, inward
-  const Scalar t462 = t101 - Scalar(0.062289772019434406)*t460;
-  const Scalar t463 = t103 - Scalar(0.16518004625041294)*t461;
-  const Scalar t464 = c5*t462 - Scalar(0.6228977201943441)*t124;
-  // Link 4, inward
-  const Scalar t465 = Scalar(1.6054)*s5*t462 + t126 - Scalar(0.75)*t85;
-  const Scalar t466 = t129 - Scalar(6.841817186644773)*t465;
-  // Link 3, inward
-  const Scalar t467 = Scalar(0.3771022798056559)*s4*t463 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t464;
-  const Scalar t468 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t463
-      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t464;
-  // Link 2, inward
-  const Scalar t469 = Scalar(0.09104273078360534)*s3*t466 + Scalar(208.27218528092686)*t136
-      + Scalar(36.986109380839665) + c3*t467;
-  const Scalar t470 = Scalar(0.0018012740335003926)*t129 + Scalar(0.005515015195146345)*t135
-      + Scalar(1) + Scalar(8.468240592880493e-05)*c3*t466 - Scalar(0.0009301391247817695)*s3*t467;
-  // Link 1, inward
-  const Scalar t471 = c2*t470 - Scalar(0.0009301391247817695)*s2*t469 - t140;
-  const Scalar t472 = Scalar(1589.3471010901883)*t136 + t137 - t468;
-  const Scalar t473 = t134 - t468;
-  const Scalar t474 = t127 - t465;
-  const Scalar t475 = t119 - t463;
-  // Link 5, inward
-  const Scalar t476 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.09104273078360534)*s4
-      - Scalar(0.3771022798056559)*t384;
-  const Scalar t477 = Scalar(16.054)*s4 + t395 - Scalar(1.4616)*t142 - Scalar(6.054)*t385;
-  // Link 4, inward
-  const Scalar t478 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t476;
-  const Scalar t479 = Scalar(0.03076923076923077)*t477 + s4;
-  const Scalar t480 = Scalar(1.6054)*s5*t476 + t404 - Scalar(0.75)*t85;
-  const Scalar t481 = t407 - Scalar(6.841817186644773)*t480;
-  const Scalar t482 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t479
-      - Scalar(1.4615384615384615)*s4*t478;
-  // Link 3, inward
-  const Scalar t483 = Scalar(0.6545178947368421)*t407 + Scalar(2.4934736842105263)
-      - Scalar(0.6842105263157895)*s4*t479 - c4*t478;
-  // Link 2, inward
-  const Scalar t484 = Scalar(21.27093596059113)*t407 + Scalar(65.12586805555556)*t413 + c3*t481
-      - Scalar(32.49863163656267)*s3*t483;
-  const Scalar t485 = Scalar(2287.6311319786537)*t414 + Scalar(32.49863163656267)*c3*t483 + s3*t481;
-  // Link 1, inward
-  const Scalar t486 = c2*t484 - Scalar(0.6841817186644773)*t184 - s2*t485 - t155;
-  const Scalar t487 = t152 - Scalar(0.00010392949792849543)*t181
-      - Scalar(0.0033777086826761015)*t482 - t414;
-  const Scalar t488 = t150 - Scalar(32.5)*t482 - t178;
-  const Scalar t489 = t148 - Scalar(0.1)*t173 - t480;
-  const Scalar t490 = t146 - t167 - t477;
-  // Link 5, inward
-  const Scalar t491 = Scalar(0.6841817186644773)*t430 + s4 - Scalar(10.983853311439518)*t424
-      - Scalar(4.142036124794745)*t89;
-  const Scalar t492 = Scalar(6.054)*t144 - t431;
-  const Scalar t493 = Scalar(0.6841817186644773)*t437 + c5*t491;
-  // Link 4, inward
-  const Scalar t494 = Scalar(0.6841817186644773)*t439 - Scalar(5.1313628899835795)*t85 - s5*t491;
-  const Scalar t495 = t442 - t494;
-  const Scalar t496 = Scalar(0.6841817186644773)*c4*t492 + Scalar(21.27093596059113)*t441 + s4*t493
-      - t436;
-  // Link 3, inward
-  const Scalar t497 = Scalar(0.6841817186644773)*s4*t492 + Scalar(21.27093596059113)*t442
-      + Scalar(81.03448275862068) - c4*t493;
-  // Link 2, inward
-  const Scalar t498 = Scalar(2287.6311319786537)*t449 + c3*t497 + s3*t495;
-  const Scalar t499 = Scalar(21.27093596059113)*t442 + Scalar(65.12586805555556)*t448 + c3*t495
-      - s3*t497;
-  // Link 1, inward
-  const Scalar t500 = c2*t499 + t194 - s2*t498 - t155;
-  const Scalar t501 = Scalar(0.00015190335417228893)*t496 + Scalar(0.0032311265187977517)*t189
-      + t152 - t449;
-  const Scalar t502 = Scalar(0.6841817186644773)*t150 + t186 + t496;
-  const Scalar t503 = t148 - Scalar(0.14616)*t494;
-  const Scalar t504 = t146 + t492;
-  // Link 5, inward
-  const Scalar t505 = t143 - Scalar(0.062289772019434406)*t460;
-  const Scalar t506 = t144 - Scalar(0.16518004625041294)*t461;
-  const Scalar t507 = c5*t505 - Scalar(0.6228977201943441)*t124;
-  // Link 4, inward
-  const Scalar t508 = Scalar(1.6054)*s5*t505 + t126 - Scalar(0.75)*t85;
-  const Scalar t509 = t129 - Scalar(6.841817186644773)*t508;
-  const Scalar t510 = Scalar(5.1353815659068385)*t128 + c4*t506 - Scalar(0.24142715559960357)*t123
-      - Scalar(2.6518004625041294)*s4*t507;
-  // Link 3, inward
-  const Scalar t511 = Scalar(0.3771022798056559)*s4*t506 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t507;
-  // Link 2, inward
-  const Scalar t512 = Scalar(10.983853311439518)*c3*t511 + Scalar(2287.6311319786537)*t136
-      + s3*t509;
-  const Scalar t513 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t509
-      - Scalar(10.983853311439518)*s3*t511;
-  // Link 1, inward
-  const Scalar t514 = c2*t513 - s2*t512 - t155;
-  const Scalar t515 = t136 - Scalar(0.0006291891804591114)*t510 - t152;
-  const Scalar t516 = Scalar(6.054)*t510 + t150;
-  const Scalar t517 = t148 - t508;
-  const Scalar t518 = Scalar(6.054)*t506 + t146;
-  // Link 5, outward
-  const Scalar t519 = Scalar(1) + t158;
-  // Link 6, outward
-  const Scalar t520 = c6 + t162;
-  const Scalar t521 = c5*t520;
-  const Scalar t522 = t160 - s6;
-  const Scalar t523 = c5*t522;
-  // Link 5, inward
-  const Scalar t524 = Scalar(0.04523249502442555)*s6*t523 + c5
-      - Scalar(0.04523249502442555)*c6*t521;
-  const Scalar t525 = c6*t523 + s6*t521 - Scalar(6.054)*t157;
-  const Scalar t526 = s5*t519 + t168;
-  const Scalar t527 = c5*t519 - t170;
-  const Scalar t528 = Scalar(0.497557445268681)*t158 + c5*t524;
-  const Scalar t529 = t156 - Scalar(2.009818181818182)*s5*t524;
-  // Link 4, inward
-  const Scalar t530 = Scalar(2)*t86 + c4*t526;
-  const Scalar t531 = t141 - Scalar(0.5)*s4*t526;
-  const Scalar t532 = Scalar(0.04523249502442555)*s4*t525 + Scalar(2.812520354622761)*t531
-      + c4*t528;
-  const Scalar t533 = Scalar(0.26574545454545456)*t531 + t529;
-  const Scalar t534 = c4*t525 - Scalar(1.4616)*t527 - Scalar(22.108)*s4*t528 - Scalar(31.0896)*t530;
-  // Link 3, inward
-  const Scalar t535 = c3*t527 - s3*t530;
-  const Scalar t536 = c3*t530 + s3*t527;
-  // Link 2, inward
-  const Scalar t537 = Scalar(5.652654545454546)*t531 + c3*t533 - Scalar(0.9821454545454545)*t536
-      - Scalar(2.009818181818182)*s3*t532;
-  const Scalar t538 = Scalar(0.9821454545454545)*t535 + Scalar(2.009818181818182)*c3*t532 + s3*t533;
-  // Link 1, inward
-  const Scalar t539 = Scalar(0.13287272727272728)*t194 + c2*t537 - Scalar(0.09090909090909091)*t184
-      - s2*t538;
-  const Scalar t540 = Scalar(31.0896)*t535 + t181 - Scalar(31.0896)*t189 - t534;
-  const Scalar t541 = t178 - Scalar(1.4616)*t186 - t534;
-  const Scalar t542 = t173 - Scalar(11)*t529;
-  const Scalar t543 = t167 - t525;
-  // Link 6, outward
-  const Scalar t544 = Scalar(1) + c5;
-  const Scalar t545 = t163*t544;
-  const Scalar t546 = t161*t544;
-  // Link 6, inward
-  const Scalar t547 = c6*t545 - s6*t546;
-  // Link 5, inward
-  const Scalar t548 = c6*t546 + s6*t545 - Scalar(6.054)*t157;
-  const Scalar t549 = c5*t547;
-  const Scalar t550 = s5*t547;
-  // Link 4, inward
-  const Scalar t551 = Scalar(31.0896)*t175 + c4*t549 - s4*t548;
-  const Scalar t552 = t175 - Scalar(0.6841817186644773)*t550;
-  const Scalar t553 = c4*t548 + s4*t549 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
-  // Link 2, inward
-  const Scalar t554 = Scalar(0.6841817186644773)*c3*t551 + s3*t552 - Scalar(7.391625615763547)*t180;
-  const Scalar t555 = Scalar(21.27093596059113)*t175 + Scalar(7.391625615763547)*t179 + c3*t552
-      - Scalar(0.6841817186644773)*s3*t551;
-  // Link 1, inward
-  const Scalar t556 = Scalar(0.6841817186644773)*t184 + c2*t555 - s2*t554;
-  const Scalar t557 = Scalar(31.0896)*t180 + t181 - t553;
-  const Scalar t558 = t178 - t553;
-  const Scalar t559 = t173 - t550;
-  const Scalar t560 = t167 - t548;
-  // Link 6, inward
-  const Scalar t561 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t562 = c5*t561;
-  const Scalar t563 = s5*t561;
-  // Link 4, inward
-  const Scalar t564 = Scalar(31.0896)*t89 + c4*t562;
-  const Scalar t565 = t89 - Scalar(0.6841817186644773)*t563;
-  const Scalar t566 = Scalar(21.27093596059113)*t185 + c5 - Scalar(0.6841817186644773)*s4*t562;
-  // Link 2, inward
-  const Scalar t567 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + c3*t565
-      - Scalar(0.6841817186644773)*s3*t564;
-  const Scalar t568 = Scalar(0.6841817186644773)*c3*t564 + s3*t565 - Scalar(7.391625615763547)*t188;
-  // Link 1, inward
-  const Scalar t569 = c2*t567 - s2*t568 - t194;
-  const Scalar t570 = Scalar(0.04701250578971746)*t566 + t188 - t189;
-  const Scalar t571 = t186 - t566;
-  const Scalar t572 = qd[0]*t226 - qd[3]*t185 - qd[4]*t87;
-  const Scalar t573 = qd[1] + qd[2];
-  C[0] = Scalar(0.0023688)*qd[3]*t310 + Scalar(0.0023688)*qd[4]*t342 + Scalar(0.0023688)*qd[5]*t360
-      + Scalar(0.0047376)*qd[0]*t80 - Scalar(0.0167651125)*qd[2]*t272
-      - Scalar(0.34519567175)*qd[1]*t251;
-  C[1] = -Scalar(0.000621792)*qd[4]*t452 - Scalar(0.34519567175)*qd[0]*t251
-      - Scalar(0.34519567175)*qd[2]*t377 - Scalar(0.34519567175)*qd[3]*t417
-      - Scalar(0.34519567175)*qd[5]*t471 - Scalar(0.6903913435)*qd[1]*t140;
-  C[2] = -Scalar(0.0167651125)*qd[0]*t272 - Scalar(0.34519567175)*qd[1]*t377
-      - Scalar(2.9232e-05)*qd[3]*t486 - Scalar(2.9232e-05)*qd[4]*t500
-      - Scalar(2.9232e-05)*qd[5]*t514 - Scalar(5.8464e-05)*qd[2]*t155;
-  C[3] = Scalar(0.0023688)*qd[0]*t310 + Scalar(2.9232e-05)*qd[5]*t556 - Scalar(0.00022)*qd[4]*t539
-      - Scalar(0.34519567175)*qd[1]*t417 - Scalar(2.9232e-05)*qd[2]*t486 - Scalar(4e-05)*qd[3]*t184;
-  C[4] = Scalar(0.0023688)*qd[0]*t342 + Scalar(2.9232e-05)*qd[5]*t569
-      + Scalar(5.8464e-05)*qd[4]*t194 - Scalar(0.00022)*qd[3]*t539 - Scalar(0.000621792)*qd[1]*t452
-      - Scalar(2.9232e-05)*qd[2]*t500;
-  C[5] = Scalar(0.0023688)*qd[0]*t360 + Scalar(2.9232e-05)*qd[3]*t556
-      + Scalar(2.9232e-05)*qd[4]*t569 - Scalar(0.34519567175)*qd[1]*t471
-      - Scalar(2.9232e-05)*qd[2]*t514;
-  C[6] = Scalar(0.0035496)*qd[2]*t273 + Scalar(0.0035496)*qd[3]*t311 + Scalar(0.0035496)*qd[4]*t343
-      + Scalar(0.0035496)*qd[5]*t361 + Scalar(0.0070992)*qd[0]*t77
-      - Scalar(0.34519567175)*qd[1]*t252;
-  C[7] = Scalar(0.00024216)*qd[1]*t137 - Scalar(0.00012108)*qd[3]*t418
-      - Scalar(0.00012108)*qd[4]*t453 - Scalar(0.00012108)*qd[5]*t472
-      - Scalar(0.34519567175)*qd[0]*t252 - Scalar(0.769752588)*qd[2]*t378;
-  C[8] = Scalar(0.0035496)*qd[0]*t273 + Scalar(0.192438147)*qd[3]*t487
-      + Scalar(0.192438147)*qd[4]*t501 - Scalar(0.192438147)*qd[5]*t515
-      - Scalar(0.384876294)*qd[2]*t152 - Scalar(0.769752588)*qd[1]*t378;
-  C[9] = Scalar(0.0035496)*qd[0]*t311 + Scalar(0.192438147)*qd[2]*t487 + Scalar(4e-05)*qd[3]*t181
-      - Scalar(0.00012108)*qd[1]*t418 - Scalar(2e-05)*qd[4]*t540 - Scalar(2e-05)*qd[5]*t557;
-  C[10] = Scalar(0.0035496)*qd[0]*t343 + Scalar(0.192438147)*qd[2]*t501
-      - Scalar(0.00012108)*qd[1]*t453 - Scalar(0.000621792)*qd[5]*t570
-      - Scalar(0.001243584)*qd[4]*t189 - Scalar(2e-05)*qd[3]*t540;
-  C[11] = Scalar(0.0035496)*qd[0]*t361 - Scalar(0.00012108)*qd[1]*t472
-      - Scalar(0.000621792)*qd[4]*t570 - Scalar(0.192438147)*qd[2]*t515 - Scalar(2e-05)*qd[3]*t557;
-  C[12] = Scalar(0.0013)*qd[0]*t74 - Scalar(0.00065)*qd[1]*t253 - Scalar(0.00065)*qd[2]*t274
-      - Scalar(0.00065)*qd[3]*t312 - Scalar(0.00065)*qd[4]*t344 - Scalar(0.00065)*qd[5]*t362;
-  C[13] = Scalar(0.00024216)*qd[1]*t134 - Scalar(0.00012108)*qd[2]*t379
-      - Scalar(0.00012108)*qd[3]*t419 - Scalar(0.00012108)*qd[4]*t454
-      - Scalar(0.00012108)*qd[5]*t473 - Scalar(0.00065)*qd[0]*t253;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t502 + Scalar(2e-05)*qd[3]*t488 + Scalar(2e-05)*qd[5]*t516
-      - Scalar(0.00012108)*qd[1]*t379 - Scalar(0.00065)*qd[0]*t274 - Scalar(4e-05)*qd[2]*t150;
-  C[15] = Scalar(2e-05)*qd[2]*t488 + Scalar(4e-05)*qd[3]*t178 - Scalar(0.00012108)*qd[1]*t419
-      - Scalar(0.00065)*qd[0]*t312 - Scalar(2e-05)*qd[4]*t541 - Scalar(2e-05)*qd[5]*t558;
-  C[16] = Scalar(2.9232e-05)*qd[2]*t502 + Scalar(2.9232e-05)*qd[5]*t571
-      - Scalar(0.00012108)*qd[1]*t454 - Scalar(0.00065)*qd[0]*t344 - Scalar(2e-05)*qd[3]*t541
-      - Scalar(5.8464e-05)*qd[4]*t186;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t571 + Scalar(2e-05)*qd[2]*t516 - Scalar(0.00012108)*qd[1]*t473
-      - Scalar(0.00065)*qd[0]*t362 - Scalar(2e-05)*qd[3]*t558;
-  C[18] = Scalar(0.0002)*qd[1]*t254 + Scalar(0.0002)*qd[2]*t275 + Scalar(0.0002)*qd[3]*t313
-      + Scalar(0.0002)*qd[4]*t345 + Scalar(0.0002)*qd[5]*t363 - Scalar(0.0004)*qd[0]*t67;
-  C[19] = Scalar(0.0002)*qd[0]*t254 + Scalar(0.0004)*qd[1]*t127 - Scalar(0.0002)*qd[2]*t380
-      - Scalar(0.0002)*qd[3]*t420 - Scalar(0.0002)*qd[4]*t455 - Scalar(0.0002)*qd[5]*t474;
-  C[20] = Scalar(0.0002)*qd[0]*t275 + Scalar(0.0004)*qd[2]*t148 - Scalar(0.0002)*qd[1]*t380
-      - Scalar(0.0002)*qd[3]*t489 - Scalar(0.0002)*qd[4]*t503 - Scalar(0.0002)*qd[5]*t517;
-  C[21] = Scalar(0.0002)*qd[0]*t313 + Scalar(2e-05)*qd[4]*t542 + Scalar(2e-05)*qd[5]*t559
-      - Scalar(0.0002)*qd[1]*t420 - Scalar(0.0002)*qd[2]*t489 - Scalar(4e-05)*qd[3]*t173;
-  C[22] = Scalar(0.0002)*qd[0]*t345 + Scalar(2e-05)*qd[3]*t542 - Scalar(0.0002)*qd[1]*t455
-      - Scalar(0.0002)*qd[2]*t503 - Scalar(2e-05)*qd[5]*t563;
-  C[23] = Scalar(0.0002)*qd[0]*t363 + Scalar(2e-05)*qd[3]*t559 - Scalar(0.0002)*qd[1]*t474
-      - Scalar(0.0002)*qd[2]*t517 - Scalar(2e-05)*qd[4]*t563;
-  C[24] = Scalar(4e-05)*qd[0]*t58 - Scalar(2e-05)*qd[1]*t255 - Scalar(2e-05)*qd[2]*t276
-      - Scalar(2e-05)*qd[3]*t314 - Scalar(2e-05)*qd[4]*t346 - Scalar(2e-05)*qd[5]*t364;
-  C[25] = Scalar(0.00024216)*qd[1]*t119 - Scalar(0.00012108)*qd[2]*t381
-      - Scalar(0.00012108)*qd[3]*t421 - Scalar(0.00012108)*qd[4]*t456
-      - Scalar(0.00012108)*qd[5]*t475 - Scalar(2e-05)*qd[0]*t255;
-  C[26] = Scalar(2e-05)*qd[3]*t490 + Scalar(2e-05)*qd[4]*t504 + Scalar(2e-05)*qd[5]*t518
-      - Scalar(0.00012108)*qd[1]*t381 - Scalar(2e-05)*qd[0]*t276 - Scalar(4e-05)*qd[2]*t146;
-  C[27] = Scalar(2e-05)*qd[2]*t490 + Scalar(4e-05)*qd[3]*t167 - Scalar(0.00012108)*qd[1]*t421
-      - Scalar(2e-05)*qd[0]*t314 - Scalar(2e-05)*qd[4]*t543 - Scalar(2e-05)*qd[5]*t560;
-  C[28] = Scalar(2e-05)*qd[2]*t504 - Scalar(0.00012108)*qd[1]*t456 - Scalar(2e-05)*qd[0]*t346
-      - Scalar(2e-05)*qd[3]*t543;
-  C[29] = Scalar(2e-05)*qd[2]*t518 - Scalar(0.00012108)*qd[1]*t475 - Scalar(2e-05)*qd[0]*t364
-      - Scalar(2e-05)*qd[3]*t560;
-  C[30] = Scalar(2e-05)*qd[3]*t290 - Scalar(2e-05)*qd[4]*t32 - Scalar(2e-05)*t226*t573;
-  C[31] = -Scalar(2e-05)*t572;
-  C[32] = -Scalar(2e-05)*t572;
-  C[33] = Scalar(2e-05)*qd[0]*t290 + Scalar(2e-05)*t185*t573 - Scalar(2e-05)*qd[4]*s5;
-  C[34] = Scalar(2e-05)*t573*t87 - Scalar(2e-05)*qd[0]*t32 - Scalar(2e-05)*qd[3]*s5;
-  C[35] = Scalar(0);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  coriolis_centrifugal(x, qd, v);
 }
 
-// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1251 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt.
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// From a precomputed State (see make_state): 1458 mul, 963 add, 0 div, 0 sqrt.
 template <class Scalar>
-void craig_coriolis(const Scalar* q, Scalar* B) {
-  using std::cos;
-  using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = (c2*c2);
   const Scalar t1 = c2*s2;
@@ -1445,9 +646,9 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t33 = c5*t7;
   const Scalar t34 = s5*t22;
   const Scalar t35 = t33 - t34;
-  const Scalar t36 = t16 - Scalar(0.04701250578971746)*t13 - t11;
-  const Scalar t37 = Scalar(0.34749884205650766)*s4*t12 + c4*t25;
-  const Scalar t38 = c5*t37 - s5*t36;
+  const Scalar t36 = Scalar(0.34749884205650766)*s4*t12 + c4*t25;
+  const Scalar t37 = t16 - Scalar(0.04701250578971746)*t13 - t11;
+  const Scalar t38 = c5*t36 - s5*t37;
   const Scalar t39 = t32*t35;
   const Scalar t40 = t39;
   const Scalar t41 = (t24*t24);
@@ -1589,11 +790,11 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t151 = Scalar(118.44) + Scalar(31.0896)*t129 - c4*t147 - s4*t146;
   const Scalar t152 = Scalar(0.00010392949792849543)*t150 + t136;
   // Link 2, inward
-  const Scalar t153 = Scalar(0.6841817186644773)*c3*t151 + Scalar(2287.6311319786537)*t136
-      + s3*t149;
-  const Scalar t154 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t149
+  const Scalar t153 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t149
       - Scalar(0.6841817186644773)*s3*t151;
-  const Scalar t155 = c2*t154 - s2*t153;
+  const Scalar t154 = Scalar(0.6841817186644773)*c3*t151 + Scalar(2287.6311319786537)*t136
+      + s3*t149;
+  const Scalar t155 = c2*t153 - s2*t154;
   // Link 5, outward
   const Scalar t156 = c5*s5;
   const Scalar t157 = t156;
@@ -1627,9 +828,940 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t180 = c3*t171 - s3*t174;
   const Scalar t181 = t178 - Scalar(31.0896)*t180;
   // Link 2, inward
-  const Scalar t182 = c3*t176 - Scalar(10.8036)*t180 - s3*t177;
-  const Scalar t183 = c3*t177 + s3*t176 - Scalar(10.8036)*t179 - Scalar(31.0896)*t175;
-  const Scalar t184 = c2*t183 + s2*t182;
+  const Scalar t182 = c3*t177 + s3*t176 - Scalar(10.8036)*t179 - Scalar(31.0896)*t175;
+  const Scalar t183 = c3*t176 - Scalar(10.8036)*t180 - s3*t177;
+  const Scalar t184 = c2*t182 + s2*t183;
+  // Link 4, inward
+  const Scalar t185 = c4*s5;
+  const Scalar t186 = Scalar(21.27093596059113)*t185 + c5;
+  // Link 3, inward
+  const Scalar t187 = c3*t185 + c5*s3;
+  const Scalar t188 = c3*c5 - s3*t185;
+  const Scalar t189 = Scalar(0.04701250578971746)*t186 + t188;
+  // Link 2, inward
+  const Scalar t190 = c3*t89;
+  const Scalar t191 = s3*t89;
+  const Scalar t192 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + t190
+      - Scalar(21.27093596059113)*t191;
+  const Scalar t193 = Scalar(21.27093596059113)*t190 + t191 - Scalar(7.391625615763547)*t188;
+  const Scalar t194 = c2*t192 - s2*t193;
+  // Link 2, outward
+  const Scalar t195 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
+  const Scalar t196 = Scalar(0.01028286357706917)*c2 + Scalar(1) + Scalar(2.3202220263643847)*s2;
+  // Link 3, outward
+  const Scalar t197 = Scalar(1) + t0;
+  const Scalar t198 = t8 - c3*t197;
+  const Scalar t199 = s3*t197 + t10;
+  const Scalar t200 = t0 + t3 - Scalar(5.7554148617127625)*s2;
+  // Link 4, outward
+  const Scalar t201 = t21 - s4;
+  const Scalar t202 = c4 + t23;
+  const Scalar t203 = c4*t7;
+  const Scalar t204 = s4*t7;
+  const Scalar t205 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t200;
+  const Scalar t206 = Scalar(1) + t14 - Scalar(21.27093596059113)*t13
+      - Scalar(21.27093596059113)*t198;
+  const Scalar t207 = t202*t7 - Scalar(0.1875)*t203;
+  const Scalar t208 = t201*t7;
+  const Scalar t209 = t6 - Scalar(0.1875)*t201*t202;
+  // Link 5, outward
+  const Scalar t210 = c5*t201 + t31;
+  const Scalar t211 = t33 - s5*t201;
+  const Scalar t212 = c5*t203 - s5*t6;
+  const Scalar t213 = Scalar(2)*s4*t205 + c4*t206;
+  const Scalar t214 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t199;
+  const Scalar t215 = t210*t211;
+  const Scalar t216 = t204 - t215;
+  const Scalar t217 = (t202*t202) + (t210*t210);
+  const Scalar t218 = t202*t211;
+  const Scalar t219 = t212 + t218;
+  const Scalar t220 = c4*t205 - Scalar(0.5)*s4*t206;
+  const Scalar t221 = Scalar(21.27093596059113)*s5*t214 + c5*t213;
+  // Link 6, outward
+  const Scalar t222 = c6*t202 + s6*t210;
+  const Scalar t223 = t211*t222;
+  const Scalar t224 = c6*t210 - s6*t202;
+  const Scalar t225 = t211*t224;
+  const Scalar t226 = c5*t6 + s5*t203;
+  // Link 6, inward
+  const Scalar t227 = c6*t223 - s6*t225;
+  const Scalar t228 = c6*t225 + s6*t223;
+  // Link 5, inward
+  const Scalar t229 = Scalar(0.18208546156721067)*t220 + Scalar(0.3771022798056559)*t212 + t218
+      - Scalar(0.062289772019434406)*t227;
+  const Scalar t230 = Scalar(0.1)*t226 + t202*t210;
+  const Scalar t231 = Scalar(1.4616)*t221 + Scalar(16.054)*t204 + t228 - Scalar(6.054)*t215;
+  const Scalar t232 = c5*t216 - s5*t217;
+  const Scalar t233 = c5*t217 + s5*t216;
+  // Link 4, inward
+  const Scalar t234 = s5*t230;
+  const Scalar t235 = Scalar(0.6228977201943441)*t234 + c5*t229 - Scalar(2.4915908807773763)*t207;
+  const Scalar t236 = Scalar(0.03076923076923077)*t231 + t208;
+  const Scalar t237 = c5*t230;
+  const Scalar t238 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t229;
+  const Scalar t239 = c4*t232 - s4*t219;
+  const Scalar t240 = c4*t219 + s4*t232;
+  // Link 3, inward
+  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t14
+      - Scalar(35.12630541871921)*t13;
+  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t16
+      - Scalar(0.028468692852254496)*t13;
+  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t7 + t6;
+  const Scalar t244 = Scalar(0.13554542384329618)*c4*t235 + Scalar(0.26249240121580547)*t240
+      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t7
+      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t200 - t14;
+  const Scalar t245 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t238
+      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t200
+      - Scalar(0.14129341512023852)*t13;
+  const Scalar t246 = Scalar(0.9566030769230769)*t239 + Scalar(8.428403846153847)*t199
+      + Scalar(8.671691538461538)*t14 + c4*t236 - Scalar(0.04497230769230769)*t233
+      - Scalar(0.49396923076923077)*s4*t235 - Scalar(250.09218884615385)*t13
+      - Scalar(296.05868769230767)*t198 - Scalar(8.671691538461538)*t16;
+  const Scalar t247 = c3*t241 - Scalar(35.12630541871921)*s3*t242;
+  const Scalar t248 = Scalar(0.028468692852254496)*s3*t241 + c3*t242;
+  // Link 2, inward
+  const Scalar t249 = Scalar(0.005515015195146345)*t247 + Scalar(0.02056572715413834)*c2
+      + Scalar(0.031741200416716985)*t243 + Scalar(0.034402227408577)*s2*t195
+      + Scalar(0.048566983516936287)*c3*t245 + Scalar(1) + Scalar(2.3202220263643847)*s2
+      - Scalar(0.006862194963196262)*s3*t244;
+  const Scalar t250 = Scalar(0.19946949602122016)*c3*t244 + Scalar(0.5978021978021978)*s2
+      + Scalar(1) + Scalar(1.411739505705023)*s3*t245 + Scalar(5.631092017178224)*t248 + c2*t195
+      - Scalar(67.44394770746494)*c2;
+  // Link 1, inward
+  const Scalar t251 = Scalar(0.006862194963196262)*t80 + c2*t249 - Scalar(0.034402227408577)*s2*t250
+      - t140;
+  const Scalar t252 = Scalar(0.00035075758449164274)*t137 + Scalar(0.01028286357706917)*t3
+      + Scalar(0.01028286357706917)*t77 + Scalar(0.5574755500971892)*t248 + c2
+      - Scalar(0.001882990005942912)*t246 - c2*t196;
+  const Scalar t253 = Scalar(0.1862769230769231)*t134 + t74 - t246;
+  const Scalar t254 = t67 - t127 - t238;
+  const Scalar t255 = Scalar(6.054)*t119 + t58 - t231;
+  // Link 4, outward
+  const Scalar t256 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t12;
+  const Scalar t257 = Scalar(1) + Scalar(21.27093596059113)*t9 + t14
+      - Scalar(21.27093596059113)*t13;
+  // Link 5, outward
+  const Scalar t258 = Scalar(2)*s4*t256 + c4*t257;
+  const Scalar t259 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t11;
+  const Scalar t260 = c4*t256 - Scalar(0.5)*s4*t257;
+  const Scalar t261 = Scalar(21.27093596059113)*s5*t259 + c5*t258;
+  // Link 5, inward
+  const Scalar t262 = Scalar(0.18208546156721067)*t260 + Scalar(0.3771022798056559)*t212 + t218
+      - Scalar(0.062289772019434406)*t227;
+  const Scalar t263 = Scalar(1.4616)*t261 + Scalar(16.054)*t204 + t228 - Scalar(6.054)*t215;
+  // Link 4, inward
+  const Scalar t264 = Scalar(0.6228977201943441)*t234 + c5*t262 - Scalar(2.4915908807773763)*t207;
+  const Scalar t265 = Scalar(0.03076923076923077)*t263 + t208;
+  const Scalar t266 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t262;
+  // Link 3, inward
+  const Scalar t267 = Scalar(0.13554542384329618)*c4*t264 + Scalar(0.26249240121580547)*t240
+      + Scalar(0.27440054035798717)*s4*t265 + Scalar(1) + Scalar(144.3283341776427)*t7
+      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t12 - t14;
+  const Scalar t268 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t266
+      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t12
+      - Scalar(0.14129341512023852)*t13;
+  const Scalar t269 = Scalar(0.9566030769230769)*t239 + Scalar(296.05868769230767)*t9
+      + Scalar(8.428403846153847)*t11 + Scalar(8.671691538461538)*t14 + c4*t265
+      - Scalar(0.04497230769230769)*t233 - Scalar(0.49396923076923077)*s4*t264
+      - Scalar(250.09218884615385)*t13 - Scalar(8.671691538461538)*t16;
+  // Link 2, inward
+  const Scalar t270 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t268
+      - Scalar(0.14129341512023852)*s3*t267 - Scalar(0.7083459773980043)*t4;
+  const Scalar t271 = Scalar(0.14129341512023852)*c3*t267 + Scalar(3.988761378726209)*t248 + s3*t268
+      - Scalar(0.7083459773980043)*t2;
+  // Link 1, inward
+  const Scalar t272 = Scalar(0.14129341512023852)*t80 + c2*t270 - Scalar(0.0017436208674412414)*t155
+      - s2*t271;
+  const Scalar t273 = Scalar(0.18311922470137482)*t269 + Scalar(54.21403735632184)*t152 + t5
+      - Scalar(54.21403735632184)*t248 - t77;
+  const Scalar t274 = t74 - Scalar(0.03076923076923077)*t150 - t269;
+  const Scalar t275 = t67 - t148 - t266;
+  const Scalar t276 = t58 - t146 - t263;
+  // Link 4, outward
+  const Scalar t277 = Scalar(1) + t7;
+  // Link 5, outward
+  const Scalar t278 = s5*t277 + t30;
+  const Scalar t279 = c5*t277 - t34;
+  const Scalar t280 = c5*t24;
+  const Scalar t281 = t278*t279;
+  const Scalar t282 = t22 - t281;
+  const Scalar t283 = (t278*t278) + t41;
+  const Scalar t284 = t24*t279;
+  const Scalar t285 = t284 - t280;
+  // Link 6, outward
+  const Scalar t286 = s6*t278 + t52;
+  const Scalar t287 = t279*t286;
+  const Scalar t288 = c6*t278 - t50;
+  const Scalar t289 = t279*t288;
+  const Scalar t290 = s5*t24;
+  // Link 5, inward
+  const Scalar t291 = Scalar(10.8036)*t26 + Scalar(6.054)*t280 + c6*t287 - Scalar(16.054)*t284
+      - s6*t289;
+  const Scalar t292 = t24*t278 - Scalar(0.1)*t290;
+  const Scalar t293 = Scalar(16.054)*t22 + c6*t289 + s6*t287 - Scalar(31.0896)*t38
+      - Scalar(6.054)*t281;
+  const Scalar t294 = c5*t282 - s5*t283;
+  const Scalar t295 = c5*t283 + s5*t282;
+  // Link 4, inward
+  const Scalar t296 = Scalar(40)*t24*t277 + Scalar(7.5)*t24 + c5*t291 - Scalar(10)*s5*t292;
+  const Scalar t297 = Scalar(0.03076923076923077)*t293 + t22*t277;
+  const Scalar t298 = Scalar(0.1)*s5*t291 + c5*t292 - Scalar(0.75)*t29;
+  const Scalar t299 = c4*t294 - s4*t285;
+  const Scalar t300 = c4*t285 + s4*t294;
+  // Link 3, inward
+  const Scalar t301 = t15 - Scalar(0.0032311265187977517)*t299;
+  const Scalar t302 = Scalar(0.0032311265187977517)*t295 + t17;
+  const Scalar t303 = Scalar(0.008443093549476529)*c4*t296 + t18 - Scalar(0.26249240121580547)*t300
+      - Scalar(0.27440054035798717)*s4*t297;
+  const Scalar t304 = t19 - Scalar(0.012340425531914894)*t300 - Scalar(0.08443093549476528)*t298;
+  const Scalar t305 = Scalar(0.03076923076923077)*s4*t296 + Scalar(0.9566030769230769)*t299
+      + c4*t297 - Scalar(0.04497230769230769)*t295 - Scalar(8.671691538461538)*t20;
+  const Scalar t306 = c3*t302 - s3*t301;
+  const Scalar t307 = c3*t301 + s3*t302;
+  // Link 2, inward
+  const Scalar t308 = Scalar(28.230341628672747)*t307 + Scalar(5.013297872340425)*t4 + c3*t304
+      - Scalar(0.26249240121580547)*t300 - s3*t303;
+  const Scalar t309 = Scalar(5.013297872340425)*t2 + c3*t303 + s3*t304
+      - Scalar(28.230341628672747)*t306;
+  // Link 1, inward
+  const Scalar t310 = Scalar(0.008443093549476529)*t184 + c2*t308 - s2*t309 - t80;
+  const Scalar t311 = Scalar(0.18311922470137482)*t305 + t5 - Scalar(0.005634437683119224)*t181
+      - Scalar(54.21403735632184)*t306 - t77;
+  const Scalar t312 = Scalar(0.03076923076923077)*t178 + t74 - t305;
+  const Scalar t313 = Scalar(0.1)*t173 + t67 - t298;
+  const Scalar t314 = t167 + t58 - t293;
+  // Link 5, outward
+  const Scalar t315 = Scalar(1) + t24;
+  const Scalar t316 = (t315*t315) + t42;
+  const Scalar t317 = t315*t35;
+  const Scalar t318 = t317 + t35;
+  // Link 6, outward
+  const Scalar t319 = c6*t315 + t53;
+  const Scalar t320 = t319*t35;
+  const Scalar t321 = t49 - s6*t315;
+  const Scalar t322 = t321*t35;
+  // Link 5, inward
+  const Scalar t323 = Scalar(10.8036)*t26 + c6*t320 - Scalar(16.054)*t317 - Scalar(6.054)*t35
+      - s6*t322;
+  const Scalar t324 = Scalar(10)*t315*t32 + t32;
+  const Scalar t325 = c6*t322 + s6*t320 - Scalar(6.054)*t48;
+  const Scalar t326 = s5*t316 + t59;
+  const Scalar t327 = c5*t316 - t61;
+  // Link 4, inward
+  const Scalar t328 = Scalar(40)*t27 + c5*t323 - s5*t324;
+  const Scalar t329 = Scalar(0.03076923076923077)*t325 + t28;
+  const Scalar t330 = c5*t324 + s5*t323 - Scalar(7.5)*t29;
+  const Scalar t331 = c4*t326 + s4*t318;
+  const Scalar t332 = c4*t318 - s4*t326;
+  // Link 3, inward
+  const Scalar t333 = Scalar(0.0032311265187977517)*t331 + t15;
+  const Scalar t334 = Scalar(0.0032311265187977517)*t327 + t17;
+  const Scalar t335 = Scalar(0.008443093549476529)*c4*t328 + t18 - Scalar(0.26249240121580547)*t332
+      - Scalar(0.27440054035798717)*s4*t329;
+  const Scalar t336 = t19 - Scalar(0.008443093549476529)*t330 - Scalar(0.012340425531914894)*t332;
+  const Scalar t337 = Scalar(0.03076923076923077)*s4*t328 + c4*t329
+      - Scalar(0.04497230769230769)*t327 - Scalar(0.9566030769230769)*t331
+      - Scalar(8.671691538461538)*t20;
+  const Scalar t338 = c3*t334 - s3*t333;
+  const Scalar t339 = c3*t333 + s3*t334;
+  // Link 2, inward
+  const Scalar t340 = Scalar(28.230341628672747)*t339 + Scalar(5.013297872340425)*t4 + c3*t336
+      - Scalar(0.26249240121580547)*t332 - s3*t335;
+  const Scalar t341 = Scalar(5.013297872340425)*t2 + c3*t335 + s3*t336
+      - Scalar(28.230341628672747)*t338;
+  // Link 1, inward
+  const Scalar t342 = c2*t340 - Scalar(0.012340425531914894)*t194 - s2*t341 - t80;
+  const Scalar t343 = Scalar(0.17517241379310344)*t189 + Scalar(0.18311922470137482)*t337 + t5
+      - Scalar(54.21403735632184)*t338 - t77;
+  const Scalar t344 = t74 - Scalar(0.04497230769230769)*t186 - t337;
+  const Scalar t345 = t67 - Scalar(0.1)*t330;
+  const Scalar t346 = t58 - t325;
+  // Link 6, outward
+  const Scalar t347 = Scalar(1) + t35;
+  const Scalar t348 = t347*t54;
+  const Scalar t349 = t347*t51;
+  // Link 5, inward
+  const Scalar t350 = c6*t348 - Scalar(16.054)*t46 - s6*t349;
+  const Scalar t351 = c6*t349 + s6*t348 - Scalar(6.054)*t48;
+  // Link 4, inward
+  const Scalar t352 = Scalar(40)*t27 + c5*t350 - Scalar(10)*t63;
+  const Scalar t353 = Scalar(0.03076923076923077)*t351 + t28;
+  const Scalar t354 = Scalar(0.1)*s5*t350 + t66 - Scalar(0.75)*t29;
+  // Link 3, inward
+  const Scalar t355 = Scalar(0.008443093549476529)*c4*t352 + t18 - Scalar(0.26249240121580547)*t69
+      - Scalar(0.27440054035798717)*s4*t353;
+  const Scalar t356 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t354;
+  const Scalar t357 = Scalar(0.03076923076923077)*s4*t352 + c4*t353
+      - Scalar(0.04497230769230769)*t62 - Scalar(0.9566030769230769)*t68
+      - Scalar(8.671691538461538)*t20;
+  // Link 2, inward
+  const Scalar t358 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t356
+      - Scalar(0.26249240121580547)*t69 - s3*t355;
+  const Scalar t359 = Scalar(5.013297872340425)*t2 + c3*t355 + s3*t356
+      - Scalar(28.230341628672747)*t76;
+  // Link 1, inward
+  const Scalar t360 = c2*t358 - s2*t359 - t80;
+  const Scalar t361 = Scalar(0.18311922470137482)*t357 + t5 - Scalar(54.21403735632184)*t76 - t77;
+  const Scalar t362 = t74 - t357;
+  const Scalar t363 = t67 - t354;
+  const Scalar t364 = t58 - t351;
+  // Link 5, outward
+  const Scalar t365 = Scalar(0.18805002315886984)*c4 + t90;
+  const Scalar t366 = Scalar(0.18805002315886984)*s4 + t82;
+  const Scalar t367 = Scalar(4)*s5 + c5*t365 - t92;
+  // Link 5, inward
+  const Scalar t368 = t99 - Scalar(0.062289772019434406)*t112 - Scalar(0.062289772019434406)*t113
+      - Scalar(0.484141024043852)*t366;
+  const Scalar t369 = t115 - Scalar(6.054)*t94 - Scalar(7.7724)*t367 - t116;
+  const Scalar t370 = c5*t368 - Scalar(0.6228977201943441)*t124;
+  // Link 4, inward
+  const Scalar t371 = t84 - Scalar(1.3333333333333333)*t126 - Scalar(2.1405333333333334)*s5*t368;
+  const Scalar t372 = Scalar(5.1313628899835795)*t371 + t129;
+  // Link 3, inward
+  const Scalar t373 = Scalar(1.936564096175408)*t129 + Scalar(7.377600597981812) + c4*t370
+      - Scalar(0.062289772019434406)*s4*t369;
+  const Scalar t374 = Scalar(1.4616)*t123 + Scalar(16.054)*s4*t370 + c4*t369
+      - Scalar(2405.4768375)*t81 - Scalar(31.0896)*t128;
+  // Link 2, inward
+  const Scalar t375 = Scalar(0.00033872962371521973)*c3*t372 + Scalar(0.0072050961340015705)*t129
+      + Scalar(0.02206006078058538)*t135 + Scalar(1) - Scalar(0.003720556499127078)*s3*t373;
+  const Scalar t376 = Scalar(0.09104273078360534)*s3*t372 + Scalar(208.27218528092686)*t136
+      + Scalar(9.246527345209916) + c3*t373;
+  // Link 1, inward
+  const Scalar t377 = c2*t375 - Scalar(0.003720556499127078)*s2*t376
+      - Scalar(8.468240592880493e-05)*t155 - t140;
+  const Scalar t378 = Scalar(0.00010392949792849543)*t374 + Scalar(0.00015729729511477784)*t137
+      + t136 - Scalar(0.25)*t152;
+  const Scalar t379 = Scalar(0.6607201850016517)*t374 + t134 - Scalar(0.16518004625041294)*t150;
+  const Scalar t380 = Scalar(3)*t371 + t127 + t148;
+  const Scalar t381 = Scalar(0.6607201850016517)*t369 + t119 - Scalar(0.16518004625041294)*t146;
+  // Link 5, outward
+  const Scalar t382 = t86 - s5;
+  const Scalar t383 = c5 + t88;
+  const Scalar t384 = t141;
+  const Scalar t385 = t382*t383;
+  const Scalar t386 = s4 - t385;
+  const Scalar t387 = (t382*t382) + t96;
+  const Scalar t388 = c4*t383;
+  const Scalar t389 = t388 - t384;
+  // Link 6, outward
+  const Scalar t390 = t107 - s6*t382;
+  const Scalar t391 = t383*t390;
+  const Scalar t392 = c6*t382 + t104;
+  const Scalar t393 = t383*t392;
+  // Link 6, inward
+  const Scalar t394 = c6*t391 + s6*t393;
+  const Scalar t395 = c6*t393 - s6*t391;
+  // Link 5, inward
+  const Scalar t396 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.3771022798056559)*t384
+      - Scalar(1.936564096175408)*t83;
+  const Scalar t397 = Scalar(0.1)*t185 + c4*t382;
+  const Scalar t398 = Scalar(0.16518004625041294)*t395 + Scalar(2.6518004625041294)*s4
+      - Scalar(5.1353815659068385)*t93 - t385;
+  const Scalar t399 = c5*t386 + s5*t387;
+  const Scalar t400 = c5*t387 - s5*t386;
+  // Link 4, inward
+  const Scalar t401 = s5*t397;
+  const Scalar t402 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t396;
+  const Scalar t403 = Scalar(0.1862769230769231)*t398 + s4;
+  const Scalar t404 = c5*t397;
+  const Scalar t405 = Scalar(1.6054)*s5*t396 + t404 - Scalar(0.75)*t85;
+  const Scalar t406 = c4*t399 + s4*t389;
+  const Scalar t407 = c4*t389 - s4*t399;
+  const Scalar t408 = t405 - Scalar(0.14616)*t407;
+  // Link 3, inward
+  const Scalar t409 = Scalar(1) - Scalar(0.11349753694581281)*t406;
+  const Scalar t410 = Scalar(0.0032311265187977517)*t400 + Scalar(1);
+  const Scalar t411 = Scalar(0.6545178947368421)*t407 + Scalar(2.4934736842105263)
+      - Scalar(0.6842105263157895)*s4*t403 - c4*t402;
+  const Scalar t412 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t403
+      - Scalar(1.4615384615384615)*s4*t402 - Scalar(296.05868769230767)*t81;
+  const Scalar t413 = c3*t409 - Scalar(35.12630541871921)*s3*t410;
+  const Scalar t414 = Scalar(0.028468692852254496)*s3*t409 + c3*t410;
+  // Link 2, inward
+  const Scalar t415 = Scalar(0.0018012740335003926)*t407 + Scalar(0.005515015195146345)*t413
+      + Scalar(1) - Scalar(0.0005793815402901268)*c3*t408 - Scalar(0.002752062316378102)*s3*t411;
+  const Scalar t416 = Scalar(12.500526315789473) + Scalar(70.39161394736843)*t414 + c3*t411
+      - Scalar(0.21052631578947367)*s3*t408;
+  // Link 1, inward
+  const Scalar t417 = c2*t415 - Scalar(0.002752062316378102)*s2*t416
+      - Scalar(5.7938154029012675e-05)*t184 - t140;
+  const Scalar t418 = Scalar(0.16518004625041294)*t181 + Scalar(1589.3471010901883)*t414
+      + Scalar(5.368351503138421)*t412 + t137;
+  const Scalar t419 = Scalar(0.16518004625041294)*t178 + Scalar(5.368351503138421)*t412 + t134;
+  const Scalar t420 = t127 - Scalar(0.1)*t173 - t405;
+  const Scalar t421 = Scalar(0.16518004625041294)*t167 + t119 + t398;
+  // Link 5, outward
+  const Scalar t422 = Scalar(1) + c4;
+  const Scalar t423 = (t422*t422) + t97;
+  const Scalar t424 = t422*t89;
+  const Scalar t425 = t424 + t89;
+  // Link 6, outward
+  const Scalar t426 = c6*t422 - t108;
+  const Scalar t427 = t426*t89;
+  const Scalar t428 = s6*t422 + t105;
+  const Scalar t429 = t428*t89;
+  // Link 6, inward
+  const Scalar t430 = c6*t427 + s6*t429;
+  const Scalar t431 = c6*t429 - s6*t427;
+  // Link 5, inward
+  const Scalar t432 = Scalar(0.03216509700993258)*t430 + t83 - Scalar(0.19472749729813185)*t89
+      - Scalar(0.5163784673974576)*t424;
+  const Scalar t433 = Scalar(10)*t422*t87 + t87;
+  const Scalar t434 = t103 - Scalar(0.16518004625041294)*t431;
+  const Scalar t435 = t120 - s5*t423;
+  const Scalar t436 = c5*t423 + t122;
+  const Scalar t437 = s5*t433;
+  const Scalar t438 = Scalar(0.03216509700993258)*t437 + c5*t432;
+  // Link 4, inward
+  const Scalar t439 = c5*t433;
+  const Scalar t440 = t439 - Scalar(31.0896)*s5*t432 - Scalar(7.5)*t85;
+  const Scalar t441 = c4*t435 - s4*t425;
+  const Scalar t442 = c4*t425 + s4*t435;
+  const Scalar t443 = t440 - Scalar(1.4616)*t442;
+  // Link 3, inward
+  const Scalar t444 = Scalar(0.11349753694581281)*t441 + Scalar(1);
+  const Scalar t445 = Scalar(0.0032311265187977517)*t436 + Scalar(1);
+  const Scalar t446 = Scalar(0.19472749729813185)*s4*t434 + Scalar(3.809634089856415) + t442
+      - c4*t438;
+  const Scalar t447 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*s4*t438
+      + Scalar(5.1353815659068385)*t441 + c4*t434 - Scalar(0.24142715559960357)*t436;
+  const Scalar t448 = c3*t444 - Scalar(35.12630541871921)*s3*t445;
+  const Scalar t449 = Scalar(0.028468692852254496)*s3*t444 + c3*t445;
+  // Link 2, inward
+  const Scalar t450 = Scalar(3.061730249022181)*t448 + Scalar(555.1626134623797) + t442
+      - Scalar(0.03216509700993258)*c3*t443 - s3*t446;
+  const Scalar t451 = Scalar(107.54727183688436)*t449 + Scalar(19.09883047707272) + c3*t446
+      - Scalar(0.03216509700993258)*s3*t443;
+  // Link 1, inward
+  const Scalar t452 = Scalar(0.04701250578971746)*t194 + c2*t450 - Scalar(555.1626134623797)*t140
+      - s2*t451;
+  const Scalar t453 = Scalar(1589.3471010901883)*t449 + t137 - Scalar(5.1353815659068385)*t189
+      - t447;
+  const Scalar t454 = t134 - Scalar(0.24142715559960357)*t186 - t447;
+  const Scalar t455 = t127 - Scalar(0.1)*t440;
+  const Scalar t456 = t119 - t434;
+  // Link 6, outward
+  const Scalar t457 = Scalar(1) + t89;
+  const Scalar t458 = t109*t457;
+  const Scalar t459 = t106*t457;
+  // Link 6, inward
+  const Scalar t460 = c6*t458 + s6*t459;
+  const Scalar t461 = c6*t459 - s6*t458;
+  // Link 5, inward
+  const Scalar t462 = t101 - Scalar(0.062289772019434406)*t460;
+  const Scalar t463 = t103 - Scalar(0.16518004625041294)*t461;
+  const Scalar t464 = c5*t462 - Scalar(0.6228977201943441)*t124;
+  // Link 4, inward
+  const Scalar t465 = Scalar(1.6054)*s5*t462 + t126 - Scalar(0.75)*t85;
+  const Scalar t466 = t129 - Scalar(6.841817186644773)*t465;
+  // Link 3, inward
+  const Scalar t467 = Scalar(0.3771022798056559)*s4*t463 + Scalar(1.936564096175408)*t129
+      + Scalar(7.377600597981812) + c4*t464;
+  const Scalar t468 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t463
+      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t464;
+  // Link 2, inward
+  const Scalar t469 = Scalar(0.0018012740335003926)*t129 + Scalar(0.005515015195146345)*t135
+      + Scalar(1) + Scalar(8.468240592880493e-05)*c3*t466 - Scalar(0.0009301391247817695)*s3*t467;
+  const Scalar t470 = Scalar(0.09104273078360534)*s3*t466 + Scalar(208.27218528092686)*t136
+      + Scalar(36.986109380839665) + c3*t467;
+  // Link 1, inward
+  const Scalar t471 = c2*t469 - Scalar(0.0009301391247817695)*s2*t470 - t140;
+  const Scalar t472 = Scalar(1589.3471010901883)*t136 + t137 - t468;
+  const Scalar t473 = t134 - t468;
+  const Scalar t474 = t127 - t465;
+  const Scalar t475 = t119 - t463;
+  // Link 5, inward
+  const Scalar t476 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.09104273078360534)*s4
+      - Scalar(0.3771022798056559)*t384;
+  const Scalar t477 = Scalar(16.054)*s4 + t395 - Scalar(1.4616)*t142 - Scalar(6.054)*t385;
+  // Link 4, inward
+  const Scalar t478 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t476;
+  const Scalar t479 = Scalar(0.03076923076923077)*t477 + s4;
+  const Scalar t480 = Scalar(1.6054)*s5*t476 + t404 - Scalar(0.75)*t85;
+  const Scalar t481 = t407 - Scalar(6.841817186644773)*t480;
+  const Scalar t482 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t479
+      - Scalar(1.4615384615384615)*s4*t478;
+  // Link 3, inward
+  const Scalar t483 = Scalar(0.6545178947368421)*t407 + Scalar(2.4934736842105263)
+      - Scalar(0.6842105263157895)*s4*t479 - c4*t478;
+  // Link 2, inward
+  const Scalar t484 = Scalar(21.27093596059113)*t407 + Scalar(65.12586805555556)*t413 + c3*t481
+      - Scalar(32.49863163656267)*s3*t483;
+  const Scalar t485 = Scalar(2287.6311319786537)*t414 + Scalar(32.49863163656267)*c3*t483 + s3*t481;
+  // Link 1, inward
+  const Scalar t486 = c2*t484 - Scalar(0.6841817186644773)*t184 - s2*t485 - t155;
+  const Scalar t487 = t152 - Scalar(0.00010392949792849543)*t181
+      - Scalar(0.0033777086826761015)*t482 - t414;
+  const Scalar t488 = t150 - Scalar(32.5)*t482 - t178;
+  const Scalar t489 = t148 - Scalar(0.1)*t173 - t480;
+  const Scalar t490 = t146 - t167 - t477;
+  // Link 5, inward
+  const Scalar t491 = Scalar(0.6841817186644773)*t430 + s4 - Scalar(10.983853311439518)*t424
+      - Scalar(4.142036124794745)*t89;
+  const Scalar t492 = Scalar(6.054)*t144 - t431;
+  const Scalar t493 = Scalar(0.6841817186644773)*t437 + c5*t491;
+  // Link 4, inward
+  const Scalar t494 = Scalar(0.6841817186644773)*t439 - Scalar(5.1313628899835795)*t85 - s5*t491;
+  const Scalar t495 = t442 - t494;
+  const Scalar t496 = Scalar(0.6841817186644773)*c4*t492 + Scalar(21.27093596059113)*t441 + s4*t493
+      - t436;
+  // Link 3, inward
+  const Scalar t497 = Scalar(0.6841817186644773)*s4*t492 + Scalar(21.27093596059113)*t442
+      + Scalar(81.03448275862068) - c4*t493;
+  // Link 2, inward
+  const Scalar t498 = Scalar(21.27093596059113)*t442 + Scalar(65.12586805555556)*t448 + c3*t495
+      - s3*t497;
+  const Scalar t499 = Scalar(2287.6311319786537)*t449 + c3*t497 + s3*t495;
+  // Link 1, inward
+  const Scalar t500 = c2*t498 + t194 - s2*t499 - t155;
+  const Scalar t501 = Scalar(0.00015190335417228893)*t496 + Scalar(0.0032311265187977517)*t189
+      + t152 - t449;
+  const Scalar t502 = Scalar(0.6841817186644773)*t150 + t186 + t496;
+  const Scalar t503 = t148 - Scalar(0.14616)*t494;
+  const Scalar t504 = t146 + t492;
+  // Link 5, inward
+  const Scalar t505 = t143 - Scalar(0.062289772019434406)*t460;
+  const Scalar t506 = t144 - Scalar(0.16518004625041294)*t461;
+  const Scalar t507 = c5*t505 - Scalar(0.6228977201943441)*t124;
+  // Link 4, inward
+  const Scalar t508 = Scalar(1.6054)*s5*t505 + t126 - Scalar(0.75)*t85;
+  const Scalar t509 = t129 - Scalar(6.841817186644773)*t508;
+  const Scalar t510 = Scalar(5.1353815659068385)*t128 + c4*t506 - Scalar(0.24142715559960357)*t123
+      - Scalar(2.6518004625041294)*s4*t507;
+  // Link 3, inward
+  const Scalar t511 = Scalar(0.3771022798056559)*s4*t506 + Scalar(1.936564096175408)*t129
+      + Scalar(7.377600597981812) + c4*t507;
+  // Link 2, inward
+  const Scalar t512 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t509
+      - Scalar(10.983853311439518)*s3*t511;
+  const Scalar t513 = Scalar(10.983853311439518)*c3*t511 + Scalar(2287.6311319786537)*t136
+      + s3*t509;
+  // Link 1, inward
+  const Scalar t514 = c2*t512 - s2*t513 - t155;
+  const Scalar t515 = t136 - Scalar(0.0006291891804591114)*t510 - t152;
+  const Scalar t516 = Scalar(6.054)*t510 + t150;
+  const Scalar t517 = t148 - t508;
+  const Scalar t518 = Scalar(6.054)*t506 + t146;
+  // Link 5, outward
+  const Scalar t519 = Scalar(1) + t158;
+  // Link 6, outward
+  const Scalar t520 = c6 + t162;
+  const Scalar t521 = c5*t520;
+  const Scalar t522 = t160 - s6;
+  const Scalar t523 = c5*t522;
+  // Link 5, inward
+  const Scalar t524 = Scalar(0.04523249502442555)*s6*t523 + c5
+      - Scalar(0.04523249502442555)*c6*t521;
+  const Scalar t525 = c6*t523 + s6*t521 - Scalar(6.054)*t157;
+  const Scalar t526 = s5*t519 + t168;
+  const Scalar t527 = c5*t519 - t170;
+  const Scalar t528 = Scalar(0.497557445268681)*t158 + c5*t524;
+  const Scalar t529 = t156 - Scalar(2.009818181818182)*s5*t524;
+  // Link 4, inward
+  const Scalar t530 = Scalar(2)*t86 + c4*t526;
+  const Scalar t531 = t141 - Scalar(0.5)*s4*t526;
+  const Scalar t532 = Scalar(0.04523249502442555)*s4*t525 + Scalar(2.812520354622761)*t531
+      + c4*t528;
+  const Scalar t533 = Scalar(0.26574545454545456)*t531 + t529;
+  const Scalar t534 = c4*t525 - Scalar(1.4616)*t527 - Scalar(22.108)*s4*t528 - Scalar(31.0896)*t530;
+  // Link 3, inward
+  const Scalar t535 = c3*t527 - s3*t530;
+  const Scalar t536 = c3*t530 + s3*t527;
+  // Link 2, inward
+  const Scalar t537 = Scalar(5.652654545454546)*t531 + c3*t533 - Scalar(0.9821454545454545)*t536
+      - Scalar(2.009818181818182)*s3*t532;
+  const Scalar t538 = Scalar(0.9821454545454545)*t535 + Scalar(2.009818181818182)*c3*t532 + s3*t533;
+  // Link 1, inward
+  const Scalar t539 = Scalar(0.13287272727272728)*t194 + c2*t537 - Scalar(0.09090909090909091)*t184
+      - s2*t538;
+  const Scalar t540 = Scalar(31.0896)*t535 + t181 - Scalar(31.0896)*t189 - t534;
+  const Scalar t541 = t178 - Scalar(1.4616)*t186 - t534;
+  const Scalar t542 = t173 - Scalar(11)*t529;
+  const Scalar t543 = t167 - t525;
+  // Link 6, outward
+  const Scalar t544 = Scalar(1) + c5;
+  const Scalar t545 = t163*t544;
+  const Scalar t546 = t161*t544;
+  // Link 6, inward
+  const Scalar t547 = c6*t545 - s6*t546;
+  // Link 5, inward
+  const Scalar t548 = c6*t546 + s6*t545 - Scalar(6.054)*t157;
+  const Scalar t549 = c5*t547;
+  const Scalar t550 = s5*t547;
+  // Link 4, inward
+  const Scalar t551 = Scalar(31.0896)*t175 + c4*t549 - s4*t548;
+  const Scalar t552 = t175 - Scalar(0.6841817186644773)*t550;
+  const Scalar t553 = c4*t548 + s4*t549 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
+  // Link 2, inward
+  const Scalar t554 = Scalar(21.27093596059113)*t175 + Scalar(7.391625615763547)*t179 + c3*t552
+      - Scalar(0.6841817186644773)*s3*t551;
+  const Scalar t555 = Scalar(0.6841817186644773)*c3*t551 + s3*t552 - Scalar(7.391625615763547)*t180;
+  // Link 1, inward
+  const Scalar t556 = Scalar(0.6841817186644773)*t184 + c2*t554 - s2*t555;
+  const Scalar t557 = Scalar(31.0896)*t180 + t181 - t553;
+  const Scalar t558 = t178 - t553;
+  const Scalar t559 = t173 - t550;
+  const Scalar t560 = t167 - t548;
+  // Link 6, inward
+  const Scalar t561 = (c6*c6) + (s6*s6);
+  // Link 5, inward
+  const Scalar t562 = c5*t561;
+  const Scalar t563 = s5*t561;
+  // Link 4, inward
+  const Scalar t564 = Scalar(31.0896)*t89 + c4*t562;
+  const Scalar t565 = t89 - Scalar(0.6841817186644773)*t563;
+  const Scalar t566 = Scalar(21.27093596059113)*t185 + c5 - Scalar(0.6841817186644773)*s4*t562;
+  // Link 2, inward
+  const Scalar t567 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + c3*t565
+      - Scalar(0.6841817186644773)*s3*t564;
+  const Scalar t568 = Scalar(0.6841817186644773)*c3*t564 + s3*t565 - Scalar(7.391625615763547)*t188;
+  // Link 1, inward
+  const Scalar t569 = c2*t567 - s2*t568 - t194;
+  const Scalar t570 = Scalar(0.04701250578971746)*t566 + t188 - t189;
+  const Scalar t571 = t186 - t566;
+  const Scalar t572 = qd[0]*t226 - qd[3]*t185 - qd[4]*t87;
+  const Scalar t573 = qd[1] + qd[2];
+  C[0] = Scalar(0.0023688)*qd[3]*t310 + Scalar(0.0023688)*qd[4]*t342 + Scalar(0.0023688)*qd[5]*t360
+      + Scalar(0.0047376)*qd[0]*t80 - Scalar(0.0167651125)*qd[2]*t272
+      - Scalar(0.34519567175)*qd[1]*t251;
+  C[1] = -Scalar(0.000621792)*qd[4]*t452 - Scalar(0.34519567175)*qd[0]*t251
+      - Scalar(0.34519567175)*qd[2]*t377 - Scalar(0.34519567175)*qd[3]*t417
+      - Scalar(0.34519567175)*qd[5]*t471 - Scalar(0.6903913435)*qd[1]*t140;
+  C[2] = -Scalar(0.0167651125)*qd[0]*t272 - Scalar(0.34519567175)*qd[1]*t377
+      - Scalar(2.9232e-05)*qd[3]*t486 - Scalar(2.9232e-05)*qd[4]*t500
+      - Scalar(2.9232e-05)*qd[5]*t514 - Scalar(5.8464e-05)*qd[2]*t155;
+  C[3] = Scalar(0.0023688)*qd[0]*t310 + Scalar(2.9232e-05)*qd[5]*t556 - Scalar(0.00022)*qd[4]*t539
+      - Scalar(0.34519567175)*qd[1]*t417 - Scalar(2.9232e-05)*qd[2]*t486 - Scalar(4e-05)*qd[3]*t184;
+  C[4] = Scalar(0.0023688)*qd[0]*t342 + Scalar(2.9232e-05)*qd[5]*t569
+      + Scalar(5.8464e-05)*qd[4]*t194 - Scalar(0.00022)*qd[3]*t539 - Scalar(0.000621792)*qd[1]*t452
+      - Scalar(2.9232e-05)*qd[2]*t500;
+  C[5] = Scalar(0.0023688)*qd[0]*t360 + Scalar(2.9232e-05)*qd[3]*t556
+      + Scalar(2.9232e-05)*qd[4]*t569 - Scalar(0.34519567175)*qd[1]*t471
+      - Scalar(2.9232e-05)*qd[2]*t514;
+  C[6] = Scalar(0.0035496)*qd[2]*t273 + Scalar(0.0035496)*qd[3]*t311 + Scalar(0.0035496)*qd[4]*t343
+      + Scalar(0.0035496)*qd[5]*t361 + Scalar(0.0070992)*qd[0]*t77
+      - Scalar(0.34519567175)*qd[1]*t252;
+  C[7] = Scalar(0.00024216)*qd[1]*t137 - Scalar(0.00012108)*qd[3]*t418
+      - Scalar(0.00012108)*qd[4]*t453 - Scalar(0.00012108)*qd[5]*t472
+      - Scalar(0.34519567175)*qd[0]*t252 - Scalar(0.769752588)*qd[2]*t378;
+  C[8] = Scalar(0.0035496)*qd[0]*t273 + Scalar(0.192438147)*qd[3]*t487
+      + Scalar(0.192438147)*qd[4]*t501 - Scalar(0.192438147)*qd[5]*t515
+      - Scalar(0.384876294)*qd[2]*t152 - Scalar(0.769752588)*qd[1]*t378;
+  C[9] = Scalar(0.0035496)*qd[0]*t311 + Scalar(0.192438147)*qd[2]*t487 + Scalar(4e-05)*qd[3]*t181
+      - Scalar(0.00012108)*qd[1]*t418 - Scalar(2e-05)*qd[4]*t540 - Scalar(2e-05)*qd[5]*t557;
+  C[10] = Scalar(0.0035496)*qd[0]*t343 + Scalar(0.192438147)*qd[2]*t501
+      - Scalar(0.00012108)*qd[1]*t453 - Scalar(0.000621792)*qd[5]*t570
+      - Scalar(0.001243584)*qd[4]*t189 - Scalar(2e-05)*qd[3]*t540;
+  C[11] = Scalar(0.0035496)*qd[0]*t361 - Scalar(0.00012108)*qd[1]*t472
+      - Scalar(0.000621792)*qd[4]*t570 - Scalar(0.192438147)*qd[2]*t515 - Scalar(2e-05)*qd[3]*t557;
+  C[12] = Scalar(0.0013)*qd[0]*t74 - Scalar(0.00065)*qd[1]*t253 - Scalar(0.00065)*qd[2]*t274
+      - Scalar(0.00065)*qd[3]*t312 - Scalar(0.00065)*qd[4]*t344 - Scalar(0.00065)*qd[5]*t362;
+  C[13] = Scalar(0.00024216)*qd[1]*t134 - Scalar(0.00012108)*qd[2]*t379
+      - Scalar(0.00012108)*qd[3]*t419 - Scalar(0.00012108)*qd[4]*t454
+      - Scalar(0.00012108)*qd[5]*t473 - Scalar(0.00065)*qd[0]*t253;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t502 + Scalar(2e-05)*qd[3]*t488 + Scalar(2e-05)*qd[5]*t516
+      - Scalar(0.00012108)*qd[1]*t379 - Scalar(0.00065)*qd[0]*t274 - Scalar(4e-05)*qd[2]*t150;
+  C[15] = Scalar(2e-05)*qd[2]*t488 + Scalar(4e-05)*qd[3]*t178 - Scalar(0.00012108)*qd[1]*t419
+      - Scalar(0.00065)*qd[0]*t312 - Scalar(2e-05)*qd[4]*t541 - Scalar(2e-05)*qd[5]*t558;
+  C[16] = Scalar(2.9232e-05)*qd[2]*t502 + Scalar(2.9232e-05)*qd[5]*t571
+      - Scalar(0.00012108)*qd[1]*t454 - Scalar(0.00065)*qd[0]*t344 - Scalar(2e-05)*qd[3]*t541
+      - Scalar(5.8464e-05)*qd[4]*t186;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t571 + Scalar(2e-05)*qd[2]*t516 - Scalar(0.00012108)*qd[1]*t473
+      - Scalar(0.00065)*qd[0]*t362 - Scalar(2e-05)*qd[3]*t558;
+  C[18] = Scalar(0.0002)*qd[1]*t254 + Scalar(0.0002)*qd[2]*t275 + Scalar(0.0002)*qd[3]*t313
+      + Scalar(0.0002)*qd[4]*t345 + Scalar(0.0002)*qd[5]*t363 - Scalar(0.0004)*qd[0]*t67;
+  C[19] = Scalar(0.0002)*qd[0]*t254 + Scalar(0.0004)*qd[1]*t127 - Scalar(0.0002)*qd[2]*t380
+      - Scalar(0.0002)*qd[3]*t420 - Scalar(0.0002)*qd[4]*t455 - Scalar(0.0002)*qd[5]*t474;
+  C[20] = Scalar(0.0002)*qd[0]*t275 + Scalar(0.0004)*qd[2]*t148 - Scalar(0.0002)*qd[1]*t380
+      - Scalar(0.0002)*qd[3]*t489 - Scalar(0.0002)*qd[4]*t503 - Scalar(0.0002)*qd[5]*t517;
+  C[21] = Scalar(0.0002)*qd[0]*t313 + Scalar(2e-05)*qd[4]*t542 + Scalar(2e-05)*qd[5]*t559
+      - Scalar(0.0002)*qd[1]*t420 - Scalar(0.0002)*qd[2]*t489 - Scalar(4e-05)*qd[3]*t173;
+  C[22] = Scalar(0.0002)*qd[0]*t345 + Scalar(2e-05)*qd[3]*t542 - Scalar(0.0002)*qd[1]*t455
+      - Scalar(0.0002)*qd[2]*t503 - Scalar(2e-05)*qd[5]*t563;
+  C[23] = Scalar(0.0002)*qd[0]*t363 + Scalar(2e-05)*qd[3]*t559 - Scalar(0.0002)*qd[1]*t474
+      - Scalar(0.0002)*qd[2]*t517 - Scalar(2e-05)*qd[4]*t563;
+  C[24] = Scalar(4e-05)*qd[0]*t58 - Scalar(2e-05)*qd[1]*t255 - Scalar(2e-05)*qd[2]*t276
+      - Scalar(2e-05)*qd[3]*t314 - Scalar(2e-05)*qd[4]*t346 - Scalar(2e-05)*qd[5]*t364;
+  C[25] = Scalar(0.00024216)*qd[1]*t119 - Scalar(0.00012108)*qd[2]*t381
+      - Scalar(0.00012108)*qd[3]*t421 - Scalar(0.00012108)*qd[4]*t456
+      - Scalar(0.00012108)*qd[5]*t475 - Scalar(2e-05)*qd[0]*t255;
+  C[26] = Scalar(2e-05)*qd[3]*t490 + Scalar(2e-05)*qd[4]*t504 + Scalar(2e-05)*qd[5]*t518
+      - Scalar(0.00012108)*qd[1]*t381 - Scalar(2e-05)*qd[0]*t276 - Scalar(4e-05)*qd[2]*t146;
+  C[27] = Scalar(2e-05)*qd[2]*t490 + Scalar(4e-05)*qd[3]*t167 - Scalar(0.00012108)*qd[1]*t421
+      - Scalar(2e-05)*qd[0]*t314 - Scalar(2e-05)*qd[4]*t543 - Scalar(2e-05)*qd[5]*t560;
+  C[28] = Scalar(2e-05)*qd[2]*t504 - Scalar(0.00012108)*qd[1]*t456 - Scalar(2e-05)*qd[0]*t346
+      - Scalar(2e-05)*qd[3]*t543;
+  C[29] = Scalar(2e-05)*qd[2]*t518 - Scalar(0.00012108)*qd[1]*t475 - Scalar(2e-05)*qd[0]*t364
+      - Scalar(2e-05)*qd[3]*t560;
+  C[30] = Scalar(2e-05)*qd[3]*t290 - Scalar(2e-05)*qd[4]*t32 - Scalar(2e-05)*t226*t573;
+  C[31] = -Scalar(2e-05)*t572;
+  C[32] = -Scalar(2e-05)*t572;
+  C[33] = Scalar(2e-05)*qd[0]*t290 + Scalar(2e-05)*t185*t573 - Scalar(2e-05)*qd[4]*s5;
+  C[34] = Scalar(2e-05)*t573*t87 - Scalar(2e-05)*qd[0]*t32 - Scalar(2e-05)*qd[3]*s5;
+  C[35] = Scalar(0);
+}
+
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// 1458 mul, 963 add, 0 div, 10 sin/cos, 0 sqrt.
+template <class Scalar>
+void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  coriolis_matrix(x, qd, C);
+}
+
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// From a precomputed State (see make_state): 1251 mul, 813 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
+  // Link 2, outward
+  const Scalar t0 = (c2*c2);
+  const Scalar t1 = c2*s2;
+  const Scalar t2 = Scalar(29.06788528904046)*t1 + t0;
+  const Scalar t3 = (s2*s2);
+  const Scalar t4 = Scalar(29.06788528904046)*t3 + t1;
+  const Scalar t5 = Scalar(225.6396779918864)*t1 + t0 - t3;
+  // Link 3, outward
+  const Scalar t6 = c2*s3 + c3*s2;
+  const Scalar t7 = c2*c3 - s2*s3;
+  const Scalar t8 = s3*t1;
+  const Scalar t9 = c3*t0 - t8;
+  const Scalar t10 = c3*t1;
+  const Scalar t11 = s3*t0 + t10;
+  const Scalar t12 = t0 + t3;
+  const Scalar t13 = t6*t7;
+  const Scalar t14 = (t7*t7);
+  const Scalar t15 = t13 - Scalar(0.028468692852254496)*t14;
+  const Scalar t16 = (t6*t6);
+  const Scalar t17 = t16 - Scalar(0.028468692852254496)*t13;
+  const Scalar t18 = Scalar(28.230341628672747)*t12 + t14;
+  const Scalar t19 = Scalar(0.8036809249408984)*t12 + t13;
+  const Scalar t20 = Scalar(28.8400697530488)*t13 + t16 - Scalar(0.9719446095114617)*t11
+      - Scalar(34.14082320377739)*t9 - t14;
+  // Link 4, outward
+  const Scalar t21 = c4*t6;
+  const Scalar t22 = t21;
+  const Scalar t23 = s4*t6;
+  const Scalar t24 = t23;
+  const Scalar t25 = t13 - Scalar(0.04701250578971746)*t14 - t9;
+  const Scalar t26 = c4*t12 - Scalar(2.8777074308563813)*s4*t25;
+  const Scalar t27 = t24*t7;
+  const Scalar t28 = t22*t7;
+  const Scalar t29 = t22*t24;
+  // Link 5, outward
+  const Scalar t30 = c5*t22;
+  const Scalar t31 = s5*t7;
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = c5*t7;
+  const Scalar t34 = s5*t22;
+  const Scalar t35 = t33 - t34;
+  const Scalar t36 = Scalar(0.34749884205650766)*s4*t12 + c4*t25;
+  const Scalar t37 = t16 - Scalar(0.04701250578971746)*t13 - t11;
+  const Scalar t38 = c5*t36 - s5*t37;
+  const Scalar t39 = t32*t35;
+  const Scalar t40 = t39;
+  const Scalar t41 = (t24*t24);
+  const Scalar t42 = (t32*t32);
+  const Scalar t43 = t41 + t42;
+  const Scalar t44 = t24*t35;
+  const Scalar t45 = t44;
+  const Scalar t46 = t44 - Scalar(0.6729537809891616)*t26;
+  const Scalar t47 = t24*t32;
+  const Scalar t48 = Scalar(5.1353815659068385)*t38 + t39;
+  // Link 6, outward
+  const Scalar t49 = c6*t32;
+  const Scalar t50 = s6*t24;
+  const Scalar t51 = t49 - t50;
+  const Scalar t52 = c6*t24;
+  const Scalar t53 = s6*t32;
+  const Scalar t54 = t52 + t53;
+  const Scalar t55 = t35*t54;
+  const Scalar t56 = t35*t51;
+  // Link 5, inward
+  const Scalar t57 = c6*t55 - Scalar(16.054)*t46 - s6*t56;
+  const Scalar t58 = c6*t56 + s6*t55 - Scalar(6.054)*t48;
+  const Scalar t59 = c5*t40;
+  const Scalar t60 = s5*t43 + t59;
+  const Scalar t61 = s5*t40;
+  const Scalar t62 = c5*t43 - t61;
+  // Link 4, inward
+  const Scalar t63 = s5*t47;
+  const Scalar t64 = Scalar(40)*t27 + c5*t57 - Scalar(10)*t63;
+  const Scalar t65 = Scalar(0.03076923076923077)*t58 + t28;
+  const Scalar t66 = c5*t47;
+  const Scalar t67 = Scalar(0.1)*s5*t57 + t66 - Scalar(0.75)*t29;
+  const Scalar t68 = c4*t60 + s4*t45;
+  const Scalar t69 = c4*t45 - s4*t60;
+  // Link 3, inward
+  const Scalar t70 = Scalar(0.0032311265187977517)*t68 + t15;
+  const Scalar t71 = Scalar(0.0032311265187977517)*t62 + t17;
+  const Scalar t72 = Scalar(0.008443093549476529)*c4*t64 + t18 - Scalar(0.26249240121580547)*t69
+      - Scalar(0.27440054035798717)*s4*t65;
+  const Scalar t73 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t67;
+  const Scalar t74 = Scalar(0.03076923076923077)*s4*t64 + c4*t65 - Scalar(0.04497230769230769)*t62
+      - Scalar(0.9566030769230769)*t68 - Scalar(8.671691538461538)*t20;
+  const Scalar t75 = c3*t70 + s3*t71;
+  const Scalar t76 = c3*t71 - s3*t70;
+  // Link 2, inward
+  const Scalar t77 = Scalar(0.18311922470137482)*t74 + t5 - Scalar(54.21403735632184)*t76;
+  const Scalar t78 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t73
+      - Scalar(0.26249240121580547)*t69 - s3*t72;
+  const Scalar t79 = Scalar(5.013297872340425)*t2 + c3*t72 + s3*t73
+      - Scalar(28.230341628672747)*t76;
+  const Scalar t80 = c2*t78 - s2*t79;
+  // Link 3, outward
+  const Scalar t81 = Scalar(0.028468692852254496)*s3 + c3;
+  // Link 4, outward
+  const Scalar t82 = c3*s4;
+  const Scalar t83 = Scalar(0.04701250578971746)*s4 + t82;
+  const Scalar t84 = c4*s4;
+  const Scalar t85 = t84;
+  // Link 5, outward
+  const Scalar t86 = c5*s4;
+  const Scalar t87 = t86;
+  const Scalar t88 = s4*s5;
+  const Scalar t89 = t88;
+  const Scalar t90 = c3*c4;
+  const Scalar t91 = Scalar(0.04701250578971746)*c4 + t90;
+  const Scalar t92 = s3*s5;
+  const Scalar t93 = c5*t91 + s5 - t92;
+  const Scalar t94 = t87*t89;
+  const Scalar t95 = t94;
+  const Scalar t96 = (c4*c4);
+  const Scalar t97 = (t87*t87);
+  const Scalar t98 = t96 + t97;
+  const Scalar t99 = c4*t89;
+  const Scalar t100 = t99;
+  const Scalar t101 = t99 - Scalar(1.936564096175408)*t83;
+  const Scalar t102 = c4*t87;
+  const Scalar t103 = Scalar(5.1353815659068385)*t93 + t94;
+  // Link 6, outward
+  const Scalar t104 = c4*s6;
+  const Scalar t105 = c6*t87;
+  const Scalar t106 = t104 + t105;
+  const Scalar t107 = c4*c6;
+  const Scalar t108 = s6*t87;
+  const Scalar t109 = t107 - t108;
+  const Scalar t110 = t109*t89;
+  const Scalar t111 = t106*t89;
+  // Link 6, inward
+  const Scalar t112 = c6*t110;
+  const Scalar t113 = s6*t111;
+  const Scalar t114 = t112 + t113;
+  const Scalar t115 = c6*t111;
+  const Scalar t116 = s6*t110;
+  const Scalar t117 = t115 - t116;
+  // Link 5, inward
+  const Scalar t118 = t101 - Scalar(0.062289772019434406)*t114;
+  const Scalar t119 = t103 - Scalar(0.16518004625041294)*t117;
+  const Scalar t120 = c5*t95;
+  const Scalar t121 = t120 - s5*t98;
+  const Scalar t122 = s5*t95;
+  const Scalar t123 = c5*t98 + t122;
+  const Scalar t124 = s5*t102;
+  const Scalar t125 = c5*t118 - Scalar(0.6228977201943441)*t124;
+  // Link 4, inward
+  const Scalar t126 = c5*t102;
+  const Scalar t127 = Scalar(1.6054)*s5*t118 + t126 - Scalar(0.75)*t85;
+  const Scalar t128 = c4*t121 - s4*t100;
+  const Scalar t129 = c4*t100 + s4*t121;
+  const Scalar t130 = t127 - Scalar(0.14616)*t129;
+  // Link 3, inward
+  const Scalar t131 = Scalar(0.11349753694581281)*t128 + Scalar(1);
+  const Scalar t132 = Scalar(0.0032311265187977517)*t123 + Scalar(1);
+  const Scalar t133 = Scalar(0.3771022798056559)*s4*t119 + Scalar(1.936564096175408)*t129
+      + Scalar(7.377600597981812) + c4*t125;
+  const Scalar t134 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t119
+      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t125;
+  const Scalar t135 = c3*t131 - Scalar(35.12630541871921)*s3*t132;
+  const Scalar t136 = Scalar(0.028468692852254496)*s3*t131 + c3*t132;
+  const Scalar t137 = t134 - Scalar(1589.3471010901883)*t136;
+  // Link 2, inward
+  const Scalar t138 = Scalar(0.0018012740335003926)*t129 + Scalar(0.005515015195146345)*t135
+      + Scalar(1) - Scalar(0.0005793815402901268)*c3*t130 - Scalar(0.0009301391247817695)*s3*t133;
+  const Scalar t139 = Scalar(208.27218528092686)*t136 + Scalar(36.986109380839665) + c3*t133
+      - Scalar(0.6228977201943441)*s3*t130;
+  const Scalar t140 = c2*t138 - Scalar(0.0009301391247817695)*s2*t139;
+  // Link 5, outward
+  const Scalar t141 = c4*c5;
+  const Scalar t142 = Scalar(21.27093596059113)*s5 + t141;
+  const Scalar t143 = t99 - Scalar(0.09104273078360534)*s4;
+  const Scalar t144 = Scalar(0.24142715559960357)*t142 + t94;
+  // Link 5, inward
+  const Scalar t145 = t114 - Scalar(16.054)*t143;
+  const Scalar t146 = t117 - Scalar(6.054)*t144;
+  const Scalar t147 = Scalar(10)*t124 + c5*t145;
+  // Link 4, inward
+  const Scalar t148 = t126 - Scalar(0.1)*s5*t145 - Scalar(0.75)*t85;
+  const Scalar t149 = t129 - Scalar(6.841817186644773)*t148;
+  const Scalar t150 = Scalar(1.4616)*t123 + c4*t146 - Scalar(31.0896)*t128 - s4*t147;
+  // Link 3, inward
+  const Scalar t151 = Scalar(118.44) + Scalar(31.0896)*t129 - c4*t147 - s4*t146;
+  const Scalar t152 = Scalar(0.00010392949792849543)*t150 + t136;
+  // Link 2, inward
+  const Scalar t153 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t149
+      - Scalar(0.6841817186644773)*s3*t151;
+  const Scalar t154 = Scalar(0.6841817186644773)*c3*t151 + Scalar(2287.6311319786537)*t136
+      + s3*t149;
+  const Scalar t155 = c2*t153 - s2*t154;
+  // Link 5, outward
+  const Scalar t156 = c5*s5;
+  const Scalar t157 = t156;
+  const Scalar t158 = (s5*s5);
+  const Scalar t159 = t158;
+  // Link 6, outward
+  const Scalar t160 = c6*s5;
+  const Scalar t161 = t160;
+  const Scalar t162 = s5*s6;
+  const Scalar t163 = t162;
+  const Scalar t164 = c5*t163;
+  const Scalar t165 = c5*t161;
+  // Link 6, inward
+  const Scalar t166 = c6*t164 - s6*t165;
+  // Link 5, inward
+  const Scalar t167 = c6*t165 + s6*t164 - Scalar(6.054)*t157;
+  const Scalar t168 = c5*t157;
+  const Scalar t169 = s5*t159 + t168;
+  const Scalar t170 = s5*t157;
+  const Scalar t171 = c5*t159 - t170;
+  const Scalar t172 = c5*t166;
+  const Scalar t173 = s5*t166;
+  // Link 4, inward
+  const Scalar t174 = c4*t169;
+  const Scalar t175 = s4*t169;
+  const Scalar t176 = Scalar(31.0896)*t175 + c4*t172 - s4*t167;
+  const Scalar t177 = t173 - Scalar(1.4616)*t175;
+  const Scalar t178 = c4*t167 + s4*t172 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
+  // Link 3, inward
+  const Scalar t179 = c3*t174 + s3*t171;
+  const Scalar t180 = c3*t171 - s3*t174;
+  const Scalar t181 = t178 - Scalar(31.0896)*t180;
+  // Link 2, inward
+  const Scalar t182 = c3*t177 + s3*t176 - Scalar(10.8036)*t179 - Scalar(31.0896)*t175;
+  const Scalar t183 = c3*t176 - Scalar(10.8036)*t180 - s3*t177;
+  const Scalar t184 = c2*t182 + s2*t183;
   // Link 4, inward
   const Scalar t185 = c4*s5;
   const Scalar t186 = Scalar(21.27093596059113)*t185 + c5;
@@ -1640,10 +1772,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   // Link 2, inward
   const Scalar t190 = c3*t89;
   const Scalar t191 = s3*t89;
-  const Scalar t192 = Scalar(21.27093596059113)*t190 + t191 - Scalar(7.391625615763547)*t188;
-  const Scalar t193 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + t190
+  const Scalar t192 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + t190
       - Scalar(21.27093596059113)*t191;
-  const Scalar t194 = c2*t193 - s2*t192;
+  const Scalar t193 = Scalar(21.27093596059113)*t190 + t191 - Scalar(7.391625615763547)*t188;
+  const Scalar t194 = c2*t192 - s2*t193;
   // Link 2, outward
   const Scalar t195 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
   const Scalar t196 = Scalar(225.6396779918864)*s2 + Scalar(97.24917504789272) + c2;
@@ -1667,15 +1799,15 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t210 = c5*t201 + t31;
   const Scalar t211 = t33 - s5*t201;
   const Scalar t212 = c5*t203 - s5*t6;
-  const Scalar t213 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t199;
-  const Scalar t214 = Scalar(2)*s4*t205 + c4*t206;
+  const Scalar t213 = Scalar(2)*s4*t205 + c4*t206;
+  const Scalar t214 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t199;
   const Scalar t215 = t210*t211;
   const Scalar t216 = t204 - t215;
   const Scalar t217 = (t202*t202) + (t210*t210);
   const Scalar t218 = t202*t211;
   const Scalar t219 = t212 + t218;
   const Scalar t220 = c4*t205 - Scalar(0.5)*s4*t206;
-  const Scalar t221 = Scalar(21.27093596059113)*s5*t213 + c5*t214;
+  const Scalar t221 = Scalar(21.27093596059113)*s5*t214 + c5*t213;
   // Link 6, outward
   const Scalar t222 = c6*t202 + s6*t210;
   const Scalar t223 = t211*t222;
@@ -1720,13 +1852,13 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t247 = c3*t241 - Scalar(35.12630541871921)*s3*t242;
   const Scalar t248 = Scalar(0.028468692852254496)*s3*t241 + c3*t242;
   // Link 2, inward
-  const Scalar t249 = Scalar(0.19946949602122016)*c3*t244 + Scalar(0.5978021978021978)*s2
-      + Scalar(1) + Scalar(1.411739505705023)*s3*t245 + Scalar(5.631092017178224)*t248 + c2*t195
-      - Scalar(67.44394770746494)*c2;
-  const Scalar t250 = Scalar(0.26816533905228757)*t247 + Scalar(1.5434027777777777)*t243
+  const Scalar t249 = Scalar(0.26816533905228757)*t247 + Scalar(1.5434027777777777)*t243
       + Scalar(1.6727941176470589)*s2*t195 + Scalar(112.8198389959432)*s2
       + Scalar(2.361549540793329)*c3*t245 + Scalar(48.62458752394636) + c2
       - Scalar(0.33367139959432046)*s3*t244;
+  const Scalar t250 = Scalar(0.19946949602122016)*c3*t244 + Scalar(0.5978021978021978)*s2
+      + Scalar(1) + Scalar(1.411739505705023)*s3*t245 + Scalar(5.631092017178224)*t248 + c2*t195
+      - Scalar(67.44394770746494)*c2;
   // Link 4, outward
   const Scalar t251 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t12;
   const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t9 + t14
@@ -1757,10 +1889,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
       - Scalar(0.0051861055588568955)*t233 - Scalar(0.05696342271612521)*s4*t259
       - Scalar(28.8400697530488)*t13 - t16;
   // Link 2, inward
-  const Scalar t265 = Scalar(28.230341628672747)*t248 + Scalar(7.077470660249916)*s3*t263 + c3*t262
-      - Scalar(5.013297872340425)*t2;
-  const Scalar t266 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t263
+  const Scalar t265 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t263
       - Scalar(0.14129341512023852)*s3*t262 - Scalar(0.7083459773980043)*t4;
+  const Scalar t266 = Scalar(28.230341628672747)*t248 + Scalar(7.077470660249916)*s3*t263 + c3*t262
+      - Scalar(5.013297872340425)*t2;
   // Link 4, outward
   const Scalar t267 = Scalar(1) + t7;
   // Link 5, outward
@@ -1802,10 +1934,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t296 = c3*t292 - s3*t291;
   const Scalar t297 = c3*t291 + s3*t292;
   // Link 2, inward
-  const Scalar t298 = Scalar(118.44)*s3*t294 + Scalar(593.775)*t2 + c3*t293
-      - Scalar(3343.6016625)*t296;
-  const Scalar t299 = Scalar(28.230341628672747)*t297 + Scalar(5.013297872340425)*t4 + c3*t294
+  const Scalar t298 = Scalar(28.230341628672747)*t297 + Scalar(5.013297872340425)*t4 + c3*t294
       - Scalar(0.008443093549476529)*s3*t293 - Scalar(0.26249240121580547)*t290;
+  const Scalar t299 = Scalar(118.44)*s3*t294 + Scalar(593.775)*t2 + c3*t293
+      - Scalar(3343.6016625)*t296;
   // Link 5, outward
   const Scalar t300 = Scalar(1) + t24;
   const Scalar t301 = (t300*t300) + t42;
@@ -1884,10 +2016,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t349 = Scalar(1.4616)*t123 + Scalar(16.054)*s4*t345 + c4*t344
       - Scalar(2405.4768375)*t81 - Scalar(31.0896)*t128;
   // Link 2, inward
-  const Scalar t350 = Scalar(0.09104273078360534)*s3*t347 + Scalar(208.27218528092686)*t136
-      + Scalar(9.246527345209916) + c3*t348;
-  const Scalar t351 = Scalar(21.27093596059113)*t129 + Scalar(2952.207099668172)
+  const Scalar t350 = Scalar(21.27093596059113)*t129 + Scalar(2952.207099668172)
       + Scalar(65.12586805555556)*t135 + c3*t347 - Scalar(10.983853311439518)*s3*t348;
+  const Scalar t351 = Scalar(0.09104273078360534)*s3*t347 + Scalar(208.27218528092686)*t136
+      + Scalar(9.246527345209916) + c3*t348;
   // Link 5, outward
   const Scalar t352 = t86 - s5;
   const Scalar t353 = c5 + t88;
@@ -1932,10 +2064,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t383 = c3*t379 - Scalar(35.12630541871921)*s3*t380;
   const Scalar t384 = Scalar(0.028468692852254496)*s3*t379 + c3*t380;
   // Link 2, inward
-  const Scalar t385 = Scalar(12.500526315789473) + Scalar(70.39161394736843)*t384 + c3*t381
-      - Scalar(0.21052631578947367)*s3*t378;
-  const Scalar t386 = Scalar(1725.97835875) + Scalar(3.10896)*t377 + Scalar(9.518796875)*t383
+  const Scalar t385 = Scalar(1725.97835875) + Scalar(3.10896)*t377 + Scalar(9.518796875)*t383
       - Scalar(4.75)*s3*t381 - c3*t378;
+  const Scalar t386 = Scalar(12.500526315789473) + Scalar(70.39161394736843)*t384 + c3*t381
+      - Scalar(0.21052631578947367)*s3*t378;
   // Link 5, outward
   const Scalar t387 = Scalar(1) + c4;
   const Scalar t388 = (t387*t387) + t97;
@@ -1974,10 +2106,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t413 = c3*t409 - Scalar(35.12630541871921)*s3*t410;
   const Scalar t414 = Scalar(0.028468692852254496)*s3*t409 + c3*t410;
   // Link 2, inward
-  const Scalar t415 = Scalar(107.54727183688436)*t414 + Scalar(19.09883047707272) + c3*t411
-      - Scalar(0.03216509700993258)*s3*t408;
-  const Scalar t416 = Scalar(3.061730249022181)*t413 + Scalar(555.1626134623797) + t407
+  const Scalar t415 = Scalar(3.061730249022181)*t413 + Scalar(555.1626134623797) + t407
       - Scalar(0.03216509700993258)*c3*t408 - s3*t411;
+  const Scalar t416 = Scalar(107.54727183688436)*t414 + Scalar(19.09883047707272) + c3*t411
+      - Scalar(0.03216509700993258)*s3*t408;
   // Link 6, outward
   const Scalar t417 = Scalar(1) + t89;
   const Scalar t418 = t109*t417;
@@ -1998,10 +2130,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t428 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t423
       - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t424;
   // Link 2, inward
-  const Scalar t429 = Scalar(0.09104273078360534)*s3*t426 + Scalar(208.27218528092686)*t136
-      + Scalar(36.986109380839665) + c3*t427;
-  const Scalar t430 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t129
+  const Scalar t429 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t129
       + Scalar(65.12586805555556)*t135 + c3*t426 - Scalar(10.983853311439518)*s3*t427;
+  const Scalar t430 = Scalar(0.09104273078360534)*s3*t426 + Scalar(208.27218528092686)*t136
+      + Scalar(36.986109380839665) + c3*t427;
   // Link 5, inward
   const Scalar t431 = t358 - Scalar(0.062289772019434406)*t364 - Scalar(0.09104273078360534)*s4
       - Scalar(0.3771022798056559)*t354;
@@ -2018,10 +2150,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t438 = Scalar(0.26249240121580547)*t377 + Scalar(1)
       - Scalar(0.27440054035798717)*s4*t434 - Scalar(0.4010469436001351)*c4*t433;
   // Link 2, inward
-  const Scalar t439 = Scalar(0.012340425531914894)*s3*t436 + Scalar(28.230341628672747)*t384
-      + c3*t438;
-  const Scalar t440 = Scalar(21.27093596059113)*t377 + Scalar(65.12586805555556)*t383 + c3*t436
+  const Scalar t439 = Scalar(21.27093596059113)*t377 + Scalar(65.12586805555556)*t383 + c3*t436
       - Scalar(81.03448275862068)*s3*t438;
+  const Scalar t440 = Scalar(0.012340425531914894)*s3*t436 + Scalar(28.230341628672747)*t384
+      + c3*t438;
   // Link 5, inward
   const Scalar t441 = Scalar(0.6841817186644773)*t395 + s4 - Scalar(10.983853311439518)*t389
       - Scalar(4.142036124794745)*t89;
@@ -2036,9 +2168,9 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t447 = Scalar(21.27093596059113)*t407 + Scalar(4.142036124794745)*s4*t442
       + Scalar(81.03448275862068) - c4*t443;
   // Link 2, inward
-  const Scalar t448 = Scalar(2287.6311319786537)*t414 + c3*t447 + s3*t445;
-  const Scalar t449 = Scalar(21.27093596059113)*t407 + Scalar(65.12586805555556)*t413 + c3*t445
+  const Scalar t448 = Scalar(21.27093596059113)*t407 + Scalar(65.12586805555556)*t413 + c3*t445
       - s3*t447;
+  const Scalar t449 = Scalar(2287.6311319786537)*t414 + c3*t447 + s3*t445;
   // Link 5, inward
   const Scalar t450 = t143 - Scalar(0.062289772019434406)*t420;
   const Scalar t451 = t144 - Scalar(0.16518004625041294)*t421;
@@ -2052,10 +2184,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t456 = Scalar(0.051114488348530905)*s4*t451 + Scalar(0.13554542384329618)*c4*t452
       + Scalar(0.26249240121580547)*t129 + Scalar(1);
   // Link 2, inward
-  const Scalar t457 = Scalar(0.012340425531914894)*s3*t454 + Scalar(28.230341628672747)*t136
-      + c3*t456;
-  const Scalar t458 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t454
+  const Scalar t457 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t454
       - Scalar(81.03448275862068)*s3*t456;
+  const Scalar t458 = Scalar(0.012340425531914894)*s3*t454 + Scalar(28.230341628672747)*t136
+      + c3*t456;
   // Link 5, outward
   const Scalar t459 = Scalar(1) + t158;
   // Link 6, outward
@@ -2082,10 +2214,10 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t475 = c3*t467 - s3*t470;
   const Scalar t476 = c3*t470 + s3*t467;
   // Link 2, inward
-  const Scalar t477 = Scalar(0.48867378324588384)*t475 + Scalar(0.497557445268681)*s3*t473
-      + c3*t472;
-  const Scalar t478 = Scalar(5.652654545454546)*t471 + c3*t473 - Scalar(0.9821454545454545)*t476
+  const Scalar t477 = Scalar(5.652654545454546)*t471 + c3*t473 - Scalar(0.9821454545454545)*t476
       - Scalar(2.009818181818182)*s3*t472;
+  const Scalar t478 = Scalar(0.48867378324588384)*t475 + Scalar(0.497557445268681)*s3*t473
+      + c3*t472;
   // Link 6, outward
   const Scalar t479 = Scalar(1) + c5;
   const Scalar t480 = t163*t479;
@@ -2117,28 +2249,28 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t497 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + c3*t495
       - Scalar(0.6841817186644773)*s3*t494;
   const Scalar t498 = Scalar(1.4616)*s3*t495 + c3*t494 - Scalar(10.8036)*t188;
-  B[0] = Scalar(0.023751)*s2*t249 + Scalar(0.6903913435)*t140 - Scalar(0.0047376)*t80
-      - Scalar(0.0141984)*c2*t250;
-  B[1] = Scalar(0.0047376)*s2*t265 + Scalar(5.8464e-05)*t155 - Scalar(0.0047376)*t80
-      - Scalar(0.033530225)*c2*t266;
-  B[2] = Scalar(0.0047376)*c2*t299 + Scalar(4e-05)*t184 - Scalar(0.0047376)*t80
-      - Scalar(4e-05)*s2*t298;
+  B[0] = Scalar(0.023751)*s2*t250 + Scalar(0.6903913435)*t140 - Scalar(0.0047376)*t80
+      - Scalar(0.0141984)*c2*t249;
+  B[1] = Scalar(0.0047376)*s2*t266 + Scalar(5.8464e-05)*t155 - Scalar(0.0047376)*t80
+      - Scalar(0.033530225)*c2*t265;
+  B[2] = Scalar(0.0047376)*c2*t298 + Scalar(4e-05)*t184 - Scalar(0.0047376)*t80
+      - Scalar(4e-05)*s2*t299;
   B[3] = Scalar(0.0047376)*c2*t325 - Scalar(0.0047376)*t80 - Scalar(4e-05)*s2*t326
       - Scalar(5.8464e-05)*t194;
   B[4] = Scalar(0.0047376)*c2*t338 - Scalar(0.0047376)*t80 - Scalar(4e-05)*s2*t339;
-  B[5] = Scalar(0.00256864)*s2*t350 + Scalar(0.6903913435)*t140 + Scalar(5.8464e-05)*t155
-      - Scalar(0.000233856)*c2*t351;
-  B[6] = Scalar(0.0019)*s2*t385 + Scalar(0.6903913435)*t140 + Scalar(4e-05)*t184
-      - Scalar(0.0004)*c2*t386;
-  B[7] = Scalar(0.001243584)*s2*t415 + Scalar(0.6903913435)*t140 - Scalar(0.001243584)*c2*t416
+  B[5] = Scalar(0.00256864)*s2*t351 + Scalar(0.6903913435)*t140 + Scalar(5.8464e-05)*t155
+      - Scalar(0.000233856)*c2*t350;
+  B[6] = Scalar(0.0019)*s2*t386 + Scalar(0.6903913435)*t140 + Scalar(4e-05)*t184
+      - Scalar(0.0004)*c2*t385;
+  B[7] = Scalar(0.001243584)*s2*t416 + Scalar(0.6903913435)*t140 - Scalar(0.001243584)*c2*t415
       - Scalar(5.8464e-05)*t194;
-  B[8] = Scalar(0.00064216)*s2*t429 + Scalar(0.6903913435)*t140 - Scalar(5.8464e-05)*c2*t430;
-  B[9] = Scalar(0.0047376)*s2*t439 + Scalar(4e-05)*t184 + Scalar(5.8464e-05)*t155
-      - Scalar(5.8464e-05)*c2*t440;
-  B[10] = Scalar(5.8464e-05)*s2*t448 + Scalar(5.8464e-05)*t155 - Scalar(5.8464e-05)*c2*t449
+  B[8] = Scalar(0.00064216)*s2*t430 + Scalar(0.6903913435)*t140 - Scalar(5.8464e-05)*c2*t429;
+  B[9] = Scalar(0.0047376)*s2*t440 + Scalar(4e-05)*t184 + Scalar(5.8464e-05)*t155
+      - Scalar(5.8464e-05)*c2*t439;
+  B[10] = Scalar(5.8464e-05)*s2*t449 + Scalar(5.8464e-05)*t155 - Scalar(5.8464e-05)*c2*t448
       - Scalar(5.8464e-05)*t194;
-  B[11] = Scalar(0.0047376)*s2*t457 + Scalar(5.8464e-05)*t155 - Scalar(5.8464e-05)*c2*t458;
-  B[12] = Scalar(0.00088432)*s2*t477 + Scalar(4e-05)*t184 - Scalar(0.00044)*c2*t478
+  B[11] = Scalar(0.0047376)*s2*t458 + Scalar(5.8464e-05)*t155 - Scalar(5.8464e-05)*c2*t457;
+  B[12] = Scalar(0.00088432)*s2*t478 + Scalar(4e-05)*t184 - Scalar(0.00044)*c2*t477
       - Scalar(5.8464e-05)*t194;
   B[13] = Scalar(4e-05)*t184 + Scalar(5.8464e-05)*c2*t489 - Scalar(4e-05)*s2*t490;
   B[14] = Scalar(5.8464e-05)*c2*t497 - Scalar(4e-05)*s2*t498 - Scalar(5.8464e-05)*t194;
@@ -2231,22 +2363,40 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   B[89] = Scalar(0);
 }
 
-// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 304 mul, 161 add, 0 div, 10 sin/cos, 0 sqrt.
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// 1251 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_centrifugal(const Scalar* q, Scalar* C) {
+void craig_coriolis(const Scalar* q, Scalar* B) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  craig_coriolis(x, B);
+}
+
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// From a precomputed State (see make_state): 304 mul, 161 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -2265,9 +2415,9 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   // Link 5, outward
   const Scalar t13 = c5*t8 + s5*t1;
   const Scalar t14 = c5*t1 - s5*t8;
-  const Scalar t15 = (t0*t0);
-  const Scalar t16 = t15 - Scalar(0.04701250578971746)*t10 - t5;
-  const Scalar t17 = Scalar(0.34749884205650766)*s4*t7 + c4*t12;
+  const Scalar t15 = Scalar(0.34749884205650766)*s4*t7 + c4*t12;
+  const Scalar t16 = (t0*t0);
+  const Scalar t17 = t16 - Scalar(0.04701250578971746)*t10 - t5;
   const Scalar t18 = t13*t14;
   const Scalar t19 = t18;
   const Scalar t20 = (t13*t13) + (t9*t9);
@@ -2275,7 +2425,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t22 = t21;
   const Scalar t23 = c4*t7 - Scalar(2.8777074308563813)*s4*t12;
   const Scalar t24 = t13*t9;
-  const Scalar t25 = c5*t17 - s5*t16;
+  const Scalar t25 = c5*t15 - s5*t17;
   // Link 6, outward
   const Scalar t26 = c6*t9 + s6*t13;
   const Scalar t27 = t14*t26;
@@ -2294,7 +2444,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t38 = c4*t22 - s4*t32;
   // Link 3, inward
   const Scalar t39 = Scalar(0.0032311265187977517)*t37 + t10 - Scalar(0.028468692852254496)*t11;
-  const Scalar t40 = Scalar(0.0032311265187977517)*t33 + t15 - Scalar(0.028468692852254496)*t10;
+  const Scalar t40 = Scalar(0.0032311265187977517)*t33 + t16 - Scalar(0.028468692852254496)*t10;
   const Scalar t41 = Scalar(118.44)*t11 + Scalar(3343.6016625)*t7 + c4*t34 - Scalar(31.0896)*t38
       - s4*t35;
   const Scalar t42 = Scalar(0.8036809249408984)*t7 + t10 - Scalar(0.012340425531914894)*t38
@@ -2302,7 +2452,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t43 = Scalar(0.0035482386144341104)*c4*t35 + Scalar(0.0035482386144341104)*s4*t34
       + Scalar(0.9719446095114617)*t5 + Scalar(34.14082320377739)*t4 + t11
       - Scalar(0.0051861055588568955)*t33 - Scalar(0.11031331922731072)*t37
-      - Scalar(28.8400697530488)*t10 - t15;
+      - Scalar(28.8400697530488)*t10 - t16;
   const Scalar t44 = c3*t40 - s3*t39;
   const Scalar t45 = c3*t39 + s3*t40;
   // Link 2, inward
@@ -2404,8 +2554,8 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t111 = c3*t103 - s3*t106;
   const Scalar t112 = c3*t106 + s3*t103;
   // Link 2, inward
-  const Scalar t113 = c3*t108 - Scalar(10.8036)*t111 - s3*t109;
-  const Scalar t114 = c3*t109 + s3*t108 - Scalar(10.8036)*t112 - Scalar(31.0896)*t107;
+  const Scalar t113 = c3*t109 + s3*t108 - Scalar(10.8036)*t112 - Scalar(31.0896)*t107;
+  const Scalar t114 = c3*t108 - Scalar(10.8036)*t111 - s3*t109;
   // Link 4, inward
   const Scalar t115 = c4*s5;
   const Scalar t116 = Scalar(21.27093596059113)*t115 + c5;
@@ -2415,14 +2565,14 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   // Link 2, inward
   const Scalar t119 = c3*t50;
   const Scalar t120 = s3*t50;
-  const Scalar t121 = Scalar(0.04701250578971746)*t120 + t119 - Scalar(0.34749884205650766)*t117;
-  const Scalar t122 = Scalar(0.04701250578971746)*t119 + Scalar(0.34749884205650766)*t118 + t50
+  const Scalar t121 = Scalar(0.04701250578971746)*t119 + Scalar(0.34749884205650766)*t118 + t50
       - t120;
+  const Scalar t122 = Scalar(0.04701250578971746)*t120 + t119 - Scalar(0.34749884205650766)*t117;
   C[0] = Scalar(0.023751)*c2*t46 - Scalar(0.023751)*s2*t47;
   C[1] = Scalar(0.00064216)*s2*t84 - Scalar(0.0004)*c2*t83;
   C[2] = Scalar(0.0047376)*s2*t94 - Scalar(5.8464e-05)*c2*t93;
-  C[3] = -Scalar(4e-05)*c2*t114 - Scalar(4e-05)*s2*t113;
-  C[4] = Scalar(0.001243584)*c2*t122 - Scalar(0.001243584)*s2*t121;
+  C[3] = -Scalar(4e-05)*c2*t113 - Scalar(4e-05)*s2*t114;
+  C[4] = Scalar(0.001243584)*c2*t121 - Scalar(0.001243584)*s2*t122;
   C[5] = Scalar(0);
   C[6] = Scalar(0.0070992)*t2 + Scalar(0.011273199)*t43 + Scalar(1.601861202)*t3
       - Scalar(0.0070992)*t6 - Scalar(0.384876294)*t44;
@@ -2457,6 +2607,26 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   C[35] = Scalar(0);
 }
 
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// 304 mul, 161 add, 0 div, 10 sin/cos, 0 sqrt.
+template <class Scalar>
+void craig_centrifugal(const Scalar* q, Scalar* C) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  craig_centrifugal(x, C);
+}
+
 // F(qd), joint friction: viscous qd + Coulomb (the qd > 0 value, the qd < 0 value, 0 at rest).
 // 6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt.
 template <class Scalar>
@@ -2476,11 +2646,9 @@ void friction(const Scalar* qd, Scalar* f) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 484 mul, 288 add, 6 div, 10 sin/cos, 0 sqrt.
+// From a precomputed State (see make_state): 484 mul, 288 add, 6 div, 0 sqrt.
 template <class Scalar>
-void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
-  using std::cos;
-  using std::sin;
+void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
   friction(qd, f);
   Scalar tau_f[dof];
@@ -2490,16 +2658,16 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   tau_f[3] = tau[3] - f[3];
   tau_f[4] = tau[4] - f[4];
   tau_f[5] = tau[5] - f[5];
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c3 = cos(q[2]);
-  const Scalar s3 = sin(q[2]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
@@ -2537,13 +2705,13 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t22 = Scalar(0.11349753694581281)*t17 + Scalar(35.12630541871921)*t0 - t1;
   const Scalar t23 = c3*t16 - s3*t13;
   // Link 2, inward
-  const Scalar t24 = Scalar(1.5434027777777777)*s3*t19 + Scalar(225.6396779918864)*s2
-      + Scalar(54.21403735632184)*c3*t18 + c2 - Scalar(0.060872210953346856)*t21;
-  const Scalar t25 = c3*t19 - Scalar(0.039440262664935645)*t23 - Scalar(0.6479190101237345)*s2
+  const Scalar t24 = c3*t19 - Scalar(0.039440262664935645)*t23 - Scalar(0.6479190101237345)*s2
       - Scalar(35.12630541871921)*s3*t18 - t22;
+  const Scalar t25 = Scalar(1.5434027777777777)*s3*t19 + Scalar(225.6396779918864)*s2
+      + Scalar(54.21403735632184)*c3*t18 + c2 - Scalar(0.060872210953346856)*t21;
   // Link 1, inward
-  const Scalar t26 = Scalar(0.0027826600484921614)*c2*t25 + Scalar(1)
-      - Scalar(0.0018029383441299045)*s2*t24;
+  const Scalar t26 = Scalar(0.0027826600484921614)*c2*t24 + Scalar(1)
+      - Scalar(0.0018029383441299045)*s2*t25;
   // Link 5, outward
   const Scalar t27 = c5*s4;
   const Scalar t28 = c4 - c4*s3;
@@ -2615,16 +2783,16 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t79 = c5*t68 - s5*t66;
   const Scalar t80 = qd[4] + t67;
   const Scalar t81 = c5*t69 + qd[4]*t79 - s5*t57;
-  const Scalar t82 = (t53*t53);
-  const Scalar t83 = t75 + t82 - Scalar(0.04701250578971746)*t74 - t63;
-  const Scalar t84 = c4*t77 - s4*t73;
+  const Scalar t82 = c4*t77 - s4*t73;
+  const Scalar t83 = (t53*t53);
+  const Scalar t84 = t75 + t83 - Scalar(0.04701250578971746)*t74 - t63;
   const Scalar t85 = t78*t79;
   const Scalar t86 = t70 - t85;
   const Scalar t87 = (t78*t78) + (t80*t80);
   const Scalar t88 = t79*t80;
   const Scalar t89 = t81 + t88;
   const Scalar t90 = c4*t73 + s4*t77;
-  const Scalar t91 = c5*t84 - s5*t83;
+  const Scalar t91 = c5*t82 - s5*t84;
   // Link 6, outward
   const Scalar t92 = qd[5] + t79;
   const Scalar t93 = c6*t80 + s6*t78;
@@ -2648,7 +2816,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   // Link 3, inward
   const Scalar t108 = t74 - Scalar(0.0032311265187977517)*t106 - Scalar(0.028468692852254496)*t75
       - Scalar(0.028468692852254496)*t76;
-  const Scalar t109 = Scalar(0.0032311265187977517)*t102 + t75 + t82
+  const Scalar t109 = Scalar(0.0032311265187977517)*t102 + t75 + t83
       - Scalar(0.028468692852254496)*t74;
   const Scalar t110 = Scalar(0.008443093549476529)*c4*t103 + t76 - Scalar(0.26249240121580547)*t107
       - Scalar(0.27440054035798717)*s4*t104 - Scalar(2.379516843971631)*t57
@@ -2660,20 +2828,20 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t112 = Scalar(0.008443093549476529)*s4*t103 + Scalar(0.26249240121580547)*t106
       + Scalar(0.27440054035798717)*c4*t104 + Scalar(2.3127585697399526)*t63
       + Scalar(2.379516843971631)*t76 + Scalar(81.2386638804458)*t62 + t57
-      - Scalar(0.012340425531914894)*t102 - Scalar(2.379516843971631)*t82
+      - Scalar(0.012340425531914894)*t102 - Scalar(2.379516843971631)*t83
       - Scalar(68.62543175869638)*t74 - t71;
   const Scalar t113 = c3*t109 - s3*t108;
-  const Scalar t114 = c3*t108 + s3*t109;
-  const Scalar t115 = Scalar(0.11349753694581281)*t107 + Scalar(35.12630541871921)*t56
+  const Scalar t114 = Scalar(0.11349753694581281)*t107 + Scalar(35.12630541871921)*t56
       + Scalar(35.12630541871921)*t72 + t57 + t71;
+  const Scalar t115 = c3*t108 + s3*t109;
   // Link 2, inward
-  const Scalar t116 = Scalar(338.1165995440729)*t48 + c3*t110 + s3*t111
+  const Scalar t116 = Scalar(28.230341628672747)*t115 + c3*t111 - Scalar(1.4984802431610942)*t48
+      - Scalar(145.7259674729821)*qd[1]*t52 - Scalar(2.3127585697399526)*t114
+      - Scalar(368.98725135089495)*t45*t51 - s3*t110;
+  const Scalar t117 = Scalar(338.1165995440729)*t48 + c3*t110 + s3*t111
       - Scalar(1.4984802431610942)*t49 - Scalar(1.4984802431610942)*t50
       - Scalar(28.230341628672747)*t113 - Scalar(368.98725135089495)*t46*t51
       - Scalar(5.013297872340425)*t58;
-  const Scalar t117 = Scalar(28.230341628672747)*t114 + c3*t111 - Scalar(1.4984802431610942)*t48
-      - Scalar(145.7259674729821)*qd[1]*t52 - Scalar(2.3127585697399526)*t115
-      - Scalar(368.98725135089495)*t45*t51 - s3*t110;
   // LDL^T factorisation of M
   const Scalar t118 = Scalar(1)/t26;
   const Scalar t119 = Scalar(0.052359226979916636)*t21 + Scalar(29.06788528904046)*s2 + c2
@@ -2742,7 +2910,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
       - Scalar(8.81109147560225e-09)*(t146*t146)*t139;
   const Scalar t165 = Scalar(1)/t164;
   // Solve L D L^T qdd = tau - h
-  const Scalar t166 = c2*t117 - s2*t116;
+  const Scalar t166 = c2*t116 - s2*t117;
   const Scalar t167 = tau_f[0] - Scalar(0.0047376)*t166;
   const Scalar t168 = Scalar(0.006862194963196262)*t112 + Scalar(0.034402227408577)*t50
       + Scalar(53.9327994920029)*c2 + t46*t52 - Scalar(0.01028286357706917)*t64
@@ -2776,6 +2944,26 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   qdd[3] = Scalar(5.197758436303135)*t176;
   qdd[4] = Scalar(5.836060905888831)*t175;
   qdd[5] = Scalar(5.1518639227799214)*t174;
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T factorisation of M.
+// 484 mul, 288 add, 6 div, 10 sin/cos, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[2] = cos(q[2]);
+  x.s[2] = sin(q[2]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  forward_dynamics(x, qd, tau, qdd);
 }
 
 }  // namespace puma560

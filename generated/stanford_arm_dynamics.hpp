@@ -3,7 +3,7 @@
 //
 // Model file: stanford_arm.yaml (sha256 a3bb34c62eeba11a5014b37abc5905b8b37fc9ae347e755895690742c78c9174)
 // Degrees of freedom: 6. Equations: tau = M(q) qdd + V(q, qd) + G(q).
-// Conventions: joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
+// Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      153 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt
@@ -17,7 +17,8 @@
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
-// autodiff types work.
+// autodiff types work. Each function of q also has an overload taking a State (the sin and cos
+// of every joint, from make_state) so that several terms at the same q share that work.
 #pragma once
 
 #include <cmath>
@@ -26,38 +27,81 @@ namespace stanford_arm {
 
 inline constexpr int dof = 6;
 
+// The per-configuration state: q and the cosine and sine of every revolute joint angle.
+template <class Scalar>
+struct State {
+  Scalar q[dof];
+  Scalar c[dof];
+  Scalar s[dof];
+};
 
+template <class Scalar>
+void make_state(const Scalar* q, State<Scalar>& x) {
+  using std::cos;
+  using std::sin;
+  x.q[0] = q[0];
+  x.c[0] = cos(q[0]);
+  x.s[0] = sin(q[0]);
+  x.q[1] = q[1];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.q[2] = q[2];
+  x.q[3] = q[3];
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.q[4] = q[4];
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.q[5] = q[5];
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+}
+
+template <class Scalar>
+void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau);
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau);
 template <class Scalar>
+void mass_matrix(const State<Scalar>& x, Scalar* M);
+template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M);
+template <class Scalar>
+void gravity(const State<Scalar>& x, Scalar* g);
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g);
 template <class Scalar>
+void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v);
+template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v);
+template <class Scalar>
+void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C);
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C);
 template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B);
+template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B);
 template <class Scalar>
+void craig_centrifugal(const State<Scalar>& x, Scalar* C);
+template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C);
+template <class Scalar>
+void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 153 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt.
+// From a precomputed State (see make_state): 153 mul, 105 add, 0 div, 0 sqrt.
 template <class Scalar>
-void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
-  using std::cos;
-  using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -69,16 +113,16 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t7 = t5 - t6;
   // Link 3, outward
   const Scalar t8 = t2 + t4;
-  const Scalar t9 = Scalar(2)*qd[2]*t0 + q[2]*t8 - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t9 = Scalar(2)*qd[2]*t0 + t8*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
   const Scalar t10 = t0*t1;
   const Scalar t11 = qdd[1] - t10;
   const Scalar t12 = Scalar(63.701298701298704)*s2 + t5 - Scalar(12.987012987012987)*qd[1]*qd[2]
-      - Scalar(6.4935064935064934)*q[2]*t11;
+      - Scalar(6.4935064935064934)*t11*x.q[2];
   const Scalar t13 = c2 - Scalar(0.015698267074413862)*t3;
   const Scalar t14 = (qd[1]*qd[1]);
   const Scalar t15 = (t0*t0);
   const Scalar t16 = t14 + t15;
-  const Scalar t17 = q[2]*t16 - Scalar(9.81)*t13 - qdd[2];
+  const Scalar t17 = t16*x.q[2] - Scalar(9.81)*t13 - qdd[2];
   // Link 4, outward
   const Scalar t18 = c4*qd[1] + s4*t0;
   const Scalar t19 = c4*t0 - qd[1]*s4;
@@ -144,11 +188,11 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t60 = c2*t56 - s2*t57;
   const Scalar t61 = t6 - Scalar(0.536544)*t55 - Scalar(0.6)*t7;
   const Scalar t62 = Scalar(529.1895911612095)*t9 + c4*t54 + s4*t53
-      - Scalar(529.1895911612095)*q[2]*t58 - Scalar(800.4195373538796)*t4
+      - Scalar(529.1895911612095)*t58*x.q[2] - Scalar(800.4195373538796)*t4
       - Scalar(801.1650493715333)*t2;
   tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t60 - Scalar(0.00536544)*s2*t62
       - Scalar(0.01)*c2*t61;
-  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*q[2]*t56 - Scalar(0.00536544)*t59
+  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t56*x.q[2] - Scalar(0.00536544)*t59
       - Scalar(0.008)*t10;
   tau[2] = -Scalar(0.022662)*t57;
   tau[3] = Scalar(0.00536544)*t55;
@@ -156,20 +200,37 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   tau[5] = Scalar(0.0003)*t42;
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric).
-// 113 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt.
+// tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
+// 153 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void mass_matrix(const Scalar* q, Scalar* M) {
+void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  inverse_dynamics(x, qd, qdd, tau);
+}
+
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// From a precomputed State (see make_state): 113 mul, 57 add, 0 div, 0 sqrt.
+template <class Scalar>
+void mass_matrix(const State<Scalar>& x, Scalar* M) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
   // Link 3, outward
-  const Scalar t0 = q[2]*s2;
+  const Scalar t0 = s2*x.q[2];
   // Link 4, outward
   const Scalar t1 = s2*s4;
   const Scalar t2 = c4*s2;
@@ -199,28 +260,28 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   // Link 2, inward
   const Scalar t19 = c2*t15 + s2*t16;
   const Scalar t20 = Scalar(19.54835681696189)*s4*t12 + Scalar(800.4195373538796)*s2 + c4*t13
-      - Scalar(4.2236983360171765)*q[2]*t17 - Scalar(529.1895911612095)*t0;
+      - Scalar(4.2236983360171765)*t17*x.q[2] - Scalar(529.1895911612095)*t0;
   // Link 4, outward
-  const Scalar t21 = q[2]*s4;
+  const Scalar t21 = s4*x.q[2];
   // Link 5, outward
   const Scalar t22 = c4*c5;
   const Scalar t23 = c4*s5;
-  const Scalar t24 = Scalar(0.4872187797876195)*t22 + c4*q[2];
+  const Scalar t24 = Scalar(0.4872187797876195)*t22 + c4*x.q[2];
   const Scalar t25 = Scalar(0.0004969202040190641)*t23 + Scalar(0.4890768769103561)*s4 + c5*t21;
   // Link 5, inward
   const Scalar t26 = Scalar(2.8044197655505076)*t23 + s4;
   // Link 4, inward
   const Scalar t27 = Scalar(0.016288333251009042)*s5*t26 + Scalar(32.77856911284724)*c5*t24 + c4;
   // Link 3, inward
-  const Scalar t28 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*q[2]
+  const Scalar t28 = Scalar(32.77856911284724)*s4*t25 + Scalar(652.6970873249195) + c4*t27
+      - Scalar(432.329675353392)*x.q[2];
+  const Scalar t29 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
       - c4*t22;
-  const Scalar t29 = Scalar(32.77856911284724)*s4*t25 + Scalar(652.6970873249195) + c4*t27
-      - Scalar(432.329675353392)*q[2];
   const Scalar t30 = Scalar(1.0945871333333332)*t14 + c2;
   M[0] = Scalar(0.00536544)*s2*t20 + Scalar(0.006)*c2*t30 + Scalar(0.15344252)*t19
       + Scalar(0.4802666421);
-  M[6] = Scalar(0.43725759)*t18 - Scalar(0.99638)*q[2]*t15;
-  M[7] = Scalar(0.0065675228)*t29 + Scalar(0.018) - Scalar(0.215274)*q[2]*t28;
+  M[6] = Scalar(0.43725759)*t18 - Scalar(0.99638)*t15*x.q[2];
+  M[7] = Scalar(0.0065675228)*t28 + Scalar(0.018) - Scalar(0.215274)*t29*x.q[2];
   M[12] = -Scalar(0.99638)*t16;
   M[13] = Scalar(0.022662)*c4 - Scalar(0.215274)*s4*s5;
   M[14] = Scalar(6.47);
@@ -257,18 +318,33 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   M[29] = M[34];
 }
 
-// G(q), the gravity torques: tau at qd = qdd = 0.
-// 25 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric).
+// 113 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
-void gravity(const Scalar* q, Scalar* g) {
+void mass_matrix(const Scalar* q, Scalar* M) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  mass_matrix(x, M);
+}
+
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// From a precomputed State (see make_state): 25 mul, 8 add, 0 div, 0 sqrt.
+template <class Scalar>
+void gravity(const State<Scalar>& x, Scalar* g) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
   // Link 4, outward
   const Scalar t0 = s2*s4;
   // Link 5, outward
@@ -282,27 +358,42 @@ void gravity(const Scalar* q, Scalar* g) {
   // Link 2, inward
   const Scalar t6 = Scalar(0.10527049248864238)*s4*t3 + c4*t2;
   g[0] = Scalar(2.11183794)*s2*t6 - Scalar(2.11183794)*c2*t4;
-  g[1] = Scalar(0.22231422)*t5 - Scalar(63.4707)*q[2]*s2;
+  g[1] = Scalar(0.22231422)*t5 - Scalar(63.4707)*s2*x.q[2];
   g[2] = Scalar(63.4707)*c2;
   g[3] = -Scalar(2.11183794)*t4;
   g[4] = -Scalar(2.11183794)*t2;
   g[5] = Scalar(0);
 }
 
-// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 139 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt.
+// G(q), the gravity torques: tau at qd = qdd = 0.
+// 25 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
+void gravity(const Scalar* q, Scalar* g) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  gravity(x, g);
+}
+
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// From a precomputed State (see make_state): 139 mul, 88 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -312,13 +403,13 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t5 = t4;
   // Link 3, outward
   const Scalar t6 = t2 + t3;
-  const Scalar t7 = Scalar(2)*qd[2]*t0 + q[2]*t6 - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t7 = Scalar(2)*qd[2]*t0 + t6*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
   const Scalar t8 = t0*t1;
-  const Scalar t9 = q[2]*t8 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t9 = t8*x.q[2] - Scalar(2)*qd[1]*qd[2];
   const Scalar t10 = (qd[1]*qd[1]);
   const Scalar t11 = (t0*t0);
   const Scalar t12 = t10 + t11;
-  const Scalar t13 = q[2]*t12;
+  const Scalar t13 = t12*x.q[2];
   // Link 4, outward
   const Scalar t14 = c4*qd[1] + s4*t0;
   const Scalar t15 = c4*t0 - qd[1]*s4;
@@ -378,37 +469,54 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t53 = c2*t49 - s2*t50;
   const Scalar t54 = Scalar(0.6)*t5 + t4 - Scalar(0.65675228)*t48;
   const Scalar t55 = Scalar(529.1895911612095)*t7 + c4*t47 + s4*t46
-      - Scalar(529.1895911612095)*q[2]*t51 - Scalar(800.4195373538796)*t3
+      - Scalar(529.1895911612095)*t51*x.q[2] - Scalar(800.4195373538796)*t3
       - Scalar(801.1650493715333)*t2;
   v[0] = -Scalar(0.003489948)*t53 - Scalar(0.00536544)*s2*t55 - Scalar(0.01)*c2*t54;
-  v[1] = Scalar(0.022662)*q[2]*t49 - Scalar(0.00536544)*t52 - Scalar(0.008)*t8;
+  v[1] = Scalar(0.022662)*t49*x.q[2] - Scalar(0.00536544)*t52 - Scalar(0.008)*t8;
   v[2] = -Scalar(0.022662)*t50;
   v[3] = Scalar(0.0065675228)*t48;
   v[4] = Scalar(0.0003)*t40;
   v[5] = -Scalar(0.0003)*t24;
 }
 
-// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// 1068 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt.
+// V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
+// 139 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
+void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  coriolis_centrifugal(x, qd, v);
+}
+
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// From a precomputed State (see make_state): 1068 mul, 678 add, 0 div, 0 sqrt.
+template <class Scalar>
+void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = c2*s2;
   const Scalar t1 = t0;
   // Link 3, outward
-  const Scalar t2 = q[2]*t0;
+  const Scalar t2 = t0*x.q[2];
   const Scalar t3 = (s2*s2);
-  const Scalar t4 = q[2]*t3;
+  const Scalar t4 = t3*x.q[2];
   const Scalar t5 = t4;
   const Scalar t6 = t0 - Scalar(2.278702583527481)*t2;
   const Scalar t7 = t3 - Scalar(2.278702583527481)*t5;
@@ -484,27 +592,27 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t70 = c5*t39 - Scalar(0.10527049248864238)*t23 - Scalar(13.189400484963349)*t7 - t69;
   const Scalar t71 = c4*t62 + s4*t63 - Scalar(40015.358895619494)*t8;
   // Link 2, inward
-  const Scalar t72 = q[2]*t68;
+  const Scalar t72 = t68*x.q[2];
   const Scalar t73 = Scalar(0.03716194245473211)*t1 + t72 - Scalar(0.0004969202040190641)*t71;
   const Scalar t74 = c2*t68 + s2*t70;
-  const Scalar t75 = q[2]*t67;
+  const Scalar t75 = t67*x.q[2];
   const Scalar t76 = Scalar(4087.5127601099334) + s4*t62 - Scalar(9314.22588666405)*t75 - c4*t63;
   const Scalar t77 = Scalar(0.267435)*s2*t76 + Scalar(82.88049)*t74 + c2*t65;
   // Link 3, outward
-  const Scalar t78 = Scalar(0.4388462132921175) - q[2];
+  const Scalar t78 = Scalar(0.4388462132921175) - x.q[2];
   // Link 4, outward
   const Scalar t79 = c4*s4;
   const Scalar t80 = t79;
   const Scalar t81 = (c4*c4);
   const Scalar t82 = t81;
   const Scalar t83 = (s4*s4);
-  const Scalar t84 = q[2] - Scalar(0.23675933280381256)*t83;
+  const Scalar t84 = x.q[2] - Scalar(0.23675933280381256)*t83;
   // Link 5, outward
   const Scalar t85 = c4*c5;
   const Scalar t86 = t85;
   const Scalar t87 = c4*s5;
   const Scalar t88 = t87;
-  const Scalar t89 = q[2]*s5;
+  const Scalar t89 = s5*x.q[2];
   const Scalar t90 = t89;
   const Scalar t91 = t86*t88;
   const Scalar t92 = t91;
@@ -546,12 +654,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t123 = s5*t92;
   const Scalar t124 = c5*t94 + t123 - Scalar(30.054720960264593)*t78;
   const Scalar t125 = c4*t117 - Scalar(50.15648662291772)*s4*t118;
-  const Scalar t126 = q[2]*t122;
+  const Scalar t126 = t122*x.q[2];
   const Scalar t127 = t126 - Scalar(0.0004969202040190641)*t125;
   // Link 2, inward
   const Scalar t128 = s2*t124;
   const Scalar t129 = c2*t122 + t128;
-  const Scalar t130 = q[2]*t121;
+  const Scalar t130 = t121*x.q[2];
   const Scalar t131 = Scalar(0.019937600644122384)*s4*t117 + c4*t118
       - Scalar(40.122338522096975)*t130;
   const Scalar t132 = c2*t120 - Scalar(13.4136)*s2*t131 - Scalar(82.88049)*t129;
@@ -583,28 +691,28 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t154 = c4 - Scalar(9.499338099020386)*s4*t148;
   // Link 3, inward
   const Scalar t155 = c4*t152 - s4*t146;
-  const Scalar t156 = q[2]*t154;
+  const Scalar t156 = t154*x.q[2];
   const Scalar t157 = t156 - Scalar(0.013238019592268996)*t155;
   // Link 2, inward
   const Scalar t158 = c2*t154 - Scalar(9.499338099020386)*s2*t150;
-  const Scalar t159 = q[2]*t153;
+  const Scalar t159 = t153*x.q[2];
   const Scalar t160 = c4*t146 + s4*t152 - Scalar(717.58)*t159;
   const Scalar t161 = c2*t151 - Scalar(2.8044197655505076)*s2*t160 - Scalar(32.62426383981154)*t158;
   // Link 4, inward
   const Scalar t162 = s4*s5;
   // Link 3, inward
-  const Scalar t163 = q[2]*t162;
+  const Scalar t163 = t162*x.q[2];
   const Scalar t164 = t85 - Scalar(2012.3955353637332)*t163;
   // Link 2, inward
   const Scalar t165 = c5*s2;
   const Scalar t166 = c2*t162 + t165;
   const Scalar t167 = c5*s4;
-  const Scalar t168 = q[2]*t88;
+  const Scalar t168 = t88*x.q[2];
   const Scalar t169 = Scalar(2012.3955353637332)*t168 + t167;
   const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t28;
   // Link 3, outward
-  const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*q[2];
-  const Scalar t172 = q[2] + t4;
+  const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t172 = t4 + x.q[2];
   // Link 4, outward
   const Scalar t173 = c4 + t9;
   const Scalar t174 = t11 - s4;
@@ -662,11 +770,11 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   // Link 2, inward
   const Scalar t208 = Scalar(9.499338099020386)*s2*t205 + c2*t204;
   const Scalar t209 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t171
-      - Scalar(4.2236983360171765)*q[2]*t206 - c4*t202 - s4*t201;
+      - Scalar(4.2236983360171765)*t206*x.q[2] - c4*t202 - s4*t201;
   // Link 1, inward
   const Scalar t210 = Scalar(0.07455120176537246)*t77 + Scalar(0.6504495437466452)*t208
       + Scalar(2.982048070614898)*t0 - Scalar(0.07455120176537246)*t132 - c2*t203 - s2*t209;
-  const Scalar t211 = Scalar(0.10527049248864238)*q[2]*t204 + t127 + t73
+  const Scalar t211 = Scalar(0.10527049248864238)*t204*x.q[2] + t127 + t73
       - Scalar(0.02492377156553973)*t207 - Scalar(0.03716194245473211)*t1;
   const Scalar t212 = t124 + t205 + t70;
   const Scalar t213 = t65 - Scalar(13.4136)*t203 - t120;
@@ -693,7 +801,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   // Link 2, inward
   const Scalar t225 = t66 - Scalar(4.628427027880747)*t215;
   const Scalar t226 = c4*t222 - Scalar(0.019937600644122384)*s4*t221
-      - Scalar(40.122338522096975)*q[2]*t225 - Scalar(81.49519703882626)*t215;
+      - Scalar(40.122338522096975)*t225*x.q[2] - Scalar(81.49519703882626)*t215;
   // Link 1, inward
   const Scalar t227 = Scalar(6.178840132402934)*t74 + c2*t223 - Scalar(0.07455120176537246)*t77
       - s2*t226;
@@ -746,12 +854,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t258 = c4*t252 + s4*t253 - Scalar(797.8102452920916)*t8;
   // Link 2, inward
   const Scalar t259 = c2*t255 - Scalar(9.499338099020386)*s2*t256;
-  const Scalar t260 = Scalar(81.49519703882626) + s4*t252 - Scalar(40.122338522096975)*q[2]*t257
+  const Scalar t260 = Scalar(81.49519703882626) + s4*t252 - Scalar(40.122338522096975)*t257*x.q[2]
       - c4*t253;
   // Link 1, inward
   const Scalar t261 = Scalar(3.7392263540673434)*t77 + Scalar(32.62426383981154)*t259 + c2*t254
       + t161 - Scalar(50.15648662291772)*s2*t260;
-  const Scalar t262 = Scalar(0.23675933280381256)*t258 + Scalar(9.499338099020386)*t73 + q[2]*t255
+  const Scalar t262 = Scalar(0.23675933280381256)*t258 + Scalar(9.499338099020386)*t73 + t255*x.q[2]
       - Scalar(0.3530138557938399)*t1 - t157;
   const Scalar t263 = t150 + t70 - t256;
   const Scalar t264 = Scalar(3.7392263540673434)*t65 + t151 + t254;
@@ -788,13 +896,14 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t286 = Scalar(14268.676675)*t8 + c4*t280 - Scalar(17.8848)*s4*t281;
   // Link 2, inward
   const Scalar t287 = c2*t283 - Scalar(9.499338099020386)*s2*t284;
-  const Scalar t288 = Scalar(1457.5253) - Scalar(17.8848)*c4*t281 - Scalar(717.58)*q[2]*t285
+  const Scalar t288 = Scalar(1457.5253) - Scalar(17.8848)*c4*t281 - Scalar(717.58)*t285*x.q[2]
       - s4*t280;
   // Link 1, inward
   const Scalar t289 = Scalar(0.35658)*t170 + Scalar(1.3333333333333333)*t77 + Scalar(11.63316)*t287
       + c2*t282 - s2*t288;
-  const Scalar t290 = Scalar(9.499338099020386)*t73 + q[2]*t283 - Scalar(0.0047204130262112785)*t164
-      - Scalar(0.013238019592268996)*t286 - Scalar(0.3530138557938399)*t1;
+  const Scalar t290 = Scalar(9.499338099020386)*t73 + t283*x.q[2]
+      - Scalar(0.0047204130262112785)*t164 - Scalar(0.013238019592268996)*t286
+      - Scalar(0.3530138557938399)*t1;
   const Scalar t291 = c5 + t70 - t284;
   const Scalar t292 = Scalar(2.8044197655505076)*t282 + Scalar(3.7392263540673434)*t65 + s5;
   const Scalar t293 = t57 - t277;
@@ -841,7 +950,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   // Link 1, inward
   const Scalar t318 = Scalar(0.060905764956004416)*t132 + Scalar(0.8169655688138608)*s2*t317
       + c2*t313 - Scalar(303.4264304343184)*t316;
-  const Scalar t319 = Scalar(0.01663632148377125)*t127 + q[2]*t314
+  const Scalar t319 = Scalar(0.01663632148377125)*t127 + t314*x.q[2]
       - Scalar(0.0332726429675425)*t315;
   const Scalar t320 = Scalar(16.418807)*t313 + t120;
   const Scalar t321 = t112 - t310;
@@ -870,7 +979,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   // Link 4, inward
   const Scalar t337 = Scalar(0.10527049248864238)*t80 + c5*t326 - s5*t327;
   const Scalar t338 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t81 - t324 - t332;
-  const Scalar t339 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*q[2]
+  const Scalar t339 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*x.q[2]
       - Scalar(0.019937600644122384)*c5*t333 - Scalar(0.019937600644122384)*s5*t335 - t83;
   const Scalar t340 = t79 - Scalar(0.019937600644122384)*t336;
   const Scalar t341 = c5*t335 - Scalar(61.393635836745375)*t80 - s5*t333;
@@ -882,12 +991,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t345 = c4*t339 + s4*t340;
   // Link 2, inward
   const Scalar t346 = c2*t342 - Scalar(9.499338099020386)*s2*t343;
-  const Scalar t347 = c4*t340 - Scalar(40.122338522096975)*q[2]*t344 - s4*t339;
+  const Scalar t347 = c4*t340 - Scalar(40.122338522096975)*t344*x.q[2] - s4*t339;
   // Link 1, inward
   const Scalar t348 = Scalar(32.62426383981154)*t346 + c2*t341 + t161
       - Scalar(3.7392263540673434)*t132 - Scalar(50.15648662291772)*s2*t347;
-  const Scalar t349 = Scalar(9.499338099020386)*t127 + q[2]*t342 - Scalar(0.23675933280381256)*t345
-      - t157;
+  const Scalar t349 = Scalar(9.499338099020386)*t127 + t342*x.q[2]
+      - Scalar(0.23675933280381256)*t345 - t157;
   const Scalar t350 = t124 + t150 - t343;
   const Scalar t351 = Scalar(3.7392263540673434)*t120 - t151 - t341;
   const Scalar t352 = t112 + t336 - Scalar(2.8044197655505076)*t146;
@@ -920,13 +1029,13 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t372 = c4*t365 - s4*t366;
   const Scalar t373 = c4*t367 - Scalar(17.8848)*s4*t368;
   // Link 2, inward
-  const Scalar t374 = Scalar(17.8848)*c4*t368 + s4*t367 - Scalar(717.58)*q[2]*t372;
-  const Scalar t375 = c2*t370 - Scalar(9.499338099020386)*s2*t371;
+  const Scalar t374 = c2*t370 - Scalar(9.499338099020386)*s2*t371;
+  const Scalar t375 = Scalar(17.8848)*c4*t368 + s4*t367 - Scalar(717.58)*t372*x.q[2];
   // Link 1, inward
-  const Scalar t376 = Scalar(0.35658)*t170 + Scalar(11.63316)*t375 + c2*t369
-      - Scalar(1.3333333333333333)*t132 - s2*t374;
-  const Scalar t377 = Scalar(0.013238019592268996)*t373 + Scalar(9.499338099020386)*t127 + q[2]*t370
-      - Scalar(0.0047204130262112785)*t164;
+  const Scalar t376 = Scalar(0.35658)*t170 + Scalar(11.63316)*t374 + c2*t369
+      - Scalar(1.3333333333333333)*t132 - s2*t375;
+  const Scalar t377 = Scalar(0.013238019592268996)*t373 + Scalar(9.499338099020386)*t127
+      + t370*x.q[2] - Scalar(0.0047204130262112785)*t164;
   const Scalar t378 = c5 + t124 - t371;
   const Scalar t379 = Scalar(2.8044197655505076)*t369 + s5 - Scalar(3.7392263540673434)*t120;
   const Scalar t380 = t112 - t364;
@@ -974,12 +1083,12 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   const Scalar t409 = Scalar(0.10527049248864238)*s4*t406 + c4*t403;
   const Scalar t410 = c4*t407 - Scalar(2.8044197655505076)*s4*t402;
   // Link 2, inward
-  const Scalar t411 = Scalar(2.8044197655505076)*c4*t402 + s4*t407
-      - Scalar(2012.3955353637332)*q[2]*t409;
-  const Scalar t412 = c2*t408 - Scalar(9.499338099020386)*s2*t404;
+  const Scalar t411 = c2*t408 - Scalar(9.499338099020386)*s2*t404;
+  const Scalar t412 = Scalar(2.8044197655505076)*c4*t402 + s4*t407
+      - Scalar(2012.3955353637332)*t409*x.q[2];
   // Link 1, inward
-  const Scalar t413 = c2*t405 - Scalar(32.62426383981154)*t412 - s2*t411 - t161 - t170;
-  const Scalar t414 = q[2]*t408 - Scalar(0.0047204130262112785)*t164
+  const Scalar t413 = c2*t405 - Scalar(32.62426383981154)*t411 - s2*t412 - t161 - t170;
+  const Scalar t414 = t408*x.q[2] - Scalar(0.0047204130262112785)*t164
       - Scalar(0.0047204130262112785)*t410 - t157;
   const Scalar t415 = c5 + t150 - t404;
   const Scalar t416 = s5 + t151 - t405;
@@ -1082,27 +1191,44 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   C[35] = Scalar(0);
 }
 
-// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 896 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt.
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
+// 1068 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_coriolis(const Scalar* q, Scalar* B) {
+void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  coriolis_matrix(x, qd, C);
+}
+
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// From a precomputed State (see make_state): 896 mul, 573 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = c2*s2;
   const Scalar t1 = t0;
   // Link 3, outward
-  const Scalar t2 = q[2]*t0;
+  const Scalar t2 = t0*x.q[2];
   const Scalar t3 = (s2*s2);
-  const Scalar t4 = q[2]*t3;
+  const Scalar t4 = t3*x.q[2];
   const Scalar t5 = t4;
   const Scalar t6 = t0 - Scalar(2.278702583527481)*t2;
   const Scalar t7 = t3 - Scalar(2.278702583527481)*t5;
@@ -1178,27 +1304,27 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t70 = c5*t39 - Scalar(0.10527049248864238)*t23 - Scalar(13.189400484963349)*t7 - t69;
   const Scalar t71 = c4*t62 + s4*t63 - Scalar(40015.358895619494)*t8;
   // Link 2, inward
-  const Scalar t72 = q[2]*t68;
+  const Scalar t72 = t68*x.q[2];
   const Scalar t73 = Scalar(0.03716194245473211)*t1 + t72 - Scalar(0.0004969202040190641)*t71;
   const Scalar t74 = c2*t68 + s2*t70;
-  const Scalar t75 = q[2]*t67;
+  const Scalar t75 = t67*x.q[2];
   const Scalar t76 = Scalar(4087.5127601099334) + s4*t62 - Scalar(9314.22588666405)*t75 - c4*t63;
   const Scalar t77 = Scalar(0.267435)*s2*t76 + Scalar(82.88049)*t74 + c2*t65;
   // Link 3, outward
-  const Scalar t78 = Scalar(0.4388462132921175) - q[2];
+  const Scalar t78 = Scalar(0.4388462132921175) - x.q[2];
   // Link 4, outward
   const Scalar t79 = c4*s4;
   const Scalar t80 = t79;
   const Scalar t81 = (c4*c4);
   const Scalar t82 = t81;
   const Scalar t83 = (s4*s4);
-  const Scalar t84 = q[2] - Scalar(0.23675933280381256)*t83;
+  const Scalar t84 = x.q[2] - Scalar(0.23675933280381256)*t83;
   // Link 5, outward
   const Scalar t85 = c4*c5;
   const Scalar t86 = t85;
   const Scalar t87 = c4*s5;
   const Scalar t88 = t87;
-  const Scalar t89 = q[2]*s5;
+  const Scalar t89 = s5*x.q[2];
   const Scalar t90 = t89;
   const Scalar t91 = t86*t88;
   const Scalar t92 = t91;
@@ -1240,12 +1366,12 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t123 = s5*t92;
   const Scalar t124 = c5*t94 + t123 - Scalar(30.054720960264593)*t78;
   const Scalar t125 = c4*t117 - Scalar(50.15648662291772)*s4*t118;
-  const Scalar t126 = q[2]*t122;
+  const Scalar t126 = t122*x.q[2];
   const Scalar t127 = t126 - Scalar(0.0004969202040190641)*t125;
   // Link 2, inward
   const Scalar t128 = s2*t124;
   const Scalar t129 = c2*t122 + t128;
-  const Scalar t130 = q[2]*t121;
+  const Scalar t130 = t121*x.q[2];
   const Scalar t131 = Scalar(0.019937600644122384)*s4*t117 + c4*t118
       - Scalar(40.122338522096975)*t130;
   const Scalar t132 = c2*t120 - Scalar(13.4136)*s2*t131 - Scalar(82.88049)*t129;
@@ -1277,28 +1403,28 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t154 = c4 - Scalar(9.499338099020386)*s4*t148;
   // Link 3, inward
   const Scalar t155 = c4*t152 - s4*t146;
-  const Scalar t156 = q[2]*t154;
+  const Scalar t156 = t154*x.q[2];
   const Scalar t157 = t156 - Scalar(0.013238019592268996)*t155;
   // Link 2, inward
   const Scalar t158 = c2*t154 - Scalar(9.499338099020386)*s2*t150;
-  const Scalar t159 = q[2]*t153;
+  const Scalar t159 = t153*x.q[2];
   const Scalar t160 = c4*t146 + s4*t152 - Scalar(717.58)*t159;
   const Scalar t161 = c2*t151 - Scalar(2.8044197655505076)*s2*t160 - Scalar(32.62426383981154)*t158;
   // Link 4, inward
   const Scalar t162 = s4*s5;
   // Link 3, inward
-  const Scalar t163 = q[2]*t162;
+  const Scalar t163 = t162*x.q[2];
   const Scalar t164 = t85 - Scalar(2012.3955353637332)*t163;
   // Link 2, inward
   const Scalar t165 = c5*s2;
   const Scalar t166 = c2*t162 + t165;
   const Scalar t167 = c5*s4;
-  const Scalar t168 = q[2]*t88;
+  const Scalar t168 = t88*x.q[2];
   const Scalar t169 = Scalar(2012.3955353637332)*t168 + t167;
   const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t28;
   // Link 3, outward
-  const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*q[2];
-  const Scalar t172 = q[2] + t4;
+  const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t172 = t4 + x.q[2];
   // Link 4, outward
   const Scalar t173 = c4 + t9;
   const Scalar t174 = t11 - s4;
@@ -1353,9 +1479,9 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
       - s4*t199;
   const Scalar t207 = Scalar(797.8102452920916)*t8 + c4*t201 - s4*t202;
   // Link 2, inward
-  const Scalar t208 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t171
-      - Scalar(4.2236983360171765)*q[2]*t206 - c4*t202 - s4*t201;
-  const Scalar t209 = c2*t204 + s2*t205;
+  const Scalar t208 = c2*t204 + s2*t205;
+  const Scalar t209 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t171
+      - Scalar(4.2236983360171765)*t206*x.q[2] - c4*t202 - s4*t201;
   // Link 3, outward
   const Scalar t210 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
@@ -1378,7 +1504,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   // Link 2, inward
   const Scalar t220 = t66 - Scalar(4.628427027880747)*t210;
   const Scalar t221 = c4*t217 - Scalar(0.019937600644122384)*s4*t216
-      - Scalar(40.122338522096975)*q[2]*t220 - Scalar(81.49519703882626)*t210;
+      - Scalar(40.122338522096975)*t220*x.q[2] - Scalar(81.49519703882626)*t210;
   // Link 4, outward
   const Scalar t222 = Scalar(1) + c2;
   // Link 5, outward
@@ -1421,7 +1547,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t249 = c4*t243 + s4*t244 - Scalar(14268.676675)*t8;
   // Link 2, inward
   const Scalar t250 = c2*t246 - s2*t247;
-  const Scalar t251 = Scalar(1457.5253) + s4*t243 - Scalar(717.58)*q[2]*t248 - c4*t244;
+  const Scalar t251 = Scalar(1457.5253) + s4*t243 - Scalar(717.58)*t248*x.q[2] - c4*t244;
   // Link 5, outward
   const Scalar t252 = Scalar(1) - t12;
   const Scalar t253 = (t252*t252);
@@ -1453,7 +1579,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t272 = Scalar(14268.676675)*t8 + c4*t266 - s4*t267;
   // Link 2, inward
   const Scalar t273 = c2*t269 - s2*t270;
-  const Scalar t274 = Scalar(1457.5253) - Scalar(717.58)*q[2]*t271 - c4*t267 - s4*t266;
+  const Scalar t274 = Scalar(1457.5253) - Scalar(717.58)*t271*x.q[2] - c4*t267 - s4*t266;
   // Link 6, outward
   const Scalar t275 = Scalar(1) + t33;
   const Scalar t276 = t275*t51;
@@ -1512,7 +1638,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   // Link 4, inward
   const Scalar t310 = Scalar(0.10527049248864238)*t80 + c5*t299 - s5*t300;
   const Scalar t311 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t81 - t297 - t305;
-  const Scalar t312 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*q[2]
+  const Scalar t312 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*x.q[2]
       - Scalar(0.019937600644122384)*c5*t306 - Scalar(0.019937600644122384)*s5*t308 - t83;
   const Scalar t313 = t79 - Scalar(0.055913401324029346)*t309;
   const Scalar t314 = c5*t308 - Scalar(61.393635836745375)*t80 - s5*t306;
@@ -1523,8 +1649,8 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t317 = c4*t310 - s4*t311;
   const Scalar t318 = c4*t312 + s4*t313;
   // Link 2, inward
-  const Scalar t319 = c4*t313 - Scalar(40.122338522096975)*q[2]*t317 - s4*t312;
-  const Scalar t320 = c2*t315 - s2*t316;
+  const Scalar t319 = c2*t315 - s2*t316;
+  const Scalar t320 = c4*t313 - Scalar(40.122338522096975)*t317*x.q[2] - s4*t312;
   // Link 5, outward
   const Scalar t321 = Scalar(1) + s4;
   const Scalar t322 = (t321*t321);
@@ -1556,7 +1682,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   // Link 2, inward
   const Scalar t342 = c2*t338 - s2*t339;
   const Scalar t343 = Scalar(0.055913401324029346)*s4*t335 + c4*t336
-      - Scalar(40.122338522096975)*q[2]*t340;
+      - Scalar(40.122338522096975)*t340*x.q[2];
   // Link 6, outward
   const Scalar t344 = Scalar(1) - t88;
   const Scalar t345 = t106*t344;
@@ -1597,7 +1723,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t369 = c4*t366 - Scalar(2.8044197655505076)*s4*t361;
   // Link 2, inward
   const Scalar t370 = c2*t367 - Scalar(9.499338099020386)*s2*t363;
-  const Scalar t371 = Scalar(0.35658)*s4*t366 + c4*t361 - Scalar(717.58)*q[2]*t368;
+  const Scalar t371 = Scalar(0.35658)*s4*t366 + c4*t361 - Scalar(717.58)*t368*x.q[2];
   // Link 6, outward
   const Scalar t372 = Scalar(1) + c5;
   const Scalar t373 = t142*t372;
@@ -1619,8 +1745,8 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   const Scalar t383 = s5*t381;
   // Link 2, inward
   const Scalar t384 = Scalar(0.0004969202040190641)*s4*t382 + t168;
-  B[0] = Scalar(0.0004)*t132 + Scalar(0.00536544)*c2*t203 + Scalar(0.00536544)*s2*t208
-      - Scalar(0.0004)*t77 - Scalar(0.003489948)*t209 - Scalar(0.016)*t0;
+  B[0] = Scalar(0.0004)*t132 + Scalar(0.00536544)*c2*t203 + Scalar(0.00536544)*s2*t209
+      - Scalar(0.0004)*t77 - Scalar(0.003489948)*t208 - Scalar(0.016)*t0;
   B[1] = Scalar(0.00536544)*c2*t218 + Scalar(0.033152196)*t74 - Scalar(0.0004)*t77
       - Scalar(0.00536544)*s2*t221;
   B[2] = Scalar(0.0003)*s2*t251 - Scalar(0.000106974)*t161 - Scalar(0.0004)*t77
@@ -1631,8 +1757,8 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
       - Scalar(0.0004)*t77;
   B[5] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t294 + Scalar(0.0065675228)*c2*t290
       - Scalar(1.99276)*t293;
-  B[6] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t319 - Scalar(0.000106974)*c2*t314
-      - Scalar(0.000106974)*t161 - Scalar(0.033152196)*t320;
+  B[6] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t320 - Scalar(0.000106974)*c2*t314
+      - Scalar(0.000106974)*t161 - Scalar(0.033152196)*t319;
   B[7] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t343 - Scalar(0.000106974)*t170
       - Scalar(0.0003)*c2*t337 - Scalar(0.033152196)*t342;
   B[8] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t353 + Scalar(0.033152196)*t129
@@ -1646,24 +1772,24 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
       - Scalar(0.003489948)*t158;
   B[14] = Scalar(0.000106974)*c2*t383 + Scalar(0.033152196)*t166 + Scalar(0.215274)*s2*t384
       - Scalar(0.000106974)*t170;
-  B[15] = Scalar(0.022662)*q[2]*t204 + Scalar(0.215274)*t127 + Scalar(0.215274)*t73
+  B[15] = Scalar(0.022662)*t204*x.q[2] + Scalar(0.215274)*t127 + Scalar(0.215274)*t73
       - Scalar(0.00536544)*t207 - Scalar(0.008)*t1;
   B[16] = Scalar(0.000106974)*t219 + Scalar(0.215274)*t73 - Scalar(0.008)*t1 - Scalar(0.215274)*t72;
-  B[17] = Scalar(0.0003)*t249 + Scalar(0.022662)*q[2]*t246 + Scalar(0.215274)*t73 - Scalar(0.008)*t1
-      - Scalar(0.022662)*t157;
-  B[18] = Scalar(0.215274)*q[2]*t269 + Scalar(0.215274)*t73 - Scalar(0.000106974)*t164
+  B[17] = Scalar(0.0003)*t249 + Scalar(0.022662)*t246*x.q[2] + Scalar(0.215274)*t73
+      - Scalar(0.008)*t1 - Scalar(0.022662)*t157;
+  B[18] = Scalar(0.215274)*t269*x.q[2] + Scalar(0.215274)*t73 - Scalar(0.000106974)*t164
       - Scalar(0.0003)*t272 - Scalar(0.008)*t1;
   B[19] = Scalar(0.0003)*t283 + Scalar(0.215274)*t73 - Scalar(0.008)*t1 - Scalar(0.215274)*t72;
-  B[20] = Scalar(0.215274)*t127 + Scalar(12.94)*q[2]*t291 - Scalar(0.430548)*t292;
-  B[21] = Scalar(0.215274)*q[2]*t315 + Scalar(0.215274)*t127 - Scalar(0.00536544)*t318
+  B[20] = Scalar(0.215274)*t127 + Scalar(12.94)*t291*x.q[2] - Scalar(0.430548)*t292;
+  B[21] = Scalar(0.215274)*t127 + Scalar(0.215274)*t315*x.q[2] - Scalar(0.00536544)*t318
       - Scalar(0.022662)*t157;
-  B[22] = Scalar(0.0003)*t341 + Scalar(0.215274)*q[2]*t338 + Scalar(0.215274)*t127
+  B[22] = Scalar(0.0003)*t341 + Scalar(0.215274)*t127 + Scalar(0.215274)*t338*x.q[2]
       - Scalar(0.000106974)*t164;
   B[23] = Scalar(0.215274)*t127 - Scalar(0.0003)*t352 - Scalar(0.215274)*t126;
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = Scalar(0.022662)*q[2]*t367 - Scalar(0.000106974)*t164 - Scalar(0.000106974)*t369
+  B[27] = Scalar(0.022662)*t367*x.q[2] - Scalar(0.000106974)*t164 - Scalar(0.000106974)*t369
       - Scalar(0.022662)*t157;
   B[28] = Scalar(0.022662)*t156 - Scalar(0.0003)*t379 - Scalar(0.022662)*t157;
   B[29] = Scalar(0.000106974)*c4*t382 - Scalar(0.000106974)*t164 - Scalar(0.215274)*t163;
@@ -1729,25 +1855,42 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   B[89] = Scalar(0);
 }
 
-// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 231 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt.
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// 896 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void craig_centrifugal(const Scalar* q, Scalar* C) {
+void craig_coriolis(const Scalar* q, Scalar* B) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  craig_coriolis(x, B);
+}
+
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// From a precomputed State (see make_state): 231 mul, 108 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 3, outward
   const Scalar t0 = c2*s2;
-  const Scalar t1 = q[2]*t0;
+  const Scalar t1 = t0*x.q[2];
   const Scalar t2 = (s2*s2);
-  const Scalar t3 = q[2]*t2;
+  const Scalar t3 = t2*x.q[2];
   // Link 4, outward
   const Scalar t4 = s2*s4;
   const Scalar t5 = c4*s2;
@@ -1794,9 +1937,9 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t35 = Scalar(4.628427027880747) - Scalar(0.10527049248864238)*s4*t28 - c4*t26;
   const Scalar t36 = Scalar(797.8102452920916)*t0 + c4*t30 - Scalar(529.1895911612095)*t1 - s4*t31;
   // Link 2, inward
-  const Scalar t37 = Scalar(81.49519703882626) - Scalar(40.122338522096975)*q[2]*t35 - c4*t31
+  const Scalar t37 = Scalar(0.07581845749092657)*s2*t34 + c2*t33;
+  const Scalar t38 = Scalar(81.49519703882626) - Scalar(40.122338522096975)*t35*x.q[2] - c4*t31
       - s4*t30;
-  const Scalar t38 = Scalar(0.07581845749092657)*s2*t34 + c2*t33;
   // Link 5, outward
   const Scalar t39 = c4*c5;
   const Scalar t40 = t39;
@@ -1818,24 +1961,25 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t54 = Scalar(0.35658)*t45 + c6*t50 - Scalar(0.35658)*(t42*t42)
       - Scalar(350.9517853333333)*t53 - s6*t52;
   const Scalar t55 = Scalar(0.35658)*t47 + c6*t52 + s6*t50 - Scalar(349.618452)*t43
-      - Scalar(717.58)*q[2]*s5;
+      - Scalar(717.58)*s5*x.q[2];
   // Link 4, inward
   const Scalar t56 = c4*s4;
   const Scalar t57 = Scalar(9.499338099020386)*c5*t44 + t56 - Scalar(9.499338099020386)*s5*t46;
   const Scalar t58 = (c4*c4) - Scalar(9.499338099020386)*t53;
   const Scalar t59 = Scalar(1.3333333333333333)*s5*t48 + Scalar(17.8848)*t45 + c5*t54
-      - Scalar(75.54)*q[2];
+      - Scalar(75.54)*x.q[2];
   const Scalar t60 = Scalar(0.055913401324029346)*t55 + t56;
   const Scalar t61 = Scalar(0.04567932371700331)*s5*t54 + t56 - Scalar(0.060905764956004416)*c5*t48;
   const Scalar t62 = c4*t58 + s4*t57;
   // Link 3, inward
-  const Scalar t63 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*q[2] - c5*t46 - s5*t44;
+  const Scalar t63 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t46
+      - s5*t44;
   const Scalar t64 = c4*t57 - s4*t58;
   const Scalar t65 = c4*t59 - Scalar(17.8848)*s4*t60;
   // Link 2, inward
-  const Scalar t66 = Scalar(0.055913401324029346)*s4*t59 + c4*t60
-      - Scalar(4.2236983360171765)*q[2]*t64;
-  const Scalar t67 = Scalar(9.499338099020386)*s2*t63 + c2*t62;
+  const Scalar t66 = Scalar(9.499338099020386)*s2*t63 + c2*t62;
+  const Scalar t67 = Scalar(0.055913401324029346)*s4*t59 + c4*t60
+      - Scalar(4.2236983360171765)*t64*x.q[2];
   // Link 5, outward
   const Scalar t68 = c5*s5;
   const Scalar t69 = t68;
@@ -1860,25 +2004,25 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t82 = Scalar(0.10527049248864238)*s4 + c4*t76;
   const Scalar t83 = Scalar(980.4768971899714)*s4*t74 + c4*t80;
   // Link 2, inward
-  const Scalar t84 = Scalar(2.052466040894203)*q[2]*t82 + c4*t74
+  const Scalar t84 = c2*t81 - Scalar(9.499338099020386)*s2*t78;
+  const Scalar t85 = Scalar(2.052466040894203)*t82*x.q[2] + c4*t74
       - Scalar(0.0010199118437833482)*s4*t80;
-  const Scalar t85 = c2*t81 - Scalar(9.499338099020386)*s2*t78;
   // Link 4, inward
   const Scalar t86 = s4*s5;
   // Link 2, inward
   const Scalar t87 = c2*t86 + c5*s2;
-  const Scalar t88 = Scalar(0.0004969202040190641)*c5*s4 + q[2]*t41;
-  C[0] = Scalar(0.00536544)*c2*t32 + Scalar(0.00536544)*s2*t37 - Scalar(0.43725759)*t38;
-  C[1] = Scalar(0.00536544)*s2*t66 + Scalar(0.0065675228)*c2*t61 - Scalar(0.003489948)*t67;
+  const Scalar t88 = Scalar(0.0004969202040190641)*c5*s4 + t41*x.q[2];
+  C[0] = Scalar(0.00536544)*c2*t32 + Scalar(0.00536544)*s2*t38 - Scalar(0.43725759)*t37;
+  C[1] = Scalar(0.00536544)*s2*t67 + Scalar(0.0065675228)*c2*t61 - Scalar(0.003489948)*t66;
   C[2] = Scalar(0);
-  C[3] = Scalar(0.000106974)*c2*t79 + Scalar(0.1048855356)*s2*t84 - Scalar(0.003489948)*t85;
+  C[3] = Scalar(0.000106974)*c2*t79 + Scalar(0.1048855356)*s2*t85 - Scalar(0.003489948)*t84;
   C[4] = Scalar(0.000106974)*t7 + Scalar(0.033152196)*t87 + Scalar(0.215274)*s2*t88;
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*q[2]*t33 - Scalar(0.00536544)*t36 - Scalar(0.008)*t0;
-  C[7] = Scalar(0.0003)*t65 + Scalar(0.022662)*q[2]*t62;
+  C[6] = Scalar(2.839335)*t33*x.q[2] - Scalar(0.00536544)*t36 - Scalar(0.008)*t0;
+  C[7] = Scalar(0.0003)*t65 + Scalar(0.022662)*t62*x.q[2];
   C[8] = Scalar(0);
-  C[9] = Scalar(0.022662)*q[2]*t81 - Scalar(0.000106974)*t83;
-  C[10] = Scalar(0.000106974)*t39 - Scalar(0.215274)*q[2]*t86;
+  C[9] = Scalar(0.022662)*t81*x.q[2] - Scalar(0.000106974)*t83;
+  C[10] = Scalar(0.000106974)*t39 - Scalar(0.215274)*t86*x.q[2];
   C[11] = Scalar(0);
   C[12] = Scalar(0.215274)*t34;
   C[13] = Scalar(0.215274)*t63;
@@ -1906,22 +2050,39 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   C[35] = Scalar(0);
 }
 
-// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 407 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt.
+// C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
+// 231 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
-void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+void craig_centrifugal(const Scalar* q, Scalar* C) {
   using std::cos;
   using std::sin;
-  const Scalar c2 = cos(q[1]);
-  const Scalar s2 = sin(q[1]);
-  const Scalar c4 = cos(q[3]);
-  const Scalar s4 = sin(q[3]);
-  const Scalar c5 = cos(q[4]);
-  const Scalar s5 = sin(q[4]);
-  const Scalar c6 = cos(q[5]);
-  const Scalar s6 = sin(q[5]);
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  craig_centrifugal(x, C);
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// From a precomputed State (see make_state): 407 mul, 215 add, 6 div, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
   // Link 3, outward
-  const Scalar t0 = q[2]*s2;
+  const Scalar t0 = s2*x.q[2];
   // Link 4, outward
   const Scalar t1 = s2*s4;
   const Scalar t2 = c4*s2;
@@ -1949,29 +2110,29 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
       - Scalar(9.499338099020386)*s4*t4;
   const Scalar t18 = Scalar(0.2398712749617451)*c4*t12 + c2 - Scalar(0.012270661785424925)*s4*t13;
   // Link 2, inward
-  const Scalar t19 = Scalar(19.54835681696189)*s4*t12 + Scalar(800.4195373538796)*s2 + c4*t13
-      - Scalar(4.2236983360171765)*q[2]*t17 - Scalar(529.1895911612095)*t0;
-  const Scalar t20 = c2*t15 + s2*t16;
+  const Scalar t19 = c2*t15 + s2*t16;
+  const Scalar t20 = Scalar(19.54835681696189)*s4*t12 + Scalar(800.4195373538796)*s2 + c4*t13
+      - Scalar(4.2236983360171765)*t17*x.q[2] - Scalar(529.1895911612095)*t0;
   // Link 1, inward
   const Scalar t21 = Scalar(1.0945871333333332)*t14 + c2;
-  const Scalar t22 = Scalar(0.011171794019545543)*s2*t19 + Scalar(0.012493060050484818)*c2*t21
-      + Scalar(0.31949443610961964)*t20 + Scalar(1);
+  const Scalar t22 = Scalar(0.011171794019545543)*s2*t20 + Scalar(0.012493060050484818)*c2*t21
+      + Scalar(0.31949443610961964)*t19 + Scalar(1);
   // Link 4, outward
-  const Scalar t23 = q[2]*s4;
+  const Scalar t23 = s4*x.q[2];
   // Link 5, outward
   const Scalar t24 = c4*c5;
   const Scalar t25 = c4*s5;
-  const Scalar t26 = Scalar(0.4872187797876195)*t24 + c4*q[2];
+  const Scalar t26 = Scalar(0.4872187797876195)*t24 + c4*x.q[2];
   const Scalar t27 = Scalar(0.0004969202040190641)*t25 + Scalar(0.4890768769103561)*s4 + c5*t23;
   // Link 5, inward
   const Scalar t28 = Scalar(2.8044197655505076)*t25 + s4;
   // Link 4, inward
   const Scalar t29 = Scalar(0.016288333251009042)*s5*t28 + Scalar(32.77856911284724)*c5*t26 + c4;
   // Link 3, inward
-  const Scalar t30 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*q[2]
+  const Scalar t30 = Scalar(32.77856911284724)*s4*t27 + Scalar(652.6970873249195) + c4*t29
+      - Scalar(432.329675353392)*x.q[2];
+  const Scalar t31 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
       - c4*t24;
-  const Scalar t31 = Scalar(32.77856911284724)*s4*t27 + Scalar(652.6970873249195) + c4*t29
-      - Scalar(432.329675353392)*q[2];
   // Link 2, outward
   const Scalar t32 = qd[0]*s2;
   const Scalar t33 = c2*qd[0];
@@ -1981,13 +2142,13 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t37 = t36;
   // Link 3, outward
   const Scalar t38 = t34 + t35;
-  const Scalar t39 = Scalar(2)*qd[2]*t32 + q[2]*t38 - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t39 = Scalar(2)*qd[2]*t32 + t38*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
   const Scalar t40 = t32*t33;
-  const Scalar t41 = Scalar(9.81)*s2 + q[2]*t40 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t41 = Scalar(9.81)*s2 + t40*x.q[2] - Scalar(2)*qd[1]*qd[2];
   const Scalar t42 = (qd[1]*qd[1]);
   const Scalar t43 = (t32*t32);
   const Scalar t44 = t42 + t43;
-  const Scalar t45 = Scalar(9.81)*c2 - q[2]*t44;
+  const Scalar t45 = Scalar(9.81)*c2 - t44*x.q[2];
   // Link 4, outward
   const Scalar t46 = c4*qd[1] + s4*t32;
   const Scalar t47 = c4*t32 - qd[1]*s4;
@@ -2050,19 +2211,19 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t85 = c2*t81 - s2*t82;
   const Scalar t86 = Scalar(0.6)*t37 + t36 - Scalar(0.65675228)*t80;
   const Scalar t87 = Scalar(529.1895911612095)*t39 + c4*t79 + s4*t78
-      - Scalar(529.1895911612095)*q[2]*t83 - Scalar(800.4195373538796)*t35
+      - Scalar(529.1895911612095)*t83*x.q[2] - Scalar(800.4195373538796)*t35
       - Scalar(801.1650493715333)*t34;
   // LDL^T factorisation of M
   const Scalar t88 = Scalar(1)/t22;
-  const Scalar t89 = q[2]*t15 - Scalar(0.4388462132921175)*t18;
+  const Scalar t89 = t15*x.q[2] - Scalar(0.4388462132921175)*t18;
   const Scalar t90 = t88*t89;
   const Scalar t91 = t16*t88;
   const Scalar t92 = t14*t88;
   const Scalar t93 = t88*t9;
   const Scalar t94 = t5*t88;
   const Scalar t95 = t22*t90;
-  const Scalar t96 = Scalar(0.3648623777777778)*t31 + Scalar(1)
-      - Scalar(11.959666666666667)*q[2]*t30 - Scalar(114.84050009051327)*t90*t95;
+  const Scalar t96 = Scalar(0.3648623777777778)*t30 + Scalar(1)
+      - Scalar(11.959666666666667)*t31*x.q[2] - Scalar(114.84050009051327)*t90*t95;
   const Scalar t97 = Scalar(1)/t96;
   const Scalar t98 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t91*t95;
   const Scalar t99 = t97*t98;
@@ -2116,7 +2277,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   // Solve L D L^T qdd = tau - h
   const Scalar t135 = Scalar(0.3489948)*t85 + Scalar(0.536544)*s2*t87 + c2*t86;
   const Scalar t136 = Scalar(0.01)*t135 + tau[0];
-  const Scalar t137 = q[2]*t81 - Scalar(0.23675933280381256)*t84 - Scalar(0.3530138557938399)*t40;
+  const Scalar t137 = t81*x.q[2] - Scalar(0.23675933280381256)*t84 - Scalar(0.3530138557938399)*t40;
   const Scalar t138 = Scalar(2.0746391955170105)*t136*t90 + tau[1] - Scalar(0.022662)*t137;
   const Scalar t139 = Scalar(0.010923345152723057)*t82 + Scalar(0.4820115238162147)*tau[2]
       + t136*t91 - Scalar(0.6068525084846143)*t138*t99;
@@ -2142,6 +2303,25 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   qdd[3] = Scalar(152.26441239001105)*t145;
   qdd[4] = Scalar(9.497980841349303)*t144;
   qdd[5] = Scalar(3333.3333333333335)*t143;
+}
+
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
+// 407 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt.
+template <class Scalar>
+void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
+  using std::cos;
+  using std::sin;
+  State<Scalar> x{};
+  x.q[2] = q[2];
+  x.c[1] = cos(q[1]);
+  x.s[1] = sin(q[1]);
+  x.c[3] = cos(q[3]);
+  x.s[3] = sin(q[3]);
+  x.c[4] = cos(q[4]);
+  x.s[4] = sin(q[4]);
+  x.c[5] = cos(q[5]);
+  x.s[5] = sin(q[5]);
+  forward_dynamics(x, qd, tau, qdd);
 }
 
 }  // namespace stanford_arm

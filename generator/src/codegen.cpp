@@ -167,6 +167,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   const int n = g.dof;
   g.names = cpp_names(sym, !g.parameters.empty());
   const CppPrinter offsets(g.names);
+  for (const auto& b : tree.bodies) g.revolute.push_back(b.kind == rt::JointKind::Revolute);
   for (const auto& b : tree.bodies)
     g.joint_offsets.push_back(b.kind == rt::JointKind::Revolute && !b.offset.is_zero()
                                   ? offsets.print(b.offset)

@@ -71,44 +71,82 @@ bool mentions(const std::vector<std::string>& lines, const std::regex& re) {
   return false;
 }
 
+enum class Variant {
+  FromQ,      // f(q, ...): sin/cos computed here
+  FromState,  // f(const State<Scalar>& x, ...): sin/cos read from a precomputed state
+  Wrapper,    // f(q, ...) that fills a State with what f needs and calls the State overload
+};
+
+bool takes_q(const GeneratedFunction& f) { return f.arguments.rfind("const Scalar* q,", 0) == 0; }
+
 std::vector<std::string> function_lines(const GeneratedModel& g, const GeneratedFunction& f,
-                                        const std::map<std::string, std::string>& base_names) {
+                                        const std::map<std::string, std::string>& base_names,
+                                        Variant variant) {
   std::map<std::string, std::string> names = base_names;
   for (const auto& [k, v] : f.names) names[k] = v;
+  if (variant == Variant::FromState)
+    for (int i = 0; i < g.dof; ++i) names["q" + std::to_string(i + 1)] = fmt::format("x.q[{}]", i);
   const CppPrinter pr(names);
-  std::vector<std::string> body;
-  // sin/cos once per joint, at the top.
   std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
   joints.insert(f.sin_joints.begin(), f.sin_joints.end());
-  for (int j : joints) {
-    const std::string arg = fmt::format("q[{}]", j) +
-                            (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
-    const bool c = std::count(f.cos_joints.begin(), f.cos_joints.end(), j) > 0;
-    const bool s = std::count(f.sin_joints.begin(), f.sin_joints.end(), j) > 0;
-    if (c) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, arg));
-    if (s) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, arg));
-  }
-  for (const auto& a : f.program.body) {
-    if (!a.comment.empty()) body.push_back("// " + a.comment);
-    body.push_back("const Scalar " + a.lhs.get_name() + " = " + pr.print(a.rhs) + ";");
-  }
-  for (size_t k = 0; k < f.program.outputs.size(); ++k)
-    body.push_back(f.outputs[k] + " = " + pr.print(f.program.outputs[k]) + ";");
+  auto has = [](const std::vector<int>& v, int j) { return std::count(v.begin(), v.end(), j) > 0; };
+  auto angle = [&](int j) {
+    return fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
+  };
 
-  std::vector<std::string> lines;
-  std::vector<std::string> all = f.prologue;
-  all.insert(all.end(), body.begin(), body.end());
-  all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());
+  std::vector<std::string> lines, all;
+  if (variant == Variant::Wrapper) {
+    // Only the sin/cos this function reads, then the State overload.
+    all.push_back("State<Scalar> x{};");
+    for (int j = 0; j < g.dof; ++j)
+      if (!g.revolute[j]) all.push_back(fmt::format("x.q[{0}] = q[{0}];", j));
+    for (int j : joints) {
+      if (has(f.cos_joints, j)) all.push_back(fmt::format("x.c[{}] = cos({});", j, angle(j)));
+      if (has(f.sin_joints, j)) all.push_back(fmt::format("x.s[{}] = sin({});", j, angle(j)));
+    }
+    std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
+    const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
+    static const std::regex arg_name("\\*\\s*([A-Za-z_][A-Za-z0-9_]*)");
+    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), arg_name);
+         it != std::sregex_iterator(); ++it)
+      call += ", " + (*it)[1].str();
+    all.push_back(call + ");");
+  } else {
+    std::vector<std::string> body;
+    for (int j : joints) {
+      if (variant == Variant::FromState) {
+        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = x.c[{}];", j + 1, j));
+        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = x.s[{}];", j + 1, j));
+      } else {
+        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, angle(j)));
+        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, angle(j)));
+      }
+    }
+    for (const auto& a : f.program.body) {
+      if (!a.comment.empty()) body.push_back("// " + a.comment);
+      body.push_back("const Scalar " + a.lhs.get_name() + " = " + pr.print(a.rhs) + ";");
+    }
+    for (size_t k = 0; k < f.program.outputs.size(); ++k)
+      body.push_back(f.outputs[k] + " = " + pr.print(f.program.outputs[k]) + ";");
+    all = f.prologue;
+    all.insert(all.end(), body.begin(), body.end());
+    all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());
+  }
   // Arguments the body does not read are marked, so that -Wextra stays quiet.
+  const std::string args = variant == Variant::FromState
+                               ? "const State<Scalar>& x" + f.arguments.substr(std::string("const Scalar* q").size())
+                               : f.arguments;
   for (const char* arg : {"q", "qd", "qdd", "tau"}) {
     const std::regex use(std::string("\\b") + arg + "\\[|\\b" + arg + ",|\\(" + arg + "\\)|\\b" + arg + "\\)");
     const std::regex declared(std::string("Scalar\\* ") + arg + "\\b");
-    if (std::regex_search(f.arguments, declared) && !mentions(all, use))
+    if (std::regex_search(args, declared) && !mentions(all, use))
       lines.push_back(std::string("(void)") + arg + ";");
   }
+  if (variant == Variant::FromState && !mentions(all, std::regex("\\bx\\.")))
+    lines.push_back("(void)x;");
   if (!g.parameters.empty() && !mentions(all, std::regex("\\bp\\.|\\(p,")))
     lines.push_back("(void)p;");
-  if (!joints.empty()) {
+  if (variant != Variant::FromState) {
     if (!f.cos_joints.empty()) lines.push_back("using std::cos;");
     if (!f.sin_joints.empty()) lines.push_back("using std::sin;");
   }
@@ -117,6 +155,32 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
   for (const auto& l : all)
     for (auto& w : wrap(l, 2)) lines.push_back(w);
   return lines;
+}
+
+// "template <class Scalar>\nvoid f(args);" wrapped at the column limit.
+std::string signature(const std::string& name, const std::string& args) {
+  const std::string one = "void " + name + "(" + args + ")";
+  if (one.size() + 1 <= kColumns) return one;
+  std::string out = "void " + name + "(";
+  std::string line;
+  size_t start = 0;
+  std::vector<std::string> parts;
+  while (start < args.size()) {
+    size_t comma = args.find(", ", start);
+    if (comma == std::string::npos) comma = args.size();
+    parts.push_back(args.substr(start, comma - start));
+    start = comma + 2;
+  }
+  line = "    ";
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string piece = parts[i] + (i + 1 < parts.size() ? "," : ")");
+    if (line.size() > 4 && line.size() + 1 + piece.size() > kColumns) {
+      out += "\n" + line;
+      line = "    ";
+    }
+    line += (line.size() > 4 ? " " : "") + piece;
+  }
+  return out + "\n" + line;
 }
 
 }  // namespace
@@ -143,37 +207,74 @@ std::string emit_header(const GeneratedModel& g) {
   d.set("last", std::to_string(g.dof - 1));
   d.set("ns", g.ns);
   d.set("has_friction", g.has_friction ? mu::data::type::bool_true : mu::data::type::bool_false);
-  d.set("has_parameters",
-        g.parameters.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
-  mu::data params{mu::data::type::list};
-  for (const auto& p : g.parameters) {
-    mu::data item;
-    item.set("name", p);
-    params.push_back(item);
+  std::string block;
+  if (!g.parameters.empty()) {
+    block = "// The model's symbolic parameters (SI units).\ntemplate <class Scalar>\nstruct Parameters {\n";
+    for (const auto& p : g.parameters) block += "  Scalar " + p + ";\n";
+    block += "};\n\n";
   }
-  d.set("parameters", params);
-  mu::data funcs{mu::data::type::list};
-  for (const auto& f : g.functions) {
+  d.set("parameters_block", block);
+  mu::data funcs{mu::data::type::list}, decls{mu::data::type::list}, counts{mu::data::type::list};
+  const std::string params_arg = g.parameters.empty() ? "" : "const Parameters<Scalar>& p, ";
+  auto add_function = [&](const GeneratedFunction& f, const std::string& args, Variant v,
+                          const std::string& doc) {
     mu::data item;
-    item.set("name", f.name);
-    item.set("padded_name", f.name + ":" + std::string(width - f.name.size() + 1, ' '));
-    item.set("doc", f.doc);
-    item.set("arguments", f.arguments);
-    item.set("params_arg", g.parameters.empty() ? "" : "const Parameters<Scalar>& p, ");
-    item.set("mul", std::to_string(f.ops.mul));
-    item.set("add", std::to_string(f.ops.add));
-    item.set("div", std::to_string(f.ops.div));
-    item.set("trig", std::to_string(f.ops.trig));
-    item.set("sqrt", std::to_string(f.ops.sqrt));
+    item.set("signature", signature(f.name, params_arg + args));
+    item.set("doc", doc);
     mu::data lines{mu::data::type::list};
-    for (const auto& l : function_lines(g, f, base_names)) {
+    for (const auto& l : function_lines(g, f, base_names, v)) {
       mu::data line;
       line.set("line", l);
       lines.push_back(line);
     }
     item.set("lines", lines);
     funcs.push_back(item);
+    mu::data decl;
+    decl.set("signature", signature(f.name, params_arg + args));
+    decls.push_back(decl);
+  };
+  for (const auto& f : g.functions) {
+    mu::data count;
+    count.set("padded_name", f.name + ":" + std::string(width - f.name.size() + 1, ' '));
+    count.set("mul", std::to_string(f.ops.mul));
+    count.set("add", std::to_string(f.ops.add));
+    count.set("div", std::to_string(f.ops.div));
+    count.set("trig", std::to_string(f.ops.trig));
+    count.set("sqrt", std::to_string(f.ops.sqrt));
+    counts.push_back(count);
+    const std::string ops = fmt::format("{} mul, {} add, {} div, {} sin/cos, {} sqrt.", f.ops.mul,
+                                        f.ops.add, f.ops.div, f.ops.trig, f.ops.sqrt);
+    if (takes_q(f)) {
+      const std::string state_args =
+          "const State<Scalar>& x" + f.arguments.substr(std::string("const Scalar* q").size());
+      add_function(f, state_args, Variant::FromState,
+                   f.doc + "\n// From a precomputed State (see make_state): " +
+                       fmt::format("{} mul, {} add, {} div, {} sqrt.", f.ops.mul, f.ops.add,
+                                   f.ops.div, f.ops.sqrt));
+      add_function(f, f.arguments, Variant::Wrapper, f.doc + "\n// " + ops);
+    } else {
+      add_function(f, f.arguments, Variant::FromQ, f.doc + "\n// " + ops);
+    }
   }
+  d.set("counts", counts);
+  mu::data state_lines{mu::data::type::list};
+  auto push_state = [&](const std::string& l) {
+    mu::data line;
+    line.set("line", l);
+    state_lines.push_back(line);
+  };
+  push_state("using std::cos;");
+  push_state("using std::sin;");
+  for (int j = 0; j < g.dof; ++j) {
+    push_state(fmt::format("x.q[{0}] = q[{0}];", j));
+    if (g.revolute[j]) {
+      const std::string a = fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
+      push_state(fmt::format("x.c[{}] = cos({});", j, a));
+      push_state(fmt::format("x.s[{}] = sin({});", j, a));
+    }
+  }
+  d.set("state_lines", state_lines);
+  d.set("declarations", decls);
   d.set("functions", funcs);
   std::string out = tmpl.render(d);
   if (!tmpl.is_valid()) throw std::logic_error("template: " + tmpl.error_message());

@@ -1,5 +1,7 @@
 #include "symdyn/optimize.hpp"
 
+#include "symdyn/cpp_printer.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -201,6 +203,21 @@ class Optimizer {
     return acc;
   }
 
+  // The operands of a sum or product in an order that does not depend on GiNaC's hash values
+  // (which change from run to run): by their printed, expanded text. Naming happens in this
+  // order.
+  std::vector<ex> ordered_operands(const ex& e) const {
+    std::vector<std::pair<std::string, ex>> keyed;
+    // Printed in expanded form: GiNaC may store the same operand as (a - b) c or -(b - a) c.
+    for (size_t i = 0; i < e.nops(); ++i)
+      keyed.emplace_back(printer_.print(e.op(i).expand()), e.op(i));
+    std::stable_sort(keyed.begin(), keyed.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<ex> out;
+    for (auto& [k, x] : keyed) out.push_back(x);
+    return out;
+  }
+
   Poly norm(const ex& e) {
     if (is_a<GiNaC::numeric>(e)) return constant(ex_to<numeric>(e));
     if (is_a<GiNaC::symbol>(e)) {
@@ -213,13 +230,13 @@ class Optimizer {
     }
     if (is_a<GiNaC::add>(e)) {
       Poly r;
-      for (size_t i = 0; i < e.nops(); ++i)
-        for (const auto& [m, k] : norm(e.op(i))) add_into(r, m, k);
+      for (const ex& op : ordered_operands(e))
+        for (const auto& [m, k] : norm(op)) add_into(r, m, k);
       return r;
     }
     if (is_a<GiNaC::mul>(e)) {
       std::vector<Poly> f;
-      for (size_t i = 0; i < e.nops(); ++i) f.push_back(norm(e.op(i)));
+      for (const ex& op : ordered_operands(e)) f.push_back(norm(op));
       return multiply(std::move(f));
     }
     if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
@@ -504,6 +521,7 @@ class Optimizer {
   static constexpr size_t kDistribute = 2;
 
   const Program& p_;
+  const CppPrinter printer_{{}};
   std::vector<Atom> atoms_;
   size_t normalized_atoms_ = 0;
   std::map<std::string, int> input_of_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 namespace symdyn {
@@ -194,7 +195,16 @@ ex Presentation::combine_sums(const ex& e) const {
         moves.emplace_back(mono, partner, rest * sum, k);
         return true;
       };
+      // In a fixed order (printed text), not GiNaC's hash order, so that the same pairs are
+      // chosen on every run.
+      std::vector<std::pair<std::string, ex>> ordered;
       for (const auto& [mono, k] : p) {
+        ordered.emplace_back(json_.print(mono), mono);
+      }
+      std::sort(ordered.begin(), ordered.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& [key, mono] : ordered) {
+        const GiNaC::numeric k = p.at(mono);
         // c_A c_B - s_A s_B = c_AB
         if (mono.degree(cA) >= 1 && mono.degree(cB) >= 1) {
           const ex rest = mono / (cA * cB);

@@ -6,9 +6,10 @@
 //     wrong, so locations always come from this scan.
 //  2. The link/joint structure is checked from the scan: names, parent and child links that
 //     exist, one parent per link (no closed loops), a single connected tree.
-//  3. urdfdom parses the file. Where it is needlessly strict, the text is adjusted first without
-//     moving any line: a revolute or prismatic joint without <limit> gets a dummy one (limits do
-//     not enter the dynamics), inserted right after the joint's start tag on the same line.
+//  3. urdfdom parses the file. Where it is needlessly strict about parts that do not enter the
+//     dynamics, the text is adjusted first without moving any line (urdfdom_text): a missing
+//     <limit> (Drake's iiwa benchmark file) or its effort/velocity is filled in with dummies, and
+//     <visual>/<collision> (meshes, materials) are blanked out.
 //  4. The selected chain or subtree becomes a Model: origins become exact placements (rotation
 //     entries at round-off distance from 0 or +-1 are snapped, and each snap is reported in
 //     Model::notes), axes are normalized, inertias are rotated from the inertial frame into the
@@ -52,6 +53,8 @@ namespace symdyn {
 namespace {
 
 constexpr double kSnapTolerance = 1e-12;
+// Attribute of <inertia> that accepts a tensor violating the triangle inequality.
+constexpr const char* kAllowNonphysical = "symdyn:allow_nonphysical_inertia";
 
 // ---------------------------------------------------------------------------------------------
 // Numbers and names
@@ -80,18 +83,37 @@ double snapped(double v) {
 }
 
 bool is_cpp_keyword(const std::string& s) {
-  static const std::set<std::string> words = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
-      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
-      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
-      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
-      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
-      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
-      "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
-      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
-      "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
-      "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
+  static const std::set<std::string> words = {"alignas",       "alignof",     "and",
+                                              "and_eq",        "asm",         "auto",
+                                              "bitand",        "bitor",       "bool",
+                                              "break",         "case",        "catch",
+                                              "char",          "char8_t",     "char16_t",
+                                              "char32_t",      "class",       "compl",
+                                              "concept",       "const",       "consteval",
+                                              "constexpr",     "constinit",   "const_cast",
+                                              "continue",      "co_await",    "co_return",
+                                              "co_yield",      "decltype",    "default",
+                                              "delete",        "do",          "double",
+                                              "dynamic_cast",  "else",        "enum",
+                                              "explicit",      "export",      "extern",
+                                              "false",         "float",       "for",
+                                              "friend",        "goto",        "if",
+                                              "inline",        "int",         "long",
+                                              "mutable",       "namespace",   "new",
+                                              "noexcept",      "not",         "not_eq",
+                                              "nullptr",       "operator",    "or",
+                                              "or_eq",         "private",     "protected",
+                                              "public",        "register",    "reinterpret_cast",
+                                              "requires",      "return",      "short",
+                                              "signed",        "sizeof",      "static",
+                                              "static_assert", "static_cast", "struct",
+                                              "switch",        "template",    "this",
+                                              "thread_local",  "throw",       "true",
+                                              "try",           "typedef",     "typeid",
+                                              "typename",      "union",       "unsigned",
+                                              "using",         "virtual",     "void",
+                                              "volatile",      "wchar_t",     "while",
+                                              "xor",           "xor_eq"};
   return words.count(s) > 0;
 }
 
@@ -140,7 +162,8 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& options) {
+std::optional<std::string> closest(const std::string& word,
+                                   const std::vector<std::string>& options) {
   std::optional<std::string> best;
   size_t best_d = std::max<size_t>(3, word.size() / 3 + 1);
   for (const auto& c : options) {
@@ -201,15 +224,23 @@ Mat3d mat_mul(const Mat3d& A, const Mat3d& B) {
       C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
   return C;
 }
-Mat3d mat_transpose(const Mat3d& A) { return {A[0], A[3], A[6], A[1], A[4], A[7], A[2], A[5], A[8]}; }
+Mat3d mat_transpose(const Mat3d& A) {
+  return {A[0], A[3], A[6], A[1], A[4], A[7], A[2], A[5], A[8]};
+}
 
 // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
 Mat3d rpy_matrix(double r, double p, double y) {
   const double cr = std::cos(r), sr = std::sin(r), cp = std::cos(p), sp = std::sin(p),
                cy = std::cos(y), sy = std::sin(y);
-  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-          -sp,     cp * sr,                cp * cr};
+  return {cy * cp,
+          cy * sp * sr - sy * cr,
+          cy * sp * cr + sy * sr,
+          sy * cp,
+          sy * sp * sr + cy * cr,
+          sy * sp * cr - cy * sr,
+          -sp,
+          cp * sr,
+          cp * cr};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -220,6 +251,7 @@ struct XmlElement {
   std::vector<std::pair<std::string, std::string>> attrs;
   size_t begin = 0;      // offset of '<'
   size_t start_end = 0;  // offset just past the start tag's '>'
+  size_t end = 0;        // offset just past the element (its end tag, or the start tag)
   bool self_closing = false;
   int parent = -1;
   std::vector<int> children;
@@ -263,7 +295,9 @@ class XmlScan {
   [[noreturn]] void fail(size_t offset, const std::string& what) const {
     throw InputError(loc(offset), "malformed XML: " + what);
   }
-  bool starts(size_t i, const char* s) const { return t_.compare(i, std::char_traits<char>::length(s), s) == 0; }
+  bool starts(size_t i, const char* s) const {
+    return t_.compare(i, std::char_traits<char>::length(s), s) == 0;
+  }
   static bool name_start(char c) {
     return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':' ||
            static_cast<unsigned char>(c) >= 0x80;
@@ -325,19 +359,22 @@ class XmlScan {
       }
       if (starts(i, "<![CDATA[")) {
         const size_t e = t_.find("]]>", i + 9);
-        if (e == std::string::npos) fail(i, "the CDATA section started here is never closed; add ']]>'");
+        if (e == std::string::npos)
+          fail(i, "the CDATA section started here is never closed; add ']]>'");
         i = e + 3;
         continue;
       }
       if (starts(i, "<?")) {
         const size_t e = t_.find("?>", i + 2);
-        if (e == std::string::npos) fail(i, "the processing instruction started here is never closed; add '?>'");
+        if (e == std::string::npos)
+          fail(i, "the processing instruction started here is never closed; add '?>'");
         i = e + 2;
         continue;
       }
       if (starts(i, "<!")) {
         const size_t e = t_.find('>', i + 2);
-        if (e == std::string::npos) fail(i, "the declaration started here is never closed; add '>'");
+        if (e == std::string::npos)
+          fail(i, "the declaration started here is never closed; add '>'");
         i = e + 1;
         continue;
       }
@@ -345,16 +382,17 @@ class XmlScan {
         size_t k = i + 2;
         const std::string name = read_name(k);
         while (k < n && space(t_[k])) ++k;
-        if (name.empty() || k >= n || t_[k] != '>')
-          fail(i, "bad closing tag; write it as </name>");
-        if (open.empty()) fail(i, "closing tag </" + name + "> has no matching opening tag; remove it");
+        if (name.empty() || k >= n || t_[k] != '>') fail(i, "bad closing tag; write it as </name>");
+        if (open.empty())
+          fail(i, "closing tag </" + name + "> has no matching opening tag; remove it");
         const XmlElement& top = elements_[open.back()];
         if (top.tag != name) {
           const SourceLoc o = loc(top.begin);
           fail(i, "closing tag </" + name + "> does not match <" + top.tag + "> opened on line " +
-                      std::to_string(o.line) + ", column " + std::to_string(o.col) +
-                      "; close <" + top.tag + "> first (add </" + top.tag + ">) or fix the tag name");
+                      std::to_string(o.line) + ", column " + std::to_string(o.col) + "; close <" +
+                      top.tag + "> first (add </" + top.tag + ">) or fix the tag name");
         }
+        elements_[open.back()].end = k + 1;
         open.pop_back();
         i = k + 1;
         continue;
@@ -385,14 +423,13 @@ class XmlScan {
         if (!name_start(t_[k]))
           fail(k, "unexpected character '" + std::string(1, t_[k]) + "' in tag <" + el.tag +
                       ">; attributes are written name=\"value\"");
-        if (k == before)
-          fail(k, "attributes of <" + el.tag + "> must be separated by spaces");
+        if (k == before) fail(k, "attributes of <" + el.tag + "> must be separated by spaces");
         const size_t attr_at = k;
         const std::string an = read_name(k);
         while (k < n && space(t_[k])) ++k;
         if (k >= n || t_[k] != '=')
-          fail(attr_at, "attribute '" + an + "' of <" + el.tag + "> has no value; write " + an +
-                            "=\"...\"");
+          fail(attr_at,
+               "attribute '" + an + "' of <" + el.tag + "> has no value; write " + an + "=\"...\"");
         ++k;
         while (k < n && space(t_[k])) ++k;
         if (k >= n || (t_[k] != '"' && t_[k] != '\''))
@@ -414,10 +451,12 @@ class XmlScan {
         k = ve + 1;
       }
       el.start_end = k;
+      el.end = k;  // until the end tag is seen
       const int idx = static_cast<int>(elements_.size());
       if (open.empty()) {
         if (root_ >= 0)
-          fail(i, "a second top-level element <" + el.tag + ">; a URDF file has one root element, <robot>");
+          fail(i, "a second top-level element <" + el.tag +
+                      ">; a URDF file has one root element, <robot>");
         root_ = idx;
       } else {
         el.parent = open.back();
@@ -433,9 +472,10 @@ class XmlScan {
       fail(e.begin, "element <" + e.tag + "> opened here is never closed; add </" + e.tag + ">");
     }
     if (root_ < 0)
-      throw InputError(SourceLoc{path_, 0, 0},
-                       "malformed XML: the file has no element; a URDF file is <robot name=\"...\"> "
-                       "with <link> and <joint> elements");
+      throw InputError(
+          SourceLoc{path_, 0, 0},
+          "malformed XML: the file has no element; a URDF file is <robot name=\"...\"> "
+          "with <link> and <joint> elements");
   }
 
   const std::string& t_;
@@ -451,7 +491,7 @@ class XmlScan {
 struct ScanLink {
   std::string name;
   int element = -1;
-  int parent_joint = -1;  // index into joints
+  int parent_joint = -1;          // index into joints
   std::vector<int> child_joints;  // in file order
 };
 
@@ -476,8 +516,9 @@ struct Structure {
 Structure read_structure(const XmlScan& x) {
   const XmlElement& robot = x.at(x.root());
   if (robot.tag != "robot")
-    throw InputError(x.loc_of(x.root()), "the root element is <" + robot.tag +
-                                             ">; a URDF file's root element must be <robot name=\"...\">");
+    throw InputError(x.loc_of(x.root()),
+                     "the root element is <" + robot.tag +
+                         ">; a URDF file's root element must be <robot name=\"...\">");
   Structure s;
   for (int c : robot.children) {
     const XmlElement& e = x.at(c);
@@ -487,31 +528,41 @@ Structure read_structure(const XmlScan& x) {
       throw InputError(x.loc_of(c), "<" + e.tag + "> without a name; add name=\"...\"");
     if (e.tag == "link") {
       if (s.link_index.count(*name))
-        throw InputError(x.loc_of(c), "link '" + *name + "' is declared twice (first on line " +
-                                          std::to_string(x.loc_of(s.links[s.link_index[*name]].element).line) +
-                                          "); give every link its own name");
+        throw InputError(x.loc_of(c),
+                         "link '" + *name + "' is declared twice (first on line " +
+                             std::to_string(x.loc_of(s.links[s.link_index[*name]].element).line) +
+                             "); give every link its own name");
       s.link_index[*name] = static_cast<int>(s.links.size());
       s.links.push_back({*name, c, -1, {}});
     } else {
       if (s.joint_index.count(*name))
-        throw InputError(x.loc_of(c), "joint '" + *name + "' is declared twice (first on line " +
-                                          std::to_string(x.loc_of(s.joints[s.joint_index[*name]].element).line) +
-                                          "); give every joint its own name");
+        throw InputError(x.loc_of(c),
+                         "joint '" + *name + "' is declared twice (first on line " +
+                             std::to_string(x.loc_of(s.joints[s.joint_index[*name]].element).line) +
+                             "); give every joint its own name");
       ScanJoint j;
       j.name = *name;
       j.element = c;
       const std::string* type = e.attr("type");
       if (!type)
-        throw InputError(x.loc_of(c), "joint '" + *name + "' has no type; add type=\"revolute\" "
-                                      "(or continuous, prismatic, fixed)");
+        throw InputError(x.loc_of(c), "joint '" + *name +
+                                          "' has no type; add type=\"revolute\" "
+                                          "(or continuous, prismatic, fixed)");
       j.type = *type;
+      static const std::vector<std::string> types = {"revolute", "continuous", "prismatic",
+                                                     "fixed",    "floating",   "planar"};
+      if (std::find(types.begin(), types.end(), j.type) == types.end()) {
+        std::string msg = "joint '" + *name + "' has the unknown type '" + j.type + "'";
+        if (auto guess = closest(j.type, types)) msg += " (did you mean '" + *guess + "'?)";
+        throw InputError(x.loc_of(c), msg + "; use revolute, continuous, prismatic or fixed");
+      }
       for (const char* side : {"parent", "child"}) {
         const int se = x.child(c, side);
         const std::string* link = se >= 0 ? x.at(se).attr("link") : nullptr;
         if (!link || link->empty())
-          throw InputError(se >= 0 ? x.loc_of(se) : x.loc_of(c),
-                           "joint '" + *name + "' has no " + side + " link; add <" + side +
-                               " link=\"...\"/>");
+          throw InputError(
+              se >= 0 ? x.loc_of(se) : x.loc_of(c),
+              "joint '" + *name + "' has no " + side + " link; add <" + side + " link=\"...\"/>");
         (std::string(side) == "parent" ? j.parent : j.child) = *link;
         (std::string(side) == "parent" ? j.parent_element : j.child_element) = se;
       }
@@ -520,7 +571,8 @@ Structure read_structure(const XmlScan& x) {
     }
   }
   if (s.links.empty())
-    throw InputError(x.loc_of(x.root()), "the robot has no <link> elements; a URDF needs at least one link");
+    throw InputError(x.loc_of(x.root()),
+                     "the robot has no <link> elements; a URDF needs at least one link");
 
   const std::vector<std::string> names = s.link_names();
   for (size_t ji = 0; ji < s.joints.size(); ++ji) {
@@ -530,20 +582,22 @@ Structure read_structure(const XmlScan& x) {
       if (s.link_index.count(ln)) continue;
       std::string msg = "joint '" + j.name + "' refers to " + (side == 0 ? "parent" : "child") +
                         " link '" + ln + "', which is not declared; ";
-      if (auto guess = closest(ln, names))
-        msg += "did you mean '" + *guess + "'? ";
-      msg += "declare it with <link name=\"" + ln + "\"/> or fix the name (links: " + name_list(names) + ")";
+      if (auto guess = closest(ln, names)) msg += "did you mean '" + *guess + "'? ";
+      msg += "declare it with <link name=\"" + ln +
+             "\"/> or fix the name (links: " + name_list(names) + ")";
       throw InputError(x.loc_of(side == 0 ? j.parent_element : j.child_element), msg);
     }
     if (j.parent == j.child)
-      throw InputError(x.loc_of(j.child_element), "joint '" + j.name + "' connects link '" + j.child +
-                                                      "' to itself (a closed loop); fix its parent or child link");
+      throw InputError(x.loc_of(j.child_element),
+                       "joint '" + j.name + "' connects link '" + j.child +
+                           "' to itself (a closed loop); fix its parent or child link");
     ScanLink& child = s.links[s.link_index[j.child]];
     if (child.parent_joint >= 0) {
       const ScanJoint& first = s.joints[child.parent_joint];
       throw InputError(x.loc_of(j.child_element),
-                       "link '" + j.child + "' is the child of two joints, '" + first.name + "' (line " +
-                           std::to_string(x.loc_of(first.element).line) + ") and '" + j.name +
+                       "link '" + j.child + "' is the child of two joints, '" + first.name +
+                           "' (line " + std::to_string(x.loc_of(first.element).line) + ") and '" +
+                           j.name +
                            "': this closes a kinematic loop, which a URDF tree cannot describe "
                            "(closed loops are not supported); remove one of the two joints or give "
                            "it a new child link");
@@ -564,9 +618,10 @@ Structure read_structure(const XmlScan& x) {
         loop += s.links[cur].name;
         const ScanJoint& j = s.joints[s.links[cur].parent_joint];
         throw InputError(x.loc_of(j.element),
-                         "the joints form a closed loop (" + loop + "), which a URDF tree cannot "
-                         "describe (closed loops are not supported); remove joint '" + j.name +
-                             "' or another joint of the loop");
+                         "the joints form a closed loop (" + loop +
+                             "), which a URDF tree cannot "
+                             "describe (closed loops are not supported); remove joint '" +
+                             j.name + "' or another joint of the loop");
       }
       seen.insert(cur);
       path.push_back(cur);
@@ -580,41 +635,68 @@ Structure read_structure(const XmlScan& x) {
   if (roots.size() > 1) {
     const ScanLink& a = s.links[roots[0]];
     const ScanLink& b = s.links[roots[1]];
-    throw InputError(x.loc_of(b.element),
-                     "links '" + a.name + "' (line " + std::to_string(x.loc_of(a.element).line) +
-                         ") and '" + b.name + "' both have no parent joint; a URDF must be one "
-                         "connected tree: connect '" + b.name + "' with a joint or remove it");
+    throw InputError(x.loc_of(b.element), "links '" + a.name + "' (line " +
+                                              std::to_string(x.loc_of(a.element).line) + ") and '" +
+                                              b.name +
+                                              "' both have no parent joint; a URDF must be one "
+                                              "connected tree: connect '" +
+                                              b.name + "' with a joint or remove it");
   }
   s.root = roots.empty() ? -1 : roots[0];
   return s;
 }
 
-// Inserts a dummy <limit/> into revolute/prismatic joints that have none (urdfdom requires one;
-// limits do not enter the dynamics). Lines do not move: the text goes right after the start tag.
-std::string with_dummy_limits(const std::string& text, const XmlScan& x, const Structure& s) {
-  std::vector<size_t> at;
+// The text given to urdfdom, adjusted where urdfdom is needlessly strict about parts that do not
+// enter the dynamics. No line moves, so urdfdom's view and our positions stay the same:
+//  * a revolute or prismatic joint without <limit> gets a dummy one right after its start tag;
+//  * a <limit> without effort or velocity gets effort="0" / velocity="0" after its tag name;
+//  * <visual> and <collision> of links (meshes, materials, geometry) are blanked out, keeping
+//    their line breaks.
+std::string urdfdom_text(const std::string& text, const XmlScan& x, const Structure& s) {
+  std::vector<std::pair<size_t, std::string>> inserts;
   for (const ScanJoint& j : s.joints) {
-    if (j.type != "revolute" && j.type != "prismatic") continue;
-    if (x.child(j.element, "limit") >= 0) continue;
-    at.push_back(x.at(j.element).start_end);  // joints have children, so they are not self-closing
+    const int le = x.child(j.element, "limit");
+    if (le < 0) {
+      if (j.type == "revolute" || j.type == "prismatic")  // joints have children: not self-closing
+        inserts.emplace_back(x.at(j.element).start_end,
+                             "<limit effort=\"0\" velocity=\"0\" lower=\"0\" upper=\"0\"/>");
+      continue;
+    }
+    std::string missing;
+    for (const char* a : {"effort", "velocity"})
+      if (!x.at(le).attr(a)) missing += std::string(" ") + a + "=\"0\"";
+    if (!missing.empty()) inserts.emplace_back(x.at(le).begin + 6, missing);  // after "<limit"
   }
-  std::sort(at.rbegin(), at.rend());
   std::string out = text;
-  for (size_t pos : at) out.insert(pos, "<limit effort=\"0\" velocity=\"0\" lower=\"0\" upper=\"0\"/>");
+  for (const ScanLink& l : s.links)
+    for (int c : x.at(l.element).children) {
+      const XmlElement& e = x.at(c);
+      if (e.tag != "visual" && e.tag != "collision") continue;
+      for (size_t k = e.begin; k < e.end; ++k)
+        if (out[k] != '\n' && out[k] != '\r') out[k] = ' ';
+    }
+  std::sort(inserts.begin(), inserts.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [pos, what] : inserts) out.insert(pos, what);
   return out;
 }
 
 // Collects urdfdom's (console_bridge's) error messages while alive.
 class LogCapture : public console_bridge::OutputHandler {
  public:
-  LogCapture() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(this); }
+  LogCapture() : previous_(console_bridge::getOutputHandler()) {
+    console_bridge::useOutputHandler(this);
+  }
   ~LogCapture() override { console_bridge::useOutputHandler(previous_); }
   LogCapture(const LogCapture&) = delete;
   LogCapture& operator=(const LogCapture&) = delete;
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors.push_back(text);
+    else if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      warnings.push_back(text);
   }
-  std::vector<std::string> messages;
+  std::vector<std::string> errors, warnings;
 
  private:
   console_bridge::OutputHandler* previous_;
@@ -633,13 +715,15 @@ class UrdfLoader {
  private:
   SourceLoc file_loc() const { return {o_.path, 0, 0}; }
   SourceLoc loc_of(int element) const { return element >= 0 ? scan_.loc_of(element) : file_loc(); }
-  int link_child(int link, const std::string& tag) const { return scan_.child(s_.links[link].element, tag); }
+  int link_child(int link, const std::string& tag) const {
+    return scan_.child(s_.links[link].element, tag);
+  }
 
-  urdf::ModelInterfaceSharedPtr parse_with_urdfdom() const;
+  urdf::ModelInterfaceSharedPtr parse_with_urdfdom(Model& out) const;
   std::vector<int> select(int base, int tip) const;  // links below base, parents first
   void add_link(int li, const std::map<int, int>& model_index, Model& model) const;
-  std::array<Expr, 9> rotation(const std::string& rpy_text, const SourceLoc& loc, const std::string& what,
-                               Mat3d& R, Model& model) const;
+  std::array<Expr, 9> rotation(const std::string& rpy_text, const SourceLoc& loc,
+                               const std::string& what, Mat3d& R, Model& model) const;
   void mass_properties(int li, const urdf::Link& link, Link& out, Model& model) const;
 
   const LoadOptions& o_;
@@ -649,8 +733,8 @@ class UrdfLoader {
   urdf::ModelInterfaceSharedPtr urdf_;
 };
 
-urdf::ModelInterfaceSharedPtr UrdfLoader::parse_with_urdfdom() const {
-  const std::string adjusted = with_dummy_limits(text_, scan_, s_);
+urdf::ModelInterfaceSharedPtr UrdfLoader::parse_with_urdfdom(Model& out) const {
+  const std::string adjusted = urdfdom_text(text_, scan_, s_);
   urdf::ModelInterfaceSharedPtr model;
   std::vector<std::string> messages;
   {
@@ -658,28 +742,35 @@ urdf::ModelInterfaceSharedPtr UrdfLoader::parse_with_urdfdom() const {
     try {
       model = urdf::parseURDF(adjusted);
     } catch (const std::exception& e) {
-      capture.messages.push_back(e.what());
+      capture.errors.push_back(e.what());
       model.reset();
     }
-    messages = capture.messages;
+    messages = capture.errors;
+    for (const auto& w : capture.warnings) out.notes.push_back("urdfdom: " + w);
   }
-  if (model) return model;
-  // Locate the first message that names a joint or link "[name]".
-  SourceLoc loc = file_loc();
+  // urdfdom sometimes logs an error and goes on without the element (an <inertial> whose <mass>
+  // has no value is dropped, and with it the link's mass): any error is fatal here.
+  if (model && messages.empty()) return model;
+  // Locate the first message that names a joint or link "[name]"; otherwise point at <robot>.
+  SourceLoc loc = scan_.loc_of(scan_.root());
+  bool located = false;
   std::string why;
-  for (const auto& m : messages) {
+  for (std::string m : messages) {
+    while (!m.empty() && (m.back() == '.' || m.back() == ' ' || m.back() == '\n')) m.pop_back();
     why += (why.empty() ? "" : "; ") + m;
-    if (loc.line > 0) continue;
+    if (located) continue;
     for (size_t b = m.find('['); b != std::string::npos; b = m.find('[', b + 1)) {
       const size_t e = m.find(']', b);
       if (e == std::string::npos) break;
       const std::string name = m.substr(b + 1, e - b - 1);
       if (auto it = s_.joint_index.find(name); it != s_.joint_index.end()) {
         loc = scan_.loc_of(s_.joints[it->second].element);
+        located = true;
         break;
       }
       if (auto it = s_.link_index.find(name); it != s_.link_index.end()) {
         loc = scan_.loc_of(s_.links[it->second].element);
+        located = true;
         break;
       }
     }
@@ -718,7 +809,8 @@ std::array<Expr, 9> UrdfLoader::rotation(const std::string& rpy_text, const Sour
     std::istringstream in(rpy_text);
     for (double& v : rpy) {
       if (!(in >> v))
-        throw InputError(loc, what + ": rpy=\"" + rpy_text + "\" must be three numbers (roll pitch yaw)");
+        throw InputError(
+            loc, what + ": rpy=\"" + rpy_text + "\" must be three numbers (roll pitch yaw)");
     }
   }
   R = rpy_matrix(rpy[0], rpy[1], rpy[2]);
@@ -726,8 +818,8 @@ std::array<Expr, 9> UrdfLoader::rotation(const std::string& rpy_text, const Sour
   for (int k = 0; k < 9; ++k) {
     const double v = snapped(R[k]);
     if (v != R[k])
-      model.notes.push_back(what + ": R[" + std::to_string(k / 3) + "][" + std::to_string(k % 3) + "] = " +
-                            short_number(R[k]) + " snapped to " + number_text(v));
+      model.notes.push_back(what + ": R[" + std::to_string(k / 3) + "][" + std::to_string(k % 3) +
+                            "] = " + short_number(R[k]) + " snapped to " + number_text(v));
     R[k] = v;
     out[k] = Expr(number_text(v), loc);
   }
@@ -743,7 +835,8 @@ void UrdfLoader::mass_properties(int li, const urdf::Link& link, Link& out, Mode
   if (!link.inertial) return;
   const urdf::Inertial& in = *link.inertial;
   const int ie = link_child(li, "inertial");
-  const int me = scan_.child(ie, "mass"), te = scan_.child(ie, "inertia"), oe = scan_.child(ie, "origin");
+  const int me = scan_.child(ie, "mass"), te = scan_.child(ie, "inertia"),
+            oe = scan_.child(ie, "origin");
   const SourceLoc mloc = loc_of(me >= 0 ? me : ie), tloc = loc_of(te >= 0 ? te : ie),
                   oloc = loc_of(oe >= 0 ? oe : ie);
   const std::string label = "link '" + link.name + "'";
@@ -752,28 +845,35 @@ void UrdfLoader::mass_properties(int li, const urdf::Link& link, Link& out, Mode
                                "; a mass must be a number >= 0");
   const double I6[6] = {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
   for (double v : I6)
-    if (!std::isfinite(v)) throw InputError(tloc, "the inertia of " + label + " is not a finite number");
+    if (!std::isfinite(v))
+      throw InputError(tloc, "the inertia of " + label + " is not a finite number");
 
   // Check the tensor as written (eigenvalues do not depend on the frame).
-  const std::array<std::array<double, 3>, 3> A = {{{in.ixx, in.ixy, in.ixz},
-                                                   {in.ixy, in.iyy, in.iyz},
-                                                   {in.ixz, in.iyz, in.izz}}};
+  const std::array<std::array<double, 3>, 3> A = {
+      {{in.ixx, in.ixy, in.ixz}, {in.ixy, in.iyy, in.iyz}, {in.ixz, in.iyz, in.izz}}};
   double scale = 0;
   for (double v : I6) scale = std::max(scale, std::abs(v));
   if (scale > 0) {
     const auto ev = symmetric_eigenvalues(A);
     const double tol = 1e-12 * scale;
-    const std::string moments = "principal moments " + short_number(ev[0]) + ", " + short_number(ev[1]) +
-                                ", " + short_number(ev[2]);
+    const std::string moments = "principal moments " + short_number(ev[0]) + ", " +
+                                short_number(ev[1]) + ", " + short_number(ev[2]);
     if (ev[0] < -tol)
-      throw InputError(tloc, "the inertia of " + label + " is not positive semi-definite (" + moments +
-                                 " include a negative one); check the signs and sizes of ixx, iyy, izz "
-                                 "and of the products ixy, ixz, iyz");
-    // Massless links with rotor inertia are accepted (as the YAML loader does).
-    if (in.mass > 0 && ev[2] > ev[0] + ev[1] + tol)
-      throw InputError(tloc, "the inertia of " + label + " is not physically possible: " + moments +
-                                 " violate the triangle inequality (the largest must not exceed the sum "
-                                 "of the other two); check ixx, iyy, izz");
+      throw InputError(tloc,
+                       "the inertia of " + label + " is not positive semi-definite (" + moments +
+                           " include a negative one); check the signs and sizes of ixx, iyy, izz "
+                           "and of the products ixy, ixz, iyz");
+    // Massless links with rotor inertia are accepted (as the YAML loader does), and so are
+    // published parameter sets that the file marks explicitly (the YAML loader's
+    // allow_nonphysical_inertia; export_urdf writes the attribute).
+    const std::string* allow = te >= 0 ? scan_.at(te).attr(kAllowNonphysical) : nullptr;
+    if (in.mass > 0 && ev[2] > ev[0] + ev[1] + tol && !(allow && *allow == "true"))
+      throw InputError(tloc,
+                       "the inertia of " + label + " is not physically possible: " + moments +
+                           " violate the triangle inequality (the largest must not exceed the sum "
+                           "of the other two); check ixx, iyy, izz, or, for a published parameter "
+                           "set known to violate it, add " +
+                           kAllowNonphysical + "=\"true\" to its <inertia>");
   }
 
   // Rotate from the inertial frame into the link frame: I_link = R I R^T.
@@ -787,9 +887,12 @@ void UrdfLoader::mass_properties(int li, const urdf::Link& link, Link& out, Mode
   const Mat3d IL = identity ? I : mat_mul(mat_mul(R, I), mat_transpose(R));
   out.mass = Expr(number_text(in.mass), mloc);
   const urdf::Vector3& c = in.origin.position;
-  out.com = {Expr(number_text(c.x), oloc), Expr(number_text(c.y), oloc), Expr(number_text(c.z), oloc)};
-  out.inertia = Inertia{Expr(number_text(IL[0]), tloc), Expr(number_text(IL[4]), tloc),
-                        Expr(number_text(IL[8]), tloc), Expr(number_text(0.5 * (IL[1] + IL[3])), tloc),
+  out.com = {Expr(number_text(c.x), oloc), Expr(number_text(c.y), oloc),
+             Expr(number_text(c.z), oloc)};
+  out.inertia = Inertia{Expr(number_text(IL[0]), tloc),
+                        Expr(number_text(IL[4]), tloc),
+                        Expr(number_text(IL[8]), tloc),
+                        Expr(number_text(0.5 * (IL[1] + IL[3])), tloc),
                         Expr(number_text(0.5 * (IL[2] + IL[6])), tloc),
                         Expr(number_text(0.5 * (IL[5] + IL[7])), tloc)};
 }
@@ -825,21 +928,23 @@ void UrdfLoader::add_link(int li, const std::map<int, int>& model_index, Model& 
       break;
     case urdf::Joint::FLOATING:
     case urdf::Joint::PLANAR:
-      throw InputError(jloc, jlabel + " is of type '" + sj.type +
-                                 "', which symdyn does not support (fixed-base robots only: revolute, "
-                                 "continuous, prismatic and fixed joints); choose --base below it "
-                                 "or a --tip that excludes it");
+      throw InputError(jloc,
+                       jlabel + " is of type '" + sj.type +
+                           "', which symdyn does not support (fixed-base robots only: revolute, "
+                           "continuous, prismatic and fixed joints); choose --base below it "
+                           "or a --tip that excludes it");
     default:
       throw InputError(jloc, jlabel + " has the unknown type '" + sj.type +
                                  "'; use revolute, continuous, prismatic or fixed");
   }
   if (joint->mimic && out.joint != JointType::Fixed) {
     const int me = scan_.child(sj.element, "mimic");
-    throw InputError(loc_of(me >= 0 ? me : sj.element),
-                     jlabel + " mimics joint '" + joint->mimic->joint_name +
-                         "'; mimic joints (dependent coordinates) are not supported; select a chain "
-                         "that excludes it, e.g. --tip " + sj.parent +
-                         ", or remove the <mimic> element to treat it as an independent joint");
+    throw InputError(
+        loc_of(me >= 0 ? me : sj.element),
+        jlabel + " mimics joint '" + joint->mimic->joint_name +
+            "'; mimic joints (dependent coordinates) are not supported; select a chain "
+            "that excludes it, e.g. --tip " +
+            sj.parent + ", or remove the <mimic> element to treat it as an independent joint");
   }
 
   Placement pl;
@@ -861,8 +966,9 @@ void UrdfLoader::add_link(int li, const std::map<int, int>& model_index, Model& 
     const double a[3] = {joint->axis.x, joint->axis.y, joint->axis.z};
     const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     if (!(norm > 1e-9) || !std::isfinite(norm))
-      throw InputError(aloc, jlabel + " has the axis (" + short_number(a[0]) + ", " + short_number(a[1]) +
-                                 ", " + short_number(a[2]) + "), which has no direction; give a nonzero "
+      throw InputError(aloc, jlabel + " has the axis (" + short_number(a[0]) + ", " +
+                                 short_number(a[1]) + ", " + short_number(a[2]) +
+                                 "), which has no direction; give a nonzero "
                                  "axis such as <axis xyz=\"0 0 1\"/>");
     for (int k = 0; k < 3; ++k) {
       const double u = a[k] / norm;
@@ -876,8 +982,9 @@ void UrdfLoader::add_link(int li, const std::map<int, int>& model_index, Model& 
   out.placement = pl;
   mass_properties(li, *link, out, model);
   if (joint->dynamics && (joint->dynamics->damping != 0 || joint->dynamics->friction != 0))
-    model.notes.push_back(jlabel + ": <dynamics damping=\"" + number_text(joint->dynamics->damping) +
-                          "\" friction=\"" + number_text(joint->dynamics->friction) +
+    model.notes.push_back(jlabel + ": <dynamics damping=\"" +
+                          number_text(joint->dynamics->damping) + "\" friction=\"" +
+                          number_text(joint->dynamics->friction) +
                           "\"> ignored (rigid-body dynamics only)");
   model.links.push_back(std::move(out));
 }
@@ -891,8 +998,9 @@ Model UrdfLoader::load() {
   // Options that do not need urdfdom first.
   if (!o_.gravity.empty()) {
     if (o_.gravity.size() != 3)
-      throw InputError(file_loc(), "--gravity needs 3 values X,Y,Z (e.g. --gravity 0,0,-9.81), not " +
-                                       std::to_string(o_.gravity.size()));
+      throw InputError(file_loc(),
+                       "--gravity needs 3 values X,Y,Z (e.g. --gravity 0,0,-9.81), not " +
+                           std::to_string(o_.gravity.size()));
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(o_.gravity[k]))
         throw InputError(file_loc(), "--gravity values must be finite numbers");
@@ -902,11 +1010,12 @@ Model UrdfLoader::load() {
     model.gravity = {Expr("0", file_loc()), Expr("0", file_loc()), Expr("-9.81", file_loc())};
   }
   if (!o_.name.empty() && !is_usable_identifier(o_.name))
-    throw InputError(file_loc(), "--name '" + o_.name +
-                                     "' is not a usable C++ identifier; use letters, digits and '_', "
-                                     "not starting with a digit and not a C++ keyword (e.g. my_robot)");
+    throw InputError(file_loc(),
+                     "--name '" + o_.name +
+                         "' is not a usable C++ identifier; use letters, digits and '_', "
+                         "not starting with a digit and not a C++ keyword (e.g. my_robot)");
 
-  urdf_ = parse_with_urdfdom();
+  urdf_ = parse_with_urdfdom(model);
   model.name = o_.name.empty() ? identifier_from(urdf_->getName()) : o_.name;
 
   const std::vector<std::string> names = s_.link_names();
@@ -914,7 +1023,7 @@ Model UrdfLoader::load() {
     const auto it = s_.link_index.find(name);
     if (it != s_.link_index.end()) return it->second;
     std::string msg = std::string("unknown ") + option + " link '" + name + "'";
-    if (auto guess = closest(name, names)) msg += "; did you mean '" + *guess + "'?";
+    if (auto guess = closest(name, names)) msg += " (did you mean '" + *guess + "'?)";
     msg += "; links in this file: " + name_list(names);
     throw InputError(file_loc(), msg);
   };
@@ -933,14 +1042,16 @@ Model UrdfLoader::load() {
       }
     }
     if (tip == base)
-      throw InputError(loc_of(s_.links[tip].element),
-                       "--tip '" + o_.tip + "' is the base link itself; choose a tip below '" + base_name + "'");
+      throw InputError(
+          loc_of(s_.links[tip].element),
+          "--tip '" + o_.tip + "' is the base link itself; choose a tip below '" + base_name + "'");
     if (!below)
-      throw InputError(loc_of(s_.links[tip].element),
-                       "--tip '" + o_.tip + "' is not below the base '" + base_name + "'" +
-                           (ancestors.empty() ? std::string(" (it is the root of the file)")
-                                              : " (its ancestors are " + name_list(ancestors) + ")") +
-                           "; choose a tip in the subtree of '" + base_name + "' or another --base");
+      throw InputError(
+          loc_of(s_.links[tip].element),
+          "--tip '" + o_.tip + "' is not below the base '" + base_name + "'" +
+              (ancestors.empty() ? std::string(" (it is the root of the file)")
+                                 : " (its ancestors are " + name_list(ancestors) + ")") +
+              "; choose a tip in the subtree of '" + base_name + "' or another --base");
   }
 
   const std::vector<int> selected = select(base, tip);
@@ -949,12 +1060,36 @@ Model UrdfLoader::load() {
     add_link(li, model_index, model);
     model_index[li] = static_cast<int>(model.links.size()) - 1;
   }
+  // A chain leaves out everything that is not on it, as KDL's getChain does; say so when a
+  // rigidly attached (fixed-joint) body with mass is left out.
+  if (tip >= 0) {
+    const std::set<int> chosen(selected.begin(), selected.end());
+    std::function<double(int)> fixed_mass = [&](int li) {
+      const urdf::LinkConstSharedPtr l = urdf_->getLink(s_.links[li].name);
+      double m = l && l->inertial ? l->inertial->mass : 0.0;
+      for (int j : s_.links[li].child_joints)
+        if (s_.joints[j].type == "fixed") m += fixed_mass(s_.link_index.at(s_.joints[j].child));
+      return m;
+    };
+    for (int li : selected)
+      for (int j : s_.links[li].child_joints) {
+        const int child = s_.link_index.at(s_.joints[j].child);
+        if (chosen.count(child) || s_.joints[j].type != "fixed") continue;
+        const double m = fixed_mass(child);
+        if (m > 0)
+          model.notes.push_back("link '" + s_.links[child].name + "' (mass " + short_number(m) +
+                                ", fixed to '" + s_.links[li].name +
+                                "') is not on the chain and is left out; use --tip " +
+                                s_.links[child].name + " to include it");
+      }
+  }
   if (model.dof() == 0) {
     const std::string what = tip >= 0 ? "the chain from '" + base_name + "' to '" + o_.tip + "'"
                                       : "the tree below '" + base_name + "'";
     throw InputError(loc_of(s_.links[tip >= 0 ? tip : base].element),
-                     what + " has no moving joints (revolute, continuous or prismatic); choose "
-                            "another --base or --tip");
+                     what +
+                         " has no moving joints (revolute, continuous or prismatic); choose "
+                         "another --base or --tip");
   }
   return model;
 }
@@ -971,7 +1106,8 @@ std::string read_file(const std::string& path) {
   if (!in) throw InputError(loc, "cannot open URDF file '" + path + "'; check its permissions");
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  if (in.bad()) throw InputError(loc, "cannot read URDF file '" + path + "'; check its permissions");
+  if (in.bad())
+    throw InputError(loc, "cannot read URDF file '" + path + "'; check its permissions");
   return bytes.str();
 }
 
@@ -982,11 +1118,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -1023,7 +1168,9 @@ class Exporter {
                                     "' is not a number; URDF export needs numeric parameters only");
     return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
   }
-  double num(const Expr& e, const std::string& field) const { return num(parse(e, field), e, field); }
+  double num(const Expr& e, const std::string& field) const {
+    return num(parse(e, field), e, field);
+  }
   std::string unique(const std::string& want) {
     std::string name = want;
     for (int k = 2; used_.count(name); ++k) name = want + "_" + std::to_string(k);
@@ -1033,9 +1180,9 @@ class Exporter {
   static std::string triple(double a, double b, double c) {
     return number_text(a) + " " + number_text(b) + " " + number_text(c);
   }
-  void joint(std::ostringstream& os, const std::string& name, JointType type, const std::string& parent,
-             const std::string& child, const std::array<double, 3>& xyz, const std::array<double, 3>& rpy,
-             const Link* terms_of) const;
+  void joint(std::ostringstream& os, const std::string& name, JointType type,
+             const std::string& parent, const std::string& child, const std::array<double, 3>& xyz,
+             const std::array<double, 3>& rpy, const Link* terms_of) const;
   void link(std::ostringstream& os, const std::string& name, const Link* mass_of) const;
 
   const Model& m_;
@@ -1043,15 +1190,18 @@ class Exporter {
   std::set<std::string> used_;
 };
 
-void Exporter::joint(std::ostringstream& os, const std::string& name, JointType type, const std::string& parent,
-                     const std::string& child, const std::array<double, 3>& xyz,
-                     const std::array<double, 3>& rpy, const Link* terms_of) const {
-  const char* t = type == JointType::Fixed ? "fixed" : type == JointType::Prismatic ? "prismatic" : "continuous";
+void Exporter::joint(std::ostringstream& os, const std::string& name, JointType type,
+                     const std::string& parent, const std::string& child,
+                     const std::array<double, 3>& xyz, const std::array<double, 3>& rpy,
+                     const Link* terms_of) const {
+  const char* t = type == JointType::Fixed       ? "fixed"
+                  : type == JointType::Prismatic ? "prismatic"
+                                                 : "continuous";
   os << "  <joint name=\"" << xml_escape(name) << "\" type=\"" << t << "\">\n";
   os << "    <parent link=\"" << xml_escape(parent) << "\"/>\n";
   os << "    <child link=\"" << xml_escape(child) << "\"/>\n";
-  os << "    <origin xyz=\"" << triple(xyz[0], xyz[1], xyz[2]) << "\" rpy=\"" << triple(rpy[0], rpy[1], rpy[2])
-     << "\"/>\n";
+  os << "    <origin xyz=\"" << triple(xyz[0], xyz[1], xyz[2]) << "\" rpy=\""
+     << triple(rpy[0], rpy[1], rpy[2]) << "\"/>\n";
   if (type != JointType::Fixed) os << "    <axis xyz=\"0 0 1\"/>\n";
   if (type == JointType::Prismatic)
     os << "    <!-- the DH model has no joint limits; placeholder values -->\n"
@@ -1060,12 +1210,15 @@ void Exporter::joint(std::ostringstream& os, const std::string& name, JointType 
     const JointTerms& jt = terms_of->terms;
     const std::string f = "link '" + terms_of->name + "' ";
     if (jt.viscous || jt.coulomb) {
-      os << "    <dynamics damping=\"" << number_text(jt.viscous ? num(*jt.viscous, f + "viscous") : 0.0) << "\"";
-      if (jt.coulomb) os << " friction=\"" << number_text(num((*jt.coulomb)[0], f + "coulomb[0]")) << "\"";
+      os << "    <dynamics damping=\""
+         << number_text(jt.viscous ? num(*jt.viscous, f + "viscous") : 0.0) << "\"";
+      if (jt.coulomb)
+        os << " friction=\"" << number_text(num((*jt.coulomb)[0], f + "coulomb[0]")) << "\"";
       os << "/>\n";
       if (jt.coulomb)
-        os << "    <!-- symdyn: Coulomb friction " << number_text(num((*jt.coulomb)[0], f + "coulomb[0]"))
-           << " / " << number_text(num((*jt.coulomb)[1], f + "coulomb[1]"))
+        os << "    <!-- symdyn: Coulomb friction "
+           << number_text(num((*jt.coulomb)[0], f + "coulomb[0]")) << " / "
+           << number_text(num((*jt.coulomb)[1], f + "coulomb[1]"))
            << " (qd > 0 / qd < 0); URDF has one symmetric value -->\n";
     }
     if (jt.armature)
@@ -1082,7 +1235,8 @@ void Exporter::link(std::ostringstream& os, const std::string& name, const Link*
   }
   const std::string f = "link '" + l->name + "' ";
   const double mass = num(l->mass, f + "mass");
-  const double c[3] = {num(l->com[0], f + "com"), num(l->com[1], f + "com"), num(l->com[2], f + "com")};
+  const double c[3] = {num(l->com[0], f + "com"), num(l->com[1], f + "com"),
+                       num(l->com[2], f + "com")};
   const Inertia& I = l->inertia;
   const double in[6] = {num(I.ixx, f + "ixx"), num(I.ixy, f + "ixy"), num(I.ixz, f + "ixz"),
                         num(I.iyy, f + "iyy"), num(I.iyz, f + "iyz"), num(I.izz, f + "izz")};
@@ -1096,9 +1250,18 @@ void Exporter::link(std::ostringstream& os, const std::string& name, const Link*
      << "    <inertial>\n"
      << "      <origin xyz=\"" << triple(c[0], c[1], c[2]) << "\" rpy=\"0 0 0\"/>\n"
      << "      <mass value=\"" << number_text(mass) << "\"/>\n"
-     << "      <inertia ixx=\"" << number_text(in[0]) << "\" ixy=\"" << number_text(in[1]) << "\" ixz=\""
-     << number_text(in[2]) << "\" iyy=\"" << number_text(in[3]) << "\" iyz=\"" << number_text(in[4])
-     << "\" izz=\"" << number_text(in[5]) << "\"/>\n"
+     << "      <inertia ixx=\"" << number_text(in[0]) << "\" ixy=\"" << number_text(in[1])
+     << "\" ixz=\"" << number_text(in[2]) << "\" iyy=\"" << number_text(in[3]) << "\" iyz=\""
+     << number_text(in[4]) << "\" izz=\"" << number_text(in[5]) << "\"";
+  // A published parameter set that violates the triangle inequality (loaded from YAML with
+  // allow_nonphysical_inertia) is marked so that loading the URDF back accepts it.
+  const auto ev = symmetric_eigenvalues(
+      {{{in[0], in[1], in[2]}, {in[1], in[3], in[4]}, {in[2], in[4], in[5]}}});
+  double scale = 0;
+  for (double v : in) scale = std::max(scale, std::abs(v));
+  if (mass > 0 && ev[2] > ev[0] + ev[1] + 1e-12 * scale)
+    os << " " << kAllowNonphysical << "=\"true\"";
+  os << "/>\n"
      << "    </inertial>\n"
      << "  </link>\n";
 }
@@ -1111,25 +1274,29 @@ std::string Exporter::run() {
       if (p.symbolic()) names.push_back(p.name);
     throw InputError(names.empty() ? file : m_.parameters.front().loc,
                      "URDF export needs numeric parameters; symbolic: " + name_list(names) +
-                         "; give them values under 'parameters:' (e.g. '" + names.front() + ": 0.5')");
+                         "; give them values under 'parameters:' (e.g. '" + names.front() +
+                         ": 0.5')");
   }
   for (const Link& l : m_.links)
     if (!l.dh)
-      throw InputError(l.loc, "link '" + l.name + "' has no DH row; URDF export takes a DH (YAML) model");
+      throw InputError(l.loc,
+                       "link '" + l.name + "' has no DH row; URDF export takes a DH (YAML) model");
   for (size_t i = 0; i < m_.links.size(); ++i)
     if (m_.links[i].parent != static_cast<int>(i) - 1)
       throw InputError(m_.links[i].loc, "URDF export takes a serial DH chain");
 
   std::ostringstream os;
   os << "<?xml version=\"1.0\"?>\n";
-  os << "<!-- Generated by symdyn " << SYMDYN_VERSION << " from " << comment_safe(m_.source_file)
-     << " (sha256 " << m_.source_sha256 << ").\n";
-  os << "     DH convention: " << (m_.convention == Convention::Modified ? "modified (Craig)" : "standard")
+  os << "<!-- Generated by symdyn " << SYMDYN_VERSION << " from "
+     << comment_safe(std::filesystem::path(m_.source_file).filename().string()) << " (sha256 "
+     << m_.source_sha256 << ").\n";
+  os << "     DH convention: "
+     << (m_.convention == Convention::Modified ? "modified (Craig)" : "standard")
      << ". Each joint moves about/along z of its child link frame.\n";
   const double g[3] = {num(m_.gravity[0], "gravity[0]"), num(m_.gravity[1], "gravity[1]"),
                        num(m_.gravity[2], "gravity[2]")};
   os << "     Gravity (not part of URDF): " << triple(g[0], g[1], g[2]) << " -->\n";
-  os << "<robot name=\"" << xml_escape(m_.name) << "\">\n";
+  os << "<robot name=\"" << xml_escape(m_.name) << "\" xmlns:symdyn=\"urn:symdyn\">\n";
 
   for (const Link& l : m_.links) used_.insert(l.name);
   std::string parent = unique("base_link");
@@ -1147,7 +1314,8 @@ std::string Exporter::run() {
                  sa = num(GiNaC::sin(alpha), l.dh->alpha, f + "sin(alpha)"),
                  ct = num(GiNaC::cos(theta), l.dh->theta, f + "cos(theta)"),
                  st = num(GiNaC::sin(theta), l.dh->theta, f + "sin(theta)");
-    const std::string jname = unique(l.joint_name.empty() ? "joint" + std::to_string(i + 1) : l.joint_name);
+    const std::string jname =
+        unique(l.joint_name.empty() ? "joint" + std::to_string(i + 1) : l.joint_name);
     if (m_.convention == Convention::Modified) {
       // ^{i-1}_iT = Rx(alpha) Dx(a) Rz(theta) Dz(d) = [that at q = 0] Rz(q) or Dz(q): the whole
       // constant transform is the origin, the joint is about/along z of {i}.
@@ -1170,8 +1338,8 @@ std::string Exporter::run() {
       const std::string jframe = unique(l.name + "_joint_frame");
       joint(os, jname, l.joint, parent, jframe, {0, 0, d_v}, {0, 0, theta_v}, &l);
       link(os, jframe, nullptr);
-      joint(os, unique(jname + "_dh"), JointType::Fixed, jframe, l.name, {a_v, 0, 0}, {alpha_v, 0, 0},
-            nullptr);
+      joint(os, unique(jname + "_dh"), JointType::Fixed, jframe, l.name, {a_v, 0, 0},
+            {alpha_v, 0, 0}, nullptr);
       link(os, l.name, &l);
       parent = l.name;
     }

@@ -48,6 +48,7 @@ struct GeneratedModel {
   bool has_friction = false;
   std::string source_file, source_sha256;
   std::vector<std::string> joint_offsets;  // C++ text added to q[i] before sin/cos; "" if none
+  std::vector<bool> revolute;
   std::vector<GeneratedFunction> functions;
   std::map<std::string, std::string> names;  // program symbol name -> C++ text
 };

@@ -59,6 +59,7 @@ class Presentation {
   std::vector<std::pair<int, int>> groups_;
   std::map<std::string, SymbolNames> names_;
   std::set<GiNaC::ex, GiNaC::ex_is_less> inertial_;
+  Printer json_{Style::Json, {}};  // deterministic keys for iteration order
 };
 
 // Symbolic parameters that occur in a link's mass or inertia fields.
