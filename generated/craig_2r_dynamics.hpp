@@ -10,10 +10,10 @@
 //   mass_matrix:           6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
 //   gravity:               8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt
-//   coriolis_matrix:       12 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt
-//   craig_coriolis:        5 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
+//   coriolis_matrix:       13 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt
+//   craig_coriolis:        6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
 //   craig_centrifugal:     4 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
-//   forward_dynamics:      25 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
+//   forward_dynamics:      26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -237,31 +237,32 @@ void coriolis_centrifugal(
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 12 mul, 6 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 13 mul, 6 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s2 = x.s[1];
-  // Link 2, outward
+  // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  const Scalar t2 = p.l1*t1;
-  const Scalar t3 = t2;
+  // Link 2, outward
+  const Scalar t2 = p.l1*s2;
+  const Scalar t3 = t0*t2;
+  const Scalar t4 = t3;
   // Link 2, inward
-  const Scalar t4 = t1;
-  const Scalar t5 = p.l1*t4;
-  const Scalar t6 = t5 - t3;
+  const Scalar t5 = p.l1*t1;
+  const Scalar t6 = t5 - t4;
   const Scalar t7 = t5;
   // Link 1, inward
-  const Scalar t8 = Scalar(4)*t2 - t3 - t6 - t7;
+  const Scalar t8 = Scalar(4)*t3 - t4 - t6 - t7;
   C[0] = -Scalar(0.5)*qd[1]*t8 - qd[0]*t6;
   C[1] = -Scalar(0.5)*qd[0]*t8 - qd[1]*t7;
-  C[2] = qd[0]*t3;
+  C[2] = qd[0]*t4;
   C[3] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// 12 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt.
+// 13 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::sin;
@@ -271,26 +272,26 @@ void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar*
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 5 mul, 4 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 6 mul, 4 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* B) {
   const Scalar s2 = x.s[1];
-  // Link 2, outward
+  // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  const Scalar t2 = p.l1*t1;
-  const Scalar t3 = t2;
-  // Link 2, inward
-  const Scalar t4 = t1;
+  // Link 2, outward
+  const Scalar t2 = p.l1*s2;
+  const Scalar t3 = t0*t2;
+  const Scalar t4 = t3;
   // Link 1, inward
-  const Scalar t5 = p.l1*t4;
-  const Scalar t6 = t5 - t3;
-  B[0] = t3 + t5 + t6 - Scalar(4)*t2;
+  const Scalar t5 = p.l1*t1;
+  const Scalar t6 = t5 - t4;
+  B[0] = t4 + t5 + t6 - Scalar(4)*t3;
   B[1] = Scalar(0);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 5 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
+// 6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   using std::sin;
@@ -304,16 +305,16 @@ void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
 template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C) {
   const Scalar s2 = x.s[1];
-  // Link 2, outward
+  // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  const Scalar t2 = p.l1*t1;
-  // Link 2, inward
-  const Scalar t3 = t1;
-  const Scalar t4 = p.l1*t3;
-  C[0] = t2 - t4;
+  const Scalar t2 = t1;
+  // Link 2, outward
+  const Scalar t3 = p.l1*t1;
+  const Scalar t4 = p.l1*t2;
+  C[0] = t3 - t4;
   C[1] = -t4;
-  C[2] = t2;
+  C[2] = t3;
   C[3] = Scalar(0);
 }
 
@@ -328,7 +329,7 @@ void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) 
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 25 mul, 14 add, 2 div, 0 sqrt.
+// From a precomputed State (see make_state): 26 mul, 14 add, 2 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
@@ -337,32 +338,33 @@ void forward_dynamics(
   const Scalar s1 = x.s[0];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  // Link 2, outward
-  const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = p.l1*t0;
-  const Scalar t2 = c2*t1;
-  const Scalar t3 = p.l2*t0;
-  const Scalar t4 = t2 + t3;
-  // Link 1, inward
-  const Scalar t5 = (p.l1*p.l1);
-  const Scalar t6 = p.m1 + p.m2;
-  const Scalar t7 = t2 + t4 + t5*t6;
   // Link 1, outward
-  const Scalar t8 = c1*p.g;
-  const Scalar t9 = p.l1*t6;
+  const Scalar t0 = c1*p.g;
   // Link 2, outward
-  const Scalar t10 = p.g*s1 - (qd[0]*qd[0])*p.l1;
-  const Scalar t11 = qd[0] + qd[1];
-  const Scalar t12 = (t11*t11);
-  const Scalar t13 = c2*t8 - s2*t10;
-  const Scalar t14 = t0*t13;
+  const Scalar t1 = qd[0] + qd[1];
+  const Scalar t2 = (t1*t1);
+  const Scalar t3 = p.l2*p.m2;
+  const Scalar t4 = p.l2*t3;
+  const Scalar t5 = c2*p.l1;
+  const Scalar t6 = t3*t5;
+  const Scalar t7 = t4 + t6;
+  // Link 1, inward
+  const Scalar t8 = (p.l1*p.l1);
+  const Scalar t9 = p.m1 + p.m2;
+  const Scalar t10 = t6 + t7 + t8*t9;
+  // Link 1, outward
+  const Scalar t11 = p.l1*t9;
+  // Link 2, outward
+  const Scalar t12 = p.g*s1 - (qd[0]*qd[0])*p.l1;
+  const Scalar t13 = c2*t0 - s2*t12;
+  const Scalar t14 = t13*t3;
   // LDL^T factorisation of M
-  const Scalar t15 = Scalar(1)/t7;
-  const Scalar t16 = t15*t4;
-  const Scalar t17 = t3 - (t16*t16)*t7;
+  const Scalar t15 = Scalar(1)/t10;
+  const Scalar t16 = t15*t7;
+  const Scalar t17 = t4 - (t16*t16)*t10;
   const Scalar t18 = Scalar(1)/t17;
   // Solve L D L^T qdd = tau - h
-  const Scalar t19 = s2*t1*t12 - t14 - t8*t9;
+  const Scalar t19 = p.l1*s2*t2*t3 - t0*t11 - t14;
   const Scalar t20 = t19 + tau[0];
   const Scalar t21 = tau[1] - t14 - t16*t20;
   const Scalar t22 = t18*t21;
@@ -371,7 +373,7 @@ void forward_dynamics(
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 25 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt.
+// 26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {

@@ -108,11 +108,11 @@ void inverse_dynamics(
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   // Link 1, outward
-  const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = p.l2*t0;
-  const Scalar t2 = (p.l1*p.l1);
-  const Scalar t3 = p.m1 + p.m2;
-  const Scalar t4 = t1 + t2*t3;
+  const Scalar t0 = (p.l1*p.l1);
+  const Scalar t1 = p.m1 + p.m2;
+  const Scalar t2 = p.l2*p.m2;
+  const Scalar t3 = p.l2*t2;
+  const Scalar t4 = t0*t1 + t3;
   // Link 2, outward
   const Scalar t5 = qd[0]*s2;
   const Scalar t6 = t5;
@@ -124,13 +124,13 @@ void inverse_dynamics(
   const Scalar t12 = c2*p.g + p.l1*qd[0]*t5;
   // Link 2, inward
   const Scalar t13 = t9 - t8;
-  const Scalar t14 = -t0*t13;
-  const Scalar t15 = p.l1*qdd[0]*t0 - Scalar(2)*t1*t8;
+  const Scalar t14 = -t13*t2;
+  const Scalar t15 = p.l1*qdd[0]*t2 - Scalar(2)*t3*t8;
   const Scalar t16 = t11 - t10;
-  const Scalar t17 = -t1*t16;
+  const Scalar t17 = -t16*t3;
   const Scalar t18 = qdd[1] + t6*t7;
   tau[0] = c2*t15 + qdd[0]*t4 + s2*t17 - p.l1*t14;
-  tau[1] = t0*t12 + t1*t18;
+  tau[1] = t12*t2 + t18*t3;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
@@ -153,12 +153,12 @@ void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M)
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = p.l2*t0;
-  const Scalar t2 = (p.l1*p.l1);
+  const Scalar t1 = (p.l1*p.l1);
+  const Scalar t2 = p.l2*t0;
   const Scalar t3 = p.m1 + p.m2;
-  M[0] = Scalar(2)*c2*p.l1*t0 + t1 + t2*t3 - (s2*s2)*t1;
+  M[0] = Scalar(2)*c2*p.l1*t0 + t1*t3 + t2 - (s2*s2)*t2;
   M[2] = Scalar(0);
-  M[3] = t1;
+  M[3] = t2;
   M[1] = M[2];
 }
 
@@ -205,11 +205,12 @@ void coriolis_centrifugal(
   const Scalar t1 = t0;
   const Scalar t2 = c2*qd[0];
   const Scalar t3 = p.l2*p.m2;
-  const Scalar t4 = t1*t3;
-  const Scalar t5 = p.l2*t4;
-  const Scalar t6 = c2*t5 + p.l1*t4;
-  v[0] = -Scalar(2)*qd[1]*t6;
-  v[1] = p.l1*qd[0]*t0*t3 + t2*t5;
+  const Scalar t4 = qd[1]*t1;
+  const Scalar t5 = p.l1*t3;
+  const Scalar t6 = p.l2*t3;
+  const Scalar t7 = c2*t6 + t5;
+  v[0] = -Scalar(2)*t4*t7;
+  v[1] = qd[0]*t0*t5 + t1*t2*t6;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.

@@ -11,7 +11,7 @@
 //   gravity:               30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  200 mul, 140 add, 0 div, 10 sin/cos, 0 sqrt
 //   coriolis_matrix:       1536 mul, 1026 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        1329 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_coriolis:        1328 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt
 //   craig_centrifugal:     329 mul, 180 add, 0 div, 10 sin/cos, 0 sqrt
 //   forward_dynamics:      501 mul, 295 add, 6 div, 10 sin/cos, 0 sqrt
 //
@@ -109,14 +109,14 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
-  const Scalar t2 = qd[1]*t1;
-  const Scalar t3 = qdd[0]*s2;
+  const Scalar t2 = qdd[0]*s2;
+  const Scalar t3 = qd[1]*t1;
   const Scalar t4 = t2 + t3;
   const Scalar t5 = qd[1]*t0;
   const Scalar t6 = c2*qdd[0];
   const Scalar t7 = t6 - t5;
   const Scalar t8 = Scalar(40.28747433264887)*s2 + t6;
-  const Scalar t9 = c2 - Scalar(0.024821610601427114)*t3;
+  const Scalar t9 = c2 - Scalar(0.024821610601427114)*t2;
   const Scalar t10 = (qd[0]*qd[0]);
   const Scalar t11 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
   const Scalar t12 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
@@ -128,16 +128,16 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t17 = c3*t7 - qd[2]*t13 - s3*t4;
   const Scalar t18 = qdd[1] + qdd[2];
   const Scalar t19 = t0*t1;
-  const Scalar t20 = Scalar(4.623126338329764)*qdd[1] + Scalar(4.623126338329764)*t19 + t2
+  const Scalar t20 = Scalar(4.623126338329764)*qdd[1] + Scalar(4.623126338329764)*t19 + t3
       - Scalar(105.0321199143469)*t9 - t4;
-  const Scalar t21 = (qd[1]*qd[1]);
-  const Scalar t22 = (t1*t1);
+  const Scalar t21 = (t1*t1);
+  const Scalar t22 = (qd[1]*qd[1]);
   const Scalar t23 = Scalar(0.563918480778138)*t8 + t21 + t22 - Scalar(0.21630384437239464)*t5
       - Scalar(0.21630384437239464)*t7;
   const Scalar t24 = c3*t23 - Scalar(0.21630384437239464)*s3*t20;
   const Scalar t25 = Scalar(4.623126338329764)*s3*t23 + c3*t20;
   const Scalar t26 = (t0*t0);
-  const Scalar t27 = Scalar(0.563918480778138)*t10 + t5 - Scalar(0.21630384437239464)*t22
+  const Scalar t27 = Scalar(0.563918480778138)*t10 + t5 - Scalar(0.21630384437239464)*t21
       - Scalar(0.21630384437239464)*t26 - t7;
   // Link 4, outward
   const Scalar t28 = c4*t13 - s4*t15;
@@ -213,7 +213,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t79 = Scalar(0.11349753694581281)*t71 + Scalar(33.962364532019706)*t16
       + Scalar(33.962364532019706)*t38 + t37 - t17;
   // Link 2, inward
-  const Scalar t80 = Scalar(0.027505605189180073)*t21 + Scalar(0.027505605189180073)*t26
+  const Scalar t80 = Scalar(0.027505605189180073)*t22 + Scalar(0.027505605189180073)*t26
       - Scalar(0.22705165731809812)*t78 - qdd[1] - t19;
   const Scalar t81 = Scalar(0.027505605189180073)*qdd[1] + Scalar(0.22705165731809812)*t77 + t21
       + t22 - Scalar(0.027505605189180073)*t19;
@@ -224,7 +224,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
       - Scalar(49.72607695578231)*qd[1]*t12 - s3*t74;
   const Scalar t84 = Scalar(1.5091836734693878)*t7 + Scalar(17.111320790816325)*t78
       + Scalar(340.5317181122449)*t4 + Scalar(49.72607695578231)*qdd[1] + c3*t74 + s3*t75
-      - Scalar(0.3551020408163265)*t21 - Scalar(1.5091836734693878)*t5
+      - Scalar(0.3551020408163265)*t22 - Scalar(1.5091836734693878)*t5
       - Scalar(371.62287457482995)*t1*t11 - Scalar(5.404209183673469)*t10;
   tau[0] = Scalar(0.004704)*c2*t83 + Scalar(0.924226165)*t82 + Scalar(3.153482265)*qdd[0]
       - Scalar(0.004704)*s2*t84;
@@ -329,9 +329,9 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t37 = s5*t33;
   const Scalar t38 = Scalar(0.16518004625041294)*t37 + Scalar(1.2388503468780971)*s4 + c5*t30;
   // Link 3, inward
-  const Scalar t39 = Scalar(0.022101091318960382)*s4*t38 + Scalar(0.05860768418146515)*c4*t32
-      + Scalar(0.11383923865500585)*t36 + Scalar(28.57601462089044) + Scalar(33.962364532019706)*s3
-      - Scalar(0.005335803612783696)*t34 - c3;
+  const Scalar t39 = Scalar(10.983853311439518)*c4*t32 + Scalar(21.334975369458128)*t36
+      + Scalar(4.142036124794745)*s4*t38 + Scalar(5355.522184592228) + Scalar(6364.995227832513)*s3
+      - Scalar(187.41319444444446)*c3 - t34;
   const Scalar t40 = Scalar(8.81076388888889)*c3 - Scalar(299.234375)*s3 - c3*t34 - s3*t36;
   // Link 5, outward
   const Scalar t41 = Scalar(0.19414300007696453)*t27 + s4;
@@ -344,9 +344,9 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
       - Scalar(0.010956925)*c2*t25;
   M[6] = Scalar(0.00064216)*t20 + Scalar(0.001243584)*t22 + Scalar(0.023751)*c2
       + Scalar(0.690314699)*s2;
-  M[7] = Scalar(0.010956925)*t39 + Scalar(1.748114002) - Scalar(0.001243584)*t40;
+  M[7] = Scalar(1.748114002) + Scalar(5.8464e-05)*t39 - Scalar(0.001243584)*t40;
   M[12] = Scalar(0.00064216)*t20;
-  M[13] = Scalar(0.010956925)*t39;
+  M[13] = Scalar(5.8464e-05)*t39;
   M[14] = Scalar(0.00064216)*c4*t43 + Scalar(0.001247328)*s4*t44 + Scalar(0.001247328)*t36
       + Scalar(0.313105249) - Scalar(5.8464e-05)*t34;
   M[18] = Scalar(4e-05)*t15;
@@ -470,113 +470,118 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
-  const Scalar t2 = qd[1]*t1;
-  const Scalar t3 = t2;
-  const Scalar t4 = qd[1]*t0;
-  const Scalar t5 = t4;
-  const Scalar t6 = (qd[0]*qd[0]);
-  const Scalar t7 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
-  const Scalar t8 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
+  const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t9 = c3*t0 + s3*t1;
-  const Scalar t10 = c3*t1 - s3*t0;
-  const Scalar t11 = qd[1] + qd[2];
-  const Scalar t12 = c3*t3 + qd[2]*t10 - s3*t5;
-  const Scalar t13 = c3*t5 + qd[2]*t9 + s3*t3;
-  const Scalar t14 = (qd[1]*qd[1]);
-  const Scalar t15 = (t1*t1);
-  const Scalar t16 = Scalar(0.21630384437239464)*t5 + t14 + t15 - Scalar(0.21630384437239464)*t4;
-  const Scalar t17 = t0*t1;
-  const Scalar t18 = Scalar(4.623126338329764)*t17 + t2 - t3;
-  const Scalar t19 = c3*t16 - Scalar(0.21630384437239464)*s3*t18;
-  const Scalar t20 = Scalar(4.623126338329764)*s3*t16 + c3*t18;
-  const Scalar t21 = (t0*t0);
-  const Scalar t22 = Scalar(0.563918480778138)*t6 + t4 + t5 - Scalar(0.21630384437239464)*t15
-      - Scalar(0.21630384437239464)*t21;
+  const Scalar t3 = c3*t0 + s3*t1;
+  const Scalar t4 = c3*t1 - s3*t0;
+  const Scalar t5 = qd[1] + qd[2];
   // Link 4, outward
-  const Scalar t23 = c4*t9 - s4*t11;
-  const Scalar t24 = c4*t11 + s4*t9;
-  const Scalar t25 = qd[3] + t10;
-  const Scalar t26 = c4*t12 - qd[3]*t24;
-  const Scalar t27 = qd[3]*t23 + s4*t12;
-  const Scalar t28 = t10*t9;
-  const Scalar t29 = (t11*t11);
-  const Scalar t30 = (t10*t10);
-  const Scalar t31 = Scalar(21.27093596059113)*t19 + Scalar(21.334975369458128)*t28 - t29 - t30;
-  const Scalar t32 = t11*t9;
-  const Scalar t33 = t10*t11;
-  const Scalar t34 = Scalar(21.334975369458128)*t12 + Scalar(21.334975369458128)*t33 + t13 + t32
-      - Scalar(21.27093596059113)*t22;
+  const Scalar t6 = c4*t3 - s4*t5;
+  const Scalar t7 = c4*t5 + s4*t3;
+  const Scalar t8 = qd[3] + t4;
   // Link 5, outward
-  const Scalar t35 = c5*t23 + s5*t25;
-  const Scalar t36 = c5*t25 - s5*t23;
-  const Scalar t37 = qd[4] + t24;
-  const Scalar t38 = c5*t26 + qd[4]*t36 - s5*t13;
-  const Scalar t39 = (t9*t9);
-  const Scalar t40 = Scalar(0.2156545832371277)*t20 + t29 + t39 - Scalar(0.04687139228815516)*t28;
-  const Scalar t41 = c4*t31 - s4*t34;
-  const Scalar t42 = t35*t36;
-  const Scalar t43 = t27 - t42;
-  const Scalar t44 = (t35*t35) + (t37*t37);
-  const Scalar t45 = t36*t37;
-  const Scalar t46 = t38 + t45;
-  const Scalar t47 = c4*t34 + s4*t31;
-  const Scalar t48 = Scalar(0.04687139228815516)*c5*t41 - s5*t40;
+  const Scalar t9 = c5*t6 + s5*t8;
+  const Scalar t10 = c5*t8 - s5*t6;
+  const Scalar t11 = qd[4] + t7;
+  const Scalar t12 = (t11*t11) + (t9*t9);
   // Link 6, outward
-  const Scalar t49 = qd[5] + t36;
-  const Scalar t50 = c6*t37 + s6*t35;
-  const Scalar t51 = t49*t50;
-  const Scalar t52 = c6*t35 - s6*t37;
-  const Scalar t53 = t49*t52;
-  const Scalar t54 = c5*t13 + qd[4]*t35 + s5*t26;
+  const Scalar t13 = qd[5] + t10;
+  const Scalar t14 = c6*t11 + s6*t9;
+  const Scalar t15 = t13*t14;
+  const Scalar t16 = c6*t9 - s6*t11;
+  const Scalar t17 = t13*t16;
+  // Link 2, outward
+  const Scalar t18 = qd[1]*t1;
+  const Scalar t19 = t18;
+  const Scalar t20 = qd[1]*t0;
+  const Scalar t21 = t20;
+  const Scalar t22 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
+  const Scalar t23 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
+  // Link 3, outward
+  const Scalar t24 = c3*t19 + qd[2]*t4 - s3*t21;
+  const Scalar t25 = c3*t21 + qd[2]*t3 + s3*t19;
+  const Scalar t26 = (t1*t1);
+  const Scalar t27 = (qd[1]*qd[1]);
+  const Scalar t28 = Scalar(0.21630384437239464)*t21 + t26 + t27 - Scalar(0.21630384437239464)*t20;
+  const Scalar t29 = t0*t1;
+  const Scalar t30 = Scalar(4.623126338329764)*t29 + t18 - t19;
+  const Scalar t31 = c3*t28 - Scalar(0.21630384437239464)*s3*t30;
+  const Scalar t32 = Scalar(4.623126338329764)*s3*t28 + c3*t30;
+  const Scalar t33 = (t0*t0);
+  const Scalar t34 = Scalar(0.563918480778138)*t2 + t20 + t21 - Scalar(0.21630384437239464)*t26
+      - Scalar(0.21630384437239464)*t33;
+  // Link 4, outward
+  const Scalar t35 = c4*t24 - qd[3]*t7;
+  const Scalar t36 = qd[3]*t6 + s4*t24;
+  const Scalar t37 = t3*t4;
+  const Scalar t38 = (t5*t5);
+  const Scalar t39 = (t4*t4);
+  const Scalar t40 = Scalar(21.27093596059113)*t31 + Scalar(21.334975369458128)*t37 - t38 - t39;
+  const Scalar t41 = t3*t5;
+  const Scalar t42 = t4*t5;
+  const Scalar t43 = Scalar(21.334975369458128)*t24 + Scalar(21.334975369458128)*t42 + t25 + t41
+      - Scalar(21.27093596059113)*t34;
+  // Link 5, outward
+  const Scalar t44 = c5*t35 + qd[4]*t10 - s5*t25;
+  const Scalar t45 = (t3*t3);
+  const Scalar t46 = Scalar(0.2156545832371277)*t32 + t38 + t45 - Scalar(0.04687139228815516)*t37;
+  const Scalar t47 = c4*t40 - s4*t43;
+  const Scalar t48 = t10*t9;
+  const Scalar t49 = t48 - t36;
+  const Scalar t50 = t10*t11;
+  const Scalar t51 = t44 + t50;
+  const Scalar t52 = c4*t43 + s4*t40;
+  const Scalar t53 = Scalar(0.04687139228815516)*c5*t47 - s5*t46;
+  // Link 6, outward
+  const Scalar t54 = c5*t25 + qd[4]*t9 + s5*t35;
   // Link 5, inward
-  const Scalar t55 = c6*t51 - Scalar(1.4616)*t47 - Scalar(16.054)*t45 - Scalar(6.054)*t38 - s6*t53;
-  const Scalar t56 = Scalar(0.1)*t54 + t35*t37;
-  const Scalar t57 = Scalar(16.054)*t27 + c6*t53 + s6*t51 - Scalar(31.1832)*t48 - Scalar(6.054)*t42;
-  const Scalar t58 = c5*t43 - s5*t44;
-  const Scalar t59 = c5*t44 + s5*t43;
+  const Scalar t55 = c6*t15 - Scalar(1.4616)*t52 - Scalar(16.054)*t50 - Scalar(6.054)*t44 - s6*t17;
+  const Scalar t56 = Scalar(0.1)*t54 + t11*t9;
+  const Scalar t57 = Scalar(16.054)*t36 + c6*t17 + s6*t15 - Scalar(31.1832)*t53 - Scalar(6.054)*t48;
+  const Scalar t58 = c5*t49 + s5*t12;
+  const Scalar t59 = c5*t12 - s5*t49;
   // Link 4, inward
-  const Scalar t60 = Scalar(40)*t24*t25 + c5*t55 - Scalar(10)*s5*t56 - Scalar(7.5)*t26;
-  const Scalar t61 = Scalar(0.03076923076923077)*t57 + t23*t25;
-  const Scalar t62 = Scalar(0.1)*s5*t55 + Scalar(4)*t13 + c5*t56 - Scalar(0.75)*t23*t24;
-  const Scalar t63 = c4*t58 - s4*t46;
-  const Scalar t64 = c4*t46 + s4*t58;
+  const Scalar t60 = Scalar(40)*t7*t8 + c5*t55 - Scalar(10)*s5*t56 - Scalar(7.5)*t35;
+  const Scalar t61 = Scalar(0.03076923076923077)*t57 + t6*t8;
+  const Scalar t62 = Scalar(0.1)*s5*t55 + Scalar(4)*t25 + c5*t56 - Scalar(0.75)*t6*t7;
+  const Scalar t63 = c4*t58 + s4*t51;
+  const Scalar t64 = c4*t51 - s4*t58;
   // Link 3, inward
-  const Scalar t65 = t28 - Scalar(0.003341862043757506)*t63 - Scalar(0.029444357416787054)*t29
-      - Scalar(0.029444357416787054)*t30;
-  const Scalar t66 = Scalar(0.003341862043757506)*t59 + t29 + t39
-      - Scalar(0.029444357416787054)*t28;
-  const Scalar t67 = Scalar(0.008503401360544218)*c4*t60 + Scalar(79.10779783163265)*t22 + t30
+  const Scalar t65 = Scalar(0.003341862043757506)*t63 + t37 - Scalar(0.029444357416787054)*t38
+      - Scalar(0.029444357416787054)*t39;
+  const Scalar t66 = Scalar(0.003341862043757506)*t59 + t38 + t45
+      - Scalar(0.029444357416787054)*t37;
+  const Scalar t67 = Scalar(0.008503401360544218)*c4*t60 + Scalar(79.10779783163265)*t34 + t39
       - Scalar(0.26516326530612244)*t64 - Scalar(0.2763605442176871)*s4*t61
-      - Scalar(2.2690558035714288)*t13 - Scalar(2.2690558035714288)*t32
-      - Scalar(63.68516666666667)*t12 - Scalar(66.5614900085034)*t33 - t29;
-  const Scalar t68 = Scalar(2.329278273809524)*t22 + t28 - Scalar(0.012428571428571428)*t64
-      - Scalar(0.08503401360544217)*t62 - Scalar(2.2690558035714288)*t12
-      - Scalar(2.2690558035714288)*t33 - Scalar(2.8763233418367347)*t32;
-  const Scalar t69 = Scalar(0.008503401360544218)*s4*t60 + Scalar(0.26516326530612244)*t63
-      + Scalar(0.2763605442176871)*c4*t61 + Scalar(2.2690558035714288)*t30 + t13
-      - Scalar(0.012428571428571428)*t59 - Scalar(0.5038318452380952)*t20
-      - Scalar(2.2690558035714288)*t39 - Scalar(63.68516666666667)*t28
-      - Scalar(79.10779783163265)*t19 - t32;
+      - Scalar(2.2690558035714288)*t25 - Scalar(2.2690558035714288)*t41
+      - Scalar(63.68516666666667)*t24 - Scalar(66.5614900085034)*t42 - t38;
+  const Scalar t68 = Scalar(2.329278273809524)*t34 + t37 - Scalar(0.012428571428571428)*t64
+      - Scalar(0.08503401360544217)*t62 - Scalar(2.2690558035714288)*t24
+      - Scalar(2.2690558035714288)*t42 - Scalar(2.8763233418367347)*t41;
+  const Scalar t69 = Scalar(0.008503401360544218)*s4*t60 + Scalar(0.2763605442176871)*c4*t61
+      + Scalar(2.2690558035714288)*t39 + t25 - Scalar(0.012428571428571428)*t59
+      - Scalar(0.26516326530612244)*t63 - Scalar(0.5038318452380952)*t32
+      - Scalar(2.2690558035714288)*t45 - Scalar(63.68516666666667)*t37
+      - Scalar(79.10779783163265)*t31 - t41;
   const Scalar t70 = c3*t65 + s3*t66;
   const Scalar t71 = c3*t66 - s3*t65;
-  const Scalar t72 = Scalar(0.11349753694581281)*t64 + Scalar(33.962364532019706)*t12
-      + Scalar(33.962364532019706)*t33 + t13 + t32;
+  const Scalar t72 = Scalar(0.11349753694581281)*t64 + Scalar(33.962364532019706)*t24
+      + Scalar(33.962364532019706)*t42 + t25 + t41;
   // Link 2, inward
-  const Scalar t73 = t14 + t21 - Scalar(36.356226053639844)*t17 - Scalar(8.254741379310344)*t71;
-  const Scalar t74 = Scalar(0.22705165731809812)*t70 + t14 + t15 - Scalar(0.027505605189180073)*t17;
+  const Scalar t73 = t27 + t33 - Scalar(36.356226053639844)*t29 - Scalar(8.254741379310344)*t71;
+  const Scalar t74 = Scalar(0.22705165731809812)*t70 + t26 + t27 - Scalar(0.027505605189180073)*t29;
   const Scalar t75 = c2*t74 - Scalar(0.027505605189180073)*s2*t73;
-  const Scalar t76 = Scalar(2.329278273809524)*t72 + c3*t68 - Scalar(1.5091836734693878)*t3
-      - Scalar(17.111320790816325)*t70 - Scalar(196.47665072278912)*t6
-      - Scalar(371.62287457482995)*t0*t7 - Scalar(49.72607695578231)*qd[1]*t8 - s3*t67;
-  const Scalar t77 = Scalar(17.111320790816325)*t71 + Scalar(340.5317181122449)*t3 + c3*t67 + s3*t68
-      - Scalar(0.3551020408163265)*t14 - Scalar(1.5091836734693878)*t4
-      - Scalar(1.5091836734693878)*t5 - Scalar(371.62287457482995)*t1*t7
-      - Scalar(5.404209183673469)*t6;
+  const Scalar t76 = Scalar(2.329278273809524)*t72 + c3*t68 - Scalar(1.5091836734693878)*t19
+      - Scalar(17.111320790816325)*t70 - Scalar(196.47665072278912)*t2
+      - Scalar(371.62287457482995)*t0*t22 - Scalar(49.72607695578231)*qd[1]*t23 - s3*t67;
+  const Scalar t77 = Scalar(17.111320790816325)*t71 + Scalar(340.5317181122449)*t19 + c3*t67
+      + s3*t68 - Scalar(0.3551020408163265)*t27 - Scalar(1.5091836734693878)*t20
+      - Scalar(1.5091836734693878)*t21 - Scalar(371.62287457482995)*t1*t22
+      - Scalar(5.404209183673469)*t2;
   v[0] = Scalar(0.004704)*c2*t76 + Scalar(0.924226165)*t75 - Scalar(0.004704)*s2*t77;
-  v[1] = Scalar(0.0016704)*t5 + Scalar(0.004704)*t69 + Scalar(0.233911466)*t1*t8
-      + Scalar(0.372123081)*t71 - Scalar(0.0016704)*t4 - Scalar(0.0070992)*t21
-      - Scalar(0.233911466)*t3;
+  v[1] = Scalar(0.0016704)*t21 + Scalar(0.004704)*t69 + Scalar(0.233911466)*t1*t23
+      + Scalar(0.372123081)*t71 - Scalar(0.0016704)*t20 - Scalar(0.0070992)*t33
+      - Scalar(0.233911466)*t19;
   v[2] = Scalar(0.004704)*t69;
   v[3] = -Scalar(0.0004)*t62;
   v[4] = Scalar(4e-05)*t57;
@@ -617,286 +622,293 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = t2;
+  const Scalar t4 = s4*t0;
+  const Scalar t5 = t4;
+  // Link 5, outward
+  const Scalar t6 = c5*t3;
+  const Scalar t7 = s5*t1;
+  const Scalar t8 = t6 + t7;
+  const Scalar t9 = c5*t1;
+  const Scalar t10 = s5*t3;
+  const Scalar t11 = t9 - t10;
+  // Link 6, outward
+  const Scalar t12 = c6*t8;
+  const Scalar t13 = s6*t5;
+  const Scalar t14 = t12 - t13;
+  const Scalar t15 = c6*t5;
+  const Scalar t16 = s6*t8;
+  const Scalar t17 = t15 + t16;
+  // Link 5, outward
+  const Scalar t18 = c5*s4;
+  const Scalar t19 = t18;
+  const Scalar t20 = s4*s5;
+  const Scalar t21 = t20;
+  // Link 6, outward
+  const Scalar t22 = c6*t19;
+  const Scalar t23 = c4*s6;
+  const Scalar t24 = t22 + t23;
+  const Scalar t25 = s6*t19;
+  const Scalar t26 = c4*c6;
+  const Scalar t27 = t26 - t25;
+  const Scalar t28 = c6*s5;
+  const Scalar t29 = t28;
+  const Scalar t30 = s5*s6;
+  const Scalar t31 = t30;
+  // Link 4, inward
+  const Scalar t32 = c4*s5;
   // Link 2, outward
-  const Scalar t0 = c2*s2;
-  const Scalar t1 = (c2*c2);
-  const Scalar t2 = t1 - Scalar(0.027505605189180073)*t0;
-  const Scalar t3 = (s2*s2);
-  const Scalar t4 = t0 - Scalar(0.027505605189180073)*t3;
-  const Scalar t5 = Scalar(0.10867958050418956) - Scalar(0.007141163400685967)*t1 - t0;
-  const Scalar t6 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t3 - t0;
-  const Scalar t7 = Scalar(225.6396779918864)*t0 + t1 - t3;
+  const Scalar t33 = c2*s2;
+  const Scalar t34 = (c2*c2);
+  const Scalar t35 = t34 - Scalar(0.027505605189180073)*t33;
+  const Scalar t36 = (s2*s2);
+  const Scalar t37 = t33 - Scalar(0.027505605189180073)*t36;
+  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
+  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t36 - t33;
+  const Scalar t40 = Scalar(225.6396779918864)*t33 + t34 - t36;
   // Link 3, outward
-  const Scalar t8 = c2*s3 + c3*s2;
-  const Scalar t9 = c2*c3 - s2*s3;
-  const Scalar t10 = s3*t0;
-  const Scalar t11 = c3*t1 - t10;
-  const Scalar t12 = c3*t0;
-  const Scalar t13 = s3*t1 + t12;
-  const Scalar t14 = Scalar(2.607066381156317) - t1 - t3;
-  const Scalar t15 = t8*t9;
-  const Scalar t16 = (t9*t9);
-  const Scalar t17 = t15 - Scalar(0.029444357416787054)*t16;
-  const Scalar t18 = (t8*t8);
-  const Scalar t19 = t18 - Scalar(0.029444357416787054)*t15;
-  const Scalar t20 = Scalar(17.111320790816325)*t14 + t16;
-  const Scalar t21 = Scalar(0.5038318452380952)*t14 + t15;
-  const Scalar t22 = Scalar(1.0265407620840823)*t13 + Scalar(28.066813767395253)*t15
-      + Scalar(34.863751568876914)*t11 + t18 - t16;
+  const Scalar t41 = s3*t33;
+  const Scalar t42 = c3*t34 - t41;
+  const Scalar t43 = c3*t33;
+  const Scalar t44 = s3*t34 + t43;
+  const Scalar t45 = Scalar(2.607066381156317) - t34 - t36;
+  const Scalar t46 = t0*t1;
+  const Scalar t47 = (t1*t1);
+  const Scalar t48 = t46 - Scalar(0.029444357416787054)*t47;
+  const Scalar t49 = (t0*t0);
+  const Scalar t50 = t49 - Scalar(0.029444357416787054)*t46;
+  const Scalar t51 = Scalar(17.111320790816325)*t45 + t47;
+  const Scalar t52 = Scalar(0.5038318452380952)*t45 + t46;
+  const Scalar t53 = Scalar(1.0265407620840823)*t44 + Scalar(28.066813767395253)*t46
+      + Scalar(34.863751568876914)*t42 + t49 - t47;
   // Link 4, outward
-  const Scalar t23 = c4*t8;
-  const Scalar t24 = t23;
-  const Scalar t25 = s4*t8;
-  const Scalar t26 = t25;
-  const Scalar t27 = Scalar(0.9969983837450935)*t11 + t15 - Scalar(0.04687139228815516)*t16;
-  const Scalar t28 = c4*t14 - Scalar(4.637044967880086)*s4*t27;
-  const Scalar t29 = t26*t9;
-  const Scalar t30 = t24*t9;
-  const Scalar t31 = t24*t26;
+  const Scalar t54 = Scalar(0.9969983837450935)*t42 + t46 - Scalar(0.04687139228815516)*t47;
+  const Scalar t55 = c4*t45 - Scalar(4.637044967880086)*s4*t54;
+  const Scalar t56 = t1*t5;
+  const Scalar t57 = t1*t3;
+  const Scalar t58 = t3*t5;
   // Link 5, outward
-  const Scalar t32 = c5*t24;
-  const Scalar t33 = s5*t9;
-  const Scalar t34 = t32 + t33;
-  const Scalar t35 = c5*t9;
-  const Scalar t36 = s5*t24;
-  const Scalar t37 = t35 - t36;
-  const Scalar t38 = Scalar(0.9969983837450935)*t13 + t18 - Scalar(0.04687139228815516)*t15;
-  const Scalar t39 = Scalar(0.2156545832371277)*s4*t14 + c4*t27;
-  const Scalar t40 = c5*t39 - s5*t38;
-  const Scalar t41 = t34*t37;
-  const Scalar t42 = t41;
-  const Scalar t43 = (t26*t26);
-  const Scalar t44 = (t34*t34);
-  const Scalar t45 = t43 + t44;
-  const Scalar t46 = t26*t37;
-  const Scalar t47 = t46;
-  const Scalar t48 = t46 - Scalar(0.4188862588762925)*t28;
-  const Scalar t49 = t26*t34;
-  const Scalar t50 = Scalar(5.150842418235877)*t40 + t41;
+  const Scalar t59 = Scalar(0.9969983837450935)*t44 + t49 - Scalar(0.04687139228815516)*t46;
+  const Scalar t60 = Scalar(0.2156545832371277)*s4*t45 + c4*t54;
+  const Scalar t61 = c5*t60 - s5*t59;
+  const Scalar t62 = t11*t8;
+  const Scalar t63 = t62;
+  const Scalar t64 = (t5*t5);
+  const Scalar t65 = (t8*t8);
+  const Scalar t66 = t64 + t65;
+  const Scalar t67 = t11*t5;
+  const Scalar t68 = t67;
+  const Scalar t69 = t67 - Scalar(0.4188862588762925)*t55;
+  const Scalar t70 = t5*t8;
+  const Scalar t71 = Scalar(5.150842418235877)*t61 + t62;
   // Link 6, outward
-  const Scalar t51 = c6*t34;
-  const Scalar t52 = s6*t26;
-  const Scalar t53 = t51 - t52;
-  const Scalar t54 = c6*t26;
-  const Scalar t55 = s6*t34;
-  const Scalar t56 = t54 + t55;
-  const Scalar t57 = t37*t56;
-  const Scalar t58 = t37*t53;
+  const Scalar t72 = t11*t17;
+  const Scalar t73 = t11*t14;
   // Link 5, inward
-  const Scalar t59 = c6*t57 - Scalar(16.054)*t48 - s6*t58;
-  const Scalar t60 = c6*t58 + s6*t57 - Scalar(6.054)*t50;
-  const Scalar t61 = c5*t42;
-  const Scalar t62 = s5*t45 + t61;
-  const Scalar t63 = s5*t42;
-  const Scalar t64 = c5*t45 - t63;
+  const Scalar t74 = c6*t72 - Scalar(16.054)*t69 - s6*t73;
+  const Scalar t75 = c6*t73 + s6*t72 - Scalar(6.054)*t71;
+  const Scalar t76 = c5*t63;
+  const Scalar t77 = s5*t66 + t76;
+  const Scalar t78 = s5*t63;
+  const Scalar t79 = c5*t66 - t78;
   // Link 4, inward
-  const Scalar t65 = s5*t49;
-  const Scalar t66 = Scalar(40)*t29 + c5*t59 - Scalar(10)*t65;
-  const Scalar t67 = Scalar(0.03076923076923077)*t60 + t30;
-  const Scalar t68 = c5*t49;
-  const Scalar t69 = Scalar(0.1)*s5*t59 + t68 - Scalar(0.75)*t31;
-  const Scalar t70 = c4*t62 + s4*t47;
-  const Scalar t71 = c4*t47 - s4*t62;
+  const Scalar t80 = s5*t70;
+  const Scalar t81 = Scalar(40)*t56 + c5*t74 - Scalar(10)*t80;
+  const Scalar t82 = Scalar(0.03076923076923077)*t75 + t57;
+  const Scalar t83 = c5*t70;
+  const Scalar t84 = Scalar(0.1)*s5*t74 + t83 - Scalar(0.75)*t58;
+  const Scalar t85 = c4*t77 + s4*t68;
+  const Scalar t86 = c4*t68 - s4*t77;
   // Link 3, inward
-  const Scalar t72 = Scalar(0.003341862043757506)*t70 + t17;
-  const Scalar t73 = Scalar(0.003341862043757506)*t64 + t19;
-  const Scalar t74 = Scalar(0.008503401360544218)*c4*t66 + t20 - Scalar(0.26516326530612244)*t71
-      - Scalar(0.2763605442176871)*s4*t67;
-  const Scalar t75 = t21 - Scalar(0.012428571428571428)*t71 - Scalar(0.08503401360544217)*t69;
-  const Scalar t76 = Scalar(0.03076923076923077)*s4*t66 + c4*t67 - Scalar(0.04497230769230769)*t64
-      - Scalar(0.9594830769230769)*t70 - Scalar(8.210491153846155)*t22;
-  const Scalar t77 = c3*t72 + s3*t73;
-  const Scalar t78 = c3*t73 - s3*t72;
+  const Scalar t87 = Scalar(0.003341862043757506)*t85 + t48;
+  const Scalar t88 = Scalar(0.003341862043757506)*t79 + t50;
+  const Scalar t89 = Scalar(0.008503401360544218)*c4*t81 + t51 - Scalar(0.26516326530612244)*t86
+      - Scalar(0.2763605442176871)*s4*t82;
+  const Scalar t90 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t84;
+  const Scalar t91 = Scalar(0.03076923076923077)*s4*t81 + c4*t82 - Scalar(0.04497230769230769)*t79
+      - Scalar(0.9594830769230769)*t85 - Scalar(8.210491153846155)*t53;
+  const Scalar t92 = c3*t87 + s3*t88;
+  const Scalar t93 = c3*t88 - s3*t87;
   // Link 2, inward
-  const Scalar t79 = Scalar(0.18311922470137482)*t76 + Scalar(52.41760775862069)*t78 + t7;
-  const Scalar t80 = c2*t2;
-  const Scalar t81 = s2*t4;
-  const Scalar t82 = Scalar(0.22705165731809812)*c2*t77 + Scalar(0.22705165731809812)*s2*t78 + t80
-      + t81;
-  const Scalar t83 = Scalar(0.2643673469387755)*t71 + c3*t75 - Scalar(0.3551020408163265)*t6
-      - Scalar(17.111320790816325)*t77 - s3*t74;
-  const Scalar t84 = Scalar(17.111320790816325)*t78 + c3*t74 + s3*t75
-      - Scalar(49.72607695578231)*t5;
-  const Scalar t85 = Scalar(196.47665072278912)*t82 + c2*t83 - s2*t84;
+  const Scalar t94 = Scalar(0.18311922470137482)*t91 + Scalar(52.41760775862069)*t93 + t40;
+  const Scalar t95 = c2*t35;
+  const Scalar t96 = s2*t37;
+  const Scalar t97 = Scalar(0.22705165731809812)*c2*t92 + Scalar(0.22705165731809812)*s2*t93 + t95
+      + t96;
+  const Scalar t98 = Scalar(0.2643673469387755)*t86 + c3*t90 - Scalar(0.3551020408163265)*t39
+      - Scalar(17.111320790816325)*t92 - s3*t89;
+  const Scalar t99 = Scalar(17.111320790816325)*t93 + c3*t89 + s3*t90
+      - Scalar(0.3551020408163265)*t38;
+  const Scalar t100 = Scalar(196.47665072278912)*t97 + c2*t98 - s2*t99;
   // Link 3, outward
-  const Scalar t86 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t101 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t87 = c3*s4;
-  const Scalar t88 = t87 - Scalar(0.04701250578971746)*s4;
-  const Scalar t89 = c4*s4;
-  const Scalar t90 = t89;
-  // Link 5, outward
-  const Scalar t91 = c5*s4;
-  const Scalar t92 = t91;
-  const Scalar t93 = s4*s5;
-  const Scalar t94 = t93;
-  const Scalar t95 = c3*c4;
-  const Scalar t96 = t95 - Scalar(0.04701250578971746)*c4;
-  const Scalar t97 = s3*s5;
-  const Scalar t98 = c5*t96 - Scalar(1.0030106530801297)*s5 - t97;
-  const Scalar t99 = t92*t94;
-  const Scalar t100 = t99;
-  const Scalar t101 = (c4*c4);
-  const Scalar t102 = (t92*t92);
-  const Scalar t103 = t101 + t102;
-  const Scalar t104 = c4*t94;
+  const Scalar t102 = c3*s4;
+  const Scalar t103 = t102 - Scalar(0.04701250578971746)*s4;
+  const Scalar t104 = c4*s4;
   const Scalar t105 = t104;
-  const Scalar t106 = Scalar(1.936564096175408)*t88 + t104;
-  const Scalar t107 = c4*t92;
-  const Scalar t108 = t99 - Scalar(5.1353815659068385)*t98;
+  // Link 5, outward
+  const Scalar t106 = c3*c4;
+  const Scalar t107 = t106 - Scalar(0.04701250578971746)*c4;
+  const Scalar t108 = s3*s5;
+  const Scalar t109 = c5*t107 - Scalar(1.0030106530801297)*s5 - t108;
+  const Scalar t110 = t19*t21;
+  const Scalar t111 = t110;
+  const Scalar t112 = (t19*t19);
+  const Scalar t113 = (c4*c4);
+  const Scalar t114 = t112 + t113;
+  const Scalar t115 = c4*t21;
+  const Scalar t116 = t115;
+  const Scalar t117 = Scalar(1.936564096175408)*t103 + t115;
+  const Scalar t118 = c4*t19;
+  const Scalar t119 = t110 - Scalar(5.1353815659068385)*t109;
   // Link 6, outward
-  const Scalar t109 = c4*s6;
-  const Scalar t110 = c6*t92;
-  const Scalar t111 = t109 + t110;
-  const Scalar t112 = c4*c6;
-  const Scalar t113 = s6*t92;
-  const Scalar t114 = t112 - t113;
-  const Scalar t115 = t114*t94;
-  const Scalar t116 = t111*t94;
+  const Scalar t120 = t21*t27;
+  const Scalar t121 = t21*t24;
   // Link 6, inward
-  const Scalar t117 = c6*t115;
-  const Scalar t118 = s6*t116;
-  const Scalar t119 = t117 + t118;
-  const Scalar t120 = c6*t116;
-  const Scalar t121 = s6*t115;
-  const Scalar t122 = t120 - t121;
+  const Scalar t122 = c6*t120;
+  const Scalar t123 = s6*t121;
+  const Scalar t124 = t122 + t123;
+  const Scalar t125 = s6*t120;
+  const Scalar t126 = c6*t121;
+  const Scalar t127 = t126 - t125;
   // Link 5, inward
-  const Scalar t123 = t106 - Scalar(0.062289772019434406)*t119;
-  const Scalar t124 = t108 - Scalar(0.16518004625041294)*t122;
-  const Scalar t125 = c5*t100;
-  const Scalar t126 = t125 - s5*t103;
-  const Scalar t127 = s5*t100;
-  const Scalar t128 = c5*t103 + t127;
-  const Scalar t129 = s5*t107;
-  const Scalar t130 = c5*t123 - Scalar(0.6228977201943441)*t129;
+  const Scalar t128 = t117 - Scalar(0.062289772019434406)*t124;
+  const Scalar t129 = t119 - Scalar(0.16518004625041294)*t127;
+  const Scalar t130 = c5*t111;
+  const Scalar t131 = t130 - s5*t114;
+  const Scalar t132 = s5*t111;
+  const Scalar t133 = c5*t114 + t132;
+  const Scalar t134 = s5*t118;
+  const Scalar t135 = c5*t128 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t131 = c5*t107;
-  const Scalar t132 = Scalar(1.6054)*s5*t123 + t131 - Scalar(0.75)*t90;
-  const Scalar t133 = c4*t126 - s4*t105;
-  const Scalar t134 = c4*t105 + s4*t126;
-  const Scalar t135 = t132 - Scalar(0.14616)*t134;
+  const Scalar t136 = c5*t118;
+  const Scalar t137 = Scalar(1.6054)*s5*t128 + t136 - Scalar(0.75)*t105;
+  const Scalar t138 = c4*t131 - s4*t116;
+  const Scalar t139 = c4*t116 + s4*t131;
+  const Scalar t140 = t137 - Scalar(0.14616)*t139;
   // Link 3, inward
-  const Scalar t136 = Scalar(0.11349753694581281)*t133 + Scalar(1);
-  const Scalar t137 = Scalar(0.003341862043757506)*t128 + Scalar(1);
-  const Scalar t138 = Scalar(0.3771022798056559)*s4*t124 + Scalar(1.942394418836427)*t134
-      + Scalar(7.325277189485487) + c4*t130;
-  const Scalar t139 = Scalar(5.150842418235877)*t133 + c4*t124 - Scalar(0.24142715559960357)*t128
-      - Scalar(1536.682693260654)*t86 - Scalar(2.6518004625041294)*s4*t130;
-  const Scalar t140 = c3*t136 - Scalar(33.962364532019706)*s3*t137;
-  const Scalar t141 = Scalar(0.029444357416787054)*s3*t136 + c3*t137;
-  const Scalar t142 = Scalar(1536.682693260654)*t141 + t139;
+  const Scalar t141 = Scalar(0.11349753694581281)*t138 + Scalar(1);
+  const Scalar t142 = Scalar(0.003341862043757506)*t133 + Scalar(1);
+  const Scalar t143 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t135
+      + Scalar(5.150842418235877)*t139 + s4*t129;
+  const Scalar t144 = Scalar(5.150842418235877)*t138 + c4*t129 - Scalar(0.24142715559960357)*t133
+      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t135;
+  const Scalar t145 = c3*t141 - Scalar(33.962364532019706)*s3*t142;
+  const Scalar t146 = Scalar(0.029444357416787054)*s3*t141 + c3*t142;
+  const Scalar t147 = Scalar(1536.682693260654)*t146 + t144;
   // Link 2, inward
-  const Scalar t143 = c2*t140;
-  const Scalar t144 = s2*t141;
-  const Scalar t145 = Scalar(0.22705165731809812)*t144 + c2 - Scalar(0.006685390150147935)*t143
+  const Scalar t148 = c2*t145;
+  const Scalar t149 = s2*t146;
+  const Scalar t150 = Scalar(0.22705165731809812)*t149 + c2 - Scalar(0.006685390150147935)*t148
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t146 = Scalar(1) - Scalar(0.001710048707060816)*c3*t135
-      - Scalar(0.0027453121943154337)*s3*t138 - Scalar(0.005316473028303795)*t134
-      - Scalar(0.010132145467379526)*t140;
-  const Scalar t147 = Scalar(2.601220879531581) + c3*t138 - Scalar(0.6228977201943441)*s3*t135
-      - Scalar(125.3451678709356)*t141;
-  const Scalar t148 = c2*t146 - Scalar(0.0027453121943154337)*s2*t147
-      - Scalar(3.951179396225066)*t145;
+  const Scalar t151 = Scalar(1) - Scalar(0.001035263487254618)*s3*t143
+      - Scalar(0.001710048707060816)*c3*t140 - Scalar(0.005316473028303795)*t139
+      - Scalar(0.010132145467379526)*t145;
+  const Scalar t152 = Scalar(6.897918731417245) + c3*t143 - Scalar(1.6518004625041296)*s3*t140
+      - Scalar(332.39037413280477)*t146;
+  const Scalar t153 = c2*t151 - Scalar(0.001035263487254618)*s2*t152
+      - Scalar(3.951179396225066)*t150;
   // Link 5, outward
-  const Scalar t149 = c4*c5;
-  const Scalar t150 = Scalar(21.334975369458128)*s5 + t149;
-  const Scalar t151 = t104 - Scalar(0.09104273078360534)*s4;
-  const Scalar t152 = Scalar(0.24142715559960357)*t150 + t99;
+  const Scalar t154 = c4*c5;
+  const Scalar t155 = Scalar(21.334975369458128)*s5 + t154;
+  const Scalar t156 = t115 - Scalar(0.09104273078360534)*s4;
+  const Scalar t157 = Scalar(0.24142715559960357)*t155 + t110;
   // Link 5, inward
-  const Scalar t153 = t119 - Scalar(16.054)*t151;
-  const Scalar t154 = t122 - Scalar(6.054)*t152;
-  const Scalar t155 = Scalar(10)*t129 + c5*t153;
+  const Scalar t158 = t124 - Scalar(16.054)*t156;
+  const Scalar t159 = t127 - Scalar(6.054)*t157;
+  const Scalar t160 = Scalar(10)*t134 + c5*t158;
   // Link 4, inward
-  const Scalar t156 = t131 - Scalar(0.1)*s5*t153 - Scalar(0.75)*t90;
-  const Scalar t157 = t134 - Scalar(6.841817186644773)*t156;
-  const Scalar t158 = Scalar(1.4616)*t128 + c4*t154 - Scalar(31.1832)*t133 - s4*t155;
+  const Scalar t161 = t136 - Scalar(0.1)*s5*t158 - Scalar(0.75)*t105;
+  const Scalar t162 = t139 - Scalar(6.841817186644773)*t161;
+  const Scalar t163 = Scalar(1.4616)*t133 + c4*t159 - Scalar(31.1832)*t138 - s4*t160;
   // Link 3, inward
-  const Scalar t159 = Scalar(117.6) + Scalar(31.1832)*t134 - c4*t155 - s4*t154;
-  const Scalar t160 = t141 - Scalar(0.00010749131683127175)*t158;
+  const Scalar t164 = Scalar(117.6) + Scalar(31.1832)*t139 - c4*t160 - s4*t159;
+  const Scalar t165 = t146 - Scalar(0.00010749131683127175)*t163;
   // Link 2, inward
-  const Scalar t161 = t143 - Scalar(33.962364532019706)*t144;
-  const Scalar t162 = c3*t157 - Scalar(0.6841817186644773)*s3*t159 - Scalar(21.27093596059113)*t134
-      - Scalar(40.53819444444444)*t140;
-  const Scalar t163 = Scalar(0.6841817186644773)*c3*t159 + s3*t157
-      - Scalar(1376.7729371921182)*t141;
-  const Scalar t164 = Scalar(105.68576388888889)*t161 + c2*t162 - s2*t163;
+  const Scalar t166 = t148 - Scalar(33.962364532019706)*t149;
+  const Scalar t167 = c3*t162 - Scalar(0.6841817186644773)*s3*t164 - Scalar(21.27093596059113)*t139
+      - Scalar(40.53819444444444)*t145;
+  const Scalar t168 = Scalar(0.6841817186644773)*c3*t164 + s3*t162
+      - Scalar(1376.7729371921182)*t146;
+  const Scalar t169 = Scalar(105.68576388888889)*t166 + c2*t167 - s2*t168;
   // Link 5, outward
-  const Scalar t165 = c5*s5;
-  const Scalar t166 = t165;
-  const Scalar t167 = (s5*s5);
-  const Scalar t168 = t167;
+  const Scalar t170 = c5*s5;
+  const Scalar t171 = t170;
+  const Scalar t172 = (s5*s5);
+  const Scalar t173 = t172;
   // Link 6, outward
-  const Scalar t169 = c6*s5;
-  const Scalar t170 = t169;
-  const Scalar t171 = s5*s6;
-  const Scalar t172 = t171;
-  const Scalar t173 = c5*t172;
-  const Scalar t174 = c5*t170;
+  const Scalar t174 = c5*t31;
+  const Scalar t175 = c5*t29;
   // Link 6, inward
-  const Scalar t175 = c6*t173 - s6*t174;
+  const Scalar t176 = c6*t174 - s6*t175;
   // Link 5, inward
-  const Scalar t176 = c6*t174 + s6*t173 - Scalar(6.054)*t166;
-  const Scalar t177 = c5*t166;
-  const Scalar t178 = s5*t168 + t177;
-  const Scalar t179 = s5*t166;
-  const Scalar t180 = c5*t168 - t179;
-  const Scalar t181 = c5*t175;
-  const Scalar t182 = s5*t175;
+  const Scalar t177 = c6*t175 + s6*t174 - Scalar(6.054)*t171;
+  const Scalar t178 = c5*t171;
+  const Scalar t179 = s5*t173 + t178;
+  const Scalar t180 = s5*t171;
+  const Scalar t181 = c5*t173 - t180;
+  const Scalar t182 = c5*t176;
+  const Scalar t183 = s5*t176;
   // Link 4, inward
-  const Scalar t183 = c4*t178;
-  const Scalar t184 = s4*t178;
-  const Scalar t185 = Scalar(31.1832)*t184 + c4*t181 - s4*t176;
-  const Scalar t186 = t182 - Scalar(1.4616)*t184;
-  const Scalar t187 = c4*t176 + s4*t181 - Scalar(1.4616)*t180 - Scalar(31.1832)*t183;
+  const Scalar t184 = c4*t179;
+  const Scalar t185 = s4*t179;
+  const Scalar t186 = Scalar(31.1832)*t185 + c4*t182 - s4*t177;
+  const Scalar t187 = t183 - Scalar(1.4616)*t185;
+  const Scalar t188 = c4*t177 + s4*t182 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
   // Link 3, inward
-  const Scalar t188 = c3*t183 + s3*t180;
-  const Scalar t189 = c3*t180 - s3*t183;
-  const Scalar t190 = Scalar(31.0896)*t189 + t187;
+  const Scalar t189 = c3*t184 + s3*t181;
+  const Scalar t190 = c3*t181 - s3*t184;
+  const Scalar t191 = Scalar(31.0896)*t190 + t188;
   // Link 2, inward
-  const Scalar t191 = c2*t188 + s2*t189;
-  const Scalar t192 = Scalar(31.0896)*t184 + Scalar(6.7248)*t188 + c3*t186 + s3*t185;
-  const Scalar t193 = Scalar(6.7248)*t189 + c3*t185 - s3*t186;
-  const Scalar t194 = c2*t192 + s2*t193 - Scalar(17.532)*t191;
+  const Scalar t192 = c2*t189 + s2*t190;
+  const Scalar t193 = Scalar(31.0896)*t185 + Scalar(6.7248)*t189 + c3*t187 + s3*t186;
+  const Scalar t194 = Scalar(6.7248)*t190 + c3*t186 - s3*t187;
+  const Scalar t195 = c2*t193 + s2*t194 - Scalar(17.532)*t192;
   // Link 4, inward
-  const Scalar t195 = c4*s5;
-  const Scalar t196 = Scalar(21.334975369458128)*t195 + c5;
+  const Scalar t196 = Scalar(21.334975369458128)*t32 + c5;
   // Link 3, inward
-  const Scalar t197 = c3*t195 + c5*s3;
-  const Scalar t198 = c3*c5 - s3*t195;
+  const Scalar t197 = c3*t32 + c5*s3;
+  const Scalar t198 = c3*c5 - s3*t32;
   const Scalar t199 = Scalar(0.04701250578971746)*t196 - t198;
   // Link 2, inward
   const Scalar t200 = c2*t197 + s2*t198;
-  const Scalar t201 = c3*t94;
-  const Scalar t202 = s3*t94;
-  const Scalar t203 = t201 - Scalar(21.27093596059113)*t94 - Scalar(21.334975369458128)*t202
+  const Scalar t201 = s3*t21;
+  const Scalar t202 = c3*t21;
+  const Scalar t203 = t202 - Scalar(21.27093596059113)*t21 - Scalar(21.334975369458128)*t201
       - Scalar(4.600985221674877)*t197;
-  const Scalar t204 = Scalar(21.334975369458128)*t201 + Scalar(4.600985221674877)*t198 + t202;
+  const Scalar t204 = Scalar(21.334975369458128)*t202 + Scalar(4.600985221674877)*t198 + t201;
   const Scalar t205 = Scalar(11.995073891625616)*t200 + c2*t203 - s2*t204;
   // Link 2, outward
   const Scalar t206 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
   const Scalar t207 = Scalar(0.03034994445291536)*c2 + Scalar(1) + Scalar(6.848151693427461)*s2;
   // Link 3, outward
-  const Scalar t208 = Scalar(1) + t1;
-  const Scalar t209 = t10 - c3*t208;
-  const Scalar t210 = s3*t208 + t12;
-  const Scalar t211 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t1 - t3;
+  const Scalar t208 = Scalar(1) + t34;
+  const Scalar t209 = t41 - c3*t208;
+  const Scalar t210 = s3*t208 + t43;
+  const Scalar t211 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t34 - t36;
   // Link 4, outward
-  const Scalar t212 = t23 - s4;
-  const Scalar t213 = c4 + t25;
-  const Scalar t214 = c4*t9;
-  const Scalar t215 = s4*t9;
-  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t16
-      - Scalar(21.334975369458128)*t15;
-  const Scalar t217 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t211;
-  const Scalar t218 = t213*t9 - Scalar(0.1875)*t214;
-  const Scalar t219 = t212*t9;
-  const Scalar t220 = t8 - Scalar(0.1875)*t212*t213;
+  const Scalar t212 = t2 - s4;
+  const Scalar t213 = c4 + t4;
+  const Scalar t214 = c4*t1;
+  const Scalar t215 = s4*t1;
+  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t47
+      - Scalar(21.334975369458128)*t46;
+  const Scalar t217 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t211;
+  const Scalar t218 = t1*t213 - Scalar(0.1875)*t214;
+  const Scalar t219 = t1*t212;
+  const Scalar t220 = t0 - Scalar(0.1875)*t212*t213;
   // Link 5, outward
-  const Scalar t221 = c5*t212 + t33;
-  const Scalar t222 = t35 - s5*t212;
-  const Scalar t223 = c5*t214 - s5*t8;
+  const Scalar t221 = c5*t212 + t7;
+  const Scalar t222 = t9 - s5*t212;
+  const Scalar t223 = c5*t214 - s5*t0;
   const Scalar t224 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t18 - t15;
+      + Scalar(21.334975369458128)*t49 - t46;
   const Scalar t225 = Scalar(2)*s4*t217 + c4*t216;
   const Scalar t226 = t221*t222;
   const Scalar t227 = t215 - t226;
@@ -910,7 +922,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t234 = t222*t233;
   const Scalar t235 = c6*t221 - s6*t213;
   const Scalar t236 = t222*t235;
-  const Scalar t237 = c5*t8 + s5*t214;
+  const Scalar t237 = c5*t0 + s5*t214;
   // Link 6, inward
   const Scalar t238 = c6*t234 - s6*t236;
   const Scalar t239 = c6*t236 + s6*t234;
@@ -930,52 +942,53 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t250 = c4*t243 - s4*t230;
   const Scalar t251 = c4*t230 + s4*t243;
   // Link 3, inward
-  const Scalar t252 = Scalar(0.11349753694581281)*t250 + Scalar(1) + t16
-      - Scalar(33.962364532019706)*t15;
-  const Scalar t253 = Scalar(0.003341862043757506)*t244 + Scalar(1) + t18
-      - Scalar(0.029444357416787054)*t15;
-  const Scalar t254 = Scalar(0.056748768472906407)*t251 + Scalar(33.962364532019706)*t9 + t8;
+  const Scalar t252 = Scalar(0.11349753694581281)*t250 + Scalar(1) + t47
+      - Scalar(33.962364532019706)*t46;
+  const Scalar t253 = Scalar(0.003341862043757506)*t244 + Scalar(1) + t49
+      - Scalar(0.029444357416787054)*t46;
+  const Scalar t254 = Scalar(0.056748768472906407)*t251 + Scalar(33.962364532019706)*t1 + t0;
   const Scalar t255 = Scalar(0.13651360544217686)*c4*t246 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t247 + Scalar(1) + Scalar(130.24665667517007)*t9
-      + Scalar(4.5381116071428576)*t8 - Scalar(17.111320790816325)*t211 - t16;
+      + Scalar(0.2763605442176871)*s4*t247 + Scalar(1) + Scalar(130.24665667517007)*t1
+      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t211 - t47;
   const Scalar t256 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t249
-      + Scalar(1.5777473767065957)*t9 + t8 - Scalar(0.17516523191595115)*t211
-      - Scalar(0.34766605876842405)*t15;
+      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t211
+      - Scalar(0.34766605876842405)*t46;
   const Scalar t257 = Scalar(0.9594830769230769)*t250 + Scalar(286.24852384615383)*t209
-      + Scalar(8.210491153846155)*t16 + c4*t247 - Scalar(0.04497230769230769)*t244
-      - Scalar(0.49396923076923077)*s4*t246 - Scalar(230.44232615384615)*t15
-      - Scalar(8.210491153846155)*t18 - Scalar(8.428403846153847)*t210;
+      + Scalar(8.210491153846155)*t47 + c4*t247 - Scalar(0.04497230769230769)*t244
+      - Scalar(0.49396923076923077)*s4*t246 - Scalar(230.44232615384615)*t46
+      - Scalar(8.210491153846155)*t49 - Scalar(8.428403846153847)*t210;
   const Scalar t258 = c3*t252 - Scalar(33.962364532019706)*s3*t253;
   const Scalar t259 = Scalar(0.029444357416787054)*s3*t252 + c3*t253;
   // Link 2, inward
-  const Scalar t260 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t3
-      - Scalar(0.22705165731809812)*t259 - t0;
-  const Scalar t261 = Scalar(1) + t1 - Scalar(0.006685390150147935)*t258
-      - Scalar(0.027505605189180073)*t0;
+  const Scalar t260 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t36
+      - Scalar(0.22705165731809812)*t259 - t33;
+  const Scalar t261 = Scalar(1) + t34 - Scalar(0.006685390150147935)*t258
+      - Scalar(0.027505605189180073)*t33;
   const Scalar t262 = c2*t261 - s2*t260;
   const Scalar t263 = Scalar(0.001442315624057293)*s2*t206 + Scalar(0.011682743603035553)*c3*t256
       + Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(1.3831354401435558)*s2
       - Scalar(0.0020464104926403172)*t258 - Scalar(0.004061693424069389)*s3*t255
       - Scalar(0.018921628495119677)*t254;
-  const Scalar t264 = Scalar(0.0010427869767458168)*c2*t206 + Scalar(0.0029365840149738515)*c3*t255
-      + Scalar(0.008446565147533924)*s3*t256 + Scalar(0.008863689302339443)*s2
-      + Scalar(0.016912701279096214) - Scalar(0.05024883110940095)*t259 - c2;
+  const Scalar t264 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t255
+      + Scalar(8.099991020114942)*s3*t256 + Scalar(8.5)*s2 + c2*t206
+      - Scalar(48.187052801724136)*t259 - Scalar(958.9686314655172)*c2;
   // Link 1, inward
-  const Scalar t265 = Scalar(0.004061693424069389)*t85 + c2*t263 - Scalar(0.20197207977606937)*t148
-      - Scalar(0.7980279202239307)*t262 - Scalar(1.3831354401435558)*s2*t264;
-  const Scalar t266 = Scalar(0.001035263487254618)*t142 + Scalar(0.03034994445291536)*t3
-      + Scalar(0.03034994445291536)*t79 + c2 - Scalar(0.005557658297947652)*t257
+  const Scalar t265 = Scalar(0.004061693424069389)*t100 + c2*t263
+      - Scalar(0.001442315624057293)*s2*t264 - Scalar(0.20197207977606937)*t153
+      - Scalar(0.7980279202239307)*t262;
+  const Scalar t266 = Scalar(0.001035263487254618)*t147 + Scalar(0.03034994445291536)*t36
+      + Scalar(0.03034994445291536)*t94 + c2 - Scalar(0.005557658297947652)*t257
       - Scalar(1.5908714838288431)*t259 - c2*t207;
-  const Scalar t267 = Scalar(0.1862769230769231)*t139 + t76 - t257;
-  const Scalar t268 = t69 - t132 - t249;
-  const Scalar t269 = Scalar(6.054)*t124 + t60 - t242;
+  const Scalar t267 = Scalar(0.1862769230769231)*t144 + t91 - t257;
+  const Scalar t268 = t84 - t137 - t249;
+  const Scalar t269 = Scalar(6.054)*t129 + t75 - t242;
   // Link 4, outward
-  const Scalar t270 = Scalar(1) + t16 - Scalar(21.27093596059113)*t11
-      - Scalar(21.334975369458128)*t15;
-  const Scalar t271 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t14;
+  const Scalar t270 = Scalar(1) + t47 - Scalar(21.27093596059113)*t42
+      - Scalar(21.334975369458128)*t46;
+  const Scalar t271 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t45;
   // Link 5, outward
-  const Scalar t272 = Scalar(21.27093596059113)*t13 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t18 - t15;
+  const Scalar t272 = Scalar(21.27093596059113)*t44 + Scalar(21.334975369458128)
+      + Scalar(21.334975369458128)*t49 - t46;
   const Scalar t273 = Scalar(2)*s4*t271 + c4*t270;
   const Scalar t274 = c4*t271 - Scalar(0.5)*s4*t270;
   const Scalar t275 = c5*t273 + s5*t272;
@@ -989,220 +1002,218 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t280 = Scalar(4)*t220 + t248 - Scalar(1.6054)*s5*t276;
   // Link 3, inward
   const Scalar t281 = Scalar(0.13651360544217686)*c4*t278 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t279 + Scalar(1) + Scalar(130.24665667517007)*t9
-      + Scalar(4.5381116071428576)*t8 - Scalar(17.111320790816325)*t14 - t16;
+      + Scalar(0.2763605442176871)*s4*t279 + Scalar(1) + Scalar(130.24665667517007)*t1
+      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t45 - t47;
   const Scalar t282 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t280
-      + Scalar(1.5777473767065957)*t9 + t8 - Scalar(0.17516523191595115)*t14
-      - Scalar(0.34766605876842405)*t15;
-  const Scalar t283 = Scalar(0.9594830769230769)*t250 + Scalar(8.210491153846155)*t16 + c4*t279
+      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t45
+      - Scalar(0.34766605876842405)*t46;
+  const Scalar t283 = Scalar(0.9594830769230769)*t250 + Scalar(8.210491153846155)*t47 + c4*t279
       - Scalar(0.04497230769230769)*t244 - Scalar(0.49396923076923077)*s4*t278
-      - Scalar(230.44232615384615)*t15 - Scalar(286.24852384615383)*t11
-      - Scalar(8.210491153846155)*t18 - Scalar(8.428403846153847)*t13;
+      - Scalar(230.44232615384615)*t46 - Scalar(286.24852384615383)*t42
+      - Scalar(8.210491153846155)*t49 - Scalar(8.428403846153847)*t44;
   // Link 2, inward
-  const Scalar t284 = Scalar(0.22705165731809812)*s2*t259 + t80 + t81
+  const Scalar t284 = Scalar(0.22705165731809812)*s2*t259 + t95 + t96
       - Scalar(0.006685390150147935)*c2*t258;
-  const Scalar t285 = Scalar(0.12345692699123628)*t6 + c3*t282 - Scalar(0.17516523191595115)*t258
+  const Scalar t285 = Scalar(0.12345692699123628)*t39 + c3*t282 - Scalar(0.17516523191595115)*t258
       - Scalar(0.34766605876842405)*s3*t281 - Scalar(1.6196219944605503)*t254;
-  const Scalar t286 = Scalar(0.34766605876842405)*c3*t281 + Scalar(17.28806919323219)*t5 + s3*t282
-      - Scalar(5.949025459665305)*t259;
+  const Scalar t286 = Scalar(0.12345692699123628)*t38 + Scalar(0.34766605876842405)*c3*t281
+      + s3*t282 - Scalar(5.949025459665305)*t259;
   // Link 1, inward
-  const Scalar t287 = Scalar(0.34766605876842405)*t85 + c2*t285 - Scalar(0.00432099244469327)*t164
+  const Scalar t287 = Scalar(0.34766605876842405)*t100 + c2*t285 - Scalar(0.00432099244469327)*t169
       - Scalar(68.30826279681233)*t284 - s2*t286;
-  const Scalar t288 = Scalar(0.18311922470137482)*t283 + Scalar(52.41760775862069)*t259 + t7
-      - Scalar(52.41760775862069)*t160 - t79;
-  const Scalar t289 = t76 - Scalar(0.03076923076923077)*t158 - t283;
-  const Scalar t290 = t69 - t156 - t280;
-  const Scalar t291 = t60 - t154 - t277;
+  const Scalar t288 = Scalar(0.18311922470137482)*t283 + Scalar(52.41760775862069)*t259 + t40
+      - Scalar(52.41760775862069)*t165 - t94;
+  const Scalar t289 = t91 - Scalar(0.03076923076923077)*t163 - t283;
+  const Scalar t290 = t84 - t161 - t280;
+  const Scalar t291 = t75 - t159 - t277;
   // Link 4, outward
-  const Scalar t292 = Scalar(1) + t9;
+  const Scalar t292 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t293 = s5*t292 + t32;
-  const Scalar t294 = c5*t292 - t36;
-  const Scalar t295 = c5*t26;
+  const Scalar t293 = s5*t292 + t6;
+  const Scalar t294 = c5*t292 - t10;
+  const Scalar t295 = c5*t5;
   const Scalar t296 = t293*t294;
-  const Scalar t297 = t24 - t296;
-  const Scalar t298 = (t293*t293) + t43;
-  const Scalar t299 = t26*t294;
+  const Scalar t297 = t3 - t296;
+  const Scalar t298 = (t293*t293) + t64;
+  const Scalar t299 = t294*t5;
   const Scalar t300 = t299 - t295;
   // Link 6, outward
-  const Scalar t301 = s6*t293 + t54;
+  const Scalar t301 = s6*t293 + t15;
   const Scalar t302 = t294*t301;
-  const Scalar t303 = c6*t293 - t52;
+  const Scalar t303 = c6*t293 - t13;
   const Scalar t304 = t294*t303;
-  const Scalar t305 = s5*t26;
+  const Scalar t305 = s5*t5;
   // Link 5, inward
-  const Scalar t306 = Scalar(6.054)*t295 + Scalar(6.7248)*t28 + c6*t302 - Scalar(16.054)*t299
+  const Scalar t306 = Scalar(6.054)*t295 + Scalar(6.7248)*t55 + c6*t302 - Scalar(16.054)*t299
       - s6*t304;
-  const Scalar t307 = t26*t293 - Scalar(0.1)*t305;
-  const Scalar t308 = Scalar(16.054)*t24 + c6*t304 + s6*t302 - Scalar(31.1832)*t40
+  const Scalar t307 = t293*t5 - Scalar(0.1)*t305;
+  const Scalar t308 = Scalar(16.054)*t3 + c6*t304 + s6*t302 - Scalar(31.1832)*t61
       - Scalar(6.054)*t296;
   const Scalar t309 = c5*t297 - s5*t298;
   const Scalar t310 = c5*t298 + s5*t297;
   // Link 4, inward
-  const Scalar t311 = Scalar(40)*t26*t292 + Scalar(7.5)*t26 + c5*t306 - Scalar(10)*s5*t307;
-  const Scalar t312 = Scalar(0.03076923076923077)*t308 + t24*t292;
-  const Scalar t313 = Scalar(0.1)*s5*t306 + c5*t307 - Scalar(0.75)*t31;
+  const Scalar t311 = Scalar(40)*t292*t5 + Scalar(7.5)*t5 + c5*t306 - Scalar(10)*s5*t307;
+  const Scalar t312 = Scalar(0.03076923076923077)*t308 + t292*t3;
+  const Scalar t313 = Scalar(0.1)*s5*t306 + c5*t307 - Scalar(0.75)*t58;
   const Scalar t314 = c4*t309 - s4*t300;
   const Scalar t315 = c4*t300 + s4*t309;
   // Link 3, inward
-  const Scalar t316 = t17 - Scalar(0.003341862043757506)*t314;
-  const Scalar t317 = Scalar(0.003341862043757506)*t310 + t19;
-  const Scalar t318 = Scalar(0.008503401360544218)*c4*t311 + t20 - Scalar(0.26516326530612244)*t315
+  const Scalar t316 = t48 - Scalar(0.003341862043757506)*t314;
+  const Scalar t317 = Scalar(0.003341862043757506)*t310 + t50;
+  const Scalar t318 = Scalar(0.008503401360544218)*c4*t311 + t51 - Scalar(0.26516326530612244)*t315
       - Scalar(0.2763605442176871)*s4*t312;
-  const Scalar t319 = t21 - Scalar(0.012428571428571428)*t315 - Scalar(0.08503401360544217)*t313;
+  const Scalar t319 = t52 - Scalar(0.012428571428571428)*t315 - Scalar(0.08503401360544217)*t313;
   const Scalar t320 = Scalar(0.03076923076923077)*s4*t311 + Scalar(0.9594830769230769)*t314
-      + c4*t312 - Scalar(0.04497230769230769)*t310 - Scalar(8.210491153846155)*t22;
+      + c4*t312 - Scalar(0.04497230769230769)*t310 - Scalar(8.210491153846155)*t53;
   const Scalar t321 = c3*t316 + s3*t317;
   const Scalar t322 = c3*t317 - s3*t316;
   // Link 2, inward
   const Scalar t323 = Scalar(0.22705165731809812)*c2*t321 + Scalar(0.22705165731809812)*s2*t322
-      + t80 + t81;
-  const Scalar t324 = Scalar(0.2643673469387755)*t315 + c3*t319 - Scalar(0.3551020408163265)*t6
+      + t95 + t96;
+  const Scalar t324 = Scalar(0.2643673469387755)*t315 + c3*t319 - Scalar(0.3551020408163265)*t39
       - Scalar(17.111320790816325)*t321 - s3*t318;
   const Scalar t325 = Scalar(17.111320790816325)*t322 + c3*t318 + s3*t319
-      - Scalar(49.72607695578231)*t5;
+      - Scalar(0.3551020408163265)*t38;
   // Link 1, inward
-  const Scalar t326 = Scalar(0.008503401360544218)*t194 + Scalar(196.47665072278912)*t323 + c2*t324
-      - s2*t325 - t85;
-  const Scalar t327 = Scalar(0.18311922470137482)*t320 + Scalar(52.41760775862069)*t322 + t7
-      - Scalar(0.005634437683119224)*t190 - t79;
-  const Scalar t328 = Scalar(0.03076923076923077)*t187 + t76 - t320;
-  const Scalar t329 = Scalar(0.1)*t182 + t69 - t313;
-  const Scalar t330 = t176 + t60 - t308;
+  const Scalar t326 = Scalar(0.008503401360544218)*t195 + Scalar(196.47665072278912)*t323 + c2*t324
+      - s2*t325 - t100;
+  const Scalar t327 = Scalar(0.18311922470137482)*t320 + Scalar(52.41760775862069)*t322 + t40
+      - Scalar(0.005634437683119224)*t191 - t94;
+  const Scalar t328 = Scalar(0.03076923076923077)*t188 + t91 - t320;
+  const Scalar t329 = Scalar(0.1)*t183 + t84 - t313;
+  const Scalar t330 = t177 + t75 - t308;
   // Link 5, outward
-  const Scalar t331 = Scalar(1) + t26;
-  const Scalar t332 = (t331*t331) + t44;
-  const Scalar t333 = t331*t37;
-  const Scalar t334 = t333 + t37;
+  const Scalar t331 = Scalar(1) + t5;
+  const Scalar t332 = (t331*t331) + t65;
+  const Scalar t333 = t11*t331;
+  const Scalar t334 = t11 + t333;
   // Link 6, outward
-  const Scalar t335 = c6*t331 + t55;
-  const Scalar t336 = t335*t37;
-  const Scalar t337 = t51 - s6*t331;
-  const Scalar t338 = t337*t37;
+  const Scalar t335 = c6*t331 + t16;
+  const Scalar t336 = t11*t335;
+  const Scalar t337 = t12 - s6*t331;
+  const Scalar t338 = t11*t337;
   // Link 5, inward
-  const Scalar t339 = Scalar(6.7248)*t28 + c6*t336 - Scalar(16.054)*t333 - Scalar(6.054)*t37
+  const Scalar t339 = Scalar(6.7248)*t55 + c6*t336 - Scalar(16.054)*t333 - Scalar(6.054)*t11
       - s6*t338;
-  const Scalar t340 = Scalar(10)*t331*t34 + t34;
-  const Scalar t341 = c6*t338 + s6*t336 - Scalar(6.054)*t50;
-  const Scalar t342 = s5*t332 + t61;
-  const Scalar t343 = c5*t332 - t63;
+  const Scalar t340 = Scalar(10)*t331*t8 + t8;
+  const Scalar t341 = c6*t338 + s6*t336 - Scalar(6.054)*t71;
+  const Scalar t342 = s5*t332 + t76;
+  const Scalar t343 = c5*t332 - t78;
   // Link 4, inward
-  const Scalar t344 = Scalar(40)*t29 + c5*t339 - s5*t340;
-  const Scalar t345 = Scalar(0.03076923076923077)*t341 + t30;
-  const Scalar t346 = c5*t340 + s5*t339 - Scalar(7.5)*t31;
+  const Scalar t344 = Scalar(40)*t56 + c5*t339 - s5*t340;
+  const Scalar t345 = Scalar(0.03076923076923077)*t341 + t57;
+  const Scalar t346 = c5*t340 + s5*t339 - Scalar(7.5)*t58;
   const Scalar t347 = c4*t342 + s4*t334;
   const Scalar t348 = c4*t334 - s4*t342;
   // Link 3, inward
-  const Scalar t349 = Scalar(0.003341862043757506)*t347 + t17;
-  const Scalar t350 = Scalar(0.003341862043757506)*t343 + t19;
-  const Scalar t351 = Scalar(0.008503401360544218)*c4*t344 + t20 - Scalar(0.26516326530612244)*t348
+  const Scalar t349 = Scalar(0.003341862043757506)*t347 + t48;
+  const Scalar t350 = Scalar(0.003341862043757506)*t343 + t50;
+  const Scalar t351 = Scalar(0.008503401360544218)*c4*t344 + t51 - Scalar(0.26516326530612244)*t348
       - Scalar(0.2763605442176871)*s4*t345;
-  const Scalar t352 = t21 - Scalar(0.008503401360544218)*t346 - Scalar(0.012428571428571428)*t348;
+  const Scalar t352 = t52 - Scalar(0.008503401360544218)*t346 - Scalar(0.012428571428571428)*t348;
   const Scalar t353 = Scalar(0.03076923076923077)*s4*t344 + c4*t345
       - Scalar(0.04497230769230769)*t343 - Scalar(0.9594830769230769)*t347
-      - Scalar(8.210491153846155)*t22;
+      - Scalar(8.210491153846155)*t53;
   const Scalar t354 = c3*t349 + s3*t350;
   const Scalar t355 = c3*t350 - s3*t349;
   // Link 2, inward
   const Scalar t356 = Scalar(0.22705165731809812)*c2*t354 + Scalar(0.22705165731809812)*s2*t355
-      + t80 + t81;
-  const Scalar t357 = Scalar(0.2643673469387755)*t348 + c3*t352 - Scalar(0.3551020408163265)*t6
+      + t95 + t96;
+  const Scalar t357 = Scalar(0.2643673469387755)*t348 + c3*t352 - Scalar(0.3551020408163265)*t39
       - Scalar(17.111320790816325)*t354 - s3*t351;
   const Scalar t358 = Scalar(17.111320790816325)*t355 + c3*t351 + s3*t352
-      - Scalar(49.72607695578231)*t5;
+      - Scalar(0.3551020408163265)*t38;
   // Link 1, inward
   const Scalar t359 = Scalar(196.47665072278912)*t356 + c2*t357 - Scalar(0.012428571428571428)*t205
-      - s2*t358 - t85;
+      - s2*t358 - t100;
   const Scalar t360 = Scalar(0.17517241379310344)*t199 + Scalar(0.18311922470137482)*t353
-      + Scalar(52.41760775862069)*t355 + t7 - t79;
-  const Scalar t361 = t76 - Scalar(0.04497230769230769)*t196 - t353;
-  const Scalar t362 = t69 - Scalar(0.1)*t346;
-  const Scalar t363 = t60 - t341;
+      + Scalar(52.41760775862069)*t355 + t40 - t94;
+  const Scalar t361 = t91 - Scalar(0.04497230769230769)*t196 - t353;
+  const Scalar t362 = t84 - Scalar(0.1)*t346;
+  const Scalar t363 = t75 - t341;
   // Link 6, outward
-  const Scalar t364 = Scalar(1) + t37;
-  const Scalar t365 = t364*t56;
-  const Scalar t366 = t364*t53;
+  const Scalar t364 = Scalar(1) + t11;
+  const Scalar t365 = t17*t364;
+  const Scalar t366 = t14*t364;
   // Link 5, inward
-  const Scalar t367 = c6*t365 - Scalar(16.054)*t48 - s6*t366;
-  const Scalar t368 = c6*t366 + s6*t365 - Scalar(6.054)*t50;
+  const Scalar t367 = c6*t365 - Scalar(16.054)*t69 - s6*t366;
+  const Scalar t368 = c6*t366 + s6*t365 - Scalar(6.054)*t71;
   // Link 4, inward
-  const Scalar t369 = Scalar(40)*t29 + c5*t367 - Scalar(10)*t65;
-  const Scalar t370 = Scalar(0.03076923076923077)*t368 + t30;
-  const Scalar t371 = Scalar(0.1)*s5*t367 + t68 - Scalar(0.75)*t31;
+  const Scalar t369 = Scalar(40)*t56 + c5*t367 - Scalar(10)*t80;
+  const Scalar t370 = Scalar(0.03076923076923077)*t368 + t57;
+  const Scalar t371 = Scalar(0.1)*s5*t367 + t83 - Scalar(0.75)*t58;
   // Link 3, inward
-  const Scalar t372 = Scalar(0.008503401360544218)*c4*t369 + t20 - Scalar(0.26516326530612244)*t71
+  const Scalar t372 = Scalar(0.008503401360544218)*c4*t369 + t51 - Scalar(0.26516326530612244)*t86
       - Scalar(0.2763605442176871)*s4*t370;
-  const Scalar t373 = t21 - Scalar(0.012428571428571428)*t71 - Scalar(0.08503401360544217)*t371;
+  const Scalar t373 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t371;
   const Scalar t374 = Scalar(0.03076923076923077)*s4*t369 + c4*t370
-      - Scalar(0.04497230769230769)*t64 - Scalar(0.9594830769230769)*t70
-      - Scalar(8.210491153846155)*t22;
+      - Scalar(0.04497230769230769)*t79 - Scalar(0.9594830769230769)*t85
+      - Scalar(8.210491153846155)*t53;
   // Link 2, inward
-  const Scalar t375 = Scalar(0.2643673469387755)*t71 + c3*t373 - Scalar(0.3551020408163265)*t6
-      - Scalar(17.111320790816325)*t77 - s3*t372;
-  const Scalar t376 = Scalar(17.111320790816325)*t78 + c3*t372 + s3*t373
-      - Scalar(49.72607695578231)*t5;
+  const Scalar t375 = Scalar(0.2643673469387755)*t86 + c3*t373 - Scalar(0.3551020408163265)*t39
+      - Scalar(17.111320790816325)*t92 - s3*t372;
+  const Scalar t376 = Scalar(17.111320790816325)*t93 + c3*t372 + s3*t373
+      - Scalar(0.3551020408163265)*t38;
   // Link 1, inward
-  const Scalar t377 = Scalar(196.47665072278912)*t82 + c2*t375 - s2*t376 - t85;
-  const Scalar t378 = Scalar(0.18311922470137482)*t374 + Scalar(52.41760775862069)*t78 + t7 - t79;
-  const Scalar t379 = t76 - t374;
-  const Scalar t380 = t69 - t371;
-  const Scalar t381 = t60 - t368;
+  const Scalar t377 = Scalar(196.47665072278912)*t97 + c2*t375 - s2*t376 - t100;
+  const Scalar t378 = Scalar(0.18311922470137482)*t374 + Scalar(52.41760775862069)*t93 + t40 - t94;
+  const Scalar t379 = t91 - t374;
+  const Scalar t380 = t84 - t371;
+  const Scalar t381 = t75 - t368;
   // Link 5, outward
-  const Scalar t382 = t95 - Scalar(0.18805002315886984)*c4;
-  const Scalar t383 = t87 - Scalar(0.18805002315886984)*s4;
-  const Scalar t384 = c5*t382 - Scalar(4.012042612320519)*s5 - t97;
+  const Scalar t382 = t106 - Scalar(0.18805002315886984)*c4;
+  const Scalar t383 = t102 - Scalar(0.18805002315886984)*s4;
+  const Scalar t384 = c5*t382 - Scalar(4.012042612320519)*s5 - t108;
   // Link 5, inward
-  const Scalar t385 = Scalar(0.484141024043852)*t383 + t104 - Scalar(0.062289772019434406)*t117
-      - Scalar(0.062289772019434406)*t118;
-  const Scalar t386 = Scalar(7.7724)*t384 + t120 - Scalar(6.054)*t99 - t121;
-  const Scalar t387 = c5*t385 - Scalar(0.6228977201943441)*t129;
+  const Scalar t385 = Scalar(0.484141024043852)*t383 + t115 - Scalar(0.062289772019434406)*t122
+      - Scalar(0.062289772019434406)*t123;
+  const Scalar t386 = Scalar(7.7724)*t384 + t126 - Scalar(6.054)*t110 - t125;
+  const Scalar t387 = c5*t385 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t388 = t89 - Scalar(1.3333333333333333)*t131 - Scalar(2.1405333333333334)*s5*t385;
-  const Scalar t389 = Scalar(5.1313628899835795)*t388 + t134;
+  const Scalar t388 = t104 - Scalar(1.3333333333333333)*t136 - Scalar(2.1405333333333334)*s5*t385;
+  const Scalar t389 = Scalar(5.1313628899835795)*t388 + t139;
   // Link 3, inward
-  const Scalar t390 = Scalar(1.942394418836427)*t134 + Scalar(7.325277189485487) + c4*t387
-      - Scalar(0.062289772019434406)*s4*t386;
-  const Scalar t391 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t387 + Scalar(2325.76925625)*t86
-      + c4*t386 - Scalar(31.1832)*t133;
+  const Scalar t390 = Scalar(117.6) + Scalar(16.054)*c4*t387 + Scalar(31.1832)*t139 - s4*t386;
+  const Scalar t391 = Scalar(1.4616)*t133 + Scalar(16.054)*s4*t387 + Scalar(2325.76925625)*t101
+      + c4*t386 - Scalar(31.1832)*t138;
   // Link 2, inward
-  const Scalar t392 = Scalar(0.9082066292723925)*t144 + c2 - Scalar(0.02674156060059174)*t143
+  const Scalar t392 = Scalar(0.9082066292723925)*t149 + c2 - Scalar(0.02674156060059174)*t148
       - Scalar(0.027505605189180073)*s2;
   const Scalar t393 = Scalar(0.0009997628760960353)*c3*t389 + Scalar(1)
-      - Scalar(0.010981248777261735)*s3*t390 - Scalar(0.02126589211321518)*t134
-      - Scalar(0.040528581869518104)*t140;
-  const Scalar t394 = Scalar(0.09104273078360534)*s3*t389 + Scalar(0.6503052198828952) + c3*t390
-      - Scalar(125.3451678709356)*t141;
+      - Scalar(0.0006840194828243263)*s3*t390 - Scalar(0.02126589211321518)*t139
+      - Scalar(0.040528581869518104)*t145;
+  const Scalar t394 = Scalar(1.4616)*s3*t389 + Scalar(10.44) + c3*t390 - Scalar(2012.291325)*t146;
   // Link 1, inward
-  const Scalar t395 = c2*t393 - Scalar(0.0002499407190240088)*t164
-      - Scalar(0.010981248777261735)*s2*t394 - Scalar(3.951179396225066)*t392 - t148;
-  const Scalar t396 = t141 - Scalar(0.00010749131683127175)*t391
-      - Scalar(0.0001626881080241298)*t142 - Scalar(0.25)*t160;
-  const Scalar t397 = Scalar(0.6607201850016517)*t391 + t139 - Scalar(0.16518004625041294)*t158;
-  const Scalar t398 = Scalar(3)*t388 + t132 + t156;
-  const Scalar t399 = Scalar(0.6607201850016517)*t386 + t124 - Scalar(0.16518004625041294)*t154;
+  const Scalar t395 = c2*t393 - Scalar(0.0002499407190240088)*t169
+      - Scalar(0.0006840194828243263)*s2*t394 - Scalar(3.951179396225066)*t392 - t153;
+  const Scalar t396 = t146 - Scalar(0.00010749131683127175)*t391
+      - Scalar(0.0001626881080241298)*t147 - Scalar(0.25)*t165;
+  const Scalar t397 = Scalar(0.6607201850016517)*t391 + t144 - Scalar(0.16518004625041294)*t163;
+  const Scalar t398 = Scalar(3)*t388 + t137 + t161;
+  const Scalar t399 = Scalar(0.6607201850016517)*t386 + t129 - Scalar(0.16518004625041294)*t159;
   // Link 5, outward
-  const Scalar t400 = t91 - s5;
-  const Scalar t401 = c5 + t93;
-  const Scalar t402 = t149;
+  const Scalar t400 = t18 - s5;
+  const Scalar t401 = c5 + t20;
+  const Scalar t402 = t154;
   const Scalar t403 = t400*t401;
   const Scalar t404 = s4 - t403;
-  const Scalar t405 = (t400*t400) + t101;
+  const Scalar t405 = (t400*t400) + t113;
   const Scalar t406 = c4*t401;
   const Scalar t407 = t406 - t402;
   // Link 6, outward
-  const Scalar t408 = t112 - s6*t400;
+  const Scalar t408 = t26 - s6*t400;
   const Scalar t409 = t401*t408;
-  const Scalar t410 = c6*t400 + t109;
+  const Scalar t410 = c6*t400 + t23;
   const Scalar t411 = t401*t410;
   // Link 6, inward
   const Scalar t412 = c6*t409 + s6*t411;
   const Scalar t413 = c6*t411 - s6*t409;
   // Link 5, inward
-  const Scalar t414 = Scalar(1.936564096175408)*t88 + t406 - Scalar(0.062289772019434406)*t412
+  const Scalar t414 = Scalar(1.936564096175408)*t103 + t406 - Scalar(0.062289772019434406)*t412
       - Scalar(0.3771022798056559)*t402;
-  const Scalar t415 = Scalar(0.1)*t195 + c4*t400;
+  const Scalar t415 = Scalar(0.1)*t32 + c4*t400;
   const Scalar t416 = Scalar(0.16518004625041294)*t413 + Scalar(2.6518004625041294)*s4
-      + Scalar(5.1353815659068385)*t98 - t403;
+      + Scalar(5.1353815659068385)*t109 - t403;
   const Scalar t417 = c5*t404 + s5*t405;
   const Scalar t418 = c5*t405 - s5*t404;
   // Link 4, inward
@@ -1210,17 +1221,17 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t420 = Scalar(0.21052631578947367)*t419 + c4 - Scalar(0.33797894736842105)*c5*t414;
   const Scalar t421 = Scalar(0.1862769230769231)*t416 + s4;
   const Scalar t422 = c5*t415;
-  const Scalar t423 = Scalar(1.6054)*s5*t414 + t422 - Scalar(0.75)*t90;
+  const Scalar t423 = Scalar(1.6054)*s5*t414 + t422 - Scalar(0.75)*t105;
   const Scalar t424 = c4*t417 + s4*t407;
   const Scalar t425 = c4*t407 - s4*t417;
   const Scalar t426 = t423 - Scalar(0.14616)*t425;
   // Link 3, inward
   const Scalar t427 = Scalar(1) - Scalar(0.11349753694581281)*t424;
   const Scalar t428 = Scalar(0.003341862043757506)*t418 + Scalar(1);
-  const Scalar t429 = Scalar(0.6564884210526316)*t425 + Scalar(2.4757894736842103)
-      - Scalar(0.6842105263157895)*s4*t421 - c4*t420;
+  const Scalar t429 = Scalar(3.7712614484722544) + t425 - Scalar(1.042227866286975)*s4*t421
+      - Scalar(1.523256112265579)*c4*t420;
   const Scalar t430 = Scalar(0.04497230769230769)*t418 + Scalar(0.9594830769230769)*t424
-      + Scalar(286.24852384615383)*t86 + c4*t421 - Scalar(1.4615384615384615)*s4*t420;
+      + Scalar(286.24852384615383)*t101 + c4*t421 - Scalar(1.4615384615384615)*s4*t420;
   const Scalar t431 = c3*t427 - Scalar(33.962364532019706)*s3*t428;
   const Scalar t432 = Scalar(0.029444357416787054)*s3*t427 + c3*t428;
   // Link 2, inward
@@ -1229,53 +1240,52 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t435 = Scalar(0.22705165731809812)*t434 + c2 - Scalar(0.006685390150147935)*t433
       - Scalar(0.027505605189180073)*s2;
   const Scalar t436 = Scalar(1) - Scalar(0.001710048707060816)*c3*t426
-      - Scalar(0.005316473028303795)*t425 - Scalar(0.008122731358538875)*s3*t429
+      - Scalar(0.005316473028303795)*t425 - Scalar(0.0053324790842018835)*s3*t429
       - Scalar(0.010132145467379526)*t431;
-  const Scalar t437 = Scalar(0.8791578947368421) + c3*t429 - Scalar(0.21052631578947367)*s3*t426
-      - Scalar(42.36402789473684)*t432;
+  const Scalar t437 = Scalar(3.11832)*c3*t429 + Scalar(4.176) - Scalar(201.2291325)*t432 - s3*t426;
   // Link 1, inward
-  const Scalar t438 = c2*t436 - Scalar(0.00017100487070608158)*t194
-      - Scalar(0.008122731358538875)*s2*t437 - Scalar(3.951179396225066)*t435 - t148;
-  const Scalar t439 = Scalar(0.16518004625041294)*t190 + Scalar(5.368351503138421)*t430 + t142
+  const Scalar t438 = c2*t436 - Scalar(0.00017100487070608158)*t195
+      - Scalar(0.001710048707060816)*s2*t437 - Scalar(3.951179396225066)*t435 - t153;
+  const Scalar t439 = Scalar(0.16518004625041294)*t191 + Scalar(5.368351503138421)*t430 + t147
       - Scalar(1536.682693260654)*t432;
-  const Scalar t440 = Scalar(0.16518004625041294)*t187 + Scalar(5.368351503138421)*t430 + t139;
-  const Scalar t441 = t132 - Scalar(0.1)*t182 - t423;
-  const Scalar t442 = Scalar(0.16518004625041294)*t176 + t124 + t416;
+  const Scalar t440 = Scalar(0.16518004625041294)*t188 + Scalar(5.368351503138421)*t430 + t144;
+  const Scalar t441 = t137 - Scalar(0.1)*t183 - t423;
+  const Scalar t442 = Scalar(0.16518004625041294)*t177 + t129 + t416;
   // Link 5, outward
   const Scalar t443 = Scalar(1) + c4;
-  const Scalar t444 = (t443*t443) + t102;
-  const Scalar t445 = t443*t94;
-  const Scalar t446 = t445 + t94;
+  const Scalar t444 = (t443*t443) + t112;
+  const Scalar t445 = t21*t443;
+  const Scalar t446 = t21 + t445;
   // Link 6, outward
-  const Scalar t447 = c6*t443 - t113;
-  const Scalar t448 = t447*t94;
-  const Scalar t449 = s6*t443 + t110;
-  const Scalar t450 = t449*t94;
+  const Scalar t447 = c6*t443 - t25;
+  const Scalar t448 = t21*t447;
+  const Scalar t449 = s6*t443 + t22;
+  const Scalar t450 = t21*t449;
   // Link 6, inward
   const Scalar t451 = c6*t448 + s6*t450;
   const Scalar t452 = c6*t450 - s6*t448;
   // Link 5, inward
-  const Scalar t453 = Scalar(0.19472749729813185)*t94 + Scalar(0.5163784673974576)*t445 + t88
-      - Scalar(0.03216509700993258)*t451;
-  const Scalar t454 = Scalar(10)*t443*t92 + t92;
-  const Scalar t455 = t108 - Scalar(0.16518004625041294)*t452;
-  const Scalar t456 = t125 - s5*t444;
-  const Scalar t457 = c5*t444 + t127;
+  const Scalar t453 = Scalar(2.6518004625041294)*t445 + Scalar(5.1353815659068385)*t103 + t21
+      - Scalar(0.16518004625041294)*t451;
+  const Scalar t454 = Scalar(10)*t19*t443 + t19;
+  const Scalar t455 = t119 - Scalar(0.16518004625041294)*t452;
+  const Scalar t456 = t130 - s5*t444;
+  const Scalar t457 = c5*t444 + t132;
   const Scalar t458 = s5*t454;
-  const Scalar t459 = c5*t453 - Scalar(0.03216509700993258)*t458;
+  const Scalar t459 = c5*t453 - Scalar(0.16518004625041294)*t458;
   // Link 4, inward
   const Scalar t460 = c5*t454;
-  const Scalar t461 = Scalar(31.0896)*s5*t453 + t460 - Scalar(7.5)*t90;
+  const Scalar t461 = Scalar(6.054)*s5*t453 + t460 - Scalar(7.5)*t105;
   const Scalar t462 = c4*t456 - s4*t446;
   const Scalar t463 = c4*t446 + s4*t456;
   const Scalar t464 = t461 - Scalar(1.4616)*t463;
   // Link 3, inward
   const Scalar t465 = Scalar(0.11349753694581281)*t462 + Scalar(1);
   const Scalar t466 = Scalar(0.003341862043757506)*t457 + Scalar(1);
-  const Scalar t467 = Scalar(0.19472749729813185)*s4*t455 + Scalar(1.0030106530801297)*t463
-      + Scalar(3.7826154083680716) + c4*t459;
+  const Scalar t467 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t463 + c4*t459
+      + s4*t455;
   const Scalar t468 = Scalar(5.150842418235877)*t462 + c4*t455 - Scalar(0.24142715559960357)*t457
-      - Scalar(1536.682693260654)*t86 - Scalar(5.1353815659068385)*s4*t459;
+      - Scalar(1536.682693260654)*t101 - s4*t459;
   const Scalar t469 = c3*t465 - Scalar(33.962364532019706)*s3*t466;
   const Scalar t470 = Scalar(0.029444357416787054)*s3*t465 + c3*t466;
   // Link 2, inward
@@ -1283,84 +1293,85 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t472 = s2*t470;
   const Scalar t473 = Scalar(0.22705165731809812)*t472 + c2 - Scalar(0.006685390150147935)*t471
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t474 = Scalar(188.09462489063867) - Scalar(0.03216509700993258)*c3*t464
-      - Scalar(1.9058021010241366)*t469 - s3*t467 - t463;
-  const Scalar t475 = Scalar(1.3432144511347845) + c3*t467 - Scalar(0.03216509700993258)*s3*t464
-      - Scalar(64.72554568087078)*t470;
+  const Scalar t474 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t464
+      - Scalar(0.001035263487254618)*s3*t467 - Scalar(0.005316473028303795)*t463
+      - Scalar(0.010132145467379526)*t469;
+  const Scalar t475 = Scalar(41.76) + Scalar(6.054)*c3*t467 - Scalar(2012.291325)*t470 - s3*t464;
   // Link 1, inward
-  const Scalar t476 = Scalar(0.04701250578971746)*t205 + c2*t474 - Scalar(188.09462489063867)*t148
-      - Scalar(743.1956064085739)*t473 - s2*t475;
-  const Scalar t477 = t142 - Scalar(1536.682693260654)*t470 - Scalar(5.1353815659068385)*t199
+  const Scalar t476 = Scalar(0.0002499407190240088)*t205 + c2*t474
+      - Scalar(0.00017100487070608158)*s2*t475 - Scalar(3.951179396225066)*t473 - t153;
+  const Scalar t477 = t147 - Scalar(1536.682693260654)*t470 - Scalar(5.1353815659068385)*t199
       - t468;
-  const Scalar t478 = t139 - Scalar(0.24142715559960357)*t196 - t468;
-  const Scalar t479 = t132 - Scalar(0.1)*t461;
-  const Scalar t480 = t124 - t455;
+  const Scalar t478 = t144 - Scalar(0.24142715559960357)*t196 - t468;
+  const Scalar t479 = t137 - Scalar(0.1)*t461;
+  const Scalar t480 = t129 - t455;
   // Link 6, outward
-  const Scalar t481 = Scalar(1) + t94;
-  const Scalar t482 = t114*t481;
-  const Scalar t483 = t111*t481;
+  const Scalar t481 = Scalar(1) + t21;
+  const Scalar t482 = t27*t481;
+  const Scalar t483 = t24*t481;
   // Link 6, inward
   const Scalar t484 = c6*t482 + s6*t483;
   const Scalar t485 = c6*t483 - s6*t482;
   // Link 5, inward
-  const Scalar t486 = t106 - Scalar(0.062289772019434406)*t484;
-  const Scalar t487 = t108 - Scalar(0.16518004625041294)*t485;
-  const Scalar t488 = c5*t486 - Scalar(0.6228977201943441)*t129;
+  const Scalar t486 = t117 - Scalar(0.062289772019434406)*t484;
+  const Scalar t487 = t119 - Scalar(0.16518004625041294)*t485;
+  const Scalar t488 = c5*t486 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t489 = Scalar(1.6054)*s5*t486 + t131 - Scalar(0.75)*t90;
-  const Scalar t490 = t134 - Scalar(6.841817186644773)*t489;
+  const Scalar t489 = Scalar(1.6054)*s5*t486 + t136 - Scalar(0.75)*t105;
+  const Scalar t490 = t139 - Scalar(6.841817186644773)*t489;
   // Link 3, inward
-  const Scalar t491 = Scalar(0.3771022798056559)*s4*t487 + Scalar(1.942394418836427)*t134
-      + Scalar(7.325277189485487) + c4*t488;
-  const Scalar t492 = Scalar(5.150842418235877)*t133 + c4*t487 - Scalar(0.24142715559960357)*t128
-      - Scalar(1536.682693260654)*t86 - Scalar(2.6518004625041294)*s4*t488;
+  const Scalar t491 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t488
+      + Scalar(5.150842418235877)*t139 + s4*t487;
+  const Scalar t492 = Scalar(5.150842418235877)*t138 + c4*t487 - Scalar(0.24142715559960357)*t133
+      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t488;
   // Link 2, inward
   const Scalar t493 = Scalar(0.0002499407190240088)*c3*t490 + Scalar(1)
-      - Scalar(0.0027453121943154337)*s3*t491 - Scalar(0.005316473028303795)*t134
-      - Scalar(0.010132145467379526)*t140;
-  const Scalar t494 = Scalar(0.09104273078360534)*s3*t490 + Scalar(2.601220879531581) + c3*t491
-      - Scalar(125.3451678709356)*t141;
+      - Scalar(0.001035263487254618)*s3*t491 - Scalar(0.005316473028303795)*t139
+      - Scalar(0.010132145467379526)*t145;
+  const Scalar t494 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t491 + s3*t490
+      - Scalar(1376.7729371921182)*t146;
   // Link 1, inward
-  const Scalar t495 = c2*t493 - Scalar(0.0027453121943154337)*s2*t494
-      - Scalar(3.951179396225066)*t145 - t148;
-  const Scalar t496 = Scalar(1536.682693260654)*t141 + t492 - t142;
-  const Scalar t497 = t139 - t492;
-  const Scalar t498 = t132 - t489;
-  const Scalar t499 = t124 - t487;
+  const Scalar t495 = c2*t493 - Scalar(0.0002499407190240088)*s2*t494
+      - Scalar(3.951179396225066)*t150 - t153;
+  const Scalar t496 = Scalar(1536.682693260654)*t146 + t492 - t147;
+  const Scalar t497 = t144 - t492;
+  const Scalar t498 = t137 - t489;
+  const Scalar t499 = t129 - t487;
   // Link 5, inward
   const Scalar t500 = t406 - Scalar(0.062289772019434406)*t412 - Scalar(0.09104273078360534)*s4
       - Scalar(0.3771022798056559)*t402;
-  const Scalar t501 = Scalar(16.054)*s4 + t413 - Scalar(1.4616)*t150 - Scalar(6.054)*t403;
+  const Scalar t501 = Scalar(16.054)*s4 + t413 - Scalar(1.4616)*t155 - Scalar(6.054)*t403;
   // Link 4, inward
   const Scalar t502 = Scalar(0.21052631578947367)*t419 + c4 - Scalar(0.33797894736842105)*c5*t500;
   const Scalar t503 = Scalar(0.03076923076923077)*t501 + s4;
-  const Scalar t504 = Scalar(1.6054)*s5*t500 + t422 - Scalar(0.75)*t90;
+  const Scalar t504 = Scalar(1.6054)*s5*t500 + t422 - Scalar(0.75)*t105;
   const Scalar t505 = t425 - Scalar(6.841817186644773)*t504;
   const Scalar t506 = Scalar(0.04497230769230769)*t418 + Scalar(0.9594830769230769)*t424 + c4*t503
       - Scalar(1.4615384615384615)*s4*t502;
   // Link 3, inward
-  const Scalar t507 = Scalar(0.6564884210526316)*t425 + Scalar(2.4757894736842103)
-      - Scalar(0.6842105263157895)*s4*t503 - c4*t502;
+  const Scalar t507 = Scalar(3.7712614484722544) + t425 - Scalar(1.042227866286975)*s4*t503
+      - Scalar(1.523256112265579)*c4*t502;
   // Link 2, inward
   const Scalar t508 = t433 - Scalar(33.962364532019706)*t434;
-  const Scalar t509 = c3*t505 - Scalar(21.27093596059113)*t425 - Scalar(32.49863163656267)*s3*t507
+  const Scalar t509 = c3*t505 - Scalar(21.27093596059113)*t425 - Scalar(21.334975369458128)*s3*t507
       - Scalar(40.53819444444444)*t431;
-  const Scalar t510 = Scalar(32.49863163656267)*c3*t507 + s3*t505 - Scalar(1376.7729371921182)*t432;
+  const Scalar t510 = Scalar(21.334975369458128)*c3*t507 + s3*t505
+      - Scalar(1376.7729371921182)*t432;
   // Link 1, inward
-  const Scalar t511 = Scalar(105.68576388888889)*t508 + c2*t509 - Scalar(0.6841817186644773)*t194
-      - s2*t510 - t164;
-  const Scalar t512 = Scalar(0.00010749131683127175)*t190 + Scalar(0.003493467797016332)*t506 + t160
+  const Scalar t511 = Scalar(105.68576388888889)*t508 + c2*t509 - Scalar(0.6841817186644773)*t195
+      - s2*t510 - t169;
+  const Scalar t512 = Scalar(0.00010749131683127175)*t191 + Scalar(0.003493467797016332)*t506 + t165
       - t432;
-  const Scalar t513 = t158 - Scalar(32.5)*t506 - t187;
-  const Scalar t514 = t156 - Scalar(0.1)*t182 - t504;
-  const Scalar t515 = t154 - t176 - t501;
+  const Scalar t513 = t163 - Scalar(32.5)*t506 - t188;
+  const Scalar t514 = t161 - Scalar(0.1)*t183 - t504;
+  const Scalar t515 = t159 - t177 - t501;
   // Link 5, inward
   const Scalar t516 = Scalar(0.6841817186644773)*t451 + s4 - Scalar(10.983853311439518)*t445
-      - Scalar(4.142036124794745)*t94;
-  const Scalar t517 = Scalar(6.054)*t152 - t452;
+      - Scalar(4.142036124794745)*t21;
+  const Scalar t517 = Scalar(6.054)*t157 - t452;
   const Scalar t518 = Scalar(0.6841817186644773)*t458 + c5*t516;
   // Link 4, inward
-  const Scalar t519 = Scalar(0.6841817186644773)*t460 - Scalar(5.1313628899835795)*t90 - s5*t516;
+  const Scalar t519 = Scalar(0.6841817186644773)*t460 - Scalar(5.1313628899835795)*t105 - s5*t516;
   const Scalar t520 = t463 - t519;
   const Scalar t521 = Scalar(0.6841817186644773)*c4*t517 + Scalar(21.334975369458128)*t462 + s4*t518
       - t457;
@@ -1373,53 +1384,52 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       - s3*t522;
   const Scalar t525 = c3*t522 + s3*t520 - Scalar(1376.7729371921182)*t470;
   // Link 1, inward
-  const Scalar t526 = Scalar(105.68576388888889)*t523 + c2*t524 + t205 - s2*t525 - t164;
-  const Scalar t527 = t160 - Scalar(0.0001571093086805868)*t521 - Scalar(0.003341862043757506)*t199
+  const Scalar t526 = Scalar(105.68576388888889)*t523 + c2*t524 + t205 - s2*t525 - t169;
+  const Scalar t527 = t165 - Scalar(0.0001571093086805868)*t521 - Scalar(0.003341862043757506)*t199
       - t470;
-  const Scalar t528 = Scalar(0.6841817186644773)*t158 + t196 + t521;
-  const Scalar t529 = t156 - Scalar(0.14616)*t519;
-  const Scalar t530 = t154 + t517;
+  const Scalar t528 = Scalar(0.6841817186644773)*t163 + t196 + t521;
+  const Scalar t529 = t161 - Scalar(0.14616)*t519;
+  const Scalar t530 = t159 + t517;
   // Link 5, inward
-  const Scalar t531 = t151 - Scalar(0.062289772019434406)*t484;
-  const Scalar t532 = t152 - Scalar(0.16518004625041294)*t485;
-  const Scalar t533 = c5*t531 - Scalar(0.6228977201943441)*t129;
+  const Scalar t531 = t156 - Scalar(0.062289772019434406)*t484;
+  const Scalar t532 = t157 - Scalar(0.16518004625041294)*t485;
+  const Scalar t533 = c5*t531 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t534 = Scalar(1.6054)*s5*t531 + t131 - Scalar(0.75)*t90;
-  const Scalar t535 = t134 - Scalar(6.841817186644773)*t534;
-  const Scalar t536 = Scalar(5.150842418235877)*t133 + c4*t532 - Scalar(0.24142715559960357)*t128
+  const Scalar t534 = Scalar(1.6054)*s5*t531 + t136 - Scalar(0.75)*t105;
+  const Scalar t535 = t139 - Scalar(6.841817186644773)*t534;
+  const Scalar t536 = Scalar(5.150842418235877)*t138 + c4*t532 - Scalar(0.24142715559960357)*t133
       - Scalar(2.6518004625041294)*s4*t533;
   // Link 3, inward
-  const Scalar t537 = Scalar(0.3771022798056559)*s4*t532 + Scalar(1.942394418836427)*t134
-      + Scalar(7.325277189485487) + c4*t533;
+  const Scalar t537 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t533
+      + Scalar(5.150842418235877)*t139 + s4*t532;
   // Link 2, inward
-  const Scalar t538 = c3*t535 - Scalar(10.983853311439518)*s3*t537 - Scalar(21.27093596059113)*t134
-      - Scalar(40.53819444444444)*t140;
-  const Scalar t539 = Scalar(10.983853311439518)*c3*t537 + s3*t535
-      - Scalar(1376.7729371921182)*t141;
+  const Scalar t538 = c3*t535 - Scalar(21.27093596059113)*t139 - Scalar(4.142036124794745)*s3*t537
+      - Scalar(40.53819444444444)*t145;
+  const Scalar t539 = Scalar(4.142036124794745)*c3*t537 + s3*t535 - Scalar(1376.7729371921182)*t146;
   // Link 1, inward
-  const Scalar t540 = Scalar(105.68576388888889)*t161 + c2*t538 - s2*t539 - t164;
-  const Scalar t541 = Scalar(0.0006507524320965191)*t536 + t141 - t160;
-  const Scalar t542 = Scalar(6.054)*t536 + t158;
-  const Scalar t543 = t156 - t534;
-  const Scalar t544 = Scalar(6.054)*t532 + t154;
+  const Scalar t540 = Scalar(105.68576388888889)*t166 + c2*t538 - s2*t539 - t169;
+  const Scalar t541 = Scalar(0.0006507524320965191)*t536 + t146 - t165;
+  const Scalar t542 = Scalar(6.054)*t536 + t163;
+  const Scalar t543 = t161 - t534;
+  const Scalar t544 = Scalar(6.054)*t532 + t159;
   // Link 5, outward
-  const Scalar t545 = Scalar(1) + t167;
+  const Scalar t545 = Scalar(1) + t172;
   // Link 6, outward
-  const Scalar t546 = c6 + t171;
+  const Scalar t546 = c6 + t30;
   const Scalar t547 = c5*t546;
-  const Scalar t548 = t169 - s6;
+  const Scalar t548 = t28 - s6;
   const Scalar t549 = c5*t548;
   // Link 5, inward
   const Scalar t550 = Scalar(0.04523249502442555)*s6*t549 + c5
       - Scalar(0.04523249502442555)*c6*t547;
-  const Scalar t551 = c6*t549 + s6*t547 - Scalar(6.054)*t166;
-  const Scalar t552 = s5*t545 + t177;
-  const Scalar t553 = c5*t545 - t179;
-  const Scalar t554 = Scalar(0.497557445268681)*t167 + c5*t550;
-  const Scalar t555 = t165 - Scalar(2.009818181818182)*s5*t550;
+  const Scalar t551 = c6*t549 + s6*t547 - Scalar(6.054)*t171;
+  const Scalar t552 = s5*t545 + t178;
+  const Scalar t553 = c5*t545 - t180;
+  const Scalar t554 = Scalar(0.497557445268681)*t172 + c5*t550;
+  const Scalar t555 = t170 - Scalar(2.009818181818182)*s5*t550;
   // Link 4, inward
-  const Scalar t556 = Scalar(2)*t91 + c4*t552;
-  const Scalar t557 = t149 - Scalar(0.5)*s4*t552;
+  const Scalar t556 = Scalar(2)*t18 + c4*t552;
+  const Scalar t557 = t154 - Scalar(0.5)*s4*t552;
   const Scalar t558 = Scalar(0.04523249502442555)*s4*t551 + Scalar(2.8209878776913335)*t557
       + c4*t554;
   const Scalar t559 = Scalar(0.26574545454545456)*t557 + t555;
@@ -1433,94 +1443,94 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       - Scalar(5.652654545454546)*t557;
   const Scalar t565 = Scalar(2.009818181818182)*c3*t558 + s3*t559 - Scalar(0.6113454545454545)*t562;
   // Link 1, inward
-  const Scalar t566 = Scalar(0.13287272727272728)*t205 + c2*t564 - Scalar(0.09090909090909091)*t194
+  const Scalar t566 = Scalar(0.13287272727272728)*t205 + c2*t564 - Scalar(0.09090909090909091)*t195
       - Scalar(1.5938181818181818)*t563 - s2*t565;
-  const Scalar t567 = t190 - Scalar(31.0896)*t199 - Scalar(31.0896)*t562 - t560;
-  const Scalar t568 = t187 - Scalar(1.4616)*t196 - t560;
-  const Scalar t569 = t182 - Scalar(11)*t555;
-  const Scalar t570 = t176 - t551;
+  const Scalar t567 = t191 - Scalar(31.0896)*t199 - Scalar(31.0896)*t562 - t560;
+  const Scalar t568 = t188 - Scalar(1.4616)*t196 - t560;
+  const Scalar t569 = t183 - Scalar(11)*t555;
+  const Scalar t570 = t177 - t551;
   // Link 6, outward
   const Scalar t571 = Scalar(1) + c5;
-  const Scalar t572 = t172*t571;
-  const Scalar t573 = t170*t571;
+  const Scalar t572 = t31*t571;
+  const Scalar t573 = t29*t571;
   // Link 6, inward
   const Scalar t574 = c6*t572 - s6*t573;
   // Link 5, inward
-  const Scalar t575 = c6*t573 + s6*t572 - Scalar(6.054)*t166;
+  const Scalar t575 = c6*t573 + s6*t572 - Scalar(6.054)*t171;
   const Scalar t576 = c5*t574;
   const Scalar t577 = s5*t574;
   // Link 4, inward
-  const Scalar t578 = Scalar(31.1832)*t184 + c4*t576 - s4*t575;
-  const Scalar t579 = t184 - Scalar(0.6841817186644773)*t577;
-  const Scalar t580 = c4*t575 + s4*t576 - Scalar(1.4616)*t180 - Scalar(31.1832)*t183;
+  const Scalar t578 = Scalar(31.1832)*t185 + c4*t576 - s4*t575;
+  const Scalar t579 = t185 - Scalar(0.6841817186644773)*t577;
+  const Scalar t580 = c4*t575 + s4*t576 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
   // Link 2, inward
-  const Scalar t581 = c3*t579 - Scalar(0.6841817186644773)*s3*t578 - Scalar(21.27093596059113)*t184
-      - Scalar(4.600985221674877)*t188;
-  const Scalar t582 = Scalar(0.6841817186644773)*c3*t578 + Scalar(4.600985221674877)*t189 + s3*t579;
+  const Scalar t581 = c3*t579 - Scalar(0.6841817186644773)*s3*t578 - Scalar(21.27093596059113)*t185
+      - Scalar(4.600985221674877)*t189;
+  const Scalar t582 = Scalar(0.6841817186644773)*c3*t578 + Scalar(4.600985221674877)*t190 + s3*t579;
   // Link 1, inward
-  const Scalar t583 = Scalar(0.6841817186644773)*t194 + Scalar(11.995073891625616)*t191 + c2*t581
+  const Scalar t583 = Scalar(0.6841817186644773)*t195 + Scalar(11.995073891625616)*t192 + c2*t581
       - s2*t582;
-  const Scalar t584 = Scalar(31.0896)*t189 + t580 - t190;
-  const Scalar t585 = t187 - t580;
-  const Scalar t586 = t182 - t577;
-  const Scalar t587 = t176 - t575;
+  const Scalar t584 = Scalar(31.0896)*t190 + t580 - t191;
+  const Scalar t585 = t188 - t580;
+  const Scalar t586 = t183 - t577;
+  const Scalar t587 = t177 - t575;
   // Link 6, inward
   const Scalar t588 = (c6*c6) + (s6*s6);
   // Link 5, inward
   const Scalar t589 = c5*t588;
   const Scalar t590 = s5*t588;
   // Link 4, inward
-  const Scalar t591 = Scalar(31.1832)*t94 + c4*t589;
-  const Scalar t592 = t94 - Scalar(0.6841817186644773)*t590;
-  const Scalar t593 = Scalar(21.334975369458128)*t195 + c5 - Scalar(0.6841817186644773)*s4*t589;
+  const Scalar t591 = Scalar(31.1832)*t21 + c4*t589;
+  const Scalar t592 = t21 - Scalar(0.6841817186644773)*t590;
+  const Scalar t593 = Scalar(21.334975369458128)*t32 + c5 - Scalar(0.6841817186644773)*s4*t589;
   // Link 2, inward
-  const Scalar t594 = c3*t592 - Scalar(0.6841817186644773)*s3*t591 - Scalar(21.27093596059113)*t94
+  const Scalar t594 = c3*t592 - Scalar(0.6841817186644773)*s3*t591 - Scalar(21.27093596059113)*t21
       - Scalar(4.600985221674877)*t197;
   const Scalar t595 = Scalar(0.6841817186644773)*c3*t591 + Scalar(4.600985221674877)*t198 + s3*t592;
   // Link 1, inward
   const Scalar t596 = Scalar(11.995073891625616)*t200 + c2*t594 - s2*t595 - t205;
   const Scalar t597 = t198 + t199 - Scalar(0.04701250578971746)*t593;
   const Scalar t598 = t196 - t593;
-  const Scalar t599 = qd[0]*t237 - qd[3]*t195 - qd[4]*t92;
+  const Scalar t599 = qd[0]*t237 - qd[3]*t32 - qd[4]*t19;
   const Scalar t600 = qd[1] + qd[2];
   C[0] = Scalar(0.002352)*qd[3]*t326 + Scalar(0.002352)*qd[4]*t359 + Scalar(0.002352)*qd[5]*t377
-      + Scalar(0.004704)*qd[0]*t85 - Scalar(0.0067651125)*qd[2]*t287
+      + Scalar(0.004704)*qd[0]*t100 - Scalar(0.0067651125)*qd[2]*t287
       - Scalar(0.5790688155)*qd[1]*t265;
-  C[1] = -Scalar(0.000621792)*qd[4]*t476 - Scalar(0.116955733)*qd[2]*t395
-      - Scalar(0.116955733)*qd[3]*t438 - Scalar(0.116955733)*qd[5]*t495
-      - Scalar(0.233911466)*qd[1]*t148 - Scalar(0.5790688155)*qd[0]*t265;
+  C[1] = -Scalar(0.116955733)*qd[2]*t395 - Scalar(0.116955733)*qd[3]*t438
+      - Scalar(0.116955733)*qd[4]*t476 - Scalar(0.116955733)*qd[5]*t495
+      - Scalar(0.233911466)*qd[1]*t153 - Scalar(0.5790688155)*qd[0]*t265;
   C[2] = -Scalar(0.0067651125)*qd[0]*t287 - Scalar(0.116955733)*qd[1]*t395
       - Scalar(2.9232e-05)*qd[3]*t511 - Scalar(2.9232e-05)*qd[4]*t526
-      - Scalar(2.9232e-05)*qd[5]*t540 - Scalar(5.8464e-05)*qd[2]*t164;
+      - Scalar(2.9232e-05)*qd[5]*t540 - Scalar(5.8464e-05)*qd[2]*t169;
   C[3] = Scalar(0.002352)*qd[0]*t326 + Scalar(2.9232e-05)*qd[5]*t583 - Scalar(0.00022)*qd[4]*t566
-      - Scalar(0.116955733)*qd[1]*t438 - Scalar(2.9232e-05)*qd[2]*t511 - Scalar(4e-05)*qd[3]*t194;
+      - Scalar(0.116955733)*qd[1]*t438 - Scalar(2.9232e-05)*qd[2]*t511 - Scalar(4e-05)*qd[3]*t195;
   C[4] = Scalar(0.002352)*qd[0]*t359 + Scalar(2.9232e-05)*qd[5]*t596 + Scalar(5.8464e-05)*qd[4]*t205
-      - Scalar(0.00022)*qd[3]*t566 - Scalar(0.000621792)*qd[1]*t476 - Scalar(2.9232e-05)*qd[2]*t526;
+      - Scalar(0.00022)*qd[3]*t566 - Scalar(0.116955733)*qd[1]*t476 - Scalar(2.9232e-05)*qd[2]*t526;
   C[5] = Scalar(0.002352)*qd[0]*t377 + Scalar(2.9232e-05)*qd[3]*t583 + Scalar(2.9232e-05)*qd[4]*t596
       - Scalar(0.116955733)*qd[1]*t495 - Scalar(2.9232e-05)*qd[2]*t540;
   C[6] = Scalar(0.0035496)*qd[2]*t288 + Scalar(0.0035496)*qd[3]*t327 + Scalar(0.0035496)*qd[4]*t360
-      + Scalar(0.0035496)*qd[5]*t378 + Scalar(0.0070992)*qd[0]*t79 - Scalar(0.116955733)*qd[1]*t266;
-  C[7] = Scalar(0.00012108)*qd[5]*t496 + Scalar(0.00024216)*qd[1]*t142
+      + Scalar(0.0035496)*qd[5]*t378 + Scalar(0.0070992)*qd[0]*t94 - Scalar(0.116955733)*qd[1]*t266;
+  C[7] = Scalar(0.00012108)*qd[5]*t496 + Scalar(0.00024216)*qd[1]*t147
       + Scalar(0.744246162)*qd[2]*t396 - Scalar(0.00012108)*qd[3]*t439
       - Scalar(0.00012108)*qd[4]*t477 - Scalar(0.116955733)*qd[0]*t266;
   C[8] = Scalar(0.0035496)*qd[0]*t288 + Scalar(0.1860615405)*qd[5]*t541
-      + Scalar(0.372123081)*qd[2]*t160 + Scalar(0.744246162)*qd[1]*t396
+      + Scalar(0.372123081)*qd[2]*t165 + Scalar(0.744246162)*qd[1]*t396
       - Scalar(0.1860615405)*qd[3]*t512 - Scalar(0.1860615405)*qd[4]*t527;
-  C[9] = Scalar(0.0035496)*qd[0]*t327 + Scalar(2e-05)*qd[5]*t584 + Scalar(4e-05)*qd[3]*t190
+  C[9] = Scalar(0.0035496)*qd[0]*t327 + Scalar(2e-05)*qd[5]*t584 + Scalar(4e-05)*qd[3]*t191
       - Scalar(0.00012108)*qd[1]*t439 - Scalar(0.1860615405)*qd[2]*t512 - Scalar(2e-05)*qd[4]*t567;
   C[10] = Scalar(0.000621792)*qd[5]*t597 + Scalar(0.0035496)*qd[0]*t360
       - Scalar(0.00012108)*qd[1]*t477 - Scalar(0.001243584)*qd[4]*t199
       - Scalar(0.1860615405)*qd[2]*t527 - Scalar(2e-05)*qd[3]*t567;
   C[11] = Scalar(0.00012108)*qd[1]*t496 + Scalar(0.000621792)*qd[4]*t597
       + Scalar(0.0035496)*qd[0]*t378 + Scalar(0.1860615405)*qd[2]*t541 + Scalar(2e-05)*qd[3]*t584;
-  C[12] = Scalar(0.0013)*qd[0]*t76 - Scalar(0.00065)*qd[1]*t267 - Scalar(0.00065)*qd[2]*t289
+  C[12] = Scalar(0.0013)*qd[0]*t91 - Scalar(0.00065)*qd[1]*t267 - Scalar(0.00065)*qd[2]*t289
       - Scalar(0.00065)*qd[3]*t328 - Scalar(0.00065)*qd[4]*t361 - Scalar(0.00065)*qd[5]*t379;
-  C[13] = Scalar(0.00024216)*qd[1]*t139 - Scalar(0.00012108)*qd[2]*t397
+  C[13] = Scalar(0.00024216)*qd[1]*t144 - Scalar(0.00012108)*qd[2]*t397
       - Scalar(0.00012108)*qd[3]*t440 - Scalar(0.00012108)*qd[4]*t478
       - Scalar(0.00012108)*qd[5]*t497 - Scalar(0.00065)*qd[0]*t267;
   C[14] = Scalar(2.9232e-05)*qd[4]*t528 + Scalar(2e-05)*qd[3]*t513 + Scalar(2e-05)*qd[5]*t542
-      - Scalar(0.00012108)*qd[1]*t397 - Scalar(0.00065)*qd[0]*t289 - Scalar(4e-05)*qd[2]*t158;
-  C[15] = Scalar(2e-05)*qd[2]*t513 + Scalar(4e-05)*qd[3]*t187 - Scalar(0.00012108)*qd[1]*t440
+      - Scalar(0.00012108)*qd[1]*t397 - Scalar(0.00065)*qd[0]*t289 - Scalar(4e-05)*qd[2]*t163;
+  C[15] = Scalar(2e-05)*qd[2]*t513 + Scalar(4e-05)*qd[3]*t188 - Scalar(0.00012108)*qd[1]*t440
       - Scalar(0.00065)*qd[0]*t328 - Scalar(2e-05)*qd[4]*t568 - Scalar(2e-05)*qd[5]*t585;
   C[16] = Scalar(2.9232e-05)*qd[2]*t528 + Scalar(2.9232e-05)*qd[5]*t598
       - Scalar(0.00012108)*qd[1]*t478 - Scalar(0.00065)*qd[0]*t361 - Scalar(2e-05)*qd[3]*t568
@@ -1528,35 +1538,35 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   C[17] = Scalar(2.9232e-05)*qd[4]*t598 + Scalar(2e-05)*qd[2]*t542 - Scalar(0.00012108)*qd[1]*t497
       - Scalar(0.00065)*qd[0]*t379 - Scalar(2e-05)*qd[3]*t585;
   C[18] = Scalar(0.0002)*qd[1]*t268 + Scalar(0.0002)*qd[2]*t290 + Scalar(0.0002)*qd[3]*t329
-      + Scalar(0.0002)*qd[4]*t362 + Scalar(0.0002)*qd[5]*t380 - Scalar(0.0004)*qd[0]*t69;
-  C[19] = Scalar(0.0002)*qd[0]*t268 + Scalar(0.0004)*qd[1]*t132 - Scalar(0.0002)*qd[2]*t398
+      + Scalar(0.0002)*qd[4]*t362 + Scalar(0.0002)*qd[5]*t380 - Scalar(0.0004)*qd[0]*t84;
+  C[19] = Scalar(0.0002)*qd[0]*t268 + Scalar(0.0004)*qd[1]*t137 - Scalar(0.0002)*qd[2]*t398
       - Scalar(0.0002)*qd[3]*t441 - Scalar(0.0002)*qd[4]*t479 - Scalar(0.0002)*qd[5]*t498;
-  C[20] = Scalar(0.0002)*qd[0]*t290 + Scalar(0.0004)*qd[2]*t156 - Scalar(0.0002)*qd[1]*t398
+  C[20] = Scalar(0.0002)*qd[0]*t290 + Scalar(0.0004)*qd[2]*t161 - Scalar(0.0002)*qd[1]*t398
       - Scalar(0.0002)*qd[3]*t514 - Scalar(0.0002)*qd[4]*t529 - Scalar(0.0002)*qd[5]*t543;
   C[21] = Scalar(0.0002)*qd[0]*t329 + Scalar(2e-05)*qd[4]*t569 + Scalar(2e-05)*qd[5]*t586
-      - Scalar(0.0002)*qd[1]*t441 - Scalar(0.0002)*qd[2]*t514 - Scalar(4e-05)*qd[3]*t182;
+      - Scalar(0.0002)*qd[1]*t441 - Scalar(0.0002)*qd[2]*t514 - Scalar(4e-05)*qd[3]*t183;
   C[22] = Scalar(0.0002)*qd[0]*t362 + Scalar(2e-05)*qd[3]*t569 - Scalar(0.0002)*qd[1]*t479
       - Scalar(0.0002)*qd[2]*t529 - Scalar(2e-05)*qd[5]*t590;
   C[23] = Scalar(0.0002)*qd[0]*t380 + Scalar(2e-05)*qd[3]*t586 - Scalar(0.0002)*qd[1]*t498
       - Scalar(0.0002)*qd[2]*t543 - Scalar(2e-05)*qd[4]*t590;
-  C[24] = Scalar(4e-05)*qd[0]*t60 - Scalar(2e-05)*qd[1]*t269 - Scalar(2e-05)*qd[2]*t291
+  C[24] = Scalar(4e-05)*qd[0]*t75 - Scalar(2e-05)*qd[1]*t269 - Scalar(2e-05)*qd[2]*t291
       - Scalar(2e-05)*qd[3]*t330 - Scalar(2e-05)*qd[4]*t363 - Scalar(2e-05)*qd[5]*t381;
-  C[25] = Scalar(0.00024216)*qd[1]*t124 - Scalar(0.00012108)*qd[2]*t399
+  C[25] = Scalar(0.00024216)*qd[1]*t129 - Scalar(0.00012108)*qd[2]*t399
       - Scalar(0.00012108)*qd[3]*t442 - Scalar(0.00012108)*qd[4]*t480
       - Scalar(0.00012108)*qd[5]*t499 - Scalar(2e-05)*qd[0]*t269;
   C[26] = Scalar(2e-05)*qd[3]*t515 + Scalar(2e-05)*qd[4]*t530 + Scalar(2e-05)*qd[5]*t544
-      - Scalar(0.00012108)*qd[1]*t399 - Scalar(2e-05)*qd[0]*t291 - Scalar(4e-05)*qd[2]*t154;
-  C[27] = Scalar(2e-05)*qd[2]*t515 + Scalar(4e-05)*qd[3]*t176 - Scalar(0.00012108)*qd[1]*t442
+      - Scalar(0.00012108)*qd[1]*t399 - Scalar(2e-05)*qd[0]*t291 - Scalar(4e-05)*qd[2]*t159;
+  C[27] = Scalar(2e-05)*qd[2]*t515 + Scalar(4e-05)*qd[3]*t177 - Scalar(0.00012108)*qd[1]*t442
       - Scalar(2e-05)*qd[0]*t330 - Scalar(2e-05)*qd[4]*t570 - Scalar(2e-05)*qd[5]*t587;
   C[28] = Scalar(2e-05)*qd[2]*t530 - Scalar(0.00012108)*qd[1]*t480 - Scalar(2e-05)*qd[0]*t363
       - Scalar(2e-05)*qd[3]*t570;
   C[29] = Scalar(2e-05)*qd[2]*t544 - Scalar(0.00012108)*qd[1]*t499 - Scalar(2e-05)*qd[0]*t381
       - Scalar(2e-05)*qd[3]*t587;
-  C[30] = Scalar(2e-05)*qd[3]*t305 - Scalar(2e-05)*qd[4]*t34 - Scalar(2e-05)*t237*t600;
+  C[30] = Scalar(2e-05)*qd[3]*t305 - Scalar(2e-05)*qd[4]*t8 - Scalar(2e-05)*t237*t600;
   C[31] = -Scalar(2e-05)*t599;
   C[32] = -Scalar(2e-05)*t599;
-  C[33] = Scalar(2e-05)*qd[0]*t305 + Scalar(2e-05)*t195*t600 - Scalar(2e-05)*qd[4]*s5;
-  C[34] = Scalar(2e-05)*t600*t92 - Scalar(2e-05)*qd[0]*t34 - Scalar(2e-05)*qd[3]*s5;
+  C[33] = Scalar(2e-05)*qd[0]*t305 + Scalar(2e-05)*t32*t600 - Scalar(2e-05)*qd[4]*s5;
+  C[34] = Scalar(2e-05)*t19*t600 - Scalar(2e-05)*qd[0]*t8 - Scalar(2e-05)*qd[3]*s5;
   C[35] = Scalar(0);
 }
 
@@ -1581,7 +1591,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1329 mul, 876 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1328 mul, 876 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1594,286 +1604,293 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = t2;
+  const Scalar t4 = s4*t0;
+  const Scalar t5 = t4;
+  // Link 5, outward
+  const Scalar t6 = c5*t3;
+  const Scalar t7 = s5*t1;
+  const Scalar t8 = t6 + t7;
+  const Scalar t9 = c5*t1;
+  const Scalar t10 = s5*t3;
+  const Scalar t11 = t9 - t10;
+  // Link 6, outward
+  const Scalar t12 = c6*t8;
+  const Scalar t13 = s6*t5;
+  const Scalar t14 = t12 - t13;
+  const Scalar t15 = c6*t5;
+  const Scalar t16 = s6*t8;
+  const Scalar t17 = t15 + t16;
+  // Link 5, outward
+  const Scalar t18 = c5*s4;
+  const Scalar t19 = t18;
+  const Scalar t20 = s4*s5;
+  const Scalar t21 = t20;
+  // Link 6, outward
+  const Scalar t22 = c6*t19;
+  const Scalar t23 = c4*s6;
+  const Scalar t24 = t22 + t23;
+  const Scalar t25 = s6*t19;
+  const Scalar t26 = c4*c6;
+  const Scalar t27 = t26 - t25;
+  const Scalar t28 = c6*s5;
+  const Scalar t29 = t28;
+  const Scalar t30 = s5*s6;
+  const Scalar t31 = t30;
+  // Link 4, inward
+  const Scalar t32 = c4*s5;
   // Link 2, outward
-  const Scalar t0 = c2*s2;
-  const Scalar t1 = (c2*c2);
-  const Scalar t2 = t1 - Scalar(0.027505605189180073)*t0;
-  const Scalar t3 = (s2*s2);
-  const Scalar t4 = t0 - Scalar(0.027505605189180073)*t3;
-  const Scalar t5 = Scalar(0.10867958050418956) - Scalar(0.007141163400685967)*t1 - t0;
-  const Scalar t6 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t3 - t0;
-  const Scalar t7 = Scalar(225.6396779918864)*t0 + t1 - t3;
+  const Scalar t33 = c2*s2;
+  const Scalar t34 = (c2*c2);
+  const Scalar t35 = t34 - Scalar(0.027505605189180073)*t33;
+  const Scalar t36 = (s2*s2);
+  const Scalar t37 = t33 - Scalar(0.027505605189180073)*t36;
+  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
+  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t36 - t33;
+  const Scalar t40 = Scalar(225.6396779918864)*t33 + t34 - t36;
   // Link 3, outward
-  const Scalar t8 = c2*s3 + c3*s2;
-  const Scalar t9 = c2*c3 - s2*s3;
-  const Scalar t10 = s3*t0;
-  const Scalar t11 = c3*t1 - t10;
-  const Scalar t12 = c3*t0;
-  const Scalar t13 = s3*t1 + t12;
-  const Scalar t14 = Scalar(2.607066381156317) - t1 - t3;
-  const Scalar t15 = t8*t9;
-  const Scalar t16 = (t9*t9);
-  const Scalar t17 = t15 - Scalar(0.029444357416787054)*t16;
-  const Scalar t18 = (t8*t8);
-  const Scalar t19 = t18 - Scalar(0.029444357416787054)*t15;
-  const Scalar t20 = Scalar(17.111320790816325)*t14 + t16;
-  const Scalar t21 = Scalar(0.5038318452380952)*t14 + t15;
-  const Scalar t22 = Scalar(1.0265407620840823)*t13 + Scalar(28.066813767395253)*t15
-      + Scalar(34.863751568876914)*t11 + t18 - t16;
+  const Scalar t41 = s3*t33;
+  const Scalar t42 = c3*t34 - t41;
+  const Scalar t43 = c3*t33;
+  const Scalar t44 = s3*t34 + t43;
+  const Scalar t45 = Scalar(2.607066381156317) - t34 - t36;
+  const Scalar t46 = t0*t1;
+  const Scalar t47 = (t1*t1);
+  const Scalar t48 = t46 - Scalar(0.029444357416787054)*t47;
+  const Scalar t49 = (t0*t0);
+  const Scalar t50 = t49 - Scalar(0.029444357416787054)*t46;
+  const Scalar t51 = Scalar(17.111320790816325)*t45 + t47;
+  const Scalar t52 = Scalar(0.5038318452380952)*t45 + t46;
+  const Scalar t53 = Scalar(1.0265407620840823)*t44 + Scalar(28.066813767395253)*t46
+      + Scalar(34.863751568876914)*t42 + t49 - t47;
   // Link 4, outward
-  const Scalar t23 = c4*t8;
-  const Scalar t24 = t23;
-  const Scalar t25 = s4*t8;
-  const Scalar t26 = t25;
-  const Scalar t27 = Scalar(0.9969983837450935)*t11 + t15 - Scalar(0.04687139228815516)*t16;
-  const Scalar t28 = c4*t14 - Scalar(4.637044967880086)*s4*t27;
-  const Scalar t29 = t26*t9;
-  const Scalar t30 = t24*t9;
-  const Scalar t31 = t24*t26;
+  const Scalar t54 = Scalar(0.9969983837450935)*t42 + t46 - Scalar(0.04687139228815516)*t47;
+  const Scalar t55 = c4*t45 - Scalar(4.637044967880086)*s4*t54;
+  const Scalar t56 = t1*t5;
+  const Scalar t57 = t1*t3;
+  const Scalar t58 = t3*t5;
   // Link 5, outward
-  const Scalar t32 = c5*t24;
-  const Scalar t33 = s5*t9;
-  const Scalar t34 = t32 + t33;
-  const Scalar t35 = c5*t9;
-  const Scalar t36 = s5*t24;
-  const Scalar t37 = t35 - t36;
-  const Scalar t38 = Scalar(0.9969983837450935)*t13 + t18 - Scalar(0.04687139228815516)*t15;
-  const Scalar t39 = Scalar(0.2156545832371277)*s4*t14 + c4*t27;
-  const Scalar t40 = c5*t39 - s5*t38;
-  const Scalar t41 = t34*t37;
-  const Scalar t42 = t41;
-  const Scalar t43 = (t26*t26);
-  const Scalar t44 = (t34*t34);
-  const Scalar t45 = t43 + t44;
-  const Scalar t46 = t26*t37;
-  const Scalar t47 = t46;
-  const Scalar t48 = t46 - Scalar(0.4188862588762925)*t28;
-  const Scalar t49 = t26*t34;
-  const Scalar t50 = Scalar(5.150842418235877)*t40 + t41;
+  const Scalar t59 = Scalar(0.9969983837450935)*t44 + t49 - Scalar(0.04687139228815516)*t46;
+  const Scalar t60 = Scalar(0.2156545832371277)*s4*t45 + c4*t54;
+  const Scalar t61 = c5*t60 - s5*t59;
+  const Scalar t62 = t11*t8;
+  const Scalar t63 = t62;
+  const Scalar t64 = (t5*t5);
+  const Scalar t65 = (t8*t8);
+  const Scalar t66 = t64 + t65;
+  const Scalar t67 = t11*t5;
+  const Scalar t68 = t67;
+  const Scalar t69 = t67 - Scalar(0.4188862588762925)*t55;
+  const Scalar t70 = t5*t8;
+  const Scalar t71 = Scalar(5.150842418235877)*t61 + t62;
   // Link 6, outward
-  const Scalar t51 = c6*t34;
-  const Scalar t52 = s6*t26;
-  const Scalar t53 = t51 - t52;
-  const Scalar t54 = c6*t26;
-  const Scalar t55 = s6*t34;
-  const Scalar t56 = t54 + t55;
-  const Scalar t57 = t37*t56;
-  const Scalar t58 = t37*t53;
+  const Scalar t72 = t11*t17;
+  const Scalar t73 = t11*t14;
   // Link 5, inward
-  const Scalar t59 = c6*t57 - Scalar(16.054)*t48 - s6*t58;
-  const Scalar t60 = c6*t58 + s6*t57 - Scalar(6.054)*t50;
-  const Scalar t61 = c5*t42;
-  const Scalar t62 = s5*t45 + t61;
-  const Scalar t63 = s5*t42;
-  const Scalar t64 = c5*t45 - t63;
+  const Scalar t74 = c6*t72 - Scalar(16.054)*t69 - s6*t73;
+  const Scalar t75 = c6*t73 + s6*t72 - Scalar(6.054)*t71;
+  const Scalar t76 = c5*t63;
+  const Scalar t77 = s5*t66 + t76;
+  const Scalar t78 = s5*t63;
+  const Scalar t79 = c5*t66 - t78;
   // Link 4, inward
-  const Scalar t65 = s5*t49;
-  const Scalar t66 = Scalar(40)*t29 + c5*t59 - Scalar(10)*t65;
-  const Scalar t67 = Scalar(0.03076923076923077)*t60 + t30;
-  const Scalar t68 = c5*t49;
-  const Scalar t69 = Scalar(0.1)*s5*t59 + t68 - Scalar(0.75)*t31;
-  const Scalar t70 = c4*t62 + s4*t47;
-  const Scalar t71 = c4*t47 - s4*t62;
+  const Scalar t80 = s5*t70;
+  const Scalar t81 = Scalar(40)*t56 + c5*t74 - Scalar(10)*t80;
+  const Scalar t82 = Scalar(0.03076923076923077)*t75 + t57;
+  const Scalar t83 = c5*t70;
+  const Scalar t84 = Scalar(0.1)*s5*t74 + t83 - Scalar(0.75)*t58;
+  const Scalar t85 = c4*t77 + s4*t68;
+  const Scalar t86 = c4*t68 - s4*t77;
   // Link 3, inward
-  const Scalar t72 = Scalar(0.003341862043757506)*t70 + t17;
-  const Scalar t73 = Scalar(0.003341862043757506)*t64 + t19;
-  const Scalar t74 = Scalar(0.008503401360544218)*c4*t66 + t20 - Scalar(0.26516326530612244)*t71
-      - Scalar(0.2763605442176871)*s4*t67;
-  const Scalar t75 = t21 - Scalar(0.012428571428571428)*t71 - Scalar(0.08503401360544217)*t69;
-  const Scalar t76 = Scalar(0.03076923076923077)*s4*t66 + c4*t67 - Scalar(0.04497230769230769)*t64
-      - Scalar(0.9594830769230769)*t70 - Scalar(8.210491153846155)*t22;
-  const Scalar t77 = c3*t72 + s3*t73;
-  const Scalar t78 = c3*t73 - s3*t72;
+  const Scalar t87 = Scalar(0.003341862043757506)*t85 + t48;
+  const Scalar t88 = Scalar(0.003341862043757506)*t79 + t50;
+  const Scalar t89 = Scalar(0.008503401360544218)*c4*t81 + t51 - Scalar(0.26516326530612244)*t86
+      - Scalar(0.2763605442176871)*s4*t82;
+  const Scalar t90 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t84;
+  const Scalar t91 = Scalar(0.03076923076923077)*s4*t81 + c4*t82 - Scalar(0.04497230769230769)*t79
+      - Scalar(0.9594830769230769)*t85 - Scalar(8.210491153846155)*t53;
+  const Scalar t92 = c3*t87 + s3*t88;
+  const Scalar t93 = c3*t88 - s3*t87;
   // Link 2, inward
-  const Scalar t79 = Scalar(0.18311922470137482)*t76 + Scalar(52.41760775862069)*t78 + t7;
-  const Scalar t80 = c2*t2;
-  const Scalar t81 = s2*t4;
-  const Scalar t82 = Scalar(0.22705165731809812)*c2*t77 + Scalar(0.22705165731809812)*s2*t78 + t80
-      + t81;
-  const Scalar t83 = Scalar(0.2643673469387755)*t71 + c3*t75 - Scalar(0.3551020408163265)*t6
-      - Scalar(17.111320790816325)*t77 - s3*t74;
-  const Scalar t84 = Scalar(17.111320790816325)*t78 + c3*t74 + s3*t75
-      - Scalar(49.72607695578231)*t5;
-  const Scalar t85 = Scalar(196.47665072278912)*t82 + c2*t83 - s2*t84;
+  const Scalar t94 = Scalar(0.18311922470137482)*t91 + Scalar(52.41760775862069)*t93 + t40;
+  const Scalar t95 = c2*t35;
+  const Scalar t96 = s2*t37;
+  const Scalar t97 = Scalar(0.22705165731809812)*c2*t92 + Scalar(0.22705165731809812)*s2*t93 + t95
+      + t96;
+  const Scalar t98 = Scalar(0.2643673469387755)*t86 + c3*t90 - Scalar(0.3551020408163265)*t39
+      - Scalar(17.111320790816325)*t92 - s3*t89;
+  const Scalar t99 = Scalar(17.111320790816325)*t93 + c3*t89 + s3*t90
+      - Scalar(0.3551020408163265)*t38;
+  const Scalar t100 = Scalar(196.47665072278912)*t97 + c2*t98 - s2*t99;
   // Link 3, outward
-  const Scalar t86 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t101 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t87 = c3*s4;
-  const Scalar t88 = t87 - Scalar(0.04701250578971746)*s4;
-  const Scalar t89 = c4*s4;
-  const Scalar t90 = t89;
-  // Link 5, outward
-  const Scalar t91 = c5*s4;
-  const Scalar t92 = t91;
-  const Scalar t93 = s4*s5;
-  const Scalar t94 = t93;
-  const Scalar t95 = c3*c4;
-  const Scalar t96 = t95 - Scalar(0.04701250578971746)*c4;
-  const Scalar t97 = s3*s5;
-  const Scalar t98 = c5*t96 - Scalar(1.0030106530801297)*s5 - t97;
-  const Scalar t99 = t92*t94;
-  const Scalar t100 = t99;
-  const Scalar t101 = (c4*c4);
-  const Scalar t102 = (t92*t92);
-  const Scalar t103 = t101 + t102;
-  const Scalar t104 = c4*t94;
+  const Scalar t102 = c3*s4;
+  const Scalar t103 = t102 - Scalar(0.04701250578971746)*s4;
+  const Scalar t104 = c4*s4;
   const Scalar t105 = t104;
-  const Scalar t106 = Scalar(1.936564096175408)*t88 + t104;
-  const Scalar t107 = c4*t92;
-  const Scalar t108 = t99 - Scalar(5.1353815659068385)*t98;
+  // Link 5, outward
+  const Scalar t106 = c3*c4;
+  const Scalar t107 = t106 - Scalar(0.04701250578971746)*c4;
+  const Scalar t108 = s3*s5;
+  const Scalar t109 = c5*t107 - Scalar(1.0030106530801297)*s5 - t108;
+  const Scalar t110 = t19*t21;
+  const Scalar t111 = t110;
+  const Scalar t112 = (t19*t19);
+  const Scalar t113 = (c4*c4);
+  const Scalar t114 = t112 + t113;
+  const Scalar t115 = c4*t21;
+  const Scalar t116 = t115;
+  const Scalar t117 = Scalar(1.936564096175408)*t103 + t115;
+  const Scalar t118 = c4*t19;
+  const Scalar t119 = t110 - Scalar(5.1353815659068385)*t109;
   // Link 6, outward
-  const Scalar t109 = c4*s6;
-  const Scalar t110 = c6*t92;
-  const Scalar t111 = t109 + t110;
-  const Scalar t112 = c4*c6;
-  const Scalar t113 = s6*t92;
-  const Scalar t114 = t112 - t113;
-  const Scalar t115 = t114*t94;
-  const Scalar t116 = t111*t94;
+  const Scalar t120 = t21*t27;
+  const Scalar t121 = t21*t24;
   // Link 6, inward
-  const Scalar t117 = c6*t115;
-  const Scalar t118 = s6*t116;
-  const Scalar t119 = t117 + t118;
-  const Scalar t120 = c6*t116;
-  const Scalar t121 = s6*t115;
-  const Scalar t122 = t120 - t121;
+  const Scalar t122 = c6*t120;
+  const Scalar t123 = s6*t121;
+  const Scalar t124 = t122 + t123;
+  const Scalar t125 = s6*t120;
+  const Scalar t126 = c6*t121;
+  const Scalar t127 = t126 - t125;
   // Link 5, inward
-  const Scalar t123 = t106 - Scalar(0.062289772019434406)*t119;
-  const Scalar t124 = t108 - Scalar(0.16518004625041294)*t122;
-  const Scalar t125 = c5*t100;
-  const Scalar t126 = t125 - s5*t103;
-  const Scalar t127 = s5*t100;
-  const Scalar t128 = c5*t103 + t127;
-  const Scalar t129 = s5*t107;
-  const Scalar t130 = c5*t123 - Scalar(0.6228977201943441)*t129;
+  const Scalar t128 = t117 - Scalar(0.062289772019434406)*t124;
+  const Scalar t129 = t119 - Scalar(0.16518004625041294)*t127;
+  const Scalar t130 = c5*t111;
+  const Scalar t131 = t130 - s5*t114;
+  const Scalar t132 = s5*t111;
+  const Scalar t133 = c5*t114 + t132;
+  const Scalar t134 = s5*t118;
+  const Scalar t135 = c5*t128 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t131 = c5*t107;
-  const Scalar t132 = Scalar(1.6054)*s5*t123 + t131 - Scalar(0.75)*t90;
-  const Scalar t133 = c4*t126 - s4*t105;
-  const Scalar t134 = c4*t105 + s4*t126;
-  const Scalar t135 = t132 - Scalar(0.14616)*t134;
+  const Scalar t136 = c5*t118;
+  const Scalar t137 = Scalar(1.6054)*s5*t128 + t136 - Scalar(0.75)*t105;
+  const Scalar t138 = c4*t131 - s4*t116;
+  const Scalar t139 = c4*t116 + s4*t131;
+  const Scalar t140 = t137 - Scalar(0.14616)*t139;
   // Link 3, inward
-  const Scalar t136 = Scalar(0.11349753694581281)*t133 + Scalar(1);
-  const Scalar t137 = Scalar(0.003341862043757506)*t128 + Scalar(1);
-  const Scalar t138 = Scalar(0.3771022798056559)*s4*t124 + Scalar(1.942394418836427)*t134
-      + Scalar(7.325277189485487) + c4*t130;
-  const Scalar t139 = Scalar(5.150842418235877)*t133 + c4*t124 - Scalar(0.24142715559960357)*t128
-      - Scalar(1536.682693260654)*t86 - Scalar(2.6518004625041294)*s4*t130;
-  const Scalar t140 = c3*t136 - Scalar(33.962364532019706)*s3*t137;
-  const Scalar t141 = Scalar(0.029444357416787054)*s3*t136 + c3*t137;
-  const Scalar t142 = Scalar(1536.682693260654)*t141 + t139;
+  const Scalar t141 = Scalar(0.11349753694581281)*t138 + Scalar(1);
+  const Scalar t142 = Scalar(0.003341862043757506)*t133 + Scalar(1);
+  const Scalar t143 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t135
+      + Scalar(5.150842418235877)*t139 + s4*t129;
+  const Scalar t144 = Scalar(5.150842418235877)*t138 + c4*t129 - Scalar(0.24142715559960357)*t133
+      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t135;
+  const Scalar t145 = c3*t141 - Scalar(33.962364532019706)*s3*t142;
+  const Scalar t146 = Scalar(0.029444357416787054)*s3*t141 + c3*t142;
+  const Scalar t147 = Scalar(1536.682693260654)*t146 + t144;
   // Link 2, inward
-  const Scalar t143 = c2*t140;
-  const Scalar t144 = s2*t141;
-  const Scalar t145 = Scalar(0.22705165731809812)*t144 + c2 - Scalar(0.006685390150147935)*t143
+  const Scalar t148 = c2*t145;
+  const Scalar t149 = s2*t146;
+  const Scalar t150 = Scalar(0.22705165731809812)*t149 + c2 - Scalar(0.006685390150147935)*t148
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t146 = Scalar(1) - Scalar(0.001710048707060816)*c3*t135
-      - Scalar(0.0027453121943154337)*s3*t138 - Scalar(0.005316473028303795)*t134
-      - Scalar(0.010132145467379526)*t140;
-  const Scalar t147 = Scalar(2.601220879531581) + c3*t138 - Scalar(0.6228977201943441)*s3*t135
-      - Scalar(125.3451678709356)*t141;
-  const Scalar t148 = c2*t146 - Scalar(0.0027453121943154337)*s2*t147
-      - Scalar(3.951179396225066)*t145;
+  const Scalar t151 = Scalar(1) - Scalar(0.001035263487254618)*s3*t143
+      - Scalar(0.001710048707060816)*c3*t140 - Scalar(0.005316473028303795)*t139
+      - Scalar(0.010132145467379526)*t145;
+  const Scalar t152 = Scalar(6.897918731417245) + c3*t143 - Scalar(1.6518004625041296)*s3*t140
+      - Scalar(332.39037413280477)*t146;
+  const Scalar t153 = c2*t151 - Scalar(0.001035263487254618)*s2*t152
+      - Scalar(3.951179396225066)*t150;
   // Link 5, outward
-  const Scalar t149 = c4*c5;
-  const Scalar t150 = Scalar(21.334975369458128)*s5 + t149;
-  const Scalar t151 = t104 - Scalar(0.09104273078360534)*s4;
-  const Scalar t152 = Scalar(0.24142715559960357)*t150 + t99;
+  const Scalar t154 = c4*c5;
+  const Scalar t155 = Scalar(21.334975369458128)*s5 + t154;
+  const Scalar t156 = t115 - Scalar(0.09104273078360534)*s4;
+  const Scalar t157 = Scalar(0.24142715559960357)*t155 + t110;
   // Link 5, inward
-  const Scalar t153 = t119 - Scalar(16.054)*t151;
-  const Scalar t154 = t122 - Scalar(6.054)*t152;
-  const Scalar t155 = Scalar(10)*t129 + c5*t153;
+  const Scalar t158 = t124 - Scalar(16.054)*t156;
+  const Scalar t159 = t127 - Scalar(6.054)*t157;
+  const Scalar t160 = Scalar(10)*t134 + c5*t158;
   // Link 4, inward
-  const Scalar t156 = t131 - Scalar(0.1)*s5*t153 - Scalar(0.75)*t90;
-  const Scalar t157 = t134 - Scalar(6.841817186644773)*t156;
-  const Scalar t158 = Scalar(1.4616)*t128 + c4*t154 - Scalar(31.1832)*t133 - s4*t155;
+  const Scalar t161 = t136 - Scalar(0.1)*s5*t158 - Scalar(0.75)*t105;
+  const Scalar t162 = t139 - Scalar(6.841817186644773)*t161;
+  const Scalar t163 = Scalar(1.4616)*t133 + c4*t159 - Scalar(31.1832)*t138 - s4*t160;
   // Link 3, inward
-  const Scalar t159 = Scalar(117.6) + Scalar(31.1832)*t134 - c4*t155 - s4*t154;
-  const Scalar t160 = t141 - Scalar(0.00010749131683127175)*t158;
+  const Scalar t164 = Scalar(117.6) + Scalar(31.1832)*t139 - c4*t160 - s4*t159;
+  const Scalar t165 = t146 - Scalar(0.00010749131683127175)*t163;
   // Link 2, inward
-  const Scalar t161 = t143 - Scalar(33.962364532019706)*t144;
-  const Scalar t162 = c3*t157 - Scalar(0.6841817186644773)*s3*t159 - Scalar(21.27093596059113)*t134
-      - Scalar(40.53819444444444)*t140;
-  const Scalar t163 = Scalar(0.6841817186644773)*c3*t159 + s3*t157
-      - Scalar(1376.7729371921182)*t141;
-  const Scalar t164 = Scalar(105.68576388888889)*t161 + c2*t162 - s2*t163;
+  const Scalar t166 = t148 - Scalar(33.962364532019706)*t149;
+  const Scalar t167 = c3*t162 - Scalar(0.6841817186644773)*s3*t164 - Scalar(21.27093596059113)*t139
+      - Scalar(40.53819444444444)*t145;
+  const Scalar t168 = Scalar(0.6841817186644773)*c3*t164 + s3*t162
+      - Scalar(1376.7729371921182)*t146;
+  const Scalar t169 = Scalar(105.68576388888889)*t166 + c2*t167 - s2*t168;
   // Link 5, outward
-  const Scalar t165 = c5*s5;
-  const Scalar t166 = t165;
-  const Scalar t167 = (s5*s5);
-  const Scalar t168 = t167;
+  const Scalar t170 = c5*s5;
+  const Scalar t171 = t170;
+  const Scalar t172 = (s5*s5);
+  const Scalar t173 = t172;
   // Link 6, outward
-  const Scalar t169 = c6*s5;
-  const Scalar t170 = t169;
-  const Scalar t171 = s5*s6;
-  const Scalar t172 = t171;
-  const Scalar t173 = c5*t172;
-  const Scalar t174 = c5*t170;
+  const Scalar t174 = c5*t31;
+  const Scalar t175 = c5*t29;
   // Link 6, inward
-  const Scalar t175 = c6*t173 - s6*t174;
+  const Scalar t176 = c6*t174 - s6*t175;
   // Link 5, inward
-  const Scalar t176 = c6*t174 + s6*t173 - Scalar(6.054)*t166;
-  const Scalar t177 = c5*t166;
-  const Scalar t178 = s5*t168 + t177;
-  const Scalar t179 = s5*t166;
-  const Scalar t180 = c5*t168 - t179;
-  const Scalar t181 = c5*t175;
-  const Scalar t182 = s5*t175;
+  const Scalar t177 = c6*t175 + s6*t174 - Scalar(6.054)*t171;
+  const Scalar t178 = c5*t171;
+  const Scalar t179 = s5*t173 + t178;
+  const Scalar t180 = s5*t171;
+  const Scalar t181 = c5*t173 - t180;
+  const Scalar t182 = c5*t176;
+  const Scalar t183 = s5*t176;
   // Link 4, inward
-  const Scalar t183 = c4*t178;
-  const Scalar t184 = s4*t178;
-  const Scalar t185 = Scalar(31.1832)*t184 + c4*t181 - s4*t176;
-  const Scalar t186 = t182 - Scalar(1.4616)*t184;
-  const Scalar t187 = c4*t176 + s4*t181 - Scalar(1.4616)*t180 - Scalar(31.1832)*t183;
+  const Scalar t184 = c4*t179;
+  const Scalar t185 = s4*t179;
+  const Scalar t186 = Scalar(31.1832)*t185 + c4*t182 - s4*t177;
+  const Scalar t187 = t183 - Scalar(1.4616)*t185;
+  const Scalar t188 = c4*t177 + s4*t182 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
   // Link 3, inward
-  const Scalar t188 = c3*t183 + s3*t180;
-  const Scalar t189 = c3*t180 - s3*t183;
-  const Scalar t190 = Scalar(31.0896)*t189 + t187;
+  const Scalar t189 = c3*t184 + s3*t181;
+  const Scalar t190 = c3*t181 - s3*t184;
+  const Scalar t191 = Scalar(31.0896)*t190 + t188;
   // Link 2, inward
-  const Scalar t191 = c2*t188 + s2*t189;
-  const Scalar t192 = Scalar(31.0896)*t184 + Scalar(6.7248)*t188 + c3*t186 + s3*t185;
-  const Scalar t193 = Scalar(6.7248)*t189 + c3*t185 - s3*t186;
-  const Scalar t194 = c2*t192 + s2*t193 - Scalar(17.532)*t191;
+  const Scalar t192 = c2*t189 + s2*t190;
+  const Scalar t193 = Scalar(31.0896)*t185 + Scalar(6.7248)*t189 + c3*t187 + s3*t186;
+  const Scalar t194 = Scalar(6.7248)*t190 + c3*t186 - s3*t187;
+  const Scalar t195 = c2*t193 + s2*t194 - Scalar(17.532)*t192;
   // Link 4, inward
-  const Scalar t195 = c4*s5;
-  const Scalar t196 = Scalar(21.334975369458128)*t195 + c5;
+  const Scalar t196 = Scalar(21.334975369458128)*t32 + c5;
   // Link 3, inward
-  const Scalar t197 = c3*t195 + c5*s3;
-  const Scalar t198 = c3*c5 - s3*t195;
+  const Scalar t197 = c3*t32 + c5*s3;
+  const Scalar t198 = c3*c5 - s3*t32;
   const Scalar t199 = t196 - Scalar(21.27093596059113)*t198;
   // Link 2, inward
   const Scalar t200 = c2*t197 + s2*t198;
-  const Scalar t201 = c3*t94;
-  const Scalar t202 = s3*t94;
-  const Scalar t203 = t201 - Scalar(21.27093596059113)*t94 - Scalar(21.334975369458128)*t202
+  const Scalar t201 = s3*t21;
+  const Scalar t202 = c3*t21;
+  const Scalar t203 = t202 - Scalar(21.27093596059113)*t21 - Scalar(21.334975369458128)*t201
       - Scalar(4.600985221674877)*t197;
-  const Scalar t204 = Scalar(21.334975369458128)*t201 + Scalar(4.600985221674877)*t198 + t202;
+  const Scalar t204 = Scalar(21.334975369458128)*t202 + Scalar(4.600985221674877)*t198 + t201;
   const Scalar t205 = Scalar(11.995073891625616)*t200 + c2*t203 - s2*t204;
   // Link 2, outward
   const Scalar t206 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
   const Scalar t207 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
   // Link 3, outward
-  const Scalar t208 = Scalar(1) + t1;
-  const Scalar t209 = t10 - c3*t208;
-  const Scalar t210 = s3*t208 + t12;
-  const Scalar t211 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t1 - t3;
+  const Scalar t208 = Scalar(1) + t34;
+  const Scalar t209 = t41 - c3*t208;
+  const Scalar t210 = s3*t208 + t43;
+  const Scalar t211 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t34 - t36;
   // Link 4, outward
-  const Scalar t212 = t23 - s4;
-  const Scalar t213 = c4 + t25;
-  const Scalar t214 = c4*t9;
-  const Scalar t215 = s4*t9;
-  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t16
-      - Scalar(21.334975369458128)*t15;
-  const Scalar t217 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t211;
-  const Scalar t218 = t213*t9 - Scalar(0.1875)*t214;
-  const Scalar t219 = t212*t9;
-  const Scalar t220 = t8 - Scalar(0.1875)*t212*t213;
+  const Scalar t212 = t2 - s4;
+  const Scalar t213 = c4 + t4;
+  const Scalar t214 = c4*t1;
+  const Scalar t215 = s4*t1;
+  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t47
+      - Scalar(21.334975369458128)*t46;
+  const Scalar t217 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t211;
+  const Scalar t218 = t1*t213 - Scalar(0.1875)*t214;
+  const Scalar t219 = t1*t212;
+  const Scalar t220 = t0 - Scalar(0.1875)*t212*t213;
   // Link 5, outward
-  const Scalar t221 = c5*t212 + t33;
-  const Scalar t222 = t35 - s5*t212;
-  const Scalar t223 = c5*t214 - s5*t8;
+  const Scalar t221 = c5*t212 + t7;
+  const Scalar t222 = t9 - s5*t212;
+  const Scalar t223 = c5*t214 - s5*t0;
   const Scalar t224 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t18 - t15;
+      + Scalar(21.334975369458128)*t49 - t46;
   const Scalar t225 = Scalar(2)*s4*t217 + c4*t216;
   const Scalar t226 = t221*t222;
   const Scalar t227 = t215 - t226;
@@ -1887,7 +1904,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t234 = t222*t233;
   const Scalar t235 = c6*t221 - s6*t213;
   const Scalar t236 = t222*t235;
-  const Scalar t237 = c5*t8 + s5*t214;
+  const Scalar t237 = c5*t0 + s5*t214;
   // Link 6, inward
   const Scalar t238 = c6*t234 - s6*t236;
   const Scalar t239 = c6*t236 + s6*t234;
@@ -1908,43 +1925,42 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t250 = c4*t243 - s4*t230;
   const Scalar t251 = c4*t230 + s4*t243;
   // Link 3, inward
-  const Scalar t252 = Scalar(0.11349753694581281)*t250 + Scalar(1) + t16
-      - Scalar(33.962364532019706)*t15;
-  const Scalar t253 = Scalar(0.003341862043757506)*t244 + Scalar(1) + t18
-      - Scalar(0.029444357416787054)*t15;
-  const Scalar t254 = Scalar(0.056748768472906407)*t251 + Scalar(33.962364532019706)*t9 + t8;
+  const Scalar t252 = Scalar(0.11349753694581281)*t250 + Scalar(1) + t47
+      - Scalar(33.962364532019706)*t46;
+  const Scalar t253 = Scalar(0.003341862043757506)*t244 + Scalar(1) + t49
+      - Scalar(0.029444357416787054)*t46;
+  const Scalar t254 = Scalar(0.056748768472906407)*t251 + Scalar(33.962364532019706)*t1 + t0;
   const Scalar t255 = Scalar(0.13651360544217686)*c4*t246 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t247 + Scalar(1) + Scalar(130.24665667517007)*t9
-      + Scalar(4.5381116071428576)*t8 - Scalar(17.111320790816325)*t211 - t16;
+      + Scalar(0.2763605442176871)*s4*t247 + Scalar(1) + Scalar(130.24665667517007)*t1
+      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t211 - t47;
   const Scalar t256 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t249
-      + Scalar(1.5777473767065957)*t9 + t8 - Scalar(0.17516523191595115)*t211
-      - Scalar(0.34766605876842405)*t15;
+      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t211
+      - Scalar(0.34766605876842405)*t46;
   const Scalar t257 = Scalar(0.11686061880398142)*t250 + Scalar(0.1217953933890491)*c4*t247
-      + Scalar(34.863751568876914)*t209 + t16 - Scalar(0.005477419906997975)*t244
+      + Scalar(34.863751568876914)*t209 + t47 - Scalar(0.005477419906997975)*t244
       - Scalar(0.06016317678362444)*s4*t246 - Scalar(1.0265407620840823)*t210
-      - Scalar(28.066813767395253)*t15 - t18;
+      - Scalar(28.066813767395253)*t46 - t49;
   const Scalar t258 = c3*t252 - Scalar(33.962364532019706)*s3*t253;
   const Scalar t259 = Scalar(0.029444357416787054)*s3*t252 + c3*t253;
   // Link 2, inward
-  const Scalar t260 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t3
-      - Scalar(0.22705165731809812)*t259 - t0;
-  const Scalar t261 = Scalar(1) + t1 - Scalar(0.006685390150147935)*t258
-      - Scalar(0.027505605189180073)*t0;
+  const Scalar t260 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t36
+      - Scalar(0.22705165731809812)*t259 - t33;
+  const Scalar t261 = Scalar(1) + t34 - Scalar(0.006685390150147935)*t258
+      - Scalar(0.027505605189180073)*t33;
   const Scalar t262 = c2*t261 - s2*t260;
-  const Scalar t263 = Scalar(0.11764705882352941)*s2*t206 + Scalar(0.9529401200135227)*c3*t256
-      + Scalar(112.8198389959432)*s2 + Scalar(81.56817887931034) + c2
-      - Scalar(0.166921977124183)*t258 - Scalar(0.33130493576741044)*s3*t255
-      - Scalar(1.5434027777777777)*t254;
-  const Scalar t264 = Scalar(0.0010427869767458168)*c2*t206 + Scalar(0.0029365840149738515)*c3*t255
-      + Scalar(0.008446565147533924)*s3*t256 + Scalar(0.008863689302339443)*s2
-      + Scalar(0.016912701279096214) - Scalar(0.05024883110940095)*t259 - c2;
+  const Scalar t263 = Scalar(693.3295204741379) + Scalar(8.099991020114942)*c3*t256 + Scalar(8.5)*c2
+      + Scalar(958.9686314655172)*s2 + s2*t206 - Scalar(1.4188368055555556)*t258
+      - Scalar(13.11892361111111)*t254 - Scalar(2.8160919540229883)*s3*t255;
+  const Scalar t264 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t255
+      + Scalar(8.099991020114942)*s3*t256 + Scalar(8.5)*s2 + c2*t206
+      - Scalar(48.187052801724136)*t259 - Scalar(958.9686314655172)*c2;
   // Link 4, outward
-  const Scalar t265 = Scalar(1) + t16 - Scalar(21.27093596059113)*t11
-      - Scalar(21.334975369458128)*t15;
-  const Scalar t266 = Scalar(21.334975369458128)*t9 + t8 - Scalar(2.3004926108374386)*t14;
+  const Scalar t265 = Scalar(1) + t47 - Scalar(21.27093596059113)*t42
+      - Scalar(21.334975369458128)*t46;
+  const Scalar t266 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t45;
   // Link 5, outward
-  const Scalar t267 = Scalar(21.27093596059113)*t13 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t18 - t15;
+  const Scalar t267 = Scalar(21.27093596059113)*t44 + Scalar(21.334975369458128)
+      + Scalar(21.334975369458128)*t49 - t46;
   const Scalar t268 = Scalar(2)*s4*t266 + c4*t265;
   const Scalar t269 = c4*t266 - Scalar(0.5)*s4*t265;
   const Scalar t270 = c5*t268 + s5*t267;
@@ -1959,180 +1975,177 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t275 = Scalar(4)*t220 + t248 - Scalar(1.6054)*s5*t271;
   // Link 3, inward
   const Scalar t276 = Scalar(0.13651360544217686)*c4*t273 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t274 + Scalar(1) + Scalar(130.24665667517007)*t9
-      + Scalar(4.5381116071428576)*t8 - Scalar(17.111320790816325)*t14 - t16;
+      + Scalar(0.2763605442176871)*s4*t274 + Scalar(1) + Scalar(130.24665667517007)*t1
+      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t45 - t47;
   const Scalar t277 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t275
-      + Scalar(1.5777473767065957)*t9 + t8 - Scalar(0.17516523191595115)*t14
-      - Scalar(0.34766605876842405)*t15;
-  const Scalar t278 = Scalar(0.11686061880398142)*t250 + Scalar(0.1217953933890491)*c4*t274 + t16
+      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t45
+      - Scalar(0.34766605876842405)*t46;
+  const Scalar t278 = Scalar(0.11686061880398142)*t250 + Scalar(0.1217953933890491)*c4*t274 + t47
       - Scalar(0.005477419906997975)*t244 - Scalar(0.06016317678362444)*s4*t273
-      - Scalar(1.0265407620840823)*t13 - Scalar(28.066813767395253)*t15
-      - Scalar(34.863751568876914)*t11 - t18;
+      - Scalar(1.0265407620840823)*t44 - Scalar(28.066813767395253)*t46
+      - Scalar(34.863751568876914)*t42 - t49;
   // Link 2, inward
-  const Scalar t279 = Scalar(0.22705165731809812)*s2*t259 + t80 + t81
+  const Scalar t279 = Scalar(0.22705165731809812)*s2*t259 + t95 + t96
       - Scalar(0.006685390150147935)*c2*t258;
-  const Scalar t280 = Scalar(0.12345692699123628)*t6 + c3*t277 - Scalar(0.17516523191595115)*t258
+  const Scalar t280 = Scalar(0.12345692699123628)*t39 + c3*t277 - Scalar(0.17516523191595115)*t258
       - Scalar(0.34766605876842405)*s3*t276 - Scalar(1.6196219944605503)*t254;
-  const Scalar t281 = Scalar(2.8763233418367347)*s3*t277 + Scalar(49.72607695578231)*t5 + c3*t276
+  const Scalar t281 = Scalar(0.3551020408163265)*t38 + Scalar(2.8763233418367347)*s3*t277 + c3*t276
       - Scalar(17.111320790816325)*t259;
   // Link 4, outward
-  const Scalar t282 = Scalar(1) + t9;
+  const Scalar t282 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t283 = s5*t282 + t32;
-  const Scalar t284 = c5*t282 - t36;
-  const Scalar t285 = c5*t26;
+  const Scalar t283 = s5*t282 + t6;
+  const Scalar t284 = c5*t282 - t10;
+  const Scalar t285 = c5*t5;
   const Scalar t286 = t283*t284;
-  const Scalar t287 = t24 - t286;
-  const Scalar t288 = (t283*t283) + t43;
-  const Scalar t289 = t26*t284;
+  const Scalar t287 = t3 - t286;
+  const Scalar t288 = (t283*t283) + t64;
+  const Scalar t289 = t284*t5;
   const Scalar t290 = t289 - t285;
   // Link 6, outward
-  const Scalar t291 = s6*t283 + t54;
+  const Scalar t291 = s6*t283 + t15;
   const Scalar t292 = t284*t291;
-  const Scalar t293 = c6*t283 - t52;
+  const Scalar t293 = c6*t283 - t13;
   const Scalar t294 = t284*t293;
-  const Scalar t295 = s5*t26;
+  const Scalar t295 = s5*t5;
   // Link 5, inward
-  const Scalar t296 = Scalar(6.054)*t285 + Scalar(6.7248)*t28 + c6*t292 - Scalar(16.054)*t289
+  const Scalar t296 = Scalar(6.054)*t285 + Scalar(6.7248)*t55 + c6*t292 - Scalar(16.054)*t289
       - s6*t294;
-  const Scalar t297 = t26*t283 - Scalar(0.1)*t295;
-  const Scalar t298 = Scalar(16.054)*t24 + c6*t294 + s6*t292 - Scalar(31.1832)*t40
+  const Scalar t297 = t283*t5 - Scalar(0.1)*t295;
+  const Scalar t298 = Scalar(16.054)*t3 + c6*t294 + s6*t292 - Scalar(31.1832)*t61
       - Scalar(6.054)*t286;
   const Scalar t299 = c5*t287 - s5*t288;
   const Scalar t300 = c5*t288 + s5*t287;
   // Link 4, inward
-  const Scalar t301 = Scalar(40)*t26*t282 + Scalar(7.5)*t26 + c5*t296 - Scalar(10)*s5*t297;
-  const Scalar t302 = Scalar(0.03076923076923077)*t298 + t24*t282;
-  const Scalar t303 = Scalar(0.1)*s5*t296 + c5*t297 - Scalar(0.75)*t31;
+  const Scalar t301 = Scalar(40)*t282*t5 + Scalar(7.5)*t5 + c5*t296 - Scalar(10)*s5*t297;
+  const Scalar t302 = Scalar(0.03076923076923077)*t298 + t282*t3;
+  const Scalar t303 = Scalar(0.1)*s5*t296 + c5*t297 - Scalar(0.75)*t58;
   const Scalar t304 = c4*t299 - s4*t290;
   const Scalar t305 = c4*t290 + s4*t299;
   // Link 3, inward
-  const Scalar t306 = t17 - Scalar(0.003341862043757506)*t304;
-  const Scalar t307 = Scalar(0.003341862043757506)*t300 + t19;
-  const Scalar t308 = Scalar(117.6)*t20 + c4*t301 - Scalar(31.1832)*t305 - Scalar(32.5)*s4*t302;
-  const Scalar t309 = t21 - Scalar(0.012428571428571428)*t305 - Scalar(0.08503401360544217)*t303;
+  const Scalar t306 = t48 - Scalar(0.003341862043757506)*t304;
+  const Scalar t307 = Scalar(0.003341862043757506)*t300 + t50;
+  const Scalar t308 = Scalar(117.6)*t51 + c4*t301 - Scalar(31.1832)*t305 - Scalar(32.5)*s4*t302;
+  const Scalar t309 = t52 - Scalar(0.012428571428571428)*t305 - Scalar(0.08503401360544217)*t303;
   const Scalar t310 = Scalar(0.03076923076923077)*s4*t301 + Scalar(0.9594830769230769)*t304
-      + c4*t302 - Scalar(0.04497230769230769)*t300 - Scalar(8.210491153846155)*t22;
+      + c4*t302 - Scalar(0.04497230769230769)*t300 - Scalar(8.210491153846155)*t53;
   const Scalar t311 = c3*t306 + s3*t307;
   const Scalar t312 = c3*t307 - s3*t306;
   // Link 2, inward
   const Scalar t313 = Scalar(0.22705165731809812)*c2*t311 + Scalar(0.22705165731809812)*s2*t312
-      + t80 + t81;
+      + t95 + t96;
   const Scalar t314 = Scalar(0.2643673469387755)*t305 + c3*t309
-      - Scalar(0.008503401360544218)*s3*t308 - Scalar(0.3551020408163265)*t6
+      - Scalar(0.008503401360544218)*s3*t308 - Scalar(0.3551020408163265)*t39
       - Scalar(17.111320790816325)*t311;
   const Scalar t315 = Scalar(117.6)*s3*t309 + Scalar(2012.291325)*t312 + c3*t308
-      - Scalar(5847.78665)*t5;
+      - Scalar(41.76)*t38;
   // Link 5, outward
-  const Scalar t316 = Scalar(1) + t26;
-  const Scalar t317 = (t316*t316) + t44;
-  const Scalar t318 = t316*t37;
-  const Scalar t319 = t318 + t37;
+  const Scalar t316 = Scalar(1) + t5;
+  const Scalar t317 = (t316*t316) + t65;
+  const Scalar t318 = t11*t316;
+  const Scalar t319 = t11 + t318;
   // Link 6, outward
-  const Scalar t320 = c6*t316 + t55;
-  const Scalar t321 = t320*t37;
-  const Scalar t322 = t51 - s6*t316;
-  const Scalar t323 = t322*t37;
+  const Scalar t320 = c6*t316 + t16;
+  const Scalar t321 = t11*t320;
+  const Scalar t322 = t12 - s6*t316;
+  const Scalar t323 = t11*t322;
   // Link 5, inward
-  const Scalar t324 = Scalar(6.7248)*t28 + c6*t321 - Scalar(16.054)*t318 - Scalar(6.054)*t37
+  const Scalar t324 = Scalar(6.7248)*t55 + c6*t321 - Scalar(16.054)*t318 - Scalar(6.054)*t11
       - s6*t323;
-  const Scalar t325 = Scalar(10)*t316*t34 + t34;
-  const Scalar t326 = c6*t323 + s6*t321 - Scalar(6.054)*t50;
-  const Scalar t327 = s5*t317 + t61;
-  const Scalar t328 = c5*t317 - t63;
+  const Scalar t325 = Scalar(10)*t316*t8 + t8;
+  const Scalar t326 = c6*t323 + s6*t321 - Scalar(6.054)*t71;
+  const Scalar t327 = s5*t317 + t76;
+  const Scalar t328 = c5*t317 - t78;
   // Link 4, inward
-  const Scalar t329 = Scalar(40)*t29 + c5*t324 - s5*t325;
-  const Scalar t330 = Scalar(0.03076923076923077)*t326 + t30;
-  const Scalar t331 = c5*t325 + s5*t324 - Scalar(7.5)*t31;
+  const Scalar t329 = Scalar(40)*t56 + c5*t324 - s5*t325;
+  const Scalar t330 = Scalar(0.03076923076923077)*t326 + t57;
+  const Scalar t331 = c5*t325 + s5*t324 - Scalar(7.5)*t58;
   const Scalar t332 = c4*t327 + s4*t319;
   const Scalar t333 = c4*t319 - s4*t327;
   // Link 3, inward
-  const Scalar t334 = Scalar(0.003341862043757506)*t332 + t17;
-  const Scalar t335 = Scalar(0.003341862043757506)*t328 + t19;
-  const Scalar t336 = Scalar(117.6)*t20 + c4*t329 - Scalar(31.1832)*t333 - Scalar(32.5)*s4*t330;
-  const Scalar t337 = t21 - Scalar(0.008503401360544218)*t331 - Scalar(0.012428571428571428)*t333;
+  const Scalar t334 = Scalar(0.003341862043757506)*t332 + t48;
+  const Scalar t335 = Scalar(0.003341862043757506)*t328 + t50;
+  const Scalar t336 = Scalar(117.6)*t51 + c4*t329 - Scalar(31.1832)*t333 - Scalar(32.5)*s4*t330;
+  const Scalar t337 = t52 - Scalar(0.008503401360544218)*t331 - Scalar(0.012428571428571428)*t333;
   const Scalar t338 = Scalar(0.03076923076923077)*s4*t329 + c4*t330
       - Scalar(0.04497230769230769)*t328 - Scalar(0.9594830769230769)*t332
-      - Scalar(8.210491153846155)*t22;
+      - Scalar(8.210491153846155)*t53;
   const Scalar t339 = c3*t334 + s3*t335;
   const Scalar t340 = c3*t335 - s3*t334;
   // Link 2, inward
   const Scalar t341 = Scalar(0.22705165731809812)*c2*t339 + Scalar(0.22705165731809812)*s2*t340
-      + t80 + t81;
+      + t95 + t96;
   const Scalar t342 = Scalar(0.2643673469387755)*t333 + c3*t337
-      - Scalar(0.008503401360544218)*s3*t336 - Scalar(0.3551020408163265)*t6
+      - Scalar(0.008503401360544218)*s3*t336 - Scalar(0.3551020408163265)*t39
       - Scalar(17.111320790816325)*t339;
   const Scalar t343 = Scalar(117.6)*s3*t337 + Scalar(2012.291325)*t340 + c3*t336
-      - Scalar(5847.78665)*t5;
+      - Scalar(41.76)*t38;
   // Link 6, outward
-  const Scalar t344 = Scalar(1) + t37;
-  const Scalar t345 = t344*t56;
-  const Scalar t346 = t344*t53;
+  const Scalar t344 = Scalar(1) + t11;
+  const Scalar t345 = t17*t344;
+  const Scalar t346 = t14*t344;
   // Link 5, inward
-  const Scalar t347 = c6*t345 - Scalar(16.054)*t48 - s6*t346;
-  const Scalar t348 = c6*t346 + s6*t345 - Scalar(6.054)*t50;
+  const Scalar t347 = c6*t345 - Scalar(16.054)*t69 - s6*t346;
+  const Scalar t348 = c6*t346 + s6*t345 - Scalar(6.054)*t71;
   // Link 4, inward
-  const Scalar t349 = Scalar(40)*t29 + c5*t347 - Scalar(10)*t65;
-  const Scalar t350 = Scalar(0.03076923076923077)*t348 + t30;
-  const Scalar t351 = Scalar(0.1)*s5*t347 + t68 - Scalar(0.75)*t31;
+  const Scalar t349 = Scalar(40)*t56 + c5*t347 - Scalar(10)*t80;
+  const Scalar t350 = Scalar(0.03076923076923077)*t348 + t57;
+  const Scalar t351 = Scalar(0.1)*s5*t347 + t83 - Scalar(0.75)*t58;
   // Link 3, inward
-  const Scalar t352 = Scalar(117.6)*t20 + c4*t349 - Scalar(31.1832)*t71 - Scalar(32.5)*s4*t350;
-  const Scalar t353 = t21 - Scalar(0.012428571428571428)*t71 - Scalar(0.08503401360544217)*t351;
+  const Scalar t352 = Scalar(117.6)*t51 + c4*t349 - Scalar(31.1832)*t86 - Scalar(32.5)*s4*t350;
+  const Scalar t353 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t351;
   const Scalar t354 = Scalar(0.03076923076923077)*s4*t349 + c4*t350
-      - Scalar(0.04497230769230769)*t64 - Scalar(0.9594830769230769)*t70
-      - Scalar(8.210491153846155)*t22;
+      - Scalar(0.04497230769230769)*t79 - Scalar(0.9594830769230769)*t85
+      - Scalar(8.210491153846155)*t53;
   // Link 2, inward
-  const Scalar t355 = Scalar(0.2643673469387755)*t71 + c3*t353
-      - Scalar(0.008503401360544218)*s3*t352 - Scalar(0.3551020408163265)*t6
-      - Scalar(17.111320790816325)*t77;
-  const Scalar t356 = Scalar(117.6)*s3*t353 + Scalar(2012.291325)*t78 + c3*t352
-      - Scalar(5847.78665)*t5;
+  const Scalar t355 = Scalar(0.2643673469387755)*t86 + c3*t353
+      - Scalar(0.008503401360544218)*s3*t352 - Scalar(0.3551020408163265)*t39
+      - Scalar(17.111320790816325)*t92;
+  const Scalar t356 = Scalar(117.6)*s3*t353 + Scalar(2012.291325)*t93 + c3*t352 - Scalar(41.76)*t38;
   // Link 5, outward
-  const Scalar t357 = t95 - Scalar(0.18805002315886984)*c4;
-  const Scalar t358 = t87 - Scalar(0.18805002315886984)*s4;
-  const Scalar t359 = c5*t357 - Scalar(4.012042612320519)*s5 - t97;
+  const Scalar t357 = t106 - Scalar(0.18805002315886984)*c4;
+  const Scalar t358 = t102 - Scalar(0.18805002315886984)*s4;
+  const Scalar t359 = c5*t357 - Scalar(4.012042612320519)*s5 - t108;
   // Link 5, inward
-  const Scalar t360 = Scalar(0.484141024043852)*t358 + t104 - Scalar(0.062289772019434406)*t117
-      - Scalar(0.062289772019434406)*t118;
-  const Scalar t361 = Scalar(7.7724)*t359 + t120 - Scalar(6.054)*t99 - t121;
-  const Scalar t362 = c5*t360 - Scalar(0.6228977201943441)*t129;
+  const Scalar t360 = Scalar(0.484141024043852)*t358 + t115 - Scalar(0.062289772019434406)*t122
+      - Scalar(0.062289772019434406)*t123;
+  const Scalar t361 = Scalar(7.7724)*t359 + t126 - Scalar(6.054)*t110 - t125;
+  const Scalar t362 = c5*t360 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t363 = t89 - Scalar(1.3333333333333333)*t131 - Scalar(2.1405333333333334)*s5*t360;
-  const Scalar t364 = Scalar(5.1313628899835795)*t363 + t134;
+  const Scalar t363 = t104 - Scalar(1.3333333333333333)*t136 - Scalar(2.1405333333333334)*s5*t360;
+  const Scalar t364 = Scalar(5.1313628899835795)*t363 + t139;
   // Link 3, inward
-  const Scalar t365 = Scalar(1.942394418836427)*t134 + Scalar(7.325277189485487) + c4*t362
-      - Scalar(0.062289772019434406)*s4*t361;
-  const Scalar t366 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t362 + Scalar(2325.76925625)*t86
-      + c4*t361 - Scalar(31.1832)*t133;
+  const Scalar t365 = Scalar(117.6) + Scalar(16.054)*c4*t362 + Scalar(31.1832)*t139 - s4*t361;
+  const Scalar t366 = Scalar(1.4616)*t133 + Scalar(16.054)*s4*t362 + Scalar(2325.76925625)*t101
+      + c4*t361 - Scalar(31.1832)*t138;
   // Link 2, inward
-  const Scalar t367 = Scalar(0.9082066292723925)*t144 + c2 - Scalar(0.02674156060059174)*t143
+  const Scalar t367 = Scalar(0.9082066292723925)*t149 + c2 - Scalar(0.02674156060059174)*t148
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t368 = Scalar(1000.2371801450465) + c3*t364 - Scalar(10.983853311439518)*s3*t365
-      - Scalar(21.27093596059113)*t134 - Scalar(40.53819444444444)*t140;
-  const Scalar t369 = Scalar(0.09104273078360534)*s3*t364 + Scalar(0.6503052198828952) + c3*t365
-      - Scalar(125.3451678709356)*t141;
+  const Scalar t368 = Scalar(1.4616)*c3*t364 + Scalar(1461.9466625) - Scalar(31.0896)*t139
+      - Scalar(59.250625)*t145 - s3*t365;
+  const Scalar t369 = Scalar(1.4616)*s3*t364 + Scalar(10.44) + c3*t365 - Scalar(2012.291325)*t146;
   // Link 5, outward
-  const Scalar t370 = t91 - s5;
-  const Scalar t371 = c5 + t93;
-  const Scalar t372 = t149;
+  const Scalar t370 = t18 - s5;
+  const Scalar t371 = c5 + t20;
+  const Scalar t372 = t154;
   const Scalar t373 = t370*t371;
   const Scalar t374 = s4 - t373;
-  const Scalar t375 = (t370*t370) + t101;
+  const Scalar t375 = (t370*t370) + t113;
   const Scalar t376 = c4*t371;
   const Scalar t377 = t376 - t372;
   // Link 6, outward
-  const Scalar t378 = t112 - s6*t370;
+  const Scalar t378 = t26 - s6*t370;
   const Scalar t379 = t371*t378;
-  const Scalar t380 = c6*t370 + t109;
+  const Scalar t380 = c6*t370 + t23;
   const Scalar t381 = t371*t380;
   // Link 6, inward
   const Scalar t382 = c6*t379 + s6*t381;
   const Scalar t383 = c6*t381 - s6*t379;
   // Link 5, inward
-  const Scalar t384 = Scalar(1.936564096175408)*t88 + t376 - Scalar(0.062289772019434406)*t382
+  const Scalar t384 = Scalar(1.936564096175408)*t103 + t376 - Scalar(0.062289772019434406)*t382
       - Scalar(0.3771022798056559)*t372;
-  const Scalar t385 = Scalar(0.1)*t195 + c4*t370;
-  const Scalar t386 = Scalar(0.062289772019434406)*t383 + Scalar(1.936564096175408)*t98 + s4
+  const Scalar t385 = Scalar(0.1)*t32 + c4*t370;
+  const Scalar t386 = Scalar(0.062289772019434406)*t383 + Scalar(1.936564096175408)*t109 + s4
       - Scalar(0.3771022798056559)*t373;
   const Scalar t387 = c5*t374 + s5*t375;
   const Scalar t388 = c5*t375 - s5*t374;
@@ -2141,17 +2154,17 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t390 = Scalar(0.21052631578947367)*t389 + c4 - Scalar(0.33797894736842105)*c5*t384;
   const Scalar t391 = Scalar(0.49396923076923077)*t386 + s4;
   const Scalar t392 = c5*t385;
-  const Scalar t393 = Scalar(1.6054)*s5*t384 + t392 - Scalar(0.75)*t90;
+  const Scalar t393 = Scalar(1.6054)*s5*t384 + t392 - Scalar(0.75)*t105;
   const Scalar t394 = c4*t387 + s4*t377;
   const Scalar t395 = c4*t377 - s4*t387;
   const Scalar t396 = t393 - Scalar(0.14616)*t395;
   // Link 3, inward
   const Scalar t397 = Scalar(1) - Scalar(0.11349753694581281)*t394;
   const Scalar t398 = Scalar(0.003341862043757506)*t388 + Scalar(1);
-  const Scalar t399 = Scalar(0.6564884210526316)*t395 + Scalar(2.4757894736842103)
-      - Scalar(0.6842105263157895)*s4*t391 - c4*t390;
+  const Scalar t399 = Scalar(3.7712614484722544) + t395 - Scalar(1.042227866286975)*s4*t391
+      - Scalar(1.523256112265579)*c4*t390;
   const Scalar t400 = Scalar(0.04497230769230769)*t388 + Scalar(0.9594830769230769)*t394
-      + Scalar(286.24852384615383)*t86 + c4*t391 - Scalar(1.4615384615384615)*s4*t390;
+      + Scalar(286.24852384615383)*t101 + c4*t391 - Scalar(1.4615384615384615)*s4*t390;
   const Scalar t401 = c3*t397 - Scalar(33.962364532019706)*s3*t398;
   const Scalar t402 = Scalar(0.029444357416787054)*s3*t397 + c3*t398;
   // Link 2, inward
@@ -2159,45 +2172,44 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t404 = s2*t402;
   const Scalar t405 = Scalar(0.22705165731809812)*t404 + c2 - Scalar(0.006685390150147935)*t403
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t406 = Scalar(584.778665) - Scalar(3.10896)*t395 - Scalar(4.75)*s3*t399
+  const Scalar t406 = Scalar(584.778665) - Scalar(3.10896)*t395 - Scalar(3.11832)*s3*t399
       - Scalar(5.9250625)*t401 - c3*t396;
-  const Scalar t407 = Scalar(0.8791578947368421) + c3*t399 - Scalar(0.21052631578947367)*s3*t396
-      - Scalar(42.36402789473684)*t402;
+  const Scalar t407 = Scalar(3.11832)*c3*t399 + Scalar(4.176) - Scalar(201.2291325)*t402 - s3*t396;
   // Link 5, outward
   const Scalar t408 = Scalar(1) + c4;
-  const Scalar t409 = (t408*t408) + t102;
-  const Scalar t410 = t408*t94;
-  const Scalar t411 = t410 + t94;
+  const Scalar t409 = (t408*t408) + t112;
+  const Scalar t410 = t21*t408;
+  const Scalar t411 = t21 + t410;
   // Link 6, outward
-  const Scalar t412 = c6*t408 - t113;
-  const Scalar t413 = t412*t94;
-  const Scalar t414 = s6*t408 + t110;
-  const Scalar t415 = t414*t94;
+  const Scalar t412 = c6*t408 - t25;
+  const Scalar t413 = t21*t412;
+  const Scalar t414 = s6*t408 + t22;
+  const Scalar t415 = t21*t414;
   // Link 6, inward
   const Scalar t416 = c6*t413 + s6*t415;
   const Scalar t417 = c6*t415 - s6*t413;
   // Link 5, inward
-  const Scalar t418 = Scalar(0.19472749729813185)*t94 + Scalar(0.5163784673974576)*t410 + t88
-      - Scalar(0.03216509700993258)*t416;
-  const Scalar t419 = Scalar(10)*t408*t92 + t92;
-  const Scalar t420 = t108 - Scalar(0.16518004625041294)*t417;
-  const Scalar t421 = t125 - s5*t409;
-  const Scalar t422 = c5*t409 + t127;
+  const Scalar t418 = Scalar(2.6518004625041294)*t410 + Scalar(5.1353815659068385)*t103 + t21
+      - Scalar(0.16518004625041294)*t416;
+  const Scalar t419 = Scalar(10)*t19*t408 + t19;
+  const Scalar t420 = t119 - Scalar(0.16518004625041294)*t417;
+  const Scalar t421 = t130 - s5*t409;
+  const Scalar t422 = c5*t409 + t132;
   const Scalar t423 = s5*t419;
-  const Scalar t424 = c5*t418 - Scalar(0.03216509700993258)*t423;
+  const Scalar t424 = c5*t418 - Scalar(0.16518004625041294)*t423;
   // Link 4, inward
   const Scalar t425 = c5*t419;
-  const Scalar t426 = Scalar(31.0896)*s5*t418 + t425 - Scalar(7.5)*t90;
+  const Scalar t426 = Scalar(6.054)*s5*t418 + t425 - Scalar(7.5)*t105;
   const Scalar t427 = c4*t421 - s4*t411;
   const Scalar t428 = c4*t411 + s4*t421;
   const Scalar t429 = t426 - Scalar(1.4616)*t428;
   // Link 3, inward
   const Scalar t430 = Scalar(0.11349753694581281)*t427 + Scalar(1);
   const Scalar t431 = Scalar(0.003341862043757506)*t422 + Scalar(1);
-  const Scalar t432 = Scalar(0.19472749729813185)*s4*t420 + Scalar(1.0030106530801297)*t428
-      + Scalar(3.7826154083680716) + c4*t424;
+  const Scalar t432 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t428 + c4*t424
+      + s4*t420;
   const Scalar t433 = Scalar(5.150842418235877)*t427 + c4*t420 - Scalar(0.24142715559960357)*t422
-      - Scalar(1536.682693260654)*t86 - Scalar(5.1353815659068385)*s4*t424;
+      - Scalar(1536.682693260654)*t101 - s4*t424;
   const Scalar t434 = c3*t430 - Scalar(33.962364532019706)*s3*t431;
   const Scalar t435 = Scalar(0.029444357416787054)*s3*t430 + c3*t431;
   // Link 2, inward
@@ -2205,43 +2217,42 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t437 = s2*t435;
   const Scalar t438 = Scalar(0.22705165731809812)*t437 + c2 - Scalar(0.006685390150147935)*t436
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t439 = Scalar(188.09462489063867) - Scalar(0.03216509700993258)*c3*t429
-      - Scalar(1.9058021010241366)*t434 - s3*t432 - t428;
-  const Scalar t440 = Scalar(1.3432144511347845) + c3*t432 - Scalar(0.03216509700993258)*s3*t429
-      - Scalar(64.72554568087078)*t435;
+  const Scalar t439 = Scalar(5847.78665) - Scalar(31.0896)*t428 - Scalar(59.250625)*t434
+      - Scalar(6.054)*s3*t432 - c3*t429;
+  const Scalar t440 = Scalar(41.76) + Scalar(6.054)*c3*t432 - Scalar(2012.291325)*t435 - s3*t429;
   // Link 6, outward
-  const Scalar t441 = Scalar(1) + t94;
-  const Scalar t442 = t114*t441;
-  const Scalar t443 = t111*t441;
+  const Scalar t441 = Scalar(1) + t21;
+  const Scalar t442 = t27*t441;
+  const Scalar t443 = t24*t441;
   // Link 6, inward
   const Scalar t444 = c6*t442 + s6*t443;
   const Scalar t445 = c6*t443 - s6*t442;
   // Link 5, inward
-  const Scalar t446 = t106 - Scalar(0.062289772019434406)*t444;
-  const Scalar t447 = t108 - Scalar(0.16518004625041294)*t445;
-  const Scalar t448 = c5*t446 - Scalar(0.6228977201943441)*t129;
+  const Scalar t446 = t117 - Scalar(0.062289772019434406)*t444;
+  const Scalar t447 = t119 - Scalar(0.16518004625041294)*t445;
+  const Scalar t448 = c5*t446 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t449 = Scalar(1.6054)*s5*t446 + t131 - Scalar(0.75)*t90;
-  const Scalar t450 = t134 - Scalar(6.841817186644773)*t449;
+  const Scalar t449 = Scalar(1.6054)*s5*t446 + t136 - Scalar(0.75)*t105;
+  const Scalar t450 = t139 - Scalar(6.841817186644773)*t449;
   // Link 3, inward
-  const Scalar t451 = Scalar(0.3771022798056559)*s4*t447 + Scalar(1.942394418836427)*t134
-      + Scalar(7.325277189485487) + c4*t448;
-  const Scalar t452 = Scalar(5.150842418235877)*t133 + c4*t447 - Scalar(0.24142715559960357)*t128
-      - Scalar(1536.682693260654)*t86 - Scalar(2.6518004625041294)*s4*t448;
+  const Scalar t451 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t448
+      + Scalar(5.150842418235877)*t139 + s4*t447;
+  const Scalar t452 = Scalar(5.150842418235877)*t138 + c4*t447 - Scalar(0.24142715559960357)*t133
+      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t448;
   // Link 2, inward
-  const Scalar t453 = Scalar(4000.948720580186) + c3*t450 - Scalar(10.983853311439518)*s3*t451
-      - Scalar(21.27093596059113)*t134 - Scalar(40.53819444444444)*t140;
-  const Scalar t454 = Scalar(0.09104273078360534)*s3*t450 + Scalar(2.601220879531581) + c3*t451
-      - Scalar(125.3451678709356)*t141;
+  const Scalar t453 = Scalar(4000.948720580186) + c3*t450 - Scalar(21.27093596059113)*t139
+      - Scalar(4.142036124794745)*s3*t451 - Scalar(40.53819444444444)*t145;
+  const Scalar t454 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t451 + s3*t450
+      - Scalar(1376.7729371921182)*t146;
   // Link 5, inward
   const Scalar t455 = t376 - Scalar(0.062289772019434406)*t382 - Scalar(0.09104273078360534)*s4
       - Scalar(0.3771022798056559)*t372;
-  const Scalar t456 = Scalar(0.062289772019434406)*t383 + s4 - Scalar(0.09104273078360534)*t150
+  const Scalar t456 = Scalar(0.062289772019434406)*t383 + s4 - Scalar(0.09104273078360534)*t155
       - Scalar(0.3771022798056559)*t373;
   // Link 4, inward
   const Scalar t457 = Scalar(0.21052631578947367)*t389 + c4 - Scalar(0.33797894736842105)*c5*t455;
   const Scalar t458 = Scalar(0.49396923076923077)*t456 + s4;
-  const Scalar t459 = Scalar(1.6054)*s5*t455 + t392 - Scalar(0.75)*t90;
+  const Scalar t459 = Scalar(1.6054)*s5*t455 + t392 - Scalar(0.75)*t105;
   const Scalar t460 = t395 - Scalar(6.841817186644773)*t459;
   const Scalar t461 = Scalar(0.04497230769230769)*t388 + Scalar(0.9594830769230769)*t394 + c4*t458
       - Scalar(1.4615384615384615)*s4*t457;
@@ -2256,11 +2267,11 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       - Scalar(17.111320790816325)*t402;
   // Link 5, inward
   const Scalar t466 = Scalar(0.6841817186644773)*t416 + s4 - Scalar(10.983853311439518)*t410
-      - Scalar(4.142036124794745)*t94;
-  const Scalar t467 = t152 - Scalar(0.16518004625041294)*t417;
+      - Scalar(4.142036124794745)*t21;
+  const Scalar t467 = t157 - Scalar(0.16518004625041294)*t417;
   const Scalar t468 = Scalar(0.6841817186644773)*t423 + c5*t466;
   // Link 4, inward
-  const Scalar t469 = Scalar(0.6841817186644773)*t425 - Scalar(5.1313628899835795)*t90 - s5*t466;
+  const Scalar t469 = Scalar(0.6841817186644773)*t425 - Scalar(5.1313628899835795)*t105 - s5*t466;
   const Scalar t470 = t428 - t469;
   const Scalar t471 = Scalar(21.334975369458128)*t427 + Scalar(4.142036124794745)*c4*t467 + s4*t468
       - t422;
@@ -2273,40 +2284,40 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       - s3*t472;
   const Scalar t475 = c3*t472 + s3*t470 - Scalar(1376.7729371921182)*t435;
   // Link 5, inward
-  const Scalar t476 = t151 - Scalar(0.062289772019434406)*t444;
-  const Scalar t477 = t152 - Scalar(0.16518004625041294)*t445;
-  const Scalar t478 = c5*t476 - Scalar(0.6228977201943441)*t129;
+  const Scalar t476 = t156 - Scalar(0.062289772019434406)*t444;
+  const Scalar t477 = t157 - Scalar(0.16518004625041294)*t445;
+  const Scalar t478 = c5*t476 - Scalar(0.6228977201943441)*t134;
   // Link 4, inward
-  const Scalar t479 = Scalar(1.6054)*s5*t476 + t131 - Scalar(0.75)*t90;
-  const Scalar t480 = t134 - Scalar(6.841817186644773)*t479;
-  const Scalar t481 = Scalar(5.150842418235877)*t133 + c4*t477 - Scalar(0.24142715559960357)*t128
+  const Scalar t479 = Scalar(1.6054)*s5*t476 + t136 - Scalar(0.75)*t105;
+  const Scalar t480 = t139 - Scalar(6.841817186644773)*t479;
+  const Scalar t481 = Scalar(5.150842418235877)*t138 + c4*t477 - Scalar(0.24142715559960357)*t133
       - Scalar(2.6518004625041294)*s4*t478;
   // Link 3, inward
   const Scalar t482 = Scalar(0.051479591836734694)*s4*t477 + Scalar(0.13651360544217686)*c4*t478
-      + Scalar(0.26516326530612244)*t134 + Scalar(1);
+      + Scalar(0.26516326530612244)*t139 + Scalar(1);
   // Link 2, inward
-  const Scalar t483 = c3*t480 - Scalar(21.27093596059113)*t134 - Scalar(40.53819444444444)*t140
+  const Scalar t483 = c3*t480 - Scalar(21.27093596059113)*t139 - Scalar(40.53819444444444)*t145
       - Scalar(80.45977011494253)*s3*t482;
   const Scalar t484 = Scalar(0.012428571428571428)*s3*t480 + c3*t482
-      - Scalar(17.111320790816325)*t141;
+      - Scalar(17.111320790816325)*t146;
   // Link 5, outward
-  const Scalar t485 = Scalar(1) + t167;
+  const Scalar t485 = Scalar(1) + t172;
   // Link 6, outward
-  const Scalar t486 = c6 + t171;
+  const Scalar t486 = c6 + t30;
   const Scalar t487 = c5*t486;
-  const Scalar t488 = t169 - s6;
+  const Scalar t488 = t28 - s6;
   const Scalar t489 = c5*t488;
   // Link 5, inward
   const Scalar t490 = Scalar(0.04523249502442555)*s6*t489 + c5
       - Scalar(0.04523249502442555)*c6*t487;
-  const Scalar t491 = c6*t489 + s6*t487 - Scalar(6.054)*t166;
-  const Scalar t492 = s5*t485 + t177;
-  const Scalar t493 = c5*t485 - t179;
-  const Scalar t494 = Scalar(0.497557445268681)*t167 + c5*t490;
-  const Scalar t495 = t165 - Scalar(2.009818181818182)*s5*t490;
+  const Scalar t491 = c6*t489 + s6*t487 - Scalar(6.054)*t171;
+  const Scalar t492 = s5*t485 + t178;
+  const Scalar t493 = c5*t485 - t180;
+  const Scalar t494 = Scalar(0.497557445268681)*t172 + c5*t490;
+  const Scalar t495 = t170 - Scalar(2.009818181818182)*s5*t490;
   // Link 4, inward
-  const Scalar t496 = Scalar(2)*t91 + c4*t492;
-  const Scalar t497 = t149 - Scalar(0.5)*s4*t492;
+  const Scalar t496 = Scalar(2)*t18 + c4*t492;
+  const Scalar t497 = t154 - Scalar(0.5)*s4*t492;
   const Scalar t498 = Scalar(0.04523249502442555)*s4*t491 + Scalar(2.8209878776913335)*t497
       + c4*t494;
   const Scalar t499 = Scalar(0.26574545454545456)*t497 + t495;
@@ -2321,148 +2332,148 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t505 = Scalar(0.497557445268681)*s3*t499 + c3*t498 - Scalar(0.3041794825402569)*t502;
   // Link 6, outward
   const Scalar t506 = Scalar(1) + c5;
-  const Scalar t507 = t172*t506;
-  const Scalar t508 = t170*t506;
+  const Scalar t507 = t31*t506;
+  const Scalar t508 = t29*t506;
   // Link 6, inward
   const Scalar t509 = c6*t507 - s6*t508;
   // Link 5, inward
-  const Scalar t510 = c6*t508 + s6*t507 - Scalar(6.054)*t166;
+  const Scalar t510 = c6*t508 + s6*t507 - Scalar(6.054)*t171;
   const Scalar t511 = c5*t509;
   const Scalar t512 = s5*t509;
   // Link 4, inward
-  const Scalar t513 = Scalar(31.1832)*t184 + c4*t511 - s4*t510;
-  const Scalar t514 = t184 - Scalar(0.6841817186644773)*t512;
-  const Scalar t515 = c4*t510 + s4*t511 - Scalar(1.4616)*t180 - Scalar(31.1832)*t183;
+  const Scalar t513 = Scalar(31.1832)*t185 + c4*t511 - s4*t510;
+  const Scalar t514 = t185 - Scalar(0.6841817186644773)*t512;
+  const Scalar t515 = c4*t510 + s4*t511 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
   // Link 2, inward
-  const Scalar t516 = c3*t514 - Scalar(0.6841817186644773)*s3*t513 - Scalar(21.27093596059113)*t184
-      - Scalar(4.600985221674877)*t188;
-  const Scalar t517 = Scalar(1.4616)*s3*t514 + Scalar(6.7248)*t189 + c3*t513;
+  const Scalar t516 = c3*t514 - Scalar(0.6841817186644773)*s3*t513 - Scalar(21.27093596059113)*t185
+      - Scalar(4.600985221674877)*t189;
+  const Scalar t517 = Scalar(1.4616)*s3*t514 + Scalar(6.7248)*t190 + c3*t513;
   // Link 6, inward
   const Scalar t518 = (c6*c6) + (s6*s6);
   // Link 5, inward
   const Scalar t519 = c5*t518;
   const Scalar t520 = s5*t518;
   // Link 4, inward
-  const Scalar t521 = Scalar(31.1832)*t94 + c4*t519;
-  const Scalar t522 = t94 - Scalar(0.6841817186644773)*t520;
-  const Scalar t523 = Scalar(21.334975369458128)*t195 + c5 - Scalar(0.6841817186644773)*s4*t519;
+  const Scalar t521 = Scalar(31.1832)*t21 + c4*t519;
+  const Scalar t522 = t21 - Scalar(0.6841817186644773)*t520;
+  const Scalar t523 = Scalar(21.334975369458128)*t32 + c5 - Scalar(0.6841817186644773)*s4*t519;
   // Link 2, inward
-  const Scalar t524 = c3*t522 - Scalar(0.6841817186644773)*s3*t521 - Scalar(21.27093596059113)*t94
+  const Scalar t524 = c3*t522 - Scalar(0.6841817186644773)*s3*t521 - Scalar(21.27093596059113)*t21
       - Scalar(4.600985221674877)*t197;
   const Scalar t525 = Scalar(1.4616)*s3*t522 + Scalar(6.7248)*t198 + c3*t521;
-  B[0] = Scalar(0.233911466)*t148 + Scalar(0.924226165)*t262 + Scalar(1.601861202)*s2*t264
-      - Scalar(0.004704)*t85 - Scalar(0.0141984)*c2*t263;
-  B[1] = Scalar(0.004704)*s2*t281 + Scalar(0.924226165)*t279 + Scalar(5.8464e-05)*t164
-      - Scalar(0.004704)*t85 - Scalar(0.013530225)*c2*t280;
-  B[2] = Scalar(0.004704)*c2*t314 + Scalar(0.924226165)*t313 + Scalar(4e-05)*t194
-      - Scalar(0.004704)*t85 - Scalar(4e-05)*s2*t315;
-  B[3] = Scalar(0.004704)*c2*t342 + Scalar(0.924226165)*t341 - Scalar(0.004704)*t85
+  B[0] = Scalar(0.0016704)*s2*t264 + Scalar(0.233911466)*t153 + Scalar(0.924226165)*t262
+      - Scalar(0.0016704)*c2*t263 - Scalar(0.004704)*t100;
+  B[1] = Scalar(0.004704)*s2*t281 + Scalar(0.924226165)*t279 + Scalar(5.8464e-05)*t169
+      - Scalar(0.004704)*t100 - Scalar(0.013530225)*c2*t280;
+  B[2] = Scalar(0.004704)*c2*t314 + Scalar(0.924226165)*t313 + Scalar(4e-05)*t195
+      - Scalar(0.004704)*t100 - Scalar(4e-05)*s2*t315;
+  B[3] = Scalar(0.004704)*c2*t342 + Scalar(0.924226165)*t341 - Scalar(0.004704)*t100
       - Scalar(4e-05)*s2*t343 - Scalar(5.8464e-05)*t205;
-  B[4] = Scalar(0.004704)*c2*t355 + Scalar(0.924226165)*t82 - Scalar(0.004704)*t85
+  B[4] = Scalar(0.004704)*c2*t355 + Scalar(0.924226165)*t97 - Scalar(0.004704)*t100
       - Scalar(4e-05)*s2*t356;
-  B[5] = Scalar(0.00256864)*s2*t369 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t367
-      + Scalar(5.8464e-05)*t164 - Scalar(0.000233856)*c2*t368;
-  B[6] = Scalar(0.0019)*s2*t407 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t405
-      + Scalar(4e-05)*t194 - Scalar(0.0004)*c2*t406;
-  B[7] = Scalar(0.001243584)*s2*t440 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t438
-      - Scalar(0.001243584)*c2*t439 - Scalar(5.8464e-05)*t205;
-  B[8] = Scalar(0.00064216)*s2*t454 + Scalar(0.233911466)*t148 + Scalar(0.924226165)*t145
+  B[5] = Scalar(0.00016)*s2*t369 + Scalar(0.233911466)*t153 + Scalar(0.924226165)*t367
+      + Scalar(5.8464e-05)*t169 - Scalar(0.00016)*c2*t368;
+  B[6] = Scalar(0.0004)*s2*t407 + Scalar(0.233911466)*t153 + Scalar(0.924226165)*t405
+      + Scalar(4e-05)*t195 - Scalar(0.0004)*c2*t406;
+  B[7] = Scalar(0.233911466)*t153 + Scalar(0.924226165)*t438 + Scalar(4e-05)*s2*t440
+      - Scalar(4e-05)*c2*t439 - Scalar(5.8464e-05)*t205;
+  B[8] = Scalar(0.233911466)*t153 + Scalar(0.924226165)*t150 + Scalar(5.8464e-05)*s2*t454
       - Scalar(5.8464e-05)*c2*t453;
-  B[9] = Scalar(0.004704)*s2*t465 + Scalar(4e-05)*t194 + Scalar(5.8464e-05)*t164
+  B[9] = Scalar(0.004704)*s2*t465 + Scalar(4e-05)*t195 + Scalar(5.8464e-05)*t169
       - Scalar(0.0061788125)*t463 - Scalar(5.8464e-05)*c2*t464;
-  B[10] = Scalar(5.8464e-05)*s2*t475 + Scalar(5.8464e-05)*t164 - Scalar(0.0061788125)*t473
+  B[10] = Scalar(5.8464e-05)*s2*t475 + Scalar(5.8464e-05)*t169 - Scalar(0.0061788125)*t473
       - Scalar(5.8464e-05)*c2*t474 - Scalar(5.8464e-05)*t205;
-  B[11] = Scalar(0.004704)*s2*t484 + Scalar(5.8464e-05)*t164 - Scalar(0.0061788125)*t161
+  B[11] = Scalar(0.004704)*s2*t484 + Scalar(5.8464e-05)*t169 - Scalar(0.0061788125)*t166
       - Scalar(5.8464e-05)*c2*t483;
-  B[12] = Scalar(0.00070128)*t503 + Scalar(0.00088432)*s2*t505 + Scalar(4e-05)*t194
+  B[12] = Scalar(0.00070128)*t503 + Scalar(0.00088432)*s2*t505 + Scalar(4e-05)*t195
       - Scalar(0.00044)*c2*t504 - Scalar(5.8464e-05)*t205;
-  B[13] = Scalar(0.00070128)*t191 + Scalar(4e-05)*t194 + Scalar(5.8464e-05)*c2*t516
+  B[13] = Scalar(0.00070128)*t192 + Scalar(4e-05)*t195 + Scalar(5.8464e-05)*c2*t516
       - Scalar(4e-05)*s2*t517;
   B[14] = Scalar(0.00070128)*t200 + Scalar(5.8464e-05)*c2*t524 - Scalar(4e-05)*s2*t525
       - Scalar(5.8464e-05)*t205;
   B[15] = Scalar(0.0070992)*c2*t207 + Scalar(0.0106736385)*t257 + Scalar(0.372123081)*t259
-      - Scalar(0.00024216)*t142 - Scalar(0.0070992)*t3 - Scalar(0.0070992)*t79
+      - Scalar(0.00024216)*t147 - Scalar(0.0070992)*t36 - Scalar(0.0070992)*t94
       - Scalar(0.233911466)*c2;
-  B[16] = Scalar(0.0070992)*t7 + Scalar(0.0106736385)*t278 + Scalar(0.372123081)*t259
-      - Scalar(0.0070992)*t79 - Scalar(0.372123081)*t160;
-  B[17] = Scalar(0.0013)*t310 + Scalar(0.0070992)*t7 + Scalar(0.372123081)*t312
-      - Scalar(0.0070992)*t79 - Scalar(4e-05)*t190;
-  B[18] = Scalar(0.0013)*t338 + Scalar(0.0070992)*t7 + Scalar(0.372123081)*t340
-      + Scalar(5.8464e-05)*t199 - Scalar(0.0070992)*t79;
-  B[19] = Scalar(0.0013)*t354 + Scalar(0.0070992)*t7 + Scalar(0.372123081)*t78
-      - Scalar(0.0070992)*t79;
-  B[20] = Scalar(1.488492324)*t141 - Scalar(0.00016)*t366 - Scalar(0.00024216)*t142
-      - Scalar(0.372123081)*t160;
-  B[21] = Scalar(0.372123081)*t402 - Scalar(0.00024216)*t142 - Scalar(0.0013)*t400
-      - Scalar(4e-05)*t190;
+  B[16] = Scalar(0.0070992)*t40 + Scalar(0.0106736385)*t278 + Scalar(0.372123081)*t259
+      - Scalar(0.0070992)*t94 - Scalar(0.372123081)*t165;
+  B[17] = Scalar(0.0013)*t310 + Scalar(0.0070992)*t40 + Scalar(0.372123081)*t312
+      - Scalar(0.0070992)*t94 - Scalar(4e-05)*t191;
+  B[18] = Scalar(0.0013)*t338 + Scalar(0.0070992)*t40 + Scalar(0.372123081)*t340
+      + Scalar(5.8464e-05)*t199 - Scalar(0.0070992)*t94;
+  B[19] = Scalar(0.0013)*t354 + Scalar(0.0070992)*t40 + Scalar(0.372123081)*t93
+      - Scalar(0.0070992)*t94;
+  B[20] = Scalar(1.488492324)*t146 - Scalar(0.00016)*t366 - Scalar(0.00024216)*t147
+      - Scalar(0.372123081)*t165;
+  B[21] = Scalar(0.372123081)*t402 - Scalar(0.00024216)*t147 - Scalar(0.0013)*t400
+      - Scalar(4e-05)*t191;
   B[22] = Scalar(0.00024216)*t433 + Scalar(0.372123081)*t435 + Scalar(5.8464e-05)*t199
-      - Scalar(0.00024216)*t142;
-  B[23] = Scalar(0.00024216)*t452 + Scalar(0.372123081)*t141 - Scalar(0.00024216)*t142;
-  B[24] = Scalar(0.372123081)*t402 - Scalar(0.0013)*t461 - Scalar(0.372123081)*t160
-      - Scalar(4e-05)*t190;
+      - Scalar(0.00024216)*t147;
+  B[23] = Scalar(0.00024216)*t452 + Scalar(0.372123081)*t146 - Scalar(0.00024216)*t147;
+  B[24] = Scalar(0.372123081)*t402 - Scalar(0.0013)*t461 - Scalar(0.372123081)*t165
+      - Scalar(4e-05)*t191;
   B[25] = Scalar(0.372123081)*t435 + Scalar(5.8464e-05)*t199 + Scalar(5.8464e-05)*t471
-      - Scalar(0.372123081)*t160;
-  B[26] = Scalar(0.00024216)*t481 + Scalar(0.372123081)*t141 - Scalar(0.372123081)*t160;
+      - Scalar(0.372123081)*t165;
+  B[26] = Scalar(0.00024216)*t481 + Scalar(0.372123081)*t146 - Scalar(0.372123081)*t165;
   B[27] = Scalar(0.001243584)*t502 + Scalar(4e-05)*t500 + Scalar(5.8464e-05)*t199
-      - Scalar(4e-05)*t190;
-  B[28] = Scalar(0.001243584)*t189 + Scalar(4e-05)*t515 - Scalar(4e-05)*t190;
+      - Scalar(4e-05)*t191;
+  B[28] = Scalar(0.001243584)*t190 + Scalar(4e-05)*t515 - Scalar(4e-05)*t191;
   B[29] = Scalar(0.001243584)*t198 + Scalar(5.8464e-05)*t199 - Scalar(5.8464e-05)*t523;
-  B[30] = Scalar(0.0106736385)*t257 - Scalar(0.00024216)*t139 - Scalar(0.0013)*t76;
-  B[31] = Scalar(0.0106736385)*t278 + Scalar(4e-05)*t158 - Scalar(0.0013)*t76;
-  B[32] = Scalar(0.0013)*t310 - Scalar(0.0013)*t76 - Scalar(4e-05)*t187;
-  B[33] = Scalar(0.0013)*t338 + Scalar(5.8464e-05)*t196 - Scalar(0.0013)*t76;
-  B[34] = Scalar(0.0013)*t354 - Scalar(0.0013)*t76;
-  B[35] = Scalar(4e-05)*t158 - Scalar(0.00016)*t366 - Scalar(0.00024216)*t139;
-  B[36] = -Scalar(0.00024216)*t139 - Scalar(0.0013)*t400 - Scalar(4e-05)*t187;
-  B[37] = Scalar(0.00024216)*t433 + Scalar(5.8464e-05)*t196 - Scalar(0.00024216)*t139;
-  B[38] = Scalar(0.00024216)*t452 - Scalar(0.00024216)*t139;
-  B[39] = Scalar(4e-05)*t158 - Scalar(0.0013)*t461 - Scalar(4e-05)*t187;
-  B[40] = Scalar(4e-05)*t158 + Scalar(5.8464e-05)*t196 + Scalar(5.8464e-05)*t471;
-  B[41] = Scalar(0.00024216)*t481 + Scalar(4e-05)*t158;
-  B[42] = Scalar(4e-05)*t500 + Scalar(5.8464e-05)*t196 - Scalar(4e-05)*t187;
-  B[43] = Scalar(4e-05)*t515 - Scalar(4e-05)*t187;
+  B[30] = Scalar(0.0106736385)*t257 - Scalar(0.00024216)*t144 - Scalar(0.0013)*t91;
+  B[31] = Scalar(0.0106736385)*t278 + Scalar(4e-05)*t163 - Scalar(0.0013)*t91;
+  B[32] = Scalar(0.0013)*t310 - Scalar(0.0013)*t91 - Scalar(4e-05)*t188;
+  B[33] = Scalar(0.0013)*t338 + Scalar(5.8464e-05)*t196 - Scalar(0.0013)*t91;
+  B[34] = Scalar(0.0013)*t354 - Scalar(0.0013)*t91;
+  B[35] = Scalar(4e-05)*t163 - Scalar(0.00016)*t366 - Scalar(0.00024216)*t144;
+  B[36] = -Scalar(0.00024216)*t144 - Scalar(0.0013)*t400 - Scalar(4e-05)*t188;
+  B[37] = Scalar(0.00024216)*t433 + Scalar(5.8464e-05)*t196 - Scalar(0.00024216)*t144;
+  B[38] = Scalar(0.00024216)*t452 - Scalar(0.00024216)*t144;
+  B[39] = Scalar(4e-05)*t163 - Scalar(0.0013)*t461 - Scalar(4e-05)*t188;
+  B[40] = Scalar(4e-05)*t163 + Scalar(5.8464e-05)*t196 + Scalar(5.8464e-05)*t471;
+  B[41] = Scalar(0.00024216)*t481 + Scalar(4e-05)*t163;
+  B[42] = Scalar(4e-05)*t500 + Scalar(5.8464e-05)*t196 - Scalar(4e-05)*t188;
+  B[43] = Scalar(4e-05)*t515 - Scalar(4e-05)*t188;
   B[44] = Scalar(5.8464e-05)*t196 - Scalar(5.8464e-05)*t523;
-  B[45] = Scalar(0.0004)*t69 - Scalar(0.0004)*t132 - Scalar(0.0004)*t249;
-  B[46] = Scalar(0.0004)*t69 - Scalar(0.0004)*t156 - Scalar(0.0004)*t275;
-  B[47] = Scalar(0.0004)*t69 + Scalar(4e-05)*t182 - Scalar(0.0004)*t303;
-  B[48] = Scalar(0.0004)*t69 - Scalar(4e-05)*t331;
-  B[49] = Scalar(0.0004)*t69 - Scalar(0.0004)*t351;
-  B[50] = -Scalar(0.0004)*t132 - Scalar(0.0004)*t156 - Scalar(0.0012)*t363;
-  B[51] = Scalar(0.0004)*t393 + Scalar(4e-05)*t182 - Scalar(0.0004)*t132;
-  B[52] = Scalar(4e-05)*t426 - Scalar(0.0004)*t132;
-  B[53] = Scalar(0.0004)*t449 - Scalar(0.0004)*t132;
-  B[54] = Scalar(0.0004)*t459 + Scalar(4e-05)*t182 - Scalar(0.0004)*t156;
-  B[55] = Scalar(5.8464e-05)*t469 - Scalar(0.0004)*t156;
-  B[56] = Scalar(0.0004)*t479 - Scalar(0.0004)*t156;
-  B[57] = Scalar(4e-05)*t182 - Scalar(0.00044)*t495;
-  B[58] = Scalar(4e-05)*t182 - Scalar(4e-05)*t512;
+  B[45] = Scalar(0.0004)*t84 - Scalar(0.0004)*t137 - Scalar(0.0004)*t249;
+  B[46] = Scalar(0.0004)*t84 - Scalar(0.0004)*t161 - Scalar(0.0004)*t275;
+  B[47] = Scalar(0.0004)*t84 + Scalar(4e-05)*t183 - Scalar(0.0004)*t303;
+  B[48] = Scalar(0.0004)*t84 - Scalar(4e-05)*t331;
+  B[49] = Scalar(0.0004)*t84 - Scalar(0.0004)*t351;
+  B[50] = -Scalar(0.0004)*t137 - Scalar(0.0004)*t161 - Scalar(0.0012)*t363;
+  B[51] = Scalar(0.0004)*t393 + Scalar(4e-05)*t183 - Scalar(0.0004)*t137;
+  B[52] = Scalar(4e-05)*t426 - Scalar(0.0004)*t137;
+  B[53] = Scalar(0.0004)*t449 - Scalar(0.0004)*t137;
+  B[54] = Scalar(0.0004)*t459 + Scalar(4e-05)*t183 - Scalar(0.0004)*t161;
+  B[55] = Scalar(5.8464e-05)*t469 - Scalar(0.0004)*t161;
+  B[56] = Scalar(0.0004)*t479 - Scalar(0.0004)*t161;
+  B[57] = Scalar(4e-05)*t183 - Scalar(0.00044)*t495;
+  B[58] = Scalar(4e-05)*t183 - Scalar(4e-05)*t512;
   B[59] = -Scalar(4e-05)*t520;
-  B[60] = Scalar(0.00064216)*t242 - Scalar(0.00024216)*t124 - Scalar(4e-05)*t60;
-  B[61] = Scalar(0.00064216)*t272 + Scalar(4e-05)*t154 - Scalar(4e-05)*t60;
-  B[62] = Scalar(4e-05)*t298 - Scalar(4e-05)*t176 - Scalar(4e-05)*t60;
-  B[63] = Scalar(4e-05)*t326 - Scalar(4e-05)*t60;
-  B[64] = Scalar(4e-05)*t348 - Scalar(4e-05)*t60;
-  B[65] = Scalar(4e-05)*t154 - Scalar(0.00016)*t361 - Scalar(0.00024216)*t124;
-  B[66] = -Scalar(0.00024216)*t124 - Scalar(0.00064216)*t386 - Scalar(4e-05)*t176;
-  B[67] = Scalar(0.00024216)*t420 - Scalar(0.00024216)*t124;
-  B[68] = Scalar(0.00024216)*t447 - Scalar(0.00024216)*t124;
-  B[69] = Scalar(4e-05)*t154 - Scalar(0.00064216)*t456 - Scalar(4e-05)*t176;
-  B[70] = Scalar(0.00024216)*t467 + Scalar(4e-05)*t154;
-  B[71] = Scalar(0.00024216)*t477 + Scalar(4e-05)*t154;
-  B[72] = Scalar(4e-05)*t491 - Scalar(4e-05)*t176;
-  B[73] = Scalar(4e-05)*t510 - Scalar(4e-05)*t176;
+  B[60] = Scalar(0.00064216)*t242 - Scalar(0.00024216)*t129 - Scalar(4e-05)*t75;
+  B[61] = Scalar(0.00064216)*t272 + Scalar(4e-05)*t159 - Scalar(4e-05)*t75;
+  B[62] = Scalar(4e-05)*t298 - Scalar(4e-05)*t177 - Scalar(4e-05)*t75;
+  B[63] = Scalar(4e-05)*t326 - Scalar(4e-05)*t75;
+  B[64] = Scalar(4e-05)*t348 - Scalar(4e-05)*t75;
+  B[65] = Scalar(4e-05)*t159 - Scalar(0.00016)*t361 - Scalar(0.00024216)*t129;
+  B[66] = -Scalar(0.00024216)*t129 - Scalar(0.00064216)*t386 - Scalar(4e-05)*t177;
+  B[67] = Scalar(0.00024216)*t420 - Scalar(0.00024216)*t129;
+  B[68] = Scalar(0.00024216)*t447 - Scalar(0.00024216)*t129;
+  B[69] = Scalar(4e-05)*t159 - Scalar(0.00064216)*t456 - Scalar(4e-05)*t177;
+  B[70] = Scalar(0.00024216)*t467 + Scalar(4e-05)*t159;
+  B[71] = Scalar(0.00024216)*t477 + Scalar(4e-05)*t159;
+  B[72] = Scalar(4e-05)*t491 - Scalar(4e-05)*t177;
+  B[73] = Scalar(4e-05)*t510 - Scalar(4e-05)*t177;
   B[74] = Scalar(0);
   B[75] = -Scalar(4e-05)*t237;
   B[76] = -Scalar(4e-05)*t237;
   B[77] = Scalar(4e-05)*t295;
-  B[78] = -Scalar(4e-05)*t34;
+  B[78] = -Scalar(4e-05)*t8;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t195;
-  B[82] = Scalar(4e-05)*t92;
+  B[81] = Scalar(4e-05)*t32;
+  B[82] = Scalar(4e-05)*t19;
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t195;
-  B[85] = Scalar(4e-05)*t92;
+  B[84] = Scalar(4e-05)*t32;
+  B[85] = Scalar(4e-05)*t19;
   B[86] = Scalar(0);
   B[87] = -Scalar(4e-05)*s5;
   B[88] = Scalar(0);
@@ -2470,7 +2481,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1329 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1328 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   using std::cos;
@@ -2506,213 +2517,216 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
-  const Scalar t2 = (c2*c2);
-  const Scalar t3 = c2*s2;
-  const Scalar t4 = c3*t2 - s3*t3;
-  const Scalar t5 = c3*t3 + s3*t2;
-  const Scalar t6 = (s2*s2);
-  const Scalar t7 = Scalar(2.607066381156317) - t2 - t6;
   // Link 4, outward
-  const Scalar t8 = c4*t0;
-  const Scalar t9 = s4*t0;
-  const Scalar t10 = t0*t1;
-  const Scalar t11 = (t1*t1);
-  const Scalar t12 = Scalar(0.9969983837450935)*t4 + t10 - Scalar(0.04687139228815516)*t11;
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = s4*t0;
   // Link 5, outward
-  const Scalar t13 = c5*t8 + s5*t1;
-  const Scalar t14 = c5*t1 - s5*t8;
-  const Scalar t15 = (t0*t0);
-  const Scalar t16 = Scalar(0.9969983837450935)*t5 + t15 - Scalar(0.04687139228815516)*t10;
-  const Scalar t17 = Scalar(0.2156545832371277)*s4*t7 + c4*t12;
-  const Scalar t18 = t13*t14;
-  const Scalar t19 = t18;
-  const Scalar t20 = (t13*t13) + (t9*t9);
-  const Scalar t21 = t14*t9;
+  const Scalar t4 = c5*t2 + s5*t1;
+  const Scalar t5 = c5*t1 - s5*t2;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
+  // Link 4, inward
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = c3*t9 - s3*t10;
+  const Scalar t12 = c3*t10 + s3*t9;
+  const Scalar t13 = (s2*s2);
+  const Scalar t14 = Scalar(2.607066381156317) - t13 - t9;
+  // Link 4, outward
+  const Scalar t15 = t0*t1;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = Scalar(0.9969983837450935)*t11 + t15 - Scalar(0.04687139228815516)*t16;
+  // Link 5, outward
+  const Scalar t18 = (t0*t0);
+  const Scalar t19 = Scalar(0.9969983837450935)*t12 + t18 - Scalar(0.04687139228815516)*t15;
+  const Scalar t20 = Scalar(0.2156545832371277)*s4*t14 + c4*t17;
+  const Scalar t21 = t4*t5;
   const Scalar t22 = t21;
-  const Scalar t23 = c4*t7 - Scalar(4.637044967880086)*s4*t12;
-  const Scalar t24 = t13*t9;
-  const Scalar t25 = c5*t17 - s5*t16;
+  const Scalar t23 = (t3*t3) + (t4*t4);
+  const Scalar t24 = t3*t5;
+  const Scalar t25 = t24;
+  const Scalar t26 = c4*t14 - Scalar(4.637044967880086)*s4*t17;
+  const Scalar t27 = t3*t4;
+  const Scalar t28 = c5*t20 - s5*t19;
   // Link 6, outward
-  const Scalar t26 = c6*t9 + s6*t13;
-  const Scalar t27 = t14*t26;
-  const Scalar t28 = c6*t13 - s6*t9;
-  const Scalar t29 = t14*t28;
+  const Scalar t29 = c6*t3 + s6*t4;
+  const Scalar t30 = t29*t5;
+  const Scalar t31 = c6*t4 - s6*t3;
+  const Scalar t32 = t31*t5;
   // Link 5, inward
-  const Scalar t30 = Scalar(6.7248)*t23 + c6*t27 - Scalar(16.054)*t21 - s6*t29;
-  const Scalar t31 = c6*t29 + s6*t27 - Scalar(31.1832)*t25 - Scalar(6.054)*t18;
-  const Scalar t32 = c5*t19 + s5*t20;
-  const Scalar t33 = c5*t20 - s5*t19;
+  const Scalar t33 = Scalar(6.7248)*t26 + c6*t30 - Scalar(16.054)*t24 - s6*t32;
+  const Scalar t34 = c6*t32 + s6*t30 - Scalar(31.1832)*t28 - Scalar(6.054)*t21;
+  const Scalar t35 = c5*t22 + s5*t23;
+  const Scalar t36 = c5*t23 - s5*t22;
   // Link 4, inward
-  const Scalar t34 = Scalar(40)*t1*t9 + c5*t30 - Scalar(10)*s5*t24;
-  const Scalar t35 = Scalar(32.5)*t1*t8 + t31;
-  const Scalar t36 = Scalar(0.1)*s5*t30 + c5*t24 - Scalar(0.75)*t8*t9;
-  const Scalar t37 = c4*t32 + s4*t22;
-  const Scalar t38 = c4*t22 - s4*t32;
+  const Scalar t37 = Scalar(40)*t1*t3 + c5*t33 - Scalar(10)*s5*t27;
+  const Scalar t38 = Scalar(32.5)*t1*t2 + t34;
+  const Scalar t39 = Scalar(0.1)*s5*t33 + c5*t27 - Scalar(0.75)*t2*t3;
+  const Scalar t40 = c4*t35 + s4*t25;
+  const Scalar t41 = c4*t25 - s4*t35;
   // Link 3, inward
-  const Scalar t39 = Scalar(0.003341862043757506)*t37 + t10 - Scalar(0.029444357416787054)*t11;
-  const Scalar t40 = Scalar(0.003341862043757506)*t33 + t15 - Scalar(0.029444357416787054)*t10;
-  const Scalar t41 = Scalar(117.6)*t11 + Scalar(2012.291325)*t7 + c4*t34 - Scalar(31.1832)*t38
-      - s4*t35;
-  const Scalar t42 = Scalar(0.5038318452380952)*t7 + t10 - Scalar(0.012428571428571428)*t38
-      - Scalar(0.08503401360544217)*t36;
-  const Scalar t43 = Scalar(0.0037475505658168956)*c4*t35 + Scalar(0.0037475505658168956)*s4*t34
-      + t11 - Scalar(0.005477419906997975)*t33 - Scalar(0.11686061880398142)*t37
-      - Scalar(1.0265407620840823)*t5 - Scalar(28.066813767395253)*t10
-      - Scalar(34.863751568876914)*t4 - t15;
-  const Scalar t44 = c3*t39 + s3*t40;
-  const Scalar t45 = c3*t40 - s3*t39;
+  const Scalar t42 = Scalar(0.003341862043757506)*t40 + t15 - Scalar(0.029444357416787054)*t16;
+  const Scalar t43 = Scalar(0.003341862043757506)*t36 + t18 - Scalar(0.029444357416787054)*t15;
+  const Scalar t44 = Scalar(117.6)*t16 + Scalar(2012.291325)*t14 + c4*t37 - Scalar(31.1832)*t41
+      - s4*t38;
+  const Scalar t45 = Scalar(0.5038318452380952)*t14 + t15 - Scalar(0.012428571428571428)*t41
+      - Scalar(0.08503401360544217)*t39;
+  const Scalar t46 = Scalar(0.0037475505658168956)*c4*t38 + Scalar(0.0037475505658168956)*s4*t37
+      + t16 - Scalar(0.005477419906997975)*t36 - Scalar(0.11686061880398142)*t40
+      - Scalar(1.0265407620840823)*t12 - Scalar(28.066813767395253)*t15
+      - Scalar(34.863751568876914)*t11 - t18;
+  const Scalar t47 = c3*t42 + s3*t43;
+  const Scalar t48 = c3*t43 - s3*t42;
   // Link 2, inward
-  const Scalar t46 = Scalar(0.22705165731809812)*t45 + t3 - Scalar(0.027505605189180073)*t6;
-  const Scalar t47 = Scalar(0.22705165731809812)*t44 + t2 - Scalar(0.027505605189180073)*t3;
-  const Scalar t48 = c2*t47 + s2*t46;
-  const Scalar t49 = Scalar(0.008503401360544218)*s3*t41 + Scalar(17.111320790816325)*t44
-      + Scalar(196.47665072278912) - Scalar(0.2643673469387755)*t38 - Scalar(0.3551020408163265)*t3
-      - Scalar(49.72607695578231)*t6 - c3*t42;
-  const Scalar t50 = Scalar(635.535) - Scalar(117.6)*s3*t42 - Scalar(2012.291325)*t45
-      - Scalar(41.76)*t2 - Scalar(5847.78665)*t3 - c3*t41;
+  const Scalar t49 = Scalar(0.22705165731809812)*t48 + t10 - Scalar(0.027505605189180073)*t13;
+  const Scalar t50 = Scalar(0.22705165731809812)*t47 + t9 - Scalar(0.027505605189180073)*t10;
+  const Scalar t51 = c2*t50 + s2*t49;
+  const Scalar t52 = Scalar(2012.291325)*t47 + Scalar(23105.654125) + s3*t44 - Scalar(117.6)*c3*t45
+      - Scalar(31.0896)*t41 - Scalar(41.76)*t10 - Scalar(5847.78665)*t13;
+  const Scalar t53 = Scalar(635.535) - Scalar(117.6)*s3*t45 - Scalar(2012.291325)*t48
+      - Scalar(41.76)*t9 - Scalar(5847.78665)*t10 - c3*t44;
   // Link 4, outward
-  const Scalar t51 = c4*s4;
+  const Scalar t54 = c4*s4;
   // Link 5, outward
-  const Scalar t52 = c5*s4;
-  const Scalar t53 = s4*s5;
-  const Scalar t54 = c3*c4 - Scalar(0.04701250578971746)*c4;
-  const Scalar t55 = t52*t53;
-  const Scalar t56 = t55;
-  const Scalar t57 = (c4*c4) + (t52*t52);
-  const Scalar t58 = c4*t53;
-  const Scalar t59 = t58;
-  const Scalar t60 = c3*s4 - Scalar(0.04701250578971746)*s4;
-  const Scalar t61 = c4*t52;
-  const Scalar t62 = c5*t54 - Scalar(1.0030106530801297)*s5 - s3*s5;
+  const Scalar t55 = c3*c4 - Scalar(0.04701250578971746)*c4;
+  const Scalar t56 = t6*t7;
+  const Scalar t57 = t56;
+  const Scalar t58 = (c4*c4) + (t6*t6);
+  const Scalar t59 = c4*t7;
+  const Scalar t60 = t59;
+  const Scalar t61 = c3*s4 - Scalar(0.04701250578971746)*s4;
+  const Scalar t62 = c4*t6;
+  const Scalar t63 = c5*t55 - Scalar(1.0030106530801297)*s5 - s3*s5;
   // Link 6, outward
-  const Scalar t63 = c4*c6 - s6*t52;
-  const Scalar t64 = t53*t63;
-  const Scalar t65 = c4*s6 + c6*t52;
-  const Scalar t66 = t53*t65;
+  const Scalar t64 = c4*c6 - s6*t6;
+  const Scalar t65 = t64*t7;
+  const Scalar t66 = c4*s6 + c6*t6;
+  const Scalar t67 = t66*t7;
   // Link 6, inward
-  const Scalar t67 = c6*t64 + s6*t66;
-  const Scalar t68 = c6*t66 - s6*t64;
+  const Scalar t68 = c6*t65 + s6*t67;
+  const Scalar t69 = c6*t67 - s6*t65;
   // Link 5, inward
-  const Scalar t69 = Scalar(1.936564096175408)*t60 + t58 - Scalar(0.062289772019434406)*t67;
-  const Scalar t70 = t55 - Scalar(0.16518004625041294)*t68 - Scalar(5.1353815659068385)*t62;
-  const Scalar t71 = c5*t56 - s5*t57;
-  const Scalar t72 = c5*t57 + s5*t56;
-  const Scalar t73 = s5*t61;
-  const Scalar t74 = c5*t69 - Scalar(0.6228977201943441)*t73;
+  const Scalar t70 = Scalar(1.936564096175408)*t61 + t59 - Scalar(0.062289772019434406)*t68;
+  const Scalar t71 = t56 - Scalar(0.16518004625041294)*t69 - Scalar(5.1353815659068385)*t63;
+  const Scalar t72 = c5*t57 - s5*t58;
+  const Scalar t73 = c5*t58 + s5*t57;
+  const Scalar t74 = s5*t62;
+  const Scalar t75 = c5*t70 - Scalar(0.6228977201943441)*t74;
   // Link 4, inward
-  const Scalar t75 = c5*t61;
-  const Scalar t76 = Scalar(1.6054)*s5*t69 + t75 - Scalar(0.75)*t51;
-  const Scalar t77 = c4*t71 - s4*t59;
-  const Scalar t78 = c4*t59 + s4*t71;
-  const Scalar t79 = t76 - Scalar(0.14616)*t78;
+  const Scalar t76 = c5*t62;
+  const Scalar t77 = Scalar(1.6054)*s5*t70 + t76 - Scalar(0.75)*t54;
+  const Scalar t78 = c4*t72 - s4*t60;
+  const Scalar t79 = c4*t60 + s4*t72;
+  const Scalar t80 = t77 - Scalar(0.14616)*t79;
   // Link 3, inward
-  const Scalar t80 = Scalar(0.11349753694581281)*t77 + Scalar(1);
-  const Scalar t81 = Scalar(0.003341862043757506)*t72 + Scalar(1);
-  const Scalar t82 = Scalar(0.3771022798056559)*s4*t70 + Scalar(1.942394418836427)*t78
-      + Scalar(7.325277189485487) + c4*t74;
-  const Scalar t83 = Scalar(0.0001571093086805868)*t72 + Scalar(0.0017256656004092366)*s4*t74
-      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t70
-      - Scalar(0.0033519232310129134)*t77;
-  const Scalar t84 = c3*t80 - Scalar(33.962364532019706)*s3*t81;
-  const Scalar t85 = Scalar(0.029444357416787054)*s3*t80 + c3*t81;
+  const Scalar t81 = Scalar(0.11349753694581281)*t78 + Scalar(1);
+  const Scalar t82 = Scalar(0.003341862043757506)*t73 + Scalar(1);
+  const Scalar t83 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t75
+      + Scalar(5.150842418235877)*t79 + s4*t71;
+  const Scalar t84 = Scalar(0.0001571093086805868)*t73 + Scalar(0.0017256656004092366)*s4*t75
+      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t71
+      - Scalar(0.0033519232310129134)*t78;
+  const Scalar t85 = c3*t81 - Scalar(33.962364532019706)*s3*t82;
+  const Scalar t86 = Scalar(0.029444357416787054)*s3*t81 + c3*t82;
   // Link 2, inward
-  const Scalar t86 = c2*t84;
-  const Scalar t87 = s2*t85;
-  const Scalar t88 = Scalar(0.22705165731809812)*t87 + c2 - Scalar(0.006685390150147935)*t86
+  const Scalar t87 = c2*t85;
+  const Scalar t88 = s2*t86;
+  const Scalar t89 = Scalar(0.22705165731809812)*t88 + c2 - Scalar(0.006685390150147935)*t87
       - Scalar(0.027505605189180073)*s2;
-  const Scalar t89 = Scalar(584.778665) - Scalar(1.6054)*s3*t82 - Scalar(3.10896)*t78
-      - Scalar(5.9250625)*t84 - c3*t79;
-  const Scalar t90 = Scalar(2.601220879531581) + c3*t82 - Scalar(0.6228977201943441)*s3*t79
-      - Scalar(125.3451678709356)*t85;
+  const Scalar t90 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t80
+      - Scalar(5.1353815659068385)*t79 - Scalar(9.787020977865874)*t85 - s3*t83;
+  const Scalar t91 = Scalar(6.897918731417245) + c3*t83 - Scalar(1.6518004625041296)*s3*t80
+      - Scalar(332.39037413280477)*t86;
   // Link 5, outward
-  const Scalar t91 = Scalar(21.334975369458128)*s5 + c4*c5;
+  const Scalar t92 = Scalar(21.334975369458128)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t92 = t58 - Scalar(0.062289772019434406)*t67 - Scalar(0.09104273078360534)*s4;
-  const Scalar t93 = Scalar(0.24142715559960357)*t91 + t55 - Scalar(0.16518004625041294)*t68;
-  const Scalar t94 = c5*t92 - Scalar(0.6228977201943441)*t73;
+  const Scalar t93 = t59 - Scalar(0.062289772019434406)*t68 - Scalar(0.09104273078360534)*s4;
+  const Scalar t94 = Scalar(0.24142715559960357)*t92 + t56 - Scalar(0.16518004625041294)*t69;
+  const Scalar t95 = c5*t93 - Scalar(0.6228977201943441)*t74;
   // Link 4, inward
-  const Scalar t95 = Scalar(1.6054)*s5*t92 + t75 - Scalar(0.75)*t51;
-  const Scalar t96 = t78 - Scalar(6.841817186644773)*t95;
-  const Scalar t97 = Scalar(5.150842418235877)*t77 + c4*t93 - Scalar(0.24142715559960357)*t72
-      - Scalar(2.6518004625041294)*s4*t94;
+  const Scalar t96 = Scalar(1.6054)*s5*t93 + t76 - Scalar(0.75)*t54;
+  const Scalar t97 = t79 - Scalar(6.841817186644773)*t96;
+  const Scalar t98 = Scalar(5.150842418235877)*t78 + c4*t94 - Scalar(0.24142715559960357)*t73
+      - Scalar(2.6518004625041294)*s4*t95;
   // Link 3, inward
-  const Scalar t98 = Scalar(0.051479591836734694)*s4*t93 + Scalar(0.13651360544217686)*c4*t94
-      + Scalar(0.26516326530612244)*t78 + Scalar(1);
+  const Scalar t99 = Scalar(0.051479591836734694)*s4*t94 + Scalar(0.13651360544217686)*c4*t95
+      + Scalar(0.26516326530612244)*t79 + Scalar(1);
   // Link 2, inward
-  const Scalar t99 = t86 - Scalar(33.962364532019706)*t87;
-  const Scalar t100 = c3*t96 - Scalar(21.27093596059113)*t78 - Scalar(40.53819444444444)*t84
-      - Scalar(80.45977011494253)*s3*t98;
-  const Scalar t101 = Scalar(0.012428571428571428)*s3*t96 + c3*t98 - Scalar(17.111320790816325)*t85;
+  const Scalar t100 = t87 - Scalar(33.962364532019706)*t88;
+  const Scalar t101 = c3*t97 - Scalar(21.27093596059113)*t79 - Scalar(40.53819444444444)*t85
+      - Scalar(80.45977011494253)*s3*t99;
+  const Scalar t102 = Scalar(0.012428571428571428)*s3*t97 + c3*t99 - Scalar(17.111320790816325)*t86;
   // Link 5, outward
-  const Scalar t102 = c5*s5;
-  const Scalar t103 = t102;
-  const Scalar t104 = (s5*s5);
+  const Scalar t103 = c5*s5;
+  const Scalar t104 = t103;
+  const Scalar t105 = (s5*s5);
   // Link 6, outward
-  const Scalar t105 = s6*t102;
-  const Scalar t106 = c6*t102;
+  const Scalar t106 = s6*t103;
+  const Scalar t107 = c6*t103;
   // Link 6, inward
-  const Scalar t107 = c6*t105 - s6*t106;
+  const Scalar t108 = c6*t106 - s6*t107;
   // Link 5, inward
-  const Scalar t108 = Scalar(6.054)*t102 - c6*t106 - s6*t105;
-  const Scalar t109 = c5*t103 + s5*t104;
-  const Scalar t110 = c5*t104 - s5*t103;
-  const Scalar t111 = c5*t107;
-  const Scalar t112 = s5*t107;
+  const Scalar t109 = Scalar(6.054)*t103 - c6*t107 - s6*t106;
+  const Scalar t110 = c5*t104 + s5*t105;
+  const Scalar t111 = c5*t105 - s5*t104;
+  const Scalar t112 = c5*t108;
+  const Scalar t113 = s5*t108;
   // Link 4, inward
-  const Scalar t113 = c4*t109;
-  const Scalar t114 = s4*t109;
-  const Scalar t115 = Scalar(31.1832)*t114 + c4*t111 + s4*t108;
-  const Scalar t116 = t112 - Scalar(1.4616)*t114;
-  const Scalar t117 = Scalar(1.4616)*t110 + Scalar(31.1832)*t113 + c4*t108 - s4*t111;
+  const Scalar t114 = c4*t110;
+  const Scalar t115 = s4*t110;
+  const Scalar t116 = Scalar(31.1832)*t115 + c4*t112 + s4*t109;
+  const Scalar t117 = t113 - Scalar(1.4616)*t115;
+  const Scalar t118 = Scalar(1.4616)*t111 + Scalar(31.1832)*t114 + c4*t109 - s4*t112;
   // Link 3, inward
-  const Scalar t118 = c3*t113 + s3*t110;
-  const Scalar t119 = c3*t110 - s3*t113;
+  const Scalar t119 = c3*t114 + s3*t111;
+  const Scalar t120 = c3*t111 - s3*t114;
   // Link 2, inward
-  const Scalar t120 = c2*t118 + s2*t119;
-  const Scalar t121 = Scalar(31.0896)*t114 + Scalar(6.7248)*t118 + c3*t116 + s3*t115;
-  const Scalar t122 = Scalar(6.7248)*t119 + c3*t115 - s3*t116;
+  const Scalar t121 = c2*t119 + s2*t120;
+  const Scalar t122 = Scalar(31.0896)*t115 + Scalar(6.7248)*t119 + c3*t117 + s3*t116;
+  const Scalar t123 = Scalar(6.7248)*t120 + c3*t116 - s3*t117;
   // Link 4, inward
-  const Scalar t123 = c4*s5;
-  const Scalar t124 = Scalar(21.334975369458128)*t123 + c5;
+  const Scalar t124 = Scalar(21.334975369458128)*t8 + c5;
   // Link 3, inward
-  const Scalar t125 = c3*t123 + c5*s3;
-  const Scalar t126 = c3*c5 - s3*t123;
+  const Scalar t125 = c3*t8 + c5*s3;
+  const Scalar t126 = c3*c5 - s3*t8;
   // Link 2, inward
   const Scalar t127 = c2*t125 + s2*t126;
-  const Scalar t128 = c3*t53;
-  const Scalar t129 = s3*t53;
-  const Scalar t130 = t128 - Scalar(21.27093596059113)*t53 - Scalar(21.334975369458128)*t129
+  const Scalar t128 = c3*t7;
+  const Scalar t129 = s3*t7;
+  const Scalar t130 = t128 - Scalar(21.27093596059113)*t7 - Scalar(21.334975369458128)*t129
       - Scalar(4.600985221674877)*t125;
   const Scalar t131 = Scalar(0.04687139228815516)*t129 + Scalar(0.2156545832371277)*t126 + t128;
-  C[0] = Scalar(0.924226165)*t48 + Scalar(4e-05)*s2*t50 - Scalar(0.004704)*c2*t49;
-  C[1] = Scalar(0.00064216)*s2*t90 + Scalar(0.924226165)*t88 - Scalar(0.0004)*c2*t89;
-  C[2] = Scalar(0.004704)*s2*t101 - Scalar(0.0061788125)*t99 - Scalar(5.8464e-05)*c2*t100;
-  C[3] = Scalar(0.00070128)*t120 - Scalar(4e-05)*c2*t121 - Scalar(4e-05)*s2*t122;
+  C[0] = Scalar(0.924226165)*t51 + Scalar(4e-05)*s2*t53 - Scalar(4e-05)*c2*t52;
+  C[1] = Scalar(0.00024216)*s2*t91 + Scalar(0.924226165)*t89 - Scalar(0.00024216)*c2*t90;
+  C[2] = Scalar(0.004704)*s2*t102 - Scalar(0.0061788125)*t100 - Scalar(5.8464e-05)*c2*t101;
+  C[3] = Scalar(0.00070128)*t121 - Scalar(4e-05)*c2*t122 - Scalar(4e-05)*s2*t123;
   C[4] = Scalar(0.00070128)*t127 + Scalar(5.8464e-05)*c2*t130 - Scalar(0.001247328)*s2*t131;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t2 + Scalar(0.0106736385)*t43 + Scalar(0.372123081)*t45
-      + Scalar(1.601861202)*t3 - Scalar(0.0070992)*t6;
-  C[7] = Scalar(0.372123081)*t85 - Scalar(0.372123081)*t83;
-  C[8] = Scalar(0.00024216)*t97 + Scalar(0.372123081)*t85;
-  C[9] = Scalar(0.001243584)*t119 - Scalar(4e-05)*t117;
+  C[6] = Scalar(0.0070992)*t9 + Scalar(0.0106736385)*t46 + Scalar(0.372123081)*t48
+      + Scalar(1.601861202)*t10 - Scalar(0.0070992)*t13;
+  C[7] = Scalar(0.372123081)*t86 - Scalar(0.372123081)*t84;
+  C[8] = Scalar(0.00024216)*t98 + Scalar(0.372123081)*t86;
+  C[9] = Scalar(0.001243584)*t120 - Scalar(4e-05)*t118;
   C[10] = Scalar(0.001243584)*t126 - Scalar(5.8464e-05)*t124;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t43;
-  C[13] = -Scalar(0.372123081)*t83;
-  C[14] = Scalar(0.00024216)*t97;
-  C[15] = -Scalar(4e-05)*t117;
+  C[12] = Scalar(0.0106736385)*t46;
+  C[13] = -Scalar(0.372123081)*t84;
+  C[14] = Scalar(0.00024216)*t98;
+  C[15] = -Scalar(4e-05)*t118;
   C[16] = -Scalar(5.8464e-05)*t124;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t36;
-  C[19] = Scalar(0.0004)*t76;
-  C[20] = Scalar(0.0004)*t95;
-  C[21] = -Scalar(4e-05)*t112;
+  C[18] = -Scalar(0.0004)*t39;
+  C[19] = Scalar(0.0004)*t77;
+  C[20] = Scalar(0.0004)*t96;
+  C[21] = -Scalar(4e-05)*t113;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = Scalar(4e-05)*t31;
-  C[25] = Scalar(0.00024216)*t70;
-  C[26] = Scalar(0.00024216)*t93;
-  C[27] = -Scalar(4e-05)*t108;
+  C[24] = Scalar(4e-05)*t34;
+  C[25] = Scalar(0.00024216)*t71;
+  C[26] = Scalar(0.00024216)*t94;
+  C[27] = -Scalar(4e-05)*t109;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2757,226 +2771,238 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
-  const Scalar t4 = Scalar(1.0030106530801297)*t0 + c2 - Scalar(0.04701250578971746)*t1;
-  // Link 5, outward
-  const Scalar t5 = c5*t2 + s5*t1;
-  const Scalar t6 = c4*t1 - Scalar(2.876748834110593)*s4*t4;
-  const Scalar t7 = Scalar(0.3476146364057434)*s4*t1 + c4*t4;
-  const Scalar t8 = Scalar(5.1353815659068385)*t7 + t5;
-  const Scalar t9 = c5*t6 - s5*t0;
-  const Scalar t10 = t3 - Scalar(0.6731780241684315)*t9;
-  // Link 6, outward
-  const Scalar t11 = c5*t1 - s5*t2;
-  // Link 5, inward
-  const Scalar t12 = c5*t3;
-  const Scalar t13 = s5*t3;
-  // Link 4, inward
-  const Scalar t14 = Scalar(1.2388503468780971)*t2 + c5*t8 - Scalar(0.16518004625041294)*s5*t11;
-  const Scalar t15 = Scalar(40)*t1 + Scalar(6.054)*s5*t8 + c5*t11;
-  const Scalar t16 = c4*t12 - s4*t5;
-  const Scalar t17 = c4*t5 + s4*t12;
-  // Link 3, inward
-  const Scalar t18 = Scalar(0.0006507524320965191)*c4*t14 + Scalar(0.0017256656004092366)*s4*t10
-      + Scalar(0.0033519232310129134)*t17 + Scalar(0.805042845487996)*t0 + c2
-      - Scalar(0.028683086443649003)*t1;
-  const Scalar t19 = Scalar(0.005335803612783696)*t17 + Scalar(0.9741454377026401)*t0 + c2
-      - Scalar(0.003650659286250476)*t15;
-  const Scalar t20 = Scalar(1.942394418836427)*t16 + c4*t10 - Scalar(0.09104273078360534)*t13
-      - Scalar(0.3771022798056559)*s4*t14 - Scalar(208.76328251526098)*t1
-      - Scalar(5.931212626136788)*t0;
-  const Scalar t21 = c3*t16 - s3*t13;
-  const Scalar t22 = c3*t13 + s3*t16;
-  const Scalar t23 = Scalar(0.11349753694581281)*t17 + Scalar(33.962364532019706)*t0 - t1;
-  // Link 2, inward
-  const Scalar t24 = c2*t21 - s2*t22;
-  const Scalar t25 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
-      - Scalar(33.962364532019706)*s3*t18 - t23;
-  const Scalar t26 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
-      - Scalar(1.5434027777777777)*s3*t19 - Scalar(52.41760775862069)*c3*t18;
-  // Link 1, inward
-  const Scalar t27 = Scalar(1) - Scalar(0.00022238273155469925)*t24
-      - Scalar(0.0022512255986954157)*s2*t26 - Scalar(0.003474547842430945)*c2*t25;
-  // Link 5, outward
-  const Scalar t28 = c5*s4;
-  const Scalar t29 = Scalar(1.0030106530801297)*c4 + c4*s3;
-  const Scalar t30 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t31 = Scalar(5.1353815659068385)*t30 + t28;
-  const Scalar t32 = c3*s5 + c5*t29 - Scalar(0.04701250578971746)*s5;
-  const Scalar t33 = Scalar(1.936564096175408)*t32 + c4;
-  // Link 6, outward
-  const Scalar t34 = s4*s5;
-  // Link 5, inward
-  const Scalar t35 = c4*s5;
-  // Link 4, inward
-  const Scalar t36 = c4*c5;
-  const Scalar t37 = c4*t36 + s4*t28;
-  const Scalar t38 = s5*t34;
-  const Scalar t39 = Scalar(0.16518004625041294)*t38 + Scalar(1.2388503468780971)*s4 + c5*t31;
-  // Link 3, inward
-  const Scalar t40 = Scalar(0.0007734140541348765)*s4*t39 + Scalar(0.0020509397464620596)*c4*t33
-      + Scalar(0.003983733916897701)*t37 + Scalar(1) + Scalar(1.1884919917136234)*s3
-      - Scalar(0.00018672315519054105)*t35 - Scalar(0.034994382991005046)*c3;
-  const Scalar t41 = Scalar(8.81076388888889)*c3 - Scalar(299.234375)*s3 - c3*t35 - s3*t37;
-  // Link 5, outward
-  const Scalar t42 = Scalar(0.19414300007696453)*t28 + s4;
-  const Scalar t43 = t36 - Scalar(0.04687139228815516)*s5;
-  const Scalar t44 = Scalar(1.942394418836427)*t43 + c4;
-  // Link 4, inward
-  const Scalar t45 = Scalar(0.032068549731906926)*t38 + Scalar(0.24051412298930194)*s4 + c5*t42;
   // Link 2, outward
-  const Scalar t46 = qd[0]*s2;
-  const Scalar t47 = c2*qd[0];
-  const Scalar t48 = qd[1]*t47;
-  const Scalar t49 = t48;
-  const Scalar t50 = qd[1]*t46;
-  const Scalar t51 = t50;
-  const Scalar t52 = (qd[0]*qd[0]);
-  const Scalar t53 = qd[1] - Scalar(0.00095554408813665)*t47 - Scalar(0.13380790139109017)*t46;
-  const Scalar t54 = Scalar(0.03034994445291536)*t47 + Scalar(6.848151693427461)*t46 + qd[1];
+  const Scalar t0 = qd[0]*s2;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t55 = c3*t46 + s3*t47;
-  const Scalar t56 = c3*t47 - s3*t46;
-  const Scalar t57 = qd[1] + qd[2];
-  const Scalar t58 = c3*t49 + qd[2]*t56 - s3*t51;
-  const Scalar t59 = c3*t51 + qd[2]*t55 + s3*t49;
-  const Scalar t60 = t46*t47;
-  const Scalar t61 = Scalar(0.009520897043832823)*t49 + c2 - Scalar(0.009520897043832823)*t48
-      - Scalar(0.04401630988786952)*t60;
-  const Scalar t62 = (qd[1]*qd[1]);
-  const Scalar t63 = (t47*t47);
-  const Scalar t64 = Scalar(0.21630384437239464)*t51 + Scalar(22.71885132005558)*s2 + t62 + t63
-      - Scalar(0.21630384437239464)*t50;
-  const Scalar t65 = Scalar(22.71885132005558)*s3*t61 + c3*t64;
-  const Scalar t66 = c3*t61 - Scalar(0.04401630988786952)*s3*t64;
-  const Scalar t67 = (t46*t46);
-  const Scalar t68 = Scalar(0.563918480778138)*t52 + t50 + t51 - Scalar(0.21630384437239464)*t63
-      - Scalar(0.21630384437239464)*t67;
+  const Scalar t3 = c3*t0 + s3*t1;
+  const Scalar t4 = c3*t1 - s3*t0;
+  const Scalar t5 = qd[1] + qd[2];
   // Link 4, outward
-  const Scalar t69 = c4*t55 - s4*t57;
-  const Scalar t70 = c4*t57 + s4*t55;
-  const Scalar t71 = qd[3] + t56;
-  const Scalar t72 = c4*t58 - qd[3]*t70;
-  const Scalar t73 = qd[3]*t69 + s4*t58;
-  const Scalar t74 = t55*t56;
-  const Scalar t75 = (t57*t57);
-  const Scalar t76 = (t56*t56);
-  const Scalar t77 = Scalar(21.27093596059113)*t65 + Scalar(21.334975369458128)*t74 - t75 - t76;
-  const Scalar t78 = t55*t57;
-  const Scalar t79 = t56*t57;
-  const Scalar t80 = Scalar(21.334975369458128)*t58 + Scalar(21.334975369458128)*t79 + t59 + t78
-      - Scalar(21.27093596059113)*t68;
+  const Scalar t6 = c4*t3 - s4*t5;
+  const Scalar t7 = c4*t5 + s4*t3;
+  const Scalar t8 = qd[3] + t4;
   // Link 5, outward
-  const Scalar t81 = c5*t69 + s5*t71;
-  const Scalar t82 = c5*t71 - s5*t69;
-  const Scalar t83 = qd[4] + t70;
-  const Scalar t84 = c5*t72 + qd[4]*t82 - s5*t59;
-  const Scalar t85 = (t55*t55);
-  const Scalar t86 = t75 + t85 - Scalar(0.04687139228815516)*t74 - Scalar(22.650658046640498)*t66;
-  const Scalar t87 = c4*t77 - s4*t80;
-  const Scalar t88 = t81*t82;
-  const Scalar t89 = t73 - t88;
-  const Scalar t90 = (t81*t81) + (t83*t83);
-  const Scalar t91 = t82*t83;
-  const Scalar t92 = t84 + t91;
-  const Scalar t93 = c4*t80 + s4*t77;
-  const Scalar t94 = Scalar(0.04687139228815516)*c5*t87 - s5*t86;
+  const Scalar t9 = c5*t6 + s5*t8;
+  const Scalar t10 = c5*t8 - s5*t6;
+  const Scalar t11 = qd[4] + t7;
+  const Scalar t12 = (t11*t11) + (t9*t9);
   // Link 6, outward
-  const Scalar t95 = qd[5] + t82;
-  const Scalar t96 = c6*t83 + s6*t81;
-  const Scalar t97 = t95*t96;
-  const Scalar t98 = c6*t81 - s6*t83;
-  const Scalar t99 = t95*t98;
-  const Scalar t100 = c5*t59 + qd[4]*t81 + s5*t72;
+  const Scalar t13 = qd[5] + t10;
+  const Scalar t14 = c6*t11 + s6*t9;
+  const Scalar t15 = t13*t14;
+  const Scalar t16 = c6*t9 - s6*t11;
+  const Scalar t17 = t13*t16;
+  // Link 3, outward
+  const Scalar t18 = c2*s3 + c3*s2;
+  const Scalar t19 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t20 = c4*t18;
+  const Scalar t21 = s4*t18;
+  const Scalar t22 = Scalar(1.0030106530801297)*t18 + c2 - Scalar(0.04701250578971746)*t19;
+  // Link 5, outward
+  const Scalar t23 = c5*t20 + s5*t19;
+  const Scalar t24 = c4*t19 - Scalar(2.876748834110593)*s4*t22;
+  const Scalar t25 = Scalar(0.3476146364057434)*s4*t19 + c4*t22;
+  const Scalar t26 = Scalar(5.1353815659068385)*t25 + t23;
+  const Scalar t27 = c5*t24 - s5*t18;
+  const Scalar t28 = t21 - Scalar(0.6731780241684315)*t27;
+  // Link 6, outward
+  const Scalar t29 = c5*t19 - s5*t20;
   // Link 5, inward
-  const Scalar t101 = c6*t97 - Scalar(1.4616)*t93 - Scalar(16.054)*t91 - Scalar(6.054)*t84 - s6*t99;
-  const Scalar t102 = Scalar(0.1)*t100 + t81*t83;
-  const Scalar t103 = Scalar(16.054)*t73 + c6*t99 + s6*t97 - Scalar(31.1832)*t94
-      - Scalar(6.054)*t88;
-  const Scalar t104 = c5*t89 - s5*t90;
-  const Scalar t105 = c5*t90 + s5*t89;
+  const Scalar t30 = c5*t21;
+  const Scalar t31 = s5*t21;
   // Link 4, inward
-  const Scalar t106 = Scalar(40)*t70*t71 + c5*t101 - Scalar(10)*s5*t102 - Scalar(7.5)*t72;
-  const Scalar t107 = Scalar(0.03076923076923077)*t103 + t69*t71;
-  const Scalar t108 = Scalar(0.1)*s5*t101 + Scalar(4)*t59 + c5*t102 - Scalar(0.75)*t69*t70;
-  const Scalar t109 = c4*t104 - s4*t92;
-  const Scalar t110 = c4*t92 + s4*t104;
+  const Scalar t32 = Scalar(1.2388503468780971)*t20 + c5*t26 - Scalar(0.16518004625041294)*s5*t29;
+  const Scalar t33 = Scalar(40)*t19 + Scalar(6.054)*s5*t26 + c5*t29;
+  const Scalar t34 = c4*t30 - s4*t23;
+  const Scalar t35 = c4*t23 + s4*t30;
   // Link 3, inward
-  const Scalar t111 = t74 - Scalar(0.003341862043757506)*t109 - Scalar(0.029444357416787054)*t75
-      - Scalar(0.029444357416787054)*t76;
-  const Scalar t112 = Scalar(0.003341862043757506)*t105 + t75 + t85
-      - Scalar(0.029444357416787054)*t74;
-  const Scalar t113 = Scalar(0.008503401360544218)*c4*t106 + Scalar(79.10779783163265)*t68 + t76
-      - Scalar(0.26516326530612244)*t110 - Scalar(0.2763605442176871)*s4*t107
-      - Scalar(2.2690558035714288)*t59 - Scalar(2.2690558035714288)*t78
-      - Scalar(63.68516666666667)*t58 - Scalar(66.5614900085034)*t79 - t75;
-  const Scalar t114 = Scalar(2.329278273809524)*t68 + t74 - Scalar(0.012428571428571428)*t110
-      - Scalar(0.08503401360544217)*t108 - Scalar(2.2690558035714288)*t58
-      - Scalar(2.2690558035714288)*t79 - Scalar(2.8763233418367347)*t78;
-  const Scalar t115 = Scalar(0.008503401360544218)*s4*t106 + Scalar(0.26516326530612244)*t109
-      + Scalar(0.2763605442176871)*c4*t107 + Scalar(2.2690558035714288)*t76
-      + Scalar(52.918526785714285)*t66 + t59 - Scalar(0.012428571428571428)*t105
-      - Scalar(2.2690558035714288)*t85 - Scalar(63.68516666666667)*t74
-      - Scalar(79.10779783163265)*t65 - t78;
-  const Scalar t116 = c3*t111 + s3*t112;
-  const Scalar t117 = c3*t112 - s3*t111;
-  const Scalar t118 = Scalar(0.11349753694581281)*t110 + Scalar(33.962364532019706)*t58
-      + Scalar(33.962364532019706)*t79 + t59 + t78;
+  const Scalar t36 = Scalar(0.0006507524320965191)*c4*t32 + Scalar(0.0017256656004092366)*s4*t28
+      + Scalar(0.0033519232310129134)*t35 + Scalar(0.805042845487996)*t18 + c2
+      - Scalar(0.028683086443649003)*t19;
+  const Scalar t37 = Scalar(0.005335803612783696)*t35 + Scalar(0.9741454377026401)*t18 + c2
+      - Scalar(0.003650659286250476)*t33;
+  const Scalar t38 = Scalar(1.942394418836427)*t34 + c4*t28 - Scalar(0.09104273078360534)*t31
+      - Scalar(0.3771022798056559)*s4*t32 - Scalar(208.76328251526098)*t19
+      - Scalar(5.931212626136788)*t18;
+  const Scalar t39 = c3*t34 - s3*t31;
+  const Scalar t40 = c3*t31 + s3*t34;
+  const Scalar t41 = Scalar(0.11349753694581281)*t35 + Scalar(33.962364532019706)*t18 - t19;
   // Link 2, inward
-  const Scalar t119 = t62 + t67 - Scalar(36.356226053639844)*t60 - Scalar(8.254741379310344)*t117;
-  const Scalar t120 = Scalar(0.22705165731809812)*t116 + t62 + t63
-      - Scalar(0.027505605189180073)*t60;
-  const Scalar t121 = c2*t120 - Scalar(0.027505605189180073)*s2*t119;
-  const Scalar t122 = Scalar(2.329278273809524)*t118 + c3*t114 - Scalar(1.5091836734693878)*t49
-      - Scalar(17.111320790816325)*t116 - Scalar(196.47665072278912)*t52
-      - Scalar(371.62287457482995)*t46*t53 - Scalar(49.72607695578231)*qd[1]*t54 - s3*t113;
-  const Scalar t123 = Scalar(17.111320790816325)*t117 + Scalar(340.5317181122449)*t49 + c3*t113
-      + s3*t114 - Scalar(0.3551020408163265)*t62 - Scalar(1.5091836734693878)*t50
-      - Scalar(1.5091836734693878)*t51 - Scalar(371.62287457482995)*t47*t53
-      - Scalar(5.404209183673469)*t52;
+  const Scalar t42 = c2*t39 - s2*t40;
+  const Scalar t43 = Scalar(0.6479190101237345)*s2 + c3*t37 - Scalar(0.024549953568177203)*t39
+      - Scalar(33.962364532019706)*s3*t36 - t41;
+  const Scalar t44 = Scalar(0.03789046653144016)*t40 + Scalar(225.6396779918864)*s2 + c2
+      - Scalar(1.5434027777777777)*s3*t37 - Scalar(52.41760775862069)*c3*t36;
+  // Link 1, inward
+  const Scalar t45 = Scalar(1) - Scalar(0.00022238273155469925)*t42
+      - Scalar(0.0022512255986954157)*s2*t44 - Scalar(0.003474547842430945)*c2*t43;
+  // Link 5, outward
+  const Scalar t46 = c5*s4;
+  const Scalar t47 = Scalar(1.0030106530801297)*c4 + c4*s3;
+  const Scalar t48 = Scalar(1.0030106530801297)*s4 + s3*s4;
+  const Scalar t49 = Scalar(5.1353815659068385)*t48 + t46;
+  const Scalar t50 = c3*s5 + c5*t47 - Scalar(0.04701250578971746)*s5;
+  const Scalar t51 = Scalar(1.936564096175408)*t50 + c4;
+  // Link 6, outward
+  const Scalar t52 = s4*s5;
+  // Link 5, inward
+  const Scalar t53 = c4*s5;
+  // Link 4, inward
+  const Scalar t54 = c4*c5;
+  const Scalar t55 = c4*t54 + s4*t46;
+  const Scalar t56 = s5*t52;
+  const Scalar t57 = Scalar(0.16518004625041294)*t56 + Scalar(1.2388503468780971)*s4 + c5*t49;
+  // Link 3, inward
+  const Scalar t58 = Scalar(0.0007734140541348765)*s4*t57 + Scalar(0.0020509397464620596)*c4*t51
+      + Scalar(0.003983733916897701)*t55 + Scalar(1) + Scalar(1.1884919917136234)*s3
+      - Scalar(0.00018672315519054105)*t53 - Scalar(0.034994382991005046)*c3;
+  const Scalar t59 = Scalar(8.81076388888889)*c3 - Scalar(299.234375)*s3 - c3*t53 - s3*t55;
+  // Link 5, outward
+  const Scalar t60 = Scalar(0.19414300007696453)*t46 + s4;
+  const Scalar t61 = t54 - Scalar(0.04687139228815516)*s5;
+  const Scalar t62 = Scalar(1.942394418836427)*t61 + c4;
+  // Link 4, inward
+  const Scalar t63 = Scalar(0.032068549731906926)*t56 + Scalar(0.24051412298930194)*s4 + c5*t60;
+  // Link 2, outward
+  const Scalar t64 = qd[1]*t1;
+  const Scalar t65 = t64;
+  const Scalar t66 = qd[1]*t0;
+  const Scalar t67 = t66;
+  const Scalar t68 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
+  const Scalar t69 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
+  // Link 3, outward
+  const Scalar t70 = c3*t65 + qd[2]*t4 - s3*t67;
+  const Scalar t71 = c3*t67 + qd[2]*t3 + s3*t65;
+  const Scalar t72 = (t1*t1);
+  const Scalar t73 = (t0*t0);
+  const Scalar t74 = Scalar(0.563918480778138)*t2 + t66 + t67 - Scalar(0.21630384437239464)*t72
+      - Scalar(0.21630384437239464)*t73;
+  // Link 4, outward
+  const Scalar t75 = c4*t70 - qd[3]*t7;
+  const Scalar t76 = qd[3]*t6 + s4*t70;
+  // Link 5, outward
+  const Scalar t77 = c5*t75 + qd[4]*t10 - s5*t71;
+  const Scalar t78 = t10*t9;
+  const Scalar t79 = t78 - t76;
+  const Scalar t80 = t10*t11;
+  const Scalar t81 = t77 + t80;
+  // Link 6, outward
+  const Scalar t82 = c5*t71 + qd[4]*t9 + s5*t75;
+  // Link 5, inward
+  const Scalar t83 = Scalar(0.1)*t82 + t11*t9;
+  const Scalar t84 = c5*t79 + s5*t12;
+  const Scalar t85 = c5*t12 - s5*t79;
+  // Link 4, inward
+  const Scalar t86 = c4*t84 + s4*t81;
+  const Scalar t87 = c4*t81 - s4*t84;
+  // Link 3, inward
+  const Scalar t88 = t3*t4;
+  const Scalar t89 = (t5*t5);
+  const Scalar t90 = (t4*t4);
+  const Scalar t91 = Scalar(0.003341862043757506)*t86 + t88 - Scalar(0.029444357416787054)*t89
+      - Scalar(0.029444357416787054)*t90;
+  const Scalar t92 = (t3*t3);
+  const Scalar t93 = Scalar(0.003341862043757506)*t85 + t89 + t92
+      - Scalar(0.029444357416787054)*t88;
+  const Scalar t94 = c3*t91 + s3*t93;
+  const Scalar t95 = c3*t93 - s3*t91;
+  // Link 2, inward
+  const Scalar t96 = (qd[1]*qd[1]);
+  const Scalar t97 = t0*t1;
+  const Scalar t98 = t73 + t96 - Scalar(36.356226053639844)*t97 - Scalar(8.254741379310344)*t95;
+  const Scalar t99 = Scalar(0.22705165731809812)*t94 + t72 + t96 - Scalar(0.027505605189180073)*t97;
+  // Link 3, outward
+  const Scalar t100 = Scalar(0.009520897043832823)*t65 + c2 - Scalar(0.009520897043832823)*t64
+      - Scalar(0.04401630988786952)*t97;
+  const Scalar t101 = Scalar(0.21630384437239464)*t67 + Scalar(22.71885132005558)*s2 + t72 + t96
+      - Scalar(0.21630384437239464)*t66;
+  const Scalar t102 = Scalar(22.71885132005558)*s3*t100 + c3*t101;
+  const Scalar t103 = c3*t100 - Scalar(0.04401630988786952)*s3*t101;
+  // Link 4, outward
+  const Scalar t104 = Scalar(21.27093596059113)*t102 + Scalar(21.334975369458128)*t88 - t89 - t90;
+  const Scalar t105 = t3*t5;
+  const Scalar t106 = t4*t5;
+  const Scalar t107 = Scalar(21.334975369458128)*t106 + Scalar(21.334975369458128)*t70 + t105 + t71
+      - Scalar(21.27093596059113)*t74;
+  // Link 5, outward
+  const Scalar t108 = t89 + t92 - Scalar(0.04687139228815516)*t88 - Scalar(22.650658046640498)*t103;
+  const Scalar t109 = c4*t104 - s4*t107;
+  const Scalar t110 = c4*t107 + s4*t104;
+  const Scalar t111 = Scalar(0.04687139228815516)*c5*t109 - s5*t108;
+  // Link 5, inward
+  const Scalar t112 = c6*t15 - Scalar(1.4616)*t110 - Scalar(16.054)*t80 - Scalar(6.054)*t77
+      - s6*t17;
+  const Scalar t113 = Scalar(16.054)*t76 + c6*t17 + s6*t15 - Scalar(31.1832)*t111
+      - Scalar(6.054)*t78;
+  // Link 4, inward
+  const Scalar t114 = Scalar(40)*t7*t8 + c5*t112 - Scalar(10)*s5*t83 - Scalar(7.5)*t75;
+  const Scalar t115 = Scalar(0.03076923076923077)*t113 + t6*t8;
+  const Scalar t116 = Scalar(0.1)*s5*t112 + Scalar(4)*t71 + c5*t83 - Scalar(0.75)*t6*t7;
+  // Link 3, inward
+  const Scalar t117 = Scalar(0.008503401360544218)*c4*t114 + Scalar(79.10779783163265)*t74 + t90
+      - Scalar(0.26516326530612244)*t87 - Scalar(0.2763605442176871)*s4*t115
+      - Scalar(2.2690558035714288)*t105 - Scalar(2.2690558035714288)*t71
+      - Scalar(63.68516666666667)*t70 - Scalar(66.5614900085034)*t106 - t89;
+  const Scalar t118 = Scalar(2.329278273809524)*t74 + t88 - Scalar(0.012428571428571428)*t87
+      - Scalar(0.08503401360544217)*t116 - Scalar(2.2690558035714288)*t106
+      - Scalar(2.2690558035714288)*t70 - Scalar(2.8763233418367347)*t105;
+  const Scalar t119 = Scalar(0.008503401360544218)*s4*t114 + Scalar(0.2763605442176871)*c4*t115
+      + Scalar(2.2690558035714288)*t90 + Scalar(52.918526785714285)*t103 + t71
+      - Scalar(0.012428571428571428)*t85 - Scalar(0.26516326530612244)*t86
+      - Scalar(2.2690558035714288)*t92 - Scalar(63.68516666666667)*t88
+      - Scalar(79.10779783163265)*t102 - t105;
+  const Scalar t120 = Scalar(0.11349753694581281)*t87 + Scalar(33.962364532019706)*t106
+      + Scalar(33.962364532019706)*t70 + t105 + t71;
+  // Link 2, inward
+  const Scalar t121 = c2*t99 - Scalar(0.027505605189180073)*s2*t98;
+  const Scalar t122 = Scalar(2.329278273809524)*t120 + c3*t118 - Scalar(1.5091836734693878)*t65
+      - Scalar(17.111320790816325)*t94 - Scalar(196.47665072278912)*t2
+      - Scalar(371.62287457482995)*t0*t68 - Scalar(49.72607695578231)*qd[1]*t69 - s3*t117;
+  const Scalar t123 = Scalar(17.111320790816325)*t95 + Scalar(340.5317181122449)*t65 + c3*t117
+      + s3*t118 - Scalar(0.3551020408163265)*t96 - Scalar(1.5091836734693878)*t66
+      - Scalar(1.5091836734693878)*t67 - Scalar(371.62287457482995)*t1*t68
+      - Scalar(5.404209183673469)*t2;
   // LDL^T factorisation of M
-  const Scalar t124 = Scalar(1)/t27;
-  const Scalar t125 = Scalar(0.02703717738200497)*t20 + Scalar(0.052359226979916636)*t22
+  const Scalar t124 = Scalar(1)/t45;
+  const Scalar t125 = Scalar(0.02703717738200497)*t38 + Scalar(0.052359226979916636)*t40
       + Scalar(29.06465828807208)*s2 + c2;
   const Scalar t126 = t124*t125;
-  const Scalar t127 = t124*t20;
-  const Scalar t128 = t124*t15;
-  const Scalar t129 = t10*t124;
-  const Scalar t130 = t11*t124;
-  const Scalar t131 = t126*t27;
-  const Scalar t132 = Scalar(0.1791103146830123)*t40 + Scalar(1)
-      - Scalar(0.00010233016043086475)*t126*t131 - Scalar(0.0007113860987196647)*t41;
+  const Scalar t127 = t124*t38;
+  const Scalar t128 = t124*t33;
+  const Scalar t129 = t124*t28;
+  const Scalar t130 = t124*t29;
+  const Scalar t131 = t126*t45;
+  const Scalar t132 = Scalar(0.1791103146830123)*t58 + Scalar(1)
+      - Scalar(0.00010233016043086475)*t126*t131 - Scalar(0.0007113860987196647)*t59;
   const Scalar t133 = Scalar(1)/t132;
-  const Scalar t134 = t40 - Scalar(1.544700931375632e-05)*t127*t131;
+  const Scalar t134 = t58 - Scalar(1.544700931375632e-05)*t127*t131;
   const Scalar t135 = t133*t134;
-  const Scalar t136 = c5*t34;
-  const Scalar t137 = t136 - Scalar(0.007531673877988338)*t128*t131 - Scalar(6.054)*s5*t31;
+  const Scalar t136 = c5*t52;
+  const Scalar t137 = t136 - Scalar(0.007531673877988338)*t128*t131 - Scalar(6.054)*s5*t49;
   const Scalar t138 = t133*t137;
-  const Scalar t139 = t33 - Scalar(0.007531673877988338)*t129*t131;
+  const Scalar t139 = t51 - Scalar(0.007531673877988338)*t129*t131;
   const Scalar t140 = t133*t139;
-  const Scalar t141 = t34 - Scalar(0.007531673877988338)*t130*t131;
+  const Scalar t141 = t52 - Scalar(0.007531673877988338)*t130*t131;
   const Scalar t142 = t133*t141;
-  const Scalar t143 = t127*t27;
+  const Scalar t143 = t127*t45;
   const Scalar t144 = t132*t135;
-  const Scalar t145 = Scalar(0.0020509397464620596)*c4*t44 + Scalar(0.003983733916897701)*s4*t45
-      + Scalar(0.003983733916897701)*t37 + Scalar(1) - Scalar(0.00018672315519054105)*t35
+  const Scalar t145 = Scalar(0.0020509397464620596)*c4*t62 + Scalar(0.003983733916897701)*s4*t63
+      + Scalar(0.003983733916897701)*t55 + Scalar(1) - Scalar(0.00018672315519054105)*t53
       - Scalar(0.1791103146830123)*t135*t144 - Scalar(4.176435308375125e-07)*t127*t143;
   const Scalar t146 = Scalar(1)/t145;
   const Scalar t147 = t136 - Scalar(0.00020363520262258397)*t128*t143
-      - Scalar(0.1791103146830123)*t138*t144 - Scalar(31.1832)*s5*t42;
+      - Scalar(0.1791103146830123)*t138*t144 - Scalar(31.1832)*s5*t60;
   const Scalar t148 = t146*t147;
-  const Scalar t149 = t44 - Scalar(0.00020363520262258397)*t129*t143
+  const Scalar t149 = t62 - Scalar(0.00020363520262258397)*t129*t143
       - Scalar(0.1791103146830123)*t140*t144;
   const Scalar t150 = t146*t149;
-  const Scalar t151 = t34 - Scalar(0.00020363520262258397)*t130*t143
+  const Scalar t151 = t52 - Scalar(0.00020363520262258397)*t130*t143
       - Scalar(0.1791103146830123)*t142*t144;
   const Scalar t152 = t146*t151;
-  const Scalar t153 = t128*t27;
+  const Scalar t153 = t128*t45;
   const Scalar t154 = t132*t138;
   const Scalar t155 = t145*t148;
   const Scalar t156 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
@@ -2989,7 +3015,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t160 = c5 - Scalar(0.0001277525692327183)*t152*t155
       - Scalar(1.2684390346492086e-05)*t130*t153 - Scalar(2.288180287683549e-05)*t142*t154;
   const Scalar t161 = t157*t160;
-  const Scalar t162 = t129*t27;
+  const Scalar t162 = t129*t45;
   const Scalar t163 = t132*t140;
   const Scalar t164 = t145*t150;
   const Scalar t165 = t156*t159;
@@ -3001,26 +3027,25 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       + t130*t162 - Scalar(0.025)*t161*t165;
   const Scalar t169 = t167*t168;
   const Scalar t170 = Scalar(1) - Scalar(0.0001277525692327183)*(t152*t152)*t145
-      - Scalar(0.025)*(t161*t161)*t156 - Scalar(1.2684390346492086e-05)*(t130*t130)*t27
+      - Scalar(0.025)*(t161*t161)*t156 - Scalar(1.2684390346492086e-05)*(t130*t130)*t45
       - Scalar(2.288180287683549e-05)*(t142*t142)*t132
       - Scalar(2.582988398351864e-09)*(t169*t169)*t166;
   const Scalar t171 = Scalar(1)/t170;
   // Solve L D L^T qdd = tau - h
   const Scalar t172 = Scalar(196.47665072278912)*t121 + c2*t122 - s2*t123;
   const Scalar t173 = tau[0] - Scalar(0.004704)*t172;
-  const Scalar t174 = Scalar(0.007141163400685967)*t50 + Scalar(0.03034994445291536)*t67
-      + Scalar(159.1830385091084)*c2 + t49 - Scalar(0.007141163400685967)*t51
-      - Scalar(0.020110172795035196)*t115 - Scalar(1.5908714838288431)*t117
-      - Scalar(4.3784258100455835)*s2 - t47*t54;
-  const Scalar t175 = Scalar(0.233911466)*t174 + tau[1] - Scalar(0.007531673877988338)*t126*t173;
-  const Scalar t176 = tau[2] - Scalar(0.00020363520262258397)*t127*t173 - Scalar(0.004704)*t115
+  const Scalar t174 = Scalar(140.0332052203065)*t65 + Scalar(22290.91109913793)*c2
+      + Scalar(4.25)*t73 + t66 - Scalar(140.0332052203065)*t1*t69 - Scalar(2.8160919540229883)*t119
+      - Scalar(222.77483297413792)*t95 - Scalar(613.125)*s2 - t67;
+  const Scalar t175 = Scalar(0.0016704)*t174 + tau[1] - Scalar(0.007531673877988338)*t126*t173;
+  const Scalar t176 = tau[2] - Scalar(0.00020363520262258397)*t127*t173 - Scalar(0.004704)*t119
       - Scalar(0.1791103146830123)*t135*t175;
-  const Scalar t177 = Scalar(0.0004)*t108 + tau[3] - Scalar(0.0001277525692327183)*t148*t176
+  const Scalar t177 = Scalar(0.0004)*t116 + tau[3] - Scalar(0.0001277525692327183)*t148*t176
       - Scalar(1.2684390346492086e-05)*t128*t173 - Scalar(2.288180287683549e-05)*t138*t175;
   const Scalar t178 = Scalar(5.090880065564599e-06)*t159*t177 + tau[4]
       - Scalar(0.00020363520262258397)*t129*t173 - Scalar(0.00036734446338471696)*t140*t175
-      - Scalar(0.0020509397464620596)*t150*t176 - Scalar(4e-05)*t103;
-  const Scalar t179 = Scalar(1.2684390346492086e-05)*t169*t178 + Scalar(4e-05)*t100 + tau[5]
+      - Scalar(0.0020509397464620596)*t150*t176 - Scalar(4e-05)*t113;
+  const Scalar t179 = Scalar(1.2684390346492086e-05)*t169*t178 + Scalar(4e-05)*t82 + tau[5]
       - Scalar(0.0001277525692327183)*t152*t176 - Scalar(0.025)*t161*t177
       - Scalar(1.2684390346492086e-05)*t130*t173 - Scalar(2.288180287683549e-05)*t142*t175;
   const Scalar t180 = t171*t179;

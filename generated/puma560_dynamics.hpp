@@ -11,7 +11,7 @@
 //   gravity:               30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  184 mul, 129 add, 0 div, 10 sin/cos, 0 sqrt
 //   coriolis_matrix:       1458 mul, 963 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        1251 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_coriolis:        1250 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt
 //   craig_centrifugal:     304 mul, 161 add, 0 div, 10 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
 //   forward_dynamics:      484 mul, 288 add, 6 div, 10 sin/cos, 0 sqrt
@@ -125,8 +125,8 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t11 = c3*t3 + qd[2]*t9 + s3*t5;
   const Scalar t12 = c3*t5 - qd[2]*t8 - s3*t3;
   const Scalar t13 = qdd[1] + qdd[2];
-  const Scalar t14 = (qd[1]*qd[1]);
-  const Scalar t15 = (t1*t1);
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = (qd[1]*qd[1]);
   const Scalar t16 = t14 + t15 - Scalar(0.34749884205650766)*t4 - Scalar(0.34749884205650766)*t5
       - Scalar(22.71885132005558)*s2;
   const Scalar t17 = Scalar(0.34749884205650766)*t2 + Scalar(22.71885132005558)*c2 + qdd[1] + t0*t1
@@ -134,7 +134,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t18 = c3*t16 - s3*t17;
   const Scalar t19 = c3*t17 + s3*t16;
   const Scalar t20 = (t0*t0);
-  const Scalar t21 = t4 - Scalar(0.34749884205650766)*t15 - Scalar(0.34749884205650766)*t20 - t5;
+  const Scalar t21 = t4 - Scalar(0.34749884205650766)*t14 - Scalar(0.34749884205650766)*t20 - t5;
   // Link 4, outward
   const Scalar t22 = c4*t8 - s4*t10;
   const Scalar t23 = c4*t10 + s4*t8;
@@ -215,7 +215,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t75 = Scalar(1.4984802431610942)*t5 + Scalar(145.7259674729821)*qdd[1]
       + Scalar(338.1165995440729)*t3 + c3*t68 + s3*t69 - Scalar(1.4984802431610942)*t4
       - Scalar(28.230341628672747)*t71 - Scalar(368.98725135089495)*t1*t6
-      - Scalar(5.013297872340425)*t14;
+      - Scalar(5.013297872340425)*t15;
   tau[0] = Scalar(0.0047376)*c2*t74 + Scalar(3.937572254267)*qdd[0] - Scalar(0.0047376)*s2*t75;
   tau[1] = Scalar(0.0047376)*t70 + Scalar(0.6903913435)*t1*t7 + Scalar(37.2347379)*c2
       + Scalar(4.072928847)*qdd[1] - Scalar(0.0070992)*t20 - Scalar(0.023751)*t4
@@ -325,9 +325,9 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t36 = s5*t32;
   const Scalar t37 = Scalar(0.16518004625041294)*t36 + Scalar(1.2388503468780971)*s4 + c5*t29;
   // Link 3, inward
-  const Scalar t38 = Scalar(0.022101091318960382)*s4*t37 + Scalar(0.05860768418146515)*c4*t31
-      + Scalar(0.11349753694581281)*t35 + Scalar(32.73273025963032) + c3
-      - Scalar(0.005335803612783696)*t33 - Scalar(35.12630541871921)*s3;
+  const Scalar t38 = Scalar(10.983853311439518)*c4*t31 + Scalar(187.41319444444446)*c3
+      + Scalar(21.27093596059113)*t35 + Scalar(4.142036124794745)*s4*t37 + Scalar(6134.545540845648)
+      - Scalar(6583.133107553366)*s3 - t33;
   const Scalar t39 = Scalar(8.81076388888889)*c3 - Scalar(309.4895833333333)*s3 - c3*t33 - s3*t35;
   // Link 5, outward
   const Scalar t40 = Scalar(0.19472749729813185)*t26 + s4;
@@ -339,9 +339,9 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   M[0] = Scalar(0.010956925)*c2*t24 + Scalar(3.937572254267) - Scalar(0.0070992)*s2*t25;
   M[6] = Scalar(0.00064216)*t20 - Scalar(0.001243584)*t21 - Scalar(0.023751)*c2
       - Scalar(0.6903913435)*s2;
-  M[7] = Scalar(0.001243584)*t39 + Scalar(0.010956925)*t38 + Scalar(4.072928847);
+  M[7] = Scalar(0.001243584)*t39 + Scalar(4.072928847) + Scalar(5.8464e-05)*t38;
   M[12] = Scalar(0.00064216)*t20;
-  M[13] = Scalar(0.010956925)*t38;
+  M[13] = Scalar(5.8464e-05)*t38;
   M[14] = Scalar(0.00064216)*c4*t42 + Scalar(0.001243584)*s4*t43 + Scalar(0.001243584)*t35
       + Scalar(0.935523402438) - Scalar(5.8464e-05)*t33;
   M[18] = Scalar(4e-05)*t15;
@@ -465,106 +465,112 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
-  const Scalar t2 = qd[1]*t1;
-  const Scalar t3 = t2;
-  const Scalar t4 = qd[1]*t0;
-  const Scalar t5 = t4;
-  const Scalar t6 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
-  const Scalar t7 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t8 = c3*t0 + s3*t1;
-  const Scalar t9 = c3*t1 - s3*t0;
-  const Scalar t10 = qd[1] + qd[2];
-  const Scalar t11 = c3*t3 + qd[2]*t9 - s3*t5;
-  const Scalar t12 = c3*t5 + qd[2]*t8 + s3*t3;
-  const Scalar t13 = (qd[1]*qd[1]);
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = Scalar(0.34749884205650766)*t5 + t13 + t14 - Scalar(0.34749884205650766)*t4;
-  const Scalar t16 = Scalar(0.34749884205650766)*t2 + t0*t1 - Scalar(0.34749884205650766)*t3;
-  const Scalar t17 = c3*t15 - s3*t16;
-  const Scalar t18 = c3*t16 + s3*t15;
-  const Scalar t19 = (t0*t0);
-  const Scalar t20 = t4 + t5 - Scalar(0.34749884205650766)*t14 - Scalar(0.34749884205650766)*t19;
+  const Scalar t2 = c3*t0 + s3*t1;
+  const Scalar t3 = c3*t1 - s3*t0;
+  const Scalar t4 = qd[1] + qd[2];
   // Link 4, outward
-  const Scalar t21 = c4*t8 - s4*t10;
-  const Scalar t22 = c4*t10 + s4*t8;
-  const Scalar t23 = qd[3] + t9;
-  const Scalar t24 = c4*t11 - qd[3]*t22;
-  const Scalar t25 = qd[3]*t21 + s4*t11;
-  const Scalar t26 = t10*t8;
-  const Scalar t27 = t10*t9;
-  const Scalar t28 = Scalar(0.04701250578971746)*t12 + Scalar(0.04701250578971746)*t26 + t11 + t20
-      + t27;
-  const Scalar t29 = t8*t9;
-  const Scalar t30 = (t10*t10);
-  const Scalar t31 = (t9*t9);
-  const Scalar t32 = t29 - Scalar(0.04701250578971746)*t30 - Scalar(0.04701250578971746)*t31 - t17;
+  const Scalar t5 = c4*t2 - s4*t4;
+  const Scalar t6 = c4*t4 + s4*t2;
+  const Scalar t7 = qd[3] + t3;
   // Link 5, outward
-  const Scalar t33 = c5*t21 + s5*t23;
-  const Scalar t34 = c5*t23 - s5*t21;
-  const Scalar t35 = qd[4] + t22;
-  const Scalar t36 = c5*t24 + qd[4]*t34 - s5*t12;
-  const Scalar t37 = c4*t32 - s4*t28;
-  const Scalar t38 = (t8*t8);
-  const Scalar t39 = t30 + t38 - Scalar(0.04701250578971746)*t29 - t18;
-  const Scalar t40 = t33*t34;
-  const Scalar t41 = t25 - t40;
-  const Scalar t42 = (t33*t33) + (t35*t35);
-  const Scalar t43 = t34*t35;
-  const Scalar t44 = t36 + t43;
-  const Scalar t45 = c4*t28 + s4*t32;
-  const Scalar t46 = c5*t37 - s5*t39;
+  const Scalar t8 = c5*t5 + s5*t7;
+  const Scalar t9 = c5*t7 - s5*t5;
+  const Scalar t10 = qd[4] + t6;
+  const Scalar t11 = (t10*t10) + (t8*t8);
   // Link 6, outward
-  const Scalar t47 = qd[5] + t34;
-  const Scalar t48 = c6*t35 + s6*t33;
-  const Scalar t49 = t47*t48;
-  const Scalar t50 = c6*t33 - s6*t35;
-  const Scalar t51 = t47*t50;
-  const Scalar t52 = c5*t12 + qd[4]*t33 + s5*t24;
+  const Scalar t12 = qd[5] + t9;
+  const Scalar t13 = c6*t10 + s6*t8;
+  const Scalar t14 = t12*t13;
+  const Scalar t15 = c6*t8 - s6*t10;
+  const Scalar t16 = t12*t15;
+  // Link 2, outward
+  const Scalar t17 = qd[1]*t1;
+  const Scalar t18 = t17;
+  const Scalar t19 = qd[1]*t0;
+  const Scalar t20 = t19;
+  const Scalar t21 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
+  const Scalar t22 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
+  // Link 3, outward
+  const Scalar t23 = c3*t18 + qd[2]*t3 - s3*t20;
+  const Scalar t24 = c3*t20 + qd[2]*t2 + s3*t18;
+  const Scalar t25 = (t1*t1);
+  const Scalar t26 = (qd[1]*qd[1]);
+  const Scalar t27 = Scalar(0.34749884205650766)*t20 + t25 + t26 - Scalar(0.34749884205650766)*t19;
+  const Scalar t28 = Scalar(0.34749884205650766)*t17 + t0*t1 - Scalar(0.34749884205650766)*t18;
+  const Scalar t29 = c3*t27 - s3*t28;
+  const Scalar t30 = c3*t28 + s3*t27;
+  const Scalar t31 = (t0*t0);
+  const Scalar t32 = t19 + t20 - Scalar(0.34749884205650766)*t25 - Scalar(0.34749884205650766)*t31;
+  // Link 4, outward
+  const Scalar t33 = c4*t23 - qd[3]*t6;
+  const Scalar t34 = qd[3]*t5 + s4*t23;
+  const Scalar t35 = t2*t4;
+  const Scalar t36 = t3*t4;
+  const Scalar t37 = Scalar(0.04701250578971746)*t24 + Scalar(0.04701250578971746)*t35 + t23 + t32
+      + t36;
+  const Scalar t38 = t2*t3;
+  const Scalar t39 = (t4*t4);
+  const Scalar t40 = (t3*t3);
+  const Scalar t41 = t38 - Scalar(0.04701250578971746)*t39 - Scalar(0.04701250578971746)*t40 - t29;
+  // Link 5, outward
+  const Scalar t42 = c5*t33 + qd[4]*t9 - s5*t24;
+  const Scalar t43 = c4*t41 - s4*t37;
+  const Scalar t44 = (t2*t2);
+  const Scalar t45 = t39 + t44 - Scalar(0.04701250578971746)*t38 - t30;
+  const Scalar t46 = t8*t9;
+  const Scalar t47 = t46 - t34;
+  const Scalar t48 = t10*t9;
+  const Scalar t49 = t42 + t48;
+  const Scalar t50 = c4*t37 + s4*t41;
+  const Scalar t51 = c5*t43 - s5*t45;
+  // Link 6, outward
+  const Scalar t52 = c5*t24 + qd[4]*t8 + s5*t33;
   // Link 5, inward
-  const Scalar t53 = c6*t49 - Scalar(16.054)*t43 - Scalar(31.0896)*t45 - Scalar(6.054)*t36 - s6*t51;
-  const Scalar t54 = Scalar(0.1)*t52 + t33*t35;
-  const Scalar t55 = Scalar(16.054)*t25 + c6*t51 + s6*t49 - Scalar(31.0896)*t46 - Scalar(6.054)*t40;
-  const Scalar t56 = c5*t41 - s5*t42;
-  const Scalar t57 = c5*t42 + s5*t41;
+  const Scalar t53 = c6*t14 - Scalar(16.054)*t48 - Scalar(31.0896)*t50 - Scalar(6.054)*t42 - s6*t16;
+  const Scalar t54 = Scalar(0.1)*t52 + t10*t8;
+  const Scalar t55 = Scalar(16.054)*t34 + c6*t16 + s6*t14 - Scalar(31.0896)*t51 - Scalar(6.054)*t46;
+  const Scalar t56 = c5*t47 + s5*t11;
+  const Scalar t57 = c5*t11 - s5*t47;
   // Link 4, inward
-  const Scalar t58 = Scalar(40)*t22*t23 + c5*t53 - Scalar(10)*s5*t54 - Scalar(7.5)*t24;
-  const Scalar t59 = Scalar(0.03076923076923077)*t55 + t21*t23;
-  const Scalar t60 = Scalar(0.1)*s5*t53 + Scalar(4)*t12 + c5*t54 - Scalar(0.75)*t21*t22;
-  const Scalar t61 = c4*t56 - s4*t44;
-  const Scalar t62 = c4*t44 + s4*t56;
+  const Scalar t58 = Scalar(40)*t6*t7 + c5*t53 - Scalar(10)*s5*t54 - Scalar(7.5)*t33;
+  const Scalar t59 = Scalar(0.03076923076923077)*t55 + t5*t7;
+  const Scalar t60 = Scalar(0.1)*s5*t53 + Scalar(4)*t24 + c5*t54 - Scalar(0.75)*t5*t6;
+  const Scalar t61 = c4*t56 + s4*t49;
+  const Scalar t62 = c4*t49 - s4*t56;
   // Link 3, inward
-  const Scalar t63 = t29 - Scalar(0.0032311265187977517)*t61 - Scalar(0.028468692852254496)*t30
-      - Scalar(0.028468692852254496)*t31;
-  const Scalar t64 = Scalar(0.0032311265187977517)*t57 + t30 + t38
-      - Scalar(0.028468692852254496)*t29;
-  const Scalar t65 = Scalar(0.008443093549476529)*c4*t58 + t31 - Scalar(0.26249240121580547)*t62
-      - Scalar(0.27440054035798717)*s4*t59 - Scalar(2.379516843971631)*t12
-      - Scalar(2.379516843971631)*t26 - Scalar(68.62543175869638)*t11
-      - Scalar(75.70290241894631)*t27 - Scalar(81.2386638804458)*t20 - t30;
-  const Scalar t66 = t29 - Scalar(0.012340425531914894)*t62 - Scalar(0.08443093549476528)*t60
-      - Scalar(2.3127585697399526)*t20 - Scalar(2.379516843971631)*t11
-      - Scalar(2.379516843971631)*t27 - Scalar(7.077470660249916)*t26;
-  const Scalar t67 = Scalar(0.008443093549476529)*s4*t58 + Scalar(0.26249240121580547)*t61
-      + Scalar(0.27440054035798717)*c4*t59 + Scalar(2.3127585697399526)*t18
-      + Scalar(2.379516843971631)*t31 + Scalar(81.2386638804458)*t17 + t12
-      - Scalar(0.012340425531914894)*t57 - Scalar(2.379516843971631)*t38
-      - Scalar(68.62543175869638)*t29 - t26;
+  const Scalar t63 = Scalar(0.0032311265187977517)*t61 + t38 - Scalar(0.028468692852254496)*t39
+      - Scalar(0.028468692852254496)*t40;
+  const Scalar t64 = Scalar(0.0032311265187977517)*t57 + t39 + t44
+      - Scalar(0.028468692852254496)*t38;
+  const Scalar t65 = Scalar(0.008443093549476529)*c4*t58 + t40 - Scalar(0.26249240121580547)*t62
+      - Scalar(0.27440054035798717)*s4*t59 - Scalar(2.379516843971631)*t24
+      - Scalar(2.379516843971631)*t35 - Scalar(68.62543175869638)*t23
+      - Scalar(75.70290241894631)*t36 - Scalar(81.2386638804458)*t32 - t39;
+  const Scalar t66 = t38 - Scalar(0.012340425531914894)*t62 - Scalar(0.08443093549476528)*t60
+      - Scalar(2.3127585697399526)*t32 - Scalar(2.379516843971631)*t23
+      - Scalar(2.379516843971631)*t36 - Scalar(7.077470660249916)*t35;
+  const Scalar t67 = Scalar(0.008443093549476529)*s4*t58 + Scalar(0.27440054035798717)*c4*t59
+      + Scalar(2.3127585697399526)*t30 + Scalar(2.379516843971631)*t40
+      + Scalar(81.2386638804458)*t29 + t24 - Scalar(0.012340425531914894)*t57
+      - Scalar(0.26249240121580547)*t61 - Scalar(2.379516843971631)*t44
+      - Scalar(68.62543175869638)*t38 - t35;
   const Scalar t68 = c3*t64 - s3*t63;
-  const Scalar t69 = Scalar(0.11349753694581281)*t62 + Scalar(35.12630541871921)*t11
-      + Scalar(35.12630541871921)*t27 + t12 + t26;
+  const Scalar t69 = Scalar(0.11349753694581281)*t62 + Scalar(35.12630541871921)*t23
+      + Scalar(35.12630541871921)*t36 + t24 + t35;
   const Scalar t70 = c3*t63 + s3*t64;
   // Link 2, inward
-  const Scalar t71 = Scalar(28.230341628672747)*t70 + c3*t66 - Scalar(1.4984802431610942)*t3
-      - Scalar(145.7259674729821)*qd[1]*t7 - Scalar(2.3127585697399526)*t69
-      - Scalar(368.98725135089495)*t0*t6 - s3*t65;
-  const Scalar t72 = Scalar(338.1165995440729)*t3 + c3*t65 + s3*t66 - Scalar(1.4984802431610942)*t4
-      - Scalar(1.4984802431610942)*t5 - Scalar(28.230341628672747)*t68
-      - Scalar(368.98725135089495)*t1*t6 - Scalar(5.013297872340425)*t13;
+  const Scalar t71 = Scalar(28.230341628672747)*t70 + c3*t66 - Scalar(1.4984802431610942)*t18
+      - Scalar(145.7259674729821)*qd[1]*t22 - Scalar(2.3127585697399526)*t69
+      - Scalar(368.98725135089495)*t0*t21 - s3*t65;
+  const Scalar t72 = Scalar(338.1165995440729)*t18 + c3*t65 + s3*t66
+      - Scalar(1.4984802431610942)*t19 - Scalar(1.4984802431610942)*t20
+      - Scalar(28.230341628672747)*t68 - Scalar(368.98725135089495)*t1*t21
+      - Scalar(5.013297872340425)*t26;
   v[0] = Scalar(0.0047376)*c2*t71 - Scalar(0.0047376)*s2*t72;
-  v[1] = Scalar(0.0047376)*t67 + Scalar(0.023751)*t5 + Scalar(0.6903913435)*t1*t7
-      - Scalar(0.0070992)*t19 - Scalar(0.023751)*t4 - Scalar(0.384876294)*t68
-      - Scalar(0.6903913435)*t3;
+  v[1] = Scalar(0.0047376)*t67 + Scalar(0.023751)*t20 + Scalar(0.6903913435)*t1*t22
+      - Scalar(0.0070992)*t31 - Scalar(0.023751)*t19 - Scalar(0.384876294)*t68
+      - Scalar(0.6903913435)*t18;
   v[2] = Scalar(0.0047376)*t67;
   v[3] = -Scalar(0.0004)*t60;
   v[4] = Scalar(4e-05)*t55;
@@ -605,271 +611,278 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = t2;
+  const Scalar t4 = s4*t0;
+  const Scalar t5 = t4;
+  // Link 5, outward
+  const Scalar t6 = c5*t3;
+  const Scalar t7 = s5*t1;
+  const Scalar t8 = t6 + t7;
+  const Scalar t9 = c5*t1;
+  const Scalar t10 = s5*t3;
+  const Scalar t11 = t9 - t10;
+  // Link 6, outward
+  const Scalar t12 = c6*t8;
+  const Scalar t13 = s6*t5;
+  const Scalar t14 = t12 - t13;
+  const Scalar t15 = c6*t5;
+  const Scalar t16 = s6*t8;
+  const Scalar t17 = t15 + t16;
+  // Link 5, outward
+  const Scalar t18 = c5*s4;
+  const Scalar t19 = t18;
+  const Scalar t20 = s4*s5;
+  const Scalar t21 = t20;
+  // Link 6, outward
+  const Scalar t22 = c6*t19;
+  const Scalar t23 = c4*s6;
+  const Scalar t24 = t22 + t23;
+  const Scalar t25 = s6*t19;
+  const Scalar t26 = c4*c6;
+  const Scalar t27 = t26 - t25;
+  const Scalar t28 = c6*s5;
+  const Scalar t29 = t28;
+  const Scalar t30 = s5*s6;
+  const Scalar t31 = t30;
+  // Link 4, inward
+  const Scalar t32 = c4*s5;
   // Link 2, outward
-  const Scalar t0 = (c2*c2);
-  const Scalar t1 = c2*s2;
-  const Scalar t2 = Scalar(29.06788528904046)*t1 + t0;
-  const Scalar t3 = (s2*s2);
-  const Scalar t4 = Scalar(29.06788528904046)*t3 + t1;
-  const Scalar t5 = Scalar(225.6396779918864)*t1 + t0 - t3;
+  const Scalar t33 = (c2*c2);
+  const Scalar t34 = c2*s2;
+  const Scalar t35 = Scalar(29.06788528904046)*t34 + t33;
+  const Scalar t36 = (s2*s2);
+  const Scalar t37 = Scalar(29.06788528904046)*t36 + t34;
+  const Scalar t38 = Scalar(225.6396779918864)*t34 + t33 - t36;
   // Link 3, outward
-  const Scalar t6 = c2*s3 + c3*s2;
-  const Scalar t7 = c2*c3 - s2*s3;
-  const Scalar t8 = s3*t1;
-  const Scalar t9 = c3*t0 - t8;
-  const Scalar t10 = c3*t1;
-  const Scalar t11 = s3*t0 + t10;
-  const Scalar t12 = t0 + t3;
-  const Scalar t13 = t6*t7;
-  const Scalar t14 = (t7*t7);
-  const Scalar t15 = t13 - Scalar(0.028468692852254496)*t14;
-  const Scalar t16 = (t6*t6);
-  const Scalar t17 = t16 - Scalar(0.028468692852254496)*t13;
-  const Scalar t18 = Scalar(28.230341628672747)*t12 + t14;
-  const Scalar t19 = Scalar(0.8036809249408984)*t12 + t13;
-  const Scalar t20 = Scalar(28.8400697530488)*t13 + t16 - Scalar(0.9719446095114617)*t11
-      - Scalar(34.14082320377739)*t9 - t14;
+  const Scalar t39 = s3*t34;
+  const Scalar t40 = c3*t33 - t39;
+  const Scalar t41 = c3*t34;
+  const Scalar t42 = s3*t33 + t41;
+  const Scalar t43 = t33 + t36;
+  const Scalar t44 = t0*t1;
+  const Scalar t45 = (t1*t1);
+  const Scalar t46 = t44 - Scalar(0.028468692852254496)*t45;
+  const Scalar t47 = (t0*t0);
+  const Scalar t48 = t47 - Scalar(0.028468692852254496)*t44;
+  const Scalar t49 = Scalar(28.230341628672747)*t43 + t45;
+  const Scalar t50 = Scalar(0.8036809249408984)*t43 + t44;
+  const Scalar t51 = Scalar(28.8400697530488)*t44 + t47 - Scalar(0.9719446095114617)*t42
+      - Scalar(34.14082320377739)*t40 - t45;
   // Link 4, outward
-  const Scalar t21 = c4*t6;
-  const Scalar t22 = t21;
-  const Scalar t23 = s4*t6;
-  const Scalar t24 = t23;
-  const Scalar t25 = t13 - Scalar(0.04701250578971746)*t14 - t9;
-  const Scalar t26 = c4*t12 - Scalar(2.8777074308563813)*s4*t25;
-  const Scalar t27 = t24*t7;
-  const Scalar t28 = t22*t7;
-  const Scalar t29 = t22*t24;
+  const Scalar t52 = t44 - Scalar(0.04701250578971746)*t45 - t40;
+  const Scalar t53 = c4*t43 - Scalar(2.8777074308563813)*s4*t52;
+  const Scalar t54 = t1*t5;
+  const Scalar t55 = t1*t3;
+  const Scalar t56 = t3*t5;
   // Link 5, outward
-  const Scalar t30 = c5*t22;
-  const Scalar t31 = s5*t7;
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = c5*t7;
-  const Scalar t34 = s5*t22;
-  const Scalar t35 = t33 - t34;
-  const Scalar t36 = Scalar(0.34749884205650766)*s4*t12 + c4*t25;
-  const Scalar t37 = t16 - Scalar(0.04701250578971746)*t13 - t11;
-  const Scalar t38 = c5*t36 - s5*t37;
-  const Scalar t39 = t32*t35;
-  const Scalar t40 = t39;
-  const Scalar t41 = (t24*t24);
-  const Scalar t42 = (t32*t32);
-  const Scalar t43 = t41 + t42;
-  const Scalar t44 = t24*t35;
-  const Scalar t45 = t44;
-  const Scalar t46 = t44 - Scalar(0.6729537809891616)*t26;
-  const Scalar t47 = t24*t32;
-  const Scalar t48 = Scalar(5.1353815659068385)*t38 + t39;
+  const Scalar t57 = Scalar(0.34749884205650766)*s4*t43 + c4*t52;
+  const Scalar t58 = t47 - Scalar(0.04701250578971746)*t44 - t42;
+  const Scalar t59 = c5*t57 - s5*t58;
+  const Scalar t60 = t11*t8;
+  const Scalar t61 = t60;
+  const Scalar t62 = (t5*t5);
+  const Scalar t63 = (t8*t8);
+  const Scalar t64 = t62 + t63;
+  const Scalar t65 = t11*t5;
+  const Scalar t66 = t65;
+  const Scalar t67 = t65 - Scalar(0.6729537809891616)*t53;
+  const Scalar t68 = t5*t8;
+  const Scalar t69 = Scalar(5.1353815659068385)*t59 + t60;
   // Link 6, outward
-  const Scalar t49 = c6*t32;
-  const Scalar t50 = s6*t24;
-  const Scalar t51 = t49 - t50;
-  const Scalar t52 = c6*t24;
-  const Scalar t53 = s6*t32;
-  const Scalar t54 = t52 + t53;
-  const Scalar t55 = t35*t54;
-  const Scalar t56 = t35*t51;
+  const Scalar t70 = t11*t17;
+  const Scalar t71 = t11*t14;
   // Link 5, inward
-  const Scalar t57 = c6*t55 - Scalar(16.054)*t46 - s6*t56;
-  const Scalar t58 = c6*t56 + s6*t55 - Scalar(6.054)*t48;
-  const Scalar t59 = c5*t40;
-  const Scalar t60 = s5*t43 + t59;
-  const Scalar t61 = s5*t40;
-  const Scalar t62 = c5*t43 - t61;
+  const Scalar t72 = c6*t70 - Scalar(16.054)*t67 - s6*t71;
+  const Scalar t73 = c6*t71 + s6*t70 - Scalar(6.054)*t69;
+  const Scalar t74 = c5*t61;
+  const Scalar t75 = s5*t64 + t74;
+  const Scalar t76 = s5*t61;
+  const Scalar t77 = c5*t64 - t76;
   // Link 4, inward
-  const Scalar t63 = s5*t47;
-  const Scalar t64 = Scalar(40)*t27 + c5*t57 - Scalar(10)*t63;
-  const Scalar t65 = Scalar(0.03076923076923077)*t58 + t28;
-  const Scalar t66 = c5*t47;
-  const Scalar t67 = Scalar(0.1)*s5*t57 + t66 - Scalar(0.75)*t29;
-  const Scalar t68 = c4*t60 + s4*t45;
-  const Scalar t69 = c4*t45 - s4*t60;
+  const Scalar t78 = s5*t68;
+  const Scalar t79 = Scalar(40)*t54 + c5*t72 - Scalar(10)*t78;
+  const Scalar t80 = Scalar(0.03076923076923077)*t73 + t55;
+  const Scalar t81 = c5*t68;
+  const Scalar t82 = Scalar(0.1)*s5*t72 + t81 - Scalar(0.75)*t56;
+  const Scalar t83 = c4*t75 + s4*t66;
+  const Scalar t84 = c4*t66 - s4*t75;
   // Link 3, inward
-  const Scalar t70 = Scalar(0.0032311265187977517)*t68 + t15;
-  const Scalar t71 = Scalar(0.0032311265187977517)*t62 + t17;
-  const Scalar t72 = Scalar(0.008443093549476529)*c4*t64 + t18 - Scalar(0.26249240121580547)*t69
-      - Scalar(0.27440054035798717)*s4*t65;
-  const Scalar t73 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t67;
-  const Scalar t74 = Scalar(0.03076923076923077)*s4*t64 + c4*t65 - Scalar(0.04497230769230769)*t62
-      - Scalar(0.9566030769230769)*t68 - Scalar(8.671691538461538)*t20;
-  const Scalar t75 = c3*t70 + s3*t71;
-  const Scalar t76 = c3*t71 - s3*t70;
+  const Scalar t85 = Scalar(0.0032311265187977517)*t83 + t46;
+  const Scalar t86 = Scalar(0.0032311265187977517)*t77 + t48;
+  const Scalar t87 = Scalar(0.008443093549476529)*c4*t79 + t49 - Scalar(0.26249240121580547)*t84
+      - Scalar(0.27440054035798717)*s4*t80;
+  const Scalar t88 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t82;
+  const Scalar t89 = Scalar(0.03076923076923077)*s4*t79 + c4*t80 - Scalar(0.04497230769230769)*t77
+      - Scalar(0.9566030769230769)*t83 - Scalar(8.671691538461538)*t51;
+  const Scalar t90 = c3*t85 + s3*t86;
+  const Scalar t91 = c3*t86 - s3*t85;
   // Link 2, inward
-  const Scalar t77 = Scalar(0.18311922470137482)*t74 + t5 - Scalar(54.21403735632184)*t76;
-  const Scalar t78 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t73
-      - Scalar(0.26249240121580547)*t69 - s3*t72;
-  const Scalar t79 = Scalar(5.013297872340425)*t2 + c3*t72 + s3*t73
-      - Scalar(28.230341628672747)*t76;
-  const Scalar t80 = c2*t78 - s2*t79;
+  const Scalar t92 = Scalar(0.18311922470137482)*t89 + t38 - Scalar(54.21403735632184)*t91;
+  const Scalar t93 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t88
+      - Scalar(0.26249240121580547)*t84 - s3*t87;
+  const Scalar t94 = Scalar(5.013297872340425)*t35 + c3*t87 + s3*t88
+      - Scalar(28.230341628672747)*t91;
+  const Scalar t95 = c2*t93 - s2*t94;
   // Link 3, outward
-  const Scalar t81 = Scalar(0.028468692852254496)*s3 + c3;
+  const Scalar t96 = Scalar(0.028468692852254496)*s3 + c3;
   // Link 4, outward
-  const Scalar t82 = c3*s4;
-  const Scalar t83 = Scalar(0.04701250578971746)*s4 + t82;
-  const Scalar t84 = c4*s4;
-  const Scalar t85 = t84;
-  // Link 5, outward
-  const Scalar t86 = c5*s4;
-  const Scalar t87 = t86;
-  const Scalar t88 = s4*s5;
-  const Scalar t89 = t88;
-  const Scalar t90 = c3*c4;
-  const Scalar t91 = Scalar(0.04701250578971746)*c4 + t90;
-  const Scalar t92 = s3*s5;
-  const Scalar t93 = c5*t91 + s5 - t92;
-  const Scalar t94 = t87*t89;
-  const Scalar t95 = t94;
-  const Scalar t96 = (c4*c4);
-  const Scalar t97 = (t87*t87);
-  const Scalar t98 = t96 + t97;
-  const Scalar t99 = c4*t89;
+  const Scalar t97 = c3*s4;
+  const Scalar t98 = Scalar(0.04701250578971746)*s4 + t97;
+  const Scalar t99 = c4*s4;
   const Scalar t100 = t99;
-  const Scalar t101 = t99 - Scalar(1.936564096175408)*t83;
-  const Scalar t102 = c4*t87;
-  const Scalar t103 = Scalar(5.1353815659068385)*t93 + t94;
-  // Link 6, outward
-  const Scalar t104 = c4*s6;
-  const Scalar t105 = c6*t87;
-  const Scalar t106 = t104 + t105;
-  const Scalar t107 = c4*c6;
-  const Scalar t108 = s6*t87;
-  const Scalar t109 = t107 - t108;
-  const Scalar t110 = t109*t89;
-  const Scalar t111 = t106*t89;
-  // Link 6, inward
-  const Scalar t112 = c6*t110;
-  const Scalar t113 = s6*t111;
-  const Scalar t114 = t112 + t113;
-  const Scalar t115 = c6*t111;
-  const Scalar t116 = s6*t110;
-  const Scalar t117 = t115 - t116;
-  // Link 5, inward
-  const Scalar t118 = t101 - Scalar(0.062289772019434406)*t114;
-  const Scalar t119 = t103 - Scalar(0.16518004625041294)*t117;
-  const Scalar t120 = c5*t95;
-  const Scalar t121 = t120 - s5*t98;
-  const Scalar t122 = s5*t95;
-  const Scalar t123 = c5*t98 + t122;
-  const Scalar t124 = s5*t102;
-  const Scalar t125 = c5*t118 - Scalar(0.6228977201943441)*t124;
-  // Link 4, inward
-  const Scalar t126 = c5*t102;
-  const Scalar t127 = Scalar(1.6054)*s5*t118 + t126 - Scalar(0.75)*t85;
-  const Scalar t128 = c4*t121 - s4*t100;
-  const Scalar t129 = c4*t100 + s4*t121;
-  const Scalar t130 = t127 - Scalar(0.14616)*t129;
-  // Link 3, inward
-  const Scalar t131 = Scalar(0.11349753694581281)*t128 + Scalar(1);
-  const Scalar t132 = Scalar(0.0032311265187977517)*t123 + Scalar(1);
-  const Scalar t133 = Scalar(0.3771022798056559)*s4*t119 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t125;
-  const Scalar t134 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t119
-      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t125;
-  const Scalar t135 = c3*t131 - Scalar(35.12630541871921)*s3*t132;
-  const Scalar t136 = Scalar(0.028468692852254496)*s3*t131 + c3*t132;
-  const Scalar t137 = t134 - Scalar(1589.3471010901883)*t136;
-  // Link 2, inward
-  const Scalar t138 = Scalar(0.0018012740335003926)*t129 + Scalar(0.005515015195146345)*t135
-      + Scalar(1) - Scalar(0.0005793815402901268)*c3*t130 - Scalar(0.0009301391247817695)*s3*t133;
-  const Scalar t139 = Scalar(208.27218528092686)*t136 + Scalar(36.986109380839665) + c3*t133
-      - Scalar(0.6228977201943441)*s3*t130;
-  const Scalar t140 = c2*t138 - Scalar(0.0009301391247817695)*s2*t139;
   // Link 5, outward
-  const Scalar t141 = c4*c5;
-  const Scalar t142 = Scalar(21.27093596059113)*s5 + t141;
-  const Scalar t143 = t99 - Scalar(0.09104273078360534)*s4;
-  const Scalar t144 = Scalar(0.24142715559960357)*t142 + t94;
-  // Link 5, inward
-  const Scalar t145 = t114 - Scalar(16.054)*t143;
-  const Scalar t146 = t117 - Scalar(6.054)*t144;
-  const Scalar t147 = Scalar(10)*t124 + c5*t145;
-  // Link 4, inward
-  const Scalar t148 = t126 - Scalar(0.1)*s5*t145 - Scalar(0.75)*t85;
-  const Scalar t149 = t129 - Scalar(6.841817186644773)*t148;
-  const Scalar t150 = Scalar(1.4616)*t123 + c4*t146 - Scalar(31.0896)*t128 - s4*t147;
-  // Link 3, inward
-  const Scalar t151 = Scalar(118.44) + Scalar(31.0896)*t129 - c4*t147 - s4*t146;
-  const Scalar t152 = Scalar(0.00010392949792849543)*t150 + t136;
-  // Link 2, inward
-  const Scalar t153 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t149
-      - Scalar(0.6841817186644773)*s3*t151;
-  const Scalar t154 = Scalar(0.6841817186644773)*c3*t151 + Scalar(2287.6311319786537)*t136
-      + s3*t149;
-  const Scalar t155 = c2*t153 - s2*t154;
-  // Link 5, outward
-  const Scalar t156 = c5*s5;
-  const Scalar t157 = t156;
-  const Scalar t158 = (s5*s5);
-  const Scalar t159 = t158;
+  const Scalar t101 = c3*c4;
+  const Scalar t102 = Scalar(0.04701250578971746)*c4 + t101;
+  const Scalar t103 = s3*s5;
+  const Scalar t104 = c5*t102 + s5 - t103;
+  const Scalar t105 = t19*t21;
+  const Scalar t106 = t105;
+  const Scalar t107 = (t19*t19);
+  const Scalar t108 = (c4*c4);
+  const Scalar t109 = t107 + t108;
+  const Scalar t110 = c4*t21;
+  const Scalar t111 = t110;
+  const Scalar t112 = t110 - Scalar(1.936564096175408)*t98;
+  const Scalar t113 = c4*t19;
+  const Scalar t114 = Scalar(5.1353815659068385)*t104 + t105;
   // Link 6, outward
-  const Scalar t160 = c6*s5;
-  const Scalar t161 = t160;
-  const Scalar t162 = s5*s6;
-  const Scalar t163 = t162;
-  const Scalar t164 = c5*t163;
-  const Scalar t165 = c5*t161;
+  const Scalar t115 = t21*t27;
+  const Scalar t116 = t21*t24;
   // Link 6, inward
-  const Scalar t166 = c6*t164 - s6*t165;
+  const Scalar t117 = c6*t115;
+  const Scalar t118 = s6*t116;
+  const Scalar t119 = t117 + t118;
+  const Scalar t120 = s6*t115;
+  const Scalar t121 = c6*t116;
+  const Scalar t122 = t121 - t120;
   // Link 5, inward
-  const Scalar t167 = c6*t165 + s6*t164 - Scalar(6.054)*t157;
-  const Scalar t168 = c5*t157;
-  const Scalar t169 = s5*t159 + t168;
-  const Scalar t170 = s5*t157;
-  const Scalar t171 = c5*t159 - t170;
-  const Scalar t172 = c5*t166;
-  const Scalar t173 = s5*t166;
+  const Scalar t123 = t112 - Scalar(0.062289772019434406)*t119;
+  const Scalar t124 = t114 - Scalar(0.16518004625041294)*t122;
+  const Scalar t125 = c5*t106;
+  const Scalar t126 = t125 - s5*t109;
+  const Scalar t127 = s5*t106;
+  const Scalar t128 = c5*t109 + t127;
+  const Scalar t129 = s5*t113;
+  const Scalar t130 = c5*t123 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t174 = c4*t169;
-  const Scalar t175 = s4*t169;
-  const Scalar t176 = Scalar(31.0896)*t175 + c4*t172 - s4*t167;
-  const Scalar t177 = t173 - Scalar(1.4616)*t175;
-  const Scalar t178 = c4*t167 + s4*t172 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
+  const Scalar t131 = c5*t113;
+  const Scalar t132 = Scalar(1.6054)*s5*t123 + t131 - Scalar(0.75)*t100;
+  const Scalar t133 = c4*t126 - s4*t111;
+  const Scalar t134 = c4*t111 + s4*t126;
+  const Scalar t135 = t132 - Scalar(0.14616)*t134;
   // Link 3, inward
-  const Scalar t179 = c3*t174 + s3*t171;
-  const Scalar t180 = c3*t171 - s3*t174;
-  const Scalar t181 = t178 - Scalar(31.0896)*t180;
+  const Scalar t136 = Scalar(0.11349753694581281)*t133 + Scalar(1);
+  const Scalar t137 = Scalar(0.0032311265187977517)*t128 + Scalar(1);
+  const Scalar t138 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t130
+      + Scalar(5.1353815659068385)*t134 + s4*t124;
+  const Scalar t139 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t124
+      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t130;
+  const Scalar t140 = c3*t136 - Scalar(35.12630541871921)*s3*t137;
+  const Scalar t141 = Scalar(0.028468692852254496)*s3*t136 + c3*t137;
+  const Scalar t142 = t139 - Scalar(1589.3471010901883)*t141;
   // Link 2, inward
-  const Scalar t182 = c3*t177 + s3*t176 - Scalar(10.8036)*t179 - Scalar(31.0896)*t175;
-  const Scalar t183 = c3*t176 - Scalar(10.8036)*t180 - s3*t177;
-  const Scalar t184 = c2*t182 + s2*t183;
+  const Scalar t143 = Scalar(0.0018012740335003926)*t134 + Scalar(0.005515015195146345)*t140
+      + Scalar(1) - Scalar(0.00035075758449164274)*s3*t138 - Scalar(0.0005793815402901268)*c3*t135;
+  const Scalar t144 = Scalar(552.2962772547077)*t141 + Scalar(98.07978196233896) + c3*t138
+      - Scalar(1.6518004625041296)*s3*t135;
+  const Scalar t145 = c2*t143 - Scalar(0.00035075758449164274)*s2*t144;
+  // Link 5, outward
+  const Scalar t146 = c4*c5;
+  const Scalar t147 = Scalar(21.27093596059113)*s5 + t146;
+  const Scalar t148 = t110 - Scalar(0.09104273078360534)*s4;
+  const Scalar t149 = Scalar(0.24142715559960357)*t147 + t105;
+  // Link 5, inward
+  const Scalar t150 = t119 - Scalar(16.054)*t148;
+  const Scalar t151 = t122 - Scalar(6.054)*t149;
+  const Scalar t152 = Scalar(10)*t129 + c5*t150;
   // Link 4, inward
-  const Scalar t185 = c4*s5;
-  const Scalar t186 = Scalar(21.27093596059113)*t185 + c5;
+  const Scalar t153 = t131 - Scalar(0.1)*s5*t150 - Scalar(0.75)*t100;
+  const Scalar t154 = t134 - Scalar(6.841817186644773)*t153;
+  const Scalar t155 = Scalar(1.4616)*t128 + c4*t151 - Scalar(31.0896)*t133 - s4*t152;
   // Link 3, inward
-  const Scalar t187 = c3*t185 + c5*s3;
-  const Scalar t188 = c3*c5 - s3*t185;
+  const Scalar t156 = Scalar(118.44) + Scalar(31.0896)*t134 - c4*t152 - s4*t151;
+  const Scalar t157 = Scalar(0.00010392949792849543)*t155 + t141;
+  // Link 2, inward
+  const Scalar t158 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t154
+      - Scalar(0.6841817186644773)*s3*t156;
+  const Scalar t159 = Scalar(0.6841817186644773)*c3*t156 + Scalar(2287.6311319786537)*t141
+      + s3*t154;
+  const Scalar t160 = c2*t158 - s2*t159;
+  // Link 5, outward
+  const Scalar t161 = c5*s5;
+  const Scalar t162 = t161;
+  const Scalar t163 = (s5*s5);
+  const Scalar t164 = t163;
+  // Link 6, outward
+  const Scalar t165 = c5*t31;
+  const Scalar t166 = c5*t29;
+  // Link 6, inward
+  const Scalar t167 = c6*t165 - s6*t166;
+  // Link 5, inward
+  const Scalar t168 = c6*t166 + s6*t165 - Scalar(6.054)*t162;
+  const Scalar t169 = c5*t162;
+  const Scalar t170 = s5*t164 + t169;
+  const Scalar t171 = s5*t162;
+  const Scalar t172 = c5*t164 - t171;
+  const Scalar t173 = c5*t167;
+  const Scalar t174 = s5*t167;
+  // Link 4, inward
+  const Scalar t175 = c4*t170;
+  const Scalar t176 = s4*t170;
+  const Scalar t177 = Scalar(31.0896)*t176 + c4*t173 - s4*t168;
+  const Scalar t178 = t174 - Scalar(1.4616)*t176;
+  const Scalar t179 = c4*t168 + s4*t173 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
+  // Link 3, inward
+  const Scalar t180 = c3*t175 + s3*t172;
+  const Scalar t181 = c3*t172 - s3*t175;
+  const Scalar t182 = t179 - Scalar(31.0896)*t181;
+  // Link 2, inward
+  const Scalar t183 = c3*t178 + s3*t177 - Scalar(10.8036)*t180 - Scalar(31.0896)*t176;
+  const Scalar t184 = c3*t177 - Scalar(10.8036)*t181 - s3*t178;
+  const Scalar t185 = c2*t183 + s2*t184;
+  // Link 4, inward
+  const Scalar t186 = Scalar(21.27093596059113)*t32 + c5;
+  // Link 3, inward
+  const Scalar t187 = c3*t32 + c5*s3;
+  const Scalar t188 = c3*c5 - s3*t32;
   const Scalar t189 = Scalar(0.04701250578971746)*t186 + t188;
   // Link 2, inward
-  const Scalar t190 = c3*t89;
-  const Scalar t191 = s3*t89;
-  const Scalar t192 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + t190
-      - Scalar(21.27093596059113)*t191;
-  const Scalar t193 = Scalar(21.27093596059113)*t190 + t191 - Scalar(7.391625615763547)*t188;
+  const Scalar t190 = s3*t21;
+  const Scalar t191 = c3*t21;
+  const Scalar t192 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + t191
+      - Scalar(21.27093596059113)*t190;
+  const Scalar t193 = Scalar(21.27093596059113)*t191 + t190 - Scalar(7.391625615763547)*t188;
   const Scalar t194 = c2*t192 - s2*t193;
   // Link 2, outward
   const Scalar t195 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
   const Scalar t196 = Scalar(0.01028286357706917)*c2 + Scalar(1) + Scalar(2.3202220263643847)*s2;
   // Link 3, outward
-  const Scalar t197 = Scalar(1) + t0;
-  const Scalar t198 = t8 - c3*t197;
-  const Scalar t199 = s3*t197 + t10;
-  const Scalar t200 = t0 + t3 - Scalar(5.7554148617127625)*s2;
+  const Scalar t197 = Scalar(1) + t33;
+  const Scalar t198 = t39 - c3*t197;
+  const Scalar t199 = s3*t197 + t41;
+  const Scalar t200 = t33 + t36 - Scalar(5.7554148617127625)*s2;
   // Link 4, outward
-  const Scalar t201 = t21 - s4;
-  const Scalar t202 = c4 + t23;
-  const Scalar t203 = c4*t7;
-  const Scalar t204 = s4*t7;
-  const Scalar t205 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t200;
-  const Scalar t206 = Scalar(1) + t14 - Scalar(21.27093596059113)*t13
-      - Scalar(21.27093596059113)*t198;
-  const Scalar t207 = t202*t7 - Scalar(0.1875)*t203;
-  const Scalar t208 = t201*t7;
-  const Scalar t209 = t6 - Scalar(0.1875)*t201*t202;
+  const Scalar t201 = t2 - s4;
+  const Scalar t202 = c4 + t4;
+  const Scalar t203 = c4*t1;
+  const Scalar t204 = s4*t1;
+  const Scalar t205 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t200;
+  const Scalar t206 = Scalar(1) + t45 - Scalar(21.27093596059113)*t198
+      - Scalar(21.27093596059113)*t44;
+  const Scalar t207 = t1*t202 - Scalar(0.1875)*t203;
+  const Scalar t208 = t1*t201;
+  const Scalar t209 = t0 - Scalar(0.1875)*t201*t202;
   // Link 5, outward
-  const Scalar t210 = c5*t201 + t31;
-  const Scalar t211 = t33 - s5*t201;
-  const Scalar t212 = c5*t203 - s5*t6;
+  const Scalar t210 = c5*t201 + t7;
+  const Scalar t211 = t9 - s5*t201;
+  const Scalar t212 = c5*t203 - s5*t0;
   const Scalar t213 = Scalar(2)*s4*t205 + c4*t206;
-  const Scalar t214 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t199;
+  const Scalar t214 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t199;
   const Scalar t215 = t210*t211;
   const Scalar t216 = t204 - t215;
   const Scalar t217 = (t202*t202) + (t210*t210);
@@ -882,7 +895,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t223 = t211*t222;
   const Scalar t224 = c6*t210 - s6*t202;
   const Scalar t225 = t211*t224;
-  const Scalar t226 = c5*t6 + s5*t203;
+  const Scalar t226 = c5*t0 + s5*t203;
   // Link 6, inward
   const Scalar t227 = c6*t223 - s6*t225;
   const Scalar t228 = c6*t225 + s6*t223;
@@ -902,21 +915,21 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t239 = c4*t232 - s4*t219;
   const Scalar t240 = c4*t219 + s4*t232;
   // Link 3, inward
-  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t14
-      - Scalar(35.12630541871921)*t13;
-  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t16
-      - Scalar(0.028468692852254496)*t13;
-  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t7 + t6;
+  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t45
+      - Scalar(35.12630541871921)*t44;
+  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t47
+      - Scalar(0.028468692852254496)*t44;
+  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t1 + t0;
   const Scalar t244 = Scalar(0.13554542384329618)*c4*t235 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t7
-      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t200 - t14;
+      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t1
+      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t200 - t45;
   const Scalar t245 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t238
-      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t200
-      - Scalar(0.14129341512023852)*t13;
+      + Scalar(0.6724201224417671)*t1 + t0 - Scalar(0.11355482255189162)*t200
+      - Scalar(0.14129341512023852)*t44;
   const Scalar t246 = Scalar(0.9566030769230769)*t239 + Scalar(8.428403846153847)*t199
-      + Scalar(8.671691538461538)*t14 + c4*t236 - Scalar(0.04497230769230769)*t233
-      - Scalar(0.49396923076923077)*s4*t235 - Scalar(250.09218884615385)*t13
-      - Scalar(296.05868769230767)*t198 - Scalar(8.671691538461538)*t16;
+      + Scalar(8.671691538461538)*t45 + c4*t236 - Scalar(0.04497230769230769)*t233
+      - Scalar(0.49396923076923077)*s4*t235 - Scalar(250.09218884615385)*t44
+      - Scalar(296.05868769230767)*t198 - Scalar(8.671691538461538)*t47;
   const Scalar t247 = c3*t241 - Scalar(35.12630541871921)*s3*t242;
   const Scalar t248 = Scalar(0.028468692852254496)*s3*t241 + c3*t242;
   // Link 2, inward
@@ -928,21 +941,21 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       + Scalar(1) + Scalar(1.411739505705023)*s3*t245 + Scalar(5.631092017178224)*t248 + c2*t195
       - Scalar(67.44394770746494)*c2;
   // Link 1, inward
-  const Scalar t251 = Scalar(0.006862194963196262)*t80 + c2*t249 - Scalar(0.034402227408577)*s2*t250
-      - t140;
-  const Scalar t252 = Scalar(0.00035075758449164274)*t137 + Scalar(0.01028286357706917)*t3
-      + Scalar(0.01028286357706917)*t77 + Scalar(0.5574755500971892)*t248 + c2
+  const Scalar t251 = Scalar(0.006862194963196262)*t95 + c2*t249 - Scalar(0.034402227408577)*s2*t250
+      - t145;
+  const Scalar t252 = Scalar(0.00035075758449164274)*t142 + Scalar(0.01028286357706917)*t36
+      + Scalar(0.01028286357706917)*t92 + Scalar(0.5574755500971892)*t248 + c2
       - Scalar(0.001882990005942912)*t246 - c2*t196;
-  const Scalar t253 = Scalar(0.1862769230769231)*t134 + t74 - t246;
-  const Scalar t254 = t67 - t127 - t238;
-  const Scalar t255 = Scalar(6.054)*t119 + t58 - t231;
+  const Scalar t253 = Scalar(0.1862769230769231)*t139 + t89 - t246;
+  const Scalar t254 = t82 - t132 - t238;
+  const Scalar t255 = Scalar(6.054)*t124 + t73 - t231;
   // Link 4, outward
-  const Scalar t256 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t12;
-  const Scalar t257 = Scalar(1) + Scalar(21.27093596059113)*t9 + t14
-      - Scalar(21.27093596059113)*t13;
+  const Scalar t256 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t43;
+  const Scalar t257 = Scalar(1) + Scalar(21.27093596059113)*t40 + t45
+      - Scalar(21.27093596059113)*t44;
   // Link 5, outward
   const Scalar t258 = Scalar(2)*s4*t256 + c4*t257;
-  const Scalar t259 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t11;
+  const Scalar t259 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t42;
   const Scalar t260 = c4*t256 - Scalar(0.5)*s4*t257;
   const Scalar t261 = Scalar(21.27093596059113)*s5*t259 + c5*t258;
   // Link 5, inward
@@ -955,209 +968,208 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t266 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t262;
   // Link 3, inward
   const Scalar t267 = Scalar(0.13554542384329618)*c4*t264 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t265 + Scalar(1) + Scalar(144.3283341776427)*t7
-      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t12 - t14;
+      + Scalar(0.27440054035798717)*s4*t265 + Scalar(1) + Scalar(144.3283341776427)*t1
+      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t43 - t45;
   const Scalar t268 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t266
-      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t12
-      - Scalar(0.14129341512023852)*t13;
-  const Scalar t269 = Scalar(0.9566030769230769)*t239 + Scalar(296.05868769230767)*t9
-      + Scalar(8.428403846153847)*t11 + Scalar(8.671691538461538)*t14 + c4*t265
+      + Scalar(0.6724201224417671)*t1 + t0 - Scalar(0.11355482255189162)*t43
+      - Scalar(0.14129341512023852)*t44;
+  const Scalar t269 = Scalar(0.9566030769230769)*t239 + Scalar(296.05868769230767)*t40
+      + Scalar(8.428403846153847)*t42 + Scalar(8.671691538461538)*t45 + c4*t265
       - Scalar(0.04497230769230769)*t233 - Scalar(0.49396923076923077)*s4*t264
-      - Scalar(250.09218884615385)*t13 - Scalar(8.671691538461538)*t16;
+      - Scalar(250.09218884615385)*t44 - Scalar(8.671691538461538)*t47;
   // Link 2, inward
   const Scalar t270 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t268
-      - Scalar(0.14129341512023852)*s3*t267 - Scalar(0.7083459773980043)*t4;
+      - Scalar(0.14129341512023852)*s3*t267 - Scalar(0.7083459773980043)*t37;
   const Scalar t271 = Scalar(0.14129341512023852)*c3*t267 + Scalar(3.988761378726209)*t248 + s3*t268
-      - Scalar(0.7083459773980043)*t2;
+      - Scalar(0.7083459773980043)*t35;
   // Link 1, inward
-  const Scalar t272 = Scalar(0.14129341512023852)*t80 + c2*t270 - Scalar(0.0017436208674412414)*t155
+  const Scalar t272 = Scalar(0.14129341512023852)*t95 + c2*t270 - Scalar(0.0017436208674412414)*t160
       - s2*t271;
-  const Scalar t273 = Scalar(0.18311922470137482)*t269 + Scalar(54.21403735632184)*t152 + t5
-      - Scalar(54.21403735632184)*t248 - t77;
-  const Scalar t274 = t74 - Scalar(0.03076923076923077)*t150 - t269;
-  const Scalar t275 = t67 - t148 - t266;
-  const Scalar t276 = t58 - t146 - t263;
+  const Scalar t273 = Scalar(0.18311922470137482)*t269 + Scalar(54.21403735632184)*t157 + t38
+      - Scalar(54.21403735632184)*t248 - t92;
+  const Scalar t274 = t89 - Scalar(0.03076923076923077)*t155 - t269;
+  const Scalar t275 = t82 - t153 - t266;
+  const Scalar t276 = t73 - t151 - t263;
   // Link 4, outward
-  const Scalar t277 = Scalar(1) + t7;
+  const Scalar t277 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t278 = s5*t277 + t30;
-  const Scalar t279 = c5*t277 - t34;
-  const Scalar t280 = c5*t24;
+  const Scalar t278 = s5*t277 + t6;
+  const Scalar t279 = c5*t277 - t10;
+  const Scalar t280 = c5*t5;
   const Scalar t281 = t278*t279;
-  const Scalar t282 = t22 - t281;
-  const Scalar t283 = (t278*t278) + t41;
-  const Scalar t284 = t24*t279;
+  const Scalar t282 = t3 - t281;
+  const Scalar t283 = (t278*t278) + t62;
+  const Scalar t284 = t279*t5;
   const Scalar t285 = t284 - t280;
   // Link 6, outward
-  const Scalar t286 = s6*t278 + t52;
+  const Scalar t286 = s6*t278 + t15;
   const Scalar t287 = t279*t286;
-  const Scalar t288 = c6*t278 - t50;
+  const Scalar t288 = c6*t278 - t13;
   const Scalar t289 = t279*t288;
-  const Scalar t290 = s5*t24;
+  const Scalar t290 = s5*t5;
   // Link 5, inward
-  const Scalar t291 = Scalar(10.8036)*t26 + Scalar(6.054)*t280 + c6*t287 - Scalar(16.054)*t284
+  const Scalar t291 = Scalar(10.8036)*t53 + Scalar(6.054)*t280 + c6*t287 - Scalar(16.054)*t284
       - s6*t289;
-  const Scalar t292 = t24*t278 - Scalar(0.1)*t290;
-  const Scalar t293 = Scalar(16.054)*t22 + c6*t289 + s6*t287 - Scalar(31.0896)*t38
+  const Scalar t292 = t278*t5 - Scalar(0.1)*t290;
+  const Scalar t293 = Scalar(16.054)*t3 + c6*t289 + s6*t287 - Scalar(31.0896)*t59
       - Scalar(6.054)*t281;
   const Scalar t294 = c5*t282 - s5*t283;
   const Scalar t295 = c5*t283 + s5*t282;
   // Link 4, inward
-  const Scalar t296 = Scalar(40)*t24*t277 + Scalar(7.5)*t24 + c5*t291 - Scalar(10)*s5*t292;
-  const Scalar t297 = Scalar(0.03076923076923077)*t293 + t22*t277;
-  const Scalar t298 = Scalar(0.1)*s5*t291 + c5*t292 - Scalar(0.75)*t29;
+  const Scalar t296 = Scalar(40)*t277*t5 + Scalar(7.5)*t5 + c5*t291 - Scalar(10)*s5*t292;
+  const Scalar t297 = Scalar(0.03076923076923077)*t293 + t277*t3;
+  const Scalar t298 = Scalar(0.1)*s5*t291 + c5*t292 - Scalar(0.75)*t56;
   const Scalar t299 = c4*t294 - s4*t285;
   const Scalar t300 = c4*t285 + s4*t294;
   // Link 3, inward
-  const Scalar t301 = t15 - Scalar(0.0032311265187977517)*t299;
-  const Scalar t302 = Scalar(0.0032311265187977517)*t295 + t17;
-  const Scalar t303 = Scalar(0.008443093549476529)*c4*t296 + t18 - Scalar(0.26249240121580547)*t300
+  const Scalar t301 = t46 - Scalar(0.0032311265187977517)*t299;
+  const Scalar t302 = Scalar(0.0032311265187977517)*t295 + t48;
+  const Scalar t303 = Scalar(0.008443093549476529)*c4*t296 + t49 - Scalar(0.26249240121580547)*t300
       - Scalar(0.27440054035798717)*s4*t297;
-  const Scalar t304 = t19 - Scalar(0.012340425531914894)*t300 - Scalar(0.08443093549476528)*t298;
+  const Scalar t304 = t50 - Scalar(0.012340425531914894)*t300 - Scalar(0.08443093549476528)*t298;
   const Scalar t305 = Scalar(0.03076923076923077)*s4*t296 + Scalar(0.9566030769230769)*t299
-      + c4*t297 - Scalar(0.04497230769230769)*t295 - Scalar(8.671691538461538)*t20;
+      + c4*t297 - Scalar(0.04497230769230769)*t295 - Scalar(8.671691538461538)*t51;
   const Scalar t306 = c3*t302 - s3*t301;
   const Scalar t307 = c3*t301 + s3*t302;
   // Link 2, inward
-  const Scalar t308 = Scalar(28.230341628672747)*t307 + Scalar(5.013297872340425)*t4 + c3*t304
+  const Scalar t308 = Scalar(28.230341628672747)*t307 + Scalar(5.013297872340425)*t37 + c3*t304
       - Scalar(0.26249240121580547)*t300 - s3*t303;
-  const Scalar t309 = Scalar(5.013297872340425)*t2 + c3*t303 + s3*t304
+  const Scalar t309 = Scalar(5.013297872340425)*t35 + c3*t303 + s3*t304
       - Scalar(28.230341628672747)*t306;
   // Link 1, inward
-  const Scalar t310 = Scalar(0.008443093549476529)*t184 + c2*t308 - s2*t309 - t80;
-  const Scalar t311 = Scalar(0.18311922470137482)*t305 + t5 - Scalar(0.005634437683119224)*t181
-      - Scalar(54.21403735632184)*t306 - t77;
-  const Scalar t312 = Scalar(0.03076923076923077)*t178 + t74 - t305;
-  const Scalar t313 = Scalar(0.1)*t173 + t67 - t298;
-  const Scalar t314 = t167 + t58 - t293;
+  const Scalar t310 = Scalar(0.008443093549476529)*t185 + c2*t308 - s2*t309 - t95;
+  const Scalar t311 = Scalar(0.18311922470137482)*t305 + t38 - Scalar(0.005634437683119224)*t182
+      - Scalar(54.21403735632184)*t306 - t92;
+  const Scalar t312 = Scalar(0.03076923076923077)*t179 + t89 - t305;
+  const Scalar t313 = Scalar(0.1)*t174 + t82 - t298;
+  const Scalar t314 = t168 + t73 - t293;
   // Link 5, outward
-  const Scalar t315 = Scalar(1) + t24;
-  const Scalar t316 = (t315*t315) + t42;
-  const Scalar t317 = t315*t35;
-  const Scalar t318 = t317 + t35;
+  const Scalar t315 = Scalar(1) + t5;
+  const Scalar t316 = (t315*t315) + t63;
+  const Scalar t317 = t11*t315;
+  const Scalar t318 = t11 + t317;
   // Link 6, outward
-  const Scalar t319 = c6*t315 + t53;
-  const Scalar t320 = t319*t35;
-  const Scalar t321 = t49 - s6*t315;
-  const Scalar t322 = t321*t35;
+  const Scalar t319 = c6*t315 + t16;
+  const Scalar t320 = t11*t319;
+  const Scalar t321 = t12 - s6*t315;
+  const Scalar t322 = t11*t321;
   // Link 5, inward
-  const Scalar t323 = Scalar(10.8036)*t26 + c6*t320 - Scalar(16.054)*t317 - Scalar(6.054)*t35
+  const Scalar t323 = Scalar(10.8036)*t53 + c6*t320 - Scalar(16.054)*t317 - Scalar(6.054)*t11
       - s6*t322;
-  const Scalar t324 = Scalar(10)*t315*t32 + t32;
-  const Scalar t325 = c6*t322 + s6*t320 - Scalar(6.054)*t48;
-  const Scalar t326 = s5*t316 + t59;
-  const Scalar t327 = c5*t316 - t61;
+  const Scalar t324 = Scalar(10)*t315*t8 + t8;
+  const Scalar t325 = c6*t322 + s6*t320 - Scalar(6.054)*t69;
+  const Scalar t326 = s5*t316 + t74;
+  const Scalar t327 = c5*t316 - t76;
   // Link 4, inward
-  const Scalar t328 = Scalar(40)*t27 + c5*t323 - s5*t324;
-  const Scalar t329 = Scalar(0.03076923076923077)*t325 + t28;
-  const Scalar t330 = c5*t324 + s5*t323 - Scalar(7.5)*t29;
+  const Scalar t328 = Scalar(40)*t54 + c5*t323 - s5*t324;
+  const Scalar t329 = Scalar(0.03076923076923077)*t325 + t55;
+  const Scalar t330 = c5*t324 + s5*t323 - Scalar(7.5)*t56;
   const Scalar t331 = c4*t326 + s4*t318;
   const Scalar t332 = c4*t318 - s4*t326;
   // Link 3, inward
-  const Scalar t333 = Scalar(0.0032311265187977517)*t331 + t15;
-  const Scalar t334 = Scalar(0.0032311265187977517)*t327 + t17;
-  const Scalar t335 = Scalar(0.008443093549476529)*c4*t328 + t18 - Scalar(0.26249240121580547)*t332
+  const Scalar t333 = Scalar(0.0032311265187977517)*t331 + t46;
+  const Scalar t334 = Scalar(0.0032311265187977517)*t327 + t48;
+  const Scalar t335 = Scalar(0.008443093549476529)*c4*t328 + t49 - Scalar(0.26249240121580547)*t332
       - Scalar(0.27440054035798717)*s4*t329;
-  const Scalar t336 = t19 - Scalar(0.008443093549476529)*t330 - Scalar(0.012340425531914894)*t332;
+  const Scalar t336 = t50 - Scalar(0.008443093549476529)*t330 - Scalar(0.012340425531914894)*t332;
   const Scalar t337 = Scalar(0.03076923076923077)*s4*t328 + c4*t329
       - Scalar(0.04497230769230769)*t327 - Scalar(0.9566030769230769)*t331
-      - Scalar(8.671691538461538)*t20;
+      - Scalar(8.671691538461538)*t51;
   const Scalar t338 = c3*t334 - s3*t333;
   const Scalar t339 = c3*t333 + s3*t334;
   // Link 2, inward
-  const Scalar t340 = Scalar(28.230341628672747)*t339 + Scalar(5.013297872340425)*t4 + c3*t336
+  const Scalar t340 = Scalar(28.230341628672747)*t339 + Scalar(5.013297872340425)*t37 + c3*t336
       - Scalar(0.26249240121580547)*t332 - s3*t335;
-  const Scalar t341 = Scalar(5.013297872340425)*t2 + c3*t335 + s3*t336
+  const Scalar t341 = Scalar(5.013297872340425)*t35 + c3*t335 + s3*t336
       - Scalar(28.230341628672747)*t338;
   // Link 1, inward
-  const Scalar t342 = c2*t340 - Scalar(0.012340425531914894)*t194 - s2*t341 - t80;
-  const Scalar t343 = Scalar(0.17517241379310344)*t189 + Scalar(0.18311922470137482)*t337 + t5
-      - Scalar(54.21403735632184)*t338 - t77;
-  const Scalar t344 = t74 - Scalar(0.04497230769230769)*t186 - t337;
-  const Scalar t345 = t67 - Scalar(0.1)*t330;
-  const Scalar t346 = t58 - t325;
+  const Scalar t342 = c2*t340 - Scalar(0.012340425531914894)*t194 - s2*t341 - t95;
+  const Scalar t343 = Scalar(0.17517241379310344)*t189 + Scalar(0.18311922470137482)*t337 + t38
+      - Scalar(54.21403735632184)*t338 - t92;
+  const Scalar t344 = t89 - Scalar(0.04497230769230769)*t186 - t337;
+  const Scalar t345 = t82 - Scalar(0.1)*t330;
+  const Scalar t346 = t73 - t325;
   // Link 6, outward
-  const Scalar t347 = Scalar(1) + t35;
-  const Scalar t348 = t347*t54;
-  const Scalar t349 = t347*t51;
+  const Scalar t347 = Scalar(1) + t11;
+  const Scalar t348 = t17*t347;
+  const Scalar t349 = t14*t347;
   // Link 5, inward
-  const Scalar t350 = c6*t348 - Scalar(16.054)*t46 - s6*t349;
-  const Scalar t351 = c6*t349 + s6*t348 - Scalar(6.054)*t48;
+  const Scalar t350 = c6*t348 - Scalar(16.054)*t67 - s6*t349;
+  const Scalar t351 = c6*t349 + s6*t348 - Scalar(6.054)*t69;
   // Link 4, inward
-  const Scalar t352 = Scalar(40)*t27 + c5*t350 - Scalar(10)*t63;
-  const Scalar t353 = Scalar(0.03076923076923077)*t351 + t28;
-  const Scalar t354 = Scalar(0.1)*s5*t350 + t66 - Scalar(0.75)*t29;
+  const Scalar t352 = Scalar(40)*t54 + c5*t350 - Scalar(10)*t78;
+  const Scalar t353 = Scalar(0.03076923076923077)*t351 + t55;
+  const Scalar t354 = Scalar(0.1)*s5*t350 + t81 - Scalar(0.75)*t56;
   // Link 3, inward
-  const Scalar t355 = Scalar(0.008443093549476529)*c4*t352 + t18 - Scalar(0.26249240121580547)*t69
+  const Scalar t355 = Scalar(0.008443093549476529)*c4*t352 + t49 - Scalar(0.26249240121580547)*t84
       - Scalar(0.27440054035798717)*s4*t353;
-  const Scalar t356 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t354;
+  const Scalar t356 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t354;
   const Scalar t357 = Scalar(0.03076923076923077)*s4*t352 + c4*t353
-      - Scalar(0.04497230769230769)*t62 - Scalar(0.9566030769230769)*t68
-      - Scalar(8.671691538461538)*t20;
+      - Scalar(0.04497230769230769)*t77 - Scalar(0.9566030769230769)*t83
+      - Scalar(8.671691538461538)*t51;
   // Link 2, inward
-  const Scalar t358 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t356
-      - Scalar(0.26249240121580547)*t69 - s3*t355;
-  const Scalar t359 = Scalar(5.013297872340425)*t2 + c3*t355 + s3*t356
-      - Scalar(28.230341628672747)*t76;
+  const Scalar t358 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t356
+      - Scalar(0.26249240121580547)*t84 - s3*t355;
+  const Scalar t359 = Scalar(5.013297872340425)*t35 + c3*t355 + s3*t356
+      - Scalar(28.230341628672747)*t91;
   // Link 1, inward
-  const Scalar t360 = c2*t358 - s2*t359 - t80;
-  const Scalar t361 = Scalar(0.18311922470137482)*t357 + t5 - Scalar(54.21403735632184)*t76 - t77;
-  const Scalar t362 = t74 - t357;
-  const Scalar t363 = t67 - t354;
-  const Scalar t364 = t58 - t351;
+  const Scalar t360 = c2*t358 - s2*t359 - t95;
+  const Scalar t361 = Scalar(0.18311922470137482)*t357 + t38 - Scalar(54.21403735632184)*t91 - t92;
+  const Scalar t362 = t89 - t357;
+  const Scalar t363 = t82 - t354;
+  const Scalar t364 = t73 - t351;
   // Link 5, outward
-  const Scalar t365 = Scalar(0.18805002315886984)*c4 + t90;
-  const Scalar t366 = Scalar(0.18805002315886984)*s4 + t82;
-  const Scalar t367 = Scalar(4)*s5 + c5*t365 - t92;
+  const Scalar t365 = Scalar(0.18805002315886984)*c4 + t101;
+  const Scalar t366 = Scalar(0.18805002315886984)*s4 + t97;
+  const Scalar t367 = Scalar(4)*s5 + c5*t365 - t103;
   // Link 5, inward
-  const Scalar t368 = t99 - Scalar(0.062289772019434406)*t112 - Scalar(0.062289772019434406)*t113
+  const Scalar t368 = t110 - Scalar(0.062289772019434406)*t117 - Scalar(0.062289772019434406)*t118
       - Scalar(0.484141024043852)*t366;
-  const Scalar t369 = t115 - Scalar(6.054)*t94 - Scalar(7.7724)*t367 - t116;
-  const Scalar t370 = c5*t368 - Scalar(0.6228977201943441)*t124;
+  const Scalar t369 = t121 - Scalar(6.054)*t105 - Scalar(7.7724)*t367 - t120;
+  const Scalar t370 = c5*t368 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t371 = t84 - Scalar(1.3333333333333333)*t126 - Scalar(2.1405333333333334)*s5*t368;
-  const Scalar t372 = Scalar(5.1313628899835795)*t371 + t129;
+  const Scalar t371 = t99 - Scalar(1.3333333333333333)*t131 - Scalar(2.1405333333333334)*s5*t368;
+  const Scalar t372 = Scalar(5.1313628899835795)*t371 + t134;
   // Link 3, inward
-  const Scalar t373 = Scalar(1.936564096175408)*t129 + Scalar(7.377600597981812) + c4*t370
-      - Scalar(0.062289772019434406)*s4*t369;
-  const Scalar t374 = Scalar(1.4616)*t123 + Scalar(16.054)*s4*t370 + c4*t369
-      - Scalar(2405.4768375)*t81 - Scalar(31.0896)*t128;
+  const Scalar t373 = Scalar(118.44) + Scalar(16.054)*c4*t370 + Scalar(31.0896)*t134 - s4*t369;
+  const Scalar t374 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t370 + c4*t369
+      - Scalar(2405.4768375)*t96 - Scalar(31.0896)*t133;
   // Link 2, inward
-  const Scalar t375 = Scalar(0.00033872962371521973)*c3*t372 + Scalar(0.0072050961340015705)*t129
-      + Scalar(0.02206006078058538)*t135 + Scalar(1) - Scalar(0.003720556499127078)*s3*t373;
-  const Scalar t376 = Scalar(0.09104273078360534)*s3*t372 + Scalar(208.27218528092686)*t136
-      + Scalar(9.246527345209916) + c3*t373;
+  const Scalar t375 = Scalar(0.00033872962371521973)*c3*t372 + Scalar(0.0072050961340015705)*t134
+      + Scalar(0.02206006078058538)*t140 + Scalar(1) - Scalar(0.0002317526161160507)*s3*t373;
+  const Scalar t376 = Scalar(1.4616)*s3*t372 + Scalar(148.44375) + Scalar(3343.6016625)*t141
+      + c3*t373;
   // Link 1, inward
-  const Scalar t377 = c2*t375 - Scalar(0.003720556499127078)*s2*t376
-      - Scalar(8.468240592880493e-05)*t155 - t140;
-  const Scalar t378 = Scalar(0.00010392949792849543)*t374 + Scalar(0.00015729729511477784)*t137
-      + t136 - Scalar(0.25)*t152;
-  const Scalar t379 = Scalar(0.6607201850016517)*t374 + t134 - Scalar(0.16518004625041294)*t150;
-  const Scalar t380 = Scalar(3)*t371 + t127 + t148;
-  const Scalar t381 = Scalar(0.6607201850016517)*t369 + t119 - Scalar(0.16518004625041294)*t146;
+  const Scalar t377 = c2*t375 - Scalar(0.0002317526161160507)*s2*t376
+      - Scalar(8.468240592880493e-05)*t160 - t145;
+  const Scalar t378 = Scalar(0.00010392949792849543)*t374 + Scalar(0.00015729729511477784)*t142
+      + t141 - Scalar(0.25)*t157;
+  const Scalar t379 = Scalar(0.6607201850016517)*t374 + t139 - Scalar(0.16518004625041294)*t155;
+  const Scalar t380 = Scalar(3)*t371 + t132 + t153;
+  const Scalar t381 = Scalar(0.6607201850016517)*t369 + t124 - Scalar(0.16518004625041294)*t151;
   // Link 5, outward
-  const Scalar t382 = t86 - s5;
-  const Scalar t383 = c5 + t88;
-  const Scalar t384 = t141;
+  const Scalar t382 = t18 - s5;
+  const Scalar t383 = c5 + t20;
+  const Scalar t384 = t146;
   const Scalar t385 = t382*t383;
   const Scalar t386 = s4 - t385;
-  const Scalar t387 = (t382*t382) + t96;
+  const Scalar t387 = (t382*t382) + t108;
   const Scalar t388 = c4*t383;
   const Scalar t389 = t388 - t384;
   // Link 6, outward
-  const Scalar t390 = t107 - s6*t382;
+  const Scalar t390 = t26 - s6*t382;
   const Scalar t391 = t383*t390;
-  const Scalar t392 = c6*t382 + t104;
+  const Scalar t392 = c6*t382 + t23;
   const Scalar t393 = t383*t392;
   // Link 6, inward
   const Scalar t394 = c6*t391 + s6*t393;
   const Scalar t395 = c6*t393 - s6*t391;
   // Link 5, inward
   const Scalar t396 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.3771022798056559)*t384
-      - Scalar(1.936564096175408)*t83;
-  const Scalar t397 = Scalar(0.1)*t185 + c4*t382;
+      - Scalar(1.936564096175408)*t98;
+  const Scalar t397 = Scalar(0.1)*t32 + c4*t382;
   const Scalar t398 = Scalar(0.16518004625041294)*t395 + Scalar(2.6518004625041294)*s4
-      - Scalar(5.1353815659068385)*t93 - t385;
+      - Scalar(5.1353815659068385)*t104 - t385;
   const Scalar t399 = c5*t386 + s5*t387;
   const Scalar t400 = c5*t387 - s5*t386;
   // Link 4, inward
@@ -1165,144 +1177,143 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t402 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t396;
   const Scalar t403 = Scalar(0.1862769230769231)*t398 + s4;
   const Scalar t404 = c5*t397;
-  const Scalar t405 = Scalar(1.6054)*s5*t396 + t404 - Scalar(0.75)*t85;
+  const Scalar t405 = Scalar(1.6054)*s5*t396 + t404 - Scalar(0.75)*t100;
   const Scalar t406 = c4*t399 + s4*t389;
   const Scalar t407 = c4*t389 - s4*t399;
   const Scalar t408 = t405 - Scalar(0.14616)*t407;
   // Link 3, inward
   const Scalar t409 = Scalar(1) - Scalar(0.11349753694581281)*t406;
   const Scalar t410 = Scalar(0.0032311265187977517)*t400 + Scalar(1);
-  const Scalar t411 = Scalar(0.6545178947368421)*t407 + Scalar(2.4934736842105263)
-      - Scalar(0.6842105263157895)*s4*t403 - c4*t402;
+  const Scalar t411 = Scalar(3.809634089856415) + t407 - Scalar(1.045365652822809)*s4*t403
+      - Scalar(1.5278421079717976)*c4*t402;
   const Scalar t412 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t403
-      - Scalar(1.4615384615384615)*s4*t402 - Scalar(296.05868769230767)*t81;
+      - Scalar(1.4615384615384615)*s4*t402 - Scalar(296.05868769230767)*t96;
   const Scalar t413 = c3*t409 - Scalar(35.12630541871921)*s3*t410;
   const Scalar t414 = Scalar(0.028468692852254496)*s3*t409 + c3*t410;
   // Link 2, inward
-  const Scalar t415 = Scalar(0.0018012740335003926)*t407 + Scalar(0.005515015195146345)*t413
-      + Scalar(1) - Scalar(0.0005793815402901268)*c3*t408 - Scalar(0.002752062316378102)*s3*t411;
-  const Scalar t416 = Scalar(12.500526315789473) + Scalar(70.39161394736843)*t414 + c3*t411
-      - Scalar(0.21052631578947367)*s3*t408;
+  const Scalar t415 = Scalar(3.061730249022181)*t413 + Scalar(555.1626134623797) + t407
+      - Scalar(0.3216509700993258)*c3*t408 - s3*t411;
+  const Scalar t416 = Scalar(3.10896)*c3*t411 + Scalar(334.36016625)*t414 + Scalar(59.3775)
+      - s3*t408;
   // Link 1, inward
-  const Scalar t417 = c2*t415 - Scalar(0.002752062316378102)*s2*t416
-      - Scalar(5.7938154029012675e-05)*t184 - t140;
-  const Scalar t418 = Scalar(0.16518004625041294)*t181 + Scalar(1589.3471010901883)*t414
-      + Scalar(5.368351503138421)*t412 + t137;
-  const Scalar t419 = Scalar(0.16518004625041294)*t178 + Scalar(5.368351503138421)*t412 + t134;
-  const Scalar t420 = t127 - Scalar(0.1)*t173 - t405;
-  const Scalar t421 = Scalar(0.16518004625041294)*t167 + t119 + t398;
+  const Scalar t417 = Scalar(0.0018012740335003926)*c2*t415 - Scalar(0.0005793815402901268)*s2*t416
+      - Scalar(5.7938154029012675e-05)*t185 - t145;
+  const Scalar t418 = Scalar(0.16518004625041294)*t182 + Scalar(1589.3471010901883)*t414
+      + Scalar(5.368351503138421)*t412 + t142;
+  const Scalar t419 = Scalar(0.16518004625041294)*t179 + Scalar(5.368351503138421)*t412 + t139;
+  const Scalar t420 = t132 - Scalar(0.1)*t174 - t405;
+  const Scalar t421 = Scalar(0.16518004625041294)*t168 + t124 + t398;
   // Link 5, outward
   const Scalar t422 = Scalar(1) + c4;
-  const Scalar t423 = (t422*t422) + t97;
-  const Scalar t424 = t422*t89;
-  const Scalar t425 = t424 + t89;
+  const Scalar t423 = (t422*t422) + t107;
+  const Scalar t424 = t21*t422;
+  const Scalar t425 = t21 + t424;
   // Link 6, outward
-  const Scalar t426 = c6*t422 - t108;
-  const Scalar t427 = t426*t89;
-  const Scalar t428 = s6*t422 + t105;
-  const Scalar t429 = t428*t89;
+  const Scalar t426 = c6*t422 - t25;
+  const Scalar t427 = t21*t426;
+  const Scalar t428 = s6*t422 + t22;
+  const Scalar t429 = t21*t428;
   // Link 6, inward
   const Scalar t430 = c6*t427 + s6*t429;
   const Scalar t431 = c6*t429 - s6*t427;
   // Link 5, inward
-  const Scalar t432 = Scalar(0.03216509700993258)*t430 + t83 - Scalar(0.19472749729813185)*t89
-      - Scalar(0.5163784673974576)*t424;
-  const Scalar t433 = Scalar(10)*t422*t87 + t87;
-  const Scalar t434 = t103 - Scalar(0.16518004625041294)*t431;
-  const Scalar t435 = t120 - s5*t423;
-  const Scalar t436 = c5*t423 + t122;
+  const Scalar t432 = Scalar(2.6518004625041294)*t424 + t21 - Scalar(0.16518004625041294)*t430
+      - Scalar(5.1353815659068385)*t98;
+  const Scalar t433 = Scalar(10)*t19*t422 + t19;
+  const Scalar t434 = t114 - Scalar(0.16518004625041294)*t431;
+  const Scalar t435 = t125 - s5*t423;
+  const Scalar t436 = c5*t423 + t127;
   const Scalar t437 = s5*t433;
-  const Scalar t438 = Scalar(0.03216509700993258)*t437 + c5*t432;
+  const Scalar t438 = c5*t432 - Scalar(0.16518004625041294)*t437;
   // Link 4, inward
   const Scalar t439 = c5*t433;
-  const Scalar t440 = t439 - Scalar(31.0896)*s5*t432 - Scalar(7.5)*t85;
+  const Scalar t440 = Scalar(6.054)*s5*t432 + t439 - Scalar(7.5)*t100;
   const Scalar t441 = c4*t435 - s4*t425;
   const Scalar t442 = c4*t425 + s4*t435;
   const Scalar t443 = t440 - Scalar(1.4616)*t442;
   // Link 3, inward
   const Scalar t444 = Scalar(0.11349753694581281)*t441 + Scalar(1);
   const Scalar t445 = Scalar(0.0032311265187977517)*t436 + Scalar(1);
-  const Scalar t446 = Scalar(0.19472749729813185)*s4*t434 + Scalar(3.809634089856415) + t442
-      - c4*t438;
-  const Scalar t447 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*s4*t438
-      + Scalar(5.1353815659068385)*t441 + c4*t434 - Scalar(0.24142715559960357)*t436;
+  const Scalar t446 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t442 + c4*t438
+      + s4*t434;
+  const Scalar t447 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t441 + c4*t434
+      - Scalar(0.24142715559960357)*t436 - s4*t438;
   const Scalar t448 = c3*t444 - Scalar(35.12630541871921)*s3*t445;
   const Scalar t449 = Scalar(0.028468692852254496)*s3*t444 + c3*t445;
   // Link 2, inward
-  const Scalar t450 = Scalar(3.061730249022181)*t448 + Scalar(555.1626134623797) + t442
-      - Scalar(0.03216509700993258)*c3*t443 - s3*t446;
-  const Scalar t451 = Scalar(107.54727183688436)*t449 + Scalar(19.09883047707272) + c3*t446
-      - Scalar(0.03216509700993258)*s3*t443;
+  const Scalar t450 = Scalar(0.0018012740335003926)*t442 + Scalar(0.005515015195146345)*t448
+      + Scalar(1) - Scalar(0.00035075758449164274)*s3*t446 - Scalar(5.7938154029012675e-05)*c3*t443;
+  const Scalar t451 = Scalar(3343.6016625)*t449 + Scalar(593.775) + Scalar(6.054)*c3*t446 - s3*t443;
   // Link 1, inward
-  const Scalar t452 = Scalar(0.04701250578971746)*t194 + c2*t450 - Scalar(555.1626134623797)*t140
-      - s2*t451;
-  const Scalar t453 = Scalar(1589.3471010901883)*t449 + t137 - Scalar(5.1353815659068385)*t189
+  const Scalar t452 = Scalar(8.468240592880493e-05)*t194 + c2*t450
+      - Scalar(5.7938154029012675e-05)*s2*t451 - t145;
+  const Scalar t453 = Scalar(1589.3471010901883)*t449 + t142 - Scalar(5.1353815659068385)*t189
       - t447;
-  const Scalar t454 = t134 - Scalar(0.24142715559960357)*t186 - t447;
-  const Scalar t455 = t127 - Scalar(0.1)*t440;
-  const Scalar t456 = t119 - t434;
+  const Scalar t454 = t139 - Scalar(0.24142715559960357)*t186 - t447;
+  const Scalar t455 = t132 - Scalar(0.1)*t440;
+  const Scalar t456 = t124 - t434;
   // Link 6, outward
-  const Scalar t457 = Scalar(1) + t89;
-  const Scalar t458 = t109*t457;
-  const Scalar t459 = t106*t457;
+  const Scalar t457 = Scalar(1) + t21;
+  const Scalar t458 = t27*t457;
+  const Scalar t459 = t24*t457;
   // Link 6, inward
   const Scalar t460 = c6*t458 + s6*t459;
   const Scalar t461 = c6*t459 - s6*t458;
   // Link 5, inward
-  const Scalar t462 = t101 - Scalar(0.062289772019434406)*t460;
-  const Scalar t463 = t103 - Scalar(0.16518004625041294)*t461;
-  const Scalar t464 = c5*t462 - Scalar(0.6228977201943441)*t124;
+  const Scalar t462 = t112 - Scalar(0.062289772019434406)*t460;
+  const Scalar t463 = t114 - Scalar(0.16518004625041294)*t461;
+  const Scalar t464 = c5*t462 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t465 = Scalar(1.6054)*s5*t462 + t126 - Scalar(0.75)*t85;
-  const Scalar t466 = t129 - Scalar(6.841817186644773)*t465;
+  const Scalar t465 = Scalar(1.6054)*s5*t462 + t131 - Scalar(0.75)*t100;
+  const Scalar t466 = t134 - Scalar(6.841817186644773)*t465;
   // Link 3, inward
-  const Scalar t467 = Scalar(0.3771022798056559)*s4*t463 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t464;
-  const Scalar t468 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t463
-      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t464;
+  const Scalar t467 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t464
+      + Scalar(5.1353815659068385)*t134 + s4*t463;
+  const Scalar t468 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t463
+      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t464;
   // Link 2, inward
-  const Scalar t469 = Scalar(0.0018012740335003926)*t129 + Scalar(0.005515015195146345)*t135
-      + Scalar(1) + Scalar(8.468240592880493e-05)*c3*t466 - Scalar(0.0009301391247817695)*s3*t467;
-  const Scalar t470 = Scalar(0.09104273078360534)*s3*t466 + Scalar(208.27218528092686)*t136
-      + Scalar(36.986109380839665) + c3*t467;
+  const Scalar t469 = Scalar(0.0018012740335003926)*t134 + Scalar(0.005515015195146345)*t140
+      + Scalar(1) + Scalar(8.468240592880493e-05)*c3*t466 - Scalar(0.00035075758449164274)*s3*t467;
+  const Scalar t470 = Scalar(2287.6311319786537)*t141 + Scalar(4.142036124794745)*c3*t467
+      + Scalar(406.25) + s3*t466;
   // Link 1, inward
-  const Scalar t471 = c2*t469 - Scalar(0.0009301391247817695)*s2*t470 - t140;
-  const Scalar t472 = Scalar(1589.3471010901883)*t136 + t137 - t468;
-  const Scalar t473 = t134 - t468;
-  const Scalar t474 = t127 - t465;
-  const Scalar t475 = t119 - t463;
+  const Scalar t471 = c2*t469 - Scalar(8.468240592880493e-05)*s2*t470 - t145;
+  const Scalar t472 = Scalar(1589.3471010901883)*t141 + t142 - t468;
+  const Scalar t473 = t139 - t468;
+  const Scalar t474 = t132 - t465;
+  const Scalar t475 = t124 - t463;
   // Link 5, inward
   const Scalar t476 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.09104273078360534)*s4
       - Scalar(0.3771022798056559)*t384;
-  const Scalar t477 = Scalar(16.054)*s4 + t395 - Scalar(1.4616)*t142 - Scalar(6.054)*t385;
+  const Scalar t477 = Scalar(16.054)*s4 + t395 - Scalar(1.4616)*t147 - Scalar(6.054)*t385;
   // Link 4, inward
   const Scalar t478 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t476;
   const Scalar t479 = Scalar(0.03076923076923077)*t477 + s4;
-  const Scalar t480 = Scalar(1.6054)*s5*t476 + t404 - Scalar(0.75)*t85;
+  const Scalar t480 = Scalar(1.6054)*s5*t476 + t404 - Scalar(0.75)*t100;
   const Scalar t481 = t407 - Scalar(6.841817186644773)*t480;
   const Scalar t482 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t479
       - Scalar(1.4615384615384615)*s4*t478;
   // Link 3, inward
-  const Scalar t483 = Scalar(0.6545178947368421)*t407 + Scalar(2.4934736842105263)
-      - Scalar(0.6842105263157895)*s4*t479 - c4*t478;
+  const Scalar t483 = Scalar(3.809634089856415) + t407 - Scalar(1.045365652822809)*s4*t479
+      - Scalar(1.5278421079717976)*c4*t478;
   // Link 2, inward
   const Scalar t484 = Scalar(21.27093596059113)*t407 + Scalar(65.12586805555556)*t413 + c3*t481
-      - Scalar(32.49863163656267)*s3*t483;
-  const Scalar t485 = Scalar(2287.6311319786537)*t414 + Scalar(32.49863163656267)*c3*t483 + s3*t481;
+      - Scalar(21.27093596059113)*s3*t483;
+  const Scalar t485 = Scalar(21.27093596059113)*c3*t483 + Scalar(2287.6311319786537)*t414 + s3*t481;
   // Link 1, inward
-  const Scalar t486 = c2*t484 - Scalar(0.6841817186644773)*t184 - s2*t485 - t155;
-  const Scalar t487 = t152 - Scalar(0.00010392949792849543)*t181
+  const Scalar t486 = c2*t484 - Scalar(0.6841817186644773)*t185 - s2*t485 - t160;
+  const Scalar t487 = t157 - Scalar(0.00010392949792849543)*t182
       - Scalar(0.0033777086826761015)*t482 - t414;
-  const Scalar t488 = t150 - Scalar(32.5)*t482 - t178;
-  const Scalar t489 = t148 - Scalar(0.1)*t173 - t480;
-  const Scalar t490 = t146 - t167 - t477;
+  const Scalar t488 = t155 - Scalar(32.5)*t482 - t179;
+  const Scalar t489 = t153 - Scalar(0.1)*t174 - t480;
+  const Scalar t490 = t151 - t168 - t477;
   // Link 5, inward
   const Scalar t491 = Scalar(0.6841817186644773)*t430 + s4 - Scalar(10.983853311439518)*t424
-      - Scalar(4.142036124794745)*t89;
-  const Scalar t492 = Scalar(6.054)*t144 - t431;
+      - Scalar(4.142036124794745)*t21;
+  const Scalar t492 = Scalar(6.054)*t149 - t431;
   const Scalar t493 = Scalar(0.6841817186644773)*t437 + c5*t491;
   // Link 4, inward
-  const Scalar t494 = Scalar(0.6841817186644773)*t439 - Scalar(5.1313628899835795)*t85 - s5*t491;
+  const Scalar t494 = Scalar(0.6841817186644773)*t439 - Scalar(5.1313628899835795)*t100 - s5*t491;
   const Scalar t495 = t442 - t494;
   const Scalar t496 = Scalar(0.6841817186644773)*c4*t492 + Scalar(21.27093596059113)*t441 + s4*t493
       - t436;
@@ -1314,53 +1325,52 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       - s3*t497;
   const Scalar t499 = Scalar(2287.6311319786537)*t449 + c3*t497 + s3*t495;
   // Link 1, inward
-  const Scalar t500 = c2*t498 + t194 - s2*t499 - t155;
+  const Scalar t500 = c2*t498 + t194 - s2*t499 - t160;
   const Scalar t501 = Scalar(0.00015190335417228893)*t496 + Scalar(0.0032311265187977517)*t189
-      + t152 - t449;
-  const Scalar t502 = Scalar(0.6841817186644773)*t150 + t186 + t496;
-  const Scalar t503 = t148 - Scalar(0.14616)*t494;
-  const Scalar t504 = t146 + t492;
+      + t157 - t449;
+  const Scalar t502 = Scalar(0.6841817186644773)*t155 + t186 + t496;
+  const Scalar t503 = t153 - Scalar(0.14616)*t494;
+  const Scalar t504 = t151 + t492;
   // Link 5, inward
-  const Scalar t505 = t143 - Scalar(0.062289772019434406)*t460;
-  const Scalar t506 = t144 - Scalar(0.16518004625041294)*t461;
-  const Scalar t507 = c5*t505 - Scalar(0.6228977201943441)*t124;
+  const Scalar t505 = t148 - Scalar(0.062289772019434406)*t460;
+  const Scalar t506 = t149 - Scalar(0.16518004625041294)*t461;
+  const Scalar t507 = c5*t505 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t508 = Scalar(1.6054)*s5*t505 + t126 - Scalar(0.75)*t85;
-  const Scalar t509 = t129 - Scalar(6.841817186644773)*t508;
-  const Scalar t510 = Scalar(5.1353815659068385)*t128 + c4*t506 - Scalar(0.24142715559960357)*t123
+  const Scalar t508 = Scalar(1.6054)*s5*t505 + t131 - Scalar(0.75)*t100;
+  const Scalar t509 = t134 - Scalar(6.841817186644773)*t508;
+  const Scalar t510 = Scalar(5.1353815659068385)*t133 + c4*t506 - Scalar(0.24142715559960357)*t128
       - Scalar(2.6518004625041294)*s4*t507;
   // Link 3, inward
-  const Scalar t511 = Scalar(0.3771022798056559)*s4*t506 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t507;
+  const Scalar t511 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t507
+      + Scalar(5.1353815659068385)*t134 + s4*t506;
   // Link 2, inward
-  const Scalar t512 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t509
-      - Scalar(10.983853311439518)*s3*t511;
-  const Scalar t513 = Scalar(10.983853311439518)*c3*t511 + Scalar(2287.6311319786537)*t136
-      + s3*t509;
+  const Scalar t512 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t509
+      - Scalar(4.142036124794745)*s3*t511;
+  const Scalar t513 = Scalar(2287.6311319786537)*t141 + Scalar(4.142036124794745)*c3*t511 + s3*t509;
   // Link 1, inward
-  const Scalar t514 = c2*t512 - s2*t513 - t155;
-  const Scalar t515 = t136 - Scalar(0.0006291891804591114)*t510 - t152;
-  const Scalar t516 = Scalar(6.054)*t510 + t150;
-  const Scalar t517 = t148 - t508;
-  const Scalar t518 = Scalar(6.054)*t506 + t146;
+  const Scalar t514 = c2*t512 - s2*t513 - t160;
+  const Scalar t515 = t141 - Scalar(0.0006291891804591114)*t510 - t157;
+  const Scalar t516 = Scalar(6.054)*t510 + t155;
+  const Scalar t517 = t153 - t508;
+  const Scalar t518 = Scalar(6.054)*t506 + t151;
   // Link 5, outward
-  const Scalar t519 = Scalar(1) + t158;
+  const Scalar t519 = Scalar(1) + t163;
   // Link 6, outward
-  const Scalar t520 = c6 + t162;
+  const Scalar t520 = c6 + t30;
   const Scalar t521 = c5*t520;
-  const Scalar t522 = t160 - s6;
+  const Scalar t522 = t28 - s6;
   const Scalar t523 = c5*t522;
   // Link 5, inward
   const Scalar t524 = Scalar(0.04523249502442555)*s6*t523 + c5
       - Scalar(0.04523249502442555)*c6*t521;
-  const Scalar t525 = c6*t523 + s6*t521 - Scalar(6.054)*t157;
-  const Scalar t526 = s5*t519 + t168;
-  const Scalar t527 = c5*t519 - t170;
-  const Scalar t528 = Scalar(0.497557445268681)*t158 + c5*t524;
-  const Scalar t529 = t156 - Scalar(2.009818181818182)*s5*t524;
+  const Scalar t525 = c6*t523 + s6*t521 - Scalar(6.054)*t162;
+  const Scalar t526 = s5*t519 + t169;
+  const Scalar t527 = c5*t519 - t171;
+  const Scalar t528 = Scalar(0.497557445268681)*t163 + c5*t524;
+  const Scalar t529 = t161 - Scalar(2.009818181818182)*s5*t524;
   // Link 4, inward
-  const Scalar t530 = Scalar(2)*t86 + c4*t526;
-  const Scalar t531 = t141 - Scalar(0.5)*s4*t526;
+  const Scalar t530 = Scalar(2)*t18 + c4*t526;
+  const Scalar t531 = t146 - Scalar(0.5)*s4*t526;
   const Scalar t532 = Scalar(0.04523249502442555)*s4*t525 + Scalar(2.812520354622761)*t531
       + c4*t528;
   const Scalar t533 = Scalar(0.26574545454545456)*t531 + t529;
@@ -1373,96 +1383,96 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       - Scalar(2.009818181818182)*s3*t532;
   const Scalar t538 = Scalar(0.9821454545454545)*t535 + Scalar(2.009818181818182)*c3*t532 + s3*t533;
   // Link 1, inward
-  const Scalar t539 = Scalar(0.13287272727272728)*t194 + c2*t537 - Scalar(0.09090909090909091)*t184
+  const Scalar t539 = Scalar(0.13287272727272728)*t194 + c2*t537 - Scalar(0.09090909090909091)*t185
       - s2*t538;
-  const Scalar t540 = Scalar(31.0896)*t535 + t181 - Scalar(31.0896)*t189 - t534;
-  const Scalar t541 = t178 - Scalar(1.4616)*t186 - t534;
-  const Scalar t542 = t173 - Scalar(11)*t529;
-  const Scalar t543 = t167 - t525;
+  const Scalar t540 = Scalar(31.0896)*t535 + t182 - Scalar(31.0896)*t189 - t534;
+  const Scalar t541 = t179 - Scalar(1.4616)*t186 - t534;
+  const Scalar t542 = t174 - Scalar(11)*t529;
+  const Scalar t543 = t168 - t525;
   // Link 6, outward
   const Scalar t544 = Scalar(1) + c5;
-  const Scalar t545 = t163*t544;
-  const Scalar t546 = t161*t544;
+  const Scalar t545 = t31*t544;
+  const Scalar t546 = t29*t544;
   // Link 6, inward
   const Scalar t547 = c6*t545 - s6*t546;
   // Link 5, inward
-  const Scalar t548 = c6*t546 + s6*t545 - Scalar(6.054)*t157;
+  const Scalar t548 = c6*t546 + s6*t545 - Scalar(6.054)*t162;
   const Scalar t549 = c5*t547;
   const Scalar t550 = s5*t547;
   // Link 4, inward
-  const Scalar t551 = Scalar(31.0896)*t175 + c4*t549 - s4*t548;
-  const Scalar t552 = t175 - Scalar(0.6841817186644773)*t550;
-  const Scalar t553 = c4*t548 + s4*t549 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
+  const Scalar t551 = Scalar(31.0896)*t176 + c4*t549 - s4*t548;
+  const Scalar t552 = t176 - Scalar(0.6841817186644773)*t550;
+  const Scalar t553 = c4*t548 + s4*t549 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
   // Link 2, inward
-  const Scalar t554 = Scalar(21.27093596059113)*t175 + Scalar(7.391625615763547)*t179 + c3*t552
+  const Scalar t554 = Scalar(21.27093596059113)*t176 + Scalar(7.391625615763547)*t180 + c3*t552
       - Scalar(0.6841817186644773)*s3*t551;
-  const Scalar t555 = Scalar(0.6841817186644773)*c3*t551 + s3*t552 - Scalar(7.391625615763547)*t180;
+  const Scalar t555 = Scalar(0.6841817186644773)*c3*t551 + s3*t552 - Scalar(7.391625615763547)*t181;
   // Link 1, inward
-  const Scalar t556 = Scalar(0.6841817186644773)*t184 + c2*t554 - s2*t555;
-  const Scalar t557 = Scalar(31.0896)*t180 + t181 - t553;
-  const Scalar t558 = t178 - t553;
-  const Scalar t559 = t173 - t550;
-  const Scalar t560 = t167 - t548;
+  const Scalar t556 = Scalar(0.6841817186644773)*t185 + c2*t554 - s2*t555;
+  const Scalar t557 = Scalar(31.0896)*t181 + t182 - t553;
+  const Scalar t558 = t179 - t553;
+  const Scalar t559 = t174 - t550;
+  const Scalar t560 = t168 - t548;
   // Link 6, inward
   const Scalar t561 = (c6*c6) + (s6*s6);
   // Link 5, inward
   const Scalar t562 = c5*t561;
   const Scalar t563 = s5*t561;
   // Link 4, inward
-  const Scalar t564 = Scalar(31.0896)*t89 + c4*t562;
-  const Scalar t565 = t89 - Scalar(0.6841817186644773)*t563;
-  const Scalar t566 = Scalar(21.27093596059113)*t185 + c5 - Scalar(0.6841817186644773)*s4*t562;
+  const Scalar t564 = Scalar(31.0896)*t21 + c4*t562;
+  const Scalar t565 = t21 - Scalar(0.6841817186644773)*t563;
+  const Scalar t566 = Scalar(21.27093596059113)*t32 + c5 - Scalar(0.6841817186644773)*s4*t562;
   // Link 2, inward
-  const Scalar t567 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + c3*t565
+  const Scalar t567 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + c3*t565
       - Scalar(0.6841817186644773)*s3*t564;
   const Scalar t568 = Scalar(0.6841817186644773)*c3*t564 + s3*t565 - Scalar(7.391625615763547)*t188;
   // Link 1, inward
   const Scalar t569 = c2*t567 - s2*t568 - t194;
   const Scalar t570 = Scalar(0.04701250578971746)*t566 + t188 - t189;
   const Scalar t571 = t186 - t566;
-  const Scalar t572 = qd[0]*t226 - qd[3]*t185 - qd[4]*t87;
+  const Scalar t572 = qd[0]*t226 - qd[3]*t32 - qd[4]*t19;
   const Scalar t573 = qd[1] + qd[2];
   C[0] = Scalar(0.0023688)*qd[3]*t310 + Scalar(0.0023688)*qd[4]*t342 + Scalar(0.0023688)*qd[5]*t360
-      + Scalar(0.0047376)*qd[0]*t80 - Scalar(0.0167651125)*qd[2]*t272
+      + Scalar(0.0047376)*qd[0]*t95 - Scalar(0.0167651125)*qd[2]*t272
       - Scalar(0.34519567175)*qd[1]*t251;
-  C[1] = -Scalar(0.000621792)*qd[4]*t452 - Scalar(0.34519567175)*qd[0]*t251
-      - Scalar(0.34519567175)*qd[2]*t377 - Scalar(0.34519567175)*qd[3]*t417
-      - Scalar(0.34519567175)*qd[5]*t471 - Scalar(0.6903913435)*qd[1]*t140;
+  C[1] = -Scalar(0.34519567175)*qd[0]*t251 - Scalar(0.34519567175)*qd[2]*t377
+      - Scalar(0.34519567175)*qd[3]*t417 - Scalar(0.34519567175)*qd[4]*t452
+      - Scalar(0.34519567175)*qd[5]*t471 - Scalar(0.6903913435)*qd[1]*t145;
   C[2] = -Scalar(0.0167651125)*qd[0]*t272 - Scalar(0.34519567175)*qd[1]*t377
       - Scalar(2.9232e-05)*qd[3]*t486 - Scalar(2.9232e-05)*qd[4]*t500
-      - Scalar(2.9232e-05)*qd[5]*t514 - Scalar(5.8464e-05)*qd[2]*t155;
+      - Scalar(2.9232e-05)*qd[5]*t514 - Scalar(5.8464e-05)*qd[2]*t160;
   C[3] = Scalar(0.0023688)*qd[0]*t310 + Scalar(2.9232e-05)*qd[5]*t556 - Scalar(0.00022)*qd[4]*t539
-      - Scalar(0.34519567175)*qd[1]*t417 - Scalar(2.9232e-05)*qd[2]*t486 - Scalar(4e-05)*qd[3]*t184;
+      - Scalar(0.34519567175)*qd[1]*t417 - Scalar(2.9232e-05)*qd[2]*t486 - Scalar(4e-05)*qd[3]*t185;
   C[4] = Scalar(0.0023688)*qd[0]*t342 + Scalar(2.9232e-05)*qd[5]*t569
-      + Scalar(5.8464e-05)*qd[4]*t194 - Scalar(0.00022)*qd[3]*t539 - Scalar(0.000621792)*qd[1]*t452
-      - Scalar(2.9232e-05)*qd[2]*t500;
+      + Scalar(5.8464e-05)*qd[4]*t194 - Scalar(0.00022)*qd[3]*t539
+      - Scalar(0.34519567175)*qd[1]*t452 - Scalar(2.9232e-05)*qd[2]*t500;
   C[5] = Scalar(0.0023688)*qd[0]*t360 + Scalar(2.9232e-05)*qd[3]*t556
       + Scalar(2.9232e-05)*qd[4]*t569 - Scalar(0.34519567175)*qd[1]*t471
       - Scalar(2.9232e-05)*qd[2]*t514;
   C[6] = Scalar(0.0035496)*qd[2]*t273 + Scalar(0.0035496)*qd[3]*t311 + Scalar(0.0035496)*qd[4]*t343
-      + Scalar(0.0035496)*qd[5]*t361 + Scalar(0.0070992)*qd[0]*t77
+      + Scalar(0.0035496)*qd[5]*t361 + Scalar(0.0070992)*qd[0]*t92
       - Scalar(0.34519567175)*qd[1]*t252;
-  C[7] = Scalar(0.00024216)*qd[1]*t137 - Scalar(0.00012108)*qd[3]*t418
+  C[7] = Scalar(0.00024216)*qd[1]*t142 - Scalar(0.00012108)*qd[3]*t418
       - Scalar(0.00012108)*qd[4]*t453 - Scalar(0.00012108)*qd[5]*t472
       - Scalar(0.34519567175)*qd[0]*t252 - Scalar(0.769752588)*qd[2]*t378;
   C[8] = Scalar(0.0035496)*qd[0]*t273 + Scalar(0.192438147)*qd[3]*t487
       + Scalar(0.192438147)*qd[4]*t501 - Scalar(0.192438147)*qd[5]*t515
-      - Scalar(0.384876294)*qd[2]*t152 - Scalar(0.769752588)*qd[1]*t378;
-  C[9] = Scalar(0.0035496)*qd[0]*t311 + Scalar(0.192438147)*qd[2]*t487 + Scalar(4e-05)*qd[3]*t181
+      - Scalar(0.384876294)*qd[2]*t157 - Scalar(0.769752588)*qd[1]*t378;
+  C[9] = Scalar(0.0035496)*qd[0]*t311 + Scalar(0.192438147)*qd[2]*t487 + Scalar(4e-05)*qd[3]*t182
       - Scalar(0.00012108)*qd[1]*t418 - Scalar(2e-05)*qd[4]*t540 - Scalar(2e-05)*qd[5]*t557;
   C[10] = Scalar(0.0035496)*qd[0]*t343 + Scalar(0.192438147)*qd[2]*t501
       - Scalar(0.00012108)*qd[1]*t453 - Scalar(0.000621792)*qd[5]*t570
       - Scalar(0.001243584)*qd[4]*t189 - Scalar(2e-05)*qd[3]*t540;
   C[11] = Scalar(0.0035496)*qd[0]*t361 - Scalar(0.00012108)*qd[1]*t472
       - Scalar(0.000621792)*qd[4]*t570 - Scalar(0.192438147)*qd[2]*t515 - Scalar(2e-05)*qd[3]*t557;
-  C[12] = Scalar(0.0013)*qd[0]*t74 - Scalar(0.00065)*qd[1]*t253 - Scalar(0.00065)*qd[2]*t274
+  C[12] = Scalar(0.0013)*qd[0]*t89 - Scalar(0.00065)*qd[1]*t253 - Scalar(0.00065)*qd[2]*t274
       - Scalar(0.00065)*qd[3]*t312 - Scalar(0.00065)*qd[4]*t344 - Scalar(0.00065)*qd[5]*t362;
-  C[13] = Scalar(0.00024216)*qd[1]*t134 - Scalar(0.00012108)*qd[2]*t379
+  C[13] = Scalar(0.00024216)*qd[1]*t139 - Scalar(0.00012108)*qd[2]*t379
       - Scalar(0.00012108)*qd[3]*t419 - Scalar(0.00012108)*qd[4]*t454
       - Scalar(0.00012108)*qd[5]*t473 - Scalar(0.00065)*qd[0]*t253;
   C[14] = Scalar(2.9232e-05)*qd[4]*t502 + Scalar(2e-05)*qd[3]*t488 + Scalar(2e-05)*qd[5]*t516
-      - Scalar(0.00012108)*qd[1]*t379 - Scalar(0.00065)*qd[0]*t274 - Scalar(4e-05)*qd[2]*t150;
-  C[15] = Scalar(2e-05)*qd[2]*t488 + Scalar(4e-05)*qd[3]*t178 - Scalar(0.00012108)*qd[1]*t419
+      - Scalar(0.00012108)*qd[1]*t379 - Scalar(0.00065)*qd[0]*t274 - Scalar(4e-05)*qd[2]*t155;
+  C[15] = Scalar(2e-05)*qd[2]*t488 + Scalar(4e-05)*qd[3]*t179 - Scalar(0.00012108)*qd[1]*t419
       - Scalar(0.00065)*qd[0]*t312 - Scalar(2e-05)*qd[4]*t541 - Scalar(2e-05)*qd[5]*t558;
   C[16] = Scalar(2.9232e-05)*qd[2]*t502 + Scalar(2.9232e-05)*qd[5]*t571
       - Scalar(0.00012108)*qd[1]*t454 - Scalar(0.00065)*qd[0]*t344 - Scalar(2e-05)*qd[3]*t541
@@ -1470,35 +1480,35 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   C[17] = Scalar(2.9232e-05)*qd[4]*t571 + Scalar(2e-05)*qd[2]*t516 - Scalar(0.00012108)*qd[1]*t473
       - Scalar(0.00065)*qd[0]*t362 - Scalar(2e-05)*qd[3]*t558;
   C[18] = Scalar(0.0002)*qd[1]*t254 + Scalar(0.0002)*qd[2]*t275 + Scalar(0.0002)*qd[3]*t313
-      + Scalar(0.0002)*qd[4]*t345 + Scalar(0.0002)*qd[5]*t363 - Scalar(0.0004)*qd[0]*t67;
-  C[19] = Scalar(0.0002)*qd[0]*t254 + Scalar(0.0004)*qd[1]*t127 - Scalar(0.0002)*qd[2]*t380
+      + Scalar(0.0002)*qd[4]*t345 + Scalar(0.0002)*qd[5]*t363 - Scalar(0.0004)*qd[0]*t82;
+  C[19] = Scalar(0.0002)*qd[0]*t254 + Scalar(0.0004)*qd[1]*t132 - Scalar(0.0002)*qd[2]*t380
       - Scalar(0.0002)*qd[3]*t420 - Scalar(0.0002)*qd[4]*t455 - Scalar(0.0002)*qd[5]*t474;
-  C[20] = Scalar(0.0002)*qd[0]*t275 + Scalar(0.0004)*qd[2]*t148 - Scalar(0.0002)*qd[1]*t380
+  C[20] = Scalar(0.0002)*qd[0]*t275 + Scalar(0.0004)*qd[2]*t153 - Scalar(0.0002)*qd[1]*t380
       - Scalar(0.0002)*qd[3]*t489 - Scalar(0.0002)*qd[4]*t503 - Scalar(0.0002)*qd[5]*t517;
   C[21] = Scalar(0.0002)*qd[0]*t313 + Scalar(2e-05)*qd[4]*t542 + Scalar(2e-05)*qd[5]*t559
-      - Scalar(0.0002)*qd[1]*t420 - Scalar(0.0002)*qd[2]*t489 - Scalar(4e-05)*qd[3]*t173;
+      - Scalar(0.0002)*qd[1]*t420 - Scalar(0.0002)*qd[2]*t489 - Scalar(4e-05)*qd[3]*t174;
   C[22] = Scalar(0.0002)*qd[0]*t345 + Scalar(2e-05)*qd[3]*t542 - Scalar(0.0002)*qd[1]*t455
       - Scalar(0.0002)*qd[2]*t503 - Scalar(2e-05)*qd[5]*t563;
   C[23] = Scalar(0.0002)*qd[0]*t363 + Scalar(2e-05)*qd[3]*t559 - Scalar(0.0002)*qd[1]*t474
       - Scalar(0.0002)*qd[2]*t517 - Scalar(2e-05)*qd[4]*t563;
-  C[24] = Scalar(4e-05)*qd[0]*t58 - Scalar(2e-05)*qd[1]*t255 - Scalar(2e-05)*qd[2]*t276
+  C[24] = Scalar(4e-05)*qd[0]*t73 - Scalar(2e-05)*qd[1]*t255 - Scalar(2e-05)*qd[2]*t276
       - Scalar(2e-05)*qd[3]*t314 - Scalar(2e-05)*qd[4]*t346 - Scalar(2e-05)*qd[5]*t364;
-  C[25] = Scalar(0.00024216)*qd[1]*t119 - Scalar(0.00012108)*qd[2]*t381
+  C[25] = Scalar(0.00024216)*qd[1]*t124 - Scalar(0.00012108)*qd[2]*t381
       - Scalar(0.00012108)*qd[3]*t421 - Scalar(0.00012108)*qd[4]*t456
       - Scalar(0.00012108)*qd[5]*t475 - Scalar(2e-05)*qd[0]*t255;
   C[26] = Scalar(2e-05)*qd[3]*t490 + Scalar(2e-05)*qd[4]*t504 + Scalar(2e-05)*qd[5]*t518
-      - Scalar(0.00012108)*qd[1]*t381 - Scalar(2e-05)*qd[0]*t276 - Scalar(4e-05)*qd[2]*t146;
-  C[27] = Scalar(2e-05)*qd[2]*t490 + Scalar(4e-05)*qd[3]*t167 - Scalar(0.00012108)*qd[1]*t421
+      - Scalar(0.00012108)*qd[1]*t381 - Scalar(2e-05)*qd[0]*t276 - Scalar(4e-05)*qd[2]*t151;
+  C[27] = Scalar(2e-05)*qd[2]*t490 + Scalar(4e-05)*qd[3]*t168 - Scalar(0.00012108)*qd[1]*t421
       - Scalar(2e-05)*qd[0]*t314 - Scalar(2e-05)*qd[4]*t543 - Scalar(2e-05)*qd[5]*t560;
   C[28] = Scalar(2e-05)*qd[2]*t504 - Scalar(0.00012108)*qd[1]*t456 - Scalar(2e-05)*qd[0]*t346
       - Scalar(2e-05)*qd[3]*t543;
   C[29] = Scalar(2e-05)*qd[2]*t518 - Scalar(0.00012108)*qd[1]*t475 - Scalar(2e-05)*qd[0]*t364
       - Scalar(2e-05)*qd[3]*t560;
-  C[30] = Scalar(2e-05)*qd[3]*t290 - Scalar(2e-05)*qd[4]*t32 - Scalar(2e-05)*t226*t573;
+  C[30] = Scalar(2e-05)*qd[3]*t290 - Scalar(2e-05)*qd[4]*t8 - Scalar(2e-05)*t226*t573;
   C[31] = -Scalar(2e-05)*t572;
   C[32] = -Scalar(2e-05)*t572;
-  C[33] = Scalar(2e-05)*qd[0]*t290 + Scalar(2e-05)*t185*t573 - Scalar(2e-05)*qd[4]*s5;
-  C[34] = Scalar(2e-05)*t573*t87 - Scalar(2e-05)*qd[0]*t32 - Scalar(2e-05)*qd[3]*s5;
+  C[33] = Scalar(2e-05)*qd[0]*t290 + Scalar(2e-05)*t32*t573 - Scalar(2e-05)*qd[4]*s5;
+  C[34] = Scalar(2e-05)*t19*t573 - Scalar(2e-05)*qd[0]*t8 - Scalar(2e-05)*qd[3]*s5;
   C[35] = Scalar(0);
 }
 
@@ -1523,7 +1533,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1251 mul, 813 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1250 mul, 813 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1536,271 +1546,278 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = t2;
+  const Scalar t4 = s4*t0;
+  const Scalar t5 = t4;
+  // Link 5, outward
+  const Scalar t6 = c5*t3;
+  const Scalar t7 = s5*t1;
+  const Scalar t8 = t6 + t7;
+  const Scalar t9 = c5*t1;
+  const Scalar t10 = s5*t3;
+  const Scalar t11 = t9 - t10;
+  // Link 6, outward
+  const Scalar t12 = c6*t8;
+  const Scalar t13 = s6*t5;
+  const Scalar t14 = t12 - t13;
+  const Scalar t15 = c6*t5;
+  const Scalar t16 = s6*t8;
+  const Scalar t17 = t15 + t16;
+  // Link 5, outward
+  const Scalar t18 = c5*s4;
+  const Scalar t19 = t18;
+  const Scalar t20 = s4*s5;
+  const Scalar t21 = t20;
+  // Link 6, outward
+  const Scalar t22 = c6*t19;
+  const Scalar t23 = c4*s6;
+  const Scalar t24 = t22 + t23;
+  const Scalar t25 = s6*t19;
+  const Scalar t26 = c4*c6;
+  const Scalar t27 = t26 - t25;
+  const Scalar t28 = c6*s5;
+  const Scalar t29 = t28;
+  const Scalar t30 = s5*s6;
+  const Scalar t31 = t30;
+  // Link 4, inward
+  const Scalar t32 = c4*s5;
   // Link 2, outward
-  const Scalar t0 = (c2*c2);
-  const Scalar t1 = c2*s2;
-  const Scalar t2 = Scalar(29.06788528904046)*t1 + t0;
-  const Scalar t3 = (s2*s2);
-  const Scalar t4 = Scalar(29.06788528904046)*t3 + t1;
-  const Scalar t5 = Scalar(225.6396779918864)*t1 + t0 - t3;
+  const Scalar t33 = (c2*c2);
+  const Scalar t34 = c2*s2;
+  const Scalar t35 = Scalar(29.06788528904046)*t34 + t33;
+  const Scalar t36 = (s2*s2);
+  const Scalar t37 = Scalar(29.06788528904046)*t36 + t34;
+  const Scalar t38 = Scalar(225.6396779918864)*t34 + t33 - t36;
   // Link 3, outward
-  const Scalar t6 = c2*s3 + c3*s2;
-  const Scalar t7 = c2*c3 - s2*s3;
-  const Scalar t8 = s3*t1;
-  const Scalar t9 = c3*t0 - t8;
-  const Scalar t10 = c3*t1;
-  const Scalar t11 = s3*t0 + t10;
-  const Scalar t12 = t0 + t3;
-  const Scalar t13 = t6*t7;
-  const Scalar t14 = (t7*t7);
-  const Scalar t15 = t13 - Scalar(0.028468692852254496)*t14;
-  const Scalar t16 = (t6*t6);
-  const Scalar t17 = t16 - Scalar(0.028468692852254496)*t13;
-  const Scalar t18 = Scalar(28.230341628672747)*t12 + t14;
-  const Scalar t19 = Scalar(0.8036809249408984)*t12 + t13;
-  const Scalar t20 = Scalar(28.8400697530488)*t13 + t16 - Scalar(0.9719446095114617)*t11
-      - Scalar(34.14082320377739)*t9 - t14;
+  const Scalar t39 = s3*t34;
+  const Scalar t40 = c3*t33 - t39;
+  const Scalar t41 = c3*t34;
+  const Scalar t42 = s3*t33 + t41;
+  const Scalar t43 = t33 + t36;
+  const Scalar t44 = t0*t1;
+  const Scalar t45 = (t1*t1);
+  const Scalar t46 = t44 - Scalar(0.028468692852254496)*t45;
+  const Scalar t47 = (t0*t0);
+  const Scalar t48 = t47 - Scalar(0.028468692852254496)*t44;
+  const Scalar t49 = Scalar(28.230341628672747)*t43 + t45;
+  const Scalar t50 = Scalar(0.8036809249408984)*t43 + t44;
+  const Scalar t51 = Scalar(28.8400697530488)*t44 + t47 - Scalar(0.9719446095114617)*t42
+      - Scalar(34.14082320377739)*t40 - t45;
   // Link 4, outward
-  const Scalar t21 = c4*t6;
-  const Scalar t22 = t21;
-  const Scalar t23 = s4*t6;
-  const Scalar t24 = t23;
-  const Scalar t25 = t13 - Scalar(0.04701250578971746)*t14 - t9;
-  const Scalar t26 = c4*t12 - Scalar(2.8777074308563813)*s4*t25;
-  const Scalar t27 = t24*t7;
-  const Scalar t28 = t22*t7;
-  const Scalar t29 = t22*t24;
+  const Scalar t52 = t44 - Scalar(0.04701250578971746)*t45 - t40;
+  const Scalar t53 = c4*t43 - Scalar(2.8777074308563813)*s4*t52;
+  const Scalar t54 = t1*t5;
+  const Scalar t55 = t1*t3;
+  const Scalar t56 = t3*t5;
   // Link 5, outward
-  const Scalar t30 = c5*t22;
-  const Scalar t31 = s5*t7;
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = c5*t7;
-  const Scalar t34 = s5*t22;
-  const Scalar t35 = t33 - t34;
-  const Scalar t36 = Scalar(0.34749884205650766)*s4*t12 + c4*t25;
-  const Scalar t37 = t16 - Scalar(0.04701250578971746)*t13 - t11;
-  const Scalar t38 = c5*t36 - s5*t37;
-  const Scalar t39 = t32*t35;
-  const Scalar t40 = t39;
-  const Scalar t41 = (t24*t24);
-  const Scalar t42 = (t32*t32);
-  const Scalar t43 = t41 + t42;
-  const Scalar t44 = t24*t35;
-  const Scalar t45 = t44;
-  const Scalar t46 = t44 - Scalar(0.6729537809891616)*t26;
-  const Scalar t47 = t24*t32;
-  const Scalar t48 = Scalar(5.1353815659068385)*t38 + t39;
+  const Scalar t57 = Scalar(0.34749884205650766)*s4*t43 + c4*t52;
+  const Scalar t58 = t47 - Scalar(0.04701250578971746)*t44 - t42;
+  const Scalar t59 = c5*t57 - s5*t58;
+  const Scalar t60 = t11*t8;
+  const Scalar t61 = t60;
+  const Scalar t62 = (t5*t5);
+  const Scalar t63 = (t8*t8);
+  const Scalar t64 = t62 + t63;
+  const Scalar t65 = t11*t5;
+  const Scalar t66 = t65;
+  const Scalar t67 = t65 - Scalar(0.6729537809891616)*t53;
+  const Scalar t68 = t5*t8;
+  const Scalar t69 = Scalar(5.1353815659068385)*t59 + t60;
   // Link 6, outward
-  const Scalar t49 = c6*t32;
-  const Scalar t50 = s6*t24;
-  const Scalar t51 = t49 - t50;
-  const Scalar t52 = c6*t24;
-  const Scalar t53 = s6*t32;
-  const Scalar t54 = t52 + t53;
-  const Scalar t55 = t35*t54;
-  const Scalar t56 = t35*t51;
+  const Scalar t70 = t11*t17;
+  const Scalar t71 = t11*t14;
   // Link 5, inward
-  const Scalar t57 = c6*t55 - Scalar(16.054)*t46 - s6*t56;
-  const Scalar t58 = c6*t56 + s6*t55 - Scalar(6.054)*t48;
-  const Scalar t59 = c5*t40;
-  const Scalar t60 = s5*t43 + t59;
-  const Scalar t61 = s5*t40;
-  const Scalar t62 = c5*t43 - t61;
+  const Scalar t72 = c6*t70 - Scalar(16.054)*t67 - s6*t71;
+  const Scalar t73 = c6*t71 + s6*t70 - Scalar(6.054)*t69;
+  const Scalar t74 = c5*t61;
+  const Scalar t75 = s5*t64 + t74;
+  const Scalar t76 = s5*t61;
+  const Scalar t77 = c5*t64 - t76;
   // Link 4, inward
-  const Scalar t63 = s5*t47;
-  const Scalar t64 = Scalar(40)*t27 + c5*t57 - Scalar(10)*t63;
-  const Scalar t65 = Scalar(0.03076923076923077)*t58 + t28;
-  const Scalar t66 = c5*t47;
-  const Scalar t67 = Scalar(0.1)*s5*t57 + t66 - Scalar(0.75)*t29;
-  const Scalar t68 = c4*t60 + s4*t45;
-  const Scalar t69 = c4*t45 - s4*t60;
+  const Scalar t78 = s5*t68;
+  const Scalar t79 = Scalar(40)*t54 + c5*t72 - Scalar(10)*t78;
+  const Scalar t80 = Scalar(0.03076923076923077)*t73 + t55;
+  const Scalar t81 = c5*t68;
+  const Scalar t82 = Scalar(0.1)*s5*t72 + t81 - Scalar(0.75)*t56;
+  const Scalar t83 = c4*t75 + s4*t66;
+  const Scalar t84 = c4*t66 - s4*t75;
   // Link 3, inward
-  const Scalar t70 = Scalar(0.0032311265187977517)*t68 + t15;
-  const Scalar t71 = Scalar(0.0032311265187977517)*t62 + t17;
-  const Scalar t72 = Scalar(0.008443093549476529)*c4*t64 + t18 - Scalar(0.26249240121580547)*t69
-      - Scalar(0.27440054035798717)*s4*t65;
-  const Scalar t73 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t67;
-  const Scalar t74 = Scalar(0.03076923076923077)*s4*t64 + c4*t65 - Scalar(0.04497230769230769)*t62
-      - Scalar(0.9566030769230769)*t68 - Scalar(8.671691538461538)*t20;
-  const Scalar t75 = c3*t70 + s3*t71;
-  const Scalar t76 = c3*t71 - s3*t70;
+  const Scalar t85 = Scalar(0.0032311265187977517)*t83 + t46;
+  const Scalar t86 = Scalar(0.0032311265187977517)*t77 + t48;
+  const Scalar t87 = Scalar(0.008443093549476529)*c4*t79 + t49 - Scalar(0.26249240121580547)*t84
+      - Scalar(0.27440054035798717)*s4*t80;
+  const Scalar t88 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t82;
+  const Scalar t89 = Scalar(0.03076923076923077)*s4*t79 + c4*t80 - Scalar(0.04497230769230769)*t77
+      - Scalar(0.9566030769230769)*t83 - Scalar(8.671691538461538)*t51;
+  const Scalar t90 = c3*t85 + s3*t86;
+  const Scalar t91 = c3*t86 - s3*t85;
   // Link 2, inward
-  const Scalar t77 = Scalar(0.18311922470137482)*t74 + t5 - Scalar(54.21403735632184)*t76;
-  const Scalar t78 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t73
-      - Scalar(0.26249240121580547)*t69 - s3*t72;
-  const Scalar t79 = Scalar(5.013297872340425)*t2 + c3*t72 + s3*t73
-      - Scalar(28.230341628672747)*t76;
-  const Scalar t80 = c2*t78 - s2*t79;
+  const Scalar t92 = Scalar(0.18311922470137482)*t89 + t38 - Scalar(54.21403735632184)*t91;
+  const Scalar t93 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t88
+      - Scalar(0.26249240121580547)*t84 - s3*t87;
+  const Scalar t94 = Scalar(5.013297872340425)*t35 + c3*t87 + s3*t88
+      - Scalar(28.230341628672747)*t91;
+  const Scalar t95 = c2*t93 - s2*t94;
   // Link 3, outward
-  const Scalar t81 = Scalar(0.028468692852254496)*s3 + c3;
+  const Scalar t96 = Scalar(0.028468692852254496)*s3 + c3;
   // Link 4, outward
-  const Scalar t82 = c3*s4;
-  const Scalar t83 = Scalar(0.04701250578971746)*s4 + t82;
-  const Scalar t84 = c4*s4;
-  const Scalar t85 = t84;
-  // Link 5, outward
-  const Scalar t86 = c5*s4;
-  const Scalar t87 = t86;
-  const Scalar t88 = s4*s5;
-  const Scalar t89 = t88;
-  const Scalar t90 = c3*c4;
-  const Scalar t91 = Scalar(0.04701250578971746)*c4 + t90;
-  const Scalar t92 = s3*s5;
-  const Scalar t93 = c5*t91 + s5 - t92;
-  const Scalar t94 = t87*t89;
-  const Scalar t95 = t94;
-  const Scalar t96 = (c4*c4);
-  const Scalar t97 = (t87*t87);
-  const Scalar t98 = t96 + t97;
-  const Scalar t99 = c4*t89;
+  const Scalar t97 = c3*s4;
+  const Scalar t98 = Scalar(0.04701250578971746)*s4 + t97;
+  const Scalar t99 = c4*s4;
   const Scalar t100 = t99;
-  const Scalar t101 = t99 - Scalar(1.936564096175408)*t83;
-  const Scalar t102 = c4*t87;
-  const Scalar t103 = Scalar(5.1353815659068385)*t93 + t94;
-  // Link 6, outward
-  const Scalar t104 = c4*s6;
-  const Scalar t105 = c6*t87;
-  const Scalar t106 = t104 + t105;
-  const Scalar t107 = c4*c6;
-  const Scalar t108 = s6*t87;
-  const Scalar t109 = t107 - t108;
-  const Scalar t110 = t109*t89;
-  const Scalar t111 = t106*t89;
-  // Link 6, inward
-  const Scalar t112 = c6*t110;
-  const Scalar t113 = s6*t111;
-  const Scalar t114 = t112 + t113;
-  const Scalar t115 = c6*t111;
-  const Scalar t116 = s6*t110;
-  const Scalar t117 = t115 - t116;
-  // Link 5, inward
-  const Scalar t118 = t101 - Scalar(0.062289772019434406)*t114;
-  const Scalar t119 = t103 - Scalar(0.16518004625041294)*t117;
-  const Scalar t120 = c5*t95;
-  const Scalar t121 = t120 - s5*t98;
-  const Scalar t122 = s5*t95;
-  const Scalar t123 = c5*t98 + t122;
-  const Scalar t124 = s5*t102;
-  const Scalar t125 = c5*t118 - Scalar(0.6228977201943441)*t124;
-  // Link 4, inward
-  const Scalar t126 = c5*t102;
-  const Scalar t127 = Scalar(1.6054)*s5*t118 + t126 - Scalar(0.75)*t85;
-  const Scalar t128 = c4*t121 - s4*t100;
-  const Scalar t129 = c4*t100 + s4*t121;
-  const Scalar t130 = t127 - Scalar(0.14616)*t129;
-  // Link 3, inward
-  const Scalar t131 = Scalar(0.11349753694581281)*t128 + Scalar(1);
-  const Scalar t132 = Scalar(0.0032311265187977517)*t123 + Scalar(1);
-  const Scalar t133 = Scalar(0.3771022798056559)*s4*t119 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t125;
-  const Scalar t134 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t119
-      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t125;
-  const Scalar t135 = c3*t131 - Scalar(35.12630541871921)*s3*t132;
-  const Scalar t136 = Scalar(0.028468692852254496)*s3*t131 + c3*t132;
-  const Scalar t137 = t134 - Scalar(1589.3471010901883)*t136;
-  // Link 2, inward
-  const Scalar t138 = Scalar(0.0018012740335003926)*t129 + Scalar(0.005515015195146345)*t135
-      + Scalar(1) - Scalar(0.0005793815402901268)*c3*t130 - Scalar(0.0009301391247817695)*s3*t133;
-  const Scalar t139 = Scalar(208.27218528092686)*t136 + Scalar(36.986109380839665) + c3*t133
-      - Scalar(0.6228977201943441)*s3*t130;
-  const Scalar t140 = c2*t138 - Scalar(0.0009301391247817695)*s2*t139;
   // Link 5, outward
-  const Scalar t141 = c4*c5;
-  const Scalar t142 = Scalar(21.27093596059113)*s5 + t141;
-  const Scalar t143 = t99 - Scalar(0.09104273078360534)*s4;
-  const Scalar t144 = Scalar(0.24142715559960357)*t142 + t94;
-  // Link 5, inward
-  const Scalar t145 = t114 - Scalar(16.054)*t143;
-  const Scalar t146 = t117 - Scalar(6.054)*t144;
-  const Scalar t147 = Scalar(10)*t124 + c5*t145;
-  // Link 4, inward
-  const Scalar t148 = t126 - Scalar(0.1)*s5*t145 - Scalar(0.75)*t85;
-  const Scalar t149 = t129 - Scalar(6.841817186644773)*t148;
-  const Scalar t150 = Scalar(1.4616)*t123 + c4*t146 - Scalar(31.0896)*t128 - s4*t147;
-  // Link 3, inward
-  const Scalar t151 = Scalar(118.44) + Scalar(31.0896)*t129 - c4*t147 - s4*t146;
-  const Scalar t152 = Scalar(0.00010392949792849543)*t150 + t136;
-  // Link 2, inward
-  const Scalar t153 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t149
-      - Scalar(0.6841817186644773)*s3*t151;
-  const Scalar t154 = Scalar(0.6841817186644773)*c3*t151 + Scalar(2287.6311319786537)*t136
-      + s3*t149;
-  const Scalar t155 = c2*t153 - s2*t154;
-  // Link 5, outward
-  const Scalar t156 = c5*s5;
-  const Scalar t157 = t156;
-  const Scalar t158 = (s5*s5);
-  const Scalar t159 = t158;
+  const Scalar t101 = c3*c4;
+  const Scalar t102 = Scalar(0.04701250578971746)*c4 + t101;
+  const Scalar t103 = s3*s5;
+  const Scalar t104 = c5*t102 + s5 - t103;
+  const Scalar t105 = t19*t21;
+  const Scalar t106 = t105;
+  const Scalar t107 = (t19*t19);
+  const Scalar t108 = (c4*c4);
+  const Scalar t109 = t107 + t108;
+  const Scalar t110 = c4*t21;
+  const Scalar t111 = t110;
+  const Scalar t112 = t110 - Scalar(1.936564096175408)*t98;
+  const Scalar t113 = c4*t19;
+  const Scalar t114 = Scalar(5.1353815659068385)*t104 + t105;
   // Link 6, outward
-  const Scalar t160 = c6*s5;
-  const Scalar t161 = t160;
-  const Scalar t162 = s5*s6;
-  const Scalar t163 = t162;
-  const Scalar t164 = c5*t163;
-  const Scalar t165 = c5*t161;
+  const Scalar t115 = t21*t27;
+  const Scalar t116 = t21*t24;
   // Link 6, inward
-  const Scalar t166 = c6*t164 - s6*t165;
+  const Scalar t117 = c6*t115;
+  const Scalar t118 = s6*t116;
+  const Scalar t119 = t117 + t118;
+  const Scalar t120 = s6*t115;
+  const Scalar t121 = c6*t116;
+  const Scalar t122 = t121 - t120;
   // Link 5, inward
-  const Scalar t167 = c6*t165 + s6*t164 - Scalar(6.054)*t157;
-  const Scalar t168 = c5*t157;
-  const Scalar t169 = s5*t159 + t168;
-  const Scalar t170 = s5*t157;
-  const Scalar t171 = c5*t159 - t170;
-  const Scalar t172 = c5*t166;
-  const Scalar t173 = s5*t166;
+  const Scalar t123 = t112 - Scalar(0.062289772019434406)*t119;
+  const Scalar t124 = t114 - Scalar(0.16518004625041294)*t122;
+  const Scalar t125 = c5*t106;
+  const Scalar t126 = t125 - s5*t109;
+  const Scalar t127 = s5*t106;
+  const Scalar t128 = c5*t109 + t127;
+  const Scalar t129 = s5*t113;
+  const Scalar t130 = c5*t123 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t174 = c4*t169;
-  const Scalar t175 = s4*t169;
-  const Scalar t176 = Scalar(31.0896)*t175 + c4*t172 - s4*t167;
-  const Scalar t177 = t173 - Scalar(1.4616)*t175;
-  const Scalar t178 = c4*t167 + s4*t172 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
+  const Scalar t131 = c5*t113;
+  const Scalar t132 = Scalar(1.6054)*s5*t123 + t131 - Scalar(0.75)*t100;
+  const Scalar t133 = c4*t126 - s4*t111;
+  const Scalar t134 = c4*t111 + s4*t126;
+  const Scalar t135 = t132 - Scalar(0.14616)*t134;
   // Link 3, inward
-  const Scalar t179 = c3*t174 + s3*t171;
-  const Scalar t180 = c3*t171 - s3*t174;
-  const Scalar t181 = t178 - Scalar(31.0896)*t180;
+  const Scalar t136 = Scalar(0.11349753694581281)*t133 + Scalar(1);
+  const Scalar t137 = Scalar(0.0032311265187977517)*t128 + Scalar(1);
+  const Scalar t138 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t130
+      + Scalar(5.1353815659068385)*t134 + s4*t124;
+  const Scalar t139 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t124
+      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t130;
+  const Scalar t140 = c3*t136 - Scalar(35.12630541871921)*s3*t137;
+  const Scalar t141 = Scalar(0.028468692852254496)*s3*t136 + c3*t137;
+  const Scalar t142 = t139 - Scalar(1589.3471010901883)*t141;
   // Link 2, inward
-  const Scalar t182 = c3*t177 + s3*t176 - Scalar(10.8036)*t179 - Scalar(31.0896)*t175;
-  const Scalar t183 = c3*t176 - Scalar(10.8036)*t180 - s3*t177;
-  const Scalar t184 = c2*t182 + s2*t183;
+  const Scalar t143 = Scalar(0.0018012740335003926)*t134 + Scalar(0.005515015195146345)*t140
+      + Scalar(1) - Scalar(0.00035075758449164274)*s3*t138 - Scalar(0.0005793815402901268)*c3*t135;
+  const Scalar t144 = Scalar(552.2962772547077)*t141 + Scalar(98.07978196233896) + c3*t138
+      - Scalar(1.6518004625041296)*s3*t135;
+  const Scalar t145 = c2*t143 - Scalar(0.00035075758449164274)*s2*t144;
+  // Link 5, outward
+  const Scalar t146 = c4*c5;
+  const Scalar t147 = Scalar(21.27093596059113)*s5 + t146;
+  const Scalar t148 = t110 - Scalar(0.09104273078360534)*s4;
+  const Scalar t149 = Scalar(0.24142715559960357)*t147 + t105;
+  // Link 5, inward
+  const Scalar t150 = t119 - Scalar(16.054)*t148;
+  const Scalar t151 = t122 - Scalar(6.054)*t149;
+  const Scalar t152 = Scalar(10)*t129 + c5*t150;
   // Link 4, inward
-  const Scalar t185 = c4*s5;
-  const Scalar t186 = Scalar(21.27093596059113)*t185 + c5;
+  const Scalar t153 = t131 - Scalar(0.1)*s5*t150 - Scalar(0.75)*t100;
+  const Scalar t154 = t134 - Scalar(6.841817186644773)*t153;
+  const Scalar t155 = Scalar(1.4616)*t128 + c4*t151 - Scalar(31.0896)*t133 - s4*t152;
   // Link 3, inward
-  const Scalar t187 = c3*t185 + c5*s3;
-  const Scalar t188 = c3*c5 - s3*t185;
+  const Scalar t156 = Scalar(118.44) + Scalar(31.0896)*t134 - c4*t152 - s4*t151;
+  const Scalar t157 = Scalar(0.00010392949792849543)*t155 + t141;
+  // Link 2, inward
+  const Scalar t158 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t154
+      - Scalar(0.6841817186644773)*s3*t156;
+  const Scalar t159 = Scalar(0.6841817186644773)*c3*t156 + Scalar(2287.6311319786537)*t141
+      + s3*t154;
+  const Scalar t160 = c2*t158 - s2*t159;
+  // Link 5, outward
+  const Scalar t161 = c5*s5;
+  const Scalar t162 = t161;
+  const Scalar t163 = (s5*s5);
+  const Scalar t164 = t163;
+  // Link 6, outward
+  const Scalar t165 = c5*t31;
+  const Scalar t166 = c5*t29;
+  // Link 6, inward
+  const Scalar t167 = c6*t165 - s6*t166;
+  // Link 5, inward
+  const Scalar t168 = c6*t166 + s6*t165 - Scalar(6.054)*t162;
+  const Scalar t169 = c5*t162;
+  const Scalar t170 = s5*t164 + t169;
+  const Scalar t171 = s5*t162;
+  const Scalar t172 = c5*t164 - t171;
+  const Scalar t173 = c5*t167;
+  const Scalar t174 = s5*t167;
+  // Link 4, inward
+  const Scalar t175 = c4*t170;
+  const Scalar t176 = s4*t170;
+  const Scalar t177 = Scalar(31.0896)*t176 + c4*t173 - s4*t168;
+  const Scalar t178 = t174 - Scalar(1.4616)*t176;
+  const Scalar t179 = c4*t168 + s4*t173 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
+  // Link 3, inward
+  const Scalar t180 = c3*t175 + s3*t172;
+  const Scalar t181 = c3*t172 - s3*t175;
+  const Scalar t182 = t179 - Scalar(31.0896)*t181;
+  // Link 2, inward
+  const Scalar t183 = c3*t178 + s3*t177 - Scalar(10.8036)*t180 - Scalar(31.0896)*t176;
+  const Scalar t184 = c3*t177 - Scalar(10.8036)*t181 - s3*t178;
+  const Scalar t185 = c2*t183 + s2*t184;
+  // Link 4, inward
+  const Scalar t186 = Scalar(21.27093596059113)*t32 + c5;
+  // Link 3, inward
+  const Scalar t187 = c3*t32 + c5*s3;
+  const Scalar t188 = c3*c5 - s3*t32;
   const Scalar t189 = Scalar(21.27093596059113)*t188 + t186;
   // Link 2, inward
-  const Scalar t190 = c3*t89;
-  const Scalar t191 = s3*t89;
-  const Scalar t192 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + t190
-      - Scalar(21.27093596059113)*t191;
-  const Scalar t193 = Scalar(21.27093596059113)*t190 + t191 - Scalar(7.391625615763547)*t188;
+  const Scalar t190 = s3*t21;
+  const Scalar t191 = c3*t21;
+  const Scalar t192 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + t191
+      - Scalar(21.27093596059113)*t190;
+  const Scalar t193 = Scalar(21.27093596059113)*t191 + t190 - Scalar(7.391625615763547)*t188;
   const Scalar t194 = c2*t192 - s2*t193;
   // Link 2, outward
   const Scalar t195 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
   const Scalar t196 = Scalar(225.6396779918864)*s2 + Scalar(97.24917504789272) + c2;
   // Link 3, outward
-  const Scalar t197 = Scalar(1) + t0;
-  const Scalar t198 = t8 - c3*t197;
-  const Scalar t199 = s3*t197 + t10;
-  const Scalar t200 = t0 + t3 - Scalar(5.7554148617127625)*s2;
+  const Scalar t197 = Scalar(1) + t33;
+  const Scalar t198 = t39 - c3*t197;
+  const Scalar t199 = s3*t197 + t41;
+  const Scalar t200 = t33 + t36 - Scalar(5.7554148617127625)*s2;
   // Link 4, outward
-  const Scalar t201 = t21 - s4;
-  const Scalar t202 = c4 + t23;
-  const Scalar t203 = c4*t7;
-  const Scalar t204 = s4*t7;
-  const Scalar t205 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t200;
-  const Scalar t206 = Scalar(1) + t14 - Scalar(21.27093596059113)*t13
-      - Scalar(21.27093596059113)*t198;
-  const Scalar t207 = t202*t7 - Scalar(0.1875)*t203;
-  const Scalar t208 = t201*t7;
-  const Scalar t209 = t6 - Scalar(0.1875)*t201*t202;
+  const Scalar t201 = t2 - s4;
+  const Scalar t202 = c4 + t4;
+  const Scalar t203 = c4*t1;
+  const Scalar t204 = s4*t1;
+  const Scalar t205 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t200;
+  const Scalar t206 = Scalar(1) + t45 - Scalar(21.27093596059113)*t198
+      - Scalar(21.27093596059113)*t44;
+  const Scalar t207 = t1*t202 - Scalar(0.1875)*t203;
+  const Scalar t208 = t1*t201;
+  const Scalar t209 = t0 - Scalar(0.1875)*t201*t202;
   // Link 5, outward
-  const Scalar t210 = c5*t201 + t31;
-  const Scalar t211 = t33 - s5*t201;
-  const Scalar t212 = c5*t203 - s5*t6;
+  const Scalar t210 = c5*t201 + t7;
+  const Scalar t211 = t9 - s5*t201;
+  const Scalar t212 = c5*t203 - s5*t0;
   const Scalar t213 = Scalar(2)*s4*t205 + c4*t206;
-  const Scalar t214 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t199;
+  const Scalar t214 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t199;
   const Scalar t215 = t210*t211;
   const Scalar t216 = t204 - t215;
   const Scalar t217 = (t202*t202) + (t210*t210);
@@ -1813,7 +1830,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t223 = t211*t222;
   const Scalar t224 = c6*t210 - s6*t202;
   const Scalar t225 = t211*t224;
-  const Scalar t226 = c5*t6 + s5*t203;
+  const Scalar t226 = c5*t0 + s5*t203;
   // Link 6, inward
   const Scalar t227 = c6*t223 - s6*t225;
   const Scalar t228 = c6*t225 + s6*t223;
@@ -1834,38 +1851,37 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t239 = c4*t232 - s4*t219;
   const Scalar t240 = c4*t219 + s4*t232;
   // Link 3, inward
-  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t14
-      - Scalar(35.12630541871921)*t13;
-  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t16
-      - Scalar(0.028468692852254496)*t13;
-  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t7 + t6;
+  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t45
+      - Scalar(35.12630541871921)*t44;
+  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t47
+      - Scalar(0.028468692852254496)*t44;
+  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t1 + t0;
   const Scalar t244 = Scalar(0.13554542384329618)*c4*t235 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t7
-      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t200 - t14;
-  const Scalar t245 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t238
-      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t200
-      - Scalar(0.14129341512023852)*t13;
+      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t1
+      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t200 - t45;
+  const Scalar t245 = Scalar(0.015354881706097967)*t240 + Scalar(0.10505529355567848)*t238
+      + Scalar(5.9215461512829055)*t1 + Scalar(8.806319075907375)*t0 - Scalar(1.244274896873456)*t44
+      - t200;
   const Scalar t246 = Scalar(0.11031331922731072)*t239 + Scalar(0.1153177549691086)*c4*t236
-      + Scalar(0.9719446095114617)*t199 + t14 - Scalar(0.0051861055588568955)*t233
-      - Scalar(0.05696342271612521)*s4*t235 - Scalar(28.8400697530488)*t13
-      - Scalar(34.14082320377739)*t198 - t16;
+      + Scalar(0.9719446095114617)*t199 + t45 - Scalar(0.0051861055588568955)*t233
+      - Scalar(0.05696342271612521)*s4*t235 - Scalar(28.8400697530488)*t44
+      - Scalar(34.14082320377739)*t198 - t47;
   const Scalar t247 = c3*t241 - Scalar(35.12630541871921)*s3*t242;
   const Scalar t248 = Scalar(0.028468692852254496)*s3*t241 + c3*t242;
   // Link 2, inward
-  const Scalar t249 = Scalar(0.26816533905228757)*t247 + Scalar(1.5434027777777777)*t243
-      + Scalar(1.6727941176470589)*s2*t195 + Scalar(112.8198389959432)*s2
-      + Scalar(2.361549540793329)*c3*t245 + Scalar(48.62458752394636) + c2
-      - Scalar(0.33367139959432046)*s3*t244;
-  const Scalar t250 = Scalar(0.19946949602122016)*c3*t244 + Scalar(0.5978021978021978)*s2
-      + Scalar(1) + Scalar(1.411739505705023)*s3*t245 + Scalar(5.631092017178224)*t248 + c2*t195
+  const Scalar t249 = Scalar(181.3231631492294) + Scalar(3.7290427000523634)*c2
+      + Scalar(420.709997028905)*s2 + Scalar(5.7554148617127625)*t243
+      + Scalar(6.237920693102299)*s2*t195 + c3*t245 + t247 - Scalar(1.244274896873456)*s3*t244;
+  const Scalar t250 = Scalar(0.16030982905982907)*s3*t245 + Scalar(0.19946949602122016)*c3*t244
+      + Scalar(0.5978021978021978)*s2 + Scalar(1) + Scalar(5.631092017178224)*t248 + c2*t195
       - Scalar(67.44394770746494)*c2;
   // Link 4, outward
-  const Scalar t251 = Scalar(21.27093596059113)*t7 + t6 - Scalar(3.6958128078817736)*t12;
-  const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t9 + t14
-      - Scalar(21.27093596059113)*t13;
+  const Scalar t251 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t43;
+  const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t40 + t45
+      - Scalar(21.27093596059113)*t44;
   // Link 5, outward
   const Scalar t253 = Scalar(2)*s4*t251 + c4*t252;
-  const Scalar t254 = Scalar(1) + t16 - Scalar(0.04701250578971746)*t13 - t11;
+  const Scalar t254 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t42;
   const Scalar t255 = c4*t251 - Scalar(0.5)*s4*t252;
   const Scalar t256 = Scalar(21.27093596059113)*s5*t254 + c5*t253;
   // Link 5, inward
@@ -1879,170 +1895,169 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t261 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t257;
   // Link 3, inward
   const Scalar t262 = Scalar(0.13554542384329618)*c4*t259 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t260 + Scalar(1) + Scalar(144.3283341776427)*t7
-      + Scalar(4.759033687943262)*t6 - Scalar(28.230341628672747)*t12 - t14;
+      + Scalar(0.27440054035798717)*s4*t260 + Scalar(1) + Scalar(144.3283341776427)*t1
+      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t43 - t45;
   const Scalar t263 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t261
-      + Scalar(0.6724201224417671)*t7 + t6 - Scalar(0.11355482255189162)*t12
-      - Scalar(0.14129341512023852)*t13;
+      + Scalar(0.6724201224417671)*t1 + t0 - Scalar(0.11355482255189162)*t43
+      - Scalar(0.14129341512023852)*t44;
   const Scalar t264 = Scalar(0.11031331922731072)*t239 + Scalar(0.1153177549691086)*c4*t260
-      + Scalar(0.9719446095114617)*t11 + Scalar(34.14082320377739)*t9 + t14
+      + Scalar(0.9719446095114617)*t42 + Scalar(34.14082320377739)*t40 + t45
       - Scalar(0.0051861055588568955)*t233 - Scalar(0.05696342271612521)*s4*t259
-      - Scalar(28.8400697530488)*t13 - t16;
+      - Scalar(28.8400697530488)*t44 - t47;
   // Link 2, inward
   const Scalar t265 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t263
-      - Scalar(0.14129341512023852)*s3*t262 - Scalar(0.7083459773980043)*t4;
+      - Scalar(0.14129341512023852)*s3*t262 - Scalar(0.7083459773980043)*t37;
   const Scalar t266 = Scalar(28.230341628672747)*t248 + Scalar(7.077470660249916)*s3*t263 + c3*t262
-      - Scalar(5.013297872340425)*t2;
+      - Scalar(5.013297872340425)*t35;
   // Link 4, outward
-  const Scalar t267 = Scalar(1) + t7;
+  const Scalar t267 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t268 = s5*t267 + t30;
-  const Scalar t269 = c5*t267 - t34;
-  const Scalar t270 = c5*t24;
+  const Scalar t268 = s5*t267 + t6;
+  const Scalar t269 = c5*t267 - t10;
+  const Scalar t270 = c5*t5;
   const Scalar t271 = t268*t269;
-  const Scalar t272 = t22 - t271;
-  const Scalar t273 = (t268*t268) + t41;
-  const Scalar t274 = t24*t269;
+  const Scalar t272 = t3 - t271;
+  const Scalar t273 = (t268*t268) + t62;
+  const Scalar t274 = t269*t5;
   const Scalar t275 = t274 - t270;
   // Link 6, outward
-  const Scalar t276 = s6*t268 + t52;
+  const Scalar t276 = s6*t268 + t15;
   const Scalar t277 = t269*t276;
-  const Scalar t278 = c6*t268 - t50;
+  const Scalar t278 = c6*t268 - t13;
   const Scalar t279 = t269*t278;
-  const Scalar t280 = s5*t24;
+  const Scalar t280 = s5*t5;
   // Link 5, inward
-  const Scalar t281 = Scalar(10.8036)*t26 + Scalar(6.054)*t270 + c6*t277 - Scalar(16.054)*t274
+  const Scalar t281 = Scalar(10.8036)*t53 + Scalar(6.054)*t270 + c6*t277 - Scalar(16.054)*t274
       - s6*t279;
-  const Scalar t282 = t24*t268 - Scalar(0.1)*t280;
-  const Scalar t283 = Scalar(16.054)*t22 + c6*t279 + s6*t277 - Scalar(31.0896)*t38
+  const Scalar t282 = t268*t5 - Scalar(0.1)*t280;
+  const Scalar t283 = Scalar(16.054)*t3 + c6*t279 + s6*t277 - Scalar(31.0896)*t59
       - Scalar(6.054)*t271;
   const Scalar t284 = c5*t272 - s5*t273;
   const Scalar t285 = c5*t273 + s5*t272;
   // Link 4, inward
-  const Scalar t286 = Scalar(40)*t24*t267 + Scalar(7.5)*t24 + c5*t281 - Scalar(10)*s5*t282;
-  const Scalar t287 = Scalar(0.03076923076923077)*t283 + t22*t267;
-  const Scalar t288 = Scalar(0.1)*s5*t281 + c5*t282 - Scalar(0.75)*t29;
+  const Scalar t286 = Scalar(40)*t267*t5 + Scalar(7.5)*t5 + c5*t281 - Scalar(10)*s5*t282;
+  const Scalar t287 = Scalar(0.03076923076923077)*t283 + t267*t3;
+  const Scalar t288 = Scalar(0.1)*s5*t281 + c5*t282 - Scalar(0.75)*t56;
   const Scalar t289 = c4*t284 - s4*t275;
   const Scalar t290 = c4*t275 + s4*t284;
   // Link 3, inward
-  const Scalar t291 = t15 - Scalar(0.0032311265187977517)*t289;
-  const Scalar t292 = Scalar(0.0032311265187977517)*t285 + t17;
-  const Scalar t293 = Scalar(118.44)*t18 + c4*t286 - Scalar(31.0896)*t290 - Scalar(32.5)*s4*t287;
-  const Scalar t294 = t19 - Scalar(0.012340425531914894)*t290 - Scalar(0.08443093549476528)*t288;
+  const Scalar t291 = t46 - Scalar(0.0032311265187977517)*t289;
+  const Scalar t292 = Scalar(0.0032311265187977517)*t285 + t48;
+  const Scalar t293 = Scalar(118.44)*t49 + c4*t286 - Scalar(31.0896)*t290 - Scalar(32.5)*s4*t287;
+  const Scalar t294 = t50 - Scalar(0.012340425531914894)*t290 - Scalar(0.08443093549476528)*t288;
   const Scalar t295 = Scalar(0.03076923076923077)*s4*t286 + Scalar(0.9566030769230769)*t289
-      + c4*t287 - Scalar(0.04497230769230769)*t285 - Scalar(8.671691538461538)*t20;
+      + c4*t287 - Scalar(0.04497230769230769)*t285 - Scalar(8.671691538461538)*t51;
   const Scalar t296 = c3*t292 - s3*t291;
   const Scalar t297 = c3*t291 + s3*t292;
   // Link 2, inward
-  const Scalar t298 = Scalar(28.230341628672747)*t297 + Scalar(5.013297872340425)*t4 + c3*t294
+  const Scalar t298 = Scalar(28.230341628672747)*t297 + Scalar(5.013297872340425)*t37 + c3*t294
       - Scalar(0.008443093549476529)*s3*t293 - Scalar(0.26249240121580547)*t290;
-  const Scalar t299 = Scalar(118.44)*s3*t294 + Scalar(593.775)*t2 + c3*t293
+  const Scalar t299 = Scalar(118.44)*s3*t294 + Scalar(593.775)*t35 + c3*t293
       - Scalar(3343.6016625)*t296;
   // Link 5, outward
-  const Scalar t300 = Scalar(1) + t24;
-  const Scalar t301 = (t300*t300) + t42;
-  const Scalar t302 = t300*t35;
-  const Scalar t303 = t302 + t35;
+  const Scalar t300 = Scalar(1) + t5;
+  const Scalar t301 = (t300*t300) + t63;
+  const Scalar t302 = t11*t300;
+  const Scalar t303 = t11 + t302;
   // Link 6, outward
-  const Scalar t304 = c6*t300 + t53;
-  const Scalar t305 = t304*t35;
-  const Scalar t306 = t49 - s6*t300;
-  const Scalar t307 = t306*t35;
+  const Scalar t304 = c6*t300 + t16;
+  const Scalar t305 = t11*t304;
+  const Scalar t306 = t12 - s6*t300;
+  const Scalar t307 = t11*t306;
   // Link 5, inward
-  const Scalar t308 = Scalar(10.8036)*t26 + c6*t305 - Scalar(16.054)*t302 - Scalar(6.054)*t35
+  const Scalar t308 = Scalar(10.8036)*t53 + c6*t305 - Scalar(16.054)*t302 - Scalar(6.054)*t11
       - s6*t307;
-  const Scalar t309 = Scalar(10)*t300*t32 + t32;
-  const Scalar t310 = c6*t307 + s6*t305 - Scalar(6.054)*t48;
-  const Scalar t311 = s5*t301 + t59;
-  const Scalar t312 = c5*t301 - t61;
+  const Scalar t309 = Scalar(10)*t300*t8 + t8;
+  const Scalar t310 = c6*t307 + s6*t305 - Scalar(6.054)*t69;
+  const Scalar t311 = s5*t301 + t74;
+  const Scalar t312 = c5*t301 - t76;
   // Link 4, inward
-  const Scalar t313 = Scalar(40)*t27 + c5*t308 - s5*t309;
-  const Scalar t314 = Scalar(0.03076923076923077)*t310 + t28;
-  const Scalar t315 = c5*t309 + s5*t308 - Scalar(7.5)*t29;
+  const Scalar t313 = Scalar(40)*t54 + c5*t308 - s5*t309;
+  const Scalar t314 = Scalar(0.03076923076923077)*t310 + t55;
+  const Scalar t315 = c5*t309 + s5*t308 - Scalar(7.5)*t56;
   const Scalar t316 = c4*t311 + s4*t303;
   const Scalar t317 = c4*t303 - s4*t311;
   // Link 3, inward
-  const Scalar t318 = Scalar(0.0032311265187977517)*t316 + t15;
-  const Scalar t319 = Scalar(0.0032311265187977517)*t312 + t17;
-  const Scalar t320 = Scalar(118.44)*t18 + c4*t313 - Scalar(31.0896)*t317 - Scalar(32.5)*s4*t314;
-  const Scalar t321 = t19 - Scalar(0.008443093549476529)*t315 - Scalar(0.012340425531914894)*t317;
+  const Scalar t318 = Scalar(0.0032311265187977517)*t316 + t46;
+  const Scalar t319 = Scalar(0.0032311265187977517)*t312 + t48;
+  const Scalar t320 = Scalar(118.44)*t49 + c4*t313 - Scalar(31.0896)*t317 - Scalar(32.5)*s4*t314;
+  const Scalar t321 = t50 - Scalar(0.008443093549476529)*t315 - Scalar(0.012340425531914894)*t317;
   const Scalar t322 = Scalar(0.03076923076923077)*s4*t313 + c4*t314
       - Scalar(0.04497230769230769)*t312 - Scalar(0.9566030769230769)*t316
-      - Scalar(8.671691538461538)*t20;
+      - Scalar(8.671691538461538)*t51;
   const Scalar t323 = c3*t319 - s3*t318;
   const Scalar t324 = c3*t318 + s3*t319;
   // Link 2, inward
-  const Scalar t325 = Scalar(28.230341628672747)*t324 + Scalar(5.013297872340425)*t4 + c3*t321
+  const Scalar t325 = Scalar(28.230341628672747)*t324 + Scalar(5.013297872340425)*t37 + c3*t321
       - Scalar(0.008443093549476529)*s3*t320 - Scalar(0.26249240121580547)*t317;
-  const Scalar t326 = Scalar(118.44)*s3*t321 + Scalar(593.775)*t2 + c3*t320
+  const Scalar t326 = Scalar(118.44)*s3*t321 + Scalar(593.775)*t35 + c3*t320
       - Scalar(3343.6016625)*t323;
   // Link 6, outward
-  const Scalar t327 = Scalar(1) + t35;
-  const Scalar t328 = t327*t54;
-  const Scalar t329 = t327*t51;
+  const Scalar t327 = Scalar(1) + t11;
+  const Scalar t328 = t17*t327;
+  const Scalar t329 = t14*t327;
   // Link 5, inward
-  const Scalar t330 = c6*t328 - Scalar(16.054)*t46 - s6*t329;
-  const Scalar t331 = c6*t329 + s6*t328 - Scalar(6.054)*t48;
+  const Scalar t330 = c6*t328 - Scalar(16.054)*t67 - s6*t329;
+  const Scalar t331 = c6*t329 + s6*t328 - Scalar(6.054)*t69;
   // Link 4, inward
-  const Scalar t332 = Scalar(40)*t27 + c5*t330 - Scalar(10)*t63;
-  const Scalar t333 = Scalar(0.03076923076923077)*t331 + t28;
-  const Scalar t334 = Scalar(0.1)*s5*t330 + t66 - Scalar(0.75)*t29;
+  const Scalar t332 = Scalar(40)*t54 + c5*t330 - Scalar(10)*t78;
+  const Scalar t333 = Scalar(0.03076923076923077)*t331 + t55;
+  const Scalar t334 = Scalar(0.1)*s5*t330 + t81 - Scalar(0.75)*t56;
   // Link 3, inward
-  const Scalar t335 = Scalar(118.44)*t18 + c4*t332 - Scalar(31.0896)*t69 - Scalar(32.5)*s4*t333;
-  const Scalar t336 = t19 - Scalar(0.012340425531914894)*t69 - Scalar(0.08443093549476528)*t334;
+  const Scalar t335 = Scalar(118.44)*t49 + c4*t332 - Scalar(31.0896)*t84 - Scalar(32.5)*s4*t333;
+  const Scalar t336 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t334;
   const Scalar t337 = Scalar(0.03076923076923077)*s4*t332 + c4*t333
-      - Scalar(0.04497230769230769)*t62 - Scalar(0.9566030769230769)*t68
-      - Scalar(8.671691538461538)*t20;
+      - Scalar(0.04497230769230769)*t77 - Scalar(0.9566030769230769)*t83
+      - Scalar(8.671691538461538)*t51;
   // Link 2, inward
-  const Scalar t338 = Scalar(28.230341628672747)*t75 + Scalar(5.013297872340425)*t4 + c3*t336
-      - Scalar(0.008443093549476529)*s3*t335 - Scalar(0.26249240121580547)*t69;
-  const Scalar t339 = Scalar(118.44)*s3*t336 + Scalar(593.775)*t2 + c3*t335
-      - Scalar(3343.6016625)*t76;
+  const Scalar t338 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t336
+      - Scalar(0.008443093549476529)*s3*t335 - Scalar(0.26249240121580547)*t84;
+  const Scalar t339 = Scalar(118.44)*s3*t336 + Scalar(593.775)*t35 + c3*t335
+      - Scalar(3343.6016625)*t91;
   // Link 5, outward
-  const Scalar t340 = Scalar(0.18805002315886984)*c4 + t90;
-  const Scalar t341 = Scalar(0.18805002315886984)*s4 + t82;
-  const Scalar t342 = Scalar(4)*s5 + c5*t340 - t92;
+  const Scalar t340 = Scalar(0.18805002315886984)*c4 + t101;
+  const Scalar t341 = Scalar(0.18805002315886984)*s4 + t97;
+  const Scalar t342 = Scalar(4)*s5 + c5*t340 - t103;
   // Link 5, inward
-  const Scalar t343 = t99 - Scalar(0.062289772019434406)*t112 - Scalar(0.062289772019434406)*t113
+  const Scalar t343 = t110 - Scalar(0.062289772019434406)*t117 - Scalar(0.062289772019434406)*t118
       - Scalar(0.484141024043852)*t341;
-  const Scalar t344 = t115 - Scalar(6.054)*t94 - Scalar(7.7724)*t342 - t116;
-  const Scalar t345 = c5*t343 - Scalar(0.6228977201943441)*t124;
+  const Scalar t344 = t121 - Scalar(6.054)*t105 - Scalar(7.7724)*t342 - t120;
+  const Scalar t345 = c5*t343 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t346 = t84 - Scalar(1.3333333333333333)*t126 - Scalar(2.1405333333333334)*s5*t343;
-  const Scalar t347 = Scalar(5.1313628899835795)*t346 + t129;
+  const Scalar t346 = t99 - Scalar(1.3333333333333333)*t131 - Scalar(2.1405333333333334)*s5*t343;
+  const Scalar t347 = Scalar(5.1313628899835795)*t346 + t134;
   // Link 3, inward
-  const Scalar t348 = Scalar(1.936564096175408)*t129 + Scalar(7.377600597981812) + c4*t345
-      - Scalar(0.062289772019434406)*s4*t344;
-  const Scalar t349 = Scalar(1.4616)*t123 + Scalar(16.054)*s4*t345 + c4*t344
-      - Scalar(2405.4768375)*t81 - Scalar(31.0896)*t128;
+  const Scalar t348 = Scalar(118.44) + Scalar(16.054)*c4*t345 + Scalar(31.0896)*t134 - s4*t344;
+  const Scalar t349 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t345 + c4*t344
+      - Scalar(2405.4768375)*t96 - Scalar(31.0896)*t133;
   // Link 2, inward
-  const Scalar t350 = Scalar(21.27093596059113)*t129 + Scalar(2952.207099668172)
-      + Scalar(65.12586805555556)*t135 + c3*t347 - Scalar(10.983853311439518)*s3*t348;
-  const Scalar t351 = Scalar(0.09104273078360534)*s3*t347 + Scalar(208.27218528092686)*t136
-      + Scalar(9.246527345209916) + c3*t348;
+  const Scalar t350 = Scalar(1.4616)*c3*t347 + Scalar(31.0896)*t134 + Scalar(4314.945896875)
+      + Scalar(95.18796875)*t140 - s3*t348;
+  const Scalar t351 = Scalar(1.4616)*s3*t347 + Scalar(148.44375) + Scalar(3343.6016625)*t141
+      + c3*t348;
   // Link 5, outward
-  const Scalar t352 = t86 - s5;
-  const Scalar t353 = c5 + t88;
-  const Scalar t354 = t141;
+  const Scalar t352 = t18 - s5;
+  const Scalar t353 = c5 + t20;
+  const Scalar t354 = t146;
   const Scalar t355 = t352*t353;
   const Scalar t356 = s4 - t355;
-  const Scalar t357 = (t352*t352) + t96;
+  const Scalar t357 = (t352*t352) + t108;
   const Scalar t358 = c4*t353;
   const Scalar t359 = t358 - t354;
   // Link 6, outward
-  const Scalar t360 = t107 - s6*t352;
+  const Scalar t360 = t26 - s6*t352;
   const Scalar t361 = t353*t360;
-  const Scalar t362 = c6*t352 + t104;
+  const Scalar t362 = c6*t352 + t23;
   const Scalar t363 = t353*t362;
   // Link 6, inward
   const Scalar t364 = c6*t361 + s6*t363;
   const Scalar t365 = c6*t363 - s6*t361;
   // Link 5, inward
   const Scalar t366 = t358 - Scalar(0.062289772019434406)*t364 - Scalar(0.3771022798056559)*t354
-      - Scalar(1.936564096175408)*t83;
-  const Scalar t367 = Scalar(0.1)*t185 + c4*t352;
+      - Scalar(1.936564096175408)*t98;
+  const Scalar t367 = Scalar(0.1)*t32 + c4*t352;
   const Scalar t368 = Scalar(0.062289772019434406)*t365 + s4 - Scalar(0.3771022798056559)*t355
-      - Scalar(1.936564096175408)*t93;
+      - Scalar(1.936564096175408)*t104;
   const Scalar t369 = c5*t356 + s5*t357;
   const Scalar t370 = c5*t357 - s5*t356;
   // Link 4, inward
@@ -2050,99 +2065,98 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t372 = Scalar(0.21052631578947367)*t371 + c4 - Scalar(0.33797894736842105)*c5*t366;
   const Scalar t373 = Scalar(0.49396923076923077)*t368 + s4;
   const Scalar t374 = c5*t367;
-  const Scalar t375 = Scalar(1.6054)*s5*t366 + t374 - Scalar(0.75)*t85;
+  const Scalar t375 = Scalar(1.6054)*s5*t366 + t374 - Scalar(0.75)*t100;
   const Scalar t376 = c4*t369 + s4*t359;
   const Scalar t377 = c4*t359 - s4*t369;
   const Scalar t378 = t375 - Scalar(0.14616)*t377;
   // Link 3, inward
   const Scalar t379 = Scalar(1) - Scalar(0.11349753694581281)*t376;
   const Scalar t380 = Scalar(0.0032311265187977517)*t370 + Scalar(1);
-  const Scalar t381 = Scalar(0.6545178947368421)*t377 + Scalar(2.4934736842105263)
-      - Scalar(0.6842105263157895)*s4*t373 - c4*t372;
+  const Scalar t381 = Scalar(3.809634089856415) + t377 - Scalar(1.045365652822809)*s4*t373
+      - Scalar(1.5278421079717976)*c4*t372;
   const Scalar t382 = Scalar(0.04497230769230769)*t370 + Scalar(0.9566030769230769)*t376 + c4*t373
-      - Scalar(1.4615384615384615)*s4*t372 - Scalar(296.05868769230767)*t81;
+      - Scalar(1.4615384615384615)*s4*t372 - Scalar(296.05868769230767)*t96;
   const Scalar t383 = c3*t379 - Scalar(35.12630541871921)*s3*t380;
   const Scalar t384 = Scalar(0.028468692852254496)*s3*t379 + c3*t380;
   // Link 2, inward
-  const Scalar t385 = Scalar(1725.97835875) + Scalar(3.10896)*t377 + Scalar(9.518796875)*t383
-      - Scalar(4.75)*s3*t381 - c3*t378;
-  const Scalar t386 = Scalar(12.500526315789473) + Scalar(70.39161394736843)*t384 + c3*t381
-      - Scalar(0.21052631578947367)*s3*t378;
+  const Scalar t385 = Scalar(3.061730249022181)*t383 + Scalar(555.1626134623797) + t377
+      - Scalar(0.3216509700993258)*c3*t378 - s3*t381;
+  const Scalar t386 = Scalar(3.10896)*c3*t381 + Scalar(334.36016625)*t384 + Scalar(59.3775)
+      - s3*t378;
   // Link 5, outward
   const Scalar t387 = Scalar(1) + c4;
-  const Scalar t388 = (t387*t387) + t97;
-  const Scalar t389 = t387*t89;
-  const Scalar t390 = t389 + t89;
+  const Scalar t388 = (t387*t387) + t107;
+  const Scalar t389 = t21*t387;
+  const Scalar t390 = t21 + t389;
   // Link 6, outward
-  const Scalar t391 = c6*t387 - t108;
-  const Scalar t392 = t391*t89;
-  const Scalar t393 = s6*t387 + t105;
-  const Scalar t394 = t393*t89;
+  const Scalar t391 = c6*t387 - t25;
+  const Scalar t392 = t21*t391;
+  const Scalar t393 = s6*t387 + t22;
+  const Scalar t394 = t21*t393;
   // Link 6, inward
   const Scalar t395 = c6*t392 + s6*t394;
   const Scalar t396 = c6*t394 - s6*t392;
   // Link 5, inward
-  const Scalar t397 = Scalar(0.03216509700993258)*t395 + t83 - Scalar(0.19472749729813185)*t89
-      - Scalar(0.5163784673974576)*t389;
-  const Scalar t398 = Scalar(10)*t387*t87 + t87;
-  const Scalar t399 = t103 - Scalar(0.16518004625041294)*t396;
-  const Scalar t400 = t120 - s5*t388;
-  const Scalar t401 = c5*t388 + t122;
+  const Scalar t397 = Scalar(2.6518004625041294)*t389 + t21 - Scalar(0.16518004625041294)*t395
+      - Scalar(5.1353815659068385)*t98;
+  const Scalar t398 = Scalar(10)*t19*t387 + t19;
+  const Scalar t399 = t114 - Scalar(0.16518004625041294)*t396;
+  const Scalar t400 = t125 - s5*t388;
+  const Scalar t401 = c5*t388 + t127;
   const Scalar t402 = s5*t398;
-  const Scalar t403 = Scalar(0.03216509700993258)*t402 + c5*t397;
+  const Scalar t403 = c5*t397 - Scalar(0.16518004625041294)*t402;
   // Link 4, inward
   const Scalar t404 = c5*t398;
-  const Scalar t405 = t404 - Scalar(31.0896)*s5*t397 - Scalar(7.5)*t85;
+  const Scalar t405 = Scalar(6.054)*s5*t397 + t404 - Scalar(7.5)*t100;
   const Scalar t406 = c4*t400 - s4*t390;
   const Scalar t407 = c4*t390 + s4*t400;
   const Scalar t408 = t405 - Scalar(1.4616)*t407;
   // Link 3, inward
   const Scalar t409 = Scalar(0.11349753694581281)*t406 + Scalar(1);
   const Scalar t410 = Scalar(0.0032311265187977517)*t401 + Scalar(1);
-  const Scalar t411 = Scalar(0.19472749729813185)*s4*t399 + Scalar(3.809634089856415) + t407
-      - c4*t403;
-  const Scalar t412 = Scalar(0.19472749729813185)*c4*t399 + Scalar(309.4895833333333)*t81 + s4*t403
-      + t406 - Scalar(0.04701250578971746)*t401;
+  const Scalar t411 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t407 + c4*t403
+      + s4*t399;
+  const Scalar t412 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t406 + c4*t399
+      - Scalar(0.24142715559960357)*t401 - s4*t403;
   const Scalar t413 = c3*t409 - Scalar(35.12630541871921)*s3*t410;
   const Scalar t414 = Scalar(0.028468692852254496)*s3*t409 + c3*t410;
   // Link 2, inward
-  const Scalar t415 = Scalar(3.061730249022181)*t413 + Scalar(555.1626134623797) + t407
-      - Scalar(0.03216509700993258)*c3*t408 - s3*t411;
-  const Scalar t416 = Scalar(107.54727183688436)*t414 + Scalar(19.09883047707272) + c3*t411
-      - Scalar(0.03216509700993258)*s3*t408;
+  const Scalar t415 = Scalar(17259.7835875) + Scalar(31.0896)*t407 + Scalar(95.18796875)*t413
+      - Scalar(6.054)*s3*t411 - c3*t408;
+  const Scalar t416 = Scalar(3343.6016625)*t414 + Scalar(593.775) + Scalar(6.054)*c3*t411 - s3*t408;
   // Link 6, outward
-  const Scalar t417 = Scalar(1) + t89;
-  const Scalar t418 = t109*t417;
-  const Scalar t419 = t106*t417;
+  const Scalar t417 = Scalar(1) + t21;
+  const Scalar t418 = t27*t417;
+  const Scalar t419 = t24*t417;
   // Link 6, inward
   const Scalar t420 = c6*t418 + s6*t419;
   const Scalar t421 = c6*t419 - s6*t418;
   // Link 5, inward
-  const Scalar t422 = t101 - Scalar(0.062289772019434406)*t420;
-  const Scalar t423 = t103 - Scalar(0.16518004625041294)*t421;
-  const Scalar t424 = c5*t422 - Scalar(0.6228977201943441)*t124;
+  const Scalar t422 = t112 - Scalar(0.062289772019434406)*t420;
+  const Scalar t423 = t114 - Scalar(0.16518004625041294)*t421;
+  const Scalar t424 = c5*t422 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t425 = Scalar(1.6054)*s5*t422 + t126 - Scalar(0.75)*t85;
-  const Scalar t426 = t129 - Scalar(6.841817186644773)*t425;
+  const Scalar t425 = Scalar(1.6054)*s5*t422 + t131 - Scalar(0.75)*t100;
+  const Scalar t426 = t134 - Scalar(6.841817186644773)*t425;
   // Link 3, inward
-  const Scalar t427 = Scalar(0.3771022798056559)*s4*t423 + Scalar(1.936564096175408)*t129
-      + Scalar(7.377600597981812) + c4*t424;
-  const Scalar t428 = Scalar(1589.3471010901883)*t81 + Scalar(5.1353815659068385)*t128 + c4*t423
-      - Scalar(0.24142715559960357)*t123 - Scalar(2.6518004625041294)*s4*t424;
+  const Scalar t427 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t424
+      + Scalar(5.1353815659068385)*t134 + s4*t423;
+  const Scalar t428 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t423
+      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t424;
   // Link 2, inward
-  const Scalar t429 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t129
-      + Scalar(65.12586805555556)*t135 + c3*t426 - Scalar(10.983853311439518)*s3*t427;
-  const Scalar t430 = Scalar(0.09104273078360534)*s3*t426 + Scalar(208.27218528092686)*t136
-      + Scalar(36.986109380839665) + c3*t427;
+  const Scalar t429 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t134
+      + Scalar(65.12586805555556)*t140 + c3*t426 - Scalar(4.142036124794745)*s3*t427;
+  const Scalar t430 = Scalar(2287.6311319786537)*t141 + Scalar(4.142036124794745)*c3*t427
+      + Scalar(406.25) + s3*t426;
   // Link 5, inward
   const Scalar t431 = t358 - Scalar(0.062289772019434406)*t364 - Scalar(0.09104273078360534)*s4
       - Scalar(0.3771022798056559)*t354;
-  const Scalar t432 = Scalar(0.062289772019434406)*t365 + s4 - Scalar(0.09104273078360534)*t142
+  const Scalar t432 = Scalar(0.062289772019434406)*t365 + s4 - Scalar(0.09104273078360534)*t147
       - Scalar(0.3771022798056559)*t355;
   // Link 4, inward
   const Scalar t433 = Scalar(0.21052631578947367)*t371 + c4 - Scalar(0.33797894736842105)*c5*t431;
   const Scalar t434 = Scalar(0.49396923076923077)*t432 + s4;
-  const Scalar t435 = Scalar(1.6054)*s5*t431 + t374 - Scalar(0.75)*t85;
+  const Scalar t435 = Scalar(1.6054)*s5*t431 + t374 - Scalar(0.75)*t100;
   const Scalar t436 = t377 - Scalar(6.841817186644773)*t435;
   const Scalar t437 = Scalar(0.04497230769230769)*t370 + Scalar(0.9566030769230769)*t376 + c4*t434
       - Scalar(1.4615384615384615)*s4*t433;
@@ -2156,11 +2170,11 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       + c3*t438;
   // Link 5, inward
   const Scalar t441 = Scalar(0.6841817186644773)*t395 + s4 - Scalar(10.983853311439518)*t389
-      - Scalar(4.142036124794745)*t89;
-  const Scalar t442 = t144 - Scalar(0.16518004625041294)*t396;
+      - Scalar(4.142036124794745)*t21;
+  const Scalar t442 = t149 - Scalar(0.16518004625041294)*t396;
   const Scalar t443 = Scalar(0.6841817186644773)*t402 + c5*t441;
   // Link 4, inward
-  const Scalar t444 = Scalar(0.6841817186644773)*t404 - Scalar(5.1313628899835795)*t85 - s5*t441;
+  const Scalar t444 = Scalar(0.6841817186644773)*t404 - Scalar(5.1313628899835795)*t100 - s5*t441;
   const Scalar t445 = t407 - t444;
   const Scalar t446 = Scalar(21.27093596059113)*t406 + Scalar(4.142036124794745)*c4*t442 + s4*t443
       - t401;
@@ -2172,40 +2186,40 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       - s3*t447;
   const Scalar t449 = Scalar(2287.6311319786537)*t414 + c3*t447 + s3*t445;
   // Link 5, inward
-  const Scalar t450 = t143 - Scalar(0.062289772019434406)*t420;
-  const Scalar t451 = t144 - Scalar(0.16518004625041294)*t421;
-  const Scalar t452 = c5*t450 - Scalar(0.6228977201943441)*t124;
+  const Scalar t450 = t148 - Scalar(0.062289772019434406)*t420;
+  const Scalar t451 = t149 - Scalar(0.16518004625041294)*t421;
+  const Scalar t452 = c5*t450 - Scalar(0.6228977201943441)*t129;
   // Link 4, inward
-  const Scalar t453 = Scalar(1.6054)*s5*t450 + t126 - Scalar(0.75)*t85;
-  const Scalar t454 = t129 - Scalar(6.841817186644773)*t453;
-  const Scalar t455 = Scalar(5.1353815659068385)*t128 + c4*t451 - Scalar(0.24142715559960357)*t123
+  const Scalar t453 = Scalar(1.6054)*s5*t450 + t131 - Scalar(0.75)*t100;
+  const Scalar t454 = t134 - Scalar(6.841817186644773)*t453;
+  const Scalar t455 = Scalar(5.1353815659068385)*t133 + c4*t451 - Scalar(0.24142715559960357)*t128
       - Scalar(2.6518004625041294)*s4*t452;
   // Link 3, inward
   const Scalar t456 = Scalar(0.051114488348530905)*s4*t451 + Scalar(0.13554542384329618)*c4*t452
-      + Scalar(0.26249240121580547)*t129 + Scalar(1);
+      + Scalar(0.26249240121580547)*t134 + Scalar(1);
   // Link 2, inward
-  const Scalar t457 = Scalar(21.27093596059113)*t129 + Scalar(65.12586805555556)*t135 + c3*t454
+  const Scalar t457 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t454
       - Scalar(81.03448275862068)*s3*t456;
-  const Scalar t458 = Scalar(0.012340425531914894)*s3*t454 + Scalar(28.230341628672747)*t136
+  const Scalar t458 = Scalar(0.012340425531914894)*s3*t454 + Scalar(28.230341628672747)*t141
       + c3*t456;
   // Link 5, outward
-  const Scalar t459 = Scalar(1) + t158;
+  const Scalar t459 = Scalar(1) + t163;
   // Link 6, outward
-  const Scalar t460 = c6 + t162;
+  const Scalar t460 = c6 + t30;
   const Scalar t461 = c5*t460;
-  const Scalar t462 = t160 - s6;
+  const Scalar t462 = t28 - s6;
   const Scalar t463 = c5*t462;
   // Link 5, inward
   const Scalar t464 = Scalar(0.04523249502442555)*s6*t463 + c5
       - Scalar(0.04523249502442555)*c6*t461;
-  const Scalar t465 = c6*t463 + s6*t461 - Scalar(6.054)*t157;
-  const Scalar t466 = s5*t459 + t168;
-  const Scalar t467 = c5*t459 - t170;
-  const Scalar t468 = Scalar(0.497557445268681)*t158 + c5*t464;
-  const Scalar t469 = t156 - Scalar(2.009818181818182)*s5*t464;
+  const Scalar t465 = c6*t463 + s6*t461 - Scalar(6.054)*t162;
+  const Scalar t466 = s5*t459 + t169;
+  const Scalar t467 = c5*t459 - t171;
+  const Scalar t468 = Scalar(0.497557445268681)*t163 + c5*t464;
+  const Scalar t469 = t161 - Scalar(2.009818181818182)*s5*t464;
   // Link 4, inward
-  const Scalar t470 = Scalar(2)*t86 + c4*t466;
-  const Scalar t471 = t141 - Scalar(0.5)*s4*t466;
+  const Scalar t470 = Scalar(2)*t18 + c4*t466;
+  const Scalar t471 = t146 - Scalar(0.5)*s4*t466;
   const Scalar t472 = Scalar(0.04523249502442555)*s4*t465 + Scalar(2.812520354622761)*t471
       + c4*t468;
   const Scalar t473 = Scalar(0.26574545454545456)*t471 + t469;
@@ -2220,143 +2234,143 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       + c3*t472;
   // Link 6, outward
   const Scalar t479 = Scalar(1) + c5;
-  const Scalar t480 = t163*t479;
-  const Scalar t481 = t161*t479;
+  const Scalar t480 = t31*t479;
+  const Scalar t481 = t29*t479;
   // Link 6, inward
   const Scalar t482 = c6*t480 - s6*t481;
   // Link 5, inward
-  const Scalar t483 = c6*t481 + s6*t480 - Scalar(6.054)*t157;
+  const Scalar t483 = c6*t481 + s6*t480 - Scalar(6.054)*t162;
   const Scalar t484 = c5*t482;
   const Scalar t485 = s5*t482;
   // Link 4, inward
-  const Scalar t486 = Scalar(31.0896)*t175 + c4*t484 - s4*t483;
-  const Scalar t487 = t175 - Scalar(0.6841817186644773)*t485;
-  const Scalar t488 = c4*t483 + s4*t484 - Scalar(1.4616)*t171 - Scalar(31.0896)*t174;
+  const Scalar t486 = Scalar(31.0896)*t176 + c4*t484 - s4*t483;
+  const Scalar t487 = t176 - Scalar(0.6841817186644773)*t485;
+  const Scalar t488 = c4*t483 + s4*t484 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
   // Link 2, inward
-  const Scalar t489 = Scalar(21.27093596059113)*t175 + Scalar(7.391625615763547)*t179 + c3*t487
+  const Scalar t489 = Scalar(21.27093596059113)*t176 + Scalar(7.391625615763547)*t180 + c3*t487
       - Scalar(0.6841817186644773)*s3*t486;
-  const Scalar t490 = Scalar(1.4616)*s3*t487 + c3*t486 - Scalar(10.8036)*t180;
+  const Scalar t490 = Scalar(1.4616)*s3*t487 + c3*t486 - Scalar(10.8036)*t181;
   // Link 6, inward
   const Scalar t491 = (c6*c6) + (s6*s6);
   // Link 5, inward
   const Scalar t492 = c5*t491;
   const Scalar t493 = s5*t491;
   // Link 4, inward
-  const Scalar t494 = Scalar(31.0896)*t89 + c4*t492;
-  const Scalar t495 = t89 - Scalar(0.6841817186644773)*t493;
-  const Scalar t496 = Scalar(21.27093596059113)*t185 + c5 - Scalar(0.6841817186644773)*s4*t492;
+  const Scalar t494 = Scalar(31.0896)*t21 + c4*t492;
+  const Scalar t495 = t21 - Scalar(0.6841817186644773)*t493;
+  const Scalar t496 = Scalar(21.27093596059113)*t32 + c5 - Scalar(0.6841817186644773)*s4*t492;
   // Link 2, inward
-  const Scalar t497 = Scalar(21.27093596059113)*t89 + Scalar(7.391625615763547)*t187 + c3*t495
+  const Scalar t497 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + c3*t495
       - Scalar(0.6841817186644773)*s3*t494;
   const Scalar t498 = Scalar(1.4616)*s3*t495 + c3*t494 - Scalar(10.8036)*t188;
-  B[0] = Scalar(0.023751)*s2*t250 + Scalar(0.6903913435)*t140 - Scalar(0.0047376)*t80
-      - Scalar(0.0141984)*c2*t249;
-  B[1] = Scalar(0.0047376)*s2*t266 + Scalar(5.8464e-05)*t155 - Scalar(0.0047376)*t80
+  B[0] = Scalar(0.023751)*s2*t250 + Scalar(0.6903913435)*t145 - Scalar(0.00380751875)*c2*t249
+      - Scalar(0.0047376)*t95;
+  B[1] = Scalar(0.0047376)*s2*t266 + Scalar(5.8464e-05)*t160 - Scalar(0.0047376)*t95
       - Scalar(0.033530225)*c2*t265;
-  B[2] = Scalar(0.0047376)*c2*t298 + Scalar(4e-05)*t184 - Scalar(0.0047376)*t80
+  B[2] = Scalar(0.0047376)*c2*t298 + Scalar(4e-05)*t185 - Scalar(0.0047376)*t95
       - Scalar(4e-05)*s2*t299;
-  B[3] = Scalar(0.0047376)*c2*t325 - Scalar(0.0047376)*t80 - Scalar(4e-05)*s2*t326
+  B[3] = Scalar(0.0047376)*c2*t325 - Scalar(0.0047376)*t95 - Scalar(4e-05)*s2*t326
       - Scalar(5.8464e-05)*t194;
-  B[4] = Scalar(0.0047376)*c2*t338 - Scalar(0.0047376)*t80 - Scalar(4e-05)*s2*t339;
-  B[5] = Scalar(0.00256864)*s2*t351 + Scalar(0.6903913435)*t140 + Scalar(5.8464e-05)*t155
-      - Scalar(0.000233856)*c2*t350;
-  B[6] = Scalar(0.0019)*s2*t386 + Scalar(0.6903913435)*t140 + Scalar(4e-05)*t184
-      - Scalar(0.0004)*c2*t385;
-  B[7] = Scalar(0.001243584)*s2*t416 + Scalar(0.6903913435)*t140 - Scalar(0.001243584)*c2*t415
+  B[4] = Scalar(0.0047376)*c2*t338 - Scalar(0.0047376)*t95 - Scalar(4e-05)*s2*t339;
+  B[5] = Scalar(0.00016)*s2*t351 + Scalar(0.6903913435)*t145 + Scalar(5.8464e-05)*t160
+      - Scalar(0.00016)*c2*t350;
+  B[6] = Scalar(0.0004)*s2*t386 + Scalar(0.6903913435)*t145 + Scalar(4e-05)*t185
+      - Scalar(0.001243584)*c2*t385;
+  B[7] = Scalar(0.6903913435)*t145 + Scalar(4e-05)*s2*t416 - Scalar(4e-05)*c2*t415
       - Scalar(5.8464e-05)*t194;
-  B[8] = Scalar(0.00064216)*s2*t430 + Scalar(0.6903913435)*t140 - Scalar(5.8464e-05)*c2*t429;
-  B[9] = Scalar(0.0047376)*s2*t440 + Scalar(4e-05)*t184 + Scalar(5.8464e-05)*t155
+  B[8] = Scalar(0.6903913435)*t145 + Scalar(5.8464e-05)*s2*t430 - Scalar(5.8464e-05)*c2*t429;
+  B[9] = Scalar(0.0047376)*s2*t440 + Scalar(4e-05)*t185 + Scalar(5.8464e-05)*t160
       - Scalar(5.8464e-05)*c2*t439;
-  B[10] = Scalar(5.8464e-05)*s2*t449 + Scalar(5.8464e-05)*t155 - Scalar(5.8464e-05)*c2*t448
+  B[10] = Scalar(5.8464e-05)*s2*t449 + Scalar(5.8464e-05)*t160 - Scalar(5.8464e-05)*c2*t448
       - Scalar(5.8464e-05)*t194;
-  B[11] = Scalar(0.0047376)*s2*t458 + Scalar(5.8464e-05)*t155 - Scalar(5.8464e-05)*c2*t457;
-  B[12] = Scalar(0.00088432)*s2*t478 + Scalar(4e-05)*t184 - Scalar(0.00044)*c2*t477
+  B[11] = Scalar(0.0047376)*s2*t458 + Scalar(5.8464e-05)*t160 - Scalar(5.8464e-05)*c2*t457;
+  B[12] = Scalar(0.00088432)*s2*t478 + Scalar(4e-05)*t185 - Scalar(0.00044)*c2*t477
       - Scalar(5.8464e-05)*t194;
-  B[13] = Scalar(4e-05)*t184 + Scalar(5.8464e-05)*c2*t489 - Scalar(4e-05)*s2*t490;
+  B[13] = Scalar(4e-05)*t185 + Scalar(5.8464e-05)*c2*t489 - Scalar(4e-05)*s2*t490;
   B[14] = Scalar(5.8464e-05)*c2*t497 - Scalar(4e-05)*s2*t498 - Scalar(5.8464e-05)*t194;
-  B[15] = Scalar(0.0070992)*c2*t196 + Scalar(0.011273199)*t246 - Scalar(0.00024216)*t137
-      - Scalar(0.0070992)*t3 - Scalar(0.0070992)*t77 - Scalar(0.384876294)*t248
+  B[15] = Scalar(0.0070992)*c2*t196 + Scalar(0.011273199)*t246 - Scalar(0.00024216)*t142
+      - Scalar(0.0070992)*t36 - Scalar(0.0070992)*t92 - Scalar(0.384876294)*t248
       - Scalar(0.6903913435)*c2;
-  B[16] = Scalar(0.0070992)*t5 + Scalar(0.011273199)*t264 + Scalar(0.384876294)*t152
-      - Scalar(0.0070992)*t77 - Scalar(0.384876294)*t248;
-  B[17] = Scalar(0.0013)*t295 + Scalar(0.0070992)*t5 - Scalar(0.0070992)*t77
-      - Scalar(0.384876294)*t296 - Scalar(4e-05)*t181;
-  B[18] = Scalar(0.0013)*t322 + Scalar(0.0070992)*t5 + Scalar(5.8464e-05)*t189
-      - Scalar(0.0070992)*t77 - Scalar(0.384876294)*t323;
-  B[19] = Scalar(0.0013)*t337 + Scalar(0.0070992)*t5 - Scalar(0.0070992)*t77
-      - Scalar(0.384876294)*t76;
-  B[20] = Scalar(0.384876294)*t152 - Scalar(0.00016)*t349 - Scalar(0.00024216)*t137
-      - Scalar(1.539505176)*t136;
-  B[21] = -Scalar(0.00024216)*t137 - Scalar(0.0013)*t382 - Scalar(0.384876294)*t384
-      - Scalar(4e-05)*t181;
-  B[22] = Scalar(0.001243584)*t412 + Scalar(5.8464e-05)*t189 - Scalar(0.00024216)*t137
+  B[16] = Scalar(0.0070992)*t38 + Scalar(0.011273199)*t264 + Scalar(0.384876294)*t157
+      - Scalar(0.0070992)*t92 - Scalar(0.384876294)*t248;
+  B[17] = Scalar(0.0013)*t295 + Scalar(0.0070992)*t38 - Scalar(0.0070992)*t92
+      - Scalar(0.384876294)*t296 - Scalar(4e-05)*t182;
+  B[18] = Scalar(0.0013)*t322 + Scalar(0.0070992)*t38 + Scalar(5.8464e-05)*t189
+      - Scalar(0.0070992)*t92 - Scalar(0.384876294)*t323;
+  B[19] = Scalar(0.0013)*t337 + Scalar(0.0070992)*t38 - Scalar(0.0070992)*t92
+      - Scalar(0.384876294)*t91;
+  B[20] = Scalar(0.384876294)*t157 - Scalar(0.00016)*t349 - Scalar(0.00024216)*t142
+      - Scalar(1.539505176)*t141;
+  B[21] = -Scalar(0.00024216)*t142 - Scalar(0.0013)*t382 - Scalar(0.384876294)*t384
+      - Scalar(4e-05)*t182;
+  B[22] = Scalar(0.00024216)*t412 + Scalar(5.8464e-05)*t189 - Scalar(0.00024216)*t142
       - Scalar(0.384876294)*t414;
-  B[23] = Scalar(0.00024216)*t428 - Scalar(0.00024216)*t137 - Scalar(0.384876294)*t136;
-  B[24] = Scalar(0.384876294)*t152 - Scalar(0.0013)*t437 - Scalar(0.384876294)*t384
-      - Scalar(4e-05)*t181;
-  B[25] = Scalar(0.384876294)*t152 + Scalar(5.8464e-05)*t189 + Scalar(5.8464e-05)*t446
+  B[23] = Scalar(0.00024216)*t428 - Scalar(0.00024216)*t142 - Scalar(0.384876294)*t141;
+  B[24] = Scalar(0.384876294)*t157 - Scalar(0.0013)*t437 - Scalar(0.384876294)*t384
+      - Scalar(4e-05)*t182;
+  B[25] = Scalar(0.384876294)*t157 + Scalar(5.8464e-05)*t189 + Scalar(5.8464e-05)*t446
       - Scalar(0.384876294)*t414;
-  B[26] = Scalar(0.00024216)*t455 + Scalar(0.384876294)*t152 - Scalar(0.384876294)*t136;
+  B[26] = Scalar(0.00024216)*t455 + Scalar(0.384876294)*t157 - Scalar(0.384876294)*t141;
   B[27] = Scalar(4e-05)*t474 + Scalar(5.8464e-05)*t189 - Scalar(0.001243584)*t475
-      - Scalar(4e-05)*t181;
-  B[28] = Scalar(4e-05)*t488 - Scalar(0.001243584)*t180 - Scalar(4e-05)*t181;
+      - Scalar(4e-05)*t182;
+  B[28] = Scalar(4e-05)*t488 - Scalar(0.001243584)*t181 - Scalar(4e-05)*t182;
   B[29] = Scalar(5.8464e-05)*t189 - Scalar(0.001243584)*t188 - Scalar(5.8464e-05)*t496;
-  B[30] = Scalar(0.011273199)*t246 - Scalar(0.00024216)*t134 - Scalar(0.0013)*t74;
-  B[31] = Scalar(0.011273199)*t264 + Scalar(4e-05)*t150 - Scalar(0.0013)*t74;
-  B[32] = Scalar(0.0013)*t295 - Scalar(0.0013)*t74 - Scalar(4e-05)*t178;
-  B[33] = Scalar(0.0013)*t322 + Scalar(5.8464e-05)*t186 - Scalar(0.0013)*t74;
-  B[34] = Scalar(0.0013)*t337 - Scalar(0.0013)*t74;
-  B[35] = Scalar(4e-05)*t150 - Scalar(0.00016)*t349 - Scalar(0.00024216)*t134;
-  B[36] = -Scalar(0.00024216)*t134 - Scalar(0.0013)*t382 - Scalar(4e-05)*t178;
-  B[37] = Scalar(0.001243584)*t412 + Scalar(5.8464e-05)*t186 - Scalar(0.00024216)*t134;
-  B[38] = Scalar(0.00024216)*t428 - Scalar(0.00024216)*t134;
-  B[39] = Scalar(4e-05)*t150 - Scalar(0.0013)*t437 - Scalar(4e-05)*t178;
-  B[40] = Scalar(4e-05)*t150 + Scalar(5.8464e-05)*t186 + Scalar(5.8464e-05)*t446;
-  B[41] = Scalar(0.00024216)*t455 + Scalar(4e-05)*t150;
-  B[42] = Scalar(4e-05)*t474 + Scalar(5.8464e-05)*t186 - Scalar(4e-05)*t178;
-  B[43] = Scalar(4e-05)*t488 - Scalar(4e-05)*t178;
+  B[30] = Scalar(0.011273199)*t246 - Scalar(0.00024216)*t139 - Scalar(0.0013)*t89;
+  B[31] = Scalar(0.011273199)*t264 + Scalar(4e-05)*t155 - Scalar(0.0013)*t89;
+  B[32] = Scalar(0.0013)*t295 - Scalar(0.0013)*t89 - Scalar(4e-05)*t179;
+  B[33] = Scalar(0.0013)*t322 + Scalar(5.8464e-05)*t186 - Scalar(0.0013)*t89;
+  B[34] = Scalar(0.0013)*t337 - Scalar(0.0013)*t89;
+  B[35] = Scalar(4e-05)*t155 - Scalar(0.00016)*t349 - Scalar(0.00024216)*t139;
+  B[36] = -Scalar(0.00024216)*t139 - Scalar(0.0013)*t382 - Scalar(4e-05)*t179;
+  B[37] = Scalar(0.00024216)*t412 + Scalar(5.8464e-05)*t186 - Scalar(0.00024216)*t139;
+  B[38] = Scalar(0.00024216)*t428 - Scalar(0.00024216)*t139;
+  B[39] = Scalar(4e-05)*t155 - Scalar(0.0013)*t437 - Scalar(4e-05)*t179;
+  B[40] = Scalar(4e-05)*t155 + Scalar(5.8464e-05)*t186 + Scalar(5.8464e-05)*t446;
+  B[41] = Scalar(0.00024216)*t455 + Scalar(4e-05)*t155;
+  B[42] = Scalar(4e-05)*t474 + Scalar(5.8464e-05)*t186 - Scalar(4e-05)*t179;
+  B[43] = Scalar(4e-05)*t488 - Scalar(4e-05)*t179;
   B[44] = Scalar(5.8464e-05)*t186 - Scalar(5.8464e-05)*t496;
-  B[45] = Scalar(0.0004)*t67 - Scalar(0.0004)*t127 - Scalar(0.0004)*t238;
-  B[46] = Scalar(0.0004)*t67 - Scalar(0.0004)*t148 - Scalar(0.0004)*t261;
-  B[47] = Scalar(0.0004)*t67 + Scalar(4e-05)*t173 - Scalar(0.0004)*t288;
-  B[48] = Scalar(0.0004)*t67 - Scalar(4e-05)*t315;
-  B[49] = Scalar(0.0004)*t67 - Scalar(0.0004)*t334;
-  B[50] = -Scalar(0.0004)*t127 - Scalar(0.0004)*t148 - Scalar(0.0012)*t346;
-  B[51] = Scalar(0.0004)*t375 + Scalar(4e-05)*t173 - Scalar(0.0004)*t127;
-  B[52] = Scalar(4e-05)*t405 - Scalar(0.0004)*t127;
-  B[53] = Scalar(0.0004)*t425 - Scalar(0.0004)*t127;
-  B[54] = Scalar(0.0004)*t435 + Scalar(4e-05)*t173 - Scalar(0.0004)*t148;
-  B[55] = Scalar(5.8464e-05)*t444 - Scalar(0.0004)*t148;
-  B[56] = Scalar(0.0004)*t453 - Scalar(0.0004)*t148;
-  B[57] = Scalar(4e-05)*t173 - Scalar(0.00044)*t469;
-  B[58] = Scalar(4e-05)*t173 - Scalar(4e-05)*t485;
+  B[45] = Scalar(0.0004)*t82 - Scalar(0.0004)*t132 - Scalar(0.0004)*t238;
+  B[46] = Scalar(0.0004)*t82 - Scalar(0.0004)*t153 - Scalar(0.0004)*t261;
+  B[47] = Scalar(0.0004)*t82 + Scalar(4e-05)*t174 - Scalar(0.0004)*t288;
+  B[48] = Scalar(0.0004)*t82 - Scalar(4e-05)*t315;
+  B[49] = Scalar(0.0004)*t82 - Scalar(0.0004)*t334;
+  B[50] = -Scalar(0.0004)*t132 - Scalar(0.0004)*t153 - Scalar(0.0012)*t346;
+  B[51] = Scalar(0.0004)*t375 + Scalar(4e-05)*t174 - Scalar(0.0004)*t132;
+  B[52] = Scalar(4e-05)*t405 - Scalar(0.0004)*t132;
+  B[53] = Scalar(0.0004)*t425 - Scalar(0.0004)*t132;
+  B[54] = Scalar(0.0004)*t435 + Scalar(4e-05)*t174 - Scalar(0.0004)*t153;
+  B[55] = Scalar(5.8464e-05)*t444 - Scalar(0.0004)*t153;
+  B[56] = Scalar(0.0004)*t453 - Scalar(0.0004)*t153;
+  B[57] = Scalar(4e-05)*t174 - Scalar(0.00044)*t469;
+  B[58] = Scalar(4e-05)*t174 - Scalar(4e-05)*t485;
   B[59] = -Scalar(4e-05)*t493;
-  B[60] = Scalar(0.00064216)*t231 - Scalar(0.00024216)*t119 - Scalar(4e-05)*t58;
-  B[61] = Scalar(0.00064216)*t258 + Scalar(4e-05)*t146 - Scalar(4e-05)*t58;
-  B[62] = Scalar(4e-05)*t283 - Scalar(4e-05)*t167 - Scalar(4e-05)*t58;
-  B[63] = Scalar(4e-05)*t310 - Scalar(4e-05)*t58;
-  B[64] = Scalar(4e-05)*t331 - Scalar(4e-05)*t58;
-  B[65] = Scalar(4e-05)*t146 - Scalar(0.00016)*t344 - Scalar(0.00024216)*t119;
-  B[66] = -Scalar(0.00024216)*t119 - Scalar(0.00064216)*t368 - Scalar(4e-05)*t167;
-  B[67] = Scalar(0.00024216)*t399 - Scalar(0.00024216)*t119;
-  B[68] = Scalar(0.00024216)*t423 - Scalar(0.00024216)*t119;
-  B[69] = Scalar(4e-05)*t146 - Scalar(0.00064216)*t432 - Scalar(4e-05)*t167;
-  B[70] = Scalar(0.00024216)*t442 + Scalar(4e-05)*t146;
-  B[71] = Scalar(0.00024216)*t451 + Scalar(4e-05)*t146;
-  B[72] = Scalar(4e-05)*t465 - Scalar(4e-05)*t167;
-  B[73] = Scalar(4e-05)*t483 - Scalar(4e-05)*t167;
+  B[60] = Scalar(0.00064216)*t231 - Scalar(0.00024216)*t124 - Scalar(4e-05)*t73;
+  B[61] = Scalar(0.00064216)*t258 + Scalar(4e-05)*t151 - Scalar(4e-05)*t73;
+  B[62] = Scalar(4e-05)*t283 - Scalar(4e-05)*t168 - Scalar(4e-05)*t73;
+  B[63] = Scalar(4e-05)*t310 - Scalar(4e-05)*t73;
+  B[64] = Scalar(4e-05)*t331 - Scalar(4e-05)*t73;
+  B[65] = Scalar(4e-05)*t151 - Scalar(0.00016)*t344 - Scalar(0.00024216)*t124;
+  B[66] = -Scalar(0.00024216)*t124 - Scalar(0.00064216)*t368 - Scalar(4e-05)*t168;
+  B[67] = Scalar(0.00024216)*t399 - Scalar(0.00024216)*t124;
+  B[68] = Scalar(0.00024216)*t423 - Scalar(0.00024216)*t124;
+  B[69] = Scalar(4e-05)*t151 - Scalar(0.00064216)*t432 - Scalar(4e-05)*t168;
+  B[70] = Scalar(0.00024216)*t442 + Scalar(4e-05)*t151;
+  B[71] = Scalar(0.00024216)*t451 + Scalar(4e-05)*t151;
+  B[72] = Scalar(4e-05)*t465 - Scalar(4e-05)*t168;
+  B[73] = Scalar(4e-05)*t483 - Scalar(4e-05)*t168;
   B[74] = Scalar(0);
   B[75] = -Scalar(4e-05)*t226;
   B[76] = -Scalar(4e-05)*t226;
   B[77] = Scalar(4e-05)*t280;
-  B[78] = -Scalar(4e-05)*t32;
+  B[78] = -Scalar(4e-05)*t8;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t185;
-  B[82] = Scalar(4e-05)*t87;
+  B[81] = Scalar(4e-05)*t32;
+  B[82] = Scalar(4e-05)*t19;
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t185;
-  B[85] = Scalar(4e-05)*t87;
+  B[84] = Scalar(4e-05)*t32;
+  B[85] = Scalar(4e-05)*t19;
   B[86] = Scalar(0);
   B[87] = -Scalar(4e-05)*s5;
   B[88] = Scalar(0);
@@ -2364,7 +2378,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1251 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1250 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   using std::cos;
@@ -2400,203 +2414,207 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
-  const Scalar t2 = (c2*c2);
-  const Scalar t3 = c2*s2;
-  const Scalar t4 = c3*t2 - s3*t3;
-  const Scalar t5 = c3*t3 + s3*t2;
-  const Scalar t6 = (s2*s2);
-  const Scalar t7 = t2 + t6;
   // Link 4, outward
-  const Scalar t8 = c4*t0;
-  const Scalar t9 = s4*t0;
-  const Scalar t10 = t0*t1;
-  const Scalar t11 = (t1*t1);
-  const Scalar t12 = t10 - Scalar(0.04701250578971746)*t11 - t4;
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = s4*t0;
   // Link 5, outward
-  const Scalar t13 = c5*t8 + s5*t1;
-  const Scalar t14 = c5*t1 - s5*t8;
-  const Scalar t15 = Scalar(0.34749884205650766)*s4*t7 + c4*t12;
-  const Scalar t16 = (t0*t0);
-  const Scalar t17 = t16 - Scalar(0.04701250578971746)*t10 - t5;
-  const Scalar t18 = t13*t14;
-  const Scalar t19 = t18;
-  const Scalar t20 = (t13*t13) + (t9*t9);
-  const Scalar t21 = t14*t9;
+  const Scalar t4 = c5*t2 + s5*t1;
+  const Scalar t5 = c5*t1 - s5*t2;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
+  // Link 4, inward
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = c3*t9 - s3*t10;
+  const Scalar t12 = c3*t10 + s3*t9;
+  const Scalar t13 = (s2*s2);
+  const Scalar t14 = t13 + t9;
+  // Link 4, outward
+  const Scalar t15 = t0*t1;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = t15 - Scalar(0.04701250578971746)*t16 - t11;
+  // Link 5, outward
+  const Scalar t18 = Scalar(0.34749884205650766)*s4*t14 + c4*t17;
+  const Scalar t19 = (t0*t0);
+  const Scalar t20 = t19 - Scalar(0.04701250578971746)*t15 - t12;
+  const Scalar t21 = t4*t5;
   const Scalar t22 = t21;
-  const Scalar t23 = c4*t7 - Scalar(2.8777074308563813)*s4*t12;
-  const Scalar t24 = t13*t9;
-  const Scalar t25 = c5*t15 - s5*t17;
+  const Scalar t23 = (t3*t3) + (t4*t4);
+  const Scalar t24 = t3*t5;
+  const Scalar t25 = t24;
+  const Scalar t26 = c4*t14 - Scalar(2.8777074308563813)*s4*t17;
+  const Scalar t27 = t3*t4;
+  const Scalar t28 = c5*t18 - s5*t20;
   // Link 6, outward
-  const Scalar t26 = c6*t9 + s6*t13;
-  const Scalar t27 = t14*t26;
-  const Scalar t28 = c6*t13 - s6*t9;
-  const Scalar t29 = t14*t28;
+  const Scalar t29 = c6*t3 + s6*t4;
+  const Scalar t30 = t29*t5;
+  const Scalar t31 = c6*t4 - s6*t3;
+  const Scalar t32 = t31*t5;
   // Link 5, inward
-  const Scalar t30 = Scalar(10.8036)*t23 + c6*t27 - Scalar(16.054)*t21 - s6*t29;
-  const Scalar t31 = c6*t29 + s6*t27 - Scalar(31.0896)*t25 - Scalar(6.054)*t18;
-  const Scalar t32 = c5*t19 + s5*t20;
-  const Scalar t33 = c5*t20 - s5*t19;
+  const Scalar t33 = Scalar(10.8036)*t26 + c6*t30 - Scalar(16.054)*t24 - s6*t32;
+  const Scalar t34 = c6*t32 + s6*t30 - Scalar(31.0896)*t28 - Scalar(6.054)*t21;
+  const Scalar t35 = c5*t22 + s5*t23;
+  const Scalar t36 = c5*t23 - s5*t22;
   // Link 4, inward
-  const Scalar t34 = Scalar(40)*t1*t9 + c5*t30 - Scalar(10)*s5*t24;
-  const Scalar t35 = Scalar(32.5)*t1*t8 + t31;
-  const Scalar t36 = Scalar(0.1)*s5*t30 + c5*t24 - Scalar(0.75)*t8*t9;
-  const Scalar t37 = c4*t32 + s4*t22;
-  const Scalar t38 = c4*t22 - s4*t32;
+  const Scalar t37 = Scalar(40)*t1*t3 + c5*t33 - Scalar(10)*s5*t27;
+  const Scalar t38 = Scalar(32.5)*t1*t2 + t34;
+  const Scalar t39 = Scalar(0.1)*s5*t33 + c5*t27 - Scalar(0.75)*t2*t3;
+  const Scalar t40 = c4*t35 + s4*t25;
+  const Scalar t41 = c4*t25 - s4*t35;
   // Link 3, inward
-  const Scalar t39 = Scalar(0.0032311265187977517)*t37 + t10 - Scalar(0.028468692852254496)*t11;
-  const Scalar t40 = Scalar(0.0032311265187977517)*t33 + t16 - Scalar(0.028468692852254496)*t10;
-  const Scalar t41 = Scalar(118.44)*t11 + Scalar(3343.6016625)*t7 + c4*t34 - Scalar(31.0896)*t38
-      - s4*t35;
-  const Scalar t42 = Scalar(0.8036809249408984)*t7 + t10 - Scalar(0.012340425531914894)*t38
-      - Scalar(0.08443093549476528)*t36;
-  const Scalar t43 = Scalar(0.0035482386144341104)*c4*t35 + Scalar(0.0035482386144341104)*s4*t34
-      + Scalar(0.9719446095114617)*t5 + Scalar(34.14082320377739)*t4 + t11
-      - Scalar(0.0051861055588568955)*t33 - Scalar(0.11031331922731072)*t37
-      - Scalar(28.8400697530488)*t10 - t16;
-  const Scalar t44 = c3*t40 - s3*t39;
-  const Scalar t45 = c3*t39 + s3*t40;
+  const Scalar t42 = Scalar(0.0032311265187977517)*t40 + t15 - Scalar(0.028468692852254496)*t16;
+  const Scalar t43 = Scalar(0.0032311265187977517)*t36 + t19 - Scalar(0.028468692852254496)*t15;
+  const Scalar t44 = Scalar(118.44)*t16 + Scalar(3343.6016625)*t14 + c4*t37 - Scalar(31.0896)*t41
+      - s4*t38;
+  const Scalar t45 = Scalar(0.8036809249408984)*t14 + t15 - Scalar(0.012340425531914894)*t41
+      - Scalar(0.08443093549476528)*t39;
+  const Scalar t46 = Scalar(0.0035482386144341104)*c4*t38 + Scalar(0.0035482386144341104)*s4*t37
+      + Scalar(0.9719446095114617)*t12 + Scalar(34.14082320377739)*t11 + t16
+      - Scalar(0.0051861055588568955)*t36 - Scalar(0.11031331922731072)*t40
+      - Scalar(28.8400697530488)*t15 - t19;
+  const Scalar t47 = c3*t43 - s3*t42;
+  const Scalar t48 = c3*t42 + s3*t43;
   // Link 2, inward
-  const Scalar t46 = Scalar(0.19946949602122016)*c3*t42 + Scalar(29.06788528904046)*t6
-      + Scalar(5.631092017178224)*t45 + t3 - Scalar(0.001684139615174098)*s3*t41
-      - Scalar(0.052359226979916636)*t38;
-  const Scalar t47 = Scalar(0.001684139615174098)*c3*t41 + Scalar(0.19946949602122016)*s3*t42
-      + Scalar(29.06788528904046)*t3 + t2 - Scalar(5.631092017178224)*t44;
+  const Scalar t49 = Scalar(0.19946949602122016)*c3*t45 + Scalar(29.06788528904046)*t13
+      + Scalar(5.631092017178224)*t48 + t10 - Scalar(0.001684139615174098)*s3*t44
+      - Scalar(0.052359226979916636)*t41;
+  const Scalar t50 = Scalar(0.001684139615174098)*c3*t44 + Scalar(0.19946949602122016)*s3*t45
+      + Scalar(29.06788528904046)*t10 + t9 - Scalar(5.631092017178224)*t47;
   // Link 4, outward
-  const Scalar t48 = c4*s4;
+  const Scalar t51 = c4*s4;
   // Link 5, outward
-  const Scalar t49 = c5*s4;
-  const Scalar t50 = s4*s5;
-  const Scalar t51 = Scalar(0.04701250578971746)*c4 + c3*c4;
-  const Scalar t52 = t49*t50;
-  const Scalar t53 = t52;
-  const Scalar t54 = (c4*c4) + (t49*t49);
-  const Scalar t55 = c4*t50;
-  const Scalar t56 = t55;
-  const Scalar t57 = Scalar(0.04701250578971746)*s4 + c3*s4;
-  const Scalar t58 = c4*t49;
-  const Scalar t59 = c5*t51 + s5 - s3*s5;
+  const Scalar t52 = Scalar(0.04701250578971746)*c4 + c3*c4;
+  const Scalar t53 = t6*t7;
+  const Scalar t54 = t53;
+  const Scalar t55 = (c4*c4) + (t6*t6);
+  const Scalar t56 = c4*t7;
+  const Scalar t57 = t56;
+  const Scalar t58 = Scalar(0.04701250578971746)*s4 + c3*s4;
+  const Scalar t59 = c4*t6;
+  const Scalar t60 = c5*t52 + s5 - s3*s5;
   // Link 6, outward
-  const Scalar t60 = c4*c6 - s6*t49;
-  const Scalar t61 = t50*t60;
-  const Scalar t62 = c4*s6 + c6*t49;
-  const Scalar t63 = t50*t62;
+  const Scalar t61 = c4*c6 - s6*t6;
+  const Scalar t62 = t61*t7;
+  const Scalar t63 = c4*s6 + c6*t6;
+  const Scalar t64 = t63*t7;
   // Link 6, inward
-  const Scalar t64 = c6*t61 + s6*t63;
-  const Scalar t65 = c6*t63 - s6*t61;
+  const Scalar t65 = c6*t62 + s6*t64;
+  const Scalar t66 = c6*t64 - s6*t62;
   // Link 5, inward
-  const Scalar t66 = t55 - Scalar(0.062289772019434406)*t64 - Scalar(1.936564096175408)*t57;
-  const Scalar t67 = Scalar(5.1353815659068385)*t59 + t52 - Scalar(0.16518004625041294)*t65;
-  const Scalar t68 = c5*t53 - s5*t54;
-  const Scalar t69 = c5*t54 + s5*t53;
-  const Scalar t70 = s5*t58;
-  const Scalar t71 = c5*t66 - Scalar(0.6228977201943441)*t70;
+  const Scalar t67 = t56 - Scalar(0.062289772019434406)*t65 - Scalar(1.936564096175408)*t58;
+  const Scalar t68 = Scalar(5.1353815659068385)*t60 + t53 - Scalar(0.16518004625041294)*t66;
+  const Scalar t69 = c5*t54 - s5*t55;
+  const Scalar t70 = c5*t55 + s5*t54;
+  const Scalar t71 = s5*t59;
+  const Scalar t72 = c5*t67 - Scalar(0.6228977201943441)*t71;
   // Link 4, inward
-  const Scalar t72 = c5*t58;
-  const Scalar t73 = Scalar(1.6054)*s5*t66 + t72 - Scalar(0.75)*t48;
-  const Scalar t74 = c4*t68 - s4*t56;
-  const Scalar t75 = c4*t56 + s4*t68;
-  const Scalar t76 = t73 - Scalar(0.14616)*t75;
+  const Scalar t73 = c5*t59;
+  const Scalar t74 = Scalar(1.6054)*s5*t67 + t73 - Scalar(0.75)*t51;
+  const Scalar t75 = c4*t69 - s4*t57;
+  const Scalar t76 = c4*t57 + s4*t69;
+  const Scalar t77 = t74 - Scalar(0.14616)*t76;
   // Link 3, inward
-  const Scalar t77 = Scalar(0.11349753694581281)*t74 + Scalar(1);
-  const Scalar t78 = Scalar(0.0032311265187977517)*t69 + Scalar(1);
-  const Scalar t79 = Scalar(0.3771022798056559)*s4*t67 + Scalar(1.936564096175408)*t75
-      + Scalar(7.377600597981812) + c4*t71;
-  const Scalar t80 = Scalar(0.0006291891804591114)*c4*t67 + Scalar(0.0032311265187977517)*t74
-      + Scalar(0.028468692852254496)*s3 + c3 - Scalar(0.00015190335417228893)*t69
-      - Scalar(0.0016684841597440657)*s4*t71;
-  const Scalar t81 = c3*t77 - Scalar(35.12630541871921)*s3*t78;
-  const Scalar t82 = Scalar(0.028468692852254496)*s3*t77 + c3*t78;
+  const Scalar t78 = Scalar(0.11349753694581281)*t75 + Scalar(1);
+  const Scalar t79 = Scalar(0.0032311265187977517)*t70 + Scalar(1);
+  const Scalar t80 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t72
+      + Scalar(5.1353815659068385)*t76 + s4*t68;
+  const Scalar t81 = Scalar(0.0006291891804591114)*c4*t68 + Scalar(0.0032311265187977517)*t75
+      + Scalar(0.028468692852254496)*s3 + c3 - Scalar(0.00015190335417228893)*t70
+      - Scalar(0.0016684841597440657)*s4*t72;
+  const Scalar t82 = c3*t78 - Scalar(35.12630541871921)*s3*t79;
+  const Scalar t83 = Scalar(0.028468692852254496)*s3*t78 + c3*t79;
   // Link 2, inward
-  const Scalar t83 = Scalar(1725.97835875) + Scalar(3.10896)*t75 + Scalar(9.518796875)*t81
-      - Scalar(1.6054)*s3*t79 - c3*t76;
-  const Scalar t84 = Scalar(208.27218528092686)*t82 + Scalar(36.986109380839665) + c3*t79
-      - Scalar(0.6228977201943441)*s3*t76;
+  const Scalar t84 = Scalar(15.723153080607863)*t82 + Scalar(2850.971851255368)
+      + Scalar(5.1353815659068385)*t76 - Scalar(1.6518004625041296)*c3*t77 - s3*t80;
+  const Scalar t85 = Scalar(552.2962772547077)*t83 + Scalar(98.07978196233896) + c3*t80
+      - Scalar(1.6518004625041296)*s3*t77;
   // Link 5, outward
-  const Scalar t85 = Scalar(21.27093596059113)*s5 + c4*c5;
+  const Scalar t86 = Scalar(21.27093596059113)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t86 = t55 - Scalar(0.062289772019434406)*t64 - Scalar(0.09104273078360534)*s4;
-  const Scalar t87 = Scalar(0.24142715559960357)*t85 + t52 - Scalar(0.16518004625041294)*t65;
-  const Scalar t88 = c5*t86 - Scalar(0.6228977201943441)*t70;
+  const Scalar t87 = t56 - Scalar(0.062289772019434406)*t65 - Scalar(0.09104273078360534)*s4;
+  const Scalar t88 = Scalar(0.24142715559960357)*t86 + t53 - Scalar(0.16518004625041294)*t66;
+  const Scalar t89 = c5*t87 - Scalar(0.6228977201943441)*t71;
   // Link 4, inward
-  const Scalar t89 = Scalar(1.6054)*s5*t86 + t72 - Scalar(0.75)*t48;
-  const Scalar t90 = t75 - Scalar(6.841817186644773)*t89;
-  const Scalar t91 = Scalar(5.1353815659068385)*t74 + c4*t87 - Scalar(0.24142715559960357)*t69
-      - Scalar(2.6518004625041294)*s4*t88;
+  const Scalar t90 = Scalar(1.6054)*s5*t87 + t73 - Scalar(0.75)*t51;
+  const Scalar t91 = t76 - Scalar(6.841817186644773)*t90;
+  const Scalar t92 = Scalar(5.1353815659068385)*t75 + c4*t88 - Scalar(0.24142715559960357)*t70
+      - Scalar(2.6518004625041294)*s4*t89;
   // Link 3, inward
-  const Scalar t92 = Scalar(0.051114488348530905)*s4*t87 + Scalar(0.13554542384329618)*c4*t88
-      + Scalar(0.26249240121580547)*t75 + Scalar(1);
+  const Scalar t93 = Scalar(0.051114488348530905)*s4*t88 + Scalar(0.13554542384329618)*c4*t89
+      + Scalar(0.26249240121580547)*t76 + Scalar(1);
   // Link 2, inward
-  const Scalar t93 = Scalar(21.27093596059113)*t75 + Scalar(65.12586805555556)*t81 + c3*t90
-      - Scalar(81.03448275862068)*s3*t92;
-  const Scalar t94 = Scalar(0.012340425531914894)*s3*t90 + Scalar(28.230341628672747)*t82 + c3*t92;
+  const Scalar t94 = Scalar(21.27093596059113)*t76 + Scalar(65.12586805555556)*t82 + c3*t91
+      - Scalar(81.03448275862068)*s3*t93;
+  const Scalar t95 = Scalar(0.012340425531914894)*s3*t91 + Scalar(28.230341628672747)*t83 + c3*t93;
   // Link 5, outward
-  const Scalar t95 = c5*s5;
-  const Scalar t96 = t95;
-  const Scalar t97 = (s5*s5);
+  const Scalar t96 = c5*s5;
+  const Scalar t97 = t96;
+  const Scalar t98 = (s5*s5);
   // Link 6, outward
-  const Scalar t98 = s6*t95;
-  const Scalar t99 = c6*t95;
+  const Scalar t99 = s6*t96;
+  const Scalar t100 = c6*t96;
   // Link 6, inward
-  const Scalar t100 = c6*t98 - s6*t99;
+  const Scalar t101 = c6*t99 - s6*t100;
   // Link 5, inward
-  const Scalar t101 = Scalar(6.054)*t95 - c6*t99 - s6*t98;
-  const Scalar t102 = c5*t96 + s5*t97;
-  const Scalar t103 = c5*t97 - s5*t96;
-  const Scalar t104 = c5*t100;
-  const Scalar t105 = s5*t100;
+  const Scalar t102 = Scalar(6.054)*t96 - c6*t100 - s6*t99;
+  const Scalar t103 = c5*t97 + s5*t98;
+  const Scalar t104 = c5*t98 - s5*t97;
+  const Scalar t105 = c5*t101;
+  const Scalar t106 = s5*t101;
   // Link 4, inward
-  const Scalar t106 = c4*t102;
-  const Scalar t107 = s4*t102;
-  const Scalar t108 = Scalar(31.0896)*t107 + c4*t104 + s4*t101;
-  const Scalar t109 = t105 - Scalar(1.4616)*t107;
-  const Scalar t110 = Scalar(1.4616)*t103 + Scalar(31.0896)*t106 + c4*t101 - s4*t104;
+  const Scalar t107 = c4*t103;
+  const Scalar t108 = s4*t103;
+  const Scalar t109 = Scalar(31.0896)*t108 + c4*t105 + s4*t102;
+  const Scalar t110 = t106 - Scalar(1.4616)*t108;
+  const Scalar t111 = Scalar(1.4616)*t104 + Scalar(31.0896)*t107 + c4*t102 - s4*t105;
   // Link 3, inward
-  const Scalar t111 = c3*t103 - s3*t106;
-  const Scalar t112 = c3*t106 + s3*t103;
+  const Scalar t112 = c3*t104 - s3*t107;
+  const Scalar t113 = c3*t107 + s3*t104;
   // Link 2, inward
-  const Scalar t113 = c3*t109 + s3*t108 - Scalar(10.8036)*t112 - Scalar(31.0896)*t107;
-  const Scalar t114 = c3*t108 - Scalar(10.8036)*t111 - s3*t109;
+  const Scalar t114 = c3*t110 + s3*t109 - Scalar(10.8036)*t113 - Scalar(31.0896)*t108;
+  const Scalar t115 = c3*t109 - Scalar(10.8036)*t112 - s3*t110;
   // Link 4, inward
-  const Scalar t115 = c4*s5;
-  const Scalar t116 = Scalar(21.27093596059113)*t115 + c5;
+  const Scalar t116 = Scalar(21.27093596059113)*t8 + c5;
   // Link 3, inward
-  const Scalar t117 = c3*c5 - s3*t115;
-  const Scalar t118 = c3*t115 + c5*s3;
+  const Scalar t117 = c3*c5 - s3*t8;
+  const Scalar t118 = c3*t8 + c5*s3;
   // Link 2, inward
-  const Scalar t119 = c3*t50;
-  const Scalar t120 = s3*t50;
-  const Scalar t121 = Scalar(0.04701250578971746)*t119 + Scalar(0.34749884205650766)*t118 + t50
+  const Scalar t119 = c3*t7;
+  const Scalar t120 = s3*t7;
+  const Scalar t121 = Scalar(0.04701250578971746)*t119 + Scalar(0.34749884205650766)*t118 + t7
       - t120;
   const Scalar t122 = Scalar(0.04701250578971746)*t120 + t119 - Scalar(0.34749884205650766)*t117;
-  C[0] = Scalar(0.023751)*c2*t46 - Scalar(0.023751)*s2*t47;
-  C[1] = Scalar(0.00064216)*s2*t84 - Scalar(0.0004)*c2*t83;
-  C[2] = Scalar(0.0047376)*s2*t94 - Scalar(5.8464e-05)*c2*t93;
-  C[3] = -Scalar(4e-05)*c2*t113 - Scalar(4e-05)*s2*t114;
+  C[0] = Scalar(0.023751)*c2*t49 - Scalar(0.023751)*s2*t50;
+  C[1] = Scalar(0.00024216)*s2*t85 - Scalar(0.00024216)*c2*t84;
+  C[2] = Scalar(0.0047376)*s2*t95 - Scalar(5.8464e-05)*c2*t94;
+  C[3] = -Scalar(4e-05)*c2*t114 - Scalar(4e-05)*s2*t115;
   C[4] = Scalar(0.001243584)*c2*t121 - Scalar(0.001243584)*s2*t122;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t2 + Scalar(0.011273199)*t43 + Scalar(1.601861202)*t3
-      - Scalar(0.0070992)*t6 - Scalar(0.384876294)*t44;
-  C[7] = Scalar(0.384876294)*t80 - Scalar(0.384876294)*t82;
-  C[8] = Scalar(0.00024216)*t91 - Scalar(0.384876294)*t82;
-  C[9] = -Scalar(0.001243584)*t111 - Scalar(4e-05)*t110;
+  C[6] = Scalar(0.0070992)*t9 + Scalar(0.011273199)*t46 + Scalar(1.601861202)*t10
+      - Scalar(0.0070992)*t13 - Scalar(0.384876294)*t47;
+  C[7] = Scalar(0.384876294)*t81 - Scalar(0.384876294)*t83;
+  C[8] = Scalar(0.00024216)*t92 - Scalar(0.384876294)*t83;
+  C[9] = -Scalar(0.001243584)*t112 - Scalar(4e-05)*t111;
   C[10] = -Scalar(0.001243584)*t117 - Scalar(5.8464e-05)*t116;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.011273199)*t43;
-  C[13] = Scalar(0.384876294)*t80;
-  C[14] = Scalar(0.00024216)*t91;
-  C[15] = -Scalar(4e-05)*t110;
+  C[12] = Scalar(0.011273199)*t46;
+  C[13] = Scalar(0.384876294)*t81;
+  C[14] = Scalar(0.00024216)*t92;
+  C[15] = -Scalar(4e-05)*t111;
   C[16] = -Scalar(5.8464e-05)*t116;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t36;
-  C[19] = Scalar(0.0004)*t73;
-  C[20] = Scalar(0.0004)*t89;
-  C[21] = -Scalar(4e-05)*t105;
+  C[18] = -Scalar(0.0004)*t39;
+  C[19] = Scalar(0.0004)*t74;
+  C[20] = Scalar(0.0004)*t90;
+  C[21] = -Scalar(4e-05)*t106;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = Scalar(4e-05)*t31;
-  C[25] = Scalar(0.00024216)*t67;
-  C[26] = Scalar(0.00024216)*t87;
-  C[27] = -Scalar(4e-05)*t101;
+  C[24] = Scalar(4e-05)*t34;
+  C[25] = Scalar(0.00024216)*t68;
+  C[26] = Scalar(0.00024216)*t88;
+  C[27] = -Scalar(4e-05)*t102;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2668,218 +2686,230 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
-  const Scalar t4 = Scalar(0.04701250578971746)*t1 + c2 - t0;
-  // Link 5, outward
-  const Scalar t5 = c5*t2 + s5*t1;
-  const Scalar t6 = Scalar(2.8777074308563813)*s4*t4 + c4*t1;
-  const Scalar t7 = c4*t4 - Scalar(0.34749884205650766)*s4*t1;
-  const Scalar t8 = t5 - Scalar(5.1353815659068385)*t7;
-  const Scalar t9 = c5*t6 - s5*t0;
-  const Scalar t10 = t3 - Scalar(0.6729537809891616)*t9;
-  // Link 6, outward
-  const Scalar t11 = c5*t1 - s5*t2;
-  // Link 5, inward
-  const Scalar t12 = c5*t3;
-  const Scalar t13 = s5*t3;
-  // Link 4, inward
-  const Scalar t14 = Scalar(1.2388503468780971)*t2 + c5*t8 - Scalar(0.16518004625041294)*s5*t11;
-  const Scalar t15 = Scalar(40)*t1 + Scalar(6.054)*s5*t8 + c5*t11;
-  const Scalar t16 = c4*t12 - s4*t5;
-  const Scalar t17 = c4*t5 + s4*t12;
-  // Link 3, inward
-  const Scalar t18 = Scalar(0.02929044780295042)*t1 + c2 - Scalar(0.0006291891804591114)*c4*t14
-      - Scalar(0.0016684841597440657)*s4*t10 - Scalar(0.0032311265187977517)*t17
-      - Scalar(0.8447385577351252)*t0;
-  const Scalar t19 = Scalar(0.003650659286250476)*t15 + c2 - Scalar(0.005335803612783696)*t17
-      - Scalar(1.0288652153774895)*t0;
-  const Scalar t20 = Scalar(1.936564096175408)*t16 + c4*t10 - Scalar(0.09104273078360534)*t13
-      - Scalar(0.3771022798056559)*s4*t14 - Scalar(215.6497858789087)*t1
-      - Scalar(5.929236872430547)*t0;
-  const Scalar t21 = c3*t13 + s3*t16;
-  const Scalar t22 = Scalar(0.11349753694581281)*t17 + Scalar(35.12630541871921)*t0 - t1;
-  const Scalar t23 = c3*t16 - s3*t13;
-  // Link 2, inward
-  const Scalar t24 = c3*t19 - Scalar(0.039440262664935645)*t23 - Scalar(0.6479190101237345)*s2
-      - Scalar(35.12630541871921)*s3*t18 - t22;
-  const Scalar t25 = Scalar(1.5434027777777777)*s3*t19 + Scalar(225.6396779918864)*s2
-      + Scalar(54.21403735632184)*c3*t18 + c2 - Scalar(0.060872210953346856)*t21;
-  // Link 1, inward
-  const Scalar t26 = Scalar(0.0027826600484921614)*c2*t24 + Scalar(1)
-      - Scalar(0.0018029383441299045)*s2*t25;
-  // Link 5, outward
-  const Scalar t27 = c5*s4;
-  const Scalar t28 = c4 - c4*s3;
-  const Scalar t29 = s3*s4 - s4;
-  const Scalar t30 = t27 - Scalar(5.1353815659068385)*t29;
-  const Scalar t31 = Scalar(0.04701250578971746)*s5 + c3*s5 - c5*t28;
-  const Scalar t32 = c4 - Scalar(1.936564096175408)*t31;
-  // Link 6, outward
-  const Scalar t33 = s4*s5;
-  // Link 5, inward
-  const Scalar t34 = c4*s5;
-  // Link 4, inward
-  const Scalar t35 = c4*c5;
-  const Scalar t36 = c4*t35 + s4*t27;
-  const Scalar t37 = s5*t33;
-  const Scalar t38 = Scalar(0.16518004625041294)*t37 + Scalar(1.2388503468780971)*s4 + c5*t30;
-  // Link 3, inward
-  const Scalar t39 = Scalar(0.0006751985289237521)*s4*t38 + Scalar(0.0017904917712821139)*c4*t32
-      + Scalar(0.003467402078762452)*t36 + Scalar(0.03055046102381848)*c3 + Scalar(1)
-      - Scalar(0.00016301126030309813)*t34 - Scalar(1.073124824605325)*s3;
-  const Scalar t40 = Scalar(8.81076388888889)*c3 - Scalar(309.4895833333333)*s3 - c3*t34 - s3*t36;
-  // Link 5, outward
-  const Scalar t41 = Scalar(0.19472749729813185)*t27 + s4;
-  const Scalar t42 = t35 - Scalar(0.04701250578971746)*s5;
-  const Scalar t43 = Scalar(1.936564096175408)*t42 + c4;
-  // Link 4, inward
-  const Scalar t44 = Scalar(0.03216509700993258)*t37 + Scalar(0.24123822757449437)*s4 + c5*t41;
   // Link 2, outward
-  const Scalar t45 = qd[0]*s2;
-  const Scalar t46 = c2*qd[0];
-  const Scalar t47 = qd[1]*t46;
-  const Scalar t48 = t47;
-  const Scalar t49 = qd[1]*t45;
-  const Scalar t50 = t49;
-  const Scalar t51 = qd[1] - Scalar(0.013586642503192992)*t46 - Scalar(0.39493496574601544)*t45;
-  const Scalar t52 = Scalar(0.01028286357706917)*t46 + Scalar(2.3202220263643847)*t45 + qd[1];
+  const Scalar t0 = qd[0]*s2;
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
-  const Scalar t53 = c3*t45 + s3*t46;
-  const Scalar t54 = c3*t46 - s3*t45;
-  const Scalar t55 = qd[1] + qd[2];
-  const Scalar t56 = c3*t48 + qd[2]*t54 - s3*t50;
-  const Scalar t57 = c3*t50 + qd[2]*t53 + s3*t48;
-  const Scalar t58 = (qd[1]*qd[1]);
-  const Scalar t59 = (t46*t46);
-  const Scalar t60 = Scalar(0.34749884205650766)*t50 + t58 + t59 - Scalar(0.34749884205650766)*t49
-      - Scalar(22.71885132005558)*s2;
-  const Scalar t61 = Scalar(0.34749884205650766)*t47 + Scalar(22.71885132005558)*c2 + t45*t46
-      - Scalar(0.34749884205650766)*t48;
-  const Scalar t62 = c3*t60 - s3*t61;
-  const Scalar t63 = c3*t61 + s3*t60;
-  const Scalar t64 = (t45*t45);
-  const Scalar t65 = t49 + t50 - Scalar(0.34749884205650766)*t59 - Scalar(0.34749884205650766)*t64;
+  const Scalar t2 = c3*t0 + s3*t1;
+  const Scalar t3 = c3*t1 - s3*t0;
+  const Scalar t4 = qd[1] + qd[2];
   // Link 4, outward
-  const Scalar t66 = c4*t53 - s4*t55;
-  const Scalar t67 = c4*t55 + s4*t53;
-  const Scalar t68 = qd[3] + t54;
-  const Scalar t69 = c4*t56 - qd[3]*t67;
-  const Scalar t70 = qd[3]*t66 + s4*t56;
-  const Scalar t71 = t53*t55;
-  const Scalar t72 = t54*t55;
-  const Scalar t73 = Scalar(0.04701250578971746)*t57 + Scalar(0.04701250578971746)*t71 + t56 + t65
-      + t72;
-  const Scalar t74 = t53*t54;
-  const Scalar t75 = (t55*t55);
-  const Scalar t76 = (t54*t54);
-  const Scalar t77 = t74 - Scalar(0.04701250578971746)*t75 - Scalar(0.04701250578971746)*t76 - t62;
+  const Scalar t5 = c4*t2 - s4*t4;
+  const Scalar t6 = c4*t4 + s4*t2;
+  const Scalar t7 = qd[3] + t3;
   // Link 5, outward
-  const Scalar t78 = c5*t66 + s5*t68;
-  const Scalar t79 = c5*t68 - s5*t66;
-  const Scalar t80 = qd[4] + t67;
-  const Scalar t81 = c5*t69 + qd[4]*t79 - s5*t57;
-  const Scalar t82 = c4*t77 - s4*t73;
-  const Scalar t83 = (t53*t53);
-  const Scalar t84 = t75 + t83 - Scalar(0.04701250578971746)*t74 - t63;
-  const Scalar t85 = t78*t79;
-  const Scalar t86 = t70 - t85;
-  const Scalar t87 = (t78*t78) + (t80*t80);
-  const Scalar t88 = t79*t80;
-  const Scalar t89 = t81 + t88;
-  const Scalar t90 = c4*t73 + s4*t77;
-  const Scalar t91 = c5*t82 - s5*t84;
+  const Scalar t8 = c5*t5 + s5*t7;
+  const Scalar t9 = c5*t7 - s5*t5;
+  const Scalar t10 = qd[4] + t6;
+  const Scalar t11 = (t10*t10) + (t8*t8);
   // Link 6, outward
-  const Scalar t92 = qd[5] + t79;
-  const Scalar t93 = c6*t80 + s6*t78;
-  const Scalar t94 = t92*t93;
-  const Scalar t95 = c6*t78 - s6*t80;
-  const Scalar t96 = t92*t95;
-  const Scalar t97 = c5*t57 + qd[4]*t78 + s5*t69;
+  const Scalar t12 = qd[5] + t9;
+  const Scalar t13 = c6*t10 + s6*t8;
+  const Scalar t14 = t12*t13;
+  const Scalar t15 = c6*t8 - s6*t10;
+  const Scalar t16 = t12*t15;
+  // Link 3, outward
+  const Scalar t17 = c2*s3 + c3*s2;
+  const Scalar t18 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t19 = c4*t17;
+  const Scalar t20 = s4*t17;
+  const Scalar t21 = Scalar(0.04701250578971746)*t18 + c2 - t17;
+  // Link 5, outward
+  const Scalar t22 = c5*t19 + s5*t18;
+  const Scalar t23 = Scalar(2.8777074308563813)*s4*t21 + c4*t18;
+  const Scalar t24 = c4*t21 - Scalar(0.34749884205650766)*s4*t18;
+  const Scalar t25 = t22 - Scalar(5.1353815659068385)*t24;
+  const Scalar t26 = c5*t23 - s5*t17;
+  const Scalar t27 = t20 - Scalar(0.6729537809891616)*t26;
+  // Link 6, outward
+  const Scalar t28 = c5*t18 - s5*t19;
   // Link 5, inward
-  const Scalar t98 = c6*t94 - Scalar(16.054)*t88 - Scalar(31.0896)*t90 - Scalar(6.054)*t81 - s6*t96;
-  const Scalar t99 = Scalar(0.1)*t97 + t78*t80;
-  const Scalar t100 = Scalar(16.054)*t70 + c6*t96 + s6*t94 - Scalar(31.0896)*t91
-      - Scalar(6.054)*t85;
-  const Scalar t101 = c5*t86 - s5*t87;
-  const Scalar t102 = c5*t87 + s5*t86;
+  const Scalar t29 = c5*t20;
+  const Scalar t30 = s5*t20;
   // Link 4, inward
-  const Scalar t103 = Scalar(40)*t67*t68 + c5*t98 - Scalar(10)*s5*t99 - Scalar(7.5)*t69;
-  const Scalar t104 = Scalar(0.03076923076923077)*t100 + t66*t68;
-  const Scalar t105 = Scalar(0.1)*s5*t98 + Scalar(4)*t57 + c5*t99 - Scalar(0.75)*t66*t67;
-  const Scalar t106 = c4*t101 - s4*t89;
-  const Scalar t107 = c4*t89 + s4*t101;
+  const Scalar t31 = Scalar(1.2388503468780971)*t19 + c5*t25 - Scalar(0.16518004625041294)*s5*t28;
+  const Scalar t32 = Scalar(40)*t18 + Scalar(6.054)*s5*t25 + c5*t28;
+  const Scalar t33 = c4*t29 - s4*t22;
+  const Scalar t34 = c4*t22 + s4*t29;
   // Link 3, inward
-  const Scalar t108 = t74 - Scalar(0.0032311265187977517)*t106 - Scalar(0.028468692852254496)*t75
-      - Scalar(0.028468692852254496)*t76;
-  const Scalar t109 = Scalar(0.0032311265187977517)*t102 + t75 + t83
-      - Scalar(0.028468692852254496)*t74;
-  const Scalar t110 = Scalar(0.008443093549476529)*c4*t103 + t76 - Scalar(0.26249240121580547)*t107
-      - Scalar(0.27440054035798717)*s4*t104 - Scalar(2.379516843971631)*t57
-      - Scalar(2.379516843971631)*t71 - Scalar(68.62543175869638)*t56
-      - Scalar(75.70290241894631)*t72 - Scalar(81.2386638804458)*t65 - t75;
-  const Scalar t111 = t74 - Scalar(0.012340425531914894)*t107 - Scalar(0.08443093549476528)*t105
-      - Scalar(2.3127585697399526)*t65 - Scalar(2.379516843971631)*t56
-      - Scalar(2.379516843971631)*t72 - Scalar(7.077470660249916)*t71;
-  const Scalar t112 = Scalar(0.008443093549476529)*s4*t103 + Scalar(0.26249240121580547)*t106
-      + Scalar(0.27440054035798717)*c4*t104 + Scalar(2.3127585697399526)*t63
-      + Scalar(2.379516843971631)*t76 + Scalar(81.2386638804458)*t62 + t57
-      - Scalar(0.012340425531914894)*t102 - Scalar(2.379516843971631)*t83
-      - Scalar(68.62543175869638)*t74 - t71;
-  const Scalar t113 = c3*t109 - s3*t108;
-  const Scalar t114 = Scalar(0.11349753694581281)*t107 + Scalar(35.12630541871921)*t56
-      + Scalar(35.12630541871921)*t72 + t57 + t71;
-  const Scalar t115 = c3*t108 + s3*t109;
+  const Scalar t35 = Scalar(0.02929044780295042)*t18 + c2 - Scalar(0.0006291891804591114)*c4*t31
+      - Scalar(0.0016684841597440657)*s4*t27 - Scalar(0.0032311265187977517)*t34
+      - Scalar(0.8447385577351252)*t17;
+  const Scalar t36 = Scalar(0.003650659286250476)*t32 + c2 - Scalar(0.005335803612783696)*t34
+      - Scalar(1.0288652153774895)*t17;
+  const Scalar t37 = Scalar(1.936564096175408)*t33 + c4*t27 - Scalar(0.09104273078360534)*t30
+      - Scalar(0.3771022798056559)*s4*t31 - Scalar(215.6497858789087)*t18
+      - Scalar(5.929236872430547)*t17;
+  const Scalar t38 = c3*t30 + s3*t33;
+  const Scalar t39 = Scalar(0.11349753694581281)*t34 + Scalar(35.12630541871921)*t17 - t18;
+  const Scalar t40 = c3*t33 - s3*t30;
   // Link 2, inward
-  const Scalar t116 = Scalar(28.230341628672747)*t115 + c3*t111 - Scalar(1.4984802431610942)*t48
-      - Scalar(145.7259674729821)*qd[1]*t52 - Scalar(2.3127585697399526)*t114
-      - Scalar(368.98725135089495)*t45*t51 - s3*t110;
-  const Scalar t117 = Scalar(338.1165995440729)*t48 + c3*t110 + s3*t111
-      - Scalar(1.4984802431610942)*t49 - Scalar(1.4984802431610942)*t50
-      - Scalar(28.230341628672747)*t113 - Scalar(368.98725135089495)*t46*t51
-      - Scalar(5.013297872340425)*t58;
+  const Scalar t41 = c3*t36 - Scalar(0.039440262664935645)*t40 - Scalar(0.6479190101237345)*s2
+      - Scalar(35.12630541871921)*s3*t35 - t39;
+  const Scalar t42 = Scalar(1.5434027777777777)*s3*t36 + Scalar(225.6396779918864)*s2
+      + Scalar(54.21403735632184)*c3*t35 + c2 - Scalar(0.060872210953346856)*t38;
+  // Link 1, inward
+  const Scalar t43 = Scalar(0.0027826600484921614)*c2*t41 + Scalar(1)
+      - Scalar(0.0018029383441299045)*s2*t42;
+  // Link 5, outward
+  const Scalar t44 = c5*s4;
+  const Scalar t45 = c4 - c4*s3;
+  const Scalar t46 = s3*s4 - s4;
+  const Scalar t47 = t44 - Scalar(5.1353815659068385)*t46;
+  const Scalar t48 = Scalar(0.04701250578971746)*s5 + c3*s5 - c5*t45;
+  const Scalar t49 = c4 - Scalar(1.936564096175408)*t48;
+  // Link 6, outward
+  const Scalar t50 = s4*s5;
+  // Link 5, inward
+  const Scalar t51 = c4*s5;
+  // Link 4, inward
+  const Scalar t52 = c4*c5;
+  const Scalar t53 = c4*t52 + s4*t44;
+  const Scalar t54 = s5*t50;
+  const Scalar t55 = Scalar(0.16518004625041294)*t54 + Scalar(1.2388503468780971)*s4 + c5*t47;
+  // Link 3, inward
+  const Scalar t56 = Scalar(0.0006751985289237521)*s4*t55 + Scalar(0.0017904917712821139)*c4*t49
+      + Scalar(0.003467402078762452)*t53 + Scalar(0.03055046102381848)*c3 + Scalar(1)
+      - Scalar(0.00016301126030309813)*t51 - Scalar(1.073124824605325)*s3;
+  const Scalar t57 = Scalar(8.81076388888889)*c3 - Scalar(309.4895833333333)*s3 - c3*t51 - s3*t53;
+  // Link 5, outward
+  const Scalar t58 = Scalar(0.19472749729813185)*t44 + s4;
+  const Scalar t59 = t52 - Scalar(0.04701250578971746)*s5;
+  const Scalar t60 = Scalar(1.936564096175408)*t59 + c4;
+  // Link 4, inward
+  const Scalar t61 = Scalar(0.03216509700993258)*t54 + Scalar(0.24123822757449437)*s4 + c5*t58;
+  // Link 2, outward
+  const Scalar t62 = qd[1]*t1;
+  const Scalar t63 = t62;
+  const Scalar t64 = qd[1]*t0;
+  const Scalar t65 = t64;
+  const Scalar t66 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
+  const Scalar t67 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
+  // Link 3, outward
+  const Scalar t68 = c3*t63 + qd[2]*t3 - s3*t65;
+  const Scalar t69 = c3*t65 + qd[2]*t2 + s3*t63;
+  const Scalar t70 = (t1*t1);
+  const Scalar t71 = (t0*t0);
+  const Scalar t72 = t64 + t65 - Scalar(0.34749884205650766)*t70 - Scalar(0.34749884205650766)*t71;
+  // Link 4, outward
+  const Scalar t73 = c4*t68 - qd[3]*t6;
+  const Scalar t74 = qd[3]*t5 + s4*t68;
+  // Link 5, outward
+  const Scalar t75 = c5*t73 + qd[4]*t9 - s5*t69;
+  const Scalar t76 = t8*t9;
+  const Scalar t77 = t76 - t74;
+  const Scalar t78 = t10*t9;
+  const Scalar t79 = t75 + t78;
+  // Link 6, outward
+  const Scalar t80 = c5*t69 + qd[4]*t8 + s5*t73;
+  // Link 5, inward
+  const Scalar t81 = Scalar(0.1)*t80 + t10*t8;
+  const Scalar t82 = c5*t77 + s5*t11;
+  const Scalar t83 = c5*t11 - s5*t77;
+  // Link 4, inward
+  const Scalar t84 = c4*t82 + s4*t79;
+  const Scalar t85 = c4*t79 - s4*t82;
+  // Link 3, inward
+  const Scalar t86 = t2*t3;
+  const Scalar t87 = (t4*t4);
+  const Scalar t88 = (t3*t3);
+  const Scalar t89 = Scalar(0.0032311265187977517)*t84 + t86 - Scalar(0.028468692852254496)*t87
+      - Scalar(0.028468692852254496)*t88;
+  const Scalar t90 = (t2*t2);
+  const Scalar t91 = Scalar(0.0032311265187977517)*t83 + t87 + t90
+      - Scalar(0.028468692852254496)*t86;
+  const Scalar t92 = c3*t91 - s3*t89;
+  // Link 3, outward
+  const Scalar t93 = (qd[1]*qd[1]);
+  const Scalar t94 = Scalar(0.34749884205650766)*t65 + t70 + t93 - Scalar(0.34749884205650766)*t64
+      - Scalar(22.71885132005558)*s2;
+  const Scalar t95 = Scalar(0.34749884205650766)*t62 + Scalar(22.71885132005558)*c2 + t0*t1
+      - Scalar(0.34749884205650766)*t63;
+  const Scalar t96 = c3*t94 - s3*t95;
+  const Scalar t97 = c3*t95 + s3*t94;
+  // Link 4, outward
+  const Scalar t98 = t2*t4;
+  const Scalar t99 = t3*t4;
+  const Scalar t100 = Scalar(0.04701250578971746)*t69 + Scalar(0.04701250578971746)*t98 + t68 + t72
+      + t99;
+  const Scalar t101 = t86 - Scalar(0.04701250578971746)*t87 - Scalar(0.04701250578971746)*t88 - t96;
+  // Link 5, outward
+  const Scalar t102 = c4*t101 - s4*t100;
+  const Scalar t103 = t87 + t90 - Scalar(0.04701250578971746)*t86 - t97;
+  const Scalar t104 = c4*t100 + s4*t101;
+  const Scalar t105 = c5*t102 - s5*t103;
+  // Link 5, inward
+  const Scalar t106 = c6*t14 - Scalar(16.054)*t78 - Scalar(31.0896)*t104 - Scalar(6.054)*t75
+      - s6*t16;
+  const Scalar t107 = Scalar(16.054)*t74 + c6*t16 + s6*t14 - Scalar(31.0896)*t105
+      - Scalar(6.054)*t76;
+  // Link 4, inward
+  const Scalar t108 = Scalar(40)*t6*t7 + c5*t106 - Scalar(10)*s5*t81 - Scalar(7.5)*t73;
+  const Scalar t109 = Scalar(0.03076923076923077)*t107 + t5*t7;
+  const Scalar t110 = Scalar(0.1)*s5*t106 + Scalar(4)*t69 + c5*t81 - Scalar(0.75)*t5*t6;
+  // Link 3, inward
+  const Scalar t111 = Scalar(0.008443093549476529)*c4*t108 + t88 - Scalar(0.26249240121580547)*t85
+      - Scalar(0.27440054035798717)*s4*t109 - Scalar(2.379516843971631)*t69
+      - Scalar(2.379516843971631)*t98 - Scalar(68.62543175869638)*t68
+      - Scalar(75.70290241894631)*t99 - Scalar(81.2386638804458)*t72 - t87;
+  const Scalar t112 = t86 - Scalar(0.012340425531914894)*t85 - Scalar(0.08443093549476528)*t110
+      - Scalar(2.3127585697399526)*t72 - Scalar(2.379516843971631)*t68
+      - Scalar(2.379516843971631)*t99 - Scalar(7.077470660249916)*t98;
+  const Scalar t113 = Scalar(0.008443093549476529)*s4*t108 + Scalar(0.27440054035798717)*c4*t109
+      + Scalar(2.3127585697399526)*t97 + Scalar(2.379516843971631)*t88
+      + Scalar(81.2386638804458)*t96 + t69 - Scalar(0.012340425531914894)*t83
+      - Scalar(0.26249240121580547)*t84 - Scalar(2.379516843971631)*t90
+      - Scalar(68.62543175869638)*t86 - t98;
+  const Scalar t114 = Scalar(0.11349753694581281)*t85 + Scalar(35.12630541871921)*t68
+      + Scalar(35.12630541871921)*t99 + t69 + t98;
+  const Scalar t115 = c3*t89 + s3*t91;
+  // Link 2, inward
+  const Scalar t116 = Scalar(28.230341628672747)*t115 + c3*t112 - Scalar(1.4984802431610942)*t63
+      - Scalar(145.7259674729821)*qd[1]*t67 - Scalar(2.3127585697399526)*t114
+      - Scalar(368.98725135089495)*t0*t66 - s3*t111;
+  const Scalar t117 = Scalar(338.1165995440729)*t63 + c3*t111 + s3*t112
+      - Scalar(1.4984802431610942)*t64 - Scalar(1.4984802431610942)*t65
+      - Scalar(28.230341628672747)*t92 - Scalar(368.98725135089495)*t1*t66
+      - Scalar(5.013297872340425)*t93;
   // LDL^T factorisation of M
-  const Scalar t118 = Scalar(1)/t26;
-  const Scalar t119 = Scalar(0.052359226979916636)*t21 + Scalar(29.06788528904046)*s2 + c2
-      - Scalar(0.02703717738200497)*t20;
+  const Scalar t118 = Scalar(1)/t43;
+  const Scalar t119 = Scalar(0.052359226979916636)*t38 + Scalar(29.06788528904046)*s2 + c2
+      - Scalar(0.02703717738200497)*t37;
   const Scalar t120 = t118*t119;
-  const Scalar t121 = t118*t20;
-  const Scalar t122 = t118*t15;
-  const Scalar t123 = t10*t118;
-  const Scalar t124 = t11*t118;
-  const Scalar t125 = t120*t26;
-  const Scalar t126 = Scalar(0.0003053291738489337)*t40 + Scalar(0.0880570429714654)*t39 + Scalar(1)
+  const Scalar t121 = t118*t37;
+  const Scalar t122 = t118*t32;
+  const Scalar t123 = t118*t27;
+  const Scalar t124 = t118*t28;
+  const Scalar t125 = t120*t43;
+  const Scalar t126 = Scalar(0.0003053291738489337)*t57 + Scalar(0.0880570429714654)*t56 + Scalar(1)
       - Scalar(3.517454108743546e-05)*t120*t125;
   const Scalar t127 = Scalar(1)/t126;
-  const Scalar t128 = Scalar(1.0800048180357244e-05)*t121*t125 + t39;
+  const Scalar t128 = Scalar(1.0800048180357244e-05)*t121*t125 + t56;
   const Scalar t129 = t127*t128;
-  const Scalar t130 = c5*t33;
-  const Scalar t131 = Scalar(0.006031889313081666)*t122*t125 + t130 - Scalar(6.054)*s5*t30;
+  const Scalar t130 = c5*t50;
+  const Scalar t131 = Scalar(0.006031889313081666)*t122*t125 + t130 - Scalar(6.054)*s5*t47;
   const Scalar t132 = t127*t131;
-  const Scalar t133 = Scalar(0.006031889313081666)*t123*t125 + t32;
+  const Scalar t133 = Scalar(0.006031889313081666)*t123*t125 + t49;
   const Scalar t134 = t127*t133;
-  const Scalar t135 = Scalar(0.006031889313081666)*t124*t125 + t33;
+  const Scalar t135 = Scalar(0.006031889313081666)*t124*t125 + t50;
   const Scalar t136 = t127*t135;
-  const Scalar t137 = t121*t26;
+  const Scalar t137 = t121*t43;
   const Scalar t138 = t126*t129;
-  const Scalar t139 = Scalar(0.0006864178900565322)*c4*t43 + Scalar(0.0013292922408559588)*s4*t44
-      + Scalar(0.0013292922408559588)*t36 + Scalar(1) - Scalar(0.033758283958942016)*t129*t138
-      - Scalar(1.1194464096526355e-07)*t121*t137 - Scalar(6.249335916946727e-05)*t34;
+  const Scalar t139 = Scalar(0.0006864178900565322)*c4*t60 + Scalar(0.0013292922408559588)*s4*t61
+      + Scalar(0.0013292922408559588)*t53 + Scalar(1) - Scalar(0.033758283958942016)*t129*t138
+      - Scalar(1.1194464096526355e-07)*t121*t137 - Scalar(6.249335916946727e-05)*t51;
   const Scalar t140 = Scalar(1)/t139;
   const Scalar t141 = t130 - Scalar(0.0001630852613064091)*t122*t137
-      - Scalar(0.0880570429714654)*t132*t138 - Scalar(31.0896)*s5*t41;
+      - Scalar(0.0880570429714654)*t132*t138 - Scalar(31.0896)*s5*t58;
   const Scalar t142 = t140*t141;
-  const Scalar t143 = t43 - Scalar(0.0001630852613064091)*t123*t137
+  const Scalar t143 = t60 - Scalar(0.0001630852613064091)*t123*t137
       - Scalar(0.0880570429714654)*t134*t138;
   const Scalar t144 = t140*t143;
-  const Scalar t145 = t33 - Scalar(0.0001630852613064091)*t124*t137
+  const Scalar t145 = t50 - Scalar(0.0001630852613064091)*t124*t137
       - Scalar(0.0880570429714654)*t136*t138;
   const Scalar t146 = t140*t145;
-  const Scalar t147 = t122*t26;
+  const Scalar t147 = t122*t43;
   const Scalar t148 = t126*t132;
   const Scalar t149 = t139*t142;
   const Scalar t150 = Scalar(0.00020791033745212539)*(c5*c5) + Scalar(0.0012586891829351671)*(s5*s5)
@@ -2892,7 +2922,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t154 = c5 - Scalar(1.015854374650611e-05)*t124*t147
       - Scalar(4.2756813881682584e-05)*t146*t149 - Scalar(9.820942496813522e-06)*t136*t148;
   const Scalar t155 = t151*t154;
-  const Scalar t156 = t123*t26;
+  const Scalar t156 = t123*t43;
   const Scalar t157 = t126*t134;
   const Scalar t158 = t139*t144;
   const Scalar t159 = t150*t153;
@@ -2905,26 +2935,26 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t163 = t161*t162;
   const Scalar t164 = Scalar(1) - Scalar(1.279480317036901e-15)*(t163*t163)*t160
       - Scalar(2.02384637348119e-09)*(t136*t136)*t126
-      - Scalar(2.0934174014242565e-09)*(t124*t124)*t26
+      - Scalar(2.0934174014242565e-09)*(t124*t124)*t43
       - Scalar(4.284503066770416e-08)*(t155*t155)*t150
       - Scalar(8.81109147560225e-09)*(t146*t146)*t139;
   const Scalar t165 = Scalar(1)/t164;
   // Solve L D L^T qdd = tau - h
   const Scalar t166 = c2*t116 - s2*t117;
   const Scalar t167 = tau_f[0] - Scalar(0.0047376)*t166;
-  const Scalar t168 = Scalar(0.006862194963196262)*t112 + Scalar(0.034402227408577)*t50
-      + Scalar(53.9327994920029)*c2 + t46*t52 - Scalar(0.01028286357706917)*t64
-      - Scalar(0.034402227408577)*t49 - Scalar(0.5574755500971892)*t113
-      - Scalar(1.4834542895742435)*s2 - t48;
-  const Scalar t169 = Scalar(0.006031889313081666)*t120*t167 + tau_f[1] - Scalar(0.6903913435)*t168;
-  const Scalar t170 = tau_f[2] - Scalar(0.0001630852613064091)*t121*t167 - Scalar(0.0047376)*t112
+  const Scalar t168 = Scalar(0.19946949602122016)*t113 + Scalar(1567.71242895036)*c2
+      + Scalar(29.06788528904046)*t1*t67 + t65 - Scalar(0.2989010989010989)*t71
+      - Scalar(16.204635341669825)*t92 - Scalar(29.06788528904046)*t63
+      - Scalar(43.120879120879124)*s2 - t64;
+  const Scalar t169 = Scalar(0.006031889313081666)*t120*t167 + tau_f[1] - Scalar(0.023751)*t168;
+  const Scalar t170 = tau_f[2] - Scalar(0.0001630852613064091)*t121*t167 - Scalar(0.0047376)*t113
       - Scalar(0.0880570429714654)*t129*t169;
-  const Scalar t171 = Scalar(0.0004)*t105 + tau_f[3] - Scalar(1.015854374650611e-05)*t122*t167
+  const Scalar t171 = Scalar(0.0004)*t110 + tau_f[3] - Scalar(1.015854374650611e-05)*t122*t167
       - Scalar(4.2756813881682584e-05)*t142*t170 - Scalar(9.820942496813522e-06)*t132*t169;
   const Scalar t172 = Scalar(3.390711171168356e-08)*t153*t171 + tau_f[4]
       - Scalar(0.00015766541084384427)*t134*t169 - Scalar(0.0001630852613064091)*t123*t167
-      - Scalar(0.0006864178900565322)*t144*t170 - Scalar(4e-05)*t100;
-  const Scalar t173 = Scalar(3.807102071347994e-08)*t163*t172 + Scalar(4e-05)*t97 + tau_f[5]
+      - Scalar(0.0006864178900565322)*t144*t170 - Scalar(4e-05)*t107;
+  const Scalar t173 = Scalar(3.807102071347994e-08)*t163*t172 + Scalar(4e-05)*t80 + tau_f[5]
       - Scalar(0.00020791033745212539)*t155*t171 - Scalar(1.015854374650611e-05)*t124*t167
       - Scalar(4.2756813881682584e-05)*t146*t170 - Scalar(9.820942496813522e-06)*t136*t169;
   const Scalar t174 = t165*t173;

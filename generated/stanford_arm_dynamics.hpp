@@ -6,14 +6,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      153 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      154 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           113 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               25 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  139 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       1068 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        896 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  141 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       1061 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        895 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:     231 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      407 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      409 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -91,7 +91,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 153 mul, 105 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 154 mul, 105 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -114,94 +114,92 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   // Link 3, outward
   const Scalar t8 = t2 + t4;
   const Scalar t9 = Scalar(2)*qd[2]*t0 + t8*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
-  const Scalar t10 = t0*t1;
-  const Scalar t11 = qdd[1] - t10;
-  const Scalar t12 = Scalar(63.701298701298704)*s2 + t5 - Scalar(12.987012987012987)*qd[1]*qd[2]
-      - Scalar(6.4935064935064934)*t11*x.q[2];
-  const Scalar t13 = c2 - Scalar(0.015698267074413862)*t3;
-  const Scalar t14 = (qd[1]*qd[1]);
-  const Scalar t15 = (t0*t0);
-  const Scalar t16 = t14 + t15;
-  const Scalar t17 = t16*x.q[2] - Scalar(9.81)*t13 - qdd[2];
+  const Scalar t10 = t0*x.q[2];
+  const Scalar t11 = Scalar(0.154)*t5 + Scalar(9.81)*s2 + t1*t10 - Scalar(2)*qd[1]*qd[2]
+      - qdd[1]*x.q[2];
+  const Scalar t12 = c2 - Scalar(0.015698267074413862)*t3;
+  const Scalar t13 = (qd[1]*qd[1]);
+  const Scalar t14 = t0*t10 + t13*x.q[2] - Scalar(9.81)*t12 - qdd[2];
   // Link 4, outward
-  const Scalar t18 = c4*qd[1] + s4*t0;
-  const Scalar t19 = c4*t0 - qd[1]*s4;
-  const Scalar t20 = qd[3] + t1;
-  const Scalar t21 = c4*qdd[1] + qd[3]*t19 + s4*t4;
-  const Scalar t22 = c4*t4 - qd[3]*t18 - qdd[1]*s4;
-  const Scalar t23 = qdd[3] + t7;
-  const Scalar t24 = Scalar(0.154)*s4*t12 + c4*t9;
+  const Scalar t15 = c4*qd[1] + s4*t0;
+  const Scalar t16 = c4*t0 - qd[1]*s4;
+  const Scalar t17 = qd[3] + t1;
+  const Scalar t18 = c4*qdd[1] + qd[3]*t16 + s4*t4;
+  const Scalar t19 = c4*t4 - qd[3]*t15 - qdd[1]*s4;
+  const Scalar t20 = qdd[3] + t7;
+  const Scalar t21 = c4*t9 + s4*t11;
   // Link 5, outward
-  const Scalar t25 = c5*t18 + s5*t20;
-  const Scalar t26 = c5*t20 - s5*t18;
-  const Scalar t27 = qd[4] - t19;
-  const Scalar t28 = c5*t21 + qd[4]*t26 + s5*t23;
-  const Scalar t29 = c5*t23 - qd[4]*t25 - s5*t21;
-  const Scalar t30 = qdd[4] - t22;
-  const Scalar t31 = t25*t26;
-  const Scalar t32 = t31 - t30;
-  const Scalar t33 = (t27*t27);
-  const Scalar t34 = (t25*t25) + t33;
-  const Scalar t35 = c4*t12 - Scalar(6.4935064935064934)*s4*t9;
-  const Scalar t36 = c5*t24 - s5*t17;
+  const Scalar t22 = c5*t15 + s5*t17;
+  const Scalar t23 = c5*t17 - s5*t15;
+  const Scalar t24 = qd[4] - t16;
+  const Scalar t25 = c5*t18 + qd[4]*t23 + s5*t20;
+  const Scalar t26 = c5*t20 - qd[4]*t22 - s5*t18;
+  const Scalar t27 = qdd[4] - t19;
+  const Scalar t28 = t22*t23;
+  const Scalar t29 = t28 - t27;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = c4*t11 - s4*t9;
+  const Scalar t33 = c5*t21 - s5*t14;
   // Link 6, outward
-  const Scalar t37 = qd[5] + t26;
-  const Scalar t38 = c6*t27 + s6*t25;
-  const Scalar t39 = t37*t38;
-  const Scalar t40 = c6*t25 - s6*t27;
-  const Scalar t41 = t37*t40;
-  const Scalar t42 = qdd[5] + t29;
+  const Scalar t34 = qd[5] + t23;
+  const Scalar t35 = c6*t24 + s6*t22;
+  const Scalar t36 = t34*t35;
+  const Scalar t37 = c6*t22 - s6*t24;
+  const Scalar t38 = t34*t37;
+  const Scalar t39 = qdd[5] + t26;
   // Link 5, inward
-  const Scalar t43 = t26*t27;
-  const Scalar t44 = Scalar(0.35658)*(t26*t26) + Scalar(110.50732)*t35 + c6*t39
-      - Scalar(0.35658)*t33 - Scalar(349.618452)*t28 - Scalar(350.9517853333333)*t43 - s6*t41;
-  const Scalar t45 = t25*t27;
-  const Scalar t46 = Scalar(2.8044197655505076)*t42 + t31 - Scalar(3.7392263540673434)*t45 - t30;
-  const Scalar t47 = Scalar(350.9517853333333)*t30 + c6*t41 + s6*t39 - Scalar(0.35658)*t29
-      - Scalar(0.35658)*t45 - Scalar(349.618452)*t31 - Scalar(717.58)*t36;
+  const Scalar t40 = t23*t24;
+  const Scalar t41 = Scalar(0.35658)*(t23*t23) + Scalar(717.58)*t32 + c6*t36 - Scalar(0.35658)*t30
+      - Scalar(349.618452)*t25 - Scalar(350.9517853333333)*t40 - s6*t38;
+  const Scalar t42 = t22*t24;
+  const Scalar t43 = Scalar(2.8044197655505076)*t39 + t28 - Scalar(3.7392263540673434)*t42 - t27;
+  const Scalar t44 = Scalar(350.9517853333333)*t27 + c6*t38 + s6*t36 - Scalar(0.35658)*t26
+      - Scalar(0.35658)*t42 - Scalar(349.618452)*t28 - Scalar(717.58)*t33;
   // Link 4, inward
-  const Scalar t48 = t18*t19;
-  const Scalar t49 = Scalar(9.499338099020386)*c5*t32 + Scalar(9.499338099020386)*s5*t34 + t48
-      - t23;
-  const Scalar t50 = (t20*t20);
-  const Scalar t51 = (t18*t18) + Scalar(9.499338099020386)*t28 + Scalar(9.499338099020386)*t43
-      + t50;
-  const Scalar t52 = t19*t20;
-  const Scalar t53 = Scalar(0.019937600644122384)*s5*t46 + Scalar(0.055913401324029346)*c5*t44
-      + Scalar(4.2236983360171765)*t17 + t50 - (t19*t19) - Scalar(1.2240417934037098)*t21
-      - Scalar(1.2240417934037098)*t52;
-  const Scalar t54 = Scalar(0.055913401324029346)*t47 + t48 - t23;
-  const Scalar t55 = Scalar(0.019937600644122384)*c5*t46 + Scalar(1.2240417934037098)*t23 + t18*t20
-      + t22 - Scalar(0.055913401324029346)*s5*t44 - Scalar(1.2240417934037098)*t48
-      - Scalar(4.2236983360171765)*t24;
+  const Scalar t45 = t15*t16;
+  const Scalar t46 = Scalar(9.499338099020386)*c5*t29 + Scalar(9.499338099020386)*s5*t31 + t45
+      - t20;
+  const Scalar t47 = (t17*t17);
+  const Scalar t48 = (t15*t15) + Scalar(9.499338099020386)*t25 + Scalar(9.499338099020386)*t40
+      + t47;
+  const Scalar t49 = t16*t17;
+  const Scalar t50 = Scalar(0.019937600644122384)*s5*t43 + Scalar(0.055913401324029346)*c5*t41
+      + Scalar(4.2236983360171765)*t14 + t47 - (t16*t16) - Scalar(1.2240417934037098)*t18
+      - Scalar(1.2240417934037098)*t49;
+  const Scalar t51 = Scalar(0.055913401324029346)*t44 + t45 - t20;
+  const Scalar t52 = Scalar(0.019937600644122384)*c5*t43 + Scalar(1.2240417934037098)*t20 + t15*t17
+      + t19 - Scalar(0.055913401324029346)*s5*t41 - Scalar(1.2240417934037098)*t45
+      - Scalar(4.2236983360171765)*t21;
   // Link 3, inward
-  const Scalar t56 = Scalar(125.2905745300503)*t10 + c4*t51 - Scalar(125.2905745300503)*qdd[1]
-      - Scalar(43.96699320448327)*t12 - s4*t49;
-  const Scalar t57 = Scalar(285.49995587326805)*t17 + Scalar(9.499338099020386)*c5*t34
-      - Scalar(125.2905745300503)*t14 - Scalar(125.2905745300503)*t15
-      - Scalar(9.499338099020386)*s5*t32 - t21 - t52;
-  const Scalar t58 = Scalar(0.007981446359799037)*c4*t49 + Scalar(0.007981446359799037)*s4*t51
+  const Scalar t53 = t0*t1;
+  const Scalar t54 = Scalar(125.2905745300503)*t53 + c4*t48 - Scalar(125.2905745300503)*qdd[1]
+      - Scalar(285.49995587326805)*t11 - s4*t46;
+  const Scalar t55 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*c5*t31
+      - Scalar(125.2905745300503)*(t0*t0) - Scalar(125.2905745300503)*t13
+      - Scalar(9.499338099020386)*s5*t29 - t18 - t49;
+  const Scalar t56 = Scalar(0.007981446359799037)*c4*t46 + Scalar(0.007981446359799037)*s4*t48
       + Scalar(2.278702583527481)*t9 - t2 - t4;
-  const Scalar t59 = Scalar(797.8102452920916)*t10 + c4*t53 - Scalar(798.9285133185722)*qdd[1]
-      - Scalar(81.49519703882626)*t12 - s4*t54;
+  const Scalar t57 = Scalar(797.8102452920916)*t53 + c4*t50 - Scalar(529.1895911612095)*t11
+      - Scalar(798.9285133185722)*qdd[1] - s4*t51;
   // Link 2, inward
-  const Scalar t60 = c2*t56 - s2*t57;
-  const Scalar t61 = t6 - Scalar(0.536544)*t55 - Scalar(0.6)*t7;
-  const Scalar t62 = Scalar(529.1895911612095)*t9 + c4*t54 + s4*t53
-      - Scalar(529.1895911612095)*t58*x.q[2] - Scalar(800.4195373538796)*t4
+  const Scalar t58 = c2*t54 - s2*t55;
+  const Scalar t59 = t6 - Scalar(0.536544)*t52 - Scalar(0.6)*t7;
+  const Scalar t60 = Scalar(529.1895911612095)*t9 + c4*t51 + s4*t50
+      - Scalar(529.1895911612095)*t56*x.q[2] - Scalar(800.4195373538796)*t4
       - Scalar(801.1650493715333)*t2;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t60 - Scalar(0.00536544)*s2*t62
-      - Scalar(0.01)*c2*t61;
-  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t56*x.q[2] - Scalar(0.00536544)*t59
-      - Scalar(0.008)*t10;
-  tau[2] = -Scalar(0.022662)*t57;
-  tau[3] = Scalar(0.00536544)*t55;
-  tau[4] = Scalar(0.0003)*t47;
-  tau[5] = Scalar(0.0003)*t42;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t58 - Scalar(0.00536544)*s2*t60
+      - Scalar(0.01)*c2*t59;
+  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t54*x.q[2] - Scalar(0.00536544)*t57
+      - Scalar(0.008)*t53;
+  tau[2] = -Scalar(0.022662)*t55;
+  tau[3] = Scalar(0.00536544)*t52;
+  tau[4] = Scalar(0.0003)*t44;
+  tau[5] = Scalar(0.0003)*t39;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 153 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt.
+// 154 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   using std::cos;
@@ -383,7 +381,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 139 mul, 88 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 141 mul, 88 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -397,90 +395,93 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
-  const Scalar t2 = qd[1]*t1;
-  const Scalar t3 = t2;
-  const Scalar t4 = qd[1]*t0;
-  const Scalar t5 = t4;
-  // Link 3, outward
-  const Scalar t6 = t2 + t3;
-  const Scalar t7 = Scalar(2)*qd[2]*t0 + t6*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
-  const Scalar t8 = t0*t1;
-  const Scalar t9 = t8*x.q[2] - Scalar(2)*qd[1]*qd[2];
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t11 = (t0*t0);
-  const Scalar t12 = t10 + t11;
-  const Scalar t13 = t12*x.q[2];
   // Link 4, outward
-  const Scalar t14 = c4*qd[1] + s4*t0;
-  const Scalar t15 = c4*t0 - qd[1]*s4;
-  const Scalar t16 = qd[3] + t1;
-  const Scalar t17 = qd[3]*t15 + s4*t3;
-  const Scalar t18 = c4*t3 - qd[3]*t14;
-  const Scalar t19 = c4*t7 + s4*t9;
+  const Scalar t2 = c4*qd[1] + s4*t0;
+  const Scalar t3 = c4*t0 - qd[1]*s4;
+  const Scalar t4 = qd[3] + t1;
   // Link 5, outward
-  const Scalar t20 = c5*t14 + s5*t16;
-  const Scalar t21 = c5*t16 - s5*t14;
-  const Scalar t22 = qd[4] - t15;
-  const Scalar t23 = c5*t17 + qd[4]*t21 - s5*t5;
-  const Scalar t24 = c5*t5 + qd[4]*t20 + s5*t17;
-  const Scalar t25 = t20*t21;
-  const Scalar t26 = t18 + t25;
-  const Scalar t27 = (t22*t22);
-  const Scalar t28 = (t20*t20) + t27;
-  const Scalar t29 = c4*t9 - s4*t7;
-  const Scalar t30 = c5*t19 - s5*t13;
+  const Scalar t5 = c5*t2 + s5*t4;
+  const Scalar t6 = c5*t4 - s5*t2;
+  const Scalar t7 = qd[4] - t3;
+  const Scalar t8 = (t7*t7);
+  const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
-  const Scalar t31 = qd[5] + t21;
-  const Scalar t32 = c6*t22 + s6*t20;
-  const Scalar t33 = t31*t32;
-  const Scalar t34 = c6*t20 - s6*t22;
-  const Scalar t35 = t31*t34;
+  const Scalar t10 = qd[5] + t6;
+  const Scalar t11 = c6*t7 + s6*t5;
+  const Scalar t12 = t10*t11;
+  const Scalar t13 = c6*t5 - s6*t7;
+  const Scalar t14 = t10*t13;
+  // Link 2, outward
+  const Scalar t15 = qd[1]*t1;
+  const Scalar t16 = t15;
+  const Scalar t17 = qd[1]*t0;
+  const Scalar t18 = t17;
+  // Link 3, outward
+  const Scalar t19 = t15 + t16;
+  const Scalar t20 = Scalar(2)*qd[2]*t0 + t19*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t21 = t0*x.q[2];
+  const Scalar t22 = t1*t21 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t23 = (qd[1]*qd[1]);
+  const Scalar t24 = t0*t21 + t23*x.q[2];
+  // Link 4, outward
+  const Scalar t25 = qd[3]*t3 + s4*t16;
+  const Scalar t26 = c4*t16 - qd[3]*t2;
+  const Scalar t27 = c4*t20 + s4*t22;
+  // Link 5, outward
+  const Scalar t28 = c5*t25 + qd[4]*t6 - s5*t18;
+  const Scalar t29 = c5*t18 + qd[4]*t5 + s5*t25;
+  const Scalar t30 = t5*t6;
+  const Scalar t31 = t26 + t30;
+  const Scalar t32 = c4*t22 - s4*t20;
+  const Scalar t33 = c5*t27 - s5*t24;
   // Link 5, inward
-  const Scalar t36 = t21*t22;
-  const Scalar t37 = Scalar(0.35658)*(t21*t21) + Scalar(717.58)*t29 + c6*t33 - Scalar(0.35658)*t27
-      - Scalar(349.618452)*t23 - Scalar(350.9517853333333)*t36 - s6*t35;
-  const Scalar t38 = t20*t22;
-  const Scalar t39 = t18 + t25 - Scalar(2.8044197655505076)*t24 - Scalar(3.7392263540673434)*t38;
-  const Scalar t40 = Scalar(0.35658)*t24 + c6*t35 + s6*t33 - Scalar(0.35658)*t38
-      - Scalar(349.618452)*t25 - Scalar(350.9517853333333)*t18 - Scalar(717.58)*t30;
+  const Scalar t34 = t6*t7;
+  const Scalar t35 = Scalar(0.35658)*(t6*t6) + Scalar(717.58)*t32 + c6*t12 - Scalar(0.35658)*t8
+      - Scalar(349.618452)*t28 - Scalar(350.9517853333333)*t34 - s6*t14;
+  const Scalar t36 = t5*t7;
+  const Scalar t37 = t26 + t30 - Scalar(2.8044197655505076)*t29 - Scalar(3.7392263540673434)*t36;
+  const Scalar t38 = Scalar(0.35658)*t29 + c6*t14 + s6*t12 - Scalar(0.35658)*t36
+      - Scalar(349.618452)*t30 - Scalar(350.9517853333333)*t26 - Scalar(717.58)*t33;
   // Link 4, inward
-  const Scalar t41 = t14*t15;
-  const Scalar t42 = Scalar(9.499338099020386)*c5*t26 + Scalar(9.499338099020386)*s5*t28 + t41 + t5;
-  const Scalar t43 = (t16*t16);
-  const Scalar t44 = (t14*t14) + Scalar(9.499338099020386)*t23 + Scalar(9.499338099020386)*t36
-      + t43;
-  const Scalar t45 = t15*t16;
-  const Scalar t46 = Scalar(0.019937600644122384)*s5*t39 + Scalar(0.055913401324029346)*c5*t37
-      + Scalar(4.2236983360171765)*t13 + t43 - (t15*t15) - Scalar(1.2240417934037098)*t17
-      - Scalar(1.2240417934037098)*t45;
-  const Scalar t47 = Scalar(0.055913401324029346)*t40 + t41 + t5;
-  const Scalar t48 = Scalar(0.016288333251009042)*c5*t39 + Scalar(0.8169655688138608)*t14*t16
-      + Scalar(0.8169655688138608)*t18 - Scalar(0.04567932371700331)*s5*t37
-      - Scalar(3.4506161135824303)*t19 - t41 - t5;
+  const Scalar t39 = t2*t3;
+  const Scalar t40 = Scalar(9.499338099020386)*c5*t31 + Scalar(9.499338099020386)*s5*t9 + t18 + t39;
+  const Scalar t41 = (t4*t4);
+  const Scalar t42 = (t2*t2) + Scalar(9.499338099020386)*t28 + Scalar(9.499338099020386)*t34 + t41;
+  const Scalar t43 = t3*t4;
+  const Scalar t44 = Scalar(0.019937600644122384)*s5*t37 + Scalar(0.055913401324029346)*c5*t35
+      + Scalar(4.2236983360171765)*t24 + t41 - (t3*t3) - Scalar(1.2240417934037098)*t25
+      - Scalar(1.2240417934037098)*t43;
+  const Scalar t45 = Scalar(0.055913401324029346)*t38 + t18 + t39;
+  const Scalar t46 = Scalar(0.019937600644122384)*c5*t37 + t2*t4 + t26
+      - Scalar(0.055913401324029346)*s5*t35 - Scalar(1.2240417934037098)*t18
+      - Scalar(1.2240417934037098)*t39 - Scalar(4.2236983360171765)*t27;
   // Link 3, inward
-  const Scalar t49 = Scalar(125.2905745300503)*t8 + c4*t44 - Scalar(285.49995587326805)*t9 - s4*t42;
-  const Scalar t50 = Scalar(285.49995587326805)*t13 + Scalar(9.499338099020386)*c5*t28
-      - Scalar(125.2905745300503)*t10 - Scalar(125.2905745300503)*t11
-      - Scalar(9.499338099020386)*s5*t26 - t17 - t45;
-  const Scalar t51 = Scalar(0.007981446359799037)*c4*t42 + Scalar(0.007981446359799037)*s4*t44
-      + Scalar(2.278702583527481)*t7 - t2 - t3;
-  const Scalar t52 = Scalar(797.8102452920916)*t8 + c4*t46 - Scalar(529.1895911612095)*t9 - s4*t47;
+  const Scalar t47 = t0*t1;
+  const Scalar t48 = Scalar(125.2905745300503)*t47 + c4*t42 - Scalar(285.49995587326805)*t22
+      - s4*t40;
+  const Scalar t49 = Scalar(285.49995587326805)*t24 + Scalar(9.499338099020386)*c5*t9
+      - Scalar(125.2905745300503)*(t0*t0) - Scalar(125.2905745300503)*t23
+      - Scalar(9.499338099020386)*s5*t31 - t25 - t43;
+  const Scalar t50 = Scalar(0.007981446359799037)*c4*t40 + Scalar(0.007981446359799037)*s4*t42
+      + Scalar(2.278702583527481)*t20 - t15 - t16;
+  const Scalar t51 = Scalar(797.8102452920916)*t47 + c4*t44 - Scalar(529.1895911612095)*t22
+      - s4*t45;
   // Link 2, inward
-  const Scalar t53 = c2*t49 - s2*t50;
-  const Scalar t54 = Scalar(0.6)*t5 + t4 - Scalar(0.65675228)*t48;
-  const Scalar t55 = Scalar(529.1895911612095)*t7 + c4*t47 + s4*t46
-      - Scalar(529.1895911612095)*t51*x.q[2] - Scalar(800.4195373538796)*t3
-      - Scalar(801.1650493715333)*t2;
-  v[0] = -Scalar(0.003489948)*t53 - Scalar(0.00536544)*s2*t55 - Scalar(0.01)*c2*t54;
-  v[1] = Scalar(0.022662)*t49*x.q[2] - Scalar(0.00536544)*t52 - Scalar(0.008)*t8;
-  v[2] = -Scalar(0.022662)*t50;
-  v[3] = Scalar(0.0065675228)*t48;
-  v[4] = Scalar(0.0003)*t40;
-  v[5] = -Scalar(0.0003)*t24;
+  const Scalar t52 = c2*t48 - s2*t49;
+  const Scalar t53 = Scalar(0.6)*t18 + t17 - Scalar(0.536544)*t46;
+  const Scalar t54 = Scalar(529.1895911612095)*t20 + c4*t45 + s4*t44
+      - Scalar(529.1895911612095)*t50*x.q[2] - Scalar(800.4195373538796)*t16
+      - Scalar(801.1650493715333)*t15;
+  v[0] = -Scalar(0.003489948)*t52 - Scalar(0.00536544)*s2*t54 - Scalar(0.01)*c2*t53;
+  v[1] = Scalar(0.022662)*t48*x.q[2] - Scalar(0.00536544)*t51 - Scalar(0.008)*t47;
+  v[2] = -Scalar(0.022662)*t49;
+  v[3] = Scalar(0.00536544)*t46;
+  v[4] = Scalar(0.0003)*t38;
+  v[5] = -Scalar(0.0003)*t29;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 139 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt.
+// 141 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   using std::cos;
@@ -499,7 +500,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1068 mul, 678 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1061 mul, 678 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -510,180 +511,186 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 2, outward
-  const Scalar t0 = c2*s2;
+  // Link 4, outward
+  const Scalar t0 = s2*s4;
   const Scalar t1 = t0;
+  const Scalar t2 = c4*s2;
+  const Scalar t3 = t2;
+  // Link 5, outward
+  const Scalar t4 = c2*s5;
+  const Scalar t5 = c5*t1;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = c2*c5;
+  const Scalar t8 = s5*t1;
+  const Scalar t9 = t7 - t8;
+  // Link 6, outward
+  const Scalar t10 = c6*t6;
+  const Scalar t11 = s6*t3;
+  const Scalar t12 = t10 + t11;
+  const Scalar t13 = s6*t6;
+  const Scalar t14 = c6*t3;
+  const Scalar t15 = t14 - t13;
   // Link 3, outward
-  const Scalar t2 = t0*x.q[2];
-  const Scalar t3 = (s2*s2);
-  const Scalar t4 = t3*x.q[2];
-  const Scalar t5 = t4;
-  const Scalar t6 = t0 - Scalar(2.278702583527481)*t2;
-  const Scalar t7 = t3 - Scalar(2.278702583527481)*t5;
-  const Scalar t8 = t0 - Scalar(0.6633025763757451)*t2;
-  // Link 4, outward
-  const Scalar t9 = s2*s4;
-  const Scalar t10 = t9;
-  const Scalar t11 = c4*s2;
-  const Scalar t12 = t11;
-  const Scalar t13 = s4*t2;
-  const Scalar t14 = c4 - Scalar(6.4935064935064934)*t13;
-  const Scalar t15 = c4*t2;
-  const Scalar t16 = Scalar(0.154)*s4 + t15;
-  const Scalar t17 = t10*t12;
+  const Scalar t16 = Scalar(0.4388462132921175) - x.q[2];
+  // Link 5, outward
+  const Scalar t17 = c4*c5;
   const Scalar t18 = t17;
-  const Scalar t19 = (c2*c2);
-  const Scalar t20 = (t10*t10);
-  const Scalar t21 = t19 + t20;
-  const Scalar t22 = c2*t12;
-  const Scalar t23 = t22;
-  const Scalar t24 = (t12*t12);
-  const Scalar t25 = Scalar(4.2236983360171765)*t5 + t19 - Scalar(1.2240417934037098)*t22 - t24;
-  const Scalar t26 = c2*t10;
-  const Scalar t27 = Scalar(0.6504495437466452)*t14 + t26 - Scalar(1.2240417934037098)*t17;
-  // Link 5, outward
-  const Scalar t28 = c2*s5;
-  const Scalar t29 = c5*t10;
-  const Scalar t30 = t28 + t29;
-  const Scalar t31 = c2*c5;
-  const Scalar t32 = s5*t10;
-  const Scalar t33 = t31 - t32;
-  const Scalar t34 = s5*t5;
-  const Scalar t35 = Scalar(6.4935064935064934)*t34 + c5*t14;
-  const Scalar t36 = t30*t33;
-  const Scalar t37 = t36;
-  const Scalar t38 = (t30*t30);
-  const Scalar t39 = t24 + t38;
-  const Scalar t40 = t12*t33;
-  const Scalar t41 = (t33*t33);
-  const Scalar t42 = t24 - Scalar(2012.3955353637332)*t16 - Scalar(984.2161235440387)*t40 - t41;
-  const Scalar t43 = t12*t30;
-  const Scalar t44 = Scalar(0.267435)*t36 + t43;
-  const Scalar t45 = Scalar(309.90891244601494)*t35 + t43 - Scalar(980.4768971899714)*t36;
+  const Scalar t19 = c4*s5;
+  const Scalar t20 = t19;
   // Link 6, outward
-  const Scalar t46 = c6*t30;
-  const Scalar t47 = s6*t12;
-  const Scalar t48 = t46 + t47;
-  const Scalar t49 = c6*t12;
-  const Scalar t50 = s6*t30;
-  const Scalar t51 = t49 - t50;
-  const Scalar t52 = t33*t51;
-  const Scalar t53 = t33*t48;
-  // Link 6, inward
-  const Scalar t54 = c6*t52 + s6*t53;
-  const Scalar t55 = c6*t53 - s6*t52;
-  // Link 5, inward
-  const Scalar t56 = Scalar(2.8044197655505076)*t54 + t42;
-  const Scalar t57 = Scalar(2.8044197655505076)*t55 + t45;
-  // Link 4, inward
-  const Scalar t58 = c5*t37;
-  const Scalar t59 = Scalar(0.10527049248864238)*t18 + s5*t39 + t58;
-  const Scalar t60 = t40 - Scalar(0.10527049248864238)*t21;
-  const Scalar t61 = s5*t44;
-  const Scalar t62 = c5*t56 - Scalar(3.7392263540673434)*t61 - Scalar(50.15648662291772)*t25;
-  const Scalar t63 = Scalar(50.15648662291772)*t18 + t57;
-  const Scalar t64 = c5*t44;
-  const Scalar t65 = Scalar(0.267435)*s5*t56 + Scalar(13.4136)*t27 + t64;
-  const Scalar t66 = c4*t59 - s4*t60;
-  // Link 3, inward
-  const Scalar t67 = Scalar(1) - Scalar(0.21605612316586043)*t66;
-  const Scalar t68 = c4*t60 + s4*t59 - Scalar(13.189400484963349)*t6;
-  const Scalar t69 = s5*t37;
-  const Scalar t70 = c5*t39 - Scalar(0.10527049248864238)*t23 - Scalar(13.189400484963349)*t7 - t69;
-  const Scalar t71 = c4*t62 + s4*t63 - Scalar(40015.358895619494)*t8;
-  // Link 2, inward
-  const Scalar t72 = t68*x.q[2];
-  const Scalar t73 = Scalar(0.03716194245473211)*t1 + t72 - Scalar(0.0004969202040190641)*t71;
-  const Scalar t74 = c2*t68 + s2*t70;
-  const Scalar t75 = t67*x.q[2];
-  const Scalar t76 = Scalar(4087.5127601099334) + s4*t62 - Scalar(9314.22588666405)*t75 - c4*t63;
-  const Scalar t77 = Scalar(0.267435)*s2*t76 + Scalar(82.88049)*t74 + c2*t65;
+  const Scalar t21 = c6*t18;
+  const Scalar t22 = s4*s6;
+  const Scalar t23 = t21 - t22;
+  const Scalar t24 = s6*t18;
+  const Scalar t25 = c6*s4;
+  const Scalar t26 = t24 + t25;
+  const Scalar t27 = c6*s5;
+  const Scalar t28 = t27;
+  const Scalar t29 = s5*s6;
+  const Scalar t30 = t29;
+  // Link 2, outward
+  const Scalar t31 = c2*s2;
+  const Scalar t32 = t31;
   // Link 3, outward
-  const Scalar t78 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t33 = t31*x.q[2];
+  const Scalar t34 = (s2*s2);
+  const Scalar t35 = t34*x.q[2];
+  const Scalar t36 = t35;
+  const Scalar t37 = t31 - Scalar(2.278702583527481)*t33;
+  const Scalar t38 = t34 - Scalar(2.278702583527481)*t36;
+  const Scalar t39 = t31 - Scalar(0.6633025763757451)*t33;
   // Link 4, outward
-  const Scalar t79 = c4*s4;
-  const Scalar t80 = t79;
-  const Scalar t81 = (c4*c4);
-  const Scalar t82 = t81;
-  const Scalar t83 = (s4*s4);
-  const Scalar t84 = x.q[2] - Scalar(0.23675933280381256)*t83;
+  const Scalar t40 = s4*t33;
+  const Scalar t41 = c4 - Scalar(6.4935064935064934)*t40;
+  const Scalar t42 = c4*t33;
+  const Scalar t43 = Scalar(0.154)*s4 + t42;
+  const Scalar t44 = t1*t3;
+  const Scalar t45 = t44;
+  const Scalar t46 = (t1*t1);
+  const Scalar t47 = (c2*c2);
+  const Scalar t48 = t46 + t47;
+  const Scalar t49 = c2*t3;
+  const Scalar t50 = t49;
+  const Scalar t51 = (t3*t3);
+  const Scalar t52 = Scalar(4.2236983360171765)*t36 + t47 - Scalar(1.2240417934037098)*t49 - t51;
+  const Scalar t53 = c2*t1;
+  const Scalar t54 = Scalar(0.6504495437466452)*t41 + t53 - Scalar(1.2240417934037098)*t44;
   // Link 5, outward
-  const Scalar t85 = c4*c5;
-  const Scalar t86 = t85;
-  const Scalar t87 = c4*s5;
-  const Scalar t88 = t87;
-  const Scalar t89 = s5*x.q[2];
-  const Scalar t90 = t89;
-  const Scalar t91 = t86*t88;
-  const Scalar t92 = t91;
-  const Scalar t93 = (t86*t86);
-  const Scalar t94 = t83 + t93;
-  const Scalar t95 = s4*t88;
-  const Scalar t96 = (t88*t88);
-  const Scalar t97 = t83 - Scalar(984.2161235440387)*t95 - t96;
-  const Scalar t98 = s4*t86;
-  const Scalar t99 = Scalar(0.267435)*t91 + t98;
-  const Scalar t100 = t98 - Scalar(2012.3955353637332)*t90 - Scalar(980.4768971899714)*t91;
+  const Scalar t55 = s5*t36;
+  const Scalar t56 = Scalar(6.4935064935064934)*t55 + c5*t41;
+  const Scalar t57 = t6*t9;
+  const Scalar t58 = t57;
+  const Scalar t59 = (t6*t6);
+  const Scalar t60 = t51 + t59;
+  const Scalar t61 = (t9*t9);
+  const Scalar t62 = t3*t9;
+  const Scalar t63 = t51 - Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t62 - t61;
+  const Scalar t64 = t3*t6;
+  const Scalar t65 = Scalar(0.267435)*t57 + t64;
+  const Scalar t66 = Scalar(309.90891244601494)*t56 + t64 - Scalar(980.4768971899714)*t57;
   // Link 6, outward
-  const Scalar t101 = c6*t86;
-  const Scalar t102 = s4*s6;
-  const Scalar t103 = t101 - t102;
-  const Scalar t104 = c6*s4;
-  const Scalar t105 = s6*t86;
-  const Scalar t106 = t104 + t105;
-  const Scalar t107 = t106*t88;
-  const Scalar t108 = t103*t88;
+  const Scalar t67 = t15*t9;
+  const Scalar t68 = t12*t9;
   // Link 6, inward
-  const Scalar t109 = c6*t107 - s6*t108;
-  const Scalar t110 = c6*t108 + s6*t107;
+  const Scalar t69 = c6*t67 + s6*t68;
+  const Scalar t70 = c6*t68 - s6*t67;
   // Link 5, inward
-  const Scalar t111 = Scalar(2.8044197655505076)*t109 + t97;
-  const Scalar t112 = Scalar(2.8044197655505076)*t110 + t100;
+  const Scalar t71 = Scalar(2.8044197655505076)*t69 + t63;
+  const Scalar t72 = Scalar(2.8044197655505076)*t70 + t66;
   // Link 4, inward
-  const Scalar t113 = c5*t92;
-  const Scalar t114 = Scalar(0.10527049248864238)*t80 + t113 - s5*t94;
-  const Scalar t115 = t95 - Scalar(0.10527049248864238)*t82;
-  const Scalar t116 = s5*t99;
-  const Scalar t117 = Scalar(3.7392263540673434)*t116 + c5*t111 - Scalar(211.84586908968535)*t84;
-  const Scalar t118 = Scalar(0.019937600644122384)*t112 + t80;
-  const Scalar t119 = c5*t99;
-  const Scalar t120 = t119 - Scalar(0.267435)*s5*t111 - Scalar(16.418807)*t80;
-  const Scalar t121 = c4*t114 + s4*t115;
-  const Scalar t122 = c4*t115 - s4*t114;
+  const Scalar t73 = c5*t58;
+  const Scalar t74 = Scalar(0.10527049248864238)*t45 + s5*t60 + t73;
+  const Scalar t75 = t62 - Scalar(0.10527049248864238)*t48;
+  const Scalar t76 = s5*t65;
+  const Scalar t77 = c5*t71 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
+  const Scalar t78 = Scalar(50.15648662291772)*t45 + t72;
+  const Scalar t79 = c5*t65;
+  const Scalar t80 = Scalar(0.267435)*s5*t71 + Scalar(13.4136)*t54 + t79;
+  const Scalar t81 = c4*t74 - s4*t75;
   // Link 3, inward
-  const Scalar t123 = s5*t92;
-  const Scalar t124 = c5*t94 + t123 - Scalar(30.054720960264593)*t78;
-  const Scalar t125 = c4*t117 - Scalar(50.15648662291772)*s4*t118;
-  const Scalar t126 = t122*x.q[2];
-  const Scalar t127 = t126 - Scalar(0.0004969202040190641)*t125;
+  const Scalar t82 = Scalar(1) - Scalar(0.21605612316586043)*t81;
+  const Scalar t83 = c4*t75 + s4*t74 - Scalar(13.189400484963349)*t37;
+  const Scalar t84 = s5*t58;
+  const Scalar t85 = c5*t60 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
+      - t84;
+  const Scalar t86 = c4*t77 + s4*t78 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t128 = s2*t124;
-  const Scalar t129 = c2*t122 + t128;
-  const Scalar t130 = t121*x.q[2];
-  const Scalar t131 = Scalar(0.019937600644122384)*s4*t117 + c4*t118
-      - Scalar(40.122338522096975)*t130;
-  const Scalar t132 = c2*t120 - Scalar(13.4136)*s2*t131 - Scalar(82.88049)*t129;
+  const Scalar t87 = t83*x.q[2];
+  const Scalar t88 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.0004969202040190641)*t86;
+  const Scalar t89 = c2*t83 + s2*t85;
+  const Scalar t90 = t82*x.q[2];
+  const Scalar t91 = Scalar(4087.5127601099334) + s4*t77 - Scalar(9314.22588666405)*t90 - c4*t78;
+  const Scalar t92 = Scalar(0.267435)*s2*t91 + Scalar(82.88049)*t89 + c2*t80;
+  // Link 4, outward
+  const Scalar t93 = c4*s4;
+  const Scalar t94 = t93;
+  const Scalar t95 = (c4*c4);
+  const Scalar t96 = t95;
+  const Scalar t97 = (s4*s4);
+  const Scalar t98 = x.q[2] - Scalar(0.23675933280381256)*t97;
   // Link 5, outward
-  const Scalar t133 = c5*s5;
-  const Scalar t134 = t133;
-  const Scalar t135 = (s5*s5);
-  const Scalar t136 = t135;
-  const Scalar t137 = (c5*c5);
-  const Scalar t138 = t137;
+  const Scalar t99 = s5*x.q[2];
+  const Scalar t100 = t99;
+  const Scalar t101 = t18*t20;
+  const Scalar t102 = t101;
+  const Scalar t103 = (t18*t18);
+  const Scalar t104 = t103 + t97;
+  const Scalar t105 = (t20*t20);
+  const Scalar t106 = s4*t20;
+  const Scalar t107 = t97 - Scalar(984.2161235440387)*t106 - t105;
+  const Scalar t108 = s4*t18;
+  const Scalar t109 = Scalar(0.267435)*t101 + t108;
+  const Scalar t110 = t108 - Scalar(2012.3955353637332)*t100 - Scalar(980.4768971899714)*t101;
   // Link 6, outward
-  const Scalar t139 = c6*s5;
-  const Scalar t140 = t139;
-  const Scalar t141 = s5*s6;
-  const Scalar t142 = t141;
-  const Scalar t143 = c5*t142;
-  const Scalar t144 = c5*t140;
+  const Scalar t111 = t20*t26;
+  const Scalar t112 = t20*t23;
+  // Link 6, inward
+  const Scalar t113 = c6*t111 - s6*t112;
+  const Scalar t114 = c6*t112 + s6*t111;
   // Link 5, inward
-  const Scalar t145 = Scalar(0.35658)*t138 + c6*t143 - s6*t144;
-  const Scalar t146 = c6*t144 + s6*t143 - Scalar(349.618452)*t134;
-  const Scalar t147 = c5*t134;
-  const Scalar t148 = s5*t136 + t147;
-  const Scalar t149 = s5*t134;
-  const Scalar t150 = c5*t136 - t149;
+  const Scalar t115 = Scalar(2.8044197655505076)*t113 + t107;
+  const Scalar t116 = Scalar(2.8044197655505076)*t114 + t110;
+  // Link 4, inward
+  const Scalar t117 = c5*t102;
+  const Scalar t118 = Scalar(0.10527049248864238)*t94 + t117 - s5*t104;
+  const Scalar t119 = t106 - Scalar(0.10527049248864238)*t96;
+  const Scalar t120 = s5*t109;
+  const Scalar t121 = Scalar(3.7392263540673434)*t120 + c5*t115 - Scalar(211.84586908968535)*t98;
+  const Scalar t122 = Scalar(0.019937600644122384)*t116 + t94;
+  const Scalar t123 = c5*t109;
+  const Scalar t124 = t123 - Scalar(0.267435)*s5*t115 - Scalar(16.418807)*t94;
+  const Scalar t125 = c4*t118 + s4*t119;
+  const Scalar t126 = c4*t119 - s4*t118;
+  // Link 3, inward
+  const Scalar t127 = s5*t102;
+  const Scalar t128 = c5*t104 + t127 - Scalar(30.054720960264593)*t16;
+  const Scalar t129 = c4*t121 - Scalar(50.15648662291772)*s4*t122;
+  const Scalar t130 = t126*x.q[2];
+  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
+  // Link 2, inward
+  const Scalar t132 = s2*t128;
+  const Scalar t133 = c2*t126 + t132;
+  const Scalar t134 = t125*x.q[2];
+  const Scalar t135 = Scalar(0.019937600644122384)*s4*t121 + c4*t122
+      - Scalar(40.122338522096975)*t134;
+  const Scalar t136 = c2*t124 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
+  // Link 5, outward
+  const Scalar t137 = c5*s5;
+  const Scalar t138 = t137;
+  const Scalar t139 = (s5*s5);
+  const Scalar t140 = t139;
+  const Scalar t141 = (c5*c5);
+  const Scalar t142 = t141;
+  // Link 6, outward
+  const Scalar t143 = c5*t30;
+  const Scalar t144 = c5*t28;
+  // Link 5, inward
+  const Scalar t145 = Scalar(0.35658)*t142 + c6*t143 - s6*t144;
+  const Scalar t146 = c6*t144 + s6*t143 - Scalar(349.618452)*t138;
+  const Scalar t147 = c5*t138;
+  const Scalar t148 = s5*t140 + t147;
+  const Scalar t149 = s5*t138;
+  const Scalar t150 = c5*t140 - t149;
   const Scalar t151 = t147 - Scalar(2.8044197655505076)*s5*t145;
   // Link 4, inward
   const Scalar t152 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t145;
@@ -702,33 +709,33 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t162 = s4*s5;
   // Link 3, inward
   const Scalar t163 = t162*x.q[2];
-  const Scalar t164 = t85 - Scalar(2012.3955353637332)*t163;
+  const Scalar t164 = Scalar(0.0004969202040190641)*t17 - t163;
   // Link 2, inward
   const Scalar t165 = c5*s2;
   const Scalar t166 = c2*t162 + t165;
-  const Scalar t167 = c5*s4;
-  const Scalar t168 = t88*x.q[2];
-  const Scalar t169 = Scalar(2012.3955353637332)*t168 + t167;
-  const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t28;
+  const Scalar t167 = t20*x.q[2];
+  const Scalar t168 = c5*s4;
+  const Scalar t169 = Scalar(2012.3955353637332)*t167 + t168;
+  const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t4;
   // Link 3, outward
   const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t172 = t4 + x.q[2];
+  const Scalar t172 = t35 + x.q[2];
   // Link 4, outward
-  const Scalar t173 = c4 + t9;
-  const Scalar t174 = t11 - s4;
+  const Scalar t173 = c4 + t0;
+  const Scalar t174 = t2 - s4;
   const Scalar t175 = c2*s4;
   const Scalar t176 = c2*c4;
-  const Scalar t177 = c4*t171 - Scalar(6.4935064935064934)*t13;
+  const Scalar t177 = c4*t171 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t178 = c5*t173 + t28;
-  const Scalar t179 = t31 - s5*t173;
+  const Scalar t178 = c5*t173 + t4;
+  const Scalar t179 = t7 - s5*t173;
   const Scalar t180 = c5*t175 - s2*s5;
   const Scalar t181 = s5*t175 + t165;
   const Scalar t182 = t178*t179;
   const Scalar t183 = t176 + t182;
   const Scalar t184 = (t174*t174);
   const Scalar t185 = (t178*t178) + t184;
-  const Scalar t186 = Scalar(0.154)*s4*t171 + t15;
+  const Scalar t186 = Scalar(0.154)*s4*t171 + t42;
   const Scalar t187 = Scalar(6.4935064935064934)*s5*t172 + c5*t177;
   // Link 6, outward
   const Scalar t188 = c6*t174 - s6*t178;
@@ -749,10 +756,10 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t197 = t173*t174;
   const Scalar t198 = Scalar(9.499338099020386)*c5*t183 + Scalar(9.499338099020386)*s5*t185 + s2
       + t197;
-  const Scalar t199 = (t173*t173) + Scalar(9.499338099020386)*t180 + t19
+  const Scalar t199 = (t173*t173) + Scalar(9.499338099020386)*t180 + t47
       - Scalar(9.499338099020386)*t192;
   const Scalar t200 = c2*t174;
-  const Scalar t201 = Scalar(0.019937600644122384)*s5*t195 + Scalar(4.2236983360171765)*t172 + t19
+  const Scalar t201 = Scalar(0.019937600644122384)*s5*t195 + Scalar(4.2236983360171765)*t172 + t47
       - Scalar(0.055913401324029346)*c5*t193 - Scalar(1.2240417934037098)*t175
       - Scalar(1.2240417934037098)*t200 - t184;
   const Scalar t202 = Scalar(0.019937600644122384)*t196 + s2 + t197;
@@ -760,233 +767,230 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       + Scalar(0.6504495437466452)*t177 + c2*t173 + t176 - Scalar(1.2240417934037098)*s2
       - Scalar(1.2240417934037098)*t197;
   // Link 3, inward
-  const Scalar t204 = Scalar(125.2905745300503)*t6 + c4*t199 - s4*t198;
-  const Scalar t205 = Scalar(0.10527049248864238)*t175 + Scalar(0.10527049248864238)*t200
-      + Scalar(13.189400484963349) + Scalar(13.189400484963349)*t3 + s5*t183
-      - Scalar(30.054720960264593)*t172 - c5*t185;
+  const Scalar t204 = Scalar(125.2905745300503)*t37 + c4*t199 - s4*t198;
+  const Scalar t205 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34
+      + Scalar(9.499338099020386)*s5*t183 + t175 + t200 - Scalar(285.49995587326805)*t172
+      - Scalar(9.499338099020386)*c5*t185;
   const Scalar t206 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t171 - c4*t198
       - s4*t199;
-  const Scalar t207 = Scalar(797.8102452920916)*t8 + c4*t201 - s4*t202;
+  const Scalar t207 = Scalar(797.8102452920916)*t39 + c4*t201 - s4*t202;
   // Link 2, inward
-  const Scalar t208 = Scalar(9.499338099020386)*s2*t205 + c2*t204;
+  const Scalar t208 = c2*t204 + s2*t205;
   const Scalar t209 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t171
       - Scalar(4.2236983360171765)*t206*x.q[2] - c4*t202 - s4*t201;
   // Link 1, inward
-  const Scalar t210 = Scalar(0.07455120176537246)*t77 + Scalar(0.6504495437466452)*t208
-      + Scalar(2.982048070614898)*t0 - Scalar(0.07455120176537246)*t132 - c2*t203 - s2*t209;
-  const Scalar t211 = Scalar(0.10527049248864238)*t204*x.q[2] + t127 + t73
-      - Scalar(0.02492377156553973)*t207 - Scalar(0.03716194245473211)*t1;
-  const Scalar t212 = t124 + t205 + t70;
-  const Scalar t213 = t65 - Scalar(13.4136)*t203 - t120;
-  const Scalar t214 = t57 - t112 - t196;
+  const Scalar t210 = Scalar(40)*t31 + Scalar(8.72487)*t208 + t92 - Scalar(13.4136)*c2*t203
+      - Scalar(13.4136)*s2*t209 - t136;
+  const Scalar t211 = Scalar(0.10527049248864238)*t204*x.q[2] + t131 + t88
+      - Scalar(0.02492377156553973)*t207 - Scalar(0.03716194245473211)*t32;
+  const Scalar t212 = Scalar(0.10527049248864238)*t205 + t128 + t85;
+  const Scalar t213 = t80 - Scalar(13.4136)*t203 - t124;
+  const Scalar t214 = t72 - t116 - t196;
   // Link 3, outward
   const Scalar t215 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t216 = c4*t215 - Scalar(6.4935064935064934)*t13;
+  const Scalar t216 = c4*t215 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t217 = Scalar(0.154)*s4*t215 + t15;
-  const Scalar t218 = Scalar(6.4935064935064934)*t34 + c5*t216;
+  const Scalar t217 = Scalar(0.154)*s4*t215 + t42;
+  const Scalar t218 = Scalar(6.4935064935064934)*t55 + c5*t216;
   // Link 5, inward
-  const Scalar t219 = Scalar(2.8044197655505076)*t54 + t24 - Scalar(2012.3955353637332)*t217
-      - Scalar(984.2161235440387)*t40 - t41;
-  const Scalar t220 = Scalar(2.8044197655505076)*t55 + Scalar(309.90891244601494)*t218 + t43
-      - Scalar(980.4768971899714)*t36;
+  const Scalar t219 = Scalar(2.8044197655505076)*t69 + t51 - Scalar(2012.3955353637332)*t217
+      - Scalar(984.2161235440387)*t62 - t61;
+  const Scalar t220 = Scalar(2.8044197655505076)*t70 + Scalar(309.90891244601494)*t218 + t64
+      - Scalar(980.4768971899714)*t57;
   // Link 4, inward
-  const Scalar t221 = c5*t219 - Scalar(3.7392263540673434)*t61 - Scalar(50.15648662291772)*t25;
-  const Scalar t222 = Scalar(0.019937600644122384)*t220 + t18;
-  const Scalar t223 = Scalar(0.019937600644122384)*s5*t219 + Scalar(0.07455120176537246)*t64
-      + Scalar(0.6504495437466452)*t216 + t26 - Scalar(1.2240417934037098)*t17;
+  const Scalar t221 = c5*t219 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
+  const Scalar t222 = Scalar(0.019937600644122384)*t220 + t45;
+  const Scalar t223 = Scalar(0.019937600644122384)*s5*t219 + Scalar(0.07455120176537246)*t79
+      + Scalar(0.6504495437466452)*t216 + t53 - Scalar(1.2240417934037098)*t44;
   // Link 3, inward
-  const Scalar t224 = Scalar(50.15648662291772)*s4*t222 + c4*t221 - Scalar(40015.358895619494)*t8;
+  const Scalar t224 = Scalar(50.15648662291772)*s4*t222 + c4*t221 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t225 = t66 - Scalar(4.628427027880747)*t215;
+  const Scalar t225 = t81 - Scalar(4.628427027880747)*t215;
   const Scalar t226 = c4*t222 - Scalar(0.019937600644122384)*s4*t221
       - Scalar(40.122338522096975)*t225*x.q[2] - Scalar(81.49519703882626)*t215;
   // Link 1, inward
-  const Scalar t227 = Scalar(6.178840132402934)*t74 + c2*t223 - Scalar(0.07455120176537246)*t77
+  const Scalar t227 = Scalar(6.178840132402934)*t89 + c2*t223 - Scalar(0.07455120176537246)*t92
       - s2*t226;
-  const Scalar t228 = Scalar(0.03716194245473211)*t1 + t72 - Scalar(0.0004969202040190641)*t224
-      - t73;
-  const Scalar t229 = t65 - Scalar(13.4136)*t223;
-  const Scalar t230 = t57 - t220;
+  const Scalar t228 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.0004969202040190641)*t224
+      - t88;
+  const Scalar t229 = t80 - Scalar(13.4136)*t223;
+  const Scalar t230 = t72 - t220;
   // Link 4, outward
   const Scalar t231 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t232 = s5*t231 + t29;
-  const Scalar t233 = c5*t231 - t32;
-  const Scalar t234 = c5*t12;
-  const Scalar t235 = s5*t12;
+  const Scalar t232 = s5*t231 + t5;
+  const Scalar t233 = c5*t231 - t8;
+  const Scalar t234 = c5*t3;
+  const Scalar t235 = s5*t3;
   const Scalar t236 = t232*t233;
-  const Scalar t237 = t10 - t236;
-  const Scalar t238 = (t232*t232) + t24;
+  const Scalar t237 = t1 - t236;
+  const Scalar t238 = (t232*t232) + t51;
   // Link 6, outward
-  const Scalar t239 = t49 - s6*t232;
+  const Scalar t239 = t14 - s6*t232;
   const Scalar t240 = t233*t239;
-  const Scalar t241 = c6*t232 + t47;
+  const Scalar t241 = c6*t232 + t11;
   const Scalar t242 = t233*t241;
   // Link 5, inward
-  const Scalar t243 = t12*t233;
-  const Scalar t244 = Scalar(2.8044197655505076)*c6*t240 + Scalar(2.8044197655505076)*s6*t242
-      + Scalar(980.4768971899714)*t234 + t24 - (t233*t233) - Scalar(2012.3955353637332)*t16
-      - Scalar(984.2161235440387)*t243;
-  const Scalar t245 = t12*t232;
-  const Scalar t246 = Scalar(2.8044197655505076)*t235 + t10 - Scalar(3.7392263540673434)*t245
-      - t236;
-  const Scalar t247 = Scalar(2.8044197655505076)*c6*t242 + Scalar(309.90891244601494)*t35
-      + Scalar(984.2161235440387)*t10 + t235 + t245 - Scalar(2.8044197655505076)*s6*t240
+  const Scalar t243 = t233*t3;
+  const Scalar t244 = Scalar(0.35658)*t51 + Scalar(349.618452)*t234 + c6*t240 + s6*t242
+      - Scalar(0.35658)*(t233*t233) - Scalar(350.9517853333333)*t243 - Scalar(717.58)*t43;
+  const Scalar t245 = t232*t3;
+  const Scalar t246 = Scalar(2.8044197655505076)*t235 + t1 - Scalar(3.7392263540673434)*t245 - t236;
+  const Scalar t247 = Scalar(2.8044197655505076)*c6*t242 + Scalar(309.90891244601494)*t56
+      + Scalar(984.2161235440387)*t1 + t235 + t245 - Scalar(2.8044197655505076)*s6*t240
       - Scalar(980.4768971899714)*t236;
   // Link 4, inward
-  const Scalar t248 = c5*t237 - Scalar(0.10527049248864238)*t18 - s5*t238;
+  const Scalar t248 = Scalar(9.499338099020386)*c5*t237 - Scalar(9.499338099020386)*s5*t238 - t45;
   const Scalar t249 = (t231*t231);
-  const Scalar t250 = Scalar(9.499338099020386)*t234 + t20 + t249 - Scalar(9.499338099020386)*t243;
-  const Scalar t251 = t12*t231;
-  const Scalar t252 = Scalar(0.019937600644122384)*c5*t244 + Scalar(0.019937600644122384)*s5*t246
-      + Scalar(1.2240417934037098)*t12 + Scalar(1.2240417934037098)*t251 + t24
-      - Scalar(4.2236983360171765)*t5 - t249;
-  const Scalar t253 = Scalar(0.019937600644122384)*t247 + t17;
-  const Scalar t254 = Scalar(50.15648662291772)*t10 + Scalar(61.393635836745375)*t17 + c5*t246
-      - Scalar(32.62426383981154)*t14 - Scalar(50.15648662291772)*t10*t231 - s5*t244;
+  const Scalar t250 = Scalar(9.499338099020386)*t234 + t249 + t46 - Scalar(9.499338099020386)*t243;
+  const Scalar t251 = t231*t3;
+  const Scalar t252 = Scalar(0.35658)*s5*t246 + Scalar(17.8848)*t51
+      + Scalar(21.891742666666666)*t251 + Scalar(21.891742666666666)*t3 + c5*t244
+      - Scalar(17.8848)*t249 - Scalar(75.54)*t36;
+  const Scalar t253 = Scalar(0.019937600644122384)*t247 + t44;
+  const Scalar t254 = Scalar(50.15648662291772)*t1 + Scalar(61.393635836745375)*t44 + c5*t246
+      - Scalar(2.8044197655505076)*s5*t244 - Scalar(32.62426383981154)*t41
+      - Scalar(50.15648662291772)*t1*t231;
   // Link 3, inward
-  const Scalar t255 = Scalar(125.2905745300503)*t6 + Scalar(9.499338099020386)*s4*t248 + c4*t250;
-  const Scalar t256 = c5*t238 + s5*t237 - Scalar(0.10527049248864238)*t12
-      - Scalar(0.10527049248864238)*t251 - Scalar(13.189400484963349)*t7;
-  const Scalar t257 = Scalar(4.628427027880747) + c4*t248 - Scalar(0.10527049248864238)*s4*t250;
-  const Scalar t258 = c4*t252 + s4*t253 - Scalar(797.8102452920916)*t8;
+  const Scalar t255 = Scalar(125.2905745300503)*t37 + c4*t250 + s4*t248;
+  const Scalar t256 = c5*t238 + s5*t237 - Scalar(0.10527049248864238)*t251
+      - Scalar(0.10527049248864238)*t3 - Scalar(13.189400484963349)*t38;
+  const Scalar t257 = Scalar(43.96699320448327) + c4*t248 - s4*t250;
+  const Scalar t258 = Scalar(17.8848)*s4*t253 + c4*t252 - Scalar(14268.676675)*t39;
   // Link 2, inward
   const Scalar t259 = c2*t255 - Scalar(9.499338099020386)*s2*t256;
-  const Scalar t260 = Scalar(81.49519703882626) + s4*t252 - Scalar(40.122338522096975)*t257*x.q[2]
-      - c4*t253;
+  const Scalar t260 = Scalar(1457.5253) + s4*t252 - Scalar(17.8848)*c4*t253
+      - Scalar(75.54)*t257*x.q[2];
   // Link 1, inward
-  const Scalar t261 = Scalar(3.7392263540673434)*t77 + Scalar(32.62426383981154)*t259 + c2*t254
-      + t161 - Scalar(50.15648662291772)*s2*t260;
-  const Scalar t262 = Scalar(0.23675933280381256)*t258 + Scalar(9.499338099020386)*t73 + t255*x.q[2]
-      - Scalar(0.3530138557938399)*t1 - t157;
-  const Scalar t263 = t150 + t70 - t256;
-  const Scalar t264 = Scalar(3.7392263540673434)*t65 + t151 + t254;
-  const Scalar t265 = Scalar(2.8044197655505076)*t146 + t57 - t247;
+  const Scalar t261 = Scalar(3.7392263540673434)*t92 + Scalar(32.62426383981154)*t259 + c2*t254
+      + t161 - Scalar(2.8044197655505076)*s2*t260;
+  const Scalar t262 = Scalar(0.013238019592268996)*t258 + Scalar(9.499338099020386)*t88
+      + t255*x.q[2] - Scalar(0.3530138557938399)*t32 - t157;
+  const Scalar t263 = t150 + t85 - t256;
+  const Scalar t264 = Scalar(3.7392263540673434)*t80 + t151 + t254;
+  const Scalar t265 = Scalar(2.8044197655505076)*t146 + t72 - t247;
   // Link 5, outward
-  const Scalar t266 = Scalar(1) - t12;
+  const Scalar t266 = Scalar(1) - t3;
   const Scalar t267 = (t266*t266);
-  const Scalar t268 = t267 + t38;
+  const Scalar t268 = t267 + t59;
   // Link 6, outward
-  const Scalar t269 = c6*t266 + t50;
-  const Scalar t270 = t269*t33;
-  const Scalar t271 = t46 - s6*t266;
-  const Scalar t272 = t271*t33;
+  const Scalar t269 = c6*t266 + t13;
+  const Scalar t270 = t269*t9;
+  const Scalar t271 = t10 - s6*t266;
+  const Scalar t272 = t271*t9;
   // Link 5, inward
-  const Scalar t273 = t266*t33;
-  const Scalar t274 = Scalar(0.35658)*t41 + Scalar(717.58)*t16 + c6*t270 - Scalar(0.35658)*t267
-      - Scalar(349.618452)*t33 - Scalar(350.9517853333333)*t273 - s6*t272;
-  const Scalar t275 = t266*t30;
-  const Scalar t276 = Scalar(1.3333333333333333)*t275 + t30 - Scalar(0.35658)*t36;
+  const Scalar t273 = t266*t9;
+  const Scalar t274 = Scalar(0.35658)*t61 + Scalar(717.58)*t43 + c6*t270 - Scalar(0.35658)*t267
+      - Scalar(349.618452)*t9 - Scalar(350.9517853333333)*t273 - s6*t272;
+  const Scalar t275 = t266*t6;
+  const Scalar t276 = Scalar(1.3333333333333333)*t275 + t6 - Scalar(0.35658)*t57;
   const Scalar t277 = Scalar(2.8044197655505076)*c6*t272 + Scalar(2.8044197655505076)*s6*t270
-      + Scalar(309.90891244601494)*t35 + t30 - Scalar(980.4768971899714)*t36 - t275;
+      + Scalar(309.90891244601494)*t56 + t6 - Scalar(980.4768971899714)*t57 - t275;
   // Link 4, inward
-  const Scalar t278 = Scalar(0.10527049248864238)*t18 + s5*t268 + t58;
-  const Scalar t279 = Scalar(0.10527049248864238)*t21 + t273 + t33;
-  const Scalar t280 = Scalar(17.8848)*t25 + c5*t274 - s5*t276;
-  const Scalar t281 = Scalar(0.019937600644122384)*t277 + t18;
-  const Scalar t282 = c5*t276 + s5*t274 - Scalar(17.8848)*t27;
+  const Scalar t278 = Scalar(0.10527049248864238)*t45 + s5*t268 + t73;
+  const Scalar t279 = Scalar(0.10527049248864238)*t48 + t273 + t9;
+  const Scalar t280 = Scalar(17.8848)*t52 + c5*t274 - s5*t276;
+  const Scalar t281 = Scalar(0.019937600644122384)*t277 + t45;
+  const Scalar t282 = c5*t276 + s5*t274 - Scalar(17.8848)*t54;
   // Link 3, inward
-  const Scalar t283 = Scalar(125.2905745300503)*t6 + Scalar(9.499338099020386)*c4*t279
-      - Scalar(9.499338099020386)*s4*t278;
-  const Scalar t284 = c5*t268 - Scalar(0.10527049248864238)*t23 - Scalar(13.189400484963349)*t7
-      - t69;
+  const Scalar t283 = Scalar(13.189400484963349)*t37 + c4*t279 - s4*t278;
+  const Scalar t284 = c5*t268 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
+      - t84;
   const Scalar t285 = Scalar(4.628427027880747) - c4*t278 - s4*t279;
-  const Scalar t286 = Scalar(14268.676675)*t8 + c4*t280 - Scalar(17.8848)*s4*t281;
+  const Scalar t286 = Scalar(14268.676675)*t39 + c4*t280 - Scalar(17.8848)*s4*t281;
   // Link 2, inward
-  const Scalar t287 = c2*t283 - Scalar(9.499338099020386)*s2*t284;
+  const Scalar t287 = c2*t283 - s2*t284;
   const Scalar t288 = Scalar(1457.5253) - Scalar(17.8848)*c4*t281 - Scalar(717.58)*t285*x.q[2]
       - s4*t280;
   // Link 1, inward
-  const Scalar t289 = Scalar(0.35658)*t170 + Scalar(1.3333333333333333)*t77 + Scalar(11.63316)*t287
+  const Scalar t289 = Scalar(0.35658)*t170 + Scalar(1.3333333333333333)*t92 + Scalar(110.50732)*t287
       + c2*t282 - s2*t288;
-  const Scalar t290 = Scalar(9.499338099020386)*t73 + t283*x.q[2]
-      - Scalar(0.0047204130262112785)*t164 - Scalar(0.013238019592268996)*t286
-      - Scalar(0.3530138557938399)*t1;
-  const Scalar t291 = c5 + t70 - t284;
-  const Scalar t292 = Scalar(2.8044197655505076)*t282 + Scalar(3.7392263540673434)*t65 + s5;
-  const Scalar t293 = t57 - t277;
+  const Scalar t290 = t283*x.q[2] + t88 - Scalar(0.001393572842052454)*t286
+      - Scalar(0.03716194245473211)*t32 - t164;
+  const Scalar t291 = c5 + t85 - t284;
+  const Scalar t292 = Scalar(2.8044197655505076)*t282 + Scalar(3.7392263540673434)*t80 + s5;
+  const Scalar t293 = t72 - t277;
   // Link 6, outward
-  const Scalar t294 = Scalar(1) + t33;
-  const Scalar t295 = t294*t51;
-  const Scalar t296 = t294*t48;
+  const Scalar t294 = Scalar(1) + t9;
+  const Scalar t295 = t15*t294;
+  const Scalar t296 = t12*t294;
   // Link 5, inward
-  const Scalar t297 = Scalar(0.35658)*t42 + c6*t295 + s6*t296;
-  const Scalar t298 = Scalar(0.35658)*t45 + c6*t296 - s6*t295;
+  const Scalar t297 = Scalar(0.35658)*t63 + c6*t295 + s6*t296;
+  const Scalar t298 = Scalar(0.35658)*t66 + c6*t296 - s6*t295;
   // Link 4, inward
-  const Scalar t299 = c5*t297 - Scalar(1.3333333333333333)*t61 - Scalar(17.8848)*t25;
-  const Scalar t300 = Scalar(17.8848)*t18 + t298;
-  const Scalar t301 = Scalar(0.75)*s5*t297 + Scalar(13.4136)*t27 + t64;
+  const Scalar t299 = c5*t297 - Scalar(1.3333333333333333)*t76 - Scalar(17.8848)*t52;
+  const Scalar t300 = Scalar(17.8848)*t45 + t298;
+  const Scalar t301 = Scalar(0.75)*s5*t297 + Scalar(13.4136)*t54 + t79;
   // Link 3, inward
-  const Scalar t302 = c4*t299 + s4*t300 - Scalar(14268.676675)*t8;
+  const Scalar t302 = c4*t299 + s4*t300 - Scalar(14268.676675)*t39;
   // Link 2, inward
-  const Scalar t303 = Scalar(1457.5253) + s4*t299 - Scalar(3321.266666666667)*t75 - c4*t300;
+  const Scalar t303 = Scalar(1457.5253) + s4*t299 - Scalar(3321.266666666667)*t90 - c4*t300;
   // Link 1, inward
-  const Scalar t304 = Scalar(0.75)*s2*t303 + Scalar(82.88049)*t74 + c2*t301 - t77;
-  const Scalar t305 = Scalar(0.03716194245473211)*t1 + t72 - Scalar(0.001393572842052454)*t302
-      - t73;
-  const Scalar t306 = t65 - t301;
-  const Scalar t307 = t57 - Scalar(2.8044197655505076)*t298;
+  const Scalar t304 = Scalar(0.75)*s2*t303 + Scalar(82.88049)*t89 + c2*t301 - t92;
+  const Scalar t305 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.001393572842052454)*t302
+      - t88;
+  const Scalar t306 = t80 - t301;
+  const Scalar t307 = t72 - Scalar(2.8044197655505076)*t298;
   // Link 5, outward
-  const Scalar t308 = Scalar(0.5)*t89 + t167;
+  const Scalar t308 = Scalar(0.5)*t99 + t168;
   // Link 5, inward
-  const Scalar t309 = Scalar(0.00024846010200953205)*t83 + Scalar(0.000696786421026227)*t109 + c4
-      - Scalar(0.00024846010200953205)*t96 - Scalar(0.24453843845517806)*t95;
-  const Scalar t310 = Scalar(2.8044197655505076)*t110 + t98 - Scalar(4024.7910707274664)*t308
-      - Scalar(980.4768971899714)*t91;
+  const Scalar t309 = Scalar(0.00024846010200953205)*t97 + Scalar(0.000696786421026227)*t113 + c4
+      - Scalar(0.00024846010200953205)*t105 - Scalar(0.24453843845517806)*t106;
+  const Scalar t310 = Scalar(2.8044197655505076)*t114 + t108 - Scalar(4024.7910707274664)*t308
+      - Scalar(980.4768971899714)*t101;
   // Link 4, inward
-  const Scalar t311 = Scalar(0.0009290485613683027)*t116 + c5*t309
-      - Scalar(0.05263524624432119)*t84;
-  const Scalar t312 = Scalar(0.019937600644122384)*t310 + t80;
-  const Scalar t313 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t309 + t79
-      - Scalar(0.060905764956004416)*t119;
+  const Scalar t311 = Scalar(0.0009290485613683027)*t120 + c5*t309
+      - Scalar(0.05263524624432119)*t98;
+  const Scalar t312 = Scalar(0.019937600644122384)*t310 + t94;
+  const Scalar t313 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t309 + t93
+      - Scalar(0.060905764956004416)*t123;
   // Link 3, inward
-  const Scalar t314 = Scalar(1) - Scalar(0.01663632148377125)*t122;
-  const Scalar t315 = Scalar(0.012461885782769865)*s4*t312 + Scalar(13.189400484963349) - c4*t311;
+  const Scalar t314 = Scalar(1) - Scalar(0.01663632148377125)*t126;
+  const Scalar t315 = Scalar(1058.379182322419) + s4*t312 - Scalar(80.24467704419395)*c4*t311;
   // Link 2, inward
-  const Scalar t316 = c2*t314 - Scalar(0.01663632148377125)*t128;
-  const Scalar t317 = Scalar(80.24467704419395)*s4*t311 + c4*t312 - Scalar(40.122338522096975)*t130;
+  const Scalar t316 = c2*t314 - Scalar(0.01663632148377125)*t132;
+  const Scalar t317 = Scalar(80.24467704419395)*s4*t311 + c4*t312 - Scalar(40.122338522096975)*t134;
   // Link 1, inward
-  const Scalar t318 = Scalar(0.060905764956004416)*t132 + Scalar(0.8169655688138608)*s2*t317
+  const Scalar t318 = Scalar(0.060905764956004416)*t136 + Scalar(0.8169655688138608)*s2*t317
       + c2*t313 - Scalar(303.4264304343184)*t316;
-  const Scalar t319 = Scalar(0.01663632148377125)*t127 + t314*x.q[2]
-      - Scalar(0.0332726429675425)*t315;
-  const Scalar t320 = Scalar(16.418807)*t313 + t120;
-  const Scalar t321 = t112 - t310;
+  const Scalar t319 = Scalar(0.01663632148377125)*t131 + t314*x.q[2]
+      - Scalar(0.00041463987635239567)*t315;
+  const Scalar t320 = Scalar(16.418807)*t313 + t124;
+  const Scalar t321 = t116 - t310;
   // Link 5, outward
-  const Scalar t322 = s5 + t85;
-  const Scalar t323 = t87 - c5;
-  const Scalar t324 = t167;
+  const Scalar t322 = s5 + t17;
+  const Scalar t323 = t19 - c5;
+  const Scalar t324 = t168;
   const Scalar t325 = t322*t323;
   const Scalar t326 = c4 + t325;
-  const Scalar t327 = (t322*t322) + t83;
+  const Scalar t327 = (t322*t322) + t97;
   // Link 6, outward
-  const Scalar t328 = s6*t322 + t104;
+  const Scalar t328 = s6*t322 + t25;
   const Scalar t329 = t323*t328;
-  const Scalar t330 = c6*t322 - t102;
+  const Scalar t330 = c6*t322 - t22;
   const Scalar t331 = t323*t330;
   // Link 5, inward
   const Scalar t332 = s4*t323;
-  const Scalar t333 = Scalar(2.8044197655505076)*c6*t329 + t83 - (t323*t323)
+  const Scalar t333 = Scalar(2.8044197655505076)*c6*t329 + t97 - (t323*t323)
       - Scalar(2.8044197655505076)*s6*t331 - Scalar(980.4768971899714)*t324
       - Scalar(984.2161235440387)*t332;
   const Scalar t334 = s4*t322;
   const Scalar t335 = Scalar(3.7392263540673434)*t334 + c4 + t325 - Scalar(2.8044197655505076)*t162;
-  const Scalar t336 = Scalar(2012.3955353637332)*t90 + Scalar(980.4768971899714)*t325
+  const Scalar t336 = Scalar(2012.3955353637332)*t100 + Scalar(980.4768971899714)*t325
       + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*c6*t331
       - Scalar(2.8044197655505076)*s6*t329 - t162 - t334;
   // Link 4, inward
-  const Scalar t337 = Scalar(0.10527049248864238)*t80 + c5*t326 - s5*t327;
-  const Scalar t338 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t81 - t324 - t332;
+  const Scalar t337 = Scalar(0.10527049248864238)*t94 + c5*t326 - s5*t327;
+  const Scalar t338 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t95 - t324 - t332;
   const Scalar t339 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*x.q[2]
-      - Scalar(0.019937600644122384)*c5*t333 - Scalar(0.019937600644122384)*s5*t335 - t83;
-  const Scalar t340 = t79 - Scalar(0.019937600644122384)*t336;
-  const Scalar t341 = c5*t335 - Scalar(61.393635836745375)*t80 - s5*t333;
+      - Scalar(0.019937600644122384)*c5*t333 - Scalar(0.019937600644122384)*s5*t335 - t97;
+  const Scalar t340 = t93 - Scalar(0.019937600644122384)*t336;
+  const Scalar t341 = c5*t335 - Scalar(61.393635836745375)*t94 - s5*t333;
   const Scalar t342 = Scalar(9.499338099020386)*c4*t338 + Scalar(9.499338099020386)*s4*t337;
   // Link 3, inward
   const Scalar t343 = Scalar(0.21054098497728477)*s4 + c5*t327 + s5*t326
-      - Scalar(30.054720960264593)*t78;
+      - Scalar(30.054720960264593)*t16;
   const Scalar t344 = c4*t337 - s4*t338;
   const Scalar t345 = c4*t339 + s4*t340;
   // Link 2, inward
@@ -994,84 +998,83 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t347 = c4*t340 - Scalar(40.122338522096975)*t344*x.q[2] - s4*t339;
   // Link 1, inward
   const Scalar t348 = Scalar(32.62426383981154)*t346 + c2*t341 + t161
-      - Scalar(3.7392263540673434)*t132 - Scalar(50.15648662291772)*s2*t347;
-  const Scalar t349 = Scalar(9.499338099020386)*t127 + t342*x.q[2]
+      - Scalar(3.7392263540673434)*t136 - Scalar(50.15648662291772)*s2*t347;
+  const Scalar t349 = Scalar(9.499338099020386)*t131 + t342*x.q[2]
       - Scalar(0.23675933280381256)*t345 - t157;
-  const Scalar t350 = t124 + t150 - t343;
-  const Scalar t351 = Scalar(3.7392263540673434)*t120 - t151 - t341;
-  const Scalar t352 = t112 + t336 - Scalar(2.8044197655505076)*t146;
+  const Scalar t350 = t128 + t150 - t343;
+  const Scalar t351 = Scalar(3.7392263540673434)*t124 - t151 - t341;
+  const Scalar t352 = t116 + t336 - Scalar(2.8044197655505076)*t146;
   // Link 5, outward
   const Scalar t353 = Scalar(1) + s4;
   const Scalar t354 = (t353*t353);
-  const Scalar t355 = t354 + t93;
+  const Scalar t355 = t103 + t354;
   // Link 6, outward
-  const Scalar t356 = c6*t353 + t105;
-  const Scalar t357 = t356*t88;
-  const Scalar t358 = t101 - s6*t353;
-  const Scalar t359 = t358*t88;
+  const Scalar t356 = c6*t353 + t24;
+  const Scalar t357 = t20*t356;
+  const Scalar t358 = t21 - s6*t353;
+  const Scalar t359 = t20*t358;
   // Link 5, inward
-  const Scalar t360 = t353*t88;
-  const Scalar t361 = Scalar(0.35658)*t354 + c6*t357 - Scalar(0.35658)*t96 - Scalar(349.618452)*t88
+  const Scalar t360 = t20*t353;
+  const Scalar t361 = Scalar(0.35658)*t354 + c6*t357 - Scalar(0.35658)*t105 - Scalar(349.618452)*t20
       - Scalar(350.9517853333333)*t360 - s6*t359;
-  const Scalar t362 = t353*t86;
-  const Scalar t363 = Scalar(0.35658)*t91 + Scalar(1.3333333333333333)*t362 + t86;
+  const Scalar t362 = t18*t353;
+  const Scalar t363 = Scalar(0.35658)*t101 + Scalar(1.3333333333333333)*t362 + t18;
   const Scalar t364 = Scalar(2.8044197655505076)*c6*t359 + Scalar(2.8044197655505076)*s6*t357 + t362
-      - Scalar(2012.3955353637332)*t90 - Scalar(980.4768971899714)*t91 - t86;
+      - Scalar(2012.3955353637332)*t100 - Scalar(980.4768971899714)*t101 - t18;
   // Link 4, inward
-  const Scalar t365 = Scalar(0.10527049248864238)*t80 + t113 - s5*t355;
-  const Scalar t366 = Scalar(0.10527049248864238)*t82 - t360 - t88;
-  const Scalar t367 = c5*t361 + s5*t363 - Scalar(75.54)*t84;
-  const Scalar t368 = Scalar(0.019937600644122384)*t364 + t80;
-  const Scalar t369 = c5*t363 - Scalar(21.891742666666666)*t80 - s5*t361;
-  const Scalar t370 = Scalar(9.499338099020386)*c4*t366 + Scalar(9.499338099020386)*s4*t365;
+  const Scalar t365 = Scalar(0.10527049248864238)*t94 + t117 - s5*t355;
+  const Scalar t366 = t20 + t360 - Scalar(0.10527049248864238)*t96;
+  const Scalar t367 = c5*t361 + s5*t363 - Scalar(75.54)*t98;
+  const Scalar t368 = Scalar(0.019937600644122384)*t364 + t94;
+  const Scalar t369 = c5*t363 - Scalar(21.891742666666666)*t94 - s5*t361;
+  const Scalar t370 = c4*t366 - s4*t365;
   // Link 3, inward
-  const Scalar t371 = c5*t355 + t123 - Scalar(30.054720960264593)*t78;
-  const Scalar t372 = c4*t365 - s4*t366;
+  const Scalar t371 = c5*t355 + t127 - Scalar(30.054720960264593)*t16;
+  const Scalar t372 = c4*t365 + s4*t366;
   const Scalar t373 = c4*t367 - Scalar(17.8848)*s4*t368;
   // Link 2, inward
-  const Scalar t374 = c2*t370 - Scalar(9.499338099020386)*s2*t371;
+  const Scalar t374 = c2*t370 + s2*t371;
   const Scalar t375 = Scalar(17.8848)*c4*t368 + s4*t367 - Scalar(717.58)*t372*x.q[2];
   // Link 1, inward
-  const Scalar t376 = Scalar(0.35658)*t170 + Scalar(11.63316)*t374 + c2*t369
-      - Scalar(1.3333333333333333)*t132 - s2*t375;
-  const Scalar t377 = Scalar(0.013238019592268996)*t373 + Scalar(9.499338099020386)*t127
-      + t370*x.q[2] - Scalar(0.0047204130262112785)*t164;
-  const Scalar t378 = c5 + t124 - t371;
-  const Scalar t379 = Scalar(2.8044197655505076)*t369 + s5 - Scalar(3.7392263540673434)*t120;
-  const Scalar t380 = t112 - t364;
+  const Scalar t376 = Scalar(0.35658)*t170 + c2*t369 - Scalar(1.3333333333333333)*t136
+      - Scalar(110.50732)*t374 - s2*t375;
+  const Scalar t377 = t164 + t370*x.q[2] - Scalar(0.001393572842052454)*t373 - t131;
+  const Scalar t378 = c5 + t128 - t371;
+  const Scalar t379 = Scalar(2.8044197655505076)*t369 + s5 - Scalar(3.7392263540673434)*t124;
+  const Scalar t380 = t116 - t364;
   // Link 6, outward
-  const Scalar t381 = Scalar(1) - t88;
-  const Scalar t382 = t106*t381;
-  const Scalar t383 = t103*t381;
+  const Scalar t381 = Scalar(1) - t20;
+  const Scalar t382 = t26*t381;
+  const Scalar t383 = t23*t381;
   // Link 5, inward
-  const Scalar t384 = c6*t382 - Scalar(0.35658)*t97 - s6*t383;
-  const Scalar t385 = c6*t383 + s6*t382 - Scalar(0.35658)*t100;
+  const Scalar t384 = c6*t382 - Scalar(0.35658)*t107 - s6*t383;
+  const Scalar t385 = c6*t383 + s6*t382 - Scalar(0.35658)*t110;
   // Link 4, inward
-  const Scalar t386 = Scalar(75.54)*t84 + c5*t384 - Scalar(1.3333333333333333)*t116;
-  const Scalar t387 = t80 - Scalar(0.055913401324029346)*t385;
-  const Scalar t388 = Scalar(0.75)*s5*t384 + t119 - Scalar(16.418807)*t80;
+  const Scalar t386 = Scalar(75.54)*t98 + c5*t384 - Scalar(1.3333333333333333)*t120;
+  const Scalar t387 = t94 - Scalar(0.055913401324029346)*t385;
+  const Scalar t388 = Scalar(0.75)*s5*t384 + t123 - Scalar(16.418807)*t94;
   // Link 3, inward
   const Scalar t389 = Scalar(17.8848)*s4*t387 + c4*t386;
   // Link 2, inward
   const Scalar t390 = c4*t387 - Scalar(0.055913401324029346)*s4*t386
-      - Scalar(40.122338522096975)*t130;
+      - Scalar(40.122338522096975)*t134;
   // Link 1, inward
-  const Scalar t391 = c2*t388 - Scalar(13.4136)*s2*t390 - Scalar(82.88049)*t129 - t132;
-  const Scalar t392 = Scalar(0.001393572842052454)*t389 + t126 - t127;
-  const Scalar t393 = t120 - t388;
-  const Scalar t394 = Scalar(2.8044197655505076)*t385 + t112;
+  const Scalar t391 = c2*t388 - Scalar(13.4136)*s2*t390 - Scalar(82.88049)*t133 - t136;
+  const Scalar t392 = Scalar(0.001393572842052454)*t389 + t130 - t131;
+  const Scalar t393 = t124 - t388;
+  const Scalar t394 = Scalar(2.8044197655505076)*t385 + t116;
   // Link 5, outward
-  const Scalar t395 = Scalar(1) + t135;
+  const Scalar t395 = Scalar(1) + t139;
   // Link 6, outward
-  const Scalar t396 = c6 + t141;
+  const Scalar t396 = c6 + t29;
   const Scalar t397 = c5*t396;
-  const Scalar t398 = t139 - s6;
+  const Scalar t398 = t27 - s6;
   const Scalar t399 = c5*t398;
   // Link 5, inward
   const Scalar t400 = Scalar(1) + Scalar(1964.6930207340101)*c5 + Scalar(2.8044197655505076)*s6*t399
-      - Scalar(2.8044197655505076)*c6*t397 - t137;
-  const Scalar t401 = t133 - Scalar(6.5436461196178515)*s5;
-  const Scalar t402 = c6*t399 + s6*t397 - Scalar(349.618452)*t134;
+      - Scalar(2.8044197655505076)*c6*t397 - t141;
+  const Scalar t401 = t137 - Scalar(6.5436461196178515)*s5;
+  const Scalar t402 = c6*t399 + s6*t397 - Scalar(349.618452)*t138;
   const Scalar t403 = s5*t395 + t147;
   const Scalar t404 = c5*t395 - t149;
   const Scalar t405 = c5*t401 + s5*t400;
@@ -1088,18 +1091,18 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       - Scalar(2012.3955353637332)*t409*x.q[2];
   // Link 1, inward
   const Scalar t413 = c2*t405 - Scalar(32.62426383981154)*t411 - s2*t412 - t161 - t170;
-  const Scalar t414 = t408*x.q[2] - Scalar(0.0047204130262112785)*t164
-      - Scalar(0.0047204130262112785)*t410 - t157;
+  const Scalar t414 = t408*x.q[2] - Scalar(0.0047204130262112785)*t410
+      - Scalar(9.499338099020386)*t164 - t157;
   const Scalar t415 = c5 + t150 - t404;
   const Scalar t416 = s5 + t151 - t405;
   const Scalar t417 = t146 - t402;
   // Link 6, outward
   const Scalar t418 = Scalar(1) + c5;
-  const Scalar t419 = t142*t418;
-  const Scalar t420 = t140*t418;
+  const Scalar t419 = t30*t418;
+  const Scalar t420 = t28*t418;
   // Link 5, inward
-  const Scalar t421 = Scalar(0.35658)*t138 + c6*t419 - s6*t420;
-  const Scalar t422 = c6*t420 + s6*t419 - Scalar(349.618452)*t134;
+  const Scalar t421 = Scalar(0.35658)*t142 + c6*t419 - s6*t420;
+  const Scalar t422 = c6*t420 + s6*t419 - Scalar(349.618452)*t138;
   const Scalar t423 = t147 - Scalar(2.8044197655505076)*s5*t421;
   // Link 4, inward
   const Scalar t424 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t421;
@@ -1119,16 +1122,16 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t432 = c5*t431;
   const Scalar t433 = s5*t431;
   // Link 2, inward
-  const Scalar t434 = Scalar(2012.3955353637332)*t168 + s4*t432;
+  const Scalar t434 = Scalar(2012.3955353637332)*t167 + s4*t432;
   // Link 1, inward
   const Scalar t435 = Scalar(309.90891244601494)*t166 + c2*t433 + s2*t434 - t170;
-  const Scalar t436 = c4*t432 - Scalar(2012.3955353637332)*t163 - t164;
+  const Scalar t436 = Scalar(0.0004969202040190641)*c4*t432 - t163 - t164;
   const Scalar t437 = s5 - t433;
   const Scalar t438 = qd[4]*s5;
-  C[0] = Scalar(0.0002)*qd[5]*t304 + Scalar(0.0004)*qd[0]*t77 + Scalar(0.00268272)*qd[2]*t227
-      - Scalar(0.00015)*qd[4]*t289 - Scalar(0.00268272)*qd[1]*t210 - Scalar(5.3487e-05)*qd[3]*t261;
-  C[1] = Scalar(0.0032837614)*qd[2]*t318 - Scalar(0.00015)*qd[4]*t376 - Scalar(0.0002)*qd[5]*t391
-      - Scalar(0.0004)*qd[1]*t132 - Scalar(0.00268272)*qd[0]*t210 - Scalar(5.3487e-05)*qd[3]*t348;
+  C[0] = Scalar(0.0002)*qd[5]*t304 + Scalar(0.0004)*qd[0]*t92 + Scalar(0.00268272)*qd[2]*t227
+      - Scalar(0.00015)*qd[4]*t289 - Scalar(0.0002)*qd[1]*t210 - Scalar(5.3487e-05)*qd[3]*t261;
+  C[1] = Scalar(0.0032837614)*qd[2]*t318 - Scalar(0.00015)*qd[4]*t376 - Scalar(0.0002)*qd[0]*t210
+      - Scalar(0.0002)*qd[5]*t391 - Scalar(0.0004)*qd[1]*t136 - Scalar(5.3487e-05)*qd[3]*t348;
   C[2] = Scalar(0.00268272)*qd[0]*t227 + Scalar(0.0032837614)*qd[1]*t318;
   C[3] = Scalar(0.000106974)*qd[3]*t161 + Scalar(5.3487e-05)*qd[4]*t413
       + Scalar(5.3487e-05)*qd[5]*t427 - Scalar(5.3487e-05)*qd[0]*t261
@@ -1137,31 +1140,31 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       + Scalar(5.3487e-05)*qd[5]*t435 - Scalar(0.00015)*qd[0]*t289 - Scalar(0.00015)*qd[1]*t376;
   C[5] = Scalar(0.0002)*qd[0]*t304 + Scalar(5.3487e-05)*qd[3]*t427 + Scalar(5.3487e-05)*qd[4]*t435
       - Scalar(0.0002)*qd[1]*t391;
-  C[6] = Scalar(0.011331)*qd[3]*t262 + Scalar(0.011331)*qd[4]*t290 + Scalar(0.107637)*qd[1]*t211
-      - Scalar(0.107637)*qd[2]*t228 - Scalar(0.107637)*qd[5]*t305 - Scalar(0.215274)*qd[0]*t73;
-  C[7] = Scalar(0.011331)*qd[3]*t349 + Scalar(0.011331)*qd[4]*t377 + Scalar(0.107637)*qd[0]*t211
-      + Scalar(6.47)*qd[2]*t319 - Scalar(0.107637)*qd[5]*t392 - Scalar(0.215274)*qd[1]*t127;
+  C[6] = Scalar(0.011331)*qd[3]*t262 + Scalar(0.107637)*qd[1]*t211 + Scalar(0.107637)*qd[4]*t290
+      - Scalar(0.107637)*qd[2]*t228 - Scalar(0.107637)*qd[5]*t305 - Scalar(0.215274)*qd[0]*t88;
+  C[7] = Scalar(0.011331)*qd[3]*t349 + Scalar(0.107637)*qd[0]*t211 + Scalar(6.47)*qd[2]*t319
+      - Scalar(0.107637)*qd[4]*t377 - Scalar(0.107637)*qd[5]*t392 - Scalar(0.215274)*qd[1]*t131;
   C[8] = Scalar(6.47)*qd[1]*t319 - Scalar(0.107637)*qd[0]*t228;
   C[9] = Scalar(0.011331)*qd[0]*t262 + Scalar(0.011331)*qd[1]*t349 + Scalar(0.011331)*qd[4]*t414
       + Scalar(0.011331)*qd[5]*t428 + Scalar(0.022662)*qd[3]*t157;
-  C[10] = Scalar(0.000106974)*qd[4]*t164 + Scalar(0.011331)*qd[0]*t290 + Scalar(0.011331)*qd[1]*t377
-      + Scalar(0.011331)*qd[3]*t414 + Scalar(5.3487e-05)*qd[5]*t436;
-  C[11] = Scalar(0.011331)*qd[3]*t428 + Scalar(5.3487e-05)*qd[4]*t436 - Scalar(0.107637)*qd[0]*t305
+  C[10] = Scalar(0.011331)*qd[3]*t414 + Scalar(0.107637)*qd[0]*t290 + Scalar(0.107637)*qd[5]*t436
+      + Scalar(0.215274)*qd[4]*t164 - Scalar(0.107637)*qd[1]*t377;
+  C[11] = Scalar(0.011331)*qd[3]*t428 + Scalar(0.107637)*qd[4]*t436 - Scalar(0.107637)*qd[0]*t305
       - Scalar(0.107637)*qd[1]*t392;
   C[12] = Scalar(0.107637)*qd[1]*t212 + Scalar(0.107637)*qd[3]*t263 + Scalar(0.107637)*qd[4]*t291
-      - Scalar(0.215274)*qd[0]*t70;
+      - Scalar(0.215274)*qd[0]*t85;
   C[13] = Scalar(0.107637)*qd[0]*t212 + Scalar(0.107637)*qd[3]*t350 + Scalar(0.107637)*qd[4]*t378
-      - Scalar(0.215274)*qd[1]*t124;
+      - Scalar(0.215274)*qd[1]*t128;
   C[14] = Scalar(0);
   C[15] = Scalar(0.107637)*qd[0]*t263 + Scalar(0.107637)*qd[1]*t350 + Scalar(0.107637)*qd[4]*t415
       - Scalar(0.215274)*qd[3]*t150;
   C[16] = Scalar(0.107637)*qd[0]*t291 + Scalar(0.107637)*qd[1]*t378 + Scalar(0.107637)*qd[3]*t415
       - Scalar(0.215274)*c5*qd[4];
   C[17] = Scalar(0);
-  C[18] = Scalar(0.0004)*qd[0]*t65 - Scalar(0.0002)*qd[1]*t213 - Scalar(0.0002)*qd[2]*t229
+  C[18] = Scalar(0.0004)*qd[0]*t80 - Scalar(0.0002)*qd[1]*t213 - Scalar(0.0002)*qd[2]*t229
       - Scalar(0.0002)*qd[5]*t306 - Scalar(5.3487e-05)*qd[3]*t264 - Scalar(5.3487e-05)*qd[4]*t292;
   C[19] = Scalar(0.0002)*qd[2]*t320 + Scalar(0.0002)*qd[5]*t393 + Scalar(5.3487e-05)*qd[3]*t351
-      - Scalar(0.0002)*qd[0]*t213 - Scalar(0.0004)*qd[1]*t120 - Scalar(5.3487e-05)*qd[4]*t379;
+      - Scalar(0.0002)*qd[0]*t213 - Scalar(0.0004)*qd[1]*t124 - Scalar(5.3487e-05)*qd[4]*t379;
   C[20] = Scalar(0.0002)*qd[1]*t320 - Scalar(0.0002)*qd[0]*t229;
   C[21] = Scalar(0.000106974)*qd[3]*t151 + Scalar(5.3487e-05)*qd[1]*t351
       - Scalar(5.3487e-05)*qd[0]*t264 - Scalar(5.3487e-05)*qd[4]*t416
@@ -1170,12 +1173,12 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       - Scalar(5.3487e-05)*qd[3]*t416 - Scalar(5.3487e-05)*qd[5]*t437;
   C[23] = Scalar(0.0002)*qd[1]*t393 - Scalar(0.0002)*qd[0]*t306 - Scalar(5.3487e-05)*qd[3]*t429
       - Scalar(5.3487e-05)*qd[4]*t437;
-  C[24] = Scalar(0.000106974)*qd[0]*t57 - Scalar(5.3487e-05)*qd[1]*t214
+  C[24] = Scalar(0.000106974)*qd[0]*t72 - Scalar(5.3487e-05)*qd[1]*t214
       - Scalar(5.3487e-05)*qd[2]*t230 - Scalar(5.3487e-05)*qd[3]*t265
       - Scalar(5.3487e-05)*qd[4]*t293 - Scalar(5.3487e-05)*qd[5]*t307;
   C[25] = Scalar(5.3487e-05)*qd[2]*t321 + Scalar(5.3487e-05)*qd[3]*t352
       + Scalar(5.3487e-05)*qd[4]*t380 + Scalar(5.3487e-05)*qd[5]*t394
-      - Scalar(0.000106974)*qd[1]*t112 - Scalar(5.3487e-05)*qd[0]*t214;
+      - Scalar(0.000106974)*qd[1]*t116 - Scalar(5.3487e-05)*qd[0]*t214;
   C[26] = Scalar(5.3487e-05)*qd[1]*t321 - Scalar(5.3487e-05)*qd[0]*t230;
   C[27] = Scalar(0.0003)*qd[3]*t146 + Scalar(5.3487e-05)*qd[1]*t352 - Scalar(0.00015)*qd[4]*t417
       - Scalar(0.00015)*qd[5]*t430 - Scalar(5.3487e-05)*qd[0]*t265;
@@ -1183,16 +1186,16 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       - Scalar(5.3487e-05)*qd[0]*t293;
   C[29] = Scalar(5.3487e-05)*qd[1]*t394 - Scalar(0.00015)*qd[3]*t430
       - Scalar(5.3487e-05)*qd[0]*t307;
-  C[30] = -Scalar(0.00015)*qd[1]*t181 - Scalar(0.00015)*qd[3]*t235 - Scalar(0.00015)*qd[4]*t30;
-  C[31] = Scalar(0.00015)*qd[3]*t162 - Scalar(0.00015)*qd[0]*t181 - Scalar(0.00015)*qd[4]*t86;
+  C[30] = -Scalar(0.00015)*qd[1]*t181 - Scalar(0.00015)*qd[3]*t235 - Scalar(0.00015)*qd[4]*t6;
+  C[31] = Scalar(0.00015)*qd[3]*t162 - Scalar(0.00015)*qd[0]*t181 - Scalar(0.00015)*qd[4]*t18;
   C[32] = Scalar(0);
   C[33] = Scalar(0.00015)*qd[1]*t162 - Scalar(0.00015)*qd[0]*t235 - Scalar(0.00015)*t438;
-  C[34] = -Scalar(0.00015)*qd[0]*t30 - Scalar(0.00015)*qd[1]*t86 - Scalar(0.00015)*qd[3]*s5;
+  C[34] = -Scalar(0.00015)*qd[0]*t6 - Scalar(0.00015)*qd[1]*t18 - Scalar(0.00015)*qd[3]*s5;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that dM/dt - 2 C is skew-symmetric (row-major).
-// 1068 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt.
+// 1061 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::cos;
@@ -1211,7 +1214,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 896 mul, 573 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 895 mul, 573 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1222,180 +1225,186 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 2, outward
-  const Scalar t0 = c2*s2;
+  // Link 4, outward
+  const Scalar t0 = s2*s4;
   const Scalar t1 = t0;
+  const Scalar t2 = c4*s2;
+  const Scalar t3 = t2;
+  // Link 5, outward
+  const Scalar t4 = c2*s5;
+  const Scalar t5 = c5*t1;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = c2*c5;
+  const Scalar t8 = s5*t1;
+  const Scalar t9 = t7 - t8;
+  // Link 6, outward
+  const Scalar t10 = c6*t6;
+  const Scalar t11 = s6*t3;
+  const Scalar t12 = t10 + t11;
+  const Scalar t13 = s6*t6;
+  const Scalar t14 = c6*t3;
+  const Scalar t15 = t14 - t13;
   // Link 3, outward
-  const Scalar t2 = t0*x.q[2];
-  const Scalar t3 = (s2*s2);
-  const Scalar t4 = t3*x.q[2];
-  const Scalar t5 = t4;
-  const Scalar t6 = t0 - Scalar(2.278702583527481)*t2;
-  const Scalar t7 = t3 - Scalar(2.278702583527481)*t5;
-  const Scalar t8 = t0 - Scalar(0.6633025763757451)*t2;
-  // Link 4, outward
-  const Scalar t9 = s2*s4;
-  const Scalar t10 = t9;
-  const Scalar t11 = c4*s2;
-  const Scalar t12 = t11;
-  const Scalar t13 = s4*t2;
-  const Scalar t14 = c4 - Scalar(6.4935064935064934)*t13;
-  const Scalar t15 = c4*t2;
-  const Scalar t16 = Scalar(0.154)*s4 + t15;
-  const Scalar t17 = t10*t12;
+  const Scalar t16 = Scalar(0.4388462132921175) - x.q[2];
+  // Link 5, outward
+  const Scalar t17 = c4*c5;
   const Scalar t18 = t17;
-  const Scalar t19 = (c2*c2);
-  const Scalar t20 = (t10*t10);
-  const Scalar t21 = t19 + t20;
-  const Scalar t22 = c2*t12;
-  const Scalar t23 = t22;
-  const Scalar t24 = (t12*t12);
-  const Scalar t25 = Scalar(4.2236983360171765)*t5 + t19 - Scalar(1.2240417934037098)*t22 - t24;
-  const Scalar t26 = c2*t10;
-  const Scalar t27 = Scalar(0.6504495437466452)*t14 + t26 - Scalar(1.2240417934037098)*t17;
-  // Link 5, outward
-  const Scalar t28 = c2*s5;
-  const Scalar t29 = c5*t10;
-  const Scalar t30 = t28 + t29;
-  const Scalar t31 = c2*c5;
-  const Scalar t32 = s5*t10;
-  const Scalar t33 = t31 - t32;
-  const Scalar t34 = s5*t5;
-  const Scalar t35 = Scalar(6.4935064935064934)*t34 + c5*t14;
-  const Scalar t36 = t30*t33;
-  const Scalar t37 = t36;
-  const Scalar t38 = (t30*t30);
-  const Scalar t39 = t24 + t38;
-  const Scalar t40 = t12*t33;
-  const Scalar t41 = (t33*t33);
-  const Scalar t42 = t24 - Scalar(2012.3955353637332)*t16 - Scalar(984.2161235440387)*t40 - t41;
-  const Scalar t43 = t12*t30;
-  const Scalar t44 = Scalar(0.267435)*t36 + t43;
-  const Scalar t45 = Scalar(309.90891244601494)*t35 + t43 - Scalar(980.4768971899714)*t36;
+  const Scalar t19 = c4*s5;
+  const Scalar t20 = t19;
   // Link 6, outward
-  const Scalar t46 = c6*t30;
-  const Scalar t47 = s6*t12;
-  const Scalar t48 = t46 + t47;
-  const Scalar t49 = c6*t12;
-  const Scalar t50 = s6*t30;
-  const Scalar t51 = t49 - t50;
-  const Scalar t52 = t33*t51;
-  const Scalar t53 = t33*t48;
-  // Link 6, inward
-  const Scalar t54 = c6*t52 + s6*t53;
-  const Scalar t55 = c6*t53 - s6*t52;
-  // Link 5, inward
-  const Scalar t56 = Scalar(2.8044197655505076)*t54 + t42;
-  const Scalar t57 = Scalar(2.8044197655505076)*t55 + t45;
-  // Link 4, inward
-  const Scalar t58 = c5*t37;
-  const Scalar t59 = Scalar(0.10527049248864238)*t18 + s5*t39 + t58;
-  const Scalar t60 = t40 - Scalar(0.10527049248864238)*t21;
-  const Scalar t61 = s5*t44;
-  const Scalar t62 = c5*t56 - Scalar(3.7392263540673434)*t61 - Scalar(50.15648662291772)*t25;
-  const Scalar t63 = Scalar(50.15648662291772)*t18 + t57;
-  const Scalar t64 = c5*t44;
-  const Scalar t65 = Scalar(0.267435)*s5*t56 + Scalar(13.4136)*t27 + t64;
-  const Scalar t66 = c4*t59 - s4*t60;
-  // Link 3, inward
-  const Scalar t67 = Scalar(1) - Scalar(0.21605612316586043)*t66;
-  const Scalar t68 = c4*t60 + s4*t59 - Scalar(13.189400484963349)*t6;
-  const Scalar t69 = s5*t37;
-  const Scalar t70 = c5*t39 - Scalar(0.10527049248864238)*t23 - Scalar(13.189400484963349)*t7 - t69;
-  const Scalar t71 = c4*t62 + s4*t63 - Scalar(40015.358895619494)*t8;
-  // Link 2, inward
-  const Scalar t72 = t68*x.q[2];
-  const Scalar t73 = Scalar(0.03716194245473211)*t1 + t72 - Scalar(0.0004969202040190641)*t71;
-  const Scalar t74 = c2*t68 + s2*t70;
-  const Scalar t75 = t67*x.q[2];
-  const Scalar t76 = Scalar(4087.5127601099334) + s4*t62 - Scalar(9314.22588666405)*t75 - c4*t63;
-  const Scalar t77 = Scalar(0.267435)*s2*t76 + Scalar(82.88049)*t74 + c2*t65;
+  const Scalar t21 = c6*t18;
+  const Scalar t22 = s4*s6;
+  const Scalar t23 = t21 - t22;
+  const Scalar t24 = s6*t18;
+  const Scalar t25 = c6*s4;
+  const Scalar t26 = t24 + t25;
+  const Scalar t27 = c6*s5;
+  const Scalar t28 = t27;
+  const Scalar t29 = s5*s6;
+  const Scalar t30 = t29;
+  // Link 2, outward
+  const Scalar t31 = c2*s2;
+  const Scalar t32 = t31;
   // Link 3, outward
-  const Scalar t78 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t33 = t31*x.q[2];
+  const Scalar t34 = (s2*s2);
+  const Scalar t35 = t34*x.q[2];
+  const Scalar t36 = t35;
+  const Scalar t37 = t31 - Scalar(2.278702583527481)*t33;
+  const Scalar t38 = t34 - Scalar(2.278702583527481)*t36;
+  const Scalar t39 = t31 - Scalar(0.6633025763757451)*t33;
   // Link 4, outward
-  const Scalar t79 = c4*s4;
-  const Scalar t80 = t79;
-  const Scalar t81 = (c4*c4);
-  const Scalar t82 = t81;
-  const Scalar t83 = (s4*s4);
-  const Scalar t84 = x.q[2] - Scalar(0.23675933280381256)*t83;
+  const Scalar t40 = s4*t33;
+  const Scalar t41 = c4 - Scalar(6.4935064935064934)*t40;
+  const Scalar t42 = c4*t33;
+  const Scalar t43 = Scalar(0.154)*s4 + t42;
+  const Scalar t44 = t1*t3;
+  const Scalar t45 = t44;
+  const Scalar t46 = (t1*t1);
+  const Scalar t47 = (c2*c2);
+  const Scalar t48 = t46 + t47;
+  const Scalar t49 = c2*t3;
+  const Scalar t50 = t49;
+  const Scalar t51 = (t3*t3);
+  const Scalar t52 = Scalar(4.2236983360171765)*t36 + t47 - Scalar(1.2240417934037098)*t49 - t51;
+  const Scalar t53 = c2*t1;
+  const Scalar t54 = Scalar(0.6504495437466452)*t41 + t53 - Scalar(1.2240417934037098)*t44;
   // Link 5, outward
-  const Scalar t85 = c4*c5;
-  const Scalar t86 = t85;
-  const Scalar t87 = c4*s5;
-  const Scalar t88 = t87;
-  const Scalar t89 = s5*x.q[2];
-  const Scalar t90 = t89;
-  const Scalar t91 = t86*t88;
-  const Scalar t92 = t91;
-  const Scalar t93 = (t86*t86);
-  const Scalar t94 = t83 + t93;
-  const Scalar t95 = s4*t88;
-  const Scalar t96 = (t88*t88);
-  const Scalar t97 = t83 - Scalar(984.2161235440387)*t95 - t96;
-  const Scalar t98 = s4*t86;
-  const Scalar t99 = Scalar(0.267435)*t91 + t98;
-  const Scalar t100 = t98 - Scalar(2012.3955353637332)*t90 - Scalar(980.4768971899714)*t91;
+  const Scalar t55 = s5*t36;
+  const Scalar t56 = Scalar(6.4935064935064934)*t55 + c5*t41;
+  const Scalar t57 = t6*t9;
+  const Scalar t58 = t57;
+  const Scalar t59 = (t6*t6);
+  const Scalar t60 = t51 + t59;
+  const Scalar t61 = (t9*t9);
+  const Scalar t62 = t3*t9;
+  const Scalar t63 = t51 - Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t62 - t61;
+  const Scalar t64 = t3*t6;
+  const Scalar t65 = Scalar(0.267435)*t57 + t64;
+  const Scalar t66 = Scalar(309.90891244601494)*t56 + t64 - Scalar(980.4768971899714)*t57;
   // Link 6, outward
-  const Scalar t101 = c6*t86;
-  const Scalar t102 = s4*s6;
-  const Scalar t103 = t101 - t102;
-  const Scalar t104 = c6*s4;
-  const Scalar t105 = s6*t86;
-  const Scalar t106 = t104 + t105;
-  const Scalar t107 = t106*t88;
-  const Scalar t108 = t103*t88;
+  const Scalar t67 = t15*t9;
+  const Scalar t68 = t12*t9;
   // Link 6, inward
-  const Scalar t109 = c6*t107 - s6*t108;
-  const Scalar t110 = c6*t108 + s6*t107;
+  const Scalar t69 = c6*t67 + s6*t68;
+  const Scalar t70 = c6*t68 - s6*t67;
   // Link 5, inward
-  const Scalar t111 = Scalar(2.8044197655505076)*t109 + t97;
-  const Scalar t112 = Scalar(2.8044197655505076)*t110 + t100;
+  const Scalar t71 = Scalar(2.8044197655505076)*t69 + t63;
+  const Scalar t72 = Scalar(2.8044197655505076)*t70 + t66;
   // Link 4, inward
-  const Scalar t113 = c5*t92;
-  const Scalar t114 = Scalar(0.10527049248864238)*t80 + t113 - s5*t94;
-  const Scalar t115 = t95 - Scalar(0.10527049248864238)*t82;
-  const Scalar t116 = s5*t99;
-  const Scalar t117 = Scalar(3.7392263540673434)*t116 + c5*t111 - Scalar(211.84586908968535)*t84;
-  const Scalar t118 = Scalar(0.019937600644122384)*t112 + t80;
-  const Scalar t119 = c5*t99;
-  const Scalar t120 = t119 - Scalar(0.267435)*s5*t111 - Scalar(16.418807)*t80;
-  const Scalar t121 = c4*t114 + s4*t115;
-  const Scalar t122 = c4*t115 - s4*t114;
+  const Scalar t73 = c5*t58;
+  const Scalar t74 = Scalar(0.10527049248864238)*t45 + s5*t60 + t73;
+  const Scalar t75 = t62 - Scalar(0.10527049248864238)*t48;
+  const Scalar t76 = s5*t65;
+  const Scalar t77 = c5*t71 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
+  const Scalar t78 = Scalar(50.15648662291772)*t45 + t72;
+  const Scalar t79 = c5*t65;
+  const Scalar t80 = Scalar(0.267435)*s5*t71 + Scalar(13.4136)*t54 + t79;
+  const Scalar t81 = c4*t74 - s4*t75;
   // Link 3, inward
-  const Scalar t123 = s5*t92;
-  const Scalar t124 = c5*t94 + t123 - Scalar(30.054720960264593)*t78;
-  const Scalar t125 = c4*t117 - Scalar(50.15648662291772)*s4*t118;
-  const Scalar t126 = t122*x.q[2];
-  const Scalar t127 = t126 - Scalar(0.0004969202040190641)*t125;
+  const Scalar t82 = Scalar(1) - Scalar(0.21605612316586043)*t81;
+  const Scalar t83 = c4*t75 + s4*t74 - Scalar(13.189400484963349)*t37;
+  const Scalar t84 = s5*t58;
+  const Scalar t85 = c5*t60 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
+      - t84;
+  const Scalar t86 = c4*t77 + s4*t78 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t128 = s2*t124;
-  const Scalar t129 = c2*t122 + t128;
-  const Scalar t130 = t121*x.q[2];
-  const Scalar t131 = Scalar(0.019937600644122384)*s4*t117 + c4*t118
-      - Scalar(40.122338522096975)*t130;
-  const Scalar t132 = c2*t120 - Scalar(13.4136)*s2*t131 - Scalar(82.88049)*t129;
+  const Scalar t87 = t83*x.q[2];
+  const Scalar t88 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.0004969202040190641)*t86;
+  const Scalar t89 = c2*t83 + s2*t85;
+  const Scalar t90 = t82*x.q[2];
+  const Scalar t91 = Scalar(4087.5127601099334) + s4*t77 - Scalar(9314.22588666405)*t90 - c4*t78;
+  const Scalar t92 = Scalar(0.267435)*s2*t91 + Scalar(82.88049)*t89 + c2*t80;
+  // Link 4, outward
+  const Scalar t93 = c4*s4;
+  const Scalar t94 = t93;
+  const Scalar t95 = (c4*c4);
+  const Scalar t96 = t95;
+  const Scalar t97 = (s4*s4);
+  const Scalar t98 = x.q[2] - Scalar(0.23675933280381256)*t97;
   // Link 5, outward
-  const Scalar t133 = c5*s5;
-  const Scalar t134 = t133;
-  const Scalar t135 = (s5*s5);
-  const Scalar t136 = t135;
-  const Scalar t137 = (c5*c5);
-  const Scalar t138 = t137;
+  const Scalar t99 = s5*x.q[2];
+  const Scalar t100 = t99;
+  const Scalar t101 = t18*t20;
+  const Scalar t102 = t101;
+  const Scalar t103 = (t18*t18);
+  const Scalar t104 = t103 + t97;
+  const Scalar t105 = (t20*t20);
+  const Scalar t106 = s4*t20;
+  const Scalar t107 = t97 - Scalar(984.2161235440387)*t106 - t105;
+  const Scalar t108 = s4*t18;
+  const Scalar t109 = Scalar(0.267435)*t101 + t108;
+  const Scalar t110 = t108 - Scalar(2012.3955353637332)*t100 - Scalar(980.4768971899714)*t101;
   // Link 6, outward
-  const Scalar t139 = c6*s5;
-  const Scalar t140 = t139;
-  const Scalar t141 = s5*s6;
-  const Scalar t142 = t141;
-  const Scalar t143 = c5*t142;
-  const Scalar t144 = c5*t140;
+  const Scalar t111 = t20*t26;
+  const Scalar t112 = t20*t23;
+  // Link 6, inward
+  const Scalar t113 = c6*t111 - s6*t112;
+  const Scalar t114 = c6*t112 + s6*t111;
   // Link 5, inward
-  const Scalar t145 = Scalar(0.35658)*t138 + c6*t143 - s6*t144;
-  const Scalar t146 = c6*t144 + s6*t143 - Scalar(349.618452)*t134;
-  const Scalar t147 = c5*t134;
-  const Scalar t148 = s5*t136 + t147;
-  const Scalar t149 = s5*t134;
-  const Scalar t150 = c5*t136 - t149;
+  const Scalar t115 = Scalar(2.8044197655505076)*t113 + t107;
+  const Scalar t116 = Scalar(2.8044197655505076)*t114 + t110;
+  // Link 4, inward
+  const Scalar t117 = c5*t102;
+  const Scalar t118 = Scalar(0.10527049248864238)*t94 + t117 - s5*t104;
+  const Scalar t119 = t106 - Scalar(0.10527049248864238)*t96;
+  const Scalar t120 = s5*t109;
+  const Scalar t121 = Scalar(3.7392263540673434)*t120 + c5*t115 - Scalar(211.84586908968535)*t98;
+  const Scalar t122 = Scalar(0.019937600644122384)*t116 + t94;
+  const Scalar t123 = c5*t109;
+  const Scalar t124 = t123 - Scalar(0.267435)*s5*t115 - Scalar(16.418807)*t94;
+  const Scalar t125 = c4*t118 + s4*t119;
+  const Scalar t126 = c4*t119 - s4*t118;
+  // Link 3, inward
+  const Scalar t127 = s5*t102;
+  const Scalar t128 = c5*t104 + t127 - Scalar(30.054720960264593)*t16;
+  const Scalar t129 = c4*t121 - Scalar(50.15648662291772)*s4*t122;
+  const Scalar t130 = t126*x.q[2];
+  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
+  // Link 2, inward
+  const Scalar t132 = s2*t128;
+  const Scalar t133 = c2*t126 + t132;
+  const Scalar t134 = t125*x.q[2];
+  const Scalar t135 = Scalar(0.019937600644122384)*s4*t121 + c4*t122
+      - Scalar(40.122338522096975)*t134;
+  const Scalar t136 = c2*t124 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
+  // Link 5, outward
+  const Scalar t137 = c5*s5;
+  const Scalar t138 = t137;
+  const Scalar t139 = (s5*s5);
+  const Scalar t140 = t139;
+  const Scalar t141 = (c5*c5);
+  const Scalar t142 = t141;
+  // Link 6, outward
+  const Scalar t143 = c5*t30;
+  const Scalar t144 = c5*t28;
+  // Link 5, inward
+  const Scalar t145 = Scalar(0.35658)*t142 + c6*t143 - s6*t144;
+  const Scalar t146 = c6*t144 + s6*t143 - Scalar(349.618452)*t138;
+  const Scalar t147 = c5*t138;
+  const Scalar t148 = s5*t140 + t147;
+  const Scalar t149 = s5*t138;
+  const Scalar t150 = c5*t140 - t149;
   const Scalar t151 = t147 - Scalar(2.8044197655505076)*s5*t145;
   // Link 4, inward
   const Scalar t152 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t145;
@@ -1414,33 +1423,33 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t162 = s4*s5;
   // Link 3, inward
   const Scalar t163 = t162*x.q[2];
-  const Scalar t164 = t85 - Scalar(2012.3955353637332)*t163;
+  const Scalar t164 = t17 - Scalar(2012.3955353637332)*t163;
   // Link 2, inward
   const Scalar t165 = c5*s2;
   const Scalar t166 = c2*t162 + t165;
-  const Scalar t167 = c5*s4;
-  const Scalar t168 = t88*x.q[2];
-  const Scalar t169 = Scalar(2012.3955353637332)*t168 + t167;
-  const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t28;
+  const Scalar t167 = t20*x.q[2];
+  const Scalar t168 = c5*s4;
+  const Scalar t169 = Scalar(2012.3955353637332)*t167 + t168;
+  const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t4;
   // Link 3, outward
   const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t172 = t4 + x.q[2];
+  const Scalar t172 = t35 + x.q[2];
   // Link 4, outward
-  const Scalar t173 = c4 + t9;
-  const Scalar t174 = t11 - s4;
+  const Scalar t173 = c4 + t0;
+  const Scalar t174 = t2 - s4;
   const Scalar t175 = c2*s4;
   const Scalar t176 = c2*c4;
-  const Scalar t177 = c4*t171 - Scalar(6.4935064935064934)*t13;
+  const Scalar t177 = c4*t171 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t178 = c5*t173 + t28;
-  const Scalar t179 = t31 - s5*t173;
+  const Scalar t178 = c5*t173 + t4;
+  const Scalar t179 = t7 - s5*t173;
   const Scalar t180 = c5*t175 - s2*s5;
   const Scalar t181 = s5*t175 + t165;
   const Scalar t182 = t178*t179;
   const Scalar t183 = t176 + t182;
   const Scalar t184 = (t174*t174);
   const Scalar t185 = (t178*t178) + t184;
-  const Scalar t186 = Scalar(0.154)*s4*t171 + t15;
+  const Scalar t186 = Scalar(0.154)*s4*t171 + t42;
   const Scalar t187 = Scalar(6.4935064935064934)*s5*t172 + c5*t177;
   // Link 6, outward
   const Scalar t188 = c6*t174 - s6*t178;
@@ -1460,10 +1469,10 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t197 = t173*t174;
   const Scalar t198 = Scalar(9.499338099020386)*c5*t183 + Scalar(9.499338099020386)*s5*t185 + s2
       + t197;
-  const Scalar t199 = (t173*t173) + Scalar(9.499338099020386)*t180 + t19
+  const Scalar t199 = (t173*t173) + Scalar(9.499338099020386)*t180 + t47
       - Scalar(9.499338099020386)*t192;
   const Scalar t200 = c2*t174;
-  const Scalar t201 = Scalar(0.019937600644122384)*s5*t195 + Scalar(4.2236983360171765)*t172 + t19
+  const Scalar t201 = Scalar(0.019937600644122384)*s5*t195 + Scalar(4.2236983360171765)*t172 + t47
       - Scalar(0.055913401324029346)*c5*t193 - Scalar(1.2240417934037098)*t175
       - Scalar(1.2240417934037098)*t200 - t184;
   const Scalar t202 = Scalar(0.055913401324029346)*t196 + s2 + t197;
@@ -1471,13 +1480,13 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       + Scalar(0.6504495437466452)*t177 + c2*t173 + t176 - Scalar(1.2240417934037098)*s2
       - Scalar(1.2240417934037098)*t197;
   // Link 3, inward
-  const Scalar t204 = Scalar(125.2905745300503)*t6 + c4*t199 - s4*t198;
-  const Scalar t205 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t3
+  const Scalar t204 = Scalar(125.2905745300503)*t37 + c4*t199 - s4*t198;
+  const Scalar t205 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34
       + Scalar(9.499338099020386)*s5*t183 + t175 + t200 - Scalar(285.49995587326805)*t172
       - Scalar(9.499338099020386)*c5*t185;
   const Scalar t206 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t171 - c4*t198
       - s4*t199;
-  const Scalar t207 = Scalar(797.8102452920916)*t8 + c4*t201 - s4*t202;
+  const Scalar t207 = Scalar(797.8102452920916)*t39 + c4*t201 - s4*t202;
   // Link 2, inward
   const Scalar t208 = c2*t204 + s2*t205;
   const Scalar t209 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t171
@@ -1485,167 +1494,168 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 3, outward
   const Scalar t210 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t211 = c4*t210 - Scalar(6.4935064935064934)*t13;
+  const Scalar t211 = c4*t210 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t212 = Scalar(0.154)*s4*t210 + t15;
-  const Scalar t213 = Scalar(6.4935064935064934)*t34 + c5*t211;
+  const Scalar t212 = Scalar(0.154)*s4*t210 + t42;
+  const Scalar t213 = Scalar(6.4935064935064934)*t55 + c5*t211;
   // Link 5, inward
-  const Scalar t214 = Scalar(2.8044197655505076)*t54 + t24 - Scalar(2012.3955353637332)*t212
-      - Scalar(984.2161235440387)*t40 - t41;
-  const Scalar t215 = Scalar(2.8044197655505076)*t55 + Scalar(309.90891244601494)*t213 + t43
-      - Scalar(980.4768971899714)*t36;
+  const Scalar t214 = Scalar(2.8044197655505076)*t69 + t51 - Scalar(2012.3955353637332)*t212
+      - Scalar(984.2161235440387)*t62 - t61;
+  const Scalar t215 = Scalar(2.8044197655505076)*t70 + Scalar(309.90891244601494)*t213 + t64
+      - Scalar(980.4768971899714)*t57;
   // Link 4, inward
-  const Scalar t216 = c5*t214 - Scalar(3.7392263540673434)*t61 - Scalar(50.15648662291772)*t25;
-  const Scalar t217 = Scalar(0.019937600644122384)*t215 + t18;
-  const Scalar t218 = Scalar(0.019937600644122384)*s5*t214 + Scalar(0.07455120176537246)*t64
-      + Scalar(0.6504495437466452)*t211 + t26 - Scalar(1.2240417934037098)*t17;
+  const Scalar t216 = c5*t214 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
+  const Scalar t217 = Scalar(0.019937600644122384)*t215 + t45;
+  const Scalar t218 = Scalar(0.019937600644122384)*s5*t214 + Scalar(0.07455120176537246)*t79
+      + Scalar(0.6504495437466452)*t211 + t53 - Scalar(1.2240417934037098)*t44;
   // Link 3, inward
-  const Scalar t219 = Scalar(50.15648662291772)*s4*t217 + c4*t216 - Scalar(40015.358895619494)*t8;
+  const Scalar t219 = Scalar(50.15648662291772)*s4*t217 + c4*t216 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t220 = t66 - Scalar(4.628427027880747)*t210;
+  const Scalar t220 = t81 - Scalar(4.628427027880747)*t210;
   const Scalar t221 = c4*t217 - Scalar(0.019937600644122384)*s4*t216
       - Scalar(40.122338522096975)*t220*x.q[2] - Scalar(81.49519703882626)*t210;
   // Link 4, outward
   const Scalar t222 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t223 = s5*t222 + t29;
-  const Scalar t224 = c5*t222 - t32;
-  const Scalar t225 = c5*t12;
-  const Scalar t226 = s5*t12;
+  const Scalar t223 = s5*t222 + t5;
+  const Scalar t224 = c5*t222 - t8;
+  const Scalar t225 = c5*t3;
+  const Scalar t226 = s5*t3;
   const Scalar t227 = t223*t224;
-  const Scalar t228 = t10 - t227;
-  const Scalar t229 = (t223*t223) + t24;
+  const Scalar t228 = t1 - t227;
+  const Scalar t229 = (t223*t223) + t51;
   // Link 6, outward
-  const Scalar t230 = t49 - s6*t223;
+  const Scalar t230 = t14 - s6*t223;
   const Scalar t231 = t224*t230;
-  const Scalar t232 = c6*t223 + t47;
+  const Scalar t232 = c6*t223 + t11;
   const Scalar t233 = t224*t232;
   // Link 5, inward
-  const Scalar t234 = t12*t224;
-  const Scalar t235 = Scalar(0.35658)*t24 + Scalar(349.618452)*t225 + c6*t231 + s6*t233
-      - Scalar(0.35658)*(t224*t224) - Scalar(350.9517853333333)*t234 - Scalar(717.58)*t16;
-  const Scalar t236 = t12*t223;
-  const Scalar t237 = Scalar(2.8044197655505076)*t226 + t10 - Scalar(3.7392263540673434)*t236
-      - t227;
-  const Scalar t238 = Scalar(0.35658)*t226 + Scalar(0.35658)*t236 + Scalar(110.50732)*t35
-      + Scalar(350.9517853333333)*t10 + c6*t233 - Scalar(349.618452)*t227 - s6*t231;
+  const Scalar t234 = t224*t3;
+  const Scalar t235 = Scalar(0.35658)*t51 + Scalar(349.618452)*t225 + c6*t231 + s6*t233
+      - Scalar(0.35658)*(t224*t224) - Scalar(350.9517853333333)*t234 - Scalar(717.58)*t43;
+  const Scalar t236 = t223*t3;
+  const Scalar t237 = Scalar(2.8044197655505076)*t226 + t1 - Scalar(3.7392263540673434)*t236 - t227;
+  const Scalar t238 = Scalar(0.35658)*t226 + Scalar(0.35658)*t236 + Scalar(110.50732)*t56
+      + Scalar(350.9517853333333)*t1 + c6*t233 - Scalar(349.618452)*t227 - s6*t231;
   // Link 4, inward
-  const Scalar t239 = c5*t228 - Scalar(0.10527049248864238)*t18 - s5*t229;
+  const Scalar t239 = Scalar(9.499338099020386)*c5*t228 - Scalar(9.499338099020386)*s5*t229 - t45;
   const Scalar t240 = (t222*t222);
-  const Scalar t241 = Scalar(9.499338099020386)*t225 + t20 + t240 - Scalar(9.499338099020386)*t234;
-  const Scalar t242 = t12*t222;
-  const Scalar t243 = Scalar(0.35658)*s5*t237 + Scalar(17.8848)*t24 + Scalar(21.891742666666666)*t12
-      + Scalar(21.891742666666666)*t242 + c5*t235 - Scalar(17.8848)*t240 - Scalar(75.54)*t5;
-  const Scalar t244 = Scalar(17.8848)*t17 + t238;
-  const Scalar t245 = Scalar(0.019937600644122384)*c5*t237 + Scalar(1.2240417934037098)*t17 + t10
-      - Scalar(0.055913401324029346)*s5*t235 - Scalar(0.6504495437466452)*t14 - t10*t222;
+  const Scalar t241 = Scalar(9.499338099020386)*t225 + t240 + t46 - Scalar(9.499338099020386)*t234;
+  const Scalar t242 = t222*t3;
+  const Scalar t243 = Scalar(0.35658)*s5*t237 + Scalar(17.8848)*t51
+      + Scalar(21.891742666666666)*t242 + Scalar(21.891742666666666)*t3 + c5*t235
+      - Scalar(17.8848)*t240 - Scalar(75.54)*t36;
+  const Scalar t244 = Scalar(17.8848)*t44 + t238;
+  const Scalar t245 = Scalar(0.019937600644122384)*c5*t237 + Scalar(1.2240417934037098)*t44 + t1
+      - Scalar(0.055913401324029346)*s5*t235 - Scalar(0.6504495437466452)*t41 - t1*t222;
   // Link 3, inward
-  const Scalar t246 = Scalar(125.2905745300503)*t6 + Scalar(9.499338099020386)*s4*t239 + c4*t241;
+  const Scalar t246 = Scalar(125.2905745300503)*t37 + c4*t241 + s4*t239;
   const Scalar t247 = Scalar(9.499338099020386)*c5*t229 + Scalar(9.499338099020386)*s5*t228
-      - Scalar(125.2905745300503)*t7 - t12 - t242;
-  const Scalar t248 = Scalar(4.628427027880747) + c4*t239 - Scalar(0.10527049248864238)*s4*t241;
-  const Scalar t249 = c4*t243 + s4*t244 - Scalar(14268.676675)*t8;
+      - Scalar(125.2905745300503)*t38 - t242 - t3;
+  const Scalar t248 = Scalar(43.96699320448327) + c4*t239 - s4*t241;
+  const Scalar t249 = c4*t243 + s4*t244 - Scalar(14268.676675)*t39;
   // Link 2, inward
   const Scalar t250 = c2*t246 - s2*t247;
-  const Scalar t251 = Scalar(1457.5253) + s4*t243 - Scalar(717.58)*t248*x.q[2] - c4*t244;
+  const Scalar t251 = Scalar(1457.5253) + s4*t243 - Scalar(75.54)*t248*x.q[2] - c4*t244;
   // Link 5, outward
-  const Scalar t252 = Scalar(1) - t12;
+  const Scalar t252 = Scalar(1) - t3;
   const Scalar t253 = (t252*t252);
-  const Scalar t254 = t253 + t38;
+  const Scalar t254 = t253 + t59;
   // Link 6, outward
-  const Scalar t255 = c6*t252 + t50;
-  const Scalar t256 = t255*t33;
-  const Scalar t257 = t46 - s6*t252;
-  const Scalar t258 = t257*t33;
+  const Scalar t255 = c6*t252 + t13;
+  const Scalar t256 = t255*t9;
+  const Scalar t257 = t10 - s6*t252;
+  const Scalar t258 = t257*t9;
   // Link 5, inward
-  const Scalar t259 = t252*t33;
-  const Scalar t260 = Scalar(0.35658)*t41 + Scalar(717.58)*t16 + c6*t256 - Scalar(0.35658)*t253
-      - Scalar(349.618452)*t33 - Scalar(350.9517853333333)*t259 - s6*t258;
-  const Scalar t261 = t252*t30;
-  const Scalar t262 = Scalar(1.3333333333333333)*t261 + t30 - Scalar(0.35658)*t36;
-  const Scalar t263 = Scalar(0.35658)*t30 + Scalar(110.50732)*t35 + c6*t258 + s6*t256
-      - Scalar(0.35658)*t261 - Scalar(349.618452)*t36;
+  const Scalar t259 = t252*t9;
+  const Scalar t260 = Scalar(0.35658)*t61 + Scalar(717.58)*t43 + c6*t256 - Scalar(0.35658)*t253
+      - Scalar(349.618452)*t9 - Scalar(350.9517853333333)*t259 - s6*t258;
+  const Scalar t261 = t252*t6;
+  const Scalar t262 = Scalar(1.3333333333333333)*t261 + t6 - Scalar(0.35658)*t57;
+  const Scalar t263 = Scalar(0.35658)*t6 + Scalar(110.50732)*t56 + c6*t258 + s6*t256
+      - Scalar(0.35658)*t261 - Scalar(349.618452)*t57;
   // Link 4, inward
-  const Scalar t264 = Scalar(0.10527049248864238)*t18 + s5*t254 + t58;
-  const Scalar t265 = Scalar(0.10527049248864238)*t21 + t259 + t33;
-  const Scalar t266 = Scalar(17.8848)*t25 + c5*t260 - s5*t262;
-  const Scalar t267 = Scalar(17.8848)*t18 + t263;
-  const Scalar t268 = c5*t262 + s5*t260 - Scalar(17.8848)*t27;
+  const Scalar t264 = Scalar(0.10527049248864238)*t45 + s5*t254 + t73;
+  const Scalar t265 = Scalar(0.10527049248864238)*t48 + t259 + t9;
+  const Scalar t266 = Scalar(17.8848)*t52 + c5*t260 - s5*t262;
+  const Scalar t267 = Scalar(17.8848)*t45 + t263;
+  const Scalar t268 = c5*t262 + s5*t260 - Scalar(17.8848)*t54;
   // Link 3, inward
-  const Scalar t269 = Scalar(13.189400484963349)*t6 + c4*t265 - s4*t264;
-  const Scalar t270 = c5*t254 - Scalar(0.10527049248864238)*t23 - Scalar(13.189400484963349)*t7
-      - t69;
+  const Scalar t269 = Scalar(13.189400484963349)*t37 + c4*t265 - s4*t264;
+  const Scalar t270 = c5*t254 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
+      - t84;
   const Scalar t271 = Scalar(4.628427027880747) - c4*t264 - s4*t265;
-  const Scalar t272 = Scalar(14268.676675)*t8 + c4*t266 - s4*t267;
+  const Scalar t272 = Scalar(14268.676675)*t39 + c4*t266 - s4*t267;
   // Link 2, inward
   const Scalar t273 = c2*t269 - s2*t270;
   const Scalar t274 = Scalar(1457.5253) - Scalar(717.58)*t271*x.q[2] - c4*t267 - s4*t266;
   // Link 6, outward
-  const Scalar t275 = Scalar(1) + t33;
-  const Scalar t276 = t275*t51;
-  const Scalar t277 = t275*t48;
+  const Scalar t275 = Scalar(1) + t9;
+  const Scalar t276 = t15*t275;
+  const Scalar t277 = t12*t275;
   // Link 5, inward
-  const Scalar t278 = Scalar(0.35658)*t42 + c6*t276 + s6*t277;
-  const Scalar t279 = Scalar(0.35658)*t45 + c6*t277 - s6*t276;
+  const Scalar t278 = Scalar(0.35658)*t63 + c6*t276 + s6*t277;
+  const Scalar t279 = Scalar(0.35658)*t66 + c6*t277 - s6*t276;
   // Link 4, inward
-  const Scalar t280 = c5*t278 - Scalar(1.3333333333333333)*t61 - Scalar(17.8848)*t25;
-  const Scalar t281 = Scalar(17.8848)*t18 + t279;
-  const Scalar t282 = Scalar(0.75)*s5*t278 + Scalar(13.4136)*t27 + t64;
+  const Scalar t280 = c5*t278 - Scalar(1.3333333333333333)*t76 - Scalar(17.8848)*t52;
+  const Scalar t281 = Scalar(17.8848)*t45 + t279;
+  const Scalar t282 = Scalar(0.75)*s5*t278 + Scalar(13.4136)*t54 + t79;
   // Link 3, inward
-  const Scalar t283 = c4*t280 + s4*t281 - Scalar(14268.676675)*t8;
+  const Scalar t283 = c4*t280 + s4*t281 - Scalar(14268.676675)*t39;
   // Link 2, inward
-  const Scalar t284 = Scalar(1457.5253) + s4*t280 - Scalar(3321.266666666667)*t75 - c4*t281;
+  const Scalar t284 = Scalar(1457.5253) + s4*t280 - Scalar(3321.266666666667)*t90 - c4*t281;
   // Link 5, outward
-  const Scalar t285 = Scalar(0.5)*t89 + t167;
+  const Scalar t285 = Scalar(0.5)*t99 + t168;
   // Link 5, inward
-  const Scalar t286 = Scalar(0.00024846010200953205)*t83 + Scalar(0.000696786421026227)*t109 + c4
-      - Scalar(0.00024846010200953205)*t96 - Scalar(0.24453843845517806)*t95;
-  const Scalar t287 = Scalar(2.8044197655505076)*t110 + t98 - Scalar(4024.7910707274664)*t285
-      - Scalar(980.4768971899714)*t91;
+  const Scalar t286 = Scalar(0.00024846010200953205)*t97 + Scalar(0.000696786421026227)*t113 + c4
+      - Scalar(0.00024846010200953205)*t105 - Scalar(0.24453843845517806)*t106;
+  const Scalar t287 = Scalar(2.8044197655505076)*t114 + t108 - Scalar(4024.7910707274664)*t285
+      - Scalar(980.4768971899714)*t101;
   // Link 4, inward
-  const Scalar t288 = Scalar(0.0009290485613683027)*t116 + c5*t286
-      - Scalar(0.05263524624432119)*t84;
-  const Scalar t289 = Scalar(0.019937600644122384)*t287 + t80;
-  const Scalar t290 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t286 + t79
-      - Scalar(0.060905764956004416)*t119;
+  const Scalar t288 = Scalar(0.0009290485613683027)*t120 + c5*t286
+      - Scalar(0.05263524624432119)*t98;
+  const Scalar t289 = Scalar(0.019937600644122384)*t287 + t94;
+  const Scalar t290 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t286 + t93
+      - Scalar(0.060905764956004416)*t123;
   // Link 3, inward
-  const Scalar t291 = Scalar(1) - Scalar(0.01663632148377125)*t122;
-  const Scalar t292 = Scalar(0.012461885782769865)*s4*t289 + Scalar(13.189400484963349) - c4*t288;
+  const Scalar t291 = Scalar(1) - Scalar(0.01663632148377125)*t126;
+  const Scalar t292 = Scalar(1058.379182322419) + s4*t289 - Scalar(80.24467704419395)*c4*t288;
   // Link 2, inward
-  const Scalar t293 = c2*t291 - Scalar(0.01663632148377125)*t128;
-  const Scalar t294 = Scalar(80.24467704419395)*s4*t288 + c4*t289 - Scalar(40.122338522096975)*t130;
+  const Scalar t293 = c2*t291 - Scalar(0.01663632148377125)*t132;
+  const Scalar t294 = Scalar(80.24467704419395)*s4*t288 + c4*t289 - Scalar(40.122338522096975)*t134;
   // Link 5, outward
-  const Scalar t295 = s5 + t85;
-  const Scalar t296 = t87 - c5;
-  const Scalar t297 = t167;
+  const Scalar t295 = s5 + t17;
+  const Scalar t296 = t19 - c5;
+  const Scalar t297 = t168;
   const Scalar t298 = t295*t296;
   const Scalar t299 = c4 + t298;
-  const Scalar t300 = (t295*t295) + t83;
+  const Scalar t300 = (t295*t295) + t97;
   // Link 6, outward
-  const Scalar t301 = s6*t295 + t104;
+  const Scalar t301 = s6*t295 + t25;
   const Scalar t302 = t296*t301;
-  const Scalar t303 = c6*t295 - t102;
+  const Scalar t303 = c6*t295 - t22;
   const Scalar t304 = t296*t303;
   // Link 5, inward
   const Scalar t305 = s4*t296;
-  const Scalar t306 = Scalar(2.8044197655505076)*c6*t302 + t83 - (t296*t296)
+  const Scalar t306 = Scalar(2.8044197655505076)*c6*t302 + t97 - (t296*t296)
       - Scalar(2.8044197655505076)*s6*t304 - Scalar(980.4768971899714)*t297
       - Scalar(984.2161235440387)*t305;
   const Scalar t307 = s4*t295;
   const Scalar t308 = Scalar(3.7392263540673434)*t307 + c4 + t298 - Scalar(2.8044197655505076)*t162;
-  const Scalar t309 = Scalar(349.618452)*t298 + Scalar(350.9517853333333)*c4 + Scalar(717.58)*t90
-      - Scalar(0.35658)*t162 - Scalar(0.35658)*t307 - c6*t304 - s6*t302;
+  const Scalar t309 = Scalar(2012.3955353637332)*t100 + Scalar(980.4768971899714)*t298
+      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*c6*t304
+      - Scalar(2.8044197655505076)*s6*t302 - t162 - t307;
   // Link 4, inward
-  const Scalar t310 = Scalar(0.10527049248864238)*t80 + c5*t299 - s5*t300;
-  const Scalar t311 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t81 - t297 - t305;
+  const Scalar t310 = Scalar(0.10527049248864238)*t94 + c5*t299 - s5*t300;
+  const Scalar t311 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t95 - t297 - t305;
   const Scalar t312 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*x.q[2]
-      - Scalar(0.019937600644122384)*c5*t306 - Scalar(0.019937600644122384)*s5*t308 - t83;
-  const Scalar t313 = t79 - Scalar(0.055913401324029346)*t309;
-  const Scalar t314 = c5*t308 - Scalar(61.393635836745375)*t80 - s5*t306;
+      - Scalar(0.019937600644122384)*c5*t306 - Scalar(0.019937600644122384)*s5*t308 - t97;
+  const Scalar t313 = t93 - Scalar(0.019937600644122384)*t309;
+  const Scalar t314 = c5*t308 - Scalar(61.393635836745375)*t94 - s5*t306;
   const Scalar t315 = c4*t311 + s4*t310;
   // Link 3, inward
   const Scalar t316 = Scalar(0.21054098497728477)*s4 + c5*t300 + s5*t299
-      - Scalar(30.054720960264593)*t78;
+      - Scalar(30.054720960264593)*t16;
   const Scalar t317 = c4*t310 - s4*t311;
   const Scalar t318 = c4*t312 + s4*t313;
   // Link 2, inward
@@ -1654,63 +1664,63 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 5, outward
   const Scalar t321 = Scalar(1) + s4;
   const Scalar t322 = (t321*t321);
-  const Scalar t323 = t322 + t93;
+  const Scalar t323 = t103 + t322;
   // Link 6, outward
-  const Scalar t324 = c6*t321 + t105;
-  const Scalar t325 = t324*t88;
-  const Scalar t326 = t101 - s6*t321;
-  const Scalar t327 = t326*t88;
+  const Scalar t324 = c6*t321 + t24;
+  const Scalar t325 = t20*t324;
+  const Scalar t326 = t21 - s6*t321;
+  const Scalar t327 = t20*t326;
   // Link 5, inward
-  const Scalar t328 = t321*t88;
-  const Scalar t329 = Scalar(0.35658)*t322 + c6*t325 - Scalar(0.35658)*t96 - Scalar(349.618452)*t88
+  const Scalar t328 = t20*t321;
+  const Scalar t329 = Scalar(0.35658)*t322 + c6*t325 - Scalar(0.35658)*t105 - Scalar(349.618452)*t20
       - Scalar(350.9517853333333)*t328 - s6*t327;
-  const Scalar t330 = t321*t86;
-  const Scalar t331 = Scalar(0.35658)*t91 + Scalar(1.3333333333333333)*t330 + t86;
-  const Scalar t332 = Scalar(0.35658)*t330 + c6*t327 + s6*t325 - Scalar(0.35658)*t86
-      - Scalar(349.618452)*t91 - Scalar(717.58)*t90;
+  const Scalar t330 = t18*t321;
+  const Scalar t331 = Scalar(0.35658)*t101 + Scalar(1.3333333333333333)*t330 + t18;
+  const Scalar t332 = Scalar(0.35658)*t330 + c6*t327 + s6*t325 - Scalar(0.35658)*t18
+      - Scalar(349.618452)*t101 - Scalar(717.58)*t100;
   // Link 4, inward
-  const Scalar t333 = Scalar(0.10527049248864238)*t80 + t113 - s5*t323;
-  const Scalar t334 = Scalar(0.10527049248864238)*t82 - t328 - t88;
-  const Scalar t335 = c5*t329 + s5*t331 - Scalar(75.54)*t84;
-  const Scalar t336 = Scalar(0.055913401324029346)*t332 + t80;
-  const Scalar t337 = c5*t331 - Scalar(21.891742666666666)*t80 - s5*t329;
-  const Scalar t338 = c4*t334 + s4*t333;
+  const Scalar t333 = Scalar(0.10527049248864238)*t94 + t117 - s5*t323;
+  const Scalar t334 = t20 + t328 - Scalar(0.10527049248864238)*t96;
+  const Scalar t335 = c5*t329 + s5*t331 - Scalar(75.54)*t98;
+  const Scalar t336 = Scalar(0.055913401324029346)*t332 + t94;
+  const Scalar t337 = c5*t331 - Scalar(21.891742666666666)*t94 - s5*t329;
+  const Scalar t338 = c4*t334 - s4*t333;
   // Link 3, inward
-  const Scalar t339 = c5*t323 + t123 - Scalar(30.054720960264593)*t78;
-  const Scalar t340 = c4*t333 - s4*t334;
+  const Scalar t339 = c5*t323 + t127 - Scalar(30.054720960264593)*t16;
+  const Scalar t340 = c4*t333 + s4*t334;
   const Scalar t341 = c4*t335 - Scalar(17.8848)*s4*t336;
   // Link 2, inward
-  const Scalar t342 = c2*t338 - s2*t339;
+  const Scalar t342 = c2*t338 + s2*t339;
   const Scalar t343 = Scalar(0.055913401324029346)*s4*t335 + c4*t336
       - Scalar(40.122338522096975)*t340*x.q[2];
   // Link 6, outward
-  const Scalar t344 = Scalar(1) - t88;
-  const Scalar t345 = t106*t344;
-  const Scalar t346 = t103*t344;
+  const Scalar t344 = Scalar(1) - t20;
+  const Scalar t345 = t26*t344;
+  const Scalar t346 = t23*t344;
   // Link 5, inward
-  const Scalar t347 = c6*t345 - Scalar(0.35658)*t97 - s6*t346;
-  const Scalar t348 = c6*t346 + s6*t345 - Scalar(0.35658)*t100;
+  const Scalar t347 = c6*t345 - Scalar(0.35658)*t107 - s6*t346;
+  const Scalar t348 = c6*t346 + s6*t345 - Scalar(0.35658)*t110;
   // Link 4, inward
-  const Scalar t349 = Scalar(75.54)*t84 + c5*t347 - Scalar(1.3333333333333333)*t116;
-  const Scalar t350 = t80 - Scalar(0.055913401324029346)*t348;
-  const Scalar t351 = Scalar(0.75)*s5*t347 + t119 - Scalar(16.418807)*t80;
+  const Scalar t349 = Scalar(75.54)*t98 + c5*t347 - Scalar(1.3333333333333333)*t120;
+  const Scalar t350 = t94 - Scalar(0.055913401324029346)*t348;
+  const Scalar t351 = Scalar(0.75)*s5*t347 + t123 - Scalar(16.418807)*t94;
   // Link 3, inward
   const Scalar t352 = Scalar(17.8848)*s4*t350 + c4*t349;
   // Link 2, inward
   const Scalar t353 = c4*t350 - Scalar(0.055913401324029346)*s4*t349
-      - Scalar(40.122338522096975)*t130;
+      - Scalar(40.122338522096975)*t134;
   // Link 5, outward
-  const Scalar t354 = Scalar(1) + t135;
+  const Scalar t354 = Scalar(1) + t139;
   // Link 6, outward
-  const Scalar t355 = c6 + t141;
+  const Scalar t355 = c6 + t29;
   const Scalar t356 = c5*t355;
-  const Scalar t357 = t139 - s6;
+  const Scalar t357 = t27 - s6;
   const Scalar t358 = c5*t357;
   // Link 5, inward
   const Scalar t359 = Scalar(1) + Scalar(1964.6930207340101)*c5 + Scalar(2.8044197655505076)*s6*t358
-      - Scalar(2.8044197655505076)*c6*t356 - t137;
-  const Scalar t360 = t133 - Scalar(6.5436461196178515)*s5;
-  const Scalar t361 = c6*t358 + s6*t356 - Scalar(349.618452)*t134;
+      - Scalar(2.8044197655505076)*c6*t356 - t141;
+  const Scalar t360 = t137 - Scalar(6.5436461196178515)*s5;
+  const Scalar t361 = c6*t358 + s6*t356 - Scalar(349.618452)*t138;
   const Scalar t362 = s5*t354 + t147;
   const Scalar t363 = c5*t354 - t149;
   const Scalar t364 = c5*t360 + s5*t359;
@@ -1726,11 +1736,11 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t371 = Scalar(0.35658)*s4*t366 + c4*t361 - Scalar(717.58)*t368*x.q[2];
   // Link 6, outward
   const Scalar t372 = Scalar(1) + c5;
-  const Scalar t373 = t142*t372;
-  const Scalar t374 = t140*t372;
+  const Scalar t373 = t30*t372;
+  const Scalar t374 = t28*t372;
   // Link 5, inward
-  const Scalar t375 = Scalar(0.35658)*t138 + c6*t373 - s6*t374;
-  const Scalar t376 = c6*t374 + s6*t373 - Scalar(349.618452)*t134;
+  const Scalar t375 = Scalar(0.35658)*t142 + c6*t373 - s6*t374;
+  const Scalar t376 = c6*t374 + s6*t373 - Scalar(349.618452)*t138;
   const Scalar t377 = t147 - Scalar(2.8044197655505076)*s5*t375;
   // Link 4, inward
   const Scalar t378 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t375;
@@ -1744,24 +1754,24 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t382 = c5*t381;
   const Scalar t383 = s5*t381;
   // Link 2, inward
-  const Scalar t384 = Scalar(0.0004969202040190641)*s4*t382 + t168;
-  B[0] = Scalar(0.0004)*t132 + Scalar(0.00536544)*c2*t203 + Scalar(0.00536544)*s2*t209
-      - Scalar(0.0004)*t77 - Scalar(0.003489948)*t208 - Scalar(0.016)*t0;
-  B[1] = Scalar(0.00536544)*c2*t218 + Scalar(0.033152196)*t74 - Scalar(0.0004)*t77
+  const Scalar t384 = Scalar(0.0004969202040190641)*s4*t382 + t167;
+  B[0] = Scalar(0.0004)*t136 + Scalar(0.00536544)*c2*t203 + Scalar(0.00536544)*s2*t209
+      - Scalar(0.0004)*t92 - Scalar(0.003489948)*t208 - Scalar(0.016)*t31;
+  B[1] = Scalar(0.00536544)*c2*t218 + Scalar(0.033152196)*t89 - Scalar(0.0004)*t92
       - Scalar(0.00536544)*s2*t221;
-  B[2] = Scalar(0.0003)*s2*t251 - Scalar(0.000106974)*t161 - Scalar(0.0004)*t77
+  B[2] = Scalar(0.0003)*s2*t251 - Scalar(0.000106974)*t161 - Scalar(0.0004)*t92
       - Scalar(0.003489948)*t250 - Scalar(0.00536544)*c2*t245;
   B[3] = Scalar(0.0003)*s2*t274 - Scalar(0.000106974)*t170 - Scalar(0.0003)*c2*t268
-      - Scalar(0.0004)*t77 - Scalar(0.033152196)*t273;
-  B[4] = Scalar(0.0003)*s2*t284 + Scalar(0.0004)*c2*t282 + Scalar(0.033152196)*t74
-      - Scalar(0.0004)*t77;
-  B[5] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t294 + Scalar(0.0065675228)*c2*t290
+      - Scalar(0.0004)*t92 - Scalar(0.033152196)*t273;
+  B[4] = Scalar(0.0003)*s2*t284 + Scalar(0.0004)*c2*t282 + Scalar(0.033152196)*t89
+      - Scalar(0.0004)*t92;
+  B[5] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t294 + Scalar(0.0065675228)*c2*t290
       - Scalar(1.99276)*t293;
-  B[6] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t320 - Scalar(0.000106974)*c2*t314
+  B[6] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t320 - Scalar(0.000106974)*c2*t314
       - Scalar(0.000106974)*t161 - Scalar(0.033152196)*t319;
-  B[7] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t343 - Scalar(0.000106974)*t170
-      - Scalar(0.0003)*c2*t337 - Scalar(0.033152196)*t342;
-  B[8] = Scalar(0.0004)*t132 + Scalar(0.00536544)*s2*t353 + Scalar(0.033152196)*t129
+  B[7] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t343 + Scalar(0.033152196)*t342
+      - Scalar(0.000106974)*t170 - Scalar(0.0003)*c2*t337;
+  B[8] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t353 + Scalar(0.033152196)*t133
       - Scalar(0.0004)*c2*t351;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
@@ -1772,20 +1782,21 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       - Scalar(0.003489948)*t158;
   B[14] = Scalar(0.000106974)*c2*t383 + Scalar(0.033152196)*t166 + Scalar(0.215274)*s2*t384
       - Scalar(0.000106974)*t170;
-  B[15] = Scalar(0.022662)*t204*x.q[2] + Scalar(0.215274)*t127 + Scalar(0.215274)*t73
-      - Scalar(0.00536544)*t207 - Scalar(0.008)*t1;
-  B[16] = Scalar(0.000106974)*t219 + Scalar(0.215274)*t73 - Scalar(0.008)*t1 - Scalar(0.215274)*t72;
-  B[17] = Scalar(0.0003)*t249 + Scalar(0.022662)*t246*x.q[2] + Scalar(0.215274)*t73
-      - Scalar(0.008)*t1 - Scalar(0.022662)*t157;
-  B[18] = Scalar(0.215274)*t269*x.q[2] + Scalar(0.215274)*t73 - Scalar(0.000106974)*t164
-      - Scalar(0.0003)*t272 - Scalar(0.008)*t1;
-  B[19] = Scalar(0.0003)*t283 + Scalar(0.215274)*t73 - Scalar(0.008)*t1 - Scalar(0.215274)*t72;
-  B[20] = Scalar(0.215274)*t127 + Scalar(12.94)*t291*x.q[2] - Scalar(0.430548)*t292;
-  B[21] = Scalar(0.215274)*t127 + Scalar(0.215274)*t315*x.q[2] - Scalar(0.00536544)*t318
+  B[15] = Scalar(0.022662)*t204*x.q[2] + Scalar(0.215274)*t131 + Scalar(0.215274)*t88
+      - Scalar(0.00536544)*t207 - Scalar(0.008)*t32;
+  B[16] = Scalar(0.000106974)*t219 + Scalar(0.215274)*t88 - Scalar(0.008)*t32
+      - Scalar(0.215274)*t87;
+  B[17] = Scalar(0.0003)*t249 + Scalar(0.022662)*t246*x.q[2] + Scalar(0.215274)*t88
+      - Scalar(0.008)*t32 - Scalar(0.022662)*t157;
+  B[18] = Scalar(0.215274)*t269*x.q[2] + Scalar(0.215274)*t88 - Scalar(0.000106974)*t164
+      - Scalar(0.0003)*t272 - Scalar(0.008)*t32;
+  B[19] = Scalar(0.0003)*t283 + Scalar(0.215274)*t88 - Scalar(0.008)*t32 - Scalar(0.215274)*t87;
+  B[20] = Scalar(0.215274)*t131 + Scalar(12.94)*t291*x.q[2] - Scalar(0.00536544)*t292;
+  B[21] = Scalar(0.215274)*t131 + Scalar(0.215274)*t315*x.q[2] - Scalar(0.00536544)*t318
       - Scalar(0.022662)*t157;
-  B[22] = Scalar(0.0003)*t341 + Scalar(0.215274)*t127 + Scalar(0.215274)*t338*x.q[2]
-      - Scalar(0.000106974)*t164;
-  B[23] = Scalar(0.215274)*t127 - Scalar(0.0003)*t352 - Scalar(0.215274)*t126;
+  B[22] = Scalar(0.0003)*t341 + Scalar(0.215274)*t131 - Scalar(0.000106974)*t164
+      - Scalar(0.215274)*t338*x.q[2];
+  B[23] = Scalar(0.215274)*t131 - Scalar(0.0003)*t352 - Scalar(0.215274)*t130;
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
@@ -1793,14 +1804,14 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       - Scalar(0.022662)*t157;
   B[28] = Scalar(0.022662)*t156 - Scalar(0.0003)*t379 - Scalar(0.022662)*t157;
   B[29] = Scalar(0.000106974)*c4*t382 - Scalar(0.000106974)*t164 - Scalar(0.215274)*t163;
-  B[30] = Scalar(0.022662)*t205 + Scalar(0.215274)*t124 + Scalar(0.215274)*t70;
+  B[30] = Scalar(0.022662)*t205 + Scalar(0.215274)*t128 + Scalar(0.215274)*t85;
   B[31] = Scalar(0);
-  B[32] = Scalar(0.215274)*t150 + Scalar(0.215274)*t70 - Scalar(0.022662)*t247;
-  B[33] = Scalar(0.215274)*c5 + Scalar(0.215274)*t70 - Scalar(0.215274)*t270;
+  B[32] = Scalar(0.215274)*t150 + Scalar(0.215274)*t85 - Scalar(0.022662)*t247;
+  B[33] = Scalar(0.215274)*c5 + Scalar(0.215274)*t85 - Scalar(0.215274)*t270;
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = Scalar(0.215274)*t124 + Scalar(0.215274)*t150 - Scalar(0.215274)*t316;
-  B[37] = Scalar(0.215274)*c5 + Scalar(0.215274)*t124 - Scalar(0.215274)*t339;
+  B[36] = Scalar(0.215274)*t128 + Scalar(0.215274)*t150 - Scalar(0.215274)*t316;
+  B[37] = Scalar(0.215274)*c5 + Scalar(0.215274)*t128 - Scalar(0.215274)*t339;
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
@@ -1808,30 +1819,30 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   B[42] = Scalar(0.215274)*c5 + Scalar(0.215274)*t150 - Scalar(0.215274)*t363;
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = Scalar(0.0004)*t120 + Scalar(0.00536544)*t203 - Scalar(0.0004)*t65;
-  B[46] = Scalar(0.00536544)*t218 - Scalar(0.0004)*t65;
-  B[47] = -Scalar(0.000106974)*t151 - Scalar(0.0004)*t65 - Scalar(0.00536544)*t245;
-  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t268 - Scalar(0.0004)*t65;
-  B[49] = Scalar(0.0004)*t282 - Scalar(0.0004)*t65;
-  B[50] = Scalar(0.0004)*t120 + Scalar(0.0065675228)*t290;
-  B[51] = Scalar(0.0004)*t120 - Scalar(0.000106974)*t151 - Scalar(0.000106974)*t314;
-  B[52] = Scalar(0.0004)*t120 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t337;
-  B[53] = Scalar(0.0004)*t120 - Scalar(0.0004)*t351;
+  B[45] = Scalar(0.0004)*t124 + Scalar(0.00536544)*t203 - Scalar(0.0004)*t80;
+  B[46] = Scalar(0.00536544)*t218 - Scalar(0.0004)*t80;
+  B[47] = -Scalar(0.000106974)*t151 - Scalar(0.0004)*t80 - Scalar(0.00536544)*t245;
+  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t268 - Scalar(0.0004)*t80;
+  B[49] = Scalar(0.0004)*t282 - Scalar(0.0004)*t80;
+  B[50] = Scalar(0.0004)*t124 + Scalar(0.0065675228)*t290;
+  B[51] = Scalar(0.0004)*t124 - Scalar(0.000106974)*t151 - Scalar(0.000106974)*t314;
+  B[52] = Scalar(0.0004)*t124 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t337;
+  B[53] = Scalar(0.0004)*t124 - Scalar(0.0004)*t351;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
   B[57] = Scalar(0.000106974)*t364 - Scalar(0.000106974)*s5 - Scalar(0.000106974)*t151;
   B[58] = Scalar(0.000106974)*t377 - Scalar(0.000106974)*t151;
   B[59] = Scalar(0.000106974)*t383 - Scalar(0.000106974)*s5;
-  B[60] = Scalar(0.000106974)*t112 + Scalar(0.0003)*t196 - Scalar(0.000106974)*t57;
-  B[61] = Scalar(0.000106974)*t215 - Scalar(0.000106974)*t57;
-  B[62] = Scalar(0.0003)*t238 - Scalar(0.000106974)*t57 - Scalar(0.0003)*t146;
-  B[63] = Scalar(0.0003)*t263 - Scalar(0.000106974)*t57;
-  B[64] = Scalar(0.0003)*t279 - Scalar(0.000106974)*t57;
-  B[65] = Scalar(0.000106974)*t112 - Scalar(0.000106974)*t287;
-  B[66] = Scalar(0.000106974)*t112 + Scalar(0.0003)*t309 - Scalar(0.0003)*t146;
-  B[67] = Scalar(0.000106974)*t112 - Scalar(0.0003)*t332;
-  B[68] = Scalar(0.000106974)*t112 + Scalar(0.0003)*t348;
+  B[60] = Scalar(0.000106974)*t116 + Scalar(0.0003)*t196 - Scalar(0.000106974)*t72;
+  B[61] = Scalar(0.000106974)*t215 - Scalar(0.000106974)*t72;
+  B[62] = Scalar(0.0003)*t238 - Scalar(0.000106974)*t72 - Scalar(0.0003)*t146;
+  B[63] = Scalar(0.0003)*t263 - Scalar(0.000106974)*t72;
+  B[64] = Scalar(0.0003)*t279 - Scalar(0.000106974)*t72;
+  B[65] = Scalar(0.000106974)*t116 - Scalar(0.000106974)*t287;
+  B[66] = Scalar(0.000106974)*t116 + Scalar(0.000106974)*t309 - Scalar(0.0003)*t146;
+  B[67] = Scalar(0.000106974)*t116 - Scalar(0.0003)*t332;
+  B[68] = Scalar(0.000106974)*t116 + Scalar(0.0003)*t348;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
@@ -1841,11 +1852,11 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   B[75] = -Scalar(0.0003)*t181;
   B[76] = Scalar(0);
   B[77] = -Scalar(0.0003)*t226;
-  B[78] = -Scalar(0.0003)*t30;
+  B[78] = -Scalar(0.0003)*t6;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
   B[81] = Scalar(0.0003)*t162;
-  B[82] = -Scalar(0.0003)*t86;
+  B[82] = -Scalar(0.0003)*t18;
   B[83] = Scalar(0);
   B[84] = Scalar(0);
   B[85] = Scalar(0);
@@ -1856,7 +1867,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 896 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt.
+// 895 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   using std::cos;
@@ -1886,94 +1897,96 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s2;
-  const Scalar t1 = t0*x.q[2];
-  const Scalar t2 = (s2*s2);
-  const Scalar t3 = t2*x.q[2];
   // Link 4, outward
-  const Scalar t4 = s2*s4;
-  const Scalar t5 = c4*s2;
-  const Scalar t6 = c4 - Scalar(6.4935064935064934)*s4*t1;
+  const Scalar t0 = s2*s4;
+  const Scalar t1 = c4*s2;
   // Link 5, outward
-  const Scalar t7 = c2*s5;
-  const Scalar t8 = c5*t4 + t7;
-  const Scalar t9 = c2*c5 - s5*t4;
-  const Scalar t10 = t8*t9;
-  const Scalar t11 = t10;
-  const Scalar t12 = (t5*t5);
-  const Scalar t13 = (t8*t8) + t12;
-  const Scalar t14 = Scalar(0.154)*s4 + c4*t1;
-  const Scalar t15 = t5*t8;
-  const Scalar t16 = Scalar(0.267435)*t10 + t15;
-  const Scalar t17 = Scalar(6.4935064935064934)*s5*t3 + c5*t6;
+  const Scalar t2 = c2*s5;
+  const Scalar t3 = c5*t0 + t2;
+  const Scalar t4 = c2*c5 - s5*t0;
+  const Scalar t5 = c4*c5;
+  const Scalar t6 = t5;
+  const Scalar t7 = c4*s5;
+  // Link 3, outward
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = t8*x.q[2];
+  const Scalar t10 = (s2*s2);
+  const Scalar t11 = t10*x.q[2];
+  // Link 4, outward
+  const Scalar t12 = c4 - Scalar(6.4935064935064934)*s4*t9;
+  // Link 5, outward
+  const Scalar t13 = t3*t4;
+  const Scalar t14 = t13;
+  const Scalar t15 = (t1*t1);
+  const Scalar t16 = (t3*t3) + t15;
+  const Scalar t17 = Scalar(0.154)*s4 + c4*t9;
+  const Scalar t18 = t1*t3;
+  const Scalar t19 = Scalar(0.267435)*t13 + t18;
+  const Scalar t20 = Scalar(6.4935064935064934)*s5*t11 + c5*t12;
   // Link 6, outward
-  const Scalar t18 = c6*t5 - s6*t8;
-  const Scalar t19 = t18*t9;
-  const Scalar t20 = c6*t8 + s6*t5;
-  const Scalar t21 = t20*t9;
+  const Scalar t21 = c6*t1 - s6*t3;
+  const Scalar t22 = t21*t4;
+  const Scalar t23 = c6*t3 + s6*t1;
+  const Scalar t24 = t23*t4;
   // Link 5, inward
-  const Scalar t22 = t5*t9;
-  const Scalar t23 = Scalar(0.35658)*t12 + c6*t19 + s6*t21 - Scalar(0.35658)*(t9*t9)
-      - Scalar(350.9517853333333)*t22 - Scalar(717.58)*t14;
-  const Scalar t24 = Scalar(0.35658)*t15 + Scalar(110.50732)*t17 + c6*t21 - Scalar(349.618452)*t10
-      - s6*t19;
+  const Scalar t25 = t1*t4;
+  const Scalar t26 = Scalar(0.35658)*t15 + c6*t22 + s6*t24 - Scalar(0.35658)*(t4*t4)
+      - Scalar(350.9517853333333)*t25 - Scalar(717.58)*t17;
+  const Scalar t27 = Scalar(0.35658)*t18 + Scalar(110.50732)*t20 + c6*t24 - Scalar(349.618452)*t13
+      - s6*t22;
   // Link 4, inward
-  const Scalar t25 = t4*t5;
-  const Scalar t26 = Scalar(0.10527049248864238)*t25 + c5*t11 + s5*t13;
-  const Scalar t27 = (c2*c2);
-  const Scalar t28 = (t4*t4) + t27 - Scalar(9.499338099020386)*t22;
-  const Scalar t29 = c2*t5;
-  const Scalar t30 = Scalar(0.07455120176537246)*s5*t16 + Scalar(4.2236983360171765)*t3 + t27
-      - Scalar(0.055913401324029346)*c5*t23 - Scalar(1.2240417934037098)*t29 - t12;
-  const Scalar t31 = Scalar(0.055913401324029346)*t24 + t25;
-  const Scalar t32 = Scalar(0.055913401324029346)*s5*t23 + Scalar(0.07455120176537246)*c5*t16
-      + Scalar(0.6504495437466452)*t6 + c2*t4 - Scalar(1.2240417934037098)*t25;
+  const Scalar t28 = t0*t1;
+  const Scalar t29 = Scalar(0.10527049248864238)*t28 + c5*t14 + s5*t16;
+  const Scalar t30 = (c2*c2);
+  const Scalar t31 = (t0*t0) + t30 - Scalar(9.499338099020386)*t25;
+  const Scalar t32 = c2*t1;
+  const Scalar t33 = Scalar(0.07455120176537246)*s5*t19 + Scalar(4.2236983360171765)*t11 + t30
+      - Scalar(0.055913401324029346)*c5*t26 - Scalar(1.2240417934037098)*t32 - t15;
+  const Scalar t34 = Scalar(0.055913401324029346)*t27 + t28;
+  const Scalar t35 = Scalar(0.055913401324029346)*s5*t26 + Scalar(0.07455120176537246)*c5*t19
+      + Scalar(0.6504495437466452)*t12 + c2*t0 - Scalar(1.2240417934037098)*t28;
   // Link 3, inward
-  const Scalar t33 = Scalar(0.007981446359799037)*c4*t28 + t0 - Scalar(0.07581845749092657)*s4*t26
-      - Scalar(2.278702583527481)*t1;
-  const Scalar t34 = Scalar(0.10527049248864238)*t29 + Scalar(13.189400484963349)*t2 + s5*t11
-      - Scalar(30.054720960264593)*t3 - c5*t13;
-  const Scalar t35 = Scalar(4.628427027880747) - Scalar(0.10527049248864238)*s4*t28 - c4*t26;
-  const Scalar t36 = Scalar(797.8102452920916)*t0 + c4*t30 - Scalar(529.1895911612095)*t1 - s4*t31;
+  const Scalar t36 = Scalar(0.007981446359799037)*c4*t31 + t8 - Scalar(0.07581845749092657)*s4*t29
+      - Scalar(2.278702583527481)*t9;
+  const Scalar t37 = Scalar(0.10527049248864238)*t32 + Scalar(13.189400484963349)*t10 + s5*t14
+      - Scalar(30.054720960264593)*t11 - c5*t16;
+  const Scalar t38 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t29 - s4*t31;
+  const Scalar t39 = Scalar(797.8102452920916)*t8 + c4*t33 - Scalar(529.1895911612095)*t9 - s4*t34;
   // Link 2, inward
-  const Scalar t37 = Scalar(0.07581845749092657)*s2*t34 + c2*t33;
-  const Scalar t38 = Scalar(81.49519703882626) - Scalar(40.122338522096975)*t35*x.q[2] - c4*t31
-      - s4*t30;
+  const Scalar t40 = Scalar(0.07581845749092657)*s2*t37 + c2*t36;
+  const Scalar t41 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t38*x.q[2] - c4*t34
+      - s4*t33;
   // Link 5, outward
-  const Scalar t39 = c4*c5;
-  const Scalar t40 = t39;
-  const Scalar t41 = c4*s5;
-  const Scalar t42 = t41;
-  const Scalar t43 = t40*t42;
-  const Scalar t44 = t43;
-  const Scalar t45 = (s4*s4);
-  const Scalar t46 = (t40*t40) + t45;
-  const Scalar t47 = s4*t40;
-  const Scalar t48 = Scalar(0.267435)*t43 + t47;
+  const Scalar t42 = t6*t7;
+  const Scalar t43 = t42;
+  const Scalar t44 = (s4*s4);
+  const Scalar t45 = (t6*t6) + t44;
+  const Scalar t46 = s4*t6;
+  const Scalar t47 = Scalar(0.267435)*t42 + t46;
   // Link 6, outward
-  const Scalar t49 = c6*s4 + s6*t40;
-  const Scalar t50 = t42*t49;
-  const Scalar t51 = c6*t40 - s4*s6;
-  const Scalar t52 = t42*t51;
+  const Scalar t48 = c6*s4 + s6*t6;
+  const Scalar t49 = t48*t7;
+  const Scalar t50 = c6*t6 - s4*s6;
+  const Scalar t51 = t50*t7;
   // Link 5, inward
-  const Scalar t53 = s4*t42;
-  const Scalar t54 = Scalar(0.35658)*t45 + c6*t50 - Scalar(0.35658)*(t42*t42)
-      - Scalar(350.9517853333333)*t53 - s6*t52;
-  const Scalar t55 = Scalar(0.35658)*t47 + c6*t52 + s6*t50 - Scalar(349.618452)*t43
-      - Scalar(717.58)*s5*x.q[2];
+  const Scalar t52 = s4*t7;
+  const Scalar t53 = Scalar(0.35658)*t44 + c6*t49 - Scalar(0.35658)*(t7*t7)
+      - Scalar(350.9517853333333)*t52 - s6*t51;
+  const Scalar t54 = s5*x.q[2];
+  const Scalar t55 = Scalar(0.35658)*t46 + c6*t51 + s6*t49 - Scalar(349.618452)*t42
+      - Scalar(717.58)*t54;
   // Link 4, inward
   const Scalar t56 = c4*s4;
-  const Scalar t57 = Scalar(9.499338099020386)*c5*t44 + t56 - Scalar(9.499338099020386)*s5*t46;
-  const Scalar t58 = (c4*c4) - Scalar(9.499338099020386)*t53;
-  const Scalar t59 = Scalar(1.3333333333333333)*s5*t48 + Scalar(17.8848)*t45 + c5*t54
+  const Scalar t57 = Scalar(9.499338099020386)*c5*t43 + t56 - Scalar(9.499338099020386)*s5*t45;
+  const Scalar t58 = (c4*c4) - Scalar(9.499338099020386)*t52;
+  const Scalar t59 = Scalar(1.3333333333333333)*s5*t47 + Scalar(17.8848)*t44 + c5*t53
       - Scalar(75.54)*x.q[2];
   const Scalar t60 = Scalar(0.055913401324029346)*t55 + t56;
-  const Scalar t61 = Scalar(0.04567932371700331)*s5*t54 + t56 - Scalar(0.060905764956004416)*c5*t48;
+  const Scalar t61 = Scalar(0.04567932371700331)*s5*t53 + t56 - Scalar(0.060905764956004416)*c5*t47;
   const Scalar t62 = c4*t58 + s4*t57;
   // Link 3, inward
-  const Scalar t63 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t46
-      - s5*t44;
+  const Scalar t63 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t45
+      - s5*t43;
   const Scalar t64 = c4*t57 - s4*t58;
   const Scalar t65 = c4*t59 - Scalar(17.8848)*s4*t60;
   // Link 2, inward
@@ -2011,32 +2024,32 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t86 = s4*s5;
   // Link 2, inward
   const Scalar t87 = c2*t86 + c5*s2;
-  const Scalar t88 = Scalar(0.0004969202040190641)*c5*s4 + t41*x.q[2];
-  C[0] = Scalar(0.00536544)*c2*t32 + Scalar(0.00536544)*s2*t38 - Scalar(0.43725759)*t37;
+  const Scalar t88 = Scalar(0.0004969202040190641)*c5*s4 + c4*t54;
+  C[0] = Scalar(0.00536544)*c2*t35 + Scalar(0.00536544)*s2*t41 - Scalar(0.43725759)*t40;
   C[1] = Scalar(0.00536544)*s2*t67 + Scalar(0.0065675228)*c2*t61 - Scalar(0.003489948)*t66;
   C[2] = Scalar(0);
   C[3] = Scalar(0.000106974)*c2*t79 + Scalar(0.1048855356)*s2*t85 - Scalar(0.003489948)*t84;
-  C[4] = Scalar(0.000106974)*t7 + Scalar(0.033152196)*t87 + Scalar(0.215274)*s2*t88;
+  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t87 + Scalar(0.215274)*s2*t88;
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*t33*x.q[2] - Scalar(0.00536544)*t36 - Scalar(0.008)*t0;
+  C[6] = Scalar(2.839335)*t36*x.q[2] - Scalar(0.00536544)*t39 - Scalar(0.008)*t8;
   C[7] = Scalar(0.0003)*t65 + Scalar(0.022662)*t62*x.q[2];
   C[8] = Scalar(0);
   C[9] = Scalar(0.022662)*t81*x.q[2] - Scalar(0.000106974)*t83;
-  C[10] = Scalar(0.000106974)*t39 - Scalar(0.215274)*t86*x.q[2];
+  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t86*x.q[2];
   C[11] = Scalar(0);
-  C[12] = Scalar(0.215274)*t34;
+  C[12] = Scalar(0.215274)*t37;
   C[13] = Scalar(0.215274)*t63;
   C[14] = Scalar(0);
   C[15] = -Scalar(0.215274)*t78;
   C[16] = -Scalar(0.215274)*c5;
   C[17] = Scalar(0);
-  C[18] = Scalar(0.00536544)*t32;
+  C[18] = Scalar(0.00536544)*t35;
   C[19] = Scalar(0.0065675228)*t61;
   C[20] = Scalar(0);
   C[21] = Scalar(0.000106974)*t79;
   C[22] = Scalar(0.000106974)*s5;
   C[23] = Scalar(0);
-  C[24] = Scalar(0.0003)*t24;
+  C[24] = Scalar(0.0003)*t27;
   C[25] = -Scalar(0.0003)*t55;
   C[26] = Scalar(0);
   C[27] = -Scalar(0.1048855356)*t74;
@@ -2070,7 +2083,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 407 mul, 215 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 409 mul, 215 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2081,232 +2094,237 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = s2*x.q[2];
-  // Link 4, outward
-  const Scalar t1 = s2*s4;
-  const Scalar t2 = c4*s2;
-  const Scalar t3 = Scalar(6.4935064935064934)*c4*t0 + c2*s4;
-  // Link 5, outward
-  const Scalar t4 = c2*s5 + c5*t1;
-  const Scalar t5 = c2*c5 - s5*t1;
-  const Scalar t6 = c2*c4 - Scalar(6.4935064935064934)*s4*t0;
-  const Scalar t7 = t4 - Scalar(0.3160797702977073)*t6;
-  const Scalar t8 = c5*t3 - s2*s5;
-  const Scalar t9 = Scalar(0.0010160370025225005)*t5 + Scalar(0.314878922456657)*t8 + t2;
-  // Link 5, inward
-  const Scalar t10 = Scalar(2.8044197655505076)*t5 + t2;
-  // Link 4, inward
-  const Scalar t11 = c2 - Scalar(9.499338099020386)*c5*t2;
-  const Scalar t12 = Scalar(0.06261609632281842)*t1 + c5*t7 - Scalar(0.0010199118437833482)*s5*t10
-      - Scalar(0.0332738730849366)*s2;
-  const Scalar t13 = Scalar(19.622908018727262)*t9 + c2;
-  const Scalar t14 = Scalar(0.016288333251009042)*c5*t10 + Scalar(0.8169655688138608)*t2
-      + Scalar(15.970334446345584)*s5*t7 + c2 - Scalar(0.5313948814916942)*t3;
-  // Link 3, inward
-  const Scalar t15 = c2 - Scalar(0.0227443344908569)*s4*t11 - Scalar(0.21605612316586043)*c4*t4;
-  const Scalar t16 = s2 - Scalar(0.0227443344908569)*t1 - Scalar(0.21605612316586043)*s5*t2;
-  const Scalar t17 = Scalar(125.2905745300503)*s2 + c4*t11 - Scalar(285.49995587326805)*t0
-      - Scalar(9.499338099020386)*s4*t4;
-  const Scalar t18 = Scalar(0.2398712749617451)*c4*t12 + c2 - Scalar(0.012270661785424925)*s4*t13;
-  // Link 2, inward
-  const Scalar t19 = c2*t15 + s2*t16;
-  const Scalar t20 = Scalar(19.54835681696189)*s4*t12 + Scalar(800.4195373538796)*s2 + c4*t13
-      - Scalar(4.2236983360171765)*t17*x.q[2] - Scalar(529.1895911612095)*t0;
-  // Link 1, inward
-  const Scalar t21 = Scalar(1.0945871333333332)*t14 + c2;
-  const Scalar t22 = Scalar(0.011171794019545543)*s2*t20 + Scalar(0.012493060050484818)*c2*t21
-      + Scalar(0.31949443610961964)*t19 + Scalar(1);
-  // Link 4, outward
-  const Scalar t23 = s4*x.q[2];
-  // Link 5, outward
-  const Scalar t24 = c4*c5;
-  const Scalar t25 = c4*s5;
-  const Scalar t26 = Scalar(0.4872187797876195)*t24 + c4*x.q[2];
-  const Scalar t27 = Scalar(0.0004969202040190641)*t25 + Scalar(0.4890768769103561)*s4 + c5*t23;
-  // Link 5, inward
-  const Scalar t28 = Scalar(2.8044197655505076)*t25 + s4;
-  // Link 4, inward
-  const Scalar t29 = Scalar(0.016288333251009042)*s5*t28 + Scalar(32.77856911284724)*c5*t26 + c4;
-  // Link 3, inward
-  const Scalar t30 = Scalar(32.77856911284724)*s4*t27 + Scalar(652.6970873249195) + c4*t29
-      - Scalar(432.329675353392)*x.q[2];
-  const Scalar t31 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
-      - c4*t24;
   // Link 2, outward
-  const Scalar t32 = qd[0]*s2;
-  const Scalar t33 = c2*qd[0];
-  const Scalar t34 = qd[1]*t33;
-  const Scalar t35 = t34;
-  const Scalar t36 = qd[1]*t32;
-  const Scalar t37 = t36;
-  // Link 3, outward
-  const Scalar t38 = t34 + t35;
-  const Scalar t39 = Scalar(2)*qd[2]*t32 + t38*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
-  const Scalar t40 = t32*t33;
-  const Scalar t41 = Scalar(9.81)*s2 + t40*x.q[2] - Scalar(2)*qd[1]*qd[2];
-  const Scalar t42 = (qd[1]*qd[1]);
-  const Scalar t43 = (t32*t32);
-  const Scalar t44 = t42 + t43;
-  const Scalar t45 = Scalar(9.81)*c2 - t44*x.q[2];
+  const Scalar t0 = qd[0]*s2;
+  const Scalar t1 = c2*qd[0];
   // Link 4, outward
-  const Scalar t46 = c4*qd[1] + s4*t32;
-  const Scalar t47 = c4*t32 - qd[1]*s4;
-  const Scalar t48 = qd[3] + t33;
-  const Scalar t49 = qd[3]*t47 + s4*t35;
-  const Scalar t50 = c4*t35 - qd[3]*t46;
-  const Scalar t51 = c4*t39 + s4*t41;
+  const Scalar t2 = c4*qd[1] + s4*t0;
+  const Scalar t3 = c4*t0 - qd[1]*s4;
+  const Scalar t4 = qd[3] + t1;
   // Link 5, outward
-  const Scalar t52 = c5*t46 + s5*t48;
-  const Scalar t53 = c5*t48 - s5*t46;
-  const Scalar t54 = qd[4] - t47;
-  const Scalar t55 = c5*t49 + qd[4]*t53 - s5*t37;
-  const Scalar t56 = c5*t37 + qd[4]*t52 + s5*t49;
-  const Scalar t57 = t52*t53;
-  const Scalar t58 = t50 + t57;
-  const Scalar t59 = (t54*t54);
-  const Scalar t60 = (t52*t52) + t59;
-  const Scalar t61 = c4*t41 - s4*t39;
-  const Scalar t62 = c5*t51 + s5*t45;
+  const Scalar t5 = c5*t2 + s5*t4;
+  const Scalar t6 = c5*t4 - s5*t2;
+  const Scalar t7 = qd[4] - t3;
+  const Scalar t8 = (t7*t7);
+  const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
-  const Scalar t63 = qd[5] + t53;
-  const Scalar t64 = c6*t54 + s6*t52;
-  const Scalar t65 = t63*t64;
-  const Scalar t66 = c6*t52 - s6*t54;
-  const Scalar t67 = t63*t66;
+  const Scalar t10 = qd[5] + t6;
+  const Scalar t11 = c6*t7 + s6*t5;
+  const Scalar t12 = t10*t11;
+  const Scalar t13 = c6*t5 - s6*t7;
+  const Scalar t14 = t10*t13;
+  // Link 3, outward
+  const Scalar t15 = s2*x.q[2];
+  // Link 4, outward
+  const Scalar t16 = s2*s4;
+  const Scalar t17 = c4*s2;
+  const Scalar t18 = Scalar(6.4935064935064934)*c4*t15 + c2*s4;
+  // Link 5, outward
+  const Scalar t19 = c2*s5 + c5*t16;
+  const Scalar t20 = c2*c5 - s5*t16;
+  const Scalar t21 = c2*c4 - Scalar(6.4935064935064934)*s4*t15;
+  const Scalar t22 = t19 - Scalar(0.3160797702977073)*t21;
+  const Scalar t23 = c5*t18 - s2*s5;
+  const Scalar t24 = Scalar(0.0010160370025225005)*t20 + Scalar(0.314878922456657)*t23 + t17;
   // Link 5, inward
-  const Scalar t68 = t53*t54;
-  const Scalar t69 = Scalar(0.35658)*(t53*t53) + Scalar(717.58)*t61 + c6*t65 - Scalar(0.35658)*t59
-      - Scalar(349.618452)*t55 - Scalar(350.9517853333333)*t68 - s6*t67;
-  const Scalar t70 = t52*t54;
-  const Scalar t71 = t50 + t57 - Scalar(2.8044197655505076)*t56 - Scalar(3.7392263540673434)*t70;
-  const Scalar t72 = Scalar(0.35658)*t56 + c6*t67 + s6*t65 - Scalar(0.35658)*t70
-      - Scalar(349.618452)*t57 - Scalar(350.9517853333333)*t50 - Scalar(717.58)*t62;
+  const Scalar t25 = Scalar(2.8044197655505076)*t20 + t17;
   // Link 4, inward
-  const Scalar t73 = t46*t47;
-  const Scalar t74 = Scalar(9.499338099020386)*c5*t58 + Scalar(9.499338099020386)*s5*t60 + t37
-      + t73;
-  const Scalar t75 = (t48*t48);
-  const Scalar t76 = (t46*t46) + Scalar(9.499338099020386)*t55 + Scalar(9.499338099020386)*t68
-      + t75;
-  const Scalar t77 = t47*t48;
-  const Scalar t78 = Scalar(0.019937600644122384)*s5*t71 + Scalar(0.055913401324029346)*c5*t69 + t75
-      - (t47*t47) - Scalar(1.2240417934037098)*t49 - Scalar(1.2240417934037098)*t77
-      - Scalar(4.2236983360171765)*t45;
-  const Scalar t79 = Scalar(0.055913401324029346)*t72 + t37 + t73;
-  const Scalar t80 = Scalar(0.016288333251009042)*c5*t71 + Scalar(0.8169655688138608)*t46*t48
-      + Scalar(0.8169655688138608)*t50 - Scalar(0.04567932371700331)*s5*t69
-      - Scalar(3.4506161135824303)*t51 - t37 - t73;
+  const Scalar t26 = c2 - Scalar(9.499338099020386)*c5*t17;
+  const Scalar t27 = Scalar(0.06261609632281842)*t16 + c5*t22 - Scalar(0.0010199118437833482)*s5*t25
+      - Scalar(0.0332738730849366)*s2;
+  const Scalar t28 = Scalar(19.622908018727262)*t24 + c2;
+  const Scalar t29 = Scalar(0.016288333251009042)*c5*t25 + Scalar(0.8169655688138608)*t17
+      + Scalar(15.970334446345584)*s5*t22 + c2 - Scalar(0.5313948814916942)*t18;
   // Link 3, inward
-  const Scalar t81 = Scalar(125.2905745300503)*t40 + c4*t76 - Scalar(285.49995587326805)*t41
-      - s4*t74;
-  const Scalar t82 = Scalar(9.499338099020386)*c5*t60 - Scalar(125.2905745300503)*t42
-      - Scalar(125.2905745300503)*t43 - Scalar(285.49995587326805)*t45
-      - Scalar(9.499338099020386)*s5*t58 - t49 - t77;
-  const Scalar t83 = Scalar(0.007981446359799037)*c4*t74 + Scalar(0.007981446359799037)*s4*t76
-      + Scalar(2.278702583527481)*t39 - t34 - t35;
-  const Scalar t84 = Scalar(797.8102452920916)*t40 + c4*t78 - Scalar(529.1895911612095)*t41
-      - s4*t79;
+  const Scalar t30 = c2 - Scalar(0.0227443344908569)*s4*t26 - Scalar(0.21605612316586043)*c4*t19;
+  const Scalar t31 = s2 - Scalar(0.0227443344908569)*t16 - Scalar(0.21605612316586043)*s5*t17;
+  const Scalar t32 = Scalar(125.2905745300503)*s2 + c4*t26 - Scalar(285.49995587326805)*t15
+      - Scalar(9.499338099020386)*s4*t19;
+  const Scalar t33 = Scalar(0.2398712749617451)*c4*t27 + c2 - Scalar(0.012270661785424925)*s4*t28;
   // Link 2, inward
-  const Scalar t85 = c2*t81 - s2*t82;
-  const Scalar t86 = Scalar(0.6)*t37 + t36 - Scalar(0.65675228)*t80;
-  const Scalar t87 = Scalar(529.1895911612095)*t39 + c4*t79 + s4*t78
-      - Scalar(529.1895911612095)*t83*x.q[2] - Scalar(800.4195373538796)*t35
-      - Scalar(801.1650493715333)*t34;
+  const Scalar t34 = c2*t30 + s2*t31;
+  const Scalar t35 = Scalar(19.54835681696189)*s4*t27 + Scalar(800.4195373538796)*s2 + c4*t28
+      - Scalar(4.2236983360171765)*t32*x.q[2] - Scalar(529.1895911612095)*t15;
+  // Link 1, inward
+  const Scalar t36 = Scalar(1.0945871333333332)*t29 + c2;
+  const Scalar t37 = Scalar(0.011171794019545543)*s2*t35 + Scalar(0.012493060050484818)*c2*t36
+      + Scalar(0.31949443610961964)*t34 + Scalar(1);
+  // Link 4, outward
+  const Scalar t38 = s4*x.q[2];
+  // Link 5, outward
+  const Scalar t39 = c4*c5;
+  const Scalar t40 = c4*s5;
+  const Scalar t41 = Scalar(0.4872187797876195)*t39 + c4*x.q[2];
+  const Scalar t42 = Scalar(0.0004969202040190641)*t40 + Scalar(0.4890768769103561)*s4 + c5*t38;
+  // Link 5, inward
+  const Scalar t43 = Scalar(2.8044197655505076)*t40 + s4;
+  // Link 4, inward
+  const Scalar t44 = Scalar(0.016288333251009042)*s5*t43 + Scalar(32.77856911284724)*c5*t41 + c4;
+  // Link 3, inward
+  const Scalar t45 = Scalar(32.77856911284724)*s4*t42 + Scalar(652.6970873249195) + c4*t44
+      - Scalar(432.329675353392)*x.q[2];
+  const Scalar t46 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
+      - c4*t39;
+  // Link 2, outward
+  const Scalar t47 = qd[1]*t1;
+  const Scalar t48 = t47;
+  const Scalar t49 = qd[1]*t0;
+  const Scalar t50 = t49;
+  // Link 3, outward
+  const Scalar t51 = t47 + t48;
+  const Scalar t52 = Scalar(2)*qd[2]*t0 + t51*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  // Link 4, outward
+  const Scalar t53 = qd[3]*t3 + s4*t48;
+  const Scalar t54 = c4*t48 - qd[3]*t2;
+  // Link 5, outward
+  const Scalar t55 = c5*t53 + qd[4]*t6 - s5*t50;
+  const Scalar t56 = c5*t50 + qd[4]*t5 + s5*t53;
+  const Scalar t57 = t5*t6;
+  const Scalar t58 = t54 + t57;
+  // Link 5, inward
+  const Scalar t59 = t5*t7;
+  const Scalar t60 = t54 + t57 - Scalar(2.8044197655505076)*t56 - Scalar(3.7392263540673434)*t59;
+  // Link 4, inward
+  const Scalar t61 = t2*t3;
+  const Scalar t62 = Scalar(9.499338099020386)*c5*t58 + Scalar(9.499338099020386)*s5*t9 + t50 + t61;
+  const Scalar t63 = (t4*t4);
+  const Scalar t64 = t6*t7;
+  const Scalar t65 = (t2*t2) + Scalar(9.499338099020386)*t55 + Scalar(9.499338099020386)*t64 + t63;
+  // Link 3, outward
+  const Scalar t66 = t0*x.q[2];
+  const Scalar t67 = Scalar(9.81)*s2 + t1*t66 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t68 = (qd[1]*qd[1]);
+  const Scalar t69 = Scalar(9.81)*c2 - t0*t66 - t68*x.q[2];
+  // Link 4, outward
+  const Scalar t70 = c4*t52 + s4*t67;
+  // Link 5, outward
+  const Scalar t71 = c4*t67 - s4*t52;
+  const Scalar t72 = c5*t70 + s5*t69;
+  // Link 5, inward
+  const Scalar t73 = Scalar(0.35658)*(t6*t6) + Scalar(717.58)*t71 + c6*t12 - Scalar(0.35658)*t8
+      - Scalar(349.618452)*t55 - Scalar(350.9517853333333)*t64 - s6*t14;
+  const Scalar t74 = Scalar(0.35658)*t56 + c6*t14 + s6*t12 - Scalar(0.35658)*t59
+      - Scalar(349.618452)*t57 - Scalar(350.9517853333333)*t54 - Scalar(717.58)*t72;
+  // Link 4, inward
+  const Scalar t75 = t3*t4;
+  const Scalar t76 = Scalar(0.019937600644122384)*s5*t60 + Scalar(0.055913401324029346)*c5*t73 + t63
+      - (t3*t3) - Scalar(1.2240417934037098)*t53 - Scalar(1.2240417934037098)*t75
+      - Scalar(4.2236983360171765)*t69;
+  const Scalar t77 = Scalar(0.055913401324029346)*t74 + t50 + t61;
+  const Scalar t78 = Scalar(0.019937600644122384)*c5*t60 + t2*t4 + t54
+      - Scalar(0.055913401324029346)*s5*t73 - Scalar(1.2240417934037098)*t50
+      - Scalar(1.2240417934037098)*t61 - Scalar(4.2236983360171765)*t70;
+  // Link 3, inward
+  const Scalar t79 = t0*t1;
+  const Scalar t80 = Scalar(125.2905745300503)*t79 + c4*t65 - Scalar(285.49995587326805)*t67
+      - s4*t62;
+  const Scalar t81 = Scalar(9.499338099020386)*c5*t9 - Scalar(125.2905745300503)*(t0*t0)
+      - Scalar(125.2905745300503)*t68 - Scalar(285.49995587326805)*t69
+      - Scalar(9.499338099020386)*s5*t58 - t53 - t75;
+  const Scalar t82 = Scalar(0.007981446359799037)*c4*t62 + Scalar(0.007981446359799037)*s4*t65
+      + Scalar(2.278702583527481)*t52 - t47 - t48;
+  const Scalar t83 = Scalar(797.8102452920916)*t79 + c4*t76 - Scalar(529.1895911612095)*t67
+      - s4*t77;
+  // Link 2, inward
+  const Scalar t84 = c2*t80 - s2*t81;
+  const Scalar t85 = Scalar(0.6)*t50 + t49 - Scalar(0.536544)*t78;
+  const Scalar t86 = Scalar(529.1895911612095)*t52 + c4*t77 + s4*t76
+      - Scalar(529.1895911612095)*t82*x.q[2] - Scalar(800.4195373538796)*t48
+      - Scalar(801.1650493715333)*t47;
   // LDL^T factorisation of M
-  const Scalar t88 = Scalar(1)/t22;
-  const Scalar t89 = t15*x.q[2] - Scalar(0.4388462132921175)*t18;
-  const Scalar t90 = t88*t89;
-  const Scalar t91 = t16*t88;
-  const Scalar t92 = t14*t88;
-  const Scalar t93 = t88*t9;
-  const Scalar t94 = t5*t88;
-  const Scalar t95 = t22*t90;
-  const Scalar t96 = Scalar(0.3648623777777778)*t30 + Scalar(1)
-      - Scalar(11.959666666666667)*t31*x.q[2] - Scalar(114.84050009051327)*t90*t95;
-  const Scalar t97 = Scalar(1)/t96;
-  const Scalar t98 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t91*t95;
-  const Scalar t99 = t97*t98;
-  const Scalar t100 = Scalar(50.15648662291772)*s4 + c5*t28 - Scalar(127.36964326220973)*t92*t95
-      - Scalar(2012.3955353637332)*s5*t26 - Scalar(211.84586908968535)*t23;
-  const Scalar t101 = t100*t97;
-  const Scalar t102 = t27 - Scalar(1.0146580584592733)*t93*t95;
-  const Scalar t103 = t102*t97;
-  const Scalar t104 = t25 - Scalar(2.0746391955170105)*t94*t95;
-  const Scalar t105 = t104*t97;
-  const Scalar t106 = t22*t91;
-  const Scalar t107 = t96*t99;
-  const Scalar t108 = Scalar(1) - Scalar(0.004409808037094281)*t107*t99
-      - Scalar(0.31949443610961964)*t106*t91;
-  const Scalar t109 = Scalar(1)/t108;
-  const Scalar t110 = Scalar(0.00988461589240819)*t101*t107 + t106*t92;
-  const Scalar t111 = t109*t110;
-  const Scalar t112 = Scalar(1.0146580584592733)*t106*t93 + Scalar(1.259)*t103*t107 + s5;
-  const Scalar t113 = t109*t112;
-  const Scalar t114 = Scalar(0.6068525084846143)*t105*t107 + t106*t94;
-  const Scalar t115 = t109*t114;
-  const Scalar t116 = t22*t92;
-  const Scalar t117 = t101*t96;
-  const Scalar t118 = t108*t111;
-  const Scalar t119 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
-      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t111*t118
-      - Scalar(0.013674742787221366)*t116*t92 - Scalar(9.680156451074672e-05)*t101*t117;
-  const Scalar t120 = Scalar(1)/t119;
-  const Scalar t121 = c5 - Scalar(11.959666666666667)*t103*t117
-      - Scalar(13.458902336500817)*t116*t93 - Scalar(4.23792466516676)*t113*t118;
-  const Scalar t122 = t120*t121;
-  const Scalar t123 = c5 - Scalar(0.004369004235747378)*t115*t118 - Scalar(0.005943)*t105*t117
-      - Scalar(0.013674742787221366)*t116*t94;
-  const Scalar t124 = t120*t123;
-  const Scalar t125 = t22*t93;
-  const Scalar t126 = t103*t96;
-  const Scalar t127 = t108*t113;
-  const Scalar t128 = t119*t122;
-  const Scalar t129 = Scalar(1) - Scalar(0.06803151925262889)*t113*t127
-      - Scalar(0.2192230864497095)*t125*t93 - Scalar(1.65495492924428e-05)*t122*t128
-      - Scalar(24.45355164247272)*t103*t126;
-  const Scalar t130 = Scalar(1)/t129;
-  const Scalar t131 = Scalar(0.07430026424131035)*t124*t128 + Scalar(0.314878922456657)*t115*t127
-      + Scalar(54.55477732912155)*t105*t126 + t125*t94;
-  const Scalar t132 = t130*t131;
-  const Scalar t133 = Scalar(1) - Scalar(0.00013693835917344229)*(t132*t132)*t129
-      - Scalar(0.00019957315880566315)*(t115*t115)*t108
-      - Scalar(0.0006246530025242409)*(t94*t94)*t22 - Scalar(0.016666666666666666)*(t105*t105)*t96
-      - Scalar(0.04567932371700331)*(t124*t124)*t119;
-  const Scalar t134 = Scalar(1)/t133;
+  const Scalar t87 = Scalar(1)/t37;
+  const Scalar t88 = t30*x.q[2] - Scalar(0.4388462132921175)*t33;
+  const Scalar t89 = t87*t88;
+  const Scalar t90 = t31*t87;
+  const Scalar t91 = t29*t87;
+  const Scalar t92 = t24*t87;
+  const Scalar t93 = t20*t87;
+  const Scalar t94 = t37*t89;
+  const Scalar t95 = Scalar(0.3648623777777778)*t45 + Scalar(1)
+      - Scalar(11.959666666666667)*t46*x.q[2] - Scalar(114.84050009051327)*t89*t94;
+  const Scalar t96 = Scalar(1)/t95;
+  const Scalar t97 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t90*t94;
+  const Scalar t98 = t96*t97;
+  const Scalar t99 = Scalar(50.15648662291772)*s4 + c5*t43 - Scalar(127.36964326220973)*t91*t94
+      - Scalar(2012.3955353637332)*s5*t41 - Scalar(211.84586908968535)*t38;
+  const Scalar t100 = t96*t99;
+  const Scalar t101 = t42 - Scalar(1.0146580584592733)*t92*t94;
+  const Scalar t102 = t101*t96;
+  const Scalar t103 = t40 - Scalar(2.0746391955170105)*t93*t94;
+  const Scalar t104 = t103*t96;
+  const Scalar t105 = t37*t90;
+  const Scalar t106 = t95*t98;
+  const Scalar t107 = Scalar(1) - Scalar(0.004409808037094281)*t106*t98
+      - Scalar(0.31949443610961964)*t105*t90;
+  const Scalar t108 = Scalar(1)/t107;
+  const Scalar t109 = Scalar(0.00988461589240819)*t100*t106 + t105*t91;
+  const Scalar t110 = t108*t109;
+  const Scalar t111 = Scalar(1.0146580584592733)*t105*t92 + Scalar(1.259)*t102*t106 + s5;
+  const Scalar t112 = t108*t111;
+  const Scalar t113 = Scalar(0.6068525084846143)*t104*t106 + t105*t93;
+  const Scalar t114 = t108*t113;
+  const Scalar t115 = t37*t91;
+  const Scalar t116 = t100*t95;
+  const Scalar t117 = t107*t110;
+  const Scalar t118 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
+      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t110*t117
+      - Scalar(0.013674742787221366)*t115*t91 - Scalar(9.680156451074672e-05)*t100*t116;
+  const Scalar t119 = Scalar(1)/t118;
+  const Scalar t120 = c5 - Scalar(11.959666666666667)*t102*t116
+      - Scalar(13.458902336500817)*t115*t92 - Scalar(4.23792466516676)*t112*t117;
+  const Scalar t121 = t119*t120;
+  const Scalar t122 = c5 - Scalar(0.004369004235747378)*t114*t117 - Scalar(0.005943)*t104*t116
+      - Scalar(0.013674742787221366)*t115*t93;
+  const Scalar t123 = t119*t122;
+  const Scalar t124 = t37*t92;
+  const Scalar t125 = t102*t95;
+  const Scalar t126 = t107*t112;
+  const Scalar t127 = t118*t121;
+  const Scalar t128 = Scalar(1) - Scalar(0.06803151925262889)*t112*t126
+      - Scalar(0.2192230864497095)*t124*t92 - Scalar(1.65495492924428e-05)*t121*t127
+      - Scalar(24.45355164247272)*t102*t125;
+  const Scalar t129 = Scalar(1)/t128;
+  const Scalar t130 = Scalar(0.07430026424131035)*t123*t127 + Scalar(0.314878922456657)*t114*t126
+      + Scalar(54.55477732912155)*t104*t125 + t124*t93;
+  const Scalar t131 = t129*t130;
+  const Scalar t132 = Scalar(1) - Scalar(0.00013693835917344229)*(t131*t131)*t128
+      - Scalar(0.00019957315880566315)*(t114*t114)*t107
+      - Scalar(0.0006246530025242409)*(t93*t93)*t37 - Scalar(0.016666666666666666)*(t104*t104)*t95
+      - Scalar(0.04567932371700331)*(t123*t123)*t118;
+  const Scalar t133 = Scalar(1)/t132;
   // Solve L D L^T qdd = tau - h
-  const Scalar t135 = Scalar(0.3489948)*t85 + Scalar(0.536544)*s2*t87 + c2*t86;
-  const Scalar t136 = Scalar(0.01)*t135 + tau[0];
-  const Scalar t137 = t81*x.q[2] - Scalar(0.23675933280381256)*t84 - Scalar(0.3530138557938399)*t40;
-  const Scalar t138 = Scalar(2.0746391955170105)*t136*t90 + tau[1] - Scalar(0.022662)*t137;
-  const Scalar t139 = Scalar(0.010923345152723057)*t82 + Scalar(0.4820115238162147)*tau[2]
-      + t136*t91 - Scalar(0.6068525084846143)*t138*t99;
-  const Scalar t140 = Scalar(0.005943)*t101*t138 + tau[3] - Scalar(0.004369004235747378)*t111*t139
-      - Scalar(0.0065675228)*t80 - Scalar(0.013674742787221366)*t136*t92;
-  const Scalar t141 = Scalar(0.016288333251009042)*t122*t140 + Scalar(0.0690287292389071)*t113*t139
-      + Scalar(0.2192230864497095)*t136*t93 + tau[4] - Scalar(0.0003)*t72
-      - Scalar(11.959666666666667)*t103*t138;
-  const Scalar t142 = Scalar(0.0003)*t56 + Scalar(0.016666666666666666)*t105*t138 + tau[5]
-      - Scalar(0.00019957315880566315)*t115*t139 - Scalar(0.0006246530025242409)*t132*t141
-      - Scalar(0.0006246530025242409)*t136*t94 - Scalar(0.04567932371700331)*t124*t140;
-  const Scalar t143 = t134*t142;
-  const Scalar t144 = t130*t141 - Scalar(0.2192230864497095)*t132*t143;
-  const Scalar t145 = Scalar(0.0010160370025225005)*t122*t144 + t120*t140 - t124*t143;
-  const Scalar t146 = Scalar(0.9855536963048114)*t113*t144 + t109*t139 - t111*t145 - t115*t143;
-  const Scalar t147 = Scalar(0.016288333251009042)*t101*t145 + t105*t143 + t138*t97
-      - Scalar(0.007266688322844898)*t146*t99 - Scalar(2.04466832764063)*t103*t144;
-  qdd[0] = Scalar(0.6652438626855438)*t146*t91 + Scalar(115.25773308427836)*t147*t90
-      + Scalar(2.082176675080803)*t136*t88 + Scalar(2.082176675080803)*t144*t93
-      - Scalar(2.082176675080803)*t143*t94 - Scalar(2.082176675080803)*t145*t92;
-  qdd[1] = Scalar(55.55555555555556)*t147;
-  qdd[2] = Scalar(0.3206552079624437)*t146;
-  qdd[3] = Scalar(152.26441239001105)*t145;
-  qdd[4] = Scalar(9.497980841349303)*t144;
-  qdd[5] = Scalar(3333.3333333333335)*t143;
+  const Scalar t134 = Scalar(0.3489948)*t84 + Scalar(0.536544)*s2*t86 + c2*t85;
+  const Scalar t135 = Scalar(0.01)*t134 + tau[0];
+  const Scalar t136 = t80*x.q[2] - Scalar(0.23675933280381256)*t83 - Scalar(0.3530138557938399)*t79;
+  const Scalar t137 = Scalar(2.0746391955170105)*t135*t89 + tau[1] - Scalar(0.022662)*t136;
+  const Scalar t138 = Scalar(0.010923345152723057)*t81 + Scalar(0.4820115238162147)*tau[2]
+      + t135*t90 - Scalar(0.6068525084846143)*t137*t98;
+  const Scalar t139 = Scalar(0.005943)*t100*t137 + tau[3] - Scalar(0.004369004235747378)*t110*t138
+      - Scalar(0.00536544)*t78 - Scalar(0.013674742787221366)*t135*t91;
+  const Scalar t140 = Scalar(0.016288333251009042)*t121*t139 + Scalar(0.0690287292389071)*t112*t138
+      + Scalar(0.2192230864497095)*t135*t92 + tau[4] - Scalar(0.0003)*t74
+      - Scalar(11.959666666666667)*t102*t137;
+  const Scalar t141 = Scalar(0.0003)*t56 + Scalar(0.016666666666666666)*t104*t137 + tau[5]
+      - Scalar(0.00019957315880566315)*t114*t138 - Scalar(0.0006246530025242409)*t131*t140
+      - Scalar(0.0006246530025242409)*t135*t93 - Scalar(0.04567932371700331)*t123*t139;
+  const Scalar t142 = t133*t141;
+  const Scalar t143 = t129*t140 - Scalar(0.2192230864497095)*t131*t142;
+  const Scalar t144 = Scalar(0.0010160370025225005)*t121*t143 + t119*t139 - t123*t142;
+  const Scalar t145 = Scalar(0.9855536963048114)*t112*t143 + t108*t138 - t110*t144 - t114*t142;
+  const Scalar t146 = Scalar(0.016288333251009042)*t100*t144 + t104*t142 + t137*t96
+      - Scalar(0.007266688322844898)*t145*t98 - Scalar(2.04466832764063)*t102*t143;
+  qdd[0] = Scalar(0.6652438626855438)*t145*t90 + Scalar(115.25773308427836)*t146*t89
+      + Scalar(2.082176675080803)*t135*t87 + Scalar(2.082176675080803)*t143*t92
+      - Scalar(2.082176675080803)*t142*t93 - Scalar(2.082176675080803)*t144*t91;
+  qdd[1] = Scalar(55.55555555555556)*t146;
+  qdd[2] = Scalar(0.3206552079624437)*t145;
+  qdd[3] = Scalar(152.26441239001105)*t144;
+  qdd[4] = Scalar(9.497980841349303)*t143;
+  qdd[5] = Scalar(3333.3333333333335)*t142;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 407 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt.
+// 409 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   using std::cos;

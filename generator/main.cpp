@@ -16,6 +16,7 @@
 #include "symdyn/error.hpp"
 #include "symdyn/inspect.hpp"
 #include "symdyn/load.hpp"
+#include "symdyn/urdf_loader.hpp"
 
 namespace {
 
@@ -52,6 +53,12 @@ int run(int argc, char** argv) {
   generate->add_option("--namespace", ns, "C++ namespace (default: the model's name)");
   generate->add_flag("--stats", stats, "print the operation counts of every function");
 
+  CLI::App* exporter = app.add_subcommand("export", "write a DH model as URDF (to stdout or --out)");
+  add_model_options(exporter);
+  std::string export_format = "urdf", export_out;
+  exporter->add_option("--format", export_format, "urdf")->check(CLI::IsMember({"urdf"}));
+  exporter->add_option("--out", export_out, "output file (default: stdout)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -69,6 +76,21 @@ int run(int argc, char** argv) {
     const std::string text = symdyn::inspect(model, opt);
     std::fwrite(text.data(), 1, text.size(), stdout);
     return std::fflush(stdout) == 0 ? 0 : 1;
+  }
+  if (*exporter) {
+    const symdyn::Model model = symdyn::load_model(load);
+    const std::string text = symdyn::export_urdf(model);
+    if (export_out.empty()) {
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      return std::fflush(stdout) == 0 ? 0 : 1;
+    }
+    try {
+      symdyn::write_file_atomically(export_out, text);
+    } catch (const std::runtime_error& e) {
+      throw symdyn::InputError({export_out, 0, 0}, std::string(e.what()) +
+                                                      "; check that the directory exists");
+    }
+    return 0;
   }
   if (*generate) {
     if (!ns.empty() && !symdyn::is_valid_namespace(ns))

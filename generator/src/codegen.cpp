@@ -173,6 +173,10 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                                   ? offsets.print(b.offset)
                                   : "");
   const Generator gen(sym, tree);
+  // One builder for every function: what two functions have in common (the columns of M in
+  // mass_matrix and forward_dynamics, the Coriolis runs of three functions) is derived once;
+  // each function's program keeps only what its outputs need.
+  ProgramBuilder b;
   auto names = [&](const std::string& array, int count) {
     std::vector<std::string> v;
     for (int i = 0; i < count; ++i) v.push_back(array + "[" + idx(i) + "]");
@@ -190,7 +194,6 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
 
   // inverse_dynamics
   {
-    ProgramBuilder b;
     const auto tau = gen.run(b, {gen.qd(), gen.qdd(), true, true});
     auto f = finish("inverse_dynamics",
                     g.has_friction ? "tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics "
@@ -206,7 +209,6 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   }
   // mass_matrix
   {
-    ProgramBuilder b;
     const auto M = gen.mass_matrix(b);
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -226,14 +228,12 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   }
   // gravity
   {
-    ProgramBuilder b;
     const auto G = gen.run(b, {gen.zeros(), gen.zeros(), true, false});
     g.functions.push_back(finish("gravity", "G(q), the gravity torques: tau at qd = qdd = 0.",
                                  "const Scalar* q, Scalar* g", b, G, names("g", n), sym));
   }
   // coriolis_centrifugal
   {
-    ProgramBuilder b;
     const auto V = gen.run(b, {gen.qd(), gen.zeros(), false, false});
     g.functions.push_back(finish("coriolis_centrifugal",
                                  "V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and "
@@ -242,10 +242,9 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                                  names("v", n), sym));
   }
   // coriolis_matrix, craig_coriolis, craig_centrifugal
+  std::vector<std::vector<ex>> C, B;
+  gen.craig_terms(b, C, B);
   {
-    ProgramBuilder b;
-    std::vector<std::vector<ex>> C, B;
-    gen.craig_terms(b, C, B);
     const auto qd = gen.qd();
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -268,9 +267,6 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         "const Scalar* q, const Scalar* qd, Scalar* C", b, out, out_names, sym));
   }
   {
-    ProgramBuilder b;
-    std::vector<std::vector<ex>> C, B;
-    gen.craig_terms(b, C, B);
     std::vector<ex> out;
     std::vector<std::string> out_names;
     const int cols = n * (n - 1) / 2;
@@ -291,9 +287,6 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                                    "const Scalar* q, Scalar* B", b, {}, {}, sym));
   }
   {
-    ProgramBuilder b;
-    std::vector<std::vector<ex>> C, B;
-    gen.craig_terms(b, C, B);
     std::vector<ex> out;
     std::vector<std::string> out_names;
     for (int i = 0; i < n; ++i)
@@ -334,7 +327,6 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   }
   // forward_dynamics
   {
-    ProgramBuilder b;
     const auto M = gen.mass_matrix(b);
     b.section("Bias torques h = tau(q, qd, 0) = V + G");
     const auto h = gen.run(b, {gen.qd(), gen.zeros(), true, false});

@@ -405,7 +405,7 @@ std::string inspect(const Model& model, const SymTree& tree, const SymbolTable& 
 std::string inspect(const Model& model, const InspectOptions& options) {
   const SymbolTable symbols(model);
   const SymTree tree = build_tree(model, symbols);
-  const Terms terms = compute_terms(tree, symbols);
+  const Terms terms = compute_terms(tree, symbols, model.source_file);
   return inspect(model, tree, symbols, terms, options);
 }
 

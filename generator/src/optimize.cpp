@@ -304,37 +304,59 @@ class Optimizer {
             for (size_t j = i + 1; j < m.size(); ++j) pairs.emplace(m[i], m[j]);
           for (const auto& pr : pairs) ++count[pr];
         }
-      std::pair<int, int> best{-1, -1};
-      int best_n = 1;
+      // The most frequent pairs first; in one round only pairs with no atom in common, so
+      // that replacing one does not change the count of another.
+      std::vector<std::pair<int, std::pair<int, int>>> ranked;
       for (const auto& [pr, n] : count)
-        if (n > best_n) best_n = n, best = pr;
-      if (best.first < 0) return;
-      // A monomial that is exactly the pair and already has an atom of its own is left alone.
-      Atom a;
-      a.kind = Atom::Kind::Sum;
-      a.poly = Poly{{Mono{best.first, best.second}, numeric(1)}};
-      const int id = new_atom(std::move(a));
-      for (Poly* p : all_polys()) {
-        if (p == &atoms_[id].poly) continue;
-        Poly r;
-        for (const auto& [m, k] : *p) {
-          Mono mm = m;
-          auto ia = std::find(mm.begin(), mm.end(), best.first);
-          if (ia != mm.end()) {
-            mm.erase(ia);
-            auto ib = std::find(mm.begin(), mm.end(), best.second);
-            if (ib != mm.end()) {
-              mm.erase(ib);
-              mm.insert(std::upper_bound(mm.begin(), mm.end(), id), id);
-              add_into(r, mm, k);
-              continue;
-            }
-          }
-          add_into(r, m, k);
-        }
-        *p = std::move(r);
+        if (n >= 2) ranked.emplace_back(-n, pr);
+      if (ranked.empty()) return;
+      std::sort(ranked.begin(), ranked.end());
+      std::set<int> taken;
+      std::map<int, std::pair<int, int>> by_first;  // first atom -> (second atom, new atom)
+      for (const auto& [neg, pr] : ranked) {
+        if (taken.count(pr.first) || taken.count(pr.second)) continue;
+        taken.insert(pr.first);
+        taken.insert(pr.second);
+        Atom a;
+        a.kind = Atom::Kind::Sum;
+        a.poly = Poly{{Mono{pr.first, pr.second}, numeric(1)}};
+        by_first[pr.first] = {pr.second, new_atom(std::move(a))};
       }
+      std::set<int> fresh;
+      for (const auto& [first, v] : by_first) fresh.insert(v.second);
+      for (size_t id = 0; id < atoms_.size(); ++id) {
+        if (atoms_[id].kind != Atom::Kind::Sum || fresh.count(static_cast<int>(id))) continue;
+        replace_pairs(atoms_[id].poly, by_first);
+      }
+      for (auto& o : outputs_) replace_pairs(o, by_first);
     }
+  }
+
+  static void replace_pairs(Poly& p, const std::map<int, std::pair<int, int>>& by_first) {
+    Poly r;
+    bool changed = false;
+    for (const auto& [m, k] : p) {
+      if (m.size() < 2) {
+        add_into(r, m, k);
+        continue;
+      }
+      Mono mm = m;
+      for (const auto& [first, v] : by_first) {
+        auto ia = std::find(mm.begin(), mm.end(), first);
+        if (ia == mm.end()) continue;
+        mm.erase(ia);
+        auto ib = std::find(mm.begin(), mm.end(), v.first);
+        if (ib == mm.end()) {
+          mm.insert(std::upper_bound(mm.begin(), mm.end(), first), first);
+          continue;
+        }
+        mm.erase(ib);
+        mm.insert(std::upper_bound(mm.begin(), mm.end(), v.second), v.second);
+        changed = true;
+      }
+      add_into(r, mm, k);
+    }
+    if (changed) p = std::move(r);
   }
 
   // ---- 4. factoring: a x + a y -> a (x + y) ----
@@ -406,12 +428,13 @@ class Optimizer {
         continue;
       Poly& own = atoms_[a].poly;
       auto unit = [](const numeric& k) { return k == 1 || k == -1; };
-      std::vector<numeric> candidates{numeric(1)};
-      for (const auto& [m, k] : own) candidates.push_back(k.is_negative() ? -k : k);
+      std::set<numeric, NumericLess> unique{numeric(1)};
+      for (const auto& [m, k] : own) unique.insert(k.is_negative() ? -k : k);
       for (const auto& [p, m] : occ[a]) {
         const numeric k = p->at(m);
-        candidates.push_back(k.is_negative() ? -k : k);
+        unique.insert(k.is_negative() ? -k : k);
       }
+      const std::vector<numeric> candidates(unique.begin(), unique.end());
       auto score = [&](const numeric& lambda) {
         // own terms become k / lambda, uses become k * lambda
         int c = 0;
@@ -419,12 +442,15 @@ class Optimizer {
           if (!m.empty() && !unit(k / lambda)) ++c;
         for (const auto& [p, m] : occ[a]) {
           const int mult = static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a)));
-          if (!unit(p->at(m) * ex_to<numeric>(GiNaC::pow(lambda, mult)))) ++c;
+          numeric scaled = p->at(m);
+          for (int r = 0; r < mult; ++r) scaled *= lambda;
+          if (!unit(scaled)) ++c;
         }
         return c;
       };
       numeric best = 1;
       int best_score = score(best);
+      if (best_score == 0) continue;
       for (const numeric& l : candidates) {
         if (l.is_zero()) continue;
         const int sc = score(l);

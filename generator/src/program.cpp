@@ -36,7 +36,8 @@ Program ProgramBuilder::finish(const std::vector<ex>& outputs) const {
   Program p;
   p.body = body_;
   p.outputs = outputs;
-  return eliminate_dead_code(p, prefix_);
+  // No renaming here: the optimizer names the temporaries of the final program.
+  return eliminate_dead_code(p, prefix_, false);
 }
 
 namespace {
@@ -49,7 +50,7 @@ void collect_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out) {
 }
 }  // namespace
 
-Program eliminate_dead_code(const Program& p, const std::string& prefix) {
+Program eliminate_dead_code(const Program& p, const std::string& prefix, bool rename_temps) {
   std::set<ex, GiNaC::ex_is_less> live;
   for (const ex& o : p.outputs) collect_symbols(o, live);
   std::vector<bool> keep(p.body.size(), false);
@@ -65,12 +66,17 @@ Program eliminate_dead_code(const Program& p, const std::string& prefix) {
   for (size_t k = 0; k < p.body.size(); ++k) {
     if (!p.body[k].comment.empty()) comment = p.body[k].comment;
     if (!keep[k]) continue;
+    if (!rename_temps) {
+      out.body.push_back({p.body[k].lhs, p.body[k].rhs, comment});
+      comment.clear();
+      continue;
+    }
     GiNaC::symbol t(prefix + std::to_string(out.body.size()));
     rename[p.body[k].lhs] = t;
     out.body.push_back({t, p.body[k].rhs.subs(rename), comment});
     comment.clear();
   }
-  for (const ex& o : p.outputs) out.outputs.push_back(o.subs(rename));
+  for (const ex& o : p.outputs) out.outputs.push_back(rename_temps ? o.subs(rename) : o);
   return out;
 }
 

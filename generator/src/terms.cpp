@@ -1,5 +1,7 @@
 #include "symdyn/terms.hpp"
 
+#include "symdyn/error.hpp"
+
 namespace symdyn {
 
 using GiNaC::ex;
@@ -16,12 +18,24 @@ ex canonical(const ex& e, const SymbolTable& symbols) {
   return out;
 }
 
+ex CanonicalBind::operator()(const ex& e) const {
+  ex out = canonical(e, symbols);
+  if (GiNaC::is_a<GiNaC::add>(out) && out.nops() > kMaxInspectTerms)
+    throw InputError({source, 0, 0},
+                     "the expanded equations are too large to print (more than " +
+                         std::to_string(kMaxInspectTerms) + " terms in one quantity of link " +
+                         std::to_string(link_ + 1) + (outward_ ? ", outward" : ", inward") +
+                         "); inspect a shorter chain with --tip, or use 'symdyn generate', "
+                         "which does not expand");
+  return out;
+}
+
 int coriolis_column(int n, int j, int k) {
   // Columns (0,1),(0,2)..(0,n-1),(1,2)..: pairs before row j, then the offset within row j.
   return j * n - j * (j + 1) / 2 + (k - j - 1);
 }
 
-Terms compute_terms(const SymTree& tree, const SymbolTable& sym) {
+Terms compute_terms(const SymTree& tree, const SymbolTable& sym, const std::string& source) {
   const int n = tree.dof();
   Terms t;
   t.n = n;
@@ -39,7 +53,7 @@ Terms compute_terms(const SymTree& tree, const SymbolTable& sym) {
     qdd[i] = sym.qdd(i);
   }
   t.tau.assign(n, 0);
-  rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), t.tau.data(), CanonicalBind{sym},
+  rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), t.tau.data(), CanonicalBind{sym, source},
                    rt::NewtonEulerOptions{}, &t.steps);
 
   GiNaC::exmap zero_rates;

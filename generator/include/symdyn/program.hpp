@@ -59,9 +59,10 @@ class ProgramBuilder {
 
 bool is_trivial(const GiNaC::ex& e);
 
-// Removes the assignments that no output depends on and renames the temporaries t0, t1, ...
-// in order.
-Program eliminate_dead_code(const Program& p, const std::string& prefix = "t");
+// Removes the assignments that no output depends on and (if `rename_temps`) renames the
+// temporaries t0, t1, ... in order.
+Program eliminate_dead_code(const Program& p, const std::string& prefix = "t",
+                            bool rename_temps = true);
 
 // Operation count of the program as the C++ printer emits it.
 OpCount count_ops(const Program& p);

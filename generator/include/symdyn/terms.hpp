@@ -16,6 +16,7 @@
 
 #include <ginac/ginac.h>
 
+#include <string>
 #include <vector>
 
 #include "symdyn/kinematics.hpp"
@@ -29,9 +30,18 @@ GiNaC::ex canonical(const GiNaC::ex& e, const SymbolTable& symbols);
 
 // The `bind` hook of the symbolic Newton-Euler for inspection: each intermediate is brought to
 // canonical form (no new symbols).
+// Expanded equations grow fast for arms whose joint axes are not aligned (dense rotations);
+// past this many terms in one intermediate, inspection stops with a clear message instead of
+// running for minutes.
+inline constexpr size_t kMaxInspectTerms = 20000;
+
 struct CanonicalBind {
   const SymbolTable& symbols;
-  GiNaC::ex operator()(const GiNaC::ex& e) const { return canonical(e, symbols); }
+  const std::string& source;  // model file, for the error message
+  GiNaC::ex operator()(const GiNaC::ex& e) const;
+  void section(int link, bool outward) { link_ = link, outward_ = outward; }
+  int link_ = 0;
+  bool outward_ = true;
 };
 
 struct Friction {
@@ -48,8 +58,10 @@ struct Terms {
   std::vector<rt::LinkQuantities<GiNaC::ex>> steps;  // outward and inward quantities per link
 };
 
-// Runs the symbolic Newton-Euler on `tree` and splits tau into Craig's terms.
-Terms compute_terms(const SymTree& tree, const SymbolTable& symbols);
+// Runs the symbolic Newton-Euler on `tree` and splits tau into Craig's terms. Throws
+// InputError (at `source`) when the expanded equations are too large to print.
+Terms compute_terms(const SymTree& tree, const SymbolTable& symbols,
+                    const std::string& source = "");
 
 // Column of B for the pair (j, k), 0-based, j < k.
 int coriolis_column(int n, int j, int k);
