@@ -99,7 +99,18 @@ int Printer::rank(const ex& f) const {
     return it == names_.end() ? 1 << 20 : it->second.rank;
   }
   if (is_a<GiNaC::function>(base)) return 1 << 19;
-  if (is_a<GiNaC::add>(base)) return -1;  // (m1 + m2) l1 g c1, as Craig writes it
+  if (is_a<GiNaC::add>(base)) {
+    // (m1 + m2) l1 g c1 as Craig writes it, but m2 l2 s2 (l1 + l2 c2) as the lecture does: a
+    // sum with trigonometric atoms goes last.
+    bool trig = false;
+    for (GiNaC::const_preorder_iterator it = base.preorder_begin(); it != base.preorder_end(); ++it)
+      if (is_a<GiNaC::symbol>(*it)) {
+        auto n = names_.find(ex_to<GiNaC::symbol>(*it).get_name());
+        if (n != names_.end() && n->second.rank >= kTrigRank && n->second.rank < kJointRank)
+          trig = true;
+      }
+    return trig ? kJointRank - 1 : -1;
+  }
   return 1 << 21;
 }
 

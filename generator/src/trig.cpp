@@ -109,7 +109,7 @@ Presentation::Presentation(const SymTree& tree, const SymbolTable& sym,
     const std::string v = rev ? "θ" : (b.offset.is_zero() ? "d" : "q");
     const std::string lv = rev ? "\\theta" : (b.offset.is_zero() ? "d" : "q");
     const std::string dot = v == "d" ? "ḋ" : v + "\u0307";
-    names_["q" + idx] = {v + subscript(idx), lv + "_{" + idx + "}", "q" + idx, 9000 + i};
+    names_["q" + idx] = {v + subscript(idx), lv + "_{" + idx + "}", "q" + idx, kJointRank + i};
     names_["qd" + idx] = {dot + subscript(idx), "\\dot{" + lv + "}_{" + idx + "}", "qd" + idx,
                           10000 + i};
     names_["qdd" + idx] = {v + "\u0308" + subscript(idx), "\\ddot{" + lv + "}_{" + idx + "}",
@@ -168,9 +168,9 @@ Presentation::Presentation(const SymTree& tree, const SymbolTable& sym,
     const std::string arg = json_params.print(sum);
     const std::string sub = subscript(a.label), lsub = "_{" + a.label + "}";
     names_[ex_to<GiNaC::symbol>(a.c).get_name()] = {"c" + sub, "c" + lsub, "cos(" + arg + ")",
-                                                    5000 + static_cast<int>(2 * k)};
+                                                    kTrigRank + static_cast<int>(2 * k)};
     names_[ex_to<GiNaC::symbol>(a.s).get_name()] = {"s" + sub, "s" + lsub, "sin(" + arg + ")",
-                                                    5001 + static_cast<int>(2 * k)};
+                                                    kTrigRank + 1 + static_cast<int>(2 * k)};
   }
 }
 
@@ -236,7 +236,25 @@ bool Presentation::is_trig_factor(const ex& f) const {
 }
 
 std::vector<ex> Presentation::present(const ex& canonical) const {
-  const Poly p = decompose(combine_sums(canonical));
+  const ex combined = combine_sums(canonical);
+  // A common factor with a trigonometric part comes out in front, as the lecture writes
+  // -2 m2 l2 s2 (l1 + l2 c2): only then, and only for short expressions.
+  if (is_a<GiNaC::add>(combined) && combined.nops() <= 12) {
+    ex whole = combined;
+    try {
+      whole = GiNaC::factor(combined);
+    } catch (const std::exception&) {
+    }
+    if (is_a<GiNaC::mul>(whole)) {
+      bool trig_outside = false, sum_inside = false;
+      for (size_t i = 0; i < whole.nops(); ++i) {
+        if (is_a<GiNaC::add>(whole.op(i))) sum_inside = true;
+        else if (is_trig_factor(whole.op(i))) trig_outside = true;
+      }
+      if (trig_outside && sum_inside) return {whole};
+    }
+  }
+  const Poly p = decompose(combined);
   // Group by the trigonometric and geometric part of each monomial; the inertial parameters
   // (which tau is linear in) are summed per group: (m1 + m2) l1^2 + m2 l2^2 + 2 m2 l1 l2 c2.
   std::map<ex, ex, GiNaC::ex_is_less> groups;

@@ -24,6 +24,11 @@ enum class Style {
 // Shortest decimal text that reads back as the same double ("%.17g" shortened).
 std::string format_double(double v);
 
+// Ranks order the factors of a product: parameters first, then trig atoms, then joint
+// variables.
+inline constexpr int kTrigRank = 5000;
+inline constexpr int kJointRank = 9000;
+
 // How a symbol prints in each style (joint variables, trig abbreviations, parameters).
 struct SymbolNames {
   std::string text, latex, json;
