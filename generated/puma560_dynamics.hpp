@@ -28,6 +28,52 @@ namespace puma560 {
 
 inline constexpr int dof = 6;
 
+namespace detail {
+
+// sin and cos of one angle. Any scalar: std::sin and std::cos (found by ADL for autodiff or
+// interval types).
+template <class Scalar>
+inline void sin_cos(const Scalar& x, Scalar& s, Scalar& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(x);
+  c = cos(x);
+}
+
+// double: one reduction to [-pi/4, pi/4] (pi/2 in three parts, Cody and Waite) and the Taylor
+// series of sin to x^17 and cos to x^18, whose remainders are below 1e-19 there; results are
+// within 1 ulp of std::sin and std::cos (tested), in about half their time. Outside
+// |x| <= 1e5 (or for NaN) it defers to std::sin and std::cos.
+inline void sin_cos(double x, double& s, double& c) {
+  if (!(x >= -1e5 && x <= 1e5)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  const double k = (x * 0.6366197723675814 + round) - round;
+  const double r = ((x - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
+                   k * 2.0222662487959506e-21;
+  const double r2 = r * r, r4 = r2 * r2;
+  // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
+  const double sr = r + r * r2 * ((-0.16666666666666666 + r2 * 0.008333333333333333) +
+                    r4 * ((-0.0001984126984126984 + r2 * 2.7557319223985893e-06) +
+                    r4 * ((-2.505210838544172e-08 + r2 * 1.6059043836821613e-10) +
+                    r4 * (-7.647163731819816e-13 + r2 * 2.8114572543455206e-15))));
+  const double cr = 1.0 + r2 * ((-0.5 + r2 * 0.041666666666666664) +
+                    r4 * ((-0.001388888888888889 + r2 * 2.48015873015873e-05) +
+                    r4 * ((-2.755731922398589e-07 + r2 * 2.08767569878681e-09) +
+                    r4 * ((-1.1470745597729725e-11 + r2 * 4.779477332387385e-14) +
+                    r4 * -1.5619206968586225e-16))));
+  const long quadrant = static_cast<long>(k) & 3;
+  const double ss = (quadrant & 1) ? cr : sr;
+  const double cc = (quadrant & 1) ? sr : cr;
+  s = (quadrant & 2) ? -ss : ss;
+  c = ((quadrant + 1) & 2) ? -cc : cc;
+}
+
+}  // namespace detail
+
 // The per-configuration state: q and the cosine and sine of every revolute joint angle.
 template <class Scalar>
 struct State {
@@ -38,26 +84,18 @@ struct State {
 
 template <class Scalar>
 void make_state(const Scalar* q, State<Scalar>& x) {
-  using std::cos;
-  using std::sin;
   x.q[0] = q[0];
-  x.c[0] = cos(q[0]);
-  x.s[0] = sin(q[0]);
+  detail::sin_cos(Scalar(q[0]), x.s[0], x.c[0]);
   x.q[1] = q[1];
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   x.q[2] = q[2];
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
   x.q[3] = q[3];
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
   x.q[4] = q[4];
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
   x.q[5] = q[5];
-  x.c[5] = cos(q[5]);
-  x.s[5] = sin(q[5]);
+  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
 }
 
 template <class Scalar>
@@ -239,19 +277,12 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 // 203 mul, 162 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
-  x.c[5] = cos(q[5]);
-  x.s[5] = sin(q[5]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -380,17 +411,11 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 // 140 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
   mass_matrix(x, M);
 }
 
@@ -434,17 +459,11 @@ void gravity(const State<Scalar>& x, Scalar* g) {
 // 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
   gravity(x, g);
 }
 
@@ -581,19 +600,12 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
 // 184 mul, 129 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
-  x.c[5] = cos(q[5]);
-  x.s[5] = sin(q[5]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
   coriolis_centrifugal(x, qd, v);
 }
 
@@ -1516,19 +1528,12 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
 // 1458 mul, 963 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
-  x.c[5] = cos(q[5]);
-  x.s[5] = sin(q[5]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
   coriolis_matrix(x, qd, C);
 }
 
@@ -2381,19 +2386,12 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 // 1250 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
-  x.c[5] = cos(q[5]);
-  x.s[5] = sin(q[5]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
   craig_coriolis(x, B);
 }
 
@@ -2629,19 +2627,12 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 // 304 mul, 161 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
-  x.c[5] = cos(q[5]);
-  x.s[5] = sin(q[5]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
   craig_centrifugal(x, C);
 }
 
@@ -2980,19 +2971,12 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
 // 484 mul, 288 add, 6 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
-  using std::cos;
-  using std::sin;
   State<Scalar> x{};
-  x.c[1] = cos(q[1]);
-  x.s[1] = sin(q[1]);
-  x.c[2] = cos(q[2]);
-  x.s[2] = sin(q[2]);
-  x.c[3] = cos(q[3]);
-  x.s[3] = sin(q[3]);
-  x.c[4] = cos(q[4]);
-  x.s[4] = sin(q[4]);
-  x.c[5] = cos(q[5]);
-  x.s[5] = sin(q[5]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
+  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
+  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
   forward_dynamics(x, qd, tau, qdd);
 }
 

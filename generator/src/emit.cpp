@@ -101,6 +101,10 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     for (int j = 0; j < g.dof; ++j)
       if (!g.revolute[j]) all.push_back(fmt::format("x.q[{0}] = q[{0}];", j));
     for (int j : joints) {
+      if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
+        all.push_back(fmt::format("detail::sin_cos(Scalar({}), x.s[{}], x.c[{}]);", angle(j), j, j));
+        continue;
+      }
       if (has(f.cos_joints, j)) all.push_back(fmt::format("x.c[{}] = cos({});", j, angle(j)));
       if (has(f.sin_joints, j)) all.push_back(fmt::format("x.s[{}] = sin({});", j, angle(j)));
     }
@@ -117,6 +121,9 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
       if (variant == Variant::FromState) {
         if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = x.c[{}];", j + 1, j));
         if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = x.s[{}];", j + 1, j));
+      } else if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
+        body.push_back(fmt::format("Scalar s{0}, c{0};", j + 1));
+        body.push_back(fmt::format("detail::sin_cos(Scalar({}), s{}, c{});", angle(j), j + 1, j + 1));
       } else {
         if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, angle(j)));
         if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, angle(j)));
@@ -147,8 +154,8 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
   if (!g.parameters.empty() && !mentions(all, std::regex("\\bp\\.|\\(p,")))
     lines.push_back("(void)p;");
   if (variant != Variant::FromState) {
-    if (!f.cos_joints.empty()) lines.push_back("using std::cos;");
-    if (!f.sin_joints.empty()) lines.push_back("using std::sin;");
+    if (mentions(all, std::regex("\\bcos\\("))) lines.push_back("using std::cos;");
+    if (mentions(all, std::regex("\\bsin\\("))) lines.push_back("using std::sin;");
   }
   if (mentions(all, std::regex("\\bsqrt\\("))) lines.push_back("using std::sqrt;");
   if (mentions(all, std::regex("\\babs\\("))) lines.push_back("using std::abs;");
@@ -263,14 +270,14 @@ std::string emit_header(const GeneratedModel& g) {
     line.set("line", l);
     state_lines.push_back(line);
   };
-  push_state("using std::cos;");
-  push_state("using std::sin;");
   for (int j = 0; j < g.dof; ++j) {
     push_state(fmt::format("x.q[{0}] = q[{0}];", j));
     if (g.revolute[j]) {
       const std::string a = fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
-      push_state(fmt::format("x.c[{}] = cos({});", j, a));
-      push_state(fmt::format("x.s[{}] = sin({});", j, a));
+      push_state(fmt::format("detail::sin_cos(Scalar({}), x.s[{}], x.c[{}]);", a, j, j));
+    } else {
+      push_state(fmt::format("x.c[{0}] = Scalar(1);", j));
+      push_state(fmt::format("x.s[{0}] = Scalar(0);", j));
     }
   }
   d.set("state_lines", state_lines);
