@@ -21,6 +21,12 @@
 #include <string>
 #include <vector>
 
+#include <kdl/frames.hpp>
+#include <kdl/joint.hpp>
+#include <kdl/rigidbodyinertia.hpp>
+#include <kdl/rotationalinertia.hpp>
+#include <kdl/segment.hpp>
+
 #include "support/kdl_oracle.hpp"
 #include "support/model_to_dh.hpp"
 #include "symdyn/kinematics.hpp"
@@ -234,4 +240,136 @@ TEST_CASE("the comparison can fail: a wrong mass is detected by KDL") {
   double worst = 0;
   for (int i = 0; i < r.dof(); ++i) worst = std::max(worst, std::abs(ours[i] - kdl[i]) / std::max(1.0, std::abs(kdl[i])));
   CHECK(worst > 1e-3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fixed rows inside the chain: symdyn lumps a fixed link into the body it hangs from (masses add,
+// COM is the weighted mean, inertias by rotation and the parallel-axis theorem). KDL does the same
+// with a Joint::Fixed segment, so a hand-built KDL chain (segments typed in here, not converted from
+// the model) is an independent check of the lumping. The fixed row has a rotated frame, an offset
+// COM and products of inertia, and it is followed by a moving row.
+namespace {
+
+const char* const kFixedModified = R"(
+name: fixed_modified
+convention: modified
+gravity: [0.5, -1.5, -9.81]
+links:
+  - name: link1
+    joint: revolute
+    alpha: 0.3
+    a: 0.1
+    d: 0.2
+    theta: 0.25
+    mass: 1.2
+    com: [0.1, 0.05, -0.02]
+    inertia: {ixx: 0.02, iyy: 0.03, izz: 0.025, ixy: 0.001, ixz: -0.002, iyz: 0.0015}
+  - name: bracket
+    joint: fixed
+    alpha: pi/2
+    a: 0.35
+    d: 0.12
+    theta: 0.6
+    mass: 0.7
+    com: [0.04, -0.03, 0.06]
+    inertia: {ixx: 0.01, iyy: 0.012, izz: 0.008, ixy: -0.0005, ixz: 0.0007, iyz: 0.0003}
+  - name: link3
+    joint: revolute
+    alpha: -pi/3
+    a: 0.25
+    d: 0.05
+    theta: -0.4
+    mass: 0.9
+    com: [0.2, 0.01, 0.03]
+    inertia: {ixx: 0.015, iyy: 0.02, izz: 0.01, ixy: 0.0004, ixz: 0.0002, iyz: -0.0006}
+  - name: link4
+    joint: prismatic
+    alpha: pi/2
+    a: 0.05
+    d: 0.1
+    theta: 0.3
+    mass: 0.4
+    com: [0.0, 0.02, -0.1]
+    inertia: {ixx: 0.004, iyy: 0.004, izz: 0.001}
+)";
+
+struct Row {
+  bool fixed = false, revolute = true;
+  double alpha, a, d, theta, m;
+  KDL::Vector c;
+  KDL::RotationalInertia I;
+};
+
+std::vector<Row> fixed_rows(bool first_prismatic) {
+  return {{false, !first_prismatic, 0.3, 0.1, 0.2, 0.25, 1.2, KDL::Vector(0.1, 0.05, -0.02),
+           KDL::RotationalInertia(0.02, 0.03, 0.025, 0.001, -0.002, 0.0015)},
+          {true, false, kPi / 2, 0.35, 0.12, 0.6, 0.7, KDL::Vector(0.04, -0.03, 0.06),
+           KDL::RotationalInertia(0.01, 0.012, 0.008, -0.0005, 0.0007, 0.0003)},
+          {false, true, -kPi / 3, 0.25, 0.05, -0.4, 0.9, KDL::Vector(0.2, 0.01, 0.03),
+           KDL::RotationalInertia(0.015, 0.02, 0.01, 0.0004, 0.0002, -0.0006)},
+          {false, false, kPi / 2, 0.05, 0.1, 0.3, 0.4, KDL::Vector(0.0, 0.02, -0.1),
+           KDL::RotationalInertia(0.004, 0.004, 0.001, 0, 0, 0)}};
+}
+
+// The same table as a KDL chain with a Fixed segment; the standard layout uses Frame::DH.
+KDL::Chain fixed_chain(bool standard, bool first_prismatic) {
+  KDL::Chain chain;
+  int k = 0;
+  for (const Row& r : fixed_rows(first_prismatic)) {
+    const std::string id = std::to_string(++k);
+    const KDL::RigidBodyInertia I(r.m, r.c, r.I);
+    const KDL::Joint joint = r.fixed ? KDL::Joint("j" + id, KDL::Joint::Fixed)
+                                     : KDL::Joint("j" + id, r.revolute ? KDL::Joint::RotZ : KDL::Joint::TransZ);
+    if (standard) {
+      chain.addSegment(KDL::Segment("l" + id, joint, KDL::Frame::DH(r.a, r.alpha, r.d, r.theta), I));
+    } else if (r.fixed) {
+      const KDL::Frame f = KDL::Frame(KDL::Rotation::RotX(r.alpha), KDL::Vector(r.a, 0, 0)) *
+                           KDL::Frame(KDL::Rotation::RotZ(r.theta), KDL::Vector(0, 0, r.d));
+      chain.addSegment(KDL::Segment("l" + id, joint, f, I));
+    } else {
+      chain.addSegment(KDL::Segment("p" + id, KDL::Joint("f" + id, KDL::Joint::Fixed),
+                                    KDL::Frame(KDL::Rotation::RotX(r.alpha), KDL::Vector(r.a, 0, 0))));
+      chain.addSegment(
+          KDL::Segment("l" + id, joint, KDL::Frame(KDL::Rotation::RotZ(r.theta), KDL::Vector(0, 0, r.d)), I));
+    }
+  }
+  return chain;
+}
+
+}  // namespace
+
+TEST_CASE("fixed rows inside the chain are lumped like KDL's fixed segments") {
+  // Also exercises nonzero theta offsets of revolute joints and a prismatic first joint.
+  for (const bool standard : {false, true})
+    for (const bool first_prismatic : {false, true}) {
+      DYNAMIC_SECTION((standard ? "standard DH" : "modified DH") << (first_prismatic ? ", prismatic joint 1" : "")) {
+        std::string text = kFixedModified;
+        if (standard) text.replace(text.find("convention: modified"), 20, "convention: standard");
+        if (first_prismatic) text.replace(text.find("joint: revolute"), 15, "joint: prismatic");
+        const symdyn::Model model = symdyn::load_yaml_model_from_string(text, "fixed_rows.yaml");
+        REQUIRE(model.dof() == 3);
+        const symdyn::SymbolTable sym(model);
+        const symdyn::Terms terms = symdyn::compute_terms(symdyn::build_tree(model, sym), sym);
+        const symdyn::rt::Tree<double> tree = symdyn::numeric_tree(model);
+        const KdlOracle kdl = KdlOracle::from_chain(fixed_chain(standard, first_prismatic), {0.5, -1.5, -9.81});
+        REQUIRE(kdl.dof() == 3);
+        std::mt19937 gen(8u);
+        std::uniform_real_distribution<double> angle(-kPi, kPi), stroke(0.1, 0.8), rate(-2.0, 2.0);
+        for (int k = 0; k < 50; ++k) {
+          State s;
+          s.q = {first_prismatic ? stroke(gen) : angle(gen), angle(gen), stroke(gen)};
+          s.qd = {rate(gen), rate(gen), rate(gen)};
+          s.qdd = {rate(gen), rate(gen), rate(gen)};
+          Vec tau(3);
+          symdyn::rt::rnea(tree, s.q.data(), s.qd.data(), s.qdd.data(), tau.data());
+          const Vec want = kdl.tau(s.q, s.qd, s.qdd);
+          check_vs_kdl(tau, want, "runtime tau, fixed row", s);
+          if (k < 5) {
+            const GiNaC::exmap at = symdyn::test::state_substitution(model, sym, s.q, s.qd, s.qdd);
+            check_vs_kdl(symdyn::test::evaluate(terms.tau, at), want, "symbolic tau, fixed row", s);
+            check_vs_kdl(symdyn::test::evaluate(terms.M, at), kdl.M(s.q), "symbolic M, fixed row", s);
+          }
+        }
+      }
+    }
 }

@@ -239,7 +239,12 @@ std::vector<ex> Presentation::present(const ex& canonical) const {
   const ex combined = combine_sums(canonical);
   // A common factor with a trigonometric part comes out in front, as the lecture writes
   // -2 m2 l2 s2 (l1 + l2 c2): only then, and only for short expressions.
-  if (is_a<GiNaC::add>(combined) && combined.nops() <= 12) {
+  // Symbolic models only: with numeric parameters the common factor is a number and helps no
+  // one. Each factor is expanded again, so that the printed form does not depend on how
+  // GiNaC's factorisation happened to nest it.
+  bool symbolic = false;
+  for (const auto& p : symbols_.parameters()) symbolic = symbolic || combined.has(p);
+  if (symbolic && is_a<GiNaC::add>(combined) && combined.nops() <= 12) {
     ex whole = combined;
     try {
       whole = GiNaC::factor(combined);
@@ -247,11 +252,14 @@ std::vector<ex> Presentation::present(const ex& canonical) const {
     }
     if (is_a<GiNaC::mul>(whole)) {
       bool trig_outside = false, sum_inside = false;
+      ex rebuilt = 1;
       for (size_t i = 0; i < whole.nops(); ++i) {
-        if (is_a<GiNaC::add>(whole.op(i))) sum_inside = true;
-        else if (is_trig_factor(whole.op(i))) trig_outside = true;
+        const ex f = whole.op(i).expand();
+        if (is_a<GiNaC::add>(f)) sum_inside = true;
+        else if (is_trig_factor(f)) trig_outside = true;
+        rebuilt *= f;
       }
-      if (trig_outside && sum_inside) return {whole};
+      if (trig_outside && sum_inside) return {rebuilt};
     }
   }
   const Poly p = decompose(combined);

@@ -20,6 +20,9 @@
 //     under test, so they are rejected.
 //   * Every symbolic parameter of the model needs a value in `values`; names in `values` that the
 //     model does not declare are ignored (so one map can serve several robots).
+//
+// Also here, because every test that compares with KDL needs them: `state_substitution` and
+// `evaluate`, which evaluate symdyn's symbolic expressions (Terms) numerically at a joint state.
 #pragma once
 
 #include <ginac/ginac.h>
