@@ -32,8 +32,40 @@ target_link_libraries(symdyn_runtime INTERFACE Eigen3::Eigen)
 target_compile_features(symdyn_runtime INTERFACE cxx_std_17)
 
 add_subdirectory(generator)
+# The name users see: find_package(symdyn) exports the CLI as symdyn::generator.
+add_executable(symdyn::generator ALIAS symdyn)
+
+# symdyn_add_robot(): generated robot headers, for this build (tests, bench) and for users.
+include(cmake/SymdynAddRobot.cmake)
 
 if(SYMDYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(SYMDYN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Install and export, so that users can write find_package(symdyn): the header-only runtime as
+# symdyn::runtime, the CLI as symdyn::generator and the symdyn_add_robot() function.
+set(SYMDYN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/symdyn CACHE STRING
+    "Installation directory of symdynConfig.cmake, relative to the prefix")
+set_target_properties(symdyn_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(symdyn PROPERTIES EXPORT_NAME generator)
+install(TARGETS symdyn_runtime symdyn EXPORT symdynTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY runtime/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT symdynTargets NAMESPACE symdyn:: DESTINATION ${SYMDYN_INSTALL_CMAKEDIR})
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/symdynConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/cmake/symdynConfig.cmake
+                              INSTALL_DESTINATION ${SYMDYN_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/symdynConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cmake/symdynConfig.cmake
+              ${PROJECT_BINARY_DIR}/cmake/symdynConfigVersion.cmake
+              cmake/SymdynAddRobot.cmake
+        DESTINATION ${SYMDYN_INSTALL_CMAKEDIR})

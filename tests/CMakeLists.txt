@@ -31,4 +31,14 @@ symdyn_test(test_identities test_identities.cpp)
 symdyn_test(test_reference_puma test_reference_puma.cpp)
 symdyn_test(test_lecture_arm test_lecture_arm.cpp)
 symdyn_test(test_cli test_cli.cpp)
+symdyn_test(test_urdf test_urdf.cpp)
+symdyn_test(test_sin_cos test_sin_cos.cpp)
+target_include_directories(test_sin_cos PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 add_subdirectory(codegen)
+add_subdirectory(package)
+
+# generated/ must be byte-for-byte what the current generator writes.
+add_test(NAME generated_up_to_date
+         COMMAND ${CMAKE_COMMAND} -DSYMDYN=$<TARGET_FILE:symdyn> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check -DMODELS=${SYMDYN_BUNDLED_ROBOTS_CSV}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_generated.cmake)
