@@ -68,6 +68,8 @@ int run(int argc, char** argv) {
 
   if (*inspect) {
     const symdyn::Model model = symdyn::load_model(load);
+    if (model.dof() >= 5 && isatty(fileno(stderr)))
+      std::fprintf(stderr, "symdyn: expanding the equations of %d joints...\n", model.dof());
     symdyn::InspectOptions opt;
     opt.format = format == "latex"  ? symdyn::InspectFormat::Latex
                  : format == "json" ? symdyn::InspectFormat::Json

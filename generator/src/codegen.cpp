@@ -37,7 +37,6 @@ class Generator {
   }
 
   int n() const { return n_; }
-  bool first_moments_ = true;
   std::vector<ex> zeros() const { return std::vector<ex>(n_, ex(0)); }
   std::vector<ex> unit(int j) const {
     auto v = zeros();
@@ -61,7 +60,7 @@ class Generator {
     rt::NewtonEulerOptions opt;
     opt.gravity = in.gravity;
     opt.armature = in.armature;
-    opt.first_moments = first_moments_;
+    opt.first_moments = true;  // the regrouped parameters are moments about the link origins
     rt::newton_euler(tree_, pos_.data(), in.qd.data(), in.qdd.data(), tau.data(), b, opt);
     return tau;
   }

@@ -13,8 +13,10 @@
 //                         kind Gamma_ijk = B_i,(jk) / 2 (j != k), Gamma_ijj = C_ij, so that
 //                         Mdot - 2 C is skew-symmetric
 //   forward_dynamics      M qdd = tau - (V + G + F), solved by an unrolled LDL^T of M
-// Intermediates shared by several runs in one function are computed once (hash-consing in the
-// builder); exact zeros and ones are folded; dead code is removed.
+// The iteration runs on the regrouped inertial parameters (regroup.hpp), about the link origins.
+// One builder serves every function, so intermediates shared by several runs are derived once
+// (hash-consing); exact zeros and ones fold; each function keeps what its outputs need and is
+// then optimized (optimize.hpp).
 
 #include <map>
 #include <string>
