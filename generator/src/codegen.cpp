@@ -309,16 +309,13 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     for (int i = 0; i < n; ++i) {
       const auto& body = tree.bodies[i];
       const std::string q = fmt::format("qd[{}]", i);
-      std::string line = fmt::format("f[{}] = ", i);
-      std::string viscous = body.viscous.is_zero() ? "" : pr.print(body.viscous * sym.qd(i));
       const bool coulomb = !body.coulomb_pos.is_zero() || !body.coulomb_neg.is_zero();
-      std::string c = coulomb ? fmt::format("({0} > Scalar(0) ? {1} : ({0} < Scalar(0) ? {2} : "
-                                            "Scalar(0)))",
-                                            q, pr.print(body.coulomb_pos), pr.print(body.coulomb_neg))
-                              : "";
-      if (viscous.empty() && c.empty()) viscous = "Scalar(0)";
-      line += viscous + (viscous.empty() || c.empty() ? "" : " + ") + c + ";";
-      f.epilogue.push_back(line);
+      f.epilogue.push_back(fmt::format(
+          "f[{}] = {};", i, body.viscous.is_zero() ? "Scalar(0)" : pr.print(body.viscous * sym.qd(i))));
+      if (coulomb) {
+        f.epilogue.push_back(fmt::format("if ({} > Scalar(0)) f[{}] += {};", q, i, pr.print(body.coulomb_pos)));
+        f.epilogue.push_back(fmt::format("else if ({} < Scalar(0)) f[{}] += {};", q, i, pr.print(body.coulomb_neg)));
+      }
       f.ops.mul += body.viscous.is_zero() ? 0 : 1;
       f.ops.add += (!body.viscous.is_zero() && coulomb) ? 1 : 0;
     }

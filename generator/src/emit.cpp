@@ -8,6 +8,7 @@
 #include <fstream>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -164,10 +165,39 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
   return lines;
 }
 
+// A comment's text wrapped at the column limit; the template puts the first "// " in front.
+std::string wrap_comment(const std::string& text) {
+  std::string out, line;
+  std::istringstream paragraphs(text);
+  std::string paragraph;
+  bool first = true;
+  while (std::getline(paragraphs, paragraph)) {
+    if (paragraph.rfind("// ", 0) == 0) paragraph = paragraph.substr(3);
+    std::istringstream words(paragraph);
+    std::string word;
+    line.clear();
+    while (words >> word) {
+      if (!line.empty() && 3 + line.size() + 1 + word.size() > kColumns) {
+        out += (first ? "" : "\n// ") + line;
+        first = false;
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + word;
+    }
+    if (!line.empty()) {
+      out += (first ? "" : "\n// ") + line;
+      first = false;
+    }
+  }
+  return out;
+}
+
 // "template <class Scalar>\nvoid f(args);" wrapped at the column limit.
 std::string signature(const std::string& name, const std::string& args) {
+  // Two columns are kept for the " {" or ";" that follows.
+  const size_t limit = kColumns - 2;
   const std::string one = "void " + name + "(" + args + ")";
-  if (one.size() + 1 <= kColumns) return one;
+  if (one.size() <= limit) return one;
   std::string out = "void " + name + "(";
   std::string line;
   size_t start = 0;
@@ -181,7 +211,7 @@ std::string signature(const std::string& name, const std::string& args) {
   line = "    ";
   for (size_t i = 0; i < parts.size(); ++i) {
     const std::string piece = parts[i] + (i + 1 < parts.size() ? "," : ")");
-    if (line.size() > 4 && line.size() + 1 + piece.size() > kColumns) {
+    if (line.size() > 4 && line.size() + 1 + piece.size() > limit) {
       out += "\n" + line;
       line = "    ";
     }
@@ -227,7 +257,7 @@ std::string emit_header(const GeneratedModel& g) {
                           const std::string& doc) {
     mu::data item;
     item.set("signature", signature(f.name, params_arg + args));
-    item.set("doc", doc);
+    item.set("doc", wrap_comment(doc));
     mu::data lines{mu::data::type::list};
     for (const auto& l : function_lines(g, f, base_names, v)) {
       mu::data line;
