@@ -20,12 +20,20 @@
 
 namespace {
 
+// The loader's remarks (snapped rotation entries, ignored URDF elements), one per line on
+// stderr, so that a user sees what was changed in their file.
+void print_notes(const symdyn::Model& model, bool quiet) {
+  if (quiet) return;
+  for (const auto& n : model.notes) std::fprintf(stderr, "%s: note: %s\n", model.source_file.c_str(), n.c_str());
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"symdyn: exact, fast robot dynamics from DH tables and URDF files"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("symdyn ") + SYMDYN_VERSION);
 
   symdyn::LoadOptions load;
+  bool quiet = false;
   auto add_model_options = [&](CLI::App* cmd) {
     cmd->add_option("MODEL", load.path, "model file: YAML DH table (.yaml) or URDF (.urdf)")
         ->required();
@@ -35,6 +43,7 @@ int run(int argc, char** argv) {
     cmd->add_option("--gravity", load.gravity, "URDF: gravity vector X,Y,Z (default 0,0,-9.81)")
         ->delimiter(',')
         ->expected(3);
+    cmd->add_flag("--quiet", quiet, "do not print the loader's notes (e.g. snapped rotations)");
   };
 
   CLI::App* inspect = app.add_subcommand("inspect", "print the equations of motion");
@@ -68,6 +77,7 @@ int run(int argc, char** argv) {
 
   if (*inspect) {
     const symdyn::Model model = symdyn::load_model(load);
+    print_notes(model, quiet);
     if (model.dof() >= 5 && isatty(fileno(stderr)))
       std::fprintf(stderr, "symdyn: expanding the equations of %d joints...\n", model.dof());
     symdyn::InspectOptions opt;
@@ -81,6 +91,7 @@ int run(int argc, char** argv) {
   }
   if (*exporter) {
     const symdyn::Model model = symdyn::load_model(load);
+    print_notes(model, quiet);
     const std::string text = symdyn::export_urdf(model);
     if (export_out.empty()) {
       std::fwrite(text.data(), 1, text.size(), stdout);
@@ -105,6 +116,7 @@ int run(int argc, char** argv) {
     };
     say("loading " + load.path);
     const symdyn::Model model = symdyn::load_model(load);
+    print_notes(model, quiet);
     if (ns.empty() && !symdyn::is_valid_namespace(model.name))
       throw symdyn::InputError({model.source_file, 0, 0},
                                "the model name '" + model.name +
