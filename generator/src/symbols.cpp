@@ -109,13 +109,8 @@ GiNaC::ex parse_expression(const Expr& e, const GiNaC::symtab& table, const std:
 
 SymbolTable::SymbolTable(const Model& model) {
   const int n = model.dof();
-  int rank = 0;
   auto make = [&](std::vector<GiNaC::symbol>& v, const char* prefix) {
-    for (int i = 0; i < n; ++i) {
-      const std::string name = prefix + std::to_string(i + 1);
-      v.emplace_back(name);
-      rank_[name] = rank++;
-    }
+    for (int i = 0; i < n; ++i) v.emplace_back(prefix + std::to_string(i + 1));
   };
   make(qdd_, "qdd");
   make(qd_, "qd");
@@ -133,17 +128,11 @@ SymbolTable::SymbolTable(const Model& model) {
       params_.emplace_back(p.name);
       param_names_.push_back(p.name);
       table_[p.name] = params_.back();
-      rank_[p.name] = rank++;
     } else {
       GiNaC::ex v = parse_expression(*p.value, table_, "parameters." + p.name);
       table_[p.name] = v;
     }
   }
-}
-
-int SymbolTable::rank(const GiNaC::symbol& s) const {
-  auto it = rank_.find(s.get_name());
-  return it == rank_.end() ? 1 << 20 : it->second;
 }
 
 }  // namespace symdyn

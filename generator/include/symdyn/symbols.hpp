@@ -50,16 +50,11 @@ class SymbolTable {
     return parse_expression(e, table_, field);
   }
 
-  // Rank of a symbol for deterministic printing (joint variables first, then trig, then
-  // parameters, in index order); unknown symbols sort last by name.
-  int rank(const GiNaC::symbol& s) const;
-
  private:
   std::vector<GiNaC::symbol> q_, qd_, qdd_, c_, s_;
   std::vector<GiNaC::possymbol> params_;
   std::vector<std::string> param_names_;
   GiNaC::symtab table_;
-  std::map<std::string, int> rank_;
 };
 
 }  // namespace symdyn
