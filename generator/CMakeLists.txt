@@ -12,6 +12,7 @@ add_custom_command(
 # the thin CLI on top of it.
 add_library(symdyn_lib STATIC
   src/symbols.cpp
+  src/diagnostics.cpp
   src/yaml_loader.cpp
   src/sha256.cpp
   src/kinematics.cpp
