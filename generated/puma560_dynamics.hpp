@@ -41,36 +41,65 @@ inline void sin_cos(const Scalar& x, Scalar& s, Scalar& c) {
   c = cos(x);
 }
 
-// double: one reduction to [-pi/4, pi/4] (pi/2 in three parts, Cody and Waite) and the Taylor
-// series of sin to x^17 and cos to x^18, whose remainders are below 1e-19 there; results are
-// within 1 ulp of std::sin and std::cos (tested), in about half their time. Outside
-// |x| <= 1e5 (or for NaN) it defers to std::sin and std::cos.
-inline void sin_cos(double x, double& s, double& c) {
-  if (!(x >= -1e5 && x <= 1e5)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
+// sin and cos of n angles, x[i] -> s[i], c[i].
+template <int n, class Scalar>
+inline void sin_cos(const Scalar (&x)[n], Scalar (&s)[n], Scalar (&c)[n]) {
+  for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
+}
+
+// double, for |x| <= 1e5: one reduction to r in [-pi/4, pi/4] by k * pi/2 (pi/2 in three parts,
+// Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r) (to r^14) whose errors
+// are below 1e-17 there, and the quadrant k mod 4 applied by exact multiplications with 0 and
+// +-1 instead of branches, so that a loop over several angles vectorizes. Results are within
+// 2 ulp of std::sin and std::cos (tested).
+inline void sin_cos_reduced(double x, double& s, double& c) {
   const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
   const double k = (x * 0.6366197723675814 + round) - round;
   const double r = ((x - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
                    k * 2.0222662487959506e-21;
-  const double r2 = r * r, r4 = r2 * r2;
+  const double z = r * r, z2 = z * z;
   // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
-  const double sr = r + r * r2 * ((-0.16666666666666666 + r2 * 0.008333333333333333) +
-                    r4 * ((-0.0001984126984126984 + r2 * 2.7557319223985893e-06) +
-                    r4 * ((-2.505210838544172e-08 + r2 * 1.6059043836821613e-10) +
-                    r4 * (-7.647163731819816e-13 + r2 * 2.8114572543455206e-15))));
-  const double cr = 1.0 + r2 * ((-0.5 + r2 * 0.041666666666666664) +
-                    r4 * ((-0.001388888888888889 + r2 * 2.48015873015873e-05) +
-                    r4 * ((-2.755731922398589e-07 + r2 * 2.08767569878681e-09) +
-                    r4 * ((-1.1470745597729725e-11 + r2 * 4.779477332387385e-14) +
-                    r4 * -1.5619206968586225e-16))));
-  const long quadrant = static_cast<long>(k) & 3;
-  const double ss = (quadrant & 1) ? cr : sr;
-  const double cc = (quadrant & 1) ? sr : cr;
-  s = (quadrant & 2) ? -ss : ss;
-  c = ((quadrant + 1) & 2) ? -cc : cc;
+  const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
+                    z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
+                          z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
+  const double cp = (-0.5 + z * 0.04166666666666664) +
+                    z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
+                          z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
+                                z2 * -1.1368006029792228e-11));
+  const double sr = r + r * z * sp;
+  const double cr = 1.0 + z * cp;
+  // n = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(n pi/2), sin(n pi/2)), all exact.
+  const double m = ((k * 0.25 - 0.375) + round) - round;
+  const double n = k - 4.0 * m;
+  const double h = ((n * 0.5 - 0.25) + round) - round;
+  const double odd = n - 2.0 * h;
+  const double a = (1.0 - odd) * (1.0 - n);
+  const double b = odd * (2.0 - n);
+  s = a * sr + b * cr;
+  c = a * cr - b * sr;
+}
+
+inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // false for NaN
+
+// double, one angle; outside |x| <= 1e5 (or for NaN) std::sin and std::cos.
+inline void sin_cos(double x, double& s, double& c) {
+  if (sin_cos_in_range(x)) {
+    sin_cos_reduced(x, s, c);
+  } else {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
+}
+
+// double, n angles: one branch-free pass over all of them; if any is out of range, the one-angle
+// version for each.
+template <int n>
+inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
+  for (int i = 0; i < n; ++i) sin_cos_reduced(x[i], s[i], c[i]);
+  bool in_range = true;
+  for (int i = 0; i < n; ++i) in_range &= sin_cos_in_range(x[i]);
+  if (!in_range)  // rare: all of them again, so that the first loop stays branch-free
+    for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
 }  // namespace detail
@@ -86,17 +115,21 @@ struct State {
 template <class Scalar>
 void make_state(const Scalar* q, State<Scalar>& x) {
   x.q[0] = q[0];
-  detail::sin_cos(Scalar(q[0]), x.s[0], x.c[0]);
   x.q[1] = q[1];
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   x.q[2] = q[2];
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
   x.q[3] = q[3];
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
   x.q[4] = q[4];
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
   x.q[5] = q[5];
-  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
+  const Scalar angles[6] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
+      Scalar(q[5])};
+  Scalar sines[6], cosines[6];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[0] = sines[0]; x.c[0] = cosines[0];
+  x.s[1] = sines[1]; x.c[1] = cosines[1];
+  x.s[2] = sines[2]; x.c[2] = cosines[2];
+  x.s[3] = sines[3]; x.c[3] = cosines[3];
+  x.s[4] = sines[4]; x.c[4] = cosines[4];
+  x.s[5] = sines[5]; x.c[5] = cosines[5];
 }
 
 template <class Scalar>
@@ -280,12 +313,15 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 // 203 mul, 162 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
-  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
+  State<Scalar> x;
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
+  Scalar sines[5], cosines[5];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.s[5] = sines[4]; x.c[5] = cosines[4];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -414,11 +450,14 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 // 140 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  State<Scalar> x;
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
   mass_matrix(x, M);
 }
 
@@ -462,11 +501,14 @@ void gravity(const State<Scalar>& x, Scalar* g) {
 // 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
+  State<Scalar> x;
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
   gravity(x, g);
 }
 
@@ -603,12 +645,15 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
 // 184 mul, 129 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
-  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
+  State<Scalar> x;
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
+  Scalar sines[5], cosines[5];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.s[5] = sines[4]; x.c[5] = cosines[4];
   coriolis_centrifugal(x, qd, v);
 }
 
@@ -1533,12 +1578,15 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
 // 1458 mul, 963 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
-  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
+  State<Scalar> x;
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
+  Scalar sines[5], cosines[5];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.s[5] = sines[4]; x.c[5] = cosines[4];
   coriolis_matrix(x, qd, C);
 }
 
@@ -2393,12 +2441,15 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 // 1250 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
-  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
+  State<Scalar> x;
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
+  Scalar sines[5], cosines[5];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.s[5] = sines[4]; x.c[5] = cosines[4];
   craig_coriolis(x, B);
 }
 
@@ -2634,12 +2685,15 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 // 304 mul, 161 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
-  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
+  State<Scalar> x;
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
+  Scalar sines[5], cosines[5];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.s[5] = sines[4]; x.c[5] = cosines[4];
   craig_centrifugal(x, C);
 }
 
@@ -2986,12 +3040,15 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
 // 484 mul, 288 add, 6 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
-  State<Scalar> x{};
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
-  detail::sin_cos(Scalar(q[2]), x.s[2], x.c[2]);
-  detail::sin_cos(Scalar(q[3]), x.s[3], x.c[3]);
-  detail::sin_cos(Scalar(q[4]), x.s[4], x.c[4]);
-  detail::sin_cos(Scalar(q[5]), x.s[5], x.c[5]);
+  State<Scalar> x;
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
+  Scalar sines[5], cosines[5];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.s[5] = sines[4]; x.c[5] = cosines[4];
   forward_dynamics(x, qd, tau, qdd);
 }
 

@@ -78,6 +78,40 @@ enum class Variant {
   Wrapper,    // f(q, ...) that fills a State with what f needs and calls the State overload
 };
 
+// The sin and cos of the angles of `joints` in one call of the array overload of
+// detail::sin_cos (branch-free and vectorizable for double), stored as s_array[j], c_array[j].
+template <class Angle>
+std::vector<std::string> sin_cos_batch(const std::vector<int>& joints, const Angle& angle,
+                                       const std::string& s_array, const std::string& c_array) {
+  std::vector<std::string> out;
+  if (joints.empty()) return out;
+  if (joints.size() == 1) {
+    const int j = joints[0];
+    out.push_back(fmt::format("detail::sin_cos(Scalar({}), {}[{}], {}[{}]);", angle(j), s_array, j,
+                              c_array, j));
+    return out;
+  }
+  // The initializer, broken after a comma where the line would pass 100 columns (2 of indent).
+  std::string line = fmt::format("const Scalar angles[{}] = {{", joints.size());
+  for (size_t k = 0; k < joints.size(); ++k) {
+    const std::string item = fmt::format("Scalar({})", angle(joints[k])) +
+                             (k + 1 < joints.size() ? "," : "};");
+    if (line.size() + 1 + item.size() > 98 && line.back() == ',') {
+      out.push_back(line);
+      line = "    " + item;
+    } else {
+      line += (line.back() == '{' ? "" : " ") + item;
+    }
+  }
+  out.push_back(line);
+  out.push_back(fmt::format("Scalar sines[{0}], cosines[{0}];", joints.size()));
+  out.push_back("detail::sin_cos(angles, sines, cosines);");
+  for (size_t k = 0; k < joints.size(); ++k)
+    out.push_back(fmt::format("{}[{}] = sines[{}];", s_array, joints[k], k) + " " +
+                  fmt::format("{}[{}] = cosines[{}];", c_array, joints[k], k));
+  return out;
+}
+
 bool takes_q(const GeneratedFunction& f) { return f.arguments.rfind("const Scalar* q,", 0) == 0; }
 
 std::vector<std::string> function_lines(const GeneratedModel& g, const GeneratedFunction& f,
@@ -98,17 +132,21 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
   std::vector<std::string> lines, all;
   if (variant == Variant::Wrapper) {
     // Only the sin/cos this function reads, then the State overload.
-    all.push_back("State<Scalar> x{};");
+    // The entries the State overload does not read are left unset.
+    all.push_back("State<Scalar> x;");
     for (int j = 0; j < g.dof; ++j)
       if (!g.revolute[j]) all.push_back(fmt::format("x.q[{0}] = q[{0}];", j));
+    std::vector<int> both;
     for (int j : joints) {
       if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
-        all.push_back(fmt::format("detail::sin_cos(Scalar({}), x.s[{}], x.c[{}]);", angle(j), j, j));
+        both.push_back(j);
         continue;
       }
       if (has(f.cos_joints, j)) all.push_back(fmt::format("x.c[{}] = cos({});", j, angle(j)));
       if (has(f.sin_joints, j)) all.push_back(fmt::format("x.s[{}] = sin({});", j, angle(j)));
     }
+    const auto batch = sin_cos_batch(both, angle, "x.s", "x.c");
+    all.insert(all.end(), batch.begin(), batch.end());
     std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
     const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
     static const std::regex arg_name("\\*\\s*([A-Za-z_][A-Za-z0-9_]*)");
@@ -300,16 +338,20 @@ std::string emit_header(const GeneratedModel& g) {
     line.set("line", l);
     state_lines.push_back(line);
   };
+  std::vector<int> revolute;
   for (int j = 0; j < g.dof; ++j) {
     push_state(fmt::format("x.q[{0}] = q[{0}];", j));
     if (g.revolute[j]) {
-      const std::string a = fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
-      push_state(fmt::format("detail::sin_cos(Scalar({}), x.s[{}], x.c[{}]);", a, j, j));
+      revolute.push_back(j);
     } else {
       push_state(fmt::format("x.c[{0}] = Scalar(1);", j));
       push_state(fmt::format("x.s[{0}] = Scalar(0);", j));
     }
   }
+  auto angle = [&](int j) {
+    return fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
+  };
+  for (const auto& l : sin_cos_batch(revolute, angle, "x.s", "x.c")) push_state(l);
   d.set("state_lines", state_lines);
   d.set("declarations", decls);
   d.set("functions", funcs);
