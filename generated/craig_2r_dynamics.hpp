@@ -11,8 +11,8 @@
 //   mass_matrix:           6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
 //   gravity:               8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt
-//   coriolis_matrix:       13 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt
-//   craig_coriolis:        6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
+//   coriolis_matrix:       13 mul, 5 add, 0 div, 1 sin/cos, 0 sqrt
+//   craig_coriolis:        6 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt
 //   craig_centrifugal:     4 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
 //   forward_dynamics:      26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
 //
@@ -314,7 +314,7 @@ void coriolis_centrifugal(
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 13 mul, 6 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 13 mul, 5 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* C) {
@@ -331,7 +331,7 @@ void coriolis_matrix(
   const Scalar t6 = t5 - t4;
   const Scalar t7 = t5;
   // Link 1, inward
-  const Scalar t8 = Scalar(4)*t3 - t4 - t6 - t7;
+  const Scalar t8 = Scalar(3)*t3 - t6 - t7;
   C[0] = -Scalar(0.5)*qd[1]*t8 - qd[0]*t6;
   C[1] = -Scalar(0.5)*qd[0]*t8 - qd[1]*t7;
   C[2] = qd[0]*t4;
@@ -340,7 +340,7 @@ void coriolis_matrix(
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 13 mul, 6 add, 0 div, 1 sin/cos, 0 sqrt.
+// 13 mul, 5 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::sin;
@@ -351,7 +351,7 @@ void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar*
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 6 mul, 4 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 6 mul, 3 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* B) {
   const Scalar s2 = x.s[1];
@@ -365,13 +365,13 @@ void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar*
   // Link 1, inward
   const Scalar t5 = p.l1*t1;
   const Scalar t6 = t5 - t4;
-  B[0] = t4 + t5 + t6 - Scalar(4)*t3;
+  B[0] = t5 + t6 - Scalar(3)*t3;
   B[1] = Scalar(0);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
+// 6 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   using std::sin;

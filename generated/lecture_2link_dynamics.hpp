@@ -14,7 +14,7 @@
 //   coriolis_matrix:       6 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
 //   craig_coriolis:        5 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
 //   craig_centrifugal:     4 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
-//   forward_dynamics:      26 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt
+//   forward_dynamics:      24 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -374,7 +374,7 @@ void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) 
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 26 mul, 9 add, 2 div, 0 sqrt.
+// From a precomputed State (see make_state): 24 mul, 9 add, 2 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
@@ -392,22 +392,23 @@ void forward_dynamics(
   const Scalar t6 = p.l2*t4;
   const Scalar t7 = (p.l1*p.l1);
   const Scalar t8 = p.m1 + p.m2;
-  const Scalar t9 = Scalar(0.5)*t6 + Scalar(0.5)*t7*t8 + c2*t5 - Scalar(0.5)*(s2*s2)*t6;
-  const Scalar t10 = Scalar(1)/t9;
-  const Scalar t11 = t6;
-  const Scalar t12 = Scalar(1)/t11;
+  const Scalar t9 = (s2*s2)*t6 - t6 - t7*t8;
+  const Scalar t10 = c2*t5 - Scalar(0.5)*t9;
+  const Scalar t11 = Scalar(1)/t10;
+  const Scalar t12 = t6;
+  const Scalar t13 = Scalar(1)/t12;
   // Solve L D L^T qdd = tau - h
-  const Scalar t13 = qd[1]*t1;
-  const Scalar t14 = c2*t6 + t5;
-  const Scalar t15 = t13*t14;
-  const Scalar t16 = t1*t2*t6 + t3*t4;
-  const Scalar t17 = tau[1] - t16;
-  qdd[0] = Scalar(0.5)*t10*tau[0] + t10*t15;
-  qdd[1] = t12*t17;
+  const Scalar t14 = qd[1]*t1;
+  const Scalar t15 = c2*t6 + t5;
+  const Scalar t16 = t14*t15;
+  const Scalar t17 = t1*t2*t6 + t3*t4;
+  const Scalar t18 = tau[1] - t17;
+  qdd[0] = Scalar(0.5)*t11*tau[0] + t11*t16;
+  qdd[1] = t13*t18;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 26 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt.
+// 24 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,

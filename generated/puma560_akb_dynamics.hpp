@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      221 mul, 167 add, 0 div, 10 sin/cos, 0 sqrt
-//   mass_matrix:           146 mul, 82 add, 0 div, 8 sin/cos, 0 sqrt
-//   gravity:               30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  200 mul, 140 add, 0 div, 10 sin/cos, 0 sqrt
-//   coriolis_matrix:       1536 mul, 1026 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        1328 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_centrifugal:     329 mul, 180 add, 0 div, 10 sin/cos, 0 sqrt
-//   forward_dynamics:      501 mul, 295 add, 6 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics:      203 mul, 152 add, 0 div, 10 sin/cos, 0 sqrt
+//   mass_matrix:           143 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
+//   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  187 mul, 127 add, 0 div, 10 sin/cos, 0 sqrt
+//   coriolis_matrix:       1404 mul, 934 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_coriolis:        1217 mul, 792 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_centrifugal:     323 mul, 174 add, 0 div, 10 sin/cos, 0 sqrt
+//   forward_dynamics:      484 mul, 281 add, 6 div, 10 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -165,7 +165,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 221 mul, 167 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 203 mul, 152 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -200,118 +200,121 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t17 = c3*t7 - qd[2]*t13 - s3*t4;
   const Scalar t18 = qdd[1] + qdd[2];
   const Scalar t19 = t0*t1;
-  const Scalar t20 = Scalar(4.623126338329764)*qdd[1] + Scalar(4.623126338329764)*t19 + t3
-      - Scalar(105.0321199143469)*t9 - t4;
-  const Scalar t21 = (t1*t1);
-  const Scalar t22 = (qd[1]*qd[1]);
-  const Scalar t23 = Scalar(0.563918480778138)*t8 + t21 + t22 - Scalar(0.21630384437239464)*t5
-      - Scalar(0.21630384437239464)*t7;
-  const Scalar t24 = c3*t23 - Scalar(0.21630384437239464)*s3*t20;
-  const Scalar t25 = Scalar(4.623126338329764)*s3*t23 + c3*t20;
-  const Scalar t26 = (t0*t0);
-  const Scalar t27 = Scalar(0.563918480778138)*t10 + t5 - Scalar(0.21630384437239464)*t21
-      - Scalar(0.21630384437239464)*t26 - t7;
+  const Scalar t20 = qdd[1] + t19;
+  const Scalar t21 = Scalar(4.623126338329764)*t20 - Scalar(105.0321199143469)*t9 - t2;
+  const Scalar t22 = t6;
+  const Scalar t23 = (t1*t1);
+  const Scalar t24 = (qd[1]*qd[1]);
+  const Scalar t25 = t23 + t24;
+  const Scalar t26 = Scalar(0.563918480778138)*t8 + t25 - Scalar(0.21630384437239464)*t22;
+  const Scalar t27 = c3*t26 - Scalar(0.21630384437239464)*s3*t21;
+  const Scalar t28 = Scalar(4.623126338329764)*s3*t26 + c3*t21;
+  const Scalar t29 = (t0*t0);
+  const Scalar t30 = t23 + t29;
+  const Scalar t31 = t7 - t5;
+  const Scalar t32 = Scalar(0.563918480778138)*t10 - Scalar(0.21630384437239464)*t30 - t31;
   // Link 4, outward
-  const Scalar t28 = c4*t13 - s4*t15;
-  const Scalar t29 = c4*t15 + s4*t13;
-  const Scalar t30 = qd[3] + t14;
-  const Scalar t31 = c4*t16 - qd[3]*t29 - s4*t18;
-  const Scalar t32 = qdd[3] + t17;
-  const Scalar t33 = t13*t14;
-  const Scalar t34 = (t15*t15);
-  const Scalar t35 = (t14*t14);
-  const Scalar t36 = Scalar(0.9969983837450935)*t24 + t33 - Scalar(0.04687139228815516)*t34
-      - Scalar(0.04687139228815516)*t35 - t18;
-  const Scalar t37 = t13*t15;
-  const Scalar t38 = t14*t15;
-  const Scalar t39 = Scalar(21.334975369458128)*t16 + Scalar(21.334975369458128)*t38 + t37
-      - Scalar(21.27093596059113)*t27 - t17;
+  const Scalar t33 = c4*t13 - s4*t15;
+  const Scalar t34 = c4*t15 + s4*t13;
+  const Scalar t35 = qd[3] + t14;
+  const Scalar t36 = c4*t16 - qd[3]*t34 - s4*t18;
+  const Scalar t37 = qdd[3] + t17;
+  const Scalar t38 = (t15*t15);
+  const Scalar t39 = (t14*t14);
+  const Scalar t40 = t38 + t39;
+  const Scalar t41 = t13*t14;
+  const Scalar t42 = t18 - t41;
+  const Scalar t43 = Scalar(0.9969983837450935)*t27 - Scalar(0.04687139228815516)*t40 - t42;
+  const Scalar t44 = t14*t15;
+  const Scalar t45 = t16 + t44;
+  const Scalar t46 = t13*t15;
+  const Scalar t47 = t17 - t46;
+  const Scalar t48 = Scalar(21.334975369458128)*t45 - Scalar(21.27093596059113)*t32 - t47;
   // Link 5, outward
-  const Scalar t40 = c5*t28 + s5*t30;
-  const Scalar t41 = c5*t30 - s5*t28;
-  const Scalar t42 = qd[4] + t29;
-  const Scalar t43 = c5*t31 + qd[4]*t41 + s5*t32;
-  const Scalar t44 = c4*t18 + qd[3]*t28 + qdd[4] + s4*t16;
-  const Scalar t45 = (t13*t13);
-  const Scalar t46 = Scalar(0.2156545832371277)*t25 + t34 + t45 - Scalar(0.04687139228815516)*t18
-      - Scalar(0.04687139228815516)*t33;
-  const Scalar t47 = c4*t36 - Scalar(0.04687139228815516)*s4*t39;
-  const Scalar t48 = t40*t41;
-  const Scalar t49 = t48 - t44;
-  const Scalar t50 = (t40*t40) + (t42*t42);
-  const Scalar t51 = t41*t42;
-  const Scalar t52 = t43 + t51;
-  const Scalar t53 = Scalar(21.334975369458128)*s4*t36 + c4*t39;
-  const Scalar t54 = c5*t47 - s5*t46;
+  const Scalar t49 = c5*t33 + s5*t35;
+  const Scalar t50 = c5*t35 - s5*t33;
+  const Scalar t51 = qd[4] + t34;
+  const Scalar t52 = c5*t36 + qd[4]*t50 + s5*t37;
+  const Scalar t53 = c4*t18 + qd[3]*t33 + qdd[4] + s4*t16;
+  const Scalar t54 = t18 + t41;
+  const Scalar t55 = (t13*t13);
+  const Scalar t56 = t38 + t55;
+  const Scalar t57 = Scalar(0.2156545832371277)*t28 + t56 - Scalar(0.04687139228815516)*t54;
+  const Scalar t58 = c4*t43 - Scalar(0.04687139228815516)*s4*t48;
+  const Scalar t59 = t49*t50;
+  const Scalar t60 = t59 - t53;
+  const Scalar t61 = (t49*t49) + (t51*t51);
+  const Scalar t62 = t50*t51;
+  const Scalar t63 = t52 + t62;
+  const Scalar t64 = Scalar(21.334975369458128)*s4*t43 + c4*t48;
+  const Scalar t65 = c5*t58 - s5*t57;
   // Link 6, outward
-  const Scalar t55 = qd[5] + t41;
-  const Scalar t56 = c5*t32 - qd[4]*t40 - s5*t31;
-  const Scalar t57 = c6*t42 + s6*t40;
-  const Scalar t58 = t55*t57;
-  const Scalar t59 = c6*t40 - s6*t42;
-  const Scalar t60 = t55*t59;
-  const Scalar t61 = qdd[5] + t56;
+  const Scalar t66 = qd[5] + t50;
+  const Scalar t67 = c5*t37 - qd[4]*t49 - s5*t36;
+  const Scalar t68 = c6*t51 + s6*t49;
+  const Scalar t69 = t66*t68;
+  const Scalar t70 = c6*t49 - s6*t51;
+  const Scalar t71 = t66*t70;
+  const Scalar t72 = qdd[5] + t67;
   // Link 5, inward
-  const Scalar t62 = c6*t58 - Scalar(1.4616)*t53 - Scalar(16.054)*t51 - Scalar(6.054)*t43 - s6*t60;
-  const Scalar t63 = t40*t42 - Scalar(0.1)*t61;
-  const Scalar t64 = Scalar(16.054)*t44 + c6*t60 + s6*t58 - Scalar(31.1832)*t54 - Scalar(6.054)*t48;
-  const Scalar t65 = c5*t49 + s5*t50;
-  const Scalar t66 = c5*t50 - s5*t49;
+  const Scalar t73 = c6*t69 - Scalar(1.4616)*t64 - Scalar(16.054)*t62 - Scalar(6.054)*t52 - s6*t71;
+  const Scalar t74 = t49*t51 - Scalar(0.1)*t72;
+  const Scalar t75 = Scalar(16.054)*t53 + c6*t71 + s6*t69 - Scalar(31.1832)*t65 - Scalar(6.054)*t59;
+  const Scalar t76 = c5*t60 + s5*t61;
+  const Scalar t77 = c5*t61 - s5*t60;
   // Link 4, inward
-  const Scalar t67 = Scalar(40)*t29*t30 + c5*t62 - Scalar(10)*s5*t63 - Scalar(7.5)*t31;
-  const Scalar t68 = Scalar(0.03076923076923077)*t64 + t28*t30;
-  const Scalar t69 = Scalar(0.1)*s5*t62 + c5*t63 - Scalar(0.75)*t28*t29 - Scalar(4)*t32;
-  const Scalar t70 = c4*t65 + s4*t52;
-  const Scalar t71 = c4*t52 - s4*t65;
+  const Scalar t78 = Scalar(40)*t34*t35 + c5*t73 - Scalar(10)*s5*t74 - Scalar(7.5)*t36;
+  const Scalar t79 = Scalar(0.03076923076923077)*t75 + t33*t35;
+  const Scalar t80 = Scalar(0.1)*s5*t73 + c5*t74 - Scalar(0.75)*t33*t34 - Scalar(4)*t37;
+  const Scalar t81 = c4*t76 + s4*t63;
+  const Scalar t82 = c4*t63 - s4*t76;
   // Link 3, inward
-  const Scalar t72 = Scalar(0.003341862043757506)*t70 + t33 - Scalar(0.029444357416787054)*t34
-      - Scalar(0.029444357416787054)*t35 - t18;
-  const Scalar t73 = Scalar(0.003341862043757506)*t66 + t34 + t45 - Scalar(0.029444357416787054)*t18
-      - Scalar(0.029444357416787054)*t33;
-  const Scalar t74 = Scalar(0.008503401360544218)*c4*t67 + Scalar(2.2690558035714288)*t17
-      + Scalar(79.10779783163265)*t27 + t35 - Scalar(0.26516326530612244)*t71
-      - Scalar(0.2763605442176871)*s4*t68 - Scalar(2.2690558035714288)*t37
-      - Scalar(63.68516666666667)*t16 - Scalar(66.5614900085034)*t38 - t34;
-  const Scalar t75 = Scalar(2.329278273809524)*t27 + t33 - Scalar(0.012428571428571428)*t71
-      - Scalar(0.08503401360544217)*t69 - Scalar(2.2690558035714288)*t16
-      - Scalar(2.2690558035714288)*t38 - Scalar(2.8763233418367347)*t37 - t18;
-  const Scalar t76 = Scalar(0.008503401360544218)*s4*t67 + Scalar(0.2763605442176871)*c4*t68
-      + Scalar(2.2690558035714288)*t35 + Scalar(66.5614900085034)*t18
-      - Scalar(0.012428571428571428)*t66 - Scalar(0.26516326530612244)*t70
-      - Scalar(0.5038318452380952)*t25 - Scalar(2.2690558035714288)*t45
-      - Scalar(63.68516666666667)*t33 - Scalar(79.10779783163265)*t24 - t17 - t37;
-  const Scalar t77 = c3*t72 + s3*t73;
-  const Scalar t78 = c3*t73 - s3*t72;
-  const Scalar t79 = Scalar(0.11349753694581281)*t71 + Scalar(33.962364532019706)*t16
-      + Scalar(33.962364532019706)*t38 + t37 - t17;
+  const Scalar t83 = Scalar(0.003341862043757506)*t81 - Scalar(0.029444357416787054)*t40 - t42;
+  const Scalar t84 = Scalar(0.003341862043757506)*t77 + t56 - Scalar(0.029444357416787054)*t54;
+  const Scalar t85 = Scalar(0.008503401360544218)*c4*t78 + Scalar(2.2690558035714288)*t47
+      + Scalar(79.10779783163265)*t32 + t39 - Scalar(0.26516326530612244)*t82
+      - Scalar(0.2763605442176871)*s4*t79 - Scalar(63.68516666666667)*t16
+      - Scalar(66.5614900085034)*t44 - t38;
+  const Scalar t86 = Scalar(2.329278273809524)*t32 - Scalar(0.012428571428571428)*t82
+      - Scalar(0.08503401360544217)*t80 - Scalar(2.2690558035714288)*t45
+      - Scalar(2.8763233418367347)*t46 - t42;
+  const Scalar t87 = t39 - t55;
+  const Scalar t88 = Scalar(0.008503401360544218)*s4*t78 + Scalar(0.2763605442176871)*c4*t79
+      + Scalar(2.2690558035714288)*t87 + Scalar(66.5614900085034)*t18
+      - Scalar(0.012428571428571428)*t77 - Scalar(0.26516326530612244)*t81
+      - Scalar(0.5038318452380952)*t28 - Scalar(63.68516666666667)*t41
+      - Scalar(79.10779783163265)*t27 - t17 - t46;
+  const Scalar t89 = c3*t83 + s3*t84;
+  const Scalar t90 = c3*t84 - s3*t83;
+  const Scalar t91 = Scalar(0.11349753694581281)*t82 + Scalar(33.962364532019706)*t45 - t47;
   // Link 2, inward
-  const Scalar t80 = Scalar(0.027505605189180073)*t22 + Scalar(0.027505605189180073)*t26
-      - Scalar(0.22705165731809812)*t78 - qdd[1] - t19;
-  const Scalar t81 = Scalar(0.027505605189180073)*qdd[1] + Scalar(0.22705165731809812)*t77 + t21
-      + t22 - Scalar(0.027505605189180073)*t19;
-  const Scalar t82 = c2*t81 - s2*t80;
-  const Scalar t83 = Scalar(2.329278273809524)*t79 + c3*t75 - Scalar(0.3551020408163265)*qdd[1]
-      - Scalar(1.5091836734693878)*t4 - Scalar(17.111320790816325)*t77
+  const Scalar t92 = t24 + t29;
+  const Scalar t93 = Scalar(0.027505605189180073)*t92 - Scalar(0.22705165731809812)*t90 - t20;
+  const Scalar t94 = qdd[1] - t19;
+  const Scalar t95 = Scalar(0.027505605189180073)*t94 + Scalar(0.22705165731809812)*t89 + t25;
+  const Scalar t96 = c2*t95 - s2*t93;
+  const Scalar t97 = Scalar(2.329278273809524)*t91 + c3*t86 - Scalar(0.3551020408163265)*qdd[1]
+      - Scalar(1.5091836734693878)*t4 - Scalar(17.111320790816325)*t89
       - Scalar(196.47665072278912)*t10 - Scalar(371.62287457482995)*t0*t11
-      - Scalar(49.72607695578231)*qd[1]*t12 - s3*t74;
-  const Scalar t84 = Scalar(1.5091836734693878)*t7 + Scalar(17.111320790816325)*t78
-      + Scalar(340.5317181122449)*t4 + Scalar(49.72607695578231)*qdd[1] + c3*t74 + s3*t75
-      - Scalar(0.3551020408163265)*t22 - Scalar(1.5091836734693878)*t5
-      - Scalar(371.62287457482995)*t1*t11 - Scalar(5.404209183673469)*t10;
-  tau[0] = Scalar(0.004704)*c2*t83 + Scalar(0.924226165)*t82 + Scalar(3.153482265)*qdd[0]
-      - Scalar(0.004704)*s2*t84;
-  tau[1] = Scalar(0.004704)*t76 + Scalar(0.0254214)*t8 + Scalar(0.233911466)*t1*t12
-      + Scalar(0.372123081)*t78 + Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t5
-      - Scalar(0.0016704)*t7 - Scalar(0.0070992)*t26 - Scalar(0.233911466)*t4
-      - Scalar(37.2347379)*t9;
-  tau[2] = Scalar(0.004704)*t76;
-  tau[3] = -Scalar(0.0004)*t69;
-  tau[4] = Scalar(4e-05)*t64;
-  tau[5] = Scalar(4e-05)*t61;
+      - Scalar(49.72607695578231)*qd[1]*t12 - s3*t85;
+  const Scalar t98 = Scalar(1.5091836734693878)*t31 + Scalar(17.111320790816325)*t90
+      + Scalar(340.5317181122449)*t4 + Scalar(49.72607695578231)*qdd[1] + c3*t85 + s3*t86
+      - Scalar(0.3551020408163265)*t24 - Scalar(371.62287457482995)*t1*t11
+      - Scalar(5.404209183673469)*t10;
+  const Scalar t99 = c2*t97 - s2*t98;
+  const Scalar t100 = t1*t12 - t4;
+  tau[0] = Scalar(0.004704)*t99 + Scalar(0.924226165)*t96 + Scalar(3.153482265)*qdd[0];
+  tau[1] = Scalar(0.004704)*t88 + Scalar(0.0254214)*t8 + Scalar(0.233911466)*t100
+      + Scalar(0.372123081)*t90 + Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t22
+      - Scalar(0.0070992)*t29 - Scalar(37.2347379)*t9;
+  tau[2] = Scalar(0.004704)*t88;
+  tau[3] = -Scalar(0.0004)*t80;
+  tau[4] = Scalar(4e-05)*t75;
+  tau[5] = Scalar(4e-05)*t72;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 221 mul, 167 add, 0 div, 10 sin/cos, 0 sqrt.
+// 203 mul, 152 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -327,7 +330,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 146 mul, 82 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 143 mul, 80 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -395,35 +398,38 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t35 = c4*c5;
   const Scalar t36 = c4*t35 + s4*t27;
   const Scalar t37 = s5*t33;
-  const Scalar t38 = Scalar(0.16518004625041294)*t37 + Scalar(1.2388503468780971)*s4 + c5*t30;
+  const Scalar t38 = Scalar(0.13333333333333333)*t37 + s4;
+  const Scalar t39 = Scalar(1.2388503468780971)*t38 + c5*t30;
   // Link 3, inward
-  const Scalar t39 = Scalar(10.983853311439518)*c4*t32 + Scalar(21.334975369458128)*t36
-      + Scalar(4.142036124794745)*s4*t38 + Scalar(5355.522184592228) + Scalar(6364.995227832513)*s3
-      - Scalar(187.41319444444446)*c3 - t34;
-  const Scalar t40 = Scalar(8.81076388888889)*c3 - Scalar(299.234375)*s3 - c3*t34 - s3*t36;
+  const Scalar t40 = c3 - Scalar(33.962364532019706)*s3;
+  const Scalar t41 = Scalar(10.983853311439518)*c4*t32 + Scalar(21.334975369458128)*t36
+      + Scalar(4.142036124794745)*s4*t39 + Scalar(5355.522184592228)
+      - Scalar(187.41319444444446)*t40 - t34;
+  const Scalar t42 = Scalar(8.81076388888889)*t40 - c3*t34 - s3*t36;
   // Link 5, outward
-  const Scalar t41 = Scalar(0.19414300007696453)*t27 + s4;
-  const Scalar t42 = t35 - Scalar(0.04687139228815516)*s5;
-  const Scalar t43 = Scalar(1.942394418836427)*t42 + c4;
+  const Scalar t43 = Scalar(0.19414300007696453)*t27 + s4;
+  const Scalar t44 = t35 - Scalar(0.04687139228815516)*s5;
+  const Scalar t45 = Scalar(1.942394418836427)*t44 + c4;
   // Link 4, inward
-  const Scalar t44 = Scalar(0.032068549731906926)*t37 + Scalar(0.24051412298930194)*s4 + c5*t41;
-  const Scalar t45 = c5*t33;
+  const Scalar t46 = Scalar(0.24051412298930194)*t38 + c5*t43;
+  const Scalar t47 = c5*t33;
+  const Scalar t48 = s4*t46 + t36;
   M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t24 - Scalar(0.0070992)*s2*t26
       - Scalar(0.010956925)*c2*t25;
   M[6] = Scalar(0.00064216)*t20 + Scalar(0.001243584)*t22 + Scalar(0.023751)*c2
       + Scalar(0.690314699)*s2;
-  M[7] = Scalar(1.748114002) + Scalar(5.8464e-05)*t39 - Scalar(0.001243584)*t40;
+  M[7] = Scalar(1.748114002) + Scalar(5.8464e-05)*t41 - Scalar(0.001243584)*t42;
   M[12] = Scalar(0.00064216)*t20;
-  M[13] = Scalar(5.8464e-05)*t39;
-  M[14] = Scalar(0.00064216)*c4*t43 + Scalar(0.001247328)*s4*t44 + Scalar(0.001247328)*t36
-      + Scalar(0.313105249) - Scalar(5.8464e-05)*t34;
+  M[13] = Scalar(5.8464e-05)*t41;
+  M[14] = Scalar(0.00064216)*c4*t45 + Scalar(0.001247328)*t48 + Scalar(0.313105249)
+      - Scalar(5.8464e-05)*t34;
   M[18] = Scalar(4e-05)*t15;
-  M[19] = Scalar(4e-05)*t45 - Scalar(0.00024216)*s5*t30;
-  M[20] = Scalar(4e-05)*t45 - Scalar(0.001247328)*s5*t41;
+  M[19] = Scalar(4e-05)*t47 - Scalar(0.00024216)*s5*t30;
+  M[20] = Scalar(4e-05)*t47 - Scalar(0.001247328)*s5*t43;
   M[21] = Scalar(0.00024216)*(s5*s5) + Scalar(0.0016) + Scalar(4e-05)*(c5*c5);
   M[24] = Scalar(0.00064216)*t10;
   M[25] = Scalar(0.00064216)*t32;
-  M[26] = Scalar(0.00064216)*t43;
+  M[26] = Scalar(0.00064216)*t45;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
   M[30] = Scalar(4e-05)*t11;
@@ -450,7 +456,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 146 mul, 82 add, 0 div, 8 sin/cos, 0 sqrt.
+// 143 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -465,7 +471,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 30 mul, 12 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 29 mul, 12 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -492,7 +498,8 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   // Link 2, inward
   const Scalar t8 = c3*t5 + s3*t6;
   const Scalar t9 = c3*t6 - s3*t5;
-  g[0] = Scalar(0.0282528)*c2*t8 + Scalar(0.0282528)*s2*t9;
+  const Scalar t10 = c2*t8 + s2*t9;
+  g[0] = Scalar(0.0282528)*t10;
   g[1] = Scalar(1.024164)*s2 - Scalar(0.0282528)*t7 - Scalar(37.2347379)*c2;
   g[2] = -Scalar(0.0282528)*t7;
   g[3] = Scalar(0.0282528)*t5;
@@ -501,7 +508,7 @@ void gravity(const State<Scalar>& x, Scalar* g) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// 29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -516,7 +523,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 200 mul, 140 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 187 mul, 127 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -562,96 +569,99 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   // Link 3, outward
   const Scalar t24 = c3*t19 + qd[2]*t4 - s3*t21;
   const Scalar t25 = c3*t21 + qd[2]*t3 + s3*t19;
-  const Scalar t26 = (t1*t1);
-  const Scalar t27 = (qd[1]*qd[1]);
-  const Scalar t28 = Scalar(0.21630384437239464)*t21 + t26 + t27 - Scalar(0.21630384437239464)*t20;
-  const Scalar t29 = t0*t1;
-  const Scalar t30 = Scalar(4.623126338329764)*t29 + t18 - t19;
-  const Scalar t31 = c3*t28 - Scalar(0.21630384437239464)*s3*t30;
-  const Scalar t32 = Scalar(4.623126338329764)*s3*t28 + c3*t30;
-  const Scalar t33 = (t0*t0);
-  const Scalar t34 = Scalar(0.563918480778138)*t2 + t20 + t21 - Scalar(0.21630384437239464)*t26
-      - Scalar(0.21630384437239464)*t33;
+  const Scalar t26 = Scalar(0);
+  const Scalar t27 = (t1*t1);
+  const Scalar t28 = (qd[1]*qd[1]);
+  const Scalar t29 = t27 + t28;
+  const Scalar t30 = Scalar(0.21630384437239464)*t26 + t29;
+  const Scalar t31 = t0*t1;
+  const Scalar t32 = Scalar(4.623126338329764)*t31;
+  const Scalar t33 = c3*t30 - Scalar(0.21630384437239464)*s3*t32;
+  const Scalar t34 = Scalar(4.623126338329764)*s3*t30 + c3*t32;
+  const Scalar t35 = (t0*t0);
+  const Scalar t36 = t27 + t35;
+  const Scalar t37 = t20 + t21;
+  const Scalar t38 = Scalar(0.563918480778138)*t2 + t37 - Scalar(0.21630384437239464)*t36;
   // Link 4, outward
-  const Scalar t35 = c4*t24 - qd[3]*t7;
-  const Scalar t36 = qd[3]*t6 + s4*t24;
-  const Scalar t37 = t3*t4;
-  const Scalar t38 = (t5*t5);
-  const Scalar t39 = (t4*t4);
-  const Scalar t40 = Scalar(21.27093596059113)*t31 + Scalar(21.334975369458128)*t37 - t38 - t39;
-  const Scalar t41 = t3*t5;
-  const Scalar t42 = t4*t5;
-  const Scalar t43 = Scalar(21.334975369458128)*t24 + Scalar(21.334975369458128)*t42 + t25 + t41
-      - Scalar(21.27093596059113)*t34;
+  const Scalar t39 = c4*t24 - qd[3]*t7;
+  const Scalar t40 = qd[3]*t6 + s4*t24;
+  const Scalar t41 = t3*t4;
+  const Scalar t42 = (t5*t5);
+  const Scalar t43 = (t4*t4);
+  const Scalar t44 = t42 + t43;
+  const Scalar t45 = Scalar(21.27093596059113)*t33 + Scalar(21.334975369458128)*t41 - t44;
+  const Scalar t46 = t4*t5;
+  const Scalar t47 = t24 + t46;
+  const Scalar t48 = t3*t5;
+  const Scalar t49 = t25 + t48;
+  const Scalar t50 = Scalar(21.334975369458128)*t47 + t49 - Scalar(21.27093596059113)*t38;
   // Link 5, outward
-  const Scalar t44 = c5*t35 + qd[4]*t10 - s5*t25;
-  const Scalar t45 = (t3*t3);
-  const Scalar t46 = Scalar(0.2156545832371277)*t32 + t38 + t45 - Scalar(0.04687139228815516)*t37;
-  const Scalar t47 = c4*t40 - s4*t43;
-  const Scalar t48 = t10*t9;
-  const Scalar t49 = t48 - t36;
-  const Scalar t50 = t10*t11;
-  const Scalar t51 = t44 + t50;
-  const Scalar t52 = c4*t43 + s4*t40;
-  const Scalar t53 = Scalar(0.04687139228815516)*c5*t47 - s5*t46;
+  const Scalar t51 = c5*t39 + qd[4]*t10 - s5*t25;
+  const Scalar t52 = (t3*t3);
+  const Scalar t53 = t42 + t52;
+  const Scalar t54 = Scalar(0.2156545832371277)*t34 + t53 - Scalar(0.04687139228815516)*t41;
+  const Scalar t55 = c4*t45 - s4*t50;
+  const Scalar t56 = t10*t9;
+  const Scalar t57 = t56 - t40;
+  const Scalar t58 = t10*t11;
+  const Scalar t59 = t51 + t58;
+  const Scalar t60 = c4*t50 + s4*t45;
+  const Scalar t61 = Scalar(0.04687139228815516)*c5*t55 - s5*t54;
   // Link 6, outward
-  const Scalar t54 = c5*t25 + qd[4]*t9 + s5*t35;
+  const Scalar t62 = c5*t25 + qd[4]*t9 + s5*t39;
   // Link 5, inward
-  const Scalar t55 = c6*t15 - Scalar(1.4616)*t52 - Scalar(16.054)*t50 - Scalar(6.054)*t44 - s6*t17;
-  const Scalar t56 = Scalar(0.1)*t54 + t11*t9;
-  const Scalar t57 = Scalar(16.054)*t36 + c6*t17 + s6*t15 - Scalar(31.1832)*t53 - Scalar(6.054)*t48;
-  const Scalar t58 = c5*t49 + s5*t12;
-  const Scalar t59 = c5*t12 - s5*t49;
+  const Scalar t63 = c6*t15 - Scalar(1.4616)*t60 - Scalar(16.054)*t58 - Scalar(6.054)*t51 - s6*t17;
+  const Scalar t64 = Scalar(0.1)*t62 + t11*t9;
+  const Scalar t65 = Scalar(16.054)*t40 + c6*t17 + s6*t15 - Scalar(31.1832)*t61 - Scalar(6.054)*t56;
+  const Scalar t66 = c5*t57 + s5*t12;
+  const Scalar t67 = c5*t12 - s5*t57;
   // Link 4, inward
-  const Scalar t60 = Scalar(40)*t7*t8 + c5*t55 - Scalar(10)*s5*t56 - Scalar(7.5)*t35;
-  const Scalar t61 = Scalar(0.03076923076923077)*t57 + t6*t8;
-  const Scalar t62 = Scalar(0.1)*s5*t55 + Scalar(4)*t25 + c5*t56 - Scalar(0.75)*t6*t7;
-  const Scalar t63 = c4*t58 + s4*t51;
-  const Scalar t64 = c4*t51 - s4*t58;
+  const Scalar t68 = Scalar(40)*t7*t8 + c5*t63 - Scalar(10)*s5*t64 - Scalar(7.5)*t39;
+  const Scalar t69 = Scalar(0.03076923076923077)*t65 + t6*t8;
+  const Scalar t70 = Scalar(0.1)*s5*t63 + Scalar(4)*t25 + c5*t64 - Scalar(0.75)*t6*t7;
+  const Scalar t71 = c4*t66 + s4*t59;
+  const Scalar t72 = c4*t59 - s4*t66;
   // Link 3, inward
-  const Scalar t65 = Scalar(0.003341862043757506)*t63 + t37 - Scalar(0.029444357416787054)*t38
-      - Scalar(0.029444357416787054)*t39;
-  const Scalar t66 = Scalar(0.003341862043757506)*t59 + t38 + t45
-      - Scalar(0.029444357416787054)*t37;
-  const Scalar t67 = Scalar(0.008503401360544218)*c4*t60 + Scalar(79.10779783163265)*t34 + t39
-      - Scalar(0.26516326530612244)*t64 - Scalar(0.2763605442176871)*s4*t61
-      - Scalar(2.2690558035714288)*t25 - Scalar(2.2690558035714288)*t41
-      - Scalar(63.68516666666667)*t24 - Scalar(66.5614900085034)*t42 - t38;
-  const Scalar t68 = Scalar(2.329278273809524)*t34 + t37 - Scalar(0.012428571428571428)*t64
-      - Scalar(0.08503401360544217)*t62 - Scalar(2.2690558035714288)*t24
-      - Scalar(2.2690558035714288)*t42 - Scalar(2.8763233418367347)*t41;
-  const Scalar t69 = Scalar(0.008503401360544218)*s4*t60 + Scalar(0.2763605442176871)*c4*t61
-      + Scalar(2.2690558035714288)*t39 + t25 - Scalar(0.012428571428571428)*t59
-      - Scalar(0.26516326530612244)*t63 - Scalar(0.5038318452380952)*t32
-      - Scalar(2.2690558035714288)*t45 - Scalar(63.68516666666667)*t37
-      - Scalar(79.10779783163265)*t31 - t41;
-  const Scalar t70 = c3*t65 + s3*t66;
-  const Scalar t71 = c3*t66 - s3*t65;
-  const Scalar t72 = Scalar(0.11349753694581281)*t64 + Scalar(33.962364532019706)*t24
-      + Scalar(33.962364532019706)*t42 + t25 + t41;
+  const Scalar t73 = Scalar(0.003341862043757506)*t71 + t41 - Scalar(0.029444357416787054)*t44;
+  const Scalar t74 = Scalar(0.003341862043757506)*t67 + t53 - Scalar(0.029444357416787054)*t41;
+  const Scalar t75 = Scalar(0.008503401360544218)*c4*t68 + Scalar(79.10779783163265)*t38 + t43
+      - Scalar(0.26516326530612244)*t72 - Scalar(0.2763605442176871)*s4*t69
+      - Scalar(2.2690558035714288)*t49 - Scalar(63.68516666666667)*t24
+      - Scalar(66.5614900085034)*t46 - t42;
+  const Scalar t76 = Scalar(2.329278273809524)*t38 + t41 - Scalar(0.012428571428571428)*t72
+      - Scalar(0.08503401360544217)*t70 - Scalar(2.2690558035714288)*t47
+      - Scalar(2.8763233418367347)*t48;
+  const Scalar t77 = t43 - t52;
+  const Scalar t78 = Scalar(0.008503401360544218)*s4*t68 + Scalar(0.2763605442176871)*c4*t69
+      + Scalar(2.2690558035714288)*t77 + t25 - Scalar(0.012428571428571428)*t67
+      - Scalar(0.26516326530612244)*t71 - Scalar(0.5038318452380952)*t34
+      - Scalar(63.68516666666667)*t41 - Scalar(79.10779783163265)*t33 - t48;
+  const Scalar t79 = c3*t73 + s3*t74;
+  const Scalar t80 = c3*t74 - s3*t73;
+  const Scalar t81 = Scalar(0.11349753694581281)*t72 + Scalar(33.962364532019706)*t47 + t49;
   // Link 2, inward
-  const Scalar t73 = t27 + t33 - Scalar(36.356226053639844)*t29 - Scalar(8.254741379310344)*t71;
-  const Scalar t74 = Scalar(0.22705165731809812)*t70 + t26 + t27 - Scalar(0.027505605189180073)*t29;
-  const Scalar t75 = c2*t74 - Scalar(0.027505605189180073)*s2*t73;
-  const Scalar t76 = Scalar(2.329278273809524)*t72 + c3*t68 - Scalar(1.5091836734693878)*t19
-      - Scalar(17.111320790816325)*t70 - Scalar(196.47665072278912)*t2
-      - Scalar(371.62287457482995)*t0*t22 - Scalar(49.72607695578231)*qd[1]*t23 - s3*t67;
-  const Scalar t77 = Scalar(17.111320790816325)*t71 + Scalar(340.5317181122449)*t19 + c3*t67
-      + s3*t68 - Scalar(0.3551020408163265)*t27 - Scalar(1.5091836734693878)*t20
-      - Scalar(1.5091836734693878)*t21 - Scalar(371.62287457482995)*t1*t22
-      - Scalar(5.404209183673469)*t2;
-  v[0] = Scalar(0.004704)*c2*t76 + Scalar(0.924226165)*t75 - Scalar(0.004704)*s2*t77;
-  v[1] = Scalar(0.0016704)*t21 + Scalar(0.004704)*t69 + Scalar(0.233911466)*t1*t23
-      + Scalar(0.372123081)*t71 - Scalar(0.0016704)*t20 - Scalar(0.0070992)*t33
-      - Scalar(0.233911466)*t19;
-  v[2] = Scalar(0.004704)*t69;
-  v[3] = -Scalar(0.0004)*t62;
-  v[4] = Scalar(4e-05)*t57;
-  v[5] = -Scalar(4e-05)*t54;
+  const Scalar t82 = t28 + t35 - Scalar(36.356226053639844)*t31 - Scalar(8.254741379310344)*t80;
+  const Scalar t83 = Scalar(0.22705165731809812)*t79 + t29 - Scalar(0.027505605189180073)*t31;
+  const Scalar t84 = c2*t83 - Scalar(0.027505605189180073)*s2*t82;
+  const Scalar t85 = Scalar(2.329278273809524)*t81 + c3*t76 - Scalar(1.5091836734693878)*t19
+      - Scalar(17.111320790816325)*t79 - Scalar(196.47665072278912)*t2
+      - Scalar(371.62287457482995)*t0*t22 - Scalar(49.72607695578231)*qd[1]*t23 - s3*t75;
+  const Scalar t86 = Scalar(17.111320790816325)*t80 + Scalar(340.5317181122449)*t19 + c3*t75
+      + s3*t76 - Scalar(0.3551020408163265)*t28 - Scalar(1.5091836734693878)*t37
+      - Scalar(371.62287457482995)*t1*t22 - Scalar(5.404209183673469)*t2;
+  const Scalar t87 = c2*t85 - s2*t86;
+  const Scalar t88 = t1*t23 - t19;
+  v[0] = Scalar(0.004704)*t87 + Scalar(0.924226165)*t84;
+  v[1] = Scalar(0.004704)*t78 + Scalar(0.233911466)*t88 + Scalar(0.372123081)*t80
+      - Scalar(0.0070992)*t35;
+  v[2] = Scalar(0.004704)*t78;
+  v[3] = -Scalar(0.0004)*t70;
+  v[4] = Scalar(4e-05)*t65;
+  v[5] = -Scalar(4e-05)*t62;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 200 mul, 140 add, 0 div, 10 sin/cos, 0 sqrt.
+// 187 mul, 127 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -668,7 +678,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1536 mul, 1026 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1404 mul, 934 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -724,914 +734,941 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 2, outward
   const Scalar t33 = c2*s2;
   const Scalar t34 = (c2*c2);
-  const Scalar t35 = t34 - Scalar(0.027505605189180073)*t33;
-  const Scalar t36 = (s2*s2);
-  const Scalar t37 = t33 - Scalar(0.027505605189180073)*t36;
-  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
-  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t36 - t33;
-  const Scalar t40 = Scalar(225.6396779918864)*t33 + t34 - t36;
+  const Scalar t35 = t33 - Scalar(36.356226053639844)*t34;
+  const Scalar t36 = -Scalar(0.027505605189180073)*t35;
+  const Scalar t37 = (s2*s2);
+  const Scalar t38 = t33 - Scalar(0.027505605189180073)*t37;
+  const Scalar t39 = t38;
+  const Scalar t40 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
+  const Scalar t41 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t37 - t33;
+  const Scalar t42 = Scalar(225.6396779918864)*t33 + t34 - t37;
   // Link 3, outward
-  const Scalar t41 = s3*t33;
-  const Scalar t42 = c3*t34 - t41;
-  const Scalar t43 = c3*t33;
-  const Scalar t44 = s3*t34 + t43;
-  const Scalar t45 = Scalar(2.607066381156317) - t34 - t36;
-  const Scalar t46 = t0*t1;
-  const Scalar t47 = (t1*t1);
-  const Scalar t48 = t46 - Scalar(0.029444357416787054)*t47;
-  const Scalar t49 = (t0*t0);
-  const Scalar t50 = t49 - Scalar(0.029444357416787054)*t46;
-  const Scalar t51 = Scalar(17.111320790816325)*t45 + t47;
-  const Scalar t52 = Scalar(0.5038318452380952)*t45 + t46;
-  const Scalar t53 = Scalar(1.0265407620840823)*t44 + Scalar(28.066813767395253)*t46
-      + Scalar(34.863751568876914)*t42 + t49 - t47;
+  const Scalar t43 = s3*t33;
+  const Scalar t44 = c3*t34 - t43;
+  const Scalar t45 = c3*t33;
+  const Scalar t46 = s3*t34 + t45;
+  const Scalar t47 = t34 + t37;
+  const Scalar t48 = Scalar(2.607066381156317) - t47;
+  const Scalar t49 = t0*t1;
+  const Scalar t50 = (t1*t1);
+  const Scalar t51 = t49 - Scalar(0.029444357416787054)*t50;
+  const Scalar t52 = t51;
+  const Scalar t53 = (t0*t0);
+  const Scalar t54 = t49 - Scalar(33.962364532019706)*t53;
+  const Scalar t55 = -Scalar(0.029444357416787054)*t54;
+  const Scalar t56 = Scalar(0.05844084230696567)*t50 + t48;
+  const Scalar t57 = Scalar(17.111320790816325)*t56;
+  const Scalar t58 = Scalar(1.9847891899874475)*t49 + t48;
+  const Scalar t59 = Scalar(0.5038318452380952)*t58;
+  const Scalar t60 = t50 - t53;
+  const Scalar t61 = Scalar(0.029444357416787054)*t46 + t44;
+  const Scalar t62 = Scalar(1.2421699113341305)*t61 + t49;
+  const Scalar t63 = Scalar(28.066813767395253)*t62 - t60;
   // Link 4, outward
-  const Scalar t54 = Scalar(0.9969983837450935)*t42 + t46 - Scalar(0.04687139228815516)*t47;
-  const Scalar t55 = c4*t45 - Scalar(4.637044967880086)*s4*t54;
-  const Scalar t56 = t1*t5;
-  const Scalar t57 = t1*t3;
-  const Scalar t58 = t3*t5;
+  const Scalar t64 = t49 - Scalar(0.04687139228815516)*t50;
+  const Scalar t65 = Scalar(1.0030106530801297)*t64 + t44;
+  const Scalar t66 = Scalar(0.9969983837450935)*t65;
+  const Scalar t67 = c4*t48 - Scalar(4.637044967880086)*s4*t66;
+  const Scalar t68 = t1*t5;
+  const Scalar t69 = t1*t3;
+  const Scalar t70 = t3*t5;
   // Link 5, outward
-  const Scalar t59 = Scalar(0.9969983837450935)*t44 + t49 - Scalar(0.04687139228815516)*t46;
-  const Scalar t60 = Scalar(0.2156545832371277)*s4*t45 + c4*t54;
-  const Scalar t61 = c5*t60 - s5*t59;
-  const Scalar t62 = t11*t8;
-  const Scalar t63 = t62;
-  const Scalar t64 = (t5*t5);
-  const Scalar t65 = (t8*t8);
-  const Scalar t66 = t64 + t65;
-  const Scalar t67 = t11*t5;
-  const Scalar t68 = t67;
-  const Scalar t69 = t67 - Scalar(0.4188862588762925)*t55;
-  const Scalar t70 = t5*t8;
-  const Scalar t71 = Scalar(5.150842418235877)*t61 + t62;
+  const Scalar t71 = t49 - Scalar(21.334975369458128)*t53;
+  const Scalar t72 = t46 - Scalar(0.04701250578971746)*t71;
+  const Scalar t73 = Scalar(0.9969983837450935)*t72;
+  const Scalar t74 = Scalar(0.2156545832371277)*s4*t48 + c4*t66;
+  const Scalar t75 = c5*t74 - s5*t73;
+  const Scalar t76 = t11*t8;
+  const Scalar t77 = t76;
+  const Scalar t78 = (t5*t5);
+  const Scalar t79 = (t8*t8);
+  const Scalar t80 = t78 + t79;
+  const Scalar t81 = t11*t5;
+  const Scalar t82 = t81;
+  const Scalar t83 = t81 - Scalar(0.4188862588762925)*t67;
+  const Scalar t84 = t5*t8;
+  const Scalar t85 = Scalar(5.150842418235877)*t75 + t76;
   // Link 6, outward
-  const Scalar t72 = t11*t17;
-  const Scalar t73 = t11*t14;
+  const Scalar t86 = t11*t17;
+  const Scalar t87 = t11*t14;
   // Link 5, inward
-  const Scalar t74 = c6*t72 - Scalar(16.054)*t69 - s6*t73;
-  const Scalar t75 = c6*t73 + s6*t72 - Scalar(6.054)*t71;
-  const Scalar t76 = c5*t63;
-  const Scalar t77 = s5*t66 + t76;
-  const Scalar t78 = s5*t63;
-  const Scalar t79 = c5*t66 - t78;
+  const Scalar t88 = c6*t86 - Scalar(16.054)*t83 - s6*t87;
+  const Scalar t89 = c6*t87 + s6*t86 - Scalar(6.054)*t85;
+  const Scalar t90 = c5*t77;
+  const Scalar t91 = s5*t80 + t90;
+  const Scalar t92 = s5*t77;
+  const Scalar t93 = c5*t80 - t92;
   // Link 4, inward
-  const Scalar t80 = s5*t70;
-  const Scalar t81 = Scalar(40)*t56 + c5*t74 - Scalar(10)*t80;
-  const Scalar t82 = Scalar(0.03076923076923077)*t75 + t57;
-  const Scalar t83 = c5*t70;
-  const Scalar t84 = Scalar(0.1)*s5*t74 + t83 - Scalar(0.75)*t58;
-  const Scalar t85 = c4*t77 + s4*t68;
-  const Scalar t86 = c4*t68 - s4*t77;
+  const Scalar t94 = s5*t84;
+  const Scalar t95 = t68 - Scalar(0.25)*t94;
+  const Scalar t96 = Scalar(40)*t95 + c5*t88;
+  const Scalar t97 = Scalar(0.03076923076923077)*t89 + t69;
+  const Scalar t98 = c5*t84;
+  const Scalar t99 = t70 - Scalar(1.3333333333333333)*t98;
+  const Scalar t100 = Scalar(0.1)*s5*t88 - Scalar(0.75)*t99;
+  const Scalar t101 = c4*t91 + s4*t82;
+  const Scalar t102 = c4*t82 - s4*t91;
   // Link 3, inward
-  const Scalar t87 = Scalar(0.003341862043757506)*t85 + t48;
-  const Scalar t88 = Scalar(0.003341862043757506)*t79 + t50;
-  const Scalar t89 = Scalar(0.008503401360544218)*c4*t81 + t51 - Scalar(0.26516326530612244)*t86
-      - Scalar(0.2763605442176871)*s4*t82;
-  const Scalar t90 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t84;
-  const Scalar t91 = Scalar(0.03076923076923077)*s4*t81 + c4*t82 - Scalar(0.04497230769230769)*t79
-      - Scalar(0.9594830769230769)*t85 - Scalar(8.210491153846155)*t53;
-  const Scalar t92 = c3*t87 + s3*t88;
-  const Scalar t93 = c3*t88 - s3*t87;
+  const Scalar t103 = Scalar(0.003341862043757506)*t101 + t52;
+  const Scalar t104 = Scalar(0.003341862043757506)*t93 + t55;
+  const Scalar t105 = t57 - Scalar(0.26516326530612244)*t102;
+  const Scalar t106 = Scalar(0.008503401360544218)*c4*t96 + t105
+      - Scalar(0.2763605442176871)*s4*t97;
+  const Scalar t107 = t59 - Scalar(0.012428571428571428)*t102;
+  const Scalar t108 = t107 - Scalar(0.08503401360544217)*t100;
+  const Scalar t109 = Scalar(0.005477419906997975)*t93 + t63;
+  const Scalar t110 = Scalar(8.557202676441161)*t109 + t101;
+  const Scalar t111 = Scalar(0.03076923076923077)*s4*t96 + c4*t97 - Scalar(0.9594830769230769)*t110;
+  const Scalar t112 = c3*t103 + s3*t104;
+  const Scalar t113 = c3*t104 - s3*t103;
   // Link 2, inward
-  const Scalar t94 = Scalar(0.18311922470137482)*t91 + Scalar(52.41760775862069)*t93 + t40;
-  const Scalar t95 = c2*t35;
-  const Scalar t96 = s2*t37;
-  const Scalar t97 = Scalar(0.22705165731809812)*c2*t92 + Scalar(0.22705165731809812)*s2*t93 + t95
-      + t96;
-  const Scalar t98 = Scalar(0.2643673469387755)*t86 + c3*t90 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t92 - s3*t89;
-  const Scalar t99 = Scalar(17.111320790816325)*t93 + c3*t89 + s3*t90
-      - Scalar(0.3551020408163265)*t38;
-  const Scalar t100 = Scalar(196.47665072278912)*t97 + c2*t98 - s2*t99;
+  const Scalar t114 = Scalar(0.18311922470137482)*t111 + Scalar(52.41760775862069)*t113 + t42;
+  const Scalar t115 = c2*t112 + s2*t113;
+  const Scalar t116 = c2*t36;
+  const Scalar t117 = s2*t39;
+  const Scalar t118 = t116 + t117;
+  const Scalar t119 = Scalar(0.22705165731809812)*t115 + t118;
+  const Scalar t120 = t41 - Scalar(0.7444827586206897)*t102;
+  const Scalar t121 = Scalar(0.020752462370228625)*t120 + t112;
+  const Scalar t122 = c3*t108 - Scalar(17.111320790816325)*t121 - s3*t106;
+  const Scalar t123 = t40 - Scalar(48.187052801724136)*t113;
+  const Scalar t124 = c3*t106 + s3*t108 - Scalar(0.3551020408163265)*t123;
+  const Scalar t125 = Scalar(196.47665072278912)*t119 + c2*t122 - s2*t124;
   // Link 3, outward
-  const Scalar t101 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t126 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t102 = c3*s4;
-  const Scalar t103 = t102 - Scalar(0.04701250578971746)*s4;
-  const Scalar t104 = c4*s4;
-  const Scalar t105 = t104;
+  const Scalar t127 = c3*s4;
+  const Scalar t128 = t127 - Scalar(0.04701250578971746)*s4;
+  const Scalar t129 = c4*s4;
+  const Scalar t130 = t129;
   // Link 5, outward
-  const Scalar t106 = c3*c4;
-  const Scalar t107 = t106 - Scalar(0.04701250578971746)*c4;
-  const Scalar t108 = s3*s5;
-  const Scalar t109 = c5*t107 - Scalar(1.0030106530801297)*s5 - t108;
-  const Scalar t110 = t19*t21;
-  const Scalar t111 = t110;
-  const Scalar t112 = (t19*t19);
-  const Scalar t113 = (c4*c4);
-  const Scalar t114 = t112 + t113;
-  const Scalar t115 = c4*t21;
-  const Scalar t116 = t115;
-  const Scalar t117 = Scalar(1.936564096175408)*t103 + t115;
-  const Scalar t118 = c4*t19;
-  const Scalar t119 = t110 - Scalar(5.1353815659068385)*t109;
+  const Scalar t131 = c3*c4;
+  const Scalar t132 = t131 - Scalar(0.04701250578971746)*c4;
+  const Scalar t133 = s3*s5;
+  const Scalar t134 = c5*t132 - Scalar(1.0030106530801297)*s5 - t133;
+  const Scalar t135 = t19*t21;
+  const Scalar t136 = t135;
+  const Scalar t137 = (t19*t19);
+  const Scalar t138 = (c4*c4);
+  const Scalar t139 = t137 + t138;
+  const Scalar t140 = c4*t21;
+  const Scalar t141 = t140;
+  const Scalar t142 = Scalar(1.936564096175408)*t128 + t140;
+  const Scalar t143 = c4*t19;
+  const Scalar t144 = t135 - Scalar(5.1353815659068385)*t134;
   // Link 6, outward
-  const Scalar t120 = t21*t27;
-  const Scalar t121 = t21*t24;
+  const Scalar t145 = t21*t27;
+  const Scalar t146 = t21*t24;
   // Link 6, inward
-  const Scalar t122 = c6*t120;
-  const Scalar t123 = s6*t121;
-  const Scalar t124 = t122 + t123;
-  const Scalar t125 = s6*t120;
-  const Scalar t126 = c6*t121;
-  const Scalar t127 = t126 - t125;
+  const Scalar t147 = c6*t145;
+  const Scalar t148 = s6*t146;
+  const Scalar t149 = t147 + t148;
+  const Scalar t150 = t149;
+  const Scalar t151 = s6*t145;
+  const Scalar t152 = c6*t146;
+  const Scalar t153 = t151 - t152;
+  const Scalar t154 = -t153;
   // Link 5, inward
-  const Scalar t128 = t117 - Scalar(0.062289772019434406)*t124;
-  const Scalar t129 = t119 - Scalar(0.16518004625041294)*t127;
-  const Scalar t130 = c5*t111;
-  const Scalar t131 = t130 - s5*t114;
-  const Scalar t132 = s5*t111;
-  const Scalar t133 = c5*t114 + t132;
-  const Scalar t134 = s5*t118;
-  const Scalar t135 = c5*t128 - Scalar(0.6228977201943441)*t134;
+  const Scalar t155 = t142 - Scalar(0.062289772019434406)*t150;
+  const Scalar t156 = t144 - Scalar(0.16518004625041294)*t154;
+  const Scalar t157 = c5*t136;
+  const Scalar t158 = t157 - s5*t139;
+  const Scalar t159 = s5*t136;
+  const Scalar t160 = c5*t139 + t159;
+  const Scalar t161 = s5*t143;
+  const Scalar t162 = c5*t155 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t136 = c5*t118;
-  const Scalar t137 = Scalar(1.6054)*s5*t128 + t136 - Scalar(0.75)*t105;
-  const Scalar t138 = c4*t131 - s4*t116;
-  const Scalar t139 = c4*t116 + s4*t131;
-  const Scalar t140 = t137 - Scalar(0.14616)*t139;
+  const Scalar t163 = c5*t143;
+  const Scalar t164 = t130 - Scalar(1.3333333333333333)*t163;
+  const Scalar t165 = Scalar(1.6054)*s5*t155 - Scalar(0.75)*t164;
+  const Scalar t166 = c4*t158 - s4*t141;
+  const Scalar t167 = c4*t141 + s4*t158;
+  const Scalar t168 = t165 - Scalar(0.14616)*t167;
   // Link 3, inward
-  const Scalar t141 = Scalar(0.11349753694581281)*t138 + Scalar(1);
-  const Scalar t142 = Scalar(0.003341862043757506)*t133 + Scalar(1);
-  const Scalar t143 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t135
-      + Scalar(5.150842418235877)*t139 + s4*t129;
-  const Scalar t144 = Scalar(5.150842418235877)*t138 + c4*t129 - Scalar(0.24142715559960357)*t133
-      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t135;
-  const Scalar t145 = c3*t141 - Scalar(33.962364532019706)*s3*t142;
-  const Scalar t146 = Scalar(0.029444357416787054)*s3*t141 + c3*t142;
-  const Scalar t147 = Scalar(1536.682693260654)*t146 + t144;
+  const Scalar t169 = Scalar(0.11349753694581281)*t166 + Scalar(1);
+  const Scalar t170 = Scalar(0.003341862043757506)*t160 + Scalar(1);
+  const Scalar t171 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t162
+      + Scalar(5.150842418235877)*t167 + s4*t156;
+  const Scalar t172 = t160 - Scalar(21.334975369458128)*t166;
+  const Scalar t173 = Scalar(0.0001571093086805868)*t172 + t126;
+  const Scalar t174 = c4*t156 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t162;
+  const Scalar t175 = c3*t169 - Scalar(33.962364532019706)*s3*t170;
+  const Scalar t176 = Scalar(0.029444357416787054)*s3*t169 + c3*t170;
+  const Scalar t177 = Scalar(1536.682693260654)*t176 + t174;
   // Link 2, inward
-  const Scalar t148 = c2*t145;
-  const Scalar t149 = s2*t146;
-  const Scalar t150 = Scalar(0.22705165731809812)*t149 + c2 - Scalar(0.006685390150147935)*t148
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t151 = Scalar(1) - Scalar(0.001035263487254618)*s3*t143
-      - Scalar(0.001710048707060816)*c3*t140 - Scalar(0.005316473028303795)*t139
-      - Scalar(0.010132145467379526)*t145;
-  const Scalar t152 = Scalar(6.897918731417245) + c3*t143 - Scalar(1.6518004625041296)*s3*t140
-      - Scalar(332.39037413280477)*t146;
-  const Scalar t153 = c2*t151 - Scalar(0.001035263487254618)*s2*t152
-      - Scalar(3.951179396225066)*t150;
+  const Scalar t178 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t179 = c2*t175;
+  const Scalar t180 = s2*t176;
+  const Scalar t181 = t179 - Scalar(33.962364532019706)*t180;
+  const Scalar t182 = t178 - Scalar(0.006685390150147935)*t181;
+  const Scalar t183 = Scalar(1.9058021010241366)*t175 + t167;
+  const Scalar t184 = Scalar(1) - Scalar(0.001035263487254618)*s3*t171
+      - Scalar(0.001710048707060816)*c3*t168 - Scalar(0.005316473028303795)*t183;
+  const Scalar t185 = Scalar(6.897918731417245) + c3*t171 - Scalar(1.6518004625041296)*s3*t168
+      - Scalar(332.39037413280477)*t176;
+  const Scalar t186 = c2*t184 - Scalar(0.001035263487254618)*s2*t185
+      - Scalar(3.951179396225066)*t182;
   // Link 5, outward
-  const Scalar t154 = c4*c5;
-  const Scalar t155 = Scalar(21.334975369458128)*s5 + t154;
-  const Scalar t156 = t115 - Scalar(0.09104273078360534)*s4;
-  const Scalar t157 = Scalar(0.24142715559960357)*t155 + t110;
+  const Scalar t187 = c4*c5;
+  const Scalar t188 = Scalar(21.334975369458128)*s5 + t187;
+  const Scalar t189 = t140 - Scalar(0.09104273078360534)*s4;
+  const Scalar t190 = Scalar(0.24142715559960357)*t188 + t135;
   // Link 5, inward
-  const Scalar t158 = t124 - Scalar(16.054)*t156;
-  const Scalar t159 = t127 - Scalar(6.054)*t157;
-  const Scalar t160 = Scalar(10)*t134 + c5*t158;
+  const Scalar t191 = t150 - Scalar(16.054)*t189;
+  const Scalar t192 = t154 - Scalar(6.054)*t190;
+  const Scalar t193 = Scalar(10)*t161 + c5*t191;
   // Link 4, inward
-  const Scalar t161 = t136 - Scalar(0.1)*s5*t158 - Scalar(0.75)*t105;
-  const Scalar t162 = t139 - Scalar(6.841817186644773)*t161;
-  const Scalar t163 = Scalar(1.4616)*t133 + c4*t159 - Scalar(31.1832)*t138 - s4*t160;
+  const Scalar t194 = -Scalar(0.1)*s5*t191 - Scalar(0.75)*t164;
+  const Scalar t195 = t167 - Scalar(6.841817186644773)*t194;
+  const Scalar t196 = Scalar(1.4616)*t172 + c4*t192 - s4*t193;
   // Link 3, inward
-  const Scalar t164 = Scalar(117.6) + Scalar(31.1832)*t139 - c4*t160 - s4*t159;
-  const Scalar t165 = t146 - Scalar(0.00010749131683127175)*t163;
+  const Scalar t197 = Scalar(117.6) + Scalar(31.1832)*t167 - c4*t193 - s4*t192;
+  const Scalar t198 = t176 - Scalar(0.00010749131683127175)*t196;
   // Link 2, inward
-  const Scalar t166 = t148 - Scalar(33.962364532019706)*t149;
-  const Scalar t167 = c3*t162 - Scalar(0.6841817186644773)*s3*t164 - Scalar(21.27093596059113)*t139
-      - Scalar(40.53819444444444)*t145;
-  const Scalar t168 = Scalar(0.6841817186644773)*c3*t164 + s3*t162
-      - Scalar(1376.7729371921182)*t146;
-  const Scalar t169 = Scalar(105.68576388888889)*t166 + c2*t167 - s2*t168;
+  const Scalar t199 = t181;
+  const Scalar t200 = c3*t195 - Scalar(0.6841817186644773)*s3*t197 - Scalar(21.27093596059113)*t183;
+  const Scalar t201 = Scalar(0.6841817186644773)*c3*t197 + s3*t195
+      - Scalar(1376.7729371921182)*t176;
+  const Scalar t202 = Scalar(105.68576388888889)*t199 + c2*t200 - s2*t201;
   // Link 5, outward
-  const Scalar t170 = c5*s5;
-  const Scalar t171 = t170;
-  const Scalar t172 = (s5*s5);
-  const Scalar t173 = t172;
+  const Scalar t203 = c5*s5;
+  const Scalar t204 = t203;
+  const Scalar t205 = (s5*s5);
+  const Scalar t206 = t205;
   // Link 6, outward
-  const Scalar t174 = c5*t31;
-  const Scalar t175 = c5*t29;
+  const Scalar t207 = c5*t31;
+  const Scalar t208 = c5*t29;
   // Link 6, inward
-  const Scalar t176 = c6*t174 - s6*t175;
+  const Scalar t209 = c6*t207 - s6*t208;
   // Link 5, inward
-  const Scalar t177 = c6*t175 + s6*t174 - Scalar(6.054)*t171;
-  const Scalar t178 = c5*t171;
-  const Scalar t179 = s5*t173 + t178;
-  const Scalar t180 = s5*t171;
-  const Scalar t181 = c5*t173 - t180;
-  const Scalar t182 = c5*t176;
-  const Scalar t183 = s5*t176;
+  const Scalar t210 = c6*t208 + s6*t207 - Scalar(6.054)*t204;
+  const Scalar t211 = c5*t204;
+  const Scalar t212 = s5*t206 + t211;
+  const Scalar t213 = s5*t204;
+  const Scalar t214 = c5*t206 - t213;
+  const Scalar t215 = c5*t209;
+  const Scalar t216 = s5*t209;
   // Link 4, inward
-  const Scalar t184 = c4*t179;
-  const Scalar t185 = s4*t179;
-  const Scalar t186 = Scalar(31.1832)*t185 + c4*t182 - s4*t177;
-  const Scalar t187 = t183 - Scalar(1.4616)*t185;
-  const Scalar t188 = c4*t177 + s4*t182 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
+  const Scalar t217 = c4*t212;
+  const Scalar t218 = s4*t212;
+  const Scalar t219 = Scalar(31.1832)*t218 + c4*t215 - s4*t210;
+  const Scalar t220 = t216 - Scalar(1.4616)*t218;
+  const Scalar t221 = Scalar(21.334975369458128)*t217 + t214;
+  const Scalar t222 = c4*t210 + s4*t215 - Scalar(1.4616)*t221;
   // Link 3, inward
-  const Scalar t189 = c3*t184 + s3*t181;
-  const Scalar t190 = c3*t181 - s3*t184;
-  const Scalar t191 = Scalar(31.0896)*t190 + t188;
+  const Scalar t223 = c3*t217 + s3*t214;
+  const Scalar t224 = c3*t214 - s3*t217;
+  const Scalar t225 = Scalar(31.0896)*t224 + t222;
   // Link 2, inward
-  const Scalar t192 = c2*t189 + s2*t190;
-  const Scalar t193 = Scalar(31.0896)*t185 + Scalar(6.7248)*t189 + c3*t187 + s3*t186;
-  const Scalar t194 = Scalar(6.7248)*t190 + c3*t186 - s3*t187;
-  const Scalar t195 = c2*t193 + s2*t194 - Scalar(17.532)*t192;
+  const Scalar t226 = c2*t223 + s2*t224;
+  const Scalar t227 = Scalar(0.21630384437239464)*t223 + t218;
+  const Scalar t228 = Scalar(31.0896)*t227 + c3*t220 + s3*t219;
+  const Scalar t229 = Scalar(6.7248)*t224 + c3*t219 - s3*t220;
+  const Scalar t230 = c2*t228 + s2*t229 - Scalar(17.532)*t226;
   // Link 4, inward
-  const Scalar t196 = Scalar(21.334975369458128)*t32 + c5;
+  const Scalar t231 = Scalar(21.334975369458128)*t32 + c5;
   // Link 3, inward
-  const Scalar t197 = c3*t32 + c5*s3;
-  const Scalar t198 = c3*c5 - s3*t32;
-  const Scalar t199 = Scalar(0.04701250578971746)*t196 - t198;
+  const Scalar t232 = c3*t32 + c5*s3;
+  const Scalar t233 = c3*c5 - s3*t32;
+  const Scalar t234 = Scalar(0.04701250578971746)*t231 - t233;
   // Link 2, inward
-  const Scalar t200 = c2*t197 + s2*t198;
-  const Scalar t201 = s3*t21;
-  const Scalar t202 = c3*t21;
-  const Scalar t203 = t202 - Scalar(21.27093596059113)*t21 - Scalar(21.334975369458128)*t201
-      - Scalar(4.600985221674877)*t197;
-  const Scalar t204 = Scalar(21.334975369458128)*t202 + Scalar(4.600985221674877)*t198 + t201;
-  const Scalar t205 = Scalar(11.995073891625616)*t200 + c2*t203 - s2*t204;
+  const Scalar t235 = c2*t232 + s2*t233;
+  const Scalar t236 = s3*t21;
+  const Scalar t237 = c3*t21;
+  const Scalar t238 = Scalar(0.21630384437239464)*t232 + t21;
+  const Scalar t239 = t237 - Scalar(21.27093596059113)*t238 - Scalar(21.334975369458128)*t236;
+  const Scalar t240 = Scalar(21.334975369458128)*t237 + Scalar(4.600985221674877)*t233 + t236;
+  const Scalar t241 = Scalar(11.995073891625616)*t235 + c2*t239 - s2*t240;
   // Link 2, outward
-  const Scalar t206 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
-  const Scalar t207 = Scalar(0.03034994445291536)*c2 + Scalar(1) + Scalar(6.848151693427461)*s2;
+  const Scalar t242 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
+  const Scalar t243 = Scalar(0.03034994445291536)*c2 + Scalar(1) + Scalar(6.848151693427461)*s2;
   // Link 3, outward
-  const Scalar t208 = Scalar(1) + t34;
-  const Scalar t209 = t41 - c3*t208;
-  const Scalar t210 = s3*t208 + t43;
-  const Scalar t211 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t34 - t36;
+  const Scalar t244 = Scalar(1) + t34;
+  const Scalar t245 = t43 - c3*t244;
+  const Scalar t246 = s3*t244 + t45;
+  const Scalar t247 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t47;
   // Link 4, outward
-  const Scalar t212 = t2 - s4;
-  const Scalar t213 = c4 + t4;
-  const Scalar t214 = c4*t1;
-  const Scalar t215 = s4*t1;
-  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t47
-      - Scalar(21.334975369458128)*t46;
-  const Scalar t217 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t211;
-  const Scalar t218 = t1*t213 - Scalar(0.1875)*t214;
-  const Scalar t219 = t1*t212;
-  const Scalar t220 = t0 - Scalar(0.1875)*t212*t213;
+  const Scalar t248 = t2 - s4;
+  const Scalar t249 = c4 + t4;
+  const Scalar t250 = c4*t1;
+  const Scalar t251 = s4*t1;
+  const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t245 - Scalar(21.334975369458128)*t64;
+  const Scalar t253 = Scalar(21.334975369458128)*t1 + t0;
+  const Scalar t254 = t253 - Scalar(2.3004926108374386)*t247;
+  const Scalar t255 = t1*t249 - Scalar(0.1875)*t250;
+  const Scalar t256 = t1*t248;
+  const Scalar t257 = t0 - Scalar(0.1875)*t248*t249;
   // Link 5, outward
-  const Scalar t221 = c5*t212 + t7;
-  const Scalar t222 = t9 - s5*t212;
-  const Scalar t223 = c5*t214 - s5*t0;
-  const Scalar t224 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t49 - t46;
-  const Scalar t225 = Scalar(2)*s4*t217 + c4*t216;
-  const Scalar t226 = t221*t222;
-  const Scalar t227 = t215 - t226;
-  const Scalar t228 = (t213*t213) + (t221*t221);
-  const Scalar t229 = t213*t222;
-  const Scalar t230 = t223 + t229;
-  const Scalar t231 = c4*t217 - Scalar(0.5)*s4*t216;
-  const Scalar t232 = c5*t225 + s5*t224;
+  const Scalar t258 = c5*t248 + t7;
+  const Scalar t259 = t9 - s5*t248;
+  const Scalar t260 = c5*t250 - s5*t0;
+  const Scalar t261 = Scalar(21.27093596059113)*t246 + Scalar(21.334975369458128) - t71;
+  const Scalar t262 = Scalar(2)*s4*t254 + c4*t252;
+  const Scalar t263 = t258*t259;
+  const Scalar t264 = t251 - t263;
+  const Scalar t265 = (t249*t249) + (t258*t258);
+  const Scalar t266 = t249*t259;
+  const Scalar t267 = t260 + t266;
+  const Scalar t268 = c4*t254 - Scalar(0.5)*s4*t252;
+  const Scalar t269 = c5*t262 + s5*t261;
   // Link 6, outward
-  const Scalar t233 = c6*t213 + s6*t221;
-  const Scalar t234 = t222*t233;
-  const Scalar t235 = c6*t221 - s6*t213;
-  const Scalar t236 = t222*t235;
-  const Scalar t237 = c5*t0 + s5*t214;
+  const Scalar t270 = c6*t249 + s6*t258;
+  const Scalar t271 = t259*t270;
+  const Scalar t272 = c6*t258 - s6*t249;
+  const Scalar t273 = t259*t272;
+  const Scalar t274 = c5*t0 + s5*t250;
   // Link 6, inward
-  const Scalar t238 = c6*t234 - s6*t236;
-  const Scalar t239 = c6*t236 + s6*t234;
+  const Scalar t275 = c6*t271 - s6*t273;
+  const Scalar t276 = c6*t273 + s6*t271;
   // Link 5, inward
-  const Scalar t240 = Scalar(0.18208546156721067)*t231 + Scalar(0.3771022798056559)*t223 + t229
-      - Scalar(0.062289772019434406)*t238;
-  const Scalar t241 = Scalar(0.1)*t237 + t213*t221;
-  const Scalar t242 = Scalar(1.4616)*t232 + Scalar(16.054)*t215 + t239 - Scalar(6.054)*t226;
-  const Scalar t243 = c5*t227 - s5*t228;
-  const Scalar t244 = c5*t228 + s5*t227;
+  const Scalar t277 = t260 - Scalar(0.16518004625041294)*t275;
+  const Scalar t278 = Scalar(0.3771022798056559)*t277 + t266;
+  const Scalar t279 = Scalar(0.18208546156721067)*t268 + t278;
+  const Scalar t280 = Scalar(0.1)*t274 + t249*t258;
+  const Scalar t281 = Scalar(0.062289772019434406)*t276 + t251;
+  const Scalar t282 = t263 - Scalar(2.6518004625041294)*t281;
+  const Scalar t283 = Scalar(1.4616)*t269 - Scalar(6.054)*t282;
+  const Scalar t284 = c5*t264 - s5*t265;
+  const Scalar t285 = c5*t265 + s5*t264;
   // Link 4, inward
-  const Scalar t245 = s5*t241;
-  const Scalar t246 = Scalar(0.6228977201943441)*t245 + c5*t240 - Scalar(2.4915908807773763)*t218;
-  const Scalar t247 = Scalar(0.03076923076923077)*t242 + t219;
-  const Scalar t248 = c5*t241;
-  const Scalar t249 = Scalar(4)*t220 + t248 - Scalar(1.6054)*s5*t240;
-  const Scalar t250 = c4*t243 - s4*t230;
-  const Scalar t251 = c4*t230 + s4*t243;
+  const Scalar t286 = s5*t280;
+  const Scalar t287 = t255 - Scalar(0.25)*t286;
+  const Scalar t288 = c5*t279 - Scalar(2.4915908807773763)*t287;
+  const Scalar t289 = Scalar(0.03076923076923077)*t283 + t256;
+  const Scalar t290 = c5*t280;
+  const Scalar t291 = Scalar(0.25)*t290 + t257;
+  const Scalar t292 = Scalar(4)*t291 - Scalar(1.6054)*s5*t279;
+  const Scalar t293 = c4*t284 - s4*t267;
+  const Scalar t294 = c4*t267 + s4*t284;
   // Link 3, inward
-  const Scalar t252 = Scalar(0.11349753694581281)*t250 + Scalar(1) + t47
-      - Scalar(33.962364532019706)*t46;
-  const Scalar t253 = Scalar(0.003341862043757506)*t244 + Scalar(1) + t49
-      - Scalar(0.029444357416787054)*t46;
-  const Scalar t254 = Scalar(0.056748768472906407)*t251 + Scalar(33.962364532019706)*t1 + t0;
-  const Scalar t255 = Scalar(0.13651360544217686)*c4*t246 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t247 + Scalar(1) + Scalar(130.24665667517007)*t1
-      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t211 - t47;
-  const Scalar t256 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t249
-      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t211
-      - Scalar(0.34766605876842405)*t46;
-  const Scalar t257 = Scalar(0.9594830769230769)*t250 + Scalar(286.24852384615383)*t209
-      + Scalar(8.210491153846155)*t47 + c4*t247 - Scalar(0.04497230769230769)*t244
-      - Scalar(0.49396923076923077)*s4*t246 - Scalar(230.44232615384615)*t46
-      - Scalar(8.210491153846155)*t49 - Scalar(8.428403846153847)*t210;
-  const Scalar t258 = c3*t252 - Scalar(33.962364532019706)*s3*t253;
-  const Scalar t259 = Scalar(0.029444357416787054)*s3*t252 + c3*t253;
+  const Scalar t295 = Scalar(0.11349753694581281)*t293 + Scalar(1) - Scalar(33.962364532019706)*t51;
+  const Scalar t296 = Scalar(0.003341862043757506)*t285 + Scalar(1)
+      - Scalar(0.029444357416787054)*t54;
+  const Scalar t297 = Scalar(0.056748768472906407)*t294 + Scalar(33.962364532019706)*t1 + t0;
+  const Scalar t298 = Scalar(28.700628796825)*t1 + t0;
+  const Scalar t299 = Scalar(17.114405352882322)*t298 + t294;
+  const Scalar t300 = Scalar(0.13651360544217686)*c4*t288 + Scalar(0.26516326530612244)*t299
+      + Scalar(0.2763605442176871)*s4*t289 + Scalar(1) - Scalar(17.111320790816325)*t247 - t50;
+  const Scalar t301 = Scalar(1.5777473767065957)*t1 + t0;
+  const Scalar t302 = Scalar(231.42831486042692)*t301 + t294;
+  const Scalar t303 = Scalar(0.00432099244469327)*t302 + Scalar(0.02956344037146463)*t292
+      - Scalar(0.17516523191595115)*t247 - Scalar(0.34766605876842405)*t49;
+  const Scalar t304 = t285 - Scalar(21.334975369458128)*t293;
+  const Scalar t305 = t60 - Scalar(0.005477419906997975)*t304;
+  const Scalar t306 = Scalar(286.24852384615383)*t245 + Scalar(8.210491153846155)*t305 + c4*t289
+      - Scalar(0.49396923076923077)*s4*t288 - Scalar(230.44232615384615)*t49
+      - Scalar(8.428403846153847)*t246;
+  const Scalar t307 = c3*t295 - Scalar(33.962364532019706)*s3*t296;
+  const Scalar t308 = Scalar(0.029444357416787054)*s3*t295 + c3*t296;
   // Link 2, inward
-  const Scalar t260 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t36
-      - Scalar(0.22705165731809812)*t259 - t33;
-  const Scalar t261 = Scalar(1) + t34 - Scalar(0.006685390150147935)*t258
-      - Scalar(0.027505605189180073)*t33;
-  const Scalar t262 = c2*t261 - s2*t260;
-  const Scalar t263 = Scalar(0.001442315624057293)*s2*t206 + Scalar(0.011682743603035553)*c3*t256
+  const Scalar t309 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t308 - t38;
+  const Scalar t310 = Scalar(1) - Scalar(0.006685390150147935)*t307
+      - Scalar(0.027505605189180073)*t35;
+  const Scalar t311 = c2*t310 - s2*t309;
+  const Scalar t312 = Scalar(0.10815192218619732)*t307 + t297;
+  const Scalar t313 = Scalar(0.001442315624057293)*s2*t242 + Scalar(0.011682743603035553)*c3*t303
       + Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(1.3831354401435558)*s2
-      - Scalar(0.0020464104926403172)*t258 - Scalar(0.004061693424069389)*s3*t255
-      - Scalar(0.018921628495119677)*t254;
-  const Scalar t264 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t255
-      + Scalar(8.099991020114942)*s3*t256 + Scalar(8.5)*s2 + c2*t206
-      - Scalar(48.187052801724136)*t259 - Scalar(958.9686314655172)*c2;
+      - Scalar(0.004061693424069389)*s3*t300 - Scalar(0.018921628495119677)*t312;
+  const Scalar t314 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t300
+      + Scalar(8.099991020114942)*s3*t303 + Scalar(8.5)*s2 + c2*t242
+      - Scalar(48.187052801724136)*t308 - Scalar(958.9686314655172)*c2;
   // Link 1, inward
-  const Scalar t265 = Scalar(0.004061693424069389)*t100 + c2*t263
-      - Scalar(0.001442315624057293)*s2*t264 - Scalar(0.20197207977606937)*t153
-      - Scalar(0.7980279202239307)*t262;
-  const Scalar t266 = Scalar(0.001035263487254618)*t147 + Scalar(0.03034994445291536)*t36
-      + Scalar(0.03034994445291536)*t94 + c2 - Scalar(0.005557658297947652)*t257
-      - Scalar(1.5908714838288431)*t259 - c2*t207;
-  const Scalar t267 = Scalar(0.1862769230769231)*t144 + t91 - t257;
-  const Scalar t268 = t84 - t137 - t249;
-  const Scalar t269 = Scalar(6.054)*t129 + t75 - t242;
+  const Scalar t315 = Scalar(0.004061693424069389)*t125 + c2*t313
+      - Scalar(0.001442315624057293)*s2*t314 - Scalar(0.20197207977606937)*t186
+      - Scalar(0.7980279202239307)*t311;
+  const Scalar t316 = t114 + t37;
+  const Scalar t317 = Scalar(0.001035263487254618)*t177 + Scalar(0.03034994445291536)*t316 + c2
+      - Scalar(0.005557658297947652)*t306 - Scalar(1.5908714838288431)*t308 - c2*t243;
+  const Scalar t318 = Scalar(0.1862769230769231)*t174 + t111 - t306;
+  const Scalar t319 = t100 - t165 - t292;
+  const Scalar t320 = Scalar(6.054)*t156 + t89 - t283;
   // Link 4, outward
-  const Scalar t270 = Scalar(1) + t47 - Scalar(21.27093596059113)*t42
-      - Scalar(21.334975369458128)*t46;
-  const Scalar t271 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t45;
+  const Scalar t321 = Scalar(1) - Scalar(21.27093596059113)*t65;
+  const Scalar t322 = t253 - Scalar(2.3004926108374386)*t48;
   // Link 5, outward
-  const Scalar t272 = Scalar(21.27093596059113)*t44 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t49 - t46;
-  const Scalar t273 = Scalar(2)*s4*t271 + c4*t270;
-  const Scalar t274 = c4*t271 - Scalar(0.5)*s4*t270;
-  const Scalar t275 = c5*t273 + s5*t272;
+  const Scalar t323 = Scalar(21.27093596059113)*t72 + Scalar(21.334975369458128);
+  const Scalar t324 = Scalar(2)*s4*t322 + c4*t321;
+  const Scalar t325 = c4*t322 - Scalar(0.5)*s4*t321;
+  const Scalar t326 = c5*t324 + s5*t323;
   // Link 5, inward
-  const Scalar t276 = Scalar(0.18208546156721067)*t274 + Scalar(0.3771022798056559)*t223 + t229
-      - Scalar(0.062289772019434406)*t238;
-  const Scalar t277 = Scalar(1.4616)*t275 + Scalar(16.054)*t215 + t239 - Scalar(6.054)*t226;
+  const Scalar t327 = Scalar(0.18208546156721067)*t325 + t278;
+  const Scalar t328 = Scalar(1.4616)*t326 - Scalar(6.054)*t282;
   // Link 4, inward
-  const Scalar t278 = Scalar(0.6228977201943441)*t245 + c5*t276 - Scalar(2.4915908807773763)*t218;
-  const Scalar t279 = Scalar(0.03076923076923077)*t277 + t219;
-  const Scalar t280 = Scalar(4)*t220 + t248 - Scalar(1.6054)*s5*t276;
+  const Scalar t329 = c5*t327 - Scalar(2.4915908807773763)*t287;
+  const Scalar t330 = Scalar(0.03076923076923077)*t328 + t256;
+  const Scalar t331 = Scalar(4)*t291 - Scalar(1.6054)*s5*t327;
   // Link 3, inward
-  const Scalar t281 = Scalar(0.13651360544217686)*c4*t278 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t279 + Scalar(1) + Scalar(130.24665667517007)*t1
-      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t45 - t47;
-  const Scalar t282 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t280
-      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t45
-      - Scalar(0.34766605876842405)*t46;
-  const Scalar t283 = Scalar(0.9594830769230769)*t250 + Scalar(8.210491153846155)*t47 + c4*t279
-      - Scalar(0.04497230769230769)*t244 - Scalar(0.49396923076923077)*s4*t278
-      - Scalar(230.44232615384615)*t46 - Scalar(286.24852384615383)*t42
-      - Scalar(8.210491153846155)*t49 - Scalar(8.428403846153847)*t44;
+  const Scalar t332 = Scalar(0.13651360544217686)*c4*t329 + Scalar(0.26516326530612244)*t299
+      + Scalar(0.2763605442176871)*s4*t330 + Scalar(1) - Scalar(17.111320790816325)*t56;
+  const Scalar t333 = Scalar(0.00432099244469327)*t302 + Scalar(0.02956344037146463)*t331
+      - Scalar(0.17516523191595115)*t58;
+  const Scalar t334 = Scalar(8.210491153846155)*t305 + c4*t330 - Scalar(0.49396923076923077)*s4*t329
+      - Scalar(230.44232615384615)*t62;
   // Link 2, inward
-  const Scalar t284 = Scalar(0.22705165731809812)*s2*t259 + t95 + t96
-      - Scalar(0.006685390150147935)*c2*t258;
-  const Scalar t285 = Scalar(0.12345692699123628)*t39 + c3*t282 - Scalar(0.17516523191595115)*t258
-      - Scalar(0.34766605876842405)*s3*t281 - Scalar(1.6196219944605503)*t254;
-  const Scalar t286 = Scalar(0.12345692699123628)*t38 + Scalar(0.34766605876842405)*c3*t281
-      + s3*t282 - Scalar(5.949025459665305)*t259;
+  const Scalar t335 = Scalar(0.22705165731809812)*s2*t308 + t118
+      - Scalar(0.006685390150147935)*c2*t307;
+  const Scalar t336 = Scalar(0.12345692699123628)*t41 + c3*t333
+      - Scalar(0.34766605876842405)*s3*t332 - Scalar(1.6196219944605503)*t312;
+  const Scalar t337 = Scalar(0.12345692699123628)*t40 + Scalar(0.34766605876842405)*c3*t332
+      + s3*t333 - Scalar(5.949025459665305)*t308;
   // Link 1, inward
-  const Scalar t287 = Scalar(0.34766605876842405)*t100 + c2*t285 - Scalar(0.00432099244469327)*t169
-      - Scalar(68.30826279681233)*t284 - s2*t286;
-  const Scalar t288 = Scalar(0.18311922470137482)*t283 + Scalar(52.41760775862069)*t259 + t40
-      - Scalar(52.41760775862069)*t165 - t94;
-  const Scalar t289 = t91 - Scalar(0.03076923076923077)*t163 - t283;
-  const Scalar t290 = t84 - t161 - t280;
-  const Scalar t291 = t75 - t159 - t277;
+  const Scalar t338 = Scalar(0.34766605876842405)*t125 + c2*t336 - Scalar(0.00432099244469327)*t202
+      - Scalar(68.30826279681233)*t335 - s2*t337;
+  const Scalar t339 = t198 - t308;
+  const Scalar t340 = t42 - t114;
+  const Scalar t341 = Scalar(0.18311922470137482)*t334 + t340 - Scalar(52.41760775862069)*t339;
+  const Scalar t342 = t111 - Scalar(0.03076923076923077)*t196 - t334;
+  const Scalar t343 = t100 - t194 - t331;
+  const Scalar t344 = t89 - t192 - t328;
   // Link 4, outward
-  const Scalar t292 = Scalar(1) + t1;
+  const Scalar t345 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t293 = s5*t292 + t6;
-  const Scalar t294 = c5*t292 - t10;
-  const Scalar t295 = c5*t5;
-  const Scalar t296 = t293*t294;
-  const Scalar t297 = t3 - t296;
-  const Scalar t298 = (t293*t293) + t64;
-  const Scalar t299 = t294*t5;
-  const Scalar t300 = t299 - t295;
+  const Scalar t346 = s5*t345 + t6;
+  const Scalar t347 = c5*t345 - t10;
+  const Scalar t348 = c5*t5;
+  const Scalar t349 = t346*t347;
+  const Scalar t350 = t3 - t349;
+  const Scalar t351 = (t346*t346) + t78;
+  const Scalar t352 = t347*t5;
+  const Scalar t353 = t352 - t348;
   // Link 6, outward
-  const Scalar t301 = s6*t293 + t15;
-  const Scalar t302 = t294*t301;
-  const Scalar t303 = c6*t293 - t13;
-  const Scalar t304 = t294*t303;
-  const Scalar t305 = s5*t5;
+  const Scalar t354 = s6*t346 + t15;
+  const Scalar t355 = t347*t354;
+  const Scalar t356 = c6*t346 - t13;
+  const Scalar t357 = t347*t356;
+  const Scalar t358 = s5*t5;
   // Link 5, inward
-  const Scalar t306 = Scalar(6.054)*t295 + Scalar(6.7248)*t55 + c6*t302 - Scalar(16.054)*t299
-      - s6*t304;
-  const Scalar t307 = t293*t5 - Scalar(0.1)*t305;
-  const Scalar t308 = Scalar(16.054)*t3 + c6*t304 + s6*t302 - Scalar(31.1832)*t61
-      - Scalar(6.054)*t296;
-  const Scalar t309 = c5*t297 - s5*t298;
-  const Scalar t310 = c5*t298 + s5*t297;
+  const Scalar t359 = Scalar(6.054)*t348 + Scalar(6.7248)*t67 + c6*t355 - Scalar(16.054)*t352
+      - s6*t357;
+  const Scalar t360 = t346*t5 - Scalar(0.1)*t358;
+  const Scalar t361 = Scalar(16.054)*t3 + c6*t357 + s6*t355 - Scalar(31.1832)*t75
+      - Scalar(6.054)*t349;
+  const Scalar t362 = c5*t350 - s5*t351;
+  const Scalar t363 = c5*t351 + s5*t350;
   // Link 4, inward
-  const Scalar t311 = Scalar(40)*t292*t5 + Scalar(7.5)*t5 + c5*t306 - Scalar(10)*s5*t307;
-  const Scalar t312 = Scalar(0.03076923076923077)*t308 + t292*t3;
-  const Scalar t313 = Scalar(0.1)*s5*t306 + c5*t307 - Scalar(0.75)*t58;
-  const Scalar t314 = c4*t309 - s4*t300;
-  const Scalar t315 = c4*t300 + s4*t309;
+  const Scalar t364 = Scalar(40)*t345*t5 + Scalar(7.5)*t5 + c5*t359 - Scalar(10)*s5*t360;
+  const Scalar t365 = Scalar(0.03076923076923077)*t361 + t3*t345;
+  const Scalar t366 = Scalar(0.1)*s5*t359 + c5*t360 - Scalar(0.75)*t70;
+  const Scalar t367 = c4*t362 - s4*t353;
+  const Scalar t368 = c4*t353 + s4*t362;
   // Link 3, inward
-  const Scalar t316 = t48 - Scalar(0.003341862043757506)*t314;
-  const Scalar t317 = Scalar(0.003341862043757506)*t310 + t50;
-  const Scalar t318 = Scalar(0.008503401360544218)*c4*t311 + t51 - Scalar(0.26516326530612244)*t315
-      - Scalar(0.2763605442176871)*s4*t312;
-  const Scalar t319 = t52 - Scalar(0.012428571428571428)*t315 - Scalar(0.08503401360544217)*t313;
-  const Scalar t320 = Scalar(0.03076923076923077)*s4*t311 + Scalar(0.9594830769230769)*t314
-      + c4*t312 - Scalar(0.04497230769230769)*t310 - Scalar(8.210491153846155)*t53;
-  const Scalar t321 = c3*t316 + s3*t317;
-  const Scalar t322 = c3*t317 - s3*t316;
+  const Scalar t369 = t52 - Scalar(0.003341862043757506)*t367;
+  const Scalar t370 = Scalar(0.003341862043757506)*t363 + t55;
+  const Scalar t371 = Scalar(0.008503401360544218)*c4*t364 + t57 - Scalar(0.26516326530612244)*t368
+      - Scalar(0.2763605442176871)*s4*t365;
+  const Scalar t372 = t59 - Scalar(0.012428571428571428)*t368 - Scalar(0.08503401360544217)*t366;
+  const Scalar t373 = Scalar(0.03076923076923077)*s4*t364 + Scalar(0.9594830769230769)*t367
+      + c4*t365 - Scalar(0.04497230769230769)*t363 - Scalar(8.210491153846155)*t63;
+  const Scalar t374 = c3*t369 + s3*t370;
+  const Scalar t375 = c3*t370 - s3*t369;
   // Link 2, inward
-  const Scalar t323 = Scalar(0.22705165731809812)*c2*t321 + Scalar(0.22705165731809812)*s2*t322
-      + t95 + t96;
-  const Scalar t324 = Scalar(0.2643673469387755)*t315 + c3*t319 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t321 - s3*t318;
-  const Scalar t325 = Scalar(17.111320790816325)*t322 + c3*t318 + s3*t319
-      - Scalar(0.3551020408163265)*t38;
+  const Scalar t376 = c2*t374 + s2*t375;
+  const Scalar t377 = Scalar(0.22705165731809812)*t376 + t118;
+  const Scalar t378 = Scalar(0.2643673469387755)*t368 + c3*t372 - Scalar(0.3551020408163265)*t41
+      - Scalar(17.111320790816325)*t374 - s3*t371;
+  const Scalar t379 = Scalar(17.111320790816325)*t375 + c3*t371 + s3*t372
+      - Scalar(0.3551020408163265)*t40;
   // Link 1, inward
-  const Scalar t326 = Scalar(0.008503401360544218)*t195 + Scalar(196.47665072278912)*t323 + c2*t324
-      - s2*t325 - t100;
-  const Scalar t327 = Scalar(0.18311922470137482)*t320 + Scalar(52.41760775862069)*t322 + t40
-      - Scalar(0.005634437683119224)*t191 - t94;
-  const Scalar t328 = Scalar(0.03076923076923077)*t188 + t91 - t320;
-  const Scalar t329 = Scalar(0.1)*t183 + t84 - t313;
-  const Scalar t330 = t177 + t75 - t308;
+  const Scalar t380 = Scalar(0.008503401360544218)*t230 + Scalar(196.47665072278912)*t377 + c2*t378
+      - s2*t379 - t125;
+  const Scalar t381 = Scalar(0.18311922470137482)*t373 + Scalar(52.41760775862069)*t375 + t340
+      - Scalar(0.005634437683119224)*t225;
+  const Scalar t382 = Scalar(0.03076923076923077)*t222 + t111 - t373;
+  const Scalar t383 = Scalar(0.1)*t216 + t100 - t366;
+  const Scalar t384 = t210 + t89 - t361;
   // Link 5, outward
-  const Scalar t331 = Scalar(1) + t5;
-  const Scalar t332 = (t331*t331) + t65;
-  const Scalar t333 = t11*t331;
-  const Scalar t334 = t11 + t333;
+  const Scalar t385 = Scalar(1) + t5;
+  const Scalar t386 = (t385*t385) + t79;
+  const Scalar t387 = t11*t385;
+  const Scalar t388 = t11 + t387;
   // Link 6, outward
-  const Scalar t335 = c6*t331 + t16;
-  const Scalar t336 = t11*t335;
-  const Scalar t337 = t12 - s6*t331;
-  const Scalar t338 = t11*t337;
+  const Scalar t389 = c6*t385 + t16;
+  const Scalar t390 = t11*t389;
+  const Scalar t391 = t12 - s6*t385;
+  const Scalar t392 = t11*t391;
   // Link 5, inward
-  const Scalar t339 = Scalar(6.7248)*t55 + c6*t336 - Scalar(16.054)*t333 - Scalar(6.054)*t11
-      - s6*t338;
-  const Scalar t340 = Scalar(10)*t331*t8 + t8;
-  const Scalar t341 = c6*t338 + s6*t336 - Scalar(6.054)*t71;
-  const Scalar t342 = s5*t332 + t76;
-  const Scalar t343 = c5*t332 - t78;
+  const Scalar t393 = Scalar(6.7248)*t67 + c6*t390 - Scalar(16.054)*t387 - Scalar(6.054)*t11
+      - s6*t392;
+  const Scalar t394 = Scalar(10)*t385*t8 + t8;
+  const Scalar t395 = c6*t392 + s6*t390 - Scalar(6.054)*t85;
+  const Scalar t396 = s5*t386 + t90;
+  const Scalar t397 = c5*t386 - t92;
   // Link 4, inward
-  const Scalar t344 = Scalar(40)*t56 + c5*t339 - s5*t340;
-  const Scalar t345 = Scalar(0.03076923076923077)*t341 + t57;
-  const Scalar t346 = c5*t340 + s5*t339 - Scalar(7.5)*t58;
-  const Scalar t347 = c4*t342 + s4*t334;
-  const Scalar t348 = c4*t334 - s4*t342;
+  const Scalar t398 = Scalar(40)*t68 + c5*t393 - s5*t394;
+  const Scalar t399 = Scalar(0.03076923076923077)*t395 + t69;
+  const Scalar t400 = c5*t394 + s5*t393 - Scalar(7.5)*t70;
+  const Scalar t401 = c4*t396 + s4*t388;
+  const Scalar t402 = c4*t388 - s4*t396;
   // Link 3, inward
-  const Scalar t349 = Scalar(0.003341862043757506)*t347 + t48;
-  const Scalar t350 = Scalar(0.003341862043757506)*t343 + t50;
-  const Scalar t351 = Scalar(0.008503401360544218)*c4*t344 + t51 - Scalar(0.26516326530612244)*t348
-      - Scalar(0.2763605442176871)*s4*t345;
-  const Scalar t352 = t52 - Scalar(0.008503401360544218)*t346 - Scalar(0.012428571428571428)*t348;
-  const Scalar t353 = Scalar(0.03076923076923077)*s4*t344 + c4*t345
-      - Scalar(0.04497230769230769)*t343 - Scalar(0.9594830769230769)*t347
-      - Scalar(8.210491153846155)*t53;
-  const Scalar t354 = c3*t349 + s3*t350;
-  const Scalar t355 = c3*t350 - s3*t349;
+  const Scalar t403 = Scalar(0.003341862043757506)*t401 + t52;
+  const Scalar t404 = Scalar(0.003341862043757506)*t397 + t55;
+  const Scalar t405 = Scalar(0.008503401360544218)*c4*t398 + t57 - Scalar(0.26516326530612244)*t402
+      - Scalar(0.2763605442176871)*s4*t399;
+  const Scalar t406 = t59 - Scalar(0.008503401360544218)*t400 - Scalar(0.012428571428571428)*t402;
+  const Scalar t407 = Scalar(0.03076923076923077)*s4*t398 + c4*t399
+      - Scalar(0.04497230769230769)*t397 - Scalar(0.9594830769230769)*t401
+      - Scalar(8.210491153846155)*t63;
+  const Scalar t408 = c3*t403 + s3*t404;
+  const Scalar t409 = c3*t404 - s3*t403;
   // Link 2, inward
-  const Scalar t356 = Scalar(0.22705165731809812)*c2*t354 + Scalar(0.22705165731809812)*s2*t355
-      + t95 + t96;
-  const Scalar t357 = Scalar(0.2643673469387755)*t348 + c3*t352 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t354 - s3*t351;
-  const Scalar t358 = Scalar(17.111320790816325)*t355 + c3*t351 + s3*t352
-      - Scalar(0.3551020408163265)*t38;
+  const Scalar t410 = c2*t408 + s2*t409;
+  const Scalar t411 = Scalar(0.22705165731809812)*t410 + t118;
+  const Scalar t412 = Scalar(0.2643673469387755)*t402 + c3*t406 - Scalar(0.3551020408163265)*t41
+      - Scalar(17.111320790816325)*t408 - s3*t405;
+  const Scalar t413 = Scalar(17.111320790816325)*t409 + c3*t405 + s3*t406
+      - Scalar(0.3551020408163265)*t40;
   // Link 1, inward
-  const Scalar t359 = Scalar(196.47665072278912)*t356 + c2*t357 - Scalar(0.012428571428571428)*t205
-      - s2*t358 - t100;
-  const Scalar t360 = Scalar(0.17517241379310344)*t199 + Scalar(0.18311922470137482)*t353
-      + Scalar(52.41760775862069)*t355 + t40 - t94;
-  const Scalar t361 = t91 - Scalar(0.04497230769230769)*t196 - t353;
-  const Scalar t362 = t84 - Scalar(0.1)*t346;
-  const Scalar t363 = t75 - t341;
+  const Scalar t414 = Scalar(196.47665072278912)*t411 + c2*t412 - Scalar(0.012428571428571428)*t241
+      - s2*t413 - t125;
+  const Scalar t415 = Scalar(0.17517241379310344)*t234 + Scalar(0.18311922470137482)*t407
+      + Scalar(52.41760775862069)*t409 + t340;
+  const Scalar t416 = t111 - Scalar(0.04497230769230769)*t231 - t407;
+  const Scalar t417 = t100 - Scalar(0.1)*t400;
+  const Scalar t418 = t89 - t395;
   // Link 6, outward
-  const Scalar t364 = Scalar(1) + t11;
-  const Scalar t365 = t17*t364;
-  const Scalar t366 = t14*t364;
+  const Scalar t419 = Scalar(1) + t11;
+  const Scalar t420 = t17*t419;
+  const Scalar t421 = t14*t419;
   // Link 5, inward
-  const Scalar t367 = c6*t365 - Scalar(16.054)*t69 - s6*t366;
-  const Scalar t368 = c6*t366 + s6*t365 - Scalar(6.054)*t71;
+  const Scalar t422 = c6*t420 - Scalar(16.054)*t83 - s6*t421;
+  const Scalar t423 = c6*t421 + s6*t420 - Scalar(6.054)*t85;
   // Link 4, inward
-  const Scalar t369 = Scalar(40)*t56 + c5*t367 - Scalar(10)*t80;
-  const Scalar t370 = Scalar(0.03076923076923077)*t368 + t57;
-  const Scalar t371 = Scalar(0.1)*s5*t367 + t83 - Scalar(0.75)*t58;
+  const Scalar t424 = Scalar(40)*t95 + c5*t422;
+  const Scalar t425 = Scalar(0.03076923076923077)*t423 + t69;
+  const Scalar t426 = Scalar(0.1)*s5*t422 - Scalar(0.75)*t99;
   // Link 3, inward
-  const Scalar t372 = Scalar(0.008503401360544218)*c4*t369 + t51 - Scalar(0.26516326530612244)*t86
-      - Scalar(0.2763605442176871)*s4*t370;
-  const Scalar t373 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t371;
-  const Scalar t374 = Scalar(0.03076923076923077)*s4*t369 + c4*t370
-      - Scalar(0.04497230769230769)*t79 - Scalar(0.9594830769230769)*t85
-      - Scalar(8.210491153846155)*t53;
+  const Scalar t427 = Scalar(0.008503401360544218)*c4*t424 + t105
+      - Scalar(0.2763605442176871)*s4*t425;
+  const Scalar t428 = t107 - Scalar(0.08503401360544217)*t426;
+  const Scalar t429 = Scalar(0.03076923076923077)*s4*t424 + c4*t425
+      - Scalar(0.9594830769230769)*t110;
   // Link 2, inward
-  const Scalar t375 = Scalar(0.2643673469387755)*t86 + c3*t373 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t92 - s3*t372;
-  const Scalar t376 = Scalar(17.111320790816325)*t93 + c3*t372 + s3*t373
-      - Scalar(0.3551020408163265)*t38;
+  const Scalar t430 = c3*t428 - Scalar(17.111320790816325)*t121 - s3*t427;
+  const Scalar t431 = c3*t427 + s3*t428 - Scalar(0.3551020408163265)*t123;
   // Link 1, inward
-  const Scalar t377 = Scalar(196.47665072278912)*t97 + c2*t375 - s2*t376 - t100;
-  const Scalar t378 = Scalar(0.18311922470137482)*t374 + Scalar(52.41760775862069)*t93 + t40 - t94;
-  const Scalar t379 = t91 - t374;
-  const Scalar t380 = t84 - t371;
-  const Scalar t381 = t75 - t368;
+  const Scalar t432 = Scalar(196.47665072278912)*t119 + c2*t430 - s2*t431 - t125;
+  const Scalar t433 = t111 - t429;
+  const Scalar t434 = -Scalar(0.18311922470137482)*t433;
+  const Scalar t435 = t100 - t426;
+  const Scalar t436 = t89 - t423;
   // Link 5, outward
-  const Scalar t382 = t106 - Scalar(0.18805002315886984)*c4;
-  const Scalar t383 = t102 - Scalar(0.18805002315886984)*s4;
-  const Scalar t384 = c5*t382 - Scalar(4.012042612320519)*s5 - t108;
+  const Scalar t437 = t131 - Scalar(0.18805002315886984)*c4;
+  const Scalar t438 = t127 - Scalar(0.18805002315886984)*s4;
+  const Scalar t439 = c5*t437 - Scalar(4.012042612320519)*s5 - t133;
   // Link 5, inward
-  const Scalar t385 = Scalar(0.484141024043852)*t383 + t115 - Scalar(0.062289772019434406)*t122
-      - Scalar(0.062289772019434406)*t123;
-  const Scalar t386 = Scalar(7.7724)*t384 + t126 - Scalar(6.054)*t110 - t125;
-  const Scalar t387 = c5*t385 - Scalar(0.6228977201943441)*t134;
+  const Scalar t440 = Scalar(0.484141024043852)*t438 + t140 - Scalar(0.062289772019434406)*t149;
+  const Scalar t441 = Scalar(7.7724)*t439 - Scalar(6.054)*t135 - t153;
+  const Scalar t442 = c5*t440 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t388 = t104 - Scalar(1.3333333333333333)*t136 - Scalar(2.1405333333333334)*s5*t385;
-  const Scalar t389 = Scalar(5.1313628899835795)*t388 + t139;
+  const Scalar t443 = t129 - Scalar(1.3333333333333333)*t163 - Scalar(2.1405333333333334)*s5*t440;
+  const Scalar t444 = Scalar(5.1313628899835795)*t443 + t167;
   // Link 3, inward
-  const Scalar t390 = Scalar(117.6) + Scalar(16.054)*c4*t387 + Scalar(31.1832)*t139 - s4*t386;
-  const Scalar t391 = Scalar(1.4616)*t133 + Scalar(16.054)*s4*t387 + Scalar(2325.76925625)*t101
-      + c4*t386 - Scalar(31.1832)*t138;
+  const Scalar t445 = Scalar(117.6) + Scalar(16.054)*c4*t442 + Scalar(31.1832)*t167 - s4*t441;
+  const Scalar t446 = Scalar(1.4616)*t172 + Scalar(16.054)*s4*t442 + Scalar(2325.76925625)*t126
+      + c4*t441;
   // Link 2, inward
-  const Scalar t392 = Scalar(0.9082066292723925)*t149 + c2 - Scalar(0.02674156060059174)*t148
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t393 = Scalar(0.0009997628760960353)*c3*t389 + Scalar(1)
-      - Scalar(0.0006840194828243263)*s3*t390 - Scalar(0.02126589211321518)*t139
-      - Scalar(0.040528581869518104)*t145;
-  const Scalar t394 = Scalar(1.4616)*s3*t389 + Scalar(10.44) + c3*t390 - Scalar(2012.291325)*t146;
+  const Scalar t447 = t178 - Scalar(0.02674156060059174)*t181;
+  const Scalar t448 = Scalar(0.0009997628760960353)*c3*t444 + Scalar(1)
+      - Scalar(0.0006840194828243263)*s3*t445 - Scalar(0.02126589211321518)*t183;
+  const Scalar t449 = Scalar(1.4616)*s3*t444 + Scalar(10.44) + c3*t445 - Scalar(2012.291325)*t176;
   // Link 1, inward
-  const Scalar t395 = c2*t393 - Scalar(0.0002499407190240088)*t169
-      - Scalar(0.0006840194828243263)*s2*t394 - Scalar(3.951179396225066)*t392 - t153;
-  const Scalar t396 = t146 - Scalar(0.00010749131683127175)*t391
-      - Scalar(0.0001626881080241298)*t147 - Scalar(0.25)*t165;
-  const Scalar t397 = Scalar(0.6607201850016517)*t391 + t144 - Scalar(0.16518004625041294)*t163;
-  const Scalar t398 = Scalar(3)*t388 + t137 + t161;
-  const Scalar t399 = Scalar(0.6607201850016517)*t386 + t129 - Scalar(0.16518004625041294)*t159;
+  const Scalar t450 = c2*t448 - Scalar(0.0002499407190240088)*t202
+      - Scalar(0.0006840194828243263)*s2*t449 - Scalar(3.951179396225066)*t447 - t186;
+  const Scalar t451 = t176 - Scalar(0.00010749131683127175)*t446
+      - Scalar(0.0001626881080241298)*t177 - Scalar(0.25)*t198;
+  const Scalar t452 = Scalar(0.6607201850016517)*t446 + t174 - Scalar(0.16518004625041294)*t196;
+  const Scalar t453 = Scalar(3)*t443 + t165 + t194;
+  const Scalar t454 = Scalar(0.6607201850016517)*t441 + t156 - Scalar(0.16518004625041294)*t192;
   // Link 5, outward
-  const Scalar t400 = t18 - s5;
-  const Scalar t401 = c5 + t20;
-  const Scalar t402 = t154;
-  const Scalar t403 = t400*t401;
-  const Scalar t404 = s4 - t403;
-  const Scalar t405 = (t400*t400) + t113;
-  const Scalar t406 = c4*t401;
-  const Scalar t407 = t406 - t402;
+  const Scalar t455 = t18 - s5;
+  const Scalar t456 = c5 + t20;
+  const Scalar t457 = t187;
+  const Scalar t458 = t455*t456;
+  const Scalar t459 = s4 - t458;
+  const Scalar t460 = (t455*t455) + t138;
+  const Scalar t461 = c4*t456;
+  const Scalar t462 = t461 - t457;
   // Link 6, outward
-  const Scalar t408 = t26 - s6*t400;
-  const Scalar t409 = t401*t408;
-  const Scalar t410 = c6*t400 + t23;
-  const Scalar t411 = t401*t410;
+  const Scalar t463 = t26 - s6*t455;
+  const Scalar t464 = t456*t463;
+  const Scalar t465 = c6*t455 + t23;
+  const Scalar t466 = t456*t465;
   // Link 6, inward
-  const Scalar t412 = c6*t409 + s6*t411;
-  const Scalar t413 = c6*t411 - s6*t409;
+  const Scalar t467 = c6*t464 + s6*t466;
+  const Scalar t468 = c6*t466 - s6*t464;
   // Link 5, inward
-  const Scalar t414 = Scalar(1.936564096175408)*t103 + t406 - Scalar(0.062289772019434406)*t412
-      - Scalar(0.3771022798056559)*t402;
-  const Scalar t415 = Scalar(0.1)*t32 + c4*t400;
-  const Scalar t416 = Scalar(0.16518004625041294)*t413 + Scalar(2.6518004625041294)*s4
-      + Scalar(5.1353815659068385)*t109 - t403;
-  const Scalar t417 = c5*t404 + s5*t405;
-  const Scalar t418 = c5*t405 - s5*t404;
+  const Scalar t469 = Scalar(0.16518004625041294)*t467 + t457;
+  const Scalar t470 = t461 - Scalar(0.3771022798056559)*t469;
+  const Scalar t471 = Scalar(1.936564096175408)*t128 + t470;
+  const Scalar t472 = Scalar(0.1)*t32 + c4*t455;
+  const Scalar t473 = Scalar(0.062289772019434406)*t468 + s4;
+  const Scalar t474 = t458 - Scalar(2.6518004625041294)*t473;
+  const Scalar t475 = Scalar(5.1353815659068385)*t134 - t474;
+  const Scalar t476 = c5*t459 + s5*t460;
+  const Scalar t477 = c5*t460 - s5*t459;
   // Link 4, inward
-  const Scalar t419 = s5*t415;
-  const Scalar t420 = Scalar(0.21052631578947367)*t419 + c4 - Scalar(0.33797894736842105)*c5*t414;
-  const Scalar t421 = Scalar(0.1862769230769231)*t416 + s4;
-  const Scalar t422 = c5*t415;
-  const Scalar t423 = Scalar(1.6054)*s5*t414 + t422 - Scalar(0.75)*t105;
-  const Scalar t424 = c4*t417 + s4*t407;
-  const Scalar t425 = c4*t407 - s4*t417;
-  const Scalar t426 = t423 - Scalar(0.14616)*t425;
+  const Scalar t478 = s5*t472;
+  const Scalar t479 = Scalar(0.21052631578947367)*t478 + c4;
+  const Scalar t480 = t479 - Scalar(0.33797894736842105)*c5*t471;
+  const Scalar t481 = Scalar(0.1862769230769231)*t475 + s4;
+  const Scalar t482 = c5*t472;
+  const Scalar t483 = t130 - Scalar(1.3333333333333333)*t482;
+  const Scalar t484 = Scalar(1.6054)*s5*t471 - Scalar(0.75)*t483;
+  const Scalar t485 = c4*t476 + s4*t462;
+  const Scalar t486 = c4*t462 - s4*t476;
+  const Scalar t487 = t484 - Scalar(0.14616)*t486;
   // Link 3, inward
-  const Scalar t427 = Scalar(1) - Scalar(0.11349753694581281)*t424;
-  const Scalar t428 = Scalar(0.003341862043757506)*t418 + Scalar(1);
-  const Scalar t429 = Scalar(3.7712614484722544) + t425 - Scalar(1.042227866286975)*s4*t421
-      - Scalar(1.523256112265579)*c4*t420;
-  const Scalar t430 = Scalar(0.04497230769230769)*t418 + Scalar(0.9594830769230769)*t424
-      + Scalar(286.24852384615383)*t101 + c4*t421 - Scalar(1.4615384615384615)*s4*t420;
-  const Scalar t431 = c3*t427 - Scalar(33.962364532019706)*s3*t428;
-  const Scalar t432 = Scalar(0.029444357416787054)*s3*t427 + c3*t428;
+  const Scalar t488 = Scalar(1) - Scalar(0.11349753694581281)*t485;
+  const Scalar t489 = Scalar(0.003341862043757506)*t477 + Scalar(1);
+  const Scalar t490 = Scalar(3.7712614484722544) + t486 - Scalar(1.042227866286975)*s4*t481
+      - Scalar(1.523256112265579)*c4*t480;
+  const Scalar t491 = Scalar(21.334975369458128)*t485 + t477;
+  const Scalar t492 = Scalar(0.04497230769230769)*t491 + Scalar(286.24852384615383)*t126 + c4*t481
+      - Scalar(1.4615384615384615)*s4*t480;
+  const Scalar t493 = c3*t488 - Scalar(33.962364532019706)*s3*t489;
+  const Scalar t494 = Scalar(0.029444357416787054)*s3*t488 + c3*t489;
   // Link 2, inward
-  const Scalar t433 = c2*t431;
-  const Scalar t434 = s2*t432;
-  const Scalar t435 = Scalar(0.22705165731809812)*t434 + c2 - Scalar(0.006685390150147935)*t433
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t436 = Scalar(1) - Scalar(0.001710048707060816)*c3*t426
-      - Scalar(0.005316473028303795)*t425 - Scalar(0.0053324790842018835)*s3*t429
-      - Scalar(0.010132145467379526)*t431;
-  const Scalar t437 = Scalar(3.11832)*c3*t429 + Scalar(4.176) - Scalar(201.2291325)*t432 - s3*t426;
+  const Scalar t495 = c2*t493;
+  const Scalar t496 = s2*t494;
+  const Scalar t497 = t495 - Scalar(33.962364532019706)*t496;
+  const Scalar t498 = t178 - Scalar(0.006685390150147935)*t497;
+  const Scalar t499 = Scalar(1.9058021010241366)*t493 + t486;
+  const Scalar t500 = Scalar(1) - Scalar(0.001710048707060816)*c3*t487
+      - Scalar(0.005316473028303795)*t499 - Scalar(0.0053324790842018835)*s3*t490;
+  const Scalar t501 = Scalar(3.11832)*c3*t490 + Scalar(4.176) - Scalar(201.2291325)*t494 - s3*t487;
   // Link 1, inward
-  const Scalar t438 = c2*t436 - Scalar(0.00017100487070608158)*t195
-      - Scalar(0.001710048707060816)*s2*t437 - Scalar(3.951179396225066)*t435 - t153;
-  const Scalar t439 = Scalar(0.16518004625041294)*t191 + Scalar(5.368351503138421)*t430 + t147
-      - Scalar(1536.682693260654)*t432;
-  const Scalar t440 = Scalar(0.16518004625041294)*t188 + Scalar(5.368351503138421)*t430 + t144;
-  const Scalar t441 = t137 - Scalar(0.1)*t183 - t423;
-  const Scalar t442 = Scalar(0.16518004625041294)*t177 + t129 + t416;
+  const Scalar t502 = c2*t500 - Scalar(0.00017100487070608158)*t230
+      - Scalar(0.001710048707060816)*s2*t501 - Scalar(3.951179396225066)*t498 - t186;
+  const Scalar t503 = t225 - Scalar(9303.077025)*t494;
+  const Scalar t504 = Scalar(0.16518004625041294)*t503 + Scalar(5.368351503138421)*t492 + t177;
+  const Scalar t505 = Scalar(0.16518004625041294)*t222 + Scalar(5.368351503138421)*t492 + t174;
+  const Scalar t506 = t165 - Scalar(0.1)*t216 - t484;
+  const Scalar t507 = Scalar(0.16518004625041294)*t210 + t156 + t475;
   // Link 5, outward
-  const Scalar t443 = Scalar(1) + c4;
-  const Scalar t444 = (t443*t443) + t112;
-  const Scalar t445 = t21*t443;
-  const Scalar t446 = t21 + t445;
+  const Scalar t508 = Scalar(1) + c4;
+  const Scalar t509 = (t508*t508) + t137;
+  const Scalar t510 = t21*t508;
+  const Scalar t511 = t21 + t510;
   // Link 6, outward
-  const Scalar t447 = c6*t443 - t25;
-  const Scalar t448 = t21*t447;
-  const Scalar t449 = s6*t443 + t22;
-  const Scalar t450 = t21*t449;
+  const Scalar t512 = c6*t508 - t25;
+  const Scalar t513 = t21*t512;
+  const Scalar t514 = s6*t508 + t22;
+  const Scalar t515 = t21*t514;
   // Link 6, inward
-  const Scalar t451 = c6*t448 + s6*t450;
-  const Scalar t452 = c6*t450 - s6*t448;
+  const Scalar t516 = c6*t513 + s6*t515;
+  const Scalar t517 = c6*t515 - s6*t513;
   // Link 5, inward
-  const Scalar t453 = Scalar(2.6518004625041294)*t445 + Scalar(5.1353815659068385)*t103 + t21
-      - Scalar(0.16518004625041294)*t451;
-  const Scalar t454 = Scalar(10)*t19*t443 + t19;
-  const Scalar t455 = t119 - Scalar(0.16518004625041294)*t452;
-  const Scalar t456 = t130 - s5*t444;
-  const Scalar t457 = c5*t444 + t132;
-  const Scalar t458 = s5*t454;
-  const Scalar t459 = c5*t453 - Scalar(0.16518004625041294)*t458;
+  const Scalar t518 = t516 - Scalar(16.054)*t510;
+  const Scalar t519 = t21 - Scalar(0.16518004625041294)*t518;
+  const Scalar t520 = Scalar(5.1353815659068385)*t128 + t519;
+  const Scalar t521 = Scalar(10)*t19*t508 + t19;
+  const Scalar t522 = t144 - Scalar(0.16518004625041294)*t517;
+  const Scalar t523 = t157 - s5*t509;
+  const Scalar t524 = c5*t509 + t159;
+  const Scalar t525 = s5*t521;
+  const Scalar t526 = c5*t520 - Scalar(0.16518004625041294)*t525;
   // Link 4, inward
-  const Scalar t460 = c5*t454;
-  const Scalar t461 = Scalar(6.054)*s5*t453 + t460 - Scalar(7.5)*t105;
-  const Scalar t462 = c4*t456 - s4*t446;
-  const Scalar t463 = c4*t446 + s4*t456;
-  const Scalar t464 = t461 - Scalar(1.4616)*t463;
+  const Scalar t527 = c5*t521;
+  const Scalar t528 = t130 - Scalar(0.13333333333333333)*t527;
+  const Scalar t529 = Scalar(6.054)*s5*t520 - Scalar(7.5)*t528;
+  const Scalar t530 = c4*t523 - s4*t511;
+  const Scalar t531 = c4*t511 + s4*t523;
+  const Scalar t532 = t529 - Scalar(1.4616)*t531;
   // Link 3, inward
-  const Scalar t465 = Scalar(0.11349753694581281)*t462 + Scalar(1);
-  const Scalar t466 = Scalar(0.003341862043757506)*t457 + Scalar(1);
-  const Scalar t467 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t463 + c4*t459
-      + s4*t455;
-  const Scalar t468 = Scalar(5.150842418235877)*t462 + c4*t455 - Scalar(0.24142715559960357)*t457
-      - Scalar(1536.682693260654)*t101 - s4*t459;
-  const Scalar t469 = c3*t465 - Scalar(33.962364532019706)*s3*t466;
-  const Scalar t470 = Scalar(0.029444357416787054)*s3*t465 + c3*t466;
+  const Scalar t533 = Scalar(0.11349753694581281)*t530 + Scalar(1);
+  const Scalar t534 = Scalar(0.003341862043757506)*t524 + Scalar(1);
+  const Scalar t535 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t531 + c4*t526
+      + s4*t522;
+  const Scalar t536 = t524 - Scalar(21.334975369458128)*t530;
+  const Scalar t537 = c4*t522 - Scalar(0.24142715559960357)*t536 - Scalar(1536.682693260654)*t126
+      - s4*t526;
+  const Scalar t538 = c3*t533 - Scalar(33.962364532019706)*s3*t534;
+  const Scalar t539 = Scalar(0.029444357416787054)*s3*t533 + c3*t534;
   // Link 2, inward
-  const Scalar t471 = c2*t469;
-  const Scalar t472 = s2*t470;
-  const Scalar t473 = Scalar(0.22705165731809812)*t472 + c2 - Scalar(0.006685390150147935)*t471
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t474 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t464
-      - Scalar(0.001035263487254618)*s3*t467 - Scalar(0.005316473028303795)*t463
-      - Scalar(0.010132145467379526)*t469;
-  const Scalar t475 = Scalar(41.76) + Scalar(6.054)*c3*t467 - Scalar(2012.291325)*t470 - s3*t464;
+  const Scalar t540 = c2*t538;
+  const Scalar t541 = s2*t539;
+  const Scalar t542 = t540 - Scalar(33.962364532019706)*t541;
+  const Scalar t543 = t178 - Scalar(0.006685390150147935)*t542;
+  const Scalar t544 = Scalar(1.9058021010241366)*t538 + t531;
+  const Scalar t545 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t532
+      - Scalar(0.001035263487254618)*s3*t535 - Scalar(0.005316473028303795)*t544;
+  const Scalar t546 = Scalar(41.76) + Scalar(6.054)*c3*t535 - Scalar(2012.291325)*t539 - s3*t532;
   // Link 1, inward
-  const Scalar t476 = Scalar(0.0002499407190240088)*t205 + c2*t474
-      - Scalar(0.00017100487070608158)*s2*t475 - Scalar(3.951179396225066)*t473 - t153;
-  const Scalar t477 = t147 - Scalar(1536.682693260654)*t470 - Scalar(5.1353815659068385)*t199
-      - t468;
-  const Scalar t478 = t144 - Scalar(0.24142715559960357)*t196 - t468;
-  const Scalar t479 = t137 - Scalar(0.1)*t461;
-  const Scalar t480 = t129 - t455;
+  const Scalar t547 = Scalar(0.0002499407190240088)*t241 + c2*t545
+      - Scalar(0.00017100487070608158)*s2*t546 - Scalar(3.951179396225066)*t543 - t186;
+  const Scalar t548 = Scalar(299.234375)*t539 + t234;
+  const Scalar t549 = t177 - Scalar(5.1353815659068385)*t548 - t537;
+  const Scalar t550 = t174 - Scalar(0.24142715559960357)*t231 - t537;
+  const Scalar t551 = t165 - Scalar(0.1)*t529;
+  const Scalar t552 = t156 - t522;
   // Link 6, outward
-  const Scalar t481 = Scalar(1) + t21;
-  const Scalar t482 = t27*t481;
-  const Scalar t483 = t24*t481;
+  const Scalar t553 = Scalar(1) + t21;
+  const Scalar t554 = t27*t553;
+  const Scalar t555 = t24*t553;
   // Link 6, inward
-  const Scalar t484 = c6*t482 + s6*t483;
-  const Scalar t485 = c6*t483 - s6*t482;
+  const Scalar t556 = c6*t554 + s6*t555;
+  const Scalar t557 = c6*t555 - s6*t554;
   // Link 5, inward
-  const Scalar t486 = t117 - Scalar(0.062289772019434406)*t484;
-  const Scalar t487 = t119 - Scalar(0.16518004625041294)*t485;
-  const Scalar t488 = c5*t486 - Scalar(0.6228977201943441)*t134;
+  const Scalar t558 = t142 - Scalar(0.062289772019434406)*t556;
+  const Scalar t559 = t144 - Scalar(0.16518004625041294)*t557;
+  const Scalar t560 = c5*t558 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t489 = Scalar(1.6054)*s5*t486 + t136 - Scalar(0.75)*t105;
-  const Scalar t490 = t139 - Scalar(6.841817186644773)*t489;
+  const Scalar t561 = Scalar(1.6054)*s5*t558 - Scalar(0.75)*t164;
+  const Scalar t562 = t167 - Scalar(6.841817186644773)*t561;
   // Link 3, inward
-  const Scalar t491 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t488
-      + Scalar(5.150842418235877)*t139 + s4*t487;
-  const Scalar t492 = Scalar(5.150842418235877)*t138 + c4*t487 - Scalar(0.24142715559960357)*t133
-      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t488;
+  const Scalar t563 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t560
+      + Scalar(5.150842418235877)*t167 + s4*t559;
+  const Scalar t564 = c4*t559 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t560;
   // Link 2, inward
-  const Scalar t493 = Scalar(0.0002499407190240088)*c3*t490 + Scalar(1)
-      - Scalar(0.001035263487254618)*s3*t491 - Scalar(0.005316473028303795)*t139
-      - Scalar(0.010132145467379526)*t145;
-  const Scalar t494 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t491 + s3*t490
-      - Scalar(1376.7729371921182)*t146;
+  const Scalar t565 = Scalar(0.0002499407190240088)*c3*t562 + Scalar(1)
+      - Scalar(0.001035263487254618)*s3*t563 - Scalar(0.005316473028303795)*t183;
+  const Scalar t566 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t563 + s3*t562
+      - Scalar(1376.7729371921182)*t176;
   // Link 1, inward
-  const Scalar t495 = c2*t493 - Scalar(0.0002499407190240088)*s2*t494
-      - Scalar(3.951179396225066)*t150 - t153;
-  const Scalar t496 = Scalar(1536.682693260654)*t146 + t492 - t147;
-  const Scalar t497 = t144 - t492;
-  const Scalar t498 = t137 - t489;
-  const Scalar t499 = t129 - t487;
+  const Scalar t567 = c2*t565 - Scalar(0.0002499407190240088)*s2*t566
+      - Scalar(3.951179396225066)*t182 - t186;
+  const Scalar t568 = t174 - t564;
+  const Scalar t569 = -t568;
+  const Scalar t570 = t165 - t561;
+  const Scalar t571 = t156 - t559;
   // Link 5, inward
-  const Scalar t500 = t406 - Scalar(0.062289772019434406)*t412 - Scalar(0.09104273078360534)*s4
-      - Scalar(0.3771022798056559)*t402;
-  const Scalar t501 = Scalar(16.054)*s4 + t413 - Scalar(1.4616)*t155 - Scalar(6.054)*t403;
+  const Scalar t572 = t470 - Scalar(0.09104273078360534)*s4;
+  const Scalar t573 = -Scalar(1.4616)*t188 - Scalar(6.054)*t474;
   // Link 4, inward
-  const Scalar t502 = Scalar(0.21052631578947367)*t419 + c4 - Scalar(0.33797894736842105)*c5*t500;
-  const Scalar t503 = Scalar(0.03076923076923077)*t501 + s4;
-  const Scalar t504 = Scalar(1.6054)*s5*t500 + t422 - Scalar(0.75)*t105;
-  const Scalar t505 = t425 - Scalar(6.841817186644773)*t504;
-  const Scalar t506 = Scalar(0.04497230769230769)*t418 + Scalar(0.9594830769230769)*t424 + c4*t503
-      - Scalar(1.4615384615384615)*s4*t502;
+  const Scalar t574 = t479 - Scalar(0.33797894736842105)*c5*t572;
+  const Scalar t575 = Scalar(0.03076923076923077)*t573 + s4;
+  const Scalar t576 = Scalar(1.6054)*s5*t572 - Scalar(0.75)*t483;
+  const Scalar t577 = t486 - Scalar(6.841817186644773)*t576;
+  const Scalar t578 = Scalar(0.04497230769230769)*t491 + c4*t575
+      - Scalar(1.4615384615384615)*s4*t574;
   // Link 3, inward
-  const Scalar t507 = Scalar(3.7712614484722544) + t425 - Scalar(1.042227866286975)*s4*t503
-      - Scalar(1.523256112265579)*c4*t502;
+  const Scalar t579 = Scalar(3.7712614484722544) + t486 - Scalar(1.042227866286975)*s4*t575
+      - Scalar(1.523256112265579)*c4*t574;
   // Link 2, inward
-  const Scalar t508 = t433 - Scalar(33.962364532019706)*t434;
-  const Scalar t509 = c3*t505 - Scalar(21.27093596059113)*t425 - Scalar(21.334975369458128)*s3*t507
-      - Scalar(40.53819444444444)*t431;
-  const Scalar t510 = Scalar(21.334975369458128)*c3*t507 + s3*t505
-      - Scalar(1376.7729371921182)*t432;
+  const Scalar t580 = t497;
+  const Scalar t581 = c3*t577 - Scalar(21.27093596059113)*t499 - Scalar(21.334975369458128)*s3*t579;
+  const Scalar t582 = Scalar(21.334975369458128)*c3*t579 + s3*t577
+      - Scalar(1376.7729371921182)*t494;
   // Link 1, inward
-  const Scalar t511 = Scalar(105.68576388888889)*t508 + c2*t509 - Scalar(0.6841817186644773)*t195
-      - s2*t510 - t169;
-  const Scalar t512 = Scalar(0.00010749131683127175)*t191 + Scalar(0.003493467797016332)*t506 + t165
-      - t432;
-  const Scalar t513 = t163 - Scalar(32.5)*t506 - t188;
-  const Scalar t514 = t161 - Scalar(0.1)*t183 - t504;
-  const Scalar t515 = t159 - t177 - t501;
+  const Scalar t583 = Scalar(105.68576388888889)*t580 + c2*t581 - Scalar(0.6841817186644773)*t230
+      - s2*t582 - t202;
+  const Scalar t584 = Scalar(0.00010749131683127175)*t503 + Scalar(0.003493467797016332)*t578
+      + t198;
+  const Scalar t585 = t196 - Scalar(32.5)*t578 - t222;
+  const Scalar t586 = t194 - Scalar(0.1)*t216 - t576;
+  const Scalar t587 = t192 - t210 - t573;
   // Link 5, inward
-  const Scalar t516 = Scalar(0.6841817186644773)*t451 + s4 - Scalar(10.983853311439518)*t445
-      - Scalar(4.142036124794745)*t21;
-  const Scalar t517 = Scalar(6.054)*t157 - t452;
-  const Scalar t518 = Scalar(0.6841817186644773)*t458 + c5*t516;
+  const Scalar t588 = s4 - Scalar(4.142036124794745)*t519;
+  const Scalar t589 = Scalar(6.054)*t190 - t517;
+  const Scalar t590 = Scalar(0.6841817186644773)*t525 + c5*t588;
   // Link 4, inward
-  const Scalar t519 = Scalar(0.6841817186644773)*t460 - Scalar(5.1313628899835795)*t105 - s5*t516;
-  const Scalar t520 = t463 - t519;
-  const Scalar t521 = Scalar(0.6841817186644773)*c4*t517 + Scalar(21.334975369458128)*t462 + s4*t518
-      - t457;
+  const Scalar t591 = -Scalar(5.1313628899835795)*t528 - s5*t588;
+  const Scalar t592 = t531 - t591;
+  const Scalar t593 = Scalar(0.6841817186644773)*c4*t589 + s4*t590 - t536;
   // Link 3, inward
-  const Scalar t522 = Scalar(0.6841817186644773)*s4*t517 + Scalar(21.334975369458128)*t463
-      + Scalar(80.45977011494253) - c4*t518;
+  const Scalar t594 = Scalar(0.6841817186644773)*s4*t589 + Scalar(21.334975369458128)*t531
+      + Scalar(80.45977011494253) - c4*t590;
   // Link 2, inward
-  const Scalar t523 = t471 - Scalar(33.962364532019706)*t472;
-  const Scalar t524 = c3*t520 - Scalar(21.27093596059113)*t463 - Scalar(40.53819444444444)*t469
-      - s3*t522;
-  const Scalar t525 = c3*t522 + s3*t520 - Scalar(1376.7729371921182)*t470;
+  const Scalar t595 = t542;
+  const Scalar t596 = c3*t592 - Scalar(21.27093596059113)*t544 - s3*t594;
+  const Scalar t597 = c3*t594 + s3*t592 - Scalar(1376.7729371921182)*t539;
   // Link 1, inward
-  const Scalar t526 = Scalar(105.68576388888889)*t523 + c2*t524 + t205 - s2*t525 - t169;
-  const Scalar t527 = t165 - Scalar(0.0001571093086805868)*t521 - Scalar(0.003341862043757506)*t199
-      - t470;
-  const Scalar t528 = Scalar(0.6841817186644773)*t163 + t196 + t521;
-  const Scalar t529 = t161 - Scalar(0.14616)*t519;
-  const Scalar t530 = t159 + t517;
+  const Scalar t598 = Scalar(105.68576388888889)*t595 + c2*t596 + t241 - s2*t597 - t202;
+  const Scalar t599 = t198 - Scalar(0.0001571093086805868)*t593 - Scalar(0.003341862043757506)*t548;
+  const Scalar t600 = Scalar(0.6841817186644773)*t196 + t231 + t593;
+  const Scalar t601 = t194 - Scalar(0.14616)*t591;
+  const Scalar t602 = t192 + t589;
   // Link 5, inward
-  const Scalar t531 = t156 - Scalar(0.062289772019434406)*t484;
-  const Scalar t532 = t157 - Scalar(0.16518004625041294)*t485;
-  const Scalar t533 = c5*t531 - Scalar(0.6228977201943441)*t134;
+  const Scalar t603 = t189 - Scalar(0.062289772019434406)*t556;
+  const Scalar t604 = t190 - Scalar(0.16518004625041294)*t557;
+  const Scalar t605 = c5*t603 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t534 = Scalar(1.6054)*s5*t531 + t136 - Scalar(0.75)*t105;
-  const Scalar t535 = t139 - Scalar(6.841817186644773)*t534;
-  const Scalar t536 = Scalar(5.150842418235877)*t138 + c4*t532 - Scalar(0.24142715559960357)*t133
-      - Scalar(2.6518004625041294)*s4*t533;
+  const Scalar t606 = Scalar(1.6054)*s5*t603 - Scalar(0.75)*t164;
+  const Scalar t607 = t167 - Scalar(6.841817186644773)*t606;
+  const Scalar t608 = c4*t604 - Scalar(0.24142715559960357)*t172
+      - Scalar(2.6518004625041294)*s4*t605;
   // Link 3, inward
-  const Scalar t537 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t533
-      + Scalar(5.150842418235877)*t139 + s4*t532;
+  const Scalar t609 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t605
+      + Scalar(5.150842418235877)*t167 + s4*t604;
   // Link 2, inward
-  const Scalar t538 = c3*t535 - Scalar(21.27093596059113)*t139 - Scalar(4.142036124794745)*s3*t537
-      - Scalar(40.53819444444444)*t145;
-  const Scalar t539 = Scalar(4.142036124794745)*c3*t537 + s3*t535 - Scalar(1376.7729371921182)*t146;
+  const Scalar t610 = c3*t607 - Scalar(21.27093596059113)*t183 - Scalar(4.142036124794745)*s3*t609;
+  const Scalar t611 = Scalar(4.142036124794745)*c3*t609 + s3*t607 - Scalar(1376.7729371921182)*t176;
   // Link 1, inward
-  const Scalar t540 = Scalar(105.68576388888889)*t166 + c2*t538 - s2*t539 - t169;
-  const Scalar t541 = Scalar(0.0006507524320965191)*t536 + t146 - t165;
-  const Scalar t542 = Scalar(6.054)*t536 + t163;
-  const Scalar t543 = t161 - t534;
-  const Scalar t544 = Scalar(6.054)*t532 + t159;
+  const Scalar t612 = Scalar(105.68576388888889)*t199 + c2*t610 - s2*t611 - t202;
+  const Scalar t613 = Scalar(0.0006507524320965191)*t608 + t176 - t198;
+  const Scalar t614 = Scalar(6.054)*t608 + t196;
+  const Scalar t615 = t194 - t606;
+  const Scalar t616 = Scalar(6.054)*t604 + t192;
   // Link 5, outward
-  const Scalar t545 = Scalar(1) + t172;
+  const Scalar t617 = Scalar(1) + t205;
   // Link 6, outward
-  const Scalar t546 = c6 + t30;
-  const Scalar t547 = c5*t546;
-  const Scalar t548 = t28 - s6;
-  const Scalar t549 = c5*t548;
+  const Scalar t618 = c6 + t30;
+  const Scalar t619 = c5*t618;
+  const Scalar t620 = t28 - s6;
+  const Scalar t621 = c5*t620;
   // Link 5, inward
-  const Scalar t550 = Scalar(0.04523249502442555)*s6*t549 + c5
-      - Scalar(0.04523249502442555)*c6*t547;
-  const Scalar t551 = c6*t549 + s6*t547 - Scalar(6.054)*t171;
-  const Scalar t552 = s5*t545 + t178;
-  const Scalar t553 = c5*t545 - t180;
-  const Scalar t554 = Scalar(0.497557445268681)*t172 + c5*t550;
-  const Scalar t555 = t170 - Scalar(2.009818181818182)*s5*t550;
+  const Scalar t622 = c6*t619 - s6*t621;
+  const Scalar t623 = c5 - Scalar(0.04523249502442555)*t622;
+  const Scalar t624 = c6*t621 + s6*t619 - Scalar(6.054)*t204;
+  const Scalar t625 = s5*t617 + t211;
+  const Scalar t626 = c5*t617 - t213;
+  const Scalar t627 = Scalar(0.497557445268681)*t205 + c5*t623;
+  const Scalar t628 = t203 - Scalar(2.009818181818182)*s5*t623;
   // Link 4, inward
-  const Scalar t556 = Scalar(2)*t18 + c4*t552;
-  const Scalar t557 = t154 - Scalar(0.5)*s4*t552;
-  const Scalar t558 = Scalar(0.04523249502442555)*s4*t551 + Scalar(2.8209878776913335)*t557
-      + c4*t554;
-  const Scalar t559 = Scalar(0.26574545454545456)*t557 + t555;
-  const Scalar t560 = c4*t551 - Scalar(1.4616)*t553 - Scalar(22.108)*s4*t554 - Scalar(31.1832)*t556;
+  const Scalar t629 = Scalar(2)*t18 + c4*t625;
+  const Scalar t630 = t187 - Scalar(0.5)*s4*t625;
+  const Scalar t631 = Scalar(0.04523249502442555)*s4*t624 + Scalar(2.8209878776913335)*t630
+      + c4*t627;
+  const Scalar t632 = Scalar(0.26574545454545456)*t630 + t628;
+  const Scalar t633 = c4*t624 - Scalar(1.4616)*t626 - Scalar(22.108)*s4*t627 - Scalar(31.1832)*t629;
   // Link 3, inward
-  const Scalar t561 = c3*t556 + s3*t553;
-  const Scalar t562 = c3*t553 - s3*t556;
+  const Scalar t634 = c3*t629 + s3*t626;
+  const Scalar t635 = c3*t626 - s3*t629;
   // Link 2, inward
-  const Scalar t563 = c2*t561 + s2*t562;
-  const Scalar t564 = Scalar(0.6113454545454545)*t561 + c3*t559 - Scalar(2.009818181818182)*s3*t558
-      - Scalar(5.652654545454546)*t557;
-  const Scalar t565 = Scalar(2.009818181818182)*c3*t558 + s3*t559 - Scalar(0.6113454545454545)*t562;
+  const Scalar t636 = c2*t634 + s2*t635;
+  const Scalar t637 = Scalar(0.6113454545454545)*t634 + c3*t632 - Scalar(2.009818181818182)*s3*t631
+      - Scalar(5.652654545454546)*t630;
+  const Scalar t638 = Scalar(2.009818181818182)*c3*t631 + s3*t632 - Scalar(0.6113454545454545)*t635;
   // Link 1, inward
-  const Scalar t566 = Scalar(0.13287272727272728)*t205 + c2*t564 - Scalar(0.09090909090909091)*t195
-      - Scalar(1.5938181818181818)*t563 - s2*t565;
-  const Scalar t567 = t191 - Scalar(31.0896)*t199 - Scalar(31.0896)*t562 - t560;
-  const Scalar t568 = t188 - Scalar(1.4616)*t196 - t560;
-  const Scalar t569 = t183 - Scalar(11)*t555;
-  const Scalar t570 = t177 - t551;
+  const Scalar t639 = Scalar(0.13287272727272728)*t241 + c2*t637 - Scalar(0.09090909090909091)*t230
+      - Scalar(1.5938181818181818)*t636 - s2*t638;
+  const Scalar t640 = t234 + t635;
+  const Scalar t641 = t225 - Scalar(31.0896)*t640 - t633;
+  const Scalar t642 = t222 - Scalar(1.4616)*t231 - t633;
+  const Scalar t643 = t216 - Scalar(11)*t628;
+  const Scalar t644 = t210 - t624;
   // Link 6, outward
-  const Scalar t571 = Scalar(1) + c5;
-  const Scalar t572 = t31*t571;
-  const Scalar t573 = t29*t571;
+  const Scalar t645 = Scalar(1) + c5;
+  const Scalar t646 = t31*t645;
+  const Scalar t647 = t29*t645;
   // Link 6, inward
-  const Scalar t574 = c6*t572 - s6*t573;
+  const Scalar t648 = c6*t646 - s6*t647;
   // Link 5, inward
-  const Scalar t575 = c6*t573 + s6*t572 - Scalar(6.054)*t171;
-  const Scalar t576 = c5*t574;
-  const Scalar t577 = s5*t574;
+  const Scalar t649 = c6*t647 + s6*t646 - Scalar(6.054)*t204;
+  const Scalar t650 = c5*t648;
+  const Scalar t651 = s5*t648;
   // Link 4, inward
-  const Scalar t578 = Scalar(31.1832)*t185 + c4*t576 - s4*t575;
-  const Scalar t579 = t185 - Scalar(0.6841817186644773)*t577;
-  const Scalar t580 = c4*t575 + s4*t576 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
+  const Scalar t652 = Scalar(31.1832)*t218 + c4*t650 - s4*t649;
+  const Scalar t653 = t218 - Scalar(0.6841817186644773)*t651;
+  const Scalar t654 = c4*t649 + s4*t650 - Scalar(1.4616)*t221;
   // Link 2, inward
-  const Scalar t581 = c3*t579 - Scalar(0.6841817186644773)*s3*t578 - Scalar(21.27093596059113)*t185
-      - Scalar(4.600985221674877)*t189;
-  const Scalar t582 = Scalar(0.6841817186644773)*c3*t578 + Scalar(4.600985221674877)*t190 + s3*t579;
+  const Scalar t655 = c3*t653 - Scalar(0.6841817186644773)*s3*t652 - Scalar(21.27093596059113)*t227;
+  const Scalar t656 = Scalar(0.6841817186644773)*c3*t652 + Scalar(4.600985221674877)*t224 + s3*t653;
   // Link 1, inward
-  const Scalar t583 = Scalar(0.6841817186644773)*t195 + Scalar(11.995073891625616)*t192 + c2*t581
-      - s2*t582;
-  const Scalar t584 = Scalar(31.0896)*t190 + t580 - t191;
-  const Scalar t585 = t188 - t580;
-  const Scalar t586 = t183 - t577;
-  const Scalar t587 = t177 - t575;
+  const Scalar t657 = Scalar(0.6841817186644773)*t230 + Scalar(11.995073891625616)*t226 + c2*t655
+      - s2*t656;
+  const Scalar t658 = t222 - t654;
+  const Scalar t659 = -t658;
+  const Scalar t660 = t216 - t651;
+  const Scalar t661 = t210 - t649;
   // Link 6, inward
-  const Scalar t588 = (c6*c6) + (s6*s6);
+  const Scalar t662 = (c6*c6) + (s6*s6);
   // Link 5, inward
-  const Scalar t589 = c5*t588;
-  const Scalar t590 = s5*t588;
+  const Scalar t663 = c5*t662;
+  const Scalar t664 = s5*t662;
   // Link 4, inward
-  const Scalar t591 = Scalar(31.1832)*t21 + c4*t589;
-  const Scalar t592 = t21 - Scalar(0.6841817186644773)*t590;
-  const Scalar t593 = Scalar(21.334975369458128)*t32 + c5 - Scalar(0.6841817186644773)*s4*t589;
+  const Scalar t665 = Scalar(31.1832)*t21 + c4*t663;
+  const Scalar t666 = t21 - Scalar(0.6841817186644773)*t664;
+  const Scalar t667 = t231 - Scalar(0.6841817186644773)*s4*t663;
   // Link 2, inward
-  const Scalar t594 = c3*t592 - Scalar(0.6841817186644773)*s3*t591 - Scalar(21.27093596059113)*t21
-      - Scalar(4.600985221674877)*t197;
-  const Scalar t595 = Scalar(0.6841817186644773)*c3*t591 + Scalar(4.600985221674877)*t198 + s3*t592;
+  const Scalar t668 = c3*t666 - Scalar(0.6841817186644773)*s3*t665 - Scalar(21.27093596059113)*t238;
+  const Scalar t669 = Scalar(0.6841817186644773)*c3*t665 + Scalar(4.600985221674877)*t233 + s3*t666;
   // Link 1, inward
-  const Scalar t596 = Scalar(11.995073891625616)*t200 + c2*t594 - s2*t595 - t205;
-  const Scalar t597 = t198 + t199 - Scalar(0.04701250578971746)*t593;
-  const Scalar t598 = t196 - t593;
-  const Scalar t599 = qd[0]*t237 - qd[3]*t32 - qd[4]*t19;
-  const Scalar t600 = qd[1] + qd[2];
-  C[0] = Scalar(0.002352)*qd[3]*t326 + Scalar(0.002352)*qd[4]*t359 + Scalar(0.002352)*qd[5]*t377
-      + Scalar(0.004704)*qd[0]*t100 - Scalar(0.0067651125)*qd[2]*t287
-      - Scalar(0.5790688155)*qd[1]*t265;
-  C[1] = -Scalar(0.116955733)*qd[2]*t395 - Scalar(0.116955733)*qd[3]*t438
-      - Scalar(0.116955733)*qd[4]*t476 - Scalar(0.116955733)*qd[5]*t495
-      - Scalar(0.233911466)*qd[1]*t153 - Scalar(0.5790688155)*qd[0]*t265;
-  C[2] = -Scalar(0.0067651125)*qd[0]*t287 - Scalar(0.116955733)*qd[1]*t395
-      - Scalar(2.9232e-05)*qd[3]*t511 - Scalar(2.9232e-05)*qd[4]*t526
-      - Scalar(2.9232e-05)*qd[5]*t540 - Scalar(5.8464e-05)*qd[2]*t169;
-  C[3] = Scalar(0.002352)*qd[0]*t326 + Scalar(2.9232e-05)*qd[5]*t583 - Scalar(0.00022)*qd[4]*t566
-      - Scalar(0.116955733)*qd[1]*t438 - Scalar(2.9232e-05)*qd[2]*t511 - Scalar(4e-05)*qd[3]*t195;
-  C[4] = Scalar(0.002352)*qd[0]*t359 + Scalar(2.9232e-05)*qd[5]*t596 + Scalar(5.8464e-05)*qd[4]*t205
-      - Scalar(0.00022)*qd[3]*t566 - Scalar(0.116955733)*qd[1]*t476 - Scalar(2.9232e-05)*qd[2]*t526;
-  C[5] = Scalar(0.002352)*qd[0]*t377 + Scalar(2.9232e-05)*qd[3]*t583 + Scalar(2.9232e-05)*qd[4]*t596
-      - Scalar(0.116955733)*qd[1]*t495 - Scalar(2.9232e-05)*qd[2]*t540;
-  C[6] = Scalar(0.0035496)*qd[2]*t288 + Scalar(0.0035496)*qd[3]*t327 + Scalar(0.0035496)*qd[4]*t360
-      + Scalar(0.0035496)*qd[5]*t378 + Scalar(0.0070992)*qd[0]*t94 - Scalar(0.116955733)*qd[1]*t266;
-  C[7] = Scalar(0.00012108)*qd[5]*t496 + Scalar(0.00024216)*qd[1]*t147
-      + Scalar(0.744246162)*qd[2]*t396 - Scalar(0.00012108)*qd[3]*t439
-      - Scalar(0.00012108)*qd[4]*t477 - Scalar(0.116955733)*qd[0]*t266;
-  C[8] = Scalar(0.0035496)*qd[0]*t288 + Scalar(0.1860615405)*qd[5]*t541
-      + Scalar(0.372123081)*qd[2]*t165 + Scalar(0.744246162)*qd[1]*t396
-      - Scalar(0.1860615405)*qd[3]*t512 - Scalar(0.1860615405)*qd[4]*t527;
-  C[9] = Scalar(0.0035496)*qd[0]*t327 + Scalar(2e-05)*qd[5]*t584 + Scalar(4e-05)*qd[3]*t191
-      - Scalar(0.00012108)*qd[1]*t439 - Scalar(0.1860615405)*qd[2]*t512 - Scalar(2e-05)*qd[4]*t567;
-  C[10] = Scalar(0.000621792)*qd[5]*t597 + Scalar(0.0035496)*qd[0]*t360
-      - Scalar(0.00012108)*qd[1]*t477 - Scalar(0.001243584)*qd[4]*t199
-      - Scalar(0.1860615405)*qd[2]*t527 - Scalar(2e-05)*qd[3]*t567;
-  C[11] = Scalar(0.00012108)*qd[1]*t496 + Scalar(0.000621792)*qd[4]*t597
-      + Scalar(0.0035496)*qd[0]*t378 + Scalar(0.1860615405)*qd[2]*t541 + Scalar(2e-05)*qd[3]*t584;
-  C[12] = Scalar(0.0013)*qd[0]*t91 - Scalar(0.00065)*qd[1]*t267 - Scalar(0.00065)*qd[2]*t289
-      - Scalar(0.00065)*qd[3]*t328 - Scalar(0.00065)*qd[4]*t361 - Scalar(0.00065)*qd[5]*t379;
-  C[13] = Scalar(0.00024216)*qd[1]*t144 - Scalar(0.00012108)*qd[2]*t397
-      - Scalar(0.00012108)*qd[3]*t440 - Scalar(0.00012108)*qd[4]*t478
-      - Scalar(0.00012108)*qd[5]*t497 - Scalar(0.00065)*qd[0]*t267;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t528 + Scalar(2e-05)*qd[3]*t513 + Scalar(2e-05)*qd[5]*t542
-      - Scalar(0.00012108)*qd[1]*t397 - Scalar(0.00065)*qd[0]*t289 - Scalar(4e-05)*qd[2]*t163;
-  C[15] = Scalar(2e-05)*qd[2]*t513 + Scalar(4e-05)*qd[3]*t188 - Scalar(0.00012108)*qd[1]*t440
-      - Scalar(0.00065)*qd[0]*t328 - Scalar(2e-05)*qd[4]*t568 - Scalar(2e-05)*qd[5]*t585;
-  C[16] = Scalar(2.9232e-05)*qd[2]*t528 + Scalar(2.9232e-05)*qd[5]*t598
-      - Scalar(0.00012108)*qd[1]*t478 - Scalar(0.00065)*qd[0]*t361 - Scalar(2e-05)*qd[3]*t568
-      - Scalar(5.8464e-05)*qd[4]*t196;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t598 + Scalar(2e-05)*qd[2]*t542 - Scalar(0.00012108)*qd[1]*t497
-      - Scalar(0.00065)*qd[0]*t379 - Scalar(2e-05)*qd[3]*t585;
-  C[18] = Scalar(0.0002)*qd[1]*t268 + Scalar(0.0002)*qd[2]*t290 + Scalar(0.0002)*qd[3]*t329
-      + Scalar(0.0002)*qd[4]*t362 + Scalar(0.0002)*qd[5]*t380 - Scalar(0.0004)*qd[0]*t84;
-  C[19] = Scalar(0.0002)*qd[0]*t268 + Scalar(0.0004)*qd[1]*t137 - Scalar(0.0002)*qd[2]*t398
-      - Scalar(0.0002)*qd[3]*t441 - Scalar(0.0002)*qd[4]*t479 - Scalar(0.0002)*qd[5]*t498;
-  C[20] = Scalar(0.0002)*qd[0]*t290 + Scalar(0.0004)*qd[2]*t161 - Scalar(0.0002)*qd[1]*t398
-      - Scalar(0.0002)*qd[3]*t514 - Scalar(0.0002)*qd[4]*t529 - Scalar(0.0002)*qd[5]*t543;
-  C[21] = Scalar(0.0002)*qd[0]*t329 + Scalar(2e-05)*qd[4]*t569 + Scalar(2e-05)*qd[5]*t586
-      - Scalar(0.0002)*qd[1]*t441 - Scalar(0.0002)*qd[2]*t514 - Scalar(4e-05)*qd[3]*t183;
-  C[22] = Scalar(0.0002)*qd[0]*t362 + Scalar(2e-05)*qd[3]*t569 - Scalar(0.0002)*qd[1]*t479
-      - Scalar(0.0002)*qd[2]*t529 - Scalar(2e-05)*qd[5]*t590;
-  C[23] = Scalar(0.0002)*qd[0]*t380 + Scalar(2e-05)*qd[3]*t586 - Scalar(0.0002)*qd[1]*t498
-      - Scalar(0.0002)*qd[2]*t543 - Scalar(2e-05)*qd[4]*t590;
-  C[24] = Scalar(4e-05)*qd[0]*t75 - Scalar(2e-05)*qd[1]*t269 - Scalar(2e-05)*qd[2]*t291
-      - Scalar(2e-05)*qd[3]*t330 - Scalar(2e-05)*qd[4]*t363 - Scalar(2e-05)*qd[5]*t381;
-  C[25] = Scalar(0.00024216)*qd[1]*t129 - Scalar(0.00012108)*qd[2]*t399
-      - Scalar(0.00012108)*qd[3]*t442 - Scalar(0.00012108)*qd[4]*t480
-      - Scalar(0.00012108)*qd[5]*t499 - Scalar(2e-05)*qd[0]*t269;
-  C[26] = Scalar(2e-05)*qd[3]*t515 + Scalar(2e-05)*qd[4]*t530 + Scalar(2e-05)*qd[5]*t544
-      - Scalar(0.00012108)*qd[1]*t399 - Scalar(2e-05)*qd[0]*t291 - Scalar(4e-05)*qd[2]*t159;
-  C[27] = Scalar(2e-05)*qd[2]*t515 + Scalar(4e-05)*qd[3]*t177 - Scalar(0.00012108)*qd[1]*t442
-      - Scalar(2e-05)*qd[0]*t330 - Scalar(2e-05)*qd[4]*t570 - Scalar(2e-05)*qd[5]*t587;
-  C[28] = Scalar(2e-05)*qd[2]*t530 - Scalar(0.00012108)*qd[1]*t480 - Scalar(2e-05)*qd[0]*t363
-      - Scalar(2e-05)*qd[3]*t570;
-  C[29] = Scalar(2e-05)*qd[2]*t544 - Scalar(0.00012108)*qd[1]*t499 - Scalar(2e-05)*qd[0]*t381
-      - Scalar(2e-05)*qd[3]*t587;
-  C[30] = Scalar(2e-05)*qd[3]*t305 - Scalar(2e-05)*qd[4]*t8 - Scalar(2e-05)*t237*t600;
-  C[31] = -Scalar(2e-05)*t599;
-  C[32] = -Scalar(2e-05)*t599;
-  C[33] = Scalar(2e-05)*qd[0]*t305 + Scalar(2e-05)*t32*t600 - Scalar(2e-05)*qd[4]*s5;
-  C[34] = Scalar(2e-05)*t19*t600 - Scalar(2e-05)*qd[0]*t8 - Scalar(2e-05)*qd[3]*s5;
+  const Scalar t670 = Scalar(11.995073891625616)*t235 + c2*t668 - s2*t669 - t241;
+  const Scalar t671 = t233 + t234 - Scalar(0.04701250578971746)*t667;
+  const Scalar t672 = t231 - t667;
+  const Scalar t673 = qd[0]*t274 - qd[3]*t32 - qd[4]*t19;
+  const Scalar t674 = qd[1] + qd[2];
+  const Scalar t675 = qd[3]*t380 + qd[4]*t414 + qd[5]*t432;
+  const Scalar t676 = qd[2]*t450 + qd[3]*t502 + qd[4]*t547 + qd[5]*t567;
+  const Scalar t677 = qd[3]*t583 + qd[4]*t598 + qd[5]*t612;
+  const Scalar t678 = qd[2]*t583 - qd[5]*t657;
+  const Scalar t679 = qd[2]*t598 - qd[5]*t670;
+  const Scalar t680 = qd[2]*t612 - qd[3]*t657 - qd[4]*t670;
+  const Scalar t681 = qd[2]*t341 + qd[3]*t381 + qd[4]*t415 + qd[5]*t434;
+  const Scalar t682 = qd[3]*t504 + qd[4]*t549 - qd[5]*t569;
+  const Scalar t683 = qd[3]*t584 + qd[4]*t599 - qd[5]*t613;
+  const Scalar t684 = qd[4]*t641 - qd[5]*t659;
+  const Scalar t685 = qd[1]*t318 + qd[2]*t342 + qd[3]*t382 + qd[4]*t416 + qd[5]*t433;
+  const Scalar t686 = qd[2]*t452 + qd[3]*t505 + qd[4]*t550 + qd[5]*t568;
+  const Scalar t687 = qd[3]*t585 + qd[5]*t614;
+  const Scalar t688 = qd[2]*t585 - qd[4]*t642 - qd[5]*t658;
+  const Scalar t689 = qd[2]*t600 + qd[5]*t672;
+  const Scalar t690 = qd[2]*t614 - qd[3]*t658;
+  const Scalar t691 = qd[1]*t319 + qd[2]*t343 + qd[3]*t383 + qd[4]*t417 + qd[5]*t435;
+  const Scalar t692 = qd[0]*t319 - qd[2]*t453 - qd[3]*t506 - qd[4]*t551 - qd[5]*t570;
+  const Scalar t693 = qd[0]*t343 - qd[1]*t453 - qd[3]*t586 - qd[4]*t601 - qd[5]*t615;
+  const Scalar t694 = qd[0]*t383 - qd[1]*t506 - qd[2]*t586;
+  const Scalar t695 = qd[4]*t643 + qd[5]*t660;
+  const Scalar t696 = qd[0]*t417 - qd[1]*t551 - qd[2]*t601;
+  const Scalar t697 = qd[3]*t643 - qd[5]*t664;
+  const Scalar t698 = qd[0]*t435 - qd[1]*t570 - qd[2]*t615;
+  const Scalar t699 = qd[3]*t660 - qd[4]*t664;
+  const Scalar t700 = qd[1]*t320 + qd[2]*t344 + qd[3]*t384 + qd[4]*t418 + qd[5]*t436;
+  const Scalar t701 = qd[2]*t454 + qd[3]*t507 + qd[4]*t552 + qd[5]*t571;
+  const Scalar t702 = qd[0]*t344 - qd[3]*t587 - qd[4]*t602 - qd[5]*t616;
+  const Scalar t703 = qd[0]*t384 + qd[4]*t644 + qd[5]*t661 - qd[2]*t587;
+  const Scalar t704 = qd[0]*t418 + qd[3]*t644 - qd[2]*t602;
+  const Scalar t705 = qd[0]*t436 + qd[3]*t661 - qd[2]*t616;
+  const Scalar t706 = qd[3]*t358 - qd[4]*t8 - t274*t674;
+  const Scalar t707 = qd[0]*t358 + t32*t674 - qd[4]*s5;
+  const Scalar t708 = qd[0]*t8 + qd[3]*s5 - t19*t674;
+  C[0] = Scalar(0.002352)*t675 + Scalar(0.004704)*qd[0]*t125 - Scalar(0.0067651125)*qd[2]*t338
+      - Scalar(0.5790688155)*qd[1]*t315;
+  C[1] = -Scalar(0.116955733)*t676 - Scalar(0.233911466)*qd[1]*t186
+      - Scalar(0.5790688155)*qd[0]*t315;
+  C[2] = -Scalar(0.0067651125)*qd[0]*t338 - Scalar(0.116955733)*qd[1]*t450 - Scalar(2.9232e-05)*t677
+      - Scalar(5.8464e-05)*qd[2]*t202;
+  C[3] = Scalar(0.002352)*qd[0]*t380 - Scalar(0.00022)*qd[4]*t639 - Scalar(0.116955733)*qd[1]*t502
+      - Scalar(2.9232e-05)*t678 - Scalar(4e-05)*qd[3]*t230;
+  C[4] = Scalar(0.002352)*qd[0]*t414 + Scalar(5.8464e-05)*qd[4]*t241 - Scalar(0.00022)*qd[3]*t639
+      - Scalar(0.116955733)*qd[1]*t547 - Scalar(2.9232e-05)*t679;
+  C[5] = Scalar(0.002352)*qd[0]*t432 - Scalar(0.116955733)*qd[1]*t567 - Scalar(2.9232e-05)*t680;
+  C[6] = Scalar(0.0035496)*t681 + Scalar(0.0070992)*qd[0]*t114 - Scalar(0.116955733)*qd[1]*t317;
+  C[7] = Scalar(0.00024216)*qd[1]*t177 + Scalar(0.744246162)*qd[2]*t451 - Scalar(0.00012108)*t682
+      - Scalar(0.116955733)*qd[0]*t317;
+  C[8] = Scalar(0.0035496)*qd[0]*t341 + Scalar(0.372123081)*qd[2]*t198
+      + Scalar(0.744246162)*qd[1]*t451 - Scalar(0.1860615405)*t683;
+  C[9] = Scalar(0.0035496)*qd[0]*t381 + Scalar(4e-05)*qd[3]*t225 - Scalar(0.00012108)*qd[1]*t504
+      - Scalar(0.1860615405)*qd[2]*t584 - Scalar(2e-05)*t684;
+  C[10] = Scalar(0.000621792)*qd[5]*t671 + Scalar(0.0035496)*qd[0]*t415
+      - Scalar(0.00012108)*qd[1]*t549 - Scalar(0.001243584)*qd[4]*t234
+      - Scalar(0.1860615405)*qd[2]*t599 - Scalar(2e-05)*qd[3]*t641;
+  C[11] = Scalar(0.00012108)*qd[1]*t569 + Scalar(0.000621792)*qd[4]*t671
+      + Scalar(0.0035496)*qd[0]*t434 + Scalar(0.1860615405)*qd[2]*t613 + Scalar(2e-05)*qd[3]*t659;
+  C[12] = Scalar(0.0013)*qd[0]*t111 - Scalar(0.00065)*t685;
+  C[13] = Scalar(0.00024216)*qd[1]*t174 - Scalar(0.00012108)*t686 - Scalar(0.00065)*qd[0]*t318;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t600 + Scalar(2e-05)*t687 - Scalar(0.00012108)*qd[1]*t452
+      - Scalar(0.00065)*qd[0]*t342 - Scalar(4e-05)*qd[2]*t196;
+  C[15] = Scalar(2e-05)*t688 + Scalar(4e-05)*qd[3]*t222 - Scalar(0.00012108)*qd[1]*t505
+      - Scalar(0.00065)*qd[0]*t382;
+  C[16] = Scalar(2.9232e-05)*t689 - Scalar(0.00012108)*qd[1]*t550 - Scalar(0.00065)*qd[0]*t416
+      - Scalar(2e-05)*qd[3]*t642 - Scalar(5.8464e-05)*qd[4]*t231;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t672 + Scalar(2e-05)*t690 - Scalar(0.00012108)*qd[1]*t568
+      - Scalar(0.00065)*qd[0]*t433;
+  C[18] = Scalar(0.0002)*t691 - Scalar(0.0004)*qd[0]*t100;
+  C[19] = Scalar(0.0002)*t692 + Scalar(0.0004)*qd[1]*t165;
+  C[20] = Scalar(0.0002)*t693 + Scalar(0.0004)*qd[2]*t194;
+  C[21] = Scalar(0.0002)*t694 + Scalar(2e-05)*t695 - Scalar(4e-05)*qd[3]*t216;
+  C[22] = Scalar(0.0002)*t696 + Scalar(2e-05)*t697;
+  C[23] = Scalar(0.0002)*t698 + Scalar(2e-05)*t699;
+  C[24] = Scalar(4e-05)*qd[0]*t89 - Scalar(2e-05)*t700;
+  C[25] = Scalar(0.00024216)*qd[1]*t156 - Scalar(0.00012108)*t701 - Scalar(2e-05)*qd[0]*t320;
+  C[26] = -Scalar(0.00012108)*qd[1]*t454 - Scalar(2e-05)*t702 - Scalar(4e-05)*qd[2]*t192;
+  C[27] = Scalar(4e-05)*qd[3]*t210 - Scalar(0.00012108)*qd[1]*t507 - Scalar(2e-05)*t703;
+  C[28] = -Scalar(0.00012108)*qd[1]*t552 - Scalar(2e-05)*t704;
+  C[29] = -Scalar(0.00012108)*qd[1]*t571 - Scalar(2e-05)*t705;
+  C[30] = Scalar(2e-05)*t706;
+  C[31] = -Scalar(2e-05)*t673;
+  C[32] = -Scalar(2e-05)*t673;
+  C[33] = Scalar(2e-05)*t707;
+  C[34] = -Scalar(2e-05)*t708;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1536 mul, 1026 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1404 mul, 934 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1648,7 +1685,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1328 mul, 876 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1217 mul, 792 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1704,825 +1741,885 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 2, outward
   const Scalar t33 = c2*s2;
   const Scalar t34 = (c2*c2);
-  const Scalar t35 = t34 - Scalar(0.027505605189180073)*t33;
-  const Scalar t36 = (s2*s2);
-  const Scalar t37 = t33 - Scalar(0.027505605189180073)*t36;
-  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
-  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t36 - t33;
-  const Scalar t40 = Scalar(225.6396779918864)*t33 + t34 - t36;
+  const Scalar t35 = t33 - Scalar(36.356226053639844)*t34;
+  const Scalar t36 = -Scalar(0.027505605189180073)*t35;
+  const Scalar t37 = (s2*s2);
+  const Scalar t38 = t33 - Scalar(0.027505605189180073)*t37;
+  const Scalar t39 = t38;
+  const Scalar t40 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
+  const Scalar t41 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t37 - t33;
+  const Scalar t42 = Scalar(225.6396779918864)*t33 + t34 - t37;
   // Link 3, outward
-  const Scalar t41 = s3*t33;
-  const Scalar t42 = c3*t34 - t41;
-  const Scalar t43 = c3*t33;
-  const Scalar t44 = s3*t34 + t43;
-  const Scalar t45 = Scalar(2.607066381156317) - t34 - t36;
-  const Scalar t46 = t0*t1;
-  const Scalar t47 = (t1*t1);
-  const Scalar t48 = t46 - Scalar(0.029444357416787054)*t47;
-  const Scalar t49 = (t0*t0);
-  const Scalar t50 = t49 - Scalar(0.029444357416787054)*t46;
-  const Scalar t51 = Scalar(17.111320790816325)*t45 + t47;
-  const Scalar t52 = Scalar(0.5038318452380952)*t45 + t46;
-  const Scalar t53 = Scalar(1.0265407620840823)*t44 + Scalar(28.066813767395253)*t46
-      + Scalar(34.863751568876914)*t42 + t49 - t47;
+  const Scalar t43 = s3*t33;
+  const Scalar t44 = c3*t34 - t43;
+  const Scalar t45 = c3*t33;
+  const Scalar t46 = s3*t34 + t45;
+  const Scalar t47 = t34 + t37;
+  const Scalar t48 = Scalar(2.607066381156317) - t47;
+  const Scalar t49 = t0*t1;
+  const Scalar t50 = (t1*t1);
+  const Scalar t51 = t49 - Scalar(0.029444357416787054)*t50;
+  const Scalar t52 = t51;
+  const Scalar t53 = (t0*t0);
+  const Scalar t54 = t49 - Scalar(33.962364532019706)*t53;
+  const Scalar t55 = -Scalar(0.029444357416787054)*t54;
+  const Scalar t56 = Scalar(17.111320790816325)*t48 + t50;
+  const Scalar t57 = Scalar(1.9847891899874475)*t49 + t48;
+  const Scalar t58 = Scalar(0.5038318452380952)*t57;
+  const Scalar t59 = Scalar(0.029444357416787054)*t46 + t44;
+  const Scalar t60 = t49 - Scalar(0.03562926694449668)*t50;
+  const Scalar t61 = Scalar(28.066813767395253)*t60 + t53;
+  const Scalar t62 = Scalar(0.028683086443649003)*t61 + t59;
+  const Scalar t63 = Scalar(34.863751568876914)*t62;
   // Link 4, outward
-  const Scalar t54 = Scalar(0.9969983837450935)*t42 + t46 - Scalar(0.04687139228815516)*t47;
-  const Scalar t55 = c4*t45 - Scalar(4.637044967880086)*s4*t54;
-  const Scalar t56 = t1*t5;
-  const Scalar t57 = t1*t3;
-  const Scalar t58 = t3*t5;
+  const Scalar t64 = t49 - Scalar(0.04687139228815516)*t50;
+  const Scalar t65 = Scalar(1.0030106530801297)*t64 + t44;
+  const Scalar t66 = Scalar(0.9969983837450935)*t65;
+  const Scalar t67 = c4*t48 - Scalar(4.637044967880086)*s4*t66;
+  const Scalar t68 = t1*t5;
+  const Scalar t69 = t1*t3;
+  const Scalar t70 = t3*t5;
   // Link 5, outward
-  const Scalar t59 = Scalar(0.9969983837450935)*t44 + t49 - Scalar(0.04687139228815516)*t46;
-  const Scalar t60 = Scalar(0.2156545832371277)*s4*t45 + c4*t54;
-  const Scalar t61 = c5*t60 - s5*t59;
-  const Scalar t62 = t11*t8;
-  const Scalar t63 = t62;
-  const Scalar t64 = (t5*t5);
-  const Scalar t65 = (t8*t8);
-  const Scalar t66 = t64 + t65;
-  const Scalar t67 = t11*t5;
-  const Scalar t68 = t67;
-  const Scalar t69 = t67 - Scalar(0.4188862588762925)*t55;
-  const Scalar t70 = t5*t8;
-  const Scalar t71 = Scalar(5.150842418235877)*t61 + t62;
+  const Scalar t71 = Scalar(1.0030106530801297)*t53 + t46;
+  const Scalar t72 = t49 - Scalar(21.27093596059113)*t71;
+  const Scalar t73 = -Scalar(0.04687139228815516)*t72;
+  const Scalar t74 = Scalar(0.2156545832371277)*s4*t48 + c4*t66;
+  const Scalar t75 = c5*t74 - s5*t73;
+  const Scalar t76 = t11*t8;
+  const Scalar t77 = t76;
+  const Scalar t78 = (t5*t5);
+  const Scalar t79 = (t8*t8);
+  const Scalar t80 = t78 + t79;
+  const Scalar t81 = t11*t5;
+  const Scalar t82 = t81;
+  const Scalar t83 = t81 - Scalar(0.4188862588762925)*t67;
+  const Scalar t84 = t5*t8;
+  const Scalar t85 = Scalar(5.150842418235877)*t75 + t76;
   // Link 6, outward
-  const Scalar t72 = t11*t17;
-  const Scalar t73 = t11*t14;
+  const Scalar t86 = t11*t17;
+  const Scalar t87 = t11*t14;
   // Link 5, inward
-  const Scalar t74 = c6*t72 - Scalar(16.054)*t69 - s6*t73;
-  const Scalar t75 = c6*t73 + s6*t72 - Scalar(6.054)*t71;
-  const Scalar t76 = c5*t63;
-  const Scalar t77 = s5*t66 + t76;
-  const Scalar t78 = s5*t63;
-  const Scalar t79 = c5*t66 - t78;
+  const Scalar t88 = c6*t86 - Scalar(16.054)*t83 - s6*t87;
+  const Scalar t89 = c6*t87 + s6*t86 - Scalar(6.054)*t85;
+  const Scalar t90 = c5*t77;
+  const Scalar t91 = s5*t80 + t90;
+  const Scalar t92 = s5*t77;
+  const Scalar t93 = c5*t80 - t92;
   // Link 4, inward
-  const Scalar t80 = s5*t70;
-  const Scalar t81 = Scalar(40)*t56 + c5*t74 - Scalar(10)*t80;
-  const Scalar t82 = Scalar(0.03076923076923077)*t75 + t57;
-  const Scalar t83 = c5*t70;
-  const Scalar t84 = Scalar(0.1)*s5*t74 + t83 - Scalar(0.75)*t58;
-  const Scalar t85 = c4*t77 + s4*t68;
-  const Scalar t86 = c4*t68 - s4*t77;
+  const Scalar t94 = s5*t84;
+  const Scalar t95 = t68 - Scalar(0.25)*t94;
+  const Scalar t96 = Scalar(40)*t95 + c5*t88;
+  const Scalar t97 = Scalar(0.03076923076923077)*t89 + t69;
+  const Scalar t98 = c5*t84;
+  const Scalar t99 = t70 - Scalar(1.3333333333333333)*t98;
+  const Scalar t100 = Scalar(0.1)*s5*t88 - Scalar(0.75)*t99;
+  const Scalar t101 = c4*t91 + s4*t82;
+  const Scalar t102 = c4*t82 - s4*t91;
   // Link 3, inward
-  const Scalar t87 = Scalar(0.003341862043757506)*t85 + t48;
-  const Scalar t88 = Scalar(0.003341862043757506)*t79 + t50;
-  const Scalar t89 = Scalar(0.008503401360544218)*c4*t81 + t51 - Scalar(0.26516326530612244)*t86
-      - Scalar(0.2763605442176871)*s4*t82;
-  const Scalar t90 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t84;
-  const Scalar t91 = Scalar(0.03076923076923077)*s4*t81 + c4*t82 - Scalar(0.04497230769230769)*t79
-      - Scalar(0.9594830769230769)*t85 - Scalar(8.210491153846155)*t53;
-  const Scalar t92 = c3*t87 + s3*t88;
-  const Scalar t93 = c3*t88 - s3*t87;
+  const Scalar t103 = Scalar(0.003341862043757506)*t101 + t52;
+  const Scalar t104 = Scalar(0.003341862043757506)*t93 + t55;
+  const Scalar t105 = t56 - Scalar(0.26516326530612244)*t102;
+  const Scalar t106 = Scalar(0.008503401360544218)*c4*t96 + t105
+      - Scalar(0.2763605442176871)*s4*t97;
+  const Scalar t107 = t58 - Scalar(0.012428571428571428)*t102;
+  const Scalar t108 = t107 - Scalar(0.08503401360544217)*t100;
+  const Scalar t109 = Scalar(0.005477419906997975)*t93 + t63;
+  const Scalar t110 = Scalar(8.557202676441161)*t109 + t101;
+  const Scalar t111 = Scalar(0.03076923076923077)*s4*t96 + c4*t97 - Scalar(0.9594830769230769)*t110;
+  const Scalar t112 = c3*t103 + s3*t104;
+  const Scalar t113 = c3*t104 - s3*t103;
   // Link 2, inward
-  const Scalar t94 = Scalar(0.18311922470137482)*t91 + Scalar(52.41760775862069)*t93 + t40;
-  const Scalar t95 = c2*t35;
-  const Scalar t96 = s2*t37;
-  const Scalar t97 = Scalar(0.22705165731809812)*c2*t92 + Scalar(0.22705165731809812)*s2*t93 + t95
-      + t96;
-  const Scalar t98 = Scalar(0.2643673469387755)*t86 + c3*t90 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t92 - s3*t89;
-  const Scalar t99 = Scalar(17.111320790816325)*t93 + c3*t89 + s3*t90
-      - Scalar(0.3551020408163265)*t38;
-  const Scalar t100 = Scalar(196.47665072278912)*t97 + c2*t98 - s2*t99;
+  const Scalar t114 = Scalar(0.18311922470137482)*t111 + Scalar(52.41760775862069)*t113 + t42;
+  const Scalar t115 = c2*t112 + s2*t113;
+  const Scalar t116 = c2*t36;
+  const Scalar t117 = s2*t39;
+  const Scalar t118 = t116 + t117;
+  const Scalar t119 = Scalar(0.22705165731809812)*t115 + t118;
+  const Scalar t120 = t41 - Scalar(0.7444827586206897)*t102;
+  const Scalar t121 = Scalar(0.020752462370228625)*t120 + t112;
+  const Scalar t122 = c3*t108 - Scalar(17.111320790816325)*t121 - s3*t106;
+  const Scalar t123 = t40 - Scalar(48.187052801724136)*t113;
+  const Scalar t124 = c3*t106 + s3*t108 - Scalar(0.3551020408163265)*t123;
+  const Scalar t125 = Scalar(196.47665072278912)*t119 + c2*t122 - s2*t124;
   // Link 3, outward
-  const Scalar t101 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t126 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t102 = c3*s4;
-  const Scalar t103 = t102 - Scalar(0.04701250578971746)*s4;
-  const Scalar t104 = c4*s4;
-  const Scalar t105 = t104;
+  const Scalar t127 = c3*s4;
+  const Scalar t128 = t127 - Scalar(0.04701250578971746)*s4;
+  const Scalar t129 = c4*s4;
+  const Scalar t130 = t129;
   // Link 5, outward
-  const Scalar t106 = c3*c4;
-  const Scalar t107 = t106 - Scalar(0.04701250578971746)*c4;
-  const Scalar t108 = s3*s5;
-  const Scalar t109 = c5*t107 - Scalar(1.0030106530801297)*s5 - t108;
-  const Scalar t110 = t19*t21;
-  const Scalar t111 = t110;
-  const Scalar t112 = (t19*t19);
-  const Scalar t113 = (c4*c4);
-  const Scalar t114 = t112 + t113;
-  const Scalar t115 = c4*t21;
-  const Scalar t116 = t115;
-  const Scalar t117 = Scalar(1.936564096175408)*t103 + t115;
-  const Scalar t118 = c4*t19;
-  const Scalar t119 = t110 - Scalar(5.1353815659068385)*t109;
+  const Scalar t131 = c3*c4;
+  const Scalar t132 = t131 - Scalar(0.04701250578971746)*c4;
+  const Scalar t133 = s3*s5;
+  const Scalar t134 = c5*t132 - Scalar(1.0030106530801297)*s5 - t133;
+  const Scalar t135 = t19*t21;
+  const Scalar t136 = t135;
+  const Scalar t137 = (t19*t19);
+  const Scalar t138 = (c4*c4);
+  const Scalar t139 = t137 + t138;
+  const Scalar t140 = c4*t21;
+  const Scalar t141 = t140;
+  const Scalar t142 = Scalar(1.936564096175408)*t128 + t140;
+  const Scalar t143 = c4*t19;
+  const Scalar t144 = t135 - Scalar(5.1353815659068385)*t134;
   // Link 6, outward
-  const Scalar t120 = t21*t27;
-  const Scalar t121 = t21*t24;
+  const Scalar t145 = t21*t27;
+  const Scalar t146 = t21*t24;
   // Link 6, inward
-  const Scalar t122 = c6*t120;
-  const Scalar t123 = s6*t121;
-  const Scalar t124 = t122 + t123;
-  const Scalar t125 = s6*t120;
-  const Scalar t126 = c6*t121;
-  const Scalar t127 = t126 - t125;
+  const Scalar t147 = c6*t145;
+  const Scalar t148 = s6*t146;
+  const Scalar t149 = t147 + t148;
+  const Scalar t150 = t149;
+  const Scalar t151 = s6*t145;
+  const Scalar t152 = c6*t146;
+  const Scalar t153 = t151 - t152;
+  const Scalar t154 = -t153;
   // Link 5, inward
-  const Scalar t128 = t117 - Scalar(0.062289772019434406)*t124;
-  const Scalar t129 = t119 - Scalar(0.16518004625041294)*t127;
-  const Scalar t130 = c5*t111;
-  const Scalar t131 = t130 - s5*t114;
-  const Scalar t132 = s5*t111;
-  const Scalar t133 = c5*t114 + t132;
-  const Scalar t134 = s5*t118;
-  const Scalar t135 = c5*t128 - Scalar(0.6228977201943441)*t134;
+  const Scalar t155 = t142 - Scalar(0.062289772019434406)*t150;
+  const Scalar t156 = t144 - Scalar(0.16518004625041294)*t154;
+  const Scalar t157 = c5*t136;
+  const Scalar t158 = t157 - s5*t139;
+  const Scalar t159 = s5*t136;
+  const Scalar t160 = c5*t139 + t159;
+  const Scalar t161 = s5*t143;
+  const Scalar t162 = c5*t155 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t136 = c5*t118;
-  const Scalar t137 = Scalar(1.6054)*s5*t128 + t136 - Scalar(0.75)*t105;
-  const Scalar t138 = c4*t131 - s4*t116;
-  const Scalar t139 = c4*t116 + s4*t131;
-  const Scalar t140 = t137 - Scalar(0.14616)*t139;
+  const Scalar t163 = c5*t143;
+  const Scalar t164 = t130 - Scalar(1.3333333333333333)*t163;
+  const Scalar t165 = Scalar(1.6054)*s5*t155 - Scalar(0.75)*t164;
+  const Scalar t166 = c4*t158 - s4*t141;
+  const Scalar t167 = c4*t141 + s4*t158;
+  const Scalar t168 = t165 - Scalar(0.14616)*t167;
   // Link 3, inward
-  const Scalar t141 = Scalar(0.11349753694581281)*t138 + Scalar(1);
-  const Scalar t142 = Scalar(0.003341862043757506)*t133 + Scalar(1);
-  const Scalar t143 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t135
-      + Scalar(5.150842418235877)*t139 + s4*t129;
-  const Scalar t144 = Scalar(5.150842418235877)*t138 + c4*t129 - Scalar(0.24142715559960357)*t133
-      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t135;
-  const Scalar t145 = c3*t141 - Scalar(33.962364532019706)*s3*t142;
-  const Scalar t146 = Scalar(0.029444357416787054)*s3*t141 + c3*t142;
-  const Scalar t147 = Scalar(1536.682693260654)*t146 + t144;
+  const Scalar t169 = Scalar(0.11349753694581281)*t166 + Scalar(1);
+  const Scalar t170 = Scalar(0.003341862043757506)*t160 + Scalar(1);
+  const Scalar t171 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t162
+      + Scalar(5.150842418235877)*t167 + s4*t156;
+  const Scalar t172 = t160 - Scalar(21.334975369458128)*t166;
+  const Scalar t173 = Scalar(0.0001571093086805868)*t172 + t126;
+  const Scalar t174 = c4*t156 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t162;
+  const Scalar t175 = c3*t169 - Scalar(33.962364532019706)*s3*t170;
+  const Scalar t176 = Scalar(0.029444357416787054)*s3*t169 + c3*t170;
+  const Scalar t177 = Scalar(1536.682693260654)*t176 + t174;
   // Link 2, inward
-  const Scalar t148 = c2*t145;
-  const Scalar t149 = s2*t146;
-  const Scalar t150 = Scalar(0.22705165731809812)*t149 + c2 - Scalar(0.006685390150147935)*t148
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t151 = Scalar(1) - Scalar(0.001035263487254618)*s3*t143
-      - Scalar(0.001710048707060816)*c3*t140 - Scalar(0.005316473028303795)*t139
-      - Scalar(0.010132145467379526)*t145;
-  const Scalar t152 = Scalar(6.897918731417245) + c3*t143 - Scalar(1.6518004625041296)*s3*t140
-      - Scalar(332.39037413280477)*t146;
-  const Scalar t153 = c2*t151 - Scalar(0.001035263487254618)*s2*t152
-      - Scalar(3.951179396225066)*t150;
+  const Scalar t178 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t179 = c2*t175;
+  const Scalar t180 = s2*t176;
+  const Scalar t181 = t179 - Scalar(33.962364532019706)*t180;
+  const Scalar t182 = t178 - Scalar(0.006685390150147935)*t181;
+  const Scalar t183 = Scalar(1.9058021010241366)*t175 + t167;
+  const Scalar t184 = Scalar(1) - Scalar(0.001035263487254618)*s3*t171
+      - Scalar(0.001710048707060816)*c3*t168 - Scalar(0.005316473028303795)*t183;
+  const Scalar t185 = Scalar(6.897918731417245) + c3*t171 - Scalar(1.6518004625041296)*s3*t168
+      - Scalar(332.39037413280477)*t176;
+  const Scalar t186 = c2*t184 - Scalar(0.001035263487254618)*s2*t185
+      - Scalar(3.951179396225066)*t182;
   // Link 5, outward
-  const Scalar t154 = c4*c5;
-  const Scalar t155 = Scalar(21.334975369458128)*s5 + t154;
-  const Scalar t156 = t115 - Scalar(0.09104273078360534)*s4;
-  const Scalar t157 = Scalar(0.24142715559960357)*t155 + t110;
+  const Scalar t187 = c4*c5;
+  const Scalar t188 = Scalar(21.334975369458128)*s5 + t187;
+  const Scalar t189 = t140 - Scalar(0.09104273078360534)*s4;
+  const Scalar t190 = Scalar(0.24142715559960357)*t188 + t135;
   // Link 5, inward
-  const Scalar t158 = t124 - Scalar(16.054)*t156;
-  const Scalar t159 = t127 - Scalar(6.054)*t157;
-  const Scalar t160 = Scalar(10)*t134 + c5*t158;
+  const Scalar t191 = t150 - Scalar(16.054)*t189;
+  const Scalar t192 = t154 - Scalar(6.054)*t190;
+  const Scalar t193 = Scalar(10)*t161 + c5*t191;
   // Link 4, inward
-  const Scalar t161 = t136 - Scalar(0.1)*s5*t158 - Scalar(0.75)*t105;
-  const Scalar t162 = t139 - Scalar(6.841817186644773)*t161;
-  const Scalar t163 = Scalar(1.4616)*t133 + c4*t159 - Scalar(31.1832)*t138 - s4*t160;
+  const Scalar t194 = -Scalar(0.1)*s5*t191 - Scalar(0.75)*t164;
+  const Scalar t195 = t167 - Scalar(6.841817186644773)*t194;
+  const Scalar t196 = Scalar(1.4616)*t172 + c4*t192 - s4*t193;
   // Link 3, inward
-  const Scalar t164 = Scalar(117.6) + Scalar(31.1832)*t139 - c4*t160 - s4*t159;
-  const Scalar t165 = t146 - Scalar(0.00010749131683127175)*t163;
+  const Scalar t197 = Scalar(117.6) + Scalar(31.1832)*t167 - c4*t193 - s4*t192;
+  const Scalar t198 = t176 - Scalar(0.00010749131683127175)*t196;
   // Link 2, inward
-  const Scalar t166 = t148 - Scalar(33.962364532019706)*t149;
-  const Scalar t167 = c3*t162 - Scalar(0.6841817186644773)*s3*t164 - Scalar(21.27093596059113)*t139
-      - Scalar(40.53819444444444)*t145;
-  const Scalar t168 = Scalar(0.6841817186644773)*c3*t164 + s3*t162
-      - Scalar(1376.7729371921182)*t146;
-  const Scalar t169 = Scalar(105.68576388888889)*t166 + c2*t167 - s2*t168;
+  const Scalar t199 = t181;
+  const Scalar t200 = c3*t195 - Scalar(0.6841817186644773)*s3*t197 - Scalar(21.27093596059113)*t183;
+  const Scalar t201 = Scalar(0.6841817186644773)*c3*t197 + s3*t195
+      - Scalar(1376.7729371921182)*t176;
+  const Scalar t202 = Scalar(105.68576388888889)*t199 + c2*t200 - s2*t201;
   // Link 5, outward
-  const Scalar t170 = c5*s5;
-  const Scalar t171 = t170;
-  const Scalar t172 = (s5*s5);
-  const Scalar t173 = t172;
+  const Scalar t203 = c5*s5;
+  const Scalar t204 = t203;
+  const Scalar t205 = (s5*s5);
+  const Scalar t206 = t205;
   // Link 6, outward
-  const Scalar t174 = c5*t31;
-  const Scalar t175 = c5*t29;
+  const Scalar t207 = c5*t31;
+  const Scalar t208 = c5*t29;
   // Link 6, inward
-  const Scalar t176 = c6*t174 - s6*t175;
+  const Scalar t209 = c6*t207 - s6*t208;
   // Link 5, inward
-  const Scalar t177 = c6*t175 + s6*t174 - Scalar(6.054)*t171;
-  const Scalar t178 = c5*t171;
-  const Scalar t179 = s5*t173 + t178;
-  const Scalar t180 = s5*t171;
-  const Scalar t181 = c5*t173 - t180;
-  const Scalar t182 = c5*t176;
-  const Scalar t183 = s5*t176;
+  const Scalar t210 = c6*t208 + s6*t207 - Scalar(6.054)*t204;
+  const Scalar t211 = c5*t204;
+  const Scalar t212 = s5*t206 + t211;
+  const Scalar t213 = s5*t204;
+  const Scalar t214 = c5*t206 - t213;
+  const Scalar t215 = c5*t209;
+  const Scalar t216 = s5*t209;
   // Link 4, inward
-  const Scalar t184 = c4*t179;
-  const Scalar t185 = s4*t179;
-  const Scalar t186 = Scalar(31.1832)*t185 + c4*t182 - s4*t177;
-  const Scalar t187 = t183 - Scalar(1.4616)*t185;
-  const Scalar t188 = c4*t177 + s4*t182 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
+  const Scalar t217 = c4*t212;
+  const Scalar t218 = s4*t212;
+  const Scalar t219 = Scalar(31.1832)*t218 + c4*t215 - s4*t210;
+  const Scalar t220 = t216 - Scalar(1.4616)*t218;
+  const Scalar t221 = Scalar(21.334975369458128)*t217 + t214;
+  const Scalar t222 = c4*t210 + s4*t215 - Scalar(1.4616)*t221;
   // Link 3, inward
-  const Scalar t189 = c3*t184 + s3*t181;
-  const Scalar t190 = c3*t181 - s3*t184;
-  const Scalar t191 = Scalar(31.0896)*t190 + t188;
+  const Scalar t223 = c3*t217 + s3*t214;
+  const Scalar t224 = c3*t214 - s3*t217;
+  const Scalar t225 = Scalar(31.0896)*t224 + t222;
   // Link 2, inward
-  const Scalar t192 = c2*t189 + s2*t190;
-  const Scalar t193 = Scalar(31.0896)*t185 + Scalar(6.7248)*t189 + c3*t187 + s3*t186;
-  const Scalar t194 = Scalar(6.7248)*t190 + c3*t186 - s3*t187;
-  const Scalar t195 = c2*t193 + s2*t194 - Scalar(17.532)*t192;
+  const Scalar t226 = c2*t223 + s2*t224;
+  const Scalar t227 = Scalar(0.21630384437239464)*t223 + t218;
+  const Scalar t228 = Scalar(31.0896)*t227 + c3*t220 + s3*t219;
+  const Scalar t229 = Scalar(6.7248)*t224 + c3*t219 - s3*t220;
+  const Scalar t230 = c2*t228 + s2*t229 - Scalar(17.532)*t226;
   // Link 4, inward
-  const Scalar t196 = Scalar(21.334975369458128)*t32 + c5;
+  const Scalar t231 = Scalar(21.334975369458128)*t32 + c5;
   // Link 3, inward
-  const Scalar t197 = c3*t32 + c5*s3;
-  const Scalar t198 = c3*c5 - s3*t32;
-  const Scalar t199 = t196 - Scalar(21.27093596059113)*t198;
+  const Scalar t232 = c3*t32 + c5*s3;
+  const Scalar t233 = c3*c5 - s3*t32;
+  const Scalar t234 = t231 - Scalar(21.27093596059113)*t233;
   // Link 2, inward
-  const Scalar t200 = c2*t197 + s2*t198;
-  const Scalar t201 = s3*t21;
-  const Scalar t202 = c3*t21;
-  const Scalar t203 = t202 - Scalar(21.27093596059113)*t21 - Scalar(21.334975369458128)*t201
-      - Scalar(4.600985221674877)*t197;
-  const Scalar t204 = Scalar(21.334975369458128)*t202 + Scalar(4.600985221674877)*t198 + t201;
-  const Scalar t205 = Scalar(11.995073891625616)*t200 + c2*t203 - s2*t204;
+  const Scalar t235 = c2*t232 + s2*t233;
+  const Scalar t236 = s3*t21;
+  const Scalar t237 = c3*t21;
+  const Scalar t238 = Scalar(0.21630384437239464)*t232 + t21;
+  const Scalar t239 = t237 - Scalar(21.27093596059113)*t238 - Scalar(21.334975369458128)*t236;
+  const Scalar t240 = Scalar(21.334975369458128)*t237 + Scalar(4.600985221674877)*t233 + t236;
+  const Scalar t241 = Scalar(11.995073891625616)*t235 + c2*t239 - s2*t240;
   // Link 2, outward
-  const Scalar t206 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
-  const Scalar t207 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
+  const Scalar t242 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
+  const Scalar t243 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
   // Link 3, outward
-  const Scalar t208 = Scalar(1) + t34;
-  const Scalar t209 = t41 - c3*t208;
-  const Scalar t210 = s3*t208 + t43;
-  const Scalar t211 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t34 - t36;
+  const Scalar t244 = Scalar(1) + t34;
+  const Scalar t245 = t43 - c3*t244;
+  const Scalar t246 = s3*t244 + t45;
+  const Scalar t247 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t47;
   // Link 4, outward
-  const Scalar t212 = t2 - s4;
-  const Scalar t213 = c4 + t4;
-  const Scalar t214 = c4*t1;
-  const Scalar t215 = s4*t1;
-  const Scalar t216 = Scalar(1) + Scalar(21.27093596059113)*t209 + t47
-      - Scalar(21.334975369458128)*t46;
-  const Scalar t217 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t211;
-  const Scalar t218 = t1*t213 - Scalar(0.1875)*t214;
-  const Scalar t219 = t1*t212;
-  const Scalar t220 = t0 - Scalar(0.1875)*t212*t213;
+  const Scalar t248 = t2 - s4;
+  const Scalar t249 = c4 + t4;
+  const Scalar t250 = c4*t1;
+  const Scalar t251 = s4*t1;
+  const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t245 - Scalar(21.334975369458128)*t64;
+  const Scalar t253 = Scalar(21.334975369458128)*t1 + t0;
+  const Scalar t254 = t253 - Scalar(2.3004926108374386)*t247;
+  const Scalar t255 = t1*t249 - Scalar(0.1875)*t250;
+  const Scalar t256 = t1*t248;
+  const Scalar t257 = t0 - Scalar(0.1875)*t248*t249;
   // Link 5, outward
-  const Scalar t221 = c5*t212 + t7;
-  const Scalar t222 = t9 - s5*t212;
-  const Scalar t223 = c5*t214 - s5*t0;
-  const Scalar t224 = Scalar(21.27093596059113)*t210 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t49 - t46;
-  const Scalar t225 = Scalar(2)*s4*t217 + c4*t216;
-  const Scalar t226 = t221*t222;
-  const Scalar t227 = t215 - t226;
-  const Scalar t228 = (t213*t213) + (t221*t221);
-  const Scalar t229 = t213*t222;
-  const Scalar t230 = t223 + t229;
-  const Scalar t231 = c4*t217 - Scalar(0.5)*s4*t216;
-  const Scalar t232 = c5*t225 + s5*t224;
+  const Scalar t258 = c5*t248 + t7;
+  const Scalar t259 = t9 - s5*t248;
+  const Scalar t260 = c5*t250 - s5*t0;
+  const Scalar t261 = Scalar(21.27093596059113)*t246 + Scalar(21.334975369458128)
+      + Scalar(21.334975369458128)*t53 - t49;
+  const Scalar t262 = Scalar(2)*s4*t254 + c4*t252;
+  const Scalar t263 = t258*t259;
+  const Scalar t264 = t251 - t263;
+  const Scalar t265 = (t249*t249) + (t258*t258);
+  const Scalar t266 = t249*t259;
+  const Scalar t267 = t260 + t266;
+  const Scalar t268 = c4*t254 - Scalar(0.5)*s4*t252;
+  const Scalar t269 = c5*t262 + s5*t261;
   // Link 6, outward
-  const Scalar t233 = c6*t213 + s6*t221;
-  const Scalar t234 = t222*t233;
-  const Scalar t235 = c6*t221 - s6*t213;
-  const Scalar t236 = t222*t235;
-  const Scalar t237 = c5*t0 + s5*t214;
+  const Scalar t270 = c6*t249 + s6*t258;
+  const Scalar t271 = t259*t270;
+  const Scalar t272 = c6*t258 - s6*t249;
+  const Scalar t273 = t259*t272;
+  const Scalar t274 = c5*t0 + s5*t250;
   // Link 6, inward
-  const Scalar t238 = c6*t234 - s6*t236;
-  const Scalar t239 = c6*t236 + s6*t234;
+  const Scalar t275 = c6*t271 - s6*t273;
+  const Scalar t276 = c6*t273 + s6*t271;
   // Link 5, inward
-  const Scalar t240 = Scalar(0.18208546156721067)*t231 + Scalar(0.3771022798056559)*t223 + t229
-      - Scalar(0.062289772019434406)*t238;
-  const Scalar t241 = Scalar(0.1)*t237 + t213*t221;
-  const Scalar t242 = Scalar(0.062289772019434406)*t239 + Scalar(0.09104273078360534)*t232 + t215
-      - Scalar(0.3771022798056559)*t226;
-  const Scalar t243 = c5*t227 - s5*t228;
-  const Scalar t244 = c5*t228 + s5*t227;
+  const Scalar t277 = t260 - Scalar(0.16518004625041294)*t275;
+  const Scalar t278 = Scalar(0.3771022798056559)*t277 + t266;
+  const Scalar t279 = Scalar(0.18208546156721067)*t268 + t278;
+  const Scalar t280 = Scalar(0.1)*t274 + t249*t258;
+  const Scalar t281 = Scalar(0.062289772019434406)*t276 + t251;
+  const Scalar t282 = t263 - Scalar(2.6518004625041294)*t281;
+  const Scalar t283 = Scalar(0.09104273078360534)*t269 - Scalar(0.3771022798056559)*t282;
+  const Scalar t284 = c5*t264 - s5*t265;
+  const Scalar t285 = c5*t265 + s5*t264;
   // Link 4, inward
-  const Scalar t245 = s5*t241;
-  const Scalar t246 = Scalar(0.6228977201943441)*t245 + c5*t240 - Scalar(2.4915908807773763)*t218;
-  const Scalar t247 = Scalar(0.49396923076923077)*t242 + t219;
-  const Scalar t248 = c5*t241;
-  const Scalar t249 = Scalar(4)*t220 + t248 - Scalar(1.6054)*s5*t240;
-  const Scalar t250 = c4*t243 - s4*t230;
-  const Scalar t251 = c4*t230 + s4*t243;
+  const Scalar t286 = s5*t280;
+  const Scalar t287 = t255 - Scalar(0.25)*t286;
+  const Scalar t288 = c5*t279 - Scalar(2.4915908807773763)*t287;
+  const Scalar t289 = Scalar(0.49396923076923077)*t283 + t256;
+  const Scalar t290 = c5*t280;
+  const Scalar t291 = Scalar(0.25)*t290 + t257;
+  const Scalar t292 = Scalar(4)*t291 - Scalar(1.6054)*s5*t279;
+  const Scalar t293 = c4*t284 - s4*t267;
+  const Scalar t294 = c4*t267 + s4*t284;
   // Link 3, inward
-  const Scalar t252 = Scalar(0.11349753694581281)*t250 + Scalar(1) + t47
-      - Scalar(33.962364532019706)*t46;
-  const Scalar t253 = Scalar(0.003341862043757506)*t244 + Scalar(1) + t49
-      - Scalar(0.029444357416787054)*t46;
-  const Scalar t254 = Scalar(0.056748768472906407)*t251 + Scalar(33.962364532019706)*t1 + t0;
-  const Scalar t255 = Scalar(0.13651360544217686)*c4*t246 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t247 + Scalar(1) + Scalar(130.24665667517007)*t1
-      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t211 - t47;
-  const Scalar t256 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t249
-      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t211
-      - Scalar(0.34766605876842405)*t46;
-  const Scalar t257 = Scalar(0.11686061880398142)*t250 + Scalar(0.1217953933890491)*c4*t247
-      + Scalar(34.863751568876914)*t209 + t47 - Scalar(0.005477419906997975)*t244
-      - Scalar(0.06016317678362444)*s4*t246 - Scalar(1.0265407620840823)*t210
-      - Scalar(28.066813767395253)*t46 - t49;
-  const Scalar t258 = c3*t252 - Scalar(33.962364532019706)*s3*t253;
-  const Scalar t259 = Scalar(0.029444357416787054)*s3*t252 + c3*t253;
+  const Scalar t295 = Scalar(0.11349753694581281)*t293 + Scalar(1) - Scalar(33.962364532019706)*t51;
+  const Scalar t296 = Scalar(0.003341862043757506)*t285 + Scalar(1)
+      - Scalar(0.029444357416787054)*t54;
+  const Scalar t297 = Scalar(0.056748768472906407)*t294 + Scalar(33.962364532019706)*t1 + t0;
+  const Scalar t298 = Scalar(28.700628796825)*t1 + t0;
+  const Scalar t299 = t294 - Scalar(3.7712614484722544)*t50;
+  const Scalar t300 = Scalar(0.05843030940199071)*t299 + t298;
+  const Scalar t301 = Scalar(0.13651360544217686)*c4*t288 + Scalar(0.2763605442176871)*s4*t289
+      + Scalar(1) + Scalar(4.5381116071428576)*t300 - Scalar(17.111320790816325)*t247;
+  const Scalar t302 = Scalar(1.5777473767065957)*t1 + t0;
+  const Scalar t303 = Scalar(231.42831486042692)*t302 + t294;
+  const Scalar t304 = Scalar(0.00432099244469327)*t303 + Scalar(0.02956344037146463)*t292
+      - Scalar(0.17516523191595115)*t247 - Scalar(0.34766605876842405)*t49;
+  const Scalar t305 = t285 - Scalar(21.334975369458128)*t293;
+  const Scalar t306 = Scalar(0.1217953933890491)*c4*t289 + Scalar(34.863751568876914)*t245
+      - Scalar(0.005477419906997975)*t305 - Scalar(0.06016317678362444)*s4*t288
+      - Scalar(1.0265407620840823)*t246 - t61;
+  const Scalar t307 = c3*t295 - Scalar(33.962364532019706)*s3*t296;
+  const Scalar t308 = Scalar(0.029444357416787054)*s3*t295 + c3*t296;
   // Link 2, inward
-  const Scalar t260 = Scalar(0.027505605189180073) + Scalar(0.027505605189180073)*t36
-      - Scalar(0.22705165731809812)*t259 - t33;
-  const Scalar t261 = Scalar(1) + t34 - Scalar(0.006685390150147935)*t258
-      - Scalar(0.027505605189180073)*t33;
-  const Scalar t262 = c2*t261 - s2*t260;
-  const Scalar t263 = Scalar(693.3295204741379) + Scalar(8.099991020114942)*c3*t256 + Scalar(8.5)*c2
-      + Scalar(958.9686314655172)*s2 + s2*t206 - Scalar(1.4188368055555556)*t258
-      - Scalar(13.11892361111111)*t254 - Scalar(2.8160919540229883)*s3*t255;
-  const Scalar t264 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t255
-      + Scalar(8.099991020114942)*s3*t256 + Scalar(8.5)*s2 + c2*t206
-      - Scalar(48.187052801724136)*t259 - Scalar(958.9686314655172)*c2;
+  const Scalar t309 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t308 - t38;
+  const Scalar t310 = Scalar(1) - Scalar(0.006685390150147935)*t307
+      - Scalar(0.027505605189180073)*t35;
+  const Scalar t311 = c2*t310 - s2*t309;
+  const Scalar t312 = Scalar(0.10815192218619732)*t307 + t297;
+  const Scalar t313 = Scalar(693.3295204741379) + Scalar(8.099991020114942)*c3*t304 + Scalar(8.5)*c2
+      + Scalar(958.9686314655172)*s2 + s2*t242 - Scalar(13.11892361111111)*t312
+      - Scalar(2.8160919540229883)*s3*t301;
+  const Scalar t314 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t301
+      + Scalar(8.099991020114942)*s3*t304 + Scalar(8.5)*s2 + c2*t242
+      - Scalar(48.187052801724136)*t308 - Scalar(958.9686314655172)*c2;
   // Link 4, outward
-  const Scalar t265 = Scalar(1) + t47 - Scalar(21.27093596059113)*t42
-      - Scalar(21.334975369458128)*t46;
-  const Scalar t266 = Scalar(21.334975369458128)*t1 + t0 - Scalar(2.3004926108374386)*t45;
+  const Scalar t315 = Scalar(1) - Scalar(21.27093596059113)*t65;
+  const Scalar t316 = t253 - Scalar(2.3004926108374386)*t48;
   // Link 5, outward
-  const Scalar t267 = Scalar(21.27093596059113)*t44 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t49 - t46;
-  const Scalar t268 = Scalar(2)*s4*t266 + c4*t265;
-  const Scalar t269 = c4*t266 - Scalar(0.5)*s4*t265;
-  const Scalar t270 = c5*t268 + s5*t267;
+  const Scalar t317 = Scalar(21.334975369458128) - t72;
+  const Scalar t318 = Scalar(2)*s4*t316 + c4*t315;
+  const Scalar t319 = c4*t316 - Scalar(0.5)*s4*t315;
+  const Scalar t320 = c5*t318 + s5*t317;
   // Link 5, inward
-  const Scalar t271 = Scalar(0.18208546156721067)*t269 + Scalar(0.3771022798056559)*t223 + t229
-      - Scalar(0.062289772019434406)*t238;
-  const Scalar t272 = Scalar(0.062289772019434406)*t239 + Scalar(0.09104273078360534)*t270 + t215
-      - Scalar(0.3771022798056559)*t226;
+  const Scalar t321 = Scalar(0.18208546156721067)*t319 + t278;
+  const Scalar t322 = Scalar(0.09104273078360534)*t320 - Scalar(0.3771022798056559)*t282;
   // Link 4, inward
-  const Scalar t273 = Scalar(0.6228977201943441)*t245 + c5*t271 - Scalar(2.4915908807773763)*t218;
-  const Scalar t274 = Scalar(0.49396923076923077)*t272 + t219;
-  const Scalar t275 = Scalar(4)*t220 + t248 - Scalar(1.6054)*s5*t271;
+  const Scalar t323 = c5*t321 - Scalar(2.4915908807773763)*t287;
+  const Scalar t324 = Scalar(0.49396923076923077)*t322 + t256;
+  const Scalar t325 = Scalar(4)*t291 - Scalar(1.6054)*s5*t321;
   // Link 3, inward
-  const Scalar t276 = Scalar(0.13651360544217686)*c4*t273 + Scalar(0.26516326530612244)*t251
-      + Scalar(0.2763605442176871)*s4*t274 + Scalar(1) + Scalar(130.24665667517007)*t1
-      + Scalar(4.5381116071428576)*t0 - Scalar(17.111320790816325)*t45 - t47;
-  const Scalar t277 = Scalar(0.00432099244469327)*t251 + Scalar(0.02956344037146463)*t275
-      + Scalar(1.5777473767065957)*t1 + t0 - Scalar(0.17516523191595115)*t45
-      - Scalar(0.34766605876842405)*t46;
-  const Scalar t278 = Scalar(0.11686061880398142)*t250 + Scalar(0.1217953933890491)*c4*t274 + t47
-      - Scalar(0.005477419906997975)*t244 - Scalar(0.06016317678362444)*s4*t273
-      - Scalar(1.0265407620840823)*t44 - Scalar(28.066813767395253)*t46
-      - Scalar(34.863751568876914)*t42 - t49;
+  const Scalar t326 = Scalar(0.13651360544217686)*c4*t323 + Scalar(0.2763605442176871)*s4*t324
+      + Scalar(1) + Scalar(4.5381116071428576)*t300 - Scalar(17.111320790816325)*t48;
+  const Scalar t327 = Scalar(0.00432099244469327)*t303 + Scalar(0.02956344037146463)*t325
+      - Scalar(0.17516523191595115)*t57;
+  const Scalar t328 = Scalar(0.1217953933890491)*c4*t324 - Scalar(0.005477419906997975)*t305
+      - Scalar(0.06016317678362444)*s4*t323 - Scalar(34.863751568876914)*t62;
   // Link 2, inward
-  const Scalar t279 = Scalar(0.22705165731809812)*s2*t259 + t95 + t96
-      - Scalar(0.006685390150147935)*c2*t258;
-  const Scalar t280 = Scalar(0.12345692699123628)*t39 + c3*t277 - Scalar(0.17516523191595115)*t258
-      - Scalar(0.34766605876842405)*s3*t276 - Scalar(1.6196219944605503)*t254;
-  const Scalar t281 = Scalar(0.3551020408163265)*t38 + Scalar(2.8763233418367347)*s3*t277 + c3*t276
-      - Scalar(17.111320790816325)*t259;
+  const Scalar t329 = Scalar(0.22705165731809812)*s2*t308 + t118
+      - Scalar(0.006685390150147935)*c2*t307;
+  const Scalar t330 = Scalar(0.12345692699123628)*t41 + c3*t327
+      - Scalar(0.34766605876842405)*s3*t326 - Scalar(1.6196219944605503)*t312;
+  const Scalar t331 = Scalar(0.3551020408163265)*t40 + Scalar(2.8763233418367347)*s3*t327 + c3*t326
+      - Scalar(17.111320790816325)*t308;
   // Link 4, outward
-  const Scalar t282 = Scalar(1) + t1;
+  const Scalar t332 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t283 = s5*t282 + t6;
-  const Scalar t284 = c5*t282 - t10;
-  const Scalar t285 = c5*t5;
-  const Scalar t286 = t283*t284;
-  const Scalar t287 = t3 - t286;
-  const Scalar t288 = (t283*t283) + t64;
-  const Scalar t289 = t284*t5;
-  const Scalar t290 = t289 - t285;
+  const Scalar t333 = s5*t332 + t6;
+  const Scalar t334 = c5*t332 - t10;
+  const Scalar t335 = c5*t5;
+  const Scalar t336 = t333*t334;
+  const Scalar t337 = t3 - t336;
+  const Scalar t338 = (t333*t333) + t78;
+  const Scalar t339 = t334*t5;
+  const Scalar t340 = t339 - t335;
   // Link 6, outward
-  const Scalar t291 = s6*t283 + t15;
-  const Scalar t292 = t284*t291;
-  const Scalar t293 = c6*t283 - t13;
-  const Scalar t294 = t284*t293;
-  const Scalar t295 = s5*t5;
+  const Scalar t341 = s6*t333 + t15;
+  const Scalar t342 = t334*t341;
+  const Scalar t343 = c6*t333 - t13;
+  const Scalar t344 = t334*t343;
+  const Scalar t345 = s5*t5;
   // Link 5, inward
-  const Scalar t296 = Scalar(6.054)*t285 + Scalar(6.7248)*t55 + c6*t292 - Scalar(16.054)*t289
-      - s6*t294;
-  const Scalar t297 = t283*t5 - Scalar(0.1)*t295;
-  const Scalar t298 = Scalar(16.054)*t3 + c6*t294 + s6*t292 - Scalar(31.1832)*t61
-      - Scalar(6.054)*t286;
-  const Scalar t299 = c5*t287 - s5*t288;
-  const Scalar t300 = c5*t288 + s5*t287;
+  const Scalar t346 = Scalar(6.054)*t335 + Scalar(6.7248)*t67 + c6*t342 - Scalar(16.054)*t339
+      - s6*t344;
+  const Scalar t347 = t333*t5 - Scalar(0.1)*t345;
+  const Scalar t348 = Scalar(16.054)*t3 + c6*t344 + s6*t342 - Scalar(31.1832)*t75
+      - Scalar(6.054)*t336;
+  const Scalar t349 = c5*t337 - s5*t338;
+  const Scalar t350 = c5*t338 + s5*t337;
   // Link 4, inward
-  const Scalar t301 = Scalar(40)*t282*t5 + Scalar(7.5)*t5 + c5*t296 - Scalar(10)*s5*t297;
-  const Scalar t302 = Scalar(0.03076923076923077)*t298 + t282*t3;
-  const Scalar t303 = Scalar(0.1)*s5*t296 + c5*t297 - Scalar(0.75)*t58;
-  const Scalar t304 = c4*t299 - s4*t290;
-  const Scalar t305 = c4*t290 + s4*t299;
+  const Scalar t351 = Scalar(40)*t332*t5 + Scalar(7.5)*t5 + c5*t346 - Scalar(10)*s5*t347;
+  const Scalar t352 = Scalar(0.03076923076923077)*t348 + t3*t332;
+  const Scalar t353 = Scalar(0.1)*s5*t346 + c5*t347 - Scalar(0.75)*t70;
+  const Scalar t354 = c4*t349 - s4*t340;
+  const Scalar t355 = c4*t340 + s4*t349;
   // Link 3, inward
-  const Scalar t306 = t48 - Scalar(0.003341862043757506)*t304;
-  const Scalar t307 = Scalar(0.003341862043757506)*t300 + t50;
-  const Scalar t308 = Scalar(117.6)*t51 + c4*t301 - Scalar(31.1832)*t305 - Scalar(32.5)*s4*t302;
-  const Scalar t309 = t52 - Scalar(0.012428571428571428)*t305 - Scalar(0.08503401360544217)*t303;
-  const Scalar t310 = Scalar(0.03076923076923077)*s4*t301 + Scalar(0.9594830769230769)*t304
-      + c4*t302 - Scalar(0.04497230769230769)*t300 - Scalar(8.210491153846155)*t53;
-  const Scalar t311 = c3*t306 + s3*t307;
-  const Scalar t312 = c3*t307 - s3*t306;
+  const Scalar t356 = t52 - Scalar(0.003341862043757506)*t354;
+  const Scalar t357 = Scalar(0.003341862043757506)*t350 + t55;
+  const Scalar t358 = Scalar(117.6)*t56 + c4*t351 - Scalar(31.1832)*t355 - Scalar(32.5)*s4*t352;
+  const Scalar t359 = t58 - Scalar(0.012428571428571428)*t355 - Scalar(0.08503401360544217)*t353;
+  const Scalar t360 = Scalar(0.03076923076923077)*s4*t351 + Scalar(0.9594830769230769)*t354
+      + c4*t352 - Scalar(0.04497230769230769)*t350 - Scalar(8.210491153846155)*t63;
+  const Scalar t361 = c3*t356 + s3*t357;
+  const Scalar t362 = c3*t357 - s3*t356;
   // Link 2, inward
-  const Scalar t313 = Scalar(0.22705165731809812)*c2*t311 + Scalar(0.22705165731809812)*s2*t312
-      + t95 + t96;
-  const Scalar t314 = Scalar(0.2643673469387755)*t305 + c3*t309
-      - Scalar(0.008503401360544218)*s3*t308 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t311;
-  const Scalar t315 = Scalar(117.6)*s3*t309 + Scalar(2012.291325)*t312 + c3*t308
-      - Scalar(41.76)*t38;
+  const Scalar t363 = c2*t361 + s2*t362;
+  const Scalar t364 = Scalar(0.22705165731809812)*t363 + t118;
+  const Scalar t365 = Scalar(0.2643673469387755)*t355 + c3*t359
+      - Scalar(0.008503401360544218)*s3*t358 - Scalar(0.3551020408163265)*t41
+      - Scalar(17.111320790816325)*t361;
+  const Scalar t366 = Scalar(117.6)*s3*t359 + Scalar(2012.291325)*t362 + c3*t358
+      - Scalar(41.76)*t40;
   // Link 5, outward
-  const Scalar t316 = Scalar(1) + t5;
-  const Scalar t317 = (t316*t316) + t65;
-  const Scalar t318 = t11*t316;
-  const Scalar t319 = t11 + t318;
+  const Scalar t367 = Scalar(1) + t5;
+  const Scalar t368 = (t367*t367) + t79;
+  const Scalar t369 = t11*t367;
+  const Scalar t370 = t11 + t369;
   // Link 6, outward
-  const Scalar t320 = c6*t316 + t16;
-  const Scalar t321 = t11*t320;
-  const Scalar t322 = t12 - s6*t316;
-  const Scalar t323 = t11*t322;
+  const Scalar t371 = c6*t367 + t16;
+  const Scalar t372 = t11*t371;
+  const Scalar t373 = t12 - s6*t367;
+  const Scalar t374 = t11*t373;
   // Link 5, inward
-  const Scalar t324 = Scalar(6.7248)*t55 + c6*t321 - Scalar(16.054)*t318 - Scalar(6.054)*t11
-      - s6*t323;
-  const Scalar t325 = Scalar(10)*t316*t8 + t8;
-  const Scalar t326 = c6*t323 + s6*t321 - Scalar(6.054)*t71;
-  const Scalar t327 = s5*t317 + t76;
-  const Scalar t328 = c5*t317 - t78;
+  const Scalar t375 = Scalar(6.7248)*t67 + c6*t372 - Scalar(16.054)*t369 - Scalar(6.054)*t11
+      - s6*t374;
+  const Scalar t376 = Scalar(10)*t367*t8 + t8;
+  const Scalar t377 = c6*t374 + s6*t372 - Scalar(6.054)*t85;
+  const Scalar t378 = s5*t368 + t90;
+  const Scalar t379 = c5*t368 - t92;
   // Link 4, inward
-  const Scalar t329 = Scalar(40)*t56 + c5*t324 - s5*t325;
-  const Scalar t330 = Scalar(0.03076923076923077)*t326 + t57;
-  const Scalar t331 = c5*t325 + s5*t324 - Scalar(7.5)*t58;
-  const Scalar t332 = c4*t327 + s4*t319;
-  const Scalar t333 = c4*t319 - s4*t327;
+  const Scalar t380 = Scalar(40)*t68 + c5*t375 - s5*t376;
+  const Scalar t381 = Scalar(0.03076923076923077)*t377 + t69;
+  const Scalar t382 = c5*t376 + s5*t375 - Scalar(7.5)*t70;
+  const Scalar t383 = c4*t378 + s4*t370;
+  const Scalar t384 = c4*t370 - s4*t378;
   // Link 3, inward
-  const Scalar t334 = Scalar(0.003341862043757506)*t332 + t48;
-  const Scalar t335 = Scalar(0.003341862043757506)*t328 + t50;
-  const Scalar t336 = Scalar(117.6)*t51 + c4*t329 - Scalar(31.1832)*t333 - Scalar(32.5)*s4*t330;
-  const Scalar t337 = t52 - Scalar(0.008503401360544218)*t331 - Scalar(0.012428571428571428)*t333;
-  const Scalar t338 = Scalar(0.03076923076923077)*s4*t329 + c4*t330
-      - Scalar(0.04497230769230769)*t328 - Scalar(0.9594830769230769)*t332
-      - Scalar(8.210491153846155)*t53;
-  const Scalar t339 = c3*t334 + s3*t335;
-  const Scalar t340 = c3*t335 - s3*t334;
+  const Scalar t385 = Scalar(0.003341862043757506)*t383 + t52;
+  const Scalar t386 = Scalar(0.003341862043757506)*t379 + t55;
+  const Scalar t387 = Scalar(117.6)*t56 + c4*t380 - Scalar(31.1832)*t384 - Scalar(32.5)*s4*t381;
+  const Scalar t388 = t58 - Scalar(0.008503401360544218)*t382 - Scalar(0.012428571428571428)*t384;
+  const Scalar t389 = Scalar(0.03076923076923077)*s4*t380 + c4*t381
+      - Scalar(0.04497230769230769)*t379 - Scalar(0.9594830769230769)*t383
+      - Scalar(8.210491153846155)*t63;
+  const Scalar t390 = c3*t385 + s3*t386;
+  const Scalar t391 = c3*t386 - s3*t385;
   // Link 2, inward
-  const Scalar t341 = Scalar(0.22705165731809812)*c2*t339 + Scalar(0.22705165731809812)*s2*t340
-      + t95 + t96;
-  const Scalar t342 = Scalar(0.2643673469387755)*t333 + c3*t337
-      - Scalar(0.008503401360544218)*s3*t336 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t339;
-  const Scalar t343 = Scalar(117.6)*s3*t337 + Scalar(2012.291325)*t340 + c3*t336
-      - Scalar(41.76)*t38;
+  const Scalar t392 = c2*t390 + s2*t391;
+  const Scalar t393 = Scalar(0.22705165731809812)*t392 + t118;
+  const Scalar t394 = Scalar(0.2643673469387755)*t384 + c3*t388
+      - Scalar(0.008503401360544218)*s3*t387 - Scalar(0.3551020408163265)*t41
+      - Scalar(17.111320790816325)*t390;
+  const Scalar t395 = Scalar(117.6)*s3*t388 + Scalar(2012.291325)*t391 + c3*t387
+      - Scalar(41.76)*t40;
   // Link 6, outward
-  const Scalar t344 = Scalar(1) + t11;
-  const Scalar t345 = t17*t344;
-  const Scalar t346 = t14*t344;
+  const Scalar t396 = Scalar(1) + t11;
+  const Scalar t397 = t17*t396;
+  const Scalar t398 = t14*t396;
   // Link 5, inward
-  const Scalar t347 = c6*t345 - Scalar(16.054)*t69 - s6*t346;
-  const Scalar t348 = c6*t346 + s6*t345 - Scalar(6.054)*t71;
+  const Scalar t399 = c6*t397 - Scalar(16.054)*t83 - s6*t398;
+  const Scalar t400 = c6*t398 + s6*t397 - Scalar(6.054)*t85;
   // Link 4, inward
-  const Scalar t349 = Scalar(40)*t56 + c5*t347 - Scalar(10)*t80;
-  const Scalar t350 = Scalar(0.03076923076923077)*t348 + t57;
-  const Scalar t351 = Scalar(0.1)*s5*t347 + t83 - Scalar(0.75)*t58;
+  const Scalar t401 = Scalar(40)*t95 + c5*t399;
+  const Scalar t402 = Scalar(0.03076923076923077)*t400 + t69;
+  const Scalar t403 = Scalar(0.1)*s5*t399 - Scalar(0.75)*t99;
   // Link 3, inward
-  const Scalar t352 = Scalar(117.6)*t51 + c4*t349 - Scalar(31.1832)*t86 - Scalar(32.5)*s4*t350;
-  const Scalar t353 = t52 - Scalar(0.012428571428571428)*t86 - Scalar(0.08503401360544217)*t351;
-  const Scalar t354 = Scalar(0.03076923076923077)*s4*t349 + c4*t350
-      - Scalar(0.04497230769230769)*t79 - Scalar(0.9594830769230769)*t85
-      - Scalar(8.210491153846155)*t53;
+  const Scalar t404 = Scalar(117.6)*t105 + c4*t401 - Scalar(32.5)*s4*t402;
+  const Scalar t405 = t107 - Scalar(0.08503401360544217)*t403;
+  const Scalar t406 = Scalar(0.03076923076923077)*s4*t401 + c4*t402
+      - Scalar(0.9594830769230769)*t110;
   // Link 2, inward
-  const Scalar t355 = Scalar(0.2643673469387755)*t86 + c3*t353
-      - Scalar(0.008503401360544218)*s3*t352 - Scalar(0.3551020408163265)*t39
-      - Scalar(17.111320790816325)*t92;
-  const Scalar t356 = Scalar(117.6)*s3*t353 + Scalar(2012.291325)*t93 + c3*t352 - Scalar(41.76)*t38;
+  const Scalar t407 = c3*t405 - Scalar(0.008503401360544218)*s3*t404
+      - Scalar(17.111320790816325)*t121;
+  const Scalar t408 = Scalar(117.6)*s3*t405 + c3*t404 - Scalar(41.76)*t123;
   // Link 5, outward
-  const Scalar t357 = t106 - Scalar(0.18805002315886984)*c4;
-  const Scalar t358 = t102 - Scalar(0.18805002315886984)*s4;
-  const Scalar t359 = c5*t357 - Scalar(4.012042612320519)*s5 - t108;
+  const Scalar t409 = t131 - Scalar(0.18805002315886984)*c4;
+  const Scalar t410 = t127 - Scalar(0.18805002315886984)*s4;
+  const Scalar t411 = c5*t409 - Scalar(4.012042612320519)*s5 - t133;
   // Link 5, inward
-  const Scalar t360 = Scalar(0.484141024043852)*t358 + t115 - Scalar(0.062289772019434406)*t122
-      - Scalar(0.062289772019434406)*t123;
-  const Scalar t361 = Scalar(7.7724)*t359 + t126 - Scalar(6.054)*t110 - t125;
-  const Scalar t362 = c5*t360 - Scalar(0.6228977201943441)*t134;
+  const Scalar t412 = Scalar(0.484141024043852)*t410 + t140 - Scalar(0.062289772019434406)*t149;
+  const Scalar t413 = Scalar(7.7724)*t411 - Scalar(6.054)*t135 - t153;
+  const Scalar t414 = c5*t412 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t363 = t104 - Scalar(1.3333333333333333)*t136 - Scalar(2.1405333333333334)*s5*t360;
-  const Scalar t364 = Scalar(5.1313628899835795)*t363 + t139;
+  const Scalar t415 = t129 - Scalar(1.3333333333333333)*t163 - Scalar(2.1405333333333334)*s5*t412;
+  const Scalar t416 = Scalar(5.1313628899835795)*t415 + t167;
   // Link 3, inward
-  const Scalar t365 = Scalar(117.6) + Scalar(16.054)*c4*t362 + Scalar(31.1832)*t139 - s4*t361;
-  const Scalar t366 = Scalar(1.4616)*t133 + Scalar(16.054)*s4*t362 + Scalar(2325.76925625)*t101
-      + c4*t361 - Scalar(31.1832)*t138;
+  const Scalar t417 = Scalar(117.6) + Scalar(16.054)*c4*t414 + Scalar(31.1832)*t167 - s4*t413;
+  const Scalar t418 = Scalar(1.4616)*t172 + Scalar(16.054)*s4*t414 + Scalar(2325.76925625)*t126
+      + c4*t413;
   // Link 2, inward
-  const Scalar t367 = Scalar(0.9082066292723925)*t149 + c2 - Scalar(0.02674156060059174)*t148
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t368 = Scalar(1.4616)*c3*t364 + Scalar(1461.9466625) - Scalar(31.0896)*t139
-      - Scalar(59.250625)*t145 - s3*t365;
-  const Scalar t369 = Scalar(1.4616)*s3*t364 + Scalar(10.44) + c3*t365 - Scalar(2012.291325)*t146;
+  const Scalar t419 = t178 - Scalar(0.02674156060059174)*t181;
+  const Scalar t420 = Scalar(1.4616)*c3*t416 + Scalar(1461.9466625) - Scalar(31.0896)*t183
+      - s3*t417;
+  const Scalar t421 = Scalar(1.4616)*s3*t416 + Scalar(10.44) + c3*t417 - Scalar(2012.291325)*t176;
   // Link 5, outward
-  const Scalar t370 = t18 - s5;
-  const Scalar t371 = c5 + t20;
-  const Scalar t372 = t154;
-  const Scalar t373 = t370*t371;
-  const Scalar t374 = s4 - t373;
-  const Scalar t375 = (t370*t370) + t113;
-  const Scalar t376 = c4*t371;
-  const Scalar t377 = t376 - t372;
+  const Scalar t422 = t18 - s5;
+  const Scalar t423 = c5 + t20;
+  const Scalar t424 = t187;
+  const Scalar t425 = t422*t423;
+  const Scalar t426 = s4 - t425;
+  const Scalar t427 = (t422*t422) + t138;
+  const Scalar t428 = c4*t423;
+  const Scalar t429 = t428 - t424;
   // Link 6, outward
-  const Scalar t378 = t26 - s6*t370;
-  const Scalar t379 = t371*t378;
-  const Scalar t380 = c6*t370 + t23;
-  const Scalar t381 = t371*t380;
+  const Scalar t430 = t26 - s6*t422;
+  const Scalar t431 = t423*t430;
+  const Scalar t432 = c6*t422 + t23;
+  const Scalar t433 = t423*t432;
   // Link 6, inward
-  const Scalar t382 = c6*t379 + s6*t381;
-  const Scalar t383 = c6*t381 - s6*t379;
+  const Scalar t434 = c6*t431 + s6*t433;
+  const Scalar t435 = c6*t433 - s6*t431;
   // Link 5, inward
-  const Scalar t384 = Scalar(1.936564096175408)*t103 + t376 - Scalar(0.062289772019434406)*t382
-      - Scalar(0.3771022798056559)*t372;
-  const Scalar t385 = Scalar(0.1)*t32 + c4*t370;
-  const Scalar t386 = Scalar(0.062289772019434406)*t383 + Scalar(1.936564096175408)*t109 + s4
-      - Scalar(0.3771022798056559)*t373;
-  const Scalar t387 = c5*t374 + s5*t375;
-  const Scalar t388 = c5*t375 - s5*t374;
+  const Scalar t436 = Scalar(0.16518004625041294)*t434 + t424;
+  const Scalar t437 = t428 - Scalar(0.3771022798056559)*t436;
+  const Scalar t438 = Scalar(1.936564096175408)*t128 + t437;
+  const Scalar t439 = Scalar(0.1)*t32 + c4*t422;
+  const Scalar t440 = Scalar(0.062289772019434406)*t435 + s4;
+  const Scalar t441 = t425 - Scalar(2.6518004625041294)*t440;
+  const Scalar t442 = Scalar(1.936564096175408)*t134 - Scalar(0.3771022798056559)*t441;
+  const Scalar t443 = c5*t426 + s5*t427;
+  const Scalar t444 = c5*t427 - s5*t426;
   // Link 4, inward
-  const Scalar t389 = s5*t385;
-  const Scalar t390 = Scalar(0.21052631578947367)*t389 + c4 - Scalar(0.33797894736842105)*c5*t384;
-  const Scalar t391 = Scalar(0.49396923076923077)*t386 + s4;
-  const Scalar t392 = c5*t385;
-  const Scalar t393 = Scalar(1.6054)*s5*t384 + t392 - Scalar(0.75)*t105;
-  const Scalar t394 = c4*t387 + s4*t377;
-  const Scalar t395 = c4*t377 - s4*t387;
-  const Scalar t396 = t393 - Scalar(0.14616)*t395;
+  const Scalar t445 = s5*t439;
+  const Scalar t446 = Scalar(0.21052631578947367)*t445 + c4;
+  const Scalar t447 = t446 - Scalar(0.33797894736842105)*c5*t438;
+  const Scalar t448 = Scalar(0.49396923076923077)*t442 + s4;
+  const Scalar t449 = c5*t439;
+  const Scalar t450 = t130 - Scalar(1.3333333333333333)*t449;
+  const Scalar t451 = Scalar(1.6054)*s5*t438 - Scalar(0.75)*t450;
+  const Scalar t452 = c4*t443 + s4*t429;
+  const Scalar t453 = c4*t429 - s4*t443;
+  const Scalar t454 = t451 - Scalar(0.14616)*t453;
   // Link 3, inward
-  const Scalar t397 = Scalar(1) - Scalar(0.11349753694581281)*t394;
-  const Scalar t398 = Scalar(0.003341862043757506)*t388 + Scalar(1);
-  const Scalar t399 = Scalar(3.7712614484722544) + t395 - Scalar(1.042227866286975)*s4*t391
-      - Scalar(1.523256112265579)*c4*t390;
-  const Scalar t400 = Scalar(0.04497230769230769)*t388 + Scalar(0.9594830769230769)*t394
-      + Scalar(286.24852384615383)*t101 + c4*t391 - Scalar(1.4615384615384615)*s4*t390;
-  const Scalar t401 = c3*t397 - Scalar(33.962364532019706)*s3*t398;
-  const Scalar t402 = Scalar(0.029444357416787054)*s3*t397 + c3*t398;
+  const Scalar t455 = Scalar(1) - Scalar(0.11349753694581281)*t452;
+  const Scalar t456 = Scalar(0.003341862043757506)*t444 + Scalar(1);
+  const Scalar t457 = Scalar(3.7712614484722544) + t453 - Scalar(1.042227866286975)*s4*t448
+      - Scalar(1.523256112265579)*c4*t447;
+  const Scalar t458 = Scalar(21.334975369458128)*t452 + t444;
+  const Scalar t459 = Scalar(0.04497230769230769)*t458 + Scalar(286.24852384615383)*t126 + c4*t448
+      - Scalar(1.4615384615384615)*s4*t447;
+  const Scalar t460 = c3*t455 - Scalar(33.962364532019706)*s3*t456;
+  const Scalar t461 = Scalar(0.029444357416787054)*s3*t455 + c3*t456;
   // Link 2, inward
-  const Scalar t403 = c2*t401;
-  const Scalar t404 = s2*t402;
-  const Scalar t405 = Scalar(0.22705165731809812)*t404 + c2 - Scalar(0.006685390150147935)*t403
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t406 = Scalar(584.778665) - Scalar(3.10896)*t395 - Scalar(3.11832)*s3*t399
-      - Scalar(5.9250625)*t401 - c3*t396;
-  const Scalar t407 = Scalar(3.11832)*c3*t399 + Scalar(4.176) - Scalar(201.2291325)*t402 - s3*t396;
+  const Scalar t462 = c2*t460;
+  const Scalar t463 = s2*t461;
+  const Scalar t464 = t462 - Scalar(33.962364532019706)*t463;
+  const Scalar t465 = t178 - Scalar(0.006685390150147935)*t464;
+  const Scalar t466 = Scalar(1.9058021010241366)*t460 + t453;
+  const Scalar t467 = Scalar(584.778665) - Scalar(3.10896)*t466 - Scalar(3.11832)*s3*t457 - c3*t454;
+  const Scalar t468 = Scalar(3.11832)*c3*t457 + Scalar(4.176) - Scalar(201.2291325)*t461 - s3*t454;
   // Link 5, outward
-  const Scalar t408 = Scalar(1) + c4;
-  const Scalar t409 = (t408*t408) + t112;
-  const Scalar t410 = t21*t408;
-  const Scalar t411 = t21 + t410;
+  const Scalar t469 = Scalar(1) + c4;
+  const Scalar t470 = (t469*t469) + t137;
+  const Scalar t471 = t21*t469;
+  const Scalar t472 = t21 + t471;
   // Link 6, outward
-  const Scalar t412 = c6*t408 - t25;
-  const Scalar t413 = t21*t412;
-  const Scalar t414 = s6*t408 + t22;
-  const Scalar t415 = t21*t414;
+  const Scalar t473 = c6*t469 - t25;
+  const Scalar t474 = t21*t473;
+  const Scalar t475 = s6*t469 + t22;
+  const Scalar t476 = t21*t475;
   // Link 6, inward
-  const Scalar t416 = c6*t413 + s6*t415;
-  const Scalar t417 = c6*t415 - s6*t413;
+  const Scalar t477 = c6*t474 + s6*t476;
+  const Scalar t478 = c6*t476 - s6*t474;
   // Link 5, inward
-  const Scalar t418 = Scalar(2.6518004625041294)*t410 + Scalar(5.1353815659068385)*t103 + t21
-      - Scalar(0.16518004625041294)*t416;
-  const Scalar t419 = Scalar(10)*t19*t408 + t19;
-  const Scalar t420 = t119 - Scalar(0.16518004625041294)*t417;
-  const Scalar t421 = t130 - s5*t409;
-  const Scalar t422 = c5*t409 + t132;
-  const Scalar t423 = s5*t419;
-  const Scalar t424 = c5*t418 - Scalar(0.16518004625041294)*t423;
+  const Scalar t479 = t477 - Scalar(16.054)*t471;
+  const Scalar t480 = t21 - Scalar(0.16518004625041294)*t479;
+  const Scalar t481 = Scalar(5.1353815659068385)*t128 + t480;
+  const Scalar t482 = Scalar(10)*t19*t469 + t19;
+  const Scalar t483 = t144 - Scalar(0.16518004625041294)*t478;
+  const Scalar t484 = t157 - s5*t470;
+  const Scalar t485 = c5*t470 + t159;
+  const Scalar t486 = s5*t482;
+  const Scalar t487 = c5*t481 - Scalar(0.16518004625041294)*t486;
   // Link 4, inward
-  const Scalar t425 = c5*t419;
-  const Scalar t426 = Scalar(6.054)*s5*t418 + t425 - Scalar(7.5)*t105;
-  const Scalar t427 = c4*t421 - s4*t411;
-  const Scalar t428 = c4*t411 + s4*t421;
-  const Scalar t429 = t426 - Scalar(1.4616)*t428;
+  const Scalar t488 = c5*t482;
+  const Scalar t489 = t130 - Scalar(0.13333333333333333)*t488;
+  const Scalar t490 = Scalar(6.054)*s5*t481 - Scalar(7.5)*t489;
+  const Scalar t491 = c4*t484 - s4*t472;
+  const Scalar t492 = c4*t472 + s4*t484;
+  const Scalar t493 = t490 - Scalar(1.4616)*t492;
   // Link 3, inward
-  const Scalar t430 = Scalar(0.11349753694581281)*t427 + Scalar(1);
-  const Scalar t431 = Scalar(0.003341862043757506)*t422 + Scalar(1);
-  const Scalar t432 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t428 + c4*t424
-      + s4*t420;
-  const Scalar t433 = Scalar(5.150842418235877)*t427 + c4*t420 - Scalar(0.24142715559960357)*t422
-      - Scalar(1536.682693260654)*t101 - s4*t424;
-  const Scalar t434 = c3*t430 - Scalar(33.962364532019706)*s3*t431;
-  const Scalar t435 = Scalar(0.029444357416787054)*s3*t430 + c3*t431;
+  const Scalar t494 = Scalar(0.11349753694581281)*t491 + Scalar(1);
+  const Scalar t495 = Scalar(0.003341862043757506)*t485 + Scalar(1);
+  const Scalar t496 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t492 + c4*t487
+      + s4*t483;
+  const Scalar t497 = t485 - Scalar(21.334975369458128)*t491;
+  const Scalar t498 = c4*t483 - Scalar(0.24142715559960357)*t497 - Scalar(1536.682693260654)*t126
+      - s4*t487;
+  const Scalar t499 = c3*t494 - Scalar(33.962364532019706)*s3*t495;
+  const Scalar t500 = Scalar(0.029444357416787054)*s3*t494 + c3*t495;
   // Link 2, inward
-  const Scalar t436 = c2*t434;
-  const Scalar t437 = s2*t435;
-  const Scalar t438 = Scalar(0.22705165731809812)*t437 + c2 - Scalar(0.006685390150147935)*t436
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t439 = Scalar(5847.78665) - Scalar(31.0896)*t428 - Scalar(59.250625)*t434
-      - Scalar(6.054)*s3*t432 - c3*t429;
-  const Scalar t440 = Scalar(41.76) + Scalar(6.054)*c3*t432 - Scalar(2012.291325)*t435 - s3*t429;
+  const Scalar t501 = c2*t499;
+  const Scalar t502 = s2*t500;
+  const Scalar t503 = t501 - Scalar(33.962364532019706)*t502;
+  const Scalar t504 = t178 - Scalar(0.006685390150147935)*t503;
+  const Scalar t505 = Scalar(1.9058021010241366)*t499 + t492;
+  const Scalar t506 = Scalar(5847.78665) - Scalar(31.0896)*t505 - Scalar(6.054)*s3*t496 - c3*t493;
+  const Scalar t507 = Scalar(41.76) + Scalar(6.054)*c3*t496 - Scalar(2012.291325)*t500 - s3*t493;
   // Link 6, outward
-  const Scalar t441 = Scalar(1) + t21;
-  const Scalar t442 = t27*t441;
-  const Scalar t443 = t24*t441;
+  const Scalar t508 = Scalar(1) + t21;
+  const Scalar t509 = t27*t508;
+  const Scalar t510 = t24*t508;
   // Link 6, inward
-  const Scalar t444 = c6*t442 + s6*t443;
-  const Scalar t445 = c6*t443 - s6*t442;
+  const Scalar t511 = c6*t509 + s6*t510;
+  const Scalar t512 = c6*t510 - s6*t509;
   // Link 5, inward
-  const Scalar t446 = t117 - Scalar(0.062289772019434406)*t444;
-  const Scalar t447 = t119 - Scalar(0.16518004625041294)*t445;
-  const Scalar t448 = c5*t446 - Scalar(0.6228977201943441)*t134;
+  const Scalar t513 = t142 - Scalar(0.062289772019434406)*t511;
+  const Scalar t514 = t144 - Scalar(0.16518004625041294)*t512;
+  const Scalar t515 = c5*t513 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t449 = Scalar(1.6054)*s5*t446 + t136 - Scalar(0.75)*t105;
-  const Scalar t450 = t139 - Scalar(6.841817186644773)*t449;
+  const Scalar t516 = Scalar(1.6054)*s5*t513 - Scalar(0.75)*t164;
+  const Scalar t517 = t167 - Scalar(6.841817186644773)*t516;
   // Link 3, inward
-  const Scalar t451 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t448
-      + Scalar(5.150842418235877)*t139 + s4*t447;
-  const Scalar t452 = Scalar(5.150842418235877)*t138 + c4*t447 - Scalar(0.24142715559960357)*t133
-      - Scalar(1536.682693260654)*t101 - Scalar(2.6518004625041294)*s4*t448;
+  const Scalar t518 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t515
+      + Scalar(5.150842418235877)*t167 + s4*t514;
+  const Scalar t519 = c4*t514 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t515;
   // Link 2, inward
-  const Scalar t453 = Scalar(4000.948720580186) + c3*t450 - Scalar(21.27093596059113)*t139
-      - Scalar(4.142036124794745)*s3*t451 - Scalar(40.53819444444444)*t145;
-  const Scalar t454 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t451 + s3*t450
-      - Scalar(1376.7729371921182)*t146;
+  const Scalar t520 = Scalar(4000.948720580186) + c3*t517 - Scalar(21.27093596059113)*t183
+      - Scalar(4.142036124794745)*s3*t518;
+  const Scalar t521 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t518 + s3*t517
+      - Scalar(1376.7729371921182)*t176;
   // Link 5, inward
-  const Scalar t455 = t376 - Scalar(0.062289772019434406)*t382 - Scalar(0.09104273078360534)*s4
-      - Scalar(0.3771022798056559)*t372;
-  const Scalar t456 = Scalar(0.062289772019434406)*t383 + s4 - Scalar(0.09104273078360534)*t155
-      - Scalar(0.3771022798056559)*t373;
+  const Scalar t522 = t437 - Scalar(0.09104273078360534)*s4;
+  const Scalar t523 = -Scalar(0.09104273078360534)*t188 - Scalar(0.3771022798056559)*t441;
   // Link 4, inward
-  const Scalar t457 = Scalar(0.21052631578947367)*t389 + c4 - Scalar(0.33797894736842105)*c5*t455;
-  const Scalar t458 = Scalar(0.49396923076923077)*t456 + s4;
-  const Scalar t459 = Scalar(1.6054)*s5*t455 + t392 - Scalar(0.75)*t105;
-  const Scalar t460 = t395 - Scalar(6.841817186644773)*t459;
-  const Scalar t461 = Scalar(0.04497230769230769)*t388 + Scalar(0.9594830769230769)*t394 + c4*t458
-      - Scalar(1.4615384615384615)*s4*t457;
+  const Scalar t524 = t446 - Scalar(0.33797894736842105)*c5*t522;
+  const Scalar t525 = Scalar(0.49396923076923077)*t523 + s4;
+  const Scalar t526 = Scalar(1.6054)*s5*t522 - Scalar(0.75)*t450;
+  const Scalar t527 = t453 - Scalar(6.841817186644773)*t526;
+  const Scalar t528 = Scalar(0.04497230769230769)*t458 + c4*t525
+      - Scalar(1.4615384615384615)*s4*t524;
   // Link 3, inward
-  const Scalar t462 = Scalar(0.26516326530612244)*t395 + Scalar(1)
-      - Scalar(0.2763605442176871)*s4*t458 - Scalar(0.4039115646258503)*c4*t457;
+  const Scalar t529 = Scalar(0.26516326530612244)*t453 + Scalar(1)
+      - Scalar(0.2763605442176871)*s4*t525 - Scalar(0.4039115646258503)*c4*t524;
   // Link 2, inward
-  const Scalar t463 = t403 - Scalar(33.962364532019706)*t404;
-  const Scalar t464 = c3*t460 - Scalar(21.27093596059113)*t395 - Scalar(40.53819444444444)*t401
-      - Scalar(80.45977011494253)*s3*t462;
-  const Scalar t465 = Scalar(0.012428571428571428)*s3*t460 + c3*t462
-      - Scalar(17.111320790816325)*t402;
+  const Scalar t530 = t464;
+  const Scalar t531 = c3*t527 - Scalar(21.27093596059113)*t466 - Scalar(80.45977011494253)*s3*t529;
+  const Scalar t532 = Scalar(0.012428571428571428)*s3*t527 + c3*t529
+      - Scalar(17.111320790816325)*t461;
   // Link 5, inward
-  const Scalar t466 = Scalar(0.6841817186644773)*t416 + s4 - Scalar(10.983853311439518)*t410
-      - Scalar(4.142036124794745)*t21;
-  const Scalar t467 = t157 - Scalar(0.16518004625041294)*t417;
-  const Scalar t468 = Scalar(0.6841817186644773)*t423 + c5*t466;
+  const Scalar t533 = s4 - Scalar(4.142036124794745)*t480;
+  const Scalar t534 = t190 - Scalar(0.16518004625041294)*t478;
+  const Scalar t535 = Scalar(0.6841817186644773)*t486 + c5*t533;
   // Link 4, inward
-  const Scalar t469 = Scalar(0.6841817186644773)*t425 - Scalar(5.1313628899835795)*t105 - s5*t466;
-  const Scalar t470 = t428 - t469;
-  const Scalar t471 = Scalar(21.334975369458128)*t427 + Scalar(4.142036124794745)*c4*t467 + s4*t468
-      - t422;
+  const Scalar t536 = -Scalar(5.1313628899835795)*t489 - s5*t533;
+  const Scalar t537 = t492 - t536;
+  const Scalar t538 = Scalar(4.142036124794745)*c4*t534 + s4*t535 - t497;
   // Link 3, inward
-  const Scalar t472 = Scalar(21.334975369458128)*t428 + Scalar(4.142036124794745)*s4*t467
-      + Scalar(80.45977011494253) - c4*t468;
+  const Scalar t539 = Scalar(21.334975369458128)*t492 + Scalar(4.142036124794745)*s4*t534
+      + Scalar(80.45977011494253) - c4*t535;
   // Link 2, inward
-  const Scalar t473 = t436 - Scalar(33.962364532019706)*t437;
-  const Scalar t474 = c3*t470 - Scalar(21.27093596059113)*t428 - Scalar(40.53819444444444)*t434
-      - s3*t472;
-  const Scalar t475 = c3*t472 + s3*t470 - Scalar(1376.7729371921182)*t435;
+  const Scalar t540 = t503;
+  const Scalar t541 = c3*t537 - Scalar(21.27093596059113)*t505 - s3*t539;
+  const Scalar t542 = c3*t539 + s3*t537 - Scalar(1376.7729371921182)*t500;
   // Link 5, inward
-  const Scalar t476 = t156 - Scalar(0.062289772019434406)*t444;
-  const Scalar t477 = t157 - Scalar(0.16518004625041294)*t445;
-  const Scalar t478 = c5*t476 - Scalar(0.6228977201943441)*t134;
+  const Scalar t543 = t189 - Scalar(0.062289772019434406)*t511;
+  const Scalar t544 = t190 - Scalar(0.16518004625041294)*t512;
+  const Scalar t545 = c5*t543 - Scalar(0.6228977201943441)*t161;
   // Link 4, inward
-  const Scalar t479 = Scalar(1.6054)*s5*t476 + t136 - Scalar(0.75)*t105;
-  const Scalar t480 = t139 - Scalar(6.841817186644773)*t479;
-  const Scalar t481 = Scalar(5.150842418235877)*t138 + c4*t477 - Scalar(0.24142715559960357)*t133
-      - Scalar(2.6518004625041294)*s4*t478;
+  const Scalar t546 = Scalar(1.6054)*s5*t543 - Scalar(0.75)*t164;
+  const Scalar t547 = t167 - Scalar(6.841817186644773)*t546;
+  const Scalar t548 = c4*t544 - Scalar(0.24142715559960357)*t172
+      - Scalar(2.6518004625041294)*s4*t545;
   // Link 3, inward
-  const Scalar t482 = Scalar(0.051479591836734694)*s4*t477 + Scalar(0.13651360544217686)*c4*t478
-      + Scalar(0.26516326530612244)*t139 + Scalar(1);
+  const Scalar t549 = Scalar(0.051479591836734694)*s4*t544 + Scalar(0.13651360544217686)*c4*t545
+      + Scalar(0.26516326530612244)*t167 + Scalar(1);
   // Link 2, inward
-  const Scalar t483 = c3*t480 - Scalar(21.27093596059113)*t139 - Scalar(40.53819444444444)*t145
-      - Scalar(80.45977011494253)*s3*t482;
-  const Scalar t484 = Scalar(0.012428571428571428)*s3*t480 + c3*t482
-      - Scalar(17.111320790816325)*t146;
+  const Scalar t550 = c3*t547 - Scalar(21.27093596059113)*t183 - Scalar(80.45977011494253)*s3*t549;
+  const Scalar t551 = Scalar(0.012428571428571428)*s3*t547 + c3*t549
+      - Scalar(17.111320790816325)*t176;
   // Link 5, outward
-  const Scalar t485 = Scalar(1) + t172;
+  const Scalar t552 = Scalar(1) + t205;
   // Link 6, outward
-  const Scalar t486 = c6 + t30;
-  const Scalar t487 = c5*t486;
-  const Scalar t488 = t28 - s6;
-  const Scalar t489 = c5*t488;
+  const Scalar t553 = c6 + t30;
+  const Scalar t554 = c5*t553;
+  const Scalar t555 = t28 - s6;
+  const Scalar t556 = c5*t555;
   // Link 5, inward
-  const Scalar t490 = Scalar(0.04523249502442555)*s6*t489 + c5
-      - Scalar(0.04523249502442555)*c6*t487;
-  const Scalar t491 = c6*t489 + s6*t487 - Scalar(6.054)*t171;
-  const Scalar t492 = s5*t485 + t178;
-  const Scalar t493 = c5*t485 - t180;
-  const Scalar t494 = Scalar(0.497557445268681)*t172 + c5*t490;
-  const Scalar t495 = t170 - Scalar(2.009818181818182)*s5*t490;
+  const Scalar t557 = c6*t554 - s6*t556;
+  const Scalar t558 = c5 - Scalar(0.04523249502442555)*t557;
+  const Scalar t559 = c6*t556 + s6*t554 - Scalar(6.054)*t204;
+  const Scalar t560 = s5*t552 + t211;
+  const Scalar t561 = c5*t552 - t213;
+  const Scalar t562 = Scalar(0.497557445268681)*t205 + c5*t558;
+  const Scalar t563 = t203 - Scalar(2.009818181818182)*s5*t558;
   // Link 4, inward
-  const Scalar t496 = Scalar(2)*t18 + c4*t492;
-  const Scalar t497 = t154 - Scalar(0.5)*s4*t492;
-  const Scalar t498 = Scalar(0.04523249502442555)*s4*t491 + Scalar(2.8209878776913335)*t497
-      + c4*t494;
-  const Scalar t499 = Scalar(0.26574545454545456)*t497 + t495;
-  const Scalar t500 = c4*t491 - Scalar(1.4616)*t493 - Scalar(22.108)*s4*t494 - Scalar(31.1832)*t496;
+  const Scalar t564 = Scalar(2)*t18 + c4*t560;
+  const Scalar t565 = t187 - Scalar(0.5)*s4*t560;
+  const Scalar t566 = Scalar(0.04523249502442555)*s4*t559 + Scalar(2.8209878776913335)*t565
+      + c4*t562;
+  const Scalar t567 = Scalar(0.26574545454545456)*t565 + t563;
+  const Scalar t568 = c4*t559 - Scalar(1.4616)*t561 - Scalar(22.108)*s4*t562 - Scalar(31.1832)*t564;
   // Link 3, inward
-  const Scalar t501 = c3*t496 + s3*t493;
-  const Scalar t502 = c3*t493 - s3*t496;
+  const Scalar t569 = c3*t564 + s3*t561;
+  const Scalar t570 = c3*t561 - s3*t564;
   // Link 2, inward
-  const Scalar t503 = c2*t501 + s2*t502;
-  const Scalar t504 = Scalar(0.6113454545454545)*t501 + c3*t499 - Scalar(2.009818181818182)*s3*t498
-      - Scalar(5.652654545454546)*t497;
-  const Scalar t505 = Scalar(0.497557445268681)*s3*t499 + c3*t498 - Scalar(0.3041794825402569)*t502;
+  const Scalar t571 = c2*t569 + s2*t570;
+  const Scalar t572 = Scalar(0.6113454545454545)*t569 + c3*t567 - Scalar(2.009818181818182)*s3*t566
+      - Scalar(5.652654545454546)*t565;
+  const Scalar t573 = Scalar(0.497557445268681)*s3*t567 + c3*t566 - Scalar(0.3041794825402569)*t570;
   // Link 6, outward
-  const Scalar t506 = Scalar(1) + c5;
-  const Scalar t507 = t31*t506;
-  const Scalar t508 = t29*t506;
+  const Scalar t574 = Scalar(1) + c5;
+  const Scalar t575 = t31*t574;
+  const Scalar t576 = t29*t574;
   // Link 6, inward
-  const Scalar t509 = c6*t507 - s6*t508;
+  const Scalar t577 = c6*t575 - s6*t576;
   // Link 5, inward
-  const Scalar t510 = c6*t508 + s6*t507 - Scalar(6.054)*t171;
-  const Scalar t511 = c5*t509;
-  const Scalar t512 = s5*t509;
+  const Scalar t578 = c6*t576 + s6*t575 - Scalar(6.054)*t204;
+  const Scalar t579 = c5*t577;
+  const Scalar t580 = s5*t577;
   // Link 4, inward
-  const Scalar t513 = Scalar(31.1832)*t185 + c4*t511 - s4*t510;
-  const Scalar t514 = t185 - Scalar(0.6841817186644773)*t512;
-  const Scalar t515 = c4*t510 + s4*t511 - Scalar(1.4616)*t181 - Scalar(31.1832)*t184;
+  const Scalar t581 = Scalar(31.1832)*t218 + c4*t579 - s4*t578;
+  const Scalar t582 = t218 - Scalar(0.6841817186644773)*t580;
+  const Scalar t583 = c4*t578 + s4*t579 - Scalar(1.4616)*t221;
   // Link 2, inward
-  const Scalar t516 = c3*t514 - Scalar(0.6841817186644773)*s3*t513 - Scalar(21.27093596059113)*t185
-      - Scalar(4.600985221674877)*t189;
-  const Scalar t517 = Scalar(1.4616)*s3*t514 + Scalar(6.7248)*t190 + c3*t513;
+  const Scalar t584 = c3*t582 - Scalar(0.6841817186644773)*s3*t581 - Scalar(21.27093596059113)*t227;
+  const Scalar t585 = Scalar(1.4616)*s3*t582 + Scalar(6.7248)*t224 + c3*t581;
   // Link 6, inward
-  const Scalar t518 = (c6*c6) + (s6*s6);
+  const Scalar t586 = (c6*c6) + (s6*s6);
   // Link 5, inward
-  const Scalar t519 = c5*t518;
-  const Scalar t520 = s5*t518;
+  const Scalar t587 = c5*t586;
+  const Scalar t588 = s5*t586;
   // Link 4, inward
-  const Scalar t521 = Scalar(31.1832)*t21 + c4*t519;
-  const Scalar t522 = t21 - Scalar(0.6841817186644773)*t520;
-  const Scalar t523 = Scalar(21.334975369458128)*t32 + c5 - Scalar(0.6841817186644773)*s4*t519;
+  const Scalar t589 = Scalar(31.1832)*t21 + c4*t587;
+  const Scalar t590 = t21 - Scalar(0.6841817186644773)*t588;
+  const Scalar t591 = t231 - Scalar(0.6841817186644773)*s4*t587;
   // Link 2, inward
-  const Scalar t524 = c3*t522 - Scalar(0.6841817186644773)*s3*t521 - Scalar(21.27093596059113)*t21
-      - Scalar(4.600985221674877)*t197;
-  const Scalar t525 = Scalar(1.4616)*s3*t522 + Scalar(6.7248)*t198 + c3*t521;
-  B[0] = Scalar(0.0016704)*s2*t264 + Scalar(0.233911466)*t153 + Scalar(0.924226165)*t262
-      - Scalar(0.0016704)*c2*t263 - Scalar(0.004704)*t100;
-  B[1] = Scalar(0.004704)*s2*t281 + Scalar(0.924226165)*t279 + Scalar(5.8464e-05)*t169
-      - Scalar(0.004704)*t100 - Scalar(0.013530225)*c2*t280;
-  B[2] = Scalar(0.004704)*c2*t314 + Scalar(0.924226165)*t313 + Scalar(4e-05)*t195
-      - Scalar(0.004704)*t100 - Scalar(4e-05)*s2*t315;
-  B[3] = Scalar(0.004704)*c2*t342 + Scalar(0.924226165)*t341 - Scalar(0.004704)*t100
-      - Scalar(4e-05)*s2*t343 - Scalar(5.8464e-05)*t205;
-  B[4] = Scalar(0.004704)*c2*t355 + Scalar(0.924226165)*t97 - Scalar(0.004704)*t100
-      - Scalar(4e-05)*s2*t356;
-  B[5] = Scalar(0.00016)*s2*t369 + Scalar(0.233911466)*t153 + Scalar(0.924226165)*t367
-      + Scalar(5.8464e-05)*t169 - Scalar(0.00016)*c2*t368;
-  B[6] = Scalar(0.0004)*s2*t407 + Scalar(0.233911466)*t153 + Scalar(0.924226165)*t405
-      + Scalar(4e-05)*t195 - Scalar(0.0004)*c2*t406;
-  B[7] = Scalar(0.233911466)*t153 + Scalar(0.924226165)*t438 + Scalar(4e-05)*s2*t440
-      - Scalar(4e-05)*c2*t439 - Scalar(5.8464e-05)*t205;
-  B[8] = Scalar(0.233911466)*t153 + Scalar(0.924226165)*t150 + Scalar(5.8464e-05)*s2*t454
-      - Scalar(5.8464e-05)*c2*t453;
-  B[9] = Scalar(0.004704)*s2*t465 + Scalar(4e-05)*t195 + Scalar(5.8464e-05)*t169
-      - Scalar(0.0061788125)*t463 - Scalar(5.8464e-05)*c2*t464;
-  B[10] = Scalar(5.8464e-05)*s2*t475 + Scalar(5.8464e-05)*t169 - Scalar(0.0061788125)*t473
-      - Scalar(5.8464e-05)*c2*t474 - Scalar(5.8464e-05)*t205;
-  B[11] = Scalar(0.004704)*s2*t484 + Scalar(5.8464e-05)*t169 - Scalar(0.0061788125)*t166
-      - Scalar(5.8464e-05)*c2*t483;
-  B[12] = Scalar(0.00070128)*t503 + Scalar(0.00088432)*s2*t505 + Scalar(4e-05)*t195
-      - Scalar(0.00044)*c2*t504 - Scalar(5.8464e-05)*t205;
-  B[13] = Scalar(0.00070128)*t192 + Scalar(4e-05)*t195 + Scalar(5.8464e-05)*c2*t516
-      - Scalar(4e-05)*s2*t517;
-  B[14] = Scalar(0.00070128)*t200 + Scalar(5.8464e-05)*c2*t524 - Scalar(4e-05)*s2*t525
-      - Scalar(5.8464e-05)*t205;
-  B[15] = Scalar(0.0070992)*c2*t207 + Scalar(0.0106736385)*t257 + Scalar(0.372123081)*t259
-      - Scalar(0.00024216)*t147 - Scalar(0.0070992)*t36 - Scalar(0.0070992)*t94
-      - Scalar(0.233911466)*c2;
-  B[16] = Scalar(0.0070992)*t40 + Scalar(0.0106736385)*t278 + Scalar(0.372123081)*t259
-      - Scalar(0.0070992)*t94 - Scalar(0.372123081)*t165;
-  B[17] = Scalar(0.0013)*t310 + Scalar(0.0070992)*t40 + Scalar(0.372123081)*t312
-      - Scalar(0.0070992)*t94 - Scalar(4e-05)*t191;
-  B[18] = Scalar(0.0013)*t338 + Scalar(0.0070992)*t40 + Scalar(0.372123081)*t340
-      + Scalar(5.8464e-05)*t199 - Scalar(0.0070992)*t94;
-  B[19] = Scalar(0.0013)*t354 + Scalar(0.0070992)*t40 + Scalar(0.372123081)*t93
-      - Scalar(0.0070992)*t94;
-  B[20] = Scalar(1.488492324)*t146 - Scalar(0.00016)*t366 - Scalar(0.00024216)*t147
-      - Scalar(0.372123081)*t165;
-  B[21] = Scalar(0.372123081)*t402 - Scalar(0.00024216)*t147 - Scalar(0.0013)*t400
-      - Scalar(4e-05)*t191;
-  B[22] = Scalar(0.00024216)*t433 + Scalar(0.372123081)*t435 + Scalar(5.8464e-05)*t199
-      - Scalar(0.00024216)*t147;
-  B[23] = Scalar(0.00024216)*t452 + Scalar(0.372123081)*t146 - Scalar(0.00024216)*t147;
-  B[24] = Scalar(0.372123081)*t402 - Scalar(0.0013)*t461 - Scalar(0.372123081)*t165
-      - Scalar(4e-05)*t191;
-  B[25] = Scalar(0.372123081)*t435 + Scalar(5.8464e-05)*t199 + Scalar(5.8464e-05)*t471
-      - Scalar(0.372123081)*t165;
-  B[26] = Scalar(0.00024216)*t481 + Scalar(0.372123081)*t146 - Scalar(0.372123081)*t165;
-  B[27] = Scalar(0.001243584)*t502 + Scalar(4e-05)*t500 + Scalar(5.8464e-05)*t199
-      - Scalar(4e-05)*t191;
-  B[28] = Scalar(0.001243584)*t190 + Scalar(4e-05)*t515 - Scalar(4e-05)*t191;
-  B[29] = Scalar(0.001243584)*t198 + Scalar(5.8464e-05)*t199 - Scalar(5.8464e-05)*t523;
-  B[30] = Scalar(0.0106736385)*t257 - Scalar(0.00024216)*t144 - Scalar(0.0013)*t91;
-  B[31] = Scalar(0.0106736385)*t278 + Scalar(4e-05)*t163 - Scalar(0.0013)*t91;
-  B[32] = Scalar(0.0013)*t310 - Scalar(0.0013)*t91 - Scalar(4e-05)*t188;
-  B[33] = Scalar(0.0013)*t338 + Scalar(5.8464e-05)*t196 - Scalar(0.0013)*t91;
-  B[34] = Scalar(0.0013)*t354 - Scalar(0.0013)*t91;
-  B[35] = Scalar(4e-05)*t163 - Scalar(0.00016)*t366 - Scalar(0.00024216)*t144;
-  B[36] = -Scalar(0.00024216)*t144 - Scalar(0.0013)*t400 - Scalar(4e-05)*t188;
-  B[37] = Scalar(0.00024216)*t433 + Scalar(5.8464e-05)*t196 - Scalar(0.00024216)*t144;
-  B[38] = Scalar(0.00024216)*t452 - Scalar(0.00024216)*t144;
-  B[39] = Scalar(4e-05)*t163 - Scalar(0.0013)*t461 - Scalar(4e-05)*t188;
-  B[40] = Scalar(4e-05)*t163 + Scalar(5.8464e-05)*t196 + Scalar(5.8464e-05)*t471;
-  B[41] = Scalar(0.00024216)*t481 + Scalar(4e-05)*t163;
-  B[42] = Scalar(4e-05)*t500 + Scalar(5.8464e-05)*t196 - Scalar(4e-05)*t188;
-  B[43] = Scalar(4e-05)*t515 - Scalar(4e-05)*t188;
-  B[44] = Scalar(5.8464e-05)*t196 - Scalar(5.8464e-05)*t523;
-  B[45] = Scalar(0.0004)*t84 - Scalar(0.0004)*t137 - Scalar(0.0004)*t249;
-  B[46] = Scalar(0.0004)*t84 - Scalar(0.0004)*t161 - Scalar(0.0004)*t275;
-  B[47] = Scalar(0.0004)*t84 + Scalar(4e-05)*t183 - Scalar(0.0004)*t303;
-  B[48] = Scalar(0.0004)*t84 - Scalar(4e-05)*t331;
-  B[49] = Scalar(0.0004)*t84 - Scalar(0.0004)*t351;
-  B[50] = -Scalar(0.0004)*t137 - Scalar(0.0004)*t161 - Scalar(0.0012)*t363;
-  B[51] = Scalar(0.0004)*t393 + Scalar(4e-05)*t183 - Scalar(0.0004)*t137;
-  B[52] = Scalar(4e-05)*t426 - Scalar(0.0004)*t137;
-  B[53] = Scalar(0.0004)*t449 - Scalar(0.0004)*t137;
-  B[54] = Scalar(0.0004)*t459 + Scalar(4e-05)*t183 - Scalar(0.0004)*t161;
-  B[55] = Scalar(5.8464e-05)*t469 - Scalar(0.0004)*t161;
-  B[56] = Scalar(0.0004)*t479 - Scalar(0.0004)*t161;
-  B[57] = Scalar(4e-05)*t183 - Scalar(0.00044)*t495;
-  B[58] = Scalar(4e-05)*t183 - Scalar(4e-05)*t512;
-  B[59] = -Scalar(4e-05)*t520;
-  B[60] = Scalar(0.00064216)*t242 - Scalar(0.00024216)*t129 - Scalar(4e-05)*t75;
-  B[61] = Scalar(0.00064216)*t272 + Scalar(4e-05)*t159 - Scalar(4e-05)*t75;
-  B[62] = Scalar(4e-05)*t298 - Scalar(4e-05)*t177 - Scalar(4e-05)*t75;
-  B[63] = Scalar(4e-05)*t326 - Scalar(4e-05)*t75;
-  B[64] = Scalar(4e-05)*t348 - Scalar(4e-05)*t75;
-  B[65] = Scalar(4e-05)*t159 - Scalar(0.00016)*t361 - Scalar(0.00024216)*t129;
-  B[66] = -Scalar(0.00024216)*t129 - Scalar(0.00064216)*t386 - Scalar(4e-05)*t177;
-  B[67] = Scalar(0.00024216)*t420 - Scalar(0.00024216)*t129;
-  B[68] = Scalar(0.00024216)*t447 - Scalar(0.00024216)*t129;
-  B[69] = Scalar(4e-05)*t159 - Scalar(0.00064216)*t456 - Scalar(4e-05)*t177;
-  B[70] = Scalar(0.00024216)*t467 + Scalar(4e-05)*t159;
-  B[71] = Scalar(0.00024216)*t477 + Scalar(4e-05)*t159;
-  B[72] = Scalar(4e-05)*t491 - Scalar(4e-05)*t177;
-  B[73] = Scalar(4e-05)*t510 - Scalar(4e-05)*t177;
+  const Scalar t592 = c3*t590 - Scalar(0.6841817186644773)*s3*t589 - Scalar(21.27093596059113)*t238;
+  const Scalar t593 = Scalar(1.4616)*s3*t590 + Scalar(6.7248)*t233 + c3*t589;
+  const Scalar t594 = c2*t313 - s2*t314;
+  const Scalar t595 = s2*t331 - t125;
+  const Scalar t596 = s2*t366 - t230;
+  const Scalar t597 = c2*t365 - t125;
+  const Scalar t598 = c2*t394 - t125;
+  const Scalar t599 = c2*t407 - t125;
+  const Scalar t600 = c2*t420 - s2*t421;
+  const Scalar t601 = c2*t467 - s2*t468;
+  const Scalar t602 = c2*t506 - s2*t507;
+  const Scalar t603 = c2*t520 - s2*t521;
+  const Scalar t604 = c2*t531 - t202;
+  const Scalar t605 = c2*t541 + t241 - s2*t542 - t202;
+  const Scalar t606 = c2*t550 - t202;
+  const Scalar t607 = s2*t585 - t230;
+  const Scalar t608 = c2*t592 - t241;
+  const Scalar t609 = c2*t243 - t114 - t37;
+  const Scalar t610 = t42 - t114;
+  const Scalar t611 = t198 - t308;
+  const Scalar t612 = t177 - t498;
+  const Scalar t613 = t177 - t519;
+  const Scalar t614 = t198 - t461;
+  const Scalar t615 = t234 + t538;
+  const Scalar t616 = t198 - t500;
+  const Scalar t617 = t176 - t198;
+  const Scalar t618 = t225 - t568;
+  const Scalar t619 = t225 - t583;
+  const Scalar t620 = t234 - t591;
+  const Scalar t621 = t111 - t360;
+  const Scalar t622 = t111 - t389;
+  const Scalar t623 = t111 - t406;
+  const Scalar t624 = t174 - t498;
+  const Scalar t625 = t174 - t519;
+  const Scalar t626 = t196 - t222;
+  const Scalar t627 = t231 + t538;
+  const Scalar t628 = t222 - t568;
+  const Scalar t629 = t222 - t583;
+  const Scalar t630 = t231 - t591;
+  const Scalar t631 = t100 - t165 - t292;
+  const Scalar t632 = t100 - t194 - t325;
+  const Scalar t633 = t100 - t353;
+  const Scalar t634 = t100 - t403;
+  const Scalar t635 = t165 + t194;
+  const Scalar t636 = t165 - t451;
+  const Scalar t637 = t165 - t516;
+  const Scalar t638 = t194 - t526;
+  const Scalar t639 = t194 - t546;
+  const Scalar t640 = t216 - t580;
+  const Scalar t641 = t89 - t192;
+  const Scalar t642 = t210 + t89 - t348;
+  const Scalar t643 = t89 - t377;
+  const Scalar t644 = t89 - t400;
+  const Scalar t645 = t156 - t483;
+  const Scalar t646 = t156 - t514;
+  const Scalar t647 = t192 - t210;
+  const Scalar t648 = t210 - t559;
+  const Scalar t649 = t210 - t578;
+  B[0] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t311 - Scalar(0.0016704)*t594
+      - Scalar(0.004704)*t125;
+  B[1] = Scalar(0.004704)*t595 + Scalar(0.924226165)*t329 + Scalar(5.8464e-05)*t202
+      - Scalar(0.013530225)*c2*t330;
+  B[2] = Scalar(0.004704)*t597 + Scalar(0.924226165)*t364 - Scalar(4e-05)*t596;
+  B[3] = Scalar(0.004704)*t598 + Scalar(0.924226165)*t393 - Scalar(4e-05)*s2*t395
+      - Scalar(5.8464e-05)*t241;
+  B[4] = Scalar(0.004704)*t599 + Scalar(0.924226165)*t119 - Scalar(4e-05)*s2*t408;
+  B[5] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t419 + Scalar(5.8464e-05)*t202
+      - Scalar(0.00016)*t600;
+  B[6] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t465 + Scalar(4e-05)*t230
+      - Scalar(0.0004)*t601;
+  B[7] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t504 - Scalar(4e-05)*t602
+      - Scalar(5.8464e-05)*t241;
+  B[8] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t182 - Scalar(5.8464e-05)*t603;
+  B[9] = Scalar(0.004704)*s2*t532 + Scalar(4e-05)*t230 - Scalar(0.0061788125)*t530
+      - Scalar(5.8464e-05)*t604;
+  B[10] = -Scalar(0.0061788125)*t540 - Scalar(5.8464e-05)*t605;
+  B[11] = Scalar(0.004704)*s2*t551 - Scalar(0.0061788125)*t199 - Scalar(5.8464e-05)*t606;
+  B[12] = Scalar(0.00070128)*t571 + Scalar(0.00088432)*s2*t573 + Scalar(4e-05)*t230
+      - Scalar(0.00044)*c2*t572 - Scalar(5.8464e-05)*t241;
+  B[13] = Scalar(0.00070128)*t226 + Scalar(5.8464e-05)*c2*t584 - Scalar(4e-05)*t607;
+  B[14] = Scalar(0.00070128)*t235 + Scalar(5.8464e-05)*t608 - Scalar(4e-05)*s2*t593;
+  B[15] = Scalar(0.0070992)*t609 + Scalar(0.0106736385)*t306 + Scalar(0.372123081)*t308
+      - Scalar(0.00024216)*t177 - Scalar(0.233911466)*c2;
+  B[16] = Scalar(0.0070992)*t610 + Scalar(0.0106736385)*t328 - Scalar(0.372123081)*t611;
+  B[17] = Scalar(0.0013)*t360 + Scalar(0.0070992)*t610 + Scalar(0.372123081)*t362
+      - Scalar(4e-05)*t225;
+  B[18] = Scalar(0.0013)*t389 + Scalar(0.0070992)*t610 + Scalar(0.372123081)*t391
+      + Scalar(5.8464e-05)*t234;
+  B[19] = Scalar(0.0013)*t406 + Scalar(0.0070992)*t610 + Scalar(0.372123081)*t113;
+  B[20] = Scalar(1.488492324)*t176 - Scalar(0.00016)*t418 - Scalar(0.00024216)*t177
+      - Scalar(0.372123081)*t198;
+  B[21] = Scalar(0.372123081)*t461 - Scalar(0.00024216)*t177 - Scalar(0.0013)*t459
+      - Scalar(4e-05)*t225;
+  B[22] = Scalar(0.372123081)*t500 + Scalar(5.8464e-05)*t234 - Scalar(0.00024216)*t612;
+  B[23] = Scalar(0.372123081)*t176 - Scalar(0.00024216)*t613;
+  B[24] = -Scalar(0.0013)*t528 - Scalar(0.372123081)*t614 - Scalar(4e-05)*t225;
+  B[25] = Scalar(5.8464e-05)*t615 - Scalar(0.372123081)*t616;
+  B[26] = Scalar(0.00024216)*t548 + Scalar(0.372123081)*t617;
+  B[27] = Scalar(0.001243584)*t570 + Scalar(5.8464e-05)*t234 - Scalar(4e-05)*t618;
+  B[28] = Scalar(0.001243584)*t224 - Scalar(4e-05)*t619;
+  B[29] = Scalar(0.001243584)*t233 + Scalar(5.8464e-05)*t620;
+  B[30] = Scalar(0.0106736385)*t306 - Scalar(0.00024216)*t174 - Scalar(0.0013)*t111;
+  B[31] = Scalar(0.0106736385)*t328 + Scalar(4e-05)*t196 - Scalar(0.0013)*t111;
+  B[32] = -Scalar(0.0013)*t621 - Scalar(4e-05)*t222;
+  B[33] = Scalar(5.8464e-05)*t231 - Scalar(0.0013)*t622;
+  B[34] = -Scalar(0.0013)*t623;
+  B[35] = Scalar(4e-05)*t196 - Scalar(0.00016)*t418 - Scalar(0.00024216)*t174;
+  B[36] = -Scalar(0.00024216)*t174 - Scalar(0.0013)*t459 - Scalar(4e-05)*t222;
+  B[37] = Scalar(5.8464e-05)*t231 - Scalar(0.00024216)*t624;
+  B[38] = -Scalar(0.00024216)*t625;
+  B[39] = Scalar(4e-05)*t626 - Scalar(0.0013)*t528;
+  B[40] = Scalar(4e-05)*t196 + Scalar(5.8464e-05)*t627;
+  B[41] = Scalar(0.00024216)*t548 + Scalar(4e-05)*t196;
+  B[42] = Scalar(5.8464e-05)*t231 - Scalar(4e-05)*t628;
+  B[43] = -Scalar(4e-05)*t629;
+  B[44] = Scalar(5.8464e-05)*t630;
+  B[45] = Scalar(0.0004)*t631;
+  B[46] = Scalar(0.0004)*t632;
+  B[47] = Scalar(0.0004)*t633 + Scalar(4e-05)*t216;
+  B[48] = Scalar(0.0004)*t100 - Scalar(4e-05)*t382;
+  B[49] = Scalar(0.0004)*t634;
+  B[50] = -Scalar(0.0004)*t635 - Scalar(0.0012)*t415;
+  B[51] = Scalar(4e-05)*t216 - Scalar(0.0004)*t636;
+  B[52] = Scalar(4e-05)*t490 - Scalar(0.0004)*t165;
+  B[53] = -Scalar(0.0004)*t637;
+  B[54] = Scalar(4e-05)*t216 - Scalar(0.0004)*t638;
+  B[55] = Scalar(5.8464e-05)*t536 - Scalar(0.0004)*t194;
+  B[56] = -Scalar(0.0004)*t639;
+  B[57] = Scalar(4e-05)*t216 - Scalar(0.00044)*t563;
+  B[58] = Scalar(4e-05)*t640;
+  B[59] = -Scalar(4e-05)*t588;
+  B[60] = Scalar(0.00064216)*t283 - Scalar(0.00024216)*t156 - Scalar(4e-05)*t89;
+  B[61] = Scalar(0.00064216)*t322 - Scalar(4e-05)*t641;
+  B[62] = -Scalar(4e-05)*t642;
+  B[63] = -Scalar(4e-05)*t643;
+  B[64] = -Scalar(4e-05)*t644;
+  B[65] = Scalar(4e-05)*t192 - Scalar(0.00016)*t413 - Scalar(0.00024216)*t156;
+  B[66] = -Scalar(0.00024216)*t156 - Scalar(0.00064216)*t442 - Scalar(4e-05)*t210;
+  B[67] = -Scalar(0.00024216)*t645;
+  B[68] = -Scalar(0.00024216)*t646;
+  B[69] = Scalar(4e-05)*t647 - Scalar(0.00064216)*t523;
+  B[70] = Scalar(0.00024216)*t534 + Scalar(4e-05)*t192;
+  B[71] = Scalar(0.00024216)*t544 + Scalar(4e-05)*t192;
+  B[72] = -Scalar(4e-05)*t648;
+  B[73] = -Scalar(4e-05)*t649;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t237;
-  B[76] = -Scalar(4e-05)*t237;
-  B[77] = Scalar(4e-05)*t295;
+  B[75] = -Scalar(4e-05)*t274;
+  B[76] = -Scalar(4e-05)*t274;
+  B[77] = Scalar(4e-05)*t345;
   B[78] = -Scalar(4e-05)*t8;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2539,7 +2636,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1328 mul, 876 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1217 mul, 792 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2555,7 +2652,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 329 mul, 180 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 323 mul, 174 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2627,160 +2724,169 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
       - s4*t38;
   const Scalar t45 = Scalar(0.5038318452380952)*t14 + t15 - Scalar(0.012428571428571428)*t41
       - Scalar(0.08503401360544217)*t39;
-  const Scalar t46 = Scalar(0.0037475505658168956)*c4*t38 + Scalar(0.0037475505658168956)*s4*t37
-      + t16 - Scalar(0.005477419906997975)*t36 - Scalar(0.11686061880398142)*t40
-      - Scalar(1.0265407620840823)*t12 - Scalar(28.066813767395253)*t15
-      - Scalar(34.863751568876914)*t11 - t18;
-  const Scalar t47 = c3*t42 + s3*t43;
-  const Scalar t48 = c3*t43 - s3*t42;
+  const Scalar t46 = c4*t38 + s4*t37;
+  const Scalar t47 = Scalar(0.0037475505658168956)*t46 + t16 - Scalar(0.005477419906997975)*t36
+      - Scalar(0.11686061880398142)*t40 - Scalar(1.0265407620840823)*t12
+      - Scalar(28.066813767395253)*t15 - Scalar(34.863751568876914)*t11 - t18;
+  const Scalar t48 = c3*t42 + s3*t43;
+  const Scalar t49 = c3*t43 - s3*t42;
   // Link 2, inward
-  const Scalar t49 = Scalar(0.22705165731809812)*t48 + t10 - Scalar(0.027505605189180073)*t13;
-  const Scalar t50 = Scalar(0.22705165731809812)*t47 + t9 - Scalar(0.027505605189180073)*t10;
-  const Scalar t51 = c2*t50 + s2*t49;
-  const Scalar t52 = Scalar(2012.291325)*t47 + Scalar(23105.654125) + s3*t44 - Scalar(117.6)*c3*t45
+  const Scalar t50 = Scalar(0.22705165731809812)*t49 + t10 - Scalar(0.027505605189180073)*t13;
+  const Scalar t51 = Scalar(0.22705165731809812)*t48 + t9 - Scalar(0.027505605189180073)*t10;
+  const Scalar t52 = c2*t51 + s2*t50;
+  const Scalar t53 = Scalar(2012.291325)*t48 + Scalar(23105.654125) + s3*t44 - Scalar(117.6)*c3*t45
       - Scalar(31.0896)*t41 - Scalar(41.76)*t10 - Scalar(5847.78665)*t13;
-  const Scalar t53 = Scalar(635.535) - Scalar(117.6)*s3*t45 - Scalar(2012.291325)*t48
+  const Scalar t54 = Scalar(635.535) - Scalar(117.6)*s3*t45 - Scalar(2012.291325)*t49
       - Scalar(41.76)*t9 - Scalar(5847.78665)*t10 - c3*t44;
   // Link 4, outward
-  const Scalar t54 = c4*s4;
+  const Scalar t55 = c4*s4;
   // Link 5, outward
-  const Scalar t55 = c3*c4 - Scalar(0.04701250578971746)*c4;
-  const Scalar t56 = t6*t7;
-  const Scalar t57 = t56;
-  const Scalar t58 = (c4*c4) + (t6*t6);
-  const Scalar t59 = c4*t7;
-  const Scalar t60 = t59;
-  const Scalar t61 = c3*s4 - Scalar(0.04701250578971746)*s4;
-  const Scalar t62 = c4*t6;
-  const Scalar t63 = c5*t55 - Scalar(1.0030106530801297)*s5 - s3*s5;
+  const Scalar t56 = c3*c4 - Scalar(0.04701250578971746)*c4;
+  const Scalar t57 = t6*t7;
+  const Scalar t58 = t57;
+  const Scalar t59 = (c4*c4) + (t6*t6);
+  const Scalar t60 = c4*t7;
+  const Scalar t61 = t60;
+  const Scalar t62 = c3*s4 - Scalar(0.04701250578971746)*s4;
+  const Scalar t63 = c4*t6;
+  const Scalar t64 = c5*t56 - Scalar(1.0030106530801297)*s5 - s3*s5;
   // Link 6, outward
-  const Scalar t64 = c4*c6 - s6*t6;
-  const Scalar t65 = t64*t7;
-  const Scalar t66 = c4*s6 + c6*t6;
-  const Scalar t67 = t66*t7;
+  const Scalar t65 = c4*c6 - s6*t6;
+  const Scalar t66 = t65*t7;
+  const Scalar t67 = c4*s6 + c6*t6;
+  const Scalar t68 = t67*t7;
   // Link 6, inward
-  const Scalar t68 = c6*t65 + s6*t67;
-  const Scalar t69 = c6*t67 - s6*t65;
+  const Scalar t69 = c6*t66 + s6*t68;
+  const Scalar t70 = c6*t68 - s6*t66;
   // Link 5, inward
-  const Scalar t70 = Scalar(1.936564096175408)*t61 + t59 - Scalar(0.062289772019434406)*t68;
-  const Scalar t71 = t56 - Scalar(0.16518004625041294)*t69 - Scalar(5.1353815659068385)*t63;
-  const Scalar t72 = c5*t57 - s5*t58;
-  const Scalar t73 = c5*t58 + s5*t57;
-  const Scalar t74 = s5*t62;
-  const Scalar t75 = c5*t70 - Scalar(0.6228977201943441)*t74;
+  const Scalar t71 = t69 - Scalar(16.054)*t60;
+  const Scalar t72 = Scalar(1.936564096175408)*t62 - Scalar(0.062289772019434406)*t71;
+  const Scalar t73 = t70 - Scalar(6.054)*t57;
+  const Scalar t74 = -Scalar(0.16518004625041294)*t73 - Scalar(5.1353815659068385)*t64;
+  const Scalar t75 = c5*t58 - s5*t59;
+  const Scalar t76 = c5*t59 + s5*t58;
+  const Scalar t77 = s5*t63;
+  const Scalar t78 = c5*t72 - Scalar(0.6228977201943441)*t77;
   // Link 4, inward
-  const Scalar t76 = c5*t62;
-  const Scalar t77 = Scalar(1.6054)*s5*t70 + t76 - Scalar(0.75)*t54;
-  const Scalar t78 = c4*t72 - s4*t60;
-  const Scalar t79 = c4*t60 + s4*t72;
-  const Scalar t80 = t77 - Scalar(0.14616)*t79;
+  const Scalar t79 = c5*t63;
+  const Scalar t80 = t55 - Scalar(1.3333333333333333)*t79;
+  const Scalar t81 = Scalar(1.6054)*s5*t72 - Scalar(0.75)*t80;
+  const Scalar t82 = c4*t75 - s4*t61;
+  const Scalar t83 = c4*t61 + s4*t75;
+  const Scalar t84 = t81 - Scalar(0.14616)*t83;
   // Link 3, inward
-  const Scalar t81 = Scalar(0.11349753694581281)*t78 + Scalar(1);
-  const Scalar t82 = Scalar(0.003341862043757506)*t73 + Scalar(1);
-  const Scalar t83 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t75
-      + Scalar(5.150842418235877)*t79 + s4*t71;
-  const Scalar t84 = Scalar(0.0001571093086805868)*t73 + Scalar(0.0017256656004092366)*s4*t75
-      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t71
-      - Scalar(0.0033519232310129134)*t78;
-  const Scalar t85 = c3*t81 - Scalar(33.962364532019706)*s3*t82;
-  const Scalar t86 = Scalar(0.029444357416787054)*s3*t81 + c3*t82;
+  const Scalar t85 = Scalar(0.11349753694581281)*t82 + Scalar(1);
+  const Scalar t86 = Scalar(0.003341862043757506)*t76 + Scalar(1);
+  const Scalar t87 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t78
+      + Scalar(5.150842418235877)*t83 + s4*t74;
+  const Scalar t88 = t76 - Scalar(21.334975369458128)*t82;
+  const Scalar t89 = Scalar(0.0001571093086805868)*t88 + Scalar(0.0017256656004092366)*s4*t78
+      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t74;
+  const Scalar t90 = c3*t85 - Scalar(33.962364532019706)*s3*t86;
+  const Scalar t91 = Scalar(0.029444357416787054)*s3*t85 + c3*t86;
   // Link 2, inward
-  const Scalar t87 = c2*t85;
-  const Scalar t88 = s2*t86;
-  const Scalar t89 = Scalar(0.22705165731809812)*t88 + c2 - Scalar(0.006685390150147935)*t87
-      - Scalar(0.027505605189180073)*s2;
-  const Scalar t90 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t80
-      - Scalar(5.1353815659068385)*t79 - Scalar(9.787020977865874)*t85 - s3*t83;
-  const Scalar t91 = Scalar(6.897918731417245) + c3*t83 - Scalar(1.6518004625041296)*s3*t80
-      - Scalar(332.39037413280477)*t86;
+  const Scalar t92 = c2*t90;
+  const Scalar t93 = s2*t91;
+  const Scalar t94 = t92 - Scalar(33.962364532019706)*t93;
+  const Scalar t95 = c2 - Scalar(0.006685390150147935)*t94 - Scalar(0.027505605189180073)*s2;
+  const Scalar t96 = Scalar(1.9058021010241366)*t90 + t83;
+  const Scalar t97 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t84
+      - Scalar(5.1353815659068385)*t96 - s3*t87;
+  const Scalar t98 = Scalar(6.897918731417245) + c3*t87 - Scalar(1.6518004625041296)*s3*t84
+      - Scalar(332.39037413280477)*t91;
   // Link 5, outward
-  const Scalar t92 = Scalar(21.334975369458128)*s5 + c4*c5;
+  const Scalar t99 = Scalar(21.334975369458128)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t93 = t59 - Scalar(0.062289772019434406)*t68 - Scalar(0.09104273078360534)*s4;
-  const Scalar t94 = Scalar(0.24142715559960357)*t92 + t56 - Scalar(0.16518004625041294)*t69;
-  const Scalar t95 = c5*t93 - Scalar(0.6228977201943441)*t74;
+  const Scalar t100 = -Scalar(0.062289772019434406)*t71 - Scalar(0.09104273078360534)*s4;
+  const Scalar t101 = Scalar(0.24142715559960357)*t99 - Scalar(0.16518004625041294)*t73;
+  const Scalar t102 = c5*t100 - Scalar(0.6228977201943441)*t77;
   // Link 4, inward
-  const Scalar t96 = Scalar(1.6054)*s5*t93 + t76 - Scalar(0.75)*t54;
-  const Scalar t97 = t79 - Scalar(6.841817186644773)*t96;
-  const Scalar t98 = Scalar(5.150842418235877)*t78 + c4*t94 - Scalar(0.24142715559960357)*t73
-      - Scalar(2.6518004625041294)*s4*t95;
+  const Scalar t103 = Scalar(1.6054)*s5*t100 - Scalar(0.75)*t80;
+  const Scalar t104 = t83 - Scalar(6.841817186644773)*t103;
+  const Scalar t105 = c4*t101 - Scalar(0.24142715559960357)*t88
+      - Scalar(2.6518004625041294)*s4*t102;
   // Link 3, inward
-  const Scalar t99 = Scalar(0.051479591836734694)*s4*t94 + Scalar(0.13651360544217686)*c4*t95
-      + Scalar(0.26516326530612244)*t79 + Scalar(1);
+  const Scalar t106 = Scalar(0.051479591836734694)*s4*t101 + Scalar(0.13651360544217686)*c4*t102
+      + Scalar(0.26516326530612244)*t83 + Scalar(1);
   // Link 2, inward
-  const Scalar t100 = t87 - Scalar(33.962364532019706)*t88;
-  const Scalar t101 = c3*t97 - Scalar(21.27093596059113)*t79 - Scalar(40.53819444444444)*t85
-      - Scalar(80.45977011494253)*s3*t99;
-  const Scalar t102 = Scalar(0.012428571428571428)*s3*t97 + c3*t99 - Scalar(17.111320790816325)*t86;
+  const Scalar t107 = t94;
+  const Scalar t108 = c3*t104 - Scalar(21.27093596059113)*t96 - Scalar(80.45977011494253)*s3*t106;
+  const Scalar t109 = Scalar(0.012428571428571428)*s3*t104 + c3*t106
+      - Scalar(17.111320790816325)*t91;
   // Link 5, outward
-  const Scalar t103 = c5*s5;
-  const Scalar t104 = t103;
-  const Scalar t105 = (s5*s5);
+  const Scalar t110 = c5*s5;
+  const Scalar t111 = t110;
+  const Scalar t112 = (s5*s5);
   // Link 6, outward
-  const Scalar t106 = s6*t103;
-  const Scalar t107 = c6*t103;
+  const Scalar t113 = s6*t110;
+  const Scalar t114 = c6*t110;
   // Link 6, inward
-  const Scalar t108 = c6*t106 - s6*t107;
+  const Scalar t115 = c6*t113 - s6*t114;
   // Link 5, inward
-  const Scalar t109 = Scalar(6.054)*t103 - c6*t107 - s6*t106;
-  const Scalar t110 = c5*t104 + s5*t105;
-  const Scalar t111 = c5*t105 - s5*t104;
-  const Scalar t112 = c5*t108;
-  const Scalar t113 = s5*t108;
+  const Scalar t116 = Scalar(6.054)*t110 - c6*t114 - s6*t113;
+  const Scalar t117 = c5*t111 + s5*t112;
+  const Scalar t118 = c5*t112 - s5*t111;
+  const Scalar t119 = c5*t115;
+  const Scalar t120 = s5*t115;
   // Link 4, inward
-  const Scalar t114 = c4*t110;
-  const Scalar t115 = s4*t110;
-  const Scalar t116 = Scalar(31.1832)*t115 + c4*t112 + s4*t109;
-  const Scalar t117 = t113 - Scalar(1.4616)*t115;
-  const Scalar t118 = Scalar(1.4616)*t111 + Scalar(31.1832)*t114 + c4*t109 - s4*t112;
+  const Scalar t121 = c4*t117;
+  const Scalar t122 = s4*t117;
+  const Scalar t123 = Scalar(31.1832)*t122 + c4*t119 + s4*t116;
+  const Scalar t124 = t120 - Scalar(1.4616)*t122;
+  const Scalar t125 = Scalar(1.4616)*t118 + Scalar(31.1832)*t121 + c4*t116 - s4*t119;
   // Link 3, inward
-  const Scalar t119 = c3*t114 + s3*t111;
-  const Scalar t120 = c3*t111 - s3*t114;
+  const Scalar t126 = c3*t121 + s3*t118;
+  const Scalar t127 = c3*t118 - s3*t121;
   // Link 2, inward
-  const Scalar t121 = c2*t119 + s2*t120;
-  const Scalar t122 = Scalar(31.0896)*t115 + Scalar(6.7248)*t119 + c3*t117 + s3*t116;
-  const Scalar t123 = Scalar(6.7248)*t120 + c3*t116 - s3*t117;
+  const Scalar t128 = c2*t126 + s2*t127;
+  const Scalar t129 = Scalar(31.0896)*t122 + Scalar(6.7248)*t126 + c3*t124 + s3*t123;
+  const Scalar t130 = Scalar(6.7248)*t127 + c3*t123 - s3*t124;
   // Link 4, inward
-  const Scalar t124 = Scalar(21.334975369458128)*t8 + c5;
+  const Scalar t131 = Scalar(21.334975369458128)*t8 + c5;
   // Link 3, inward
-  const Scalar t125 = c3*t8 + c5*s3;
-  const Scalar t126 = c3*c5 - s3*t8;
+  const Scalar t132 = c3*t8 + c5*s3;
+  const Scalar t133 = c3*c5 - s3*t8;
   // Link 2, inward
-  const Scalar t127 = c2*t125 + s2*t126;
-  const Scalar t128 = c3*t7;
-  const Scalar t129 = s3*t7;
-  const Scalar t130 = t128 - Scalar(21.27093596059113)*t7 - Scalar(21.334975369458128)*t129
-      - Scalar(4.600985221674877)*t125;
-  const Scalar t131 = Scalar(0.04687139228815516)*t129 + Scalar(0.2156545832371277)*t126 + t128;
-  C[0] = Scalar(0.924226165)*t51 + Scalar(4e-05)*s2*t53 - Scalar(4e-05)*c2*t52;
-  C[1] = Scalar(0.00024216)*s2*t91 + Scalar(0.924226165)*t89 - Scalar(0.00024216)*c2*t90;
-  C[2] = Scalar(0.004704)*s2*t102 - Scalar(0.0061788125)*t100 - Scalar(5.8464e-05)*c2*t101;
-  C[3] = Scalar(0.00070128)*t121 - Scalar(4e-05)*c2*t122 - Scalar(4e-05)*s2*t123;
-  C[4] = Scalar(0.00070128)*t127 + Scalar(5.8464e-05)*c2*t130 - Scalar(0.001247328)*s2*t131;
+  const Scalar t134 = c2*t132 + s2*t133;
+  const Scalar t135 = c3*t7;
+  const Scalar t136 = s3*t7;
+  const Scalar t137 = t135 - Scalar(21.27093596059113)*t7 - Scalar(21.334975369458128)*t136
+      - Scalar(4.600985221674877)*t132;
+  const Scalar t138 = Scalar(0.04687139228815516)*t136 + Scalar(0.2156545832371277)*t133 + t135;
+  const Scalar t139 = c2*t53 - s2*t54;
+  const Scalar t140 = c2*t97 - s2*t98;
+  const Scalar t141 = c2*t129 + s2*t130;
+  const Scalar t142 = t9 - t13;
+  const Scalar t143 = t89 - t91;
+  C[0] = Scalar(0.924226165)*t52 - Scalar(4e-05)*t139;
+  C[1] = Scalar(0.924226165)*t95 - Scalar(0.00024216)*t140;
+  C[2] = Scalar(0.004704)*s2*t109 - Scalar(0.0061788125)*t107 - Scalar(5.8464e-05)*c2*t108;
+  C[3] = Scalar(0.00070128)*t128 - Scalar(4e-05)*t141;
+  C[4] = Scalar(0.00070128)*t134 + Scalar(5.8464e-05)*c2*t137 - Scalar(0.001247328)*s2*t138;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t9 + Scalar(0.0106736385)*t46 + Scalar(0.372123081)*t48
-      + Scalar(1.601861202)*t10 - Scalar(0.0070992)*t13;
-  C[7] = Scalar(0.372123081)*t86 - Scalar(0.372123081)*t84;
-  C[8] = Scalar(0.00024216)*t98 + Scalar(0.372123081)*t86;
-  C[9] = Scalar(0.001243584)*t120 - Scalar(4e-05)*t118;
-  C[10] = Scalar(0.001243584)*t126 - Scalar(5.8464e-05)*t124;
+  C[6] = Scalar(0.0070992)*t142 + Scalar(0.0106736385)*t47 + Scalar(0.372123081)*t49
+      + Scalar(1.601861202)*t10;
+  C[7] = -Scalar(0.372123081)*t143;
+  C[8] = Scalar(0.00024216)*t105 + Scalar(0.372123081)*t91;
+  C[9] = Scalar(0.001243584)*t127 - Scalar(4e-05)*t125;
+  C[10] = Scalar(0.001243584)*t133 - Scalar(5.8464e-05)*t131;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t46;
-  C[13] = -Scalar(0.372123081)*t84;
-  C[14] = Scalar(0.00024216)*t98;
-  C[15] = -Scalar(4e-05)*t118;
-  C[16] = -Scalar(5.8464e-05)*t124;
+  C[12] = Scalar(0.0106736385)*t47;
+  C[13] = -Scalar(0.372123081)*t89;
+  C[14] = Scalar(0.00024216)*t105;
+  C[15] = -Scalar(4e-05)*t125;
+  C[16] = -Scalar(5.8464e-05)*t131;
   C[17] = Scalar(0);
   C[18] = -Scalar(0.0004)*t39;
-  C[19] = Scalar(0.0004)*t77;
-  C[20] = Scalar(0.0004)*t96;
-  C[21] = -Scalar(4e-05)*t113;
+  C[19] = Scalar(0.0004)*t81;
+  C[20] = Scalar(0.0004)*t103;
+  C[21] = -Scalar(4e-05)*t120;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
   C[24] = Scalar(4e-05)*t34;
-  C[25] = Scalar(0.00024216)*t71;
-  C[26] = Scalar(0.00024216)*t94;
-  C[27] = -Scalar(4e-05)*t109;
+  C[25] = Scalar(0.00024216)*t74;
+  C[26] = Scalar(0.00024216)*t101;
+  C[27] = -Scalar(4e-05)*t116;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2792,7 +2898,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 329 mul, 180 add, 0 div, 10 sin/cos, 0 sqrt.
+// 323 mul, 174 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2808,7 +2914,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 501 mul, 295 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 484 mul, 281 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2904,217 +3010,223 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t54 = c4*c5;
   const Scalar t55 = c4*t54 + s4*t46;
   const Scalar t56 = s5*t52;
-  const Scalar t57 = Scalar(0.16518004625041294)*t56 + Scalar(1.2388503468780971)*s4 + c5*t49;
+  const Scalar t57 = Scalar(0.13333333333333333)*t56 + s4;
+  const Scalar t58 = Scalar(1.2388503468780971)*t57 + c5*t49;
   // Link 3, inward
-  const Scalar t58 = Scalar(0.0007734140541348765)*s4*t57 + Scalar(0.0020509397464620596)*c4*t51
-      + Scalar(0.003983733916897701)*t55 + Scalar(1) + Scalar(1.1884919917136234)*s3
-      - Scalar(0.00018672315519054105)*t53 - Scalar(0.034994382991005046)*c3;
-  const Scalar t59 = Scalar(8.81076388888889)*c3 - Scalar(299.234375)*s3 - c3*t53 - s3*t55;
-  // Link 5, outward
-  const Scalar t60 = Scalar(0.19414300007696453)*t46 + s4;
-  const Scalar t61 = t54 - Scalar(0.04687139228815516)*s5;
-  const Scalar t62 = Scalar(1.942394418836427)*t61 + c4;
-  // Link 4, inward
-  const Scalar t63 = Scalar(0.032068549731906926)*t56 + Scalar(0.24051412298930194)*s4 + c5*t60;
-  // Link 2, outward
-  const Scalar t64 = qd[1]*t1;
-  const Scalar t65 = t64;
-  const Scalar t66 = qd[1]*t0;
-  const Scalar t67 = t66;
-  const Scalar t68 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
-  const Scalar t69 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
-  // Link 3, outward
-  const Scalar t70 = c3*t65 + qd[2]*t4 - s3*t67;
-  const Scalar t71 = c3*t67 + qd[2]*t3 + s3*t65;
-  const Scalar t72 = (t1*t1);
-  const Scalar t73 = (t0*t0);
-  const Scalar t74 = Scalar(0.563918480778138)*t2 + t66 + t67 - Scalar(0.21630384437239464)*t72
-      - Scalar(0.21630384437239464)*t73;
-  // Link 4, outward
-  const Scalar t75 = c4*t70 - qd[3]*t7;
-  const Scalar t76 = qd[3]*t6 + s4*t70;
-  // Link 5, outward
-  const Scalar t77 = c5*t75 + qd[4]*t10 - s5*t71;
-  const Scalar t78 = t10*t9;
-  const Scalar t79 = t78 - t76;
-  const Scalar t80 = t10*t11;
-  const Scalar t81 = t77 + t80;
-  // Link 6, outward
-  const Scalar t82 = c5*t71 + qd[4]*t9 + s5*t75;
-  // Link 5, inward
-  const Scalar t83 = Scalar(0.1)*t82 + t11*t9;
-  const Scalar t84 = c5*t79 + s5*t12;
-  const Scalar t85 = c5*t12 - s5*t79;
-  // Link 4, inward
-  const Scalar t86 = c4*t84 + s4*t81;
-  const Scalar t87 = c4*t81 - s4*t84;
-  // Link 3, inward
-  const Scalar t88 = t3*t4;
-  const Scalar t89 = (t5*t5);
-  const Scalar t90 = (t4*t4);
-  const Scalar t91 = Scalar(0.003341862043757506)*t86 + t88 - Scalar(0.029444357416787054)*t89
-      - Scalar(0.029444357416787054)*t90;
-  const Scalar t92 = (t3*t3);
-  const Scalar t93 = Scalar(0.003341862043757506)*t85 + t89 + t92
-      - Scalar(0.029444357416787054)*t88;
-  const Scalar t94 = c3*t91 + s3*t93;
-  const Scalar t95 = c3*t93 - s3*t91;
-  // Link 2, inward
-  const Scalar t96 = (qd[1]*qd[1]);
-  const Scalar t97 = t0*t1;
-  const Scalar t98 = t73 + t96 - Scalar(36.356226053639844)*t97 - Scalar(8.254741379310344)*t95;
-  const Scalar t99 = Scalar(0.22705165731809812)*t94 + t72 + t96 - Scalar(0.027505605189180073)*t97;
-  // Link 3, outward
-  const Scalar t100 = Scalar(0.009520897043832823)*t65 + c2 - Scalar(0.009520897043832823)*t64
-      - Scalar(0.04401630988786952)*t97;
-  const Scalar t101 = Scalar(0.21630384437239464)*t67 + Scalar(22.71885132005558)*s2 + t72 + t96
-      - Scalar(0.21630384437239464)*t66;
-  const Scalar t102 = Scalar(22.71885132005558)*s3*t100 + c3*t101;
-  const Scalar t103 = c3*t100 - Scalar(0.04401630988786952)*s3*t101;
-  // Link 4, outward
-  const Scalar t104 = Scalar(21.27093596059113)*t102 + Scalar(21.334975369458128)*t88 - t89 - t90;
-  const Scalar t105 = t3*t5;
-  const Scalar t106 = t4*t5;
-  const Scalar t107 = Scalar(21.334975369458128)*t106 + Scalar(21.334975369458128)*t70 + t105 + t71
-      - Scalar(21.27093596059113)*t74;
-  // Link 5, outward
-  const Scalar t108 = t89 + t92 - Scalar(0.04687139228815516)*t88 - Scalar(22.650658046640498)*t103;
-  const Scalar t109 = c4*t104 - s4*t107;
-  const Scalar t110 = c4*t107 + s4*t104;
-  const Scalar t111 = Scalar(0.04687139228815516)*c5*t109 - s5*t108;
-  // Link 5, inward
-  const Scalar t112 = c6*t15 - Scalar(1.4616)*t110 - Scalar(16.054)*t80 - Scalar(6.054)*t77
-      - s6*t17;
-  const Scalar t113 = Scalar(16.054)*t76 + c6*t17 + s6*t15 - Scalar(31.1832)*t111
-      - Scalar(6.054)*t78;
-  // Link 4, inward
-  const Scalar t114 = Scalar(40)*t7*t8 + c5*t112 - Scalar(10)*s5*t83 - Scalar(7.5)*t75;
-  const Scalar t115 = Scalar(0.03076923076923077)*t113 + t6*t8;
-  const Scalar t116 = Scalar(0.1)*s5*t112 + Scalar(4)*t71 + c5*t83 - Scalar(0.75)*t6*t7;
-  // Link 3, inward
-  const Scalar t117 = Scalar(0.008503401360544218)*c4*t114 + Scalar(79.10779783163265)*t74 + t90
-      - Scalar(0.26516326530612244)*t87 - Scalar(0.2763605442176871)*s4*t115
-      - Scalar(2.2690558035714288)*t105 - Scalar(2.2690558035714288)*t71
-      - Scalar(63.68516666666667)*t70 - Scalar(66.5614900085034)*t106 - t89;
-  const Scalar t118 = Scalar(2.329278273809524)*t74 + t88 - Scalar(0.012428571428571428)*t87
-      - Scalar(0.08503401360544217)*t116 - Scalar(2.2690558035714288)*t106
-      - Scalar(2.2690558035714288)*t70 - Scalar(2.8763233418367347)*t105;
-  const Scalar t119 = Scalar(0.008503401360544218)*s4*t114 + Scalar(0.2763605442176871)*c4*t115
-      + Scalar(2.2690558035714288)*t90 + Scalar(52.918526785714285)*t103 + t71
-      - Scalar(0.012428571428571428)*t85 - Scalar(0.26516326530612244)*t86
-      - Scalar(2.2690558035714288)*t92 - Scalar(63.68516666666667)*t88
-      - Scalar(79.10779783163265)*t102 - t105;
-  const Scalar t120 = Scalar(0.11349753694581281)*t87 + Scalar(33.962364532019706)*t106
-      + Scalar(33.962364532019706)*t70 + t105 + t71;
-  // Link 2, inward
-  const Scalar t121 = c2*t99 - Scalar(0.027505605189180073)*s2*t98;
-  const Scalar t122 = Scalar(2.329278273809524)*t120 + c3*t118 - Scalar(1.5091836734693878)*t65
-      - Scalar(17.111320790816325)*t94 - Scalar(196.47665072278912)*t2
-      - Scalar(371.62287457482995)*t0*t68 - Scalar(49.72607695578231)*qd[1]*t69 - s3*t117;
-  const Scalar t123 = Scalar(17.111320790816325)*t95 + Scalar(340.5317181122449)*t65 + c3*t117
-      + s3*t118 - Scalar(0.3551020408163265)*t96 - Scalar(1.5091836734693878)*t66
-      - Scalar(1.5091836734693878)*t67 - Scalar(371.62287457482995)*t1*t68
-      - Scalar(5.404209183673469)*t2;
-  // LDL^T factorisation of M
-  const Scalar t124 = Scalar(1)/t45;
-  const Scalar t125 = Scalar(0.02703717738200497)*t38 + Scalar(0.052359226979916636)*t40
-      + Scalar(29.06465828807208)*s2 + c2;
-  const Scalar t126 = t124*t125;
-  const Scalar t127 = t124*t38;
-  const Scalar t128 = t124*t33;
-  const Scalar t129 = t124*t28;
-  const Scalar t130 = t124*t29;
-  const Scalar t131 = t126*t45;
-  const Scalar t132 = Scalar(0.1791103146830123)*t58 + Scalar(1)
-      - Scalar(0.00010233016043086475)*t126*t131 - Scalar(0.0007113860987196647)*t59;
-  const Scalar t133 = Scalar(1)/t132;
-  const Scalar t134 = t58 - Scalar(1.544700931375632e-05)*t127*t131;
-  const Scalar t135 = t133*t134;
-  const Scalar t136 = c5*t52;
-  const Scalar t137 = t136 - Scalar(0.007531673877988338)*t128*t131 - Scalar(6.054)*s5*t49;
-  const Scalar t138 = t133*t137;
-  const Scalar t139 = t51 - Scalar(0.007531673877988338)*t129*t131;
-  const Scalar t140 = t133*t139;
-  const Scalar t141 = t52 - Scalar(0.007531673877988338)*t130*t131;
-  const Scalar t142 = t133*t141;
-  const Scalar t143 = t127*t45;
-  const Scalar t144 = t132*t135;
-  const Scalar t145 = Scalar(0.0020509397464620596)*c4*t62 + Scalar(0.003983733916897701)*s4*t63
+  const Scalar t59 = c3 - Scalar(33.962364532019706)*s3;
+  const Scalar t60 = Scalar(0.0007734140541348765)*s4*t58 + Scalar(0.0020509397464620596)*c4*t51
       + Scalar(0.003983733916897701)*t55 + Scalar(1) - Scalar(0.00018672315519054105)*t53
-      - Scalar(0.1791103146830123)*t135*t144 - Scalar(4.176435308375125e-07)*t127*t143;
-  const Scalar t146 = Scalar(1)/t145;
-  const Scalar t147 = t136 - Scalar(0.00020363520262258397)*t128*t143
-      - Scalar(0.1791103146830123)*t138*t144 - Scalar(31.1832)*s5*t60;
-  const Scalar t148 = t146*t147;
-  const Scalar t149 = t62 - Scalar(0.00020363520262258397)*t129*t143
-      - Scalar(0.1791103146830123)*t140*t144;
-  const Scalar t150 = t146*t149;
-  const Scalar t151 = t52 - Scalar(0.00020363520262258397)*t130*t143
-      - Scalar(0.1791103146830123)*t142*t144;
-  const Scalar t152 = t146*t151;
-  const Scalar t153 = t128*t45;
-  const Scalar t154 = t132*t138;
-  const Scalar t155 = t145*t148;
-  const Scalar t156 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
-      - Scalar(3.171097586623022e-07)*t128*t153 - Scalar(3.1938142308179572e-06)*t148*t155
-      - Scalar(5.720450719208872e-07)*t138*t154;
-  const Scalar t157 = Scalar(1)/t156;
-  const Scalar t158 = Scalar(1.8039339890831674)*t140*t154 + Scalar(10.071636534589045)*t150*t155
-      + t129*t153;
-  const Scalar t159 = t157*t158;
-  const Scalar t160 = c5 - Scalar(0.0001277525692327183)*t152*t155
-      - Scalar(1.2684390346492086e-05)*t130*t153 - Scalar(2.288180287683549e-05)*t142*t154;
-  const Scalar t161 = t157*t160;
-  const Scalar t162 = t129*t45;
-  const Scalar t163 = t132*t140;
-  const Scalar t164 = t145*t150;
-  const Scalar t165 = t156*t159;
-  const Scalar t166 = Scalar(1) - Scalar(0.00020363520262258397)*t129*t162
-      - Scalar(0.00036734446338471696)*t140*t163 - Scalar(0.0020509397464620596)*t150*t164
-      - Scalar(6.45747099587966e-11)*t159*t165;
-  const Scalar t167 = Scalar(1)/t166;
-  const Scalar t168 = Scalar(1.8039339890831674)*t142*t163 + Scalar(10.071636534589045)*t152*t164
-      + t130*t162 - Scalar(0.025)*t161*t165;
-  const Scalar t169 = t167*t168;
-  const Scalar t170 = Scalar(1) - Scalar(0.0001277525692327183)*(t152*t152)*t145
-      - Scalar(0.025)*(t161*t161)*t156 - Scalar(1.2684390346492086e-05)*(t130*t130)*t45
-      - Scalar(2.288180287683549e-05)*(t142*t142)*t132
-      - Scalar(2.582988398351864e-09)*(t169*t169)*t166;
-  const Scalar t171 = Scalar(1)/t170;
+      - Scalar(0.034994382991005046)*t59;
+  const Scalar t61 = Scalar(8.81076388888889)*t59 - c3*t53 - s3*t55;
+  // Link 5, outward
+  const Scalar t62 = Scalar(0.19414300007696453)*t46 + s4;
+  const Scalar t63 = t54 - Scalar(0.04687139228815516)*s5;
+  const Scalar t64 = Scalar(1.942394418836427)*t63 + c4;
+  // Link 4, inward
+  const Scalar t65 = Scalar(0.24051412298930194)*t57 + c5*t62;
+  // Link 2, outward
+  const Scalar t66 = qd[1]*t1;
+  const Scalar t67 = t66;
+  const Scalar t68 = qd[1]*t0;
+  const Scalar t69 = t68;
+  const Scalar t70 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
+  const Scalar t71 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
+  // Link 3, outward
+  const Scalar t72 = c3*t67 + qd[2]*t4 - s3*t69;
+  const Scalar t73 = c3*t69 + qd[2]*t3 + s3*t67;
+  const Scalar t74 = (t1*t1);
+  const Scalar t75 = (t0*t0);
+  const Scalar t76 = t74 + t75;
+  const Scalar t77 = t68 + t69;
+  const Scalar t78 = Scalar(0.563918480778138)*t2 + t77 - Scalar(0.21630384437239464)*t76;
+  // Link 4, outward
+  const Scalar t79 = c4*t72 - qd[3]*t7;
+  const Scalar t80 = qd[3]*t6 + s4*t72;
+  // Link 5, outward
+  const Scalar t81 = c5*t79 + qd[4]*t10 - s5*t73;
+  const Scalar t82 = t10*t9;
+  const Scalar t83 = t82 - t80;
+  const Scalar t84 = t10*t11;
+  const Scalar t85 = t81 + t84;
+  // Link 6, outward
+  const Scalar t86 = c5*t73 + qd[4]*t9 + s5*t79;
+  // Link 5, inward
+  const Scalar t87 = Scalar(0.1)*t86 + t11*t9;
+  const Scalar t88 = c5*t83 + s5*t12;
+  const Scalar t89 = c5*t12 - s5*t83;
+  // Link 4, inward
+  const Scalar t90 = c4*t88 + s4*t85;
+  const Scalar t91 = c4*t85 - s4*t88;
+  // Link 3, inward
+  const Scalar t92 = t3*t4;
+  const Scalar t93 = (t5*t5);
+  const Scalar t94 = (t4*t4);
+  const Scalar t95 = t93 + t94;
+  const Scalar t96 = Scalar(0.003341862043757506)*t90 + t92 - Scalar(0.029444357416787054)*t95;
+  const Scalar t97 = (t3*t3);
+  const Scalar t98 = t93 + t97;
+  const Scalar t99 = Scalar(0.003341862043757506)*t89 + t98 - Scalar(0.029444357416787054)*t92;
+  const Scalar t100 = c3*t96 + s3*t99;
+  const Scalar t101 = c3*t99 - s3*t96;
+  // Link 2, inward
+  const Scalar t102 = (qd[1]*qd[1]);
+  const Scalar t103 = t0*t1;
+  const Scalar t104 = t102 + t75 - Scalar(36.356226053639844)*t103 - Scalar(8.254741379310344)*t101;
+  const Scalar t105 = t102 + t74;
+  const Scalar t106 = Scalar(0.22705165731809812)*t100 + t105 - Scalar(0.027505605189180073)*t103;
+  // Link 3, outward
+  const Scalar t107 = Scalar(0);
+  const Scalar t108 = Scalar(0.009520897043832823)*t107 + c2 - Scalar(0.04401630988786952)*t103;
+  const Scalar t109 = Scalar(0);
+  const Scalar t110 = Scalar(0.21630384437239464)*t109 + Scalar(22.71885132005558)*s2 + t105;
+  const Scalar t111 = Scalar(22.71885132005558)*s3*t108 + c3*t110;
+  const Scalar t112 = c3*t108 - Scalar(0.04401630988786952)*s3*t110;
+  // Link 4, outward
+  const Scalar t113 = Scalar(21.27093596059113)*t111 + Scalar(21.334975369458128)*t92 - t95;
+  const Scalar t114 = t4*t5;
+  const Scalar t115 = t114 + t72;
+  const Scalar t116 = t3*t5;
+  const Scalar t117 = t116 + t73;
+  const Scalar t118 = Scalar(21.334975369458128)*t115 + t117 - Scalar(21.27093596059113)*t78;
+  // Link 5, outward
+  const Scalar t119 = t98 - Scalar(0.04687139228815516)*t92 - Scalar(22.650658046640498)*t112;
+  const Scalar t120 = c4*t113 - s4*t118;
+  const Scalar t121 = c4*t118 + s4*t113;
+  const Scalar t122 = Scalar(0.04687139228815516)*c5*t120 - s5*t119;
+  // Link 5, inward
+  const Scalar t123 = c6*t15 - Scalar(1.4616)*t121 - Scalar(16.054)*t84 - Scalar(6.054)*t81
+      - s6*t17;
+  const Scalar t124 = Scalar(16.054)*t80 + c6*t17 + s6*t15 - Scalar(31.1832)*t122
+      - Scalar(6.054)*t82;
+  // Link 4, inward
+  const Scalar t125 = Scalar(40)*t7*t8 + c5*t123 - Scalar(10)*s5*t87 - Scalar(7.5)*t79;
+  const Scalar t126 = Scalar(0.03076923076923077)*t124 + t6*t8;
+  const Scalar t127 = Scalar(0.1)*s5*t123 + Scalar(4)*t73 + c5*t87 - Scalar(0.75)*t6*t7;
+  // Link 3, inward
+  const Scalar t128 = Scalar(0.008503401360544218)*c4*t125 + Scalar(79.10779783163265)*t78 + t94
+      - Scalar(0.26516326530612244)*t91 - Scalar(0.2763605442176871)*s4*t126
+      - Scalar(2.2690558035714288)*t117 - Scalar(63.68516666666667)*t72
+      - Scalar(66.5614900085034)*t114 - t93;
+  const Scalar t129 = Scalar(2.329278273809524)*t78 + t92 - Scalar(0.012428571428571428)*t91
+      - Scalar(0.08503401360544217)*t127 - Scalar(2.2690558035714288)*t115
+      - Scalar(2.8763233418367347)*t116;
+  const Scalar t130 = t94 - t97;
+  const Scalar t131 = Scalar(0.008503401360544218)*s4*t125 + Scalar(0.2763605442176871)*c4*t126
+      + Scalar(2.2690558035714288)*t130 + Scalar(52.918526785714285)*t112 + t73
+      - Scalar(0.012428571428571428)*t89 - Scalar(0.26516326530612244)*t90
+      - Scalar(63.68516666666667)*t92 - Scalar(79.10779783163265)*t111 - t116;
+  const Scalar t132 = Scalar(0.11349753694581281)*t91 + Scalar(33.962364532019706)*t115 + t117;
+  // Link 2, inward
+  const Scalar t133 = c2*t106 - Scalar(0.027505605189180073)*s2*t104;
+  const Scalar t134 = Scalar(2.329278273809524)*t132 + c3*t129 - Scalar(1.5091836734693878)*t67
+      - Scalar(17.111320790816325)*t100 - Scalar(196.47665072278912)*t2
+      - Scalar(371.62287457482995)*t0*t70 - Scalar(49.72607695578231)*qd[1]*t71 - s3*t128;
+  const Scalar t135 = Scalar(17.111320790816325)*t101 + Scalar(340.5317181122449)*t67 + c3*t128
+      + s3*t129 - Scalar(0.3551020408163265)*t102 - Scalar(1.5091836734693878)*t77
+      - Scalar(371.62287457482995)*t1*t70 - Scalar(5.404209183673469)*t2;
+  // LDL^T factorisation of M
+  const Scalar t136 = Scalar(1)/t45;
+  const Scalar t137 = Scalar(0.02703717738200497)*t38 + Scalar(0.052359226979916636)*t40
+      + Scalar(29.06465828807208)*s2 + c2;
+  const Scalar t138 = t136*t137;
+  const Scalar t139 = t136*t38;
+  const Scalar t140 = t136*t33;
+  const Scalar t141 = t136*t28;
+  const Scalar t142 = t136*t29;
+  const Scalar t143 = t138*t45;
+  const Scalar t144 = Scalar(0.1791103146830123)*t60 + Scalar(1)
+      - Scalar(0.00010233016043086475)*t138*t143 - Scalar(0.0007113860987196647)*t61;
+  const Scalar t145 = Scalar(1)/t144;
+  const Scalar t146 = t60 - Scalar(1.544700931375632e-05)*t139*t143;
+  const Scalar t147 = t145*t146;
+  const Scalar t148 = c5*t52;
+  const Scalar t149 = t148 - Scalar(0.007531673877988338)*t140*t143 - Scalar(6.054)*s5*t49;
+  const Scalar t150 = t145*t149;
+  const Scalar t151 = t51 - Scalar(0.007531673877988338)*t141*t143;
+  const Scalar t152 = t145*t151;
+  const Scalar t153 = t52 - Scalar(0.007531673877988338)*t142*t143;
+  const Scalar t154 = t145*t153;
+  const Scalar t155 = t139*t45;
+  const Scalar t156 = t144*t147;
+  const Scalar t157 = s4*t65 + t55;
+  const Scalar t158 = Scalar(0.0020509397464620596)*c4*t64 + Scalar(0.003983733916897701)*t157
+      + Scalar(1) - Scalar(0.00018672315519054105)*t53 - Scalar(0.1791103146830123)*t147*t156
+      - Scalar(4.176435308375125e-07)*t139*t155;
+  const Scalar t159 = Scalar(1)/t158;
+  const Scalar t160 = t148 - Scalar(0.00020363520262258397)*t140*t155
+      - Scalar(0.1791103146830123)*t150*t156 - Scalar(31.1832)*s5*t62;
+  const Scalar t161 = t159*t160;
+  const Scalar t162 = t64 - Scalar(0.00020363520262258397)*t141*t155
+      - Scalar(0.1791103146830123)*t152*t156;
+  const Scalar t163 = t159*t162;
+  const Scalar t164 = t52 - Scalar(0.00020363520262258397)*t142*t155
+      - Scalar(0.1791103146830123)*t154*t156;
+  const Scalar t165 = t159*t164;
+  const Scalar t166 = t140*t45;
+  const Scalar t167 = t144*t150;
+  const Scalar t168 = t158*t161;
+  const Scalar t169 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
+      - Scalar(3.171097586623022e-07)*t140*t166 - Scalar(3.1938142308179572e-06)*t161*t168
+      - Scalar(5.720450719208872e-07)*t150*t167;
+  const Scalar t170 = Scalar(1)/t169;
+  const Scalar t171 = Scalar(1.8039339890831674)*t152*t167 + Scalar(10.071636534589045)*t163*t168
+      + t141*t166;
+  const Scalar t172 = t170*t171;
+  const Scalar t173 = c5 - Scalar(0.0001277525692327183)*t165*t168
+      - Scalar(1.2684390346492086e-05)*t142*t166 - Scalar(2.288180287683549e-05)*t154*t167;
+  const Scalar t174 = t170*t173;
+  const Scalar t175 = t141*t45;
+  const Scalar t176 = t144*t152;
+  const Scalar t177 = t158*t163;
+  const Scalar t178 = t169*t172;
+  const Scalar t179 = Scalar(1) - Scalar(0.00020363520262258397)*t141*t175
+      - Scalar(0.00036734446338471696)*t152*t176 - Scalar(0.0020509397464620596)*t163*t177
+      - Scalar(6.45747099587966e-11)*t172*t178;
+  const Scalar t180 = Scalar(1)/t179;
+  const Scalar t181 = Scalar(1.8039339890831674)*t154*t176 + Scalar(10.071636534589045)*t165*t177
+      + t142*t175 - Scalar(0.025)*t174*t178;
+  const Scalar t182 = t180*t181;
+  const Scalar t183 = Scalar(1) - Scalar(0.0001277525692327183)*(t165*t165)*t158
+      - Scalar(0.025)*(t174*t174)*t169 - Scalar(1.2684390346492086e-05)*(t142*t142)*t45
+      - Scalar(2.288180287683549e-05)*(t154*t154)*t144
+      - Scalar(2.582988398351864e-09)*(t182*t182)*t179;
+  const Scalar t184 = Scalar(1)/t183;
   // Solve L D L^T qdd = tau - h
-  const Scalar t172 = Scalar(196.47665072278912)*t121 + c2*t122 - s2*t123;
-  const Scalar t173 = tau[0] - Scalar(0.004704)*t172;
-  const Scalar t174 = Scalar(140.0332052203065)*t65 + Scalar(22290.91109913793)*c2
-      + Scalar(4.25)*t73 + t66 - Scalar(140.0332052203065)*t1*t69 - Scalar(2.8160919540229883)*t119
-      - Scalar(222.77483297413792)*t95 - Scalar(613.125)*s2 - t67;
-  const Scalar t175 = Scalar(0.0016704)*t174 + tau[1] - Scalar(0.007531673877988338)*t126*t173;
-  const Scalar t176 = tau[2] - Scalar(0.00020363520262258397)*t127*t173 - Scalar(0.004704)*t119
-      - Scalar(0.1791103146830123)*t135*t175;
-  const Scalar t177 = Scalar(0.0004)*t116 + tau[3] - Scalar(0.0001277525692327183)*t148*t176
-      - Scalar(1.2684390346492086e-05)*t128*t173 - Scalar(2.288180287683549e-05)*t138*t175;
-  const Scalar t178 = Scalar(5.090880065564599e-06)*t159*t177 + tau[4]
-      - Scalar(0.00020363520262258397)*t129*t173 - Scalar(0.00036734446338471696)*t140*t175
-      - Scalar(0.0020509397464620596)*t150*t176 - Scalar(4e-05)*t113;
-  const Scalar t179 = Scalar(1.2684390346492086e-05)*t169*t178 + Scalar(4e-05)*t82 + tau[5]
-      - Scalar(0.0001277525692327183)*t152*t176 - Scalar(0.025)*t161*t177
-      - Scalar(1.2684390346492086e-05)*t130*t173 - Scalar(2.288180287683549e-05)*t142*t175;
-  const Scalar t180 = t171*t179;
-  const Scalar t181 = Scalar(0.00020363520262258397)*t169*t180 + t167*t178;
-  const Scalar t182 = Scalar(1.2684390346492086e-05)*t159*t181 + t157*t177 - t161*t180;
-  const Scalar t183 = t146*t176 - Scalar(0.025)*t148*t182 - t150*t181 - t152*t180;
-  const Scalar t184 = t133*t175 - Scalar(0.025)*t138*t182 - t135*t183 - t140*t181 - t142*t180;
-  qdd[0] = Scalar(0.3171097586623022)*t124*t173 - Scalar(0.0006503730080315069)*t127*t183
-      - Scalar(0.004308456925218506)*t126*t184 - Scalar(0.007927743966557554)*t128*t182
-      - Scalar(0.3171097586623022)*t129*t181 - Scalar(0.3171097586623022)*t130*t180;
-  qdd[1] = Scalar(0.5720450719208873)*t184;
-  qdd[2] = Scalar(3.1938142308179573)*t183;
-  qdd[3] = Scalar(625)*t182;
-  qdd[4] = Scalar(1557.2443004858603)*t181;
-  qdd[5] = Scalar(25000)*t180;
+  const Scalar t185 = Scalar(196.47665072278912)*t133 + c2*t134 - s2*t135;
+  const Scalar t186 = tau[0] - Scalar(0.004704)*t185;
+  const Scalar t187 = t1*t71 - t67;
+  const Scalar t188 = Scalar(22290.91109913793)*c2 + Scalar(4.25)*t75
+      - Scalar(140.0332052203065)*t187 - Scalar(2.8160919540229883)*t131
+      - Scalar(222.77483297413792)*t101 - Scalar(613.125)*s2;
+  const Scalar t189 = Scalar(0.0016704)*t188 + tau[1] - Scalar(0.007531673877988338)*t138*t186;
+  const Scalar t190 = tau[2] - Scalar(0.00020363520262258397)*t139*t186 - Scalar(0.004704)*t131
+      - Scalar(0.1791103146830123)*t147*t189;
+  const Scalar t191 = Scalar(0.0004)*t127 + tau[3] - Scalar(0.0001277525692327183)*t161*t190
+      - Scalar(1.2684390346492086e-05)*t140*t186 - Scalar(2.288180287683549e-05)*t150*t189;
+  const Scalar t192 = Scalar(5.090880065564599e-06)*t172*t191 + tau[4]
+      - Scalar(0.00020363520262258397)*t141*t186 - Scalar(0.00036734446338471696)*t152*t189
+      - Scalar(0.0020509397464620596)*t163*t190 - Scalar(4e-05)*t124;
+  const Scalar t193 = t142*t186 - t182*t192;
+  const Scalar t194 = Scalar(4e-05)*t86 + tau[5] - Scalar(0.0001277525692327183)*t165*t190
+      - Scalar(0.025)*t174*t191 - Scalar(1.2684390346492086e-05)*t193
+      - Scalar(2.288180287683549e-05)*t154*t189;
+  const Scalar t195 = t184*t194;
+  const Scalar t196 = Scalar(0.00020363520262258397)*t182*t195 + t180*t192;
+  const Scalar t197 = Scalar(1.2684390346492086e-05)*t172*t196 + t170*t191 - t174*t195;
+  const Scalar t198 = t159*t190 - Scalar(0.025)*t161*t197 - t163*t196 - t165*t195;
+  const Scalar t199 = t145*t189 - Scalar(0.025)*t150*t197 - t147*t198 - t152*t196 - t154*t195;
+  const Scalar t200 = t136*t186 - t141*t196 - t142*t195;
+  qdd[0] = Scalar(0.3171097586623022)*t200 - Scalar(0.0006503730080315069)*t139*t198
+      - Scalar(0.004308456925218506)*t138*t199 - Scalar(0.007927743966557554)*t140*t197;
+  qdd[1] = Scalar(0.5720450719208873)*t199;
+  qdd[2] = Scalar(3.1938142308179573)*t198;
+  qdd[3] = Scalar(625)*t197;
+  qdd[4] = Scalar(1557.2443004858603)*t196;
+  qdd[5] = Scalar(25000)*t195;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 501 mul, 295 add, 6 div, 10 sin/cos, 0 sqrt.
+// 484 mul, 281 add, 6 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      203 mul, 162 add, 0 div, 10 sin/cos, 0 sqrt
-//   mass_matrix:           140 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
-//   gravity:               30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  184 mul, 129 add, 0 div, 10 sin/cos, 0 sqrt
-//   coriolis_matrix:       1458 mul, 963 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        1250 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_centrifugal:     304 mul, 161 add, 0 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics:      187 mul, 151 add, 0 div, 10 sin/cos, 0 sqrt
+//   mass_matrix:           137 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
+//   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  169 mul, 118 add, 0 div, 10 sin/cos, 0 sqrt
+//   coriolis_matrix:       1335 mul, 886 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_coriolis:        1150 mul, 743 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_centrifugal:     298 mul, 156 add, 0 div, 10 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      484 mul, 288 add, 6 div, 10 sin/cos, 0 sqrt
+//   forward_dynamics:      469 mul, 275 add, 6 div, 10 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -169,7 +169,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// From a precomputed State (see make_state): 203 mul, 162 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 187 mul, 151 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -200,104 +200,108 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t13 = qdd[1] + qdd[2];
   const Scalar t14 = (t1*t1);
   const Scalar t15 = (qd[1]*qd[1]);
-  const Scalar t16 = t14 + t15 - Scalar(0.34749884205650766)*t4 - Scalar(0.34749884205650766)*t5
-      - Scalar(22.71885132005558)*s2;
-  const Scalar t17 = Scalar(0.34749884205650766)*t2 + Scalar(22.71885132005558)*c2 + qdd[1] + t0*t1
-      - Scalar(0.34749884205650766)*t3;
-  const Scalar t18 = c3*t16 - s3*t17;
-  const Scalar t19 = c3*t17 + s3*t16;
-  const Scalar t20 = (t0*t0);
-  const Scalar t21 = t4 - Scalar(0.34749884205650766)*t14 - Scalar(0.34749884205650766)*t20 - t5;
+  const Scalar t16 = t4 + t5;
+  const Scalar t17 = t14 + t15 - Scalar(0.34749884205650766)*t16 - Scalar(22.71885132005558)*s2;
+  const Scalar t18 = t3 - t2;
+  const Scalar t19 = Scalar(22.71885132005558)*c2 + qdd[1] + t0*t1
+      - Scalar(0.34749884205650766)*t18;
+  const Scalar t20 = c3*t17 - s3*t19;
+  const Scalar t21 = c3*t19 + s3*t17;
+  const Scalar t22 = (t0*t0);
+  const Scalar t23 = t14 + t22;
+  const Scalar t24 = t5 - t4;
+  const Scalar t25 = -Scalar(0.34749884205650766)*t23 - t24;
   // Link 4, outward
-  const Scalar t22 = c4*t8 - s4*t10;
-  const Scalar t23 = c4*t10 + s4*t8;
-  const Scalar t24 = qd[3] + t9;
-  const Scalar t25 = c4*t11 - qd[3]*t23 - s4*t13;
-  const Scalar t26 = qdd[3] + t12;
-  const Scalar t27 = t10*t8;
-  const Scalar t28 = t10*t9;
-  const Scalar t29 = Scalar(0.04701250578971746)*t27 + t11 + t21 + t28
-      - Scalar(0.04701250578971746)*t12;
-  const Scalar t30 = t8*t9;
-  const Scalar t31 = (t10*t10);
-  const Scalar t32 = (t9*t9);
-  const Scalar t33 = t30 - Scalar(0.04701250578971746)*t31 - Scalar(0.04701250578971746)*t32 - t13
-      - t18;
+  const Scalar t26 = c4*t8 - s4*t10;
+  const Scalar t27 = c4*t10 + s4*t8;
+  const Scalar t28 = qd[3] + t9;
+  const Scalar t29 = c4*t11 - qd[3]*t27 - s4*t13;
+  const Scalar t30 = qdd[3] + t12;
+  const Scalar t31 = t10*t8;
+  const Scalar t32 = t12 - t31;
+  const Scalar t33 = t10*t9;
+  const Scalar t34 = t11 + t33;
+  const Scalar t35 = t25 + t34 - Scalar(0.04701250578971746)*t32;
+  const Scalar t36 = (t10*t10);
+  const Scalar t37 = (t9*t9);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = t8*t9;
+  const Scalar t40 = t13 - t39;
+  const Scalar t41 = -Scalar(0.04701250578971746)*t38 - t20 - t40;
   // Link 5, outward
-  const Scalar t34 = c5*t22 + s5*t24;
-  const Scalar t35 = c5*t24 - s5*t22;
-  const Scalar t36 = qd[4] + t23;
-  const Scalar t37 = c5*t25 + qd[4]*t35 + s5*t26;
-  const Scalar t38 = c4*t13 + qd[3]*t22 + s4*t11;
-  const Scalar t39 = qdd[4] + t38;
-  const Scalar t40 = c4*t33 - s4*t29;
-  const Scalar t41 = (t8*t8);
-  const Scalar t42 = t31 + t41 - Scalar(0.04701250578971746)*t13 - Scalar(0.04701250578971746)*t30
-      - t19;
-  const Scalar t43 = t34*t35;
-  const Scalar t44 = t43 - t39;
-  const Scalar t45 = (t34*t34) + (t36*t36);
-  const Scalar t46 = t35*t36;
-  const Scalar t47 = t37 + t46;
-  const Scalar t48 = c4*t29 + s4*t33;
-  const Scalar t49 = c5*t40 - s5*t42;
+  const Scalar t42 = c5*t26 + s5*t28;
+  const Scalar t43 = c5*t28 - s5*t26;
+  const Scalar t44 = qd[4] + t27;
+  const Scalar t45 = c5*t29 + qd[4]*t43 + s5*t30;
+  const Scalar t46 = c4*t13 + qd[3]*t26 + s4*t11;
+  const Scalar t47 = qdd[4] + t46;
+  const Scalar t48 = c4*t41 - s4*t35;
+  const Scalar t49 = t13 + t39;
+  const Scalar t50 = (t8*t8);
+  const Scalar t51 = t36 + t50;
+  const Scalar t52 = t51 - Scalar(0.04701250578971746)*t49 - t21;
+  const Scalar t53 = t42*t43;
+  const Scalar t54 = t53 - t47;
+  const Scalar t55 = (t42*t42) + (t44*t44);
+  const Scalar t56 = t43*t44;
+  const Scalar t57 = t45 + t56;
+  const Scalar t58 = c4*t35 + s4*t41;
+  const Scalar t59 = c5*t48 - s5*t52;
   // Link 6, outward
-  const Scalar t50 = qd[5] + t35;
-  const Scalar t51 = c6*t36 + s6*t34;
-  const Scalar t52 = t50*t51;
-  const Scalar t53 = c6*t34 - s6*t36;
-  const Scalar t54 = t50*t53;
-  const Scalar t55 = c5*t26 + qdd[5] - qd[4]*t34 - s5*t25;
+  const Scalar t60 = qd[5] + t43;
+  const Scalar t61 = c6*t44 + s6*t42;
+  const Scalar t62 = t60*t61;
+  const Scalar t63 = c6*t42 - s6*t44;
+  const Scalar t64 = t60*t63;
+  const Scalar t65 = c5*t30 + qdd[5] - qd[4]*t42 - s5*t29;
   // Link 5, inward
-  const Scalar t56 = c6*t52 - Scalar(16.054)*t46 - Scalar(31.0896)*t48 - Scalar(6.054)*t37 - s6*t54;
-  const Scalar t57 = t34*t36 - Scalar(0.1)*t55;
-  const Scalar t58 = Scalar(16.054)*t39 + c6*t54 + s6*t52 - Scalar(31.0896)*t49 - Scalar(6.054)*t43;
-  const Scalar t59 = c5*t44 + s5*t45;
-  const Scalar t60 = c5*t45 - s5*t44;
+  const Scalar t66 = c6*t62 - Scalar(16.054)*t56 - Scalar(31.0896)*t58 - Scalar(6.054)*t45 - s6*t64;
+  const Scalar t67 = t42*t44 - Scalar(0.1)*t65;
+  const Scalar t68 = Scalar(16.054)*t47 + c6*t64 + s6*t62 - Scalar(31.0896)*t59 - Scalar(6.054)*t53;
+  const Scalar t69 = c5*t54 + s5*t55;
+  const Scalar t70 = c5*t55 - s5*t54;
   // Link 4, inward
-  const Scalar t61 = Scalar(40)*t23*t24 + c5*t56 - Scalar(10)*s5*t57 - Scalar(7.5)*t25;
-  const Scalar t62 = Scalar(0.03076923076923077)*t58 + t22*t24;
-  const Scalar t63 = Scalar(0.1)*s5*t56 + c5*t57 - Scalar(0.75)*t22*t23 - Scalar(4)*t26;
-  const Scalar t64 = c4*t59 + s4*t47;
-  const Scalar t65 = c4*t47 - s4*t59;
+  const Scalar t71 = Scalar(40)*t27*t28 + c5*t66 - Scalar(10)*s5*t67 - Scalar(7.5)*t29;
+  const Scalar t72 = Scalar(0.03076923076923077)*t68 + t26*t28;
+  const Scalar t73 = Scalar(0.1)*s5*t66 + c5*t67 - Scalar(0.75)*t26*t27 - Scalar(4)*t30;
+  const Scalar t74 = c4*t69 + s4*t57;
+  const Scalar t75 = c4*t57 - s4*t69;
   // Link 3, inward
-  const Scalar t66 = Scalar(0.0032311265187977517)*t64 + t30 - Scalar(0.028468692852254496)*t31
-      - Scalar(0.028468692852254496)*t32 - t13;
-  const Scalar t67 = Scalar(0.0032311265187977517)*t60 + t31 + t41
-      - Scalar(0.028468692852254496)*t13 - Scalar(0.028468692852254496)*t30;
-  const Scalar t68 = Scalar(0.008443093549476529)*c4*t61 + Scalar(2.379516843971631)*t12 + t32
-      - Scalar(0.26249240121580547)*t65 - Scalar(0.27440054035798717)*s4*t62
-      - Scalar(2.379516843971631)*t27 - Scalar(68.62543175869638)*t11
-      - Scalar(75.70290241894631)*t28 - Scalar(81.2386638804458)*t21 - t31;
-  const Scalar t69 = t30 - Scalar(0.012340425531914894)*t65 - Scalar(0.08443093549476528)*t63
-      - Scalar(2.3127585697399526)*t21 - Scalar(2.379516843971631)*t11
-      - Scalar(2.379516843971631)*t28 - Scalar(7.077470660249916)*t27 - t13;
-  const Scalar t70 = Scalar(0.008443093549476529)*s4*t61 + Scalar(0.27440054035798717)*c4*t62
-      + Scalar(2.3127585697399526)*t19 + Scalar(2.379516843971631)*t32
-      + Scalar(75.70290241894631)*t13 + Scalar(81.2386638804458)*t18
-      - Scalar(0.012340425531914894)*t60 - Scalar(0.26249240121580547)*t64
-      - Scalar(2.379516843971631)*t41 - Scalar(68.62543175869638)*t30 - t12 - t27;
-  const Scalar t71 = c3*t67 - s3*t66;
-  const Scalar t72 = Scalar(0.11349753694581281)*t65 + Scalar(35.12630541871921)*t11
-      + Scalar(35.12630541871921)*t28 + t27 - t12;
-  const Scalar t73 = c3*t66 + s3*t67;
+  const Scalar t76 = Scalar(0.0032311265187977517)*t74 - Scalar(0.028468692852254496)*t38 - t40;
+  const Scalar t77 = Scalar(0.0032311265187977517)*t70 + t51 - Scalar(0.028468692852254496)*t49;
+  const Scalar t78 = Scalar(0.008443093549476529)*c4*t71 + Scalar(2.379516843971631)*t32 + t37
+      - Scalar(0.26249240121580547)*t75 - Scalar(0.27440054035798717)*s4*t72
+      - Scalar(68.62543175869638)*t11 - Scalar(75.70290241894631)*t33 - Scalar(81.2386638804458)*t25
+      - t36;
+  const Scalar t79 = -Scalar(0.012340425531914894)*t75 - Scalar(0.08443093549476528)*t73
+      - Scalar(2.3127585697399526)*t25 - Scalar(2.379516843971631)*t34
+      - Scalar(7.077470660249916)*t31 - t40;
+  const Scalar t80 = t37 - t50;
+  const Scalar t81 = Scalar(0.008443093549476529)*s4*t71 + Scalar(0.27440054035798717)*c4*t72
+      + Scalar(2.3127585697399526)*t21 + Scalar(2.379516843971631)*t80
+      + Scalar(75.70290241894631)*t13 + Scalar(81.2386638804458)*t20
+      - Scalar(0.012340425531914894)*t70 - Scalar(0.26249240121580547)*t74
+      - Scalar(68.62543175869638)*t39 - t12 - t31;
+  const Scalar t82 = c3*t77 - s3*t76;
+  const Scalar t83 = Scalar(0.11349753694581281)*t75 + Scalar(35.12630541871921)*t34 - t32;
+  const Scalar t84 = c3*t76 + s3*t77;
   // Link 2, inward
-  const Scalar t74 = Scalar(28.230341628672747)*t73 + c3*t69 - Scalar(1.4984802431610942)*t3
-      - Scalar(145.7259674729821)*qd[1]*t7 - Scalar(2.3127585697399526)*t72
-      - Scalar(368.98725135089495)*t0*t6 - Scalar(5.013297872340425)*qdd[1] - s3*t68;
-  const Scalar t75 = Scalar(1.4984802431610942)*t5 + Scalar(145.7259674729821)*qdd[1]
-      + Scalar(338.1165995440729)*t3 + c3*t68 + s3*t69 - Scalar(1.4984802431610942)*t4
-      - Scalar(28.230341628672747)*t71 - Scalar(368.98725135089495)*t1*t6
-      - Scalar(5.013297872340425)*t15;
-  tau[0] = Scalar(0.0047376)*c2*t74 + Scalar(3.937572254267)*qdd[0] - Scalar(0.0047376)*s2*t75;
-  tau[1] = Scalar(0.0047376)*t70 + Scalar(0.6903913435)*t1*t7 + Scalar(37.2347379)*c2
-      + Scalar(4.072928847)*qdd[1] - Scalar(0.0070992)*t20 - Scalar(0.023751)*t4
-      - Scalar(0.023751)*t5 - Scalar(0.384876294)*t71 - Scalar(0.6903913435)*t3
-      - Scalar(1.024164)*s2;
-  tau[2] = Scalar(0.0047376)*t70 + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - Scalar(0.0004)*t63;
-  tau[4] = Scalar(0.170706291657)*qdd[4] + Scalar(4e-05)*t58;
-  tau[5] = Scalar(0.194064505668)*qdd[5] + Scalar(4e-05)*t55;
+  const Scalar t85 = Scalar(28.230341628672747)*t84 + c3*t79 - Scalar(1.4984802431610942)*t3
+      - Scalar(145.7259674729821)*qd[1]*t7 - Scalar(2.3127585697399526)*t83
+      - Scalar(368.98725135089495)*t0*t6 - Scalar(5.013297872340425)*qdd[1] - s3*t78;
+  const Scalar t86 = Scalar(1.4984802431610942)*t24 + Scalar(145.7259674729821)*qdd[1]
+      + Scalar(338.1165995440729)*t3 + c3*t78 + s3*t79 - Scalar(28.230341628672747)*t82
+      - Scalar(368.98725135089495)*t1*t6 - Scalar(5.013297872340425)*t15;
+  const Scalar t87 = c2*t85 - s2*t86;
+  const Scalar t88 = t1*t7 - t3;
+  tau[0] = Scalar(0.0047376)*t87 + Scalar(3.937572254267)*qdd[0];
+  tau[1] = Scalar(0.0047376)*t81 + Scalar(0.6903913435)*t88 + Scalar(37.2347379)*c2
+      + Scalar(4.072928847)*qdd[1] - Scalar(0.0070992)*t22 - Scalar(0.023751)*t16
+      - Scalar(0.384876294)*t82 - Scalar(1.024164)*s2;
+  tau[2] = Scalar(0.0047376)*t81 + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - Scalar(0.0004)*t73;
+  tau[4] = Scalar(0.170706291657)*qdd[4] + Scalar(4e-05)*t68;
+  tau[5] = Scalar(0.194064505668)*qdd[5] + Scalar(4e-05)*t65;
   Scalar f[dof];
   friction(qd, f);
   tau[0] += f[0];
@@ -310,7 +314,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 203 mul, 162 add, 0 div, 10 sin/cos, 0 sqrt.
+// 187 mul, 151 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -326,7 +330,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// From a precomputed State (see make_state): 140 mul, 80 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 137 mul, 78 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -393,34 +397,37 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t34 = c4*c5;
   const Scalar t35 = c4*t34 + s4*t26;
   const Scalar t36 = s5*t32;
-  const Scalar t37 = Scalar(0.16518004625041294)*t36 + Scalar(1.2388503468780971)*s4 + c5*t29;
+  const Scalar t37 = Scalar(0.13333333333333333)*t36 + s4;
+  const Scalar t38 = Scalar(1.2388503468780971)*t37 + c5*t29;
   // Link 3, inward
-  const Scalar t38 = Scalar(10.983853311439518)*c4*t31 + Scalar(187.41319444444446)*c3
-      + Scalar(21.27093596059113)*t35 + Scalar(4.142036124794745)*s4*t37 + Scalar(6134.545540845648)
-      - Scalar(6583.133107553366)*s3 - t33;
-  const Scalar t39 = Scalar(8.81076388888889)*c3 - Scalar(309.4895833333333)*s3 - c3*t33 - s3*t35;
+  const Scalar t39 = c3 - Scalar(35.12630541871921)*s3;
+  const Scalar t40 = Scalar(10.983853311439518)*c4*t31 + Scalar(187.41319444444446)*t39
+      + Scalar(21.27093596059113)*t35 + Scalar(4.142036124794745)*s4*t38 + Scalar(6134.545540845648)
+      - t33;
+  const Scalar t41 = Scalar(8.81076388888889)*t39 - c3*t33 - s3*t35;
   // Link 5, outward
-  const Scalar t40 = Scalar(0.19472749729813185)*t26 + s4;
-  const Scalar t41 = t34 - Scalar(0.04701250578971746)*s5;
-  const Scalar t42 = Scalar(1.936564096175408)*t41 + c4;
+  const Scalar t42 = Scalar(0.19472749729813185)*t26 + s4;
+  const Scalar t43 = t34 - Scalar(0.04701250578971746)*s5;
+  const Scalar t44 = Scalar(1.936564096175408)*t43 + c4;
   // Link 4, inward
-  const Scalar t43 = Scalar(0.03216509700993258)*t36 + Scalar(0.24123822757449437)*s4 + c5*t40;
-  const Scalar t44 = c5*t32;
+  const Scalar t45 = Scalar(0.24123822757449437)*t37 + c5*t42;
+  const Scalar t46 = c5*t32;
+  const Scalar t47 = s4*t45 + t35;
   M[0] = Scalar(0.010956925)*c2*t24 + Scalar(3.937572254267) - Scalar(0.0070992)*s2*t25;
   M[6] = Scalar(0.00064216)*t20 - Scalar(0.001243584)*t21 - Scalar(0.023751)*c2
       - Scalar(0.6903913435)*s2;
-  M[7] = Scalar(0.001243584)*t39 + Scalar(4.072928847) + Scalar(5.8464e-05)*t38;
+  M[7] = Scalar(0.001243584)*t41 + Scalar(4.072928847) + Scalar(5.8464e-05)*t40;
   M[12] = Scalar(0.00064216)*t20;
-  M[13] = Scalar(5.8464e-05)*t38;
-  M[14] = Scalar(0.00064216)*c4*t42 + Scalar(0.001243584)*s4*t43 + Scalar(0.001243584)*t35
-      + Scalar(0.935523402438) - Scalar(5.8464e-05)*t33;
+  M[13] = Scalar(5.8464e-05)*t40;
+  M[14] = Scalar(0.00064216)*c4*t44 + Scalar(0.001243584)*t47 + Scalar(0.935523402438)
+      - Scalar(5.8464e-05)*t33;
   M[18] = Scalar(4e-05)*t15;
-  M[19] = Scalar(4e-05)*t44 - Scalar(0.00024216)*s5*t29;
-  M[20] = Scalar(4e-05)*t44 - Scalar(0.001243584)*s5*t40;
+  M[19] = Scalar(4e-05)*t46 - Scalar(0.00024216)*s5*t29;
+  M[20] = Scalar(4e-05)*t46 - Scalar(0.001243584)*s5*t42;
   M[21] = Scalar(0.00024216)*(s5*s5) + Scalar(0.19239062612368) + Scalar(4e-05)*(c5*c5);
   M[24] = Scalar(0.00064216)*t10;
   M[25] = Scalar(0.00064216)*t31;
-  M[26] = Scalar(0.00064216)*t42;
+  M[26] = Scalar(0.00064216)*t44;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
   M[30] = Scalar(4e-05)*t11;
@@ -447,7 +454,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// 140 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
+// 137 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -462,7 +469,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 30 mul, 12 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 29 mul, 12 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -489,7 +496,8 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   // Link 2, inward
   const Scalar t8 = c3*t5 + s3*t6;
   const Scalar t9 = c3*t6 - s3*t5;
-  g[0] = Scalar(0.0282528)*c2*t8 + Scalar(0.0282528)*s2*t9;
+  const Scalar t10 = c2*t8 + s2*t9;
+  g[0] = Scalar(0.0282528)*t10;
   g[1] = Scalar(37.2347379)*c2 - Scalar(0.0282528)*t7 - Scalar(1.024164)*s2;
   g[2] = -Scalar(0.0282528)*t7;
   g[3] = Scalar(0.0282528)*t5;
@@ -498,7 +506,7 @@ void gravity(const State<Scalar>& x, Scalar* g) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 30 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// 29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -513,7 +521,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 184 mul, 129 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 169 mul, 118 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -560,89 +568,93 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t24 = c3*t20 + qd[2]*t2 + s3*t18;
   const Scalar t25 = (t1*t1);
   const Scalar t26 = (qd[1]*qd[1]);
-  const Scalar t27 = Scalar(0.34749884205650766)*t20 + t25 + t26 - Scalar(0.34749884205650766)*t19;
-  const Scalar t28 = Scalar(0.34749884205650766)*t17 + t0*t1 - Scalar(0.34749884205650766)*t18;
-  const Scalar t29 = c3*t27 - s3*t28;
-  const Scalar t30 = c3*t28 + s3*t27;
-  const Scalar t31 = (t0*t0);
-  const Scalar t32 = t19 + t20 - Scalar(0.34749884205650766)*t25 - Scalar(0.34749884205650766)*t31;
+  const Scalar t27 = Scalar(0);
+  const Scalar t28 = Scalar(0.34749884205650766)*t27 + t25 + t26;
+  const Scalar t29 = Scalar(0);
+  const Scalar t30 = t0*t1 - Scalar(0.34749884205650766)*t29;
+  const Scalar t31 = c3*t28 - s3*t30;
+  const Scalar t32 = c3*t30 + s3*t28;
+  const Scalar t33 = (t0*t0);
+  const Scalar t34 = t25 + t33;
+  const Scalar t35 = t19 + t20;
+  const Scalar t36 = t35 - Scalar(0.34749884205650766)*t34;
   // Link 4, outward
-  const Scalar t33 = c4*t23 - qd[3]*t6;
-  const Scalar t34 = qd[3]*t5 + s4*t23;
-  const Scalar t35 = t2*t4;
-  const Scalar t36 = t3*t4;
-  const Scalar t37 = Scalar(0.04701250578971746)*t24 + Scalar(0.04701250578971746)*t35 + t23 + t32
-      + t36;
-  const Scalar t38 = t2*t3;
-  const Scalar t39 = (t4*t4);
-  const Scalar t40 = (t3*t3);
-  const Scalar t41 = t38 - Scalar(0.04701250578971746)*t39 - Scalar(0.04701250578971746)*t40 - t29;
+  const Scalar t37 = c4*t23 - qd[3]*t6;
+  const Scalar t38 = qd[3]*t5 + s4*t23;
+  const Scalar t39 = t2*t4;
+  const Scalar t40 = t24 + t39;
+  const Scalar t41 = t3*t4;
+  const Scalar t42 = t23 + t41;
+  const Scalar t43 = Scalar(0.04701250578971746)*t40 + t36 + t42;
+  const Scalar t44 = t2*t3;
+  const Scalar t45 = (t4*t4);
+  const Scalar t46 = (t3*t3);
+  const Scalar t47 = t45 + t46;
+  const Scalar t48 = t44 - Scalar(0.04701250578971746)*t47 - t31;
   // Link 5, outward
-  const Scalar t42 = c5*t33 + qd[4]*t9 - s5*t24;
-  const Scalar t43 = c4*t41 - s4*t37;
-  const Scalar t44 = (t2*t2);
-  const Scalar t45 = t39 + t44 - Scalar(0.04701250578971746)*t38 - t30;
-  const Scalar t46 = t8*t9;
-  const Scalar t47 = t46 - t34;
-  const Scalar t48 = t10*t9;
-  const Scalar t49 = t42 + t48;
-  const Scalar t50 = c4*t37 + s4*t41;
-  const Scalar t51 = c5*t43 - s5*t45;
+  const Scalar t49 = c5*t37 + qd[4]*t9 - s5*t24;
+  const Scalar t50 = c4*t48 - s4*t43;
+  const Scalar t51 = (t2*t2);
+  const Scalar t52 = t45 + t51;
+  const Scalar t53 = t52 - Scalar(0.04701250578971746)*t44 - t32;
+  const Scalar t54 = t8*t9;
+  const Scalar t55 = t54 - t38;
+  const Scalar t56 = t10*t9;
+  const Scalar t57 = t49 + t56;
+  const Scalar t58 = c4*t43 + s4*t48;
+  const Scalar t59 = c5*t50 - s5*t53;
   // Link 6, outward
-  const Scalar t52 = c5*t24 + qd[4]*t8 + s5*t33;
+  const Scalar t60 = c5*t24 + qd[4]*t8 + s5*t37;
   // Link 5, inward
-  const Scalar t53 = c6*t14 - Scalar(16.054)*t48 - Scalar(31.0896)*t50 - Scalar(6.054)*t42 - s6*t16;
-  const Scalar t54 = Scalar(0.1)*t52 + t10*t8;
-  const Scalar t55 = Scalar(16.054)*t34 + c6*t16 + s6*t14 - Scalar(31.0896)*t51 - Scalar(6.054)*t46;
-  const Scalar t56 = c5*t47 + s5*t11;
-  const Scalar t57 = c5*t11 - s5*t47;
+  const Scalar t61 = c6*t14 - Scalar(16.054)*t56 - Scalar(31.0896)*t58 - Scalar(6.054)*t49 - s6*t16;
+  const Scalar t62 = Scalar(0.1)*t60 + t10*t8;
+  const Scalar t63 = Scalar(16.054)*t38 + c6*t16 + s6*t14 - Scalar(31.0896)*t59 - Scalar(6.054)*t54;
+  const Scalar t64 = c5*t55 + s5*t11;
+  const Scalar t65 = c5*t11 - s5*t55;
   // Link 4, inward
-  const Scalar t58 = Scalar(40)*t6*t7 + c5*t53 - Scalar(10)*s5*t54 - Scalar(7.5)*t33;
-  const Scalar t59 = Scalar(0.03076923076923077)*t55 + t5*t7;
-  const Scalar t60 = Scalar(0.1)*s5*t53 + Scalar(4)*t24 + c5*t54 - Scalar(0.75)*t5*t6;
-  const Scalar t61 = c4*t56 + s4*t49;
-  const Scalar t62 = c4*t49 - s4*t56;
+  const Scalar t66 = Scalar(40)*t6*t7 + c5*t61 - Scalar(10)*s5*t62 - Scalar(7.5)*t37;
+  const Scalar t67 = Scalar(0.03076923076923077)*t63 + t5*t7;
+  const Scalar t68 = Scalar(0.1)*s5*t61 + Scalar(4)*t24 + c5*t62 - Scalar(0.75)*t5*t6;
+  const Scalar t69 = c4*t64 + s4*t57;
+  const Scalar t70 = c4*t57 - s4*t64;
   // Link 3, inward
-  const Scalar t63 = Scalar(0.0032311265187977517)*t61 + t38 - Scalar(0.028468692852254496)*t39
-      - Scalar(0.028468692852254496)*t40;
-  const Scalar t64 = Scalar(0.0032311265187977517)*t57 + t39 + t44
-      - Scalar(0.028468692852254496)*t38;
-  const Scalar t65 = Scalar(0.008443093549476529)*c4*t58 + t40 - Scalar(0.26249240121580547)*t62
-      - Scalar(0.27440054035798717)*s4*t59 - Scalar(2.379516843971631)*t24
-      - Scalar(2.379516843971631)*t35 - Scalar(68.62543175869638)*t23
-      - Scalar(75.70290241894631)*t36 - Scalar(81.2386638804458)*t32 - t39;
-  const Scalar t66 = t38 - Scalar(0.012340425531914894)*t62 - Scalar(0.08443093549476528)*t60
-      - Scalar(2.3127585697399526)*t32 - Scalar(2.379516843971631)*t23
-      - Scalar(2.379516843971631)*t36 - Scalar(7.077470660249916)*t35;
-  const Scalar t67 = Scalar(0.008443093549476529)*s4*t58 + Scalar(0.27440054035798717)*c4*t59
-      + Scalar(2.3127585697399526)*t30 + Scalar(2.379516843971631)*t40
-      + Scalar(81.2386638804458)*t29 + t24 - Scalar(0.012340425531914894)*t57
-      - Scalar(0.26249240121580547)*t61 - Scalar(2.379516843971631)*t44
-      - Scalar(68.62543175869638)*t38 - t35;
-  const Scalar t68 = c3*t64 - s3*t63;
-  const Scalar t69 = Scalar(0.11349753694581281)*t62 + Scalar(35.12630541871921)*t23
-      + Scalar(35.12630541871921)*t36 + t24 + t35;
-  const Scalar t70 = c3*t63 + s3*t64;
+  const Scalar t71 = Scalar(0.0032311265187977517)*t69 + t44 - Scalar(0.028468692852254496)*t47;
+  const Scalar t72 = Scalar(0.0032311265187977517)*t65 + t52 - Scalar(0.028468692852254496)*t44;
+  const Scalar t73 = Scalar(0.008443093549476529)*c4*t66 + t46 - Scalar(0.26249240121580547)*t70
+      - Scalar(0.27440054035798717)*s4*t67 - Scalar(2.379516843971631)*t40
+      - Scalar(68.62543175869638)*t23 - Scalar(75.70290241894631)*t41 - Scalar(81.2386638804458)*t36
+      - t45;
+  const Scalar t74 = t44 - Scalar(0.012340425531914894)*t70 - Scalar(0.08443093549476528)*t68
+      - Scalar(2.3127585697399526)*t36 - Scalar(2.379516843971631)*t42
+      - Scalar(7.077470660249916)*t39;
+  const Scalar t75 = t46 - t51;
+  const Scalar t76 = Scalar(0.008443093549476529)*s4*t66 + Scalar(0.27440054035798717)*c4*t67
+      + Scalar(2.3127585697399526)*t32 + Scalar(2.379516843971631)*t75
+      + Scalar(81.2386638804458)*t31 + t24 - Scalar(0.012340425531914894)*t65
+      - Scalar(0.26249240121580547)*t69 - Scalar(68.62543175869638)*t44 - t39;
+  const Scalar t77 = c3*t72 - s3*t71;
+  const Scalar t78 = Scalar(0.11349753694581281)*t70 + Scalar(35.12630541871921)*t42 + t40;
+  const Scalar t79 = c3*t71 + s3*t72;
   // Link 2, inward
-  const Scalar t71 = Scalar(28.230341628672747)*t70 + c3*t66 - Scalar(1.4984802431610942)*t18
-      - Scalar(145.7259674729821)*qd[1]*t22 - Scalar(2.3127585697399526)*t69
-      - Scalar(368.98725135089495)*t0*t21 - s3*t65;
-  const Scalar t72 = Scalar(338.1165995440729)*t18 + c3*t65 + s3*t66
-      - Scalar(1.4984802431610942)*t19 - Scalar(1.4984802431610942)*t20
-      - Scalar(28.230341628672747)*t68 - Scalar(368.98725135089495)*t1*t21
-      - Scalar(5.013297872340425)*t26;
-  v[0] = Scalar(0.0047376)*c2*t71 - Scalar(0.0047376)*s2*t72;
-  v[1] = Scalar(0.0047376)*t67 + Scalar(0.023751)*t20 + Scalar(0.6903913435)*t1*t22
-      - Scalar(0.0070992)*t31 - Scalar(0.023751)*t19 - Scalar(0.384876294)*t68
-      - Scalar(0.6903913435)*t18;
-  v[2] = Scalar(0.0047376)*t67;
-  v[3] = -Scalar(0.0004)*t60;
-  v[4] = Scalar(4e-05)*t55;
-  v[5] = -Scalar(4e-05)*t52;
+  const Scalar t80 = Scalar(28.230341628672747)*t79 + c3*t74 - Scalar(1.4984802431610942)*t18
+      - Scalar(145.7259674729821)*qd[1]*t22 - Scalar(2.3127585697399526)*t78
+      - Scalar(368.98725135089495)*t0*t21 - s3*t73;
+  const Scalar t81 = Scalar(338.1165995440729)*t18 + c3*t73 + s3*t74
+      - Scalar(1.4984802431610942)*t35 - Scalar(28.230341628672747)*t77
+      - Scalar(368.98725135089495)*t1*t21 - Scalar(5.013297872340425)*t26;
+  const Scalar t82 = c2*t80 - s2*t81;
+  const Scalar t83 = t1*t22 - t18;
+  v[0] = Scalar(0.0047376)*t82;
+  v[1] = Scalar(0.0047376)*t76 + Scalar(0.6903913435)*t83 - Scalar(0.0070992)*t33
+      - Scalar(0.384876294)*t77;
+  v[2] = Scalar(0.0047376)*t76;
+  v[3] = -Scalar(0.0004)*t68;
+  v[4] = Scalar(4e-05)*t63;
+  v[5] = -Scalar(4e-05)*t60;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 184 mul, 129 add, 0 div, 10 sin/cos, 0 sqrt.
+// 169 mul, 118 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -659,7 +671,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1458 mul, 963 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1335 mul, 886 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -725,857 +737,890 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t41 = c3*t34;
   const Scalar t42 = s3*t33 + t41;
   const Scalar t43 = t33 + t36;
-  const Scalar t44 = t0*t1;
-  const Scalar t45 = (t1*t1);
-  const Scalar t46 = t44 - Scalar(0.028468692852254496)*t45;
-  const Scalar t47 = (t0*t0);
-  const Scalar t48 = t47 - Scalar(0.028468692852254496)*t44;
-  const Scalar t49 = Scalar(28.230341628672747)*t43 + t45;
-  const Scalar t50 = Scalar(0.8036809249408984)*t43 + t44;
-  const Scalar t51 = Scalar(28.8400697530488)*t44 + t47 - Scalar(0.9719446095114617)*t42
-      - Scalar(34.14082320377739)*t40 - t45;
+  const Scalar t44 = t43;
+  const Scalar t45 = t0*t1;
+  const Scalar t46 = (t1*t1);
+  const Scalar t47 = t45 - Scalar(0.028468692852254496)*t46;
+  const Scalar t48 = t47;
+  const Scalar t49 = (t0*t0);
+  const Scalar t50 = t45 - Scalar(35.12630541871921)*t49;
+  const Scalar t51 = -Scalar(0.028468692852254496)*t50;
+  const Scalar t52 = Scalar(0.03542287986286106)*t46 + t44;
+  const Scalar t53 = Scalar(28.230341628672747)*t52;
+  const Scalar t54 = Scalar(1.244274896873456)*t45 + t44;
+  const Scalar t55 = Scalar(0.8036809249408984)*t54;
+  const Scalar t56 = t46 - t49;
+  const Scalar t57 = Scalar(0.028468692852254496)*t42 + t40;
+  const Scalar t58 = t45 - Scalar(1.1837982188017495)*t57;
+  const Scalar t59 = Scalar(28.8400697530488)*t58 - t56;
   // Link 4, outward
-  const Scalar t52 = t44 - Scalar(0.04701250578971746)*t45 - t40;
-  const Scalar t53 = c4*t43 - Scalar(2.8777074308563813)*s4*t52;
-  const Scalar t54 = t1*t5;
-  const Scalar t55 = t1*t3;
-  const Scalar t56 = t3*t5;
+  const Scalar t60 = t40 - t45;
+  const Scalar t61 = Scalar(21.27093596059113)*t60 + t46;
+  const Scalar t62 = -Scalar(0.04701250578971746)*t61;
+  const Scalar t63 = c4*t44 - Scalar(2.8777074308563813)*s4*t62;
+  const Scalar t64 = t1*t5;
+  const Scalar t65 = t1*t3;
+  const Scalar t66 = t3*t5;
   // Link 5, outward
-  const Scalar t57 = Scalar(0.34749884205650766)*s4*t43 + c4*t52;
-  const Scalar t58 = t47 - Scalar(0.04701250578971746)*t44 - t42;
-  const Scalar t59 = c5*t57 - s5*t58;
-  const Scalar t60 = t11*t8;
-  const Scalar t61 = t60;
-  const Scalar t62 = (t5*t5);
-  const Scalar t63 = (t8*t8);
-  const Scalar t64 = t62 + t63;
-  const Scalar t65 = t11*t5;
-  const Scalar t66 = t65;
-  const Scalar t67 = t65 - Scalar(0.6729537809891616)*t53;
-  const Scalar t68 = t5*t8;
-  const Scalar t69 = Scalar(5.1353815659068385)*t59 + t60;
+  const Scalar t67 = Scalar(0.34749884205650766)*s4*t44 + c4*t62;
+  const Scalar t68 = t45 - Scalar(21.27093596059113)*t49;
+  const Scalar t69 = Scalar(0.04701250578971746)*t68 + t42;
+  const Scalar t70 = -t69;
+  const Scalar t71 = c5*t67 - s5*t70;
+  const Scalar t72 = t11*t8;
+  const Scalar t73 = t72;
+  const Scalar t74 = (t5*t5);
+  const Scalar t75 = (t8*t8);
+  const Scalar t76 = t74 + t75;
+  const Scalar t77 = t11*t5;
+  const Scalar t78 = t77;
+  const Scalar t79 = t77 - Scalar(0.6729537809891616)*t63;
+  const Scalar t80 = t5*t8;
+  const Scalar t81 = Scalar(5.1353815659068385)*t71 + t72;
   // Link 6, outward
-  const Scalar t70 = t11*t17;
-  const Scalar t71 = t11*t14;
+  const Scalar t82 = t11*t17;
+  const Scalar t83 = t11*t14;
   // Link 5, inward
-  const Scalar t72 = c6*t70 - Scalar(16.054)*t67 - s6*t71;
-  const Scalar t73 = c6*t71 + s6*t70 - Scalar(6.054)*t69;
-  const Scalar t74 = c5*t61;
-  const Scalar t75 = s5*t64 + t74;
-  const Scalar t76 = s5*t61;
-  const Scalar t77 = c5*t64 - t76;
+  const Scalar t84 = c6*t82 - Scalar(16.054)*t79 - s6*t83;
+  const Scalar t85 = c6*t83 + s6*t82 - Scalar(6.054)*t81;
+  const Scalar t86 = c5*t73;
+  const Scalar t87 = s5*t76 + t86;
+  const Scalar t88 = s5*t73;
+  const Scalar t89 = c5*t76 - t88;
   // Link 4, inward
-  const Scalar t78 = s5*t68;
-  const Scalar t79 = Scalar(40)*t54 + c5*t72 - Scalar(10)*t78;
-  const Scalar t80 = Scalar(0.03076923076923077)*t73 + t55;
-  const Scalar t81 = c5*t68;
-  const Scalar t82 = Scalar(0.1)*s5*t72 + t81 - Scalar(0.75)*t56;
-  const Scalar t83 = c4*t75 + s4*t66;
-  const Scalar t84 = c4*t66 - s4*t75;
+  const Scalar t90 = s5*t80;
+  const Scalar t91 = t64 - Scalar(0.25)*t90;
+  const Scalar t92 = Scalar(40)*t91 + c5*t84;
+  const Scalar t93 = Scalar(0.03076923076923077)*t85 + t65;
+  const Scalar t94 = c5*t80;
+  const Scalar t95 = t66 - Scalar(1.3333333333333333)*t94;
+  const Scalar t96 = Scalar(0.1)*s5*t84 - Scalar(0.75)*t95;
+  const Scalar t97 = c4*t87 + s4*t78;
+  const Scalar t98 = c4*t78 - s4*t87;
   // Link 3, inward
-  const Scalar t85 = Scalar(0.0032311265187977517)*t83 + t46;
-  const Scalar t86 = Scalar(0.0032311265187977517)*t77 + t48;
-  const Scalar t87 = Scalar(0.008443093549476529)*c4*t79 + t49 - Scalar(0.26249240121580547)*t84
-      - Scalar(0.27440054035798717)*s4*t80;
-  const Scalar t88 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t82;
-  const Scalar t89 = Scalar(0.03076923076923077)*s4*t79 + c4*t80 - Scalar(0.04497230769230769)*t77
-      - Scalar(0.9566030769230769)*t83 - Scalar(8.671691538461538)*t51;
-  const Scalar t90 = c3*t85 + s3*t86;
-  const Scalar t91 = c3*t86 - s3*t85;
+  const Scalar t99 = Scalar(0.0032311265187977517)*t97 + t48;
+  const Scalar t100 = Scalar(0.0032311265187977517)*t89 + t51;
+  const Scalar t101 = t53 - Scalar(0.26249240121580547)*t98;
+  const Scalar t102 = Scalar(0.008443093549476529)*c4*t92 + t101
+      - Scalar(0.27440054035798717)*s4*t93;
+  const Scalar t103 = t55 - Scalar(0.012340425531914894)*t98;
+  const Scalar t104 = t103 - Scalar(0.08443093549476528)*t96;
+  const Scalar t105 = Scalar(0.0051861055588568955)*t89 + t59;
+  const Scalar t106 = Scalar(9.065088486181875)*t105 + t97;
+  const Scalar t107 = Scalar(0.03076923076923077)*s4*t92 + c4*t93 - Scalar(0.9566030769230769)*t106;
+  const Scalar t108 = c3*t99 + s3*t100;
+  const Scalar t109 = c3*t100 - s3*t99;
   // Link 2, inward
-  const Scalar t92 = Scalar(0.18311922470137482)*t89 + t38 - Scalar(54.21403735632184)*t91;
-  const Scalar t93 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t88
-      - Scalar(0.26249240121580547)*t84 - s3*t87;
-  const Scalar t94 = Scalar(5.013297872340425)*t35 + c3*t87 + s3*t88
-      - Scalar(28.230341628672747)*t91;
-  const Scalar t95 = c2*t93 - s2*t94;
+  const Scalar t110 = Scalar(0.18311922470137482)*t107 + t38 - Scalar(54.21403735632184)*t109;
+  const Scalar t111 = t37 - Scalar(0.052359226979916636)*t98;
+  const Scalar t112 = Scalar(0.17758544824865183)*t111 + t108;
+  const Scalar t113 = Scalar(28.230341628672747)*t112 + c3*t104 - s3*t102;
+  const Scalar t114 = t35 - Scalar(5.631092017178224)*t109;
+  const Scalar t115 = Scalar(5.013297872340425)*t114 + c3*t102 + s3*t104;
+  const Scalar t116 = c2*t113 - s2*t115;
   // Link 3, outward
-  const Scalar t96 = Scalar(0.028468692852254496)*s3 + c3;
+  const Scalar t117 = Scalar(0.028468692852254496)*s3 + c3;
   // Link 4, outward
-  const Scalar t97 = c3*s4;
-  const Scalar t98 = Scalar(0.04701250578971746)*s4 + t97;
-  const Scalar t99 = c4*s4;
-  const Scalar t100 = t99;
+  const Scalar t118 = c3*s4;
+  const Scalar t119 = Scalar(0.04701250578971746)*s4 + t118;
+  const Scalar t120 = c4*s4;
+  const Scalar t121 = t120;
   // Link 5, outward
-  const Scalar t101 = c3*c4;
-  const Scalar t102 = Scalar(0.04701250578971746)*c4 + t101;
-  const Scalar t103 = s3*s5;
-  const Scalar t104 = c5*t102 + s5 - t103;
-  const Scalar t105 = t19*t21;
-  const Scalar t106 = t105;
-  const Scalar t107 = (t19*t19);
-  const Scalar t108 = (c4*c4);
-  const Scalar t109 = t107 + t108;
-  const Scalar t110 = c4*t21;
-  const Scalar t111 = t110;
-  const Scalar t112 = t110 - Scalar(1.936564096175408)*t98;
-  const Scalar t113 = c4*t19;
-  const Scalar t114 = Scalar(5.1353815659068385)*t104 + t105;
+  const Scalar t122 = c3*c4;
+  const Scalar t123 = Scalar(0.04701250578971746)*c4 + t122;
+  const Scalar t124 = s3*s5;
+  const Scalar t125 = c5*t123 + s5 - t124;
+  const Scalar t126 = t19*t21;
+  const Scalar t127 = t126;
+  const Scalar t128 = (t19*t19);
+  const Scalar t129 = (c4*c4);
+  const Scalar t130 = t128 + t129;
+  const Scalar t131 = c4*t21;
+  const Scalar t132 = t131;
+  const Scalar t133 = t131 - Scalar(1.936564096175408)*t119;
+  const Scalar t134 = c4*t19;
+  const Scalar t135 = Scalar(5.1353815659068385)*t125 + t126;
   // Link 6, outward
-  const Scalar t115 = t21*t27;
-  const Scalar t116 = t21*t24;
+  const Scalar t136 = t21*t27;
+  const Scalar t137 = t21*t24;
   // Link 6, inward
-  const Scalar t117 = c6*t115;
-  const Scalar t118 = s6*t116;
-  const Scalar t119 = t117 + t118;
-  const Scalar t120 = s6*t115;
-  const Scalar t121 = c6*t116;
-  const Scalar t122 = t121 - t120;
+  const Scalar t138 = c6*t136;
+  const Scalar t139 = s6*t137;
+  const Scalar t140 = t138 + t139;
+  const Scalar t141 = t140;
+  const Scalar t142 = s6*t136;
+  const Scalar t143 = c6*t137;
+  const Scalar t144 = t142 - t143;
+  const Scalar t145 = -t144;
   // Link 5, inward
-  const Scalar t123 = t112 - Scalar(0.062289772019434406)*t119;
-  const Scalar t124 = t114 - Scalar(0.16518004625041294)*t122;
-  const Scalar t125 = c5*t106;
-  const Scalar t126 = t125 - s5*t109;
-  const Scalar t127 = s5*t106;
-  const Scalar t128 = c5*t109 + t127;
-  const Scalar t129 = s5*t113;
-  const Scalar t130 = c5*t123 - Scalar(0.6228977201943441)*t129;
+  const Scalar t146 = t133 - Scalar(0.062289772019434406)*t141;
+  const Scalar t147 = t135 - Scalar(0.16518004625041294)*t145;
+  const Scalar t148 = c5*t127;
+  const Scalar t149 = t148 - s5*t130;
+  const Scalar t150 = s5*t127;
+  const Scalar t151 = c5*t130 + t150;
+  const Scalar t152 = s5*t134;
+  const Scalar t153 = c5*t146 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t131 = c5*t113;
-  const Scalar t132 = Scalar(1.6054)*s5*t123 + t131 - Scalar(0.75)*t100;
-  const Scalar t133 = c4*t126 - s4*t111;
-  const Scalar t134 = c4*t111 + s4*t126;
-  const Scalar t135 = t132 - Scalar(0.14616)*t134;
+  const Scalar t154 = c5*t134;
+  const Scalar t155 = t121 - Scalar(1.3333333333333333)*t154;
+  const Scalar t156 = Scalar(1.6054)*s5*t146 - Scalar(0.75)*t155;
+  const Scalar t157 = c4*t149 - s4*t132;
+  const Scalar t158 = c4*t132 + s4*t149;
+  const Scalar t159 = t156 - Scalar(0.14616)*t158;
   // Link 3, inward
-  const Scalar t136 = Scalar(0.11349753694581281)*t133 + Scalar(1);
-  const Scalar t137 = Scalar(0.0032311265187977517)*t128 + Scalar(1);
-  const Scalar t138 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t130
-      + Scalar(5.1353815659068385)*t134 + s4*t124;
-  const Scalar t139 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t124
-      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t130;
-  const Scalar t140 = c3*t136 - Scalar(35.12630541871921)*s3*t137;
-  const Scalar t141 = Scalar(0.028468692852254496)*s3*t136 + c3*t137;
-  const Scalar t142 = t139 - Scalar(1589.3471010901883)*t141;
+  const Scalar t160 = Scalar(0.11349753694581281)*t157 + Scalar(1);
+  const Scalar t161 = Scalar(0.0032311265187977517)*t151 + Scalar(1);
+  const Scalar t162 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t153
+      + Scalar(5.1353815659068385)*t158 + s4*t147;
+  const Scalar t163 = t151 - Scalar(21.27093596059113)*t157;
+  const Scalar t164 = t117 - Scalar(0.00015190335417228893)*t163;
+  const Scalar t165 = Scalar(1589.3471010901883)*t164 + c4*t147
+      - Scalar(2.6518004625041294)*s4*t153;
+  const Scalar t166 = c3*t160 - Scalar(35.12630541871921)*s3*t161;
+  const Scalar t167 = Scalar(0.028468692852254496)*s3*t160 + c3*t161;
+  const Scalar t168 = t165 - Scalar(1589.3471010901883)*t167;
   // Link 2, inward
-  const Scalar t143 = Scalar(0.0018012740335003926)*t134 + Scalar(0.005515015195146345)*t140
-      + Scalar(1) - Scalar(0.00035075758449164274)*s3*t138 - Scalar(0.0005793815402901268)*c3*t135;
-  const Scalar t144 = Scalar(552.2962772547077)*t141 + Scalar(98.07978196233896) + c3*t138
-      - Scalar(1.6518004625041296)*s3*t135;
-  const Scalar t145 = c2*t143 - Scalar(0.00035075758449164274)*s2*t144;
+  const Scalar t169 = Scalar(3.061730249022181)*t166 + t158;
+  const Scalar t170 = Scalar(0.0018012740335003926)*t169 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t162 - Scalar(0.0005793815402901268)*c3*t159;
+  const Scalar t171 = Scalar(552.2962772547077)*t167 + Scalar(98.07978196233896) + c3*t162
+      - Scalar(1.6518004625041296)*s3*t159;
+  const Scalar t172 = c2*t170 - Scalar(0.00035075758449164274)*s2*t171;
   // Link 5, outward
-  const Scalar t146 = c4*c5;
-  const Scalar t147 = Scalar(21.27093596059113)*s5 + t146;
-  const Scalar t148 = t110 - Scalar(0.09104273078360534)*s4;
-  const Scalar t149 = Scalar(0.24142715559960357)*t147 + t105;
+  const Scalar t173 = c4*c5;
+  const Scalar t174 = Scalar(21.27093596059113)*s5 + t173;
+  const Scalar t175 = t131 - Scalar(0.09104273078360534)*s4;
+  const Scalar t176 = Scalar(0.24142715559960357)*t174 + t126;
   // Link 5, inward
-  const Scalar t150 = t119 - Scalar(16.054)*t148;
-  const Scalar t151 = t122 - Scalar(6.054)*t149;
-  const Scalar t152 = Scalar(10)*t129 + c5*t150;
+  const Scalar t177 = t141 - Scalar(16.054)*t175;
+  const Scalar t178 = t145 - Scalar(6.054)*t176;
+  const Scalar t179 = Scalar(10)*t152 + c5*t177;
   // Link 4, inward
-  const Scalar t153 = t131 - Scalar(0.1)*s5*t150 - Scalar(0.75)*t100;
-  const Scalar t154 = t134 - Scalar(6.841817186644773)*t153;
-  const Scalar t155 = Scalar(1.4616)*t128 + c4*t151 - Scalar(31.0896)*t133 - s4*t152;
+  const Scalar t180 = -Scalar(0.1)*s5*t177 - Scalar(0.75)*t155;
+  const Scalar t181 = t158 - Scalar(6.841817186644773)*t180;
+  const Scalar t182 = Scalar(1.4616)*t163 + c4*t178 - s4*t179;
   // Link 3, inward
-  const Scalar t156 = Scalar(118.44) + Scalar(31.0896)*t134 - c4*t152 - s4*t151;
-  const Scalar t157 = Scalar(0.00010392949792849543)*t155 + t141;
+  const Scalar t183 = Scalar(118.44) + Scalar(31.0896)*t158 - c4*t179 - s4*t178;
+  const Scalar t184 = Scalar(0.00010392949792849543)*t182 + t167;
   // Link 2, inward
-  const Scalar t158 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t154
-      - Scalar(0.6841817186644773)*s3*t156;
-  const Scalar t159 = Scalar(0.6841817186644773)*c3*t156 + Scalar(2287.6311319786537)*t141
-      + s3*t154;
-  const Scalar t160 = c2*t158 - s2*t159;
+  const Scalar t185 = Scalar(21.27093596059113)*t169 + c3*t181 - Scalar(0.6841817186644773)*s3*t183;
+  const Scalar t186 = Scalar(0.6841817186644773)*c3*t183 + Scalar(2287.6311319786537)*t167
+      + s3*t181;
+  const Scalar t187 = c2*t185 - s2*t186;
   // Link 5, outward
-  const Scalar t161 = c5*s5;
-  const Scalar t162 = t161;
-  const Scalar t163 = (s5*s5);
-  const Scalar t164 = t163;
+  const Scalar t188 = c5*s5;
+  const Scalar t189 = t188;
+  const Scalar t190 = (s5*s5);
+  const Scalar t191 = t190;
   // Link 6, outward
-  const Scalar t165 = c5*t31;
-  const Scalar t166 = c5*t29;
+  const Scalar t192 = c5*t31;
+  const Scalar t193 = c5*t29;
   // Link 6, inward
-  const Scalar t167 = c6*t165 - s6*t166;
+  const Scalar t194 = c6*t192 - s6*t193;
   // Link 5, inward
-  const Scalar t168 = c6*t166 + s6*t165 - Scalar(6.054)*t162;
-  const Scalar t169 = c5*t162;
-  const Scalar t170 = s5*t164 + t169;
-  const Scalar t171 = s5*t162;
-  const Scalar t172 = c5*t164 - t171;
-  const Scalar t173 = c5*t167;
-  const Scalar t174 = s5*t167;
+  const Scalar t195 = c6*t193 + s6*t192 - Scalar(6.054)*t189;
+  const Scalar t196 = c5*t189;
+  const Scalar t197 = s5*t191 + t196;
+  const Scalar t198 = s5*t189;
+  const Scalar t199 = c5*t191 - t198;
+  const Scalar t200 = c5*t194;
+  const Scalar t201 = s5*t194;
   // Link 4, inward
-  const Scalar t175 = c4*t170;
-  const Scalar t176 = s4*t170;
-  const Scalar t177 = Scalar(31.0896)*t176 + c4*t173 - s4*t168;
-  const Scalar t178 = t174 - Scalar(1.4616)*t176;
-  const Scalar t179 = c4*t168 + s4*t173 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
+  const Scalar t202 = c4*t197;
+  const Scalar t203 = s4*t197;
+  const Scalar t204 = Scalar(31.0896)*t203 + c4*t200 - s4*t195;
+  const Scalar t205 = t201 - Scalar(1.4616)*t203;
+  const Scalar t206 = Scalar(21.27093596059113)*t202 + t199;
+  const Scalar t207 = c4*t195 + s4*t200 - Scalar(1.4616)*t206;
   // Link 3, inward
-  const Scalar t180 = c3*t175 + s3*t172;
-  const Scalar t181 = c3*t172 - s3*t175;
-  const Scalar t182 = t179 - Scalar(31.0896)*t181;
+  const Scalar t208 = c3*t202 + s3*t199;
+  const Scalar t209 = c3*t199 - s3*t202;
+  const Scalar t210 = t207 - Scalar(31.0896)*t209;
   // Link 2, inward
-  const Scalar t183 = c3*t178 + s3*t177 - Scalar(10.8036)*t180 - Scalar(31.0896)*t176;
-  const Scalar t184 = c3*t177 - Scalar(10.8036)*t181 - s3*t178;
-  const Scalar t185 = c2*t183 + s2*t184;
+  const Scalar t211 = Scalar(0.34749884205650766)*t208 + t203;
+  const Scalar t212 = c3*t205 + s3*t204 - Scalar(31.0896)*t211;
+  const Scalar t213 = c3*t204 - Scalar(10.8036)*t209 - s3*t205;
+  const Scalar t214 = c2*t212 + s2*t213;
   // Link 4, inward
-  const Scalar t186 = Scalar(21.27093596059113)*t32 + c5;
+  const Scalar t215 = Scalar(21.27093596059113)*t32 + c5;
   // Link 3, inward
-  const Scalar t187 = c3*t32 + c5*s3;
-  const Scalar t188 = c3*c5 - s3*t32;
-  const Scalar t189 = Scalar(0.04701250578971746)*t186 + t188;
+  const Scalar t216 = c3*t32 + c5*s3;
+  const Scalar t217 = c3*c5 - s3*t32;
+  const Scalar t218 = Scalar(0.04701250578971746)*t215 + t217;
   // Link 2, inward
-  const Scalar t190 = s3*t21;
-  const Scalar t191 = c3*t21;
-  const Scalar t192 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + t191
-      - Scalar(21.27093596059113)*t190;
-  const Scalar t193 = Scalar(21.27093596059113)*t191 + t190 - Scalar(7.391625615763547)*t188;
-  const Scalar t194 = c2*t192 - s2*t193;
+  const Scalar t219 = c3*t21;
+  const Scalar t220 = s3*t21;
+  const Scalar t221 = t21 - t220;
+  const Scalar t222 = Scalar(21.27093596059113)*t221 + Scalar(7.391625615763547)*t216 + t219;
+  const Scalar t223 = Scalar(21.27093596059113)*t219 + t220 - Scalar(7.391625615763547)*t217;
+  const Scalar t224 = c2*t222 - s2*t223;
   // Link 2, outward
-  const Scalar t195 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
-  const Scalar t196 = Scalar(0.01028286357706917)*c2 + Scalar(1) + Scalar(2.3202220263643847)*s2;
+  const Scalar t225 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
+  const Scalar t226 = Scalar(0.01028286357706917)*c2 + Scalar(1) + Scalar(2.3202220263643847)*s2;
   // Link 3, outward
-  const Scalar t197 = Scalar(1) + t33;
-  const Scalar t198 = t39 - c3*t197;
-  const Scalar t199 = s3*t197 + t41;
-  const Scalar t200 = t33 + t36 - Scalar(5.7554148617127625)*s2;
+  const Scalar t227 = Scalar(1) + t33;
+  const Scalar t228 = t39 - c3*t227;
+  const Scalar t229 = s3*t227 + t41;
+  const Scalar t230 = t43 - Scalar(5.7554148617127625)*s2;
   // Link 4, outward
-  const Scalar t201 = t2 - s4;
-  const Scalar t202 = c4 + t4;
-  const Scalar t203 = c4*t1;
-  const Scalar t204 = s4*t1;
-  const Scalar t205 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t200;
-  const Scalar t206 = Scalar(1) + t45 - Scalar(21.27093596059113)*t198
-      - Scalar(21.27093596059113)*t44;
-  const Scalar t207 = t1*t202 - Scalar(0.1875)*t203;
-  const Scalar t208 = t1*t201;
-  const Scalar t209 = t0 - Scalar(0.1875)*t201*t202;
+  const Scalar t231 = t2 - s4;
+  const Scalar t232 = c4 + t4;
+  const Scalar t233 = c4*t1;
+  const Scalar t234 = s4*t1;
+  const Scalar t235 = Scalar(21.27093596059113)*t1 + t0;
+  const Scalar t236 = t235 - Scalar(3.6958128078817736)*t230;
+  const Scalar t237 = t228 + t45;
+  const Scalar t238 = Scalar(1) + t46 - Scalar(21.27093596059113)*t237;
+  const Scalar t239 = t1*t232 - Scalar(0.1875)*t233;
+  const Scalar t240 = t1*t231;
+  const Scalar t241 = t0 - Scalar(0.1875)*t231*t232;
   // Link 5, outward
-  const Scalar t210 = c5*t201 + t7;
-  const Scalar t211 = t9 - s5*t201;
-  const Scalar t212 = c5*t203 - s5*t0;
-  const Scalar t213 = Scalar(2)*s4*t205 + c4*t206;
-  const Scalar t214 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t199;
-  const Scalar t215 = t210*t211;
-  const Scalar t216 = t204 - t215;
-  const Scalar t217 = (t202*t202) + (t210*t210);
-  const Scalar t218 = t202*t211;
-  const Scalar t219 = t212 + t218;
-  const Scalar t220 = c4*t205 - Scalar(0.5)*s4*t206;
-  const Scalar t221 = Scalar(21.27093596059113)*s5*t214 + c5*t213;
+  const Scalar t242 = c5*t231 + t7;
+  const Scalar t243 = t9 - s5*t231;
+  const Scalar t244 = c5*t233 - s5*t0;
+  const Scalar t245 = Scalar(2)*s4*t236 + c4*t238;
+  const Scalar t246 = Scalar(1) - Scalar(0.04701250578971746)*t68 - t229;
+  const Scalar t247 = t242*t243;
+  const Scalar t248 = t234 - t247;
+  const Scalar t249 = (t232*t232) + (t242*t242);
+  const Scalar t250 = t232*t243;
+  const Scalar t251 = t244 + t250;
+  const Scalar t252 = c4*t236 - Scalar(0.5)*s4*t238;
+  const Scalar t253 = Scalar(21.27093596059113)*s5*t246 + c5*t245;
   // Link 6, outward
-  const Scalar t222 = c6*t202 + s6*t210;
-  const Scalar t223 = t211*t222;
-  const Scalar t224 = c6*t210 - s6*t202;
-  const Scalar t225 = t211*t224;
-  const Scalar t226 = c5*t0 + s5*t203;
+  const Scalar t254 = c6*t232 + s6*t242;
+  const Scalar t255 = t243*t254;
+  const Scalar t256 = c6*t242 - s6*t232;
+  const Scalar t257 = t243*t256;
+  const Scalar t258 = c5*t0 + s5*t233;
   // Link 6, inward
-  const Scalar t227 = c6*t223 - s6*t225;
-  const Scalar t228 = c6*t225 + s6*t223;
+  const Scalar t259 = c6*t255 - s6*t257;
+  const Scalar t260 = c6*t257 + s6*t255;
   // Link 5, inward
-  const Scalar t229 = Scalar(0.18208546156721067)*t220 + Scalar(0.3771022798056559)*t212 + t218
-      - Scalar(0.062289772019434406)*t227;
-  const Scalar t230 = Scalar(0.1)*t226 + t202*t210;
-  const Scalar t231 = Scalar(1.4616)*t221 + Scalar(16.054)*t204 + t228 - Scalar(6.054)*t215;
-  const Scalar t232 = c5*t216 - s5*t217;
-  const Scalar t233 = c5*t217 + s5*t216;
+  const Scalar t261 = t244 - Scalar(0.16518004625041294)*t259;
+  const Scalar t262 = Scalar(0.3771022798056559)*t261 + t250;
+  const Scalar t263 = Scalar(0.18208546156721067)*t252 + t262;
+  const Scalar t264 = Scalar(0.1)*t258 + t232*t242;
+  const Scalar t265 = Scalar(0.062289772019434406)*t260 + t234;
+  const Scalar t266 = t247 - Scalar(2.6518004625041294)*t265;
+  const Scalar t267 = Scalar(1.4616)*t253 - Scalar(6.054)*t266;
+  const Scalar t268 = c5*t248 - s5*t249;
+  const Scalar t269 = c5*t249 + s5*t248;
   // Link 4, inward
-  const Scalar t234 = s5*t230;
-  const Scalar t235 = Scalar(0.6228977201943441)*t234 + c5*t229 - Scalar(2.4915908807773763)*t207;
-  const Scalar t236 = Scalar(0.03076923076923077)*t231 + t208;
-  const Scalar t237 = c5*t230;
-  const Scalar t238 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t229;
-  const Scalar t239 = c4*t232 - s4*t219;
-  const Scalar t240 = c4*t219 + s4*t232;
+  const Scalar t270 = s5*t264;
+  const Scalar t271 = t239 - Scalar(0.25)*t270;
+  const Scalar t272 = c5*t263 - Scalar(2.4915908807773763)*t271;
+  const Scalar t273 = Scalar(0.03076923076923077)*t267 + t240;
+  const Scalar t274 = c5*t264;
+  const Scalar t275 = Scalar(0.25)*t274 + t241;
+  const Scalar t276 = Scalar(4)*t275 - Scalar(1.6054)*s5*t263;
+  const Scalar t277 = c4*t268 - s4*t251;
+  const Scalar t278 = c4*t251 + s4*t268;
   // Link 3, inward
-  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t45
-      - Scalar(35.12630541871921)*t44;
-  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t47
-      - Scalar(0.028468692852254496)*t44;
-  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t1 + t0;
-  const Scalar t244 = Scalar(0.13554542384329618)*c4*t235 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t1
-      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t200 - t45;
-  const Scalar t245 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t238
-      + Scalar(0.6724201224417671)*t1 + t0 - Scalar(0.11355482255189162)*t200
-      - Scalar(0.14129341512023852)*t44;
-  const Scalar t246 = Scalar(0.9566030769230769)*t239 + Scalar(8.428403846153847)*t199
-      + Scalar(8.671691538461538)*t45 + c4*t236 - Scalar(0.04497230769230769)*t233
-      - Scalar(0.49396923076923077)*s4*t235 - Scalar(250.09218884615385)*t44
-      - Scalar(296.05868769230767)*t198 - Scalar(8.671691538461538)*t47;
-  const Scalar t247 = c3*t241 - Scalar(35.12630541871921)*s3*t242;
-  const Scalar t248 = Scalar(0.028468692852254496)*s3*t241 + c3*t242;
+  const Scalar t279 = Scalar(0.11349753694581281)*t277 + Scalar(1) - Scalar(35.12630541871921)*t47;
+  const Scalar t280 = Scalar(0.0032311265187977517)*t269 + Scalar(1)
+      - Scalar(0.028468692852254496)*t50;
+  const Scalar t281 = Scalar(0.056748768472906407)*t278 + Scalar(35.12630541871921)*t1 + t0;
+  const Scalar t282 = Scalar(30.327235241744603)*t1 + t0;
+  const Scalar t283 = Scalar(18.13017697236375)*t282 + t278;
+  const Scalar t284 = Scalar(0.13554542384329618)*c4*t272 + Scalar(0.26249240121580547)*t283
+      + Scalar(0.27440054035798717)*s4*t273 + Scalar(1) - Scalar(28.230341628672747)*t230 - t46;
+  const Scalar t285 = Scalar(0.6724201224417671)*t1 + t0;
+  const Scalar t286 = Scalar(573.5191741926656)*t285 + t278;
+  const Scalar t287 = Scalar(0.0017436208674412414)*t286 + Scalar(0.011929535217851953)*t276
+      - Scalar(0.11355482255189162)*t230 - Scalar(0.14129341512023852)*t45;
+  const Scalar t288 = t269 - Scalar(21.27093596059113)*t277;
+  const Scalar t289 = t56 - Scalar(0.0051861055588568955)*t288;
+  const Scalar t290 = Scalar(8.428403846153847)*t229 + Scalar(8.671691538461538)*t289 + c4*t273
+      - Scalar(0.49396923076923077)*s4*t272 - Scalar(250.09218884615385)*t45
+      - Scalar(296.05868769230767)*t228;
+  const Scalar t291 = c3*t279 - Scalar(35.12630541871921)*s3*t280;
+  const Scalar t292 = Scalar(0.028468692852254496)*s3*t279 + c3*t280;
   // Link 2, inward
-  const Scalar t249 = Scalar(0.005515015195146345)*t247 + Scalar(0.02056572715413834)*c2
-      + Scalar(0.031741200416716985)*t243 + Scalar(0.034402227408577)*s2*t195
-      + Scalar(0.048566983516936287)*c3*t245 + Scalar(1) + Scalar(2.3202220263643847)*s2
-      - Scalar(0.006862194963196262)*s3*t244;
-  const Scalar t250 = Scalar(0.19946949602122016)*c3*t244 + Scalar(0.5978021978021978)*s2
-      + Scalar(1) + Scalar(1.411739505705023)*s3*t245 + Scalar(5.631092017178224)*t248 + c2*t195
+  const Scalar t293 = Scalar(0.17374942102825383)*t291 + t281;
+  const Scalar t294 = Scalar(0.02056572715413834)*c2 + Scalar(0.031741200416716985)*t293
+      + Scalar(0.034402227408577)*s2*t225 + Scalar(0.048566983516936287)*c3*t287 + Scalar(1)
+      + Scalar(2.3202220263643847)*s2 - Scalar(0.006862194963196262)*s3*t284;
+  const Scalar t295 = Scalar(0.19946949602122016)*c3*t284 + Scalar(0.5978021978021978)*s2
+      + Scalar(1) + Scalar(1.411739505705023)*s3*t287 + Scalar(5.631092017178224)*t292 + c2*t225
       - Scalar(67.44394770746494)*c2;
   // Link 1, inward
-  const Scalar t251 = Scalar(0.006862194963196262)*t95 + c2*t249 - Scalar(0.034402227408577)*s2*t250
-      - t145;
-  const Scalar t252 = Scalar(0.00035075758449164274)*t142 + Scalar(0.01028286357706917)*t36
-      + Scalar(0.01028286357706917)*t92 + Scalar(0.5574755500971892)*t248 + c2
-      - Scalar(0.001882990005942912)*t246 - c2*t196;
-  const Scalar t253 = Scalar(0.1862769230769231)*t139 + t89 - t246;
-  const Scalar t254 = t82 - t132 - t238;
-  const Scalar t255 = Scalar(6.054)*t124 + t73 - t231;
+  const Scalar t296 = Scalar(0.006862194963196262)*t116 + c2*t294
+      - Scalar(0.034402227408577)*s2*t295 - t172;
+  const Scalar t297 = t110 + t36;
+  const Scalar t298 = Scalar(0.00035075758449164274)*t168 + Scalar(0.01028286357706917)*t297
+      + Scalar(0.5574755500971892)*t292 + c2 - Scalar(0.001882990005942912)*t290 - c2*t226;
+  const Scalar t299 = Scalar(0.1862769230769231)*t165 + t107 - t290;
+  const Scalar t300 = t96 - t156 - t276;
+  const Scalar t301 = Scalar(6.054)*t147 + t85 - t267;
   // Link 4, outward
-  const Scalar t256 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t43;
-  const Scalar t257 = Scalar(1) + Scalar(21.27093596059113)*t40 + t45
-      - Scalar(21.27093596059113)*t44;
+  const Scalar t302 = t235 - Scalar(3.6958128078817736)*t44;
+  const Scalar t303 = Scalar(1) + t61;
   // Link 5, outward
-  const Scalar t258 = Scalar(2)*s4*t256 + c4*t257;
-  const Scalar t259 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t42;
-  const Scalar t260 = c4*t256 - Scalar(0.5)*s4*t257;
-  const Scalar t261 = Scalar(21.27093596059113)*s5*t259 + c5*t258;
+  const Scalar t304 = Scalar(2)*s4*t302 + c4*t303;
+  const Scalar t305 = Scalar(1) - t69;
+  const Scalar t306 = c4*t302 - Scalar(0.5)*s4*t303;
+  const Scalar t307 = Scalar(21.27093596059113)*s5*t305 + c5*t304;
   // Link 5, inward
-  const Scalar t262 = Scalar(0.18208546156721067)*t260 + Scalar(0.3771022798056559)*t212 + t218
-      - Scalar(0.062289772019434406)*t227;
-  const Scalar t263 = Scalar(1.4616)*t261 + Scalar(16.054)*t204 + t228 - Scalar(6.054)*t215;
+  const Scalar t308 = Scalar(0.18208546156721067)*t306 + t262;
+  const Scalar t309 = Scalar(1.4616)*t307 - Scalar(6.054)*t266;
   // Link 4, inward
-  const Scalar t264 = Scalar(0.6228977201943441)*t234 + c5*t262 - Scalar(2.4915908807773763)*t207;
-  const Scalar t265 = Scalar(0.03076923076923077)*t263 + t208;
-  const Scalar t266 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t262;
+  const Scalar t310 = c5*t308 - Scalar(2.4915908807773763)*t271;
+  const Scalar t311 = Scalar(0.03076923076923077)*t309 + t240;
+  const Scalar t312 = Scalar(4)*t275 - Scalar(1.6054)*s5*t308;
   // Link 3, inward
-  const Scalar t267 = Scalar(0.13554542384329618)*c4*t264 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t265 + Scalar(1) + Scalar(144.3283341776427)*t1
-      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t43 - t45;
-  const Scalar t268 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t266
-      + Scalar(0.6724201224417671)*t1 + t0 - Scalar(0.11355482255189162)*t43
-      - Scalar(0.14129341512023852)*t44;
-  const Scalar t269 = Scalar(0.9566030769230769)*t239 + Scalar(296.05868769230767)*t40
-      + Scalar(8.428403846153847)*t42 + Scalar(8.671691538461538)*t45 + c4*t265
-      - Scalar(0.04497230769230769)*t233 - Scalar(0.49396923076923077)*s4*t264
-      - Scalar(250.09218884615385)*t44 - Scalar(8.671691538461538)*t47;
+  const Scalar t313 = Scalar(0.13554542384329618)*c4*t310 + Scalar(0.26249240121580547)*t283
+      + Scalar(0.27440054035798717)*s4*t311 + Scalar(1) - Scalar(28.230341628672747)*t52;
+  const Scalar t314 = Scalar(0.0017436208674412414)*t286 + Scalar(0.011929535217851953)*t312
+      - Scalar(0.11355482255189162)*t54;
+  const Scalar t315 = Scalar(8.671691538461538)*t289 + c4*t311 - Scalar(0.49396923076923077)*s4*t310
+      - Scalar(250.09218884615385)*t58;
   // Link 2, inward
-  const Scalar t270 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t268
-      - Scalar(0.14129341512023852)*s3*t267 - Scalar(0.7083459773980043)*t37;
-  const Scalar t271 = Scalar(0.14129341512023852)*c3*t267 + Scalar(3.988761378726209)*t248 + s3*t268
+  const Scalar t316 = Scalar(0.6535551133343126)*t293 + c3*t314
+      - Scalar(0.14129341512023852)*s3*t313 - Scalar(0.7083459773980043)*t37;
+  const Scalar t317 = Scalar(0.14129341512023852)*c3*t313 + Scalar(3.988761378726209)*t292 + s3*t314
       - Scalar(0.7083459773980043)*t35;
   // Link 1, inward
-  const Scalar t272 = Scalar(0.14129341512023852)*t95 + c2*t270 - Scalar(0.0017436208674412414)*t160
-      - s2*t271;
-  const Scalar t273 = Scalar(0.18311922470137482)*t269 + Scalar(54.21403735632184)*t157 + t38
-      - Scalar(54.21403735632184)*t248 - t92;
-  const Scalar t274 = t89 - Scalar(0.03076923076923077)*t155 - t269;
-  const Scalar t275 = t82 - t153 - t266;
-  const Scalar t276 = t73 - t151 - t263;
+  const Scalar t318 = Scalar(0.14129341512023852)*t116 + c2*t316
+      - Scalar(0.0017436208674412414)*t187 - s2*t317;
+  const Scalar t319 = t184 - t292;
+  const Scalar t320 = t38 - t110;
+  const Scalar t321 = Scalar(0.18311922470137482)*t315 + Scalar(54.21403735632184)*t319 + t320;
+  const Scalar t322 = t107 - Scalar(0.03076923076923077)*t182 - t315;
+  const Scalar t323 = t96 - t180 - t312;
+  const Scalar t324 = t85 - t178 - t309;
   // Link 4, outward
-  const Scalar t277 = Scalar(1) + t1;
+  const Scalar t325 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t278 = s5*t277 + t6;
-  const Scalar t279 = c5*t277 - t10;
-  const Scalar t280 = c5*t5;
-  const Scalar t281 = t278*t279;
-  const Scalar t282 = t3 - t281;
-  const Scalar t283 = (t278*t278) + t62;
-  const Scalar t284 = t279*t5;
-  const Scalar t285 = t284 - t280;
+  const Scalar t326 = s5*t325 + t6;
+  const Scalar t327 = c5*t325 - t10;
+  const Scalar t328 = c5*t5;
+  const Scalar t329 = t326*t327;
+  const Scalar t330 = t3 - t329;
+  const Scalar t331 = (t326*t326) + t74;
+  const Scalar t332 = t327*t5;
+  const Scalar t333 = t332 - t328;
   // Link 6, outward
-  const Scalar t286 = s6*t278 + t15;
-  const Scalar t287 = t279*t286;
-  const Scalar t288 = c6*t278 - t13;
-  const Scalar t289 = t279*t288;
-  const Scalar t290 = s5*t5;
+  const Scalar t334 = s6*t326 + t15;
+  const Scalar t335 = t327*t334;
+  const Scalar t336 = c6*t326 - t13;
+  const Scalar t337 = t327*t336;
+  const Scalar t338 = s5*t5;
   // Link 5, inward
-  const Scalar t291 = Scalar(10.8036)*t53 + Scalar(6.054)*t280 + c6*t287 - Scalar(16.054)*t284
-      - s6*t289;
-  const Scalar t292 = t278*t5 - Scalar(0.1)*t290;
-  const Scalar t293 = Scalar(16.054)*t3 + c6*t289 + s6*t287 - Scalar(31.0896)*t59
-      - Scalar(6.054)*t281;
-  const Scalar t294 = c5*t282 - s5*t283;
-  const Scalar t295 = c5*t283 + s5*t282;
+  const Scalar t339 = Scalar(10.8036)*t63 + Scalar(6.054)*t328 + c6*t335 - Scalar(16.054)*t332
+      - s6*t337;
+  const Scalar t340 = t326*t5 - Scalar(0.1)*t338;
+  const Scalar t341 = Scalar(16.054)*t3 + c6*t337 + s6*t335 - Scalar(31.0896)*t71
+      - Scalar(6.054)*t329;
+  const Scalar t342 = c5*t330 - s5*t331;
+  const Scalar t343 = c5*t331 + s5*t330;
   // Link 4, inward
-  const Scalar t296 = Scalar(40)*t277*t5 + Scalar(7.5)*t5 + c5*t291 - Scalar(10)*s5*t292;
-  const Scalar t297 = Scalar(0.03076923076923077)*t293 + t277*t3;
-  const Scalar t298 = Scalar(0.1)*s5*t291 + c5*t292 - Scalar(0.75)*t56;
-  const Scalar t299 = c4*t294 - s4*t285;
-  const Scalar t300 = c4*t285 + s4*t294;
+  const Scalar t344 = Scalar(40)*t325*t5 + Scalar(7.5)*t5 + c5*t339 - Scalar(10)*s5*t340;
+  const Scalar t345 = Scalar(0.03076923076923077)*t341 + t3*t325;
+  const Scalar t346 = Scalar(0.1)*s5*t339 + c5*t340 - Scalar(0.75)*t66;
+  const Scalar t347 = c4*t342 - s4*t333;
+  const Scalar t348 = c4*t333 + s4*t342;
   // Link 3, inward
-  const Scalar t301 = t46 - Scalar(0.0032311265187977517)*t299;
-  const Scalar t302 = Scalar(0.0032311265187977517)*t295 + t48;
-  const Scalar t303 = Scalar(0.008443093549476529)*c4*t296 + t49 - Scalar(0.26249240121580547)*t300
-      - Scalar(0.27440054035798717)*s4*t297;
-  const Scalar t304 = t50 - Scalar(0.012340425531914894)*t300 - Scalar(0.08443093549476528)*t298;
-  const Scalar t305 = Scalar(0.03076923076923077)*s4*t296 + Scalar(0.9566030769230769)*t299
-      + c4*t297 - Scalar(0.04497230769230769)*t295 - Scalar(8.671691538461538)*t51;
-  const Scalar t306 = c3*t302 - s3*t301;
-  const Scalar t307 = c3*t301 + s3*t302;
+  const Scalar t349 = t48 - Scalar(0.0032311265187977517)*t347;
+  const Scalar t350 = Scalar(0.0032311265187977517)*t343 + t51;
+  const Scalar t351 = Scalar(0.008443093549476529)*c4*t344 + t53 - Scalar(0.26249240121580547)*t348
+      - Scalar(0.27440054035798717)*s4*t345;
+  const Scalar t352 = t55 - Scalar(0.012340425531914894)*t348 - Scalar(0.08443093549476528)*t346;
+  const Scalar t353 = Scalar(0.03076923076923077)*s4*t344 + Scalar(0.9566030769230769)*t347
+      + c4*t345 - Scalar(0.04497230769230769)*t343 - Scalar(8.671691538461538)*t59;
+  const Scalar t354 = c3*t350 - s3*t349;
+  const Scalar t355 = c3*t349 + s3*t350;
   // Link 2, inward
-  const Scalar t308 = Scalar(28.230341628672747)*t307 + Scalar(5.013297872340425)*t37 + c3*t304
-      - Scalar(0.26249240121580547)*t300 - s3*t303;
-  const Scalar t309 = Scalar(5.013297872340425)*t35 + c3*t303 + s3*t304
-      - Scalar(28.230341628672747)*t306;
+  const Scalar t356 = Scalar(28.230341628672747)*t355 + Scalar(5.013297872340425)*t37 + c3*t352
+      - Scalar(0.26249240121580547)*t348 - s3*t351;
+  const Scalar t357 = Scalar(5.013297872340425)*t35 + c3*t351 + s3*t352
+      - Scalar(28.230341628672747)*t354;
   // Link 1, inward
-  const Scalar t310 = Scalar(0.008443093549476529)*t185 + c2*t308 - s2*t309 - t95;
-  const Scalar t311 = Scalar(0.18311922470137482)*t305 + t38 - Scalar(0.005634437683119224)*t182
-      - Scalar(54.21403735632184)*t306 - t92;
-  const Scalar t312 = Scalar(0.03076923076923077)*t179 + t89 - t305;
-  const Scalar t313 = Scalar(0.1)*t174 + t82 - t298;
-  const Scalar t314 = t168 + t73 - t293;
+  const Scalar t358 = Scalar(0.008443093549476529)*t214 + c2*t356 - s2*t357 - t116;
+  const Scalar t359 = Scalar(0.18311922470137482)*t353 + t320 - Scalar(0.005634437683119224)*t210
+      - Scalar(54.21403735632184)*t354;
+  const Scalar t360 = Scalar(0.03076923076923077)*t207 + t107 - t353;
+  const Scalar t361 = Scalar(0.1)*t201 + t96 - t346;
+  const Scalar t362 = t195 + t85 - t341;
   // Link 5, outward
-  const Scalar t315 = Scalar(1) + t5;
-  const Scalar t316 = (t315*t315) + t63;
-  const Scalar t317 = t11*t315;
-  const Scalar t318 = t11 + t317;
+  const Scalar t363 = Scalar(1) + t5;
+  const Scalar t364 = (t363*t363) + t75;
+  const Scalar t365 = t11*t363;
+  const Scalar t366 = t11 + t365;
   // Link 6, outward
-  const Scalar t319 = c6*t315 + t16;
-  const Scalar t320 = t11*t319;
-  const Scalar t321 = t12 - s6*t315;
-  const Scalar t322 = t11*t321;
+  const Scalar t367 = c6*t363 + t16;
+  const Scalar t368 = t11*t367;
+  const Scalar t369 = t12 - s6*t363;
+  const Scalar t370 = t11*t369;
   // Link 5, inward
-  const Scalar t323 = Scalar(10.8036)*t53 + c6*t320 - Scalar(16.054)*t317 - Scalar(6.054)*t11
-      - s6*t322;
-  const Scalar t324 = Scalar(10)*t315*t8 + t8;
-  const Scalar t325 = c6*t322 + s6*t320 - Scalar(6.054)*t69;
-  const Scalar t326 = s5*t316 + t74;
-  const Scalar t327 = c5*t316 - t76;
+  const Scalar t371 = Scalar(10.8036)*t63 + c6*t368 - Scalar(16.054)*t365 - Scalar(6.054)*t11
+      - s6*t370;
+  const Scalar t372 = Scalar(10)*t363*t8 + t8;
+  const Scalar t373 = c6*t370 + s6*t368 - Scalar(6.054)*t81;
+  const Scalar t374 = s5*t364 + t86;
+  const Scalar t375 = c5*t364 - t88;
   // Link 4, inward
-  const Scalar t328 = Scalar(40)*t54 + c5*t323 - s5*t324;
-  const Scalar t329 = Scalar(0.03076923076923077)*t325 + t55;
-  const Scalar t330 = c5*t324 + s5*t323 - Scalar(7.5)*t56;
-  const Scalar t331 = c4*t326 + s4*t318;
-  const Scalar t332 = c4*t318 - s4*t326;
+  const Scalar t376 = Scalar(40)*t64 + c5*t371 - s5*t372;
+  const Scalar t377 = Scalar(0.03076923076923077)*t373 + t65;
+  const Scalar t378 = c5*t372 + s5*t371 - Scalar(7.5)*t66;
+  const Scalar t379 = c4*t374 + s4*t366;
+  const Scalar t380 = c4*t366 - s4*t374;
   // Link 3, inward
-  const Scalar t333 = Scalar(0.0032311265187977517)*t331 + t46;
-  const Scalar t334 = Scalar(0.0032311265187977517)*t327 + t48;
-  const Scalar t335 = Scalar(0.008443093549476529)*c4*t328 + t49 - Scalar(0.26249240121580547)*t332
-      - Scalar(0.27440054035798717)*s4*t329;
-  const Scalar t336 = t50 - Scalar(0.008443093549476529)*t330 - Scalar(0.012340425531914894)*t332;
-  const Scalar t337 = Scalar(0.03076923076923077)*s4*t328 + c4*t329
-      - Scalar(0.04497230769230769)*t327 - Scalar(0.9566030769230769)*t331
-      - Scalar(8.671691538461538)*t51;
-  const Scalar t338 = c3*t334 - s3*t333;
-  const Scalar t339 = c3*t333 + s3*t334;
+  const Scalar t381 = Scalar(0.0032311265187977517)*t379 + t48;
+  const Scalar t382 = Scalar(0.0032311265187977517)*t375 + t51;
+  const Scalar t383 = Scalar(0.008443093549476529)*c4*t376 + t53 - Scalar(0.26249240121580547)*t380
+      - Scalar(0.27440054035798717)*s4*t377;
+  const Scalar t384 = t55 - Scalar(0.008443093549476529)*t378 - Scalar(0.012340425531914894)*t380;
+  const Scalar t385 = Scalar(0.03076923076923077)*s4*t376 + c4*t377
+      - Scalar(0.04497230769230769)*t375 - Scalar(0.9566030769230769)*t379
+      - Scalar(8.671691538461538)*t59;
+  const Scalar t386 = c3*t382 - s3*t381;
+  const Scalar t387 = c3*t381 + s3*t382;
   // Link 2, inward
-  const Scalar t340 = Scalar(28.230341628672747)*t339 + Scalar(5.013297872340425)*t37 + c3*t336
-      - Scalar(0.26249240121580547)*t332 - s3*t335;
-  const Scalar t341 = Scalar(5.013297872340425)*t35 + c3*t335 + s3*t336
-      - Scalar(28.230341628672747)*t338;
+  const Scalar t388 = Scalar(28.230341628672747)*t387 + Scalar(5.013297872340425)*t37 + c3*t384
+      - Scalar(0.26249240121580547)*t380 - s3*t383;
+  const Scalar t389 = Scalar(5.013297872340425)*t35 + c3*t383 + s3*t384
+      - Scalar(28.230341628672747)*t386;
   // Link 1, inward
-  const Scalar t342 = c2*t340 - Scalar(0.012340425531914894)*t194 - s2*t341 - t95;
-  const Scalar t343 = Scalar(0.17517241379310344)*t189 + Scalar(0.18311922470137482)*t337 + t38
-      - Scalar(54.21403735632184)*t338 - t92;
-  const Scalar t344 = t89 - Scalar(0.04497230769230769)*t186 - t337;
-  const Scalar t345 = t82 - Scalar(0.1)*t330;
-  const Scalar t346 = t73 - t325;
+  const Scalar t390 = c2*t388 - Scalar(0.012340425531914894)*t224 - s2*t389 - t116;
+  const Scalar t391 = Scalar(0.17517241379310344)*t218 + Scalar(0.18311922470137482)*t385 + t320
+      - Scalar(54.21403735632184)*t386;
+  const Scalar t392 = t107 - Scalar(0.04497230769230769)*t215 - t385;
+  const Scalar t393 = t96 - Scalar(0.1)*t378;
+  const Scalar t394 = t85 - t373;
   // Link 6, outward
-  const Scalar t347 = Scalar(1) + t11;
-  const Scalar t348 = t17*t347;
-  const Scalar t349 = t14*t347;
+  const Scalar t395 = Scalar(1) + t11;
+  const Scalar t396 = t17*t395;
+  const Scalar t397 = t14*t395;
   // Link 5, inward
-  const Scalar t350 = c6*t348 - Scalar(16.054)*t67 - s6*t349;
-  const Scalar t351 = c6*t349 + s6*t348 - Scalar(6.054)*t69;
+  const Scalar t398 = c6*t396 - Scalar(16.054)*t79 - s6*t397;
+  const Scalar t399 = c6*t397 + s6*t396 - Scalar(6.054)*t81;
   // Link 4, inward
-  const Scalar t352 = Scalar(40)*t54 + c5*t350 - Scalar(10)*t78;
-  const Scalar t353 = Scalar(0.03076923076923077)*t351 + t55;
-  const Scalar t354 = Scalar(0.1)*s5*t350 + t81 - Scalar(0.75)*t56;
+  const Scalar t400 = Scalar(40)*t91 + c5*t398;
+  const Scalar t401 = Scalar(0.03076923076923077)*t399 + t65;
+  const Scalar t402 = Scalar(0.1)*s5*t398 - Scalar(0.75)*t95;
   // Link 3, inward
-  const Scalar t355 = Scalar(0.008443093549476529)*c4*t352 + t49 - Scalar(0.26249240121580547)*t84
-      - Scalar(0.27440054035798717)*s4*t353;
-  const Scalar t356 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t354;
-  const Scalar t357 = Scalar(0.03076923076923077)*s4*t352 + c4*t353
-      - Scalar(0.04497230769230769)*t77 - Scalar(0.9566030769230769)*t83
-      - Scalar(8.671691538461538)*t51;
+  const Scalar t403 = Scalar(0.008443093549476529)*c4*t400 + t101
+      - Scalar(0.27440054035798717)*s4*t401;
+  const Scalar t404 = t103 - Scalar(0.08443093549476528)*t402;
+  const Scalar t405 = Scalar(0.03076923076923077)*s4*t400 + c4*t401
+      - Scalar(0.9566030769230769)*t106;
   // Link 2, inward
-  const Scalar t358 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t356
-      - Scalar(0.26249240121580547)*t84 - s3*t355;
-  const Scalar t359 = Scalar(5.013297872340425)*t35 + c3*t355 + s3*t356
-      - Scalar(28.230341628672747)*t91;
+  const Scalar t406 = Scalar(28.230341628672747)*t112 + c3*t404 - s3*t403;
+  const Scalar t407 = Scalar(5.013297872340425)*t114 + c3*t403 + s3*t404;
   // Link 1, inward
-  const Scalar t360 = c2*t358 - s2*t359 - t95;
-  const Scalar t361 = Scalar(0.18311922470137482)*t357 + t38 - Scalar(54.21403735632184)*t91 - t92;
-  const Scalar t362 = t89 - t357;
-  const Scalar t363 = t82 - t354;
-  const Scalar t364 = t73 - t351;
+  const Scalar t408 = c2*t406 - s2*t407 - t116;
+  const Scalar t409 = t107 - t405;
+  const Scalar t410 = -Scalar(0.18311922470137482)*t409;
+  const Scalar t411 = t96 - t402;
+  const Scalar t412 = t85 - t399;
   // Link 5, outward
-  const Scalar t365 = Scalar(0.18805002315886984)*c4 + t101;
-  const Scalar t366 = Scalar(0.18805002315886984)*s4 + t97;
-  const Scalar t367 = Scalar(4)*s5 + c5*t365 - t103;
+  const Scalar t413 = Scalar(0.18805002315886984)*c4 + t122;
+  const Scalar t414 = Scalar(0.18805002315886984)*s4 + t118;
+  const Scalar t415 = Scalar(4)*s5 + c5*t413 - t124;
   // Link 5, inward
-  const Scalar t368 = t110 - Scalar(0.062289772019434406)*t117 - Scalar(0.062289772019434406)*t118
-      - Scalar(0.484141024043852)*t366;
-  const Scalar t369 = t121 - Scalar(6.054)*t105 - Scalar(7.7724)*t367 - t120;
-  const Scalar t370 = c5*t368 - Scalar(0.6228977201943441)*t129;
+  const Scalar t416 = t131 - Scalar(0.062289772019434406)*t140 - Scalar(0.484141024043852)*t414;
+  const Scalar t417 = -Scalar(6.054)*t126 - Scalar(7.7724)*t415 - t144;
+  const Scalar t418 = c5*t416 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t371 = t99 - Scalar(1.3333333333333333)*t131 - Scalar(2.1405333333333334)*s5*t368;
-  const Scalar t372 = Scalar(5.1313628899835795)*t371 + t134;
+  const Scalar t419 = t120 - Scalar(1.3333333333333333)*t154 - Scalar(2.1405333333333334)*s5*t416;
+  const Scalar t420 = Scalar(5.1313628899835795)*t419 + t158;
   // Link 3, inward
-  const Scalar t373 = Scalar(118.44) + Scalar(16.054)*c4*t370 + Scalar(31.0896)*t134 - s4*t369;
-  const Scalar t374 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t370 + c4*t369
-      - Scalar(2405.4768375)*t96 - Scalar(31.0896)*t133;
+  const Scalar t421 = Scalar(118.44) + Scalar(16.054)*c4*t418 + Scalar(31.0896)*t158 - s4*t417;
+  const Scalar t422 = Scalar(1.4616)*t163 + Scalar(16.054)*s4*t418 + c4*t417
+      - Scalar(2405.4768375)*t117;
   // Link 2, inward
-  const Scalar t375 = Scalar(0.00033872962371521973)*c3*t372 + Scalar(0.0072050961340015705)*t134
-      + Scalar(0.02206006078058538)*t140 + Scalar(1) - Scalar(0.0002317526161160507)*s3*t373;
-  const Scalar t376 = Scalar(1.4616)*s3*t372 + Scalar(148.44375) + Scalar(3343.6016625)*t141
-      + c3*t373;
+  const Scalar t423 = Scalar(0.00033872962371521973)*c3*t420 + Scalar(0.0072050961340015705)*t169
+      + Scalar(1) - Scalar(0.0002317526161160507)*s3*t421;
+  const Scalar t424 = Scalar(1.4616)*s3*t420 + Scalar(148.44375) + Scalar(3343.6016625)*t167
+      + c3*t421;
   // Link 1, inward
-  const Scalar t377 = c2*t375 - Scalar(0.0002317526161160507)*s2*t376
-      - Scalar(8.468240592880493e-05)*t160 - t145;
-  const Scalar t378 = Scalar(0.00010392949792849543)*t374 + Scalar(0.00015729729511477784)*t142
-      + t141 - Scalar(0.25)*t157;
-  const Scalar t379 = Scalar(0.6607201850016517)*t374 + t139 - Scalar(0.16518004625041294)*t155;
-  const Scalar t380 = Scalar(3)*t371 + t132 + t153;
-  const Scalar t381 = Scalar(0.6607201850016517)*t369 + t124 - Scalar(0.16518004625041294)*t151;
+  const Scalar t425 = c2*t423 - Scalar(0.0002317526161160507)*s2*t424
+      - Scalar(8.468240592880493e-05)*t187 - t172;
+  const Scalar t426 = Scalar(0.00010392949792849543)*t422 + Scalar(0.00015729729511477784)*t168
+      + t167 - Scalar(0.25)*t184;
+  const Scalar t427 = Scalar(0.6607201850016517)*t422 + t165 - Scalar(0.16518004625041294)*t182;
+  const Scalar t428 = Scalar(3)*t419 + t156 + t180;
+  const Scalar t429 = Scalar(0.6607201850016517)*t417 + t147 - Scalar(0.16518004625041294)*t178;
   // Link 5, outward
-  const Scalar t382 = t18 - s5;
-  const Scalar t383 = c5 + t20;
-  const Scalar t384 = t146;
-  const Scalar t385 = t382*t383;
-  const Scalar t386 = s4 - t385;
-  const Scalar t387 = (t382*t382) + t108;
-  const Scalar t388 = c4*t383;
-  const Scalar t389 = t388 - t384;
+  const Scalar t430 = t18 - s5;
+  const Scalar t431 = c5 + t20;
+  const Scalar t432 = t173;
+  const Scalar t433 = t430*t431;
+  const Scalar t434 = s4 - t433;
+  const Scalar t435 = (t430*t430) + t129;
+  const Scalar t436 = c4*t431;
+  const Scalar t437 = t436 - t432;
   // Link 6, outward
-  const Scalar t390 = t26 - s6*t382;
-  const Scalar t391 = t383*t390;
-  const Scalar t392 = c6*t382 + t23;
-  const Scalar t393 = t383*t392;
+  const Scalar t438 = t26 - s6*t430;
+  const Scalar t439 = t431*t438;
+  const Scalar t440 = c6*t430 + t23;
+  const Scalar t441 = t431*t440;
   // Link 6, inward
-  const Scalar t394 = c6*t391 + s6*t393;
-  const Scalar t395 = c6*t393 - s6*t391;
+  const Scalar t442 = c6*t439 + s6*t441;
+  const Scalar t443 = c6*t441 - s6*t439;
   // Link 5, inward
-  const Scalar t396 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.3771022798056559)*t384
-      - Scalar(1.936564096175408)*t98;
-  const Scalar t397 = Scalar(0.1)*t32 + c4*t382;
-  const Scalar t398 = Scalar(0.16518004625041294)*t395 + Scalar(2.6518004625041294)*s4
-      - Scalar(5.1353815659068385)*t104 - t385;
-  const Scalar t399 = c5*t386 + s5*t387;
-  const Scalar t400 = c5*t387 - s5*t386;
+  const Scalar t444 = Scalar(0.16518004625041294)*t442 + t432;
+  const Scalar t445 = t436 - Scalar(0.3771022798056559)*t444;
+  const Scalar t446 = t445 - Scalar(1.936564096175408)*t119;
+  const Scalar t447 = Scalar(0.1)*t32 + c4*t430;
+  const Scalar t448 = Scalar(0.062289772019434406)*t443 + s4;
+  const Scalar t449 = t433 - Scalar(2.6518004625041294)*t448;
+  const Scalar t450 = -Scalar(5.1353815659068385)*t125 - t449;
+  const Scalar t451 = c5*t434 + s5*t435;
+  const Scalar t452 = c5*t435 - s5*t434;
   // Link 4, inward
-  const Scalar t401 = s5*t397;
-  const Scalar t402 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t396;
-  const Scalar t403 = Scalar(0.1862769230769231)*t398 + s4;
-  const Scalar t404 = c5*t397;
-  const Scalar t405 = Scalar(1.6054)*s5*t396 + t404 - Scalar(0.75)*t100;
-  const Scalar t406 = c4*t399 + s4*t389;
-  const Scalar t407 = c4*t389 - s4*t399;
-  const Scalar t408 = t405 - Scalar(0.14616)*t407;
+  const Scalar t453 = s5*t447;
+  const Scalar t454 = Scalar(0.21052631578947367)*t453 + c4;
+  const Scalar t455 = t454 - Scalar(0.33797894736842105)*c5*t446;
+  const Scalar t456 = Scalar(0.1862769230769231)*t450 + s4;
+  const Scalar t457 = c5*t447;
+  const Scalar t458 = t121 - Scalar(1.3333333333333333)*t457;
+  const Scalar t459 = Scalar(1.6054)*s5*t446 - Scalar(0.75)*t458;
+  const Scalar t460 = c4*t451 + s4*t437;
+  const Scalar t461 = c4*t437 - s4*t451;
+  const Scalar t462 = t459 - Scalar(0.14616)*t461;
   // Link 3, inward
-  const Scalar t409 = Scalar(1) - Scalar(0.11349753694581281)*t406;
-  const Scalar t410 = Scalar(0.0032311265187977517)*t400 + Scalar(1);
-  const Scalar t411 = Scalar(3.809634089856415) + t407 - Scalar(1.045365652822809)*s4*t403
-      - Scalar(1.5278421079717976)*c4*t402;
-  const Scalar t412 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t403
-      - Scalar(1.4615384615384615)*s4*t402 - Scalar(296.05868769230767)*t96;
-  const Scalar t413 = c3*t409 - Scalar(35.12630541871921)*s3*t410;
-  const Scalar t414 = Scalar(0.028468692852254496)*s3*t409 + c3*t410;
+  const Scalar t463 = Scalar(1) - Scalar(0.11349753694581281)*t460;
+  const Scalar t464 = Scalar(0.0032311265187977517)*t452 + Scalar(1);
+  const Scalar t465 = Scalar(3.809634089856415) + t461 - Scalar(1.045365652822809)*s4*t456
+      - Scalar(1.5278421079717976)*c4*t455;
+  const Scalar t466 = Scalar(21.27093596059113)*t460 + t452;
+  const Scalar t467 = Scalar(0.04497230769230769)*t466 + c4*t456
+      - Scalar(1.4615384615384615)*s4*t455 - Scalar(296.05868769230767)*t117;
+  const Scalar t468 = c3*t463 - Scalar(35.12630541871921)*s3*t464;
+  const Scalar t469 = Scalar(0.028468692852254496)*s3*t463 + c3*t464;
   // Link 2, inward
-  const Scalar t415 = Scalar(3.061730249022181)*t413 + Scalar(555.1626134623797) + t407
-      - Scalar(0.3216509700993258)*c3*t408 - s3*t411;
-  const Scalar t416 = Scalar(3.10896)*c3*t411 + Scalar(334.36016625)*t414 + Scalar(59.3775)
-      - s3*t408;
+  const Scalar t470 = Scalar(3.061730249022181)*t468 + Scalar(555.1626134623797) + t461
+      - Scalar(0.3216509700993258)*c3*t462 - s3*t465;
+  const Scalar t471 = Scalar(3.10896)*c3*t465 + Scalar(334.36016625)*t469 + Scalar(59.3775)
+      - s3*t462;
   // Link 1, inward
-  const Scalar t417 = Scalar(0.0018012740335003926)*c2*t415 - Scalar(0.0005793815402901268)*s2*t416
-      - Scalar(5.7938154029012675e-05)*t185 - t145;
-  const Scalar t418 = Scalar(0.16518004625041294)*t182 + Scalar(1589.3471010901883)*t414
-      + Scalar(5.368351503138421)*t412 + t142;
-  const Scalar t419 = Scalar(0.16518004625041294)*t179 + Scalar(5.368351503138421)*t412 + t139;
-  const Scalar t420 = t132 - Scalar(0.1)*t174 - t405;
-  const Scalar t421 = Scalar(0.16518004625041294)*t168 + t124 + t398;
+  const Scalar t472 = Scalar(0.0018012740335003926)*c2*t470 - Scalar(0.0005793815402901268)*s2*t471
+      - Scalar(5.7938154029012675e-05)*t214 - t172;
+  const Scalar t473 = Scalar(9621.90735)*t469 + t210;
+  const Scalar t474 = Scalar(0.16518004625041294)*t473 + Scalar(5.368351503138421)*t467 + t168;
+  const Scalar t475 = Scalar(0.16518004625041294)*t207 + Scalar(5.368351503138421)*t467 + t165;
+  const Scalar t476 = t156 - Scalar(0.1)*t201 - t459;
+  const Scalar t477 = Scalar(0.16518004625041294)*t195 + t147 + t450;
   // Link 5, outward
-  const Scalar t422 = Scalar(1) + c4;
-  const Scalar t423 = (t422*t422) + t107;
-  const Scalar t424 = t21*t422;
-  const Scalar t425 = t21 + t424;
+  const Scalar t478 = Scalar(1) + c4;
+  const Scalar t479 = (t478*t478) + t128;
+  const Scalar t480 = t21*t478;
+  const Scalar t481 = t21 + t480;
   // Link 6, outward
-  const Scalar t426 = c6*t422 - t25;
-  const Scalar t427 = t21*t426;
-  const Scalar t428 = s6*t422 + t22;
-  const Scalar t429 = t21*t428;
+  const Scalar t482 = c6*t478 - t25;
+  const Scalar t483 = t21*t482;
+  const Scalar t484 = s6*t478 + t22;
+  const Scalar t485 = t21*t484;
   // Link 6, inward
-  const Scalar t430 = c6*t427 + s6*t429;
-  const Scalar t431 = c6*t429 - s6*t427;
+  const Scalar t486 = c6*t483 + s6*t485;
+  const Scalar t487 = c6*t485 - s6*t483;
   // Link 5, inward
-  const Scalar t432 = Scalar(2.6518004625041294)*t424 + t21 - Scalar(0.16518004625041294)*t430
-      - Scalar(5.1353815659068385)*t98;
-  const Scalar t433 = Scalar(10)*t19*t422 + t19;
-  const Scalar t434 = t114 - Scalar(0.16518004625041294)*t431;
-  const Scalar t435 = t125 - s5*t423;
-  const Scalar t436 = c5*t423 + t127;
-  const Scalar t437 = s5*t433;
-  const Scalar t438 = c5*t432 - Scalar(0.16518004625041294)*t437;
+  const Scalar t488 = t21 - Scalar(0.16518004625041294)*t486;
+  const Scalar t489 = Scalar(0.3771022798056559)*t488 + t480;
+  const Scalar t490 = Scalar(2.6518004625041294)*t489 - Scalar(5.1353815659068385)*t119;
+  const Scalar t491 = Scalar(10)*t19*t478 + t19;
+  const Scalar t492 = t135 - Scalar(0.16518004625041294)*t487;
+  const Scalar t493 = t148 - s5*t479;
+  const Scalar t494 = c5*t479 + t150;
+  const Scalar t495 = s5*t491;
+  const Scalar t496 = c5*t490 - Scalar(0.16518004625041294)*t495;
   // Link 4, inward
-  const Scalar t439 = c5*t433;
-  const Scalar t440 = Scalar(6.054)*s5*t432 + t439 - Scalar(7.5)*t100;
-  const Scalar t441 = c4*t435 - s4*t425;
-  const Scalar t442 = c4*t425 + s4*t435;
-  const Scalar t443 = t440 - Scalar(1.4616)*t442;
+  const Scalar t497 = c5*t491;
+  const Scalar t498 = t121 - Scalar(0.13333333333333333)*t497;
+  const Scalar t499 = Scalar(6.054)*s5*t490 - Scalar(7.5)*t498;
+  const Scalar t500 = c4*t493 - s4*t481;
+  const Scalar t501 = c4*t481 + s4*t493;
+  const Scalar t502 = t499 - Scalar(1.4616)*t501;
   // Link 3, inward
-  const Scalar t444 = Scalar(0.11349753694581281)*t441 + Scalar(1);
-  const Scalar t445 = Scalar(0.0032311265187977517)*t436 + Scalar(1);
-  const Scalar t446 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t442 + c4*t438
-      + s4*t434;
-  const Scalar t447 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t441 + c4*t434
-      - Scalar(0.24142715559960357)*t436 - s4*t438;
-  const Scalar t448 = c3*t444 - Scalar(35.12630541871921)*s3*t445;
-  const Scalar t449 = Scalar(0.028468692852254496)*s3*t444 + c3*t445;
+  const Scalar t503 = Scalar(0.11349753694581281)*t500 + Scalar(1);
+  const Scalar t504 = Scalar(0.0032311265187977517)*t494 + Scalar(1);
+  const Scalar t505 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t501 + c4*t496
+      + s4*t492;
+  const Scalar t506 = t494 - Scalar(21.27093596059113)*t500;
+  const Scalar t507 = Scalar(1589.3471010901883)*t117 + c4*t492 - Scalar(0.24142715559960357)*t506
+      - s4*t496;
+  const Scalar t508 = c3*t503 - Scalar(35.12630541871921)*s3*t504;
+  const Scalar t509 = Scalar(0.028468692852254496)*s3*t503 + c3*t504;
   // Link 2, inward
-  const Scalar t450 = Scalar(0.0018012740335003926)*t442 + Scalar(0.005515015195146345)*t448
-      + Scalar(1) - Scalar(0.00035075758449164274)*s3*t446 - Scalar(5.7938154029012675e-05)*c3*t443;
-  const Scalar t451 = Scalar(3343.6016625)*t449 + Scalar(593.775) + Scalar(6.054)*c3*t446 - s3*t443;
+  const Scalar t510 = Scalar(3.061730249022181)*t508 + t501;
+  const Scalar t511 = Scalar(0.0018012740335003926)*t510 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t505 - Scalar(5.7938154029012675e-05)*c3*t502;
+  const Scalar t512 = Scalar(3343.6016625)*t509 + Scalar(593.775) + Scalar(6.054)*c3*t505 - s3*t502;
   // Link 1, inward
-  const Scalar t452 = Scalar(8.468240592880493e-05)*t194 + c2*t450
-      - Scalar(5.7938154029012675e-05)*s2*t451 - t145;
-  const Scalar t453 = Scalar(1589.3471010901883)*t449 + t142 - Scalar(5.1353815659068385)*t189
-      - t447;
-  const Scalar t454 = t139 - Scalar(0.24142715559960357)*t186 - t447;
-  const Scalar t455 = t132 - Scalar(0.1)*t440;
-  const Scalar t456 = t124 - t434;
+  const Scalar t513 = Scalar(8.468240592880493e-05)*t224 + c2*t511
+      - Scalar(5.7938154029012675e-05)*s2*t512 - t172;
+  const Scalar t514 = t218 - Scalar(309.4895833333333)*t509;
+  const Scalar t515 = t168 - Scalar(5.1353815659068385)*t514 - t507;
+  const Scalar t516 = t165 - Scalar(0.24142715559960357)*t215 - t507;
+  const Scalar t517 = t156 - Scalar(0.1)*t499;
+  const Scalar t518 = t147 - t492;
   // Link 6, outward
-  const Scalar t457 = Scalar(1) + t21;
-  const Scalar t458 = t27*t457;
-  const Scalar t459 = t24*t457;
+  const Scalar t519 = Scalar(1) + t21;
+  const Scalar t520 = t27*t519;
+  const Scalar t521 = t24*t519;
   // Link 6, inward
-  const Scalar t460 = c6*t458 + s6*t459;
-  const Scalar t461 = c6*t459 - s6*t458;
+  const Scalar t522 = c6*t520 + s6*t521;
+  const Scalar t523 = c6*t521 - s6*t520;
   // Link 5, inward
-  const Scalar t462 = t112 - Scalar(0.062289772019434406)*t460;
-  const Scalar t463 = t114 - Scalar(0.16518004625041294)*t461;
-  const Scalar t464 = c5*t462 - Scalar(0.6228977201943441)*t129;
+  const Scalar t524 = t133 - Scalar(0.062289772019434406)*t522;
+  const Scalar t525 = t135 - Scalar(0.16518004625041294)*t523;
+  const Scalar t526 = c5*t524 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t465 = Scalar(1.6054)*s5*t462 + t131 - Scalar(0.75)*t100;
-  const Scalar t466 = t134 - Scalar(6.841817186644773)*t465;
+  const Scalar t527 = Scalar(1.6054)*s5*t524 - Scalar(0.75)*t155;
+  const Scalar t528 = t158 - Scalar(6.841817186644773)*t527;
   // Link 3, inward
-  const Scalar t467 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t464
-      + Scalar(5.1353815659068385)*t134 + s4*t463;
-  const Scalar t468 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t463
-      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t464;
+  const Scalar t529 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t526
+      + Scalar(5.1353815659068385)*t158 + s4*t525;
+  const Scalar t530 = Scalar(1589.3471010901883)*t164 + c4*t525
+      - Scalar(2.6518004625041294)*s4*t526;
   // Link 2, inward
-  const Scalar t469 = Scalar(0.0018012740335003926)*t134 + Scalar(0.005515015195146345)*t140
-      + Scalar(1) + Scalar(8.468240592880493e-05)*c3*t466 - Scalar(0.00035075758449164274)*s3*t467;
-  const Scalar t470 = Scalar(2287.6311319786537)*t141 + Scalar(4.142036124794745)*c3*t467
-      + Scalar(406.25) + s3*t466;
+  const Scalar t531 = Scalar(0.0018012740335003926)*t169 + Scalar(1)
+      + Scalar(8.468240592880493e-05)*c3*t528 - Scalar(0.00035075758449164274)*s3*t529;
+  const Scalar t532 = Scalar(2287.6311319786537)*t167 + Scalar(4.142036124794745)*c3*t529
+      + Scalar(406.25) + s3*t528;
   // Link 1, inward
-  const Scalar t471 = c2*t469 - Scalar(8.468240592880493e-05)*s2*t470 - t145;
-  const Scalar t472 = Scalar(1589.3471010901883)*t141 + t142 - t468;
-  const Scalar t473 = t139 - t468;
-  const Scalar t474 = t132 - t465;
-  const Scalar t475 = t124 - t463;
+  const Scalar t533 = c2*t531 - Scalar(8.468240592880493e-05)*s2*t532 - t172;
+  const Scalar t534 = t165 - t530;
+  const Scalar t535 = t534;
+  const Scalar t536 = t156 - t527;
+  const Scalar t537 = t147 - t525;
   // Link 5, inward
-  const Scalar t476 = t388 - Scalar(0.062289772019434406)*t394 - Scalar(0.09104273078360534)*s4
-      - Scalar(0.3771022798056559)*t384;
-  const Scalar t477 = Scalar(16.054)*s4 + t395 - Scalar(1.4616)*t147 - Scalar(6.054)*t385;
+  const Scalar t538 = t445 - Scalar(0.09104273078360534)*s4;
+  const Scalar t539 = -Scalar(1.4616)*t174 - Scalar(6.054)*t449;
   // Link 4, inward
-  const Scalar t478 = Scalar(0.21052631578947367)*t401 + c4 - Scalar(0.33797894736842105)*c5*t476;
-  const Scalar t479 = Scalar(0.03076923076923077)*t477 + s4;
-  const Scalar t480 = Scalar(1.6054)*s5*t476 + t404 - Scalar(0.75)*t100;
-  const Scalar t481 = t407 - Scalar(6.841817186644773)*t480;
-  const Scalar t482 = Scalar(0.04497230769230769)*t400 + Scalar(0.9566030769230769)*t406 + c4*t479
-      - Scalar(1.4615384615384615)*s4*t478;
+  const Scalar t540 = t454 - Scalar(0.33797894736842105)*c5*t538;
+  const Scalar t541 = Scalar(0.03076923076923077)*t539 + s4;
+  const Scalar t542 = Scalar(1.6054)*s5*t538 - Scalar(0.75)*t458;
+  const Scalar t543 = t461 - Scalar(6.841817186644773)*t542;
+  const Scalar t544 = Scalar(0.04497230769230769)*t466 + c4*t541
+      - Scalar(1.4615384615384615)*s4*t540;
   // Link 3, inward
-  const Scalar t483 = Scalar(3.809634089856415) + t407 - Scalar(1.045365652822809)*s4*t479
-      - Scalar(1.5278421079717976)*c4*t478;
+  const Scalar t545 = Scalar(3.809634089856415) + t461 - Scalar(1.045365652822809)*s4*t541
+      - Scalar(1.5278421079717976)*c4*t540;
   // Link 2, inward
-  const Scalar t484 = Scalar(21.27093596059113)*t407 + Scalar(65.12586805555556)*t413 + c3*t481
-      - Scalar(21.27093596059113)*s3*t483;
-  const Scalar t485 = Scalar(21.27093596059113)*c3*t483 + Scalar(2287.6311319786537)*t414 + s3*t481;
+  const Scalar t546 = s3*t545 - t461;
+  const Scalar t547 = Scalar(65.12586805555556)*t468 + c3*t543 - Scalar(21.27093596059113)*t546;
+  const Scalar t548 = Scalar(21.27093596059113)*c3*t545 + Scalar(2287.6311319786537)*t469 + s3*t543;
   // Link 1, inward
-  const Scalar t486 = c2*t484 - Scalar(0.6841817186644773)*t185 - s2*t485 - t160;
-  const Scalar t487 = t157 - Scalar(0.00010392949792849543)*t182
-      - Scalar(0.0033777086826761015)*t482 - t414;
-  const Scalar t488 = t155 - Scalar(32.5)*t482 - t179;
-  const Scalar t489 = t153 - Scalar(0.1)*t174 - t480;
-  const Scalar t490 = t151 - t168 - t477;
+  const Scalar t549 = c2*t547 - Scalar(0.6841817186644773)*t214 - s2*t548 - t187;
+  const Scalar t550 = t184 - Scalar(0.00010392949792849543)*t473
+      - Scalar(0.0033777086826761015)*t544;
+  const Scalar t551 = t182 - Scalar(32.5)*t544 - t207;
+  const Scalar t552 = t180 - Scalar(0.1)*t201 - t542;
+  const Scalar t553 = t178 - t195 - t539;
   // Link 5, inward
-  const Scalar t491 = Scalar(0.6841817186644773)*t430 + s4 - Scalar(10.983853311439518)*t424
-      - Scalar(4.142036124794745)*t21;
-  const Scalar t492 = Scalar(6.054)*t149 - t431;
-  const Scalar t493 = Scalar(0.6841817186644773)*t437 + c5*t491;
+  const Scalar t554 = s4 - Scalar(10.983853311439518)*t489;
+  const Scalar t555 = Scalar(6.054)*t176 - t487;
+  const Scalar t556 = Scalar(0.6841817186644773)*t495 + c5*t554;
   // Link 4, inward
-  const Scalar t494 = Scalar(0.6841817186644773)*t439 - Scalar(5.1313628899835795)*t100 - s5*t491;
-  const Scalar t495 = t442 - t494;
-  const Scalar t496 = Scalar(0.6841817186644773)*c4*t492 + Scalar(21.27093596059113)*t441 + s4*t493
-      - t436;
+  const Scalar t557 = -Scalar(5.1313628899835795)*t498 - s5*t554;
+  const Scalar t558 = t501 - t557;
+  const Scalar t559 = Scalar(0.6841817186644773)*c4*t555 + s4*t556 - t506;
   // Link 3, inward
-  const Scalar t497 = Scalar(0.6841817186644773)*s4*t492 + Scalar(21.27093596059113)*t442
-      + Scalar(81.03448275862068) - c4*t493;
+  const Scalar t560 = Scalar(0.6841817186644773)*s4*t555 + Scalar(21.27093596059113)*t501
+      + Scalar(81.03448275862068) - c4*t556;
   // Link 2, inward
-  const Scalar t498 = Scalar(21.27093596059113)*t442 + Scalar(65.12586805555556)*t448 + c3*t495
-      - s3*t497;
-  const Scalar t499 = Scalar(2287.6311319786537)*t449 + c3*t497 + s3*t495;
+  const Scalar t561 = Scalar(21.27093596059113)*t510 + c3*t558 - s3*t560;
+  const Scalar t562 = Scalar(2287.6311319786537)*t509 + c3*t560 + s3*t558;
   // Link 1, inward
-  const Scalar t500 = c2*t498 + t194 - s2*t499 - t160;
-  const Scalar t501 = Scalar(0.00015190335417228893)*t496 + Scalar(0.0032311265187977517)*t189
-      + t157 - t449;
-  const Scalar t502 = Scalar(0.6841817186644773)*t155 + t186 + t496;
-  const Scalar t503 = t153 - Scalar(0.14616)*t494;
-  const Scalar t504 = t151 + t492;
+  const Scalar t563 = c2*t561 + t224 - s2*t562 - t187;
+  const Scalar t564 = Scalar(0.00015190335417228893)*t559 + Scalar(0.0032311265187977517)*t514
+      + t184;
+  const Scalar t565 = Scalar(0.6841817186644773)*t182 + t215 + t559;
+  const Scalar t566 = t180 - Scalar(0.14616)*t557;
+  const Scalar t567 = t178 + t555;
   // Link 5, inward
-  const Scalar t505 = t148 - Scalar(0.062289772019434406)*t460;
-  const Scalar t506 = t149 - Scalar(0.16518004625041294)*t461;
-  const Scalar t507 = c5*t505 - Scalar(0.6228977201943441)*t129;
+  const Scalar t568 = t175 - Scalar(0.062289772019434406)*t522;
+  const Scalar t569 = t176 - Scalar(0.16518004625041294)*t523;
+  const Scalar t570 = c5*t568 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t508 = Scalar(1.6054)*s5*t505 + t131 - Scalar(0.75)*t100;
-  const Scalar t509 = t134 - Scalar(6.841817186644773)*t508;
-  const Scalar t510 = Scalar(5.1353815659068385)*t133 + c4*t506 - Scalar(0.24142715559960357)*t128
-      - Scalar(2.6518004625041294)*s4*t507;
+  const Scalar t571 = Scalar(1.6054)*s5*t568 - Scalar(0.75)*t155;
+  const Scalar t572 = t158 - Scalar(6.841817186644773)*t571;
+  const Scalar t573 = c4*t569 - Scalar(0.24142715559960357)*t163
+      - Scalar(2.6518004625041294)*s4*t570;
   // Link 3, inward
-  const Scalar t511 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t507
-      + Scalar(5.1353815659068385)*t134 + s4*t506;
+  const Scalar t574 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t570
+      + Scalar(5.1353815659068385)*t158 + s4*t569;
   // Link 2, inward
-  const Scalar t512 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t509
-      - Scalar(4.142036124794745)*s3*t511;
-  const Scalar t513 = Scalar(2287.6311319786537)*t141 + Scalar(4.142036124794745)*c3*t511 + s3*t509;
+  const Scalar t575 = Scalar(21.27093596059113)*t169 + c3*t572 - Scalar(4.142036124794745)*s3*t574;
+  const Scalar t576 = Scalar(2287.6311319786537)*t167 + Scalar(4.142036124794745)*c3*t574 + s3*t572;
   // Link 1, inward
-  const Scalar t514 = c2*t512 - s2*t513 - t160;
-  const Scalar t515 = t141 - Scalar(0.0006291891804591114)*t510 - t157;
-  const Scalar t516 = Scalar(6.054)*t510 + t155;
-  const Scalar t517 = t153 - t508;
-  const Scalar t518 = Scalar(6.054)*t506 + t151;
+  const Scalar t577 = c2*t575 - s2*t576 - t187;
+  const Scalar t578 = t167 - Scalar(0.0006291891804591114)*t573 - t184;
+  const Scalar t579 = Scalar(6.054)*t573 + t182;
+  const Scalar t580 = t180 - t571;
+  const Scalar t581 = Scalar(6.054)*t569 + t178;
   // Link 5, outward
-  const Scalar t519 = Scalar(1) + t163;
+  const Scalar t582 = Scalar(1) + t190;
   // Link 6, outward
-  const Scalar t520 = c6 + t30;
-  const Scalar t521 = c5*t520;
-  const Scalar t522 = t28 - s6;
-  const Scalar t523 = c5*t522;
+  const Scalar t583 = c6 + t30;
+  const Scalar t584 = c5*t583;
+  const Scalar t585 = t28 - s6;
+  const Scalar t586 = c5*t585;
   // Link 5, inward
-  const Scalar t524 = Scalar(0.04523249502442555)*s6*t523 + c5
-      - Scalar(0.04523249502442555)*c6*t521;
-  const Scalar t525 = c6*t523 + s6*t521 - Scalar(6.054)*t162;
-  const Scalar t526 = s5*t519 + t169;
-  const Scalar t527 = c5*t519 - t171;
-  const Scalar t528 = Scalar(0.497557445268681)*t163 + c5*t524;
-  const Scalar t529 = t161 - Scalar(2.009818181818182)*s5*t524;
+  const Scalar t587 = c6*t584 - s6*t586;
+  const Scalar t588 = c5 - Scalar(0.04523249502442555)*t587;
+  const Scalar t589 = c6*t586 + s6*t584 - Scalar(6.054)*t189;
+  const Scalar t590 = s5*t582 + t196;
+  const Scalar t591 = c5*t582 - t198;
+  const Scalar t592 = Scalar(0.497557445268681)*t190 + c5*t588;
+  const Scalar t593 = t188 - Scalar(2.009818181818182)*s5*t588;
   // Link 4, inward
-  const Scalar t530 = Scalar(2)*t18 + c4*t526;
-  const Scalar t531 = t146 - Scalar(0.5)*s4*t526;
-  const Scalar t532 = Scalar(0.04523249502442555)*s4*t525 + Scalar(2.812520354622761)*t531
-      + c4*t528;
-  const Scalar t533 = Scalar(0.26574545454545456)*t531 + t529;
-  const Scalar t534 = c4*t525 - Scalar(1.4616)*t527 - Scalar(22.108)*s4*t528 - Scalar(31.0896)*t530;
+  const Scalar t594 = Scalar(2)*t18 + c4*t590;
+  const Scalar t595 = t173 - Scalar(0.5)*s4*t590;
+  const Scalar t596 = Scalar(0.04523249502442555)*s4*t589 + Scalar(2.812520354622761)*t595
+      + c4*t592;
+  const Scalar t597 = Scalar(0.26574545454545456)*t595 + t593;
+  const Scalar t598 = c4*t589 - Scalar(1.4616)*t591 - Scalar(22.108)*s4*t592 - Scalar(31.0896)*t594;
   // Link 3, inward
-  const Scalar t535 = c3*t527 - s3*t530;
-  const Scalar t536 = c3*t530 + s3*t527;
+  const Scalar t599 = c3*t591 - s3*t594;
+  const Scalar t600 = c3*t594 + s3*t591;
   // Link 2, inward
-  const Scalar t537 = Scalar(5.652654545454546)*t531 + c3*t533 - Scalar(0.9821454545454545)*t536
-      - Scalar(2.009818181818182)*s3*t532;
-  const Scalar t538 = Scalar(0.9821454545454545)*t535 + Scalar(2.009818181818182)*c3*t532 + s3*t533;
+  const Scalar t601 = Scalar(5.652654545454546)*t595 + c3*t597 - Scalar(0.9821454545454545)*t600
+      - Scalar(2.009818181818182)*s3*t596;
+  const Scalar t602 = Scalar(0.9821454545454545)*t599 + Scalar(2.009818181818182)*c3*t596 + s3*t597;
   // Link 1, inward
-  const Scalar t539 = Scalar(0.13287272727272728)*t194 + c2*t537 - Scalar(0.09090909090909091)*t185
-      - s2*t538;
-  const Scalar t540 = Scalar(31.0896)*t535 + t182 - Scalar(31.0896)*t189 - t534;
-  const Scalar t541 = t179 - Scalar(1.4616)*t186 - t534;
-  const Scalar t542 = t174 - Scalar(11)*t529;
-  const Scalar t543 = t168 - t525;
+  const Scalar t603 = Scalar(0.13287272727272728)*t224 + c2*t601 - Scalar(0.09090909090909091)*t214
+      - s2*t602;
+  const Scalar t604 = t218 - t599;
+  const Scalar t605 = t210 - Scalar(31.0896)*t604 - t598;
+  const Scalar t606 = t207 - Scalar(1.4616)*t215 - t598;
+  const Scalar t607 = t201 - Scalar(11)*t593;
+  const Scalar t608 = t195 - t589;
   // Link 6, outward
-  const Scalar t544 = Scalar(1) + c5;
-  const Scalar t545 = t31*t544;
-  const Scalar t546 = t29*t544;
+  const Scalar t609 = Scalar(1) + c5;
+  const Scalar t610 = t31*t609;
+  const Scalar t611 = t29*t609;
   // Link 6, inward
-  const Scalar t547 = c6*t545 - s6*t546;
+  const Scalar t612 = c6*t610 - s6*t611;
   // Link 5, inward
-  const Scalar t548 = c6*t546 + s6*t545 - Scalar(6.054)*t162;
-  const Scalar t549 = c5*t547;
-  const Scalar t550 = s5*t547;
+  const Scalar t613 = c6*t611 + s6*t610 - Scalar(6.054)*t189;
+  const Scalar t614 = c5*t612;
+  const Scalar t615 = s5*t612;
   // Link 4, inward
-  const Scalar t551 = Scalar(31.0896)*t176 + c4*t549 - s4*t548;
-  const Scalar t552 = t176 - Scalar(0.6841817186644773)*t550;
-  const Scalar t553 = c4*t548 + s4*t549 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
+  const Scalar t616 = Scalar(31.0896)*t203 + c4*t614 - s4*t613;
+  const Scalar t617 = t203 - Scalar(0.6841817186644773)*t615;
+  const Scalar t618 = c4*t613 + s4*t614 - Scalar(1.4616)*t206;
   // Link 2, inward
-  const Scalar t554 = Scalar(21.27093596059113)*t176 + Scalar(7.391625615763547)*t180 + c3*t552
-      - Scalar(0.6841817186644773)*s3*t551;
-  const Scalar t555 = Scalar(0.6841817186644773)*c3*t551 + s3*t552 - Scalar(7.391625615763547)*t181;
+  const Scalar t619 = Scalar(21.27093596059113)*t211 + c3*t617 - Scalar(0.6841817186644773)*s3*t616;
+  const Scalar t620 = Scalar(0.6841817186644773)*c3*t616 + s3*t617 - Scalar(7.391625615763547)*t209;
   // Link 1, inward
-  const Scalar t556 = Scalar(0.6841817186644773)*t185 + c2*t554 - s2*t555;
-  const Scalar t557 = Scalar(31.0896)*t181 + t182 - t553;
-  const Scalar t558 = t179 - t553;
-  const Scalar t559 = t174 - t550;
-  const Scalar t560 = t168 - t548;
+  const Scalar t621 = Scalar(0.6841817186644773)*t214 + c2*t619 - s2*t620;
+  const Scalar t622 = t207 - t618;
+  const Scalar t623 = t622;
+  const Scalar t624 = t201 - t615;
+  const Scalar t625 = t195 - t613;
   // Link 6, inward
-  const Scalar t561 = (c6*c6) + (s6*s6);
+  const Scalar t626 = (c6*c6) + (s6*s6);
   // Link 5, inward
-  const Scalar t562 = c5*t561;
-  const Scalar t563 = s5*t561;
+  const Scalar t627 = c5*t626;
+  const Scalar t628 = s5*t626;
   // Link 4, inward
-  const Scalar t564 = Scalar(31.0896)*t21 + c4*t562;
-  const Scalar t565 = t21 - Scalar(0.6841817186644773)*t563;
-  const Scalar t566 = Scalar(21.27093596059113)*t32 + c5 - Scalar(0.6841817186644773)*s4*t562;
+  const Scalar t629 = Scalar(31.0896)*t21 + c4*t627;
+  const Scalar t630 = t21 - Scalar(0.6841817186644773)*t628;
+  const Scalar t631 = t215 - Scalar(0.6841817186644773)*s4*t627;
   // Link 2, inward
-  const Scalar t567 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + c3*t565
-      - Scalar(0.6841817186644773)*s3*t564;
-  const Scalar t568 = Scalar(0.6841817186644773)*c3*t564 + s3*t565 - Scalar(7.391625615763547)*t188;
+  const Scalar t632 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t216 + c3*t630
+      - Scalar(0.6841817186644773)*s3*t629;
+  const Scalar t633 = Scalar(0.6841817186644773)*c3*t629 + s3*t630 - Scalar(7.391625615763547)*t217;
   // Link 1, inward
-  const Scalar t569 = c2*t567 - s2*t568 - t194;
-  const Scalar t570 = Scalar(0.04701250578971746)*t566 + t188 - t189;
-  const Scalar t571 = t186 - t566;
-  const Scalar t572 = qd[0]*t226 - qd[3]*t32 - qd[4]*t19;
-  const Scalar t573 = qd[1] + qd[2];
-  C[0] = Scalar(0.0023688)*qd[3]*t310 + Scalar(0.0023688)*qd[4]*t342 + Scalar(0.0023688)*qd[5]*t360
-      + Scalar(0.0047376)*qd[0]*t95 - Scalar(0.0167651125)*qd[2]*t272
-      - Scalar(0.34519567175)*qd[1]*t251;
-  C[1] = -Scalar(0.34519567175)*qd[0]*t251 - Scalar(0.34519567175)*qd[2]*t377
-      - Scalar(0.34519567175)*qd[3]*t417 - Scalar(0.34519567175)*qd[4]*t452
-      - Scalar(0.34519567175)*qd[5]*t471 - Scalar(0.6903913435)*qd[1]*t145;
-  C[2] = -Scalar(0.0167651125)*qd[0]*t272 - Scalar(0.34519567175)*qd[1]*t377
-      - Scalar(2.9232e-05)*qd[3]*t486 - Scalar(2.9232e-05)*qd[4]*t500
-      - Scalar(2.9232e-05)*qd[5]*t514 - Scalar(5.8464e-05)*qd[2]*t160;
-  C[3] = Scalar(0.0023688)*qd[0]*t310 + Scalar(2.9232e-05)*qd[5]*t556 - Scalar(0.00022)*qd[4]*t539
-      - Scalar(0.34519567175)*qd[1]*t417 - Scalar(2.9232e-05)*qd[2]*t486 - Scalar(4e-05)*qd[3]*t185;
-  C[4] = Scalar(0.0023688)*qd[0]*t342 + Scalar(2.9232e-05)*qd[5]*t569
-      + Scalar(5.8464e-05)*qd[4]*t194 - Scalar(0.00022)*qd[3]*t539
-      - Scalar(0.34519567175)*qd[1]*t452 - Scalar(2.9232e-05)*qd[2]*t500;
-  C[5] = Scalar(0.0023688)*qd[0]*t360 + Scalar(2.9232e-05)*qd[3]*t556
-      + Scalar(2.9232e-05)*qd[4]*t569 - Scalar(0.34519567175)*qd[1]*t471
-      - Scalar(2.9232e-05)*qd[2]*t514;
-  C[6] = Scalar(0.0035496)*qd[2]*t273 + Scalar(0.0035496)*qd[3]*t311 + Scalar(0.0035496)*qd[4]*t343
-      + Scalar(0.0035496)*qd[5]*t361 + Scalar(0.0070992)*qd[0]*t92
-      - Scalar(0.34519567175)*qd[1]*t252;
-  C[7] = Scalar(0.00024216)*qd[1]*t142 - Scalar(0.00012108)*qd[3]*t418
-      - Scalar(0.00012108)*qd[4]*t453 - Scalar(0.00012108)*qd[5]*t472
-      - Scalar(0.34519567175)*qd[0]*t252 - Scalar(0.769752588)*qd[2]*t378;
-  C[8] = Scalar(0.0035496)*qd[0]*t273 + Scalar(0.192438147)*qd[3]*t487
-      + Scalar(0.192438147)*qd[4]*t501 - Scalar(0.192438147)*qd[5]*t515
-      - Scalar(0.384876294)*qd[2]*t157 - Scalar(0.769752588)*qd[1]*t378;
-  C[9] = Scalar(0.0035496)*qd[0]*t311 + Scalar(0.192438147)*qd[2]*t487 + Scalar(4e-05)*qd[3]*t182
-      - Scalar(0.00012108)*qd[1]*t418 - Scalar(2e-05)*qd[4]*t540 - Scalar(2e-05)*qd[5]*t557;
-  C[10] = Scalar(0.0035496)*qd[0]*t343 + Scalar(0.192438147)*qd[2]*t501
-      - Scalar(0.00012108)*qd[1]*t453 - Scalar(0.000621792)*qd[5]*t570
-      - Scalar(0.001243584)*qd[4]*t189 - Scalar(2e-05)*qd[3]*t540;
-  C[11] = Scalar(0.0035496)*qd[0]*t361 - Scalar(0.00012108)*qd[1]*t472
-      - Scalar(0.000621792)*qd[4]*t570 - Scalar(0.192438147)*qd[2]*t515 - Scalar(2e-05)*qd[3]*t557;
-  C[12] = Scalar(0.0013)*qd[0]*t89 - Scalar(0.00065)*qd[1]*t253 - Scalar(0.00065)*qd[2]*t274
-      - Scalar(0.00065)*qd[3]*t312 - Scalar(0.00065)*qd[4]*t344 - Scalar(0.00065)*qd[5]*t362;
-  C[13] = Scalar(0.00024216)*qd[1]*t139 - Scalar(0.00012108)*qd[2]*t379
-      - Scalar(0.00012108)*qd[3]*t419 - Scalar(0.00012108)*qd[4]*t454
-      - Scalar(0.00012108)*qd[5]*t473 - Scalar(0.00065)*qd[0]*t253;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t502 + Scalar(2e-05)*qd[3]*t488 + Scalar(2e-05)*qd[5]*t516
-      - Scalar(0.00012108)*qd[1]*t379 - Scalar(0.00065)*qd[0]*t274 - Scalar(4e-05)*qd[2]*t155;
-  C[15] = Scalar(2e-05)*qd[2]*t488 + Scalar(4e-05)*qd[3]*t179 - Scalar(0.00012108)*qd[1]*t419
-      - Scalar(0.00065)*qd[0]*t312 - Scalar(2e-05)*qd[4]*t541 - Scalar(2e-05)*qd[5]*t558;
-  C[16] = Scalar(2.9232e-05)*qd[2]*t502 + Scalar(2.9232e-05)*qd[5]*t571
-      - Scalar(0.00012108)*qd[1]*t454 - Scalar(0.00065)*qd[0]*t344 - Scalar(2e-05)*qd[3]*t541
-      - Scalar(5.8464e-05)*qd[4]*t186;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t571 + Scalar(2e-05)*qd[2]*t516 - Scalar(0.00012108)*qd[1]*t473
-      - Scalar(0.00065)*qd[0]*t362 - Scalar(2e-05)*qd[3]*t558;
-  C[18] = Scalar(0.0002)*qd[1]*t254 + Scalar(0.0002)*qd[2]*t275 + Scalar(0.0002)*qd[3]*t313
-      + Scalar(0.0002)*qd[4]*t345 + Scalar(0.0002)*qd[5]*t363 - Scalar(0.0004)*qd[0]*t82;
-  C[19] = Scalar(0.0002)*qd[0]*t254 + Scalar(0.0004)*qd[1]*t132 - Scalar(0.0002)*qd[2]*t380
-      - Scalar(0.0002)*qd[3]*t420 - Scalar(0.0002)*qd[4]*t455 - Scalar(0.0002)*qd[5]*t474;
-  C[20] = Scalar(0.0002)*qd[0]*t275 + Scalar(0.0004)*qd[2]*t153 - Scalar(0.0002)*qd[1]*t380
-      - Scalar(0.0002)*qd[3]*t489 - Scalar(0.0002)*qd[4]*t503 - Scalar(0.0002)*qd[5]*t517;
-  C[21] = Scalar(0.0002)*qd[0]*t313 + Scalar(2e-05)*qd[4]*t542 + Scalar(2e-05)*qd[5]*t559
-      - Scalar(0.0002)*qd[1]*t420 - Scalar(0.0002)*qd[2]*t489 - Scalar(4e-05)*qd[3]*t174;
-  C[22] = Scalar(0.0002)*qd[0]*t345 + Scalar(2e-05)*qd[3]*t542 - Scalar(0.0002)*qd[1]*t455
-      - Scalar(0.0002)*qd[2]*t503 - Scalar(2e-05)*qd[5]*t563;
-  C[23] = Scalar(0.0002)*qd[0]*t363 + Scalar(2e-05)*qd[3]*t559 - Scalar(0.0002)*qd[1]*t474
-      - Scalar(0.0002)*qd[2]*t517 - Scalar(2e-05)*qd[4]*t563;
-  C[24] = Scalar(4e-05)*qd[0]*t73 - Scalar(2e-05)*qd[1]*t255 - Scalar(2e-05)*qd[2]*t276
-      - Scalar(2e-05)*qd[3]*t314 - Scalar(2e-05)*qd[4]*t346 - Scalar(2e-05)*qd[5]*t364;
-  C[25] = Scalar(0.00024216)*qd[1]*t124 - Scalar(0.00012108)*qd[2]*t381
-      - Scalar(0.00012108)*qd[3]*t421 - Scalar(0.00012108)*qd[4]*t456
-      - Scalar(0.00012108)*qd[5]*t475 - Scalar(2e-05)*qd[0]*t255;
-  C[26] = Scalar(2e-05)*qd[3]*t490 + Scalar(2e-05)*qd[4]*t504 + Scalar(2e-05)*qd[5]*t518
-      - Scalar(0.00012108)*qd[1]*t381 - Scalar(2e-05)*qd[0]*t276 - Scalar(4e-05)*qd[2]*t151;
-  C[27] = Scalar(2e-05)*qd[2]*t490 + Scalar(4e-05)*qd[3]*t168 - Scalar(0.00012108)*qd[1]*t421
-      - Scalar(2e-05)*qd[0]*t314 - Scalar(2e-05)*qd[4]*t543 - Scalar(2e-05)*qd[5]*t560;
-  C[28] = Scalar(2e-05)*qd[2]*t504 - Scalar(0.00012108)*qd[1]*t456 - Scalar(2e-05)*qd[0]*t346
-      - Scalar(2e-05)*qd[3]*t543;
-  C[29] = Scalar(2e-05)*qd[2]*t518 - Scalar(0.00012108)*qd[1]*t475 - Scalar(2e-05)*qd[0]*t364
-      - Scalar(2e-05)*qd[3]*t560;
-  C[30] = Scalar(2e-05)*qd[3]*t290 - Scalar(2e-05)*qd[4]*t8 - Scalar(2e-05)*t226*t573;
-  C[31] = -Scalar(2e-05)*t572;
-  C[32] = -Scalar(2e-05)*t572;
-  C[33] = Scalar(2e-05)*qd[0]*t290 + Scalar(2e-05)*t32*t573 - Scalar(2e-05)*qd[4]*s5;
-  C[34] = Scalar(2e-05)*t19*t573 - Scalar(2e-05)*qd[0]*t8 - Scalar(2e-05)*qd[3]*s5;
+  const Scalar t634 = c2*t632 - s2*t633 - t224;
+  const Scalar t635 = Scalar(0.04701250578971746)*t631 + t217 - t218;
+  const Scalar t636 = t215 - t631;
+  const Scalar t637 = qd[0]*t258 - qd[3]*t32 - qd[4]*t19;
+  const Scalar t638 = qd[1] + qd[2];
+  const Scalar t639 = qd[3]*t358 + qd[4]*t390 + qd[5]*t408;
+  const Scalar t640 = qd[0]*t296 + qd[2]*t425 + qd[3]*t472 + qd[4]*t513 + qd[5]*t533;
+  const Scalar t641 = qd[3]*t549 + qd[4]*t563 + qd[5]*t577;
+  const Scalar t642 = qd[2]*t549 - qd[5]*t621;
+  const Scalar t643 = qd[2]*t563 - qd[5]*t634;
+  const Scalar t644 = qd[2]*t577 - qd[3]*t621 - qd[4]*t634;
+  const Scalar t645 = qd[2]*t321 + qd[3]*t359 + qd[4]*t391 + qd[5]*t410;
+  const Scalar t646 = qd[3]*t474 + qd[4]*t515 + qd[5]*t535;
+  const Scalar t647 = qd[3]*t550 + qd[4]*t564 - qd[5]*t578;
+  const Scalar t648 = qd[4]*t605 + qd[5]*t623;
+  const Scalar t649 = qd[1]*t299 + qd[2]*t322 + qd[3]*t360 + qd[4]*t392 + qd[5]*t409;
+  const Scalar t650 = qd[2]*t427 + qd[3]*t475 + qd[4]*t516 + qd[5]*t534;
+  const Scalar t651 = qd[3]*t551 + qd[5]*t579;
+  const Scalar t652 = qd[2]*t551 - qd[4]*t606 - qd[5]*t622;
+  const Scalar t653 = qd[2]*t565 + qd[5]*t636;
+  const Scalar t654 = qd[2]*t579 - qd[3]*t622;
+  const Scalar t655 = qd[1]*t300 + qd[2]*t323 + qd[3]*t361 + qd[4]*t393 + qd[5]*t411;
+  const Scalar t656 = qd[0]*t300 - qd[2]*t428 - qd[3]*t476 - qd[4]*t517 - qd[5]*t536;
+  const Scalar t657 = qd[0]*t323 - qd[1]*t428 - qd[3]*t552 - qd[4]*t566 - qd[5]*t580;
+  const Scalar t658 = qd[0]*t361 - qd[1]*t476 - qd[2]*t552;
+  const Scalar t659 = qd[4]*t607 + qd[5]*t624;
+  const Scalar t660 = qd[0]*t393 - qd[1]*t517 - qd[2]*t566;
+  const Scalar t661 = qd[3]*t607 - qd[5]*t628;
+  const Scalar t662 = qd[0]*t411 - qd[1]*t536 - qd[2]*t580;
+  const Scalar t663 = qd[3]*t624 - qd[4]*t628;
+  const Scalar t664 = qd[1]*t301 + qd[2]*t324 + qd[3]*t362 + qd[4]*t394 + qd[5]*t412;
+  const Scalar t665 = qd[2]*t429 + qd[3]*t477 + qd[4]*t518 + qd[5]*t537;
+  const Scalar t666 = qd[0]*t324 - qd[3]*t553 - qd[4]*t567 - qd[5]*t581;
+  const Scalar t667 = qd[0]*t362 + qd[4]*t608 + qd[5]*t625 - qd[2]*t553;
+  const Scalar t668 = qd[0]*t394 + qd[3]*t608 - qd[2]*t567;
+  const Scalar t669 = qd[0]*t412 + qd[3]*t625 - qd[2]*t581;
+  const Scalar t670 = qd[3]*t338 - qd[4]*t8 - t258*t638;
+  const Scalar t671 = qd[0]*t338 + t32*t638 - qd[4]*s5;
+  const Scalar t672 = qd[0]*t8 + qd[3]*s5 - t19*t638;
+  C[0] = Scalar(0.0023688)*t639 + Scalar(0.0047376)*qd[0]*t116 - Scalar(0.0167651125)*qd[2]*t318
+      - Scalar(0.34519567175)*qd[1]*t296;
+  C[1] = -Scalar(0.34519567175)*t640 - Scalar(0.6903913435)*qd[1]*t172;
+  C[2] = -Scalar(0.0167651125)*qd[0]*t318 - Scalar(0.34519567175)*qd[1]*t425
+      - Scalar(2.9232e-05)*t641 - Scalar(5.8464e-05)*qd[2]*t187;
+  C[3] = Scalar(0.0023688)*qd[0]*t358 - Scalar(0.00022)*qd[4]*t603
+      - Scalar(0.34519567175)*qd[1]*t472 - Scalar(2.9232e-05)*t642 - Scalar(4e-05)*qd[3]*t214;
+  C[4] = Scalar(0.0023688)*qd[0]*t390 + Scalar(5.8464e-05)*qd[4]*t224 - Scalar(0.00022)*qd[3]*t603
+      - Scalar(0.34519567175)*qd[1]*t513 - Scalar(2.9232e-05)*t643;
+  C[5] = Scalar(0.0023688)*qd[0]*t408 - Scalar(0.34519567175)*qd[1]*t533 - Scalar(2.9232e-05)*t644;
+  C[6] = Scalar(0.0035496)*t645 + Scalar(0.0070992)*qd[0]*t110 - Scalar(0.34519567175)*qd[1]*t298;
+  C[7] = Scalar(0.00024216)*qd[1]*t168 - Scalar(0.00012108)*t646 - Scalar(0.34519567175)*qd[0]*t298
+      - Scalar(0.769752588)*qd[2]*t426;
+  C[8] = Scalar(0.0035496)*qd[0]*t321 + Scalar(0.192438147)*t647 - Scalar(0.384876294)*qd[2]*t184
+      - Scalar(0.769752588)*qd[1]*t426;
+  C[9] = Scalar(0.0035496)*qd[0]*t359 + Scalar(0.192438147)*qd[2]*t550 + Scalar(4e-05)*qd[3]*t210
+      - Scalar(0.00012108)*qd[1]*t474 - Scalar(2e-05)*t648;
+  C[10] = Scalar(0.0035496)*qd[0]*t391 + Scalar(0.192438147)*qd[2]*t564
+      - Scalar(0.00012108)*qd[1]*t515 - Scalar(0.000621792)*qd[5]*t635
+      - Scalar(0.001243584)*qd[4]*t218 - Scalar(2e-05)*qd[3]*t605;
+  C[11] = Scalar(0.0035496)*qd[0]*t410 - Scalar(0.00012108)*qd[1]*t535
+      - Scalar(0.000621792)*qd[4]*t635 - Scalar(0.192438147)*qd[2]*t578 - Scalar(2e-05)*qd[3]*t623;
+  C[12] = Scalar(0.0013)*qd[0]*t107 - Scalar(0.00065)*t649;
+  C[13] = Scalar(0.00024216)*qd[1]*t165 - Scalar(0.00012108)*t650 - Scalar(0.00065)*qd[0]*t299;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t565 + Scalar(2e-05)*t651 - Scalar(0.00012108)*qd[1]*t427
+      - Scalar(0.00065)*qd[0]*t322 - Scalar(4e-05)*qd[2]*t182;
+  C[15] = Scalar(2e-05)*t652 + Scalar(4e-05)*qd[3]*t207 - Scalar(0.00012108)*qd[1]*t475
+      - Scalar(0.00065)*qd[0]*t360;
+  C[16] = Scalar(2.9232e-05)*t653 - Scalar(0.00012108)*qd[1]*t516 - Scalar(0.00065)*qd[0]*t392
+      - Scalar(2e-05)*qd[3]*t606 - Scalar(5.8464e-05)*qd[4]*t215;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t636 + Scalar(2e-05)*t654 - Scalar(0.00012108)*qd[1]*t534
+      - Scalar(0.00065)*qd[0]*t409;
+  C[18] = Scalar(0.0002)*t655 - Scalar(0.0004)*qd[0]*t96;
+  C[19] = Scalar(0.0002)*t656 + Scalar(0.0004)*qd[1]*t156;
+  C[20] = Scalar(0.0002)*t657 + Scalar(0.0004)*qd[2]*t180;
+  C[21] = Scalar(0.0002)*t658 + Scalar(2e-05)*t659 - Scalar(4e-05)*qd[3]*t201;
+  C[22] = Scalar(0.0002)*t660 + Scalar(2e-05)*t661;
+  C[23] = Scalar(0.0002)*t662 + Scalar(2e-05)*t663;
+  C[24] = Scalar(4e-05)*qd[0]*t85 - Scalar(2e-05)*t664;
+  C[25] = Scalar(0.00024216)*qd[1]*t147 - Scalar(0.00012108)*t665 - Scalar(2e-05)*qd[0]*t301;
+  C[26] = -Scalar(0.00012108)*qd[1]*t429 - Scalar(2e-05)*t666 - Scalar(4e-05)*qd[2]*t178;
+  C[27] = Scalar(4e-05)*qd[3]*t195 - Scalar(0.00012108)*qd[1]*t477 - Scalar(2e-05)*t667;
+  C[28] = -Scalar(0.00012108)*qd[1]*t518 - Scalar(2e-05)*t668;
+  C[29] = -Scalar(0.00012108)*qd[1]*t537 - Scalar(2e-05)*t669;
+  C[30] = Scalar(2e-05)*t670;
+  C[31] = -Scalar(2e-05)*t637;
+  C[32] = -Scalar(2e-05)*t637;
+  C[33] = Scalar(2e-05)*t671;
+  C[34] = -Scalar(2e-05)*t672;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1458 mul, 963 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1335 mul, 886 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1592,7 +1637,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1250 mul, 813 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1150 mul, 743 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1658,770 +1703,834 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t41 = c3*t34;
   const Scalar t42 = s3*t33 + t41;
   const Scalar t43 = t33 + t36;
-  const Scalar t44 = t0*t1;
-  const Scalar t45 = (t1*t1);
-  const Scalar t46 = t44 - Scalar(0.028468692852254496)*t45;
-  const Scalar t47 = (t0*t0);
-  const Scalar t48 = t47 - Scalar(0.028468692852254496)*t44;
-  const Scalar t49 = Scalar(28.230341628672747)*t43 + t45;
-  const Scalar t50 = Scalar(0.8036809249408984)*t43 + t44;
-  const Scalar t51 = Scalar(28.8400697530488)*t44 + t47 - Scalar(0.9719446095114617)*t42
-      - Scalar(34.14082320377739)*t40 - t45;
+  const Scalar t44 = t43;
+  const Scalar t45 = t0*t1;
+  const Scalar t46 = (t1*t1);
+  const Scalar t47 = t45 - Scalar(0.028468692852254496)*t46;
+  const Scalar t48 = t47;
+  const Scalar t49 = (t0*t0);
+  const Scalar t50 = t45 - Scalar(35.12630541871921)*t49;
+  const Scalar t51 = -Scalar(0.028468692852254496)*t50;
+  const Scalar t52 = Scalar(0.03542287986286106)*t46 + t44;
+  const Scalar t53 = Scalar(28.230341628672747)*t52;
+  const Scalar t54 = Scalar(1.244274896873456)*t45 + t44;
+  const Scalar t55 = Scalar(0.8036809249408984)*t54;
+  const Scalar t56 = t45 - Scalar(0.03467397993703832)*t46;
+  const Scalar t57 = Scalar(0.028468692852254496)*t42 + t40;
+  const Scalar t58 = t56 - Scalar(1.1837982188017495)*t57;
+  const Scalar t59 = Scalar(28.8400697530488)*t58 + t49;
   // Link 4, outward
-  const Scalar t52 = t44 - Scalar(0.04701250578971746)*t45 - t40;
-  const Scalar t53 = c4*t43 - Scalar(2.8777074308563813)*s4*t52;
-  const Scalar t54 = t1*t5;
-  const Scalar t55 = t1*t3;
-  const Scalar t56 = t3*t5;
+  const Scalar t60 = t40 - t45;
+  const Scalar t61 = Scalar(21.27093596059113)*t60 + t46;
+  const Scalar t62 = -Scalar(0.04701250578971746)*t61;
+  const Scalar t63 = c4*t44 - Scalar(2.8777074308563813)*s4*t62;
+  const Scalar t64 = t1*t5;
+  const Scalar t65 = t1*t3;
+  const Scalar t66 = t3*t5;
   // Link 5, outward
-  const Scalar t57 = Scalar(0.34749884205650766)*s4*t43 + c4*t52;
-  const Scalar t58 = t47 - Scalar(0.04701250578971746)*t44 - t42;
-  const Scalar t59 = c5*t57 - s5*t58;
-  const Scalar t60 = t11*t8;
-  const Scalar t61 = t60;
-  const Scalar t62 = (t5*t5);
-  const Scalar t63 = (t8*t8);
-  const Scalar t64 = t62 + t63;
-  const Scalar t65 = t11*t5;
-  const Scalar t66 = t65;
-  const Scalar t67 = t65 - Scalar(0.6729537809891616)*t53;
-  const Scalar t68 = t5*t8;
-  const Scalar t69 = Scalar(5.1353815659068385)*t59 + t60;
+  const Scalar t67 = Scalar(0.34749884205650766)*s4*t44 + c4*t62;
+  const Scalar t68 = t45 - Scalar(21.27093596059113)*t49;
+  const Scalar t69 = Scalar(0.04701250578971746)*t68 + t42;
+  const Scalar t70 = -t69;
+  const Scalar t71 = c5*t67 - s5*t70;
+  const Scalar t72 = t11*t8;
+  const Scalar t73 = t72;
+  const Scalar t74 = (t5*t5);
+  const Scalar t75 = (t8*t8);
+  const Scalar t76 = t74 + t75;
+  const Scalar t77 = t11*t5;
+  const Scalar t78 = t77;
+  const Scalar t79 = t77 - Scalar(0.6729537809891616)*t63;
+  const Scalar t80 = t5*t8;
+  const Scalar t81 = Scalar(5.1353815659068385)*t71 + t72;
   // Link 6, outward
-  const Scalar t70 = t11*t17;
-  const Scalar t71 = t11*t14;
+  const Scalar t82 = t11*t17;
+  const Scalar t83 = t11*t14;
   // Link 5, inward
-  const Scalar t72 = c6*t70 - Scalar(16.054)*t67 - s6*t71;
-  const Scalar t73 = c6*t71 + s6*t70 - Scalar(6.054)*t69;
-  const Scalar t74 = c5*t61;
-  const Scalar t75 = s5*t64 + t74;
-  const Scalar t76 = s5*t61;
-  const Scalar t77 = c5*t64 - t76;
+  const Scalar t84 = c6*t82 - Scalar(16.054)*t79 - s6*t83;
+  const Scalar t85 = c6*t83 + s6*t82 - Scalar(6.054)*t81;
+  const Scalar t86 = c5*t73;
+  const Scalar t87 = s5*t76 + t86;
+  const Scalar t88 = s5*t73;
+  const Scalar t89 = c5*t76 - t88;
   // Link 4, inward
-  const Scalar t78 = s5*t68;
-  const Scalar t79 = Scalar(40)*t54 + c5*t72 - Scalar(10)*t78;
-  const Scalar t80 = Scalar(0.03076923076923077)*t73 + t55;
-  const Scalar t81 = c5*t68;
-  const Scalar t82 = Scalar(0.1)*s5*t72 + t81 - Scalar(0.75)*t56;
-  const Scalar t83 = c4*t75 + s4*t66;
-  const Scalar t84 = c4*t66 - s4*t75;
+  const Scalar t90 = s5*t80;
+  const Scalar t91 = t64 - Scalar(0.25)*t90;
+  const Scalar t92 = Scalar(40)*t91 + c5*t84;
+  const Scalar t93 = Scalar(0.03076923076923077)*t85 + t65;
+  const Scalar t94 = c5*t80;
+  const Scalar t95 = t66 - Scalar(1.3333333333333333)*t94;
+  const Scalar t96 = Scalar(0.1)*s5*t84 - Scalar(0.75)*t95;
+  const Scalar t97 = c4*t87 + s4*t78;
+  const Scalar t98 = c4*t78 - s4*t87;
   // Link 3, inward
-  const Scalar t85 = Scalar(0.0032311265187977517)*t83 + t46;
-  const Scalar t86 = Scalar(0.0032311265187977517)*t77 + t48;
-  const Scalar t87 = Scalar(0.008443093549476529)*c4*t79 + t49 - Scalar(0.26249240121580547)*t84
-      - Scalar(0.27440054035798717)*s4*t80;
-  const Scalar t88 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t82;
-  const Scalar t89 = Scalar(0.03076923076923077)*s4*t79 + c4*t80 - Scalar(0.04497230769230769)*t77
-      - Scalar(0.9566030769230769)*t83 - Scalar(8.671691538461538)*t51;
-  const Scalar t90 = c3*t85 + s3*t86;
-  const Scalar t91 = c3*t86 - s3*t85;
+  const Scalar t99 = Scalar(0.0032311265187977517)*t97 + t48;
+  const Scalar t100 = Scalar(0.0032311265187977517)*t89 + t51;
+  const Scalar t101 = t53 - Scalar(0.26249240121580547)*t98;
+  const Scalar t102 = Scalar(0.008443093549476529)*c4*t92 + t101
+      - Scalar(0.27440054035798717)*s4*t93;
+  const Scalar t103 = t55 - Scalar(0.012340425531914894)*t98;
+  const Scalar t104 = t103 - Scalar(0.08443093549476528)*t96;
+  const Scalar t105 = Scalar(0.0051861055588568955)*t89 + t59;
+  const Scalar t106 = Scalar(9.065088486181875)*t105 + t97;
+  const Scalar t107 = Scalar(0.03076923076923077)*s4*t92 + c4*t93 - Scalar(0.9566030769230769)*t106;
+  const Scalar t108 = c3*t99 + s3*t100;
+  const Scalar t109 = c3*t100 - s3*t99;
   // Link 2, inward
-  const Scalar t92 = Scalar(0.18311922470137482)*t89 + t38 - Scalar(54.21403735632184)*t91;
-  const Scalar t93 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t88
-      - Scalar(0.26249240121580547)*t84 - s3*t87;
-  const Scalar t94 = Scalar(5.013297872340425)*t35 + c3*t87 + s3*t88
-      - Scalar(28.230341628672747)*t91;
-  const Scalar t95 = c2*t93 - s2*t94;
+  const Scalar t110 = Scalar(0.18311922470137482)*t107 + t38 - Scalar(54.21403735632184)*t109;
+  const Scalar t111 = t37 - Scalar(0.052359226979916636)*t98;
+  const Scalar t112 = Scalar(0.17758544824865183)*t111 + t108;
+  const Scalar t113 = Scalar(28.230341628672747)*t112 + c3*t104 - s3*t102;
+  const Scalar t114 = t35 - Scalar(5.631092017178224)*t109;
+  const Scalar t115 = Scalar(5.013297872340425)*t114 + c3*t102 + s3*t104;
+  const Scalar t116 = c2*t113 - s2*t115;
   // Link 3, outward
-  const Scalar t96 = Scalar(0.028468692852254496)*s3 + c3;
+  const Scalar t117 = Scalar(0.028468692852254496)*s3 + c3;
   // Link 4, outward
-  const Scalar t97 = c3*s4;
-  const Scalar t98 = Scalar(0.04701250578971746)*s4 + t97;
-  const Scalar t99 = c4*s4;
-  const Scalar t100 = t99;
+  const Scalar t118 = c3*s4;
+  const Scalar t119 = Scalar(0.04701250578971746)*s4 + t118;
+  const Scalar t120 = c4*s4;
+  const Scalar t121 = t120;
   // Link 5, outward
-  const Scalar t101 = c3*c4;
-  const Scalar t102 = Scalar(0.04701250578971746)*c4 + t101;
-  const Scalar t103 = s3*s5;
-  const Scalar t104 = c5*t102 + s5 - t103;
-  const Scalar t105 = t19*t21;
-  const Scalar t106 = t105;
-  const Scalar t107 = (t19*t19);
-  const Scalar t108 = (c4*c4);
-  const Scalar t109 = t107 + t108;
-  const Scalar t110 = c4*t21;
-  const Scalar t111 = t110;
-  const Scalar t112 = t110 - Scalar(1.936564096175408)*t98;
-  const Scalar t113 = c4*t19;
-  const Scalar t114 = Scalar(5.1353815659068385)*t104 + t105;
+  const Scalar t122 = c3*c4;
+  const Scalar t123 = Scalar(0.04701250578971746)*c4 + t122;
+  const Scalar t124 = s3*s5;
+  const Scalar t125 = c5*t123 + s5 - t124;
+  const Scalar t126 = t19*t21;
+  const Scalar t127 = t126;
+  const Scalar t128 = (t19*t19);
+  const Scalar t129 = (c4*c4);
+  const Scalar t130 = t128 + t129;
+  const Scalar t131 = c4*t21;
+  const Scalar t132 = t131;
+  const Scalar t133 = t131 - Scalar(1.936564096175408)*t119;
+  const Scalar t134 = c4*t19;
+  const Scalar t135 = Scalar(5.1353815659068385)*t125 + t126;
   // Link 6, outward
-  const Scalar t115 = t21*t27;
-  const Scalar t116 = t21*t24;
+  const Scalar t136 = t21*t27;
+  const Scalar t137 = t21*t24;
   // Link 6, inward
-  const Scalar t117 = c6*t115;
-  const Scalar t118 = s6*t116;
-  const Scalar t119 = t117 + t118;
-  const Scalar t120 = s6*t115;
-  const Scalar t121 = c6*t116;
-  const Scalar t122 = t121 - t120;
+  const Scalar t138 = c6*t136;
+  const Scalar t139 = s6*t137;
+  const Scalar t140 = t138 + t139;
+  const Scalar t141 = t140;
+  const Scalar t142 = s6*t136;
+  const Scalar t143 = c6*t137;
+  const Scalar t144 = t142 - t143;
+  const Scalar t145 = -t144;
   // Link 5, inward
-  const Scalar t123 = t112 - Scalar(0.062289772019434406)*t119;
-  const Scalar t124 = t114 - Scalar(0.16518004625041294)*t122;
-  const Scalar t125 = c5*t106;
-  const Scalar t126 = t125 - s5*t109;
-  const Scalar t127 = s5*t106;
-  const Scalar t128 = c5*t109 + t127;
-  const Scalar t129 = s5*t113;
-  const Scalar t130 = c5*t123 - Scalar(0.6228977201943441)*t129;
+  const Scalar t146 = t133 - Scalar(0.062289772019434406)*t141;
+  const Scalar t147 = t135 - Scalar(0.16518004625041294)*t145;
+  const Scalar t148 = c5*t127;
+  const Scalar t149 = t148 - s5*t130;
+  const Scalar t150 = s5*t127;
+  const Scalar t151 = c5*t130 + t150;
+  const Scalar t152 = s5*t134;
+  const Scalar t153 = c5*t146 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t131 = c5*t113;
-  const Scalar t132 = Scalar(1.6054)*s5*t123 + t131 - Scalar(0.75)*t100;
-  const Scalar t133 = c4*t126 - s4*t111;
-  const Scalar t134 = c4*t111 + s4*t126;
-  const Scalar t135 = t132 - Scalar(0.14616)*t134;
+  const Scalar t154 = c5*t134;
+  const Scalar t155 = t121 - Scalar(1.3333333333333333)*t154;
+  const Scalar t156 = Scalar(1.6054)*s5*t146 - Scalar(0.75)*t155;
+  const Scalar t157 = c4*t149 - s4*t132;
+  const Scalar t158 = c4*t132 + s4*t149;
+  const Scalar t159 = t156 - Scalar(0.14616)*t158;
   // Link 3, inward
-  const Scalar t136 = Scalar(0.11349753694581281)*t133 + Scalar(1);
-  const Scalar t137 = Scalar(0.0032311265187977517)*t128 + Scalar(1);
-  const Scalar t138 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t130
-      + Scalar(5.1353815659068385)*t134 + s4*t124;
-  const Scalar t139 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t124
-      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t130;
-  const Scalar t140 = c3*t136 - Scalar(35.12630541871921)*s3*t137;
-  const Scalar t141 = Scalar(0.028468692852254496)*s3*t136 + c3*t137;
-  const Scalar t142 = t139 - Scalar(1589.3471010901883)*t141;
+  const Scalar t160 = Scalar(0.11349753694581281)*t157 + Scalar(1);
+  const Scalar t161 = Scalar(0.0032311265187977517)*t151 + Scalar(1);
+  const Scalar t162 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t153
+      + Scalar(5.1353815659068385)*t158 + s4*t147;
+  const Scalar t163 = t151 - Scalar(21.27093596059113)*t157;
+  const Scalar t164 = t117 - Scalar(0.00015190335417228893)*t163;
+  const Scalar t165 = Scalar(1589.3471010901883)*t164 + c4*t147
+      - Scalar(2.6518004625041294)*s4*t153;
+  const Scalar t166 = c3*t160 - Scalar(35.12630541871921)*s3*t161;
+  const Scalar t167 = Scalar(0.028468692852254496)*s3*t160 + c3*t161;
+  const Scalar t168 = t165 - Scalar(1589.3471010901883)*t167;
   // Link 2, inward
-  const Scalar t143 = Scalar(0.0018012740335003926)*t134 + Scalar(0.005515015195146345)*t140
-      + Scalar(1) - Scalar(0.00035075758449164274)*s3*t138 - Scalar(0.0005793815402901268)*c3*t135;
-  const Scalar t144 = Scalar(552.2962772547077)*t141 + Scalar(98.07978196233896) + c3*t138
-      - Scalar(1.6518004625041296)*s3*t135;
-  const Scalar t145 = c2*t143 - Scalar(0.00035075758449164274)*s2*t144;
+  const Scalar t169 = Scalar(3.061730249022181)*t166 + t158;
+  const Scalar t170 = Scalar(0.0018012740335003926)*t169 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t162 - Scalar(0.0005793815402901268)*c3*t159;
+  const Scalar t171 = Scalar(552.2962772547077)*t167 + Scalar(98.07978196233896) + c3*t162
+      - Scalar(1.6518004625041296)*s3*t159;
+  const Scalar t172 = c2*t170 - Scalar(0.00035075758449164274)*s2*t171;
   // Link 5, outward
-  const Scalar t146 = c4*c5;
-  const Scalar t147 = Scalar(21.27093596059113)*s5 + t146;
-  const Scalar t148 = t110 - Scalar(0.09104273078360534)*s4;
-  const Scalar t149 = Scalar(0.24142715559960357)*t147 + t105;
+  const Scalar t173 = c4*c5;
+  const Scalar t174 = Scalar(21.27093596059113)*s5 + t173;
+  const Scalar t175 = t131 - Scalar(0.09104273078360534)*s4;
+  const Scalar t176 = Scalar(0.24142715559960357)*t174 + t126;
   // Link 5, inward
-  const Scalar t150 = t119 - Scalar(16.054)*t148;
-  const Scalar t151 = t122 - Scalar(6.054)*t149;
-  const Scalar t152 = Scalar(10)*t129 + c5*t150;
+  const Scalar t177 = t141 - Scalar(16.054)*t175;
+  const Scalar t178 = t145 - Scalar(6.054)*t176;
+  const Scalar t179 = Scalar(10)*t152 + c5*t177;
   // Link 4, inward
-  const Scalar t153 = t131 - Scalar(0.1)*s5*t150 - Scalar(0.75)*t100;
-  const Scalar t154 = t134 - Scalar(6.841817186644773)*t153;
-  const Scalar t155 = Scalar(1.4616)*t128 + c4*t151 - Scalar(31.0896)*t133 - s4*t152;
+  const Scalar t180 = -Scalar(0.1)*s5*t177 - Scalar(0.75)*t155;
+  const Scalar t181 = t158 - Scalar(6.841817186644773)*t180;
+  const Scalar t182 = Scalar(1.4616)*t163 + c4*t178 - s4*t179;
   // Link 3, inward
-  const Scalar t156 = Scalar(118.44) + Scalar(31.0896)*t134 - c4*t152 - s4*t151;
-  const Scalar t157 = Scalar(0.00010392949792849543)*t155 + t141;
+  const Scalar t183 = Scalar(118.44) + Scalar(31.0896)*t158 - c4*t179 - s4*t178;
+  const Scalar t184 = Scalar(0.00010392949792849543)*t182 + t167;
   // Link 2, inward
-  const Scalar t158 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t154
-      - Scalar(0.6841817186644773)*s3*t156;
-  const Scalar t159 = Scalar(0.6841817186644773)*c3*t156 + Scalar(2287.6311319786537)*t141
-      + s3*t154;
-  const Scalar t160 = c2*t158 - s2*t159;
+  const Scalar t185 = Scalar(21.27093596059113)*t169 + c3*t181 - Scalar(0.6841817186644773)*s3*t183;
+  const Scalar t186 = Scalar(0.6841817186644773)*c3*t183 + Scalar(2287.6311319786537)*t167
+      + s3*t181;
+  const Scalar t187 = c2*t185 - s2*t186;
   // Link 5, outward
-  const Scalar t161 = c5*s5;
-  const Scalar t162 = t161;
-  const Scalar t163 = (s5*s5);
-  const Scalar t164 = t163;
+  const Scalar t188 = c5*s5;
+  const Scalar t189 = t188;
+  const Scalar t190 = (s5*s5);
+  const Scalar t191 = t190;
   // Link 6, outward
-  const Scalar t165 = c5*t31;
-  const Scalar t166 = c5*t29;
+  const Scalar t192 = c5*t31;
+  const Scalar t193 = c5*t29;
   // Link 6, inward
-  const Scalar t167 = c6*t165 - s6*t166;
+  const Scalar t194 = c6*t192 - s6*t193;
   // Link 5, inward
-  const Scalar t168 = c6*t166 + s6*t165 - Scalar(6.054)*t162;
-  const Scalar t169 = c5*t162;
-  const Scalar t170 = s5*t164 + t169;
-  const Scalar t171 = s5*t162;
-  const Scalar t172 = c5*t164 - t171;
-  const Scalar t173 = c5*t167;
-  const Scalar t174 = s5*t167;
+  const Scalar t195 = c6*t193 + s6*t192 - Scalar(6.054)*t189;
+  const Scalar t196 = c5*t189;
+  const Scalar t197 = s5*t191 + t196;
+  const Scalar t198 = s5*t189;
+  const Scalar t199 = c5*t191 - t198;
+  const Scalar t200 = c5*t194;
+  const Scalar t201 = s5*t194;
   // Link 4, inward
-  const Scalar t175 = c4*t170;
-  const Scalar t176 = s4*t170;
-  const Scalar t177 = Scalar(31.0896)*t176 + c4*t173 - s4*t168;
-  const Scalar t178 = t174 - Scalar(1.4616)*t176;
-  const Scalar t179 = c4*t168 + s4*t173 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
+  const Scalar t202 = c4*t197;
+  const Scalar t203 = s4*t197;
+  const Scalar t204 = Scalar(31.0896)*t203 + c4*t200 - s4*t195;
+  const Scalar t205 = t201 - Scalar(1.4616)*t203;
+  const Scalar t206 = Scalar(21.27093596059113)*t202 + t199;
+  const Scalar t207 = c4*t195 + s4*t200 - Scalar(1.4616)*t206;
   // Link 3, inward
-  const Scalar t180 = c3*t175 + s3*t172;
-  const Scalar t181 = c3*t172 - s3*t175;
-  const Scalar t182 = t179 - Scalar(31.0896)*t181;
+  const Scalar t208 = c3*t202 + s3*t199;
+  const Scalar t209 = c3*t199 - s3*t202;
+  const Scalar t210 = t207 - Scalar(31.0896)*t209;
   // Link 2, inward
-  const Scalar t183 = c3*t178 + s3*t177 - Scalar(10.8036)*t180 - Scalar(31.0896)*t176;
-  const Scalar t184 = c3*t177 - Scalar(10.8036)*t181 - s3*t178;
-  const Scalar t185 = c2*t183 + s2*t184;
+  const Scalar t211 = Scalar(0.34749884205650766)*t208 + t203;
+  const Scalar t212 = c3*t205 + s3*t204 - Scalar(31.0896)*t211;
+  const Scalar t213 = c3*t204 - Scalar(10.8036)*t209 - s3*t205;
+  const Scalar t214 = c2*t212 + s2*t213;
   // Link 4, inward
-  const Scalar t186 = Scalar(21.27093596059113)*t32 + c5;
+  const Scalar t215 = Scalar(21.27093596059113)*t32 + c5;
   // Link 3, inward
-  const Scalar t187 = c3*t32 + c5*s3;
-  const Scalar t188 = c3*c5 - s3*t32;
-  const Scalar t189 = Scalar(21.27093596059113)*t188 + t186;
+  const Scalar t216 = c3*t32 + c5*s3;
+  const Scalar t217 = c3*c5 - s3*t32;
+  const Scalar t218 = Scalar(21.27093596059113)*t217 + t215;
   // Link 2, inward
-  const Scalar t190 = s3*t21;
-  const Scalar t191 = c3*t21;
-  const Scalar t192 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + t191
-      - Scalar(21.27093596059113)*t190;
-  const Scalar t193 = Scalar(21.27093596059113)*t191 + t190 - Scalar(7.391625615763547)*t188;
-  const Scalar t194 = c2*t192 - s2*t193;
+  const Scalar t219 = c3*t21;
+  const Scalar t220 = s3*t21;
+  const Scalar t221 = t21 - t220;
+  const Scalar t222 = Scalar(21.27093596059113)*t221 + Scalar(7.391625615763547)*t216 + t219;
+  const Scalar t223 = Scalar(21.27093596059113)*t219 + t220 - Scalar(7.391625615763547)*t217;
+  const Scalar t224 = c2*t222 - s2*t223;
   // Link 2, outward
-  const Scalar t195 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
-  const Scalar t196 = Scalar(225.6396779918864)*s2 + Scalar(97.24917504789272) + c2;
+  const Scalar t225 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
+  const Scalar t226 = Scalar(225.6396779918864)*s2 + Scalar(97.24917504789272) + c2;
   // Link 3, outward
-  const Scalar t197 = Scalar(1) + t33;
-  const Scalar t198 = t39 - c3*t197;
-  const Scalar t199 = s3*t197 + t41;
-  const Scalar t200 = t33 + t36 - Scalar(5.7554148617127625)*s2;
+  const Scalar t227 = Scalar(1) + t33;
+  const Scalar t228 = t39 - c3*t227;
+  const Scalar t229 = s3*t227 + t41;
+  const Scalar t230 = t43 - Scalar(5.7554148617127625)*s2;
   // Link 4, outward
-  const Scalar t201 = t2 - s4;
-  const Scalar t202 = c4 + t4;
-  const Scalar t203 = c4*t1;
-  const Scalar t204 = s4*t1;
-  const Scalar t205 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t200;
-  const Scalar t206 = Scalar(1) + t45 - Scalar(21.27093596059113)*t198
-      - Scalar(21.27093596059113)*t44;
-  const Scalar t207 = t1*t202 - Scalar(0.1875)*t203;
-  const Scalar t208 = t1*t201;
-  const Scalar t209 = t0 - Scalar(0.1875)*t201*t202;
+  const Scalar t231 = t2 - s4;
+  const Scalar t232 = c4 + t4;
+  const Scalar t233 = c4*t1;
+  const Scalar t234 = s4*t1;
+  const Scalar t235 = Scalar(21.27093596059113)*t1 + t0;
+  const Scalar t236 = t235 - Scalar(3.6958128078817736)*t230;
+  const Scalar t237 = t228 + t45;
+  const Scalar t238 = Scalar(1) + t46 - Scalar(21.27093596059113)*t237;
+  const Scalar t239 = t1*t232 - Scalar(0.1875)*t233;
+  const Scalar t240 = t1*t231;
+  const Scalar t241 = t0 - Scalar(0.1875)*t231*t232;
   // Link 5, outward
-  const Scalar t210 = c5*t201 + t7;
-  const Scalar t211 = t9 - s5*t201;
-  const Scalar t212 = c5*t203 - s5*t0;
-  const Scalar t213 = Scalar(2)*s4*t205 + c4*t206;
-  const Scalar t214 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t199;
-  const Scalar t215 = t210*t211;
-  const Scalar t216 = t204 - t215;
-  const Scalar t217 = (t202*t202) + (t210*t210);
-  const Scalar t218 = t202*t211;
-  const Scalar t219 = t212 + t218;
-  const Scalar t220 = c4*t205 - Scalar(0.5)*s4*t206;
-  const Scalar t221 = Scalar(21.27093596059113)*s5*t214 + c5*t213;
+  const Scalar t242 = c5*t231 + t7;
+  const Scalar t243 = t9 - s5*t231;
+  const Scalar t244 = c5*t233 - s5*t0;
+  const Scalar t245 = Scalar(2)*s4*t236 + c4*t238;
+  const Scalar t246 = Scalar(1) - Scalar(0.04701250578971746)*t68 - t229;
+  const Scalar t247 = t242*t243;
+  const Scalar t248 = t234 - t247;
+  const Scalar t249 = (t232*t232) + (t242*t242);
+  const Scalar t250 = t232*t243;
+  const Scalar t251 = t244 + t250;
+  const Scalar t252 = c4*t236 - Scalar(0.5)*s4*t238;
+  const Scalar t253 = Scalar(21.27093596059113)*s5*t246 + c5*t245;
   // Link 6, outward
-  const Scalar t222 = c6*t202 + s6*t210;
-  const Scalar t223 = t211*t222;
-  const Scalar t224 = c6*t210 - s6*t202;
-  const Scalar t225 = t211*t224;
-  const Scalar t226 = c5*t0 + s5*t203;
+  const Scalar t254 = c6*t232 + s6*t242;
+  const Scalar t255 = t243*t254;
+  const Scalar t256 = c6*t242 - s6*t232;
+  const Scalar t257 = t243*t256;
+  const Scalar t258 = c5*t0 + s5*t233;
   // Link 6, inward
-  const Scalar t227 = c6*t223 - s6*t225;
-  const Scalar t228 = c6*t225 + s6*t223;
+  const Scalar t259 = c6*t255 - s6*t257;
+  const Scalar t260 = c6*t257 + s6*t255;
   // Link 5, inward
-  const Scalar t229 = Scalar(0.18208546156721067)*t220 + Scalar(0.3771022798056559)*t212 + t218
-      - Scalar(0.062289772019434406)*t227;
-  const Scalar t230 = Scalar(0.1)*t226 + t202*t210;
-  const Scalar t231 = Scalar(0.062289772019434406)*t228 + Scalar(0.09104273078360534)*t221 + t204
-      - Scalar(0.3771022798056559)*t215;
-  const Scalar t232 = c5*t216 - s5*t217;
-  const Scalar t233 = c5*t217 + s5*t216;
+  const Scalar t261 = t244 - Scalar(0.16518004625041294)*t259;
+  const Scalar t262 = Scalar(0.3771022798056559)*t261 + t250;
+  const Scalar t263 = Scalar(0.18208546156721067)*t252 + t262;
+  const Scalar t264 = Scalar(0.1)*t258 + t232*t242;
+  const Scalar t265 = Scalar(0.062289772019434406)*t260 + t234;
+  const Scalar t266 = t247 - Scalar(2.6518004625041294)*t265;
+  const Scalar t267 = Scalar(0.09104273078360534)*t253 - Scalar(0.3771022798056559)*t266;
+  const Scalar t268 = c5*t248 - s5*t249;
+  const Scalar t269 = c5*t249 + s5*t248;
   // Link 4, inward
-  const Scalar t234 = s5*t230;
-  const Scalar t235 = Scalar(0.6228977201943441)*t234 + c5*t229 - Scalar(2.4915908807773763)*t207;
-  const Scalar t236 = Scalar(0.49396923076923077)*t231 + t208;
-  const Scalar t237 = c5*t230;
-  const Scalar t238 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t229;
-  const Scalar t239 = c4*t232 - s4*t219;
-  const Scalar t240 = c4*t219 + s4*t232;
+  const Scalar t270 = s5*t264;
+  const Scalar t271 = t239 - Scalar(0.25)*t270;
+  const Scalar t272 = c5*t263 - Scalar(2.4915908807773763)*t271;
+  const Scalar t273 = Scalar(0.49396923076923077)*t267 + t240;
+  const Scalar t274 = c5*t264;
+  const Scalar t275 = Scalar(0.25)*t274 + t241;
+  const Scalar t276 = Scalar(4)*t275 - Scalar(1.6054)*s5*t263;
+  const Scalar t277 = c4*t268 - s4*t251;
+  const Scalar t278 = c4*t251 + s4*t268;
   // Link 3, inward
-  const Scalar t241 = Scalar(0.11349753694581281)*t239 + Scalar(1) + t45
-      - Scalar(35.12630541871921)*t44;
-  const Scalar t242 = Scalar(0.0032311265187977517)*t233 + Scalar(1) + t47
-      - Scalar(0.028468692852254496)*t44;
-  const Scalar t243 = Scalar(0.056748768472906407)*t240 + Scalar(35.12630541871921)*t1 + t0;
-  const Scalar t244 = Scalar(0.13554542384329618)*c4*t235 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t236 + Scalar(1) + Scalar(144.3283341776427)*t1
-      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t200 - t45;
-  const Scalar t245 = Scalar(0.015354881706097967)*t240 + Scalar(0.10505529355567848)*t238
-      + Scalar(5.9215461512829055)*t1 + Scalar(8.806319075907375)*t0 - Scalar(1.244274896873456)*t44
-      - t200;
-  const Scalar t246 = Scalar(0.11031331922731072)*t239 + Scalar(0.1153177549691086)*c4*t236
-      + Scalar(0.9719446095114617)*t199 + t45 - Scalar(0.0051861055588568955)*t233
-      - Scalar(0.05696342271612521)*s4*t235 - Scalar(28.8400697530488)*t44
-      - Scalar(34.14082320377739)*t198 - t47;
-  const Scalar t247 = c3*t241 - Scalar(35.12630541871921)*s3*t242;
-  const Scalar t248 = Scalar(0.028468692852254496)*s3*t241 + c3*t242;
+  const Scalar t279 = Scalar(0.11349753694581281)*t277 + Scalar(1) - Scalar(35.12630541871921)*t47;
+  const Scalar t280 = Scalar(0.0032311265187977517)*t269 + Scalar(1)
+      - Scalar(0.028468692852254496)*t50;
+  const Scalar t281 = Scalar(0.056748768472906407)*t278 + Scalar(35.12630541871921)*t1 + t0;
+  const Scalar t282 = Scalar(30.327235241744603)*t1 + t0;
+  const Scalar t283 = Scalar(18.13017697236375)*t282 + t278;
+  const Scalar t284 = Scalar(0.13554542384329618)*c4*t272 + Scalar(0.26249240121580547)*t283
+      + Scalar(0.27440054035798717)*s4*t273 + Scalar(1) - Scalar(28.230341628672747)*t230 - t46;
+  const Scalar t285 = Scalar(0.6724201224417671)*t1 + t0;
+  const Scalar t286 = Scalar(573.5191741926656)*t285 + t278;
+  const Scalar t287 = Scalar(0.015354881706097967)*t286 + Scalar(0.10505529355567848)*t276
+      - Scalar(1.244274896873456)*t45 - t230;
+  const Scalar t288 = t269 - Scalar(21.27093596059113)*t277;
+  const Scalar t289 = Scalar(0.0051861055588568955)*t288 + t49;
+  const Scalar t290 = Scalar(0.1153177549691086)*c4*t273 + Scalar(0.9719446095114617)*t229
+      - Scalar(0.05696342271612521)*s4*t272 - Scalar(28.8400697530488)*t56
+      - Scalar(34.14082320377739)*t228 - t289;
+  const Scalar t291 = c3*t279 - Scalar(35.12630541871921)*s3*t280;
+  const Scalar t292 = Scalar(0.028468692852254496)*s3*t279 + c3*t280;
   // Link 2, inward
-  const Scalar t249 = Scalar(181.3231631492294) + Scalar(3.7290427000523634)*c2
-      + Scalar(420.709997028905)*s2 + Scalar(5.7554148617127625)*t243
-      + Scalar(6.237920693102299)*s2*t195 + c3*t245 + t247 - Scalar(1.244274896873456)*s3*t244;
-  const Scalar t250 = Scalar(0.16030982905982907)*s3*t245 + Scalar(0.19946949602122016)*c3*t244
-      + Scalar(0.5978021978021978)*s2 + Scalar(1) + Scalar(5.631092017178224)*t248 + c2*t195
+  const Scalar t293 = Scalar(0.17374942102825383)*t291 + t281;
+  const Scalar t294 = Scalar(181.3231631492294) + Scalar(3.7290427000523634)*c2
+      + Scalar(420.709997028905)*s2 + Scalar(5.7554148617127625)*t293
+      + Scalar(6.237920693102299)*s2*t225 + c3*t287 - Scalar(1.244274896873456)*s3*t284;
+  const Scalar t295 = Scalar(0.16030982905982907)*s3*t287 + Scalar(0.19946949602122016)*c3*t284
+      + Scalar(0.5978021978021978)*s2 + Scalar(1) + Scalar(5.631092017178224)*t292 + c2*t225
       - Scalar(67.44394770746494)*c2;
   // Link 4, outward
-  const Scalar t251 = Scalar(21.27093596059113)*t1 + t0 - Scalar(3.6958128078817736)*t43;
-  const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t40 + t45
-      - Scalar(21.27093596059113)*t44;
+  const Scalar t296 = t235 - Scalar(3.6958128078817736)*t44;
+  const Scalar t297 = Scalar(1) + t61;
   // Link 5, outward
-  const Scalar t253 = Scalar(2)*s4*t251 + c4*t252;
-  const Scalar t254 = Scalar(1) + t47 - Scalar(0.04701250578971746)*t44 - t42;
-  const Scalar t255 = c4*t251 - Scalar(0.5)*s4*t252;
-  const Scalar t256 = Scalar(21.27093596059113)*s5*t254 + c5*t253;
+  const Scalar t298 = Scalar(2)*s4*t296 + c4*t297;
+  const Scalar t299 = Scalar(1) - t69;
+  const Scalar t300 = c4*t296 - Scalar(0.5)*s4*t297;
+  const Scalar t301 = Scalar(21.27093596059113)*s5*t299 + c5*t298;
   // Link 5, inward
-  const Scalar t257 = Scalar(0.18208546156721067)*t255 + Scalar(0.3771022798056559)*t212 + t218
-      - Scalar(0.062289772019434406)*t227;
-  const Scalar t258 = Scalar(0.062289772019434406)*t228 + Scalar(0.09104273078360534)*t256 + t204
-      - Scalar(0.3771022798056559)*t215;
+  const Scalar t302 = Scalar(0.18208546156721067)*t300 + t262;
+  const Scalar t303 = Scalar(0.09104273078360534)*t301 - Scalar(0.3771022798056559)*t266;
   // Link 4, inward
-  const Scalar t259 = Scalar(0.6228977201943441)*t234 + c5*t257 - Scalar(2.4915908807773763)*t207;
-  const Scalar t260 = Scalar(0.49396923076923077)*t258 + t208;
-  const Scalar t261 = Scalar(4)*t209 + t237 - Scalar(1.6054)*s5*t257;
+  const Scalar t304 = c5*t302 - Scalar(2.4915908807773763)*t271;
+  const Scalar t305 = Scalar(0.49396923076923077)*t303 + t240;
+  const Scalar t306 = Scalar(4)*t275 - Scalar(1.6054)*s5*t302;
   // Link 3, inward
-  const Scalar t262 = Scalar(0.13554542384329618)*c4*t259 + Scalar(0.26249240121580547)*t240
-      + Scalar(0.27440054035798717)*s4*t260 + Scalar(1) + Scalar(144.3283341776427)*t1
-      + Scalar(4.759033687943262)*t0 - Scalar(28.230341628672747)*t43 - t45;
-  const Scalar t263 = Scalar(0.0017436208674412414)*t240 + Scalar(0.011929535217851953)*t261
-      + Scalar(0.6724201224417671)*t1 + t0 - Scalar(0.11355482255189162)*t43
-      - Scalar(0.14129341512023852)*t44;
-  const Scalar t264 = Scalar(0.11031331922731072)*t239 + Scalar(0.1153177549691086)*c4*t260
-      + Scalar(0.9719446095114617)*t42 + Scalar(34.14082320377739)*t40 + t45
-      - Scalar(0.0051861055588568955)*t233 - Scalar(0.05696342271612521)*s4*t259
-      - Scalar(28.8400697530488)*t44 - t47;
+  const Scalar t307 = Scalar(0.13554542384329618)*c4*t304 + Scalar(0.26249240121580547)*t283
+      + Scalar(0.27440054035798717)*s4*t305 + Scalar(1) - Scalar(28.230341628672747)*t52;
+  const Scalar t308 = Scalar(0.0017436208674412414)*t286 + Scalar(0.011929535217851953)*t306
+      - Scalar(0.11355482255189162)*t54;
+  const Scalar t309 = Scalar(0.1153177549691086)*c4*t305 - Scalar(0.05696342271612521)*s4*t304
+      - Scalar(28.8400697530488)*t58 - t289;
   // Link 2, inward
-  const Scalar t265 = Scalar(0.11355482255189162)*t247 + Scalar(0.6535551133343126)*t243 + c3*t263
-      - Scalar(0.14129341512023852)*s3*t262 - Scalar(0.7083459773980043)*t37;
-  const Scalar t266 = Scalar(28.230341628672747)*t248 + Scalar(7.077470660249916)*s3*t263 + c3*t262
+  const Scalar t310 = Scalar(0.6535551133343126)*t293 + c3*t308
+      - Scalar(0.14129341512023852)*s3*t307 - Scalar(0.7083459773980043)*t37;
+  const Scalar t311 = Scalar(28.230341628672747)*t292 + Scalar(7.077470660249916)*s3*t308 + c3*t307
       - Scalar(5.013297872340425)*t35;
   // Link 4, outward
-  const Scalar t267 = Scalar(1) + t1;
+  const Scalar t312 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t268 = s5*t267 + t6;
-  const Scalar t269 = c5*t267 - t10;
-  const Scalar t270 = c5*t5;
-  const Scalar t271 = t268*t269;
-  const Scalar t272 = t3 - t271;
-  const Scalar t273 = (t268*t268) + t62;
-  const Scalar t274 = t269*t5;
-  const Scalar t275 = t274 - t270;
+  const Scalar t313 = s5*t312 + t6;
+  const Scalar t314 = c5*t312 - t10;
+  const Scalar t315 = c5*t5;
+  const Scalar t316 = t313*t314;
+  const Scalar t317 = t3 - t316;
+  const Scalar t318 = (t313*t313) + t74;
+  const Scalar t319 = t314*t5;
+  const Scalar t320 = t319 - t315;
   // Link 6, outward
-  const Scalar t276 = s6*t268 + t15;
-  const Scalar t277 = t269*t276;
-  const Scalar t278 = c6*t268 - t13;
-  const Scalar t279 = t269*t278;
-  const Scalar t280 = s5*t5;
+  const Scalar t321 = s6*t313 + t15;
+  const Scalar t322 = t314*t321;
+  const Scalar t323 = c6*t313 - t13;
+  const Scalar t324 = t314*t323;
+  const Scalar t325 = s5*t5;
   // Link 5, inward
-  const Scalar t281 = Scalar(10.8036)*t53 + Scalar(6.054)*t270 + c6*t277 - Scalar(16.054)*t274
-      - s6*t279;
-  const Scalar t282 = t268*t5 - Scalar(0.1)*t280;
-  const Scalar t283 = Scalar(16.054)*t3 + c6*t279 + s6*t277 - Scalar(31.0896)*t59
-      - Scalar(6.054)*t271;
-  const Scalar t284 = c5*t272 - s5*t273;
-  const Scalar t285 = c5*t273 + s5*t272;
+  const Scalar t326 = Scalar(10.8036)*t63 + Scalar(6.054)*t315 + c6*t322 - Scalar(16.054)*t319
+      - s6*t324;
+  const Scalar t327 = t313*t5 - Scalar(0.1)*t325;
+  const Scalar t328 = Scalar(16.054)*t3 + c6*t324 + s6*t322 - Scalar(31.0896)*t71
+      - Scalar(6.054)*t316;
+  const Scalar t329 = c5*t317 - s5*t318;
+  const Scalar t330 = c5*t318 + s5*t317;
   // Link 4, inward
-  const Scalar t286 = Scalar(40)*t267*t5 + Scalar(7.5)*t5 + c5*t281 - Scalar(10)*s5*t282;
-  const Scalar t287 = Scalar(0.03076923076923077)*t283 + t267*t3;
-  const Scalar t288 = Scalar(0.1)*s5*t281 + c5*t282 - Scalar(0.75)*t56;
-  const Scalar t289 = c4*t284 - s4*t275;
-  const Scalar t290 = c4*t275 + s4*t284;
+  const Scalar t331 = Scalar(40)*t312*t5 + Scalar(7.5)*t5 + c5*t326 - Scalar(10)*s5*t327;
+  const Scalar t332 = Scalar(0.03076923076923077)*t328 + t3*t312;
+  const Scalar t333 = Scalar(0.1)*s5*t326 + c5*t327 - Scalar(0.75)*t66;
+  const Scalar t334 = c4*t329 - s4*t320;
+  const Scalar t335 = c4*t320 + s4*t329;
   // Link 3, inward
-  const Scalar t291 = t46 - Scalar(0.0032311265187977517)*t289;
-  const Scalar t292 = Scalar(0.0032311265187977517)*t285 + t48;
-  const Scalar t293 = Scalar(118.44)*t49 + c4*t286 - Scalar(31.0896)*t290 - Scalar(32.5)*s4*t287;
-  const Scalar t294 = t50 - Scalar(0.012340425531914894)*t290 - Scalar(0.08443093549476528)*t288;
-  const Scalar t295 = Scalar(0.03076923076923077)*s4*t286 + Scalar(0.9566030769230769)*t289
-      + c4*t287 - Scalar(0.04497230769230769)*t285 - Scalar(8.671691538461538)*t51;
-  const Scalar t296 = c3*t292 - s3*t291;
-  const Scalar t297 = c3*t291 + s3*t292;
+  const Scalar t336 = t48 - Scalar(0.0032311265187977517)*t334;
+  const Scalar t337 = Scalar(0.0032311265187977517)*t330 + t51;
+  const Scalar t338 = Scalar(118.44)*t53 + c4*t331 - Scalar(31.0896)*t335 - Scalar(32.5)*s4*t332;
+  const Scalar t339 = t55 - Scalar(0.012340425531914894)*t335 - Scalar(0.08443093549476528)*t333;
+  const Scalar t340 = Scalar(0.03076923076923077)*s4*t331 + Scalar(0.9566030769230769)*t334
+      + c4*t332 - Scalar(0.04497230769230769)*t330 - Scalar(8.671691538461538)*t59;
+  const Scalar t341 = c3*t337 - s3*t336;
+  const Scalar t342 = c3*t336 + s3*t337;
   // Link 2, inward
-  const Scalar t298 = Scalar(28.230341628672747)*t297 + Scalar(5.013297872340425)*t37 + c3*t294
-      - Scalar(0.008443093549476529)*s3*t293 - Scalar(0.26249240121580547)*t290;
-  const Scalar t299 = Scalar(118.44)*s3*t294 + Scalar(593.775)*t35 + c3*t293
-      - Scalar(3343.6016625)*t296;
+  const Scalar t343 = Scalar(28.230341628672747)*t342 + Scalar(5.013297872340425)*t37 + c3*t339
+      - Scalar(0.008443093549476529)*s3*t338 - Scalar(0.26249240121580547)*t335;
+  const Scalar t344 = Scalar(118.44)*s3*t339 + Scalar(593.775)*t35 + c3*t338
+      - Scalar(3343.6016625)*t341;
   // Link 5, outward
-  const Scalar t300 = Scalar(1) + t5;
-  const Scalar t301 = (t300*t300) + t63;
-  const Scalar t302 = t11*t300;
-  const Scalar t303 = t11 + t302;
+  const Scalar t345 = Scalar(1) + t5;
+  const Scalar t346 = (t345*t345) + t75;
+  const Scalar t347 = t11*t345;
+  const Scalar t348 = t11 + t347;
   // Link 6, outward
-  const Scalar t304 = c6*t300 + t16;
-  const Scalar t305 = t11*t304;
-  const Scalar t306 = t12 - s6*t300;
-  const Scalar t307 = t11*t306;
+  const Scalar t349 = c6*t345 + t16;
+  const Scalar t350 = t11*t349;
+  const Scalar t351 = t12 - s6*t345;
+  const Scalar t352 = t11*t351;
   // Link 5, inward
-  const Scalar t308 = Scalar(10.8036)*t53 + c6*t305 - Scalar(16.054)*t302 - Scalar(6.054)*t11
-      - s6*t307;
-  const Scalar t309 = Scalar(10)*t300*t8 + t8;
-  const Scalar t310 = c6*t307 + s6*t305 - Scalar(6.054)*t69;
-  const Scalar t311 = s5*t301 + t74;
-  const Scalar t312 = c5*t301 - t76;
+  const Scalar t353 = Scalar(10.8036)*t63 + c6*t350 - Scalar(16.054)*t347 - Scalar(6.054)*t11
+      - s6*t352;
+  const Scalar t354 = Scalar(10)*t345*t8 + t8;
+  const Scalar t355 = c6*t352 + s6*t350 - Scalar(6.054)*t81;
+  const Scalar t356 = s5*t346 + t86;
+  const Scalar t357 = c5*t346 - t88;
   // Link 4, inward
-  const Scalar t313 = Scalar(40)*t54 + c5*t308 - s5*t309;
-  const Scalar t314 = Scalar(0.03076923076923077)*t310 + t55;
-  const Scalar t315 = c5*t309 + s5*t308 - Scalar(7.5)*t56;
-  const Scalar t316 = c4*t311 + s4*t303;
-  const Scalar t317 = c4*t303 - s4*t311;
+  const Scalar t358 = Scalar(40)*t64 + c5*t353 - s5*t354;
+  const Scalar t359 = Scalar(0.03076923076923077)*t355 + t65;
+  const Scalar t360 = c5*t354 + s5*t353 - Scalar(7.5)*t66;
+  const Scalar t361 = c4*t356 + s4*t348;
+  const Scalar t362 = c4*t348 - s4*t356;
   // Link 3, inward
-  const Scalar t318 = Scalar(0.0032311265187977517)*t316 + t46;
-  const Scalar t319 = Scalar(0.0032311265187977517)*t312 + t48;
-  const Scalar t320 = Scalar(118.44)*t49 + c4*t313 - Scalar(31.0896)*t317 - Scalar(32.5)*s4*t314;
-  const Scalar t321 = t50 - Scalar(0.008443093549476529)*t315 - Scalar(0.012340425531914894)*t317;
-  const Scalar t322 = Scalar(0.03076923076923077)*s4*t313 + c4*t314
-      - Scalar(0.04497230769230769)*t312 - Scalar(0.9566030769230769)*t316
-      - Scalar(8.671691538461538)*t51;
-  const Scalar t323 = c3*t319 - s3*t318;
-  const Scalar t324 = c3*t318 + s3*t319;
+  const Scalar t363 = Scalar(0.0032311265187977517)*t361 + t48;
+  const Scalar t364 = Scalar(0.0032311265187977517)*t357 + t51;
+  const Scalar t365 = Scalar(118.44)*t53 + c4*t358 - Scalar(31.0896)*t362 - Scalar(32.5)*s4*t359;
+  const Scalar t366 = t55 - Scalar(0.008443093549476529)*t360 - Scalar(0.012340425531914894)*t362;
+  const Scalar t367 = Scalar(0.03076923076923077)*s4*t358 + c4*t359
+      - Scalar(0.04497230769230769)*t357 - Scalar(0.9566030769230769)*t361
+      - Scalar(8.671691538461538)*t59;
+  const Scalar t368 = c3*t364 - s3*t363;
+  const Scalar t369 = c3*t363 + s3*t364;
   // Link 2, inward
-  const Scalar t325 = Scalar(28.230341628672747)*t324 + Scalar(5.013297872340425)*t37 + c3*t321
-      - Scalar(0.008443093549476529)*s3*t320 - Scalar(0.26249240121580547)*t317;
-  const Scalar t326 = Scalar(118.44)*s3*t321 + Scalar(593.775)*t35 + c3*t320
-      - Scalar(3343.6016625)*t323;
+  const Scalar t370 = Scalar(28.230341628672747)*t369 + Scalar(5.013297872340425)*t37 + c3*t366
+      - Scalar(0.008443093549476529)*s3*t365 - Scalar(0.26249240121580547)*t362;
+  const Scalar t371 = Scalar(118.44)*s3*t366 + Scalar(593.775)*t35 + c3*t365
+      - Scalar(3343.6016625)*t368;
   // Link 6, outward
-  const Scalar t327 = Scalar(1) + t11;
-  const Scalar t328 = t17*t327;
-  const Scalar t329 = t14*t327;
+  const Scalar t372 = Scalar(1) + t11;
+  const Scalar t373 = t17*t372;
+  const Scalar t374 = t14*t372;
   // Link 5, inward
-  const Scalar t330 = c6*t328 - Scalar(16.054)*t67 - s6*t329;
-  const Scalar t331 = c6*t329 + s6*t328 - Scalar(6.054)*t69;
+  const Scalar t375 = c6*t373 - Scalar(16.054)*t79 - s6*t374;
+  const Scalar t376 = c6*t374 + s6*t373 - Scalar(6.054)*t81;
   // Link 4, inward
-  const Scalar t332 = Scalar(40)*t54 + c5*t330 - Scalar(10)*t78;
-  const Scalar t333 = Scalar(0.03076923076923077)*t331 + t55;
-  const Scalar t334 = Scalar(0.1)*s5*t330 + t81 - Scalar(0.75)*t56;
+  const Scalar t377 = Scalar(40)*t91 + c5*t375;
+  const Scalar t378 = Scalar(0.03076923076923077)*t376 + t65;
+  const Scalar t379 = Scalar(0.1)*s5*t375 - Scalar(0.75)*t95;
   // Link 3, inward
-  const Scalar t335 = Scalar(118.44)*t49 + c4*t332 - Scalar(31.0896)*t84 - Scalar(32.5)*s4*t333;
-  const Scalar t336 = t50 - Scalar(0.012340425531914894)*t84 - Scalar(0.08443093549476528)*t334;
-  const Scalar t337 = Scalar(0.03076923076923077)*s4*t332 + c4*t333
-      - Scalar(0.04497230769230769)*t77 - Scalar(0.9566030769230769)*t83
-      - Scalar(8.671691538461538)*t51;
+  const Scalar t380 = Scalar(118.44)*t101 + c4*t377 - Scalar(32.5)*s4*t378;
+  const Scalar t381 = t103 - Scalar(0.08443093549476528)*t379;
+  const Scalar t382 = Scalar(0.03076923076923077)*s4*t377 + c4*t378
+      - Scalar(0.9566030769230769)*t106;
   // Link 2, inward
-  const Scalar t338 = Scalar(28.230341628672747)*t90 + Scalar(5.013297872340425)*t37 + c3*t336
-      - Scalar(0.008443093549476529)*s3*t335 - Scalar(0.26249240121580547)*t84;
-  const Scalar t339 = Scalar(118.44)*s3*t336 + Scalar(593.775)*t35 + c3*t335
-      - Scalar(3343.6016625)*t91;
+  const Scalar t383 = Scalar(28.230341628672747)*t112 + c3*t381
+      - Scalar(0.008443093549476529)*s3*t380;
+  const Scalar t384 = Scalar(118.44)*s3*t381 + Scalar(593.775)*t114 + c3*t380;
   // Link 5, outward
-  const Scalar t340 = Scalar(0.18805002315886984)*c4 + t101;
-  const Scalar t341 = Scalar(0.18805002315886984)*s4 + t97;
-  const Scalar t342 = Scalar(4)*s5 + c5*t340 - t103;
+  const Scalar t385 = Scalar(0.18805002315886984)*c4 + t122;
+  const Scalar t386 = Scalar(0.18805002315886984)*s4 + t118;
+  const Scalar t387 = Scalar(4)*s5 + c5*t385 - t124;
   // Link 5, inward
-  const Scalar t343 = t110 - Scalar(0.062289772019434406)*t117 - Scalar(0.062289772019434406)*t118
-      - Scalar(0.484141024043852)*t341;
-  const Scalar t344 = t121 - Scalar(6.054)*t105 - Scalar(7.7724)*t342 - t120;
-  const Scalar t345 = c5*t343 - Scalar(0.6228977201943441)*t129;
+  const Scalar t388 = t131 - Scalar(0.062289772019434406)*t140 - Scalar(0.484141024043852)*t386;
+  const Scalar t389 = -Scalar(6.054)*t126 - Scalar(7.7724)*t387 - t144;
+  const Scalar t390 = c5*t388 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t346 = t99 - Scalar(1.3333333333333333)*t131 - Scalar(2.1405333333333334)*s5*t343;
-  const Scalar t347 = Scalar(5.1313628899835795)*t346 + t134;
+  const Scalar t391 = t120 - Scalar(1.3333333333333333)*t154 - Scalar(2.1405333333333334)*s5*t388;
+  const Scalar t392 = Scalar(5.1313628899835795)*t391 + t158;
   // Link 3, inward
-  const Scalar t348 = Scalar(118.44) + Scalar(16.054)*c4*t345 + Scalar(31.0896)*t134 - s4*t344;
-  const Scalar t349 = Scalar(1.4616)*t128 + Scalar(16.054)*s4*t345 + c4*t344
-      - Scalar(2405.4768375)*t96 - Scalar(31.0896)*t133;
+  const Scalar t393 = Scalar(118.44) + Scalar(16.054)*c4*t390 + Scalar(31.0896)*t158 - s4*t389;
+  const Scalar t394 = Scalar(1.4616)*t163 + Scalar(16.054)*s4*t390 + c4*t389
+      - Scalar(2405.4768375)*t117;
   // Link 2, inward
-  const Scalar t350 = Scalar(1.4616)*c3*t347 + Scalar(31.0896)*t134 + Scalar(4314.945896875)
-      + Scalar(95.18796875)*t140 - s3*t348;
-  const Scalar t351 = Scalar(1.4616)*s3*t347 + Scalar(148.44375) + Scalar(3343.6016625)*t141
-      + c3*t348;
+  const Scalar t395 = Scalar(1.4616)*c3*t392 + Scalar(31.0896)*t169 + Scalar(4314.945896875)
+      - s3*t393;
+  const Scalar t396 = Scalar(1.4616)*s3*t392 + Scalar(148.44375) + Scalar(3343.6016625)*t167
+      + c3*t393;
   // Link 5, outward
-  const Scalar t352 = t18 - s5;
-  const Scalar t353 = c5 + t20;
-  const Scalar t354 = t146;
-  const Scalar t355 = t352*t353;
-  const Scalar t356 = s4 - t355;
-  const Scalar t357 = (t352*t352) + t108;
-  const Scalar t358 = c4*t353;
-  const Scalar t359 = t358 - t354;
+  const Scalar t397 = t18 - s5;
+  const Scalar t398 = c5 + t20;
+  const Scalar t399 = t173;
+  const Scalar t400 = t397*t398;
+  const Scalar t401 = s4 - t400;
+  const Scalar t402 = (t397*t397) + t129;
+  const Scalar t403 = c4*t398;
+  const Scalar t404 = t403 - t399;
   // Link 6, outward
-  const Scalar t360 = t26 - s6*t352;
-  const Scalar t361 = t353*t360;
-  const Scalar t362 = c6*t352 + t23;
-  const Scalar t363 = t353*t362;
+  const Scalar t405 = t26 - s6*t397;
+  const Scalar t406 = t398*t405;
+  const Scalar t407 = c6*t397 + t23;
+  const Scalar t408 = t398*t407;
   // Link 6, inward
-  const Scalar t364 = c6*t361 + s6*t363;
-  const Scalar t365 = c6*t363 - s6*t361;
+  const Scalar t409 = c6*t406 + s6*t408;
+  const Scalar t410 = c6*t408 - s6*t406;
   // Link 5, inward
-  const Scalar t366 = t358 - Scalar(0.062289772019434406)*t364 - Scalar(0.3771022798056559)*t354
-      - Scalar(1.936564096175408)*t98;
-  const Scalar t367 = Scalar(0.1)*t32 + c4*t352;
-  const Scalar t368 = Scalar(0.062289772019434406)*t365 + s4 - Scalar(0.3771022798056559)*t355
-      - Scalar(1.936564096175408)*t104;
-  const Scalar t369 = c5*t356 + s5*t357;
-  const Scalar t370 = c5*t357 - s5*t356;
+  const Scalar t411 = Scalar(0.16518004625041294)*t409 + t399;
+  const Scalar t412 = t403 - Scalar(0.3771022798056559)*t411;
+  const Scalar t413 = t412 - Scalar(1.936564096175408)*t119;
+  const Scalar t414 = Scalar(0.1)*t32 + c4*t397;
+  const Scalar t415 = Scalar(0.062289772019434406)*t410 + s4;
+  const Scalar t416 = t400 - Scalar(2.6518004625041294)*t415;
+  const Scalar t417 = -Scalar(0.3771022798056559)*t416 - Scalar(1.936564096175408)*t125;
+  const Scalar t418 = c5*t401 + s5*t402;
+  const Scalar t419 = c5*t402 - s5*t401;
   // Link 4, inward
-  const Scalar t371 = s5*t367;
-  const Scalar t372 = Scalar(0.21052631578947367)*t371 + c4 - Scalar(0.33797894736842105)*c5*t366;
-  const Scalar t373 = Scalar(0.49396923076923077)*t368 + s4;
-  const Scalar t374 = c5*t367;
-  const Scalar t375 = Scalar(1.6054)*s5*t366 + t374 - Scalar(0.75)*t100;
-  const Scalar t376 = c4*t369 + s4*t359;
-  const Scalar t377 = c4*t359 - s4*t369;
-  const Scalar t378 = t375 - Scalar(0.14616)*t377;
+  const Scalar t420 = s5*t414;
+  const Scalar t421 = Scalar(0.21052631578947367)*t420 + c4;
+  const Scalar t422 = t421 - Scalar(0.33797894736842105)*c5*t413;
+  const Scalar t423 = Scalar(0.49396923076923077)*t417 + s4;
+  const Scalar t424 = c5*t414;
+  const Scalar t425 = t121 - Scalar(1.3333333333333333)*t424;
+  const Scalar t426 = Scalar(1.6054)*s5*t413 - Scalar(0.75)*t425;
+  const Scalar t427 = c4*t418 + s4*t404;
+  const Scalar t428 = c4*t404 - s4*t418;
+  const Scalar t429 = t426 - Scalar(0.14616)*t428;
   // Link 3, inward
-  const Scalar t379 = Scalar(1) - Scalar(0.11349753694581281)*t376;
-  const Scalar t380 = Scalar(0.0032311265187977517)*t370 + Scalar(1);
-  const Scalar t381 = Scalar(3.809634089856415) + t377 - Scalar(1.045365652822809)*s4*t373
-      - Scalar(1.5278421079717976)*c4*t372;
-  const Scalar t382 = Scalar(0.04497230769230769)*t370 + Scalar(0.9566030769230769)*t376 + c4*t373
-      - Scalar(1.4615384615384615)*s4*t372 - Scalar(296.05868769230767)*t96;
-  const Scalar t383 = c3*t379 - Scalar(35.12630541871921)*s3*t380;
-  const Scalar t384 = Scalar(0.028468692852254496)*s3*t379 + c3*t380;
+  const Scalar t430 = Scalar(1) - Scalar(0.11349753694581281)*t427;
+  const Scalar t431 = Scalar(0.0032311265187977517)*t419 + Scalar(1);
+  const Scalar t432 = Scalar(3.809634089856415) + t428 - Scalar(1.045365652822809)*s4*t423
+      - Scalar(1.5278421079717976)*c4*t422;
+  const Scalar t433 = Scalar(21.27093596059113)*t427 + t419;
+  const Scalar t434 = Scalar(0.04497230769230769)*t433 + c4*t423
+      - Scalar(1.4615384615384615)*s4*t422 - Scalar(296.05868769230767)*t117;
+  const Scalar t435 = c3*t430 - Scalar(35.12630541871921)*s3*t431;
+  const Scalar t436 = Scalar(0.028468692852254496)*s3*t430 + c3*t431;
   // Link 2, inward
-  const Scalar t385 = Scalar(3.061730249022181)*t383 + Scalar(555.1626134623797) + t377
-      - Scalar(0.3216509700993258)*c3*t378 - s3*t381;
-  const Scalar t386 = Scalar(3.10896)*c3*t381 + Scalar(334.36016625)*t384 + Scalar(59.3775)
-      - s3*t378;
+  const Scalar t437 = Scalar(3.061730249022181)*t435 + t428;
+  const Scalar t438 = Scalar(555.1626134623797) + t437 - Scalar(0.3216509700993258)*c3*t429
+      - s3*t432;
+  const Scalar t439 = Scalar(3.10896)*c3*t432 + Scalar(334.36016625)*t436 + Scalar(59.3775)
+      - s3*t429;
   // Link 5, outward
-  const Scalar t387 = Scalar(1) + c4;
-  const Scalar t388 = (t387*t387) + t107;
-  const Scalar t389 = t21*t387;
-  const Scalar t390 = t21 + t389;
+  const Scalar t440 = Scalar(1) + c4;
+  const Scalar t441 = (t440*t440) + t128;
+  const Scalar t442 = t21*t440;
+  const Scalar t443 = t21 + t442;
   // Link 6, outward
-  const Scalar t391 = c6*t387 - t25;
-  const Scalar t392 = t21*t391;
-  const Scalar t393 = s6*t387 + t22;
-  const Scalar t394 = t21*t393;
+  const Scalar t444 = c6*t440 - t25;
+  const Scalar t445 = t21*t444;
+  const Scalar t446 = s6*t440 + t22;
+  const Scalar t447 = t21*t446;
   // Link 6, inward
-  const Scalar t395 = c6*t392 + s6*t394;
-  const Scalar t396 = c6*t394 - s6*t392;
+  const Scalar t448 = c6*t445 + s6*t447;
+  const Scalar t449 = c6*t447 - s6*t445;
   // Link 5, inward
-  const Scalar t397 = Scalar(2.6518004625041294)*t389 + t21 - Scalar(0.16518004625041294)*t395
-      - Scalar(5.1353815659068385)*t98;
-  const Scalar t398 = Scalar(10)*t19*t387 + t19;
-  const Scalar t399 = t114 - Scalar(0.16518004625041294)*t396;
-  const Scalar t400 = t125 - s5*t388;
-  const Scalar t401 = c5*t388 + t127;
-  const Scalar t402 = s5*t398;
-  const Scalar t403 = c5*t397 - Scalar(0.16518004625041294)*t402;
+  const Scalar t450 = t21 - Scalar(0.16518004625041294)*t448;
+  const Scalar t451 = Scalar(0.3771022798056559)*t450 + t442;
+  const Scalar t452 = Scalar(2.6518004625041294)*t451 - Scalar(5.1353815659068385)*t119;
+  const Scalar t453 = Scalar(10)*t19*t440 + t19;
+  const Scalar t454 = t135 - Scalar(0.16518004625041294)*t449;
+  const Scalar t455 = t148 - s5*t441;
+  const Scalar t456 = c5*t441 + t150;
+  const Scalar t457 = s5*t453;
+  const Scalar t458 = c5*t452 - Scalar(0.16518004625041294)*t457;
   // Link 4, inward
-  const Scalar t404 = c5*t398;
-  const Scalar t405 = Scalar(6.054)*s5*t397 + t404 - Scalar(7.5)*t100;
-  const Scalar t406 = c4*t400 - s4*t390;
-  const Scalar t407 = c4*t390 + s4*t400;
-  const Scalar t408 = t405 - Scalar(1.4616)*t407;
+  const Scalar t459 = c5*t453;
+  const Scalar t460 = t121 - Scalar(0.13333333333333333)*t459;
+  const Scalar t461 = Scalar(6.054)*s5*t452 - Scalar(7.5)*t460;
+  const Scalar t462 = c4*t455 - s4*t443;
+  const Scalar t463 = c4*t443 + s4*t455;
+  const Scalar t464 = t461 - Scalar(1.4616)*t463;
   // Link 3, inward
-  const Scalar t409 = Scalar(0.11349753694581281)*t406 + Scalar(1);
-  const Scalar t410 = Scalar(0.0032311265187977517)*t401 + Scalar(1);
-  const Scalar t411 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t407 + c4*t403
-      + s4*t399;
-  const Scalar t412 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t406 + c4*t399
-      - Scalar(0.24142715559960357)*t401 - s4*t403;
-  const Scalar t413 = c3*t409 - Scalar(35.12630541871921)*s3*t410;
-  const Scalar t414 = Scalar(0.028468692852254496)*s3*t409 + c3*t410;
+  const Scalar t465 = Scalar(0.11349753694581281)*t462 + Scalar(1);
+  const Scalar t466 = Scalar(0.0032311265187977517)*t456 + Scalar(1);
+  const Scalar t467 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t463 + c4*t458
+      + s4*t454;
+  const Scalar t468 = t456 - Scalar(21.27093596059113)*t462;
+  const Scalar t469 = Scalar(1589.3471010901883)*t117 + c4*t454 - Scalar(0.24142715559960357)*t468
+      - s4*t458;
+  const Scalar t470 = c3*t465 - Scalar(35.12630541871921)*s3*t466;
+  const Scalar t471 = Scalar(0.028468692852254496)*s3*t465 + c3*t466;
   // Link 2, inward
-  const Scalar t415 = Scalar(17259.7835875) + Scalar(31.0896)*t407 + Scalar(95.18796875)*t413
-      - Scalar(6.054)*s3*t411 - c3*t408;
-  const Scalar t416 = Scalar(3343.6016625)*t414 + Scalar(593.775) + Scalar(6.054)*c3*t411 - s3*t408;
+  const Scalar t472 = Scalar(3.061730249022181)*t470 + t463;
+  const Scalar t473 = Scalar(17259.7835875) + Scalar(31.0896)*t472 - Scalar(6.054)*s3*t467
+      - c3*t464;
+  const Scalar t474 = Scalar(3343.6016625)*t471 + Scalar(593.775) + Scalar(6.054)*c3*t467 - s3*t464;
   // Link 6, outward
-  const Scalar t417 = Scalar(1) + t21;
-  const Scalar t418 = t27*t417;
-  const Scalar t419 = t24*t417;
+  const Scalar t475 = Scalar(1) + t21;
+  const Scalar t476 = t27*t475;
+  const Scalar t477 = t24*t475;
   // Link 6, inward
-  const Scalar t420 = c6*t418 + s6*t419;
-  const Scalar t421 = c6*t419 - s6*t418;
+  const Scalar t478 = c6*t476 + s6*t477;
+  const Scalar t479 = c6*t477 - s6*t476;
   // Link 5, inward
-  const Scalar t422 = t112 - Scalar(0.062289772019434406)*t420;
-  const Scalar t423 = t114 - Scalar(0.16518004625041294)*t421;
-  const Scalar t424 = c5*t422 - Scalar(0.6228977201943441)*t129;
+  const Scalar t480 = t133 - Scalar(0.062289772019434406)*t478;
+  const Scalar t481 = t135 - Scalar(0.16518004625041294)*t479;
+  const Scalar t482 = c5*t480 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t425 = Scalar(1.6054)*s5*t422 + t131 - Scalar(0.75)*t100;
-  const Scalar t426 = t134 - Scalar(6.841817186644773)*t425;
+  const Scalar t483 = Scalar(1.6054)*s5*t480 - Scalar(0.75)*t155;
+  const Scalar t484 = t158 - Scalar(6.841817186644773)*t483;
   // Link 3, inward
-  const Scalar t427 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t424
-      + Scalar(5.1353815659068385)*t134 + s4*t423;
-  const Scalar t428 = Scalar(1589.3471010901883)*t96 + Scalar(5.1353815659068385)*t133 + c4*t423
-      - Scalar(0.24142715559960357)*t128 - Scalar(2.6518004625041294)*s4*t424;
+  const Scalar t485 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t482
+      + Scalar(5.1353815659068385)*t158 + s4*t481;
+  const Scalar t486 = Scalar(1589.3471010901883)*t164 + c4*t481
+      - Scalar(2.6518004625041294)*s4*t482;
   // Link 2, inward
-  const Scalar t429 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t134
-      + Scalar(65.12586805555556)*t140 + c3*t426 - Scalar(4.142036124794745)*s3*t427;
-  const Scalar t430 = Scalar(2287.6311319786537)*t141 + Scalar(4.142036124794745)*c3*t427
-      + Scalar(406.25) + s3*t426;
+  const Scalar t487 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t169 + c3*t484
+      - Scalar(4.142036124794745)*s3*t485;
+  const Scalar t488 = Scalar(2287.6311319786537)*t167 + Scalar(4.142036124794745)*c3*t485
+      + Scalar(406.25) + s3*t484;
   // Link 5, inward
-  const Scalar t431 = t358 - Scalar(0.062289772019434406)*t364 - Scalar(0.09104273078360534)*s4
-      - Scalar(0.3771022798056559)*t354;
-  const Scalar t432 = Scalar(0.062289772019434406)*t365 + s4 - Scalar(0.09104273078360534)*t147
-      - Scalar(0.3771022798056559)*t355;
+  const Scalar t489 = t412 - Scalar(0.09104273078360534)*s4;
+  const Scalar t490 = -Scalar(0.09104273078360534)*t174 - Scalar(0.3771022798056559)*t416;
   // Link 4, inward
-  const Scalar t433 = Scalar(0.21052631578947367)*t371 + c4 - Scalar(0.33797894736842105)*c5*t431;
-  const Scalar t434 = Scalar(0.49396923076923077)*t432 + s4;
-  const Scalar t435 = Scalar(1.6054)*s5*t431 + t374 - Scalar(0.75)*t100;
-  const Scalar t436 = t377 - Scalar(6.841817186644773)*t435;
-  const Scalar t437 = Scalar(0.04497230769230769)*t370 + Scalar(0.9566030769230769)*t376 + c4*t434
-      - Scalar(1.4615384615384615)*s4*t433;
+  const Scalar t491 = t421 - Scalar(0.33797894736842105)*c5*t489;
+  const Scalar t492 = Scalar(0.49396923076923077)*t490 + s4;
+  const Scalar t493 = Scalar(1.6054)*s5*t489 - Scalar(0.75)*t425;
+  const Scalar t494 = t428 - Scalar(6.841817186644773)*t493;
+  const Scalar t495 = Scalar(0.04497230769230769)*t433 + c4*t492
+      - Scalar(1.4615384615384615)*s4*t491;
   // Link 3, inward
-  const Scalar t438 = Scalar(0.26249240121580547)*t377 + Scalar(1)
-      - Scalar(0.27440054035798717)*s4*t434 - Scalar(0.4010469436001351)*c4*t433;
+  const Scalar t496 = Scalar(0.26249240121580547)*t428 + Scalar(1)
+      - Scalar(0.27440054035798717)*s4*t492 - Scalar(0.4010469436001351)*c4*t491;
   // Link 2, inward
-  const Scalar t439 = Scalar(21.27093596059113)*t377 + Scalar(65.12586805555556)*t383 + c3*t436
-      - Scalar(81.03448275862068)*s3*t438;
-  const Scalar t440 = Scalar(0.012340425531914894)*s3*t436 + Scalar(28.230341628672747)*t384
-      + c3*t438;
+  const Scalar t497 = Scalar(21.27093596059113)*t437 + c3*t494 - Scalar(81.03448275862068)*s3*t496;
+  const Scalar t498 = Scalar(0.012340425531914894)*s3*t494 + Scalar(28.230341628672747)*t436
+      + c3*t496;
   // Link 5, inward
-  const Scalar t441 = Scalar(0.6841817186644773)*t395 + s4 - Scalar(10.983853311439518)*t389
-      - Scalar(4.142036124794745)*t21;
-  const Scalar t442 = t149 - Scalar(0.16518004625041294)*t396;
-  const Scalar t443 = Scalar(0.6841817186644773)*t402 + c5*t441;
+  const Scalar t499 = s4 - Scalar(10.983853311439518)*t451;
+  const Scalar t500 = t176 - Scalar(0.16518004625041294)*t449;
+  const Scalar t501 = Scalar(0.6841817186644773)*t457 + c5*t499;
   // Link 4, inward
-  const Scalar t444 = Scalar(0.6841817186644773)*t404 - Scalar(5.1313628899835795)*t100 - s5*t441;
-  const Scalar t445 = t407 - t444;
-  const Scalar t446 = Scalar(21.27093596059113)*t406 + Scalar(4.142036124794745)*c4*t442 + s4*t443
-      - t401;
+  const Scalar t502 = -Scalar(5.1313628899835795)*t460 - s5*t499;
+  const Scalar t503 = t463 - t502;
+  const Scalar t504 = Scalar(4.142036124794745)*c4*t500 + s4*t501 - t468;
   // Link 3, inward
-  const Scalar t447 = Scalar(21.27093596059113)*t407 + Scalar(4.142036124794745)*s4*t442
-      + Scalar(81.03448275862068) - c4*t443;
+  const Scalar t505 = Scalar(21.27093596059113)*t463 + Scalar(4.142036124794745)*s4*t500
+      + Scalar(81.03448275862068) - c4*t501;
   // Link 2, inward
-  const Scalar t448 = Scalar(21.27093596059113)*t407 + Scalar(65.12586805555556)*t413 + c3*t445
-      - s3*t447;
-  const Scalar t449 = Scalar(2287.6311319786537)*t414 + c3*t447 + s3*t445;
+  const Scalar t506 = Scalar(21.27093596059113)*t472 + c3*t503 - s3*t505;
+  const Scalar t507 = Scalar(2287.6311319786537)*t471 + c3*t505 + s3*t503;
   // Link 5, inward
-  const Scalar t450 = t148 - Scalar(0.062289772019434406)*t420;
-  const Scalar t451 = t149 - Scalar(0.16518004625041294)*t421;
-  const Scalar t452 = c5*t450 - Scalar(0.6228977201943441)*t129;
+  const Scalar t508 = t175 - Scalar(0.062289772019434406)*t478;
+  const Scalar t509 = t176 - Scalar(0.16518004625041294)*t479;
+  const Scalar t510 = c5*t508 - Scalar(0.6228977201943441)*t152;
   // Link 4, inward
-  const Scalar t453 = Scalar(1.6054)*s5*t450 + t131 - Scalar(0.75)*t100;
-  const Scalar t454 = t134 - Scalar(6.841817186644773)*t453;
-  const Scalar t455 = Scalar(5.1353815659068385)*t133 + c4*t451 - Scalar(0.24142715559960357)*t128
-      - Scalar(2.6518004625041294)*s4*t452;
+  const Scalar t511 = Scalar(1.6054)*s5*t508 - Scalar(0.75)*t155;
+  const Scalar t512 = t158 - Scalar(6.841817186644773)*t511;
+  const Scalar t513 = c4*t509 - Scalar(0.24142715559960357)*t163
+      - Scalar(2.6518004625041294)*s4*t510;
   // Link 3, inward
-  const Scalar t456 = Scalar(0.051114488348530905)*s4*t451 + Scalar(0.13554542384329618)*c4*t452
-      + Scalar(0.26249240121580547)*t134 + Scalar(1);
+  const Scalar t514 = Scalar(0.051114488348530905)*s4*t509 + Scalar(0.13554542384329618)*c4*t510
+      + Scalar(0.26249240121580547)*t158 + Scalar(1);
   // Link 2, inward
-  const Scalar t457 = Scalar(21.27093596059113)*t134 + Scalar(65.12586805555556)*t140 + c3*t454
-      - Scalar(81.03448275862068)*s3*t456;
-  const Scalar t458 = Scalar(0.012340425531914894)*s3*t454 + Scalar(28.230341628672747)*t141
-      + c3*t456;
+  const Scalar t515 = Scalar(21.27093596059113)*t169 + c3*t512 - Scalar(81.03448275862068)*s3*t514;
+  const Scalar t516 = Scalar(0.012340425531914894)*s3*t512 + Scalar(28.230341628672747)*t167
+      + c3*t514;
   // Link 5, outward
-  const Scalar t459 = Scalar(1) + t163;
+  const Scalar t517 = Scalar(1) + t190;
   // Link 6, outward
-  const Scalar t460 = c6 + t30;
-  const Scalar t461 = c5*t460;
-  const Scalar t462 = t28 - s6;
-  const Scalar t463 = c5*t462;
+  const Scalar t518 = c6 + t30;
+  const Scalar t519 = c5*t518;
+  const Scalar t520 = t28 - s6;
+  const Scalar t521 = c5*t520;
   // Link 5, inward
-  const Scalar t464 = Scalar(0.04523249502442555)*s6*t463 + c5
-      - Scalar(0.04523249502442555)*c6*t461;
-  const Scalar t465 = c6*t463 + s6*t461 - Scalar(6.054)*t162;
-  const Scalar t466 = s5*t459 + t169;
-  const Scalar t467 = c5*t459 - t171;
-  const Scalar t468 = Scalar(0.497557445268681)*t163 + c5*t464;
-  const Scalar t469 = t161 - Scalar(2.009818181818182)*s5*t464;
+  const Scalar t522 = c6*t519 - s6*t521;
+  const Scalar t523 = c5 - Scalar(0.04523249502442555)*t522;
+  const Scalar t524 = c6*t521 + s6*t519 - Scalar(6.054)*t189;
+  const Scalar t525 = s5*t517 + t196;
+  const Scalar t526 = c5*t517 - t198;
+  const Scalar t527 = Scalar(0.497557445268681)*t190 + c5*t523;
+  const Scalar t528 = t188 - Scalar(2.009818181818182)*s5*t523;
   // Link 4, inward
-  const Scalar t470 = Scalar(2)*t18 + c4*t466;
-  const Scalar t471 = t146 - Scalar(0.5)*s4*t466;
-  const Scalar t472 = Scalar(0.04523249502442555)*s4*t465 + Scalar(2.812520354622761)*t471
-      + c4*t468;
-  const Scalar t473 = Scalar(0.26574545454545456)*t471 + t469;
-  const Scalar t474 = c4*t465 - Scalar(1.4616)*t467 - Scalar(22.108)*s4*t468 - Scalar(31.0896)*t470;
+  const Scalar t529 = Scalar(2)*t18 + c4*t525;
+  const Scalar t530 = t173 - Scalar(0.5)*s4*t525;
+  const Scalar t531 = Scalar(0.04523249502442555)*s4*t524 + Scalar(2.812520354622761)*t530
+      + c4*t527;
+  const Scalar t532 = Scalar(0.26574545454545456)*t530 + t528;
+  const Scalar t533 = c4*t524 - Scalar(1.4616)*t526 - Scalar(22.108)*s4*t527 - Scalar(31.0896)*t529;
   // Link 3, inward
-  const Scalar t475 = c3*t467 - s3*t470;
-  const Scalar t476 = c3*t470 + s3*t467;
+  const Scalar t534 = c3*t526 - s3*t529;
+  const Scalar t535 = c3*t529 + s3*t526;
   // Link 2, inward
-  const Scalar t477 = Scalar(5.652654545454546)*t471 + c3*t473 - Scalar(0.9821454545454545)*t476
-      - Scalar(2.009818181818182)*s3*t472;
-  const Scalar t478 = Scalar(0.48867378324588384)*t475 + Scalar(0.497557445268681)*s3*t473
-      + c3*t472;
+  const Scalar t536 = Scalar(5.652654545454546)*t530 + c3*t532 - Scalar(0.9821454545454545)*t535
+      - Scalar(2.009818181818182)*s3*t531;
+  const Scalar t537 = Scalar(0.48867378324588384)*t534 + Scalar(0.497557445268681)*s3*t532
+      + c3*t531;
   // Link 6, outward
-  const Scalar t479 = Scalar(1) + c5;
-  const Scalar t480 = t31*t479;
-  const Scalar t481 = t29*t479;
+  const Scalar t538 = Scalar(1) + c5;
+  const Scalar t539 = t31*t538;
+  const Scalar t540 = t29*t538;
   // Link 6, inward
-  const Scalar t482 = c6*t480 - s6*t481;
+  const Scalar t541 = c6*t539 - s6*t540;
   // Link 5, inward
-  const Scalar t483 = c6*t481 + s6*t480 - Scalar(6.054)*t162;
-  const Scalar t484 = c5*t482;
-  const Scalar t485 = s5*t482;
+  const Scalar t542 = c6*t540 + s6*t539 - Scalar(6.054)*t189;
+  const Scalar t543 = c5*t541;
+  const Scalar t544 = s5*t541;
   // Link 4, inward
-  const Scalar t486 = Scalar(31.0896)*t176 + c4*t484 - s4*t483;
-  const Scalar t487 = t176 - Scalar(0.6841817186644773)*t485;
-  const Scalar t488 = c4*t483 + s4*t484 - Scalar(1.4616)*t172 - Scalar(31.0896)*t175;
+  const Scalar t545 = Scalar(31.0896)*t203 + c4*t543 - s4*t542;
+  const Scalar t546 = t203 - Scalar(0.6841817186644773)*t544;
+  const Scalar t547 = c4*t542 + s4*t543 - Scalar(1.4616)*t206;
   // Link 2, inward
-  const Scalar t489 = Scalar(21.27093596059113)*t176 + Scalar(7.391625615763547)*t180 + c3*t487
-      - Scalar(0.6841817186644773)*s3*t486;
-  const Scalar t490 = Scalar(1.4616)*s3*t487 + c3*t486 - Scalar(10.8036)*t181;
+  const Scalar t548 = Scalar(21.27093596059113)*t211 + c3*t546 - Scalar(0.6841817186644773)*s3*t545;
+  const Scalar t549 = Scalar(1.4616)*s3*t546 + c3*t545 - Scalar(10.8036)*t209;
   // Link 6, inward
-  const Scalar t491 = (c6*c6) + (s6*s6);
+  const Scalar t550 = (c6*c6) + (s6*s6);
   // Link 5, inward
-  const Scalar t492 = c5*t491;
-  const Scalar t493 = s5*t491;
+  const Scalar t551 = c5*t550;
+  const Scalar t552 = s5*t550;
   // Link 4, inward
-  const Scalar t494 = Scalar(31.0896)*t21 + c4*t492;
-  const Scalar t495 = t21 - Scalar(0.6841817186644773)*t493;
-  const Scalar t496 = Scalar(21.27093596059113)*t32 + c5 - Scalar(0.6841817186644773)*s4*t492;
+  const Scalar t553 = Scalar(31.0896)*t21 + c4*t551;
+  const Scalar t554 = t21 - Scalar(0.6841817186644773)*t552;
+  const Scalar t555 = t215 - Scalar(0.6841817186644773)*s4*t551;
   // Link 2, inward
-  const Scalar t497 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t187 + c3*t495
-      - Scalar(0.6841817186644773)*s3*t494;
-  const Scalar t498 = Scalar(1.4616)*s3*t495 + c3*t494 - Scalar(10.8036)*t188;
-  B[0] = Scalar(0.023751)*s2*t250 + Scalar(0.6903913435)*t145 - Scalar(0.00380751875)*c2*t249
-      - Scalar(0.0047376)*t95;
-  B[1] = Scalar(0.0047376)*s2*t266 + Scalar(5.8464e-05)*t160 - Scalar(0.0047376)*t95
-      - Scalar(0.033530225)*c2*t265;
-  B[2] = Scalar(0.0047376)*c2*t298 + Scalar(4e-05)*t185 - Scalar(0.0047376)*t95
-      - Scalar(4e-05)*s2*t299;
-  B[3] = Scalar(0.0047376)*c2*t325 - Scalar(0.0047376)*t95 - Scalar(4e-05)*s2*t326
-      - Scalar(5.8464e-05)*t194;
-  B[4] = Scalar(0.0047376)*c2*t338 - Scalar(0.0047376)*t95 - Scalar(4e-05)*s2*t339;
-  B[5] = Scalar(0.00016)*s2*t351 + Scalar(0.6903913435)*t145 + Scalar(5.8464e-05)*t160
-      - Scalar(0.00016)*c2*t350;
-  B[6] = Scalar(0.0004)*s2*t386 + Scalar(0.6903913435)*t145 + Scalar(4e-05)*t185
-      - Scalar(0.001243584)*c2*t385;
-  B[7] = Scalar(0.6903913435)*t145 + Scalar(4e-05)*s2*t416 - Scalar(4e-05)*c2*t415
-      - Scalar(5.8464e-05)*t194;
-  B[8] = Scalar(0.6903913435)*t145 + Scalar(5.8464e-05)*s2*t430 - Scalar(5.8464e-05)*c2*t429;
-  B[9] = Scalar(0.0047376)*s2*t440 + Scalar(4e-05)*t185 + Scalar(5.8464e-05)*t160
-      - Scalar(5.8464e-05)*c2*t439;
-  B[10] = Scalar(5.8464e-05)*s2*t449 + Scalar(5.8464e-05)*t160 - Scalar(5.8464e-05)*c2*t448
-      - Scalar(5.8464e-05)*t194;
-  B[11] = Scalar(0.0047376)*s2*t458 + Scalar(5.8464e-05)*t160 - Scalar(5.8464e-05)*c2*t457;
-  B[12] = Scalar(0.00088432)*s2*t478 + Scalar(4e-05)*t185 - Scalar(0.00044)*c2*t477
-      - Scalar(5.8464e-05)*t194;
-  B[13] = Scalar(4e-05)*t185 + Scalar(5.8464e-05)*c2*t489 - Scalar(4e-05)*s2*t490;
-  B[14] = Scalar(5.8464e-05)*c2*t497 - Scalar(4e-05)*s2*t498 - Scalar(5.8464e-05)*t194;
-  B[15] = Scalar(0.0070992)*c2*t196 + Scalar(0.011273199)*t246 - Scalar(0.00024216)*t142
-      - Scalar(0.0070992)*t36 - Scalar(0.0070992)*t92 - Scalar(0.384876294)*t248
-      - Scalar(0.6903913435)*c2;
-  B[16] = Scalar(0.0070992)*t38 + Scalar(0.011273199)*t264 + Scalar(0.384876294)*t157
-      - Scalar(0.0070992)*t92 - Scalar(0.384876294)*t248;
-  B[17] = Scalar(0.0013)*t295 + Scalar(0.0070992)*t38 - Scalar(0.0070992)*t92
-      - Scalar(0.384876294)*t296 - Scalar(4e-05)*t182;
-  B[18] = Scalar(0.0013)*t322 + Scalar(0.0070992)*t38 + Scalar(5.8464e-05)*t189
-      - Scalar(0.0070992)*t92 - Scalar(0.384876294)*t323;
-  B[19] = Scalar(0.0013)*t337 + Scalar(0.0070992)*t38 - Scalar(0.0070992)*t92
-      - Scalar(0.384876294)*t91;
-  B[20] = Scalar(0.384876294)*t157 - Scalar(0.00016)*t349 - Scalar(0.00024216)*t142
-      - Scalar(1.539505176)*t141;
-  B[21] = -Scalar(0.00024216)*t142 - Scalar(0.0013)*t382 - Scalar(0.384876294)*t384
-      - Scalar(4e-05)*t182;
-  B[22] = Scalar(0.00024216)*t412 + Scalar(5.8464e-05)*t189 - Scalar(0.00024216)*t142
-      - Scalar(0.384876294)*t414;
-  B[23] = Scalar(0.00024216)*t428 - Scalar(0.00024216)*t142 - Scalar(0.384876294)*t141;
-  B[24] = Scalar(0.384876294)*t157 - Scalar(0.0013)*t437 - Scalar(0.384876294)*t384
-      - Scalar(4e-05)*t182;
-  B[25] = Scalar(0.384876294)*t157 + Scalar(5.8464e-05)*t189 + Scalar(5.8464e-05)*t446
-      - Scalar(0.384876294)*t414;
-  B[26] = Scalar(0.00024216)*t455 + Scalar(0.384876294)*t157 - Scalar(0.384876294)*t141;
-  B[27] = Scalar(4e-05)*t474 + Scalar(5.8464e-05)*t189 - Scalar(0.001243584)*t475
-      - Scalar(4e-05)*t182;
-  B[28] = Scalar(4e-05)*t488 - Scalar(0.001243584)*t181 - Scalar(4e-05)*t182;
-  B[29] = Scalar(5.8464e-05)*t189 - Scalar(0.001243584)*t188 - Scalar(5.8464e-05)*t496;
-  B[30] = Scalar(0.011273199)*t246 - Scalar(0.00024216)*t139 - Scalar(0.0013)*t89;
-  B[31] = Scalar(0.011273199)*t264 + Scalar(4e-05)*t155 - Scalar(0.0013)*t89;
-  B[32] = Scalar(0.0013)*t295 - Scalar(0.0013)*t89 - Scalar(4e-05)*t179;
-  B[33] = Scalar(0.0013)*t322 + Scalar(5.8464e-05)*t186 - Scalar(0.0013)*t89;
-  B[34] = Scalar(0.0013)*t337 - Scalar(0.0013)*t89;
-  B[35] = Scalar(4e-05)*t155 - Scalar(0.00016)*t349 - Scalar(0.00024216)*t139;
-  B[36] = -Scalar(0.00024216)*t139 - Scalar(0.0013)*t382 - Scalar(4e-05)*t179;
-  B[37] = Scalar(0.00024216)*t412 + Scalar(5.8464e-05)*t186 - Scalar(0.00024216)*t139;
-  B[38] = Scalar(0.00024216)*t428 - Scalar(0.00024216)*t139;
-  B[39] = Scalar(4e-05)*t155 - Scalar(0.0013)*t437 - Scalar(4e-05)*t179;
-  B[40] = Scalar(4e-05)*t155 + Scalar(5.8464e-05)*t186 + Scalar(5.8464e-05)*t446;
-  B[41] = Scalar(0.00024216)*t455 + Scalar(4e-05)*t155;
-  B[42] = Scalar(4e-05)*t474 + Scalar(5.8464e-05)*t186 - Scalar(4e-05)*t179;
-  B[43] = Scalar(4e-05)*t488 - Scalar(4e-05)*t179;
-  B[44] = Scalar(5.8464e-05)*t186 - Scalar(5.8464e-05)*t496;
-  B[45] = Scalar(0.0004)*t82 - Scalar(0.0004)*t132 - Scalar(0.0004)*t238;
-  B[46] = Scalar(0.0004)*t82 - Scalar(0.0004)*t153 - Scalar(0.0004)*t261;
-  B[47] = Scalar(0.0004)*t82 + Scalar(4e-05)*t174 - Scalar(0.0004)*t288;
-  B[48] = Scalar(0.0004)*t82 - Scalar(4e-05)*t315;
-  B[49] = Scalar(0.0004)*t82 - Scalar(0.0004)*t334;
-  B[50] = -Scalar(0.0004)*t132 - Scalar(0.0004)*t153 - Scalar(0.0012)*t346;
-  B[51] = Scalar(0.0004)*t375 + Scalar(4e-05)*t174 - Scalar(0.0004)*t132;
-  B[52] = Scalar(4e-05)*t405 - Scalar(0.0004)*t132;
-  B[53] = Scalar(0.0004)*t425 - Scalar(0.0004)*t132;
-  B[54] = Scalar(0.0004)*t435 + Scalar(4e-05)*t174 - Scalar(0.0004)*t153;
-  B[55] = Scalar(5.8464e-05)*t444 - Scalar(0.0004)*t153;
-  B[56] = Scalar(0.0004)*t453 - Scalar(0.0004)*t153;
-  B[57] = Scalar(4e-05)*t174 - Scalar(0.00044)*t469;
-  B[58] = Scalar(4e-05)*t174 - Scalar(4e-05)*t485;
-  B[59] = -Scalar(4e-05)*t493;
-  B[60] = Scalar(0.00064216)*t231 - Scalar(0.00024216)*t124 - Scalar(4e-05)*t73;
-  B[61] = Scalar(0.00064216)*t258 + Scalar(4e-05)*t151 - Scalar(4e-05)*t73;
-  B[62] = Scalar(4e-05)*t283 - Scalar(4e-05)*t168 - Scalar(4e-05)*t73;
-  B[63] = Scalar(4e-05)*t310 - Scalar(4e-05)*t73;
-  B[64] = Scalar(4e-05)*t331 - Scalar(4e-05)*t73;
-  B[65] = Scalar(4e-05)*t151 - Scalar(0.00016)*t344 - Scalar(0.00024216)*t124;
-  B[66] = -Scalar(0.00024216)*t124 - Scalar(0.00064216)*t368 - Scalar(4e-05)*t168;
-  B[67] = Scalar(0.00024216)*t399 - Scalar(0.00024216)*t124;
-  B[68] = Scalar(0.00024216)*t423 - Scalar(0.00024216)*t124;
-  B[69] = Scalar(4e-05)*t151 - Scalar(0.00064216)*t432 - Scalar(4e-05)*t168;
-  B[70] = Scalar(0.00024216)*t442 + Scalar(4e-05)*t151;
-  B[71] = Scalar(0.00024216)*t451 + Scalar(4e-05)*t151;
-  B[72] = Scalar(4e-05)*t465 - Scalar(4e-05)*t168;
-  B[73] = Scalar(4e-05)*t483 - Scalar(4e-05)*t168;
+  const Scalar t556 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t216 + c3*t554
+      - Scalar(0.6841817186644773)*s3*t553;
+  const Scalar t557 = Scalar(1.4616)*s3*t554 + c3*t553 - Scalar(10.8036)*t217;
+  const Scalar t558 = s2*t311 - t116;
+  const Scalar t559 = s2*t344 - t214;
+  const Scalar t560 = c2*t343 - t116;
+  const Scalar t561 = c2*t370 - t116;
+  const Scalar t562 = c2*t383 - t116;
+  const Scalar t563 = c2*t395 - s2*t396;
+  const Scalar t564 = c2*t473 - s2*t474;
+  const Scalar t565 = c2*t487 - s2*t488;
+  const Scalar t566 = c2*t497 - t187;
+  const Scalar t567 = c2*t506 + t224 - s2*t507 - t187;
+  const Scalar t568 = c2*t515 - t187;
+  const Scalar t569 = s2*t549 - t214;
+  const Scalar t570 = c2*t556 - t224;
+  const Scalar t571 = c2*t226 - t110 - t36;
+  const Scalar t572 = t38 - t110;
+  const Scalar t573 = t184 - t292;
+  const Scalar t574 = t168 - t469;
+  const Scalar t575 = t168 - t486;
+  const Scalar t576 = t184 - t436;
+  const Scalar t577 = t218 + t504;
+  const Scalar t578 = t184 - t471;
+  const Scalar t579 = t167 - t184;
+  const Scalar t580 = t210 - t533;
+  const Scalar t581 = t210 - t547;
+  const Scalar t582 = t218 - t555;
+  const Scalar t583 = t107 - t340;
+  const Scalar t584 = t107 - t367;
+  const Scalar t585 = t107 - t382;
+  const Scalar t586 = t165 - t469;
+  const Scalar t587 = t165 - t486;
+  const Scalar t588 = t182 - t207;
+  const Scalar t589 = t215 + t504;
+  const Scalar t590 = t207 - t533;
+  const Scalar t591 = t207 - t547;
+  const Scalar t592 = t215 - t555;
+  const Scalar t593 = t96 - t156 - t276;
+  const Scalar t594 = t96 - t180 - t306;
+  const Scalar t595 = t96 - t333;
+  const Scalar t596 = t96 - t379;
+  const Scalar t597 = t156 + t180;
+  const Scalar t598 = t156 - t426;
+  const Scalar t599 = t156 - t483;
+  const Scalar t600 = t180 - t493;
+  const Scalar t601 = t180 - t511;
+  const Scalar t602 = t201 - t544;
+  const Scalar t603 = t85 - t178;
+  const Scalar t604 = t195 + t85 - t328;
+  const Scalar t605 = t85 - t355;
+  const Scalar t606 = t85 - t376;
+  const Scalar t607 = t147 - t454;
+  const Scalar t608 = t147 - t481;
+  const Scalar t609 = t178 - t195;
+  const Scalar t610 = t195 - t524;
+  const Scalar t611 = t195 - t542;
+  B[0] = Scalar(0.023751)*s2*t295 + Scalar(0.6903913435)*t172 - Scalar(0.00380751875)*c2*t294
+      - Scalar(0.0047376)*t116;
+  B[1] = Scalar(0.0047376)*t558 + Scalar(5.8464e-05)*t187 - Scalar(0.033530225)*c2*t310;
+  B[2] = Scalar(0.0047376)*t560 - Scalar(4e-05)*t559;
+  B[3] = Scalar(0.0047376)*t561 - Scalar(4e-05)*s2*t371 - Scalar(5.8464e-05)*t224;
+  B[4] = Scalar(0.0047376)*t562 - Scalar(4e-05)*s2*t384;
+  B[5] = Scalar(0.6903913435)*t172 + Scalar(5.8464e-05)*t187 - Scalar(0.00016)*t563;
+  B[6] = Scalar(0.0004)*s2*t439 + Scalar(0.6903913435)*t172 + Scalar(4e-05)*t214
+      - Scalar(0.001243584)*c2*t438;
+  B[7] = Scalar(0.6903913435)*t172 - Scalar(4e-05)*t564 - Scalar(5.8464e-05)*t224;
+  B[8] = Scalar(0.6903913435)*t172 - Scalar(5.8464e-05)*t565;
+  B[9] = Scalar(0.0047376)*s2*t498 + Scalar(4e-05)*t214 - Scalar(5.8464e-05)*t566;
+  B[10] = -Scalar(5.8464e-05)*t567;
+  B[11] = Scalar(0.0047376)*s2*t516 - Scalar(5.8464e-05)*t568;
+  B[12] = Scalar(0.00088432)*s2*t537 + Scalar(4e-05)*t214 - Scalar(0.00044)*c2*t536
+      - Scalar(5.8464e-05)*t224;
+  B[13] = Scalar(5.8464e-05)*c2*t548 - Scalar(4e-05)*t569;
+  B[14] = Scalar(5.8464e-05)*t570 - Scalar(4e-05)*s2*t557;
+  B[15] = Scalar(0.0070992)*t571 + Scalar(0.011273199)*t290 - Scalar(0.00024216)*t168
+      - Scalar(0.384876294)*t292 - Scalar(0.6903913435)*c2;
+  B[16] = Scalar(0.0070992)*t572 + Scalar(0.011273199)*t309 + Scalar(0.384876294)*t573;
+  B[17] = Scalar(0.0013)*t340 + Scalar(0.0070992)*t572 - Scalar(0.384876294)*t341
+      - Scalar(4e-05)*t210;
+  B[18] = Scalar(0.0013)*t367 + Scalar(0.0070992)*t572 + Scalar(5.8464e-05)*t218
+      - Scalar(0.384876294)*t368;
+  B[19] = Scalar(0.0013)*t382 + Scalar(0.0070992)*t572 - Scalar(0.384876294)*t109;
+  B[20] = Scalar(0.384876294)*t184 - Scalar(0.00016)*t394 - Scalar(0.00024216)*t168
+      - Scalar(1.539505176)*t167;
+  B[21] = -Scalar(0.00024216)*t168 - Scalar(0.0013)*t434 - Scalar(0.384876294)*t436
+      - Scalar(4e-05)*t210;
+  B[22] = Scalar(5.8464e-05)*t218 - Scalar(0.00024216)*t574 - Scalar(0.384876294)*t471;
+  B[23] = -Scalar(0.00024216)*t575 - Scalar(0.384876294)*t167;
+  B[24] = Scalar(0.384876294)*t576 - Scalar(0.0013)*t495 - Scalar(4e-05)*t210;
+  B[25] = Scalar(0.384876294)*t578 + Scalar(5.8464e-05)*t577;
+  B[26] = Scalar(0.00024216)*t513 - Scalar(0.384876294)*t579;
+  B[27] = Scalar(5.8464e-05)*t218 - Scalar(0.001243584)*t534 - Scalar(4e-05)*t580;
+  B[28] = -Scalar(0.001243584)*t209 - Scalar(4e-05)*t581;
+  B[29] = Scalar(5.8464e-05)*t582 - Scalar(0.001243584)*t217;
+  B[30] = Scalar(0.011273199)*t290 - Scalar(0.00024216)*t165 - Scalar(0.0013)*t107;
+  B[31] = Scalar(0.011273199)*t309 + Scalar(4e-05)*t182 - Scalar(0.0013)*t107;
+  B[32] = -Scalar(0.0013)*t583 - Scalar(4e-05)*t207;
+  B[33] = Scalar(5.8464e-05)*t215 - Scalar(0.0013)*t584;
+  B[34] = -Scalar(0.0013)*t585;
+  B[35] = Scalar(4e-05)*t182 - Scalar(0.00016)*t394 - Scalar(0.00024216)*t165;
+  B[36] = -Scalar(0.00024216)*t165 - Scalar(0.0013)*t434 - Scalar(4e-05)*t207;
+  B[37] = Scalar(5.8464e-05)*t215 - Scalar(0.00024216)*t586;
+  B[38] = -Scalar(0.00024216)*t587;
+  B[39] = Scalar(4e-05)*t588 - Scalar(0.0013)*t495;
+  B[40] = Scalar(4e-05)*t182 + Scalar(5.8464e-05)*t589;
+  B[41] = Scalar(0.00024216)*t513 + Scalar(4e-05)*t182;
+  B[42] = Scalar(5.8464e-05)*t215 - Scalar(4e-05)*t590;
+  B[43] = -Scalar(4e-05)*t591;
+  B[44] = Scalar(5.8464e-05)*t592;
+  B[45] = Scalar(0.0004)*t593;
+  B[46] = Scalar(0.0004)*t594;
+  B[47] = Scalar(0.0004)*t595 + Scalar(4e-05)*t201;
+  B[48] = Scalar(0.0004)*t96 - Scalar(4e-05)*t360;
+  B[49] = Scalar(0.0004)*t596;
+  B[50] = -Scalar(0.0004)*t597 - Scalar(0.0012)*t391;
+  B[51] = Scalar(4e-05)*t201 - Scalar(0.0004)*t598;
+  B[52] = Scalar(4e-05)*t461 - Scalar(0.0004)*t156;
+  B[53] = -Scalar(0.0004)*t599;
+  B[54] = Scalar(4e-05)*t201 - Scalar(0.0004)*t600;
+  B[55] = Scalar(5.8464e-05)*t502 - Scalar(0.0004)*t180;
+  B[56] = -Scalar(0.0004)*t601;
+  B[57] = Scalar(4e-05)*t201 - Scalar(0.00044)*t528;
+  B[58] = Scalar(4e-05)*t602;
+  B[59] = -Scalar(4e-05)*t552;
+  B[60] = Scalar(0.00064216)*t267 - Scalar(0.00024216)*t147 - Scalar(4e-05)*t85;
+  B[61] = Scalar(0.00064216)*t303 - Scalar(4e-05)*t603;
+  B[62] = -Scalar(4e-05)*t604;
+  B[63] = -Scalar(4e-05)*t605;
+  B[64] = -Scalar(4e-05)*t606;
+  B[65] = Scalar(4e-05)*t178 - Scalar(0.00016)*t389 - Scalar(0.00024216)*t147;
+  B[66] = -Scalar(0.00024216)*t147 - Scalar(0.00064216)*t417 - Scalar(4e-05)*t195;
+  B[67] = -Scalar(0.00024216)*t607;
+  B[68] = -Scalar(0.00024216)*t608;
+  B[69] = Scalar(4e-05)*t609 - Scalar(0.00064216)*t490;
+  B[70] = Scalar(0.00024216)*t500 + Scalar(4e-05)*t178;
+  B[71] = Scalar(0.00024216)*t509 + Scalar(4e-05)*t178;
+  B[72] = -Scalar(4e-05)*t610;
+  B[73] = -Scalar(4e-05)*t611;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t226;
-  B[76] = -Scalar(4e-05)*t226;
-  B[77] = Scalar(4e-05)*t280;
+  B[75] = -Scalar(4e-05)*t258;
+  B[76] = -Scalar(4e-05)*t258;
+  B[77] = Scalar(4e-05)*t325;
   B[78] = -Scalar(4e-05)*t8;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2438,7 +2547,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1250 mul, 813 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1150 mul, 743 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2454,7 +2563,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 304 mul, 161 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 298 mul, 156 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2526,151 +2635,159 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
       - s4*t38;
   const Scalar t45 = Scalar(0.8036809249408984)*t14 + t15 - Scalar(0.012340425531914894)*t41
       - Scalar(0.08443093549476528)*t39;
-  const Scalar t46 = Scalar(0.0035482386144341104)*c4*t38 + Scalar(0.0035482386144341104)*s4*t37
-      + Scalar(0.9719446095114617)*t12 + Scalar(34.14082320377739)*t11 + t16
-      - Scalar(0.0051861055588568955)*t36 - Scalar(0.11031331922731072)*t40
-      - Scalar(28.8400697530488)*t15 - t19;
-  const Scalar t47 = c3*t43 - s3*t42;
-  const Scalar t48 = c3*t42 + s3*t43;
+  const Scalar t46 = c4*t38 + s4*t37;
+  const Scalar t47 = Scalar(0.0035482386144341104)*t46 + Scalar(0.9719446095114617)*t12
+      + Scalar(34.14082320377739)*t11 + t16 - Scalar(0.0051861055588568955)*t36
+      - Scalar(0.11031331922731072)*t40 - Scalar(28.8400697530488)*t15 - t19;
+  const Scalar t48 = c3*t43 - s3*t42;
+  const Scalar t49 = c3*t42 + s3*t43;
   // Link 2, inward
-  const Scalar t49 = Scalar(0.19946949602122016)*c3*t45 + Scalar(29.06788528904046)*t13
-      + Scalar(5.631092017178224)*t48 + t10 - Scalar(0.001684139615174098)*s3*t44
+  const Scalar t50 = Scalar(0.19946949602122016)*c3*t45 + Scalar(29.06788528904046)*t13
+      + Scalar(5.631092017178224)*t49 + t10 - Scalar(0.001684139615174098)*s3*t44
       - Scalar(0.052359226979916636)*t41;
-  const Scalar t50 = Scalar(0.001684139615174098)*c3*t44 + Scalar(0.19946949602122016)*s3*t45
-      + Scalar(29.06788528904046)*t10 + t9 - Scalar(5.631092017178224)*t47;
+  const Scalar t51 = Scalar(0.001684139615174098)*c3*t44 + Scalar(0.19946949602122016)*s3*t45
+      + Scalar(29.06788528904046)*t10 + t9 - Scalar(5.631092017178224)*t48;
   // Link 4, outward
-  const Scalar t51 = c4*s4;
+  const Scalar t52 = c4*s4;
   // Link 5, outward
-  const Scalar t52 = Scalar(0.04701250578971746)*c4 + c3*c4;
-  const Scalar t53 = t6*t7;
-  const Scalar t54 = t53;
-  const Scalar t55 = (c4*c4) + (t6*t6);
-  const Scalar t56 = c4*t7;
-  const Scalar t57 = t56;
-  const Scalar t58 = Scalar(0.04701250578971746)*s4 + c3*s4;
-  const Scalar t59 = c4*t6;
-  const Scalar t60 = c5*t52 + s5 - s3*s5;
+  const Scalar t53 = Scalar(0.04701250578971746)*c4 + c3*c4;
+  const Scalar t54 = t6*t7;
+  const Scalar t55 = t54;
+  const Scalar t56 = (c4*c4) + (t6*t6);
+  const Scalar t57 = c4*t7;
+  const Scalar t58 = t57;
+  const Scalar t59 = Scalar(0.04701250578971746)*s4 + c3*s4;
+  const Scalar t60 = c4*t6;
+  const Scalar t61 = c5*t53 + s5 - s3*s5;
   // Link 6, outward
-  const Scalar t61 = c4*c6 - s6*t6;
-  const Scalar t62 = t61*t7;
-  const Scalar t63 = c4*s6 + c6*t6;
-  const Scalar t64 = t63*t7;
+  const Scalar t62 = c4*c6 - s6*t6;
+  const Scalar t63 = t62*t7;
+  const Scalar t64 = c4*s6 + c6*t6;
+  const Scalar t65 = t64*t7;
   // Link 6, inward
-  const Scalar t65 = c6*t62 + s6*t64;
-  const Scalar t66 = c6*t64 - s6*t62;
+  const Scalar t66 = c6*t63 + s6*t65;
+  const Scalar t67 = c6*t65 - s6*t63;
   // Link 5, inward
-  const Scalar t67 = t56 - Scalar(0.062289772019434406)*t65 - Scalar(1.936564096175408)*t58;
-  const Scalar t68 = Scalar(5.1353815659068385)*t60 + t53 - Scalar(0.16518004625041294)*t66;
-  const Scalar t69 = c5*t54 - s5*t55;
-  const Scalar t70 = c5*t55 + s5*t54;
-  const Scalar t71 = s5*t59;
-  const Scalar t72 = c5*t67 - Scalar(0.6228977201943441)*t71;
+  const Scalar t68 = t66 - Scalar(16.054)*t57;
+  const Scalar t69 = -Scalar(0.062289772019434406)*t68 - Scalar(1.936564096175408)*t59;
+  const Scalar t70 = t67 - Scalar(6.054)*t54;
+  const Scalar t71 = Scalar(5.1353815659068385)*t61 - Scalar(0.16518004625041294)*t70;
+  const Scalar t72 = c5*t55 - s5*t56;
+  const Scalar t73 = c5*t56 + s5*t55;
+  const Scalar t74 = s5*t60;
+  const Scalar t75 = c5*t69 - Scalar(0.6228977201943441)*t74;
   // Link 4, inward
-  const Scalar t73 = c5*t59;
-  const Scalar t74 = Scalar(1.6054)*s5*t67 + t73 - Scalar(0.75)*t51;
-  const Scalar t75 = c4*t69 - s4*t57;
-  const Scalar t76 = c4*t57 + s4*t69;
-  const Scalar t77 = t74 - Scalar(0.14616)*t76;
+  const Scalar t76 = c5*t60;
+  const Scalar t77 = t52 - Scalar(1.3333333333333333)*t76;
+  const Scalar t78 = Scalar(1.6054)*s5*t69 - Scalar(0.75)*t77;
+  const Scalar t79 = c4*t72 - s4*t58;
+  const Scalar t80 = c4*t58 + s4*t72;
+  const Scalar t81 = t78 - Scalar(0.14616)*t80;
   // Link 3, inward
-  const Scalar t78 = Scalar(0.11349753694581281)*t75 + Scalar(1);
-  const Scalar t79 = Scalar(0.0032311265187977517)*t70 + Scalar(1);
-  const Scalar t80 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t72
-      + Scalar(5.1353815659068385)*t76 + s4*t68;
-  const Scalar t81 = Scalar(0.0006291891804591114)*c4*t68 + Scalar(0.0032311265187977517)*t75
-      + Scalar(0.028468692852254496)*s3 + c3 - Scalar(0.00015190335417228893)*t70
-      - Scalar(0.0016684841597440657)*s4*t72;
-  const Scalar t82 = c3*t78 - Scalar(35.12630541871921)*s3*t79;
-  const Scalar t83 = Scalar(0.028468692852254496)*s3*t78 + c3*t79;
+  const Scalar t82 = Scalar(0.11349753694581281)*t79 + Scalar(1);
+  const Scalar t83 = Scalar(0.0032311265187977517)*t73 + Scalar(1);
+  const Scalar t84 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t75
+      + Scalar(5.1353815659068385)*t80 + s4*t71;
+  const Scalar t85 = t73 - Scalar(21.27093596059113)*t79;
+  const Scalar t86 = Scalar(0.0006291891804591114)*c4*t71 + Scalar(0.028468692852254496)*s3 + c3
+      - Scalar(0.00015190335417228893)*t85 - Scalar(0.0016684841597440657)*s4*t75;
+  const Scalar t87 = c3*t82 - Scalar(35.12630541871921)*s3*t83;
+  const Scalar t88 = Scalar(0.028468692852254496)*s3*t82 + c3*t83;
   // Link 2, inward
-  const Scalar t84 = Scalar(15.723153080607863)*t82 + Scalar(2850.971851255368)
-      + Scalar(5.1353815659068385)*t76 - Scalar(1.6518004625041296)*c3*t77 - s3*t80;
-  const Scalar t85 = Scalar(552.2962772547077)*t83 + Scalar(98.07978196233896) + c3*t80
-      - Scalar(1.6518004625041296)*s3*t77;
+  const Scalar t89 = Scalar(3.061730249022181)*t87 + t80;
+  const Scalar t90 = Scalar(2850.971851255368) + Scalar(5.1353815659068385)*t89
+      - Scalar(1.6518004625041296)*c3*t81 - s3*t84;
+  const Scalar t91 = Scalar(552.2962772547077)*t88 + Scalar(98.07978196233896) + c3*t84
+      - Scalar(1.6518004625041296)*s3*t81;
   // Link 5, outward
-  const Scalar t86 = Scalar(21.27093596059113)*s5 + c4*c5;
+  const Scalar t92 = Scalar(21.27093596059113)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t87 = t56 - Scalar(0.062289772019434406)*t65 - Scalar(0.09104273078360534)*s4;
-  const Scalar t88 = Scalar(0.24142715559960357)*t86 + t53 - Scalar(0.16518004625041294)*t66;
-  const Scalar t89 = c5*t87 - Scalar(0.6228977201943441)*t71;
+  const Scalar t93 = -Scalar(0.062289772019434406)*t68 - Scalar(0.09104273078360534)*s4;
+  const Scalar t94 = Scalar(0.24142715559960357)*t92 - Scalar(0.16518004625041294)*t70;
+  const Scalar t95 = c5*t93 - Scalar(0.6228977201943441)*t74;
   // Link 4, inward
-  const Scalar t90 = Scalar(1.6054)*s5*t87 + t73 - Scalar(0.75)*t51;
-  const Scalar t91 = t76 - Scalar(6.841817186644773)*t90;
-  const Scalar t92 = Scalar(5.1353815659068385)*t75 + c4*t88 - Scalar(0.24142715559960357)*t70
-      - Scalar(2.6518004625041294)*s4*t89;
+  const Scalar t96 = Scalar(1.6054)*s5*t93 - Scalar(0.75)*t77;
+  const Scalar t97 = t80 - Scalar(6.841817186644773)*t96;
+  const Scalar t98 = c4*t94 - Scalar(0.24142715559960357)*t85 - Scalar(2.6518004625041294)*s4*t95;
   // Link 3, inward
-  const Scalar t93 = Scalar(0.051114488348530905)*s4*t88 + Scalar(0.13554542384329618)*c4*t89
-      + Scalar(0.26249240121580547)*t76 + Scalar(1);
+  const Scalar t99 = Scalar(0.051114488348530905)*s4*t94 + Scalar(0.13554542384329618)*c4*t95
+      + Scalar(0.26249240121580547)*t80 + Scalar(1);
   // Link 2, inward
-  const Scalar t94 = Scalar(21.27093596059113)*t76 + Scalar(65.12586805555556)*t82 + c3*t91
-      - Scalar(81.03448275862068)*s3*t93;
-  const Scalar t95 = Scalar(0.012340425531914894)*s3*t91 + Scalar(28.230341628672747)*t83 + c3*t93;
+  const Scalar t100 = Scalar(21.27093596059113)*t89 + c3*t97 - Scalar(81.03448275862068)*s3*t99;
+  const Scalar t101 = Scalar(0.012340425531914894)*s3*t97 + Scalar(28.230341628672747)*t88 + c3*t99;
   // Link 5, outward
-  const Scalar t96 = c5*s5;
-  const Scalar t97 = t96;
-  const Scalar t98 = (s5*s5);
+  const Scalar t102 = c5*s5;
+  const Scalar t103 = t102;
+  const Scalar t104 = (s5*s5);
   // Link 6, outward
-  const Scalar t99 = s6*t96;
-  const Scalar t100 = c6*t96;
+  const Scalar t105 = s6*t102;
+  const Scalar t106 = c6*t102;
   // Link 6, inward
-  const Scalar t101 = c6*t99 - s6*t100;
+  const Scalar t107 = c6*t105 - s6*t106;
   // Link 5, inward
-  const Scalar t102 = Scalar(6.054)*t96 - c6*t100 - s6*t99;
-  const Scalar t103 = c5*t97 + s5*t98;
-  const Scalar t104 = c5*t98 - s5*t97;
-  const Scalar t105 = c5*t101;
-  const Scalar t106 = s5*t101;
+  const Scalar t108 = Scalar(6.054)*t102 - c6*t106 - s6*t105;
+  const Scalar t109 = c5*t103 + s5*t104;
+  const Scalar t110 = c5*t104 - s5*t103;
+  const Scalar t111 = c5*t107;
+  const Scalar t112 = s5*t107;
   // Link 4, inward
-  const Scalar t107 = c4*t103;
-  const Scalar t108 = s4*t103;
-  const Scalar t109 = Scalar(31.0896)*t108 + c4*t105 + s4*t102;
-  const Scalar t110 = t106 - Scalar(1.4616)*t108;
-  const Scalar t111 = Scalar(1.4616)*t104 + Scalar(31.0896)*t107 + c4*t102 - s4*t105;
+  const Scalar t113 = c4*t109;
+  const Scalar t114 = s4*t109;
+  const Scalar t115 = Scalar(31.0896)*t114 + c4*t111 + s4*t108;
+  const Scalar t116 = t112 - Scalar(1.4616)*t114;
+  const Scalar t117 = Scalar(1.4616)*t110 + Scalar(31.0896)*t113 + c4*t108 - s4*t111;
   // Link 3, inward
-  const Scalar t112 = c3*t104 - s3*t107;
-  const Scalar t113 = c3*t107 + s3*t104;
+  const Scalar t118 = c3*t110 - s3*t113;
+  const Scalar t119 = c3*t113 + s3*t110;
   // Link 2, inward
-  const Scalar t114 = c3*t110 + s3*t109 - Scalar(10.8036)*t113 - Scalar(31.0896)*t108;
-  const Scalar t115 = c3*t109 - Scalar(10.8036)*t112 - s3*t110;
+  const Scalar t120 = c3*t116 + s3*t115 - Scalar(10.8036)*t119 - Scalar(31.0896)*t114;
+  const Scalar t121 = c3*t115 - Scalar(10.8036)*t118 - s3*t116;
   // Link 4, inward
-  const Scalar t116 = Scalar(21.27093596059113)*t8 + c5;
+  const Scalar t122 = Scalar(21.27093596059113)*t8 + c5;
   // Link 3, inward
-  const Scalar t117 = c3*c5 - s3*t8;
-  const Scalar t118 = c3*t8 + c5*s3;
+  const Scalar t123 = c3*c5 - s3*t8;
+  const Scalar t124 = c3*t8 + c5*s3;
   // Link 2, inward
-  const Scalar t119 = c3*t7;
-  const Scalar t120 = s3*t7;
-  const Scalar t121 = Scalar(0.04701250578971746)*t119 + Scalar(0.34749884205650766)*t118 + t7
-      - t120;
-  const Scalar t122 = Scalar(0.04701250578971746)*t120 + t119 - Scalar(0.34749884205650766)*t117;
-  C[0] = Scalar(0.023751)*c2*t49 - Scalar(0.023751)*s2*t50;
-  C[1] = Scalar(0.00024216)*s2*t85 - Scalar(0.00024216)*c2*t84;
-  C[2] = Scalar(0.0047376)*s2*t95 - Scalar(5.8464e-05)*c2*t94;
-  C[3] = -Scalar(4e-05)*c2*t114 - Scalar(4e-05)*s2*t115;
-  C[4] = Scalar(0.001243584)*c2*t121 - Scalar(0.001243584)*s2*t122;
+  const Scalar t125 = c3*t7;
+  const Scalar t126 = s3*t7;
+  const Scalar t127 = Scalar(0.04701250578971746)*t125 + Scalar(0.34749884205650766)*t124 + t7
+      - t126;
+  const Scalar t128 = Scalar(0.04701250578971746)*t126 + t125 - Scalar(0.34749884205650766)*t123;
+  const Scalar t129 = c2*t50 - s2*t51;
+  const Scalar t130 = c2*t90 - s2*t91;
+  const Scalar t131 = c2*t120 + s2*t121;
+  const Scalar t132 = c2*t127 - s2*t128;
+  const Scalar t133 = t9 - t13;
+  const Scalar t134 = t86 - t88;
+  C[0] = Scalar(0.023751)*t129;
+  C[1] = -Scalar(0.00024216)*t130;
+  C[2] = Scalar(0.0047376)*s2*t101 - Scalar(5.8464e-05)*c2*t100;
+  C[3] = -Scalar(4e-05)*t131;
+  C[4] = Scalar(0.001243584)*t132;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t9 + Scalar(0.011273199)*t46 + Scalar(1.601861202)*t10
-      - Scalar(0.0070992)*t13 - Scalar(0.384876294)*t47;
-  C[7] = Scalar(0.384876294)*t81 - Scalar(0.384876294)*t83;
-  C[8] = Scalar(0.00024216)*t92 - Scalar(0.384876294)*t83;
-  C[9] = -Scalar(0.001243584)*t112 - Scalar(4e-05)*t111;
-  C[10] = -Scalar(0.001243584)*t117 - Scalar(5.8464e-05)*t116;
+  C[6] = Scalar(0.0070992)*t133 + Scalar(0.011273199)*t47 + Scalar(1.601861202)*t10
+      - Scalar(0.384876294)*t48;
+  C[7] = Scalar(0.384876294)*t134;
+  C[8] = Scalar(0.00024216)*t98 - Scalar(0.384876294)*t88;
+  C[9] = -Scalar(0.001243584)*t118 - Scalar(4e-05)*t117;
+  C[10] = -Scalar(0.001243584)*t123 - Scalar(5.8464e-05)*t122;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.011273199)*t46;
-  C[13] = Scalar(0.384876294)*t81;
-  C[14] = Scalar(0.00024216)*t92;
-  C[15] = -Scalar(4e-05)*t111;
-  C[16] = -Scalar(5.8464e-05)*t116;
+  C[12] = Scalar(0.011273199)*t47;
+  C[13] = Scalar(0.384876294)*t86;
+  C[14] = Scalar(0.00024216)*t98;
+  C[15] = -Scalar(4e-05)*t117;
+  C[16] = -Scalar(5.8464e-05)*t122;
   C[17] = Scalar(0);
   C[18] = -Scalar(0.0004)*t39;
-  C[19] = Scalar(0.0004)*t74;
-  C[20] = Scalar(0.0004)*t90;
-  C[21] = -Scalar(4e-05)*t106;
+  C[19] = Scalar(0.0004)*t78;
+  C[20] = Scalar(0.0004)*t96;
+  C[21] = -Scalar(4e-05)*t112;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
   C[24] = Scalar(4e-05)*t34;
-  C[25] = Scalar(0.00024216)*t68;
-  C[26] = Scalar(0.00024216)*t88;
-  C[27] = -Scalar(4e-05)*t102;
+  C[25] = Scalar(0.00024216)*t71;
+  C[26] = Scalar(0.00024216)*t94;
+  C[27] = -Scalar(4e-05)*t108;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2682,7 +2799,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 304 mul, 161 add, 0 div, 10 sin/cos, 0 sqrt.
+// 298 mul, 156 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2723,7 +2840,7 @@ void friction(const Scalar* qd, Scalar* f) {
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// From a precomputed State (see make_state): 484 mul, 288 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 469 mul, 275 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
@@ -2826,218 +2943,222 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t52 = c4*c5;
   const Scalar t53 = c4*t52 + s4*t44;
   const Scalar t54 = s5*t50;
-  const Scalar t55 = Scalar(0.16518004625041294)*t54 + Scalar(1.2388503468780971)*s4 + c5*t47;
+  const Scalar t55 = Scalar(0.13333333333333333)*t54 + s4;
+  const Scalar t56 = Scalar(1.2388503468780971)*t55 + c5*t47;
   // Link 3, inward
-  const Scalar t56 = Scalar(0.0006751985289237521)*s4*t55 + Scalar(0.0017904917712821139)*c4*t49
-      + Scalar(0.003467402078762452)*t53 + Scalar(0.03055046102381848)*c3 + Scalar(1)
-      - Scalar(0.00016301126030309813)*t51 - Scalar(1.073124824605325)*s3;
-  const Scalar t57 = Scalar(8.81076388888889)*c3 - Scalar(309.4895833333333)*s3 - c3*t51 - s3*t53;
+  const Scalar t57 = c3 - Scalar(35.12630541871921)*s3;
+  const Scalar t58 = Scalar(0.0006751985289237521)*s4*t56 + Scalar(0.0017904917712821139)*c4*t49
+      + Scalar(0.003467402078762452)*t53 + Scalar(0.03055046102381848)*t57 + Scalar(1)
+      - Scalar(0.00016301126030309813)*t51;
+  const Scalar t59 = Scalar(8.81076388888889)*t57 - c3*t51 - s3*t53;
   // Link 5, outward
-  const Scalar t58 = Scalar(0.19472749729813185)*t44 + s4;
-  const Scalar t59 = t52 - Scalar(0.04701250578971746)*s5;
-  const Scalar t60 = Scalar(1.936564096175408)*t59 + c4;
+  const Scalar t60 = Scalar(0.19472749729813185)*t44 + s4;
+  const Scalar t61 = t52 - Scalar(0.04701250578971746)*s5;
+  const Scalar t62 = Scalar(1.936564096175408)*t61 + c4;
   // Link 4, inward
-  const Scalar t61 = Scalar(0.03216509700993258)*t54 + Scalar(0.24123822757449437)*s4 + c5*t58;
+  const Scalar t63 = Scalar(0.24123822757449437)*t55 + c5*t60;
   // Link 2, outward
-  const Scalar t62 = qd[1]*t1;
-  const Scalar t63 = t62;
-  const Scalar t64 = qd[1]*t0;
+  const Scalar t64 = qd[1]*t1;
   const Scalar t65 = t64;
-  const Scalar t66 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
-  const Scalar t67 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
+  const Scalar t66 = qd[1]*t0;
+  const Scalar t67 = t66;
+  const Scalar t68 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
+  const Scalar t69 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t68 = c3*t63 + qd[2]*t3 - s3*t65;
-  const Scalar t69 = c3*t65 + qd[2]*t2 + s3*t63;
-  const Scalar t70 = (t1*t1);
-  const Scalar t71 = (t0*t0);
-  const Scalar t72 = t64 + t65 - Scalar(0.34749884205650766)*t70 - Scalar(0.34749884205650766)*t71;
+  const Scalar t70 = c3*t65 + qd[2]*t3 - s3*t67;
+  const Scalar t71 = c3*t67 + qd[2]*t2 + s3*t65;
+  const Scalar t72 = (t1*t1);
+  const Scalar t73 = (t0*t0);
+  const Scalar t74 = t72 + t73;
+  const Scalar t75 = t66 + t67;
+  const Scalar t76 = t75 - Scalar(0.34749884205650766)*t74;
   // Link 4, outward
-  const Scalar t73 = c4*t68 - qd[3]*t6;
-  const Scalar t74 = qd[3]*t5 + s4*t68;
+  const Scalar t77 = c4*t70 - qd[3]*t6;
+  const Scalar t78 = qd[3]*t5 + s4*t70;
   // Link 5, outward
-  const Scalar t75 = c5*t73 + qd[4]*t9 - s5*t69;
-  const Scalar t76 = t8*t9;
-  const Scalar t77 = t76 - t74;
-  const Scalar t78 = t10*t9;
-  const Scalar t79 = t75 + t78;
+  const Scalar t79 = c5*t77 + qd[4]*t9 - s5*t71;
+  const Scalar t80 = t8*t9;
+  const Scalar t81 = t80 - t78;
+  const Scalar t82 = t10*t9;
+  const Scalar t83 = t79 + t82;
   // Link 6, outward
-  const Scalar t80 = c5*t69 + qd[4]*t8 + s5*t73;
+  const Scalar t84 = c5*t71 + qd[4]*t8 + s5*t77;
   // Link 5, inward
-  const Scalar t81 = Scalar(0.1)*t80 + t10*t8;
-  const Scalar t82 = c5*t77 + s5*t11;
-  const Scalar t83 = c5*t11 - s5*t77;
+  const Scalar t85 = Scalar(0.1)*t84 + t10*t8;
+  const Scalar t86 = c5*t81 + s5*t11;
+  const Scalar t87 = c5*t11 - s5*t81;
   // Link 4, inward
-  const Scalar t84 = c4*t82 + s4*t79;
-  const Scalar t85 = c4*t79 - s4*t82;
+  const Scalar t88 = c4*t86 + s4*t83;
+  const Scalar t89 = c4*t83 - s4*t86;
   // Link 3, inward
-  const Scalar t86 = t2*t3;
-  const Scalar t87 = (t4*t4);
-  const Scalar t88 = (t3*t3);
-  const Scalar t89 = Scalar(0.0032311265187977517)*t84 + t86 - Scalar(0.028468692852254496)*t87
-      - Scalar(0.028468692852254496)*t88;
-  const Scalar t90 = (t2*t2);
-  const Scalar t91 = Scalar(0.0032311265187977517)*t83 + t87 + t90
-      - Scalar(0.028468692852254496)*t86;
-  const Scalar t92 = c3*t91 - s3*t89;
+  const Scalar t90 = t2*t3;
+  const Scalar t91 = (t4*t4);
+  const Scalar t92 = (t3*t3);
+  const Scalar t93 = t91 + t92;
+  const Scalar t94 = Scalar(0.0032311265187977517)*t88 + t90 - Scalar(0.028468692852254496)*t93;
+  const Scalar t95 = (t2*t2);
+  const Scalar t96 = t91 + t95;
+  const Scalar t97 = Scalar(0.0032311265187977517)*t87 + t96 - Scalar(0.028468692852254496)*t90;
+  const Scalar t98 = c3*t97 - s3*t94;
   // Link 3, outward
-  const Scalar t93 = (qd[1]*qd[1]);
-  const Scalar t94 = Scalar(0.34749884205650766)*t65 + t70 + t93 - Scalar(0.34749884205650766)*t64
-      - Scalar(22.71885132005558)*s2;
-  const Scalar t95 = Scalar(0.34749884205650766)*t62 + Scalar(22.71885132005558)*c2 + t0*t1
-      - Scalar(0.34749884205650766)*t63;
-  const Scalar t96 = c3*t94 - s3*t95;
-  const Scalar t97 = c3*t95 + s3*t94;
+  const Scalar t99 = (qd[1]*qd[1]);
+  const Scalar t100 = Scalar(0);
+  const Scalar t101 = Scalar(0.34749884205650766)*t100 + t72 + t99 - Scalar(22.71885132005558)*s2;
+  const Scalar t102 = Scalar(0);
+  const Scalar t103 = Scalar(22.71885132005558)*c2 + t0*t1 - Scalar(0.34749884205650766)*t102;
+  const Scalar t104 = c3*t101 - s3*t103;
+  const Scalar t105 = c3*t103 + s3*t101;
   // Link 4, outward
-  const Scalar t98 = t2*t4;
-  const Scalar t99 = t3*t4;
-  const Scalar t100 = Scalar(0.04701250578971746)*t69 + Scalar(0.04701250578971746)*t98 + t68 + t72
-      + t99;
-  const Scalar t101 = t86 - Scalar(0.04701250578971746)*t87 - Scalar(0.04701250578971746)*t88 - t96;
+  const Scalar t106 = t2*t4;
+  const Scalar t107 = t106 + t71;
+  const Scalar t108 = t3*t4;
+  const Scalar t109 = t108 + t70;
+  const Scalar t110 = Scalar(0.04701250578971746)*t107 + t109 + t76;
+  const Scalar t111 = t90 - Scalar(0.04701250578971746)*t93 - t104;
   // Link 5, outward
-  const Scalar t102 = c4*t101 - s4*t100;
-  const Scalar t103 = t87 + t90 - Scalar(0.04701250578971746)*t86 - t97;
-  const Scalar t104 = c4*t100 + s4*t101;
-  const Scalar t105 = c5*t102 - s5*t103;
+  const Scalar t112 = c4*t111 - s4*t110;
+  const Scalar t113 = t96 - Scalar(0.04701250578971746)*t90 - t105;
+  const Scalar t114 = c4*t110 + s4*t111;
+  const Scalar t115 = c5*t112 - s5*t113;
   // Link 5, inward
-  const Scalar t106 = c6*t14 - Scalar(16.054)*t78 - Scalar(31.0896)*t104 - Scalar(6.054)*t75
+  const Scalar t116 = c6*t14 - Scalar(16.054)*t82 - Scalar(31.0896)*t114 - Scalar(6.054)*t79
       - s6*t16;
-  const Scalar t107 = Scalar(16.054)*t74 + c6*t16 + s6*t14 - Scalar(31.0896)*t105
-      - Scalar(6.054)*t76;
+  const Scalar t117 = Scalar(16.054)*t78 + c6*t16 + s6*t14 - Scalar(31.0896)*t115
+      - Scalar(6.054)*t80;
   // Link 4, inward
-  const Scalar t108 = Scalar(40)*t6*t7 + c5*t106 - Scalar(10)*s5*t81 - Scalar(7.5)*t73;
-  const Scalar t109 = Scalar(0.03076923076923077)*t107 + t5*t7;
-  const Scalar t110 = Scalar(0.1)*s5*t106 + Scalar(4)*t69 + c5*t81 - Scalar(0.75)*t5*t6;
+  const Scalar t118 = Scalar(40)*t6*t7 + c5*t116 - Scalar(10)*s5*t85 - Scalar(7.5)*t77;
+  const Scalar t119 = Scalar(0.03076923076923077)*t117 + t5*t7;
+  const Scalar t120 = Scalar(0.1)*s5*t116 + Scalar(4)*t71 + c5*t85 - Scalar(0.75)*t5*t6;
   // Link 3, inward
-  const Scalar t111 = Scalar(0.008443093549476529)*c4*t108 + t88 - Scalar(0.26249240121580547)*t85
-      - Scalar(0.27440054035798717)*s4*t109 - Scalar(2.379516843971631)*t69
-      - Scalar(2.379516843971631)*t98 - Scalar(68.62543175869638)*t68
-      - Scalar(75.70290241894631)*t99 - Scalar(81.2386638804458)*t72 - t87;
-  const Scalar t112 = t86 - Scalar(0.012340425531914894)*t85 - Scalar(0.08443093549476528)*t110
-      - Scalar(2.3127585697399526)*t72 - Scalar(2.379516843971631)*t68
-      - Scalar(2.379516843971631)*t99 - Scalar(7.077470660249916)*t98;
-  const Scalar t113 = Scalar(0.008443093549476529)*s4*t108 + Scalar(0.27440054035798717)*c4*t109
-      + Scalar(2.3127585697399526)*t97 + Scalar(2.379516843971631)*t88
-      + Scalar(81.2386638804458)*t96 + t69 - Scalar(0.012340425531914894)*t83
-      - Scalar(0.26249240121580547)*t84 - Scalar(2.379516843971631)*t90
-      - Scalar(68.62543175869638)*t86 - t98;
-  const Scalar t114 = Scalar(0.11349753694581281)*t85 + Scalar(35.12630541871921)*t68
-      + Scalar(35.12630541871921)*t99 + t69 + t98;
-  const Scalar t115 = c3*t89 + s3*t91;
+  const Scalar t121 = Scalar(0.008443093549476529)*c4*t118 + t92 - Scalar(0.26249240121580547)*t89
+      - Scalar(0.27440054035798717)*s4*t119 - Scalar(2.379516843971631)*t107
+      - Scalar(68.62543175869638)*t70 - Scalar(75.70290241894631)*t108
+      - Scalar(81.2386638804458)*t76 - t91;
+  const Scalar t122 = t90 - Scalar(0.012340425531914894)*t89 - Scalar(0.08443093549476528)*t120
+      - Scalar(2.3127585697399526)*t76 - Scalar(2.379516843971631)*t109
+      - Scalar(7.077470660249916)*t106;
+  const Scalar t123 = t92 - t95;
+  const Scalar t124 = Scalar(0.008443093549476529)*s4*t118 + Scalar(0.27440054035798717)*c4*t119
+      + Scalar(2.3127585697399526)*t105 + Scalar(2.379516843971631)*t123
+      + Scalar(81.2386638804458)*t104 + t71 - Scalar(0.012340425531914894)*t87
+      - Scalar(0.26249240121580547)*t88 - Scalar(68.62543175869638)*t90 - t106;
+  const Scalar t125 = Scalar(0.11349753694581281)*t89 + Scalar(35.12630541871921)*t109 + t107;
+  const Scalar t126 = c3*t94 + s3*t97;
   // Link 2, inward
-  const Scalar t116 = Scalar(28.230341628672747)*t115 + c3*t112 - Scalar(1.4984802431610942)*t63
-      - Scalar(145.7259674729821)*qd[1]*t67 - Scalar(2.3127585697399526)*t114
-      - Scalar(368.98725135089495)*t0*t66 - s3*t111;
-  const Scalar t117 = Scalar(338.1165995440729)*t63 + c3*t111 + s3*t112
-      - Scalar(1.4984802431610942)*t64 - Scalar(1.4984802431610942)*t65
-      - Scalar(28.230341628672747)*t92 - Scalar(368.98725135089495)*t1*t66
-      - Scalar(5.013297872340425)*t93;
+  const Scalar t127 = Scalar(28.230341628672747)*t126 + c3*t122 - Scalar(1.4984802431610942)*t65
+      - Scalar(145.7259674729821)*qd[1]*t69 - Scalar(2.3127585697399526)*t125
+      - Scalar(368.98725135089495)*t0*t68 - s3*t121;
+  const Scalar t128 = Scalar(338.1165995440729)*t65 + c3*t121 + s3*t122
+      - Scalar(1.4984802431610942)*t75 - Scalar(28.230341628672747)*t98
+      - Scalar(368.98725135089495)*t1*t68 - Scalar(5.013297872340425)*t99;
   // LDL^T factorisation of M
-  const Scalar t118 = Scalar(1)/t43;
-  const Scalar t119 = Scalar(0.052359226979916636)*t38 + Scalar(29.06788528904046)*s2 + c2
+  const Scalar t129 = Scalar(1)/t43;
+  const Scalar t130 = Scalar(0.052359226979916636)*t38 + Scalar(29.06788528904046)*s2 + c2
       - Scalar(0.02703717738200497)*t37;
-  const Scalar t120 = t118*t119;
-  const Scalar t121 = t118*t37;
-  const Scalar t122 = t118*t32;
-  const Scalar t123 = t118*t27;
-  const Scalar t124 = t118*t28;
-  const Scalar t125 = t120*t43;
-  const Scalar t126 = Scalar(0.0003053291738489337)*t57 + Scalar(0.0880570429714654)*t56 + Scalar(1)
-      - Scalar(3.517454108743546e-05)*t120*t125;
-  const Scalar t127 = Scalar(1)/t126;
-  const Scalar t128 = Scalar(1.0800048180357244e-05)*t121*t125 + t56;
-  const Scalar t129 = t127*t128;
-  const Scalar t130 = c5*t50;
-  const Scalar t131 = Scalar(0.006031889313081666)*t122*t125 + t130 - Scalar(6.054)*s5*t47;
-  const Scalar t132 = t127*t131;
-  const Scalar t133 = Scalar(0.006031889313081666)*t123*t125 + t49;
-  const Scalar t134 = t127*t133;
-  const Scalar t135 = Scalar(0.006031889313081666)*t124*t125 + t50;
-  const Scalar t136 = t127*t135;
-  const Scalar t137 = t121*t43;
-  const Scalar t138 = t126*t129;
-  const Scalar t139 = Scalar(0.0006864178900565322)*c4*t60 + Scalar(0.0013292922408559588)*s4*t61
-      + Scalar(0.0013292922408559588)*t53 + Scalar(1) - Scalar(0.033758283958942016)*t129*t138
-      - Scalar(1.1194464096526355e-07)*t121*t137 - Scalar(6.249335916946727e-05)*t51;
-  const Scalar t140 = Scalar(1)/t139;
-  const Scalar t141 = t130 - Scalar(0.0001630852613064091)*t122*t137
-      - Scalar(0.0880570429714654)*t132*t138 - Scalar(31.0896)*s5*t58;
-  const Scalar t142 = t140*t141;
-  const Scalar t143 = t60 - Scalar(0.0001630852613064091)*t123*t137
-      - Scalar(0.0880570429714654)*t134*t138;
-  const Scalar t144 = t140*t143;
-  const Scalar t145 = t50 - Scalar(0.0001630852613064091)*t124*t137
-      - Scalar(0.0880570429714654)*t136*t138;
-  const Scalar t146 = t140*t145;
-  const Scalar t147 = t122*t43;
-  const Scalar t148 = t126*t132;
-  const Scalar t149 = t139*t142;
-  const Scalar t150 = Scalar(0.00020791033745212539)*(c5*c5) + Scalar(0.0012586891829351671)*(s5*s5)
-      + Scalar(1) - Scalar(2.0418754686104183e-09)*t132*t148
-      - Scalar(2.1120662583582636e-09)*t122*t147 - Scalar(8.889583602518345e-09)*t142*t149;
-  const Scalar t151 = Scalar(1)/t150;
-  const Scalar t152 = Scalar(0.966766767155115)*t134*t148 + Scalar(4.208951100534287)*t144*t149
-      + t123*t147;
-  const Scalar t153 = t151*t152;
-  const Scalar t154 = c5 - Scalar(1.015854374650611e-05)*t124*t147
-      - Scalar(4.2756813881682584e-05)*t146*t149 - Scalar(9.820942496813522e-06)*t136*t148;
-  const Scalar t155 = t151*t154;
-  const Scalar t156 = t123*t43;
-  const Scalar t157 = t126*t134;
-  const Scalar t158 = t139*t144;
-  const Scalar t159 = t150*t153;
-  const Scalar t160 = Scalar(1) - Scalar(1.2908783523097832e-15)*t153*t159
-      - Scalar(2.5724779419720854e-06)*t144*t158 - Scalar(5.90880274950806e-07)*t134*t157
-      - Scalar(6.11192166534207e-07)*t123*t156;
-  const Scalar t161 = Scalar(1)/t160;
-  const Scalar t162 = Scalar(0.966766767155115)*t136*t157 + Scalar(4.208951100534287)*t146*t158
-      + t124*t156 - Scalar(0.00020791033745212539)*t155*t159;
-  const Scalar t163 = t161*t162;
-  const Scalar t164 = Scalar(1) - Scalar(1.279480317036901e-15)*(t163*t163)*t160
-      - Scalar(2.02384637348119e-09)*(t136*t136)*t126
-      - Scalar(2.0934174014242565e-09)*(t124*t124)*t43
-      - Scalar(4.284503066770416e-08)*(t155*t155)*t150
-      - Scalar(8.81109147560225e-09)*(t146*t146)*t139;
-  const Scalar t165 = Scalar(1)/t164;
+  const Scalar t131 = t129*t130;
+  const Scalar t132 = t129*t37;
+  const Scalar t133 = t129*t32;
+  const Scalar t134 = t129*t27;
+  const Scalar t135 = t129*t28;
+  const Scalar t136 = t131*t43;
+  const Scalar t137 = Scalar(0.0003053291738489337)*t59 + Scalar(0.0880570429714654)*t58 + Scalar(1)
+      - Scalar(3.517454108743546e-05)*t131*t136;
+  const Scalar t138 = Scalar(1)/t137;
+  const Scalar t139 = Scalar(1.0800048180357244e-05)*t132*t136 + t58;
+  const Scalar t140 = t138*t139;
+  const Scalar t141 = c5*t50;
+  const Scalar t142 = Scalar(0.006031889313081666)*t133*t136 + t141 - Scalar(6.054)*s5*t47;
+  const Scalar t143 = t138*t142;
+  const Scalar t144 = Scalar(0.006031889313081666)*t134*t136 + t49;
+  const Scalar t145 = t138*t144;
+  const Scalar t146 = Scalar(0.006031889313081666)*t135*t136 + t50;
+  const Scalar t147 = t138*t146;
+  const Scalar t148 = t132*t43;
+  const Scalar t149 = t137*t140;
+  const Scalar t150 = s4*t63 + t53;
+  const Scalar t151 = Scalar(0.0006864178900565322)*c4*t62 + Scalar(0.0013292922408559588)*t150
+      + Scalar(1) - Scalar(0.033758283958942016)*t140*t149
+      - Scalar(1.1194464096526355e-07)*t132*t148 - Scalar(6.249335916946727e-05)*t51;
+  const Scalar t152 = Scalar(1)/t151;
+  const Scalar t153 = t141 - Scalar(0.0001630852613064091)*t133*t148
+      - Scalar(0.0880570429714654)*t143*t149 - Scalar(31.0896)*s5*t60;
+  const Scalar t154 = t152*t153;
+  const Scalar t155 = t62 - Scalar(0.0001630852613064091)*t134*t148
+      - Scalar(0.0880570429714654)*t145*t149;
+  const Scalar t156 = t152*t155;
+  const Scalar t157 = t50 - Scalar(0.0001630852613064091)*t135*t148
+      - Scalar(0.0880570429714654)*t147*t149;
+  const Scalar t158 = t152*t157;
+  const Scalar t159 = t133*t43;
+  const Scalar t160 = t137*t143;
+  const Scalar t161 = t151*t154;
+  const Scalar t162 = Scalar(0.00020791033745212539)*(c5*c5) + Scalar(0.0012586891829351671)*(s5*s5)
+      + Scalar(1) - Scalar(2.0418754686104183e-09)*t143*t160
+      - Scalar(2.1120662583582636e-09)*t133*t159 - Scalar(8.889583602518345e-09)*t154*t161;
+  const Scalar t163 = Scalar(1)/t162;
+  const Scalar t164 = Scalar(0.966766767155115)*t145*t160 + Scalar(4.208951100534287)*t156*t161
+      + t134*t159;
+  const Scalar t165 = t163*t164;
+  const Scalar t166 = c5 - Scalar(1.015854374650611e-05)*t135*t159
+      - Scalar(4.2756813881682584e-05)*t158*t161 - Scalar(9.820942496813522e-06)*t147*t160;
+  const Scalar t167 = t163*t166;
+  const Scalar t168 = t134*t43;
+  const Scalar t169 = t137*t145;
+  const Scalar t170 = t151*t156;
+  const Scalar t171 = t162*t165;
+  const Scalar t172 = Scalar(1) - Scalar(1.2908783523097832e-15)*t165*t171
+      - Scalar(2.5724779419720854e-06)*t156*t170 - Scalar(5.90880274950806e-07)*t145*t169
+      - Scalar(6.11192166534207e-07)*t134*t168;
+  const Scalar t173 = Scalar(1)/t172;
+  const Scalar t174 = Scalar(0.966766767155115)*t147*t169 + Scalar(4.208951100534287)*t158*t170
+      + t135*t168 - Scalar(0.00020791033745212539)*t167*t171;
+  const Scalar t175 = t173*t174;
+  const Scalar t176 = Scalar(1) - Scalar(1.279480317036901e-15)*(t175*t175)*t172
+      - Scalar(2.02384637348119e-09)*(t147*t147)*t137
+      - Scalar(2.0934174014242565e-09)*(t135*t135)*t43
+      - Scalar(4.284503066770416e-08)*(t167*t167)*t162
+      - Scalar(8.81109147560225e-09)*(t158*t158)*t151;
+  const Scalar t177 = Scalar(1)/t176;
   // Solve L D L^T qdd = tau - h
-  const Scalar t166 = c2*t116 - s2*t117;
-  const Scalar t167 = tau_f[0] - Scalar(0.0047376)*t166;
-  const Scalar t168 = Scalar(0.19946949602122016)*t113 + Scalar(1567.71242895036)*c2
-      + Scalar(29.06788528904046)*t1*t67 + t65 - Scalar(0.2989010989010989)*t71
-      - Scalar(16.204635341669825)*t92 - Scalar(29.06788528904046)*t63
-      - Scalar(43.120879120879124)*s2 - t64;
-  const Scalar t169 = Scalar(0.006031889313081666)*t120*t167 + tau_f[1] - Scalar(0.023751)*t168;
-  const Scalar t170 = tau_f[2] - Scalar(0.0001630852613064091)*t121*t167 - Scalar(0.0047376)*t113
-      - Scalar(0.0880570429714654)*t129*t169;
-  const Scalar t171 = Scalar(0.0004)*t110 + tau_f[3] - Scalar(1.015854374650611e-05)*t122*t167
-      - Scalar(4.2756813881682584e-05)*t142*t170 - Scalar(9.820942496813522e-06)*t132*t169;
-  const Scalar t172 = Scalar(3.390711171168356e-08)*t153*t171 + tau_f[4]
-      - Scalar(0.00015766541084384427)*t134*t169 - Scalar(0.0001630852613064091)*t123*t167
-      - Scalar(0.0006864178900565322)*t144*t170 - Scalar(4e-05)*t107;
-  const Scalar t173 = Scalar(3.807102071347994e-08)*t163*t172 + Scalar(4e-05)*t80 + tau_f[5]
-      - Scalar(0.00020791033745212539)*t155*t171 - Scalar(1.015854374650611e-05)*t124*t167
-      - Scalar(4.2756813881682584e-05)*t146*t170 - Scalar(9.820942496813522e-06)*t136*t169;
-  const Scalar t174 = t165*t173;
-  const Scalar t175 = Scalar(3.360772296246501e-08)*t163*t174 + t161*t172;
-  const Scalar t176 = Scalar(3.807102071347994e-08)*t153*t175 + t151*t171
-      - Scalar(0.00020607455691119687)*t155*t174;
-  const Scalar t177 = t140*t170 - Scalar(0.00020607455691119687)*t146*t174
-      - Scalar(0.00020791033745212539)*t142*t176 - Scalar(0.003747684871325572)*t144*t175;
-  const Scalar t178 = t127*t169 - Scalar(0.00020607455691119687)*t136*t174
-      - Scalar(0.00020791033745212539)*t132*t176 - Scalar(0.003747684871325572)*t134*t175
-      - Scalar(0.3833683578255209)*t129*t177;
-  qdd[0] = Scalar(0.0014809709522729763)*t120*t178 + Scalar(0.25396359366265275)*t118*t167
-      - Scalar(0.0001743251541130926)*t121*t177 - Scalar(0.0009517755178369986)*t123*t175
-      - Scalar(5.233543503560641e-05)*t124*t174 - Scalar(5.280165645895659e-05)*t122*t176;
-  qdd[1] = Scalar(0.24552356242033804)*t178;
-  qdd[2] = Scalar(1.0689203470420645)*t177;
-  qdd[3] = Scalar(5.197758436303135)*t176;
-  qdd[4] = Scalar(5.836060905888831)*t175;
-  qdd[5] = Scalar(5.1518639227799214)*t174;
+  const Scalar t178 = c2*t127 - s2*t128;
+  const Scalar t179 = tau_f[0] - Scalar(0.0047376)*t178;
+  const Scalar t180 = t1*t69 - t65;
+  const Scalar t181 = Scalar(0.19946949602122016)*t124 + Scalar(1567.71242895036)*c2
+      + Scalar(29.06788528904046)*t180 - Scalar(0.2989010989010989)*t73
+      - Scalar(16.204635341669825)*t98 - Scalar(43.120879120879124)*s2;
+  const Scalar t182 = Scalar(0.006031889313081666)*t131*t179 + tau_f[1] - Scalar(0.023751)*t181;
+  const Scalar t183 = tau_f[2] - Scalar(0.0001630852613064091)*t132*t179 - Scalar(0.0047376)*t124
+      - Scalar(0.0880570429714654)*t140*t182;
+  const Scalar t184 = Scalar(0.0004)*t120 + tau_f[3] - Scalar(1.015854374650611e-05)*t133*t179
+      - Scalar(4.2756813881682584e-05)*t154*t183 - Scalar(9.820942496813522e-06)*t143*t182;
+  const Scalar t185 = Scalar(3.390711171168356e-08)*t165*t184 + tau_f[4]
+      - Scalar(0.00015766541084384427)*t145*t182 - Scalar(0.0001630852613064091)*t134*t179
+      - Scalar(0.0006864178900565322)*t156*t183 - Scalar(4e-05)*t117;
+  const Scalar t186 = Scalar(3.807102071347994e-08)*t175*t185 + Scalar(4e-05)*t84 + tau_f[5]
+      - Scalar(0.00020791033745212539)*t167*t184 - Scalar(1.015854374650611e-05)*t135*t179
+      - Scalar(4.2756813881682584e-05)*t158*t183 - Scalar(9.820942496813522e-06)*t147*t182;
+  const Scalar t187 = t177*t186;
+  const Scalar t188 = Scalar(3.360772296246501e-08)*t175*t187 + t173*t185;
+  const Scalar t189 = Scalar(3.807102071347994e-08)*t165*t188 + t163*t184
+      - Scalar(0.00020607455691119687)*t167*t187;
+  const Scalar t190 = t152*t183 - Scalar(0.00020607455691119687)*t158*t187
+      - Scalar(0.00020791033745212539)*t154*t189 - Scalar(0.003747684871325572)*t156*t188;
+  const Scalar t191 = t138*t182 - Scalar(0.00020607455691119687)*t147*t187
+      - Scalar(0.00020791033745212539)*t143*t189 - Scalar(0.003747684871325572)*t145*t188
+      - Scalar(0.3833683578255209)*t140*t190;
+  qdd[0] = Scalar(0.0014809709522729763)*t131*t191 + Scalar(0.25396359366265275)*t129*t179
+      - Scalar(0.0001743251541130926)*t132*t190 - Scalar(0.0009517755178369986)*t134*t188
+      - Scalar(5.233543503560641e-05)*t135*t187 - Scalar(5.280165645895659e-05)*t133*t189;
+  qdd[1] = Scalar(0.24552356242033804)*t191;
+  qdd[2] = Scalar(1.0689203470420645)*t190;
+  qdd[3] = Scalar(5.197758436303135)*t189;
+  qdd[4] = Scalar(5.836060905888831)*t188;
+  qdd[5] = Scalar(5.1518639227799214)*t187;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 484 mul, 288 add, 6 div, 10 sin/cos, 0 sqrt.
+// 469 mul, 275 add, 6 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      154 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      143 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           113 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt
-//   gravity:               25 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  141 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       1061 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        895 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     231 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      409 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt
+//   gravity:               24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  130 mul, 81 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       966 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        819 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     225 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      394 mul, 208 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -165,7 +165,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 154 mul, 105 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 143 mul, 100 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -210,70 +210,75 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t26 = c5*t20 - qd[4]*t22 - s5*t18;
   const Scalar t27 = qdd[4] - t19;
   const Scalar t28 = t22*t23;
-  const Scalar t29 = t28 - t27;
-  const Scalar t30 = (t24*t24);
-  const Scalar t31 = (t22*t22) + t30;
-  const Scalar t32 = c4*t11 - s4*t9;
-  const Scalar t33 = c5*t21 - s5*t14;
+  const Scalar t29 = t27 - t28;
+  const Scalar t30 = -t29;
+  const Scalar t31 = (t24*t24);
+  const Scalar t32 = (t22*t22) + t31;
+  const Scalar t33 = c4*t11 - s4*t9;
+  const Scalar t34 = c5*t21 - s5*t14;
   // Link 6, outward
-  const Scalar t34 = qd[5] + t23;
-  const Scalar t35 = c6*t24 + s6*t22;
-  const Scalar t36 = t34*t35;
-  const Scalar t37 = c6*t22 - s6*t24;
-  const Scalar t38 = t34*t37;
-  const Scalar t39 = qdd[5] + t26;
+  const Scalar t35 = qd[5] + t23;
+  const Scalar t36 = c6*t24 + s6*t22;
+  const Scalar t37 = t35*t36;
+  const Scalar t38 = c6*t22 - s6*t24;
+  const Scalar t39 = t35*t38;
+  const Scalar t40 = qdd[5] + t26;
   // Link 5, inward
-  const Scalar t40 = t23*t24;
-  const Scalar t41 = Scalar(0.35658)*(t23*t23) + Scalar(717.58)*t32 + c6*t36 - Scalar(0.35658)*t30
-      - Scalar(349.618452)*t25 - Scalar(350.9517853333333)*t40 - s6*t38;
-  const Scalar t42 = t22*t24;
-  const Scalar t43 = Scalar(2.8044197655505076)*t39 + t28 - Scalar(3.7392263540673434)*t42 - t27;
-  const Scalar t44 = Scalar(350.9517853333333)*t27 + c6*t38 + s6*t36 - Scalar(0.35658)*t26
-      - Scalar(0.35658)*t42 - Scalar(349.618452)*t28 - Scalar(717.58)*t33;
+  const Scalar t41 = t23*t24;
+  const Scalar t42 = (t23*t23) - t31;
+  const Scalar t43 = Scalar(0.35658)*t42 + Scalar(717.58)*t33 + c6*t37 - Scalar(349.618452)*t25
+      - Scalar(350.9517853333333)*t41 - s6*t39;
+  const Scalar t44 = t22*t24;
+  const Scalar t45 = Scalar(2.8044197655505076)*t40 - Scalar(3.7392263540673434)*t44 - t29;
+  const Scalar t46 = t26 + t44;
+  const Scalar t47 = Scalar(350.9517853333333)*t27 + c6*t39 + s6*t37 - Scalar(0.35658)*t46
+      - Scalar(349.618452)*t28 - Scalar(717.58)*t34;
   // Link 4, inward
-  const Scalar t45 = t15*t16;
-  const Scalar t46 = Scalar(9.499338099020386)*c5*t29 + Scalar(9.499338099020386)*s5*t31 + t45
-      - t20;
-  const Scalar t47 = (t17*t17);
-  const Scalar t48 = (t15*t15) + Scalar(9.499338099020386)*t25 + Scalar(9.499338099020386)*t40
-      + t47;
-  const Scalar t49 = t16*t17;
-  const Scalar t50 = Scalar(0.019937600644122384)*s5*t43 + Scalar(0.055913401324029346)*c5*t41
-      + Scalar(4.2236983360171765)*t14 + t47 - (t16*t16) - Scalar(1.2240417934037098)*t18
-      - Scalar(1.2240417934037098)*t49;
-  const Scalar t51 = Scalar(0.055913401324029346)*t44 + t45 - t20;
-  const Scalar t52 = Scalar(0.019937600644122384)*c5*t43 + Scalar(1.2240417934037098)*t20 + t15*t17
-      + t19 - Scalar(0.055913401324029346)*s5*t41 - Scalar(1.2240417934037098)*t45
-      - Scalar(4.2236983360171765)*t21;
+  const Scalar t48 = c5*t30 + s5*t32;
+  const Scalar t49 = t15*t16;
+  const Scalar t50 = t20 - t49;
+  const Scalar t51 = Scalar(9.499338099020386)*t48 - t50;
+  const Scalar t52 = (t17*t17);
+  const Scalar t53 = t25 + t41;
+  const Scalar t54 = (t15*t15) + Scalar(9.499338099020386)*t53 + t52;
+  const Scalar t55 = t16*t17;
+  const Scalar t56 = t18 + t55;
+  const Scalar t57 = Scalar(0.019937600644122384)*s5*t45 + Scalar(0.055913401324029346)*c5*t43
+      + Scalar(4.2236983360171765)*t14 + t52 - (t16*t16) - Scalar(1.2240417934037098)*t56;
+  const Scalar t58 = Scalar(0.055913401324029346)*t47 - t50;
+  const Scalar t59 = Scalar(0.019937600644122384)*c5*t45 + Scalar(1.2240417934037098)*t50 + t15*t17
+      + t19 - Scalar(0.055913401324029346)*s5*t43 - Scalar(4.2236983360171765)*t21;
   // Link 3, inward
-  const Scalar t53 = t0*t1;
-  const Scalar t54 = Scalar(125.2905745300503)*t53 + c4*t48 - Scalar(125.2905745300503)*qdd[1]
-      - Scalar(285.49995587326805)*t11 - s4*t46;
-  const Scalar t55 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*c5*t31
-      - Scalar(125.2905745300503)*(t0*t0) - Scalar(125.2905745300503)*t13
-      - Scalar(9.499338099020386)*s5*t29 - t18 - t49;
-  const Scalar t56 = Scalar(0.007981446359799037)*c4*t46 + Scalar(0.007981446359799037)*s4*t48
-      + Scalar(2.278702583527481)*t9 - t2 - t4;
-  const Scalar t57 = Scalar(797.8102452920916)*t53 + c4*t50 - Scalar(529.1895911612095)*t11
-      - Scalar(798.9285133185722)*qdd[1] - s4*t51;
+  const Scalar t60 = t0*t1;
+  const Scalar t61 = qdd[1] - t60;
+  const Scalar t62 = c4*t54 - Scalar(125.2905745300503)*t61 - Scalar(285.49995587326805)*t11
+      - s4*t51;
+  const Scalar t63 = c5*t32 - s5*t30;
+  const Scalar t64 = (t0*t0) + t13;
+  const Scalar t65 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*t63
+      - Scalar(125.2905745300503)*t64 - t56;
+  const Scalar t66 = c4*t51 + s4*t54;
+  const Scalar t67 = Scalar(0.007981446359799037)*t66 + Scalar(2.278702583527481)*t9 - t8;
+  const Scalar t68 = Scalar(797.8102452920916)*t60 + c4*t57 - Scalar(529.1895911612095)*t11
+      - Scalar(798.9285133185722)*qdd[1] - s4*t58;
   // Link 2, inward
-  const Scalar t58 = c2*t54 - s2*t55;
-  const Scalar t59 = t6 - Scalar(0.536544)*t52 - Scalar(0.6)*t7;
-  const Scalar t60 = Scalar(529.1895911612095)*t9 + c4*t51 + s4*t50
-      - Scalar(529.1895911612095)*t56*x.q[2] - Scalar(800.4195373538796)*t4
+  const Scalar t69 = c2*t62 - s2*t65;
+  const Scalar t70 = t6 - Scalar(0.536544)*t59 - Scalar(0.6)*t7;
+  const Scalar t71 = t67*x.q[2] - t9;
+  const Scalar t72 = c4*t58 + s4*t57 - Scalar(529.1895911612095)*t71 - Scalar(800.4195373538796)*t4
       - Scalar(801.1650493715333)*t2;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t58 - Scalar(0.00536544)*s2*t60
-      - Scalar(0.01)*c2*t59;
-  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t54*x.q[2] - Scalar(0.00536544)*t57
-      - Scalar(0.008)*t53;
-  tau[2] = -Scalar(0.022662)*t55;
-  tau[3] = Scalar(0.00536544)*t52;
-  tau[4] = Scalar(0.0003)*t44;
-  tau[5] = Scalar(0.0003)*t39;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t69 - Scalar(0.00536544)*s2*t72
+      - Scalar(0.01)*c2*t70;
+  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t62*x.q[2] - Scalar(0.00536544)*t68
+      - Scalar(0.008)*t60;
+  tau[2] = -Scalar(0.022662)*t65;
+  tau[3] = Scalar(0.00536544)*t59;
+  tau[4] = Scalar(0.0003)*t47;
+  tau[5] = Scalar(0.0003)*t40;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 154 mul, 105 add, 0 div, 8 sin/cos, 0 sqrt.
+// 143 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -403,7 +408,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 25 mul, 8 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 24 mul, 8 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -424,7 +429,8 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar t5 = Scalar(125.2905745300503)*s2 + c4*t3 - Scalar(9.499338099020386)*s4*t2;
   // Link 2, inward
   const Scalar t6 = Scalar(0.10527049248864238)*s4*t3 + c4*t2;
-  g[0] = Scalar(2.11183794)*s2*t6 - Scalar(2.11183794)*c2*t4;
+  const Scalar t7 = c2*t4 - s2*t6;
+  g[0] = -Scalar(2.11183794)*t7;
   g[1] = Scalar(0.22231422)*t5 - Scalar(63.4707)*s2*x.q[2];
   g[2] = Scalar(63.4707)*c2;
   g[3] = -Scalar(2.11183794)*t4;
@@ -433,7 +439,7 @@ void gravity(const State<Scalar>& x, Scalar* g) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 25 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt.
+// 24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -448,7 +454,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 141 mul, 88 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 130 mul, 81 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -499,56 +505,63 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t29 = c5*t18 + qd[4]*t5 + s5*t25;
   const Scalar t30 = t5*t6;
   const Scalar t31 = t26 + t30;
-  const Scalar t32 = c4*t22 - s4*t20;
-  const Scalar t33 = c5*t27 - s5*t24;
+  const Scalar t32 = t31;
+  const Scalar t33 = c4*t22 - s4*t20;
+  const Scalar t34 = c5*t27 - s5*t24;
   // Link 5, inward
-  const Scalar t34 = t6*t7;
-  const Scalar t35 = Scalar(0.35658)*(t6*t6) + Scalar(717.58)*t32 + c6*t12 - Scalar(0.35658)*t8
-      - Scalar(349.618452)*t28 - Scalar(350.9517853333333)*t34 - s6*t14;
-  const Scalar t36 = t5*t7;
-  const Scalar t37 = t26 + t30 - Scalar(2.8044197655505076)*t29 - Scalar(3.7392263540673434)*t36;
-  const Scalar t38 = Scalar(0.35658)*t29 + c6*t14 + s6*t12 - Scalar(0.35658)*t36
-      - Scalar(349.618452)*t30 - Scalar(350.9517853333333)*t26 - Scalar(717.58)*t33;
+  const Scalar t35 = t6*t7;
+  const Scalar t36 = (t6*t6) - t8;
+  const Scalar t37 = Scalar(0.35658)*t36 + Scalar(717.58)*t33 + c6*t12 - Scalar(349.618452)*t28
+      - Scalar(350.9517853333333)*t35 - s6*t14;
+  const Scalar t38 = t5*t7;
+  const Scalar t39 = t31 - Scalar(2.8044197655505076)*t29 - Scalar(3.7392263540673434)*t38;
+  const Scalar t40 = t29 - t38;
+  const Scalar t41 = Scalar(0.35658)*t40 + c6*t14 + s6*t12 - Scalar(349.618452)*t30
+      - Scalar(350.9517853333333)*t26 - Scalar(717.58)*t34;
   // Link 4, inward
-  const Scalar t39 = t2*t3;
-  const Scalar t40 = Scalar(9.499338099020386)*c5*t31 + Scalar(9.499338099020386)*s5*t9 + t18 + t39;
-  const Scalar t41 = (t4*t4);
-  const Scalar t42 = (t2*t2) + Scalar(9.499338099020386)*t28 + Scalar(9.499338099020386)*t34 + t41;
-  const Scalar t43 = t3*t4;
-  const Scalar t44 = Scalar(0.019937600644122384)*s5*t37 + Scalar(0.055913401324029346)*c5*t35
-      + Scalar(4.2236983360171765)*t24 + t41 - (t3*t3) - Scalar(1.2240417934037098)*t25
-      - Scalar(1.2240417934037098)*t43;
-  const Scalar t45 = Scalar(0.055913401324029346)*t38 + t18 + t39;
-  const Scalar t46 = Scalar(0.019937600644122384)*c5*t37 + t2*t4 + t26
-      - Scalar(0.055913401324029346)*s5*t35 - Scalar(1.2240417934037098)*t18
-      - Scalar(1.2240417934037098)*t39 - Scalar(4.2236983360171765)*t27;
+  const Scalar t42 = c5*t32 + s5*t9;
+  const Scalar t43 = t2*t3;
+  const Scalar t44 = t18 + t43;
+  const Scalar t45 = Scalar(9.499338099020386)*t42 + t44;
+  const Scalar t46 = (t4*t4);
+  const Scalar t47 = t28 + t35;
+  const Scalar t48 = (t2*t2) + Scalar(9.499338099020386)*t47 + t46;
+  const Scalar t49 = t3*t4;
+  const Scalar t50 = t25 + t49;
+  const Scalar t51 = Scalar(0.019937600644122384)*s5*t39 + Scalar(0.055913401324029346)*c5*t37
+      + Scalar(4.2236983360171765)*t24 + t46 - (t3*t3) - Scalar(1.2240417934037098)*t50;
+  const Scalar t52 = Scalar(0.055913401324029346)*t41 + t44;
+  const Scalar t53 = Scalar(0.019937600644122384)*c5*t39 + t2*t4 + t26
+      - Scalar(0.055913401324029346)*s5*t37 - Scalar(1.2240417934037098)*t44
+      - Scalar(4.2236983360171765)*t27;
   // Link 3, inward
-  const Scalar t47 = t0*t1;
-  const Scalar t48 = Scalar(125.2905745300503)*t47 + c4*t42 - Scalar(285.49995587326805)*t22
-      - s4*t40;
-  const Scalar t49 = Scalar(285.49995587326805)*t24 + Scalar(9.499338099020386)*c5*t9
-      - Scalar(125.2905745300503)*(t0*t0) - Scalar(125.2905745300503)*t23
-      - Scalar(9.499338099020386)*s5*t31 - t25 - t43;
-  const Scalar t50 = Scalar(0.007981446359799037)*c4*t40 + Scalar(0.007981446359799037)*s4*t42
-      + Scalar(2.278702583527481)*t20 - t15 - t16;
-  const Scalar t51 = Scalar(797.8102452920916)*t47 + c4*t44 - Scalar(529.1895911612095)*t22
+  const Scalar t54 = t0*t1;
+  const Scalar t55 = Scalar(125.2905745300503)*t54 + c4*t48 - Scalar(285.49995587326805)*t22
       - s4*t45;
+  const Scalar t56 = c5*t9 - s5*t32;
+  const Scalar t57 = (t0*t0) + t23;
+  const Scalar t58 = Scalar(285.49995587326805)*t24 + Scalar(9.499338099020386)*t56
+      - Scalar(125.2905745300503)*t57 - t50;
+  const Scalar t59 = c4*t45 + s4*t48;
+  const Scalar t60 = Scalar(0.007981446359799037)*t59 + Scalar(2.278702583527481)*t20 - t19;
+  const Scalar t61 = Scalar(797.8102452920916)*t54 + c4*t51 - Scalar(529.1895911612095)*t22
+      - s4*t52;
   // Link 2, inward
-  const Scalar t52 = c2*t48 - s2*t49;
-  const Scalar t53 = Scalar(0.6)*t18 + t17 - Scalar(0.536544)*t46;
-  const Scalar t54 = Scalar(529.1895911612095)*t20 + c4*t45 + s4*t44
-      - Scalar(529.1895911612095)*t50*x.q[2] - Scalar(800.4195373538796)*t16
-      - Scalar(801.1650493715333)*t15;
-  v[0] = -Scalar(0.003489948)*t52 - Scalar(0.00536544)*s2*t54 - Scalar(0.01)*c2*t53;
-  v[1] = Scalar(0.022662)*t48*x.q[2] - Scalar(0.00536544)*t51 - Scalar(0.008)*t47;
-  v[2] = -Scalar(0.022662)*t49;
-  v[3] = Scalar(0.00536544)*t46;
-  v[4] = Scalar(0.0003)*t38;
+  const Scalar t62 = c2*t55 - s2*t58;
+  const Scalar t63 = Scalar(1.6)*t17 - Scalar(0.536544)*t53;
+  const Scalar t64 = t60*x.q[2] - t20;
+  const Scalar t65 = c4*t52 + s4*t51 - Scalar(1601.584586725413)*t15
+      - Scalar(529.1895911612095)*t64;
+  v[0] = -Scalar(0.003489948)*t62 - Scalar(0.00536544)*s2*t65 - Scalar(0.01)*c2*t63;
+  v[1] = Scalar(0.022662)*t55*x.q[2] - Scalar(0.00536544)*t61 - Scalar(0.008)*t54;
+  v[2] = -Scalar(0.022662)*t58;
+  v[3] = Scalar(0.00536544)*t53;
+  v[4] = Scalar(0.0003)*t41;
   v[5] = -Scalar(0.0003)*t29;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 141 mul, 88 add, 0 div, 8 sin/cos, 0 sqrt.
+// 130 mul, 81 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -565,7 +578,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1061 mul, 678 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 966 mul, 645 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -639,629 +652,665 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t51 = (t3*t3);
   const Scalar t52 = Scalar(4.2236983360171765)*t36 + t47 - Scalar(1.2240417934037098)*t49 - t51;
   const Scalar t53 = c2*t1;
-  const Scalar t54 = Scalar(0.6504495437466452)*t41 + t53 - Scalar(1.2240417934037098)*t44;
+  const Scalar t54 = t41 - Scalar(1.8818397294171718)*t44;
+  const Scalar t55 = Scalar(0.6504495437466452)*t54 + t53;
   // Link 5, outward
-  const Scalar t55 = s5*t36;
-  const Scalar t56 = Scalar(6.4935064935064934)*t55 + c5*t41;
-  const Scalar t57 = t6*t9;
-  const Scalar t58 = t57;
-  const Scalar t59 = (t6*t6);
-  const Scalar t60 = t51 + t59;
-  const Scalar t61 = (t9*t9);
+  const Scalar t56 = s5*t36;
+  const Scalar t57 = Scalar(6.4935064935064934)*t56 + c5*t41;
+  const Scalar t58 = t6*t9;
+  const Scalar t59 = t58;
+  const Scalar t60 = (t6*t6);
+  const Scalar t61 = t51 + t60;
   const Scalar t62 = t3*t9;
-  const Scalar t63 = t51 - Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t62 - t61;
-  const Scalar t64 = t3*t6;
-  const Scalar t65 = Scalar(0.267435)*t57 + t64;
-  const Scalar t66 = Scalar(309.90891244601494)*t56 + t64 - Scalar(980.4768971899714)*t57;
+  const Scalar t63 = (t9*t9);
+  const Scalar t64 = t51 - t63;
+  const Scalar t65 = t62 - Scalar(0.0010160370025225005)*t64;
+  const Scalar t66 = -Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t65;
+  const Scalar t67 = t3*t6;
+  const Scalar t68 = Scalar(0.267435)*t58 + t67;
+  const Scalar t69 = t57 - Scalar(3.1637583103092175)*t58;
+  const Scalar t70 = Scalar(309.90891244601494)*t69 + t67;
   // Link 6, outward
-  const Scalar t67 = t15*t9;
-  const Scalar t68 = t12*t9;
+  const Scalar t71 = t15*t9;
+  const Scalar t72 = t12*t9;
   // Link 6, inward
-  const Scalar t69 = c6*t67 + s6*t68;
-  const Scalar t70 = c6*t68 - s6*t67;
+  const Scalar t73 = c6*t71 + s6*t72;
+  const Scalar t74 = c6*t72 - s6*t71;
   // Link 5, inward
-  const Scalar t71 = Scalar(2.8044197655505076)*t69 + t63;
-  const Scalar t72 = Scalar(2.8044197655505076)*t70 + t66;
+  const Scalar t75 = Scalar(2.8044197655505076)*t73 + t66;
+  const Scalar t76 = Scalar(2.8044197655505076)*t74 + t70;
   // Link 4, inward
-  const Scalar t73 = c5*t58;
-  const Scalar t74 = Scalar(0.10527049248864238)*t45 + s5*t60 + t73;
-  const Scalar t75 = t62 - Scalar(0.10527049248864238)*t48;
-  const Scalar t76 = s5*t65;
-  const Scalar t77 = c5*t71 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
-  const Scalar t78 = Scalar(50.15648662291772)*t45 + t72;
-  const Scalar t79 = c5*t65;
-  const Scalar t80 = Scalar(0.267435)*s5*t71 + Scalar(13.4136)*t54 + t79;
-  const Scalar t81 = c4*t74 - s4*t75;
+  const Scalar t77 = c5*t59;
+  const Scalar t78 = Scalar(9.499338099020386)*t77 + t45;
+  const Scalar t79 = Scalar(0.10527049248864238)*t78 + s5*t61;
+  const Scalar t80 = t62 - Scalar(0.10527049248864238)*t48;
+  const Scalar t81 = s5*t68;
+  const Scalar t82 = Scalar(0.07455120176537246)*t81 + t52;
+  const Scalar t83 = c5*t75 - Scalar(50.15648662291772)*t82;
+  const Scalar t84 = Scalar(50.15648662291772)*t45 + t76;
+  const Scalar t85 = c5*t68;
+  const Scalar t86 = Scalar(0.07455120176537246)*t85 + t55;
+  const Scalar t87 = Scalar(0.267435)*s5*t75 + Scalar(13.4136)*t86;
+  const Scalar t88 = c4*t79 - s4*t80;
   // Link 3, inward
-  const Scalar t82 = Scalar(1) - Scalar(0.21605612316586043)*t81;
-  const Scalar t83 = c4*t75 + s4*t74 - Scalar(13.189400484963349)*t37;
-  const Scalar t84 = s5*t58;
-  const Scalar t85 = c5*t60 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
-      - t84;
-  const Scalar t86 = c4*t77 + s4*t78 - Scalar(40015.358895619494)*t39;
+  const Scalar t89 = Scalar(1) - Scalar(0.21605612316586043)*t88;
+  const Scalar t90 = c4*t80 + s4*t79 - Scalar(13.189400484963349)*t37;
+  const Scalar t91 = s5*t59;
+  const Scalar t92 = Scalar(0.007981446359799037)*t50 + t38;
+  const Scalar t93 = Scalar(13.189400484963349)*t92 + t91;
+  const Scalar t94 = c5*t61 - t93;
+  const Scalar t95 = c4*t83 + s4*t84 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t87 = t83*x.q[2];
-  const Scalar t88 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.0004969202040190641)*t86;
-  const Scalar t89 = c2*t83 + s2*t85;
-  const Scalar t90 = t82*x.q[2];
-  const Scalar t91 = Scalar(4087.5127601099334) + s4*t77 - Scalar(9314.22588666405)*t90 - c4*t78;
-  const Scalar t92 = Scalar(0.267435)*s2*t91 + Scalar(82.88049)*t89 + c2*t80;
+  const Scalar t96 = t90*x.q[2];
+  const Scalar t97 = Scalar(0.03716194245473211)*t32 + t96 - Scalar(0.0004969202040190641)*t95;
+  const Scalar t98 = c2*t90 + s2*t94;
+  const Scalar t99 = t89*x.q[2];
+  const Scalar t100 = Scalar(4087.5127601099334) + s4*t83 - Scalar(9314.22588666405)*t99 - c4*t84;
+  const Scalar t101 = Scalar(0.267435)*s2*t100 + Scalar(82.88049)*t98 + c2*t87;
   // Link 4, outward
-  const Scalar t93 = c4*s4;
-  const Scalar t94 = t93;
-  const Scalar t95 = (c4*c4);
-  const Scalar t96 = t95;
-  const Scalar t97 = (s4*s4);
-  const Scalar t98 = x.q[2] - Scalar(0.23675933280381256)*t97;
+  const Scalar t102 = c4*s4;
+  const Scalar t103 = t102;
+  const Scalar t104 = (c4*c4);
+  const Scalar t105 = t104;
+  const Scalar t106 = (s4*s4);
+  const Scalar t107 = x.q[2] - Scalar(0.23675933280381256)*t106;
+  const Scalar t108 = t107;
   // Link 5, outward
-  const Scalar t99 = s5*x.q[2];
-  const Scalar t100 = t99;
-  const Scalar t101 = t18*t20;
-  const Scalar t102 = t101;
-  const Scalar t103 = (t18*t18);
-  const Scalar t104 = t103 + t97;
-  const Scalar t105 = (t20*t20);
-  const Scalar t106 = s4*t20;
-  const Scalar t107 = t97 - Scalar(984.2161235440387)*t106 - t105;
-  const Scalar t108 = s4*t18;
-  const Scalar t109 = Scalar(0.267435)*t101 + t108;
-  const Scalar t110 = t108 - Scalar(2012.3955353637332)*t100 - Scalar(980.4768971899714)*t101;
+  const Scalar t109 = s5*x.q[2];
+  const Scalar t110 = t109;
+  const Scalar t111 = t18*t20;
+  const Scalar t112 = t111;
+  const Scalar t113 = (t18*t18);
+  const Scalar t114 = t106 + t113;
+  const Scalar t115 = s4*t20;
+  const Scalar t116 = (t20*t20);
+  const Scalar t117 = t106 - t116;
+  const Scalar t118 = t115 - Scalar(0.0010160370025225005)*t117;
+  const Scalar t119 = -Scalar(984.2161235440387)*t118;
+  const Scalar t120 = s4*t18;
+  const Scalar t121 = Scalar(0.267435)*t111 + t120;
+  const Scalar t122 = Scalar(0.4872187797876195)*t111 + t110;
+  const Scalar t123 = t120 - Scalar(2012.3955353637332)*t122;
   // Link 6, outward
-  const Scalar t111 = t20*t26;
-  const Scalar t112 = t20*t23;
+  const Scalar t124 = t20*t26;
+  const Scalar t125 = t20*t23;
   // Link 6, inward
-  const Scalar t113 = c6*t111 - s6*t112;
-  const Scalar t114 = c6*t112 + s6*t111;
+  const Scalar t126 = c6*t124 - s6*t125;
+  const Scalar t127 = c6*t125 + s6*t124;
   // Link 5, inward
-  const Scalar t115 = Scalar(2.8044197655505076)*t113 + t107;
-  const Scalar t116 = Scalar(2.8044197655505076)*t114 + t110;
+  const Scalar t128 = Scalar(2.8044197655505076)*t126 + t119;
+  const Scalar t129 = Scalar(2.8044197655505076)*t127 + t123;
   // Link 4, inward
-  const Scalar t117 = c5*t102;
-  const Scalar t118 = Scalar(0.10527049248864238)*t94 + t117 - s5*t104;
-  const Scalar t119 = t106 - Scalar(0.10527049248864238)*t96;
-  const Scalar t120 = s5*t109;
-  const Scalar t121 = Scalar(3.7392263540673434)*t120 + c5*t115 - Scalar(211.84586908968535)*t98;
-  const Scalar t122 = Scalar(0.019937600644122384)*t116 + t94;
-  const Scalar t123 = c5*t109;
-  const Scalar t124 = t123 - Scalar(0.267435)*s5*t115 - Scalar(16.418807)*t94;
-  const Scalar t125 = c4*t118 + s4*t119;
-  const Scalar t126 = c4*t119 - s4*t118;
+  const Scalar t130 = c5*t112;
+  const Scalar t131 = Scalar(9.499338099020386)*t130 + t103;
+  const Scalar t132 = Scalar(0.10527049248864238)*t131 - s5*t114;
+  const Scalar t133 = t115 - Scalar(0.10527049248864238)*t105;
+  const Scalar t134 = s5*t121;
+  const Scalar t135 = t108 - Scalar(0.017650692789691995)*t134;
+  const Scalar t136 = c5*t128 - Scalar(211.84586908968535)*t135;
+  const Scalar t137 = Scalar(0.019937600644122384)*t129 + t103;
+  const Scalar t138 = c5*t121;
+  const Scalar t139 = t103 - Scalar(0.060905764956004416)*t138;
+  const Scalar t140 = -Scalar(0.267435)*s5*t128 - Scalar(16.418807)*t139;
+  const Scalar t141 = c4*t132 + s4*t133;
+  const Scalar t142 = c4*t133 - s4*t132;
   // Link 3, inward
-  const Scalar t127 = s5*t102;
-  const Scalar t128 = c5*t104 + t127 - Scalar(30.054720960264593)*t16;
-  const Scalar t129 = c4*t121 - Scalar(50.15648662291772)*s4*t122;
-  const Scalar t130 = t126*x.q[2];
-  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
+  const Scalar t143 = s5*t112;
+  const Scalar t144 = t16 - Scalar(0.0332726429675425)*t143;
+  const Scalar t145 = c5*t114 - Scalar(30.054720960264593)*t144;
+  const Scalar t146 = c4*t136 - Scalar(50.15648662291772)*s4*t137;
+  const Scalar t147 = t142*x.q[2];
+  const Scalar t148 = t147 - Scalar(0.0004969202040190641)*t146;
   // Link 2, inward
-  const Scalar t132 = s2*t128;
-  const Scalar t133 = c2*t126 + t132;
-  const Scalar t134 = t125*x.q[2];
-  const Scalar t135 = Scalar(0.019937600644122384)*s4*t121 + c4*t122
-      - Scalar(40.122338522096975)*t134;
-  const Scalar t136 = c2*t124 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
+  const Scalar t149 = s2*t145;
+  const Scalar t150 = c2*t142 + t149;
+  const Scalar t151 = t141*x.q[2];
+  const Scalar t152 = Scalar(0.019937600644122384)*s4*t136 + c4*t137
+      - Scalar(40.122338522096975)*t151;
+  const Scalar t153 = c2*t140 - Scalar(13.4136)*s2*t152 - Scalar(82.88049)*t150;
   // Link 5, outward
-  const Scalar t137 = c5*s5;
-  const Scalar t138 = t137;
-  const Scalar t139 = (s5*s5);
-  const Scalar t140 = t139;
-  const Scalar t141 = (c5*c5);
-  const Scalar t142 = t141;
+  const Scalar t154 = c5*s5;
+  const Scalar t155 = t154;
+  const Scalar t156 = (s5*s5);
+  const Scalar t157 = t156;
+  const Scalar t158 = (c5*c5);
+  const Scalar t159 = t158;
   // Link 6, outward
-  const Scalar t143 = c5*t30;
-  const Scalar t144 = c5*t28;
+  const Scalar t160 = c5*t30;
+  const Scalar t161 = c5*t28;
   // Link 5, inward
-  const Scalar t145 = Scalar(0.35658)*t142 + c6*t143 - s6*t144;
-  const Scalar t146 = c6*t144 + s6*t143 - Scalar(349.618452)*t138;
-  const Scalar t147 = c5*t138;
-  const Scalar t148 = s5*t140 + t147;
-  const Scalar t149 = s5*t138;
-  const Scalar t150 = c5*t140 - t149;
-  const Scalar t151 = t147 - Scalar(2.8044197655505076)*s5*t145;
+  const Scalar t162 = Scalar(0.35658)*t159 + c6*t160 - s6*t161;
+  const Scalar t163 = c6*t161 + s6*t160 - Scalar(349.618452)*t155;
+  const Scalar t164 = c5*t155;
+  const Scalar t165 = s5*t157 + t164;
+  const Scalar t166 = s5*t155;
+  const Scalar t167 = c5*t157 - t166;
+  const Scalar t168 = t164 - Scalar(2.8044197655505076)*s5*t162;
   // Link 4, inward
-  const Scalar t152 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t145;
-  const Scalar t153 = Scalar(0.10527049248864238)*s4 + c4*t148;
-  const Scalar t154 = c4 - Scalar(9.499338099020386)*s4*t148;
+  const Scalar t169 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t162;
+  const Scalar t170 = Scalar(0.10527049248864238)*s4 + c4*t165;
+  const Scalar t171 = c4 - Scalar(9.499338099020386)*s4*t165;
   // Link 3, inward
-  const Scalar t155 = c4*t152 - s4*t146;
-  const Scalar t156 = t154*x.q[2];
-  const Scalar t157 = t156 - Scalar(0.013238019592268996)*t155;
+  const Scalar t172 = c4*t169 - s4*t163;
+  const Scalar t173 = t171*x.q[2];
+  const Scalar t174 = t173 - Scalar(0.013238019592268996)*t172;
   // Link 2, inward
-  const Scalar t158 = c2*t154 - Scalar(9.499338099020386)*s2*t150;
-  const Scalar t159 = t153*x.q[2];
-  const Scalar t160 = c4*t146 + s4*t152 - Scalar(717.58)*t159;
-  const Scalar t161 = c2*t151 - Scalar(2.8044197655505076)*s2*t160 - Scalar(32.62426383981154)*t158;
+  const Scalar t175 = c2*t171 - Scalar(9.499338099020386)*s2*t167;
+  const Scalar t176 = t170*x.q[2];
+  const Scalar t177 = c4*t163 + s4*t169 - Scalar(717.58)*t176;
+  const Scalar t178 = c2*t168 - Scalar(2.8044197655505076)*s2*t177 - Scalar(32.62426383981154)*t175;
   // Link 4, inward
-  const Scalar t162 = s4*s5;
+  const Scalar t179 = s4*s5;
   // Link 3, inward
-  const Scalar t163 = t162*x.q[2];
-  const Scalar t164 = Scalar(0.0004969202040190641)*t17 - t163;
+  const Scalar t180 = t179*x.q[2];
+  const Scalar t181 = Scalar(0.0004969202040190641)*t17 - t180;
   // Link 2, inward
-  const Scalar t165 = c5*s2;
-  const Scalar t166 = c2*t162 + t165;
-  const Scalar t167 = t20*x.q[2];
-  const Scalar t168 = c5*s4;
-  const Scalar t169 = Scalar(2012.3955353637332)*t167 + t168;
-  const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t4;
+  const Scalar t182 = c5*s2;
+  const Scalar t183 = c2*t179 + t182;
+  const Scalar t184 = t20*x.q[2];
+  const Scalar t185 = c5*s4;
+  const Scalar t186 = Scalar(2012.3955353637332)*t184 + t185;
+  const Scalar t187 = Scalar(309.90891244601494)*t183 + s2*t186 + t4;
   // Link 3, outward
-  const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t172 = t35 + x.q[2];
+  const Scalar t188 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t189 = t35 + x.q[2];
   // Link 4, outward
-  const Scalar t173 = c4 + t0;
-  const Scalar t174 = t2 - s4;
-  const Scalar t175 = c2*s4;
-  const Scalar t176 = c2*c4;
-  const Scalar t177 = c4*t171 - Scalar(6.4935064935064934)*t40;
+  const Scalar t190 = c4 + t0;
+  const Scalar t191 = t2 - s4;
+  const Scalar t192 = c2*s4;
+  const Scalar t193 = c2*c4;
+  const Scalar t194 = c4*t188 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t178 = c5*t173 + t4;
-  const Scalar t179 = t7 - s5*t173;
-  const Scalar t180 = c5*t175 - s2*s5;
-  const Scalar t181 = s5*t175 + t165;
-  const Scalar t182 = t178*t179;
-  const Scalar t183 = t176 + t182;
-  const Scalar t184 = (t174*t174);
-  const Scalar t185 = (t178*t178) + t184;
-  const Scalar t186 = Scalar(0.154)*s4*t171 + t42;
-  const Scalar t187 = Scalar(6.4935064935064934)*s5*t172 + c5*t177;
+  const Scalar t195 = c5*t190 + t4;
+  const Scalar t196 = t7 - s5*t190;
+  const Scalar t197 = c5*t192 - s2*s5;
+  const Scalar t198 = s5*t192 + t182;
+  const Scalar t199 = t195*t196;
+  const Scalar t200 = t193 + t199;
+  const Scalar t201 = t200;
+  const Scalar t202 = (t191*t191);
+  const Scalar t203 = (t195*t195) + t202;
+  const Scalar t204 = Scalar(0.154)*s4*t188 + t42;
+  const Scalar t205 = Scalar(6.4935064935064934)*s5*t189 + c5*t194;
   // Link 6, outward
-  const Scalar t188 = c6*t174 - s6*t178;
-  const Scalar t189 = t179*t188;
-  const Scalar t190 = c6*t178 + s6*t174;
-  const Scalar t191 = t179*t190;
+  const Scalar t206 = c6*t191 - s6*t195;
+  const Scalar t207 = t196*t206;
+  const Scalar t208 = c6*t195 + s6*t191;
+  const Scalar t209 = t196*t208;
   // Link 5, inward
-  const Scalar t192 = t174*t179;
-  const Scalar t193 = Scalar(0.35658)*t184 + Scalar(349.618452)*t180 + c6*t189 + s6*t191
-      - Scalar(0.35658)*(t179*t179) - Scalar(350.9517853333333)*t192 - Scalar(717.58)*t186;
-  const Scalar t194 = t174*t178;
-  const Scalar t195 = Scalar(3.7392263540673434)*t194 + t176 + t182
-      - Scalar(2.8044197655505076)*t181;
-  const Scalar t196 = Scalar(2.8044197655505076)*c6*t191 + Scalar(309.90891244601494)*t187 + t181
-      + t194 - Scalar(2.8044197655505076)*s6*t189 - Scalar(980.4768971899714)*t182
-      - Scalar(984.2161235440387)*t176;
+  const Scalar t210 = t191*t196;
+  const Scalar t211 = (t196*t196) - t202;
+  const Scalar t212 = Scalar(349.618452)*t197 + c6*t207 + s6*t209 - Scalar(0.35658)*t211
+      - Scalar(350.9517853333333)*t210 - Scalar(717.58)*t204;
+  const Scalar t213 = t191*t195;
+  const Scalar t214 = Scalar(3.7392263540673434)*t213 + t200 - Scalar(2.8044197655505076)*t198;
+  const Scalar t215 = c6*t209 - s6*t207;
+  const Scalar t216 = Scalar(2.8044197655505076)*t215 + Scalar(309.90891244601494)*t205 + t198
+      + t213 - Scalar(980.4768971899714)*t199 - Scalar(984.2161235440387)*t193;
   // Link 4, inward
-  const Scalar t197 = t173*t174;
-  const Scalar t198 = Scalar(9.499338099020386)*c5*t183 + Scalar(9.499338099020386)*s5*t185 + s2
-      + t197;
-  const Scalar t199 = (t173*t173) + Scalar(9.499338099020386)*t180 + t47
-      - Scalar(9.499338099020386)*t192;
-  const Scalar t200 = c2*t174;
-  const Scalar t201 = Scalar(0.019937600644122384)*s5*t195 + Scalar(4.2236983360171765)*t172 + t47
-      - Scalar(0.055913401324029346)*c5*t193 - Scalar(1.2240417934037098)*t175
-      - Scalar(1.2240417934037098)*t200 - t184;
-  const Scalar t202 = Scalar(0.019937600644122384)*t196 + s2 + t197;
-  const Scalar t203 = Scalar(0.019937600644122384)*c5*t195 + Scalar(0.055913401324029346)*s5*t193
-      + Scalar(0.6504495437466452)*t177 + c2*t173 + t176 - Scalar(1.2240417934037098)*s2
-      - Scalar(1.2240417934037098)*t197;
+  const Scalar t217 = c5*t201 + s5*t203;
+  const Scalar t218 = t190*t191;
+  const Scalar t219 = s2 + t218;
+  const Scalar t220 = Scalar(9.499338099020386)*t217 + t219;
+  const Scalar t221 = t197 - t210;
+  const Scalar t222 = (t190*t190) + Scalar(9.499338099020386)*t221 + t47;
+  const Scalar t223 = c2*t191;
+  const Scalar t224 = t192 + t223;
+  const Scalar t225 = Scalar(0.019937600644122384)*s5*t214 + Scalar(4.2236983360171765)*t189 + t47
+      - Scalar(0.055913401324029346)*c5*t212 - Scalar(1.2240417934037098)*t224 - t202;
+  const Scalar t226 = Scalar(0.019937600644122384)*t216 + t219;
+  const Scalar t227 = Scalar(0.019937600644122384)*c5*t214 + Scalar(0.055913401324029346)*s5*t212
+      + Scalar(0.6504495437466452)*t194 + c2*t190 + t193 - Scalar(1.2240417934037098)*t219;
   // Link 3, inward
-  const Scalar t204 = Scalar(125.2905745300503)*t37 + c4*t199 - s4*t198;
-  const Scalar t205 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34
-      + Scalar(9.499338099020386)*s5*t183 + t175 + t200 - Scalar(285.49995587326805)*t172
-      - Scalar(9.499338099020386)*c5*t185;
-  const Scalar t206 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t171 - c4*t198
-      - s4*t199;
-  const Scalar t207 = Scalar(797.8102452920916)*t39 + c4*t201 - s4*t202;
+  const Scalar t228 = Scalar(125.2905745300503)*t37 + c4*t222 - s4*t220;
+  const Scalar t229 = c5*t203 - s5*t201;
+  const Scalar t230 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34 + t224
+      - Scalar(285.49995587326805)*t189 - Scalar(9.499338099020386)*t229;
+  const Scalar t231 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t188 - c4*t220
+      - s4*t222;
+  const Scalar t232 = Scalar(797.8102452920916)*t39 + c4*t225 - s4*t226;
   // Link 2, inward
-  const Scalar t208 = c2*t204 + s2*t205;
-  const Scalar t209 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t171
-      - Scalar(4.2236983360171765)*t206*x.q[2] - c4*t202 - s4*t201;
+  const Scalar t233 = c2*t228 + s2*t230;
+  const Scalar t234 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t188
+      - Scalar(4.2236983360171765)*t231*x.q[2] - c4*t226 - s4*t225;
   // Link 1, inward
-  const Scalar t210 = Scalar(40)*t31 + Scalar(8.72487)*t208 + t92 - Scalar(13.4136)*c2*t203
-      - Scalar(13.4136)*s2*t209 - t136;
-  const Scalar t211 = Scalar(0.10527049248864238)*t204*x.q[2] + t131 + t88
-      - Scalar(0.02492377156553973)*t207 - Scalar(0.03716194245473211)*t32;
-  const Scalar t212 = Scalar(0.10527049248864238)*t205 + t128 + t85;
-  const Scalar t213 = t80 - Scalar(13.4136)*t203 - t124;
-  const Scalar t214 = t72 - t116 - t196;
+  const Scalar t235 = c2*t227 + s2*t234;
+  const Scalar t236 = Scalar(40)*t31 + Scalar(8.72487)*t233 + t101 - Scalar(13.4136)*t235 - t153;
+  const Scalar t237 = t32 - Scalar(26.90925)*t97;
+  const Scalar t238 = Scalar(0.10527049248864238)*t228*x.q[2] + t148
+      - Scalar(0.02492377156553973)*t232 - Scalar(0.03716194245473211)*t237;
+  const Scalar t239 = Scalar(0.10527049248864238)*t230 + t145 + t94;
+  const Scalar t240 = t87 - Scalar(13.4136)*t227 - t140;
+  const Scalar t241 = t76 - t129 - t216;
   // Link 3, outward
-  const Scalar t215 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t242 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t216 = c4*t215 - Scalar(6.4935064935064934)*t40;
+  const Scalar t243 = c4*t242 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t217 = Scalar(0.154)*s4*t215 + t42;
-  const Scalar t218 = Scalar(6.4935064935064934)*t55 + c5*t216;
+  const Scalar t244 = Scalar(0.154)*s4*t242 + t42;
+  const Scalar t245 = Scalar(6.4935064935064934)*t56 + c5*t243;
   // Link 5, inward
-  const Scalar t219 = Scalar(2.8044197655505076)*t69 + t51 - Scalar(2012.3955353637332)*t217
-      - Scalar(984.2161235440387)*t62 - t61;
-  const Scalar t220 = Scalar(2.8044197655505076)*t70 + Scalar(309.90891244601494)*t218 + t64
-      - Scalar(980.4768971899714)*t57;
+  const Scalar t246 = Scalar(2.8044197655505076)*t73 - Scalar(2012.3955353637332)*t244
+      - Scalar(984.2161235440387)*t65;
+  const Scalar t247 = Scalar(2.8044197655505076)*t74 + Scalar(309.90891244601494)*t245 + t67
+      - Scalar(980.4768971899714)*t58;
   // Link 4, inward
-  const Scalar t221 = c5*t219 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
-  const Scalar t222 = Scalar(0.019937600644122384)*t220 + t45;
-  const Scalar t223 = Scalar(0.019937600644122384)*s5*t219 + Scalar(0.07455120176537246)*t79
-      + Scalar(0.6504495437466452)*t216 + t53 - Scalar(1.2240417934037098)*t44;
+  const Scalar t248 = c5*t246 - Scalar(50.15648662291772)*t82;
+  const Scalar t249 = Scalar(0.019937600644122384)*t247 + t45;
+  const Scalar t250 = Scalar(0.019937600644122384)*s5*t246 + Scalar(0.07455120176537246)*t85
+      + Scalar(0.6504495437466452)*t243 + t53 - Scalar(1.2240417934037098)*t44;
   // Link 3, inward
-  const Scalar t224 = Scalar(50.15648662291772)*s4*t222 + c4*t221 - Scalar(40015.358895619494)*t39;
+  const Scalar t251 = Scalar(50.15648662291772)*s4*t249 + c4*t248 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t225 = t81 - Scalar(4.628427027880747)*t215;
-  const Scalar t226 = c4*t222 - Scalar(0.019937600644122384)*s4*t221
-      - Scalar(40.122338522096975)*t225*x.q[2] - Scalar(81.49519703882626)*t215;
+  const Scalar t252 = t88 - Scalar(4.628427027880747)*t242;
+  const Scalar t253 = c4*t249 - Scalar(0.019937600644122384)*s4*t248
+      - Scalar(40.122338522096975)*t252*x.q[2] - Scalar(81.49519703882626)*t242;
   // Link 1, inward
-  const Scalar t227 = Scalar(6.178840132402934)*t89 + c2*t223 - Scalar(0.07455120176537246)*t92
-      - s2*t226;
-  const Scalar t228 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.0004969202040190641)*t224
-      - t88;
-  const Scalar t229 = t80 - Scalar(13.4136)*t223;
-  const Scalar t230 = t72 - t220;
+  const Scalar t254 = t98 - Scalar(0.01206556573205588)*t101;
+  const Scalar t255 = Scalar(6.178840132402934)*t254 + c2*t250 - s2*t253;
+  const Scalar t256 = Scalar(0.0004969202040190641)*t95 - Scalar(0.0004969202040190641)*t251;
+  const Scalar t257 = t87 - Scalar(13.4136)*t250;
+  const Scalar t258 = t76 - t247;
   // Link 4, outward
-  const Scalar t231 = Scalar(1) + c2;
+  const Scalar t259 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t232 = s5*t231 + t5;
-  const Scalar t233 = c5*t231 - t8;
-  const Scalar t234 = c5*t3;
-  const Scalar t235 = s5*t3;
-  const Scalar t236 = t232*t233;
-  const Scalar t237 = t1 - t236;
-  const Scalar t238 = (t232*t232) + t51;
+  const Scalar t260 = s5*t259 + t5;
+  const Scalar t261 = c5*t259 - t8;
+  const Scalar t262 = c5*t3;
+  const Scalar t263 = s5*t3;
+  const Scalar t264 = t260*t261;
+  const Scalar t265 = t1 - t264;
+  const Scalar t266 = t265;
+  const Scalar t267 = (t260*t260) + t51;
   // Link 6, outward
-  const Scalar t239 = t14 - s6*t232;
-  const Scalar t240 = t233*t239;
-  const Scalar t241 = c6*t232 + t11;
-  const Scalar t242 = t233*t241;
+  const Scalar t268 = t14 - s6*t260;
+  const Scalar t269 = t261*t268;
+  const Scalar t270 = c6*t260 + t11;
+  const Scalar t271 = t261*t270;
   // Link 5, inward
-  const Scalar t243 = t233*t3;
-  const Scalar t244 = Scalar(0.35658)*t51 + Scalar(349.618452)*t234 + c6*t240 + s6*t242
-      - Scalar(0.35658)*(t233*t233) - Scalar(350.9517853333333)*t243 - Scalar(717.58)*t43;
-  const Scalar t245 = t232*t3;
-  const Scalar t246 = Scalar(2.8044197655505076)*t235 + t1 - Scalar(3.7392263540673434)*t245 - t236;
-  const Scalar t247 = Scalar(2.8044197655505076)*c6*t242 + Scalar(309.90891244601494)*t56
-      + Scalar(984.2161235440387)*t1 + t235 + t245 - Scalar(2.8044197655505076)*s6*t240
-      - Scalar(980.4768971899714)*t236;
+  const Scalar t272 = t261*t3;
+  const Scalar t273 = (t261*t261) - t51;
+  const Scalar t274 = Scalar(349.618452)*t262 + c6*t269 + s6*t271 - Scalar(0.35658)*t273
+      - Scalar(350.9517853333333)*t272 - Scalar(717.58)*t43;
+  const Scalar t275 = t260*t3;
+  const Scalar t276 = Scalar(2.8044197655505076)*t263 + t265 - Scalar(3.7392263540673434)*t275;
+  const Scalar t277 = c6*t271 - s6*t269;
+  const Scalar t278 = Scalar(2.8044197655505076)*t277 + Scalar(309.90891244601494)*t57
+      + Scalar(984.2161235440387)*t1 + t263 + t275 - Scalar(980.4768971899714)*t264;
   // Link 4, inward
-  const Scalar t248 = Scalar(9.499338099020386)*c5*t237 - Scalar(9.499338099020386)*s5*t238 - t45;
-  const Scalar t249 = (t231*t231);
-  const Scalar t250 = Scalar(9.499338099020386)*t234 + t249 + t46 - Scalar(9.499338099020386)*t243;
-  const Scalar t251 = t231*t3;
-  const Scalar t252 = Scalar(0.35658)*s5*t246 + Scalar(17.8848)*t51
-      + Scalar(21.891742666666666)*t251 + Scalar(21.891742666666666)*t3 + c5*t244
-      - Scalar(17.8848)*t249 - Scalar(75.54)*t36;
-  const Scalar t253 = Scalar(0.019937600644122384)*t247 + t44;
-  const Scalar t254 = Scalar(50.15648662291772)*t1 + Scalar(61.393635836745375)*t44 + c5*t246
-      - Scalar(2.8044197655505076)*s5*t244 - Scalar(32.62426383981154)*t41
-      - Scalar(50.15648662291772)*t1*t231;
+  const Scalar t279 = c5*t266 - s5*t267;
+  const Scalar t280 = Scalar(9.499338099020386)*t279 - t45;
+  const Scalar t281 = (t259*t259);
+  const Scalar t282 = t262 - t272;
+  const Scalar t283 = Scalar(9.499338099020386)*t282 + t281 + t46;
+  const Scalar t284 = t51 - t281;
+  const Scalar t285 = t259*t3;
+  const Scalar t286 = t285 + t3;
+  const Scalar t287 = Scalar(0.35658)*s5*t276 + Scalar(17.8848)*t284
+      + Scalar(21.891742666666666)*t286 + c5*t274 - Scalar(75.54)*t36;
+  const Scalar t288 = Scalar(0.019937600644122384)*t278 + t44;
+  const Scalar t289 = t1 - t1*t259;
+  const Scalar t290 = Scalar(50.15648662291772)*t289 + c5*t276 - Scalar(2.8044197655505076)*s5*t274
+      - Scalar(32.62426383981154)*t54;
   // Link 3, inward
-  const Scalar t255 = Scalar(125.2905745300503)*t37 + c4*t250 + s4*t248;
-  const Scalar t256 = c5*t238 + s5*t237 - Scalar(0.10527049248864238)*t251
-      - Scalar(0.10527049248864238)*t3 - Scalar(13.189400484963349)*t38;
-  const Scalar t257 = Scalar(43.96699320448327) + c4*t248 - s4*t250;
-  const Scalar t258 = Scalar(17.8848)*s4*t253 + c4*t252 - Scalar(14268.676675)*t39;
+  const Scalar t291 = Scalar(125.2905745300503)*t37 + c4*t283 + s4*t280;
+  const Scalar t292 = c5*t267 + s5*t266 - Scalar(0.10527049248864238)*t286
+      - Scalar(13.189400484963349)*t38;
+  const Scalar t293 = Scalar(43.96699320448327) + c4*t280 - s4*t283;
+  const Scalar t294 = Scalar(17.8848)*s4*t288 + c4*t287 - Scalar(14268.676675)*t39;
   // Link 2, inward
-  const Scalar t259 = c2*t255 - Scalar(9.499338099020386)*s2*t256;
-  const Scalar t260 = Scalar(1457.5253) + s4*t252 - Scalar(17.8848)*c4*t253
-      - Scalar(75.54)*t257*x.q[2];
+  const Scalar t295 = c2*t291 - Scalar(9.499338099020386)*s2*t292;
+  const Scalar t296 = Scalar(1457.5253) + s4*t287 - Scalar(17.8848)*c4*t288
+      - Scalar(75.54)*t293*x.q[2];
   // Link 1, inward
-  const Scalar t261 = Scalar(3.7392263540673434)*t92 + Scalar(32.62426383981154)*t259 + c2*t254
-      + t161 - Scalar(2.8044197655505076)*s2*t260;
-  const Scalar t262 = Scalar(0.013238019592268996)*t258 + Scalar(9.499338099020386)*t88
-      + t255*x.q[2] - Scalar(0.3530138557938399)*t32 - t157;
-  const Scalar t263 = t150 + t85 - t256;
-  const Scalar t264 = Scalar(3.7392263540673434)*t80 + t151 + t254;
-  const Scalar t265 = Scalar(2.8044197655505076)*t146 + t72 - t247;
+  const Scalar t297 = Scalar(3.7392263540673434)*t101 + Scalar(32.62426383981154)*t295 + c2*t290
+      + t178 - Scalar(2.8044197655505076)*s2*t296;
+  const Scalar t298 = Scalar(0.013238019592268996)*t294 + t291*x.q[2]
+      - Scalar(0.3530138557938399)*t237 - t174;
+  const Scalar t299 = t167 + t94 - t292;
+  const Scalar t300 = Scalar(3.7392263540673434)*t87 + t168 + t290;
+  const Scalar t301 = Scalar(2.8044197655505076)*t163 + t76 - t278;
   // Link 5, outward
-  const Scalar t266 = Scalar(1) - t3;
-  const Scalar t267 = (t266*t266);
-  const Scalar t268 = t267 + t59;
+  const Scalar t302 = Scalar(1) - t3;
+  const Scalar t303 = (t302*t302);
+  const Scalar t304 = t303 + t60;
   // Link 6, outward
-  const Scalar t269 = c6*t266 + t13;
-  const Scalar t270 = t269*t9;
-  const Scalar t271 = t10 - s6*t266;
-  const Scalar t272 = t271*t9;
+  const Scalar t305 = c6*t302 + t13;
+  const Scalar t306 = t305*t9;
+  const Scalar t307 = t10 - s6*t302;
+  const Scalar t308 = t307*t9;
   // Link 5, inward
-  const Scalar t273 = t266*t9;
-  const Scalar t274 = Scalar(0.35658)*t61 + Scalar(717.58)*t43 + c6*t270 - Scalar(0.35658)*t267
-      - Scalar(349.618452)*t9 - Scalar(350.9517853333333)*t273 - s6*t272;
-  const Scalar t275 = t266*t6;
-  const Scalar t276 = Scalar(1.3333333333333333)*t275 + t6 - Scalar(0.35658)*t57;
-  const Scalar t277 = Scalar(2.8044197655505076)*c6*t272 + Scalar(2.8044197655505076)*s6*t270
-      + Scalar(309.90891244601494)*t56 + t6 - Scalar(980.4768971899714)*t57 - t275;
+  const Scalar t309 = t302*t9;
+  const Scalar t310 = t303 - t63;
+  const Scalar t311 = Scalar(717.58)*t43 + c6*t306 - Scalar(0.35658)*t310 - Scalar(349.618452)*t9
+      - Scalar(350.9517853333333)*t309 - s6*t308;
+  const Scalar t312 = t302*t6;
+  const Scalar t313 = Scalar(1.3333333333333333)*t312 + t6 - Scalar(0.35658)*t58;
+  const Scalar t314 = c6*t308 + s6*t306;
+  const Scalar t315 = Scalar(2.8044197655505076)*t314 + Scalar(309.90891244601494)*t69 + t6 - t312;
   // Link 4, inward
-  const Scalar t278 = Scalar(0.10527049248864238)*t45 + s5*t268 + t73;
-  const Scalar t279 = Scalar(0.10527049248864238)*t48 + t273 + t9;
-  const Scalar t280 = Scalar(17.8848)*t52 + c5*t274 - s5*t276;
-  const Scalar t281 = Scalar(0.019937600644122384)*t277 + t45;
-  const Scalar t282 = c5*t276 + s5*t274 - Scalar(17.8848)*t54;
+  const Scalar t316 = Scalar(0.10527049248864238)*t78 + s5*t304;
+  const Scalar t317 = Scalar(0.10527049248864238)*t48 + t309 + t9;
+  const Scalar t318 = Scalar(17.8848)*t52 + c5*t311 - s5*t313;
+  const Scalar t319 = Scalar(0.019937600644122384)*t315 + t45;
+  const Scalar t320 = c5*t313 + s5*t311 - Scalar(17.8848)*t55;
   // Link 3, inward
-  const Scalar t283 = Scalar(13.189400484963349)*t37 + c4*t279 - s4*t278;
-  const Scalar t284 = c5*t268 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
-      - t84;
-  const Scalar t285 = Scalar(4.628427027880747) - c4*t278 - s4*t279;
-  const Scalar t286 = Scalar(14268.676675)*t39 + c4*t280 - Scalar(17.8848)*s4*t281;
+  const Scalar t321 = Scalar(13.189400484963349)*t37 + c4*t317 - s4*t316;
+  const Scalar t322 = c5*t304 - t93;
+  const Scalar t323 = Scalar(4.628427027880747) - c4*t316 - s4*t317;
+  const Scalar t324 = Scalar(14268.676675)*t39 + c4*t318 - Scalar(17.8848)*s4*t319;
   // Link 2, inward
-  const Scalar t287 = c2*t283 - s2*t284;
-  const Scalar t288 = Scalar(1457.5253) - Scalar(17.8848)*c4*t281 - Scalar(717.58)*t285*x.q[2]
-      - s4*t280;
+  const Scalar t325 = c2*t321 - s2*t322;
+  const Scalar t326 = Scalar(1457.5253) - Scalar(17.8848)*c4*t319 - Scalar(717.58)*t323*x.q[2]
+      - s4*t318;
   // Link 1, inward
-  const Scalar t289 = Scalar(0.35658)*t170 + Scalar(1.3333333333333333)*t92 + Scalar(110.50732)*t287
-      + c2*t282 - s2*t288;
-  const Scalar t290 = t283*x.q[2] + t88 - Scalar(0.001393572842052454)*t286
-      - Scalar(0.03716194245473211)*t32 - t164;
-  const Scalar t291 = c5 + t85 - t284;
-  const Scalar t292 = Scalar(2.8044197655505076)*t282 + Scalar(3.7392263540673434)*t80 + s5;
-  const Scalar t293 = t72 - t277;
+  const Scalar t327 = Scalar(0.35658)*t187 + Scalar(1.3333333333333333)*t101
+      + Scalar(110.50732)*t325 + c2*t320 - s2*t326;
+  const Scalar t328 = t321*x.q[2] - Scalar(0.001393572842052454)*t324
+      - Scalar(0.03716194245473211)*t237 - t181;
+  const Scalar t329 = c5 + t94 - t322;
+  const Scalar t330 = Scalar(2.8044197655505076)*t320 + Scalar(3.7392263540673434)*t87 + s5;
+  const Scalar t331 = t76 - t315;
   // Link 6, outward
-  const Scalar t294 = Scalar(1) + t9;
-  const Scalar t295 = t15*t294;
-  const Scalar t296 = t12*t294;
+  const Scalar t332 = Scalar(1) + t9;
+  const Scalar t333 = t15*t332;
+  const Scalar t334 = t12*t332;
   // Link 5, inward
-  const Scalar t297 = Scalar(0.35658)*t63 + c6*t295 + s6*t296;
-  const Scalar t298 = Scalar(0.35658)*t66 + c6*t296 - s6*t295;
+  const Scalar t335 = Scalar(0.35658)*t66 + c6*t333 + s6*t334;
+  const Scalar t336 = Scalar(0.35658)*t70 + c6*t334 - s6*t333;
   // Link 4, inward
-  const Scalar t299 = c5*t297 - Scalar(1.3333333333333333)*t76 - Scalar(17.8848)*t52;
-  const Scalar t300 = Scalar(17.8848)*t45 + t298;
-  const Scalar t301 = Scalar(0.75)*s5*t297 + Scalar(13.4136)*t54 + t79;
+  const Scalar t337 = c5*t335 - Scalar(17.8848)*t82;
+  const Scalar t338 = Scalar(17.8848)*t45 + t336;
+  const Scalar t339 = Scalar(0.75)*s5*t335 + Scalar(13.4136)*t86;
   // Link 3, inward
-  const Scalar t302 = c4*t299 + s4*t300 - Scalar(14268.676675)*t39;
+  const Scalar t340 = c4*t337 + s4*t338 - Scalar(14268.676675)*t39;
   // Link 2, inward
-  const Scalar t303 = Scalar(1457.5253) + s4*t299 - Scalar(3321.266666666667)*t90 - c4*t300;
+  const Scalar t341 = Scalar(1457.5253) + s4*t337 - Scalar(3321.266666666667)*t99 - c4*t338;
   // Link 1, inward
-  const Scalar t304 = Scalar(0.75)*s2*t303 + Scalar(82.88049)*t89 + c2*t301 - t92;
-  const Scalar t305 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.001393572842052454)*t302
-      - t88;
-  const Scalar t306 = t80 - t301;
-  const Scalar t307 = t72 - Scalar(2.8044197655505076)*t298;
+  const Scalar t342 = Scalar(0.75)*s2*t341 + Scalar(82.88049)*t254 + c2*t339;
+  const Scalar t343 = Scalar(0.0004969202040190641)*t95 - Scalar(0.001393572842052454)*t340;
+  const Scalar t344 = t87 - t339;
+  const Scalar t345 = t76 - Scalar(2.8044197655505076)*t336;
   // Link 5, outward
-  const Scalar t308 = Scalar(0.5)*t99 + t168;
+  const Scalar t346 = Scalar(0.5)*t109 + t185;
   // Link 5, inward
-  const Scalar t309 = Scalar(0.00024846010200953205)*t97 + Scalar(0.000696786421026227)*t113 + c4
-      - Scalar(0.00024846010200953205)*t105 - Scalar(0.24453843845517806)*t106;
-  const Scalar t310 = Scalar(2.8044197655505076)*t114 + t108 - Scalar(4024.7910707274664)*t308
-      - Scalar(980.4768971899714)*t101;
+  const Scalar t347 = Scalar(0.000696786421026227)*t126 + c4 - Scalar(0.24453843845517806)*t118;
+  const Scalar t348 = Scalar(2.8044197655505076)*t127 + t120 - Scalar(4024.7910707274664)*t346
+      - Scalar(980.4768971899714)*t111;
   // Link 4, inward
-  const Scalar t311 = Scalar(0.0009290485613683027)*t120 + c5*t309
-      - Scalar(0.05263524624432119)*t98;
-  const Scalar t312 = Scalar(0.019937600644122384)*t310 + t94;
-  const Scalar t313 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t309 + t93
-      - Scalar(0.060905764956004416)*t123;
+  const Scalar t349 = c5*t347 - Scalar(0.05263524624432119)*t135;
+  const Scalar t350 = Scalar(0.019937600644122384)*t348 + t103;
+  const Scalar t351 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t347 + t102
+      - Scalar(0.060905764956004416)*t138;
   // Link 3, inward
-  const Scalar t314 = Scalar(1) - Scalar(0.01663632148377125)*t126;
-  const Scalar t315 = Scalar(1058.379182322419) + s4*t312 - Scalar(80.24467704419395)*c4*t311;
+  const Scalar t352 = Scalar(1) - Scalar(0.01663632148377125)*t142;
+  const Scalar t353 = Scalar(1058.379182322419) + s4*t350 - Scalar(80.24467704419395)*c4*t349;
   // Link 2, inward
-  const Scalar t316 = c2*t314 - Scalar(0.01663632148377125)*t132;
-  const Scalar t317 = Scalar(80.24467704419395)*s4*t311 + c4*t312 - Scalar(40.122338522096975)*t134;
+  const Scalar t354 = c2*t352 - Scalar(0.01663632148377125)*t149;
+  const Scalar t355 = Scalar(80.24467704419395)*s4*t349 + c4*t350 - Scalar(40.122338522096975)*t151;
   // Link 1, inward
-  const Scalar t318 = Scalar(0.060905764956004416)*t136 + Scalar(0.8169655688138608)*s2*t317
-      + c2*t313 - Scalar(303.4264304343184)*t316;
-  const Scalar t319 = Scalar(0.01663632148377125)*t131 + t314*x.q[2]
-      - Scalar(0.00041463987635239567)*t315;
-  const Scalar t320 = Scalar(16.418807)*t313 + t124;
-  const Scalar t321 = t116 - t310;
+  const Scalar t356 = Scalar(0.060905764956004416)*t153 + Scalar(0.8169655688138608)*s2*t355
+      + c2*t351 - Scalar(303.4264304343184)*t354;
+  const Scalar t357 = Scalar(0.01663632148377125)*t148 + t352*x.q[2]
+      - Scalar(0.00041463987635239567)*t353;
+  const Scalar t358 = Scalar(16.418807)*t351 + t140;
+  const Scalar t359 = t129 - t348;
   // Link 5, outward
-  const Scalar t322 = s5 + t17;
-  const Scalar t323 = t19 - c5;
-  const Scalar t324 = t168;
-  const Scalar t325 = t322*t323;
-  const Scalar t326 = c4 + t325;
-  const Scalar t327 = (t322*t322) + t97;
+  const Scalar t360 = s5 + t17;
+  const Scalar t361 = t19 - c5;
+  const Scalar t362 = t185;
+  const Scalar t363 = t360*t361;
+  const Scalar t364 = c4 + t363;
+  const Scalar t365 = t364;
+  const Scalar t366 = (t360*t360) + t106;
   // Link 6, outward
-  const Scalar t328 = s6*t322 + t25;
-  const Scalar t329 = t323*t328;
-  const Scalar t330 = c6*t322 - t22;
-  const Scalar t331 = t323*t330;
+  const Scalar t367 = s6*t360 + t25;
+  const Scalar t368 = t361*t367;
+  const Scalar t369 = c6*t360 - t22;
+  const Scalar t370 = t361*t369;
   // Link 5, inward
-  const Scalar t332 = s4*t323;
-  const Scalar t333 = Scalar(2.8044197655505076)*c6*t329 + t97 - (t323*t323)
-      - Scalar(2.8044197655505076)*s6*t331 - Scalar(980.4768971899714)*t324
-      - Scalar(984.2161235440387)*t332;
-  const Scalar t334 = s4*t322;
-  const Scalar t335 = Scalar(3.7392263540673434)*t334 + c4 + t325 - Scalar(2.8044197655505076)*t162;
-  const Scalar t336 = Scalar(2012.3955353637332)*t100 + Scalar(980.4768971899714)*t325
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*c6*t331
-      - Scalar(2.8044197655505076)*s6*t329 - t162 - t334;
+  const Scalar t371 = s4*t361;
+  const Scalar t372 = c6*t368 - s6*t370;
+  const Scalar t373 = Scalar(2.8044197655505076)*t372 + t106 - (t361*t361)
+      - Scalar(980.4768971899714)*t362 - Scalar(984.2161235440387)*t371;
+  const Scalar t374 = s4*t360;
+  const Scalar t375 = Scalar(3.7392263540673434)*t374 + t364 - Scalar(2.8044197655505076)*t179;
+  const Scalar t376 = c6*t370 + s6*t368;
+  const Scalar t377 = Scalar(2012.3955353637332)*t110 + Scalar(980.4768971899714)*t363
+      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t376 - t179 - t374;
   // Link 4, inward
-  const Scalar t337 = Scalar(0.10527049248864238)*t94 + c5*t326 - s5*t327;
-  const Scalar t338 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t95 - t324 - t332;
-  const Scalar t339 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*x.q[2]
-      - Scalar(0.019937600644122384)*c5*t333 - Scalar(0.019937600644122384)*s5*t335 - t97;
-  const Scalar t340 = t93 - Scalar(0.019937600644122384)*t336;
-  const Scalar t341 = c5*t335 - Scalar(61.393635836745375)*t94 - s5*t333;
-  const Scalar t342 = Scalar(9.499338099020386)*c4*t338 + Scalar(9.499338099020386)*s4*t337;
+  const Scalar t378 = Scalar(0.10527049248864238)*t103 + c5*t365 - s5*t366;
+  const Scalar t379 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t104 - t362 - t371;
+  const Scalar t380 = c5*t373 + s5*t375;
+  const Scalar t381 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t107
+      - Scalar(0.019937600644122384)*t380;
+  const Scalar t382 = t102 - Scalar(0.019937600644122384)*t377;
+  const Scalar t383 = c5*t375 - Scalar(61.393635836745375)*t103 - s5*t373;
+  const Scalar t384 = c4*t379 + s4*t378;
+  const Scalar t385 = Scalar(9.499338099020386)*t384;
   // Link 3, inward
-  const Scalar t343 = Scalar(0.21054098497728477)*s4 + c5*t327 + s5*t326
+  const Scalar t386 = Scalar(0.21054098497728477)*s4 + c5*t366 + s5*t365
       - Scalar(30.054720960264593)*t16;
-  const Scalar t344 = c4*t337 - s4*t338;
-  const Scalar t345 = c4*t339 + s4*t340;
+  const Scalar t387 = c4*t378 - s4*t379;
+  const Scalar t388 = c4*t381 + s4*t382;
   // Link 2, inward
-  const Scalar t346 = c2*t342 - Scalar(9.499338099020386)*s2*t343;
-  const Scalar t347 = c4*t340 - Scalar(40.122338522096975)*t344*x.q[2] - s4*t339;
+  const Scalar t389 = c2*t385 - Scalar(9.499338099020386)*s2*t386;
+  const Scalar t390 = c4*t382 - Scalar(40.122338522096975)*t387*x.q[2] - s4*t381;
   // Link 1, inward
-  const Scalar t348 = Scalar(32.62426383981154)*t346 + c2*t341 + t161
-      - Scalar(3.7392263540673434)*t136 - Scalar(50.15648662291772)*s2*t347;
-  const Scalar t349 = Scalar(9.499338099020386)*t131 + t342*x.q[2]
-      - Scalar(0.23675933280381256)*t345 - t157;
-  const Scalar t350 = t128 + t150 - t343;
-  const Scalar t351 = Scalar(3.7392263540673434)*t124 - t151 - t341;
-  const Scalar t352 = t116 + t336 - Scalar(2.8044197655505076)*t146;
+  const Scalar t391 = Scalar(32.62426383981154)*t389 + c2*t383 + t178
+      - Scalar(3.7392263540673434)*t153 - Scalar(50.15648662291772)*s2*t390;
+  const Scalar t392 = Scalar(9.499338099020386)*t148 + t385*x.q[2]
+      - Scalar(0.23675933280381256)*t388 - t174;
+  const Scalar t393 = t145 + t167 - t386;
+  const Scalar t394 = Scalar(3.7392263540673434)*t140 - t168 - t383;
+  const Scalar t395 = t129 + t377 - Scalar(2.8044197655505076)*t163;
   // Link 5, outward
-  const Scalar t353 = Scalar(1) + s4;
-  const Scalar t354 = (t353*t353);
-  const Scalar t355 = t103 + t354;
+  const Scalar t396 = Scalar(1) + s4;
+  const Scalar t397 = (t396*t396);
+  const Scalar t398 = t113 + t397;
   // Link 6, outward
-  const Scalar t356 = c6*t353 + t24;
-  const Scalar t357 = t20*t356;
-  const Scalar t358 = t21 - s6*t353;
-  const Scalar t359 = t20*t358;
+  const Scalar t399 = c6*t396 + t24;
+  const Scalar t400 = t20*t399;
+  const Scalar t401 = t21 - s6*t396;
+  const Scalar t402 = t20*t401;
   // Link 5, inward
-  const Scalar t360 = t20*t353;
-  const Scalar t361 = Scalar(0.35658)*t354 + c6*t357 - Scalar(0.35658)*t105 - Scalar(349.618452)*t20
-      - Scalar(350.9517853333333)*t360 - s6*t359;
-  const Scalar t362 = t18*t353;
-  const Scalar t363 = Scalar(0.35658)*t101 + Scalar(1.3333333333333333)*t362 + t18;
-  const Scalar t364 = Scalar(2.8044197655505076)*c6*t359 + Scalar(2.8044197655505076)*s6*t357 + t362
-      - Scalar(2012.3955353637332)*t100 - Scalar(980.4768971899714)*t101 - t18;
+  const Scalar t403 = t20*t396;
+  const Scalar t404 = t397 - t116;
+  const Scalar t405 = Scalar(0.35658)*t404 + c6*t400 - Scalar(349.618452)*t20
+      - Scalar(350.9517853333333)*t403 - s6*t402;
+  const Scalar t406 = t18*t396;
+  const Scalar t407 = Scalar(0.35658)*t111 + Scalar(1.3333333333333333)*t406 + t18;
+  const Scalar t408 = c6*t402 + s6*t400;
+  const Scalar t409 = Scalar(2.8044197655505076)*t408 + t406 - Scalar(2012.3955353637332)*t122
+      - t18;
   // Link 4, inward
-  const Scalar t365 = Scalar(0.10527049248864238)*t94 + t117 - s5*t355;
-  const Scalar t366 = t20 + t360 - Scalar(0.10527049248864238)*t96;
-  const Scalar t367 = c5*t361 + s5*t363 - Scalar(75.54)*t98;
-  const Scalar t368 = Scalar(0.019937600644122384)*t364 + t94;
-  const Scalar t369 = c5*t363 - Scalar(21.891742666666666)*t94 - s5*t361;
-  const Scalar t370 = c4*t366 - s4*t365;
+  const Scalar t410 = Scalar(0.10527049248864238)*t131 - s5*t398;
+  const Scalar t411 = t20 + t403 - Scalar(0.10527049248864238)*t105;
+  const Scalar t412 = c5*t405 + s5*t407 - Scalar(75.54)*t108;
+  const Scalar t413 = Scalar(0.019937600644122384)*t409 + t103;
+  const Scalar t414 = c5*t407 - Scalar(21.891742666666666)*t103 - s5*t405;
+  const Scalar t415 = c4*t411 - s4*t410;
   // Link 3, inward
-  const Scalar t371 = c5*t355 + t127 - Scalar(30.054720960264593)*t16;
-  const Scalar t372 = c4*t365 + s4*t366;
-  const Scalar t373 = c4*t367 - Scalar(17.8848)*s4*t368;
+  const Scalar t416 = c5*t398 - Scalar(30.054720960264593)*t144;
+  const Scalar t417 = c4*t410 + s4*t411;
+  const Scalar t418 = c4*t412 - Scalar(17.8848)*s4*t413;
   // Link 2, inward
-  const Scalar t374 = c2*t370 + s2*t371;
-  const Scalar t375 = Scalar(17.8848)*c4*t368 + s4*t367 - Scalar(717.58)*t372*x.q[2];
+  const Scalar t419 = c2*t415 + s2*t416;
+  const Scalar t420 = Scalar(17.8848)*c4*t413 + s4*t412 - Scalar(717.58)*t417*x.q[2];
   // Link 1, inward
-  const Scalar t376 = Scalar(0.35658)*t170 + c2*t369 - Scalar(1.3333333333333333)*t136
-      - Scalar(110.50732)*t374 - s2*t375;
-  const Scalar t377 = t164 + t370*x.q[2] - Scalar(0.001393572842052454)*t373 - t131;
-  const Scalar t378 = c5 + t128 - t371;
-  const Scalar t379 = Scalar(2.8044197655505076)*t369 + s5 - Scalar(3.7392263540673434)*t124;
-  const Scalar t380 = t116 - t364;
+  const Scalar t421 = Scalar(0.35658)*t187 + c2*t414 - Scalar(1.3333333333333333)*t153
+      - Scalar(110.50732)*t419 - s2*t420;
+  const Scalar t422 = t181 + t415*x.q[2] - Scalar(0.001393572842052454)*t418 - t148;
+  const Scalar t423 = c5 + t145 - t416;
+  const Scalar t424 = Scalar(2.8044197655505076)*t414 + s5 - Scalar(3.7392263540673434)*t140;
+  const Scalar t425 = t129 - t409;
   // Link 6, outward
-  const Scalar t381 = Scalar(1) - t20;
-  const Scalar t382 = t26*t381;
-  const Scalar t383 = t23*t381;
+  const Scalar t426 = Scalar(1) - t20;
+  const Scalar t427 = t26*t426;
+  const Scalar t428 = t23*t426;
   // Link 5, inward
-  const Scalar t384 = c6*t382 - Scalar(0.35658)*t107 - s6*t383;
-  const Scalar t385 = c6*t383 + s6*t382 - Scalar(0.35658)*t110;
+  const Scalar t429 = c6*t427 - Scalar(0.35658)*t119 - s6*t428;
+  const Scalar t430 = c6*t428 + s6*t427 - Scalar(0.35658)*t123;
   // Link 4, inward
-  const Scalar t386 = Scalar(75.54)*t98 + c5*t384 - Scalar(1.3333333333333333)*t120;
-  const Scalar t387 = t94 - Scalar(0.055913401324029346)*t385;
-  const Scalar t388 = Scalar(0.75)*s5*t384 + t123 - Scalar(16.418807)*t94;
+  const Scalar t431 = Scalar(75.54)*t135 + c5*t429;
+  const Scalar t432 = t103 - Scalar(0.055913401324029346)*t430;
+  const Scalar t433 = Scalar(0.75)*s5*t429 - Scalar(16.418807)*t139;
   // Link 3, inward
-  const Scalar t389 = Scalar(17.8848)*s4*t387 + c4*t386;
+  const Scalar t434 = Scalar(17.8848)*s4*t432 + c4*t431;
   // Link 2, inward
-  const Scalar t390 = c4*t387 - Scalar(0.055913401324029346)*s4*t386
-      - Scalar(40.122338522096975)*t134;
+  const Scalar t435 = c4*t432 - Scalar(0.055913401324029346)*s4*t431
+      - Scalar(40.122338522096975)*t151;
   // Link 1, inward
-  const Scalar t391 = c2*t388 - Scalar(13.4136)*s2*t390 - Scalar(82.88049)*t133 - t136;
-  const Scalar t392 = Scalar(0.001393572842052454)*t389 + t130 - t131;
-  const Scalar t393 = t124 - t388;
-  const Scalar t394 = Scalar(2.8044197655505076)*t385 + t116;
+  const Scalar t436 = c2*t433 - Scalar(13.4136)*s2*t435 - Scalar(82.88049)*t150 - t153;
+  const Scalar t437 = Scalar(0.001393572842052454)*t434 + t147 - t148;
+  const Scalar t438 = t140 - t433;
+  const Scalar t439 = Scalar(2.8044197655505076)*t430 + t129;
   // Link 5, outward
-  const Scalar t395 = Scalar(1) + t139;
+  const Scalar t440 = Scalar(1) + t156;
   // Link 6, outward
-  const Scalar t396 = c6 + t29;
-  const Scalar t397 = c5*t396;
-  const Scalar t398 = t27 - s6;
-  const Scalar t399 = c5*t398;
+  const Scalar t441 = c6 + t29;
+  const Scalar t442 = c5*t441;
+  const Scalar t443 = t27 - s6;
+  const Scalar t444 = c5*t443;
   // Link 5, inward
-  const Scalar t400 = Scalar(1) + Scalar(1964.6930207340101)*c5 + Scalar(2.8044197655505076)*s6*t399
-      - Scalar(2.8044197655505076)*c6*t397 - t141;
-  const Scalar t401 = t137 - Scalar(6.5436461196178515)*s5;
-  const Scalar t402 = c6*t399 + s6*t397 - Scalar(349.618452)*t138;
-  const Scalar t403 = s5*t395 + t147;
-  const Scalar t404 = c5*t395 - t149;
-  const Scalar t405 = c5*t401 + s5*t400;
+  const Scalar t445 = c6*t442 - s6*t444;
+  const Scalar t446 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t445
+      - t158;
+  const Scalar t447 = t154 - Scalar(6.5436461196178515)*s5;
+  const Scalar t448 = c6*t444 + s6*t442 - Scalar(349.618452)*t155;
+  const Scalar t449 = s5*t440 + t164;
+  const Scalar t450 = c5*t440 - t166;
+  const Scalar t451 = c5*t447 + s5*t446;
   // Link 4, inward
-  const Scalar t406 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t407 = Scalar(50.15648662291772) + s5*t401 - c5*t400;
-  const Scalar t408 = c4*t406 - Scalar(9.499338099020386)*s4*t403;
+  const Scalar t452 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t453 = Scalar(50.15648662291772) + s5*t447 - c5*t446;
+  const Scalar t454 = c4*t452 - Scalar(9.499338099020386)*s4*t449;
   // Link 3, inward
-  const Scalar t409 = Scalar(0.10527049248864238)*s4*t406 + c4*t403;
-  const Scalar t410 = c4*t407 - Scalar(2.8044197655505076)*s4*t402;
+  const Scalar t455 = Scalar(0.10527049248864238)*s4*t452 + c4*t449;
+  const Scalar t456 = c4*t453 - Scalar(2.8044197655505076)*s4*t448;
   // Link 2, inward
-  const Scalar t411 = c2*t408 - Scalar(9.499338099020386)*s2*t404;
-  const Scalar t412 = Scalar(2.8044197655505076)*c4*t402 + s4*t407
-      - Scalar(2012.3955353637332)*t409*x.q[2];
+  const Scalar t457 = c2*t454 - Scalar(9.499338099020386)*s2*t450;
+  const Scalar t458 = Scalar(2.8044197655505076)*c4*t448 + s4*t453
+      - Scalar(2012.3955353637332)*t455*x.q[2];
   // Link 1, inward
-  const Scalar t413 = c2*t405 - Scalar(32.62426383981154)*t411 - s2*t412 - t161 - t170;
-  const Scalar t414 = t408*x.q[2] - Scalar(0.0047204130262112785)*t410
-      - Scalar(9.499338099020386)*t164 - t157;
-  const Scalar t415 = c5 + t150 - t404;
-  const Scalar t416 = s5 + t151 - t405;
-  const Scalar t417 = t146 - t402;
+  const Scalar t459 = c2*t451 - Scalar(32.62426383981154)*t457 - s2*t458 - t178 - t187;
+  const Scalar t460 = t454*x.q[2] - Scalar(0.0047204130262112785)*t456
+      - Scalar(9.499338099020386)*t181 - t174;
+  const Scalar t461 = c5 + t167 - t450;
+  const Scalar t462 = s5 + t168 - t451;
+  const Scalar t463 = t163 - t448;
   // Link 6, outward
-  const Scalar t418 = Scalar(1) + c5;
-  const Scalar t419 = t30*t418;
-  const Scalar t420 = t28*t418;
+  const Scalar t464 = Scalar(1) + c5;
+  const Scalar t465 = t30*t464;
+  const Scalar t466 = t28*t464;
   // Link 5, inward
-  const Scalar t421 = Scalar(0.35658)*t142 + c6*t419 - s6*t420;
-  const Scalar t422 = c6*t420 + s6*t419 - Scalar(349.618452)*t138;
-  const Scalar t423 = t147 - Scalar(2.8044197655505076)*s5*t421;
+  const Scalar t467 = Scalar(0.35658)*t159 + c6*t465 - s6*t466;
+  const Scalar t468 = c6*t466 + s6*t465 - Scalar(349.618452)*t155;
+  const Scalar t469 = t164 - Scalar(2.8044197655505076)*s5*t467;
   // Link 4, inward
-  const Scalar t424 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t421;
+  const Scalar t470 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t467;
   // Link 3, inward
-  const Scalar t425 = c4*t424 - s4*t422;
+  const Scalar t471 = c4*t470 - s4*t468;
   // Link 2, inward
-  const Scalar t426 = c4*t422 + s4*t424 - Scalar(717.58)*t159;
+  const Scalar t472 = c4*t468 + s4*t470 - Scalar(717.58)*t176;
   // Link 1, inward
-  const Scalar t427 = c2*t423 - Scalar(2.8044197655505076)*s2*t426 - Scalar(32.62426383981154)*t158
-      - t161;
-  const Scalar t428 = t156 - Scalar(0.013238019592268996)*t425 - t157;
-  const Scalar t429 = t151 - t423;
-  const Scalar t430 = t146 - t422;
+  const Scalar t473 = c2*t469 - Scalar(2.8044197655505076)*s2*t472 - Scalar(32.62426383981154)*t175
+      - t178;
+  const Scalar t474 = t173 - Scalar(0.013238019592268996)*t471 - t174;
+  const Scalar t475 = t168 - t469;
+  const Scalar t476 = t163 - t468;
   // Link 5, inward
-  const Scalar t431 = Scalar(1) - Scalar(2.8044197655505076)*(c6*c6)
-      - Scalar(2.8044197655505076)*(s6*s6);
-  const Scalar t432 = c5*t431;
-  const Scalar t433 = s5*t431;
+  const Scalar t477 = (c6*c6) + (s6*s6);
+  const Scalar t478 = Scalar(1) - Scalar(2.8044197655505076)*t477;
+  const Scalar t479 = c5*t478;
+  const Scalar t480 = s5*t478;
   // Link 2, inward
-  const Scalar t434 = Scalar(2012.3955353637332)*t167 + s4*t432;
+  const Scalar t481 = Scalar(2012.3955353637332)*t184 + s4*t479;
   // Link 1, inward
-  const Scalar t435 = Scalar(309.90891244601494)*t166 + c2*t433 + s2*t434 - t170;
-  const Scalar t436 = Scalar(0.0004969202040190641)*c4*t432 - t163 - t164;
-  const Scalar t437 = s5 - t433;
-  const Scalar t438 = qd[4]*s5;
-  C[0] = Scalar(0.0002)*qd[5]*t304 + Scalar(0.0004)*qd[0]*t92 + Scalar(0.00268272)*qd[2]*t227
-      - Scalar(0.00015)*qd[4]*t289 - Scalar(0.0002)*qd[1]*t210 - Scalar(5.3487e-05)*qd[3]*t261;
-  C[1] = Scalar(0.0032837614)*qd[2]*t318 - Scalar(0.00015)*qd[4]*t376 - Scalar(0.0002)*qd[0]*t210
-      - Scalar(0.0002)*qd[5]*t391 - Scalar(0.0004)*qd[1]*t136 - Scalar(5.3487e-05)*qd[3]*t348;
-  C[2] = Scalar(0.00268272)*qd[0]*t227 + Scalar(0.0032837614)*qd[1]*t318;
-  C[3] = Scalar(0.000106974)*qd[3]*t161 + Scalar(5.3487e-05)*qd[4]*t413
-      + Scalar(5.3487e-05)*qd[5]*t427 - Scalar(5.3487e-05)*qd[0]*t261
-      - Scalar(5.3487e-05)*qd[1]*t348;
-  C[4] = Scalar(0.000106974)*qd[4]*t170 + Scalar(5.3487e-05)*qd[3]*t413
-      + Scalar(5.3487e-05)*qd[5]*t435 - Scalar(0.00015)*qd[0]*t289 - Scalar(0.00015)*qd[1]*t376;
-  C[5] = Scalar(0.0002)*qd[0]*t304 + Scalar(5.3487e-05)*qd[3]*t427 + Scalar(5.3487e-05)*qd[4]*t435
-      - Scalar(0.0002)*qd[1]*t391;
-  C[6] = Scalar(0.011331)*qd[3]*t262 + Scalar(0.107637)*qd[1]*t211 + Scalar(0.107637)*qd[4]*t290
-      - Scalar(0.107637)*qd[2]*t228 - Scalar(0.107637)*qd[5]*t305 - Scalar(0.215274)*qd[0]*t88;
-  C[7] = Scalar(0.011331)*qd[3]*t349 + Scalar(0.107637)*qd[0]*t211 + Scalar(6.47)*qd[2]*t319
-      - Scalar(0.107637)*qd[4]*t377 - Scalar(0.107637)*qd[5]*t392 - Scalar(0.215274)*qd[1]*t131;
-  C[8] = Scalar(6.47)*qd[1]*t319 - Scalar(0.107637)*qd[0]*t228;
-  C[9] = Scalar(0.011331)*qd[0]*t262 + Scalar(0.011331)*qd[1]*t349 + Scalar(0.011331)*qd[4]*t414
-      + Scalar(0.011331)*qd[5]*t428 + Scalar(0.022662)*qd[3]*t157;
-  C[10] = Scalar(0.011331)*qd[3]*t414 + Scalar(0.107637)*qd[0]*t290 + Scalar(0.107637)*qd[5]*t436
-      + Scalar(0.215274)*qd[4]*t164 - Scalar(0.107637)*qd[1]*t377;
-  C[11] = Scalar(0.011331)*qd[3]*t428 + Scalar(0.107637)*qd[4]*t436 - Scalar(0.107637)*qd[0]*t305
-      - Scalar(0.107637)*qd[1]*t392;
-  C[12] = Scalar(0.107637)*qd[1]*t212 + Scalar(0.107637)*qd[3]*t263 + Scalar(0.107637)*qd[4]*t291
-      - Scalar(0.215274)*qd[0]*t85;
-  C[13] = Scalar(0.107637)*qd[0]*t212 + Scalar(0.107637)*qd[3]*t350 + Scalar(0.107637)*qd[4]*t378
-      - Scalar(0.215274)*qd[1]*t128;
+  const Scalar t482 = Scalar(309.90891244601494)*t183 + c2*t480 + s2*t481 - t187;
+  const Scalar t483 = Scalar(0.0004969202040190641)*c4*t479 - t180 - t181;
+  const Scalar t484 = s5 - t480;
+  const Scalar t485 = qd[4]*s5;
+  const Scalar t486 = qd[1]*t236 - qd[5]*t342;
+  const Scalar t487 = qd[0]*t236 + qd[5]*t436;
+  const Scalar t488 = qd[0]*t297 + qd[1]*t391 - qd[4]*t459 - qd[5]*t473;
+  const Scalar t489 = qd[3]*t459 + qd[5]*t482;
+  const Scalar t490 = qd[0]*t327 + qd[1]*t421;
+  const Scalar t491 = qd[3]*t473 + qd[4]*t482;
+  const Scalar t492 = qd[0]*t342 - qd[1]*t436;
+  const Scalar t493 = qd[1]*t238 + qd[4]*t328 - qd[2]*t256 - qd[5]*t343;
+  const Scalar t494 = qd[0]*t238 - qd[4]*t422 - qd[5]*t437;
+  const Scalar t495 = qd[0]*t298 + qd[1]*t392 + qd[4]*t460 + qd[5]*t474;
+  const Scalar t496 = qd[0]*t328 + qd[5]*t483 - qd[1]*t422;
+  const Scalar t497 = qd[0]*t343 + qd[1]*t437 - qd[4]*t483;
+  const Scalar t498 = qd[1]*t239 + qd[3]*t299 + qd[4]*t329;
+  const Scalar t499 = qd[0]*t239 + qd[3]*t393 + qd[4]*t423;
+  const Scalar t500 = qd[0]*t299 + qd[1]*t393 + qd[4]*t461;
+  const Scalar t501 = qd[0]*t329 + qd[1]*t423 + qd[3]*t461;
+  const Scalar t502 = qd[1]*t240 + qd[2]*t257 + qd[5]*t344;
+  const Scalar t503 = qd[3]*t300 + qd[4]*t330;
+  const Scalar t504 = qd[0]*t240 - qd[2]*t358 - qd[5]*t438;
+  const Scalar t505 = qd[3]*t394 - qd[4]*t424;
+  const Scalar t506 = qd[0]*t257 - qd[1]*t358;
+  const Scalar t507 = qd[0]*t300 + qd[4]*t462 + qd[5]*t475 - qd[1]*t394;
+  const Scalar t508 = qd[0]*t330 + qd[1]*t424 + qd[3]*t462 + qd[5]*t484;
+  const Scalar t509 = qd[3]*t475 + qd[4]*t484;
+  const Scalar t510 = qd[0]*t344 - qd[1]*t438;
+  const Scalar t511 = qd[1]*t241 + qd[2]*t258 + qd[3]*t301 + qd[4]*t331 + qd[5]*t345;
+  const Scalar t512 = qd[0]*t241 - qd[2]*t359 - qd[3]*t395 - qd[4]*t425 - qd[5]*t439;
+  const Scalar t513 = qd[0]*t258 - qd[1]*t359;
+  const Scalar t514 = qd[0]*t301 - qd[1]*t395;
+  const Scalar t515 = qd[4]*t463 + qd[5]*t476;
+  const Scalar t516 = qd[0]*t331 - qd[1]*t425;
+  const Scalar t517 = qd[0]*t345 - qd[1]*t439;
+  const Scalar t518 = qd[1]*t198 + qd[3]*t263 + qd[4]*t6;
+  const Scalar t519 = qd[0]*t198 + qd[4]*t18 - qd[3]*t179;
+  const Scalar t520 = qd[0]*t263 + t485 - qd[1]*t179;
+  const Scalar t521 = qd[0]*t6 + qd[1]*t18 + qd[3]*s5;
+  C[0] = Scalar(0.0004)*qd[0]*t101 + Scalar(0.00268272)*qd[2]*t255 - Scalar(0.00015)*qd[4]*t327
+      - Scalar(0.0002)*t486 - Scalar(5.3487e-05)*qd[3]*t297;
+  C[1] = Scalar(0.0032837614)*qd[2]*t356 - Scalar(0.00015)*qd[4]*t421 - Scalar(0.0002)*t487
+      - Scalar(0.0004)*qd[1]*t153 - Scalar(5.3487e-05)*qd[3]*t391;
+  C[2] = Scalar(0.00268272)*qd[0]*t255 + Scalar(0.0032837614)*qd[1]*t356;
+  C[3] = Scalar(0.000106974)*qd[3]*t178 - Scalar(5.3487e-05)*t488;
+  C[4] = Scalar(0.000106974)*qd[4]*t187 + Scalar(5.3487e-05)*t489 - Scalar(0.00015)*t490;
+  C[5] = Scalar(0.0002)*t492 + Scalar(5.3487e-05)*t491;
+  C[6] = Scalar(0.011331)*qd[3]*t298 + Scalar(0.107637)*t493 - Scalar(0.215274)*qd[0]*t97;
+  C[7] = Scalar(0.011331)*qd[3]*t392 + Scalar(0.107637)*t494 + Scalar(6.47)*qd[2]*t357
+      - Scalar(0.215274)*qd[1]*t148;
+  C[8] = Scalar(6.47)*qd[1]*t357 - Scalar(0.107637)*qd[0]*t256;
+  C[9] = Scalar(0.011331)*t495 + Scalar(0.022662)*qd[3]*t174;
+  C[10] = Scalar(0.011331)*qd[3]*t460 + Scalar(0.107637)*t496 + Scalar(0.215274)*qd[4]*t181;
+  C[11] = Scalar(0.011331)*qd[3]*t474 - Scalar(0.107637)*t497;
+  C[12] = Scalar(0.107637)*t498 - Scalar(0.215274)*qd[0]*t94;
+  C[13] = Scalar(0.107637)*t499 - Scalar(0.215274)*qd[1]*t145;
   C[14] = Scalar(0);
-  C[15] = Scalar(0.107637)*qd[0]*t263 + Scalar(0.107637)*qd[1]*t350 + Scalar(0.107637)*qd[4]*t415
-      - Scalar(0.215274)*qd[3]*t150;
-  C[16] = Scalar(0.107637)*qd[0]*t291 + Scalar(0.107637)*qd[1]*t378 + Scalar(0.107637)*qd[3]*t415
-      - Scalar(0.215274)*c5*qd[4];
+  C[15] = Scalar(0.107637)*t500 - Scalar(0.215274)*qd[3]*t167;
+  C[16] = Scalar(0.107637)*t501 - Scalar(0.215274)*c5*qd[4];
   C[17] = Scalar(0);
-  C[18] = Scalar(0.0004)*qd[0]*t80 - Scalar(0.0002)*qd[1]*t213 - Scalar(0.0002)*qd[2]*t229
-      - Scalar(0.0002)*qd[5]*t306 - Scalar(5.3487e-05)*qd[3]*t264 - Scalar(5.3487e-05)*qd[4]*t292;
-  C[19] = Scalar(0.0002)*qd[2]*t320 + Scalar(0.0002)*qd[5]*t393 + Scalar(5.3487e-05)*qd[3]*t351
-      - Scalar(0.0002)*qd[0]*t213 - Scalar(0.0004)*qd[1]*t124 - Scalar(5.3487e-05)*qd[4]*t379;
-  C[20] = Scalar(0.0002)*qd[1]*t320 - Scalar(0.0002)*qd[0]*t229;
-  C[21] = Scalar(0.000106974)*qd[3]*t151 + Scalar(5.3487e-05)*qd[1]*t351
-      - Scalar(5.3487e-05)*qd[0]*t264 - Scalar(5.3487e-05)*qd[4]*t416
-      - Scalar(5.3487e-05)*qd[5]*t429;
-  C[22] = Scalar(0.000106974)*t438 - Scalar(5.3487e-05)*qd[0]*t292 - Scalar(5.3487e-05)*qd[1]*t379
-      - Scalar(5.3487e-05)*qd[3]*t416 - Scalar(5.3487e-05)*qd[5]*t437;
-  C[23] = Scalar(0.0002)*qd[1]*t393 - Scalar(0.0002)*qd[0]*t306 - Scalar(5.3487e-05)*qd[3]*t429
-      - Scalar(5.3487e-05)*qd[4]*t437;
-  C[24] = Scalar(0.000106974)*qd[0]*t72 - Scalar(5.3487e-05)*qd[1]*t214
-      - Scalar(5.3487e-05)*qd[2]*t230 - Scalar(5.3487e-05)*qd[3]*t265
-      - Scalar(5.3487e-05)*qd[4]*t293 - Scalar(5.3487e-05)*qd[5]*t307;
-  C[25] = Scalar(5.3487e-05)*qd[2]*t321 + Scalar(5.3487e-05)*qd[3]*t352
-      + Scalar(5.3487e-05)*qd[4]*t380 + Scalar(5.3487e-05)*qd[5]*t394
-      - Scalar(0.000106974)*qd[1]*t116 - Scalar(5.3487e-05)*qd[0]*t214;
-  C[26] = Scalar(5.3487e-05)*qd[1]*t321 - Scalar(5.3487e-05)*qd[0]*t230;
-  C[27] = Scalar(0.0003)*qd[3]*t146 + Scalar(5.3487e-05)*qd[1]*t352 - Scalar(0.00015)*qd[4]*t417
-      - Scalar(0.00015)*qd[5]*t430 - Scalar(5.3487e-05)*qd[0]*t265;
-  C[28] = Scalar(5.3487e-05)*qd[1]*t380 - Scalar(0.00015)*qd[3]*t417
-      - Scalar(5.3487e-05)*qd[0]*t293;
-  C[29] = Scalar(5.3487e-05)*qd[1]*t394 - Scalar(0.00015)*qd[3]*t430
-      - Scalar(5.3487e-05)*qd[0]*t307;
-  C[30] = -Scalar(0.00015)*qd[1]*t181 - Scalar(0.00015)*qd[3]*t235 - Scalar(0.00015)*qd[4]*t6;
-  C[31] = Scalar(0.00015)*qd[3]*t162 - Scalar(0.00015)*qd[0]*t181 - Scalar(0.00015)*qd[4]*t18;
+  C[18] = Scalar(0.0004)*qd[0]*t87 - Scalar(0.0002)*t502 - Scalar(5.3487e-05)*t503;
+  C[19] = Scalar(5.3487e-05)*t505 - Scalar(0.0002)*t504 - Scalar(0.0004)*qd[1]*t140;
+  C[20] = -Scalar(0.0002)*t506;
+  C[21] = Scalar(0.000106974)*qd[3]*t168 - Scalar(5.3487e-05)*t507;
+  C[22] = Scalar(0.000106974)*t485 - Scalar(5.3487e-05)*t508;
+  C[23] = -Scalar(0.0002)*t510 - Scalar(5.3487e-05)*t509;
+  C[24] = Scalar(0.000106974)*qd[0]*t76 - Scalar(5.3487e-05)*t511;
+  C[25] = -Scalar(0.000106974)*qd[1]*t129 - Scalar(5.3487e-05)*t512;
+  C[26] = -Scalar(5.3487e-05)*t513;
+  C[27] = Scalar(0.0003)*qd[3]*t163 - Scalar(0.00015)*t515 - Scalar(5.3487e-05)*t514;
+  C[28] = -Scalar(0.00015)*qd[3]*t463 - Scalar(5.3487e-05)*t516;
+  C[29] = -Scalar(0.00015)*qd[3]*t476 - Scalar(5.3487e-05)*t517;
+  C[30] = -Scalar(0.00015)*t518;
+  C[31] = -Scalar(0.00015)*t519;
   C[32] = Scalar(0);
-  C[33] = Scalar(0.00015)*qd[1]*t162 - Scalar(0.00015)*qd[0]*t235 - Scalar(0.00015)*t438;
-  C[34] = -Scalar(0.00015)*qd[0]*t6 - Scalar(0.00015)*qd[1]*t18 - Scalar(0.00015)*qd[3]*s5;
+  C[33] = -Scalar(0.00015)*t520;
+  C[34] = -Scalar(0.00015)*t521;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1061 mul, 678 add, 0 div, 8 sin/cos, 0 sqrt.
+// 966 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1278,7 +1327,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 895 mul, 573 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 819 mul, 545 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1352,574 +1401,631 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t51 = (t3*t3);
   const Scalar t52 = Scalar(4.2236983360171765)*t36 + t47 - Scalar(1.2240417934037098)*t49 - t51;
   const Scalar t53 = c2*t1;
-  const Scalar t54 = Scalar(0.6504495437466452)*t41 + t53 - Scalar(1.2240417934037098)*t44;
+  const Scalar t54 = t41 - Scalar(1.8818397294171718)*t44;
+  const Scalar t55 = Scalar(0.6504495437466452)*t54 + t53;
   // Link 5, outward
-  const Scalar t55 = s5*t36;
-  const Scalar t56 = Scalar(6.4935064935064934)*t55 + c5*t41;
-  const Scalar t57 = t6*t9;
-  const Scalar t58 = t57;
-  const Scalar t59 = (t6*t6);
-  const Scalar t60 = t51 + t59;
-  const Scalar t61 = (t9*t9);
+  const Scalar t56 = s5*t36;
+  const Scalar t57 = Scalar(6.4935064935064934)*t56 + c5*t41;
+  const Scalar t58 = t6*t9;
+  const Scalar t59 = t58;
+  const Scalar t60 = (t6*t6);
+  const Scalar t61 = t51 + t60;
   const Scalar t62 = t3*t9;
-  const Scalar t63 = t51 - Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t62 - t61;
-  const Scalar t64 = t3*t6;
-  const Scalar t65 = Scalar(0.267435)*t57 + t64;
-  const Scalar t66 = Scalar(309.90891244601494)*t56 + t64 - Scalar(980.4768971899714)*t57;
+  const Scalar t63 = (t9*t9);
+  const Scalar t64 = t51 - t63;
+  const Scalar t65 = t62 - Scalar(0.0010160370025225005)*t64;
+  const Scalar t66 = -Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t65;
+  const Scalar t67 = t3*t6;
+  const Scalar t68 = Scalar(0.267435)*t58 + t67;
+  const Scalar t69 = t57 - Scalar(3.1637583103092175)*t58;
+  const Scalar t70 = Scalar(309.90891244601494)*t69 + t67;
   // Link 6, outward
-  const Scalar t67 = t15*t9;
-  const Scalar t68 = t12*t9;
+  const Scalar t71 = t15*t9;
+  const Scalar t72 = t12*t9;
   // Link 6, inward
-  const Scalar t69 = c6*t67 + s6*t68;
-  const Scalar t70 = c6*t68 - s6*t67;
+  const Scalar t73 = c6*t71 + s6*t72;
+  const Scalar t74 = c6*t72 - s6*t71;
   // Link 5, inward
-  const Scalar t71 = Scalar(2.8044197655505076)*t69 + t63;
-  const Scalar t72 = Scalar(2.8044197655505076)*t70 + t66;
+  const Scalar t75 = Scalar(2.8044197655505076)*t73 + t66;
+  const Scalar t76 = Scalar(2.8044197655505076)*t74 + t70;
   // Link 4, inward
-  const Scalar t73 = c5*t58;
-  const Scalar t74 = Scalar(0.10527049248864238)*t45 + s5*t60 + t73;
-  const Scalar t75 = t62 - Scalar(0.10527049248864238)*t48;
-  const Scalar t76 = s5*t65;
-  const Scalar t77 = c5*t71 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
-  const Scalar t78 = Scalar(50.15648662291772)*t45 + t72;
-  const Scalar t79 = c5*t65;
-  const Scalar t80 = Scalar(0.267435)*s5*t71 + Scalar(13.4136)*t54 + t79;
-  const Scalar t81 = c4*t74 - s4*t75;
+  const Scalar t77 = c5*t59;
+  const Scalar t78 = Scalar(9.499338099020386)*t77 + t45;
+  const Scalar t79 = Scalar(0.10527049248864238)*t78 + s5*t61;
+  const Scalar t80 = t62 - Scalar(0.10527049248864238)*t48;
+  const Scalar t81 = s5*t68;
+  const Scalar t82 = Scalar(0.07455120176537246)*t81 + t52;
+  const Scalar t83 = c5*t75 - Scalar(50.15648662291772)*t82;
+  const Scalar t84 = Scalar(50.15648662291772)*t45 + t76;
+  const Scalar t85 = c5*t68;
+  const Scalar t86 = Scalar(0.07455120176537246)*t85 + t55;
+  const Scalar t87 = Scalar(0.267435)*s5*t75 + Scalar(13.4136)*t86;
+  const Scalar t88 = c4*t79 - s4*t80;
   // Link 3, inward
-  const Scalar t82 = Scalar(1) - Scalar(0.21605612316586043)*t81;
-  const Scalar t83 = c4*t75 + s4*t74 - Scalar(13.189400484963349)*t37;
-  const Scalar t84 = s5*t58;
-  const Scalar t85 = c5*t60 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
-      - t84;
-  const Scalar t86 = c4*t77 + s4*t78 - Scalar(40015.358895619494)*t39;
+  const Scalar t89 = Scalar(1) - Scalar(0.21605612316586043)*t88;
+  const Scalar t90 = c4*t80 + s4*t79 - Scalar(13.189400484963349)*t37;
+  const Scalar t91 = s5*t59;
+  const Scalar t92 = Scalar(0.007981446359799037)*t50 + t38;
+  const Scalar t93 = Scalar(13.189400484963349)*t92 + t91;
+  const Scalar t94 = c5*t61 - t93;
+  const Scalar t95 = c4*t83 + s4*t84 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t87 = t83*x.q[2];
-  const Scalar t88 = Scalar(0.03716194245473211)*t32 + t87 - Scalar(0.0004969202040190641)*t86;
-  const Scalar t89 = c2*t83 + s2*t85;
-  const Scalar t90 = t82*x.q[2];
-  const Scalar t91 = Scalar(4087.5127601099334) + s4*t77 - Scalar(9314.22588666405)*t90 - c4*t78;
-  const Scalar t92 = Scalar(0.267435)*s2*t91 + Scalar(82.88049)*t89 + c2*t80;
+  const Scalar t96 = t90*x.q[2];
+  const Scalar t97 = Scalar(0.03716194245473211)*t32 + t96 - Scalar(0.0004969202040190641)*t95;
+  const Scalar t98 = c2*t90 + s2*t94;
+  const Scalar t99 = t89*x.q[2];
+  const Scalar t100 = Scalar(4087.5127601099334) + s4*t83 - Scalar(9314.22588666405)*t99 - c4*t84;
+  const Scalar t101 = Scalar(0.267435)*s2*t100 + Scalar(82.88049)*t98 + c2*t87;
   // Link 4, outward
-  const Scalar t93 = c4*s4;
-  const Scalar t94 = t93;
-  const Scalar t95 = (c4*c4);
-  const Scalar t96 = t95;
-  const Scalar t97 = (s4*s4);
-  const Scalar t98 = x.q[2] - Scalar(0.23675933280381256)*t97;
+  const Scalar t102 = c4*s4;
+  const Scalar t103 = t102;
+  const Scalar t104 = (c4*c4);
+  const Scalar t105 = t104;
+  const Scalar t106 = (s4*s4);
+  const Scalar t107 = x.q[2] - Scalar(0.23675933280381256)*t106;
+  const Scalar t108 = t107;
   // Link 5, outward
-  const Scalar t99 = s5*x.q[2];
-  const Scalar t100 = t99;
-  const Scalar t101 = t18*t20;
-  const Scalar t102 = t101;
-  const Scalar t103 = (t18*t18);
-  const Scalar t104 = t103 + t97;
-  const Scalar t105 = (t20*t20);
-  const Scalar t106 = s4*t20;
-  const Scalar t107 = t97 - Scalar(984.2161235440387)*t106 - t105;
-  const Scalar t108 = s4*t18;
-  const Scalar t109 = Scalar(0.267435)*t101 + t108;
-  const Scalar t110 = t108 - Scalar(2012.3955353637332)*t100 - Scalar(980.4768971899714)*t101;
+  const Scalar t109 = s5*x.q[2];
+  const Scalar t110 = t109;
+  const Scalar t111 = t18*t20;
+  const Scalar t112 = t111;
+  const Scalar t113 = (t18*t18);
+  const Scalar t114 = t106 + t113;
+  const Scalar t115 = s4*t20;
+  const Scalar t116 = (t20*t20);
+  const Scalar t117 = t106 - t116;
+  const Scalar t118 = t115 - Scalar(0.0010160370025225005)*t117;
+  const Scalar t119 = -Scalar(984.2161235440387)*t118;
+  const Scalar t120 = s4*t18;
+  const Scalar t121 = Scalar(0.267435)*t111 + t120;
+  const Scalar t122 = Scalar(0.4872187797876195)*t111 + t110;
+  const Scalar t123 = t120 - Scalar(2012.3955353637332)*t122;
   // Link 6, outward
-  const Scalar t111 = t20*t26;
-  const Scalar t112 = t20*t23;
+  const Scalar t124 = t20*t26;
+  const Scalar t125 = t20*t23;
   // Link 6, inward
-  const Scalar t113 = c6*t111 - s6*t112;
-  const Scalar t114 = c6*t112 + s6*t111;
+  const Scalar t126 = c6*t124 - s6*t125;
+  const Scalar t127 = c6*t125 + s6*t124;
   // Link 5, inward
-  const Scalar t115 = Scalar(2.8044197655505076)*t113 + t107;
-  const Scalar t116 = Scalar(2.8044197655505076)*t114 + t110;
+  const Scalar t128 = Scalar(2.8044197655505076)*t126 + t119;
+  const Scalar t129 = Scalar(2.8044197655505076)*t127 + t123;
   // Link 4, inward
-  const Scalar t117 = c5*t102;
-  const Scalar t118 = Scalar(0.10527049248864238)*t94 + t117 - s5*t104;
-  const Scalar t119 = t106 - Scalar(0.10527049248864238)*t96;
-  const Scalar t120 = s5*t109;
-  const Scalar t121 = Scalar(3.7392263540673434)*t120 + c5*t115 - Scalar(211.84586908968535)*t98;
-  const Scalar t122 = Scalar(0.019937600644122384)*t116 + t94;
-  const Scalar t123 = c5*t109;
-  const Scalar t124 = t123 - Scalar(0.267435)*s5*t115 - Scalar(16.418807)*t94;
-  const Scalar t125 = c4*t118 + s4*t119;
-  const Scalar t126 = c4*t119 - s4*t118;
+  const Scalar t130 = c5*t112;
+  const Scalar t131 = Scalar(9.499338099020386)*t130 + t103;
+  const Scalar t132 = Scalar(0.10527049248864238)*t131 - s5*t114;
+  const Scalar t133 = t115 - Scalar(0.10527049248864238)*t105;
+  const Scalar t134 = s5*t121;
+  const Scalar t135 = t108 - Scalar(0.017650692789691995)*t134;
+  const Scalar t136 = c5*t128 - Scalar(211.84586908968535)*t135;
+  const Scalar t137 = Scalar(0.019937600644122384)*t129 + t103;
+  const Scalar t138 = c5*t121;
+  const Scalar t139 = t103 - Scalar(0.060905764956004416)*t138;
+  const Scalar t140 = -Scalar(0.267435)*s5*t128 - Scalar(16.418807)*t139;
+  const Scalar t141 = c4*t132 + s4*t133;
+  const Scalar t142 = c4*t133 - s4*t132;
   // Link 3, inward
-  const Scalar t127 = s5*t102;
-  const Scalar t128 = c5*t104 + t127 - Scalar(30.054720960264593)*t16;
-  const Scalar t129 = c4*t121 - Scalar(50.15648662291772)*s4*t122;
-  const Scalar t130 = t126*x.q[2];
-  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
+  const Scalar t143 = s5*t112;
+  const Scalar t144 = t16 - Scalar(0.0332726429675425)*t143;
+  const Scalar t145 = c5*t114 - Scalar(30.054720960264593)*t144;
+  const Scalar t146 = c4*t136 - Scalar(50.15648662291772)*s4*t137;
+  const Scalar t147 = t142*x.q[2];
+  const Scalar t148 = t147 - Scalar(0.0004969202040190641)*t146;
   // Link 2, inward
-  const Scalar t132 = s2*t128;
-  const Scalar t133 = c2*t126 + t132;
-  const Scalar t134 = t125*x.q[2];
-  const Scalar t135 = Scalar(0.019937600644122384)*s4*t121 + c4*t122
-      - Scalar(40.122338522096975)*t134;
-  const Scalar t136 = c2*t124 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
+  const Scalar t149 = s2*t145;
+  const Scalar t150 = c2*t142 + t149;
+  const Scalar t151 = t141*x.q[2];
+  const Scalar t152 = Scalar(0.019937600644122384)*s4*t136 + c4*t137
+      - Scalar(40.122338522096975)*t151;
+  const Scalar t153 = c2*t140 - Scalar(13.4136)*s2*t152 - Scalar(82.88049)*t150;
   // Link 5, outward
-  const Scalar t137 = c5*s5;
-  const Scalar t138 = t137;
-  const Scalar t139 = (s5*s5);
-  const Scalar t140 = t139;
-  const Scalar t141 = (c5*c5);
-  const Scalar t142 = t141;
+  const Scalar t154 = c5*s5;
+  const Scalar t155 = t154;
+  const Scalar t156 = (s5*s5);
+  const Scalar t157 = t156;
+  const Scalar t158 = (c5*c5);
+  const Scalar t159 = t158;
   // Link 6, outward
-  const Scalar t143 = c5*t30;
-  const Scalar t144 = c5*t28;
+  const Scalar t160 = c5*t30;
+  const Scalar t161 = c5*t28;
   // Link 5, inward
-  const Scalar t145 = Scalar(0.35658)*t142 + c6*t143 - s6*t144;
-  const Scalar t146 = c6*t144 + s6*t143 - Scalar(349.618452)*t138;
-  const Scalar t147 = c5*t138;
-  const Scalar t148 = s5*t140 + t147;
-  const Scalar t149 = s5*t138;
-  const Scalar t150 = c5*t140 - t149;
-  const Scalar t151 = t147 - Scalar(2.8044197655505076)*s5*t145;
+  const Scalar t162 = Scalar(0.35658)*t159 + c6*t160 - s6*t161;
+  const Scalar t163 = c6*t161 + s6*t160 - Scalar(349.618452)*t155;
+  const Scalar t164 = c5*t155;
+  const Scalar t165 = s5*t157 + t164;
+  const Scalar t166 = s5*t155;
+  const Scalar t167 = c5*t157 - t166;
+  const Scalar t168 = t164 - Scalar(2.8044197655505076)*s5*t162;
   // Link 4, inward
-  const Scalar t152 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t145;
-  const Scalar t153 = Scalar(0.10527049248864238)*s4 + c4*t148;
-  const Scalar t154 = c4 - Scalar(9.499338099020386)*s4*t148;
+  const Scalar t169 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t162;
+  const Scalar t170 = Scalar(0.10527049248864238)*s4 + c4*t165;
+  const Scalar t171 = c4 - Scalar(9.499338099020386)*s4*t165;
   // Link 3, inward
-  const Scalar t155 = c4*t152 - s4*t146;
-  const Scalar t156 = t154*x.q[2];
-  const Scalar t157 = t156 - Scalar(0.013238019592268996)*t155;
+  const Scalar t172 = c4*t169 - s4*t163;
+  const Scalar t173 = t171*x.q[2];
+  const Scalar t174 = t173 - Scalar(0.013238019592268996)*t172;
   // Link 2, inward
-  const Scalar t158 = c2*t154 - Scalar(9.499338099020386)*s2*t150;
-  const Scalar t159 = t153*x.q[2];
-  const Scalar t160 = c4*t146 + s4*t152 - Scalar(717.58)*t159;
-  const Scalar t161 = c2*t151 - Scalar(2.8044197655505076)*s2*t160 - Scalar(32.62426383981154)*t158;
+  const Scalar t175 = c2*t171 - Scalar(9.499338099020386)*s2*t167;
+  const Scalar t176 = t170*x.q[2];
+  const Scalar t177 = c4*t163 + s4*t169 - Scalar(717.58)*t176;
+  const Scalar t178 = c2*t168 - Scalar(2.8044197655505076)*s2*t177 - Scalar(32.62426383981154)*t175;
   // Link 4, inward
-  const Scalar t162 = s4*s5;
+  const Scalar t179 = s4*s5;
   // Link 3, inward
-  const Scalar t163 = t162*x.q[2];
-  const Scalar t164 = t17 - Scalar(2012.3955353637332)*t163;
+  const Scalar t180 = t179*x.q[2];
+  const Scalar t181 = t17 - Scalar(2012.3955353637332)*t180;
   // Link 2, inward
-  const Scalar t165 = c5*s2;
-  const Scalar t166 = c2*t162 + t165;
-  const Scalar t167 = t20*x.q[2];
-  const Scalar t168 = c5*s4;
-  const Scalar t169 = Scalar(2012.3955353637332)*t167 + t168;
-  const Scalar t170 = Scalar(309.90891244601494)*t166 + s2*t169 + t4;
+  const Scalar t182 = c5*s2;
+  const Scalar t183 = c2*t179 + t182;
+  const Scalar t184 = t20*x.q[2];
+  const Scalar t185 = c5*s4;
+  const Scalar t186 = Scalar(2012.3955353637332)*t184 + t185;
+  const Scalar t187 = Scalar(309.90891244601494)*t183 + s2*t186 + t4;
   // Link 3, outward
-  const Scalar t171 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t172 = t35 + x.q[2];
+  const Scalar t188 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t189 = t35 + x.q[2];
   // Link 4, outward
-  const Scalar t173 = c4 + t0;
-  const Scalar t174 = t2 - s4;
-  const Scalar t175 = c2*s4;
-  const Scalar t176 = c2*c4;
-  const Scalar t177 = c4*t171 - Scalar(6.4935064935064934)*t40;
+  const Scalar t190 = c4 + t0;
+  const Scalar t191 = t2 - s4;
+  const Scalar t192 = c2*s4;
+  const Scalar t193 = c2*c4;
+  const Scalar t194 = c4*t188 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t178 = c5*t173 + t4;
-  const Scalar t179 = t7 - s5*t173;
-  const Scalar t180 = c5*t175 - s2*s5;
-  const Scalar t181 = s5*t175 + t165;
-  const Scalar t182 = t178*t179;
-  const Scalar t183 = t176 + t182;
-  const Scalar t184 = (t174*t174);
-  const Scalar t185 = (t178*t178) + t184;
-  const Scalar t186 = Scalar(0.154)*s4*t171 + t42;
-  const Scalar t187 = Scalar(6.4935064935064934)*s5*t172 + c5*t177;
+  const Scalar t195 = c5*t190 + t4;
+  const Scalar t196 = t7 - s5*t190;
+  const Scalar t197 = c5*t192 - s2*s5;
+  const Scalar t198 = s5*t192 + t182;
+  const Scalar t199 = t195*t196;
+  const Scalar t200 = t193 + t199;
+  const Scalar t201 = t200;
+  const Scalar t202 = (t191*t191);
+  const Scalar t203 = (t195*t195) + t202;
+  const Scalar t204 = Scalar(0.154)*s4*t188 + t42;
+  const Scalar t205 = Scalar(6.4935064935064934)*s5*t189 + c5*t194;
   // Link 6, outward
-  const Scalar t188 = c6*t174 - s6*t178;
-  const Scalar t189 = t179*t188;
-  const Scalar t190 = c6*t178 + s6*t174;
-  const Scalar t191 = t179*t190;
+  const Scalar t206 = c6*t191 - s6*t195;
+  const Scalar t207 = t196*t206;
+  const Scalar t208 = c6*t195 + s6*t191;
+  const Scalar t209 = t196*t208;
   // Link 5, inward
-  const Scalar t192 = t174*t179;
-  const Scalar t193 = Scalar(0.35658)*t184 + Scalar(349.618452)*t180 + c6*t189 + s6*t191
-      - Scalar(0.35658)*(t179*t179) - Scalar(350.9517853333333)*t192 - Scalar(717.58)*t186;
-  const Scalar t194 = t174*t178;
-  const Scalar t195 = Scalar(3.7392263540673434)*t194 + t176 + t182
-      - Scalar(2.8044197655505076)*t181;
-  const Scalar t196 = Scalar(0.35658)*t181 + Scalar(0.35658)*t194 + Scalar(110.50732)*t187 + c6*t191
-      - Scalar(349.618452)*t182 - Scalar(350.9517853333333)*t176 - s6*t189;
+  const Scalar t210 = t191*t196;
+  const Scalar t211 = (t196*t196) - t202;
+  const Scalar t212 = Scalar(349.618452)*t197 + c6*t207 + s6*t209 - Scalar(0.35658)*t211
+      - Scalar(350.9517853333333)*t210 - Scalar(717.58)*t204;
+  const Scalar t213 = t191*t195;
+  const Scalar t214 = Scalar(3.7392263540673434)*t213 + t200 - Scalar(2.8044197655505076)*t198;
+  const Scalar t215 = t198 + t213;
+  const Scalar t216 = Scalar(0.35658)*t215 + Scalar(110.50732)*t205 + c6*t209
+      - Scalar(349.618452)*t199 - Scalar(350.9517853333333)*t193 - s6*t207;
   // Link 4, inward
-  const Scalar t197 = t173*t174;
-  const Scalar t198 = Scalar(9.499338099020386)*c5*t183 + Scalar(9.499338099020386)*s5*t185 + s2
-      + t197;
-  const Scalar t199 = (t173*t173) + Scalar(9.499338099020386)*t180 + t47
-      - Scalar(9.499338099020386)*t192;
-  const Scalar t200 = c2*t174;
-  const Scalar t201 = Scalar(0.019937600644122384)*s5*t195 + Scalar(4.2236983360171765)*t172 + t47
-      - Scalar(0.055913401324029346)*c5*t193 - Scalar(1.2240417934037098)*t175
-      - Scalar(1.2240417934037098)*t200 - t184;
-  const Scalar t202 = Scalar(0.055913401324029346)*t196 + s2 + t197;
-  const Scalar t203 = Scalar(0.019937600644122384)*c5*t195 + Scalar(0.055913401324029346)*s5*t193
-      + Scalar(0.6504495437466452)*t177 + c2*t173 + t176 - Scalar(1.2240417934037098)*s2
-      - Scalar(1.2240417934037098)*t197;
+  const Scalar t217 = c5*t201 + s5*t203;
+  const Scalar t218 = t190*t191;
+  const Scalar t219 = s2 + t218;
+  const Scalar t220 = Scalar(9.499338099020386)*t217 + t219;
+  const Scalar t221 = t197 - t210;
+  const Scalar t222 = (t190*t190) + Scalar(9.499338099020386)*t221 + t47;
+  const Scalar t223 = c2*t191;
+  const Scalar t224 = t192 + t223;
+  const Scalar t225 = Scalar(0.019937600644122384)*s5*t214 + Scalar(4.2236983360171765)*t189 + t47
+      - Scalar(0.055913401324029346)*c5*t212 - Scalar(1.2240417934037098)*t224 - t202;
+  const Scalar t226 = Scalar(0.055913401324029346)*t216 + t219;
+  const Scalar t227 = Scalar(0.019937600644122384)*c5*t214 + Scalar(0.055913401324029346)*s5*t212
+      + Scalar(0.6504495437466452)*t194 + c2*t190 + t193 - Scalar(1.2240417934037098)*t219;
   // Link 3, inward
-  const Scalar t204 = Scalar(125.2905745300503)*t37 + c4*t199 - s4*t198;
-  const Scalar t205 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34
-      + Scalar(9.499338099020386)*s5*t183 + t175 + t200 - Scalar(285.49995587326805)*t172
-      - Scalar(9.499338099020386)*c5*t185;
-  const Scalar t206 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t171 - c4*t198
-      - s4*t199;
-  const Scalar t207 = Scalar(797.8102452920916)*t39 + c4*t201 - s4*t202;
+  const Scalar t228 = Scalar(125.2905745300503)*t37 + c4*t222 - s4*t220;
+  const Scalar t229 = c5*t203 - s5*t201;
+  const Scalar t230 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34 + t224
+      - Scalar(285.49995587326805)*t189 - Scalar(9.499338099020386)*t229;
+  const Scalar t231 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t188 - c4*t220
+      - s4*t222;
+  const Scalar t232 = Scalar(797.8102452920916)*t39 + c4*t225 - s4*t226;
   // Link 2, inward
-  const Scalar t208 = c2*t204 + s2*t205;
-  const Scalar t209 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t171
-      - Scalar(4.2236983360171765)*t206*x.q[2] - c4*t202 - s4*t201;
+  const Scalar t233 = c2*t228 + s2*t230;
+  const Scalar t234 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t188
+      - Scalar(4.2236983360171765)*t231*x.q[2] - c4*t226 - s4*t225;
   // Link 3, outward
-  const Scalar t210 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t235 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t211 = c4*t210 - Scalar(6.4935064935064934)*t40;
+  const Scalar t236 = c4*t235 - Scalar(6.4935064935064934)*t40;
   // Link 5, outward
-  const Scalar t212 = Scalar(0.154)*s4*t210 + t42;
-  const Scalar t213 = Scalar(6.4935064935064934)*t55 + c5*t211;
+  const Scalar t237 = Scalar(0.154)*s4*t235 + t42;
+  const Scalar t238 = Scalar(6.4935064935064934)*t56 + c5*t236;
   // Link 5, inward
-  const Scalar t214 = Scalar(2.8044197655505076)*t69 + t51 - Scalar(2012.3955353637332)*t212
-      - Scalar(984.2161235440387)*t62 - t61;
-  const Scalar t215 = Scalar(2.8044197655505076)*t70 + Scalar(309.90891244601494)*t213 + t64
-      - Scalar(980.4768971899714)*t57;
+  const Scalar t239 = Scalar(2.8044197655505076)*t73 - Scalar(2012.3955353637332)*t237
+      - Scalar(984.2161235440387)*t65;
+  const Scalar t240 = Scalar(2.8044197655505076)*t74 + Scalar(309.90891244601494)*t238 + t67
+      - Scalar(980.4768971899714)*t58;
   // Link 4, inward
-  const Scalar t216 = c5*t214 - Scalar(3.7392263540673434)*t76 - Scalar(50.15648662291772)*t52;
-  const Scalar t217 = Scalar(0.019937600644122384)*t215 + t45;
-  const Scalar t218 = Scalar(0.019937600644122384)*s5*t214 + Scalar(0.07455120176537246)*t79
-      + Scalar(0.6504495437466452)*t211 + t53 - Scalar(1.2240417934037098)*t44;
+  const Scalar t241 = c5*t239 - Scalar(50.15648662291772)*t82;
+  const Scalar t242 = Scalar(0.019937600644122384)*t240 + t45;
+  const Scalar t243 = Scalar(0.019937600644122384)*s5*t239 + Scalar(0.07455120176537246)*t85
+      + Scalar(0.6504495437466452)*t236 + t53 - Scalar(1.2240417934037098)*t44;
   // Link 3, inward
-  const Scalar t219 = Scalar(50.15648662291772)*s4*t217 + c4*t216 - Scalar(40015.358895619494)*t39;
+  const Scalar t244 = Scalar(50.15648662291772)*s4*t242 + c4*t241 - Scalar(40015.358895619494)*t39;
   // Link 2, inward
-  const Scalar t220 = t81 - Scalar(4.628427027880747)*t210;
-  const Scalar t221 = c4*t217 - Scalar(0.019937600644122384)*s4*t216
-      - Scalar(40.122338522096975)*t220*x.q[2] - Scalar(81.49519703882626)*t210;
+  const Scalar t245 = t88 - Scalar(4.628427027880747)*t235;
+  const Scalar t246 = c4*t242 - Scalar(0.019937600644122384)*s4*t241
+      - Scalar(40.122338522096975)*t245*x.q[2] - Scalar(81.49519703882626)*t235;
   // Link 4, outward
-  const Scalar t222 = Scalar(1) + c2;
+  const Scalar t247 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t223 = s5*t222 + t5;
-  const Scalar t224 = c5*t222 - t8;
-  const Scalar t225 = c5*t3;
-  const Scalar t226 = s5*t3;
-  const Scalar t227 = t223*t224;
-  const Scalar t228 = t1 - t227;
-  const Scalar t229 = (t223*t223) + t51;
+  const Scalar t248 = s5*t247 + t5;
+  const Scalar t249 = c5*t247 - t8;
+  const Scalar t250 = c5*t3;
+  const Scalar t251 = s5*t3;
+  const Scalar t252 = t248*t249;
+  const Scalar t253 = t1 - t252;
+  const Scalar t254 = t253;
+  const Scalar t255 = (t248*t248) + t51;
   // Link 6, outward
-  const Scalar t230 = t14 - s6*t223;
-  const Scalar t231 = t224*t230;
-  const Scalar t232 = c6*t223 + t11;
-  const Scalar t233 = t224*t232;
+  const Scalar t256 = t14 - s6*t248;
+  const Scalar t257 = t249*t256;
+  const Scalar t258 = c6*t248 + t11;
+  const Scalar t259 = t249*t258;
   // Link 5, inward
-  const Scalar t234 = t224*t3;
-  const Scalar t235 = Scalar(0.35658)*t51 + Scalar(349.618452)*t225 + c6*t231 + s6*t233
-      - Scalar(0.35658)*(t224*t224) - Scalar(350.9517853333333)*t234 - Scalar(717.58)*t43;
-  const Scalar t236 = t223*t3;
-  const Scalar t237 = Scalar(2.8044197655505076)*t226 + t1 - Scalar(3.7392263540673434)*t236 - t227;
-  const Scalar t238 = Scalar(0.35658)*t226 + Scalar(0.35658)*t236 + Scalar(110.50732)*t56
-      + Scalar(350.9517853333333)*t1 + c6*t233 - Scalar(349.618452)*t227 - s6*t231;
+  const Scalar t260 = t249*t3;
+  const Scalar t261 = (t249*t249) - t51;
+  const Scalar t262 = Scalar(349.618452)*t250 + c6*t257 + s6*t259 - Scalar(0.35658)*t261
+      - Scalar(350.9517853333333)*t260 - Scalar(717.58)*t43;
+  const Scalar t263 = t248*t3;
+  const Scalar t264 = Scalar(2.8044197655505076)*t251 + t253 - Scalar(3.7392263540673434)*t263;
+  const Scalar t265 = t251 + t263;
+  const Scalar t266 = Scalar(0.35658)*t265 + Scalar(110.50732)*t57 + Scalar(350.9517853333333)*t1
+      + c6*t259 - Scalar(349.618452)*t252 - s6*t257;
   // Link 4, inward
-  const Scalar t239 = Scalar(9.499338099020386)*c5*t228 - Scalar(9.499338099020386)*s5*t229 - t45;
-  const Scalar t240 = (t222*t222);
-  const Scalar t241 = Scalar(9.499338099020386)*t225 + t240 + t46 - Scalar(9.499338099020386)*t234;
-  const Scalar t242 = t222*t3;
-  const Scalar t243 = Scalar(0.35658)*s5*t237 + Scalar(17.8848)*t51
-      + Scalar(21.891742666666666)*t242 + Scalar(21.891742666666666)*t3 + c5*t235
-      - Scalar(17.8848)*t240 - Scalar(75.54)*t36;
-  const Scalar t244 = Scalar(17.8848)*t44 + t238;
-  const Scalar t245 = Scalar(0.019937600644122384)*c5*t237 + Scalar(1.2240417934037098)*t44 + t1
-      - Scalar(0.055913401324029346)*s5*t235 - Scalar(0.6504495437466452)*t41 - t1*t222;
+  const Scalar t267 = c5*t254 - s5*t255;
+  const Scalar t268 = Scalar(9.499338099020386)*t267 - t45;
+  const Scalar t269 = (t247*t247);
+  const Scalar t270 = t250 - t260;
+  const Scalar t271 = Scalar(9.499338099020386)*t270 + t269 + t46;
+  const Scalar t272 = t51 - t269;
+  const Scalar t273 = t247*t3;
+  const Scalar t274 = t273 + t3;
+  const Scalar t275 = Scalar(0.35658)*s5*t264 + Scalar(17.8848)*t272
+      + Scalar(21.891742666666666)*t274 + c5*t262 - Scalar(75.54)*t36;
+  const Scalar t276 = Scalar(17.8848)*t44 + t266;
+  const Scalar t277 = Scalar(0.019937600644122384)*c5*t264 + t1
+      - Scalar(0.055913401324029346)*s5*t262 - Scalar(0.6504495437466452)*t54 - t1*t247;
   // Link 3, inward
-  const Scalar t246 = Scalar(125.2905745300503)*t37 + c4*t241 + s4*t239;
-  const Scalar t247 = Scalar(9.499338099020386)*c5*t229 + Scalar(9.499338099020386)*s5*t228
-      - Scalar(125.2905745300503)*t38 - t242 - t3;
-  const Scalar t248 = Scalar(43.96699320448327) + c4*t239 - s4*t241;
-  const Scalar t249 = c4*t243 + s4*t244 - Scalar(14268.676675)*t39;
+  const Scalar t278 = Scalar(125.2905745300503)*t37 + c4*t271 + s4*t268;
+  const Scalar t279 = c5*t255 + s5*t254;
+  const Scalar t280 = Scalar(9.499338099020386)*t279 - Scalar(125.2905745300503)*t38 - t274;
+  const Scalar t281 = Scalar(43.96699320448327) + c4*t268 - s4*t271;
+  const Scalar t282 = c4*t275 + s4*t276 - Scalar(14268.676675)*t39;
   // Link 2, inward
-  const Scalar t250 = c2*t246 - s2*t247;
-  const Scalar t251 = Scalar(1457.5253) + s4*t243 - Scalar(75.54)*t248*x.q[2] - c4*t244;
+  const Scalar t283 = c2*t278 - s2*t280;
+  const Scalar t284 = Scalar(1457.5253) + s4*t275 - Scalar(75.54)*t281*x.q[2] - c4*t276;
   // Link 5, outward
-  const Scalar t252 = Scalar(1) - t3;
-  const Scalar t253 = (t252*t252);
-  const Scalar t254 = t253 + t59;
+  const Scalar t285 = Scalar(1) - t3;
+  const Scalar t286 = (t285*t285);
+  const Scalar t287 = t286 + t60;
   // Link 6, outward
-  const Scalar t255 = c6*t252 + t13;
-  const Scalar t256 = t255*t9;
-  const Scalar t257 = t10 - s6*t252;
-  const Scalar t258 = t257*t9;
+  const Scalar t288 = c6*t285 + t13;
+  const Scalar t289 = t288*t9;
+  const Scalar t290 = t10 - s6*t285;
+  const Scalar t291 = t290*t9;
   // Link 5, inward
-  const Scalar t259 = t252*t9;
-  const Scalar t260 = Scalar(0.35658)*t61 + Scalar(717.58)*t43 + c6*t256 - Scalar(0.35658)*t253
-      - Scalar(349.618452)*t9 - Scalar(350.9517853333333)*t259 - s6*t258;
-  const Scalar t261 = t252*t6;
-  const Scalar t262 = Scalar(1.3333333333333333)*t261 + t6 - Scalar(0.35658)*t57;
-  const Scalar t263 = Scalar(0.35658)*t6 + Scalar(110.50732)*t56 + c6*t258 + s6*t256
-      - Scalar(0.35658)*t261 - Scalar(349.618452)*t57;
+  const Scalar t292 = t285*t9;
+  const Scalar t293 = t286 - t63;
+  const Scalar t294 = Scalar(717.58)*t43 + c6*t289 - Scalar(0.35658)*t293 - Scalar(349.618452)*t9
+      - Scalar(350.9517853333333)*t292 - s6*t291;
+  const Scalar t295 = t285*t6;
+  const Scalar t296 = Scalar(1.3333333333333333)*t295 + t6 - Scalar(0.35658)*t58;
+  const Scalar t297 = t6 - t295;
+  const Scalar t298 = Scalar(0.35658)*t297 + Scalar(110.50732)*t69 + c6*t291 + s6*t289;
   // Link 4, inward
-  const Scalar t264 = Scalar(0.10527049248864238)*t45 + s5*t254 + t73;
-  const Scalar t265 = Scalar(0.10527049248864238)*t48 + t259 + t9;
-  const Scalar t266 = Scalar(17.8848)*t52 + c5*t260 - s5*t262;
-  const Scalar t267 = Scalar(17.8848)*t45 + t263;
-  const Scalar t268 = c5*t262 + s5*t260 - Scalar(17.8848)*t54;
+  const Scalar t299 = Scalar(0.10527049248864238)*t78 + s5*t287;
+  const Scalar t300 = Scalar(0.10527049248864238)*t48 + t292 + t9;
+  const Scalar t301 = Scalar(17.8848)*t52 + c5*t294 - s5*t296;
+  const Scalar t302 = Scalar(17.8848)*t45 + t298;
+  const Scalar t303 = c5*t296 + s5*t294 - Scalar(17.8848)*t55;
   // Link 3, inward
-  const Scalar t269 = Scalar(13.189400484963349)*t37 + c4*t265 - s4*t264;
-  const Scalar t270 = c5*t254 - Scalar(0.10527049248864238)*t50 - Scalar(13.189400484963349)*t38
-      - t84;
-  const Scalar t271 = Scalar(4.628427027880747) - c4*t264 - s4*t265;
-  const Scalar t272 = Scalar(14268.676675)*t39 + c4*t266 - s4*t267;
+  const Scalar t304 = Scalar(13.189400484963349)*t37 + c4*t300 - s4*t299;
+  const Scalar t305 = c5*t287 - t93;
+  const Scalar t306 = Scalar(4.628427027880747) - c4*t299 - s4*t300;
+  const Scalar t307 = Scalar(14268.676675)*t39 + c4*t301 - s4*t302;
   // Link 2, inward
-  const Scalar t273 = c2*t269 - s2*t270;
-  const Scalar t274 = Scalar(1457.5253) - Scalar(717.58)*t271*x.q[2] - c4*t267 - s4*t266;
+  const Scalar t308 = c2*t304 - s2*t305;
+  const Scalar t309 = Scalar(1457.5253) - Scalar(717.58)*t306*x.q[2] - c4*t302 - s4*t301;
   // Link 6, outward
-  const Scalar t275 = Scalar(1) + t9;
-  const Scalar t276 = t15*t275;
-  const Scalar t277 = t12*t275;
+  const Scalar t310 = Scalar(1) + t9;
+  const Scalar t311 = t15*t310;
+  const Scalar t312 = t12*t310;
   // Link 5, inward
-  const Scalar t278 = Scalar(0.35658)*t63 + c6*t276 + s6*t277;
-  const Scalar t279 = Scalar(0.35658)*t66 + c6*t277 - s6*t276;
+  const Scalar t313 = Scalar(0.35658)*t66 + c6*t311 + s6*t312;
+  const Scalar t314 = Scalar(0.35658)*t70 + c6*t312 - s6*t311;
   // Link 4, inward
-  const Scalar t280 = c5*t278 - Scalar(1.3333333333333333)*t76 - Scalar(17.8848)*t52;
-  const Scalar t281 = Scalar(17.8848)*t45 + t279;
-  const Scalar t282 = Scalar(0.75)*s5*t278 + Scalar(13.4136)*t54 + t79;
+  const Scalar t315 = c5*t313 - Scalar(17.8848)*t82;
+  const Scalar t316 = Scalar(17.8848)*t45 + t314;
+  const Scalar t317 = Scalar(0.75)*s5*t313 + Scalar(13.4136)*t86;
   // Link 3, inward
-  const Scalar t283 = c4*t280 + s4*t281 - Scalar(14268.676675)*t39;
+  const Scalar t318 = c4*t315 + s4*t316 - Scalar(14268.676675)*t39;
   // Link 2, inward
-  const Scalar t284 = Scalar(1457.5253) + s4*t280 - Scalar(3321.266666666667)*t90 - c4*t281;
+  const Scalar t319 = Scalar(1457.5253) + s4*t315 - Scalar(3321.266666666667)*t99 - c4*t316;
   // Link 5, outward
-  const Scalar t285 = Scalar(0.5)*t99 + t168;
+  const Scalar t320 = Scalar(0.5)*t109 + t185;
   // Link 5, inward
-  const Scalar t286 = Scalar(0.00024846010200953205)*t97 + Scalar(0.000696786421026227)*t113 + c4
-      - Scalar(0.00024846010200953205)*t105 - Scalar(0.24453843845517806)*t106;
-  const Scalar t287 = Scalar(2.8044197655505076)*t114 + t108 - Scalar(4024.7910707274664)*t285
-      - Scalar(980.4768971899714)*t101;
+  const Scalar t321 = Scalar(0.000696786421026227)*t126 + c4 - Scalar(0.24453843845517806)*t118;
+  const Scalar t322 = Scalar(2.8044197655505076)*t127 + t120 - Scalar(4024.7910707274664)*t320
+      - Scalar(980.4768971899714)*t111;
   // Link 4, inward
-  const Scalar t288 = Scalar(0.0009290485613683027)*t120 + c5*t286
-      - Scalar(0.05263524624432119)*t98;
-  const Scalar t289 = Scalar(0.019937600644122384)*t287 + t94;
-  const Scalar t290 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t286 + t93
-      - Scalar(0.060905764956004416)*t123;
+  const Scalar t323 = c5*t321 - Scalar(0.05263524624432119)*t135;
+  const Scalar t324 = Scalar(0.019937600644122384)*t322 + t103;
+  const Scalar t325 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t321 + t102
+      - Scalar(0.060905764956004416)*t138;
   // Link 3, inward
-  const Scalar t291 = Scalar(1) - Scalar(0.01663632148377125)*t126;
-  const Scalar t292 = Scalar(1058.379182322419) + s4*t289 - Scalar(80.24467704419395)*c4*t288;
+  const Scalar t326 = Scalar(1) - Scalar(0.01663632148377125)*t142;
+  const Scalar t327 = Scalar(1058.379182322419) + s4*t324 - Scalar(80.24467704419395)*c4*t323;
   // Link 2, inward
-  const Scalar t293 = c2*t291 - Scalar(0.01663632148377125)*t132;
-  const Scalar t294 = Scalar(80.24467704419395)*s4*t288 + c4*t289 - Scalar(40.122338522096975)*t134;
+  const Scalar t328 = c2*t326 - Scalar(0.01663632148377125)*t149;
+  const Scalar t329 = Scalar(80.24467704419395)*s4*t323 + c4*t324 - Scalar(40.122338522096975)*t151;
   // Link 5, outward
-  const Scalar t295 = s5 + t17;
-  const Scalar t296 = t19 - c5;
-  const Scalar t297 = t168;
-  const Scalar t298 = t295*t296;
-  const Scalar t299 = c4 + t298;
-  const Scalar t300 = (t295*t295) + t97;
+  const Scalar t330 = s5 + t17;
+  const Scalar t331 = t19 - c5;
+  const Scalar t332 = t185;
+  const Scalar t333 = t330*t331;
+  const Scalar t334 = c4 + t333;
+  const Scalar t335 = t334;
+  const Scalar t336 = (t330*t330) + t106;
   // Link 6, outward
-  const Scalar t301 = s6*t295 + t25;
-  const Scalar t302 = t296*t301;
-  const Scalar t303 = c6*t295 - t22;
-  const Scalar t304 = t296*t303;
+  const Scalar t337 = s6*t330 + t25;
+  const Scalar t338 = t331*t337;
+  const Scalar t339 = c6*t330 - t22;
+  const Scalar t340 = t331*t339;
   // Link 5, inward
-  const Scalar t305 = s4*t296;
-  const Scalar t306 = Scalar(2.8044197655505076)*c6*t302 + t97 - (t296*t296)
-      - Scalar(2.8044197655505076)*s6*t304 - Scalar(980.4768971899714)*t297
-      - Scalar(984.2161235440387)*t305;
-  const Scalar t307 = s4*t295;
-  const Scalar t308 = Scalar(3.7392263540673434)*t307 + c4 + t298 - Scalar(2.8044197655505076)*t162;
-  const Scalar t309 = Scalar(2012.3955353637332)*t100 + Scalar(980.4768971899714)*t298
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*c6*t304
-      - Scalar(2.8044197655505076)*s6*t302 - t162 - t307;
+  const Scalar t341 = s4*t331;
+  const Scalar t342 = c6*t338 - s6*t340;
+  const Scalar t343 = Scalar(2.8044197655505076)*t342 + t106 - (t331*t331)
+      - Scalar(980.4768971899714)*t332 - Scalar(984.2161235440387)*t341;
+  const Scalar t344 = s4*t330;
+  const Scalar t345 = Scalar(3.7392263540673434)*t344 + t334 - Scalar(2.8044197655505076)*t179;
+  const Scalar t346 = c6*t340 + s6*t338;
+  const Scalar t347 = Scalar(2012.3955353637332)*t110 + Scalar(980.4768971899714)*t333
+      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t346 - t179 - t344;
   // Link 4, inward
-  const Scalar t310 = Scalar(0.10527049248864238)*t94 + c5*t299 - s5*t300;
-  const Scalar t311 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t95 - t297 - t305;
-  const Scalar t312 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*x.q[2]
-      - Scalar(0.019937600644122384)*c5*t306 - Scalar(0.019937600644122384)*s5*t308 - t97;
-  const Scalar t313 = t93 - Scalar(0.019937600644122384)*t309;
-  const Scalar t314 = c5*t308 - Scalar(61.393635836745375)*t94 - s5*t306;
-  const Scalar t315 = c4*t311 + s4*t310;
+  const Scalar t348 = Scalar(0.10527049248864238)*t103 + c5*t335 - s5*t336;
+  const Scalar t349 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t104 - t332 - t341;
+  const Scalar t350 = c5*t343 + s5*t345;
+  const Scalar t351 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t107
+      - Scalar(0.019937600644122384)*t350;
+  const Scalar t352 = t102 - Scalar(0.019937600644122384)*t347;
+  const Scalar t353 = c5*t345 - Scalar(61.393635836745375)*t103 - s5*t343;
+  const Scalar t354 = c4*t349 + s4*t348;
   // Link 3, inward
-  const Scalar t316 = Scalar(0.21054098497728477)*s4 + c5*t300 + s5*t299
+  const Scalar t355 = Scalar(0.21054098497728477)*s4 + c5*t336 + s5*t335
       - Scalar(30.054720960264593)*t16;
-  const Scalar t317 = c4*t310 - s4*t311;
-  const Scalar t318 = c4*t312 + s4*t313;
+  const Scalar t356 = c4*t348 - s4*t349;
+  const Scalar t357 = c4*t351 + s4*t352;
   // Link 2, inward
-  const Scalar t319 = c2*t315 - s2*t316;
-  const Scalar t320 = c4*t313 - Scalar(40.122338522096975)*t317*x.q[2] - s4*t312;
+  const Scalar t358 = c2*t354 - s2*t355;
+  const Scalar t359 = c4*t352 - Scalar(40.122338522096975)*t356*x.q[2] - s4*t351;
   // Link 5, outward
-  const Scalar t321 = Scalar(1) + s4;
-  const Scalar t322 = (t321*t321);
-  const Scalar t323 = t103 + t322;
+  const Scalar t360 = Scalar(1) + s4;
+  const Scalar t361 = (t360*t360);
+  const Scalar t362 = t113 + t361;
   // Link 6, outward
-  const Scalar t324 = c6*t321 + t24;
-  const Scalar t325 = t20*t324;
-  const Scalar t326 = t21 - s6*t321;
-  const Scalar t327 = t20*t326;
+  const Scalar t363 = c6*t360 + t24;
+  const Scalar t364 = t20*t363;
+  const Scalar t365 = t21 - s6*t360;
+  const Scalar t366 = t20*t365;
   // Link 5, inward
-  const Scalar t328 = t20*t321;
-  const Scalar t329 = Scalar(0.35658)*t322 + c6*t325 - Scalar(0.35658)*t105 - Scalar(349.618452)*t20
-      - Scalar(350.9517853333333)*t328 - s6*t327;
-  const Scalar t330 = t18*t321;
-  const Scalar t331 = Scalar(0.35658)*t101 + Scalar(1.3333333333333333)*t330 + t18;
-  const Scalar t332 = Scalar(0.35658)*t330 + c6*t327 + s6*t325 - Scalar(0.35658)*t18
-      - Scalar(349.618452)*t101 - Scalar(717.58)*t100;
+  const Scalar t367 = t20*t360;
+  const Scalar t368 = t361 - t116;
+  const Scalar t369 = Scalar(0.35658)*t368 + c6*t364 - Scalar(349.618452)*t20
+      - Scalar(350.9517853333333)*t367 - s6*t366;
+  const Scalar t370 = t18*t360;
+  const Scalar t371 = Scalar(0.35658)*t111 + Scalar(1.3333333333333333)*t370 + t18;
+  const Scalar t372 = t18 - t370;
+  const Scalar t373 = c6*t366 + s6*t364 - Scalar(0.35658)*t372 - Scalar(717.58)*t122;
   // Link 4, inward
-  const Scalar t333 = Scalar(0.10527049248864238)*t94 + t117 - s5*t323;
-  const Scalar t334 = t20 + t328 - Scalar(0.10527049248864238)*t96;
-  const Scalar t335 = c5*t329 + s5*t331 - Scalar(75.54)*t98;
-  const Scalar t336 = Scalar(0.055913401324029346)*t332 + t94;
-  const Scalar t337 = c5*t331 - Scalar(21.891742666666666)*t94 - s5*t329;
-  const Scalar t338 = c4*t334 - s4*t333;
+  const Scalar t374 = Scalar(0.10527049248864238)*t131 - s5*t362;
+  const Scalar t375 = t20 + t367 - Scalar(0.10527049248864238)*t105;
+  const Scalar t376 = c5*t369 + s5*t371 - Scalar(75.54)*t108;
+  const Scalar t377 = Scalar(0.055913401324029346)*t373 + t103;
+  const Scalar t378 = c5*t371 - Scalar(21.891742666666666)*t103 - s5*t369;
+  const Scalar t379 = c4*t375 - s4*t374;
   // Link 3, inward
-  const Scalar t339 = c5*t323 + t127 - Scalar(30.054720960264593)*t16;
-  const Scalar t340 = c4*t333 + s4*t334;
-  const Scalar t341 = c4*t335 - Scalar(17.8848)*s4*t336;
+  const Scalar t380 = c5*t362 - Scalar(30.054720960264593)*t144;
+  const Scalar t381 = c4*t374 + s4*t375;
+  const Scalar t382 = c4*t376 - Scalar(17.8848)*s4*t377;
   // Link 2, inward
-  const Scalar t342 = c2*t338 + s2*t339;
-  const Scalar t343 = Scalar(0.055913401324029346)*s4*t335 + c4*t336
-      - Scalar(40.122338522096975)*t340*x.q[2];
+  const Scalar t383 = c2*t379 + s2*t380;
+  const Scalar t384 = Scalar(0.055913401324029346)*s4*t376 + c4*t377
+      - Scalar(40.122338522096975)*t381*x.q[2];
   // Link 6, outward
-  const Scalar t344 = Scalar(1) - t20;
-  const Scalar t345 = t26*t344;
-  const Scalar t346 = t23*t344;
+  const Scalar t385 = Scalar(1) - t20;
+  const Scalar t386 = t26*t385;
+  const Scalar t387 = t23*t385;
   // Link 5, inward
-  const Scalar t347 = c6*t345 - Scalar(0.35658)*t107 - s6*t346;
-  const Scalar t348 = c6*t346 + s6*t345 - Scalar(0.35658)*t110;
+  const Scalar t388 = c6*t386 - Scalar(0.35658)*t119 - s6*t387;
+  const Scalar t389 = c6*t387 + s6*t386 - Scalar(0.35658)*t123;
   // Link 4, inward
-  const Scalar t349 = Scalar(75.54)*t98 + c5*t347 - Scalar(1.3333333333333333)*t120;
-  const Scalar t350 = t94 - Scalar(0.055913401324029346)*t348;
-  const Scalar t351 = Scalar(0.75)*s5*t347 + t123 - Scalar(16.418807)*t94;
+  const Scalar t390 = Scalar(75.54)*t135 + c5*t388;
+  const Scalar t391 = t103 - Scalar(0.055913401324029346)*t389;
+  const Scalar t392 = Scalar(0.75)*s5*t388 - Scalar(16.418807)*t139;
   // Link 3, inward
-  const Scalar t352 = Scalar(17.8848)*s4*t350 + c4*t349;
+  const Scalar t393 = Scalar(17.8848)*s4*t391 + c4*t390;
   // Link 2, inward
-  const Scalar t353 = c4*t350 - Scalar(0.055913401324029346)*s4*t349
-      - Scalar(40.122338522096975)*t134;
+  const Scalar t394 = c4*t391 - Scalar(0.055913401324029346)*s4*t390
+      - Scalar(40.122338522096975)*t151;
   // Link 5, outward
-  const Scalar t354 = Scalar(1) + t139;
+  const Scalar t395 = Scalar(1) + t156;
   // Link 6, outward
-  const Scalar t355 = c6 + t29;
-  const Scalar t356 = c5*t355;
-  const Scalar t357 = t27 - s6;
-  const Scalar t358 = c5*t357;
+  const Scalar t396 = c6 + t29;
+  const Scalar t397 = c5*t396;
+  const Scalar t398 = t27 - s6;
+  const Scalar t399 = c5*t398;
   // Link 5, inward
-  const Scalar t359 = Scalar(1) + Scalar(1964.6930207340101)*c5 + Scalar(2.8044197655505076)*s6*t358
-      - Scalar(2.8044197655505076)*c6*t356 - t141;
-  const Scalar t360 = t137 - Scalar(6.5436461196178515)*s5;
-  const Scalar t361 = c6*t358 + s6*t356 - Scalar(349.618452)*t138;
-  const Scalar t362 = s5*t354 + t147;
-  const Scalar t363 = c5*t354 - t149;
-  const Scalar t364 = c5*t360 + s5*t359;
+  const Scalar t400 = c6*t397 - s6*t399;
+  const Scalar t401 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t400
+      - t158;
+  const Scalar t402 = t154 - Scalar(6.5436461196178515)*s5;
+  const Scalar t403 = c6*t399 + s6*t397 - Scalar(349.618452)*t155;
+  const Scalar t404 = s5*t395 + t164;
+  const Scalar t405 = c5*t395 - t166;
+  const Scalar t406 = c5*t402 + s5*t401;
   // Link 4, inward
-  const Scalar t365 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t366 = Scalar(50.15648662291772) + s5*t360 - c5*t359;
-  const Scalar t367 = c4*t365 - Scalar(9.499338099020386)*s4*t362;
+  const Scalar t407 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t408 = Scalar(50.15648662291772) + s5*t402 - c5*t401;
+  const Scalar t409 = c4*t407 - Scalar(9.499338099020386)*s4*t404;
   // Link 3, inward
-  const Scalar t368 = Scalar(0.10527049248864238)*s4*t365 + c4*t362;
-  const Scalar t369 = c4*t366 - Scalar(2.8044197655505076)*s4*t361;
+  const Scalar t410 = Scalar(0.10527049248864238)*s4*t407 + c4*t404;
+  const Scalar t411 = c4*t408 - Scalar(2.8044197655505076)*s4*t403;
   // Link 2, inward
-  const Scalar t370 = c2*t367 - Scalar(9.499338099020386)*s2*t363;
-  const Scalar t371 = Scalar(0.35658)*s4*t366 + c4*t361 - Scalar(717.58)*t368*x.q[2];
+  const Scalar t412 = c2*t409 - Scalar(9.499338099020386)*s2*t405;
+  const Scalar t413 = Scalar(0.35658)*s4*t408 + c4*t403 - Scalar(717.58)*t410*x.q[2];
   // Link 6, outward
-  const Scalar t372 = Scalar(1) + c5;
-  const Scalar t373 = t30*t372;
-  const Scalar t374 = t28*t372;
+  const Scalar t414 = Scalar(1) + c5;
+  const Scalar t415 = t30*t414;
+  const Scalar t416 = t28*t414;
   // Link 5, inward
-  const Scalar t375 = Scalar(0.35658)*t142 + c6*t373 - s6*t374;
-  const Scalar t376 = c6*t374 + s6*t373 - Scalar(349.618452)*t138;
-  const Scalar t377 = t147 - Scalar(2.8044197655505076)*s5*t375;
+  const Scalar t417 = Scalar(0.35658)*t159 + c6*t415 - s6*t416;
+  const Scalar t418 = c6*t416 + s6*t415 - Scalar(349.618452)*t155;
+  const Scalar t419 = t164 - Scalar(2.8044197655505076)*s5*t417;
   // Link 4, inward
-  const Scalar t378 = Scalar(0.35658)*t149 + Scalar(17.8848) + c5*t375;
+  const Scalar t420 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t417;
   // Link 3, inward
-  const Scalar t379 = c4*t378 - s4*t376;
+  const Scalar t421 = c4*t420 - s4*t418;
   // Link 2, inward
-  const Scalar t380 = c4*t376 + s4*t378 - Scalar(717.58)*t159;
+  const Scalar t422 = c4*t418 + s4*t420 - Scalar(717.58)*t176;
   // Link 5, inward
-  const Scalar t381 = Scalar(1) - Scalar(2.8044197655505076)*(c6*c6)
-      - Scalar(2.8044197655505076)*(s6*s6);
-  const Scalar t382 = c5*t381;
-  const Scalar t383 = s5*t381;
+  const Scalar t423 = (c6*c6) + (s6*s6);
+  const Scalar t424 = Scalar(1) - Scalar(2.8044197655505076)*t423;
+  const Scalar t425 = c5*t424;
+  const Scalar t426 = s5*t424;
   // Link 2, inward
-  const Scalar t384 = Scalar(0.0004969202040190641)*s4*t382 + t167;
-  B[0] = Scalar(0.0004)*t136 + Scalar(0.00536544)*c2*t203 + Scalar(0.00536544)*s2*t209
-      - Scalar(0.0004)*t92 - Scalar(0.003489948)*t208 - Scalar(0.016)*t31;
-  B[1] = Scalar(0.00536544)*c2*t218 + Scalar(0.033152196)*t89 - Scalar(0.0004)*t92
-      - Scalar(0.00536544)*s2*t221;
-  B[2] = Scalar(0.0003)*s2*t251 - Scalar(0.000106974)*t161 - Scalar(0.0004)*t92
-      - Scalar(0.003489948)*t250 - Scalar(0.00536544)*c2*t245;
-  B[3] = Scalar(0.0003)*s2*t274 - Scalar(0.000106974)*t170 - Scalar(0.0003)*c2*t268
-      - Scalar(0.0004)*t92 - Scalar(0.033152196)*t273;
-  B[4] = Scalar(0.0003)*s2*t284 + Scalar(0.0004)*c2*t282 + Scalar(0.033152196)*t89
-      - Scalar(0.0004)*t92;
-  B[5] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t294 + Scalar(0.0065675228)*c2*t290
-      - Scalar(1.99276)*t293;
-  B[6] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t320 - Scalar(0.000106974)*c2*t314
-      - Scalar(0.000106974)*t161 - Scalar(0.033152196)*t319;
-  B[7] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t343 + Scalar(0.033152196)*t342
-      - Scalar(0.000106974)*t170 - Scalar(0.0003)*c2*t337;
-  B[8] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t353 + Scalar(0.033152196)*t133
-      - Scalar(0.0004)*c2*t351;
+  const Scalar t427 = Scalar(0.0004969202040190641)*s4*t425 + t184;
+  const Scalar t428 = t101 - t153;
+  const Scalar t429 = c2*t227 + s2*t234;
+  const Scalar t430 = c2*t243 - s2*t246;
+  const Scalar t431 = c2*t303 - s2*t309;
+  const Scalar t432 = c2*t317 - t101;
+  const Scalar t433 = c2*t353 + t178;
+  const Scalar t434 = c2*t392 - t153;
+  const Scalar t435 = c2*t406 - t178 - t187;
+  const Scalar t436 = c2*t419 - t178;
+  const Scalar t437 = c2*t426 - t187;
+  const Scalar t438 = t148 + t97;
+  const Scalar t439 = t97 - t96;
+  const Scalar t440 = t278*x.q[2] - t174;
+  const Scalar t441 = t304*x.q[2] + t97;
+  const Scalar t442 = t148 + t354*x.q[2];
+  const Scalar t443 = t379*x.q[2] - t148;
+  const Scalar t444 = t148 - t147;
+  const Scalar t445 = t181 + t411;
+  const Scalar t446 = t409*x.q[2] - t174;
+  const Scalar t447 = t174 - t173;
+  const Scalar t448 = c4*t425 - t181;
+  const Scalar t449 = t145 + t94;
+  const Scalar t450 = t167 + t94;
+  const Scalar t451 = c5 + t94 - t305;
+  const Scalar t452 = t145 + t167 - t355;
+  const Scalar t453 = c5 + t145 - t380;
+  const Scalar t454 = c5 + t167 - t405;
+  const Scalar t455 = t87 - t140;
+  const Scalar t456 = t87 - t317;
+  const Scalar t457 = t168 + t353;
+  const Scalar t458 = t140 - t392;
+  const Scalar t459 = s5 + t168 - t406;
+  const Scalar t460 = t168 - t419;
+  const Scalar t461 = s5 - t426;
+  const Scalar t462 = t76 - t129;
+  const Scalar t463 = t76 - t240;
+  const Scalar t464 = t163 - t266;
+  const Scalar t465 = t129 - t322;
+  const Scalar t466 = t129 + t347;
+  const Scalar t467 = t163 - t403;
+  const Scalar t468 = t163 - t418;
+  const Scalar t469 = t32 - Scalar(26.90925)*t439;
+  B[0] = Scalar(0.00536544)*t429 - Scalar(0.0004)*t428 - Scalar(0.003489948)*t233
+      - Scalar(0.016)*t31;
+  B[1] = Scalar(0.00536544)*t430 + Scalar(0.033152196)*t98 - Scalar(0.0004)*t101;
+  B[2] = Scalar(0.0003)*s2*t284 - Scalar(0.000106974)*t178 - Scalar(0.0004)*t101
+      - Scalar(0.003489948)*t283 - Scalar(0.00536544)*c2*t277;
+  B[3] = -Scalar(0.000106974)*t187 - Scalar(0.0003)*t431 - Scalar(0.0004)*t101
+      - Scalar(0.033152196)*t308;
+  B[4] = Scalar(0.0003)*s2*t319 + Scalar(0.0004)*t432 + Scalar(0.033152196)*t98;
+  B[5] = Scalar(0.0004)*t153 + Scalar(0.00536544)*s2*t329 + Scalar(0.0065675228)*c2*t325
+      - Scalar(1.99276)*t328;
+  B[6] = Scalar(0.0004)*t153 + Scalar(0.00536544)*s2*t359 - Scalar(0.000106974)*t433
+      - Scalar(0.033152196)*t358;
+  B[7] = Scalar(0.0004)*t153 + Scalar(0.00536544)*s2*t384 + Scalar(0.033152196)*t383
+      - Scalar(0.000106974)*t187 - Scalar(0.0003)*c2*t378;
+  B[8] = Scalar(0.00536544)*s2*t394 + Scalar(0.033152196)*t150 - Scalar(0.0004)*t434;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = Scalar(0.000106974)*c2*t364 - Scalar(0.000106974)*t161 - Scalar(0.000106974)*t170
-      - Scalar(0.0003)*s2*t371 - Scalar(0.003489948)*t370;
-  B[13] = Scalar(0.000106974)*c2*t377 - Scalar(0.000106974)*t161 - Scalar(0.0003)*s2*t380
-      - Scalar(0.003489948)*t158;
-  B[14] = Scalar(0.000106974)*c2*t383 + Scalar(0.033152196)*t166 + Scalar(0.215274)*s2*t384
-      - Scalar(0.000106974)*t170;
-  B[15] = Scalar(0.022662)*t204*x.q[2] + Scalar(0.215274)*t131 + Scalar(0.215274)*t88
-      - Scalar(0.00536544)*t207 - Scalar(0.008)*t32;
-  B[16] = Scalar(0.000106974)*t219 + Scalar(0.215274)*t88 - Scalar(0.008)*t32
-      - Scalar(0.215274)*t87;
-  B[17] = Scalar(0.0003)*t249 + Scalar(0.022662)*t246*x.q[2] + Scalar(0.215274)*t88
-      - Scalar(0.008)*t32 - Scalar(0.022662)*t157;
-  B[18] = Scalar(0.215274)*t269*x.q[2] + Scalar(0.215274)*t88 - Scalar(0.000106974)*t164
-      - Scalar(0.0003)*t272 - Scalar(0.008)*t32;
-  B[19] = Scalar(0.0003)*t283 + Scalar(0.215274)*t88 - Scalar(0.008)*t32 - Scalar(0.215274)*t87;
-  B[20] = Scalar(0.215274)*t131 + Scalar(12.94)*t291*x.q[2] - Scalar(0.00536544)*t292;
-  B[21] = Scalar(0.215274)*t131 + Scalar(0.215274)*t315*x.q[2] - Scalar(0.00536544)*t318
-      - Scalar(0.022662)*t157;
-  B[22] = Scalar(0.0003)*t341 + Scalar(0.215274)*t131 - Scalar(0.000106974)*t164
-      - Scalar(0.215274)*t338*x.q[2];
-  B[23] = Scalar(0.215274)*t131 - Scalar(0.0003)*t352 - Scalar(0.215274)*t130;
+  B[12] = Scalar(0.000106974)*t435 - Scalar(0.0003)*s2*t413 - Scalar(0.003489948)*t412;
+  B[13] = Scalar(0.000106974)*t436 - Scalar(0.0003)*s2*t422 - Scalar(0.003489948)*t175;
+  B[14] = Scalar(0.000106974)*t437 + Scalar(0.033152196)*t183 + Scalar(0.215274)*s2*t427;
+  B[15] = Scalar(0.022662)*t228*x.q[2] + Scalar(0.215274)*t438 - Scalar(0.00536544)*t232
+      - Scalar(0.008)*t32;
+  B[16] = Scalar(0.000106974)*t244 - Scalar(0.008)*t469;
+  B[17] = Scalar(0.0003)*t282 + Scalar(0.022662)*t440 + Scalar(0.215274)*t97 - Scalar(0.008)*t32;
+  B[18] = Scalar(0.215274)*t441 - Scalar(0.000106974)*t181 - Scalar(0.0003)*t307
+      - Scalar(0.008)*t32;
+  B[19] = Scalar(0.0003)*t318 - Scalar(0.008)*t469;
+  B[20] = Scalar(0.215274)*t148 + Scalar(12.94)*t326*x.q[2] - Scalar(0.00536544)*t327;
+  B[21] = Scalar(0.215274)*t442 - Scalar(0.00536544)*t357 - Scalar(0.022662)*t174;
+  B[22] = Scalar(0.0003)*t382 - Scalar(0.000106974)*t181 - Scalar(0.215274)*t443;
+  B[23] = Scalar(0.215274)*t444 - Scalar(0.0003)*t393;
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = Scalar(0.022662)*t367*x.q[2] - Scalar(0.000106974)*t164 - Scalar(0.000106974)*t369
-      - Scalar(0.022662)*t157;
-  B[28] = Scalar(0.022662)*t156 - Scalar(0.0003)*t379 - Scalar(0.022662)*t157;
-  B[29] = Scalar(0.000106974)*c4*t382 - Scalar(0.000106974)*t164 - Scalar(0.215274)*t163;
-  B[30] = Scalar(0.022662)*t205 + Scalar(0.215274)*t128 + Scalar(0.215274)*t85;
+  B[27] = Scalar(0.022662)*t446 - Scalar(0.000106974)*t445;
+  B[28] = -Scalar(0.0003)*t421 - Scalar(0.022662)*t447;
+  B[29] = Scalar(0.000106974)*t448 - Scalar(0.215274)*t180;
+  B[30] = Scalar(0.022662)*t230 + Scalar(0.215274)*t449;
   B[31] = Scalar(0);
-  B[32] = Scalar(0.215274)*t150 + Scalar(0.215274)*t85 - Scalar(0.022662)*t247;
-  B[33] = Scalar(0.215274)*c5 + Scalar(0.215274)*t85 - Scalar(0.215274)*t270;
+  B[32] = Scalar(0.215274)*t450 - Scalar(0.022662)*t280;
+  B[33] = Scalar(0.215274)*t451;
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = Scalar(0.215274)*t128 + Scalar(0.215274)*t150 - Scalar(0.215274)*t316;
-  B[37] = Scalar(0.215274)*c5 + Scalar(0.215274)*t128 - Scalar(0.215274)*t339;
+  B[36] = Scalar(0.215274)*t452;
+  B[37] = Scalar(0.215274)*t453;
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = Scalar(0.215274)*c5 + Scalar(0.215274)*t150 - Scalar(0.215274)*t363;
+  B[42] = Scalar(0.215274)*t454;
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = Scalar(0.0004)*t124 + Scalar(0.00536544)*t203 - Scalar(0.0004)*t80;
-  B[46] = Scalar(0.00536544)*t218 - Scalar(0.0004)*t80;
-  B[47] = -Scalar(0.000106974)*t151 - Scalar(0.0004)*t80 - Scalar(0.00536544)*t245;
-  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t268 - Scalar(0.0004)*t80;
-  B[49] = Scalar(0.0004)*t282 - Scalar(0.0004)*t80;
-  B[50] = Scalar(0.0004)*t124 + Scalar(0.0065675228)*t290;
-  B[51] = Scalar(0.0004)*t124 - Scalar(0.000106974)*t151 - Scalar(0.000106974)*t314;
-  B[52] = Scalar(0.0004)*t124 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t337;
-  B[53] = Scalar(0.0004)*t124 - Scalar(0.0004)*t351;
+  B[45] = Scalar(0.00536544)*t227 - Scalar(0.0004)*t455;
+  B[46] = Scalar(0.00536544)*t243 - Scalar(0.0004)*t87;
+  B[47] = -Scalar(0.000106974)*t168 - Scalar(0.0004)*t87 - Scalar(0.00536544)*t277;
+  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t303 - Scalar(0.0004)*t87;
+  B[49] = -Scalar(0.0004)*t456;
+  B[50] = Scalar(0.0004)*t140 + Scalar(0.0065675228)*t325;
+  B[51] = Scalar(0.0004)*t140 - Scalar(0.000106974)*t457;
+  B[52] = Scalar(0.0004)*t140 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t378;
+  B[53] = Scalar(0.0004)*t458;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = Scalar(0.000106974)*t364 - Scalar(0.000106974)*s5 - Scalar(0.000106974)*t151;
-  B[58] = Scalar(0.000106974)*t377 - Scalar(0.000106974)*t151;
-  B[59] = Scalar(0.000106974)*t383 - Scalar(0.000106974)*s5;
-  B[60] = Scalar(0.000106974)*t116 + Scalar(0.0003)*t196 - Scalar(0.000106974)*t72;
-  B[61] = Scalar(0.000106974)*t215 - Scalar(0.000106974)*t72;
-  B[62] = Scalar(0.0003)*t238 - Scalar(0.000106974)*t72 - Scalar(0.0003)*t146;
-  B[63] = Scalar(0.0003)*t263 - Scalar(0.000106974)*t72;
-  B[64] = Scalar(0.0003)*t279 - Scalar(0.000106974)*t72;
-  B[65] = Scalar(0.000106974)*t116 - Scalar(0.000106974)*t287;
-  B[66] = Scalar(0.000106974)*t116 + Scalar(0.000106974)*t309 - Scalar(0.0003)*t146;
-  B[67] = Scalar(0.000106974)*t116 - Scalar(0.0003)*t332;
-  B[68] = Scalar(0.000106974)*t116 + Scalar(0.0003)*t348;
+  B[57] = -Scalar(0.000106974)*t459;
+  B[58] = -Scalar(0.000106974)*t460;
+  B[59] = -Scalar(0.000106974)*t461;
+  B[60] = Scalar(0.0003)*t216 - Scalar(0.000106974)*t462;
+  B[61] = -Scalar(0.000106974)*t463;
+  B[62] = -Scalar(0.000106974)*t76 - Scalar(0.0003)*t464;
+  B[63] = Scalar(0.0003)*t298 - Scalar(0.000106974)*t76;
+  B[64] = Scalar(0.0003)*t314 - Scalar(0.000106974)*t76;
+  B[65] = Scalar(0.000106974)*t465;
+  B[66] = Scalar(0.000106974)*t466 - Scalar(0.0003)*t163;
+  B[67] = Scalar(0.000106974)*t129 - Scalar(0.0003)*t373;
+  B[68] = Scalar(0.000106974)*t129 + Scalar(0.0003)*t389;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
-  B[72] = Scalar(0.0003)*t361 - Scalar(0.0003)*t146;
-  B[73] = Scalar(0.0003)*t376 - Scalar(0.0003)*t146;
+  B[72] = -Scalar(0.0003)*t467;
+  B[73] = -Scalar(0.0003)*t468;
   B[74] = Scalar(0);
-  B[75] = -Scalar(0.0003)*t181;
+  B[75] = -Scalar(0.0003)*t198;
   B[76] = Scalar(0);
-  B[77] = -Scalar(0.0003)*t226;
+  B[77] = -Scalar(0.0003)*t251;
   B[78] = -Scalar(0.0003)*t6;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(0.0003)*t162;
+  B[81] = Scalar(0.0003)*t179;
   B[82] = -Scalar(0.0003)*t18;
   B[83] = Scalar(0);
   B[84] = Scalar(0);
@@ -1932,7 +2038,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 895 mul, 573 add, 0 div, 8 sin/cos, 0 sqrt.
+// 819 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -1948,7 +2054,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 231 mul, 108 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 225 mul, 108 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1992,129 +2098,132 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t24 = t23*t4;
   // Link 5, inward
   const Scalar t25 = t1*t4;
-  const Scalar t26 = Scalar(0.35658)*t15 + c6*t22 + s6*t24 - Scalar(0.35658)*(t4*t4)
-      - Scalar(350.9517853333333)*t25 - Scalar(717.58)*t17;
-  const Scalar t27 = Scalar(0.35658)*t18 + Scalar(110.50732)*t20 + c6*t24 - Scalar(349.618452)*t13
+  const Scalar t26 = (t4*t4) - t15;
+  const Scalar t27 = c6*t22 + s6*t24 - Scalar(0.35658)*t26 - Scalar(350.9517853333333)*t25
+      - Scalar(717.58)*t17;
+  const Scalar t28 = Scalar(0.35658)*t18 + Scalar(110.50732)*t20 + c6*t24 - Scalar(349.618452)*t13
       - s6*t22;
   // Link 4, inward
-  const Scalar t28 = t0*t1;
-  const Scalar t29 = Scalar(0.10527049248864238)*t28 + c5*t14 + s5*t16;
-  const Scalar t30 = (c2*c2);
-  const Scalar t31 = (t0*t0) + t30 - Scalar(9.499338099020386)*t25;
-  const Scalar t32 = c2*t1;
-  const Scalar t33 = Scalar(0.07455120176537246)*s5*t19 + Scalar(4.2236983360171765)*t11 + t30
-      - Scalar(0.055913401324029346)*c5*t26 - Scalar(1.2240417934037098)*t32 - t15;
-  const Scalar t34 = Scalar(0.055913401324029346)*t27 + t28;
-  const Scalar t35 = Scalar(0.055913401324029346)*s5*t26 + Scalar(0.07455120176537246)*c5*t19
-      + Scalar(0.6504495437466452)*t12 + c2*t0 - Scalar(1.2240417934037098)*t28;
+  const Scalar t29 = t0*t1;
+  const Scalar t30 = Scalar(0.10527049248864238)*t29 + c5*t14 + s5*t16;
+  const Scalar t31 = (c2*c2);
+  const Scalar t32 = (t0*t0) + t31 - Scalar(9.499338099020386)*t25;
+  const Scalar t33 = c2*t1;
+  const Scalar t34 = Scalar(0.07455120176537246)*s5*t19 + Scalar(4.2236983360171765)*t11 + t31
+      - Scalar(0.055913401324029346)*c5*t27 - Scalar(1.2240417934037098)*t33 - t15;
+  const Scalar t35 = Scalar(0.055913401324029346)*t28 + t29;
+  const Scalar t36 = Scalar(0.055913401324029346)*s5*t27 + Scalar(0.07455120176537246)*c5*t19
+      + Scalar(0.6504495437466452)*t12 + c2*t0 - Scalar(1.2240417934037098)*t29;
   // Link 3, inward
-  const Scalar t36 = Scalar(0.007981446359799037)*c4*t31 + t8 - Scalar(0.07581845749092657)*s4*t29
+  const Scalar t37 = Scalar(0.007981446359799037)*c4*t32 + t8 - Scalar(0.07581845749092657)*s4*t30
       - Scalar(2.278702583527481)*t9;
-  const Scalar t37 = Scalar(0.10527049248864238)*t32 + Scalar(13.189400484963349)*t10 + s5*t14
+  const Scalar t38 = Scalar(0.10527049248864238)*t33 + Scalar(13.189400484963349)*t10 + s5*t14
       - Scalar(30.054720960264593)*t11 - c5*t16;
-  const Scalar t38 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t29 - s4*t31;
-  const Scalar t39 = Scalar(797.8102452920916)*t8 + c4*t33 - Scalar(529.1895911612095)*t9 - s4*t34;
+  const Scalar t39 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t30 - s4*t32;
+  const Scalar t40 = Scalar(797.8102452920916)*t8 + c4*t34 - Scalar(529.1895911612095)*t9 - s4*t35;
   // Link 2, inward
-  const Scalar t40 = Scalar(0.07581845749092657)*s2*t37 + c2*t36;
-  const Scalar t41 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t38*x.q[2] - c4*t34
-      - s4*t33;
+  const Scalar t41 = Scalar(0.07581845749092657)*s2*t38 + c2*t37;
+  const Scalar t42 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t39*x.q[2] - c4*t35
+      - s4*t34;
   // Link 5, outward
-  const Scalar t42 = t6*t7;
-  const Scalar t43 = t42;
-  const Scalar t44 = (s4*s4);
-  const Scalar t45 = (t6*t6) + t44;
-  const Scalar t46 = s4*t6;
-  const Scalar t47 = Scalar(0.267435)*t42 + t46;
+  const Scalar t43 = t6*t7;
+  const Scalar t44 = t43;
+  const Scalar t45 = (s4*s4);
+  const Scalar t46 = (t6*t6) + t45;
+  const Scalar t47 = s4*t6;
+  const Scalar t48 = Scalar(0.267435)*t43 + t47;
   // Link 6, outward
-  const Scalar t48 = c6*s4 + s6*t6;
-  const Scalar t49 = t48*t7;
-  const Scalar t50 = c6*t6 - s4*s6;
-  const Scalar t51 = t50*t7;
+  const Scalar t49 = c6*s4 + s6*t6;
+  const Scalar t50 = t49*t7;
+  const Scalar t51 = c6*t6 - s4*s6;
+  const Scalar t52 = t51*t7;
   // Link 5, inward
-  const Scalar t52 = s4*t7;
-  const Scalar t53 = Scalar(0.35658)*t44 + c6*t49 - Scalar(0.35658)*(t7*t7)
-      - Scalar(350.9517853333333)*t52 - s6*t51;
-  const Scalar t54 = s5*x.q[2];
-  const Scalar t55 = Scalar(0.35658)*t46 + c6*t51 + s6*t49 - Scalar(349.618452)*t42
-      - Scalar(717.58)*t54;
+  const Scalar t53 = s4*t7;
+  const Scalar t54 = (t7*t7) - t45;
+  const Scalar t55 = c6*t50 - Scalar(0.35658)*t54 - Scalar(350.9517853333333)*t53 - s6*t52;
+  const Scalar t56 = s5*x.q[2];
+  const Scalar t57 = Scalar(0.35658)*t47 + c6*t52 + s6*t50 - Scalar(349.618452)*t43
+      - Scalar(717.58)*t56;
   // Link 4, inward
-  const Scalar t56 = c4*s4;
-  const Scalar t57 = Scalar(9.499338099020386)*c5*t43 + t56 - Scalar(9.499338099020386)*s5*t45;
-  const Scalar t58 = (c4*c4) - Scalar(9.499338099020386)*t52;
-  const Scalar t59 = Scalar(1.3333333333333333)*s5*t47 + Scalar(17.8848)*t44 + c5*t53
+  const Scalar t58 = c4*s4;
+  const Scalar t59 = c5*t44 - s5*t46;
+  const Scalar t60 = Scalar(9.499338099020386)*t59 + t58;
+  const Scalar t61 = (c4*c4) - Scalar(9.499338099020386)*t53;
+  const Scalar t62 = Scalar(1.3333333333333333)*s5*t48 + Scalar(17.8848)*t45 + c5*t55
       - Scalar(75.54)*x.q[2];
-  const Scalar t60 = Scalar(0.055913401324029346)*t55 + t56;
-  const Scalar t61 = Scalar(0.04567932371700331)*s5*t53 + t56 - Scalar(0.060905764956004416)*c5*t47;
-  const Scalar t62 = c4*t58 + s4*t57;
+  const Scalar t63 = Scalar(0.055913401324029346)*t57 + t58;
+  const Scalar t64 = Scalar(0.04567932371700331)*s5*t55 + t58 - Scalar(0.060905764956004416)*c5*t48;
+  const Scalar t65 = c4*t61 + s4*t60;
   // Link 3, inward
-  const Scalar t63 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t45
-      - s5*t43;
-  const Scalar t64 = c4*t57 - s4*t58;
-  const Scalar t65 = c4*t59 - Scalar(17.8848)*s4*t60;
+  const Scalar t66 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t46
+      - s5*t44;
+  const Scalar t67 = c4*t60 - s4*t61;
+  const Scalar t68 = c4*t62 - Scalar(17.8848)*s4*t63;
   // Link 2, inward
-  const Scalar t66 = Scalar(9.499338099020386)*s2*t63 + c2*t62;
-  const Scalar t67 = Scalar(0.055913401324029346)*s4*t59 + c4*t60
-      - Scalar(4.2236983360171765)*t64*x.q[2];
+  const Scalar t69 = Scalar(9.499338099020386)*s2*t66 + c2*t65;
+  const Scalar t70 = Scalar(0.055913401324029346)*s4*t62 + c4*t63
+      - Scalar(4.2236983360171765)*t67*x.q[2];
   // Link 5, outward
-  const Scalar t68 = c5*s5;
-  const Scalar t69 = t68;
-  const Scalar t70 = (s5*s5);
+  const Scalar t71 = c5*s5;
+  const Scalar t72 = t71;
+  const Scalar t73 = (s5*s5);
   // Link 6, outward
-  const Scalar t71 = s6*t68;
-  const Scalar t72 = c6*t68;
+  const Scalar t74 = s6*t71;
+  const Scalar t75 = c6*t71;
   // Link 5, inward
-  const Scalar t73 = (c5*c5) + Scalar(2.8044197655505076)*c6*t71
-      - Scalar(2.8044197655505076)*s6*t72;
-  const Scalar t74 = t68 - Scalar(0.002860260933825083)*c6*t72
-      - Scalar(0.002860260933825083)*s6*t71;
-  const Scalar t75 = c5*t69;
-  const Scalar t76 = s5*t70 + t75;
-  const Scalar t77 = s5*t69;
-  const Scalar t78 = c5*t70 - t77;
-  const Scalar t79 = t75 - s5*t73;
+  const Scalar t76 = c6*t74 - s6*t75;
+  const Scalar t77 = (c5*c5) + Scalar(2.8044197655505076)*t76;
+  const Scalar t78 = c6*t75 + s6*t74;
+  const Scalar t79 = t71 - Scalar(0.002860260933825083)*t78;
+  const Scalar t80 = c5*t72;
+  const Scalar t81 = s5*t73 + t80;
+  const Scalar t82 = s5*t72;
+  const Scalar t83 = c5*t73 - t82;
+  const Scalar t84 = t80 - s5*t77;
   // Link 4, inward
-  const Scalar t80 = Scalar(50.15648662291772) + c5*t73 + t77;
-  const Scalar t81 = c4 - Scalar(9.499338099020386)*s4*t76;
+  const Scalar t85 = Scalar(50.15648662291772) + c5*t77 + t82;
+  const Scalar t86 = c4 - Scalar(9.499338099020386)*s4*t81;
   // Link 3, inward
-  const Scalar t82 = Scalar(0.10527049248864238)*s4 + c4*t76;
-  const Scalar t83 = Scalar(980.4768971899714)*s4*t74 + c4*t80;
+  const Scalar t87 = Scalar(0.10527049248864238)*s4 + c4*t81;
+  const Scalar t88 = Scalar(980.4768971899714)*s4*t79 + c4*t85;
   // Link 2, inward
-  const Scalar t84 = c2*t81 - Scalar(9.499338099020386)*s2*t78;
-  const Scalar t85 = Scalar(2.052466040894203)*t82*x.q[2] + c4*t74
-      - Scalar(0.0010199118437833482)*s4*t80;
+  const Scalar t89 = c2*t86 - Scalar(9.499338099020386)*s2*t83;
+  const Scalar t90 = Scalar(2.052466040894203)*t87*x.q[2] + c4*t79
+      - Scalar(0.0010199118437833482)*s4*t85;
   // Link 4, inward
-  const Scalar t86 = s4*s5;
+  const Scalar t91 = s4*s5;
   // Link 2, inward
-  const Scalar t87 = c2*t86 + c5*s2;
-  const Scalar t88 = Scalar(0.0004969202040190641)*c5*s4 + c4*t54;
-  C[0] = Scalar(0.00536544)*c2*t35 + Scalar(0.00536544)*s2*t41 - Scalar(0.43725759)*t40;
-  C[1] = Scalar(0.00536544)*s2*t67 + Scalar(0.0065675228)*c2*t61 - Scalar(0.003489948)*t66;
+  const Scalar t92 = c2*t91 + c5*s2;
+  const Scalar t93 = Scalar(0.0004969202040190641)*c5*s4 + c4*t56;
+  const Scalar t94 = c2*t36 + s2*t42;
+  C[0] = Scalar(0.00536544)*t94 - Scalar(0.43725759)*t41;
+  C[1] = Scalar(0.00536544)*s2*t70 + Scalar(0.0065675228)*c2*t64 - Scalar(0.003489948)*t69;
   C[2] = Scalar(0);
-  C[3] = Scalar(0.000106974)*c2*t79 + Scalar(0.1048855356)*s2*t85 - Scalar(0.003489948)*t84;
-  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t87 + Scalar(0.215274)*s2*t88;
+  C[3] = Scalar(0.000106974)*c2*t84 + Scalar(0.1048855356)*s2*t90 - Scalar(0.003489948)*t89;
+  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t92 + Scalar(0.215274)*s2*t93;
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*t36*x.q[2] - Scalar(0.00536544)*t39 - Scalar(0.008)*t8;
-  C[7] = Scalar(0.0003)*t65 + Scalar(0.022662)*t62*x.q[2];
+  C[6] = Scalar(2.839335)*t37*x.q[2] - Scalar(0.00536544)*t40 - Scalar(0.008)*t8;
+  C[7] = Scalar(0.0003)*t68 + Scalar(0.022662)*t65*x.q[2];
   C[8] = Scalar(0);
-  C[9] = Scalar(0.022662)*t81*x.q[2] - Scalar(0.000106974)*t83;
-  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t86*x.q[2];
+  C[9] = Scalar(0.022662)*t86*x.q[2] - Scalar(0.000106974)*t88;
+  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t91*x.q[2];
   C[11] = Scalar(0);
-  C[12] = Scalar(0.215274)*t37;
-  C[13] = Scalar(0.215274)*t63;
+  C[12] = Scalar(0.215274)*t38;
+  C[13] = Scalar(0.215274)*t66;
   C[14] = Scalar(0);
-  C[15] = -Scalar(0.215274)*t78;
+  C[15] = -Scalar(0.215274)*t83;
   C[16] = -Scalar(0.215274)*c5;
   C[17] = Scalar(0);
-  C[18] = Scalar(0.00536544)*t35;
-  C[19] = Scalar(0.0065675228)*t61;
+  C[18] = Scalar(0.00536544)*t36;
+  C[19] = Scalar(0.0065675228)*t64;
   C[20] = Scalar(0);
-  C[21] = Scalar(0.000106974)*t79;
+  C[21] = Scalar(0.000106974)*t84;
   C[22] = Scalar(0.000106974)*s5;
   C[23] = Scalar(0);
-  C[24] = Scalar(0.0003)*t27;
-  C[25] = -Scalar(0.0003)*t55;
+  C[24] = Scalar(0.0003)*t28;
+  C[25] = -Scalar(0.0003)*t57;
   C[26] = Scalar(0);
-  C[27] = -Scalar(0.1048855356)*t74;
+  C[27] = -Scalar(0.1048855356)*t79;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2126,7 +2235,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 231 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt.
+// 225 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2142,7 +2251,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 409 mul, 215 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 394 mul, 208 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2240,150 +2349,159 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t56 = c5*t50 + qd[4]*t5 + s5*t53;
   const Scalar t57 = t5*t6;
   const Scalar t58 = t54 + t57;
+  const Scalar t59 = t58;
   // Link 5, inward
-  const Scalar t59 = t5*t7;
-  const Scalar t60 = t54 + t57 - Scalar(2.8044197655505076)*t56 - Scalar(3.7392263540673434)*t59;
+  const Scalar t60 = t5*t7;
+  const Scalar t61 = t58 - Scalar(2.8044197655505076)*t56 - Scalar(3.7392263540673434)*t60;
   // Link 4, inward
-  const Scalar t61 = t2*t3;
-  const Scalar t62 = Scalar(9.499338099020386)*c5*t58 + Scalar(9.499338099020386)*s5*t9 + t50 + t61;
-  const Scalar t63 = (t4*t4);
-  const Scalar t64 = t6*t7;
-  const Scalar t65 = (t2*t2) + Scalar(9.499338099020386)*t55 + Scalar(9.499338099020386)*t64 + t63;
+  const Scalar t62 = c5*t59 + s5*t9;
+  const Scalar t63 = t2*t3;
+  const Scalar t64 = t50 + t63;
+  const Scalar t65 = Scalar(9.499338099020386)*t62 + t64;
+  const Scalar t66 = (t4*t4);
+  const Scalar t67 = t6*t7;
+  const Scalar t68 = t55 + t67;
+  const Scalar t69 = (t2*t2) + Scalar(9.499338099020386)*t68 + t66;
   // Link 3, outward
-  const Scalar t66 = t0*x.q[2];
-  const Scalar t67 = Scalar(9.81)*s2 + t1*t66 - Scalar(2)*qd[1]*qd[2];
-  const Scalar t68 = (qd[1]*qd[1]);
-  const Scalar t69 = Scalar(9.81)*c2 - t0*t66 - t68*x.q[2];
+  const Scalar t70 = t0*x.q[2];
+  const Scalar t71 = Scalar(9.81)*s2 + t1*t70 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t72 = (qd[1]*qd[1]);
+  const Scalar t73 = Scalar(9.81)*c2 - t0*t70 - t72*x.q[2];
   // Link 4, outward
-  const Scalar t70 = c4*t52 + s4*t67;
+  const Scalar t74 = c4*t52 + s4*t71;
   // Link 5, outward
-  const Scalar t71 = c4*t67 - s4*t52;
-  const Scalar t72 = c5*t70 + s5*t69;
+  const Scalar t75 = c4*t71 - s4*t52;
+  const Scalar t76 = c5*t74 + s5*t73;
   // Link 5, inward
-  const Scalar t73 = Scalar(0.35658)*(t6*t6) + Scalar(717.58)*t71 + c6*t12 - Scalar(0.35658)*t8
-      - Scalar(349.618452)*t55 - Scalar(350.9517853333333)*t64 - s6*t14;
-  const Scalar t74 = Scalar(0.35658)*t56 + c6*t14 + s6*t12 - Scalar(0.35658)*t59
-      - Scalar(349.618452)*t57 - Scalar(350.9517853333333)*t54 - Scalar(717.58)*t72;
+  const Scalar t77 = (t6*t6) - t8;
+  const Scalar t78 = Scalar(0.35658)*t77 + Scalar(717.58)*t75 + c6*t12 - Scalar(349.618452)*t55
+      - Scalar(350.9517853333333)*t67 - s6*t14;
+  const Scalar t79 = t56 - t60;
+  const Scalar t80 = Scalar(0.35658)*t79 + c6*t14 + s6*t12 - Scalar(349.618452)*t57
+      - Scalar(350.9517853333333)*t54 - Scalar(717.58)*t76;
   // Link 4, inward
-  const Scalar t75 = t3*t4;
-  const Scalar t76 = Scalar(0.019937600644122384)*s5*t60 + Scalar(0.055913401324029346)*c5*t73 + t63
-      - (t3*t3) - Scalar(1.2240417934037098)*t53 - Scalar(1.2240417934037098)*t75
-      - Scalar(4.2236983360171765)*t69;
-  const Scalar t77 = Scalar(0.055913401324029346)*t74 + t50 + t61;
-  const Scalar t78 = Scalar(0.019937600644122384)*c5*t60 + t2*t4 + t54
-      - Scalar(0.055913401324029346)*s5*t73 - Scalar(1.2240417934037098)*t50
-      - Scalar(1.2240417934037098)*t61 - Scalar(4.2236983360171765)*t70;
+  const Scalar t81 = t3*t4;
+  const Scalar t82 = t53 + t81;
+  const Scalar t83 = Scalar(0.019937600644122384)*s5*t61 + Scalar(0.055913401324029346)*c5*t78 + t66
+      - (t3*t3) - Scalar(1.2240417934037098)*t82 - Scalar(4.2236983360171765)*t73;
+  const Scalar t84 = Scalar(0.055913401324029346)*t80 + t64;
+  const Scalar t85 = Scalar(0.019937600644122384)*c5*t61 + t2*t4 + t54
+      - Scalar(0.055913401324029346)*s5*t78 - Scalar(1.2240417934037098)*t64
+      - Scalar(4.2236983360171765)*t74;
   // Link 3, inward
-  const Scalar t79 = t0*t1;
-  const Scalar t80 = Scalar(125.2905745300503)*t79 + c4*t65 - Scalar(285.49995587326805)*t67
-      - s4*t62;
-  const Scalar t81 = Scalar(9.499338099020386)*c5*t9 - Scalar(125.2905745300503)*(t0*t0)
-      - Scalar(125.2905745300503)*t68 - Scalar(285.49995587326805)*t69
-      - Scalar(9.499338099020386)*s5*t58 - t53 - t75;
-  const Scalar t82 = Scalar(0.007981446359799037)*c4*t62 + Scalar(0.007981446359799037)*s4*t65
-      + Scalar(2.278702583527481)*t52 - t47 - t48;
-  const Scalar t83 = Scalar(797.8102452920916)*t79 + c4*t76 - Scalar(529.1895911612095)*t67
-      - s4*t77;
+  const Scalar t86 = t0*t1;
+  const Scalar t87 = Scalar(125.2905745300503)*t86 + c4*t69 - Scalar(285.49995587326805)*t71
+      - s4*t65;
+  const Scalar t88 = c5*t9 - s5*t59;
+  const Scalar t89 = (t0*t0) + t72;
+  const Scalar t90 = Scalar(9.499338099020386)*t88 - Scalar(125.2905745300503)*t89
+      - Scalar(285.49995587326805)*t73 - t82;
+  const Scalar t91 = c4*t65 + s4*t69;
+  const Scalar t92 = Scalar(0.007981446359799037)*t91 + Scalar(2.278702583527481)*t52 - t51;
+  const Scalar t93 = Scalar(797.8102452920916)*t86 + c4*t83 - Scalar(529.1895911612095)*t71
+      - s4*t84;
   // Link 2, inward
-  const Scalar t84 = c2*t80 - s2*t81;
-  const Scalar t85 = Scalar(0.6)*t50 + t49 - Scalar(0.536544)*t78;
-  const Scalar t86 = Scalar(529.1895911612095)*t52 + c4*t77 + s4*t76
-      - Scalar(529.1895911612095)*t82*x.q[2] - Scalar(800.4195373538796)*t48
-      - Scalar(801.1650493715333)*t47;
+  const Scalar t94 = c2*t87 - s2*t90;
+  const Scalar t95 = Scalar(1.6)*t49 - Scalar(0.536544)*t85;
+  const Scalar t96 = t92*x.q[2] - t52;
+  const Scalar t97 = c4*t84 + s4*t83 - Scalar(1601.584586725413)*t47
+      - Scalar(529.1895911612095)*t96;
   // LDL^T factorisation of M
-  const Scalar t87 = Scalar(1)/t37;
-  const Scalar t88 = t30*x.q[2] - Scalar(0.4388462132921175)*t33;
-  const Scalar t89 = t87*t88;
-  const Scalar t90 = t31*t87;
-  const Scalar t91 = t29*t87;
-  const Scalar t92 = t24*t87;
-  const Scalar t93 = t20*t87;
-  const Scalar t94 = t37*t89;
-  const Scalar t95 = Scalar(0.3648623777777778)*t45 + Scalar(1)
-      - Scalar(11.959666666666667)*t46*x.q[2] - Scalar(114.84050009051327)*t89*t94;
-  const Scalar t96 = Scalar(1)/t95;
-  const Scalar t97 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t90*t94;
-  const Scalar t98 = t96*t97;
-  const Scalar t99 = Scalar(50.15648662291772)*s4 + c5*t43 - Scalar(127.36964326220973)*t91*t94
+  const Scalar t98 = Scalar(1)/t37;
+  const Scalar t99 = t30*x.q[2] - Scalar(0.4388462132921175)*t33;
+  const Scalar t100 = t98*t99;
+  const Scalar t101 = t31*t98;
+  const Scalar t102 = t29*t98;
+  const Scalar t103 = t24*t98;
+  const Scalar t104 = t20*t98;
+  const Scalar t105 = t100*t37;
+  const Scalar t106 = Scalar(0.3648623777777778)*t45 + Scalar(1)
+      - Scalar(11.959666666666667)*t46*x.q[2] - Scalar(114.84050009051327)*t100*t105;
+  const Scalar t107 = Scalar(1)/t106;
+  const Scalar t108 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t101*t105;
+  const Scalar t109 = t107*t108;
+  const Scalar t110 = Scalar(50.15648662291772)*s4 + c5*t43 - Scalar(127.36964326220973)*t102*t105
       - Scalar(2012.3955353637332)*s5*t41 - Scalar(211.84586908968535)*t38;
-  const Scalar t100 = t96*t99;
-  const Scalar t101 = t42 - Scalar(1.0146580584592733)*t92*t94;
-  const Scalar t102 = t101*t96;
-  const Scalar t103 = t40 - Scalar(2.0746391955170105)*t93*t94;
-  const Scalar t104 = t103*t96;
-  const Scalar t105 = t37*t90;
-  const Scalar t106 = t95*t98;
-  const Scalar t107 = Scalar(1) - Scalar(0.004409808037094281)*t106*t98
-      - Scalar(0.31949443610961964)*t105*t90;
-  const Scalar t108 = Scalar(1)/t107;
-  const Scalar t109 = Scalar(0.00988461589240819)*t100*t106 + t105*t91;
-  const Scalar t110 = t108*t109;
-  const Scalar t111 = Scalar(1.0146580584592733)*t105*t92 + Scalar(1.259)*t102*t106 + s5;
-  const Scalar t112 = t108*t111;
-  const Scalar t113 = Scalar(0.6068525084846143)*t104*t106 + t105*t93;
-  const Scalar t114 = t108*t113;
-  const Scalar t115 = t37*t91;
-  const Scalar t116 = t100*t95;
-  const Scalar t117 = t107*t110;
-  const Scalar t118 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
-      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t110*t117
-      - Scalar(0.013674742787221366)*t115*t91 - Scalar(9.680156451074672e-05)*t100*t116;
+  const Scalar t111 = t107*t110;
+  const Scalar t112 = t42 - Scalar(1.0146580584592733)*t103*t105;
+  const Scalar t113 = t107*t112;
+  const Scalar t114 = t40 - Scalar(2.0746391955170105)*t104*t105;
+  const Scalar t115 = t107*t114;
+  const Scalar t116 = t101*t37;
+  const Scalar t117 = t106*t109;
+  const Scalar t118 = Scalar(1) - Scalar(0.004409808037094281)*t109*t117
+      - Scalar(0.31949443610961964)*t101*t116;
   const Scalar t119 = Scalar(1)/t118;
-  const Scalar t120 = c5 - Scalar(11.959666666666667)*t102*t116
-      - Scalar(13.458902336500817)*t115*t92 - Scalar(4.23792466516676)*t112*t117;
+  const Scalar t120 = Scalar(0.00988461589240819)*t111*t117 + t102*t116;
   const Scalar t121 = t119*t120;
-  const Scalar t122 = c5 - Scalar(0.004369004235747378)*t114*t117 - Scalar(0.005943)*t104*t116
-      - Scalar(0.013674742787221366)*t115*t93;
+  const Scalar t122 = Scalar(1.0146580584592733)*t103*t116 + Scalar(1.259)*t113*t117 + s5;
   const Scalar t123 = t119*t122;
-  const Scalar t124 = t37*t92;
-  const Scalar t125 = t102*t95;
-  const Scalar t126 = t107*t112;
-  const Scalar t127 = t118*t121;
-  const Scalar t128 = Scalar(1) - Scalar(0.06803151925262889)*t112*t126
-      - Scalar(0.2192230864497095)*t124*t92 - Scalar(1.65495492924428e-05)*t121*t127
-      - Scalar(24.45355164247272)*t102*t125;
-  const Scalar t129 = Scalar(1)/t128;
-  const Scalar t130 = Scalar(0.07430026424131035)*t123*t127 + Scalar(0.314878922456657)*t114*t126
-      + Scalar(54.55477732912155)*t104*t125 + t124*t93;
-  const Scalar t131 = t129*t130;
-  const Scalar t132 = Scalar(1) - Scalar(0.00013693835917344229)*(t131*t131)*t128
-      - Scalar(0.00019957315880566315)*(t114*t114)*t107
-      - Scalar(0.0006246530025242409)*(t93*t93)*t37 - Scalar(0.016666666666666666)*(t104*t104)*t95
-      - Scalar(0.04567932371700331)*(t123*t123)*t118;
-  const Scalar t133 = Scalar(1)/t132;
+  const Scalar t124 = Scalar(0.6068525084846143)*t115*t117 + t104*t116;
+  const Scalar t125 = t119*t124;
+  const Scalar t126 = t102*t37;
+  const Scalar t127 = t106*t111;
+  const Scalar t128 = t118*t121;
+  const Scalar t129 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
+      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t121*t128
+      - Scalar(0.013674742787221366)*t102*t126 - Scalar(9.680156451074672e-05)*t111*t127;
+  const Scalar t130 = Scalar(1)/t129;
+  const Scalar t131 = c5 - Scalar(11.959666666666667)*t113*t127
+      - Scalar(13.458902336500817)*t103*t126 - Scalar(4.23792466516676)*t123*t128;
+  const Scalar t132 = t130*t131;
+  const Scalar t133 = c5 - Scalar(0.004369004235747378)*t125*t128 - Scalar(0.005943)*t115*t127
+      - Scalar(0.013674742787221366)*t104*t126;
+  const Scalar t134 = t130*t133;
+  const Scalar t135 = t103*t37;
+  const Scalar t136 = t106*t113;
+  const Scalar t137 = t118*t123;
+  const Scalar t138 = t129*t132;
+  const Scalar t139 = Scalar(1) - Scalar(0.06803151925262889)*t123*t137
+      - Scalar(0.2192230864497095)*t103*t135 - Scalar(1.65495492924428e-05)*t132*t138
+      - Scalar(24.45355164247272)*t113*t136;
+  const Scalar t140 = Scalar(1)/t139;
+  const Scalar t141 = Scalar(0.07430026424131035)*t134*t138 + Scalar(0.314878922456657)*t125*t137
+      + Scalar(54.55477732912155)*t115*t136 + t104*t135;
+  const Scalar t142 = t140*t141;
+  const Scalar t143 = Scalar(1) - Scalar(0.00013693835917344229)*(t142*t142)*t139
+      - Scalar(0.00019957315880566315)*(t125*t125)*t118
+      - Scalar(0.0006246530025242409)*(t104*t104)*t37
+      - Scalar(0.016666666666666666)*(t115*t115)*t106
+      - Scalar(0.04567932371700331)*(t134*t134)*t129;
+  const Scalar t144 = Scalar(1)/t143;
   // Solve L D L^T qdd = tau - h
-  const Scalar t134 = Scalar(0.3489948)*t84 + Scalar(0.536544)*s2*t86 + c2*t85;
-  const Scalar t135 = Scalar(0.01)*t134 + tau[0];
-  const Scalar t136 = t80*x.q[2] - Scalar(0.23675933280381256)*t83 - Scalar(0.3530138557938399)*t79;
-  const Scalar t137 = Scalar(2.0746391955170105)*t135*t89 + tau[1] - Scalar(0.022662)*t136;
-  const Scalar t138 = Scalar(0.010923345152723057)*t81 + Scalar(0.4820115238162147)*tau[2]
-      + t135*t90 - Scalar(0.6068525084846143)*t137*t98;
-  const Scalar t139 = Scalar(0.005943)*t100*t137 + tau[3] - Scalar(0.004369004235747378)*t110*t138
-      - Scalar(0.00536544)*t78 - Scalar(0.013674742787221366)*t135*t91;
-  const Scalar t140 = Scalar(0.016288333251009042)*t121*t139 + Scalar(0.0690287292389071)*t112*t138
-      + Scalar(0.2192230864497095)*t135*t92 + tau[4] - Scalar(0.0003)*t74
-      - Scalar(11.959666666666667)*t102*t137;
-  const Scalar t141 = Scalar(0.0003)*t56 + Scalar(0.016666666666666666)*t104*t137 + tau[5]
-      - Scalar(0.00019957315880566315)*t114*t138 - Scalar(0.0006246530025242409)*t131*t140
-      - Scalar(0.0006246530025242409)*t135*t93 - Scalar(0.04567932371700331)*t123*t139;
-  const Scalar t142 = t133*t141;
-  const Scalar t143 = t129*t140 - Scalar(0.2192230864497095)*t131*t142;
-  const Scalar t144 = Scalar(0.0010160370025225005)*t121*t143 + t119*t139 - t123*t142;
-  const Scalar t145 = Scalar(0.9855536963048114)*t112*t143 + t108*t138 - t110*t144 - t114*t142;
-  const Scalar t146 = Scalar(0.016288333251009042)*t100*t144 + t104*t142 + t137*t96
-      - Scalar(0.007266688322844898)*t145*t98 - Scalar(2.04466832764063)*t102*t143;
-  qdd[0] = Scalar(0.6652438626855438)*t145*t90 + Scalar(115.25773308427836)*t146*t89
-      + Scalar(2.082176675080803)*t135*t87 + Scalar(2.082176675080803)*t143*t92
-      - Scalar(2.082176675080803)*t142*t93 - Scalar(2.082176675080803)*t144*t91;
-  qdd[1] = Scalar(55.55555555555556)*t146;
-  qdd[2] = Scalar(0.3206552079624437)*t145;
-  qdd[3] = Scalar(152.26441239001105)*t144;
-  qdd[4] = Scalar(9.497980841349303)*t143;
-  qdd[5] = Scalar(3333.3333333333335)*t142;
+  const Scalar t145 = Scalar(0.3489948)*t94 + Scalar(0.536544)*s2*t97 + c2*t95;
+  const Scalar t146 = Scalar(0.01)*t145 + tau[0];
+  const Scalar t147 = t87*x.q[2] - Scalar(0.23675933280381256)*t93 - Scalar(0.3530138557938399)*t86;
+  const Scalar t148 = Scalar(2.0746391955170105)*t100*t146 + tau[1] - Scalar(0.022662)*t147;
+  const Scalar t149 = Scalar(0.010923345152723057)*t90 + Scalar(0.4820115238162147)*tau[2]
+      + t101*t146 - Scalar(0.6068525084846143)*t109*t148;
+  const Scalar t150 = Scalar(0.005943)*t111*t148 + tau[3] - Scalar(0.004369004235747378)*t121*t149
+      - Scalar(0.00536544)*t85 - Scalar(0.013674742787221366)*t102*t146;
+  const Scalar t151 = Scalar(0.016288333251009042)*t132*t150 + Scalar(0.0690287292389071)*t123*t149
+      + Scalar(0.2192230864497095)*t103*t146 + tau[4] - Scalar(0.0003)*t80
+      - Scalar(11.959666666666667)*t113*t148;
+  const Scalar t152 = t104*t146 + t142*t151;
+  const Scalar t153 = Scalar(0.0003)*t56 + Scalar(0.016666666666666666)*t115*t148 + tau[5]
+      - Scalar(0.00019957315880566315)*t125*t149 - Scalar(0.0006246530025242409)*t152
+      - Scalar(0.04567932371700331)*t134*t150;
+  const Scalar t154 = t144*t153;
+  const Scalar t155 = t140*t151 - Scalar(0.2192230864497095)*t142*t154;
+  const Scalar t156 = Scalar(0.0010160370025225005)*t132*t155 + t130*t150 - t134*t154;
+  const Scalar t157 = Scalar(0.9855536963048114)*t123*t155 + t119*t149 - t121*t156 - t125*t154;
+  const Scalar t158 = Scalar(0.016288333251009042)*t111*t156 + t107*t148 + t115*t154
+      - Scalar(0.007266688322844898)*t109*t157 - Scalar(2.04466832764063)*t113*t155;
+  const Scalar t159 = t103*t155 + t146*t98 - t102*t156 - t104*t154;
+  qdd[0] = Scalar(0.6652438626855438)*t101*t157 + Scalar(115.25773308427836)*t100*t158
+      + Scalar(2.082176675080803)*t159;
+  qdd[1] = Scalar(55.55555555555556)*t158;
+  qdd[2] = Scalar(0.3206552079624437)*t157;
+  qdd[3] = Scalar(152.26441239001105)*t156;
+  qdd[4] = Scalar(9.497980841349303)*t155;
+  qdd[5] = Scalar(3333.3333333333335)*t154;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 409 mul, 215 add, 6 div, 8 sin/cos, 0 sqrt.
+// 394 mul, 208 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

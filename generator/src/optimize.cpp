@@ -99,6 +99,10 @@ class Optimizer {
       if (atoms_[a].kind == Atom::Kind::Sum) factor(static_cast<int>(a));
     for (auto& out : outputs_) factor_poly(out, "");
     for (int pass = 0; pass < 3; ++pass) rescale();
+    group_coefficients();
+    for (int pass = 0; pass < 2; ++pass) rescale();
+    inline_cancelling();
+    common_sums();
     return emit(prefix);
   }
 
@@ -466,6 +470,128 @@ class Optimizer {
     }
   }
 
+  // ---- 4c. equal coefficients: k a + k b - k c -> k (a + b - c), one multiplication for the
+  // group instead of one per term (the group is a named sum, shared where it recurs) ----
+  void group_coefficients() {
+    auto group = [&](Poly& p, const std::string& section) {
+      for (int guard = 0; guard < 16; ++guard) {
+        std::map<numeric, std::vector<Mono>, NumericLess> by_coef;
+        for (const auto& [m, k] : p)
+          if (!m.empty() && k != 1 && k != -1) by_coef[k.is_negative() ? -k : k].push_back(m);
+        const std::vector<Mono>* best = nullptr;
+        numeric best_k;
+        for (const auto& [k, ms] : by_coef)
+          if (ms.size() >= 2 && (!best || ms.size() > best->size())) best = &ms, best_k = k;
+        if (!best) return;
+        Poly q;
+        for (const Mono& m : *best) q.emplace(m, p.at(m) / best_k);
+        for (const Mono& m : *best) p.erase(m);
+        section_ = section;
+        auto [k, id] = atomize(q);
+        add_into(p, Mono{id}, k * best_k);
+      }
+    };
+    const size_t n = atoms_.size();
+    for (size_t a = 0; a < n; ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) {
+        Poly poly = atoms_[a].poly;
+        group(poly, atoms_[a].section);
+        atoms_[a].poly = std::move(poly);
+      }
+    for (auto& out : outputs_) group(out, "");
+  }
+
+  // ---- 4d. cancellation hidden by a name: with t7 = t6 - t5, t5 + t7 is t6. A term k * atom of
+  // a sum is replaced by the atom's terms where that makes the sum cheaper. ----
+  void inline_cancelling() {
+    auto improve = [&](Poly& p, int self) {
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& [m, k] : p) {
+          if (m.size() != 1 || m[0] == self) continue;
+          const Atom& at = atoms_[m[0]];
+          if (at.kind != Atom::Kind::Sum) continue;
+          Poly candidate = p;
+          const numeric kk = k;
+          const int id = m[0];
+          candidate.erase(Mono{id});
+          for (const auto& [mm, k2] : at.poly) add_into(candidate, mm, kk * k2);
+          if (cost(candidate) < cost(p)) {
+            p = std::move(candidate);
+            changed = true;
+            break;
+          }
+        }
+      }
+    };
+    for (size_t a = 0; a < atoms_.size(); ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) {
+        Poly poly = atoms_[a].poly;
+        improve(poly, static_cast<int>(a));
+        atoms_[a].poly = std::move(poly);
+      }
+    for (auto& out : outputs_) improve(out, -1);
+  }
+
+  // ---- 4e. common partial sums: k a + k r b in several sums -> one named (a + r b) ----
+  struct PairKey {
+    Mono a, b;
+    numeric ratio;
+  };
+  struct PairKeyLess {
+    bool operator()(const PairKey& x, const PairKey& y) const {
+      if (x.a != y.a) return x.a < y.a;
+      if (x.b != y.b) return x.b < y.b;
+      return x.ratio < y.ratio;
+    }
+  };
+
+  void common_sums() {
+    for (int round = 0; round < 100; ++round) {
+      std::map<PairKey, int, PairKeyLess> count;
+      for (Poly* p : all_polys()) {
+        std::vector<std::pair<Mono, numeric>> terms;
+        for (const auto& [m, k] : *p)
+          if (!m.empty()) terms.emplace_back(m, k);
+        for (size_t i = 0; i < terms.size(); ++i)
+          for (size_t j = i + 1; j < terms.size(); ++j)
+            ++count[PairKey{terms[i].first, terms[j].first, terms[j].second / terms[i].second}];
+      }
+      // The most frequent first; in one round only pairs with no monomial in common, so that
+      // replacing one does not change the count of another.
+      std::vector<std::pair<int, const PairKey*>> ranked;
+      for (const auto& [key, n] : count)
+        if (n >= 2) ranked.emplace_back(-n, &key);
+      if (ranked.empty()) return;
+      std::stable_sort(ranked.begin(), ranked.end(),
+                       [](const auto& x, const auto& y) { return x.first < y.first; });
+      std::set<Mono> taken;
+      std::vector<PairKey> chosen;
+      for (const auto& [neg, key] : ranked) {
+        if (taken.count(key->a) || taken.count(key->b)) continue;
+        taken.insert(key->a);
+        taken.insert(key->b);
+        chosen.push_back(*key);
+      }
+      for (const PairKey& key : chosen) {
+        Poly q;
+        add_into(q, key.a, 1);
+        add_into(q, key.b, key.ratio);
+        section_.clear();
+        const auto [lead, id] = atomize(q);  // lead is 1: key.a is q's first monomial
+        for (Poly* p : all_polys()) {
+          if (p == &atoms_[id].poly) continue;
+          auto ia = p->find(key.a), ib = p->find(key.b);
+          if (ia == p->end() || ib == p->end() || ib->second != ia->second * key.ratio) continue;
+          const numeric k = ia->second * lead;
+          p->erase(key.a);
+          p->erase(key.b);
+          add_into(*p, Mono{id}, k);
+        }
+      }
+    }
+  }
+
   // ---- 5. emission ----
   Program emit(const std::string& prefix) {
     Program out;
@@ -487,7 +613,9 @@ class Optimizer {
       if (done[a]) return;
       done[a] = true;
       Atom& at = atoms_[a];
-      const std::string section = at.section.empty() ? user : at.section;
+      // A dependency goes right before its user and is listed under the user's section.
+      std::string section = user.empty() ? at.section : user;
+      if (section.empty()) section = last_section;
       if (at.kind == Atom::Kind::Recip) {
         visit(at.base, section);
       } else {
@@ -539,7 +667,7 @@ class Optimizer {
     for (size_t a = 0; a < n; ++a)
       if (live[a] && atoms_[a].kind != Atom::Kind::Input) order.push_back(static_cast<int>(a));
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rank[a] < rank[b]; });
-    for (int a : order) visit(a, atoms_[a].section);
+    for (int a : order) visit(a, "");
     for (const Poly& o : outputs_) out.outputs.push_back(to_ex(o));
     return out;
   }
