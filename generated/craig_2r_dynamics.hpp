@@ -119,6 +119,7 @@ struct State {
   Scalar q[dof];
   Scalar c[dof];
   Scalar s[dof];
+
 };
 
 template <class Scalar>

@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      203 mul, 152 add, 0 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics:      198 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt
 //   mass_matrix:           143 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  187 mul, 127 add, 0 div, 10 sin/cos, 0 sqrt
-//   coriolis_matrix:       1404 mul, 934 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        1217 mul, 792 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_centrifugal:     323 mul, 174 add, 0 div, 10 sin/cos, 0 sqrt
-//   forward_dynamics:      484 mul, 281 add, 6 div, 10 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  181 mul, 118 add, 0 div, 12 sin/cos, 0 sqrt
+//   coriolis_matrix:       1390 mul, 932 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_coriolis:        1210 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_centrifugal:     319 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt
+//   forward_dynamics:      476 mul, 273 add, 6 div, 12 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -103,12 +103,16 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
 
 }  // namespace detail
 
-// The per-configuration state: q and the cosine and sine of every revolute joint angle.
+// The per-configuration state: q and the cosine and sine of every revolute joint angle,
+// and of the angle sums of consecutive parallel joints (Craig's c23), at the last joint's index:
+//   c_sum[2], s_sum[2]: c23, s23 of q[1] + q[2]
 template <class Scalar>
 struct State {
   Scalar q[dof];
   Scalar c[dof];
   Scalar s[dof];
+  Scalar c_sum[dof];
+  Scalar s_sum[dof];
 };
 
 template <class Scalar>
@@ -119,9 +123,9 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.q[3] = q[3];
   x.q[4] = q[4];
   x.q[5] = q[5];
-  const Scalar angles[6] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[5])};
-  Scalar sines[6], cosines[6];
+  const Scalar angles[7] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
+      Scalar(q[5]), Scalar(q[1] + q[2])};
+  Scalar sines[7], cosines[7];
   detail::sin_cos(angles, sines, cosines);
   x.s[0] = sines[0]; x.c[0] = cosines[0];
   x.s[1] = sines[1]; x.c[1] = cosines[1];
@@ -129,6 +133,7 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.s[3] = sines[3]; x.c[3] = cosines[3];
   x.s[4] = sines[4]; x.c[4] = cosines[4];
   x.s[5] = sines[5]; x.c[5] = cosines[5];
+  x.s_sum[2] = sines[6]; x.c_sum[2] = cosines[6];
 }
 
 template <class Scalar>
@@ -165,7 +170,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 203 mul, 152 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 198 mul, 148 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -178,6 +183,8 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -193,64 +200,64 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t11 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
   const Scalar t12 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t13 = c3*t0 + s3*t1;
-  const Scalar t14 = c3*t1 - s3*t0;
-  const Scalar t15 = qd[1] + qd[2];
-  const Scalar t16 = c3*t4 + qd[2]*t14 + s3*t7;
-  const Scalar t17 = c3*t7 - qd[2]*t13 - s3*t4;
-  const Scalar t18 = qdd[1] + qdd[2];
-  const Scalar t19 = t0*t1;
-  const Scalar t20 = qdd[1] + t19;
-  const Scalar t21 = Scalar(4.623126338329764)*t20 - Scalar(105.0321199143469)*t9 - t2;
-  const Scalar t22 = t6;
-  const Scalar t23 = (t1*t1);
-  const Scalar t24 = (qd[1]*qd[1]);
-  const Scalar t25 = t23 + t24;
-  const Scalar t26 = Scalar(0.563918480778138)*t8 + t25 - Scalar(0.21630384437239464)*t22;
-  const Scalar t27 = c3*t26 - Scalar(0.21630384437239464)*s3*t21;
-  const Scalar t28 = Scalar(4.623126338329764)*s3*t26 + c3*t21;
-  const Scalar t29 = (t0*t0);
-  const Scalar t30 = t23 + t29;
-  const Scalar t31 = t7 - t5;
-  const Scalar t32 = Scalar(0.563918480778138)*t10 - Scalar(0.21630384437239464)*t30 - t31;
+  const Scalar t13 = qd[1] + qd[2];
+  const Scalar t14 = qdd[1] + qdd[2];
+  const Scalar t15 = t0*t1;
+  const Scalar t16 = qdd[1] + t15;
+  const Scalar t17 = Scalar(4.623126338329764)*t16 - Scalar(105.0321199143469)*t9 - t2;
+  const Scalar t18 = t6;
+  const Scalar t19 = (t1*t1);
+  const Scalar t20 = (qd[1]*qd[1]);
+  const Scalar t21 = t19 + t20;
+  const Scalar t22 = Scalar(0.563918480778138)*t8 + t21 - Scalar(0.21630384437239464)*t18;
+  const Scalar t23 = c3*t22 - Scalar(0.21630384437239464)*s3*t17;
+  const Scalar t24 = Scalar(4.623126338329764)*s3*t22 + c3*t17;
+  const Scalar t25 = (t0*t0);
+  const Scalar t26 = t19 + t25;
+  const Scalar t27 = t7 - t5;
+  const Scalar t28 = Scalar(0.563918480778138)*t10 - Scalar(0.21630384437239464)*t26 - t27;
+  const Scalar t29 = qd[0]*s23;
+  const Scalar t30 = c23*qd[0];
+  const Scalar t31 = t13*t30;
+  const Scalar t32 = qdd[0]*s23 + t31;
+  const Scalar t33 = t13*t29;
+  const Scalar t34 = c23*qdd[0] - t33;
   // Link 4, outward
-  const Scalar t33 = c4*t13 - s4*t15;
-  const Scalar t34 = c4*t15 + s4*t13;
-  const Scalar t35 = qd[3] + t14;
-  const Scalar t36 = c4*t16 - qd[3]*t34 - s4*t18;
-  const Scalar t37 = qdd[3] + t17;
-  const Scalar t38 = (t15*t15);
-  const Scalar t39 = (t14*t14);
-  const Scalar t40 = t38 + t39;
-  const Scalar t41 = t13*t14;
-  const Scalar t42 = t18 - t41;
-  const Scalar t43 = Scalar(0.9969983837450935)*t27 - Scalar(0.04687139228815516)*t40 - t42;
-  const Scalar t44 = t14*t15;
-  const Scalar t45 = t16 + t44;
-  const Scalar t46 = t13*t15;
-  const Scalar t47 = t17 - t46;
-  const Scalar t48 = Scalar(21.334975369458128)*t45 - Scalar(21.27093596059113)*t32 - t47;
+  const Scalar t35 = c4*t29 - s4*t13;
+  const Scalar t36 = c4*t13 + s4*t29;
+  const Scalar t37 = qd[3] + t30;
+  const Scalar t38 = c4*t32 - qd[3]*t36 - s4*t14;
+  const Scalar t39 = qdd[3] + t34;
+  const Scalar t40 = t29*t30;
+  const Scalar t41 = t14 - t40;
+  const Scalar t42 = (t30*t30);
+  const Scalar t43 = (t13*t13);
+  const Scalar t44 = t42 + t43;
+  const Scalar t45 = Scalar(21.334975369458128)*t41 + t44 - Scalar(21.27093596059113)*t23;
+  const Scalar t46 = t31 + t32;
+  const Scalar t47 = t34 - t33;
+  const Scalar t48 = Scalar(21.334975369458128)*t46 - Scalar(21.27093596059113)*t28 - t47;
   // Link 5, outward
-  const Scalar t49 = c5*t33 + s5*t35;
-  const Scalar t50 = c5*t35 - s5*t33;
-  const Scalar t51 = qd[4] + t34;
-  const Scalar t52 = c5*t36 + qd[4]*t50 + s5*t37;
-  const Scalar t53 = c4*t18 + qd[3]*t33 + qdd[4] + s4*t16;
-  const Scalar t54 = t18 + t41;
-  const Scalar t55 = (t13*t13);
-  const Scalar t56 = t38 + t55;
-  const Scalar t57 = Scalar(0.2156545832371277)*t28 + t56 - Scalar(0.04687139228815516)*t54;
-  const Scalar t58 = c4*t43 - Scalar(0.04687139228815516)*s4*t48;
+  const Scalar t49 = c5*t35 + s5*t37;
+  const Scalar t50 = c5*t37 - s5*t35;
+  const Scalar t51 = qd[4] + t36;
+  const Scalar t52 = c5*t38 + qd[4]*t50 + s5*t39;
+  const Scalar t53 = c4*t14 + qd[3]*t35 + qdd[4] + s4*t32;
+  const Scalar t54 = (t29*t29);
+  const Scalar t55 = t43 + t54;
+  const Scalar t56 = t14 + t40;
+  const Scalar t57 = Scalar(21.334975369458128)*t55 + Scalar(4.600985221674877)*t24 - t56;
+  const Scalar t58 = c4*t45 + s4*t48;
   const Scalar t59 = t49*t50;
   const Scalar t60 = t59 - t53;
   const Scalar t61 = (t49*t49) + (t51*t51);
   const Scalar t62 = t50*t51;
   const Scalar t63 = t52 + t62;
-  const Scalar t64 = Scalar(21.334975369458128)*s4*t43 + c4*t48;
-  const Scalar t65 = c5*t58 - s5*t57;
+  const Scalar t64 = c4*t48 - s4*t45;
+  const Scalar t65 = c5*t58 + s5*t57;
   // Link 6, outward
   const Scalar t66 = qd[5] + t50;
-  const Scalar t67 = c5*t37 - qd[4]*t49 - s5*t36;
+  const Scalar t67 = c5*t39 - qd[4]*t49 - s5*t38;
   const Scalar t68 = c6*t51 + s6*t49;
   const Scalar t69 = t66*t68;
   const Scalar t70 = c6*t49 - s6*t51;
@@ -259,73 +266,74 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   // Link 5, inward
   const Scalar t73 = c6*t69 - Scalar(1.4616)*t64 - Scalar(16.054)*t62 - Scalar(6.054)*t52 - s6*t71;
   const Scalar t74 = t49*t51 - Scalar(0.1)*t72;
-  const Scalar t75 = Scalar(16.054)*t53 + c6*t71 + s6*t69 - Scalar(31.1832)*t65 - Scalar(6.054)*t59;
+  const Scalar t75 = Scalar(1.4616)*t65 + Scalar(16.054)*t53 + c6*t71 + s6*t69 - Scalar(6.054)*t59;
   const Scalar t76 = c5*t60 + s5*t61;
   const Scalar t77 = c5*t61 - s5*t60;
   // Link 4, inward
-  const Scalar t78 = Scalar(40)*t34*t35 + c5*t73 - Scalar(10)*s5*t74 - Scalar(7.5)*t36;
-  const Scalar t79 = Scalar(0.03076923076923077)*t75 + t33*t35;
-  const Scalar t80 = Scalar(0.1)*s5*t73 + c5*t74 - Scalar(0.75)*t33*t34 - Scalar(4)*t37;
+  const Scalar t78 = Scalar(40)*t36*t37 + c5*t73 - Scalar(10)*s5*t74 - Scalar(7.5)*t38;
+  const Scalar t79 = Scalar(32.5)*t35*t37 + t75;
+  const Scalar t80 = Scalar(0.1)*s5*t73 + c5*t74 - Scalar(0.75)*t35*t36 - Scalar(4)*t39;
   const Scalar t81 = c4*t76 + s4*t63;
   const Scalar t82 = c4*t63 - s4*t76;
   // Link 3, inward
-  const Scalar t83 = Scalar(0.003341862043757506)*t81 - Scalar(0.029444357416787054)*t40 - t42;
-  const Scalar t84 = Scalar(0.003341862043757506)*t77 + t56 - Scalar(0.029444357416787054)*t54;
-  const Scalar t85 = Scalar(0.008503401360544218)*c4*t78 + Scalar(2.2690558035714288)*t47
-      + Scalar(79.10779783163265)*t32 + t39 - Scalar(0.26516326530612244)*t82
-      - Scalar(0.2763605442176871)*s4*t79 - Scalar(63.68516666666667)*t16
-      - Scalar(66.5614900085034)*t44 - t38;
-  const Scalar t86 = Scalar(2.329278273809524)*t32 - Scalar(0.012428571428571428)*t82
-      - Scalar(0.08503401360544217)*t80 - Scalar(2.2690558035714288)*t45
-      - Scalar(2.8763233418367347)*t46 - t42;
-  const Scalar t87 = t39 - t55;
-  const Scalar t88 = Scalar(0.008503401360544218)*s4*t78 + Scalar(0.2763605442176871)*c4*t79
-      + Scalar(2.2690558035714288)*t87 + Scalar(66.5614900085034)*t18
-      - Scalar(0.012428571428571428)*t77 - Scalar(0.26516326530612244)*t81
-      - Scalar(0.5038318452380952)*t28 - Scalar(63.68516666666667)*t41
-      - Scalar(79.10779783163265)*t27 - t17 - t46;
-  const Scalar t89 = c3*t83 + s3*t84;
-  const Scalar t90 = c3*t84 - s3*t83;
-  const Scalar t91 = Scalar(0.11349753694581281)*t82 + Scalar(33.962364532019706)*t45 - t47;
+  const Scalar t83 = Scalar(33.962364532019706)*t41 + t44 - Scalar(0.11349753694581281)*t81;
+  const Scalar t84 = Scalar(0.003341862043757506)*t77 + t55 - Scalar(0.029444357416787054)*t56;
+  const Scalar t85 = t42 - t43;
+  const Scalar t86 = Scalar(117.6)*t85 + Scalar(266.8409625)*t47 + Scalar(9303.077025)*t28 + c4*t78
+      - Scalar(31.1832)*t82 - Scalar(7489.3756)*t32 - Scalar(7827.631225)*t31 - s4*t79;
+  const Scalar t87 = Scalar(0.00432099244469327)*t82 + Scalar(0.02956344037146463)*t80
+      + Scalar(0.34766605876842405)*t41 + Scalar(0.7888736883532979)*t46 + t33
+      - Scalar(0.8098109972302752)*t28;
+  const Scalar t88 = c4*t79 + s4*t78;
+  const Scalar t89 = t42 - t54;
+  const Scalar t90 = Scalar(0.008503401360544218)*t88 + Scalar(2.2690558035714288)*t89
+      + Scalar(66.5614900085034)*t14 - Scalar(0.012428571428571428)*t77
+      - Scalar(0.26516326530612244)*t81 - Scalar(0.5038318452380952)*t24
+      - Scalar(63.68516666666667)*t40 - Scalar(79.10779783163265)*t23 - t33 - t34;
+  const Scalar t91 = c3*t83 - Scalar(33.962364532019706)*s3*t84;
+  const Scalar t92 = Scalar(0.029444357416787054)*s3*t83 + c3*t84;
+  const Scalar t93 = Scalar(0.11349753694581281)*t82 + Scalar(33.962364532019706)*t46 - t47;
   // Link 2, inward
-  const Scalar t92 = t24 + t29;
-  const Scalar t93 = Scalar(0.027505605189180073)*t92 - Scalar(0.22705165731809812)*t90 - t20;
-  const Scalar t94 = qdd[1] - t19;
-  const Scalar t95 = Scalar(0.027505605189180073)*t94 + Scalar(0.22705165731809812)*t89 + t25;
-  const Scalar t96 = c2*t95 - s2*t93;
-  const Scalar t97 = Scalar(2.329278273809524)*t91 + c3*t86 - Scalar(0.3551020408163265)*qdd[1]
-      - Scalar(1.5091836734693878)*t4 - Scalar(17.111320790816325)*t89
-      - Scalar(196.47665072278912)*t10 - Scalar(371.62287457482995)*t0*t11
-      - Scalar(49.72607695578231)*qd[1]*t12 - s3*t85;
-  const Scalar t98 = Scalar(1.5091836734693878)*t31 + Scalar(17.111320790816325)*t90
-      + Scalar(340.5317181122449)*t4 + Scalar(49.72607695578231)*qdd[1] + c3*t85 + s3*t86
-      - Scalar(0.3551020408163265)*t24 - Scalar(371.62287457482995)*t1*t11
-      - Scalar(5.404209183673469)*t10;
-  const Scalar t99 = c2*t97 - s2*t98;
-  const Scalar t100 = t1*t12 - t4;
-  tau[0] = Scalar(0.004704)*t99 + Scalar(0.924226165)*t96 + Scalar(3.153482265)*qdd[0];
-  tau[1] = Scalar(0.004704)*t88 + Scalar(0.0254214)*t8 + Scalar(0.233911466)*t100
-      + Scalar(0.372123081)*t90 + Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t22
-      - Scalar(0.0070992)*t29 - Scalar(37.2347379)*t9;
-  tau[2] = Scalar(0.004704)*t88;
+  const Scalar t94 = t20 + t25;
+  const Scalar t95 = Scalar(0.027505605189180073)*t94 - Scalar(0.22705165731809812)*t92 - t16;
+  const Scalar t96 = qdd[1] - t15;
+  const Scalar t97 = Scalar(0.027505605189180073)*t96 + t21 - Scalar(0.006685390150147935)*t91;
+  const Scalar t98 = c2*t97 - s2*t95;
+  const Scalar t99 = Scalar(0.0029563440371464626)*s3*t86 + Scalar(0.12345692699123628)*qdd[1]
+      + Scalar(0.5246919397127542)*t4 + Scalar(129.20066015162348)*t0*t11
+      + Scalar(17.28806919323219)*qd[1]*t12 + Scalar(68.30826279681233)*t10 + c3*t87
+      - Scalar(0.17516523191595115)*t91 - Scalar(0.8098109972302752)*t93;
+  const Scalar t100 = Scalar(0.005634437683119224)*c3*t86 + Scalar(11.338130070993914)*t92
+      + Scalar(225.6396779918864)*t4 + Scalar(32.948989463601535)*qdd[1] + t27
+      - Scalar(0.23529411764705882)*t20 - Scalar(1.9058802400270454)*s3*t87
+      - Scalar(246.2409851814289)*t1*t11 - Scalar(3.5808823529411766)*t10;
+  const Scalar t101 = t1*t12 - t4;
+  tau[0] = Scalar(0.924226165)*t98 + Scalar(3.153482265)*qdd[0] - Scalar(0.0070992)*s2*t100
+      - Scalar(0.013530225)*c2*t99;
+  tau[1] = Scalar(0.004704)*t90 + Scalar(0.0254214)*t8 + Scalar(0.233911466)*t101
+      + Scalar(0.372123081)*t92 + Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t18
+      - Scalar(0.0070992)*t25 - Scalar(37.2347379)*t9;
+  tau[2] = Scalar(0.004704)*t90;
   tau[3] = -Scalar(0.0004)*t80;
   tau[4] = Scalar(4e-05)*t75;
   tau[5] = Scalar(4e-05)*t72;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 203 mul, 152 add, 0 div, 10 sin/cos, 0 sqrt.
+// 198 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -523,7 +531,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 187 mul, 127 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 181 mul, 118 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -536,18 +544,20 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
   const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t3 = c3*t0 + s3*t1;
-  const Scalar t4 = c3*t1 - s3*t0;
-  const Scalar t5 = qd[1] + qd[2];
+  const Scalar t3 = qd[1] + qd[2];
+  const Scalar t4 = qd[0]*s23;
+  const Scalar t5 = c23*qd[0];
   // Link 4, outward
-  const Scalar t6 = c4*t3 - s4*t5;
-  const Scalar t7 = c4*t5 + s4*t3;
-  const Scalar t8 = qd[3] + t4;
+  const Scalar t6 = c4*t4 - s4*t3;
+  const Scalar t7 = c4*t3 + s4*t4;
+  const Scalar t8 = qd[3] + t5;
   // Link 5, outward
   const Scalar t9 = c5*t6 + s5*t8;
   const Scalar t10 = c5*t8 - s5*t6;
@@ -567,118 +577,121 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t22 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
   const Scalar t23 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t24 = c3*t19 + qd[2]*t4 - s3*t21;
-  const Scalar t25 = c3*t21 + qd[2]*t3 + s3*t19;
-  const Scalar t26 = Scalar(0);
-  const Scalar t27 = (t1*t1);
-  const Scalar t28 = (qd[1]*qd[1]);
-  const Scalar t29 = t27 + t28;
-  const Scalar t30 = Scalar(0.21630384437239464)*t26 + t29;
-  const Scalar t31 = t0*t1;
-  const Scalar t32 = Scalar(4.623126338329764)*t31;
-  const Scalar t33 = c3*t30 - Scalar(0.21630384437239464)*s3*t32;
-  const Scalar t34 = Scalar(4.623126338329764)*s3*t30 + c3*t32;
-  const Scalar t35 = (t0*t0);
-  const Scalar t36 = t27 + t35;
-  const Scalar t37 = t20 + t21;
-  const Scalar t38 = Scalar(0.563918480778138)*t2 + t37 - Scalar(0.21630384437239464)*t36;
+  const Scalar t24 = Scalar(0);
+  const Scalar t25 = (t1*t1);
+  const Scalar t26 = (qd[1]*qd[1]);
+  const Scalar t27 = t25 + t26;
+  const Scalar t28 = Scalar(0.21630384437239464)*t24 + t27;
+  const Scalar t29 = t0*t1;
+  const Scalar t30 = Scalar(4.623126338329764)*t29;
+  const Scalar t31 = c3*t28 - Scalar(0.21630384437239464)*s3*t30;
+  const Scalar t32 = Scalar(4.623126338329764)*s3*t28 + c3*t30;
+  const Scalar t33 = (t0*t0);
+  const Scalar t34 = t25 + t33;
+  const Scalar t35 = t20 + t21;
+  const Scalar t36 = Scalar(0.563918480778138)*t2 + t35 - Scalar(0.21630384437239464)*t34;
+  const Scalar t37 = t3*t5;
+  const Scalar t38 = t37;
+  const Scalar t39 = t3*t4;
+  const Scalar t40 = t39;
   // Link 4, outward
-  const Scalar t39 = c4*t24 - qd[3]*t7;
-  const Scalar t40 = qd[3]*t6 + s4*t24;
-  const Scalar t41 = t3*t4;
-  const Scalar t42 = (t5*t5);
-  const Scalar t43 = (t4*t4);
-  const Scalar t44 = t42 + t43;
-  const Scalar t45 = Scalar(21.27093596059113)*t33 + Scalar(21.334975369458128)*t41 - t44;
-  const Scalar t46 = t4*t5;
-  const Scalar t47 = t24 + t46;
-  const Scalar t48 = t3*t5;
-  const Scalar t49 = t25 + t48;
-  const Scalar t50 = Scalar(21.334975369458128)*t47 + t49 - Scalar(21.27093596059113)*t38;
+  const Scalar t41 = c4*t38 - qd[3]*t7;
+  const Scalar t42 = qd[3]*t6 + s4*t38;
+  const Scalar t43 = t4*t5;
+  const Scalar t44 = (t5*t5);
+  const Scalar t45 = (t3*t3);
+  const Scalar t46 = t44 + t45;
+  const Scalar t47 = t46 - Scalar(21.27093596059113)*t31 - Scalar(21.334975369458128)*t43;
+  const Scalar t48 = t37 + t38;
+  const Scalar t49 = t39 + t40;
+  const Scalar t50 = Scalar(21.334975369458128)*t48 + t49 - Scalar(21.27093596059113)*t36;
   // Link 5, outward
-  const Scalar t51 = c5*t39 + qd[4]*t10 - s5*t25;
-  const Scalar t52 = (t3*t3);
-  const Scalar t53 = t42 + t52;
-  const Scalar t54 = Scalar(0.2156545832371277)*t34 + t53 - Scalar(0.04687139228815516)*t41;
-  const Scalar t55 = c4*t45 - s4*t50;
+  const Scalar t51 = c5*t41 + qd[4]*t10 - s5*t40;
+  const Scalar t52 = (t4*t4);
+  const Scalar t53 = t45 + t52;
+  const Scalar t54 = Scalar(0.2156545832371277)*t32 + t53 - Scalar(0.04687139228815516)*t43;
+  const Scalar t55 = c4*t47 + s4*t50;
   const Scalar t56 = t10*t9;
-  const Scalar t57 = t56 - t40;
+  const Scalar t57 = t56 - t42;
   const Scalar t58 = t10*t11;
   const Scalar t59 = t51 + t58;
-  const Scalar t60 = c4*t50 + s4*t45;
-  const Scalar t61 = Scalar(0.04687139228815516)*c5*t55 - s5*t54;
+  const Scalar t60 = c4*t50 - s4*t47;
+  const Scalar t61 = Scalar(21.334975369458128)*s5*t54 + c5*t55;
   // Link 6, outward
-  const Scalar t62 = c5*t25 + qd[4]*t9 + s5*t39;
+  const Scalar t62 = c5*t40 + qd[4]*t9 + s5*t41;
   // Link 5, inward
   const Scalar t63 = c6*t15 - Scalar(1.4616)*t60 - Scalar(16.054)*t58 - Scalar(6.054)*t51 - s6*t17;
   const Scalar t64 = Scalar(0.1)*t62 + t11*t9;
-  const Scalar t65 = Scalar(16.054)*t40 + c6*t17 + s6*t15 - Scalar(31.1832)*t61 - Scalar(6.054)*t56;
+  const Scalar t65 = Scalar(1.4616)*t61 + Scalar(16.054)*t42 + c6*t17 + s6*t15 - Scalar(6.054)*t56;
   const Scalar t66 = c5*t57 + s5*t12;
   const Scalar t67 = c5*t12 - s5*t57;
   // Link 4, inward
-  const Scalar t68 = Scalar(40)*t7*t8 + c5*t63 - Scalar(10)*s5*t64 - Scalar(7.5)*t39;
-  const Scalar t69 = Scalar(0.03076923076923077)*t65 + t6*t8;
-  const Scalar t70 = Scalar(0.1)*s5*t63 + Scalar(4)*t25 + c5*t64 - Scalar(0.75)*t6*t7;
+  const Scalar t68 = Scalar(40)*t7*t8 + c5*t63 - Scalar(10)*s5*t64 - Scalar(7.5)*t41;
+  const Scalar t69 = Scalar(32.5)*t6*t8 + t65;
+  const Scalar t70 = Scalar(0.1)*s5*t63 + Scalar(4)*t40 + c5*t64 - Scalar(0.75)*t6*t7;
   const Scalar t71 = c4*t66 + s4*t59;
   const Scalar t72 = c4*t59 - s4*t66;
   // Link 3, inward
-  const Scalar t73 = Scalar(0.003341862043757506)*t71 + t41 - Scalar(0.029444357416787054)*t44;
-  const Scalar t74 = Scalar(0.003341862043757506)*t67 + t53 - Scalar(0.029444357416787054)*t41;
-  const Scalar t75 = Scalar(0.008503401360544218)*c4*t68 + Scalar(79.10779783163265)*t38 + t43
-      - Scalar(0.26516326530612244)*t72 - Scalar(0.2763605442176871)*s4*t69
-      - Scalar(2.2690558035714288)*t49 - Scalar(63.68516666666667)*t24
-      - Scalar(66.5614900085034)*t46 - t42;
-  const Scalar t76 = Scalar(2.329278273809524)*t38 + t41 - Scalar(0.012428571428571428)*t72
-      - Scalar(0.08503401360544217)*t70 - Scalar(2.2690558035714288)*t47
-      - Scalar(2.8763233418367347)*t48;
-  const Scalar t77 = t43 - t52;
-  const Scalar t78 = Scalar(0.008503401360544218)*s4*t68 + Scalar(0.2763605442176871)*c4*t69
-      + Scalar(2.2690558035714288)*t77 + t25 - Scalar(0.012428571428571428)*t67
-      - Scalar(0.26516326530612244)*t71 - Scalar(0.5038318452380952)*t34
-      - Scalar(63.68516666666667)*t41 - Scalar(79.10779783163265)*t33 - t48;
-  const Scalar t79 = c3*t73 + s3*t74;
-  const Scalar t80 = c3*t74 - s3*t73;
-  const Scalar t81 = Scalar(0.11349753694581281)*t72 + Scalar(33.962364532019706)*t47 + t49;
+  const Scalar t73 = t46 - Scalar(0.11349753694581281)*t71 - Scalar(33.962364532019706)*t43;
+  const Scalar t74 = Scalar(0.003341862043757506)*t67 + t53 - Scalar(0.029444357416787054)*t43;
+  const Scalar t75 = t44 - t45;
+  const Scalar t76 = Scalar(117.6)*t75 + Scalar(9303.077025)*t36 + c4*t68 - Scalar(15317.006825)*t37
+      - Scalar(266.8409625)*t49 - Scalar(31.1832)*t72 - s4*t69;
+  const Scalar t77 = Scalar(0.00432099244469327)*t72 + Scalar(0.02956344037146463)*t70
+      + Scalar(0.7888736883532979)*t48 + t39 - Scalar(0.34766605876842405)*t43
+      - Scalar(0.8098109972302752)*t36;
+  const Scalar t78 = c4*t69 + s4*t68;
+  const Scalar t79 = t44 - t52;
+  const Scalar t80 = Scalar(0.008503401360544218)*t78 + Scalar(2.2690558035714288)*t79
+      - Scalar(0.012428571428571428)*t67 - Scalar(0.26516326530612244)*t71
+      - Scalar(0.5038318452380952)*t32 - Scalar(63.68516666666667)*t43
+      - Scalar(79.10779783163265)*t31;
+  const Scalar t81 = c3*t73 - Scalar(33.962364532019706)*s3*t74;
+  const Scalar t82 = Scalar(0.029444357416787054)*s3*t73 + c3*t74;
+  const Scalar t83 = Scalar(0.11349753694581281)*t72 + Scalar(33.962364532019706)*t48 + t49;
   // Link 2, inward
-  const Scalar t82 = t28 + t35 - Scalar(36.356226053639844)*t31 - Scalar(8.254741379310344)*t80;
-  const Scalar t83 = Scalar(0.22705165731809812)*t79 + t29 - Scalar(0.027505605189180073)*t31;
-  const Scalar t84 = c2*t83 - Scalar(0.027505605189180073)*s2*t82;
-  const Scalar t85 = Scalar(2.329278273809524)*t81 + c3*t76 - Scalar(1.5091836734693878)*t19
-      - Scalar(17.111320790816325)*t79 - Scalar(196.47665072278912)*t2
-      - Scalar(371.62287457482995)*t0*t22 - Scalar(49.72607695578231)*qd[1]*t23 - s3*t75;
-  const Scalar t86 = Scalar(17.111320790816325)*t80 + Scalar(340.5317181122449)*t19 + c3*t75
-      + s3*t76 - Scalar(0.3551020408163265)*t28 - Scalar(1.5091836734693878)*t37
-      - Scalar(371.62287457482995)*t1*t22 - Scalar(5.404209183673469)*t2;
-  const Scalar t87 = c2*t85 - s2*t86;
-  const Scalar t88 = t1*t23 - t19;
-  v[0] = Scalar(0.004704)*t87 + Scalar(0.924226165)*t84;
-  v[1] = Scalar(0.004704)*t78 + Scalar(0.233911466)*t88 + Scalar(0.372123081)*t80
-      - Scalar(0.0070992)*t35;
-  v[2] = Scalar(0.004704)*t78;
+  const Scalar t84 = t26 + t33 - Scalar(36.356226053639844)*t29 - Scalar(8.254741379310344)*t82;
+  const Scalar t85 = t27 - Scalar(0.006685390150147935)*t81 - Scalar(0.027505605189180073)*t29;
+  const Scalar t86 = c2*t85 - Scalar(0.027505605189180073)*s2*t84;
+  const Scalar t87 = Scalar(0.0029563440371464626)*s3*t76 + Scalar(0.5246919397127542)*t19
+      + Scalar(129.20066015162348)*t0*t22 + Scalar(17.28806919323219)*qd[1]*t23
+      + Scalar(68.30826279681233)*t2 + c3*t77 - Scalar(0.17516523191595115)*t81
+      - Scalar(0.8098109972302752)*t83;
+  const Scalar t88 = Scalar(0.005634437683119224)*c3*t76 + Scalar(11.338130070993914)*t82
+      + Scalar(225.6396779918864)*t19 - Scalar(0.23529411764705882)*t26
+      - Scalar(1.9058802400270454)*s3*t77 - Scalar(246.2409851814289)*t1*t22
+      - Scalar(3.5808823529411766)*t2 - t35;
+  const Scalar t89 = t1*t23 - t19;
+  v[0] = Scalar(0.924226165)*t86 - Scalar(0.0070992)*s2*t88 - Scalar(0.013530225)*c2*t87;
+  v[1] = Scalar(0.004704)*t80 + Scalar(0.233911466)*t89 + Scalar(0.372123081)*t82
+      - Scalar(0.0070992)*t33;
+  v[2] = Scalar(0.004704)*t80;
   v[3] = -Scalar(0.0004)*t70;
   v[4] = Scalar(4e-05)*t65;
   v[5] = -Scalar(4e-05)*t62;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 187 mul, 127 add, 0 div, 10 sin/cos, 0 sqrt.
+// 181 mul, 118 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   coriolis_centrifugal(x, qd, v);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1404 mul, 934 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1390 mul, 932 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -691,1001 +704,1005 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 5, outward
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = t0;
+  const Scalar t2 = s4*s5;
   const Scalar t3 = t2;
-  const Scalar t4 = s4*t0;
-  const Scalar t5 = t4;
-  // Link 5, outward
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = s5*t1;
-  const Scalar t8 = t6 + t7;
-  const Scalar t9 = c5*t1;
-  const Scalar t10 = s5*t3;
-  const Scalar t11 = t9 - t10;
   // Link 6, outward
-  const Scalar t12 = c6*t8;
-  const Scalar t13 = s6*t5;
-  const Scalar t14 = t12 - t13;
-  const Scalar t15 = c6*t5;
-  const Scalar t16 = s6*t8;
-  const Scalar t17 = t15 + t16;
+  const Scalar t4 = c6*t1;
+  const Scalar t5 = c4*s6;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = s6*t1;
+  const Scalar t8 = c4*c6;
+  const Scalar t9 = t8 - t7;
+  const Scalar t10 = c6*s5;
+  const Scalar t11 = t10;
+  const Scalar t12 = s5*s6;
+  const Scalar t13 = t12;
+  // Link 4, inward
+  const Scalar t14 = c4*s5;
+  // Link 4, outward
+  const Scalar t15 = c4*s23;
+  const Scalar t16 = t15;
+  const Scalar t17 = s23*s4;
+  const Scalar t18 = t17;
   // Link 5, outward
-  const Scalar t18 = c5*s4;
-  const Scalar t19 = t18;
-  const Scalar t20 = s4*s5;
-  const Scalar t21 = t20;
+  const Scalar t19 = c23*s5;
+  const Scalar t20 = c5*t16;
+  const Scalar t21 = t19 + t20;
+  const Scalar t22 = c23*c5;
+  const Scalar t23 = s5*t16;
+  const Scalar t24 = t22 - t23;
   // Link 6, outward
-  const Scalar t22 = c6*t19;
-  const Scalar t23 = c4*s6;
-  const Scalar t24 = t22 + t23;
-  const Scalar t25 = s6*t19;
-  const Scalar t26 = c4*c6;
+  const Scalar t25 = s6*t18;
+  const Scalar t26 = c6*t21;
   const Scalar t27 = t26 - t25;
-  const Scalar t28 = c6*s5;
-  const Scalar t29 = t28;
-  const Scalar t30 = s5*s6;
-  const Scalar t31 = t30;
-  // Link 4, inward
-  const Scalar t32 = c4*s5;
+  const Scalar t28 = c6*t18;
+  const Scalar t29 = s6*t21;
+  const Scalar t30 = t28 + t29;
   // Link 2, outward
-  const Scalar t33 = c2*s2;
-  const Scalar t34 = (c2*c2);
-  const Scalar t35 = t33 - Scalar(36.356226053639844)*t34;
-  const Scalar t36 = -Scalar(0.027505605189180073)*t35;
-  const Scalar t37 = (s2*s2);
-  const Scalar t38 = t33 - Scalar(0.027505605189180073)*t37;
-  const Scalar t39 = t38;
-  const Scalar t40 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
-  const Scalar t41 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t37 - t33;
-  const Scalar t42 = Scalar(225.6396779918864)*t33 + t34 - t37;
+  const Scalar t31 = c2*s2;
+  const Scalar t32 = (c2*c2);
+  const Scalar t33 = t31 - Scalar(36.356226053639844)*t32;
+  const Scalar t34 = -Scalar(0.027505605189180073)*t33;
+  const Scalar t35 = (s2*s2);
+  const Scalar t36 = t31 - Scalar(0.027505605189180073)*t35;
+  const Scalar t37 = t36;
+  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t31 - t32;
+  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t35 - t31;
+  const Scalar t40 = Scalar(225.6396779918864)*t31 + t32 - t35;
   // Link 3, outward
-  const Scalar t43 = s3*t33;
-  const Scalar t44 = c3*t34 - t43;
-  const Scalar t45 = c3*t33;
-  const Scalar t46 = s3*t34 + t45;
-  const Scalar t47 = t34 + t37;
-  const Scalar t48 = Scalar(2.607066381156317) - t47;
-  const Scalar t49 = t0*t1;
-  const Scalar t50 = (t1*t1);
-  const Scalar t51 = t49 - Scalar(0.029444357416787054)*t50;
-  const Scalar t52 = t51;
-  const Scalar t53 = (t0*t0);
-  const Scalar t54 = t49 - Scalar(33.962364532019706)*t53;
-  const Scalar t55 = -Scalar(0.029444357416787054)*t54;
-  const Scalar t56 = Scalar(0.05844084230696567)*t50 + t48;
-  const Scalar t57 = Scalar(17.111320790816325)*t56;
-  const Scalar t58 = Scalar(1.9847891899874475)*t49 + t48;
-  const Scalar t59 = Scalar(0.5038318452380952)*t58;
-  const Scalar t60 = t50 - t53;
-  const Scalar t61 = Scalar(0.029444357416787054)*t46 + t44;
-  const Scalar t62 = Scalar(1.2421699113341305)*t61 + t49;
-  const Scalar t63 = Scalar(28.066813767395253)*t62 - t60;
+  const Scalar t41 = s3*t31;
+  const Scalar t42 = c3*t32 - t41;
+  const Scalar t43 = c3*t31;
+  const Scalar t44 = s3*t32 + t43;
+  const Scalar t45 = t32 + t35;
+  const Scalar t46 = Scalar(2.607066381156317) - t45;
+  const Scalar t47 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t64 = t49 - Scalar(0.04687139228815516)*t50;
-  const Scalar t65 = Scalar(1.0030106530801297)*t64 + t44;
-  const Scalar t66 = Scalar(0.9969983837450935)*t65;
-  const Scalar t67 = c4*t48 - Scalar(4.637044967880086)*s4*t66;
-  const Scalar t68 = t1*t5;
-  const Scalar t69 = t1*t3;
-  const Scalar t70 = t3*t5;
+  const Scalar t48 = c3*s4;
+  const Scalar t49 = t48 - Scalar(0.04701250578971746)*s4;
+  const Scalar t50 = c4*s4;
+  const Scalar t51 = t50;
   // Link 5, outward
-  const Scalar t71 = t49 - Scalar(21.334975369458128)*t53;
-  const Scalar t72 = t46 - Scalar(0.04701250578971746)*t71;
-  const Scalar t73 = Scalar(0.9969983837450935)*t72;
-  const Scalar t74 = Scalar(0.2156545832371277)*s4*t48 + c4*t66;
-  const Scalar t75 = c5*t74 - s5*t73;
-  const Scalar t76 = t11*t8;
-  const Scalar t77 = t76;
-  const Scalar t78 = (t5*t5);
-  const Scalar t79 = (t8*t8);
-  const Scalar t80 = t78 + t79;
-  const Scalar t81 = t11*t5;
-  const Scalar t82 = t81;
-  const Scalar t83 = t81 - Scalar(0.4188862588762925)*t67;
-  const Scalar t84 = t5*t8;
-  const Scalar t85 = Scalar(5.150842418235877)*t75 + t76;
+  const Scalar t52 = c3*c4;
+  const Scalar t53 = t52 - Scalar(0.04701250578971746)*c4;
+  const Scalar t54 = s3*s5;
+  const Scalar t55 = c5*t53 - Scalar(1.0030106530801297)*s5 - t54;
+  const Scalar t56 = t1*t3;
+  const Scalar t57 = t56;
+  const Scalar t58 = (t1*t1);
+  const Scalar t59 = (c4*c4);
+  const Scalar t60 = t58 + t59;
+  const Scalar t61 = c4*t3;
+  const Scalar t62 = t61;
+  const Scalar t63 = Scalar(1.936564096175408)*t49 + t61;
+  const Scalar t64 = c4*t1;
+  const Scalar t65 = t56 - Scalar(5.1353815659068385)*t55;
   // Link 6, outward
-  const Scalar t86 = t11*t17;
-  const Scalar t87 = t11*t14;
-  // Link 5, inward
-  const Scalar t88 = c6*t86 - Scalar(16.054)*t83 - s6*t87;
-  const Scalar t89 = c6*t87 + s6*t86 - Scalar(6.054)*t85;
-  const Scalar t90 = c5*t77;
-  const Scalar t91 = s5*t80 + t90;
-  const Scalar t92 = s5*t77;
-  const Scalar t93 = c5*t80 - t92;
-  // Link 4, inward
-  const Scalar t94 = s5*t84;
-  const Scalar t95 = t68 - Scalar(0.25)*t94;
-  const Scalar t96 = Scalar(40)*t95 + c5*t88;
-  const Scalar t97 = Scalar(0.03076923076923077)*t89 + t69;
-  const Scalar t98 = c5*t84;
-  const Scalar t99 = t70 - Scalar(1.3333333333333333)*t98;
-  const Scalar t100 = Scalar(0.1)*s5*t88 - Scalar(0.75)*t99;
-  const Scalar t101 = c4*t91 + s4*t82;
-  const Scalar t102 = c4*t82 - s4*t91;
-  // Link 3, inward
-  const Scalar t103 = Scalar(0.003341862043757506)*t101 + t52;
-  const Scalar t104 = Scalar(0.003341862043757506)*t93 + t55;
-  const Scalar t105 = t57 - Scalar(0.26516326530612244)*t102;
-  const Scalar t106 = Scalar(0.008503401360544218)*c4*t96 + t105
-      - Scalar(0.2763605442176871)*s4*t97;
-  const Scalar t107 = t59 - Scalar(0.012428571428571428)*t102;
-  const Scalar t108 = t107 - Scalar(0.08503401360544217)*t100;
-  const Scalar t109 = Scalar(0.005477419906997975)*t93 + t63;
-  const Scalar t110 = Scalar(8.557202676441161)*t109 + t101;
-  const Scalar t111 = Scalar(0.03076923076923077)*s4*t96 + c4*t97 - Scalar(0.9594830769230769)*t110;
-  const Scalar t112 = c3*t103 + s3*t104;
-  const Scalar t113 = c3*t104 - s3*t103;
-  // Link 2, inward
-  const Scalar t114 = Scalar(0.18311922470137482)*t111 + Scalar(52.41760775862069)*t113 + t42;
-  const Scalar t115 = c2*t112 + s2*t113;
-  const Scalar t116 = c2*t36;
-  const Scalar t117 = s2*t39;
-  const Scalar t118 = t116 + t117;
-  const Scalar t119 = Scalar(0.22705165731809812)*t115 + t118;
-  const Scalar t120 = t41 - Scalar(0.7444827586206897)*t102;
-  const Scalar t121 = Scalar(0.020752462370228625)*t120 + t112;
-  const Scalar t122 = c3*t108 - Scalar(17.111320790816325)*t121 - s3*t106;
-  const Scalar t123 = t40 - Scalar(48.187052801724136)*t113;
-  const Scalar t124 = c3*t106 + s3*t108 - Scalar(0.3551020408163265)*t123;
-  const Scalar t125 = Scalar(196.47665072278912)*t119 + c2*t122 - s2*t124;
-  // Link 3, outward
-  const Scalar t126 = Scalar(0.029444357416787054)*s3 + c3;
-  // Link 4, outward
-  const Scalar t127 = c3*s4;
-  const Scalar t128 = t127 - Scalar(0.04701250578971746)*s4;
-  const Scalar t129 = c4*s4;
-  const Scalar t130 = t129;
-  // Link 5, outward
-  const Scalar t131 = c3*c4;
-  const Scalar t132 = t131 - Scalar(0.04701250578971746)*c4;
-  const Scalar t133 = s3*s5;
-  const Scalar t134 = c5*t132 - Scalar(1.0030106530801297)*s5 - t133;
-  const Scalar t135 = t19*t21;
-  const Scalar t136 = t135;
-  const Scalar t137 = (t19*t19);
-  const Scalar t138 = (c4*c4);
-  const Scalar t139 = t137 + t138;
-  const Scalar t140 = c4*t21;
-  const Scalar t141 = t140;
-  const Scalar t142 = Scalar(1.936564096175408)*t128 + t140;
-  const Scalar t143 = c4*t19;
-  const Scalar t144 = t135 - Scalar(5.1353815659068385)*t134;
-  // Link 6, outward
-  const Scalar t145 = t21*t27;
-  const Scalar t146 = t21*t24;
+  const Scalar t66 = t3*t9;
+  const Scalar t67 = t3*t6;
   // Link 6, inward
-  const Scalar t147 = c6*t145;
-  const Scalar t148 = s6*t146;
-  const Scalar t149 = t147 + t148;
-  const Scalar t150 = t149;
-  const Scalar t151 = s6*t145;
-  const Scalar t152 = c6*t146;
-  const Scalar t153 = t151 - t152;
-  const Scalar t154 = -t153;
+  const Scalar t68 = c6*t66;
+  const Scalar t69 = s6*t67;
+  const Scalar t70 = t68 + t69;
+  const Scalar t71 = t70;
+  const Scalar t72 = s6*t66;
+  const Scalar t73 = c6*t67;
+  const Scalar t74 = t72 - t73;
+  const Scalar t75 = -t74;
   // Link 5, inward
-  const Scalar t155 = t142 - Scalar(0.062289772019434406)*t150;
-  const Scalar t156 = t144 - Scalar(0.16518004625041294)*t154;
-  const Scalar t157 = c5*t136;
-  const Scalar t158 = t157 - s5*t139;
-  const Scalar t159 = s5*t136;
-  const Scalar t160 = c5*t139 + t159;
-  const Scalar t161 = s5*t143;
-  const Scalar t162 = c5*t155 - Scalar(0.6228977201943441)*t161;
+  const Scalar t76 = t63 - Scalar(0.062289772019434406)*t71;
+  const Scalar t77 = t65 - Scalar(0.16518004625041294)*t75;
+  const Scalar t78 = c5*t57;
+  const Scalar t79 = t78 - s5*t60;
+  const Scalar t80 = s5*t57;
+  const Scalar t81 = c5*t60 + t80;
+  const Scalar t82 = s5*t64;
+  const Scalar t83 = c5*t76 - Scalar(0.6228977201943441)*t82;
   // Link 4, inward
-  const Scalar t163 = c5*t143;
-  const Scalar t164 = t130 - Scalar(1.3333333333333333)*t163;
-  const Scalar t165 = Scalar(1.6054)*s5*t155 - Scalar(0.75)*t164;
-  const Scalar t166 = c4*t158 - s4*t141;
-  const Scalar t167 = c4*t141 + s4*t158;
-  const Scalar t168 = t165 - Scalar(0.14616)*t167;
+  const Scalar t84 = c5*t64;
+  const Scalar t85 = t51 - Scalar(1.3333333333333333)*t84;
+  const Scalar t86 = Scalar(1.6054)*s5*t76 - Scalar(0.75)*t85;
+  const Scalar t87 = c4*t79 - s4*t62;
+  const Scalar t88 = c4*t62 + s4*t79;
+  const Scalar t89 = t86 - Scalar(0.14616)*t88;
   // Link 3, inward
-  const Scalar t169 = Scalar(0.11349753694581281)*t166 + Scalar(1);
-  const Scalar t170 = Scalar(0.003341862043757506)*t160 + Scalar(1);
-  const Scalar t171 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t162
-      + Scalar(5.150842418235877)*t167 + s4*t156;
-  const Scalar t172 = t160 - Scalar(21.334975369458128)*t166;
-  const Scalar t173 = Scalar(0.0001571093086805868)*t172 + t126;
-  const Scalar t174 = c4*t156 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t162;
-  const Scalar t175 = c3*t169 - Scalar(33.962364532019706)*s3*t170;
-  const Scalar t176 = Scalar(0.029444357416787054)*s3*t169 + c3*t170;
-  const Scalar t177 = Scalar(1536.682693260654)*t176 + t174;
+  const Scalar t90 = Scalar(0.11349753694581281)*t87 + Scalar(1);
+  const Scalar t91 = Scalar(0.003341862043757506)*t81 + Scalar(1);
+  const Scalar t92 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t83
+      + Scalar(5.150842418235877)*t88 + s4*t77;
+  const Scalar t93 = t81 - Scalar(21.334975369458128)*t87;
+  const Scalar t94 = Scalar(0.0001571093086805868)*t93 + t47;
+  const Scalar t95 = c4*t77 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t83;
+  const Scalar t96 = c3*t90 - Scalar(33.962364532019706)*s3*t91;
+  const Scalar t97 = Scalar(0.029444357416787054)*s3*t90 + c3*t91;
+  const Scalar t98 = Scalar(1536.682693260654)*t97 + t95;
   // Link 2, inward
-  const Scalar t178 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t179 = c2*t175;
-  const Scalar t180 = s2*t176;
-  const Scalar t181 = t179 - Scalar(33.962364532019706)*t180;
-  const Scalar t182 = t178 - Scalar(0.006685390150147935)*t181;
-  const Scalar t183 = Scalar(1.9058021010241366)*t175 + t167;
-  const Scalar t184 = Scalar(1) - Scalar(0.001035263487254618)*s3*t171
-      - Scalar(0.001710048707060816)*c3*t168 - Scalar(0.005316473028303795)*t183;
-  const Scalar t185 = Scalar(6.897918731417245) + c3*t171 - Scalar(1.6518004625041296)*s3*t168
-      - Scalar(332.39037413280477)*t176;
-  const Scalar t186 = c2*t184 - Scalar(0.001035263487254618)*s2*t185
-      - Scalar(3.951179396225066)*t182;
+  const Scalar t99 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t100 = c2*t96;
+  const Scalar t101 = s2*t97;
+  const Scalar t102 = t100 - Scalar(33.962364532019706)*t101;
+  const Scalar t103 = t99 - Scalar(0.006685390150147935)*t102;
+  const Scalar t104 = Scalar(1.9058021010241366)*t96 + t88;
+  const Scalar t105 = Scalar(1) - Scalar(0.001035263487254618)*s3*t92
+      - Scalar(0.001710048707060816)*c3*t89 - Scalar(0.005316473028303795)*t104;
+  const Scalar t106 = Scalar(6.897918731417245) + c3*t92 - Scalar(1.6518004625041296)*s3*t89
+      - Scalar(332.39037413280477)*t97;
+  const Scalar t107 = c2*t105 - Scalar(0.001035263487254618)*s2*t106
+      - Scalar(3.951179396225066)*t103;
   // Link 5, outward
-  const Scalar t187 = c4*c5;
-  const Scalar t188 = Scalar(21.334975369458128)*s5 + t187;
-  const Scalar t189 = t140 - Scalar(0.09104273078360534)*s4;
-  const Scalar t190 = Scalar(0.24142715559960357)*t188 + t135;
+  const Scalar t108 = c4*c5;
+  const Scalar t109 = Scalar(21.334975369458128)*s5 + t108;
+  const Scalar t110 = t61 - Scalar(0.09104273078360534)*s4;
+  const Scalar t111 = Scalar(0.24142715559960357)*t109 + t56;
   // Link 5, inward
-  const Scalar t191 = t150 - Scalar(16.054)*t189;
-  const Scalar t192 = t154 - Scalar(6.054)*t190;
-  const Scalar t193 = Scalar(10)*t161 + c5*t191;
+  const Scalar t112 = t71 - Scalar(16.054)*t110;
+  const Scalar t113 = t75 - Scalar(6.054)*t111;
+  const Scalar t114 = Scalar(10)*t82 + c5*t112;
   // Link 4, inward
-  const Scalar t194 = -Scalar(0.1)*s5*t191 - Scalar(0.75)*t164;
-  const Scalar t195 = t167 - Scalar(6.841817186644773)*t194;
-  const Scalar t196 = Scalar(1.4616)*t172 + c4*t192 - s4*t193;
+  const Scalar t115 = -Scalar(0.1)*s5*t112 - Scalar(0.75)*t85;
+  const Scalar t116 = t88 - Scalar(6.841817186644773)*t115;
+  const Scalar t117 = Scalar(1.4616)*t93 + c4*t113 - s4*t114;
   // Link 3, inward
-  const Scalar t197 = Scalar(117.6) + Scalar(31.1832)*t167 - c4*t193 - s4*t192;
-  const Scalar t198 = t176 - Scalar(0.00010749131683127175)*t196;
+  const Scalar t118 = Scalar(117.6) + Scalar(31.1832)*t88 - c4*t114 - s4*t113;
+  const Scalar t119 = t97 - Scalar(0.00010749131683127175)*t117;
   // Link 2, inward
-  const Scalar t199 = t181;
-  const Scalar t200 = c3*t195 - Scalar(0.6841817186644773)*s3*t197 - Scalar(21.27093596059113)*t183;
-  const Scalar t201 = Scalar(0.6841817186644773)*c3*t197 + s3*t195
-      - Scalar(1376.7729371921182)*t176;
-  const Scalar t202 = Scalar(105.68576388888889)*t199 + c2*t200 - s2*t201;
+  const Scalar t120 = t102;
+  const Scalar t121 = c3*t116 - Scalar(0.6841817186644773)*s3*t118 - Scalar(21.27093596059113)*t104;
+  const Scalar t122 = Scalar(0.6841817186644773)*c3*t118 + s3*t116 - Scalar(1376.7729371921182)*t97;
+  const Scalar t123 = Scalar(105.68576388888889)*t120 + c2*t121 - s2*t122;
   // Link 5, outward
-  const Scalar t203 = c5*s5;
-  const Scalar t204 = t203;
-  const Scalar t205 = (s5*s5);
-  const Scalar t206 = t205;
+  const Scalar t124 = c5*s5;
+  const Scalar t125 = t124;
+  const Scalar t126 = (s5*s5);
+  const Scalar t127 = t126;
   // Link 6, outward
-  const Scalar t207 = c5*t31;
-  const Scalar t208 = c5*t29;
+  const Scalar t128 = c5*t13;
+  const Scalar t129 = c5*t11;
   // Link 6, inward
-  const Scalar t209 = c6*t207 - s6*t208;
+  const Scalar t130 = c6*t128 - s6*t129;
   // Link 5, inward
-  const Scalar t210 = c6*t208 + s6*t207 - Scalar(6.054)*t204;
-  const Scalar t211 = c5*t204;
-  const Scalar t212 = s5*t206 + t211;
-  const Scalar t213 = s5*t204;
-  const Scalar t214 = c5*t206 - t213;
-  const Scalar t215 = c5*t209;
-  const Scalar t216 = s5*t209;
+  const Scalar t131 = c6*t129 + s6*t128 - Scalar(6.054)*t125;
+  const Scalar t132 = c5*t125;
+  const Scalar t133 = s5*t127 + t132;
+  const Scalar t134 = s5*t125;
+  const Scalar t135 = c5*t127 - t134;
+  const Scalar t136 = c5*t130;
+  const Scalar t137 = s5*t130;
   // Link 4, inward
-  const Scalar t217 = c4*t212;
-  const Scalar t218 = s4*t212;
-  const Scalar t219 = Scalar(31.1832)*t218 + c4*t215 - s4*t210;
-  const Scalar t220 = t216 - Scalar(1.4616)*t218;
-  const Scalar t221 = Scalar(21.334975369458128)*t217 + t214;
-  const Scalar t222 = c4*t210 + s4*t215 - Scalar(1.4616)*t221;
+  const Scalar t138 = c4*t133;
+  const Scalar t139 = s4*t133;
+  const Scalar t140 = Scalar(31.1832)*t139 + c4*t136 - s4*t131;
+  const Scalar t141 = t137 - Scalar(1.4616)*t139;
+  const Scalar t142 = Scalar(21.334975369458128)*t138 + t135;
+  const Scalar t143 = c4*t131 + s4*t136 - Scalar(1.4616)*t142;
   // Link 3, inward
-  const Scalar t223 = c3*t217 + s3*t214;
-  const Scalar t224 = c3*t214 - s3*t217;
-  const Scalar t225 = Scalar(31.0896)*t224 + t222;
+  const Scalar t144 = c3*t138 + s3*t135;
+  const Scalar t145 = c3*t135 - s3*t138;
+  const Scalar t146 = Scalar(31.0896)*t145 + t143;
   // Link 2, inward
-  const Scalar t226 = c2*t223 + s2*t224;
-  const Scalar t227 = Scalar(0.21630384437239464)*t223 + t218;
-  const Scalar t228 = Scalar(31.0896)*t227 + c3*t220 + s3*t219;
-  const Scalar t229 = Scalar(6.7248)*t224 + c3*t219 - s3*t220;
-  const Scalar t230 = c2*t228 + s2*t229 - Scalar(17.532)*t226;
+  const Scalar t147 = c2*t144 + s2*t145;
+  const Scalar t148 = Scalar(0.21630384437239464)*t144 + t139;
+  const Scalar t149 = Scalar(31.0896)*t148 + c3*t141 + s3*t140;
+  const Scalar t150 = Scalar(6.7248)*t145 + c3*t140 - s3*t141;
+  const Scalar t151 = c2*t149 + s2*t150 - Scalar(17.532)*t147;
   // Link 4, inward
-  const Scalar t231 = Scalar(21.334975369458128)*t32 + c5;
+  const Scalar t152 = Scalar(21.334975369458128)*t14 + c5;
   // Link 3, inward
-  const Scalar t232 = c3*t32 + c5*s3;
-  const Scalar t233 = c3*c5 - s3*t32;
-  const Scalar t234 = Scalar(0.04701250578971746)*t231 - t233;
+  const Scalar t153 = c3*t14 + c5*s3;
+  const Scalar t154 = c3*c5 - s3*t14;
+  const Scalar t155 = Scalar(0.04701250578971746)*t152 - t154;
   // Link 2, inward
-  const Scalar t235 = c2*t232 + s2*t233;
-  const Scalar t236 = s3*t21;
-  const Scalar t237 = c3*t21;
-  const Scalar t238 = Scalar(0.21630384437239464)*t232 + t21;
-  const Scalar t239 = t237 - Scalar(21.27093596059113)*t238 - Scalar(21.334975369458128)*t236;
-  const Scalar t240 = Scalar(21.334975369458128)*t237 + Scalar(4.600985221674877)*t233 + t236;
-  const Scalar t241 = Scalar(11.995073891625616)*t235 + c2*t239 - s2*t240;
+  const Scalar t156 = c2*t153 + s2*t154;
+  const Scalar t157 = s3*t3;
+  const Scalar t158 = c3*t3;
+  const Scalar t159 = Scalar(0.21630384437239464)*t153 + t3;
+  const Scalar t160 = t158 - Scalar(21.27093596059113)*t159 - Scalar(21.334975369458128)*t157;
+  const Scalar t161 = Scalar(21.334975369458128)*t158 + Scalar(4.600985221674877)*t154 + t157;
+  const Scalar t162 = Scalar(11.995073891625616)*t156 + c2*t160 - s2*t161;
   // Link 2, outward
-  const Scalar t242 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
-  const Scalar t243 = Scalar(0.03034994445291536)*c2 + Scalar(1) + Scalar(6.848151693427461)*s2;
+  const Scalar t163 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
+  const Scalar t164 = Scalar(0.03034994445291536)*c2 + Scalar(1) + Scalar(6.848151693427461)*s2;
   // Link 3, outward
-  const Scalar t244 = Scalar(1) + t34;
-  const Scalar t245 = t43 - c3*t244;
-  const Scalar t246 = s3*t244 + t45;
-  const Scalar t247 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t47;
+  const Scalar t165 = Scalar(1) + t32;
+  const Scalar t166 = t41 - c3*t165;
+  const Scalar t167 = s3*t165 + t43;
+  const Scalar t168 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t45;
+  // Link 5, outward
+  const Scalar t169 = t52 - Scalar(0.18805002315886984)*c4;
+  const Scalar t170 = t48 - Scalar(0.18805002315886984)*s4;
+  const Scalar t171 = c5*t169 - Scalar(4.012042612320519)*s5 - t54;
+  // Link 5, inward
+  const Scalar t172 = Scalar(0.484141024043852)*t170 + t61 - Scalar(0.062289772019434406)*t70;
+  const Scalar t173 = Scalar(7.7724)*t171 - Scalar(6.054)*t56 - t74;
+  const Scalar t174 = c5*t172 - Scalar(0.6228977201943441)*t82;
+  // Link 4, inward
+  const Scalar t175 = t50 - Scalar(1.3333333333333333)*t84 - Scalar(2.1405333333333334)*s5*t172;
+  const Scalar t176 = Scalar(5.1313628899835795)*t175 + t88;
+  // Link 3, inward
+  const Scalar t177 = Scalar(117.6) + Scalar(16.054)*c4*t174 + Scalar(31.1832)*t88 - s4*t173;
+  const Scalar t178 = Scalar(1.4616)*t93 + Scalar(16.054)*s4*t174 + Scalar(2325.76925625)*t47
+      + c4*t173;
+  // Link 2, inward
+  const Scalar t179 = t99 - Scalar(0.02674156060059174)*t102;
+  const Scalar t180 = Scalar(0.0009997628760960353)*c3*t176 + Scalar(1)
+      - Scalar(0.0006840194828243263)*s3*t177 - Scalar(0.02126589211321518)*t104;
+  const Scalar t181 = Scalar(1.4616)*s3*t176 + Scalar(10.44) + c3*t177 - Scalar(2012.291325)*t97;
+  // Link 1, inward
+  const Scalar t182 = c2*t180 - Scalar(0.0002499407190240088)*t123
+      - Scalar(0.0006840194828243263)*s2*t181 - Scalar(3.951179396225066)*t179 - t107;
+  const Scalar t183 = t97 - Scalar(0.00010749131683127175)*t178 - Scalar(0.0001626881080241298)*t98
+      - Scalar(0.25)*t119;
+  const Scalar t184 = Scalar(0.6607201850016517)*t178 + t95 - Scalar(0.16518004625041294)*t117;
+  const Scalar t185 = Scalar(3)*t175 + t115 + t86;
+  const Scalar t186 = Scalar(0.6607201850016517)*t173 + t77 - Scalar(0.16518004625041294)*t113;
+  // Link 5, outward
+  const Scalar t187 = t0 - s5;
+  const Scalar t188 = c5 + t2;
+  const Scalar t189 = t108;
+  const Scalar t190 = t187*t188;
+  const Scalar t191 = s4 - t190;
+  const Scalar t192 = (t187*t187) + t59;
+  const Scalar t193 = c4*t188;
+  const Scalar t194 = t193 - t189;
+  // Link 6, outward
+  const Scalar t195 = t8 - s6*t187;
+  const Scalar t196 = t188*t195;
+  const Scalar t197 = c6*t187 + t5;
+  const Scalar t198 = t188*t197;
+  // Link 6, inward
+  const Scalar t199 = c6*t196 + s6*t198;
+  const Scalar t200 = c6*t198 - s6*t196;
+  // Link 5, inward
+  const Scalar t201 = Scalar(0.16518004625041294)*t199 + t189;
+  const Scalar t202 = t193 - Scalar(0.3771022798056559)*t201;
+  const Scalar t203 = Scalar(1.936564096175408)*t49 + t202;
+  const Scalar t204 = Scalar(0.1)*t14 + c4*t187;
+  const Scalar t205 = Scalar(0.062289772019434406)*t200 + s4;
+  const Scalar t206 = t190 - Scalar(2.6518004625041294)*t205;
+  const Scalar t207 = Scalar(5.1353815659068385)*t55 - t206;
+  const Scalar t208 = c5*t191 + s5*t192;
+  const Scalar t209 = c5*t192 - s5*t191;
+  // Link 4, inward
+  const Scalar t210 = s5*t204;
+  const Scalar t211 = Scalar(0.21052631578947367)*t210 + c4;
+  const Scalar t212 = t211 - Scalar(0.33797894736842105)*c5*t203;
+  const Scalar t213 = Scalar(0.1862769230769231)*t207 + s4;
+  const Scalar t214 = c5*t204;
+  const Scalar t215 = t51 - Scalar(1.3333333333333333)*t214;
+  const Scalar t216 = Scalar(1.6054)*s5*t203 - Scalar(0.75)*t215;
+  const Scalar t217 = c4*t208 + s4*t194;
+  const Scalar t218 = c4*t194 - s4*t208;
+  const Scalar t219 = t216 - Scalar(0.14616)*t218;
+  // Link 3, inward
+  const Scalar t220 = Scalar(1) - Scalar(0.11349753694581281)*t217;
+  const Scalar t221 = Scalar(0.003341862043757506)*t209 + Scalar(1);
+  const Scalar t222 = Scalar(3.7712614484722544) + t218 - Scalar(1.042227866286975)*s4*t213
+      - Scalar(1.523256112265579)*c4*t212;
+  const Scalar t223 = Scalar(21.334975369458128)*t217 + t209;
+  const Scalar t224 = Scalar(0.04497230769230769)*t223 + Scalar(286.24852384615383)*t47 + c4*t213
+      - Scalar(1.4615384615384615)*s4*t212;
+  const Scalar t225 = c3*t220 - Scalar(33.962364532019706)*s3*t221;
+  const Scalar t226 = Scalar(0.029444357416787054)*s3*t220 + c3*t221;
+  // Link 2, inward
+  const Scalar t227 = c2*t225;
+  const Scalar t228 = s2*t226;
+  const Scalar t229 = t227 - Scalar(33.962364532019706)*t228;
+  const Scalar t230 = t99 - Scalar(0.006685390150147935)*t229;
+  const Scalar t231 = Scalar(1.9058021010241366)*t225 + t218;
+  const Scalar t232 = Scalar(1) - Scalar(0.001710048707060816)*c3*t219
+      - Scalar(0.005316473028303795)*t231 - Scalar(0.0053324790842018835)*s3*t222;
+  const Scalar t233 = Scalar(3.11832)*c3*t222 + Scalar(4.176) - Scalar(201.2291325)*t226 - s3*t219;
+  // Link 1, inward
+  const Scalar t234 = c2*t232 - Scalar(0.00017100487070608158)*t151
+      - Scalar(0.001710048707060816)*s2*t233 - Scalar(3.951179396225066)*t230 - t107;
+  const Scalar t235 = t146 - Scalar(9303.077025)*t226;
+  const Scalar t236 = Scalar(0.16518004625041294)*t235 + Scalar(5.368351503138421)*t224 + t98;
+  const Scalar t237 = Scalar(0.16518004625041294)*t143 + Scalar(5.368351503138421)*t224 + t95;
+  const Scalar t238 = t86 - Scalar(0.1)*t137 - t216;
+  const Scalar t239 = Scalar(0.16518004625041294)*t131 + t207 + t77;
+  // Link 5, outward
+  const Scalar t240 = Scalar(1) + c4;
+  const Scalar t241 = (t240*t240) + t58;
+  const Scalar t242 = t240*t3;
+  const Scalar t243 = t242 + t3;
+  // Link 6, outward
+  const Scalar t244 = c6*t240 - t7;
+  const Scalar t245 = t244*t3;
+  const Scalar t246 = s6*t240 + t4;
+  const Scalar t247 = t246*t3;
+  // Link 6, inward
+  const Scalar t248 = c6*t245 + s6*t247;
+  const Scalar t249 = c6*t247 - s6*t245;
+  // Link 5, inward
+  const Scalar t250 = t248 - Scalar(16.054)*t242;
+  const Scalar t251 = t3 - Scalar(0.16518004625041294)*t250;
+  const Scalar t252 = Scalar(5.1353815659068385)*t49 + t251;
+  const Scalar t253 = Scalar(10)*t1*t240 + t1;
+  const Scalar t254 = t65 - Scalar(0.16518004625041294)*t249;
+  const Scalar t255 = t78 - s5*t241;
+  const Scalar t256 = c5*t241 + t80;
+  const Scalar t257 = s5*t253;
+  const Scalar t258 = c5*t252 - Scalar(0.16518004625041294)*t257;
+  // Link 4, inward
+  const Scalar t259 = c5*t253;
+  const Scalar t260 = t51 - Scalar(0.13333333333333333)*t259;
+  const Scalar t261 = Scalar(6.054)*s5*t252 - Scalar(7.5)*t260;
+  const Scalar t262 = c4*t255 - s4*t243;
+  const Scalar t263 = c4*t243 + s4*t255;
+  const Scalar t264 = t261 - Scalar(1.4616)*t263;
+  // Link 3, inward
+  const Scalar t265 = Scalar(0.11349753694581281)*t262 + Scalar(1);
+  const Scalar t266 = Scalar(0.003341862043757506)*t256 + Scalar(1);
+  const Scalar t267 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t263 + c4*t258
+      + s4*t254;
+  const Scalar t268 = t256 - Scalar(21.334975369458128)*t262;
+  const Scalar t269 = c4*t254 - Scalar(0.24142715559960357)*t268 - Scalar(1536.682693260654)*t47
+      - s4*t258;
+  const Scalar t270 = c3*t265 - Scalar(33.962364532019706)*s3*t266;
+  const Scalar t271 = Scalar(0.029444357416787054)*s3*t265 + c3*t266;
+  // Link 2, inward
+  const Scalar t272 = c2*t270;
+  const Scalar t273 = s2*t271;
+  const Scalar t274 = t272 - Scalar(33.962364532019706)*t273;
+  const Scalar t275 = t99 - Scalar(0.006685390150147935)*t274;
+  const Scalar t276 = Scalar(1.9058021010241366)*t270 + t263;
+  const Scalar t277 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t264
+      - Scalar(0.001035263487254618)*s3*t267 - Scalar(0.005316473028303795)*t276;
+  const Scalar t278 = Scalar(41.76) + Scalar(6.054)*c3*t267 - Scalar(2012.291325)*t271 - s3*t264;
+  // Link 1, inward
+  const Scalar t279 = Scalar(0.0002499407190240088)*t162 + c2*t277
+      - Scalar(0.00017100487070608158)*s2*t278 - Scalar(3.951179396225066)*t275 - t107;
+  const Scalar t280 = Scalar(299.234375)*t271 + t155;
+  const Scalar t281 = t98 - Scalar(5.1353815659068385)*t280 - t269;
+  const Scalar t282 = t95 - Scalar(0.24142715559960357)*t152 - t269;
+  const Scalar t283 = t86 - Scalar(0.1)*t261;
+  const Scalar t284 = t77 - t254;
+  // Link 6, outward
+  const Scalar t285 = Scalar(1) + t3;
+  const Scalar t286 = t285*t9;
+  const Scalar t287 = t285*t6;
+  // Link 6, inward
+  const Scalar t288 = c6*t286 + s6*t287;
+  const Scalar t289 = c6*t287 - s6*t286;
+  // Link 5, inward
+  const Scalar t290 = t63 - Scalar(0.062289772019434406)*t288;
+  const Scalar t291 = t65 - Scalar(0.16518004625041294)*t289;
+  const Scalar t292 = c5*t290 - Scalar(0.6228977201943441)*t82;
+  // Link 4, inward
+  const Scalar t293 = Scalar(1.6054)*s5*t290 - Scalar(0.75)*t85;
+  const Scalar t294 = t88 - Scalar(6.841817186644773)*t293;
+  // Link 3, inward
+  const Scalar t295 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t292
+      + Scalar(5.150842418235877)*t88 + s4*t291;
+  const Scalar t296 = c4*t291 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t292;
+  // Link 2, inward
+  const Scalar t297 = Scalar(0.0002499407190240088)*c3*t294 + Scalar(1)
+      - Scalar(0.001035263487254618)*s3*t295 - Scalar(0.005316473028303795)*t104;
+  const Scalar t298 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t295 + s3*t294
+      - Scalar(1376.7729371921182)*t97;
+  // Link 1, inward
+  const Scalar t299 = c2*t297 - Scalar(0.0002499407190240088)*s2*t298
+      - Scalar(3.951179396225066)*t103 - t107;
+  const Scalar t300 = t95 - t296;
+  const Scalar t301 = -t300;
+  const Scalar t302 = t86 - t293;
+  const Scalar t303 = t77 - t291;
+  // Link 5, inward
+  const Scalar t304 = t202 - Scalar(0.09104273078360534)*s4;
+  const Scalar t305 = -Scalar(1.4616)*t109 - Scalar(6.054)*t206;
+  // Link 4, inward
+  const Scalar t306 = t211 - Scalar(0.33797894736842105)*c5*t304;
+  const Scalar t307 = Scalar(0.03076923076923077)*t305 + s4;
+  const Scalar t308 = Scalar(1.6054)*s5*t304 - Scalar(0.75)*t215;
+  const Scalar t309 = t218 - Scalar(6.841817186644773)*t308;
+  const Scalar t310 = Scalar(0.04497230769230769)*t223 + c4*t307
+      - Scalar(1.4615384615384615)*s4*t306;
+  // Link 3, inward
+  const Scalar t311 = Scalar(3.7712614484722544) + t218 - Scalar(1.042227866286975)*s4*t307
+      - Scalar(1.523256112265579)*c4*t306;
+  // Link 2, inward
+  const Scalar t312 = t229;
+  const Scalar t313 = c3*t309 - Scalar(21.27093596059113)*t231 - Scalar(21.334975369458128)*s3*t311;
+  const Scalar t314 = Scalar(21.334975369458128)*c3*t311 + s3*t309
+      - Scalar(1376.7729371921182)*t226;
+  // Link 1, inward
+  const Scalar t315 = Scalar(105.68576388888889)*t312 + c2*t313 - Scalar(0.6841817186644773)*t151
+      - s2*t314 - t123;
+  const Scalar t316 = Scalar(0.00010749131683127175)*t235 + Scalar(0.003493467797016332)*t310
+      + t119;
+  const Scalar t317 = t117 - Scalar(32.5)*t310 - t143;
+  const Scalar t318 = t115 - Scalar(0.1)*t137 - t308;
+  const Scalar t319 = t113 - t131 - t305;
+  // Link 5, inward
+  const Scalar t320 = s4 - Scalar(4.142036124794745)*t251;
+  const Scalar t321 = Scalar(6.054)*t111 - t249;
+  const Scalar t322 = Scalar(0.6841817186644773)*t257 + c5*t320;
+  // Link 4, inward
+  const Scalar t323 = -Scalar(5.1313628899835795)*t260 - s5*t320;
+  const Scalar t324 = t263 - t323;
+  const Scalar t325 = Scalar(0.6841817186644773)*c4*t321 + s4*t322 - t268;
+  // Link 3, inward
+  const Scalar t326 = Scalar(0.6841817186644773)*s4*t321 + Scalar(21.334975369458128)*t263
+      + Scalar(80.45977011494253) - c4*t322;
+  // Link 2, inward
+  const Scalar t327 = t274;
+  const Scalar t328 = c3*t324 - Scalar(21.27093596059113)*t276 - s3*t326;
+  const Scalar t329 = c3*t326 + s3*t324 - Scalar(1376.7729371921182)*t271;
+  // Link 1, inward
+  const Scalar t330 = Scalar(105.68576388888889)*t327 + c2*t328 + t162 - s2*t329 - t123;
+  const Scalar t331 = t119 - Scalar(0.0001571093086805868)*t325 - Scalar(0.003341862043757506)*t280;
+  const Scalar t332 = Scalar(0.6841817186644773)*t117 + t152 + t325;
+  const Scalar t333 = t115 - Scalar(0.14616)*t323;
+  const Scalar t334 = t113 + t321;
+  // Link 5, inward
+  const Scalar t335 = t110 - Scalar(0.062289772019434406)*t288;
+  const Scalar t336 = t111 - Scalar(0.16518004625041294)*t289;
+  const Scalar t337 = c5*t335 - Scalar(0.6228977201943441)*t82;
+  // Link 4, inward
+  const Scalar t338 = Scalar(1.6054)*s5*t335 - Scalar(0.75)*t85;
+  const Scalar t339 = t88 - Scalar(6.841817186644773)*t338;
+  const Scalar t340 = c4*t336 - Scalar(0.24142715559960357)*t93
+      - Scalar(2.6518004625041294)*s4*t337;
+  // Link 3, inward
+  const Scalar t341 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t337
+      + Scalar(5.150842418235877)*t88 + s4*t336;
+  // Link 2, inward
+  const Scalar t342 = c3*t339 - Scalar(21.27093596059113)*t104 - Scalar(4.142036124794745)*s3*t341;
+  const Scalar t343 = Scalar(4.142036124794745)*c3*t341 + s3*t339 - Scalar(1376.7729371921182)*t97;
+  // Link 1, inward
+  const Scalar t344 = Scalar(105.68576388888889)*t120 + c2*t342 - s2*t343 - t123;
+  const Scalar t345 = Scalar(0.0006507524320965191)*t340 + t97 - t119;
+  const Scalar t346 = Scalar(6.054)*t340 + t117;
+  const Scalar t347 = t115 - t338;
+  const Scalar t348 = Scalar(6.054)*t336 + t113;
+  // Link 5, outward
+  const Scalar t349 = Scalar(1) + t126;
+  // Link 6, outward
+  const Scalar t350 = c6 + t12;
+  const Scalar t351 = c5*t350;
+  const Scalar t352 = t10 - s6;
+  const Scalar t353 = c5*t352;
+  // Link 5, inward
+  const Scalar t354 = c6*t351 - s6*t353;
+  const Scalar t355 = c5 - Scalar(0.04523249502442555)*t354;
+  const Scalar t356 = c6*t353 + s6*t351 - Scalar(6.054)*t125;
+  const Scalar t357 = s5*t349 + t132;
+  const Scalar t358 = c5*t349 - t134;
+  const Scalar t359 = Scalar(0.497557445268681)*t126 + c5*t355;
+  const Scalar t360 = t124 - Scalar(2.009818181818182)*s5*t355;
+  // Link 4, inward
+  const Scalar t361 = Scalar(2)*t0 + c4*t357;
+  const Scalar t362 = t108 - Scalar(0.5)*s4*t357;
+  const Scalar t363 = Scalar(0.04523249502442555)*s4*t356 + Scalar(2.8209878776913335)*t362
+      + c4*t359;
+  const Scalar t364 = Scalar(0.26574545454545456)*t362 + t360;
+  const Scalar t365 = c4*t356 - Scalar(1.4616)*t358 - Scalar(22.108)*s4*t359 - Scalar(31.1832)*t361;
+  // Link 3, inward
+  const Scalar t366 = c3*t361 + s3*t358;
+  const Scalar t367 = c3*t358 - s3*t361;
+  // Link 2, inward
+  const Scalar t368 = c2*t366 + s2*t367;
+  const Scalar t369 = Scalar(0.6113454545454545)*t366 + c3*t364 - Scalar(2.009818181818182)*s3*t363
+      - Scalar(5.652654545454546)*t362;
+  const Scalar t370 = Scalar(2.009818181818182)*c3*t363 + s3*t364 - Scalar(0.6113454545454545)*t367;
+  // Link 1, inward
+  const Scalar t371 = Scalar(0.13287272727272728)*t162 + c2*t369 - Scalar(0.09090909090909091)*t151
+      - Scalar(1.5938181818181818)*t368 - s2*t370;
+  const Scalar t372 = t155 + t367;
+  const Scalar t373 = t146 - Scalar(31.0896)*t372 - t365;
+  const Scalar t374 = t143 - Scalar(1.4616)*t152 - t365;
+  const Scalar t375 = t137 - Scalar(11)*t360;
+  const Scalar t376 = t131 - t356;
+  // Link 6, outward
+  const Scalar t377 = Scalar(1) + c5;
+  const Scalar t378 = t13*t377;
+  const Scalar t379 = t11*t377;
+  // Link 6, inward
+  const Scalar t380 = c6*t378 - s6*t379;
+  // Link 5, inward
+  const Scalar t381 = c6*t379 + s6*t378 - Scalar(6.054)*t125;
+  const Scalar t382 = c5*t380;
+  const Scalar t383 = s5*t380;
+  // Link 4, inward
+  const Scalar t384 = Scalar(31.1832)*t139 + c4*t382 - s4*t381;
+  const Scalar t385 = t139 - Scalar(0.6841817186644773)*t383;
+  const Scalar t386 = c4*t381 + s4*t382 - Scalar(1.4616)*t142;
+  // Link 2, inward
+  const Scalar t387 = c3*t385 - Scalar(0.6841817186644773)*s3*t384 - Scalar(21.27093596059113)*t148;
+  const Scalar t388 = Scalar(0.6841817186644773)*c3*t384 + Scalar(4.600985221674877)*t145 + s3*t385;
+  // Link 1, inward
+  const Scalar t389 = Scalar(0.6841817186644773)*t151 + Scalar(11.995073891625616)*t147 + c2*t387
+      - s2*t388;
+  const Scalar t390 = t143 - t386;
+  const Scalar t391 = -t390;
+  const Scalar t392 = t137 - t383;
+  const Scalar t393 = t131 - t381;
+  // Link 6, inward
+  const Scalar t394 = (c6*c6) + (s6*s6);
+  // Link 5, inward
+  const Scalar t395 = c5*t394;
+  const Scalar t396 = s5*t394;
+  // Link 4, inward
+  const Scalar t397 = Scalar(31.1832)*t3 + c4*t395;
+  const Scalar t398 = t3 - Scalar(0.6841817186644773)*t396;
+  const Scalar t399 = t152 - Scalar(0.6841817186644773)*s4*t395;
+  // Link 2, inward
+  const Scalar t400 = c3*t398 - Scalar(0.6841817186644773)*s3*t397 - Scalar(21.27093596059113)*t159;
+  const Scalar t401 = Scalar(0.6841817186644773)*c3*t397 + Scalar(4.600985221674877)*t154 + s3*t398;
+  // Link 1, inward
+  const Scalar t402 = Scalar(11.995073891625616)*t156 + c2*t400 - s2*t401 - t162;
+  const Scalar t403 = t154 + t155 - Scalar(0.04701250578971746)*t399;
+  const Scalar t404 = t152 - t399;
+  // Link 3, outward
+  const Scalar t405 = c23*s23;
+  const Scalar t406 = (c23*c23);
+  const Scalar t407 = t405 - Scalar(0.029444357416787054)*t406;
+  const Scalar t408 = -Scalar(33.962364532019706)*t407;
+  const Scalar t409 = (s23*s23);
+  const Scalar t410 = t405 - Scalar(33.962364532019706)*t409;
+  const Scalar t411 = t410;
+  const Scalar t412 = Scalar(17.111320790816325)*t46 + t406;
+  const Scalar t413 = Scalar(1.9847891899874475)*t405 + t46;
+  const Scalar t414 = Scalar(0.5038318452380952)*t413;
+  const Scalar t415 = Scalar(0.029444357416787054)*t44 + t42;
+  const Scalar t416 = t405 - Scalar(0.03562926694449668)*t406;
+  const Scalar t417 = Scalar(28.066813767395253)*t416 + t409;
+  const Scalar t418 = Scalar(0.028683086443649003)*t417 + t415;
+  const Scalar t419 = -Scalar(34.863751568876914)*t418;
   // Link 4, outward
-  const Scalar t248 = t2 - s4;
-  const Scalar t249 = c4 + t4;
-  const Scalar t250 = c4*t1;
-  const Scalar t251 = s4*t1;
-  const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t245 - Scalar(21.334975369458128)*t64;
-  const Scalar t253 = Scalar(21.334975369458128)*t1 + t0;
-  const Scalar t254 = t253 - Scalar(2.3004926108374386)*t247;
-  const Scalar t255 = t1*t249 - Scalar(0.1875)*t250;
-  const Scalar t256 = t1*t248;
-  const Scalar t257 = t0 - Scalar(0.1875)*t248*t249;
+  const Scalar t420 = t405 - Scalar(0.04687139228815516)*t406;
+  const Scalar t421 = Scalar(1.0030106530801297)*t420 + t42;
+  const Scalar t422 = -Scalar(21.27093596059113)*t421;
+  const Scalar t423 = Scalar(4.600985221674877)*c4*t46 + s4*t422;
+  const Scalar t424 = c23*t18;
+  const Scalar t425 = c23*t16;
+  const Scalar t426 = t16*t18;
   // Link 5, outward
-  const Scalar t258 = c5*t248 + t7;
-  const Scalar t259 = t9 - s5*t248;
-  const Scalar t260 = c5*t250 - s5*t0;
-  const Scalar t261 = Scalar(21.27093596059113)*t246 + Scalar(21.334975369458128) - t71;
-  const Scalar t262 = Scalar(2)*s4*t254 + c4*t252;
-  const Scalar t263 = t258*t259;
-  const Scalar t264 = t251 - t263;
-  const Scalar t265 = (t249*t249) + (t258*t258);
-  const Scalar t266 = t249*t259;
-  const Scalar t267 = t260 + t266;
-  const Scalar t268 = c4*t254 - Scalar(0.5)*s4*t252;
-  const Scalar t269 = c5*t262 + s5*t261;
+  const Scalar t427 = Scalar(1.0030106530801297)*t409 + t44;
+  const Scalar t428 = t405 - Scalar(21.27093596059113)*t427;
+  const Scalar t429 = t428;
+  const Scalar t430 = c4*t422 - Scalar(4.600985221674877)*s4*t46;
+  const Scalar t431 = c5*t430 - s5*t429;
+  const Scalar t432 = t21*t24;
+  const Scalar t433 = t432;
+  const Scalar t434 = (t21*t21);
+  const Scalar t435 = (t18*t18);
+  const Scalar t436 = t434 + t435;
+  const Scalar t437 = t18*t24;
+  const Scalar t438 = t437;
+  const Scalar t439 = t437 - Scalar(0.09104273078360534)*t423;
+  const Scalar t440 = t18*t21;
+  const Scalar t441 = t432 - Scalar(0.24142715559960357)*t431;
   // Link 6, outward
-  const Scalar t270 = c6*t249 + s6*t258;
-  const Scalar t271 = t259*t270;
-  const Scalar t272 = c6*t258 - s6*t249;
-  const Scalar t273 = t259*t272;
-  const Scalar t274 = c5*t0 + s5*t250;
-  // Link 6, inward
-  const Scalar t275 = c6*t271 - s6*t273;
-  const Scalar t276 = c6*t273 + s6*t271;
+  const Scalar t442 = t24*t30;
+  const Scalar t443 = t24*t27;
   // Link 5, inward
-  const Scalar t277 = t260 - Scalar(0.16518004625041294)*t275;
-  const Scalar t278 = Scalar(0.3771022798056559)*t277 + t266;
-  const Scalar t279 = Scalar(0.18208546156721067)*t268 + t278;
-  const Scalar t280 = Scalar(0.1)*t274 + t249*t258;
-  const Scalar t281 = Scalar(0.062289772019434406)*t276 + t251;
-  const Scalar t282 = t263 - Scalar(2.6518004625041294)*t281;
-  const Scalar t283 = Scalar(1.4616)*t269 - Scalar(6.054)*t282;
-  const Scalar t284 = c5*t264 - s5*t265;
-  const Scalar t285 = c5*t265 + s5*t264;
+  const Scalar t444 = c6*t442 - Scalar(16.054)*t439 - s6*t443;
+  const Scalar t445 = c6*t443 + s6*t442 - Scalar(6.054)*t441;
+  const Scalar t446 = c5*t433;
+  const Scalar t447 = s5*t436 + t446;
+  const Scalar t448 = s5*t433;
+  const Scalar t449 = c5*t436 - t448;
   // Link 4, inward
-  const Scalar t286 = s5*t280;
-  const Scalar t287 = t255 - Scalar(0.25)*t286;
-  const Scalar t288 = c5*t279 - Scalar(2.4915908807773763)*t287;
-  const Scalar t289 = Scalar(0.03076923076923077)*t283 + t256;
-  const Scalar t290 = c5*t280;
-  const Scalar t291 = Scalar(0.25)*t290 + t257;
-  const Scalar t292 = Scalar(4)*t291 - Scalar(1.6054)*s5*t279;
-  const Scalar t293 = c4*t284 - s4*t267;
-  const Scalar t294 = c4*t267 + s4*t284;
+  const Scalar t450 = s5*t440;
+  const Scalar t451 = t424 - Scalar(0.25)*t450;
+  const Scalar t452 = Scalar(40)*t451 + c5*t444;
+  const Scalar t453 = Scalar(32.5)*t425 + t445;
+  const Scalar t454 = c5*t440;
+  const Scalar t455 = t426 - Scalar(1.3333333333333333)*t454;
+  const Scalar t456 = Scalar(0.1)*s5*t444 - Scalar(0.75)*t455;
+  const Scalar t457 = c4*t447 + s4*t438;
+  const Scalar t458 = c4*t438 - s4*t447;
   // Link 3, inward
-  const Scalar t295 = Scalar(0.11349753694581281)*t293 + Scalar(1) - Scalar(33.962364532019706)*t51;
-  const Scalar t296 = Scalar(0.003341862043757506)*t285 + Scalar(1)
-      - Scalar(0.029444357416787054)*t54;
-  const Scalar t297 = Scalar(0.056748768472906407)*t294 + Scalar(33.962364532019706)*t1 + t0;
-  const Scalar t298 = Scalar(28.700628796825)*t1 + t0;
-  const Scalar t299 = Scalar(17.114405352882322)*t298 + t294;
-  const Scalar t300 = Scalar(0.13651360544217686)*c4*t288 + Scalar(0.26516326530612244)*t299
-      + Scalar(0.2763605442176871)*s4*t289 + Scalar(1) - Scalar(17.111320790816325)*t247 - t50;
-  const Scalar t301 = Scalar(1.5777473767065957)*t1 + t0;
-  const Scalar t302 = Scalar(231.42831486042692)*t301 + t294;
-  const Scalar t303 = Scalar(0.00432099244469327)*t302 + Scalar(0.02956344037146463)*t292
-      - Scalar(0.17516523191595115)*t247 - Scalar(0.34766605876842405)*t49;
-  const Scalar t304 = t285 - Scalar(21.334975369458128)*t293;
-  const Scalar t305 = t60 - Scalar(0.005477419906997975)*t304;
-  const Scalar t306 = Scalar(286.24852384615383)*t245 + Scalar(8.210491153846155)*t305 + c4*t289
-      - Scalar(0.49396923076923077)*s4*t288 - Scalar(230.44232615384615)*t49
-      - Scalar(8.428403846153847)*t246;
-  const Scalar t307 = c3*t295 - Scalar(33.962364532019706)*s3*t296;
-  const Scalar t308 = Scalar(0.029444357416787054)*s3*t295 + c3*t296;
+  const Scalar t459 = t408 - Scalar(0.11349753694581281)*t457;
+  const Scalar t460 = t411 - Scalar(0.11349753694581281)*t449;
+  const Scalar t461 = c4*t452 - s4*t453;
+  const Scalar t462 = t412 - Scalar(0.26516326530612244)*t458;
+  const Scalar t463 = Scalar(0.008503401360544218)*t461 + t462;
+  const Scalar t464 = t414 - Scalar(0.012428571428571428)*t458;
+  const Scalar t465 = t464 - Scalar(0.08503401360544217)*t456;
+  const Scalar t466 = t419 - Scalar(0.005477419906997975)*t449;
+  const Scalar t467 = t457 - Scalar(8.557202676441161)*t466;
+  const Scalar t468 = c4*t453 + s4*t452 - Scalar(31.1832)*t467;
+  const Scalar t469 = c3*t459 + s3*t460;
+  const Scalar t470 = c3*t460 - s3*t459;
   // Link 2, inward
-  const Scalar t309 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t308 - t38;
-  const Scalar t310 = Scalar(1) - Scalar(0.006685390150147935)*t307
-      - Scalar(0.027505605189180073)*t35;
-  const Scalar t311 = c2*t310 - s2*t309;
-  const Scalar t312 = Scalar(0.10815192218619732)*t307 + t297;
-  const Scalar t313 = Scalar(0.001442315624057293)*s2*t242 + Scalar(0.011682743603035553)*c3*t303
-      + Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(1.3831354401435558)*s2
-      - Scalar(0.004061693424069389)*s3*t300 - Scalar(0.018921628495119677)*t312;
-  const Scalar t314 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t300
-      + Scalar(8.099991020114942)*s3*t303 + Scalar(8.5)*s2 + c2*t242
-      - Scalar(48.187052801724136)*t308 - Scalar(958.9686314655172)*c2;
-  // Link 1, inward
-  const Scalar t315 = Scalar(0.004061693424069389)*t125 + c2*t313
-      - Scalar(0.001442315624057293)*s2*t314 - Scalar(0.20197207977606937)*t186
-      - Scalar(0.7980279202239307)*t311;
-  const Scalar t316 = t114 + t37;
-  const Scalar t317 = Scalar(0.001035263487254618)*t177 + Scalar(0.03034994445291536)*t316 + c2
-      - Scalar(0.005557658297947652)*t306 - Scalar(1.5908714838288431)*t308 - c2*t243;
-  const Scalar t318 = Scalar(0.1862769230769231)*t174 + t111 - t306;
-  const Scalar t319 = t100 - t165 - t292;
-  const Scalar t320 = Scalar(6.054)*t156 + t89 - t283;
+  const Scalar t471 = Scalar(0.005634437683119224)*t468 + t40 - Scalar(1.5434027777777777)*t470;
+  const Scalar t472 = c2*t469 + s2*t470;
+  const Scalar t473 = c2*t34;
+  const Scalar t474 = s2*t37;
+  const Scalar t475 = t473 + t474;
+  const Scalar t476 = t475 - Scalar(0.006685390150147935)*t472;
+  const Scalar t477 = t39 - Scalar(0.7444827586206897)*t458;
+  const Scalar t478 = t469 - Scalar(0.7048026919547262)*t477;
+  const Scalar t479 = Scalar(0.5038318452380952)*t478 + c3*t465 - s3*t463;
+  const Scalar t480 = Scalar(1.4188368055555556)*t470 + t38;
+  const Scalar t481 = c3*t463 + s3*t465 - Scalar(0.3551020408163265)*t480;
+  const Scalar t482 = Scalar(196.47665072278912)*t476 + c2*t479 - s2*t481;
   // Link 4, outward
-  const Scalar t321 = Scalar(1) - Scalar(21.27093596059113)*t65;
-  const Scalar t322 = t253 - Scalar(2.3004926108374386)*t48;
+  const Scalar t483 = t15 - s4;
+  const Scalar t484 = c4 + t17;
+  const Scalar t485 = c23*c4;
+  const Scalar t486 = c23*s4;
+  const Scalar t487 = Scalar(1) + Scalar(21.27093596059113)*t166 - Scalar(21.334975369458128)*t420;
+  const Scalar t488 = Scalar(0.04687139228815516)*s23 + c23;
+  const Scalar t489 = t488 - Scalar(0.10782729161856384)*t168;
+  const Scalar t490 = c23*t484 - Scalar(0.1875)*t485;
+  const Scalar t491 = c23*t483;
+  const Scalar t492 = s23 - Scalar(0.1875)*t483*t484;
   // Link 5, outward
-  const Scalar t323 = Scalar(21.27093596059113)*t72 + Scalar(21.334975369458128);
-  const Scalar t324 = Scalar(2)*s4*t322 + c4*t321;
-  const Scalar t325 = c4*t322 - Scalar(0.5)*s4*t321;
-  const Scalar t326 = c5*t324 + s5*t323;
+  const Scalar t493 = c5*t483 + t19;
+  const Scalar t494 = t22 - s5*t483;
+  const Scalar t495 = c5*t485 - s23*s5;
+  const Scalar t496 = Scalar(21.27093596059113)*t167 + Scalar(21.334975369458128)
+      + Scalar(21.334975369458128)*t409 - t405;
+  const Scalar t497 = Scalar(42.669950738916256)*s4*t489 + c4*t487;
+  const Scalar t498 = t493*t494;
+  const Scalar t499 = t486 - t498;
+  const Scalar t500 = (t484*t484) + (t493*t493);
+  const Scalar t501 = t484*t494;
+  const Scalar t502 = t495 + t501;
+  const Scalar t503 = c4*t489 - Scalar(0.02343569614407758)*s4*t487;
+  const Scalar t504 = c5*t497 + s5*t496;
+  // Link 6, outward
+  const Scalar t505 = c6*t484 + s6*t493;
+  const Scalar t506 = t494*t505;
+  const Scalar t507 = c6*t493 - s6*t484;
+  const Scalar t508 = t494*t507;
+  const Scalar t509 = c5*s23 + s5*t485;
+  // Link 6, inward
+  const Scalar t510 = c6*t506 - s6*t508;
+  const Scalar t511 = c6*t508 + s6*t506;
   // Link 5, inward
-  const Scalar t327 = Scalar(0.18208546156721067)*t325 + t278;
-  const Scalar t328 = Scalar(1.4616)*t326 - Scalar(6.054)*t282;
+  const Scalar t512 = t495 - Scalar(0.16518004625041294)*t510;
+  const Scalar t513 = Scalar(0.3771022798056559)*t512 + t501;
+  const Scalar t514 = Scalar(3.884788837672854)*t503 + t513;
+  const Scalar t515 = Scalar(0.1)*t509 + t484*t493;
+  const Scalar t516 = Scalar(0.062289772019434406)*t511 + t486;
+  const Scalar t517 = t498 - Scalar(2.6518004625041294)*t516;
+  const Scalar t518 = Scalar(0.24142715559960357)*t504 - t517;
+  const Scalar t519 = c5*t499 - s5*t500;
+  const Scalar t520 = c5*t500 + s5*t499;
   // Link 4, inward
-  const Scalar t329 = c5*t327 - Scalar(2.4915908807773763)*t287;
-  const Scalar t330 = Scalar(0.03076923076923077)*t328 + t256;
-  const Scalar t331 = Scalar(4)*t291 - Scalar(1.6054)*s5*t327;
+  const Scalar t521 = s5*t515;
+  const Scalar t522 = t490 - Scalar(0.25)*t521;
+  const Scalar t523 = c5*t514 - Scalar(2.4915908807773763)*t522;
+  const Scalar t524 = Scalar(0.1862769230769231)*t518 + t491;
+  const Scalar t525 = c5*t515;
+  const Scalar t526 = Scalar(0.25)*t525 + t492;
+  const Scalar t527 = Scalar(4)*t526 - Scalar(1.6054)*s5*t514;
+  const Scalar t528 = c4*t519 - s4*t502;
+  const Scalar t529 = c4*t502 + s4*t519;
   // Link 3, inward
-  const Scalar t332 = Scalar(0.13651360544217686)*c4*t329 + Scalar(0.26516326530612244)*t299
-      + Scalar(0.2763605442176871)*s4*t330 + Scalar(1) - Scalar(17.111320790816325)*t56;
-  const Scalar t333 = Scalar(0.00432099244469327)*t302 + Scalar(0.02956344037146463)*t331
-      - Scalar(0.17516523191595115)*t58;
-  const Scalar t334 = Scalar(8.210491153846155)*t305 + c4*t330 - Scalar(0.49396923076923077)*s4*t329
-      - Scalar(230.44232615384615)*t62;
+  const Scalar t530 = Scalar(0.11349753694581281)*t528 + Scalar(1)
+      - Scalar(33.962364532019706)*t407;
+  const Scalar t531 = Scalar(0.003341862043757506)*t520 + Scalar(1)
+      - Scalar(0.029444357416787054)*t410;
+  const Scalar t532 = Scalar(0.001670931021878753)*t529 + Scalar(0.029444357416787054)*s23 + c23;
+  const Scalar t533 = Scalar(0.03484244220149716)*s23 + c23;
+  const Scalar t534 = Scalar(491.19419511147026)*t533 + t529;
+  const Scalar t535 = t406 - Scalar(0.26516326530612244)*t534;
+  const Scalar t536 = Scalar(0.13651360544217686)*c4*t523 + Scalar(0.2763605442176871)*s4*t524
+      + Scalar(1) - Scalar(17.111320790816325)*t168 - t535;
+  const Scalar t537 = Scalar(0.6338150294297488)*s23 + c23;
+  const Scalar t538 = Scalar(365.1354166666667)*t537 + t529;
+  const Scalar t539 = Scalar(0.0027387099534989874)*t538 + Scalar(0.018737752829084478)*t527
+      - Scalar(0.11102235662187734)*t168 - Scalar(0.22035597327003345)*t405;
+  const Scalar t540 = t520 - Scalar(21.334975369458128)*t528;
+  const Scalar t541 = Scalar(0.1217953933890491)*c4*t524 + Scalar(34.863751568876914)*t166
+      - Scalar(0.005477419906997975)*t540 - Scalar(0.06016317678362444)*s4*t523
+      - Scalar(1.0265407620840823)*t167 - t417;
+  const Scalar t542 = c3*t530 - Scalar(33.962364532019706)*s3*t531;
+  const Scalar t543 = Scalar(0.029444357416787054)*s3*t530 + c3*t531;
   // Link 2, inward
-  const Scalar t335 = Scalar(0.22705165731809812)*s2*t308 + t118
-      - Scalar(0.006685390150147935)*c2*t307;
-  const Scalar t336 = Scalar(0.12345692699123628)*t41 + c3*t333
-      - Scalar(0.34766605876842405)*s3*t332 - Scalar(1.6196219944605503)*t312;
-  const Scalar t337 = Scalar(0.12345692699123628)*t40 + Scalar(0.34766605876842405)*c3*t332
-      + s3*t333 - Scalar(5.949025459665305)*t308;
+  const Scalar t544 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t543 - t36;
+  const Scalar t545 = Scalar(1) - Scalar(0.006685390150147935)*t542
+      - Scalar(0.027505605189180073)*t33;
+  const Scalar t546 = c2*t545 - s2*t544;
+  const Scalar t547 = Scalar(0.0031844638521629355)*t542 + t532;
+  const Scalar t548 = Scalar(0.001442315624057293)*s2*t163 + Scalar(0.012259682804486992)*c2
+      + Scalar(0.018432418072425107)*c3*t539 + Scalar(1) + Scalar(1.3831354401435558)*s2
+      - Scalar(0.004061693424069389)*s3*t536 - Scalar(0.642623244490706)*t547;
+  const Scalar t549 = Scalar(12.779739583333333)*s3*t539 + Scalar(16.21875)
+      + Scalar(2.8160919540229883)*c3*t536 + Scalar(8.5)*s2 + c2*t163
+      - Scalar(48.187052801724136)*t543 - Scalar(958.9686314655172)*c2;
   // Link 1, inward
-  const Scalar t338 = Scalar(0.34766605876842405)*t125 + c2*t336 - Scalar(0.00432099244469327)*t202
-      - Scalar(68.30826279681233)*t335 - s2*t337;
-  const Scalar t339 = t198 - t308;
-  const Scalar t340 = t42 - t114;
-  const Scalar t341 = Scalar(0.18311922470137482)*t334 + t340 - Scalar(52.41760775862069)*t339;
-  const Scalar t342 = t111 - Scalar(0.03076923076923077)*t196 - t334;
-  const Scalar t343 = t100 - t194 - t331;
-  const Scalar t344 = t89 - t192 - t328;
+  const Scalar t550 = Scalar(0.004061693424069389)*t482 + c2*t548
+      - Scalar(0.001442315624057293)*s2*t549 - Scalar(0.20197207977606937)*t107
+      - Scalar(0.7980279202239307)*t546;
+  const Scalar t551 = t35 + t471;
+  const Scalar t552 = Scalar(0.001035263487254618)*t98 + Scalar(0.03034994445291536)*t551 + c2
+      - Scalar(0.04563110429139887)*t541 - Scalar(1.5908714838288431)*t543 - c2*t164;
+  const Scalar t553 = Scalar(0.16518004625041294)*t468 + t95 - Scalar(44.076802527254706)*t541;
+  const Scalar t554 = t527 + t86 - t456;
+  const Scalar t555 = Scalar(0.16518004625041294)*t445 + t77 - t518;
   // Link 4, outward
-  const Scalar t345 = Scalar(1) + t1;
+  const Scalar t556 = Scalar(1) - Scalar(21.27093596059113)*t421;
+  const Scalar t557 = t488 - Scalar(0.10782729161856384)*t46;
   // Link 5, outward
-  const Scalar t346 = s5*t345 + t6;
-  const Scalar t347 = c5*t345 - t10;
-  const Scalar t348 = c5*t5;
-  const Scalar t349 = t346*t347;
-  const Scalar t350 = t3 - t349;
-  const Scalar t351 = (t346*t346) + t78;
-  const Scalar t352 = t347*t5;
-  const Scalar t353 = t352 - t348;
-  // Link 6, outward
-  const Scalar t354 = s6*t346 + t15;
-  const Scalar t355 = t347*t354;
-  const Scalar t356 = c6*t346 - t13;
-  const Scalar t357 = t347*t356;
-  const Scalar t358 = s5*t5;
+  const Scalar t558 = Scalar(21.334975369458128) - t428;
+  const Scalar t559 = Scalar(42.669950738916256)*s4*t557 + c4*t556;
+  const Scalar t560 = c4*t557 - Scalar(0.02343569614407758)*s4*t556;
+  const Scalar t561 = c5*t559 + s5*t558;
   // Link 5, inward
-  const Scalar t359 = Scalar(6.054)*t348 + Scalar(6.7248)*t67 + c6*t355 - Scalar(16.054)*t352
-      - s6*t357;
-  const Scalar t360 = t346*t5 - Scalar(0.1)*t358;
-  const Scalar t361 = Scalar(16.054)*t3 + c6*t357 + s6*t355 - Scalar(31.1832)*t75
-      - Scalar(6.054)*t349;
-  const Scalar t362 = c5*t350 - s5*t351;
-  const Scalar t363 = c5*t351 + s5*t350;
+  const Scalar t562 = Scalar(3.884788837672854)*t560 + t513;
+  const Scalar t563 = Scalar(1.4616)*t561 - Scalar(6.054)*t517;
   // Link 4, inward
-  const Scalar t364 = Scalar(40)*t345*t5 + Scalar(7.5)*t5 + c5*t359 - Scalar(10)*s5*t360;
-  const Scalar t365 = Scalar(0.03076923076923077)*t361 + t3*t345;
-  const Scalar t366 = Scalar(0.1)*s5*t359 + c5*t360 - Scalar(0.75)*t70;
-  const Scalar t367 = c4*t362 - s4*t353;
-  const Scalar t368 = c4*t353 + s4*t362;
+  const Scalar t564 = c5*t562 - Scalar(2.4915908807773763)*t522;
+  const Scalar t565 = Scalar(0.03076923076923077)*t563 + t491;
+  const Scalar t566 = Scalar(4)*t526 - Scalar(1.6054)*s5*t562;
   // Link 3, inward
-  const Scalar t369 = t52 - Scalar(0.003341862043757506)*t367;
-  const Scalar t370 = Scalar(0.003341862043757506)*t363 + t55;
-  const Scalar t371 = Scalar(0.008503401360544218)*c4*t364 + t57 - Scalar(0.26516326530612244)*t368
-      - Scalar(0.2763605442176871)*s4*t365;
-  const Scalar t372 = t59 - Scalar(0.012428571428571428)*t368 - Scalar(0.08503401360544217)*t366;
-  const Scalar t373 = Scalar(0.03076923076923077)*s4*t364 + Scalar(0.9594830769230769)*t367
-      + c4*t365 - Scalar(0.04497230769230769)*t363 - Scalar(8.210491153846155)*t63;
-  const Scalar t374 = c3*t369 + s3*t370;
-  const Scalar t375 = c3*t370 - s3*t369;
+  const Scalar t567 = Scalar(0.03008158839181222)*c4*t564 + Scalar(0.06089769669452455)*s4*t565
+      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t535
+      - Scalar(3.7705817467960903)*t46;
+  const Scalar t568 = Scalar(0.0027387099534989874)*t538 + Scalar(0.018737752829084478)*t566
+      - Scalar(0.11102235662187734)*t413;
+  const Scalar t569 = Scalar(0.1217953933890491)*c4*t565 - Scalar(0.005477419906997975)*t540
+      - Scalar(0.06016317678362444)*s4*t564 - Scalar(34.863751568876914)*t418;
   // Link 2, inward
-  const Scalar t376 = c2*t374 + s2*t375;
-  const Scalar t377 = Scalar(0.22705165731809812)*t376 + t118;
-  const Scalar t378 = Scalar(0.2643673469387755)*t368 + c3*t372 - Scalar(0.3551020408163265)*t41
-      - Scalar(17.111320790816325)*t374 - s3*t371;
-  const Scalar t379 = Scalar(17.111320790816325)*t375 + c3*t371 + s3*t372
-      - Scalar(0.3551020408163265)*t40;
+  const Scalar t570 = Scalar(0.22705165731809812)*s2*t543 + t475
+      - Scalar(0.006685390150147935)*c2*t542;
+  const Scalar t571 = Scalar(0.07824885581425678)*t39 + c3*t568 - Scalar(34.863751568876914)*t547
+      - s3*t567;
+  const Scalar t572 = Scalar(0.07824885581425678)*t38 + c3*t567 + s3*t568
+      - Scalar(3.7705817467960903)*t543;
   // Link 1, inward
-  const Scalar t380 = Scalar(0.008503401360544218)*t230 + Scalar(196.47665072278912)*t377 + c2*t378
-      - s2*t379 - t125;
-  const Scalar t381 = Scalar(0.18311922470137482)*t373 + Scalar(52.41760775862069)*t375 + t340
-      - Scalar(0.005634437683119224)*t225;
-  const Scalar t382 = Scalar(0.03076923076923077)*t222 + t111 - t373;
-  const Scalar t383 = Scalar(0.1)*t216 + t100 - t366;
-  const Scalar t384 = t210 + t89 - t361;
+  const Scalar t573 = Scalar(0.22035597327003345)*t482 + c2*t571
+      - Scalar(0.0027387099534989874)*t123 - Scalar(43.29480359485662)*t570 - s2*t572;
+  const Scalar t574 = t119 - t543;
+  const Scalar t575 = t40 - t471;
+  const Scalar t576 = Scalar(1.5034987745098038)*t569 + t575 - Scalar(52.41760775862069)*t574;
+  const Scalar t577 = Scalar(266.8409625)*t569 + t117 - t468;
+  const Scalar t578 = t115 + t566 - t456;
+  const Scalar t579 = t113 + t563 - t445;
+  // Link 4, outward
+  const Scalar t580 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t385 = Scalar(1) + t5;
-  const Scalar t386 = (t385*t385) + t79;
-  const Scalar t387 = t11*t385;
-  const Scalar t388 = t11 + t387;
+  const Scalar t581 = s5*t580 + t20;
+  const Scalar t582 = c5*t580 - t23;
+  const Scalar t583 = c5*t18;
+  const Scalar t584 = t581*t582;
+  const Scalar t585 = t16 - t584;
+  const Scalar t586 = (t581*t581) + t435;
+  const Scalar t587 = t18*t582;
+  const Scalar t588 = t587 - t583;
   // Link 6, outward
-  const Scalar t389 = c6*t385 + t16;
-  const Scalar t390 = t11*t389;
-  const Scalar t391 = t12 - s6*t385;
-  const Scalar t392 = t11*t391;
+  const Scalar t589 = s6*t581 + t28;
+  const Scalar t590 = t582*t589;
+  const Scalar t591 = c6*t581 - t25;
+  const Scalar t592 = t582*t591;
+  const Scalar t593 = s5*t18;
   // Link 5, inward
-  const Scalar t393 = Scalar(6.7248)*t67 + c6*t390 - Scalar(16.054)*t387 - Scalar(6.054)*t11
-      - s6*t392;
-  const Scalar t394 = Scalar(10)*t385*t8 + t8;
-  const Scalar t395 = c6*t392 + s6*t390 - Scalar(6.054)*t85;
-  const Scalar t396 = s5*t386 + t90;
-  const Scalar t397 = c5*t386 - t92;
+  const Scalar t594 = Scalar(1.4616)*t423 + Scalar(6.054)*t583 + c6*t590 - Scalar(16.054)*t587
+      - s6*t592;
+  const Scalar t595 = Scalar(10)*t18*t581 - t593;
+  const Scalar t596 = Scalar(1.4616)*t431 + Scalar(16.054)*t16 + c6*t592 + s6*t590
+      - Scalar(6.054)*t584;
+  const Scalar t597 = c5*t585 - s5*t586;
+  const Scalar t598 = c5*t586 + s5*t585;
   // Link 4, inward
-  const Scalar t398 = Scalar(40)*t68 + c5*t393 - s5*t394;
-  const Scalar t399 = Scalar(0.03076923076923077)*t395 + t69;
-  const Scalar t400 = c5*t394 + s5*t393 - Scalar(7.5)*t70;
-  const Scalar t401 = c4*t396 + s4*t388;
-  const Scalar t402 = c4*t388 - s4*t396;
+  const Scalar t599 = Scalar(40)*t18*t580 + Scalar(7.5)*t18 + c5*t594 - s5*t595;
+  const Scalar t600 = Scalar(32.5)*t16*t580 + t596;
+  const Scalar t601 = c5*t595 + s5*t594 - Scalar(7.5)*t426;
+  const Scalar t602 = c4*t597 - s4*t588;
+  const Scalar t603 = c4*t588 + s4*t597;
   // Link 3, inward
-  const Scalar t403 = Scalar(0.003341862043757506)*t401 + t52;
-  const Scalar t404 = Scalar(0.003341862043757506)*t397 + t55;
-  const Scalar t405 = Scalar(0.008503401360544218)*c4*t398 + t57 - Scalar(0.26516326530612244)*t402
-      - Scalar(0.2763605442176871)*s4*t399;
-  const Scalar t406 = t59 - Scalar(0.008503401360544218)*t400 - Scalar(0.012428571428571428)*t402;
-  const Scalar t407 = Scalar(0.03076923076923077)*s4*t398 + c4*t399
-      - Scalar(0.04497230769230769)*t397 - Scalar(0.9594830769230769)*t401
-      - Scalar(8.210491153846155)*t63;
-  const Scalar t408 = c3*t403 + s3*t404;
-  const Scalar t409 = c3*t404 - s3*t403;
+  const Scalar t604 = Scalar(0.11349753694581281)*t602 + t408;
+  const Scalar t605 = t411 - Scalar(0.11349753694581281)*t598;
+  const Scalar t606 = c4*t599 - s4*t600;
+  const Scalar t607 = Scalar(0.008503401360544218)*t606 + t412 - Scalar(0.26516326530612244)*t603;
+  const Scalar t608 = t414 - Scalar(0.008503401360544218)*t601 - Scalar(0.012428571428571428)*t603;
+  const Scalar t609 = Scalar(266.8409625)*t419 + Scalar(31.1832)*t602 + c4*t600 + s4*t599
+      - Scalar(1.4616)*t598;
+  const Scalar t610 = c3*t604 + s3*t605;
+  const Scalar t611 = c3*t605 - s3*t604;
   // Link 2, inward
-  const Scalar t410 = c2*t408 + s2*t409;
-  const Scalar t411 = Scalar(0.22705165731809812)*t410 + t118;
-  const Scalar t412 = Scalar(0.2643673469387755)*t402 + c3*t406 - Scalar(0.3551020408163265)*t41
-      - Scalar(17.111320790816325)*t408 - s3*t405;
-  const Scalar t413 = Scalar(17.111320790816325)*t409 + c3*t405 + s3*t406
-      - Scalar(0.3551020408163265)*t40;
+  const Scalar t612 = c2*t610 + s2*t611;
+  const Scalar t613 = t475 - Scalar(0.006685390150147935)*t612;
+  const Scalar t614 = Scalar(0.2643673469387755)*t603 + Scalar(0.5038318452380952)*t610 + c3*t608
+      - Scalar(0.3551020408163265)*t39 - s3*t607;
+  const Scalar t615 = c3*t607 + s3*t608 - Scalar(0.3551020408163265)*t38
+      - Scalar(0.5038318452380952)*t611;
   // Link 1, inward
-  const Scalar t414 = Scalar(196.47665072278912)*t411 + c2*t412 - Scalar(0.012428571428571428)*t241
-      - s2*t413 - t125;
-  const Scalar t415 = Scalar(0.17517241379310344)*t234 + Scalar(0.18311922470137482)*t407
-      + Scalar(52.41760775862069)*t409 + t340;
-  const Scalar t416 = t111 - Scalar(0.04497230769230769)*t231 - t407;
-  const Scalar t417 = t100 - Scalar(0.1)*t400;
-  const Scalar t418 = t89 - t395;
-  // Link 6, outward
-  const Scalar t419 = Scalar(1) + t11;
-  const Scalar t420 = t17*t419;
-  const Scalar t421 = t14*t419;
-  // Link 5, inward
-  const Scalar t422 = c6*t420 - Scalar(16.054)*t83 - s6*t421;
-  const Scalar t423 = c6*t421 + s6*t420 - Scalar(6.054)*t85;
-  // Link 4, inward
-  const Scalar t424 = Scalar(40)*t95 + c5*t422;
-  const Scalar t425 = Scalar(0.03076923076923077)*t423 + t69;
-  const Scalar t426 = Scalar(0.1)*s5*t422 - Scalar(0.75)*t99;
-  // Link 3, inward
-  const Scalar t427 = Scalar(0.008503401360544218)*c4*t424 + t105
-      - Scalar(0.2763605442176871)*s4*t425;
-  const Scalar t428 = t107 - Scalar(0.08503401360544217)*t426;
-  const Scalar t429 = Scalar(0.03076923076923077)*s4*t424 + c4*t425
-      - Scalar(0.9594830769230769)*t110;
-  // Link 2, inward
-  const Scalar t430 = c3*t428 - Scalar(17.111320790816325)*t121 - s3*t427;
-  const Scalar t431 = c3*t427 + s3*t428 - Scalar(0.3551020408163265)*t123;
-  // Link 1, inward
-  const Scalar t432 = Scalar(196.47665072278912)*t119 + c2*t430 - s2*t431 - t125;
-  const Scalar t433 = t111 - t429;
-  const Scalar t434 = -Scalar(0.18311922470137482)*t433;
-  const Scalar t435 = t100 - t426;
-  const Scalar t436 = t89 - t423;
+  const Scalar t616 = Scalar(0.008503401360544218)*t151 + Scalar(196.47665072278912)*t613 + c2*t614
+      - s2*t615 - t482;
+  const Scalar t617 = t146 - t609;
+  const Scalar t618 = t575 - Scalar(0.005634437683119224)*t617 - Scalar(1.5434027777777777)*t611;
+  const Scalar t619 = t143 + t468 - t609;
+  const Scalar t620 = Scalar(10)*t456 + t137 - t601;
+  const Scalar t621 = t131 + t445 - t596;
   // Link 5, outward
-  const Scalar t437 = t131 - Scalar(0.18805002315886984)*c4;
-  const Scalar t438 = t127 - Scalar(0.18805002315886984)*s4;
-  const Scalar t439 = c5*t437 - Scalar(4.012042612320519)*s5 - t133;
-  // Link 5, inward
-  const Scalar t440 = Scalar(0.484141024043852)*t438 + t140 - Scalar(0.062289772019434406)*t149;
-  const Scalar t441 = Scalar(7.7724)*t439 - Scalar(6.054)*t135 - t153;
-  const Scalar t442 = c5*t440 - Scalar(0.6228977201943441)*t161;
-  // Link 4, inward
-  const Scalar t443 = t129 - Scalar(1.3333333333333333)*t163 - Scalar(2.1405333333333334)*s5*t440;
-  const Scalar t444 = Scalar(5.1313628899835795)*t443 + t167;
-  // Link 3, inward
-  const Scalar t445 = Scalar(117.6) + Scalar(16.054)*c4*t442 + Scalar(31.1832)*t167 - s4*t441;
-  const Scalar t446 = Scalar(1.4616)*t172 + Scalar(16.054)*s4*t442 + Scalar(2325.76925625)*t126
-      + c4*t441;
-  // Link 2, inward
-  const Scalar t447 = t178 - Scalar(0.02674156060059174)*t181;
-  const Scalar t448 = Scalar(0.0009997628760960353)*c3*t444 + Scalar(1)
-      - Scalar(0.0006840194828243263)*s3*t445 - Scalar(0.02126589211321518)*t183;
-  const Scalar t449 = Scalar(1.4616)*s3*t444 + Scalar(10.44) + c3*t445 - Scalar(2012.291325)*t176;
-  // Link 1, inward
-  const Scalar t450 = c2*t448 - Scalar(0.0002499407190240088)*t202
-      - Scalar(0.0006840194828243263)*s2*t449 - Scalar(3.951179396225066)*t447 - t186;
-  const Scalar t451 = t176 - Scalar(0.00010749131683127175)*t446
-      - Scalar(0.0001626881080241298)*t177 - Scalar(0.25)*t198;
-  const Scalar t452 = Scalar(0.6607201850016517)*t446 + t174 - Scalar(0.16518004625041294)*t196;
-  const Scalar t453 = Scalar(3)*t443 + t165 + t194;
-  const Scalar t454 = Scalar(0.6607201850016517)*t441 + t156 - Scalar(0.16518004625041294)*t192;
-  // Link 5, outward
-  const Scalar t455 = t18 - s5;
-  const Scalar t456 = c5 + t20;
-  const Scalar t457 = t187;
-  const Scalar t458 = t455*t456;
-  const Scalar t459 = s4 - t458;
-  const Scalar t460 = (t455*t455) + t138;
-  const Scalar t461 = c4*t456;
-  const Scalar t462 = t461 - t457;
+  const Scalar t622 = Scalar(1) + t18;
+  const Scalar t623 = (t622*t622) + t434;
+  const Scalar t624 = t24*t622;
+  const Scalar t625 = t24 + t624;
   // Link 6, outward
-  const Scalar t463 = t26 - s6*t455;
-  const Scalar t464 = t456*t463;
-  const Scalar t465 = c6*t455 + t23;
-  const Scalar t466 = t456*t465;
-  // Link 6, inward
-  const Scalar t467 = c6*t464 + s6*t466;
-  const Scalar t468 = c6*t466 - s6*t464;
+  const Scalar t626 = c6*t622 + t29;
+  const Scalar t627 = t24*t626;
+  const Scalar t628 = t26 - s6*t622;
+  const Scalar t629 = t24*t628;
   // Link 5, inward
-  const Scalar t469 = Scalar(0.16518004625041294)*t467 + t457;
-  const Scalar t470 = t461 - Scalar(0.3771022798056559)*t469;
-  const Scalar t471 = Scalar(1.936564096175408)*t128 + t470;
-  const Scalar t472 = Scalar(0.1)*t32 + c4*t455;
-  const Scalar t473 = Scalar(0.062289772019434406)*t468 + s4;
-  const Scalar t474 = t458 - Scalar(2.6518004625041294)*t473;
-  const Scalar t475 = Scalar(5.1353815659068385)*t134 - t474;
-  const Scalar t476 = c5*t459 + s5*t460;
-  const Scalar t477 = c5*t460 - s5*t459;
+  const Scalar t630 = Scalar(1.4616)*t423 + c6*t627 - Scalar(16.054)*t624 - Scalar(6.054)*t24
+      - s6*t629;
+  const Scalar t631 = Scalar(10)*t21*t622 + t21;
+  const Scalar t632 = c6*t629 + s6*t627 - Scalar(6.054)*t441;
+  const Scalar t633 = s5*t623 + t446;
+  const Scalar t634 = c5*t623 - t448;
   // Link 4, inward
-  const Scalar t478 = s5*t472;
-  const Scalar t479 = Scalar(0.21052631578947367)*t478 + c4;
-  const Scalar t480 = t479 - Scalar(0.33797894736842105)*c5*t471;
-  const Scalar t481 = Scalar(0.1862769230769231)*t475 + s4;
-  const Scalar t482 = c5*t472;
-  const Scalar t483 = t130 - Scalar(1.3333333333333333)*t482;
-  const Scalar t484 = Scalar(1.6054)*s5*t471 - Scalar(0.75)*t483;
-  const Scalar t485 = c4*t476 + s4*t462;
-  const Scalar t486 = c4*t462 - s4*t476;
-  const Scalar t487 = t484 - Scalar(0.14616)*t486;
+  const Scalar t635 = Scalar(40)*t424 + c5*t630 - s5*t631;
+  const Scalar t636 = Scalar(32.5)*t425 + t632;
+  const Scalar t637 = c5*t631 + s5*t630 - Scalar(7.5)*t426;
+  const Scalar t638 = c4*t633 + s4*t625;
+  const Scalar t639 = c4*t625 - s4*t633;
   // Link 3, inward
-  const Scalar t488 = Scalar(1) - Scalar(0.11349753694581281)*t485;
-  const Scalar t489 = Scalar(0.003341862043757506)*t477 + Scalar(1);
-  const Scalar t490 = Scalar(3.7712614484722544) + t486 - Scalar(1.042227866286975)*s4*t481
-      - Scalar(1.523256112265579)*c4*t480;
-  const Scalar t491 = Scalar(21.334975369458128)*t485 + t477;
-  const Scalar t492 = Scalar(0.04497230769230769)*t491 + Scalar(286.24852384615383)*t126 + c4*t481
-      - Scalar(1.4615384615384615)*s4*t480;
-  const Scalar t493 = c3*t488 - Scalar(33.962364532019706)*s3*t489;
-  const Scalar t494 = Scalar(0.029444357416787054)*s3*t488 + c3*t489;
+  const Scalar t640 = t408 - Scalar(0.11349753694581281)*t638;
+  const Scalar t641 = t411 - Scalar(0.11349753694581281)*t634;
+  const Scalar t642 = c4*t635 - s4*t636;
+  const Scalar t643 = Scalar(0.008503401360544218)*t642 + t412 - Scalar(0.26516326530612244)*t639;
+  const Scalar t644 = t414 - Scalar(0.008503401360544218)*t637 - Scalar(0.012428571428571428)*t639;
+  const Scalar t645 = c4*t636 + s4*t635;
+  const Scalar t646 = Scalar(0.6841817186644773)*t645 + Scalar(182.56770833333334)*t419
+      - Scalar(21.334975369458128)*t638 - t634;
+  const Scalar t647 = c3*t640 + s3*t641;
+  const Scalar t648 = c3*t641 - s3*t640;
   // Link 2, inward
-  const Scalar t495 = c2*t493;
-  const Scalar t496 = s2*t494;
-  const Scalar t497 = t495 - Scalar(33.962364532019706)*t496;
-  const Scalar t498 = t178 - Scalar(0.006685390150147935)*t497;
-  const Scalar t499 = Scalar(1.9058021010241366)*t493 + t486;
-  const Scalar t500 = Scalar(1) - Scalar(0.001710048707060816)*c3*t487
-      - Scalar(0.005316473028303795)*t499 - Scalar(0.0053324790842018835)*s3*t490;
-  const Scalar t501 = Scalar(3.11832)*c3*t490 + Scalar(4.176) - Scalar(201.2291325)*t494 - s3*t487;
+  const Scalar t649 = c2*t647 + s2*t648;
+  const Scalar t650 = t475 - Scalar(0.006685390150147935)*t649;
+  const Scalar t651 = Scalar(0.2643673469387755)*t639 + Scalar(0.5038318452380952)*t647 + c3*t644
+      - Scalar(0.3551020408163265)*t39 - s3*t643;
+  const Scalar t652 = c3*t643 + s3*t644 - Scalar(0.3551020408163265)*t38
+      - Scalar(0.5038318452380952)*t648;
   // Link 1, inward
-  const Scalar t502 = c2*t500 - Scalar(0.00017100487070608158)*t230
-      - Scalar(0.001710048707060816)*s2*t501 - Scalar(3.951179396225066)*t498 - t186;
-  const Scalar t503 = t225 - Scalar(9303.077025)*t494;
-  const Scalar t504 = Scalar(0.16518004625041294)*t503 + Scalar(5.368351503138421)*t492 + t177;
-  const Scalar t505 = Scalar(0.16518004625041294)*t222 + Scalar(5.368351503138421)*t492 + t174;
-  const Scalar t506 = t165 - Scalar(0.1)*t216 - t484;
-  const Scalar t507 = Scalar(0.16518004625041294)*t210 + t156 + t475;
-  // Link 5, outward
-  const Scalar t508 = Scalar(1) + c4;
-  const Scalar t509 = (t508*t508) + t137;
-  const Scalar t510 = t21*t508;
-  const Scalar t511 = t21 + t510;
+  const Scalar t653 = Scalar(196.47665072278912)*t650 + c2*t651 - Scalar(0.012428571428571428)*t162
+      - s2*t652 - t482;
+  const Scalar t654 = Scalar(0.00823529411764706)*t646 + Scalar(0.17517241379310344)*t155 + t575
+      - Scalar(1.5434027777777777)*t648;
+  const Scalar t655 = t152 + t646 - Scalar(0.6841817186644773)*t468;
+  const Scalar t656 = t456 - Scalar(0.1)*t637;
+  const Scalar t657 = t445 - t632;
   // Link 6, outward
-  const Scalar t512 = c6*t508 - t25;
-  const Scalar t513 = t21*t512;
-  const Scalar t514 = s6*t508 + t22;
-  const Scalar t515 = t21*t514;
-  // Link 6, inward
-  const Scalar t516 = c6*t513 + s6*t515;
-  const Scalar t517 = c6*t515 - s6*t513;
+  const Scalar t658 = Scalar(1) + t24;
+  const Scalar t659 = t30*t658;
+  const Scalar t660 = t27*t658;
   // Link 5, inward
-  const Scalar t518 = t516 - Scalar(16.054)*t510;
-  const Scalar t519 = t21 - Scalar(0.16518004625041294)*t518;
-  const Scalar t520 = Scalar(5.1353815659068385)*t128 + t519;
-  const Scalar t521 = Scalar(10)*t19*t508 + t19;
-  const Scalar t522 = t144 - Scalar(0.16518004625041294)*t517;
-  const Scalar t523 = t157 - s5*t509;
-  const Scalar t524 = c5*t509 + t159;
-  const Scalar t525 = s5*t521;
-  const Scalar t526 = c5*t520 - Scalar(0.16518004625041294)*t525;
+  const Scalar t661 = c6*t659 - Scalar(16.054)*t439 - s6*t660;
+  const Scalar t662 = c6*t660 + s6*t659 - Scalar(6.054)*t441;
   // Link 4, inward
-  const Scalar t527 = c5*t521;
-  const Scalar t528 = t130 - Scalar(0.13333333333333333)*t527;
-  const Scalar t529 = Scalar(6.054)*s5*t520 - Scalar(7.5)*t528;
-  const Scalar t530 = c4*t523 - s4*t511;
-  const Scalar t531 = c4*t511 + s4*t523;
-  const Scalar t532 = t529 - Scalar(1.4616)*t531;
+  const Scalar t663 = Scalar(40)*t451 + c5*t661;
+  const Scalar t664 = Scalar(0.03076923076923077)*t662 + t425;
+  const Scalar t665 = Scalar(0.1)*s5*t661 - Scalar(0.75)*t455;
   // Link 3, inward
-  const Scalar t533 = Scalar(0.11349753694581281)*t530 + Scalar(1);
-  const Scalar t534 = Scalar(0.003341862043757506)*t524 + Scalar(1);
-  const Scalar t535 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t531 + c4*t526
-      + s4*t522;
-  const Scalar t536 = t524 - Scalar(21.334975369458128)*t530;
-  const Scalar t537 = c4*t522 - Scalar(0.24142715559960357)*t536 - Scalar(1536.682693260654)*t126
-      - s4*t526;
-  const Scalar t538 = c3*t533 - Scalar(33.962364532019706)*s3*t534;
-  const Scalar t539 = Scalar(0.029444357416787054)*s3*t533 + c3*t534;
+  const Scalar t666 = Scalar(0.008503401360544218)*c4*t663 + t462
+      - Scalar(0.2763605442176871)*s4*t664;
+  const Scalar t667 = t464 - Scalar(0.08503401360544217)*t665;
+  const Scalar t668 = Scalar(0.03076923076923077)*s4*t663 + c4*t664
+      - Scalar(0.9594830769230769)*t467;
   // Link 2, inward
-  const Scalar t540 = c2*t538;
-  const Scalar t541 = s2*t539;
-  const Scalar t542 = t540 - Scalar(33.962364532019706)*t541;
-  const Scalar t543 = t178 - Scalar(0.006685390150147935)*t542;
-  const Scalar t544 = Scalar(1.9058021010241366)*t538 + t531;
-  const Scalar t545 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t532
-      - Scalar(0.001035263487254618)*s3*t535 - Scalar(0.005316473028303795)*t544;
-  const Scalar t546 = Scalar(41.76) + Scalar(6.054)*c3*t535 - Scalar(2012.291325)*t539 - s3*t532;
+  const Scalar t669 = Scalar(0.5038318452380952)*t478 + c3*t667 - s3*t666;
+  const Scalar t670 = c3*t666 + s3*t667 - Scalar(0.3551020408163265)*t480;
   // Link 1, inward
-  const Scalar t547 = Scalar(0.0002499407190240088)*t241 + c2*t545
-      - Scalar(0.00017100487070608158)*s2*t546 - Scalar(3.951179396225066)*t543 - t186;
-  const Scalar t548 = Scalar(299.234375)*t539 + t234;
-  const Scalar t549 = t177 - Scalar(5.1353815659068385)*t548 - t537;
-  const Scalar t550 = t174 - Scalar(0.24142715559960357)*t231 - t537;
-  const Scalar t551 = t165 - Scalar(0.1)*t529;
-  const Scalar t552 = t156 - t522;
-  // Link 6, outward
-  const Scalar t553 = Scalar(1) + t21;
-  const Scalar t554 = t27*t553;
-  const Scalar t555 = t24*t553;
-  // Link 6, inward
-  const Scalar t556 = c6*t554 + s6*t555;
-  const Scalar t557 = c6*t555 - s6*t554;
-  // Link 5, inward
-  const Scalar t558 = t142 - Scalar(0.062289772019434406)*t556;
-  const Scalar t559 = t144 - Scalar(0.16518004625041294)*t557;
-  const Scalar t560 = c5*t558 - Scalar(0.6228977201943441)*t161;
-  // Link 4, inward
-  const Scalar t561 = Scalar(1.6054)*s5*t558 - Scalar(0.75)*t164;
-  const Scalar t562 = t167 - Scalar(6.841817186644773)*t561;
-  // Link 3, inward
-  const Scalar t563 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t560
-      + Scalar(5.150842418235877)*t167 + s4*t559;
-  const Scalar t564 = c4*t559 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t560;
-  // Link 2, inward
-  const Scalar t565 = Scalar(0.0002499407190240088)*c3*t562 + Scalar(1)
-      - Scalar(0.001035263487254618)*s3*t563 - Scalar(0.005316473028303795)*t183;
-  const Scalar t566 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t563 + s3*t562
-      - Scalar(1376.7729371921182)*t176;
-  // Link 1, inward
-  const Scalar t567 = c2*t565 - Scalar(0.0002499407190240088)*s2*t566
-      - Scalar(3.951179396225066)*t182 - t186;
-  const Scalar t568 = t174 - t564;
-  const Scalar t569 = -t568;
-  const Scalar t570 = t165 - t561;
-  const Scalar t571 = t156 - t559;
-  // Link 5, inward
-  const Scalar t572 = t470 - Scalar(0.09104273078360534)*s4;
-  const Scalar t573 = -Scalar(1.4616)*t188 - Scalar(6.054)*t474;
-  // Link 4, inward
-  const Scalar t574 = t479 - Scalar(0.33797894736842105)*c5*t572;
-  const Scalar t575 = Scalar(0.03076923076923077)*t573 + s4;
-  const Scalar t576 = Scalar(1.6054)*s5*t572 - Scalar(0.75)*t483;
-  const Scalar t577 = t486 - Scalar(6.841817186644773)*t576;
-  const Scalar t578 = Scalar(0.04497230769230769)*t491 + c4*t575
-      - Scalar(1.4615384615384615)*s4*t574;
-  // Link 3, inward
-  const Scalar t579 = Scalar(3.7712614484722544) + t486 - Scalar(1.042227866286975)*s4*t575
-      - Scalar(1.523256112265579)*c4*t574;
-  // Link 2, inward
-  const Scalar t580 = t497;
-  const Scalar t581 = c3*t577 - Scalar(21.27093596059113)*t499 - Scalar(21.334975369458128)*s3*t579;
-  const Scalar t582 = Scalar(21.334975369458128)*c3*t579 + s3*t577
-      - Scalar(1376.7729371921182)*t494;
-  // Link 1, inward
-  const Scalar t583 = Scalar(105.68576388888889)*t580 + c2*t581 - Scalar(0.6841817186644773)*t230
-      - s2*t582 - t202;
-  const Scalar t584 = Scalar(0.00010749131683127175)*t503 + Scalar(0.003493467797016332)*t578
-      + t198;
-  const Scalar t585 = t196 - Scalar(32.5)*t578 - t222;
-  const Scalar t586 = t194 - Scalar(0.1)*t216 - t576;
-  const Scalar t587 = t192 - t210 - t573;
-  // Link 5, inward
-  const Scalar t588 = s4 - Scalar(4.142036124794745)*t519;
-  const Scalar t589 = Scalar(6.054)*t190 - t517;
-  const Scalar t590 = Scalar(0.6841817186644773)*t525 + c5*t588;
-  // Link 4, inward
-  const Scalar t591 = -Scalar(5.1313628899835795)*t528 - s5*t588;
-  const Scalar t592 = t531 - t591;
-  const Scalar t593 = Scalar(0.6841817186644773)*c4*t589 + s4*t590 - t536;
-  // Link 3, inward
-  const Scalar t594 = Scalar(0.6841817186644773)*s4*t589 + Scalar(21.334975369458128)*t531
-      + Scalar(80.45977011494253) - c4*t590;
-  // Link 2, inward
-  const Scalar t595 = t542;
-  const Scalar t596 = c3*t592 - Scalar(21.27093596059113)*t544 - s3*t594;
-  const Scalar t597 = c3*t594 + s3*t592 - Scalar(1376.7729371921182)*t539;
-  // Link 1, inward
-  const Scalar t598 = Scalar(105.68576388888889)*t595 + c2*t596 + t241 - s2*t597 - t202;
-  const Scalar t599 = t198 - Scalar(0.0001571093086805868)*t593 - Scalar(0.003341862043757506)*t548;
-  const Scalar t600 = Scalar(0.6841817186644773)*t196 + t231 + t593;
-  const Scalar t601 = t194 - Scalar(0.14616)*t591;
-  const Scalar t602 = t192 + t589;
-  // Link 5, inward
-  const Scalar t603 = t189 - Scalar(0.062289772019434406)*t556;
-  const Scalar t604 = t190 - Scalar(0.16518004625041294)*t557;
-  const Scalar t605 = c5*t603 - Scalar(0.6228977201943441)*t161;
-  // Link 4, inward
-  const Scalar t606 = Scalar(1.6054)*s5*t603 - Scalar(0.75)*t164;
-  const Scalar t607 = t167 - Scalar(6.841817186644773)*t606;
-  const Scalar t608 = c4*t604 - Scalar(0.24142715559960357)*t172
-      - Scalar(2.6518004625041294)*s4*t605;
-  // Link 3, inward
-  const Scalar t609 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t605
-      + Scalar(5.150842418235877)*t167 + s4*t604;
-  // Link 2, inward
-  const Scalar t610 = c3*t607 - Scalar(21.27093596059113)*t183 - Scalar(4.142036124794745)*s3*t609;
-  const Scalar t611 = Scalar(4.142036124794745)*c3*t609 + s3*t607 - Scalar(1376.7729371921182)*t176;
-  // Link 1, inward
-  const Scalar t612 = Scalar(105.68576388888889)*t199 + c2*t610 - s2*t611 - t202;
-  const Scalar t613 = Scalar(0.0006507524320965191)*t608 + t176 - t198;
-  const Scalar t614 = Scalar(6.054)*t608 + t196;
-  const Scalar t615 = t194 - t606;
-  const Scalar t616 = Scalar(6.054)*t604 + t192;
-  // Link 5, outward
-  const Scalar t617 = Scalar(1) + t205;
-  // Link 6, outward
-  const Scalar t618 = c6 + t30;
-  const Scalar t619 = c5*t618;
-  const Scalar t620 = t28 - s6;
-  const Scalar t621 = c5*t620;
-  // Link 5, inward
-  const Scalar t622 = c6*t619 - s6*t621;
-  const Scalar t623 = c5 - Scalar(0.04523249502442555)*t622;
-  const Scalar t624 = c6*t621 + s6*t619 - Scalar(6.054)*t204;
-  const Scalar t625 = s5*t617 + t211;
-  const Scalar t626 = c5*t617 - t213;
-  const Scalar t627 = Scalar(0.497557445268681)*t205 + c5*t623;
-  const Scalar t628 = t203 - Scalar(2.009818181818182)*s5*t623;
-  // Link 4, inward
-  const Scalar t629 = Scalar(2)*t18 + c4*t625;
-  const Scalar t630 = t187 - Scalar(0.5)*s4*t625;
-  const Scalar t631 = Scalar(0.04523249502442555)*s4*t624 + Scalar(2.8209878776913335)*t630
-      + c4*t627;
-  const Scalar t632 = Scalar(0.26574545454545456)*t630 + t628;
-  const Scalar t633 = c4*t624 - Scalar(1.4616)*t626 - Scalar(22.108)*s4*t627 - Scalar(31.1832)*t629;
-  // Link 3, inward
-  const Scalar t634 = c3*t629 + s3*t626;
-  const Scalar t635 = c3*t626 - s3*t629;
-  // Link 2, inward
-  const Scalar t636 = c2*t634 + s2*t635;
-  const Scalar t637 = Scalar(0.6113454545454545)*t634 + c3*t632 - Scalar(2.009818181818182)*s3*t631
-      - Scalar(5.652654545454546)*t630;
-  const Scalar t638 = Scalar(2.009818181818182)*c3*t631 + s3*t632 - Scalar(0.6113454545454545)*t635;
-  // Link 1, inward
-  const Scalar t639 = Scalar(0.13287272727272728)*t241 + c2*t637 - Scalar(0.09090909090909091)*t230
-      - Scalar(1.5938181818181818)*t636 - s2*t638;
-  const Scalar t640 = t234 + t635;
-  const Scalar t641 = t225 - Scalar(31.0896)*t640 - t633;
-  const Scalar t642 = t222 - Scalar(1.4616)*t231 - t633;
-  const Scalar t643 = t216 - Scalar(11)*t628;
-  const Scalar t644 = t210 - t624;
-  // Link 6, outward
-  const Scalar t645 = Scalar(1) + c5;
-  const Scalar t646 = t31*t645;
-  const Scalar t647 = t29*t645;
-  // Link 6, inward
-  const Scalar t648 = c6*t646 - s6*t647;
-  // Link 5, inward
-  const Scalar t649 = c6*t647 + s6*t646 - Scalar(6.054)*t204;
-  const Scalar t650 = c5*t648;
-  const Scalar t651 = s5*t648;
-  // Link 4, inward
-  const Scalar t652 = Scalar(31.1832)*t218 + c4*t650 - s4*t649;
-  const Scalar t653 = t218 - Scalar(0.6841817186644773)*t651;
-  const Scalar t654 = c4*t649 + s4*t650 - Scalar(1.4616)*t221;
-  // Link 2, inward
-  const Scalar t655 = c3*t653 - Scalar(0.6841817186644773)*s3*t652 - Scalar(21.27093596059113)*t227;
-  const Scalar t656 = Scalar(0.6841817186644773)*c3*t652 + Scalar(4.600985221674877)*t224 + s3*t653;
-  // Link 1, inward
-  const Scalar t657 = Scalar(0.6841817186644773)*t230 + Scalar(11.995073891625616)*t226 + c2*t655
-      - s2*t656;
-  const Scalar t658 = t222 - t654;
-  const Scalar t659 = -t658;
-  const Scalar t660 = t216 - t651;
-  const Scalar t661 = t210 - t649;
-  // Link 6, inward
-  const Scalar t662 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t663 = c5*t662;
-  const Scalar t664 = s5*t662;
-  // Link 4, inward
-  const Scalar t665 = Scalar(31.1832)*t21 + c4*t663;
-  const Scalar t666 = t21 - Scalar(0.6841817186644773)*t664;
-  const Scalar t667 = t231 - Scalar(0.6841817186644773)*s4*t663;
-  // Link 2, inward
-  const Scalar t668 = c3*t666 - Scalar(0.6841817186644773)*s3*t665 - Scalar(21.27093596059113)*t238;
-  const Scalar t669 = Scalar(0.6841817186644773)*c3*t665 + Scalar(4.600985221674877)*t233 + s3*t666;
-  // Link 1, inward
-  const Scalar t670 = Scalar(11.995073891625616)*t235 + c2*t668 - s2*t669 - t241;
-  const Scalar t671 = t233 + t234 - Scalar(0.04701250578971746)*t667;
-  const Scalar t672 = t231 - t667;
-  const Scalar t673 = qd[0]*t274 - qd[3]*t32 - qd[4]*t19;
-  const Scalar t674 = qd[1] + qd[2];
-  const Scalar t675 = qd[3]*t380 + qd[4]*t414 + qd[5]*t432;
-  const Scalar t676 = qd[2]*t450 + qd[3]*t502 + qd[4]*t547 + qd[5]*t567;
-  const Scalar t677 = qd[3]*t583 + qd[4]*t598 + qd[5]*t612;
-  const Scalar t678 = qd[2]*t583 - qd[5]*t657;
-  const Scalar t679 = qd[2]*t598 - qd[5]*t670;
-  const Scalar t680 = qd[2]*t612 - qd[3]*t657 - qd[4]*t670;
-  const Scalar t681 = qd[2]*t341 + qd[3]*t381 + qd[4]*t415 + qd[5]*t434;
-  const Scalar t682 = qd[3]*t504 + qd[4]*t549 - qd[5]*t569;
-  const Scalar t683 = qd[3]*t584 + qd[4]*t599 - qd[5]*t613;
-  const Scalar t684 = qd[4]*t641 - qd[5]*t659;
-  const Scalar t685 = qd[1]*t318 + qd[2]*t342 + qd[3]*t382 + qd[4]*t416 + qd[5]*t433;
-  const Scalar t686 = qd[2]*t452 + qd[3]*t505 + qd[4]*t550 + qd[5]*t568;
-  const Scalar t687 = qd[3]*t585 + qd[5]*t614;
-  const Scalar t688 = qd[2]*t585 - qd[4]*t642 - qd[5]*t658;
-  const Scalar t689 = qd[2]*t600 + qd[5]*t672;
-  const Scalar t690 = qd[2]*t614 - qd[3]*t658;
-  const Scalar t691 = qd[1]*t319 + qd[2]*t343 + qd[3]*t383 + qd[4]*t417 + qd[5]*t435;
-  const Scalar t692 = qd[0]*t319 - qd[2]*t453 - qd[3]*t506 - qd[4]*t551 - qd[5]*t570;
-  const Scalar t693 = qd[0]*t343 - qd[1]*t453 - qd[3]*t586 - qd[4]*t601 - qd[5]*t615;
-  const Scalar t694 = qd[0]*t383 - qd[1]*t506 - qd[2]*t586;
-  const Scalar t695 = qd[4]*t643 + qd[5]*t660;
-  const Scalar t696 = qd[0]*t417 - qd[1]*t551 - qd[2]*t601;
-  const Scalar t697 = qd[3]*t643 - qd[5]*t664;
-  const Scalar t698 = qd[0]*t435 - qd[1]*t570 - qd[2]*t615;
-  const Scalar t699 = qd[3]*t660 - qd[4]*t664;
-  const Scalar t700 = qd[1]*t320 + qd[2]*t344 + qd[3]*t384 + qd[4]*t418 + qd[5]*t436;
-  const Scalar t701 = qd[2]*t454 + qd[3]*t507 + qd[4]*t552 + qd[5]*t571;
-  const Scalar t702 = qd[0]*t344 - qd[3]*t587 - qd[4]*t602 - qd[5]*t616;
-  const Scalar t703 = qd[0]*t384 + qd[4]*t644 + qd[5]*t661 - qd[2]*t587;
-  const Scalar t704 = qd[0]*t418 + qd[3]*t644 - qd[2]*t602;
-  const Scalar t705 = qd[0]*t436 + qd[3]*t661 - qd[2]*t616;
-  const Scalar t706 = qd[3]*t358 - qd[4]*t8 - t274*t674;
-  const Scalar t707 = qd[0]*t358 + t32*t674 - qd[4]*s5;
-  const Scalar t708 = qd[0]*t8 + qd[3]*s5 - t19*t674;
-  C[0] = Scalar(0.002352)*t675 + Scalar(0.004704)*qd[0]*t125 - Scalar(0.0067651125)*qd[2]*t338
-      - Scalar(0.5790688155)*qd[1]*t315;
-  C[1] = -Scalar(0.116955733)*t676 - Scalar(0.233911466)*qd[1]*t186
-      - Scalar(0.5790688155)*qd[0]*t315;
-  C[2] = -Scalar(0.0067651125)*qd[0]*t338 - Scalar(0.116955733)*qd[1]*t450 - Scalar(2.9232e-05)*t677
-      - Scalar(5.8464e-05)*qd[2]*t202;
-  C[3] = Scalar(0.002352)*qd[0]*t380 - Scalar(0.00022)*qd[4]*t639 - Scalar(0.116955733)*qd[1]*t502
-      - Scalar(2.9232e-05)*t678 - Scalar(4e-05)*qd[3]*t230;
-  C[4] = Scalar(0.002352)*qd[0]*t414 + Scalar(5.8464e-05)*qd[4]*t241 - Scalar(0.00022)*qd[3]*t639
-      - Scalar(0.116955733)*qd[1]*t547 - Scalar(2.9232e-05)*t679;
-  C[5] = Scalar(0.002352)*qd[0]*t432 - Scalar(0.116955733)*qd[1]*t567 - Scalar(2.9232e-05)*t680;
-  C[6] = Scalar(0.0035496)*t681 + Scalar(0.0070992)*qd[0]*t114 - Scalar(0.116955733)*qd[1]*t317;
-  C[7] = Scalar(0.00024216)*qd[1]*t177 + Scalar(0.744246162)*qd[2]*t451 - Scalar(0.00012108)*t682
-      - Scalar(0.116955733)*qd[0]*t317;
-  C[8] = Scalar(0.0035496)*qd[0]*t341 + Scalar(0.372123081)*qd[2]*t198
-      + Scalar(0.744246162)*qd[1]*t451 - Scalar(0.1860615405)*t683;
-  C[9] = Scalar(0.0035496)*qd[0]*t381 + Scalar(4e-05)*qd[3]*t225 - Scalar(0.00012108)*qd[1]*t504
-      - Scalar(0.1860615405)*qd[2]*t584 - Scalar(2e-05)*t684;
-  C[10] = Scalar(0.000621792)*qd[5]*t671 + Scalar(0.0035496)*qd[0]*t415
-      - Scalar(0.00012108)*qd[1]*t549 - Scalar(0.001243584)*qd[4]*t234
-      - Scalar(0.1860615405)*qd[2]*t599 - Scalar(2e-05)*qd[3]*t641;
-  C[11] = Scalar(0.00012108)*qd[1]*t569 + Scalar(0.000621792)*qd[4]*t671
-      + Scalar(0.0035496)*qd[0]*t434 + Scalar(0.1860615405)*qd[2]*t613 + Scalar(2e-05)*qd[3]*t659;
-  C[12] = Scalar(0.0013)*qd[0]*t111 - Scalar(0.00065)*t685;
-  C[13] = Scalar(0.00024216)*qd[1]*t174 - Scalar(0.00012108)*t686 - Scalar(0.00065)*qd[0]*t318;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t600 + Scalar(2e-05)*t687 - Scalar(0.00012108)*qd[1]*t452
-      - Scalar(0.00065)*qd[0]*t342 - Scalar(4e-05)*qd[2]*t196;
-  C[15] = Scalar(2e-05)*t688 + Scalar(4e-05)*qd[3]*t222 - Scalar(0.00012108)*qd[1]*t505
-      - Scalar(0.00065)*qd[0]*t382;
-  C[16] = Scalar(2.9232e-05)*t689 - Scalar(0.00012108)*qd[1]*t550 - Scalar(0.00065)*qd[0]*t416
-      - Scalar(2e-05)*qd[3]*t642 - Scalar(5.8464e-05)*qd[4]*t231;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t672 + Scalar(2e-05)*t690 - Scalar(0.00012108)*qd[1]*t568
-      - Scalar(0.00065)*qd[0]*t433;
-  C[18] = Scalar(0.0002)*t691 - Scalar(0.0004)*qd[0]*t100;
-  C[19] = Scalar(0.0002)*t692 + Scalar(0.0004)*qd[1]*t165;
-  C[20] = Scalar(0.0002)*t693 + Scalar(0.0004)*qd[2]*t194;
-  C[21] = Scalar(0.0002)*t694 + Scalar(2e-05)*t695 - Scalar(4e-05)*qd[3]*t216;
-  C[22] = Scalar(0.0002)*t696 + Scalar(2e-05)*t697;
-  C[23] = Scalar(0.0002)*t698 + Scalar(2e-05)*t699;
-  C[24] = Scalar(4e-05)*qd[0]*t89 - Scalar(2e-05)*t700;
-  C[25] = Scalar(0.00024216)*qd[1]*t156 - Scalar(0.00012108)*t701 - Scalar(2e-05)*qd[0]*t320;
-  C[26] = -Scalar(0.00012108)*qd[1]*t454 - Scalar(2e-05)*t702 - Scalar(4e-05)*qd[2]*t192;
-  C[27] = Scalar(4e-05)*qd[3]*t210 - Scalar(0.00012108)*qd[1]*t507 - Scalar(2e-05)*t703;
-  C[28] = -Scalar(0.00012108)*qd[1]*t552 - Scalar(2e-05)*t704;
-  C[29] = -Scalar(0.00012108)*qd[1]*t571 - Scalar(2e-05)*t705;
-  C[30] = Scalar(2e-05)*t706;
-  C[31] = -Scalar(2e-05)*t673;
-  C[32] = -Scalar(2e-05)*t673;
-  C[33] = Scalar(2e-05)*t707;
-  C[34] = -Scalar(2e-05)*t708;
+  const Scalar t671 = Scalar(196.47665072278912)*t476 + c2*t669 - s2*t670 - t482;
+  const Scalar t672 = t468 - Scalar(32.5)*t668;
+  const Scalar t673 = -Scalar(0.005634437683119224)*t672;
+  const Scalar t674 = Scalar(0.03076923076923077)*t672;
+  const Scalar t675 = t456 - t665;
+  const Scalar t676 = t445 - t662;
+  const Scalar t677 = qd[0]*t509 - qd[3]*t14 - qd[4]*t1;
+  const Scalar t678 = qd[1] + qd[2];
+  const Scalar t679 = qd[3]*t616 + qd[4]*t653 + qd[5]*t671;
+  const Scalar t680 = qd[2]*t182 + qd[3]*t234 + qd[4]*t279 + qd[5]*t299;
+  const Scalar t681 = qd[3]*t315 + qd[4]*t330 + qd[5]*t344;
+  const Scalar t682 = qd[2]*t315 - qd[5]*t389;
+  const Scalar t683 = qd[2]*t330 - qd[5]*t402;
+  const Scalar t684 = qd[2]*t344 - qd[3]*t389 - qd[4]*t402;
+  const Scalar t685 = qd[2]*t576 + qd[3]*t618 + qd[4]*t654 + qd[5]*t673;
+  const Scalar t686 = qd[3]*t236 + qd[4]*t281 - qd[5]*t301;
+  const Scalar t687 = qd[3]*t316 + qd[4]*t331 - qd[5]*t345;
+  const Scalar t688 = qd[4]*t373 - qd[5]*t391;
+  const Scalar t689 = qd[2]*t577 - qd[3]*t619;
+  const Scalar t690 = qd[0]*t553 + qd[2]*t184 + qd[3]*t237 + qd[4]*t282 + qd[5]*t300;
+  const Scalar t691 = qd[0]*t577 + qd[3]*t317 + qd[5]*t346;
+  const Scalar t692 = qd[0]*t619 + qd[4]*t374 + qd[5]*t390 - qd[2]*t317;
+  const Scalar t693 = qd[0]*t655 + qd[2]*t332 + qd[5]*t404;
+  const Scalar t694 = qd[2]*t346 - qd[3]*t390;
+  const Scalar t695 = qd[1]*t554 + qd[2]*t578 - qd[4]*t656 - qd[5]*t675;
+  const Scalar t696 = qd[0]*t554 + qd[2]*t185 + qd[3]*t238 + qd[4]*t283 + qd[5]*t302;
+  const Scalar t697 = qd[0]*t578 + qd[1]*t185 + qd[3]*t318 + qd[4]*t333 + qd[5]*t347;
+  const Scalar t698 = qd[0]*t620 + qd[4]*t375 + qd[5]*t392;
+  const Scalar t699 = qd[1]*t238 + qd[2]*t318;
+  const Scalar t700 = qd[0]*t656 - qd[1]*t283 - qd[2]*t333;
+  const Scalar t701 = qd[3]*t375 - qd[5]*t396;
+  const Scalar t702 = qd[0]*t675 - qd[1]*t302 - qd[2]*t347;
+  const Scalar t703 = qd[3]*t392 - qd[4]*t396;
+  const Scalar t704 = qd[2]*t579 - qd[3]*t621 - qd[4]*t657 - qd[5]*t676;
+  const Scalar t705 = qd[0]*t555 + qd[2]*t186 + qd[3]*t239 + qd[4]*t284 + qd[5]*t303;
+  const Scalar t706 = qd[0]*t579 + qd[3]*t319 + qd[4]*t334 + qd[5]*t348;
+  const Scalar t707 = qd[0]*t621 + qd[4]*t376 + qd[5]*t393 - qd[2]*t319;
+  const Scalar t708 = qd[0]*t657 + qd[3]*t376 - qd[2]*t334;
+  const Scalar t709 = qd[0]*t676 + qd[3]*t393 - qd[2]*t348;
+  const Scalar t710 = qd[3]*t593 - qd[4]*t21 - t509*t678;
+  const Scalar t711 = qd[0]*t593 + t14*t678 - qd[4]*s5;
+  const Scalar t712 = qd[0]*t21 + qd[3]*s5 - t1*t678;
+  C[0] = Scalar(0.002352)*t679 + Scalar(0.004704)*qd[0]*t482 - Scalar(0.0106736385)*qd[2]*t573
+      - Scalar(0.5790688155)*qd[1]*t550;
+  C[1] = -Scalar(0.116955733)*t680 - Scalar(0.233911466)*qd[1]*t107
+      - Scalar(0.5790688155)*qd[0]*t550;
+  C[2] = -Scalar(0.0106736385)*qd[0]*t573 - Scalar(0.116955733)*qd[1]*t182 - Scalar(2.9232e-05)*t681
+      - Scalar(5.8464e-05)*qd[2]*t123;
+  C[3] = Scalar(0.002352)*qd[0]*t616 - Scalar(0.00022)*qd[4]*t371 - Scalar(0.116955733)*qd[1]*t234
+      - Scalar(2.9232e-05)*t682 - Scalar(4e-05)*qd[3]*t151;
+  C[4] = Scalar(0.002352)*qd[0]*t653 + Scalar(5.8464e-05)*qd[4]*t162 - Scalar(0.00022)*qd[3]*t371
+      - Scalar(0.116955733)*qd[1]*t279 - Scalar(2.9232e-05)*t683;
+  C[5] = Scalar(0.002352)*qd[0]*t671 - Scalar(0.116955733)*qd[1]*t299 - Scalar(2.9232e-05)*t684;
+  C[6] = Scalar(0.0035496)*t685 + Scalar(0.0070992)*qd[0]*t471 - Scalar(0.116955733)*qd[1]*t552;
+  C[7] = Scalar(0.00024216)*qd[1]*t98 + Scalar(0.744246162)*qd[2]*t183 - Scalar(0.00012108)*t686
+      - Scalar(0.116955733)*qd[0]*t552;
+  C[8] = Scalar(0.0035496)*qd[0]*t576 + Scalar(0.372123081)*qd[2]*t119
+      + Scalar(0.744246162)*qd[1]*t183 - Scalar(0.1860615405)*t687;
+  C[9] = Scalar(0.0035496)*qd[0]*t618 + Scalar(4e-05)*qd[3]*t146 - Scalar(0.00012108)*qd[1]*t236
+      - Scalar(0.1860615405)*qd[2]*t316 - Scalar(2e-05)*t688;
+  C[10] = Scalar(0.000621792)*qd[5]*t403 + Scalar(0.0035496)*qd[0]*t654
+      - Scalar(0.00012108)*qd[1]*t281 - Scalar(0.001243584)*qd[4]*t155
+      - Scalar(0.1860615405)*qd[2]*t331 - Scalar(2e-05)*qd[3]*t373;
+  C[11] = Scalar(0.00012108)*qd[1]*t301 + Scalar(0.000621792)*qd[4]*t403
+      + Scalar(0.0035496)*qd[0]*t673 + Scalar(0.1860615405)*qd[2]*t345 + Scalar(2e-05)*qd[3]*t391;
+  C[12] = Scalar(2.9232e-05)*qd[4]*t655 + Scalar(2e-05)*t689 + Scalar(4e-05)*qd[0]*t468
+      - Scalar(0.00012108)*qd[1]*t553 - Scalar(0.00065)*qd[5]*t674;
+  C[13] = Scalar(0.00024216)*qd[1]*t95 - Scalar(0.00012108)*t690;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t332 + Scalar(2e-05)*t691 - Scalar(0.00012108)*qd[1]*t184
+      - Scalar(4e-05)*qd[2]*t117;
+  C[15] = Scalar(4e-05)*qd[3]*t143 - Scalar(0.00012108)*qd[1]*t237 - Scalar(2e-05)*t692;
+  C[16] = Scalar(2.9232e-05)*t693 - Scalar(0.00012108)*qd[1]*t282 - Scalar(2e-05)*qd[3]*t374
+      - Scalar(5.8464e-05)*qd[4]*t152;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t404 + Scalar(2e-05)*t694 - Scalar(0.00012108)*qd[1]*t300
+      - Scalar(0.00065)*qd[0]*t674;
+  C[18] = Scalar(2e-05)*qd[3]*t620 - Scalar(0.0002)*t695 - Scalar(0.0004)*qd[0]*t456;
+  C[19] = Scalar(0.0004)*qd[1]*t86 - Scalar(0.0002)*t696;
+  C[20] = Scalar(0.0004)*qd[2]*t115 - Scalar(0.0002)*t697;
+  C[21] = Scalar(2e-05)*t698 - Scalar(0.0002)*t699 - Scalar(4e-05)*qd[3]*t137;
+  C[22] = Scalar(0.0002)*t700 + Scalar(2e-05)*t701;
+  C[23] = Scalar(0.0002)*t702 + Scalar(2e-05)*t703;
+  C[24] = Scalar(2e-05)*t704 + Scalar(4e-05)*qd[0]*t445 - Scalar(0.00012108)*qd[1]*t555;
+  C[25] = Scalar(0.00024216)*qd[1]*t77 - Scalar(0.00012108)*t705;
+  C[26] = Scalar(2e-05)*t706 - Scalar(0.00012108)*qd[1]*t186 - Scalar(4e-05)*qd[2]*t113;
+  C[27] = Scalar(4e-05)*qd[3]*t131 - Scalar(0.00012108)*qd[1]*t239 - Scalar(2e-05)*t707;
+  C[28] = -Scalar(0.00012108)*qd[1]*t284 - Scalar(2e-05)*t708;
+  C[29] = -Scalar(0.00012108)*qd[1]*t303 - Scalar(2e-05)*t709;
+  C[30] = Scalar(2e-05)*t710;
+  C[31] = -Scalar(2e-05)*t677;
+  C[32] = -Scalar(2e-05)*t677;
+  C[33] = Scalar(2e-05)*t711;
+  C[34] = -Scalar(2e-05)*t712;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1404 mul, 934 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1390 mul, 932 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   coriolis_matrix(x, qd, C);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1217 mul, 792 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1210 mul, 790 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1698,936 +1715,931 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 5, outward
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = t0;
+  const Scalar t2 = s4*s5;
   const Scalar t3 = t2;
-  const Scalar t4 = s4*t0;
-  const Scalar t5 = t4;
-  // Link 5, outward
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = s5*t1;
-  const Scalar t8 = t6 + t7;
-  const Scalar t9 = c5*t1;
-  const Scalar t10 = s5*t3;
-  const Scalar t11 = t9 - t10;
   // Link 6, outward
-  const Scalar t12 = c6*t8;
-  const Scalar t13 = s6*t5;
-  const Scalar t14 = t12 - t13;
-  const Scalar t15 = c6*t5;
-  const Scalar t16 = s6*t8;
-  const Scalar t17 = t15 + t16;
+  const Scalar t4 = c6*t1;
+  const Scalar t5 = c4*s6;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = s6*t1;
+  const Scalar t8 = c4*c6;
+  const Scalar t9 = t8 - t7;
+  const Scalar t10 = c6*s5;
+  const Scalar t11 = t10;
+  const Scalar t12 = s5*s6;
+  const Scalar t13 = t12;
+  // Link 4, inward
+  const Scalar t14 = c4*s5;
+  // Link 4, outward
+  const Scalar t15 = c4*s23;
+  const Scalar t16 = t15;
+  const Scalar t17 = s23*s4;
+  const Scalar t18 = t17;
   // Link 5, outward
-  const Scalar t18 = c5*s4;
-  const Scalar t19 = t18;
-  const Scalar t20 = s4*s5;
-  const Scalar t21 = t20;
+  const Scalar t19 = c23*s5;
+  const Scalar t20 = c5*t16;
+  const Scalar t21 = t19 + t20;
+  const Scalar t22 = c23*c5;
+  const Scalar t23 = s5*t16;
+  const Scalar t24 = t22 - t23;
   // Link 6, outward
-  const Scalar t22 = c6*t19;
-  const Scalar t23 = c4*s6;
-  const Scalar t24 = t22 + t23;
-  const Scalar t25 = s6*t19;
-  const Scalar t26 = c4*c6;
+  const Scalar t25 = s6*t18;
+  const Scalar t26 = c6*t21;
   const Scalar t27 = t26 - t25;
-  const Scalar t28 = c6*s5;
-  const Scalar t29 = t28;
-  const Scalar t30 = s5*s6;
-  const Scalar t31 = t30;
-  // Link 4, inward
-  const Scalar t32 = c4*s5;
+  const Scalar t28 = c6*t18;
+  const Scalar t29 = s6*t21;
+  const Scalar t30 = t28 + t29;
   // Link 2, outward
-  const Scalar t33 = c2*s2;
-  const Scalar t34 = (c2*c2);
-  const Scalar t35 = t33 - Scalar(36.356226053639844)*t34;
-  const Scalar t36 = -Scalar(0.027505605189180073)*t35;
-  const Scalar t37 = (s2*s2);
-  const Scalar t38 = t33 - Scalar(0.027505605189180073)*t37;
-  const Scalar t39 = t38;
-  const Scalar t40 = Scalar(15.21875) - Scalar(140.0332052203065)*t33 - t34;
-  const Scalar t41 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t37 - t33;
-  const Scalar t42 = Scalar(225.6396779918864)*t33 + t34 - t37;
+  const Scalar t31 = c2*s2;
+  const Scalar t32 = (c2*c2);
+  const Scalar t33 = t31 - Scalar(36.356226053639844)*t32;
+  const Scalar t34 = -Scalar(0.027505605189180073)*t33;
+  const Scalar t35 = (s2*s2);
+  const Scalar t36 = t31 - Scalar(0.027505605189180073)*t35;
+  const Scalar t37 = t36;
+  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t31 - t32;
+  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t35 - t31;
+  const Scalar t40 = Scalar(225.6396779918864)*t31 + t32 - t35;
   // Link 3, outward
-  const Scalar t43 = s3*t33;
-  const Scalar t44 = c3*t34 - t43;
-  const Scalar t45 = c3*t33;
-  const Scalar t46 = s3*t34 + t45;
-  const Scalar t47 = t34 + t37;
-  const Scalar t48 = Scalar(2.607066381156317) - t47;
-  const Scalar t49 = t0*t1;
-  const Scalar t50 = (t1*t1);
-  const Scalar t51 = t49 - Scalar(0.029444357416787054)*t50;
-  const Scalar t52 = t51;
-  const Scalar t53 = (t0*t0);
-  const Scalar t54 = t49 - Scalar(33.962364532019706)*t53;
-  const Scalar t55 = -Scalar(0.029444357416787054)*t54;
-  const Scalar t56 = Scalar(17.111320790816325)*t48 + t50;
-  const Scalar t57 = Scalar(1.9847891899874475)*t49 + t48;
-  const Scalar t58 = Scalar(0.5038318452380952)*t57;
-  const Scalar t59 = Scalar(0.029444357416787054)*t46 + t44;
-  const Scalar t60 = t49 - Scalar(0.03562926694449668)*t50;
-  const Scalar t61 = Scalar(28.066813767395253)*t60 + t53;
-  const Scalar t62 = Scalar(0.028683086443649003)*t61 + t59;
-  const Scalar t63 = Scalar(34.863751568876914)*t62;
+  const Scalar t41 = s3*t31;
+  const Scalar t42 = c3*t32 - t41;
+  const Scalar t43 = c3*t31;
+  const Scalar t44 = s3*t32 + t43;
+  const Scalar t45 = t32 + t35;
+  const Scalar t46 = Scalar(2.607066381156317) - t45;
+  const Scalar t47 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t64 = t49 - Scalar(0.04687139228815516)*t50;
-  const Scalar t65 = Scalar(1.0030106530801297)*t64 + t44;
-  const Scalar t66 = Scalar(0.9969983837450935)*t65;
-  const Scalar t67 = c4*t48 - Scalar(4.637044967880086)*s4*t66;
-  const Scalar t68 = t1*t5;
-  const Scalar t69 = t1*t3;
-  const Scalar t70 = t3*t5;
+  const Scalar t48 = c3*s4;
+  const Scalar t49 = t48 - Scalar(0.04701250578971746)*s4;
+  const Scalar t50 = c4*s4;
+  const Scalar t51 = t50;
   // Link 5, outward
-  const Scalar t71 = Scalar(1.0030106530801297)*t53 + t46;
-  const Scalar t72 = t49 - Scalar(21.27093596059113)*t71;
-  const Scalar t73 = -Scalar(0.04687139228815516)*t72;
-  const Scalar t74 = Scalar(0.2156545832371277)*s4*t48 + c4*t66;
-  const Scalar t75 = c5*t74 - s5*t73;
-  const Scalar t76 = t11*t8;
-  const Scalar t77 = t76;
-  const Scalar t78 = (t5*t5);
-  const Scalar t79 = (t8*t8);
-  const Scalar t80 = t78 + t79;
-  const Scalar t81 = t11*t5;
-  const Scalar t82 = t81;
-  const Scalar t83 = t81 - Scalar(0.4188862588762925)*t67;
-  const Scalar t84 = t5*t8;
-  const Scalar t85 = Scalar(5.150842418235877)*t75 + t76;
+  const Scalar t52 = c3*c4;
+  const Scalar t53 = t52 - Scalar(0.04701250578971746)*c4;
+  const Scalar t54 = s3*s5;
+  const Scalar t55 = c5*t53 - Scalar(1.0030106530801297)*s5 - t54;
+  const Scalar t56 = t1*t3;
+  const Scalar t57 = t56;
+  const Scalar t58 = (t1*t1);
+  const Scalar t59 = (c4*c4);
+  const Scalar t60 = t58 + t59;
+  const Scalar t61 = c4*t3;
+  const Scalar t62 = t61;
+  const Scalar t63 = Scalar(1.936564096175408)*t49 + t61;
+  const Scalar t64 = c4*t1;
+  const Scalar t65 = t56 - Scalar(5.1353815659068385)*t55;
   // Link 6, outward
-  const Scalar t86 = t11*t17;
-  const Scalar t87 = t11*t14;
-  // Link 5, inward
-  const Scalar t88 = c6*t86 - Scalar(16.054)*t83 - s6*t87;
-  const Scalar t89 = c6*t87 + s6*t86 - Scalar(6.054)*t85;
-  const Scalar t90 = c5*t77;
-  const Scalar t91 = s5*t80 + t90;
-  const Scalar t92 = s5*t77;
-  const Scalar t93 = c5*t80 - t92;
-  // Link 4, inward
-  const Scalar t94 = s5*t84;
-  const Scalar t95 = t68 - Scalar(0.25)*t94;
-  const Scalar t96 = Scalar(40)*t95 + c5*t88;
-  const Scalar t97 = Scalar(0.03076923076923077)*t89 + t69;
-  const Scalar t98 = c5*t84;
-  const Scalar t99 = t70 - Scalar(1.3333333333333333)*t98;
-  const Scalar t100 = Scalar(0.1)*s5*t88 - Scalar(0.75)*t99;
-  const Scalar t101 = c4*t91 + s4*t82;
-  const Scalar t102 = c4*t82 - s4*t91;
-  // Link 3, inward
-  const Scalar t103 = Scalar(0.003341862043757506)*t101 + t52;
-  const Scalar t104 = Scalar(0.003341862043757506)*t93 + t55;
-  const Scalar t105 = t56 - Scalar(0.26516326530612244)*t102;
-  const Scalar t106 = Scalar(0.008503401360544218)*c4*t96 + t105
-      - Scalar(0.2763605442176871)*s4*t97;
-  const Scalar t107 = t58 - Scalar(0.012428571428571428)*t102;
-  const Scalar t108 = t107 - Scalar(0.08503401360544217)*t100;
-  const Scalar t109 = Scalar(0.005477419906997975)*t93 + t63;
-  const Scalar t110 = Scalar(8.557202676441161)*t109 + t101;
-  const Scalar t111 = Scalar(0.03076923076923077)*s4*t96 + c4*t97 - Scalar(0.9594830769230769)*t110;
-  const Scalar t112 = c3*t103 + s3*t104;
-  const Scalar t113 = c3*t104 - s3*t103;
-  // Link 2, inward
-  const Scalar t114 = Scalar(0.18311922470137482)*t111 + Scalar(52.41760775862069)*t113 + t42;
-  const Scalar t115 = c2*t112 + s2*t113;
-  const Scalar t116 = c2*t36;
-  const Scalar t117 = s2*t39;
-  const Scalar t118 = t116 + t117;
-  const Scalar t119 = Scalar(0.22705165731809812)*t115 + t118;
-  const Scalar t120 = t41 - Scalar(0.7444827586206897)*t102;
-  const Scalar t121 = Scalar(0.020752462370228625)*t120 + t112;
-  const Scalar t122 = c3*t108 - Scalar(17.111320790816325)*t121 - s3*t106;
-  const Scalar t123 = t40 - Scalar(48.187052801724136)*t113;
-  const Scalar t124 = c3*t106 + s3*t108 - Scalar(0.3551020408163265)*t123;
-  const Scalar t125 = Scalar(196.47665072278912)*t119 + c2*t122 - s2*t124;
-  // Link 3, outward
-  const Scalar t126 = Scalar(0.029444357416787054)*s3 + c3;
-  // Link 4, outward
-  const Scalar t127 = c3*s4;
-  const Scalar t128 = t127 - Scalar(0.04701250578971746)*s4;
-  const Scalar t129 = c4*s4;
-  const Scalar t130 = t129;
-  // Link 5, outward
-  const Scalar t131 = c3*c4;
-  const Scalar t132 = t131 - Scalar(0.04701250578971746)*c4;
-  const Scalar t133 = s3*s5;
-  const Scalar t134 = c5*t132 - Scalar(1.0030106530801297)*s5 - t133;
-  const Scalar t135 = t19*t21;
-  const Scalar t136 = t135;
-  const Scalar t137 = (t19*t19);
-  const Scalar t138 = (c4*c4);
-  const Scalar t139 = t137 + t138;
-  const Scalar t140 = c4*t21;
-  const Scalar t141 = t140;
-  const Scalar t142 = Scalar(1.936564096175408)*t128 + t140;
-  const Scalar t143 = c4*t19;
-  const Scalar t144 = t135 - Scalar(5.1353815659068385)*t134;
-  // Link 6, outward
-  const Scalar t145 = t21*t27;
-  const Scalar t146 = t21*t24;
+  const Scalar t66 = t3*t9;
+  const Scalar t67 = t3*t6;
   // Link 6, inward
-  const Scalar t147 = c6*t145;
-  const Scalar t148 = s6*t146;
-  const Scalar t149 = t147 + t148;
-  const Scalar t150 = t149;
-  const Scalar t151 = s6*t145;
-  const Scalar t152 = c6*t146;
-  const Scalar t153 = t151 - t152;
-  const Scalar t154 = -t153;
+  const Scalar t68 = c6*t66;
+  const Scalar t69 = s6*t67;
+  const Scalar t70 = t68 + t69;
+  const Scalar t71 = t70;
+  const Scalar t72 = s6*t66;
+  const Scalar t73 = c6*t67;
+  const Scalar t74 = t72 - t73;
+  const Scalar t75 = -t74;
   // Link 5, inward
-  const Scalar t155 = t142 - Scalar(0.062289772019434406)*t150;
-  const Scalar t156 = t144 - Scalar(0.16518004625041294)*t154;
-  const Scalar t157 = c5*t136;
-  const Scalar t158 = t157 - s5*t139;
-  const Scalar t159 = s5*t136;
-  const Scalar t160 = c5*t139 + t159;
-  const Scalar t161 = s5*t143;
-  const Scalar t162 = c5*t155 - Scalar(0.6228977201943441)*t161;
+  const Scalar t76 = t63 - Scalar(0.062289772019434406)*t71;
+  const Scalar t77 = t65 - Scalar(0.16518004625041294)*t75;
+  const Scalar t78 = c5*t57;
+  const Scalar t79 = t78 - s5*t60;
+  const Scalar t80 = s5*t57;
+  const Scalar t81 = c5*t60 + t80;
+  const Scalar t82 = s5*t64;
+  const Scalar t83 = c5*t76 - Scalar(0.6228977201943441)*t82;
   // Link 4, inward
-  const Scalar t163 = c5*t143;
-  const Scalar t164 = t130 - Scalar(1.3333333333333333)*t163;
-  const Scalar t165 = Scalar(1.6054)*s5*t155 - Scalar(0.75)*t164;
-  const Scalar t166 = c4*t158 - s4*t141;
-  const Scalar t167 = c4*t141 + s4*t158;
-  const Scalar t168 = t165 - Scalar(0.14616)*t167;
+  const Scalar t84 = c5*t64;
+  const Scalar t85 = t51 - Scalar(1.3333333333333333)*t84;
+  const Scalar t86 = Scalar(1.6054)*s5*t76 - Scalar(0.75)*t85;
+  const Scalar t87 = c4*t79 - s4*t62;
+  const Scalar t88 = c4*t62 + s4*t79;
+  const Scalar t89 = t86 - Scalar(0.14616)*t88;
   // Link 3, inward
-  const Scalar t169 = Scalar(0.11349753694581281)*t166 + Scalar(1);
-  const Scalar t170 = Scalar(0.003341862043757506)*t160 + Scalar(1);
-  const Scalar t171 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t162
-      + Scalar(5.150842418235877)*t167 + s4*t156;
-  const Scalar t172 = t160 - Scalar(21.334975369458128)*t166;
-  const Scalar t173 = Scalar(0.0001571093086805868)*t172 + t126;
-  const Scalar t174 = c4*t156 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t162;
-  const Scalar t175 = c3*t169 - Scalar(33.962364532019706)*s3*t170;
-  const Scalar t176 = Scalar(0.029444357416787054)*s3*t169 + c3*t170;
-  const Scalar t177 = Scalar(1536.682693260654)*t176 + t174;
+  const Scalar t90 = Scalar(0.11349753694581281)*t87 + Scalar(1);
+  const Scalar t91 = Scalar(0.003341862043757506)*t81 + Scalar(1);
+  const Scalar t92 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t83
+      + Scalar(5.150842418235877)*t88 + s4*t77;
+  const Scalar t93 = t81 - Scalar(21.334975369458128)*t87;
+  const Scalar t94 = Scalar(0.0001571093086805868)*t93 + t47;
+  const Scalar t95 = c4*t77 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t83;
+  const Scalar t96 = c3*t90 - Scalar(33.962364532019706)*s3*t91;
+  const Scalar t97 = Scalar(0.029444357416787054)*s3*t90 + c3*t91;
+  const Scalar t98 = Scalar(1536.682693260654)*t97 + t95;
   // Link 2, inward
-  const Scalar t178 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t179 = c2*t175;
-  const Scalar t180 = s2*t176;
-  const Scalar t181 = t179 - Scalar(33.962364532019706)*t180;
-  const Scalar t182 = t178 - Scalar(0.006685390150147935)*t181;
-  const Scalar t183 = Scalar(1.9058021010241366)*t175 + t167;
-  const Scalar t184 = Scalar(1) - Scalar(0.001035263487254618)*s3*t171
-      - Scalar(0.001710048707060816)*c3*t168 - Scalar(0.005316473028303795)*t183;
-  const Scalar t185 = Scalar(6.897918731417245) + c3*t171 - Scalar(1.6518004625041296)*s3*t168
-      - Scalar(332.39037413280477)*t176;
-  const Scalar t186 = c2*t184 - Scalar(0.001035263487254618)*s2*t185
-      - Scalar(3.951179396225066)*t182;
+  const Scalar t99 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t100 = c2*t96;
+  const Scalar t101 = s2*t97;
+  const Scalar t102 = t100 - Scalar(33.962364532019706)*t101;
+  const Scalar t103 = t99 - Scalar(0.006685390150147935)*t102;
+  const Scalar t104 = Scalar(1.9058021010241366)*t96 + t88;
+  const Scalar t105 = Scalar(1) - Scalar(0.001035263487254618)*s3*t92
+      - Scalar(0.001710048707060816)*c3*t89 - Scalar(0.005316473028303795)*t104;
+  const Scalar t106 = Scalar(6.897918731417245) + c3*t92 - Scalar(1.6518004625041296)*s3*t89
+      - Scalar(332.39037413280477)*t97;
+  const Scalar t107 = c2*t105 - Scalar(0.001035263487254618)*s2*t106
+      - Scalar(3.951179396225066)*t103;
   // Link 5, outward
-  const Scalar t187 = c4*c5;
-  const Scalar t188 = Scalar(21.334975369458128)*s5 + t187;
-  const Scalar t189 = t140 - Scalar(0.09104273078360534)*s4;
-  const Scalar t190 = Scalar(0.24142715559960357)*t188 + t135;
+  const Scalar t108 = c4*c5;
+  const Scalar t109 = Scalar(21.334975369458128)*s5 + t108;
+  const Scalar t110 = t61 - Scalar(0.09104273078360534)*s4;
+  const Scalar t111 = Scalar(0.24142715559960357)*t109 + t56;
   // Link 5, inward
-  const Scalar t191 = t150 - Scalar(16.054)*t189;
-  const Scalar t192 = t154 - Scalar(6.054)*t190;
-  const Scalar t193 = Scalar(10)*t161 + c5*t191;
+  const Scalar t112 = t71 - Scalar(16.054)*t110;
+  const Scalar t113 = t75 - Scalar(6.054)*t111;
+  const Scalar t114 = Scalar(10)*t82 + c5*t112;
   // Link 4, inward
-  const Scalar t194 = -Scalar(0.1)*s5*t191 - Scalar(0.75)*t164;
-  const Scalar t195 = t167 - Scalar(6.841817186644773)*t194;
-  const Scalar t196 = Scalar(1.4616)*t172 + c4*t192 - s4*t193;
+  const Scalar t115 = -Scalar(0.1)*s5*t112 - Scalar(0.75)*t85;
+  const Scalar t116 = t88 - Scalar(6.841817186644773)*t115;
+  const Scalar t117 = Scalar(1.4616)*t93 + c4*t113 - s4*t114;
   // Link 3, inward
-  const Scalar t197 = Scalar(117.6) + Scalar(31.1832)*t167 - c4*t193 - s4*t192;
-  const Scalar t198 = t176 - Scalar(0.00010749131683127175)*t196;
+  const Scalar t118 = Scalar(117.6) + Scalar(31.1832)*t88 - c4*t114 - s4*t113;
+  const Scalar t119 = t97 - Scalar(0.00010749131683127175)*t117;
   // Link 2, inward
-  const Scalar t199 = t181;
-  const Scalar t200 = c3*t195 - Scalar(0.6841817186644773)*s3*t197 - Scalar(21.27093596059113)*t183;
-  const Scalar t201 = Scalar(0.6841817186644773)*c3*t197 + s3*t195
-      - Scalar(1376.7729371921182)*t176;
-  const Scalar t202 = Scalar(105.68576388888889)*t199 + c2*t200 - s2*t201;
+  const Scalar t120 = t102;
+  const Scalar t121 = c3*t116 - Scalar(0.6841817186644773)*s3*t118 - Scalar(21.27093596059113)*t104;
+  const Scalar t122 = Scalar(0.6841817186644773)*c3*t118 + s3*t116 - Scalar(1376.7729371921182)*t97;
+  const Scalar t123 = Scalar(105.68576388888889)*t120 + c2*t121 - s2*t122;
   // Link 5, outward
-  const Scalar t203 = c5*s5;
-  const Scalar t204 = t203;
-  const Scalar t205 = (s5*s5);
-  const Scalar t206 = t205;
+  const Scalar t124 = c5*s5;
+  const Scalar t125 = t124;
+  const Scalar t126 = (s5*s5);
+  const Scalar t127 = t126;
   // Link 6, outward
-  const Scalar t207 = c5*t31;
-  const Scalar t208 = c5*t29;
+  const Scalar t128 = c5*t13;
+  const Scalar t129 = c5*t11;
   // Link 6, inward
-  const Scalar t209 = c6*t207 - s6*t208;
+  const Scalar t130 = c6*t128 - s6*t129;
   // Link 5, inward
-  const Scalar t210 = c6*t208 + s6*t207 - Scalar(6.054)*t204;
-  const Scalar t211 = c5*t204;
-  const Scalar t212 = s5*t206 + t211;
-  const Scalar t213 = s5*t204;
-  const Scalar t214 = c5*t206 - t213;
-  const Scalar t215 = c5*t209;
-  const Scalar t216 = s5*t209;
+  const Scalar t131 = c6*t129 + s6*t128 - Scalar(6.054)*t125;
+  const Scalar t132 = c5*t125;
+  const Scalar t133 = s5*t127 + t132;
+  const Scalar t134 = s5*t125;
+  const Scalar t135 = c5*t127 - t134;
+  const Scalar t136 = c5*t130;
+  const Scalar t137 = s5*t130;
   // Link 4, inward
-  const Scalar t217 = c4*t212;
-  const Scalar t218 = s4*t212;
-  const Scalar t219 = Scalar(31.1832)*t218 + c4*t215 - s4*t210;
-  const Scalar t220 = t216 - Scalar(1.4616)*t218;
-  const Scalar t221 = Scalar(21.334975369458128)*t217 + t214;
-  const Scalar t222 = c4*t210 + s4*t215 - Scalar(1.4616)*t221;
+  const Scalar t138 = c4*t133;
+  const Scalar t139 = s4*t133;
+  const Scalar t140 = Scalar(31.1832)*t139 + c4*t136 - s4*t131;
+  const Scalar t141 = t137 - Scalar(1.4616)*t139;
+  const Scalar t142 = Scalar(21.334975369458128)*t138 + t135;
+  const Scalar t143 = c4*t131 + s4*t136 - Scalar(1.4616)*t142;
   // Link 3, inward
-  const Scalar t223 = c3*t217 + s3*t214;
-  const Scalar t224 = c3*t214 - s3*t217;
-  const Scalar t225 = Scalar(31.0896)*t224 + t222;
+  const Scalar t144 = c3*t138 + s3*t135;
+  const Scalar t145 = c3*t135 - s3*t138;
+  const Scalar t146 = Scalar(31.0896)*t145 + t143;
   // Link 2, inward
-  const Scalar t226 = c2*t223 + s2*t224;
-  const Scalar t227 = Scalar(0.21630384437239464)*t223 + t218;
-  const Scalar t228 = Scalar(31.0896)*t227 + c3*t220 + s3*t219;
-  const Scalar t229 = Scalar(6.7248)*t224 + c3*t219 - s3*t220;
-  const Scalar t230 = c2*t228 + s2*t229 - Scalar(17.532)*t226;
+  const Scalar t147 = c2*t144 + s2*t145;
+  const Scalar t148 = Scalar(0.21630384437239464)*t144 + t139;
+  const Scalar t149 = Scalar(31.0896)*t148 + c3*t141 + s3*t140;
+  const Scalar t150 = Scalar(6.7248)*t145 + c3*t140 - s3*t141;
+  const Scalar t151 = c2*t149 + s2*t150 - Scalar(17.532)*t147;
   // Link 4, inward
-  const Scalar t231 = Scalar(21.334975369458128)*t32 + c5;
+  const Scalar t152 = Scalar(21.334975369458128)*t14 + c5;
   // Link 3, inward
-  const Scalar t232 = c3*t32 + c5*s3;
-  const Scalar t233 = c3*c5 - s3*t32;
-  const Scalar t234 = t231 - Scalar(21.27093596059113)*t233;
+  const Scalar t153 = c3*t14 + c5*s3;
+  const Scalar t154 = c3*c5 - s3*t14;
+  const Scalar t155 = t152 - Scalar(21.27093596059113)*t154;
   // Link 2, inward
-  const Scalar t235 = c2*t232 + s2*t233;
-  const Scalar t236 = s3*t21;
-  const Scalar t237 = c3*t21;
-  const Scalar t238 = Scalar(0.21630384437239464)*t232 + t21;
-  const Scalar t239 = t237 - Scalar(21.27093596059113)*t238 - Scalar(21.334975369458128)*t236;
-  const Scalar t240 = Scalar(21.334975369458128)*t237 + Scalar(4.600985221674877)*t233 + t236;
-  const Scalar t241 = Scalar(11.995073891625616)*t235 + c2*t239 - s2*t240;
+  const Scalar t156 = c2*t153 + s2*t154;
+  const Scalar t157 = s3*t3;
+  const Scalar t158 = c3*t3;
+  const Scalar t159 = Scalar(0.21630384437239464)*t153 + t3;
+  const Scalar t160 = t158 - Scalar(21.27093596059113)*t159 - Scalar(21.334975369458128)*t157;
+  const Scalar t161 = Scalar(21.334975369458128)*t158 + Scalar(4.600985221674877)*t154 + t157;
+  const Scalar t162 = Scalar(11.995073891625616)*t156 + c2*t160 - s2*t161;
   // Link 2, outward
-  const Scalar t242 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
-  const Scalar t243 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
+  const Scalar t163 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
+  const Scalar t164 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
   // Link 3, outward
-  const Scalar t244 = Scalar(1) + t34;
-  const Scalar t245 = t43 - c3*t244;
-  const Scalar t246 = s3*t244 + t45;
-  const Scalar t247 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t47;
+  const Scalar t165 = Scalar(1) + t32;
+  const Scalar t166 = t41 - c3*t165;
+  const Scalar t167 = s3*t165 + t43;
+  const Scalar t168 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t45;
+  // Link 5, outward
+  const Scalar t169 = t52 - Scalar(0.18805002315886984)*c4;
+  const Scalar t170 = t48 - Scalar(0.18805002315886984)*s4;
+  const Scalar t171 = c5*t169 - Scalar(4.012042612320519)*s5 - t54;
+  // Link 5, inward
+  const Scalar t172 = Scalar(0.484141024043852)*t170 + t61 - Scalar(0.062289772019434406)*t70;
+  const Scalar t173 = Scalar(7.7724)*t171 - Scalar(6.054)*t56 - t74;
+  const Scalar t174 = c5*t172 - Scalar(0.6228977201943441)*t82;
+  // Link 4, inward
+  const Scalar t175 = t50 - Scalar(1.3333333333333333)*t84 - Scalar(2.1405333333333334)*s5*t172;
+  const Scalar t176 = Scalar(5.1313628899835795)*t175 + t88;
+  // Link 3, inward
+  const Scalar t177 = Scalar(117.6) + Scalar(16.054)*c4*t174 + Scalar(31.1832)*t88 - s4*t173;
+  const Scalar t178 = Scalar(1.4616)*t93 + Scalar(16.054)*s4*t174 + Scalar(2325.76925625)*t47
+      + c4*t173;
+  // Link 2, inward
+  const Scalar t179 = t99 - Scalar(0.02674156060059174)*t102;
+  const Scalar t180 = Scalar(1.4616)*c3*t176 + Scalar(1461.9466625) - Scalar(31.0896)*t104
+      - s3*t177;
+  const Scalar t181 = Scalar(1.4616)*s3*t176 + Scalar(10.44) + c3*t177 - Scalar(2012.291325)*t97;
+  // Link 5, outward
+  const Scalar t182 = t0 - s5;
+  const Scalar t183 = c5 + t2;
+  const Scalar t184 = t108;
+  const Scalar t185 = t182*t183;
+  const Scalar t186 = s4 - t185;
+  const Scalar t187 = (t182*t182) + t59;
+  const Scalar t188 = c4*t183;
+  const Scalar t189 = t188 - t184;
+  // Link 6, outward
+  const Scalar t190 = t8 - s6*t182;
+  const Scalar t191 = t183*t190;
+  const Scalar t192 = c6*t182 + t5;
+  const Scalar t193 = t183*t192;
+  // Link 6, inward
+  const Scalar t194 = c6*t191 + s6*t193;
+  const Scalar t195 = c6*t193 - s6*t191;
+  // Link 5, inward
+  const Scalar t196 = Scalar(0.16518004625041294)*t194 + t184;
+  const Scalar t197 = t188 - Scalar(0.3771022798056559)*t196;
+  const Scalar t198 = Scalar(1.936564096175408)*t49 + t197;
+  const Scalar t199 = Scalar(0.1)*t14 + c4*t182;
+  const Scalar t200 = Scalar(0.062289772019434406)*t195 + s4;
+  const Scalar t201 = t185 - Scalar(2.6518004625041294)*t200;
+  const Scalar t202 = Scalar(1.936564096175408)*t55 - Scalar(0.3771022798056559)*t201;
+  const Scalar t203 = c5*t186 + s5*t187;
+  const Scalar t204 = c5*t187 - s5*t186;
+  // Link 4, inward
+  const Scalar t205 = s5*t199;
+  const Scalar t206 = Scalar(0.21052631578947367)*t205 + c4;
+  const Scalar t207 = t206 - Scalar(0.33797894736842105)*c5*t198;
+  const Scalar t208 = Scalar(0.49396923076923077)*t202 + s4;
+  const Scalar t209 = c5*t199;
+  const Scalar t210 = t51 - Scalar(1.3333333333333333)*t209;
+  const Scalar t211 = Scalar(1.6054)*s5*t198 - Scalar(0.75)*t210;
+  const Scalar t212 = c4*t203 + s4*t189;
+  const Scalar t213 = c4*t189 - s4*t203;
+  const Scalar t214 = t211 - Scalar(0.14616)*t213;
+  // Link 3, inward
+  const Scalar t215 = Scalar(1) - Scalar(0.11349753694581281)*t212;
+  const Scalar t216 = Scalar(0.003341862043757506)*t204 + Scalar(1);
+  const Scalar t217 = Scalar(3.7712614484722544) + t213 - Scalar(1.042227866286975)*s4*t208
+      - Scalar(1.523256112265579)*c4*t207;
+  const Scalar t218 = Scalar(21.334975369458128)*t212 + t204;
+  const Scalar t219 = Scalar(0.04497230769230769)*t218 + Scalar(286.24852384615383)*t47 + c4*t208
+      - Scalar(1.4615384615384615)*s4*t207;
+  const Scalar t220 = c3*t215 - Scalar(33.962364532019706)*s3*t216;
+  const Scalar t221 = Scalar(0.029444357416787054)*s3*t215 + c3*t216;
+  // Link 2, inward
+  const Scalar t222 = c2*t220;
+  const Scalar t223 = s2*t221;
+  const Scalar t224 = t222 - Scalar(33.962364532019706)*t223;
+  const Scalar t225 = t99 - Scalar(0.006685390150147935)*t224;
+  const Scalar t226 = Scalar(1.9058021010241366)*t220 + t213;
+  const Scalar t227 = Scalar(584.778665) - Scalar(3.10896)*t226 - Scalar(3.11832)*s3*t217 - c3*t214;
+  const Scalar t228 = Scalar(3.11832)*c3*t217 + Scalar(4.176) - Scalar(201.2291325)*t221 - s3*t214;
+  // Link 5, outward
+  const Scalar t229 = Scalar(1) + c4;
+  const Scalar t230 = (t229*t229) + t58;
+  const Scalar t231 = t229*t3;
+  const Scalar t232 = t231 + t3;
+  // Link 6, outward
+  const Scalar t233 = c6*t229 - t7;
+  const Scalar t234 = t233*t3;
+  const Scalar t235 = s6*t229 + t4;
+  const Scalar t236 = t235*t3;
+  // Link 6, inward
+  const Scalar t237 = c6*t234 + s6*t236;
+  const Scalar t238 = c6*t236 - s6*t234;
+  // Link 5, inward
+  const Scalar t239 = t237 - Scalar(16.054)*t231;
+  const Scalar t240 = t3 - Scalar(0.16518004625041294)*t239;
+  const Scalar t241 = Scalar(5.1353815659068385)*t49 + t240;
+  const Scalar t242 = Scalar(10)*t1*t229 + t1;
+  const Scalar t243 = t65 - Scalar(0.16518004625041294)*t238;
+  const Scalar t244 = t78 - s5*t230;
+  const Scalar t245 = c5*t230 + t80;
+  const Scalar t246 = s5*t242;
+  const Scalar t247 = c5*t241 - Scalar(0.16518004625041294)*t246;
+  // Link 4, inward
+  const Scalar t248 = c5*t242;
+  const Scalar t249 = t51 - Scalar(0.13333333333333333)*t248;
+  const Scalar t250 = Scalar(6.054)*s5*t241 - Scalar(7.5)*t249;
+  const Scalar t251 = c4*t244 - s4*t232;
+  const Scalar t252 = c4*t232 + s4*t244;
+  const Scalar t253 = t250 - Scalar(1.4616)*t252;
+  // Link 3, inward
+  const Scalar t254 = Scalar(0.11349753694581281)*t251 + Scalar(1);
+  const Scalar t255 = Scalar(0.003341862043757506)*t245 + Scalar(1);
+  const Scalar t256 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t252 + c4*t247
+      + s4*t243;
+  const Scalar t257 = t245 - Scalar(21.334975369458128)*t251;
+  const Scalar t258 = c4*t243 - Scalar(0.24142715559960357)*t257 - Scalar(1536.682693260654)*t47
+      - s4*t247;
+  const Scalar t259 = c3*t254 - Scalar(33.962364532019706)*s3*t255;
+  const Scalar t260 = Scalar(0.029444357416787054)*s3*t254 + c3*t255;
+  // Link 2, inward
+  const Scalar t261 = c2*t259;
+  const Scalar t262 = s2*t260;
+  const Scalar t263 = t261 - Scalar(33.962364532019706)*t262;
+  const Scalar t264 = t99 - Scalar(0.006685390150147935)*t263;
+  const Scalar t265 = Scalar(1.9058021010241366)*t259 + t252;
+  const Scalar t266 = Scalar(5847.78665) - Scalar(31.0896)*t265 - Scalar(6.054)*s3*t256 - c3*t253;
+  const Scalar t267 = Scalar(41.76) + Scalar(6.054)*c3*t256 - Scalar(2012.291325)*t260 - s3*t253;
+  // Link 6, outward
+  const Scalar t268 = Scalar(1) + t3;
+  const Scalar t269 = t268*t9;
+  const Scalar t270 = t268*t6;
+  // Link 6, inward
+  const Scalar t271 = c6*t269 + s6*t270;
+  const Scalar t272 = c6*t270 - s6*t269;
+  // Link 5, inward
+  const Scalar t273 = t63 - Scalar(0.062289772019434406)*t271;
+  const Scalar t274 = t65 - Scalar(0.16518004625041294)*t272;
+  const Scalar t275 = c5*t273 - Scalar(0.6228977201943441)*t82;
+  // Link 4, inward
+  const Scalar t276 = Scalar(1.6054)*s5*t273 - Scalar(0.75)*t85;
+  const Scalar t277 = t88 - Scalar(6.841817186644773)*t276;
+  // Link 3, inward
+  const Scalar t278 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t275
+      + Scalar(5.150842418235877)*t88 + s4*t274;
+  const Scalar t279 = c4*t274 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t275;
+  // Link 2, inward
+  const Scalar t280 = Scalar(4000.948720580186) + c3*t277 - Scalar(21.27093596059113)*t104
+      - Scalar(4.142036124794745)*s3*t278;
+  const Scalar t281 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t278 + s3*t277
+      - Scalar(1376.7729371921182)*t97;
+  // Link 5, inward
+  const Scalar t282 = t197 - Scalar(0.09104273078360534)*s4;
+  const Scalar t283 = -Scalar(0.09104273078360534)*t109 - Scalar(0.3771022798056559)*t201;
+  // Link 4, inward
+  const Scalar t284 = t206 - Scalar(0.33797894736842105)*c5*t282;
+  const Scalar t285 = Scalar(0.49396923076923077)*t283 + s4;
+  const Scalar t286 = Scalar(1.6054)*s5*t282 - Scalar(0.75)*t210;
+  const Scalar t287 = t213 - Scalar(6.841817186644773)*t286;
+  const Scalar t288 = Scalar(0.04497230769230769)*t218 + c4*t285
+      - Scalar(1.4615384615384615)*s4*t284;
+  // Link 3, inward
+  const Scalar t289 = Scalar(0.26516326530612244)*t213 + Scalar(1)
+      - Scalar(0.2763605442176871)*s4*t285 - Scalar(0.4039115646258503)*c4*t284;
+  // Link 2, inward
+  const Scalar t290 = t224;
+  const Scalar t291 = c3*t287 - Scalar(21.27093596059113)*t226 - Scalar(80.45977011494253)*s3*t289;
+  const Scalar t292 = Scalar(0.012428571428571428)*s3*t287 + c3*t289
+      - Scalar(17.111320790816325)*t221;
+  // Link 5, inward
+  const Scalar t293 = s4 - Scalar(4.142036124794745)*t240;
+  const Scalar t294 = t111 - Scalar(0.16518004625041294)*t238;
+  const Scalar t295 = Scalar(0.6841817186644773)*t246 + c5*t293;
+  // Link 4, inward
+  const Scalar t296 = -Scalar(5.1313628899835795)*t249 - s5*t293;
+  const Scalar t297 = t252 - t296;
+  const Scalar t298 = Scalar(4.142036124794745)*c4*t294 + s4*t295 - t257;
+  // Link 3, inward
+  const Scalar t299 = Scalar(21.334975369458128)*t252 + Scalar(4.142036124794745)*s4*t294
+      + Scalar(80.45977011494253) - c4*t295;
+  // Link 2, inward
+  const Scalar t300 = t263;
+  const Scalar t301 = c3*t297 - Scalar(21.27093596059113)*t265 - s3*t299;
+  const Scalar t302 = c3*t299 + s3*t297 - Scalar(1376.7729371921182)*t260;
+  // Link 5, inward
+  const Scalar t303 = t110 - Scalar(0.062289772019434406)*t271;
+  const Scalar t304 = t111 - Scalar(0.16518004625041294)*t272;
+  const Scalar t305 = c5*t303 - Scalar(0.6228977201943441)*t82;
+  // Link 4, inward
+  const Scalar t306 = Scalar(1.6054)*s5*t303 - Scalar(0.75)*t85;
+  const Scalar t307 = t88 - Scalar(6.841817186644773)*t306;
+  const Scalar t308 = c4*t304 - Scalar(0.24142715559960357)*t93
+      - Scalar(2.6518004625041294)*s4*t305;
+  // Link 3, inward
+  const Scalar t309 = Scalar(0.051479591836734694)*s4*t304 + Scalar(0.13651360544217686)*c4*t305
+      + Scalar(0.26516326530612244)*t88 + Scalar(1);
+  // Link 2, inward
+  const Scalar t310 = c3*t307 - Scalar(21.27093596059113)*t104 - Scalar(80.45977011494253)*s3*t309;
+  const Scalar t311 = Scalar(0.012428571428571428)*s3*t307 + c3*t309
+      - Scalar(17.111320790816325)*t97;
+  // Link 5, outward
+  const Scalar t312 = Scalar(1) + t126;
+  // Link 6, outward
+  const Scalar t313 = c6 + t12;
+  const Scalar t314 = c5*t313;
+  const Scalar t315 = t10 - s6;
+  const Scalar t316 = c5*t315;
+  // Link 5, inward
+  const Scalar t317 = c6*t314 - s6*t316;
+  const Scalar t318 = c5 - Scalar(0.04523249502442555)*t317;
+  const Scalar t319 = c6*t316 + s6*t314 - Scalar(6.054)*t125;
+  const Scalar t320 = s5*t312 + t132;
+  const Scalar t321 = c5*t312 - t134;
+  const Scalar t322 = Scalar(0.497557445268681)*t126 + c5*t318;
+  const Scalar t323 = t124 - Scalar(2.009818181818182)*s5*t318;
+  // Link 4, inward
+  const Scalar t324 = Scalar(2)*t0 + c4*t320;
+  const Scalar t325 = t108 - Scalar(0.5)*s4*t320;
+  const Scalar t326 = Scalar(0.04523249502442555)*s4*t319 + Scalar(2.8209878776913335)*t325
+      + c4*t322;
+  const Scalar t327 = Scalar(0.26574545454545456)*t325 + t323;
+  const Scalar t328 = c4*t319 - Scalar(1.4616)*t321 - Scalar(22.108)*s4*t322 - Scalar(31.1832)*t324;
+  // Link 3, inward
+  const Scalar t329 = c3*t324 + s3*t321;
+  const Scalar t330 = c3*t321 - s3*t324;
+  // Link 2, inward
+  const Scalar t331 = c2*t329 + s2*t330;
+  const Scalar t332 = Scalar(0.6113454545454545)*t329 + c3*t327 - Scalar(2.009818181818182)*s3*t326
+      - Scalar(5.652654545454546)*t325;
+  const Scalar t333 = Scalar(0.497557445268681)*s3*t327 + c3*t326 - Scalar(0.3041794825402569)*t330;
+  // Link 6, outward
+  const Scalar t334 = Scalar(1) + c5;
+  const Scalar t335 = t13*t334;
+  const Scalar t336 = t11*t334;
+  // Link 6, inward
+  const Scalar t337 = c6*t335 - s6*t336;
+  // Link 5, inward
+  const Scalar t338 = c6*t336 + s6*t335 - Scalar(6.054)*t125;
+  const Scalar t339 = c5*t337;
+  const Scalar t340 = s5*t337;
+  // Link 4, inward
+  const Scalar t341 = Scalar(31.1832)*t139 + c4*t339 - s4*t338;
+  const Scalar t342 = t139 - Scalar(0.6841817186644773)*t340;
+  const Scalar t343 = c4*t338 + s4*t339 - Scalar(1.4616)*t142;
+  // Link 2, inward
+  const Scalar t344 = c3*t342 - Scalar(0.6841817186644773)*s3*t341 - Scalar(21.27093596059113)*t148;
+  const Scalar t345 = Scalar(1.4616)*s3*t342 + Scalar(6.7248)*t145 + c3*t341;
+  // Link 6, inward
+  const Scalar t346 = (c6*c6) + (s6*s6);
+  // Link 5, inward
+  const Scalar t347 = c5*t346;
+  const Scalar t348 = s5*t346;
+  // Link 4, inward
+  const Scalar t349 = Scalar(31.1832)*t3 + c4*t347;
+  const Scalar t350 = t3 - Scalar(0.6841817186644773)*t348;
+  const Scalar t351 = t152 - Scalar(0.6841817186644773)*s4*t347;
+  // Link 2, inward
+  const Scalar t352 = c3*t350 - Scalar(0.6841817186644773)*s3*t349 - Scalar(21.27093596059113)*t159;
+  const Scalar t353 = Scalar(1.4616)*s3*t350 + Scalar(6.7248)*t154 + c3*t349;
+  // Link 3, outward
+  const Scalar t354 = c23*s23;
+  const Scalar t355 = (c23*c23);
+  const Scalar t356 = t354 - Scalar(0.029444357416787054)*t355;
+  const Scalar t357 = -Scalar(33.962364532019706)*t356;
+  const Scalar t358 = (s23*s23);
+  const Scalar t359 = t354 - Scalar(33.962364532019706)*t358;
+  const Scalar t360 = t359;
+  const Scalar t361 = Scalar(17.111320790816325)*t46 + t355;
+  const Scalar t362 = Scalar(1.9847891899874475)*t354 + t46;
+  const Scalar t363 = Scalar(0.5038318452380952)*t362;
+  const Scalar t364 = Scalar(0.029444357416787054)*t44 + t42;
+  const Scalar t365 = t354 - Scalar(0.03562926694449668)*t355;
+  const Scalar t366 = Scalar(28.066813767395253)*t365 + t358;
+  const Scalar t367 = Scalar(0.028683086443649003)*t366 + t364;
+  const Scalar t368 = -Scalar(34.863751568876914)*t367;
   // Link 4, outward
-  const Scalar t248 = t2 - s4;
-  const Scalar t249 = c4 + t4;
-  const Scalar t250 = c4*t1;
-  const Scalar t251 = s4*t1;
-  const Scalar t252 = Scalar(1) + Scalar(21.27093596059113)*t245 - Scalar(21.334975369458128)*t64;
-  const Scalar t253 = Scalar(21.334975369458128)*t1 + t0;
-  const Scalar t254 = t253 - Scalar(2.3004926108374386)*t247;
-  const Scalar t255 = t1*t249 - Scalar(0.1875)*t250;
-  const Scalar t256 = t1*t248;
-  const Scalar t257 = t0 - Scalar(0.1875)*t248*t249;
+  const Scalar t369 = t354 - Scalar(0.04687139228815516)*t355;
+  const Scalar t370 = Scalar(1.0030106530801297)*t369 + t42;
+  const Scalar t371 = -Scalar(21.27093596059113)*t370;
+  const Scalar t372 = Scalar(4.600985221674877)*c4*t46 + s4*t371;
+  const Scalar t373 = c23*t18;
+  const Scalar t374 = c23*t16;
+  const Scalar t375 = t16*t18;
   // Link 5, outward
-  const Scalar t258 = c5*t248 + t7;
-  const Scalar t259 = t9 - s5*t248;
-  const Scalar t260 = c5*t250 - s5*t0;
-  const Scalar t261 = Scalar(21.27093596059113)*t246 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t53 - t49;
-  const Scalar t262 = Scalar(2)*s4*t254 + c4*t252;
-  const Scalar t263 = t258*t259;
-  const Scalar t264 = t251 - t263;
-  const Scalar t265 = (t249*t249) + (t258*t258);
-  const Scalar t266 = t249*t259;
-  const Scalar t267 = t260 + t266;
-  const Scalar t268 = c4*t254 - Scalar(0.5)*s4*t252;
-  const Scalar t269 = c5*t262 + s5*t261;
+  const Scalar t376 = Scalar(1.0030106530801297)*t358 + t44;
+  const Scalar t377 = t354 - Scalar(21.27093596059113)*t376;
+  const Scalar t378 = t377;
+  const Scalar t379 = c4*t371 - Scalar(4.600985221674877)*s4*t46;
+  const Scalar t380 = c5*t379 - s5*t378;
+  const Scalar t381 = t21*t24;
+  const Scalar t382 = t381;
+  const Scalar t383 = (t21*t21);
+  const Scalar t384 = (t18*t18);
+  const Scalar t385 = t383 + t384;
+  const Scalar t386 = t18*t24;
+  const Scalar t387 = t386;
+  const Scalar t388 = t386 - Scalar(0.09104273078360534)*t372;
+  const Scalar t389 = t18*t21;
+  const Scalar t390 = t381 - Scalar(0.24142715559960357)*t380;
   // Link 6, outward
-  const Scalar t270 = c6*t249 + s6*t258;
-  const Scalar t271 = t259*t270;
-  const Scalar t272 = c6*t258 - s6*t249;
-  const Scalar t273 = t259*t272;
-  const Scalar t274 = c5*t0 + s5*t250;
-  // Link 6, inward
-  const Scalar t275 = c6*t271 - s6*t273;
-  const Scalar t276 = c6*t273 + s6*t271;
+  const Scalar t391 = t24*t30;
+  const Scalar t392 = t24*t27;
   // Link 5, inward
-  const Scalar t277 = t260 - Scalar(0.16518004625041294)*t275;
-  const Scalar t278 = Scalar(0.3771022798056559)*t277 + t266;
-  const Scalar t279 = Scalar(0.18208546156721067)*t268 + t278;
-  const Scalar t280 = Scalar(0.1)*t274 + t249*t258;
-  const Scalar t281 = Scalar(0.062289772019434406)*t276 + t251;
-  const Scalar t282 = t263 - Scalar(2.6518004625041294)*t281;
-  const Scalar t283 = Scalar(0.09104273078360534)*t269 - Scalar(0.3771022798056559)*t282;
-  const Scalar t284 = c5*t264 - s5*t265;
-  const Scalar t285 = c5*t265 + s5*t264;
+  const Scalar t393 = c6*t391 - Scalar(16.054)*t388 - s6*t392;
+  const Scalar t394 = c6*t392 + s6*t391 - Scalar(6.054)*t390;
+  const Scalar t395 = c5*t382;
+  const Scalar t396 = s5*t385 + t395;
+  const Scalar t397 = s5*t382;
+  const Scalar t398 = c5*t385 - t397;
   // Link 4, inward
-  const Scalar t286 = s5*t280;
-  const Scalar t287 = t255 - Scalar(0.25)*t286;
-  const Scalar t288 = c5*t279 - Scalar(2.4915908807773763)*t287;
-  const Scalar t289 = Scalar(0.49396923076923077)*t283 + t256;
-  const Scalar t290 = c5*t280;
-  const Scalar t291 = Scalar(0.25)*t290 + t257;
-  const Scalar t292 = Scalar(4)*t291 - Scalar(1.6054)*s5*t279;
-  const Scalar t293 = c4*t284 - s4*t267;
-  const Scalar t294 = c4*t267 + s4*t284;
+  const Scalar t399 = s5*t389;
+  const Scalar t400 = t373 - Scalar(0.25)*t399;
+  const Scalar t401 = Scalar(40)*t400 + c5*t393;
+  const Scalar t402 = Scalar(0.03076923076923077)*t394 + t374;
+  const Scalar t403 = c5*t389;
+  const Scalar t404 = t375 - Scalar(1.3333333333333333)*t403;
+  const Scalar t405 = Scalar(0.1)*s5*t393 - Scalar(0.75)*t404;
+  const Scalar t406 = c4*t396 + s4*t387;
+  const Scalar t407 = c4*t387 - s4*t396;
   // Link 3, inward
-  const Scalar t295 = Scalar(0.11349753694581281)*t293 + Scalar(1) - Scalar(33.962364532019706)*t51;
-  const Scalar t296 = Scalar(0.003341862043757506)*t285 + Scalar(1)
-      - Scalar(0.029444357416787054)*t54;
-  const Scalar t297 = Scalar(0.056748768472906407)*t294 + Scalar(33.962364532019706)*t1 + t0;
-  const Scalar t298 = Scalar(28.700628796825)*t1 + t0;
-  const Scalar t299 = t294 - Scalar(3.7712614484722544)*t50;
-  const Scalar t300 = Scalar(0.05843030940199071)*t299 + t298;
-  const Scalar t301 = Scalar(0.13651360544217686)*c4*t288 + Scalar(0.2763605442176871)*s4*t289
-      + Scalar(1) + Scalar(4.5381116071428576)*t300 - Scalar(17.111320790816325)*t247;
-  const Scalar t302 = Scalar(1.5777473767065957)*t1 + t0;
-  const Scalar t303 = Scalar(231.42831486042692)*t302 + t294;
-  const Scalar t304 = Scalar(0.00432099244469327)*t303 + Scalar(0.02956344037146463)*t292
-      - Scalar(0.17516523191595115)*t247 - Scalar(0.34766605876842405)*t49;
-  const Scalar t305 = t285 - Scalar(21.334975369458128)*t293;
-  const Scalar t306 = Scalar(0.1217953933890491)*c4*t289 + Scalar(34.863751568876914)*t245
-      - Scalar(0.005477419906997975)*t305 - Scalar(0.06016317678362444)*s4*t288
-      - Scalar(1.0265407620840823)*t246 - t61;
-  const Scalar t307 = c3*t295 - Scalar(33.962364532019706)*s3*t296;
-  const Scalar t308 = Scalar(0.029444357416787054)*s3*t295 + c3*t296;
+  const Scalar t408 = t357 - Scalar(0.11349753694581281)*t406;
+  const Scalar t409 = t360 - Scalar(0.11349753694581281)*t398;
+  const Scalar t410 = t361 - Scalar(0.26516326530612244)*t407;
+  const Scalar t411 = Scalar(0.008503401360544218)*c4*t401 + t410
+      - Scalar(0.2763605442176871)*s4*t402;
+  const Scalar t412 = t363 - Scalar(0.012428571428571428)*t407;
+  const Scalar t413 = t412 - Scalar(0.08503401360544217)*t405;
+  const Scalar t414 = t368 - Scalar(0.005477419906997975)*t398;
+  const Scalar t415 = t406 - Scalar(8.557202676441161)*t414;
+  const Scalar t416 = Scalar(0.03076923076923077)*s4*t401 + c4*t402
+      - Scalar(0.9594830769230769)*t415;
+  const Scalar t417 = c3*t408 + s3*t409;
+  const Scalar t418 = c3*t409 - s3*t408;
   // Link 2, inward
-  const Scalar t309 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t308 - t38;
-  const Scalar t310 = Scalar(1) - Scalar(0.006685390150147935)*t307
-      - Scalar(0.027505605189180073)*t35;
-  const Scalar t311 = c2*t310 - s2*t309;
-  const Scalar t312 = Scalar(0.10815192218619732)*t307 + t297;
-  const Scalar t313 = Scalar(693.3295204741379) + Scalar(8.099991020114942)*c3*t304 + Scalar(8.5)*c2
-      + Scalar(958.9686314655172)*s2 + s2*t242 - Scalar(13.11892361111111)*t312
-      - Scalar(2.8160919540229883)*s3*t301;
-  const Scalar t314 = Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t301
-      + Scalar(8.099991020114942)*s3*t304 + Scalar(8.5)*s2 + c2*t242
-      - Scalar(48.187052801724136)*t308 - Scalar(958.9686314655172)*c2;
+  const Scalar t419 = Scalar(0.18311922470137482)*t416 + t40 - Scalar(1.5434027777777777)*t418;
+  const Scalar t420 = c2*t417 + s2*t418;
+  const Scalar t421 = c2*t34;
+  const Scalar t422 = s2*t37;
+  const Scalar t423 = t421 + t422;
+  const Scalar t424 = t423 - Scalar(0.006685390150147935)*t420;
+  const Scalar t425 = t39 - Scalar(0.7444827586206897)*t407;
+  const Scalar t426 = t417 - Scalar(0.7048026919547262)*t425;
+  const Scalar t427 = Scalar(0.5038318452380952)*t426 + c3*t413 - s3*t411;
+  const Scalar t428 = Scalar(1.4188368055555556)*t418 + t38;
+  const Scalar t429 = c3*t411 + s3*t413 - Scalar(0.3551020408163265)*t428;
+  const Scalar t430 = Scalar(196.47665072278912)*t424 + c2*t427 - s2*t429;
   // Link 4, outward
-  const Scalar t315 = Scalar(1) - Scalar(21.27093596059113)*t65;
-  const Scalar t316 = t253 - Scalar(2.3004926108374386)*t48;
+  const Scalar t431 = t15 - s4;
+  const Scalar t432 = c4 + t17;
+  const Scalar t433 = c23*c4;
+  const Scalar t434 = c23*s4;
+  const Scalar t435 = Scalar(1) + Scalar(21.27093596059113)*t166 - Scalar(21.334975369458128)*t369;
+  const Scalar t436 = Scalar(0.04687139228815516)*s23 + c23;
+  const Scalar t437 = t436 - Scalar(0.10782729161856384)*t168;
+  const Scalar t438 = c23*t432 - Scalar(0.1875)*t433;
+  const Scalar t439 = c23*t431;
+  const Scalar t440 = s23 - Scalar(0.1875)*t431*t432;
   // Link 5, outward
-  const Scalar t317 = Scalar(21.334975369458128) - t72;
-  const Scalar t318 = Scalar(2)*s4*t316 + c4*t315;
-  const Scalar t319 = c4*t316 - Scalar(0.5)*s4*t315;
-  const Scalar t320 = c5*t318 + s5*t317;
+  const Scalar t441 = c5*t431 + t19;
+  const Scalar t442 = t22 - s5*t431;
+  const Scalar t443 = c5*t433 - s23*s5;
+  const Scalar t444 = Scalar(21.27093596059113)*t167 + Scalar(21.334975369458128)
+      + Scalar(21.334975369458128)*t358 - t354;
+  const Scalar t445 = Scalar(42.669950738916256)*s4*t437 + c4*t435;
+  const Scalar t446 = t441*t442;
+  const Scalar t447 = t434 - t446;
+  const Scalar t448 = (t432*t432) + (t441*t441);
+  const Scalar t449 = t432*t442;
+  const Scalar t450 = t443 + t449;
+  const Scalar t451 = c4*t437 - Scalar(0.02343569614407758)*s4*t435;
+  const Scalar t452 = c5*t445 + s5*t444;
+  // Link 6, outward
+  const Scalar t453 = c6*t432 + s6*t441;
+  const Scalar t454 = t442*t453;
+  const Scalar t455 = c6*t441 - s6*t432;
+  const Scalar t456 = t442*t455;
+  const Scalar t457 = c5*s23 + s5*t433;
+  // Link 6, inward
+  const Scalar t458 = c6*t454 - s6*t456;
+  const Scalar t459 = c6*t456 + s6*t454;
   // Link 5, inward
-  const Scalar t321 = Scalar(0.18208546156721067)*t319 + t278;
-  const Scalar t322 = Scalar(0.09104273078360534)*t320 - Scalar(0.3771022798056559)*t282;
+  const Scalar t460 = t443 - Scalar(0.16518004625041294)*t458;
+  const Scalar t461 = Scalar(0.3771022798056559)*t460 + t449;
+  const Scalar t462 = Scalar(3.884788837672854)*t451 + t461;
+  const Scalar t463 = Scalar(0.1)*t457 + t432*t441;
+  const Scalar t464 = Scalar(0.062289772019434406)*t459 + t434;
+  const Scalar t465 = t446 - Scalar(2.6518004625041294)*t464;
+  const Scalar t466 = Scalar(0.09104273078360534)*t452 - Scalar(0.3771022798056559)*t465;
+  const Scalar t467 = c5*t447 - s5*t448;
+  const Scalar t468 = c5*t448 + s5*t447;
   // Link 4, inward
-  const Scalar t323 = c5*t321 - Scalar(2.4915908807773763)*t287;
-  const Scalar t324 = Scalar(0.49396923076923077)*t322 + t256;
-  const Scalar t325 = Scalar(4)*t291 - Scalar(1.6054)*s5*t321;
+  const Scalar t469 = s5*t463;
+  const Scalar t470 = t438 - Scalar(0.25)*t469;
+  const Scalar t471 = c5*t462 - Scalar(2.4915908807773763)*t470;
+  const Scalar t472 = Scalar(0.49396923076923077)*t466 + t439;
+  const Scalar t473 = c5*t463;
+  const Scalar t474 = Scalar(0.25)*t473 + t440;
+  const Scalar t475 = Scalar(4)*t474 - Scalar(1.6054)*s5*t462;
+  const Scalar t476 = c4*t467 - s4*t450;
+  const Scalar t477 = c4*t450 + s4*t467;
   // Link 3, inward
-  const Scalar t326 = Scalar(0.13651360544217686)*c4*t323 + Scalar(0.2763605442176871)*s4*t324
-      + Scalar(1) + Scalar(4.5381116071428576)*t300 - Scalar(17.111320790816325)*t48;
-  const Scalar t327 = Scalar(0.00432099244469327)*t303 + Scalar(0.02956344037146463)*t325
-      - Scalar(0.17516523191595115)*t57;
-  const Scalar t328 = Scalar(0.1217953933890491)*c4*t324 - Scalar(0.005477419906997975)*t305
-      - Scalar(0.06016317678362444)*s4*t323 - Scalar(34.863751568876914)*t62;
+  const Scalar t478 = Scalar(0.11349753694581281)*t476 + Scalar(1)
+      - Scalar(33.962364532019706)*t356;
+  const Scalar t479 = Scalar(0.003341862043757506)*t468 + Scalar(1)
+      - Scalar(0.029444357416787054)*t359;
+  const Scalar t480 = Scalar(0.001670931021878753)*t477 + Scalar(0.029444357416787054)*s23 + c23;
+  const Scalar t481 = Scalar(0.03484244220149716)*s23 + c23;
+  const Scalar t482 = Scalar(491.19419511147026)*t481 + t477;
+  const Scalar t483 = t355 - Scalar(0.26516326530612244)*t482;
+  const Scalar t484 = Scalar(0.13651360544217686)*c4*t471 + Scalar(0.2763605442176871)*s4*t472
+      + Scalar(1) - Scalar(17.111320790816325)*t168 - t483;
+  const Scalar t485 = Scalar(0.6338150294297488)*s23 + c23;
+  const Scalar t486 = Scalar(365.1354166666667)*t485 + t477;
+  const Scalar t487 = Scalar(0.0027387099534989874)*t486 + Scalar(0.018737752829084478)*t475
+      - Scalar(0.11102235662187734)*t168 - Scalar(0.22035597327003345)*t354;
+  const Scalar t488 = t468 - Scalar(21.334975369458128)*t476;
+  const Scalar t489 = Scalar(0.1217953933890491)*c4*t472 + Scalar(34.863751568876914)*t166
+      - Scalar(0.005477419906997975)*t488 - Scalar(0.06016317678362444)*s4*t471
+      - Scalar(1.0265407620840823)*t167 - t366;
+  const Scalar t490 = c3*t478 - Scalar(33.962364532019706)*s3*t479;
+  const Scalar t491 = Scalar(0.029444357416787054)*s3*t478 + c3*t479;
   // Link 2, inward
-  const Scalar t329 = Scalar(0.22705165731809812)*s2*t308 + t118
-      - Scalar(0.006685390150147935)*c2*t307;
-  const Scalar t330 = Scalar(0.12345692699123628)*t41 + c3*t327
-      - Scalar(0.34766605876842405)*s3*t326 - Scalar(1.6196219944605503)*t312;
-  const Scalar t331 = Scalar(0.3551020408163265)*t40 + Scalar(2.8763233418367347)*s3*t327 + c3*t326
-      - Scalar(17.111320790816325)*t308;
+  const Scalar t492 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t491 - t36;
+  const Scalar t493 = Scalar(1) - Scalar(0.006685390150147935)*t490
+      - Scalar(0.027505605189180073)*t33;
+  const Scalar t494 = c2*t493 - s2*t492;
+  const Scalar t495 = Scalar(0.0031844638521629355)*t490 + t480;
+  const Scalar t496 = Scalar(12.779739583333333)*c3*t487 + Scalar(693.3295204741379)
+      + Scalar(8.5)*c2 + Scalar(958.9686314655172)*s2 + s2*t163 - Scalar(2.8160919540229883)*s3*t484
+      - Scalar(445.54966594827584)*t495;
+  const Scalar t497 = Scalar(12.779739583333333)*s3*t487 + Scalar(16.21875)
+      + Scalar(2.8160919540229883)*c3*t484 + Scalar(8.5)*s2 + c2*t163
+      - Scalar(48.187052801724136)*t491 - Scalar(958.9686314655172)*c2;
   // Link 4, outward
-  const Scalar t332 = Scalar(1) + t1;
+  const Scalar t498 = Scalar(1) - Scalar(21.27093596059113)*t370;
+  const Scalar t499 = t436 - Scalar(0.10782729161856384)*t46;
   // Link 5, outward
-  const Scalar t333 = s5*t332 + t6;
-  const Scalar t334 = c5*t332 - t10;
-  const Scalar t335 = c5*t5;
-  const Scalar t336 = t333*t334;
-  const Scalar t337 = t3 - t336;
-  const Scalar t338 = (t333*t333) + t78;
-  const Scalar t339 = t334*t5;
-  const Scalar t340 = t339 - t335;
-  // Link 6, outward
-  const Scalar t341 = s6*t333 + t15;
-  const Scalar t342 = t334*t341;
-  const Scalar t343 = c6*t333 - t13;
-  const Scalar t344 = t334*t343;
-  const Scalar t345 = s5*t5;
+  const Scalar t500 = Scalar(21.334975369458128) - t377;
+  const Scalar t501 = Scalar(42.669950738916256)*s4*t499 + c4*t498;
+  const Scalar t502 = c4*t499 - Scalar(0.02343569614407758)*s4*t498;
+  const Scalar t503 = c5*t501 + s5*t500;
   // Link 5, inward
-  const Scalar t346 = Scalar(6.054)*t335 + Scalar(6.7248)*t67 + c6*t342 - Scalar(16.054)*t339
-      - s6*t344;
-  const Scalar t347 = t333*t5 - Scalar(0.1)*t345;
-  const Scalar t348 = Scalar(16.054)*t3 + c6*t344 + s6*t342 - Scalar(31.1832)*t75
-      - Scalar(6.054)*t336;
-  const Scalar t349 = c5*t337 - s5*t338;
-  const Scalar t350 = c5*t338 + s5*t337;
+  const Scalar t504 = Scalar(3.884788837672854)*t502 + t461;
+  const Scalar t505 = Scalar(0.09104273078360534)*t503 - Scalar(0.3771022798056559)*t465;
   // Link 4, inward
-  const Scalar t351 = Scalar(40)*t332*t5 + Scalar(7.5)*t5 + c5*t346 - Scalar(10)*s5*t347;
-  const Scalar t352 = Scalar(0.03076923076923077)*t348 + t3*t332;
-  const Scalar t353 = Scalar(0.1)*s5*t346 + c5*t347 - Scalar(0.75)*t70;
-  const Scalar t354 = c4*t349 - s4*t340;
-  const Scalar t355 = c4*t340 + s4*t349;
+  const Scalar t506 = c5*t504 - Scalar(2.4915908807773763)*t470;
+  const Scalar t507 = Scalar(0.49396923076923077)*t505 + t439;
+  const Scalar t508 = Scalar(4)*t474 - Scalar(1.6054)*s5*t504;
   // Link 3, inward
-  const Scalar t356 = t52 - Scalar(0.003341862043757506)*t354;
-  const Scalar t357 = Scalar(0.003341862043757506)*t350 + t55;
-  const Scalar t358 = Scalar(117.6)*t56 + c4*t351 - Scalar(31.1832)*t355 - Scalar(32.5)*s4*t352;
-  const Scalar t359 = t58 - Scalar(0.012428571428571428)*t355 - Scalar(0.08503401360544217)*t353;
-  const Scalar t360 = Scalar(0.03076923076923077)*s4*t351 + Scalar(0.9594830769230769)*t354
-      + c4*t352 - Scalar(0.04497230769230769)*t350 - Scalar(8.210491153846155)*t63;
-  const Scalar t361 = c3*t356 + s3*t357;
-  const Scalar t362 = c3*t357 - s3*t356;
+  const Scalar t509 = Scalar(0.13651360544217686)*c4*t506 + Scalar(0.2763605442176871)*s4*t507
+      + Scalar(1) - Scalar(17.111320790816325)*t46 - t483;
+  const Scalar t510 = Scalar(0.0027387099534989874)*t486 + Scalar(0.018737752829084478)*t508
+      - Scalar(0.11102235662187734)*t362;
+  const Scalar t511 = Scalar(0.1217953933890491)*c4*t507 - Scalar(0.005477419906997975)*t488
+      - Scalar(0.06016317678362444)*s4*t506 - Scalar(34.863751568876914)*t367;
   // Link 2, inward
-  const Scalar t363 = c2*t361 + s2*t362;
-  const Scalar t364 = Scalar(0.22705165731809812)*t363 + t118;
-  const Scalar t365 = Scalar(0.2643673469387755)*t355 + c3*t359
-      - Scalar(0.008503401360544218)*s3*t358 - Scalar(0.3551020408163265)*t41
-      - Scalar(17.111320790816325)*t361;
-  const Scalar t366 = Scalar(117.6)*s3*t359 + Scalar(2012.291325)*t362 + c3*t358
-      - Scalar(41.76)*t40;
+  const Scalar t512 = Scalar(0.22705165731809812)*s2*t491 + t423
+      - Scalar(0.006685390150147935)*c2*t490;
+  const Scalar t513 = Scalar(0.07824885581425678)*t39 + c3*t510
+      - Scalar(0.22035597327003345)*s3*t509 - Scalar(34.863751568876914)*t495;
+  const Scalar t514 = Scalar(0.3551020408163265)*t38 + Scalar(4.5381116071428576)*s3*t510 + c3*t509
+      - Scalar(17.111320790816325)*t491;
+  // Link 4, outward
+  const Scalar t515 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t367 = Scalar(1) + t5;
-  const Scalar t368 = (t367*t367) + t79;
-  const Scalar t369 = t11*t367;
-  const Scalar t370 = t11 + t369;
+  const Scalar t516 = s5*t515 + t20;
+  const Scalar t517 = c5*t515 - t23;
+  const Scalar t518 = c5*t18;
+  const Scalar t519 = t516*t517;
+  const Scalar t520 = t16 - t519;
+  const Scalar t521 = (t516*t516) + t384;
+  const Scalar t522 = t18*t517;
+  const Scalar t523 = t522 - t518;
   // Link 6, outward
-  const Scalar t371 = c6*t367 + t16;
-  const Scalar t372 = t11*t371;
-  const Scalar t373 = t12 - s6*t367;
-  const Scalar t374 = t11*t373;
+  const Scalar t524 = s6*t516 + t28;
+  const Scalar t525 = t517*t524;
+  const Scalar t526 = c6*t516 - t25;
+  const Scalar t527 = t517*t526;
+  const Scalar t528 = s5*t18;
   // Link 5, inward
-  const Scalar t375 = Scalar(6.7248)*t67 + c6*t372 - Scalar(16.054)*t369 - Scalar(6.054)*t11
-      - s6*t374;
-  const Scalar t376 = Scalar(10)*t367*t8 + t8;
-  const Scalar t377 = c6*t374 + s6*t372 - Scalar(6.054)*t85;
-  const Scalar t378 = s5*t368 + t90;
-  const Scalar t379 = c5*t368 - t92;
+  const Scalar t529 = Scalar(1.4616)*t372 + Scalar(6.054)*t518 + c6*t525 - Scalar(16.054)*t522
+      - s6*t527;
+  const Scalar t530 = t18*t516 - Scalar(0.1)*t528;
+  const Scalar t531 = Scalar(1.4616)*t380 + Scalar(16.054)*t16 + c6*t527 + s6*t525
+      - Scalar(6.054)*t519;
+  const Scalar t532 = c5*t520 - s5*t521;
+  const Scalar t533 = c5*t521 + s5*t520;
   // Link 4, inward
-  const Scalar t380 = Scalar(40)*t68 + c5*t375 - s5*t376;
-  const Scalar t381 = Scalar(0.03076923076923077)*t377 + t69;
-  const Scalar t382 = c5*t376 + s5*t375 - Scalar(7.5)*t70;
-  const Scalar t383 = c4*t378 + s4*t370;
-  const Scalar t384 = c4*t370 - s4*t378;
+  const Scalar t534 = Scalar(40)*t18*t515 + Scalar(7.5)*t18 + c5*t529 - Scalar(10)*s5*t530;
+  const Scalar t535 = Scalar(0.03076923076923077)*t531 + t16*t515;
+  const Scalar t536 = Scalar(0.1)*s5*t529 + c5*t530 - Scalar(0.75)*t375;
+  const Scalar t537 = c4*t532 - s4*t523;
+  const Scalar t538 = c4*t523 + s4*t532;
   // Link 3, inward
-  const Scalar t385 = Scalar(0.003341862043757506)*t383 + t52;
-  const Scalar t386 = Scalar(0.003341862043757506)*t379 + t55;
-  const Scalar t387 = Scalar(117.6)*t56 + c4*t380 - Scalar(31.1832)*t384 - Scalar(32.5)*s4*t381;
-  const Scalar t388 = t58 - Scalar(0.008503401360544218)*t382 - Scalar(0.012428571428571428)*t384;
-  const Scalar t389 = Scalar(0.03076923076923077)*s4*t380 + c4*t381
-      - Scalar(0.04497230769230769)*t379 - Scalar(0.9594830769230769)*t383
-      - Scalar(8.210491153846155)*t63;
-  const Scalar t390 = c3*t385 + s3*t386;
-  const Scalar t391 = c3*t386 - s3*t385;
+  const Scalar t539 = Scalar(0.11349753694581281)*t537 + t357;
+  const Scalar t540 = t360 - Scalar(0.11349753694581281)*t533;
+  const Scalar t541 = Scalar(117.6)*t361 + c4*t534 - Scalar(31.1832)*t538 - Scalar(32.5)*s4*t535;
+  const Scalar t542 = t363 - Scalar(0.012428571428571428)*t538 - Scalar(0.08503401360544217)*t536;
+  const Scalar t543 = Scalar(0.03076923076923077)*s4*t534 + Scalar(0.9594830769230769)*t537
+      + Scalar(8.210491153846155)*t368 + c4*t535 - Scalar(0.04497230769230769)*t533;
+  const Scalar t544 = c3*t539 + s3*t540;
+  const Scalar t545 = c3*t540 - s3*t539;
   // Link 2, inward
-  const Scalar t392 = c2*t390 + s2*t391;
-  const Scalar t393 = Scalar(0.22705165731809812)*t392 + t118;
-  const Scalar t394 = Scalar(0.2643673469387755)*t384 + c3*t388
-      - Scalar(0.008503401360544218)*s3*t387 - Scalar(0.3551020408163265)*t41
-      - Scalar(17.111320790816325)*t390;
-  const Scalar t395 = Scalar(117.6)*s3*t388 + Scalar(2012.291325)*t391 + c3*t387
-      - Scalar(41.76)*t40;
-  // Link 6, outward
-  const Scalar t396 = Scalar(1) + t11;
-  const Scalar t397 = t17*t396;
-  const Scalar t398 = t14*t396;
-  // Link 5, inward
-  const Scalar t399 = c6*t397 - Scalar(16.054)*t83 - s6*t398;
-  const Scalar t400 = c6*t398 + s6*t397 - Scalar(6.054)*t85;
-  // Link 4, inward
-  const Scalar t401 = Scalar(40)*t95 + c5*t399;
-  const Scalar t402 = Scalar(0.03076923076923077)*t400 + t69;
-  const Scalar t403 = Scalar(0.1)*s5*t399 - Scalar(0.75)*t99;
-  // Link 3, inward
-  const Scalar t404 = Scalar(117.6)*t105 + c4*t401 - Scalar(32.5)*s4*t402;
-  const Scalar t405 = t107 - Scalar(0.08503401360544217)*t403;
-  const Scalar t406 = Scalar(0.03076923076923077)*s4*t401 + c4*t402
-      - Scalar(0.9594830769230769)*t110;
-  // Link 2, inward
-  const Scalar t407 = c3*t405 - Scalar(0.008503401360544218)*s3*t404
-      - Scalar(17.111320790816325)*t121;
-  const Scalar t408 = Scalar(117.6)*s3*t405 + c3*t404 - Scalar(41.76)*t123;
+  const Scalar t546 = c2*t544 + s2*t545;
+  const Scalar t547 = t423 - Scalar(0.006685390150147935)*t546;
+  const Scalar t548 = Scalar(0.2643673469387755)*t538 + Scalar(0.5038318452380952)*t544 + c3*t542
+      - Scalar(0.008503401360544218)*s3*t541 - Scalar(0.3551020408163265)*t39;
+  const Scalar t549 = Scalar(117.6)*s3*t542 + c3*t541 - Scalar(41.76)*t38 - Scalar(59.250625)*t545;
   // Link 5, outward
-  const Scalar t409 = t131 - Scalar(0.18805002315886984)*c4;
-  const Scalar t410 = t127 - Scalar(0.18805002315886984)*s4;
-  const Scalar t411 = c5*t409 - Scalar(4.012042612320519)*s5 - t133;
-  // Link 5, inward
-  const Scalar t412 = Scalar(0.484141024043852)*t410 + t140 - Scalar(0.062289772019434406)*t149;
-  const Scalar t413 = Scalar(7.7724)*t411 - Scalar(6.054)*t135 - t153;
-  const Scalar t414 = c5*t412 - Scalar(0.6228977201943441)*t161;
-  // Link 4, inward
-  const Scalar t415 = t129 - Scalar(1.3333333333333333)*t163 - Scalar(2.1405333333333334)*s5*t412;
-  const Scalar t416 = Scalar(5.1313628899835795)*t415 + t167;
-  // Link 3, inward
-  const Scalar t417 = Scalar(117.6) + Scalar(16.054)*c4*t414 + Scalar(31.1832)*t167 - s4*t413;
-  const Scalar t418 = Scalar(1.4616)*t172 + Scalar(16.054)*s4*t414 + Scalar(2325.76925625)*t126
-      + c4*t413;
-  // Link 2, inward
-  const Scalar t419 = t178 - Scalar(0.02674156060059174)*t181;
-  const Scalar t420 = Scalar(1.4616)*c3*t416 + Scalar(1461.9466625) - Scalar(31.0896)*t183
-      - s3*t417;
-  const Scalar t421 = Scalar(1.4616)*s3*t416 + Scalar(10.44) + c3*t417 - Scalar(2012.291325)*t176;
-  // Link 5, outward
-  const Scalar t422 = t18 - s5;
-  const Scalar t423 = c5 + t20;
-  const Scalar t424 = t187;
-  const Scalar t425 = t422*t423;
-  const Scalar t426 = s4 - t425;
-  const Scalar t427 = (t422*t422) + t138;
-  const Scalar t428 = c4*t423;
-  const Scalar t429 = t428 - t424;
+  const Scalar t550 = Scalar(1) + t18;
+  const Scalar t551 = (t550*t550) + t383;
+  const Scalar t552 = t24*t550;
+  const Scalar t553 = t24 + t552;
   // Link 6, outward
-  const Scalar t430 = t26 - s6*t422;
-  const Scalar t431 = t423*t430;
-  const Scalar t432 = c6*t422 + t23;
-  const Scalar t433 = t423*t432;
-  // Link 6, inward
-  const Scalar t434 = c6*t431 + s6*t433;
-  const Scalar t435 = c6*t433 - s6*t431;
+  const Scalar t554 = c6*t550 + t29;
+  const Scalar t555 = t24*t554;
+  const Scalar t556 = t26 - s6*t550;
+  const Scalar t557 = t24*t556;
   // Link 5, inward
-  const Scalar t436 = Scalar(0.16518004625041294)*t434 + t424;
-  const Scalar t437 = t428 - Scalar(0.3771022798056559)*t436;
-  const Scalar t438 = Scalar(1.936564096175408)*t128 + t437;
-  const Scalar t439 = Scalar(0.1)*t32 + c4*t422;
-  const Scalar t440 = Scalar(0.062289772019434406)*t435 + s4;
-  const Scalar t441 = t425 - Scalar(2.6518004625041294)*t440;
-  const Scalar t442 = Scalar(1.936564096175408)*t134 - Scalar(0.3771022798056559)*t441;
-  const Scalar t443 = c5*t426 + s5*t427;
-  const Scalar t444 = c5*t427 - s5*t426;
+  const Scalar t558 = Scalar(1.4616)*t372 + c6*t555 - Scalar(16.054)*t552 - Scalar(6.054)*t24
+      - s6*t557;
+  const Scalar t559 = Scalar(10)*t21*t550 + t21;
+  const Scalar t560 = c6*t557 + s6*t555 - Scalar(6.054)*t390;
+  const Scalar t561 = s5*t551 + t395;
+  const Scalar t562 = c5*t551 - t397;
   // Link 4, inward
-  const Scalar t445 = s5*t439;
-  const Scalar t446 = Scalar(0.21052631578947367)*t445 + c4;
-  const Scalar t447 = t446 - Scalar(0.33797894736842105)*c5*t438;
-  const Scalar t448 = Scalar(0.49396923076923077)*t442 + s4;
-  const Scalar t449 = c5*t439;
-  const Scalar t450 = t130 - Scalar(1.3333333333333333)*t449;
-  const Scalar t451 = Scalar(1.6054)*s5*t438 - Scalar(0.75)*t450;
-  const Scalar t452 = c4*t443 + s4*t429;
-  const Scalar t453 = c4*t429 - s4*t443;
-  const Scalar t454 = t451 - Scalar(0.14616)*t453;
+  const Scalar t563 = Scalar(40)*t373 + c5*t558 - s5*t559;
+  const Scalar t564 = Scalar(0.03076923076923077)*t560 + t374;
+  const Scalar t565 = c5*t559 + s5*t558 - Scalar(7.5)*t375;
+  const Scalar t566 = c4*t561 + s4*t553;
+  const Scalar t567 = c4*t553 - s4*t561;
   // Link 3, inward
-  const Scalar t455 = Scalar(1) - Scalar(0.11349753694581281)*t452;
-  const Scalar t456 = Scalar(0.003341862043757506)*t444 + Scalar(1);
-  const Scalar t457 = Scalar(3.7712614484722544) + t453 - Scalar(1.042227866286975)*s4*t448
-      - Scalar(1.523256112265579)*c4*t447;
-  const Scalar t458 = Scalar(21.334975369458128)*t452 + t444;
-  const Scalar t459 = Scalar(0.04497230769230769)*t458 + Scalar(286.24852384615383)*t126 + c4*t448
-      - Scalar(1.4615384615384615)*s4*t447;
-  const Scalar t460 = c3*t455 - Scalar(33.962364532019706)*s3*t456;
-  const Scalar t461 = Scalar(0.029444357416787054)*s3*t455 + c3*t456;
+  const Scalar t568 = t357 - Scalar(0.11349753694581281)*t566;
+  const Scalar t569 = t360 - Scalar(0.11349753694581281)*t562;
+  const Scalar t570 = Scalar(117.6)*t361 + c4*t563 - Scalar(31.1832)*t567 - Scalar(32.5)*s4*t564;
+  const Scalar t571 = t363 - Scalar(0.008503401360544218)*t565 - Scalar(0.012428571428571428)*t567;
+  const Scalar t572 = Scalar(0.03076923076923077)*s4*t563 + Scalar(8.210491153846155)*t368 + c4*t564
+      - Scalar(0.04497230769230769)*t562 - Scalar(0.9594830769230769)*t566;
+  const Scalar t573 = c3*t568 + s3*t569;
+  const Scalar t574 = c3*t569 - s3*t568;
   // Link 2, inward
-  const Scalar t462 = c2*t460;
-  const Scalar t463 = s2*t461;
-  const Scalar t464 = t462 - Scalar(33.962364532019706)*t463;
-  const Scalar t465 = t178 - Scalar(0.006685390150147935)*t464;
-  const Scalar t466 = Scalar(1.9058021010241366)*t460 + t453;
-  const Scalar t467 = Scalar(584.778665) - Scalar(3.10896)*t466 - Scalar(3.11832)*s3*t457 - c3*t454;
-  const Scalar t468 = Scalar(3.11832)*c3*t457 + Scalar(4.176) - Scalar(201.2291325)*t461 - s3*t454;
-  // Link 5, outward
-  const Scalar t469 = Scalar(1) + c4;
-  const Scalar t470 = (t469*t469) + t137;
-  const Scalar t471 = t21*t469;
-  const Scalar t472 = t21 + t471;
+  const Scalar t575 = c2*t573 + s2*t574;
+  const Scalar t576 = t423 - Scalar(0.006685390150147935)*t575;
+  const Scalar t577 = Scalar(0.2643673469387755)*t567 + Scalar(0.5038318452380952)*t573 + c3*t571
+      - Scalar(0.008503401360544218)*s3*t570 - Scalar(0.3551020408163265)*t39;
+  const Scalar t578 = Scalar(117.6)*s3*t571 + c3*t570 - Scalar(41.76)*t38 - Scalar(59.250625)*t574;
   // Link 6, outward
-  const Scalar t473 = c6*t469 - t25;
-  const Scalar t474 = t21*t473;
-  const Scalar t475 = s6*t469 + t22;
-  const Scalar t476 = t21*t475;
-  // Link 6, inward
-  const Scalar t477 = c6*t474 + s6*t476;
-  const Scalar t478 = c6*t476 - s6*t474;
+  const Scalar t579 = Scalar(1) + t24;
+  const Scalar t580 = t30*t579;
+  const Scalar t581 = t27*t579;
   // Link 5, inward
-  const Scalar t479 = t477 - Scalar(16.054)*t471;
-  const Scalar t480 = t21 - Scalar(0.16518004625041294)*t479;
-  const Scalar t481 = Scalar(5.1353815659068385)*t128 + t480;
-  const Scalar t482 = Scalar(10)*t19*t469 + t19;
-  const Scalar t483 = t144 - Scalar(0.16518004625041294)*t478;
-  const Scalar t484 = t157 - s5*t470;
-  const Scalar t485 = c5*t470 + t159;
-  const Scalar t486 = s5*t482;
-  const Scalar t487 = c5*t481 - Scalar(0.16518004625041294)*t486;
+  const Scalar t582 = c6*t580 - Scalar(16.054)*t388 - s6*t581;
+  const Scalar t583 = c6*t581 + s6*t580 - Scalar(6.054)*t390;
   // Link 4, inward
-  const Scalar t488 = c5*t482;
-  const Scalar t489 = t130 - Scalar(0.13333333333333333)*t488;
-  const Scalar t490 = Scalar(6.054)*s5*t481 - Scalar(7.5)*t489;
-  const Scalar t491 = c4*t484 - s4*t472;
-  const Scalar t492 = c4*t472 + s4*t484;
-  const Scalar t493 = t490 - Scalar(1.4616)*t492;
+  const Scalar t584 = Scalar(40)*t400 + c5*t582;
+  const Scalar t585 = Scalar(0.03076923076923077)*t583 + t374;
+  const Scalar t586 = Scalar(0.1)*s5*t582 - Scalar(0.75)*t404;
   // Link 3, inward
-  const Scalar t494 = Scalar(0.11349753694581281)*t491 + Scalar(1);
-  const Scalar t495 = Scalar(0.003341862043757506)*t485 + Scalar(1);
-  const Scalar t496 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t492 + c4*t487
-      + s4*t483;
-  const Scalar t497 = t485 - Scalar(21.334975369458128)*t491;
-  const Scalar t498 = c4*t483 - Scalar(0.24142715559960357)*t497 - Scalar(1536.682693260654)*t126
-      - s4*t487;
-  const Scalar t499 = c3*t494 - Scalar(33.962364532019706)*s3*t495;
-  const Scalar t500 = Scalar(0.029444357416787054)*s3*t494 + c3*t495;
+  const Scalar t587 = Scalar(117.6)*t410 + c4*t584 - Scalar(32.5)*s4*t585;
+  const Scalar t588 = t412 - Scalar(0.08503401360544217)*t586;
+  const Scalar t589 = Scalar(0.03076923076923077)*s4*t584 + c4*t585
+      - Scalar(0.9594830769230769)*t415;
   // Link 2, inward
-  const Scalar t501 = c2*t499;
-  const Scalar t502 = s2*t500;
-  const Scalar t503 = t501 - Scalar(33.962364532019706)*t502;
-  const Scalar t504 = t178 - Scalar(0.006685390150147935)*t503;
-  const Scalar t505 = Scalar(1.9058021010241366)*t499 + t492;
-  const Scalar t506 = Scalar(5847.78665) - Scalar(31.0896)*t505 - Scalar(6.054)*s3*t496 - c3*t493;
-  const Scalar t507 = Scalar(41.76) + Scalar(6.054)*c3*t496 - Scalar(2012.291325)*t500 - s3*t493;
-  // Link 6, outward
-  const Scalar t508 = Scalar(1) + t21;
-  const Scalar t509 = t27*t508;
-  const Scalar t510 = t24*t508;
-  // Link 6, inward
-  const Scalar t511 = c6*t509 + s6*t510;
-  const Scalar t512 = c6*t510 - s6*t509;
-  // Link 5, inward
-  const Scalar t513 = t142 - Scalar(0.062289772019434406)*t511;
-  const Scalar t514 = t144 - Scalar(0.16518004625041294)*t512;
-  const Scalar t515 = c5*t513 - Scalar(0.6228977201943441)*t161;
-  // Link 4, inward
-  const Scalar t516 = Scalar(1.6054)*s5*t513 - Scalar(0.75)*t164;
-  const Scalar t517 = t167 - Scalar(6.841817186644773)*t516;
-  // Link 3, inward
-  const Scalar t518 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t515
-      + Scalar(5.150842418235877)*t167 + s4*t514;
-  const Scalar t519 = c4*t514 - Scalar(1536.682693260654)*t173 - Scalar(2.6518004625041294)*s4*t515;
-  // Link 2, inward
-  const Scalar t520 = Scalar(4000.948720580186) + c3*t517 - Scalar(21.27093596059113)*t183
-      - Scalar(4.142036124794745)*s3*t518;
-  const Scalar t521 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t518 + s3*t517
-      - Scalar(1376.7729371921182)*t176;
-  // Link 5, inward
-  const Scalar t522 = t437 - Scalar(0.09104273078360534)*s4;
-  const Scalar t523 = -Scalar(0.09104273078360534)*t188 - Scalar(0.3771022798056559)*t441;
-  // Link 4, inward
-  const Scalar t524 = t446 - Scalar(0.33797894736842105)*c5*t522;
-  const Scalar t525 = Scalar(0.49396923076923077)*t523 + s4;
-  const Scalar t526 = Scalar(1.6054)*s5*t522 - Scalar(0.75)*t450;
-  const Scalar t527 = t453 - Scalar(6.841817186644773)*t526;
-  const Scalar t528 = Scalar(0.04497230769230769)*t458 + c4*t525
-      - Scalar(1.4615384615384615)*s4*t524;
-  // Link 3, inward
-  const Scalar t529 = Scalar(0.26516326530612244)*t453 + Scalar(1)
-      - Scalar(0.2763605442176871)*s4*t525 - Scalar(0.4039115646258503)*c4*t524;
-  // Link 2, inward
-  const Scalar t530 = t464;
-  const Scalar t531 = c3*t527 - Scalar(21.27093596059113)*t466 - Scalar(80.45977011494253)*s3*t529;
-  const Scalar t532 = Scalar(0.012428571428571428)*s3*t527 + c3*t529
-      - Scalar(17.111320790816325)*t461;
-  // Link 5, inward
-  const Scalar t533 = s4 - Scalar(4.142036124794745)*t480;
-  const Scalar t534 = t190 - Scalar(0.16518004625041294)*t478;
-  const Scalar t535 = Scalar(0.6841817186644773)*t486 + c5*t533;
-  // Link 4, inward
-  const Scalar t536 = -Scalar(5.1313628899835795)*t489 - s5*t533;
-  const Scalar t537 = t492 - t536;
-  const Scalar t538 = Scalar(4.142036124794745)*c4*t534 + s4*t535 - t497;
-  // Link 3, inward
-  const Scalar t539 = Scalar(21.334975369458128)*t492 + Scalar(4.142036124794745)*s4*t534
-      + Scalar(80.45977011494253) - c4*t535;
-  // Link 2, inward
-  const Scalar t540 = t503;
-  const Scalar t541 = c3*t537 - Scalar(21.27093596059113)*t505 - s3*t539;
-  const Scalar t542 = c3*t539 + s3*t537 - Scalar(1376.7729371921182)*t500;
-  // Link 5, inward
-  const Scalar t543 = t189 - Scalar(0.062289772019434406)*t511;
-  const Scalar t544 = t190 - Scalar(0.16518004625041294)*t512;
-  const Scalar t545 = c5*t543 - Scalar(0.6228977201943441)*t161;
-  // Link 4, inward
-  const Scalar t546 = Scalar(1.6054)*s5*t543 - Scalar(0.75)*t164;
-  const Scalar t547 = t167 - Scalar(6.841817186644773)*t546;
-  const Scalar t548 = c4*t544 - Scalar(0.24142715559960357)*t172
-      - Scalar(2.6518004625041294)*s4*t545;
-  // Link 3, inward
-  const Scalar t549 = Scalar(0.051479591836734694)*s4*t544 + Scalar(0.13651360544217686)*c4*t545
-      + Scalar(0.26516326530612244)*t167 + Scalar(1);
-  // Link 2, inward
-  const Scalar t550 = c3*t547 - Scalar(21.27093596059113)*t183 - Scalar(80.45977011494253)*s3*t549;
-  const Scalar t551 = Scalar(0.012428571428571428)*s3*t547 + c3*t549
-      - Scalar(17.111320790816325)*t176;
-  // Link 5, outward
-  const Scalar t552 = Scalar(1) + t205;
-  // Link 6, outward
-  const Scalar t553 = c6 + t30;
-  const Scalar t554 = c5*t553;
-  const Scalar t555 = t28 - s6;
-  const Scalar t556 = c5*t555;
-  // Link 5, inward
-  const Scalar t557 = c6*t554 - s6*t556;
-  const Scalar t558 = c5 - Scalar(0.04523249502442555)*t557;
-  const Scalar t559 = c6*t556 + s6*t554 - Scalar(6.054)*t204;
-  const Scalar t560 = s5*t552 + t211;
-  const Scalar t561 = c5*t552 - t213;
-  const Scalar t562 = Scalar(0.497557445268681)*t205 + c5*t558;
-  const Scalar t563 = t203 - Scalar(2.009818181818182)*s5*t558;
-  // Link 4, inward
-  const Scalar t564 = Scalar(2)*t18 + c4*t560;
-  const Scalar t565 = t187 - Scalar(0.5)*s4*t560;
-  const Scalar t566 = Scalar(0.04523249502442555)*s4*t559 + Scalar(2.8209878776913335)*t565
-      + c4*t562;
-  const Scalar t567 = Scalar(0.26574545454545456)*t565 + t563;
-  const Scalar t568 = c4*t559 - Scalar(1.4616)*t561 - Scalar(22.108)*s4*t562 - Scalar(31.1832)*t564;
-  // Link 3, inward
-  const Scalar t569 = c3*t564 + s3*t561;
-  const Scalar t570 = c3*t561 - s3*t564;
-  // Link 2, inward
-  const Scalar t571 = c2*t569 + s2*t570;
-  const Scalar t572 = Scalar(0.6113454545454545)*t569 + c3*t567 - Scalar(2.009818181818182)*s3*t566
-      - Scalar(5.652654545454546)*t565;
-  const Scalar t573 = Scalar(0.497557445268681)*s3*t567 + c3*t566 - Scalar(0.3041794825402569)*t570;
-  // Link 6, outward
-  const Scalar t574 = Scalar(1) + c5;
-  const Scalar t575 = t31*t574;
-  const Scalar t576 = t29*t574;
-  // Link 6, inward
-  const Scalar t577 = c6*t575 - s6*t576;
-  // Link 5, inward
-  const Scalar t578 = c6*t576 + s6*t575 - Scalar(6.054)*t204;
-  const Scalar t579 = c5*t577;
-  const Scalar t580 = s5*t577;
-  // Link 4, inward
-  const Scalar t581 = Scalar(31.1832)*t218 + c4*t579 - s4*t578;
-  const Scalar t582 = t218 - Scalar(0.6841817186644773)*t580;
-  const Scalar t583 = c4*t578 + s4*t579 - Scalar(1.4616)*t221;
-  // Link 2, inward
-  const Scalar t584 = c3*t582 - Scalar(0.6841817186644773)*s3*t581 - Scalar(21.27093596059113)*t227;
-  const Scalar t585 = Scalar(1.4616)*s3*t582 + Scalar(6.7248)*t224 + c3*t581;
-  // Link 6, inward
-  const Scalar t586 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t587 = c5*t586;
-  const Scalar t588 = s5*t586;
-  // Link 4, inward
-  const Scalar t589 = Scalar(31.1832)*t21 + c4*t587;
-  const Scalar t590 = t21 - Scalar(0.6841817186644773)*t588;
-  const Scalar t591 = t231 - Scalar(0.6841817186644773)*s4*t587;
-  // Link 2, inward
-  const Scalar t592 = c3*t590 - Scalar(0.6841817186644773)*s3*t589 - Scalar(21.27093596059113)*t238;
-  const Scalar t593 = Scalar(1.4616)*s3*t590 + Scalar(6.7248)*t233 + c3*t589;
-  const Scalar t594 = c2*t313 - s2*t314;
-  const Scalar t595 = s2*t331 - t125;
-  const Scalar t596 = s2*t366 - t230;
-  const Scalar t597 = c2*t365 - t125;
-  const Scalar t598 = c2*t394 - t125;
-  const Scalar t599 = c2*t407 - t125;
-  const Scalar t600 = c2*t420 - s2*t421;
-  const Scalar t601 = c2*t467 - s2*t468;
-  const Scalar t602 = c2*t506 - s2*t507;
-  const Scalar t603 = c2*t520 - s2*t521;
-  const Scalar t604 = c2*t531 - t202;
-  const Scalar t605 = c2*t541 + t241 - s2*t542 - t202;
-  const Scalar t606 = c2*t550 - t202;
-  const Scalar t607 = s2*t585 - t230;
-  const Scalar t608 = c2*t592 - t241;
-  const Scalar t609 = c2*t243 - t114 - t37;
-  const Scalar t610 = t42 - t114;
-  const Scalar t611 = t198 - t308;
-  const Scalar t612 = t177 - t498;
-  const Scalar t613 = t177 - t519;
-  const Scalar t614 = t198 - t461;
-  const Scalar t615 = t234 + t538;
-  const Scalar t616 = t198 - t500;
-  const Scalar t617 = t176 - t198;
-  const Scalar t618 = t225 - t568;
-  const Scalar t619 = t225 - t583;
-  const Scalar t620 = t234 - t591;
-  const Scalar t621 = t111 - t360;
-  const Scalar t622 = t111 - t389;
-  const Scalar t623 = t111 - t406;
-  const Scalar t624 = t174 - t498;
-  const Scalar t625 = t174 - t519;
-  const Scalar t626 = t196 - t222;
-  const Scalar t627 = t231 + t538;
-  const Scalar t628 = t222 - t568;
-  const Scalar t629 = t222 - t583;
-  const Scalar t630 = t231 - t591;
-  const Scalar t631 = t100 - t165 - t292;
-  const Scalar t632 = t100 - t194 - t325;
-  const Scalar t633 = t100 - t353;
-  const Scalar t634 = t100 - t403;
-  const Scalar t635 = t165 + t194;
-  const Scalar t636 = t165 - t451;
-  const Scalar t637 = t165 - t516;
-  const Scalar t638 = t194 - t526;
-  const Scalar t639 = t194 - t546;
-  const Scalar t640 = t216 - t580;
-  const Scalar t641 = t89 - t192;
-  const Scalar t642 = t210 + t89 - t348;
-  const Scalar t643 = t89 - t377;
-  const Scalar t644 = t89 - t400;
-  const Scalar t645 = t156 - t483;
-  const Scalar t646 = t156 - t514;
-  const Scalar t647 = t192 - t210;
-  const Scalar t648 = t210 - t559;
-  const Scalar t649 = t210 - t578;
-  B[0] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t311 - Scalar(0.0016704)*t594
-      - Scalar(0.004704)*t125;
-  B[1] = Scalar(0.004704)*t595 + Scalar(0.924226165)*t329 + Scalar(5.8464e-05)*t202
-      - Scalar(0.013530225)*c2*t330;
-  B[2] = Scalar(0.004704)*t597 + Scalar(0.924226165)*t364 - Scalar(4e-05)*t596;
-  B[3] = Scalar(0.004704)*t598 + Scalar(0.924226165)*t393 - Scalar(4e-05)*s2*t395
-      - Scalar(5.8464e-05)*t241;
-  B[4] = Scalar(0.004704)*t599 + Scalar(0.924226165)*t119 - Scalar(4e-05)*s2*t408;
-  B[5] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t419 + Scalar(5.8464e-05)*t202
-      - Scalar(0.00016)*t600;
-  B[6] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t465 + Scalar(4e-05)*t230
-      - Scalar(0.0004)*t601;
-  B[7] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t504 - Scalar(4e-05)*t602
-      - Scalar(5.8464e-05)*t241;
-  B[8] = Scalar(0.233911466)*t186 + Scalar(0.924226165)*t182 - Scalar(5.8464e-05)*t603;
-  B[9] = Scalar(0.004704)*s2*t532 + Scalar(4e-05)*t230 - Scalar(0.0061788125)*t530
-      - Scalar(5.8464e-05)*t604;
-  B[10] = -Scalar(0.0061788125)*t540 - Scalar(5.8464e-05)*t605;
-  B[11] = Scalar(0.004704)*s2*t551 - Scalar(0.0061788125)*t199 - Scalar(5.8464e-05)*t606;
-  B[12] = Scalar(0.00070128)*t571 + Scalar(0.00088432)*s2*t573 + Scalar(4e-05)*t230
-      - Scalar(0.00044)*c2*t572 - Scalar(5.8464e-05)*t241;
-  B[13] = Scalar(0.00070128)*t226 + Scalar(5.8464e-05)*c2*t584 - Scalar(4e-05)*t607;
-  B[14] = Scalar(0.00070128)*t235 + Scalar(5.8464e-05)*t608 - Scalar(4e-05)*s2*t593;
-  B[15] = Scalar(0.0070992)*t609 + Scalar(0.0106736385)*t306 + Scalar(0.372123081)*t308
-      - Scalar(0.00024216)*t177 - Scalar(0.233911466)*c2;
-  B[16] = Scalar(0.0070992)*t610 + Scalar(0.0106736385)*t328 - Scalar(0.372123081)*t611;
-  B[17] = Scalar(0.0013)*t360 + Scalar(0.0070992)*t610 + Scalar(0.372123081)*t362
-      - Scalar(4e-05)*t225;
-  B[18] = Scalar(0.0013)*t389 + Scalar(0.0070992)*t610 + Scalar(0.372123081)*t391
-      + Scalar(5.8464e-05)*t234;
-  B[19] = Scalar(0.0013)*t406 + Scalar(0.0070992)*t610 + Scalar(0.372123081)*t113;
-  B[20] = Scalar(1.488492324)*t176 - Scalar(0.00016)*t418 - Scalar(0.00024216)*t177
-      - Scalar(0.372123081)*t198;
-  B[21] = Scalar(0.372123081)*t461 - Scalar(0.00024216)*t177 - Scalar(0.0013)*t459
-      - Scalar(4e-05)*t225;
-  B[22] = Scalar(0.372123081)*t500 + Scalar(5.8464e-05)*t234 - Scalar(0.00024216)*t612;
-  B[23] = Scalar(0.372123081)*t176 - Scalar(0.00024216)*t613;
-  B[24] = -Scalar(0.0013)*t528 - Scalar(0.372123081)*t614 - Scalar(4e-05)*t225;
-  B[25] = Scalar(5.8464e-05)*t615 - Scalar(0.372123081)*t616;
-  B[26] = Scalar(0.00024216)*t548 + Scalar(0.372123081)*t617;
-  B[27] = Scalar(0.001243584)*t570 + Scalar(5.8464e-05)*t234 - Scalar(4e-05)*t618;
-  B[28] = Scalar(0.001243584)*t224 - Scalar(4e-05)*t619;
-  B[29] = Scalar(0.001243584)*t233 + Scalar(5.8464e-05)*t620;
-  B[30] = Scalar(0.0106736385)*t306 - Scalar(0.00024216)*t174 - Scalar(0.0013)*t111;
-  B[31] = Scalar(0.0106736385)*t328 + Scalar(4e-05)*t196 - Scalar(0.0013)*t111;
-  B[32] = -Scalar(0.0013)*t621 - Scalar(4e-05)*t222;
-  B[33] = Scalar(5.8464e-05)*t231 - Scalar(0.0013)*t622;
-  B[34] = -Scalar(0.0013)*t623;
-  B[35] = Scalar(4e-05)*t196 - Scalar(0.00016)*t418 - Scalar(0.00024216)*t174;
-  B[36] = -Scalar(0.00024216)*t174 - Scalar(0.0013)*t459 - Scalar(4e-05)*t222;
-  B[37] = Scalar(5.8464e-05)*t231 - Scalar(0.00024216)*t624;
-  B[38] = -Scalar(0.00024216)*t625;
-  B[39] = Scalar(4e-05)*t626 - Scalar(0.0013)*t528;
-  B[40] = Scalar(4e-05)*t196 + Scalar(5.8464e-05)*t627;
-  B[41] = Scalar(0.00024216)*t548 + Scalar(4e-05)*t196;
-  B[42] = Scalar(5.8464e-05)*t231 - Scalar(4e-05)*t628;
-  B[43] = -Scalar(4e-05)*t629;
-  B[44] = Scalar(5.8464e-05)*t630;
-  B[45] = Scalar(0.0004)*t631;
-  B[46] = Scalar(0.0004)*t632;
-  B[47] = Scalar(0.0004)*t633 + Scalar(4e-05)*t216;
-  B[48] = Scalar(0.0004)*t100 - Scalar(4e-05)*t382;
-  B[49] = Scalar(0.0004)*t634;
-  B[50] = -Scalar(0.0004)*t635 - Scalar(0.0012)*t415;
-  B[51] = Scalar(4e-05)*t216 - Scalar(0.0004)*t636;
-  B[52] = Scalar(4e-05)*t490 - Scalar(0.0004)*t165;
-  B[53] = -Scalar(0.0004)*t637;
-  B[54] = Scalar(4e-05)*t216 - Scalar(0.0004)*t638;
-  B[55] = Scalar(5.8464e-05)*t536 - Scalar(0.0004)*t194;
-  B[56] = -Scalar(0.0004)*t639;
-  B[57] = Scalar(4e-05)*t216 - Scalar(0.00044)*t563;
-  B[58] = Scalar(4e-05)*t640;
-  B[59] = -Scalar(4e-05)*t588;
-  B[60] = Scalar(0.00064216)*t283 - Scalar(0.00024216)*t156 - Scalar(4e-05)*t89;
-  B[61] = Scalar(0.00064216)*t322 - Scalar(4e-05)*t641;
-  B[62] = -Scalar(4e-05)*t642;
-  B[63] = -Scalar(4e-05)*t643;
-  B[64] = -Scalar(4e-05)*t644;
-  B[65] = Scalar(4e-05)*t192 - Scalar(0.00016)*t413 - Scalar(0.00024216)*t156;
-  B[66] = -Scalar(0.00024216)*t156 - Scalar(0.00064216)*t442 - Scalar(4e-05)*t210;
-  B[67] = -Scalar(0.00024216)*t645;
-  B[68] = -Scalar(0.00024216)*t646;
-  B[69] = Scalar(4e-05)*t647 - Scalar(0.00064216)*t523;
-  B[70] = Scalar(0.00024216)*t534 + Scalar(4e-05)*t192;
-  B[71] = Scalar(0.00024216)*t544 + Scalar(4e-05)*t192;
-  B[72] = -Scalar(4e-05)*t648;
-  B[73] = -Scalar(4e-05)*t649;
+  const Scalar t590 = Scalar(0.5038318452380952)*t426 + c3*t588
+      - Scalar(0.008503401360544218)*s3*t587;
+  const Scalar t591 = Scalar(117.6)*s3*t588 + c3*t587 - Scalar(41.76)*t428;
+  const Scalar t592 = c2*t496 - s2*t497;
+  const Scalar t593 = s2*t514 - t430;
+  const Scalar t594 = s2*t549 - t151;
+  const Scalar t595 = c2*t548 - t430;
+  const Scalar t596 = c2*t577 - t430;
+  const Scalar t597 = c2*t590 - t430;
+  const Scalar t598 = c2*t180 - s2*t181;
+  const Scalar t599 = c2*t227 - s2*t228;
+  const Scalar t600 = c2*t266 - s2*t267;
+  const Scalar t601 = c2*t280 - s2*t281;
+  const Scalar t602 = c2*t291 - t123;
+  const Scalar t603 = c2*t301 + t162 - s2*t302 - t123;
+  const Scalar t604 = c2*t310 - t123;
+  const Scalar t605 = s2*t345 - t151;
+  const Scalar t606 = c2*t352 - t162;
+  const Scalar t607 = c2*t164 - t35 - t419;
+  const Scalar t608 = t40 - t419;
+  const Scalar t609 = t119 - t491;
+  const Scalar t610 = t98 - t258;
+  const Scalar t611 = t98 - t279;
+  const Scalar t612 = t119 - t221;
+  const Scalar t613 = t155 + t298;
+  const Scalar t614 = t119 - t260;
+  const Scalar t615 = t97 - t119;
+  const Scalar t616 = t146 - t328;
+  const Scalar t617 = t146 - t343;
+  const Scalar t618 = t155 - t351;
+  const Scalar t619 = t416 - t543;
+  const Scalar t620 = t416 - t572;
+  const Scalar t621 = t416 - t589;
+  const Scalar t622 = t95 - t258;
+  const Scalar t623 = t95 - t279;
+  const Scalar t624 = t117 - t143;
+  const Scalar t625 = t152 + t298;
+  const Scalar t626 = t143 - t328;
+  const Scalar t627 = t143 - t343;
+  const Scalar t628 = t152 - t351;
+  const Scalar t629 = t475 + t86 - t405;
+  const Scalar t630 = t115 + t508 - t405;
+  const Scalar t631 = t405 - t536;
+  const Scalar t632 = t405 - t586;
+  const Scalar t633 = t115 + t86;
+  const Scalar t634 = t86 - t211;
+  const Scalar t635 = t86 - t276;
+  const Scalar t636 = t115 - t286;
+  const Scalar t637 = t115 - t306;
+  const Scalar t638 = t137 - t340;
+  const Scalar t639 = t113 - t394;
+  const Scalar t640 = t131 + t394 - t531;
+  const Scalar t641 = t394 - t560;
+  const Scalar t642 = t394 - t583;
+  const Scalar t643 = t77 - t243;
+  const Scalar t644 = t77 - t274;
+  const Scalar t645 = t113 - t131;
+  const Scalar t646 = t131 - t319;
+  const Scalar t647 = t131 - t338;
+  B[0] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t494 - Scalar(0.0016704)*t592
+      - Scalar(0.004704)*t430;
+  B[1] = Scalar(0.004704)*t593 + Scalar(0.924226165)*t512 + Scalar(5.8464e-05)*t123
+      - Scalar(0.021347277)*c2*t513;
+  B[2] = Scalar(0.004704)*t595 + Scalar(0.924226165)*t547 - Scalar(4e-05)*t594;
+  B[3] = Scalar(0.004704)*t596 + Scalar(0.924226165)*t576 - Scalar(4e-05)*s2*t578
+      - Scalar(5.8464e-05)*t162;
+  B[4] = Scalar(0.004704)*t597 + Scalar(0.924226165)*t424 - Scalar(4e-05)*s2*t591;
+  B[5] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t179 + Scalar(5.8464e-05)*t123
+      - Scalar(0.00016)*t598;
+  B[6] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t225 + Scalar(4e-05)*t151
+      - Scalar(0.0004)*t599;
+  B[7] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t264 - Scalar(4e-05)*t600
+      - Scalar(5.8464e-05)*t162;
+  B[8] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t103 - Scalar(5.8464e-05)*t601;
+  B[9] = Scalar(0.004704)*s2*t292 + Scalar(4e-05)*t151 - Scalar(0.0061788125)*t290
+      - Scalar(5.8464e-05)*t602;
+  B[10] = -Scalar(0.0061788125)*t300 - Scalar(5.8464e-05)*t603;
+  B[11] = Scalar(0.004704)*s2*t311 - Scalar(0.0061788125)*t120 - Scalar(5.8464e-05)*t604;
+  B[12] = Scalar(0.00070128)*t331 + Scalar(0.00088432)*s2*t333 + Scalar(4e-05)*t151
+      - Scalar(0.00044)*c2*t332 - Scalar(5.8464e-05)*t162;
+  B[13] = Scalar(0.00070128)*t147 + Scalar(5.8464e-05)*c2*t344 - Scalar(4e-05)*t605;
+  B[14] = Scalar(0.00070128)*t156 + Scalar(5.8464e-05)*t606 - Scalar(4e-05)*s2*t353;
+  B[15] = Scalar(0.0070992)*t607 + Scalar(0.0106736385)*t489 + Scalar(0.372123081)*t491
+      - Scalar(0.00024216)*t98 - Scalar(0.233911466)*c2;
+  B[16] = Scalar(0.0070992)*t608 + Scalar(0.0106736385)*t511 - Scalar(0.372123081)*t609;
+  B[17] = Scalar(0.0013)*t543 + Scalar(0.0070992)*t608 - Scalar(0.010956925)*t545
+      - Scalar(4e-05)*t146;
+  B[18] = Scalar(0.0013)*t572 + Scalar(0.0070992)*t608 + Scalar(5.8464e-05)*t155
+      - Scalar(0.010956925)*t574;
+  B[19] = Scalar(0.0013)*t589 + Scalar(0.0070992)*t608 - Scalar(0.010956925)*t418;
+  B[20] = Scalar(1.488492324)*t97 - Scalar(0.00016)*t178 - Scalar(0.00024216)*t98
+      - Scalar(0.372123081)*t119;
+  B[21] = Scalar(0.372123081)*t221 - Scalar(0.00024216)*t98 - Scalar(0.0013)*t219
+      - Scalar(4e-05)*t146;
+  B[22] = Scalar(0.372123081)*t260 + Scalar(5.8464e-05)*t155 - Scalar(0.00024216)*t610;
+  B[23] = Scalar(0.372123081)*t97 - Scalar(0.00024216)*t611;
+  B[24] = -Scalar(0.0013)*t288 - Scalar(0.372123081)*t612 - Scalar(4e-05)*t146;
+  B[25] = Scalar(5.8464e-05)*t613 - Scalar(0.372123081)*t614;
+  B[26] = Scalar(0.00024216)*t308 + Scalar(0.372123081)*t615;
+  B[27] = Scalar(0.001243584)*t330 + Scalar(5.8464e-05)*t155 - Scalar(4e-05)*t616;
+  B[28] = Scalar(0.001243584)*t145 - Scalar(4e-05)*t617;
+  B[29] = Scalar(0.001243584)*t154 + Scalar(5.8464e-05)*t618;
+  B[30] = Scalar(0.0106736385)*t489 - Scalar(0.00024216)*t95 - Scalar(0.0013)*t416;
+  B[31] = Scalar(0.0106736385)*t511 + Scalar(4e-05)*t117 - Scalar(0.0013)*t416;
+  B[32] = -Scalar(0.0013)*t619 - Scalar(4e-05)*t143;
+  B[33] = Scalar(5.8464e-05)*t152 - Scalar(0.0013)*t620;
+  B[34] = -Scalar(0.0013)*t621;
+  B[35] = Scalar(4e-05)*t117 - Scalar(0.00016)*t178 - Scalar(0.00024216)*t95;
+  B[36] = -Scalar(0.00024216)*t95 - Scalar(0.0013)*t219 - Scalar(4e-05)*t143;
+  B[37] = Scalar(5.8464e-05)*t152 - Scalar(0.00024216)*t622;
+  B[38] = -Scalar(0.00024216)*t623;
+  B[39] = Scalar(4e-05)*t624 - Scalar(0.0013)*t288;
+  B[40] = Scalar(4e-05)*t117 + Scalar(5.8464e-05)*t625;
+  B[41] = Scalar(0.00024216)*t308 + Scalar(4e-05)*t117;
+  B[42] = Scalar(5.8464e-05)*t152 - Scalar(4e-05)*t626;
+  B[43] = -Scalar(4e-05)*t627;
+  B[44] = Scalar(5.8464e-05)*t628;
+  B[45] = -Scalar(0.0004)*t629;
+  B[46] = -Scalar(0.0004)*t630;
+  B[47] = Scalar(0.0004)*t631 + Scalar(4e-05)*t137;
+  B[48] = Scalar(0.0004)*t405 - Scalar(4e-05)*t565;
+  B[49] = Scalar(0.0004)*t632;
+  B[50] = -Scalar(0.0004)*t633 - Scalar(0.0012)*t175;
+  B[51] = Scalar(4e-05)*t137 - Scalar(0.0004)*t634;
+  B[52] = Scalar(4e-05)*t250 - Scalar(0.0004)*t86;
+  B[53] = -Scalar(0.0004)*t635;
+  B[54] = Scalar(4e-05)*t137 - Scalar(0.0004)*t636;
+  B[55] = Scalar(5.8464e-05)*t296 - Scalar(0.0004)*t115;
+  B[56] = -Scalar(0.0004)*t637;
+  B[57] = Scalar(4e-05)*t137 - Scalar(0.00044)*t323;
+  B[58] = Scalar(4e-05)*t638;
+  B[59] = -Scalar(4e-05)*t348;
+  B[60] = Scalar(0.00064216)*t466 - Scalar(0.00024216)*t77 - Scalar(4e-05)*t394;
+  B[61] = Scalar(0.00064216)*t505 + Scalar(4e-05)*t639;
+  B[62] = -Scalar(4e-05)*t640;
+  B[63] = -Scalar(4e-05)*t641;
+  B[64] = -Scalar(4e-05)*t642;
+  B[65] = Scalar(4e-05)*t113 - Scalar(0.00016)*t173 - Scalar(0.00024216)*t77;
+  B[66] = -Scalar(0.00024216)*t77 - Scalar(0.00064216)*t202 - Scalar(4e-05)*t131;
+  B[67] = -Scalar(0.00024216)*t643;
+  B[68] = -Scalar(0.00024216)*t644;
+  B[69] = Scalar(4e-05)*t645 - Scalar(0.00064216)*t283;
+  B[70] = Scalar(0.00024216)*t294 + Scalar(4e-05)*t113;
+  B[71] = Scalar(0.00024216)*t304 + Scalar(4e-05)*t113;
+  B[72] = -Scalar(4e-05)*t646;
+  B[73] = -Scalar(4e-05)*t647;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t274;
-  B[76] = -Scalar(4e-05)*t274;
-  B[77] = Scalar(4e-05)*t345;
-  B[78] = -Scalar(4e-05)*t8;
+  B[75] = -Scalar(4e-05)*t457;
+  B[76] = -Scalar(4e-05)*t457;
+  B[77] = Scalar(4e-05)*t528;
+  B[78] = -Scalar(4e-05)*t21;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t32;
-  B[82] = Scalar(4e-05)*t19;
+  B[81] = Scalar(4e-05)*t14;
+  B[82] = Scalar(4e-05)*t1;
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t32;
-  B[85] = Scalar(4e-05)*t19;
+  B[84] = Scalar(4e-05)*t14;
+  B[85] = Scalar(4e-05)*t1;
   B[86] = Scalar(0);
   B[87] = -Scalar(4e-05)*s5;
   B[88] = Scalar(0);
@@ -2636,23 +2648,25 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1217 mul, 792 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1210 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   craig_coriolis(x, B);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 323 mul, 174 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 319 mul, 172 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2665,228 +2679,227 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 5, outward
-  const Scalar t4 = c5*t2 + s5*t1;
-  const Scalar t5 = c5*t1 - s5*t2;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = c3*t9 - s3*t10;
-  const Scalar t12 = c3*t10 + s3*t9;
-  const Scalar t13 = (s2*s2);
-  const Scalar t14 = Scalar(2.607066381156317) - t13 - t9;
+  const Scalar t2 = c4*s5;
   // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = c23*s5 + c5*t3;
+  const Scalar t6 = c23*c5 - s5*t3;
+  // Link 3, outward
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = c3*t7 - s3*t8;
+  const Scalar t10 = c3*t8 + s3*t7;
+  const Scalar t11 = (s2*s2);
+  const Scalar t12 = Scalar(2.607066381156317) - t11 - t7;
+  // Link 4, outward
+  const Scalar t13 = c4*s4;
+  // Link 5, outward
+  const Scalar t14 = c3*c4 - Scalar(0.04701250578971746)*c4;
   const Scalar t15 = t0*t1;
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = Scalar(0.9969983837450935)*t11 + t15 - Scalar(0.04687139228815516)*t16;
-  // Link 5, outward
-  const Scalar t18 = (t0*t0);
-  const Scalar t19 = Scalar(0.9969983837450935)*t12 + t18 - Scalar(0.04687139228815516)*t15;
-  const Scalar t20 = Scalar(0.2156545832371277)*s4*t14 + c4*t17;
-  const Scalar t21 = t4*t5;
-  const Scalar t22 = t21;
-  const Scalar t23 = (t3*t3) + (t4*t4);
-  const Scalar t24 = t3*t5;
-  const Scalar t25 = t24;
-  const Scalar t26 = c4*t14 - Scalar(4.637044967880086)*s4*t17;
-  const Scalar t27 = t3*t4;
-  const Scalar t28 = c5*t20 - s5*t19;
+  const Scalar t16 = t15;
+  const Scalar t17 = (c4*c4) + (t0*t0);
+  const Scalar t18 = c4*t1;
+  const Scalar t19 = t18;
+  const Scalar t20 = c3*s4 - Scalar(0.04701250578971746)*s4;
+  const Scalar t21 = c4*t0;
+  const Scalar t22 = c5*t14 - Scalar(1.0030106530801297)*s5 - s3*s5;
   // Link 6, outward
-  const Scalar t29 = c6*t3 + s6*t4;
-  const Scalar t30 = t29*t5;
-  const Scalar t31 = c6*t4 - s6*t3;
-  const Scalar t32 = t31*t5;
+  const Scalar t23 = c4*c6 - s6*t0;
+  const Scalar t24 = t1*t23;
+  const Scalar t25 = c4*s6 + c6*t0;
+  const Scalar t26 = t1*t25;
+  // Link 6, inward
+  const Scalar t27 = c6*t24 + s6*t26;
+  const Scalar t28 = c6*t26 - s6*t24;
   // Link 5, inward
-  const Scalar t33 = Scalar(6.7248)*t26 + c6*t30 - Scalar(16.054)*t24 - s6*t32;
-  const Scalar t34 = c6*t32 + s6*t30 - Scalar(31.1832)*t28 - Scalar(6.054)*t21;
-  const Scalar t35 = c5*t22 + s5*t23;
-  const Scalar t36 = c5*t23 - s5*t22;
+  const Scalar t29 = t27 - Scalar(16.054)*t18;
+  const Scalar t30 = Scalar(1.936564096175408)*t20 - Scalar(0.062289772019434406)*t29;
+  const Scalar t31 = t28 - Scalar(6.054)*t15;
+  const Scalar t32 = -Scalar(0.16518004625041294)*t31 - Scalar(5.1353815659068385)*t22;
+  const Scalar t33 = c5*t16 - s5*t17;
+  const Scalar t34 = c5*t17 + s5*t16;
+  const Scalar t35 = s5*t21;
+  const Scalar t36 = c5*t30 - Scalar(0.6228977201943441)*t35;
   // Link 4, inward
-  const Scalar t37 = Scalar(40)*t1*t3 + c5*t33 - Scalar(10)*s5*t27;
-  const Scalar t38 = Scalar(32.5)*t1*t2 + t34;
-  const Scalar t39 = Scalar(0.1)*s5*t33 + c5*t27 - Scalar(0.75)*t2*t3;
-  const Scalar t40 = c4*t35 + s4*t25;
-  const Scalar t41 = c4*t25 - s4*t35;
+  const Scalar t37 = c5*t21;
+  const Scalar t38 = t13 - Scalar(1.3333333333333333)*t37;
+  const Scalar t39 = Scalar(1.6054)*s5*t30 - Scalar(0.75)*t38;
+  const Scalar t40 = c4*t33 - s4*t19;
+  const Scalar t41 = c4*t19 + s4*t33;
+  const Scalar t42 = t39 - Scalar(0.14616)*t41;
   // Link 3, inward
-  const Scalar t42 = Scalar(0.003341862043757506)*t40 + t15 - Scalar(0.029444357416787054)*t16;
-  const Scalar t43 = Scalar(0.003341862043757506)*t36 + t18 - Scalar(0.029444357416787054)*t15;
-  const Scalar t44 = Scalar(117.6)*t16 + Scalar(2012.291325)*t14 + c4*t37 - Scalar(31.1832)*t41
-      - s4*t38;
-  const Scalar t45 = Scalar(0.5038318452380952)*t14 + t15 - Scalar(0.012428571428571428)*t41
-      - Scalar(0.08503401360544217)*t39;
-  const Scalar t46 = c4*t38 + s4*t37;
-  const Scalar t47 = Scalar(0.0037475505658168956)*t46 + t16 - Scalar(0.005477419906997975)*t36
-      - Scalar(0.11686061880398142)*t40 - Scalar(1.0265407620840823)*t12
-      - Scalar(28.066813767395253)*t15 - Scalar(34.863751568876914)*t11 - t18;
-  const Scalar t48 = c3*t42 + s3*t43;
-  const Scalar t49 = c3*t43 - s3*t42;
+  const Scalar t43 = Scalar(0.11349753694581281)*t40 + Scalar(1);
+  const Scalar t44 = Scalar(0.003341862043757506)*t34 + Scalar(1);
+  const Scalar t45 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t36
+      + Scalar(5.150842418235877)*t41 + s4*t32;
+  const Scalar t46 = t34 - Scalar(21.334975369458128)*t40;
+  const Scalar t47 = Scalar(0.0001571093086805868)*t46 + Scalar(0.0017256656004092366)*s4*t36
+      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t32;
+  const Scalar t48 = c3*t43 - Scalar(33.962364532019706)*s3*t44;
+  const Scalar t49 = Scalar(0.029444357416787054)*s3*t43 + c3*t44;
   // Link 2, inward
-  const Scalar t50 = Scalar(0.22705165731809812)*t49 + t10 - Scalar(0.027505605189180073)*t13;
-  const Scalar t51 = Scalar(0.22705165731809812)*t48 + t9 - Scalar(0.027505605189180073)*t10;
-  const Scalar t52 = c2*t51 + s2*t50;
-  const Scalar t53 = Scalar(2012.291325)*t48 + Scalar(23105.654125) + s3*t44 - Scalar(117.6)*c3*t45
-      - Scalar(31.0896)*t41 - Scalar(41.76)*t10 - Scalar(5847.78665)*t13;
-  const Scalar t54 = Scalar(635.535) - Scalar(117.6)*s3*t45 - Scalar(2012.291325)*t49
-      - Scalar(41.76)*t9 - Scalar(5847.78665)*t10 - c3*t44;
+  const Scalar t50 = c2*t48;
+  const Scalar t51 = s2*t49;
+  const Scalar t52 = t50 - Scalar(33.962364532019706)*t51;
+  const Scalar t53 = c2 - Scalar(0.006685390150147935)*t52 - Scalar(0.027505605189180073)*s2;
+  const Scalar t54 = Scalar(1.9058021010241366)*t48 + t41;
+  const Scalar t55 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t42
+      - Scalar(5.1353815659068385)*t54 - s3*t45;
+  const Scalar t56 = Scalar(6.897918731417245) + c3*t45 - Scalar(1.6518004625041296)*s3*t42
+      - Scalar(332.39037413280477)*t49;
+  // Link 5, outward
+  const Scalar t57 = Scalar(21.334975369458128)*s5 + c4*c5;
+  // Link 5, inward
+  const Scalar t58 = -Scalar(0.062289772019434406)*t29 - Scalar(0.09104273078360534)*s4;
+  const Scalar t59 = Scalar(0.24142715559960357)*t57 - Scalar(0.16518004625041294)*t31;
+  const Scalar t60 = c5*t58 - Scalar(0.6228977201943441)*t35;
+  // Link 4, inward
+  const Scalar t61 = Scalar(1.6054)*s5*t58 - Scalar(0.75)*t38;
+  const Scalar t62 = t41 - Scalar(6.841817186644773)*t61;
+  const Scalar t63 = c4*t59 - Scalar(0.24142715559960357)*t46 - Scalar(2.6518004625041294)*s4*t60;
+  // Link 3, inward
+  const Scalar t64 = Scalar(0.051479591836734694)*s4*t59 + Scalar(0.13651360544217686)*c4*t60
+      + Scalar(0.26516326530612244)*t41 + Scalar(1);
+  // Link 2, inward
+  const Scalar t65 = t52;
+  const Scalar t66 = c3*t62 - Scalar(21.27093596059113)*t54 - Scalar(80.45977011494253)*s3*t64;
+  const Scalar t67 = Scalar(0.012428571428571428)*s3*t62 + c3*t64 - Scalar(17.111320790816325)*t49;
+  // Link 5, outward
+  const Scalar t68 = c5*s5;
+  const Scalar t69 = t68;
+  const Scalar t70 = (s5*s5);
+  // Link 6, outward
+  const Scalar t71 = s6*t68;
+  const Scalar t72 = c6*t68;
+  // Link 6, inward
+  const Scalar t73 = c6*t71 - s6*t72;
+  // Link 5, inward
+  const Scalar t74 = Scalar(6.054)*t68 - c6*t72 - s6*t71;
+  const Scalar t75 = c5*t69 + s5*t70;
+  const Scalar t76 = c5*t70 - s5*t69;
+  const Scalar t77 = c5*t73;
+  const Scalar t78 = s5*t73;
+  // Link 4, inward
+  const Scalar t79 = c4*t75;
+  const Scalar t80 = s4*t75;
+  const Scalar t81 = Scalar(31.1832)*t80 + c4*t77 + s4*t74;
+  const Scalar t82 = t78 - Scalar(1.4616)*t80;
+  const Scalar t83 = Scalar(1.4616)*t76 + Scalar(31.1832)*t79 + c4*t74 - s4*t77;
+  // Link 3, inward
+  const Scalar t84 = c3*t79 + s3*t76;
+  const Scalar t85 = c3*t76 - s3*t79;
+  // Link 2, inward
+  const Scalar t86 = c2*t84 + s2*t85;
+  const Scalar t87 = Scalar(31.0896)*t80 + Scalar(6.7248)*t84 + c3*t82 + s3*t81;
+  const Scalar t88 = Scalar(6.7248)*t85 + c3*t81 - s3*t82;
+  // Link 4, inward
+  const Scalar t89 = Scalar(21.334975369458128)*t2 + c5;
+  // Link 3, inward
+  const Scalar t90 = c3*t2 + c5*s3;
+  const Scalar t91 = c3*c5 - s3*t2;
+  // Link 2, inward
+  const Scalar t92 = c2*t90 + s2*t91;
+  const Scalar t93 = c3*t1;
+  const Scalar t94 = s3*t1;
+  const Scalar t95 = t93 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t94
+      - Scalar(4.600985221674877)*t90;
+  const Scalar t96 = Scalar(0.04687139228815516)*t94 + Scalar(0.2156545832371277)*t91 + t93;
   // Link 4, outward
-  const Scalar t55 = c4*s4;
+  const Scalar t97 = c23*s23;
+  const Scalar t98 = (c23*c23);
+  const Scalar t99 = t98 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t97;
   // Link 5, outward
-  const Scalar t56 = c3*c4 - Scalar(0.04701250578971746)*c4;
-  const Scalar t57 = t6*t7;
-  const Scalar t58 = t57;
-  const Scalar t59 = (c4*c4) + (t6*t6);
-  const Scalar t60 = c4*t7;
-  const Scalar t61 = t60;
-  const Scalar t62 = c3*s4 - Scalar(0.04701250578971746)*s4;
-  const Scalar t63 = c4*t6;
-  const Scalar t64 = c5*t56 - Scalar(1.0030106530801297)*s5 - s3*s5;
+  const Scalar t100 = (s23*s23);
+  const Scalar t101 = t97 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t100;
+  const Scalar t102 = c4*t99 - Scalar(4.600985221674877)*s4*t12;
+  const Scalar t103 = t5*t6;
+  const Scalar t104 = t103;
+  const Scalar t105 = (t4*t4) + (t5*t5);
+  const Scalar t106 = t4*t6;
+  const Scalar t107 = t106;
+  const Scalar t108 = Scalar(4.600985221674877)*c4*t12 + s4*t99;
+  const Scalar t109 = t4*t5;
+  const Scalar t110 = c5*t102 - s5*t101;
   // Link 6, outward
-  const Scalar t65 = c4*c6 - s6*t6;
-  const Scalar t66 = t65*t7;
-  const Scalar t67 = c4*s6 + c6*t6;
-  const Scalar t68 = t67*t7;
-  // Link 6, inward
-  const Scalar t69 = c6*t66 + s6*t68;
-  const Scalar t70 = c6*t68 - s6*t66;
+  const Scalar t111 = c6*t4 + s6*t5;
+  const Scalar t112 = t111*t6;
+  const Scalar t113 = c6*t5 - s6*t4;
+  const Scalar t114 = t113*t6;
   // Link 5, inward
-  const Scalar t71 = t69 - Scalar(16.054)*t60;
-  const Scalar t72 = Scalar(1.936564096175408)*t62 - Scalar(0.062289772019434406)*t71;
-  const Scalar t73 = t70 - Scalar(6.054)*t57;
-  const Scalar t74 = -Scalar(0.16518004625041294)*t73 - Scalar(5.1353815659068385)*t64;
-  const Scalar t75 = c5*t58 - s5*t59;
-  const Scalar t76 = c5*t59 + s5*t58;
-  const Scalar t77 = s5*t63;
-  const Scalar t78 = c5*t72 - Scalar(0.6228977201943441)*t77;
+  const Scalar t115 = Scalar(1.4616)*t108 + c6*t112 - Scalar(16.054)*t106 - s6*t114;
+  const Scalar t116 = Scalar(1.4616)*t110 + c6*t114 + s6*t112 - Scalar(6.054)*t103;
+  const Scalar t117 = c5*t104 + s5*t105;
+  const Scalar t118 = c5*t105 - s5*t104;
   // Link 4, inward
-  const Scalar t79 = c5*t63;
-  const Scalar t80 = t55 - Scalar(1.3333333333333333)*t79;
-  const Scalar t81 = Scalar(1.6054)*s5*t72 - Scalar(0.75)*t80;
-  const Scalar t82 = c4*t75 - s4*t61;
-  const Scalar t83 = c4*t61 + s4*t75;
-  const Scalar t84 = t81 - Scalar(0.14616)*t83;
+  const Scalar t119 = Scalar(0.025)*c5*t115 + c23*t4 - Scalar(0.25)*s5*t109;
+  const Scalar t120 = Scalar(0.03076923076923077)*t116 + c23*t3;
+  const Scalar t121 = Scalar(0.1)*s5*t115 + c5*t109 - Scalar(0.75)*t3*t4;
+  const Scalar t122 = c4*t117 + s4*t107;
+  const Scalar t123 = c4*t107 - s4*t117;
   // Link 3, inward
-  const Scalar t85 = Scalar(0.11349753694581281)*t82 + Scalar(1);
-  const Scalar t86 = Scalar(0.003341862043757506)*t76 + Scalar(1);
-  const Scalar t87 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t78
-      + Scalar(5.150842418235877)*t83 + s4*t74;
-  const Scalar t88 = t76 - Scalar(21.334975369458128)*t82;
-  const Scalar t89 = Scalar(0.0001571093086805868)*t88 + Scalar(0.0017256656004092366)*s4*t78
-      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t74;
-  const Scalar t90 = c3*t85 - Scalar(33.962364532019706)*s3*t86;
-  const Scalar t91 = Scalar(0.029444357416787054)*s3*t85 + c3*t86;
+  const Scalar t124 = t98 - Scalar(0.11349753694581281)*t122 - Scalar(33.962364532019706)*t97;
+  const Scalar t125 = t97 - Scalar(0.11349753694581281)*t118 - Scalar(33.962364532019706)*t100;
+  const Scalar t126 = Scalar(0.3401360544217687)*c4*t119 + Scalar(17.111320790816325)*t12 + t98
+      - Scalar(0.26516326530612244)*t123 - Scalar(0.2763605442176871)*s4*t120;
+  const Scalar t127 = Scalar(0.5038318452380952)*t12 + t97 - Scalar(0.012428571428571428)*t123
+      - Scalar(0.08503401360544217)*t121;
+  const Scalar t128 = Scalar(0.1217953933890491)*c4*t120 + Scalar(0.14990202263267582)*s4*t119 + t98
+      - Scalar(0.005477419906997975)*t118 - Scalar(0.11686061880398142)*t122
+      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t97
+      - Scalar(34.863751568876914)*t9 - t100;
+  const Scalar t129 = c3*t124 + s3*t125;
+  const Scalar t130 = c3*t125 - s3*t124;
   // Link 2, inward
-  const Scalar t92 = c2*t90;
-  const Scalar t93 = s2*t91;
-  const Scalar t94 = t92 - Scalar(33.962364532019706)*t93;
-  const Scalar t95 = c2 - Scalar(0.006685390150147935)*t94 - Scalar(0.027505605189180073)*s2;
-  const Scalar t96 = Scalar(1.9058021010241366)*t90 + t83;
-  const Scalar t97 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t84
-      - Scalar(5.1353815659068385)*t96 - s3*t87;
-  const Scalar t98 = Scalar(6.897918731417245) + c3*t87 - Scalar(1.6518004625041296)*s3*t84
-      - Scalar(332.39037413280477)*t91;
-  // Link 5, outward
-  const Scalar t99 = Scalar(21.334975369458128)*s5 + c4*c5;
-  // Link 5, inward
-  const Scalar t100 = -Scalar(0.062289772019434406)*t71 - Scalar(0.09104273078360534)*s4;
-  const Scalar t101 = Scalar(0.24142715559960357)*t99 - Scalar(0.16518004625041294)*t73;
-  const Scalar t102 = c5*t100 - Scalar(0.6228977201943441)*t77;
-  // Link 4, inward
-  const Scalar t103 = Scalar(1.6054)*s5*t100 - Scalar(0.75)*t80;
-  const Scalar t104 = t83 - Scalar(6.841817186644773)*t103;
-  const Scalar t105 = c4*t101 - Scalar(0.24142715559960357)*t88
-      - Scalar(2.6518004625041294)*s4*t102;
-  // Link 3, inward
-  const Scalar t106 = Scalar(0.051479591836734694)*s4*t101 + Scalar(0.13651360544217686)*c4*t102
-      + Scalar(0.26516326530612244)*t83 + Scalar(1);
-  // Link 2, inward
-  const Scalar t107 = t94;
-  const Scalar t108 = c3*t104 - Scalar(21.27093596059113)*t96 - Scalar(80.45977011494253)*s3*t106;
-  const Scalar t109 = Scalar(0.012428571428571428)*s3*t104 + c3*t106
-      - Scalar(17.111320790816325)*t91;
-  // Link 5, outward
-  const Scalar t110 = c5*s5;
-  const Scalar t111 = t110;
-  const Scalar t112 = (s5*s5);
-  // Link 6, outward
-  const Scalar t113 = s6*t110;
-  const Scalar t114 = c6*t110;
-  // Link 6, inward
-  const Scalar t115 = c6*t113 - s6*t114;
-  // Link 5, inward
-  const Scalar t116 = Scalar(6.054)*t110 - c6*t114 - s6*t113;
-  const Scalar t117 = c5*t111 + s5*t112;
-  const Scalar t118 = c5*t112 - s5*t111;
-  const Scalar t119 = c5*t115;
-  const Scalar t120 = s5*t115;
-  // Link 4, inward
-  const Scalar t121 = c4*t117;
-  const Scalar t122 = s4*t117;
-  const Scalar t123 = Scalar(31.1832)*t122 + c4*t119 + s4*t116;
-  const Scalar t124 = t120 - Scalar(1.4616)*t122;
-  const Scalar t125 = Scalar(1.4616)*t118 + Scalar(31.1832)*t121 + c4*t116 - s4*t119;
-  // Link 3, inward
-  const Scalar t126 = c3*t121 + s3*t118;
-  const Scalar t127 = c3*t118 - s3*t121;
-  // Link 2, inward
-  const Scalar t128 = c2*t126 + s2*t127;
-  const Scalar t129 = Scalar(31.0896)*t122 + Scalar(6.7248)*t126 + c3*t124 + s3*t123;
-  const Scalar t130 = Scalar(6.7248)*t127 + c3*t123 - s3*t124;
-  // Link 4, inward
-  const Scalar t131 = Scalar(21.334975369458128)*t8 + c5;
-  // Link 3, inward
-  const Scalar t132 = c3*t8 + c5*s3;
-  const Scalar t133 = c3*c5 - s3*t8;
-  // Link 2, inward
-  const Scalar t134 = c2*t132 + s2*t133;
-  const Scalar t135 = c3*t7;
-  const Scalar t136 = s3*t7;
-  const Scalar t137 = t135 - Scalar(21.27093596059113)*t7 - Scalar(21.334975369458128)*t136
-      - Scalar(4.600985221674877)*t132;
-  const Scalar t138 = Scalar(0.04687139228815516)*t136 + Scalar(0.2156545832371277)*t133 + t135;
-  const Scalar t139 = c2*t53 - s2*t54;
-  const Scalar t140 = c2*t97 - s2*t98;
-  const Scalar t141 = c2*t129 + s2*t130;
-  const Scalar t142 = t9 - t13;
-  const Scalar t143 = t89 - t91;
-  C[0] = Scalar(0.924226165)*t52 - Scalar(4e-05)*t139;
-  C[1] = Scalar(0.924226165)*t95 - Scalar(0.00024216)*t140;
-  C[2] = Scalar(0.004704)*s2*t109 - Scalar(0.0061788125)*t107 - Scalar(5.8464e-05)*c2*t108;
-  C[3] = Scalar(0.00070128)*t128 - Scalar(4e-05)*t141;
-  C[4] = Scalar(0.00070128)*t134 + Scalar(5.8464e-05)*c2*t137 - Scalar(0.001247328)*s2*t138;
+  const Scalar t131 = t8 - Scalar(0.006685390150147935)*t130 - Scalar(0.027505605189180073)*t11;
+  const Scalar t132 = t7 - Scalar(0.006685390150147935)*t129 - Scalar(0.027505605189180073)*t8;
+  const Scalar t133 = c2*t132 + s2*t131;
+  const Scalar t134 = Scalar(196.47665072278912) + s3*t126 - Scalar(0.2643673469387755)*t123
+      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t129
+      - Scalar(49.72607695578231)*t11 - c3*t127;
+  const Scalar t135 = Scalar(0.5038318452380952)*t130 + Scalar(5.404209183673469)
+      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t126 - s3*t127;
+  const Scalar t136 = c2*t134 - s2*t135;
+  const Scalar t137 = c2*t55 - s2*t56;
+  const Scalar t138 = c2*t87 + s2*t88;
+  const Scalar t139 = t7 - t11;
+  const Scalar t140 = t47 - t49;
+  C[0] = Scalar(0.924226165)*t133 - Scalar(0.004704)*t136;
+  C[1] = Scalar(0.924226165)*t53 - Scalar(0.00024216)*t137;
+  C[2] = Scalar(0.004704)*s2*t67 - Scalar(0.0061788125)*t65 - Scalar(5.8464e-05)*c2*t66;
+  C[3] = Scalar(0.00070128)*t86 - Scalar(4e-05)*t138;
+  C[4] = Scalar(0.00070128)*t92 + Scalar(5.8464e-05)*c2*t95 - Scalar(0.001247328)*s2*t96;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t142 + Scalar(0.0106736385)*t47 + Scalar(0.372123081)*t49
-      + Scalar(1.601861202)*t10;
-  C[7] = -Scalar(0.372123081)*t143;
-  C[8] = Scalar(0.00024216)*t105 + Scalar(0.372123081)*t91;
-  C[9] = Scalar(0.001243584)*t127 - Scalar(4e-05)*t125;
-  C[10] = Scalar(0.001243584)*t133 - Scalar(5.8464e-05)*t131;
+  C[6] = Scalar(0.0070992)*t139 + Scalar(0.0106736385)*t128 + Scalar(1.601861202)*t8
+      - Scalar(0.010956925)*t130;
+  C[7] = -Scalar(0.372123081)*t140;
+  C[8] = Scalar(0.00024216)*t63 + Scalar(0.372123081)*t49;
+  C[9] = Scalar(0.001243584)*t85 - Scalar(4e-05)*t83;
+  C[10] = Scalar(0.001243584)*t91 - Scalar(5.8464e-05)*t89;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t47;
-  C[13] = -Scalar(0.372123081)*t89;
-  C[14] = Scalar(0.00024216)*t105;
-  C[15] = -Scalar(4e-05)*t125;
-  C[16] = -Scalar(5.8464e-05)*t131;
+  C[12] = Scalar(0.0106736385)*t128;
+  C[13] = -Scalar(0.372123081)*t47;
+  C[14] = Scalar(0.00024216)*t63;
+  C[15] = -Scalar(4e-05)*t83;
+  C[16] = -Scalar(5.8464e-05)*t89;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t39;
-  C[19] = Scalar(0.0004)*t81;
-  C[20] = Scalar(0.0004)*t103;
-  C[21] = -Scalar(4e-05)*t120;
+  C[18] = -Scalar(0.0004)*t121;
+  C[19] = Scalar(0.0004)*t39;
+  C[20] = Scalar(0.0004)*t61;
+  C[21] = -Scalar(4e-05)*t78;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = Scalar(4e-05)*t34;
-  C[25] = Scalar(0.00024216)*t74;
-  C[26] = Scalar(0.00024216)*t101;
-  C[27] = -Scalar(4e-05)*t116;
+  C[24] = Scalar(4e-05)*t116;
+  C[25] = Scalar(0.00024216)*t32;
+  C[26] = Scalar(0.00024216)*t59;
+  C[27] = -Scalar(4e-05)*t74;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2898,23 +2911,25 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 323 mul, 174 add, 0 div, 10 sin/cos, 0 sqrt.
+// 319 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   craig_centrifugal(x, C);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 484 mul, 281 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 476 mul, 273 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2927,18 +2942,20 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
   const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t3 = c3*t0 + s3*t1;
-  const Scalar t4 = c3*t1 - s3*t0;
-  const Scalar t5 = qd[1] + qd[2];
+  const Scalar t3 = qd[1] + qd[2];
+  const Scalar t4 = qd[0]*s23;
+  const Scalar t5 = c23*qd[0];
   // Link 4, outward
-  const Scalar t6 = c4*t3 - s4*t5;
-  const Scalar t7 = c4*t5 + s4*t3;
-  const Scalar t8 = qd[3] + t4;
+  const Scalar t6 = c4*t4 - s4*t3;
+  const Scalar t7 = c4*t3 + s4*t4;
+  const Scalar t8 = qd[3] + t5;
   // Link 5, outward
   const Scalar t9 = c5*t6 + s5*t8;
   const Scalar t10 = c5*t8 - s5*t6;
@@ -2951,79 +2968,79 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t16 = c6*t9 - s6*t11;
   const Scalar t17 = t13*t16;
   // Link 3, outward
-  const Scalar t18 = c2*s3 + c3*s2;
-  const Scalar t19 = c2*c3 - s2*s3;
+  const Scalar t18 = c2*c3 - s2*s3;
+  const Scalar t19 = c2*s3 + c3*s2;
+  // Link 5, outward
+  const Scalar t20 = c5*s4;
+  const Scalar t21 = Scalar(1.0030106530801297)*c4 + c4*s3;
+  const Scalar t22 = Scalar(1.0030106530801297)*s4 + s3*s4;
+  const Scalar t23 = Scalar(5.1353815659068385)*t22 + t20;
+  const Scalar t24 = c3*s5 + c5*t21 - Scalar(0.04701250578971746)*s5;
+  const Scalar t25 = Scalar(1.936564096175408)*t24 + c4;
+  // Link 6, outward
+  const Scalar t26 = s4*s5;
+  // Link 5, inward
+  const Scalar t27 = c4*s5;
+  // Link 4, inward
+  const Scalar t28 = c4*c5;
+  const Scalar t29 = c4*t28 + s4*t20;
+  const Scalar t30 = s5*t26;
+  const Scalar t31 = Scalar(0.13333333333333333)*t30 + s4;
+  const Scalar t32 = Scalar(1.2388503468780971)*t31 + c5*t23;
+  // Link 3, inward
+  const Scalar t33 = c3 - Scalar(33.962364532019706)*s3;
+  const Scalar t34 = Scalar(0.0007734140541348765)*s4*t32 + Scalar(0.0020509397464620596)*c4*t25
+      + Scalar(0.003983733916897701)*t29 + Scalar(1) - Scalar(0.00018672315519054105)*t27
+      - Scalar(0.034994382991005046)*t33;
+  const Scalar t35 = Scalar(8.81076388888889)*t33 - c3*t27 - s3*t29;
+  // Link 5, outward
+  const Scalar t36 = Scalar(0.19414300007696453)*t20 + s4;
+  const Scalar t37 = t28 - Scalar(0.04687139228815516)*s5;
+  const Scalar t38 = Scalar(1.942394418836427)*t37 + c4;
+  // Link 4, inward
+  const Scalar t39 = Scalar(0.24051412298930194)*t31 + c5*t36;
   // Link 4, outward
-  const Scalar t20 = c4*t18;
-  const Scalar t21 = s4*t18;
-  const Scalar t22 = Scalar(1.0030106530801297)*t18 + c2 - Scalar(0.04701250578971746)*t19;
+  const Scalar t40 = c4*s23;
+  const Scalar t41 = s23*s4;
+  const Scalar t42 = Scalar(1.0030106530801297)*s23 + c2 - Scalar(0.04701250578971746)*c23;
   // Link 5, outward
-  const Scalar t23 = c5*t20 + s5*t19;
-  const Scalar t24 = c4*t19 - Scalar(2.876748834110593)*s4*t22;
-  const Scalar t25 = Scalar(0.3476146364057434)*s4*t19 + c4*t22;
-  const Scalar t26 = Scalar(5.1353815659068385)*t25 + t23;
-  const Scalar t27 = c5*t24 - s5*t18;
-  const Scalar t28 = t21 - Scalar(0.6731780241684315)*t27;
+  const Scalar t43 = c23*s5 + c5*t40;
+  const Scalar t44 = c4*t18 - Scalar(2.876748834110593)*s4*t42;
+  const Scalar t45 = Scalar(0.3476146364057434)*s4*t18 + c4*t42;
+  const Scalar t46 = Scalar(5.1353815659068385)*t45 + t43;
+  const Scalar t47 = c5*t44 - s5*t19;
+  const Scalar t48 = t41 - Scalar(0.6731780241684315)*t47;
   // Link 6, outward
-  const Scalar t29 = c5*t19 - s5*t20;
+  const Scalar t49 = c23*c5 - s5*t40;
   // Link 5, inward
-  const Scalar t30 = c5*t21;
-  const Scalar t31 = s5*t21;
+  const Scalar t50 = c5*t41;
+  const Scalar t51 = s5*t41;
   // Link 4, inward
-  const Scalar t32 = Scalar(1.2388503468780971)*t20 + c5*t26 - Scalar(0.16518004625041294)*s5*t29;
-  const Scalar t33 = Scalar(40)*t19 + Scalar(6.054)*s5*t26 + c5*t29;
-  const Scalar t34 = c4*t30 - s4*t23;
-  const Scalar t35 = c4*t23 + s4*t30;
+  const Scalar t52 = Scalar(1.2388503468780971)*t40 + c5*t46 - Scalar(0.16518004625041294)*s5*t49;
+  const Scalar t53 = Scalar(0.025)*c5*t49 + Scalar(0.15135)*s5*t46 + c23;
+  const Scalar t54 = c4*t50 - s4*t43;
+  const Scalar t55 = c4*t43 + s4*t50;
   // Link 3, inward
-  const Scalar t36 = Scalar(0.0006507524320965191)*c4*t32 + Scalar(0.0017256656004092366)*s4*t28
-      + Scalar(0.0033519232310129134)*t35 + Scalar(0.805042845487996)*t18 + c2
-      - Scalar(0.028683086443649003)*t19;
-  const Scalar t37 = Scalar(0.005335803612783696)*t35 + Scalar(0.9741454377026401)*t18 + c2
-      - Scalar(0.003650659286250476)*t33;
-  const Scalar t38 = Scalar(1.942394418836427)*t34 + c4*t28 - Scalar(0.09104273078360534)*t31
-      - Scalar(0.3771022798056559)*s4*t32 - Scalar(208.76328251526098)*t19
-      - Scalar(5.931212626136788)*t18;
-  const Scalar t39 = c3*t34 - s3*t31;
-  const Scalar t40 = c3*t31 + s3*t34;
-  const Scalar t41 = Scalar(0.11349753694581281)*t35 + Scalar(33.962364532019706)*t18 - t19;
+  const Scalar t56 = Scalar(0.0006507524320965191)*c4*t52 + Scalar(0.0017256656004092366)*s4*t48
+      + Scalar(0.0033519232310129134)*t55 + Scalar(0.805042845487996)*s23 + c2
+      - Scalar(0.028683086443649003)*c23;
+  const Scalar t57 = Scalar(0.005335803612783696)*t55 + Scalar(0.9741454377026401)*s23 + c2
+      - Scalar(0.14602637145001907)*t53;
+  const Scalar t58 = Scalar(0.012428571428571428)*t51 + Scalar(0.051479591836734694)*s4*t52
+      + Scalar(0.8096912202380953)*t19 + Scalar(27.49902838010204)*t18 + c23
+      - Scalar(0.13651360544217686)*c4*t48 - Scalar(0.26516326530612244)*t54;
+  const Scalar t59 = c3*t54 - s3*t51;
+  const Scalar t60 = c3*t51 + s3*t54;
+  const Scalar t61 = c23 - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*s23;
   // Link 2, inward
-  const Scalar t42 = c2*t39 - s2*t40;
-  const Scalar t43 = Scalar(0.6479190101237345)*s2 + c3*t37 - Scalar(0.024549953568177203)*t39
-      - Scalar(33.962364532019706)*s3*t36 - t41;
-  const Scalar t44 = Scalar(0.03789046653144016)*t40 + Scalar(225.6396779918864)*s2 + c2
-      - Scalar(1.5434027777777777)*s3*t37 - Scalar(52.41760775862069)*c3*t36;
+  const Scalar t62 = c2*t59 - s2*t60;
+  const Scalar t63 = Scalar(0.6479190101237345)*s2 + c3*t57 + t61 - Scalar(0.024549953568177203)*t59
+      - Scalar(33.962364532019706)*s3*t56;
+  const Scalar t64 = Scalar(0.03789046653144016)*t60 + Scalar(225.6396779918864)*s2 + c2
+      - Scalar(1.5434027777777777)*s3*t57 - Scalar(52.41760775862069)*c3*t56;
   // Link 1, inward
-  const Scalar t45 = Scalar(1) - Scalar(0.00022238273155469925)*t42
-      - Scalar(0.0022512255986954157)*s2*t44 - Scalar(0.003474547842430945)*c2*t43;
-  // Link 5, outward
-  const Scalar t46 = c5*s4;
-  const Scalar t47 = Scalar(1.0030106530801297)*c4 + c4*s3;
-  const Scalar t48 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t49 = Scalar(5.1353815659068385)*t48 + t46;
-  const Scalar t50 = c3*s5 + c5*t47 - Scalar(0.04701250578971746)*s5;
-  const Scalar t51 = Scalar(1.936564096175408)*t50 + c4;
-  // Link 6, outward
-  const Scalar t52 = s4*s5;
-  // Link 5, inward
-  const Scalar t53 = c4*s5;
-  // Link 4, inward
-  const Scalar t54 = c4*c5;
-  const Scalar t55 = c4*t54 + s4*t46;
-  const Scalar t56 = s5*t52;
-  const Scalar t57 = Scalar(0.13333333333333333)*t56 + s4;
-  const Scalar t58 = Scalar(1.2388503468780971)*t57 + c5*t49;
-  // Link 3, inward
-  const Scalar t59 = c3 - Scalar(33.962364532019706)*s3;
-  const Scalar t60 = Scalar(0.0007734140541348765)*s4*t58 + Scalar(0.0020509397464620596)*c4*t51
-      + Scalar(0.003983733916897701)*t55 + Scalar(1) - Scalar(0.00018672315519054105)*t53
-      - Scalar(0.034994382991005046)*t59;
-  const Scalar t61 = Scalar(8.81076388888889)*t59 - c3*t53 - s3*t55;
-  // Link 5, outward
-  const Scalar t62 = Scalar(0.19414300007696453)*t46 + s4;
-  const Scalar t63 = t54 - Scalar(0.04687139228815516)*s5;
-  const Scalar t64 = Scalar(1.942394418836427)*t63 + c4;
-  // Link 4, inward
-  const Scalar t65 = Scalar(0.24051412298930194)*t57 + c5*t62;
+  const Scalar t65 = Scalar(1) - Scalar(0.00022238273155469925)*t62
+      - Scalar(0.0022512255986954157)*s2*t64 - Scalar(0.003474547842430945)*c2*t63;
   // Link 2, outward
   const Scalar t66 = qd[1]*t1;
   const Scalar t67 = t66;
@@ -3032,212 +3049,217 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t70 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
   const Scalar t71 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t72 = c3*t67 + qd[2]*t4 - s3*t69;
-  const Scalar t73 = c3*t69 + qd[2]*t3 + s3*t67;
-  const Scalar t74 = (t1*t1);
-  const Scalar t75 = (t0*t0);
-  const Scalar t76 = t74 + t75;
-  const Scalar t77 = t68 + t69;
-  const Scalar t78 = Scalar(0.563918480778138)*t2 + t77 - Scalar(0.21630384437239464)*t76;
+  const Scalar t72 = (t1*t1);
+  const Scalar t73 = (t0*t0);
+  const Scalar t74 = t72 + t73;
+  const Scalar t75 = t68 + t69;
+  const Scalar t76 = Scalar(0.563918480778138)*t2 + t75 - Scalar(0.21630384437239464)*t74;
+  const Scalar t77 = t3*t5;
+  const Scalar t78 = t77;
+  const Scalar t79 = t3*t4;
+  const Scalar t80 = t79;
   // Link 4, outward
-  const Scalar t79 = c4*t72 - qd[3]*t7;
-  const Scalar t80 = qd[3]*t6 + s4*t72;
+  const Scalar t81 = c4*t78 - qd[3]*t7;
+  const Scalar t82 = qd[3]*t6 + s4*t78;
   // Link 5, outward
-  const Scalar t81 = c5*t79 + qd[4]*t10 - s5*t73;
-  const Scalar t82 = t10*t9;
-  const Scalar t83 = t82 - t80;
-  const Scalar t84 = t10*t11;
-  const Scalar t85 = t81 + t84;
+  const Scalar t83 = c5*t81 + qd[4]*t10 - s5*t80;
+  const Scalar t84 = t10*t9;
+  const Scalar t85 = t84 - t82;
+  const Scalar t86 = t10*t11;
+  const Scalar t87 = t83 + t86;
   // Link 6, outward
-  const Scalar t86 = c5*t73 + qd[4]*t9 + s5*t79;
+  const Scalar t88 = c5*t80 + qd[4]*t9 + s5*t81;
   // Link 5, inward
-  const Scalar t87 = Scalar(0.1)*t86 + t11*t9;
-  const Scalar t88 = c5*t83 + s5*t12;
-  const Scalar t89 = c5*t12 - s5*t83;
+  const Scalar t89 = Scalar(0.1)*t88 + t11*t9;
+  const Scalar t90 = c5*t85 + s5*t12;
+  const Scalar t91 = c5*t12 - s5*t85;
   // Link 4, inward
-  const Scalar t90 = c4*t88 + s4*t85;
-  const Scalar t91 = c4*t85 - s4*t88;
+  const Scalar t92 = c4*t90 + s4*t87;
+  const Scalar t93 = c4*t87 - s4*t90;
   // Link 3, inward
-  const Scalar t92 = t3*t4;
-  const Scalar t93 = (t5*t5);
-  const Scalar t94 = (t4*t4);
-  const Scalar t95 = t93 + t94;
-  const Scalar t96 = Scalar(0.003341862043757506)*t90 + t92 - Scalar(0.029444357416787054)*t95;
-  const Scalar t97 = (t3*t3);
-  const Scalar t98 = t93 + t97;
-  const Scalar t99 = Scalar(0.003341862043757506)*t89 + t98 - Scalar(0.029444357416787054)*t92;
-  const Scalar t100 = c3*t96 + s3*t99;
-  const Scalar t101 = c3*t99 - s3*t96;
+  const Scalar t94 = t4*t5;
+  const Scalar t95 = (t5*t5);
+  const Scalar t96 = (t3*t3);
+  const Scalar t97 = t95 + t96;
+  const Scalar t98 = t97 - Scalar(0.11349753694581281)*t92 - Scalar(33.962364532019706)*t94;
+  const Scalar t99 = (t4*t4);
+  const Scalar t100 = t96 + t99;
+  const Scalar t101 = Scalar(0.003341862043757506)*t91 + t100 - Scalar(0.029444357416787054)*t94;
+  const Scalar t102 = c3*t98 - Scalar(33.962364532019706)*s3*t101;
+  const Scalar t103 = Scalar(0.029444357416787054)*s3*t98 + c3*t101;
   // Link 2, inward
-  const Scalar t102 = (qd[1]*qd[1]);
-  const Scalar t103 = t0*t1;
-  const Scalar t104 = t102 + t75 - Scalar(36.356226053639844)*t103 - Scalar(8.254741379310344)*t101;
-  const Scalar t105 = t102 + t74;
-  const Scalar t106 = Scalar(0.22705165731809812)*t100 + t105 - Scalar(0.027505605189180073)*t103;
+  const Scalar t104 = (qd[1]*qd[1]);
+  const Scalar t105 = t0*t1;
+  const Scalar t106 = t104 + t73 - Scalar(36.356226053639844)*t105 - Scalar(8.254741379310344)*t103;
+  const Scalar t107 = t104 + t72;
+  const Scalar t108 = t107 - Scalar(0.006685390150147935)*t102 - Scalar(0.027505605189180073)*t105;
   // Link 3, outward
-  const Scalar t107 = Scalar(0);
-  const Scalar t108 = Scalar(0.009520897043832823)*t107 + c2 - Scalar(0.04401630988786952)*t103;
   const Scalar t109 = Scalar(0);
-  const Scalar t110 = Scalar(0.21630384437239464)*t109 + Scalar(22.71885132005558)*s2 + t105;
-  const Scalar t111 = Scalar(22.71885132005558)*s3*t108 + c3*t110;
-  const Scalar t112 = c3*t108 - Scalar(0.04401630988786952)*s3*t110;
+  const Scalar t110 = Scalar(0.009520897043832823)*t109 + c2 - Scalar(0.04401630988786952)*t105;
+  const Scalar t111 = Scalar(0);
+  const Scalar t112 = Scalar(0.21630384437239464)*t111 + Scalar(22.71885132005558)*s2 + t107;
+  const Scalar t113 = Scalar(22.71885132005558)*s3*t110 + c3*t112;
+  const Scalar t114 = c3*t110 - Scalar(0.04401630988786952)*s3*t112;
   // Link 4, outward
-  const Scalar t113 = Scalar(21.27093596059113)*t111 + Scalar(21.334975369458128)*t92 - t95;
-  const Scalar t114 = t4*t5;
-  const Scalar t115 = t114 + t72;
-  const Scalar t116 = t3*t5;
-  const Scalar t117 = t116 + t73;
-  const Scalar t118 = Scalar(21.334975369458128)*t115 + t117 - Scalar(21.27093596059113)*t78;
+  const Scalar t115 = t97 - Scalar(21.27093596059113)*t113 - Scalar(21.334975369458128)*t94;
+  const Scalar t116 = t77 + t78;
+  const Scalar t117 = t79 + t80;
+  const Scalar t118 = Scalar(21.334975369458128)*t116 + t117 - Scalar(21.27093596059113)*t76;
   // Link 5, outward
-  const Scalar t119 = t98 - Scalar(0.04687139228815516)*t92 - Scalar(22.650658046640498)*t112;
-  const Scalar t120 = c4*t113 - s4*t118;
-  const Scalar t121 = c4*t118 + s4*t113;
-  const Scalar t122 = Scalar(0.04687139228815516)*c5*t120 - s5*t119;
+  const Scalar t119 = t100 - Scalar(0.04687139228815516)*t94 - Scalar(22.650658046640498)*t114;
+  const Scalar t120 = c4*t115 + s4*t118;
+  const Scalar t121 = c4*t118 - s4*t115;
+  const Scalar t122 = Scalar(21.334975369458128)*s5*t119 + c5*t120;
   // Link 5, inward
-  const Scalar t123 = c6*t15 - Scalar(1.4616)*t121 - Scalar(16.054)*t84 - Scalar(6.054)*t81
+  const Scalar t123 = c6*t15 - Scalar(1.4616)*t121 - Scalar(16.054)*t86 - Scalar(6.054)*t83
       - s6*t17;
-  const Scalar t124 = Scalar(16.054)*t80 + c6*t17 + s6*t15 - Scalar(31.1832)*t122
-      - Scalar(6.054)*t82;
+  const Scalar t124 = Scalar(1.4616)*t122 + Scalar(16.054)*t82 + c6*t17 + s6*t15
+      - Scalar(6.054)*t84;
   // Link 4, inward
-  const Scalar t125 = Scalar(40)*t7*t8 + c5*t123 - Scalar(10)*s5*t87 - Scalar(7.5)*t79;
-  const Scalar t126 = Scalar(0.03076923076923077)*t124 + t6*t8;
-  const Scalar t127 = Scalar(0.1)*s5*t123 + Scalar(4)*t73 + c5*t87 - Scalar(0.75)*t6*t7;
+  const Scalar t125 = Scalar(40)*t7*t8 + c5*t123 - Scalar(10)*s5*t89 - Scalar(7.5)*t81;
+  const Scalar t126 = Scalar(32.5)*t6*t8 + t124;
+  const Scalar t127 = Scalar(0.1)*s5*t123 + Scalar(4)*t80 + c5*t89 - Scalar(0.75)*t6*t7;
   // Link 3, inward
-  const Scalar t128 = Scalar(0.008503401360544218)*c4*t125 + Scalar(79.10779783163265)*t78 + t94
-      - Scalar(0.26516326530612244)*t91 - Scalar(0.2763605442176871)*s4*t126
-      - Scalar(2.2690558035714288)*t117 - Scalar(63.68516666666667)*t72
-      - Scalar(66.5614900085034)*t114 - t93;
-  const Scalar t129 = Scalar(2.329278273809524)*t78 + t92 - Scalar(0.012428571428571428)*t91
-      - Scalar(0.08503401360544217)*t127 - Scalar(2.2690558035714288)*t115
-      - Scalar(2.8763233418367347)*t116;
-  const Scalar t130 = t94 - t97;
-  const Scalar t131 = Scalar(0.008503401360544218)*s4*t125 + Scalar(0.2763605442176871)*c4*t126
-      + Scalar(2.2690558035714288)*t130 + Scalar(52.918526785714285)*t112 + t73
-      - Scalar(0.012428571428571428)*t89 - Scalar(0.26516326530612244)*t90
-      - Scalar(63.68516666666667)*t92 - Scalar(79.10779783163265)*t111 - t116;
-  const Scalar t132 = Scalar(0.11349753694581281)*t91 + Scalar(33.962364532019706)*t115 + t117;
+  const Scalar t128 = t95 - t96;
+  const Scalar t129 = Scalar(117.6)*t128 + Scalar(9303.077025)*t76 + c4*t125
+      - Scalar(15317.006825)*t77 - Scalar(266.8409625)*t117 - Scalar(31.1832)*t93 - s4*t126;
+  const Scalar t130 = Scalar(0.00432099244469327)*t93 + Scalar(0.02956344037146463)*t127
+      + Scalar(0.7888736883532979)*t116 + t79 - Scalar(0.34766605876842405)*t94
+      - Scalar(0.8098109972302752)*t76;
+  const Scalar t131 = c4*t126 + s4*t125;
+  const Scalar t132 = t95 - t99;
+  const Scalar t133 = Scalar(0.008503401360544218)*t131 + Scalar(2.2690558035714288)*t132
+      + Scalar(52.918526785714285)*t114 - Scalar(0.012428571428571428)*t91
+      - Scalar(0.26516326530612244)*t92 - Scalar(63.68516666666667)*t94
+      - Scalar(79.10779783163265)*t113;
+  const Scalar t134 = Scalar(0.11349753694581281)*t93 + Scalar(33.962364532019706)*t116 + t117;
   // Link 2, inward
-  const Scalar t133 = c2*t106 - Scalar(0.027505605189180073)*s2*t104;
-  const Scalar t134 = Scalar(2.329278273809524)*t132 + c3*t129 - Scalar(1.5091836734693878)*t67
-      - Scalar(17.111320790816325)*t100 - Scalar(196.47665072278912)*t2
-      - Scalar(371.62287457482995)*t0*t70 - Scalar(49.72607695578231)*qd[1]*t71 - s3*t128;
-  const Scalar t135 = Scalar(17.111320790816325)*t101 + Scalar(340.5317181122449)*t67 + c3*t128
-      + s3*t129 - Scalar(0.3551020408163265)*t102 - Scalar(1.5091836734693878)*t77
-      - Scalar(371.62287457482995)*t1*t70 - Scalar(5.404209183673469)*t2;
+  const Scalar t135 = c2*t108 - Scalar(0.027505605189180073)*s2*t106;
+  const Scalar t136 = Scalar(0.0029563440371464626)*s3*t129 + Scalar(0.5246919397127542)*t67
+      + Scalar(129.20066015162348)*t0*t70 + Scalar(17.28806919323219)*qd[1]*t71
+      + Scalar(68.30826279681233)*t2 + c3*t130 - Scalar(0.17516523191595115)*t102
+      - Scalar(0.8098109972302752)*t134;
+  const Scalar t137 = Scalar(0.005634437683119224)*c3*t129 + Scalar(11.338130070993914)*t103
+      + Scalar(225.6396779918864)*t67 - Scalar(0.23529411764705882)*t104
+      - Scalar(1.9058802400270454)*s3*t130 - Scalar(246.2409851814289)*t1*t70
+      - Scalar(3.5808823529411766)*t2 - t75;
   // LDL^T factorisation of M
-  const Scalar t136 = Scalar(1)/t45;
-  const Scalar t137 = Scalar(0.02703717738200497)*t38 + Scalar(0.052359226979916636)*t40
-      + Scalar(29.06465828807208)*s2 + c2;
-  const Scalar t138 = t136*t137;
-  const Scalar t139 = t136*t38;
-  const Scalar t140 = t136*t33;
-  const Scalar t141 = t136*t28;
-  const Scalar t142 = t136*t29;
-  const Scalar t143 = t138*t45;
-  const Scalar t144 = Scalar(0.1791103146830123)*t60 + Scalar(1)
-      - Scalar(0.00010233016043086475)*t138*t143 - Scalar(0.0007113860987196647)*t61;
-  const Scalar t145 = Scalar(1)/t144;
-  const Scalar t146 = t60 - Scalar(1.544700931375632e-05)*t139*t143;
-  const Scalar t147 = t145*t146;
-  const Scalar t148 = c5*t52;
-  const Scalar t149 = t148 - Scalar(0.007531673877988338)*t140*t143 - Scalar(6.054)*s5*t49;
-  const Scalar t150 = t145*t149;
-  const Scalar t151 = t51 - Scalar(0.007531673877988338)*t141*t143;
-  const Scalar t152 = t145*t151;
-  const Scalar t153 = t52 - Scalar(0.007531673877988338)*t142*t143;
-  const Scalar t154 = t145*t153;
-  const Scalar t155 = t139*t45;
-  const Scalar t156 = t144*t147;
-  const Scalar t157 = s4*t65 + t55;
-  const Scalar t158 = Scalar(0.0020509397464620596)*c4*t64 + Scalar(0.003983733916897701)*t157
-      + Scalar(1) - Scalar(0.00018672315519054105)*t53 - Scalar(0.1791103146830123)*t147*t156
-      - Scalar(4.176435308375125e-07)*t139*t155;
-  const Scalar t159 = Scalar(1)/t158;
-  const Scalar t160 = t148 - Scalar(0.00020363520262258397)*t140*t155
-      - Scalar(0.1791103146830123)*t150*t156 - Scalar(31.1832)*s5*t62;
-  const Scalar t161 = t159*t160;
-  const Scalar t162 = t64 - Scalar(0.00020363520262258397)*t141*t155
-      - Scalar(0.1791103146830123)*t152*t156;
-  const Scalar t163 = t159*t162;
-  const Scalar t164 = t52 - Scalar(0.00020363520262258397)*t142*t155
-      - Scalar(0.1791103146830123)*t154*t156;
-  const Scalar t165 = t159*t164;
-  const Scalar t166 = t140*t45;
-  const Scalar t167 = t144*t150;
-  const Scalar t168 = t158*t161;
-  const Scalar t169 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
-      - Scalar(3.171097586623022e-07)*t140*t166 - Scalar(3.1938142308179572e-06)*t161*t168
-      - Scalar(5.720450719208872e-07)*t150*t167;
-  const Scalar t170 = Scalar(1)/t169;
-  const Scalar t171 = Scalar(1.8039339890831674)*t152*t167 + Scalar(10.071636534589045)*t163*t168
-      + t141*t166;
-  const Scalar t172 = t170*t171;
-  const Scalar t173 = c5 - Scalar(0.0001277525692327183)*t165*t168
-      - Scalar(1.2684390346492086e-05)*t142*t166 - Scalar(2.288180287683549e-05)*t154*t167;
-  const Scalar t174 = t170*t173;
-  const Scalar t175 = t141*t45;
-  const Scalar t176 = t144*t152;
-  const Scalar t177 = t158*t163;
-  const Scalar t178 = t169*t172;
-  const Scalar t179 = Scalar(1) - Scalar(0.00020363520262258397)*t141*t175
-      - Scalar(0.00036734446338471696)*t152*t176 - Scalar(0.0020509397464620596)*t163*t177
-      - Scalar(6.45747099587966e-11)*t172*t178;
-  const Scalar t180 = Scalar(1)/t179;
-  const Scalar t181 = Scalar(1.8039339890831674)*t154*t176 + Scalar(10.071636534589045)*t165*t177
-      + t142*t175 - Scalar(0.025)*t174*t178;
-  const Scalar t182 = t180*t181;
-  const Scalar t183 = Scalar(1) - Scalar(0.0001277525692327183)*(t165*t165)*t158
-      - Scalar(0.025)*(t174*t174)*t169 - Scalar(1.2684390346492086e-05)*(t142*t142)*t45
-      - Scalar(2.288180287683549e-05)*(t154*t154)*t144
-      - Scalar(2.582988398351864e-09)*(t182*t182)*t179;
-  const Scalar t184 = Scalar(1)/t183;
+  const Scalar t138 = Scalar(1)/t65;
+  const Scalar t139 = Scalar(0.052359226979916636)*t60 + Scalar(29.06465828807208)*s2 + c2
+      - Scalar(0.19805481874447392)*t58;
+  const Scalar t140 = t138*t139;
+  const Scalar t141 = t138*t58;
+  const Scalar t142 = t138*t53;
+  const Scalar t143 = t138*t48;
+  const Scalar t144 = t138*t49;
+  const Scalar t145 = t140*t65;
+  const Scalar t146 = Scalar(0.1791103146830123)*t34 + Scalar(1)
+      - Scalar(0.00010233016043086475)*t140*t145 - Scalar(0.0007113860987196647)*t35;
+  const Scalar t147 = Scalar(1)/t146;
+  const Scalar t148 = Scalar(0.00011315362497182903)*t141*t145 + t34;
+  const Scalar t149 = t147*t148;
+  const Scalar t150 = c5*t26;
+  const Scalar t151 = t150 - Scalar(0.30126695511953355)*t142*t145 - Scalar(6.054)*s5*t23;
+  const Scalar t152 = t147*t151;
+  const Scalar t153 = t25 - Scalar(0.007531673877988338)*t143*t145;
+  const Scalar t154 = t147*t153;
+  const Scalar t155 = t26 - Scalar(0.007531673877988338)*t144*t145;
+  const Scalar t156 = t147*t155;
+  const Scalar t157 = t141*t65;
+  const Scalar t158 = t146*t149;
+  const Scalar t159 = s4*t39 + t29;
+  const Scalar t160 = Scalar(0.0020509397464620596)*c4*t38 + Scalar(0.003983733916897701)*t159
+      + Scalar(1) - Scalar(0.00018672315519054105)*t27 - Scalar(0.1791103146830123)*t149*t158
+      - Scalar(2.2410620684075775e-05)*t141*t157;
+  const Scalar t161 = Scalar(1)/t160;
+  const Scalar t162 = Scalar(0.059667372189898774)*t142*t157 + t150
+      - Scalar(0.1791103146830123)*t152*t158 - Scalar(31.1832)*s5*t36;
+  const Scalar t163 = t161*t162;
+  const Scalar t164 = Scalar(0.0014916843047474693)*t143*t157 + t38
+      - Scalar(0.1791103146830123)*t154*t158;
+  const Scalar t165 = t161*t164;
+  const Scalar t166 = Scalar(0.0014916843047474693)*t144*t157 + t26
+      - Scalar(0.1791103146830123)*t156*t158;
+  const Scalar t167 = t161*t166;
+  const Scalar t168 = t142*t65;
+  const Scalar t169 = t146*t152;
+  const Scalar t170 = t160*t163;
+  const Scalar t171 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
+      - Scalar(0.0005073756138596835)*t142*t168 - Scalar(3.1938142308179572e-06)*t163*t170
+      - Scalar(5.720450719208872e-07)*t152*t169;
+  const Scalar t172 = Scalar(1)/t171;
+  const Scalar t173 = Scalar(0.045098349727079184)*t154*t169 + Scalar(0.25179091336472614)*t165*t170
+      + t143*t168;
+  const Scalar t174 = t172*t173;
+  const Scalar t175 = c5 - Scalar(0.0001277525692327183)*t167*t170
+      - Scalar(0.0005073756138596835)*t144*t168 - Scalar(2.288180287683549e-05)*t156*t169;
+  const Scalar t176 = t172*t175;
+  const Scalar t177 = t143*t65;
+  const Scalar t178 = t146*t154;
+  const Scalar t179 = t160*t165;
+  const Scalar t180 = t171*t174;
+  const Scalar t181 = Scalar(1) - Scalar(0.00020363520262258397)*t143*t177
+      - Scalar(0.00036734446338471696)*t154*t178 - Scalar(0.0020509397464620596)*t165*t179
+      - Scalar(1.0331953593407456e-07)*t174*t180;
+  const Scalar t182 = Scalar(1)/t181;
+  const Scalar t183 = Scalar(1.8039339890831674)*t156*t178 + Scalar(10.071636534589045)*t167*t179
+      + t144*t177 - t176*t180;
+  const Scalar t184 = t182*t183;
+  const Scalar t185 = Scalar(1) - Scalar(0.0001277525692327183)*(t167*t167)*t160
+      - Scalar(0.025)*(t176*t176)*t171 - Scalar(1.2684390346492086e-05)*(t144*t144)*t65
+      - Scalar(2.288180287683549e-05)*(t156*t156)*t146
+      - Scalar(2.582988398351864e-09)*(t184*t184)*t181;
+  const Scalar t186 = Scalar(1)/t185;
   // Solve L D L^T qdd = tau - h
-  const Scalar t185 = Scalar(196.47665072278912)*t133 + c2*t134 - s2*t135;
-  const Scalar t186 = tau[0] - Scalar(0.004704)*t185;
-  const Scalar t187 = t1*t71 - t67;
-  const Scalar t188 = Scalar(22290.91109913793)*c2 + Scalar(4.25)*t75
-      - Scalar(140.0332052203065)*t187 - Scalar(2.8160919540229883)*t131
-      - Scalar(222.77483297413792)*t101 - Scalar(613.125)*s2;
-  const Scalar t189 = Scalar(0.0016704)*t188 + tau[1] - Scalar(0.007531673877988338)*t138*t186;
-  const Scalar t190 = tau[2] - Scalar(0.00020363520262258397)*t139*t186 - Scalar(0.004704)*t131
-      - Scalar(0.1791103146830123)*t147*t189;
-  const Scalar t191 = Scalar(0.0004)*t127 + tau[3] - Scalar(0.0001277525692327183)*t161*t190
-      - Scalar(1.2684390346492086e-05)*t140*t186 - Scalar(2.288180287683549e-05)*t150*t189;
-  const Scalar t192 = Scalar(5.090880065564599e-06)*t172*t191 + tau[4]
-      - Scalar(0.00020363520262258397)*t141*t186 - Scalar(0.00036734446338471696)*t152*t189
-      - Scalar(0.0020509397464620596)*t163*t190 - Scalar(4e-05)*t124;
-  const Scalar t193 = t142*t186 - t182*t192;
-  const Scalar t194 = Scalar(4e-05)*t86 + tau[5] - Scalar(0.0001277525692327183)*t165*t190
-      - Scalar(0.025)*t174*t191 - Scalar(1.2684390346492086e-05)*t193
-      - Scalar(2.288180287683549e-05)*t154*t189;
-  const Scalar t195 = t184*t194;
-  const Scalar t196 = Scalar(0.00020363520262258397)*t182*t195 + t180*t192;
-  const Scalar t197 = Scalar(1.2684390346492086e-05)*t172*t196 + t170*t191 - t174*t195;
-  const Scalar t198 = t159*t190 - Scalar(0.025)*t161*t197 - t163*t196 - t165*t195;
-  const Scalar t199 = t145*t189 - Scalar(0.025)*t150*t197 - t147*t198 - t152*t196 - t154*t195;
-  const Scalar t200 = t136*t186 - t141*t196 - t142*t195;
-  qdd[0] = Scalar(0.3171097586623022)*t200 - Scalar(0.0006503730080315069)*t139*t198
-      - Scalar(0.004308456925218506)*t138*t199 - Scalar(0.007927743966557554)*t140*t197;
-  qdd[1] = Scalar(0.5720450719208873)*t199;
-  qdd[2] = Scalar(3.1938142308179573)*t198;
-  qdd[3] = Scalar(625)*t197;
-  qdd[4] = Scalar(1557.2443004858603)*t196;
-  qdd[5] = Scalar(25000)*t195;
+  const Scalar t187 = Scalar(0.5246919397127542)*s2*t137 + c2*t136 - Scalar(68.30826279681233)*t135;
+  const Scalar t188 = Scalar(0.013530225)*t187 + tau[0];
+  const Scalar t189 = t1*t71 - t67;
+  const Scalar t190 = Scalar(22290.91109913793)*c2 + Scalar(4.25)*t73
+      - Scalar(140.0332052203065)*t189 - Scalar(2.8160919540229883)*t133
+      - Scalar(222.77483297413792)*t103 - Scalar(613.125)*s2;
+  const Scalar t191 = Scalar(0.0016704)*t190 + tau[1] - Scalar(0.007531673877988338)*t140*t188;
+  const Scalar t192 = Scalar(0.0014916843047474693)*t141*t188 + tau[2] - Scalar(0.004704)*t133
+      - Scalar(0.1791103146830123)*t149*t191;
+  const Scalar t193 = Scalar(0.0004)*t127 + tau[3] - Scalar(0.0001277525692327183)*t163*t192
+      - Scalar(0.0005073756138596835)*t142*t188 - Scalar(2.288180287683549e-05)*t152*t191;
+  const Scalar t194 = t143*t188 - t174*t193;
+  const Scalar t195 = tau[4] - Scalar(0.00020363520262258397)*t194
+      - Scalar(0.00036734446338471696)*t154*t191 - Scalar(0.0020509397464620596)*t165*t192
+      - Scalar(4e-05)*t124;
+  const Scalar t196 = t144*t188 - t184*t195;
+  const Scalar t197 = Scalar(4e-05)*t88 + tau[5] - Scalar(0.0001277525692327183)*t167*t192
+      - Scalar(0.025)*t176*t193 - Scalar(1.2684390346492086e-05)*t196
+      - Scalar(2.288180287683549e-05)*t156*t191;
+  const Scalar t198 = t186*t197;
+  const Scalar t199 = Scalar(0.00020363520262258397)*t184*t198 + t182*t195;
+  const Scalar t200 = Scalar(0.0005073756138596835)*t174*t199 + t172*t193 - t176*t198;
+  const Scalar t201 = t161*t192 - Scalar(0.025)*t163*t200 - t165*t199 - t167*t198;
+  const Scalar t202 = t147*t191 - Scalar(0.025)*t152*t200 - t149*t201 - t154*t199 - t156*t198;
+  const Scalar t203 = t138*t188 - t142*t200 - t143*t199 - t144*t198;
+  qdd[0] = Scalar(0.004764162560390258)*t141*t201 + Scalar(0.3171097586623022)*t203
+      - Scalar(0.004308456925218506)*t140*t202;
+  qdd[1] = Scalar(0.5720450719208873)*t202;
+  qdd[2] = Scalar(3.1938142308179573)*t201;
+  qdd[3] = Scalar(625)*t200;
+  qdd[4] = Scalar(1557.2443004858603)*t199;
+  qdd[5] = Scalar(25000)*t198;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 484 mul, 281 add, 6 div, 10 sin/cos, 0 sqrt.
+// 476 mul, 273 add, 6 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   forward_dynamics(x, qd, tau, qdd);
 }
 

@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      187 mul, 151 add, 0 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics:      185 mul, 147 add, 0 div, 12 sin/cos, 0 sqrt
 //   mass_matrix:           137 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  169 mul, 118 add, 0 div, 10 sin/cos, 0 sqrt
-//   coriolis_matrix:       1335 mul, 886 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        1150 mul, 743 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_centrifugal:     298 mul, 156 add, 0 div, 10 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  164 mul, 109 add, 0 div, 12 sin/cos, 0 sqrt
+//   coriolis_matrix:       1322 mul, 884 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_coriolis:        1146 mul, 741 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_centrifugal:     294 mul, 154 add, 0 div, 12 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      469 mul, 275 add, 6 div, 10 sin/cos, 0 sqrt
+//   forward_dynamics:      465 mul, 267 add, 6 div, 12 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -104,12 +104,16 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
 
 }  // namespace detail
 
-// The per-configuration state: q and the cosine and sine of every revolute joint angle.
+// The per-configuration state: q and the cosine and sine of every revolute joint angle,
+// and of the angle sums of consecutive parallel joints (Craig's c23), at the last joint's index:
+//   c_sum[2], s_sum[2]: c23, s23 of q[1] + q[2]
 template <class Scalar>
 struct State {
   Scalar q[dof];
   Scalar c[dof];
   Scalar s[dof];
+  Scalar c_sum[dof];
+  Scalar s_sum[dof];
 };
 
 template <class Scalar>
@@ -120,9 +124,9 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.q[3] = q[3];
   x.q[4] = q[4];
   x.q[5] = q[5];
-  const Scalar angles[6] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[5])};
-  Scalar sines[6], cosines[6];
+  const Scalar angles[7] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
+      Scalar(q[5]), Scalar(q[1] + q[2])};
+  Scalar sines[7], cosines[7];
   detail::sin_cos(angles, sines, cosines);
   x.s[0] = sines[0]; x.c[0] = cosines[0];
   x.s[1] = sines[1]; x.c[1] = cosines[1];
@@ -130,6 +134,7 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.s[3] = sines[3]; x.c[3] = cosines[3];
   x.s[4] = sines[4]; x.c[4] = cosines[4];
   x.s[5] = sines[5]; x.c[5] = cosines[5];
+  x.s_sum[2] = sines[6]; x.c_sum[2] = cosines[6];
 }
 
 template <class Scalar>
@@ -169,7 +174,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// From a precomputed State (see make_state): 187 mul, 151 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 185 mul, 147 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -182,6 +187,8 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -192,116 +199,118 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t6 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
   const Scalar t7 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t8 = c3*t0 + s3*t1;
-  const Scalar t9 = c3*t1 - s3*t0;
-  const Scalar t10 = qd[1] + qd[2];
-  const Scalar t11 = c3*t3 + qd[2]*t9 + s3*t5;
-  const Scalar t12 = c3*t5 - qd[2]*t8 - s3*t3;
-  const Scalar t13 = qdd[1] + qdd[2];
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = (qd[1]*qd[1]);
-  const Scalar t16 = t4 + t5;
-  const Scalar t17 = t14 + t15 - Scalar(0.34749884205650766)*t16 - Scalar(22.71885132005558)*s2;
-  const Scalar t18 = t3 - t2;
-  const Scalar t19 = Scalar(22.71885132005558)*c2 + qdd[1] + t0*t1
-      - Scalar(0.34749884205650766)*t18;
-  const Scalar t20 = c3*t17 - s3*t19;
-  const Scalar t21 = c3*t19 + s3*t17;
-  const Scalar t22 = (t0*t0);
-  const Scalar t23 = t14 + t22;
-  const Scalar t24 = t5 - t4;
-  const Scalar t25 = -Scalar(0.34749884205650766)*t23 - t24;
+  const Scalar t8 = qd[1] + qd[2];
+  const Scalar t9 = qdd[1] + qdd[2];
+  const Scalar t10 = (t1*t1);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t4 + t5;
+  const Scalar t13 = t10 + t11 - Scalar(0.34749884205650766)*t12 - Scalar(22.71885132005558)*s2;
+  const Scalar t14 = t3 - t2;
+  const Scalar t15 = Scalar(22.71885132005558)*c2 + qdd[1] + t0*t1
+      - Scalar(0.34749884205650766)*t14;
+  const Scalar t16 = c3*t13 - s3*t15;
+  const Scalar t17 = c3*t15 + s3*t13;
+  const Scalar t18 = (t0*t0);
+  const Scalar t19 = t10 + t18;
+  const Scalar t20 = t5 - t4;
+  const Scalar t21 = -Scalar(0.34749884205650766)*t19 - t20;
+  const Scalar t22 = qd[0]*s23;
+  const Scalar t23 = c23*qd[0];
+  const Scalar t24 = t23*t8;
+  const Scalar t25 = qdd[0]*s23 + t24;
+  const Scalar t26 = t22*t8;
+  const Scalar t27 = c23*qdd[0] - t26;
   // Link 4, outward
-  const Scalar t26 = c4*t8 - s4*t10;
-  const Scalar t27 = c4*t10 + s4*t8;
-  const Scalar t28 = qd[3] + t9;
-  const Scalar t29 = c4*t11 - qd[3]*t27 - s4*t13;
-  const Scalar t30 = qdd[3] + t12;
-  const Scalar t31 = t10*t8;
-  const Scalar t32 = t12 - t31;
-  const Scalar t33 = t10*t9;
-  const Scalar t34 = t11 + t33;
-  const Scalar t35 = t25 + t34 - Scalar(0.04701250578971746)*t32;
-  const Scalar t36 = (t10*t10);
-  const Scalar t37 = (t9*t9);
-  const Scalar t38 = t36 + t37;
-  const Scalar t39 = t8*t9;
-  const Scalar t40 = t13 - t39;
-  const Scalar t41 = -Scalar(0.04701250578971746)*t38 - t20 - t40;
+  const Scalar t28 = c4*t22 - s4*t8;
+  const Scalar t29 = c4*t8 + s4*t22;
+  const Scalar t30 = qd[3] + t23;
+  const Scalar t31 = c4*t25 - qd[3]*t29 - s4*t9;
+  const Scalar t32 = qdd[3] + t27;
+  const Scalar t33 = t24 + t25;
+  const Scalar t34 = t21 + t33;
+  const Scalar t35 = t27 - t26;
+  const Scalar t36 = Scalar(21.27093596059113)*t34 - t35;
+  const Scalar t37 = t22*t23;
+  const Scalar t38 = t9 - t37;
+  const Scalar t39 = t16 + t38;
+  const Scalar t40 = (t23*t23);
+  const Scalar t41 = (t8*t8);
+  const Scalar t42 = t40 + t41;
+  const Scalar t43 = Scalar(21.27093596059113)*t39 + t42;
   // Link 5, outward
-  const Scalar t42 = c5*t26 + s5*t28;
-  const Scalar t43 = c5*t28 - s5*t26;
-  const Scalar t44 = qd[4] + t27;
-  const Scalar t45 = c5*t29 + qd[4]*t43 + s5*t30;
-  const Scalar t46 = c4*t13 + qd[3]*t26 + s4*t11;
-  const Scalar t47 = qdd[4] + t46;
-  const Scalar t48 = c4*t41 - s4*t35;
-  const Scalar t49 = t13 + t39;
-  const Scalar t50 = (t8*t8);
-  const Scalar t51 = t36 + t50;
-  const Scalar t52 = t51 - Scalar(0.04701250578971746)*t49 - t21;
-  const Scalar t53 = t42*t43;
-  const Scalar t54 = t53 - t47;
-  const Scalar t55 = (t42*t42) + (t44*t44);
-  const Scalar t56 = t43*t44;
-  const Scalar t57 = t45 + t56;
-  const Scalar t58 = c4*t35 + s4*t41;
-  const Scalar t59 = c5*t48 - s5*t52;
+  const Scalar t44 = c5*t28 + s5*t30;
+  const Scalar t45 = c5*t30 - s5*t28;
+  const Scalar t46 = qd[4] + t29;
+  const Scalar t47 = c5*t31 + qd[4]*t45 + s5*t32;
+  const Scalar t48 = c4*t9 + qd[3]*t28 + s4*t25;
+  const Scalar t49 = qdd[4] + t48;
+  const Scalar t50 = c4*t43 + s4*t36;
+  const Scalar t51 = t37 + t9;
+  const Scalar t52 = (t22*t22);
+  const Scalar t53 = t41 + t52;
+  const Scalar t54 = t53 - Scalar(0.04701250578971746)*t51 - t17;
+  const Scalar t55 = t44*t45;
+  const Scalar t56 = t55 - t49;
+  const Scalar t57 = (t44*t44) + (t46*t46);
+  const Scalar t58 = t45*t46;
+  const Scalar t59 = t47 + t58;
+  const Scalar t60 = c4*t36 - s4*t43;
+  const Scalar t61 = Scalar(21.27093596059113)*s5*t54 + c5*t50;
   // Link 6, outward
-  const Scalar t60 = qd[5] + t43;
-  const Scalar t61 = c6*t44 + s6*t42;
-  const Scalar t62 = t60*t61;
-  const Scalar t63 = c6*t42 - s6*t44;
-  const Scalar t64 = t60*t63;
-  const Scalar t65 = c5*t30 + qdd[5] - qd[4]*t42 - s5*t29;
+  const Scalar t62 = qd[5] + t45;
+  const Scalar t63 = c6*t46 + s6*t44;
+  const Scalar t64 = t62*t63;
+  const Scalar t65 = c6*t44 - s6*t46;
+  const Scalar t66 = t62*t65;
+  const Scalar t67 = c5*t32 + qdd[5] - qd[4]*t44 - s5*t31;
   // Link 5, inward
-  const Scalar t66 = c6*t62 - Scalar(16.054)*t56 - Scalar(31.0896)*t58 - Scalar(6.054)*t45 - s6*t64;
-  const Scalar t67 = t42*t44 - Scalar(0.1)*t65;
-  const Scalar t68 = Scalar(16.054)*t47 + c6*t64 + s6*t62 - Scalar(31.0896)*t59 - Scalar(6.054)*t53;
-  const Scalar t69 = c5*t54 + s5*t55;
-  const Scalar t70 = c5*t55 - s5*t54;
+  const Scalar t68 = c6*t64 - Scalar(1.4616)*t60 - Scalar(16.054)*t58 - Scalar(6.054)*t47 - s6*t66;
+  const Scalar t69 = t44*t46 - Scalar(0.1)*t67;
+  const Scalar t70 = Scalar(1.4616)*t61 + Scalar(16.054)*t49 + c6*t66 + s6*t64 - Scalar(6.054)*t55;
+  const Scalar t71 = c5*t56 + s5*t57;
+  const Scalar t72 = c5*t57 - s5*t56;
   // Link 4, inward
-  const Scalar t71 = Scalar(40)*t27*t28 + c5*t66 - Scalar(10)*s5*t67 - Scalar(7.5)*t29;
-  const Scalar t72 = Scalar(0.03076923076923077)*t68 + t26*t28;
-  const Scalar t73 = Scalar(0.1)*s5*t66 + c5*t67 - Scalar(0.75)*t26*t27 - Scalar(4)*t30;
-  const Scalar t74 = c4*t69 + s4*t57;
-  const Scalar t75 = c4*t57 - s4*t69;
+  const Scalar t73 = Scalar(40)*t29*t30 + c5*t68 - Scalar(10)*s5*t69 - Scalar(7.5)*t31;
+  const Scalar t74 = Scalar(32.5)*t28*t30 + t70;
+  const Scalar t75 = Scalar(0.1)*s5*t68 + c5*t69 - Scalar(0.75)*t28*t29 - Scalar(4)*t32;
+  const Scalar t76 = c4*t71 + s4*t59;
+  const Scalar t77 = c4*t59 - s4*t71;
   // Link 3, inward
-  const Scalar t76 = Scalar(0.0032311265187977517)*t74 - Scalar(0.028468692852254496)*t38 - t40;
-  const Scalar t77 = Scalar(0.0032311265187977517)*t70 + t51 - Scalar(0.028468692852254496)*t49;
-  const Scalar t78 = Scalar(0.008443093549476529)*c4*t71 + Scalar(2.379516843971631)*t32 + t37
-      - Scalar(0.26249240121580547)*t75 - Scalar(0.27440054035798717)*s4*t72
-      - Scalar(68.62543175869638)*t11 - Scalar(75.70290241894631)*t33 - Scalar(81.2386638804458)*t25
-      - t36;
-  const Scalar t79 = -Scalar(0.012340425531914894)*t75 - Scalar(0.08443093549476528)*t73
-      - Scalar(2.3127585697399526)*t25 - Scalar(2.379516843971631)*t34
-      - Scalar(7.077470660249916)*t31 - t40;
-  const Scalar t80 = t37 - t50;
-  const Scalar t81 = Scalar(0.008443093549476529)*s4*t71 + Scalar(0.27440054035798717)*c4*t72
-      + Scalar(2.3127585697399526)*t21 + Scalar(2.379516843971631)*t80
-      + Scalar(75.70290241894631)*t13 + Scalar(81.2386638804458)*t20
-      - Scalar(0.012340425531914894)*t70 - Scalar(0.26249240121580547)*t74
-      - Scalar(68.62543175869638)*t39 - t12 - t31;
-  const Scalar t82 = c3*t77 - s3*t76;
-  const Scalar t83 = Scalar(0.11349753694581281)*t75 + Scalar(35.12630541871921)*t34 - t32;
-  const Scalar t84 = c3*t76 + s3*t77;
+  const Scalar t78 = Scalar(35.12630541871921)*t38 + t42 - Scalar(0.11349753694581281)*t76;
+  const Scalar t79 = Scalar(0.0032311265187977517)*t72 + t53 - Scalar(0.028468692852254496)*t51;
+  const Scalar t80 = t40 - t41;
+  const Scalar t81 = Scalar(118.44)*t80 + Scalar(281.829975)*t35 + c4*t73 - Scalar(31.0896)*t77
+      - Scalar(8127.9961375)*t25 - Scalar(8966.2517625)*t24 - Scalar(9621.90735)*t21 - s4*t74;
+  const Scalar t82 = Scalar(0.0017436208674412414)*t77 + Scalar(0.011929535217851953)*t75
+      + Scalar(0.14129341512023852)*t38 + Scalar(0.3267775566671563)*t21
+      + Scalar(0.33621006122088354)*t33 + t26;
+  const Scalar t83 = c4*t74 + s4*t73;
+  const Scalar t84 = t40 - t52;
+  const Scalar t85 = Scalar(0.008443093549476529)*t83 + Scalar(2.3127585697399526)*t17
+      + Scalar(2.379516843971631)*t84 + Scalar(75.70290241894631)*t9 + Scalar(81.2386638804458)*t16
+      - Scalar(0.012340425531914894)*t72 - Scalar(0.26249240121580547)*t76
+      - Scalar(68.62543175869638)*t37 - t26 - t27;
+  const Scalar t86 = Scalar(0.028468692852254496)*s3*t78 + c3*t79;
+  const Scalar t87 = Scalar(0.11349753694581281)*t77 + Scalar(35.12630541871921)*t33 - t35;
+  const Scalar t88 = c3*t78 - Scalar(35.12630541871921)*s3*t79;
   // Link 2, inward
-  const Scalar t85 = Scalar(28.230341628672747)*t84 + c3*t79 - Scalar(1.4984802431610942)*t3
-      - Scalar(145.7259674729821)*qd[1]*t7 - Scalar(2.3127585697399526)*t83
-      - Scalar(368.98725135089495)*t0*t6 - Scalar(5.013297872340425)*qdd[1] - s3*t78;
-  const Scalar t86 = Scalar(1.4984802431610942)*t24 + Scalar(145.7259674729821)*qdd[1]
-      + Scalar(338.1165995440729)*t3 + c3*t78 + s3*t79 - Scalar(28.230341628672747)*t82
-      - Scalar(368.98725135089495)*t1*t6 - Scalar(5.013297872340425)*t15;
-  const Scalar t87 = c2*t85 - s2*t86;
-  const Scalar t88 = t1*t7 - t3;
-  tau[0] = Scalar(0.0047376)*t87 + Scalar(3.937572254267)*qdd[0];
-  tau[1] = Scalar(0.0047376)*t81 + Scalar(0.6903913435)*t88 + Scalar(37.2347379)*c2
-      + Scalar(4.072928847)*qdd[1] - Scalar(0.0070992)*t22 - Scalar(0.023751)*t16
-      - Scalar(0.384876294)*t82 - Scalar(1.024164)*s2;
-  tau[2] = Scalar(0.0047376)*t81 + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - Scalar(0.0004)*t73;
-  tau[4] = Scalar(0.170706291657)*qdd[4] + Scalar(4e-05)*t68;
-  tau[5] = Scalar(0.194064505668)*qdd[5] + Scalar(4e-05)*t65;
+  const Scalar t89 = Scalar(0.0011929535217851952)*s3*t81 + Scalar(0.11355482255189162)*t88
+      + Scalar(0.21172539104643645)*t3 + Scalar(0.3267775566671563)*t87
+      + Scalar(0.7083459773980043)*qdd[1] + Scalar(20.590119615958436)*qd[1]*t7
+      + Scalar(52.135468879197795)*t0*t6 + c3*t82;
+  const Scalar t90 = Scalar(0.005634437683119224)*c3*t81 + Scalar(225.6396779918864)*t3
+      + Scalar(97.24917504789272)*qdd[1] + t20 - Scalar(18.839315204530088)*t86
+      - Scalar(246.2409851814289)*t1*t6 - Scalar(3.3455882352941178)*t11
+      - Scalar(4.723099081586658)*s3*t82;
+  const Scalar t91 = t1*t7 - t3;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - Scalar(0.0070992)*s2*t90 - Scalar(0.033530225)*c2*t89;
+  tau[1] = Scalar(0.0047376)*t85 + Scalar(0.6903913435)*t91 + Scalar(37.2347379)*c2
+      + Scalar(4.072928847)*qdd[1] - Scalar(0.0070992)*t18 - Scalar(0.023751)*t12
+      - Scalar(0.384876294)*t86 - Scalar(1.024164)*s2;
+  tau[2] = Scalar(0.0047376)*t85 + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - Scalar(0.0004)*t75;
+  tau[4] = Scalar(0.170706291657)*qdd[4] + Scalar(4e-05)*t70;
+  tau[5] = Scalar(0.194064505668)*qdd[5] + Scalar(4e-05)*t67;
   Scalar f[dof];
   friction(qd, f);
   tau[0] += f[0];
@@ -314,18 +323,20 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 187 mul, 151 add, 0 div, 10 sin/cos, 0 sqrt.
+// 185 mul, 147 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -521,7 +532,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 169 mul, 118 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 164 mul, 109 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -534,17 +545,19 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
   // Link 3, outward
-  const Scalar t2 = c3*t0 + s3*t1;
-  const Scalar t3 = c3*t1 - s3*t0;
-  const Scalar t4 = qd[1] + qd[2];
+  const Scalar t2 = qd[1] + qd[2];
+  const Scalar t3 = qd[0]*s23;
+  const Scalar t4 = c23*qd[0];
   // Link 4, outward
-  const Scalar t5 = c4*t2 - s4*t4;
-  const Scalar t6 = c4*t4 + s4*t2;
-  const Scalar t7 = qd[3] + t3;
+  const Scalar t5 = c4*t3 - s4*t2;
+  const Scalar t6 = c4*t2 + s4*t3;
+  const Scalar t7 = qd[3] + t4;
   // Link 5, outward
   const Scalar t8 = c5*t5 + s5*t7;
   const Scalar t9 = c5*t7 - s5*t5;
@@ -564,114 +577,117 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t21 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
   const Scalar t22 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t23 = c3*t18 + qd[2]*t3 - s3*t20;
-  const Scalar t24 = c3*t20 + qd[2]*t2 + s3*t18;
-  const Scalar t25 = (t1*t1);
-  const Scalar t26 = (qd[1]*qd[1]);
+  const Scalar t23 = (t1*t1);
+  const Scalar t24 = (qd[1]*qd[1]);
+  const Scalar t25 = Scalar(0);
+  const Scalar t26 = Scalar(0.34749884205650766)*t25 + t23 + t24;
   const Scalar t27 = Scalar(0);
-  const Scalar t28 = Scalar(0.34749884205650766)*t27 + t25 + t26;
-  const Scalar t29 = Scalar(0);
-  const Scalar t30 = t0*t1 - Scalar(0.34749884205650766)*t29;
-  const Scalar t31 = c3*t28 - s3*t30;
-  const Scalar t32 = c3*t30 + s3*t28;
-  const Scalar t33 = (t0*t0);
-  const Scalar t34 = t25 + t33;
-  const Scalar t35 = t19 + t20;
-  const Scalar t36 = t35 - Scalar(0.34749884205650766)*t34;
+  const Scalar t28 = t0*t1 - Scalar(0.34749884205650766)*t27;
+  const Scalar t29 = c3*t26 - s3*t28;
+  const Scalar t30 = c3*t28 + s3*t26;
+  const Scalar t31 = (t0*t0);
+  const Scalar t32 = t23 + t31;
+  const Scalar t33 = t19 + t20;
+  const Scalar t34 = t33 - Scalar(0.34749884205650766)*t32;
+  const Scalar t35 = t2*t4;
+  const Scalar t36 = t35;
+  const Scalar t37 = t2*t3;
+  const Scalar t38 = t37;
   // Link 4, outward
-  const Scalar t37 = c4*t23 - qd[3]*t6;
-  const Scalar t38 = qd[3]*t5 + s4*t23;
-  const Scalar t39 = t2*t4;
-  const Scalar t40 = t24 + t39;
-  const Scalar t41 = t3*t4;
-  const Scalar t42 = t23 + t41;
-  const Scalar t43 = Scalar(0.04701250578971746)*t40 + t36 + t42;
-  const Scalar t44 = t2*t3;
-  const Scalar t45 = (t4*t4);
-  const Scalar t46 = (t3*t3);
-  const Scalar t47 = t45 + t46;
-  const Scalar t48 = t44 - Scalar(0.04701250578971746)*t47 - t31;
+  const Scalar t39 = c4*t36 - qd[3]*t6;
+  const Scalar t40 = qd[3]*t5 + s4*t36;
+  const Scalar t41 = t35 + t36;
+  const Scalar t42 = t34 + t41;
+  const Scalar t43 = t37 + t38;
+  const Scalar t44 = Scalar(21.27093596059113)*t42 + t43;
+  const Scalar t45 = t3*t4;
+  const Scalar t46 = t29 - t45;
+  const Scalar t47 = (t4*t4);
+  const Scalar t48 = (t2*t2);
+  const Scalar t49 = t47 + t48;
+  const Scalar t50 = Scalar(21.27093596059113)*t46 + t49;
   // Link 5, outward
-  const Scalar t49 = c5*t37 + qd[4]*t9 - s5*t24;
-  const Scalar t50 = c4*t48 - s4*t43;
-  const Scalar t51 = (t2*t2);
-  const Scalar t52 = t45 + t51;
-  const Scalar t53 = t52 - Scalar(0.04701250578971746)*t44 - t32;
-  const Scalar t54 = t8*t9;
-  const Scalar t55 = t54 - t38;
-  const Scalar t56 = t10*t9;
-  const Scalar t57 = t49 + t56;
-  const Scalar t58 = c4*t43 + s4*t48;
-  const Scalar t59 = c5*t50 - s5*t53;
+  const Scalar t51 = c5*t39 + qd[4]*t9 - s5*t38;
+  const Scalar t52 = c4*t50 + s4*t44;
+  const Scalar t53 = (t3*t3);
+  const Scalar t54 = t48 + t53;
+  const Scalar t55 = t54 - Scalar(0.04701250578971746)*t45 - t30;
+  const Scalar t56 = t8*t9;
+  const Scalar t57 = t56 - t40;
+  const Scalar t58 = t10*t9;
+  const Scalar t59 = t51 + t58;
+  const Scalar t60 = c4*t44 - s4*t50;
+  const Scalar t61 = Scalar(21.27093596059113)*s5*t55 + c5*t52;
   // Link 6, outward
-  const Scalar t60 = c5*t24 + qd[4]*t8 + s5*t37;
+  const Scalar t62 = c5*t38 + qd[4]*t8 + s5*t39;
   // Link 5, inward
-  const Scalar t61 = c6*t14 - Scalar(16.054)*t56 - Scalar(31.0896)*t58 - Scalar(6.054)*t49 - s6*t16;
-  const Scalar t62 = Scalar(0.1)*t60 + t10*t8;
-  const Scalar t63 = Scalar(16.054)*t38 + c6*t16 + s6*t14 - Scalar(31.0896)*t59 - Scalar(6.054)*t54;
-  const Scalar t64 = c5*t55 + s5*t11;
-  const Scalar t65 = c5*t11 - s5*t55;
+  const Scalar t63 = c6*t14 - Scalar(1.4616)*t60 - Scalar(16.054)*t58 - Scalar(6.054)*t51 - s6*t16;
+  const Scalar t64 = Scalar(0.1)*t62 + t10*t8;
+  const Scalar t65 = Scalar(1.4616)*t61 + Scalar(16.054)*t40 + c6*t16 + s6*t14 - Scalar(6.054)*t56;
+  const Scalar t66 = c5*t57 + s5*t11;
+  const Scalar t67 = c5*t11 - s5*t57;
   // Link 4, inward
-  const Scalar t66 = Scalar(40)*t6*t7 + c5*t61 - Scalar(10)*s5*t62 - Scalar(7.5)*t37;
-  const Scalar t67 = Scalar(0.03076923076923077)*t63 + t5*t7;
-  const Scalar t68 = Scalar(0.1)*s5*t61 + Scalar(4)*t24 + c5*t62 - Scalar(0.75)*t5*t6;
-  const Scalar t69 = c4*t64 + s4*t57;
-  const Scalar t70 = c4*t57 - s4*t64;
+  const Scalar t68 = Scalar(40)*t6*t7 + c5*t63 - Scalar(10)*s5*t64 - Scalar(7.5)*t39;
+  const Scalar t69 = Scalar(32.5)*t5*t7 + t65;
+  const Scalar t70 = Scalar(0.1)*s5*t63 + Scalar(4)*t38 + c5*t64 - Scalar(0.75)*t5*t6;
+  const Scalar t71 = c4*t66 + s4*t59;
+  const Scalar t72 = c4*t59 - s4*t66;
   // Link 3, inward
-  const Scalar t71 = Scalar(0.0032311265187977517)*t69 + t44 - Scalar(0.028468692852254496)*t47;
-  const Scalar t72 = Scalar(0.0032311265187977517)*t65 + t52 - Scalar(0.028468692852254496)*t44;
-  const Scalar t73 = Scalar(0.008443093549476529)*c4*t66 + t46 - Scalar(0.26249240121580547)*t70
-      - Scalar(0.27440054035798717)*s4*t67 - Scalar(2.379516843971631)*t40
-      - Scalar(68.62543175869638)*t23 - Scalar(75.70290241894631)*t41 - Scalar(81.2386638804458)*t36
-      - t45;
-  const Scalar t74 = t44 - Scalar(0.012340425531914894)*t70 - Scalar(0.08443093549476528)*t68
-      - Scalar(2.3127585697399526)*t36 - Scalar(2.379516843971631)*t42
-      - Scalar(7.077470660249916)*t39;
-  const Scalar t75 = t46 - t51;
-  const Scalar t76 = Scalar(0.008443093549476529)*s4*t66 + Scalar(0.27440054035798717)*c4*t67
-      + Scalar(2.3127585697399526)*t32 + Scalar(2.379516843971631)*t75
-      + Scalar(81.2386638804458)*t31 + t24 - Scalar(0.012340425531914894)*t65
-      - Scalar(0.26249240121580547)*t69 - Scalar(68.62543175869638)*t44 - t39;
-  const Scalar t77 = c3*t72 - s3*t71;
-  const Scalar t78 = Scalar(0.11349753694581281)*t70 + Scalar(35.12630541871921)*t42 + t40;
-  const Scalar t79 = c3*t71 + s3*t72;
+  const Scalar t73 = t49 - Scalar(0.11349753694581281)*t71 - Scalar(35.12630541871921)*t45;
+  const Scalar t74 = Scalar(0.0032311265187977517)*t67 + t54 - Scalar(0.028468692852254496)*t45;
+  const Scalar t75 = t47 - t48;
+  const Scalar t76 = Scalar(118.44)*t75 + c4*t68 - Scalar(17094.2479)*t35 - Scalar(281.829975)*t43
+      - Scalar(31.0896)*t72 - Scalar(9621.90735)*t34 - s4*t69;
+  const Scalar t77 = Scalar(0.0017436208674412414)*t72 + Scalar(0.011929535217851953)*t70
+      + Scalar(0.3267775566671563)*t34 + Scalar(0.33621006122088354)*t41 + t37
+      - Scalar(0.14129341512023852)*t45;
+  const Scalar t78 = c4*t69 + s4*t68;
+  const Scalar t79 = t47 - t53;
+  const Scalar t80 = Scalar(0.008443093549476529)*t78 + Scalar(2.3127585697399526)*t30
+      + Scalar(2.379516843971631)*t79 + Scalar(81.2386638804458)*t29
+      - Scalar(0.012340425531914894)*t67 - Scalar(0.26249240121580547)*t71
+      - Scalar(68.62543175869638)*t45;
+  const Scalar t81 = Scalar(0.028468692852254496)*s3*t73 + c3*t74;
+  const Scalar t82 = Scalar(0.11349753694581281)*t72 + Scalar(35.12630541871921)*t41 + t43;
+  const Scalar t83 = c3*t73 - Scalar(35.12630541871921)*s3*t74;
   // Link 2, inward
-  const Scalar t80 = Scalar(28.230341628672747)*t79 + c3*t74 - Scalar(1.4984802431610942)*t18
-      - Scalar(145.7259674729821)*qd[1]*t22 - Scalar(2.3127585697399526)*t78
-      - Scalar(368.98725135089495)*t0*t21 - s3*t73;
-  const Scalar t81 = Scalar(338.1165995440729)*t18 + c3*t73 + s3*t74
-      - Scalar(1.4984802431610942)*t35 - Scalar(28.230341628672747)*t77
-      - Scalar(368.98725135089495)*t1*t21 - Scalar(5.013297872340425)*t26;
-  const Scalar t82 = c2*t80 - s2*t81;
-  const Scalar t83 = t1*t22 - t18;
-  v[0] = Scalar(0.0047376)*t82;
-  v[1] = Scalar(0.0047376)*t76 + Scalar(0.6903913435)*t83 - Scalar(0.0070992)*t33
-      - Scalar(0.384876294)*t77;
-  v[2] = Scalar(0.0047376)*t76;
-  v[3] = -Scalar(0.0004)*t68;
-  v[4] = Scalar(4e-05)*t63;
-  v[5] = -Scalar(4e-05)*t60;
+  const Scalar t84 = Scalar(0.0011929535217851952)*s3*t76 + Scalar(0.11355482255189162)*t83
+      + Scalar(0.21172539104643645)*t18 + Scalar(0.3267775566671563)*t82
+      + Scalar(20.590119615958436)*qd[1]*t22 + Scalar(52.135468879197795)*t0*t21 + c3*t77;
+  const Scalar t85 = Scalar(0.005634437683119224)*c3*t76 + Scalar(225.6396779918864)*t18
+      - Scalar(18.839315204530088)*t81 - Scalar(246.2409851814289)*t1*t21
+      - Scalar(3.3455882352941178)*t24 - Scalar(4.723099081586658)*s3*t77 - t33;
+  const Scalar t86 = t1*t22 - t18;
+  v[0] = -Scalar(0.0070992)*s2*t85 - Scalar(0.033530225)*c2*t84;
+  v[1] = Scalar(0.0047376)*t80 + Scalar(0.6903913435)*t86 - Scalar(0.0070992)*t31
+      - Scalar(0.384876294)*t81;
+  v[2] = Scalar(0.0047376)*t80;
+  v[3] = -Scalar(0.0004)*t70;
+  v[4] = Scalar(4e-05)*t65;
+  v[5] = -Scalar(4e-05)*t62;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 169 mul, 118 add, 0 div, 10 sin/cos, 0 sqrt.
+// 164 mul, 109 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   coriolis_centrifugal(x, qd, v);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1335 mul, 886 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1322 mul, 884 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -684,960 +700,960 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 5, outward
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = t0;
+  const Scalar t2 = s4*s5;
   const Scalar t3 = t2;
-  const Scalar t4 = s4*t0;
-  const Scalar t5 = t4;
-  // Link 5, outward
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = s5*t1;
-  const Scalar t8 = t6 + t7;
-  const Scalar t9 = c5*t1;
-  const Scalar t10 = s5*t3;
-  const Scalar t11 = t9 - t10;
   // Link 6, outward
-  const Scalar t12 = c6*t8;
-  const Scalar t13 = s6*t5;
-  const Scalar t14 = t12 - t13;
-  const Scalar t15 = c6*t5;
-  const Scalar t16 = s6*t8;
-  const Scalar t17 = t15 + t16;
+  const Scalar t4 = c6*t1;
+  const Scalar t5 = c4*s6;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = s6*t1;
+  const Scalar t8 = c4*c6;
+  const Scalar t9 = t8 - t7;
+  const Scalar t10 = c6*s5;
+  const Scalar t11 = t10;
+  const Scalar t12 = s5*s6;
+  const Scalar t13 = t12;
+  // Link 4, inward
+  const Scalar t14 = c4*s5;
+  // Link 4, outward
+  const Scalar t15 = c4*s23;
+  const Scalar t16 = t15;
+  const Scalar t17 = s23*s4;
+  const Scalar t18 = t17;
   // Link 5, outward
-  const Scalar t18 = c5*s4;
-  const Scalar t19 = t18;
-  const Scalar t20 = s4*s5;
-  const Scalar t21 = t20;
+  const Scalar t19 = c23*s5;
+  const Scalar t20 = c5*t16;
+  const Scalar t21 = t19 + t20;
+  const Scalar t22 = c23*c5;
+  const Scalar t23 = s5*t16;
+  const Scalar t24 = t22 - t23;
   // Link 6, outward
-  const Scalar t22 = c6*t19;
-  const Scalar t23 = c4*s6;
-  const Scalar t24 = t22 + t23;
-  const Scalar t25 = s6*t19;
-  const Scalar t26 = c4*c6;
+  const Scalar t25 = s6*t18;
+  const Scalar t26 = c6*t21;
   const Scalar t27 = t26 - t25;
-  const Scalar t28 = c6*s5;
-  const Scalar t29 = t28;
-  const Scalar t30 = s5*s6;
-  const Scalar t31 = t30;
-  // Link 4, inward
-  const Scalar t32 = c4*s5;
+  const Scalar t28 = c6*t18;
+  const Scalar t29 = s6*t21;
+  const Scalar t30 = t28 + t29;
   // Link 2, outward
-  const Scalar t33 = (c2*c2);
-  const Scalar t34 = c2*s2;
-  const Scalar t35 = Scalar(29.06788528904046)*t34 + t33;
-  const Scalar t36 = (s2*s2);
-  const Scalar t37 = Scalar(29.06788528904046)*t36 + t34;
-  const Scalar t38 = Scalar(225.6396779918864)*t34 + t33 - t36;
+  const Scalar t31 = (c2*c2);
+  const Scalar t32 = c2*s2;
+  const Scalar t33 = Scalar(29.06788528904046)*t32 + t31;
+  const Scalar t34 = (s2*s2);
+  const Scalar t35 = Scalar(29.06788528904046)*t34 + t32;
+  const Scalar t36 = Scalar(225.6396779918864)*t32 + t31 - t34;
   // Link 3, outward
-  const Scalar t39 = s3*t34;
-  const Scalar t40 = c3*t33 - t39;
-  const Scalar t41 = c3*t34;
-  const Scalar t42 = s3*t33 + t41;
-  const Scalar t43 = t33 + t36;
-  const Scalar t44 = t43;
-  const Scalar t45 = t0*t1;
-  const Scalar t46 = (t1*t1);
-  const Scalar t47 = t45 - Scalar(0.028468692852254496)*t46;
-  const Scalar t48 = t47;
-  const Scalar t49 = (t0*t0);
-  const Scalar t50 = t45 - Scalar(35.12630541871921)*t49;
-  const Scalar t51 = -Scalar(0.028468692852254496)*t50;
-  const Scalar t52 = Scalar(0.03542287986286106)*t46 + t44;
-  const Scalar t53 = Scalar(28.230341628672747)*t52;
-  const Scalar t54 = Scalar(1.244274896873456)*t45 + t44;
-  const Scalar t55 = Scalar(0.8036809249408984)*t54;
-  const Scalar t56 = t46 - t49;
-  const Scalar t57 = Scalar(0.028468692852254496)*t42 + t40;
-  const Scalar t58 = t45 - Scalar(1.1837982188017495)*t57;
-  const Scalar t59 = Scalar(28.8400697530488)*t58 - t56;
+  const Scalar t37 = s3*t32;
+  const Scalar t38 = c3*t31 - t37;
+  const Scalar t39 = c3*t32;
+  const Scalar t40 = s3*t31 + t39;
+  const Scalar t41 = t31 + t34;
+  const Scalar t42 = t41;
+  const Scalar t43 = Scalar(0.028468692852254496)*s3 + c3;
   // Link 4, outward
-  const Scalar t60 = t40 - t45;
-  const Scalar t61 = Scalar(21.27093596059113)*t60 + t46;
-  const Scalar t62 = -Scalar(0.04701250578971746)*t61;
-  const Scalar t63 = c4*t44 - Scalar(2.8777074308563813)*s4*t62;
-  const Scalar t64 = t1*t5;
-  const Scalar t65 = t1*t3;
-  const Scalar t66 = t3*t5;
+  const Scalar t44 = c3*s4;
+  const Scalar t45 = Scalar(0.04701250578971746)*s4 + t44;
+  const Scalar t46 = c4*s4;
+  const Scalar t47 = t46;
   // Link 5, outward
-  const Scalar t67 = Scalar(0.34749884205650766)*s4*t44 + c4*t62;
-  const Scalar t68 = t45 - Scalar(21.27093596059113)*t49;
-  const Scalar t69 = Scalar(0.04701250578971746)*t68 + t42;
-  const Scalar t70 = -t69;
-  const Scalar t71 = c5*t67 - s5*t70;
-  const Scalar t72 = t11*t8;
-  const Scalar t73 = t72;
-  const Scalar t74 = (t5*t5);
-  const Scalar t75 = (t8*t8);
-  const Scalar t76 = t74 + t75;
-  const Scalar t77 = t11*t5;
-  const Scalar t78 = t77;
-  const Scalar t79 = t77 - Scalar(0.6729537809891616)*t63;
-  const Scalar t80 = t5*t8;
-  const Scalar t81 = Scalar(5.1353815659068385)*t71 + t72;
+  const Scalar t48 = c3*c4;
+  const Scalar t49 = Scalar(0.04701250578971746)*c4 + t48;
+  const Scalar t50 = s3*s5;
+  const Scalar t51 = c5*t49 + s5 - t50;
+  const Scalar t52 = t1*t3;
+  const Scalar t53 = t52;
+  const Scalar t54 = (t1*t1);
+  const Scalar t55 = (c4*c4);
+  const Scalar t56 = t54 + t55;
+  const Scalar t57 = c4*t3;
+  const Scalar t58 = t57;
+  const Scalar t59 = t57 - Scalar(1.936564096175408)*t45;
+  const Scalar t60 = c4*t1;
+  const Scalar t61 = Scalar(5.1353815659068385)*t51 + t52;
   // Link 6, outward
-  const Scalar t82 = t11*t17;
-  const Scalar t83 = t11*t14;
-  // Link 5, inward
-  const Scalar t84 = c6*t82 - Scalar(16.054)*t79 - s6*t83;
-  const Scalar t85 = c6*t83 + s6*t82 - Scalar(6.054)*t81;
-  const Scalar t86 = c5*t73;
-  const Scalar t87 = s5*t76 + t86;
-  const Scalar t88 = s5*t73;
-  const Scalar t89 = c5*t76 - t88;
-  // Link 4, inward
-  const Scalar t90 = s5*t80;
-  const Scalar t91 = t64 - Scalar(0.25)*t90;
-  const Scalar t92 = Scalar(40)*t91 + c5*t84;
-  const Scalar t93 = Scalar(0.03076923076923077)*t85 + t65;
-  const Scalar t94 = c5*t80;
-  const Scalar t95 = t66 - Scalar(1.3333333333333333)*t94;
-  const Scalar t96 = Scalar(0.1)*s5*t84 - Scalar(0.75)*t95;
-  const Scalar t97 = c4*t87 + s4*t78;
-  const Scalar t98 = c4*t78 - s4*t87;
-  // Link 3, inward
-  const Scalar t99 = Scalar(0.0032311265187977517)*t97 + t48;
-  const Scalar t100 = Scalar(0.0032311265187977517)*t89 + t51;
-  const Scalar t101 = t53 - Scalar(0.26249240121580547)*t98;
-  const Scalar t102 = Scalar(0.008443093549476529)*c4*t92 + t101
-      - Scalar(0.27440054035798717)*s4*t93;
-  const Scalar t103 = t55 - Scalar(0.012340425531914894)*t98;
-  const Scalar t104 = t103 - Scalar(0.08443093549476528)*t96;
-  const Scalar t105 = Scalar(0.0051861055588568955)*t89 + t59;
-  const Scalar t106 = Scalar(9.065088486181875)*t105 + t97;
-  const Scalar t107 = Scalar(0.03076923076923077)*s4*t92 + c4*t93 - Scalar(0.9566030769230769)*t106;
-  const Scalar t108 = c3*t99 + s3*t100;
-  const Scalar t109 = c3*t100 - s3*t99;
-  // Link 2, inward
-  const Scalar t110 = Scalar(0.18311922470137482)*t107 + t38 - Scalar(54.21403735632184)*t109;
-  const Scalar t111 = t37 - Scalar(0.052359226979916636)*t98;
-  const Scalar t112 = Scalar(0.17758544824865183)*t111 + t108;
-  const Scalar t113 = Scalar(28.230341628672747)*t112 + c3*t104 - s3*t102;
-  const Scalar t114 = t35 - Scalar(5.631092017178224)*t109;
-  const Scalar t115 = Scalar(5.013297872340425)*t114 + c3*t102 + s3*t104;
-  const Scalar t116 = c2*t113 - s2*t115;
-  // Link 3, outward
-  const Scalar t117 = Scalar(0.028468692852254496)*s3 + c3;
-  // Link 4, outward
-  const Scalar t118 = c3*s4;
-  const Scalar t119 = Scalar(0.04701250578971746)*s4 + t118;
-  const Scalar t120 = c4*s4;
-  const Scalar t121 = t120;
-  // Link 5, outward
-  const Scalar t122 = c3*c4;
-  const Scalar t123 = Scalar(0.04701250578971746)*c4 + t122;
-  const Scalar t124 = s3*s5;
-  const Scalar t125 = c5*t123 + s5 - t124;
-  const Scalar t126 = t19*t21;
-  const Scalar t127 = t126;
-  const Scalar t128 = (t19*t19);
-  const Scalar t129 = (c4*c4);
-  const Scalar t130 = t128 + t129;
-  const Scalar t131 = c4*t21;
-  const Scalar t132 = t131;
-  const Scalar t133 = t131 - Scalar(1.936564096175408)*t119;
-  const Scalar t134 = c4*t19;
-  const Scalar t135 = Scalar(5.1353815659068385)*t125 + t126;
-  // Link 6, outward
-  const Scalar t136 = t21*t27;
-  const Scalar t137 = t21*t24;
+  const Scalar t62 = t3*t9;
+  const Scalar t63 = t3*t6;
   // Link 6, inward
-  const Scalar t138 = c6*t136;
-  const Scalar t139 = s6*t137;
-  const Scalar t140 = t138 + t139;
-  const Scalar t141 = t140;
-  const Scalar t142 = s6*t136;
-  const Scalar t143 = c6*t137;
-  const Scalar t144 = t142 - t143;
-  const Scalar t145 = -t144;
+  const Scalar t64 = c6*t62;
+  const Scalar t65 = s6*t63;
+  const Scalar t66 = t64 + t65;
+  const Scalar t67 = t66;
+  const Scalar t68 = s6*t62;
+  const Scalar t69 = c6*t63;
+  const Scalar t70 = t68 - t69;
+  const Scalar t71 = -t70;
   // Link 5, inward
-  const Scalar t146 = t133 - Scalar(0.062289772019434406)*t141;
-  const Scalar t147 = t135 - Scalar(0.16518004625041294)*t145;
-  const Scalar t148 = c5*t127;
-  const Scalar t149 = t148 - s5*t130;
-  const Scalar t150 = s5*t127;
-  const Scalar t151 = c5*t130 + t150;
-  const Scalar t152 = s5*t134;
-  const Scalar t153 = c5*t146 - Scalar(0.6228977201943441)*t152;
+  const Scalar t72 = t59 - Scalar(0.062289772019434406)*t67;
+  const Scalar t73 = t61 - Scalar(0.16518004625041294)*t71;
+  const Scalar t74 = c5*t53;
+  const Scalar t75 = t74 - s5*t56;
+  const Scalar t76 = s5*t53;
+  const Scalar t77 = c5*t56 + t76;
+  const Scalar t78 = s5*t60;
+  const Scalar t79 = c5*t72 - Scalar(0.6228977201943441)*t78;
   // Link 4, inward
-  const Scalar t154 = c5*t134;
-  const Scalar t155 = t121 - Scalar(1.3333333333333333)*t154;
-  const Scalar t156 = Scalar(1.6054)*s5*t146 - Scalar(0.75)*t155;
-  const Scalar t157 = c4*t149 - s4*t132;
-  const Scalar t158 = c4*t132 + s4*t149;
-  const Scalar t159 = t156 - Scalar(0.14616)*t158;
+  const Scalar t80 = c5*t60;
+  const Scalar t81 = t47 - Scalar(1.3333333333333333)*t80;
+  const Scalar t82 = Scalar(1.6054)*s5*t72 - Scalar(0.75)*t81;
+  const Scalar t83 = c4*t75 - s4*t58;
+  const Scalar t84 = c4*t58 + s4*t75;
+  const Scalar t85 = t82 - Scalar(0.14616)*t84;
   // Link 3, inward
-  const Scalar t160 = Scalar(0.11349753694581281)*t157 + Scalar(1);
-  const Scalar t161 = Scalar(0.0032311265187977517)*t151 + Scalar(1);
-  const Scalar t162 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t153
-      + Scalar(5.1353815659068385)*t158 + s4*t147;
-  const Scalar t163 = t151 - Scalar(21.27093596059113)*t157;
-  const Scalar t164 = t117 - Scalar(0.00015190335417228893)*t163;
-  const Scalar t165 = Scalar(1589.3471010901883)*t164 + c4*t147
-      - Scalar(2.6518004625041294)*s4*t153;
-  const Scalar t166 = c3*t160 - Scalar(35.12630541871921)*s3*t161;
-  const Scalar t167 = Scalar(0.028468692852254496)*s3*t160 + c3*t161;
-  const Scalar t168 = t165 - Scalar(1589.3471010901883)*t167;
+  const Scalar t86 = Scalar(0.11349753694581281)*t83 + Scalar(1);
+  const Scalar t87 = Scalar(0.0032311265187977517)*t77 + Scalar(1);
+  const Scalar t88 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t79
+      + Scalar(5.1353815659068385)*t84 + s4*t73;
+  const Scalar t89 = t77 - Scalar(21.27093596059113)*t83;
+  const Scalar t90 = t43 - Scalar(0.00015190335417228893)*t89;
+  const Scalar t91 = Scalar(1589.3471010901883)*t90 + c4*t73 - Scalar(2.6518004625041294)*s4*t79;
+  const Scalar t92 = c3*t86 - Scalar(35.12630541871921)*s3*t87;
+  const Scalar t93 = Scalar(0.028468692852254496)*s3*t86 + c3*t87;
+  const Scalar t94 = t91 - Scalar(1589.3471010901883)*t93;
   // Link 2, inward
-  const Scalar t169 = Scalar(3.061730249022181)*t166 + t158;
-  const Scalar t170 = Scalar(0.0018012740335003926)*t169 + Scalar(1)
-      - Scalar(0.00035075758449164274)*s3*t162 - Scalar(0.0005793815402901268)*c3*t159;
-  const Scalar t171 = Scalar(552.2962772547077)*t167 + Scalar(98.07978196233896) + c3*t162
-      - Scalar(1.6518004625041296)*s3*t159;
-  const Scalar t172 = c2*t170 - Scalar(0.00035075758449164274)*s2*t171;
+  const Scalar t95 = Scalar(3.061730249022181)*t92 + t84;
+  const Scalar t96 = Scalar(0.0018012740335003926)*t95 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t88 - Scalar(0.0005793815402901268)*c3*t85;
+  const Scalar t97 = Scalar(552.2962772547077)*t93 + Scalar(98.07978196233896) + c3*t88
+      - Scalar(1.6518004625041296)*s3*t85;
+  const Scalar t98 = c2*t96 - Scalar(0.00035075758449164274)*s2*t97;
   // Link 5, outward
-  const Scalar t173 = c4*c5;
-  const Scalar t174 = Scalar(21.27093596059113)*s5 + t173;
-  const Scalar t175 = t131 - Scalar(0.09104273078360534)*s4;
-  const Scalar t176 = Scalar(0.24142715559960357)*t174 + t126;
+  const Scalar t99 = c4*c5;
+  const Scalar t100 = Scalar(21.27093596059113)*s5 + t99;
+  const Scalar t101 = t57 - Scalar(0.09104273078360534)*s4;
+  const Scalar t102 = Scalar(0.24142715559960357)*t100 + t52;
   // Link 5, inward
-  const Scalar t177 = t141 - Scalar(16.054)*t175;
-  const Scalar t178 = t145 - Scalar(6.054)*t176;
-  const Scalar t179 = Scalar(10)*t152 + c5*t177;
+  const Scalar t103 = t67 - Scalar(16.054)*t101;
+  const Scalar t104 = t71 - Scalar(6.054)*t102;
+  const Scalar t105 = Scalar(10)*t78 + c5*t103;
   // Link 4, inward
-  const Scalar t180 = -Scalar(0.1)*s5*t177 - Scalar(0.75)*t155;
-  const Scalar t181 = t158 - Scalar(6.841817186644773)*t180;
-  const Scalar t182 = Scalar(1.4616)*t163 + c4*t178 - s4*t179;
+  const Scalar t106 = -Scalar(0.1)*s5*t103 - Scalar(0.75)*t81;
+  const Scalar t107 = t84 - Scalar(6.841817186644773)*t106;
+  const Scalar t108 = Scalar(1.4616)*t89 + c4*t104 - s4*t105;
   // Link 3, inward
-  const Scalar t183 = Scalar(118.44) + Scalar(31.0896)*t158 - c4*t179 - s4*t178;
-  const Scalar t184 = Scalar(0.00010392949792849543)*t182 + t167;
+  const Scalar t109 = Scalar(118.44) + Scalar(31.0896)*t84 - c4*t105 - s4*t104;
+  const Scalar t110 = Scalar(0.00010392949792849543)*t108 + t93;
   // Link 2, inward
-  const Scalar t185 = Scalar(21.27093596059113)*t169 + c3*t181 - Scalar(0.6841817186644773)*s3*t183;
-  const Scalar t186 = Scalar(0.6841817186644773)*c3*t183 + Scalar(2287.6311319786537)*t167
-      + s3*t181;
-  const Scalar t187 = c2*t185 - s2*t186;
+  const Scalar t111 = Scalar(21.27093596059113)*t95 + c3*t107 - Scalar(0.6841817186644773)*s3*t109;
+  const Scalar t112 = Scalar(0.6841817186644773)*c3*t109 + Scalar(2287.6311319786537)*t93 + s3*t107;
+  const Scalar t113 = c2*t111 - s2*t112;
   // Link 5, outward
-  const Scalar t188 = c5*s5;
-  const Scalar t189 = t188;
-  const Scalar t190 = (s5*s5);
-  const Scalar t191 = t190;
+  const Scalar t114 = c5*s5;
+  const Scalar t115 = t114;
+  const Scalar t116 = (s5*s5);
+  const Scalar t117 = t116;
   // Link 6, outward
-  const Scalar t192 = c5*t31;
-  const Scalar t193 = c5*t29;
+  const Scalar t118 = c5*t13;
+  const Scalar t119 = c5*t11;
   // Link 6, inward
-  const Scalar t194 = c6*t192 - s6*t193;
+  const Scalar t120 = c6*t118 - s6*t119;
   // Link 5, inward
-  const Scalar t195 = c6*t193 + s6*t192 - Scalar(6.054)*t189;
-  const Scalar t196 = c5*t189;
-  const Scalar t197 = s5*t191 + t196;
-  const Scalar t198 = s5*t189;
-  const Scalar t199 = c5*t191 - t198;
-  const Scalar t200 = c5*t194;
-  const Scalar t201 = s5*t194;
+  const Scalar t121 = c6*t119 + s6*t118 - Scalar(6.054)*t115;
+  const Scalar t122 = c5*t115;
+  const Scalar t123 = s5*t117 + t122;
+  const Scalar t124 = s5*t115;
+  const Scalar t125 = c5*t117 - t124;
+  const Scalar t126 = c5*t120;
+  const Scalar t127 = s5*t120;
   // Link 4, inward
-  const Scalar t202 = c4*t197;
-  const Scalar t203 = s4*t197;
-  const Scalar t204 = Scalar(31.0896)*t203 + c4*t200 - s4*t195;
-  const Scalar t205 = t201 - Scalar(1.4616)*t203;
-  const Scalar t206 = Scalar(21.27093596059113)*t202 + t199;
-  const Scalar t207 = c4*t195 + s4*t200 - Scalar(1.4616)*t206;
+  const Scalar t128 = c4*t123;
+  const Scalar t129 = s4*t123;
+  const Scalar t130 = Scalar(31.0896)*t129 + c4*t126 - s4*t121;
+  const Scalar t131 = t127 - Scalar(1.4616)*t129;
+  const Scalar t132 = Scalar(21.27093596059113)*t128 + t125;
+  const Scalar t133 = c4*t121 + s4*t126 - Scalar(1.4616)*t132;
   // Link 3, inward
-  const Scalar t208 = c3*t202 + s3*t199;
-  const Scalar t209 = c3*t199 - s3*t202;
-  const Scalar t210 = t207 - Scalar(31.0896)*t209;
+  const Scalar t134 = c3*t128 + s3*t125;
+  const Scalar t135 = c3*t125 - s3*t128;
+  const Scalar t136 = t133 - Scalar(31.0896)*t135;
   // Link 2, inward
-  const Scalar t211 = Scalar(0.34749884205650766)*t208 + t203;
-  const Scalar t212 = c3*t205 + s3*t204 - Scalar(31.0896)*t211;
-  const Scalar t213 = c3*t204 - Scalar(10.8036)*t209 - s3*t205;
-  const Scalar t214 = c2*t212 + s2*t213;
+  const Scalar t137 = Scalar(0.34749884205650766)*t134 + t129;
+  const Scalar t138 = c3*t131 + s3*t130 - Scalar(31.0896)*t137;
+  const Scalar t139 = c3*t130 - Scalar(10.8036)*t135 - s3*t131;
+  const Scalar t140 = c2*t138 + s2*t139;
   // Link 4, inward
-  const Scalar t215 = Scalar(21.27093596059113)*t32 + c5;
+  const Scalar t141 = Scalar(21.27093596059113)*t14 + c5;
   // Link 3, inward
-  const Scalar t216 = c3*t32 + c5*s3;
-  const Scalar t217 = c3*c5 - s3*t32;
-  const Scalar t218 = Scalar(0.04701250578971746)*t215 + t217;
+  const Scalar t142 = c3*t14 + c5*s3;
+  const Scalar t143 = c3*c5 - s3*t14;
+  const Scalar t144 = Scalar(0.04701250578971746)*t141 + t143;
   // Link 2, inward
-  const Scalar t219 = c3*t21;
-  const Scalar t220 = s3*t21;
-  const Scalar t221 = t21 - t220;
-  const Scalar t222 = Scalar(21.27093596059113)*t221 + Scalar(7.391625615763547)*t216 + t219;
-  const Scalar t223 = Scalar(21.27093596059113)*t219 + t220 - Scalar(7.391625615763547)*t217;
-  const Scalar t224 = c2*t222 - s2*t223;
+  const Scalar t145 = c3*t3;
+  const Scalar t146 = s3*t3;
+  const Scalar t147 = t3 - t146;
+  const Scalar t148 = Scalar(21.27093596059113)*t147 + Scalar(7.391625615763547)*t142 + t145;
+  const Scalar t149 = Scalar(21.27093596059113)*t145 + t146 - Scalar(7.391625615763547)*t143;
+  const Scalar t150 = c2*t148 - s2*t149;
   // Link 2, outward
-  const Scalar t225 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
-  const Scalar t226 = Scalar(0.01028286357706917)*c2 + Scalar(1) + Scalar(2.3202220263643847)*s2;
+  const Scalar t151 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
+  const Scalar t152 = Scalar(0.01028286357706917)*c2 + Scalar(1) + Scalar(2.3202220263643847)*s2;
   // Link 3, outward
-  const Scalar t227 = Scalar(1) + t33;
-  const Scalar t228 = t39 - c3*t227;
-  const Scalar t229 = s3*t227 + t41;
-  const Scalar t230 = t43 - Scalar(5.7554148617127625)*s2;
-  // Link 4, outward
-  const Scalar t231 = t2 - s4;
-  const Scalar t232 = c4 + t4;
-  const Scalar t233 = c4*t1;
-  const Scalar t234 = s4*t1;
-  const Scalar t235 = Scalar(21.27093596059113)*t1 + t0;
-  const Scalar t236 = t235 - Scalar(3.6958128078817736)*t230;
-  const Scalar t237 = t228 + t45;
-  const Scalar t238 = Scalar(1) + t46 - Scalar(21.27093596059113)*t237;
-  const Scalar t239 = t1*t232 - Scalar(0.1875)*t233;
-  const Scalar t240 = t1*t231;
-  const Scalar t241 = t0 - Scalar(0.1875)*t231*t232;
+  const Scalar t153 = Scalar(1) + t31;
+  const Scalar t154 = t37 - c3*t153;
+  const Scalar t155 = s3*t153 + t39;
+  const Scalar t156 = t41 - Scalar(5.7554148617127625)*s2;
   // Link 5, outward
-  const Scalar t242 = c5*t231 + t7;
-  const Scalar t243 = t9 - s5*t231;
-  const Scalar t244 = c5*t233 - s5*t0;
-  const Scalar t245 = Scalar(2)*s4*t236 + c4*t238;
-  const Scalar t246 = Scalar(1) - Scalar(0.04701250578971746)*t68 - t229;
-  const Scalar t247 = t242*t243;
-  const Scalar t248 = t234 - t247;
-  const Scalar t249 = (t232*t232) + (t242*t242);
-  const Scalar t250 = t232*t243;
-  const Scalar t251 = t244 + t250;
-  const Scalar t252 = c4*t236 - Scalar(0.5)*s4*t238;
-  const Scalar t253 = Scalar(21.27093596059113)*s5*t246 + c5*t245;
-  // Link 6, outward
-  const Scalar t254 = c6*t232 + s6*t242;
-  const Scalar t255 = t243*t254;
-  const Scalar t256 = c6*t242 - s6*t232;
-  const Scalar t257 = t243*t256;
-  const Scalar t258 = c5*t0 + s5*t233;
-  // Link 6, inward
-  const Scalar t259 = c6*t255 - s6*t257;
-  const Scalar t260 = c6*t257 + s6*t255;
+  const Scalar t157 = Scalar(0.18805002315886984)*c4 + t48;
+  const Scalar t158 = Scalar(0.18805002315886984)*s4 + t44;
+  const Scalar t159 = Scalar(4)*s5 + c5*t157 - t50;
   // Link 5, inward
-  const Scalar t261 = t244 - Scalar(0.16518004625041294)*t259;
-  const Scalar t262 = Scalar(0.3771022798056559)*t261 + t250;
-  const Scalar t263 = Scalar(0.18208546156721067)*t252 + t262;
-  const Scalar t264 = Scalar(0.1)*t258 + t232*t242;
-  const Scalar t265 = Scalar(0.062289772019434406)*t260 + t234;
-  const Scalar t266 = t247 - Scalar(2.6518004625041294)*t265;
-  const Scalar t267 = Scalar(1.4616)*t253 - Scalar(6.054)*t266;
-  const Scalar t268 = c5*t248 - s5*t249;
-  const Scalar t269 = c5*t249 + s5*t248;
+  const Scalar t160 = t57 - Scalar(0.062289772019434406)*t66 - Scalar(0.484141024043852)*t158;
+  const Scalar t161 = -Scalar(6.054)*t52 - Scalar(7.7724)*t159 - t70;
+  const Scalar t162 = c5*t160 - Scalar(0.6228977201943441)*t78;
   // Link 4, inward
-  const Scalar t270 = s5*t264;
-  const Scalar t271 = t239 - Scalar(0.25)*t270;
-  const Scalar t272 = c5*t263 - Scalar(2.4915908807773763)*t271;
-  const Scalar t273 = Scalar(0.03076923076923077)*t267 + t240;
-  const Scalar t274 = c5*t264;
-  const Scalar t275 = Scalar(0.25)*t274 + t241;
-  const Scalar t276 = Scalar(4)*t275 - Scalar(1.6054)*s5*t263;
-  const Scalar t277 = c4*t268 - s4*t251;
-  const Scalar t278 = c4*t251 + s4*t268;
+  const Scalar t163 = t46 - Scalar(1.3333333333333333)*t80 - Scalar(2.1405333333333334)*s5*t160;
+  const Scalar t164 = Scalar(5.1313628899835795)*t163 + t84;
   // Link 3, inward
-  const Scalar t279 = Scalar(0.11349753694581281)*t277 + Scalar(1) - Scalar(35.12630541871921)*t47;
-  const Scalar t280 = Scalar(0.0032311265187977517)*t269 + Scalar(1)
-      - Scalar(0.028468692852254496)*t50;
-  const Scalar t281 = Scalar(0.056748768472906407)*t278 + Scalar(35.12630541871921)*t1 + t0;
-  const Scalar t282 = Scalar(30.327235241744603)*t1 + t0;
-  const Scalar t283 = Scalar(18.13017697236375)*t282 + t278;
-  const Scalar t284 = Scalar(0.13554542384329618)*c4*t272 + Scalar(0.26249240121580547)*t283
-      + Scalar(0.27440054035798717)*s4*t273 + Scalar(1) - Scalar(28.230341628672747)*t230 - t46;
-  const Scalar t285 = Scalar(0.6724201224417671)*t1 + t0;
-  const Scalar t286 = Scalar(573.5191741926656)*t285 + t278;
-  const Scalar t287 = Scalar(0.0017436208674412414)*t286 + Scalar(0.011929535217851953)*t276
-      - Scalar(0.11355482255189162)*t230 - Scalar(0.14129341512023852)*t45;
-  const Scalar t288 = t269 - Scalar(21.27093596059113)*t277;
-  const Scalar t289 = t56 - Scalar(0.0051861055588568955)*t288;
-  const Scalar t290 = Scalar(8.428403846153847)*t229 + Scalar(8.671691538461538)*t289 + c4*t273
-      - Scalar(0.49396923076923077)*s4*t272 - Scalar(250.09218884615385)*t45
-      - Scalar(296.05868769230767)*t228;
-  const Scalar t291 = c3*t279 - Scalar(35.12630541871921)*s3*t280;
-  const Scalar t292 = Scalar(0.028468692852254496)*s3*t279 + c3*t280;
+  const Scalar t165 = Scalar(118.44) + Scalar(16.054)*c4*t162 + Scalar(31.0896)*t84 - s4*t161;
+  const Scalar t166 = Scalar(1.4616)*t89 + Scalar(16.054)*s4*t162 + c4*t161
+      - Scalar(2405.4768375)*t43;
   // Link 2, inward
-  const Scalar t293 = Scalar(0.17374942102825383)*t291 + t281;
-  const Scalar t294 = Scalar(0.02056572715413834)*c2 + Scalar(0.031741200416716985)*t293
-      + Scalar(0.034402227408577)*s2*t225 + Scalar(0.048566983516936287)*c3*t287 + Scalar(1)
-      + Scalar(2.3202220263643847)*s2 - Scalar(0.006862194963196262)*s3*t284;
-  const Scalar t295 = Scalar(0.19946949602122016)*c3*t284 + Scalar(0.5978021978021978)*s2
-      + Scalar(1) + Scalar(1.411739505705023)*s3*t287 + Scalar(5.631092017178224)*t292 + c2*t225
+  const Scalar t167 = Scalar(0.00033872962371521973)*c3*t164 + Scalar(0.0072050961340015705)*t95
+      + Scalar(1) - Scalar(0.0002317526161160507)*s3*t165;
+  const Scalar t168 = Scalar(1.4616)*s3*t164 + Scalar(148.44375) + Scalar(3343.6016625)*t93
+      + c3*t165;
+  // Link 1, inward
+  const Scalar t169 = c2*t167 - Scalar(0.0002317526161160507)*s2*t168
+      - Scalar(8.468240592880493e-05)*t113 - t98;
+  const Scalar t170 = Scalar(0.00010392949792849543)*t166 + Scalar(0.00015729729511477784)*t94 + t93
+      - Scalar(0.25)*t110;
+  const Scalar t171 = Scalar(0.6607201850016517)*t166 + t91 - Scalar(0.16518004625041294)*t108;
+  const Scalar t172 = Scalar(3)*t163 + t106 + t82;
+  const Scalar t173 = Scalar(0.6607201850016517)*t161 + t73 - Scalar(0.16518004625041294)*t104;
+  // Link 5, outward
+  const Scalar t174 = t0 - s5;
+  const Scalar t175 = c5 + t2;
+  const Scalar t176 = t99;
+  const Scalar t177 = t174*t175;
+  const Scalar t178 = s4 - t177;
+  const Scalar t179 = (t174*t174) + t55;
+  const Scalar t180 = c4*t175;
+  const Scalar t181 = t180 - t176;
+  // Link 6, outward
+  const Scalar t182 = t8 - s6*t174;
+  const Scalar t183 = t175*t182;
+  const Scalar t184 = c6*t174 + t5;
+  const Scalar t185 = t175*t184;
+  // Link 6, inward
+  const Scalar t186 = c6*t183 + s6*t185;
+  const Scalar t187 = c6*t185 - s6*t183;
+  // Link 5, inward
+  const Scalar t188 = Scalar(0.16518004625041294)*t186 + t176;
+  const Scalar t189 = t180 - Scalar(0.3771022798056559)*t188;
+  const Scalar t190 = t189 - Scalar(1.936564096175408)*t45;
+  const Scalar t191 = Scalar(0.1)*t14 + c4*t174;
+  const Scalar t192 = Scalar(0.062289772019434406)*t187 + s4;
+  const Scalar t193 = t177 - Scalar(2.6518004625041294)*t192;
+  const Scalar t194 = -Scalar(5.1353815659068385)*t51 - t193;
+  const Scalar t195 = c5*t178 + s5*t179;
+  const Scalar t196 = c5*t179 - s5*t178;
+  // Link 4, inward
+  const Scalar t197 = s5*t191;
+  const Scalar t198 = Scalar(0.21052631578947367)*t197 + c4;
+  const Scalar t199 = t198 - Scalar(0.33797894736842105)*c5*t190;
+  const Scalar t200 = Scalar(0.1862769230769231)*t194 + s4;
+  const Scalar t201 = c5*t191;
+  const Scalar t202 = t47 - Scalar(1.3333333333333333)*t201;
+  const Scalar t203 = Scalar(1.6054)*s5*t190 - Scalar(0.75)*t202;
+  const Scalar t204 = c4*t195 + s4*t181;
+  const Scalar t205 = c4*t181 - s4*t195;
+  const Scalar t206 = t203 - Scalar(0.14616)*t205;
+  // Link 3, inward
+  const Scalar t207 = Scalar(1) - Scalar(0.11349753694581281)*t204;
+  const Scalar t208 = Scalar(0.0032311265187977517)*t196 + Scalar(1);
+  const Scalar t209 = Scalar(3.809634089856415) + t205 - Scalar(1.045365652822809)*s4*t200
+      - Scalar(1.5278421079717976)*c4*t199;
+  const Scalar t210 = Scalar(21.27093596059113)*t204 + t196;
+  const Scalar t211 = Scalar(0.04497230769230769)*t210 + c4*t200
+      - Scalar(1.4615384615384615)*s4*t199 - Scalar(296.05868769230767)*t43;
+  const Scalar t212 = c3*t207 - Scalar(35.12630541871921)*s3*t208;
+  const Scalar t213 = Scalar(0.028468692852254496)*s3*t207 + c3*t208;
+  // Link 2, inward
+  const Scalar t214 = Scalar(3.061730249022181)*t212 + Scalar(555.1626134623797) + t205
+      - Scalar(0.3216509700993258)*c3*t206 - s3*t209;
+  const Scalar t215 = Scalar(3.10896)*c3*t209 + Scalar(334.36016625)*t213 + Scalar(59.3775)
+      - s3*t206;
+  // Link 1, inward
+  const Scalar t216 = Scalar(0.0018012740335003926)*c2*t214 - Scalar(0.0005793815402901268)*s2*t215
+      - Scalar(5.7938154029012675e-05)*t140 - t98;
+  const Scalar t217 = Scalar(9621.90735)*t213 + t136;
+  const Scalar t218 = Scalar(0.16518004625041294)*t217 + Scalar(5.368351503138421)*t211 + t94;
+  const Scalar t219 = Scalar(0.16518004625041294)*t133 + Scalar(5.368351503138421)*t211 + t91;
+  const Scalar t220 = t82 - Scalar(0.1)*t127 - t203;
+  const Scalar t221 = Scalar(0.16518004625041294)*t121 + t194 + t73;
+  // Link 5, outward
+  const Scalar t222 = Scalar(1) + c4;
+  const Scalar t223 = (t222*t222) + t54;
+  const Scalar t224 = t222*t3;
+  const Scalar t225 = t224 + t3;
+  // Link 6, outward
+  const Scalar t226 = c6*t222 - t7;
+  const Scalar t227 = t226*t3;
+  const Scalar t228 = s6*t222 + t4;
+  const Scalar t229 = t228*t3;
+  // Link 6, inward
+  const Scalar t230 = c6*t227 + s6*t229;
+  const Scalar t231 = c6*t229 - s6*t227;
+  // Link 5, inward
+  const Scalar t232 = t3 - Scalar(0.16518004625041294)*t230;
+  const Scalar t233 = Scalar(0.3771022798056559)*t232 + t224;
+  const Scalar t234 = Scalar(2.6518004625041294)*t233 - Scalar(5.1353815659068385)*t45;
+  const Scalar t235 = Scalar(10)*t1*t222 + t1;
+  const Scalar t236 = t61 - Scalar(0.16518004625041294)*t231;
+  const Scalar t237 = t74 - s5*t223;
+  const Scalar t238 = c5*t223 + t76;
+  const Scalar t239 = s5*t235;
+  const Scalar t240 = c5*t234 - Scalar(0.16518004625041294)*t239;
+  // Link 4, inward
+  const Scalar t241 = c5*t235;
+  const Scalar t242 = t47 - Scalar(0.13333333333333333)*t241;
+  const Scalar t243 = Scalar(6.054)*s5*t234 - Scalar(7.5)*t242;
+  const Scalar t244 = c4*t237 - s4*t225;
+  const Scalar t245 = c4*t225 + s4*t237;
+  const Scalar t246 = t243 - Scalar(1.4616)*t245;
+  // Link 3, inward
+  const Scalar t247 = Scalar(0.11349753694581281)*t244 + Scalar(1);
+  const Scalar t248 = Scalar(0.0032311265187977517)*t238 + Scalar(1);
+  const Scalar t249 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t245 + c4*t240
+      + s4*t236;
+  const Scalar t250 = t238 - Scalar(21.27093596059113)*t244;
+  const Scalar t251 = Scalar(1589.3471010901883)*t43 + c4*t236 - Scalar(0.24142715559960357)*t250
+      - s4*t240;
+  const Scalar t252 = c3*t247 - Scalar(35.12630541871921)*s3*t248;
+  const Scalar t253 = Scalar(0.028468692852254496)*s3*t247 + c3*t248;
+  // Link 2, inward
+  const Scalar t254 = Scalar(3.061730249022181)*t252 + t245;
+  const Scalar t255 = Scalar(0.0018012740335003926)*t254 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t249 - Scalar(5.7938154029012675e-05)*c3*t246;
+  const Scalar t256 = Scalar(3343.6016625)*t253 + Scalar(593.775) + Scalar(6.054)*c3*t249 - s3*t246;
+  // Link 1, inward
+  const Scalar t257 = Scalar(8.468240592880493e-05)*t150 + c2*t255
+      - Scalar(5.7938154029012675e-05)*s2*t256 - t98;
+  const Scalar t258 = t144 - Scalar(309.4895833333333)*t253;
+  const Scalar t259 = t94 - Scalar(5.1353815659068385)*t258 - t251;
+  const Scalar t260 = t91 - Scalar(0.24142715559960357)*t141 - t251;
+  const Scalar t261 = t82 - Scalar(0.1)*t243;
+  const Scalar t262 = t73 - t236;
+  // Link 6, outward
+  const Scalar t263 = Scalar(1) + t3;
+  const Scalar t264 = t263*t9;
+  const Scalar t265 = t263*t6;
+  // Link 6, inward
+  const Scalar t266 = c6*t264 + s6*t265;
+  const Scalar t267 = c6*t265 - s6*t264;
+  // Link 5, inward
+  const Scalar t268 = t59 - Scalar(0.062289772019434406)*t266;
+  const Scalar t269 = t61 - Scalar(0.16518004625041294)*t267;
+  const Scalar t270 = c5*t268 - Scalar(0.6228977201943441)*t78;
+  // Link 4, inward
+  const Scalar t271 = Scalar(1.6054)*s5*t268 - Scalar(0.75)*t81;
+  const Scalar t272 = t84 - Scalar(6.841817186644773)*t271;
+  // Link 3, inward
+  const Scalar t273 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t270
+      + Scalar(5.1353815659068385)*t84 + s4*t269;
+  const Scalar t274 = Scalar(1589.3471010901883)*t90 + c4*t269 - Scalar(2.6518004625041294)*s4*t270;
+  // Link 2, inward
+  const Scalar t275 = Scalar(0.0018012740335003926)*t95 + Scalar(1)
+      + Scalar(8.468240592880493e-05)*c3*t272 - Scalar(0.00035075758449164274)*s3*t273;
+  const Scalar t276 = Scalar(2287.6311319786537)*t93 + Scalar(4.142036124794745)*c3*t273
+      + Scalar(406.25) + s3*t272;
+  // Link 1, inward
+  const Scalar t277 = c2*t275 - Scalar(8.468240592880493e-05)*s2*t276 - t98;
+  const Scalar t278 = t91 - t274;
+  const Scalar t279 = t278;
+  const Scalar t280 = t82 - t271;
+  const Scalar t281 = t73 - t269;
+  // Link 5, inward
+  const Scalar t282 = t189 - Scalar(0.09104273078360534)*s4;
+  const Scalar t283 = -Scalar(1.4616)*t100 - Scalar(6.054)*t193;
+  // Link 4, inward
+  const Scalar t284 = t198 - Scalar(0.33797894736842105)*c5*t282;
+  const Scalar t285 = Scalar(0.03076923076923077)*t283 + s4;
+  const Scalar t286 = Scalar(1.6054)*s5*t282 - Scalar(0.75)*t202;
+  const Scalar t287 = t205 - Scalar(6.841817186644773)*t286;
+  const Scalar t288 = Scalar(0.04497230769230769)*t210 + c4*t285
+      - Scalar(1.4615384615384615)*s4*t284;
+  // Link 3, inward
+  const Scalar t289 = Scalar(3.809634089856415) + t205 - Scalar(1.045365652822809)*s4*t285
+      - Scalar(1.5278421079717976)*c4*t284;
+  // Link 2, inward
+  const Scalar t290 = s3*t289 - t205;
+  const Scalar t291 = Scalar(65.12586805555556)*t212 + c3*t287 - Scalar(21.27093596059113)*t290;
+  const Scalar t292 = Scalar(21.27093596059113)*c3*t289 + Scalar(2287.6311319786537)*t213 + s3*t287;
+  // Link 1, inward
+  const Scalar t293 = c2*t291 - Scalar(0.6841817186644773)*t140 - s2*t292 - t113;
+  const Scalar t294 = t110 - Scalar(0.00010392949792849543)*t217
+      - Scalar(0.0033777086826761015)*t288;
+  const Scalar t295 = t108 - Scalar(32.5)*t288 - t133;
+  const Scalar t296 = t106 - Scalar(0.1)*t127 - t286;
+  const Scalar t297 = t104 - t121 - t283;
+  // Link 5, inward
+  const Scalar t298 = s4 - Scalar(10.983853311439518)*t233;
+  const Scalar t299 = Scalar(6.054)*t102 - t231;
+  const Scalar t300 = Scalar(0.6841817186644773)*t239 + c5*t298;
+  // Link 4, inward
+  const Scalar t301 = -Scalar(5.1313628899835795)*t242 - s5*t298;
+  const Scalar t302 = t245 - t301;
+  const Scalar t303 = Scalar(0.6841817186644773)*c4*t299 + s4*t300 - t250;
+  // Link 3, inward
+  const Scalar t304 = Scalar(0.6841817186644773)*s4*t299 + Scalar(21.27093596059113)*t245
+      + Scalar(81.03448275862068) - c4*t300;
+  // Link 2, inward
+  const Scalar t305 = Scalar(21.27093596059113)*t254 + c3*t302 - s3*t304;
+  const Scalar t306 = Scalar(2287.6311319786537)*t253 + c3*t304 + s3*t302;
+  // Link 1, inward
+  const Scalar t307 = c2*t305 + t150 - s2*t306 - t113;
+  const Scalar t308 = Scalar(0.00015190335417228893)*t303 + Scalar(0.0032311265187977517)*t258
+      + t110;
+  const Scalar t309 = Scalar(0.6841817186644773)*t108 + t141 + t303;
+  const Scalar t310 = t106 - Scalar(0.14616)*t301;
+  const Scalar t311 = t104 + t299;
+  // Link 5, inward
+  const Scalar t312 = t101 - Scalar(0.062289772019434406)*t266;
+  const Scalar t313 = t102 - Scalar(0.16518004625041294)*t267;
+  const Scalar t314 = c5*t312 - Scalar(0.6228977201943441)*t78;
+  // Link 4, inward
+  const Scalar t315 = Scalar(1.6054)*s5*t312 - Scalar(0.75)*t81;
+  const Scalar t316 = t84 - Scalar(6.841817186644773)*t315;
+  const Scalar t317 = c4*t313 - Scalar(0.24142715559960357)*t89
+      - Scalar(2.6518004625041294)*s4*t314;
+  // Link 3, inward
+  const Scalar t318 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t314
+      + Scalar(5.1353815659068385)*t84 + s4*t313;
+  // Link 2, inward
+  const Scalar t319 = Scalar(21.27093596059113)*t95 + c3*t316 - Scalar(4.142036124794745)*s3*t318;
+  const Scalar t320 = Scalar(2287.6311319786537)*t93 + Scalar(4.142036124794745)*c3*t318 + s3*t316;
+  // Link 1, inward
+  const Scalar t321 = c2*t319 - s2*t320 - t113;
+  const Scalar t322 = t93 - Scalar(0.0006291891804591114)*t317 - t110;
+  const Scalar t323 = Scalar(6.054)*t317 + t108;
+  const Scalar t324 = t106 - t315;
+  const Scalar t325 = Scalar(6.054)*t313 + t104;
+  // Link 5, outward
+  const Scalar t326 = Scalar(1) + t116;
+  // Link 6, outward
+  const Scalar t327 = c6 + t12;
+  const Scalar t328 = c5*t327;
+  const Scalar t329 = t10 - s6;
+  const Scalar t330 = c5*t329;
+  // Link 5, inward
+  const Scalar t331 = c6*t328 - s6*t330;
+  const Scalar t332 = c5 - Scalar(0.04523249502442555)*t331;
+  const Scalar t333 = c6*t330 + s6*t328 - Scalar(6.054)*t115;
+  const Scalar t334 = s5*t326 + t122;
+  const Scalar t335 = c5*t326 - t124;
+  const Scalar t336 = Scalar(0.497557445268681)*t116 + c5*t332;
+  const Scalar t337 = t114 - Scalar(2.009818181818182)*s5*t332;
+  // Link 4, inward
+  const Scalar t338 = Scalar(2)*t0 + c4*t334;
+  const Scalar t339 = t99 - Scalar(0.5)*s4*t334;
+  const Scalar t340 = Scalar(0.04523249502442555)*s4*t333 + Scalar(2.812520354622761)*t339
+      + c4*t336;
+  const Scalar t341 = Scalar(0.26574545454545456)*t339 + t337;
+  const Scalar t342 = c4*t333 - Scalar(1.4616)*t335 - Scalar(22.108)*s4*t336 - Scalar(31.0896)*t338;
+  // Link 3, inward
+  const Scalar t343 = c3*t335 - s3*t338;
+  const Scalar t344 = c3*t338 + s3*t335;
+  // Link 2, inward
+  const Scalar t345 = Scalar(5.652654545454546)*t339 + c3*t341 - Scalar(0.9821454545454545)*t344
+      - Scalar(2.009818181818182)*s3*t340;
+  const Scalar t346 = Scalar(0.9821454545454545)*t343 + Scalar(2.009818181818182)*c3*t340 + s3*t341;
+  // Link 1, inward
+  const Scalar t347 = Scalar(0.13287272727272728)*t150 + c2*t345 - Scalar(0.09090909090909091)*t140
+      - s2*t346;
+  const Scalar t348 = t144 - t343;
+  const Scalar t349 = t136 - Scalar(31.0896)*t348 - t342;
+  const Scalar t350 = t133 - Scalar(1.4616)*t141 - t342;
+  const Scalar t351 = t127 - Scalar(11)*t337;
+  const Scalar t352 = t121 - t333;
+  // Link 6, outward
+  const Scalar t353 = Scalar(1) + c5;
+  const Scalar t354 = t13*t353;
+  const Scalar t355 = t11*t353;
+  // Link 6, inward
+  const Scalar t356 = c6*t354 - s6*t355;
+  // Link 5, inward
+  const Scalar t357 = c6*t355 + s6*t354 - Scalar(6.054)*t115;
+  const Scalar t358 = c5*t356;
+  const Scalar t359 = s5*t356;
+  // Link 4, inward
+  const Scalar t360 = Scalar(31.0896)*t129 + c4*t358 - s4*t357;
+  const Scalar t361 = t129 - Scalar(0.6841817186644773)*t359;
+  const Scalar t362 = c4*t357 + s4*t358 - Scalar(1.4616)*t132;
+  // Link 2, inward
+  const Scalar t363 = Scalar(21.27093596059113)*t137 + c3*t361 - Scalar(0.6841817186644773)*s3*t360;
+  const Scalar t364 = Scalar(0.6841817186644773)*c3*t360 + s3*t361 - Scalar(7.391625615763547)*t135;
+  // Link 1, inward
+  const Scalar t365 = Scalar(0.6841817186644773)*t140 + c2*t363 - s2*t364;
+  const Scalar t366 = t133 - t362;
+  const Scalar t367 = t366;
+  const Scalar t368 = t127 - t359;
+  const Scalar t369 = t121 - t357;
+  // Link 6, inward
+  const Scalar t370 = (c6*c6) + (s6*s6);
+  // Link 5, inward
+  const Scalar t371 = c5*t370;
+  const Scalar t372 = s5*t370;
+  // Link 4, inward
+  const Scalar t373 = Scalar(31.0896)*t3 + c4*t371;
+  const Scalar t374 = t3 - Scalar(0.6841817186644773)*t372;
+  const Scalar t375 = t141 - Scalar(0.6841817186644773)*s4*t371;
+  // Link 2, inward
+  const Scalar t376 = Scalar(21.27093596059113)*t3 + Scalar(7.391625615763547)*t142 + c3*t374
+      - Scalar(0.6841817186644773)*s3*t373;
+  const Scalar t377 = Scalar(0.6841817186644773)*c3*t373 + s3*t374 - Scalar(7.391625615763547)*t143;
+  // Link 1, inward
+  const Scalar t378 = c2*t376 - s2*t377 - t150;
+  const Scalar t379 = Scalar(0.04701250578971746)*t375 + t143 - t144;
+  const Scalar t380 = t141 - t375;
+  // Link 3, outward
+  const Scalar t381 = c23*s23;
+  const Scalar t382 = (c23*c23);
+  const Scalar t383 = t381 - Scalar(0.028468692852254496)*t382;
+  const Scalar t384 = -Scalar(35.12630541871921)*t383;
+  const Scalar t385 = (s23*s23);
+  const Scalar t386 = t381 - Scalar(35.12630541871921)*t385;
+  const Scalar t387 = t386;
+  const Scalar t388 = Scalar(28.230341628672747)*t42 + t382;
+  const Scalar t389 = Scalar(1.244274896873456)*t381 + t42;
+  const Scalar t390 = Scalar(0.8036809249408984)*t389;
+  const Scalar t391 = Scalar(0.028468692852254496)*t40 + t38;
+  const Scalar t392 = t381 - Scalar(0.03467397993703832)*t382;
+  const Scalar t393 = Scalar(28.8400697530488)*t392 + t385;
+  const Scalar t394 = t391 - Scalar(0.02929044780295042)*t393;
+  const Scalar t395 = Scalar(34.14082320377739)*t394;
+  // Link 4, outward
+  const Scalar t396 = t38 - t381;
+  const Scalar t397 = Scalar(21.27093596059113)*t396 + t382;
+  const Scalar t398 = t397;
+  const Scalar t399 = Scalar(0.13528823725424857)*s4*t398 + c4*t42;
+  const Scalar t400 = c23*t18;
+  const Scalar t401 = c23*t16;
+  const Scalar t402 = t16*t18;
+  // Link 5, outward
+  const Scalar t403 = c4*t398 - Scalar(7.391625615763547)*s4*t42;
+  const Scalar t404 = t40 - t385;
+  const Scalar t405 = Scalar(21.27093596059113)*t404 + t381;
+  const Scalar t406 = t405;
+  const Scalar t407 = c5*t403 - s5*t406;
+  const Scalar t408 = t21*t24;
+  const Scalar t409 = t408;
+  const Scalar t410 = (t21*t21);
+  const Scalar t411 = (t18*t18);
+  const Scalar t412 = t410 + t411;
+  const Scalar t413 = t18*t24;
+  const Scalar t414 = t413;
+  const Scalar t415 = t413 - Scalar(0.6729537809891616)*t399;
+  const Scalar t416 = t18*t21;
+  const Scalar t417 = t408 - Scalar(0.24142715559960357)*t407;
+  // Link 6, outward
+  const Scalar t418 = t24*t30;
+  const Scalar t419 = t24*t27;
+  // Link 5, inward
+  const Scalar t420 = c6*t418 - Scalar(16.054)*t415 - s6*t419;
+  const Scalar t421 = c6*t419 + s6*t418 - Scalar(6.054)*t417;
+  const Scalar t422 = c5*t409;
+  const Scalar t423 = s5*t412 + t422;
+  const Scalar t424 = s5*t409;
+  const Scalar t425 = c5*t412 - t424;
+  // Link 4, inward
+  const Scalar t426 = s5*t416;
+  const Scalar t427 = t400 - Scalar(0.25)*t426;
+  const Scalar t428 = Scalar(40)*t427 + c5*t420;
+  const Scalar t429 = Scalar(32.5)*t401 + t421;
+  const Scalar t430 = c5*t416;
+  const Scalar t431 = t402 - Scalar(1.3333333333333333)*t430;
+  const Scalar t432 = Scalar(0.1)*s5*t420 - Scalar(0.75)*t431;
+  const Scalar t433 = c4*t423 + s4*t414;
+  const Scalar t434 = c4*t414 - s4*t423;
+  // Link 3, inward
+  const Scalar t435 = t384 - Scalar(0.11349753694581281)*t433;
+  const Scalar t436 = t387 - Scalar(0.11349753694581281)*t425;
+  const Scalar t437 = c4*t428 - s4*t429;
+  const Scalar t438 = t388 - Scalar(0.26249240121580547)*t434;
+  const Scalar t439 = Scalar(0.008443093549476529)*t437 + t438;
+  const Scalar t440 = t390 - Scalar(0.012340425531914894)*t434;
+  const Scalar t441 = t440 - Scalar(0.08443093549476528)*t432;
+  const Scalar t442 = t395 - Scalar(0.0051861055588568955)*t425;
+  const Scalar t443 = t433 - Scalar(9.065088486181875)*t442;
+  const Scalar t444 = c4*t429 + s4*t428 - Scalar(31.0896)*t443;
+  const Scalar t445 = c3*t435 + s3*t436;
+  const Scalar t446 = c3*t436 - s3*t435;
+  // Link 2, inward
+  const Scalar t447 = Scalar(0.005634437683119224)*t444 + Scalar(1.5434027777777777)*t446 + t36;
+  const Scalar t448 = t35 - Scalar(0.052359226979916636)*t434;
+  const Scalar t449 = t445 - Scalar(6.237920693102299)*t448;
+  const Scalar t450 = c3*t441 - Scalar(0.8036809249408984)*t449 - s3*t439;
+  const Scalar t451 = Scalar(0.16030982905982907)*t446 + t33;
+  const Scalar t452 = Scalar(5.013297872340425)*t451 + c3*t439 + s3*t441;
+  const Scalar t453 = c2*t450 - s2*t452;
+  // Link 4, outward
+  const Scalar t454 = t15 - s4;
+  const Scalar t455 = c4 + t17;
+  const Scalar t456 = c23*c4;
+  const Scalar t457 = c23*s4;
+  const Scalar t458 = Scalar(0.04701250578971746)*s23 + c23;
+  const Scalar t459 = t458 - Scalar(0.17374942102825383)*t156;
+  const Scalar t460 = t154 + t381;
+  const Scalar t461 = Scalar(1) + t382 - Scalar(21.27093596059113)*t460;
+  const Scalar t462 = c23*t455 - Scalar(0.1875)*t456;
+  const Scalar t463 = c23*t454;
+  const Scalar t464 = s23 - Scalar(0.1875)*t454*t455;
+  // Link 5, outward
+  const Scalar t465 = c5*t454 + t19;
+  const Scalar t466 = t22 - s5*t454;
+  const Scalar t467 = c5*t456 - s23*s5;
+  const Scalar t468 = Scalar(42.54187192118226)*s4*t459 + c4*t461;
+  const Scalar t469 = Scalar(1) + t385 - Scalar(0.04701250578971746)*t381 - t155;
+  const Scalar t470 = t465*t466;
+  const Scalar t471 = t457 - t470;
+  const Scalar t472 = (t455*t455) + (t465*t465);
+  const Scalar t473 = t455*t466;
+  const Scalar t474 = t467 + t473;
+  const Scalar t475 = c4*t459 - Scalar(0.02350625289485873)*s4*t461;
+  const Scalar t476 = Scalar(21.27093596059113)*s5*t469 + c5*t468;
+  // Link 6, outward
+  const Scalar t477 = c6*t455 + s6*t465;
+  const Scalar t478 = t466*t477;
+  const Scalar t479 = c6*t465 - s6*t455;
+  const Scalar t480 = t466*t479;
+  const Scalar t481 = c5*s23 + s5*t456;
+  // Link 6, inward
+  const Scalar t482 = c6*t478 - s6*t480;
+  const Scalar t483 = c6*t480 + s6*t478;
+  // Link 5, inward
+  const Scalar t484 = t467 - Scalar(0.16518004625041294)*t482;
+  const Scalar t485 = Scalar(0.3771022798056559)*t484 + t473;
+  const Scalar t486 = Scalar(3.873128192350816)*t475 + t485;
+  const Scalar t487 = Scalar(0.1)*t481 + t455*t465;
+  const Scalar t488 = Scalar(0.062289772019434406)*t483 + t457;
+  const Scalar t489 = t470 - Scalar(2.6518004625041294)*t488;
+  const Scalar t490 = Scalar(0.24142715559960357)*t476 - t489;
+  const Scalar t491 = c5*t471 - s5*t472;
+  const Scalar t492 = c5*t472 + s5*t471;
+  // Link 4, inward
+  const Scalar t493 = s5*t487;
+  const Scalar t494 = t462 - Scalar(0.25)*t493;
+  const Scalar t495 = c5*t486 - Scalar(2.4915908807773763)*t494;
+  const Scalar t496 = Scalar(0.1862769230769231)*t490 + t463;
+  const Scalar t497 = c5*t487;
+  const Scalar t498 = Scalar(0.25)*t497 + t464;
+  const Scalar t499 = Scalar(4)*t498 - Scalar(1.6054)*s5*t486;
+  const Scalar t500 = c4*t491 - s4*t474;
+  const Scalar t501 = c4*t474 + s4*t491;
+  // Link 3, inward
+  const Scalar t502 = Scalar(0.11349753694581281)*t500 + Scalar(1) - Scalar(35.12630541871921)*t383;
+  const Scalar t503 = Scalar(0.0032311265187977517)*t492 + Scalar(1)
+      - Scalar(0.028468692852254496)*t386;
+  const Scalar t504 = Scalar(0.0016155632593988758)*t501 + Scalar(0.028468692852254496)*s23 + c23;
+  const Scalar t505 = Scalar(0.03297366185967152)*s23 + c23;
+  const Scalar t506 = t501 - Scalar(3.809634089856415)*t382;
+  const Scalar t507 = Scalar(0.0018187170434096724)*t506 + t505;
+  const Scalar t508 = Scalar(0.13554542384329618)*c4*t495 + Scalar(0.27440054035798717)*s4*t496
+      + Scalar(1) + Scalar(144.3283341776427)*t507 - Scalar(28.230341628672747)*t156;
+  const Scalar t509 = Scalar(1.4871654886957997)*s23 + c23;
+  const Scalar t510 = Scalar(385.6458333333333)*t509 + t501;
+  const Scalar t511 = Scalar(0.0025930527794284478)*t510 + Scalar(0.017741193072170553)*t499
+      - Scalar(0.1688748131741487)*t156 - Scalar(0.21012669074678803)*t381;
+  const Scalar t512 = t492 - Scalar(21.27093596059113)*t500;
+  const Scalar t513 = Scalar(0.1153177549691086)*c4*t496 + Scalar(0.9719446095114617)*t155
+      - Scalar(0.0051861055588568955)*t512 - Scalar(0.05696342271612521)*s4*t495
+      - Scalar(34.14082320377739)*t154 - t393;
+  const Scalar t514 = c3*t502 - Scalar(35.12630541871921)*s3*t503;
+  const Scalar t515 = Scalar(0.028468692852254496)*s3*t502 + c3*t503;
+  // Link 2, inward
+  const Scalar t516 = Scalar(0.004946418900510407)*t514 + t504;
+  const Scalar t517 = Scalar(0.02056572715413834)*c2 + Scalar(0.03265741700308558)*c3*t511
+      + Scalar(0.034402227408577)*s2*t151 + Scalar(1) + Scalar(1.1149511001943784)*t516
+      + Scalar(2.3202220263643847)*s2 - Scalar(0.006862194963196262)*s3*t508;
+  const Scalar t518 = Scalar(0.19946949602122016)*c3*t508 + Scalar(0.5978021978021978)*s2
+      + Scalar(0.9492820512820512)*s3*t511 + Scalar(1) + Scalar(5.631092017178224)*t515 + c2*t151
       - Scalar(67.44394770746494)*c2;
   // Link 1, inward
-  const Scalar t296 = Scalar(0.006862194963196262)*t116 + c2*t294
-      - Scalar(0.034402227408577)*s2*t295 - t172;
-  const Scalar t297 = t110 + t36;
-  const Scalar t298 = Scalar(0.00035075758449164274)*t168 + Scalar(0.01028286357706917)*t297
-      + Scalar(0.5574755500971892)*t292 + c2 - Scalar(0.001882990005942912)*t290 - c2*t226;
-  const Scalar t299 = Scalar(0.1862769230769231)*t165 + t107 - t290;
-  const Scalar t300 = t96 - t156 - t276;
-  const Scalar t301 = Scalar(6.054)*t147 + t85 - t267;
+  const Scalar t519 = Scalar(0.006862194963196262)*t453 + c2*t517
+      - Scalar(0.034402227408577)*s2*t518 - t98;
+  const Scalar t520 = t34 + t447;
+  const Scalar t521 = Scalar(0.00035075758449164274)*t94 + Scalar(0.01028286357706917)*t520
+      + Scalar(0.5574755500971892)*t515 + c2 - Scalar(0.01632870850154279)*t513 - c2*t152;
+  const Scalar t522 = Scalar(0.16518004625041294)*t444 + t91 - Scalar(46.55268830525272)*t513;
+  const Scalar t523 = t499 + t82 - t432;
+  const Scalar t524 = Scalar(0.16518004625041294)*t421 + t73 - t490;
   // Link 4, outward
-  const Scalar t302 = t235 - Scalar(3.6958128078817736)*t44;
-  const Scalar t303 = Scalar(1) + t61;
+  const Scalar t525 = t458 - Scalar(0.17374942102825383)*t42;
+  const Scalar t526 = Scalar(1) + t397;
   // Link 5, outward
-  const Scalar t304 = Scalar(2)*s4*t302 + c4*t303;
-  const Scalar t305 = Scalar(1) - t69;
-  const Scalar t306 = c4*t302 - Scalar(0.5)*s4*t303;
-  const Scalar t307 = Scalar(21.27093596059113)*s5*t305 + c5*t304;
+  const Scalar t527 = Scalar(42.54187192118226)*s4*t525 + c4*t526;
+  const Scalar t528 = Scalar(1) - Scalar(0.04701250578971746)*t405;
+  const Scalar t529 = c4*t525 - Scalar(0.02350625289485873)*s4*t526;
+  const Scalar t530 = Scalar(21.27093596059113)*s5*t528 + c5*t527;
   // Link 5, inward
-  const Scalar t308 = Scalar(0.18208546156721067)*t306 + t262;
-  const Scalar t309 = Scalar(1.4616)*t307 - Scalar(6.054)*t266;
+  const Scalar t531 = Scalar(3.873128192350816)*t529 + t485;
+  const Scalar t532 = Scalar(1.4616)*t530 - Scalar(6.054)*t489;
   // Link 4, inward
-  const Scalar t310 = c5*t308 - Scalar(2.4915908807773763)*t271;
-  const Scalar t311 = Scalar(0.03076923076923077)*t309 + t240;
-  const Scalar t312 = Scalar(4)*t275 - Scalar(1.6054)*s5*t308;
+  const Scalar t533 = c5*t531 - Scalar(2.4915908807773763)*t494;
+  const Scalar t534 = Scalar(0.03076923076923077)*t532 + t463;
+  const Scalar t535 = Scalar(4)*t498 - Scalar(1.6054)*s5*t531;
   // Link 3, inward
-  const Scalar t313 = Scalar(0.13554542384329618)*c4*t310 + Scalar(0.26249240121580547)*t283
-      + Scalar(0.27440054035798717)*s4*t311 + Scalar(1) - Scalar(28.230341628672747)*t52;
-  const Scalar t314 = Scalar(0.0017436208674412414)*t286 + Scalar(0.011929535217851953)*t312
-      - Scalar(0.11355482255189162)*t54;
-  const Scalar t315 = Scalar(8.671691538461538)*t289 + c4*t311 - Scalar(0.49396923076923077)*s4*t310
-      - Scalar(250.09218884615385)*t58;
+  const Scalar t536 = Scalar(0.028481711358062604)*c4*t533 + Scalar(0.0576588774845543)*s4*t534
+      + Scalar(0.21012669074678803) + Scalar(30.327235241744603)*t507
+      - Scalar(5.931948265084294)*t42;
+  const Scalar t537 = Scalar(0.0025930527794284478)*t510 + Scalar(0.017741193072170553)*t535
+      - Scalar(0.1688748131741487)*t389;
+  const Scalar t538 = Scalar(0.1153177549691086)*c4*t534 + Scalar(34.14082320377739)*t394
+      - Scalar(0.0051861055588568955)*t512 - Scalar(0.05696342271612521)*s4*t533;
   // Link 2, inward
-  const Scalar t316 = Scalar(0.6535551133343126)*t293 + c3*t314
-      - Scalar(0.14129341512023852)*s3*t313 - Scalar(0.7083459773980043)*t37;
-  const Scalar t317 = Scalar(0.14129341512023852)*c3*t313 + Scalar(3.988761378726209)*t292 + s3*t314
-      - Scalar(0.7083459773980043)*t35;
+  const Scalar t539 = Scalar(34.14082320377739)*t516 + c3*t537 - Scalar(1.053427691642807)*t35
+      - s3*t536;
+  const Scalar t540 = Scalar(5.931948265084294)*t515 + c3*t536 + s3*t537
+      - Scalar(1.053427691642807)*t33;
   // Link 1, inward
-  const Scalar t318 = Scalar(0.14129341512023852)*t116 + c2*t316
-      - Scalar(0.0017436208674412414)*t187 - s2*t317;
-  const Scalar t319 = t184 - t292;
-  const Scalar t320 = t38 - t110;
-  const Scalar t321 = Scalar(0.18311922470137482)*t315 + Scalar(54.21403735632184)*t319 + t320;
-  const Scalar t322 = t107 - Scalar(0.03076923076923077)*t182 - t315;
-  const Scalar t323 = t96 - t180 - t312;
-  const Scalar t324 = t85 - t178 - t309;
+  const Scalar t541 = Scalar(0.21012669074678803)*t453 + c2*t539
+      - Scalar(0.0025930527794284478)*t113 - s2*t540;
+  const Scalar t542 = t110 - t515;
+  const Scalar t543 = t36 - t447;
+  const Scalar t544 = Scalar(1.587953431372549)*t538 + Scalar(54.21403735632184)*t542 + t543;
+  const Scalar t545 = Scalar(281.829975)*t538 + t108 - t444;
+  const Scalar t546 = t106 + t535 - t432;
+  const Scalar t547 = t104 + t532 - t421;
   // Link 4, outward
-  const Scalar t325 = Scalar(1) + t1;
+  const Scalar t548 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t326 = s5*t325 + t6;
-  const Scalar t327 = c5*t325 - t10;
-  const Scalar t328 = c5*t5;
-  const Scalar t329 = t326*t327;
-  const Scalar t330 = t3 - t329;
-  const Scalar t331 = (t326*t326) + t74;
-  const Scalar t332 = t327*t5;
-  const Scalar t333 = t332 - t328;
+  const Scalar t549 = s5*t548 + t20;
+  const Scalar t550 = c5*t548 - t23;
+  const Scalar t551 = c5*t18;
+  const Scalar t552 = t549*t550;
+  const Scalar t553 = t16 - t552;
+  const Scalar t554 = (t549*t549) + t411;
+  const Scalar t555 = t18*t550;
+  const Scalar t556 = t555 - t551;
   // Link 6, outward
-  const Scalar t334 = s6*t326 + t15;
-  const Scalar t335 = t327*t334;
-  const Scalar t336 = c6*t326 - t13;
-  const Scalar t337 = t327*t336;
-  const Scalar t338 = s5*t5;
+  const Scalar t557 = s6*t549 + t28;
+  const Scalar t558 = t550*t557;
+  const Scalar t559 = c6*t549 - t25;
+  const Scalar t560 = t550*t559;
+  const Scalar t561 = s5*t18;
   // Link 5, inward
-  const Scalar t339 = Scalar(10.8036)*t63 + Scalar(6.054)*t328 + c6*t335 - Scalar(16.054)*t332
-      - s6*t337;
-  const Scalar t340 = t326*t5 - Scalar(0.1)*t338;
-  const Scalar t341 = Scalar(16.054)*t3 + c6*t337 + s6*t335 - Scalar(31.0896)*t71
-      - Scalar(6.054)*t329;
-  const Scalar t342 = c5*t330 - s5*t331;
-  const Scalar t343 = c5*t331 + s5*t330;
+  const Scalar t562 = Scalar(10.8036)*t399 + Scalar(6.054)*t551 + c6*t558 - Scalar(16.054)*t555
+      - s6*t560;
+  const Scalar t563 = Scalar(10)*t18*t549 - t561;
+  const Scalar t564 = Scalar(1.4616)*t407 + Scalar(16.054)*t16 + c6*t560 + s6*t558
+      - Scalar(6.054)*t552;
+  const Scalar t565 = c5*t553 - s5*t554;
+  const Scalar t566 = c5*t554 + s5*t553;
   // Link 4, inward
-  const Scalar t344 = Scalar(40)*t325*t5 + Scalar(7.5)*t5 + c5*t339 - Scalar(10)*s5*t340;
-  const Scalar t345 = Scalar(0.03076923076923077)*t341 + t3*t325;
-  const Scalar t346 = Scalar(0.1)*s5*t339 + c5*t340 - Scalar(0.75)*t66;
-  const Scalar t347 = c4*t342 - s4*t333;
-  const Scalar t348 = c4*t333 + s4*t342;
+  const Scalar t567 = Scalar(40)*t18*t548 + Scalar(7.5)*t18 + c5*t562 - s5*t563;
+  const Scalar t568 = Scalar(32.5)*t16*t548 + t564;
+  const Scalar t569 = c5*t563 + s5*t562 - Scalar(7.5)*t402;
+  const Scalar t570 = c4*t565 - s4*t556;
+  const Scalar t571 = c4*t556 + s4*t565;
   // Link 3, inward
-  const Scalar t349 = t48 - Scalar(0.0032311265187977517)*t347;
-  const Scalar t350 = Scalar(0.0032311265187977517)*t343 + t51;
-  const Scalar t351 = Scalar(0.008443093549476529)*c4*t344 + t53 - Scalar(0.26249240121580547)*t348
-      - Scalar(0.27440054035798717)*s4*t345;
-  const Scalar t352 = t55 - Scalar(0.012340425531914894)*t348 - Scalar(0.08443093549476528)*t346;
-  const Scalar t353 = Scalar(0.03076923076923077)*s4*t344 + Scalar(0.9566030769230769)*t347
-      + c4*t345 - Scalar(0.04497230769230769)*t343 - Scalar(8.671691538461538)*t59;
-  const Scalar t354 = c3*t350 - s3*t349;
-  const Scalar t355 = c3*t349 + s3*t350;
+  const Scalar t572 = Scalar(0.11349753694581281)*t570 + t384;
+  const Scalar t573 = t387 - Scalar(0.11349753694581281)*t566;
+  const Scalar t574 = c4*t567 - s4*t568;
+  const Scalar t575 = Scalar(0.008443093549476529)*t574 + t388 - Scalar(0.26249240121580547)*t571;
+  const Scalar t576 = t390 - Scalar(0.008443093549476529)*t569 - Scalar(0.012340425531914894)*t571;
+  const Scalar t577 = Scalar(281.829975)*t395 + Scalar(31.0896)*t570 + c4*t568 + s4*t567
+      - Scalar(1.4616)*t566;
+  const Scalar t578 = c3*t573 - s3*t572;
+  const Scalar t579 = c3*t572 + s3*t573;
   // Link 2, inward
-  const Scalar t356 = Scalar(28.230341628672747)*t355 + Scalar(5.013297872340425)*t37 + c3*t352
-      - Scalar(0.26249240121580547)*t348 - s3*t351;
-  const Scalar t357 = Scalar(5.013297872340425)*t35 + c3*t351 + s3*t352
-      - Scalar(28.230341628672747)*t354;
+  const Scalar t580 = Scalar(5.013297872340425)*t35 + c3*t576 - Scalar(0.26249240121580547)*t571
+      - Scalar(0.8036809249408984)*t579 - s3*t575;
+  const Scalar t581 = Scalar(0.8036809249408984)*t578 + Scalar(5.013297872340425)*t33 + c3*t575
+      + s3*t576;
   // Link 1, inward
-  const Scalar t358 = Scalar(0.008443093549476529)*t214 + c2*t356 - s2*t357 - t116;
-  const Scalar t359 = Scalar(0.18311922470137482)*t353 + t320 - Scalar(0.005634437683119224)*t210
-      - Scalar(54.21403735632184)*t354;
-  const Scalar t360 = Scalar(0.03076923076923077)*t207 + t107 - t353;
-  const Scalar t361 = Scalar(0.1)*t201 + t96 - t346;
-  const Scalar t362 = t195 + t85 - t341;
+  const Scalar t582 = Scalar(0.008443093549476529)*t140 + c2*t580 - s2*t581 - t453;
+  const Scalar t583 = t136 - t577;
+  const Scalar t584 = Scalar(1.5434027777777777)*t578 + t543 - Scalar(0.005634437683119224)*t583;
+  const Scalar t585 = t133 + t444 - t577;
+  const Scalar t586 = Scalar(10)*t432 + t127 - t569;
+  const Scalar t587 = t121 + t421 - t564;
   // Link 5, outward
-  const Scalar t363 = Scalar(1) + t5;
-  const Scalar t364 = (t363*t363) + t75;
-  const Scalar t365 = t11*t363;
-  const Scalar t366 = t11 + t365;
+  const Scalar t588 = Scalar(1) + t18;
+  const Scalar t589 = (t588*t588) + t410;
+  const Scalar t590 = t24*t588;
+  const Scalar t591 = t24 + t590;
   // Link 6, outward
-  const Scalar t367 = c6*t363 + t16;
-  const Scalar t368 = t11*t367;
-  const Scalar t369 = t12 - s6*t363;
-  const Scalar t370 = t11*t369;
+  const Scalar t592 = c6*t588 + t29;
+  const Scalar t593 = t24*t592;
+  const Scalar t594 = t26 - s6*t588;
+  const Scalar t595 = t24*t594;
   // Link 5, inward
-  const Scalar t371 = Scalar(10.8036)*t63 + c6*t368 - Scalar(16.054)*t365 - Scalar(6.054)*t11
-      - s6*t370;
-  const Scalar t372 = Scalar(10)*t363*t8 + t8;
-  const Scalar t373 = c6*t370 + s6*t368 - Scalar(6.054)*t81;
-  const Scalar t374 = s5*t364 + t86;
-  const Scalar t375 = c5*t364 - t88;
+  const Scalar t596 = Scalar(10.8036)*t399 + c6*t593 - Scalar(16.054)*t590 - Scalar(6.054)*t24
+      - s6*t595;
+  const Scalar t597 = Scalar(10)*t21*t588 + t21;
+  const Scalar t598 = c6*t595 + s6*t593 - Scalar(6.054)*t417;
+  const Scalar t599 = s5*t589 + t422;
+  const Scalar t600 = c5*t589 - t424;
   // Link 4, inward
-  const Scalar t376 = Scalar(40)*t64 + c5*t371 - s5*t372;
-  const Scalar t377 = Scalar(0.03076923076923077)*t373 + t65;
-  const Scalar t378 = c5*t372 + s5*t371 - Scalar(7.5)*t66;
-  const Scalar t379 = c4*t374 + s4*t366;
-  const Scalar t380 = c4*t366 - s4*t374;
+  const Scalar t601 = Scalar(40)*t400 + c5*t596 - s5*t597;
+  const Scalar t602 = Scalar(32.5)*t401 + t598;
+  const Scalar t603 = c5*t597 + s5*t596 - Scalar(7.5)*t402;
+  const Scalar t604 = c4*t599 + s4*t591;
+  const Scalar t605 = c4*t591 - s4*t599;
   // Link 3, inward
-  const Scalar t381 = Scalar(0.0032311265187977517)*t379 + t48;
-  const Scalar t382 = Scalar(0.0032311265187977517)*t375 + t51;
-  const Scalar t383 = Scalar(0.008443093549476529)*c4*t376 + t53 - Scalar(0.26249240121580547)*t380
-      - Scalar(0.27440054035798717)*s4*t377;
-  const Scalar t384 = t55 - Scalar(0.008443093549476529)*t378 - Scalar(0.012340425531914894)*t380;
-  const Scalar t385 = Scalar(0.03076923076923077)*s4*t376 + c4*t377
-      - Scalar(0.04497230769230769)*t375 - Scalar(0.9566030769230769)*t379
-      - Scalar(8.671691538461538)*t59;
-  const Scalar t386 = c3*t382 - s3*t381;
-  const Scalar t387 = c3*t381 + s3*t382;
+  const Scalar t606 = t384 - Scalar(0.11349753694581281)*t604;
+  const Scalar t607 = t387 - Scalar(0.11349753694581281)*t600;
+  const Scalar t608 = c4*t601 - s4*t602;
+  const Scalar t609 = Scalar(0.008443093549476529)*t608 + t388 - Scalar(0.26249240121580547)*t605;
+  const Scalar t610 = t390 - Scalar(0.008443093549476529)*t603 - Scalar(0.012340425531914894)*t605;
+  const Scalar t611 = c4*t602 + s4*t601;
+  const Scalar t612 = Scalar(0.6841817186644773)*t611 + Scalar(192.82291666666666)*t395
+      - Scalar(21.27093596059113)*t604 - t600;
+  const Scalar t613 = c3*t607 - s3*t606;
+  const Scalar t614 = c3*t606 + s3*t607;
   // Link 2, inward
-  const Scalar t388 = Scalar(28.230341628672747)*t387 + Scalar(5.013297872340425)*t37 + c3*t384
-      - Scalar(0.26249240121580547)*t380 - s3*t383;
-  const Scalar t389 = Scalar(5.013297872340425)*t35 + c3*t383 + s3*t384
-      - Scalar(28.230341628672747)*t386;
+  const Scalar t615 = Scalar(5.013297872340425)*t35 + c3*t610 - Scalar(0.26249240121580547)*t605
+      - Scalar(0.8036809249408984)*t614 - s3*t609;
+  const Scalar t616 = Scalar(0.8036809249408984)*t613 + Scalar(5.013297872340425)*t33 + c3*t609
+      + s3*t610;
   // Link 1, inward
-  const Scalar t390 = c2*t388 - Scalar(0.012340425531914894)*t224 - s2*t389 - t116;
-  const Scalar t391 = Scalar(0.17517241379310344)*t218 + Scalar(0.18311922470137482)*t385 + t320
-      - Scalar(54.21403735632184)*t386;
-  const Scalar t392 = t107 - Scalar(0.04497230769230769)*t215 - t385;
-  const Scalar t393 = t96 - Scalar(0.1)*t378;
-  const Scalar t394 = t85 - t373;
+  const Scalar t617 = c2*t615 - Scalar(0.012340425531914894)*t150 - s2*t616 - t453;
+  const Scalar t618 = Scalar(0.00823529411764706)*t612 + Scalar(0.17517241379310344)*t144
+      + Scalar(1.5434027777777777)*t613 + t543;
+  const Scalar t619 = t141 + t612 - Scalar(0.6841817186644773)*t444;
+  const Scalar t620 = t432 - Scalar(0.1)*t603;
+  const Scalar t621 = t421 - t598;
   // Link 6, outward
-  const Scalar t395 = Scalar(1) + t11;
-  const Scalar t396 = t17*t395;
-  const Scalar t397 = t14*t395;
+  const Scalar t622 = Scalar(1) + t24;
+  const Scalar t623 = t30*t622;
+  const Scalar t624 = t27*t622;
   // Link 5, inward
-  const Scalar t398 = c6*t396 - Scalar(16.054)*t79 - s6*t397;
-  const Scalar t399 = c6*t397 + s6*t396 - Scalar(6.054)*t81;
+  const Scalar t625 = c6*t623 - Scalar(16.054)*t415 - s6*t624;
+  const Scalar t626 = c6*t624 + s6*t623 - Scalar(6.054)*t417;
   // Link 4, inward
-  const Scalar t400 = Scalar(40)*t91 + c5*t398;
-  const Scalar t401 = Scalar(0.03076923076923077)*t399 + t65;
-  const Scalar t402 = Scalar(0.1)*s5*t398 - Scalar(0.75)*t95;
+  const Scalar t627 = Scalar(40)*t427 + c5*t625;
+  const Scalar t628 = Scalar(0.03076923076923077)*t626 + t401;
+  const Scalar t629 = Scalar(0.1)*s5*t625 - Scalar(0.75)*t431;
   // Link 3, inward
-  const Scalar t403 = Scalar(0.008443093549476529)*c4*t400 + t101
-      - Scalar(0.27440054035798717)*s4*t401;
-  const Scalar t404 = t103 - Scalar(0.08443093549476528)*t402;
-  const Scalar t405 = Scalar(0.03076923076923077)*s4*t400 + c4*t401
-      - Scalar(0.9566030769230769)*t106;
+  const Scalar t630 = Scalar(0.008443093549476529)*c4*t627 + t438
+      - Scalar(0.27440054035798717)*s4*t628;
+  const Scalar t631 = t440 - Scalar(0.08443093549476528)*t629;
+  const Scalar t632 = Scalar(0.03076923076923077)*s4*t627 + c4*t628
+      - Scalar(0.9566030769230769)*t443;
   // Link 2, inward
-  const Scalar t406 = Scalar(28.230341628672747)*t112 + c3*t404 - s3*t403;
-  const Scalar t407 = Scalar(5.013297872340425)*t114 + c3*t403 + s3*t404;
+  const Scalar t633 = c3*t631 - Scalar(0.8036809249408984)*t449 - s3*t630;
+  const Scalar t634 = Scalar(5.013297872340425)*t451 + c3*t630 + s3*t631;
   // Link 1, inward
-  const Scalar t408 = c2*t406 - s2*t407 - t116;
-  const Scalar t409 = t107 - t405;
-  const Scalar t410 = -Scalar(0.18311922470137482)*t409;
-  const Scalar t411 = t96 - t402;
-  const Scalar t412 = t85 - t399;
-  // Link 5, outward
-  const Scalar t413 = Scalar(0.18805002315886984)*c4 + t122;
-  const Scalar t414 = Scalar(0.18805002315886984)*s4 + t118;
-  const Scalar t415 = Scalar(4)*s5 + c5*t413 - t124;
-  // Link 5, inward
-  const Scalar t416 = t131 - Scalar(0.062289772019434406)*t140 - Scalar(0.484141024043852)*t414;
-  const Scalar t417 = -Scalar(6.054)*t126 - Scalar(7.7724)*t415 - t144;
-  const Scalar t418 = c5*t416 - Scalar(0.6228977201943441)*t152;
-  // Link 4, inward
-  const Scalar t419 = t120 - Scalar(1.3333333333333333)*t154 - Scalar(2.1405333333333334)*s5*t416;
-  const Scalar t420 = Scalar(5.1313628899835795)*t419 + t158;
-  // Link 3, inward
-  const Scalar t421 = Scalar(118.44) + Scalar(16.054)*c4*t418 + Scalar(31.0896)*t158 - s4*t417;
-  const Scalar t422 = Scalar(1.4616)*t163 + Scalar(16.054)*s4*t418 + c4*t417
-      - Scalar(2405.4768375)*t117;
-  // Link 2, inward
-  const Scalar t423 = Scalar(0.00033872962371521973)*c3*t420 + Scalar(0.0072050961340015705)*t169
-      + Scalar(1) - Scalar(0.0002317526161160507)*s3*t421;
-  const Scalar t424 = Scalar(1.4616)*s3*t420 + Scalar(148.44375) + Scalar(3343.6016625)*t167
-      + c3*t421;
-  // Link 1, inward
-  const Scalar t425 = c2*t423 - Scalar(0.0002317526161160507)*s2*t424
-      - Scalar(8.468240592880493e-05)*t187 - t172;
-  const Scalar t426 = Scalar(0.00010392949792849543)*t422 + Scalar(0.00015729729511477784)*t168
-      + t167 - Scalar(0.25)*t184;
-  const Scalar t427 = Scalar(0.6607201850016517)*t422 + t165 - Scalar(0.16518004625041294)*t182;
-  const Scalar t428 = Scalar(3)*t419 + t156 + t180;
-  const Scalar t429 = Scalar(0.6607201850016517)*t417 + t147 - Scalar(0.16518004625041294)*t178;
-  // Link 5, outward
-  const Scalar t430 = t18 - s5;
-  const Scalar t431 = c5 + t20;
-  const Scalar t432 = t173;
-  const Scalar t433 = t430*t431;
-  const Scalar t434 = s4 - t433;
-  const Scalar t435 = (t430*t430) + t129;
-  const Scalar t436 = c4*t431;
-  const Scalar t437 = t436 - t432;
-  // Link 6, outward
-  const Scalar t438 = t26 - s6*t430;
-  const Scalar t439 = t431*t438;
-  const Scalar t440 = c6*t430 + t23;
-  const Scalar t441 = t431*t440;
-  // Link 6, inward
-  const Scalar t442 = c6*t439 + s6*t441;
-  const Scalar t443 = c6*t441 - s6*t439;
-  // Link 5, inward
-  const Scalar t444 = Scalar(0.16518004625041294)*t442 + t432;
-  const Scalar t445 = t436 - Scalar(0.3771022798056559)*t444;
-  const Scalar t446 = t445 - Scalar(1.936564096175408)*t119;
-  const Scalar t447 = Scalar(0.1)*t32 + c4*t430;
-  const Scalar t448 = Scalar(0.062289772019434406)*t443 + s4;
-  const Scalar t449 = t433 - Scalar(2.6518004625041294)*t448;
-  const Scalar t450 = -Scalar(5.1353815659068385)*t125 - t449;
-  const Scalar t451 = c5*t434 + s5*t435;
-  const Scalar t452 = c5*t435 - s5*t434;
-  // Link 4, inward
-  const Scalar t453 = s5*t447;
-  const Scalar t454 = Scalar(0.21052631578947367)*t453 + c4;
-  const Scalar t455 = t454 - Scalar(0.33797894736842105)*c5*t446;
-  const Scalar t456 = Scalar(0.1862769230769231)*t450 + s4;
-  const Scalar t457 = c5*t447;
-  const Scalar t458 = t121 - Scalar(1.3333333333333333)*t457;
-  const Scalar t459 = Scalar(1.6054)*s5*t446 - Scalar(0.75)*t458;
-  const Scalar t460 = c4*t451 + s4*t437;
-  const Scalar t461 = c4*t437 - s4*t451;
-  const Scalar t462 = t459 - Scalar(0.14616)*t461;
-  // Link 3, inward
-  const Scalar t463 = Scalar(1) - Scalar(0.11349753694581281)*t460;
-  const Scalar t464 = Scalar(0.0032311265187977517)*t452 + Scalar(1);
-  const Scalar t465 = Scalar(3.809634089856415) + t461 - Scalar(1.045365652822809)*s4*t456
-      - Scalar(1.5278421079717976)*c4*t455;
-  const Scalar t466 = Scalar(21.27093596059113)*t460 + t452;
-  const Scalar t467 = Scalar(0.04497230769230769)*t466 + c4*t456
-      - Scalar(1.4615384615384615)*s4*t455 - Scalar(296.05868769230767)*t117;
-  const Scalar t468 = c3*t463 - Scalar(35.12630541871921)*s3*t464;
-  const Scalar t469 = Scalar(0.028468692852254496)*s3*t463 + c3*t464;
-  // Link 2, inward
-  const Scalar t470 = Scalar(3.061730249022181)*t468 + Scalar(555.1626134623797) + t461
-      - Scalar(0.3216509700993258)*c3*t462 - s3*t465;
-  const Scalar t471 = Scalar(3.10896)*c3*t465 + Scalar(334.36016625)*t469 + Scalar(59.3775)
-      - s3*t462;
-  // Link 1, inward
-  const Scalar t472 = Scalar(0.0018012740335003926)*c2*t470 - Scalar(0.0005793815402901268)*s2*t471
-      - Scalar(5.7938154029012675e-05)*t214 - t172;
-  const Scalar t473 = Scalar(9621.90735)*t469 + t210;
-  const Scalar t474 = Scalar(0.16518004625041294)*t473 + Scalar(5.368351503138421)*t467 + t168;
-  const Scalar t475 = Scalar(0.16518004625041294)*t207 + Scalar(5.368351503138421)*t467 + t165;
-  const Scalar t476 = t156 - Scalar(0.1)*t201 - t459;
-  const Scalar t477 = Scalar(0.16518004625041294)*t195 + t147 + t450;
-  // Link 5, outward
-  const Scalar t478 = Scalar(1) + c4;
-  const Scalar t479 = (t478*t478) + t128;
-  const Scalar t480 = t21*t478;
-  const Scalar t481 = t21 + t480;
-  // Link 6, outward
-  const Scalar t482 = c6*t478 - t25;
-  const Scalar t483 = t21*t482;
-  const Scalar t484 = s6*t478 + t22;
-  const Scalar t485 = t21*t484;
-  // Link 6, inward
-  const Scalar t486 = c6*t483 + s6*t485;
-  const Scalar t487 = c6*t485 - s6*t483;
-  // Link 5, inward
-  const Scalar t488 = t21 - Scalar(0.16518004625041294)*t486;
-  const Scalar t489 = Scalar(0.3771022798056559)*t488 + t480;
-  const Scalar t490 = Scalar(2.6518004625041294)*t489 - Scalar(5.1353815659068385)*t119;
-  const Scalar t491 = Scalar(10)*t19*t478 + t19;
-  const Scalar t492 = t135 - Scalar(0.16518004625041294)*t487;
-  const Scalar t493 = t148 - s5*t479;
-  const Scalar t494 = c5*t479 + t150;
-  const Scalar t495 = s5*t491;
-  const Scalar t496 = c5*t490 - Scalar(0.16518004625041294)*t495;
-  // Link 4, inward
-  const Scalar t497 = c5*t491;
-  const Scalar t498 = t121 - Scalar(0.13333333333333333)*t497;
-  const Scalar t499 = Scalar(6.054)*s5*t490 - Scalar(7.5)*t498;
-  const Scalar t500 = c4*t493 - s4*t481;
-  const Scalar t501 = c4*t481 + s4*t493;
-  const Scalar t502 = t499 - Scalar(1.4616)*t501;
-  // Link 3, inward
-  const Scalar t503 = Scalar(0.11349753694581281)*t500 + Scalar(1);
-  const Scalar t504 = Scalar(0.0032311265187977517)*t494 + Scalar(1);
-  const Scalar t505 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t501 + c4*t496
-      + s4*t492;
-  const Scalar t506 = t494 - Scalar(21.27093596059113)*t500;
-  const Scalar t507 = Scalar(1589.3471010901883)*t117 + c4*t492 - Scalar(0.24142715559960357)*t506
-      - s4*t496;
-  const Scalar t508 = c3*t503 - Scalar(35.12630541871921)*s3*t504;
-  const Scalar t509 = Scalar(0.028468692852254496)*s3*t503 + c3*t504;
-  // Link 2, inward
-  const Scalar t510 = Scalar(3.061730249022181)*t508 + t501;
-  const Scalar t511 = Scalar(0.0018012740335003926)*t510 + Scalar(1)
-      - Scalar(0.00035075758449164274)*s3*t505 - Scalar(5.7938154029012675e-05)*c3*t502;
-  const Scalar t512 = Scalar(3343.6016625)*t509 + Scalar(593.775) + Scalar(6.054)*c3*t505 - s3*t502;
-  // Link 1, inward
-  const Scalar t513 = Scalar(8.468240592880493e-05)*t224 + c2*t511
-      - Scalar(5.7938154029012675e-05)*s2*t512 - t172;
-  const Scalar t514 = t218 - Scalar(309.4895833333333)*t509;
-  const Scalar t515 = t168 - Scalar(5.1353815659068385)*t514 - t507;
-  const Scalar t516 = t165 - Scalar(0.24142715559960357)*t215 - t507;
-  const Scalar t517 = t156 - Scalar(0.1)*t499;
-  const Scalar t518 = t147 - t492;
-  // Link 6, outward
-  const Scalar t519 = Scalar(1) + t21;
-  const Scalar t520 = t27*t519;
-  const Scalar t521 = t24*t519;
-  // Link 6, inward
-  const Scalar t522 = c6*t520 + s6*t521;
-  const Scalar t523 = c6*t521 - s6*t520;
-  // Link 5, inward
-  const Scalar t524 = t133 - Scalar(0.062289772019434406)*t522;
-  const Scalar t525 = t135 - Scalar(0.16518004625041294)*t523;
-  const Scalar t526 = c5*t524 - Scalar(0.6228977201943441)*t152;
-  // Link 4, inward
-  const Scalar t527 = Scalar(1.6054)*s5*t524 - Scalar(0.75)*t155;
-  const Scalar t528 = t158 - Scalar(6.841817186644773)*t527;
-  // Link 3, inward
-  const Scalar t529 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t526
-      + Scalar(5.1353815659068385)*t158 + s4*t525;
-  const Scalar t530 = Scalar(1589.3471010901883)*t164 + c4*t525
-      - Scalar(2.6518004625041294)*s4*t526;
-  // Link 2, inward
-  const Scalar t531 = Scalar(0.0018012740335003926)*t169 + Scalar(1)
-      + Scalar(8.468240592880493e-05)*c3*t528 - Scalar(0.00035075758449164274)*s3*t529;
-  const Scalar t532 = Scalar(2287.6311319786537)*t167 + Scalar(4.142036124794745)*c3*t529
-      + Scalar(406.25) + s3*t528;
-  // Link 1, inward
-  const Scalar t533 = c2*t531 - Scalar(8.468240592880493e-05)*s2*t532 - t172;
-  const Scalar t534 = t165 - t530;
-  const Scalar t535 = t534;
-  const Scalar t536 = t156 - t527;
-  const Scalar t537 = t147 - t525;
-  // Link 5, inward
-  const Scalar t538 = t445 - Scalar(0.09104273078360534)*s4;
-  const Scalar t539 = -Scalar(1.4616)*t174 - Scalar(6.054)*t449;
-  // Link 4, inward
-  const Scalar t540 = t454 - Scalar(0.33797894736842105)*c5*t538;
-  const Scalar t541 = Scalar(0.03076923076923077)*t539 + s4;
-  const Scalar t542 = Scalar(1.6054)*s5*t538 - Scalar(0.75)*t458;
-  const Scalar t543 = t461 - Scalar(6.841817186644773)*t542;
-  const Scalar t544 = Scalar(0.04497230769230769)*t466 + c4*t541
-      - Scalar(1.4615384615384615)*s4*t540;
-  // Link 3, inward
-  const Scalar t545 = Scalar(3.809634089856415) + t461 - Scalar(1.045365652822809)*s4*t541
-      - Scalar(1.5278421079717976)*c4*t540;
-  // Link 2, inward
-  const Scalar t546 = s3*t545 - t461;
-  const Scalar t547 = Scalar(65.12586805555556)*t468 + c3*t543 - Scalar(21.27093596059113)*t546;
-  const Scalar t548 = Scalar(21.27093596059113)*c3*t545 + Scalar(2287.6311319786537)*t469 + s3*t543;
-  // Link 1, inward
-  const Scalar t549 = c2*t547 - Scalar(0.6841817186644773)*t214 - s2*t548 - t187;
-  const Scalar t550 = t184 - Scalar(0.00010392949792849543)*t473
-      - Scalar(0.0033777086826761015)*t544;
-  const Scalar t551 = t182 - Scalar(32.5)*t544 - t207;
-  const Scalar t552 = t180 - Scalar(0.1)*t201 - t542;
-  const Scalar t553 = t178 - t195 - t539;
-  // Link 5, inward
-  const Scalar t554 = s4 - Scalar(10.983853311439518)*t489;
-  const Scalar t555 = Scalar(6.054)*t176 - t487;
-  const Scalar t556 = Scalar(0.6841817186644773)*t495 + c5*t554;
-  // Link 4, inward
-  const Scalar t557 = -Scalar(5.1313628899835795)*t498 - s5*t554;
-  const Scalar t558 = t501 - t557;
-  const Scalar t559 = Scalar(0.6841817186644773)*c4*t555 + s4*t556 - t506;
-  // Link 3, inward
-  const Scalar t560 = Scalar(0.6841817186644773)*s4*t555 + Scalar(21.27093596059113)*t501
-      + Scalar(81.03448275862068) - c4*t556;
-  // Link 2, inward
-  const Scalar t561 = Scalar(21.27093596059113)*t510 + c3*t558 - s3*t560;
-  const Scalar t562 = Scalar(2287.6311319786537)*t509 + c3*t560 + s3*t558;
-  // Link 1, inward
-  const Scalar t563 = c2*t561 + t224 - s2*t562 - t187;
-  const Scalar t564 = Scalar(0.00015190335417228893)*t559 + Scalar(0.0032311265187977517)*t514
-      + t184;
-  const Scalar t565 = Scalar(0.6841817186644773)*t182 + t215 + t559;
-  const Scalar t566 = t180 - Scalar(0.14616)*t557;
-  const Scalar t567 = t178 + t555;
-  // Link 5, inward
-  const Scalar t568 = t175 - Scalar(0.062289772019434406)*t522;
-  const Scalar t569 = t176 - Scalar(0.16518004625041294)*t523;
-  const Scalar t570 = c5*t568 - Scalar(0.6228977201943441)*t152;
-  // Link 4, inward
-  const Scalar t571 = Scalar(1.6054)*s5*t568 - Scalar(0.75)*t155;
-  const Scalar t572 = t158 - Scalar(6.841817186644773)*t571;
-  const Scalar t573 = c4*t569 - Scalar(0.24142715559960357)*t163
-      - Scalar(2.6518004625041294)*s4*t570;
-  // Link 3, inward
-  const Scalar t574 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t570
-      + Scalar(5.1353815659068385)*t158 + s4*t569;
-  // Link 2, inward
-  const Scalar t575 = Scalar(21.27093596059113)*t169 + c3*t572 - Scalar(4.142036124794745)*s3*t574;
-  const Scalar t576 = Scalar(2287.6311319786537)*t167 + Scalar(4.142036124794745)*c3*t574 + s3*t572;
-  // Link 1, inward
-  const Scalar t577 = c2*t575 - s2*t576 - t187;
-  const Scalar t578 = t167 - Scalar(0.0006291891804591114)*t573 - t184;
-  const Scalar t579 = Scalar(6.054)*t573 + t182;
-  const Scalar t580 = t180 - t571;
-  const Scalar t581 = Scalar(6.054)*t569 + t178;
-  // Link 5, outward
-  const Scalar t582 = Scalar(1) + t190;
-  // Link 6, outward
-  const Scalar t583 = c6 + t30;
-  const Scalar t584 = c5*t583;
-  const Scalar t585 = t28 - s6;
-  const Scalar t586 = c5*t585;
-  // Link 5, inward
-  const Scalar t587 = c6*t584 - s6*t586;
-  const Scalar t588 = c5 - Scalar(0.04523249502442555)*t587;
-  const Scalar t589 = c6*t586 + s6*t584 - Scalar(6.054)*t189;
-  const Scalar t590 = s5*t582 + t196;
-  const Scalar t591 = c5*t582 - t198;
-  const Scalar t592 = Scalar(0.497557445268681)*t190 + c5*t588;
-  const Scalar t593 = t188 - Scalar(2.009818181818182)*s5*t588;
-  // Link 4, inward
-  const Scalar t594 = Scalar(2)*t18 + c4*t590;
-  const Scalar t595 = t173 - Scalar(0.5)*s4*t590;
-  const Scalar t596 = Scalar(0.04523249502442555)*s4*t589 + Scalar(2.812520354622761)*t595
-      + c4*t592;
-  const Scalar t597 = Scalar(0.26574545454545456)*t595 + t593;
-  const Scalar t598 = c4*t589 - Scalar(1.4616)*t591 - Scalar(22.108)*s4*t592 - Scalar(31.0896)*t594;
-  // Link 3, inward
-  const Scalar t599 = c3*t591 - s3*t594;
-  const Scalar t600 = c3*t594 + s3*t591;
-  // Link 2, inward
-  const Scalar t601 = Scalar(5.652654545454546)*t595 + c3*t597 - Scalar(0.9821454545454545)*t600
-      - Scalar(2.009818181818182)*s3*t596;
-  const Scalar t602 = Scalar(0.9821454545454545)*t599 + Scalar(2.009818181818182)*c3*t596 + s3*t597;
-  // Link 1, inward
-  const Scalar t603 = Scalar(0.13287272727272728)*t224 + c2*t601 - Scalar(0.09090909090909091)*t214
-      - s2*t602;
-  const Scalar t604 = t218 - t599;
-  const Scalar t605 = t210 - Scalar(31.0896)*t604 - t598;
-  const Scalar t606 = t207 - Scalar(1.4616)*t215 - t598;
-  const Scalar t607 = t201 - Scalar(11)*t593;
-  const Scalar t608 = t195 - t589;
-  // Link 6, outward
-  const Scalar t609 = Scalar(1) + c5;
-  const Scalar t610 = t31*t609;
-  const Scalar t611 = t29*t609;
-  // Link 6, inward
-  const Scalar t612 = c6*t610 - s6*t611;
-  // Link 5, inward
-  const Scalar t613 = c6*t611 + s6*t610 - Scalar(6.054)*t189;
-  const Scalar t614 = c5*t612;
-  const Scalar t615 = s5*t612;
-  // Link 4, inward
-  const Scalar t616 = Scalar(31.0896)*t203 + c4*t614 - s4*t613;
-  const Scalar t617 = t203 - Scalar(0.6841817186644773)*t615;
-  const Scalar t618 = c4*t613 + s4*t614 - Scalar(1.4616)*t206;
-  // Link 2, inward
-  const Scalar t619 = Scalar(21.27093596059113)*t211 + c3*t617 - Scalar(0.6841817186644773)*s3*t616;
-  const Scalar t620 = Scalar(0.6841817186644773)*c3*t616 + s3*t617 - Scalar(7.391625615763547)*t209;
-  // Link 1, inward
-  const Scalar t621 = Scalar(0.6841817186644773)*t214 + c2*t619 - s2*t620;
-  const Scalar t622 = t207 - t618;
-  const Scalar t623 = t622;
-  const Scalar t624 = t201 - t615;
-  const Scalar t625 = t195 - t613;
-  // Link 6, inward
-  const Scalar t626 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t627 = c5*t626;
-  const Scalar t628 = s5*t626;
-  // Link 4, inward
-  const Scalar t629 = Scalar(31.0896)*t21 + c4*t627;
-  const Scalar t630 = t21 - Scalar(0.6841817186644773)*t628;
-  const Scalar t631 = t215 - Scalar(0.6841817186644773)*s4*t627;
-  // Link 2, inward
-  const Scalar t632 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t216 + c3*t630
-      - Scalar(0.6841817186644773)*s3*t629;
-  const Scalar t633 = Scalar(0.6841817186644773)*c3*t629 + s3*t630 - Scalar(7.391625615763547)*t217;
-  // Link 1, inward
-  const Scalar t634 = c2*t632 - s2*t633 - t224;
-  const Scalar t635 = Scalar(0.04701250578971746)*t631 + t217 - t218;
-  const Scalar t636 = t215 - t631;
-  const Scalar t637 = qd[0]*t258 - qd[3]*t32 - qd[4]*t19;
-  const Scalar t638 = qd[1] + qd[2];
-  const Scalar t639 = qd[3]*t358 + qd[4]*t390 + qd[5]*t408;
-  const Scalar t640 = qd[0]*t296 + qd[2]*t425 + qd[3]*t472 + qd[4]*t513 + qd[5]*t533;
-  const Scalar t641 = qd[3]*t549 + qd[4]*t563 + qd[5]*t577;
-  const Scalar t642 = qd[2]*t549 - qd[5]*t621;
-  const Scalar t643 = qd[2]*t563 - qd[5]*t634;
-  const Scalar t644 = qd[2]*t577 - qd[3]*t621 - qd[4]*t634;
-  const Scalar t645 = qd[2]*t321 + qd[3]*t359 + qd[4]*t391 + qd[5]*t410;
-  const Scalar t646 = qd[3]*t474 + qd[4]*t515 + qd[5]*t535;
-  const Scalar t647 = qd[3]*t550 + qd[4]*t564 - qd[5]*t578;
-  const Scalar t648 = qd[4]*t605 + qd[5]*t623;
-  const Scalar t649 = qd[1]*t299 + qd[2]*t322 + qd[3]*t360 + qd[4]*t392 + qd[5]*t409;
-  const Scalar t650 = qd[2]*t427 + qd[3]*t475 + qd[4]*t516 + qd[5]*t534;
-  const Scalar t651 = qd[3]*t551 + qd[5]*t579;
-  const Scalar t652 = qd[2]*t551 - qd[4]*t606 - qd[5]*t622;
-  const Scalar t653 = qd[2]*t565 + qd[5]*t636;
-  const Scalar t654 = qd[2]*t579 - qd[3]*t622;
-  const Scalar t655 = qd[1]*t300 + qd[2]*t323 + qd[3]*t361 + qd[4]*t393 + qd[5]*t411;
-  const Scalar t656 = qd[0]*t300 - qd[2]*t428 - qd[3]*t476 - qd[4]*t517 - qd[5]*t536;
-  const Scalar t657 = qd[0]*t323 - qd[1]*t428 - qd[3]*t552 - qd[4]*t566 - qd[5]*t580;
-  const Scalar t658 = qd[0]*t361 - qd[1]*t476 - qd[2]*t552;
-  const Scalar t659 = qd[4]*t607 + qd[5]*t624;
-  const Scalar t660 = qd[0]*t393 - qd[1]*t517 - qd[2]*t566;
-  const Scalar t661 = qd[3]*t607 - qd[5]*t628;
-  const Scalar t662 = qd[0]*t411 - qd[1]*t536 - qd[2]*t580;
-  const Scalar t663 = qd[3]*t624 - qd[4]*t628;
-  const Scalar t664 = qd[1]*t301 + qd[2]*t324 + qd[3]*t362 + qd[4]*t394 + qd[5]*t412;
-  const Scalar t665 = qd[2]*t429 + qd[3]*t477 + qd[4]*t518 + qd[5]*t537;
-  const Scalar t666 = qd[0]*t324 - qd[3]*t553 - qd[4]*t567 - qd[5]*t581;
-  const Scalar t667 = qd[0]*t362 + qd[4]*t608 + qd[5]*t625 - qd[2]*t553;
-  const Scalar t668 = qd[0]*t394 + qd[3]*t608 - qd[2]*t567;
-  const Scalar t669 = qd[0]*t412 + qd[3]*t625 - qd[2]*t581;
-  const Scalar t670 = qd[3]*t338 - qd[4]*t8 - t258*t638;
-  const Scalar t671 = qd[0]*t338 + t32*t638 - qd[4]*s5;
-  const Scalar t672 = qd[0]*t8 + qd[3]*s5 - t19*t638;
-  C[0] = Scalar(0.0023688)*t639 + Scalar(0.0047376)*qd[0]*t116 - Scalar(0.0167651125)*qd[2]*t318
-      - Scalar(0.34519567175)*qd[1]*t296;
-  C[1] = -Scalar(0.34519567175)*t640 - Scalar(0.6903913435)*qd[1]*t172;
-  C[2] = -Scalar(0.0167651125)*qd[0]*t318 - Scalar(0.34519567175)*qd[1]*t425
-      - Scalar(2.9232e-05)*t641 - Scalar(5.8464e-05)*qd[2]*t187;
-  C[3] = Scalar(0.0023688)*qd[0]*t358 - Scalar(0.00022)*qd[4]*t603
-      - Scalar(0.34519567175)*qd[1]*t472 - Scalar(2.9232e-05)*t642 - Scalar(4e-05)*qd[3]*t214;
-  C[4] = Scalar(0.0023688)*qd[0]*t390 + Scalar(5.8464e-05)*qd[4]*t224 - Scalar(0.00022)*qd[3]*t603
-      - Scalar(0.34519567175)*qd[1]*t513 - Scalar(2.9232e-05)*t643;
-  C[5] = Scalar(0.0023688)*qd[0]*t408 - Scalar(0.34519567175)*qd[1]*t533 - Scalar(2.9232e-05)*t644;
-  C[6] = Scalar(0.0035496)*t645 + Scalar(0.0070992)*qd[0]*t110 - Scalar(0.34519567175)*qd[1]*t298;
-  C[7] = Scalar(0.00024216)*qd[1]*t168 - Scalar(0.00012108)*t646 - Scalar(0.34519567175)*qd[0]*t298
-      - Scalar(0.769752588)*qd[2]*t426;
-  C[8] = Scalar(0.0035496)*qd[0]*t321 + Scalar(0.192438147)*t647 - Scalar(0.384876294)*qd[2]*t184
-      - Scalar(0.769752588)*qd[1]*t426;
-  C[9] = Scalar(0.0035496)*qd[0]*t359 + Scalar(0.192438147)*qd[2]*t550 + Scalar(4e-05)*qd[3]*t210
-      - Scalar(0.00012108)*qd[1]*t474 - Scalar(2e-05)*t648;
-  C[10] = Scalar(0.0035496)*qd[0]*t391 + Scalar(0.192438147)*qd[2]*t564
-      - Scalar(0.00012108)*qd[1]*t515 - Scalar(0.000621792)*qd[5]*t635
-      - Scalar(0.001243584)*qd[4]*t218 - Scalar(2e-05)*qd[3]*t605;
-  C[11] = Scalar(0.0035496)*qd[0]*t410 - Scalar(0.00012108)*qd[1]*t535
-      - Scalar(0.000621792)*qd[4]*t635 - Scalar(0.192438147)*qd[2]*t578 - Scalar(2e-05)*qd[3]*t623;
-  C[12] = Scalar(0.0013)*qd[0]*t107 - Scalar(0.00065)*t649;
-  C[13] = Scalar(0.00024216)*qd[1]*t165 - Scalar(0.00012108)*t650 - Scalar(0.00065)*qd[0]*t299;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t565 + Scalar(2e-05)*t651 - Scalar(0.00012108)*qd[1]*t427
-      - Scalar(0.00065)*qd[0]*t322 - Scalar(4e-05)*qd[2]*t182;
-  C[15] = Scalar(2e-05)*t652 + Scalar(4e-05)*qd[3]*t207 - Scalar(0.00012108)*qd[1]*t475
-      - Scalar(0.00065)*qd[0]*t360;
-  C[16] = Scalar(2.9232e-05)*t653 - Scalar(0.00012108)*qd[1]*t516 - Scalar(0.00065)*qd[0]*t392
-      - Scalar(2e-05)*qd[3]*t606 - Scalar(5.8464e-05)*qd[4]*t215;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t636 + Scalar(2e-05)*t654 - Scalar(0.00012108)*qd[1]*t534
-      - Scalar(0.00065)*qd[0]*t409;
-  C[18] = Scalar(0.0002)*t655 - Scalar(0.0004)*qd[0]*t96;
-  C[19] = Scalar(0.0002)*t656 + Scalar(0.0004)*qd[1]*t156;
-  C[20] = Scalar(0.0002)*t657 + Scalar(0.0004)*qd[2]*t180;
-  C[21] = Scalar(0.0002)*t658 + Scalar(2e-05)*t659 - Scalar(4e-05)*qd[3]*t201;
-  C[22] = Scalar(0.0002)*t660 + Scalar(2e-05)*t661;
-  C[23] = Scalar(0.0002)*t662 + Scalar(2e-05)*t663;
-  C[24] = Scalar(4e-05)*qd[0]*t85 - Scalar(2e-05)*t664;
-  C[25] = Scalar(0.00024216)*qd[1]*t147 - Scalar(0.00012108)*t665 - Scalar(2e-05)*qd[0]*t301;
-  C[26] = -Scalar(0.00012108)*qd[1]*t429 - Scalar(2e-05)*t666 - Scalar(4e-05)*qd[2]*t178;
-  C[27] = Scalar(4e-05)*qd[3]*t195 - Scalar(0.00012108)*qd[1]*t477 - Scalar(2e-05)*t667;
-  C[28] = -Scalar(0.00012108)*qd[1]*t518 - Scalar(2e-05)*t668;
-  C[29] = -Scalar(0.00012108)*qd[1]*t537 - Scalar(2e-05)*t669;
-  C[30] = Scalar(2e-05)*t670;
-  C[31] = -Scalar(2e-05)*t637;
-  C[32] = -Scalar(2e-05)*t637;
-  C[33] = Scalar(2e-05)*t671;
-  C[34] = -Scalar(2e-05)*t672;
+  const Scalar t635 = c2*t633 - s2*t634 - t453;
+  const Scalar t636 = t444 - Scalar(32.5)*t632;
+  const Scalar t637 = -Scalar(0.005634437683119224)*t636;
+  const Scalar t638 = Scalar(0.03076923076923077)*t636;
+  const Scalar t639 = t432 - t629;
+  const Scalar t640 = t421 - t626;
+  const Scalar t641 = qd[0]*t481 - qd[3]*t14 - qd[4]*t1;
+  const Scalar t642 = qd[1] + qd[2];
+  const Scalar t643 = qd[3]*t582 + qd[4]*t617 + qd[5]*t635;
+  const Scalar t644 = qd[0]*t519 + qd[2]*t169 + qd[3]*t216 + qd[4]*t257 + qd[5]*t277;
+  const Scalar t645 = qd[3]*t293 + qd[4]*t307 + qd[5]*t321;
+  const Scalar t646 = qd[2]*t293 - qd[5]*t365;
+  const Scalar t647 = qd[2]*t307 - qd[5]*t378;
+  const Scalar t648 = qd[2]*t321 - qd[3]*t365 - qd[4]*t378;
+  const Scalar t649 = qd[2]*t544 + qd[3]*t584 + qd[4]*t618 + qd[5]*t637;
+  const Scalar t650 = qd[3]*t218 + qd[4]*t259 + qd[5]*t279;
+  const Scalar t651 = qd[3]*t294 + qd[4]*t308 - qd[5]*t322;
+  const Scalar t652 = qd[4]*t349 + qd[5]*t367;
+  const Scalar t653 = qd[2]*t545 - qd[3]*t585;
+  const Scalar t654 = qd[0]*t522 + qd[2]*t171 + qd[3]*t219 + qd[4]*t260 + qd[5]*t278;
+  const Scalar t655 = qd[0]*t545 + qd[3]*t295 + qd[5]*t323;
+  const Scalar t656 = qd[0]*t585 + qd[4]*t350 + qd[5]*t366 - qd[2]*t295;
+  const Scalar t657 = qd[0]*t619 + qd[2]*t309 + qd[5]*t380;
+  const Scalar t658 = qd[2]*t323 - qd[3]*t366;
+  const Scalar t659 = qd[1]*t523 + qd[2]*t546 - qd[4]*t620 - qd[5]*t639;
+  const Scalar t660 = qd[0]*t523 + qd[2]*t172 + qd[3]*t220 + qd[4]*t261 + qd[5]*t280;
+  const Scalar t661 = qd[0]*t546 + qd[1]*t172 + qd[3]*t296 + qd[4]*t310 + qd[5]*t324;
+  const Scalar t662 = qd[0]*t586 + qd[4]*t351 + qd[5]*t368;
+  const Scalar t663 = qd[1]*t220 + qd[2]*t296;
+  const Scalar t664 = qd[0]*t620 - qd[1]*t261 - qd[2]*t310;
+  const Scalar t665 = qd[3]*t351 - qd[5]*t372;
+  const Scalar t666 = qd[0]*t639 - qd[1]*t280 - qd[2]*t324;
+  const Scalar t667 = qd[3]*t368 - qd[4]*t372;
+  const Scalar t668 = qd[2]*t547 - qd[3]*t587 - qd[4]*t621 - qd[5]*t640;
+  const Scalar t669 = qd[0]*t524 + qd[2]*t173 + qd[3]*t221 + qd[4]*t262 + qd[5]*t281;
+  const Scalar t670 = qd[0]*t547 + qd[3]*t297 + qd[4]*t311 + qd[5]*t325;
+  const Scalar t671 = qd[0]*t587 + qd[4]*t352 + qd[5]*t369 - qd[2]*t297;
+  const Scalar t672 = qd[0]*t621 + qd[3]*t352 - qd[2]*t311;
+  const Scalar t673 = qd[0]*t640 + qd[3]*t369 - qd[2]*t325;
+  const Scalar t674 = qd[3]*t561 - qd[4]*t21 - t481*t642;
+  const Scalar t675 = qd[0]*t561 + t14*t642 - qd[4]*s5;
+  const Scalar t676 = qd[0]*t21 + qd[3]*s5 - t1*t642;
+  C[0] = Scalar(0.0023688)*t643 + Scalar(0.0047376)*qd[0]*t453 - Scalar(0.011273199)*qd[2]*t541
+      - Scalar(0.34519567175)*qd[1]*t519;
+  C[1] = -Scalar(0.34519567175)*t644 - Scalar(0.6903913435)*qd[1]*t98;
+  C[2] = -Scalar(0.011273199)*qd[0]*t541 - Scalar(0.34519567175)*qd[1]*t169
+      - Scalar(2.9232e-05)*t645 - Scalar(5.8464e-05)*qd[2]*t113;
+  C[3] = Scalar(0.0023688)*qd[0]*t582 - Scalar(0.00022)*qd[4]*t347
+      - Scalar(0.34519567175)*qd[1]*t216 - Scalar(2.9232e-05)*t646 - Scalar(4e-05)*qd[3]*t140;
+  C[4] = Scalar(0.0023688)*qd[0]*t617 + Scalar(5.8464e-05)*qd[4]*t150 - Scalar(0.00022)*qd[3]*t347
+      - Scalar(0.34519567175)*qd[1]*t257 - Scalar(2.9232e-05)*t647;
+  C[5] = Scalar(0.0023688)*qd[0]*t635 - Scalar(0.34519567175)*qd[1]*t277 - Scalar(2.9232e-05)*t648;
+  C[6] = Scalar(0.0035496)*t649 + Scalar(0.0070992)*qd[0]*t447 - Scalar(0.34519567175)*qd[1]*t521;
+  C[7] = Scalar(0.00024216)*qd[1]*t94 - Scalar(0.00012108)*t650 - Scalar(0.34519567175)*qd[0]*t521
+      - Scalar(0.769752588)*qd[2]*t170;
+  C[8] = Scalar(0.0035496)*qd[0]*t544 + Scalar(0.192438147)*t651 - Scalar(0.384876294)*qd[2]*t110
+      - Scalar(0.769752588)*qd[1]*t170;
+  C[9] = Scalar(0.0035496)*qd[0]*t584 + Scalar(0.192438147)*qd[2]*t294 + Scalar(4e-05)*qd[3]*t136
+      - Scalar(0.00012108)*qd[1]*t218 - Scalar(2e-05)*t652;
+  C[10] = Scalar(0.0035496)*qd[0]*t618 + Scalar(0.192438147)*qd[2]*t308
+      - Scalar(0.00012108)*qd[1]*t259 - Scalar(0.000621792)*qd[5]*t379
+      - Scalar(0.001243584)*qd[4]*t144 - Scalar(2e-05)*qd[3]*t349;
+  C[11] = Scalar(0.0035496)*qd[0]*t637 - Scalar(0.00012108)*qd[1]*t279
+      - Scalar(0.000621792)*qd[4]*t379 - Scalar(0.192438147)*qd[2]*t322 - Scalar(2e-05)*qd[3]*t367;
+  C[12] = Scalar(2.9232e-05)*qd[4]*t619 + Scalar(2e-05)*t653 + Scalar(4e-05)*qd[0]*t444
+      - Scalar(0.00012108)*qd[1]*t522 - Scalar(0.00065)*qd[5]*t638;
+  C[13] = Scalar(0.00024216)*qd[1]*t91 - Scalar(0.00012108)*t654;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t309 + Scalar(2e-05)*t655 - Scalar(0.00012108)*qd[1]*t171
+      - Scalar(4e-05)*qd[2]*t108;
+  C[15] = Scalar(4e-05)*qd[3]*t133 - Scalar(0.00012108)*qd[1]*t219 - Scalar(2e-05)*t656;
+  C[16] = Scalar(2.9232e-05)*t657 - Scalar(0.00012108)*qd[1]*t260 - Scalar(2e-05)*qd[3]*t350
+      - Scalar(5.8464e-05)*qd[4]*t141;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t380 + Scalar(2e-05)*t658 - Scalar(0.00012108)*qd[1]*t278
+      - Scalar(0.00065)*qd[0]*t638;
+  C[18] = Scalar(2e-05)*qd[3]*t586 - Scalar(0.0002)*t659 - Scalar(0.0004)*qd[0]*t432;
+  C[19] = Scalar(0.0004)*qd[1]*t82 - Scalar(0.0002)*t660;
+  C[20] = Scalar(0.0004)*qd[2]*t106 - Scalar(0.0002)*t661;
+  C[21] = Scalar(2e-05)*t662 - Scalar(0.0002)*t663 - Scalar(4e-05)*qd[3]*t127;
+  C[22] = Scalar(0.0002)*t664 + Scalar(2e-05)*t665;
+  C[23] = Scalar(0.0002)*t666 + Scalar(2e-05)*t667;
+  C[24] = Scalar(2e-05)*t668 + Scalar(4e-05)*qd[0]*t421 - Scalar(0.00012108)*qd[1]*t524;
+  C[25] = Scalar(0.00024216)*qd[1]*t73 - Scalar(0.00012108)*t669;
+  C[26] = Scalar(2e-05)*t670 - Scalar(0.00012108)*qd[1]*t173 - Scalar(4e-05)*qd[2]*t104;
+  C[27] = Scalar(4e-05)*qd[3]*t121 - Scalar(0.00012108)*qd[1]*t221 - Scalar(2e-05)*t671;
+  C[28] = -Scalar(0.00012108)*qd[1]*t262 - Scalar(2e-05)*t672;
+  C[29] = -Scalar(0.00012108)*qd[1]*t281 - Scalar(2e-05)*t673;
+  C[30] = Scalar(2e-05)*t674;
+  C[31] = -Scalar(2e-05)*t641;
+  C[32] = -Scalar(2e-05)*t641;
+  C[33] = Scalar(2e-05)*t675;
+  C[34] = -Scalar(2e-05)*t676;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1335 mul, 886 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1322 mul, 884 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   coriolis_matrix(x, qd, C);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1150 mul, 743 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1146 mul, 741 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1650,895 +1666,891 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 5, outward
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = t0;
+  const Scalar t2 = s4*s5;
   const Scalar t3 = t2;
-  const Scalar t4 = s4*t0;
-  const Scalar t5 = t4;
-  // Link 5, outward
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = s5*t1;
-  const Scalar t8 = t6 + t7;
-  const Scalar t9 = c5*t1;
-  const Scalar t10 = s5*t3;
-  const Scalar t11 = t9 - t10;
   // Link 6, outward
-  const Scalar t12 = c6*t8;
-  const Scalar t13 = s6*t5;
-  const Scalar t14 = t12 - t13;
-  const Scalar t15 = c6*t5;
-  const Scalar t16 = s6*t8;
-  const Scalar t17 = t15 + t16;
+  const Scalar t4 = c6*t1;
+  const Scalar t5 = c4*s6;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = s6*t1;
+  const Scalar t8 = c4*c6;
+  const Scalar t9 = t8 - t7;
+  const Scalar t10 = c6*s5;
+  const Scalar t11 = t10;
+  const Scalar t12 = s5*s6;
+  const Scalar t13 = t12;
+  // Link 4, inward
+  const Scalar t14 = c4*s5;
+  // Link 4, outward
+  const Scalar t15 = c4*s23;
+  const Scalar t16 = t15;
+  const Scalar t17 = s23*s4;
+  const Scalar t18 = t17;
   // Link 5, outward
-  const Scalar t18 = c5*s4;
-  const Scalar t19 = t18;
-  const Scalar t20 = s4*s5;
-  const Scalar t21 = t20;
+  const Scalar t19 = c23*s5;
+  const Scalar t20 = c5*t16;
+  const Scalar t21 = t19 + t20;
+  const Scalar t22 = c23*c5;
+  const Scalar t23 = s5*t16;
+  const Scalar t24 = t22 - t23;
   // Link 6, outward
-  const Scalar t22 = c6*t19;
-  const Scalar t23 = c4*s6;
-  const Scalar t24 = t22 + t23;
-  const Scalar t25 = s6*t19;
-  const Scalar t26 = c4*c6;
+  const Scalar t25 = s6*t18;
+  const Scalar t26 = c6*t21;
   const Scalar t27 = t26 - t25;
-  const Scalar t28 = c6*s5;
-  const Scalar t29 = t28;
-  const Scalar t30 = s5*s6;
-  const Scalar t31 = t30;
-  // Link 4, inward
-  const Scalar t32 = c4*s5;
+  const Scalar t28 = c6*t18;
+  const Scalar t29 = s6*t21;
+  const Scalar t30 = t28 + t29;
   // Link 2, outward
-  const Scalar t33 = (c2*c2);
-  const Scalar t34 = c2*s2;
-  const Scalar t35 = Scalar(29.06788528904046)*t34 + t33;
-  const Scalar t36 = (s2*s2);
-  const Scalar t37 = Scalar(29.06788528904046)*t36 + t34;
-  const Scalar t38 = Scalar(225.6396779918864)*t34 + t33 - t36;
+  const Scalar t31 = (c2*c2);
+  const Scalar t32 = c2*s2;
+  const Scalar t33 = Scalar(29.06788528904046)*t32 + t31;
+  const Scalar t34 = (s2*s2);
+  const Scalar t35 = Scalar(29.06788528904046)*t34 + t32;
+  const Scalar t36 = Scalar(225.6396779918864)*t32 + t31 - t34;
   // Link 3, outward
-  const Scalar t39 = s3*t34;
-  const Scalar t40 = c3*t33 - t39;
-  const Scalar t41 = c3*t34;
-  const Scalar t42 = s3*t33 + t41;
-  const Scalar t43 = t33 + t36;
-  const Scalar t44 = t43;
-  const Scalar t45 = t0*t1;
-  const Scalar t46 = (t1*t1);
-  const Scalar t47 = t45 - Scalar(0.028468692852254496)*t46;
-  const Scalar t48 = t47;
-  const Scalar t49 = (t0*t0);
-  const Scalar t50 = t45 - Scalar(35.12630541871921)*t49;
-  const Scalar t51 = -Scalar(0.028468692852254496)*t50;
-  const Scalar t52 = Scalar(0.03542287986286106)*t46 + t44;
-  const Scalar t53 = Scalar(28.230341628672747)*t52;
-  const Scalar t54 = Scalar(1.244274896873456)*t45 + t44;
-  const Scalar t55 = Scalar(0.8036809249408984)*t54;
-  const Scalar t56 = t45 - Scalar(0.03467397993703832)*t46;
-  const Scalar t57 = Scalar(0.028468692852254496)*t42 + t40;
-  const Scalar t58 = t56 - Scalar(1.1837982188017495)*t57;
-  const Scalar t59 = Scalar(28.8400697530488)*t58 + t49;
+  const Scalar t37 = s3*t32;
+  const Scalar t38 = c3*t31 - t37;
+  const Scalar t39 = c3*t32;
+  const Scalar t40 = s3*t31 + t39;
+  const Scalar t41 = t31 + t34;
+  const Scalar t42 = t41;
+  const Scalar t43 = Scalar(0.028468692852254496)*s3 + c3;
   // Link 4, outward
-  const Scalar t60 = t40 - t45;
-  const Scalar t61 = Scalar(21.27093596059113)*t60 + t46;
-  const Scalar t62 = -Scalar(0.04701250578971746)*t61;
-  const Scalar t63 = c4*t44 - Scalar(2.8777074308563813)*s4*t62;
-  const Scalar t64 = t1*t5;
-  const Scalar t65 = t1*t3;
-  const Scalar t66 = t3*t5;
+  const Scalar t44 = c3*s4;
+  const Scalar t45 = Scalar(0.04701250578971746)*s4 + t44;
+  const Scalar t46 = c4*s4;
+  const Scalar t47 = t46;
   // Link 5, outward
-  const Scalar t67 = Scalar(0.34749884205650766)*s4*t44 + c4*t62;
-  const Scalar t68 = t45 - Scalar(21.27093596059113)*t49;
-  const Scalar t69 = Scalar(0.04701250578971746)*t68 + t42;
-  const Scalar t70 = -t69;
-  const Scalar t71 = c5*t67 - s5*t70;
-  const Scalar t72 = t11*t8;
-  const Scalar t73 = t72;
-  const Scalar t74 = (t5*t5);
-  const Scalar t75 = (t8*t8);
-  const Scalar t76 = t74 + t75;
-  const Scalar t77 = t11*t5;
-  const Scalar t78 = t77;
-  const Scalar t79 = t77 - Scalar(0.6729537809891616)*t63;
-  const Scalar t80 = t5*t8;
-  const Scalar t81 = Scalar(5.1353815659068385)*t71 + t72;
+  const Scalar t48 = c3*c4;
+  const Scalar t49 = Scalar(0.04701250578971746)*c4 + t48;
+  const Scalar t50 = s3*s5;
+  const Scalar t51 = c5*t49 + s5 - t50;
+  const Scalar t52 = t1*t3;
+  const Scalar t53 = t52;
+  const Scalar t54 = (t1*t1);
+  const Scalar t55 = (c4*c4);
+  const Scalar t56 = t54 + t55;
+  const Scalar t57 = c4*t3;
+  const Scalar t58 = t57;
+  const Scalar t59 = t57 - Scalar(1.936564096175408)*t45;
+  const Scalar t60 = c4*t1;
+  const Scalar t61 = Scalar(5.1353815659068385)*t51 + t52;
   // Link 6, outward
-  const Scalar t82 = t11*t17;
-  const Scalar t83 = t11*t14;
-  // Link 5, inward
-  const Scalar t84 = c6*t82 - Scalar(16.054)*t79 - s6*t83;
-  const Scalar t85 = c6*t83 + s6*t82 - Scalar(6.054)*t81;
-  const Scalar t86 = c5*t73;
-  const Scalar t87 = s5*t76 + t86;
-  const Scalar t88 = s5*t73;
-  const Scalar t89 = c5*t76 - t88;
-  // Link 4, inward
-  const Scalar t90 = s5*t80;
-  const Scalar t91 = t64 - Scalar(0.25)*t90;
-  const Scalar t92 = Scalar(40)*t91 + c5*t84;
-  const Scalar t93 = Scalar(0.03076923076923077)*t85 + t65;
-  const Scalar t94 = c5*t80;
-  const Scalar t95 = t66 - Scalar(1.3333333333333333)*t94;
-  const Scalar t96 = Scalar(0.1)*s5*t84 - Scalar(0.75)*t95;
-  const Scalar t97 = c4*t87 + s4*t78;
-  const Scalar t98 = c4*t78 - s4*t87;
-  // Link 3, inward
-  const Scalar t99 = Scalar(0.0032311265187977517)*t97 + t48;
-  const Scalar t100 = Scalar(0.0032311265187977517)*t89 + t51;
-  const Scalar t101 = t53 - Scalar(0.26249240121580547)*t98;
-  const Scalar t102 = Scalar(0.008443093549476529)*c4*t92 + t101
-      - Scalar(0.27440054035798717)*s4*t93;
-  const Scalar t103 = t55 - Scalar(0.012340425531914894)*t98;
-  const Scalar t104 = t103 - Scalar(0.08443093549476528)*t96;
-  const Scalar t105 = Scalar(0.0051861055588568955)*t89 + t59;
-  const Scalar t106 = Scalar(9.065088486181875)*t105 + t97;
-  const Scalar t107 = Scalar(0.03076923076923077)*s4*t92 + c4*t93 - Scalar(0.9566030769230769)*t106;
-  const Scalar t108 = c3*t99 + s3*t100;
-  const Scalar t109 = c3*t100 - s3*t99;
-  // Link 2, inward
-  const Scalar t110 = Scalar(0.18311922470137482)*t107 + t38 - Scalar(54.21403735632184)*t109;
-  const Scalar t111 = t37 - Scalar(0.052359226979916636)*t98;
-  const Scalar t112 = Scalar(0.17758544824865183)*t111 + t108;
-  const Scalar t113 = Scalar(28.230341628672747)*t112 + c3*t104 - s3*t102;
-  const Scalar t114 = t35 - Scalar(5.631092017178224)*t109;
-  const Scalar t115 = Scalar(5.013297872340425)*t114 + c3*t102 + s3*t104;
-  const Scalar t116 = c2*t113 - s2*t115;
-  // Link 3, outward
-  const Scalar t117 = Scalar(0.028468692852254496)*s3 + c3;
-  // Link 4, outward
-  const Scalar t118 = c3*s4;
-  const Scalar t119 = Scalar(0.04701250578971746)*s4 + t118;
-  const Scalar t120 = c4*s4;
-  const Scalar t121 = t120;
-  // Link 5, outward
-  const Scalar t122 = c3*c4;
-  const Scalar t123 = Scalar(0.04701250578971746)*c4 + t122;
-  const Scalar t124 = s3*s5;
-  const Scalar t125 = c5*t123 + s5 - t124;
-  const Scalar t126 = t19*t21;
-  const Scalar t127 = t126;
-  const Scalar t128 = (t19*t19);
-  const Scalar t129 = (c4*c4);
-  const Scalar t130 = t128 + t129;
-  const Scalar t131 = c4*t21;
-  const Scalar t132 = t131;
-  const Scalar t133 = t131 - Scalar(1.936564096175408)*t119;
-  const Scalar t134 = c4*t19;
-  const Scalar t135 = Scalar(5.1353815659068385)*t125 + t126;
-  // Link 6, outward
-  const Scalar t136 = t21*t27;
-  const Scalar t137 = t21*t24;
+  const Scalar t62 = t3*t9;
+  const Scalar t63 = t3*t6;
   // Link 6, inward
-  const Scalar t138 = c6*t136;
-  const Scalar t139 = s6*t137;
-  const Scalar t140 = t138 + t139;
-  const Scalar t141 = t140;
-  const Scalar t142 = s6*t136;
-  const Scalar t143 = c6*t137;
-  const Scalar t144 = t142 - t143;
-  const Scalar t145 = -t144;
+  const Scalar t64 = c6*t62;
+  const Scalar t65 = s6*t63;
+  const Scalar t66 = t64 + t65;
+  const Scalar t67 = t66;
+  const Scalar t68 = s6*t62;
+  const Scalar t69 = c6*t63;
+  const Scalar t70 = t68 - t69;
+  const Scalar t71 = -t70;
   // Link 5, inward
-  const Scalar t146 = t133 - Scalar(0.062289772019434406)*t141;
-  const Scalar t147 = t135 - Scalar(0.16518004625041294)*t145;
-  const Scalar t148 = c5*t127;
-  const Scalar t149 = t148 - s5*t130;
-  const Scalar t150 = s5*t127;
-  const Scalar t151 = c5*t130 + t150;
-  const Scalar t152 = s5*t134;
-  const Scalar t153 = c5*t146 - Scalar(0.6228977201943441)*t152;
+  const Scalar t72 = t59 - Scalar(0.062289772019434406)*t67;
+  const Scalar t73 = t61 - Scalar(0.16518004625041294)*t71;
+  const Scalar t74 = c5*t53;
+  const Scalar t75 = t74 - s5*t56;
+  const Scalar t76 = s5*t53;
+  const Scalar t77 = c5*t56 + t76;
+  const Scalar t78 = s5*t60;
+  const Scalar t79 = c5*t72 - Scalar(0.6228977201943441)*t78;
   // Link 4, inward
-  const Scalar t154 = c5*t134;
-  const Scalar t155 = t121 - Scalar(1.3333333333333333)*t154;
-  const Scalar t156 = Scalar(1.6054)*s5*t146 - Scalar(0.75)*t155;
-  const Scalar t157 = c4*t149 - s4*t132;
-  const Scalar t158 = c4*t132 + s4*t149;
-  const Scalar t159 = t156 - Scalar(0.14616)*t158;
+  const Scalar t80 = c5*t60;
+  const Scalar t81 = t47 - Scalar(1.3333333333333333)*t80;
+  const Scalar t82 = Scalar(1.6054)*s5*t72 - Scalar(0.75)*t81;
+  const Scalar t83 = c4*t75 - s4*t58;
+  const Scalar t84 = c4*t58 + s4*t75;
+  const Scalar t85 = t82 - Scalar(0.14616)*t84;
   // Link 3, inward
-  const Scalar t160 = Scalar(0.11349753694581281)*t157 + Scalar(1);
-  const Scalar t161 = Scalar(0.0032311265187977517)*t151 + Scalar(1);
-  const Scalar t162 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t153
-      + Scalar(5.1353815659068385)*t158 + s4*t147;
-  const Scalar t163 = t151 - Scalar(21.27093596059113)*t157;
-  const Scalar t164 = t117 - Scalar(0.00015190335417228893)*t163;
-  const Scalar t165 = Scalar(1589.3471010901883)*t164 + c4*t147
-      - Scalar(2.6518004625041294)*s4*t153;
-  const Scalar t166 = c3*t160 - Scalar(35.12630541871921)*s3*t161;
-  const Scalar t167 = Scalar(0.028468692852254496)*s3*t160 + c3*t161;
-  const Scalar t168 = t165 - Scalar(1589.3471010901883)*t167;
+  const Scalar t86 = Scalar(0.11349753694581281)*t83 + Scalar(1);
+  const Scalar t87 = Scalar(0.0032311265187977517)*t77 + Scalar(1);
+  const Scalar t88 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t79
+      + Scalar(5.1353815659068385)*t84 + s4*t73;
+  const Scalar t89 = t77 - Scalar(21.27093596059113)*t83;
+  const Scalar t90 = t43 - Scalar(0.00015190335417228893)*t89;
+  const Scalar t91 = Scalar(1589.3471010901883)*t90 + c4*t73 - Scalar(2.6518004625041294)*s4*t79;
+  const Scalar t92 = c3*t86 - Scalar(35.12630541871921)*s3*t87;
+  const Scalar t93 = Scalar(0.028468692852254496)*s3*t86 + c3*t87;
+  const Scalar t94 = t91 - Scalar(1589.3471010901883)*t93;
   // Link 2, inward
-  const Scalar t169 = Scalar(3.061730249022181)*t166 + t158;
-  const Scalar t170 = Scalar(0.0018012740335003926)*t169 + Scalar(1)
-      - Scalar(0.00035075758449164274)*s3*t162 - Scalar(0.0005793815402901268)*c3*t159;
-  const Scalar t171 = Scalar(552.2962772547077)*t167 + Scalar(98.07978196233896) + c3*t162
-      - Scalar(1.6518004625041296)*s3*t159;
-  const Scalar t172 = c2*t170 - Scalar(0.00035075758449164274)*s2*t171;
+  const Scalar t95 = Scalar(3.061730249022181)*t92 + t84;
+  const Scalar t96 = Scalar(0.0018012740335003926)*t95 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t88 - Scalar(0.0005793815402901268)*c3*t85;
+  const Scalar t97 = Scalar(552.2962772547077)*t93 + Scalar(98.07978196233896) + c3*t88
+      - Scalar(1.6518004625041296)*s3*t85;
+  const Scalar t98 = c2*t96 - Scalar(0.00035075758449164274)*s2*t97;
   // Link 5, outward
-  const Scalar t173 = c4*c5;
-  const Scalar t174 = Scalar(21.27093596059113)*s5 + t173;
-  const Scalar t175 = t131 - Scalar(0.09104273078360534)*s4;
-  const Scalar t176 = Scalar(0.24142715559960357)*t174 + t126;
+  const Scalar t99 = c4*c5;
+  const Scalar t100 = Scalar(21.27093596059113)*s5 + t99;
+  const Scalar t101 = t57 - Scalar(0.09104273078360534)*s4;
+  const Scalar t102 = Scalar(0.24142715559960357)*t100 + t52;
   // Link 5, inward
-  const Scalar t177 = t141 - Scalar(16.054)*t175;
-  const Scalar t178 = t145 - Scalar(6.054)*t176;
-  const Scalar t179 = Scalar(10)*t152 + c5*t177;
+  const Scalar t103 = t67 - Scalar(16.054)*t101;
+  const Scalar t104 = t71 - Scalar(6.054)*t102;
+  const Scalar t105 = Scalar(10)*t78 + c5*t103;
   // Link 4, inward
-  const Scalar t180 = -Scalar(0.1)*s5*t177 - Scalar(0.75)*t155;
-  const Scalar t181 = t158 - Scalar(6.841817186644773)*t180;
-  const Scalar t182 = Scalar(1.4616)*t163 + c4*t178 - s4*t179;
+  const Scalar t106 = -Scalar(0.1)*s5*t103 - Scalar(0.75)*t81;
+  const Scalar t107 = t84 - Scalar(6.841817186644773)*t106;
+  const Scalar t108 = Scalar(1.4616)*t89 + c4*t104 - s4*t105;
   // Link 3, inward
-  const Scalar t183 = Scalar(118.44) + Scalar(31.0896)*t158 - c4*t179 - s4*t178;
-  const Scalar t184 = Scalar(0.00010392949792849543)*t182 + t167;
+  const Scalar t109 = Scalar(118.44) + Scalar(31.0896)*t84 - c4*t105 - s4*t104;
+  const Scalar t110 = Scalar(0.00010392949792849543)*t108 + t93;
   // Link 2, inward
-  const Scalar t185 = Scalar(21.27093596059113)*t169 + c3*t181 - Scalar(0.6841817186644773)*s3*t183;
-  const Scalar t186 = Scalar(0.6841817186644773)*c3*t183 + Scalar(2287.6311319786537)*t167
-      + s3*t181;
-  const Scalar t187 = c2*t185 - s2*t186;
+  const Scalar t111 = Scalar(21.27093596059113)*t95 + c3*t107 - Scalar(0.6841817186644773)*s3*t109;
+  const Scalar t112 = Scalar(0.6841817186644773)*c3*t109 + Scalar(2287.6311319786537)*t93 + s3*t107;
+  const Scalar t113 = c2*t111 - s2*t112;
   // Link 5, outward
-  const Scalar t188 = c5*s5;
-  const Scalar t189 = t188;
-  const Scalar t190 = (s5*s5);
-  const Scalar t191 = t190;
+  const Scalar t114 = c5*s5;
+  const Scalar t115 = t114;
+  const Scalar t116 = (s5*s5);
+  const Scalar t117 = t116;
   // Link 6, outward
-  const Scalar t192 = c5*t31;
-  const Scalar t193 = c5*t29;
+  const Scalar t118 = c5*t13;
+  const Scalar t119 = c5*t11;
   // Link 6, inward
-  const Scalar t194 = c6*t192 - s6*t193;
+  const Scalar t120 = c6*t118 - s6*t119;
   // Link 5, inward
-  const Scalar t195 = c6*t193 + s6*t192 - Scalar(6.054)*t189;
-  const Scalar t196 = c5*t189;
-  const Scalar t197 = s5*t191 + t196;
-  const Scalar t198 = s5*t189;
-  const Scalar t199 = c5*t191 - t198;
-  const Scalar t200 = c5*t194;
-  const Scalar t201 = s5*t194;
+  const Scalar t121 = c6*t119 + s6*t118 - Scalar(6.054)*t115;
+  const Scalar t122 = c5*t115;
+  const Scalar t123 = s5*t117 + t122;
+  const Scalar t124 = s5*t115;
+  const Scalar t125 = c5*t117 - t124;
+  const Scalar t126 = c5*t120;
+  const Scalar t127 = s5*t120;
   // Link 4, inward
-  const Scalar t202 = c4*t197;
-  const Scalar t203 = s4*t197;
-  const Scalar t204 = Scalar(31.0896)*t203 + c4*t200 - s4*t195;
-  const Scalar t205 = t201 - Scalar(1.4616)*t203;
-  const Scalar t206 = Scalar(21.27093596059113)*t202 + t199;
-  const Scalar t207 = c4*t195 + s4*t200 - Scalar(1.4616)*t206;
+  const Scalar t128 = c4*t123;
+  const Scalar t129 = s4*t123;
+  const Scalar t130 = Scalar(31.0896)*t129 + c4*t126 - s4*t121;
+  const Scalar t131 = t127 - Scalar(1.4616)*t129;
+  const Scalar t132 = Scalar(21.27093596059113)*t128 + t125;
+  const Scalar t133 = c4*t121 + s4*t126 - Scalar(1.4616)*t132;
   // Link 3, inward
-  const Scalar t208 = c3*t202 + s3*t199;
-  const Scalar t209 = c3*t199 - s3*t202;
-  const Scalar t210 = t207 - Scalar(31.0896)*t209;
+  const Scalar t134 = c3*t128 + s3*t125;
+  const Scalar t135 = c3*t125 - s3*t128;
+  const Scalar t136 = t133 - Scalar(31.0896)*t135;
   // Link 2, inward
-  const Scalar t211 = Scalar(0.34749884205650766)*t208 + t203;
-  const Scalar t212 = c3*t205 + s3*t204 - Scalar(31.0896)*t211;
-  const Scalar t213 = c3*t204 - Scalar(10.8036)*t209 - s3*t205;
-  const Scalar t214 = c2*t212 + s2*t213;
+  const Scalar t137 = Scalar(0.34749884205650766)*t134 + t129;
+  const Scalar t138 = c3*t131 + s3*t130 - Scalar(31.0896)*t137;
+  const Scalar t139 = c3*t130 - Scalar(10.8036)*t135 - s3*t131;
+  const Scalar t140 = c2*t138 + s2*t139;
   // Link 4, inward
-  const Scalar t215 = Scalar(21.27093596059113)*t32 + c5;
+  const Scalar t141 = Scalar(21.27093596059113)*t14 + c5;
   // Link 3, inward
-  const Scalar t216 = c3*t32 + c5*s3;
-  const Scalar t217 = c3*c5 - s3*t32;
-  const Scalar t218 = Scalar(21.27093596059113)*t217 + t215;
+  const Scalar t142 = c3*t14 + c5*s3;
+  const Scalar t143 = c3*c5 - s3*t14;
+  const Scalar t144 = Scalar(21.27093596059113)*t143 + t141;
   // Link 2, inward
-  const Scalar t219 = c3*t21;
-  const Scalar t220 = s3*t21;
-  const Scalar t221 = t21 - t220;
-  const Scalar t222 = Scalar(21.27093596059113)*t221 + Scalar(7.391625615763547)*t216 + t219;
-  const Scalar t223 = Scalar(21.27093596059113)*t219 + t220 - Scalar(7.391625615763547)*t217;
-  const Scalar t224 = c2*t222 - s2*t223;
+  const Scalar t145 = c3*t3;
+  const Scalar t146 = s3*t3;
+  const Scalar t147 = t3 - t146;
+  const Scalar t148 = Scalar(21.27093596059113)*t147 + Scalar(7.391625615763547)*t142 + t145;
+  const Scalar t149 = Scalar(21.27093596059113)*t145 + t146 - Scalar(7.391625615763547)*t143;
+  const Scalar t150 = c2*t148 - s2*t149;
   // Link 2, outward
-  const Scalar t225 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
-  const Scalar t226 = Scalar(225.6396779918864)*s2 + Scalar(97.24917504789272) + c2;
+  const Scalar t151 = Scalar(73.60170106521831) - Scalar(29.06788528904046)*s2 - c2;
+  const Scalar t152 = Scalar(225.6396779918864)*s2 + Scalar(97.24917504789272) + c2;
   // Link 3, outward
-  const Scalar t227 = Scalar(1) + t33;
-  const Scalar t228 = t39 - c3*t227;
-  const Scalar t229 = s3*t227 + t41;
-  const Scalar t230 = t43 - Scalar(5.7554148617127625)*s2;
-  // Link 4, outward
-  const Scalar t231 = t2 - s4;
-  const Scalar t232 = c4 + t4;
-  const Scalar t233 = c4*t1;
-  const Scalar t234 = s4*t1;
-  const Scalar t235 = Scalar(21.27093596059113)*t1 + t0;
-  const Scalar t236 = t235 - Scalar(3.6958128078817736)*t230;
-  const Scalar t237 = t228 + t45;
-  const Scalar t238 = Scalar(1) + t46 - Scalar(21.27093596059113)*t237;
-  const Scalar t239 = t1*t232 - Scalar(0.1875)*t233;
-  const Scalar t240 = t1*t231;
-  const Scalar t241 = t0 - Scalar(0.1875)*t231*t232;
+  const Scalar t153 = Scalar(1) + t31;
+  const Scalar t154 = t37 - c3*t153;
+  const Scalar t155 = s3*t153 + t39;
+  const Scalar t156 = t41 - Scalar(5.7554148617127625)*s2;
   // Link 5, outward
-  const Scalar t242 = c5*t231 + t7;
-  const Scalar t243 = t9 - s5*t231;
-  const Scalar t244 = c5*t233 - s5*t0;
-  const Scalar t245 = Scalar(2)*s4*t236 + c4*t238;
-  const Scalar t246 = Scalar(1) - Scalar(0.04701250578971746)*t68 - t229;
-  const Scalar t247 = t242*t243;
-  const Scalar t248 = t234 - t247;
-  const Scalar t249 = (t232*t232) + (t242*t242);
-  const Scalar t250 = t232*t243;
-  const Scalar t251 = t244 + t250;
-  const Scalar t252 = c4*t236 - Scalar(0.5)*s4*t238;
-  const Scalar t253 = Scalar(21.27093596059113)*s5*t246 + c5*t245;
-  // Link 6, outward
-  const Scalar t254 = c6*t232 + s6*t242;
-  const Scalar t255 = t243*t254;
-  const Scalar t256 = c6*t242 - s6*t232;
-  const Scalar t257 = t243*t256;
-  const Scalar t258 = c5*t0 + s5*t233;
-  // Link 6, inward
-  const Scalar t259 = c6*t255 - s6*t257;
-  const Scalar t260 = c6*t257 + s6*t255;
+  const Scalar t157 = Scalar(0.18805002315886984)*c4 + t48;
+  const Scalar t158 = Scalar(0.18805002315886984)*s4 + t44;
+  const Scalar t159 = Scalar(4)*s5 + c5*t157 - t50;
   // Link 5, inward
-  const Scalar t261 = t244 - Scalar(0.16518004625041294)*t259;
-  const Scalar t262 = Scalar(0.3771022798056559)*t261 + t250;
-  const Scalar t263 = Scalar(0.18208546156721067)*t252 + t262;
-  const Scalar t264 = Scalar(0.1)*t258 + t232*t242;
-  const Scalar t265 = Scalar(0.062289772019434406)*t260 + t234;
-  const Scalar t266 = t247 - Scalar(2.6518004625041294)*t265;
-  const Scalar t267 = Scalar(0.09104273078360534)*t253 - Scalar(0.3771022798056559)*t266;
-  const Scalar t268 = c5*t248 - s5*t249;
-  const Scalar t269 = c5*t249 + s5*t248;
+  const Scalar t160 = t57 - Scalar(0.062289772019434406)*t66 - Scalar(0.484141024043852)*t158;
+  const Scalar t161 = -Scalar(6.054)*t52 - Scalar(7.7724)*t159 - t70;
+  const Scalar t162 = c5*t160 - Scalar(0.6228977201943441)*t78;
   // Link 4, inward
-  const Scalar t270 = s5*t264;
-  const Scalar t271 = t239 - Scalar(0.25)*t270;
-  const Scalar t272 = c5*t263 - Scalar(2.4915908807773763)*t271;
-  const Scalar t273 = Scalar(0.49396923076923077)*t267 + t240;
-  const Scalar t274 = c5*t264;
-  const Scalar t275 = Scalar(0.25)*t274 + t241;
-  const Scalar t276 = Scalar(4)*t275 - Scalar(1.6054)*s5*t263;
-  const Scalar t277 = c4*t268 - s4*t251;
-  const Scalar t278 = c4*t251 + s4*t268;
+  const Scalar t163 = t46 - Scalar(1.3333333333333333)*t80 - Scalar(2.1405333333333334)*s5*t160;
+  const Scalar t164 = Scalar(5.1313628899835795)*t163 + t84;
   // Link 3, inward
-  const Scalar t279 = Scalar(0.11349753694581281)*t277 + Scalar(1) - Scalar(35.12630541871921)*t47;
-  const Scalar t280 = Scalar(0.0032311265187977517)*t269 + Scalar(1)
-      - Scalar(0.028468692852254496)*t50;
-  const Scalar t281 = Scalar(0.056748768472906407)*t278 + Scalar(35.12630541871921)*t1 + t0;
-  const Scalar t282 = Scalar(30.327235241744603)*t1 + t0;
-  const Scalar t283 = Scalar(18.13017697236375)*t282 + t278;
-  const Scalar t284 = Scalar(0.13554542384329618)*c4*t272 + Scalar(0.26249240121580547)*t283
-      + Scalar(0.27440054035798717)*s4*t273 + Scalar(1) - Scalar(28.230341628672747)*t230 - t46;
-  const Scalar t285 = Scalar(0.6724201224417671)*t1 + t0;
-  const Scalar t286 = Scalar(573.5191741926656)*t285 + t278;
-  const Scalar t287 = Scalar(0.015354881706097967)*t286 + Scalar(0.10505529355567848)*t276
-      - Scalar(1.244274896873456)*t45 - t230;
-  const Scalar t288 = t269 - Scalar(21.27093596059113)*t277;
-  const Scalar t289 = Scalar(0.0051861055588568955)*t288 + t49;
-  const Scalar t290 = Scalar(0.1153177549691086)*c4*t273 + Scalar(0.9719446095114617)*t229
-      - Scalar(0.05696342271612521)*s4*t272 - Scalar(28.8400697530488)*t56
-      - Scalar(34.14082320377739)*t228 - t289;
-  const Scalar t291 = c3*t279 - Scalar(35.12630541871921)*s3*t280;
-  const Scalar t292 = Scalar(0.028468692852254496)*s3*t279 + c3*t280;
+  const Scalar t165 = Scalar(118.44) + Scalar(16.054)*c4*t162 + Scalar(31.0896)*t84 - s4*t161;
+  const Scalar t166 = Scalar(1.4616)*t89 + Scalar(16.054)*s4*t162 + c4*t161
+      - Scalar(2405.4768375)*t43;
   // Link 2, inward
-  const Scalar t293 = Scalar(0.17374942102825383)*t291 + t281;
-  const Scalar t294 = Scalar(181.3231631492294) + Scalar(3.7290427000523634)*c2
-      + Scalar(420.709997028905)*s2 + Scalar(5.7554148617127625)*t293
-      + Scalar(6.237920693102299)*s2*t225 + c3*t287 - Scalar(1.244274896873456)*s3*t284;
-  const Scalar t295 = Scalar(0.16030982905982907)*s3*t287 + Scalar(0.19946949602122016)*c3*t284
-      + Scalar(0.5978021978021978)*s2 + Scalar(1) + Scalar(5.631092017178224)*t292 + c2*t225
+  const Scalar t167 = Scalar(1.4616)*c3*t164 + Scalar(31.0896)*t95 + Scalar(4314.945896875)
+      - s3*t165;
+  const Scalar t168 = Scalar(1.4616)*s3*t164 + Scalar(148.44375) + Scalar(3343.6016625)*t93
+      + c3*t165;
+  // Link 5, outward
+  const Scalar t169 = t0 - s5;
+  const Scalar t170 = c5 + t2;
+  const Scalar t171 = t99;
+  const Scalar t172 = t169*t170;
+  const Scalar t173 = s4 - t172;
+  const Scalar t174 = (t169*t169) + t55;
+  const Scalar t175 = c4*t170;
+  const Scalar t176 = t175 - t171;
+  // Link 6, outward
+  const Scalar t177 = t8 - s6*t169;
+  const Scalar t178 = t170*t177;
+  const Scalar t179 = c6*t169 + t5;
+  const Scalar t180 = t170*t179;
+  // Link 6, inward
+  const Scalar t181 = c6*t178 + s6*t180;
+  const Scalar t182 = c6*t180 - s6*t178;
+  // Link 5, inward
+  const Scalar t183 = Scalar(0.16518004625041294)*t181 + t171;
+  const Scalar t184 = t175 - Scalar(0.3771022798056559)*t183;
+  const Scalar t185 = t184 - Scalar(1.936564096175408)*t45;
+  const Scalar t186 = Scalar(0.1)*t14 + c4*t169;
+  const Scalar t187 = Scalar(0.062289772019434406)*t182 + s4;
+  const Scalar t188 = t172 - Scalar(2.6518004625041294)*t187;
+  const Scalar t189 = -Scalar(0.3771022798056559)*t188 - Scalar(1.936564096175408)*t51;
+  const Scalar t190 = c5*t173 + s5*t174;
+  const Scalar t191 = c5*t174 - s5*t173;
+  // Link 4, inward
+  const Scalar t192 = s5*t186;
+  const Scalar t193 = Scalar(0.21052631578947367)*t192 + c4;
+  const Scalar t194 = t193 - Scalar(0.33797894736842105)*c5*t185;
+  const Scalar t195 = Scalar(0.49396923076923077)*t189 + s4;
+  const Scalar t196 = c5*t186;
+  const Scalar t197 = t47 - Scalar(1.3333333333333333)*t196;
+  const Scalar t198 = Scalar(1.6054)*s5*t185 - Scalar(0.75)*t197;
+  const Scalar t199 = c4*t190 + s4*t176;
+  const Scalar t200 = c4*t176 - s4*t190;
+  const Scalar t201 = t198 - Scalar(0.14616)*t200;
+  // Link 3, inward
+  const Scalar t202 = Scalar(1) - Scalar(0.11349753694581281)*t199;
+  const Scalar t203 = Scalar(0.0032311265187977517)*t191 + Scalar(1);
+  const Scalar t204 = Scalar(3.809634089856415) + t200 - Scalar(1.045365652822809)*s4*t195
+      - Scalar(1.5278421079717976)*c4*t194;
+  const Scalar t205 = Scalar(21.27093596059113)*t199 + t191;
+  const Scalar t206 = Scalar(0.04497230769230769)*t205 + c4*t195
+      - Scalar(1.4615384615384615)*s4*t194 - Scalar(296.05868769230767)*t43;
+  const Scalar t207 = c3*t202 - Scalar(35.12630541871921)*s3*t203;
+  const Scalar t208 = Scalar(0.028468692852254496)*s3*t202 + c3*t203;
+  // Link 2, inward
+  const Scalar t209 = Scalar(3.061730249022181)*t207 + t200;
+  const Scalar t210 = Scalar(555.1626134623797) + t209 - Scalar(0.3216509700993258)*c3*t201
+      - s3*t204;
+  const Scalar t211 = Scalar(3.10896)*c3*t204 + Scalar(334.36016625)*t208 + Scalar(59.3775)
+      - s3*t201;
+  // Link 5, outward
+  const Scalar t212 = Scalar(1) + c4;
+  const Scalar t213 = (t212*t212) + t54;
+  const Scalar t214 = t212*t3;
+  const Scalar t215 = t214 + t3;
+  // Link 6, outward
+  const Scalar t216 = c6*t212 - t7;
+  const Scalar t217 = t216*t3;
+  const Scalar t218 = s6*t212 + t4;
+  const Scalar t219 = t218*t3;
+  // Link 6, inward
+  const Scalar t220 = c6*t217 + s6*t219;
+  const Scalar t221 = c6*t219 - s6*t217;
+  // Link 5, inward
+  const Scalar t222 = t3 - Scalar(0.16518004625041294)*t220;
+  const Scalar t223 = Scalar(0.3771022798056559)*t222 + t214;
+  const Scalar t224 = Scalar(2.6518004625041294)*t223 - Scalar(5.1353815659068385)*t45;
+  const Scalar t225 = Scalar(10)*t1*t212 + t1;
+  const Scalar t226 = t61 - Scalar(0.16518004625041294)*t221;
+  const Scalar t227 = t74 - s5*t213;
+  const Scalar t228 = c5*t213 + t76;
+  const Scalar t229 = s5*t225;
+  const Scalar t230 = c5*t224 - Scalar(0.16518004625041294)*t229;
+  // Link 4, inward
+  const Scalar t231 = c5*t225;
+  const Scalar t232 = t47 - Scalar(0.13333333333333333)*t231;
+  const Scalar t233 = Scalar(6.054)*s5*t224 - Scalar(7.5)*t232;
+  const Scalar t234 = c4*t227 - s4*t215;
+  const Scalar t235 = c4*t215 + s4*t227;
+  const Scalar t236 = t233 - Scalar(1.4616)*t235;
+  // Link 3, inward
+  const Scalar t237 = Scalar(0.11349753694581281)*t234 + Scalar(1);
+  const Scalar t238 = Scalar(0.0032311265187977517)*t228 + Scalar(1);
+  const Scalar t239 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t235 + c4*t230
+      + s4*t226;
+  const Scalar t240 = t228 - Scalar(21.27093596059113)*t234;
+  const Scalar t241 = Scalar(1589.3471010901883)*t43 + c4*t226 - Scalar(0.24142715559960357)*t240
+      - s4*t230;
+  const Scalar t242 = c3*t237 - Scalar(35.12630541871921)*s3*t238;
+  const Scalar t243 = Scalar(0.028468692852254496)*s3*t237 + c3*t238;
+  // Link 2, inward
+  const Scalar t244 = Scalar(3.061730249022181)*t242 + t235;
+  const Scalar t245 = Scalar(17259.7835875) + Scalar(31.0896)*t244 - Scalar(6.054)*s3*t239
+      - c3*t236;
+  const Scalar t246 = Scalar(3343.6016625)*t243 + Scalar(593.775) + Scalar(6.054)*c3*t239 - s3*t236;
+  // Link 6, outward
+  const Scalar t247 = Scalar(1) + t3;
+  const Scalar t248 = t247*t9;
+  const Scalar t249 = t247*t6;
+  // Link 6, inward
+  const Scalar t250 = c6*t248 + s6*t249;
+  const Scalar t251 = c6*t249 - s6*t248;
+  // Link 5, inward
+  const Scalar t252 = t59 - Scalar(0.062289772019434406)*t250;
+  const Scalar t253 = t61 - Scalar(0.16518004625041294)*t251;
+  const Scalar t254 = c5*t252 - Scalar(0.6228977201943441)*t78;
+  // Link 4, inward
+  const Scalar t255 = Scalar(1.6054)*s5*t252 - Scalar(0.75)*t81;
+  const Scalar t256 = t84 - Scalar(6.841817186644773)*t255;
+  // Link 3, inward
+  const Scalar t257 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t254
+      + Scalar(5.1353815659068385)*t84 + s4*t253;
+  const Scalar t258 = Scalar(1589.3471010901883)*t90 + c4*t253 - Scalar(2.6518004625041294)*s4*t254;
+  // Link 2, inward
+  const Scalar t259 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t95 + c3*t256
+      - Scalar(4.142036124794745)*s3*t257;
+  const Scalar t260 = Scalar(2287.6311319786537)*t93 + Scalar(4.142036124794745)*c3*t257
+      + Scalar(406.25) + s3*t256;
+  // Link 5, inward
+  const Scalar t261 = t184 - Scalar(0.09104273078360534)*s4;
+  const Scalar t262 = -Scalar(0.09104273078360534)*t100 - Scalar(0.3771022798056559)*t188;
+  // Link 4, inward
+  const Scalar t263 = t193 - Scalar(0.33797894736842105)*c5*t261;
+  const Scalar t264 = Scalar(0.49396923076923077)*t262 + s4;
+  const Scalar t265 = Scalar(1.6054)*s5*t261 - Scalar(0.75)*t197;
+  const Scalar t266 = t200 - Scalar(6.841817186644773)*t265;
+  const Scalar t267 = Scalar(0.04497230769230769)*t205 + c4*t264
+      - Scalar(1.4615384615384615)*s4*t263;
+  // Link 3, inward
+  const Scalar t268 = Scalar(0.26249240121580547)*t200 + Scalar(1)
+      - Scalar(0.27440054035798717)*s4*t264 - Scalar(0.4010469436001351)*c4*t263;
+  // Link 2, inward
+  const Scalar t269 = Scalar(21.27093596059113)*t209 + c3*t266 - Scalar(81.03448275862068)*s3*t268;
+  const Scalar t270 = Scalar(0.012340425531914894)*s3*t266 + Scalar(28.230341628672747)*t208
+      + c3*t268;
+  // Link 5, inward
+  const Scalar t271 = s4 - Scalar(10.983853311439518)*t223;
+  const Scalar t272 = t102 - Scalar(0.16518004625041294)*t221;
+  const Scalar t273 = Scalar(0.6841817186644773)*t229 + c5*t271;
+  // Link 4, inward
+  const Scalar t274 = -Scalar(5.1313628899835795)*t232 - s5*t271;
+  const Scalar t275 = t235 - t274;
+  const Scalar t276 = Scalar(4.142036124794745)*c4*t272 + s4*t273 - t240;
+  // Link 3, inward
+  const Scalar t277 = Scalar(21.27093596059113)*t235 + Scalar(4.142036124794745)*s4*t272
+      + Scalar(81.03448275862068) - c4*t273;
+  // Link 2, inward
+  const Scalar t278 = Scalar(21.27093596059113)*t244 + c3*t275 - s3*t277;
+  const Scalar t279 = Scalar(2287.6311319786537)*t243 + c3*t277 + s3*t275;
+  // Link 5, inward
+  const Scalar t280 = t101 - Scalar(0.062289772019434406)*t250;
+  const Scalar t281 = t102 - Scalar(0.16518004625041294)*t251;
+  const Scalar t282 = c5*t280 - Scalar(0.6228977201943441)*t78;
+  // Link 4, inward
+  const Scalar t283 = Scalar(1.6054)*s5*t280 - Scalar(0.75)*t81;
+  const Scalar t284 = t84 - Scalar(6.841817186644773)*t283;
+  const Scalar t285 = c4*t281 - Scalar(0.24142715559960357)*t89
+      - Scalar(2.6518004625041294)*s4*t282;
+  // Link 3, inward
+  const Scalar t286 = Scalar(0.051114488348530905)*s4*t281 + Scalar(0.13554542384329618)*c4*t282
+      + Scalar(0.26249240121580547)*t84 + Scalar(1);
+  // Link 2, inward
+  const Scalar t287 = Scalar(21.27093596059113)*t95 + c3*t284 - Scalar(81.03448275862068)*s3*t286;
+  const Scalar t288 = Scalar(0.012340425531914894)*s3*t284 + Scalar(28.230341628672747)*t93
+      + c3*t286;
+  // Link 5, outward
+  const Scalar t289 = Scalar(1) + t116;
+  // Link 6, outward
+  const Scalar t290 = c6 + t12;
+  const Scalar t291 = c5*t290;
+  const Scalar t292 = t10 - s6;
+  const Scalar t293 = c5*t292;
+  // Link 5, inward
+  const Scalar t294 = c6*t291 - s6*t293;
+  const Scalar t295 = c5 - Scalar(0.04523249502442555)*t294;
+  const Scalar t296 = c6*t293 + s6*t291 - Scalar(6.054)*t115;
+  const Scalar t297 = s5*t289 + t122;
+  const Scalar t298 = c5*t289 - t124;
+  const Scalar t299 = Scalar(0.497557445268681)*t116 + c5*t295;
+  const Scalar t300 = t114 - Scalar(2.009818181818182)*s5*t295;
+  // Link 4, inward
+  const Scalar t301 = Scalar(2)*t0 + c4*t297;
+  const Scalar t302 = t99 - Scalar(0.5)*s4*t297;
+  const Scalar t303 = Scalar(0.04523249502442555)*s4*t296 + Scalar(2.812520354622761)*t302
+      + c4*t299;
+  const Scalar t304 = Scalar(0.26574545454545456)*t302 + t300;
+  const Scalar t305 = c4*t296 - Scalar(1.4616)*t298 - Scalar(22.108)*s4*t299 - Scalar(31.0896)*t301;
+  // Link 3, inward
+  const Scalar t306 = c3*t298 - s3*t301;
+  const Scalar t307 = c3*t301 + s3*t298;
+  // Link 2, inward
+  const Scalar t308 = Scalar(5.652654545454546)*t302 + c3*t304 - Scalar(0.9821454545454545)*t307
+      - Scalar(2.009818181818182)*s3*t303;
+  const Scalar t309 = Scalar(0.48867378324588384)*t306 + Scalar(0.497557445268681)*s3*t304
+      + c3*t303;
+  // Link 6, outward
+  const Scalar t310 = Scalar(1) + c5;
+  const Scalar t311 = t13*t310;
+  const Scalar t312 = t11*t310;
+  // Link 6, inward
+  const Scalar t313 = c6*t311 - s6*t312;
+  // Link 5, inward
+  const Scalar t314 = c6*t312 + s6*t311 - Scalar(6.054)*t115;
+  const Scalar t315 = c5*t313;
+  const Scalar t316 = s5*t313;
+  // Link 4, inward
+  const Scalar t317 = Scalar(31.0896)*t129 + c4*t315 - s4*t314;
+  const Scalar t318 = t129 - Scalar(0.6841817186644773)*t316;
+  const Scalar t319 = c4*t314 + s4*t315 - Scalar(1.4616)*t132;
+  // Link 2, inward
+  const Scalar t320 = Scalar(21.27093596059113)*t137 + c3*t318 - Scalar(0.6841817186644773)*s3*t317;
+  const Scalar t321 = Scalar(1.4616)*s3*t318 + c3*t317 - Scalar(10.8036)*t135;
+  // Link 6, inward
+  const Scalar t322 = (c6*c6) + (s6*s6);
+  // Link 5, inward
+  const Scalar t323 = c5*t322;
+  const Scalar t324 = s5*t322;
+  // Link 4, inward
+  const Scalar t325 = Scalar(31.0896)*t3 + c4*t323;
+  const Scalar t326 = t3 - Scalar(0.6841817186644773)*t324;
+  const Scalar t327 = t141 - Scalar(0.6841817186644773)*s4*t323;
+  // Link 2, inward
+  const Scalar t328 = Scalar(21.27093596059113)*t3 + Scalar(7.391625615763547)*t142 + c3*t326
+      - Scalar(0.6841817186644773)*s3*t325;
+  const Scalar t329 = Scalar(1.4616)*s3*t326 + c3*t325 - Scalar(10.8036)*t143;
+  // Link 3, outward
+  const Scalar t330 = c23*s23;
+  const Scalar t331 = (c23*c23);
+  const Scalar t332 = t330 - Scalar(0.028468692852254496)*t331;
+  const Scalar t333 = -Scalar(35.12630541871921)*t332;
+  const Scalar t334 = (s23*s23);
+  const Scalar t335 = t330 - Scalar(35.12630541871921)*t334;
+  const Scalar t336 = t335;
+  const Scalar t337 = Scalar(28.230341628672747)*t42 + t331;
+  const Scalar t338 = Scalar(1.244274896873456)*t330 + t42;
+  const Scalar t339 = Scalar(0.8036809249408984)*t338;
+  const Scalar t340 = Scalar(0.028468692852254496)*t40 + t38;
+  const Scalar t341 = t330 - Scalar(0.03467397993703832)*t331;
+  const Scalar t342 = Scalar(28.8400697530488)*t341 + t334;
+  const Scalar t343 = t340 - Scalar(0.02929044780295042)*t342;
+  const Scalar t344 = Scalar(34.14082320377739)*t343;
+  // Link 4, outward
+  const Scalar t345 = t38 - t330;
+  const Scalar t346 = Scalar(21.27093596059113)*t345 + t331;
+  const Scalar t347 = t346;
+  const Scalar t348 = Scalar(0.13528823725424857)*s4*t347 + c4*t42;
+  const Scalar t349 = c23*t18;
+  const Scalar t350 = c23*t16;
+  const Scalar t351 = t16*t18;
+  // Link 5, outward
+  const Scalar t352 = c4*t347 - Scalar(7.391625615763547)*s4*t42;
+  const Scalar t353 = t40 - t334;
+  const Scalar t354 = Scalar(21.27093596059113)*t353 + t330;
+  const Scalar t355 = t354;
+  const Scalar t356 = c5*t352 - s5*t355;
+  const Scalar t357 = t21*t24;
+  const Scalar t358 = t357;
+  const Scalar t359 = (t21*t21);
+  const Scalar t360 = (t18*t18);
+  const Scalar t361 = t359 + t360;
+  const Scalar t362 = t18*t24;
+  const Scalar t363 = t362;
+  const Scalar t364 = t362 - Scalar(0.6729537809891616)*t348;
+  const Scalar t365 = t18*t21;
+  const Scalar t366 = t357 - Scalar(0.24142715559960357)*t356;
+  // Link 6, outward
+  const Scalar t367 = t24*t30;
+  const Scalar t368 = t24*t27;
+  // Link 5, inward
+  const Scalar t369 = c6*t367 - Scalar(16.054)*t364 - s6*t368;
+  const Scalar t370 = c6*t368 + s6*t367 - Scalar(6.054)*t366;
+  const Scalar t371 = c5*t358;
+  const Scalar t372 = s5*t361 + t371;
+  const Scalar t373 = s5*t358;
+  const Scalar t374 = c5*t361 - t373;
+  // Link 4, inward
+  const Scalar t375 = s5*t365;
+  const Scalar t376 = t349 - Scalar(0.25)*t375;
+  const Scalar t377 = Scalar(40)*t376 + c5*t369;
+  const Scalar t378 = Scalar(0.03076923076923077)*t370 + t350;
+  const Scalar t379 = c5*t365;
+  const Scalar t380 = t351 - Scalar(1.3333333333333333)*t379;
+  const Scalar t381 = Scalar(0.1)*s5*t369 - Scalar(0.75)*t380;
+  const Scalar t382 = c4*t372 + s4*t363;
+  const Scalar t383 = c4*t363 - s4*t372;
+  // Link 3, inward
+  const Scalar t384 = t333 - Scalar(0.11349753694581281)*t382;
+  const Scalar t385 = t336 - Scalar(0.11349753694581281)*t374;
+  const Scalar t386 = t337 - Scalar(0.26249240121580547)*t383;
+  const Scalar t387 = Scalar(0.008443093549476529)*c4*t377 + t386
+      - Scalar(0.27440054035798717)*s4*t378;
+  const Scalar t388 = t339 - Scalar(0.012340425531914894)*t383;
+  const Scalar t389 = t388 - Scalar(0.08443093549476528)*t381;
+  const Scalar t390 = t344 - Scalar(0.0051861055588568955)*t374;
+  const Scalar t391 = t382 - Scalar(9.065088486181875)*t390;
+  const Scalar t392 = Scalar(0.03076923076923077)*s4*t377 + c4*t378
+      - Scalar(0.9566030769230769)*t391;
+  const Scalar t393 = c3*t384 + s3*t385;
+  const Scalar t394 = c3*t385 - s3*t384;
+  // Link 2, inward
+  const Scalar t395 = Scalar(0.18311922470137482)*t392 + Scalar(1.5434027777777777)*t394 + t36;
+  const Scalar t396 = t35 - Scalar(0.052359226979916636)*t383;
+  const Scalar t397 = t393 - Scalar(6.237920693102299)*t396;
+  const Scalar t398 = c3*t389 - Scalar(0.8036809249408984)*t397 - s3*t387;
+  const Scalar t399 = Scalar(0.16030982905982907)*t394 + t33;
+  const Scalar t400 = Scalar(5.013297872340425)*t399 + c3*t387 + s3*t389;
+  const Scalar t401 = c2*t398 - s2*t400;
+  // Link 4, outward
+  const Scalar t402 = t15 - s4;
+  const Scalar t403 = c4 + t17;
+  const Scalar t404 = c23*c4;
+  const Scalar t405 = c23*s4;
+  const Scalar t406 = Scalar(0.04701250578971746)*s23 + c23;
+  const Scalar t407 = t406 - Scalar(0.17374942102825383)*t156;
+  const Scalar t408 = t154 + t330;
+  const Scalar t409 = Scalar(1) + t331 - Scalar(21.27093596059113)*t408;
+  const Scalar t410 = c23*t403 - Scalar(0.1875)*t404;
+  const Scalar t411 = c23*t402;
+  const Scalar t412 = s23 - Scalar(0.1875)*t402*t403;
+  // Link 5, outward
+  const Scalar t413 = c5*t402 + t19;
+  const Scalar t414 = t22 - s5*t402;
+  const Scalar t415 = c5*t404 - s23*s5;
+  const Scalar t416 = Scalar(42.54187192118226)*s4*t407 + c4*t409;
+  const Scalar t417 = Scalar(1) + t334 - Scalar(0.04701250578971746)*t330 - t155;
+  const Scalar t418 = t413*t414;
+  const Scalar t419 = t405 - t418;
+  const Scalar t420 = (t403*t403) + (t413*t413);
+  const Scalar t421 = t403*t414;
+  const Scalar t422 = t415 + t421;
+  const Scalar t423 = c4*t407 - Scalar(0.02350625289485873)*s4*t409;
+  const Scalar t424 = Scalar(21.27093596059113)*s5*t417 + c5*t416;
+  // Link 6, outward
+  const Scalar t425 = c6*t403 + s6*t413;
+  const Scalar t426 = t414*t425;
+  const Scalar t427 = c6*t413 - s6*t403;
+  const Scalar t428 = t414*t427;
+  const Scalar t429 = c5*s23 + s5*t404;
+  // Link 6, inward
+  const Scalar t430 = c6*t426 - s6*t428;
+  const Scalar t431 = c6*t428 + s6*t426;
+  // Link 5, inward
+  const Scalar t432 = t415 - Scalar(0.16518004625041294)*t430;
+  const Scalar t433 = Scalar(0.3771022798056559)*t432 + t421;
+  const Scalar t434 = Scalar(3.873128192350816)*t423 + t433;
+  const Scalar t435 = Scalar(0.1)*t429 + t403*t413;
+  const Scalar t436 = Scalar(0.062289772019434406)*t431 + t405;
+  const Scalar t437 = t418 - Scalar(2.6518004625041294)*t436;
+  const Scalar t438 = Scalar(0.09104273078360534)*t424 - Scalar(0.3771022798056559)*t437;
+  const Scalar t439 = c5*t419 - s5*t420;
+  const Scalar t440 = c5*t420 + s5*t419;
+  // Link 4, inward
+  const Scalar t441 = s5*t435;
+  const Scalar t442 = t410 - Scalar(0.25)*t441;
+  const Scalar t443 = c5*t434 - Scalar(2.4915908807773763)*t442;
+  const Scalar t444 = Scalar(0.49396923076923077)*t438 + t411;
+  const Scalar t445 = c5*t435;
+  const Scalar t446 = Scalar(0.25)*t445 + t412;
+  const Scalar t447 = Scalar(4)*t446 - Scalar(1.6054)*s5*t434;
+  const Scalar t448 = c4*t439 - s4*t422;
+  const Scalar t449 = c4*t422 + s4*t439;
+  // Link 3, inward
+  const Scalar t450 = Scalar(0.11349753694581281)*t448 + Scalar(1) - Scalar(35.12630541871921)*t332;
+  const Scalar t451 = Scalar(0.0032311265187977517)*t440 + Scalar(1)
+      - Scalar(0.028468692852254496)*t335;
+  const Scalar t452 = Scalar(0.0016155632593988758)*t449 + Scalar(0.028468692852254496)*s23 + c23;
+  const Scalar t453 = Scalar(0.03297366185967152)*s23 + c23;
+  const Scalar t454 = t449 - Scalar(3.809634089856415)*t331;
+  const Scalar t455 = Scalar(0.0018187170434096724)*t454 + t453;
+  const Scalar t456 = Scalar(0.13554542384329618)*c4*t443 + Scalar(0.27440054035798717)*s4*t444
+      + Scalar(1) + Scalar(144.3283341776427)*t455 - Scalar(28.230341628672747)*t156;
+  const Scalar t457 = Scalar(1.4871654886957997)*s23 + c23;
+  const Scalar t458 = Scalar(385.6458333333333)*t457 + t449;
+  const Scalar t459 = Scalar(0.015354881706097967)*t458 + Scalar(0.10505529355567848)*t447
+      - Scalar(1.244274896873456)*t330 - t156;
+  const Scalar t460 = t440 - Scalar(21.27093596059113)*t448;
+  const Scalar t461 = Scalar(0.1153177549691086)*c4*t444 + Scalar(0.9719446095114617)*t155
+      - Scalar(0.0051861055588568955)*t460 - Scalar(0.05696342271612521)*s4*t443
+      - Scalar(34.14082320377739)*t154 - t342;
+  const Scalar t462 = c3*t450 - Scalar(35.12630541871921)*s3*t451;
+  const Scalar t463 = Scalar(0.028468692852254496)*s3*t450 + c3*t451;
+  // Link 2, inward
+  const Scalar t464 = Scalar(0.004946418900510407)*t462 + t452;
+  const Scalar t465 = Scalar(181.3231631492294) + Scalar(202.16646024395808)*t464
+      + Scalar(3.7290427000523634)*c2 + Scalar(420.709997028905)*s2
+      + Scalar(6.237920693102299)*s2*t151 + c3*t459 - Scalar(1.244274896873456)*s3*t456;
+  const Scalar t466 = Scalar(0.16030982905982907)*s3*t459 + Scalar(0.19946949602122016)*c3*t456
+      + Scalar(0.5978021978021978)*s2 + Scalar(1) + Scalar(5.631092017178224)*t463 + c2*t151
       - Scalar(67.44394770746494)*c2;
   // Link 4, outward
-  const Scalar t296 = t235 - Scalar(3.6958128078817736)*t44;
-  const Scalar t297 = Scalar(1) + t61;
+  const Scalar t467 = t406 - Scalar(0.17374942102825383)*t42;
+  const Scalar t468 = Scalar(1) + t346;
   // Link 5, outward
-  const Scalar t298 = Scalar(2)*s4*t296 + c4*t297;
-  const Scalar t299 = Scalar(1) - t69;
-  const Scalar t300 = c4*t296 - Scalar(0.5)*s4*t297;
-  const Scalar t301 = Scalar(21.27093596059113)*s5*t299 + c5*t298;
+  const Scalar t469 = Scalar(42.54187192118226)*s4*t467 + c4*t468;
+  const Scalar t470 = Scalar(1) - Scalar(0.04701250578971746)*t354;
+  const Scalar t471 = c4*t467 - Scalar(0.02350625289485873)*s4*t468;
+  const Scalar t472 = Scalar(21.27093596059113)*s5*t470 + c5*t469;
   // Link 5, inward
-  const Scalar t302 = Scalar(0.18208546156721067)*t300 + t262;
-  const Scalar t303 = Scalar(0.09104273078360534)*t301 - Scalar(0.3771022798056559)*t266;
+  const Scalar t473 = Scalar(3.873128192350816)*t471 + t433;
+  const Scalar t474 = Scalar(0.09104273078360534)*t472 - Scalar(0.3771022798056559)*t437;
   // Link 4, inward
-  const Scalar t304 = c5*t302 - Scalar(2.4915908807773763)*t271;
-  const Scalar t305 = Scalar(0.49396923076923077)*t303 + t240;
-  const Scalar t306 = Scalar(4)*t275 - Scalar(1.6054)*s5*t302;
+  const Scalar t475 = c5*t473 - Scalar(2.4915908807773763)*t442;
+  const Scalar t476 = Scalar(0.49396923076923077)*t474 + t411;
+  const Scalar t477 = Scalar(4)*t446 - Scalar(1.6054)*s5*t473;
   // Link 3, inward
-  const Scalar t307 = Scalar(0.13554542384329618)*c4*t304 + Scalar(0.26249240121580547)*t283
-      + Scalar(0.27440054035798717)*s4*t305 + Scalar(1) - Scalar(28.230341628672747)*t52;
-  const Scalar t308 = Scalar(0.0017436208674412414)*t286 + Scalar(0.011929535217851953)*t306
-      - Scalar(0.11355482255189162)*t54;
-  const Scalar t309 = Scalar(0.1153177549691086)*c4*t305 - Scalar(0.05696342271612521)*s4*t304
-      - Scalar(28.8400697530488)*t58 - t289;
+  const Scalar t478 = Scalar(0.13554542384329618)*c4*t475 + Scalar(0.27440054035798717)*s4*t476
+      + Scalar(1) + Scalar(144.3283341776427)*t455 - Scalar(28.230341628672747)*t42;
+  const Scalar t479 = Scalar(0.0025930527794284478)*t458 + Scalar(0.017741193072170553)*t477
+      - Scalar(0.1688748131741487)*t338;
+  const Scalar t480 = Scalar(0.1153177549691086)*c4*t476 + Scalar(34.14082320377739)*t343
+      - Scalar(0.0051861055588568955)*t460 - Scalar(0.05696342271612521)*s4*t475;
   // Link 2, inward
-  const Scalar t310 = Scalar(0.6535551133343126)*t293 + c3*t308
-      - Scalar(0.14129341512023852)*s3*t307 - Scalar(0.7083459773980043)*t37;
-  const Scalar t311 = Scalar(28.230341628672747)*t292 + Scalar(7.077470660249916)*s3*t308 + c3*t307
-      - Scalar(5.013297872340425)*t35;
+  const Scalar t481 = Scalar(34.14082320377739)*t464 + c3*t479 - Scalar(0.21012669074678803)*s3*t478
+      - Scalar(1.053427691642807)*t35;
+  const Scalar t482 = Scalar(28.230341628672747)*t463 + Scalar(4.759033687943262)*s3*t479 + c3*t478
+      - Scalar(5.013297872340425)*t33;
   // Link 4, outward
-  const Scalar t312 = Scalar(1) + t1;
+  const Scalar t483 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t313 = s5*t312 + t6;
-  const Scalar t314 = c5*t312 - t10;
-  const Scalar t315 = c5*t5;
-  const Scalar t316 = t313*t314;
-  const Scalar t317 = t3 - t316;
-  const Scalar t318 = (t313*t313) + t74;
-  const Scalar t319 = t314*t5;
-  const Scalar t320 = t319 - t315;
+  const Scalar t484 = s5*t483 + t20;
+  const Scalar t485 = c5*t483 - t23;
+  const Scalar t486 = c5*t18;
+  const Scalar t487 = t484*t485;
+  const Scalar t488 = t16 - t487;
+  const Scalar t489 = (t484*t484) + t360;
+  const Scalar t490 = t18*t485;
+  const Scalar t491 = t490 - t486;
   // Link 6, outward
-  const Scalar t321 = s6*t313 + t15;
-  const Scalar t322 = t314*t321;
-  const Scalar t323 = c6*t313 - t13;
-  const Scalar t324 = t314*t323;
-  const Scalar t325 = s5*t5;
+  const Scalar t492 = s6*t484 + t28;
+  const Scalar t493 = t485*t492;
+  const Scalar t494 = c6*t484 - t25;
+  const Scalar t495 = t485*t494;
+  const Scalar t496 = s5*t18;
   // Link 5, inward
-  const Scalar t326 = Scalar(10.8036)*t63 + Scalar(6.054)*t315 + c6*t322 - Scalar(16.054)*t319
-      - s6*t324;
-  const Scalar t327 = t313*t5 - Scalar(0.1)*t325;
-  const Scalar t328 = Scalar(16.054)*t3 + c6*t324 + s6*t322 - Scalar(31.0896)*t71
-      - Scalar(6.054)*t316;
-  const Scalar t329 = c5*t317 - s5*t318;
-  const Scalar t330 = c5*t318 + s5*t317;
+  const Scalar t497 = Scalar(10.8036)*t348 + Scalar(6.054)*t486 + c6*t493 - Scalar(16.054)*t490
+      - s6*t495;
+  const Scalar t498 = t18*t484 - Scalar(0.1)*t496;
+  const Scalar t499 = Scalar(1.4616)*t356 + Scalar(16.054)*t16 + c6*t495 + s6*t493
+      - Scalar(6.054)*t487;
+  const Scalar t500 = c5*t488 - s5*t489;
+  const Scalar t501 = c5*t489 + s5*t488;
   // Link 4, inward
-  const Scalar t331 = Scalar(40)*t312*t5 + Scalar(7.5)*t5 + c5*t326 - Scalar(10)*s5*t327;
-  const Scalar t332 = Scalar(0.03076923076923077)*t328 + t3*t312;
-  const Scalar t333 = Scalar(0.1)*s5*t326 + c5*t327 - Scalar(0.75)*t66;
-  const Scalar t334 = c4*t329 - s4*t320;
-  const Scalar t335 = c4*t320 + s4*t329;
+  const Scalar t502 = Scalar(40)*t18*t483 + Scalar(7.5)*t18 + c5*t497 - Scalar(10)*s5*t498;
+  const Scalar t503 = Scalar(0.03076923076923077)*t499 + t16*t483;
+  const Scalar t504 = Scalar(0.1)*s5*t497 + c5*t498 - Scalar(0.75)*t351;
+  const Scalar t505 = c4*t500 - s4*t491;
+  const Scalar t506 = c4*t491 + s4*t500;
   // Link 3, inward
-  const Scalar t336 = t48 - Scalar(0.0032311265187977517)*t334;
-  const Scalar t337 = Scalar(0.0032311265187977517)*t330 + t51;
-  const Scalar t338 = Scalar(118.44)*t53 + c4*t331 - Scalar(31.0896)*t335 - Scalar(32.5)*s4*t332;
-  const Scalar t339 = t55 - Scalar(0.012340425531914894)*t335 - Scalar(0.08443093549476528)*t333;
-  const Scalar t340 = Scalar(0.03076923076923077)*s4*t331 + Scalar(0.9566030769230769)*t334
-      + c4*t332 - Scalar(0.04497230769230769)*t330 - Scalar(8.671691538461538)*t59;
-  const Scalar t341 = c3*t337 - s3*t336;
-  const Scalar t342 = c3*t336 + s3*t337;
+  const Scalar t507 = Scalar(0.11349753694581281)*t505 + t333;
+  const Scalar t508 = t336 - Scalar(0.11349753694581281)*t501;
+  const Scalar t509 = Scalar(118.44)*t337 + c4*t502 - Scalar(31.0896)*t506 - Scalar(32.5)*s4*t503;
+  const Scalar t510 = t339 - Scalar(0.012340425531914894)*t506 - Scalar(0.08443093549476528)*t504;
+  const Scalar t511 = Scalar(0.03076923076923077)*s4*t502 + Scalar(0.9566030769230769)*t505
+      + Scalar(8.671691538461538)*t344 + c4*t503 - Scalar(0.04497230769230769)*t501;
+  const Scalar t512 = c3*t508 - s3*t507;
+  const Scalar t513 = c3*t507 + s3*t508;
   // Link 2, inward
-  const Scalar t343 = Scalar(28.230341628672747)*t342 + Scalar(5.013297872340425)*t37 + c3*t339
-      - Scalar(0.008443093549476529)*s3*t338 - Scalar(0.26249240121580547)*t335;
-  const Scalar t344 = Scalar(118.44)*s3*t339 + Scalar(593.775)*t35 + c3*t338
-      - Scalar(3343.6016625)*t341;
+  const Scalar t514 = Scalar(5.013297872340425)*t35 + c3*t510 - Scalar(0.008443093549476529)*s3*t509
+      - Scalar(0.26249240121580547)*t506 - Scalar(0.8036809249408984)*t513;
+  const Scalar t515 = Scalar(118.44)*s3*t510 + Scalar(593.775)*t33 + Scalar(95.18796875)*t512
+      + c3*t509;
   // Link 5, outward
-  const Scalar t345 = Scalar(1) + t5;
-  const Scalar t346 = (t345*t345) + t75;
-  const Scalar t347 = t11*t345;
-  const Scalar t348 = t11 + t347;
+  const Scalar t516 = Scalar(1) + t18;
+  const Scalar t517 = (t516*t516) + t359;
+  const Scalar t518 = t24*t516;
+  const Scalar t519 = t24 + t518;
   // Link 6, outward
-  const Scalar t349 = c6*t345 + t16;
-  const Scalar t350 = t11*t349;
-  const Scalar t351 = t12 - s6*t345;
-  const Scalar t352 = t11*t351;
+  const Scalar t520 = c6*t516 + t29;
+  const Scalar t521 = t24*t520;
+  const Scalar t522 = t26 - s6*t516;
+  const Scalar t523 = t24*t522;
   // Link 5, inward
-  const Scalar t353 = Scalar(10.8036)*t63 + c6*t350 - Scalar(16.054)*t347 - Scalar(6.054)*t11
-      - s6*t352;
-  const Scalar t354 = Scalar(10)*t345*t8 + t8;
-  const Scalar t355 = c6*t352 + s6*t350 - Scalar(6.054)*t81;
-  const Scalar t356 = s5*t346 + t86;
-  const Scalar t357 = c5*t346 - t88;
+  const Scalar t524 = Scalar(10.8036)*t348 + c6*t521 - Scalar(16.054)*t518 - Scalar(6.054)*t24
+      - s6*t523;
+  const Scalar t525 = Scalar(10)*t21*t516 + t21;
+  const Scalar t526 = c6*t523 + s6*t521 - Scalar(6.054)*t366;
+  const Scalar t527 = s5*t517 + t371;
+  const Scalar t528 = c5*t517 - t373;
   // Link 4, inward
-  const Scalar t358 = Scalar(40)*t64 + c5*t353 - s5*t354;
-  const Scalar t359 = Scalar(0.03076923076923077)*t355 + t65;
-  const Scalar t360 = c5*t354 + s5*t353 - Scalar(7.5)*t66;
-  const Scalar t361 = c4*t356 + s4*t348;
-  const Scalar t362 = c4*t348 - s4*t356;
+  const Scalar t529 = Scalar(40)*t349 + c5*t524 - s5*t525;
+  const Scalar t530 = Scalar(0.03076923076923077)*t526 + t350;
+  const Scalar t531 = c5*t525 + s5*t524 - Scalar(7.5)*t351;
+  const Scalar t532 = c4*t527 + s4*t519;
+  const Scalar t533 = c4*t519 - s4*t527;
   // Link 3, inward
-  const Scalar t363 = Scalar(0.0032311265187977517)*t361 + t48;
-  const Scalar t364 = Scalar(0.0032311265187977517)*t357 + t51;
-  const Scalar t365 = Scalar(118.44)*t53 + c4*t358 - Scalar(31.0896)*t362 - Scalar(32.5)*s4*t359;
-  const Scalar t366 = t55 - Scalar(0.008443093549476529)*t360 - Scalar(0.012340425531914894)*t362;
-  const Scalar t367 = Scalar(0.03076923076923077)*s4*t358 + c4*t359
-      - Scalar(0.04497230769230769)*t357 - Scalar(0.9566030769230769)*t361
-      - Scalar(8.671691538461538)*t59;
-  const Scalar t368 = c3*t364 - s3*t363;
-  const Scalar t369 = c3*t363 + s3*t364;
+  const Scalar t534 = t333 - Scalar(0.11349753694581281)*t532;
+  const Scalar t535 = t336 - Scalar(0.11349753694581281)*t528;
+  const Scalar t536 = Scalar(118.44)*t337 + c4*t529 - Scalar(31.0896)*t533 - Scalar(32.5)*s4*t530;
+  const Scalar t537 = t339 - Scalar(0.008443093549476529)*t531 - Scalar(0.012340425531914894)*t533;
+  const Scalar t538 = Scalar(0.03076923076923077)*s4*t529 + Scalar(8.671691538461538)*t344 + c4*t530
+      - Scalar(0.04497230769230769)*t528 - Scalar(0.9566030769230769)*t532;
+  const Scalar t539 = c3*t535 - s3*t534;
+  const Scalar t540 = c3*t534 + s3*t535;
   // Link 2, inward
-  const Scalar t370 = Scalar(28.230341628672747)*t369 + Scalar(5.013297872340425)*t37 + c3*t366
-      - Scalar(0.008443093549476529)*s3*t365 - Scalar(0.26249240121580547)*t362;
-  const Scalar t371 = Scalar(118.44)*s3*t366 + Scalar(593.775)*t35 + c3*t365
-      - Scalar(3343.6016625)*t368;
+  const Scalar t541 = Scalar(5.013297872340425)*t35 + c3*t537 - Scalar(0.008443093549476529)*s3*t536
+      - Scalar(0.26249240121580547)*t533 - Scalar(0.8036809249408984)*t540;
+  const Scalar t542 = Scalar(118.44)*s3*t537 + Scalar(593.775)*t33 + Scalar(95.18796875)*t539
+      + c3*t536;
   // Link 6, outward
-  const Scalar t372 = Scalar(1) + t11;
-  const Scalar t373 = t17*t372;
-  const Scalar t374 = t14*t372;
+  const Scalar t543 = Scalar(1) + t24;
+  const Scalar t544 = t30*t543;
+  const Scalar t545 = t27*t543;
   // Link 5, inward
-  const Scalar t375 = c6*t373 - Scalar(16.054)*t79 - s6*t374;
-  const Scalar t376 = c6*t374 + s6*t373 - Scalar(6.054)*t81;
+  const Scalar t546 = c6*t544 - Scalar(16.054)*t364 - s6*t545;
+  const Scalar t547 = c6*t545 + s6*t544 - Scalar(6.054)*t366;
   // Link 4, inward
-  const Scalar t377 = Scalar(40)*t91 + c5*t375;
-  const Scalar t378 = Scalar(0.03076923076923077)*t376 + t65;
-  const Scalar t379 = Scalar(0.1)*s5*t375 - Scalar(0.75)*t95;
+  const Scalar t548 = Scalar(40)*t376 + c5*t546;
+  const Scalar t549 = Scalar(0.03076923076923077)*t547 + t350;
+  const Scalar t550 = Scalar(0.1)*s5*t546 - Scalar(0.75)*t380;
   // Link 3, inward
-  const Scalar t380 = Scalar(118.44)*t101 + c4*t377 - Scalar(32.5)*s4*t378;
-  const Scalar t381 = t103 - Scalar(0.08443093549476528)*t379;
-  const Scalar t382 = Scalar(0.03076923076923077)*s4*t377 + c4*t378
-      - Scalar(0.9566030769230769)*t106;
+  const Scalar t551 = Scalar(118.44)*t386 + c4*t548 - Scalar(32.5)*s4*t549;
+  const Scalar t552 = t388 - Scalar(0.08443093549476528)*t550;
+  const Scalar t553 = Scalar(0.03076923076923077)*s4*t548 + c4*t549
+      - Scalar(0.9566030769230769)*t391;
   // Link 2, inward
-  const Scalar t383 = Scalar(28.230341628672747)*t112 + c3*t381
-      - Scalar(0.008443093549476529)*s3*t380;
-  const Scalar t384 = Scalar(118.44)*s3*t381 + Scalar(593.775)*t114 + c3*t380;
-  // Link 5, outward
-  const Scalar t385 = Scalar(0.18805002315886984)*c4 + t122;
-  const Scalar t386 = Scalar(0.18805002315886984)*s4 + t118;
-  const Scalar t387 = Scalar(4)*s5 + c5*t385 - t124;
-  // Link 5, inward
-  const Scalar t388 = t131 - Scalar(0.062289772019434406)*t140 - Scalar(0.484141024043852)*t386;
-  const Scalar t389 = -Scalar(6.054)*t126 - Scalar(7.7724)*t387 - t144;
-  const Scalar t390 = c5*t388 - Scalar(0.6228977201943441)*t152;
-  // Link 4, inward
-  const Scalar t391 = t120 - Scalar(1.3333333333333333)*t154 - Scalar(2.1405333333333334)*s5*t388;
-  const Scalar t392 = Scalar(5.1313628899835795)*t391 + t158;
-  // Link 3, inward
-  const Scalar t393 = Scalar(118.44) + Scalar(16.054)*c4*t390 + Scalar(31.0896)*t158 - s4*t389;
-  const Scalar t394 = Scalar(1.4616)*t163 + Scalar(16.054)*s4*t390 + c4*t389
-      - Scalar(2405.4768375)*t117;
-  // Link 2, inward
-  const Scalar t395 = Scalar(1.4616)*c3*t392 + Scalar(31.0896)*t169 + Scalar(4314.945896875)
-      - s3*t393;
-  const Scalar t396 = Scalar(1.4616)*s3*t392 + Scalar(148.44375) + Scalar(3343.6016625)*t167
-      + c3*t393;
-  // Link 5, outward
-  const Scalar t397 = t18 - s5;
-  const Scalar t398 = c5 + t20;
-  const Scalar t399 = t173;
-  const Scalar t400 = t397*t398;
-  const Scalar t401 = s4 - t400;
-  const Scalar t402 = (t397*t397) + t129;
-  const Scalar t403 = c4*t398;
-  const Scalar t404 = t403 - t399;
-  // Link 6, outward
-  const Scalar t405 = t26 - s6*t397;
-  const Scalar t406 = t398*t405;
-  const Scalar t407 = c6*t397 + t23;
-  const Scalar t408 = t398*t407;
-  // Link 6, inward
-  const Scalar t409 = c6*t406 + s6*t408;
-  const Scalar t410 = c6*t408 - s6*t406;
-  // Link 5, inward
-  const Scalar t411 = Scalar(0.16518004625041294)*t409 + t399;
-  const Scalar t412 = t403 - Scalar(0.3771022798056559)*t411;
-  const Scalar t413 = t412 - Scalar(1.936564096175408)*t119;
-  const Scalar t414 = Scalar(0.1)*t32 + c4*t397;
-  const Scalar t415 = Scalar(0.062289772019434406)*t410 + s4;
-  const Scalar t416 = t400 - Scalar(2.6518004625041294)*t415;
-  const Scalar t417 = -Scalar(0.3771022798056559)*t416 - Scalar(1.936564096175408)*t125;
-  const Scalar t418 = c5*t401 + s5*t402;
-  const Scalar t419 = c5*t402 - s5*t401;
-  // Link 4, inward
-  const Scalar t420 = s5*t414;
-  const Scalar t421 = Scalar(0.21052631578947367)*t420 + c4;
-  const Scalar t422 = t421 - Scalar(0.33797894736842105)*c5*t413;
-  const Scalar t423 = Scalar(0.49396923076923077)*t417 + s4;
-  const Scalar t424 = c5*t414;
-  const Scalar t425 = t121 - Scalar(1.3333333333333333)*t424;
-  const Scalar t426 = Scalar(1.6054)*s5*t413 - Scalar(0.75)*t425;
-  const Scalar t427 = c4*t418 + s4*t404;
-  const Scalar t428 = c4*t404 - s4*t418;
-  const Scalar t429 = t426 - Scalar(0.14616)*t428;
-  // Link 3, inward
-  const Scalar t430 = Scalar(1) - Scalar(0.11349753694581281)*t427;
-  const Scalar t431 = Scalar(0.0032311265187977517)*t419 + Scalar(1);
-  const Scalar t432 = Scalar(3.809634089856415) + t428 - Scalar(1.045365652822809)*s4*t423
-      - Scalar(1.5278421079717976)*c4*t422;
-  const Scalar t433 = Scalar(21.27093596059113)*t427 + t419;
-  const Scalar t434 = Scalar(0.04497230769230769)*t433 + c4*t423
-      - Scalar(1.4615384615384615)*s4*t422 - Scalar(296.05868769230767)*t117;
-  const Scalar t435 = c3*t430 - Scalar(35.12630541871921)*s3*t431;
-  const Scalar t436 = Scalar(0.028468692852254496)*s3*t430 + c3*t431;
-  // Link 2, inward
-  const Scalar t437 = Scalar(3.061730249022181)*t435 + t428;
-  const Scalar t438 = Scalar(555.1626134623797) + t437 - Scalar(0.3216509700993258)*c3*t429
-      - s3*t432;
-  const Scalar t439 = Scalar(3.10896)*c3*t432 + Scalar(334.36016625)*t436 + Scalar(59.3775)
-      - s3*t429;
-  // Link 5, outward
-  const Scalar t440 = Scalar(1) + c4;
-  const Scalar t441 = (t440*t440) + t128;
-  const Scalar t442 = t21*t440;
-  const Scalar t443 = t21 + t442;
-  // Link 6, outward
-  const Scalar t444 = c6*t440 - t25;
-  const Scalar t445 = t21*t444;
-  const Scalar t446 = s6*t440 + t22;
-  const Scalar t447 = t21*t446;
-  // Link 6, inward
-  const Scalar t448 = c6*t445 + s6*t447;
-  const Scalar t449 = c6*t447 - s6*t445;
-  // Link 5, inward
-  const Scalar t450 = t21 - Scalar(0.16518004625041294)*t448;
-  const Scalar t451 = Scalar(0.3771022798056559)*t450 + t442;
-  const Scalar t452 = Scalar(2.6518004625041294)*t451 - Scalar(5.1353815659068385)*t119;
-  const Scalar t453 = Scalar(10)*t19*t440 + t19;
-  const Scalar t454 = t135 - Scalar(0.16518004625041294)*t449;
-  const Scalar t455 = t148 - s5*t441;
-  const Scalar t456 = c5*t441 + t150;
-  const Scalar t457 = s5*t453;
-  const Scalar t458 = c5*t452 - Scalar(0.16518004625041294)*t457;
-  // Link 4, inward
-  const Scalar t459 = c5*t453;
-  const Scalar t460 = t121 - Scalar(0.13333333333333333)*t459;
-  const Scalar t461 = Scalar(6.054)*s5*t452 - Scalar(7.5)*t460;
-  const Scalar t462 = c4*t455 - s4*t443;
-  const Scalar t463 = c4*t443 + s4*t455;
-  const Scalar t464 = t461 - Scalar(1.4616)*t463;
-  // Link 3, inward
-  const Scalar t465 = Scalar(0.11349753694581281)*t462 + Scalar(1);
-  const Scalar t466 = Scalar(0.0032311265187977517)*t456 + Scalar(1);
-  const Scalar t467 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t463 + c4*t458
-      + s4*t454;
-  const Scalar t468 = t456 - Scalar(21.27093596059113)*t462;
-  const Scalar t469 = Scalar(1589.3471010901883)*t117 + c4*t454 - Scalar(0.24142715559960357)*t468
-      - s4*t458;
-  const Scalar t470 = c3*t465 - Scalar(35.12630541871921)*s3*t466;
-  const Scalar t471 = Scalar(0.028468692852254496)*s3*t465 + c3*t466;
-  // Link 2, inward
-  const Scalar t472 = Scalar(3.061730249022181)*t470 + t463;
-  const Scalar t473 = Scalar(17259.7835875) + Scalar(31.0896)*t472 - Scalar(6.054)*s3*t467
-      - c3*t464;
-  const Scalar t474 = Scalar(3343.6016625)*t471 + Scalar(593.775) + Scalar(6.054)*c3*t467 - s3*t464;
-  // Link 6, outward
-  const Scalar t475 = Scalar(1) + t21;
-  const Scalar t476 = t27*t475;
-  const Scalar t477 = t24*t475;
-  // Link 6, inward
-  const Scalar t478 = c6*t476 + s6*t477;
-  const Scalar t479 = c6*t477 - s6*t476;
-  // Link 5, inward
-  const Scalar t480 = t133 - Scalar(0.062289772019434406)*t478;
-  const Scalar t481 = t135 - Scalar(0.16518004625041294)*t479;
-  const Scalar t482 = c5*t480 - Scalar(0.6228977201943441)*t152;
-  // Link 4, inward
-  const Scalar t483 = Scalar(1.6054)*s5*t480 - Scalar(0.75)*t155;
-  const Scalar t484 = t158 - Scalar(6.841817186644773)*t483;
-  // Link 3, inward
-  const Scalar t485 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t482
-      + Scalar(5.1353815659068385)*t158 + s4*t481;
-  const Scalar t486 = Scalar(1589.3471010901883)*t164 + c4*t481
-      - Scalar(2.6518004625041294)*s4*t482;
-  // Link 2, inward
-  const Scalar t487 = Scalar(11808.828398672687) + Scalar(21.27093596059113)*t169 + c3*t484
-      - Scalar(4.142036124794745)*s3*t485;
-  const Scalar t488 = Scalar(2287.6311319786537)*t167 + Scalar(4.142036124794745)*c3*t485
-      + Scalar(406.25) + s3*t484;
-  // Link 5, inward
-  const Scalar t489 = t412 - Scalar(0.09104273078360534)*s4;
-  const Scalar t490 = -Scalar(0.09104273078360534)*t174 - Scalar(0.3771022798056559)*t416;
-  // Link 4, inward
-  const Scalar t491 = t421 - Scalar(0.33797894736842105)*c5*t489;
-  const Scalar t492 = Scalar(0.49396923076923077)*t490 + s4;
-  const Scalar t493 = Scalar(1.6054)*s5*t489 - Scalar(0.75)*t425;
-  const Scalar t494 = t428 - Scalar(6.841817186644773)*t493;
-  const Scalar t495 = Scalar(0.04497230769230769)*t433 + c4*t492
-      - Scalar(1.4615384615384615)*s4*t491;
-  // Link 3, inward
-  const Scalar t496 = Scalar(0.26249240121580547)*t428 + Scalar(1)
-      - Scalar(0.27440054035798717)*s4*t492 - Scalar(0.4010469436001351)*c4*t491;
-  // Link 2, inward
-  const Scalar t497 = Scalar(21.27093596059113)*t437 + c3*t494 - Scalar(81.03448275862068)*s3*t496;
-  const Scalar t498 = Scalar(0.012340425531914894)*s3*t494 + Scalar(28.230341628672747)*t436
-      + c3*t496;
-  // Link 5, inward
-  const Scalar t499 = s4 - Scalar(10.983853311439518)*t451;
-  const Scalar t500 = t176 - Scalar(0.16518004625041294)*t449;
-  const Scalar t501 = Scalar(0.6841817186644773)*t457 + c5*t499;
-  // Link 4, inward
-  const Scalar t502 = -Scalar(5.1313628899835795)*t460 - s5*t499;
-  const Scalar t503 = t463 - t502;
-  const Scalar t504 = Scalar(4.142036124794745)*c4*t500 + s4*t501 - t468;
-  // Link 3, inward
-  const Scalar t505 = Scalar(21.27093596059113)*t463 + Scalar(4.142036124794745)*s4*t500
-      + Scalar(81.03448275862068) - c4*t501;
-  // Link 2, inward
-  const Scalar t506 = Scalar(21.27093596059113)*t472 + c3*t503 - s3*t505;
-  const Scalar t507 = Scalar(2287.6311319786537)*t471 + c3*t505 + s3*t503;
-  // Link 5, inward
-  const Scalar t508 = t175 - Scalar(0.062289772019434406)*t478;
-  const Scalar t509 = t176 - Scalar(0.16518004625041294)*t479;
-  const Scalar t510 = c5*t508 - Scalar(0.6228977201943441)*t152;
-  // Link 4, inward
-  const Scalar t511 = Scalar(1.6054)*s5*t508 - Scalar(0.75)*t155;
-  const Scalar t512 = t158 - Scalar(6.841817186644773)*t511;
-  const Scalar t513 = c4*t509 - Scalar(0.24142715559960357)*t163
-      - Scalar(2.6518004625041294)*s4*t510;
-  // Link 3, inward
-  const Scalar t514 = Scalar(0.051114488348530905)*s4*t509 + Scalar(0.13554542384329618)*c4*t510
-      + Scalar(0.26249240121580547)*t158 + Scalar(1);
-  // Link 2, inward
-  const Scalar t515 = Scalar(21.27093596059113)*t169 + c3*t512 - Scalar(81.03448275862068)*s3*t514;
-  const Scalar t516 = Scalar(0.012340425531914894)*s3*t512 + Scalar(28.230341628672747)*t167
-      + c3*t514;
-  // Link 5, outward
-  const Scalar t517 = Scalar(1) + t190;
-  // Link 6, outward
-  const Scalar t518 = c6 + t30;
-  const Scalar t519 = c5*t518;
-  const Scalar t520 = t28 - s6;
-  const Scalar t521 = c5*t520;
-  // Link 5, inward
-  const Scalar t522 = c6*t519 - s6*t521;
-  const Scalar t523 = c5 - Scalar(0.04523249502442555)*t522;
-  const Scalar t524 = c6*t521 + s6*t519 - Scalar(6.054)*t189;
-  const Scalar t525 = s5*t517 + t196;
-  const Scalar t526 = c5*t517 - t198;
-  const Scalar t527 = Scalar(0.497557445268681)*t190 + c5*t523;
-  const Scalar t528 = t188 - Scalar(2.009818181818182)*s5*t523;
-  // Link 4, inward
-  const Scalar t529 = Scalar(2)*t18 + c4*t525;
-  const Scalar t530 = t173 - Scalar(0.5)*s4*t525;
-  const Scalar t531 = Scalar(0.04523249502442555)*s4*t524 + Scalar(2.812520354622761)*t530
-      + c4*t527;
-  const Scalar t532 = Scalar(0.26574545454545456)*t530 + t528;
-  const Scalar t533 = c4*t524 - Scalar(1.4616)*t526 - Scalar(22.108)*s4*t527 - Scalar(31.0896)*t529;
-  // Link 3, inward
-  const Scalar t534 = c3*t526 - s3*t529;
-  const Scalar t535 = c3*t529 + s3*t526;
-  // Link 2, inward
-  const Scalar t536 = Scalar(5.652654545454546)*t530 + c3*t532 - Scalar(0.9821454545454545)*t535
-      - Scalar(2.009818181818182)*s3*t531;
-  const Scalar t537 = Scalar(0.48867378324588384)*t534 + Scalar(0.497557445268681)*s3*t532
-      + c3*t531;
-  // Link 6, outward
-  const Scalar t538 = Scalar(1) + c5;
-  const Scalar t539 = t31*t538;
-  const Scalar t540 = t29*t538;
-  // Link 6, inward
-  const Scalar t541 = c6*t539 - s6*t540;
-  // Link 5, inward
-  const Scalar t542 = c6*t540 + s6*t539 - Scalar(6.054)*t189;
-  const Scalar t543 = c5*t541;
-  const Scalar t544 = s5*t541;
-  // Link 4, inward
-  const Scalar t545 = Scalar(31.0896)*t203 + c4*t543 - s4*t542;
-  const Scalar t546 = t203 - Scalar(0.6841817186644773)*t544;
-  const Scalar t547 = c4*t542 + s4*t543 - Scalar(1.4616)*t206;
-  // Link 2, inward
-  const Scalar t548 = Scalar(21.27093596059113)*t211 + c3*t546 - Scalar(0.6841817186644773)*s3*t545;
-  const Scalar t549 = Scalar(1.4616)*s3*t546 + c3*t545 - Scalar(10.8036)*t209;
-  // Link 6, inward
-  const Scalar t550 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t551 = c5*t550;
-  const Scalar t552 = s5*t550;
-  // Link 4, inward
-  const Scalar t553 = Scalar(31.0896)*t21 + c4*t551;
-  const Scalar t554 = t21 - Scalar(0.6841817186644773)*t552;
-  const Scalar t555 = t215 - Scalar(0.6841817186644773)*s4*t551;
-  // Link 2, inward
-  const Scalar t556 = Scalar(21.27093596059113)*t21 + Scalar(7.391625615763547)*t216 + c3*t554
-      - Scalar(0.6841817186644773)*s3*t553;
-  const Scalar t557 = Scalar(1.4616)*s3*t554 + c3*t553 - Scalar(10.8036)*t217;
-  const Scalar t558 = s2*t311 - t116;
-  const Scalar t559 = s2*t344 - t214;
-  const Scalar t560 = c2*t343 - t116;
-  const Scalar t561 = c2*t370 - t116;
-  const Scalar t562 = c2*t383 - t116;
-  const Scalar t563 = c2*t395 - s2*t396;
-  const Scalar t564 = c2*t473 - s2*t474;
-  const Scalar t565 = c2*t487 - s2*t488;
-  const Scalar t566 = c2*t497 - t187;
-  const Scalar t567 = c2*t506 + t224 - s2*t507 - t187;
-  const Scalar t568 = c2*t515 - t187;
-  const Scalar t569 = s2*t549 - t214;
-  const Scalar t570 = c2*t556 - t224;
-  const Scalar t571 = c2*t226 - t110 - t36;
-  const Scalar t572 = t38 - t110;
-  const Scalar t573 = t184 - t292;
-  const Scalar t574 = t168 - t469;
-  const Scalar t575 = t168 - t486;
-  const Scalar t576 = t184 - t436;
-  const Scalar t577 = t218 + t504;
-  const Scalar t578 = t184 - t471;
-  const Scalar t579 = t167 - t184;
-  const Scalar t580 = t210 - t533;
-  const Scalar t581 = t210 - t547;
-  const Scalar t582 = t218 - t555;
-  const Scalar t583 = t107 - t340;
-  const Scalar t584 = t107 - t367;
-  const Scalar t585 = t107 - t382;
-  const Scalar t586 = t165 - t469;
-  const Scalar t587 = t165 - t486;
-  const Scalar t588 = t182 - t207;
-  const Scalar t589 = t215 + t504;
-  const Scalar t590 = t207 - t533;
-  const Scalar t591 = t207 - t547;
-  const Scalar t592 = t215 - t555;
-  const Scalar t593 = t96 - t156 - t276;
-  const Scalar t594 = t96 - t180 - t306;
-  const Scalar t595 = t96 - t333;
-  const Scalar t596 = t96 - t379;
-  const Scalar t597 = t156 + t180;
-  const Scalar t598 = t156 - t426;
-  const Scalar t599 = t156 - t483;
-  const Scalar t600 = t180 - t493;
-  const Scalar t601 = t180 - t511;
-  const Scalar t602 = t201 - t544;
-  const Scalar t603 = t85 - t178;
-  const Scalar t604 = t195 + t85 - t328;
-  const Scalar t605 = t85 - t355;
-  const Scalar t606 = t85 - t376;
-  const Scalar t607 = t147 - t454;
-  const Scalar t608 = t147 - t481;
-  const Scalar t609 = t178 - t195;
-  const Scalar t610 = t195 - t524;
-  const Scalar t611 = t195 - t542;
-  B[0] = Scalar(0.023751)*s2*t295 + Scalar(0.6903913435)*t172 - Scalar(0.00380751875)*c2*t294
-      - Scalar(0.0047376)*t116;
-  B[1] = Scalar(0.0047376)*t558 + Scalar(5.8464e-05)*t187 - Scalar(0.033530225)*c2*t310;
-  B[2] = Scalar(0.0047376)*t560 - Scalar(4e-05)*t559;
-  B[3] = Scalar(0.0047376)*t561 - Scalar(4e-05)*s2*t371 - Scalar(5.8464e-05)*t224;
-  B[4] = Scalar(0.0047376)*t562 - Scalar(4e-05)*s2*t384;
-  B[5] = Scalar(0.6903913435)*t172 + Scalar(5.8464e-05)*t187 - Scalar(0.00016)*t563;
-  B[6] = Scalar(0.0004)*s2*t439 + Scalar(0.6903913435)*t172 + Scalar(4e-05)*t214
-      - Scalar(0.001243584)*c2*t438;
-  B[7] = Scalar(0.6903913435)*t172 - Scalar(4e-05)*t564 - Scalar(5.8464e-05)*t224;
-  B[8] = Scalar(0.6903913435)*t172 - Scalar(5.8464e-05)*t565;
-  B[9] = Scalar(0.0047376)*s2*t498 + Scalar(4e-05)*t214 - Scalar(5.8464e-05)*t566;
-  B[10] = -Scalar(5.8464e-05)*t567;
-  B[11] = Scalar(0.0047376)*s2*t516 - Scalar(5.8464e-05)*t568;
-  B[12] = Scalar(0.00088432)*s2*t537 + Scalar(4e-05)*t214 - Scalar(0.00044)*c2*t536
-      - Scalar(5.8464e-05)*t224;
-  B[13] = Scalar(5.8464e-05)*c2*t548 - Scalar(4e-05)*t569;
-  B[14] = Scalar(5.8464e-05)*t570 - Scalar(4e-05)*s2*t557;
-  B[15] = Scalar(0.0070992)*t571 + Scalar(0.011273199)*t290 - Scalar(0.00024216)*t168
-      - Scalar(0.384876294)*t292 - Scalar(0.6903913435)*c2;
-  B[16] = Scalar(0.0070992)*t572 + Scalar(0.011273199)*t309 + Scalar(0.384876294)*t573;
-  B[17] = Scalar(0.0013)*t340 + Scalar(0.0070992)*t572 - Scalar(0.384876294)*t341
-      - Scalar(4e-05)*t210;
-  B[18] = Scalar(0.0013)*t367 + Scalar(0.0070992)*t572 + Scalar(5.8464e-05)*t218
-      - Scalar(0.384876294)*t368;
-  B[19] = Scalar(0.0013)*t382 + Scalar(0.0070992)*t572 - Scalar(0.384876294)*t109;
-  B[20] = Scalar(0.384876294)*t184 - Scalar(0.00016)*t394 - Scalar(0.00024216)*t168
-      - Scalar(1.539505176)*t167;
-  B[21] = -Scalar(0.00024216)*t168 - Scalar(0.0013)*t434 - Scalar(0.384876294)*t436
-      - Scalar(4e-05)*t210;
-  B[22] = Scalar(5.8464e-05)*t218 - Scalar(0.00024216)*t574 - Scalar(0.384876294)*t471;
-  B[23] = -Scalar(0.00024216)*t575 - Scalar(0.384876294)*t167;
-  B[24] = Scalar(0.384876294)*t576 - Scalar(0.0013)*t495 - Scalar(4e-05)*t210;
-  B[25] = Scalar(0.384876294)*t578 + Scalar(5.8464e-05)*t577;
-  B[26] = Scalar(0.00024216)*t513 - Scalar(0.384876294)*t579;
-  B[27] = Scalar(5.8464e-05)*t218 - Scalar(0.001243584)*t534 - Scalar(4e-05)*t580;
-  B[28] = -Scalar(0.001243584)*t209 - Scalar(4e-05)*t581;
-  B[29] = Scalar(5.8464e-05)*t582 - Scalar(0.001243584)*t217;
-  B[30] = Scalar(0.011273199)*t290 - Scalar(0.00024216)*t165 - Scalar(0.0013)*t107;
-  B[31] = Scalar(0.011273199)*t309 + Scalar(4e-05)*t182 - Scalar(0.0013)*t107;
-  B[32] = -Scalar(0.0013)*t583 - Scalar(4e-05)*t207;
-  B[33] = Scalar(5.8464e-05)*t215 - Scalar(0.0013)*t584;
-  B[34] = -Scalar(0.0013)*t585;
-  B[35] = Scalar(4e-05)*t182 - Scalar(0.00016)*t394 - Scalar(0.00024216)*t165;
-  B[36] = -Scalar(0.00024216)*t165 - Scalar(0.0013)*t434 - Scalar(4e-05)*t207;
-  B[37] = Scalar(5.8464e-05)*t215 - Scalar(0.00024216)*t586;
-  B[38] = -Scalar(0.00024216)*t587;
-  B[39] = Scalar(4e-05)*t588 - Scalar(0.0013)*t495;
-  B[40] = Scalar(4e-05)*t182 + Scalar(5.8464e-05)*t589;
-  B[41] = Scalar(0.00024216)*t513 + Scalar(4e-05)*t182;
-  B[42] = Scalar(5.8464e-05)*t215 - Scalar(4e-05)*t590;
-  B[43] = -Scalar(4e-05)*t591;
-  B[44] = Scalar(5.8464e-05)*t592;
-  B[45] = Scalar(0.0004)*t593;
-  B[46] = Scalar(0.0004)*t594;
-  B[47] = Scalar(0.0004)*t595 + Scalar(4e-05)*t201;
-  B[48] = Scalar(0.0004)*t96 - Scalar(4e-05)*t360;
-  B[49] = Scalar(0.0004)*t596;
-  B[50] = -Scalar(0.0004)*t597 - Scalar(0.0012)*t391;
-  B[51] = Scalar(4e-05)*t201 - Scalar(0.0004)*t598;
-  B[52] = Scalar(4e-05)*t461 - Scalar(0.0004)*t156;
-  B[53] = -Scalar(0.0004)*t599;
-  B[54] = Scalar(4e-05)*t201 - Scalar(0.0004)*t600;
-  B[55] = Scalar(5.8464e-05)*t502 - Scalar(0.0004)*t180;
-  B[56] = -Scalar(0.0004)*t601;
-  B[57] = Scalar(4e-05)*t201 - Scalar(0.00044)*t528;
-  B[58] = Scalar(4e-05)*t602;
-  B[59] = -Scalar(4e-05)*t552;
-  B[60] = Scalar(0.00064216)*t267 - Scalar(0.00024216)*t147 - Scalar(4e-05)*t85;
-  B[61] = Scalar(0.00064216)*t303 - Scalar(4e-05)*t603;
-  B[62] = -Scalar(4e-05)*t604;
-  B[63] = -Scalar(4e-05)*t605;
-  B[64] = -Scalar(4e-05)*t606;
-  B[65] = Scalar(4e-05)*t178 - Scalar(0.00016)*t389 - Scalar(0.00024216)*t147;
-  B[66] = -Scalar(0.00024216)*t147 - Scalar(0.00064216)*t417 - Scalar(4e-05)*t195;
-  B[67] = -Scalar(0.00024216)*t607;
-  B[68] = -Scalar(0.00024216)*t608;
-  B[69] = Scalar(4e-05)*t609 - Scalar(0.00064216)*t490;
-  B[70] = Scalar(0.00024216)*t500 + Scalar(4e-05)*t178;
-  B[71] = Scalar(0.00024216)*t509 + Scalar(4e-05)*t178;
-  B[72] = -Scalar(4e-05)*t610;
-  B[73] = -Scalar(4e-05)*t611;
+  const Scalar t554 = c3*t552 - Scalar(0.008443093549476529)*s3*t551
+      - Scalar(0.8036809249408984)*t397;
+  const Scalar t555 = Scalar(118.44)*s3*t552 + Scalar(593.775)*t399 + c3*t551;
+  const Scalar t556 = s2*t482 - t401;
+  const Scalar t557 = s2*t515 - t140;
+  const Scalar t558 = c2*t514 - t401;
+  const Scalar t559 = c2*t541 - t401;
+  const Scalar t560 = c2*t554 - t401;
+  const Scalar t561 = c2*t167 - s2*t168;
+  const Scalar t562 = c2*t245 - s2*t246;
+  const Scalar t563 = c2*t259 - s2*t260;
+  const Scalar t564 = c2*t269 - t113;
+  const Scalar t565 = c2*t278 + t150 - s2*t279 - t113;
+  const Scalar t566 = c2*t287 - t113;
+  const Scalar t567 = s2*t321 - t140;
+  const Scalar t568 = c2*t328 - t150;
+  const Scalar t569 = c2*t152 - t34 - t395;
+  const Scalar t570 = t36 - t395;
+  const Scalar t571 = t110 - t463;
+  const Scalar t572 = t94 - t241;
+  const Scalar t573 = t94 - t258;
+  const Scalar t574 = t110 - t208;
+  const Scalar t575 = t144 + t276;
+  const Scalar t576 = t110 - t243;
+  const Scalar t577 = t93 - t110;
+  const Scalar t578 = t136 - t305;
+  const Scalar t579 = t136 - t319;
+  const Scalar t580 = t144 - t327;
+  const Scalar t581 = t392 - t511;
+  const Scalar t582 = t392 - t538;
+  const Scalar t583 = t392 - t553;
+  const Scalar t584 = t91 - t241;
+  const Scalar t585 = t91 - t258;
+  const Scalar t586 = t108 - t133;
+  const Scalar t587 = t141 + t276;
+  const Scalar t588 = t133 - t305;
+  const Scalar t589 = t133 - t319;
+  const Scalar t590 = t141 - t327;
+  const Scalar t591 = t447 + t82 - t381;
+  const Scalar t592 = t106 + t477 - t381;
+  const Scalar t593 = t381 - t504;
+  const Scalar t594 = t381 - t550;
+  const Scalar t595 = t106 + t82;
+  const Scalar t596 = t82 - t198;
+  const Scalar t597 = t82 - t255;
+  const Scalar t598 = t106 - t265;
+  const Scalar t599 = t106 - t283;
+  const Scalar t600 = t127 - t316;
+  const Scalar t601 = t104 - t370;
+  const Scalar t602 = t121 + t370 - t499;
+  const Scalar t603 = t370 - t526;
+  const Scalar t604 = t370 - t547;
+  const Scalar t605 = t73 - t226;
+  const Scalar t606 = t73 - t253;
+  const Scalar t607 = t104 - t121;
+  const Scalar t608 = t121 - t296;
+  const Scalar t609 = t121 - t314;
+  B[0] = Scalar(0.023751)*s2*t466 + Scalar(0.6903913435)*t98 - Scalar(0.00380751875)*c2*t465
+      - Scalar(0.0047376)*t401;
+  B[1] = Scalar(0.0047376)*t556 + Scalar(5.8464e-05)*t113 - Scalar(0.022546398)*c2*t481;
+  B[2] = Scalar(0.0047376)*t558 - Scalar(4e-05)*t557;
+  B[3] = Scalar(0.0047376)*t559 - Scalar(4e-05)*s2*t542 - Scalar(5.8464e-05)*t150;
+  B[4] = Scalar(0.0047376)*t560 - Scalar(4e-05)*s2*t555;
+  B[5] = Scalar(0.6903913435)*t98 + Scalar(5.8464e-05)*t113 - Scalar(0.00016)*t561;
+  B[6] = Scalar(0.0004)*s2*t211 + Scalar(0.6903913435)*t98 + Scalar(4e-05)*t140
+      - Scalar(0.001243584)*c2*t210;
+  B[7] = Scalar(0.6903913435)*t98 - Scalar(4e-05)*t562 - Scalar(5.8464e-05)*t150;
+  B[8] = Scalar(0.6903913435)*t98 - Scalar(5.8464e-05)*t563;
+  B[9] = Scalar(0.0047376)*s2*t270 + Scalar(4e-05)*t140 - Scalar(5.8464e-05)*t564;
+  B[10] = -Scalar(5.8464e-05)*t565;
+  B[11] = Scalar(0.0047376)*s2*t288 - Scalar(5.8464e-05)*t566;
+  B[12] = Scalar(0.00088432)*s2*t309 + Scalar(4e-05)*t140 - Scalar(0.00044)*c2*t308
+      - Scalar(5.8464e-05)*t150;
+  B[13] = Scalar(5.8464e-05)*c2*t320 - Scalar(4e-05)*t567;
+  B[14] = Scalar(5.8464e-05)*t568 - Scalar(4e-05)*s2*t329;
+  B[15] = Scalar(0.0070992)*t569 + Scalar(0.011273199)*t461 - Scalar(0.00024216)*t94
+      - Scalar(0.384876294)*t463 - Scalar(0.6903913435)*c2;
+  B[16] = Scalar(0.0070992)*t570 + Scalar(0.011273199)*t480 + Scalar(0.384876294)*t571;
+  B[17] = Scalar(0.0013)*t511 + Scalar(0.0070992)*t570 + Scalar(0.010956925)*t512
+      - Scalar(4e-05)*t136;
+  B[18] = Scalar(0.0013)*t538 + Scalar(0.0070992)*t570 + Scalar(0.010956925)*t539
+      + Scalar(5.8464e-05)*t144;
+  B[19] = Scalar(0.0013)*t553 + Scalar(0.0070992)*t570 + Scalar(0.010956925)*t394;
+  B[20] = Scalar(0.384876294)*t110 - Scalar(0.00016)*t166 - Scalar(0.00024216)*t94
+      - Scalar(1.539505176)*t93;
+  B[21] = -Scalar(0.00024216)*t94 - Scalar(0.0013)*t206 - Scalar(0.384876294)*t208
+      - Scalar(4e-05)*t136;
+  B[22] = Scalar(5.8464e-05)*t144 - Scalar(0.00024216)*t572 - Scalar(0.384876294)*t243;
+  B[23] = -Scalar(0.00024216)*t573 - Scalar(0.384876294)*t93;
+  B[24] = Scalar(0.384876294)*t574 - Scalar(0.0013)*t267 - Scalar(4e-05)*t136;
+  B[25] = Scalar(0.384876294)*t576 + Scalar(5.8464e-05)*t575;
+  B[26] = Scalar(0.00024216)*t285 - Scalar(0.384876294)*t577;
+  B[27] = Scalar(5.8464e-05)*t144 - Scalar(0.001243584)*t306 - Scalar(4e-05)*t578;
+  B[28] = -Scalar(0.001243584)*t135 - Scalar(4e-05)*t579;
+  B[29] = Scalar(5.8464e-05)*t580 - Scalar(0.001243584)*t143;
+  B[30] = Scalar(0.011273199)*t461 - Scalar(0.00024216)*t91 - Scalar(0.0013)*t392;
+  B[31] = Scalar(0.011273199)*t480 + Scalar(4e-05)*t108 - Scalar(0.0013)*t392;
+  B[32] = -Scalar(0.0013)*t581 - Scalar(4e-05)*t133;
+  B[33] = Scalar(5.8464e-05)*t141 - Scalar(0.0013)*t582;
+  B[34] = -Scalar(0.0013)*t583;
+  B[35] = Scalar(4e-05)*t108 - Scalar(0.00016)*t166 - Scalar(0.00024216)*t91;
+  B[36] = -Scalar(0.00024216)*t91 - Scalar(0.0013)*t206 - Scalar(4e-05)*t133;
+  B[37] = Scalar(5.8464e-05)*t141 - Scalar(0.00024216)*t584;
+  B[38] = -Scalar(0.00024216)*t585;
+  B[39] = Scalar(4e-05)*t586 - Scalar(0.0013)*t267;
+  B[40] = Scalar(4e-05)*t108 + Scalar(5.8464e-05)*t587;
+  B[41] = Scalar(0.00024216)*t285 + Scalar(4e-05)*t108;
+  B[42] = Scalar(5.8464e-05)*t141 - Scalar(4e-05)*t588;
+  B[43] = -Scalar(4e-05)*t589;
+  B[44] = Scalar(5.8464e-05)*t590;
+  B[45] = -Scalar(0.0004)*t591;
+  B[46] = -Scalar(0.0004)*t592;
+  B[47] = Scalar(0.0004)*t593 + Scalar(4e-05)*t127;
+  B[48] = Scalar(0.0004)*t381 - Scalar(4e-05)*t531;
+  B[49] = Scalar(0.0004)*t594;
+  B[50] = -Scalar(0.0004)*t595 - Scalar(0.0012)*t163;
+  B[51] = Scalar(4e-05)*t127 - Scalar(0.0004)*t596;
+  B[52] = Scalar(4e-05)*t233 - Scalar(0.0004)*t82;
+  B[53] = -Scalar(0.0004)*t597;
+  B[54] = Scalar(4e-05)*t127 - Scalar(0.0004)*t598;
+  B[55] = Scalar(5.8464e-05)*t274 - Scalar(0.0004)*t106;
+  B[56] = -Scalar(0.0004)*t599;
+  B[57] = Scalar(4e-05)*t127 - Scalar(0.00044)*t300;
+  B[58] = Scalar(4e-05)*t600;
+  B[59] = -Scalar(4e-05)*t324;
+  B[60] = Scalar(0.00064216)*t438 - Scalar(0.00024216)*t73 - Scalar(4e-05)*t370;
+  B[61] = Scalar(0.00064216)*t474 + Scalar(4e-05)*t601;
+  B[62] = -Scalar(4e-05)*t602;
+  B[63] = -Scalar(4e-05)*t603;
+  B[64] = -Scalar(4e-05)*t604;
+  B[65] = Scalar(4e-05)*t104 - Scalar(0.00016)*t161 - Scalar(0.00024216)*t73;
+  B[66] = -Scalar(0.00024216)*t73 - Scalar(0.00064216)*t189 - Scalar(4e-05)*t121;
+  B[67] = -Scalar(0.00024216)*t605;
+  B[68] = -Scalar(0.00024216)*t606;
+  B[69] = Scalar(4e-05)*t607 - Scalar(0.00064216)*t262;
+  B[70] = Scalar(0.00024216)*t272 + Scalar(4e-05)*t104;
+  B[71] = Scalar(0.00024216)*t281 + Scalar(4e-05)*t104;
+  B[72] = -Scalar(4e-05)*t608;
+  B[73] = -Scalar(4e-05)*t609;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t258;
-  B[76] = -Scalar(4e-05)*t258;
-  B[77] = Scalar(4e-05)*t325;
-  B[78] = -Scalar(4e-05)*t8;
+  B[75] = -Scalar(4e-05)*t429;
+  B[76] = -Scalar(4e-05)*t429;
+  B[77] = Scalar(4e-05)*t496;
+  B[78] = -Scalar(4e-05)*t21;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t32;
-  B[82] = Scalar(4e-05)*t19;
+  B[81] = Scalar(4e-05)*t14;
+  B[82] = Scalar(4e-05)*t1;
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t32;
-  B[85] = Scalar(4e-05)*t19;
+  B[84] = Scalar(4e-05)*t14;
+  B[85] = Scalar(4e-05)*t1;
   B[86] = Scalar(0);
   B[87] = -Scalar(4e-05)*s5;
   B[88] = Scalar(0);
@@ -2547,23 +2559,25 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1150 mul, 743 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1146 mul, 741 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   craig_coriolis(x, B);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 298 mul, 156 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 294 mul, 154 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2576,218 +2590,218 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 5, outward
-  const Scalar t4 = c5*t2 + s5*t1;
-  const Scalar t5 = c5*t1 - s5*t2;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = c3*t9 - s3*t10;
-  const Scalar t12 = c3*t10 + s3*t9;
-  const Scalar t13 = (s2*s2);
-  const Scalar t14 = t13 + t9;
+  const Scalar t2 = c4*s5;
   // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = c23*s5 + c5*t3;
+  const Scalar t6 = c23*c5 - s5*t3;
+  // Link 3, outward
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = c3*t7 - s3*t8;
+  const Scalar t10 = c3*t8 + s3*t7;
+  const Scalar t11 = (s2*s2);
+  const Scalar t12 = t11 + t7;
+  // Link 4, outward
+  const Scalar t13 = c4*s4;
+  // Link 5, outward
+  const Scalar t14 = Scalar(0.04701250578971746)*c4 + c3*c4;
   const Scalar t15 = t0*t1;
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = t15 - Scalar(0.04701250578971746)*t16 - t11;
-  // Link 5, outward
-  const Scalar t18 = Scalar(0.34749884205650766)*s4*t14 + c4*t17;
-  const Scalar t19 = (t0*t0);
-  const Scalar t20 = t19 - Scalar(0.04701250578971746)*t15 - t12;
-  const Scalar t21 = t4*t5;
-  const Scalar t22 = t21;
-  const Scalar t23 = (t3*t3) + (t4*t4);
-  const Scalar t24 = t3*t5;
-  const Scalar t25 = t24;
-  const Scalar t26 = c4*t14 - Scalar(2.8777074308563813)*s4*t17;
-  const Scalar t27 = t3*t4;
-  const Scalar t28 = c5*t18 - s5*t20;
+  const Scalar t16 = t15;
+  const Scalar t17 = (c4*c4) + (t0*t0);
+  const Scalar t18 = c4*t1;
+  const Scalar t19 = t18;
+  const Scalar t20 = Scalar(0.04701250578971746)*s4 + c3*s4;
+  const Scalar t21 = c4*t0;
+  const Scalar t22 = c5*t14 + s5 - s3*s5;
   // Link 6, outward
-  const Scalar t29 = c6*t3 + s6*t4;
-  const Scalar t30 = t29*t5;
-  const Scalar t31 = c6*t4 - s6*t3;
-  const Scalar t32 = t31*t5;
+  const Scalar t23 = c4*c6 - s6*t0;
+  const Scalar t24 = t1*t23;
+  const Scalar t25 = c4*s6 + c6*t0;
+  const Scalar t26 = t1*t25;
+  // Link 6, inward
+  const Scalar t27 = c6*t24 + s6*t26;
+  const Scalar t28 = c6*t26 - s6*t24;
   // Link 5, inward
-  const Scalar t33 = Scalar(10.8036)*t26 + c6*t30 - Scalar(16.054)*t24 - s6*t32;
-  const Scalar t34 = c6*t32 + s6*t30 - Scalar(31.0896)*t28 - Scalar(6.054)*t21;
-  const Scalar t35 = c5*t22 + s5*t23;
-  const Scalar t36 = c5*t23 - s5*t22;
+  const Scalar t29 = t27 - Scalar(16.054)*t18;
+  const Scalar t30 = -Scalar(0.062289772019434406)*t29 - Scalar(1.936564096175408)*t20;
+  const Scalar t31 = t28 - Scalar(6.054)*t15;
+  const Scalar t32 = Scalar(5.1353815659068385)*t22 - Scalar(0.16518004625041294)*t31;
+  const Scalar t33 = c5*t16 - s5*t17;
+  const Scalar t34 = c5*t17 + s5*t16;
+  const Scalar t35 = s5*t21;
+  const Scalar t36 = c5*t30 - Scalar(0.6228977201943441)*t35;
   // Link 4, inward
-  const Scalar t37 = Scalar(40)*t1*t3 + c5*t33 - Scalar(10)*s5*t27;
-  const Scalar t38 = Scalar(32.5)*t1*t2 + t34;
-  const Scalar t39 = Scalar(0.1)*s5*t33 + c5*t27 - Scalar(0.75)*t2*t3;
-  const Scalar t40 = c4*t35 + s4*t25;
-  const Scalar t41 = c4*t25 - s4*t35;
+  const Scalar t37 = c5*t21;
+  const Scalar t38 = t13 - Scalar(1.3333333333333333)*t37;
+  const Scalar t39 = Scalar(1.6054)*s5*t30 - Scalar(0.75)*t38;
+  const Scalar t40 = c4*t33 - s4*t19;
+  const Scalar t41 = c4*t19 + s4*t33;
+  const Scalar t42 = t39 - Scalar(0.14616)*t41;
   // Link 3, inward
-  const Scalar t42 = Scalar(0.0032311265187977517)*t40 + t15 - Scalar(0.028468692852254496)*t16;
-  const Scalar t43 = Scalar(0.0032311265187977517)*t36 + t19 - Scalar(0.028468692852254496)*t15;
-  const Scalar t44 = Scalar(118.44)*t16 + Scalar(3343.6016625)*t14 + c4*t37 - Scalar(31.0896)*t41
-      - s4*t38;
-  const Scalar t45 = Scalar(0.8036809249408984)*t14 + t15 - Scalar(0.012340425531914894)*t41
-      - Scalar(0.08443093549476528)*t39;
-  const Scalar t46 = c4*t38 + s4*t37;
-  const Scalar t47 = Scalar(0.0035482386144341104)*t46 + Scalar(0.9719446095114617)*t12
-      + Scalar(34.14082320377739)*t11 + t16 - Scalar(0.0051861055588568955)*t36
-      - Scalar(0.11031331922731072)*t40 - Scalar(28.8400697530488)*t15 - t19;
-  const Scalar t48 = c3*t43 - s3*t42;
-  const Scalar t49 = c3*t42 + s3*t43;
+  const Scalar t43 = Scalar(0.11349753694581281)*t40 + Scalar(1);
+  const Scalar t44 = Scalar(0.0032311265187977517)*t34 + Scalar(1);
+  const Scalar t45 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t36
+      + Scalar(5.1353815659068385)*t41 + s4*t32;
+  const Scalar t46 = t34 - Scalar(21.27093596059113)*t40;
+  const Scalar t47 = Scalar(0.0006291891804591114)*c4*t32 + Scalar(0.028468692852254496)*s3 + c3
+      - Scalar(0.00015190335417228893)*t46 - Scalar(0.0016684841597440657)*s4*t36;
+  const Scalar t48 = c3*t43 - Scalar(35.12630541871921)*s3*t44;
+  const Scalar t49 = Scalar(0.028468692852254496)*s3*t43 + c3*t44;
   // Link 2, inward
-  const Scalar t50 = Scalar(0.19946949602122016)*c3*t45 + Scalar(29.06788528904046)*t13
-      + Scalar(5.631092017178224)*t49 + t10 - Scalar(0.001684139615174098)*s3*t44
-      - Scalar(0.052359226979916636)*t41;
-  const Scalar t51 = Scalar(0.001684139615174098)*c3*t44 + Scalar(0.19946949602122016)*s3*t45
-      + Scalar(29.06788528904046)*t10 + t9 - Scalar(5.631092017178224)*t48;
+  const Scalar t50 = Scalar(3.061730249022181)*t48 + t41;
+  const Scalar t51 = Scalar(2850.971851255368) + Scalar(5.1353815659068385)*t50
+      - Scalar(1.6518004625041296)*c3*t42 - s3*t45;
+  const Scalar t52 = Scalar(552.2962772547077)*t49 + Scalar(98.07978196233896) + c3*t45
+      - Scalar(1.6518004625041296)*s3*t42;
+  // Link 5, outward
+  const Scalar t53 = Scalar(21.27093596059113)*s5 + c4*c5;
+  // Link 5, inward
+  const Scalar t54 = -Scalar(0.062289772019434406)*t29 - Scalar(0.09104273078360534)*s4;
+  const Scalar t55 = Scalar(0.24142715559960357)*t53 - Scalar(0.16518004625041294)*t31;
+  const Scalar t56 = c5*t54 - Scalar(0.6228977201943441)*t35;
+  // Link 4, inward
+  const Scalar t57 = Scalar(1.6054)*s5*t54 - Scalar(0.75)*t38;
+  const Scalar t58 = t41 - Scalar(6.841817186644773)*t57;
+  const Scalar t59 = c4*t55 - Scalar(0.24142715559960357)*t46 - Scalar(2.6518004625041294)*s4*t56;
+  // Link 3, inward
+  const Scalar t60 = Scalar(0.051114488348530905)*s4*t55 + Scalar(0.13554542384329618)*c4*t56
+      + Scalar(0.26249240121580547)*t41 + Scalar(1);
+  // Link 2, inward
+  const Scalar t61 = Scalar(21.27093596059113)*t50 + c3*t58 - Scalar(81.03448275862068)*s3*t60;
+  const Scalar t62 = Scalar(0.012340425531914894)*s3*t58 + Scalar(28.230341628672747)*t49 + c3*t60;
+  // Link 5, outward
+  const Scalar t63 = c5*s5;
+  const Scalar t64 = t63;
+  const Scalar t65 = (s5*s5);
+  // Link 6, outward
+  const Scalar t66 = s6*t63;
+  const Scalar t67 = c6*t63;
+  // Link 6, inward
+  const Scalar t68 = c6*t66 - s6*t67;
+  // Link 5, inward
+  const Scalar t69 = Scalar(6.054)*t63 - c6*t67 - s6*t66;
+  const Scalar t70 = c5*t64 + s5*t65;
+  const Scalar t71 = c5*t65 - s5*t64;
+  const Scalar t72 = c5*t68;
+  const Scalar t73 = s5*t68;
+  // Link 4, inward
+  const Scalar t74 = c4*t70;
+  const Scalar t75 = s4*t70;
+  const Scalar t76 = Scalar(31.0896)*t75 + c4*t72 + s4*t69;
+  const Scalar t77 = t73 - Scalar(1.4616)*t75;
+  const Scalar t78 = Scalar(1.4616)*t71 + Scalar(31.0896)*t74 + c4*t69 - s4*t72;
+  // Link 3, inward
+  const Scalar t79 = c3*t71 - s3*t74;
+  const Scalar t80 = c3*t74 + s3*t71;
+  // Link 2, inward
+  const Scalar t81 = c3*t77 + s3*t76 - Scalar(10.8036)*t80 - Scalar(31.0896)*t75;
+  const Scalar t82 = c3*t76 - Scalar(10.8036)*t79 - s3*t77;
+  // Link 4, inward
+  const Scalar t83 = Scalar(21.27093596059113)*t2 + c5;
+  // Link 3, inward
+  const Scalar t84 = c3*c5 - s3*t2;
+  const Scalar t85 = c3*t2 + c5*s3;
+  // Link 2, inward
+  const Scalar t86 = c3*t1;
+  const Scalar t87 = s3*t1;
+  const Scalar t88 = Scalar(0.04701250578971746)*t86 + Scalar(0.34749884205650766)*t85 + t1 - t87;
+  const Scalar t89 = Scalar(0.04701250578971746)*t87 + t86 - Scalar(0.34749884205650766)*t84;
   // Link 4, outward
-  const Scalar t52 = c4*s4;
+  const Scalar t90 = (c23*c23);
+  const Scalar t91 = c23*s23;
+  const Scalar t92 = t9 - t91;
+  const Scalar t93 = Scalar(21.27093596059113)*t92 + t90;
   // Link 5, outward
-  const Scalar t53 = Scalar(0.04701250578971746)*c4 + c3*c4;
-  const Scalar t54 = t6*t7;
-  const Scalar t55 = t54;
-  const Scalar t56 = (c4*c4) + (t6*t6);
-  const Scalar t57 = c4*t7;
-  const Scalar t58 = t57;
-  const Scalar t59 = Scalar(0.04701250578971746)*s4 + c3*s4;
-  const Scalar t60 = c4*t6;
-  const Scalar t61 = c5*t53 + s5 - s3*s5;
+  const Scalar t94 = c4*t93 - Scalar(7.391625615763547)*s4*t12;
+  const Scalar t95 = (s23*s23);
+  const Scalar t96 = t10 - t95;
+  const Scalar t97 = Scalar(21.27093596059113)*t96 + t91;
+  const Scalar t98 = t5*t6;
+  const Scalar t99 = t98;
+  const Scalar t100 = (t4*t4) + (t5*t5);
+  const Scalar t101 = t4*t6;
+  const Scalar t102 = t101;
+  const Scalar t103 = Scalar(0.13528823725424857)*s4*t93 + c4*t12;
+  const Scalar t104 = t4*t5;
+  const Scalar t105 = c5*t94 - s5*t97;
   // Link 6, outward
-  const Scalar t62 = c4*c6 - s6*t6;
-  const Scalar t63 = t62*t7;
-  const Scalar t64 = c4*s6 + c6*t6;
-  const Scalar t65 = t64*t7;
-  // Link 6, inward
-  const Scalar t66 = c6*t63 + s6*t65;
-  const Scalar t67 = c6*t65 - s6*t63;
+  const Scalar t106 = c6*t4 + s6*t5;
+  const Scalar t107 = t106*t6;
+  const Scalar t108 = c6*t5 - s6*t4;
+  const Scalar t109 = t108*t6;
   // Link 5, inward
-  const Scalar t68 = t66 - Scalar(16.054)*t57;
-  const Scalar t69 = -Scalar(0.062289772019434406)*t68 - Scalar(1.936564096175408)*t59;
-  const Scalar t70 = t67 - Scalar(6.054)*t54;
-  const Scalar t71 = Scalar(5.1353815659068385)*t61 - Scalar(0.16518004625041294)*t70;
-  const Scalar t72 = c5*t55 - s5*t56;
-  const Scalar t73 = c5*t56 + s5*t55;
-  const Scalar t74 = s5*t60;
-  const Scalar t75 = c5*t69 - Scalar(0.6228977201943441)*t74;
+  const Scalar t110 = Scalar(10.8036)*t103 + c6*t107 - Scalar(16.054)*t101 - s6*t109;
+  const Scalar t111 = Scalar(1.4616)*t105 + c6*t109 + s6*t107 - Scalar(6.054)*t98;
+  const Scalar t112 = c5*t99 + s5*t100;
+  const Scalar t113 = c5*t100 - s5*t99;
   // Link 4, inward
-  const Scalar t76 = c5*t60;
-  const Scalar t77 = t52 - Scalar(1.3333333333333333)*t76;
-  const Scalar t78 = Scalar(1.6054)*s5*t69 - Scalar(0.75)*t77;
-  const Scalar t79 = c4*t72 - s4*t58;
-  const Scalar t80 = c4*t58 + s4*t72;
-  const Scalar t81 = t78 - Scalar(0.14616)*t80;
+  const Scalar t114 = Scalar(0.025)*c5*t110 + c23*t4 - Scalar(0.25)*s5*t104;
+  const Scalar t115 = Scalar(0.03076923076923077)*t111 + c23*t3;
+  const Scalar t116 = Scalar(0.1)*s5*t110 + c5*t104 - Scalar(0.75)*t3*t4;
+  const Scalar t117 = c4*t112 + s4*t102;
+  const Scalar t118 = c4*t102 - s4*t112;
   // Link 3, inward
-  const Scalar t82 = Scalar(0.11349753694581281)*t79 + Scalar(1);
-  const Scalar t83 = Scalar(0.0032311265187977517)*t73 + Scalar(1);
-  const Scalar t84 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t75
-      + Scalar(5.1353815659068385)*t80 + s4*t71;
-  const Scalar t85 = t73 - Scalar(21.27093596059113)*t79;
-  const Scalar t86 = Scalar(0.0006291891804591114)*c4*t71 + Scalar(0.028468692852254496)*s3 + c3
-      - Scalar(0.00015190335417228893)*t85 - Scalar(0.0016684841597440657)*s4*t75;
-  const Scalar t87 = c3*t82 - Scalar(35.12630541871921)*s3*t83;
-  const Scalar t88 = Scalar(0.028468692852254496)*s3*t82 + c3*t83;
+  const Scalar t119 = t90 - Scalar(0.11349753694581281)*t117 - Scalar(35.12630541871921)*t91;
+  const Scalar t120 = t91 - Scalar(0.11349753694581281)*t113 - Scalar(35.12630541871921)*t95;
+  const Scalar t121 = Scalar(0.33772374197906113)*c4*t114 + Scalar(28.230341628672747)*t12 + t90
+      - Scalar(0.26249240121580547)*t118 - Scalar(0.27440054035798717)*s4*t115;
+  const Scalar t122 = Scalar(0.8036809249408984)*t12 + t91 - Scalar(0.012340425531914894)*t118
+      - Scalar(0.08443093549476528)*t116;
+  const Scalar t123 = Scalar(0.1153177549691086)*c4*t115 + Scalar(0.14192954457736442)*s4*t114
+      + Scalar(0.9719446095114617)*t10 + Scalar(34.14082320377739)*t9 + t90
+      - Scalar(0.0051861055588568955)*t113 - Scalar(0.11031331922731072)*t117
+      - Scalar(28.8400697530488)*t91 - t95;
+  const Scalar t124 = c3*t120 - s3*t119;
+  const Scalar t125 = c3*t119 + s3*t120;
   // Link 2, inward
-  const Scalar t89 = Scalar(3.061730249022181)*t87 + t80;
-  const Scalar t90 = Scalar(2850.971851255368) + Scalar(5.1353815659068385)*t89
-      - Scalar(1.6518004625041296)*c3*t81 - s3*t84;
-  const Scalar t91 = Scalar(552.2962772547077)*t88 + Scalar(98.07978196233896) + c3*t84
-      - Scalar(1.6518004625041296)*s3*t81;
-  // Link 5, outward
-  const Scalar t92 = Scalar(21.27093596059113)*s5 + c4*c5;
-  // Link 5, inward
-  const Scalar t93 = -Scalar(0.062289772019434406)*t68 - Scalar(0.09104273078360534)*s4;
-  const Scalar t94 = Scalar(0.24142715559960357)*t92 - Scalar(0.16518004625041294)*t70;
-  const Scalar t95 = c5*t93 - Scalar(0.6228977201943441)*t74;
-  // Link 4, inward
-  const Scalar t96 = Scalar(1.6054)*s5*t93 - Scalar(0.75)*t77;
-  const Scalar t97 = t80 - Scalar(6.841817186644773)*t96;
-  const Scalar t98 = c4*t94 - Scalar(0.24142715559960357)*t85 - Scalar(2.6518004625041294)*s4*t95;
-  // Link 3, inward
-  const Scalar t99 = Scalar(0.051114488348530905)*s4*t94 + Scalar(0.13554542384329618)*c4*t95
-      + Scalar(0.26249240121580547)*t80 + Scalar(1);
-  // Link 2, inward
-  const Scalar t100 = Scalar(21.27093596059113)*t89 + c3*t97 - Scalar(81.03448275862068)*s3*t99;
-  const Scalar t101 = Scalar(0.012340425531914894)*s3*t97 + Scalar(28.230341628672747)*t88 + c3*t99;
-  // Link 5, outward
-  const Scalar t102 = c5*s5;
-  const Scalar t103 = t102;
-  const Scalar t104 = (s5*s5);
-  // Link 6, outward
-  const Scalar t105 = s6*t102;
-  const Scalar t106 = c6*t102;
-  // Link 6, inward
-  const Scalar t107 = c6*t105 - s6*t106;
-  // Link 5, inward
-  const Scalar t108 = Scalar(6.054)*t102 - c6*t106 - s6*t105;
-  const Scalar t109 = c5*t103 + s5*t104;
-  const Scalar t110 = c5*t104 - s5*t103;
-  const Scalar t111 = c5*t107;
-  const Scalar t112 = s5*t107;
-  // Link 4, inward
-  const Scalar t113 = c4*t109;
-  const Scalar t114 = s4*t109;
-  const Scalar t115 = Scalar(31.0896)*t114 + c4*t111 + s4*t108;
-  const Scalar t116 = t112 - Scalar(1.4616)*t114;
-  const Scalar t117 = Scalar(1.4616)*t110 + Scalar(31.0896)*t113 + c4*t108 - s4*t111;
-  // Link 3, inward
-  const Scalar t118 = c3*t110 - s3*t113;
-  const Scalar t119 = c3*t113 + s3*t110;
-  // Link 2, inward
-  const Scalar t120 = c3*t116 + s3*t115 - Scalar(10.8036)*t119 - Scalar(31.0896)*t114;
-  const Scalar t121 = c3*t115 - Scalar(10.8036)*t118 - s3*t116;
-  // Link 4, inward
-  const Scalar t122 = Scalar(21.27093596059113)*t8 + c5;
-  // Link 3, inward
-  const Scalar t123 = c3*c5 - s3*t8;
-  const Scalar t124 = c3*t8 + c5*s3;
-  // Link 2, inward
-  const Scalar t125 = c3*t7;
-  const Scalar t126 = s3*t7;
-  const Scalar t127 = Scalar(0.04701250578971746)*t125 + Scalar(0.34749884205650766)*t124 + t7
-      - t126;
-  const Scalar t128 = Scalar(0.04701250578971746)*t126 + t125 - Scalar(0.34749884205650766)*t123;
-  const Scalar t129 = c2*t50 - s2*t51;
-  const Scalar t130 = c2*t90 - s2*t91;
-  const Scalar t131 = c2*t120 + s2*t121;
-  const Scalar t132 = c2*t127 - s2*t128;
-  const Scalar t133 = t9 - t13;
-  const Scalar t134 = t86 - t88;
-  C[0] = Scalar(0.023751)*t129;
-  C[1] = -Scalar(0.00024216)*t130;
-  C[2] = Scalar(0.0047376)*s2*t101 - Scalar(5.8464e-05)*c2*t100;
-  C[3] = -Scalar(4e-05)*t131;
-  C[4] = Scalar(0.001243584)*t132;
+  const Scalar t126 = Scalar(145.7259674729821)*t11 + Scalar(5.013297872340425)*t8 + c3*t122
+      - Scalar(0.26249240121580547)*t118 - Scalar(0.8036809249408984)*t125 - s3*t121;
+  const Scalar t127 = Scalar(0.8036809249408984)*t124 + Scalar(145.7259674729821)*t8
+      + Scalar(5.013297872340425)*t7 + c3*t121 + s3*t122;
+  const Scalar t128 = c2*t126 - s2*t127;
+  const Scalar t129 = c2*t51 - s2*t52;
+  const Scalar t130 = c2*t81 + s2*t82;
+  const Scalar t131 = c2*t88 - s2*t89;
+  const Scalar t132 = t7 - t11;
+  const Scalar t133 = t47 - t49;
+  C[0] = Scalar(0.0047376)*t128;
+  C[1] = -Scalar(0.00024216)*t129;
+  C[2] = Scalar(0.0047376)*s2*t62 - Scalar(5.8464e-05)*c2*t61;
+  C[3] = -Scalar(4e-05)*t130;
+  C[4] = Scalar(0.001243584)*t131;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t133 + Scalar(0.011273199)*t47 + Scalar(1.601861202)*t10
-      - Scalar(0.384876294)*t48;
-  C[7] = Scalar(0.384876294)*t134;
-  C[8] = Scalar(0.00024216)*t98 - Scalar(0.384876294)*t88;
-  C[9] = -Scalar(0.001243584)*t118 - Scalar(4e-05)*t117;
-  C[10] = -Scalar(0.001243584)*t123 - Scalar(5.8464e-05)*t122;
+  C[6] = Scalar(0.0070992)*t132 + Scalar(0.010956925)*t124 + Scalar(0.011273199)*t123
+      + Scalar(1.601861202)*t8;
+  C[7] = Scalar(0.384876294)*t133;
+  C[8] = Scalar(0.00024216)*t59 - Scalar(0.384876294)*t49;
+  C[9] = -Scalar(0.001243584)*t79 - Scalar(4e-05)*t78;
+  C[10] = -Scalar(0.001243584)*t84 - Scalar(5.8464e-05)*t83;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.011273199)*t47;
-  C[13] = Scalar(0.384876294)*t86;
-  C[14] = Scalar(0.00024216)*t98;
-  C[15] = -Scalar(4e-05)*t117;
-  C[16] = -Scalar(5.8464e-05)*t122;
+  C[12] = Scalar(0.011273199)*t123;
+  C[13] = Scalar(0.384876294)*t47;
+  C[14] = Scalar(0.00024216)*t59;
+  C[15] = -Scalar(4e-05)*t78;
+  C[16] = -Scalar(5.8464e-05)*t83;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t39;
-  C[19] = Scalar(0.0004)*t78;
-  C[20] = Scalar(0.0004)*t96;
-  C[21] = -Scalar(4e-05)*t112;
+  C[18] = -Scalar(0.0004)*t116;
+  C[19] = Scalar(0.0004)*t39;
+  C[20] = Scalar(0.0004)*t57;
+  C[21] = -Scalar(4e-05)*t73;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = Scalar(4e-05)*t34;
-  C[25] = Scalar(0.00024216)*t71;
-  C[26] = Scalar(0.00024216)*t94;
-  C[27] = -Scalar(4e-05)*t108;
+  C[24] = Scalar(4e-05)*t111;
+  C[25] = Scalar(0.00024216)*t32;
+  C[26] = Scalar(0.00024216)*t55;
+  C[27] = -Scalar(4e-05)*t69;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2799,18 +2813,20 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 298 mul, 156 add, 0 div, 10 sin/cos, 0 sqrt.
+// 294 mul, 154 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   craig_centrifugal(x, C);
 }
 
@@ -2840,7 +2856,7 @@ void friction(const Scalar* qd, Scalar* f) {
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// From a precomputed State (see make_state): 469 mul, 275 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 465 mul, 267 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
@@ -2862,17 +2878,19 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
   // Link 3, outward
-  const Scalar t2 = c3*t0 + s3*t1;
-  const Scalar t3 = c3*t1 - s3*t0;
-  const Scalar t4 = qd[1] + qd[2];
+  const Scalar t2 = qd[1] + qd[2];
+  const Scalar t3 = qd[0]*s23;
+  const Scalar t4 = c23*qd[0];
   // Link 4, outward
-  const Scalar t5 = c4*t2 - s4*t4;
-  const Scalar t6 = c4*t4 + s4*t2;
-  const Scalar t7 = qd[3] + t3;
+  const Scalar t5 = c4*t3 - s4*t2;
+  const Scalar t6 = c4*t2 + s4*t3;
+  const Scalar t7 = qd[3] + t4;
   // Link 5, outward
   const Scalar t8 = c5*t5 + s5*t7;
   const Scalar t9 = c5*t7 - s5*t5;
@@ -2885,78 +2903,78 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t15 = c6*t8 - s6*t10;
   const Scalar t16 = t12*t15;
   // Link 3, outward
-  const Scalar t17 = c2*s3 + c3*s2;
-  const Scalar t18 = c2*c3 - s2*s3;
+  const Scalar t17 = c2*c3 - s2*s3;
+  const Scalar t18 = c2*s3 + c3*s2;
+  // Link 5, outward
+  const Scalar t19 = c5*s4;
+  const Scalar t20 = c4 - c4*s3;
+  const Scalar t21 = s3*s4 - s4;
+  const Scalar t22 = t19 - Scalar(5.1353815659068385)*t21;
+  const Scalar t23 = Scalar(0.04701250578971746)*s5 + c3*s5 - c5*t20;
+  const Scalar t24 = c4 - Scalar(1.936564096175408)*t23;
+  // Link 6, outward
+  const Scalar t25 = s4*s5;
+  // Link 5, inward
+  const Scalar t26 = c4*s5;
+  // Link 4, inward
+  const Scalar t27 = c4*c5;
+  const Scalar t28 = c4*t27 + s4*t19;
+  const Scalar t29 = s5*t25;
+  const Scalar t30 = Scalar(0.13333333333333333)*t29 + s4;
+  const Scalar t31 = Scalar(1.2388503468780971)*t30 + c5*t22;
+  // Link 3, inward
+  const Scalar t32 = c3 - Scalar(35.12630541871921)*s3;
+  const Scalar t33 = Scalar(0.0006751985289237521)*s4*t31 + Scalar(0.0017904917712821139)*c4*t24
+      + Scalar(0.003467402078762452)*t28 + Scalar(0.03055046102381848)*t32 + Scalar(1)
+      - Scalar(0.00016301126030309813)*t26;
+  const Scalar t34 = Scalar(8.81076388888889)*t32 - c3*t26 - s3*t28;
+  // Link 5, outward
+  const Scalar t35 = Scalar(0.19472749729813185)*t19 + s4;
+  const Scalar t36 = t27 - Scalar(0.04701250578971746)*s5;
+  const Scalar t37 = Scalar(1.936564096175408)*t36 + c4;
+  // Link 4, inward
+  const Scalar t38 = Scalar(0.24123822757449437)*t30 + c5*t35;
   // Link 4, outward
-  const Scalar t19 = c4*t17;
-  const Scalar t20 = s4*t17;
-  const Scalar t21 = Scalar(0.04701250578971746)*t18 + c2 - t17;
+  const Scalar t39 = c4*s23;
+  const Scalar t40 = s23*s4;
+  const Scalar t41 = Scalar(0.04701250578971746)*c23 + c2 - s23;
   // Link 5, outward
-  const Scalar t22 = c5*t19 + s5*t18;
-  const Scalar t23 = Scalar(2.8777074308563813)*s4*t21 + c4*t18;
-  const Scalar t24 = c4*t21 - Scalar(0.34749884205650766)*s4*t18;
-  const Scalar t25 = t22 - Scalar(5.1353815659068385)*t24;
-  const Scalar t26 = c5*t23 - s5*t17;
-  const Scalar t27 = t20 - Scalar(0.6729537809891616)*t26;
+  const Scalar t42 = c23*s5 + c5*t39;
+  const Scalar t43 = Scalar(2.8777074308563813)*s4*t41 + c4*t17;
+  const Scalar t44 = c4*t41 - Scalar(0.34749884205650766)*s4*t17;
+  const Scalar t45 = t42 - Scalar(5.1353815659068385)*t44;
+  const Scalar t46 = c5*t43 - s5*t18;
+  const Scalar t47 = t40 - Scalar(0.6729537809891616)*t46;
   // Link 6, outward
-  const Scalar t28 = c5*t18 - s5*t19;
+  const Scalar t48 = c23*c5 - s5*t39;
   // Link 5, inward
-  const Scalar t29 = c5*t20;
-  const Scalar t30 = s5*t20;
+  const Scalar t49 = c5*t40;
+  const Scalar t50 = s5*t40;
   // Link 4, inward
-  const Scalar t31 = Scalar(1.2388503468780971)*t19 + c5*t25 - Scalar(0.16518004625041294)*s5*t28;
-  const Scalar t32 = Scalar(40)*t18 + Scalar(6.054)*s5*t25 + c5*t28;
-  const Scalar t33 = c4*t29 - s4*t22;
-  const Scalar t34 = c4*t22 + s4*t29;
+  const Scalar t51 = Scalar(1.2388503468780971)*t39 + c5*t45 - Scalar(0.16518004625041294)*s5*t48;
+  const Scalar t52 = Scalar(0.025)*c5*t48 + Scalar(0.15135)*s5*t45 + c23;
+  const Scalar t53 = c4*t49 - s4*t42;
+  const Scalar t54 = c4*t42 + s4*t49;
   // Link 3, inward
-  const Scalar t35 = Scalar(0.02929044780295042)*t18 + c2 - Scalar(0.0006291891804591114)*c4*t31
-      - Scalar(0.0016684841597440657)*s4*t27 - Scalar(0.0032311265187977517)*t34
-      - Scalar(0.8447385577351252)*t17;
-  const Scalar t36 = Scalar(0.003650659286250476)*t32 + c2 - Scalar(0.005335803612783696)*t34
-      - Scalar(1.0288652153774895)*t17;
-  const Scalar t37 = Scalar(1.936564096175408)*t33 + c4*t27 - Scalar(0.09104273078360534)*t30
-      - Scalar(0.3771022798056559)*s4*t31 - Scalar(215.6497858789087)*t18
-      - Scalar(5.929236872430547)*t17;
-  const Scalar t38 = c3*t30 + s3*t33;
-  const Scalar t39 = Scalar(0.11349753694581281)*t34 + Scalar(35.12630541871921)*t17 - t18;
-  const Scalar t40 = c3*t33 - s3*t30;
+  const Scalar t55 = Scalar(0.02929044780295042)*c23 + c2 - Scalar(0.0006291891804591114)*c4*t51
+      - Scalar(0.0016684841597440657)*s4*t47 - Scalar(0.0032311265187977517)*t54
+      - Scalar(0.8447385577351252)*s23;
+  const Scalar t56 = Scalar(0.14602637145001907)*t52 + c2 - Scalar(0.005335803612783696)*t54
+      - Scalar(1.0288652153774895)*s23;
+  const Scalar t57 = Scalar(0.012340425531914894)*t50 + Scalar(0.051114488348530905)*s4*t51
+      + Scalar(0.8036809249408984)*t18 + Scalar(28.230341628672747)*t17 + c23
+      - Scalar(0.13554542384329618)*c4*t47 - Scalar(0.26249240121580547)*t53;
+  const Scalar t58 = c3*t50 + s3*t53;
+  const Scalar t59 = c23 - Scalar(0.11349753694581281)*t54 - Scalar(35.12630541871921)*s23;
+  const Scalar t60 = c3*t53 - s3*t50;
   // Link 2, inward
-  const Scalar t41 = c3*t36 - Scalar(0.039440262664935645)*t40 - Scalar(0.6479190101237345)*s2
-      - Scalar(35.12630541871921)*s3*t35 - t39;
-  const Scalar t42 = Scalar(1.5434027777777777)*s3*t36 + Scalar(225.6396779918864)*s2
-      + Scalar(54.21403735632184)*c3*t35 + c2 - Scalar(0.060872210953346856)*t38;
+  const Scalar t61 = c3*t56 + t59 - Scalar(0.039440262664935645)*t60 - Scalar(0.6479190101237345)*s2
+      - Scalar(35.12630541871921)*s3*t55;
+  const Scalar t62 = Scalar(1.5434027777777777)*s3*t56 + Scalar(225.6396779918864)*s2
+      + Scalar(54.21403735632184)*c3*t55 + c2 - Scalar(0.060872210953346856)*t58;
   // Link 1, inward
-  const Scalar t43 = Scalar(0.0027826600484921614)*c2*t41 + Scalar(1)
-      - Scalar(0.0018029383441299045)*s2*t42;
-  // Link 5, outward
-  const Scalar t44 = c5*s4;
-  const Scalar t45 = c4 - c4*s3;
-  const Scalar t46 = s3*s4 - s4;
-  const Scalar t47 = t44 - Scalar(5.1353815659068385)*t46;
-  const Scalar t48 = Scalar(0.04701250578971746)*s5 + c3*s5 - c5*t45;
-  const Scalar t49 = c4 - Scalar(1.936564096175408)*t48;
-  // Link 6, outward
-  const Scalar t50 = s4*s5;
-  // Link 5, inward
-  const Scalar t51 = c4*s5;
-  // Link 4, inward
-  const Scalar t52 = c4*c5;
-  const Scalar t53 = c4*t52 + s4*t44;
-  const Scalar t54 = s5*t50;
-  const Scalar t55 = Scalar(0.13333333333333333)*t54 + s4;
-  const Scalar t56 = Scalar(1.2388503468780971)*t55 + c5*t47;
-  // Link 3, inward
-  const Scalar t57 = c3 - Scalar(35.12630541871921)*s3;
-  const Scalar t58 = Scalar(0.0006751985289237521)*s4*t56 + Scalar(0.0017904917712821139)*c4*t49
-      + Scalar(0.003467402078762452)*t53 + Scalar(0.03055046102381848)*t57 + Scalar(1)
-      - Scalar(0.00016301126030309813)*t51;
-  const Scalar t59 = Scalar(8.81076388888889)*t57 - c3*t51 - s3*t53;
-  // Link 5, outward
-  const Scalar t60 = Scalar(0.19472749729813185)*t44 + s4;
-  const Scalar t61 = t52 - Scalar(0.04701250578971746)*s5;
-  const Scalar t62 = Scalar(1.936564096175408)*t61 + c4;
-  // Link 4, inward
-  const Scalar t63 = Scalar(0.24123822757449437)*t55 + c5*t60;
+  const Scalar t63 = Scalar(0.0027826600484921614)*c2*t61 + Scalar(1)
+      - Scalar(0.0018029383441299045)*s2*t62;
   // Link 2, outward
   const Scalar t64 = qd[1]*t1;
   const Scalar t65 = t64;
@@ -2965,211 +2983,215 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t68 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
   const Scalar t69 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t70 = c3*t65 + qd[2]*t3 - s3*t67;
-  const Scalar t71 = c3*t67 + qd[2]*t2 + s3*t65;
-  const Scalar t72 = (t1*t1);
-  const Scalar t73 = (t0*t0);
-  const Scalar t74 = t72 + t73;
-  const Scalar t75 = t66 + t67;
-  const Scalar t76 = t75 - Scalar(0.34749884205650766)*t74;
+  const Scalar t70 = (t1*t1);
+  const Scalar t71 = (t0*t0);
+  const Scalar t72 = t70 + t71;
+  const Scalar t73 = t66 + t67;
+  const Scalar t74 = t73 - Scalar(0.34749884205650766)*t72;
+  const Scalar t75 = t2*t4;
+  const Scalar t76 = t75;
+  const Scalar t77 = t2*t3;
+  const Scalar t78 = t77;
   // Link 4, outward
-  const Scalar t77 = c4*t70 - qd[3]*t6;
-  const Scalar t78 = qd[3]*t5 + s4*t70;
+  const Scalar t79 = c4*t76 - qd[3]*t6;
+  const Scalar t80 = qd[3]*t5 + s4*t76;
   // Link 5, outward
-  const Scalar t79 = c5*t77 + qd[4]*t9 - s5*t71;
-  const Scalar t80 = t8*t9;
-  const Scalar t81 = t80 - t78;
-  const Scalar t82 = t10*t9;
-  const Scalar t83 = t79 + t82;
+  const Scalar t81 = c5*t79 + qd[4]*t9 - s5*t78;
+  const Scalar t82 = t8*t9;
+  const Scalar t83 = t82 - t80;
+  const Scalar t84 = t10*t9;
+  const Scalar t85 = t81 + t84;
   // Link 6, outward
-  const Scalar t84 = c5*t71 + qd[4]*t8 + s5*t77;
+  const Scalar t86 = c5*t78 + qd[4]*t8 + s5*t79;
   // Link 5, inward
-  const Scalar t85 = Scalar(0.1)*t84 + t10*t8;
-  const Scalar t86 = c5*t81 + s5*t11;
-  const Scalar t87 = c5*t11 - s5*t81;
+  const Scalar t87 = Scalar(0.1)*t86 + t10*t8;
+  const Scalar t88 = c5*t83 + s5*t11;
+  const Scalar t89 = c5*t11 - s5*t83;
   // Link 4, inward
-  const Scalar t88 = c4*t86 + s4*t83;
-  const Scalar t89 = c4*t83 - s4*t86;
+  const Scalar t90 = c4*t88 + s4*t85;
+  const Scalar t91 = c4*t85 - s4*t88;
   // Link 3, inward
-  const Scalar t90 = t2*t3;
-  const Scalar t91 = (t4*t4);
-  const Scalar t92 = (t3*t3);
-  const Scalar t93 = t91 + t92;
-  const Scalar t94 = Scalar(0.0032311265187977517)*t88 + t90 - Scalar(0.028468692852254496)*t93;
-  const Scalar t95 = (t2*t2);
-  const Scalar t96 = t91 + t95;
-  const Scalar t97 = Scalar(0.0032311265187977517)*t87 + t96 - Scalar(0.028468692852254496)*t90;
-  const Scalar t98 = c3*t97 - s3*t94;
+  const Scalar t92 = t3*t4;
+  const Scalar t93 = (t4*t4);
+  const Scalar t94 = (t2*t2);
+  const Scalar t95 = t93 + t94;
+  const Scalar t96 = t95 - Scalar(0.11349753694581281)*t90 - Scalar(35.12630541871921)*t92;
+  const Scalar t97 = (t3*t3);
+  const Scalar t98 = t94 + t97;
+  const Scalar t99 = Scalar(0.0032311265187977517)*t89 + t98 - Scalar(0.028468692852254496)*t92;
+  const Scalar t100 = Scalar(0.028468692852254496)*s3*t96 + c3*t99;
   // Link 3, outward
-  const Scalar t99 = (qd[1]*qd[1]);
-  const Scalar t100 = Scalar(0);
-  const Scalar t101 = Scalar(0.34749884205650766)*t100 + t72 + t99 - Scalar(22.71885132005558)*s2;
+  const Scalar t101 = (qd[1]*qd[1]);
   const Scalar t102 = Scalar(0);
-  const Scalar t103 = Scalar(22.71885132005558)*c2 + t0*t1 - Scalar(0.34749884205650766)*t102;
-  const Scalar t104 = c3*t101 - s3*t103;
-  const Scalar t105 = c3*t103 + s3*t101;
+  const Scalar t103 = Scalar(0.34749884205650766)*t102 + t101 + t70 - Scalar(22.71885132005558)*s2;
+  const Scalar t104 = Scalar(0);
+  const Scalar t105 = Scalar(22.71885132005558)*c2 + t0*t1 - Scalar(0.34749884205650766)*t104;
+  const Scalar t106 = c3*t103 - s3*t105;
+  const Scalar t107 = c3*t105 + s3*t103;
   // Link 4, outward
-  const Scalar t106 = t2*t4;
-  const Scalar t107 = t106 + t71;
-  const Scalar t108 = t3*t4;
-  const Scalar t109 = t108 + t70;
-  const Scalar t110 = Scalar(0.04701250578971746)*t107 + t109 + t76;
-  const Scalar t111 = t90 - Scalar(0.04701250578971746)*t93 - t104;
+  const Scalar t108 = t75 + t76;
+  const Scalar t109 = t108 + t74;
+  const Scalar t110 = t77 + t78;
+  const Scalar t111 = Scalar(21.27093596059113)*t109 + t110;
+  const Scalar t112 = t106 - t92;
+  const Scalar t113 = Scalar(21.27093596059113)*t112 + t95;
   // Link 5, outward
-  const Scalar t112 = c4*t111 - s4*t110;
-  const Scalar t113 = t96 - Scalar(0.04701250578971746)*t90 - t105;
-  const Scalar t114 = c4*t110 + s4*t111;
-  const Scalar t115 = c5*t112 - s5*t113;
+  const Scalar t114 = c4*t113 + s4*t111;
+  const Scalar t115 = t98 - Scalar(0.04701250578971746)*t92 - t107;
+  const Scalar t116 = c4*t111 - s4*t113;
+  const Scalar t117 = Scalar(21.27093596059113)*s5*t115 + c5*t114;
   // Link 5, inward
-  const Scalar t116 = c6*t14 - Scalar(16.054)*t82 - Scalar(31.0896)*t114 - Scalar(6.054)*t79
+  const Scalar t118 = c6*t14 - Scalar(1.4616)*t116 - Scalar(16.054)*t84 - Scalar(6.054)*t81
       - s6*t16;
-  const Scalar t117 = Scalar(16.054)*t78 + c6*t16 + s6*t14 - Scalar(31.0896)*t115
-      - Scalar(6.054)*t80;
+  const Scalar t119 = Scalar(1.4616)*t117 + Scalar(16.054)*t80 + c6*t16 + s6*t14
+      - Scalar(6.054)*t82;
   // Link 4, inward
-  const Scalar t118 = Scalar(40)*t6*t7 + c5*t116 - Scalar(10)*s5*t85 - Scalar(7.5)*t77;
-  const Scalar t119 = Scalar(0.03076923076923077)*t117 + t5*t7;
-  const Scalar t120 = Scalar(0.1)*s5*t116 + Scalar(4)*t71 + c5*t85 - Scalar(0.75)*t5*t6;
+  const Scalar t120 = Scalar(40)*t6*t7 + c5*t118 - Scalar(10)*s5*t87 - Scalar(7.5)*t79;
+  const Scalar t121 = Scalar(32.5)*t5*t7 + t119;
+  const Scalar t122 = Scalar(0.1)*s5*t118 + Scalar(4)*t78 + c5*t87 - Scalar(0.75)*t5*t6;
   // Link 3, inward
-  const Scalar t121 = Scalar(0.008443093549476529)*c4*t118 + t92 - Scalar(0.26249240121580547)*t89
-      - Scalar(0.27440054035798717)*s4*t119 - Scalar(2.379516843971631)*t107
-      - Scalar(68.62543175869638)*t70 - Scalar(75.70290241894631)*t108
-      - Scalar(81.2386638804458)*t76 - t91;
-  const Scalar t122 = t90 - Scalar(0.012340425531914894)*t89 - Scalar(0.08443093549476528)*t120
-      - Scalar(2.3127585697399526)*t76 - Scalar(2.379516843971631)*t109
-      - Scalar(7.077470660249916)*t106;
-  const Scalar t123 = t92 - t95;
-  const Scalar t124 = Scalar(0.008443093549476529)*s4*t118 + Scalar(0.27440054035798717)*c4*t119
-      + Scalar(2.3127585697399526)*t105 + Scalar(2.379516843971631)*t123
-      + Scalar(81.2386638804458)*t104 + t71 - Scalar(0.012340425531914894)*t87
-      - Scalar(0.26249240121580547)*t88 - Scalar(68.62543175869638)*t90 - t106;
-  const Scalar t125 = Scalar(0.11349753694581281)*t89 + Scalar(35.12630541871921)*t109 + t107;
-  const Scalar t126 = c3*t94 + s3*t97;
+  const Scalar t123 = t93 - t94;
+  const Scalar t124 = Scalar(118.44)*t123 + c4*t120 - Scalar(17094.2479)*t75
+      - Scalar(281.829975)*t110 - Scalar(31.0896)*t91 - Scalar(9621.90735)*t74 - s4*t121;
+  const Scalar t125 = Scalar(0.0017436208674412414)*t91 + Scalar(0.011929535217851953)*t122
+      + Scalar(0.3267775566671563)*t74 + Scalar(0.33621006122088354)*t108 + t77
+      - Scalar(0.14129341512023852)*t92;
+  const Scalar t126 = c4*t121 + s4*t120;
+  const Scalar t127 = t93 - t97;
+  const Scalar t128 = Scalar(0.008443093549476529)*t126 + Scalar(2.3127585697399526)*t107
+      + Scalar(2.379516843971631)*t127 + Scalar(81.2386638804458)*t106
+      - Scalar(0.012340425531914894)*t89 - Scalar(0.26249240121580547)*t90
+      - Scalar(68.62543175869638)*t92;
+  const Scalar t129 = Scalar(0.11349753694581281)*t91 + Scalar(35.12630541871921)*t108 + t110;
+  const Scalar t130 = c3*t96 - Scalar(35.12630541871921)*s3*t99;
   // Link 2, inward
-  const Scalar t127 = Scalar(28.230341628672747)*t126 + c3*t122 - Scalar(1.4984802431610942)*t65
-      - Scalar(145.7259674729821)*qd[1]*t69 - Scalar(2.3127585697399526)*t125
-      - Scalar(368.98725135089495)*t0*t68 - s3*t121;
-  const Scalar t128 = Scalar(338.1165995440729)*t65 + c3*t121 + s3*t122
-      - Scalar(1.4984802431610942)*t75 - Scalar(28.230341628672747)*t98
-      - Scalar(368.98725135089495)*t1*t68 - Scalar(5.013297872340425)*t99;
+  const Scalar t131 = Scalar(0.0011929535217851952)*s3*t124 + Scalar(0.11355482255189162)*t130
+      + Scalar(0.21172539104643645)*t65 + Scalar(0.3267775566671563)*t129
+      + Scalar(20.590119615958436)*qd[1]*t69 + Scalar(52.135468879197795)*t0*t68 + c3*t125;
+  const Scalar t132 = Scalar(0.005634437683119224)*c3*t124 + Scalar(225.6396779918864)*t65
+      - Scalar(18.839315204530088)*t100 - Scalar(246.2409851814289)*t1*t68
+      - Scalar(3.3455882352941178)*t101 - Scalar(4.723099081586658)*s3*t125 - t73;
   // LDL^T factorisation of M
-  const Scalar t129 = Scalar(1)/t43;
-  const Scalar t130 = Scalar(0.052359226979916636)*t38 + Scalar(29.06788528904046)*s2 + c2
-      - Scalar(0.02703717738200497)*t37;
-  const Scalar t131 = t129*t130;
-  const Scalar t132 = t129*t37;
-  const Scalar t133 = t129*t32;
-  const Scalar t134 = t129*t27;
-  const Scalar t135 = t129*t28;
-  const Scalar t136 = t131*t43;
-  const Scalar t137 = Scalar(0.0003053291738489337)*t59 + Scalar(0.0880570429714654)*t58 + Scalar(1)
-      - Scalar(3.517454108743546e-05)*t131*t136;
-  const Scalar t138 = Scalar(1)/t137;
-  const Scalar t139 = Scalar(1.0800048180357244e-05)*t132*t136 + t58;
-  const Scalar t140 = t138*t139;
-  const Scalar t141 = c5*t50;
-  const Scalar t142 = Scalar(0.006031889313081666)*t133*t136 + t141 - Scalar(6.054)*s5*t47;
-  const Scalar t143 = t138*t142;
-  const Scalar t144 = Scalar(0.006031889313081666)*t134*t136 + t49;
-  const Scalar t145 = t138*t144;
-  const Scalar t146 = Scalar(0.006031889313081666)*t135*t136 + t50;
-  const Scalar t147 = t138*t146;
-  const Scalar t148 = t132*t43;
-  const Scalar t149 = t137*t140;
-  const Scalar t150 = s4*t63 + t53;
-  const Scalar t151 = Scalar(0.0006864178900565322)*c4*t62 + Scalar(0.0013292922408559588)*t150
-      + Scalar(1) - Scalar(0.033758283958942016)*t140*t149
-      - Scalar(1.1194464096526355e-07)*t132*t148 - Scalar(6.249335916946727e-05)*t51;
-  const Scalar t152 = Scalar(1)/t151;
-  const Scalar t153 = t141 - Scalar(0.0001630852613064091)*t133*t148
-      - Scalar(0.0880570429714654)*t143*t149 - Scalar(31.0896)*s5*t60;
-  const Scalar t154 = t152*t153;
-  const Scalar t155 = t62 - Scalar(0.0001630852613064091)*t134*t148
-      - Scalar(0.0880570429714654)*t145*t149;
-  const Scalar t156 = t152*t155;
-  const Scalar t157 = t50 - Scalar(0.0001630852613064091)*t135*t148
-      - Scalar(0.0880570429714654)*t147*t149;
-  const Scalar t158 = t152*t157;
-  const Scalar t159 = t133*t43;
-  const Scalar t160 = t137*t143;
-  const Scalar t161 = t151*t154;
-  const Scalar t162 = Scalar(0.00020791033745212539)*(c5*c5) + Scalar(0.0012586891829351671)*(s5*s5)
-      + Scalar(1) - Scalar(2.0418754686104183e-09)*t143*t160
-      - Scalar(2.1120662583582636e-09)*t133*t159 - Scalar(8.889583602518345e-09)*t154*t161;
-  const Scalar t163 = Scalar(1)/t162;
-  const Scalar t164 = Scalar(0.966766767155115)*t145*t160 + Scalar(4.208951100534287)*t156*t161
-      + t134*t159;
-  const Scalar t165 = t163*t164;
-  const Scalar t166 = c5 - Scalar(1.015854374650611e-05)*t135*t159
-      - Scalar(4.2756813881682584e-05)*t158*t161 - Scalar(9.820942496813522e-06)*t147*t160;
-  const Scalar t167 = t163*t166;
-  const Scalar t168 = t134*t43;
-  const Scalar t169 = t137*t145;
-  const Scalar t170 = t151*t156;
-  const Scalar t171 = t162*t165;
-  const Scalar t172 = Scalar(1) - Scalar(1.2908783523097832e-15)*t165*t171
-      - Scalar(2.5724779419720854e-06)*t156*t170 - Scalar(5.90880274950806e-07)*t145*t169
-      - Scalar(6.11192166534207e-07)*t134*t168;
-  const Scalar t173 = Scalar(1)/t172;
-  const Scalar t174 = Scalar(0.966766767155115)*t147*t169 + Scalar(4.208951100534287)*t158*t170
-      + t135*t168 - Scalar(0.00020791033745212539)*t167*t171;
-  const Scalar t175 = t173*t174;
-  const Scalar t176 = Scalar(1) - Scalar(1.279480317036901e-15)*(t175*t175)*t172
-      - Scalar(2.02384637348119e-09)*(t147*t147)*t137
-      - Scalar(2.0934174014242565e-09)*(t135*t135)*t43
-      - Scalar(4.284503066770416e-08)*(t167*t167)*t162
-      - Scalar(8.81109147560225e-09)*(t158*t158)*t151;
+  const Scalar t133 = Scalar(1)/t63;
+  const Scalar t134 = Scalar(0.052359226979916636)*t58 + Scalar(0.19946949602122016)*t57
+      + Scalar(29.06788528904046)*s2 + c2;
+  const Scalar t135 = t133*t134;
+  const Scalar t136 = t133*t57;
+  const Scalar t137 = t133*t52;
+  const Scalar t138 = t133*t47;
+  const Scalar t139 = t133*t48;
+  const Scalar t140 = t135*t63;
+  const Scalar t141 = Scalar(0.0003053291738489337)*t34 + Scalar(0.0880570429714654)*t33 + Scalar(1)
+      - Scalar(3.517454108743546e-05)*t135*t140;
+  const Scalar t142 = Scalar(1)/t141;
+  const Scalar t143 = t33 - Scalar(7.967844191363598e-05)*t136*t140;
+  const Scalar t144 = t142*t143;
+  const Scalar t145 = c5*t25;
+  const Scalar t146 = Scalar(0.24127557252326662)*t137*t140 + t145 - Scalar(6.054)*s5*t22;
+  const Scalar t147 = t142*t146;
+  const Scalar t148 = Scalar(0.006031889313081666)*t138*t140 + t24;
+  const Scalar t149 = t142*t148;
+  const Scalar t150 = Scalar(0.006031889313081666)*t139*t140 + t25;
+  const Scalar t151 = t142*t150;
+  const Scalar t152 = t136*t63;
+  const Scalar t153 = t141*t144;
+  const Scalar t154 = s4*t38 + t28;
+  const Scalar t155 = Scalar(0.0006864178900565322)*c4*t37 + Scalar(0.0013292922408559588)*t154
+      + Scalar(1) - Scalar(0.033758283958942016)*t144*t153 - Scalar(6.093033808953883e-06)*t136*t152
+      - Scalar(6.249335916946727e-05)*t26;
+  const Scalar t156 = Scalar(1)/t155;
+  const Scalar t157 = Scalar(0.048127116853447345)*t137*t152 + t145
+      - Scalar(0.0880570429714654)*t147*t153 - Scalar(31.0896)*s5*t35;
+  const Scalar t158 = t156*t157;
+  const Scalar t159 = Scalar(0.0012031779213361837)*t138*t152 + t37
+      - Scalar(0.0880570429714654)*t149*t153;
+  const Scalar t160 = t156*t159;
+  const Scalar t161 = Scalar(0.0012031779213361837)*t139*t152 + t25
+      - Scalar(0.0880570429714654)*t151*t153;
+  const Scalar t162 = t156*t161;
+  const Scalar t163 = t137*t63;
+  const Scalar t164 = t141*t147;
+  const Scalar t165 = t155*t158;
+  const Scalar t166 = Scalar(0.00020791033745212539)*(c5*c5) + Scalar(0.0012586891829351671)*(s5*s5)
+      + Scalar(1) - Scalar(2.0418754686104183e-09)*t147*t164
+      - Scalar(3.3793060133732214e-06)*t137*t163 - Scalar(8.889583602518345e-09)*t158*t165;
+  const Scalar t167 = Scalar(1)/t166;
+  const Scalar t168 = Scalar(0.024169169178877875)*t149*t164 + Scalar(0.10522377751335715)*t160*t165
+      + t138*t163;
+  const Scalar t169 = t167*t168;
+  const Scalar t170 = c5 - Scalar(0.00040634174986024443)*t139*t163
+      - Scalar(4.2756813881682584e-05)*t162*t165 - Scalar(9.820942496813522e-06)*t151*t164;
+  const Scalar t171 = t167*t170;
+  const Scalar t172 = t138*t63;
+  const Scalar t173 = t141*t149;
+  const Scalar t174 = t155*t160;
+  const Scalar t175 = t166*t169;
+  const Scalar t176 = Scalar(1) - Scalar(2.065405363695653e-12)*t169*t175
+      - Scalar(2.5724779419720854e-06)*t160*t174 - Scalar(5.90880274950806e-07)*t149*t173
+      - Scalar(6.11192166534207e-07)*t138*t172;
   const Scalar t177 = Scalar(1)/t176;
+  const Scalar t178 = Scalar(0.966766767155115)*t151*t173 + Scalar(4.208951100534287)*t162*t174
+      + t139*t172 - Scalar(0.008316413498085016)*t171*t175;
+  const Scalar t179 = t177*t178;
+  const Scalar t180 = Scalar(1) - Scalar(1.279480317036901e-15)*(t179*t179)*t176
+      - Scalar(2.02384637348119e-09)*(t151*t151)*t141
+      - Scalar(2.0934174014242565e-09)*(t139*t139)*t63
+      - Scalar(4.284503066770416e-08)*(t171*t171)*t166
+      - Scalar(8.81109147560225e-09)*(t162*t162)*t155;
+  const Scalar t181 = Scalar(1)/t180;
   // Solve L D L^T qdd = tau - h
-  const Scalar t178 = c2*t127 - s2*t128;
-  const Scalar t179 = tau_f[0] - Scalar(0.0047376)*t178;
-  const Scalar t180 = t1*t69 - t65;
-  const Scalar t181 = Scalar(0.19946949602122016)*t124 + Scalar(1567.71242895036)*c2
-      + Scalar(29.06788528904046)*t180 - Scalar(0.2989010989010989)*t73
-      - Scalar(16.204635341669825)*t98 - Scalar(43.120879120879124)*s2;
-  const Scalar t182 = Scalar(0.006031889313081666)*t131*t179 + tau_f[1] - Scalar(0.023751)*t181;
-  const Scalar t183 = tau_f[2] - Scalar(0.0001630852613064091)*t132*t179 - Scalar(0.0047376)*t124
-      - Scalar(0.0880570429714654)*t140*t182;
-  const Scalar t184 = Scalar(0.0004)*t120 + tau_f[3] - Scalar(1.015854374650611e-05)*t133*t179
-      - Scalar(4.2756813881682584e-05)*t154*t183 - Scalar(9.820942496813522e-06)*t143*t182;
-  const Scalar t185 = Scalar(3.390711171168356e-08)*t165*t184 + tau_f[4]
-      - Scalar(0.00015766541084384427)*t145*t182 - Scalar(0.0001630852613064091)*t134*t179
-      - Scalar(0.0006864178900565322)*t156*t183 - Scalar(4e-05)*t117;
-  const Scalar t186 = Scalar(3.807102071347994e-08)*t175*t185 + Scalar(4e-05)*t84 + tau_f[5]
-      - Scalar(0.00020791033745212539)*t167*t184 - Scalar(1.015854374650611e-05)*t135*t179
-      - Scalar(4.2756813881682584e-05)*t158*t183 - Scalar(9.820942496813522e-06)*t147*t182;
-  const Scalar t187 = t177*t186;
-  const Scalar t188 = Scalar(3.360772296246501e-08)*t175*t187 + t173*t185;
-  const Scalar t189 = Scalar(3.807102071347994e-08)*t165*t188 + t163*t184
-      - Scalar(0.00020607455691119687)*t167*t187;
-  const Scalar t190 = t152*t183 - Scalar(0.00020607455691119687)*t158*t187
-      - Scalar(0.00020791033745212539)*t154*t189 - Scalar(0.003747684871325572)*t156*t188;
-  const Scalar t191 = t138*t182 - Scalar(0.00020607455691119687)*t147*t187
-      - Scalar(0.00020791033745212539)*t143*t189 - Scalar(0.003747684871325572)*t145*t188
-      - Scalar(0.3833683578255209)*t140*t190;
-  qdd[0] = Scalar(0.0014809709522729763)*t131*t191 + Scalar(0.25396359366265275)*t129*t179
-      - Scalar(0.0001743251541130926)*t132*t190 - Scalar(0.0009517755178369986)*t134*t188
-      - Scalar(5.233543503560641e-05)*t135*t187 - Scalar(5.280165645895659e-05)*t133*t189;
-  qdd[1] = Scalar(0.24552356242033804)*t191;
-  qdd[2] = Scalar(1.0689203470420645)*t190;
-  qdd[3] = Scalar(5.197758436303135)*t189;
-  qdd[4] = Scalar(5.836060905888831)*t188;
-  qdd[5] = Scalar(5.1518639227799214)*t187;
+  const Scalar t182 = Scalar(0.21172539104643645)*s2*t132 + c2*t131;
+  const Scalar t183 = Scalar(0.033530225)*t182 + tau_f[0];
+  const Scalar t184 = t1*t69 - t65;
+  const Scalar t185 = Scalar(0.19946949602122016)*t128 + Scalar(1567.71242895036)*c2
+      + Scalar(29.06788528904046)*t184 - Scalar(0.2989010989010989)*t71
+      - Scalar(16.204635341669825)*t100 - Scalar(43.120879120879124)*s2;
+  const Scalar t186 = Scalar(0.006031889313081666)*t135*t183 + tau_f[1] - Scalar(0.023751)*t185;
+  const Scalar t187 = Scalar(0.0012031779213361837)*t136*t183 + tau_f[2] - Scalar(0.0047376)*t128
+      - Scalar(0.0880570429714654)*t144*t186;
+  const Scalar t188 = Scalar(0.0004)*t122 + tau_f[3] - Scalar(0.00040634174986024443)*t137*t183
+      - Scalar(4.2756813881682584e-05)*t158*t187 - Scalar(9.820942496813522e-06)*t147*t186;
+  const Scalar t189 = Scalar(1.3562844684673424e-06)*t169*t188 + tau_f[4]
+      - Scalar(0.00015766541084384427)*t149*t186 - Scalar(0.0001630852613064091)*t138*t183
+      - Scalar(0.0006864178900565322)*t160*t187 - Scalar(4e-05)*t119;
+  const Scalar t190 = Scalar(3.807102071347994e-08)*t179*t189 + Scalar(4e-05)*t86 + tau_f[5]
+      - Scalar(0.00020791033745212539)*t171*t188 - Scalar(1.015854374650611e-05)*t139*t183
+      - Scalar(4.2756813881682584e-05)*t162*t187 - Scalar(9.820942496813522e-06)*t151*t186;
+  const Scalar t191 = t181*t190;
+  const Scalar t192 = Scalar(3.360772296246501e-08)*t179*t191 + t177*t189;
+  const Scalar t193 = Scalar(1.5228408285391978e-06)*t169*t192 + t167*t188
+      - Scalar(0.00020607455691119687)*t171*t191;
+  const Scalar t194 = t156*t187 - Scalar(0.00020607455691119687)*t162*t191
+      - Scalar(0.00020791033745212539)*t158*t193 - Scalar(0.003747684871325572)*t160*t192;
+  const Scalar t195 = t142*t186 - Scalar(0.00020607455691119687)*t151*t191
+      - Scalar(0.00020791033745212539)*t147*t193 - Scalar(0.003747684871325572)*t149*t192
+      - Scalar(0.3833683578255209)*t144*t194;
+  qdd[0] = Scalar(0.0012861013612280234)*t136*t194 + Scalar(0.0014809709522729763)*t135*t195
+      + Scalar(0.25396359366265275)*t133*t183 - Scalar(0.0009517755178369986)*t138*t192
+      - Scalar(0.0021120662583582637)*t137*t193 - Scalar(5.233543503560641e-05)*t139*t191;
+  qdd[1] = Scalar(0.24552356242033804)*t195;
+  qdd[2] = Scalar(1.0689203470420645)*t194;
+  qdd[3] = Scalar(5.197758436303135)*t193;
+  qdd[4] = Scalar(5.836060905888831)*t192;
+  qdd[5] = Scalar(5.1518639227799214)*t191;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 469 mul, 275 add, 6 div, 10 sin/cos, 0 sqrt.
+// 465 mul, 267 add, 6 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   forward_dynamics(x, qd, tau, qdd);
 }
 

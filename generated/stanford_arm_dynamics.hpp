@@ -109,6 +109,7 @@ struct State {
   Scalar q[dof];
   Scalar c[dof];
   Scalar s[dof];
+
 };
 
 template <class Scalar>

@@ -29,6 +29,7 @@
 
 #include "support/kdl_oracle.hpp"
 #include "support/model_to_dh.hpp"
+#include "symdyn/codegen.hpp"
 #include "symdyn/kinematics.hpp"
 #include "symdyn/runtime/newton_euler.hpp"
 #include "symdyn/terms.hpp"
@@ -372,4 +373,115 @@ TEST_CASE("fixed rows inside the chain are lumped like KDL's fixed segments") {
         }
       }
     }
+}
+
+// Angle sums (rt::AngleSums, Craig's c23): for a run of parallel revolute joints, omega and
+// omega_dot taken straight from the run's first parent with cos and sin of the angle sum give the
+// same torques as the joint-by-joint iteration. The runs are written down by hand here: joints
+// 2-3 of the modified-DH PUMA (alpha_2 = 0), and joints 1-2-3 of a planar 3R arm followed by a
+// joint that is not parallel; the generator finds the same runs (the test after it).
+namespace {
+
+const char* const kPlanar3R = R"(
+name: planar3r
+convention: modified
+gravity: [0, -9.81, 0]
+links:
+  - {name: l1, joint: revolute, alpha: 0, a: 0, d: 0, mass: 1.1, com: [0.2, 0.01, 0],
+     inertia: {ixx: 0.01, iyy: 0.02, izz: 0.03, ixy: 0.001}}
+  - {name: l2, joint: revolute, alpha: 0, a: 0.4, d: 0, mass: 0.9, com: [0.15, 0, 0.02],
+     inertia: {ixx: 0.01, iyy: 0.015, izz: 0.02, iyz: -0.002}}
+  - {name: l3, joint: revolute, alpha: 0, a: 0.3, d: 0.05, theta: 0.3, mass: 0.5,
+     com: [0.1, 0.02, 0], inertia: {ixx: 0.004, iyy: 0.005, izz: 0.006}}
+  - {name: l4, joint: revolute, alpha: pi/2, a: 0.2, d: 0, mass: 0.3, com: [0, 0, 0.05],
+     inertia: {ixx: 0.002, iyy: 0.002, izz: 0.001}}
+)";
+
+void check_angle_sums(const symdyn::rt::Tree<double>& tree, const std::vector<int>& top) {
+  namespace rt = symdyn::rt;
+  const int n = tree.dof();
+  std::mt19937 gen(99);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  double worst = 0;
+  for (int k = 0; k < 100; ++k) {
+    Vec q(n), qd(n), qdd(n), plain(n), summed(n);
+    for (int i = 0; i < n; ++i) q[i] = u(gen), qd[i] = u(gen), qdd[i] = u(gen);
+    std::vector<rt::JointPosition<double>> pos(n);
+    for (int i = 0; i < n; ++i) pos[i] = rt::joint_position(tree.bodies[i], q[i]);
+    rt::AngleSums<double> sums;
+    sums.top = top;
+    sums.pos.resize(n);
+    for (int i = 0; i < n; ++i) {
+      if (top[i] == i) continue;
+      double angle = 0;
+      for (int j = i; j != tree.bodies[top[i]].parent; j = tree.bodies[j].parent)
+        angle += tree.bodies[j].offset + q[j];
+      sums.pos[i].c = std::cos(angle);
+      sums.pos[i].s = std::sin(angle);
+    }
+    for (bool first_moments : {false, true}) {
+      rt::NewtonEulerOptions opt;
+      opt.first_moments = first_moments;
+      rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), plain.data(), rt::IdentityBind{}, opt);
+      rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), summed.data(), rt::IdentityBind{},
+                       opt, static_cast<std::vector<rt::LinkQuantities<double>>*>(nullptr), &sums);
+      for (int i = 0; i < n; ++i)
+        worst = std::max(worst, std::fabs(plain[i] - summed[i]) / (1 + std::fabs(plain[i])));
+    }
+  }
+  CHECK(worst < 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("angle sums for parallel joints give the same torques (PUMA joints 2-3, planar 3R)") {
+  SECTION("PUMA 560, modified DH") {
+    const auto& r = robot("puma560_akb");
+    check_angle_sums(r.tree, {0, 1, 1, 3, 4, 5});
+  }
+  SECTION("planar 3R and a fourth joint") {
+    const auto model = symdyn::load_yaml_model_from_string(kPlanar3R, "planar3r.yaml");
+    check_angle_sums(symdyn::numeric_tree(model), {0, 0, 0, 3});
+  }
+  SECTION("the check can fail: a wrong run is detected") {
+    const auto model = symdyn::load_yaml_model_from_string(kPlanar3R, "planar3r.yaml");
+    const auto tree = symdyn::numeric_tree(model);
+    // Joint 4 is not parallel to joint 3: treating it as part of the run changes the torques.
+    std::vector<double> q = {0.3, -0.7, 1.1, 0.4}, qd = {0.5, -1, 0.8, 1.2}, qdd = {1, 0.2, -0.4, 0.6};
+    std::vector<symdyn::rt::JointPosition<double>> pos(4);
+    for (int i = 0; i < 4; ++i) pos[i] = symdyn::rt::joint_position(tree.bodies[i], q[i]);
+    symdyn::rt::AngleSums<double> sums;
+    sums.top = {0, 1, 2, 2};
+    sums.pos.resize(4);
+    sums.pos[3].c = std::cos(q[2] + 0.3 + q[3]);
+    sums.pos[3].s = std::sin(q[2] + 0.3 + q[3]);
+    Vec plain(4), wrong(4);
+    symdyn::rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), plain.data(),
+                             symdyn::rt::IdentityBind{});
+    symdyn::rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), wrong.data(),
+                             symdyn::rt::IdentityBind{}, {},
+                             static_cast<std::vector<symdyn::rt::LinkQuantities<double>>*>(nullptr),
+                             &sums);
+    double diff = 0;
+    for (int i = 0; i < 4; ++i) diff = std::max(diff, std::fabs(plain[i] - wrong[i]));
+    CHECK(diff > 1e-3);
+  }
+}
+
+TEST_CASE("the generator finds the runs of parallel joints and uses c23 where it is cheaper") {
+  using Runs = std::vector<std::vector<int>>;
+  auto runs = [](const symdyn::Model& model) {
+    const symdyn::SymbolTable sym(model);
+    return symdyn::generate_model(model, sym, symdyn::build_tree(model, sym), "");
+  };
+  const auto planar = runs(symdyn::load_yaml_model_from_string(kPlanar3R, "planar3r.yaml"));
+  CHECK(planar.sums.joints == Runs{{0, 1}, {0, 1, 2}});
+  CHECK(planar.sums.label[2] == "123");
+  const auto puma = runs(robot("puma560_akb").model);
+  CHECK(puma.sums.joints == Runs{{1, 2}});
+  const auto& tau = puma.functions.front();
+  REQUIRE(tau.name == "inverse_dynamics");
+  CHECK(tau.sum_cos == std::vector<int>{2});  // c23 = cos(q_2 + q_3)
+  CHECK(tau.sum_sin == std::vector<int>{2});
+  CHECK(runs(robot("stanford_arm").model).sums.joints.empty());  // no parallel neighbours
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <functional>
 #include <set>
 
 #include "symdyn/cpp_printer.hpp"
@@ -19,11 +20,12 @@ struct Inputs {
   std::vector<ex> qd, qdd;
   bool gravity = true;
   bool armature = true;
+  bool sums = false;  // angle sums for runs of parallel joints (rt::AngleSums)
 };
 
 class Generator {
  public:
-  Generator(const SymbolTable& sym, const SymTree& tree)
+  Generator(const SymbolTable& sym, const SymTree& tree, const AngleSumSymbols& sums)
       : sym_(sym), tree_(regroup(tree)), n_(tree.dof()) {
     pos_.resize(n_);
     for (int i = 0; i < n_; ++i) {
@@ -34,6 +36,13 @@ class Generator {
         pos_[i].d = tree.bodies[i].offset + sym.q(i);
       }
     }
+    sums_.top = sums.top;
+    sums_.pos.resize(n_);
+    for (int i = 0; i < n_; ++i)
+      if (sums.top[i] != i) {
+        sums_.pos[i].c = sums.c[i];
+        sums_.pos[i].s = sums.s[i];
+      }
   }
 
   int n() const { return n_; }
@@ -61,16 +70,18 @@ class Generator {
     opt.gravity = in.gravity;
     opt.armature = in.armature;
     opt.first_moments = true;  // the regrouped parameters are moments about the link origins
-    rt::newton_euler(tree_, pos_.data(), in.qd.data(), in.qdd.data(), tau.data(), b, opt);
+    rt::newton_euler(tree_, pos_.data(), in.qd.data(), in.qdd.data(), tau.data(), b, opt,
+                     static_cast<std::vector<rt::LinkQuantities<ex>>*>(nullptr),
+                     in.sums ? &sums_ : nullptr);
     return tau;
   }
 
   // Lower triangle of M, row-major (i >= j), computed column by column.
-  std::vector<std::vector<ex>> mass_matrix(ProgramBuilder& b) const {
+  std::vector<std::vector<ex>> mass_matrix(ProgramBuilder& b, bool sums) const {
     std::vector<std::vector<ex>> M(n_, std::vector<ex>(n_, ex(0)));
     for (int j = 0; j < n_; ++j) {
       b.section(fmt::format("Column {} of M: tau(q, 0, e_{}) without gravity", j + 1, j + 1));
-      const auto col = run(b, {zeros(), unit(j), false, true});
+      const auto col = run(b, {zeros(), unit(j), false, true, sums});
       for (int i = j; i < n_; ++i) M[i][j] = M[j][i] = col[i];
     }
     return M;
@@ -78,13 +89,13 @@ class Generator {
 
   // C_craig columns (coefficient of qd_j^2) and B_craig columns (of qd_j qd_k).
   void craig_terms(ProgramBuilder& b, std::vector<std::vector<ex>>& C,
-                   std::vector<std::vector<ex>>& B) const {
+                   std::vector<std::vector<ex>>& B, bool sums) const {
     C.assign(n_, std::vector<ex>(n_, ex(0)));
     B.assign(n_, std::vector<ex>(n_ * (n_ - 1) / 2, ex(0)));
     std::vector<std::vector<ex>> single(n_);
     for (int j = 0; j < n_; ++j) {
       b.section(fmt::format("Centrifugal column {}: tau(q, e_{}, 0) without gravity", j + 1, j + 1));
-      single[j] = run(b, {unit(j), zeros(), false, false});
+      single[j] = run(b, {unit(j), zeros(), false, false, sums});
       for (int i = 0; i < n_; ++i) C[i][j] = single[j][i];
     }
     int col = 0;
@@ -94,7 +105,7 @@ class Generator {
         v[k] = 1;
         b.section(fmt::format("Coriolis column ({},{}): tau(q, e_{} + e_{}, 0) - centrifugal", j + 1,
                               k + 1, j + 1, k + 1));
-        const auto both = run(b, {v, zeros(), false, false});
+        const auto both = run(b, {v, zeros(), false, false, sums});
         for (int i = 0; i < n_; ++i) B[i][col] = b(both[i] - single[j][i] - single[k][i]);
       }
   }
@@ -104,35 +115,79 @@ class Generator {
   const SymTree tree_;  // regrouped inertial parameters
   int n_;
   std::vector<rt::JointPosition<ex>> pos_;
+  rt::AngleSums<ex> sums_;
 };
 
-void collect_trig(const ex& e, const SymbolTable& sym, std::set<int>& cs, std::set<int>& ss) {
+void collect_trig(const ex& e, const SymbolTable& sym, const AngleSumSymbols& sums,
+                  std::set<int>& cs, std::set<int>& ss, std::set<int>& sum_c,
+                  std::set<int>& sum_s) {
   if (GiNaC::is_a<GiNaC::symbol>(e)) {
     for (int i = 0; i < sym.dof(); ++i) {
       if (e.is_equal(sym.c(i))) cs.insert(i);
       if (e.is_equal(sym.s(i))) ss.insert(i);
+      if (sums.top[i] != i && e.is_equal(sums.c[i])) sum_c.insert(i);
+      if (sums.top[i] != i && e.is_equal(sums.s[i])) sum_s.insert(i);
     }
     return;
   }
-  for (size_t k = 0; k < e.nops(); ++k) collect_trig(e.op(k), sym, cs, ss);
+  for (size_t k = 0; k < e.nops(); ++k) collect_trig(e.op(k), sym, sums, cs, ss, sum_c, sum_s);
+}
+
+// Runs of parallel revolute joints: body i continues its parent's run when both are revolute,
+// the axes are equal and R0 is exactly the identity (see rt::AngleSums).
+AngleSumSymbols angle_sum_symbols(const SymTree& tree) {
+  const int n = tree.dof();
+  AngleSumSymbols s;
+  s.top.resize(n);
+  s.c.resize(n);
+  s.s.resize(n);
+  s.label.resize(n);
+  auto exactly = [](const ex& a, const ex& b) { return (a - b).expand().is_zero(); };
+  for (int i = 0; i < n; ++i) {
+    s.top[i] = i;
+    const auto& b = tree.bodies[i];
+    if (b.kind != rt::JointKind::Revolute || b.parent < 0) continue;
+    const auto& p = tree.bodies[b.parent];
+    if (p.kind != rt::JointKind::Revolute) continue;
+    bool parallel = true;
+    for (int r = 0; r < 3; ++r) {
+      parallel = parallel && exactly(b.axis[r], p.axis[r]);
+      for (int c = 0; c < 3; ++c) parallel = parallel && exactly(b.R0[3 * r + c], r == c ? 1 : 0);
+    }
+    if (!parallel) continue;
+    s.top[i] = s.top[b.parent];
+    std::vector<int> run;
+    for (int k = i; k != s.top[i]; k = tree.bodies[k].parent) run.insert(run.begin(), k);
+    run.insert(run.begin(), s.top[i]);
+    s.joints.push_back(run);
+    std::string label;
+    for (int k : run) label += (label.empty() || n <= 9 ? "" : "_") + std::to_string(k + 1);
+    s.label[i] = label;
+    s.c[i] = GiNaC::symbol("c" + label);
+    s.s[i] = GiNaC::symbol("s" + label);
+  }
+  return s;
 }
 
 GeneratedFunction finish(std::string name, std::string doc, std::string args,
                          const ProgramBuilder& b, const std::vector<ex>& outputs,
-                         std::vector<std::string> out_names, const SymbolTable& sym) {
+                         std::vector<std::string> out_names, const SymbolTable& sym,
+                         const AngleSumSymbols& sums) {
   GeneratedFunction f;
   f.name = std::move(name);
   f.doc = std::move(doc);
   f.arguments = std::move(args);
   f.program = optimize(b.finish(outputs));
   f.outputs = std::move(out_names);
-  std::set<int> cs, ss;
-  for (const auto& a : f.program.body) collect_trig(a.rhs, sym, cs, ss);
-  for (const auto& o : f.program.outputs) collect_trig(o, sym, cs, ss);
+  std::set<int> cs, ss, sum_c, sum_s;
+  for (const auto& a : f.program.body) collect_trig(a.rhs, sym, sums, cs, ss, sum_c, sum_s);
+  for (const auto& o : f.program.outputs) collect_trig(o, sym, sums, cs, ss, sum_c, sum_s);
   f.cos_joints.assign(cs.begin(), cs.end());
   f.sin_joints.assign(ss.begin(), ss.end());
+  f.sum_cos.assign(sum_c.begin(), sum_c.end());
+  f.sum_sin.assign(sum_s.begin(), sum_s.end());
   f.ops = count_ops(f.program);
-  f.ops.trig += static_cast<int>(cs.size() + ss.size());
+  f.ops.trig += static_cast<int>(cs.size() + ss.size() + sum_c.size() + sum_s.size());
   return f;
 }
 
@@ -171,7 +226,8 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     g.joint_offsets.push_back(b.kind == rt::JointKind::Revolute && !b.offset.is_zero()
                                   ? offsets.print(b.offset)
                                   : "");
-  const Generator gen(sym, tree);
+  g.sums = angle_sum_symbols(tree);
+  const Generator gen(sym, tree, g.sums);
   // One builder for every function: what two functions have in common (the columns of M in
   // mass_matrix and forward_dynamics, the Coriolis runs of three functions) is derived once;
   // each function's program keeps only what its outputs need.
@@ -191,9 +247,18 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     return lines;
   };
 
+  // Each function is built without and, where the robot has parallel joints, with angle sums;
+  // the one with fewer multiplications and additions is kept (the plain one on a tie).
+  auto cheaper = [&](const std::function<GeneratedFunction(bool)>& build) {
+    GeneratedFunction plain = build(false);
+    if (g.sums.joints.empty()) return plain;
+    GeneratedFunction summed = build(true);
+    return summed.ops.mul + summed.ops.add < plain.ops.mul + plain.ops.add ? summed : plain;
+  };
+
   // inverse_dynamics
-  {
-    const auto tau = gen.run(b, {gen.qd(), gen.qdd(), true, true});
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto tau = gen.run(b, {gen.qd(), gen.qdd(), true, true, s});
     auto f = finish("inverse_dynamics",
                     g.has_friction ? "tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics "
                                      "(Newton-Euler), armature and friction included."
@@ -201,14 +266,14 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                                      "(Newton-Euler)" +
                                          std::string(tree.has_armature ? ", armature included." : "."),
                     "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau", b, tau,
-                    names("tau", n), sym);
+                    names("tau", n), sym, g.sums);
     f.epilogue = friction_lines("tau", true);
     if (g.has_friction) f.ops.add += n;
-    g.functions.push_back(std::move(f));
-  }
+    return f;
+  }));
   // mass_matrix
-  {
-    const auto M = gen.mass_matrix(b);
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto M = gen.mass_matrix(b, s);
     std::vector<ex> out;
     std::vector<std::string> out_names;
     for (int i = 0; i < n; ++i)
@@ -219,31 +284,33 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     auto f = finish("mass_matrix",
                     "M(q), the joint-space mass matrix (row-major, symmetric" +
                         std::string(tree.has_armature ? ", armature on the diagonal" : "") + ").",
-                    "const Scalar* q, Scalar* M", b, out, out_names, sym);
+                    "const Scalar* q, Scalar* M", b, out, out_names, sym, g.sums);
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
         f.epilogue.push_back(fmt::format("M[{}] = M[{}];", i * n + j, j * n + i));
-    g.functions.push_back(std::move(f));
-  }
+    return f;
+  }));
   // gravity
-  {
-    const auto G = gen.run(b, {gen.zeros(), gen.zeros(), true, false});
-    g.functions.push_back(finish("gravity", "G(q), the gravity torques: tau at qd = qdd = 0.",
-                                 "const Scalar* q, Scalar* g", b, G, names("g", n), sym));
-  }
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto G = gen.run(b, {gen.zeros(), gen.zeros(), true, false, s});
+    return finish("gravity", "G(q), the gravity torques: tau at qd = qdd = 0.",
+                  "const Scalar* q, Scalar* g", b, G, names("g", n), sym, g.sums);
+  }));
   // coriolis_centrifugal
-  {
-    const auto V = gen.run(b, {gen.qd(), gen.zeros(), false, false});
-    g.functions.push_back(finish("coriolis_centrifugal",
-                                 "V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and "
-                                 "centrifugal torques.",
-                                 "const Scalar* q, const Scalar* qd, Scalar* v", b, V,
-                                 names("v", n), sym));
-  }
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto V = gen.run(b, {gen.qd(), gen.zeros(), false, false, s});
+    return finish("coriolis_centrifugal",
+                  "V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.",
+                  "const Scalar* q, const Scalar* qd, Scalar* v", b, V, names("v", n), sym,
+                  g.sums);
+  }));
   // coriolis_matrix, craig_coriolis, craig_centrifugal
-  std::vector<std::vector<ex>> C, B;
-  gen.craig_terms(b, C, B);
-  {
+  std::vector<std::vector<ex>> C_plain, B_plain, C_summed, B_summed;
+  gen.craig_terms(b, C_plain, B_plain, false);
+  if (!g.sums.joints.empty()) gen.craig_terms(b, C_summed, B_summed, true);
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto& C = s ? C_summed : C_plain;
+    const auto& B = s ? B_summed : B_plain;
     const auto qd = gen.qd();
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -259,13 +326,14 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         out.push_back(b(cij));
         out_names.push_back(fmt::format("C[{}]", i * n + j));
       }
-    g.functions.push_back(finish(
+    return finish(
         "coriolis_matrix",
         "C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, "
         "so that dM/dt - 2 C is skew-symmetric (row-major).",
-        "const Scalar* q, const Scalar* qd, Scalar* C", b, out, out_names, sym));
-  }
-  {
+        "const Scalar* q, const Scalar* qd, Scalar* C", b, out, out_names, sym, g.sums);
+  }));
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto& B = s ? B_summed : B_plain;
     std::vector<ex> out;
     std::vector<std::string> out_names;
     const int cols = n * (n - 1) / 2;
@@ -275,17 +343,16 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         out_names.push_back(fmt::format("B[{}]", i * cols + c));
       }
     if (cols > 0)
-      g.functions.push_back(finish(
+      return finish(
           "craig_coriolis",
           "B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the "
           "order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.",
-          "const Scalar* q, Scalar* B", b, out, out_names, sym));
-    else
-      g.functions.push_back(finish("craig_coriolis",
-                                   "B(q), Craig's Coriolis matrix: empty for one joint.",
-                                   "const Scalar* q, Scalar* B", b, {}, {}, sym));
-  }
-  {
+          "const Scalar* q, Scalar* B", b, out, out_names, sym, g.sums);
+    return finish("craig_coriolis", "B(q), Craig's Coriolis matrix: empty for one joint.",
+                  "const Scalar* q, Scalar* B", b, {}, {}, sym, g.sums);
+  }));
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto& C = s ? C_summed : C_plain;
     std::vector<ex> out;
     std::vector<std::string> out_names;
     for (int i = 0; i < n; ++i)
@@ -293,11 +360,10 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         out.push_back(C[i][j]);
         out_names.push_back(fmt::format("C[{}]", i * n + j));
       }
-    g.functions.push_back(finish("craig_centrifugal",
-                                 "C(q), Craig's centrifugal matrix, n x n row-major: column j "
-                                 "multiplies qd_j^2.",
-                                 "const Scalar* q, Scalar* C", b, out, out_names, sym));
-  }
+    return finish("craig_centrifugal",
+                  "C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.",
+                  "const Scalar* q, Scalar* C", b, out, out_names, sym, g.sums);
+  }));
   // friction
   if (g.has_friction) {
     GeneratedFunction f;
@@ -322,10 +388,10 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     g.functions.push_back(std::move(f));
   }
   // forward_dynamics
-  {
-    const auto M = gen.mass_matrix(b);
+  g.functions.push_back(cheaper([&](bool s) {
+    const auto M = gen.mass_matrix(b, s);
     b.section("Bias torques h = tau(q, qd, 0) = V + G");
-    const auto h = gen.run(b, {gen.qd(), gen.zeros(), true, false});
+    const auto h = gen.run(b, {gen.qd(), gen.zeros(), true, false, s});
     std::vector<ex> rhs(n);
     for (int i = 0; i < n; ++i) rhs[i] = GiNaC::symbol("tau" + std::to_string(i + 1)) - h[i];
     // Unrolled LDL^T of M (exact zeros of M prune the factorisation), then the two solves.
@@ -362,7 +428,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                         std::string(g.has_friction ? " - F(qd)" : "") +
                         "): forward dynamics by an unrolled LDL^T factorisation of M.",
                     "const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd", b, x,
-                    names("qdd", n), sym);
+                    names("qdd", n), sym, g.sums);
     if (g.has_friction) {
       // tau - F: friction is subtracted from a copy of tau before the program runs.
       f.prologue = {"Scalar f[dof];", g.parameters.empty() ? "friction(qd, f);"
@@ -374,8 +440,8 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
       }
       f.ops.add += n;
     }
-    g.functions.push_back(std::move(f));
-  }
+    return f;
+  }));
   return g;
 }
 

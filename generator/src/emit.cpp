@@ -78,24 +78,26 @@ enum class Variant {
   Wrapper,    // f(q, ...) that fills a State with what f needs and calls the State overload
 };
 
-// The sin and cos of the angles of `joints` in one call of the array overload of
-// detail::sin_cos (branch-free and vectorizable for double), stored as s_array[j], c_array[j].
-template <class Angle>
-std::vector<std::string> sin_cos_batch(const std::vector<int>& joints, const Angle& angle,
-                                       const std::string& s_array, const std::string& c_array) {
+// One angle whose sin and cos go to `s` and `c` (C++ lvalues).
+struct TrigItem {
+  std::string angle, s, c;
+};
+
+// The sin and cos of every item in one call of the array overload of detail::sin_cos
+// (branch-free and vectorizable for double).
+std::vector<std::string> sin_cos_batch(const std::vector<TrigItem>& items) {
   std::vector<std::string> out;
-  if (joints.empty()) return out;
-  if (joints.size() == 1) {
-    const int j = joints[0];
-    out.push_back(fmt::format("detail::sin_cos(Scalar({}), {}[{}], {}[{}]);", angle(j), s_array, j,
-                              c_array, j));
+  if (items.empty()) return out;
+  if (items.size() == 1) {
+    out.push_back(fmt::format("detail::sin_cos(Scalar({}), {}, {});", items[0].angle, items[0].s,
+                              items[0].c));
     return out;
   }
   // The initializer, broken after a comma where the line would pass 100 columns (2 of indent).
-  std::string line = fmt::format("const Scalar angles[{}] = {{", joints.size());
-  for (size_t k = 0; k < joints.size(); ++k) {
-    const std::string item = fmt::format("Scalar({})", angle(joints[k])) +
-                             (k + 1 < joints.size() ? "," : "};");
+  std::string line = fmt::format("const Scalar angles[{}] = {{", items.size());
+  for (size_t k = 0; k < items.size(); ++k) {
+    const std::string item =
+        fmt::format("Scalar({})", items[k].angle) + (k + 1 < items.size() ? "," : "};");
     if (line.size() + 1 + item.size() > 98 && line.back() == ',') {
       out.push_back(line);
       line = "    " + item;
@@ -104,12 +106,23 @@ std::vector<std::string> sin_cos_batch(const std::vector<int>& joints, const Ang
     }
   }
   out.push_back(line);
-  out.push_back(fmt::format("Scalar sines[{0}], cosines[{0}];", joints.size()));
+  out.push_back(fmt::format("Scalar sines[{0}], cosines[{0}];", items.size()));
   out.push_back("detail::sin_cos(angles, sines, cosines);");
-  for (size_t k = 0; k < joints.size(); ++k)
-    out.push_back(fmt::format("{}[{}] = sines[{}];", s_array, joints[k], k) + " " +
-                  fmt::format("{}[{}] = cosines[{}];", c_array, joints[k], k));
+  for (size_t k = 0; k < items.size(); ++k)
+    out.push_back(fmt::format("{} = sines[{}]; {} = cosines[{}];", items[k].s, k, items[k].c, k));
   return out;
+}
+
+// C++ text of joint j's angle (q[j] plus its offset) and of the angle sum ending at joint i.
+std::string joint_angle(const GeneratedModel& g, int j) {
+  return fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
+}
+std::string sum_angle(const GeneratedModel& g, int i) {
+  std::string a;
+  for (const auto& run : g.sums.joints)
+    if (run.back() == i)
+      for (int k : run) a += (a.empty() ? "" : " + ") + joint_angle(g, k);
+  return a;
 }
 
 bool takes_q(const GeneratedFunction& f) { return f.arguments.rfind("const Scalar* q,", 0) == 0; }
@@ -125,9 +138,7 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
   std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
   joints.insert(f.sin_joints.begin(), f.sin_joints.end());
   auto has = [](const std::vector<int>& v, int j) { return std::count(v.begin(), v.end(), j) > 0; };
-  auto angle = [&](int j) {
-    return fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
-  };
+  auto angle = [&](int j) { return joint_angle(g, j); };
 
   std::vector<std::string> lines, all;
   if (variant == Variant::Wrapper) {
@@ -136,16 +147,27 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     all.push_back("State<Scalar> x;");
     for (int j = 0; j < g.dof; ++j)
       if (!g.revolute[j]) all.push_back(fmt::format("x.q[{0}] = q[{0}];", j));
-    std::vector<int> both;
+    std::vector<TrigItem> both;
     for (int j : joints) {
       if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
-        both.push_back(j);
+        both.push_back({angle(j), fmt::format("x.s[{}]", j), fmt::format("x.c[{}]", j)});
         continue;
       }
       if (has(f.cos_joints, j)) all.push_back(fmt::format("x.c[{}] = cos({});", j, angle(j)));
       if (has(f.sin_joints, j)) all.push_back(fmt::format("x.s[{}] = sin({});", j, angle(j)));
     }
-    const auto batch = sin_cos_batch(both, angle, "x.s", "x.c");
+    std::set<int> sum_joints(f.sum_cos.begin(), f.sum_cos.end());
+    sum_joints.insert(f.sum_sin.begin(), f.sum_sin.end());
+    for (int i : sum_joints) {
+      const std::string a = sum_angle(g, i);
+      if (has(f.sum_cos, i) && has(f.sum_sin, i)) {
+        both.push_back({a, fmt::format("x.s_sum[{}]", i), fmt::format("x.c_sum[{}]", i)});
+        continue;
+      }
+      if (has(f.sum_cos, i)) all.push_back(fmt::format("x.c_sum[{}] = cos({});", i, a));
+      if (has(f.sum_sin, i)) all.push_back(fmt::format("x.s_sum[{}] = sin({});", i, a));
+    }
+    const auto batch = sin_cos_batch(both);
     all.insert(all.end(), batch.begin(), batch.end());
     std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
     const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
@@ -167,6 +189,16 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
         if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, angle(j)));
         if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, angle(j)));
       }
+    }
+    if (variant == Variant::FromState) {
+      for (int i = 0; i < g.dof; ++i) {
+        if (has(f.sum_cos, i))
+          body.push_back(fmt::format("const Scalar c{} = x.c_sum[{}];", g.sums.label[i], i));
+        if (has(f.sum_sin, i))
+          body.push_back(fmt::format("const Scalar s{} = x.s_sum[{}];", g.sums.label[i], i));
+      }
+    } else if (!f.sum_cos.empty() || !f.sum_sin.empty()) {
+      throw std::logic_error("emit: angle sums in a function without a State overload");
     }
     for (const auto& a : f.program.body) {
       if (!a.comment.empty()) body.push_back("// " + a.comment);
@@ -348,10 +380,26 @@ std::string emit_header(const GeneratedModel& g) {
       push_state(fmt::format("x.s[{0}] = Scalar(0);", j));
     }
   }
-  auto angle = [&](int j) {
-    return fmt::format("q[{}]", j) + (g.joint_offsets[j].empty() ? "" : " + " + g.joint_offsets[j]);
-  };
-  for (const auto& l : sin_cos_batch(revolute, angle, "x.s", "x.c")) push_state(l);
+  std::vector<TrigItem> items;
+  for (int j : revolute)
+    items.push_back({joint_angle(g, j), fmt::format("x.s[{}]", j), fmt::format("x.c[{}]", j)});
+  // The angle sums some function reads (a function keeps its plain form where that is cheaper).
+  std::set<int> used_sums;
+  for (const auto& f : g.functions) {
+    used_sums.insert(f.sum_cos.begin(), f.sum_cos.end());
+    used_sums.insert(f.sum_sin.begin(), f.sum_sin.end());
+  }
+  mu::data which{mu::data::type::list};
+  for (int i : used_sums) {
+    items.push_back({sum_angle(g, i), fmt::format("x.s_sum[{}]", i), fmt::format("x.c_sum[{}]", i)});
+    mu::data entry;
+    entry.set("entry", fmt::format("c_sum[{0}], s_sum[{0}]: c{1}, s{1} of {2}", i, g.sums.label[i],
+                                   sum_angle(g, i)));
+    which.push_back(entry);
+  }
+  for (const auto& l : sin_cos_batch(items)) push_state(l);
+  d.set("has_sums", used_sums.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
+  d.set("sum_entries", which);
   d.set("state_lines", state_lines);
   d.set("declarations", decls);
   d.set("functions", funcs);

@@ -6,7 +6,8 @@
 # fails the build.
 #
 #   codegen_contract   generated functions vs the runtime RNEA, KDL and identities; float and
-#                      long double instantiations; the PUMA 560 published values
+#                      long double instantiations; the PUMA 560 published values; the State
+#                      overloads and make_state (angle sums included)
 #   codegen_autodiff   the headers instantiated with Eigen::AutoDiffScalar (compiled at -O0:
 #                      AutoDiff expression templates over ~5000 operations are very slow to
 #                      optimise)
@@ -51,7 +52,8 @@ codegen_test(codegen_contract
   contract_puma560.cpp
   contract_puma560_akb.cpp
   contract_stanford_arm.cpp
-  reference_puma560.cpp)
+  reference_puma560.cpp
+  state.cpp)
 
 codegen_test(codegen_autodiff
   autodiff.cpp

@@ -29,6 +29,16 @@
 
 namespace symdyn {
 
+// Angle sums of runs of parallel revolute joints (Craig's c23): for body i with top[i] != i,
+// c[i] and s[i] are the symbols of cos and sin of theta_top + ... + theta_i, `label` the joint
+// numbers ("23"), and `joints` lists each run's joints, 0-based, in order.
+struct AngleSumSymbols {
+  std::vector<int> top;
+  std::vector<GiNaC::ex> c, s;
+  std::vector<std::string> label;
+  std::vector<std::vector<int>> joints;  // one entry per i with top[i] != i
+};
+
 struct GeneratedFunction {
   std::string name;
   std::string doc;         // what the function computes, with its role in tau = M qdd + ...
@@ -38,6 +48,7 @@ struct GeneratedFunction {
   std::vector<std::string> prologue;  // statements before the program (e.g. friction call)
   std::vector<std::string> epilogue;  // statements after the outputs
   std::vector<int> cos_joints, sin_joints;  // trig values the program uses (0-based joints)
+  std::vector<int> sum_cos, sum_sin;  // i whose angle-sum cos / sin (AngleSumSymbols) it uses
   std::map<std::string, std::string> names;  // symbol name -> C++ text, beyond cpp_names()
   OpCount ops;  // of the whole function, trig included
 };
@@ -51,6 +62,7 @@ struct GeneratedModel {
   std::string source_file, source_sha256;
   std::vector<std::string> joint_offsets;  // C++ text added to q[i] before sin/cos; "" if none
   std::vector<bool> revolute;
+  AngleSumSymbols sums;
   std::vector<GeneratedFunction> functions;
   std::map<std::string, std::string> names;  // program symbol name -> C++ text
 };

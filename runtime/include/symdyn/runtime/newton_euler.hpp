@@ -45,6 +45,22 @@ struct NewtonEulerOptions {
   bool first_moments = false;
 };
 
+// Angle sums for runs of parallel revolute joints (Craig's c23): when body i's joint rotates
+// about the same axis as its parent's and nothing else lies between the two frames (R0 = I,
+// as for alpha_{i-1} = 0 in a DH table), ^{top-1}R_i = R0_top Rot(axis, theta_top + ... +
+// theta_i) for the first joint `top` of the run, so omega_i and omega_dot_i can come straight
+// from top's parent with the cosine and sine of the sum:
+//   omega_i     = R^T omega_top-1 + (qd_top + ... + qd_i) axis
+//   omega_dot_i = R^T omega_dot_top-1 + (R^T omega_top-1) x (qd_top + ... + qd_i) axis
+//                 + (qdd_top + ... + qdd_i) axis.
+// `top[i]` is that first joint (i itself when body i starts no run) and `pos[i]` holds the
+// cosine and sine of the sum, for the i with top[i] != i.
+template <class S>
+struct AngleSums {
+  std::vector<int> top;
+  std::vector<JointPosition<S>> pos;
+};
+
 struct IdentityBind {
   template <class S>
   const S& operator()(const S& x) const {
@@ -94,7 +110,8 @@ void joint_transform(const Body<S>& b, const JointPosition<S>& jp, Mat3<S>& R, V
 template <class S, class Bind>
 void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd, const S* qdd,
                   S* tau, Bind&& bind, const NewtonEulerOptions& opt = {},
-                  std::vector<LinkQuantities<S>>* steps = nullptr) {
+                  std::vector<LinkQuantities<S>>* steps = nullptr,
+                  const AngleSums<S>* sums = nullptr) {
   const int n = tree.dof();
   auto bv = [&](const Vec3<S>& v) { return Vec3<S>{bind(v[0]), bind(v[1]), bind(v[2])}; };
   std::vector<LinkQuantities<S>> local;
@@ -125,7 +142,26 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
     const Vec3<S> omega_in = bv(mul_transpose(R, omega_p));  // ^{i+1}R_i ^i omega_i
     const Vec3<S> v_dot_in = mul_transpose(
         R, cross(omega_dot_p, li.P) + cross(omega_p, cross(omega_p, li.P)) + v_dot_p);
-    if (b.kind == JointKind::Revolute) {
+    if (sums && sums->top[i] != i) {
+      // The angle-sum form of (6.45) and (6.46), from the parent of the run's first joint.
+      const int top = sums->top[i];
+      const Body<S>& bt = tree.bodies[top];
+      Mat3<S> Rs = mul(bt.R0, axis_rotation(b.axis, sums->pos[i].c, sums->pos[i].s));
+      for (auto& r : Rs) r = bind(r);
+      const Vec3<S>& omega_t = bt.parent < 0 ? zero : L[bt.parent].omega;
+      const Vec3<S>& omega_dot_t = bt.parent < 0 ? zero : L[bt.parent].omega_dot;
+      S qd_sum = qd[top], qdd_sum = qdd[top];
+      for (int k = i; k != top; k = tree.bodies[k].parent) {
+        qd_sum = qd_sum + qd[k];
+        qdd_sum = qdd_sum + qdd[k];
+      }
+      const Vec3<S> omega_t_in = bv(mul_transpose(Rs, omega_t));
+      li.omega = bv(omega_t_in + scale(bind(qd_sum), b.axis));
+      li.omega_dot = bv(mul_transpose(Rs, omega_dot_t) +
+                        cross(omega_t_in, scale(bind(qd_sum), b.axis)) +
+                        scale(bind(qdd_sum), b.axis));
+      li.v_dot = bv(v_dot_in);
+    } else if (b.kind == JointKind::Revolute) {
       li.omega = bv(omega_in + scale(qd[i], b.axis));                             // (6.45)
       li.omega_dot = bv(mul_transpose(R, omega_dot_p) + cross(omega_in, scale(qd[i], b.axis)) +
                         scale(qdd[i], b.axis));                                     // (6.46)
