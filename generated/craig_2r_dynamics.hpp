@@ -323,19 +323,15 @@ void coriolis_matrix(
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  // Link 2, outward
   const Scalar t2 = p.l1*s2;
   const Scalar t3 = t0*t2;
-  const Scalar t4 = t3;
-  // Link 2, inward
-  const Scalar t5 = p.l1*t1;
-  const Scalar t6 = t5 - t4;
-  const Scalar t7 = t5;
+  const Scalar t4 = p.l1*t1;
+  const Scalar t5 = t4 - t3;
   // Link 1, inward
-  const Scalar t8 = Scalar(3)*t3 - t6 - t7;
-  C[0] = -Scalar(0.5)*qd[1]*t8 - qd[0]*t6;
-  C[1] = -Scalar(0.5)*qd[0]*t8 - qd[1]*t7;
-  C[2] = qd[0]*t4;
+  const Scalar t6 = Scalar(3)*t3 - t4 - t5;
+  C[0] = -Scalar(0.5)*qd[1]*t6 - qd[0]*t5;
+  C[1] = -Scalar(0.5)*qd[0]*t6 - qd[1]*t4;
+  C[2] = qd[0]*t3;
   C[3] = Scalar(0);
 }
 
@@ -359,14 +355,12 @@ void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar*
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  // Link 2, outward
   const Scalar t2 = p.l1*s2;
   const Scalar t3 = t0*t2;
-  const Scalar t4 = t3;
   // Link 1, inward
-  const Scalar t5 = p.l1*t1;
-  const Scalar t6 = t5 - t4;
-  B[0] = t5 + t6 - Scalar(3)*t3;
+  const Scalar t4 = p.l1*t1;
+  const Scalar t5 = t4 - t3;
+  B[0] = t4 + t5 - Scalar(3)*t3;
   B[1] = Scalar(0);
 }
 
@@ -386,16 +380,14 @@ void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
 template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C) {
   const Scalar s2 = x.s[1];
-  // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  const Scalar t2 = t1;
   // Link 2, outward
+  const Scalar t2 = p.l1*t1;
   const Scalar t3 = p.l1*t1;
-  const Scalar t4 = p.l1*t2;
-  C[0] = t3 - t4;
-  C[1] = -t4;
-  C[2] = t3;
+  C[0] = t2 - t3;
+  C[1] = -t3;
+  C[2] = t2;
   C[3] = Scalar(0);
 }
 

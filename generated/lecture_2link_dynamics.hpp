@@ -191,24 +191,23 @@ void inverse_dynamics(
   const Scalar t2 = p.l2*p.m2;
   const Scalar t3 = p.l2*t2;
   const Scalar t4 = t0*t1 + t3;
-  // Link 2, outward
   const Scalar t5 = qd[0]*s2;
-  const Scalar t6 = t5;
-  const Scalar t7 = c2*qd[0];
-  const Scalar t8 = qd[1]*t6;
-  const Scalar t9 = c2*qdd[0] - t8;
-  const Scalar t10 = qd[1]*t7;
-  const Scalar t11 = qdd[0]*s2 + t10;
-  const Scalar t12 = c2*p.g + p.l1*qd[0]*t5;
+  // Link 2, outward
+  const Scalar t6 = c2*qd[0];
+  const Scalar t7 = qd[1]*t5;
+  const Scalar t8 = c2*qdd[0] - t7;
+  const Scalar t9 = qd[1]*t6;
+  const Scalar t10 = qdd[0]*s2 + t9;
+  const Scalar t11 = c2*p.g + p.l1*qd[0]*t5;
   // Link 2, inward
-  const Scalar t13 = t9 - t8;
-  const Scalar t14 = -t13*t2;
-  const Scalar t15 = p.l1*qdd[0]*t2 - Scalar(2)*t3*t8;
-  const Scalar t16 = t11 - t10;
-  const Scalar t17 = -t16*t3;
-  const Scalar t18 = qdd[1] + t6*t7;
-  tau[0] = c2*t15 + qdd[0]*t4 + s2*t17 - p.l1*t14;
-  tau[1] = t12*t2 + t18*t3;
+  const Scalar t12 = t8 - t7;
+  const Scalar t13 = -t12*t2;
+  const Scalar t14 = p.l1*qdd[0]*t2 - Scalar(2)*t3*t7;
+  const Scalar t15 = t10 - t9;
+  const Scalar t16 = -t15*t3;
+  const Scalar t17 = qdd[1] + t5*t6;
+  tau[0] = c2*t14 + qdd[0]*t4 + s2*t16 - p.l1*t13;
+  tau[1] = t11*t2 + t17*t3;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
@@ -273,17 +272,16 @@ void coriolis_centrifugal(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = t0;
-  const Scalar t2 = c2*qd[0];
-  const Scalar t3 = p.l2*p.m2;
-  const Scalar t4 = qd[1]*t1;
-  const Scalar t5 = p.l1*t3;
-  const Scalar t6 = p.l2*t3;
-  const Scalar t7 = c2*t6 + t5;
-  v[0] = -Scalar(2)*t4*t7;
-  v[1] = qd[0]*t0*t5 + t1*t2*t6;
+  // Link 2, outward
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = p.l2*p.m2;
+  const Scalar t3 = qd[1]*t0;
+  const Scalar t4 = p.l1*t2;
+  const Scalar t5 = p.l2*t2;
+  const Scalar t6 = c2*t5 + t4;
+  v[0] = -Scalar(2)*t3*t6;
+  v[1] = qd[0]*t0*t4 + t0*t1*t5;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -382,30 +380,29 @@ void forward_dynamics(
     Scalar* qdd) {
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = t0;
-  const Scalar t2 = c2*qd[0];
-  const Scalar t3 = c2*p.g + p.l1*qd[0]*t0;
+  // Link 2, outward
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = c2*p.g + p.l1*qd[0]*t0;
   // LDL^T factorisation of M
-  const Scalar t4 = p.l2*p.m2;
-  const Scalar t5 = p.l1*t4;
-  const Scalar t6 = p.l2*t4;
-  const Scalar t7 = (p.l1*p.l1);
-  const Scalar t8 = p.m1 + p.m2;
-  const Scalar t9 = (s2*s2)*t6 - t6 - t7*t8;
-  const Scalar t10 = c2*t5 - Scalar(0.5)*t9;
-  const Scalar t11 = Scalar(1)/t10;
-  const Scalar t12 = t6;
-  const Scalar t13 = Scalar(1)/t12;
+  const Scalar t3 = p.l2*p.m2;
+  const Scalar t4 = p.l1*t3;
+  const Scalar t5 = p.l2*t3;
+  const Scalar t6 = (p.l1*p.l1);
+  const Scalar t7 = p.m1 + p.m2;
+  const Scalar t8 = (s2*s2)*t5 - t5 - t6*t7;
+  const Scalar t9 = c2*t4 - Scalar(0.5)*t8;
+  const Scalar t10 = Scalar(1)/t9;
+  const Scalar t11 = t5;
+  const Scalar t12 = Scalar(1)/t11;
   // Solve L D L^T qdd = tau - h
-  const Scalar t14 = qd[1]*t1;
-  const Scalar t15 = c2*t6 + t5;
-  const Scalar t16 = t14*t15;
-  const Scalar t17 = t1*t2*t6 + t3*t4;
-  const Scalar t18 = tau[1] - t17;
-  qdd[0] = Scalar(0.5)*t11*tau[0] + t11*t16;
-  qdd[1] = t13*t18;
+  const Scalar t13 = qd[1]*t0;
+  const Scalar t14 = c2*t5 + t4;
+  const Scalar t15 = t13*t14;
+  const Scalar t16 = t0*t1*t5 + t2*t3;
+  const Scalar t17 = tau[1] - t16;
+  qdd[0] = Scalar(0.5)*t10*tau[0] + t10*t15;
+  qdd[1] = t12*t17;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.

@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      198 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics:      190 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt
 //   mass_matrix:           143 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  181 mul, 118 add, 0 div, 12 sin/cos, 0 sqrt
-//   coriolis_matrix:       1390 mul, 932 add, 0 div, 12 sin/cos, 0 sqrt
-//   craig_coriolis:        1210 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  178 mul, 114 add, 0 div, 12 sin/cos, 0 sqrt
+//   coriolis_matrix:       1395 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_coriolis:        1215 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt
 //   craig_centrifugal:     319 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt
-//   forward_dynamics:      476 mul, 273 add, 6 div, 12 sin/cos, 0 sqrt
+//   forward_dynamics:      474 mul, 271 add, 6 div, 12 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -170,7 +170,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 198 mul, 148 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 190 mul, 148 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -197,130 +197,129 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t8 = Scalar(40.28747433264887)*s2 + t6;
   const Scalar t9 = c2 - Scalar(0.024821610601427114)*t2;
   const Scalar t10 = (qd[0]*qd[0]);
-  const Scalar t11 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
-  const Scalar t12 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t13 = qd[1] + qd[2];
-  const Scalar t14 = qdd[1] + qdd[2];
-  const Scalar t15 = t0*t1;
-  const Scalar t16 = qdd[1] + t15;
-  const Scalar t17 = Scalar(4.623126338329764)*t16 - Scalar(105.0321199143469)*t9 - t2;
-  const Scalar t18 = t6;
-  const Scalar t19 = (t1*t1);
-  const Scalar t20 = (qd[1]*qd[1]);
-  const Scalar t21 = t19 + t20;
-  const Scalar t22 = Scalar(0.563918480778138)*t8 + t21 - Scalar(0.21630384437239464)*t18;
-  const Scalar t23 = c3*t22 - Scalar(0.21630384437239464)*s3*t17;
-  const Scalar t24 = Scalar(4.623126338329764)*s3*t22 + c3*t17;
-  const Scalar t25 = (t0*t0);
-  const Scalar t26 = t19 + t25;
-  const Scalar t27 = t7 - t5;
-  const Scalar t28 = Scalar(0.563918480778138)*t10 - Scalar(0.21630384437239464)*t26 - t27;
-  const Scalar t29 = qd[0]*s23;
-  const Scalar t30 = c23*qd[0];
-  const Scalar t31 = t13*t30;
-  const Scalar t32 = qdd[0]*s23 + t31;
-  const Scalar t33 = t13*t29;
-  const Scalar t34 = c23*qdd[0] - t33;
+  const Scalar t11 = qd[1] + qd[2];
+  const Scalar t12 = qdd[1] + qdd[2];
+  const Scalar t13 = t0*t1;
+  const Scalar t14 = qdd[1] + t13;
+  const Scalar t15 = Scalar(4.623126338329764)*t14 - Scalar(105.0321199143469)*t9 - t2;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = Scalar(0.563918480778138)*t8 + t18 - Scalar(0.21630384437239464)*t6;
+  const Scalar t20 = c3*t19 - Scalar(0.21630384437239464)*s3*t15;
+  const Scalar t21 = Scalar(4.623126338329764)*s3*t19 + c3*t15;
+  const Scalar t22 = (t0*t0);
+  const Scalar t23 = t16 + t22;
+  const Scalar t24 = t7 - t5;
+  const Scalar t25 = Scalar(0.563918480778138)*t10 - Scalar(0.21630384437239464)*t23 - t24;
+  const Scalar t26 = qd[0]*s23;
+  const Scalar t27 = c23*qd[0];
+  const Scalar t28 = t11*t27;
+  const Scalar t29 = qdd[0]*s23 + t28;
+  const Scalar t30 = t11*t26;
+  const Scalar t31 = c23*qdd[0] - t30;
   // Link 4, outward
-  const Scalar t35 = c4*t29 - s4*t13;
-  const Scalar t36 = c4*t13 + s4*t29;
-  const Scalar t37 = qd[3] + t30;
-  const Scalar t38 = c4*t32 - qd[3]*t36 - s4*t14;
-  const Scalar t39 = qdd[3] + t34;
-  const Scalar t40 = t29*t30;
-  const Scalar t41 = t14 - t40;
-  const Scalar t42 = (t30*t30);
-  const Scalar t43 = (t13*t13);
-  const Scalar t44 = t42 + t43;
-  const Scalar t45 = Scalar(21.334975369458128)*t41 + t44 - Scalar(21.27093596059113)*t23;
-  const Scalar t46 = t31 + t32;
-  const Scalar t47 = t34 - t33;
-  const Scalar t48 = Scalar(21.334975369458128)*t46 - Scalar(21.27093596059113)*t28 - t47;
+  const Scalar t32 = c4*t26 - s4*t11;
+  const Scalar t33 = c4*t11 + s4*t26;
+  const Scalar t34 = qd[3] + t27;
+  const Scalar t35 = c4*t29 - qd[3]*t33 - s4*t12;
+  const Scalar t36 = qdd[3] + t31;
+  const Scalar t37 = t26*t27;
+  const Scalar t38 = t12 - t37;
+  const Scalar t39 = (t27*t27);
+  const Scalar t40 = (t11*t11);
+  const Scalar t41 = t39 + t40;
+  const Scalar t42 = Scalar(21.334975369458128)*t38 + t41 - Scalar(21.27093596059113)*t20;
+  const Scalar t43 = t28 + t29;
+  const Scalar t44 = t31 - t30;
+  const Scalar t45 = Scalar(21.334975369458128)*t43 - Scalar(21.27093596059113)*t25 - t44;
   // Link 5, outward
-  const Scalar t49 = c5*t35 + s5*t37;
-  const Scalar t50 = c5*t37 - s5*t35;
-  const Scalar t51 = qd[4] + t36;
-  const Scalar t52 = c5*t38 + qd[4]*t50 + s5*t39;
-  const Scalar t53 = c4*t14 + qd[3]*t35 + qdd[4] + s4*t32;
-  const Scalar t54 = (t29*t29);
-  const Scalar t55 = t43 + t54;
-  const Scalar t56 = t14 + t40;
-  const Scalar t57 = Scalar(21.334975369458128)*t55 + Scalar(4.600985221674877)*t24 - t56;
-  const Scalar t58 = c4*t45 + s4*t48;
-  const Scalar t59 = t49*t50;
-  const Scalar t60 = t59 - t53;
-  const Scalar t61 = (t49*t49) + (t51*t51);
-  const Scalar t62 = t50*t51;
-  const Scalar t63 = t52 + t62;
-  const Scalar t64 = c4*t48 - s4*t45;
-  const Scalar t65 = c5*t58 + s5*t57;
+  const Scalar t46 = c5*t32 + s5*t34;
+  const Scalar t47 = c5*t34 - s5*t32;
+  const Scalar t48 = qd[4] + t33;
+  const Scalar t49 = c5*t35 + qd[4]*t47 + s5*t36;
+  const Scalar t50 = c4*t12 + qd[3]*t32 + qdd[4] + s4*t29;
+  const Scalar t51 = (t26*t26);
+  const Scalar t52 = t40 + t51;
+  const Scalar t53 = t12 + t37;
+  const Scalar t54 = Scalar(21.334975369458128)*t52 + Scalar(4.600985221674877)*t21 - t53;
+  const Scalar t55 = c4*t42 + s4*t45;
+  const Scalar t56 = t46*t47;
+  const Scalar t57 = t56 - t50;
+  const Scalar t58 = (t46*t46) + (t48*t48);
+  const Scalar t59 = t47*t48;
+  const Scalar t60 = t49 + t59;
+  const Scalar t61 = c4*t45 - s4*t42;
+  const Scalar t62 = c5*t55 + s5*t54;
   // Link 6, outward
-  const Scalar t66 = qd[5] + t50;
-  const Scalar t67 = c5*t39 - qd[4]*t49 - s5*t38;
-  const Scalar t68 = c6*t51 + s6*t49;
-  const Scalar t69 = t66*t68;
-  const Scalar t70 = c6*t49 - s6*t51;
-  const Scalar t71 = t66*t70;
-  const Scalar t72 = qdd[5] + t67;
+  const Scalar t63 = qd[5] + t47;
+  const Scalar t64 = c5*t36 - qd[4]*t46 - s5*t35;
+  const Scalar t65 = c6*t48 + s6*t46;
+  const Scalar t66 = t63*t65;
+  const Scalar t67 = c6*t46 - s6*t48;
+  const Scalar t68 = t63*t67;
+  const Scalar t69 = qdd[5] + t64;
   // Link 5, inward
-  const Scalar t73 = c6*t69 - Scalar(1.4616)*t64 - Scalar(16.054)*t62 - Scalar(6.054)*t52 - s6*t71;
-  const Scalar t74 = t49*t51 - Scalar(0.1)*t72;
-  const Scalar t75 = Scalar(1.4616)*t65 + Scalar(16.054)*t53 + c6*t71 + s6*t69 - Scalar(6.054)*t59;
-  const Scalar t76 = c5*t60 + s5*t61;
-  const Scalar t77 = c5*t61 - s5*t60;
+  const Scalar t70 = c6*t66 - Scalar(1.4616)*t61 - Scalar(16.054)*t59 - Scalar(6.054)*t49 - s6*t68;
+  const Scalar t71 = t46*t48 - Scalar(0.1)*t69;
+  const Scalar t72 = Scalar(1.4616)*t62 + Scalar(16.054)*t50 + c6*t68 + s6*t66 - Scalar(6.054)*t56;
+  const Scalar t73 = c5*t57 + s5*t58;
+  const Scalar t74 = c5*t58 - s5*t57;
   // Link 4, inward
-  const Scalar t78 = Scalar(40)*t36*t37 + c5*t73 - Scalar(10)*s5*t74 - Scalar(7.5)*t38;
-  const Scalar t79 = Scalar(32.5)*t35*t37 + t75;
-  const Scalar t80 = Scalar(0.1)*s5*t73 + c5*t74 - Scalar(0.75)*t35*t36 - Scalar(4)*t39;
-  const Scalar t81 = c4*t76 + s4*t63;
-  const Scalar t82 = c4*t63 - s4*t76;
+  const Scalar t75 = Scalar(40)*t33*t34 + c5*t70 - Scalar(10)*s5*t71 - Scalar(7.5)*t35;
+  const Scalar t76 = Scalar(32.5)*t32*t34 + t72;
+  const Scalar t77 = Scalar(0.1)*s5*t70 + c5*t71 - Scalar(0.75)*t32*t33 - Scalar(4)*t36;
+  const Scalar t78 = c4*t73 + s4*t60;
+  const Scalar t79 = c4*t60 - s4*t73;
   // Link 3, inward
-  const Scalar t83 = Scalar(33.962364532019706)*t41 + t44 - Scalar(0.11349753694581281)*t81;
-  const Scalar t84 = Scalar(0.003341862043757506)*t77 + t55 - Scalar(0.029444357416787054)*t56;
-  const Scalar t85 = t42 - t43;
-  const Scalar t86 = Scalar(117.6)*t85 + Scalar(266.8409625)*t47 + Scalar(9303.077025)*t28 + c4*t78
-      - Scalar(31.1832)*t82 - Scalar(7489.3756)*t32 - Scalar(7827.631225)*t31 - s4*t79;
-  const Scalar t87 = Scalar(0.00432099244469327)*t82 + Scalar(0.02956344037146463)*t80
-      + Scalar(0.34766605876842405)*t41 + Scalar(0.7888736883532979)*t46 + t33
-      - Scalar(0.8098109972302752)*t28;
-  const Scalar t88 = c4*t79 + s4*t78;
-  const Scalar t89 = t42 - t54;
-  const Scalar t90 = Scalar(0.008503401360544218)*t88 + Scalar(2.2690558035714288)*t89
-      + Scalar(66.5614900085034)*t14 - Scalar(0.012428571428571428)*t77
-      - Scalar(0.26516326530612244)*t81 - Scalar(0.5038318452380952)*t24
-      - Scalar(63.68516666666667)*t40 - Scalar(79.10779783163265)*t23 - t33 - t34;
-  const Scalar t91 = c3*t83 - Scalar(33.962364532019706)*s3*t84;
-  const Scalar t92 = Scalar(0.029444357416787054)*s3*t83 + c3*t84;
-  const Scalar t93 = Scalar(0.11349753694581281)*t82 + Scalar(33.962364532019706)*t46 - t47;
+  const Scalar t80 = Scalar(33.962364532019706)*t38 + t41 - Scalar(0.11349753694581281)*t78;
+  const Scalar t81 = Scalar(0.003341862043757506)*t74 + t52 - Scalar(0.029444357416787054)*t53;
+  const Scalar t82 = t39 - t40;
+  const Scalar t83 = Scalar(117.6)*t82 + Scalar(266.8409625)*t44 + Scalar(9303.077025)*t25 + c4*t75
+      - Scalar(31.1832)*t79 - Scalar(7489.3756)*t29 - Scalar(7827.631225)*t28 - s4*t76;
+  const Scalar t84 = Scalar(0.012428571428571428)*t79 + Scalar(0.08503401360544217)*t77
+      + Scalar(2.2690558035714288)*t43 + Scalar(2.8763233418367347)*t30 + t38
+      - Scalar(2.329278273809524)*t25;
+  const Scalar t85 = c4*t76 + s4*t75;
+  const Scalar t86 = t39 - t51;
+  const Scalar t87 = Scalar(0.008503401360544218)*t85 + Scalar(2.2690558035714288)*t86
+      + Scalar(66.5614900085034)*t12 - Scalar(0.012428571428571428)*t74
+      - Scalar(0.26516326530612244)*t78 - Scalar(0.5038318452380952)*t21
+      - Scalar(63.68516666666667)*t37 - Scalar(79.10779783163265)*t20 - t30 - t31;
+  const Scalar t88 = c3*t80 - Scalar(33.962364532019706)*s3*t81;
+  const Scalar t89 = Scalar(0.029444357416787054)*s3*t80 + c3*t81;
+  const Scalar t90 = Scalar(0.11349753694581281)*t79 + Scalar(33.962364532019706)*t43 - t44;
   // Link 2, inward
-  const Scalar t94 = t20 + t25;
-  const Scalar t95 = Scalar(0.027505605189180073)*t94 - Scalar(0.22705165731809812)*t92 - t16;
-  const Scalar t96 = qdd[1] - t15;
-  const Scalar t97 = Scalar(0.027505605189180073)*t96 + t21 - Scalar(0.006685390150147935)*t91;
-  const Scalar t98 = c2*t97 - s2*t95;
-  const Scalar t99 = Scalar(0.0029563440371464626)*s3*t86 + Scalar(0.12345692699123628)*qdd[1]
-      + Scalar(0.5246919397127542)*t4 + Scalar(129.20066015162348)*t0*t11
-      + Scalar(17.28806919323219)*qd[1]*t12 + Scalar(68.30826279681233)*t10 + c3*t87
-      - Scalar(0.17516523191595115)*t91 - Scalar(0.8098109972302752)*t93;
-  const Scalar t100 = Scalar(0.005634437683119224)*c3*t86 + Scalar(11.338130070993914)*t92
-      + Scalar(225.6396779918864)*t4 + Scalar(32.948989463601535)*qdd[1] + t27
-      - Scalar(0.23529411764705882)*t20 - Scalar(1.9058802400270454)*s3*t87
-      - Scalar(246.2409851814289)*t1*t11 - Scalar(3.5808823529411766)*t10;
-  const Scalar t101 = t1*t12 - t4;
-  tau[0] = Scalar(0.924226165)*t98 + Scalar(3.153482265)*qdd[0] - Scalar(0.0070992)*s2*t100
-      - Scalar(0.013530225)*c2*t99;
-  tau[1] = Scalar(0.004704)*t90 + Scalar(0.0254214)*t8 + Scalar(0.233911466)*t101
-      + Scalar(0.372123081)*t92 + Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t18
-      - Scalar(0.0070992)*t25 - Scalar(37.2347379)*t9;
-  tau[2] = Scalar(0.004704)*t90;
-  tau[3] = -Scalar(0.0004)*t80;
-  tau[4] = Scalar(4e-05)*t75;
-  tau[5] = Scalar(4e-05)*t72;
+  const Scalar t91 = t17 + t22;
+  const Scalar t92 = Scalar(0.027505605189180073)*t91 - Scalar(0.22705165731809812)*t89 - t14;
+  const Scalar t93 = qdd[1] - t13;
+  const Scalar t94 = Scalar(0.027505605189180073)*t93 + t18 - Scalar(0.006685390150147935)*t88;
+  const Scalar t95 = c2*t94 - s2*t92;
+  const Scalar t96 = t3 + t4;
+  const Scalar t97 = t17 - t22;
+  const Scalar t98 = Scalar(0.023946360153256706)*s3*t83 + Scalar(140.0332052203065)*t97
+      + Scalar(2.8160919540229883)*c3*t84 + Scalar(2005.49281848659)*t5 + Scalar(4.25)*t96
+      + Scalar(553.2963152538314)*t10 + t93 - Scalar(1.4188368055555556)*t88
+      - Scalar(6.559461805555555)*t90;
+  const Scalar t99 = Scalar(0.023946360153256706)*c3*t83 + Scalar(140.0332052203065)*t14
+      + Scalar(4.25)*t24 + Scalar(48.187052801724136)*t89 + Scalar(958.9686314655172)*t4 + t16
+      - Scalar(1046.5241870210727)*t3 - Scalar(15.21875)*t10 - Scalar(2.8160919540229883)*s3*t84
+      - t17;
+  const Scalar t100 = c2*t98 + s2*t99;
+  const Scalar t101 = t16 - t22;
+  tau[0] = Scalar(0.924226165)*t95 + Scalar(3.153482265)*qdd[0] - Scalar(0.0016704)*t100;
+  tau[1] = Scalar(0.004704)*t87 + Scalar(0.0070992)*t101 + Scalar(0.0254214)*t8
+      + Scalar(0.372123081)*t89 + Scalar(1.601861202)*t13 + Scalar(1.748114002)*qdd[1]
+      - Scalar(0.0016704)*t6 - Scalar(0.233911466)*t2 - Scalar(37.2347379)*t9;
+  tau[2] = Scalar(0.004704)*t87;
+  tau[3] = -Scalar(0.0004)*t77;
+  tau[4] = Scalar(4e-05)*t72;
+  tau[5] = Scalar(4e-05)*t69;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 198 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt.
+// 190 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -531,7 +530,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 181 mul, 118 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 178 mul, 114 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -569,110 +568,100 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t15 = t13*t14;
   const Scalar t16 = c6*t9 - s6*t11;
   const Scalar t17 = t13*t16;
-  // Link 2, outward
   const Scalar t18 = qd[1]*t1;
-  const Scalar t19 = t18;
-  const Scalar t20 = qd[1]*t0;
-  const Scalar t21 = t20;
-  const Scalar t22 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
-  const Scalar t23 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
+  const Scalar t19 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t24 = Scalar(0);
-  const Scalar t25 = (t1*t1);
-  const Scalar t26 = (qd[1]*qd[1]);
-  const Scalar t27 = t25 + t26;
-  const Scalar t28 = Scalar(0.21630384437239464)*t24 + t27;
-  const Scalar t29 = t0*t1;
-  const Scalar t30 = Scalar(4.623126338329764)*t29;
-  const Scalar t31 = c3*t28 - Scalar(0.21630384437239464)*s3*t30;
-  const Scalar t32 = Scalar(4.623126338329764)*s3*t28 + c3*t30;
-  const Scalar t33 = (t0*t0);
-  const Scalar t34 = t25 + t33;
-  const Scalar t35 = t20 + t21;
-  const Scalar t36 = Scalar(0.563918480778138)*t2 + t35 - Scalar(0.21630384437239464)*t34;
-  const Scalar t37 = t3*t5;
-  const Scalar t38 = t37;
-  const Scalar t39 = t3*t4;
-  const Scalar t40 = t39;
+  const Scalar t20 = Scalar(0);
+  const Scalar t21 = (t1*t1);
+  const Scalar t22 = (qd[1]*qd[1]);
+  const Scalar t23 = t21 + t22;
+  const Scalar t24 = Scalar(0.21630384437239464)*t20 + t23;
+  const Scalar t25 = t0*t1;
+  const Scalar t26 = c3*t24 - s3*t25;
+  const Scalar t27 = Scalar(4.623126338329764)*c3*t25 + Scalar(4.623126338329764)*s3*t24;
+  const Scalar t28 = (t0*t0);
+  const Scalar t29 = t21 + t28;
+  const Scalar t30 = Scalar(0.563918480778138)*t2 + Scalar(2)*t19 - Scalar(0.21630384437239464)*t29;
+  const Scalar t31 = t3*t5;
+  const Scalar t32 = t3*t4;
   // Link 4, outward
-  const Scalar t41 = c4*t38 - qd[3]*t7;
-  const Scalar t42 = qd[3]*t6 + s4*t38;
-  const Scalar t43 = t4*t5;
-  const Scalar t44 = (t5*t5);
-  const Scalar t45 = (t3*t3);
-  const Scalar t46 = t44 + t45;
-  const Scalar t47 = t46 - Scalar(21.27093596059113)*t31 - Scalar(21.334975369458128)*t43;
-  const Scalar t48 = t37 + t38;
-  const Scalar t49 = t39 + t40;
-  const Scalar t50 = Scalar(21.334975369458128)*t48 + t49 - Scalar(21.27093596059113)*t36;
+  const Scalar t33 = c4*t31 - qd[3]*t7;
+  const Scalar t34 = qd[3]*t6 + s4*t31;
+  const Scalar t35 = t4*t5;
+  const Scalar t36 = (t5*t5);
+  const Scalar t37 = (t3*t3);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = t38 - Scalar(21.27093596059113)*t26 - Scalar(21.334975369458128)*t35;
+  const Scalar t40 = Scalar(2)*t32 + Scalar(42.669950738916256)*t31 - Scalar(21.27093596059113)*t30;
   // Link 5, outward
-  const Scalar t51 = c5*t41 + qd[4]*t10 - s5*t40;
-  const Scalar t52 = (t4*t4);
-  const Scalar t53 = t45 + t52;
-  const Scalar t54 = Scalar(0.2156545832371277)*t32 + t53 - Scalar(0.04687139228815516)*t43;
-  const Scalar t55 = c4*t47 + s4*t50;
-  const Scalar t56 = t10*t9;
-  const Scalar t57 = t56 - t42;
-  const Scalar t58 = t10*t11;
-  const Scalar t59 = t51 + t58;
-  const Scalar t60 = c4*t50 - s4*t47;
-  const Scalar t61 = Scalar(21.334975369458128)*s5*t54 + c5*t55;
+  const Scalar t41 = c5*t33 + qd[4]*t10 - s5*t32;
+  const Scalar t42 = (t4*t4);
+  const Scalar t43 = t37 + t42;
+  const Scalar t44 = Scalar(0.2156545832371277)*t27 + t43 - Scalar(0.04687139228815516)*t35;
+  const Scalar t45 = c4*t39 + s4*t40;
+  const Scalar t46 = t10*t9;
+  const Scalar t47 = t46 - t34;
+  const Scalar t48 = t10*t11;
+  const Scalar t49 = t41 + t48;
+  const Scalar t50 = c4*t40 - s4*t39;
+  const Scalar t51 = Scalar(21.334975369458128)*s5*t44 + c5*t45;
   // Link 6, outward
-  const Scalar t62 = c5*t40 + qd[4]*t9 + s5*t41;
+  const Scalar t52 = c5*t32 + qd[4]*t9 + s5*t33;
   // Link 5, inward
-  const Scalar t63 = c6*t15 - Scalar(1.4616)*t60 - Scalar(16.054)*t58 - Scalar(6.054)*t51 - s6*t17;
-  const Scalar t64 = Scalar(0.1)*t62 + t11*t9;
-  const Scalar t65 = Scalar(1.4616)*t61 + Scalar(16.054)*t42 + c6*t17 + s6*t15 - Scalar(6.054)*t56;
-  const Scalar t66 = c5*t57 + s5*t12;
-  const Scalar t67 = c5*t12 - s5*t57;
+  const Scalar t53 = c6*t15 - Scalar(1.4616)*t50 - Scalar(16.054)*t48 - Scalar(6.054)*t41 - s6*t17;
+  const Scalar t54 = Scalar(0.1)*t52 + t11*t9;
+  const Scalar t55 = Scalar(1.4616)*t51 + Scalar(16.054)*t34 + c6*t17 + s6*t15 - Scalar(6.054)*t46;
+  const Scalar t56 = c5*t47 + s5*t12;
+  const Scalar t57 = c5*t12 - s5*t47;
   // Link 4, inward
-  const Scalar t68 = Scalar(40)*t7*t8 + c5*t63 - Scalar(10)*s5*t64 - Scalar(7.5)*t41;
-  const Scalar t69 = Scalar(32.5)*t6*t8 + t65;
-  const Scalar t70 = Scalar(0.1)*s5*t63 + Scalar(4)*t40 + c5*t64 - Scalar(0.75)*t6*t7;
-  const Scalar t71 = c4*t66 + s4*t59;
-  const Scalar t72 = c4*t59 - s4*t66;
+  const Scalar t58 = Scalar(40)*t7*t8 + c5*t53 - Scalar(10)*s5*t54 - Scalar(7.5)*t33;
+  const Scalar t59 = Scalar(32.5)*t6*t8 + t55;
+  const Scalar t60 = Scalar(0.1)*s5*t53 + Scalar(4)*t32 + c5*t54 - Scalar(0.75)*t6*t7;
+  const Scalar t61 = c4*t56 + s4*t49;
+  const Scalar t62 = c4*t49 - s4*t56;
   // Link 3, inward
-  const Scalar t73 = t46 - Scalar(0.11349753694581281)*t71 - Scalar(33.962364532019706)*t43;
-  const Scalar t74 = Scalar(0.003341862043757506)*t67 + t53 - Scalar(0.029444357416787054)*t43;
-  const Scalar t75 = t44 - t45;
-  const Scalar t76 = Scalar(117.6)*t75 + Scalar(9303.077025)*t36 + c4*t68 - Scalar(15317.006825)*t37
-      - Scalar(266.8409625)*t49 - Scalar(31.1832)*t72 - s4*t69;
-  const Scalar t77 = Scalar(0.00432099244469327)*t72 + Scalar(0.02956344037146463)*t70
-      + Scalar(0.7888736883532979)*t48 + t39 - Scalar(0.34766605876842405)*t43
-      - Scalar(0.8098109972302752)*t36;
-  const Scalar t78 = c4*t69 + s4*t68;
-  const Scalar t79 = t44 - t52;
-  const Scalar t80 = Scalar(0.008503401360544218)*t78 + Scalar(2.2690558035714288)*t79
-      - Scalar(0.012428571428571428)*t67 - Scalar(0.26516326530612244)*t71
-      - Scalar(0.5038318452380952)*t32 - Scalar(63.68516666666667)*t43
-      - Scalar(79.10779783163265)*t31;
-  const Scalar t81 = c3*t73 - Scalar(33.962364532019706)*s3*t74;
-  const Scalar t82 = Scalar(0.029444357416787054)*s3*t73 + c3*t74;
-  const Scalar t83 = Scalar(0.11349753694581281)*t72 + Scalar(33.962364532019706)*t48 + t49;
+  const Scalar t63 = t38 - Scalar(0.11349753694581281)*t61 - Scalar(33.962364532019706)*t35;
+  const Scalar t64 = Scalar(0.003341862043757506)*t57 + t43 - Scalar(0.029444357416787054)*t35;
+  const Scalar t65 = t36 - t37;
+  const Scalar t66 = Scalar(117.6)*t65 + Scalar(9303.077025)*t30 + c4*t58 - Scalar(15317.006825)*t31
+      - Scalar(31.1832)*t62 - Scalar(533.681925)*t32 - s4*t59;
+  const Scalar t67 = Scalar(0.005477419906997975)*t62 + Scalar(0.037475505658168956)*t60
+      + Scalar(1.2676300588594975)*t32 + Scalar(2)*t31 - Scalar(0.4407119465400669)*t35
+      - Scalar(1.0265407620840823)*t30;
+  const Scalar t68 = c4*t59 + s4*t58;
+  const Scalar t69 = t36 - t42;
+  const Scalar t70 = Scalar(0.008503401360544218)*t68 + Scalar(2.2690558035714288)*t69
+      - Scalar(0.012428571428571428)*t57 - Scalar(0.26516326530612244)*t61
+      - Scalar(0.5038318452380952)*t27 - Scalar(63.68516666666667)*t35
+      - Scalar(79.10779783163265)*t26;
+  const Scalar t71 = c3*t63 - Scalar(33.962364532019706)*s3*t64;
+  const Scalar t72 = Scalar(0.029444357416787054)*s3*t63 + c3*t64;
+  const Scalar t73 = Scalar(0.11349753694581281)*t62 + Scalar(2)*t32
+      + Scalar(67.92472906403941)*t31;
   // Link 2, inward
-  const Scalar t84 = t26 + t33 - Scalar(36.356226053639844)*t29 - Scalar(8.254741379310344)*t82;
-  const Scalar t85 = t27 - Scalar(0.006685390150147935)*t81 - Scalar(0.027505605189180073)*t29;
-  const Scalar t86 = c2*t85 - Scalar(0.027505605189180073)*s2*t84;
-  const Scalar t87 = Scalar(0.0029563440371464626)*s3*t76 + Scalar(0.5246919397127542)*t19
-      + Scalar(129.20066015162348)*t0*t22 + Scalar(17.28806919323219)*qd[1]*t23
-      + Scalar(68.30826279681233)*t2 + c3*t77 - Scalar(0.17516523191595115)*t81
-      - Scalar(0.8098109972302752)*t83;
-  const Scalar t88 = Scalar(0.005634437683119224)*c3*t76 + Scalar(11.338130070993914)*t82
-      + Scalar(225.6396779918864)*t19 - Scalar(0.23529411764705882)*t26
-      - Scalar(1.9058802400270454)*s3*t77 - Scalar(246.2409851814289)*t1*t22
-      - Scalar(3.5808823529411766)*t2 - t35;
-  const Scalar t89 = t1*t23 - t19;
-  v[0] = Scalar(0.924226165)*t86 - Scalar(0.0070992)*s2*t88 - Scalar(0.013530225)*c2*t87;
-  v[1] = Scalar(0.004704)*t80 + Scalar(0.233911466)*t89 + Scalar(0.372123081)*t82
-      - Scalar(0.0070992)*t33;
-  v[2] = Scalar(0.004704)*t80;
-  v[3] = -Scalar(0.0004)*t70;
-  v[4] = Scalar(4e-05)*t65;
-  v[5] = -Scalar(4e-05)*t62;
+  const Scalar t74 = t22 + t28 - Scalar(36.356226053639844)*t25 - Scalar(8.254741379310344)*t72;
+  const Scalar t75 = t23 - Scalar(0.006685390150147935)*t71 - Scalar(0.027505605189180073)*t25;
+  const Scalar t76 = c2*t75 - Scalar(0.027505605189180073)*s2*t74;
+  const Scalar t77 = t22 - t28;
+  const Scalar t78 = Scalar(0.005634437683119224)*s3*t66 + Scalar(1.5034987745098038)*c3*t67
+      + Scalar(130.18736829501916)*t2 + Scalar(2)*t18 + Scalar(32.948989463601535)*t77
+      + Scalar(471.8806631733153)*t19 - Scalar(0.23529411764705882)*t25
+      - Scalar(0.333843954248366)*t71 - Scalar(1.5434027777777777)*t73;
+  const Scalar t79 = Scalar(0.023946360153256706)*c3*t66 + Scalar(140.0332052203065)*t25
+      + Scalar(48.187052801724136)*t72 + t21 - Scalar(15.21875)*t2
+      - Scalar(6.3898697916666665)*s3*t67 - Scalar(8.5)*t19 - Scalar(87.55555555555556)*t18 - t22;
+  const Scalar t80 = t21 - t28;
+  v[0] = Scalar(0.924226165)*t76 - Scalar(0.0016704)*s2*t79 - Scalar(0.0070992)*c2*t78;
+  v[1] = Scalar(0.004704)*t70 + Scalar(0.0070992)*t80 + Scalar(0.372123081)*t72
+      + Scalar(1.601861202)*t25;
+  v[2] = Scalar(0.004704)*t70;
+  v[3] = -Scalar(0.0004)*t60;
+  v[4] = Scalar(4e-05)*t55;
+  v[5] = -Scalar(4e-05)*t52;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 181 mul, 118 add, 0 div, 12 sin/cos, 0 sqrt.
+// 178 mul, 114 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -691,7 +680,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1390 mul, 932 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1395 mul, 929 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -706,984 +695,954 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
-  // Link 5, outward
   const Scalar t0 = c5*s4;
-  const Scalar t1 = t0;
-  const Scalar t2 = s4*s5;
-  const Scalar t3 = t2;
+  const Scalar t1 = s4*s5;
   // Link 6, outward
-  const Scalar t4 = c6*t1;
-  const Scalar t5 = c4*s6;
-  const Scalar t6 = t4 + t5;
-  const Scalar t7 = s6*t1;
-  const Scalar t8 = c4*c6;
-  const Scalar t9 = t8 - t7;
-  const Scalar t10 = c6*s5;
-  const Scalar t11 = t10;
-  const Scalar t12 = s5*s6;
-  const Scalar t13 = t12;
+  const Scalar t2 = c6*t0;
+  const Scalar t3 = c4*s6;
+  const Scalar t4 = t2 + t3;
+  const Scalar t5 = s6*t0;
+  const Scalar t6 = c4*c6;
+  const Scalar t7 = t6 - t5;
+  const Scalar t8 = c6*s5;
+  const Scalar t9 = s5*s6;
   // Link 4, inward
-  const Scalar t14 = c4*s5;
-  // Link 4, outward
-  const Scalar t15 = c4*s23;
-  const Scalar t16 = t15;
-  const Scalar t17 = s23*s4;
-  const Scalar t18 = t17;
+  const Scalar t10 = c4*s5;
+  const Scalar t11 = c4*s23;
+  const Scalar t12 = s23*s4;
   // Link 5, outward
-  const Scalar t19 = c23*s5;
-  const Scalar t20 = c5*t16;
-  const Scalar t21 = t19 + t20;
-  const Scalar t22 = c23*c5;
-  const Scalar t23 = s5*t16;
-  const Scalar t24 = t22 - t23;
+  const Scalar t13 = c5*t11;
+  const Scalar t14 = c23*s5;
+  const Scalar t15 = t13 + t14;
+  const Scalar t16 = c23*c5;
+  const Scalar t17 = s5*t11;
+  const Scalar t18 = t16 - t17;
   // Link 6, outward
-  const Scalar t25 = s6*t18;
-  const Scalar t26 = c6*t21;
-  const Scalar t27 = t26 - t25;
-  const Scalar t28 = c6*t18;
-  const Scalar t29 = s6*t21;
-  const Scalar t30 = t28 + t29;
+  const Scalar t19 = s6*t12;
+  const Scalar t20 = c6*t15;
+  const Scalar t21 = t20 - t19;
+  const Scalar t22 = c6*t12;
+  const Scalar t23 = s6*t15;
+  const Scalar t24 = t22 + t23;
+  const Scalar t25 = c2*s2;
+  const Scalar t26 = (c2*c2);
+  const Scalar t27 = t25 - Scalar(36.356226053639844)*t26;
+  const Scalar t28 = (s2*s2);
+  const Scalar t29 = t25 - Scalar(0.027505605189180073)*t28;
   // Link 2, outward
-  const Scalar t31 = c2*s2;
-  const Scalar t32 = (c2*c2);
-  const Scalar t33 = t31 - Scalar(36.356226053639844)*t32;
-  const Scalar t34 = -Scalar(0.027505605189180073)*t33;
-  const Scalar t35 = (s2*s2);
-  const Scalar t36 = t31 - Scalar(0.027505605189180073)*t35;
-  const Scalar t37 = t36;
-  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t31 - t32;
-  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t35 - t31;
-  const Scalar t40 = Scalar(225.6396779918864)*t31 + t32 - t35;
+  const Scalar t30 = Scalar(0.007141163400685967)*t26 + t25;
+  const Scalar t31 = Scalar(15.21875) - Scalar(140.0332052203065)*t30;
+  const Scalar t32 = Scalar(140.0332052203065)*t28 + t25;
+  const Scalar t33 = Scalar(553.2963152538314) - t32;
+  const Scalar t34 = Scalar(0.004431844651169721)*t26 + t25;
+  const Scalar t35 = t28 - Scalar(225.6396779918864)*t34;
   // Link 3, outward
-  const Scalar t41 = s3*t31;
-  const Scalar t42 = c3*t32 - t41;
-  const Scalar t43 = c3*t31;
-  const Scalar t44 = s3*t32 + t43;
-  const Scalar t45 = t32 + t35;
-  const Scalar t46 = Scalar(2.607066381156317) - t45;
-  const Scalar t47 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t36 = s3*t25;
+  const Scalar t37 = c3*t26 - t36;
+  const Scalar t38 = c3*t25;
+  const Scalar t39 = s3*t26 + t38;
+  const Scalar t40 = t26 + t28;
+  const Scalar t41 = Scalar(1) - Scalar(0.3835728952772074)*t40;
+  const Scalar t42 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t48 = c3*s4;
-  const Scalar t49 = t48 - Scalar(0.04701250578971746)*s4;
-  const Scalar t50 = c4*s4;
-  const Scalar t51 = t50;
+  const Scalar t43 = c3*s4;
+  const Scalar t44 = t43 - Scalar(0.04701250578971746)*s4;
+  const Scalar t45 = c4*s4;
   // Link 5, outward
-  const Scalar t52 = c3*c4;
-  const Scalar t53 = t52 - Scalar(0.04701250578971746)*c4;
-  const Scalar t54 = s3*s5;
-  const Scalar t55 = c5*t53 - Scalar(1.0030106530801297)*s5 - t54;
-  const Scalar t56 = t1*t3;
-  const Scalar t57 = t56;
-  const Scalar t58 = (t1*t1);
-  const Scalar t59 = (c4*c4);
-  const Scalar t60 = t58 + t59;
-  const Scalar t61 = c4*t3;
-  const Scalar t62 = t61;
-  const Scalar t63 = Scalar(1.936564096175408)*t49 + t61;
-  const Scalar t64 = c4*t1;
-  const Scalar t65 = t56 - Scalar(5.1353815659068385)*t55;
+  const Scalar t46 = c3*c4;
+  const Scalar t47 = t46 - Scalar(0.04701250578971746)*c4;
+  const Scalar t48 = s3*s5;
+  const Scalar t49 = c5*t47 - Scalar(1.0030106530801297)*s5 - t48;
+  const Scalar t50 = t0*t1;
+  const Scalar t51 = (t0*t0);
+  const Scalar t52 = (c4*c4);
+  const Scalar t53 = t51 + t52;
+  const Scalar t54 = c4*t1;
+  const Scalar t55 = Scalar(1.936564096175408)*t44 + t54;
+  const Scalar t56 = c4*t0;
+  const Scalar t57 = t50 - Scalar(5.1353815659068385)*t49;
   // Link 6, outward
-  const Scalar t66 = t3*t9;
-  const Scalar t67 = t3*t6;
-  // Link 6, inward
-  const Scalar t68 = c6*t66;
-  const Scalar t69 = s6*t67;
-  const Scalar t70 = t68 + t69;
-  const Scalar t71 = t70;
-  const Scalar t72 = s6*t66;
-  const Scalar t73 = c6*t67;
-  const Scalar t74 = t72 - t73;
-  const Scalar t75 = -t74;
+  const Scalar t58 = t1*t7;
+  const Scalar t59 = t1*t4;
+  const Scalar t60 = c6*t58;
+  const Scalar t61 = s6*t59;
   // Link 5, inward
-  const Scalar t76 = t63 - Scalar(0.062289772019434406)*t71;
-  const Scalar t77 = t65 - Scalar(0.16518004625041294)*t75;
-  const Scalar t78 = c5*t57;
-  const Scalar t79 = t78 - s5*t60;
-  const Scalar t80 = s5*t57;
-  const Scalar t81 = c5*t60 + t80;
-  const Scalar t82 = s5*t64;
-  const Scalar t83 = c5*t76 - Scalar(0.6228977201943441)*t82;
+  const Scalar t62 = t60 + t61;
+  const Scalar t63 = s6*t58;
+  const Scalar t64 = c6*t59;
+  const Scalar t65 = t63 - t64;
+  const Scalar t66 = t55 - Scalar(0.062289772019434406)*t62;
+  const Scalar t67 = Scalar(0.16518004625041294)*t65 + t57;
+  const Scalar t68 = c5*t50;
+  const Scalar t69 = t68 - s5*t53;
+  const Scalar t70 = s5*t50;
+  const Scalar t71 = c5*t53 + t70;
+  const Scalar t72 = s5*t56;
+  const Scalar t73 = c5*t66 - Scalar(0.6228977201943441)*t72;
   // Link 4, inward
-  const Scalar t84 = c5*t64;
-  const Scalar t85 = t51 - Scalar(1.3333333333333333)*t84;
-  const Scalar t86 = Scalar(1.6054)*s5*t76 - Scalar(0.75)*t85;
-  const Scalar t87 = c4*t79 - s4*t62;
-  const Scalar t88 = c4*t62 + s4*t79;
-  const Scalar t89 = t86 - Scalar(0.14616)*t88;
+  const Scalar t74 = c5*t56;
+  const Scalar t75 = t45 - Scalar(1.3333333333333333)*t74;
+  const Scalar t76 = Scalar(1.6054)*s5*t66 - Scalar(0.75)*t75;
+  const Scalar t77 = c4*t69 - s4*t54;
+  const Scalar t78 = c4*t54 + s4*t69;
+  const Scalar t79 = t76 - Scalar(0.14616)*t78;
   // Link 3, inward
-  const Scalar t90 = Scalar(0.11349753694581281)*t87 + Scalar(1);
-  const Scalar t91 = Scalar(0.003341862043757506)*t81 + Scalar(1);
-  const Scalar t92 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t83
-      + Scalar(5.150842418235877)*t88 + s4*t77;
-  const Scalar t93 = t81 - Scalar(21.334975369458128)*t87;
-  const Scalar t94 = Scalar(0.0001571093086805868)*t93 + t47;
-  const Scalar t95 = c4*t77 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t83;
-  const Scalar t96 = c3*t90 - Scalar(33.962364532019706)*s3*t91;
-  const Scalar t97 = Scalar(0.029444357416787054)*s3*t90 + c3*t91;
-  const Scalar t98 = Scalar(1536.682693260654)*t97 + t95;
+  const Scalar t80 = Scalar(0.11349753694581281)*t77 + Scalar(1);
+  const Scalar t81 = Scalar(0.003341862043757506)*t71 + Scalar(1);
+  const Scalar t82 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t73
+      + Scalar(5.150842418235877)*t78 + s4*t67;
+  const Scalar t83 = t71 - Scalar(21.334975369458128)*t77;
+  const Scalar t84 = Scalar(0.0001571093086805868)*t83 + t42;
+  const Scalar t85 = c4*t67 - Scalar(1536.682693260654)*t84 - Scalar(2.6518004625041294)*s4*t73;
+  const Scalar t86 = c3*t80 - Scalar(33.962364532019706)*s3*t81;
+  const Scalar t87 = Scalar(0.029444357416787054)*s3*t80 + c3*t81;
+  const Scalar t88 = Scalar(1536.682693260654)*t87 + t85;
   // Link 2, inward
-  const Scalar t99 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t100 = c2*t96;
-  const Scalar t101 = s2*t97;
-  const Scalar t102 = t100 - Scalar(33.962364532019706)*t101;
-  const Scalar t103 = t99 - Scalar(0.006685390150147935)*t102;
-  const Scalar t104 = Scalar(1.9058021010241366)*t96 + t88;
-  const Scalar t105 = Scalar(1) - Scalar(0.001035263487254618)*s3*t92
-      - Scalar(0.001710048707060816)*c3*t89 - Scalar(0.005316473028303795)*t104;
-  const Scalar t106 = Scalar(6.897918731417245) + c3*t92 - Scalar(1.6518004625041296)*s3*t89
-      - Scalar(332.39037413280477)*t97;
-  const Scalar t107 = c2*t105 - Scalar(0.001035263487254618)*s2*t106
-      - Scalar(3.951179396225066)*t103;
+  const Scalar t89 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t90 = c2*t86;
+  const Scalar t91 = s2*t87;
+  const Scalar t92 = t90 - Scalar(33.962364532019706)*t91;
+  const Scalar t93 = t89 - Scalar(0.006685390150147935)*t92;
+  const Scalar t94 = Scalar(1.9058021010241366)*t86 + t78;
+  const Scalar t95 = Scalar(1) - Scalar(0.001035263487254618)*s3*t82
+      - Scalar(0.001710048707060816)*c3*t79 - Scalar(0.005316473028303795)*t94;
+  const Scalar t96 = Scalar(6.897918731417245) + c3*t82 - Scalar(1.6518004625041296)*s3*t79
+      - Scalar(332.39037413280477)*t87;
+  const Scalar t97 = c2*t95 - Scalar(0.001035263487254618)*s2*t96 - Scalar(3.951179396225066)*t93;
   // Link 5, outward
-  const Scalar t108 = c4*c5;
-  const Scalar t109 = Scalar(21.334975369458128)*s5 + t108;
-  const Scalar t110 = t61 - Scalar(0.09104273078360534)*s4;
-  const Scalar t111 = Scalar(0.24142715559960357)*t109 + t56;
+  const Scalar t98 = c4*c5;
+  const Scalar t99 = Scalar(21.334975369458128)*s5 + t98;
+  const Scalar t100 = t54 - Scalar(0.09104273078360534)*s4;
+  const Scalar t101 = Scalar(0.24142715559960357)*t99 + t50;
   // Link 5, inward
-  const Scalar t112 = t71 - Scalar(16.054)*t110;
-  const Scalar t113 = t75 - Scalar(6.054)*t111;
-  const Scalar t114 = Scalar(10)*t82 + c5*t112;
+  const Scalar t102 = t62 - Scalar(16.054)*t100;
+  const Scalar t103 = -Scalar(6.054)*t101 - t65;
+  const Scalar t104 = Scalar(10)*t72 + c5*t102;
   // Link 4, inward
-  const Scalar t115 = -Scalar(0.1)*s5*t112 - Scalar(0.75)*t85;
-  const Scalar t116 = t88 - Scalar(6.841817186644773)*t115;
-  const Scalar t117 = Scalar(1.4616)*t93 + c4*t113 - s4*t114;
+  const Scalar t105 = -Scalar(0.1)*s5*t102 - Scalar(0.75)*t75;
+  const Scalar t106 = t78 - Scalar(6.841817186644773)*t105;
+  const Scalar t107 = Scalar(1.4616)*t83 + c4*t103 - s4*t104;
   // Link 3, inward
-  const Scalar t118 = Scalar(117.6) + Scalar(31.1832)*t88 - c4*t114 - s4*t113;
-  const Scalar t119 = t97 - Scalar(0.00010749131683127175)*t117;
+  const Scalar t108 = Scalar(117.6) + Scalar(31.1832)*t78 - c4*t104 - s4*t103;
+  const Scalar t109 = t87 - Scalar(0.00010749131683127175)*t107;
   // Link 2, inward
-  const Scalar t120 = t102;
-  const Scalar t121 = c3*t116 - Scalar(0.6841817186644773)*s3*t118 - Scalar(21.27093596059113)*t104;
-  const Scalar t122 = Scalar(0.6841817186644773)*c3*t118 + s3*t116 - Scalar(1376.7729371921182)*t97;
-  const Scalar t123 = Scalar(105.68576388888889)*t120 + c2*t121 - s2*t122;
-  // Link 5, outward
-  const Scalar t124 = c5*s5;
-  const Scalar t125 = t124;
-  const Scalar t126 = (s5*s5);
-  const Scalar t127 = t126;
+  const Scalar t110 = c3*t106 - Scalar(0.6841817186644773)*s3*t108 - Scalar(21.27093596059113)*t94;
+  const Scalar t111 = Scalar(0.6841817186644773)*c3*t108 + s3*t106 - Scalar(1376.7729371921182)*t87;
+  const Scalar t112 = Scalar(105.68576388888889)*t92 + c2*t110 - s2*t111;
+  const Scalar t113 = c5*s5;
+  const Scalar t114 = (s5*s5);
   // Link 6, outward
-  const Scalar t128 = c5*t13;
-  const Scalar t129 = c5*t11;
+  const Scalar t115 = c5*t9;
+  const Scalar t116 = c5*t8;
   // Link 6, inward
-  const Scalar t130 = c6*t128 - s6*t129;
+  const Scalar t117 = c6*t115 - s6*t116;
   // Link 5, inward
-  const Scalar t131 = c6*t129 + s6*t128 - Scalar(6.054)*t125;
-  const Scalar t132 = c5*t125;
-  const Scalar t133 = s5*t127 + t132;
-  const Scalar t134 = s5*t125;
-  const Scalar t135 = c5*t127 - t134;
-  const Scalar t136 = c5*t130;
-  const Scalar t137 = s5*t130;
+  const Scalar t118 = c6*t116 + s6*t115 - Scalar(6.054)*t113;
+  const Scalar t119 = c5*t113;
+  const Scalar t120 = s5*t114 + t119;
+  const Scalar t121 = s5*t113;
+  const Scalar t122 = c5*t114 - t121;
+  const Scalar t123 = c5*t117;
+  const Scalar t124 = s5*t117;
   // Link 4, inward
-  const Scalar t138 = c4*t133;
-  const Scalar t139 = s4*t133;
-  const Scalar t140 = Scalar(31.1832)*t139 + c4*t136 - s4*t131;
-  const Scalar t141 = t137 - Scalar(1.4616)*t139;
-  const Scalar t142 = Scalar(21.334975369458128)*t138 + t135;
-  const Scalar t143 = c4*t131 + s4*t136 - Scalar(1.4616)*t142;
+  const Scalar t125 = c4*t120;
+  const Scalar t126 = s4*t120;
+  const Scalar t127 = Scalar(31.1832)*t126 + c4*t123 - s4*t118;
+  const Scalar t128 = t124 - Scalar(1.4616)*t126;
+  const Scalar t129 = Scalar(21.334975369458128)*t125 + t122;
+  const Scalar t130 = c4*t118 + s4*t123 - Scalar(1.4616)*t129;
   // Link 3, inward
-  const Scalar t144 = c3*t138 + s3*t135;
-  const Scalar t145 = c3*t135 - s3*t138;
-  const Scalar t146 = Scalar(31.0896)*t145 + t143;
+  const Scalar t131 = c3*t125 + s3*t122;
+  const Scalar t132 = c3*t122 - s3*t125;
+  const Scalar t133 = Scalar(31.0896)*t132 + t130;
   // Link 2, inward
-  const Scalar t147 = c2*t144 + s2*t145;
-  const Scalar t148 = Scalar(0.21630384437239464)*t144 + t139;
-  const Scalar t149 = Scalar(31.0896)*t148 + c3*t141 + s3*t140;
-  const Scalar t150 = Scalar(6.7248)*t145 + c3*t140 - s3*t141;
-  const Scalar t151 = c2*t149 + s2*t150 - Scalar(17.532)*t147;
+  const Scalar t134 = c2*t131 + s2*t132;
+  const Scalar t135 = Scalar(0.21630384437239464)*t131 + t126;
+  const Scalar t136 = Scalar(31.0896)*t135 + c3*t128 + s3*t127;
+  const Scalar t137 = Scalar(6.7248)*t132 + c3*t127 - s3*t128;
+  const Scalar t138 = c2*t136 + s2*t137 - Scalar(17.532)*t134;
   // Link 4, inward
-  const Scalar t152 = Scalar(21.334975369458128)*t14 + c5;
+  const Scalar t139 = Scalar(21.334975369458128)*t10 + c5;
   // Link 3, inward
-  const Scalar t153 = c3*t14 + c5*s3;
-  const Scalar t154 = c3*c5 - s3*t14;
-  const Scalar t155 = Scalar(0.04701250578971746)*t152 - t154;
+  const Scalar t140 = c3*t10 + c5*s3;
+  const Scalar t141 = c3*c5 - s3*t10;
+  const Scalar t142 = Scalar(0.04701250578971746)*t139 - t141;
   // Link 2, inward
-  const Scalar t156 = c2*t153 + s2*t154;
-  const Scalar t157 = s3*t3;
-  const Scalar t158 = c3*t3;
-  const Scalar t159 = Scalar(0.21630384437239464)*t153 + t3;
-  const Scalar t160 = t158 - Scalar(21.27093596059113)*t159 - Scalar(21.334975369458128)*t157;
-  const Scalar t161 = Scalar(21.334975369458128)*t158 + Scalar(4.600985221674877)*t154 + t157;
-  const Scalar t162 = Scalar(11.995073891625616)*t156 + c2*t160 - s2*t161;
-  // Link 2, outward
-  const Scalar t163 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
-  const Scalar t164 = Scalar(0.03034994445291536)*c2 + Scalar(1) + Scalar(6.848151693427461)*s2;
+  const Scalar t143 = c2*t140 + s2*t141;
+  const Scalar t144 = c3*t1;
+  const Scalar t145 = s3*t1;
+  const Scalar t146 = Scalar(0.21630384437239464)*t140 + t1;
+  const Scalar t147 = t144 - Scalar(21.27093596059113)*t146 - Scalar(21.334975369458128)*t145;
+  const Scalar t148 = Scalar(21.334975369458128)*t144 + Scalar(4.600985221674877)*t141 + t145;
+  const Scalar t149 = Scalar(11.995073891625616)*t143 + c2*t147 - s2*t148;
   // Link 3, outward
-  const Scalar t165 = Scalar(1) + t32;
-  const Scalar t166 = t41 - c3*t165;
-  const Scalar t167 = s3*t165 + t43;
-  const Scalar t168 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t45;
+  const Scalar t150 = Scalar(1) + t26;
+  const Scalar t151 = t36 - c3*t150;
+  const Scalar t152 = s3*t150 + t38;
+  const Scalar t153 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t40;
   // Link 5, outward
-  const Scalar t169 = t52 - Scalar(0.18805002315886984)*c4;
-  const Scalar t170 = t48 - Scalar(0.18805002315886984)*s4;
-  const Scalar t171 = c5*t169 - Scalar(4.012042612320519)*s5 - t54;
+  const Scalar t154 = t46 - Scalar(0.18805002315886984)*c4;
+  const Scalar t155 = t43 - Scalar(0.18805002315886984)*s4;
+  const Scalar t156 = c5*t154 - Scalar(4.012042612320519)*s5 - t48;
   // Link 5, inward
-  const Scalar t172 = Scalar(0.484141024043852)*t170 + t61 - Scalar(0.062289772019434406)*t70;
-  const Scalar t173 = Scalar(7.7724)*t171 - Scalar(6.054)*t56 - t74;
-  const Scalar t174 = c5*t172 - Scalar(0.6228977201943441)*t82;
+  const Scalar t157 = Scalar(0.484141024043852)*t155 + t54 - Scalar(0.062289772019434406)*t62;
+  const Scalar t158 = Scalar(7.7724)*t156 - Scalar(6.054)*t50 - t65;
+  const Scalar t159 = c5*t157 - Scalar(0.6228977201943441)*t72;
   // Link 4, inward
-  const Scalar t175 = t50 - Scalar(1.3333333333333333)*t84 - Scalar(2.1405333333333334)*s5*t172;
-  const Scalar t176 = Scalar(5.1313628899835795)*t175 + t88;
+  const Scalar t160 = t45 - Scalar(1.3333333333333333)*t74 - Scalar(2.1405333333333334)*s5*t157;
+  const Scalar t161 = Scalar(5.1313628899835795)*t160 + t78;
   // Link 3, inward
-  const Scalar t177 = Scalar(117.6) + Scalar(16.054)*c4*t174 + Scalar(31.1832)*t88 - s4*t173;
-  const Scalar t178 = Scalar(1.4616)*t93 + Scalar(16.054)*s4*t174 + Scalar(2325.76925625)*t47
-      + c4*t173;
+  const Scalar t162 = Scalar(117.6) + Scalar(16.054)*c4*t159 + Scalar(31.1832)*t78 - s4*t158;
+  const Scalar t163 = Scalar(1.4616)*t83 + Scalar(16.054)*s4*t159 + Scalar(2325.76925625)*t42
+      + c4*t158;
   // Link 2, inward
-  const Scalar t179 = t99 - Scalar(0.02674156060059174)*t102;
-  const Scalar t180 = Scalar(0.0009997628760960353)*c3*t176 + Scalar(1)
-      - Scalar(0.0006840194828243263)*s3*t177 - Scalar(0.02126589211321518)*t104;
-  const Scalar t181 = Scalar(1.4616)*s3*t176 + Scalar(10.44) + c3*t177 - Scalar(2012.291325)*t97;
+  const Scalar t164 = t89 - Scalar(0.02674156060059174)*t92;
+  const Scalar t165 = Scalar(0.0009997628760960353)*c3*t161 + Scalar(1)
+      - Scalar(0.0006840194828243263)*s3*t162 - Scalar(0.02126589211321518)*t94;
+  const Scalar t166 = Scalar(1.4616)*s3*t161 + Scalar(10.44) + c3*t162 - Scalar(2012.291325)*t87;
   // Link 1, inward
-  const Scalar t182 = c2*t180 - Scalar(0.0002499407190240088)*t123
-      - Scalar(0.0006840194828243263)*s2*t181 - Scalar(3.951179396225066)*t179 - t107;
-  const Scalar t183 = t97 - Scalar(0.00010749131683127175)*t178 - Scalar(0.0001626881080241298)*t98
-      - Scalar(0.25)*t119;
-  const Scalar t184 = Scalar(0.6607201850016517)*t178 + t95 - Scalar(0.16518004625041294)*t117;
-  const Scalar t185 = Scalar(3)*t175 + t115 + t86;
-  const Scalar t186 = Scalar(0.6607201850016517)*t173 + t77 - Scalar(0.16518004625041294)*t113;
+  const Scalar t167 = c2*t165 - Scalar(0.0002499407190240088)*t112
+      - Scalar(0.0006840194828243263)*s2*t166 - Scalar(3.951179396225066)*t164 - t97;
+  const Scalar t168 = t87 - Scalar(0.00010749131683127175)*t163 - Scalar(0.0001626881080241298)*t88
+      - Scalar(0.25)*t109;
+  const Scalar t169 = Scalar(0.6607201850016517)*t163 + t85 - Scalar(0.16518004625041294)*t107;
+  const Scalar t170 = Scalar(3)*t160 + t105 + t76;
+  const Scalar t171 = Scalar(0.6607201850016517)*t158 + t67 - Scalar(0.16518004625041294)*t103;
   // Link 5, outward
-  const Scalar t187 = t0 - s5;
-  const Scalar t188 = c5 + t2;
-  const Scalar t189 = t108;
-  const Scalar t190 = t187*t188;
-  const Scalar t191 = s4 - t190;
-  const Scalar t192 = (t187*t187) + t59;
-  const Scalar t193 = c4*t188;
-  const Scalar t194 = t193 - t189;
+  const Scalar t172 = t0 - s5;
+  const Scalar t173 = c5 + t1;
+  const Scalar t174 = t172*t173;
+  const Scalar t175 = s4 - t174;
+  const Scalar t176 = (t172*t172) + t52;
+  const Scalar t177 = c4*t173;
+  const Scalar t178 = t177 - t98;
   // Link 6, outward
-  const Scalar t195 = t8 - s6*t187;
-  const Scalar t196 = t188*t195;
-  const Scalar t197 = c6*t187 + t5;
-  const Scalar t198 = t188*t197;
+  const Scalar t179 = t6 - s6*t172;
+  const Scalar t180 = t173*t179;
+  const Scalar t181 = c6*t172 + t3;
+  const Scalar t182 = t173*t181;
   // Link 6, inward
-  const Scalar t199 = c6*t196 + s6*t198;
-  const Scalar t200 = c6*t198 - s6*t196;
+  const Scalar t183 = c6*t180 + s6*t182;
+  const Scalar t184 = c6*t182 - s6*t180;
   // Link 5, inward
-  const Scalar t201 = Scalar(0.16518004625041294)*t199 + t189;
-  const Scalar t202 = t193 - Scalar(0.3771022798056559)*t201;
-  const Scalar t203 = Scalar(1.936564096175408)*t49 + t202;
-  const Scalar t204 = Scalar(0.1)*t14 + c4*t187;
-  const Scalar t205 = Scalar(0.062289772019434406)*t200 + s4;
-  const Scalar t206 = t190 - Scalar(2.6518004625041294)*t205;
-  const Scalar t207 = Scalar(5.1353815659068385)*t55 - t206;
-  const Scalar t208 = c5*t191 + s5*t192;
-  const Scalar t209 = c5*t192 - s5*t191;
+  const Scalar t185 = Scalar(0.16518004625041294)*t183 + t98;
+  const Scalar t186 = t177 - Scalar(0.3771022798056559)*t185;
+  const Scalar t187 = Scalar(1.936564096175408)*t44 + t186;
+  const Scalar t188 = Scalar(0.1)*t10 + c4*t172;
+  const Scalar t189 = Scalar(0.062289772019434406)*t184 + s4;
+  const Scalar t190 = t174 - Scalar(2.6518004625041294)*t189;
+  const Scalar t191 = Scalar(5.1353815659068385)*t49 - t190;
+  const Scalar t192 = c5*t175 + s5*t176;
+  const Scalar t193 = c5*t176 - s5*t175;
   // Link 4, inward
-  const Scalar t210 = s5*t204;
-  const Scalar t211 = Scalar(0.21052631578947367)*t210 + c4;
-  const Scalar t212 = t211 - Scalar(0.33797894736842105)*c5*t203;
-  const Scalar t213 = Scalar(0.1862769230769231)*t207 + s4;
-  const Scalar t214 = c5*t204;
-  const Scalar t215 = t51 - Scalar(1.3333333333333333)*t214;
-  const Scalar t216 = Scalar(1.6054)*s5*t203 - Scalar(0.75)*t215;
-  const Scalar t217 = c4*t208 + s4*t194;
-  const Scalar t218 = c4*t194 - s4*t208;
-  const Scalar t219 = t216 - Scalar(0.14616)*t218;
+  const Scalar t194 = s5*t188;
+  const Scalar t195 = Scalar(0.21052631578947367)*t194 + c4;
+  const Scalar t196 = t195 - Scalar(0.33797894736842105)*c5*t187;
+  const Scalar t197 = Scalar(0.1862769230769231)*t191 + s4;
+  const Scalar t198 = c5*t188;
+  const Scalar t199 = t45 - Scalar(1.3333333333333333)*t198;
+  const Scalar t200 = Scalar(1.6054)*s5*t187 - Scalar(0.75)*t199;
+  const Scalar t201 = c4*t192 + s4*t178;
+  const Scalar t202 = c4*t178 - s4*t192;
+  const Scalar t203 = t200 - Scalar(0.14616)*t202;
   // Link 3, inward
-  const Scalar t220 = Scalar(1) - Scalar(0.11349753694581281)*t217;
-  const Scalar t221 = Scalar(0.003341862043757506)*t209 + Scalar(1);
-  const Scalar t222 = Scalar(3.7712614484722544) + t218 - Scalar(1.042227866286975)*s4*t213
-      - Scalar(1.523256112265579)*c4*t212;
-  const Scalar t223 = Scalar(21.334975369458128)*t217 + t209;
-  const Scalar t224 = Scalar(0.04497230769230769)*t223 + Scalar(286.24852384615383)*t47 + c4*t213
-      - Scalar(1.4615384615384615)*s4*t212;
-  const Scalar t225 = c3*t220 - Scalar(33.962364532019706)*s3*t221;
-  const Scalar t226 = Scalar(0.029444357416787054)*s3*t220 + c3*t221;
+  const Scalar t204 = Scalar(1) - Scalar(0.11349753694581281)*t201;
+  const Scalar t205 = Scalar(0.003341862043757506)*t193 + Scalar(1);
+  const Scalar t206 = Scalar(3.7712614484722544) + t202 - Scalar(1.042227866286975)*s4*t197
+      - Scalar(1.523256112265579)*c4*t196;
+  const Scalar t207 = Scalar(21.334975369458128)*t201 + t193;
+  const Scalar t208 = Scalar(0.04497230769230769)*t207 + Scalar(286.24852384615383)*t42 + c4*t197
+      - Scalar(1.4615384615384615)*s4*t196;
+  const Scalar t209 = c3*t204 - Scalar(33.962364532019706)*s3*t205;
+  const Scalar t210 = Scalar(0.029444357416787054)*s3*t204 + c3*t205;
   // Link 2, inward
-  const Scalar t227 = c2*t225;
-  const Scalar t228 = s2*t226;
-  const Scalar t229 = t227 - Scalar(33.962364532019706)*t228;
-  const Scalar t230 = t99 - Scalar(0.006685390150147935)*t229;
-  const Scalar t231 = Scalar(1.9058021010241366)*t225 + t218;
-  const Scalar t232 = Scalar(1) - Scalar(0.001710048707060816)*c3*t219
-      - Scalar(0.005316473028303795)*t231 - Scalar(0.0053324790842018835)*s3*t222;
-  const Scalar t233 = Scalar(3.11832)*c3*t222 + Scalar(4.176) - Scalar(201.2291325)*t226 - s3*t219;
+  const Scalar t211 = c2*t209;
+  const Scalar t212 = s2*t210;
+  const Scalar t213 = t211 - Scalar(33.962364532019706)*t212;
+  const Scalar t214 = t89 - Scalar(0.006685390150147935)*t213;
+  const Scalar t215 = Scalar(1.9058021010241366)*t209 + t202;
+  const Scalar t216 = Scalar(1) - Scalar(0.001710048707060816)*c3*t203
+      - Scalar(0.005316473028303795)*t215 - Scalar(0.0053324790842018835)*s3*t206;
+  const Scalar t217 = Scalar(3.11832)*c3*t206 + Scalar(4.176) - Scalar(201.2291325)*t210 - s3*t203;
   // Link 1, inward
-  const Scalar t234 = c2*t232 - Scalar(0.00017100487070608158)*t151
-      - Scalar(0.001710048707060816)*s2*t233 - Scalar(3.951179396225066)*t230 - t107;
-  const Scalar t235 = t146 - Scalar(9303.077025)*t226;
-  const Scalar t236 = Scalar(0.16518004625041294)*t235 + Scalar(5.368351503138421)*t224 + t98;
-  const Scalar t237 = Scalar(0.16518004625041294)*t143 + Scalar(5.368351503138421)*t224 + t95;
-  const Scalar t238 = t86 - Scalar(0.1)*t137 - t216;
-  const Scalar t239 = Scalar(0.16518004625041294)*t131 + t207 + t77;
+  const Scalar t218 = c2*t216 - Scalar(0.00017100487070608158)*t138
+      - Scalar(0.001710048707060816)*s2*t217 - Scalar(3.951179396225066)*t214 - t97;
+  const Scalar t219 = t133 - Scalar(9303.077025)*t210;
+  const Scalar t220 = Scalar(0.16518004625041294)*t219 + Scalar(5.368351503138421)*t208 + t88;
+  const Scalar t221 = Scalar(0.16518004625041294)*t130 + Scalar(5.368351503138421)*t208 + t85;
+  const Scalar t222 = t76 - Scalar(0.1)*t124 - t200;
+  const Scalar t223 = Scalar(0.16518004625041294)*t118 + t191 + t67;
   // Link 5, outward
-  const Scalar t240 = Scalar(1) + c4;
-  const Scalar t241 = (t240*t240) + t58;
-  const Scalar t242 = t240*t3;
-  const Scalar t243 = t242 + t3;
+  const Scalar t224 = Scalar(1) + c4;
+  const Scalar t225 = (t224*t224) + t51;
+  const Scalar t226 = t1*t224;
+  const Scalar t227 = t1 + t226;
   // Link 6, outward
-  const Scalar t244 = c6*t240 - t7;
-  const Scalar t245 = t244*t3;
-  const Scalar t246 = s6*t240 + t4;
-  const Scalar t247 = t246*t3;
+  const Scalar t228 = c6*t224 - t5;
+  const Scalar t229 = t1*t228;
+  const Scalar t230 = s6*t224 + t2;
+  const Scalar t231 = t1*t230;
   // Link 6, inward
-  const Scalar t248 = c6*t245 + s6*t247;
-  const Scalar t249 = c6*t247 - s6*t245;
+  const Scalar t232 = c6*t229 + s6*t231;
+  const Scalar t233 = c6*t231 - s6*t229;
   // Link 5, inward
-  const Scalar t250 = t248 - Scalar(16.054)*t242;
-  const Scalar t251 = t3 - Scalar(0.16518004625041294)*t250;
-  const Scalar t252 = Scalar(5.1353815659068385)*t49 + t251;
-  const Scalar t253 = Scalar(10)*t1*t240 + t1;
-  const Scalar t254 = t65 - Scalar(0.16518004625041294)*t249;
-  const Scalar t255 = t78 - s5*t241;
-  const Scalar t256 = c5*t241 + t80;
-  const Scalar t257 = s5*t253;
-  const Scalar t258 = c5*t252 - Scalar(0.16518004625041294)*t257;
+  const Scalar t234 = t232 - Scalar(16.054)*t226;
+  const Scalar t235 = t1 - Scalar(0.16518004625041294)*t234;
+  const Scalar t236 = Scalar(5.1353815659068385)*t44 + t235;
+  const Scalar t237 = Scalar(10)*t0*t224 + t0;
+  const Scalar t238 = t57 - Scalar(0.16518004625041294)*t233;
+  const Scalar t239 = t68 - s5*t225;
+  const Scalar t240 = c5*t225 + t70;
+  const Scalar t241 = s5*t237;
+  const Scalar t242 = c5*t236 - Scalar(0.16518004625041294)*t241;
   // Link 4, inward
-  const Scalar t259 = c5*t253;
-  const Scalar t260 = t51 - Scalar(0.13333333333333333)*t259;
-  const Scalar t261 = Scalar(6.054)*s5*t252 - Scalar(7.5)*t260;
-  const Scalar t262 = c4*t255 - s4*t243;
-  const Scalar t263 = c4*t243 + s4*t255;
-  const Scalar t264 = t261 - Scalar(1.4616)*t263;
+  const Scalar t243 = c5*t237;
+  const Scalar t244 = t45 - Scalar(0.13333333333333333)*t243;
+  const Scalar t245 = Scalar(6.054)*s5*t236 - Scalar(7.5)*t244;
+  const Scalar t246 = c4*t239 - s4*t227;
+  const Scalar t247 = c4*t227 + s4*t239;
+  const Scalar t248 = t245 - Scalar(1.4616)*t247;
   // Link 3, inward
-  const Scalar t265 = Scalar(0.11349753694581281)*t262 + Scalar(1);
-  const Scalar t266 = Scalar(0.003341862043757506)*t256 + Scalar(1);
-  const Scalar t267 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t263 + c4*t258
-      + s4*t254;
-  const Scalar t268 = t256 - Scalar(21.334975369458128)*t262;
-  const Scalar t269 = c4*t254 - Scalar(0.24142715559960357)*t268 - Scalar(1536.682693260654)*t47
-      - s4*t258;
-  const Scalar t270 = c3*t265 - Scalar(33.962364532019706)*s3*t266;
-  const Scalar t271 = Scalar(0.029444357416787054)*s3*t265 + c3*t266;
+  const Scalar t249 = Scalar(0.11349753694581281)*t246 + Scalar(1);
+  const Scalar t250 = Scalar(0.003341862043757506)*t240 + Scalar(1);
+  const Scalar t251 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t247 + c4*t242
+      + s4*t238;
+  const Scalar t252 = t240 - Scalar(21.334975369458128)*t246;
+  const Scalar t253 = c4*t238 - Scalar(0.24142715559960357)*t252 - Scalar(1536.682693260654)*t42
+      - s4*t242;
+  const Scalar t254 = c3*t249 - Scalar(33.962364532019706)*s3*t250;
+  const Scalar t255 = Scalar(0.029444357416787054)*s3*t249 + c3*t250;
   // Link 2, inward
-  const Scalar t272 = c2*t270;
-  const Scalar t273 = s2*t271;
-  const Scalar t274 = t272 - Scalar(33.962364532019706)*t273;
-  const Scalar t275 = t99 - Scalar(0.006685390150147935)*t274;
-  const Scalar t276 = Scalar(1.9058021010241366)*t270 + t263;
-  const Scalar t277 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t264
-      - Scalar(0.001035263487254618)*s3*t267 - Scalar(0.005316473028303795)*t276;
-  const Scalar t278 = Scalar(41.76) + Scalar(6.054)*c3*t267 - Scalar(2012.291325)*t271 - s3*t264;
+  const Scalar t256 = c2*t254;
+  const Scalar t257 = s2*t255;
+  const Scalar t258 = t256 - Scalar(33.962364532019706)*t257;
+  const Scalar t259 = t89 - Scalar(0.006685390150147935)*t258;
+  const Scalar t260 = Scalar(1.9058021010241366)*t254 + t247;
+  const Scalar t261 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t248
+      - Scalar(0.001035263487254618)*s3*t251 - Scalar(0.005316473028303795)*t260;
+  const Scalar t262 = Scalar(41.76) + Scalar(6.054)*c3*t251 - Scalar(2012.291325)*t255 - s3*t248;
   // Link 1, inward
-  const Scalar t279 = Scalar(0.0002499407190240088)*t162 + c2*t277
-      - Scalar(0.00017100487070608158)*s2*t278 - Scalar(3.951179396225066)*t275 - t107;
-  const Scalar t280 = Scalar(299.234375)*t271 + t155;
-  const Scalar t281 = t98 - Scalar(5.1353815659068385)*t280 - t269;
-  const Scalar t282 = t95 - Scalar(0.24142715559960357)*t152 - t269;
-  const Scalar t283 = t86 - Scalar(0.1)*t261;
-  const Scalar t284 = t77 - t254;
+  const Scalar t263 = Scalar(0.0002499407190240088)*t149 + c2*t261
+      - Scalar(0.00017100487070608158)*s2*t262 - Scalar(3.951179396225066)*t259 - t97;
+  const Scalar t264 = Scalar(299.234375)*t255 + t142;
+  const Scalar t265 = t88 - Scalar(5.1353815659068385)*t264 - t253;
+  const Scalar t266 = t85 - Scalar(0.24142715559960357)*t139 - t253;
+  const Scalar t267 = t76 - Scalar(0.1)*t245;
+  const Scalar t268 = t67 - t238;
   // Link 6, outward
-  const Scalar t285 = Scalar(1) + t3;
-  const Scalar t286 = t285*t9;
-  const Scalar t287 = t285*t6;
+  const Scalar t269 = Scalar(1) + t1;
+  const Scalar t270 = t269*t7;
+  const Scalar t271 = t269*t4;
   // Link 6, inward
-  const Scalar t288 = c6*t286 + s6*t287;
-  const Scalar t289 = c6*t287 - s6*t286;
+  const Scalar t272 = c6*t270 + s6*t271;
+  const Scalar t273 = c6*t271 - s6*t270;
   // Link 5, inward
-  const Scalar t290 = t63 - Scalar(0.062289772019434406)*t288;
-  const Scalar t291 = t65 - Scalar(0.16518004625041294)*t289;
-  const Scalar t292 = c5*t290 - Scalar(0.6228977201943441)*t82;
+  const Scalar t274 = t55 - Scalar(0.062289772019434406)*t272;
+  const Scalar t275 = t57 - Scalar(0.16518004625041294)*t273;
+  const Scalar t276 = c5*t274 - Scalar(0.6228977201943441)*t72;
   // Link 4, inward
-  const Scalar t293 = Scalar(1.6054)*s5*t290 - Scalar(0.75)*t85;
-  const Scalar t294 = t88 - Scalar(6.841817186644773)*t293;
+  const Scalar t277 = Scalar(1.6054)*s5*t274 - Scalar(0.75)*t75;
+  const Scalar t278 = t78 - Scalar(6.841817186644773)*t277;
   // Link 3, inward
-  const Scalar t295 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t292
-      + Scalar(5.150842418235877)*t88 + s4*t291;
-  const Scalar t296 = c4*t291 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t292;
+  const Scalar t279 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t276
+      + Scalar(5.150842418235877)*t78 + s4*t275;
+  const Scalar t280 = c4*t275 - Scalar(1536.682693260654)*t84 - Scalar(2.6518004625041294)*s4*t276;
   // Link 2, inward
-  const Scalar t297 = Scalar(0.0002499407190240088)*c3*t294 + Scalar(1)
-      - Scalar(0.001035263487254618)*s3*t295 - Scalar(0.005316473028303795)*t104;
-  const Scalar t298 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t295 + s3*t294
-      - Scalar(1376.7729371921182)*t97;
+  const Scalar t281 = Scalar(0.0002499407190240088)*c3*t278 + Scalar(1)
+      - Scalar(0.001035263487254618)*s3*t279 - Scalar(0.005316473028303795)*t94;
+  const Scalar t282 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t279 + s3*t278
+      - Scalar(1376.7729371921182)*t87;
   // Link 1, inward
-  const Scalar t299 = c2*t297 - Scalar(0.0002499407190240088)*s2*t298
-      - Scalar(3.951179396225066)*t103 - t107;
-  const Scalar t300 = t95 - t296;
-  const Scalar t301 = -t300;
-  const Scalar t302 = t86 - t293;
-  const Scalar t303 = t77 - t291;
+  const Scalar t283 = c2*t281 - Scalar(0.0002499407190240088)*s2*t282
+      - Scalar(3.951179396225066)*t93 - t97;
+  const Scalar t284 = t85 - t280;
+  const Scalar t285 = t76 - t277;
+  const Scalar t286 = t67 - t275;
   // Link 5, inward
-  const Scalar t304 = t202 - Scalar(0.09104273078360534)*s4;
-  const Scalar t305 = -Scalar(1.4616)*t109 - Scalar(6.054)*t206;
+  const Scalar t287 = t186 - Scalar(0.09104273078360534)*s4;
+  const Scalar t288 = -Scalar(1.4616)*t99 - Scalar(6.054)*t190;
   // Link 4, inward
-  const Scalar t306 = t211 - Scalar(0.33797894736842105)*c5*t304;
-  const Scalar t307 = Scalar(0.03076923076923077)*t305 + s4;
-  const Scalar t308 = Scalar(1.6054)*s5*t304 - Scalar(0.75)*t215;
-  const Scalar t309 = t218 - Scalar(6.841817186644773)*t308;
-  const Scalar t310 = Scalar(0.04497230769230769)*t223 + c4*t307
-      - Scalar(1.4615384615384615)*s4*t306;
+  const Scalar t289 = t195 - Scalar(0.33797894736842105)*c5*t287;
+  const Scalar t290 = Scalar(0.03076923076923077)*t288 + s4;
+  const Scalar t291 = Scalar(1.6054)*s5*t287 - Scalar(0.75)*t199;
+  const Scalar t292 = t202 - Scalar(6.841817186644773)*t291;
+  const Scalar t293 = Scalar(0.04497230769230769)*t207 + c4*t290
+      - Scalar(1.4615384615384615)*s4*t289;
   // Link 3, inward
-  const Scalar t311 = Scalar(3.7712614484722544) + t218 - Scalar(1.042227866286975)*s4*t307
-      - Scalar(1.523256112265579)*c4*t306;
+  const Scalar t294 = Scalar(3.7712614484722544) + t202 - Scalar(1.042227866286975)*s4*t290
+      - Scalar(1.523256112265579)*c4*t289;
   // Link 2, inward
-  const Scalar t312 = t229;
-  const Scalar t313 = c3*t309 - Scalar(21.27093596059113)*t231 - Scalar(21.334975369458128)*s3*t311;
-  const Scalar t314 = Scalar(21.334975369458128)*c3*t311 + s3*t309
-      - Scalar(1376.7729371921182)*t226;
+  const Scalar t295 = c3*t292 - Scalar(21.27093596059113)*t215 - Scalar(21.334975369458128)*s3*t294;
+  const Scalar t296 = Scalar(21.334975369458128)*c3*t294 + s3*t292
+      - Scalar(1376.7729371921182)*t210;
   // Link 1, inward
-  const Scalar t315 = Scalar(105.68576388888889)*t312 + c2*t313 - Scalar(0.6841817186644773)*t151
-      - s2*t314 - t123;
-  const Scalar t316 = Scalar(0.00010749131683127175)*t235 + Scalar(0.003493467797016332)*t310
-      + t119;
-  const Scalar t317 = t117 - Scalar(32.5)*t310 - t143;
-  const Scalar t318 = t115 - Scalar(0.1)*t137 - t308;
-  const Scalar t319 = t113 - t131 - t305;
+  const Scalar t297 = Scalar(105.68576388888889)*t213 + c2*t295 - Scalar(0.6841817186644773)*t138
+      - s2*t296 - t112;
+  const Scalar t298 = Scalar(0.00010749131683127175)*t219 + Scalar(0.003493467797016332)*t293
+      + t109;
+  const Scalar t299 = t107 - Scalar(32.5)*t293 - t130;
+  const Scalar t300 = t105 - Scalar(0.1)*t124 - t291;
+  const Scalar t301 = t103 - t118 - t288;
   // Link 5, inward
-  const Scalar t320 = s4 - Scalar(4.142036124794745)*t251;
-  const Scalar t321 = Scalar(6.054)*t111 - t249;
-  const Scalar t322 = Scalar(0.6841817186644773)*t257 + c5*t320;
+  const Scalar t302 = s4 - Scalar(4.142036124794745)*t235;
+  const Scalar t303 = Scalar(6.054)*t101 - t233;
+  const Scalar t304 = Scalar(0.6841817186644773)*t241 + c5*t302;
   // Link 4, inward
-  const Scalar t323 = -Scalar(5.1313628899835795)*t260 - s5*t320;
-  const Scalar t324 = t263 - t323;
-  const Scalar t325 = Scalar(0.6841817186644773)*c4*t321 + s4*t322 - t268;
+  const Scalar t305 = -Scalar(5.1313628899835795)*t244 - s5*t302;
+  const Scalar t306 = t247 - t305;
+  const Scalar t307 = Scalar(0.6841817186644773)*c4*t303 + s4*t304 - t252;
   // Link 3, inward
-  const Scalar t326 = Scalar(0.6841817186644773)*s4*t321 + Scalar(21.334975369458128)*t263
-      + Scalar(80.45977011494253) - c4*t322;
+  const Scalar t308 = Scalar(0.6841817186644773)*s4*t303 + Scalar(21.334975369458128)*t247
+      + Scalar(80.45977011494253) - c4*t304;
   // Link 2, inward
-  const Scalar t327 = t274;
-  const Scalar t328 = c3*t324 - Scalar(21.27093596059113)*t276 - s3*t326;
-  const Scalar t329 = c3*t326 + s3*t324 - Scalar(1376.7729371921182)*t271;
+  const Scalar t309 = c3*t306 - Scalar(21.27093596059113)*t260 - s3*t308;
+  const Scalar t310 = c3*t308 + s3*t306 - Scalar(1376.7729371921182)*t255;
   // Link 1, inward
-  const Scalar t330 = Scalar(105.68576388888889)*t327 + c2*t328 + t162 - s2*t329 - t123;
-  const Scalar t331 = t119 - Scalar(0.0001571093086805868)*t325 - Scalar(0.003341862043757506)*t280;
-  const Scalar t332 = Scalar(0.6841817186644773)*t117 + t152 + t325;
-  const Scalar t333 = t115 - Scalar(0.14616)*t323;
-  const Scalar t334 = t113 + t321;
+  const Scalar t311 = Scalar(105.68576388888889)*t258 + c2*t309 + t149 - s2*t310 - t112;
+  const Scalar t312 = t109 - Scalar(0.0001571093086805868)*t307 - Scalar(0.003341862043757506)*t264;
+  const Scalar t313 = Scalar(0.6841817186644773)*t107 + t139 + t307;
+  const Scalar t314 = t105 - Scalar(0.14616)*t305;
+  const Scalar t315 = t103 + t303;
   // Link 5, inward
-  const Scalar t335 = t110 - Scalar(0.062289772019434406)*t288;
-  const Scalar t336 = t111 - Scalar(0.16518004625041294)*t289;
-  const Scalar t337 = c5*t335 - Scalar(0.6228977201943441)*t82;
+  const Scalar t316 = t100 - Scalar(0.062289772019434406)*t272;
+  const Scalar t317 = t101 - Scalar(0.16518004625041294)*t273;
+  const Scalar t318 = c5*t316 - Scalar(0.6228977201943441)*t72;
   // Link 4, inward
-  const Scalar t338 = Scalar(1.6054)*s5*t335 - Scalar(0.75)*t85;
-  const Scalar t339 = t88 - Scalar(6.841817186644773)*t338;
-  const Scalar t340 = c4*t336 - Scalar(0.24142715559960357)*t93
-      - Scalar(2.6518004625041294)*s4*t337;
+  const Scalar t319 = Scalar(1.6054)*s5*t316 - Scalar(0.75)*t75;
+  const Scalar t320 = t78 - Scalar(6.841817186644773)*t319;
+  const Scalar t321 = c4*t317 - Scalar(0.24142715559960357)*t83
+      - Scalar(2.6518004625041294)*s4*t318;
   // Link 3, inward
-  const Scalar t341 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t337
-      + Scalar(5.150842418235877)*t88 + s4*t336;
+  const Scalar t322 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t318
+      + Scalar(5.150842418235877)*t78 + s4*t317;
   // Link 2, inward
-  const Scalar t342 = c3*t339 - Scalar(21.27093596059113)*t104 - Scalar(4.142036124794745)*s3*t341;
-  const Scalar t343 = Scalar(4.142036124794745)*c3*t341 + s3*t339 - Scalar(1376.7729371921182)*t97;
+  const Scalar t323 = c3*t320 - Scalar(21.27093596059113)*t94 - Scalar(4.142036124794745)*s3*t322;
+  const Scalar t324 = Scalar(4.142036124794745)*c3*t322 + s3*t320 - Scalar(1376.7729371921182)*t87;
   // Link 1, inward
-  const Scalar t344 = Scalar(105.68576388888889)*t120 + c2*t342 - s2*t343 - t123;
-  const Scalar t345 = Scalar(0.0006507524320965191)*t340 + t97 - t119;
-  const Scalar t346 = Scalar(6.054)*t340 + t117;
-  const Scalar t347 = t115 - t338;
-  const Scalar t348 = Scalar(6.054)*t336 + t113;
+  const Scalar t325 = Scalar(105.68576388888889)*t92 + c2*t323 - s2*t324 - t112;
+  const Scalar t326 = Scalar(0.0006507524320965191)*t321 + t87 - t109;
+  const Scalar t327 = Scalar(6.054)*t321 + t107;
+  const Scalar t328 = t105 - t319;
+  const Scalar t329 = Scalar(6.054)*t317 + t103;
   // Link 5, outward
-  const Scalar t349 = Scalar(1) + t126;
+  const Scalar t330 = Scalar(1) + t114;
   // Link 6, outward
-  const Scalar t350 = c6 + t12;
-  const Scalar t351 = c5*t350;
-  const Scalar t352 = t10 - s6;
-  const Scalar t353 = c5*t352;
+  const Scalar t331 = c6 + t9;
+  const Scalar t332 = c5*t331;
+  const Scalar t333 = t8 - s6;
+  const Scalar t334 = c5*t333;
   // Link 5, inward
-  const Scalar t354 = c6*t351 - s6*t353;
-  const Scalar t355 = c5 - Scalar(0.04523249502442555)*t354;
-  const Scalar t356 = c6*t353 + s6*t351 - Scalar(6.054)*t125;
-  const Scalar t357 = s5*t349 + t132;
-  const Scalar t358 = c5*t349 - t134;
-  const Scalar t359 = Scalar(0.497557445268681)*t126 + c5*t355;
-  const Scalar t360 = t124 - Scalar(2.009818181818182)*s5*t355;
+  const Scalar t335 = c6*t332 - s6*t334;
+  const Scalar t336 = c5 - Scalar(0.04523249502442555)*t335;
+  const Scalar t337 = c6*t334 + s6*t332 - Scalar(6.054)*t113;
+  const Scalar t338 = s5*t330 + t119;
+  const Scalar t339 = c5*t330 - t121;
+  const Scalar t340 = Scalar(0.497557445268681)*t114 + c5*t336;
+  const Scalar t341 = t113 - Scalar(2.009818181818182)*s5*t336;
   // Link 4, inward
-  const Scalar t361 = Scalar(2)*t0 + c4*t357;
-  const Scalar t362 = t108 - Scalar(0.5)*s4*t357;
-  const Scalar t363 = Scalar(0.04523249502442555)*s4*t356 + Scalar(2.8209878776913335)*t362
-      + c4*t359;
-  const Scalar t364 = Scalar(0.26574545454545456)*t362 + t360;
-  const Scalar t365 = c4*t356 - Scalar(1.4616)*t358 - Scalar(22.108)*s4*t359 - Scalar(31.1832)*t361;
+  const Scalar t342 = Scalar(2)*t0 + c4*t338;
+  const Scalar t343 = t98 - Scalar(0.5)*s4*t338;
+  const Scalar t344 = Scalar(0.04523249502442555)*s4*t337 + Scalar(2.8209878776913335)*t343
+      + c4*t340;
+  const Scalar t345 = Scalar(0.26574545454545456)*t343 + t341;
+  const Scalar t346 = c4*t337 - Scalar(1.4616)*t339 - Scalar(22.108)*s4*t340 - Scalar(31.1832)*t342;
   // Link 3, inward
-  const Scalar t366 = c3*t361 + s3*t358;
-  const Scalar t367 = c3*t358 - s3*t361;
+  const Scalar t347 = c3*t342 + s3*t339;
+  const Scalar t348 = c3*t339 - s3*t342;
   // Link 2, inward
-  const Scalar t368 = c2*t366 + s2*t367;
-  const Scalar t369 = Scalar(0.6113454545454545)*t366 + c3*t364 - Scalar(2.009818181818182)*s3*t363
-      - Scalar(5.652654545454546)*t362;
-  const Scalar t370 = Scalar(2.009818181818182)*c3*t363 + s3*t364 - Scalar(0.6113454545454545)*t367;
+  const Scalar t349 = c2*t347 + s2*t348;
+  const Scalar t350 = Scalar(0.6113454545454545)*t347 + c3*t345 - Scalar(2.009818181818182)*s3*t344
+      - Scalar(5.652654545454546)*t343;
+  const Scalar t351 = Scalar(2.009818181818182)*c3*t344 + s3*t345 - Scalar(0.6113454545454545)*t348;
   // Link 1, inward
-  const Scalar t371 = Scalar(0.13287272727272728)*t162 + c2*t369 - Scalar(0.09090909090909091)*t151
-      - Scalar(1.5938181818181818)*t368 - s2*t370;
-  const Scalar t372 = t155 + t367;
-  const Scalar t373 = t146 - Scalar(31.0896)*t372 - t365;
-  const Scalar t374 = t143 - Scalar(1.4616)*t152 - t365;
-  const Scalar t375 = t137 - Scalar(11)*t360;
-  const Scalar t376 = t131 - t356;
+  const Scalar t352 = Scalar(0.13287272727272728)*t149 + c2*t350 - Scalar(0.09090909090909091)*t138
+      - Scalar(1.5938181818181818)*t349 - s2*t351;
+  const Scalar t353 = t142 + t348;
+  const Scalar t354 = t133 - Scalar(31.0896)*t353 - t346;
+  const Scalar t355 = t130 - Scalar(1.4616)*t139 - t346;
+  const Scalar t356 = t124 - Scalar(11)*t341;
+  const Scalar t357 = t118 - t337;
   // Link 6, outward
-  const Scalar t377 = Scalar(1) + c5;
-  const Scalar t378 = t13*t377;
-  const Scalar t379 = t11*t377;
+  const Scalar t358 = Scalar(1) + c5;
+  const Scalar t359 = t358*t9;
+  const Scalar t360 = t358*t8;
   // Link 6, inward
-  const Scalar t380 = c6*t378 - s6*t379;
+  const Scalar t361 = c6*t359 - s6*t360;
   // Link 5, inward
-  const Scalar t381 = c6*t379 + s6*t378 - Scalar(6.054)*t125;
-  const Scalar t382 = c5*t380;
-  const Scalar t383 = s5*t380;
+  const Scalar t362 = c6*t360 + s6*t359 - Scalar(6.054)*t113;
+  const Scalar t363 = c5*t361;
+  const Scalar t364 = s5*t361;
   // Link 4, inward
-  const Scalar t384 = Scalar(31.1832)*t139 + c4*t382 - s4*t381;
-  const Scalar t385 = t139 - Scalar(0.6841817186644773)*t383;
-  const Scalar t386 = c4*t381 + s4*t382 - Scalar(1.4616)*t142;
+  const Scalar t365 = Scalar(31.1832)*t126 + c4*t363 - s4*t362;
+  const Scalar t366 = t126 - Scalar(0.6841817186644773)*t364;
+  const Scalar t367 = c4*t362 + s4*t363 - Scalar(1.4616)*t129;
   // Link 2, inward
-  const Scalar t387 = c3*t385 - Scalar(0.6841817186644773)*s3*t384 - Scalar(21.27093596059113)*t148;
-  const Scalar t388 = Scalar(0.6841817186644773)*c3*t384 + Scalar(4.600985221674877)*t145 + s3*t385;
+  const Scalar t368 = c3*t366 - Scalar(0.6841817186644773)*s3*t365 - Scalar(21.27093596059113)*t135;
+  const Scalar t369 = Scalar(0.6841817186644773)*c3*t365 + Scalar(4.600985221674877)*t132 + s3*t366;
   // Link 1, inward
-  const Scalar t389 = Scalar(0.6841817186644773)*t151 + Scalar(11.995073891625616)*t147 + c2*t387
-      - s2*t388;
-  const Scalar t390 = t143 - t386;
-  const Scalar t391 = -t390;
-  const Scalar t392 = t137 - t383;
-  const Scalar t393 = t131 - t381;
+  const Scalar t370 = Scalar(0.6841817186644773)*t138 + Scalar(11.995073891625616)*t134 + c2*t368
+      - s2*t369;
+  const Scalar t371 = t130 - t367;
+  const Scalar t372 = t124 - t364;
+  const Scalar t373 = t118 - t362;
   // Link 6, inward
-  const Scalar t394 = (c6*c6) + (s6*s6);
+  const Scalar t374 = (c6*c6) + (s6*s6);
   // Link 5, inward
-  const Scalar t395 = c5*t394;
-  const Scalar t396 = s5*t394;
+  const Scalar t375 = c5*t374;
+  const Scalar t376 = s5*t374;
   // Link 4, inward
-  const Scalar t397 = Scalar(31.1832)*t3 + c4*t395;
-  const Scalar t398 = t3 - Scalar(0.6841817186644773)*t396;
-  const Scalar t399 = t152 - Scalar(0.6841817186644773)*s4*t395;
+  const Scalar t377 = Scalar(31.1832)*t1 + c4*t375;
+  const Scalar t378 = t1 - Scalar(0.6841817186644773)*t376;
+  const Scalar t379 = t139 - Scalar(0.6841817186644773)*s4*t375;
   // Link 2, inward
-  const Scalar t400 = c3*t398 - Scalar(0.6841817186644773)*s3*t397 - Scalar(21.27093596059113)*t159;
-  const Scalar t401 = Scalar(0.6841817186644773)*c3*t397 + Scalar(4.600985221674877)*t154 + s3*t398;
+  const Scalar t380 = c3*t378 - Scalar(0.6841817186644773)*s3*t377 - Scalar(21.27093596059113)*t146;
+  const Scalar t381 = Scalar(0.6841817186644773)*c3*t377 + Scalar(4.600985221674877)*t141 + s3*t378;
   // Link 1, inward
-  const Scalar t402 = Scalar(11.995073891625616)*t156 + c2*t400 - s2*t401 - t162;
-  const Scalar t403 = t154 + t155 - Scalar(0.04701250578971746)*t399;
-  const Scalar t404 = t152 - t399;
+  const Scalar t382 = Scalar(11.995073891625616)*t143 + c2*t380 - s2*t381 - t149;
+  const Scalar t383 = t141 + t142 - Scalar(0.04701250578971746)*t379;
+  const Scalar t384 = t139 - t379;
+  const Scalar t385 = c23*s23;
+  const Scalar t386 = (c23*c23);
+  const Scalar t387 = t385 - Scalar(0.029444357416787054)*t386;
+  const Scalar t388 = (s23*s23);
+  const Scalar t389 = t385 - Scalar(33.962364532019706)*t388;
   // Link 3, outward
-  const Scalar t405 = c23*s23;
-  const Scalar t406 = (c23*c23);
-  const Scalar t407 = t405 - Scalar(0.029444357416787054)*t406;
-  const Scalar t408 = -Scalar(33.962364532019706)*t407;
-  const Scalar t409 = (s23*s23);
-  const Scalar t410 = t405 - Scalar(33.962364532019706)*t409;
-  const Scalar t411 = t410;
-  const Scalar t412 = Scalar(17.111320790816325)*t46 + t406;
-  const Scalar t413 = Scalar(1.9847891899874475)*t405 + t46;
-  const Scalar t414 = Scalar(0.5038318452380952)*t413;
-  const Scalar t415 = Scalar(0.029444357416787054)*t44 + t42;
-  const Scalar t416 = t405 - Scalar(0.03562926694449668)*t406;
-  const Scalar t417 = Scalar(28.066813767395253)*t416 + t409;
-  const Scalar t418 = Scalar(0.028683086443649003)*t417 + t415;
-  const Scalar t419 = -Scalar(34.863751568876914)*t418;
+  const Scalar t390 = Scalar(44.61034917091837)*t41 + t386;
+  const Scalar t391 = Scalar(0.7613113361183884)*t385 + t41;
+  const Scalar t392 = Scalar(0.029444357416787054)*t39 + t37;
+  const Scalar t393 = t385 - Scalar(0.03562926694449668)*t386;
+  const Scalar t394 = Scalar(28.066813767395253)*t393 + t388;
+  const Scalar t395 = Scalar(0.028683086443649003)*t394 + t392;
+  const Scalar t396 = t385 - Scalar(0.04687139228815516)*t386;
+  const Scalar t397 = Scalar(1.0030106530801297)*t396 + t37;
   // Link 4, outward
-  const Scalar t420 = t405 - Scalar(0.04687139228815516)*t406;
-  const Scalar t421 = Scalar(1.0030106530801297)*t420 + t42;
-  const Scalar t422 = -Scalar(21.27093596059113)*t421;
-  const Scalar t423 = Scalar(4.600985221674877)*c4*t46 + s4*t422;
-  const Scalar t424 = c23*t18;
-  const Scalar t425 = c23*t16;
-  const Scalar t426 = t16*t18;
+  const Scalar t398 = c4*t41;
+  const Scalar t399 = t398 - Scalar(1.773305954825462)*s4*t397;
+  const Scalar t400 = c23*t12;
+  const Scalar t401 = c23*t11;
+  const Scalar t402 = t11*t12;
+  const Scalar t403 = Scalar(1.0030106530801297)*t388 + t39;
+  const Scalar t404 = t385 - Scalar(21.27093596059113)*t403;
   // Link 5, outward
-  const Scalar t427 = Scalar(1.0030106530801297)*t409 + t44;
-  const Scalar t428 = t405 - Scalar(21.27093596059113)*t427;
-  const Scalar t429 = t428;
-  const Scalar t430 = c4*t422 - Scalar(4.600985221674877)*s4*t46;
-  const Scalar t431 = c5*t430 - s5*t429;
-  const Scalar t432 = t21*t24;
-  const Scalar t433 = t432;
-  const Scalar t434 = (t21*t21);
-  const Scalar t435 = (t18*t18);
-  const Scalar t436 = t434 + t435;
-  const Scalar t437 = t18*t24;
-  const Scalar t438 = t437;
-  const Scalar t439 = t437 - Scalar(0.09104273078360534)*t423;
-  const Scalar t440 = t18*t21;
-  const Scalar t441 = t432 - Scalar(0.24142715559960357)*t431;
+  const Scalar t405 = s4*t41;
+  const Scalar t406 = -Scalar(11.995073891625616)*t405 - Scalar(21.27093596059113)*c4*t397;
+  const Scalar t407 = c5*t406 - s5*t404;
+  const Scalar t408 = t15*t18;
+  const Scalar t409 = (t15*t15);
+  const Scalar t410 = (t12*t12);
+  const Scalar t411 = t409 + t410;
+  const Scalar t412 = t12*t18;
+  const Scalar t413 = t412 - Scalar(1.092064283044724)*t399;
+  const Scalar t414 = t12*t15;
+  const Scalar t415 = t408 - Scalar(0.24142715559960357)*t407;
   // Link 6, outward
-  const Scalar t442 = t24*t30;
-  const Scalar t443 = t24*t27;
+  const Scalar t416 = t18*t24;
+  const Scalar t417 = t18*t21;
   // Link 5, inward
-  const Scalar t444 = c6*t442 - Scalar(16.054)*t439 - s6*t443;
-  const Scalar t445 = c6*t443 + s6*t442 - Scalar(6.054)*t441;
-  const Scalar t446 = c5*t433;
-  const Scalar t447 = s5*t436 + t446;
-  const Scalar t448 = s5*t433;
-  const Scalar t449 = c5*t436 - t448;
+  const Scalar t418 = c6*t416 - Scalar(16.054)*t413 - s6*t417;
+  const Scalar t419 = c6*t417 + s6*t416 - Scalar(6.054)*t415;
+  const Scalar t420 = c5*t408;
+  const Scalar t421 = s5*t411 + t420;
+  const Scalar t422 = s5*t408;
+  const Scalar t423 = c5*t411 - t422;
   // Link 4, inward
-  const Scalar t450 = s5*t440;
-  const Scalar t451 = t424 - Scalar(0.25)*t450;
-  const Scalar t452 = Scalar(40)*t451 + c5*t444;
-  const Scalar t453 = Scalar(32.5)*t425 + t445;
-  const Scalar t454 = c5*t440;
-  const Scalar t455 = t426 - Scalar(1.3333333333333333)*t454;
-  const Scalar t456 = Scalar(0.1)*s5*t444 - Scalar(0.75)*t455;
-  const Scalar t457 = c4*t447 + s4*t438;
-  const Scalar t458 = c4*t438 - s4*t447;
+  const Scalar t424 = s5*t414;
+  const Scalar t425 = t400 - Scalar(0.25)*t424;
+  const Scalar t426 = Scalar(40)*t425 + c5*t418;
+  const Scalar t427 = Scalar(32.5)*t401 + t419;
+  const Scalar t428 = c5*t414;
+  const Scalar t429 = t402 - Scalar(1.3333333333333333)*t428;
+  const Scalar t430 = Scalar(0.1)*s5*t418 - Scalar(0.75)*t429;
+  const Scalar t431 = c4*t421 + s4*t412;
+  const Scalar t432 = c4*t412 - s4*t421;
   // Link 3, inward
-  const Scalar t459 = t408 - Scalar(0.11349753694581281)*t457;
-  const Scalar t460 = t411 - Scalar(0.11349753694581281)*t449;
-  const Scalar t461 = c4*t452 - s4*t453;
-  const Scalar t462 = t412 - Scalar(0.26516326530612244)*t458;
-  const Scalar t463 = Scalar(0.008503401360544218)*t461 + t462;
-  const Scalar t464 = t414 - Scalar(0.012428571428571428)*t458;
-  const Scalar t465 = t464 - Scalar(0.08503401360544217)*t456;
-  const Scalar t466 = t419 - Scalar(0.005477419906997975)*t449;
-  const Scalar t467 = t457 - Scalar(8.557202676441161)*t466;
-  const Scalar t468 = c4*t453 + s4*t452 - Scalar(31.1832)*t467;
-  const Scalar t469 = c3*t459 + s3*t460;
-  const Scalar t470 = c3*t460 - s3*t459;
+  const Scalar t433 = -Scalar(0.11349753694581281)*t431 - Scalar(33.962364532019706)*t387;
+  const Scalar t434 = t389 - Scalar(0.11349753694581281)*t423;
+  const Scalar t435 = c4*t426 - s4*t427;
+  const Scalar t436 = t390 - Scalar(0.26516326530612244)*t432;
+  const Scalar t437 = Scalar(0.008503401360544218)*t435 + t436;
+  const Scalar t438 = Scalar(1.3135230654761905)*t391 - Scalar(0.012428571428571428)*t432;
+  const Scalar t439 = t438 - Scalar(0.08503401360544217)*t430;
+  const Scalar t440 = -Scalar(0.005477419906997975)*t423 - Scalar(34.863751568876914)*t395;
+  const Scalar t441 = t431 - Scalar(8.557202676441161)*t440;
+  const Scalar t442 = c4*t427 + s4*t426 - Scalar(31.1832)*t441;
+  const Scalar t443 = c3*t433 + s3*t434;
+  const Scalar t444 = c3*t434 - s3*t433;
   // Link 2, inward
-  const Scalar t471 = Scalar(0.005634437683119224)*t468 + t40 - Scalar(1.5434027777777777)*t470;
-  const Scalar t472 = c2*t469 + s2*t470;
-  const Scalar t473 = c2*t34;
-  const Scalar t474 = s2*t37;
-  const Scalar t475 = t473 + t474;
-  const Scalar t476 = t475 - Scalar(0.006685390150147935)*t472;
-  const Scalar t477 = t39 - Scalar(0.7444827586206897)*t458;
-  const Scalar t478 = t469 - Scalar(0.7048026919547262)*t477;
-  const Scalar t479 = Scalar(0.5038318452380952)*t478 + c3*t465 - s3*t463;
-  const Scalar t480 = Scalar(1.4188368055555556)*t470 + t38;
-  const Scalar t481 = c3*t463 + s3*t465 - Scalar(0.3551020408163265)*t480;
-  const Scalar t482 = Scalar(196.47665072278912)*t476 + c2*t479 - s2*t481;
+  const Scalar t445 = Scalar(0.005634437683119224)*t442 - Scalar(1.5434027777777777)*t444 - t35;
+  const Scalar t446 = c2*t443 + s2*t444;
+  const Scalar t447 = -Scalar(0.027505605189180073)*c2*t27;
+  const Scalar t448 = s2*t29;
+  const Scalar t449 = t447 + t448;
+  const Scalar t450 = t449 - Scalar(0.006685390150147935)*t446;
+  const Scalar t451 = t33 - Scalar(0.7444827586206897)*t432;
+  const Scalar t452 = t443 - Scalar(0.7048026919547262)*t451;
+  const Scalar t453 = Scalar(0.5038318452380952)*t452 + c3*t439 - s3*t437;
+  const Scalar t454 = Scalar(1.4188368055555556)*t444 + t31;
+  const Scalar t455 = c3*t437 + s3*t439 - Scalar(0.3551020408163265)*t454;
+  const Scalar t456 = Scalar(196.47665072278912)*t450 + c2*t453 - s2*t455;
   // Link 4, outward
-  const Scalar t483 = t15 - s4;
-  const Scalar t484 = c4 + t17;
-  const Scalar t485 = c23*c4;
-  const Scalar t486 = c23*s4;
-  const Scalar t487 = Scalar(1) + Scalar(21.27093596059113)*t166 - Scalar(21.334975369458128)*t420;
-  const Scalar t488 = Scalar(0.04687139228815516)*s23 + c23;
-  const Scalar t489 = t488 - Scalar(0.10782729161856384)*t168;
-  const Scalar t490 = c23*t484 - Scalar(0.1875)*t485;
-  const Scalar t491 = c23*t483;
-  const Scalar t492 = s23 - Scalar(0.1875)*t483*t484;
+  const Scalar t457 = t11 - s4;
+  const Scalar t458 = c4 + t12;
+  const Scalar t459 = c23*c4;
+  const Scalar t460 = c23*s4;
+  const Scalar t461 = Scalar(1) + Scalar(21.27093596059113)*t151 - Scalar(21.334975369458128)*t396;
+  const Scalar t462 = c23*t458 - Scalar(0.1875)*t459;
+  const Scalar t463 = c23*t457;
+  const Scalar t464 = s23 - Scalar(0.1875)*t457*t458;
   // Link 5, outward
-  const Scalar t493 = c5*t483 + t19;
-  const Scalar t494 = t22 - s5*t483;
-  const Scalar t495 = c5*t485 - s23*s5;
-  const Scalar t496 = Scalar(21.27093596059113)*t167 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t409 - t405;
-  const Scalar t497 = Scalar(42.669950738916256)*s4*t489 + c4*t487;
-  const Scalar t498 = t493*t494;
-  const Scalar t499 = t486 - t498;
-  const Scalar t500 = (t484*t484) + (t493*t493);
-  const Scalar t501 = t484*t494;
-  const Scalar t502 = t495 + t501;
-  const Scalar t503 = c4*t489 - Scalar(0.02343569614407758)*s4*t487;
-  const Scalar t504 = c5*t497 + s5*t496;
+  const Scalar t465 = c5*t457 + t14;
+  const Scalar t466 = t16 - s5*t457;
+  const Scalar t467 = c5*t459 - s23*s5;
+  const Scalar t468 = Scalar(0.9969983837450935)*t152 + Scalar(1) + t388
+      - Scalar(0.04687139228815516)*t385;
+  const Scalar t469 = Scalar(0.04687139228815516)*t12 + t460;
+  const Scalar t470 = Scalar(0.02343569614407758)*c4*t461 + t469
+      - Scalar(0.10782729161856384)*s4*t153;
+  const Scalar t471 = t465*t466;
+  const Scalar t472 = t460 - t471;
+  const Scalar t473 = (t458*t458) + (t465*t465);
+  const Scalar t474 = t458*t466;
+  const Scalar t475 = t467 + t474;
+  const Scalar t476 = Scalar(21.334975369458128)*t459 + t11;
+  const Scalar t477 = Scalar(0.04687139228815516)*t476 - Scalar(0.02343569614407758)*s4*t461
+      - Scalar(0.10782729161856384)*c4*t153;
+  const Scalar t478 = Scalar(0.5)*s5*t468 + c5*t470;
   // Link 6, outward
-  const Scalar t505 = c6*t484 + s6*t493;
-  const Scalar t506 = t494*t505;
-  const Scalar t507 = c6*t493 - s6*t484;
-  const Scalar t508 = t494*t507;
-  const Scalar t509 = c5*s23 + s5*t485;
+  const Scalar t479 = c6*t458 + s6*t465;
+  const Scalar t480 = t466*t479;
+  const Scalar t481 = c6*t465 - s6*t458;
+  const Scalar t482 = t466*t481;
+  const Scalar t483 = c5*s23 + s5*t459;
   // Link 6, inward
-  const Scalar t510 = c6*t506 - s6*t508;
-  const Scalar t511 = c6*t508 + s6*t506;
+  const Scalar t484 = c6*t480 - s6*t482;
+  const Scalar t485 = c6*t482 + s6*t480;
   // Link 5, inward
-  const Scalar t512 = t495 - Scalar(0.16518004625041294)*t510;
-  const Scalar t513 = Scalar(0.3771022798056559)*t512 + t501;
-  const Scalar t514 = Scalar(3.884788837672854)*t503 + t513;
-  const Scalar t515 = Scalar(0.1)*t509 + t484*t493;
-  const Scalar t516 = Scalar(0.062289772019434406)*t511 + t486;
-  const Scalar t517 = t498 - Scalar(2.6518004625041294)*t516;
-  const Scalar t518 = Scalar(0.24142715559960357)*t504 - t517;
-  const Scalar t519 = c5*t499 - s5*t500;
-  const Scalar t520 = c5*t500 + s5*t499;
+  const Scalar t486 = t467 - Scalar(0.16518004625041294)*t484;
+  const Scalar t487 = Scalar(0.3771022798056559)*t486 + t474;
+  const Scalar t488 = Scalar(3.884788837672854)*t477 + t487;
+  const Scalar t489 = Scalar(0.1)*t483 + t458*t465;
+  const Scalar t490 = Scalar(0.062289772019434406)*t485 + t460;
+  const Scalar t491 = t471 - Scalar(2.6518004625041294)*t490;
+  const Scalar t492 = Scalar(10.301684836471754)*t478 - t491;
+  const Scalar t493 = c5*t472 - s5*t473;
+  const Scalar t494 = c5*t473 + s5*t472;
   // Link 4, inward
-  const Scalar t521 = s5*t515;
-  const Scalar t522 = t490 - Scalar(0.25)*t521;
-  const Scalar t523 = c5*t514 - Scalar(2.4915908807773763)*t522;
-  const Scalar t524 = Scalar(0.1862769230769231)*t518 + t491;
-  const Scalar t525 = c5*t515;
-  const Scalar t526 = Scalar(0.25)*t525 + t492;
-  const Scalar t527 = Scalar(4)*t526 - Scalar(1.6054)*s5*t514;
-  const Scalar t528 = c4*t519 - s4*t502;
-  const Scalar t529 = c4*t502 + s4*t519;
+  const Scalar t495 = s5*t489;
+  const Scalar t496 = t462 - Scalar(0.25)*t495;
+  const Scalar t497 = c5*t488 - Scalar(2.4915908807773763)*t496;
+  const Scalar t498 = Scalar(0.1862769230769231)*t492 + t463;
+  const Scalar t499 = c5*t489;
+  const Scalar t500 = Scalar(0.25)*t499 + t464;
+  const Scalar t501 = Scalar(4)*t500 - Scalar(1.6054)*s5*t488;
+  const Scalar t502 = c4*t493 - s4*t475;
+  const Scalar t503 = c4*t475 + s4*t493;
   // Link 3, inward
-  const Scalar t530 = Scalar(0.11349753694581281)*t528 + Scalar(1)
-      - Scalar(33.962364532019706)*t407;
-  const Scalar t531 = Scalar(0.003341862043757506)*t520 + Scalar(1)
-      - Scalar(0.029444357416787054)*t410;
-  const Scalar t532 = Scalar(0.001670931021878753)*t529 + Scalar(0.029444357416787054)*s23 + c23;
-  const Scalar t533 = Scalar(0.03484244220149716)*s23 + c23;
-  const Scalar t534 = Scalar(491.19419511147026)*t533 + t529;
-  const Scalar t535 = t406 - Scalar(0.26516326530612244)*t534;
-  const Scalar t536 = Scalar(0.13651360544217686)*c4*t523 + Scalar(0.2763605442176871)*s4*t524
-      + Scalar(1) - Scalar(17.111320790816325)*t168 - t535;
-  const Scalar t537 = Scalar(0.6338150294297488)*s23 + c23;
-  const Scalar t538 = Scalar(365.1354166666667)*t537 + t529;
-  const Scalar t539 = Scalar(0.0027387099534989874)*t538 + Scalar(0.018737752829084478)*t527
-      - Scalar(0.11102235662187734)*t168 - Scalar(0.22035597327003345)*t405;
-  const Scalar t540 = t520 - Scalar(21.334975369458128)*t528;
-  const Scalar t541 = Scalar(0.1217953933890491)*c4*t524 + Scalar(34.863751568876914)*t166
-      - Scalar(0.005477419906997975)*t540 - Scalar(0.06016317678362444)*s4*t523
-      - Scalar(1.0265407620840823)*t167 - t417;
-  const Scalar t542 = c3*t530 - Scalar(33.962364532019706)*s3*t531;
-  const Scalar t543 = Scalar(0.029444357416787054)*s3*t530 + c3*t531;
+  const Scalar t504 = Scalar(0.11349753694581281)*t502 + Scalar(1)
+      - Scalar(33.962364532019706)*t387;
+  const Scalar t505 = Scalar(0.003341862043757506)*t494 + Scalar(1)
+      - Scalar(0.029444357416787054)*t389;
+  const Scalar t506 = Scalar(0.001670931021878753)*t503 + Scalar(0.029444357416787054)*s23 + c23;
+  const Scalar t507 = Scalar(0.03484244220149716)*s23 + c23;
+  const Scalar t508 = Scalar(491.19419511147026)*t507 + t503;
+  const Scalar t509 = t386 - Scalar(0.26516326530612244)*t508;
+  const Scalar t510 = Scalar(0.13651360544217686)*c4*t497 + Scalar(0.2763605442176871)*s4*t498
+      + Scalar(1) - Scalar(17.111320790816325)*t153 - t509;
+  const Scalar t511 = Scalar(0.6338150294297488)*s23 + c23;
+  const Scalar t512 = Scalar(365.1354166666667)*t511 + t503;
+  const Scalar t513 = Scalar(0.0027387099534989874)*t512 + Scalar(0.018737752829084478)*t501
+      - Scalar(0.11102235662187734)*t153 - Scalar(0.22035597327003345)*t385;
+  const Scalar t514 = t494 - Scalar(21.334975369458128)*t502;
+  const Scalar t515 = Scalar(0.1217953933890491)*c4*t498 + Scalar(34.863751568876914)*t151
+      - Scalar(0.005477419906997975)*t514 - Scalar(0.06016317678362444)*s4*t497
+      - Scalar(1.0265407620840823)*t152 - t394;
+  const Scalar t516 = c3*t504 - Scalar(33.962364532019706)*s3*t505;
+  const Scalar t517 = Scalar(0.029444357416787054)*s3*t504 + c3*t505;
   // Link 2, inward
-  const Scalar t544 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t543 - t36;
-  const Scalar t545 = Scalar(1) - Scalar(0.006685390150147935)*t542
-      - Scalar(0.027505605189180073)*t33;
-  const Scalar t546 = c2*t545 - s2*t544;
-  const Scalar t547 = Scalar(0.0031844638521629355)*t542 + t532;
-  const Scalar t548 = Scalar(0.001442315624057293)*s2*t163 + Scalar(0.012259682804486992)*c2
-      + Scalar(0.018432418072425107)*c3*t539 + Scalar(1) + Scalar(1.3831354401435558)*s2
-      - Scalar(0.004061693424069389)*s3*t536 - Scalar(0.642623244490706)*t547;
-  const Scalar t549 = Scalar(12.779739583333333)*s3*t539 + Scalar(16.21875)
-      + Scalar(2.8160919540229883)*c3*t536 + Scalar(8.5)*s2 + c2*t163
-      - Scalar(48.187052801724136)*t543 - Scalar(958.9686314655172)*c2;
+  const Scalar t518 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t517 - t29;
+  const Scalar t519 = Scalar(1) - Scalar(0.006685390150147935)*t516
+      - Scalar(0.027505605189180073)*t27;
+  const Scalar t520 = c2*t519 - s2*t518;
+  const Scalar t521 = Scalar(0.0031844638521629355)*t516 + t506;
+  const Scalar t522 = Scalar(0.012259682804486992)*c2 + Scalar(0.018432418072425107)*c3*t513
+      + Scalar(1) + Scalar(2.892553626037906)*s2 - Scalar(0.001442315624057293)*t32
+      - Scalar(0.004061693424069389)*s3*t510 - Scalar(0.642623244490706)*t521;
+  const Scalar t523 = Scalar(12.779739583333333)*s3*t513 + Scalar(16.21875)
+      + Scalar(2.8160919540229883)*c3*t510 + Scalar(8.5)*s2 + Scalar(87.55555555555556)*c2
+      - Scalar(140.0332052203065)*t30 - Scalar(48.187052801724136)*t517;
   // Link 1, inward
-  const Scalar t550 = Scalar(0.004061693424069389)*t482 + c2*t548
-      - Scalar(0.001442315624057293)*s2*t549 - Scalar(0.20197207977606937)*t107
-      - Scalar(0.7980279202239307)*t546;
-  const Scalar t551 = t35 + t471;
-  const Scalar t552 = Scalar(0.001035263487254618)*t98 + Scalar(0.03034994445291536)*t551 + c2
-      - Scalar(0.04563110429139887)*t541 - Scalar(1.5908714838288431)*t543 - c2*t164;
-  const Scalar t553 = Scalar(0.16518004625041294)*t468 + t95 - Scalar(44.076802527254706)*t541;
-  const Scalar t554 = t527 + t86 - t456;
-  const Scalar t555 = Scalar(0.16518004625041294)*t445 + t77 - t518;
+  const Scalar t524 = Scalar(0.004061693424069389)*t456 + c2*t522
+      - Scalar(0.001442315624057293)*s2*t523 - Scalar(0.20197207977606937)*t97
+      - Scalar(0.7980279202239307)*t520;
+  const Scalar t525 = Scalar(1.5034987745098038)*t515 + Scalar(52.41760775862069)*t517
+      - Scalar(0.03411088573360379)*t88 - t35 - t445;
+  const Scalar t526 = Scalar(0.16518004625041294)*t442 + t85 - Scalar(44.076802527254706)*t515;
+  const Scalar t527 = t501 + t76 - t430;
+  const Scalar t528 = Scalar(0.16518004625041294)*t419 + t67 - t492;
   // Link 4, outward
-  const Scalar t556 = Scalar(1) - Scalar(21.27093596059113)*t421;
-  const Scalar t557 = t488 - Scalar(0.10782729161856384)*t46;
+  const Scalar t529 = Scalar(1) - Scalar(21.27093596059113)*t397;
   // Link 5, outward
-  const Scalar t558 = Scalar(21.334975369458128) - t428;
-  const Scalar t559 = Scalar(42.669950738916256)*s4*t557 + c4*t556;
-  const Scalar t560 = c4*t557 - Scalar(0.02343569614407758)*s4*t556;
-  const Scalar t561 = c5*t559 + s5*t558;
+  const Scalar t530 = Scalar(1) - Scalar(0.04687139228815516)*t404;
+  const Scalar t531 = Scalar(0.02343569614407758)*c4*t529 + t469 - Scalar(0.2811129069498961)*t405;
+  const Scalar t532 = Scalar(0.04687139228815516)*t476 - Scalar(0.02343569614407758)*s4*t529
+      - Scalar(0.2811129069498961)*t398;
+  const Scalar t533 = Scalar(0.5)*s5*t530 + c5*t531;
   // Link 5, inward
-  const Scalar t562 = Scalar(3.884788837672854)*t560 + t513;
-  const Scalar t563 = Scalar(1.4616)*t561 - Scalar(6.054)*t517;
+  const Scalar t534 = Scalar(3.884788837672854)*t532 + t487;
+  const Scalar t535 = Scalar(62.3664)*t533 - Scalar(6.054)*t491;
   // Link 4, inward
-  const Scalar t564 = c5*t562 - Scalar(2.4915908807773763)*t522;
-  const Scalar t565 = Scalar(0.03076923076923077)*t563 + t491;
-  const Scalar t566 = Scalar(4)*t526 - Scalar(1.6054)*s5*t562;
+  const Scalar t536 = c5*t534 - Scalar(2.4915908807773763)*t496;
+  const Scalar t537 = Scalar(0.03076923076923077)*t535 + t463;
+  const Scalar t538 = Scalar(4)*t500 - Scalar(1.6054)*s5*t534;
   // Link 3, inward
-  const Scalar t567 = Scalar(0.03008158839181222)*c4*t564 + Scalar(0.06089769669452455)*s4*t565
-      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t535
-      - Scalar(3.7705817467960903)*t46;
-  const Scalar t568 = Scalar(0.0027387099534989874)*t538 + Scalar(0.018737752829084478)*t566
-      - Scalar(0.11102235662187734)*t413;
-  const Scalar t569 = Scalar(0.1217953933890491)*c4*t565 - Scalar(0.005477419906997975)*t540
-      - Scalar(0.06016317678362444)*s4*t564 - Scalar(34.863751568876914)*t418;
+  const Scalar t539 = Scalar(0.03008158839181222)*c4*t536 + Scalar(0.06089769669452455)*s4*t537
+      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t509
+      - Scalar(9.830156909473747)*t41;
+  const Scalar t540 = Scalar(0.0027387099534989874)*t512 + Scalar(0.018737752829084478)*t538
+      - Scalar(0.28944265350564385)*t391;
+  const Scalar t541 = Scalar(0.1217953933890491)*c4*t537 - Scalar(0.005477419906997975)*t514
+      - Scalar(0.06016317678362444)*s4*t536 - Scalar(34.863751568876914)*t395;
   // Link 2, inward
-  const Scalar t570 = Scalar(0.22705165731809812)*s2*t543 + t475
-      - Scalar(0.006685390150147935)*c2*t542;
-  const Scalar t571 = Scalar(0.07824885581425678)*t39 + c3*t568 - Scalar(34.863751568876914)*t547
-      - s3*t567;
-  const Scalar t572 = Scalar(0.07824885581425678)*t38 + c3*t567 + s3*t568
-      - Scalar(3.7705817467960903)*t543;
+  const Scalar t542 = Scalar(0.22705165731809812)*s2*t517 + t449
+      - Scalar(0.006685390150147935)*c2*t516;
+  const Scalar t543 = Scalar(0.07824885581425678)*t33 + c3*t540 - Scalar(34.863751568876914)*t521
+      - s3*t539;
+  const Scalar t544 = Scalar(0.07824885581425678)*t31 + c3*t539 + s3*t540
+      - Scalar(3.7705817467960903)*t517;
   // Link 1, inward
-  const Scalar t573 = Scalar(0.22035597327003345)*t482 + c2*t571
-      - Scalar(0.0027387099534989874)*t123 - Scalar(43.29480359485662)*t570 - s2*t572;
-  const Scalar t574 = t119 - t543;
-  const Scalar t575 = t40 - t471;
-  const Scalar t576 = Scalar(1.5034987745098038)*t569 + t575 - Scalar(52.41760775862069)*t574;
-  const Scalar t577 = Scalar(266.8409625)*t569 + t117 - t468;
-  const Scalar t578 = t115 + t566 - t456;
-  const Scalar t579 = t113 + t563 - t445;
+  const Scalar t545 = Scalar(0.22035597327003345)*t456 + c2*t543
+      - Scalar(0.0027387099534989874)*t112 - Scalar(43.29480359485662)*t542 - s2*t544;
+  const Scalar t546 = t109 - t517;
+  const Scalar t547 = -t35 - t445;
+  const Scalar t548 = Scalar(1.5034987745098038)*t541 + t547 - Scalar(52.41760775862069)*t546;
+  const Scalar t549 = Scalar(266.8409625)*t541 + t107 - t442;
+  const Scalar t550 = t105 + t538 - t430;
+  const Scalar t551 = t103 + t535 - t419;
   // Link 4, outward
-  const Scalar t580 = Scalar(1) + c23;
+  const Scalar t552 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t581 = s5*t580 + t20;
-  const Scalar t582 = c5*t580 - t23;
-  const Scalar t583 = c5*t18;
-  const Scalar t584 = t581*t582;
-  const Scalar t585 = t16 - t584;
-  const Scalar t586 = (t581*t581) + t435;
-  const Scalar t587 = t18*t582;
-  const Scalar t588 = t587 - t583;
+  const Scalar t553 = s5*t552 + t13;
+  const Scalar t554 = c5*t552 - t17;
+  const Scalar t555 = c5*t12;
+  const Scalar t556 = t553*t554;
+  const Scalar t557 = t11 - t556;
+  const Scalar t558 = (t553*t553) + t410;
+  const Scalar t559 = t12*t554;
+  const Scalar t560 = t559 - t555;
   // Link 6, outward
-  const Scalar t589 = s6*t581 + t28;
-  const Scalar t590 = t582*t589;
-  const Scalar t591 = c6*t581 - t25;
-  const Scalar t592 = t582*t591;
-  const Scalar t593 = s5*t18;
+  const Scalar t561 = s6*t553 + t22;
+  const Scalar t562 = t554*t561;
+  const Scalar t563 = c6*t553 - t19;
+  const Scalar t564 = t554*t563;
+  const Scalar t565 = s5*t12;
   // Link 5, inward
-  const Scalar t594 = Scalar(1.4616)*t423 + Scalar(6.054)*t583 + c6*t590 - Scalar(16.054)*t587
-      - s6*t592;
-  const Scalar t595 = Scalar(10)*t18*t581 - t593;
-  const Scalar t596 = Scalar(1.4616)*t431 + Scalar(16.054)*t16 + c6*t592 + s6*t590
-      - Scalar(6.054)*t584;
-  const Scalar t597 = c5*t585 - s5*t586;
-  const Scalar t598 = c5*t586 + s5*t585;
+  const Scalar t566 = Scalar(17.532)*t399 + Scalar(6.054)*t555 + c6*t562 - Scalar(16.054)*t559
+      - s6*t564;
+  const Scalar t567 = Scalar(10)*t12*t553 - t565;
+  const Scalar t568 = Scalar(1.4616)*t407 + Scalar(16.054)*t11 + c6*t564 + s6*t562
+      - Scalar(6.054)*t556;
+  const Scalar t569 = c5*t557 - s5*t558;
+  const Scalar t570 = c5*t558 + s5*t557;
   // Link 4, inward
-  const Scalar t599 = Scalar(40)*t18*t580 + Scalar(7.5)*t18 + c5*t594 - s5*t595;
-  const Scalar t600 = Scalar(32.5)*t16*t580 + t596;
-  const Scalar t601 = c5*t595 + s5*t594 - Scalar(7.5)*t426;
-  const Scalar t602 = c4*t597 - s4*t588;
-  const Scalar t603 = c4*t588 + s4*t597;
+  const Scalar t571 = Scalar(40)*t12*t552 + Scalar(7.5)*t12 + c5*t566 - s5*t567;
+  const Scalar t572 = Scalar(32.5)*t11*t552 + t568;
+  const Scalar t573 = c5*t567 + s5*t566 - Scalar(7.5)*t402;
+  const Scalar t574 = c4*t569 - s4*t560;
+  const Scalar t575 = c4*t560 + s4*t569;
   // Link 3, inward
-  const Scalar t604 = Scalar(0.11349753694581281)*t602 + t408;
-  const Scalar t605 = t411 - Scalar(0.11349753694581281)*t598;
-  const Scalar t606 = c4*t599 - s4*t600;
-  const Scalar t607 = Scalar(0.008503401360544218)*t606 + t412 - Scalar(0.26516326530612244)*t603;
-  const Scalar t608 = t414 - Scalar(0.008503401360544218)*t601 - Scalar(0.012428571428571428)*t603;
-  const Scalar t609 = Scalar(266.8409625)*t419 + Scalar(31.1832)*t602 + c4*t600 + s4*t599
-      - Scalar(1.4616)*t598;
-  const Scalar t610 = c3*t604 + s3*t605;
-  const Scalar t611 = c3*t605 - s3*t604;
+  const Scalar t576 = Scalar(0.11349753694581281)*t574 - Scalar(33.962364532019706)*t387;
+  const Scalar t577 = t389 - Scalar(0.11349753694581281)*t570;
+  const Scalar t578 = c4*t571 - s4*t572;
+  const Scalar t579 = Scalar(0.008503401360544218)*t578 + t390 - Scalar(0.26516326530612244)*t575;
+  const Scalar t580 = Scalar(1.3135230654761905)*t391 - Scalar(0.008503401360544218)*t573
+      - Scalar(0.012428571428571428)*t575;
+  const Scalar t581 = Scalar(31.1832)*t574 + c4*t572 + s4*t571 - Scalar(1.4616)*t570
+      - Scalar(9303.077025)*t395;
+  const Scalar t582 = c3*t576 + s3*t577;
+  const Scalar t583 = c3*t577 - s3*t576;
   // Link 2, inward
-  const Scalar t612 = c2*t610 + s2*t611;
-  const Scalar t613 = t475 - Scalar(0.006685390150147935)*t612;
-  const Scalar t614 = Scalar(0.2643673469387755)*t603 + Scalar(0.5038318452380952)*t610 + c3*t608
-      - Scalar(0.3551020408163265)*t39 - s3*t607;
-  const Scalar t615 = c3*t607 + s3*t608 - Scalar(0.3551020408163265)*t38
-      - Scalar(0.5038318452380952)*t611;
+  const Scalar t584 = c2*t582 + s2*t583;
+  const Scalar t585 = t449 - Scalar(0.006685390150147935)*t584;
+  const Scalar t586 = Scalar(0.2643673469387755)*t575 + Scalar(0.5038318452380952)*t582 + c3*t580
+      - Scalar(0.3551020408163265)*t33 - s3*t579;
+  const Scalar t587 = c3*t579 + s3*t580 - Scalar(0.3551020408163265)*t31
+      - Scalar(0.5038318452380952)*t583;
   // Link 1, inward
-  const Scalar t616 = Scalar(0.008503401360544218)*t151 + Scalar(196.47665072278912)*t613 + c2*t614
-      - s2*t615 - t482;
-  const Scalar t617 = t146 - t609;
-  const Scalar t618 = t575 - Scalar(0.005634437683119224)*t617 - Scalar(1.5434027777777777)*t611;
-  const Scalar t619 = t143 + t468 - t609;
-  const Scalar t620 = Scalar(10)*t456 + t137 - t601;
-  const Scalar t621 = t131 + t445 - t596;
+  const Scalar t588 = Scalar(0.008503401360544218)*t138 + Scalar(196.47665072278912)*t585 + c2*t586
+      - s2*t587 - t456;
+  const Scalar t589 = t133 - t581;
+  const Scalar t590 = t547 - Scalar(0.005634437683119224)*t589 - Scalar(1.5434027777777777)*t583;
+  const Scalar t591 = t130 + t442 - t581;
+  const Scalar t592 = Scalar(10)*t430 + t124 - t573;
+  const Scalar t593 = t118 + t419 - t568;
   // Link 5, outward
-  const Scalar t622 = Scalar(1) + t18;
-  const Scalar t623 = (t622*t622) + t434;
-  const Scalar t624 = t24*t622;
-  const Scalar t625 = t24 + t624;
+  const Scalar t594 = Scalar(1) + t12;
+  const Scalar t595 = (t594*t594) + t409;
+  const Scalar t596 = t18*t594;
+  const Scalar t597 = t18 + t596;
   // Link 6, outward
-  const Scalar t626 = c6*t622 + t29;
-  const Scalar t627 = t24*t626;
-  const Scalar t628 = t26 - s6*t622;
-  const Scalar t629 = t24*t628;
+  const Scalar t598 = c6*t594 + t23;
+  const Scalar t599 = t18*t598;
+  const Scalar t600 = t20 - s6*t594;
+  const Scalar t601 = t18*t600;
   // Link 5, inward
-  const Scalar t630 = Scalar(1.4616)*t423 + c6*t627 - Scalar(16.054)*t624 - Scalar(6.054)*t24
-      - s6*t629;
-  const Scalar t631 = Scalar(10)*t21*t622 + t21;
-  const Scalar t632 = c6*t629 + s6*t627 - Scalar(6.054)*t441;
-  const Scalar t633 = s5*t623 + t446;
-  const Scalar t634 = c5*t623 - t448;
+  const Scalar t602 = Scalar(17.532)*t399 + c6*t599 - Scalar(16.054)*t596 - Scalar(6.054)*t18
+      - s6*t601;
+  const Scalar t603 = Scalar(10)*t15*t594 + t15;
+  const Scalar t604 = c6*t601 + s6*t599 - Scalar(6.054)*t415;
+  const Scalar t605 = s5*t595 + t420;
+  const Scalar t606 = c5*t595 - t422;
   // Link 4, inward
-  const Scalar t635 = Scalar(40)*t424 + c5*t630 - s5*t631;
-  const Scalar t636 = Scalar(32.5)*t425 + t632;
-  const Scalar t637 = c5*t631 + s5*t630 - Scalar(7.5)*t426;
-  const Scalar t638 = c4*t633 + s4*t625;
-  const Scalar t639 = c4*t625 - s4*t633;
+  const Scalar t607 = Scalar(40)*t400 + c5*t602 - s5*t603;
+  const Scalar t608 = Scalar(32.5)*t401 + t604;
+  const Scalar t609 = c5*t603 + s5*t602 - Scalar(7.5)*t402;
+  const Scalar t610 = c4*t605 + s4*t597;
+  const Scalar t611 = c4*t597 - s4*t605;
   // Link 3, inward
-  const Scalar t640 = t408 - Scalar(0.11349753694581281)*t638;
-  const Scalar t641 = t411 - Scalar(0.11349753694581281)*t634;
-  const Scalar t642 = c4*t635 - s4*t636;
-  const Scalar t643 = Scalar(0.008503401360544218)*t642 + t412 - Scalar(0.26516326530612244)*t639;
-  const Scalar t644 = t414 - Scalar(0.008503401360544218)*t637 - Scalar(0.012428571428571428)*t639;
-  const Scalar t645 = c4*t636 + s4*t635;
-  const Scalar t646 = Scalar(0.6841817186644773)*t645 + Scalar(182.56770833333334)*t419
-      - Scalar(21.334975369458128)*t638 - t634;
-  const Scalar t647 = c3*t640 + s3*t641;
-  const Scalar t648 = c3*t641 - s3*t640;
+  const Scalar t612 = -Scalar(0.11349753694581281)*t610 - Scalar(33.962364532019706)*t387;
+  const Scalar t613 = t389 - Scalar(0.11349753694581281)*t606;
+  const Scalar t614 = c4*t607 - s4*t608;
+  const Scalar t615 = Scalar(0.008503401360544218)*t614 + t390 - Scalar(0.26516326530612244)*t611;
+  const Scalar t616 = Scalar(1.3135230654761905)*t391 - Scalar(0.008503401360544218)*t609
+      - Scalar(0.012428571428571428)*t611;
+  const Scalar t617 = c4*t608 + s4*t607;
+  const Scalar t618 = Scalar(0.6841817186644773)*t617 - Scalar(21.334975369458128)*t610
+      - Scalar(6364.995227832513)*t395 - t606;
+  const Scalar t619 = c3*t612 + s3*t613;
+  const Scalar t620 = c3*t613 - s3*t612;
   // Link 2, inward
-  const Scalar t649 = c2*t647 + s2*t648;
-  const Scalar t650 = t475 - Scalar(0.006685390150147935)*t649;
-  const Scalar t651 = Scalar(0.2643673469387755)*t639 + Scalar(0.5038318452380952)*t647 + c3*t644
-      - Scalar(0.3551020408163265)*t39 - s3*t643;
-  const Scalar t652 = c3*t643 + s3*t644 - Scalar(0.3551020408163265)*t38
-      - Scalar(0.5038318452380952)*t648;
+  const Scalar t621 = c2*t619 + s2*t620;
+  const Scalar t622 = t449 - Scalar(0.006685390150147935)*t621;
+  const Scalar t623 = Scalar(0.2643673469387755)*t611 + Scalar(0.5038318452380952)*t619 + c3*t616
+      - Scalar(0.3551020408163265)*t33 - s3*t615;
+  const Scalar t624 = c3*t615 + s3*t616 - Scalar(0.3551020408163265)*t31
+      - Scalar(0.5038318452380952)*t620;
   // Link 1, inward
-  const Scalar t653 = Scalar(196.47665072278912)*t650 + c2*t651 - Scalar(0.012428571428571428)*t162
-      - s2*t652 - t482;
-  const Scalar t654 = Scalar(0.00823529411764706)*t646 + Scalar(0.17517241379310344)*t155 + t575
-      - Scalar(1.5434027777777777)*t648;
-  const Scalar t655 = t152 + t646 - Scalar(0.6841817186644773)*t468;
-  const Scalar t656 = t456 - Scalar(0.1)*t637;
-  const Scalar t657 = t445 - t632;
+  const Scalar t625 = Scalar(196.47665072278912)*t622 + c2*t623 - Scalar(0.012428571428571428)*t149
+      - s2*t624 - t456;
+  const Scalar t626 = Scalar(0.00823529411764706)*t618 + Scalar(0.17517241379310344)*t142 + t547
+      - Scalar(1.5434027777777777)*t620;
+  const Scalar t627 = t139 + t618 - Scalar(0.6841817186644773)*t442;
+  const Scalar t628 = t430 - Scalar(0.1)*t609;
+  const Scalar t629 = t419 - t604;
   // Link 6, outward
-  const Scalar t658 = Scalar(1) + t24;
-  const Scalar t659 = t30*t658;
-  const Scalar t660 = t27*t658;
+  const Scalar t630 = Scalar(1) + t18;
+  const Scalar t631 = t24*t630;
+  const Scalar t632 = t21*t630;
   // Link 5, inward
-  const Scalar t661 = c6*t659 - Scalar(16.054)*t439 - s6*t660;
-  const Scalar t662 = c6*t660 + s6*t659 - Scalar(6.054)*t441;
+  const Scalar t633 = c6*t631 - Scalar(16.054)*t413 - s6*t632;
+  const Scalar t634 = c6*t632 + s6*t631 - Scalar(6.054)*t415;
   // Link 4, inward
-  const Scalar t663 = Scalar(40)*t451 + c5*t661;
-  const Scalar t664 = Scalar(0.03076923076923077)*t662 + t425;
-  const Scalar t665 = Scalar(0.1)*s5*t661 - Scalar(0.75)*t455;
+  const Scalar t635 = Scalar(40)*t425 + c5*t633;
+  const Scalar t636 = Scalar(0.03076923076923077)*t634 + t401;
+  const Scalar t637 = Scalar(0.1)*s5*t633 - Scalar(0.75)*t429;
   // Link 3, inward
-  const Scalar t666 = Scalar(0.008503401360544218)*c4*t663 + t462
-      - Scalar(0.2763605442176871)*s4*t664;
-  const Scalar t667 = t464 - Scalar(0.08503401360544217)*t665;
-  const Scalar t668 = Scalar(0.03076923076923077)*s4*t663 + c4*t664
-      - Scalar(0.9594830769230769)*t467;
+  const Scalar t638 = Scalar(0.008503401360544218)*c4*t635 + t436
+      - Scalar(0.2763605442176871)*s4*t636;
+  const Scalar t639 = t438 - Scalar(0.08503401360544217)*t637;
+  const Scalar t640 = Scalar(0.03076923076923077)*s4*t635 + c4*t636
+      - Scalar(0.9594830769230769)*t441;
   // Link 2, inward
-  const Scalar t669 = Scalar(0.5038318452380952)*t478 + c3*t667 - s3*t666;
-  const Scalar t670 = c3*t666 + s3*t667 - Scalar(0.3551020408163265)*t480;
+  const Scalar t641 = Scalar(0.5038318452380952)*t452 + c3*t639 - s3*t638;
+  const Scalar t642 = c3*t638 + s3*t639 - Scalar(0.3551020408163265)*t454;
   // Link 1, inward
-  const Scalar t671 = Scalar(196.47665072278912)*t476 + c2*t669 - s2*t670 - t482;
-  const Scalar t672 = t468 - Scalar(32.5)*t668;
-  const Scalar t673 = -Scalar(0.005634437683119224)*t672;
-  const Scalar t674 = Scalar(0.03076923076923077)*t672;
-  const Scalar t675 = t456 - t665;
-  const Scalar t676 = t445 - t662;
-  const Scalar t677 = qd[0]*t509 - qd[3]*t14 - qd[4]*t1;
-  const Scalar t678 = qd[1] + qd[2];
-  const Scalar t679 = qd[3]*t616 + qd[4]*t653 + qd[5]*t671;
-  const Scalar t680 = qd[2]*t182 + qd[3]*t234 + qd[4]*t279 + qd[5]*t299;
-  const Scalar t681 = qd[3]*t315 + qd[4]*t330 + qd[5]*t344;
-  const Scalar t682 = qd[2]*t315 - qd[5]*t389;
-  const Scalar t683 = qd[2]*t330 - qd[5]*t402;
-  const Scalar t684 = qd[2]*t344 - qd[3]*t389 - qd[4]*t402;
-  const Scalar t685 = qd[2]*t576 + qd[3]*t618 + qd[4]*t654 + qd[5]*t673;
-  const Scalar t686 = qd[3]*t236 + qd[4]*t281 - qd[5]*t301;
-  const Scalar t687 = qd[3]*t316 + qd[4]*t331 - qd[5]*t345;
-  const Scalar t688 = qd[4]*t373 - qd[5]*t391;
-  const Scalar t689 = qd[2]*t577 - qd[3]*t619;
-  const Scalar t690 = qd[0]*t553 + qd[2]*t184 + qd[3]*t237 + qd[4]*t282 + qd[5]*t300;
-  const Scalar t691 = qd[0]*t577 + qd[3]*t317 + qd[5]*t346;
-  const Scalar t692 = qd[0]*t619 + qd[4]*t374 + qd[5]*t390 - qd[2]*t317;
-  const Scalar t693 = qd[0]*t655 + qd[2]*t332 + qd[5]*t404;
-  const Scalar t694 = qd[2]*t346 - qd[3]*t390;
-  const Scalar t695 = qd[1]*t554 + qd[2]*t578 - qd[4]*t656 - qd[5]*t675;
-  const Scalar t696 = qd[0]*t554 + qd[2]*t185 + qd[3]*t238 + qd[4]*t283 + qd[5]*t302;
-  const Scalar t697 = qd[0]*t578 + qd[1]*t185 + qd[3]*t318 + qd[4]*t333 + qd[5]*t347;
-  const Scalar t698 = qd[0]*t620 + qd[4]*t375 + qd[5]*t392;
-  const Scalar t699 = qd[1]*t238 + qd[2]*t318;
-  const Scalar t700 = qd[0]*t656 - qd[1]*t283 - qd[2]*t333;
-  const Scalar t701 = qd[3]*t375 - qd[5]*t396;
-  const Scalar t702 = qd[0]*t675 - qd[1]*t302 - qd[2]*t347;
-  const Scalar t703 = qd[3]*t392 - qd[4]*t396;
-  const Scalar t704 = qd[2]*t579 - qd[3]*t621 - qd[4]*t657 - qd[5]*t676;
-  const Scalar t705 = qd[0]*t555 + qd[2]*t186 + qd[3]*t239 + qd[4]*t284 + qd[5]*t303;
-  const Scalar t706 = qd[0]*t579 + qd[3]*t319 + qd[4]*t334 + qd[5]*t348;
-  const Scalar t707 = qd[0]*t621 + qd[4]*t376 + qd[5]*t393 - qd[2]*t319;
-  const Scalar t708 = qd[0]*t657 + qd[3]*t376 - qd[2]*t334;
-  const Scalar t709 = qd[0]*t676 + qd[3]*t393 - qd[2]*t348;
-  const Scalar t710 = qd[3]*t593 - qd[4]*t21 - t509*t678;
-  const Scalar t711 = qd[0]*t593 + t14*t678 - qd[4]*s5;
-  const Scalar t712 = qd[0]*t21 + qd[3]*s5 - t1*t678;
-  C[0] = Scalar(0.002352)*t679 + Scalar(0.004704)*qd[0]*t482 - Scalar(0.0106736385)*qd[2]*t573
-      - Scalar(0.5790688155)*qd[1]*t550;
-  C[1] = -Scalar(0.116955733)*t680 - Scalar(0.233911466)*qd[1]*t107
-      - Scalar(0.5790688155)*qd[0]*t550;
-  C[2] = -Scalar(0.0106736385)*qd[0]*t573 - Scalar(0.116955733)*qd[1]*t182 - Scalar(2.9232e-05)*t681
-      - Scalar(5.8464e-05)*qd[2]*t123;
-  C[3] = Scalar(0.002352)*qd[0]*t616 - Scalar(0.00022)*qd[4]*t371 - Scalar(0.116955733)*qd[1]*t234
-      - Scalar(2.9232e-05)*t682 - Scalar(4e-05)*qd[3]*t151;
-  C[4] = Scalar(0.002352)*qd[0]*t653 + Scalar(5.8464e-05)*qd[4]*t162 - Scalar(0.00022)*qd[3]*t371
-      - Scalar(0.116955733)*qd[1]*t279 - Scalar(2.9232e-05)*t683;
-  C[5] = Scalar(0.002352)*qd[0]*t671 - Scalar(0.116955733)*qd[1]*t299 - Scalar(2.9232e-05)*t684;
-  C[6] = Scalar(0.0035496)*t685 + Scalar(0.0070992)*qd[0]*t471 - Scalar(0.116955733)*qd[1]*t552;
-  C[7] = Scalar(0.00024216)*qd[1]*t98 + Scalar(0.744246162)*qd[2]*t183 - Scalar(0.00012108)*t686
-      - Scalar(0.116955733)*qd[0]*t552;
-  C[8] = Scalar(0.0035496)*qd[0]*t576 + Scalar(0.372123081)*qd[2]*t119
-      + Scalar(0.744246162)*qd[1]*t183 - Scalar(0.1860615405)*t687;
-  C[9] = Scalar(0.0035496)*qd[0]*t618 + Scalar(4e-05)*qd[3]*t146 - Scalar(0.00012108)*qd[1]*t236
-      - Scalar(0.1860615405)*qd[2]*t316 - Scalar(2e-05)*t688;
-  C[10] = Scalar(0.000621792)*qd[5]*t403 + Scalar(0.0035496)*qd[0]*t654
-      - Scalar(0.00012108)*qd[1]*t281 - Scalar(0.001243584)*qd[4]*t155
-      - Scalar(0.1860615405)*qd[2]*t331 - Scalar(2e-05)*qd[3]*t373;
-  C[11] = Scalar(0.00012108)*qd[1]*t301 + Scalar(0.000621792)*qd[4]*t403
-      + Scalar(0.0035496)*qd[0]*t673 + Scalar(0.1860615405)*qd[2]*t345 + Scalar(2e-05)*qd[3]*t391;
-  C[12] = Scalar(2.9232e-05)*qd[4]*t655 + Scalar(2e-05)*t689 + Scalar(4e-05)*qd[0]*t468
-      - Scalar(0.00012108)*qd[1]*t553 - Scalar(0.00065)*qd[5]*t674;
-  C[13] = Scalar(0.00024216)*qd[1]*t95 - Scalar(0.00012108)*t690;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t332 + Scalar(2e-05)*t691 - Scalar(0.00012108)*qd[1]*t184
-      - Scalar(4e-05)*qd[2]*t117;
-  C[15] = Scalar(4e-05)*qd[3]*t143 - Scalar(0.00012108)*qd[1]*t237 - Scalar(2e-05)*t692;
-  C[16] = Scalar(2.9232e-05)*t693 - Scalar(0.00012108)*qd[1]*t282 - Scalar(2e-05)*qd[3]*t374
-      - Scalar(5.8464e-05)*qd[4]*t152;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t404 + Scalar(2e-05)*t694 - Scalar(0.00012108)*qd[1]*t300
-      - Scalar(0.00065)*qd[0]*t674;
-  C[18] = Scalar(2e-05)*qd[3]*t620 - Scalar(0.0002)*t695 - Scalar(0.0004)*qd[0]*t456;
-  C[19] = Scalar(0.0004)*qd[1]*t86 - Scalar(0.0002)*t696;
-  C[20] = Scalar(0.0004)*qd[2]*t115 - Scalar(0.0002)*t697;
-  C[21] = Scalar(2e-05)*t698 - Scalar(0.0002)*t699 - Scalar(4e-05)*qd[3]*t137;
-  C[22] = Scalar(0.0002)*t700 + Scalar(2e-05)*t701;
-  C[23] = Scalar(0.0002)*t702 + Scalar(2e-05)*t703;
-  C[24] = Scalar(2e-05)*t704 + Scalar(4e-05)*qd[0]*t445 - Scalar(0.00012108)*qd[1]*t555;
-  C[25] = Scalar(0.00024216)*qd[1]*t77 - Scalar(0.00012108)*t705;
-  C[26] = Scalar(2e-05)*t706 - Scalar(0.00012108)*qd[1]*t186 - Scalar(4e-05)*qd[2]*t113;
-  C[27] = Scalar(4e-05)*qd[3]*t131 - Scalar(0.00012108)*qd[1]*t239 - Scalar(2e-05)*t707;
-  C[28] = -Scalar(0.00012108)*qd[1]*t284 - Scalar(2e-05)*t708;
-  C[29] = -Scalar(0.00012108)*qd[1]*t303 - Scalar(2e-05)*t709;
-  C[30] = Scalar(2e-05)*t710;
-  C[31] = -Scalar(2e-05)*t677;
-  C[32] = -Scalar(2e-05)*t677;
-  C[33] = Scalar(2e-05)*t711;
-  C[34] = -Scalar(2e-05)*t712;
+  const Scalar t643 = Scalar(196.47665072278912)*t450 + c2*t641 - s2*t642 - t456;
+  const Scalar t644 = t442 - Scalar(32.5)*t640;
+  const Scalar t645 = t430 - t637;
+  const Scalar t646 = t419 - t634;
+  const Scalar t647 = qd[0]*t483 - qd[3]*t10 - qd[4]*t0;
+  const Scalar t648 = qd[1] + qd[2];
+  const Scalar t649 = qd[3]*t588 + qd[4]*t625 + qd[5]*t643;
+  const Scalar t650 = qd[2]*t167 + qd[3]*t218 + qd[4]*t263 + qd[5]*t283;
+  const Scalar t651 = qd[3]*t297 + qd[4]*t311 + qd[5]*t325;
+  const Scalar t652 = qd[2]*t297 - qd[5]*t370;
+  const Scalar t653 = qd[2]*t311 - qd[5]*t382;
+  const Scalar t654 = qd[2]*t325 - qd[3]*t370 - qd[4]*t382;
+  const Scalar t655 = qd[1]*t525 + qd[2]*t548 + qd[3]*t590 + qd[4]*t626
+      - Scalar(0.005634437683119224)*qd[5]*t644;
+  const Scalar t656 = qd[3]*t220 + qd[4]*t265 + qd[5]*t284;
+  const Scalar t657 = qd[3]*t298 + qd[4]*t312 - qd[5]*t326;
+  const Scalar t658 = qd[4]*t354 + qd[5]*t371;
+  const Scalar t659 = qd[2]*t549 - qd[3]*t591;
+  const Scalar t660 = qd[0]*t526 + qd[2]*t169 + qd[3]*t221 + qd[4]*t266 + qd[5]*t284;
+  const Scalar t661 = qd[0]*t549 + qd[3]*t299 + qd[5]*t327;
+  const Scalar t662 = qd[0]*t591 + qd[4]*t355 + qd[5]*t371 - qd[2]*t299;
+  const Scalar t663 = qd[0]*t627 + qd[2]*t313 + qd[5]*t384;
+  const Scalar t664 = qd[2]*t327 - qd[3]*t371;
+  const Scalar t665 = qd[1]*t527 + qd[2]*t550 - qd[4]*t628 - qd[5]*t645;
+  const Scalar t666 = qd[0]*t527 + qd[2]*t170 + qd[3]*t222 + qd[4]*t267 + qd[5]*t285;
+  const Scalar t667 = qd[0]*t550 + qd[1]*t170 + qd[3]*t300 + qd[4]*t314 + qd[5]*t328;
+  const Scalar t668 = qd[0]*t592 + qd[4]*t356 + qd[5]*t372;
+  const Scalar t669 = qd[1]*t222 + qd[2]*t300;
+  const Scalar t670 = qd[0]*t628 - qd[1]*t267 - qd[2]*t314;
+  const Scalar t671 = qd[3]*t356 - qd[5]*t376;
+  const Scalar t672 = qd[0]*t645 - qd[1]*t285 - qd[2]*t328;
+  const Scalar t673 = qd[3]*t372 - qd[4]*t376;
+  const Scalar t674 = qd[2]*t551 - qd[3]*t593 - qd[4]*t629 - qd[5]*t646;
+  const Scalar t675 = qd[0]*t528 + qd[2]*t171 + qd[3]*t223 + qd[4]*t268 + qd[5]*t286;
+  const Scalar t676 = qd[0]*t551 + qd[3]*t301 + qd[4]*t315 + qd[5]*t329;
+  const Scalar t677 = qd[0]*t593 + qd[4]*t357 + qd[5]*t373 - qd[2]*t301;
+  const Scalar t678 = qd[0]*t629 + qd[3]*t357 - qd[2]*t315;
+  const Scalar t679 = qd[0]*t646 + qd[3]*t373 - qd[2]*t329;
+  const Scalar t680 = qd[3]*t565 - qd[4]*t15 - t483*t648;
+  const Scalar t681 = qd[0]*t565 + t10*t648 - qd[4]*s5;
+  const Scalar t682 = qd[0]*t15 + qd[3]*s5 - t0*t648;
+  C[0] = Scalar(0.002352)*t649 + Scalar(0.004704)*qd[0]*t456 - Scalar(0.0106736385)*qd[2]*t545
+      - Scalar(0.5790688155)*qd[1]*t524;
+  C[1] = -Scalar(0.116955733)*t650 - Scalar(0.233911466)*qd[1]*t97
+      - Scalar(0.5790688155)*qd[0]*t524;
+  C[2] = -Scalar(0.0106736385)*qd[0]*t545 - Scalar(0.116955733)*qd[1]*t167 - Scalar(2.9232e-05)*t651
+      - Scalar(5.8464e-05)*qd[2]*t112;
+  C[3] = Scalar(0.002352)*qd[0]*t588 - Scalar(0.00022)*qd[4]*t352 - Scalar(0.116955733)*qd[1]*t218
+      - Scalar(2.9232e-05)*t652 - Scalar(4e-05)*qd[3]*t138;
+  C[4] = Scalar(0.002352)*qd[0]*t625 + Scalar(5.8464e-05)*qd[4]*t149 - Scalar(0.00022)*qd[3]*t352
+      - Scalar(0.116955733)*qd[1]*t263 - Scalar(2.9232e-05)*t653;
+  C[5] = Scalar(0.002352)*qd[0]*t643 - Scalar(0.116955733)*qd[1]*t283 - Scalar(2.9232e-05)*t654;
+  C[6] = Scalar(0.0035496)*t655 + Scalar(0.0070992)*qd[0]*t445;
+  C[7] = Scalar(0.00024216)*qd[1]*t88 + Scalar(0.0035496)*qd[0]*t525
+      + Scalar(0.744246162)*qd[2]*t168 - Scalar(0.00012108)*t656;
+  C[8] = Scalar(0.0035496)*qd[0]*t548 + Scalar(0.372123081)*qd[2]*t109
+      + Scalar(0.744246162)*qd[1]*t168 - Scalar(0.1860615405)*t657;
+  C[9] = Scalar(0.0035496)*qd[0]*t590 + Scalar(4e-05)*qd[3]*t133 - Scalar(0.00012108)*qd[1]*t220
+      - Scalar(0.1860615405)*qd[2]*t298 - Scalar(2e-05)*t658;
+  C[10] = Scalar(0.000621792)*qd[5]*t383 + Scalar(0.0035496)*qd[0]*t626
+      - Scalar(0.00012108)*qd[1]*t265 - Scalar(0.001243584)*qd[4]*t142
+      - Scalar(0.1860615405)*qd[2]*t312 - Scalar(2e-05)*qd[3]*t354;
+  C[11] = Scalar(0.000621792)*qd[4]*t383 + Scalar(0.1860615405)*qd[2]*t326
+      - Scalar(0.00012108)*qd[1]*t284 - Scalar(2e-05)*qd[0]*t644 - Scalar(2e-05)*qd[3]*t371;
+  C[12] = Scalar(2.9232e-05)*qd[4]*t627 + Scalar(2e-05)*t659 + Scalar(4e-05)*qd[0]*t442
+      - Scalar(0.00012108)*qd[1]*t526 - Scalar(2e-05)*qd[5]*t644;
+  C[13] = Scalar(0.00024216)*qd[1]*t85 - Scalar(0.00012108)*t660;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t313 + Scalar(2e-05)*t661 - Scalar(0.00012108)*qd[1]*t169
+      - Scalar(4e-05)*qd[2]*t107;
+  C[15] = Scalar(4e-05)*qd[3]*t130 - Scalar(0.00012108)*qd[1]*t221 - Scalar(2e-05)*t662;
+  C[16] = Scalar(2.9232e-05)*t663 - Scalar(0.00012108)*qd[1]*t266 - Scalar(2e-05)*qd[3]*t355
+      - Scalar(5.8464e-05)*qd[4]*t139;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t384 + Scalar(2e-05)*t664 - Scalar(0.00012108)*qd[1]*t284
+      - Scalar(2e-05)*qd[0]*t644;
+  C[18] = Scalar(2e-05)*qd[3]*t592 - Scalar(0.0002)*t665 - Scalar(0.0004)*qd[0]*t430;
+  C[19] = Scalar(0.0004)*qd[1]*t76 - Scalar(0.0002)*t666;
+  C[20] = Scalar(0.0004)*qd[2]*t105 - Scalar(0.0002)*t667;
+  C[21] = Scalar(2e-05)*t668 - Scalar(0.0002)*t669 - Scalar(4e-05)*qd[3]*t124;
+  C[22] = Scalar(0.0002)*t670 + Scalar(2e-05)*t671;
+  C[23] = Scalar(0.0002)*t672 + Scalar(2e-05)*t673;
+  C[24] = Scalar(2e-05)*t674 + Scalar(4e-05)*qd[0]*t419 - Scalar(0.00012108)*qd[1]*t528;
+  C[25] = Scalar(0.00024216)*qd[1]*t67 - Scalar(0.00012108)*t675;
+  C[26] = Scalar(2e-05)*t676 - Scalar(0.00012108)*qd[1]*t171 - Scalar(4e-05)*qd[2]*t103;
+  C[27] = Scalar(4e-05)*qd[3]*t118 - Scalar(0.00012108)*qd[1]*t223 - Scalar(2e-05)*t677;
+  C[28] = -Scalar(0.00012108)*qd[1]*t268 - Scalar(2e-05)*t678;
+  C[29] = -Scalar(0.00012108)*qd[1]*t286 - Scalar(2e-05)*t679;
+  C[30] = Scalar(2e-05)*t680;
+  C[31] = -Scalar(2e-05)*t647;
+  C[32] = -Scalar(2e-05)*t647;
+  C[33] = Scalar(2e-05)*t681;
+  C[34] = -Scalar(2e-05)*t682;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1390 mul, 932 add, 0 div, 12 sin/cos, 0 sqrt.
+// 1395 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1702,7 +1661,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1210 mul, 790 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1215 mul, 790 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1717,929 +1676,899 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
-  // Link 5, outward
   const Scalar t0 = c5*s4;
-  const Scalar t1 = t0;
-  const Scalar t2 = s4*s5;
-  const Scalar t3 = t2;
+  const Scalar t1 = s4*s5;
   // Link 6, outward
-  const Scalar t4 = c6*t1;
-  const Scalar t5 = c4*s6;
-  const Scalar t6 = t4 + t5;
-  const Scalar t7 = s6*t1;
-  const Scalar t8 = c4*c6;
-  const Scalar t9 = t8 - t7;
-  const Scalar t10 = c6*s5;
-  const Scalar t11 = t10;
-  const Scalar t12 = s5*s6;
-  const Scalar t13 = t12;
+  const Scalar t2 = c6*t0;
+  const Scalar t3 = c4*s6;
+  const Scalar t4 = t2 + t3;
+  const Scalar t5 = s6*t0;
+  const Scalar t6 = c4*c6;
+  const Scalar t7 = t6 - t5;
+  const Scalar t8 = c6*s5;
+  const Scalar t9 = s5*s6;
   // Link 4, inward
-  const Scalar t14 = c4*s5;
-  // Link 4, outward
-  const Scalar t15 = c4*s23;
-  const Scalar t16 = t15;
-  const Scalar t17 = s23*s4;
-  const Scalar t18 = t17;
+  const Scalar t10 = c4*s5;
+  const Scalar t11 = c4*s23;
+  const Scalar t12 = s23*s4;
   // Link 5, outward
-  const Scalar t19 = c23*s5;
-  const Scalar t20 = c5*t16;
-  const Scalar t21 = t19 + t20;
-  const Scalar t22 = c23*c5;
-  const Scalar t23 = s5*t16;
-  const Scalar t24 = t22 - t23;
+  const Scalar t13 = c23*s5;
+  const Scalar t14 = c5*t11;
+  const Scalar t15 = t13 + t14;
+  const Scalar t16 = c23*c5;
+  const Scalar t17 = s5*t11;
+  const Scalar t18 = t16 - t17;
   // Link 6, outward
-  const Scalar t25 = s6*t18;
-  const Scalar t26 = c6*t21;
-  const Scalar t27 = t26 - t25;
-  const Scalar t28 = c6*t18;
-  const Scalar t29 = s6*t21;
-  const Scalar t30 = t28 + t29;
+  const Scalar t19 = s6*t12;
+  const Scalar t20 = c6*t15;
+  const Scalar t21 = t20 - t19;
+  const Scalar t22 = c6*t12;
+  const Scalar t23 = s6*t15;
+  const Scalar t24 = t22 + t23;
+  const Scalar t25 = c2*s2;
+  const Scalar t26 = (c2*c2);
+  const Scalar t27 = t25 - Scalar(36.356226053639844)*t26;
+  const Scalar t28 = (s2*s2);
+  const Scalar t29 = t25 - Scalar(0.027505605189180073)*t28;
   // Link 2, outward
-  const Scalar t31 = c2*s2;
-  const Scalar t32 = (c2*c2);
-  const Scalar t33 = t31 - Scalar(36.356226053639844)*t32;
-  const Scalar t34 = -Scalar(0.027505605189180073)*t33;
-  const Scalar t35 = (s2*s2);
-  const Scalar t36 = t31 - Scalar(0.027505605189180073)*t35;
-  const Scalar t37 = t36;
-  const Scalar t38 = Scalar(15.21875) - Scalar(140.0332052203065)*t31 - t32;
-  const Scalar t39 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t35 - t31;
-  const Scalar t40 = Scalar(225.6396779918864)*t31 + t32 - t35;
+  const Scalar t30 = Scalar(15.21875) - Scalar(140.0332052203065)*t25 - t26;
+  const Scalar t31 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t28 - t25;
+  const Scalar t32 = Scalar(225.6396779918864)*t25 + t26 - t28;
   // Link 3, outward
-  const Scalar t41 = s3*t31;
-  const Scalar t42 = c3*t32 - t41;
-  const Scalar t43 = c3*t31;
-  const Scalar t44 = s3*t32 + t43;
-  const Scalar t45 = t32 + t35;
-  const Scalar t46 = Scalar(2.607066381156317) - t45;
-  const Scalar t47 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t33 = s3*t25;
+  const Scalar t34 = c3*t26 - t33;
+  const Scalar t35 = c3*t25;
+  const Scalar t36 = s3*t26 + t35;
+  const Scalar t37 = t26 + t28;
+  const Scalar t38 = Scalar(2.607066381156317) - t37;
+  const Scalar t39 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t48 = c3*s4;
-  const Scalar t49 = t48 - Scalar(0.04701250578971746)*s4;
-  const Scalar t50 = c4*s4;
-  const Scalar t51 = t50;
+  const Scalar t40 = c3*s4;
+  const Scalar t41 = t40 - Scalar(0.04701250578971746)*s4;
+  const Scalar t42 = c4*s4;
   // Link 5, outward
-  const Scalar t52 = c3*c4;
-  const Scalar t53 = t52 - Scalar(0.04701250578971746)*c4;
-  const Scalar t54 = s3*s5;
-  const Scalar t55 = c5*t53 - Scalar(1.0030106530801297)*s5 - t54;
-  const Scalar t56 = t1*t3;
-  const Scalar t57 = t56;
-  const Scalar t58 = (t1*t1);
-  const Scalar t59 = (c4*c4);
-  const Scalar t60 = t58 + t59;
-  const Scalar t61 = c4*t3;
-  const Scalar t62 = t61;
-  const Scalar t63 = Scalar(1.936564096175408)*t49 + t61;
-  const Scalar t64 = c4*t1;
-  const Scalar t65 = t56 - Scalar(5.1353815659068385)*t55;
+  const Scalar t43 = c3*c4;
+  const Scalar t44 = t43 - Scalar(0.04701250578971746)*c4;
+  const Scalar t45 = s3*s5;
+  const Scalar t46 = c5*t44 - Scalar(1.0030106530801297)*s5 - t45;
+  const Scalar t47 = t0*t1;
+  const Scalar t48 = (t0*t0);
+  const Scalar t49 = (c4*c4);
+  const Scalar t50 = t48 + t49;
+  const Scalar t51 = c4*t1;
+  const Scalar t52 = Scalar(1.936564096175408)*t41 + t51;
+  const Scalar t53 = c4*t0;
+  const Scalar t54 = t47 - Scalar(5.1353815659068385)*t46;
   // Link 6, outward
-  const Scalar t66 = t3*t9;
-  const Scalar t67 = t3*t6;
-  // Link 6, inward
-  const Scalar t68 = c6*t66;
-  const Scalar t69 = s6*t67;
-  const Scalar t70 = t68 + t69;
-  const Scalar t71 = t70;
-  const Scalar t72 = s6*t66;
-  const Scalar t73 = c6*t67;
-  const Scalar t74 = t72 - t73;
-  const Scalar t75 = -t74;
+  const Scalar t55 = t1*t7;
+  const Scalar t56 = t1*t4;
+  const Scalar t57 = c6*t55;
+  const Scalar t58 = s6*t56;
   // Link 5, inward
-  const Scalar t76 = t63 - Scalar(0.062289772019434406)*t71;
-  const Scalar t77 = t65 - Scalar(0.16518004625041294)*t75;
-  const Scalar t78 = c5*t57;
-  const Scalar t79 = t78 - s5*t60;
-  const Scalar t80 = s5*t57;
-  const Scalar t81 = c5*t60 + t80;
-  const Scalar t82 = s5*t64;
-  const Scalar t83 = c5*t76 - Scalar(0.6228977201943441)*t82;
+  const Scalar t59 = t57 + t58;
+  const Scalar t60 = s6*t55;
+  const Scalar t61 = c6*t56;
+  const Scalar t62 = t60 - t61;
+  const Scalar t63 = t52 - Scalar(0.062289772019434406)*t59;
+  const Scalar t64 = Scalar(0.16518004625041294)*t62 + t54;
+  const Scalar t65 = c5*t47;
+  const Scalar t66 = t65 - s5*t50;
+  const Scalar t67 = s5*t47;
+  const Scalar t68 = c5*t50 + t67;
+  const Scalar t69 = s5*t53;
+  const Scalar t70 = c5*t63 - Scalar(0.6228977201943441)*t69;
   // Link 4, inward
-  const Scalar t84 = c5*t64;
-  const Scalar t85 = t51 - Scalar(1.3333333333333333)*t84;
-  const Scalar t86 = Scalar(1.6054)*s5*t76 - Scalar(0.75)*t85;
-  const Scalar t87 = c4*t79 - s4*t62;
-  const Scalar t88 = c4*t62 + s4*t79;
-  const Scalar t89 = t86 - Scalar(0.14616)*t88;
+  const Scalar t71 = c5*t53;
+  const Scalar t72 = t42 - Scalar(1.3333333333333333)*t71;
+  const Scalar t73 = Scalar(1.6054)*s5*t63 - Scalar(0.75)*t72;
+  const Scalar t74 = c4*t66 - s4*t51;
+  const Scalar t75 = c4*t51 + s4*t66;
+  const Scalar t76 = t73 - Scalar(0.14616)*t75;
   // Link 3, inward
-  const Scalar t90 = Scalar(0.11349753694581281)*t87 + Scalar(1);
-  const Scalar t91 = Scalar(0.003341862043757506)*t81 + Scalar(1);
-  const Scalar t92 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t83
-      + Scalar(5.150842418235877)*t88 + s4*t77;
-  const Scalar t93 = t81 - Scalar(21.334975369458128)*t87;
-  const Scalar t94 = Scalar(0.0001571093086805868)*t93 + t47;
-  const Scalar t95 = c4*t77 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t83;
-  const Scalar t96 = c3*t90 - Scalar(33.962364532019706)*s3*t91;
-  const Scalar t97 = Scalar(0.029444357416787054)*s3*t90 + c3*t91;
-  const Scalar t98 = Scalar(1536.682693260654)*t97 + t95;
+  const Scalar t77 = Scalar(0.11349753694581281)*t74 + Scalar(1);
+  const Scalar t78 = Scalar(0.003341862043757506)*t68 + Scalar(1);
+  const Scalar t79 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t70
+      + Scalar(5.150842418235877)*t75 + s4*t64;
+  const Scalar t80 = t68 - Scalar(21.334975369458128)*t74;
+  const Scalar t81 = Scalar(0.0001571093086805868)*t80 + t39;
+  const Scalar t82 = c4*t64 - Scalar(1536.682693260654)*t81 - Scalar(2.6518004625041294)*s4*t70;
+  const Scalar t83 = c3*t77 - Scalar(33.962364532019706)*s3*t78;
+  const Scalar t84 = Scalar(0.029444357416787054)*s3*t77 + c3*t78;
+  const Scalar t85 = Scalar(1536.682693260654)*t84 + t82;
   // Link 2, inward
-  const Scalar t99 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t100 = c2*t96;
-  const Scalar t101 = s2*t97;
-  const Scalar t102 = t100 - Scalar(33.962364532019706)*t101;
-  const Scalar t103 = t99 - Scalar(0.006685390150147935)*t102;
-  const Scalar t104 = Scalar(1.9058021010241366)*t96 + t88;
-  const Scalar t105 = Scalar(1) - Scalar(0.001035263487254618)*s3*t92
-      - Scalar(0.001710048707060816)*c3*t89 - Scalar(0.005316473028303795)*t104;
-  const Scalar t106 = Scalar(6.897918731417245) + c3*t92 - Scalar(1.6518004625041296)*s3*t89
-      - Scalar(332.39037413280477)*t97;
-  const Scalar t107 = c2*t105 - Scalar(0.001035263487254618)*s2*t106
-      - Scalar(3.951179396225066)*t103;
+  const Scalar t86 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t87 = c2*t83;
+  const Scalar t88 = s2*t84;
+  const Scalar t89 = t87 - Scalar(33.962364532019706)*t88;
+  const Scalar t90 = t86 - Scalar(0.006685390150147935)*t89;
+  const Scalar t91 = Scalar(1.9058021010241366)*t83 + t75;
+  const Scalar t92 = Scalar(1) - Scalar(0.001035263487254618)*s3*t79
+      - Scalar(0.001710048707060816)*c3*t76 - Scalar(0.005316473028303795)*t91;
+  const Scalar t93 = Scalar(6.897918731417245) + c3*t79 - Scalar(1.6518004625041296)*s3*t76
+      - Scalar(332.39037413280477)*t84;
+  const Scalar t94 = c2*t92 - Scalar(0.001035263487254618)*s2*t93 - Scalar(3.951179396225066)*t90;
   // Link 5, outward
-  const Scalar t108 = c4*c5;
-  const Scalar t109 = Scalar(21.334975369458128)*s5 + t108;
-  const Scalar t110 = t61 - Scalar(0.09104273078360534)*s4;
-  const Scalar t111 = Scalar(0.24142715559960357)*t109 + t56;
+  const Scalar t95 = c4*c5;
+  const Scalar t96 = Scalar(21.334975369458128)*s5 + t95;
+  const Scalar t97 = t51 - Scalar(0.09104273078360534)*s4;
+  const Scalar t98 = Scalar(0.24142715559960357)*t96 + t47;
   // Link 5, inward
-  const Scalar t112 = t71 - Scalar(16.054)*t110;
-  const Scalar t113 = t75 - Scalar(6.054)*t111;
-  const Scalar t114 = Scalar(10)*t82 + c5*t112;
+  const Scalar t99 = t59 - Scalar(16.054)*t97;
+  const Scalar t100 = -Scalar(6.054)*t98 - t62;
+  const Scalar t101 = Scalar(10)*t69 + c5*t99;
   // Link 4, inward
-  const Scalar t115 = -Scalar(0.1)*s5*t112 - Scalar(0.75)*t85;
-  const Scalar t116 = t88 - Scalar(6.841817186644773)*t115;
-  const Scalar t117 = Scalar(1.4616)*t93 + c4*t113 - s4*t114;
+  const Scalar t102 = -Scalar(0.1)*s5*t99 - Scalar(0.75)*t72;
+  const Scalar t103 = t75 - Scalar(6.841817186644773)*t102;
+  const Scalar t104 = Scalar(1.4616)*t80 + c4*t100 - s4*t101;
   // Link 3, inward
-  const Scalar t118 = Scalar(117.6) + Scalar(31.1832)*t88 - c4*t114 - s4*t113;
-  const Scalar t119 = t97 - Scalar(0.00010749131683127175)*t117;
+  const Scalar t105 = Scalar(117.6) + Scalar(31.1832)*t75 - c4*t101 - s4*t100;
+  const Scalar t106 = t84 - Scalar(0.00010749131683127175)*t104;
   // Link 2, inward
-  const Scalar t120 = t102;
-  const Scalar t121 = c3*t116 - Scalar(0.6841817186644773)*s3*t118 - Scalar(21.27093596059113)*t104;
-  const Scalar t122 = Scalar(0.6841817186644773)*c3*t118 + s3*t116 - Scalar(1376.7729371921182)*t97;
-  const Scalar t123 = Scalar(105.68576388888889)*t120 + c2*t121 - s2*t122;
-  // Link 5, outward
-  const Scalar t124 = c5*s5;
-  const Scalar t125 = t124;
-  const Scalar t126 = (s5*s5);
-  const Scalar t127 = t126;
+  const Scalar t107 = c3*t103 - Scalar(0.6841817186644773)*s3*t105 - Scalar(21.27093596059113)*t91;
+  const Scalar t108 = Scalar(0.6841817186644773)*c3*t105 + s3*t103 - Scalar(1376.7729371921182)*t84;
+  const Scalar t109 = Scalar(105.68576388888889)*t89 + c2*t107 - s2*t108;
+  const Scalar t110 = c5*s5;
+  const Scalar t111 = (s5*s5);
   // Link 6, outward
-  const Scalar t128 = c5*t13;
-  const Scalar t129 = c5*t11;
+  const Scalar t112 = c5*t9;
+  const Scalar t113 = c5*t8;
   // Link 6, inward
-  const Scalar t130 = c6*t128 - s6*t129;
+  const Scalar t114 = c6*t112 - s6*t113;
   // Link 5, inward
-  const Scalar t131 = c6*t129 + s6*t128 - Scalar(6.054)*t125;
-  const Scalar t132 = c5*t125;
-  const Scalar t133 = s5*t127 + t132;
-  const Scalar t134 = s5*t125;
-  const Scalar t135 = c5*t127 - t134;
-  const Scalar t136 = c5*t130;
-  const Scalar t137 = s5*t130;
+  const Scalar t115 = c6*t113 + s6*t112 - Scalar(6.054)*t110;
+  const Scalar t116 = c5*t110;
+  const Scalar t117 = s5*t111 + t116;
+  const Scalar t118 = s5*t110;
+  const Scalar t119 = c5*t111 - t118;
+  const Scalar t120 = c5*t114;
+  const Scalar t121 = s5*t114;
   // Link 4, inward
-  const Scalar t138 = c4*t133;
-  const Scalar t139 = s4*t133;
-  const Scalar t140 = Scalar(31.1832)*t139 + c4*t136 - s4*t131;
-  const Scalar t141 = t137 - Scalar(1.4616)*t139;
-  const Scalar t142 = Scalar(21.334975369458128)*t138 + t135;
-  const Scalar t143 = c4*t131 + s4*t136 - Scalar(1.4616)*t142;
+  const Scalar t122 = c4*t117;
+  const Scalar t123 = s4*t117;
+  const Scalar t124 = Scalar(31.1832)*t123 + c4*t120 - s4*t115;
+  const Scalar t125 = t121 - Scalar(1.4616)*t123;
+  const Scalar t126 = Scalar(21.334975369458128)*t122 + t119;
+  const Scalar t127 = c4*t115 + s4*t120 - Scalar(1.4616)*t126;
   // Link 3, inward
-  const Scalar t144 = c3*t138 + s3*t135;
-  const Scalar t145 = c3*t135 - s3*t138;
-  const Scalar t146 = Scalar(31.0896)*t145 + t143;
+  const Scalar t128 = c3*t122 + s3*t119;
+  const Scalar t129 = c3*t119 - s3*t122;
+  const Scalar t130 = Scalar(31.0896)*t129 + t127;
   // Link 2, inward
-  const Scalar t147 = c2*t144 + s2*t145;
-  const Scalar t148 = Scalar(0.21630384437239464)*t144 + t139;
-  const Scalar t149 = Scalar(31.0896)*t148 + c3*t141 + s3*t140;
-  const Scalar t150 = Scalar(6.7248)*t145 + c3*t140 - s3*t141;
-  const Scalar t151 = c2*t149 + s2*t150 - Scalar(17.532)*t147;
+  const Scalar t131 = c2*t128 + s2*t129;
+  const Scalar t132 = Scalar(0.21630384437239464)*t128 + t123;
+  const Scalar t133 = Scalar(31.0896)*t132 + c3*t125 + s3*t124;
+  const Scalar t134 = Scalar(6.7248)*t129 + c3*t124 - s3*t125;
+  const Scalar t135 = c2*t133 + s2*t134 - Scalar(17.532)*t131;
   // Link 4, inward
-  const Scalar t152 = Scalar(21.334975369458128)*t14 + c5;
+  const Scalar t136 = Scalar(21.334975369458128)*t10 + c5;
   // Link 3, inward
-  const Scalar t153 = c3*t14 + c5*s3;
-  const Scalar t154 = c3*c5 - s3*t14;
-  const Scalar t155 = t152 - Scalar(21.27093596059113)*t154;
+  const Scalar t137 = c3*t10 + c5*s3;
+  const Scalar t138 = c3*c5 - s3*t10;
+  const Scalar t139 = t136 - Scalar(21.27093596059113)*t138;
   // Link 2, inward
-  const Scalar t156 = c2*t153 + s2*t154;
-  const Scalar t157 = s3*t3;
-  const Scalar t158 = c3*t3;
-  const Scalar t159 = Scalar(0.21630384437239464)*t153 + t3;
-  const Scalar t160 = t158 - Scalar(21.27093596059113)*t159 - Scalar(21.334975369458128)*t157;
-  const Scalar t161 = Scalar(21.334975369458128)*t158 + Scalar(4.600985221674877)*t154 + t157;
-  const Scalar t162 = Scalar(11.995073891625616)*t156 + c2*t160 - s2*t161;
+  const Scalar t140 = c2*t137 + s2*t138;
+  const Scalar t141 = s3*t1;
+  const Scalar t142 = c3*t1;
+  const Scalar t143 = Scalar(0.21630384437239464)*t137 + t1;
+  const Scalar t144 = t142 - Scalar(21.27093596059113)*t143 - Scalar(21.334975369458128)*t141;
+  const Scalar t145 = Scalar(21.334975369458128)*t142 + Scalar(4.600985221674877)*t138 + t141;
+  const Scalar t146 = Scalar(11.995073891625616)*t140 + c2*t144 - s2*t145;
   // Link 2, outward
-  const Scalar t163 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
-  const Scalar t164 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
+  const Scalar t147 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
+  const Scalar t148 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
   // Link 3, outward
-  const Scalar t165 = Scalar(1) + t32;
-  const Scalar t166 = t41 - c3*t165;
-  const Scalar t167 = s3*t165 + t43;
-  const Scalar t168 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t45;
+  const Scalar t149 = Scalar(1) + t26;
+  const Scalar t150 = t33 - c3*t149;
+  const Scalar t151 = s3*t149 + t35;
+  const Scalar t152 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t37;
   // Link 5, outward
-  const Scalar t169 = t52 - Scalar(0.18805002315886984)*c4;
-  const Scalar t170 = t48 - Scalar(0.18805002315886984)*s4;
-  const Scalar t171 = c5*t169 - Scalar(4.012042612320519)*s5 - t54;
+  const Scalar t153 = t43 - Scalar(0.18805002315886984)*c4;
+  const Scalar t154 = t40 - Scalar(0.18805002315886984)*s4;
+  const Scalar t155 = c5*t153 - Scalar(4.012042612320519)*s5 - t45;
   // Link 5, inward
-  const Scalar t172 = Scalar(0.484141024043852)*t170 + t61 - Scalar(0.062289772019434406)*t70;
-  const Scalar t173 = Scalar(7.7724)*t171 - Scalar(6.054)*t56 - t74;
-  const Scalar t174 = c5*t172 - Scalar(0.6228977201943441)*t82;
+  const Scalar t156 = Scalar(0.484141024043852)*t154 + t51 - Scalar(0.062289772019434406)*t59;
+  const Scalar t157 = Scalar(7.7724)*t155 - Scalar(6.054)*t47 - t62;
+  const Scalar t158 = c5*t156 - Scalar(0.6228977201943441)*t69;
   // Link 4, inward
-  const Scalar t175 = t50 - Scalar(1.3333333333333333)*t84 - Scalar(2.1405333333333334)*s5*t172;
-  const Scalar t176 = Scalar(5.1313628899835795)*t175 + t88;
+  const Scalar t159 = t42 - Scalar(1.3333333333333333)*t71 - Scalar(2.1405333333333334)*s5*t156;
+  const Scalar t160 = Scalar(5.1313628899835795)*t159 + t75;
   // Link 3, inward
-  const Scalar t177 = Scalar(117.6) + Scalar(16.054)*c4*t174 + Scalar(31.1832)*t88 - s4*t173;
-  const Scalar t178 = Scalar(1.4616)*t93 + Scalar(16.054)*s4*t174 + Scalar(2325.76925625)*t47
-      + c4*t173;
+  const Scalar t161 = Scalar(117.6) + Scalar(16.054)*c4*t158 + Scalar(31.1832)*t75 - s4*t157;
+  const Scalar t162 = Scalar(1.4616)*t80 + Scalar(16.054)*s4*t158 + Scalar(2325.76925625)*t39
+      + c4*t157;
   // Link 2, inward
-  const Scalar t179 = t99 - Scalar(0.02674156060059174)*t102;
-  const Scalar t180 = Scalar(1.4616)*c3*t176 + Scalar(1461.9466625) - Scalar(31.0896)*t104
-      - s3*t177;
-  const Scalar t181 = Scalar(1.4616)*s3*t176 + Scalar(10.44) + c3*t177 - Scalar(2012.291325)*t97;
+  const Scalar t163 = t86 - Scalar(0.02674156060059174)*t89;
+  const Scalar t164 = Scalar(1.4616)*c3*t160 + Scalar(1461.9466625) - Scalar(31.0896)*t91 - s3*t161;
+  const Scalar t165 = Scalar(1.4616)*s3*t160 + Scalar(10.44) + c3*t161 - Scalar(2012.291325)*t84;
   // Link 5, outward
-  const Scalar t182 = t0 - s5;
-  const Scalar t183 = c5 + t2;
-  const Scalar t184 = t108;
-  const Scalar t185 = t182*t183;
-  const Scalar t186 = s4 - t185;
-  const Scalar t187 = (t182*t182) + t59;
-  const Scalar t188 = c4*t183;
-  const Scalar t189 = t188 - t184;
+  const Scalar t166 = t0 - s5;
+  const Scalar t167 = c5 + t1;
+  const Scalar t168 = t166*t167;
+  const Scalar t169 = s4 - t168;
+  const Scalar t170 = (t166*t166) + t49;
+  const Scalar t171 = c4*t167;
+  const Scalar t172 = t171 - t95;
   // Link 6, outward
-  const Scalar t190 = t8 - s6*t182;
-  const Scalar t191 = t183*t190;
-  const Scalar t192 = c6*t182 + t5;
-  const Scalar t193 = t183*t192;
+  const Scalar t173 = t6 - s6*t166;
+  const Scalar t174 = t167*t173;
+  const Scalar t175 = c6*t166 + t3;
+  const Scalar t176 = t167*t175;
   // Link 6, inward
-  const Scalar t194 = c6*t191 + s6*t193;
-  const Scalar t195 = c6*t193 - s6*t191;
+  const Scalar t177 = c6*t174 + s6*t176;
+  const Scalar t178 = c6*t176 - s6*t174;
   // Link 5, inward
-  const Scalar t196 = Scalar(0.16518004625041294)*t194 + t184;
-  const Scalar t197 = t188 - Scalar(0.3771022798056559)*t196;
-  const Scalar t198 = Scalar(1.936564096175408)*t49 + t197;
-  const Scalar t199 = Scalar(0.1)*t14 + c4*t182;
-  const Scalar t200 = Scalar(0.062289772019434406)*t195 + s4;
-  const Scalar t201 = t185 - Scalar(2.6518004625041294)*t200;
-  const Scalar t202 = Scalar(1.936564096175408)*t55 - Scalar(0.3771022798056559)*t201;
-  const Scalar t203 = c5*t186 + s5*t187;
-  const Scalar t204 = c5*t187 - s5*t186;
+  const Scalar t179 = Scalar(0.16518004625041294)*t177 + t95;
+  const Scalar t180 = t171 - Scalar(0.3771022798056559)*t179;
+  const Scalar t181 = Scalar(1.936564096175408)*t41 + t180;
+  const Scalar t182 = Scalar(0.1)*t10 + c4*t166;
+  const Scalar t183 = Scalar(0.062289772019434406)*t178 + s4;
+  const Scalar t184 = t168 - Scalar(2.6518004625041294)*t183;
+  const Scalar t185 = Scalar(1.936564096175408)*t46 - Scalar(0.3771022798056559)*t184;
+  const Scalar t186 = c5*t169 + s5*t170;
+  const Scalar t187 = c5*t170 - s5*t169;
   // Link 4, inward
-  const Scalar t205 = s5*t199;
-  const Scalar t206 = Scalar(0.21052631578947367)*t205 + c4;
-  const Scalar t207 = t206 - Scalar(0.33797894736842105)*c5*t198;
-  const Scalar t208 = Scalar(0.49396923076923077)*t202 + s4;
-  const Scalar t209 = c5*t199;
-  const Scalar t210 = t51 - Scalar(1.3333333333333333)*t209;
-  const Scalar t211 = Scalar(1.6054)*s5*t198 - Scalar(0.75)*t210;
-  const Scalar t212 = c4*t203 + s4*t189;
-  const Scalar t213 = c4*t189 - s4*t203;
-  const Scalar t214 = t211 - Scalar(0.14616)*t213;
+  const Scalar t188 = s5*t182;
+  const Scalar t189 = Scalar(0.21052631578947367)*t188 + c4;
+  const Scalar t190 = t189 - Scalar(0.33797894736842105)*c5*t181;
+  const Scalar t191 = Scalar(0.49396923076923077)*t185 + s4;
+  const Scalar t192 = c5*t182;
+  const Scalar t193 = t42 - Scalar(1.3333333333333333)*t192;
+  const Scalar t194 = Scalar(1.6054)*s5*t181 - Scalar(0.75)*t193;
+  const Scalar t195 = c4*t186 + s4*t172;
+  const Scalar t196 = c4*t172 - s4*t186;
+  const Scalar t197 = t194 - Scalar(0.14616)*t196;
   // Link 3, inward
-  const Scalar t215 = Scalar(1) - Scalar(0.11349753694581281)*t212;
-  const Scalar t216 = Scalar(0.003341862043757506)*t204 + Scalar(1);
-  const Scalar t217 = Scalar(3.7712614484722544) + t213 - Scalar(1.042227866286975)*s4*t208
-      - Scalar(1.523256112265579)*c4*t207;
-  const Scalar t218 = Scalar(21.334975369458128)*t212 + t204;
-  const Scalar t219 = Scalar(0.04497230769230769)*t218 + Scalar(286.24852384615383)*t47 + c4*t208
-      - Scalar(1.4615384615384615)*s4*t207;
-  const Scalar t220 = c3*t215 - Scalar(33.962364532019706)*s3*t216;
-  const Scalar t221 = Scalar(0.029444357416787054)*s3*t215 + c3*t216;
+  const Scalar t198 = Scalar(1) - Scalar(0.11349753694581281)*t195;
+  const Scalar t199 = Scalar(0.003341862043757506)*t187 + Scalar(1);
+  const Scalar t200 = Scalar(3.7712614484722544) + t196 - Scalar(1.042227866286975)*s4*t191
+      - Scalar(1.523256112265579)*c4*t190;
+  const Scalar t201 = Scalar(21.334975369458128)*t195 + t187;
+  const Scalar t202 = Scalar(0.04497230769230769)*t201 + Scalar(286.24852384615383)*t39 + c4*t191
+      - Scalar(1.4615384615384615)*s4*t190;
+  const Scalar t203 = c3*t198 - Scalar(33.962364532019706)*s3*t199;
+  const Scalar t204 = Scalar(0.029444357416787054)*s3*t198 + c3*t199;
   // Link 2, inward
-  const Scalar t222 = c2*t220;
-  const Scalar t223 = s2*t221;
-  const Scalar t224 = t222 - Scalar(33.962364532019706)*t223;
-  const Scalar t225 = t99 - Scalar(0.006685390150147935)*t224;
-  const Scalar t226 = Scalar(1.9058021010241366)*t220 + t213;
-  const Scalar t227 = Scalar(584.778665) - Scalar(3.10896)*t226 - Scalar(3.11832)*s3*t217 - c3*t214;
-  const Scalar t228 = Scalar(3.11832)*c3*t217 + Scalar(4.176) - Scalar(201.2291325)*t221 - s3*t214;
+  const Scalar t205 = c2*t203;
+  const Scalar t206 = s2*t204;
+  const Scalar t207 = t205 - Scalar(33.962364532019706)*t206;
+  const Scalar t208 = t86 - Scalar(0.006685390150147935)*t207;
+  const Scalar t209 = Scalar(1.9058021010241366)*t203 + t196;
+  const Scalar t210 = Scalar(584.778665) - Scalar(3.10896)*t209 - Scalar(3.11832)*s3*t200 - c3*t197;
+  const Scalar t211 = Scalar(3.11832)*c3*t200 + Scalar(4.176) - Scalar(201.2291325)*t204 - s3*t197;
   // Link 5, outward
-  const Scalar t229 = Scalar(1) + c4;
-  const Scalar t230 = (t229*t229) + t58;
-  const Scalar t231 = t229*t3;
-  const Scalar t232 = t231 + t3;
+  const Scalar t212 = Scalar(1) + c4;
+  const Scalar t213 = (t212*t212) + t48;
+  const Scalar t214 = t1*t212;
+  const Scalar t215 = t1 + t214;
   // Link 6, outward
-  const Scalar t233 = c6*t229 - t7;
-  const Scalar t234 = t233*t3;
-  const Scalar t235 = s6*t229 + t4;
-  const Scalar t236 = t235*t3;
+  const Scalar t216 = c6*t212 - t5;
+  const Scalar t217 = t1*t216;
+  const Scalar t218 = s6*t212 + t2;
+  const Scalar t219 = t1*t218;
   // Link 6, inward
-  const Scalar t237 = c6*t234 + s6*t236;
-  const Scalar t238 = c6*t236 - s6*t234;
+  const Scalar t220 = c6*t217 + s6*t219;
+  const Scalar t221 = c6*t219 - s6*t217;
   // Link 5, inward
-  const Scalar t239 = t237 - Scalar(16.054)*t231;
-  const Scalar t240 = t3 - Scalar(0.16518004625041294)*t239;
-  const Scalar t241 = Scalar(5.1353815659068385)*t49 + t240;
-  const Scalar t242 = Scalar(10)*t1*t229 + t1;
-  const Scalar t243 = t65 - Scalar(0.16518004625041294)*t238;
-  const Scalar t244 = t78 - s5*t230;
-  const Scalar t245 = c5*t230 + t80;
-  const Scalar t246 = s5*t242;
-  const Scalar t247 = c5*t241 - Scalar(0.16518004625041294)*t246;
+  const Scalar t222 = t220 - Scalar(16.054)*t214;
+  const Scalar t223 = t1 - Scalar(0.16518004625041294)*t222;
+  const Scalar t224 = Scalar(5.1353815659068385)*t41 + t223;
+  const Scalar t225 = Scalar(10)*t0*t212 + t0;
+  const Scalar t226 = t54 - Scalar(0.16518004625041294)*t221;
+  const Scalar t227 = t65 - s5*t213;
+  const Scalar t228 = c5*t213 + t67;
+  const Scalar t229 = s5*t225;
+  const Scalar t230 = c5*t224 - Scalar(0.16518004625041294)*t229;
   // Link 4, inward
-  const Scalar t248 = c5*t242;
-  const Scalar t249 = t51 - Scalar(0.13333333333333333)*t248;
-  const Scalar t250 = Scalar(6.054)*s5*t241 - Scalar(7.5)*t249;
-  const Scalar t251 = c4*t244 - s4*t232;
-  const Scalar t252 = c4*t232 + s4*t244;
-  const Scalar t253 = t250 - Scalar(1.4616)*t252;
+  const Scalar t231 = c5*t225;
+  const Scalar t232 = t42 - Scalar(0.13333333333333333)*t231;
+  const Scalar t233 = Scalar(6.054)*s5*t224 - Scalar(7.5)*t232;
+  const Scalar t234 = c4*t227 - s4*t215;
+  const Scalar t235 = c4*t215 + s4*t227;
+  const Scalar t236 = t233 - Scalar(1.4616)*t235;
   // Link 3, inward
-  const Scalar t254 = Scalar(0.11349753694581281)*t251 + Scalar(1);
-  const Scalar t255 = Scalar(0.003341862043757506)*t245 + Scalar(1);
-  const Scalar t256 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t252 + c4*t247
-      + s4*t243;
-  const Scalar t257 = t245 - Scalar(21.334975369458128)*t251;
-  const Scalar t258 = c4*t243 - Scalar(0.24142715559960357)*t257 - Scalar(1536.682693260654)*t47
-      - s4*t247;
-  const Scalar t259 = c3*t254 - Scalar(33.962364532019706)*s3*t255;
-  const Scalar t260 = Scalar(0.029444357416787054)*s3*t254 + c3*t255;
+  const Scalar t237 = Scalar(0.11349753694581281)*t234 + Scalar(1);
+  const Scalar t238 = Scalar(0.003341862043757506)*t228 + Scalar(1);
+  const Scalar t239 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t235 + c4*t230
+      + s4*t226;
+  const Scalar t240 = t228 - Scalar(21.334975369458128)*t234;
+  const Scalar t241 = c4*t226 - Scalar(0.24142715559960357)*t240 - Scalar(1536.682693260654)*t39
+      - s4*t230;
+  const Scalar t242 = c3*t237 - Scalar(33.962364532019706)*s3*t238;
+  const Scalar t243 = Scalar(0.029444357416787054)*s3*t237 + c3*t238;
   // Link 2, inward
-  const Scalar t261 = c2*t259;
-  const Scalar t262 = s2*t260;
-  const Scalar t263 = t261 - Scalar(33.962364532019706)*t262;
-  const Scalar t264 = t99 - Scalar(0.006685390150147935)*t263;
-  const Scalar t265 = Scalar(1.9058021010241366)*t259 + t252;
-  const Scalar t266 = Scalar(5847.78665) - Scalar(31.0896)*t265 - Scalar(6.054)*s3*t256 - c3*t253;
-  const Scalar t267 = Scalar(41.76) + Scalar(6.054)*c3*t256 - Scalar(2012.291325)*t260 - s3*t253;
+  const Scalar t244 = c2*t242;
+  const Scalar t245 = s2*t243;
+  const Scalar t246 = t244 - Scalar(33.962364532019706)*t245;
+  const Scalar t247 = t86 - Scalar(0.006685390150147935)*t246;
+  const Scalar t248 = Scalar(1.9058021010241366)*t242 + t235;
+  const Scalar t249 = Scalar(5847.78665) - Scalar(31.0896)*t248 - Scalar(6.054)*s3*t239 - c3*t236;
+  const Scalar t250 = Scalar(41.76) + Scalar(6.054)*c3*t239 - Scalar(2012.291325)*t243 - s3*t236;
   // Link 6, outward
-  const Scalar t268 = Scalar(1) + t3;
-  const Scalar t269 = t268*t9;
-  const Scalar t270 = t268*t6;
+  const Scalar t251 = Scalar(1) + t1;
+  const Scalar t252 = t251*t7;
+  const Scalar t253 = t251*t4;
   // Link 6, inward
-  const Scalar t271 = c6*t269 + s6*t270;
-  const Scalar t272 = c6*t270 - s6*t269;
+  const Scalar t254 = c6*t252 + s6*t253;
+  const Scalar t255 = c6*t253 - s6*t252;
   // Link 5, inward
-  const Scalar t273 = t63 - Scalar(0.062289772019434406)*t271;
-  const Scalar t274 = t65 - Scalar(0.16518004625041294)*t272;
-  const Scalar t275 = c5*t273 - Scalar(0.6228977201943441)*t82;
+  const Scalar t256 = t52 - Scalar(0.062289772019434406)*t254;
+  const Scalar t257 = t54 - Scalar(0.16518004625041294)*t255;
+  const Scalar t258 = c5*t256 - Scalar(0.6228977201943441)*t69;
   // Link 4, inward
-  const Scalar t276 = Scalar(1.6054)*s5*t273 - Scalar(0.75)*t85;
-  const Scalar t277 = t88 - Scalar(6.841817186644773)*t276;
+  const Scalar t259 = Scalar(1.6054)*s5*t256 - Scalar(0.75)*t72;
+  const Scalar t260 = t75 - Scalar(6.841817186644773)*t259;
   // Link 3, inward
-  const Scalar t278 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t275
-      + Scalar(5.150842418235877)*t88 + s4*t274;
-  const Scalar t279 = c4*t274 - Scalar(1536.682693260654)*t94 - Scalar(2.6518004625041294)*s4*t275;
+  const Scalar t261 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t258
+      + Scalar(5.150842418235877)*t75 + s4*t257;
+  const Scalar t262 = c4*t257 - Scalar(1536.682693260654)*t81 - Scalar(2.6518004625041294)*s4*t258;
   // Link 2, inward
-  const Scalar t280 = Scalar(4000.948720580186) + c3*t277 - Scalar(21.27093596059113)*t104
-      - Scalar(4.142036124794745)*s3*t278;
-  const Scalar t281 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t278 + s3*t277
-      - Scalar(1376.7729371921182)*t97;
+  const Scalar t263 = Scalar(4000.948720580186) + c3*t260 - Scalar(21.27093596059113)*t91
+      - Scalar(4.142036124794745)*s3*t261;
+  const Scalar t264 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t261 + s3*t260
+      - Scalar(1376.7729371921182)*t84;
   // Link 5, inward
-  const Scalar t282 = t197 - Scalar(0.09104273078360534)*s4;
-  const Scalar t283 = -Scalar(0.09104273078360534)*t109 - Scalar(0.3771022798056559)*t201;
+  const Scalar t265 = t180 - Scalar(0.09104273078360534)*s4;
+  const Scalar t266 = -Scalar(0.09104273078360534)*t96 - Scalar(0.3771022798056559)*t184;
   // Link 4, inward
-  const Scalar t284 = t206 - Scalar(0.33797894736842105)*c5*t282;
-  const Scalar t285 = Scalar(0.49396923076923077)*t283 + s4;
-  const Scalar t286 = Scalar(1.6054)*s5*t282 - Scalar(0.75)*t210;
-  const Scalar t287 = t213 - Scalar(6.841817186644773)*t286;
-  const Scalar t288 = Scalar(0.04497230769230769)*t218 + c4*t285
-      - Scalar(1.4615384615384615)*s4*t284;
+  const Scalar t267 = t189 - Scalar(0.33797894736842105)*c5*t265;
+  const Scalar t268 = Scalar(0.49396923076923077)*t266 + s4;
+  const Scalar t269 = Scalar(1.6054)*s5*t265 - Scalar(0.75)*t193;
+  const Scalar t270 = t196 - Scalar(6.841817186644773)*t269;
+  const Scalar t271 = Scalar(0.04497230769230769)*t201 + c4*t268
+      - Scalar(1.4615384615384615)*s4*t267;
   // Link 3, inward
-  const Scalar t289 = Scalar(0.26516326530612244)*t213 + Scalar(1)
-      - Scalar(0.2763605442176871)*s4*t285 - Scalar(0.4039115646258503)*c4*t284;
+  const Scalar t272 = Scalar(0.26516326530612244)*t196 + Scalar(1)
+      - Scalar(0.2763605442176871)*s4*t268 - Scalar(0.4039115646258503)*c4*t267;
   // Link 2, inward
-  const Scalar t290 = t224;
-  const Scalar t291 = c3*t287 - Scalar(21.27093596059113)*t226 - Scalar(80.45977011494253)*s3*t289;
-  const Scalar t292 = Scalar(0.012428571428571428)*s3*t287 + c3*t289
-      - Scalar(17.111320790816325)*t221;
+  const Scalar t273 = c3*t270 - Scalar(21.27093596059113)*t209 - Scalar(80.45977011494253)*s3*t272;
+  const Scalar t274 = Scalar(0.012428571428571428)*s3*t270 + c3*t272
+      - Scalar(17.111320790816325)*t204;
   // Link 5, inward
-  const Scalar t293 = s4 - Scalar(4.142036124794745)*t240;
-  const Scalar t294 = t111 - Scalar(0.16518004625041294)*t238;
-  const Scalar t295 = Scalar(0.6841817186644773)*t246 + c5*t293;
+  const Scalar t275 = s4 - Scalar(4.142036124794745)*t223;
+  const Scalar t276 = t98 - Scalar(0.16518004625041294)*t221;
+  const Scalar t277 = Scalar(0.6841817186644773)*t229 + c5*t275;
   // Link 4, inward
-  const Scalar t296 = -Scalar(5.1313628899835795)*t249 - s5*t293;
-  const Scalar t297 = t252 - t296;
-  const Scalar t298 = Scalar(4.142036124794745)*c4*t294 + s4*t295 - t257;
+  const Scalar t278 = -Scalar(5.1313628899835795)*t232 - s5*t275;
+  const Scalar t279 = t235 - t278;
+  const Scalar t280 = Scalar(4.142036124794745)*c4*t276 + s4*t277 - t240;
   // Link 3, inward
-  const Scalar t299 = Scalar(21.334975369458128)*t252 + Scalar(4.142036124794745)*s4*t294
-      + Scalar(80.45977011494253) - c4*t295;
+  const Scalar t281 = Scalar(21.334975369458128)*t235 + Scalar(4.142036124794745)*s4*t276
+      + Scalar(80.45977011494253) - c4*t277;
   // Link 2, inward
-  const Scalar t300 = t263;
-  const Scalar t301 = c3*t297 - Scalar(21.27093596059113)*t265 - s3*t299;
-  const Scalar t302 = c3*t299 + s3*t297 - Scalar(1376.7729371921182)*t260;
+  const Scalar t282 = c3*t279 - Scalar(21.27093596059113)*t248 - s3*t281;
+  const Scalar t283 = c3*t281 + s3*t279 - Scalar(1376.7729371921182)*t243;
   // Link 5, inward
-  const Scalar t303 = t110 - Scalar(0.062289772019434406)*t271;
-  const Scalar t304 = t111 - Scalar(0.16518004625041294)*t272;
-  const Scalar t305 = c5*t303 - Scalar(0.6228977201943441)*t82;
+  const Scalar t284 = t97 - Scalar(0.062289772019434406)*t254;
+  const Scalar t285 = t98 - Scalar(0.16518004625041294)*t255;
+  const Scalar t286 = c5*t284 - Scalar(0.6228977201943441)*t69;
   // Link 4, inward
-  const Scalar t306 = Scalar(1.6054)*s5*t303 - Scalar(0.75)*t85;
-  const Scalar t307 = t88 - Scalar(6.841817186644773)*t306;
-  const Scalar t308 = c4*t304 - Scalar(0.24142715559960357)*t93
-      - Scalar(2.6518004625041294)*s4*t305;
+  const Scalar t287 = Scalar(1.6054)*s5*t284 - Scalar(0.75)*t72;
+  const Scalar t288 = t75 - Scalar(6.841817186644773)*t287;
+  const Scalar t289 = c4*t285 - Scalar(0.24142715559960357)*t80
+      - Scalar(2.6518004625041294)*s4*t286;
   // Link 3, inward
-  const Scalar t309 = Scalar(0.051479591836734694)*s4*t304 + Scalar(0.13651360544217686)*c4*t305
-      + Scalar(0.26516326530612244)*t88 + Scalar(1);
+  const Scalar t290 = Scalar(0.051479591836734694)*s4*t285 + Scalar(0.13651360544217686)*c4*t286
+      + Scalar(0.26516326530612244)*t75 + Scalar(1);
   // Link 2, inward
-  const Scalar t310 = c3*t307 - Scalar(21.27093596059113)*t104 - Scalar(80.45977011494253)*s3*t309;
-  const Scalar t311 = Scalar(0.012428571428571428)*s3*t307 + c3*t309
-      - Scalar(17.111320790816325)*t97;
+  const Scalar t291 = c3*t288 - Scalar(21.27093596059113)*t91 - Scalar(80.45977011494253)*s3*t290;
+  const Scalar t292 = Scalar(0.012428571428571428)*s3*t288 + c3*t290
+      - Scalar(17.111320790816325)*t84;
   // Link 5, outward
-  const Scalar t312 = Scalar(1) + t126;
+  const Scalar t293 = Scalar(1) + t111;
   // Link 6, outward
-  const Scalar t313 = c6 + t12;
-  const Scalar t314 = c5*t313;
-  const Scalar t315 = t10 - s6;
-  const Scalar t316 = c5*t315;
+  const Scalar t294 = c6 + t9;
+  const Scalar t295 = c5*t294;
+  const Scalar t296 = t8 - s6;
+  const Scalar t297 = c5*t296;
   // Link 5, inward
-  const Scalar t317 = c6*t314 - s6*t316;
-  const Scalar t318 = c5 - Scalar(0.04523249502442555)*t317;
-  const Scalar t319 = c6*t316 + s6*t314 - Scalar(6.054)*t125;
-  const Scalar t320 = s5*t312 + t132;
-  const Scalar t321 = c5*t312 - t134;
-  const Scalar t322 = Scalar(0.497557445268681)*t126 + c5*t318;
-  const Scalar t323 = t124 - Scalar(2.009818181818182)*s5*t318;
+  const Scalar t298 = c6*t295 - s6*t297;
+  const Scalar t299 = c5 - Scalar(0.04523249502442555)*t298;
+  const Scalar t300 = c6*t297 + s6*t295 - Scalar(6.054)*t110;
+  const Scalar t301 = s5*t293 + t116;
+  const Scalar t302 = c5*t293 - t118;
+  const Scalar t303 = Scalar(0.497557445268681)*t111 + c5*t299;
+  const Scalar t304 = t110 - Scalar(2.009818181818182)*s5*t299;
   // Link 4, inward
-  const Scalar t324 = Scalar(2)*t0 + c4*t320;
-  const Scalar t325 = t108 - Scalar(0.5)*s4*t320;
-  const Scalar t326 = Scalar(0.04523249502442555)*s4*t319 + Scalar(2.8209878776913335)*t325
-      + c4*t322;
-  const Scalar t327 = Scalar(0.26574545454545456)*t325 + t323;
-  const Scalar t328 = c4*t319 - Scalar(1.4616)*t321 - Scalar(22.108)*s4*t322 - Scalar(31.1832)*t324;
+  const Scalar t305 = Scalar(2)*t0 + c4*t301;
+  const Scalar t306 = t95 - Scalar(0.5)*s4*t301;
+  const Scalar t307 = Scalar(0.04523249502442555)*s4*t300 + Scalar(2.8209878776913335)*t306
+      + c4*t303;
+  const Scalar t308 = Scalar(0.26574545454545456)*t306 + t304;
+  const Scalar t309 = c4*t300 - Scalar(1.4616)*t302 - Scalar(22.108)*s4*t303 - Scalar(31.1832)*t305;
   // Link 3, inward
-  const Scalar t329 = c3*t324 + s3*t321;
-  const Scalar t330 = c3*t321 - s3*t324;
+  const Scalar t310 = c3*t305 + s3*t302;
+  const Scalar t311 = c3*t302 - s3*t305;
   // Link 2, inward
-  const Scalar t331 = c2*t329 + s2*t330;
-  const Scalar t332 = Scalar(0.6113454545454545)*t329 + c3*t327 - Scalar(2.009818181818182)*s3*t326
-      - Scalar(5.652654545454546)*t325;
-  const Scalar t333 = Scalar(0.497557445268681)*s3*t327 + c3*t326 - Scalar(0.3041794825402569)*t330;
+  const Scalar t312 = c2*t310 + s2*t311;
+  const Scalar t313 = Scalar(0.6113454545454545)*t310 + c3*t308 - Scalar(2.009818181818182)*s3*t307
+      - Scalar(5.652654545454546)*t306;
+  const Scalar t314 = Scalar(0.497557445268681)*s3*t308 + c3*t307 - Scalar(0.3041794825402569)*t311;
   // Link 6, outward
-  const Scalar t334 = Scalar(1) + c5;
-  const Scalar t335 = t13*t334;
-  const Scalar t336 = t11*t334;
+  const Scalar t315 = Scalar(1) + c5;
+  const Scalar t316 = t315*t9;
+  const Scalar t317 = t315*t8;
   // Link 6, inward
-  const Scalar t337 = c6*t335 - s6*t336;
+  const Scalar t318 = c6*t316 - s6*t317;
   // Link 5, inward
-  const Scalar t338 = c6*t336 + s6*t335 - Scalar(6.054)*t125;
-  const Scalar t339 = c5*t337;
-  const Scalar t340 = s5*t337;
+  const Scalar t319 = c6*t317 + s6*t316 - Scalar(6.054)*t110;
+  const Scalar t320 = c5*t318;
+  const Scalar t321 = s5*t318;
   // Link 4, inward
-  const Scalar t341 = Scalar(31.1832)*t139 + c4*t339 - s4*t338;
-  const Scalar t342 = t139 - Scalar(0.6841817186644773)*t340;
-  const Scalar t343 = c4*t338 + s4*t339 - Scalar(1.4616)*t142;
+  const Scalar t322 = Scalar(31.1832)*t123 + c4*t320 - s4*t319;
+  const Scalar t323 = t123 - Scalar(0.6841817186644773)*t321;
+  const Scalar t324 = c4*t319 + s4*t320 - Scalar(1.4616)*t126;
   // Link 2, inward
-  const Scalar t344 = c3*t342 - Scalar(0.6841817186644773)*s3*t341 - Scalar(21.27093596059113)*t148;
-  const Scalar t345 = Scalar(1.4616)*s3*t342 + Scalar(6.7248)*t145 + c3*t341;
+  const Scalar t325 = c3*t323 - Scalar(0.6841817186644773)*s3*t322 - Scalar(21.27093596059113)*t132;
+  const Scalar t326 = Scalar(1.4616)*s3*t323 + Scalar(6.7248)*t129 + c3*t322;
   // Link 6, inward
-  const Scalar t346 = (c6*c6) + (s6*s6);
+  const Scalar t327 = (c6*c6) + (s6*s6);
   // Link 5, inward
-  const Scalar t347 = c5*t346;
-  const Scalar t348 = s5*t346;
+  const Scalar t328 = c5*t327;
+  const Scalar t329 = s5*t327;
   // Link 4, inward
-  const Scalar t349 = Scalar(31.1832)*t3 + c4*t347;
-  const Scalar t350 = t3 - Scalar(0.6841817186644773)*t348;
-  const Scalar t351 = t152 - Scalar(0.6841817186644773)*s4*t347;
+  const Scalar t330 = Scalar(31.1832)*t1 + c4*t328;
+  const Scalar t331 = t1 - Scalar(0.6841817186644773)*t329;
+  const Scalar t332 = t136 - Scalar(0.6841817186644773)*s4*t328;
   // Link 2, inward
-  const Scalar t352 = c3*t350 - Scalar(0.6841817186644773)*s3*t349 - Scalar(21.27093596059113)*t159;
-  const Scalar t353 = Scalar(1.4616)*s3*t350 + Scalar(6.7248)*t154 + c3*t349;
+  const Scalar t333 = c3*t331 - Scalar(0.6841817186644773)*s3*t330 - Scalar(21.27093596059113)*t143;
+  const Scalar t334 = Scalar(1.4616)*s3*t331 + Scalar(6.7248)*t138 + c3*t330;
+  const Scalar t335 = c23*s23;
+  const Scalar t336 = (c23*c23);
+  const Scalar t337 = t335 - Scalar(0.029444357416787054)*t336;
+  const Scalar t338 = (s23*s23);
+  const Scalar t339 = t335 - Scalar(33.962364532019706)*t338;
   // Link 3, outward
-  const Scalar t354 = c23*s23;
-  const Scalar t355 = (c23*c23);
-  const Scalar t356 = t354 - Scalar(0.029444357416787054)*t355;
-  const Scalar t357 = -Scalar(33.962364532019706)*t356;
-  const Scalar t358 = (s23*s23);
-  const Scalar t359 = t354 - Scalar(33.962364532019706)*t358;
-  const Scalar t360 = t359;
-  const Scalar t361 = Scalar(17.111320790816325)*t46 + t355;
-  const Scalar t362 = Scalar(1.9847891899874475)*t354 + t46;
-  const Scalar t363 = Scalar(0.5038318452380952)*t362;
-  const Scalar t364 = Scalar(0.029444357416787054)*t44 + t42;
-  const Scalar t365 = t354 - Scalar(0.03562926694449668)*t355;
-  const Scalar t366 = Scalar(28.066813767395253)*t365 + t358;
-  const Scalar t367 = Scalar(0.028683086443649003)*t366 + t364;
-  const Scalar t368 = -Scalar(34.863751568876914)*t367;
+  const Scalar t340 = Scalar(17.111320790816325)*t38 + t336;
+  const Scalar t341 = Scalar(1.9847891899874475)*t335 + t38;
+  const Scalar t342 = Scalar(0.029444357416787054)*t36 + t34;
+  const Scalar t343 = t335 - Scalar(0.03562926694449668)*t336;
+  const Scalar t344 = Scalar(28.066813767395253)*t343 + t338;
+  const Scalar t345 = Scalar(0.028683086443649003)*t344 + t342;
+  const Scalar t346 = t335 - Scalar(0.04687139228815516)*t336;
+  const Scalar t347 = Scalar(1.0030106530801297)*t346 + t34;
   // Link 4, outward
-  const Scalar t369 = t354 - Scalar(0.04687139228815516)*t355;
-  const Scalar t370 = Scalar(1.0030106530801297)*t369 + t42;
-  const Scalar t371 = -Scalar(21.27093596059113)*t370;
-  const Scalar t372 = Scalar(4.600985221674877)*c4*t46 + s4*t371;
-  const Scalar t373 = c23*t18;
-  const Scalar t374 = c23*t16;
-  const Scalar t375 = t16*t18;
+  const Scalar t348 = Scalar(4.600985221674877)*c4*t38 - Scalar(21.27093596059113)*s4*t347;
+  const Scalar t349 = c23*t12;
+  const Scalar t350 = c23*t11;
+  const Scalar t351 = t11*t12;
+  const Scalar t352 = Scalar(1.0030106530801297)*t338 + t36;
+  const Scalar t353 = t335 - Scalar(21.27093596059113)*t352;
   // Link 5, outward
-  const Scalar t376 = Scalar(1.0030106530801297)*t358 + t44;
-  const Scalar t377 = t354 - Scalar(21.27093596059113)*t376;
-  const Scalar t378 = t377;
-  const Scalar t379 = c4*t371 - Scalar(4.600985221674877)*s4*t46;
-  const Scalar t380 = c5*t379 - s5*t378;
-  const Scalar t381 = t21*t24;
-  const Scalar t382 = t381;
-  const Scalar t383 = (t21*t21);
-  const Scalar t384 = (t18*t18);
-  const Scalar t385 = t383 + t384;
-  const Scalar t386 = t18*t24;
-  const Scalar t387 = t386;
-  const Scalar t388 = t386 - Scalar(0.09104273078360534)*t372;
-  const Scalar t389 = t18*t21;
-  const Scalar t390 = t381 - Scalar(0.24142715559960357)*t380;
+  const Scalar t354 = -Scalar(21.27093596059113)*c4*t347 - Scalar(4.600985221674877)*s4*t38;
+  const Scalar t355 = c5*t354 - s5*t353;
+  const Scalar t356 = t15*t18;
+  const Scalar t357 = (t15*t15);
+  const Scalar t358 = (t12*t12);
+  const Scalar t359 = t357 + t358;
+  const Scalar t360 = t12*t18;
+  const Scalar t361 = t360 - Scalar(0.09104273078360534)*t348;
+  const Scalar t362 = t12*t15;
+  const Scalar t363 = t356 - Scalar(0.24142715559960357)*t355;
   // Link 6, outward
-  const Scalar t391 = t24*t30;
-  const Scalar t392 = t24*t27;
+  const Scalar t364 = t18*t24;
+  const Scalar t365 = t18*t21;
   // Link 5, inward
-  const Scalar t393 = c6*t391 - Scalar(16.054)*t388 - s6*t392;
-  const Scalar t394 = c6*t392 + s6*t391 - Scalar(6.054)*t390;
-  const Scalar t395 = c5*t382;
-  const Scalar t396 = s5*t385 + t395;
-  const Scalar t397 = s5*t382;
-  const Scalar t398 = c5*t385 - t397;
+  const Scalar t366 = c6*t364 - Scalar(16.054)*t361 - s6*t365;
+  const Scalar t367 = c6*t365 + s6*t364 - Scalar(6.054)*t363;
+  const Scalar t368 = c5*t356;
+  const Scalar t369 = s5*t359 + t368;
+  const Scalar t370 = s5*t356;
+  const Scalar t371 = c5*t359 - t370;
   // Link 4, inward
-  const Scalar t399 = s5*t389;
-  const Scalar t400 = t373 - Scalar(0.25)*t399;
-  const Scalar t401 = Scalar(40)*t400 + c5*t393;
-  const Scalar t402 = Scalar(0.03076923076923077)*t394 + t374;
-  const Scalar t403 = c5*t389;
-  const Scalar t404 = t375 - Scalar(1.3333333333333333)*t403;
-  const Scalar t405 = Scalar(0.1)*s5*t393 - Scalar(0.75)*t404;
-  const Scalar t406 = c4*t396 + s4*t387;
-  const Scalar t407 = c4*t387 - s4*t396;
+  const Scalar t372 = s5*t362;
+  const Scalar t373 = t349 - Scalar(0.25)*t372;
+  const Scalar t374 = Scalar(40)*t373 + c5*t366;
+  const Scalar t375 = Scalar(0.03076923076923077)*t367 + t350;
+  const Scalar t376 = c5*t362;
+  const Scalar t377 = t351 - Scalar(1.3333333333333333)*t376;
+  const Scalar t378 = Scalar(0.1)*s5*t366 - Scalar(0.75)*t377;
+  const Scalar t379 = c4*t369 + s4*t360;
+  const Scalar t380 = c4*t360 - s4*t369;
   // Link 3, inward
-  const Scalar t408 = t357 - Scalar(0.11349753694581281)*t406;
-  const Scalar t409 = t360 - Scalar(0.11349753694581281)*t398;
-  const Scalar t410 = t361 - Scalar(0.26516326530612244)*t407;
-  const Scalar t411 = Scalar(0.008503401360544218)*c4*t401 + t410
-      - Scalar(0.2763605442176871)*s4*t402;
-  const Scalar t412 = t363 - Scalar(0.012428571428571428)*t407;
-  const Scalar t413 = t412 - Scalar(0.08503401360544217)*t405;
-  const Scalar t414 = t368 - Scalar(0.005477419906997975)*t398;
-  const Scalar t415 = t406 - Scalar(8.557202676441161)*t414;
-  const Scalar t416 = Scalar(0.03076923076923077)*s4*t401 + c4*t402
-      - Scalar(0.9594830769230769)*t415;
-  const Scalar t417 = c3*t408 + s3*t409;
-  const Scalar t418 = c3*t409 - s3*t408;
+  const Scalar t381 = -Scalar(0.11349753694581281)*t379 - Scalar(33.962364532019706)*t337;
+  const Scalar t382 = t339 - Scalar(0.11349753694581281)*t371;
+  const Scalar t383 = t340 - Scalar(0.26516326530612244)*t380;
+  const Scalar t384 = Scalar(0.008503401360544218)*c4*t374 + t383
+      - Scalar(0.2763605442176871)*s4*t375;
+  const Scalar t385 = Scalar(0.5038318452380952)*t341 - Scalar(0.012428571428571428)*t380;
+  const Scalar t386 = t385 - Scalar(0.08503401360544217)*t378;
+  const Scalar t387 = -Scalar(0.005477419906997975)*t371 - Scalar(34.863751568876914)*t345;
+  const Scalar t388 = t379 - Scalar(8.557202676441161)*t387;
+  const Scalar t389 = Scalar(0.03076923076923077)*s4*t374 + c4*t375
+      - Scalar(0.9594830769230769)*t388;
+  const Scalar t390 = c3*t381 + s3*t382;
+  const Scalar t391 = c3*t382 - s3*t381;
   // Link 2, inward
-  const Scalar t419 = Scalar(0.18311922470137482)*t416 + t40 - Scalar(1.5434027777777777)*t418;
-  const Scalar t420 = c2*t417 + s2*t418;
-  const Scalar t421 = c2*t34;
-  const Scalar t422 = s2*t37;
-  const Scalar t423 = t421 + t422;
-  const Scalar t424 = t423 - Scalar(0.006685390150147935)*t420;
-  const Scalar t425 = t39 - Scalar(0.7444827586206897)*t407;
-  const Scalar t426 = t417 - Scalar(0.7048026919547262)*t425;
-  const Scalar t427 = Scalar(0.5038318452380952)*t426 + c3*t413 - s3*t411;
-  const Scalar t428 = Scalar(1.4188368055555556)*t418 + t38;
-  const Scalar t429 = c3*t411 + s3*t413 - Scalar(0.3551020408163265)*t428;
-  const Scalar t430 = Scalar(196.47665072278912)*t424 + c2*t427 - s2*t429;
+  const Scalar t392 = Scalar(0.18311922470137482)*t389 + t32 - Scalar(1.5434027777777777)*t391;
+  const Scalar t393 = c2*t390 + s2*t391;
+  const Scalar t394 = -Scalar(0.027505605189180073)*c2*t27;
+  const Scalar t395 = s2*t29;
+  const Scalar t396 = t394 + t395;
+  const Scalar t397 = t396 - Scalar(0.006685390150147935)*t393;
+  const Scalar t398 = t31 - Scalar(0.7444827586206897)*t380;
+  const Scalar t399 = t390 - Scalar(0.7048026919547262)*t398;
+  const Scalar t400 = Scalar(0.5038318452380952)*t399 + c3*t386 - s3*t384;
+  const Scalar t401 = Scalar(1.4188368055555556)*t391 + t30;
+  const Scalar t402 = c3*t384 + s3*t386 - Scalar(0.3551020408163265)*t401;
+  const Scalar t403 = Scalar(196.47665072278912)*t397 + c2*t400 - s2*t402;
   // Link 4, outward
-  const Scalar t431 = t15 - s4;
-  const Scalar t432 = c4 + t17;
-  const Scalar t433 = c23*c4;
-  const Scalar t434 = c23*s4;
-  const Scalar t435 = Scalar(1) + Scalar(21.27093596059113)*t166 - Scalar(21.334975369458128)*t369;
-  const Scalar t436 = Scalar(0.04687139228815516)*s23 + c23;
-  const Scalar t437 = t436 - Scalar(0.10782729161856384)*t168;
-  const Scalar t438 = c23*t432 - Scalar(0.1875)*t433;
-  const Scalar t439 = c23*t431;
-  const Scalar t440 = s23 - Scalar(0.1875)*t431*t432;
+  const Scalar t404 = t11 - s4;
+  const Scalar t405 = c4 + t12;
+  const Scalar t406 = c23*c4;
+  const Scalar t407 = c23*s4;
+  const Scalar t408 = Scalar(1) + Scalar(21.27093596059113)*t150 - Scalar(21.334975369458128)*t346;
+  const Scalar t409 = Scalar(0.04687139228815516)*s23 + c23;
+  const Scalar t410 = t409 - Scalar(0.10782729161856384)*t152;
+  const Scalar t411 = c23*t405 - Scalar(0.1875)*t406;
+  const Scalar t412 = c23*t404;
+  const Scalar t413 = s23 - Scalar(0.1875)*t404*t405;
   // Link 5, outward
-  const Scalar t441 = c5*t431 + t19;
-  const Scalar t442 = t22 - s5*t431;
-  const Scalar t443 = c5*t433 - s23*s5;
-  const Scalar t444 = Scalar(21.27093596059113)*t167 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t358 - t354;
-  const Scalar t445 = Scalar(42.669950738916256)*s4*t437 + c4*t435;
-  const Scalar t446 = t441*t442;
-  const Scalar t447 = t434 - t446;
-  const Scalar t448 = (t432*t432) + (t441*t441);
-  const Scalar t449 = t432*t442;
-  const Scalar t450 = t443 + t449;
-  const Scalar t451 = c4*t437 - Scalar(0.02343569614407758)*s4*t435;
-  const Scalar t452 = c5*t445 + s5*t444;
+  const Scalar t414 = c5*t404 + t13;
+  const Scalar t415 = t16 - s5*t404;
+  const Scalar t416 = c5*t406 - s23*s5;
+  const Scalar t417 = Scalar(21.27093596059113)*t151 + Scalar(21.334975369458128)
+      + Scalar(21.334975369458128)*t338 - t335;
+  const Scalar t418 = Scalar(42.669950738916256)*s4*t410 + c4*t408;
+  const Scalar t419 = t414*t415;
+  const Scalar t420 = t407 - t419;
+  const Scalar t421 = (t405*t405) + (t414*t414);
+  const Scalar t422 = t405*t415;
+  const Scalar t423 = t416 + t422;
+  const Scalar t424 = c4*t410 - Scalar(0.02343569614407758)*s4*t408;
+  const Scalar t425 = c5*t418 + s5*t417;
   // Link 6, outward
-  const Scalar t453 = c6*t432 + s6*t441;
-  const Scalar t454 = t442*t453;
-  const Scalar t455 = c6*t441 - s6*t432;
-  const Scalar t456 = t442*t455;
-  const Scalar t457 = c5*s23 + s5*t433;
+  const Scalar t426 = c6*t405 + s6*t414;
+  const Scalar t427 = t415*t426;
+  const Scalar t428 = c6*t414 - s6*t405;
+  const Scalar t429 = t415*t428;
+  const Scalar t430 = c5*s23 + s5*t406;
   // Link 6, inward
-  const Scalar t458 = c6*t454 - s6*t456;
-  const Scalar t459 = c6*t456 + s6*t454;
+  const Scalar t431 = c6*t427 - s6*t429;
+  const Scalar t432 = c6*t429 + s6*t427;
   // Link 5, inward
-  const Scalar t460 = t443 - Scalar(0.16518004625041294)*t458;
-  const Scalar t461 = Scalar(0.3771022798056559)*t460 + t449;
-  const Scalar t462 = Scalar(3.884788837672854)*t451 + t461;
-  const Scalar t463 = Scalar(0.1)*t457 + t432*t441;
-  const Scalar t464 = Scalar(0.062289772019434406)*t459 + t434;
-  const Scalar t465 = t446 - Scalar(2.6518004625041294)*t464;
-  const Scalar t466 = Scalar(0.09104273078360534)*t452 - Scalar(0.3771022798056559)*t465;
-  const Scalar t467 = c5*t447 - s5*t448;
-  const Scalar t468 = c5*t448 + s5*t447;
+  const Scalar t433 = t416 - Scalar(0.16518004625041294)*t431;
+  const Scalar t434 = Scalar(0.3771022798056559)*t433 + t422;
+  const Scalar t435 = Scalar(3.884788837672854)*t424 + t434;
+  const Scalar t436 = Scalar(0.1)*t430 + t405*t414;
+  const Scalar t437 = Scalar(0.062289772019434406)*t432 + t407;
+  const Scalar t438 = t419 - Scalar(2.6518004625041294)*t437;
+  const Scalar t439 = Scalar(0.09104273078360534)*t425 - Scalar(0.3771022798056559)*t438;
+  const Scalar t440 = c5*t420 - s5*t421;
+  const Scalar t441 = c5*t421 + s5*t420;
   // Link 4, inward
-  const Scalar t469 = s5*t463;
-  const Scalar t470 = t438 - Scalar(0.25)*t469;
-  const Scalar t471 = c5*t462 - Scalar(2.4915908807773763)*t470;
-  const Scalar t472 = Scalar(0.49396923076923077)*t466 + t439;
-  const Scalar t473 = c5*t463;
-  const Scalar t474 = Scalar(0.25)*t473 + t440;
-  const Scalar t475 = Scalar(4)*t474 - Scalar(1.6054)*s5*t462;
-  const Scalar t476 = c4*t467 - s4*t450;
-  const Scalar t477 = c4*t450 + s4*t467;
+  const Scalar t442 = s5*t436;
+  const Scalar t443 = t411 - Scalar(0.25)*t442;
+  const Scalar t444 = c5*t435 - Scalar(2.4915908807773763)*t443;
+  const Scalar t445 = Scalar(0.49396923076923077)*t439 + t412;
+  const Scalar t446 = c5*t436;
+  const Scalar t447 = Scalar(0.25)*t446 + t413;
+  const Scalar t448 = Scalar(4)*t447 - Scalar(1.6054)*s5*t435;
+  const Scalar t449 = c4*t440 - s4*t423;
+  const Scalar t450 = c4*t423 + s4*t440;
   // Link 3, inward
-  const Scalar t478 = Scalar(0.11349753694581281)*t476 + Scalar(1)
-      - Scalar(33.962364532019706)*t356;
-  const Scalar t479 = Scalar(0.003341862043757506)*t468 + Scalar(1)
-      - Scalar(0.029444357416787054)*t359;
-  const Scalar t480 = Scalar(0.001670931021878753)*t477 + Scalar(0.029444357416787054)*s23 + c23;
-  const Scalar t481 = Scalar(0.03484244220149716)*s23 + c23;
-  const Scalar t482 = Scalar(491.19419511147026)*t481 + t477;
-  const Scalar t483 = t355 - Scalar(0.26516326530612244)*t482;
-  const Scalar t484 = Scalar(0.13651360544217686)*c4*t471 + Scalar(0.2763605442176871)*s4*t472
-      + Scalar(1) - Scalar(17.111320790816325)*t168 - t483;
-  const Scalar t485 = Scalar(0.6338150294297488)*s23 + c23;
-  const Scalar t486 = Scalar(365.1354166666667)*t485 + t477;
-  const Scalar t487 = Scalar(0.0027387099534989874)*t486 + Scalar(0.018737752829084478)*t475
-      - Scalar(0.11102235662187734)*t168 - Scalar(0.22035597327003345)*t354;
-  const Scalar t488 = t468 - Scalar(21.334975369458128)*t476;
-  const Scalar t489 = Scalar(0.1217953933890491)*c4*t472 + Scalar(34.863751568876914)*t166
-      - Scalar(0.005477419906997975)*t488 - Scalar(0.06016317678362444)*s4*t471
-      - Scalar(1.0265407620840823)*t167 - t366;
-  const Scalar t490 = c3*t478 - Scalar(33.962364532019706)*s3*t479;
-  const Scalar t491 = Scalar(0.029444357416787054)*s3*t478 + c3*t479;
+  const Scalar t451 = Scalar(0.11349753694581281)*t449 + Scalar(1)
+      - Scalar(33.962364532019706)*t337;
+  const Scalar t452 = Scalar(0.003341862043757506)*t441 + Scalar(1)
+      - Scalar(0.029444357416787054)*t339;
+  const Scalar t453 = Scalar(0.001670931021878753)*t450 + Scalar(0.029444357416787054)*s23 + c23;
+  const Scalar t454 = Scalar(0.03484244220149716)*s23 + c23;
+  const Scalar t455 = Scalar(491.19419511147026)*t454 + t450;
+  const Scalar t456 = t336 - Scalar(0.26516326530612244)*t455;
+  const Scalar t457 = Scalar(0.13651360544217686)*c4*t444 + Scalar(0.2763605442176871)*s4*t445
+      + Scalar(1) - Scalar(17.111320790816325)*t152 - t456;
+  const Scalar t458 = Scalar(0.6338150294297488)*s23 + c23;
+  const Scalar t459 = Scalar(365.1354166666667)*t458 + t450;
+  const Scalar t460 = Scalar(0.0027387099534989874)*t459 + Scalar(0.018737752829084478)*t448
+      - Scalar(0.11102235662187734)*t152 - Scalar(0.22035597327003345)*t335;
+  const Scalar t461 = t441 - Scalar(21.334975369458128)*t449;
+  const Scalar t462 = Scalar(0.1217953933890491)*c4*t445 + Scalar(34.863751568876914)*t150
+      - Scalar(0.005477419906997975)*t461 - Scalar(0.06016317678362444)*s4*t444
+      - Scalar(1.0265407620840823)*t151 - t344;
+  const Scalar t463 = c3*t451 - Scalar(33.962364532019706)*s3*t452;
+  const Scalar t464 = Scalar(0.029444357416787054)*s3*t451 + c3*t452;
   // Link 2, inward
-  const Scalar t492 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t491 - t36;
-  const Scalar t493 = Scalar(1) - Scalar(0.006685390150147935)*t490
-      - Scalar(0.027505605189180073)*t33;
-  const Scalar t494 = c2*t493 - s2*t492;
-  const Scalar t495 = Scalar(0.0031844638521629355)*t490 + t480;
-  const Scalar t496 = Scalar(12.779739583333333)*c3*t487 + Scalar(693.3295204741379)
-      + Scalar(8.5)*c2 + Scalar(958.9686314655172)*s2 + s2*t163 - Scalar(2.8160919540229883)*s3*t484
-      - Scalar(445.54966594827584)*t495;
-  const Scalar t497 = Scalar(12.779739583333333)*s3*t487 + Scalar(16.21875)
-      + Scalar(2.8160919540229883)*c3*t484 + Scalar(8.5)*s2 + c2*t163
-      - Scalar(48.187052801724136)*t491 - Scalar(958.9686314655172)*c2;
+  const Scalar t465 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t464 - t29;
+  const Scalar t466 = Scalar(1) - Scalar(0.006685390150147935)*t463
+      - Scalar(0.027505605189180073)*t27;
+  const Scalar t467 = c2*t466 - s2*t465;
+  const Scalar t468 = Scalar(0.0031844638521629355)*t463 + t453;
+  const Scalar t469 = Scalar(12.779739583333333)*c3*t460 + Scalar(693.3295204741379)
+      + Scalar(8.5)*c2 + Scalar(958.9686314655172)*s2 + s2*t147 - Scalar(2.8160919540229883)*s3*t457
+      - Scalar(445.54966594827584)*t468;
+  const Scalar t470 = Scalar(12.779739583333333)*s3*t460 + Scalar(16.21875)
+      + Scalar(2.8160919540229883)*c3*t457 + Scalar(8.5)*s2 + c2*t147
+      - Scalar(48.187052801724136)*t464 - Scalar(958.9686314655172)*c2;
   // Link 4, outward
-  const Scalar t498 = Scalar(1) - Scalar(21.27093596059113)*t370;
-  const Scalar t499 = t436 - Scalar(0.10782729161856384)*t46;
+  const Scalar t471 = Scalar(1) - Scalar(21.27093596059113)*t347;
+  const Scalar t472 = t409 - Scalar(0.10782729161856384)*t38;
   // Link 5, outward
-  const Scalar t500 = Scalar(21.334975369458128) - t377;
-  const Scalar t501 = Scalar(42.669950738916256)*s4*t499 + c4*t498;
-  const Scalar t502 = c4*t499 - Scalar(0.02343569614407758)*s4*t498;
-  const Scalar t503 = c5*t501 + s5*t500;
+  const Scalar t473 = Scalar(21.334975369458128) - t353;
+  const Scalar t474 = Scalar(42.669950738916256)*s4*t472 + c4*t471;
+  const Scalar t475 = c4*t472 - Scalar(0.02343569614407758)*s4*t471;
+  const Scalar t476 = c5*t474 + s5*t473;
   // Link 5, inward
-  const Scalar t504 = Scalar(3.884788837672854)*t502 + t461;
-  const Scalar t505 = Scalar(0.09104273078360534)*t503 - Scalar(0.3771022798056559)*t465;
+  const Scalar t477 = Scalar(3.884788837672854)*t475 + t434;
+  const Scalar t478 = Scalar(0.09104273078360534)*t476 - Scalar(0.3771022798056559)*t438;
   // Link 4, inward
-  const Scalar t506 = c5*t504 - Scalar(2.4915908807773763)*t470;
-  const Scalar t507 = Scalar(0.49396923076923077)*t505 + t439;
-  const Scalar t508 = Scalar(4)*t474 - Scalar(1.6054)*s5*t504;
+  const Scalar t479 = c5*t477 - Scalar(2.4915908807773763)*t443;
+  const Scalar t480 = Scalar(0.49396923076923077)*t478 + t412;
+  const Scalar t481 = Scalar(4)*t447 - Scalar(1.6054)*s5*t477;
   // Link 3, inward
-  const Scalar t509 = Scalar(0.13651360544217686)*c4*t506 + Scalar(0.2763605442176871)*s4*t507
-      + Scalar(1) - Scalar(17.111320790816325)*t46 - t483;
-  const Scalar t510 = Scalar(0.0027387099534989874)*t486 + Scalar(0.018737752829084478)*t508
-      - Scalar(0.11102235662187734)*t362;
-  const Scalar t511 = Scalar(0.1217953933890491)*c4*t507 - Scalar(0.005477419906997975)*t488
-      - Scalar(0.06016317678362444)*s4*t506 - Scalar(34.863751568876914)*t367;
+  const Scalar t482 = Scalar(0.13651360544217686)*c4*t479 + Scalar(0.2763605442176871)*s4*t480
+      + Scalar(1) - Scalar(17.111320790816325)*t38 - t456;
+  const Scalar t483 = Scalar(0.0027387099534989874)*t459 + Scalar(0.018737752829084478)*t481
+      - Scalar(0.11102235662187734)*t341;
+  const Scalar t484 = Scalar(0.1217953933890491)*c4*t480 - Scalar(0.005477419906997975)*t461
+      - Scalar(0.06016317678362444)*s4*t479 - Scalar(34.863751568876914)*t345;
   // Link 2, inward
-  const Scalar t512 = Scalar(0.22705165731809812)*s2*t491 + t423
-      - Scalar(0.006685390150147935)*c2*t490;
-  const Scalar t513 = Scalar(0.07824885581425678)*t39 + c3*t510
-      - Scalar(0.22035597327003345)*s3*t509 - Scalar(34.863751568876914)*t495;
-  const Scalar t514 = Scalar(0.3551020408163265)*t38 + Scalar(4.5381116071428576)*s3*t510 + c3*t509
-      - Scalar(17.111320790816325)*t491;
+  const Scalar t485 = Scalar(0.22705165731809812)*s2*t464 + t396
+      - Scalar(0.006685390150147935)*c2*t463;
+  const Scalar t486 = Scalar(0.07824885581425678)*t31 + c3*t483
+      - Scalar(0.22035597327003345)*s3*t482 - Scalar(34.863751568876914)*t468;
+  const Scalar t487 = Scalar(0.3551020408163265)*t30 + Scalar(4.5381116071428576)*s3*t483 + c3*t482
+      - Scalar(17.111320790816325)*t464;
   // Link 4, outward
-  const Scalar t515 = Scalar(1) + c23;
+  const Scalar t488 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t516 = s5*t515 + t20;
-  const Scalar t517 = c5*t515 - t23;
-  const Scalar t518 = c5*t18;
-  const Scalar t519 = t516*t517;
-  const Scalar t520 = t16 - t519;
-  const Scalar t521 = (t516*t516) + t384;
-  const Scalar t522 = t18*t517;
-  const Scalar t523 = t522 - t518;
+  const Scalar t489 = s5*t488 + t14;
+  const Scalar t490 = c5*t488 - t17;
+  const Scalar t491 = c5*t12;
+  const Scalar t492 = t489*t490;
+  const Scalar t493 = t11 - t492;
+  const Scalar t494 = (t489*t489) + t358;
+  const Scalar t495 = t12*t490;
+  const Scalar t496 = t495 - t491;
   // Link 6, outward
-  const Scalar t524 = s6*t516 + t28;
-  const Scalar t525 = t517*t524;
-  const Scalar t526 = c6*t516 - t25;
-  const Scalar t527 = t517*t526;
-  const Scalar t528 = s5*t18;
+  const Scalar t497 = s6*t489 + t22;
+  const Scalar t498 = t490*t497;
+  const Scalar t499 = c6*t489 - t19;
+  const Scalar t500 = t490*t499;
+  const Scalar t501 = s5*t12;
   // Link 5, inward
-  const Scalar t529 = Scalar(1.4616)*t372 + Scalar(6.054)*t518 + c6*t525 - Scalar(16.054)*t522
-      - s6*t527;
-  const Scalar t530 = t18*t516 - Scalar(0.1)*t528;
-  const Scalar t531 = Scalar(1.4616)*t380 + Scalar(16.054)*t16 + c6*t527 + s6*t525
-      - Scalar(6.054)*t519;
-  const Scalar t532 = c5*t520 - s5*t521;
-  const Scalar t533 = c5*t521 + s5*t520;
+  const Scalar t502 = Scalar(1.4616)*t348 + Scalar(6.054)*t491 + c6*t498 - Scalar(16.054)*t495
+      - s6*t500;
+  const Scalar t503 = t12*t489 - Scalar(0.1)*t501;
+  const Scalar t504 = Scalar(1.4616)*t355 + Scalar(16.054)*t11 + c6*t500 + s6*t498
+      - Scalar(6.054)*t492;
+  const Scalar t505 = c5*t493 - s5*t494;
+  const Scalar t506 = c5*t494 + s5*t493;
   // Link 4, inward
-  const Scalar t534 = Scalar(40)*t18*t515 + Scalar(7.5)*t18 + c5*t529 - Scalar(10)*s5*t530;
-  const Scalar t535 = Scalar(0.03076923076923077)*t531 + t16*t515;
-  const Scalar t536 = Scalar(0.1)*s5*t529 + c5*t530 - Scalar(0.75)*t375;
-  const Scalar t537 = c4*t532 - s4*t523;
-  const Scalar t538 = c4*t523 + s4*t532;
+  const Scalar t507 = Scalar(40)*t12*t488 + Scalar(7.5)*t12 + c5*t502 - Scalar(10)*s5*t503;
+  const Scalar t508 = Scalar(0.03076923076923077)*t504 + t11*t488;
+  const Scalar t509 = Scalar(0.1)*s5*t502 + c5*t503 - Scalar(0.75)*t351;
+  const Scalar t510 = c4*t505 - s4*t496;
+  const Scalar t511 = c4*t496 + s4*t505;
   // Link 3, inward
-  const Scalar t539 = Scalar(0.11349753694581281)*t537 + t357;
-  const Scalar t540 = t360 - Scalar(0.11349753694581281)*t533;
-  const Scalar t541 = Scalar(117.6)*t361 + c4*t534 - Scalar(31.1832)*t538 - Scalar(32.5)*s4*t535;
-  const Scalar t542 = t363 - Scalar(0.012428571428571428)*t538 - Scalar(0.08503401360544217)*t536;
-  const Scalar t543 = Scalar(0.03076923076923077)*s4*t534 + Scalar(0.9594830769230769)*t537
-      + Scalar(8.210491153846155)*t368 + c4*t535 - Scalar(0.04497230769230769)*t533;
-  const Scalar t544 = c3*t539 + s3*t540;
-  const Scalar t545 = c3*t540 - s3*t539;
+  const Scalar t512 = Scalar(0.11349753694581281)*t510 - Scalar(33.962364532019706)*t337;
+  const Scalar t513 = t339 - Scalar(0.11349753694581281)*t506;
+  const Scalar t514 = Scalar(117.6)*t340 + c4*t507 - Scalar(31.1832)*t511 - Scalar(32.5)*s4*t508;
+  const Scalar t515 = Scalar(0.5038318452380952)*t341 - Scalar(0.012428571428571428)*t511
+      - Scalar(0.08503401360544217)*t509;
+  const Scalar t516 = Scalar(0.03076923076923077)*s4*t507 + Scalar(0.9594830769230769)*t510
+      + c4*t508 - Scalar(0.04497230769230769)*t506 - Scalar(286.24852384615383)*t345;
+  const Scalar t517 = c3*t512 + s3*t513;
+  const Scalar t518 = c3*t513 - s3*t512;
   // Link 2, inward
-  const Scalar t546 = c2*t544 + s2*t545;
-  const Scalar t547 = t423 - Scalar(0.006685390150147935)*t546;
-  const Scalar t548 = Scalar(0.2643673469387755)*t538 + Scalar(0.5038318452380952)*t544 + c3*t542
-      - Scalar(0.008503401360544218)*s3*t541 - Scalar(0.3551020408163265)*t39;
-  const Scalar t549 = Scalar(117.6)*s3*t542 + c3*t541 - Scalar(41.76)*t38 - Scalar(59.250625)*t545;
+  const Scalar t519 = c2*t517 + s2*t518;
+  const Scalar t520 = t396 - Scalar(0.006685390150147935)*t519;
+  const Scalar t521 = Scalar(0.2643673469387755)*t511 + Scalar(0.5038318452380952)*t517 + c3*t515
+      - Scalar(0.008503401360544218)*s3*t514 - Scalar(0.3551020408163265)*t31;
+  const Scalar t522 = Scalar(117.6)*s3*t515 + c3*t514 - Scalar(41.76)*t30 - Scalar(59.250625)*t518;
   // Link 5, outward
-  const Scalar t550 = Scalar(1) + t18;
-  const Scalar t551 = (t550*t550) + t383;
-  const Scalar t552 = t24*t550;
-  const Scalar t553 = t24 + t552;
+  const Scalar t523 = Scalar(1) + t12;
+  const Scalar t524 = (t523*t523) + t357;
+  const Scalar t525 = t18*t523;
+  const Scalar t526 = t18 + t525;
   // Link 6, outward
-  const Scalar t554 = c6*t550 + t29;
-  const Scalar t555 = t24*t554;
-  const Scalar t556 = t26 - s6*t550;
-  const Scalar t557 = t24*t556;
+  const Scalar t527 = c6*t523 + t23;
+  const Scalar t528 = t18*t527;
+  const Scalar t529 = t20 - s6*t523;
+  const Scalar t530 = t18*t529;
   // Link 5, inward
-  const Scalar t558 = Scalar(1.4616)*t372 + c6*t555 - Scalar(16.054)*t552 - Scalar(6.054)*t24
-      - s6*t557;
-  const Scalar t559 = Scalar(10)*t21*t550 + t21;
-  const Scalar t560 = c6*t557 + s6*t555 - Scalar(6.054)*t390;
-  const Scalar t561 = s5*t551 + t395;
-  const Scalar t562 = c5*t551 - t397;
+  const Scalar t531 = Scalar(1.4616)*t348 + c6*t528 - Scalar(16.054)*t525 - Scalar(6.054)*t18
+      - s6*t530;
+  const Scalar t532 = Scalar(10)*t15*t523 + t15;
+  const Scalar t533 = c6*t530 + s6*t528 - Scalar(6.054)*t363;
+  const Scalar t534 = s5*t524 + t368;
+  const Scalar t535 = c5*t524 - t370;
   // Link 4, inward
-  const Scalar t563 = Scalar(40)*t373 + c5*t558 - s5*t559;
-  const Scalar t564 = Scalar(0.03076923076923077)*t560 + t374;
-  const Scalar t565 = c5*t559 + s5*t558 - Scalar(7.5)*t375;
-  const Scalar t566 = c4*t561 + s4*t553;
-  const Scalar t567 = c4*t553 - s4*t561;
+  const Scalar t536 = Scalar(40)*t349 + c5*t531 - s5*t532;
+  const Scalar t537 = Scalar(0.03076923076923077)*t533 + t350;
+  const Scalar t538 = c5*t532 + s5*t531 - Scalar(7.5)*t351;
+  const Scalar t539 = c4*t534 + s4*t526;
+  const Scalar t540 = c4*t526 - s4*t534;
   // Link 3, inward
-  const Scalar t568 = t357 - Scalar(0.11349753694581281)*t566;
-  const Scalar t569 = t360 - Scalar(0.11349753694581281)*t562;
-  const Scalar t570 = Scalar(117.6)*t361 + c4*t563 - Scalar(31.1832)*t567 - Scalar(32.5)*s4*t564;
-  const Scalar t571 = t363 - Scalar(0.008503401360544218)*t565 - Scalar(0.012428571428571428)*t567;
-  const Scalar t572 = Scalar(0.03076923076923077)*s4*t563 + Scalar(8.210491153846155)*t368 + c4*t564
-      - Scalar(0.04497230769230769)*t562 - Scalar(0.9594830769230769)*t566;
-  const Scalar t573 = c3*t568 + s3*t569;
-  const Scalar t574 = c3*t569 - s3*t568;
+  const Scalar t541 = -Scalar(0.11349753694581281)*t539 - Scalar(33.962364532019706)*t337;
+  const Scalar t542 = t339 - Scalar(0.11349753694581281)*t535;
+  const Scalar t543 = Scalar(117.6)*t340 + c4*t536 - Scalar(31.1832)*t540 - Scalar(32.5)*s4*t537;
+  const Scalar t544 = Scalar(0.5038318452380952)*t341 - Scalar(0.008503401360544218)*t538
+      - Scalar(0.012428571428571428)*t540;
+  const Scalar t545 = Scalar(0.03076923076923077)*s4*t536 + c4*t537
+      - Scalar(0.04497230769230769)*t535 - Scalar(0.9594830769230769)*t539
+      - Scalar(286.24852384615383)*t345;
+  const Scalar t546 = c3*t541 + s3*t542;
+  const Scalar t547 = c3*t542 - s3*t541;
   // Link 2, inward
-  const Scalar t575 = c2*t573 + s2*t574;
-  const Scalar t576 = t423 - Scalar(0.006685390150147935)*t575;
-  const Scalar t577 = Scalar(0.2643673469387755)*t567 + Scalar(0.5038318452380952)*t573 + c3*t571
-      - Scalar(0.008503401360544218)*s3*t570 - Scalar(0.3551020408163265)*t39;
-  const Scalar t578 = Scalar(117.6)*s3*t571 + c3*t570 - Scalar(41.76)*t38 - Scalar(59.250625)*t574;
+  const Scalar t548 = c2*t546 + s2*t547;
+  const Scalar t549 = t396 - Scalar(0.006685390150147935)*t548;
+  const Scalar t550 = Scalar(0.2643673469387755)*t540 + Scalar(0.5038318452380952)*t546 + c3*t544
+      - Scalar(0.008503401360544218)*s3*t543 - Scalar(0.3551020408163265)*t31;
+  const Scalar t551 = Scalar(117.6)*s3*t544 + c3*t543 - Scalar(41.76)*t30 - Scalar(59.250625)*t547;
   // Link 6, outward
-  const Scalar t579 = Scalar(1) + t24;
-  const Scalar t580 = t30*t579;
-  const Scalar t581 = t27*t579;
+  const Scalar t552 = Scalar(1) + t18;
+  const Scalar t553 = t24*t552;
+  const Scalar t554 = t21*t552;
   // Link 5, inward
-  const Scalar t582 = c6*t580 - Scalar(16.054)*t388 - s6*t581;
-  const Scalar t583 = c6*t581 + s6*t580 - Scalar(6.054)*t390;
+  const Scalar t555 = c6*t553 - Scalar(16.054)*t361 - s6*t554;
+  const Scalar t556 = c6*t554 + s6*t553 - Scalar(6.054)*t363;
   // Link 4, inward
-  const Scalar t584 = Scalar(40)*t400 + c5*t582;
-  const Scalar t585 = Scalar(0.03076923076923077)*t583 + t374;
-  const Scalar t586 = Scalar(0.1)*s5*t582 - Scalar(0.75)*t404;
+  const Scalar t557 = Scalar(40)*t373 + c5*t555;
+  const Scalar t558 = Scalar(0.03076923076923077)*t556 + t350;
+  const Scalar t559 = Scalar(0.1)*s5*t555 - Scalar(0.75)*t377;
   // Link 3, inward
-  const Scalar t587 = Scalar(117.6)*t410 + c4*t584 - Scalar(32.5)*s4*t585;
-  const Scalar t588 = t412 - Scalar(0.08503401360544217)*t586;
-  const Scalar t589 = Scalar(0.03076923076923077)*s4*t584 + c4*t585
-      - Scalar(0.9594830769230769)*t415;
+  const Scalar t560 = Scalar(117.6)*t383 + c4*t557 - Scalar(32.5)*s4*t558;
+  const Scalar t561 = t385 - Scalar(0.08503401360544217)*t559;
+  const Scalar t562 = Scalar(0.03076923076923077)*s4*t557 + c4*t558
+      - Scalar(0.9594830769230769)*t388;
   // Link 2, inward
-  const Scalar t590 = Scalar(0.5038318452380952)*t426 + c3*t588
-      - Scalar(0.008503401360544218)*s3*t587;
-  const Scalar t591 = Scalar(117.6)*s3*t588 + c3*t587 - Scalar(41.76)*t428;
-  const Scalar t592 = c2*t496 - s2*t497;
-  const Scalar t593 = s2*t514 - t430;
-  const Scalar t594 = s2*t549 - t151;
-  const Scalar t595 = c2*t548 - t430;
-  const Scalar t596 = c2*t577 - t430;
-  const Scalar t597 = c2*t590 - t430;
-  const Scalar t598 = c2*t180 - s2*t181;
-  const Scalar t599 = c2*t227 - s2*t228;
-  const Scalar t600 = c2*t266 - s2*t267;
-  const Scalar t601 = c2*t280 - s2*t281;
-  const Scalar t602 = c2*t291 - t123;
-  const Scalar t603 = c2*t301 + t162 - s2*t302 - t123;
-  const Scalar t604 = c2*t310 - t123;
-  const Scalar t605 = s2*t345 - t151;
-  const Scalar t606 = c2*t352 - t162;
-  const Scalar t607 = c2*t164 - t35 - t419;
-  const Scalar t608 = t40 - t419;
-  const Scalar t609 = t119 - t491;
-  const Scalar t610 = t98 - t258;
-  const Scalar t611 = t98 - t279;
-  const Scalar t612 = t119 - t221;
-  const Scalar t613 = t155 + t298;
-  const Scalar t614 = t119 - t260;
-  const Scalar t615 = t97 - t119;
-  const Scalar t616 = t146 - t328;
-  const Scalar t617 = t146 - t343;
-  const Scalar t618 = t155 - t351;
-  const Scalar t619 = t416 - t543;
-  const Scalar t620 = t416 - t572;
-  const Scalar t621 = t416 - t589;
-  const Scalar t622 = t95 - t258;
-  const Scalar t623 = t95 - t279;
-  const Scalar t624 = t117 - t143;
-  const Scalar t625 = t152 + t298;
-  const Scalar t626 = t143 - t328;
-  const Scalar t627 = t143 - t343;
-  const Scalar t628 = t152 - t351;
-  const Scalar t629 = t475 + t86 - t405;
-  const Scalar t630 = t115 + t508 - t405;
-  const Scalar t631 = t405 - t536;
-  const Scalar t632 = t405 - t586;
-  const Scalar t633 = t115 + t86;
-  const Scalar t634 = t86 - t211;
-  const Scalar t635 = t86 - t276;
-  const Scalar t636 = t115 - t286;
-  const Scalar t637 = t115 - t306;
-  const Scalar t638 = t137 - t340;
-  const Scalar t639 = t113 - t394;
-  const Scalar t640 = t131 + t394 - t531;
-  const Scalar t641 = t394 - t560;
-  const Scalar t642 = t394 - t583;
-  const Scalar t643 = t77 - t243;
-  const Scalar t644 = t77 - t274;
-  const Scalar t645 = t113 - t131;
-  const Scalar t646 = t131 - t319;
-  const Scalar t647 = t131 - t338;
-  B[0] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t494 - Scalar(0.0016704)*t592
-      - Scalar(0.004704)*t430;
-  B[1] = Scalar(0.004704)*t593 + Scalar(0.924226165)*t512 + Scalar(5.8464e-05)*t123
-      - Scalar(0.021347277)*c2*t513;
-  B[2] = Scalar(0.004704)*t595 + Scalar(0.924226165)*t547 - Scalar(4e-05)*t594;
-  B[3] = Scalar(0.004704)*t596 + Scalar(0.924226165)*t576 - Scalar(4e-05)*s2*t578
-      - Scalar(5.8464e-05)*t162;
-  B[4] = Scalar(0.004704)*t597 + Scalar(0.924226165)*t424 - Scalar(4e-05)*s2*t591;
-  B[5] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t179 + Scalar(5.8464e-05)*t123
-      - Scalar(0.00016)*t598;
-  B[6] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t225 + Scalar(4e-05)*t151
-      - Scalar(0.0004)*t599;
-  B[7] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t264 - Scalar(4e-05)*t600
-      - Scalar(5.8464e-05)*t162;
-  B[8] = Scalar(0.233911466)*t107 + Scalar(0.924226165)*t103 - Scalar(5.8464e-05)*t601;
-  B[9] = Scalar(0.004704)*s2*t292 + Scalar(4e-05)*t151 - Scalar(0.0061788125)*t290
-      - Scalar(5.8464e-05)*t602;
-  B[10] = -Scalar(0.0061788125)*t300 - Scalar(5.8464e-05)*t603;
-  B[11] = Scalar(0.004704)*s2*t311 - Scalar(0.0061788125)*t120 - Scalar(5.8464e-05)*t604;
-  B[12] = Scalar(0.00070128)*t331 + Scalar(0.00088432)*s2*t333 + Scalar(4e-05)*t151
-      - Scalar(0.00044)*c2*t332 - Scalar(5.8464e-05)*t162;
-  B[13] = Scalar(0.00070128)*t147 + Scalar(5.8464e-05)*c2*t344 - Scalar(4e-05)*t605;
-  B[14] = Scalar(0.00070128)*t156 + Scalar(5.8464e-05)*t606 - Scalar(4e-05)*s2*t353;
-  B[15] = Scalar(0.0070992)*t607 + Scalar(0.0106736385)*t489 + Scalar(0.372123081)*t491
-      - Scalar(0.00024216)*t98 - Scalar(0.233911466)*c2;
-  B[16] = Scalar(0.0070992)*t608 + Scalar(0.0106736385)*t511 - Scalar(0.372123081)*t609;
-  B[17] = Scalar(0.0013)*t543 + Scalar(0.0070992)*t608 - Scalar(0.010956925)*t545
-      - Scalar(4e-05)*t146;
-  B[18] = Scalar(0.0013)*t572 + Scalar(0.0070992)*t608 + Scalar(5.8464e-05)*t155
-      - Scalar(0.010956925)*t574;
-  B[19] = Scalar(0.0013)*t589 + Scalar(0.0070992)*t608 - Scalar(0.010956925)*t418;
-  B[20] = Scalar(1.488492324)*t97 - Scalar(0.00016)*t178 - Scalar(0.00024216)*t98
-      - Scalar(0.372123081)*t119;
-  B[21] = Scalar(0.372123081)*t221 - Scalar(0.00024216)*t98 - Scalar(0.0013)*t219
-      - Scalar(4e-05)*t146;
-  B[22] = Scalar(0.372123081)*t260 + Scalar(5.8464e-05)*t155 - Scalar(0.00024216)*t610;
-  B[23] = Scalar(0.372123081)*t97 - Scalar(0.00024216)*t611;
-  B[24] = -Scalar(0.0013)*t288 - Scalar(0.372123081)*t612 - Scalar(4e-05)*t146;
-  B[25] = Scalar(5.8464e-05)*t613 - Scalar(0.372123081)*t614;
-  B[26] = Scalar(0.00024216)*t308 + Scalar(0.372123081)*t615;
-  B[27] = Scalar(0.001243584)*t330 + Scalar(5.8464e-05)*t155 - Scalar(4e-05)*t616;
-  B[28] = Scalar(0.001243584)*t145 - Scalar(4e-05)*t617;
-  B[29] = Scalar(0.001243584)*t154 + Scalar(5.8464e-05)*t618;
-  B[30] = Scalar(0.0106736385)*t489 - Scalar(0.00024216)*t95 - Scalar(0.0013)*t416;
-  B[31] = Scalar(0.0106736385)*t511 + Scalar(4e-05)*t117 - Scalar(0.0013)*t416;
-  B[32] = -Scalar(0.0013)*t619 - Scalar(4e-05)*t143;
-  B[33] = Scalar(5.8464e-05)*t152 - Scalar(0.0013)*t620;
-  B[34] = -Scalar(0.0013)*t621;
-  B[35] = Scalar(4e-05)*t117 - Scalar(0.00016)*t178 - Scalar(0.00024216)*t95;
-  B[36] = -Scalar(0.00024216)*t95 - Scalar(0.0013)*t219 - Scalar(4e-05)*t143;
-  B[37] = Scalar(5.8464e-05)*t152 - Scalar(0.00024216)*t622;
-  B[38] = -Scalar(0.00024216)*t623;
-  B[39] = Scalar(4e-05)*t624 - Scalar(0.0013)*t288;
-  B[40] = Scalar(4e-05)*t117 + Scalar(5.8464e-05)*t625;
-  B[41] = Scalar(0.00024216)*t308 + Scalar(4e-05)*t117;
-  B[42] = Scalar(5.8464e-05)*t152 - Scalar(4e-05)*t626;
-  B[43] = -Scalar(4e-05)*t627;
-  B[44] = Scalar(5.8464e-05)*t628;
-  B[45] = -Scalar(0.0004)*t629;
-  B[46] = -Scalar(0.0004)*t630;
-  B[47] = Scalar(0.0004)*t631 + Scalar(4e-05)*t137;
-  B[48] = Scalar(0.0004)*t405 - Scalar(4e-05)*t565;
-  B[49] = Scalar(0.0004)*t632;
-  B[50] = -Scalar(0.0004)*t633 - Scalar(0.0012)*t175;
-  B[51] = Scalar(4e-05)*t137 - Scalar(0.0004)*t634;
-  B[52] = Scalar(4e-05)*t250 - Scalar(0.0004)*t86;
-  B[53] = -Scalar(0.0004)*t635;
-  B[54] = Scalar(4e-05)*t137 - Scalar(0.0004)*t636;
-  B[55] = Scalar(5.8464e-05)*t296 - Scalar(0.0004)*t115;
-  B[56] = -Scalar(0.0004)*t637;
-  B[57] = Scalar(4e-05)*t137 - Scalar(0.00044)*t323;
-  B[58] = Scalar(4e-05)*t638;
-  B[59] = -Scalar(4e-05)*t348;
-  B[60] = Scalar(0.00064216)*t466 - Scalar(0.00024216)*t77 - Scalar(4e-05)*t394;
-  B[61] = Scalar(0.00064216)*t505 + Scalar(4e-05)*t639;
-  B[62] = -Scalar(4e-05)*t640;
-  B[63] = -Scalar(4e-05)*t641;
-  B[64] = -Scalar(4e-05)*t642;
-  B[65] = Scalar(4e-05)*t113 - Scalar(0.00016)*t173 - Scalar(0.00024216)*t77;
-  B[66] = -Scalar(0.00024216)*t77 - Scalar(0.00064216)*t202 - Scalar(4e-05)*t131;
-  B[67] = -Scalar(0.00024216)*t643;
-  B[68] = -Scalar(0.00024216)*t644;
-  B[69] = Scalar(4e-05)*t645 - Scalar(0.00064216)*t283;
-  B[70] = Scalar(0.00024216)*t294 + Scalar(4e-05)*t113;
-  B[71] = Scalar(0.00024216)*t304 + Scalar(4e-05)*t113;
-  B[72] = -Scalar(4e-05)*t646;
-  B[73] = -Scalar(4e-05)*t647;
+  const Scalar t563 = Scalar(0.5038318452380952)*t399 + c3*t561
+      - Scalar(0.008503401360544218)*s3*t560;
+  const Scalar t564 = Scalar(117.6)*s3*t561 + c3*t560 - Scalar(41.76)*t401;
+  const Scalar t565 = c2*t469 - s2*t470;
+  const Scalar t566 = s2*t487 - t403;
+  const Scalar t567 = s2*t522 - t135;
+  const Scalar t568 = c2*t521 - t403;
+  const Scalar t569 = c2*t550 - t403;
+  const Scalar t570 = c2*t563 - t403;
+  const Scalar t571 = c2*t164 - s2*t165;
+  const Scalar t572 = c2*t210 - s2*t211;
+  const Scalar t573 = c2*t249 - s2*t250;
+  const Scalar t574 = c2*t263 - s2*t264;
+  const Scalar t575 = c2*t273 - t109;
+  const Scalar t576 = c2*t282 + t146 - s2*t283 - t109;
+  const Scalar t577 = c2*t291 - t109;
+  const Scalar t578 = s2*t326 - t135;
+  const Scalar t579 = c2*t333 - t146;
+  const Scalar t580 = c2*t148 - t28 - t392;
+  const Scalar t581 = t32 - t392;
+  const Scalar t582 = t106 - t464;
+  const Scalar t583 = t85 - t241;
+  const Scalar t584 = t85 - t262;
+  const Scalar t585 = t106 - t204;
+  const Scalar t586 = t139 + t280;
+  const Scalar t587 = t106 - t243;
+  const Scalar t588 = t84 - t106;
+  const Scalar t589 = t130 - t309;
+  const Scalar t590 = t130 - t324;
+  const Scalar t591 = t139 - t332;
+  const Scalar t592 = t389 - t516;
+  const Scalar t593 = t389 - t545;
+  const Scalar t594 = t389 - t562;
+  const Scalar t595 = t82 - t241;
+  const Scalar t596 = t82 - t262;
+  const Scalar t597 = t104 - t127;
+  const Scalar t598 = t136 + t280;
+  const Scalar t599 = t127 - t309;
+  const Scalar t600 = t127 - t324;
+  const Scalar t601 = t136 - t332;
+  const Scalar t602 = t448 + t73 - t378;
+  const Scalar t603 = t102 + t481 - t378;
+  const Scalar t604 = t378 - t509;
+  const Scalar t605 = t378 - t559;
+  const Scalar t606 = t102 + t73;
+  const Scalar t607 = t73 - t194;
+  const Scalar t608 = t73 - t259;
+  const Scalar t609 = t102 - t269;
+  const Scalar t610 = t102 - t287;
+  const Scalar t611 = t121 - t321;
+  const Scalar t612 = t100 - t367;
+  const Scalar t613 = t115 + t367 - t504;
+  const Scalar t614 = t367 - t533;
+  const Scalar t615 = t367 - t556;
+  const Scalar t616 = t64 - t226;
+  const Scalar t617 = t64 - t257;
+  const Scalar t618 = t100 - t115;
+  const Scalar t619 = t115 - t300;
+  const Scalar t620 = t115 - t319;
+  B[0] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t467 - Scalar(0.0016704)*t565
+      - Scalar(0.004704)*t403;
+  B[1] = Scalar(0.004704)*t566 + Scalar(0.924226165)*t485 + Scalar(5.8464e-05)*t109
+      - Scalar(0.021347277)*c2*t486;
+  B[2] = Scalar(0.004704)*t568 + Scalar(0.924226165)*t520 - Scalar(4e-05)*t567;
+  B[3] = Scalar(0.004704)*t569 + Scalar(0.924226165)*t549 - Scalar(4e-05)*s2*t551
+      - Scalar(5.8464e-05)*t146;
+  B[4] = Scalar(0.004704)*t570 + Scalar(0.924226165)*t397 - Scalar(4e-05)*s2*t564;
+  B[5] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t163 + Scalar(5.8464e-05)*t109
+      - Scalar(0.00016)*t571;
+  B[6] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t208 + Scalar(4e-05)*t135
+      - Scalar(0.0004)*t572;
+  B[7] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t247 - Scalar(4e-05)*t573
+      - Scalar(5.8464e-05)*t146;
+  B[8] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t90 - Scalar(5.8464e-05)*t574;
+  B[9] = Scalar(0.004704)*s2*t274 + Scalar(4e-05)*t135 - Scalar(0.0061788125)*t207
+      - Scalar(5.8464e-05)*t575;
+  B[10] = -Scalar(0.0061788125)*t246 - Scalar(5.8464e-05)*t576;
+  B[11] = Scalar(0.004704)*s2*t292 - Scalar(0.0061788125)*t89 - Scalar(5.8464e-05)*t577;
+  B[12] = Scalar(0.00070128)*t312 + Scalar(0.00088432)*s2*t314 + Scalar(4e-05)*t135
+      - Scalar(0.00044)*c2*t313 - Scalar(5.8464e-05)*t146;
+  B[13] = Scalar(0.00070128)*t131 + Scalar(5.8464e-05)*c2*t325 - Scalar(4e-05)*t578;
+  B[14] = Scalar(0.00070128)*t140 + Scalar(5.8464e-05)*t579 - Scalar(4e-05)*s2*t334;
+  B[15] = Scalar(0.0070992)*t580 + Scalar(0.0106736385)*t462 + Scalar(0.372123081)*t464
+      - Scalar(0.00024216)*t85 - Scalar(0.233911466)*c2;
+  B[16] = Scalar(0.0070992)*t581 + Scalar(0.0106736385)*t484 - Scalar(0.372123081)*t582;
+  B[17] = Scalar(0.0013)*t516 + Scalar(0.0070992)*t581 - Scalar(0.010956925)*t518
+      - Scalar(4e-05)*t130;
+  B[18] = Scalar(0.0013)*t545 + Scalar(0.0070992)*t581 + Scalar(5.8464e-05)*t139
+      - Scalar(0.010956925)*t547;
+  B[19] = Scalar(0.0013)*t562 + Scalar(0.0070992)*t581 - Scalar(0.010956925)*t391;
+  B[20] = Scalar(1.488492324)*t84 - Scalar(0.00016)*t162 - Scalar(0.00024216)*t85
+      - Scalar(0.372123081)*t106;
+  B[21] = Scalar(0.372123081)*t204 - Scalar(0.00024216)*t85 - Scalar(0.0013)*t202
+      - Scalar(4e-05)*t130;
+  B[22] = Scalar(0.372123081)*t243 + Scalar(5.8464e-05)*t139 - Scalar(0.00024216)*t583;
+  B[23] = Scalar(0.372123081)*t84 - Scalar(0.00024216)*t584;
+  B[24] = -Scalar(0.0013)*t271 - Scalar(0.372123081)*t585 - Scalar(4e-05)*t130;
+  B[25] = Scalar(5.8464e-05)*t586 - Scalar(0.372123081)*t587;
+  B[26] = Scalar(0.00024216)*t289 + Scalar(0.372123081)*t588;
+  B[27] = Scalar(0.001243584)*t311 + Scalar(5.8464e-05)*t139 - Scalar(4e-05)*t589;
+  B[28] = Scalar(0.001243584)*t129 - Scalar(4e-05)*t590;
+  B[29] = Scalar(0.001243584)*t138 + Scalar(5.8464e-05)*t591;
+  B[30] = Scalar(0.0106736385)*t462 - Scalar(0.00024216)*t82 - Scalar(0.0013)*t389;
+  B[31] = Scalar(0.0106736385)*t484 + Scalar(4e-05)*t104 - Scalar(0.0013)*t389;
+  B[32] = -Scalar(0.0013)*t592 - Scalar(4e-05)*t127;
+  B[33] = Scalar(5.8464e-05)*t136 - Scalar(0.0013)*t593;
+  B[34] = -Scalar(0.0013)*t594;
+  B[35] = Scalar(4e-05)*t104 - Scalar(0.00016)*t162 - Scalar(0.00024216)*t82;
+  B[36] = -Scalar(0.00024216)*t82 - Scalar(0.0013)*t202 - Scalar(4e-05)*t127;
+  B[37] = Scalar(5.8464e-05)*t136 - Scalar(0.00024216)*t595;
+  B[38] = -Scalar(0.00024216)*t596;
+  B[39] = Scalar(4e-05)*t597 - Scalar(0.0013)*t271;
+  B[40] = Scalar(4e-05)*t104 + Scalar(5.8464e-05)*t598;
+  B[41] = Scalar(0.00024216)*t289 + Scalar(4e-05)*t104;
+  B[42] = Scalar(5.8464e-05)*t136 - Scalar(4e-05)*t599;
+  B[43] = -Scalar(4e-05)*t600;
+  B[44] = Scalar(5.8464e-05)*t601;
+  B[45] = -Scalar(0.0004)*t602;
+  B[46] = -Scalar(0.0004)*t603;
+  B[47] = Scalar(0.0004)*t604 + Scalar(4e-05)*t121;
+  B[48] = Scalar(0.0004)*t378 - Scalar(4e-05)*t538;
+  B[49] = Scalar(0.0004)*t605;
+  B[50] = -Scalar(0.0004)*t606 - Scalar(0.0012)*t159;
+  B[51] = Scalar(4e-05)*t121 - Scalar(0.0004)*t607;
+  B[52] = Scalar(4e-05)*t233 - Scalar(0.0004)*t73;
+  B[53] = -Scalar(0.0004)*t608;
+  B[54] = Scalar(4e-05)*t121 - Scalar(0.0004)*t609;
+  B[55] = Scalar(5.8464e-05)*t278 - Scalar(0.0004)*t102;
+  B[56] = -Scalar(0.0004)*t610;
+  B[57] = Scalar(4e-05)*t121 - Scalar(0.00044)*t304;
+  B[58] = Scalar(4e-05)*t611;
+  B[59] = -Scalar(4e-05)*t329;
+  B[60] = Scalar(0.00064216)*t439 - Scalar(0.00024216)*t64 - Scalar(4e-05)*t367;
+  B[61] = Scalar(0.00064216)*t478 + Scalar(4e-05)*t612;
+  B[62] = -Scalar(4e-05)*t613;
+  B[63] = -Scalar(4e-05)*t614;
+  B[64] = -Scalar(4e-05)*t615;
+  B[65] = Scalar(4e-05)*t100 - Scalar(0.00016)*t157 - Scalar(0.00024216)*t64;
+  B[66] = -Scalar(0.00024216)*t64 - Scalar(0.00064216)*t185 - Scalar(4e-05)*t115;
+  B[67] = -Scalar(0.00024216)*t616;
+  B[68] = -Scalar(0.00024216)*t617;
+  B[69] = Scalar(4e-05)*t618 - Scalar(0.00064216)*t266;
+  B[70] = Scalar(0.00024216)*t276 + Scalar(4e-05)*t100;
+  B[71] = Scalar(0.00024216)*t285 + Scalar(4e-05)*t100;
+  B[72] = -Scalar(4e-05)*t619;
+  B[73] = -Scalar(4e-05)*t620;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t457;
-  B[76] = -Scalar(4e-05)*t457;
-  B[77] = Scalar(4e-05)*t528;
-  B[78] = -Scalar(4e-05)*t21;
+  B[75] = -Scalar(4e-05)*t430;
+  B[76] = -Scalar(4e-05)*t430;
+  B[77] = Scalar(4e-05)*t501;
+  B[78] = -Scalar(4e-05)*t15;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t14;
-  B[82] = Scalar(4e-05)*t1;
+  B[81] = Scalar(4e-05)*t10;
+  B[82] = Scalar(4e-05)*t0;
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t14;
-  B[85] = Scalar(4e-05)*t1;
+  B[84] = Scalar(4e-05)*t10;
+  B[85] = Scalar(4e-05)*t0;
   B[86] = Scalar(0);
   B[87] = -Scalar(4e-05)*s5;
   B[88] = Scalar(0);
@@ -2648,7 +2577,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1210 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt.
+// 1215 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2704,202 +2633,196 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 5, outward
   const Scalar t14 = c3*c4 - Scalar(0.04701250578971746)*c4;
   const Scalar t15 = t0*t1;
-  const Scalar t16 = t15;
-  const Scalar t17 = (c4*c4) + (t0*t0);
-  const Scalar t18 = c4*t1;
-  const Scalar t19 = t18;
-  const Scalar t20 = c3*s4 - Scalar(0.04701250578971746)*s4;
-  const Scalar t21 = c4*t0;
-  const Scalar t22 = c5*t14 - Scalar(1.0030106530801297)*s5 - s3*s5;
+  const Scalar t16 = (c4*c4) + (t0*t0);
+  const Scalar t17 = c4*t1;
+  const Scalar t18 = c3*s4 - Scalar(0.04701250578971746)*s4;
+  const Scalar t19 = c4*t0;
+  const Scalar t20 = c5*t14 - Scalar(1.0030106530801297)*s5 - s3*s5;
   // Link 6, outward
-  const Scalar t23 = c4*c6 - s6*t0;
+  const Scalar t21 = c4*c6 - s6*t0;
+  const Scalar t22 = t1*t21;
+  const Scalar t23 = c4*s6 + c6*t0;
   const Scalar t24 = t1*t23;
-  const Scalar t25 = c4*s6 + c6*t0;
-  const Scalar t26 = t1*t25;
   // Link 6, inward
-  const Scalar t27 = c6*t24 + s6*t26;
-  const Scalar t28 = c6*t26 - s6*t24;
+  const Scalar t25 = c6*t22 + s6*t24;
+  const Scalar t26 = c6*t24 - s6*t22;
   // Link 5, inward
-  const Scalar t29 = t27 - Scalar(16.054)*t18;
-  const Scalar t30 = Scalar(1.936564096175408)*t20 - Scalar(0.062289772019434406)*t29;
-  const Scalar t31 = t28 - Scalar(6.054)*t15;
-  const Scalar t32 = -Scalar(0.16518004625041294)*t31 - Scalar(5.1353815659068385)*t22;
-  const Scalar t33 = c5*t16 - s5*t17;
-  const Scalar t34 = c5*t17 + s5*t16;
-  const Scalar t35 = s5*t21;
-  const Scalar t36 = c5*t30 - Scalar(0.6228977201943441)*t35;
+  const Scalar t27 = t25 - Scalar(16.054)*t17;
+  const Scalar t28 = Scalar(1.936564096175408)*t18 - Scalar(0.062289772019434406)*t27;
+  const Scalar t29 = t26 - Scalar(6.054)*t15;
+  const Scalar t30 = -Scalar(0.16518004625041294)*t29 - Scalar(5.1353815659068385)*t20;
+  const Scalar t31 = c5*t15 - s5*t16;
+  const Scalar t32 = c5*t16 + s5*t15;
+  const Scalar t33 = s5*t19;
+  const Scalar t34 = c5*t28 - Scalar(0.6228977201943441)*t33;
   // Link 4, inward
-  const Scalar t37 = c5*t21;
-  const Scalar t38 = t13 - Scalar(1.3333333333333333)*t37;
-  const Scalar t39 = Scalar(1.6054)*s5*t30 - Scalar(0.75)*t38;
-  const Scalar t40 = c4*t33 - s4*t19;
-  const Scalar t41 = c4*t19 + s4*t33;
-  const Scalar t42 = t39 - Scalar(0.14616)*t41;
+  const Scalar t35 = c5*t19;
+  const Scalar t36 = t13 - Scalar(1.3333333333333333)*t35;
+  const Scalar t37 = Scalar(1.6054)*s5*t28 - Scalar(0.75)*t36;
+  const Scalar t38 = c4*t31 - s4*t17;
+  const Scalar t39 = c4*t17 + s4*t31;
+  const Scalar t40 = t37 - Scalar(0.14616)*t39;
   // Link 3, inward
-  const Scalar t43 = Scalar(0.11349753694581281)*t40 + Scalar(1);
-  const Scalar t44 = Scalar(0.003341862043757506)*t34 + Scalar(1);
-  const Scalar t45 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t36
-      + Scalar(5.150842418235877)*t41 + s4*t32;
-  const Scalar t46 = t34 - Scalar(21.334975369458128)*t40;
-  const Scalar t47 = Scalar(0.0001571093086805868)*t46 + Scalar(0.0017256656004092366)*s4*t36
-      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t32;
-  const Scalar t48 = c3*t43 - Scalar(33.962364532019706)*s3*t44;
-  const Scalar t49 = Scalar(0.029444357416787054)*s3*t43 + c3*t44;
+  const Scalar t41 = Scalar(0.11349753694581281)*t38 + Scalar(1);
+  const Scalar t42 = Scalar(0.003341862043757506)*t32 + Scalar(1);
+  const Scalar t43 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t34
+      + Scalar(5.150842418235877)*t39 + s4*t30;
+  const Scalar t44 = t32 - Scalar(21.334975369458128)*t38;
+  const Scalar t45 = Scalar(0.0001571093086805868)*t44 + Scalar(0.0017256656004092366)*s4*t34
+      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t30;
+  const Scalar t46 = c3*t41 - Scalar(33.962364532019706)*s3*t42;
+  const Scalar t47 = Scalar(0.029444357416787054)*s3*t41 + c3*t42;
   // Link 2, inward
-  const Scalar t50 = c2*t48;
-  const Scalar t51 = s2*t49;
-  const Scalar t52 = t50 - Scalar(33.962364532019706)*t51;
-  const Scalar t53 = c2 - Scalar(0.006685390150147935)*t52 - Scalar(0.027505605189180073)*s2;
-  const Scalar t54 = Scalar(1.9058021010241366)*t48 + t41;
-  const Scalar t55 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t42
-      - Scalar(5.1353815659068385)*t54 - s3*t45;
-  const Scalar t56 = Scalar(6.897918731417245) + c3*t45 - Scalar(1.6518004625041296)*s3*t42
-      - Scalar(332.39037413280477)*t49;
+  const Scalar t48 = c2*t46;
+  const Scalar t49 = s2*t47;
+  const Scalar t50 = t48 - Scalar(33.962364532019706)*t49;
+  const Scalar t51 = c2 - Scalar(0.006685390150147935)*t50 - Scalar(0.027505605189180073)*s2;
+  const Scalar t52 = Scalar(1.9058021010241366)*t46 + t39;
+  const Scalar t53 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t40
+      - Scalar(5.1353815659068385)*t52 - s3*t43;
+  const Scalar t54 = Scalar(6.897918731417245) + c3*t43 - Scalar(1.6518004625041296)*s3*t40
+      - Scalar(332.39037413280477)*t47;
   // Link 5, outward
-  const Scalar t57 = Scalar(21.334975369458128)*s5 + c4*c5;
+  const Scalar t55 = Scalar(21.334975369458128)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t58 = -Scalar(0.062289772019434406)*t29 - Scalar(0.09104273078360534)*s4;
-  const Scalar t59 = Scalar(0.24142715559960357)*t57 - Scalar(0.16518004625041294)*t31;
-  const Scalar t60 = c5*t58 - Scalar(0.6228977201943441)*t35;
+  const Scalar t56 = -Scalar(0.062289772019434406)*t27 - Scalar(0.09104273078360534)*s4;
+  const Scalar t57 = Scalar(0.24142715559960357)*t55 - Scalar(0.16518004625041294)*t29;
+  const Scalar t58 = c5*t56 - Scalar(0.6228977201943441)*t33;
   // Link 4, inward
-  const Scalar t61 = Scalar(1.6054)*s5*t58 - Scalar(0.75)*t38;
-  const Scalar t62 = t41 - Scalar(6.841817186644773)*t61;
-  const Scalar t63 = c4*t59 - Scalar(0.24142715559960357)*t46 - Scalar(2.6518004625041294)*s4*t60;
+  const Scalar t59 = Scalar(1.6054)*s5*t56 - Scalar(0.75)*t36;
+  const Scalar t60 = t39 - Scalar(6.841817186644773)*t59;
+  const Scalar t61 = c4*t57 - Scalar(0.24142715559960357)*t44 - Scalar(2.6518004625041294)*s4*t58;
   // Link 3, inward
-  const Scalar t64 = Scalar(0.051479591836734694)*s4*t59 + Scalar(0.13651360544217686)*c4*t60
-      + Scalar(0.26516326530612244)*t41 + Scalar(1);
+  const Scalar t62 = Scalar(0.051479591836734694)*s4*t57 + Scalar(0.13651360544217686)*c4*t58
+      + Scalar(0.26516326530612244)*t39 + Scalar(1);
   // Link 2, inward
-  const Scalar t65 = t52;
-  const Scalar t66 = c3*t62 - Scalar(21.27093596059113)*t54 - Scalar(80.45977011494253)*s3*t64;
-  const Scalar t67 = Scalar(0.012428571428571428)*s3*t62 + c3*t64 - Scalar(17.111320790816325)*t49;
+  const Scalar t63 = c3*t60 - Scalar(21.27093596059113)*t52 - Scalar(80.45977011494253)*s3*t62;
+  const Scalar t64 = Scalar(0.012428571428571428)*s3*t60 + c3*t62 - Scalar(17.111320790816325)*t47;
+  const Scalar t65 = c5*s5;
   // Link 5, outward
-  const Scalar t68 = c5*s5;
-  const Scalar t69 = t68;
-  const Scalar t70 = (s5*s5);
+  const Scalar t66 = (s5*s5);
   // Link 6, outward
-  const Scalar t71 = s6*t68;
-  const Scalar t72 = c6*t68;
+  const Scalar t67 = s6*t65;
+  const Scalar t68 = c6*t65;
   // Link 6, inward
-  const Scalar t73 = c6*t71 - s6*t72;
+  const Scalar t69 = c6*t67 - s6*t68;
   // Link 5, inward
-  const Scalar t74 = Scalar(6.054)*t68 - c6*t72 - s6*t71;
-  const Scalar t75 = c5*t69 + s5*t70;
-  const Scalar t76 = c5*t70 - s5*t69;
-  const Scalar t77 = c5*t73;
-  const Scalar t78 = s5*t73;
+  const Scalar t70 = Scalar(6.054)*t65 - c6*t68 - s6*t67;
+  const Scalar t71 = c5*t65 + s5*t66;
+  const Scalar t72 = c5*t66 - s5*t65;
+  const Scalar t73 = c5*t69;
+  const Scalar t74 = s5*t69;
   // Link 4, inward
-  const Scalar t79 = c4*t75;
-  const Scalar t80 = s4*t75;
-  const Scalar t81 = Scalar(31.1832)*t80 + c4*t77 + s4*t74;
-  const Scalar t82 = t78 - Scalar(1.4616)*t80;
-  const Scalar t83 = Scalar(1.4616)*t76 + Scalar(31.1832)*t79 + c4*t74 - s4*t77;
+  const Scalar t75 = c4*t71;
+  const Scalar t76 = s4*t71;
+  const Scalar t77 = Scalar(31.1832)*t76 + c4*t73 + s4*t70;
+  const Scalar t78 = t74 - Scalar(1.4616)*t76;
+  const Scalar t79 = Scalar(1.4616)*t72 + Scalar(31.1832)*t75 + c4*t70 - s4*t73;
   // Link 3, inward
-  const Scalar t84 = c3*t79 + s3*t76;
-  const Scalar t85 = c3*t76 - s3*t79;
+  const Scalar t80 = c3*t75 + s3*t72;
+  const Scalar t81 = c3*t72 - s3*t75;
   // Link 2, inward
-  const Scalar t86 = c2*t84 + s2*t85;
-  const Scalar t87 = Scalar(31.0896)*t80 + Scalar(6.7248)*t84 + c3*t82 + s3*t81;
-  const Scalar t88 = Scalar(6.7248)*t85 + c3*t81 - s3*t82;
+  const Scalar t82 = c2*t80 + s2*t81;
+  const Scalar t83 = Scalar(31.0896)*t76 + Scalar(6.7248)*t80 + c3*t78 + s3*t77;
+  const Scalar t84 = Scalar(6.7248)*t81 + c3*t77 - s3*t78;
   // Link 4, inward
-  const Scalar t89 = Scalar(21.334975369458128)*t2 + c5;
+  const Scalar t85 = Scalar(21.334975369458128)*t2 + c5;
   // Link 3, inward
-  const Scalar t90 = c3*t2 + c5*s3;
-  const Scalar t91 = c3*c5 - s3*t2;
+  const Scalar t86 = c3*t2 + c5*s3;
+  const Scalar t87 = c3*c5 - s3*t2;
   // Link 2, inward
-  const Scalar t92 = c2*t90 + s2*t91;
-  const Scalar t93 = c3*t1;
-  const Scalar t94 = s3*t1;
-  const Scalar t95 = t93 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t94
-      - Scalar(4.600985221674877)*t90;
-  const Scalar t96 = Scalar(0.04687139228815516)*t94 + Scalar(0.2156545832371277)*t91 + t93;
+  const Scalar t88 = c2*t86 + s2*t87;
+  const Scalar t89 = c3*t1;
+  const Scalar t90 = s3*t1;
+  const Scalar t91 = t89 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t90
+      - Scalar(4.600985221674877)*t86;
+  const Scalar t92 = Scalar(0.04687139228815516)*t90 + Scalar(0.2156545832371277)*t87 + t89;
   // Link 4, outward
-  const Scalar t97 = c23*s23;
-  const Scalar t98 = (c23*c23);
-  const Scalar t99 = t98 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t97;
+  const Scalar t93 = c23*s23;
+  const Scalar t94 = (c23*c23);
+  const Scalar t95 = t94 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t93;
   // Link 5, outward
-  const Scalar t100 = (s23*s23);
-  const Scalar t101 = t97 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t100;
-  const Scalar t102 = c4*t99 - Scalar(4.600985221674877)*s4*t12;
-  const Scalar t103 = t5*t6;
-  const Scalar t104 = t103;
-  const Scalar t105 = (t4*t4) + (t5*t5);
-  const Scalar t106 = t4*t6;
-  const Scalar t107 = t106;
-  const Scalar t108 = Scalar(4.600985221674877)*c4*t12 + s4*t99;
-  const Scalar t109 = t4*t5;
-  const Scalar t110 = c5*t102 - s5*t101;
+  const Scalar t96 = (s23*s23);
+  const Scalar t97 = t93 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t96;
+  const Scalar t98 = c4*t95 - Scalar(4.600985221674877)*s4*t12;
+  const Scalar t99 = t5*t6;
+  const Scalar t100 = (t4*t4) + (t5*t5);
+  const Scalar t101 = t4*t6;
+  const Scalar t102 = Scalar(4.600985221674877)*c4*t12 + s4*t95;
+  const Scalar t103 = t4*t5;
+  const Scalar t104 = c5*t98 - s5*t97;
   // Link 6, outward
-  const Scalar t111 = c6*t4 + s6*t5;
-  const Scalar t112 = t111*t6;
-  const Scalar t113 = c6*t5 - s6*t4;
-  const Scalar t114 = t113*t6;
+  const Scalar t105 = c6*t4 + s6*t5;
+  const Scalar t106 = t105*t6;
+  const Scalar t107 = c6*t5 - s6*t4;
+  const Scalar t108 = t107*t6;
   // Link 5, inward
-  const Scalar t115 = Scalar(1.4616)*t108 + c6*t112 - Scalar(16.054)*t106 - s6*t114;
-  const Scalar t116 = Scalar(1.4616)*t110 + c6*t114 + s6*t112 - Scalar(6.054)*t103;
-  const Scalar t117 = c5*t104 + s5*t105;
-  const Scalar t118 = c5*t105 - s5*t104;
+  const Scalar t109 = Scalar(1.4616)*t102 + c6*t106 - Scalar(16.054)*t101 - s6*t108;
+  const Scalar t110 = Scalar(1.4616)*t104 + c6*t108 + s6*t106 - Scalar(6.054)*t99;
+  const Scalar t111 = c5*t99 + s5*t100;
+  const Scalar t112 = c5*t100 - s5*t99;
   // Link 4, inward
-  const Scalar t119 = Scalar(0.025)*c5*t115 + c23*t4 - Scalar(0.25)*s5*t109;
-  const Scalar t120 = Scalar(0.03076923076923077)*t116 + c23*t3;
-  const Scalar t121 = Scalar(0.1)*s5*t115 + c5*t109 - Scalar(0.75)*t3*t4;
-  const Scalar t122 = c4*t117 + s4*t107;
-  const Scalar t123 = c4*t107 - s4*t117;
+  const Scalar t113 = Scalar(0.025)*c5*t109 + c23*t4 - Scalar(0.25)*s5*t103;
+  const Scalar t114 = Scalar(0.03076923076923077)*t110 + c23*t3;
+  const Scalar t115 = Scalar(0.1)*s5*t109 + c5*t103 - Scalar(0.75)*t3*t4;
+  const Scalar t116 = c4*t111 + s4*t101;
+  const Scalar t117 = c4*t101 - s4*t111;
   // Link 3, inward
-  const Scalar t124 = t98 - Scalar(0.11349753694581281)*t122 - Scalar(33.962364532019706)*t97;
-  const Scalar t125 = t97 - Scalar(0.11349753694581281)*t118 - Scalar(33.962364532019706)*t100;
-  const Scalar t126 = Scalar(0.3401360544217687)*c4*t119 + Scalar(17.111320790816325)*t12 + t98
-      - Scalar(0.26516326530612244)*t123 - Scalar(0.2763605442176871)*s4*t120;
-  const Scalar t127 = Scalar(0.5038318452380952)*t12 + t97 - Scalar(0.012428571428571428)*t123
-      - Scalar(0.08503401360544217)*t121;
-  const Scalar t128 = Scalar(0.1217953933890491)*c4*t120 + Scalar(0.14990202263267582)*s4*t119 + t98
-      - Scalar(0.005477419906997975)*t118 - Scalar(0.11686061880398142)*t122
-      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t97
-      - Scalar(34.863751568876914)*t9 - t100;
-  const Scalar t129 = c3*t124 + s3*t125;
-  const Scalar t130 = c3*t125 - s3*t124;
+  const Scalar t118 = t94 - Scalar(0.11349753694581281)*t116 - Scalar(33.962364532019706)*t93;
+  const Scalar t119 = t93 - Scalar(0.11349753694581281)*t112 - Scalar(33.962364532019706)*t96;
+  const Scalar t120 = Scalar(0.3401360544217687)*c4*t113 + Scalar(17.111320790816325)*t12 + t94
+      - Scalar(0.26516326530612244)*t117 - Scalar(0.2763605442176871)*s4*t114;
+  const Scalar t121 = Scalar(0.5038318452380952)*t12 + t93 - Scalar(0.012428571428571428)*t117
+      - Scalar(0.08503401360544217)*t115;
+  const Scalar t122 = Scalar(0.1217953933890491)*c4*t114 + Scalar(0.14990202263267582)*s4*t113 + t94
+      - Scalar(0.005477419906997975)*t112 - Scalar(0.11686061880398142)*t116
+      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t93
+      - Scalar(34.863751568876914)*t9 - t96;
+  const Scalar t123 = c3*t118 + s3*t119;
+  const Scalar t124 = c3*t119 - s3*t118;
   // Link 2, inward
-  const Scalar t131 = t8 - Scalar(0.006685390150147935)*t130 - Scalar(0.027505605189180073)*t11;
-  const Scalar t132 = t7 - Scalar(0.006685390150147935)*t129 - Scalar(0.027505605189180073)*t8;
-  const Scalar t133 = c2*t132 + s2*t131;
-  const Scalar t134 = Scalar(196.47665072278912) + s3*t126 - Scalar(0.2643673469387755)*t123
-      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t129
-      - Scalar(49.72607695578231)*t11 - c3*t127;
-  const Scalar t135 = Scalar(0.5038318452380952)*t130 + Scalar(5.404209183673469)
-      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t126 - s3*t127;
-  const Scalar t136 = c2*t134 - s2*t135;
-  const Scalar t137 = c2*t55 - s2*t56;
-  const Scalar t138 = c2*t87 + s2*t88;
-  const Scalar t139 = t7 - t11;
-  const Scalar t140 = t47 - t49;
-  C[0] = Scalar(0.924226165)*t133 - Scalar(0.004704)*t136;
-  C[1] = Scalar(0.924226165)*t53 - Scalar(0.00024216)*t137;
-  C[2] = Scalar(0.004704)*s2*t67 - Scalar(0.0061788125)*t65 - Scalar(5.8464e-05)*c2*t66;
-  C[3] = Scalar(0.00070128)*t86 - Scalar(4e-05)*t138;
-  C[4] = Scalar(0.00070128)*t92 + Scalar(5.8464e-05)*c2*t95 - Scalar(0.001247328)*s2*t96;
+  const Scalar t125 = t8 - Scalar(0.006685390150147935)*t124 - Scalar(0.027505605189180073)*t11;
+  const Scalar t126 = t7 - Scalar(0.006685390150147935)*t123 - Scalar(0.027505605189180073)*t8;
+  const Scalar t127 = c2*t126 + s2*t125;
+  const Scalar t128 = Scalar(196.47665072278912) + s3*t120 - Scalar(0.2643673469387755)*t117
+      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t123
+      - Scalar(49.72607695578231)*t11 - c3*t121;
+  const Scalar t129 = Scalar(0.5038318452380952)*t124 + Scalar(5.404209183673469)
+      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t120 - s3*t121;
+  const Scalar t130 = c2*t128 - s2*t129;
+  const Scalar t131 = c2*t53 - s2*t54;
+  const Scalar t132 = c2*t83 + s2*t84;
+  const Scalar t133 = t7 - t11;
+  const Scalar t134 = t45 - t47;
+  C[0] = Scalar(0.924226165)*t127 - Scalar(0.004704)*t130;
+  C[1] = Scalar(0.924226165)*t51 - Scalar(0.00024216)*t131;
+  C[2] = Scalar(0.004704)*s2*t64 - Scalar(0.0061788125)*t50 - Scalar(5.8464e-05)*c2*t63;
+  C[3] = Scalar(0.00070128)*t82 - Scalar(4e-05)*t132;
+  C[4] = Scalar(0.00070128)*t88 + Scalar(5.8464e-05)*c2*t91 - Scalar(0.001247328)*s2*t92;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t139 + Scalar(0.0106736385)*t128 + Scalar(1.601861202)*t8
-      - Scalar(0.010956925)*t130;
-  C[7] = -Scalar(0.372123081)*t140;
-  C[8] = Scalar(0.00024216)*t63 + Scalar(0.372123081)*t49;
-  C[9] = Scalar(0.001243584)*t85 - Scalar(4e-05)*t83;
-  C[10] = Scalar(0.001243584)*t91 - Scalar(5.8464e-05)*t89;
+  C[6] = Scalar(0.0070992)*t133 + Scalar(0.0106736385)*t122 + Scalar(1.601861202)*t8
+      - Scalar(0.010956925)*t124;
+  C[7] = -Scalar(0.372123081)*t134;
+  C[8] = Scalar(0.00024216)*t61 + Scalar(0.372123081)*t47;
+  C[9] = Scalar(0.001243584)*t81 - Scalar(4e-05)*t79;
+  C[10] = Scalar(0.001243584)*t87 - Scalar(5.8464e-05)*t85;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t128;
-  C[13] = -Scalar(0.372123081)*t47;
-  C[14] = Scalar(0.00024216)*t63;
-  C[15] = -Scalar(4e-05)*t83;
-  C[16] = -Scalar(5.8464e-05)*t89;
+  C[12] = Scalar(0.0106736385)*t122;
+  C[13] = -Scalar(0.372123081)*t45;
+  C[14] = Scalar(0.00024216)*t61;
+  C[15] = -Scalar(4e-05)*t79;
+  C[16] = -Scalar(5.8464e-05)*t85;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t121;
-  C[19] = Scalar(0.0004)*t39;
-  C[20] = Scalar(0.0004)*t61;
-  C[21] = -Scalar(4e-05)*t78;
+  C[18] = -Scalar(0.0004)*t115;
+  C[19] = Scalar(0.0004)*t37;
+  C[20] = Scalar(0.0004)*t59;
+  C[21] = -Scalar(4e-05)*t74;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = Scalar(4e-05)*t116;
-  C[25] = Scalar(0.00024216)*t32;
-  C[26] = Scalar(0.00024216)*t59;
-  C[27] = -Scalar(4e-05)*t74;
+  C[24] = Scalar(4e-05)*t110;
+  C[25] = Scalar(0.00024216)*t30;
+  C[26] = Scalar(0.00024216)*t57;
+  C[27] = -Scalar(4e-05)*t70;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2929,7 +2852,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 476 mul, 273 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 474 mul, 271 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2999,17 +2922,16 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t38 = Scalar(1.942394418836427)*t37 + c4;
   // Link 4, inward
   const Scalar t39 = Scalar(0.24051412298930194)*t31 + c5*t36;
-  // Link 4, outward
   const Scalar t40 = c4*s23;
   const Scalar t41 = s23*s4;
-  const Scalar t42 = Scalar(1.0030106530801297)*s23 + c2 - Scalar(0.04701250578971746)*c23;
   // Link 5, outward
-  const Scalar t43 = c23*s5 + c5*t40;
-  const Scalar t44 = c4*t18 - Scalar(2.876748834110593)*s4*t42;
-  const Scalar t45 = Scalar(0.3476146364057434)*s4*t18 + c4*t42;
-  const Scalar t46 = Scalar(5.1353815659068385)*t45 + t43;
-  const Scalar t47 = c5*t44 - s5*t19;
-  const Scalar t48 = t41 - Scalar(0.6731780241684315)*t47;
+  const Scalar t42 = c23*s5 + c5*t40;
+  const Scalar t43 = c2 - Scalar(0.04701250578971746)*c23;
+  const Scalar t44 = Scalar(1.0030106530801297)*t41 + s4*t43 - Scalar(0.3476146364057434)*c4*t18;
+  const Scalar t45 = Scalar(0.3476146364057434)*s4*t18 + Scalar(1.0030106530801297)*t40 + c4*t43;
+  const Scalar t46 = Scalar(5.1353815659068385)*t45 + t42;
+  const Scalar t47 = Scalar(0.3476146364057434)*s5*t19 + c5*t44;
+  const Scalar t48 = Scalar(1.936564096175408)*t47 + t41;
   // Link 6, outward
   const Scalar t49 = c23*c5 - s5*t40;
   // Link 5, inward
@@ -3018,8 +2940,8 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   // Link 4, inward
   const Scalar t52 = Scalar(1.2388503468780971)*t40 + c5*t46 - Scalar(0.16518004625041294)*s5*t49;
   const Scalar t53 = Scalar(0.025)*c5*t49 + Scalar(0.15135)*s5*t46 + c23;
-  const Scalar t54 = c4*t50 - s4*t43;
-  const Scalar t55 = c4*t43 + s4*t50;
+  const Scalar t54 = c4*t50 - s4*t42;
+  const Scalar t55 = c4*t42 + s4*t50;
   // Link 3, inward
   const Scalar t56 = Scalar(0.0006507524320965191)*c4*t52 + Scalar(0.0017256656004092366)*s4*t48
       + Scalar(0.0033519232310129134)*t55 + Scalar(0.805042845487996)*s23 + c2
@@ -3031,222 +2953,215 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       - Scalar(0.13651360544217686)*c4*t48 - Scalar(0.26516326530612244)*t54;
   const Scalar t59 = c3*t54 - s3*t51;
   const Scalar t60 = c3*t51 + s3*t54;
-  const Scalar t61 = c23 - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*s23;
   // Link 2, inward
-  const Scalar t62 = c2*t59 - s2*t60;
-  const Scalar t63 = Scalar(0.6479190101237345)*s2 + c3*t57 + t61 - Scalar(0.024549953568177203)*t59
-      - Scalar(33.962364532019706)*s3*t56;
+  const Scalar t61 = c2*t59 - s2*t60;
+  const Scalar t62 = s23 + s3*t56;
+  const Scalar t63 = Scalar(0.6479190101237345)*s2 + c23 + c3*t57 - Scalar(0.024549953568177203)*t59
+      - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*t62;
   const Scalar t64 = Scalar(0.03789046653144016)*t60 + Scalar(225.6396779918864)*s2 + c2
       - Scalar(1.5434027777777777)*s3*t57 - Scalar(52.41760775862069)*c3*t56;
   // Link 1, inward
-  const Scalar t65 = Scalar(1) - Scalar(0.00022238273155469925)*t62
+  const Scalar t65 = Scalar(1) - Scalar(0.00022238273155469925)*t61
       - Scalar(0.0022512255986954157)*s2*t64 - Scalar(0.003474547842430945)*c2*t63;
-  // Link 2, outward
   const Scalar t66 = qd[1]*t1;
-  const Scalar t67 = t66;
-  const Scalar t68 = qd[1]*t0;
-  const Scalar t69 = t68;
-  const Scalar t70 = qd[1] - Scalar(0.00095554408813665)*t1 - Scalar(0.13380790139109017)*t0;
-  const Scalar t71 = Scalar(0.03034994445291536)*t1 + Scalar(6.848151693427461)*t0 + qd[1];
+  const Scalar t67 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t72 = (t1*t1);
-  const Scalar t73 = (t0*t0);
-  const Scalar t74 = t72 + t73;
-  const Scalar t75 = t68 + t69;
-  const Scalar t76 = Scalar(0.563918480778138)*t2 + t75 - Scalar(0.21630384437239464)*t74;
-  const Scalar t77 = t3*t5;
-  const Scalar t78 = t77;
-  const Scalar t79 = t3*t4;
-  const Scalar t80 = t79;
+  const Scalar t68 = (t1*t1);
+  const Scalar t69 = (t0*t0);
+  const Scalar t70 = t68 + t69;
+  const Scalar t71 = Scalar(0.563918480778138)*t2 + Scalar(2)*t67 - Scalar(0.21630384437239464)*t70;
+  const Scalar t72 = t3*t5;
+  const Scalar t73 = t3*t4;
   // Link 4, outward
-  const Scalar t81 = c4*t78 - qd[3]*t7;
-  const Scalar t82 = qd[3]*t6 + s4*t78;
+  const Scalar t74 = c4*t72 - qd[3]*t7;
+  const Scalar t75 = qd[3]*t6 + s4*t72;
   // Link 5, outward
-  const Scalar t83 = c5*t81 + qd[4]*t10 - s5*t80;
-  const Scalar t84 = t10*t9;
-  const Scalar t85 = t84 - t82;
-  const Scalar t86 = t10*t11;
-  const Scalar t87 = t83 + t86;
+  const Scalar t76 = c5*t74 + qd[4]*t10 - s5*t73;
+  const Scalar t77 = t10*t9;
+  const Scalar t78 = t77 - t75;
+  const Scalar t79 = t10*t11;
+  const Scalar t80 = t76 + t79;
   // Link 6, outward
-  const Scalar t88 = c5*t80 + qd[4]*t9 + s5*t81;
+  const Scalar t81 = c5*t73 + qd[4]*t9 + s5*t74;
   // Link 5, inward
-  const Scalar t89 = Scalar(0.1)*t88 + t11*t9;
-  const Scalar t90 = c5*t85 + s5*t12;
-  const Scalar t91 = c5*t12 - s5*t85;
+  const Scalar t82 = Scalar(0.1)*t81 + t11*t9;
+  const Scalar t83 = c5*t78 + s5*t12;
+  const Scalar t84 = c5*t12 - s5*t78;
   // Link 4, inward
-  const Scalar t92 = c4*t90 + s4*t87;
-  const Scalar t93 = c4*t87 - s4*t90;
+  const Scalar t85 = c4*t83 + s4*t80;
+  const Scalar t86 = c4*t80 - s4*t83;
   // Link 3, inward
-  const Scalar t94 = t4*t5;
-  const Scalar t95 = (t5*t5);
-  const Scalar t96 = (t3*t3);
-  const Scalar t97 = t95 + t96;
-  const Scalar t98 = t97 - Scalar(0.11349753694581281)*t92 - Scalar(33.962364532019706)*t94;
-  const Scalar t99 = (t4*t4);
-  const Scalar t100 = t96 + t99;
-  const Scalar t101 = Scalar(0.003341862043757506)*t91 + t100 - Scalar(0.029444357416787054)*t94;
-  const Scalar t102 = c3*t98 - Scalar(33.962364532019706)*s3*t101;
-  const Scalar t103 = Scalar(0.029444357416787054)*s3*t98 + c3*t101;
+  const Scalar t87 = t4*t5;
+  const Scalar t88 = (t5*t5);
+  const Scalar t89 = (t3*t3);
+  const Scalar t90 = t88 + t89;
+  const Scalar t91 = t90 - Scalar(0.11349753694581281)*t85 - Scalar(33.962364532019706)*t87;
+  const Scalar t92 = (t4*t4);
+  const Scalar t93 = t89 + t92;
+  const Scalar t94 = Scalar(0.003341862043757506)*t84 + t93 - Scalar(0.029444357416787054)*t87;
+  const Scalar t95 = c3*t91 - Scalar(33.962364532019706)*s3*t94;
+  const Scalar t96 = Scalar(0.029444357416787054)*s3*t91 + c3*t94;
   // Link 2, inward
-  const Scalar t104 = (qd[1]*qd[1]);
-  const Scalar t105 = t0*t1;
-  const Scalar t106 = t104 + t73 - Scalar(36.356226053639844)*t105 - Scalar(8.254741379310344)*t103;
-  const Scalar t107 = t104 + t72;
-  const Scalar t108 = t107 - Scalar(0.006685390150147935)*t102 - Scalar(0.027505605189180073)*t105;
+  const Scalar t97 = t0*t1;
+  const Scalar t98 = (qd[1]*qd[1]);
+  const Scalar t99 = t69 + t98 - Scalar(36.356226053639844)*t97 - Scalar(8.254741379310344)*t96;
+  const Scalar t100 = t68 + t98;
+  const Scalar t101 = t100 - Scalar(0.006685390150147935)*t95 - Scalar(0.027505605189180073)*t97;
   // Link 3, outward
-  const Scalar t109 = Scalar(0);
-  const Scalar t110 = Scalar(0.009520897043832823)*t109 + c2 - Scalar(0.04401630988786952)*t105;
-  const Scalar t111 = Scalar(0);
-  const Scalar t112 = Scalar(0.21630384437239464)*t111 + Scalar(22.71885132005558)*s2 + t107;
-  const Scalar t113 = Scalar(22.71885132005558)*s3*t110 + c3*t112;
-  const Scalar t114 = c3*t110 - Scalar(0.04401630988786952)*s3*t112;
+  const Scalar t102 = Scalar(0);
+  const Scalar t103 = Scalar(0.009520897043832823)*t102 + c2 - Scalar(0.04401630988786952)*t97;
+  const Scalar t104 = Scalar(0);
+  const Scalar t105 = Scalar(0.21630384437239464)*t104 + Scalar(22.71885132005558)*s2 + t100;
+  const Scalar t106 = Scalar(22.71885132005558)*s3*t103 + c3*t105;
+  const Scalar t107 = c3*t103 - Scalar(0.04401630988786952)*s3*t105;
   // Link 4, outward
-  const Scalar t115 = t97 - Scalar(21.27093596059113)*t113 - Scalar(21.334975369458128)*t94;
-  const Scalar t116 = t77 + t78;
-  const Scalar t117 = t79 + t80;
-  const Scalar t118 = Scalar(21.334975369458128)*t116 + t117 - Scalar(21.27093596059113)*t76;
+  const Scalar t108 = t90 - Scalar(21.27093596059113)*t106 - Scalar(21.334975369458128)*t87;
+  const Scalar t109 = Scalar(2)*t73 + Scalar(42.669950738916256)*t72
+      - Scalar(21.27093596059113)*t71;
   // Link 5, outward
-  const Scalar t119 = t100 - Scalar(0.04687139228815516)*t94 - Scalar(22.650658046640498)*t114;
-  const Scalar t120 = c4*t115 + s4*t118;
-  const Scalar t121 = c4*t118 - s4*t115;
-  const Scalar t122 = Scalar(21.334975369458128)*s5*t119 + c5*t120;
+  const Scalar t110 = t93 - Scalar(0.04687139228815516)*t87 - Scalar(22.650658046640498)*t107;
+  const Scalar t111 = c4*t108 + s4*t109;
+  const Scalar t112 = c4*t109 - s4*t108;
+  const Scalar t113 = Scalar(21.334975369458128)*s5*t110 + c5*t111;
   // Link 5, inward
-  const Scalar t123 = c6*t15 - Scalar(1.4616)*t121 - Scalar(16.054)*t86 - Scalar(6.054)*t83
+  const Scalar t114 = c6*t15 - Scalar(1.4616)*t112 - Scalar(16.054)*t79 - Scalar(6.054)*t76
       - s6*t17;
-  const Scalar t124 = Scalar(1.4616)*t122 + Scalar(16.054)*t82 + c6*t17 + s6*t15
-      - Scalar(6.054)*t84;
+  const Scalar t115 = Scalar(1.4616)*t113 + Scalar(16.054)*t75 + c6*t17 + s6*t15
+      - Scalar(6.054)*t77;
   // Link 4, inward
-  const Scalar t125 = Scalar(40)*t7*t8 + c5*t123 - Scalar(10)*s5*t89 - Scalar(7.5)*t81;
-  const Scalar t126 = Scalar(32.5)*t6*t8 + t124;
-  const Scalar t127 = Scalar(0.1)*s5*t123 + Scalar(4)*t80 + c5*t89 - Scalar(0.75)*t6*t7;
+  const Scalar t116 = Scalar(40)*t7*t8 + c5*t114 - Scalar(10)*s5*t82 - Scalar(7.5)*t74;
+  const Scalar t117 = Scalar(32.5)*t6*t8 + t115;
+  const Scalar t118 = Scalar(0.1)*s5*t114 + Scalar(4)*t73 + c5*t82 - Scalar(0.75)*t6*t7;
   // Link 3, inward
-  const Scalar t128 = t95 - t96;
-  const Scalar t129 = Scalar(117.6)*t128 + Scalar(9303.077025)*t76 + c4*t125
-      - Scalar(15317.006825)*t77 - Scalar(266.8409625)*t117 - Scalar(31.1832)*t93 - s4*t126;
-  const Scalar t130 = Scalar(0.00432099244469327)*t93 + Scalar(0.02956344037146463)*t127
-      + Scalar(0.7888736883532979)*t116 + t79 - Scalar(0.34766605876842405)*t94
-      - Scalar(0.8098109972302752)*t76;
-  const Scalar t131 = c4*t126 + s4*t125;
-  const Scalar t132 = t95 - t99;
-  const Scalar t133 = Scalar(0.008503401360544218)*t131 + Scalar(2.2690558035714288)*t132
-      + Scalar(52.918526785714285)*t114 - Scalar(0.012428571428571428)*t91
-      - Scalar(0.26516326530612244)*t92 - Scalar(63.68516666666667)*t94
-      - Scalar(79.10779783163265)*t113;
-  const Scalar t134 = Scalar(0.11349753694581281)*t93 + Scalar(33.962364532019706)*t116 + t117;
+  const Scalar t119 = t88 - t89;
+  const Scalar t120 = Scalar(117.6)*t119 + Scalar(9303.077025)*t71 + c4*t116
+      - Scalar(15317.006825)*t72 - Scalar(31.1832)*t86 - Scalar(533.681925)*t73 - s4*t117;
+  const Scalar t121 = Scalar(0.00432099244469327)*t86 + Scalar(0.02956344037146463)*t118
+      + Scalar(1.5777473767065957)*t72 + t73 - Scalar(0.34766605876842405)*t87
+      - Scalar(0.8098109972302752)*t71;
+  const Scalar t122 = c4*t117 + s4*t116;
+  const Scalar t123 = t88 - t92;
+  const Scalar t124 = Scalar(0.008503401360544218)*t122 + Scalar(2.2690558035714288)*t123
+      + Scalar(52.918526785714285)*t107 - Scalar(0.012428571428571428)*t84
+      - Scalar(0.26516326530612244)*t85 - Scalar(63.68516666666667)*t87
+      - Scalar(79.10779783163265)*t106;
+  const Scalar t125 = Scalar(0.11349753694581281)*t86 + Scalar(2)*t73
+      + Scalar(67.92472906403941)*t72;
   // Link 2, inward
-  const Scalar t135 = c2*t108 - Scalar(0.027505605189180073)*s2*t106;
-  const Scalar t136 = Scalar(0.0029563440371464626)*s3*t129 + Scalar(0.5246919397127542)*t67
-      + Scalar(129.20066015162348)*t0*t70 + Scalar(17.28806919323219)*qd[1]*t71
-      + Scalar(68.30826279681233)*t2 + c3*t130 - Scalar(0.17516523191595115)*t102
-      - Scalar(0.8098109972302752)*t134;
-  const Scalar t137 = Scalar(0.005634437683119224)*c3*t129 + Scalar(11.338130070993914)*t103
-      + Scalar(225.6396779918864)*t67 - Scalar(0.23529411764705882)*t104
-      - Scalar(1.9058802400270454)*s3*t130 - Scalar(246.2409851814289)*t1*t70
-      - Scalar(3.5808823529411766)*t2 - t75;
+  const Scalar t126 = c2*t101 - Scalar(0.027505605189180073)*s2*t99;
+  const Scalar t127 = t98 - t69;
+  const Scalar t128 = Scalar(0.0029563440371464626)*s3*t120 + Scalar(1.0493838794255084)*t66
+      + Scalar(17.28806919323219)*t127 + Scalar(247.59198047334763)*t67
+      + Scalar(68.30826279681233)*t2 + c3*t121 - Scalar(0.12345692699123628)*t97
+      - Scalar(0.17516523191595115)*t95 - Scalar(0.8098109972302752)*t125;
+  const Scalar t129 = Scalar(0.023946360153256706)*c3*t120 + Scalar(140.0332052203065)*t97
+      + Scalar(48.187052801724136)*t96 + t68 - Scalar(15.21875)*t2
+      - Scalar(8.099991020114942)*s3*t121 - Scalar(8.5)*t67 - Scalar(87.55555555555556)*t66 - t98;
   // LDL^T factorisation of M
-  const Scalar t138 = Scalar(1)/t65;
-  const Scalar t139 = Scalar(0.052359226979916636)*t60 + Scalar(29.06465828807208)*s2 + c2
+  const Scalar t130 = Scalar(1)/t65;
+  const Scalar t131 = Scalar(0.052359226979916636)*t60 + Scalar(29.06465828807208)*s2 + c2
       - Scalar(0.19805481874447392)*t58;
-  const Scalar t140 = t138*t139;
-  const Scalar t141 = t138*t58;
-  const Scalar t142 = t138*t53;
-  const Scalar t143 = t138*t48;
-  const Scalar t144 = t138*t49;
-  const Scalar t145 = t140*t65;
-  const Scalar t146 = Scalar(0.1791103146830123)*t34 + Scalar(1)
-      - Scalar(0.00010233016043086475)*t140*t145 - Scalar(0.0007113860987196647)*t35;
-  const Scalar t147 = Scalar(1)/t146;
-  const Scalar t148 = Scalar(0.00011315362497182903)*t141*t145 + t34;
-  const Scalar t149 = t147*t148;
-  const Scalar t150 = c5*t26;
-  const Scalar t151 = t150 - Scalar(0.30126695511953355)*t142*t145 - Scalar(6.054)*s5*t23;
-  const Scalar t152 = t147*t151;
-  const Scalar t153 = t25 - Scalar(0.007531673877988338)*t143*t145;
-  const Scalar t154 = t147*t153;
-  const Scalar t155 = t26 - Scalar(0.007531673877988338)*t144*t145;
-  const Scalar t156 = t147*t155;
-  const Scalar t157 = t141*t65;
-  const Scalar t158 = t146*t149;
-  const Scalar t159 = s4*t39 + t29;
-  const Scalar t160 = Scalar(0.0020509397464620596)*c4*t38 + Scalar(0.003983733916897701)*t159
-      + Scalar(1) - Scalar(0.00018672315519054105)*t27 - Scalar(0.1791103146830123)*t149*t158
-      - Scalar(2.2410620684075775e-05)*t141*t157;
-  const Scalar t161 = Scalar(1)/t160;
-  const Scalar t162 = Scalar(0.059667372189898774)*t142*t157 + t150
-      - Scalar(0.1791103146830123)*t152*t158 - Scalar(31.1832)*s5*t36;
-  const Scalar t163 = t161*t162;
-  const Scalar t164 = Scalar(0.0014916843047474693)*t143*t157 + t38
-      - Scalar(0.1791103146830123)*t154*t158;
-  const Scalar t165 = t161*t164;
-  const Scalar t166 = Scalar(0.0014916843047474693)*t144*t157 + t26
-      - Scalar(0.1791103146830123)*t156*t158;
-  const Scalar t167 = t161*t166;
-  const Scalar t168 = t142*t65;
-  const Scalar t169 = t146*t152;
-  const Scalar t170 = t160*t163;
-  const Scalar t171 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
-      - Scalar(0.0005073756138596835)*t142*t168 - Scalar(3.1938142308179572e-06)*t163*t170
-      - Scalar(5.720450719208872e-07)*t152*t169;
-  const Scalar t172 = Scalar(1)/t171;
-  const Scalar t173 = Scalar(0.045098349727079184)*t154*t169 + Scalar(0.25179091336472614)*t165*t170
-      + t143*t168;
-  const Scalar t174 = t172*t173;
-  const Scalar t175 = c5 - Scalar(0.0001277525692327183)*t167*t170
-      - Scalar(0.0005073756138596835)*t144*t168 - Scalar(2.288180287683549e-05)*t156*t169;
-  const Scalar t176 = t172*t175;
-  const Scalar t177 = t143*t65;
-  const Scalar t178 = t146*t154;
-  const Scalar t179 = t160*t165;
-  const Scalar t180 = t171*t174;
-  const Scalar t181 = Scalar(1) - Scalar(0.00020363520262258397)*t143*t177
-      - Scalar(0.00036734446338471696)*t154*t178 - Scalar(0.0020509397464620596)*t165*t179
-      - Scalar(1.0331953593407456e-07)*t174*t180;
-  const Scalar t182 = Scalar(1)/t181;
-  const Scalar t183 = Scalar(1.8039339890831674)*t156*t178 + Scalar(10.071636534589045)*t167*t179
-      + t144*t177 - t176*t180;
-  const Scalar t184 = t182*t183;
-  const Scalar t185 = Scalar(1) - Scalar(0.0001277525692327183)*(t167*t167)*t160
-      - Scalar(0.025)*(t176*t176)*t171 - Scalar(1.2684390346492086e-05)*(t144*t144)*t65
-      - Scalar(2.288180287683549e-05)*(t156*t156)*t146
-      - Scalar(2.582988398351864e-09)*(t184*t184)*t181;
-  const Scalar t186 = Scalar(1)/t185;
+  const Scalar t132 = t130*t131;
+  const Scalar t133 = t130*t58;
+  const Scalar t134 = t130*t53;
+  const Scalar t135 = t130*t48;
+  const Scalar t136 = t130*t49;
+  const Scalar t137 = t132*t65;
+  const Scalar t138 = Scalar(0.1791103146830123)*t34 + Scalar(1)
+      - Scalar(0.00010233016043086475)*t132*t137 - Scalar(0.0007113860987196647)*t35;
+  const Scalar t139 = Scalar(1)/t138;
+  const Scalar t140 = Scalar(0.00011315362497182903)*t133*t137 + t34;
+  const Scalar t141 = t139*t140;
+  const Scalar t142 = c5*t26;
+  const Scalar t143 = t142 - Scalar(0.30126695511953355)*t134*t137 - Scalar(6.054)*s5*t23;
+  const Scalar t144 = t139*t143;
+  const Scalar t145 = t25 - Scalar(0.007531673877988338)*t135*t137;
+  const Scalar t146 = t139*t145;
+  const Scalar t147 = t26 - Scalar(0.007531673877988338)*t136*t137;
+  const Scalar t148 = t139*t147;
+  const Scalar t149 = t133*t65;
+  const Scalar t150 = t138*t141;
+  const Scalar t151 = s4*t39 + t29;
+  const Scalar t152 = Scalar(0.0020509397464620596)*c4*t38 + Scalar(0.003983733916897701)*t151
+      + Scalar(1) - Scalar(0.00018672315519054105)*t27 - Scalar(0.1791103146830123)*t141*t150
+      - Scalar(2.2410620684075775e-05)*t133*t149;
+  const Scalar t153 = Scalar(1)/t152;
+  const Scalar t154 = Scalar(0.059667372189898774)*t134*t149 + t142
+      - Scalar(0.1791103146830123)*t144*t150 - Scalar(31.1832)*s5*t36;
+  const Scalar t155 = t153*t154;
+  const Scalar t156 = Scalar(0.0014916843047474693)*t135*t149 + t38
+      - Scalar(0.1791103146830123)*t146*t150;
+  const Scalar t157 = t153*t156;
+  const Scalar t158 = Scalar(0.0014916843047474693)*t136*t149 + t26
+      - Scalar(0.1791103146830123)*t148*t150;
+  const Scalar t159 = t153*t158;
+  const Scalar t160 = t134*t65;
+  const Scalar t161 = t138*t144;
+  const Scalar t162 = t152*t155;
+  const Scalar t163 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
+      - Scalar(0.0005073756138596835)*t134*t160 - Scalar(3.1938142308179572e-06)*t155*t162
+      - Scalar(5.720450719208872e-07)*t144*t161;
+  const Scalar t164 = Scalar(1)/t163;
+  const Scalar t165 = Scalar(0.045098349727079184)*t146*t161 + Scalar(0.25179091336472614)*t157*t162
+      + t135*t160;
+  const Scalar t166 = t164*t165;
+  const Scalar t167 = c5 - Scalar(0.0001277525692327183)*t159*t162
+      - Scalar(0.0005073756138596835)*t136*t160 - Scalar(2.288180287683549e-05)*t148*t161;
+  const Scalar t168 = t164*t167;
+  const Scalar t169 = t135*t65;
+  const Scalar t170 = t138*t146;
+  const Scalar t171 = t152*t157;
+  const Scalar t172 = t163*t166;
+  const Scalar t173 = Scalar(1) - Scalar(0.00020363520262258397)*t135*t169
+      - Scalar(0.00036734446338471696)*t146*t170 - Scalar(0.0020509397464620596)*t157*t171
+      - Scalar(1.0331953593407456e-07)*t166*t172;
+  const Scalar t174 = Scalar(1)/t173;
+  const Scalar t175 = Scalar(1.8039339890831674)*t148*t170 + Scalar(10.071636534589045)*t159*t171
+      + t136*t169 - t168*t172;
+  const Scalar t176 = t174*t175;
+  const Scalar t177 = Scalar(1) - Scalar(0.0001277525692327183)*(t159*t159)*t152
+      - Scalar(0.025)*(t168*t168)*t163 - Scalar(1.2684390346492086e-05)*(t136*t136)*t65
+      - Scalar(2.288180287683549e-05)*(t148*t148)*t138
+      - Scalar(2.582988398351864e-09)*(t176*t176)*t173;
+  const Scalar t178 = Scalar(1)/t177;
   // Solve L D L^T qdd = tau - h
-  const Scalar t187 = Scalar(0.5246919397127542)*s2*t137 + c2*t136 - Scalar(68.30826279681233)*t135;
-  const Scalar t188 = Scalar(0.013530225)*t187 + tau[0];
-  const Scalar t189 = t1*t71 - t67;
-  const Scalar t190 = Scalar(22290.91109913793)*c2 + Scalar(4.25)*t73
-      - Scalar(140.0332052203065)*t189 - Scalar(2.8160919540229883)*t133
-      - Scalar(222.77483297413792)*t103 - Scalar(613.125)*s2;
-  const Scalar t191 = Scalar(0.0016704)*t190 + tau[1] - Scalar(0.007531673877988338)*t140*t188;
-  const Scalar t192 = Scalar(0.0014916843047474693)*t141*t188 + tau[2] - Scalar(0.004704)*t133
-      - Scalar(0.1791103146830123)*t149*t191;
-  const Scalar t193 = Scalar(0.0004)*t127 + tau[3] - Scalar(0.0001277525692327183)*t163*t192
-      - Scalar(0.0005073756138596835)*t142*t188 - Scalar(2.288180287683549e-05)*t152*t191;
-  const Scalar t194 = t143*t188 - t174*t193;
-  const Scalar t195 = tau[4] - Scalar(0.00020363520262258397)*t194
-      - Scalar(0.00036734446338471696)*t154*t191 - Scalar(0.0020509397464620596)*t165*t192
-      - Scalar(4e-05)*t124;
-  const Scalar t196 = t144*t188 - t184*t195;
-  const Scalar t197 = Scalar(4e-05)*t88 + tau[5] - Scalar(0.0001277525692327183)*t167*t192
-      - Scalar(0.025)*t176*t193 - Scalar(1.2684390346492086e-05)*t196
-      - Scalar(2.288180287683549e-05)*t156*t191;
-  const Scalar t198 = t186*t197;
-  const Scalar t199 = Scalar(0.00020363520262258397)*t184*t198 + t182*t195;
-  const Scalar t200 = Scalar(0.0005073756138596835)*t174*t199 + t172*t193 - t176*t198;
-  const Scalar t201 = t161*t192 - Scalar(0.025)*t163*t200 - t165*t199 - t167*t198;
-  const Scalar t202 = t147*t191 - Scalar(0.025)*t152*t200 - t149*t201 - t154*t199 - t156*t198;
-  const Scalar t203 = t138*t188 - t142*t200 - t143*t199 - t144*t198;
-  qdd[0] = Scalar(0.004764162560390258)*t141*t201 + Scalar(0.3171097586623022)*t203
-      - Scalar(0.004308456925218506)*t140*t202;
-  qdd[1] = Scalar(0.5720450719208873)*t202;
-  qdd[2] = Scalar(3.1938142308179573)*t201;
-  qdd[3] = Scalar(625)*t200;
-  qdd[4] = Scalar(1557.2443004858603)*t199;
-  qdd[5] = Scalar(25000)*t198;
+  const Scalar t179 = Scalar(0.12345692699123628)*s2*t129 + c2*t128
+      - Scalar(68.30826279681233)*t126;
+  const Scalar t180 = Scalar(0.013530225)*t179 + tau[0];
+  const Scalar t181 = t68 - t69;
+  const Scalar t182 = Scalar(140.0332052203065)*t102 + Scalar(22290.91109913793)*c2
+      - Scalar(2.8160919540229883)*t124 - Scalar(222.77483297413792)*t96 - Scalar(4.25)*t181
+      - Scalar(613.125)*s2 - Scalar(958.9686314655172)*t97;
+  const Scalar t183 = Scalar(0.0016704)*t182 + tau[1] - Scalar(0.007531673877988338)*t132*t180;
+  const Scalar t184 = Scalar(0.0014916843047474693)*t133*t180 + tau[2] - Scalar(0.004704)*t124
+      - Scalar(0.1791103146830123)*t141*t183;
+  const Scalar t185 = Scalar(0.0004)*t118 + tau[3] - Scalar(0.0001277525692327183)*t155*t184
+      - Scalar(0.0005073756138596835)*t134*t180 - Scalar(2.288180287683549e-05)*t144*t183;
+  const Scalar t186 = t135*t180 - t166*t185;
+  const Scalar t187 = tau[4] - Scalar(0.00020363520262258397)*t186
+      - Scalar(0.00036734446338471696)*t146*t183 - Scalar(0.0020509397464620596)*t157*t184
+      - Scalar(4e-05)*t115;
+  const Scalar t188 = t136*t180 - t176*t187;
+  const Scalar t189 = Scalar(4e-05)*t81 + tau[5] - Scalar(0.0001277525692327183)*t159*t184
+      - Scalar(0.025)*t168*t185 - Scalar(1.2684390346492086e-05)*t188
+      - Scalar(2.288180287683549e-05)*t148*t183;
+  const Scalar t190 = t178*t189;
+  const Scalar t191 = Scalar(0.00020363520262258397)*t176*t190 + t174*t187;
+  const Scalar t192 = Scalar(0.0005073756138596835)*t166*t191 + t164*t185 - t168*t190;
+  const Scalar t193 = t153*t184 - Scalar(0.025)*t155*t192 - t157*t191 - t159*t190;
+  const Scalar t194 = t139*t183 - Scalar(0.025)*t144*t192 - t141*t193 - t146*t191 - t148*t190;
+  const Scalar t195 = t130*t180 - t134*t192 - t135*t191 - t136*t190;
+  qdd[0] = Scalar(0.004764162560390258)*t133*t193 + Scalar(0.3171097586623022)*t195
+      - Scalar(0.004308456925218506)*t132*t194;
+  qdd[1] = Scalar(0.5720450719208873)*t194;
+  qdd[2] = Scalar(3.1938142308179573)*t193;
+  qdd[3] = Scalar(625)*t192;
+  qdd[4] = Scalar(1557.2443004858603)*t191;
+  qdd[5] = Scalar(25000)*t190;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 476 mul, 273 add, 6 div, 12 sin/cos, 0 sqrt.
+// 474 mul, 271 add, 6 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -10,11 +10,11 @@
 //   inverse_dynamics:      143 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           113 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  130 mul, 81 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       966 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  132 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       967 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_coriolis:        819 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:     225 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      394 mul, 208 add, 6 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      396 mul, 207 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -212,70 +212,69 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t27 = qdd[4] - t19;
   const Scalar t28 = t22*t23;
   const Scalar t29 = t27 - t28;
-  const Scalar t30 = -t29;
-  const Scalar t31 = (t24*t24);
-  const Scalar t32 = (t22*t22) + t31;
-  const Scalar t33 = c4*t11 - s4*t9;
-  const Scalar t34 = c5*t21 - s5*t14;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = c4*t11 - s4*t9;
+  const Scalar t33 = c5*t21 - s5*t14;
   // Link 6, outward
-  const Scalar t35 = qd[5] + t23;
-  const Scalar t36 = c6*t24 + s6*t22;
-  const Scalar t37 = t35*t36;
-  const Scalar t38 = c6*t22 - s6*t24;
-  const Scalar t39 = t35*t38;
-  const Scalar t40 = qdd[5] + t26;
+  const Scalar t34 = qd[5] + t23;
+  const Scalar t35 = c6*t24 + s6*t22;
+  const Scalar t36 = t34*t35;
+  const Scalar t37 = c6*t22 - s6*t24;
+  const Scalar t38 = t34*t37;
+  const Scalar t39 = qdd[5] + t26;
   // Link 5, inward
-  const Scalar t41 = t23*t24;
-  const Scalar t42 = (t23*t23) - t31;
-  const Scalar t43 = Scalar(0.35658)*t42 + Scalar(717.58)*t33 + c6*t37 - Scalar(349.618452)*t25
-      - Scalar(350.9517853333333)*t41 - s6*t39;
-  const Scalar t44 = t22*t24;
-  const Scalar t45 = Scalar(2.8044197655505076)*t40 - Scalar(3.7392263540673434)*t44 - t29;
-  const Scalar t46 = t26 + t44;
-  const Scalar t47 = Scalar(350.9517853333333)*t27 + c6*t39 + s6*t37 - Scalar(0.35658)*t46
-      - Scalar(349.618452)*t28 - Scalar(717.58)*t34;
+  const Scalar t40 = t23*t24;
+  const Scalar t41 = (t23*t23) - t30;
+  const Scalar t42 = Scalar(0.35658)*t41 + Scalar(717.58)*t32 + c6*t36 - Scalar(349.618452)*t25
+      - Scalar(350.9517853333333)*t40 - s6*t38;
+  const Scalar t43 = t22*t24;
+  const Scalar t44 = Scalar(2.8044197655505076)*t39 - Scalar(3.7392263540673434)*t43 - t29;
+  const Scalar t45 = t26 + t43;
+  const Scalar t46 = Scalar(350.9517853333333)*t27 + c6*t38 + s6*t36 - Scalar(0.35658)*t45
+      - Scalar(349.618452)*t28 - Scalar(717.58)*t33;
   // Link 4, inward
-  const Scalar t48 = c5*t30 + s5*t32;
-  const Scalar t49 = t15*t16;
-  const Scalar t50 = t20 - t49;
-  const Scalar t51 = Scalar(9.499338099020386)*t48 - t50;
-  const Scalar t52 = (t17*t17);
-  const Scalar t53 = t25 + t41;
-  const Scalar t54 = (t15*t15) + Scalar(9.499338099020386)*t53 + t52;
-  const Scalar t55 = t16*t17;
-  const Scalar t56 = t18 + t55;
-  const Scalar t57 = Scalar(0.019937600644122384)*s5*t45 + Scalar(0.055913401324029346)*c5*t43
-      + Scalar(4.2236983360171765)*t14 + t52 - (t16*t16) - Scalar(1.2240417934037098)*t56;
-  const Scalar t58 = Scalar(0.055913401324029346)*t47 - t50;
-  const Scalar t59 = Scalar(0.019937600644122384)*c5*t45 + Scalar(1.2240417934037098)*t50 + t15*t17
-      + t19 - Scalar(0.055913401324029346)*s5*t43 - Scalar(4.2236983360171765)*t21;
+  const Scalar t47 = s5*t31 - c5*t29;
+  const Scalar t48 = t15*t16;
+  const Scalar t49 = t20 - t48;
+  const Scalar t50 = Scalar(9.499338099020386)*t47 - t49;
+  const Scalar t51 = (t17*t17);
+  const Scalar t52 = t25 + t40;
+  const Scalar t53 = (t15*t15) + Scalar(9.499338099020386)*t52 + t51;
+  const Scalar t54 = t16*t17;
+  const Scalar t55 = t18 + t54;
+  const Scalar t56 = Scalar(0.019937600644122384)*s5*t44 + Scalar(0.055913401324029346)*c5*t42
+      + Scalar(4.2236983360171765)*t14 + t51 - (t16*t16) - Scalar(1.2240417934037098)*t55;
+  const Scalar t57 = Scalar(0.055913401324029346)*t46 - t49;
+  const Scalar t58 = Scalar(0.019937600644122384)*c5*t44 + Scalar(1.2240417934037098)*t49 + t15*t17
+      + t19 - Scalar(0.055913401324029346)*s5*t42 - Scalar(4.2236983360171765)*t21;
   // Link 3, inward
-  const Scalar t60 = t0*t1;
-  const Scalar t61 = qdd[1] - t60;
-  const Scalar t62 = c4*t54 - Scalar(125.2905745300503)*t61 - Scalar(285.49995587326805)*t11
-      - s4*t51;
-  const Scalar t63 = c5*t32 - s5*t30;
-  const Scalar t64 = (t0*t0) + t13;
-  const Scalar t65 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*t63
-      - Scalar(125.2905745300503)*t64 - t56;
-  const Scalar t66 = c4*t51 + s4*t54;
-  const Scalar t67 = Scalar(0.007981446359799037)*t66 + Scalar(2.278702583527481)*t9 - t8;
-  const Scalar t68 = Scalar(797.8102452920916)*t60 + c4*t57 - Scalar(529.1895911612095)*t11
-      - Scalar(798.9285133185722)*qdd[1] - s4*t58;
+  const Scalar t59 = t0*t1;
+  const Scalar t60 = qdd[1] - t59;
+  const Scalar t61 = c4*t53 - Scalar(125.2905745300503)*t60 - Scalar(285.49995587326805)*t11
+      - s4*t50;
+  const Scalar t62 = c5*t31 + s5*t29;
+  const Scalar t63 = (t0*t0) + t13;
+  const Scalar t64 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*t62
+      - Scalar(125.2905745300503)*t63 - t55;
+  const Scalar t65 = c4*t50 + s4*t53;
+  const Scalar t66 = Scalar(0.007981446359799037)*t65 + Scalar(2.278702583527481)*t9 - t8;
+  const Scalar t67 = Scalar(797.8102452920916)*t59 + c4*t56 - Scalar(529.1895911612095)*t11
+      - Scalar(798.9285133185722)*qdd[1] - s4*t57;
   // Link 2, inward
-  const Scalar t69 = c2*t62 - s2*t65;
-  const Scalar t70 = t6 - Scalar(0.536544)*t59 - Scalar(0.6)*t7;
-  const Scalar t71 = t67*x.q[2] - t9;
-  const Scalar t72 = c4*t58 + s4*t57 - Scalar(529.1895911612095)*t71 - Scalar(800.4195373538796)*t4
+  const Scalar t68 = c2*t61 - s2*t64;
+  const Scalar t69 = t6 - Scalar(0.536544)*t58 - Scalar(0.6)*t7;
+  const Scalar t70 = t66*x.q[2] - t9;
+  const Scalar t71 = c4*t57 + s4*t56 - Scalar(529.1895911612095)*t70 - Scalar(800.4195373538796)*t4
       - Scalar(801.1650493715333)*t2;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t69 - Scalar(0.00536544)*s2*t72
-      - Scalar(0.01)*c2*t70;
-  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t62*x.q[2] - Scalar(0.00536544)*t68
-      - Scalar(0.008)*t60;
-  tau[2] = -Scalar(0.022662)*t65;
-  tau[3] = Scalar(0.00536544)*t59;
-  tau[4] = Scalar(0.0003)*t47;
-  tau[5] = Scalar(0.0003)*t40;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t68 - Scalar(0.00536544)*s2*t71
+      - Scalar(0.01)*c2*t69;
+  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t61*x.q[2] - Scalar(0.00536544)*t67
+      - Scalar(0.008)*t59;
+  tau[2] = -Scalar(0.022662)*t64;
+  tau[3] = Scalar(0.00536544)*t58;
+  tau[4] = Scalar(0.0003)*t46;
+  tau[5] = Scalar(0.0003)*t39;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
@@ -455,7 +454,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 130 mul, 81 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 132 mul, 80 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -485,84 +484,80 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t12 = t10*t11;
   const Scalar t13 = c6*t5 - s6*t7;
   const Scalar t14 = t10*t13;
-  // Link 2, outward
   const Scalar t15 = qd[1]*t1;
-  const Scalar t16 = t15;
-  const Scalar t17 = qd[1]*t0;
-  const Scalar t18 = t17;
+  const Scalar t16 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t19 = t15 + t16;
-  const Scalar t20 = Scalar(2)*qd[2]*t0 + t19*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
-  const Scalar t21 = t0*x.q[2];
-  const Scalar t22 = t1*t21 - Scalar(2)*qd[1]*qd[2];
-  const Scalar t23 = (qd[1]*qd[1]);
-  const Scalar t24 = t0*t21 + t23*x.q[2];
+  const Scalar t17 = Scalar(2)*qd[2]*t0 + Scalar(2)*t15*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t18 = t0*x.q[2];
+  const Scalar t19 = t1*t18 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t20 = (qd[1]*qd[1]);
+  const Scalar t21 = t0*t18 + t20*x.q[2];
   // Link 4, outward
-  const Scalar t25 = qd[3]*t3 + s4*t16;
-  const Scalar t26 = c4*t16 - qd[3]*t2;
-  const Scalar t27 = c4*t20 + s4*t22;
+  const Scalar t22 = qd[3]*t3 + s4*t15;
+  const Scalar t23 = c4*t15 - qd[3]*t2;
+  const Scalar t24 = c4*t17 + s4*t19;
   // Link 5, outward
-  const Scalar t28 = c5*t25 + qd[4]*t6 - s5*t18;
-  const Scalar t29 = c5*t18 + qd[4]*t5 + s5*t25;
-  const Scalar t30 = t5*t6;
-  const Scalar t31 = t26 + t30;
-  const Scalar t32 = t31;
-  const Scalar t33 = c4*t22 - s4*t20;
-  const Scalar t34 = c5*t27 - s5*t24;
+  const Scalar t25 = c5*t22 + qd[4]*t6 - s5*t16;
+  const Scalar t26 = c5*t16 + qd[4]*t5 + s5*t22;
+  const Scalar t27 = t5*t6;
+  const Scalar t28 = t23 + t27;
+  const Scalar t29 = c4*t19 - s4*t17;
+  const Scalar t30 = c5*t24 - s5*t21;
   // Link 5, inward
-  const Scalar t35 = t6*t7;
-  const Scalar t36 = (t6*t6) - t8;
-  const Scalar t37 = Scalar(0.35658)*t36 + Scalar(717.58)*t33 + c6*t12 - Scalar(349.618452)*t28
-      - Scalar(350.9517853333333)*t35 - s6*t14;
-  const Scalar t38 = t5*t7;
-  const Scalar t39 = t31 - Scalar(2.8044197655505076)*t29 - Scalar(3.7392263540673434)*t38;
-  const Scalar t40 = t29 - t38;
-  const Scalar t41 = Scalar(0.35658)*t40 + c6*t14 + s6*t12 - Scalar(349.618452)*t30
-      - Scalar(350.9517853333333)*t26 - Scalar(717.58)*t34;
+  const Scalar t31 = t6*t7;
+  const Scalar t32 = (t6*t6) - t8;
+  const Scalar t33 = Scalar(0.35658)*t32 + Scalar(717.58)*t29 + c6*t12 - Scalar(349.618452)*t25
+      - Scalar(350.9517853333333)*t31 - s6*t14;
+  const Scalar t34 = t5*t7;
+  const Scalar t35 = t28 - Scalar(2.8044197655505076)*t26 - Scalar(3.7392263540673434)*t34;
+  const Scalar t36 = t26 - t34;
+  const Scalar t37 = Scalar(0.35658)*t36 + c6*t14 + s6*t12 - Scalar(349.618452)*t27
+      - Scalar(350.9517853333333)*t23 - Scalar(717.58)*t30;
   // Link 4, inward
-  const Scalar t42 = c5*t32 + s5*t9;
-  const Scalar t43 = t2*t3;
-  const Scalar t44 = t18 + t43;
-  const Scalar t45 = Scalar(9.499338099020386)*t42 + t44;
-  const Scalar t46 = (t4*t4);
-  const Scalar t47 = t28 + t35;
-  const Scalar t48 = (t2*t2) + Scalar(9.499338099020386)*t47 + t46;
-  const Scalar t49 = t3*t4;
-  const Scalar t50 = t25 + t49;
-  const Scalar t51 = Scalar(0.019937600644122384)*s5*t39 + Scalar(0.055913401324029346)*c5*t37
-      + Scalar(4.2236983360171765)*t24 + t46 - (t3*t3) - Scalar(1.2240417934037098)*t50;
-  const Scalar t52 = Scalar(0.055913401324029346)*t41 + t44;
-  const Scalar t53 = Scalar(0.019937600644122384)*c5*t39 + t2*t4 + t26
-      - Scalar(0.055913401324029346)*s5*t37 - Scalar(1.2240417934037098)*t44
-      - Scalar(4.2236983360171765)*t27;
+  const Scalar t38 = c5*t28 + s5*t9;
+  const Scalar t39 = t2*t3;
+  const Scalar t40 = t16 + t39;
+  const Scalar t41 = Scalar(9.499338099020386)*t38 + t40;
+  const Scalar t42 = (t4*t4);
+  const Scalar t43 = t25 + t31;
+  const Scalar t44 = (t2*t2) + Scalar(9.499338099020386)*t43 + t42;
+  const Scalar t45 = t3*t4;
+  const Scalar t46 = t22 + t45;
+  const Scalar t47 = Scalar(0.019937600644122384)*s5*t35 + Scalar(0.055913401324029346)*c5*t33
+      + Scalar(4.2236983360171765)*t21 + t42 - (t3*t3) - Scalar(1.2240417934037098)*t46;
+  const Scalar t48 = Scalar(0.055913401324029346)*t37 + t40;
+  const Scalar t49 = Scalar(0.019937600644122384)*c5*t35 + t2*t4 + t23
+      - Scalar(0.055913401324029346)*s5*t33 - Scalar(1.2240417934037098)*t40
+      - Scalar(4.2236983360171765)*t24;
   // Link 3, inward
-  const Scalar t54 = t0*t1;
-  const Scalar t55 = Scalar(125.2905745300503)*t54 + c4*t48 - Scalar(285.49995587326805)*t22
-      - s4*t45;
-  const Scalar t56 = c5*t9 - s5*t32;
-  const Scalar t57 = (t0*t0) + t23;
-  const Scalar t58 = Scalar(285.49995587326805)*t24 + Scalar(9.499338099020386)*t56
-      - Scalar(125.2905745300503)*t57 - t50;
-  const Scalar t59 = c4*t45 + s4*t48;
-  const Scalar t60 = Scalar(0.007981446359799037)*t59 + Scalar(2.278702583527481)*t20 - t19;
-  const Scalar t61 = Scalar(797.8102452920916)*t54 + c4*t51 - Scalar(529.1895911612095)*t22
-      - s4*t52;
+  const Scalar t50 = t0*t1;
+  const Scalar t51 = Scalar(125.2905745300503)*t50 + c4*t44 - Scalar(285.49995587326805)*t19
+      - s4*t41;
+  const Scalar t52 = c5*t9 - s5*t28;
+  const Scalar t53 = (t0*t0) + t20;
+  const Scalar t54 = Scalar(285.49995587326805)*t21 + Scalar(9.499338099020386)*t52
+      - Scalar(125.2905745300503)*t53 - t46;
+  const Scalar t55 = c4*t41 + s4*t44;
+  const Scalar t56 = Scalar(0.007981446359799037)*t55 + Scalar(2.278702583527481)*t17
+      - Scalar(2)*t15;
+  const Scalar t57 = Scalar(797.8102452920916)*t50 + c4*t47 - Scalar(529.1895911612095)*t19
+      - s4*t48;
   // Link 2, inward
-  const Scalar t62 = c2*t55 - s2*t58;
-  const Scalar t63 = Scalar(1.6)*t17 - Scalar(0.536544)*t53;
-  const Scalar t64 = t60*x.q[2] - t20;
-  const Scalar t65 = c4*t52 + s4*t51 - Scalar(1601.584586725413)*t15
-      - Scalar(529.1895911612095)*t64;
-  v[0] = -Scalar(0.003489948)*t62 - Scalar(0.00536544)*s2*t65 - Scalar(0.01)*c2*t63;
-  v[1] = Scalar(0.022662)*t55*x.q[2] - Scalar(0.00536544)*t61 - Scalar(0.008)*t54;
-  v[2] = -Scalar(0.022662)*t58;
-  v[3] = Scalar(0.00536544)*t53;
-  v[4] = Scalar(0.0003)*t41;
-  v[5] = -Scalar(0.0003)*t29;
+  const Scalar t58 = c2*t51 - s2*t54;
+  const Scalar t59 = Scalar(1.6)*t16 - Scalar(0.536544)*t49;
+  const Scalar t60 = t56*x.q[2] - t17;
+  const Scalar t61 = c4*t48 + s4*t47 - Scalar(1601.584586725413)*t15
+      - Scalar(529.1895911612095)*t60;
+  v[0] = -Scalar(0.003489948)*t58 - Scalar(0.00536544)*s2*t61 - Scalar(0.01)*c2*t59;
+  v[1] = Scalar(0.022662)*t51*x.q[2] - Scalar(0.00536544)*t57 - Scalar(0.008)*t50;
+  v[2] = -Scalar(0.022662)*t54;
+  v[3] = Scalar(0.00536544)*t49;
+  v[4] = Scalar(0.0003)*t37;
+  v[5] = -Scalar(0.0003)*t26;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 130 mul, 81 add, 0 div, 8 sin/cos, 0 sqrt.
+// 132 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -579,7 +574,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 966 mul, 645 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 967 mul, 645 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -590,728 +585,700 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 4, outward
   const Scalar t0 = s2*s4;
-  const Scalar t1 = t0;
-  const Scalar t2 = c4*s2;
-  const Scalar t3 = t2;
+  const Scalar t1 = c4*s2;
   // Link 5, outward
-  const Scalar t4 = c2*s5;
-  const Scalar t5 = c5*t1;
-  const Scalar t6 = t4 + t5;
-  const Scalar t7 = c2*c5;
-  const Scalar t8 = s5*t1;
-  const Scalar t9 = t7 - t8;
+  const Scalar t2 = c2*s5;
+  const Scalar t3 = c5*t0;
+  const Scalar t4 = t2 + t3;
+  const Scalar t5 = c2*c5;
+  const Scalar t6 = s5*t0;
+  const Scalar t7 = t5 - t6;
   // Link 6, outward
-  const Scalar t10 = c6*t6;
-  const Scalar t11 = s6*t3;
-  const Scalar t12 = t10 + t11;
-  const Scalar t13 = s6*t6;
-  const Scalar t14 = c6*t3;
-  const Scalar t15 = t14 - t13;
+  const Scalar t8 = c6*t4;
+  const Scalar t9 = s6*t1;
+  const Scalar t10 = t8 + t9;
+  const Scalar t11 = s6*t4;
+  const Scalar t12 = c6*t1;
+  const Scalar t13 = t12 - t11;
   // Link 3, outward
-  const Scalar t16 = Scalar(0.4388462132921175) - x.q[2];
-  // Link 5, outward
-  const Scalar t17 = c4*c5;
-  const Scalar t18 = t17;
-  const Scalar t19 = c4*s5;
-  const Scalar t20 = t19;
+  const Scalar t14 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t15 = c4*c5;
+  const Scalar t16 = c4*s5;
   // Link 6, outward
-  const Scalar t21 = c6*t18;
-  const Scalar t22 = s4*s6;
-  const Scalar t23 = t21 - t22;
-  const Scalar t24 = s6*t18;
-  const Scalar t25 = c6*s4;
-  const Scalar t26 = t24 + t25;
-  const Scalar t27 = c6*s5;
-  const Scalar t28 = t27;
-  const Scalar t29 = s5*s6;
-  const Scalar t30 = t29;
-  // Link 2, outward
-  const Scalar t31 = c2*s2;
-  const Scalar t32 = t31;
+  const Scalar t17 = c6*t15;
+  const Scalar t18 = s4*s6;
+  const Scalar t19 = t17 - t18;
+  const Scalar t20 = s6*t15;
+  const Scalar t21 = c6*s4;
+  const Scalar t22 = t20 + t21;
+  const Scalar t23 = c6*s5;
+  const Scalar t24 = s5*s6;
+  const Scalar t25 = c2*s2;
   // Link 3, outward
-  const Scalar t33 = t31*x.q[2];
-  const Scalar t34 = (s2*s2);
-  const Scalar t35 = t34*x.q[2];
-  const Scalar t36 = t35;
-  const Scalar t37 = t31 - Scalar(2.278702583527481)*t33;
-  const Scalar t38 = t34 - Scalar(2.278702583527481)*t36;
-  const Scalar t39 = t31 - Scalar(0.6633025763757451)*t33;
+  const Scalar t26 = t25*x.q[2];
+  const Scalar t27 = (s2*s2);
+  const Scalar t28 = t27*x.q[2];
+  const Scalar t29 = t25 - Scalar(2.278702583527481)*t26;
+  const Scalar t30 = t27 - Scalar(2.278702583527481)*t28;
+  const Scalar t31 = t25 - Scalar(0.6633025763757451)*t26;
   // Link 4, outward
-  const Scalar t40 = s4*t33;
-  const Scalar t41 = c4 - Scalar(6.4935064935064934)*t40;
-  const Scalar t42 = c4*t33;
-  const Scalar t43 = Scalar(0.154)*s4 + t42;
-  const Scalar t44 = t1*t3;
-  const Scalar t45 = t44;
-  const Scalar t46 = (t1*t1);
-  const Scalar t47 = (c2*c2);
-  const Scalar t48 = t46 + t47;
-  const Scalar t49 = c2*t3;
-  const Scalar t50 = t49;
-  const Scalar t51 = (t3*t3);
-  const Scalar t52 = Scalar(4.2236983360171765)*t36 + t47 - Scalar(1.2240417934037098)*t49 - t51;
-  const Scalar t53 = c2*t1;
-  const Scalar t54 = t41 - Scalar(1.8818397294171718)*t44;
-  const Scalar t55 = Scalar(0.6504495437466452)*t54 + t53;
+  const Scalar t32 = s4*t26;
+  const Scalar t33 = c4 - Scalar(6.4935064935064934)*t32;
+  const Scalar t34 = c4*t26;
+  const Scalar t35 = Scalar(0.154)*s4 + t34;
+  const Scalar t36 = t0*t1;
+  const Scalar t37 = (t0*t0);
+  const Scalar t38 = (c2*c2);
+  const Scalar t39 = t37 + t38;
+  const Scalar t40 = c2*t1;
+  const Scalar t41 = (t1*t1);
+  const Scalar t42 = Scalar(4.2236983360171765)*t28 + t38 - Scalar(1.2240417934037098)*t40 - t41;
+  const Scalar t43 = c2*t0;
+  const Scalar t44 = t33 - Scalar(1.8818397294171718)*t36;
+  const Scalar t45 = Scalar(0.6504495437466452)*t44 + t43;
   // Link 5, outward
-  const Scalar t56 = s5*t36;
-  const Scalar t57 = Scalar(6.4935064935064934)*t56 + c5*t41;
-  const Scalar t58 = t6*t9;
-  const Scalar t59 = t58;
-  const Scalar t60 = (t6*t6);
-  const Scalar t61 = t51 + t60;
-  const Scalar t62 = t3*t9;
-  const Scalar t63 = (t9*t9);
-  const Scalar t64 = t51 - t63;
-  const Scalar t65 = t62 - Scalar(0.0010160370025225005)*t64;
-  const Scalar t66 = -Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t65;
-  const Scalar t67 = t3*t6;
-  const Scalar t68 = Scalar(0.267435)*t58 + t67;
-  const Scalar t69 = t57 - Scalar(3.1637583103092175)*t58;
-  const Scalar t70 = Scalar(309.90891244601494)*t69 + t67;
+  const Scalar t46 = s5*t28;
+  const Scalar t47 = Scalar(6.4935064935064934)*t46 + c5*t33;
+  const Scalar t48 = t4*t7;
+  const Scalar t49 = (t4*t4);
+  const Scalar t50 = t41 + t49;
+  const Scalar t51 = t1*t7;
+  const Scalar t52 = (t7*t7);
+  const Scalar t53 = t41 - t52;
+  const Scalar t54 = t51 - Scalar(0.0010160370025225005)*t53;
+  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - Scalar(984.2161235440387)*t54;
+  const Scalar t56 = t1*t4;
+  const Scalar t57 = Scalar(0.267435)*t48 + t56;
+  const Scalar t58 = t47 - Scalar(3.1637583103092175)*t48;
+  const Scalar t59 = Scalar(309.90891244601494)*t58 + t56;
   // Link 6, outward
-  const Scalar t71 = t15*t9;
-  const Scalar t72 = t12*t9;
+  const Scalar t60 = t13*t7;
+  const Scalar t61 = t10*t7;
   // Link 6, inward
-  const Scalar t73 = c6*t71 + s6*t72;
-  const Scalar t74 = c6*t72 - s6*t71;
+  const Scalar t62 = c6*t60 + s6*t61;
+  const Scalar t63 = c6*t61 - s6*t60;
   // Link 5, inward
-  const Scalar t75 = Scalar(2.8044197655505076)*t73 + t66;
-  const Scalar t76 = Scalar(2.8044197655505076)*t74 + t70;
+  const Scalar t64 = Scalar(2.8044197655505076)*t62 + t55;
+  const Scalar t65 = Scalar(2.8044197655505076)*t63 + t59;
   // Link 4, inward
-  const Scalar t77 = c5*t59;
-  const Scalar t78 = Scalar(9.499338099020386)*t77 + t45;
-  const Scalar t79 = Scalar(0.10527049248864238)*t78 + s5*t61;
-  const Scalar t80 = t62 - Scalar(0.10527049248864238)*t48;
-  const Scalar t81 = s5*t68;
-  const Scalar t82 = Scalar(0.07455120176537246)*t81 + t52;
-  const Scalar t83 = c5*t75 - Scalar(50.15648662291772)*t82;
-  const Scalar t84 = Scalar(50.15648662291772)*t45 + t76;
-  const Scalar t85 = c5*t68;
-  const Scalar t86 = Scalar(0.07455120176537246)*t85 + t55;
-  const Scalar t87 = Scalar(0.267435)*s5*t75 + Scalar(13.4136)*t86;
-  const Scalar t88 = c4*t79 - s4*t80;
+  const Scalar t66 = c5*t48;
+  const Scalar t67 = Scalar(9.499338099020386)*t66 + t36;
+  const Scalar t68 = Scalar(0.10527049248864238)*t67 + s5*t50;
+  const Scalar t69 = t51 - Scalar(0.10527049248864238)*t39;
+  const Scalar t70 = s5*t57;
+  const Scalar t71 = Scalar(0.07455120176537246)*t70 + t42;
+  const Scalar t72 = c5*t64 - Scalar(50.15648662291772)*t71;
+  const Scalar t73 = Scalar(50.15648662291772)*t36 + t65;
+  const Scalar t74 = c5*t57;
+  const Scalar t75 = Scalar(0.07455120176537246)*t74 + t45;
+  const Scalar t76 = Scalar(0.267435)*s5*t64 + Scalar(13.4136)*t75;
+  const Scalar t77 = c4*t68 - s4*t69;
   // Link 3, inward
-  const Scalar t89 = Scalar(1) - Scalar(0.21605612316586043)*t88;
-  const Scalar t90 = c4*t80 + s4*t79 - Scalar(13.189400484963349)*t37;
-  const Scalar t91 = s5*t59;
-  const Scalar t92 = Scalar(0.007981446359799037)*t50 + t38;
-  const Scalar t93 = Scalar(13.189400484963349)*t92 + t91;
-  const Scalar t94 = c5*t61 - t93;
-  const Scalar t95 = c4*t83 + s4*t84 - Scalar(40015.358895619494)*t39;
+  const Scalar t78 = Scalar(1) - Scalar(0.21605612316586043)*t77;
+  const Scalar t79 = c4*t69 + s4*t68 - Scalar(13.189400484963349)*t29;
+  const Scalar t80 = s5*t48;
+  const Scalar t81 = Scalar(0.007981446359799037)*t40 + t30;
+  const Scalar t82 = Scalar(13.189400484963349)*t81 + t80;
+  const Scalar t83 = c5*t50 - t82;
+  const Scalar t84 = c4*t72 + s4*t73 - Scalar(40015.358895619494)*t31;
   // Link 2, inward
-  const Scalar t96 = t90*x.q[2];
-  const Scalar t97 = Scalar(0.03716194245473211)*t32 + t96 - Scalar(0.0004969202040190641)*t95;
-  const Scalar t98 = c2*t90 + s2*t94;
-  const Scalar t99 = t89*x.q[2];
-  const Scalar t100 = Scalar(4087.5127601099334) + s4*t83 - Scalar(9314.22588666405)*t99 - c4*t84;
-  const Scalar t101 = Scalar(0.267435)*s2*t100 + Scalar(82.88049)*t98 + c2*t87;
-  // Link 4, outward
-  const Scalar t102 = c4*s4;
-  const Scalar t103 = t102;
-  const Scalar t104 = (c4*c4);
-  const Scalar t105 = t104;
-  const Scalar t106 = (s4*s4);
-  const Scalar t107 = x.q[2] - Scalar(0.23675933280381256)*t106;
-  const Scalar t108 = t107;
+  const Scalar t85 = t79*x.q[2];
+  const Scalar t86 = Scalar(0.03716194245473211)*t25 + t85 - Scalar(0.0004969202040190641)*t84;
+  const Scalar t87 = c2*t79 + s2*t83;
+  const Scalar t88 = t78*x.q[2];
+  const Scalar t89 = Scalar(4087.5127601099334) + s4*t72 - Scalar(9314.22588666405)*t88 - c4*t73;
+  const Scalar t90 = Scalar(0.267435)*s2*t89 + Scalar(82.88049)*t87 + c2*t76;
+  const Scalar t91 = c4*s4;
+  const Scalar t92 = (c4*c4);
+  const Scalar t93 = (s4*s4);
+  const Scalar t94 = x.q[2] - Scalar(0.23675933280381256)*t93;
+  const Scalar t95 = s5*x.q[2];
+  const Scalar t96 = t15*t16;
   // Link 5, outward
-  const Scalar t109 = s5*x.q[2];
-  const Scalar t110 = t109;
-  const Scalar t111 = t18*t20;
-  const Scalar t112 = t111;
-  const Scalar t113 = (t18*t18);
-  const Scalar t114 = t106 + t113;
-  const Scalar t115 = s4*t20;
-  const Scalar t116 = (t20*t20);
-  const Scalar t117 = t106 - t116;
-  const Scalar t118 = t115 - Scalar(0.0010160370025225005)*t117;
-  const Scalar t119 = -Scalar(984.2161235440387)*t118;
-  const Scalar t120 = s4*t18;
-  const Scalar t121 = Scalar(0.267435)*t111 + t120;
-  const Scalar t122 = Scalar(0.4872187797876195)*t111 + t110;
-  const Scalar t123 = t120 - Scalar(2012.3955353637332)*t122;
+  const Scalar t97 = (t15*t15);
+  const Scalar t98 = t93 + t97;
+  const Scalar t99 = (t16*t16);
+  const Scalar t100 = s4*t16;
+  // Link 5, inward
+  const Scalar t101 = t93 - t99;
+  const Scalar t102 = t100 - Scalar(0.0010160370025225005)*t101;
+  // Link 5, outward
+  const Scalar t103 = s4*t15;
+  const Scalar t104 = Scalar(0.267435)*t96 + t103;
+  const Scalar t105 = Scalar(0.4872187797876195)*t96 + t95;
+  const Scalar t106 = t103 - Scalar(2012.3955353637332)*t105;
   // Link 6, outward
-  const Scalar t124 = t20*t26;
-  const Scalar t125 = t20*t23;
+  const Scalar t107 = t16*t22;
+  const Scalar t108 = t16*t19;
   // Link 6, inward
-  const Scalar t126 = c6*t124 - s6*t125;
-  const Scalar t127 = c6*t125 + s6*t124;
+  const Scalar t109 = c6*t107 - s6*t108;
+  const Scalar t110 = c6*t108 + s6*t107;
   // Link 5, inward
-  const Scalar t128 = Scalar(2.8044197655505076)*t126 + t119;
-  const Scalar t129 = Scalar(2.8044197655505076)*t127 + t123;
+  const Scalar t111 = Scalar(2.8044197655505076)*t109 - Scalar(984.2161235440387)*t102;
+  const Scalar t112 = Scalar(2.8044197655505076)*t110 + t106;
   // Link 4, inward
-  const Scalar t130 = c5*t112;
-  const Scalar t131 = Scalar(9.499338099020386)*t130 + t103;
-  const Scalar t132 = Scalar(0.10527049248864238)*t131 - s5*t114;
-  const Scalar t133 = t115 - Scalar(0.10527049248864238)*t105;
-  const Scalar t134 = s5*t121;
-  const Scalar t135 = t108 - Scalar(0.017650692789691995)*t134;
-  const Scalar t136 = c5*t128 - Scalar(211.84586908968535)*t135;
-  const Scalar t137 = Scalar(0.019937600644122384)*t129 + t103;
-  const Scalar t138 = c5*t121;
-  const Scalar t139 = t103 - Scalar(0.060905764956004416)*t138;
-  const Scalar t140 = -Scalar(0.267435)*s5*t128 - Scalar(16.418807)*t139;
-  const Scalar t141 = c4*t132 + s4*t133;
-  const Scalar t142 = c4*t133 - s4*t132;
+  const Scalar t113 = c5*t96;
+  const Scalar t114 = Scalar(9.499338099020386)*t113 + t91;
+  const Scalar t115 = Scalar(0.10527049248864238)*t114 - s5*t98;
+  const Scalar t116 = t100 - Scalar(0.10527049248864238)*t92;
+  const Scalar t117 = s5*t104;
+  const Scalar t118 = t94 - Scalar(0.017650692789691995)*t117;
+  const Scalar t119 = c5*t111 - Scalar(211.84586908968535)*t118;
+  const Scalar t120 = Scalar(0.019937600644122384)*t112 + t91;
+  const Scalar t121 = c5*t104;
+  const Scalar t122 = t91 - Scalar(0.060905764956004416)*t121;
+  const Scalar t123 = -Scalar(0.267435)*s5*t111 - Scalar(16.418807)*t122;
+  const Scalar t124 = c4*t115 + s4*t116;
+  const Scalar t125 = c4*t116 - s4*t115;
   // Link 3, inward
-  const Scalar t143 = s5*t112;
-  const Scalar t144 = t16 - Scalar(0.0332726429675425)*t143;
-  const Scalar t145 = c5*t114 - Scalar(30.054720960264593)*t144;
-  const Scalar t146 = c4*t136 - Scalar(50.15648662291772)*s4*t137;
-  const Scalar t147 = t142*x.q[2];
-  const Scalar t148 = t147 - Scalar(0.0004969202040190641)*t146;
+  const Scalar t126 = s5*t96;
+  const Scalar t127 = t14 - Scalar(0.0332726429675425)*t126;
+  const Scalar t128 = c5*t98 - Scalar(30.054720960264593)*t127;
+  const Scalar t129 = c4*t119 - Scalar(50.15648662291772)*s4*t120;
+  const Scalar t130 = t125*x.q[2];
+  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
   // Link 2, inward
-  const Scalar t149 = s2*t145;
-  const Scalar t150 = c2*t142 + t149;
-  const Scalar t151 = t141*x.q[2];
-  const Scalar t152 = Scalar(0.019937600644122384)*s4*t136 + c4*t137
-      - Scalar(40.122338522096975)*t151;
-  const Scalar t153 = c2*t140 - Scalar(13.4136)*s2*t152 - Scalar(82.88049)*t150;
-  // Link 5, outward
-  const Scalar t154 = c5*s5;
-  const Scalar t155 = t154;
-  const Scalar t156 = (s5*s5);
-  const Scalar t157 = t156;
-  const Scalar t158 = (c5*c5);
-  const Scalar t159 = t158;
+  const Scalar t132 = s2*t128;
+  const Scalar t133 = c2*t125 + t132;
+  const Scalar t134 = t124*x.q[2];
+  const Scalar t135 = Scalar(0.019937600644122384)*s4*t119 + c4*t120
+      - Scalar(40.122338522096975)*t134;
+  const Scalar t136 = c2*t123 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
+  const Scalar t137 = c5*s5;
+  const Scalar t138 = (s5*s5);
+  const Scalar t139 = (c5*c5);
   // Link 6, outward
-  const Scalar t160 = c5*t30;
-  const Scalar t161 = c5*t28;
+  const Scalar t140 = c5*t24;
+  const Scalar t141 = c5*t23;
   // Link 5, inward
-  const Scalar t162 = Scalar(0.35658)*t159 + c6*t160 - s6*t161;
-  const Scalar t163 = c6*t161 + s6*t160 - Scalar(349.618452)*t155;
-  const Scalar t164 = c5*t155;
-  const Scalar t165 = s5*t157 + t164;
-  const Scalar t166 = s5*t155;
-  const Scalar t167 = c5*t157 - t166;
-  const Scalar t168 = t164 - Scalar(2.8044197655505076)*s5*t162;
+  const Scalar t142 = Scalar(0.35658)*t139 + c6*t140 - s6*t141;
+  const Scalar t143 = c6*t141 + s6*t140 - Scalar(349.618452)*t137;
+  const Scalar t144 = c5*t137;
+  const Scalar t145 = s5*t138 + t144;
+  const Scalar t146 = s5*t137;
+  const Scalar t147 = c5*t138 - t146;
+  const Scalar t148 = t144 - Scalar(2.8044197655505076)*s5*t142;
   // Link 4, inward
-  const Scalar t169 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t162;
-  const Scalar t170 = Scalar(0.10527049248864238)*s4 + c4*t165;
-  const Scalar t171 = c4 - Scalar(9.499338099020386)*s4*t165;
+  const Scalar t149 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t142;
+  const Scalar t150 = Scalar(0.10527049248864238)*s4 + c4*t145;
+  const Scalar t151 = c4 - Scalar(9.499338099020386)*s4*t145;
   // Link 3, inward
-  const Scalar t172 = c4*t169 - s4*t163;
-  const Scalar t173 = t171*x.q[2];
-  const Scalar t174 = t173 - Scalar(0.013238019592268996)*t172;
+  const Scalar t152 = c4*t149 - s4*t143;
+  const Scalar t153 = t151*x.q[2];
+  const Scalar t154 = t153 - Scalar(0.013238019592268996)*t152;
   // Link 2, inward
-  const Scalar t175 = c2*t171 - Scalar(9.499338099020386)*s2*t167;
-  const Scalar t176 = t170*x.q[2];
-  const Scalar t177 = c4*t163 + s4*t169 - Scalar(717.58)*t176;
-  const Scalar t178 = c2*t168 - Scalar(2.8044197655505076)*s2*t177 - Scalar(32.62426383981154)*t175;
+  const Scalar t155 = c2*t151 - Scalar(9.499338099020386)*s2*t147;
+  const Scalar t156 = t150*x.q[2];
+  const Scalar t157 = c4*t143 + s4*t149 - Scalar(717.58)*t156;
+  const Scalar t158 = c2*t148 - Scalar(2.8044197655505076)*s2*t157 - Scalar(32.62426383981154)*t155;
   // Link 4, inward
-  const Scalar t179 = s4*s5;
+  const Scalar t159 = s4*s5;
   // Link 3, inward
-  const Scalar t180 = t179*x.q[2];
-  const Scalar t181 = Scalar(0.0004969202040190641)*t17 - t180;
+  const Scalar t160 = t159*x.q[2];
+  const Scalar t161 = Scalar(0.0004969202040190641)*t15 - t160;
   // Link 2, inward
-  const Scalar t182 = c5*s2;
-  const Scalar t183 = c2*t179 + t182;
-  const Scalar t184 = t20*x.q[2];
-  const Scalar t185 = c5*s4;
-  const Scalar t186 = Scalar(2012.3955353637332)*t184 + t185;
-  const Scalar t187 = Scalar(309.90891244601494)*t183 + s2*t186 + t4;
+  const Scalar t162 = c5*s2;
+  const Scalar t163 = c2*t159 + t162;
+  const Scalar t164 = t16*x.q[2];
+  const Scalar t165 = c5*s4;
+  const Scalar t166 = Scalar(2012.3955353637332)*t164 + t165;
+  const Scalar t167 = Scalar(309.90891244601494)*t163 + s2*t166 + t2;
   // Link 3, outward
-  const Scalar t188 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t189 = t35 + x.q[2];
+  const Scalar t168 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t169 = t28 + x.q[2];
   // Link 4, outward
-  const Scalar t190 = c4 + t0;
-  const Scalar t191 = t2 - s4;
-  const Scalar t192 = c2*s4;
-  const Scalar t193 = c2*c4;
-  const Scalar t194 = c4*t188 - Scalar(6.4935064935064934)*t40;
+  const Scalar t170 = c4 + t0;
+  const Scalar t171 = t1 - s4;
+  const Scalar t172 = c2*s4;
+  const Scalar t173 = c2*c4;
+  const Scalar t174 = c4*t168 - Scalar(6.4935064935064934)*t32;
   // Link 5, outward
-  const Scalar t195 = c5*t190 + t4;
-  const Scalar t196 = t7 - s5*t190;
-  const Scalar t197 = c5*t192 - s2*s5;
-  const Scalar t198 = s5*t192 + t182;
-  const Scalar t199 = t195*t196;
-  const Scalar t200 = t193 + t199;
-  const Scalar t201 = t200;
-  const Scalar t202 = (t191*t191);
-  const Scalar t203 = (t195*t195) + t202;
-  const Scalar t204 = Scalar(0.154)*s4*t188 + t42;
-  const Scalar t205 = Scalar(6.4935064935064934)*s5*t189 + c5*t194;
+  const Scalar t175 = c5*t170 + t2;
+  const Scalar t176 = t5 - s5*t170;
+  const Scalar t177 = c5*t172 - s2*s5;
+  const Scalar t178 = s5*t172 + t162;
+  const Scalar t179 = t175*t176;
+  const Scalar t180 = t173 + t179;
+  const Scalar t181 = (t171*t171);
+  const Scalar t182 = (t175*t175) + t181;
+  const Scalar t183 = Scalar(0.154)*s4*t168 + t34;
+  const Scalar t184 = Scalar(6.4935064935064934)*s5*t169 + c5*t174;
   // Link 6, outward
-  const Scalar t206 = c6*t191 - s6*t195;
-  const Scalar t207 = t196*t206;
-  const Scalar t208 = c6*t195 + s6*t191;
-  const Scalar t209 = t196*t208;
+  const Scalar t185 = c6*t171 - s6*t175;
+  const Scalar t186 = t176*t185;
+  const Scalar t187 = c6*t175 + s6*t171;
+  const Scalar t188 = t176*t187;
   // Link 5, inward
-  const Scalar t210 = t191*t196;
-  const Scalar t211 = (t196*t196) - t202;
-  const Scalar t212 = Scalar(349.618452)*t197 + c6*t207 + s6*t209 - Scalar(0.35658)*t211
-      - Scalar(350.9517853333333)*t210 - Scalar(717.58)*t204;
-  const Scalar t213 = t191*t195;
-  const Scalar t214 = Scalar(3.7392263540673434)*t213 + t200 - Scalar(2.8044197655505076)*t198;
-  const Scalar t215 = c6*t209 - s6*t207;
-  const Scalar t216 = Scalar(2.8044197655505076)*t215 + Scalar(309.90891244601494)*t205 + t198
-      + t213 - Scalar(980.4768971899714)*t199 - Scalar(984.2161235440387)*t193;
+  const Scalar t189 = t171*t176;
+  const Scalar t190 = (t176*t176) - t181;
+  const Scalar t191 = Scalar(349.618452)*t177 + c6*t186 + s6*t188 - Scalar(0.35658)*t190
+      - Scalar(350.9517853333333)*t189 - Scalar(717.58)*t183;
+  const Scalar t192 = t171*t175;
+  const Scalar t193 = Scalar(3.7392263540673434)*t192 + t180 - Scalar(2.8044197655505076)*t178;
+  const Scalar t194 = c6*t188 - s6*t186;
+  const Scalar t195 = Scalar(2.8044197655505076)*t194 + Scalar(309.90891244601494)*t184 + t178
+      + t192 - Scalar(980.4768971899714)*t179 - Scalar(984.2161235440387)*t173;
   // Link 4, inward
-  const Scalar t217 = c5*t201 + s5*t203;
-  const Scalar t218 = t190*t191;
-  const Scalar t219 = s2 + t218;
-  const Scalar t220 = Scalar(9.499338099020386)*t217 + t219;
-  const Scalar t221 = t197 - t210;
-  const Scalar t222 = (t190*t190) + Scalar(9.499338099020386)*t221 + t47;
-  const Scalar t223 = c2*t191;
-  const Scalar t224 = t192 + t223;
-  const Scalar t225 = Scalar(0.019937600644122384)*s5*t214 + Scalar(4.2236983360171765)*t189 + t47
-      - Scalar(0.055913401324029346)*c5*t212 - Scalar(1.2240417934037098)*t224 - t202;
-  const Scalar t226 = Scalar(0.019937600644122384)*t216 + t219;
-  const Scalar t227 = Scalar(0.019937600644122384)*c5*t214 + Scalar(0.055913401324029346)*s5*t212
-      + Scalar(0.6504495437466452)*t194 + c2*t190 + t193 - Scalar(1.2240417934037098)*t219;
+  const Scalar t196 = c5*t180 + s5*t182;
+  const Scalar t197 = t170*t171;
+  const Scalar t198 = s2 + t197;
+  const Scalar t199 = Scalar(9.499338099020386)*t196 + t198;
+  const Scalar t200 = t177 - t189;
+  const Scalar t201 = (t170*t170) + Scalar(9.499338099020386)*t200 + t38;
+  const Scalar t202 = c2*t171;
+  const Scalar t203 = t172 + t202;
+  const Scalar t204 = Scalar(0.019937600644122384)*s5*t193 + Scalar(4.2236983360171765)*t169 + t38
+      - Scalar(0.055913401324029346)*c5*t191 - Scalar(1.2240417934037098)*t203 - t181;
+  const Scalar t205 = Scalar(0.019937600644122384)*t195 + t198;
+  const Scalar t206 = Scalar(0.019937600644122384)*c5*t193 + Scalar(0.055913401324029346)*s5*t191
+      + Scalar(0.6504495437466452)*t174 + c2*t170 + t173 - Scalar(1.2240417934037098)*t198;
   // Link 3, inward
-  const Scalar t228 = Scalar(125.2905745300503)*t37 + c4*t222 - s4*t220;
-  const Scalar t229 = c5*t203 - s5*t201;
-  const Scalar t230 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34 + t224
-      - Scalar(285.49995587326805)*t189 - Scalar(9.499338099020386)*t229;
-  const Scalar t231 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t188 - c4*t220
-      - s4*t222;
-  const Scalar t232 = Scalar(797.8102452920916)*t39 + c4*t225 - s4*t226;
+  const Scalar t207 = Scalar(125.2905745300503)*t29 + c4*t201 - s4*t199;
+  const Scalar t208 = c5*t182 - s5*t180;
+  const Scalar t209 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t27 + t203
+      - Scalar(285.49995587326805)*t169 - Scalar(9.499338099020386)*t208;
+  const Scalar t210 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t168 - c4*t199
+      - s4*t201;
+  const Scalar t211 = Scalar(797.8102452920916)*t31 + c4*t204 - s4*t205;
   // Link 2, inward
-  const Scalar t233 = c2*t228 + s2*t230;
-  const Scalar t234 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t188
-      - Scalar(4.2236983360171765)*t231*x.q[2] - c4*t226 - s4*t225;
+  const Scalar t212 = c2*t207 + s2*t209;
+  const Scalar t213 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t168
+      - Scalar(4.2236983360171765)*t210*x.q[2] - c4*t205 - s4*t204;
   // Link 1, inward
-  const Scalar t235 = c2*t227 + s2*t234;
-  const Scalar t236 = Scalar(40)*t31 + Scalar(8.72487)*t233 + t101 - Scalar(13.4136)*t235 - t153;
-  const Scalar t237 = t32 - Scalar(26.90925)*t97;
-  const Scalar t238 = Scalar(0.10527049248864238)*t228*x.q[2] + t148
-      - Scalar(0.02492377156553973)*t232 - Scalar(0.03716194245473211)*t237;
-  const Scalar t239 = Scalar(0.10527049248864238)*t230 + t145 + t94;
-  const Scalar t240 = t87 - Scalar(13.4136)*t227 - t140;
-  const Scalar t241 = t76 - t129 - t216;
+  const Scalar t214 = c2*t206 + s2*t213;
+  const Scalar t215 = Scalar(40)*t25 + Scalar(8.72487)*t212 + t90 - Scalar(13.4136)*t214 - t136;
+  const Scalar t216 = t25 - Scalar(26.90925)*t86;
+  const Scalar t217 = Scalar(0.10527049248864238)*t207*x.q[2] + t131
+      - Scalar(0.02492377156553973)*t211 - Scalar(0.03716194245473211)*t216;
+  const Scalar t218 = Scalar(0.10527049248864238)*t209 + t128 + t83;
+  const Scalar t219 = t76 - Scalar(13.4136)*t206 - t123;
+  const Scalar t220 = t65 - t112 - t195;
   // Link 3, outward
-  const Scalar t242 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t221 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t243 = c4*t242 - Scalar(6.4935064935064934)*t40;
+  const Scalar t222 = c4*t221 - Scalar(6.4935064935064934)*t32;
   // Link 5, outward
-  const Scalar t244 = Scalar(0.154)*s4*t242 + t42;
-  const Scalar t245 = Scalar(6.4935064935064934)*t56 + c5*t243;
+  const Scalar t223 = Scalar(0.154)*s4*t221 + t34;
+  const Scalar t224 = Scalar(6.4935064935064934)*t46 + c5*t222;
   // Link 5, inward
-  const Scalar t246 = Scalar(2.8044197655505076)*t73 - Scalar(2012.3955353637332)*t244
-      - Scalar(984.2161235440387)*t65;
-  const Scalar t247 = Scalar(2.8044197655505076)*t74 + Scalar(309.90891244601494)*t245 + t67
-      - Scalar(980.4768971899714)*t58;
+  const Scalar t225 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t223
+      - Scalar(984.2161235440387)*t54;
+  const Scalar t226 = Scalar(2.8044197655505076)*t63 + Scalar(309.90891244601494)*t224 + t56
+      - Scalar(980.4768971899714)*t48;
   // Link 4, inward
-  const Scalar t248 = c5*t246 - Scalar(50.15648662291772)*t82;
-  const Scalar t249 = Scalar(0.019937600644122384)*t247 + t45;
-  const Scalar t250 = Scalar(0.019937600644122384)*s5*t246 + Scalar(0.07455120176537246)*t85
-      + Scalar(0.6504495437466452)*t243 + t53 - Scalar(1.2240417934037098)*t44;
+  const Scalar t227 = c5*t225 - Scalar(50.15648662291772)*t71;
+  const Scalar t228 = Scalar(0.019937600644122384)*t226 + t36;
+  const Scalar t229 = Scalar(0.019937600644122384)*s5*t225 + Scalar(0.07455120176537246)*t74
+      + Scalar(0.6504495437466452)*t222 + t43 - Scalar(1.2240417934037098)*t36;
   // Link 3, inward
-  const Scalar t251 = Scalar(50.15648662291772)*s4*t249 + c4*t248 - Scalar(40015.358895619494)*t39;
+  const Scalar t230 = Scalar(50.15648662291772)*s4*t228 + c4*t227 - Scalar(40015.358895619494)*t31;
   // Link 2, inward
-  const Scalar t252 = t88 - Scalar(4.628427027880747)*t242;
-  const Scalar t253 = c4*t249 - Scalar(0.019937600644122384)*s4*t248
-      - Scalar(40.122338522096975)*t252*x.q[2] - Scalar(81.49519703882626)*t242;
+  const Scalar t231 = t77 - Scalar(4.628427027880747)*t221;
+  const Scalar t232 = c4*t228 - Scalar(0.019937600644122384)*s4*t227
+      - Scalar(40.122338522096975)*t231*x.q[2] - Scalar(81.49519703882626)*t221;
   // Link 1, inward
-  const Scalar t254 = t98 - Scalar(0.01206556573205588)*t101;
-  const Scalar t255 = Scalar(6.178840132402934)*t254 + c2*t250 - s2*t253;
-  const Scalar t256 = Scalar(0.0004969202040190641)*t95 - Scalar(0.0004969202040190641)*t251;
-  const Scalar t257 = t87 - Scalar(13.4136)*t250;
-  const Scalar t258 = t76 - t247;
+  const Scalar t233 = t87 - Scalar(0.01206556573205588)*t90;
+  const Scalar t234 = Scalar(6.178840132402934)*t233 + c2*t229 - s2*t232;
+  const Scalar t235 = Scalar(0.0004969202040190641)*t84 - Scalar(0.0004969202040190641)*t230;
+  const Scalar t236 = t76 - Scalar(13.4136)*t229;
+  const Scalar t237 = t65 - t226;
   // Link 4, outward
-  const Scalar t259 = Scalar(1) + c2;
+  const Scalar t238 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t260 = s5*t259 + t5;
-  const Scalar t261 = c5*t259 - t8;
-  const Scalar t262 = c5*t3;
-  const Scalar t263 = s5*t3;
-  const Scalar t264 = t260*t261;
-  const Scalar t265 = t1 - t264;
-  const Scalar t266 = t265;
-  const Scalar t267 = (t260*t260) + t51;
+  const Scalar t239 = s5*t238 + t3;
+  const Scalar t240 = c5*t238 - t6;
+  const Scalar t241 = c5*t1;
+  const Scalar t242 = s5*t1;
+  const Scalar t243 = t239*t240;
+  const Scalar t244 = t0 - t243;
+  const Scalar t245 = (t239*t239) + t41;
   // Link 6, outward
-  const Scalar t268 = t14 - s6*t260;
-  const Scalar t269 = t261*t268;
-  const Scalar t270 = c6*t260 + t11;
-  const Scalar t271 = t261*t270;
+  const Scalar t246 = t12 - s6*t239;
+  const Scalar t247 = t240*t246;
+  const Scalar t248 = c6*t239 + t9;
+  const Scalar t249 = t240*t248;
   // Link 5, inward
-  const Scalar t272 = t261*t3;
-  const Scalar t273 = (t261*t261) - t51;
-  const Scalar t274 = Scalar(349.618452)*t262 + c6*t269 + s6*t271 - Scalar(0.35658)*t273
-      - Scalar(350.9517853333333)*t272 - Scalar(717.58)*t43;
-  const Scalar t275 = t260*t3;
-  const Scalar t276 = Scalar(2.8044197655505076)*t263 + t265 - Scalar(3.7392263540673434)*t275;
-  const Scalar t277 = c6*t271 - s6*t269;
-  const Scalar t278 = Scalar(2.8044197655505076)*t277 + Scalar(309.90891244601494)*t57
-      + Scalar(984.2161235440387)*t1 + t263 + t275 - Scalar(980.4768971899714)*t264;
+  const Scalar t250 = t1*t240;
+  const Scalar t251 = (t240*t240) - t41;
+  const Scalar t252 = Scalar(349.618452)*t241 + c6*t247 + s6*t249 - Scalar(0.35658)*t251
+      - Scalar(350.9517853333333)*t250 - Scalar(717.58)*t35;
+  const Scalar t253 = t1*t239;
+  const Scalar t254 = Scalar(2.8044197655505076)*t242 + t244 - Scalar(3.7392263540673434)*t253;
+  const Scalar t255 = c6*t249 - s6*t247;
+  const Scalar t256 = Scalar(2.8044197655505076)*t255 + Scalar(309.90891244601494)*t47
+      + Scalar(984.2161235440387)*t0 + t242 + t253 - Scalar(980.4768971899714)*t243;
   // Link 4, inward
-  const Scalar t279 = c5*t266 - s5*t267;
-  const Scalar t280 = Scalar(9.499338099020386)*t279 - t45;
-  const Scalar t281 = (t259*t259);
-  const Scalar t282 = t262 - t272;
-  const Scalar t283 = Scalar(9.499338099020386)*t282 + t281 + t46;
-  const Scalar t284 = t51 - t281;
-  const Scalar t285 = t259*t3;
-  const Scalar t286 = t285 + t3;
-  const Scalar t287 = Scalar(0.35658)*s5*t276 + Scalar(17.8848)*t284
-      + Scalar(21.891742666666666)*t286 + c5*t274 - Scalar(75.54)*t36;
-  const Scalar t288 = Scalar(0.019937600644122384)*t278 + t44;
-  const Scalar t289 = t1 - t1*t259;
-  const Scalar t290 = Scalar(50.15648662291772)*t289 + c5*t276 - Scalar(2.8044197655505076)*s5*t274
-      - Scalar(32.62426383981154)*t54;
+  const Scalar t257 = c5*t244 - s5*t245;
+  const Scalar t258 = Scalar(9.499338099020386)*t257 - t36;
+  const Scalar t259 = (t238*t238);
+  const Scalar t260 = t241 - t250;
+  const Scalar t261 = Scalar(9.499338099020386)*t260 + t259 + t37;
+  const Scalar t262 = t41 - t259;
+  const Scalar t263 = t1*t238;
+  const Scalar t264 = t1 + t263;
+  const Scalar t265 = Scalar(0.35658)*s5*t254 + Scalar(17.8848)*t262
+      + Scalar(21.891742666666666)*t264 + c5*t252 - Scalar(75.54)*t28;
+  const Scalar t266 = Scalar(0.019937600644122384)*t256 + t36;
+  const Scalar t267 = t0 - t0*t238;
+  const Scalar t268 = Scalar(50.15648662291772)*t267 + c5*t254 - Scalar(2.8044197655505076)*s5*t252
+      - Scalar(32.62426383981154)*t44;
   // Link 3, inward
-  const Scalar t291 = Scalar(125.2905745300503)*t37 + c4*t283 + s4*t280;
-  const Scalar t292 = c5*t267 + s5*t266 - Scalar(0.10527049248864238)*t286
-      - Scalar(13.189400484963349)*t38;
-  const Scalar t293 = Scalar(43.96699320448327) + c4*t280 - s4*t283;
-  const Scalar t294 = Scalar(17.8848)*s4*t288 + c4*t287 - Scalar(14268.676675)*t39;
+  const Scalar t269 = Scalar(125.2905745300503)*t29 + c4*t261 + s4*t258;
+  const Scalar t270 = c5*t245 + s5*t244 - Scalar(0.10527049248864238)*t264
+      - Scalar(13.189400484963349)*t30;
+  const Scalar t271 = Scalar(43.96699320448327) + c4*t258 - s4*t261;
+  const Scalar t272 = Scalar(17.8848)*s4*t266 + c4*t265 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t295 = c2*t291 - Scalar(9.499338099020386)*s2*t292;
-  const Scalar t296 = Scalar(1457.5253) + s4*t287 - Scalar(17.8848)*c4*t288
-      - Scalar(75.54)*t293*x.q[2];
+  const Scalar t273 = c2*t269 - Scalar(9.499338099020386)*s2*t270;
+  const Scalar t274 = Scalar(1457.5253) + s4*t265 - Scalar(17.8848)*c4*t266
+      - Scalar(75.54)*t271*x.q[2];
   // Link 1, inward
-  const Scalar t297 = Scalar(3.7392263540673434)*t101 + Scalar(32.62426383981154)*t295 + c2*t290
-      + t178 - Scalar(2.8044197655505076)*s2*t296;
-  const Scalar t298 = Scalar(0.013238019592268996)*t294 + t291*x.q[2]
-      - Scalar(0.3530138557938399)*t237 - t174;
-  const Scalar t299 = t167 + t94 - t292;
-  const Scalar t300 = Scalar(3.7392263540673434)*t87 + t168 + t290;
-  const Scalar t301 = Scalar(2.8044197655505076)*t163 + t76 - t278;
+  const Scalar t275 = Scalar(3.7392263540673434)*t90 + Scalar(32.62426383981154)*t273 + c2*t268
+      + t158 - Scalar(2.8044197655505076)*s2*t274;
+  const Scalar t276 = Scalar(0.013238019592268996)*t272 + t269*x.q[2]
+      - Scalar(0.3530138557938399)*t216 - t154;
+  const Scalar t277 = t147 + t83 - t270;
+  const Scalar t278 = Scalar(3.7392263540673434)*t76 + t148 + t268;
+  const Scalar t279 = Scalar(2.8044197655505076)*t143 + t65 - t256;
   // Link 5, outward
-  const Scalar t302 = Scalar(1) - t3;
-  const Scalar t303 = (t302*t302);
-  const Scalar t304 = t303 + t60;
+  const Scalar t280 = Scalar(1) - t1;
+  const Scalar t281 = (t280*t280);
+  const Scalar t282 = t281 + t49;
   // Link 6, outward
-  const Scalar t305 = c6*t302 + t13;
-  const Scalar t306 = t305*t9;
-  const Scalar t307 = t10 - s6*t302;
-  const Scalar t308 = t307*t9;
+  const Scalar t283 = c6*t280 + t11;
+  const Scalar t284 = t283*t7;
+  const Scalar t285 = t8 - s6*t280;
+  const Scalar t286 = t285*t7;
   // Link 5, inward
-  const Scalar t309 = t302*t9;
-  const Scalar t310 = t303 - t63;
-  const Scalar t311 = Scalar(717.58)*t43 + c6*t306 - Scalar(0.35658)*t310 - Scalar(349.618452)*t9
-      - Scalar(350.9517853333333)*t309 - s6*t308;
-  const Scalar t312 = t302*t6;
-  const Scalar t313 = Scalar(1.3333333333333333)*t312 + t6 - Scalar(0.35658)*t58;
-  const Scalar t314 = c6*t308 + s6*t306;
-  const Scalar t315 = Scalar(2.8044197655505076)*t314 + Scalar(309.90891244601494)*t69 + t6 - t312;
+  const Scalar t287 = t280*t7;
+  const Scalar t288 = t281 - t52;
+  const Scalar t289 = Scalar(717.58)*t35 + c6*t284 - Scalar(0.35658)*t288 - Scalar(349.618452)*t7
+      - Scalar(350.9517853333333)*t287 - s6*t286;
+  const Scalar t290 = t280*t4;
+  const Scalar t291 = Scalar(1.3333333333333333)*t290 + t4 - Scalar(0.35658)*t48;
+  const Scalar t292 = c6*t286 + s6*t284;
+  const Scalar t293 = Scalar(2.8044197655505076)*t292 + Scalar(309.90891244601494)*t58 + t4 - t290;
   // Link 4, inward
-  const Scalar t316 = Scalar(0.10527049248864238)*t78 + s5*t304;
-  const Scalar t317 = Scalar(0.10527049248864238)*t48 + t309 + t9;
-  const Scalar t318 = Scalar(17.8848)*t52 + c5*t311 - s5*t313;
-  const Scalar t319 = Scalar(0.019937600644122384)*t315 + t45;
-  const Scalar t320 = c5*t313 + s5*t311 - Scalar(17.8848)*t55;
+  const Scalar t294 = Scalar(0.10527049248864238)*t67 + s5*t282;
+  const Scalar t295 = Scalar(0.10527049248864238)*t39 + t287 + t7;
+  const Scalar t296 = Scalar(17.8848)*t42 + c5*t289 - s5*t291;
+  const Scalar t297 = Scalar(0.019937600644122384)*t293 + t36;
+  const Scalar t298 = c5*t291 + s5*t289 - Scalar(17.8848)*t45;
   // Link 3, inward
-  const Scalar t321 = Scalar(13.189400484963349)*t37 + c4*t317 - s4*t316;
-  const Scalar t322 = c5*t304 - t93;
-  const Scalar t323 = Scalar(4.628427027880747) - c4*t316 - s4*t317;
-  const Scalar t324 = Scalar(14268.676675)*t39 + c4*t318 - Scalar(17.8848)*s4*t319;
+  const Scalar t299 = Scalar(13.189400484963349)*t29 + c4*t295 - s4*t294;
+  const Scalar t300 = c5*t282 - t82;
+  const Scalar t301 = Scalar(4.628427027880747) - c4*t294 - s4*t295;
+  const Scalar t302 = Scalar(14268.676675)*t31 + c4*t296 - Scalar(17.8848)*s4*t297;
   // Link 2, inward
-  const Scalar t325 = c2*t321 - s2*t322;
-  const Scalar t326 = Scalar(1457.5253) - Scalar(17.8848)*c4*t319 - Scalar(717.58)*t323*x.q[2]
-      - s4*t318;
+  const Scalar t303 = c2*t299 - s2*t300;
+  const Scalar t304 = Scalar(1457.5253) - Scalar(17.8848)*c4*t297 - Scalar(717.58)*t301*x.q[2]
+      - s4*t296;
   // Link 1, inward
-  const Scalar t327 = Scalar(0.35658)*t187 + Scalar(1.3333333333333333)*t101
-      + Scalar(110.50732)*t325 + c2*t320 - s2*t326;
-  const Scalar t328 = t321*x.q[2] - Scalar(0.001393572842052454)*t324
-      - Scalar(0.03716194245473211)*t237 - t181;
-  const Scalar t329 = c5 + t94 - t322;
-  const Scalar t330 = Scalar(2.8044197655505076)*t320 + Scalar(3.7392263540673434)*t87 + s5;
-  const Scalar t331 = t76 - t315;
+  const Scalar t305 = Scalar(0.35658)*t167 + Scalar(1.3333333333333333)*t90 + Scalar(110.50732)*t303
+      + c2*t298 - s2*t304;
+  const Scalar t306 = t299*x.q[2] - Scalar(0.001393572842052454)*t302
+      - Scalar(0.03716194245473211)*t216 - t161;
+  const Scalar t307 = c5 + t83 - t300;
+  const Scalar t308 = Scalar(2.8044197655505076)*t298 + Scalar(3.7392263540673434)*t76 + s5;
+  const Scalar t309 = t65 - t293;
   // Link 6, outward
-  const Scalar t332 = Scalar(1) + t9;
-  const Scalar t333 = t15*t332;
-  const Scalar t334 = t12*t332;
+  const Scalar t310 = Scalar(1) + t7;
+  const Scalar t311 = t13*t310;
+  const Scalar t312 = t10*t310;
   // Link 5, inward
-  const Scalar t335 = Scalar(0.35658)*t66 + c6*t333 + s6*t334;
-  const Scalar t336 = Scalar(0.35658)*t70 + c6*t334 - s6*t333;
+  const Scalar t313 = Scalar(0.35658)*t55 + c6*t311 + s6*t312;
+  const Scalar t314 = Scalar(0.35658)*t59 + c6*t312 - s6*t311;
   // Link 4, inward
-  const Scalar t337 = c5*t335 - Scalar(17.8848)*t82;
-  const Scalar t338 = Scalar(17.8848)*t45 + t336;
-  const Scalar t339 = Scalar(0.75)*s5*t335 + Scalar(13.4136)*t86;
+  const Scalar t315 = c5*t313 - Scalar(17.8848)*t71;
+  const Scalar t316 = Scalar(17.8848)*t36 + t314;
+  const Scalar t317 = Scalar(0.75)*s5*t313 + Scalar(13.4136)*t75;
   // Link 3, inward
-  const Scalar t340 = c4*t337 + s4*t338 - Scalar(14268.676675)*t39;
+  const Scalar t318 = c4*t315 + s4*t316 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t341 = Scalar(1457.5253) + s4*t337 - Scalar(3321.266666666667)*t99 - c4*t338;
+  const Scalar t319 = Scalar(1457.5253) + s4*t315 - Scalar(3321.266666666667)*t88 - c4*t316;
   // Link 1, inward
-  const Scalar t342 = Scalar(0.75)*s2*t341 + Scalar(82.88049)*t254 + c2*t339;
-  const Scalar t343 = Scalar(0.0004969202040190641)*t95 - Scalar(0.001393572842052454)*t340;
-  const Scalar t344 = t87 - t339;
-  const Scalar t345 = t76 - Scalar(2.8044197655505076)*t336;
+  const Scalar t320 = Scalar(0.75)*s2*t319 + Scalar(82.88049)*t233 + c2*t317;
+  const Scalar t321 = Scalar(0.0004969202040190641)*t84 - Scalar(0.001393572842052454)*t318;
+  const Scalar t322 = t76 - t317;
+  const Scalar t323 = t65 - Scalar(2.8044197655505076)*t314;
   // Link 5, outward
-  const Scalar t346 = Scalar(0.5)*t109 + t185;
+  const Scalar t324 = Scalar(0.5)*t95 + t165;
   // Link 5, inward
-  const Scalar t347 = Scalar(0.000696786421026227)*t126 + c4 - Scalar(0.24453843845517806)*t118;
-  const Scalar t348 = Scalar(2.8044197655505076)*t127 + t120 - Scalar(4024.7910707274664)*t346
-      - Scalar(980.4768971899714)*t111;
+  const Scalar t325 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.24453843845517806)*t102;
+  const Scalar t326 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t324
+      - Scalar(980.4768971899714)*t96;
   // Link 4, inward
-  const Scalar t349 = c5*t347 - Scalar(0.05263524624432119)*t135;
-  const Scalar t350 = Scalar(0.019937600644122384)*t348 + t103;
-  const Scalar t351 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t347 + t102
-      - Scalar(0.060905764956004416)*t138;
+  const Scalar t327 = c5*t325 - Scalar(0.05263524624432119)*t118;
+  const Scalar t328 = Scalar(0.019937600644122384)*t326 + t91;
+  const Scalar t329 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t325 + t91
+      - Scalar(0.060905764956004416)*t121;
   // Link 3, inward
-  const Scalar t352 = Scalar(1) - Scalar(0.01663632148377125)*t142;
-  const Scalar t353 = Scalar(1058.379182322419) + s4*t350 - Scalar(80.24467704419395)*c4*t349;
+  const Scalar t330 = Scalar(1) - Scalar(0.01663632148377125)*t125;
+  const Scalar t331 = Scalar(1058.379182322419) + s4*t328 - Scalar(80.24467704419395)*c4*t327;
   // Link 2, inward
-  const Scalar t354 = c2*t352 - Scalar(0.01663632148377125)*t149;
-  const Scalar t355 = Scalar(80.24467704419395)*s4*t349 + c4*t350 - Scalar(40.122338522096975)*t151;
+  const Scalar t332 = c2*t330 - Scalar(0.01663632148377125)*t132;
+  const Scalar t333 = Scalar(80.24467704419395)*s4*t327 + c4*t328 - Scalar(40.122338522096975)*t134;
   // Link 1, inward
-  const Scalar t356 = Scalar(0.060905764956004416)*t153 + Scalar(0.8169655688138608)*s2*t355
-      + c2*t351 - Scalar(303.4264304343184)*t354;
-  const Scalar t357 = Scalar(0.01663632148377125)*t148 + t352*x.q[2]
-      - Scalar(0.00041463987635239567)*t353;
-  const Scalar t358 = Scalar(16.418807)*t351 + t140;
-  const Scalar t359 = t129 - t348;
+  const Scalar t334 = Scalar(0.060905764956004416)*t136 + Scalar(0.8169655688138608)*s2*t333
+      + c2*t329 - Scalar(303.4264304343184)*t332;
+  const Scalar t335 = Scalar(0.01663632148377125)*t131 + t330*x.q[2]
+      - Scalar(0.00041463987635239567)*t331;
+  const Scalar t336 = Scalar(16.418807)*t329 + t123;
+  const Scalar t337 = t112 - t326;
   // Link 5, outward
-  const Scalar t360 = s5 + t17;
-  const Scalar t361 = t19 - c5;
-  const Scalar t362 = t185;
-  const Scalar t363 = t360*t361;
-  const Scalar t364 = c4 + t363;
-  const Scalar t365 = t364;
-  const Scalar t366 = (t360*t360) + t106;
+  const Scalar t338 = s5 + t15;
+  const Scalar t339 = t16 - c5;
+  const Scalar t340 = t338*t339;
+  const Scalar t341 = c4 + t340;
+  const Scalar t342 = (t338*t338) + t93;
   // Link 6, outward
-  const Scalar t367 = s6*t360 + t25;
-  const Scalar t368 = t361*t367;
-  const Scalar t369 = c6*t360 - t22;
-  const Scalar t370 = t361*t369;
+  const Scalar t343 = s6*t338 + t21;
+  const Scalar t344 = t339*t343;
+  const Scalar t345 = c6*t338 - t18;
+  const Scalar t346 = t339*t345;
   // Link 5, inward
-  const Scalar t371 = s4*t361;
-  const Scalar t372 = c6*t368 - s6*t370;
-  const Scalar t373 = Scalar(2.8044197655505076)*t372 + t106 - (t361*t361)
-      - Scalar(980.4768971899714)*t362 - Scalar(984.2161235440387)*t371;
-  const Scalar t374 = s4*t360;
-  const Scalar t375 = Scalar(3.7392263540673434)*t374 + t364 - Scalar(2.8044197655505076)*t179;
-  const Scalar t376 = c6*t370 + s6*t368;
-  const Scalar t377 = Scalar(2012.3955353637332)*t110 + Scalar(980.4768971899714)*t363
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t376 - t179 - t374;
+  const Scalar t347 = s4*t339;
+  const Scalar t348 = c6*t344 - s6*t346;
+  const Scalar t349 = Scalar(2.8044197655505076)*t348 + t93 - (t339*t339)
+      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t347;
+  const Scalar t350 = s4*t338;
+  const Scalar t351 = Scalar(3.7392263540673434)*t350 + t341 - Scalar(2.8044197655505076)*t159;
+  const Scalar t352 = c6*t346 + s6*t344;
+  const Scalar t353 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t340
+      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t352 - t159 - t350;
   // Link 4, inward
-  const Scalar t378 = Scalar(0.10527049248864238)*t103 + c5*t365 - s5*t366;
-  const Scalar t379 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t104 - t362 - t371;
-  const Scalar t380 = c5*t373 + s5*t375;
-  const Scalar t381 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t107
-      - Scalar(0.019937600644122384)*t380;
-  const Scalar t382 = t102 - Scalar(0.019937600644122384)*t377;
-  const Scalar t383 = c5*t375 - Scalar(61.393635836745375)*t103 - s5*t373;
-  const Scalar t384 = c4*t379 + s4*t378;
-  const Scalar t385 = Scalar(9.499338099020386)*t384;
+  const Scalar t354 = Scalar(0.10527049248864238)*t91 + c5*t341 - s5*t342;
+  const Scalar t355 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t347;
+  const Scalar t356 = c5*t349 + s5*t351;
+  const Scalar t357 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
+      - Scalar(0.019937600644122384)*t356;
+  const Scalar t358 = t91 - Scalar(0.019937600644122384)*t353;
+  const Scalar t359 = c5*t351 - Scalar(61.393635836745375)*t91 - s5*t349;
+  const Scalar t360 = c4*t355 + s4*t354;
   // Link 3, inward
-  const Scalar t386 = Scalar(0.21054098497728477)*s4 + c5*t366 + s5*t365
-      - Scalar(30.054720960264593)*t16;
-  const Scalar t387 = c4*t378 - s4*t379;
-  const Scalar t388 = c4*t381 + s4*t382;
+  const Scalar t361 = Scalar(0.21054098497728477)*s4 + c5*t342 + s5*t341
+      - Scalar(30.054720960264593)*t14;
+  const Scalar t362 = c4*t354 - s4*t355;
+  const Scalar t363 = c4*t357 + s4*t358;
   // Link 2, inward
-  const Scalar t389 = c2*t385 - Scalar(9.499338099020386)*s2*t386;
-  const Scalar t390 = c4*t382 - Scalar(40.122338522096975)*t387*x.q[2] - s4*t381;
+  const Scalar t364 = Scalar(9.499338099020386)*c2*t360 - Scalar(9.499338099020386)*s2*t361;
+  const Scalar t365 = c4*t358 - Scalar(40.122338522096975)*t362*x.q[2] - s4*t357;
   // Link 1, inward
-  const Scalar t391 = Scalar(32.62426383981154)*t389 + c2*t383 + t178
-      - Scalar(3.7392263540673434)*t153 - Scalar(50.15648662291772)*s2*t390;
-  const Scalar t392 = Scalar(9.499338099020386)*t148 + t385*x.q[2]
-      - Scalar(0.23675933280381256)*t388 - t174;
-  const Scalar t393 = t145 + t167 - t386;
-  const Scalar t394 = Scalar(3.7392263540673434)*t140 - t168 - t383;
-  const Scalar t395 = t129 + t377 - Scalar(2.8044197655505076)*t163;
+  const Scalar t366 = Scalar(32.62426383981154)*t364 + c2*t359 + t158
+      - Scalar(3.7392263540673434)*t136 - Scalar(50.15648662291772)*s2*t365;
+  const Scalar t367 = Scalar(9.499338099020386)*t131 + Scalar(9.499338099020386)*t360*x.q[2]
+      - Scalar(0.23675933280381256)*t363 - t154;
+  const Scalar t368 = t128 + t147 - t361;
+  const Scalar t369 = Scalar(3.7392263540673434)*t123 - t148 - t359;
+  const Scalar t370 = t112 + t353 - Scalar(2.8044197655505076)*t143;
   // Link 5, outward
-  const Scalar t396 = Scalar(1) + s4;
-  const Scalar t397 = (t396*t396);
-  const Scalar t398 = t113 + t397;
+  const Scalar t371 = Scalar(1) + s4;
+  const Scalar t372 = (t371*t371);
+  const Scalar t373 = t372 + t97;
   // Link 6, outward
-  const Scalar t399 = c6*t396 + t24;
-  const Scalar t400 = t20*t399;
-  const Scalar t401 = t21 - s6*t396;
-  const Scalar t402 = t20*t401;
+  const Scalar t374 = c6*t371 + t20;
+  const Scalar t375 = t16*t374;
+  const Scalar t376 = t17 - s6*t371;
+  const Scalar t377 = t16*t376;
   // Link 5, inward
-  const Scalar t403 = t20*t396;
-  const Scalar t404 = t397 - t116;
-  const Scalar t405 = Scalar(0.35658)*t404 + c6*t400 - Scalar(349.618452)*t20
-      - Scalar(350.9517853333333)*t403 - s6*t402;
-  const Scalar t406 = t18*t396;
-  const Scalar t407 = Scalar(0.35658)*t111 + Scalar(1.3333333333333333)*t406 + t18;
-  const Scalar t408 = c6*t402 + s6*t400;
-  const Scalar t409 = Scalar(2.8044197655505076)*t408 + t406 - Scalar(2012.3955353637332)*t122
-      - t18;
+  const Scalar t378 = t16*t371;
+  const Scalar t379 = t372 - t99;
+  const Scalar t380 = Scalar(0.35658)*t379 + c6*t375 - Scalar(349.618452)*t16
+      - Scalar(350.9517853333333)*t378 - s6*t377;
+  const Scalar t381 = t15*t371;
+  const Scalar t382 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t381 + t15;
+  const Scalar t383 = c6*t377 + s6*t375;
+  const Scalar t384 = Scalar(2.8044197655505076)*t383 + t381 - Scalar(2012.3955353637332)*t105
+      - t15;
   // Link 4, inward
-  const Scalar t410 = Scalar(0.10527049248864238)*t131 - s5*t398;
-  const Scalar t411 = t20 + t403 - Scalar(0.10527049248864238)*t105;
-  const Scalar t412 = c5*t405 + s5*t407 - Scalar(75.54)*t108;
-  const Scalar t413 = Scalar(0.019937600644122384)*t409 + t103;
-  const Scalar t414 = c5*t407 - Scalar(21.891742666666666)*t103 - s5*t405;
-  const Scalar t415 = c4*t411 - s4*t410;
+  const Scalar t385 = Scalar(0.10527049248864238)*t114 - s5*t373;
+  const Scalar t386 = t16 + t378 - Scalar(0.10527049248864238)*t92;
+  const Scalar t387 = c5*t380 + s5*t382 - Scalar(75.54)*t94;
+  const Scalar t388 = Scalar(0.019937600644122384)*t384 + t91;
+  const Scalar t389 = c5*t382 - Scalar(21.891742666666666)*t91 - s5*t380;
+  const Scalar t390 = c4*t386 - s4*t385;
   // Link 3, inward
-  const Scalar t416 = c5*t398 - Scalar(30.054720960264593)*t144;
-  const Scalar t417 = c4*t410 + s4*t411;
-  const Scalar t418 = c4*t412 - Scalar(17.8848)*s4*t413;
+  const Scalar t391 = c5*t373 - Scalar(30.054720960264593)*t127;
+  const Scalar t392 = c4*t385 + s4*t386;
+  const Scalar t393 = c4*t387 - Scalar(17.8848)*s4*t388;
   // Link 2, inward
-  const Scalar t419 = c2*t415 + s2*t416;
-  const Scalar t420 = Scalar(17.8848)*c4*t413 + s4*t412 - Scalar(717.58)*t417*x.q[2];
+  const Scalar t394 = c2*t390 + s2*t391;
+  const Scalar t395 = Scalar(17.8848)*c4*t388 + s4*t387 - Scalar(717.58)*t392*x.q[2];
   // Link 1, inward
-  const Scalar t421 = Scalar(0.35658)*t187 + c2*t414 - Scalar(1.3333333333333333)*t153
-      - Scalar(110.50732)*t419 - s2*t420;
-  const Scalar t422 = t181 + t415*x.q[2] - Scalar(0.001393572842052454)*t418 - t148;
-  const Scalar t423 = c5 + t145 - t416;
-  const Scalar t424 = Scalar(2.8044197655505076)*t414 + s5 - Scalar(3.7392263540673434)*t140;
-  const Scalar t425 = t129 - t409;
+  const Scalar t396 = Scalar(0.35658)*t167 + c2*t389 - Scalar(1.3333333333333333)*t136
+      - Scalar(110.50732)*t394 - s2*t395;
+  const Scalar t397 = t161 + t390*x.q[2] - Scalar(0.001393572842052454)*t393 - t131;
+  const Scalar t398 = c5 + t128 - t391;
+  const Scalar t399 = Scalar(2.8044197655505076)*t389 + s5 - Scalar(3.7392263540673434)*t123;
+  const Scalar t400 = t112 - t384;
   // Link 6, outward
-  const Scalar t426 = Scalar(1) - t20;
-  const Scalar t427 = t26*t426;
-  const Scalar t428 = t23*t426;
+  const Scalar t401 = Scalar(1) - t16;
+  const Scalar t402 = t22*t401;
+  const Scalar t403 = t19*t401;
   // Link 5, inward
-  const Scalar t429 = c6*t427 - Scalar(0.35658)*t119 - s6*t428;
-  const Scalar t430 = c6*t428 + s6*t427 - Scalar(0.35658)*t123;
+  const Scalar t404 = Scalar(350.9517853333333)*t102 + c6*t402 - s6*t403;
+  const Scalar t405 = c6*t403 + s6*t402 - Scalar(0.35658)*t106;
   // Link 4, inward
-  const Scalar t431 = Scalar(75.54)*t135 + c5*t429;
-  const Scalar t432 = t103 - Scalar(0.055913401324029346)*t430;
-  const Scalar t433 = Scalar(0.75)*s5*t429 - Scalar(16.418807)*t139;
+  const Scalar t406 = Scalar(75.54)*t118 + c5*t404;
+  const Scalar t407 = t91 - Scalar(0.055913401324029346)*t405;
+  const Scalar t408 = Scalar(0.75)*s5*t404 - Scalar(16.418807)*t122;
   // Link 3, inward
-  const Scalar t434 = Scalar(17.8848)*s4*t432 + c4*t431;
+  const Scalar t409 = Scalar(17.8848)*s4*t407 + c4*t406;
   // Link 2, inward
-  const Scalar t435 = c4*t432 - Scalar(0.055913401324029346)*s4*t431
-      - Scalar(40.122338522096975)*t151;
+  const Scalar t410 = c4*t407 - Scalar(0.055913401324029346)*s4*t406
+      - Scalar(40.122338522096975)*t134;
   // Link 1, inward
-  const Scalar t436 = c2*t433 - Scalar(13.4136)*s2*t435 - Scalar(82.88049)*t150 - t153;
-  const Scalar t437 = Scalar(0.001393572842052454)*t434 + t147 - t148;
-  const Scalar t438 = t140 - t433;
-  const Scalar t439 = Scalar(2.8044197655505076)*t430 + t129;
+  const Scalar t411 = c2*t408 - Scalar(13.4136)*s2*t410 - Scalar(82.88049)*t133 - t136;
+  const Scalar t412 = Scalar(0.001393572842052454)*t409 + t130 - t131;
+  const Scalar t413 = t123 - t408;
+  const Scalar t414 = Scalar(2.8044197655505076)*t405 + t112;
   // Link 5, outward
-  const Scalar t440 = Scalar(1) + t156;
+  const Scalar t415 = Scalar(1) + t138;
   // Link 6, outward
-  const Scalar t441 = c6 + t29;
-  const Scalar t442 = c5*t441;
-  const Scalar t443 = t27 - s6;
-  const Scalar t444 = c5*t443;
+  const Scalar t416 = c6 + t24;
+  const Scalar t417 = c5*t416;
+  const Scalar t418 = t23 - s6;
+  const Scalar t419 = c5*t418;
   // Link 5, inward
-  const Scalar t445 = c6*t442 - s6*t444;
-  const Scalar t446 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t445
+  const Scalar t420 = c6*t417 - s6*t419;
+  const Scalar t421 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t420
+      - t139;
+  const Scalar t422 = t137 - Scalar(6.5436461196178515)*s5;
+  const Scalar t423 = c6*t419 + s6*t417 - Scalar(349.618452)*t137;
+  const Scalar t424 = s5*t415 + t144;
+  const Scalar t425 = c5*t415 - t146;
+  const Scalar t426 = c5*t422 + s5*t421;
+  // Link 4, inward
+  const Scalar t427 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t428 = Scalar(50.15648662291772) + s5*t422 - c5*t421;
+  const Scalar t429 = c4*t427 - Scalar(9.499338099020386)*s4*t424;
+  // Link 3, inward
+  const Scalar t430 = Scalar(0.10527049248864238)*s4*t427 + c4*t424;
+  const Scalar t431 = c4*t428 - Scalar(2.8044197655505076)*s4*t423;
+  // Link 2, inward
+  const Scalar t432 = c2*t429 - Scalar(9.499338099020386)*s2*t425;
+  const Scalar t433 = Scalar(2.8044197655505076)*c4*t423 + s4*t428
+      - Scalar(2012.3955353637332)*t430*x.q[2];
+  // Link 1, inward
+  const Scalar t434 = c2*t426 - Scalar(32.62426383981154)*t432 - s2*t433 - t158 - t167;
+  const Scalar t435 = t429*x.q[2] - Scalar(0.0047204130262112785)*t431
+      - Scalar(9.499338099020386)*t161 - t154;
+  const Scalar t436 = c5 + t147 - t425;
+  const Scalar t437 = s5 + t148 - t426;
+  const Scalar t438 = t143 - t423;
+  // Link 6, outward
+  const Scalar t439 = Scalar(1) + c5;
+  const Scalar t440 = t24*t439;
+  const Scalar t441 = t23*t439;
+  // Link 5, inward
+  const Scalar t442 = Scalar(0.35658)*t139 + c6*t440 - s6*t441;
+  const Scalar t443 = c6*t441 + s6*t440 - Scalar(349.618452)*t137;
+  const Scalar t444 = t144 - Scalar(2.8044197655505076)*s5*t442;
+  // Link 4, inward
+  const Scalar t445 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t442;
+  // Link 3, inward
+  const Scalar t446 = c4*t445 - s4*t443;
+  // Link 2, inward
+  const Scalar t447 = c4*t443 + s4*t445 - Scalar(717.58)*t156;
+  // Link 1, inward
+  const Scalar t448 = c2*t444 - Scalar(2.8044197655505076)*s2*t447 - Scalar(32.62426383981154)*t155
       - t158;
-  const Scalar t447 = t154 - Scalar(6.5436461196178515)*s5;
-  const Scalar t448 = c6*t444 + s6*t442 - Scalar(349.618452)*t155;
-  const Scalar t449 = s5*t440 + t164;
-  const Scalar t450 = c5*t440 - t166;
-  const Scalar t451 = c5*t447 + s5*t446;
-  // Link 4, inward
-  const Scalar t452 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t453 = Scalar(50.15648662291772) + s5*t447 - c5*t446;
-  const Scalar t454 = c4*t452 - Scalar(9.499338099020386)*s4*t449;
-  // Link 3, inward
-  const Scalar t455 = Scalar(0.10527049248864238)*s4*t452 + c4*t449;
-  const Scalar t456 = c4*t453 - Scalar(2.8044197655505076)*s4*t448;
-  // Link 2, inward
-  const Scalar t457 = c2*t454 - Scalar(9.499338099020386)*s2*t450;
-  const Scalar t458 = Scalar(2.8044197655505076)*c4*t448 + s4*t453
-      - Scalar(2012.3955353637332)*t455*x.q[2];
-  // Link 1, inward
-  const Scalar t459 = c2*t451 - Scalar(32.62426383981154)*t457 - s2*t458 - t178 - t187;
-  const Scalar t460 = t454*x.q[2] - Scalar(0.0047204130262112785)*t456
-      - Scalar(9.499338099020386)*t181 - t174;
-  const Scalar t461 = c5 + t167 - t450;
-  const Scalar t462 = s5 + t168 - t451;
-  const Scalar t463 = t163 - t448;
-  // Link 6, outward
-  const Scalar t464 = Scalar(1) + c5;
-  const Scalar t465 = t30*t464;
-  const Scalar t466 = t28*t464;
+  const Scalar t449 = t153 - Scalar(0.013238019592268996)*t446 - t154;
+  const Scalar t450 = t148 - t444;
+  const Scalar t451 = t143 - t443;
   // Link 5, inward
-  const Scalar t467 = Scalar(0.35658)*t159 + c6*t465 - s6*t466;
-  const Scalar t468 = c6*t466 + s6*t465 - Scalar(349.618452)*t155;
-  const Scalar t469 = t164 - Scalar(2.8044197655505076)*s5*t467;
-  // Link 4, inward
-  const Scalar t470 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t467;
-  // Link 3, inward
-  const Scalar t471 = c4*t470 - s4*t468;
+  const Scalar t452 = (c6*c6) + (s6*s6);
+  const Scalar t453 = Scalar(1) - Scalar(2.8044197655505076)*t452;
+  const Scalar t454 = c5*t453;
+  const Scalar t455 = s5*t453;
   // Link 2, inward
-  const Scalar t472 = c4*t468 + s4*t470 - Scalar(717.58)*t176;
+  const Scalar t456 = Scalar(2012.3955353637332)*t164 + s4*t454;
   // Link 1, inward
-  const Scalar t473 = c2*t469 - Scalar(2.8044197655505076)*s2*t472 - Scalar(32.62426383981154)*t175
-      - t178;
-  const Scalar t474 = t173 - Scalar(0.013238019592268996)*t471 - t174;
-  const Scalar t475 = t168 - t469;
-  const Scalar t476 = t163 - t468;
-  // Link 5, inward
-  const Scalar t477 = (c6*c6) + (s6*s6);
-  const Scalar t478 = Scalar(1) - Scalar(2.8044197655505076)*t477;
-  const Scalar t479 = c5*t478;
-  const Scalar t480 = s5*t478;
-  // Link 2, inward
-  const Scalar t481 = Scalar(2012.3955353637332)*t184 + s4*t479;
-  // Link 1, inward
-  const Scalar t482 = Scalar(309.90891244601494)*t183 + c2*t480 + s2*t481 - t187;
-  const Scalar t483 = Scalar(0.0004969202040190641)*c4*t479 - t180 - t181;
-  const Scalar t484 = s5 - t480;
-  const Scalar t485 = qd[4]*s5;
-  const Scalar t486 = qd[1]*t236 - qd[5]*t342;
-  const Scalar t487 = qd[0]*t236 + qd[5]*t436;
-  const Scalar t488 = qd[0]*t297 + qd[1]*t391 - qd[4]*t459 - qd[5]*t473;
-  const Scalar t489 = qd[3]*t459 + qd[5]*t482;
-  const Scalar t490 = qd[0]*t327 + qd[1]*t421;
-  const Scalar t491 = qd[3]*t473 + qd[4]*t482;
-  const Scalar t492 = qd[0]*t342 - qd[1]*t436;
-  const Scalar t493 = qd[1]*t238 + qd[4]*t328 - qd[2]*t256 - qd[5]*t343;
-  const Scalar t494 = qd[0]*t238 - qd[4]*t422 - qd[5]*t437;
-  const Scalar t495 = qd[0]*t298 + qd[1]*t392 + qd[4]*t460 + qd[5]*t474;
-  const Scalar t496 = qd[0]*t328 + qd[5]*t483 - qd[1]*t422;
-  const Scalar t497 = qd[0]*t343 + qd[1]*t437 - qd[4]*t483;
-  const Scalar t498 = qd[1]*t239 + qd[3]*t299 + qd[4]*t329;
-  const Scalar t499 = qd[0]*t239 + qd[3]*t393 + qd[4]*t423;
-  const Scalar t500 = qd[0]*t299 + qd[1]*t393 + qd[4]*t461;
-  const Scalar t501 = qd[0]*t329 + qd[1]*t423 + qd[3]*t461;
-  const Scalar t502 = qd[1]*t240 + qd[2]*t257 + qd[5]*t344;
-  const Scalar t503 = qd[3]*t300 + qd[4]*t330;
-  const Scalar t504 = qd[0]*t240 - qd[2]*t358 - qd[5]*t438;
-  const Scalar t505 = qd[3]*t394 - qd[4]*t424;
-  const Scalar t506 = qd[0]*t257 - qd[1]*t358;
-  const Scalar t507 = qd[0]*t300 + qd[4]*t462 + qd[5]*t475 - qd[1]*t394;
-  const Scalar t508 = qd[0]*t330 + qd[1]*t424 + qd[3]*t462 + qd[5]*t484;
-  const Scalar t509 = qd[3]*t475 + qd[4]*t484;
-  const Scalar t510 = qd[0]*t344 - qd[1]*t438;
-  const Scalar t511 = qd[1]*t241 + qd[2]*t258 + qd[3]*t301 + qd[4]*t331 + qd[5]*t345;
-  const Scalar t512 = qd[0]*t241 - qd[2]*t359 - qd[3]*t395 - qd[4]*t425 - qd[5]*t439;
-  const Scalar t513 = qd[0]*t258 - qd[1]*t359;
-  const Scalar t514 = qd[0]*t301 - qd[1]*t395;
-  const Scalar t515 = qd[4]*t463 + qd[5]*t476;
-  const Scalar t516 = qd[0]*t331 - qd[1]*t425;
-  const Scalar t517 = qd[0]*t345 - qd[1]*t439;
-  const Scalar t518 = qd[1]*t198 + qd[3]*t263 + qd[4]*t6;
-  const Scalar t519 = qd[0]*t198 + qd[4]*t18 - qd[3]*t179;
-  const Scalar t520 = qd[0]*t263 + t485 - qd[1]*t179;
-  const Scalar t521 = qd[0]*t6 + qd[1]*t18 + qd[3]*s5;
-  C[0] = Scalar(0.0004)*qd[0]*t101 + Scalar(0.00268272)*qd[2]*t255 - Scalar(0.00015)*qd[4]*t327
-      - Scalar(0.0002)*t486 - Scalar(5.3487e-05)*qd[3]*t297;
-  C[1] = Scalar(0.0032837614)*qd[2]*t356 - Scalar(0.00015)*qd[4]*t421 - Scalar(0.0002)*t487
-      - Scalar(0.0004)*qd[1]*t153 - Scalar(5.3487e-05)*qd[3]*t391;
-  C[2] = Scalar(0.00268272)*qd[0]*t255 + Scalar(0.0032837614)*qd[1]*t356;
-  C[3] = Scalar(0.000106974)*qd[3]*t178 - Scalar(5.3487e-05)*t488;
-  C[4] = Scalar(0.000106974)*qd[4]*t187 + Scalar(5.3487e-05)*t489 - Scalar(0.00015)*t490;
-  C[5] = Scalar(0.0002)*t492 + Scalar(5.3487e-05)*t491;
-  C[6] = Scalar(0.011331)*qd[3]*t298 + Scalar(0.107637)*t493 - Scalar(0.215274)*qd[0]*t97;
-  C[7] = Scalar(0.011331)*qd[3]*t392 + Scalar(0.107637)*t494 + Scalar(6.47)*qd[2]*t357
-      - Scalar(0.215274)*qd[1]*t148;
-  C[8] = Scalar(6.47)*qd[1]*t357 - Scalar(0.107637)*qd[0]*t256;
-  C[9] = Scalar(0.011331)*t495 + Scalar(0.022662)*qd[3]*t174;
-  C[10] = Scalar(0.011331)*qd[3]*t460 + Scalar(0.107637)*t496 + Scalar(0.215274)*qd[4]*t181;
-  C[11] = Scalar(0.011331)*qd[3]*t474 - Scalar(0.107637)*t497;
-  C[12] = Scalar(0.107637)*t498 - Scalar(0.215274)*qd[0]*t94;
-  C[13] = Scalar(0.107637)*t499 - Scalar(0.215274)*qd[1]*t145;
+  const Scalar t457 = Scalar(309.90891244601494)*t163 + c2*t455 + s2*t456 - t167;
+  const Scalar t458 = Scalar(0.0004969202040190641)*c4*t454 - t160 - t161;
+  const Scalar t459 = s5 - t455;
+  const Scalar t460 = qd[4]*s5;
+  const Scalar t461 = qd[1]*t215 - qd[5]*t320;
+  const Scalar t462 = qd[0]*t215 + qd[5]*t411;
+  const Scalar t463 = qd[0]*t275 + qd[1]*t366 - qd[4]*t434 - qd[5]*t448;
+  const Scalar t464 = qd[3]*t434 + qd[5]*t457;
+  const Scalar t465 = qd[0]*t305 + qd[1]*t396;
+  const Scalar t466 = qd[3]*t448 + qd[4]*t457;
+  const Scalar t467 = qd[0]*t320 - qd[1]*t411;
+  const Scalar t468 = qd[1]*t217 + qd[4]*t306 - qd[2]*t235 - qd[5]*t321;
+  const Scalar t469 = qd[0]*t217 - qd[4]*t397 - qd[5]*t412;
+  const Scalar t470 = qd[0]*t276 + qd[1]*t367 + qd[4]*t435 + qd[5]*t449;
+  const Scalar t471 = qd[0]*t306 + qd[5]*t458 - qd[1]*t397;
+  const Scalar t472 = qd[0]*t321 + qd[1]*t412 - qd[4]*t458;
+  const Scalar t473 = qd[1]*t218 + qd[3]*t277 + qd[4]*t307;
+  const Scalar t474 = qd[0]*t218 + qd[3]*t368 + qd[4]*t398;
+  const Scalar t475 = qd[0]*t277 + qd[1]*t368 + qd[4]*t436;
+  const Scalar t476 = qd[0]*t307 + qd[1]*t398 + qd[3]*t436;
+  const Scalar t477 = qd[1]*t219 + qd[2]*t236 + qd[5]*t322;
+  const Scalar t478 = qd[3]*t278 + qd[4]*t308;
+  const Scalar t479 = qd[0]*t219 - qd[2]*t336 - qd[5]*t413;
+  const Scalar t480 = qd[3]*t369 - qd[4]*t399;
+  const Scalar t481 = qd[0]*t236 - qd[1]*t336;
+  const Scalar t482 = qd[0]*t278 + qd[4]*t437 + qd[5]*t450 - qd[1]*t369;
+  const Scalar t483 = qd[0]*t308 + qd[1]*t399 + qd[3]*t437 + qd[5]*t459;
+  const Scalar t484 = qd[3]*t450 + qd[4]*t459;
+  const Scalar t485 = qd[0]*t322 - qd[1]*t413;
+  const Scalar t486 = qd[1]*t220 + qd[2]*t237 + qd[3]*t279 + qd[4]*t309 + qd[5]*t323;
+  const Scalar t487 = qd[0]*t220 - qd[2]*t337 - qd[3]*t370 - qd[4]*t400 - qd[5]*t414;
+  const Scalar t488 = qd[0]*t237 - qd[1]*t337;
+  const Scalar t489 = qd[0]*t279 - qd[1]*t370;
+  const Scalar t490 = qd[4]*t438 + qd[5]*t451;
+  const Scalar t491 = qd[0]*t309 - qd[1]*t400;
+  const Scalar t492 = qd[0]*t323 - qd[1]*t414;
+  const Scalar t493 = qd[1]*t178 + qd[3]*t242 + qd[4]*t4;
+  const Scalar t494 = qd[0]*t178 + qd[4]*t15 - qd[3]*t159;
+  const Scalar t495 = qd[0]*t242 + t460 - qd[1]*t159;
+  const Scalar t496 = qd[0]*t4 + qd[1]*t15 + qd[3]*s5;
+  C[0] = Scalar(0.0004)*qd[0]*t90 + Scalar(0.00268272)*qd[2]*t234 - Scalar(0.00015)*qd[4]*t305
+      - Scalar(0.0002)*t461 - Scalar(5.3487e-05)*qd[3]*t275;
+  C[1] = Scalar(0.0032837614)*qd[2]*t334 - Scalar(0.00015)*qd[4]*t396 - Scalar(0.0002)*t462
+      - Scalar(0.0004)*qd[1]*t136 - Scalar(5.3487e-05)*qd[3]*t366;
+  C[2] = Scalar(0.00268272)*qd[0]*t234 + Scalar(0.0032837614)*qd[1]*t334;
+  C[3] = Scalar(0.000106974)*qd[3]*t158 - Scalar(5.3487e-05)*t463;
+  C[4] = Scalar(0.000106974)*qd[4]*t167 + Scalar(5.3487e-05)*t464 - Scalar(0.00015)*t465;
+  C[5] = Scalar(0.0002)*t467 + Scalar(5.3487e-05)*t466;
+  C[6] = Scalar(0.011331)*qd[3]*t276 + Scalar(0.107637)*t468 - Scalar(0.215274)*qd[0]*t86;
+  C[7] = Scalar(0.011331)*qd[3]*t367 + Scalar(0.107637)*t469 + Scalar(6.47)*qd[2]*t335
+      - Scalar(0.215274)*qd[1]*t131;
+  C[8] = Scalar(6.47)*qd[1]*t335 - Scalar(0.107637)*qd[0]*t235;
+  C[9] = Scalar(0.011331)*t470 + Scalar(0.022662)*qd[3]*t154;
+  C[10] = Scalar(0.011331)*qd[3]*t435 + Scalar(0.107637)*t471 + Scalar(0.215274)*qd[4]*t161;
+  C[11] = Scalar(0.011331)*qd[3]*t449 - Scalar(0.107637)*t472;
+  C[12] = Scalar(0.107637)*t473 - Scalar(0.215274)*qd[0]*t83;
+  C[13] = Scalar(0.107637)*t474 - Scalar(0.215274)*qd[1]*t128;
   C[14] = Scalar(0);
-  C[15] = Scalar(0.107637)*t500 - Scalar(0.215274)*qd[3]*t167;
-  C[16] = Scalar(0.107637)*t501 - Scalar(0.215274)*c5*qd[4];
+  C[15] = Scalar(0.107637)*t475 - Scalar(0.215274)*qd[3]*t147;
+  C[16] = Scalar(0.107637)*t476 - Scalar(0.215274)*c5*qd[4];
   C[17] = Scalar(0);
-  C[18] = Scalar(0.0004)*qd[0]*t87 - Scalar(0.0002)*t502 - Scalar(5.3487e-05)*t503;
-  C[19] = Scalar(5.3487e-05)*t505 - Scalar(0.0002)*t504 - Scalar(0.0004)*qd[1]*t140;
-  C[20] = -Scalar(0.0002)*t506;
-  C[21] = Scalar(0.000106974)*qd[3]*t168 - Scalar(5.3487e-05)*t507;
-  C[22] = Scalar(0.000106974)*t485 - Scalar(5.3487e-05)*t508;
-  C[23] = -Scalar(0.0002)*t510 - Scalar(5.3487e-05)*t509;
-  C[24] = Scalar(0.000106974)*qd[0]*t76 - Scalar(5.3487e-05)*t511;
-  C[25] = -Scalar(0.000106974)*qd[1]*t129 - Scalar(5.3487e-05)*t512;
-  C[26] = -Scalar(5.3487e-05)*t513;
-  C[27] = Scalar(0.0003)*qd[3]*t163 - Scalar(0.00015)*t515 - Scalar(5.3487e-05)*t514;
-  C[28] = -Scalar(0.00015)*qd[3]*t463 - Scalar(5.3487e-05)*t516;
-  C[29] = -Scalar(0.00015)*qd[3]*t476 - Scalar(5.3487e-05)*t517;
-  C[30] = -Scalar(0.00015)*t518;
-  C[31] = -Scalar(0.00015)*t519;
+  C[18] = Scalar(0.0004)*qd[0]*t76 - Scalar(0.0002)*t477 - Scalar(5.3487e-05)*t478;
+  C[19] = Scalar(5.3487e-05)*t480 - Scalar(0.0002)*t479 - Scalar(0.0004)*qd[1]*t123;
+  C[20] = -Scalar(0.0002)*t481;
+  C[21] = Scalar(0.000106974)*qd[3]*t148 - Scalar(5.3487e-05)*t482;
+  C[22] = Scalar(0.000106974)*t460 - Scalar(5.3487e-05)*t483;
+  C[23] = -Scalar(0.0002)*t485 - Scalar(5.3487e-05)*t484;
+  C[24] = Scalar(0.000106974)*qd[0]*t65 - Scalar(5.3487e-05)*t486;
+  C[25] = -Scalar(0.000106974)*qd[1]*t112 - Scalar(5.3487e-05)*t487;
+  C[26] = -Scalar(5.3487e-05)*t488;
+  C[27] = Scalar(0.0003)*qd[3]*t143 - Scalar(0.00015)*t490 - Scalar(5.3487e-05)*t489;
+  C[28] = -Scalar(0.00015)*qd[3]*t438 - Scalar(5.3487e-05)*t491;
+  C[29] = -Scalar(0.00015)*qd[3]*t451 - Scalar(5.3487e-05)*t492;
+  C[30] = -Scalar(0.00015)*t493;
+  C[31] = -Scalar(0.00015)*t494;
   C[32] = Scalar(0);
-  C[33] = -Scalar(0.00015)*t520;
-  C[34] = -Scalar(0.00015)*t521;
+  C[33] = -Scalar(0.00015)*t495;
+  C[34] = -Scalar(0.00015)*t496;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 966 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt.
+// 967 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1339,695 +1306,668 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  // Link 4, outward
   const Scalar t0 = s2*s4;
-  const Scalar t1 = t0;
-  const Scalar t2 = c4*s2;
-  const Scalar t3 = t2;
+  const Scalar t1 = c4*s2;
   // Link 5, outward
-  const Scalar t4 = c2*s5;
-  const Scalar t5 = c5*t1;
-  const Scalar t6 = t4 + t5;
-  const Scalar t7 = c2*c5;
-  const Scalar t8 = s5*t1;
-  const Scalar t9 = t7 - t8;
+  const Scalar t2 = c2*s5;
+  const Scalar t3 = c5*t0;
+  const Scalar t4 = t2 + t3;
+  const Scalar t5 = c2*c5;
+  const Scalar t6 = s5*t0;
+  const Scalar t7 = t5 - t6;
   // Link 6, outward
-  const Scalar t10 = c6*t6;
-  const Scalar t11 = s6*t3;
-  const Scalar t12 = t10 + t11;
-  const Scalar t13 = s6*t6;
-  const Scalar t14 = c6*t3;
-  const Scalar t15 = t14 - t13;
+  const Scalar t8 = c6*t4;
+  const Scalar t9 = s6*t1;
+  const Scalar t10 = t8 + t9;
+  const Scalar t11 = s6*t4;
+  const Scalar t12 = c6*t1;
+  const Scalar t13 = t12 - t11;
   // Link 3, outward
-  const Scalar t16 = Scalar(0.4388462132921175) - x.q[2];
-  // Link 5, outward
-  const Scalar t17 = c4*c5;
-  const Scalar t18 = t17;
-  const Scalar t19 = c4*s5;
-  const Scalar t20 = t19;
+  const Scalar t14 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t15 = c4*c5;
+  const Scalar t16 = c4*s5;
   // Link 6, outward
-  const Scalar t21 = c6*t18;
-  const Scalar t22 = s4*s6;
-  const Scalar t23 = t21 - t22;
-  const Scalar t24 = s6*t18;
-  const Scalar t25 = c6*s4;
-  const Scalar t26 = t24 + t25;
-  const Scalar t27 = c6*s5;
-  const Scalar t28 = t27;
-  const Scalar t29 = s5*s6;
-  const Scalar t30 = t29;
-  // Link 2, outward
-  const Scalar t31 = c2*s2;
-  const Scalar t32 = t31;
+  const Scalar t17 = c6*t15;
+  const Scalar t18 = s4*s6;
+  const Scalar t19 = t17 - t18;
+  const Scalar t20 = s6*t15;
+  const Scalar t21 = c6*s4;
+  const Scalar t22 = t20 + t21;
+  const Scalar t23 = c6*s5;
+  const Scalar t24 = s5*s6;
+  const Scalar t25 = c2*s2;
   // Link 3, outward
-  const Scalar t33 = t31*x.q[2];
-  const Scalar t34 = (s2*s2);
-  const Scalar t35 = t34*x.q[2];
-  const Scalar t36 = t35;
-  const Scalar t37 = t31 - Scalar(2.278702583527481)*t33;
-  const Scalar t38 = t34 - Scalar(2.278702583527481)*t36;
-  const Scalar t39 = t31 - Scalar(0.6633025763757451)*t33;
+  const Scalar t26 = t25*x.q[2];
+  const Scalar t27 = (s2*s2);
+  const Scalar t28 = t27*x.q[2];
+  const Scalar t29 = t25 - Scalar(2.278702583527481)*t26;
+  const Scalar t30 = t27 - Scalar(2.278702583527481)*t28;
+  const Scalar t31 = t25 - Scalar(0.6633025763757451)*t26;
   // Link 4, outward
-  const Scalar t40 = s4*t33;
-  const Scalar t41 = c4 - Scalar(6.4935064935064934)*t40;
-  const Scalar t42 = c4*t33;
-  const Scalar t43 = Scalar(0.154)*s4 + t42;
-  const Scalar t44 = t1*t3;
-  const Scalar t45 = t44;
-  const Scalar t46 = (t1*t1);
-  const Scalar t47 = (c2*c2);
-  const Scalar t48 = t46 + t47;
-  const Scalar t49 = c2*t3;
-  const Scalar t50 = t49;
-  const Scalar t51 = (t3*t3);
-  const Scalar t52 = Scalar(4.2236983360171765)*t36 + t47 - Scalar(1.2240417934037098)*t49 - t51;
-  const Scalar t53 = c2*t1;
-  const Scalar t54 = t41 - Scalar(1.8818397294171718)*t44;
-  const Scalar t55 = Scalar(0.6504495437466452)*t54 + t53;
+  const Scalar t32 = s4*t26;
+  const Scalar t33 = c4 - Scalar(6.4935064935064934)*t32;
+  const Scalar t34 = c4*t26;
+  const Scalar t35 = Scalar(0.154)*s4 + t34;
+  const Scalar t36 = t0*t1;
+  const Scalar t37 = (t0*t0);
+  const Scalar t38 = (c2*c2);
+  const Scalar t39 = t37 + t38;
+  const Scalar t40 = c2*t1;
+  const Scalar t41 = (t1*t1);
+  const Scalar t42 = Scalar(4.2236983360171765)*t28 + t38 - Scalar(1.2240417934037098)*t40 - t41;
+  const Scalar t43 = c2*t0;
+  const Scalar t44 = t33 - Scalar(1.8818397294171718)*t36;
+  const Scalar t45 = Scalar(0.6504495437466452)*t44 + t43;
   // Link 5, outward
-  const Scalar t56 = s5*t36;
-  const Scalar t57 = Scalar(6.4935064935064934)*t56 + c5*t41;
-  const Scalar t58 = t6*t9;
-  const Scalar t59 = t58;
-  const Scalar t60 = (t6*t6);
-  const Scalar t61 = t51 + t60;
-  const Scalar t62 = t3*t9;
-  const Scalar t63 = (t9*t9);
-  const Scalar t64 = t51 - t63;
-  const Scalar t65 = t62 - Scalar(0.0010160370025225005)*t64;
-  const Scalar t66 = -Scalar(2012.3955353637332)*t43 - Scalar(984.2161235440387)*t65;
-  const Scalar t67 = t3*t6;
-  const Scalar t68 = Scalar(0.267435)*t58 + t67;
-  const Scalar t69 = t57 - Scalar(3.1637583103092175)*t58;
-  const Scalar t70 = Scalar(309.90891244601494)*t69 + t67;
+  const Scalar t46 = s5*t28;
+  const Scalar t47 = Scalar(6.4935064935064934)*t46 + c5*t33;
+  const Scalar t48 = t4*t7;
+  const Scalar t49 = (t4*t4);
+  const Scalar t50 = t41 + t49;
+  const Scalar t51 = t1*t7;
+  const Scalar t52 = (t7*t7);
+  const Scalar t53 = t41 - t52;
+  const Scalar t54 = t51 - Scalar(0.0010160370025225005)*t53;
+  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - Scalar(984.2161235440387)*t54;
+  const Scalar t56 = t1*t4;
+  const Scalar t57 = Scalar(0.267435)*t48 + t56;
+  const Scalar t58 = t47 - Scalar(3.1637583103092175)*t48;
+  const Scalar t59 = Scalar(309.90891244601494)*t58 + t56;
   // Link 6, outward
-  const Scalar t71 = t15*t9;
-  const Scalar t72 = t12*t9;
+  const Scalar t60 = t13*t7;
+  const Scalar t61 = t10*t7;
   // Link 6, inward
-  const Scalar t73 = c6*t71 + s6*t72;
-  const Scalar t74 = c6*t72 - s6*t71;
+  const Scalar t62 = c6*t60 + s6*t61;
+  const Scalar t63 = c6*t61 - s6*t60;
   // Link 5, inward
-  const Scalar t75 = Scalar(2.8044197655505076)*t73 + t66;
-  const Scalar t76 = Scalar(2.8044197655505076)*t74 + t70;
+  const Scalar t64 = Scalar(2.8044197655505076)*t62 + t55;
+  const Scalar t65 = Scalar(2.8044197655505076)*t63 + t59;
   // Link 4, inward
-  const Scalar t77 = c5*t59;
-  const Scalar t78 = Scalar(9.499338099020386)*t77 + t45;
-  const Scalar t79 = Scalar(0.10527049248864238)*t78 + s5*t61;
-  const Scalar t80 = t62 - Scalar(0.10527049248864238)*t48;
-  const Scalar t81 = s5*t68;
-  const Scalar t82 = Scalar(0.07455120176537246)*t81 + t52;
-  const Scalar t83 = c5*t75 - Scalar(50.15648662291772)*t82;
-  const Scalar t84 = Scalar(50.15648662291772)*t45 + t76;
-  const Scalar t85 = c5*t68;
-  const Scalar t86 = Scalar(0.07455120176537246)*t85 + t55;
-  const Scalar t87 = Scalar(0.267435)*s5*t75 + Scalar(13.4136)*t86;
-  const Scalar t88 = c4*t79 - s4*t80;
+  const Scalar t66 = c5*t48;
+  const Scalar t67 = Scalar(9.499338099020386)*t66 + t36;
+  const Scalar t68 = Scalar(0.10527049248864238)*t67 + s5*t50;
+  const Scalar t69 = t51 - Scalar(0.10527049248864238)*t39;
+  const Scalar t70 = s5*t57;
+  const Scalar t71 = Scalar(0.07455120176537246)*t70 + t42;
+  const Scalar t72 = c5*t64 - Scalar(50.15648662291772)*t71;
+  const Scalar t73 = Scalar(50.15648662291772)*t36 + t65;
+  const Scalar t74 = c5*t57;
+  const Scalar t75 = Scalar(0.07455120176537246)*t74 + t45;
+  const Scalar t76 = Scalar(0.267435)*s5*t64 + Scalar(13.4136)*t75;
+  const Scalar t77 = c4*t68 - s4*t69;
   // Link 3, inward
-  const Scalar t89 = Scalar(1) - Scalar(0.21605612316586043)*t88;
-  const Scalar t90 = c4*t80 + s4*t79 - Scalar(13.189400484963349)*t37;
-  const Scalar t91 = s5*t59;
-  const Scalar t92 = Scalar(0.007981446359799037)*t50 + t38;
-  const Scalar t93 = Scalar(13.189400484963349)*t92 + t91;
-  const Scalar t94 = c5*t61 - t93;
-  const Scalar t95 = c4*t83 + s4*t84 - Scalar(40015.358895619494)*t39;
+  const Scalar t78 = Scalar(1) - Scalar(0.21605612316586043)*t77;
+  const Scalar t79 = c4*t69 + s4*t68 - Scalar(13.189400484963349)*t29;
+  const Scalar t80 = s5*t48;
+  const Scalar t81 = Scalar(0.007981446359799037)*t40 + t30;
+  const Scalar t82 = Scalar(13.189400484963349)*t81 + t80;
+  const Scalar t83 = c5*t50 - t82;
+  const Scalar t84 = c4*t72 + s4*t73 - Scalar(40015.358895619494)*t31;
   // Link 2, inward
-  const Scalar t96 = t90*x.q[2];
-  const Scalar t97 = Scalar(0.03716194245473211)*t32 + t96 - Scalar(0.0004969202040190641)*t95;
-  const Scalar t98 = c2*t90 + s2*t94;
-  const Scalar t99 = t89*x.q[2];
-  const Scalar t100 = Scalar(4087.5127601099334) + s4*t83 - Scalar(9314.22588666405)*t99 - c4*t84;
-  const Scalar t101 = Scalar(0.267435)*s2*t100 + Scalar(82.88049)*t98 + c2*t87;
-  // Link 4, outward
-  const Scalar t102 = c4*s4;
-  const Scalar t103 = t102;
-  const Scalar t104 = (c4*c4);
-  const Scalar t105 = t104;
-  const Scalar t106 = (s4*s4);
-  const Scalar t107 = x.q[2] - Scalar(0.23675933280381256)*t106;
-  const Scalar t108 = t107;
+  const Scalar t85 = t79*x.q[2];
+  const Scalar t86 = Scalar(0.03716194245473211)*t25 + t85 - Scalar(0.0004969202040190641)*t84;
+  const Scalar t87 = c2*t79 + s2*t83;
+  const Scalar t88 = t78*x.q[2];
+  const Scalar t89 = Scalar(4087.5127601099334) + s4*t72 - Scalar(9314.22588666405)*t88 - c4*t73;
+  const Scalar t90 = Scalar(0.267435)*s2*t89 + Scalar(82.88049)*t87 + c2*t76;
+  const Scalar t91 = c4*s4;
+  const Scalar t92 = (c4*c4);
+  const Scalar t93 = (s4*s4);
+  const Scalar t94 = x.q[2] - Scalar(0.23675933280381256)*t93;
+  const Scalar t95 = s5*x.q[2];
+  const Scalar t96 = t15*t16;
   // Link 5, outward
-  const Scalar t109 = s5*x.q[2];
-  const Scalar t110 = t109;
-  const Scalar t111 = t18*t20;
-  const Scalar t112 = t111;
-  const Scalar t113 = (t18*t18);
-  const Scalar t114 = t106 + t113;
-  const Scalar t115 = s4*t20;
-  const Scalar t116 = (t20*t20);
-  const Scalar t117 = t106 - t116;
-  const Scalar t118 = t115 - Scalar(0.0010160370025225005)*t117;
-  const Scalar t119 = -Scalar(984.2161235440387)*t118;
-  const Scalar t120 = s4*t18;
-  const Scalar t121 = Scalar(0.267435)*t111 + t120;
-  const Scalar t122 = Scalar(0.4872187797876195)*t111 + t110;
-  const Scalar t123 = t120 - Scalar(2012.3955353637332)*t122;
+  const Scalar t97 = (t15*t15);
+  const Scalar t98 = t93 + t97;
+  const Scalar t99 = (t16*t16);
+  const Scalar t100 = s4*t16;
+  // Link 5, inward
+  const Scalar t101 = t93 - t99;
+  const Scalar t102 = t100 - Scalar(0.0010160370025225005)*t101;
+  // Link 5, outward
+  const Scalar t103 = s4*t15;
+  const Scalar t104 = Scalar(0.267435)*t96 + t103;
+  const Scalar t105 = Scalar(0.4872187797876195)*t96 + t95;
+  const Scalar t106 = t103 - Scalar(2012.3955353637332)*t105;
   // Link 6, outward
-  const Scalar t124 = t20*t26;
-  const Scalar t125 = t20*t23;
+  const Scalar t107 = t16*t22;
+  const Scalar t108 = t16*t19;
   // Link 6, inward
-  const Scalar t126 = c6*t124 - s6*t125;
-  const Scalar t127 = c6*t125 + s6*t124;
+  const Scalar t109 = c6*t107 - s6*t108;
+  const Scalar t110 = c6*t108 + s6*t107;
   // Link 5, inward
-  const Scalar t128 = Scalar(2.8044197655505076)*t126 + t119;
-  const Scalar t129 = Scalar(2.8044197655505076)*t127 + t123;
+  const Scalar t111 = Scalar(2.8044197655505076)*t109 - Scalar(984.2161235440387)*t102;
+  const Scalar t112 = Scalar(2.8044197655505076)*t110 + t106;
   // Link 4, inward
-  const Scalar t130 = c5*t112;
-  const Scalar t131 = Scalar(9.499338099020386)*t130 + t103;
-  const Scalar t132 = Scalar(0.10527049248864238)*t131 - s5*t114;
-  const Scalar t133 = t115 - Scalar(0.10527049248864238)*t105;
-  const Scalar t134 = s5*t121;
-  const Scalar t135 = t108 - Scalar(0.017650692789691995)*t134;
-  const Scalar t136 = c5*t128 - Scalar(211.84586908968535)*t135;
-  const Scalar t137 = Scalar(0.019937600644122384)*t129 + t103;
-  const Scalar t138 = c5*t121;
-  const Scalar t139 = t103 - Scalar(0.060905764956004416)*t138;
-  const Scalar t140 = -Scalar(0.267435)*s5*t128 - Scalar(16.418807)*t139;
-  const Scalar t141 = c4*t132 + s4*t133;
-  const Scalar t142 = c4*t133 - s4*t132;
+  const Scalar t113 = c5*t96;
+  const Scalar t114 = Scalar(9.499338099020386)*t113 + t91;
+  const Scalar t115 = Scalar(0.10527049248864238)*t114 - s5*t98;
+  const Scalar t116 = t100 - Scalar(0.10527049248864238)*t92;
+  const Scalar t117 = s5*t104;
+  const Scalar t118 = t94 - Scalar(0.017650692789691995)*t117;
+  const Scalar t119 = c5*t111 - Scalar(211.84586908968535)*t118;
+  const Scalar t120 = Scalar(0.019937600644122384)*t112 + t91;
+  const Scalar t121 = c5*t104;
+  const Scalar t122 = t91 - Scalar(0.060905764956004416)*t121;
+  const Scalar t123 = -Scalar(0.267435)*s5*t111 - Scalar(16.418807)*t122;
+  const Scalar t124 = c4*t115 + s4*t116;
+  const Scalar t125 = c4*t116 - s4*t115;
   // Link 3, inward
-  const Scalar t143 = s5*t112;
-  const Scalar t144 = t16 - Scalar(0.0332726429675425)*t143;
-  const Scalar t145 = c5*t114 - Scalar(30.054720960264593)*t144;
-  const Scalar t146 = c4*t136 - Scalar(50.15648662291772)*s4*t137;
-  const Scalar t147 = t142*x.q[2];
-  const Scalar t148 = t147 - Scalar(0.0004969202040190641)*t146;
+  const Scalar t126 = s5*t96;
+  const Scalar t127 = t14 - Scalar(0.0332726429675425)*t126;
+  const Scalar t128 = c5*t98 - Scalar(30.054720960264593)*t127;
+  const Scalar t129 = c4*t119 - Scalar(50.15648662291772)*s4*t120;
+  const Scalar t130 = t125*x.q[2];
+  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
   // Link 2, inward
-  const Scalar t149 = s2*t145;
-  const Scalar t150 = c2*t142 + t149;
-  const Scalar t151 = t141*x.q[2];
-  const Scalar t152 = Scalar(0.019937600644122384)*s4*t136 + c4*t137
-      - Scalar(40.122338522096975)*t151;
-  const Scalar t153 = c2*t140 - Scalar(13.4136)*s2*t152 - Scalar(82.88049)*t150;
-  // Link 5, outward
-  const Scalar t154 = c5*s5;
-  const Scalar t155 = t154;
-  const Scalar t156 = (s5*s5);
-  const Scalar t157 = t156;
-  const Scalar t158 = (c5*c5);
-  const Scalar t159 = t158;
+  const Scalar t132 = s2*t128;
+  const Scalar t133 = c2*t125 + t132;
+  const Scalar t134 = t124*x.q[2];
+  const Scalar t135 = Scalar(0.019937600644122384)*s4*t119 + c4*t120
+      - Scalar(40.122338522096975)*t134;
+  const Scalar t136 = c2*t123 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
+  const Scalar t137 = c5*s5;
+  const Scalar t138 = (s5*s5);
+  const Scalar t139 = (c5*c5);
   // Link 6, outward
-  const Scalar t160 = c5*t30;
-  const Scalar t161 = c5*t28;
+  const Scalar t140 = c5*t24;
+  const Scalar t141 = c5*t23;
   // Link 5, inward
-  const Scalar t162 = Scalar(0.35658)*t159 + c6*t160 - s6*t161;
-  const Scalar t163 = c6*t161 + s6*t160 - Scalar(349.618452)*t155;
-  const Scalar t164 = c5*t155;
-  const Scalar t165 = s5*t157 + t164;
-  const Scalar t166 = s5*t155;
-  const Scalar t167 = c5*t157 - t166;
-  const Scalar t168 = t164 - Scalar(2.8044197655505076)*s5*t162;
+  const Scalar t142 = Scalar(0.35658)*t139 + c6*t140 - s6*t141;
+  const Scalar t143 = c6*t141 + s6*t140 - Scalar(349.618452)*t137;
+  const Scalar t144 = c5*t137;
+  const Scalar t145 = s5*t138 + t144;
+  const Scalar t146 = s5*t137;
+  const Scalar t147 = c5*t138 - t146;
+  const Scalar t148 = t144 - Scalar(2.8044197655505076)*s5*t142;
   // Link 4, inward
-  const Scalar t169 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t162;
-  const Scalar t170 = Scalar(0.10527049248864238)*s4 + c4*t165;
-  const Scalar t171 = c4 - Scalar(9.499338099020386)*s4*t165;
+  const Scalar t149 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t142;
+  const Scalar t150 = Scalar(0.10527049248864238)*s4 + c4*t145;
+  const Scalar t151 = c4 - Scalar(9.499338099020386)*s4*t145;
   // Link 3, inward
-  const Scalar t172 = c4*t169 - s4*t163;
-  const Scalar t173 = t171*x.q[2];
-  const Scalar t174 = t173 - Scalar(0.013238019592268996)*t172;
+  const Scalar t152 = c4*t149 - s4*t143;
+  const Scalar t153 = t151*x.q[2];
+  const Scalar t154 = t153 - Scalar(0.013238019592268996)*t152;
   // Link 2, inward
-  const Scalar t175 = c2*t171 - Scalar(9.499338099020386)*s2*t167;
-  const Scalar t176 = t170*x.q[2];
-  const Scalar t177 = c4*t163 + s4*t169 - Scalar(717.58)*t176;
-  const Scalar t178 = c2*t168 - Scalar(2.8044197655505076)*s2*t177 - Scalar(32.62426383981154)*t175;
+  const Scalar t155 = c2*t151 - Scalar(9.499338099020386)*s2*t147;
+  const Scalar t156 = t150*x.q[2];
+  const Scalar t157 = c4*t143 + s4*t149 - Scalar(717.58)*t156;
+  const Scalar t158 = c2*t148 - Scalar(2.8044197655505076)*s2*t157 - Scalar(32.62426383981154)*t155;
   // Link 4, inward
-  const Scalar t179 = s4*s5;
+  const Scalar t159 = s4*s5;
   // Link 3, inward
-  const Scalar t180 = t179*x.q[2];
-  const Scalar t181 = t17 - Scalar(2012.3955353637332)*t180;
+  const Scalar t160 = t159*x.q[2];
+  const Scalar t161 = t15 - Scalar(2012.3955353637332)*t160;
   // Link 2, inward
-  const Scalar t182 = c5*s2;
-  const Scalar t183 = c2*t179 + t182;
-  const Scalar t184 = t20*x.q[2];
-  const Scalar t185 = c5*s4;
-  const Scalar t186 = Scalar(2012.3955353637332)*t184 + t185;
-  const Scalar t187 = Scalar(309.90891244601494)*t183 + s2*t186 + t4;
+  const Scalar t162 = c5*s2;
+  const Scalar t163 = c2*t159 + t162;
+  const Scalar t164 = t16*x.q[2];
+  const Scalar t165 = c5*s4;
+  const Scalar t166 = Scalar(2012.3955353637332)*t164 + t165;
+  const Scalar t167 = Scalar(309.90891244601494)*t163 + s2*t166 + t2;
   // Link 3, outward
-  const Scalar t188 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t189 = t35 + x.q[2];
+  const Scalar t168 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t169 = t28 + x.q[2];
   // Link 4, outward
-  const Scalar t190 = c4 + t0;
-  const Scalar t191 = t2 - s4;
-  const Scalar t192 = c2*s4;
-  const Scalar t193 = c2*c4;
-  const Scalar t194 = c4*t188 - Scalar(6.4935064935064934)*t40;
+  const Scalar t170 = c4 + t0;
+  const Scalar t171 = t1 - s4;
+  const Scalar t172 = c2*s4;
+  const Scalar t173 = c2*c4;
+  const Scalar t174 = c4*t168 - Scalar(6.4935064935064934)*t32;
   // Link 5, outward
-  const Scalar t195 = c5*t190 + t4;
-  const Scalar t196 = t7 - s5*t190;
-  const Scalar t197 = c5*t192 - s2*s5;
-  const Scalar t198 = s5*t192 + t182;
-  const Scalar t199 = t195*t196;
-  const Scalar t200 = t193 + t199;
-  const Scalar t201 = t200;
-  const Scalar t202 = (t191*t191);
-  const Scalar t203 = (t195*t195) + t202;
-  const Scalar t204 = Scalar(0.154)*s4*t188 + t42;
-  const Scalar t205 = Scalar(6.4935064935064934)*s5*t189 + c5*t194;
+  const Scalar t175 = c5*t170 + t2;
+  const Scalar t176 = t5 - s5*t170;
+  const Scalar t177 = c5*t172 - s2*s5;
+  const Scalar t178 = s5*t172 + t162;
+  const Scalar t179 = t175*t176;
+  const Scalar t180 = t173 + t179;
+  const Scalar t181 = (t171*t171);
+  const Scalar t182 = (t175*t175) + t181;
+  const Scalar t183 = Scalar(0.154)*s4*t168 + t34;
+  const Scalar t184 = Scalar(6.4935064935064934)*s5*t169 + c5*t174;
   // Link 6, outward
-  const Scalar t206 = c6*t191 - s6*t195;
-  const Scalar t207 = t196*t206;
-  const Scalar t208 = c6*t195 + s6*t191;
-  const Scalar t209 = t196*t208;
+  const Scalar t185 = c6*t171 - s6*t175;
+  const Scalar t186 = t176*t185;
+  const Scalar t187 = c6*t175 + s6*t171;
+  const Scalar t188 = t176*t187;
   // Link 5, inward
-  const Scalar t210 = t191*t196;
-  const Scalar t211 = (t196*t196) - t202;
-  const Scalar t212 = Scalar(349.618452)*t197 + c6*t207 + s6*t209 - Scalar(0.35658)*t211
-      - Scalar(350.9517853333333)*t210 - Scalar(717.58)*t204;
-  const Scalar t213 = t191*t195;
-  const Scalar t214 = Scalar(3.7392263540673434)*t213 + t200 - Scalar(2.8044197655505076)*t198;
-  const Scalar t215 = t198 + t213;
-  const Scalar t216 = Scalar(0.35658)*t215 + Scalar(110.50732)*t205 + c6*t209
-      - Scalar(349.618452)*t199 - Scalar(350.9517853333333)*t193 - s6*t207;
+  const Scalar t189 = t171*t176;
+  const Scalar t190 = (t176*t176) - t181;
+  const Scalar t191 = Scalar(349.618452)*t177 + c6*t186 + s6*t188 - Scalar(0.35658)*t190
+      - Scalar(350.9517853333333)*t189 - Scalar(717.58)*t183;
+  const Scalar t192 = t171*t175;
+  const Scalar t193 = Scalar(3.7392263540673434)*t192 + t180 - Scalar(2.8044197655505076)*t178;
+  const Scalar t194 = t178 + t192;
+  const Scalar t195 = Scalar(0.35658)*t194 + Scalar(110.50732)*t184 + c6*t188
+      - Scalar(349.618452)*t179 - Scalar(350.9517853333333)*t173 - s6*t186;
   // Link 4, inward
-  const Scalar t217 = c5*t201 + s5*t203;
-  const Scalar t218 = t190*t191;
-  const Scalar t219 = s2 + t218;
-  const Scalar t220 = Scalar(9.499338099020386)*t217 + t219;
-  const Scalar t221 = t197 - t210;
-  const Scalar t222 = (t190*t190) + Scalar(9.499338099020386)*t221 + t47;
-  const Scalar t223 = c2*t191;
-  const Scalar t224 = t192 + t223;
-  const Scalar t225 = Scalar(0.019937600644122384)*s5*t214 + Scalar(4.2236983360171765)*t189 + t47
-      - Scalar(0.055913401324029346)*c5*t212 - Scalar(1.2240417934037098)*t224 - t202;
-  const Scalar t226 = Scalar(0.055913401324029346)*t216 + t219;
-  const Scalar t227 = Scalar(0.019937600644122384)*c5*t214 + Scalar(0.055913401324029346)*s5*t212
-      + Scalar(0.6504495437466452)*t194 + c2*t190 + t193 - Scalar(1.2240417934037098)*t219;
+  const Scalar t196 = c5*t180 + s5*t182;
+  const Scalar t197 = t170*t171;
+  const Scalar t198 = s2 + t197;
+  const Scalar t199 = Scalar(9.499338099020386)*t196 + t198;
+  const Scalar t200 = t177 - t189;
+  const Scalar t201 = (t170*t170) + Scalar(9.499338099020386)*t200 + t38;
+  const Scalar t202 = c2*t171;
+  const Scalar t203 = t172 + t202;
+  const Scalar t204 = Scalar(0.019937600644122384)*s5*t193 + Scalar(4.2236983360171765)*t169 + t38
+      - Scalar(0.055913401324029346)*c5*t191 - Scalar(1.2240417934037098)*t203 - t181;
+  const Scalar t205 = Scalar(0.055913401324029346)*t195 + t198;
+  const Scalar t206 = Scalar(0.019937600644122384)*c5*t193 + Scalar(0.055913401324029346)*s5*t191
+      + Scalar(0.6504495437466452)*t174 + c2*t170 + t173 - Scalar(1.2240417934037098)*t198;
   // Link 3, inward
-  const Scalar t228 = Scalar(125.2905745300503)*t37 + c4*t222 - s4*t220;
-  const Scalar t229 = c5*t203 - s5*t201;
-  const Scalar t230 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t34 + t224
-      - Scalar(285.49995587326805)*t189 - Scalar(9.499338099020386)*t229;
-  const Scalar t231 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t188 - c4*t220
-      - s4*t222;
-  const Scalar t232 = Scalar(797.8102452920916)*t39 + c4*t225 - s4*t226;
+  const Scalar t207 = Scalar(125.2905745300503)*t29 + c4*t201 - s4*t199;
+  const Scalar t208 = c5*t182 - s5*t180;
+  const Scalar t209 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t27 + t203
+      - Scalar(285.49995587326805)*t169 - Scalar(9.499338099020386)*t208;
+  const Scalar t210 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t168 - c4*t199
+      - s4*t201;
+  const Scalar t211 = Scalar(797.8102452920916)*t31 + c4*t204 - s4*t205;
   // Link 2, inward
-  const Scalar t233 = c2*t228 + s2*t230;
-  const Scalar t234 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t188
-      - Scalar(4.2236983360171765)*t231*x.q[2] - c4*t226 - s4*t225;
+  const Scalar t212 = c2*t207 + s2*t209;
+  const Scalar t213 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t168
+      - Scalar(4.2236983360171765)*t210*x.q[2] - c4*t205 - s4*t204;
   // Link 3, outward
-  const Scalar t235 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t214 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t236 = c4*t235 - Scalar(6.4935064935064934)*t40;
+  const Scalar t215 = c4*t214 - Scalar(6.4935064935064934)*t32;
   // Link 5, outward
-  const Scalar t237 = Scalar(0.154)*s4*t235 + t42;
-  const Scalar t238 = Scalar(6.4935064935064934)*t56 + c5*t236;
+  const Scalar t216 = Scalar(0.154)*s4*t214 + t34;
+  const Scalar t217 = Scalar(6.4935064935064934)*t46 + c5*t215;
   // Link 5, inward
-  const Scalar t239 = Scalar(2.8044197655505076)*t73 - Scalar(2012.3955353637332)*t237
-      - Scalar(984.2161235440387)*t65;
-  const Scalar t240 = Scalar(2.8044197655505076)*t74 + Scalar(309.90891244601494)*t238 + t67
-      - Scalar(980.4768971899714)*t58;
+  const Scalar t218 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t216
+      - Scalar(984.2161235440387)*t54;
+  const Scalar t219 = Scalar(2.8044197655505076)*t63 + Scalar(309.90891244601494)*t217 + t56
+      - Scalar(980.4768971899714)*t48;
   // Link 4, inward
-  const Scalar t241 = c5*t239 - Scalar(50.15648662291772)*t82;
-  const Scalar t242 = Scalar(0.019937600644122384)*t240 + t45;
-  const Scalar t243 = Scalar(0.019937600644122384)*s5*t239 + Scalar(0.07455120176537246)*t85
-      + Scalar(0.6504495437466452)*t236 + t53 - Scalar(1.2240417934037098)*t44;
+  const Scalar t220 = c5*t218 - Scalar(50.15648662291772)*t71;
+  const Scalar t221 = Scalar(0.019937600644122384)*t219 + t36;
+  const Scalar t222 = Scalar(0.019937600644122384)*s5*t218 + Scalar(0.07455120176537246)*t74
+      + Scalar(0.6504495437466452)*t215 + t43 - Scalar(1.2240417934037098)*t36;
   // Link 3, inward
-  const Scalar t244 = Scalar(50.15648662291772)*s4*t242 + c4*t241 - Scalar(40015.358895619494)*t39;
+  const Scalar t223 = Scalar(50.15648662291772)*s4*t221 + c4*t220 - Scalar(40015.358895619494)*t31;
   // Link 2, inward
-  const Scalar t245 = t88 - Scalar(4.628427027880747)*t235;
-  const Scalar t246 = c4*t242 - Scalar(0.019937600644122384)*s4*t241
-      - Scalar(40.122338522096975)*t245*x.q[2] - Scalar(81.49519703882626)*t235;
+  const Scalar t224 = t77 - Scalar(4.628427027880747)*t214;
+  const Scalar t225 = c4*t221 - Scalar(0.019937600644122384)*s4*t220
+      - Scalar(40.122338522096975)*t224*x.q[2] - Scalar(81.49519703882626)*t214;
   // Link 4, outward
-  const Scalar t247 = Scalar(1) + c2;
+  const Scalar t226 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t248 = s5*t247 + t5;
-  const Scalar t249 = c5*t247 - t8;
-  const Scalar t250 = c5*t3;
-  const Scalar t251 = s5*t3;
-  const Scalar t252 = t248*t249;
-  const Scalar t253 = t1 - t252;
-  const Scalar t254 = t253;
-  const Scalar t255 = (t248*t248) + t51;
+  const Scalar t227 = s5*t226 + t3;
+  const Scalar t228 = c5*t226 - t6;
+  const Scalar t229 = c5*t1;
+  const Scalar t230 = s5*t1;
+  const Scalar t231 = t227*t228;
+  const Scalar t232 = t0 - t231;
+  const Scalar t233 = (t227*t227) + t41;
   // Link 6, outward
-  const Scalar t256 = t14 - s6*t248;
-  const Scalar t257 = t249*t256;
-  const Scalar t258 = c6*t248 + t11;
-  const Scalar t259 = t249*t258;
+  const Scalar t234 = t12 - s6*t227;
+  const Scalar t235 = t228*t234;
+  const Scalar t236 = c6*t227 + t9;
+  const Scalar t237 = t228*t236;
   // Link 5, inward
-  const Scalar t260 = t249*t3;
-  const Scalar t261 = (t249*t249) - t51;
-  const Scalar t262 = Scalar(349.618452)*t250 + c6*t257 + s6*t259 - Scalar(0.35658)*t261
-      - Scalar(350.9517853333333)*t260 - Scalar(717.58)*t43;
-  const Scalar t263 = t248*t3;
-  const Scalar t264 = Scalar(2.8044197655505076)*t251 + t253 - Scalar(3.7392263540673434)*t263;
-  const Scalar t265 = t251 + t263;
-  const Scalar t266 = Scalar(0.35658)*t265 + Scalar(110.50732)*t57 + Scalar(350.9517853333333)*t1
-      + c6*t259 - Scalar(349.618452)*t252 - s6*t257;
+  const Scalar t238 = t1*t228;
+  const Scalar t239 = (t228*t228) - t41;
+  const Scalar t240 = Scalar(349.618452)*t229 + c6*t235 + s6*t237 - Scalar(0.35658)*t239
+      - Scalar(350.9517853333333)*t238 - Scalar(717.58)*t35;
+  const Scalar t241 = t1*t227;
+  const Scalar t242 = Scalar(2.8044197655505076)*t230 + t232 - Scalar(3.7392263540673434)*t241;
+  const Scalar t243 = t230 + t241;
+  const Scalar t244 = Scalar(0.35658)*t243 + Scalar(110.50732)*t47 + Scalar(350.9517853333333)*t0
+      + c6*t237 - Scalar(349.618452)*t231 - s6*t235;
   // Link 4, inward
-  const Scalar t267 = c5*t254 - s5*t255;
-  const Scalar t268 = Scalar(9.499338099020386)*t267 - t45;
-  const Scalar t269 = (t247*t247);
-  const Scalar t270 = t250 - t260;
-  const Scalar t271 = Scalar(9.499338099020386)*t270 + t269 + t46;
-  const Scalar t272 = t51 - t269;
-  const Scalar t273 = t247*t3;
-  const Scalar t274 = t273 + t3;
-  const Scalar t275 = Scalar(0.35658)*s5*t264 + Scalar(17.8848)*t272
-      + Scalar(21.891742666666666)*t274 + c5*t262 - Scalar(75.54)*t36;
-  const Scalar t276 = Scalar(17.8848)*t44 + t266;
-  const Scalar t277 = Scalar(0.019937600644122384)*c5*t264 + t1
-      - Scalar(0.055913401324029346)*s5*t262 - Scalar(0.6504495437466452)*t54 - t1*t247;
+  const Scalar t245 = c5*t232 - s5*t233;
+  const Scalar t246 = Scalar(9.499338099020386)*t245 - t36;
+  const Scalar t247 = (t226*t226);
+  const Scalar t248 = t229 - t238;
+  const Scalar t249 = Scalar(9.499338099020386)*t248 + t247 + t37;
+  const Scalar t250 = t41 - t247;
+  const Scalar t251 = t1*t226;
+  const Scalar t252 = t1 + t251;
+  const Scalar t253 = Scalar(0.35658)*s5*t242 + Scalar(17.8848)*t250
+      + Scalar(21.891742666666666)*t252 + c5*t240 - Scalar(75.54)*t28;
+  const Scalar t254 = Scalar(17.8848)*t36 + t244;
+  const Scalar t255 = Scalar(0.019937600644122384)*c5*t242 + t0
+      - Scalar(0.055913401324029346)*s5*t240 - Scalar(0.6504495437466452)*t44 - t0*t226;
   // Link 3, inward
-  const Scalar t278 = Scalar(125.2905745300503)*t37 + c4*t271 + s4*t268;
-  const Scalar t279 = c5*t255 + s5*t254;
-  const Scalar t280 = Scalar(9.499338099020386)*t279 - Scalar(125.2905745300503)*t38 - t274;
-  const Scalar t281 = Scalar(43.96699320448327) + c4*t268 - s4*t271;
-  const Scalar t282 = c4*t275 + s4*t276 - Scalar(14268.676675)*t39;
+  const Scalar t256 = Scalar(125.2905745300503)*t29 + c4*t249 + s4*t246;
+  const Scalar t257 = c5*t233 + s5*t232;
+  const Scalar t258 = Scalar(9.499338099020386)*t257 - Scalar(125.2905745300503)*t30 - t252;
+  const Scalar t259 = Scalar(43.96699320448327) + c4*t246 - s4*t249;
+  const Scalar t260 = c4*t253 + s4*t254 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t283 = c2*t278 - s2*t280;
-  const Scalar t284 = Scalar(1457.5253) + s4*t275 - Scalar(75.54)*t281*x.q[2] - c4*t276;
+  const Scalar t261 = c2*t256 - s2*t258;
+  const Scalar t262 = Scalar(1457.5253) + s4*t253 - Scalar(75.54)*t259*x.q[2] - c4*t254;
   // Link 5, outward
-  const Scalar t285 = Scalar(1) - t3;
-  const Scalar t286 = (t285*t285);
-  const Scalar t287 = t286 + t60;
+  const Scalar t263 = Scalar(1) - t1;
+  const Scalar t264 = (t263*t263);
+  const Scalar t265 = t264 + t49;
   // Link 6, outward
-  const Scalar t288 = c6*t285 + t13;
-  const Scalar t289 = t288*t9;
-  const Scalar t290 = t10 - s6*t285;
-  const Scalar t291 = t290*t9;
+  const Scalar t266 = c6*t263 + t11;
+  const Scalar t267 = t266*t7;
+  const Scalar t268 = t8 - s6*t263;
+  const Scalar t269 = t268*t7;
   // Link 5, inward
-  const Scalar t292 = t285*t9;
-  const Scalar t293 = t286 - t63;
-  const Scalar t294 = Scalar(717.58)*t43 + c6*t289 - Scalar(0.35658)*t293 - Scalar(349.618452)*t9
-      - Scalar(350.9517853333333)*t292 - s6*t291;
-  const Scalar t295 = t285*t6;
-  const Scalar t296 = Scalar(1.3333333333333333)*t295 + t6 - Scalar(0.35658)*t58;
-  const Scalar t297 = t6 - t295;
-  const Scalar t298 = Scalar(0.35658)*t297 + Scalar(110.50732)*t69 + c6*t291 + s6*t289;
+  const Scalar t270 = t263*t7;
+  const Scalar t271 = t264 - t52;
+  const Scalar t272 = Scalar(717.58)*t35 + c6*t267 - Scalar(0.35658)*t271 - Scalar(349.618452)*t7
+      - Scalar(350.9517853333333)*t270 - s6*t269;
+  const Scalar t273 = t263*t4;
+  const Scalar t274 = Scalar(1.3333333333333333)*t273 + t4 - Scalar(0.35658)*t48;
+  const Scalar t275 = t4 - t273;
+  const Scalar t276 = Scalar(0.35658)*t275 + Scalar(110.50732)*t58 + c6*t269 + s6*t267;
   // Link 4, inward
-  const Scalar t299 = Scalar(0.10527049248864238)*t78 + s5*t287;
-  const Scalar t300 = Scalar(0.10527049248864238)*t48 + t292 + t9;
-  const Scalar t301 = Scalar(17.8848)*t52 + c5*t294 - s5*t296;
-  const Scalar t302 = Scalar(17.8848)*t45 + t298;
-  const Scalar t303 = c5*t296 + s5*t294 - Scalar(17.8848)*t55;
+  const Scalar t277 = Scalar(0.10527049248864238)*t67 + s5*t265;
+  const Scalar t278 = Scalar(0.10527049248864238)*t39 + t270 + t7;
+  const Scalar t279 = Scalar(17.8848)*t42 + c5*t272 - s5*t274;
+  const Scalar t280 = Scalar(17.8848)*t36 + t276;
+  const Scalar t281 = c5*t274 + s5*t272 - Scalar(17.8848)*t45;
   // Link 3, inward
-  const Scalar t304 = Scalar(13.189400484963349)*t37 + c4*t300 - s4*t299;
-  const Scalar t305 = c5*t287 - t93;
-  const Scalar t306 = Scalar(4.628427027880747) - c4*t299 - s4*t300;
-  const Scalar t307 = Scalar(14268.676675)*t39 + c4*t301 - s4*t302;
+  const Scalar t282 = Scalar(13.189400484963349)*t29 + c4*t278 - s4*t277;
+  const Scalar t283 = c5*t265 - t82;
+  const Scalar t284 = Scalar(4.628427027880747) - c4*t277 - s4*t278;
+  const Scalar t285 = Scalar(14268.676675)*t31 + c4*t279 - s4*t280;
   // Link 2, inward
-  const Scalar t308 = c2*t304 - s2*t305;
-  const Scalar t309 = Scalar(1457.5253) - Scalar(717.58)*t306*x.q[2] - c4*t302 - s4*t301;
+  const Scalar t286 = c2*t282 - s2*t283;
+  const Scalar t287 = Scalar(1457.5253) - Scalar(717.58)*t284*x.q[2] - c4*t280 - s4*t279;
   // Link 6, outward
-  const Scalar t310 = Scalar(1) + t9;
-  const Scalar t311 = t15*t310;
-  const Scalar t312 = t12*t310;
+  const Scalar t288 = Scalar(1) + t7;
+  const Scalar t289 = t13*t288;
+  const Scalar t290 = t10*t288;
   // Link 5, inward
-  const Scalar t313 = Scalar(0.35658)*t66 + c6*t311 + s6*t312;
-  const Scalar t314 = Scalar(0.35658)*t70 + c6*t312 - s6*t311;
+  const Scalar t291 = Scalar(0.35658)*t55 + c6*t289 + s6*t290;
+  const Scalar t292 = Scalar(0.35658)*t59 + c6*t290 - s6*t289;
   // Link 4, inward
-  const Scalar t315 = c5*t313 - Scalar(17.8848)*t82;
-  const Scalar t316 = Scalar(17.8848)*t45 + t314;
-  const Scalar t317 = Scalar(0.75)*s5*t313 + Scalar(13.4136)*t86;
+  const Scalar t293 = c5*t291 - Scalar(17.8848)*t71;
+  const Scalar t294 = Scalar(17.8848)*t36 + t292;
+  const Scalar t295 = Scalar(0.75)*s5*t291 + Scalar(13.4136)*t75;
   // Link 3, inward
-  const Scalar t318 = c4*t315 + s4*t316 - Scalar(14268.676675)*t39;
+  const Scalar t296 = c4*t293 + s4*t294 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t319 = Scalar(1457.5253) + s4*t315 - Scalar(3321.266666666667)*t99 - c4*t316;
+  const Scalar t297 = Scalar(1457.5253) + s4*t293 - Scalar(3321.266666666667)*t88 - c4*t294;
   // Link 5, outward
-  const Scalar t320 = Scalar(0.5)*t109 + t185;
+  const Scalar t298 = Scalar(0.5)*t95 + t165;
   // Link 5, inward
-  const Scalar t321 = Scalar(0.000696786421026227)*t126 + c4 - Scalar(0.24453843845517806)*t118;
-  const Scalar t322 = Scalar(2.8044197655505076)*t127 + t120 - Scalar(4024.7910707274664)*t320
-      - Scalar(980.4768971899714)*t111;
+  const Scalar t299 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.24453843845517806)*t102;
+  const Scalar t300 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t298
+      - Scalar(980.4768971899714)*t96;
   // Link 4, inward
-  const Scalar t323 = c5*t321 - Scalar(0.05263524624432119)*t135;
-  const Scalar t324 = Scalar(0.019937600644122384)*t322 + t103;
-  const Scalar t325 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t321 + t102
-      - Scalar(0.060905764956004416)*t138;
+  const Scalar t301 = c5*t299 - Scalar(0.05263524624432119)*t118;
+  const Scalar t302 = Scalar(0.019937600644122384)*t300 + t91;
+  const Scalar t303 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t299 + t91
+      - Scalar(0.060905764956004416)*t121;
   // Link 3, inward
-  const Scalar t326 = Scalar(1) - Scalar(0.01663632148377125)*t142;
-  const Scalar t327 = Scalar(1058.379182322419) + s4*t324 - Scalar(80.24467704419395)*c4*t323;
+  const Scalar t304 = Scalar(1) - Scalar(0.01663632148377125)*t125;
+  const Scalar t305 = Scalar(1058.379182322419) + s4*t302 - Scalar(80.24467704419395)*c4*t301;
   // Link 2, inward
-  const Scalar t328 = c2*t326 - Scalar(0.01663632148377125)*t149;
-  const Scalar t329 = Scalar(80.24467704419395)*s4*t323 + c4*t324 - Scalar(40.122338522096975)*t151;
+  const Scalar t306 = c2*t304 - Scalar(0.01663632148377125)*t132;
+  const Scalar t307 = Scalar(80.24467704419395)*s4*t301 + c4*t302 - Scalar(40.122338522096975)*t134;
   // Link 5, outward
-  const Scalar t330 = s5 + t17;
-  const Scalar t331 = t19 - c5;
-  const Scalar t332 = t185;
-  const Scalar t333 = t330*t331;
-  const Scalar t334 = c4 + t333;
-  const Scalar t335 = t334;
-  const Scalar t336 = (t330*t330) + t106;
+  const Scalar t308 = s5 + t15;
+  const Scalar t309 = t16 - c5;
+  const Scalar t310 = t308*t309;
+  const Scalar t311 = c4 + t310;
+  const Scalar t312 = (t308*t308) + t93;
   // Link 6, outward
-  const Scalar t337 = s6*t330 + t25;
-  const Scalar t338 = t331*t337;
-  const Scalar t339 = c6*t330 - t22;
-  const Scalar t340 = t331*t339;
+  const Scalar t313 = s6*t308 + t21;
+  const Scalar t314 = t309*t313;
+  const Scalar t315 = c6*t308 - t18;
+  const Scalar t316 = t309*t315;
   // Link 5, inward
-  const Scalar t341 = s4*t331;
-  const Scalar t342 = c6*t338 - s6*t340;
-  const Scalar t343 = Scalar(2.8044197655505076)*t342 + t106 - (t331*t331)
-      - Scalar(980.4768971899714)*t332 - Scalar(984.2161235440387)*t341;
-  const Scalar t344 = s4*t330;
-  const Scalar t345 = Scalar(3.7392263540673434)*t344 + t334 - Scalar(2.8044197655505076)*t179;
-  const Scalar t346 = c6*t340 + s6*t338;
-  const Scalar t347 = Scalar(2012.3955353637332)*t110 + Scalar(980.4768971899714)*t333
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t346 - t179 - t344;
+  const Scalar t317 = s4*t309;
+  const Scalar t318 = c6*t314 - s6*t316;
+  const Scalar t319 = Scalar(2.8044197655505076)*t318 + t93 - (t309*t309)
+      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t317;
+  const Scalar t320 = s4*t308;
+  const Scalar t321 = Scalar(3.7392263540673434)*t320 + t311 - Scalar(2.8044197655505076)*t159;
+  const Scalar t322 = c6*t316 + s6*t314;
+  const Scalar t323 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t310
+      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t322 - t159 - t320;
   // Link 4, inward
-  const Scalar t348 = Scalar(0.10527049248864238)*t103 + c5*t335 - s5*t336;
-  const Scalar t349 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t104 - t332 - t341;
-  const Scalar t350 = c5*t343 + s5*t345;
-  const Scalar t351 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t107
-      - Scalar(0.019937600644122384)*t350;
-  const Scalar t352 = t102 - Scalar(0.019937600644122384)*t347;
-  const Scalar t353 = c5*t345 - Scalar(61.393635836745375)*t103 - s5*t343;
-  const Scalar t354 = c4*t349 + s4*t348;
+  const Scalar t324 = Scalar(0.10527049248864238)*t91 + c5*t311 - s5*t312;
+  const Scalar t325 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t317;
+  const Scalar t326 = c5*t319 + s5*t321;
+  const Scalar t327 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
+      - Scalar(0.019937600644122384)*t326;
+  const Scalar t328 = t91 - Scalar(0.019937600644122384)*t323;
+  const Scalar t329 = c5*t321 - Scalar(61.393635836745375)*t91 - s5*t319;
+  const Scalar t330 = c4*t325 + s4*t324;
   // Link 3, inward
-  const Scalar t355 = Scalar(0.21054098497728477)*s4 + c5*t336 + s5*t335
-      - Scalar(30.054720960264593)*t16;
-  const Scalar t356 = c4*t348 - s4*t349;
-  const Scalar t357 = c4*t351 + s4*t352;
+  const Scalar t331 = Scalar(0.21054098497728477)*s4 + c5*t312 + s5*t311
+      - Scalar(30.054720960264593)*t14;
+  const Scalar t332 = c4*t324 - s4*t325;
+  const Scalar t333 = c4*t327 + s4*t328;
   // Link 2, inward
-  const Scalar t358 = c2*t354 - s2*t355;
-  const Scalar t359 = c4*t352 - Scalar(40.122338522096975)*t356*x.q[2] - s4*t351;
+  const Scalar t334 = c2*t330 - s2*t331;
+  const Scalar t335 = c4*t328 - Scalar(40.122338522096975)*t332*x.q[2] - s4*t327;
   // Link 5, outward
-  const Scalar t360 = Scalar(1) + s4;
-  const Scalar t361 = (t360*t360);
-  const Scalar t362 = t113 + t361;
+  const Scalar t336 = Scalar(1) + s4;
+  const Scalar t337 = (t336*t336);
+  const Scalar t338 = t337 + t97;
   // Link 6, outward
-  const Scalar t363 = c6*t360 + t24;
-  const Scalar t364 = t20*t363;
-  const Scalar t365 = t21 - s6*t360;
-  const Scalar t366 = t20*t365;
+  const Scalar t339 = c6*t336 + t20;
+  const Scalar t340 = t16*t339;
+  const Scalar t341 = t17 - s6*t336;
+  const Scalar t342 = t16*t341;
   // Link 5, inward
-  const Scalar t367 = t20*t360;
-  const Scalar t368 = t361 - t116;
-  const Scalar t369 = Scalar(0.35658)*t368 + c6*t364 - Scalar(349.618452)*t20
-      - Scalar(350.9517853333333)*t367 - s6*t366;
-  const Scalar t370 = t18*t360;
-  const Scalar t371 = Scalar(0.35658)*t111 + Scalar(1.3333333333333333)*t370 + t18;
-  const Scalar t372 = t18 - t370;
-  const Scalar t373 = c6*t366 + s6*t364 - Scalar(0.35658)*t372 - Scalar(717.58)*t122;
+  const Scalar t343 = t16*t336;
+  const Scalar t344 = t337 - t99;
+  const Scalar t345 = Scalar(0.35658)*t344 + c6*t340 - Scalar(349.618452)*t16
+      - Scalar(350.9517853333333)*t343 - s6*t342;
+  const Scalar t346 = t15*t336;
+  const Scalar t347 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t346 + t15;
+  const Scalar t348 = t15 - t346;
+  const Scalar t349 = c6*t342 + s6*t340 - Scalar(0.35658)*t348 - Scalar(717.58)*t105;
   // Link 4, inward
-  const Scalar t374 = Scalar(0.10527049248864238)*t131 - s5*t362;
-  const Scalar t375 = t20 + t367 - Scalar(0.10527049248864238)*t105;
-  const Scalar t376 = c5*t369 + s5*t371 - Scalar(75.54)*t108;
-  const Scalar t377 = Scalar(0.055913401324029346)*t373 + t103;
-  const Scalar t378 = c5*t371 - Scalar(21.891742666666666)*t103 - s5*t369;
-  const Scalar t379 = c4*t375 - s4*t374;
+  const Scalar t350 = Scalar(0.10527049248864238)*t114 - s5*t338;
+  const Scalar t351 = t16 + t343 - Scalar(0.10527049248864238)*t92;
+  const Scalar t352 = c5*t345 + s5*t347 - Scalar(75.54)*t94;
+  const Scalar t353 = Scalar(0.055913401324029346)*t349 + t91;
+  const Scalar t354 = c5*t347 - Scalar(21.891742666666666)*t91 - s5*t345;
+  const Scalar t355 = c4*t351 - s4*t350;
   // Link 3, inward
-  const Scalar t380 = c5*t362 - Scalar(30.054720960264593)*t144;
-  const Scalar t381 = c4*t374 + s4*t375;
-  const Scalar t382 = c4*t376 - Scalar(17.8848)*s4*t377;
+  const Scalar t356 = c5*t338 - Scalar(30.054720960264593)*t127;
+  const Scalar t357 = c4*t350 + s4*t351;
+  const Scalar t358 = c4*t352 - Scalar(17.8848)*s4*t353;
   // Link 2, inward
-  const Scalar t383 = c2*t379 + s2*t380;
-  const Scalar t384 = Scalar(0.055913401324029346)*s4*t376 + c4*t377
-      - Scalar(40.122338522096975)*t381*x.q[2];
+  const Scalar t359 = c2*t355 + s2*t356;
+  const Scalar t360 = Scalar(0.055913401324029346)*s4*t352 + c4*t353
+      - Scalar(40.122338522096975)*t357*x.q[2];
   // Link 6, outward
-  const Scalar t385 = Scalar(1) - t20;
-  const Scalar t386 = t26*t385;
-  const Scalar t387 = t23*t385;
+  const Scalar t361 = Scalar(1) - t16;
+  const Scalar t362 = t22*t361;
+  const Scalar t363 = t19*t361;
   // Link 5, inward
-  const Scalar t388 = c6*t386 - Scalar(0.35658)*t119 - s6*t387;
-  const Scalar t389 = c6*t387 + s6*t386 - Scalar(0.35658)*t123;
+  const Scalar t364 = Scalar(350.9517853333333)*t102 + c6*t362 - s6*t363;
+  const Scalar t365 = c6*t363 + s6*t362 - Scalar(0.35658)*t106;
   // Link 4, inward
-  const Scalar t390 = Scalar(75.54)*t135 + c5*t388;
-  const Scalar t391 = t103 - Scalar(0.055913401324029346)*t389;
-  const Scalar t392 = Scalar(0.75)*s5*t388 - Scalar(16.418807)*t139;
+  const Scalar t366 = Scalar(75.54)*t118 + c5*t364;
+  const Scalar t367 = t91 - Scalar(0.055913401324029346)*t365;
+  const Scalar t368 = Scalar(0.75)*s5*t364 - Scalar(16.418807)*t122;
   // Link 3, inward
-  const Scalar t393 = Scalar(17.8848)*s4*t391 + c4*t390;
+  const Scalar t369 = Scalar(17.8848)*s4*t367 + c4*t366;
   // Link 2, inward
-  const Scalar t394 = c4*t391 - Scalar(0.055913401324029346)*s4*t390
-      - Scalar(40.122338522096975)*t151;
+  const Scalar t370 = c4*t367 - Scalar(0.055913401324029346)*s4*t366
+      - Scalar(40.122338522096975)*t134;
   // Link 5, outward
-  const Scalar t395 = Scalar(1) + t156;
+  const Scalar t371 = Scalar(1) + t138;
   // Link 6, outward
-  const Scalar t396 = c6 + t29;
-  const Scalar t397 = c5*t396;
-  const Scalar t398 = t27 - s6;
-  const Scalar t399 = c5*t398;
+  const Scalar t372 = c6 + t24;
+  const Scalar t373 = c5*t372;
+  const Scalar t374 = t23 - s6;
+  const Scalar t375 = c5*t374;
   // Link 5, inward
-  const Scalar t400 = c6*t397 - s6*t399;
-  const Scalar t401 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t400
-      - t158;
-  const Scalar t402 = t154 - Scalar(6.5436461196178515)*s5;
-  const Scalar t403 = c6*t399 + s6*t397 - Scalar(349.618452)*t155;
-  const Scalar t404 = s5*t395 + t164;
-  const Scalar t405 = c5*t395 - t166;
-  const Scalar t406 = c5*t402 + s5*t401;
+  const Scalar t376 = c6*t373 - s6*t375;
+  const Scalar t377 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t376
+      - t139;
+  const Scalar t378 = t137 - Scalar(6.5436461196178515)*s5;
+  const Scalar t379 = c6*t375 + s6*t373 - Scalar(349.618452)*t137;
+  const Scalar t380 = s5*t371 + t144;
+  const Scalar t381 = c5*t371 - t146;
+  const Scalar t382 = c5*t378 + s5*t377;
   // Link 4, inward
-  const Scalar t407 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t408 = Scalar(50.15648662291772) + s5*t402 - c5*t401;
-  const Scalar t409 = c4*t407 - Scalar(9.499338099020386)*s4*t404;
+  const Scalar t383 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t384 = Scalar(50.15648662291772) + s5*t378 - c5*t377;
+  const Scalar t385 = c4*t383 - Scalar(9.499338099020386)*s4*t380;
   // Link 3, inward
-  const Scalar t410 = Scalar(0.10527049248864238)*s4*t407 + c4*t404;
-  const Scalar t411 = c4*t408 - Scalar(2.8044197655505076)*s4*t403;
+  const Scalar t386 = Scalar(0.10527049248864238)*s4*t383 + c4*t380;
+  const Scalar t387 = c4*t384 - Scalar(2.8044197655505076)*s4*t379;
   // Link 2, inward
-  const Scalar t412 = c2*t409 - Scalar(9.499338099020386)*s2*t405;
-  const Scalar t413 = Scalar(0.35658)*s4*t408 + c4*t403 - Scalar(717.58)*t410*x.q[2];
+  const Scalar t388 = c2*t385 - Scalar(9.499338099020386)*s2*t381;
+  const Scalar t389 = Scalar(0.35658)*s4*t384 + c4*t379 - Scalar(717.58)*t386*x.q[2];
   // Link 6, outward
-  const Scalar t414 = Scalar(1) + c5;
-  const Scalar t415 = t30*t414;
-  const Scalar t416 = t28*t414;
+  const Scalar t390 = Scalar(1) + c5;
+  const Scalar t391 = t24*t390;
+  const Scalar t392 = t23*t390;
   // Link 5, inward
-  const Scalar t417 = Scalar(0.35658)*t159 + c6*t415 - s6*t416;
-  const Scalar t418 = c6*t416 + s6*t415 - Scalar(349.618452)*t155;
-  const Scalar t419 = t164 - Scalar(2.8044197655505076)*s5*t417;
+  const Scalar t393 = Scalar(0.35658)*t139 + c6*t391 - s6*t392;
+  const Scalar t394 = c6*t392 + s6*t391 - Scalar(349.618452)*t137;
+  const Scalar t395 = t144 - Scalar(2.8044197655505076)*s5*t393;
   // Link 4, inward
-  const Scalar t420 = Scalar(0.35658)*t166 + Scalar(17.8848) + c5*t417;
+  const Scalar t396 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t393;
   // Link 3, inward
-  const Scalar t421 = c4*t420 - s4*t418;
+  const Scalar t397 = c4*t396 - s4*t394;
   // Link 2, inward
-  const Scalar t422 = c4*t418 + s4*t420 - Scalar(717.58)*t176;
+  const Scalar t398 = c4*t394 + s4*t396 - Scalar(717.58)*t156;
   // Link 5, inward
-  const Scalar t423 = (c6*c6) + (s6*s6);
-  const Scalar t424 = Scalar(1) - Scalar(2.8044197655505076)*t423;
-  const Scalar t425 = c5*t424;
-  const Scalar t426 = s5*t424;
+  const Scalar t399 = (c6*c6) + (s6*s6);
+  const Scalar t400 = Scalar(1) - Scalar(2.8044197655505076)*t399;
+  const Scalar t401 = c5*t400;
+  const Scalar t402 = s5*t400;
   // Link 2, inward
-  const Scalar t427 = Scalar(0.0004969202040190641)*s4*t425 + t184;
-  const Scalar t428 = t101 - t153;
-  const Scalar t429 = c2*t227 + s2*t234;
-  const Scalar t430 = c2*t243 - s2*t246;
-  const Scalar t431 = c2*t303 - s2*t309;
-  const Scalar t432 = c2*t317 - t101;
-  const Scalar t433 = c2*t353 + t178;
-  const Scalar t434 = c2*t392 - t153;
-  const Scalar t435 = c2*t406 - t178 - t187;
-  const Scalar t436 = c2*t419 - t178;
-  const Scalar t437 = c2*t426 - t187;
-  const Scalar t438 = t148 + t97;
-  const Scalar t439 = t97 - t96;
-  const Scalar t440 = t278*x.q[2] - t174;
-  const Scalar t441 = t304*x.q[2] + t97;
-  const Scalar t442 = t148 + t354*x.q[2];
-  const Scalar t443 = t379*x.q[2] - t148;
-  const Scalar t444 = t148 - t147;
-  const Scalar t445 = t181 + t411;
-  const Scalar t446 = t409*x.q[2] - t174;
-  const Scalar t447 = t174 - t173;
-  const Scalar t448 = c4*t425 - t181;
-  const Scalar t449 = t145 + t94;
-  const Scalar t450 = t167 + t94;
-  const Scalar t451 = c5 + t94 - t305;
-  const Scalar t452 = t145 + t167 - t355;
-  const Scalar t453 = c5 + t145 - t380;
-  const Scalar t454 = c5 + t167 - t405;
-  const Scalar t455 = t87 - t140;
-  const Scalar t456 = t87 - t317;
-  const Scalar t457 = t168 + t353;
-  const Scalar t458 = t140 - t392;
-  const Scalar t459 = s5 + t168 - t406;
-  const Scalar t460 = t168 - t419;
-  const Scalar t461 = s5 - t426;
-  const Scalar t462 = t76 - t129;
-  const Scalar t463 = t76 - t240;
-  const Scalar t464 = t163 - t266;
-  const Scalar t465 = t129 - t322;
-  const Scalar t466 = t129 + t347;
-  const Scalar t467 = t163 - t403;
-  const Scalar t468 = t163 - t418;
-  const Scalar t469 = t32 - Scalar(26.90925)*t439;
-  B[0] = Scalar(0.00536544)*t429 - Scalar(0.0004)*t428 - Scalar(0.003489948)*t233
-      - Scalar(0.016)*t31;
-  B[1] = Scalar(0.00536544)*t430 + Scalar(0.033152196)*t98 - Scalar(0.0004)*t101;
-  B[2] = Scalar(0.0003)*s2*t284 - Scalar(0.000106974)*t178 - Scalar(0.0004)*t101
-      - Scalar(0.003489948)*t283 - Scalar(0.00536544)*c2*t277;
-  B[3] = -Scalar(0.000106974)*t187 - Scalar(0.0003)*t431 - Scalar(0.0004)*t101
-      - Scalar(0.033152196)*t308;
-  B[4] = Scalar(0.0003)*s2*t319 + Scalar(0.0004)*t432 + Scalar(0.033152196)*t98;
-  B[5] = Scalar(0.0004)*t153 + Scalar(0.00536544)*s2*t329 + Scalar(0.0065675228)*c2*t325
-      - Scalar(1.99276)*t328;
-  B[6] = Scalar(0.0004)*t153 + Scalar(0.00536544)*s2*t359 - Scalar(0.000106974)*t433
-      - Scalar(0.033152196)*t358;
-  B[7] = Scalar(0.0004)*t153 + Scalar(0.00536544)*s2*t384 + Scalar(0.033152196)*t383
-      - Scalar(0.000106974)*t187 - Scalar(0.0003)*c2*t378;
-  B[8] = Scalar(0.00536544)*s2*t394 + Scalar(0.033152196)*t150 - Scalar(0.0004)*t434;
+  const Scalar t403 = Scalar(0.0004969202040190641)*s4*t401 + t164;
+  const Scalar t404 = t90 - t136;
+  const Scalar t405 = c2*t206 + s2*t213;
+  const Scalar t406 = c2*t222 - s2*t225;
+  const Scalar t407 = c2*t281 - s2*t287;
+  const Scalar t408 = c2*t295 - t90;
+  const Scalar t409 = c2*t329 + t158;
+  const Scalar t410 = c2*t368 - t136;
+  const Scalar t411 = c2*t382 - t158 - t167;
+  const Scalar t412 = c2*t395 - t158;
+  const Scalar t413 = c2*t402 - t167;
+  const Scalar t414 = t131 + t86;
+  const Scalar t415 = t86 - t85;
+  const Scalar t416 = t256*x.q[2] - t154;
+  const Scalar t417 = t282*x.q[2] + t86;
+  const Scalar t418 = t131 + t330*x.q[2];
+  const Scalar t419 = t355*x.q[2] - t131;
+  const Scalar t420 = t131 - t130;
+  const Scalar t421 = t161 + t387;
+  const Scalar t422 = t385*x.q[2] - t154;
+  const Scalar t423 = t154 - t153;
+  const Scalar t424 = c4*t401 - t161;
+  const Scalar t425 = t128 + t83;
+  const Scalar t426 = t147 + t83;
+  const Scalar t427 = c5 + t83 - t283;
+  const Scalar t428 = t128 + t147 - t331;
+  const Scalar t429 = c5 + t128 - t356;
+  const Scalar t430 = c5 + t147 - t381;
+  const Scalar t431 = t76 - t123;
+  const Scalar t432 = t76 - t295;
+  const Scalar t433 = t148 + t329;
+  const Scalar t434 = t123 - t368;
+  const Scalar t435 = s5 + t148 - t382;
+  const Scalar t436 = t148 - t395;
+  const Scalar t437 = s5 - t402;
+  const Scalar t438 = t65 - t112;
+  const Scalar t439 = t65 - t219;
+  const Scalar t440 = t143 - t244;
+  const Scalar t441 = t112 - t300;
+  const Scalar t442 = t112 + t323;
+  const Scalar t443 = t143 - t379;
+  const Scalar t444 = t143 - t394;
+  const Scalar t445 = t25 - Scalar(26.90925)*t415;
+  B[0] = Scalar(0.00536544)*t405 - Scalar(0.0004)*t404 - Scalar(0.003489948)*t212
+      - Scalar(0.016)*t25;
+  B[1] = Scalar(0.00536544)*t406 + Scalar(0.033152196)*t87 - Scalar(0.0004)*t90;
+  B[2] = Scalar(0.0003)*s2*t262 - Scalar(0.000106974)*t158 - Scalar(0.0004)*t90
+      - Scalar(0.003489948)*t261 - Scalar(0.00536544)*c2*t255;
+  B[3] = -Scalar(0.000106974)*t167 - Scalar(0.0003)*t407 - Scalar(0.0004)*t90
+      - Scalar(0.033152196)*t286;
+  B[4] = Scalar(0.0003)*s2*t297 + Scalar(0.0004)*t408 + Scalar(0.033152196)*t87;
+  B[5] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t307 + Scalar(0.0065675228)*c2*t303
+      - Scalar(1.99276)*t306;
+  B[6] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t335 - Scalar(0.000106974)*t409
+      - Scalar(0.033152196)*t334;
+  B[7] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t360 + Scalar(0.033152196)*t359
+      - Scalar(0.000106974)*t167 - Scalar(0.0003)*c2*t354;
+  B[8] = Scalar(0.00536544)*s2*t370 + Scalar(0.033152196)*t133 - Scalar(0.0004)*t410;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = Scalar(0.000106974)*t435 - Scalar(0.0003)*s2*t413 - Scalar(0.003489948)*t412;
-  B[13] = Scalar(0.000106974)*t436 - Scalar(0.0003)*s2*t422 - Scalar(0.003489948)*t175;
-  B[14] = Scalar(0.000106974)*t437 + Scalar(0.033152196)*t183 + Scalar(0.215274)*s2*t427;
-  B[15] = Scalar(0.022662)*t228*x.q[2] + Scalar(0.215274)*t438 - Scalar(0.00536544)*t232
-      - Scalar(0.008)*t32;
-  B[16] = Scalar(0.000106974)*t244 - Scalar(0.008)*t469;
-  B[17] = Scalar(0.0003)*t282 + Scalar(0.022662)*t440 + Scalar(0.215274)*t97 - Scalar(0.008)*t32;
-  B[18] = Scalar(0.215274)*t441 - Scalar(0.000106974)*t181 - Scalar(0.0003)*t307
-      - Scalar(0.008)*t32;
-  B[19] = Scalar(0.0003)*t318 - Scalar(0.008)*t469;
-  B[20] = Scalar(0.215274)*t148 + Scalar(12.94)*t326*x.q[2] - Scalar(0.00536544)*t327;
-  B[21] = Scalar(0.215274)*t442 - Scalar(0.00536544)*t357 - Scalar(0.022662)*t174;
-  B[22] = Scalar(0.0003)*t382 - Scalar(0.000106974)*t181 - Scalar(0.215274)*t443;
-  B[23] = Scalar(0.215274)*t444 - Scalar(0.0003)*t393;
+  B[12] = Scalar(0.000106974)*t411 - Scalar(0.0003)*s2*t389 - Scalar(0.003489948)*t388;
+  B[13] = Scalar(0.000106974)*t412 - Scalar(0.0003)*s2*t398 - Scalar(0.003489948)*t155;
+  B[14] = Scalar(0.000106974)*t413 + Scalar(0.033152196)*t163 + Scalar(0.215274)*s2*t403;
+  B[15] = Scalar(0.022662)*t207*x.q[2] + Scalar(0.215274)*t414 - Scalar(0.00536544)*t211
+      - Scalar(0.008)*t25;
+  B[16] = Scalar(0.000106974)*t223 - Scalar(0.008)*t445;
+  B[17] = Scalar(0.0003)*t260 + Scalar(0.022662)*t416 + Scalar(0.215274)*t86 - Scalar(0.008)*t25;
+  B[18] = Scalar(0.215274)*t417 - Scalar(0.000106974)*t161 - Scalar(0.0003)*t285
+      - Scalar(0.008)*t25;
+  B[19] = Scalar(0.0003)*t296 - Scalar(0.008)*t445;
+  B[20] = Scalar(0.215274)*t131 + Scalar(12.94)*t304*x.q[2] - Scalar(0.00536544)*t305;
+  B[21] = Scalar(0.215274)*t418 - Scalar(0.00536544)*t333 - Scalar(0.022662)*t154;
+  B[22] = Scalar(0.0003)*t358 - Scalar(0.000106974)*t161 - Scalar(0.215274)*t419;
+  B[23] = Scalar(0.215274)*t420 - Scalar(0.0003)*t369;
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = Scalar(0.022662)*t446 - Scalar(0.000106974)*t445;
-  B[28] = -Scalar(0.0003)*t421 - Scalar(0.022662)*t447;
-  B[29] = Scalar(0.000106974)*t448 - Scalar(0.215274)*t180;
-  B[30] = Scalar(0.022662)*t230 + Scalar(0.215274)*t449;
+  B[27] = Scalar(0.022662)*t422 - Scalar(0.000106974)*t421;
+  B[28] = -Scalar(0.0003)*t397 - Scalar(0.022662)*t423;
+  B[29] = Scalar(0.000106974)*t424 - Scalar(0.215274)*t160;
+  B[30] = Scalar(0.022662)*t209 + Scalar(0.215274)*t425;
   B[31] = Scalar(0);
-  B[32] = Scalar(0.215274)*t450 - Scalar(0.022662)*t280;
-  B[33] = Scalar(0.215274)*t451;
+  B[32] = Scalar(0.215274)*t426 - Scalar(0.022662)*t258;
+  B[33] = Scalar(0.215274)*t427;
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = Scalar(0.215274)*t452;
-  B[37] = Scalar(0.215274)*t453;
+  B[36] = Scalar(0.215274)*t428;
+  B[37] = Scalar(0.215274)*t429;
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = Scalar(0.215274)*t454;
+  B[42] = Scalar(0.215274)*t430;
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = Scalar(0.00536544)*t227 - Scalar(0.0004)*t455;
-  B[46] = Scalar(0.00536544)*t243 - Scalar(0.0004)*t87;
-  B[47] = -Scalar(0.000106974)*t168 - Scalar(0.0004)*t87 - Scalar(0.00536544)*t277;
-  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t303 - Scalar(0.0004)*t87;
-  B[49] = -Scalar(0.0004)*t456;
-  B[50] = Scalar(0.0004)*t140 + Scalar(0.0065675228)*t325;
-  B[51] = Scalar(0.0004)*t140 - Scalar(0.000106974)*t457;
-  B[52] = Scalar(0.0004)*t140 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t378;
-  B[53] = Scalar(0.0004)*t458;
+  B[45] = Scalar(0.00536544)*t206 - Scalar(0.0004)*t431;
+  B[46] = Scalar(0.00536544)*t222 - Scalar(0.0004)*t76;
+  B[47] = -Scalar(0.000106974)*t148 - Scalar(0.0004)*t76 - Scalar(0.00536544)*t255;
+  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t281 - Scalar(0.0004)*t76;
+  B[49] = -Scalar(0.0004)*t432;
+  B[50] = Scalar(0.0004)*t123 + Scalar(0.0065675228)*t303;
+  B[51] = Scalar(0.0004)*t123 - Scalar(0.000106974)*t433;
+  B[52] = Scalar(0.0004)*t123 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t354;
+  B[53] = Scalar(0.0004)*t434;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -Scalar(0.000106974)*t459;
-  B[58] = -Scalar(0.000106974)*t460;
-  B[59] = -Scalar(0.000106974)*t461;
-  B[60] = Scalar(0.0003)*t216 - Scalar(0.000106974)*t462;
-  B[61] = -Scalar(0.000106974)*t463;
-  B[62] = -Scalar(0.000106974)*t76 - Scalar(0.0003)*t464;
-  B[63] = Scalar(0.0003)*t298 - Scalar(0.000106974)*t76;
-  B[64] = Scalar(0.0003)*t314 - Scalar(0.000106974)*t76;
-  B[65] = Scalar(0.000106974)*t465;
-  B[66] = Scalar(0.000106974)*t466 - Scalar(0.0003)*t163;
-  B[67] = Scalar(0.000106974)*t129 - Scalar(0.0003)*t373;
-  B[68] = Scalar(0.000106974)*t129 + Scalar(0.0003)*t389;
+  B[57] = -Scalar(0.000106974)*t435;
+  B[58] = -Scalar(0.000106974)*t436;
+  B[59] = -Scalar(0.000106974)*t437;
+  B[60] = Scalar(0.0003)*t195 - Scalar(0.000106974)*t438;
+  B[61] = -Scalar(0.000106974)*t439;
+  B[62] = -Scalar(0.000106974)*t65 - Scalar(0.0003)*t440;
+  B[63] = Scalar(0.0003)*t276 - Scalar(0.000106974)*t65;
+  B[64] = Scalar(0.0003)*t292 - Scalar(0.000106974)*t65;
+  B[65] = Scalar(0.000106974)*t441;
+  B[66] = Scalar(0.000106974)*t442 - Scalar(0.0003)*t143;
+  B[67] = Scalar(0.000106974)*t112 - Scalar(0.0003)*t349;
+  B[68] = Scalar(0.000106974)*t112 + Scalar(0.0003)*t365;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
-  B[72] = -Scalar(0.0003)*t467;
-  B[73] = -Scalar(0.0003)*t468;
+  B[72] = -Scalar(0.0003)*t443;
+  B[73] = -Scalar(0.0003)*t444;
   B[74] = Scalar(0);
-  B[75] = -Scalar(0.0003)*t198;
+  B[75] = -Scalar(0.0003)*t178;
   B[76] = Scalar(0);
-  B[77] = -Scalar(0.0003)*t251;
-  B[78] = -Scalar(0.0003)*t6;
+  B[77] = -Scalar(0.0003)*t230;
+  B[78] = -Scalar(0.0003)*t4;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(0.0003)*t179;
-  B[82] = -Scalar(0.0003)*t18;
+  B[81] = Scalar(0.0003)*t159;
+  B[82] = -Scalar(0.0003)*t15;
   B[83] = Scalar(0);
   B[84] = Scalar(0);
   B[85] = Scalar(0);
@@ -2074,157 +2014,153 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t3 = c5*t0 + t2;
   const Scalar t4 = c2*c5 - s5*t0;
   const Scalar t5 = c4*c5;
-  const Scalar t6 = t5;
-  const Scalar t7 = c4*s5;
+  const Scalar t6 = c4*s5;
   // Link 3, outward
-  const Scalar t8 = c2*s2;
-  const Scalar t9 = t8*x.q[2];
-  const Scalar t10 = (s2*s2);
-  const Scalar t11 = t10*x.q[2];
+  const Scalar t7 = c2*s2;
+  const Scalar t8 = t7*x.q[2];
+  const Scalar t9 = (s2*s2);
+  const Scalar t10 = t9*x.q[2];
   // Link 4, outward
-  const Scalar t12 = c4 - Scalar(6.4935064935064934)*s4*t9;
+  const Scalar t11 = c4 - Scalar(6.4935064935064934)*s4*t8;
+  const Scalar t12 = t3*t4;
   // Link 5, outward
-  const Scalar t13 = t3*t4;
-  const Scalar t14 = t13;
-  const Scalar t15 = (t1*t1);
-  const Scalar t16 = (t3*t3) + t15;
-  const Scalar t17 = Scalar(0.154)*s4 + c4*t9;
-  const Scalar t18 = t1*t3;
-  const Scalar t19 = Scalar(0.267435)*t13 + t18;
-  const Scalar t20 = Scalar(6.4935064935064934)*s5*t11 + c5*t12;
+  const Scalar t13 = (t1*t1);
+  const Scalar t14 = (t3*t3) + t13;
+  const Scalar t15 = Scalar(0.154)*s4 + c4*t8;
+  const Scalar t16 = t1*t3;
+  const Scalar t17 = Scalar(0.267435)*t12 + t16;
+  const Scalar t18 = Scalar(6.4935064935064934)*s5*t10 + c5*t11;
   // Link 6, outward
-  const Scalar t21 = c6*t1 - s6*t3;
+  const Scalar t19 = c6*t1 - s6*t3;
+  const Scalar t20 = t19*t4;
+  const Scalar t21 = c6*t3 + s6*t1;
   const Scalar t22 = t21*t4;
-  const Scalar t23 = c6*t3 + s6*t1;
-  const Scalar t24 = t23*t4;
   // Link 5, inward
-  const Scalar t25 = t1*t4;
-  const Scalar t26 = (t4*t4) - t15;
-  const Scalar t27 = c6*t22 + s6*t24 - Scalar(0.35658)*t26 - Scalar(350.9517853333333)*t25
-      - Scalar(717.58)*t17;
-  const Scalar t28 = Scalar(0.35658)*t18 + Scalar(110.50732)*t20 + c6*t24 - Scalar(349.618452)*t13
-      - s6*t22;
+  const Scalar t23 = t1*t4;
+  const Scalar t24 = (t4*t4) - t13;
+  const Scalar t25 = c6*t20 + s6*t22 - Scalar(0.35658)*t24 - Scalar(350.9517853333333)*t23
+      - Scalar(717.58)*t15;
+  const Scalar t26 = Scalar(0.35658)*t16 + Scalar(110.50732)*t18 + c6*t22 - Scalar(349.618452)*t12
+      - s6*t20;
   // Link 4, inward
-  const Scalar t29 = t0*t1;
-  const Scalar t30 = Scalar(0.10527049248864238)*t29 + c5*t14 + s5*t16;
-  const Scalar t31 = (c2*c2);
-  const Scalar t32 = (t0*t0) + t31 - Scalar(9.499338099020386)*t25;
-  const Scalar t33 = c2*t1;
-  const Scalar t34 = Scalar(0.07455120176537246)*s5*t19 + Scalar(4.2236983360171765)*t11 + t31
-      - Scalar(0.055913401324029346)*c5*t27 - Scalar(1.2240417934037098)*t33 - t15;
-  const Scalar t35 = Scalar(0.055913401324029346)*t28 + t29;
-  const Scalar t36 = Scalar(0.055913401324029346)*s5*t27 + Scalar(0.07455120176537246)*c5*t19
-      + Scalar(0.6504495437466452)*t12 + c2*t0 - Scalar(1.2240417934037098)*t29;
+  const Scalar t27 = t0*t1;
+  const Scalar t28 = Scalar(0.10527049248864238)*t27 + c5*t12 + s5*t14;
+  const Scalar t29 = (c2*c2);
+  const Scalar t30 = (t0*t0) + t29 - Scalar(9.499338099020386)*t23;
+  const Scalar t31 = c2*t1;
+  const Scalar t32 = Scalar(0.07455120176537246)*s5*t17 + Scalar(4.2236983360171765)*t10 + t29
+      - Scalar(0.055913401324029346)*c5*t25 - Scalar(1.2240417934037098)*t31 - t13;
+  const Scalar t33 = Scalar(0.055913401324029346)*t26 + t27;
+  const Scalar t34 = Scalar(0.055913401324029346)*s5*t25 + Scalar(0.07455120176537246)*c5*t17
+      + Scalar(0.6504495437466452)*t11 + c2*t0 - Scalar(1.2240417934037098)*t27;
   // Link 3, inward
-  const Scalar t37 = Scalar(0.007981446359799037)*c4*t32 + t8 - Scalar(0.07581845749092657)*s4*t30
-      - Scalar(2.278702583527481)*t9;
-  const Scalar t38 = Scalar(0.10527049248864238)*t33 + Scalar(13.189400484963349)*t10 + s5*t14
-      - Scalar(30.054720960264593)*t11 - c5*t16;
-  const Scalar t39 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t30 - s4*t32;
-  const Scalar t40 = Scalar(797.8102452920916)*t8 + c4*t34 - Scalar(529.1895911612095)*t9 - s4*t35;
+  const Scalar t35 = Scalar(0.007981446359799037)*c4*t30 + t7 - Scalar(0.07581845749092657)*s4*t28
+      - Scalar(2.278702583527481)*t8;
+  const Scalar t36 = Scalar(0.10527049248864238)*t31 + Scalar(13.189400484963349)*t9 + s5*t12
+      - Scalar(30.054720960264593)*t10 - c5*t14;
+  const Scalar t37 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t28 - s4*t30;
+  const Scalar t38 = Scalar(797.8102452920916)*t7 + c4*t32 - Scalar(529.1895911612095)*t8 - s4*t33;
   // Link 2, inward
-  const Scalar t41 = Scalar(0.07581845749092657)*s2*t38 + c2*t37;
-  const Scalar t42 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t39*x.q[2] - c4*t35
-      - s4*t34;
+  const Scalar t39 = Scalar(0.07581845749092657)*s2*t36 + c2*t35;
+  const Scalar t40 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t37*x.q[2] - c4*t33
+      - s4*t32;
+  const Scalar t41 = t5*t6;
   // Link 5, outward
-  const Scalar t43 = t6*t7;
-  const Scalar t44 = t43;
-  const Scalar t45 = (s4*s4);
-  const Scalar t46 = (t6*t6) + t45;
-  const Scalar t47 = s4*t6;
-  const Scalar t48 = Scalar(0.267435)*t43 + t47;
+  const Scalar t42 = (s4*s4);
+  const Scalar t43 = (t5*t5) + t42;
+  const Scalar t44 = s4*t5;
+  const Scalar t45 = Scalar(0.267435)*t41 + t44;
   // Link 6, outward
-  const Scalar t49 = c6*s4 + s6*t6;
-  const Scalar t50 = t49*t7;
-  const Scalar t51 = c6*t6 - s4*s6;
-  const Scalar t52 = t51*t7;
+  const Scalar t46 = c6*s4 + s6*t5;
+  const Scalar t47 = t46*t6;
+  const Scalar t48 = c6*t5 - s4*s6;
+  const Scalar t49 = t48*t6;
   // Link 5, inward
-  const Scalar t53 = s4*t7;
-  const Scalar t54 = (t7*t7) - t45;
-  const Scalar t55 = c6*t50 - Scalar(0.35658)*t54 - Scalar(350.9517853333333)*t53 - s6*t52;
-  const Scalar t56 = s5*x.q[2];
-  const Scalar t57 = Scalar(0.35658)*t47 + c6*t52 + s6*t50 - Scalar(349.618452)*t43
-      - Scalar(717.58)*t56;
+  const Scalar t50 = s4*t6;
+  const Scalar t51 = (t6*t6) - t42;
+  const Scalar t52 = c6*t47 - Scalar(0.35658)*t51 - Scalar(350.9517853333333)*t50 - s6*t49;
+  const Scalar t53 = s5*x.q[2];
+  const Scalar t54 = Scalar(0.35658)*t44 + c6*t49 + s6*t47 - Scalar(349.618452)*t41
+      - Scalar(717.58)*t53;
   // Link 4, inward
-  const Scalar t58 = c4*s4;
-  const Scalar t59 = c5*t44 - s5*t46;
-  const Scalar t60 = Scalar(9.499338099020386)*t59 + t58;
-  const Scalar t61 = (c4*c4) - Scalar(9.499338099020386)*t53;
-  const Scalar t62 = Scalar(1.3333333333333333)*s5*t48 + Scalar(17.8848)*t45 + c5*t55
+  const Scalar t55 = c4*s4;
+  const Scalar t56 = c5*t41 - s5*t43;
+  const Scalar t57 = Scalar(9.499338099020386)*t56 + t55;
+  const Scalar t58 = (c4*c4) - Scalar(9.499338099020386)*t50;
+  const Scalar t59 = Scalar(1.3333333333333333)*s5*t45 + Scalar(17.8848)*t42 + c5*t52
       - Scalar(75.54)*x.q[2];
-  const Scalar t63 = Scalar(0.055913401324029346)*t57 + t58;
-  const Scalar t64 = Scalar(0.04567932371700331)*s5*t55 + t58 - Scalar(0.060905764956004416)*c5*t48;
-  const Scalar t65 = c4*t61 + s4*t60;
+  const Scalar t60 = Scalar(0.055913401324029346)*t54 + t55;
+  const Scalar t61 = Scalar(0.04567932371700331)*s5*t52 + t55 - Scalar(0.060905764956004416)*c5*t45;
+  const Scalar t62 = c4*t58 + s4*t57;
   // Link 3, inward
-  const Scalar t66 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t46
-      - s5*t44;
-  const Scalar t67 = c4*t60 - s4*t61;
-  const Scalar t68 = c4*t62 - Scalar(17.8848)*s4*t63;
+  const Scalar t63 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t43
+      - s5*t41;
+  const Scalar t64 = c4*t57 - s4*t58;
+  const Scalar t65 = c4*t59 - Scalar(17.8848)*s4*t60;
   // Link 2, inward
-  const Scalar t69 = Scalar(9.499338099020386)*s2*t66 + c2*t65;
-  const Scalar t70 = Scalar(0.055913401324029346)*s4*t62 + c4*t63
-      - Scalar(4.2236983360171765)*t67*x.q[2];
+  const Scalar t66 = Scalar(9.499338099020386)*s2*t63 + c2*t62;
+  const Scalar t67 = Scalar(0.055913401324029346)*s4*t59 + c4*t60
+      - Scalar(4.2236983360171765)*t64*x.q[2];
+  const Scalar t68 = c5*s5;
   // Link 5, outward
-  const Scalar t71 = c5*s5;
-  const Scalar t72 = t71;
-  const Scalar t73 = (s5*s5);
+  const Scalar t69 = (s5*s5);
   // Link 6, outward
-  const Scalar t74 = s6*t71;
-  const Scalar t75 = c6*t71;
+  const Scalar t70 = s6*t68;
+  const Scalar t71 = c6*t68;
   // Link 5, inward
-  const Scalar t76 = c6*t74 - s6*t75;
-  const Scalar t77 = (c5*c5) + Scalar(2.8044197655505076)*t76;
-  const Scalar t78 = c6*t75 + s6*t74;
-  const Scalar t79 = t71 - Scalar(0.002860260933825083)*t78;
-  const Scalar t80 = c5*t72;
-  const Scalar t81 = s5*t73 + t80;
-  const Scalar t82 = s5*t72;
-  const Scalar t83 = c5*t73 - t82;
-  const Scalar t84 = t80 - s5*t77;
+  const Scalar t72 = c6*t70 - s6*t71;
+  const Scalar t73 = (c5*c5) + Scalar(2.8044197655505076)*t72;
+  const Scalar t74 = c6*t71 + s6*t70;
+  const Scalar t75 = t68 - Scalar(0.002860260933825083)*t74;
+  const Scalar t76 = c5*t68;
+  const Scalar t77 = s5*t69 + t76;
+  const Scalar t78 = s5*t68;
+  const Scalar t79 = c5*t69 - t78;
+  const Scalar t80 = t76 - s5*t73;
   // Link 4, inward
-  const Scalar t85 = Scalar(50.15648662291772) + c5*t77 + t82;
-  const Scalar t86 = c4 - Scalar(9.499338099020386)*s4*t81;
+  const Scalar t81 = Scalar(50.15648662291772) + c5*t73 + t78;
+  const Scalar t82 = c4 - Scalar(9.499338099020386)*s4*t77;
   // Link 3, inward
-  const Scalar t87 = Scalar(0.10527049248864238)*s4 + c4*t81;
-  const Scalar t88 = Scalar(980.4768971899714)*s4*t79 + c4*t85;
+  const Scalar t83 = Scalar(0.10527049248864238)*s4 + c4*t77;
+  const Scalar t84 = Scalar(980.4768971899714)*s4*t75 + c4*t81;
   // Link 2, inward
-  const Scalar t89 = c2*t86 - Scalar(9.499338099020386)*s2*t83;
-  const Scalar t90 = Scalar(2.052466040894203)*t87*x.q[2] + c4*t79
-      - Scalar(0.0010199118437833482)*s4*t85;
+  const Scalar t85 = c2*t82 - Scalar(9.499338099020386)*s2*t79;
+  const Scalar t86 = Scalar(2.052466040894203)*t83*x.q[2] + c4*t75
+      - Scalar(0.0010199118437833482)*s4*t81;
   // Link 4, inward
-  const Scalar t91 = s4*s5;
+  const Scalar t87 = s4*s5;
   // Link 2, inward
-  const Scalar t92 = c2*t91 + c5*s2;
-  const Scalar t93 = Scalar(0.0004969202040190641)*c5*s4 + c4*t56;
-  const Scalar t94 = c2*t36 + s2*t42;
-  C[0] = Scalar(0.00536544)*t94 - Scalar(0.43725759)*t41;
-  C[1] = Scalar(0.00536544)*s2*t70 + Scalar(0.0065675228)*c2*t64 - Scalar(0.003489948)*t69;
+  const Scalar t88 = c2*t87 + c5*s2;
+  const Scalar t89 = Scalar(0.0004969202040190641)*c5*s4 + c4*t53;
+  const Scalar t90 = c2*t34 + s2*t40;
+  C[0] = Scalar(0.00536544)*t90 - Scalar(0.43725759)*t39;
+  C[1] = Scalar(0.00536544)*s2*t67 + Scalar(0.0065675228)*c2*t61 - Scalar(0.003489948)*t66;
   C[2] = Scalar(0);
-  C[3] = Scalar(0.000106974)*c2*t84 + Scalar(0.1048855356)*s2*t90 - Scalar(0.003489948)*t89;
-  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t92 + Scalar(0.215274)*s2*t93;
+  C[3] = Scalar(0.000106974)*c2*t80 + Scalar(0.1048855356)*s2*t86 - Scalar(0.003489948)*t85;
+  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t88 + Scalar(0.215274)*s2*t89;
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*t37*x.q[2] - Scalar(0.00536544)*t40 - Scalar(0.008)*t8;
-  C[7] = Scalar(0.0003)*t68 + Scalar(0.022662)*t65*x.q[2];
+  C[6] = Scalar(2.839335)*t35*x.q[2] - Scalar(0.00536544)*t38 - Scalar(0.008)*t7;
+  C[7] = Scalar(0.0003)*t65 + Scalar(0.022662)*t62*x.q[2];
   C[8] = Scalar(0);
-  C[9] = Scalar(0.022662)*t86*x.q[2] - Scalar(0.000106974)*t88;
-  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t91*x.q[2];
+  C[9] = Scalar(0.022662)*t82*x.q[2] - Scalar(0.000106974)*t84;
+  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t87*x.q[2];
   C[11] = Scalar(0);
-  C[12] = Scalar(0.215274)*t38;
-  C[13] = Scalar(0.215274)*t66;
+  C[12] = Scalar(0.215274)*t36;
+  C[13] = Scalar(0.215274)*t63;
   C[14] = Scalar(0);
-  C[15] = -Scalar(0.215274)*t83;
+  C[15] = -Scalar(0.215274)*t79;
   C[16] = -Scalar(0.215274)*c5;
   C[17] = Scalar(0);
-  C[18] = Scalar(0.00536544)*t36;
-  C[19] = Scalar(0.0065675228)*t64;
+  C[18] = Scalar(0.00536544)*t34;
+  C[19] = Scalar(0.0065675228)*t61;
   C[20] = Scalar(0);
-  C[21] = Scalar(0.000106974)*t84;
+  C[21] = Scalar(0.000106974)*t80;
   C[22] = Scalar(0.000106974)*s5;
   C[23] = Scalar(0);
-  C[24] = Scalar(0.0003)*t28;
-  C[25] = -Scalar(0.0003)*t57;
+  C[24] = Scalar(0.0003)*t26;
+  C[25] = -Scalar(0.0003)*t54;
   C[26] = Scalar(0);
-  C[27] = -Scalar(0.1048855356)*t79;
+  C[27] = -Scalar(0.1048855356)*t75;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2252,7 +2188,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 394 mul, 208 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 396 mul, 207 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2334,175 +2270,171 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       - Scalar(432.329675353392)*x.q[2];
   const Scalar t46 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
       - c4*t39;
-  // Link 2, outward
   const Scalar t47 = qd[1]*t1;
-  const Scalar t48 = t47;
-  const Scalar t49 = qd[1]*t0;
-  const Scalar t50 = t49;
+  const Scalar t48 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t51 = t47 + t48;
-  const Scalar t52 = Scalar(2)*qd[2]*t0 + t51*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t49 = Scalar(2)*qd[2]*t0 + Scalar(2)*t47*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
   // Link 4, outward
-  const Scalar t53 = qd[3]*t3 + s4*t48;
-  const Scalar t54 = c4*t48 - qd[3]*t2;
+  const Scalar t50 = qd[3]*t3 + s4*t47;
+  const Scalar t51 = c4*t47 - qd[3]*t2;
   // Link 5, outward
-  const Scalar t55 = c5*t53 + qd[4]*t6 - s5*t50;
-  const Scalar t56 = c5*t50 + qd[4]*t5 + s5*t53;
-  const Scalar t57 = t5*t6;
-  const Scalar t58 = t54 + t57;
-  const Scalar t59 = t58;
+  const Scalar t52 = c5*t50 + qd[4]*t6 - s5*t48;
+  const Scalar t53 = c5*t48 + qd[4]*t5 + s5*t50;
+  const Scalar t54 = t5*t6;
+  const Scalar t55 = t51 + t54;
   // Link 5, inward
-  const Scalar t60 = t5*t7;
-  const Scalar t61 = t58 - Scalar(2.8044197655505076)*t56 - Scalar(3.7392263540673434)*t60;
+  const Scalar t56 = t5*t7;
+  const Scalar t57 = t55 - Scalar(2.8044197655505076)*t53 - Scalar(3.7392263540673434)*t56;
   // Link 4, inward
-  const Scalar t62 = c5*t59 + s5*t9;
-  const Scalar t63 = t2*t3;
-  const Scalar t64 = t50 + t63;
-  const Scalar t65 = Scalar(9.499338099020386)*t62 + t64;
-  const Scalar t66 = (t4*t4);
-  const Scalar t67 = t6*t7;
-  const Scalar t68 = t55 + t67;
-  const Scalar t69 = (t2*t2) + Scalar(9.499338099020386)*t68 + t66;
+  const Scalar t58 = c5*t55 + s5*t9;
+  const Scalar t59 = t2*t3;
+  const Scalar t60 = t48 + t59;
+  const Scalar t61 = Scalar(9.499338099020386)*t58 + t60;
+  const Scalar t62 = (t4*t4);
+  const Scalar t63 = t6*t7;
+  const Scalar t64 = t52 + t63;
+  const Scalar t65 = (t2*t2) + Scalar(9.499338099020386)*t64 + t62;
   // Link 3, outward
-  const Scalar t70 = t0*x.q[2];
-  const Scalar t71 = Scalar(9.81)*s2 + t1*t70 - Scalar(2)*qd[1]*qd[2];
-  const Scalar t72 = (qd[1]*qd[1]);
-  const Scalar t73 = Scalar(9.81)*c2 - t0*t70 - t72*x.q[2];
+  const Scalar t66 = t0*x.q[2];
+  const Scalar t67 = Scalar(9.81)*s2 + t1*t66 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t68 = (qd[1]*qd[1]);
+  const Scalar t69 = Scalar(9.81)*c2 - t0*t66 - t68*x.q[2];
   // Link 4, outward
-  const Scalar t74 = c4*t52 + s4*t71;
+  const Scalar t70 = c4*t49 + s4*t67;
   // Link 5, outward
-  const Scalar t75 = c4*t71 - s4*t52;
-  const Scalar t76 = c5*t74 + s5*t73;
+  const Scalar t71 = c4*t67 - s4*t49;
+  const Scalar t72 = c5*t70 + s5*t69;
   // Link 5, inward
-  const Scalar t77 = (t6*t6) - t8;
-  const Scalar t78 = Scalar(0.35658)*t77 + Scalar(717.58)*t75 + c6*t12 - Scalar(349.618452)*t55
-      - Scalar(350.9517853333333)*t67 - s6*t14;
-  const Scalar t79 = t56 - t60;
-  const Scalar t80 = Scalar(0.35658)*t79 + c6*t14 + s6*t12 - Scalar(349.618452)*t57
-      - Scalar(350.9517853333333)*t54 - Scalar(717.58)*t76;
+  const Scalar t73 = (t6*t6) - t8;
+  const Scalar t74 = Scalar(0.35658)*t73 + Scalar(717.58)*t71 + c6*t12 - Scalar(349.618452)*t52
+      - Scalar(350.9517853333333)*t63 - s6*t14;
+  const Scalar t75 = t53 - t56;
+  const Scalar t76 = Scalar(0.35658)*t75 + c6*t14 + s6*t12 - Scalar(349.618452)*t54
+      - Scalar(350.9517853333333)*t51 - Scalar(717.58)*t72;
   // Link 4, inward
-  const Scalar t81 = t3*t4;
-  const Scalar t82 = t53 + t81;
-  const Scalar t83 = Scalar(0.019937600644122384)*s5*t61 + Scalar(0.055913401324029346)*c5*t78 + t66
-      - (t3*t3) - Scalar(1.2240417934037098)*t82 - Scalar(4.2236983360171765)*t73;
-  const Scalar t84 = Scalar(0.055913401324029346)*t80 + t64;
-  const Scalar t85 = Scalar(0.019937600644122384)*c5*t61 + t2*t4 + t54
-      - Scalar(0.055913401324029346)*s5*t78 - Scalar(1.2240417934037098)*t64
-      - Scalar(4.2236983360171765)*t74;
+  const Scalar t77 = t3*t4;
+  const Scalar t78 = t50 + t77;
+  const Scalar t79 = Scalar(0.019937600644122384)*s5*t57 + Scalar(0.055913401324029346)*c5*t74 + t62
+      - (t3*t3) - Scalar(1.2240417934037098)*t78 - Scalar(4.2236983360171765)*t69;
+  const Scalar t80 = Scalar(0.055913401324029346)*t76 + t60;
+  const Scalar t81 = Scalar(0.019937600644122384)*c5*t57 + t2*t4 + t51
+      - Scalar(0.055913401324029346)*s5*t74 - Scalar(1.2240417934037098)*t60
+      - Scalar(4.2236983360171765)*t70;
   // Link 3, inward
-  const Scalar t86 = t0*t1;
-  const Scalar t87 = Scalar(125.2905745300503)*t86 + c4*t69 - Scalar(285.49995587326805)*t71
-      - s4*t65;
-  const Scalar t88 = c5*t9 - s5*t59;
-  const Scalar t89 = (t0*t0) + t72;
-  const Scalar t90 = Scalar(9.499338099020386)*t88 - Scalar(125.2905745300503)*t89
-      - Scalar(285.49995587326805)*t73 - t82;
-  const Scalar t91 = c4*t65 + s4*t69;
-  const Scalar t92 = Scalar(0.007981446359799037)*t91 + Scalar(2.278702583527481)*t52 - t51;
-  const Scalar t93 = Scalar(797.8102452920916)*t86 + c4*t83 - Scalar(529.1895911612095)*t71
-      - s4*t84;
+  const Scalar t82 = t0*t1;
+  const Scalar t83 = Scalar(125.2905745300503)*t82 + c4*t65 - Scalar(285.49995587326805)*t67
+      - s4*t61;
+  const Scalar t84 = c5*t9 - s5*t55;
+  const Scalar t85 = (t0*t0) + t68;
+  const Scalar t86 = Scalar(9.499338099020386)*t84 - Scalar(125.2905745300503)*t85
+      - Scalar(285.49995587326805)*t69 - t78;
+  const Scalar t87 = c4*t61 + s4*t65;
+  const Scalar t88 = Scalar(0.007981446359799037)*t87 + Scalar(2.278702583527481)*t49
+      - Scalar(2)*t47;
+  const Scalar t89 = Scalar(797.8102452920916)*t82 + c4*t79 - Scalar(529.1895911612095)*t67
+      - s4*t80;
   // Link 2, inward
-  const Scalar t94 = c2*t87 - s2*t90;
-  const Scalar t95 = Scalar(1.6)*t49 - Scalar(0.536544)*t85;
-  const Scalar t96 = t92*x.q[2] - t52;
-  const Scalar t97 = c4*t84 + s4*t83 - Scalar(1601.584586725413)*t47
-      - Scalar(529.1895911612095)*t96;
+  const Scalar t90 = c2*t83 - s2*t86;
+  const Scalar t91 = Scalar(1.6)*t48 - Scalar(0.536544)*t81;
+  const Scalar t92 = t88*x.q[2] - t49;
+  const Scalar t93 = c4*t80 + s4*t79 - Scalar(1601.584586725413)*t47
+      - Scalar(529.1895911612095)*t92;
   // LDL^T factorisation of M
-  const Scalar t98 = Scalar(1)/t37;
-  const Scalar t99 = t30*x.q[2] - Scalar(0.4388462132921175)*t33;
-  const Scalar t100 = t98*t99;
-  const Scalar t101 = t31*t98;
-  const Scalar t102 = t29*t98;
-  const Scalar t103 = t24*t98;
-  const Scalar t104 = t20*t98;
-  const Scalar t105 = t100*t37;
-  const Scalar t106 = Scalar(0.3648623777777778)*t45 + Scalar(1)
-      - Scalar(11.959666666666667)*t46*x.q[2] - Scalar(114.84050009051327)*t100*t105;
-  const Scalar t107 = Scalar(1)/t106;
-  const Scalar t108 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t101*t105;
-  const Scalar t109 = t107*t108;
-  const Scalar t110 = Scalar(50.15648662291772)*s4 + c5*t43 - Scalar(127.36964326220973)*t102*t105
+  const Scalar t94 = Scalar(1)/t37;
+  const Scalar t95 = t30*x.q[2] - Scalar(0.4388462132921175)*t33;
+  const Scalar t96 = t94*t95;
+  const Scalar t97 = t31*t94;
+  const Scalar t98 = t29*t94;
+  const Scalar t99 = t24*t94;
+  const Scalar t100 = t20*t94;
+  const Scalar t101 = t37*t96;
+  const Scalar t102 = Scalar(0.3648623777777778)*t45 + Scalar(1)
+      - Scalar(11.959666666666667)*t46*x.q[2] - Scalar(114.84050009051327)*t101*t96;
+  const Scalar t103 = Scalar(1)/t102;
+  const Scalar t104 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t101*t97;
+  const Scalar t105 = t103*t104;
+  const Scalar t106 = Scalar(50.15648662291772)*s4 + c5*t43 - Scalar(127.36964326220973)*t101*t98
       - Scalar(2012.3955353637332)*s5*t41 - Scalar(211.84586908968535)*t38;
-  const Scalar t111 = t107*t110;
-  const Scalar t112 = t42 - Scalar(1.0146580584592733)*t103*t105;
-  const Scalar t113 = t107*t112;
-  const Scalar t114 = t40 - Scalar(2.0746391955170105)*t104*t105;
-  const Scalar t115 = t107*t114;
-  const Scalar t116 = t101*t37;
-  const Scalar t117 = t106*t109;
-  const Scalar t118 = Scalar(1) - Scalar(0.004409808037094281)*t109*t117
-      - Scalar(0.31949443610961964)*t101*t116;
-  const Scalar t119 = Scalar(1)/t118;
-  const Scalar t120 = Scalar(0.00988461589240819)*t111*t117 + t102*t116;
-  const Scalar t121 = t119*t120;
-  const Scalar t122 = Scalar(1.0146580584592733)*t103*t116 + Scalar(1.259)*t113*t117 + s5;
-  const Scalar t123 = t119*t122;
-  const Scalar t124 = Scalar(0.6068525084846143)*t115*t117 + t104*t116;
-  const Scalar t125 = t119*t124;
-  const Scalar t126 = t102*t37;
-  const Scalar t127 = t106*t111;
-  const Scalar t128 = t118*t121;
-  const Scalar t129 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
-      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t121*t128
-      - Scalar(0.013674742787221366)*t102*t126 - Scalar(9.680156451074672e-05)*t111*t127;
-  const Scalar t130 = Scalar(1)/t129;
-  const Scalar t131 = c5 - Scalar(11.959666666666667)*t113*t127
-      - Scalar(13.458902336500817)*t103*t126 - Scalar(4.23792466516676)*t123*t128;
-  const Scalar t132 = t130*t131;
-  const Scalar t133 = c5 - Scalar(0.004369004235747378)*t125*t128 - Scalar(0.005943)*t115*t127
-      - Scalar(0.013674742787221366)*t104*t126;
-  const Scalar t134 = t130*t133;
-  const Scalar t135 = t103*t37;
-  const Scalar t136 = t106*t113;
-  const Scalar t137 = t118*t123;
-  const Scalar t138 = t129*t132;
-  const Scalar t139 = Scalar(1) - Scalar(0.06803151925262889)*t123*t137
-      - Scalar(0.2192230864497095)*t103*t135 - Scalar(1.65495492924428e-05)*t132*t138
-      - Scalar(24.45355164247272)*t113*t136;
+  const Scalar t107 = t103*t106;
+  const Scalar t108 = t42 - Scalar(1.0146580584592733)*t101*t99;
+  const Scalar t109 = t103*t108;
+  const Scalar t110 = t40 - Scalar(2.0746391955170105)*t100*t101;
+  const Scalar t111 = t103*t110;
+  const Scalar t112 = t37*t97;
+  const Scalar t113 = t102*t105;
+  const Scalar t114 = Scalar(1) - Scalar(0.004409808037094281)*t105*t113
+      - Scalar(0.31949443610961964)*t112*t97;
+  const Scalar t115 = Scalar(1)/t114;
+  const Scalar t116 = Scalar(0.00988461589240819)*t107*t113 + t112*t98;
+  const Scalar t117 = t115*t116;
+  const Scalar t118 = Scalar(1.0146580584592733)*t112*t99 + Scalar(1.259)*t109*t113 + s5;
+  const Scalar t119 = t115*t118;
+  const Scalar t120 = Scalar(0.6068525084846143)*t111*t113 + t100*t112;
+  const Scalar t121 = t115*t120;
+  const Scalar t122 = t37*t98;
+  const Scalar t123 = t102*t107;
+  const Scalar t124 = t114*t117;
+  const Scalar t125 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
+      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t117*t124
+      - Scalar(0.013674742787221366)*t122*t98 - Scalar(9.680156451074672e-05)*t107*t123;
+  const Scalar t126 = Scalar(1)/t125;
+  const Scalar t127 = c5 - Scalar(11.959666666666667)*t109*t123
+      - Scalar(13.458902336500817)*t122*t99 - Scalar(4.23792466516676)*t119*t124;
+  const Scalar t128 = t126*t127;
+  const Scalar t129 = c5 - Scalar(0.004369004235747378)*t121*t124 - Scalar(0.005943)*t111*t123
+      - Scalar(0.013674742787221366)*t100*t122;
+  const Scalar t130 = t126*t129;
+  const Scalar t131 = t37*t99;
+  const Scalar t132 = t102*t109;
+  const Scalar t133 = t114*t119;
+  const Scalar t134 = t125*t128;
+  const Scalar t135 = Scalar(1) - Scalar(0.06803151925262889)*t119*t133
+      - Scalar(0.2192230864497095)*t131*t99 - Scalar(1.65495492924428e-05)*t128*t134
+      - Scalar(24.45355164247272)*t109*t132;
+  const Scalar t136 = Scalar(1)/t135;
+  const Scalar t137 = Scalar(0.07430026424131035)*t130*t134 + Scalar(0.314878922456657)*t121*t133
+      + Scalar(54.55477732912155)*t111*t132 + t100*t131;
+  const Scalar t138 = t136*t137;
+  const Scalar t139 = Scalar(1) - Scalar(0.00013693835917344229)*(t138*t138)*t135
+      - Scalar(0.00019957315880566315)*(t121*t121)*t114
+      - Scalar(0.0006246530025242409)*(t100*t100)*t37
+      - Scalar(0.016666666666666666)*(t111*t111)*t102
+      - Scalar(0.04567932371700331)*(t130*t130)*t125;
   const Scalar t140 = Scalar(1)/t139;
-  const Scalar t141 = Scalar(0.07430026424131035)*t134*t138 + Scalar(0.314878922456657)*t125*t137
-      + Scalar(54.55477732912155)*t115*t136 + t104*t135;
-  const Scalar t142 = t140*t141;
-  const Scalar t143 = Scalar(1) - Scalar(0.00013693835917344229)*(t142*t142)*t139
-      - Scalar(0.00019957315880566315)*(t125*t125)*t118
-      - Scalar(0.0006246530025242409)*(t104*t104)*t37
-      - Scalar(0.016666666666666666)*(t115*t115)*t106
-      - Scalar(0.04567932371700331)*(t134*t134)*t129;
-  const Scalar t144 = Scalar(1)/t143;
   // Solve L D L^T qdd = tau - h
-  const Scalar t145 = Scalar(0.3489948)*t94 + Scalar(0.536544)*s2*t97 + c2*t95;
-  const Scalar t146 = Scalar(0.01)*t145 + tau[0];
-  const Scalar t147 = t87*x.q[2] - Scalar(0.23675933280381256)*t93 - Scalar(0.3530138557938399)*t86;
-  const Scalar t148 = Scalar(2.0746391955170105)*t100*t146 + tau[1] - Scalar(0.022662)*t147;
-  const Scalar t149 = Scalar(0.010923345152723057)*t90 + Scalar(0.4820115238162147)*tau[2]
-      + t101*t146 - Scalar(0.6068525084846143)*t109*t148;
-  const Scalar t150 = Scalar(0.005943)*t111*t148 + tau[3] - Scalar(0.004369004235747378)*t121*t149
-      - Scalar(0.00536544)*t85 - Scalar(0.013674742787221366)*t102*t146;
-  const Scalar t151 = Scalar(0.016288333251009042)*t132*t150 + Scalar(0.0690287292389071)*t123*t149
-      + Scalar(0.2192230864497095)*t103*t146 + tau[4] - Scalar(0.0003)*t80
-      - Scalar(11.959666666666667)*t113*t148;
-  const Scalar t152 = t104*t146 + t142*t151;
-  const Scalar t153 = Scalar(0.0003)*t56 + Scalar(0.016666666666666666)*t115*t148 + tau[5]
-      - Scalar(0.00019957315880566315)*t125*t149 - Scalar(0.0006246530025242409)*t152
-      - Scalar(0.04567932371700331)*t134*t150;
-  const Scalar t154 = t144*t153;
-  const Scalar t155 = t140*t151 - Scalar(0.2192230864497095)*t142*t154;
-  const Scalar t156 = Scalar(0.0010160370025225005)*t132*t155 + t130*t150 - t134*t154;
-  const Scalar t157 = Scalar(0.9855536963048114)*t123*t155 + t119*t149 - t121*t156 - t125*t154;
-  const Scalar t158 = Scalar(0.016288333251009042)*t111*t156 + t107*t148 + t115*t154
-      - Scalar(0.007266688322844898)*t109*t157 - Scalar(2.04466832764063)*t113*t155;
-  const Scalar t159 = t103*t155 + t146*t98 - t102*t156 - t104*t154;
-  qdd[0] = Scalar(0.6652438626855438)*t101*t157 + Scalar(115.25773308427836)*t100*t158
-      + Scalar(2.082176675080803)*t159;
-  qdd[1] = Scalar(55.55555555555556)*t158;
-  qdd[2] = Scalar(0.3206552079624437)*t157;
-  qdd[3] = Scalar(152.26441239001105)*t156;
-  qdd[4] = Scalar(9.497980841349303)*t155;
-  qdd[5] = Scalar(3333.3333333333335)*t154;
+  const Scalar t141 = Scalar(0.3489948)*t90 + Scalar(0.536544)*s2*t93 + c2*t91;
+  const Scalar t142 = Scalar(0.01)*t141 + tau[0];
+  const Scalar t143 = t83*x.q[2] - Scalar(0.23675933280381256)*t89 - Scalar(0.3530138557938399)*t82;
+  const Scalar t144 = Scalar(2.0746391955170105)*t142*t96 + tau[1] - Scalar(0.022662)*t143;
+  const Scalar t145 = Scalar(0.010923345152723057)*t86 + Scalar(0.4820115238162147)*tau[2]
+      + t142*t97 - Scalar(0.6068525084846143)*t105*t144;
+  const Scalar t146 = Scalar(0.005943)*t107*t144 + tau[3] - Scalar(0.004369004235747378)*t117*t145
+      - Scalar(0.00536544)*t81 - Scalar(0.013674742787221366)*t142*t98;
+  const Scalar t147 = Scalar(0.016288333251009042)*t128*t146 + Scalar(0.0690287292389071)*t119*t145
+      + Scalar(0.2192230864497095)*t142*t99 + tau[4] - Scalar(0.0003)*t76
+      - Scalar(11.959666666666667)*t109*t144;
+  const Scalar t148 = t100*t142 + t138*t147;
+  const Scalar t149 = Scalar(0.0003)*t53 + Scalar(0.016666666666666666)*t111*t144 + tau[5]
+      - Scalar(0.00019957315880566315)*t121*t145 - Scalar(0.0006246530025242409)*t148
+      - Scalar(0.04567932371700331)*t130*t146;
+  const Scalar t150 = t140*t149;
+  const Scalar t151 = t136*t147 - Scalar(0.2192230864497095)*t138*t150;
+  const Scalar t152 = Scalar(0.0010160370025225005)*t128*t151 + t126*t146 - t130*t150;
+  const Scalar t153 = Scalar(0.9855536963048114)*t119*t151 + t115*t145 - t117*t152 - t121*t150;
+  const Scalar t154 = Scalar(0.016288333251009042)*t107*t152 + t103*t144 + t111*t150
+      - Scalar(0.007266688322844898)*t105*t153 - Scalar(2.04466832764063)*t109*t151;
+  const Scalar t155 = t142*t94 + t151*t99 - t100*t150 - t152*t98;
+  qdd[0] = Scalar(0.6652438626855438)*t153*t97 + Scalar(115.25773308427836)*t154*t96
+      + Scalar(2.082176675080803)*t155;
+  qdd[1] = Scalar(55.55555555555556)*t154;
+  qdd[2] = Scalar(0.3206552079624437)*t153;
+  qdd[3] = Scalar(152.26441239001105)*t152;
+  qdd[4] = Scalar(9.497980841349303)*t151;
+  qdd[5] = Scalar(3333.3333333333335)*t150;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 394 mul, 208 add, 6 div, 8 sin/cos, 0 sqrt.
+// 396 mul, 207 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

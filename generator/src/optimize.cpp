@@ -88,7 +88,7 @@ struct Atom {
 
 class Optimizer {
  public:
-  Optimizer(const Program& p) : p_(p) {}
+  Optimizer(const Program& p, size_t distribute) : p_(p), distribute_(distribute) {}
 
   Program run(const std::string& prefix) {
     index_inputs();
@@ -103,6 +103,7 @@ class Optimizer {
     for (int pass = 0; pass < 2; ++pass) rescale();
     inline_cancelling();
     common_sums();
+    eliminate_aliases();
     return emit(prefix);
   }
 
@@ -192,10 +193,10 @@ class Optimizer {
         auto [k, id] = atomize(degree(g) <= degree(acc) ? g : acc);
         if (degree(g) <= degree(acc)) g = Poly{{Mono{id}, k}};
         else acc = Poly{{Mono{id}, k}};
-      } else if (!f_single && !(degree(g) <= 1 && g.size() <= kDistribute)) {
+      } else if (!f_single && !(degree(g) <= 1 && g.size() <= distribute_)) {
         auto [k, id] = atomize(g);
         g = Poly{{Mono{id}, k}};
-      } else if (!acc_single && !(degree(acc) <= 1 && acc.size() <= kDistribute)) {
+      } else if (!acc_single && !(degree(acc) <= 1 && acc.size() <= distribute_)) {
         auto [k, id] = atomize(acc);
         acc = Poly{{Mono{id}, k}};
       }
@@ -592,6 +593,45 @@ class Optimizer {
     }
   }
 
+  // ---- 4f. a named sum that is k * another atom (left by the passes above) is replaced by it ----
+  void eliminate_aliases() {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t a = 0; a < atoms_.size(); ++a) {
+        const Atom& at = atoms_[a];
+        if (at.kind != Atom::Kind::Sum || at.poly.size() != 1 || at.poly.begin()->first.size() != 1)
+          continue;
+        const int target = at.poly.begin()->first[0];
+        const numeric k = at.poly.begin()->second;
+        if (target == static_cast<int>(a)) continue;
+        for (Poly* p : all_polys()) {
+          Poly r;
+          bool hit = false;
+          for (const auto& [m, coef] : *p) {
+            if (std::find(m.begin(), m.end(), static_cast<int>(a)) == m.end()) {
+              add_into(r, m, coef);
+              continue;
+            }
+            hit = true;
+            Mono mm;
+            numeric c = coef;
+            for (int id : m) {
+              if (id == static_cast<int>(a)) {
+                mm.push_back(target);
+                c *= k;
+              } else {
+                mm.push_back(id);
+              }
+            }
+            std::sort(mm.begin(), mm.end());
+            add_into(r, mm, c);
+          }
+          if (hit && p != &atoms_[a].poly) *p = std::move(r), changed = true;
+        }
+      }
+    }
+  }
+
   // ---- 5. emission ----
   Program emit(const std::string& prefix) {
     Program out;
@@ -672,9 +712,10 @@ class Optimizer {
     return out;
   }
 
-  static constexpr size_t kDistribute = 2;
-
   const Program& p_;
+  // A product with a sum of at most this many terms (all of degree 1) is distributed instead
+  // of naming the sum: that can expose shared products, or only multiply the work.
+  size_t distribute_;
   const CppPrinter printer_{{}};
   std::vector<Atom> atoms_;
   size_t normalized_atoms_ = 0;
@@ -690,7 +731,17 @@ class Optimizer {
 }  // namespace
 
 Program optimize(const Program& p, const std::string& prefix) {
-  return Optimizer(p).run(prefix);
+  // Which products are better distributed depends on the program: both ways, the cheaper kept
+  // (the first on a tie).
+  Program best;
+  int best_cost = -1;
+  for (size_t distribute : {2, 3}) {
+    Program candidate = Optimizer(p, distribute).run(prefix);
+    const OpCount ops = count_ops(candidate);
+    const int c = ops.mul + ops.add + ops.div;
+    if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;
+  }
+  return best;
 }
 
 }  // namespace symdyn
