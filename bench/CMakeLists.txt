@@ -1,7 +1,8 @@
 # Benchmark of generated dynamics against the runtime RNEA and KDL (a program, not a test): the
 # PUMA 560 of the README, and the UR5, Panda and iiwa 14 URDFs. `cmake --build build --target
-# bench_report` runs it with 10 repetitions and prints the Markdown table of the README; the JSON
-# results go to bench/bench_dynamics.json in the build tree.
+# bench_report` runs it with 10 repetitions, as built with the build type's flags and built with
+# -march=native, and prints the Markdown tables of the README; the JSON results go to
+# bench/bench_dynamics*.json in the build tree.
 find_package(benchmark REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 
@@ -13,15 +14,41 @@ symdyn_add_robot(TARGET bench_panda MODEL ${urdf}/panda.urdf
 symdyn_add_robot(TARGET bench_iiwa14 MODEL ${urdf}/kuka_iiwa14.urdf
                  URDF_ARGS --base base --tip iiwa_link_7)
 
-add_executable(bench_dynamics bench_dynamics.cpp kdl_chain.cpp)
-target_link_libraries(bench_dynamics PRIVATE bench_puma560_akb bench_ur5 bench_panda bench_iiwa14
-                                             symdyn_lib PkgConfig::KDL benchmark::benchmark)
-target_compile_options(bench_dynamics PRIVATE ${SYMDYN_WARNINGS})
-target_compile_definitions(bench_dynamics PRIVATE SYMDYN_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Two builds of the same program: with the build type's flags only (what a user gets from a
+# plain Release build), and with -march=native added (FMA and wider vectors for the generated
+# code and the runtime RNEA; KDL is the same installed library in both).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+set(base_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}")
+string(STRIP "${base_flags}" base_flags)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native SYMDYN_HAVE_MARCH_NATIVE)
+set(bench_programs bench_dynamics)
+if(SYMDYN_HAVE_MARCH_NATIVE)
+  list(APPEND bench_programs bench_dynamics_native)
+endif()
+foreach(program IN LISTS bench_programs)
+  add_executable(${program} bench_dynamics.cpp kdl_chain.cpp)
+  target_link_libraries(${program} PRIVATE bench_puma560_akb bench_ur5 bench_panda bench_iiwa14
+                                           symdyn_lib PkgConfig::KDL benchmark::benchmark)
+  target_compile_options(${program} PRIVATE ${SYMDYN_WARNINGS})
+  set(flags "${base_flags}")
+  if(program STREQUAL "bench_dynamics_native")
+    target_compile_options(${program} PRIVATE -march=native)
+    set(flags "${flags} -march=native")
+  endif()
+  target_compile_definitions(${program} PRIVATE SYMDYN_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                SYMDYN_BENCH_FLAGS="${flags}")
+endforeach()
 
+set(report_commands)
+foreach(program IN LISTS bench_programs)
+  list(APPEND report_commands
+       COMMAND ${program} --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+               --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/${program}.json
+               --benchmark_out_format=json)
+endforeach()
 add_custom_target(bench_report
-  COMMAND bench_dynamics --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
-          --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/bench_dynamics.json --benchmark_out_format=json
+  ${report_commands}
   USES_TERMINAL
   VERBATIM
   COMMENT "Benchmarking generated dynamics against the runtime RNEA and KDL (10 repetitions)")

@@ -469,7 +469,8 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
       median = median || entry.second.median;
       repetitions = std::max<long>(repetitions, entry.second.repetitions);
     }
-    out << "\nCPU ns per call over " << kStates << " random states"
+    out << "\nCompiled with: " << SYMDYN_BENCH_FLAGS << " (KDL: the installed library).\n";
+    out << "CPU ns per call over " << kStates << " random states"
         << (median ? ", median of " + std::to_string(repetitions) + " runs" : "")
         << "; speed-up = KDL time / time:\n\n"
         << "| robot | | generated | runtime RNEA | KDL 1.5.1 | generated speed-up | runtime "
