@@ -7,7 +7,7 @@
 // Joint variables q[0..1] are Craig's q_1..q_2; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      26 mul, 13 add, 0 div, 2 sin/cos, 0 sqrt
+//   inverse_dynamics:      25 mul, 11 add, 0 div, 2 sin/cos, 0 sqrt
 //   mass_matrix:           9 mul, 4 add, 0 div, 2 sin/cos, 0 sqrt
 //   gravity:               3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  13 mul, 2 add, 0 div, 2 sin/cos, 0 sqrt
@@ -178,7 +178,7 @@ void forward_dynamics(
     Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 26 mul, 13 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 25 mul, 11 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
@@ -196,22 +196,20 @@ void inverse_dynamics(
   const Scalar t6 = c2*qd[0];
   const Scalar t7 = qd[1]*t5;
   const Scalar t8 = c2*qdd[0] - t7;
-  const Scalar t9 = qd[1]*t6;
-  const Scalar t10 = qdd[0]*s2 + t9;
-  const Scalar t11 = c2*p.g + p.l1*qd[0]*t5;
+  const Scalar t9 = c2*p.g + p.l1*qd[0]*t5;
   // Link 2, inward
-  const Scalar t12 = t8 - t7;
-  const Scalar t13 = -t12*t2;
-  const Scalar t14 = p.l1*qdd[0]*t2 - Scalar(2)*t3*t7;
-  const Scalar t15 = t10 - t9;
-  const Scalar t16 = -t15*t3;
-  const Scalar t17 = qdd[1] + t5*t6;
-  tau[0] = c2*t14 + qdd[0]*t4 + s2*t16 - p.l1*t13;
-  tau[1] = t11*t2 + t17*t3;
+  const Scalar t10 = t8 - t7;
+  const Scalar t11 = -t10*t2;
+  const Scalar t12 = p.l1*qdd[0]*t2 - Scalar(2)*t3*t7;
+  const Scalar t13 = qdd[0]*s2;
+  const Scalar t14 = -t13*t3;
+  const Scalar t15 = qdd[1] + t5*t6;
+  tau[0] = c2*t12 + qdd[0]*t4 + s2*t14 - p.l1*t11;
+  tau[1] = t15*t3 + t2*t9;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 26 mul, 13 add, 0 div, 2 sin/cos, 0 sqrt.
+// 25 mul, 11 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,

@@ -8,13 +8,13 @@
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      190 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt
-//   mass_matrix:           143 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           141 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  178 mul, 114 add, 0 div, 12 sin/cos, 0 sqrt
-//   coriolis_matrix:       1395 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt
-//   craig_coriolis:        1215 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt
-//   craig_centrifugal:     319 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt
-//   forward_dynamics:      474 mul, 271 add, 6 div, 12 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  171 mul, 113 add, 0 div, 12 sin/cos, 0 sqrt
+//   coriolis_matrix:       1362 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_coriolis:        1179 mul, 788 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_centrifugal:     312 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt
+//   forward_dynamics:      468 mul, 269 add, 6 div, 12 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -337,7 +337,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 143 mul, 80 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 141 mul, 80 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -385,63 +385,64 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t22 = c3*t13 + s3*t16;
   const Scalar t23 = Scalar(0.11349753694581281)*t17 + Scalar(33.962364532019706)*t0 - t1;
   // Link 2, inward
-  const Scalar t24 = c2*t21 - s2*t22;
-  const Scalar t25 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
+  const Scalar t24 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
       - Scalar(33.962364532019706)*s3*t18 - t23;
-  const Scalar t26 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
+  const Scalar t25 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
       - Scalar(1.5434027777777777)*s3*t19 - Scalar(52.41760775862069)*c3*t18;
   // Link 5, outward
-  const Scalar t27 = c5*s4;
-  const Scalar t28 = Scalar(1.0030106530801297)*c4 + c4*s3;
-  const Scalar t29 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t30 = Scalar(5.1353815659068385)*t29 + t27;
-  const Scalar t31 = c3*s5 + c5*t28 - Scalar(0.04701250578971746)*s5;
-  const Scalar t32 = Scalar(1.936564096175408)*t31 + c4;
+  const Scalar t26 = c5*s4;
+  const Scalar t27 = Scalar(1.0030106530801297)*c4 + c4*s3;
+  const Scalar t28 = Scalar(1.0030106530801297)*s4 + s3*s4;
+  const Scalar t29 = Scalar(5.1353815659068385)*t28 + t26;
+  const Scalar t30 = c3*s5 + c5*t27 - Scalar(0.04701250578971746)*s5;
+  const Scalar t31 = Scalar(1.936564096175408)*t30 + c4;
   // Link 6, outward
-  const Scalar t33 = s4*s5;
+  const Scalar t32 = s4*s5;
   // Link 5, inward
-  const Scalar t34 = c4*s5;
+  const Scalar t33 = c4*s5;
   // Link 4, inward
-  const Scalar t35 = c4*c5;
-  const Scalar t36 = c4*t35 + s4*t27;
-  const Scalar t37 = s5*t33;
-  const Scalar t38 = Scalar(0.13333333333333333)*t37 + s4;
-  const Scalar t39 = Scalar(1.2388503468780971)*t38 + c5*t30;
+  const Scalar t34 = c4*c5;
+  const Scalar t35 = c4*t34 + s4*t26;
+  const Scalar t36 = s5*t32;
+  const Scalar t37 = Scalar(0.13333333333333333)*t36 + s4;
+  const Scalar t38 = Scalar(1.2388503468780971)*t37 + c5*t29;
   // Link 3, inward
-  const Scalar t40 = c3 - Scalar(33.962364532019706)*s3;
-  const Scalar t41 = Scalar(10.983853311439518)*c4*t32 + Scalar(21.334975369458128)*t36
-      + Scalar(4.142036124794745)*s4*t39 + Scalar(5355.522184592228)
-      - Scalar(187.41319444444446)*t40 - t34;
-  const Scalar t42 = Scalar(8.81076388888889)*t40 - c3*t34 - s3*t36;
+  const Scalar t39 = c3 - Scalar(33.962364532019706)*s3;
+  const Scalar t40 = Scalar(10.983853311439518)*c4*t31 + Scalar(21.334975369458128)*t35
+      + Scalar(4.142036124794745)*s4*t38 + Scalar(5355.522184592228)
+      - Scalar(187.41319444444446)*t39 - t33;
+  const Scalar t41 = Scalar(8.81076388888889)*t39 - c3*t33 - s3*t35;
   // Link 5, outward
-  const Scalar t43 = Scalar(0.19414300007696453)*t27 + s4;
-  const Scalar t44 = t35 - Scalar(0.04687139228815516)*s5;
-  const Scalar t45 = Scalar(1.942394418836427)*t44 + c4;
+  const Scalar t42 = Scalar(0.19414300007696453)*t26 + s4;
+  const Scalar t43 = t34 - Scalar(0.04687139228815516)*s5;
+  const Scalar t44 = Scalar(1.942394418836427)*t43 + c4;
   // Link 4, inward
-  const Scalar t46 = Scalar(0.24051412298930194)*t38 + c5*t43;
-  const Scalar t47 = c5*t33;
-  const Scalar t48 = s4*t46 + t36;
-  M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t24 - Scalar(0.0070992)*s2*t26
-      - Scalar(0.010956925)*c2*t25;
+  const Scalar t45 = Scalar(0.24051412298930194)*t37 + c5*t42;
+  const Scalar t46 = c5*t32;
+  const Scalar t47 = s4*t45 + t35;
+  const Scalar t48 = Scalar(15.624180070727812)*t24 + t21;
+  const Scalar t49 = t22 - Scalar(10.123203285420944)*t25;
+  const Scalar t50 = c2*t48 - s2*t49;
+  M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t50;
   M[6] = Scalar(0.00064216)*t20 + Scalar(0.001243584)*t22 + Scalar(0.023751)*c2
       + Scalar(0.690314699)*s2;
-  M[7] = Scalar(1.748114002) + Scalar(5.8464e-05)*t41 - Scalar(0.001243584)*t42;
+  M[7] = Scalar(1.748114002) + Scalar(5.8464e-05)*t40 - Scalar(0.001243584)*t41;
   M[12] = Scalar(0.00064216)*t20;
-  M[13] = Scalar(5.8464e-05)*t41;
-  M[14] = Scalar(0.00064216)*c4*t45 + Scalar(0.001247328)*t48 + Scalar(0.313105249)
-      - Scalar(5.8464e-05)*t34;
+  M[13] = Scalar(5.8464e-05)*t40;
+  M[14] = Scalar(0.00064216)*c4*t44 + Scalar(0.001247328)*t47 + Scalar(0.313105249)
+      - Scalar(5.8464e-05)*t33;
   M[18] = Scalar(4e-05)*t15;
-  M[19] = Scalar(4e-05)*t47 - Scalar(0.00024216)*s5*t30;
-  M[20] = Scalar(4e-05)*t47 - Scalar(0.001247328)*s5*t43;
+  M[19] = Scalar(4e-05)*t46 - Scalar(0.00024216)*s5*t29;
+  M[20] = Scalar(4e-05)*t46 - Scalar(0.001247328)*s5*t42;
   M[21] = Scalar(0.00024216)*(s5*s5) + Scalar(0.0016) + Scalar(4e-05)*(c5*c5);
   M[24] = Scalar(0.00064216)*t10;
-  M[25] = Scalar(0.00064216)*t32;
-  M[26] = Scalar(0.00064216)*t45;
+  M[25] = Scalar(0.00064216)*t31;
+  M[26] = Scalar(0.00064216)*t44;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
   M[30] = Scalar(4e-05)*t11;
-  M[31] = Scalar(4e-05)*t33;
-  M[32] = Scalar(4e-05)*t33;
+  M[31] = Scalar(4e-05)*t32;
+  M[32] = Scalar(4e-05)*t32;
   M[33] = Scalar(4e-05)*c5;
   M[34] = Scalar(0);
   M[35] = Scalar(4e-05);
@@ -463,7 +464,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 143 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
+// 141 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -530,7 +531,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 178 mul, 114 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 171 mul, 113 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -570,98 +571,95 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t17 = t13*t16;
   const Scalar t18 = qd[1]*t1;
   const Scalar t19 = qd[1]*t0;
+  const Scalar t20 = (t1*t1);
+  const Scalar t21 = (qd[1]*qd[1]);
+  const Scalar t22 = t20 + t21;
+  const Scalar t23 = t0*t1;
   // Link 3, outward
-  const Scalar t20 = Scalar(0);
-  const Scalar t21 = (t1*t1);
-  const Scalar t22 = (qd[1]*qd[1]);
-  const Scalar t23 = t21 + t22;
-  const Scalar t24 = Scalar(0.21630384437239464)*t20 + t23;
-  const Scalar t25 = t0*t1;
-  const Scalar t26 = c3*t24 - s3*t25;
-  const Scalar t27 = Scalar(4.623126338329764)*c3*t25 + Scalar(4.623126338329764)*s3*t24;
-  const Scalar t28 = (t0*t0);
-  const Scalar t29 = t21 + t28;
-  const Scalar t30 = Scalar(0.563918480778138)*t2 + Scalar(2)*t19 - Scalar(0.21630384437239464)*t29;
-  const Scalar t31 = t3*t5;
-  const Scalar t32 = t3*t4;
+  const Scalar t24 = c3*t22 - s3*t23;
+  const Scalar t25 = c3*t23 + s3*t22;
+  const Scalar t26 = (t0*t0);
+  const Scalar t27 = t20 + t26;
+  const Scalar t28 = Scalar(0.563918480778138)*t2 + Scalar(2)*t19 - Scalar(0.21630384437239464)*t27;
+  const Scalar t29 = t3*t5;
+  const Scalar t30 = t3*t4;
   // Link 4, outward
-  const Scalar t33 = c4*t31 - qd[3]*t7;
-  const Scalar t34 = qd[3]*t6 + s4*t31;
-  const Scalar t35 = t4*t5;
-  const Scalar t36 = (t5*t5);
-  const Scalar t37 = (t3*t3);
-  const Scalar t38 = t36 + t37;
-  const Scalar t39 = t38 - Scalar(21.27093596059113)*t26 - Scalar(21.334975369458128)*t35;
-  const Scalar t40 = Scalar(2)*t32 + Scalar(42.669950738916256)*t31 - Scalar(21.27093596059113)*t30;
+  const Scalar t31 = c4*t29 - qd[3]*t7;
+  const Scalar t32 = qd[3]*t6 + s4*t29;
+  const Scalar t33 = t4*t5;
+  const Scalar t34 = (t5*t5);
+  const Scalar t35 = (t3*t3);
+  const Scalar t36 = t34 + t35;
+  const Scalar t37 = t36 - Scalar(21.27093596059113)*t24 - Scalar(21.334975369458128)*t33;
+  const Scalar t38 = Scalar(2)*t30 + Scalar(42.669950738916256)*t29 - Scalar(21.27093596059113)*t28;
   // Link 5, outward
-  const Scalar t41 = c5*t33 + qd[4]*t10 - s5*t32;
-  const Scalar t42 = (t4*t4);
-  const Scalar t43 = t37 + t42;
-  const Scalar t44 = Scalar(0.2156545832371277)*t27 + t43 - Scalar(0.04687139228815516)*t35;
-  const Scalar t45 = c4*t39 + s4*t40;
-  const Scalar t46 = t10*t9;
-  const Scalar t47 = t46 - t34;
-  const Scalar t48 = t10*t11;
-  const Scalar t49 = t41 + t48;
-  const Scalar t50 = c4*t40 - s4*t39;
-  const Scalar t51 = Scalar(21.334975369458128)*s5*t44 + c5*t45;
+  const Scalar t39 = c5*t31 + qd[4]*t10 - s5*t30;
+  const Scalar t40 = (t4*t4);
+  const Scalar t41 = t35 + t40;
+  const Scalar t42 = Scalar(21.27093596059113)*t25 + Scalar(21.334975369458128)*t41 - t33;
+  const Scalar t43 = c4*t37 + s4*t38;
+  const Scalar t44 = t10*t9;
+  const Scalar t45 = t44 - t32;
+  const Scalar t46 = t10*t11;
+  const Scalar t47 = t39 + t46;
+  const Scalar t48 = c4*t38 - s4*t37;
+  const Scalar t49 = c5*t43 + s5*t42;
   // Link 6, outward
-  const Scalar t52 = c5*t32 + qd[4]*t9 + s5*t33;
+  const Scalar t50 = c5*t30 + qd[4]*t9 + s5*t31;
   // Link 5, inward
-  const Scalar t53 = c6*t15 - Scalar(1.4616)*t50 - Scalar(16.054)*t48 - Scalar(6.054)*t41 - s6*t17;
-  const Scalar t54 = Scalar(0.1)*t52 + t11*t9;
-  const Scalar t55 = Scalar(1.4616)*t51 + Scalar(16.054)*t34 + c6*t17 + s6*t15 - Scalar(6.054)*t46;
-  const Scalar t56 = c5*t47 + s5*t12;
-  const Scalar t57 = c5*t12 - s5*t47;
+  const Scalar t51 = c6*t15 - Scalar(1.4616)*t48 - Scalar(16.054)*t46 - Scalar(6.054)*t39 - s6*t17;
+  const Scalar t52 = Scalar(0.1)*t50 + t11*t9;
+  const Scalar t53 = Scalar(1.4616)*t49 + Scalar(16.054)*t32 + c6*t17 + s6*t15 - Scalar(6.054)*t44;
+  const Scalar t54 = c5*t45 + s5*t12;
+  const Scalar t55 = c5*t12 - s5*t45;
   // Link 4, inward
-  const Scalar t58 = Scalar(40)*t7*t8 + c5*t53 - Scalar(10)*s5*t54 - Scalar(7.5)*t33;
-  const Scalar t59 = Scalar(32.5)*t6*t8 + t55;
-  const Scalar t60 = Scalar(0.1)*s5*t53 + Scalar(4)*t32 + c5*t54 - Scalar(0.75)*t6*t7;
-  const Scalar t61 = c4*t56 + s4*t49;
-  const Scalar t62 = c4*t49 - s4*t56;
+  const Scalar t56 = Scalar(40)*t7*t8 + c5*t51 - Scalar(10)*s5*t52 - Scalar(7.5)*t31;
+  const Scalar t57 = Scalar(32.5)*t6*t8 + t53;
+  const Scalar t58 = Scalar(0.1)*s5*t51 + Scalar(4)*t30 + c5*t52 - Scalar(0.75)*t6*t7;
+  const Scalar t59 = c4*t54 + s4*t47;
+  const Scalar t60 = c4*t47 - s4*t54;
   // Link 3, inward
-  const Scalar t63 = t38 - Scalar(0.11349753694581281)*t61 - Scalar(33.962364532019706)*t35;
-  const Scalar t64 = Scalar(0.003341862043757506)*t57 + t43 - Scalar(0.029444357416787054)*t35;
-  const Scalar t65 = t36 - t37;
-  const Scalar t66 = Scalar(117.6)*t65 + Scalar(9303.077025)*t30 + c4*t58 - Scalar(15317.006825)*t31
-      - Scalar(31.1832)*t62 - Scalar(533.681925)*t32 - s4*t59;
-  const Scalar t67 = Scalar(0.005477419906997975)*t62 + Scalar(0.037475505658168956)*t60
-      + Scalar(1.2676300588594975)*t32 + Scalar(2)*t31 - Scalar(0.4407119465400669)*t35
-      - Scalar(1.0265407620840823)*t30;
-  const Scalar t68 = c4*t59 + s4*t58;
-  const Scalar t69 = t36 - t42;
-  const Scalar t70 = Scalar(0.008503401360544218)*t68 + Scalar(2.2690558035714288)*t69
-      - Scalar(0.012428571428571428)*t57 - Scalar(0.26516326530612244)*t61
-      - Scalar(0.5038318452380952)*t27 - Scalar(63.68516666666667)*t35
-      - Scalar(79.10779783163265)*t26;
-  const Scalar t71 = c3*t63 - Scalar(33.962364532019706)*s3*t64;
-  const Scalar t72 = Scalar(0.029444357416787054)*s3*t63 + c3*t64;
-  const Scalar t73 = Scalar(0.11349753694581281)*t62 + Scalar(2)*t32
-      + Scalar(67.92472906403941)*t31;
+  const Scalar t61 = t36 - Scalar(0.11349753694581281)*t59 - Scalar(33.962364532019706)*t33;
+  const Scalar t62 = Scalar(0.003341862043757506)*t55 + t41 - Scalar(0.029444357416787054)*t33;
+  const Scalar t63 = t34 - t35;
+  const Scalar t64 = Scalar(117.6)*t63 + Scalar(9303.077025)*t28 + c4*t56 - Scalar(15317.006825)*t29
+      - Scalar(31.1832)*t60 - Scalar(533.681925)*t30 - s4*t57;
+  const Scalar t65 = Scalar(0.005477419906997975)*t60 + Scalar(0.037475505658168956)*t58
+      + Scalar(1.2676300588594975)*t30 + Scalar(2)*t29 - Scalar(0.4407119465400669)*t33
+      - Scalar(1.0265407620840823)*t28;
+  const Scalar t66 = c4*t57 + s4*t56;
+  const Scalar t67 = t34 - t40;
+  const Scalar t68 = Scalar(266.8409625)*t67 + t66 - Scalar(1.4616)*t55 - Scalar(273.923125)*t25
+      - Scalar(31.1832)*t59 - Scalar(7489.3756)*t33 - Scalar(9303.077025)*t24;
+  const Scalar t69 = c3*t61 - Scalar(33.962364532019706)*s3*t62;
+  const Scalar t70 = Scalar(0.029444357416787054)*s3*t61 + c3*t62;
+  const Scalar t71 = Scalar(0.11349753694581281)*t60 + Scalar(2)*t30
+      + Scalar(67.92472906403941)*t29;
   // Link 2, inward
-  const Scalar t74 = t22 + t28 - Scalar(36.356226053639844)*t25 - Scalar(8.254741379310344)*t72;
-  const Scalar t75 = t23 - Scalar(0.006685390150147935)*t71 - Scalar(0.027505605189180073)*t25;
-  const Scalar t76 = c2*t75 - Scalar(0.027505605189180073)*s2*t74;
-  const Scalar t77 = t22 - t28;
-  const Scalar t78 = Scalar(0.005634437683119224)*s3*t66 + Scalar(1.5034987745098038)*c3*t67
-      + Scalar(130.18736829501916)*t2 + Scalar(2)*t18 + Scalar(32.948989463601535)*t77
-      + Scalar(471.8806631733153)*t19 - Scalar(0.23529411764705882)*t25
-      - Scalar(0.333843954248366)*t71 - Scalar(1.5434027777777777)*t73;
-  const Scalar t79 = Scalar(0.023946360153256706)*c3*t66 + Scalar(140.0332052203065)*t25
-      + Scalar(48.187052801724136)*t72 + t21 - Scalar(15.21875)*t2
-      - Scalar(6.3898697916666665)*s3*t67 - Scalar(8.5)*t19 - Scalar(87.55555555555556)*t18 - t22;
-  const Scalar t80 = t21 - t28;
-  v[0] = Scalar(0.924226165)*t76 - Scalar(0.0016704)*s2*t79 - Scalar(0.0070992)*c2*t78;
-  v[1] = Scalar(0.004704)*t70 + Scalar(0.0070992)*t80 + Scalar(0.372123081)*t72
-      + Scalar(1.601861202)*t25;
-  v[2] = Scalar(0.004704)*t70;
-  v[3] = -Scalar(0.0004)*t60;
-  v[4] = Scalar(4e-05)*t55;
-  v[5] = -Scalar(4e-05)*t52;
+  const Scalar t72 = t21 + t26 - Scalar(36.356226053639844)*t23 - Scalar(8.254741379310344)*t70;
+  const Scalar t73 = t22 - Scalar(0.006685390150147935)*t69 - Scalar(0.027505605189180073)*t23;
+  const Scalar t74 = t21 - t26;
+  const Scalar t75 = Scalar(0.005634437683119224)*s3*t64 + Scalar(1.5034987745098038)*c3*t65
+      + Scalar(130.18736829501916)*t2 + Scalar(2)*t18 + Scalar(32.948989463601535)*t74
+      + Scalar(471.8806631733153)*t19 - Scalar(0.23529411764705882)*t23
+      - Scalar(0.333843954248366)*t69 - Scalar(1.5434027777777777)*t71;
+  const Scalar t76 = Scalar(0.023946360153256706)*c3*t64 + Scalar(140.0332052203065)*t23
+      + Scalar(48.187052801724136)*t70 + t20 - Scalar(15.21875)*t2
+      - Scalar(6.3898697916666665)*s3*t65 - Scalar(8.5)*t19 - Scalar(87.55555555555556)*t18 - t21;
+  const Scalar t77 = t20 - t26;
+  const Scalar t78 = t73 - Scalar(0.007681236767409631)*t75;
+  const Scalar t79 = Scalar(0.06570841889117043)*t76 + t72;
+  v[0] = Scalar(0.924226165)*c2*t78 - Scalar(0.0254214)*s2*t79;
+  v[1] = Scalar(0.0070992)*t77 + Scalar(0.372123081)*t70 + Scalar(1.601861202)*t23
+      + Scalar(4e-05)*t68;
+  v[2] = Scalar(4e-05)*t68;
+  v[3] = -Scalar(0.0004)*t58;
+  v[4] = Scalar(4e-05)*t53;
+  v[5] = -Scalar(4e-05)*t50;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 178 mul, 114 add, 0 div, 12 sin/cos, 0 sqrt.
+// 171 mul, 113 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -680,7 +678,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1395 mul, 929 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1362 mul, 929 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -726,16 +724,984 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t24 = t22 + t23;
   const Scalar t25 = c2*s2;
   const Scalar t26 = (c2*c2);
-  const Scalar t27 = t25 - Scalar(36.356226053639844)*t26;
+  const Scalar t27 = Scalar(0.027505605189180073)*t25 - t26;
   const Scalar t28 = (s2*s2);
   const Scalar t29 = t25 - Scalar(0.027505605189180073)*t28;
   // Link 2, outward
-  const Scalar t30 = Scalar(0.007141163400685967)*t26 + t25;
-  const Scalar t31 = Scalar(15.21875) - Scalar(140.0332052203065)*t30;
+  const Scalar t30 = Scalar(140.0332052203065)*t25 + t26;
+  const Scalar t31 = Scalar(15.21875) - t30;
   const Scalar t32 = Scalar(140.0332052203065)*t28 + t25;
   const Scalar t33 = Scalar(553.2963152538314) - t32;
-  const Scalar t34 = Scalar(0.004431844651169721)*t26 + t25;
-  const Scalar t35 = t28 - Scalar(225.6396779918864)*t34;
+  const Scalar t34 = t28 - Scalar(225.6396779918864)*t25 - t26;
+  // Link 3, outward
+  const Scalar t35 = s3*t25;
+  const Scalar t36 = c3*t26 - t35;
+  const Scalar t37 = c3*t25;
+  const Scalar t38 = s3*t26 + t37;
+  const Scalar t39 = t26 + t28;
+  const Scalar t40 = Scalar(1) - Scalar(0.3835728952772074)*t39;
+  const Scalar t41 = Scalar(0.029444357416787054)*s3 + c3;
+  // Link 4, outward
+  const Scalar t42 = c3*s4;
+  const Scalar t43 = t42 - Scalar(0.04701250578971746)*s4;
+  const Scalar t44 = c4*s4;
+  // Link 5, outward
+  const Scalar t45 = c3*c4;
+  const Scalar t46 = t45 - Scalar(0.04701250578971746)*c4;
+  const Scalar t47 = s3*s5;
+  const Scalar t48 = c5*t46 - Scalar(1.0030106530801297)*s5 - t47;
+  const Scalar t49 = t0*t1;
+  const Scalar t50 = (t0*t0);
+  const Scalar t51 = (c4*c4);
+  const Scalar t52 = t50 + t51;
+  const Scalar t53 = c4*t1;
+  const Scalar t54 = Scalar(1.936564096175408)*t43 + t53;
+  const Scalar t55 = c4*t0;
+  const Scalar t56 = t49 - Scalar(5.1353815659068385)*t48;
+  // Link 6, outward
+  const Scalar t57 = t1*t7;
+  const Scalar t58 = t1*t4;
+  const Scalar t59 = c6*t57;
+  const Scalar t60 = s6*t58;
+  // Link 5, inward
+  const Scalar t61 = t59 + t60;
+  const Scalar t62 = s6*t57;
+  const Scalar t63 = c6*t58;
+  const Scalar t64 = t62 - t63;
+  const Scalar t65 = t54 - Scalar(0.062289772019434406)*t61;
+  const Scalar t66 = Scalar(0.16518004625041294)*t64 + t56;
+  const Scalar t67 = c5*t49;
+  const Scalar t68 = t67 - s5*t52;
+  const Scalar t69 = s5*t49;
+  const Scalar t70 = c5*t52 + t69;
+  const Scalar t71 = s5*t55;
+  const Scalar t72 = c5*t65 - Scalar(0.6228977201943441)*t71;
+  // Link 4, inward
+  const Scalar t73 = c5*t55;
+  const Scalar t74 = Scalar(0.75)*t44 - t73;
+  const Scalar t75 = Scalar(1.6054)*s5*t65 - t74;
+  const Scalar t76 = c4*t68 - s4*t53;
+  const Scalar t77 = c4*t53 + s4*t68;
+  const Scalar t78 = t75 - Scalar(0.14616)*t77;
+  // Link 3, inward
+  const Scalar t79 = Scalar(0.11349753694581281)*t76 + Scalar(1);
+  const Scalar t80 = Scalar(0.003341862043757506)*t70 + Scalar(1);
+  const Scalar t81 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t72
+      + Scalar(5.150842418235877)*t77 + s4*t66;
+  const Scalar t82 = t70 - Scalar(21.334975369458128)*t76;
+  const Scalar t83 = Scalar(0.0001571093086805868)*t82 + t41;
+  const Scalar t84 = c4*t66 - Scalar(1536.682693260654)*t83 - Scalar(2.6518004625041294)*s4*t72;
+  const Scalar t85 = c3*t79 - Scalar(33.962364532019706)*s3*t80;
+  const Scalar t86 = Scalar(0.029444357416787054)*s3*t79 + c3*t80;
+  const Scalar t87 = Scalar(1536.682693260654)*t86 + t84;
+  // Link 2, inward
+  const Scalar t88 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t89 = c2*t85;
+  const Scalar t90 = s2*t86;
+  const Scalar t91 = t89 - Scalar(33.962364532019706)*t90;
+  const Scalar t92 = t88 - Scalar(0.006685390150147935)*t91;
+  const Scalar t93 = Scalar(1.9058021010241366)*t85 + t77;
+  const Scalar t94 = Scalar(1) - Scalar(0.001035263487254618)*s3*t81
+      - Scalar(0.001710048707060816)*c3*t78 - Scalar(0.005316473028303795)*t93;
+  const Scalar t95 = Scalar(6.897918731417245) + c3*t81 - Scalar(1.6518004625041296)*s3*t78
+      - Scalar(332.39037413280477)*t86;
+  const Scalar t96 = c2*t94 - Scalar(0.001035263487254618)*s2*t95 - Scalar(3.951179396225066)*t92;
+  // Link 5, outward
+  const Scalar t97 = c4*c5;
+  const Scalar t98 = Scalar(21.334975369458128)*s5 + t97;
+  const Scalar t99 = t53 - Scalar(0.09104273078360534)*s4;
+  const Scalar t100 = Scalar(0.24142715559960357)*t98 + t49;
+  // Link 5, inward
+  const Scalar t101 = t61 - Scalar(16.054)*t99;
+  const Scalar t102 = -Scalar(6.054)*t100 - t64;
+  const Scalar t103 = Scalar(10)*t71 + c5*t101;
+  // Link 4, inward
+  const Scalar t104 = -Scalar(0.1)*s5*t101 - t74;
+  const Scalar t105 = t77 - Scalar(6.841817186644773)*t104;
+  const Scalar t106 = Scalar(1.4616)*t82 + c4*t102 - s4*t103;
+  // Link 3, inward
+  const Scalar t107 = Scalar(117.6) + Scalar(31.1832)*t77 - c4*t103 - s4*t102;
+  const Scalar t108 = t86 - Scalar(0.00010749131683127175)*t106;
+  // Link 2, inward
+  const Scalar t109 = c3*t105 - Scalar(0.6841817186644773)*s3*t107 - Scalar(21.27093596059113)*t93;
+  const Scalar t110 = Scalar(0.6841817186644773)*c3*t107 + s3*t105 - Scalar(1376.7729371921182)*t86;
+  const Scalar t111 = Scalar(105.68576388888889)*t91 + c2*t109 - s2*t110;
+  const Scalar t112 = c5*s5;
+  const Scalar t113 = (s5*s5);
+  // Link 6, outward
+  const Scalar t114 = c5*t9;
+  const Scalar t115 = c5*t8;
+  // Link 6, inward
+  const Scalar t116 = c6*t114 - s6*t115;
+  // Link 5, inward
+  const Scalar t117 = c6*t115 + s6*t114 - Scalar(6.054)*t112;
+  const Scalar t118 = c5*t112;
+  const Scalar t119 = s5*t113 + t118;
+  const Scalar t120 = s5*t112;
+  const Scalar t121 = c5*t113 - t120;
+  const Scalar t122 = c5*t116;
+  const Scalar t123 = s5*t116;
+  // Link 4, inward
+  const Scalar t124 = c4*t119;
+  const Scalar t125 = s4*t119;
+  const Scalar t126 = Scalar(31.1832)*t125 + c4*t122 - s4*t117;
+  const Scalar t127 = t123 - Scalar(1.4616)*t125;
+  const Scalar t128 = Scalar(21.334975369458128)*t124 + t121;
+  const Scalar t129 = c4*t117 + s4*t122 - Scalar(1.4616)*t128;
+  // Link 3, inward
+  const Scalar t130 = c3*t124 + s3*t121;
+  const Scalar t131 = c3*t121 - s3*t124;
+  const Scalar t132 = Scalar(31.0896)*t131 + t129;
+  // Link 2, inward
+  const Scalar t133 = c2*t130 + s2*t131;
+  const Scalar t134 = Scalar(0.21630384437239464)*t130 + t125;
+  const Scalar t135 = Scalar(31.0896)*t134 + c3*t127 + s3*t126;
+  const Scalar t136 = Scalar(6.7248)*t131 + c3*t126 - s3*t127;
+  const Scalar t137 = c2*t135 + s2*t136 - Scalar(17.532)*t133;
+  // Link 4, inward
+  const Scalar t138 = Scalar(21.334975369458128)*t10 + c5;
+  // Link 3, inward
+  const Scalar t139 = c3*t10 + c5*s3;
+  const Scalar t140 = c3*c5 - s3*t10;
+  const Scalar t141 = Scalar(0.04701250578971746)*t138 - t140;
+  // Link 2, inward
+  const Scalar t142 = c2*t139 + s2*t140;
+  const Scalar t143 = c3*t1;
+  const Scalar t144 = s3*t1;
+  const Scalar t145 = Scalar(0.21630384437239464)*t139 + t1;
+  const Scalar t146 = t143 - Scalar(21.27093596059113)*t145 - Scalar(21.334975369458128)*t144;
+  const Scalar t147 = Scalar(21.334975369458128)*t143 + Scalar(4.600985221674877)*t140 + t144;
+  const Scalar t148 = Scalar(11.995073891625616)*t142 + c2*t146 - s2*t147;
+  // Link 3, outward
+  const Scalar t149 = Scalar(1) + t26;
+  const Scalar t150 = t35 - c3*t149;
+  const Scalar t151 = s3*t149 + t37;
+  const Scalar t152 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t39;
+  // Link 5, outward
+  const Scalar t153 = t45 - Scalar(0.18805002315886984)*c4;
+  const Scalar t154 = t42 - Scalar(0.18805002315886984)*s4;
+  const Scalar t155 = c5*t153 - Scalar(4.012042612320519)*s5 - t47;
+  // Link 5, inward
+  const Scalar t156 = Scalar(0.484141024043852)*t154 + t53 - Scalar(0.062289772019434406)*t61;
+  const Scalar t157 = Scalar(7.7724)*t155 - Scalar(6.054)*t49 - t64;
+  const Scalar t158 = c5*t156 - Scalar(0.6228977201943441)*t71;
+  // Link 4, inward
+  const Scalar t159 = t44 - Scalar(1.3333333333333333)*t73 - Scalar(2.1405333333333334)*s5*t156;
+  const Scalar t160 = Scalar(5.1313628899835795)*t159 + t77;
+  // Link 3, inward
+  const Scalar t161 = Scalar(117.6) + Scalar(16.054)*c4*t158 + Scalar(31.1832)*t77 - s4*t157;
+  const Scalar t162 = Scalar(1.4616)*t82 + Scalar(16.054)*s4*t158 + Scalar(2325.76925625)*t41
+      + c4*t157;
+  // Link 2, inward
+  const Scalar t163 = t88 - Scalar(0.02674156060059174)*t91;
+  const Scalar t164 = Scalar(0.0009997628760960353)*c3*t160 + Scalar(1)
+      - Scalar(0.0006840194828243263)*s3*t161 - Scalar(0.02126589211321518)*t93;
+  const Scalar t165 = Scalar(1.4616)*s3*t160 + Scalar(10.44) + c3*t161 - Scalar(2012.291325)*t86;
+  // Link 1, inward
+  const Scalar t166 = c2*t164 - Scalar(0.0002499407190240088)*t111
+      - Scalar(0.0006840194828243263)*s2*t165 - Scalar(3.951179396225066)*t163 - t96;
+  const Scalar t167 = t86 - Scalar(0.00010749131683127175)*t162 - Scalar(0.0001626881080241298)*t87
+      - Scalar(0.25)*t108;
+  const Scalar t168 = Scalar(0.6607201850016517)*t162 + t84 - Scalar(0.16518004625041294)*t106;
+  const Scalar t169 = Scalar(3)*t159 + t104 + t75;
+  const Scalar t170 = Scalar(0.6607201850016517)*t157 + t66 - Scalar(0.16518004625041294)*t102;
+  // Link 5, outward
+  const Scalar t171 = t0 - s5;
+  const Scalar t172 = c5 + t1;
+  const Scalar t173 = t171*t172;
+  const Scalar t174 = s4 - t173;
+  const Scalar t175 = (t171*t171) + t51;
+  const Scalar t176 = c4*t172;
+  const Scalar t177 = t176 - t97;
+  // Link 6, outward
+  const Scalar t178 = t6 - s6*t171;
+  const Scalar t179 = t172*t178;
+  const Scalar t180 = c6*t171 + t3;
+  const Scalar t181 = t172*t180;
+  // Link 6, inward
+  const Scalar t182 = c6*t179 + s6*t181;
+  const Scalar t183 = c6*t181 - s6*t179;
+  // Link 5, inward
+  const Scalar t184 = Scalar(0.16518004625041294)*t182 + t97;
+  const Scalar t185 = t176 - Scalar(0.3771022798056559)*t184;
+  const Scalar t186 = Scalar(1.936564096175408)*t43 + t185;
+  const Scalar t187 = Scalar(0.1)*t10 + c4*t171;
+  const Scalar t188 = Scalar(0.062289772019434406)*t183 + s4;
+  const Scalar t189 = t173 - Scalar(2.6518004625041294)*t188;
+  const Scalar t190 = Scalar(5.1353815659068385)*t48 - t189;
+  const Scalar t191 = c5*t174 + s5*t175;
+  const Scalar t192 = c5*t175 - s5*t174;
+  // Link 4, inward
+  const Scalar t193 = s5*t187;
+  const Scalar t194 = Scalar(0.21052631578947367)*t193 + c4;
+  const Scalar t195 = t194 - Scalar(0.33797894736842105)*c5*t186;
+  const Scalar t196 = Scalar(0.1862769230769231)*t190 + s4;
+  const Scalar t197 = c5*t187;
+  const Scalar t198 = Scalar(0.75)*t44 - t197;
+  const Scalar t199 = Scalar(1.6054)*s5*t186 - t198;
+  const Scalar t200 = c4*t191 + s4*t177;
+  const Scalar t201 = c4*t177 - s4*t191;
+  const Scalar t202 = t199 - Scalar(0.14616)*t201;
+  // Link 3, inward
+  const Scalar t203 = Scalar(1) - Scalar(0.11349753694581281)*t200;
+  const Scalar t204 = Scalar(0.003341862043757506)*t192 + Scalar(1);
+  const Scalar t205 = Scalar(3.7712614484722544) + t201 - Scalar(1.042227866286975)*s4*t196
+      - Scalar(1.523256112265579)*c4*t195;
+  const Scalar t206 = Scalar(21.334975369458128)*t200 + t192;
+  const Scalar t207 = Scalar(0.04497230769230769)*t206 + Scalar(286.24852384615383)*t41 + c4*t196
+      - Scalar(1.4615384615384615)*s4*t195;
+  const Scalar t208 = c3*t203 - Scalar(33.962364532019706)*s3*t204;
+  const Scalar t209 = Scalar(0.029444357416787054)*s3*t203 + c3*t204;
+  // Link 2, inward
+  const Scalar t210 = c2*t208;
+  const Scalar t211 = s2*t209;
+  const Scalar t212 = t210 - Scalar(33.962364532019706)*t211;
+  const Scalar t213 = t88 - Scalar(0.006685390150147935)*t212;
+  const Scalar t214 = Scalar(1.9058021010241366)*t208 + t201;
+  const Scalar t215 = Scalar(1) - Scalar(0.001710048707060816)*c3*t202
+      - Scalar(0.005316473028303795)*t214 - Scalar(0.0053324790842018835)*s3*t205;
+  const Scalar t216 = Scalar(3.11832)*c3*t205 + Scalar(4.176) - Scalar(201.2291325)*t209 - s3*t202;
+  // Link 1, inward
+  const Scalar t217 = c2*t215 - Scalar(0.00017100487070608158)*t137
+      - Scalar(0.001710048707060816)*s2*t216 - Scalar(3.951179396225066)*t213 - t96;
+  const Scalar t218 = Scalar(0.00010749131683127175)*t132 - t209;
+  const Scalar t219 = Scalar(1536.682693260654)*t218 + Scalar(5.368351503138421)*t207 + t87;
+  const Scalar t220 = Scalar(0.16518004625041294)*t129 + Scalar(5.368351503138421)*t207 + t84;
+  const Scalar t221 = t75 - Scalar(0.1)*t123 - t199;
+  const Scalar t222 = Scalar(0.16518004625041294)*t117 + t190 + t66;
+  // Link 5, outward
+  const Scalar t223 = Scalar(1) + c4;
+  const Scalar t224 = (t223*t223) + t50;
+  const Scalar t225 = t1*t223;
+  const Scalar t226 = t1 + t225;
+  // Link 6, outward
+  const Scalar t227 = c6*t223 - t5;
+  const Scalar t228 = t1*t227;
+  const Scalar t229 = s6*t223 + t2;
+  const Scalar t230 = t1*t229;
+  // Link 6, inward
+  const Scalar t231 = c6*t228 + s6*t230;
+  const Scalar t232 = c6*t230 - s6*t228;
+  // Link 5, inward
+  const Scalar t233 = t231 - Scalar(16.054)*t225;
+  const Scalar t234 = t1 - Scalar(0.16518004625041294)*t233;
+  const Scalar t235 = Scalar(5.1353815659068385)*t43 + t234;
+  const Scalar t236 = Scalar(10)*t0*t223 + t0;
+  const Scalar t237 = t56 - Scalar(0.16518004625041294)*t232;
+  const Scalar t238 = t67 - s5*t224;
+  const Scalar t239 = c5*t224 + t69;
+  const Scalar t240 = s5*t236;
+  const Scalar t241 = c5*t235 - Scalar(0.16518004625041294)*t240;
+  // Link 4, inward
+  const Scalar t242 = c5*t236;
+  const Scalar t243 = Scalar(7.5)*t44 - t242;
+  const Scalar t244 = Scalar(6.054)*s5*t235 - t243;
+  const Scalar t245 = c4*t238 - s4*t226;
+  const Scalar t246 = c4*t226 + s4*t238;
+  const Scalar t247 = t244 - Scalar(1.4616)*t246;
+  // Link 3, inward
+  const Scalar t248 = Scalar(0.11349753694581281)*t245 + Scalar(1);
+  const Scalar t249 = Scalar(0.003341862043757506)*t239 + Scalar(1);
+  const Scalar t250 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t246 + c4*t241
+      + s4*t237;
+  const Scalar t251 = t239 - Scalar(21.334975369458128)*t245;
+  const Scalar t252 = c4*t237 - Scalar(0.24142715559960357)*t251 - Scalar(1536.682693260654)*t41
+      - s4*t241;
+  const Scalar t253 = c3*t248 - Scalar(33.962364532019706)*s3*t249;
+  const Scalar t254 = Scalar(0.029444357416787054)*s3*t248 + c3*t249;
+  // Link 2, inward
+  const Scalar t255 = c2*t253;
+  const Scalar t256 = s2*t254;
+  const Scalar t257 = t255 - Scalar(33.962364532019706)*t256;
+  const Scalar t258 = t88 - Scalar(0.006685390150147935)*t257;
+  const Scalar t259 = Scalar(1.9058021010241366)*t253 + t246;
+  const Scalar t260 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t247
+      - Scalar(0.001035263487254618)*s3*t250 - Scalar(0.005316473028303795)*t259;
+  const Scalar t261 = Scalar(41.76) + Scalar(6.054)*c3*t250 - Scalar(2012.291325)*t254 - s3*t247;
+  // Link 1, inward
+  const Scalar t262 = Scalar(0.0002499407190240088)*t148 + c2*t260
+      - Scalar(0.00017100487070608158)*s2*t261 - Scalar(3.951179396225066)*t258 - t96;
+  const Scalar t263 = Scalar(0.003341862043757506)*t141 + t254;
+  const Scalar t264 = t87 - Scalar(1536.682693260654)*t263 - t252;
+  const Scalar t265 = t84 - Scalar(0.24142715559960357)*t138 - t252;
+  const Scalar t266 = t75 - Scalar(0.1)*t244;
+  const Scalar t267 = t66 - t237;
+  // Link 6, outward
+  const Scalar t268 = Scalar(1) + t1;
+  const Scalar t269 = t268*t7;
+  const Scalar t270 = t268*t4;
+  // Link 6, inward
+  const Scalar t271 = c6*t269 + s6*t270;
+  const Scalar t272 = c6*t270 - s6*t269;
+  // Link 5, inward
+  const Scalar t273 = t54 - Scalar(0.062289772019434406)*t271;
+  const Scalar t274 = t56 - Scalar(0.16518004625041294)*t272;
+  const Scalar t275 = c5*t273 - Scalar(0.6228977201943441)*t71;
+  // Link 4, inward
+  const Scalar t276 = Scalar(1.6054)*s5*t273 - t74;
+  const Scalar t277 = t77 - Scalar(6.841817186644773)*t276;
+  // Link 3, inward
+  const Scalar t278 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t275
+      + Scalar(5.150842418235877)*t77 + s4*t274;
+  const Scalar t279 = c4*t274 - Scalar(1536.682693260654)*t83 - Scalar(2.6518004625041294)*s4*t275;
+  // Link 2, inward
+  const Scalar t280 = Scalar(0.0002499407190240088)*c3*t277 + Scalar(1)
+      - Scalar(0.001035263487254618)*s3*t278 - Scalar(0.005316473028303795)*t93;
+  const Scalar t281 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t278 + s3*t277
+      - Scalar(1376.7729371921182)*t86;
+  // Link 1, inward
+  const Scalar t282 = c2*t280 - Scalar(0.0002499407190240088)*s2*t281
+      - Scalar(3.951179396225066)*t92 - t96;
+  const Scalar t283 = t84 - t279;
+  const Scalar t284 = t75 - t276;
+  const Scalar t285 = t66 - t274;
+  // Link 5, inward
+  const Scalar t286 = t185 - Scalar(0.09104273078360534)*s4;
+  const Scalar t287 = -Scalar(1.4616)*t98 - Scalar(6.054)*t189;
+  // Link 4, inward
+  const Scalar t288 = t194 - Scalar(0.33797894736842105)*c5*t286;
+  const Scalar t289 = Scalar(0.03076923076923077)*t287 + s4;
+  const Scalar t290 = Scalar(1.6054)*s5*t286 - t198;
+  const Scalar t291 = t201 - Scalar(6.841817186644773)*t290;
+  const Scalar t292 = Scalar(0.04497230769230769)*t206 + c4*t289
+      - Scalar(1.4615384615384615)*s4*t288;
+  // Link 3, inward
+  const Scalar t293 = Scalar(3.7712614484722544) + t201 - Scalar(1.042227866286975)*s4*t289
+      - Scalar(1.523256112265579)*c4*t288;
+  // Link 2, inward
+  const Scalar t294 = c3*t291 - Scalar(21.27093596059113)*t214 - Scalar(21.334975369458128)*s3*t293;
+  const Scalar t295 = Scalar(21.334975369458128)*c3*t293 + s3*t291
+      - Scalar(1376.7729371921182)*t209;
+  // Link 1, inward
+  const Scalar t296 = Scalar(105.68576388888889)*t212 + c2*t294 - Scalar(0.6841817186644773)*t137
+      - s2*t295 - t111;
+  const Scalar t297 = Scalar(0.003493467797016332)*t292 + t108 + t218;
+  const Scalar t298 = t106 - Scalar(32.5)*t292 - t129;
+  const Scalar t299 = t104 - Scalar(0.1)*t123 - t290;
+  const Scalar t300 = t102 - t117 - t287;
+  // Link 5, inward
+  const Scalar t301 = s4 - Scalar(4.142036124794745)*t234;
+  const Scalar t302 = Scalar(6.054)*t100 - t232;
+  const Scalar t303 = Scalar(0.6841817186644773)*t240 + c5*t301;
+  // Link 4, inward
+  const Scalar t304 = -Scalar(0.6841817186644773)*t243 - s5*t301;
+  const Scalar t305 = t246 - t304;
+  const Scalar t306 = Scalar(0.6841817186644773)*c4*t302 + s4*t303 - t251;
+  // Link 3, inward
+  const Scalar t307 = Scalar(0.6841817186644773)*s4*t302 + Scalar(21.334975369458128)*t246
+      + Scalar(80.45977011494253) - c4*t303;
+  // Link 2, inward
+  const Scalar t308 = c3*t305 - Scalar(21.27093596059113)*t259 - s3*t307;
+  const Scalar t309 = c3*t307 + s3*t305 - Scalar(1376.7729371921182)*t254;
+  // Link 1, inward
+  const Scalar t310 = Scalar(105.68576388888889)*t257 + c2*t308 + t148 - s2*t309 - t111;
+  const Scalar t311 = t108 - Scalar(0.0001571093086805868)*t306 - t263;
+  const Scalar t312 = Scalar(0.6841817186644773)*t106 + t138 + t306;
+  const Scalar t313 = t104 - Scalar(0.14616)*t304;
+  const Scalar t314 = t102 + t302;
+  // Link 5, inward
+  const Scalar t315 = t99 - Scalar(0.062289772019434406)*t271;
+  const Scalar t316 = t100 - Scalar(0.16518004625041294)*t272;
+  const Scalar t317 = c5*t315 - Scalar(0.6228977201943441)*t71;
+  // Link 4, inward
+  const Scalar t318 = Scalar(1.6054)*s5*t315 - t74;
+  const Scalar t319 = t77 - Scalar(6.841817186644773)*t318;
+  const Scalar t320 = c4*t316 - Scalar(0.24142715559960357)*t82
+      - Scalar(2.6518004625041294)*s4*t317;
+  // Link 3, inward
+  const Scalar t321 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t317
+      + Scalar(5.150842418235877)*t77 + s4*t316;
+  // Link 2, inward
+  const Scalar t322 = c3*t319 - Scalar(21.27093596059113)*t93 - Scalar(4.142036124794745)*s3*t321;
+  const Scalar t323 = Scalar(4.142036124794745)*c3*t321 + s3*t319 - Scalar(1376.7729371921182)*t86;
+  // Link 1, inward
+  const Scalar t324 = Scalar(105.68576388888889)*t91 + c2*t322 - s2*t323 - t111;
+  const Scalar t325 = Scalar(0.0006507524320965191)*t320 + t86 - t108;
+  const Scalar t326 = Scalar(6.054)*t320 + t106;
+  const Scalar t327 = t104 - t318;
+  const Scalar t328 = Scalar(6.054)*t316 + t102;
+  // Link 5, outward
+  const Scalar t329 = Scalar(1) + t113;
+  // Link 6, outward
+  const Scalar t330 = c6 + t9;
+  const Scalar t331 = c5*t330;
+  const Scalar t332 = t8 - s6;
+  const Scalar t333 = c5*t332;
+  // Link 5, inward
+  const Scalar t334 = c6*t331 - s6*t333;
+  const Scalar t335 = c5 - Scalar(0.04523249502442555)*t334;
+  const Scalar t336 = c6*t333 + s6*t331 - Scalar(6.054)*t112;
+  const Scalar t337 = s5*t329 + t118;
+  const Scalar t338 = c5*t329 - t120;
+  const Scalar t339 = Scalar(0.497557445268681)*t113 + c5*t335;
+  const Scalar t340 = t112 - Scalar(2.009818181818182)*s5*t335;
+  // Link 4, inward
+  const Scalar t341 = Scalar(2)*t0 + c4*t337;
+  const Scalar t342 = t97 - Scalar(0.5)*s4*t337;
+  const Scalar t343 = Scalar(0.04523249502442555)*s4*t336 + Scalar(2.8209878776913335)*t342
+      + c4*t339;
+  const Scalar t344 = Scalar(0.26574545454545456)*t342 + t340;
+  const Scalar t345 = c4*t336 - Scalar(1.4616)*t338 - Scalar(22.108)*s4*t339 - Scalar(31.1832)*t341;
+  // Link 3, inward
+  const Scalar t346 = c3*t341 + s3*t338;
+  const Scalar t347 = c3*t338 - s3*t341;
+  // Link 2, inward
+  const Scalar t348 = c2*t346 + s2*t347;
+  const Scalar t349 = Scalar(0.6113454545454545)*t346 + c3*t344 - Scalar(2.009818181818182)*s3*t343
+      - Scalar(5.652654545454546)*t342;
+  const Scalar t350 = Scalar(2.009818181818182)*c3*t343 + s3*t344 - Scalar(0.6113454545454545)*t347;
+  // Link 1, inward
+  const Scalar t351 = Scalar(0.13287272727272728)*t148 + c2*t349 - Scalar(0.09090909090909091)*t137
+      - Scalar(1.5938181818181818)*t348 - s2*t350;
+  const Scalar t352 = t141 + t347;
+  const Scalar t353 = t132 - Scalar(31.0896)*t352 - t345;
+  const Scalar t354 = t129 - Scalar(1.4616)*t138 - t345;
+  const Scalar t355 = t123 - Scalar(11)*t340;
+  const Scalar t356 = t117 - t336;
+  // Link 6, outward
+  const Scalar t357 = Scalar(1) + c5;
+  const Scalar t358 = t357*t9;
+  const Scalar t359 = t357*t8;
+  // Link 6, inward
+  const Scalar t360 = c6*t358 - s6*t359;
+  // Link 5, inward
+  const Scalar t361 = c6*t359 + s6*t358 - Scalar(6.054)*t112;
+  const Scalar t362 = c5*t360;
+  const Scalar t363 = s5*t360;
+  // Link 4, inward
+  const Scalar t364 = Scalar(31.1832)*t125 + c4*t362 - s4*t361;
+  const Scalar t365 = t125 - Scalar(0.6841817186644773)*t363;
+  const Scalar t366 = c4*t361 + s4*t362 - Scalar(1.4616)*t128;
+  // Link 2, inward
+  const Scalar t367 = c3*t365 - Scalar(0.6841817186644773)*s3*t364 - Scalar(21.27093596059113)*t134;
+  const Scalar t368 = Scalar(0.6841817186644773)*c3*t364 + Scalar(4.600985221674877)*t131 + s3*t365;
+  // Link 1, inward
+  const Scalar t369 = Scalar(0.6841817186644773)*t137 + Scalar(11.995073891625616)*t133 + c2*t367
+      - s2*t368;
+  const Scalar t370 = t129 - t366;
+  const Scalar t371 = t123 - t363;
+  const Scalar t372 = t117 - t361;
+  // Link 6, inward
+  const Scalar t373 = (c6*c6) + (s6*s6);
+  // Link 5, inward
+  const Scalar t374 = c5*t373;
+  const Scalar t375 = s5*t373;
+  // Link 4, inward
+  const Scalar t376 = Scalar(31.1832)*t1 + c4*t374;
+  const Scalar t377 = t1 - Scalar(0.6841817186644773)*t375;
+  const Scalar t378 = t138 - Scalar(0.6841817186644773)*s4*t374;
+  // Link 2, inward
+  const Scalar t379 = c3*t377 - Scalar(0.6841817186644773)*s3*t376 - Scalar(21.27093596059113)*t145;
+  const Scalar t380 = Scalar(0.6841817186644773)*c3*t376 + Scalar(4.600985221674877)*t140 + s3*t377;
+  // Link 1, inward
+  const Scalar t381 = Scalar(11.995073891625616)*t142 + c2*t379 - s2*t380 - t148;
+  const Scalar t382 = t140 + t141 - Scalar(0.04701250578971746)*t378;
+  const Scalar t383 = t138 - t378;
+  const Scalar t384 = c23*s23;
+  const Scalar t385 = (c23*c23);
+  const Scalar t386 = t384 - Scalar(0.029444357416787054)*t385;
+  const Scalar t387 = (s23*s23);
+  const Scalar t388 = t384 - Scalar(33.962364532019706)*t387;
+  // Link 3, outward
+  const Scalar t389 = Scalar(44.61034917091837)*t40 + t385;
+  const Scalar t390 = Scalar(1.3135230654761905)*t40 + t384;
+  const Scalar t391 = Scalar(0.029444357416787054)*t38 + t36;
+  const Scalar t392 = Scalar(28.066813767395253)*t384 + t387 - t385;
+  const Scalar t393 = Scalar(34.863751568876914)*t391 + t392;
+  const Scalar t394 = t384 - Scalar(0.04687139228815516)*t385;
+  const Scalar t395 = Scalar(1.0030106530801297)*t394 + t36;
+  // Link 4, outward
+  const Scalar t396 = c4*t40;
+  const Scalar t397 = t396 - Scalar(1.773305954825462)*s4*t395;
+  const Scalar t398 = c23*t12;
+  const Scalar t399 = c23*t11;
+  const Scalar t400 = t11*t12;
+  const Scalar t401 = Scalar(1.0030106530801297)*t387 + t38;
+  const Scalar t402 = t384 - Scalar(21.27093596059113)*t401;
+  // Link 5, outward
+  const Scalar t403 = s4*t40;
+  const Scalar t404 = -Scalar(11.995073891625616)*t403 - Scalar(21.27093596059113)*c4*t395;
+  const Scalar t405 = c5*t404 - s5*t402;
+  const Scalar t406 = t15*t18;
+  const Scalar t407 = (t15*t15);
+  const Scalar t408 = (t12*t12);
+  const Scalar t409 = t407 + t408;
+  const Scalar t410 = t12*t18;
+  const Scalar t411 = t410 - Scalar(1.092064283044724)*t397;
+  const Scalar t412 = t12*t15;
+  const Scalar t413 = t406 - Scalar(0.24142715559960357)*t405;
+  // Link 6, outward
+  const Scalar t414 = t18*t24;
+  const Scalar t415 = t18*t21;
+  // Link 5, inward
+  const Scalar t416 = c6*t414 - Scalar(16.054)*t411 - s6*t415;
+  const Scalar t417 = c6*t415 + s6*t414 - Scalar(6.054)*t413;
+  const Scalar t418 = c5*t406;
+  const Scalar t419 = s5*t409 + t418;
+  const Scalar t420 = s5*t406;
+  const Scalar t421 = c5*t409 - t420;
+  // Link 4, inward
+  const Scalar t422 = s5*t412;
+  const Scalar t423 = t398 - Scalar(0.25)*t422;
+  const Scalar t424 = Scalar(40)*t423 + c5*t416;
+  const Scalar t425 = Scalar(32.5)*t399 + t417;
+  const Scalar t426 = c5*t412;
+  const Scalar t427 = Scalar(0.75)*t400 - t426;
+  const Scalar t428 = Scalar(0.1)*s5*t416 - t427;
+  const Scalar t429 = c4*t419 + s4*t410;
+  const Scalar t430 = c4*t410 - s4*t419;
+  // Link 3, inward
+  const Scalar t431 = -Scalar(0.11349753694581281)*t429 - Scalar(33.962364532019706)*t386;
+  const Scalar t432 = t388 - Scalar(0.11349753694581281)*t421;
+  const Scalar t433 = c4*t424 - s4*t425;
+  const Scalar t434 = t389 - Scalar(0.26516326530612244)*t430;
+  const Scalar t435 = Scalar(0.008503401360544218)*t433 + t434;
+  const Scalar t436 = t390 - Scalar(0.012428571428571428)*t430;
+  const Scalar t437 = t436 - Scalar(0.08503401360544217)*t428;
+  const Scalar t438 = -Scalar(0.005477419906997975)*t421 - t393;
+  const Scalar t439 = t429 - Scalar(8.557202676441161)*t438;
+  const Scalar t440 = c4*t425 + s4*t424 - Scalar(31.1832)*t439;
+  const Scalar t441 = c3*t431 + s3*t432;
+  const Scalar t442 = c3*t432 - s3*t431;
+  // Link 2, inward
+  const Scalar t443 = Scalar(0.005634437683119224)*t440 - Scalar(1.5434027777777777)*t442 - t34;
+  const Scalar t444 = c2*t441 + s2*t442;
+  const Scalar t445 = -c2*t27;
+  const Scalar t446 = s2*t29;
+  const Scalar t447 = t445 + t446;
+  const Scalar t448 = t447 - Scalar(0.006685390150147935)*t444;
+  const Scalar t449 = t33 - Scalar(0.7444827586206897)*t430;
+  const Scalar t450 = t441 - Scalar(0.7048026919547262)*t449;
+  const Scalar t451 = Scalar(0.5038318452380952)*t450 + c3*t437 - s3*t435;
+  const Scalar t452 = Scalar(1.4188368055555556)*t442 + t31;
+  const Scalar t453 = c3*t435 + s3*t437 - Scalar(0.3551020408163265)*t452;
+  const Scalar t454 = Scalar(196.47665072278912)*t448 + c2*t451 - s2*t453;
+  // Link 4, outward
+  const Scalar t455 = t11 - s4;
+  const Scalar t456 = c4 + t12;
+  const Scalar t457 = c23*c4;
+  const Scalar t458 = c23*s4;
+  const Scalar t459 = Scalar(0.04701250578971746) + t150 - Scalar(1.0030106530801297)*t394;
+  const Scalar t460 = c23*t456 - Scalar(0.1875)*t457;
+  const Scalar t461 = c23*t455;
+  const Scalar t462 = s23 - Scalar(0.1875)*t455*t456;
+  // Link 5, outward
+  const Scalar t463 = c5*t455 + t14;
+  const Scalar t464 = t16 - s5*t455;
+  const Scalar t465 = c5*t457 - s23*s5;
+  const Scalar t466 = Scalar(0.9969983837450935)*t151 + Scalar(1) + t387
+      - Scalar(0.04687139228815516)*t384;
+  const Scalar t467 = Scalar(0.04687139228815516)*t12 + t458;
+  const Scalar t468 = Scalar(0.49849919187254677)*c4*t459 + t467
+      - Scalar(0.10782729161856384)*s4*t152;
+  const Scalar t469 = t463*t464;
+  const Scalar t470 = t458 - t469;
+  const Scalar t471 = (t456*t456) + (t463*t463);
+  const Scalar t472 = t456*t464;
+  const Scalar t473 = t465 + t472;
+  const Scalar t474 = Scalar(0.04687139228815516)*t11 + t457;
+  const Scalar t475 = Scalar(0.5)*s5*t466 + c5*t468;
+  // Link 6, outward
+  const Scalar t476 = c6*t456 + s6*t463;
+  const Scalar t477 = t464*t476;
+  const Scalar t478 = c6*t463 - s6*t456;
+  const Scalar t479 = t464*t478;
+  const Scalar t480 = c5*s23 + s5*t457;
+  // Link 6, inward
+  const Scalar t481 = c6*t477 - s6*t479;
+  const Scalar t482 = c6*t479 + s6*t477;
+  // Link 5, inward
+  const Scalar t483 = t465 - Scalar(0.16518004625041294)*t481;
+  const Scalar t484 = Scalar(0.3771022798056559)*t483 + t472;
+  const Scalar t485 = Scalar(3.884788837672854)*t474 + t484 - Scalar(0.4188862588762925)*c4*t152
+      - Scalar(1.936564096175408)*s4*t459;
+  const Scalar t486 = Scalar(0.1)*t480 + t456*t463;
+  const Scalar t487 = Scalar(0.062289772019434406)*t482 + t458;
+  const Scalar t488 = t469 - Scalar(2.6518004625041294)*t487;
+  const Scalar t489 = Scalar(10.301684836471754)*t475 - t488;
+  const Scalar t490 = c5*t470 - s5*t471;
+  const Scalar t491 = c5*t471 + s5*t470;
+  // Link 4, inward
+  const Scalar t492 = s5*t486;
+  const Scalar t493 = t460 - Scalar(0.25)*t492;
+  const Scalar t494 = c5*t485 - Scalar(2.4915908807773763)*t493;
+  const Scalar t495 = Scalar(0.1862769230769231)*t489 + t461;
+  const Scalar t496 = c5*t486;
+  const Scalar t497 = Scalar(4)*t462 + t496;
+  const Scalar t498 = t497 - Scalar(1.6054)*s5*t485;
+  const Scalar t499 = c4*t490 - s4*t473;
+  const Scalar t500 = c4*t473 + s4*t490;
+  // Link 3, inward
+  const Scalar t501 = Scalar(0.003341862043757506)*t499 + Scalar(0.029444357416787054) - t386;
+  const Scalar t502 = Scalar(0.11349753694581281)*t491 + Scalar(33.962364532019706) - t388;
+  const Scalar t503 = Scalar(0.001670931021878753)*t500 + Scalar(0.029444357416787054)*s23 + c23;
+  const Scalar t504 = Scalar(0.03484244220149716)*s23 + c23;
+  const Scalar t505 = Scalar(491.19419511147026)*t504 + t500;
+  const Scalar t506 = t385 - Scalar(0.26516326530612244)*t505;
+  const Scalar t507 = Scalar(0.13651360544217686)*c4*t494 + Scalar(0.2763605442176871)*s4*t495
+      + Scalar(1) - Scalar(17.111320790816325)*t152 - t506;
+  const Scalar t508 = Scalar(0.6338150294297488)*s23 + c23;
+  const Scalar t509 = Scalar(365.1354166666667)*t508 + t500;
+  const Scalar t510 = Scalar(6.841817186644773)*t498 + t509 - Scalar(40.53819444444444)*t152
+      - Scalar(80.45977011494253)*t384;
+  const Scalar t511 = t491 - Scalar(21.334975369458128)*t499;
+  const Scalar t512 = Scalar(0.1217953933890491)*c4*t495 + Scalar(34.863751568876914)*t150
+      - Scalar(0.005477419906997975)*t511 - Scalar(0.06016317678362444)*s4*t494
+      - Scalar(1.0265407620840823)*t151 - t392;
+  const Scalar t513 = Scalar(33.962364532019706)*c3*t501 - s3*t502;
+  const Scalar t514 = Scalar(0.029444357416787054)*c3*t502 + s3*t501;
+  // Link 2, inward
+  const Scalar t515 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t514 - t29;
+  const Scalar t516 = Scalar(1) - Scalar(0.006685390150147935)*t513 - t27;
+  const Scalar t517 = c2*t516 - s2*t515;
+  const Scalar t518 = Scalar(0.0031844638521629355)*t513 + t503;
+  const Scalar t519 = Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(2.892553626037906)*s2
+      + Scalar(5.048104684200526e-05)*c3*t510 - Scalar(0.001442315624057293)*t32
+      - Scalar(0.004061693424069389)*s3*t507 - Scalar(0.642623244490706)*t518;
+  const Scalar t520 = Scalar(242.85714285714286)*s2 + Scalar(2501.5873015873017)*c2
+      + Scalar(463.39285714285717) + Scalar(80.45977011494253)*c3*t507 + s3*t510
+      - Scalar(1376.7729371921182)*t514 - Scalar(28.571428571428573)*t30;
+  // Link 1, inward
+  const Scalar t521 = Scalar(0.004061693424069389)*t454 + c2*t519 - Scalar(0.20197207977606937)*t96
+      - Scalar(0.7980279202239307)*t517 - Scalar(5.048104684200526e-05)*s2*t520;
+  const Scalar t522 = Scalar(1.5034987745098038)*t512 + Scalar(52.41760775862069)*t514
+      - Scalar(0.03411088573360379)*t87 - t34 - t443;
+  const Scalar t523 = Scalar(0.16518004625041294)*t440 + t84 - Scalar(44.076802527254706)*t512;
+  const Scalar t524 = t498 + t75 - t428;
+  const Scalar t525 = Scalar(0.16518004625041294)*t417 + t66 - t489;
+  // Link 4, outward
+  const Scalar t526 = Scalar(0.04701250578971746) - t395;
+  // Link 5, outward
+  const Scalar t527 = Scalar(21.334975369458128) - t402;
+  const Scalar t528 = Scalar(0.49849919187254677)*c4*t526 + t467 - Scalar(0.2811129069498961)*t403;
+  const Scalar t529 = Scalar(0.02343569614407758)*s5*t527 + c5*t528;
+  // Link 5, inward
+  const Scalar t530 = Scalar(3.884788837672854)*t474 + t484 - Scalar(1.092064283044724)*t396
+      - Scalar(1.936564096175408)*s4*t526;
+  const Scalar t531 = Scalar(62.3664)*t529 - Scalar(6.054)*t488;
+  // Link 4, inward
+  const Scalar t532 = c5*t530 - Scalar(2.4915908807773763)*t493;
+  const Scalar t533 = Scalar(0.03076923076923077)*t531 + t461;
+  const Scalar t534 = t497 - Scalar(1.6054)*s5*t530;
+  // Link 3, inward
+  const Scalar t535 = Scalar(0.03008158839181222)*c4*t532 + Scalar(0.06089769669452455)*s4*t533
+      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t506
+      - Scalar(9.830156909473747)*t40;
+  const Scalar t536 = Scalar(0.0027387099534989874)*t509 + Scalar(0.018737752829084478)*t534
+      - Scalar(0.22035597327003345)*t390;
+  const Scalar t537 = Scalar(22.23590585659551)*c4*t533 - Scalar(10.983853311439518)*s4*t532
+      - Scalar(182.56770833333334)*t393 - t511;
+  // Link 2, inward
+  const Scalar t538 = Scalar(0.22705165731809812)*s2*t514 + t447
+      - Scalar(0.006685390150147935)*c2*t513;
+  const Scalar t539 = Scalar(0.07824885581425678)*t33 + c3*t536 - Scalar(34.863751568876914)*t518
+      - s3*t535;
+  const Scalar t540 = Scalar(0.07824885581425678)*t31 + c3*t535 + s3*t536
+      - Scalar(3.7705817467960903)*t514;
+  // Link 1, inward
+  const Scalar t541 = Scalar(0.22035597327003345)*t454 + c2*t539
+      - Scalar(0.0027387099534989874)*t111 - Scalar(43.29480359485662)*t538 - s2*t540;
+  const Scalar t542 = t108 - t514;
+  const Scalar t543 = -t34 - t443;
+  const Scalar t544 = Scalar(0.00823529411764706)*t537 + t543 - Scalar(52.41760775862069)*t542;
+  const Scalar t545 = Scalar(1.4616)*t537 + t106 - t440;
+  const Scalar t546 = t104 + t534 - t428;
+  const Scalar t547 = t102 + t531 - t417;
+  // Link 4, outward
+  const Scalar t548 = Scalar(1) + c23;
+  // Link 5, outward
+  const Scalar t549 = s5*t548 + t13;
+  const Scalar t550 = c5*t548 - t17;
+  const Scalar t551 = c5*t12;
+  const Scalar t552 = t549*t550;
+  const Scalar t553 = t11 - t552;
+  const Scalar t554 = (t549*t549) + t408;
+  const Scalar t555 = t12*t550;
+  const Scalar t556 = t555 - t551;
+  // Link 6, outward
+  const Scalar t557 = s6*t549 + t22;
+  const Scalar t558 = t550*t557;
+  const Scalar t559 = c6*t549 - t19;
+  const Scalar t560 = t550*t559;
+  const Scalar t561 = s5*t12;
+  // Link 5, inward
+  const Scalar t562 = Scalar(17.532)*t397 + Scalar(6.054)*t551 + c6*t558 - Scalar(16.054)*t555
+      - s6*t560;
+  const Scalar t563 = Scalar(10)*t12*t549 - t561;
+  const Scalar t564 = Scalar(1.4616)*t405 + Scalar(16.054)*t11 + c6*t560 + s6*t558
+      - Scalar(6.054)*t552;
+  const Scalar t565 = c5*t553 - s5*t554;
+  const Scalar t566 = c5*t554 + s5*t553;
+  // Link 4, inward
+  const Scalar t567 = Scalar(40)*t12*t548 + Scalar(7.5)*t12 + c5*t562 - s5*t563;
+  const Scalar t568 = Scalar(32.5)*t11*t548 + t564;
+  const Scalar t569 = c5*t563 + s5*t562 - Scalar(7.5)*t400;
+  const Scalar t570 = c4*t565 - s4*t556;
+  const Scalar t571 = c4*t556 + s4*t565;
+  // Link 3, inward
+  const Scalar t572 = Scalar(0.11349753694581281)*t570 - Scalar(33.962364532019706)*t386;
+  const Scalar t573 = t388 - Scalar(0.11349753694581281)*t566;
+  const Scalar t574 = c4*t567 - s4*t568;
+  const Scalar t575 = Scalar(0.008503401360544218)*t574 + t389 - Scalar(0.26516326530612244)*t571;
+  const Scalar t576 = t390 - Scalar(0.008503401360544218)*t569 - Scalar(0.012428571428571428)*t571;
+  const Scalar t577 = Scalar(31.1832)*t570 + c4*t568 + s4*t567 - Scalar(1.4616)*t566
+      - Scalar(266.8409625)*t393;
+  const Scalar t578 = c3*t572 + s3*t573;
+  const Scalar t579 = c3*t573 - s3*t572;
+  // Link 2, inward
+  const Scalar t580 = c2*t578 + s2*t579;
+  const Scalar t581 = t447 - Scalar(0.006685390150147935)*t580;
+  const Scalar t582 = Scalar(0.2643673469387755)*t571 + Scalar(0.5038318452380952)*t578 + c3*t576
+      - Scalar(0.3551020408163265)*t33 - s3*t575;
+  const Scalar t583 = c3*t575 + s3*t576 - Scalar(0.3551020408163265)*t31
+      - Scalar(0.5038318452380952)*t579;
+  // Link 1, inward
+  const Scalar t584 = Scalar(0.008503401360544218)*t137 + Scalar(196.47665072278912)*t581 + c2*t582
+      - s2*t583 - t454;
+  const Scalar t585 = t132 - t577;
+  const Scalar t586 = t543 - Scalar(0.005634437683119224)*t585 - Scalar(1.5434027777777777)*t579;
+  const Scalar t587 = t129 + t440 - t577;
+  const Scalar t588 = Scalar(10)*t428 + t123 - t569;
+  const Scalar t589 = t117 + t417 - t564;
+  // Link 5, outward
+  const Scalar t590 = Scalar(1) + t12;
+  const Scalar t591 = (t590*t590) + t407;
+  const Scalar t592 = t18*t590;
+  const Scalar t593 = t18 + t592;
+  // Link 6, outward
+  const Scalar t594 = c6*t590 + t23;
+  const Scalar t595 = t18*t594;
+  const Scalar t596 = t20 - s6*t590;
+  const Scalar t597 = t18*t596;
+  // Link 5, inward
+  const Scalar t598 = Scalar(17.532)*t397 + c6*t595 - Scalar(16.054)*t592 - Scalar(6.054)*t18
+      - s6*t597;
+  const Scalar t599 = Scalar(10)*t15*t590 + t15;
+  const Scalar t600 = c6*t597 + s6*t595 - Scalar(6.054)*t413;
+  const Scalar t601 = s5*t591 + t418;
+  const Scalar t602 = c5*t591 - t420;
+  // Link 4, inward
+  const Scalar t603 = Scalar(40)*t398 + c5*t598 - s5*t599;
+  const Scalar t604 = Scalar(32.5)*t399 + t600;
+  const Scalar t605 = c5*t599 + s5*t598 - Scalar(7.5)*t400;
+  const Scalar t606 = c4*t601 + s4*t593;
+  const Scalar t607 = c4*t593 - s4*t601;
+  // Link 3, inward
+  const Scalar t608 = -Scalar(0.11349753694581281)*t606 - Scalar(33.962364532019706)*t386;
+  const Scalar t609 = t388 - Scalar(0.11349753694581281)*t602;
+  const Scalar t610 = c4*t603 - s4*t604;
+  const Scalar t611 = Scalar(0.008503401360544218)*t610 + t389 - Scalar(0.26516326530612244)*t607;
+  const Scalar t612 = t390 - Scalar(0.008503401360544218)*t605 - Scalar(0.012428571428571428)*t607;
+  const Scalar t613 = c4*t604 + s4*t603;
+  const Scalar t614 = Scalar(0.6841817186644773)*t613 - Scalar(182.56770833333334)*t393
+      - Scalar(21.334975369458128)*t606 - t602;
+  const Scalar t615 = c3*t608 + s3*t609;
+  const Scalar t616 = c3*t609 - s3*t608;
+  // Link 2, inward
+  const Scalar t617 = c2*t615 + s2*t616;
+  const Scalar t618 = t447 - Scalar(0.006685390150147935)*t617;
+  const Scalar t619 = Scalar(0.2643673469387755)*t607 + Scalar(0.5038318452380952)*t615 + c3*t612
+      - Scalar(0.3551020408163265)*t33 - s3*t611;
+  const Scalar t620 = c3*t611 + s3*t612 - Scalar(0.3551020408163265)*t31
+      - Scalar(0.5038318452380952)*t616;
+  // Link 1, inward
+  const Scalar t621 = Scalar(196.47665072278912)*t618 + c2*t619 - Scalar(0.012428571428571428)*t148
+      - s2*t620 - t454;
+  const Scalar t622 = Scalar(0.00823529411764706)*t614 + Scalar(0.17517241379310344)*t141 + t543
+      - Scalar(1.5434027777777777)*t616;
+  const Scalar t623 = t138 + t614 - Scalar(0.6841817186644773)*t440;
+  const Scalar t624 = t428 - Scalar(0.1)*t605;
+  const Scalar t625 = t417 - t600;
+  // Link 6, outward
+  const Scalar t626 = Scalar(1) + t18;
+  const Scalar t627 = t24*t626;
+  const Scalar t628 = t21*t626;
+  // Link 5, inward
+  const Scalar t629 = c6*t627 - Scalar(16.054)*t411 - s6*t628;
+  const Scalar t630 = c6*t628 + s6*t627 - Scalar(6.054)*t413;
+  // Link 4, inward
+  const Scalar t631 = Scalar(40)*t423 + c5*t629;
+  const Scalar t632 = Scalar(0.03076923076923077)*t630 + t399;
+  const Scalar t633 = Scalar(0.1)*s5*t629 - t427;
+  // Link 3, inward
+  const Scalar t634 = Scalar(0.008503401360544218)*c4*t631 + t434
+      - Scalar(0.2763605442176871)*s4*t632;
+  const Scalar t635 = t436 - Scalar(0.08503401360544217)*t633;
+  // Link 2, inward
+  const Scalar t636 = Scalar(0.5038318452380952)*t450 + c3*t635 - s3*t634;
+  const Scalar t637 = c3*t634 + s3*t635 - Scalar(0.3551020408163265)*t452;
+  // Link 1, inward
+  const Scalar t638 = Scalar(196.47665072278912)*t448 + c2*t636 - s2*t637 - t454;
+  const Scalar t639 = Scalar(31.1832)*t439 + t440 - Scalar(32.5)*c4*t632 - s4*t631;
+  const Scalar t640 = t428 - t633;
+  const Scalar t641 = t417 - t630;
+  const Scalar t642 = qd[0]*t480 - qd[3]*t10 - qd[4]*t0;
+  const Scalar t643 = qd[1] + qd[2];
+  const Scalar t644 = qd[3]*t584 + qd[4]*t621 + qd[5]*t638;
+  const Scalar t645 = qd[2]*t166 + qd[3]*t217 + qd[4]*t262 + qd[5]*t282;
+  const Scalar t646 = qd[3]*t296 + qd[4]*t310 + qd[5]*t324;
+  const Scalar t647 = qd[2]*t296 - qd[5]*t369;
+  const Scalar t648 = qd[2]*t310 - qd[5]*t381;
+  const Scalar t649 = qd[2]*t324 - qd[3]*t369 - qd[4]*t381;
+  const Scalar t650 = qd[1]*t522 + qd[2]*t544 + qd[3]*t586 + qd[4]*t622
+      - Scalar(0.005634437683119224)*qd[5]*t639;
+  const Scalar t651 = qd[3]*t219 + qd[4]*t264 + qd[5]*t283;
+  const Scalar t652 = qd[3]*t297 + qd[4]*t311 - qd[5]*t325;
+  const Scalar t653 = qd[4]*t353 + qd[5]*t370;
+  const Scalar t654 = qd[2]*t545 - qd[3]*t587;
+  const Scalar t655 = qd[0]*t523 + qd[2]*t168 + qd[3]*t220 + qd[4]*t265 + qd[5]*t283;
+  const Scalar t656 = qd[0]*t545 + qd[3]*t298 + qd[5]*t326;
+  const Scalar t657 = qd[0]*t587 + qd[4]*t354 + qd[5]*t370 - qd[2]*t298;
+  const Scalar t658 = qd[0]*t623 + qd[2]*t312 + qd[5]*t383;
+  const Scalar t659 = qd[2]*t326 - qd[3]*t370;
+  const Scalar t660 = qd[1]*t524 + qd[2]*t546 - qd[4]*t624 - qd[5]*t640;
+  const Scalar t661 = qd[0]*t524 + qd[2]*t169 + qd[3]*t221 + qd[4]*t266 + qd[5]*t284;
+  const Scalar t662 = qd[0]*t546 + qd[1]*t169 + qd[3]*t299 + qd[4]*t313 + qd[5]*t327;
+  const Scalar t663 = qd[0]*t588 + qd[4]*t355 + qd[5]*t371;
+  const Scalar t664 = qd[1]*t221 + qd[2]*t299;
+  const Scalar t665 = qd[0]*t624 - qd[1]*t266 - qd[2]*t313;
+  const Scalar t666 = qd[3]*t355 - qd[5]*t375;
+  const Scalar t667 = qd[0]*t640 - qd[1]*t284 - qd[2]*t327;
+  const Scalar t668 = qd[3]*t371 - qd[4]*t375;
+  const Scalar t669 = qd[2]*t547 - qd[3]*t589 - qd[4]*t625 - qd[5]*t641;
+  const Scalar t670 = qd[0]*t525 + qd[2]*t170 + qd[3]*t222 + qd[4]*t267 + qd[5]*t285;
+  const Scalar t671 = qd[0]*t547 + qd[3]*t300 + qd[4]*t314 + qd[5]*t328;
+  const Scalar t672 = qd[0]*t589 + qd[4]*t356 + qd[5]*t372 - qd[2]*t300;
+  const Scalar t673 = qd[0]*t625 + qd[3]*t356 - qd[2]*t314;
+  const Scalar t674 = qd[0]*t641 + qd[3]*t372 - qd[2]*t328;
+  const Scalar t675 = qd[3]*t561 - qd[4]*t15 - t480*t643;
+  const Scalar t676 = qd[0]*t561 + t10*t643 - qd[4]*s5;
+  const Scalar t677 = qd[0]*t15 + qd[3]*s5 - t0*t643;
+  C[0] = Scalar(0.002352)*t644 + Scalar(0.004704)*qd[0]*t454 - Scalar(0.0106736385)*qd[2]*t541
+      - Scalar(0.5790688155)*qd[1]*t521;
+  C[1] = -Scalar(0.116955733)*t645 - Scalar(0.233911466)*qd[1]*t96
+      - Scalar(0.5790688155)*qd[0]*t521;
+  C[2] = -Scalar(0.0106736385)*qd[0]*t541 - Scalar(0.116955733)*qd[1]*t166 - Scalar(2.9232e-05)*t646
+      - Scalar(5.8464e-05)*qd[2]*t111;
+  C[3] = Scalar(0.002352)*qd[0]*t584 - Scalar(0.00022)*qd[4]*t351 - Scalar(0.116955733)*qd[1]*t217
+      - Scalar(2.9232e-05)*t647 - Scalar(4e-05)*qd[3]*t137;
+  C[4] = Scalar(0.002352)*qd[0]*t621 + Scalar(5.8464e-05)*qd[4]*t148 - Scalar(0.00022)*qd[3]*t351
+      - Scalar(0.116955733)*qd[1]*t262 - Scalar(2.9232e-05)*t648;
+  C[5] = Scalar(0.002352)*qd[0]*t638 - Scalar(0.116955733)*qd[1]*t282 - Scalar(2.9232e-05)*t649;
+  C[6] = Scalar(0.0035496)*t650 + Scalar(0.0070992)*qd[0]*t443;
+  C[7] = Scalar(0.00024216)*qd[1]*t87 + Scalar(0.0035496)*qd[0]*t522
+      + Scalar(0.744246162)*qd[2]*t167 - Scalar(0.00012108)*t651;
+  C[8] = Scalar(0.0035496)*qd[0]*t544 + Scalar(0.372123081)*qd[2]*t108
+      + Scalar(0.744246162)*qd[1]*t167 - Scalar(0.1860615405)*t652;
+  C[9] = Scalar(0.0035496)*qd[0]*t586 + Scalar(4e-05)*qd[3]*t132 - Scalar(0.00012108)*qd[1]*t219
+      - Scalar(0.1860615405)*qd[2]*t297 - Scalar(2e-05)*t653;
+  C[10] = Scalar(0.000621792)*qd[5]*t382 + Scalar(0.0035496)*qd[0]*t622
+      - Scalar(0.00012108)*qd[1]*t264 - Scalar(0.001243584)*qd[4]*t141
+      - Scalar(0.1860615405)*qd[2]*t311 - Scalar(2e-05)*qd[3]*t353;
+  C[11] = Scalar(0.000621792)*qd[4]*t382 + Scalar(0.1860615405)*qd[2]*t325
+      - Scalar(0.00012108)*qd[1]*t283 - Scalar(2e-05)*qd[0]*t639 - Scalar(2e-05)*qd[3]*t370;
+  C[12] = Scalar(2.9232e-05)*qd[4]*t623 + Scalar(2e-05)*t654 + Scalar(4e-05)*qd[0]*t440
+      - Scalar(0.00012108)*qd[1]*t523 - Scalar(2e-05)*qd[5]*t639;
+  C[13] = Scalar(0.00024216)*qd[1]*t84 - Scalar(0.00012108)*t655;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t312 + Scalar(2e-05)*t656 - Scalar(0.00012108)*qd[1]*t168
+      - Scalar(4e-05)*qd[2]*t106;
+  C[15] = Scalar(4e-05)*qd[3]*t129 - Scalar(0.00012108)*qd[1]*t220 - Scalar(2e-05)*t657;
+  C[16] = Scalar(2.9232e-05)*t658 - Scalar(0.00012108)*qd[1]*t265 - Scalar(2e-05)*qd[3]*t354
+      - Scalar(5.8464e-05)*qd[4]*t138;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t383 + Scalar(2e-05)*t659 - Scalar(0.00012108)*qd[1]*t283
+      - Scalar(2e-05)*qd[0]*t639;
+  C[18] = Scalar(2e-05)*qd[3]*t588 - Scalar(0.0002)*t660 - Scalar(0.0004)*qd[0]*t428;
+  C[19] = Scalar(0.0004)*qd[1]*t75 - Scalar(0.0002)*t661;
+  C[20] = Scalar(0.0004)*qd[2]*t104 - Scalar(0.0002)*t662;
+  C[21] = Scalar(2e-05)*t663 - Scalar(0.0002)*t664 - Scalar(4e-05)*qd[3]*t123;
+  C[22] = Scalar(0.0002)*t665 + Scalar(2e-05)*t666;
+  C[23] = Scalar(0.0002)*t667 + Scalar(2e-05)*t668;
+  C[24] = Scalar(2e-05)*t669 + Scalar(4e-05)*qd[0]*t417 - Scalar(0.00012108)*qd[1]*t525;
+  C[25] = Scalar(0.00024216)*qd[1]*t66 - Scalar(0.00012108)*t670;
+  C[26] = Scalar(2e-05)*t671 - Scalar(0.00012108)*qd[1]*t170 - Scalar(4e-05)*qd[2]*t102;
+  C[27] = Scalar(4e-05)*qd[3]*t117 - Scalar(0.00012108)*qd[1]*t222 - Scalar(2e-05)*t672;
+  C[28] = -Scalar(0.00012108)*qd[1]*t267 - Scalar(2e-05)*t673;
+  C[29] = -Scalar(0.00012108)*qd[1]*t285 - Scalar(2e-05)*t674;
+  C[30] = Scalar(2e-05)*t675;
+  C[31] = -Scalar(2e-05)*t642;
+  C[32] = -Scalar(2e-05)*t642;
+  C[33] = Scalar(2e-05)*t676;
+  C[34] = -Scalar(2e-05)*t677;
+  C[35] = Scalar(0);
+}
+
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
+// dM/dt - 2 C is skew-symmetric (row-major).
+// 1362 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt.
+template <class Scalar>
+void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
+  State<Scalar> x;
+  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+      Scalar(q[1] + q[2])};
+  Scalar sines[6], cosines[6];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.s[5] = sines[4]; x.c[5] = cosines[4];
+  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
+  coriolis_matrix(x, qd, C);
+}
+
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
+// (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// From a precomputed State (see make_state): 1179 mul, 788 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c6 = x.c[5];
+  const Scalar s6 = x.s[5];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
+  // Link 6, outward
+  const Scalar t2 = c6*t0;
+  const Scalar t3 = c4*s6;
+  const Scalar t4 = t2 + t3;
+  const Scalar t5 = s6*t0;
+  const Scalar t6 = c4*c6;
+  const Scalar t7 = t6 - t5;
+  const Scalar t8 = c6*s5;
+  const Scalar t9 = s5*s6;
+  // Link 4, inward
+  const Scalar t10 = c4*s5;
+  const Scalar t11 = c4*s23;
+  const Scalar t12 = s23*s4;
+  // Link 5, outward
+  const Scalar t13 = c5*t11;
+  const Scalar t14 = c23*s5;
+  const Scalar t15 = t13 + t14;
+  const Scalar t16 = c23*c5;
+  const Scalar t17 = s5*t11;
+  const Scalar t18 = t16 - t17;
+  // Link 6, outward
+  const Scalar t19 = s6*t12;
+  const Scalar t20 = c6*t15;
+  const Scalar t21 = t20 - t19;
+  const Scalar t22 = c6*t12;
+  const Scalar t23 = s6*t15;
+  const Scalar t24 = t22 + t23;
+  const Scalar t25 = c2*s2;
+  const Scalar t26 = (c2*c2);
+  const Scalar t27 = Scalar(0.027505605189180073)*t25 - t26;
+  const Scalar t28 = (s2*s2);
+  const Scalar t29 = t25 - Scalar(0.027505605189180073)*t28;
+  // Link 2, outward
+  const Scalar t30 = Scalar(140.0332052203065)*t25 + t26;
+  const Scalar t31 = Scalar(15.21875) - t30;
+  const Scalar t32 = Scalar(140.0332052203065)*t28 + t25;
+  const Scalar t33 = Scalar(553.2963152538314) - t32;
+  const Scalar t34 = t26 - t28;
+  const Scalar t35 = Scalar(225.6396779918864)*t25 + t34;
   // Link 3, outward
   const Scalar t36 = s3*t25;
   const Scalar t37 = c3*t26 - t36;
@@ -781,8 +1747,8 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t73 = c5*t66 - Scalar(0.6228977201943441)*t72;
   // Link 4, inward
   const Scalar t74 = c5*t56;
-  const Scalar t75 = t45 - Scalar(1.3333333333333333)*t74;
-  const Scalar t76 = Scalar(1.6054)*s5*t66 - Scalar(0.75)*t75;
+  const Scalar t75 = Scalar(0.75)*t45 - t74;
+  const Scalar t76 = Scalar(1.6054)*s5*t66 - t75;
   const Scalar t77 = c4*t69 - s4*t54;
   const Scalar t78 = c4*t54 + s4*t69;
   const Scalar t79 = t76 - Scalar(0.14616)*t78;
@@ -819,7 +1785,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t103 = -Scalar(6.054)*t101 - t65;
   const Scalar t104 = Scalar(10)*t72 + c5*t102;
   // Link 4, inward
-  const Scalar t105 = -Scalar(0.1)*s5*t102 - Scalar(0.75)*t75;
+  const Scalar t105 = -Scalar(0.1)*s5*t102 - t75;
   const Scalar t106 = t78 - Scalar(6.841817186644773)*t105;
   const Scalar t107 = Scalar(1.4616)*t83 + c4*t103 - s4*t104;
   // Link 3, inward
@@ -866,7 +1832,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 3, inward
   const Scalar t140 = c3*t10 + c5*s3;
   const Scalar t141 = c3*c5 - s3*t10;
-  const Scalar t142 = Scalar(0.04701250578971746)*t139 - t141;
+  const Scalar t142 = t139 - Scalar(21.27093596059113)*t141;
   // Link 2, inward
   const Scalar t143 = c2*t140 + s2*t141;
   const Scalar t144 = c3*t1;
@@ -897,1192 +1863,210 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
       + c4*t158;
   // Link 2, inward
   const Scalar t164 = t89 - Scalar(0.02674156060059174)*t92;
-  const Scalar t165 = Scalar(0.0009997628760960353)*c3*t161 + Scalar(1)
-      - Scalar(0.0006840194828243263)*s3*t162 - Scalar(0.02126589211321518)*t94;
+  const Scalar t165 = Scalar(1.4616)*c3*t161 + Scalar(1461.9466625) - Scalar(31.0896)*t94 - s3*t162;
   const Scalar t166 = Scalar(1.4616)*s3*t161 + Scalar(10.44) + c3*t162 - Scalar(2012.291325)*t87;
-  // Link 1, inward
-  const Scalar t167 = c2*t165 - Scalar(0.0002499407190240088)*t112
-      - Scalar(0.0006840194828243263)*s2*t166 - Scalar(3.951179396225066)*t164 - t97;
-  const Scalar t168 = t87 - Scalar(0.00010749131683127175)*t163 - Scalar(0.0001626881080241298)*t88
-      - Scalar(0.25)*t109;
-  const Scalar t169 = Scalar(0.6607201850016517)*t163 + t85 - Scalar(0.16518004625041294)*t107;
-  const Scalar t170 = Scalar(3)*t160 + t105 + t76;
-  const Scalar t171 = Scalar(0.6607201850016517)*t158 + t67 - Scalar(0.16518004625041294)*t103;
   // Link 5, outward
-  const Scalar t172 = t0 - s5;
-  const Scalar t173 = c5 + t1;
-  const Scalar t174 = t172*t173;
-  const Scalar t175 = s4 - t174;
-  const Scalar t176 = (t172*t172) + t52;
-  const Scalar t177 = c4*t173;
-  const Scalar t178 = t177 - t98;
+  const Scalar t167 = t0 - s5;
+  const Scalar t168 = c5 + t1;
+  const Scalar t169 = t167*t168;
+  const Scalar t170 = s4 - t169;
+  const Scalar t171 = (t167*t167) + t52;
+  const Scalar t172 = c4*t168;
+  const Scalar t173 = t172 - t98;
   // Link 6, outward
-  const Scalar t179 = t6 - s6*t172;
-  const Scalar t180 = t173*t179;
-  const Scalar t181 = c6*t172 + t3;
-  const Scalar t182 = t173*t181;
+  const Scalar t174 = t6 - s6*t167;
+  const Scalar t175 = t168*t174;
+  const Scalar t176 = c6*t167 + t3;
+  const Scalar t177 = t168*t176;
   // Link 6, inward
-  const Scalar t183 = c6*t180 + s6*t182;
-  const Scalar t184 = c6*t182 - s6*t180;
+  const Scalar t178 = c6*t175 + s6*t177;
+  const Scalar t179 = c6*t177 - s6*t175;
   // Link 5, inward
-  const Scalar t185 = Scalar(0.16518004625041294)*t183 + t98;
-  const Scalar t186 = t177 - Scalar(0.3771022798056559)*t185;
-  const Scalar t187 = Scalar(1.936564096175408)*t44 + t186;
-  const Scalar t188 = Scalar(0.1)*t10 + c4*t172;
-  const Scalar t189 = Scalar(0.062289772019434406)*t184 + s4;
-  const Scalar t190 = t174 - Scalar(2.6518004625041294)*t189;
-  const Scalar t191 = Scalar(5.1353815659068385)*t49 - t190;
-  const Scalar t192 = c5*t175 + s5*t176;
-  const Scalar t193 = c5*t176 - s5*t175;
+  const Scalar t180 = Scalar(0.16518004625041294)*t178 + t98;
+  const Scalar t181 = t172 - Scalar(0.3771022798056559)*t180;
+  const Scalar t182 = Scalar(1.936564096175408)*t44 + t181;
+  const Scalar t183 = Scalar(0.1)*t10 + c4*t167;
+  const Scalar t184 = Scalar(0.062289772019434406)*t179 + s4;
+  const Scalar t185 = t169 - Scalar(2.6518004625041294)*t184;
+  const Scalar t186 = Scalar(5.1353815659068385)*t49 - t185;
+  const Scalar t187 = c5*t170 + s5*t171;
+  const Scalar t188 = c5*t171 - s5*t170;
   // Link 4, inward
-  const Scalar t194 = s5*t188;
-  const Scalar t195 = Scalar(0.21052631578947367)*t194 + c4;
-  const Scalar t196 = t195 - Scalar(0.33797894736842105)*c5*t187;
-  const Scalar t197 = Scalar(0.1862769230769231)*t191 + s4;
-  const Scalar t198 = c5*t188;
-  const Scalar t199 = t45 - Scalar(1.3333333333333333)*t198;
-  const Scalar t200 = Scalar(1.6054)*s5*t187 - Scalar(0.75)*t199;
-  const Scalar t201 = c4*t192 + s4*t178;
-  const Scalar t202 = c4*t178 - s4*t192;
-  const Scalar t203 = t200 - Scalar(0.14616)*t202;
+  const Scalar t189 = s5*t183;
+  const Scalar t190 = Scalar(0.21052631578947367)*t189 + c4;
+  const Scalar t191 = t190 - Scalar(0.33797894736842105)*c5*t182;
+  const Scalar t192 = Scalar(0.1862769230769231)*t186 + s4;
+  const Scalar t193 = c5*t183;
+  const Scalar t194 = Scalar(0.75)*t45 - t193;
+  const Scalar t195 = Scalar(1.6054)*s5*t182 - t194;
+  const Scalar t196 = c4*t187 + s4*t173;
+  const Scalar t197 = c4*t173 - s4*t187;
+  const Scalar t198 = t195 - Scalar(0.14616)*t197;
   // Link 3, inward
-  const Scalar t204 = Scalar(1) - Scalar(0.11349753694581281)*t201;
-  const Scalar t205 = Scalar(0.003341862043757506)*t193 + Scalar(1);
-  const Scalar t206 = Scalar(3.7712614484722544) + t202 - Scalar(1.042227866286975)*s4*t197
-      - Scalar(1.523256112265579)*c4*t196;
-  const Scalar t207 = Scalar(21.334975369458128)*t201 + t193;
-  const Scalar t208 = Scalar(0.04497230769230769)*t207 + Scalar(286.24852384615383)*t42 + c4*t197
-      - Scalar(1.4615384615384615)*s4*t196;
-  const Scalar t209 = c3*t204 - Scalar(33.962364532019706)*s3*t205;
-  const Scalar t210 = Scalar(0.029444357416787054)*s3*t204 + c3*t205;
+  const Scalar t199 = Scalar(1) - Scalar(0.11349753694581281)*t196;
+  const Scalar t200 = Scalar(0.003341862043757506)*t188 + Scalar(1);
+  const Scalar t201 = Scalar(3.7712614484722544) + t197 - Scalar(1.042227866286975)*s4*t192
+      - Scalar(1.523256112265579)*c4*t191;
+  const Scalar t202 = Scalar(21.334975369458128)*t196 + t188;
+  const Scalar t203 = Scalar(0.04497230769230769)*t202 + Scalar(286.24852384615383)*t42 + c4*t192
+      - Scalar(1.4615384615384615)*s4*t191;
+  const Scalar t204 = c3*t199 - Scalar(33.962364532019706)*s3*t200;
+  const Scalar t205 = Scalar(0.029444357416787054)*s3*t199 + c3*t200;
   // Link 2, inward
-  const Scalar t211 = c2*t209;
-  const Scalar t212 = s2*t210;
-  const Scalar t213 = t211 - Scalar(33.962364532019706)*t212;
-  const Scalar t214 = t89 - Scalar(0.006685390150147935)*t213;
-  const Scalar t215 = Scalar(1.9058021010241366)*t209 + t202;
-  const Scalar t216 = Scalar(1) - Scalar(0.001710048707060816)*c3*t203
-      - Scalar(0.005316473028303795)*t215 - Scalar(0.0053324790842018835)*s3*t206;
-  const Scalar t217 = Scalar(3.11832)*c3*t206 + Scalar(4.176) - Scalar(201.2291325)*t210 - s3*t203;
-  // Link 1, inward
-  const Scalar t218 = c2*t216 - Scalar(0.00017100487070608158)*t138
-      - Scalar(0.001710048707060816)*s2*t217 - Scalar(3.951179396225066)*t214 - t97;
-  const Scalar t219 = t133 - Scalar(9303.077025)*t210;
-  const Scalar t220 = Scalar(0.16518004625041294)*t219 + Scalar(5.368351503138421)*t208 + t88;
-  const Scalar t221 = Scalar(0.16518004625041294)*t130 + Scalar(5.368351503138421)*t208 + t85;
-  const Scalar t222 = t76 - Scalar(0.1)*t124 - t200;
-  const Scalar t223 = Scalar(0.16518004625041294)*t118 + t191 + t67;
+  const Scalar t206 = c2*t204;
+  const Scalar t207 = s2*t205;
+  const Scalar t208 = t206 - Scalar(33.962364532019706)*t207;
+  const Scalar t209 = t89 - Scalar(0.006685390150147935)*t208;
+  const Scalar t210 = Scalar(1.9058021010241366)*t204 + t197;
+  const Scalar t211 = Scalar(584.778665) - Scalar(3.10896)*t210 - Scalar(3.11832)*s3*t201 - c3*t198;
+  const Scalar t212 = Scalar(3.11832)*c3*t201 + Scalar(4.176) - Scalar(201.2291325)*t205 - s3*t198;
   // Link 5, outward
-  const Scalar t224 = Scalar(1) + c4;
-  const Scalar t225 = (t224*t224) + t51;
-  const Scalar t226 = t1*t224;
-  const Scalar t227 = t1 + t226;
+  const Scalar t213 = Scalar(1) + c4;
+  const Scalar t214 = (t213*t213) + t51;
+  const Scalar t215 = t1*t213;
+  const Scalar t216 = t1 + t215;
   // Link 6, outward
-  const Scalar t228 = c6*t224 - t5;
-  const Scalar t229 = t1*t228;
-  const Scalar t230 = s6*t224 + t2;
-  const Scalar t231 = t1*t230;
+  const Scalar t217 = c6*t213 - t5;
+  const Scalar t218 = t1*t217;
+  const Scalar t219 = s6*t213 + t2;
+  const Scalar t220 = t1*t219;
   // Link 6, inward
-  const Scalar t232 = c6*t229 + s6*t231;
-  const Scalar t233 = c6*t231 - s6*t229;
+  const Scalar t221 = c6*t218 + s6*t220;
+  const Scalar t222 = c6*t220 - s6*t218;
   // Link 5, inward
-  const Scalar t234 = t232 - Scalar(16.054)*t226;
-  const Scalar t235 = t1 - Scalar(0.16518004625041294)*t234;
-  const Scalar t236 = Scalar(5.1353815659068385)*t44 + t235;
-  const Scalar t237 = Scalar(10)*t0*t224 + t0;
-  const Scalar t238 = t57 - Scalar(0.16518004625041294)*t233;
-  const Scalar t239 = t68 - s5*t225;
-  const Scalar t240 = c5*t225 + t70;
-  const Scalar t241 = s5*t237;
-  const Scalar t242 = c5*t236 - Scalar(0.16518004625041294)*t241;
+  const Scalar t223 = t221 - Scalar(16.054)*t215;
+  const Scalar t224 = t1 - Scalar(0.16518004625041294)*t223;
+  const Scalar t225 = Scalar(5.1353815659068385)*t44 + t224;
+  const Scalar t226 = Scalar(10)*t0*t213 + t0;
+  const Scalar t227 = t57 - Scalar(0.16518004625041294)*t222;
+  const Scalar t228 = t68 - s5*t214;
+  const Scalar t229 = c5*t214 + t70;
+  const Scalar t230 = s5*t226;
+  const Scalar t231 = c5*t225 - Scalar(0.16518004625041294)*t230;
   // Link 4, inward
-  const Scalar t243 = c5*t237;
-  const Scalar t244 = t45 - Scalar(0.13333333333333333)*t243;
-  const Scalar t245 = Scalar(6.054)*s5*t236 - Scalar(7.5)*t244;
-  const Scalar t246 = c4*t239 - s4*t227;
-  const Scalar t247 = c4*t227 + s4*t239;
-  const Scalar t248 = t245 - Scalar(1.4616)*t247;
+  const Scalar t232 = c5*t226;
+  const Scalar t233 = Scalar(7.5)*t45 - t232;
+  const Scalar t234 = Scalar(6.054)*s5*t225 - t233;
+  const Scalar t235 = c4*t228 - s4*t216;
+  const Scalar t236 = c4*t216 + s4*t228;
+  const Scalar t237 = t234 - Scalar(1.4616)*t236;
   // Link 3, inward
-  const Scalar t249 = Scalar(0.11349753694581281)*t246 + Scalar(1);
-  const Scalar t250 = Scalar(0.003341862043757506)*t240 + Scalar(1);
-  const Scalar t251 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t247 + c4*t242
-      + s4*t238;
-  const Scalar t252 = t240 - Scalar(21.334975369458128)*t246;
-  const Scalar t253 = c4*t238 - Scalar(0.24142715559960357)*t252 - Scalar(1536.682693260654)*t42
-      - s4*t242;
-  const Scalar t254 = c3*t249 - Scalar(33.962364532019706)*s3*t250;
-  const Scalar t255 = Scalar(0.029444357416787054)*s3*t249 + c3*t250;
+  const Scalar t238 = Scalar(0.11349753694581281)*t235 + Scalar(1);
+  const Scalar t239 = Scalar(0.003341862043757506)*t229 + Scalar(1);
+  const Scalar t240 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t236 + c4*t231
+      + s4*t227;
+  const Scalar t241 = t229 - Scalar(21.334975369458128)*t235;
+  const Scalar t242 = c4*t227 - Scalar(0.24142715559960357)*t241 - Scalar(1536.682693260654)*t42
+      - s4*t231;
+  const Scalar t243 = c3*t238 - Scalar(33.962364532019706)*s3*t239;
+  const Scalar t244 = Scalar(0.029444357416787054)*s3*t238 + c3*t239;
   // Link 2, inward
-  const Scalar t256 = c2*t254;
-  const Scalar t257 = s2*t255;
-  const Scalar t258 = t256 - Scalar(33.962364532019706)*t257;
-  const Scalar t259 = t89 - Scalar(0.006685390150147935)*t258;
-  const Scalar t260 = Scalar(1.9058021010241366)*t254 + t247;
-  const Scalar t261 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t248
-      - Scalar(0.001035263487254618)*s3*t251 - Scalar(0.005316473028303795)*t260;
-  const Scalar t262 = Scalar(41.76) + Scalar(6.054)*c3*t251 - Scalar(2012.291325)*t255 - s3*t248;
-  // Link 1, inward
-  const Scalar t263 = Scalar(0.0002499407190240088)*t149 + c2*t261
-      - Scalar(0.00017100487070608158)*s2*t262 - Scalar(3.951179396225066)*t259 - t97;
-  const Scalar t264 = Scalar(299.234375)*t255 + t142;
-  const Scalar t265 = t88 - Scalar(5.1353815659068385)*t264 - t253;
-  const Scalar t266 = t85 - Scalar(0.24142715559960357)*t139 - t253;
-  const Scalar t267 = t76 - Scalar(0.1)*t245;
-  const Scalar t268 = t67 - t238;
+  const Scalar t245 = c2*t243;
+  const Scalar t246 = s2*t244;
+  const Scalar t247 = t245 - Scalar(33.962364532019706)*t246;
+  const Scalar t248 = t89 - Scalar(0.006685390150147935)*t247;
+  const Scalar t249 = Scalar(1.9058021010241366)*t243 + t236;
+  const Scalar t250 = Scalar(5847.78665) - Scalar(31.0896)*t249 - Scalar(6.054)*s3*t240 - c3*t237;
+  const Scalar t251 = Scalar(41.76) + Scalar(6.054)*c3*t240 - Scalar(2012.291325)*t244 - s3*t237;
   // Link 6, outward
-  const Scalar t269 = Scalar(1) + t1;
-  const Scalar t270 = t269*t7;
-  const Scalar t271 = t269*t4;
+  const Scalar t252 = Scalar(1) + t1;
+  const Scalar t253 = t252*t7;
+  const Scalar t254 = t252*t4;
   // Link 6, inward
-  const Scalar t272 = c6*t270 + s6*t271;
-  const Scalar t273 = c6*t271 - s6*t270;
+  const Scalar t255 = c6*t253 + s6*t254;
+  const Scalar t256 = c6*t254 - s6*t253;
   // Link 5, inward
-  const Scalar t274 = t55 - Scalar(0.062289772019434406)*t272;
-  const Scalar t275 = t57 - Scalar(0.16518004625041294)*t273;
-  const Scalar t276 = c5*t274 - Scalar(0.6228977201943441)*t72;
+  const Scalar t257 = t55 - Scalar(0.062289772019434406)*t255;
+  const Scalar t258 = t57 - Scalar(0.16518004625041294)*t256;
+  const Scalar t259 = c5*t257 - Scalar(0.6228977201943441)*t72;
   // Link 4, inward
-  const Scalar t277 = Scalar(1.6054)*s5*t274 - Scalar(0.75)*t75;
-  const Scalar t278 = t78 - Scalar(6.841817186644773)*t277;
+  const Scalar t260 = Scalar(1.6054)*s5*t257 - t75;
+  const Scalar t261 = t78 - Scalar(6.841817186644773)*t260;
   // Link 3, inward
-  const Scalar t279 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t276
-      + Scalar(5.150842418235877)*t78 + s4*t275;
-  const Scalar t280 = c4*t275 - Scalar(1536.682693260654)*t84 - Scalar(2.6518004625041294)*s4*t276;
+  const Scalar t262 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t259
+      + Scalar(5.150842418235877)*t78 + s4*t258;
+  const Scalar t263 = c4*t258 - Scalar(1536.682693260654)*t84 - Scalar(2.6518004625041294)*s4*t259;
   // Link 2, inward
-  const Scalar t281 = Scalar(0.0002499407190240088)*c3*t278 + Scalar(1)
-      - Scalar(0.001035263487254618)*s3*t279 - Scalar(0.005316473028303795)*t94;
-  const Scalar t282 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t279 + s3*t278
+  const Scalar t264 = Scalar(4000.948720580186) + c3*t261 - Scalar(21.27093596059113)*t94
+      - Scalar(4.142036124794745)*s3*t262;
+  const Scalar t265 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t262 + s3*t261
       - Scalar(1376.7729371921182)*t87;
-  // Link 1, inward
-  const Scalar t283 = c2*t281 - Scalar(0.0002499407190240088)*s2*t282
-      - Scalar(3.951179396225066)*t93 - t97;
-  const Scalar t284 = t85 - t280;
-  const Scalar t285 = t76 - t277;
-  const Scalar t286 = t67 - t275;
   // Link 5, inward
-  const Scalar t287 = t186 - Scalar(0.09104273078360534)*s4;
-  const Scalar t288 = -Scalar(1.4616)*t99 - Scalar(6.054)*t190;
+  const Scalar t266 = t181 - Scalar(0.09104273078360534)*s4;
+  const Scalar t267 = -Scalar(4.142036124794745)*t185 - t99;
   // Link 4, inward
-  const Scalar t289 = t195 - Scalar(0.33797894736842105)*c5*t287;
-  const Scalar t290 = Scalar(0.03076923076923077)*t288 + s4;
-  const Scalar t291 = Scalar(1.6054)*s5*t287 - Scalar(0.75)*t199;
-  const Scalar t292 = t202 - Scalar(6.841817186644773)*t291;
-  const Scalar t293 = Scalar(0.04497230769230769)*t207 + c4*t290
-      - Scalar(1.4615384615384615)*s4*t289;
+  const Scalar t268 = t190 - Scalar(0.33797894736842105)*c5*t266;
+  const Scalar t269 = Scalar(0.04497230769230769)*t267 + s4;
+  const Scalar t270 = Scalar(1.6054)*s5*t266 - t194;
+  const Scalar t271 = t197 - Scalar(6.841817186644773)*t270;
+  const Scalar t272 = Scalar(0.04497230769230769)*t202 + c4*t269
+      - Scalar(1.4615384615384615)*s4*t268;
   // Link 3, inward
-  const Scalar t294 = Scalar(3.7712614484722544) + t202 - Scalar(1.042227866286975)*s4*t290
-      - Scalar(1.523256112265579)*c4*t289;
+  const Scalar t273 = Scalar(0.26516326530612244)*t197 + Scalar(1)
+      - Scalar(0.2763605442176871)*s4*t269 - Scalar(0.4039115646258503)*c4*t268;
   // Link 2, inward
-  const Scalar t295 = c3*t292 - Scalar(21.27093596059113)*t215 - Scalar(21.334975369458128)*s3*t294;
-  const Scalar t296 = Scalar(21.334975369458128)*c3*t294 + s3*t292
-      - Scalar(1376.7729371921182)*t210;
-  // Link 1, inward
-  const Scalar t297 = Scalar(105.68576388888889)*t213 + c2*t295 - Scalar(0.6841817186644773)*t138
-      - s2*t296 - t112;
-  const Scalar t298 = Scalar(0.00010749131683127175)*t219 + Scalar(0.003493467797016332)*t293
-      + t109;
-  const Scalar t299 = t107 - Scalar(32.5)*t293 - t130;
-  const Scalar t300 = t105 - Scalar(0.1)*t124 - t291;
-  const Scalar t301 = t103 - t118 - t288;
+  const Scalar t274 = c3*t271 - Scalar(21.27093596059113)*t210 - Scalar(80.45977011494253)*s3*t273;
+  const Scalar t275 = Scalar(0.012428571428571428)*s3*t271 + c3*t273
+      - Scalar(17.111320790816325)*t205;
   // Link 5, inward
-  const Scalar t302 = s4 - Scalar(4.142036124794745)*t235;
-  const Scalar t303 = Scalar(6.054)*t101 - t233;
-  const Scalar t304 = Scalar(0.6841817186644773)*t241 + c5*t302;
+  const Scalar t276 = s4 - Scalar(4.142036124794745)*t224;
+  const Scalar t277 = t101 - Scalar(0.16518004625041294)*t222;
+  const Scalar t278 = Scalar(0.6841817186644773)*t230 + c5*t276;
   // Link 4, inward
-  const Scalar t305 = -Scalar(5.1313628899835795)*t244 - s5*t302;
-  const Scalar t306 = t247 - t305;
-  const Scalar t307 = Scalar(0.6841817186644773)*c4*t303 + s4*t304 - t252;
+  const Scalar t279 = -Scalar(0.6841817186644773)*t233 - s5*t276;
+  const Scalar t280 = t236 - t279;
+  const Scalar t281 = Scalar(4.142036124794745)*c4*t277 + s4*t278 - t241;
   // Link 3, inward
-  const Scalar t308 = Scalar(0.6841817186644773)*s4*t303 + Scalar(21.334975369458128)*t247
-      + Scalar(80.45977011494253) - c4*t304;
+  const Scalar t282 = Scalar(21.334975369458128)*t236 + Scalar(4.142036124794745)*s4*t277
+      + Scalar(80.45977011494253) - c4*t278;
   // Link 2, inward
-  const Scalar t309 = c3*t306 - Scalar(21.27093596059113)*t260 - s3*t308;
-  const Scalar t310 = c3*t308 + s3*t306 - Scalar(1376.7729371921182)*t255;
-  // Link 1, inward
-  const Scalar t311 = Scalar(105.68576388888889)*t258 + c2*t309 + t149 - s2*t310 - t112;
-  const Scalar t312 = t109 - Scalar(0.0001571093086805868)*t307 - Scalar(0.003341862043757506)*t264;
-  const Scalar t313 = Scalar(0.6841817186644773)*t107 + t139 + t307;
-  const Scalar t314 = t105 - Scalar(0.14616)*t305;
-  const Scalar t315 = t103 + t303;
+  const Scalar t283 = c3*t280 - Scalar(21.27093596059113)*t249 - s3*t282;
+  const Scalar t284 = c3*t282 + s3*t280 - Scalar(1376.7729371921182)*t244;
   // Link 5, inward
-  const Scalar t316 = t100 - Scalar(0.062289772019434406)*t272;
-  const Scalar t317 = t101 - Scalar(0.16518004625041294)*t273;
-  const Scalar t318 = c5*t316 - Scalar(0.6228977201943441)*t72;
+  const Scalar t285 = t100 - Scalar(0.062289772019434406)*t255;
+  const Scalar t286 = t101 - Scalar(0.16518004625041294)*t256;
+  const Scalar t287 = c5*t285 - Scalar(0.6228977201943441)*t72;
   // Link 4, inward
-  const Scalar t319 = Scalar(1.6054)*s5*t316 - Scalar(0.75)*t75;
-  const Scalar t320 = t78 - Scalar(6.841817186644773)*t319;
-  const Scalar t321 = c4*t317 - Scalar(0.24142715559960357)*t83
-      - Scalar(2.6518004625041294)*s4*t318;
+  const Scalar t288 = Scalar(1.6054)*s5*t285 - t75;
+  const Scalar t289 = t78 - Scalar(6.841817186644773)*t288;
+  const Scalar t290 = c4*t286 - Scalar(0.24142715559960357)*t83
+      - Scalar(2.6518004625041294)*s4*t287;
   // Link 3, inward
-  const Scalar t322 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t318
-      + Scalar(5.150842418235877)*t78 + s4*t317;
+  const Scalar t291 = Scalar(0.051479591836734694)*s4*t286 + Scalar(0.13651360544217686)*c4*t287
+      + Scalar(0.26516326530612244)*t78 + Scalar(1);
   // Link 2, inward
-  const Scalar t323 = c3*t320 - Scalar(21.27093596059113)*t94 - Scalar(4.142036124794745)*s3*t322;
-  const Scalar t324 = Scalar(4.142036124794745)*c3*t322 + s3*t320 - Scalar(1376.7729371921182)*t87;
-  // Link 1, inward
-  const Scalar t325 = Scalar(105.68576388888889)*t92 + c2*t323 - s2*t324 - t112;
-  const Scalar t326 = Scalar(0.0006507524320965191)*t321 + t87 - t109;
-  const Scalar t327 = Scalar(6.054)*t321 + t107;
-  const Scalar t328 = t105 - t319;
-  const Scalar t329 = Scalar(6.054)*t317 + t103;
+  const Scalar t292 = c3*t289 - Scalar(21.27093596059113)*t94 - Scalar(80.45977011494253)*s3*t291;
+  const Scalar t293 = Scalar(0.012428571428571428)*s3*t289 + c3*t291
+      - Scalar(17.111320790816325)*t87;
   // Link 5, outward
-  const Scalar t330 = Scalar(1) + t114;
+  const Scalar t294 = Scalar(1) + t114;
   // Link 6, outward
-  const Scalar t331 = c6 + t9;
-  const Scalar t332 = c5*t331;
-  const Scalar t333 = t8 - s6;
-  const Scalar t334 = c5*t333;
+  const Scalar t295 = c6 + t9;
+  const Scalar t296 = c5*t295;
+  const Scalar t297 = t8 - s6;
+  const Scalar t298 = c5*t297;
   // Link 5, inward
-  const Scalar t335 = c6*t332 - s6*t334;
-  const Scalar t336 = c5 - Scalar(0.04523249502442555)*t335;
-  const Scalar t337 = c6*t334 + s6*t332 - Scalar(6.054)*t113;
-  const Scalar t338 = s5*t330 + t119;
-  const Scalar t339 = c5*t330 - t121;
-  const Scalar t340 = Scalar(0.497557445268681)*t114 + c5*t336;
-  const Scalar t341 = t113 - Scalar(2.009818181818182)*s5*t336;
+  const Scalar t299 = c6*t296 - s6*t298;
+  const Scalar t300 = c5 - Scalar(0.04523249502442555)*t299;
+  const Scalar t301 = c6*t298 + s6*t296 - Scalar(6.054)*t113;
+  const Scalar t302 = s5*t294 + t119;
+  const Scalar t303 = c5*t294 - t121;
+  const Scalar t304 = Scalar(0.497557445268681)*t114 + c5*t300;
+  const Scalar t305 = t113 - Scalar(2.009818181818182)*s5*t300;
   // Link 4, inward
-  const Scalar t342 = Scalar(2)*t0 + c4*t338;
-  const Scalar t343 = t98 - Scalar(0.5)*s4*t338;
-  const Scalar t344 = Scalar(0.04523249502442555)*s4*t337 + Scalar(2.8209878776913335)*t343
-      + c4*t340;
-  const Scalar t345 = Scalar(0.26574545454545456)*t343 + t341;
-  const Scalar t346 = c4*t337 - Scalar(1.4616)*t339 - Scalar(22.108)*s4*t340 - Scalar(31.1832)*t342;
+  const Scalar t306 = Scalar(2)*t0 + c4*t302;
+  const Scalar t307 = t98 - Scalar(0.5)*s4*t302;
+  const Scalar t308 = Scalar(0.04523249502442555)*s4*t301 + Scalar(2.8209878776913335)*t307
+      + c4*t304;
+  const Scalar t309 = Scalar(0.26574545454545456)*t307 + t305;
+  const Scalar t310 = c4*t301 - Scalar(1.4616)*t303 - Scalar(22.108)*s4*t304 - Scalar(31.1832)*t306;
   // Link 3, inward
-  const Scalar t347 = c3*t342 + s3*t339;
-  const Scalar t348 = c3*t339 - s3*t342;
+  const Scalar t311 = c3*t306 + s3*t303;
+  const Scalar t312 = c3*t303 - s3*t306;
   // Link 2, inward
-  const Scalar t349 = c2*t347 + s2*t348;
-  const Scalar t350 = Scalar(0.6113454545454545)*t347 + c3*t345 - Scalar(2.009818181818182)*s3*t344
-      - Scalar(5.652654545454546)*t343;
-  const Scalar t351 = Scalar(2.009818181818182)*c3*t344 + s3*t345 - Scalar(0.6113454545454545)*t348;
-  // Link 1, inward
-  const Scalar t352 = Scalar(0.13287272727272728)*t149 + c2*t350 - Scalar(0.09090909090909091)*t138
-      - Scalar(1.5938181818181818)*t349 - s2*t351;
-  const Scalar t353 = t142 + t348;
-  const Scalar t354 = t133 - Scalar(31.0896)*t353 - t346;
-  const Scalar t355 = t130 - Scalar(1.4616)*t139 - t346;
-  const Scalar t356 = t124 - Scalar(11)*t341;
-  const Scalar t357 = t118 - t337;
-  // Link 6, outward
-  const Scalar t358 = Scalar(1) + c5;
-  const Scalar t359 = t358*t9;
-  const Scalar t360 = t358*t8;
-  // Link 6, inward
-  const Scalar t361 = c6*t359 - s6*t360;
-  // Link 5, inward
-  const Scalar t362 = c6*t360 + s6*t359 - Scalar(6.054)*t113;
-  const Scalar t363 = c5*t361;
-  const Scalar t364 = s5*t361;
-  // Link 4, inward
-  const Scalar t365 = Scalar(31.1832)*t126 + c4*t363 - s4*t362;
-  const Scalar t366 = t126 - Scalar(0.6841817186644773)*t364;
-  const Scalar t367 = c4*t362 + s4*t363 - Scalar(1.4616)*t129;
-  // Link 2, inward
-  const Scalar t368 = c3*t366 - Scalar(0.6841817186644773)*s3*t365 - Scalar(21.27093596059113)*t135;
-  const Scalar t369 = Scalar(0.6841817186644773)*c3*t365 + Scalar(4.600985221674877)*t132 + s3*t366;
-  // Link 1, inward
-  const Scalar t370 = Scalar(0.6841817186644773)*t138 + Scalar(11.995073891625616)*t134 + c2*t368
-      - s2*t369;
-  const Scalar t371 = t130 - t367;
-  const Scalar t372 = t124 - t364;
-  const Scalar t373 = t118 - t362;
-  // Link 6, inward
-  const Scalar t374 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t375 = c5*t374;
-  const Scalar t376 = s5*t374;
-  // Link 4, inward
-  const Scalar t377 = Scalar(31.1832)*t1 + c4*t375;
-  const Scalar t378 = t1 - Scalar(0.6841817186644773)*t376;
-  const Scalar t379 = t139 - Scalar(0.6841817186644773)*s4*t375;
-  // Link 2, inward
-  const Scalar t380 = c3*t378 - Scalar(0.6841817186644773)*s3*t377 - Scalar(21.27093596059113)*t146;
-  const Scalar t381 = Scalar(0.6841817186644773)*c3*t377 + Scalar(4.600985221674877)*t141 + s3*t378;
-  // Link 1, inward
-  const Scalar t382 = Scalar(11.995073891625616)*t143 + c2*t380 - s2*t381 - t149;
-  const Scalar t383 = t141 + t142 - Scalar(0.04701250578971746)*t379;
-  const Scalar t384 = t139 - t379;
-  const Scalar t385 = c23*s23;
-  const Scalar t386 = (c23*c23);
-  const Scalar t387 = t385 - Scalar(0.029444357416787054)*t386;
-  const Scalar t388 = (s23*s23);
-  const Scalar t389 = t385 - Scalar(33.962364532019706)*t388;
-  // Link 3, outward
-  const Scalar t390 = Scalar(44.61034917091837)*t41 + t386;
-  const Scalar t391 = Scalar(0.7613113361183884)*t385 + t41;
-  const Scalar t392 = Scalar(0.029444357416787054)*t39 + t37;
-  const Scalar t393 = t385 - Scalar(0.03562926694449668)*t386;
-  const Scalar t394 = Scalar(28.066813767395253)*t393 + t388;
-  const Scalar t395 = Scalar(0.028683086443649003)*t394 + t392;
-  const Scalar t396 = t385 - Scalar(0.04687139228815516)*t386;
-  const Scalar t397 = Scalar(1.0030106530801297)*t396 + t37;
-  // Link 4, outward
-  const Scalar t398 = c4*t41;
-  const Scalar t399 = t398 - Scalar(1.773305954825462)*s4*t397;
-  const Scalar t400 = c23*t12;
-  const Scalar t401 = c23*t11;
-  const Scalar t402 = t11*t12;
-  const Scalar t403 = Scalar(1.0030106530801297)*t388 + t39;
-  const Scalar t404 = t385 - Scalar(21.27093596059113)*t403;
-  // Link 5, outward
-  const Scalar t405 = s4*t41;
-  const Scalar t406 = -Scalar(11.995073891625616)*t405 - Scalar(21.27093596059113)*c4*t397;
-  const Scalar t407 = c5*t406 - s5*t404;
-  const Scalar t408 = t15*t18;
-  const Scalar t409 = (t15*t15);
-  const Scalar t410 = (t12*t12);
-  const Scalar t411 = t409 + t410;
-  const Scalar t412 = t12*t18;
-  const Scalar t413 = t412 - Scalar(1.092064283044724)*t399;
-  const Scalar t414 = t12*t15;
-  const Scalar t415 = t408 - Scalar(0.24142715559960357)*t407;
-  // Link 6, outward
-  const Scalar t416 = t18*t24;
-  const Scalar t417 = t18*t21;
-  // Link 5, inward
-  const Scalar t418 = c6*t416 - Scalar(16.054)*t413 - s6*t417;
-  const Scalar t419 = c6*t417 + s6*t416 - Scalar(6.054)*t415;
-  const Scalar t420 = c5*t408;
-  const Scalar t421 = s5*t411 + t420;
-  const Scalar t422 = s5*t408;
-  const Scalar t423 = c5*t411 - t422;
-  // Link 4, inward
-  const Scalar t424 = s5*t414;
-  const Scalar t425 = t400 - Scalar(0.25)*t424;
-  const Scalar t426 = Scalar(40)*t425 + c5*t418;
-  const Scalar t427 = Scalar(32.5)*t401 + t419;
-  const Scalar t428 = c5*t414;
-  const Scalar t429 = t402 - Scalar(1.3333333333333333)*t428;
-  const Scalar t430 = Scalar(0.1)*s5*t418 - Scalar(0.75)*t429;
-  const Scalar t431 = c4*t421 + s4*t412;
-  const Scalar t432 = c4*t412 - s4*t421;
-  // Link 3, inward
-  const Scalar t433 = -Scalar(0.11349753694581281)*t431 - Scalar(33.962364532019706)*t387;
-  const Scalar t434 = t389 - Scalar(0.11349753694581281)*t423;
-  const Scalar t435 = c4*t426 - s4*t427;
-  const Scalar t436 = t390 - Scalar(0.26516326530612244)*t432;
-  const Scalar t437 = Scalar(0.008503401360544218)*t435 + t436;
-  const Scalar t438 = Scalar(1.3135230654761905)*t391 - Scalar(0.012428571428571428)*t432;
-  const Scalar t439 = t438 - Scalar(0.08503401360544217)*t430;
-  const Scalar t440 = -Scalar(0.005477419906997975)*t423 - Scalar(34.863751568876914)*t395;
-  const Scalar t441 = t431 - Scalar(8.557202676441161)*t440;
-  const Scalar t442 = c4*t427 + s4*t426 - Scalar(31.1832)*t441;
-  const Scalar t443 = c3*t433 + s3*t434;
-  const Scalar t444 = c3*t434 - s3*t433;
-  // Link 2, inward
-  const Scalar t445 = Scalar(0.005634437683119224)*t442 - Scalar(1.5434027777777777)*t444 - t35;
-  const Scalar t446 = c2*t443 + s2*t444;
-  const Scalar t447 = -Scalar(0.027505605189180073)*c2*t27;
-  const Scalar t448 = s2*t29;
-  const Scalar t449 = t447 + t448;
-  const Scalar t450 = t449 - Scalar(0.006685390150147935)*t446;
-  const Scalar t451 = t33 - Scalar(0.7444827586206897)*t432;
-  const Scalar t452 = t443 - Scalar(0.7048026919547262)*t451;
-  const Scalar t453 = Scalar(0.5038318452380952)*t452 + c3*t439 - s3*t437;
-  const Scalar t454 = Scalar(1.4188368055555556)*t444 + t31;
-  const Scalar t455 = c3*t437 + s3*t439 - Scalar(0.3551020408163265)*t454;
-  const Scalar t456 = Scalar(196.47665072278912)*t450 + c2*t453 - s2*t455;
-  // Link 4, outward
-  const Scalar t457 = t11 - s4;
-  const Scalar t458 = c4 + t12;
-  const Scalar t459 = c23*c4;
-  const Scalar t460 = c23*s4;
-  const Scalar t461 = Scalar(1) + Scalar(21.27093596059113)*t151 - Scalar(21.334975369458128)*t396;
-  const Scalar t462 = c23*t458 - Scalar(0.1875)*t459;
-  const Scalar t463 = c23*t457;
-  const Scalar t464 = s23 - Scalar(0.1875)*t457*t458;
-  // Link 5, outward
-  const Scalar t465 = c5*t457 + t14;
-  const Scalar t466 = t16 - s5*t457;
-  const Scalar t467 = c5*t459 - s23*s5;
-  const Scalar t468 = Scalar(0.9969983837450935)*t152 + Scalar(1) + t388
-      - Scalar(0.04687139228815516)*t385;
-  const Scalar t469 = Scalar(0.04687139228815516)*t12 + t460;
-  const Scalar t470 = Scalar(0.02343569614407758)*c4*t461 + t469
-      - Scalar(0.10782729161856384)*s4*t153;
-  const Scalar t471 = t465*t466;
-  const Scalar t472 = t460 - t471;
-  const Scalar t473 = (t458*t458) + (t465*t465);
-  const Scalar t474 = t458*t466;
-  const Scalar t475 = t467 + t474;
-  const Scalar t476 = Scalar(21.334975369458128)*t459 + t11;
-  const Scalar t477 = Scalar(0.04687139228815516)*t476 - Scalar(0.02343569614407758)*s4*t461
-      - Scalar(0.10782729161856384)*c4*t153;
-  const Scalar t478 = Scalar(0.5)*s5*t468 + c5*t470;
-  // Link 6, outward
-  const Scalar t479 = c6*t458 + s6*t465;
-  const Scalar t480 = t466*t479;
-  const Scalar t481 = c6*t465 - s6*t458;
-  const Scalar t482 = t466*t481;
-  const Scalar t483 = c5*s23 + s5*t459;
-  // Link 6, inward
-  const Scalar t484 = c6*t480 - s6*t482;
-  const Scalar t485 = c6*t482 + s6*t480;
-  // Link 5, inward
-  const Scalar t486 = t467 - Scalar(0.16518004625041294)*t484;
-  const Scalar t487 = Scalar(0.3771022798056559)*t486 + t474;
-  const Scalar t488 = Scalar(3.884788837672854)*t477 + t487;
-  const Scalar t489 = Scalar(0.1)*t483 + t458*t465;
-  const Scalar t490 = Scalar(0.062289772019434406)*t485 + t460;
-  const Scalar t491 = t471 - Scalar(2.6518004625041294)*t490;
-  const Scalar t492 = Scalar(10.301684836471754)*t478 - t491;
-  const Scalar t493 = c5*t472 - s5*t473;
-  const Scalar t494 = c5*t473 + s5*t472;
-  // Link 4, inward
-  const Scalar t495 = s5*t489;
-  const Scalar t496 = t462 - Scalar(0.25)*t495;
-  const Scalar t497 = c5*t488 - Scalar(2.4915908807773763)*t496;
-  const Scalar t498 = Scalar(0.1862769230769231)*t492 + t463;
-  const Scalar t499 = c5*t489;
-  const Scalar t500 = Scalar(0.25)*t499 + t464;
-  const Scalar t501 = Scalar(4)*t500 - Scalar(1.6054)*s5*t488;
-  const Scalar t502 = c4*t493 - s4*t475;
-  const Scalar t503 = c4*t475 + s4*t493;
-  // Link 3, inward
-  const Scalar t504 = Scalar(0.11349753694581281)*t502 + Scalar(1)
-      - Scalar(33.962364532019706)*t387;
-  const Scalar t505 = Scalar(0.003341862043757506)*t494 + Scalar(1)
-      - Scalar(0.029444357416787054)*t389;
-  const Scalar t506 = Scalar(0.001670931021878753)*t503 + Scalar(0.029444357416787054)*s23 + c23;
-  const Scalar t507 = Scalar(0.03484244220149716)*s23 + c23;
-  const Scalar t508 = Scalar(491.19419511147026)*t507 + t503;
-  const Scalar t509 = t386 - Scalar(0.26516326530612244)*t508;
-  const Scalar t510 = Scalar(0.13651360544217686)*c4*t497 + Scalar(0.2763605442176871)*s4*t498
-      + Scalar(1) - Scalar(17.111320790816325)*t153 - t509;
-  const Scalar t511 = Scalar(0.6338150294297488)*s23 + c23;
-  const Scalar t512 = Scalar(365.1354166666667)*t511 + t503;
-  const Scalar t513 = Scalar(0.0027387099534989874)*t512 + Scalar(0.018737752829084478)*t501
-      - Scalar(0.11102235662187734)*t153 - Scalar(0.22035597327003345)*t385;
-  const Scalar t514 = t494 - Scalar(21.334975369458128)*t502;
-  const Scalar t515 = Scalar(0.1217953933890491)*c4*t498 + Scalar(34.863751568876914)*t151
-      - Scalar(0.005477419906997975)*t514 - Scalar(0.06016317678362444)*s4*t497
-      - Scalar(1.0265407620840823)*t152 - t394;
-  const Scalar t516 = c3*t504 - Scalar(33.962364532019706)*s3*t505;
-  const Scalar t517 = Scalar(0.029444357416787054)*s3*t504 + c3*t505;
-  // Link 2, inward
-  const Scalar t518 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t517 - t29;
-  const Scalar t519 = Scalar(1) - Scalar(0.006685390150147935)*t516
-      - Scalar(0.027505605189180073)*t27;
-  const Scalar t520 = c2*t519 - s2*t518;
-  const Scalar t521 = Scalar(0.0031844638521629355)*t516 + t506;
-  const Scalar t522 = Scalar(0.012259682804486992)*c2 + Scalar(0.018432418072425107)*c3*t513
-      + Scalar(1) + Scalar(2.892553626037906)*s2 - Scalar(0.001442315624057293)*t32
-      - Scalar(0.004061693424069389)*s3*t510 - Scalar(0.642623244490706)*t521;
-  const Scalar t523 = Scalar(12.779739583333333)*s3*t513 + Scalar(16.21875)
-      + Scalar(2.8160919540229883)*c3*t510 + Scalar(8.5)*s2 + Scalar(87.55555555555556)*c2
-      - Scalar(140.0332052203065)*t30 - Scalar(48.187052801724136)*t517;
-  // Link 1, inward
-  const Scalar t524 = Scalar(0.004061693424069389)*t456 + c2*t522
-      - Scalar(0.001442315624057293)*s2*t523 - Scalar(0.20197207977606937)*t97
-      - Scalar(0.7980279202239307)*t520;
-  const Scalar t525 = Scalar(1.5034987745098038)*t515 + Scalar(52.41760775862069)*t517
-      - Scalar(0.03411088573360379)*t88 - t35 - t445;
-  const Scalar t526 = Scalar(0.16518004625041294)*t442 + t85 - Scalar(44.076802527254706)*t515;
-  const Scalar t527 = t501 + t76 - t430;
-  const Scalar t528 = Scalar(0.16518004625041294)*t419 + t67 - t492;
-  // Link 4, outward
-  const Scalar t529 = Scalar(1) - Scalar(21.27093596059113)*t397;
-  // Link 5, outward
-  const Scalar t530 = Scalar(1) - Scalar(0.04687139228815516)*t404;
-  const Scalar t531 = Scalar(0.02343569614407758)*c4*t529 + t469 - Scalar(0.2811129069498961)*t405;
-  const Scalar t532 = Scalar(0.04687139228815516)*t476 - Scalar(0.02343569614407758)*s4*t529
-      - Scalar(0.2811129069498961)*t398;
-  const Scalar t533 = Scalar(0.5)*s5*t530 + c5*t531;
-  // Link 5, inward
-  const Scalar t534 = Scalar(3.884788837672854)*t532 + t487;
-  const Scalar t535 = Scalar(62.3664)*t533 - Scalar(6.054)*t491;
-  // Link 4, inward
-  const Scalar t536 = c5*t534 - Scalar(2.4915908807773763)*t496;
-  const Scalar t537 = Scalar(0.03076923076923077)*t535 + t463;
-  const Scalar t538 = Scalar(4)*t500 - Scalar(1.6054)*s5*t534;
-  // Link 3, inward
-  const Scalar t539 = Scalar(0.03008158839181222)*c4*t536 + Scalar(0.06089769669452455)*s4*t537
-      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t509
-      - Scalar(9.830156909473747)*t41;
-  const Scalar t540 = Scalar(0.0027387099534989874)*t512 + Scalar(0.018737752829084478)*t538
-      - Scalar(0.28944265350564385)*t391;
-  const Scalar t541 = Scalar(0.1217953933890491)*c4*t537 - Scalar(0.005477419906997975)*t514
-      - Scalar(0.06016317678362444)*s4*t536 - Scalar(34.863751568876914)*t395;
-  // Link 2, inward
-  const Scalar t542 = Scalar(0.22705165731809812)*s2*t517 + t449
-      - Scalar(0.006685390150147935)*c2*t516;
-  const Scalar t543 = Scalar(0.07824885581425678)*t33 + c3*t540 - Scalar(34.863751568876914)*t521
-      - s3*t539;
-  const Scalar t544 = Scalar(0.07824885581425678)*t31 + c3*t539 + s3*t540
-      - Scalar(3.7705817467960903)*t517;
-  // Link 1, inward
-  const Scalar t545 = Scalar(0.22035597327003345)*t456 + c2*t543
-      - Scalar(0.0027387099534989874)*t112 - Scalar(43.29480359485662)*t542 - s2*t544;
-  const Scalar t546 = t109 - t517;
-  const Scalar t547 = -t35 - t445;
-  const Scalar t548 = Scalar(1.5034987745098038)*t541 + t547 - Scalar(52.41760775862069)*t546;
-  const Scalar t549 = Scalar(266.8409625)*t541 + t107 - t442;
-  const Scalar t550 = t105 + t538 - t430;
-  const Scalar t551 = t103 + t535 - t419;
-  // Link 4, outward
-  const Scalar t552 = Scalar(1) + c23;
-  // Link 5, outward
-  const Scalar t553 = s5*t552 + t13;
-  const Scalar t554 = c5*t552 - t17;
-  const Scalar t555 = c5*t12;
-  const Scalar t556 = t553*t554;
-  const Scalar t557 = t11 - t556;
-  const Scalar t558 = (t553*t553) + t410;
-  const Scalar t559 = t12*t554;
-  const Scalar t560 = t559 - t555;
-  // Link 6, outward
-  const Scalar t561 = s6*t553 + t22;
-  const Scalar t562 = t554*t561;
-  const Scalar t563 = c6*t553 - t19;
-  const Scalar t564 = t554*t563;
-  const Scalar t565 = s5*t12;
-  // Link 5, inward
-  const Scalar t566 = Scalar(17.532)*t399 + Scalar(6.054)*t555 + c6*t562 - Scalar(16.054)*t559
-      - s6*t564;
-  const Scalar t567 = Scalar(10)*t12*t553 - t565;
-  const Scalar t568 = Scalar(1.4616)*t407 + Scalar(16.054)*t11 + c6*t564 + s6*t562
-      - Scalar(6.054)*t556;
-  const Scalar t569 = c5*t557 - s5*t558;
-  const Scalar t570 = c5*t558 + s5*t557;
-  // Link 4, inward
-  const Scalar t571 = Scalar(40)*t12*t552 + Scalar(7.5)*t12 + c5*t566 - s5*t567;
-  const Scalar t572 = Scalar(32.5)*t11*t552 + t568;
-  const Scalar t573 = c5*t567 + s5*t566 - Scalar(7.5)*t402;
-  const Scalar t574 = c4*t569 - s4*t560;
-  const Scalar t575 = c4*t560 + s4*t569;
-  // Link 3, inward
-  const Scalar t576 = Scalar(0.11349753694581281)*t574 - Scalar(33.962364532019706)*t387;
-  const Scalar t577 = t389 - Scalar(0.11349753694581281)*t570;
-  const Scalar t578 = c4*t571 - s4*t572;
-  const Scalar t579 = Scalar(0.008503401360544218)*t578 + t390 - Scalar(0.26516326530612244)*t575;
-  const Scalar t580 = Scalar(1.3135230654761905)*t391 - Scalar(0.008503401360544218)*t573
-      - Scalar(0.012428571428571428)*t575;
-  const Scalar t581 = Scalar(31.1832)*t574 + c4*t572 + s4*t571 - Scalar(1.4616)*t570
-      - Scalar(9303.077025)*t395;
-  const Scalar t582 = c3*t576 + s3*t577;
-  const Scalar t583 = c3*t577 - s3*t576;
-  // Link 2, inward
-  const Scalar t584 = c2*t582 + s2*t583;
-  const Scalar t585 = t449 - Scalar(0.006685390150147935)*t584;
-  const Scalar t586 = Scalar(0.2643673469387755)*t575 + Scalar(0.5038318452380952)*t582 + c3*t580
-      - Scalar(0.3551020408163265)*t33 - s3*t579;
-  const Scalar t587 = c3*t579 + s3*t580 - Scalar(0.3551020408163265)*t31
-      - Scalar(0.5038318452380952)*t583;
-  // Link 1, inward
-  const Scalar t588 = Scalar(0.008503401360544218)*t138 + Scalar(196.47665072278912)*t585 + c2*t586
-      - s2*t587 - t456;
-  const Scalar t589 = t133 - t581;
-  const Scalar t590 = t547 - Scalar(0.005634437683119224)*t589 - Scalar(1.5434027777777777)*t583;
-  const Scalar t591 = t130 + t442 - t581;
-  const Scalar t592 = Scalar(10)*t430 + t124 - t573;
-  const Scalar t593 = t118 + t419 - t568;
-  // Link 5, outward
-  const Scalar t594 = Scalar(1) + t12;
-  const Scalar t595 = (t594*t594) + t409;
-  const Scalar t596 = t18*t594;
-  const Scalar t597 = t18 + t596;
-  // Link 6, outward
-  const Scalar t598 = c6*t594 + t23;
-  const Scalar t599 = t18*t598;
-  const Scalar t600 = t20 - s6*t594;
-  const Scalar t601 = t18*t600;
-  // Link 5, inward
-  const Scalar t602 = Scalar(17.532)*t399 + c6*t599 - Scalar(16.054)*t596 - Scalar(6.054)*t18
-      - s6*t601;
-  const Scalar t603 = Scalar(10)*t15*t594 + t15;
-  const Scalar t604 = c6*t601 + s6*t599 - Scalar(6.054)*t415;
-  const Scalar t605 = s5*t595 + t420;
-  const Scalar t606 = c5*t595 - t422;
-  // Link 4, inward
-  const Scalar t607 = Scalar(40)*t400 + c5*t602 - s5*t603;
-  const Scalar t608 = Scalar(32.5)*t401 + t604;
-  const Scalar t609 = c5*t603 + s5*t602 - Scalar(7.5)*t402;
-  const Scalar t610 = c4*t605 + s4*t597;
-  const Scalar t611 = c4*t597 - s4*t605;
-  // Link 3, inward
-  const Scalar t612 = -Scalar(0.11349753694581281)*t610 - Scalar(33.962364532019706)*t387;
-  const Scalar t613 = t389 - Scalar(0.11349753694581281)*t606;
-  const Scalar t614 = c4*t607 - s4*t608;
-  const Scalar t615 = Scalar(0.008503401360544218)*t614 + t390 - Scalar(0.26516326530612244)*t611;
-  const Scalar t616 = Scalar(1.3135230654761905)*t391 - Scalar(0.008503401360544218)*t609
-      - Scalar(0.012428571428571428)*t611;
-  const Scalar t617 = c4*t608 + s4*t607;
-  const Scalar t618 = Scalar(0.6841817186644773)*t617 - Scalar(21.334975369458128)*t610
-      - Scalar(6364.995227832513)*t395 - t606;
-  const Scalar t619 = c3*t612 + s3*t613;
-  const Scalar t620 = c3*t613 - s3*t612;
-  // Link 2, inward
-  const Scalar t621 = c2*t619 + s2*t620;
-  const Scalar t622 = t449 - Scalar(0.006685390150147935)*t621;
-  const Scalar t623 = Scalar(0.2643673469387755)*t611 + Scalar(0.5038318452380952)*t619 + c3*t616
-      - Scalar(0.3551020408163265)*t33 - s3*t615;
-  const Scalar t624 = c3*t615 + s3*t616 - Scalar(0.3551020408163265)*t31
-      - Scalar(0.5038318452380952)*t620;
-  // Link 1, inward
-  const Scalar t625 = Scalar(196.47665072278912)*t622 + c2*t623 - Scalar(0.012428571428571428)*t149
-      - s2*t624 - t456;
-  const Scalar t626 = Scalar(0.00823529411764706)*t618 + Scalar(0.17517241379310344)*t142 + t547
-      - Scalar(1.5434027777777777)*t620;
-  const Scalar t627 = t139 + t618 - Scalar(0.6841817186644773)*t442;
-  const Scalar t628 = t430 - Scalar(0.1)*t609;
-  const Scalar t629 = t419 - t604;
-  // Link 6, outward
-  const Scalar t630 = Scalar(1) + t18;
-  const Scalar t631 = t24*t630;
-  const Scalar t632 = t21*t630;
-  // Link 5, inward
-  const Scalar t633 = c6*t631 - Scalar(16.054)*t413 - s6*t632;
-  const Scalar t634 = c6*t632 + s6*t631 - Scalar(6.054)*t415;
-  // Link 4, inward
-  const Scalar t635 = Scalar(40)*t425 + c5*t633;
-  const Scalar t636 = Scalar(0.03076923076923077)*t634 + t401;
-  const Scalar t637 = Scalar(0.1)*s5*t633 - Scalar(0.75)*t429;
-  // Link 3, inward
-  const Scalar t638 = Scalar(0.008503401360544218)*c4*t635 + t436
-      - Scalar(0.2763605442176871)*s4*t636;
-  const Scalar t639 = t438 - Scalar(0.08503401360544217)*t637;
-  const Scalar t640 = Scalar(0.03076923076923077)*s4*t635 + c4*t636
-      - Scalar(0.9594830769230769)*t441;
-  // Link 2, inward
-  const Scalar t641 = Scalar(0.5038318452380952)*t452 + c3*t639 - s3*t638;
-  const Scalar t642 = c3*t638 + s3*t639 - Scalar(0.3551020408163265)*t454;
-  // Link 1, inward
-  const Scalar t643 = Scalar(196.47665072278912)*t450 + c2*t641 - s2*t642 - t456;
-  const Scalar t644 = t442 - Scalar(32.5)*t640;
-  const Scalar t645 = t430 - t637;
-  const Scalar t646 = t419 - t634;
-  const Scalar t647 = qd[0]*t483 - qd[3]*t10 - qd[4]*t0;
-  const Scalar t648 = qd[1] + qd[2];
-  const Scalar t649 = qd[3]*t588 + qd[4]*t625 + qd[5]*t643;
-  const Scalar t650 = qd[2]*t167 + qd[3]*t218 + qd[4]*t263 + qd[5]*t283;
-  const Scalar t651 = qd[3]*t297 + qd[4]*t311 + qd[5]*t325;
-  const Scalar t652 = qd[2]*t297 - qd[5]*t370;
-  const Scalar t653 = qd[2]*t311 - qd[5]*t382;
-  const Scalar t654 = qd[2]*t325 - qd[3]*t370 - qd[4]*t382;
-  const Scalar t655 = qd[1]*t525 + qd[2]*t548 + qd[3]*t590 + qd[4]*t626
-      - Scalar(0.005634437683119224)*qd[5]*t644;
-  const Scalar t656 = qd[3]*t220 + qd[4]*t265 + qd[5]*t284;
-  const Scalar t657 = qd[3]*t298 + qd[4]*t312 - qd[5]*t326;
-  const Scalar t658 = qd[4]*t354 + qd[5]*t371;
-  const Scalar t659 = qd[2]*t549 - qd[3]*t591;
-  const Scalar t660 = qd[0]*t526 + qd[2]*t169 + qd[3]*t221 + qd[4]*t266 + qd[5]*t284;
-  const Scalar t661 = qd[0]*t549 + qd[3]*t299 + qd[5]*t327;
-  const Scalar t662 = qd[0]*t591 + qd[4]*t355 + qd[5]*t371 - qd[2]*t299;
-  const Scalar t663 = qd[0]*t627 + qd[2]*t313 + qd[5]*t384;
-  const Scalar t664 = qd[2]*t327 - qd[3]*t371;
-  const Scalar t665 = qd[1]*t527 + qd[2]*t550 - qd[4]*t628 - qd[5]*t645;
-  const Scalar t666 = qd[0]*t527 + qd[2]*t170 + qd[3]*t222 + qd[4]*t267 + qd[5]*t285;
-  const Scalar t667 = qd[0]*t550 + qd[1]*t170 + qd[3]*t300 + qd[4]*t314 + qd[5]*t328;
-  const Scalar t668 = qd[0]*t592 + qd[4]*t356 + qd[5]*t372;
-  const Scalar t669 = qd[1]*t222 + qd[2]*t300;
-  const Scalar t670 = qd[0]*t628 - qd[1]*t267 - qd[2]*t314;
-  const Scalar t671 = qd[3]*t356 - qd[5]*t376;
-  const Scalar t672 = qd[0]*t645 - qd[1]*t285 - qd[2]*t328;
-  const Scalar t673 = qd[3]*t372 - qd[4]*t376;
-  const Scalar t674 = qd[2]*t551 - qd[3]*t593 - qd[4]*t629 - qd[5]*t646;
-  const Scalar t675 = qd[0]*t528 + qd[2]*t171 + qd[3]*t223 + qd[4]*t268 + qd[5]*t286;
-  const Scalar t676 = qd[0]*t551 + qd[3]*t301 + qd[4]*t315 + qd[5]*t329;
-  const Scalar t677 = qd[0]*t593 + qd[4]*t357 + qd[5]*t373 - qd[2]*t301;
-  const Scalar t678 = qd[0]*t629 + qd[3]*t357 - qd[2]*t315;
-  const Scalar t679 = qd[0]*t646 + qd[3]*t373 - qd[2]*t329;
-  const Scalar t680 = qd[3]*t565 - qd[4]*t15 - t483*t648;
-  const Scalar t681 = qd[0]*t565 + t10*t648 - qd[4]*s5;
-  const Scalar t682 = qd[0]*t15 + qd[3]*s5 - t0*t648;
-  C[0] = Scalar(0.002352)*t649 + Scalar(0.004704)*qd[0]*t456 - Scalar(0.0106736385)*qd[2]*t545
-      - Scalar(0.5790688155)*qd[1]*t524;
-  C[1] = -Scalar(0.116955733)*t650 - Scalar(0.233911466)*qd[1]*t97
-      - Scalar(0.5790688155)*qd[0]*t524;
-  C[2] = -Scalar(0.0106736385)*qd[0]*t545 - Scalar(0.116955733)*qd[1]*t167 - Scalar(2.9232e-05)*t651
-      - Scalar(5.8464e-05)*qd[2]*t112;
-  C[3] = Scalar(0.002352)*qd[0]*t588 - Scalar(0.00022)*qd[4]*t352 - Scalar(0.116955733)*qd[1]*t218
-      - Scalar(2.9232e-05)*t652 - Scalar(4e-05)*qd[3]*t138;
-  C[4] = Scalar(0.002352)*qd[0]*t625 + Scalar(5.8464e-05)*qd[4]*t149 - Scalar(0.00022)*qd[3]*t352
-      - Scalar(0.116955733)*qd[1]*t263 - Scalar(2.9232e-05)*t653;
-  C[5] = Scalar(0.002352)*qd[0]*t643 - Scalar(0.116955733)*qd[1]*t283 - Scalar(2.9232e-05)*t654;
-  C[6] = Scalar(0.0035496)*t655 + Scalar(0.0070992)*qd[0]*t445;
-  C[7] = Scalar(0.00024216)*qd[1]*t88 + Scalar(0.0035496)*qd[0]*t525
-      + Scalar(0.744246162)*qd[2]*t168 - Scalar(0.00012108)*t656;
-  C[8] = Scalar(0.0035496)*qd[0]*t548 + Scalar(0.372123081)*qd[2]*t109
-      + Scalar(0.744246162)*qd[1]*t168 - Scalar(0.1860615405)*t657;
-  C[9] = Scalar(0.0035496)*qd[0]*t590 + Scalar(4e-05)*qd[3]*t133 - Scalar(0.00012108)*qd[1]*t220
-      - Scalar(0.1860615405)*qd[2]*t298 - Scalar(2e-05)*t658;
-  C[10] = Scalar(0.000621792)*qd[5]*t383 + Scalar(0.0035496)*qd[0]*t626
-      - Scalar(0.00012108)*qd[1]*t265 - Scalar(0.001243584)*qd[4]*t142
-      - Scalar(0.1860615405)*qd[2]*t312 - Scalar(2e-05)*qd[3]*t354;
-  C[11] = Scalar(0.000621792)*qd[4]*t383 + Scalar(0.1860615405)*qd[2]*t326
-      - Scalar(0.00012108)*qd[1]*t284 - Scalar(2e-05)*qd[0]*t644 - Scalar(2e-05)*qd[3]*t371;
-  C[12] = Scalar(2.9232e-05)*qd[4]*t627 + Scalar(2e-05)*t659 + Scalar(4e-05)*qd[0]*t442
-      - Scalar(0.00012108)*qd[1]*t526 - Scalar(2e-05)*qd[5]*t644;
-  C[13] = Scalar(0.00024216)*qd[1]*t85 - Scalar(0.00012108)*t660;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t313 + Scalar(2e-05)*t661 - Scalar(0.00012108)*qd[1]*t169
-      - Scalar(4e-05)*qd[2]*t107;
-  C[15] = Scalar(4e-05)*qd[3]*t130 - Scalar(0.00012108)*qd[1]*t221 - Scalar(2e-05)*t662;
-  C[16] = Scalar(2.9232e-05)*t663 - Scalar(0.00012108)*qd[1]*t266 - Scalar(2e-05)*qd[3]*t355
-      - Scalar(5.8464e-05)*qd[4]*t139;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t384 + Scalar(2e-05)*t664 - Scalar(0.00012108)*qd[1]*t284
-      - Scalar(2e-05)*qd[0]*t644;
-  C[18] = Scalar(2e-05)*qd[3]*t592 - Scalar(0.0002)*t665 - Scalar(0.0004)*qd[0]*t430;
-  C[19] = Scalar(0.0004)*qd[1]*t76 - Scalar(0.0002)*t666;
-  C[20] = Scalar(0.0004)*qd[2]*t105 - Scalar(0.0002)*t667;
-  C[21] = Scalar(2e-05)*t668 - Scalar(0.0002)*t669 - Scalar(4e-05)*qd[3]*t124;
-  C[22] = Scalar(0.0002)*t670 + Scalar(2e-05)*t671;
-  C[23] = Scalar(0.0002)*t672 + Scalar(2e-05)*t673;
-  C[24] = Scalar(2e-05)*t674 + Scalar(4e-05)*qd[0]*t419 - Scalar(0.00012108)*qd[1]*t528;
-  C[25] = Scalar(0.00024216)*qd[1]*t67 - Scalar(0.00012108)*t675;
-  C[26] = Scalar(2e-05)*t676 - Scalar(0.00012108)*qd[1]*t171 - Scalar(4e-05)*qd[2]*t103;
-  C[27] = Scalar(4e-05)*qd[3]*t118 - Scalar(0.00012108)*qd[1]*t223 - Scalar(2e-05)*t677;
-  C[28] = -Scalar(0.00012108)*qd[1]*t268 - Scalar(2e-05)*t678;
-  C[29] = -Scalar(0.00012108)*qd[1]*t286 - Scalar(2e-05)*t679;
-  C[30] = Scalar(2e-05)*t680;
-  C[31] = -Scalar(2e-05)*t647;
-  C[32] = -Scalar(2e-05)*t647;
-  C[33] = Scalar(2e-05)*t681;
-  C[34] = -Scalar(2e-05)*t682;
-  C[35] = Scalar(0);
-}
-
-// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
-// dM/dt - 2 C is skew-symmetric (row-major).
-// 1395 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt.
-template <class Scalar>
-void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
-  State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
-  detail::sin_cos(angles, sines, cosines);
-  x.s[1] = sines[0]; x.c[1] = cosines[0];
-  x.s[2] = sines[1]; x.c[2] = cosines[1];
-  x.s[3] = sines[2]; x.c[3] = cosines[2];
-  x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
-  coriolis_matrix(x, qd, C);
-}
-
-// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
-// (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1215 mul, 790 add, 0 div, 0 sqrt.
-template <class Scalar>
-void craig_coriolis(const State<Scalar>& x, Scalar* B) {
-  const Scalar c2 = x.c[1];
-  const Scalar s2 = x.s[1];
-  const Scalar c3 = x.c[2];
-  const Scalar s3 = x.s[2];
-  const Scalar c4 = x.c[3];
-  const Scalar s4 = x.s[3];
-  const Scalar c5 = x.c[4];
-  const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  const Scalar t0 = c5*s4;
-  const Scalar t1 = s4*s5;
-  // Link 6, outward
-  const Scalar t2 = c6*t0;
-  const Scalar t3 = c4*s6;
-  const Scalar t4 = t2 + t3;
-  const Scalar t5 = s6*t0;
-  const Scalar t6 = c4*c6;
-  const Scalar t7 = t6 - t5;
-  const Scalar t8 = c6*s5;
-  const Scalar t9 = s5*s6;
-  // Link 4, inward
-  const Scalar t10 = c4*s5;
-  const Scalar t11 = c4*s23;
-  const Scalar t12 = s23*s4;
-  // Link 5, outward
-  const Scalar t13 = c23*s5;
-  const Scalar t14 = c5*t11;
-  const Scalar t15 = t13 + t14;
-  const Scalar t16 = c23*c5;
-  const Scalar t17 = s5*t11;
-  const Scalar t18 = t16 - t17;
-  // Link 6, outward
-  const Scalar t19 = s6*t12;
-  const Scalar t20 = c6*t15;
-  const Scalar t21 = t20 - t19;
-  const Scalar t22 = c6*t12;
-  const Scalar t23 = s6*t15;
-  const Scalar t24 = t22 + t23;
-  const Scalar t25 = c2*s2;
-  const Scalar t26 = (c2*c2);
-  const Scalar t27 = t25 - Scalar(36.356226053639844)*t26;
-  const Scalar t28 = (s2*s2);
-  const Scalar t29 = t25 - Scalar(0.027505605189180073)*t28;
-  // Link 2, outward
-  const Scalar t30 = Scalar(15.21875) - Scalar(140.0332052203065)*t25 - t26;
-  const Scalar t31 = Scalar(553.2963152538314) - Scalar(140.0332052203065)*t28 - t25;
-  const Scalar t32 = Scalar(225.6396779918864)*t25 + t26 - t28;
-  // Link 3, outward
-  const Scalar t33 = s3*t25;
-  const Scalar t34 = c3*t26 - t33;
-  const Scalar t35 = c3*t25;
-  const Scalar t36 = s3*t26 + t35;
-  const Scalar t37 = t26 + t28;
-  const Scalar t38 = Scalar(2.607066381156317) - t37;
-  const Scalar t39 = Scalar(0.029444357416787054)*s3 + c3;
-  // Link 4, outward
-  const Scalar t40 = c3*s4;
-  const Scalar t41 = t40 - Scalar(0.04701250578971746)*s4;
-  const Scalar t42 = c4*s4;
-  // Link 5, outward
-  const Scalar t43 = c3*c4;
-  const Scalar t44 = t43 - Scalar(0.04701250578971746)*c4;
-  const Scalar t45 = s3*s5;
-  const Scalar t46 = c5*t44 - Scalar(1.0030106530801297)*s5 - t45;
-  const Scalar t47 = t0*t1;
-  const Scalar t48 = (t0*t0);
-  const Scalar t49 = (c4*c4);
-  const Scalar t50 = t48 + t49;
-  const Scalar t51 = c4*t1;
-  const Scalar t52 = Scalar(1.936564096175408)*t41 + t51;
-  const Scalar t53 = c4*t0;
-  const Scalar t54 = t47 - Scalar(5.1353815659068385)*t46;
-  // Link 6, outward
-  const Scalar t55 = t1*t7;
-  const Scalar t56 = t1*t4;
-  const Scalar t57 = c6*t55;
-  const Scalar t58 = s6*t56;
-  // Link 5, inward
-  const Scalar t59 = t57 + t58;
-  const Scalar t60 = s6*t55;
-  const Scalar t61 = c6*t56;
-  const Scalar t62 = t60 - t61;
-  const Scalar t63 = t52 - Scalar(0.062289772019434406)*t59;
-  const Scalar t64 = Scalar(0.16518004625041294)*t62 + t54;
-  const Scalar t65 = c5*t47;
-  const Scalar t66 = t65 - s5*t50;
-  const Scalar t67 = s5*t47;
-  const Scalar t68 = c5*t50 + t67;
-  const Scalar t69 = s5*t53;
-  const Scalar t70 = c5*t63 - Scalar(0.6228977201943441)*t69;
-  // Link 4, inward
-  const Scalar t71 = c5*t53;
-  const Scalar t72 = t42 - Scalar(1.3333333333333333)*t71;
-  const Scalar t73 = Scalar(1.6054)*s5*t63 - Scalar(0.75)*t72;
-  const Scalar t74 = c4*t66 - s4*t51;
-  const Scalar t75 = c4*t51 + s4*t66;
-  const Scalar t76 = t73 - Scalar(0.14616)*t75;
-  // Link 3, inward
-  const Scalar t77 = Scalar(0.11349753694581281)*t74 + Scalar(1);
-  const Scalar t78 = Scalar(0.003341862043757506)*t68 + Scalar(1);
-  const Scalar t79 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t70
-      + Scalar(5.150842418235877)*t75 + s4*t64;
-  const Scalar t80 = t68 - Scalar(21.334975369458128)*t74;
-  const Scalar t81 = Scalar(0.0001571093086805868)*t80 + t39;
-  const Scalar t82 = c4*t64 - Scalar(1536.682693260654)*t81 - Scalar(2.6518004625041294)*s4*t70;
-  const Scalar t83 = c3*t77 - Scalar(33.962364532019706)*s3*t78;
-  const Scalar t84 = Scalar(0.029444357416787054)*s3*t77 + c3*t78;
-  const Scalar t85 = Scalar(1536.682693260654)*t84 + t82;
-  // Link 2, inward
-  const Scalar t86 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t87 = c2*t83;
-  const Scalar t88 = s2*t84;
-  const Scalar t89 = t87 - Scalar(33.962364532019706)*t88;
-  const Scalar t90 = t86 - Scalar(0.006685390150147935)*t89;
-  const Scalar t91 = Scalar(1.9058021010241366)*t83 + t75;
-  const Scalar t92 = Scalar(1) - Scalar(0.001035263487254618)*s3*t79
-      - Scalar(0.001710048707060816)*c3*t76 - Scalar(0.005316473028303795)*t91;
-  const Scalar t93 = Scalar(6.897918731417245) + c3*t79 - Scalar(1.6518004625041296)*s3*t76
-      - Scalar(332.39037413280477)*t84;
-  const Scalar t94 = c2*t92 - Scalar(0.001035263487254618)*s2*t93 - Scalar(3.951179396225066)*t90;
-  // Link 5, outward
-  const Scalar t95 = c4*c5;
-  const Scalar t96 = Scalar(21.334975369458128)*s5 + t95;
-  const Scalar t97 = t51 - Scalar(0.09104273078360534)*s4;
-  const Scalar t98 = Scalar(0.24142715559960357)*t96 + t47;
-  // Link 5, inward
-  const Scalar t99 = t59 - Scalar(16.054)*t97;
-  const Scalar t100 = -Scalar(6.054)*t98 - t62;
-  const Scalar t101 = Scalar(10)*t69 + c5*t99;
-  // Link 4, inward
-  const Scalar t102 = -Scalar(0.1)*s5*t99 - Scalar(0.75)*t72;
-  const Scalar t103 = t75 - Scalar(6.841817186644773)*t102;
-  const Scalar t104 = Scalar(1.4616)*t80 + c4*t100 - s4*t101;
-  // Link 3, inward
-  const Scalar t105 = Scalar(117.6) + Scalar(31.1832)*t75 - c4*t101 - s4*t100;
-  const Scalar t106 = t84 - Scalar(0.00010749131683127175)*t104;
-  // Link 2, inward
-  const Scalar t107 = c3*t103 - Scalar(0.6841817186644773)*s3*t105 - Scalar(21.27093596059113)*t91;
-  const Scalar t108 = Scalar(0.6841817186644773)*c3*t105 + s3*t103 - Scalar(1376.7729371921182)*t84;
-  const Scalar t109 = Scalar(105.68576388888889)*t89 + c2*t107 - s2*t108;
-  const Scalar t110 = c5*s5;
-  const Scalar t111 = (s5*s5);
-  // Link 6, outward
-  const Scalar t112 = c5*t9;
-  const Scalar t113 = c5*t8;
-  // Link 6, inward
-  const Scalar t114 = c6*t112 - s6*t113;
-  // Link 5, inward
-  const Scalar t115 = c6*t113 + s6*t112 - Scalar(6.054)*t110;
-  const Scalar t116 = c5*t110;
-  const Scalar t117 = s5*t111 + t116;
-  const Scalar t118 = s5*t110;
-  const Scalar t119 = c5*t111 - t118;
-  const Scalar t120 = c5*t114;
-  const Scalar t121 = s5*t114;
-  // Link 4, inward
-  const Scalar t122 = c4*t117;
-  const Scalar t123 = s4*t117;
-  const Scalar t124 = Scalar(31.1832)*t123 + c4*t120 - s4*t115;
-  const Scalar t125 = t121 - Scalar(1.4616)*t123;
-  const Scalar t126 = Scalar(21.334975369458128)*t122 + t119;
-  const Scalar t127 = c4*t115 + s4*t120 - Scalar(1.4616)*t126;
-  // Link 3, inward
-  const Scalar t128 = c3*t122 + s3*t119;
-  const Scalar t129 = c3*t119 - s3*t122;
-  const Scalar t130 = Scalar(31.0896)*t129 + t127;
-  // Link 2, inward
-  const Scalar t131 = c2*t128 + s2*t129;
-  const Scalar t132 = Scalar(0.21630384437239464)*t128 + t123;
-  const Scalar t133 = Scalar(31.0896)*t132 + c3*t125 + s3*t124;
-  const Scalar t134 = Scalar(6.7248)*t129 + c3*t124 - s3*t125;
-  const Scalar t135 = c2*t133 + s2*t134 - Scalar(17.532)*t131;
-  // Link 4, inward
-  const Scalar t136 = Scalar(21.334975369458128)*t10 + c5;
-  // Link 3, inward
-  const Scalar t137 = c3*t10 + c5*s3;
-  const Scalar t138 = c3*c5 - s3*t10;
-  const Scalar t139 = t136 - Scalar(21.27093596059113)*t138;
-  // Link 2, inward
-  const Scalar t140 = c2*t137 + s2*t138;
-  const Scalar t141 = s3*t1;
-  const Scalar t142 = c3*t1;
-  const Scalar t143 = Scalar(0.21630384437239464)*t137 + t1;
-  const Scalar t144 = t142 - Scalar(21.27093596059113)*t143 - Scalar(21.334975369458128)*t141;
-  const Scalar t145 = Scalar(21.334975369458128)*t142 + Scalar(4.600985221674877)*t138 + t141;
-  const Scalar t146 = Scalar(11.995073891625616)*t140 + c2*t144 - s2*t145;
-  // Link 2, outward
-  const Scalar t147 = Scalar(1046.5241870210727) - Scalar(140.0332052203065)*s2 - c2;
-  const Scalar t148 = Scalar(225.6396779918864)*s2 + Scalar(32.948989463601535) + c2;
-  // Link 3, outward
-  const Scalar t149 = Scalar(1) + t26;
-  const Scalar t150 = t33 - c3*t149;
-  const Scalar t151 = s3*t149 + t35;
-  const Scalar t152 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t37;
-  // Link 5, outward
-  const Scalar t153 = t43 - Scalar(0.18805002315886984)*c4;
-  const Scalar t154 = t40 - Scalar(0.18805002315886984)*s4;
-  const Scalar t155 = c5*t153 - Scalar(4.012042612320519)*s5 - t45;
-  // Link 5, inward
-  const Scalar t156 = Scalar(0.484141024043852)*t154 + t51 - Scalar(0.062289772019434406)*t59;
-  const Scalar t157 = Scalar(7.7724)*t155 - Scalar(6.054)*t47 - t62;
-  const Scalar t158 = c5*t156 - Scalar(0.6228977201943441)*t69;
-  // Link 4, inward
-  const Scalar t159 = t42 - Scalar(1.3333333333333333)*t71 - Scalar(2.1405333333333334)*s5*t156;
-  const Scalar t160 = Scalar(5.1313628899835795)*t159 + t75;
-  // Link 3, inward
-  const Scalar t161 = Scalar(117.6) + Scalar(16.054)*c4*t158 + Scalar(31.1832)*t75 - s4*t157;
-  const Scalar t162 = Scalar(1.4616)*t80 + Scalar(16.054)*s4*t158 + Scalar(2325.76925625)*t39
-      + c4*t157;
-  // Link 2, inward
-  const Scalar t163 = t86 - Scalar(0.02674156060059174)*t89;
-  const Scalar t164 = Scalar(1.4616)*c3*t160 + Scalar(1461.9466625) - Scalar(31.0896)*t91 - s3*t161;
-  const Scalar t165 = Scalar(1.4616)*s3*t160 + Scalar(10.44) + c3*t161 - Scalar(2012.291325)*t84;
-  // Link 5, outward
-  const Scalar t166 = t0 - s5;
-  const Scalar t167 = c5 + t1;
-  const Scalar t168 = t166*t167;
-  const Scalar t169 = s4 - t168;
-  const Scalar t170 = (t166*t166) + t49;
-  const Scalar t171 = c4*t167;
-  const Scalar t172 = t171 - t95;
-  // Link 6, outward
-  const Scalar t173 = t6 - s6*t166;
-  const Scalar t174 = t167*t173;
-  const Scalar t175 = c6*t166 + t3;
-  const Scalar t176 = t167*t175;
-  // Link 6, inward
-  const Scalar t177 = c6*t174 + s6*t176;
-  const Scalar t178 = c6*t176 - s6*t174;
-  // Link 5, inward
-  const Scalar t179 = Scalar(0.16518004625041294)*t177 + t95;
-  const Scalar t180 = t171 - Scalar(0.3771022798056559)*t179;
-  const Scalar t181 = Scalar(1.936564096175408)*t41 + t180;
-  const Scalar t182 = Scalar(0.1)*t10 + c4*t166;
-  const Scalar t183 = Scalar(0.062289772019434406)*t178 + s4;
-  const Scalar t184 = t168 - Scalar(2.6518004625041294)*t183;
-  const Scalar t185 = Scalar(1.936564096175408)*t46 - Scalar(0.3771022798056559)*t184;
-  const Scalar t186 = c5*t169 + s5*t170;
-  const Scalar t187 = c5*t170 - s5*t169;
-  // Link 4, inward
-  const Scalar t188 = s5*t182;
-  const Scalar t189 = Scalar(0.21052631578947367)*t188 + c4;
-  const Scalar t190 = t189 - Scalar(0.33797894736842105)*c5*t181;
-  const Scalar t191 = Scalar(0.49396923076923077)*t185 + s4;
-  const Scalar t192 = c5*t182;
-  const Scalar t193 = t42 - Scalar(1.3333333333333333)*t192;
-  const Scalar t194 = Scalar(1.6054)*s5*t181 - Scalar(0.75)*t193;
-  const Scalar t195 = c4*t186 + s4*t172;
-  const Scalar t196 = c4*t172 - s4*t186;
-  const Scalar t197 = t194 - Scalar(0.14616)*t196;
-  // Link 3, inward
-  const Scalar t198 = Scalar(1) - Scalar(0.11349753694581281)*t195;
-  const Scalar t199 = Scalar(0.003341862043757506)*t187 + Scalar(1);
-  const Scalar t200 = Scalar(3.7712614484722544) + t196 - Scalar(1.042227866286975)*s4*t191
-      - Scalar(1.523256112265579)*c4*t190;
-  const Scalar t201 = Scalar(21.334975369458128)*t195 + t187;
-  const Scalar t202 = Scalar(0.04497230769230769)*t201 + Scalar(286.24852384615383)*t39 + c4*t191
-      - Scalar(1.4615384615384615)*s4*t190;
-  const Scalar t203 = c3*t198 - Scalar(33.962364532019706)*s3*t199;
-  const Scalar t204 = Scalar(0.029444357416787054)*s3*t198 + c3*t199;
-  // Link 2, inward
-  const Scalar t205 = c2*t203;
-  const Scalar t206 = s2*t204;
-  const Scalar t207 = t205 - Scalar(33.962364532019706)*t206;
-  const Scalar t208 = t86 - Scalar(0.006685390150147935)*t207;
-  const Scalar t209 = Scalar(1.9058021010241366)*t203 + t196;
-  const Scalar t210 = Scalar(584.778665) - Scalar(3.10896)*t209 - Scalar(3.11832)*s3*t200 - c3*t197;
-  const Scalar t211 = Scalar(3.11832)*c3*t200 + Scalar(4.176) - Scalar(201.2291325)*t204 - s3*t197;
-  // Link 5, outward
-  const Scalar t212 = Scalar(1) + c4;
-  const Scalar t213 = (t212*t212) + t48;
-  const Scalar t214 = t1*t212;
-  const Scalar t215 = t1 + t214;
-  // Link 6, outward
-  const Scalar t216 = c6*t212 - t5;
-  const Scalar t217 = t1*t216;
-  const Scalar t218 = s6*t212 + t2;
-  const Scalar t219 = t1*t218;
-  // Link 6, inward
-  const Scalar t220 = c6*t217 + s6*t219;
-  const Scalar t221 = c6*t219 - s6*t217;
-  // Link 5, inward
-  const Scalar t222 = t220 - Scalar(16.054)*t214;
-  const Scalar t223 = t1 - Scalar(0.16518004625041294)*t222;
-  const Scalar t224 = Scalar(5.1353815659068385)*t41 + t223;
-  const Scalar t225 = Scalar(10)*t0*t212 + t0;
-  const Scalar t226 = t54 - Scalar(0.16518004625041294)*t221;
-  const Scalar t227 = t65 - s5*t213;
-  const Scalar t228 = c5*t213 + t67;
-  const Scalar t229 = s5*t225;
-  const Scalar t230 = c5*t224 - Scalar(0.16518004625041294)*t229;
-  // Link 4, inward
-  const Scalar t231 = c5*t225;
-  const Scalar t232 = t42 - Scalar(0.13333333333333333)*t231;
-  const Scalar t233 = Scalar(6.054)*s5*t224 - Scalar(7.5)*t232;
-  const Scalar t234 = c4*t227 - s4*t215;
-  const Scalar t235 = c4*t215 + s4*t227;
-  const Scalar t236 = t233 - Scalar(1.4616)*t235;
-  // Link 3, inward
-  const Scalar t237 = Scalar(0.11349753694581281)*t234 + Scalar(1);
-  const Scalar t238 = Scalar(0.003341862043757506)*t228 + Scalar(1);
-  const Scalar t239 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t235 + c4*t230
-      + s4*t226;
-  const Scalar t240 = t228 - Scalar(21.334975369458128)*t234;
-  const Scalar t241 = c4*t226 - Scalar(0.24142715559960357)*t240 - Scalar(1536.682693260654)*t39
-      - s4*t230;
-  const Scalar t242 = c3*t237 - Scalar(33.962364532019706)*s3*t238;
-  const Scalar t243 = Scalar(0.029444357416787054)*s3*t237 + c3*t238;
-  // Link 2, inward
-  const Scalar t244 = c2*t242;
-  const Scalar t245 = s2*t243;
-  const Scalar t246 = t244 - Scalar(33.962364532019706)*t245;
-  const Scalar t247 = t86 - Scalar(0.006685390150147935)*t246;
-  const Scalar t248 = Scalar(1.9058021010241366)*t242 + t235;
-  const Scalar t249 = Scalar(5847.78665) - Scalar(31.0896)*t248 - Scalar(6.054)*s3*t239 - c3*t236;
-  const Scalar t250 = Scalar(41.76) + Scalar(6.054)*c3*t239 - Scalar(2012.291325)*t243 - s3*t236;
-  // Link 6, outward
-  const Scalar t251 = Scalar(1) + t1;
-  const Scalar t252 = t251*t7;
-  const Scalar t253 = t251*t4;
-  // Link 6, inward
-  const Scalar t254 = c6*t252 + s6*t253;
-  const Scalar t255 = c6*t253 - s6*t252;
-  // Link 5, inward
-  const Scalar t256 = t52 - Scalar(0.062289772019434406)*t254;
-  const Scalar t257 = t54 - Scalar(0.16518004625041294)*t255;
-  const Scalar t258 = c5*t256 - Scalar(0.6228977201943441)*t69;
-  // Link 4, inward
-  const Scalar t259 = Scalar(1.6054)*s5*t256 - Scalar(0.75)*t72;
-  const Scalar t260 = t75 - Scalar(6.841817186644773)*t259;
-  // Link 3, inward
-  const Scalar t261 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t258
-      + Scalar(5.150842418235877)*t75 + s4*t257;
-  const Scalar t262 = c4*t257 - Scalar(1536.682693260654)*t81 - Scalar(2.6518004625041294)*s4*t258;
-  // Link 2, inward
-  const Scalar t263 = Scalar(4000.948720580186) + c3*t260 - Scalar(21.27093596059113)*t91
-      - Scalar(4.142036124794745)*s3*t261;
-  const Scalar t264 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t261 + s3*t260
-      - Scalar(1376.7729371921182)*t84;
-  // Link 5, inward
-  const Scalar t265 = t180 - Scalar(0.09104273078360534)*s4;
-  const Scalar t266 = -Scalar(0.09104273078360534)*t96 - Scalar(0.3771022798056559)*t184;
-  // Link 4, inward
-  const Scalar t267 = t189 - Scalar(0.33797894736842105)*c5*t265;
-  const Scalar t268 = Scalar(0.49396923076923077)*t266 + s4;
-  const Scalar t269 = Scalar(1.6054)*s5*t265 - Scalar(0.75)*t193;
-  const Scalar t270 = t196 - Scalar(6.841817186644773)*t269;
-  const Scalar t271 = Scalar(0.04497230769230769)*t201 + c4*t268
-      - Scalar(1.4615384615384615)*s4*t267;
-  // Link 3, inward
-  const Scalar t272 = Scalar(0.26516326530612244)*t196 + Scalar(1)
-      - Scalar(0.2763605442176871)*s4*t268 - Scalar(0.4039115646258503)*c4*t267;
-  // Link 2, inward
-  const Scalar t273 = c3*t270 - Scalar(21.27093596059113)*t209 - Scalar(80.45977011494253)*s3*t272;
-  const Scalar t274 = Scalar(0.012428571428571428)*s3*t270 + c3*t272
-      - Scalar(17.111320790816325)*t204;
-  // Link 5, inward
-  const Scalar t275 = s4 - Scalar(4.142036124794745)*t223;
-  const Scalar t276 = t98 - Scalar(0.16518004625041294)*t221;
-  const Scalar t277 = Scalar(0.6841817186644773)*t229 + c5*t275;
-  // Link 4, inward
-  const Scalar t278 = -Scalar(5.1313628899835795)*t232 - s5*t275;
-  const Scalar t279 = t235 - t278;
-  const Scalar t280 = Scalar(4.142036124794745)*c4*t276 + s4*t277 - t240;
-  // Link 3, inward
-  const Scalar t281 = Scalar(21.334975369458128)*t235 + Scalar(4.142036124794745)*s4*t276
-      + Scalar(80.45977011494253) - c4*t277;
-  // Link 2, inward
-  const Scalar t282 = c3*t279 - Scalar(21.27093596059113)*t248 - s3*t281;
-  const Scalar t283 = c3*t281 + s3*t279 - Scalar(1376.7729371921182)*t243;
-  // Link 5, inward
-  const Scalar t284 = t97 - Scalar(0.062289772019434406)*t254;
-  const Scalar t285 = t98 - Scalar(0.16518004625041294)*t255;
-  const Scalar t286 = c5*t284 - Scalar(0.6228977201943441)*t69;
-  // Link 4, inward
-  const Scalar t287 = Scalar(1.6054)*s5*t284 - Scalar(0.75)*t72;
-  const Scalar t288 = t75 - Scalar(6.841817186644773)*t287;
-  const Scalar t289 = c4*t285 - Scalar(0.24142715559960357)*t80
-      - Scalar(2.6518004625041294)*s4*t286;
-  // Link 3, inward
-  const Scalar t290 = Scalar(0.051479591836734694)*s4*t285 + Scalar(0.13651360544217686)*c4*t286
-      + Scalar(0.26516326530612244)*t75 + Scalar(1);
-  // Link 2, inward
-  const Scalar t291 = c3*t288 - Scalar(21.27093596059113)*t91 - Scalar(80.45977011494253)*s3*t290;
-  const Scalar t292 = Scalar(0.012428571428571428)*s3*t288 + c3*t290
-      - Scalar(17.111320790816325)*t84;
-  // Link 5, outward
-  const Scalar t293 = Scalar(1) + t111;
-  // Link 6, outward
-  const Scalar t294 = c6 + t9;
-  const Scalar t295 = c5*t294;
-  const Scalar t296 = t8 - s6;
-  const Scalar t297 = c5*t296;
-  // Link 5, inward
-  const Scalar t298 = c6*t295 - s6*t297;
-  const Scalar t299 = c5 - Scalar(0.04523249502442555)*t298;
-  const Scalar t300 = c6*t297 + s6*t295 - Scalar(6.054)*t110;
-  const Scalar t301 = s5*t293 + t116;
-  const Scalar t302 = c5*t293 - t118;
-  const Scalar t303 = Scalar(0.497557445268681)*t111 + c5*t299;
-  const Scalar t304 = t110 - Scalar(2.009818181818182)*s5*t299;
-  // Link 4, inward
-  const Scalar t305 = Scalar(2)*t0 + c4*t301;
-  const Scalar t306 = t95 - Scalar(0.5)*s4*t301;
-  const Scalar t307 = Scalar(0.04523249502442555)*s4*t300 + Scalar(2.8209878776913335)*t306
-      + c4*t303;
-  const Scalar t308 = Scalar(0.26574545454545456)*t306 + t304;
-  const Scalar t309 = c4*t300 - Scalar(1.4616)*t302 - Scalar(22.108)*s4*t303 - Scalar(31.1832)*t305;
-  // Link 3, inward
-  const Scalar t310 = c3*t305 + s3*t302;
-  const Scalar t311 = c3*t302 - s3*t305;
-  // Link 2, inward
-  const Scalar t312 = c2*t310 + s2*t311;
-  const Scalar t313 = Scalar(0.6113454545454545)*t310 + c3*t308 - Scalar(2.009818181818182)*s3*t307
-      - Scalar(5.652654545454546)*t306;
-  const Scalar t314 = Scalar(0.497557445268681)*s3*t308 + c3*t307 - Scalar(0.3041794825402569)*t311;
+  const Scalar t313 = Scalar(0.6113454545454545)*t311 + c3*t309 - Scalar(2.009818181818182)*s3*t308
+      - Scalar(5.652654545454546)*t307;
+  const Scalar t314 = Scalar(0.497557445268681)*s3*t309 + c3*t308 - Scalar(0.3041794825402569)*t312;
   // Link 6, outward
   const Scalar t315 = Scalar(1) + c5;
   const Scalar t316 = t315*t9;
@@ -2090,16 +2074,16 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 6, inward
   const Scalar t318 = c6*t316 - s6*t317;
   // Link 5, inward
-  const Scalar t319 = c6*t317 + s6*t316 - Scalar(6.054)*t110;
+  const Scalar t319 = c6*t317 + s6*t316 - Scalar(6.054)*t113;
   const Scalar t320 = c5*t318;
   const Scalar t321 = s5*t318;
   // Link 4, inward
-  const Scalar t322 = Scalar(31.1832)*t123 + c4*t320 - s4*t319;
-  const Scalar t323 = t123 - Scalar(0.6841817186644773)*t321;
-  const Scalar t324 = c4*t319 + s4*t320 - Scalar(1.4616)*t126;
+  const Scalar t322 = Scalar(31.1832)*t126 + c4*t320 - s4*t319;
+  const Scalar t323 = t126 - Scalar(0.6841817186644773)*t321;
+  const Scalar t324 = c4*t319 + s4*t320 - Scalar(1.4616)*t129;
   // Link 2, inward
-  const Scalar t325 = c3*t323 - Scalar(0.6841817186644773)*s3*t322 - Scalar(21.27093596059113)*t132;
-  const Scalar t326 = Scalar(1.4616)*s3*t323 + Scalar(6.7248)*t129 + c3*t322;
+  const Scalar t325 = c3*t323 - Scalar(0.6841817186644773)*s3*t322 - Scalar(21.27093596059113)*t135;
+  const Scalar t326 = Scalar(1.4616)*s3*t323 + Scalar(6.7248)*t132 + c3*t322;
   // Link 6, inward
   const Scalar t327 = (c6*c6) + (s6*s6);
   // Link 5, inward
@@ -2108,459 +2092,454 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 4, inward
   const Scalar t330 = Scalar(31.1832)*t1 + c4*t328;
   const Scalar t331 = t1 - Scalar(0.6841817186644773)*t329;
-  const Scalar t332 = t136 - Scalar(0.6841817186644773)*s4*t328;
+  const Scalar t332 = t139 - Scalar(0.6841817186644773)*s4*t328;
   // Link 2, inward
-  const Scalar t333 = c3*t331 - Scalar(0.6841817186644773)*s3*t330 - Scalar(21.27093596059113)*t143;
-  const Scalar t334 = Scalar(1.4616)*s3*t331 + Scalar(6.7248)*t138 + c3*t330;
+  const Scalar t333 = c3*t331 - Scalar(0.6841817186644773)*s3*t330 - Scalar(21.27093596059113)*t146;
+  const Scalar t334 = Scalar(1.4616)*s3*t331 + Scalar(6.7248)*t141 + c3*t330;
   const Scalar t335 = c23*s23;
   const Scalar t336 = (c23*c23);
   const Scalar t337 = t335 - Scalar(0.029444357416787054)*t336;
   const Scalar t338 = (s23*s23);
   const Scalar t339 = t335 - Scalar(33.962364532019706)*t338;
   // Link 3, outward
-  const Scalar t340 = Scalar(17.111320790816325)*t38 + t336;
-  const Scalar t341 = Scalar(1.9847891899874475)*t335 + t38;
-  const Scalar t342 = Scalar(0.029444357416787054)*t36 + t34;
-  const Scalar t343 = t335 - Scalar(0.03562926694449668)*t336;
-  const Scalar t344 = Scalar(28.066813767395253)*t343 + t338;
-  const Scalar t345 = Scalar(0.028683086443649003)*t344 + t342;
-  const Scalar t346 = t335 - Scalar(0.04687139228815516)*t336;
-  const Scalar t347 = Scalar(1.0030106530801297)*t346 + t34;
+  const Scalar t340 = Scalar(44.61034917091837)*t41 + t336;
+  const Scalar t341 = Scalar(1.3135230654761905)*t41 + t335;
+  const Scalar t342 = Scalar(0.029444357416787054)*t39 + t37;
+  const Scalar t343 = Scalar(28.066813767395253)*t335 + t338 - t336;
+  const Scalar t344 = Scalar(34.863751568876914)*t342 + t343;
+  const Scalar t345 = t335 - Scalar(0.04687139228815516)*t336;
+  const Scalar t346 = Scalar(1.0030106530801297)*t345 + t37;
   // Link 4, outward
-  const Scalar t348 = Scalar(4.600985221674877)*c4*t38 - Scalar(21.27093596059113)*s4*t347;
+  const Scalar t347 = c4*t41;
+  const Scalar t348 = t347 - Scalar(1.773305954825462)*s4*t346;
   const Scalar t349 = c23*t12;
   const Scalar t350 = c23*t11;
   const Scalar t351 = t11*t12;
-  const Scalar t352 = Scalar(1.0030106530801297)*t338 + t36;
+  const Scalar t352 = Scalar(1.0030106530801297)*t338 + t39;
   const Scalar t353 = t335 - Scalar(21.27093596059113)*t352;
   // Link 5, outward
-  const Scalar t354 = -Scalar(21.27093596059113)*c4*t347 - Scalar(4.600985221674877)*s4*t38;
-  const Scalar t355 = c5*t354 - s5*t353;
-  const Scalar t356 = t15*t18;
-  const Scalar t357 = (t15*t15);
-  const Scalar t358 = (t12*t12);
-  const Scalar t359 = t357 + t358;
-  const Scalar t360 = t12*t18;
-  const Scalar t361 = t360 - Scalar(0.09104273078360534)*t348;
-  const Scalar t362 = t12*t15;
-  const Scalar t363 = t356 - Scalar(0.24142715559960357)*t355;
+  const Scalar t354 = s4*t41;
+  const Scalar t355 = -Scalar(11.995073891625616)*t354 - Scalar(21.27093596059113)*c4*t346;
+  const Scalar t356 = c5*t355 - s5*t353;
+  const Scalar t357 = t15*t18;
+  const Scalar t358 = (t15*t15);
+  const Scalar t359 = (t12*t12);
+  const Scalar t360 = t358 + t359;
+  const Scalar t361 = t12*t18;
+  const Scalar t362 = t361 - Scalar(1.092064283044724)*t348;
+  const Scalar t363 = t12*t15;
+  const Scalar t364 = t357 - Scalar(0.24142715559960357)*t356;
   // Link 6, outward
-  const Scalar t364 = t18*t24;
-  const Scalar t365 = t18*t21;
+  const Scalar t365 = t18*t24;
+  const Scalar t366 = t18*t21;
   // Link 5, inward
-  const Scalar t366 = c6*t364 - Scalar(16.054)*t361 - s6*t365;
-  const Scalar t367 = c6*t365 + s6*t364 - Scalar(6.054)*t363;
-  const Scalar t368 = c5*t356;
-  const Scalar t369 = s5*t359 + t368;
-  const Scalar t370 = s5*t356;
-  const Scalar t371 = c5*t359 - t370;
+  const Scalar t367 = c6*t365 - Scalar(16.054)*t362 - s6*t366;
+  const Scalar t368 = c6*t366 + s6*t365 - Scalar(6.054)*t364;
+  const Scalar t369 = c5*t357;
+  const Scalar t370 = s5*t360 + t369;
+  const Scalar t371 = s5*t357;
+  const Scalar t372 = c5*t360 - t371;
   // Link 4, inward
-  const Scalar t372 = s5*t362;
-  const Scalar t373 = t349 - Scalar(0.25)*t372;
-  const Scalar t374 = Scalar(40)*t373 + c5*t366;
-  const Scalar t375 = Scalar(0.03076923076923077)*t367 + t350;
-  const Scalar t376 = c5*t362;
-  const Scalar t377 = t351 - Scalar(1.3333333333333333)*t376;
-  const Scalar t378 = Scalar(0.1)*s5*t366 - Scalar(0.75)*t377;
-  const Scalar t379 = c4*t369 + s4*t360;
-  const Scalar t380 = c4*t360 - s4*t369;
+  const Scalar t373 = s5*t363;
+  const Scalar t374 = t349 - Scalar(0.25)*t373;
+  const Scalar t375 = Scalar(40)*t374 + c5*t367;
+  const Scalar t376 = Scalar(0.03076923076923077)*t368 + t350;
+  const Scalar t377 = c5*t363;
+  const Scalar t378 = Scalar(0.75)*t351 - t377;
+  const Scalar t379 = Scalar(0.1)*s5*t367 - t378;
+  const Scalar t380 = c4*t370 + s4*t361;
+  const Scalar t381 = c4*t361 - s4*t370;
   // Link 3, inward
-  const Scalar t381 = -Scalar(0.11349753694581281)*t379 - Scalar(33.962364532019706)*t337;
-  const Scalar t382 = t339 - Scalar(0.11349753694581281)*t371;
-  const Scalar t383 = t340 - Scalar(0.26516326530612244)*t380;
-  const Scalar t384 = Scalar(0.008503401360544218)*c4*t374 + t383
-      - Scalar(0.2763605442176871)*s4*t375;
-  const Scalar t385 = Scalar(0.5038318452380952)*t341 - Scalar(0.012428571428571428)*t380;
-  const Scalar t386 = t385 - Scalar(0.08503401360544217)*t378;
-  const Scalar t387 = -Scalar(0.005477419906997975)*t371 - Scalar(34.863751568876914)*t345;
-  const Scalar t388 = t379 - Scalar(8.557202676441161)*t387;
-  const Scalar t389 = Scalar(0.03076923076923077)*s4*t374 + c4*t375
-      - Scalar(0.9594830769230769)*t388;
-  const Scalar t390 = c3*t381 + s3*t382;
-  const Scalar t391 = c3*t382 - s3*t381;
+  const Scalar t382 = -Scalar(0.11349753694581281)*t380 - Scalar(33.962364532019706)*t337;
+  const Scalar t383 = t339 - Scalar(0.11349753694581281)*t372;
+  const Scalar t384 = t340 - Scalar(0.26516326530612244)*t381;
+  const Scalar t385 = Scalar(0.008503401360544218)*c4*t375 + t384
+      - Scalar(0.2763605442176871)*s4*t376;
+  const Scalar t386 = t341 - Scalar(0.012428571428571428)*t381;
+  const Scalar t387 = t386 - Scalar(0.08503401360544217)*t379;
+  const Scalar t388 = -Scalar(0.005477419906997975)*t372 - t344;
+  const Scalar t389 = t380 - Scalar(8.557202676441161)*t388;
+  const Scalar t390 = Scalar(0.03076923076923077)*s4*t375 + c4*t376
+      - Scalar(0.9594830769230769)*t389;
+  const Scalar t391 = c3*t382 + s3*t383;
+  const Scalar t392 = c3*t383 - s3*t382;
   // Link 2, inward
-  const Scalar t392 = Scalar(0.18311922470137482)*t389 + t32 - Scalar(1.5434027777777777)*t391;
-  const Scalar t393 = c2*t390 + s2*t391;
-  const Scalar t394 = -Scalar(0.027505605189180073)*c2*t27;
-  const Scalar t395 = s2*t29;
-  const Scalar t396 = t394 + t395;
-  const Scalar t397 = t396 - Scalar(0.006685390150147935)*t393;
-  const Scalar t398 = t31 - Scalar(0.7444827586206897)*t380;
-  const Scalar t399 = t390 - Scalar(0.7048026919547262)*t398;
-  const Scalar t400 = Scalar(0.5038318452380952)*t399 + c3*t386 - s3*t384;
-  const Scalar t401 = Scalar(1.4188368055555556)*t391 + t30;
-  const Scalar t402 = c3*t384 + s3*t386 - Scalar(0.3551020408163265)*t401;
-  const Scalar t403 = Scalar(196.47665072278912)*t397 + c2*t400 - s2*t402;
+  const Scalar t393 = Scalar(0.18311922470137482)*t390 + t35 - Scalar(1.5434027777777777)*t392;
+  const Scalar t394 = c2*t391 + s2*t392;
+  const Scalar t395 = -c2*t27;
+  const Scalar t396 = s2*t29;
+  const Scalar t397 = t395 + t396;
+  const Scalar t398 = t397 - Scalar(0.006685390150147935)*t394;
+  const Scalar t399 = t33 - Scalar(0.7444827586206897)*t381;
+  const Scalar t400 = t391 - Scalar(0.7048026919547262)*t399;
+  const Scalar t401 = Scalar(0.5038318452380952)*t400 + c3*t387 - s3*t385;
+  const Scalar t402 = Scalar(1.4188368055555556)*t392 + t31;
+  const Scalar t403 = c3*t385 + s3*t387 - Scalar(0.3551020408163265)*t402;
+  const Scalar t404 = Scalar(196.47665072278912)*t398 + c2*t401 - s2*t403;
   // Link 4, outward
-  const Scalar t404 = t11 - s4;
-  const Scalar t405 = c4 + t12;
-  const Scalar t406 = c23*c4;
-  const Scalar t407 = c23*s4;
-  const Scalar t408 = Scalar(1) + Scalar(21.27093596059113)*t150 - Scalar(21.334975369458128)*t346;
-  const Scalar t409 = Scalar(0.04687139228815516)*s23 + c23;
-  const Scalar t410 = t409 - Scalar(0.10782729161856384)*t152;
-  const Scalar t411 = c23*t405 - Scalar(0.1875)*t406;
-  const Scalar t412 = c23*t404;
-  const Scalar t413 = s23 - Scalar(0.1875)*t404*t405;
+  const Scalar t405 = t11 - s4;
+  const Scalar t406 = c4 + t12;
+  const Scalar t407 = c23*c4;
+  const Scalar t408 = c23*s4;
+  const Scalar t409 = Scalar(0.04701250578971746) + t151 - Scalar(1.0030106530801297)*t345;
+  const Scalar t410 = c23*t406 - Scalar(0.1875)*t407;
+  const Scalar t411 = c23*t405;
+  const Scalar t412 = s23 - Scalar(0.1875)*t405*t406;
   // Link 5, outward
-  const Scalar t414 = c5*t404 + t13;
-  const Scalar t415 = t16 - s5*t404;
-  const Scalar t416 = c5*t406 - s23*s5;
-  const Scalar t417 = Scalar(21.27093596059113)*t151 + Scalar(21.334975369458128)
-      + Scalar(21.334975369458128)*t338 - t335;
-  const Scalar t418 = Scalar(42.669950738916256)*s4*t410 + c4*t408;
-  const Scalar t419 = t414*t415;
-  const Scalar t420 = t407 - t419;
-  const Scalar t421 = (t405*t405) + (t414*t414);
-  const Scalar t422 = t405*t415;
-  const Scalar t423 = t416 + t422;
-  const Scalar t424 = c4*t410 - Scalar(0.02343569614407758)*s4*t408;
-  const Scalar t425 = c5*t418 + s5*t417;
+  const Scalar t413 = c5*t405 + t14;
+  const Scalar t414 = t16 - s5*t405;
+  const Scalar t415 = c5*t407 - s23*s5;
+  const Scalar t416 = Scalar(0.9969983837450935)*t152 + Scalar(1) + t338
+      - Scalar(0.04687139228815516)*t335;
+  const Scalar t417 = Scalar(0.04687139228815516)*t12 + t408;
+  const Scalar t418 = Scalar(0.49849919187254677)*c4*t409 + t417
+      - Scalar(0.10782729161856384)*s4*t153;
+  const Scalar t419 = t413*t414;
+  const Scalar t420 = t408 - t419;
+  const Scalar t421 = (t406*t406) + (t413*t413);
+  const Scalar t422 = t406*t414;
+  const Scalar t423 = t415 + t422;
+  const Scalar t424 = Scalar(0.04687139228815516)*t11 + t407;
+  const Scalar t425 = Scalar(0.5)*s5*t416 + c5*t418;
   // Link 6, outward
-  const Scalar t426 = c6*t405 + s6*t414;
-  const Scalar t427 = t415*t426;
-  const Scalar t428 = c6*t414 - s6*t405;
-  const Scalar t429 = t415*t428;
-  const Scalar t430 = c5*s23 + s5*t406;
+  const Scalar t426 = c6*t406 + s6*t413;
+  const Scalar t427 = t414*t426;
+  const Scalar t428 = c6*t413 - s6*t406;
+  const Scalar t429 = t414*t428;
+  const Scalar t430 = c5*s23 + s5*t407;
   // Link 6, inward
   const Scalar t431 = c6*t427 - s6*t429;
   const Scalar t432 = c6*t429 + s6*t427;
   // Link 5, inward
-  const Scalar t433 = t416 - Scalar(0.16518004625041294)*t431;
+  const Scalar t433 = t415 - Scalar(0.16518004625041294)*t431;
   const Scalar t434 = Scalar(0.3771022798056559)*t433 + t422;
-  const Scalar t435 = Scalar(3.884788837672854)*t424 + t434;
-  const Scalar t436 = Scalar(0.1)*t430 + t405*t414;
-  const Scalar t437 = Scalar(0.062289772019434406)*t432 + t407;
+  const Scalar t435 = Scalar(3.884788837672854)*t424 + t434 - Scalar(0.4188862588762925)*c4*t153
+      - Scalar(1.936564096175408)*s4*t409;
+  const Scalar t436 = Scalar(0.1)*t430 + t406*t413;
+  const Scalar t437 = Scalar(0.062289772019434406)*t432 + t408;
   const Scalar t438 = t419 - Scalar(2.6518004625041294)*t437;
-  const Scalar t439 = Scalar(0.09104273078360534)*t425 - Scalar(0.3771022798056559)*t438;
+  const Scalar t439 = Scalar(10.301684836471754)*t425 - t438;
   const Scalar t440 = c5*t420 - s5*t421;
   const Scalar t441 = c5*t421 + s5*t420;
   // Link 4, inward
   const Scalar t442 = s5*t436;
-  const Scalar t443 = t411 - Scalar(0.25)*t442;
+  const Scalar t443 = t410 - Scalar(0.25)*t442;
   const Scalar t444 = c5*t435 - Scalar(2.4915908807773763)*t443;
-  const Scalar t445 = Scalar(0.49396923076923077)*t439 + t412;
+  const Scalar t445 = Scalar(0.1862769230769231)*t439 + t411;
   const Scalar t446 = c5*t436;
-  const Scalar t447 = Scalar(0.25)*t446 + t413;
-  const Scalar t448 = Scalar(4)*t447 - Scalar(1.6054)*s5*t435;
+  const Scalar t447 = Scalar(4)*t412 + t446;
+  const Scalar t448 = t447 - Scalar(1.6054)*s5*t435;
   const Scalar t449 = c4*t440 - s4*t423;
   const Scalar t450 = c4*t423 + s4*t440;
   // Link 3, inward
-  const Scalar t451 = Scalar(0.11349753694581281)*t449 + Scalar(1)
-      - Scalar(33.962364532019706)*t337;
-  const Scalar t452 = Scalar(0.003341862043757506)*t441 + Scalar(1)
-      - Scalar(0.029444357416787054)*t339;
+  const Scalar t451 = Scalar(0.003341862043757506)*t449 + Scalar(0.029444357416787054) - t337;
+  const Scalar t452 = Scalar(0.11349753694581281)*t441 + Scalar(33.962364532019706) - t339;
   const Scalar t453 = Scalar(0.001670931021878753)*t450 + Scalar(0.029444357416787054)*s23 + c23;
   const Scalar t454 = Scalar(0.03484244220149716)*s23 + c23;
   const Scalar t455 = Scalar(491.19419511147026)*t454 + t450;
   const Scalar t456 = t336 - Scalar(0.26516326530612244)*t455;
   const Scalar t457 = Scalar(0.13651360544217686)*c4*t444 + Scalar(0.2763605442176871)*s4*t445
-      + Scalar(1) - Scalar(17.111320790816325)*t152 - t456;
+      + Scalar(1) - Scalar(17.111320790816325)*t153 - t456;
   const Scalar t458 = Scalar(0.6338150294297488)*s23 + c23;
   const Scalar t459 = Scalar(365.1354166666667)*t458 + t450;
-  const Scalar t460 = Scalar(0.0027387099534989874)*t459 + Scalar(0.018737752829084478)*t448
-      - Scalar(0.11102235662187734)*t152 - Scalar(0.22035597327003345)*t335;
+  const Scalar t460 = Scalar(6.841817186644773)*t448 + t459 - Scalar(40.53819444444444)*t153
+      - Scalar(80.45977011494253)*t335;
   const Scalar t461 = t441 - Scalar(21.334975369458128)*t449;
-  const Scalar t462 = Scalar(0.1217953933890491)*c4*t445 + Scalar(34.863751568876914)*t150
+  const Scalar t462 = Scalar(0.1217953933890491)*c4*t445 + Scalar(34.863751568876914)*t151
       - Scalar(0.005477419906997975)*t461 - Scalar(0.06016317678362444)*s4*t444
-      - Scalar(1.0265407620840823)*t151 - t344;
-  const Scalar t463 = c3*t451 - Scalar(33.962364532019706)*s3*t452;
-  const Scalar t464 = Scalar(0.029444357416787054)*s3*t451 + c3*t452;
+      - Scalar(1.0265407620840823)*t152 - t343;
+  const Scalar t463 = Scalar(33.962364532019706)*c3*t451 - s3*t452;
+  const Scalar t464 = Scalar(0.029444357416787054)*c3*t452 + s3*t451;
   // Link 2, inward
   const Scalar t465 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t464 - t29;
-  const Scalar t466 = Scalar(1) - Scalar(0.006685390150147935)*t463
-      - Scalar(0.027505605189180073)*t27;
+  const Scalar t466 = Scalar(1) - Scalar(0.006685390150147935)*t463 - t27;
   const Scalar t467 = c2*t466 - s2*t465;
   const Scalar t468 = Scalar(0.0031844638521629355)*t463 + t453;
-  const Scalar t469 = Scalar(12.779739583333333)*c3*t460 + Scalar(693.3295204741379)
-      + Scalar(8.5)*c2 + Scalar(958.9686314655172)*s2 + s2*t147 - Scalar(2.8160919540229883)*s3*t457
-      - Scalar(445.54966594827584)*t468;
-  const Scalar t470 = Scalar(12.779739583333333)*s3*t460 + Scalar(16.21875)
-      + Scalar(2.8160919540229883)*c3*t457 + Scalar(8.5)*s2 + c2*t147
-      - Scalar(48.187052801724136)*t464 - Scalar(958.9686314655172)*c2;
+  const Scalar t469 = Scalar(0.035)*c3*t460 + Scalar(2005.49281848659)*s2
+      + Scalar(693.3295204741379) + Scalar(8.5)*c2 - Scalar(2.8160919540229883)*s3*t457
+      - Scalar(445.54966594827584)*t468 - t32;
+  const Scalar t470 = Scalar(0.035)*s3*t460 + Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t457
+      + Scalar(8.5)*s2 + Scalar(87.55555555555556)*c2 - Scalar(48.187052801724136)*t464 - t30;
   // Link 4, outward
-  const Scalar t471 = Scalar(1) - Scalar(21.27093596059113)*t347;
-  const Scalar t472 = t409 - Scalar(0.10782729161856384)*t38;
+  const Scalar t471 = Scalar(0.04701250578971746) - t346;
   // Link 5, outward
-  const Scalar t473 = Scalar(21.334975369458128) - t353;
-  const Scalar t474 = Scalar(42.669950738916256)*s4*t472 + c4*t471;
-  const Scalar t475 = c4*t472 - Scalar(0.02343569614407758)*s4*t471;
-  const Scalar t476 = c5*t474 + s5*t473;
+  const Scalar t472 = Scalar(21.334975369458128) - t353;
+  const Scalar t473 = Scalar(0.49849919187254677)*c4*t471 + t417 - Scalar(0.2811129069498961)*t354;
+  const Scalar t474 = Scalar(0.02343569614407758)*s5*t472 + c5*t473;
   // Link 5, inward
-  const Scalar t477 = Scalar(3.884788837672854)*t475 + t434;
-  const Scalar t478 = Scalar(0.09104273078360534)*t476 - Scalar(0.3771022798056559)*t438;
+  const Scalar t475 = Scalar(3.884788837672854)*t424 + t434 - Scalar(1.092064283044724)*t347
+      - Scalar(1.936564096175408)*s4*t471;
+  const Scalar t476 = Scalar(10.301684836471754)*t474 - t438;
   // Link 4, inward
-  const Scalar t479 = c5*t477 - Scalar(2.4915908807773763)*t443;
-  const Scalar t480 = Scalar(0.49396923076923077)*t478 + t412;
-  const Scalar t481 = Scalar(4)*t447 - Scalar(1.6054)*s5*t477;
+  const Scalar t477 = c5*t475 - Scalar(2.4915908807773763)*t443;
+  const Scalar t478 = Scalar(0.1862769230769231)*t476 + t411;
+  const Scalar t479 = t447 - Scalar(1.6054)*s5*t475;
   // Link 3, inward
-  const Scalar t482 = Scalar(0.13651360544217686)*c4*t479 + Scalar(0.2763605442176871)*s4*t480
-      + Scalar(1) - Scalar(17.111320790816325)*t38 - t456;
-  const Scalar t483 = Scalar(0.0027387099534989874)*t459 + Scalar(0.018737752829084478)*t481
-      - Scalar(0.11102235662187734)*t341;
-  const Scalar t484 = Scalar(0.1217953933890491)*c4*t480 - Scalar(0.005477419906997975)*t461
-      - Scalar(0.06016317678362444)*s4*t479 - Scalar(34.863751568876914)*t345;
+  const Scalar t480 = Scalar(0.13651360544217686)*c4*t477 + Scalar(0.2763605442176871)*s4*t478
+      + Scalar(1) - Scalar(44.61034917091837)*t41 - t456;
+  const Scalar t481 = Scalar(0.012428571428571428)*t459 + Scalar(0.08503401360544217)*t479 - t341;
+  const Scalar t482 = Scalar(22.23590585659551)*c4*t478 - Scalar(10.983853311439518)*s4*t477
+      - Scalar(182.56770833333334)*t344 - t461;
   // Link 2, inward
-  const Scalar t485 = Scalar(0.22705165731809812)*s2*t464 + t396
-      - Scalar(0.006685390150147935)*c2*t463;
-  const Scalar t486 = Scalar(0.07824885581425678)*t31 + c3*t483
-      - Scalar(0.22035597327003345)*s3*t482 - Scalar(34.863751568876914)*t468;
-  const Scalar t487 = Scalar(0.3551020408163265)*t30 + Scalar(4.5381116071428576)*s3*t483 + c3*t482
+  const Scalar t483 = Scalar(0.3551020408163265)*t33 + c3*t481 - Scalar(158.2155956632653)*t468
+      - s3*t480;
+  const Scalar t484 = Scalar(0.3551020408163265)*t31 + c3*t480 + s3*t481
       - Scalar(17.111320790816325)*t464;
   // Link 4, outward
-  const Scalar t488 = Scalar(1) + c23;
+  const Scalar t485 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t489 = s5*t488 + t14;
-  const Scalar t490 = c5*t488 - t17;
-  const Scalar t491 = c5*t12;
-  const Scalar t492 = t489*t490;
-  const Scalar t493 = t11 - t492;
-  const Scalar t494 = (t489*t489) + t358;
-  const Scalar t495 = t12*t490;
-  const Scalar t496 = t495 - t491;
+  const Scalar t486 = s5*t485 + t13;
+  const Scalar t487 = c5*t485 - t17;
+  const Scalar t488 = c5*t12;
+  const Scalar t489 = t486*t487;
+  const Scalar t490 = t11 - t489;
+  const Scalar t491 = (t486*t486) + t359;
+  const Scalar t492 = t12*t487;
+  const Scalar t493 = t492 - t488;
   // Link 6, outward
-  const Scalar t497 = s6*t489 + t22;
-  const Scalar t498 = t490*t497;
-  const Scalar t499 = c6*t489 - t19;
-  const Scalar t500 = t490*t499;
-  const Scalar t501 = s5*t12;
+  const Scalar t494 = s6*t486 + t22;
+  const Scalar t495 = t487*t494;
+  const Scalar t496 = c6*t486 - t19;
+  const Scalar t497 = t487*t496;
+  const Scalar t498 = s5*t12;
   // Link 5, inward
-  const Scalar t502 = Scalar(1.4616)*t348 + Scalar(6.054)*t491 + c6*t498 - Scalar(16.054)*t495
-      - s6*t500;
-  const Scalar t503 = t12*t489 - Scalar(0.1)*t501;
-  const Scalar t504 = Scalar(1.4616)*t355 + Scalar(16.054)*t11 + c6*t500 + s6*t498
-      - Scalar(6.054)*t492;
-  const Scalar t505 = c5*t493 - s5*t494;
-  const Scalar t506 = c5*t494 + s5*t493;
+  const Scalar t499 = Scalar(17.532)*t348 + Scalar(6.054)*t488 + c6*t495 - Scalar(16.054)*t492
+      - s6*t497;
+  const Scalar t500 = t12*t486 - Scalar(0.1)*t498;
+  const Scalar t501 = Scalar(1.4616)*t356 + Scalar(16.054)*t11 + c6*t497 + s6*t495
+      - Scalar(6.054)*t489;
+  const Scalar t502 = c5*t490 - s5*t491;
+  const Scalar t503 = c5*t491 + s5*t490;
   // Link 4, inward
-  const Scalar t507 = Scalar(40)*t12*t488 + Scalar(7.5)*t12 + c5*t502 - Scalar(10)*s5*t503;
-  const Scalar t508 = Scalar(0.03076923076923077)*t504 + t11*t488;
-  const Scalar t509 = Scalar(0.1)*s5*t502 + c5*t503 - Scalar(0.75)*t351;
-  const Scalar t510 = c4*t505 - s4*t496;
-  const Scalar t511 = c4*t496 + s4*t505;
+  const Scalar t504 = Scalar(40)*t12*t485 + Scalar(7.5)*t12 + c5*t499 - Scalar(10)*s5*t500;
+  const Scalar t505 = Scalar(0.03076923076923077)*t501 + t11*t485;
+  const Scalar t506 = Scalar(0.1)*s5*t499 + c5*t500 - Scalar(0.75)*t351;
+  const Scalar t507 = c4*t502 - s4*t493;
+  const Scalar t508 = c4*t493 + s4*t502;
   // Link 3, inward
-  const Scalar t512 = Scalar(0.11349753694581281)*t510 - Scalar(33.962364532019706)*t337;
-  const Scalar t513 = t339 - Scalar(0.11349753694581281)*t506;
-  const Scalar t514 = Scalar(117.6)*t340 + c4*t507 - Scalar(31.1832)*t511 - Scalar(32.5)*s4*t508;
-  const Scalar t515 = Scalar(0.5038318452380952)*t341 - Scalar(0.012428571428571428)*t511
-      - Scalar(0.08503401360544217)*t509;
-  const Scalar t516 = Scalar(0.03076923076923077)*s4*t507 + Scalar(0.9594830769230769)*t510
-      + c4*t508 - Scalar(0.04497230769230769)*t506 - Scalar(286.24852384615383)*t345;
-  const Scalar t517 = c3*t512 + s3*t513;
-  const Scalar t518 = c3*t513 - s3*t512;
+  const Scalar t509 = Scalar(0.11349753694581281)*t507 - Scalar(33.962364532019706)*t337;
+  const Scalar t510 = t339 - Scalar(0.11349753694581281)*t503;
+  const Scalar t511 = Scalar(117.6)*t340 + c4*t504 - Scalar(31.1832)*t508 - Scalar(32.5)*s4*t505;
+  const Scalar t512 = t341 - Scalar(0.012428571428571428)*t508 - Scalar(0.08503401360544217)*t506;
+  const Scalar t513 = Scalar(0.03076923076923077)*s4*t504 + Scalar(0.9594830769230769)*t507
+      + c4*t505 - Scalar(0.04497230769230769)*t503 - Scalar(8.210491153846155)*t344;
+  const Scalar t514 = c3*t509 + s3*t510;
+  const Scalar t515 = c3*t510 - s3*t509;
   // Link 2, inward
-  const Scalar t519 = c2*t517 + s2*t518;
-  const Scalar t520 = t396 - Scalar(0.006685390150147935)*t519;
-  const Scalar t521 = Scalar(0.2643673469387755)*t511 + Scalar(0.5038318452380952)*t517 + c3*t515
-      - Scalar(0.008503401360544218)*s3*t514 - Scalar(0.3551020408163265)*t31;
-  const Scalar t522 = Scalar(117.6)*s3*t515 + c3*t514 - Scalar(41.76)*t30 - Scalar(59.250625)*t518;
+  const Scalar t516 = c2*t514 + s2*t515;
+  const Scalar t517 = t397 - Scalar(0.006685390150147935)*t516;
+  const Scalar t518 = Scalar(0.2643673469387755)*t508 + Scalar(0.5038318452380952)*t514 + c3*t512
+      - Scalar(0.008503401360544218)*s3*t511 - Scalar(0.3551020408163265)*t33;
+  const Scalar t519 = Scalar(117.6)*s3*t512 + c3*t511 - Scalar(41.76)*t31 - Scalar(59.250625)*t515;
   // Link 5, outward
-  const Scalar t523 = Scalar(1) + t12;
-  const Scalar t524 = (t523*t523) + t357;
-  const Scalar t525 = t18*t523;
-  const Scalar t526 = t18 + t525;
+  const Scalar t520 = Scalar(1) + t12;
+  const Scalar t521 = (t520*t520) + t358;
+  const Scalar t522 = t18*t520;
+  const Scalar t523 = t18 + t522;
   // Link 6, outward
-  const Scalar t527 = c6*t523 + t23;
-  const Scalar t528 = t18*t527;
-  const Scalar t529 = t20 - s6*t523;
-  const Scalar t530 = t18*t529;
+  const Scalar t524 = c6*t520 + t23;
+  const Scalar t525 = t18*t524;
+  const Scalar t526 = t20 - s6*t520;
+  const Scalar t527 = t18*t526;
   // Link 5, inward
-  const Scalar t531 = Scalar(1.4616)*t348 + c6*t528 - Scalar(16.054)*t525 - Scalar(6.054)*t18
-      - s6*t530;
-  const Scalar t532 = Scalar(10)*t15*t523 + t15;
-  const Scalar t533 = c6*t530 + s6*t528 - Scalar(6.054)*t363;
-  const Scalar t534 = s5*t524 + t368;
-  const Scalar t535 = c5*t524 - t370;
+  const Scalar t528 = Scalar(17.532)*t348 + c6*t525 - Scalar(16.054)*t522 - Scalar(6.054)*t18
+      - s6*t527;
+  const Scalar t529 = Scalar(10)*t15*t520 + t15;
+  const Scalar t530 = c6*t527 + s6*t525 - Scalar(6.054)*t364;
+  const Scalar t531 = s5*t521 + t369;
+  const Scalar t532 = c5*t521 - t371;
   // Link 4, inward
-  const Scalar t536 = Scalar(40)*t349 + c5*t531 - s5*t532;
-  const Scalar t537 = Scalar(0.03076923076923077)*t533 + t350;
-  const Scalar t538 = c5*t532 + s5*t531 - Scalar(7.5)*t351;
-  const Scalar t539 = c4*t534 + s4*t526;
-  const Scalar t540 = c4*t526 - s4*t534;
+  const Scalar t533 = Scalar(40)*t349 + c5*t528 - s5*t529;
+  const Scalar t534 = Scalar(0.03076923076923077)*t530 + t350;
+  const Scalar t535 = c5*t529 + s5*t528 - Scalar(7.5)*t351;
+  const Scalar t536 = c4*t531 + s4*t523;
+  const Scalar t537 = c4*t523 - s4*t531;
   // Link 3, inward
-  const Scalar t541 = -Scalar(0.11349753694581281)*t539 - Scalar(33.962364532019706)*t337;
-  const Scalar t542 = t339 - Scalar(0.11349753694581281)*t535;
-  const Scalar t543 = Scalar(117.6)*t340 + c4*t536 - Scalar(31.1832)*t540 - Scalar(32.5)*s4*t537;
-  const Scalar t544 = Scalar(0.5038318452380952)*t341 - Scalar(0.008503401360544218)*t538
-      - Scalar(0.012428571428571428)*t540;
-  const Scalar t545 = Scalar(0.03076923076923077)*s4*t536 + c4*t537
-      - Scalar(0.04497230769230769)*t535 - Scalar(0.9594830769230769)*t539
-      - Scalar(286.24852384615383)*t345;
-  const Scalar t546 = c3*t541 + s3*t542;
-  const Scalar t547 = c3*t542 - s3*t541;
+  const Scalar t538 = -Scalar(0.11349753694581281)*t536 - Scalar(33.962364532019706)*t337;
+  const Scalar t539 = t339 - Scalar(0.11349753694581281)*t532;
+  const Scalar t540 = Scalar(117.6)*t340 + c4*t533 - Scalar(31.1832)*t537 - Scalar(32.5)*s4*t534;
+  const Scalar t541 = t341 - Scalar(0.008503401360544218)*t535 - Scalar(0.012428571428571428)*t537;
+  const Scalar t542 = Scalar(0.03076923076923077)*s4*t533 + c4*t534
+      - Scalar(0.04497230769230769)*t532 - Scalar(0.9594830769230769)*t536
+      - Scalar(8.210491153846155)*t344;
+  const Scalar t543 = c3*t538 + s3*t539;
+  const Scalar t544 = c3*t539 - s3*t538;
   // Link 2, inward
-  const Scalar t548 = c2*t546 + s2*t547;
-  const Scalar t549 = t396 - Scalar(0.006685390150147935)*t548;
-  const Scalar t550 = Scalar(0.2643673469387755)*t540 + Scalar(0.5038318452380952)*t546 + c3*t544
-      - Scalar(0.008503401360544218)*s3*t543 - Scalar(0.3551020408163265)*t31;
-  const Scalar t551 = Scalar(117.6)*s3*t544 + c3*t543 - Scalar(41.76)*t30 - Scalar(59.250625)*t547;
+  const Scalar t545 = c2*t543 + s2*t544;
+  const Scalar t546 = t397 - Scalar(0.006685390150147935)*t545;
+  const Scalar t547 = Scalar(0.2643673469387755)*t537 + Scalar(0.5038318452380952)*t543 + c3*t541
+      - Scalar(0.008503401360544218)*s3*t540 - Scalar(0.3551020408163265)*t33;
+  const Scalar t548 = Scalar(117.6)*s3*t541 + c3*t540 - Scalar(41.76)*t31 - Scalar(59.250625)*t544;
   // Link 6, outward
-  const Scalar t552 = Scalar(1) + t18;
-  const Scalar t553 = t24*t552;
-  const Scalar t554 = t21*t552;
+  const Scalar t549 = Scalar(1) + t18;
+  const Scalar t550 = t24*t549;
+  const Scalar t551 = t21*t549;
   // Link 5, inward
-  const Scalar t555 = c6*t553 - Scalar(16.054)*t361 - s6*t554;
-  const Scalar t556 = c6*t554 + s6*t553 - Scalar(6.054)*t363;
+  const Scalar t552 = c6*t550 - Scalar(16.054)*t362 - s6*t551;
+  const Scalar t553 = c6*t551 + s6*t550 - Scalar(6.054)*t364;
   // Link 4, inward
-  const Scalar t557 = Scalar(40)*t373 + c5*t555;
-  const Scalar t558 = Scalar(0.03076923076923077)*t556 + t350;
-  const Scalar t559 = Scalar(0.1)*s5*t555 - Scalar(0.75)*t377;
+  const Scalar t554 = Scalar(40)*t374 + c5*t552;
+  const Scalar t555 = Scalar(0.03076923076923077)*t553 + t350;
+  const Scalar t556 = Scalar(0.1)*s5*t552 - t378;
   // Link 3, inward
-  const Scalar t560 = Scalar(117.6)*t383 + c4*t557 - Scalar(32.5)*s4*t558;
-  const Scalar t561 = t385 - Scalar(0.08503401360544217)*t559;
-  const Scalar t562 = Scalar(0.03076923076923077)*s4*t557 + c4*t558
-      - Scalar(0.9594830769230769)*t388;
+  const Scalar t557 = Scalar(117.6)*t384 + c4*t554 - Scalar(32.5)*s4*t555;
+  const Scalar t558 = t386 - Scalar(0.08503401360544217)*t556;
+  const Scalar t559 = Scalar(0.03076923076923077)*s4*t554 + c4*t555
+      - Scalar(0.9594830769230769)*t389;
   // Link 2, inward
-  const Scalar t563 = Scalar(0.5038318452380952)*t399 + c3*t561
-      - Scalar(0.008503401360544218)*s3*t560;
-  const Scalar t564 = Scalar(117.6)*s3*t561 + c3*t560 - Scalar(41.76)*t401;
-  const Scalar t565 = c2*t469 - s2*t470;
-  const Scalar t566 = s2*t487 - t403;
-  const Scalar t567 = s2*t522 - t135;
-  const Scalar t568 = c2*t521 - t403;
-  const Scalar t569 = c2*t550 - t403;
-  const Scalar t570 = c2*t563 - t403;
-  const Scalar t571 = c2*t164 - s2*t165;
-  const Scalar t572 = c2*t210 - s2*t211;
-  const Scalar t573 = c2*t249 - s2*t250;
-  const Scalar t574 = c2*t263 - s2*t264;
-  const Scalar t575 = c2*t273 - t109;
-  const Scalar t576 = c2*t282 + t146 - s2*t283 - t109;
-  const Scalar t577 = c2*t291 - t109;
-  const Scalar t578 = s2*t326 - t135;
-  const Scalar t579 = c2*t333 - t146;
-  const Scalar t580 = c2*t148 - t28 - t392;
-  const Scalar t581 = t32 - t392;
-  const Scalar t582 = t106 - t464;
-  const Scalar t583 = t85 - t241;
-  const Scalar t584 = t85 - t262;
-  const Scalar t585 = t106 - t204;
-  const Scalar t586 = t139 + t280;
-  const Scalar t587 = t106 - t243;
-  const Scalar t588 = t84 - t106;
-  const Scalar t589 = t130 - t309;
-  const Scalar t590 = t130 - t324;
-  const Scalar t591 = t139 - t332;
-  const Scalar t592 = t389 - t516;
-  const Scalar t593 = t389 - t545;
-  const Scalar t594 = t389 - t562;
-  const Scalar t595 = t82 - t241;
-  const Scalar t596 = t82 - t262;
-  const Scalar t597 = t104 - t127;
-  const Scalar t598 = t136 + t280;
-  const Scalar t599 = t127 - t309;
-  const Scalar t600 = t127 - t324;
-  const Scalar t601 = t136 - t332;
-  const Scalar t602 = t448 + t73 - t378;
-  const Scalar t603 = t102 + t481 - t378;
-  const Scalar t604 = t378 - t509;
-  const Scalar t605 = t378 - t559;
-  const Scalar t606 = t102 + t73;
-  const Scalar t607 = t73 - t194;
-  const Scalar t608 = t73 - t259;
-  const Scalar t609 = t102 - t269;
-  const Scalar t610 = t102 - t287;
-  const Scalar t611 = t121 - t321;
-  const Scalar t612 = t100 - t367;
-  const Scalar t613 = t115 + t367 - t504;
-  const Scalar t614 = t367 - t533;
-  const Scalar t615 = t367 - t556;
-  const Scalar t616 = t64 - t226;
-  const Scalar t617 = t64 - t257;
-  const Scalar t618 = t100 - t115;
-  const Scalar t619 = t115 - t300;
-  const Scalar t620 = t115 - t319;
-  B[0] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t467 - Scalar(0.0016704)*t565
-      - Scalar(0.004704)*t403;
-  B[1] = Scalar(0.004704)*t566 + Scalar(0.924226165)*t485 + Scalar(5.8464e-05)*t109
-      - Scalar(0.021347277)*c2*t486;
-  B[2] = Scalar(0.004704)*t568 + Scalar(0.924226165)*t520 - Scalar(4e-05)*t567;
-  B[3] = Scalar(0.004704)*t569 + Scalar(0.924226165)*t549 - Scalar(4e-05)*s2*t551
-      - Scalar(5.8464e-05)*t146;
-  B[4] = Scalar(0.004704)*t570 + Scalar(0.924226165)*t397 - Scalar(4e-05)*s2*t564;
-  B[5] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t163 + Scalar(5.8464e-05)*t109
-      - Scalar(0.00016)*t571;
-  B[6] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t208 + Scalar(4e-05)*t135
-      - Scalar(0.0004)*t572;
-  B[7] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t247 - Scalar(4e-05)*t573
-      - Scalar(5.8464e-05)*t146;
-  B[8] = Scalar(0.233911466)*t94 + Scalar(0.924226165)*t90 - Scalar(5.8464e-05)*t574;
-  B[9] = Scalar(0.004704)*s2*t274 + Scalar(4e-05)*t135 - Scalar(0.0061788125)*t207
-      - Scalar(5.8464e-05)*t575;
-  B[10] = -Scalar(0.0061788125)*t246 - Scalar(5.8464e-05)*t576;
-  B[11] = Scalar(0.004704)*s2*t292 - Scalar(0.0061788125)*t89 - Scalar(5.8464e-05)*t577;
-  B[12] = Scalar(0.00070128)*t312 + Scalar(0.00088432)*s2*t314 + Scalar(4e-05)*t135
-      - Scalar(0.00044)*c2*t313 - Scalar(5.8464e-05)*t146;
-  B[13] = Scalar(0.00070128)*t131 + Scalar(5.8464e-05)*c2*t325 - Scalar(4e-05)*t578;
-  B[14] = Scalar(0.00070128)*t140 + Scalar(5.8464e-05)*t579 - Scalar(4e-05)*s2*t334;
-  B[15] = Scalar(0.0070992)*t580 + Scalar(0.0106736385)*t462 + Scalar(0.372123081)*t464
-      - Scalar(0.00024216)*t85 - Scalar(0.233911466)*c2;
-  B[16] = Scalar(0.0070992)*t581 + Scalar(0.0106736385)*t484 - Scalar(0.372123081)*t582;
-  B[17] = Scalar(0.0013)*t516 + Scalar(0.0070992)*t581 - Scalar(0.010956925)*t518
-      - Scalar(4e-05)*t130;
-  B[18] = Scalar(0.0013)*t545 + Scalar(0.0070992)*t581 + Scalar(5.8464e-05)*t139
-      - Scalar(0.010956925)*t547;
-  B[19] = Scalar(0.0013)*t562 + Scalar(0.0070992)*t581 - Scalar(0.010956925)*t391;
-  B[20] = Scalar(1.488492324)*t84 - Scalar(0.00016)*t162 - Scalar(0.00024216)*t85
-      - Scalar(0.372123081)*t106;
-  B[21] = Scalar(0.372123081)*t204 - Scalar(0.00024216)*t85 - Scalar(0.0013)*t202
-      - Scalar(4e-05)*t130;
-  B[22] = Scalar(0.372123081)*t243 + Scalar(5.8464e-05)*t139 - Scalar(0.00024216)*t583;
-  B[23] = Scalar(0.372123081)*t84 - Scalar(0.00024216)*t584;
-  B[24] = -Scalar(0.0013)*t271 - Scalar(0.372123081)*t585 - Scalar(4e-05)*t130;
-  B[25] = Scalar(5.8464e-05)*t586 - Scalar(0.372123081)*t587;
-  B[26] = Scalar(0.00024216)*t289 + Scalar(0.372123081)*t588;
-  B[27] = Scalar(0.001243584)*t311 + Scalar(5.8464e-05)*t139 - Scalar(4e-05)*t589;
-  B[28] = Scalar(0.001243584)*t129 - Scalar(4e-05)*t590;
-  B[29] = Scalar(0.001243584)*t138 + Scalar(5.8464e-05)*t591;
-  B[30] = Scalar(0.0106736385)*t462 - Scalar(0.00024216)*t82 - Scalar(0.0013)*t389;
-  B[31] = Scalar(0.0106736385)*t484 + Scalar(4e-05)*t104 - Scalar(0.0013)*t389;
-  B[32] = -Scalar(0.0013)*t592 - Scalar(4e-05)*t127;
-  B[33] = Scalar(5.8464e-05)*t136 - Scalar(0.0013)*t593;
-  B[34] = -Scalar(0.0013)*t594;
-  B[35] = Scalar(4e-05)*t104 - Scalar(0.00016)*t162 - Scalar(0.00024216)*t82;
-  B[36] = -Scalar(0.00024216)*t82 - Scalar(0.0013)*t202 - Scalar(4e-05)*t127;
-  B[37] = Scalar(5.8464e-05)*t136 - Scalar(0.00024216)*t595;
-  B[38] = -Scalar(0.00024216)*t596;
-  B[39] = Scalar(4e-05)*t597 - Scalar(0.0013)*t271;
-  B[40] = Scalar(4e-05)*t104 + Scalar(5.8464e-05)*t598;
-  B[41] = Scalar(0.00024216)*t289 + Scalar(4e-05)*t104;
-  B[42] = Scalar(5.8464e-05)*t136 - Scalar(4e-05)*t599;
-  B[43] = -Scalar(4e-05)*t600;
-  B[44] = Scalar(5.8464e-05)*t601;
-  B[45] = -Scalar(0.0004)*t602;
-  B[46] = -Scalar(0.0004)*t603;
-  B[47] = Scalar(0.0004)*t604 + Scalar(4e-05)*t121;
-  B[48] = Scalar(0.0004)*t378 - Scalar(4e-05)*t538;
-  B[49] = Scalar(0.0004)*t605;
-  B[50] = -Scalar(0.0004)*t606 - Scalar(0.0012)*t159;
-  B[51] = Scalar(4e-05)*t121 - Scalar(0.0004)*t607;
-  B[52] = Scalar(4e-05)*t233 - Scalar(0.0004)*t73;
-  B[53] = -Scalar(0.0004)*t608;
-  B[54] = Scalar(4e-05)*t121 - Scalar(0.0004)*t609;
-  B[55] = Scalar(5.8464e-05)*t278 - Scalar(0.0004)*t102;
-  B[56] = -Scalar(0.0004)*t610;
-  B[57] = Scalar(4e-05)*t121 - Scalar(0.00044)*t304;
-  B[58] = Scalar(4e-05)*t611;
+  const Scalar t560 = Scalar(0.5038318452380952)*t400 + c3*t558
+      - Scalar(0.008503401360544218)*s3*t557;
+  const Scalar t561 = Scalar(117.6)*s3*t558 + c3*t557 - Scalar(41.76)*t402;
+  const Scalar t562 = c2*t469 - s2*t470;
+  const Scalar t563 = s2*t519 - t138;
+  const Scalar t564 = c2*t518 - t404;
+  const Scalar t565 = c2*t547 - t404;
+  const Scalar t566 = c2*t560 - t404;
+  const Scalar t567 = c2*t165 - s2*t166;
+  const Scalar t568 = c2*t211 - s2*t212;
+  const Scalar t569 = c2*t250 - s2*t251;
+  const Scalar t570 = c2*t264 - s2*t265;
+  const Scalar t571 = c2*t274 - t112;
+  const Scalar t572 = c2*t283 + t149 - s2*t284 - t112;
+  const Scalar t573 = c2*t292 - t112;
+  const Scalar t574 = s2*t326 - t138;
+  const Scalar t575 = c2*t333 - t149;
+  const Scalar t576 = t393 - t34;
+  const Scalar t577 = t35 - t393;
+  const Scalar t578 = t109 - t464;
+  const Scalar t579 = t88 - t242;
+  const Scalar t580 = t88 - t263;
+  const Scalar t581 = t109 - t205;
+  const Scalar t582 = t142 + t281;
+  const Scalar t583 = t109 - t244;
+  const Scalar t584 = t87 - t109;
+  const Scalar t585 = t133 - t310;
+  const Scalar t586 = t133 - t324;
+  const Scalar t587 = t142 - t332;
+  const Scalar t588 = t390 - t513;
+  const Scalar t589 = t390 - t542;
+  const Scalar t590 = t390 - t559;
+  const Scalar t591 = t85 - t242;
+  const Scalar t592 = t85 - t263;
+  const Scalar t593 = t107 - t130;
+  const Scalar t594 = t139 + t281;
+  const Scalar t595 = t130 - t310;
+  const Scalar t596 = t130 - t324;
+  const Scalar t597 = t139 - t332;
+  const Scalar t598 = t448 + t76 - t379;
+  const Scalar t599 = t105 + t479 - t379;
+  const Scalar t600 = t379 - t506;
+  const Scalar t601 = t379 - t556;
+  const Scalar t602 = t105 + t76;
+  const Scalar t603 = t76 - t195;
+  const Scalar t604 = t76 - t260;
+  const Scalar t605 = t105 - t270;
+  const Scalar t606 = t105 - t288;
+  const Scalar t607 = t124 - t321;
+  const Scalar t608 = t103 - t368;
+  const Scalar t609 = t118 + t368 - t501;
+  const Scalar t610 = t368 - t530;
+  const Scalar t611 = t368 - t553;
+  const Scalar t612 = t67 - t227;
+  const Scalar t613 = t67 - t258;
+  const Scalar t614 = t103 - t118;
+  const Scalar t615 = t118 - t301;
+  const Scalar t616 = t118 - t319;
+  const Scalar t617 = Scalar(0.7613113361183884)*t483 + t463;
+  const Scalar t618 = Scalar(0.022416323086121532)*t484 + t464;
+  const Scalar t619 = t311 - Scalar(0.6274241387177732)*t313;
+  const Scalar t620 = Scalar(1.2610084417065937)*t314 + t312;
+  const Scalar t621 = c2*t619 + s2*t620;
+  B[0] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t467 - Scalar(0.0016704)*t562
+      - Scalar(0.004704)*t404;
+  B[1] = Scalar(0.2098470825)*s2*t618 + Scalar(0.924226165)*t397 + Scalar(5.8464e-05)*t112
+      - Scalar(0.004704)*t404 - Scalar(0.0061788125)*c2*t617;
+  B[2] = Scalar(0.004704)*t564 + Scalar(0.924226165)*t517 - Scalar(4e-05)*t563;
+  B[3] = Scalar(0.004704)*t565 + Scalar(0.924226165)*t546 - Scalar(4e-05)*s2*t548
+      - Scalar(5.8464e-05)*t149;
+  B[4] = Scalar(0.004704)*t566 + Scalar(0.924226165)*t398 - Scalar(4e-05)*s2*t561;
+  B[5] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t164 + Scalar(5.8464e-05)*t112
+      - Scalar(0.00016)*t567;
+  B[6] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t209 + Scalar(4e-05)*t138
+      - Scalar(0.0004)*t568;
+  B[7] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t248 - Scalar(4e-05)*t569
+      - Scalar(5.8464e-05)*t149;
+  B[8] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t93 - Scalar(5.8464e-05)*t570;
+  B[9] = Scalar(0.004704)*s2*t275 + Scalar(4e-05)*t138 - Scalar(0.0061788125)*t208
+      - Scalar(5.8464e-05)*t571;
+  B[10] = -Scalar(0.0061788125)*t247 - Scalar(5.8464e-05)*t572;
+  B[11] = Scalar(0.004704)*s2*t293 - Scalar(0.0061788125)*t92 - Scalar(5.8464e-05)*t573;
+  B[12] = Scalar(0.00070128)*t621 + Scalar(4e-05)*t138 - Scalar(5.8464e-05)*t149;
+  B[13] = Scalar(0.00070128)*t134 + Scalar(5.8464e-05)*c2*t325 - Scalar(4e-05)*t574;
+  B[14] = Scalar(0.00070128)*t143 + Scalar(5.8464e-05)*t575 - Scalar(4e-05)*s2*t334;
+  B[15] = Scalar(0.0106736385)*t462 + Scalar(0.372123081)*t464 + Scalar(1.601861202)*t25
+      - Scalar(0.00024216)*t88 - Scalar(0.0070992)*t576;
+  B[16] = Scalar(0.0070992)*t577 + Scalar(5.8464e-05)*t482 - Scalar(0.372123081)*t578;
+  B[17] = Scalar(0.0013)*t513 + Scalar(0.0070992)*t577 - Scalar(0.010956925)*t515
+      - Scalar(4e-05)*t133;
+  B[18] = Scalar(0.0013)*t542 + Scalar(0.0070992)*t577 + Scalar(5.8464e-05)*t142
+      - Scalar(0.010956925)*t544;
+  B[19] = Scalar(0.0013)*t559 + Scalar(0.0070992)*t577 - Scalar(0.010956925)*t392;
+  B[20] = Scalar(1.488492324)*t87 - Scalar(0.00016)*t163 - Scalar(0.00024216)*t88
+      - Scalar(0.372123081)*t109;
+  B[21] = Scalar(0.372123081)*t205 - Scalar(0.00024216)*t88 - Scalar(0.0013)*t203
+      - Scalar(4e-05)*t133;
+  B[22] = Scalar(0.372123081)*t244 + Scalar(5.8464e-05)*t142 - Scalar(0.00024216)*t579;
+  B[23] = Scalar(0.372123081)*t87 - Scalar(0.00024216)*t580;
+  B[24] = -Scalar(0.0013)*t272 - Scalar(0.372123081)*t581 - Scalar(4e-05)*t133;
+  B[25] = Scalar(5.8464e-05)*t582 - Scalar(0.372123081)*t583;
+  B[26] = Scalar(0.00024216)*t290 + Scalar(0.372123081)*t584;
+  B[27] = Scalar(0.001243584)*t312 + Scalar(5.8464e-05)*t142 - Scalar(4e-05)*t585;
+  B[28] = Scalar(0.001243584)*t132 - Scalar(4e-05)*t586;
+  B[29] = Scalar(0.001243584)*t141 + Scalar(5.8464e-05)*t587;
+  B[30] = Scalar(0.0106736385)*t462 - Scalar(0.00024216)*t85 - Scalar(0.0013)*t390;
+  B[31] = Scalar(4e-05)*t107 + Scalar(5.8464e-05)*t482 - Scalar(0.0013)*t390;
+  B[32] = -Scalar(0.0013)*t588 - Scalar(4e-05)*t130;
+  B[33] = Scalar(5.8464e-05)*t139 - Scalar(0.0013)*t589;
+  B[34] = -Scalar(0.0013)*t590;
+  B[35] = Scalar(4e-05)*t107 - Scalar(0.00016)*t163 - Scalar(0.00024216)*t85;
+  B[36] = -Scalar(0.00024216)*t85 - Scalar(0.0013)*t203 - Scalar(4e-05)*t130;
+  B[37] = Scalar(5.8464e-05)*t139 - Scalar(0.00024216)*t591;
+  B[38] = -Scalar(0.00024216)*t592;
+  B[39] = Scalar(4e-05)*t593 - Scalar(0.0013)*t272;
+  B[40] = Scalar(4e-05)*t107 + Scalar(5.8464e-05)*t594;
+  B[41] = Scalar(0.00024216)*t290 + Scalar(4e-05)*t107;
+  B[42] = Scalar(5.8464e-05)*t139 - Scalar(4e-05)*t595;
+  B[43] = -Scalar(4e-05)*t596;
+  B[44] = Scalar(5.8464e-05)*t597;
+  B[45] = -Scalar(0.0004)*t598;
+  B[46] = -Scalar(0.0004)*t599;
+  B[47] = Scalar(0.0004)*t600 + Scalar(4e-05)*t124;
+  B[48] = Scalar(0.0004)*t379 - Scalar(4e-05)*t535;
+  B[49] = Scalar(0.0004)*t601;
+  B[50] = -Scalar(0.0004)*t602 - Scalar(0.0012)*t160;
+  B[51] = Scalar(4e-05)*t124 - Scalar(0.0004)*t603;
+  B[52] = Scalar(4e-05)*t234 - Scalar(0.0004)*t76;
+  B[53] = -Scalar(0.0004)*t604;
+  B[54] = Scalar(4e-05)*t124 - Scalar(0.0004)*t605;
+  B[55] = Scalar(5.8464e-05)*t279 - Scalar(0.0004)*t105;
+  B[56] = -Scalar(0.0004)*t606;
+  B[57] = Scalar(4e-05)*t124 - Scalar(0.00044)*t305;
+  B[58] = Scalar(4e-05)*t607;
   B[59] = -Scalar(4e-05)*t329;
-  B[60] = Scalar(0.00064216)*t439 - Scalar(0.00024216)*t64 - Scalar(4e-05)*t367;
-  B[61] = Scalar(0.00064216)*t478 + Scalar(4e-05)*t612;
-  B[62] = -Scalar(4e-05)*t613;
-  B[63] = -Scalar(4e-05)*t614;
-  B[64] = -Scalar(4e-05)*t615;
-  B[65] = Scalar(4e-05)*t100 - Scalar(0.00016)*t157 - Scalar(0.00024216)*t64;
-  B[66] = -Scalar(0.00024216)*t64 - Scalar(0.00064216)*t185 - Scalar(4e-05)*t115;
-  B[67] = -Scalar(0.00024216)*t616;
-  B[68] = -Scalar(0.00024216)*t617;
-  B[69] = Scalar(4e-05)*t618 - Scalar(0.00064216)*t266;
-  B[70] = Scalar(0.00024216)*t276 + Scalar(4e-05)*t100;
-  B[71] = Scalar(0.00024216)*t285 + Scalar(4e-05)*t100;
-  B[72] = -Scalar(4e-05)*t619;
-  B[73] = -Scalar(4e-05)*t620;
+  B[60] = Scalar(0.00024216)*t439 - Scalar(0.00024216)*t67 - Scalar(4e-05)*t368;
+  B[61] = Scalar(0.00024216)*t476 + Scalar(4e-05)*t608;
+  B[62] = -Scalar(4e-05)*t609;
+  B[63] = -Scalar(4e-05)*t610;
+  B[64] = -Scalar(4e-05)*t611;
+  B[65] = Scalar(4e-05)*t103 - Scalar(0.00016)*t158 - Scalar(0.00024216)*t67;
+  B[66] = -Scalar(0.00024216)*t186 - Scalar(0.00024216)*t67 - Scalar(4e-05)*t118;
+  B[67] = -Scalar(0.00024216)*t612;
+  B[68] = -Scalar(0.00024216)*t613;
+  B[69] = Scalar(4e-05)*t614 - Scalar(5.8464e-05)*t267;
+  B[70] = Scalar(0.00024216)*t277 + Scalar(4e-05)*t103;
+  B[71] = Scalar(0.00024216)*t286 + Scalar(4e-05)*t103;
+  B[72] = -Scalar(4e-05)*t615;
+  B[73] = -Scalar(4e-05)*t616;
   B[74] = Scalar(0);
   B[75] = -Scalar(4e-05)*t430;
   B[76] = -Scalar(4e-05)*t430;
-  B[77] = Scalar(4e-05)*t501;
+  B[77] = Scalar(4e-05)*t498;
   B[78] = -Scalar(4e-05)*t15;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2577,7 +2556,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1215 mul, 790 add, 0 div, 12 sin/cos, 0 sqrt.
+// 1179 mul, 788 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2595,7 +2574,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 319 mul, 172 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 312 mul, 172 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2647,10 +2626,10 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t25 = c6*t22 + s6*t24;
   const Scalar t26 = c6*t24 - s6*t22;
   // Link 5, inward
-  const Scalar t27 = t25 - Scalar(16.054)*t17;
-  const Scalar t28 = Scalar(1.936564096175408)*t18 - Scalar(0.062289772019434406)*t27;
-  const Scalar t29 = t26 - Scalar(6.054)*t15;
-  const Scalar t30 = -Scalar(0.16518004625041294)*t29 - Scalar(5.1353815659068385)*t20;
+  const Scalar t27 = Scalar(0.062289772019434406)*t25 - t17;
+  const Scalar t28 = Scalar(1.936564096175408)*t18 - t27;
+  const Scalar t29 = Scalar(0.16518004625041294)*t26 - t15;
+  const Scalar t30 = -Scalar(5.1353815659068385)*t20 - t29;
   const Scalar t31 = c5*t15 - s5*t16;
   const Scalar t32 = c5*t16 + s5*t15;
   const Scalar t33 = s5*t19;
@@ -2685,12 +2664,12 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 5, outward
   const Scalar t55 = Scalar(21.334975369458128)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t56 = -Scalar(0.062289772019434406)*t27 - Scalar(0.09104273078360534)*s4;
-  const Scalar t57 = Scalar(0.24142715559960357)*t55 - Scalar(0.16518004625041294)*t29;
+  const Scalar t56 = -Scalar(0.09104273078360534)*s4 - t27;
+  const Scalar t57 = Scalar(0.24142715559960357)*t55 - t29;
   const Scalar t58 = c5*t56 - Scalar(0.6228977201943441)*t33;
   // Link 4, inward
-  const Scalar t59 = Scalar(1.6054)*s5*t56 - Scalar(0.75)*t36;
-  const Scalar t60 = t39 - Scalar(6.841817186644773)*t59;
+  const Scalar t59 = Scalar(2.1405333333333334)*s5*t56 - t36;
+  const Scalar t60 = t39 - Scalar(5.1313628899835795)*t59;
   const Scalar t61 = c4*t57 - Scalar(0.24142715559960357)*t44 - Scalar(2.6518004625041294)*s4*t58;
   // Link 3, inward
   const Scalar t62 = Scalar(0.051479591836734694)*s4*t57 + Scalar(0.13651360544217686)*c4*t58
@@ -2731,95 +2710,97 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t86 = c3*t2 + c5*s3;
   const Scalar t87 = c3*c5 - s3*t2;
   // Link 2, inward
-  const Scalar t88 = c2*t86 + s2*t87;
-  const Scalar t89 = c3*t1;
-  const Scalar t90 = s3*t1;
-  const Scalar t91 = t89 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t90
+  const Scalar t88 = c3*t1;
+  const Scalar t89 = s3*t1;
+  const Scalar t90 = t88 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t89
       - Scalar(4.600985221674877)*t86;
-  const Scalar t92 = Scalar(0.04687139228815516)*t90 + Scalar(0.2156545832371277)*t87 + t89;
+  const Scalar t91 = Scalar(0.04687139228815516)*t89 + Scalar(0.2156545832371277)*t87 + t88;
   // Link 4, outward
-  const Scalar t93 = c23*s23;
-  const Scalar t94 = (c23*c23);
-  const Scalar t95 = t94 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t93;
+  const Scalar t92 = c23*s23;
+  const Scalar t93 = (c23*c23);
+  const Scalar t94 = t93 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t92;
   // Link 5, outward
-  const Scalar t96 = (s23*s23);
-  const Scalar t97 = t93 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t96;
-  const Scalar t98 = c4*t95 - Scalar(4.600985221674877)*s4*t12;
-  const Scalar t99 = t5*t6;
-  const Scalar t100 = (t4*t4) + (t5*t5);
-  const Scalar t101 = t4*t6;
-  const Scalar t102 = Scalar(4.600985221674877)*c4*t12 + s4*t95;
-  const Scalar t103 = t4*t5;
-  const Scalar t104 = c5*t98 - s5*t97;
+  const Scalar t95 = (s23*s23);
+  const Scalar t96 = t92 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t95;
+  const Scalar t97 = c4*t94 - Scalar(4.600985221674877)*s4*t12;
+  const Scalar t98 = t5*t6;
+  const Scalar t99 = (t4*t4) + (t5*t5);
+  const Scalar t100 = t4*t6;
+  const Scalar t101 = Scalar(4.600985221674877)*c4*t12 + s4*t94;
+  const Scalar t102 = t4*t5;
+  const Scalar t103 = c5*t97 - s5*t96;
   // Link 6, outward
-  const Scalar t105 = c6*t4 + s6*t5;
-  const Scalar t106 = t105*t6;
-  const Scalar t107 = c6*t5 - s6*t4;
-  const Scalar t108 = t107*t6;
+  const Scalar t104 = c6*t4 + s6*t5;
+  const Scalar t105 = t104*t6;
+  const Scalar t106 = c6*t5 - s6*t4;
+  const Scalar t107 = t106*t6;
   // Link 5, inward
-  const Scalar t109 = Scalar(1.4616)*t102 + c6*t106 - Scalar(16.054)*t101 - s6*t108;
-  const Scalar t110 = Scalar(1.4616)*t104 + c6*t108 + s6*t106 - Scalar(6.054)*t99;
-  const Scalar t111 = c5*t99 + s5*t100;
-  const Scalar t112 = c5*t100 - s5*t99;
+  const Scalar t108 = Scalar(1.4616)*t101 + c6*t105 - Scalar(16.054)*t100 - s6*t107;
+  const Scalar t109 = Scalar(1.4616)*t103 + c6*t107 + s6*t105 - Scalar(6.054)*t98;
+  const Scalar t110 = c5*t98 + s5*t99;
+  const Scalar t111 = c5*t99 - s5*t98;
   // Link 4, inward
-  const Scalar t113 = Scalar(0.025)*c5*t109 + c23*t4 - Scalar(0.25)*s5*t103;
-  const Scalar t114 = Scalar(0.03076923076923077)*t110 + c23*t3;
-  const Scalar t115 = Scalar(0.1)*s5*t109 + c5*t103 - Scalar(0.75)*t3*t4;
-  const Scalar t116 = c4*t111 + s4*t101;
-  const Scalar t117 = c4*t101 - s4*t111;
+  const Scalar t112 = Scalar(0.025)*c5*t108 + c23*t4 - Scalar(0.25)*s5*t102;
+  const Scalar t113 = Scalar(0.03076923076923077)*t109 + c23*t3;
+  const Scalar t114 = Scalar(0.1)*s5*t108 + c5*t102 - Scalar(0.75)*t3*t4;
+  const Scalar t115 = c4*t110 + s4*t100;
+  const Scalar t116 = c4*t100 - s4*t110;
   // Link 3, inward
-  const Scalar t118 = t94 - Scalar(0.11349753694581281)*t116 - Scalar(33.962364532019706)*t93;
-  const Scalar t119 = t93 - Scalar(0.11349753694581281)*t112 - Scalar(33.962364532019706)*t96;
-  const Scalar t120 = Scalar(0.3401360544217687)*c4*t113 + Scalar(17.111320790816325)*t12 + t94
-      - Scalar(0.26516326530612244)*t117 - Scalar(0.2763605442176871)*s4*t114;
-  const Scalar t121 = Scalar(0.5038318452380952)*t12 + t93 - Scalar(0.012428571428571428)*t117
-      - Scalar(0.08503401360544217)*t115;
-  const Scalar t122 = Scalar(0.1217953933890491)*c4*t114 + Scalar(0.14990202263267582)*s4*t113 + t94
-      - Scalar(0.005477419906997975)*t112 - Scalar(0.11686061880398142)*t116
-      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t93
-      - Scalar(34.863751568876914)*t9 - t96;
-  const Scalar t123 = c3*t118 + s3*t119;
-  const Scalar t124 = c3*t119 - s3*t118;
+  const Scalar t117 = t93 - Scalar(0.11349753694581281)*t115 - Scalar(33.962364532019706)*t92;
+  const Scalar t118 = t92 - Scalar(0.11349753694581281)*t111 - Scalar(33.962364532019706)*t95;
+  const Scalar t119 = Scalar(0.3401360544217687)*c4*t112 + Scalar(17.111320790816325)*t12 + t93
+      - Scalar(0.26516326530612244)*t116 - Scalar(0.2763605442176871)*s4*t113;
+  const Scalar t120 = Scalar(0.5038318452380952)*t12 + t92 - Scalar(0.012428571428571428)*t116
+      - Scalar(0.08503401360544217)*t114;
+  const Scalar t121 = Scalar(0.1217953933890491)*c4*t113 + Scalar(0.14990202263267582)*s4*t112 + t93
+      - Scalar(0.005477419906997975)*t111 - Scalar(0.11686061880398142)*t115
+      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t92
+      - Scalar(34.863751568876914)*t9 - t95;
+  const Scalar t122 = c3*t117 + s3*t118;
+  const Scalar t123 = c3*t118 - s3*t117;
   // Link 2, inward
-  const Scalar t125 = t8 - Scalar(0.006685390150147935)*t124 - Scalar(0.027505605189180073)*t11;
-  const Scalar t126 = t7 - Scalar(0.006685390150147935)*t123 - Scalar(0.027505605189180073)*t8;
-  const Scalar t127 = c2*t126 + s2*t125;
-  const Scalar t128 = Scalar(196.47665072278912) + s3*t120 - Scalar(0.2643673469387755)*t117
-      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t123
-      - Scalar(49.72607695578231)*t11 - c3*t121;
-  const Scalar t129 = Scalar(0.5038318452380952)*t124 + Scalar(5.404209183673469)
-      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t120 - s3*t121;
-  const Scalar t130 = c2*t128 - s2*t129;
-  const Scalar t131 = c2*t53 - s2*t54;
-  const Scalar t132 = c2*t83 + s2*t84;
-  const Scalar t133 = t7 - t11;
-  const Scalar t134 = t45 - t47;
-  C[0] = Scalar(0.924226165)*t127 - Scalar(0.004704)*t130;
-  C[1] = Scalar(0.924226165)*t51 - Scalar(0.00024216)*t131;
+  const Scalar t124 = t8 - Scalar(0.006685390150147935)*t123 - Scalar(0.027505605189180073)*t11;
+  const Scalar t125 = t7 - Scalar(0.006685390150147935)*t122 - Scalar(0.027505605189180073)*t8;
+  const Scalar t126 = c2*t125 + s2*t124;
+  const Scalar t127 = Scalar(196.47665072278912) + s3*t119 - Scalar(0.2643673469387755)*t116
+      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t122
+      - Scalar(49.72607695578231)*t11 - c3*t120;
+  const Scalar t128 = Scalar(0.5038318452380952)*t123 + Scalar(5.404209183673469)
+      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t119 - s3*t120;
+  const Scalar t129 = c2*t127 - s2*t128;
+  const Scalar t130 = c2*t53 - s2*t54;
+  const Scalar t131 = c2*t83 + s2*t84;
+  const Scalar t132 = t7 - t11;
+  const Scalar t133 = t45 - t47;
+  const Scalar t134 = Scalar(0.08336755646817248)*t90 + t86;
+  const Scalar t135 = t87 - Scalar(1.7786447638603695)*t91;
+  const Scalar t136 = c2*t134 + s2*t135;
+  C[0] = Scalar(0.924226165)*t126 - Scalar(0.004704)*t129;
+  C[1] = Scalar(0.924226165)*t51 - Scalar(0.00024216)*t130;
   C[2] = Scalar(0.004704)*s2*t64 - Scalar(0.0061788125)*t50 - Scalar(5.8464e-05)*c2*t63;
-  C[3] = Scalar(0.00070128)*t82 - Scalar(4e-05)*t132;
-  C[4] = Scalar(0.00070128)*t88 + Scalar(5.8464e-05)*c2*t91 - Scalar(0.001247328)*s2*t92;
+  C[3] = Scalar(0.00070128)*t82 - Scalar(4e-05)*t131;
+  C[4] = Scalar(0.00070128)*t136;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t133 + Scalar(0.0106736385)*t122 + Scalar(1.601861202)*t8
-      - Scalar(0.010956925)*t124;
-  C[7] = -Scalar(0.372123081)*t134;
+  C[6] = Scalar(0.0070992)*t132 + Scalar(0.0106736385)*t121 + Scalar(1.601861202)*t8
+      - Scalar(0.010956925)*t123;
+  C[7] = -Scalar(0.372123081)*t133;
   C[8] = Scalar(0.00024216)*t61 + Scalar(0.372123081)*t47;
   C[9] = Scalar(0.001243584)*t81 - Scalar(4e-05)*t79;
   C[10] = Scalar(0.001243584)*t87 - Scalar(5.8464e-05)*t85;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t122;
+  C[12] = Scalar(0.0106736385)*t121;
   C[13] = -Scalar(0.372123081)*t45;
   C[14] = Scalar(0.00024216)*t61;
   C[15] = -Scalar(4e-05)*t79;
   C[16] = -Scalar(5.8464e-05)*t85;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t115;
+  C[18] = -Scalar(0.0004)*t114;
   C[19] = Scalar(0.0004)*t37;
-  C[20] = Scalar(0.0004)*t59;
+  C[20] = Scalar(0.0003)*t59;
   C[21] = -Scalar(4e-05)*t74;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = Scalar(4e-05)*t110;
+  C[24] = Scalar(4e-05)*t109;
   C[25] = Scalar(0.00024216)*t30;
   C[26] = Scalar(0.00024216)*t57;
   C[27] = -Scalar(4e-05)*t70;
@@ -2834,7 +2815,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 319 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt.
+// 312 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2852,7 +2833,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 474 mul, 271 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 468 mul, 269 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2954,111 +2935,109 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t59 = c3*t54 - s3*t51;
   const Scalar t60 = c3*t51 + s3*t54;
   // Link 2, inward
-  const Scalar t61 = c2*t59 - s2*t60;
-  const Scalar t62 = s23 + s3*t56;
-  const Scalar t63 = Scalar(0.6479190101237345)*s2 + c23 + c3*t57 - Scalar(0.024549953568177203)*t59
-      - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*t62;
-  const Scalar t64 = Scalar(0.03789046653144016)*t60 + Scalar(225.6396779918864)*s2 + c2
-      - Scalar(1.5434027777777777)*s3*t57 - Scalar(52.41760775862069)*c3*t56;
+  const Scalar t61 = s23 + s3*t56;
+  const Scalar t62 = Scalar(0.6479190101237345)*s2 + c23 + c3*t57 - Scalar(0.024549953568177203)*t59
+      - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*t61;
   // Link 1, inward
-  const Scalar t65 = Scalar(1) - Scalar(0.00022238273155469925)*t61
-      - Scalar(0.0022512255986954157)*s2*t64 - Scalar(0.003474547842430945)*c2*t63;
-  const Scalar t66 = qd[1]*t1;
-  const Scalar t67 = qd[1]*t0;
+  const Scalar t63 = Scalar(15.624180070727812)*t62 + t59;
+  const Scalar t64 = Scalar(0.6164271047227926)*t60 + Scalar(15.624180070727812)*s3*t57
+      + Scalar(530.6340990759753)*c3*t56 - Scalar(10.123203285420944)*c2
+      - Scalar(2284.1963295687883)*s2;
+  const Scalar t65 = c2*t63 - s2*t64;
+  const Scalar t66 = Scalar(1) - Scalar(0.00022238273155469925)*t65;
+  const Scalar t67 = qd[1]*t1;
+  const Scalar t68 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t68 = (t1*t1);
-  const Scalar t69 = (t0*t0);
-  const Scalar t70 = t68 + t69;
-  const Scalar t71 = Scalar(0.563918480778138)*t2 + Scalar(2)*t67 - Scalar(0.21630384437239464)*t70;
-  const Scalar t72 = t3*t5;
-  const Scalar t73 = t3*t4;
+  const Scalar t69 = (t1*t1);
+  const Scalar t70 = (t0*t0);
+  const Scalar t71 = t69 + t70;
+  const Scalar t72 = Scalar(0.563918480778138)*t2 + Scalar(2)*t68 - Scalar(0.21630384437239464)*t71;
+  const Scalar t73 = t3*t5;
+  const Scalar t74 = t3*t4;
   // Link 4, outward
-  const Scalar t74 = c4*t72 - qd[3]*t7;
-  const Scalar t75 = qd[3]*t6 + s4*t72;
+  const Scalar t75 = c4*t73 - qd[3]*t7;
+  const Scalar t76 = qd[3]*t6 + s4*t73;
   // Link 5, outward
-  const Scalar t76 = c5*t74 + qd[4]*t10 - s5*t73;
-  const Scalar t77 = t10*t9;
-  const Scalar t78 = t77 - t75;
-  const Scalar t79 = t10*t11;
-  const Scalar t80 = t76 + t79;
+  const Scalar t77 = c5*t75 + qd[4]*t10 - s5*t74;
+  const Scalar t78 = t10*t9;
+  const Scalar t79 = t78 - t76;
+  const Scalar t80 = t10*t11;
+  const Scalar t81 = t77 + t80;
   // Link 6, outward
-  const Scalar t81 = c5*t73 + qd[4]*t9 + s5*t74;
+  const Scalar t82 = c5*t74 + qd[4]*t9 + s5*t75;
   // Link 5, inward
-  const Scalar t82 = Scalar(0.1)*t81 + t11*t9;
-  const Scalar t83 = c5*t78 + s5*t12;
-  const Scalar t84 = c5*t12 - s5*t78;
+  const Scalar t83 = Scalar(0.1)*t82 + t11*t9;
+  const Scalar t84 = c5*t79 + s5*t12;
+  const Scalar t85 = c5*t12 - s5*t79;
   // Link 4, inward
-  const Scalar t85 = c4*t83 + s4*t80;
-  const Scalar t86 = c4*t80 - s4*t83;
+  const Scalar t86 = c4*t84 + s4*t81;
+  const Scalar t87 = c4*t81 - s4*t84;
   // Link 3, inward
-  const Scalar t87 = t4*t5;
-  const Scalar t88 = (t5*t5);
-  const Scalar t89 = (t3*t3);
-  const Scalar t90 = t88 + t89;
-  const Scalar t91 = t90 - Scalar(0.11349753694581281)*t85 - Scalar(33.962364532019706)*t87;
-  const Scalar t92 = (t4*t4);
-  const Scalar t93 = t89 + t92;
-  const Scalar t94 = Scalar(0.003341862043757506)*t84 + t93 - Scalar(0.029444357416787054)*t87;
-  const Scalar t95 = c3*t91 - Scalar(33.962364532019706)*s3*t94;
-  const Scalar t96 = Scalar(0.029444357416787054)*s3*t91 + c3*t94;
+  const Scalar t88 = t4*t5;
+  const Scalar t89 = (t5*t5);
+  const Scalar t90 = (t3*t3);
+  const Scalar t91 = t89 + t90;
+  const Scalar t92 = t91 - Scalar(0.11349753694581281)*t86 - Scalar(33.962364532019706)*t88;
+  const Scalar t93 = (t4*t4);
+  const Scalar t94 = t90 + t93;
+  const Scalar t95 = Scalar(0.003341862043757506)*t85 + t94 - Scalar(0.029444357416787054)*t88;
+  const Scalar t96 = c3*t92 - Scalar(33.962364532019706)*s3*t95;
+  const Scalar t97 = Scalar(0.029444357416787054)*s3*t92 + c3*t95;
   // Link 2, inward
-  const Scalar t97 = t0*t1;
-  const Scalar t98 = (qd[1]*qd[1]);
-  const Scalar t99 = t69 + t98 - Scalar(36.356226053639844)*t97 - Scalar(8.254741379310344)*t96;
-  const Scalar t100 = t68 + t98;
-  const Scalar t101 = t100 - Scalar(0.006685390150147935)*t95 - Scalar(0.027505605189180073)*t97;
+  const Scalar t98 = t0*t1;
+  const Scalar t99 = (qd[1]*qd[1]);
+  const Scalar t100 = t70 + t99 - Scalar(36.356226053639844)*t98 - Scalar(8.254741379310344)*t97;
+  const Scalar t101 = t69 + t99;
+  const Scalar t102 = t101 - Scalar(0.006685390150147935)*t96 - Scalar(0.027505605189180073)*t98;
   // Link 3, outward
-  const Scalar t102 = Scalar(0);
-  const Scalar t103 = Scalar(0.009520897043832823)*t102 + c2 - Scalar(0.04401630988786952)*t97;
-  const Scalar t104 = Scalar(0);
-  const Scalar t105 = Scalar(0.21630384437239464)*t104 + Scalar(22.71885132005558)*s2 + t100;
-  const Scalar t106 = Scalar(22.71885132005558)*s3*t103 + c3*t105;
-  const Scalar t107 = c3*t103 - Scalar(0.04401630988786952)*s3*t105;
+  const Scalar t103 = Scalar(0);
+  const Scalar t104 = Scalar(0.009520897043832823)*t103 + c2 - Scalar(0.04401630988786952)*t98;
+  const Scalar t105 = Scalar(22.71885132005558)*s2 + t101;
+  const Scalar t106 = Scalar(22.71885132005558)*s3*t104 + c3*t105;
+  const Scalar t107 = c3*t104 - Scalar(0.04401630988786952)*s3*t105;
   // Link 4, outward
-  const Scalar t108 = t90 - Scalar(21.27093596059113)*t106 - Scalar(21.334975369458128)*t87;
-  const Scalar t109 = Scalar(2)*t73 + Scalar(42.669950738916256)*t72
-      - Scalar(21.27093596059113)*t71;
+  const Scalar t108 = t91 - Scalar(21.27093596059113)*t106 - Scalar(21.334975369458128)*t88;
+  const Scalar t109 = Scalar(2)*t74 + Scalar(42.669950738916256)*t73
+      - Scalar(21.27093596059113)*t72;
   // Link 5, outward
-  const Scalar t110 = t93 - Scalar(0.04687139228815516)*t87 - Scalar(22.650658046640498)*t107;
+  const Scalar t110 = Scalar(21.334975369458128)*t94 - Scalar(483.2512315270936)*t107 - t88;
   const Scalar t111 = c4*t108 + s4*t109;
   const Scalar t112 = c4*t109 - s4*t108;
-  const Scalar t113 = Scalar(21.334975369458128)*s5*t110 + c5*t111;
+  const Scalar t113 = c5*t111 + s5*t110;
   // Link 5, inward
-  const Scalar t114 = c6*t15 - Scalar(1.4616)*t112 - Scalar(16.054)*t79 - Scalar(6.054)*t76
+  const Scalar t114 = c6*t15 - Scalar(1.4616)*t112 - Scalar(16.054)*t80 - Scalar(6.054)*t77
       - s6*t17;
-  const Scalar t115 = Scalar(1.4616)*t113 + Scalar(16.054)*t75 + c6*t17 + s6*t15
-      - Scalar(6.054)*t77;
+  const Scalar t115 = Scalar(1.4616)*t113 + Scalar(16.054)*t76 + c6*t17 + s6*t15
+      - Scalar(6.054)*t78;
   // Link 4, inward
-  const Scalar t116 = Scalar(40)*t7*t8 + c5*t114 - Scalar(10)*s5*t82 - Scalar(7.5)*t74;
+  const Scalar t116 = Scalar(40)*t7*t8 + c5*t114 - Scalar(10)*s5*t83 - Scalar(7.5)*t75;
   const Scalar t117 = Scalar(32.5)*t6*t8 + t115;
-  const Scalar t118 = Scalar(0.1)*s5*t114 + Scalar(4)*t73 + c5*t82 - Scalar(0.75)*t6*t7;
+  const Scalar t118 = Scalar(0.1)*s5*t114 + Scalar(4)*t74 + c5*t83 - Scalar(0.75)*t6*t7;
   // Link 3, inward
-  const Scalar t119 = t88 - t89;
-  const Scalar t120 = Scalar(117.6)*t119 + Scalar(9303.077025)*t71 + c4*t116
-      - Scalar(15317.006825)*t72 - Scalar(31.1832)*t86 - Scalar(533.681925)*t73 - s4*t117;
-  const Scalar t121 = Scalar(0.00432099244469327)*t86 + Scalar(0.02956344037146463)*t118
-      + Scalar(1.5777473767065957)*t72 + t73 - Scalar(0.34766605876842405)*t87
-      - Scalar(0.8098109972302752)*t71;
+  const Scalar t119 = t89 - t90;
+  const Scalar t120 = Scalar(117.6)*t119 + Scalar(9303.077025)*t72 + c4*t116
+      - Scalar(15317.006825)*t73 - Scalar(31.1832)*t87 - Scalar(533.681925)*t74 - s4*t117;
+  const Scalar t121 = Scalar(0.00432099244469327)*t87 + Scalar(0.02956344037146463)*t118
+      + Scalar(1.5777473767065957)*t73 + t74 - Scalar(0.34766605876842405)*t88
+      - Scalar(0.8098109972302752)*t72;
   const Scalar t122 = c4*t117 + s4*t116;
-  const Scalar t123 = t88 - t92;
-  const Scalar t124 = Scalar(0.008503401360544218)*t122 + Scalar(2.2690558035714288)*t123
-      + Scalar(52.918526785714285)*t107 - Scalar(0.012428571428571428)*t84
-      - Scalar(0.26516326530612244)*t85 - Scalar(63.68516666666667)*t87
-      - Scalar(79.10779783163265)*t106;
-  const Scalar t125 = Scalar(0.11349753694581281)*t86 + Scalar(2)*t73
-      + Scalar(67.92472906403941)*t72;
+  const Scalar t123 = t89 - t93;
+  const Scalar t124 = Scalar(266.8409625)*t123 + Scalar(6223.21875)*t107 + t122 - Scalar(1.4616)*t85
+      - Scalar(31.1832)*t86 - Scalar(7489.3756)*t88 - Scalar(9303.077025)*t106;
+  const Scalar t125 = Scalar(0.11349753694581281)*t87 + Scalar(2)*t74
+      + Scalar(67.92472906403941)*t73;
   // Link 2, inward
-  const Scalar t126 = c2*t101 - Scalar(0.027505605189180073)*s2*t99;
-  const Scalar t127 = t98 - t69;
-  const Scalar t128 = Scalar(0.0029563440371464626)*s3*t120 + Scalar(1.0493838794255084)*t66
-      + Scalar(17.28806919323219)*t127 + Scalar(247.59198047334763)*t67
-      + Scalar(68.30826279681233)*t2 + c3*t121 - Scalar(0.12345692699123628)*t97
-      - Scalar(0.17516523191595115)*t95 - Scalar(0.8098109972302752)*t125;
-  const Scalar t129 = Scalar(0.023946360153256706)*c3*t120 + Scalar(140.0332052203065)*t97
-      + Scalar(48.187052801724136)*t96 + t68 - Scalar(15.21875)*t2
-      - Scalar(8.099991020114942)*s3*t121 - Scalar(8.5)*t67 - Scalar(87.55555555555556)*t66 - t98;
+  const Scalar t126 = c2*t102 - Scalar(0.027505605189180073)*s2*t100;
+  const Scalar t127 = t99 - t70;
+  const Scalar t128 = Scalar(0.0029563440371464626)*s3*t120 + Scalar(1.0493838794255084)*t67
+      + Scalar(17.28806919323219)*t127 + Scalar(247.59198047334763)*t68
+      + Scalar(68.30826279681233)*t2 + c3*t121 - Scalar(0.12345692699123628)*t98
+      - Scalar(0.17516523191595115)*t96 - Scalar(0.8098109972302752)*t125;
+  const Scalar t129 = Scalar(0.023946360153256706)*c3*t120 + Scalar(140.0332052203065)*t98
+      + Scalar(48.187052801724136)*t97 + t69 - Scalar(15.21875)*t2
+      - Scalar(8.099991020114942)*s3*t121 - Scalar(8.5)*t68 - Scalar(87.55555555555556)*t67 - t99;
   // LDL^T factorisation of M
-  const Scalar t130 = Scalar(1)/t65;
+  const Scalar t130 = Scalar(1)/t66;
   const Scalar t131 = Scalar(0.052359226979916636)*t60 + Scalar(29.06465828807208)*s2 + c2
       - Scalar(0.19805481874447392)*t58;
   const Scalar t132 = t130*t131;
@@ -3066,7 +3045,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t134 = t130*t53;
   const Scalar t135 = t130*t48;
   const Scalar t136 = t130*t49;
-  const Scalar t137 = t132*t65;
+  const Scalar t137 = t132*t66;
   const Scalar t138 = Scalar(0.1791103146830123)*t34 + Scalar(1)
       - Scalar(0.00010233016043086475)*t132*t137 - Scalar(0.0007113860987196647)*t35;
   const Scalar t139 = Scalar(1)/t138;
@@ -3079,7 +3058,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t146 = t139*t145;
   const Scalar t147 = t26 - Scalar(0.007531673877988338)*t136*t137;
   const Scalar t148 = t139*t147;
-  const Scalar t149 = t133*t65;
+  const Scalar t149 = t133*t66;
   const Scalar t150 = t138*t141;
   const Scalar t151 = s4*t39 + t29;
   const Scalar t152 = Scalar(0.0020509397464620596)*c4*t38 + Scalar(0.003983733916897701)*t151
@@ -3095,7 +3074,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t158 = Scalar(0.0014916843047474693)*t136*t149 + t26
       - Scalar(0.1791103146830123)*t148*t150;
   const Scalar t159 = t153*t158;
-  const Scalar t160 = t134*t65;
+  const Scalar t160 = t134*t66;
   const Scalar t161 = t138*t144;
   const Scalar t162 = t152*t155;
   const Scalar t163 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
@@ -3108,7 +3087,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t167 = c5 - Scalar(0.0001277525692327183)*t159*t162
       - Scalar(0.0005073756138596835)*t136*t160 - Scalar(2.288180287683549e-05)*t148*t161;
   const Scalar t168 = t164*t167;
-  const Scalar t169 = t135*t65;
+  const Scalar t169 = t135*t66;
   const Scalar t170 = t138*t146;
   const Scalar t171 = t152*t157;
   const Scalar t172 = t163*t166;
@@ -3120,7 +3099,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       + t136*t169 - t168*t172;
   const Scalar t176 = t174*t175;
   const Scalar t177 = Scalar(1) - Scalar(0.0001277525692327183)*(t159*t159)*t152
-      - Scalar(0.025)*(t168*t168)*t163 - Scalar(1.2684390346492086e-05)*(t136*t136)*t65
+      - Scalar(0.025)*(t168*t168)*t163 - Scalar(1.2684390346492086e-05)*(t136*t136)*t66
       - Scalar(2.288180287683549e-05)*(t148*t148)*t138
       - Scalar(2.582988398351864e-09)*(t176*t176)*t173;
   const Scalar t178 = Scalar(1)/t177;
@@ -3128,40 +3107,39 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t179 = Scalar(0.12345692699123628)*s2*t129 + c2*t128
       - Scalar(68.30826279681233)*t126;
   const Scalar t180 = Scalar(0.013530225)*t179 + tau[0];
-  const Scalar t181 = t68 - t69;
-  const Scalar t182 = Scalar(140.0332052203065)*t102 + Scalar(22290.91109913793)*c2
-      - Scalar(2.8160919540229883)*t124 - Scalar(222.77483297413792)*t96 - Scalar(4.25)*t181
-      - Scalar(613.125)*s2 - Scalar(958.9686314655172)*t97;
-  const Scalar t183 = Scalar(0.0016704)*t182 + tau[1] - Scalar(0.007531673877988338)*t132*t180;
-  const Scalar t184 = Scalar(0.0014916843047474693)*t133*t180 + tau[2] - Scalar(0.004704)*t124
-      - Scalar(0.1791103146830123)*t141*t183;
-  const Scalar t185 = Scalar(0.0004)*t118 + tau[3] - Scalar(0.0001277525692327183)*t155*t184
-      - Scalar(0.0005073756138596835)*t134*t180 - Scalar(2.288180287683549e-05)*t144*t183;
-  const Scalar t186 = t135*t180 - t166*t185;
-  const Scalar t187 = tau[4] - Scalar(0.00020363520262258397)*t186
-      - Scalar(0.00036734446338471696)*t146*t183 - Scalar(0.0020509397464620596)*t157*t184
+  const Scalar t181 = t69 - t70;
+  const Scalar t182 = Scalar(0.233911466)*t103 + Scalar(37.2347379)*c2 + tau[1]
+      - Scalar(0.0070992)*t181 - Scalar(0.007531673877988338)*t132*t180 - Scalar(0.372123081)*t97
+      - Scalar(1.024164)*s2 - Scalar(1.601861202)*t98 - Scalar(4e-05)*t124;
+  const Scalar t183 = Scalar(0.0014916843047474693)*t133*t180 + tau[2]
+      - Scalar(0.1791103146830123)*t141*t182 - Scalar(4e-05)*t124;
+  const Scalar t184 = Scalar(0.0004)*t118 + tau[3] - Scalar(0.0001277525692327183)*t155*t183
+      - Scalar(0.0005073756138596835)*t134*t180 - Scalar(2.288180287683549e-05)*t144*t182;
+  const Scalar t185 = t135*t180 - t166*t184;
+  const Scalar t186 = tau[4] - Scalar(0.00020363520262258397)*t185
+      - Scalar(0.00036734446338471696)*t146*t182 - Scalar(0.0020509397464620596)*t157*t183
       - Scalar(4e-05)*t115;
-  const Scalar t188 = t136*t180 - t176*t187;
-  const Scalar t189 = Scalar(4e-05)*t81 + tau[5] - Scalar(0.0001277525692327183)*t159*t184
-      - Scalar(0.025)*t168*t185 - Scalar(1.2684390346492086e-05)*t188
-      - Scalar(2.288180287683549e-05)*t148*t183;
-  const Scalar t190 = t178*t189;
-  const Scalar t191 = Scalar(0.00020363520262258397)*t176*t190 + t174*t187;
-  const Scalar t192 = Scalar(0.0005073756138596835)*t166*t191 + t164*t185 - t168*t190;
-  const Scalar t193 = t153*t184 - Scalar(0.025)*t155*t192 - t157*t191 - t159*t190;
-  const Scalar t194 = t139*t183 - Scalar(0.025)*t144*t192 - t141*t193 - t146*t191 - t148*t190;
-  const Scalar t195 = t130*t180 - t134*t192 - t135*t191 - t136*t190;
-  qdd[0] = Scalar(0.004764162560390258)*t133*t193 + Scalar(0.3171097586623022)*t195
-      - Scalar(0.004308456925218506)*t132*t194;
-  qdd[1] = Scalar(0.5720450719208873)*t194;
-  qdd[2] = Scalar(3.1938142308179573)*t193;
-  qdd[3] = Scalar(625)*t192;
-  qdd[4] = Scalar(1557.2443004858603)*t191;
-  qdd[5] = Scalar(25000)*t190;
+  const Scalar t187 = t136*t180 - t176*t186;
+  const Scalar t188 = Scalar(4e-05)*t82 + tau[5] - Scalar(0.0001277525692327183)*t159*t183
+      - Scalar(0.025)*t168*t184 - Scalar(1.2684390346492086e-05)*t187
+      - Scalar(2.288180287683549e-05)*t148*t182;
+  const Scalar t189 = t178*t188;
+  const Scalar t190 = Scalar(0.00020363520262258397)*t176*t189 + t174*t186;
+  const Scalar t191 = Scalar(0.0005073756138596835)*t166*t190 + t164*t184 - t168*t189;
+  const Scalar t192 = t153*t183 - Scalar(0.025)*t155*t191 - t157*t190 - t159*t189;
+  const Scalar t193 = t139*t182 - Scalar(0.025)*t144*t191 - t141*t192 - t146*t190 - t148*t189;
+  const Scalar t194 = t130*t180 - t134*t191 - t135*t190 - t136*t189;
+  qdd[0] = Scalar(0.004764162560390258)*t133*t192 + Scalar(0.3171097586623022)*t194
+      - Scalar(0.004308456925218506)*t132*t193;
+  qdd[1] = Scalar(0.5720450719208873)*t193;
+  qdd[2] = Scalar(3.1938142308179573)*t192;
+  qdd[3] = Scalar(625)*t191;
+  qdd[4] = Scalar(1557.2443004858603)*t190;
+  qdd[5] = Scalar(25000)*t189;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 474 mul, 271 add, 6 div, 12 sin/cos, 0 sqrt.
+// 468 mul, 269 add, 6 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

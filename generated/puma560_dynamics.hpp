@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      177 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics:      180 mul, 152 add, 0 div, 10 sin/cos, 0 sqrt
 //   mass_matrix:           137 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  163 mul, 105 add, 0 div, 12 sin/cos, 0 sqrt
-//   coriolis_matrix:       1322 mul, 881 add, 0 div, 12 sin/cos, 0 sqrt
-//   craig_coriolis:        1150 mul, 739 add, 0 div, 12 sin/cos, 0 sqrt
-//   craig_centrifugal:     294 mul, 154 add, 0 div, 12 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  157 mul, 103 add, 0 div, 12 sin/cos, 0 sqrt
+//   coriolis_matrix:       1290 mul, 881 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_coriolis:        1114 mul, 739 add, 0 div, 12 sin/cos, 0 sqrt
+//   craig_centrifugal:     289 mul, 154 add, 0 div, 12 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      464 mul, 266 add, 6 div, 12 sin/cos, 0 sqrt
+//   forward_dynamics:      464 mul, 262 add, 6 div, 12 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -174,7 +174,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// From a precomputed State (see make_state): 177 mul, 148 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 180 mul, 152 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -187,8 +187,6 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s5 = x.s[4];
   const Scalar c6 = x.c[5];
   const Scalar s6 = x.s[5];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -197,123 +195,121 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t4 = qd[1]*t0;
   const Scalar t5 = c2*qdd[0] - t4;
   // Link 3, outward
-  const Scalar t6 = qd[1] + qd[2];
-  const Scalar t7 = qdd[1] + qdd[2];
-  const Scalar t8 = (t1*t1);
-  const Scalar t9 = (qd[1]*qd[1]);
-  const Scalar t10 = t4 + t5;
-  const Scalar t11 = t8 + t9 - Scalar(0.34749884205650766)*t10 - Scalar(22.71885132005558)*s2;
-  const Scalar t12 = t3 - t2;
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = qdd[1] + t13;
-  const Scalar t15 = Scalar(22.71885132005558)*c2 + t14 - Scalar(0.34749884205650766)*t12;
-  const Scalar t16 = c3*t11 - s3*t15;
-  const Scalar t17 = c3*t15 + s3*t11;
-  const Scalar t18 = (t0*t0);
-  const Scalar t19 = t18 + t8;
-  const Scalar t20 = t5 - t4;
-  const Scalar t21 = -Scalar(0.34749884205650766)*t19 - t20;
-  const Scalar t22 = qd[0]*s23;
-  const Scalar t23 = c23*qd[0];
-  const Scalar t24 = t23*t6;
-  const Scalar t25 = qdd[0]*s23 + t24;
-  const Scalar t26 = t22*t6;
-  const Scalar t27 = c23*qdd[0] - t26;
+  const Scalar t6 = c3*t0 + s3*t1;
+  const Scalar t7 = c3*t1 - s3*t0;
+  const Scalar t8 = qd[1] + qd[2];
+  const Scalar t9 = c3*t3 + qd[2]*t7 + s3*t5;
+  const Scalar t10 = c3*t5 - qd[2]*t6 - s3*t3;
+  const Scalar t11 = qdd[1] + qdd[2];
+  const Scalar t12 = (t1*t1);
+  const Scalar t13 = (qd[1]*qd[1]);
+  const Scalar t14 = t4 + t5;
+  const Scalar t15 = t12 + t13 - Scalar(0.34749884205650766)*t14 - Scalar(22.71885132005558)*s2;
+  const Scalar t16 = t3 - t2;
+  const Scalar t17 = t0*t1;
+  const Scalar t18 = qdd[1] + t17;
+  const Scalar t19 = Scalar(22.71885132005558)*c2 + t18 - Scalar(0.34749884205650766)*t16;
+  const Scalar t20 = c3*t15 - s3*t19;
+  const Scalar t21 = c3*t19 + s3*t15;
+  const Scalar t22 = (t0*t0);
+  const Scalar t23 = t12 + t22;
+  const Scalar t24 = t5 - t4;
+  const Scalar t25 = -Scalar(0.34749884205650766)*t23 - t24;
   // Link 4, outward
-  const Scalar t28 = c4*t22 - s4*t6;
-  const Scalar t29 = c4*t6 + s4*t22;
-  const Scalar t30 = qd[3] + t23;
-  const Scalar t31 = c4*t25 - qd[3]*t29 - s4*t7;
-  const Scalar t32 = qdd[3] + t27;
-  const Scalar t33 = t24 + t25;
-  const Scalar t34 = t21 + t33;
-  const Scalar t35 = t27 - t26;
-  const Scalar t36 = Scalar(21.27093596059113)*t34 - t35;
-  const Scalar t37 = t22*t23;
-  const Scalar t38 = t7 - t37;
-  const Scalar t39 = t16 + t38;
-  const Scalar t40 = (t23*t23);
-  const Scalar t41 = (t6*t6);
-  const Scalar t42 = t40 + t41;
-  const Scalar t43 = Scalar(21.27093596059113)*t39 + t42;
+  const Scalar t26 = c4*t6 - s4*t8;
+  const Scalar t27 = c4*t8 + s4*t6;
+  const Scalar t28 = qd[3] + t7;
+  const Scalar t29 = c4*t9 - qd[3]*t27 - s4*t11;
+  const Scalar t30 = qdd[3] + t10;
+  const Scalar t31 = t6*t8;
+  const Scalar t32 = t10 - t31;
+  const Scalar t33 = t7*t8;
+  const Scalar t34 = t33 + t9;
+  const Scalar t35 = t25 + t34 - Scalar(0.04701250578971746)*t32;
+  const Scalar t36 = (t8*t8);
+  const Scalar t37 = (t7*t7);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = t6*t7;
+  const Scalar t40 = t11 - t39;
+  const Scalar t41 = -Scalar(0.04701250578971746)*t38 - t20 - t40;
   // Link 5, outward
-  const Scalar t44 = c5*t28 + s5*t30;
-  const Scalar t45 = c5*t30 - s5*t28;
-  const Scalar t46 = qd[4] + t29;
-  const Scalar t47 = c5*t31 + qd[4]*t45 + s5*t32;
-  const Scalar t48 = c4*t7 + qd[3]*t28 + s4*t25;
-  const Scalar t49 = qdd[4] + t48;
-  const Scalar t50 = c4*t43 + s4*t36;
-  const Scalar t51 = t37 + t7;
-  const Scalar t52 = (t22*t22);
-  const Scalar t53 = t41 + t52;
-  const Scalar t54 = t53 - Scalar(0.04701250578971746)*t51 - t17;
-  const Scalar t55 = t44*t45;
-  const Scalar t56 = t55 - t49;
-  const Scalar t57 = (t44*t44) + (t46*t46);
-  const Scalar t58 = t45*t46;
-  const Scalar t59 = t47 + t58;
-  const Scalar t60 = c4*t36 - s4*t43;
-  const Scalar t61 = Scalar(21.27093596059113)*s5*t54 + c5*t50;
+  const Scalar t42 = c5*t26 + s5*t28;
+  const Scalar t43 = c5*t28 - s5*t26;
+  const Scalar t44 = qd[4] + t27;
+  const Scalar t45 = c5*t29 + qd[4]*t43 + s5*t30;
+  const Scalar t46 = c4*t11 + qd[3]*t26 + s4*t9;
+  const Scalar t47 = qdd[4] + t46;
+  const Scalar t48 = c4*t41 - s4*t35;
+  const Scalar t49 = t11 + t39;
+  const Scalar t50 = (t6*t6);
+  const Scalar t51 = t36 + t50;
+  const Scalar t52 = t51 - Scalar(0.04701250578971746)*t49 - t21;
+  const Scalar t53 = t42*t43;
+  const Scalar t54 = t53 - t47;
+  const Scalar t55 = (t42*t42) + (t44*t44);
+  const Scalar t56 = t43*t44;
+  const Scalar t57 = t45 + t56;
+  const Scalar t58 = c4*t35 + s4*t41;
+  const Scalar t59 = c5*t48 - s5*t52;
   // Link 6, outward
-  const Scalar t62 = qd[5] + t45;
-  const Scalar t63 = c6*t46 + s6*t44;
-  const Scalar t64 = t62*t63;
-  const Scalar t65 = c6*t44 - s6*t46;
-  const Scalar t66 = t62*t65;
-  const Scalar t67 = c5*t32 + qdd[5] - qd[4]*t44 - s5*t31;
+  const Scalar t60 = qd[5] + t43;
+  const Scalar t61 = c6*t44 + s6*t42;
+  const Scalar t62 = t60*t61;
+  const Scalar t63 = c6*t42 - s6*t44;
+  const Scalar t64 = t60*t63;
+  const Scalar t65 = c5*t30 + qdd[5] - qd[4]*t42 - s5*t29;
   // Link 5, inward
-  const Scalar t68 = c6*t64 - Scalar(1.4616)*t60 - Scalar(16.054)*t58 - Scalar(6.054)*t47 - s6*t66;
-  const Scalar t69 = t44*t46 - Scalar(0.1)*t67;
-  const Scalar t70 = Scalar(1.4616)*t61 + Scalar(16.054)*t49 + c6*t66 + s6*t64 - Scalar(6.054)*t55;
-  const Scalar t71 = c5*t56 + s5*t57;
-  const Scalar t72 = c5*t57 - s5*t56;
+  const Scalar t66 = c6*t62 - Scalar(16.054)*t56 - Scalar(31.0896)*t58 - Scalar(6.054)*t45 - s6*t64;
+  const Scalar t67 = t42*t44 - Scalar(0.1)*t65;
+  const Scalar t68 = Scalar(16.054)*t47 + c6*t64 + s6*t62 - Scalar(31.0896)*t59 - Scalar(6.054)*t53;
+  const Scalar t69 = c5*t54 + s5*t55;
+  const Scalar t70 = c5*t55 - s5*t54;
   // Link 4, inward
-  const Scalar t73 = Scalar(40)*t29*t30 + c5*t68 - Scalar(10)*s5*t69 - Scalar(7.5)*t31;
-  const Scalar t74 = Scalar(32.5)*t28*t30 + t70;
-  const Scalar t75 = Scalar(0.1)*s5*t68 + c5*t69 - Scalar(0.75)*t28*t29 - Scalar(4)*t32;
-  const Scalar t76 = c4*t71 + s4*t59;
-  const Scalar t77 = c4*t59 - s4*t71;
+  const Scalar t71 = Scalar(40)*t27*t28 + c5*t66 - Scalar(10)*s5*t67 - Scalar(7.5)*t29;
+  const Scalar t72 = Scalar(0.03076923076923077)*t68 + t26*t28;
+  const Scalar t73 = Scalar(0.1)*s5*t66 + c5*t67 - Scalar(0.75)*t26*t27 - Scalar(4)*t30;
+  const Scalar t74 = c4*t69 + s4*t57;
+  const Scalar t75 = c4*t57 - s4*t69;
   // Link 3, inward
-  const Scalar t78 = Scalar(35.12630541871921)*t38 + t42 - Scalar(0.11349753694581281)*t76;
-  const Scalar t79 = Scalar(0.0032311265187977517)*t72 + t53 - Scalar(0.028468692852254496)*t51;
-  const Scalar t80 = t40 - t41;
-  const Scalar t81 = Scalar(118.44)*t80 + Scalar(281.829975)*t35 + c4*t73 - Scalar(31.0896)*t77
-      - Scalar(8127.9961375)*t25 - Scalar(8966.2517625)*t24 - Scalar(9621.90735)*t21 - s4*t74;
-  const Scalar t82 = Scalar(0.012340425531914894)*t77 + Scalar(0.08443093549476528)*t75
-      + Scalar(2.3127585697399526)*t21 + Scalar(2.379516843971631)*t33
-      + Scalar(7.077470660249916)*t26 + t38;
-  const Scalar t83 = c4*t74 + s4*t73;
-  const Scalar t84 = t40 - t52;
-  const Scalar t85 = Scalar(0.008443093549476529)*t83 + Scalar(2.3127585697399526)*t17
-      + Scalar(2.379516843971631)*t84 + Scalar(75.70290241894631)*t7 + Scalar(81.2386638804458)*t16
-      - Scalar(0.012340425531914894)*t72 - Scalar(0.26249240121580547)*t76
-      - Scalar(68.62543175869638)*t37 - t26 - t27;
-  const Scalar t86 = Scalar(0.028468692852254496)*s3*t78 + c3*t79;
-  const Scalar t87 = Scalar(0.11349753694581281)*t77 + Scalar(35.12630541871921)*t33 - t35;
-  const Scalar t88 = c3*t78 - Scalar(35.12630541871921)*s3*t79;
+  const Scalar t76 = Scalar(0.0032311265187977517)*t74 - Scalar(0.028468692852254496)*t38 - t40;
+  const Scalar t77 = Scalar(0.0032311265187977517)*t70 + t51 - Scalar(0.028468692852254496)*t49;
+  const Scalar t78 = Scalar(0.008443093549476529)*c4*t71 + Scalar(2.379516843971631)*t32 + t37
+      - Scalar(0.26249240121580547)*t75 - Scalar(0.27440054035798717)*s4*t72
+      - Scalar(68.62543175869638)*t9 - Scalar(75.70290241894631)*t33 - Scalar(81.2386638804458)*t25
+      - t36;
+  const Scalar t79 = -Scalar(0.012340425531914894)*t75 - Scalar(0.08443093549476528)*t73
+      - Scalar(2.3127585697399526)*t25 - Scalar(2.379516843971631)*t34
+      - Scalar(7.077470660249916)*t31 - t40;
+  const Scalar t80 = t37 - t50;
+  const Scalar t81 = Scalar(0.008443093549476529)*s4*t71 + Scalar(0.27440054035798717)*c4*t72
+      + Scalar(2.3127585697399526)*t21 + Scalar(2.379516843971631)*t80
+      + Scalar(75.70290241894631)*t11 + Scalar(81.2386638804458)*t20
+      - Scalar(0.012340425531914894)*t70 - Scalar(0.26249240121580547)*t74
+      - Scalar(68.62543175869638)*t39 - t10 - t31;
+  const Scalar t82 = c3*t77 - s3*t76;
+  const Scalar t83 = Scalar(0.11349753694581281)*t75 + Scalar(35.12630541871921)*t34 - t32;
+  const Scalar t84 = c3*t76 + s3*t77;
   // Link 2, inward
-  const Scalar t89 = qdd[1] - t13;
-  const Scalar t90 = t18 - t9;
-  const Scalar t91 = Scalar(0.005634437683119224)*s3*t81 + Scalar(0.5363306781045751)*t88
-      + Scalar(0.6673427991886409)*c3*t82 + Scalar(1.5434027777777777)*t87
-      + Scalar(3.3455882352941178)*t89 + Scalar(471.8806631733153)*t4 + t2 + t3
-      - Scalar(97.24917504789272)*t90;
-  const Scalar t92 = t8 - t9;
-  const Scalar t93 = Scalar(0.005634437683119224)*c3*t81 + Scalar(225.6396779918864)*t3
-      + Scalar(3.3455882352941178)*t92 + Scalar(97.24917504789272)*t14 + t20
-      - Scalar(0.6673427991886409)*s3*t82 - Scalar(18.839315204530088)*t86
-      - Scalar(246.2409851814289)*t2;
-  const Scalar t94 = c2*t91 + s2*t93;
-  const Scalar t95 = t8 - t18;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - Scalar(0.0070992)*t94;
-  tau[1] = Scalar(0.0047376)*t85 + Scalar(0.0070992)*t95 + Scalar(1.601861202)*t13
-      + Scalar(37.2347379)*c2 + Scalar(4.072928847)*qdd[1] - Scalar(0.023751)*t10
-      - Scalar(0.384876294)*t86 - Scalar(0.6903913435)*t12 - Scalar(1.024164)*s2;
-  tau[2] = Scalar(0.0047376)*t85 + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - Scalar(0.0004)*t75;
-  tau[4] = Scalar(0.170706291657)*qdd[4] + Scalar(4e-05)*t70;
-  tau[5] = Scalar(0.194064505668)*qdd[5] + Scalar(4e-05)*t67;
+  const Scalar t85 = t2 + t3;
+  const Scalar t86 = qdd[1] - t17;
+  const Scalar t87 = t22 - t13;
+  const Scalar t88 = Scalar(145.7259674729821)*t87 + Scalar(28.230341628672747)*t84 + c3*t79
+      - Scalar(1.4984802431610942)*t85 - Scalar(2.3127585697399526)*t83
+      - Scalar(5.013297872340425)*t86 - Scalar(707.1038508949679)*t4 - s3*t78;
+  const Scalar t89 = t12 - t13;
+  const Scalar t90 = Scalar(1.4984802431610942)*t24 + Scalar(145.7259674729821)*t18
+      + Scalar(338.1165995440729)*t3 + Scalar(5.013297872340425)*t89 + c3*t78 + s3*t79
+      - Scalar(28.230341628672747)*t82 - Scalar(368.98725135089495)*t2;
+  const Scalar t91 = c2*t88 - s2*t90;
+  const Scalar t92 = t12 - t22;
+  tau[0] = Scalar(0.0047376)*t91 + Scalar(3.937572254267)*qdd[0];
+  tau[1] = Scalar(0.0047376)*t81 + Scalar(0.0070992)*t92 + Scalar(1.601861202)*t17
+      + Scalar(37.2347379)*c2 + Scalar(4.072928847)*qdd[1] - Scalar(0.023751)*t14
+      - Scalar(0.384876294)*t82 - Scalar(0.6903913435)*t16 - Scalar(1.024164)*s2;
+  tau[2] = Scalar(0.0047376)*t81 + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - Scalar(0.0004)*t73;
+  tau[4] = Scalar(0.170706291657)*qdd[4] + Scalar(4e-05)*t68;
+  tau[5] = Scalar(0.194064505668)*qdd[5] + Scalar(4e-05)*t65;
   Scalar f[dof];
   friction(qd, f);
   tau[0] += f[0];
@@ -326,20 +322,18 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 177 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt.
+// 180 mul, 152 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
+  Scalar sines[5], cosines[5];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -535,7 +529,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 163 mul, 105 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 157 mul, 103 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -577,97 +571,91 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   // Link 3, outward
   const Scalar t19 = (t1*t1);
   const Scalar t20 = (qd[1]*qd[1]);
-  const Scalar t21 = Scalar(0);
-  const Scalar t22 = Scalar(0.34749884205650766)*t21 + t19 + t20;
-  const Scalar t23 = t0*t1;
-  const Scalar t24 = Scalar(0);
-  const Scalar t25 = t23 - Scalar(0.34749884205650766)*t24;
-  const Scalar t26 = c3*t22 - s3*t25;
-  const Scalar t27 = c3*t25 + s3*t22;
-  const Scalar t28 = (t0*t0);
-  const Scalar t29 = t19 + t28;
-  const Scalar t30 = Scalar(2)*t18 - Scalar(0.34749884205650766)*t29;
-  const Scalar t31 = t2*t4;
-  const Scalar t32 = t2*t3;
+  const Scalar t21 = t19 + t20;
+  const Scalar t22 = t0*t1;
+  const Scalar t23 = c3*t21 - s3*t22;
+  const Scalar t24 = c3*t22 + s3*t21;
+  const Scalar t25 = (t0*t0);
+  const Scalar t26 = t19 + t25;
+  const Scalar t27 = Scalar(2)*t18 - Scalar(0.34749884205650766)*t26;
+  const Scalar t28 = t2*t4;
+  const Scalar t29 = t2*t3;
   // Link 4, outward
-  const Scalar t33 = c4*t31 - qd[3]*t6;
-  const Scalar t34 = qd[3]*t5 + s4*t31;
-  const Scalar t35 = Scalar(2)*t31 + t30;
-  const Scalar t36 = Scalar(2)*t32 + Scalar(21.27093596059113)*t35;
-  const Scalar t37 = t3*t4;
-  const Scalar t38 = t26 - t37;
-  const Scalar t39 = (t4*t4);
-  const Scalar t40 = (t2*t2);
-  const Scalar t41 = t39 + t40;
-  const Scalar t42 = Scalar(21.27093596059113)*t38 + t41;
+  const Scalar t30 = c4*t28 - qd[3]*t6;
+  const Scalar t31 = qd[3]*t5 + s4*t28;
+  const Scalar t32 = Scalar(2)*t28 + t27;
+  const Scalar t33 = Scalar(2)*t29 + Scalar(21.27093596059113)*t32;
+  const Scalar t34 = t3*t4;
+  const Scalar t35 = t23 - t34;
+  const Scalar t36 = (t4*t4);
+  const Scalar t37 = (t2*t2);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = Scalar(21.27093596059113)*t35 + t38;
   // Link 5, outward
-  const Scalar t43 = c5*t33 + qd[4]*t9 - s5*t32;
-  const Scalar t44 = c4*t42 + s4*t36;
-  const Scalar t45 = (t3*t3);
-  const Scalar t46 = t40 + t45;
-  const Scalar t47 = t46 - Scalar(0.04701250578971746)*t37 - t27;
-  const Scalar t48 = t8*t9;
-  const Scalar t49 = t48 - t34;
-  const Scalar t50 = t10*t9;
-  const Scalar t51 = t43 + t50;
-  const Scalar t52 = c4*t36 - s4*t42;
-  const Scalar t53 = Scalar(21.27093596059113)*s5*t47 + c5*t44;
+  const Scalar t40 = c5*t30 + qd[4]*t9 - s5*t29;
+  const Scalar t41 = c4*t39 + s4*t33;
+  const Scalar t42 = (t3*t3);
+  const Scalar t43 = t37 + t42;
+  const Scalar t44 = t43 - Scalar(0.04701250578971746)*t34 - t24;
+  const Scalar t45 = t8*t9;
+  const Scalar t46 = t45 - t31;
+  const Scalar t47 = t10*t9;
+  const Scalar t48 = t40 + t47;
+  const Scalar t49 = c4*t33 - s4*t39;
+  const Scalar t50 = Scalar(21.27093596059113)*s5*t44 + c5*t41;
   // Link 6, outward
-  const Scalar t54 = c5*t32 + qd[4]*t8 + s5*t33;
+  const Scalar t51 = c5*t29 + qd[4]*t8 + s5*t30;
   // Link 5, inward
-  const Scalar t55 = c6*t14 - Scalar(1.4616)*t52 - Scalar(16.054)*t50 - Scalar(6.054)*t43 - s6*t16;
-  const Scalar t56 = Scalar(0.1)*t54 + t10*t8;
-  const Scalar t57 = Scalar(1.4616)*t53 + Scalar(16.054)*t34 + c6*t16 + s6*t14 - Scalar(6.054)*t48;
-  const Scalar t58 = c5*t49 + s5*t11;
-  const Scalar t59 = c5*t11 - s5*t49;
+  const Scalar t52 = c6*t14 - Scalar(1.4616)*t49 - Scalar(16.054)*t47 - Scalar(6.054)*t40 - s6*t16;
+  const Scalar t53 = Scalar(0.1)*t51 + t10*t8;
+  const Scalar t54 = Scalar(1.4616)*t50 + Scalar(16.054)*t31 + c6*t16 + s6*t14 - Scalar(6.054)*t45;
+  const Scalar t55 = c5*t46 + s5*t11;
+  const Scalar t56 = c5*t11 - s5*t46;
   // Link 4, inward
-  const Scalar t60 = Scalar(40)*t6*t7 + c5*t55 - Scalar(10)*s5*t56 - Scalar(7.5)*t33;
-  const Scalar t61 = Scalar(32.5)*t5*t7 + t57;
-  const Scalar t62 = Scalar(0.1)*s5*t55 + Scalar(4)*t32 + c5*t56 - Scalar(0.75)*t5*t6;
-  const Scalar t63 = c4*t58 + s4*t51;
-  const Scalar t64 = c4*t51 - s4*t58;
+  const Scalar t57 = Scalar(40)*t6*t7 + c5*t52 - Scalar(10)*s5*t53 - Scalar(7.5)*t30;
+  const Scalar t58 = Scalar(32.5)*t5*t7 + t54;
+  const Scalar t59 = Scalar(0.1)*s5*t52 + Scalar(4)*t29 + c5*t53 - Scalar(0.75)*t5*t6;
+  const Scalar t60 = c4*t55 + s4*t48;
+  const Scalar t61 = c4*t48 - s4*t55;
   // Link 3, inward
-  const Scalar t65 = t41 - Scalar(0.11349753694581281)*t63 - Scalar(35.12630541871921)*t37;
-  const Scalar t66 = Scalar(0.0032311265187977517)*t59 + t46 - Scalar(0.028468692852254496)*t37;
-  const Scalar t67 = t39 - t40;
-  const Scalar t68 = Scalar(118.44)*t67 + c4*t60 - Scalar(17094.2479)*t31 - Scalar(31.0896)*t64
-      - Scalar(563.65995)*t32 - Scalar(9621.90735)*t30 - s4*t61;
-  const Scalar t69 = Scalar(0.0051861055588568955)*t64 + Scalar(0.035482386144341106)*t62
-      + Scalar(0.9719446095114617)*t30 + Scalar(2)*t31 + Scalar(2.9743309773915994)*t32
-      - Scalar(0.42025338149357605)*t37;
-  const Scalar t70 = c4*t61 + s4*t60;
-  const Scalar t71 = t39 - t45;
-  const Scalar t72 = Scalar(0.008443093549476529)*t70 + Scalar(2.3127585697399526)*t27
-      + Scalar(2.379516843971631)*t71 + Scalar(81.2386638804458)*t26
-      - Scalar(0.012340425531914894)*t59 - Scalar(0.26249240121580547)*t63
-      - Scalar(68.62543175869638)*t37;
-  const Scalar t73 = Scalar(0.028468692852254496)*s3*t65 + c3*t66;
-  const Scalar t74 = Scalar(0.11349753694581281)*t64 + Scalar(2)*t32
-      + Scalar(70.25261083743843)*t31;
-  const Scalar t75 = c3*t65 - Scalar(35.12630541871921)*s3*t66;
+  const Scalar t62 = t38 - Scalar(0.11349753694581281)*t60 - Scalar(35.12630541871921)*t34;
+  const Scalar t63 = Scalar(0.0032311265187977517)*t56 + t43 - Scalar(0.028468692852254496)*t34;
+  const Scalar t64 = t36 - t37;
+  const Scalar t65 = Scalar(118.44)*t64 + c4*t57 - Scalar(17094.2479)*t28 - Scalar(31.0896)*t61
+      - Scalar(563.65995)*t29 - Scalar(9621.90735)*t27 - s4*t58;
+  const Scalar t66 = Scalar(0.0051861055588568955)*t61 + Scalar(0.035482386144341106)*t59
+      + Scalar(0.9719446095114617)*t27 + Scalar(2)*t28 + Scalar(2.9743309773915994)*t29
+      - Scalar(0.42025338149357605)*t34;
+  const Scalar t67 = c4*t58 + s4*t57;
+  const Scalar t68 = t36 - t42;
+  const Scalar t69 = Scalar(273.923125)*t24 + Scalar(281.829975)*t68 + Scalar(9621.90735)*t23 + t67
+      - Scalar(1.4616)*t56 - Scalar(31.0896)*t60 - Scalar(8127.9961375)*t34;
+  const Scalar t70 = Scalar(0.028468692852254496)*s3*t62 + c3*t63;
   // Link 2, inward
-  const Scalar t76 = t28 - t20;
-  const Scalar t77 = Scalar(0.005634437683119224)*s3*t68 + Scalar(0.5363306781045751)*t75
-      + Scalar(1.5434027777777777)*t74 + Scalar(1.587953431372549)*c3*t69 + Scalar(2)*t17
-      + Scalar(471.8806631733153)*t18 - Scalar(3.3455882352941178)*t23
-      - Scalar(97.24917504789272)*t76;
-  const Scalar t78 = t19 - t20;
-  const Scalar t79 = Scalar(0.005634437683119224)*c3*t68 + Scalar(3.3455882352941178)*t78
-      + Scalar(97.24917504789272)*t23 - Scalar(1.587953431372549)*s3*t69
-      - Scalar(18.839315204530088)*t73 - Scalar(2)*t18 - Scalar(20.601307189542485)*t17;
-  const Scalar t80 = c2*t77 + s2*t79;
-  const Scalar t81 = t19 - t28;
-  v[0] = -Scalar(0.0070992)*t80;
-  v[1] = Scalar(0.0047376)*t72 + Scalar(0.0070992)*t81 + Scalar(1.601861202)*t23
-      - Scalar(0.384876294)*t73;
-  v[2] = Scalar(0.0047376)*t72;
-  v[3] = -Scalar(0.0004)*t62;
-  v[4] = Scalar(4e-05)*t57;
-  v[5] = -Scalar(4e-05)*t54;
+  const Scalar t71 = Scalar(2.9607730756414528)*t66 + t62;
+  const Scalar t72 = t63 - Scalar(0.0002990786884740042)*t65;
+  const Scalar t73 = t25 - t20;
+  const Scalar t74 = Scalar(0.17517241379310344)*t61 + Scalar(0.5363306781045751)*c3*t71
+      + Scalar(108.42807471264368)*t28 + Scalar(2)*t17 + Scalar(3.0868055555555554)*t29
+      + Scalar(471.8806631733153)*t18 - Scalar(18.839315204530088)*s3*t72
+      - Scalar(3.3455882352941178)*t22 - Scalar(97.24917504789272)*t73;
+  const Scalar t75 = t19 - t20;
+  const Scalar t76 = Scalar(0.005634437683119224)*c3*t65 + Scalar(3.3455882352941178)*t75
+      + Scalar(97.24917504789272)*t22 - Scalar(1.587953431372549)*s3*t66
+      - Scalar(18.839315204530088)*t70 - Scalar(2)*t18 - Scalar(20.601307189542485)*t17;
+  const Scalar t77 = c2*t74 + s2*t76;
+  const Scalar t78 = t19 - t25;
+  v[0] = -Scalar(0.0070992)*t77;
+  v[1] = Scalar(0.0070992)*t78 + Scalar(1.601861202)*t22 + Scalar(4e-05)*t69
+      - Scalar(0.384876294)*t70;
+  v[2] = Scalar(4e-05)*t69;
+  v[3] = -Scalar(0.0004)*t59;
+  v[4] = Scalar(4e-05)*t54;
+  v[5] = -Scalar(4e-05)*t51;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 163 mul, 105 add, 0 div, 12 sin/cos, 0 sqrt.
+// 157 mul, 103 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -686,7 +674,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1322 mul, 881 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1290 mul, 881 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -735,873 +723,861 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t27 = Scalar(0.034402227408577)*t26 + t25;
   const Scalar t28 = (s2*s2);
   const Scalar t29 = Scalar(29.06788528904046)*t28 + t25;
-  const Scalar t30 = Scalar(0.004431844651169721)*t26 + t25;
-  const Scalar t31 = t28 - Scalar(225.6396779918864)*t30;
+  const Scalar t30 = t28 - Scalar(225.6396779918864)*t25 - t26;
   // Link 3, outward
-  const Scalar t32 = s3*t25;
-  const Scalar t33 = c3*t26 - t32;
-  const Scalar t34 = c3*t25;
-  const Scalar t35 = s3*t26 + t34;
-  const Scalar t36 = t26 + t28;
-  const Scalar t37 = Scalar(0.028468692852254496)*s3 + c3;
+  const Scalar t31 = s3*t25;
+  const Scalar t32 = c3*t26 - t31;
+  const Scalar t33 = c3*t25;
+  const Scalar t34 = s3*t26 + t33;
+  const Scalar t35 = t26 + t28;
+  const Scalar t36 = Scalar(0.028468692852254496)*s3 + c3;
   // Link 4, outward
-  const Scalar t38 = c3*s4;
-  const Scalar t39 = Scalar(0.04701250578971746)*s4 + t38;
-  const Scalar t40 = c4*s4;
+  const Scalar t37 = c3*s4;
+  const Scalar t38 = Scalar(0.04701250578971746)*s4 + t37;
+  const Scalar t39 = c4*s4;
   // Link 5, outward
-  const Scalar t41 = c3*c4;
-  const Scalar t42 = Scalar(0.04701250578971746)*c4 + t41;
-  const Scalar t43 = s3*s5;
-  const Scalar t44 = c5*t42 + s5 - t43;
-  const Scalar t45 = t0*t1;
-  const Scalar t46 = (t0*t0);
-  const Scalar t47 = (c4*c4);
-  const Scalar t48 = t46 + t47;
-  const Scalar t49 = c4*t1;
-  const Scalar t50 = t49 - Scalar(1.936564096175408)*t39;
-  const Scalar t51 = c4*t0;
-  const Scalar t52 = Scalar(5.1353815659068385)*t44 + t45;
+  const Scalar t40 = c3*c4;
+  const Scalar t41 = Scalar(0.04701250578971746)*c4 + t40;
+  const Scalar t42 = s3*s5;
+  const Scalar t43 = c5*t41 + s5 - t42;
+  const Scalar t44 = t0*t1;
+  const Scalar t45 = (t0*t0);
+  const Scalar t46 = (c4*c4);
+  const Scalar t47 = t45 + t46;
+  const Scalar t48 = c4*t1;
+  const Scalar t49 = t48 - Scalar(1.936564096175408)*t38;
+  const Scalar t50 = c4*t0;
+  const Scalar t51 = Scalar(5.1353815659068385)*t43 + t44;
   // Link 6, outward
-  const Scalar t53 = t1*t7;
-  const Scalar t54 = t1*t4;
-  const Scalar t55 = c6*t53;
-  const Scalar t56 = s6*t54;
+  const Scalar t52 = t1*t7;
+  const Scalar t53 = t1*t4;
+  const Scalar t54 = c6*t52;
+  const Scalar t55 = s6*t53;
   // Link 5, inward
-  const Scalar t57 = t55 + t56;
-  const Scalar t58 = s6*t53;
-  const Scalar t59 = c6*t54;
-  const Scalar t60 = t58 - t59;
-  const Scalar t61 = t50 - Scalar(0.062289772019434406)*t57;
-  const Scalar t62 = Scalar(0.16518004625041294)*t60 + t52;
-  const Scalar t63 = c5*t45;
-  const Scalar t64 = t63 - s5*t48;
-  const Scalar t65 = s5*t45;
-  const Scalar t66 = c5*t48 + t65;
-  const Scalar t67 = s5*t51;
-  const Scalar t68 = c5*t61 - Scalar(0.6228977201943441)*t67;
+  const Scalar t56 = t54 + t55;
+  const Scalar t57 = s6*t52;
+  const Scalar t58 = c6*t53;
+  const Scalar t59 = t57 - t58;
+  const Scalar t60 = t49 - Scalar(0.062289772019434406)*t56;
+  const Scalar t61 = Scalar(0.16518004625041294)*t59 + t51;
+  const Scalar t62 = c5*t44;
+  const Scalar t63 = t62 - s5*t47;
+  const Scalar t64 = s5*t44;
+  const Scalar t65 = c5*t47 + t64;
+  const Scalar t66 = s5*t50;
+  const Scalar t67 = c5*t60 - Scalar(0.6228977201943441)*t66;
   // Link 4, inward
-  const Scalar t69 = c5*t51;
-  const Scalar t70 = t40 - Scalar(1.3333333333333333)*t69;
-  const Scalar t71 = Scalar(1.6054)*s5*t61 - Scalar(0.75)*t70;
-  const Scalar t72 = c4*t64 - s4*t49;
-  const Scalar t73 = c4*t49 + s4*t64;
-  const Scalar t74 = t71 - Scalar(0.14616)*t73;
+  const Scalar t68 = c5*t50;
+  const Scalar t69 = Scalar(0.75)*t39 - t68;
+  const Scalar t70 = Scalar(1.6054)*s5*t60 - t69;
+  const Scalar t71 = c4*t63 - s4*t48;
+  const Scalar t72 = c4*t48 + s4*t63;
+  const Scalar t73 = t70 - Scalar(0.14616)*t72;
   // Link 3, inward
-  const Scalar t75 = Scalar(0.11349753694581281)*t72 + Scalar(1);
-  const Scalar t76 = Scalar(0.0032311265187977517)*t66 + Scalar(1);
-  const Scalar t77 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t68
-      + Scalar(5.1353815659068385)*t73 + s4*t62;
-  const Scalar t78 = t66 - Scalar(21.27093596059113)*t72;
-  const Scalar t79 = t37 - Scalar(0.00015190335417228893)*t78;
-  const Scalar t80 = Scalar(1589.3471010901883)*t79 + c4*t62 - Scalar(2.6518004625041294)*s4*t68;
-  const Scalar t81 = c3*t75 - Scalar(35.12630541871921)*s3*t76;
-  const Scalar t82 = Scalar(0.028468692852254496)*s3*t75 + c3*t76;
-  const Scalar t83 = t80 - Scalar(1589.3471010901883)*t82;
+  const Scalar t74 = Scalar(0.11349753694581281)*t71 + Scalar(1);
+  const Scalar t75 = Scalar(0.0032311265187977517)*t65 + Scalar(1);
+  const Scalar t76 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t67
+      + Scalar(5.1353815659068385)*t72 + s4*t61;
+  const Scalar t77 = t65 - Scalar(21.27093596059113)*t71;
+  const Scalar t78 = t36 - Scalar(0.00015190335417228893)*t77;
+  const Scalar t79 = Scalar(1589.3471010901883)*t78 + c4*t61 - Scalar(2.6518004625041294)*s4*t67;
+  const Scalar t80 = c3*t74 - Scalar(35.12630541871921)*s3*t75;
+  const Scalar t81 = Scalar(0.028468692852254496)*s3*t74 + c3*t75;
+  const Scalar t82 = t79 - Scalar(1589.3471010901883)*t81;
   // Link 2, inward
-  const Scalar t84 = Scalar(3.061730249022181)*t81 + t73;
-  const Scalar t85 = Scalar(0.0018012740335003926)*t84 + Scalar(1)
-      - Scalar(0.00035075758449164274)*s3*t77 - Scalar(0.0005793815402901268)*c3*t74;
-  const Scalar t86 = Scalar(552.2962772547077)*t82 + Scalar(98.07978196233896) + c3*t77
-      - Scalar(1.6518004625041296)*s3*t74;
-  const Scalar t87 = c2*t85 - Scalar(0.00035075758449164274)*s2*t86;
+  const Scalar t83 = Scalar(3.061730249022181)*t80 + t72;
+  const Scalar t84 = Scalar(0.0018012740335003926)*t83 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t76 - Scalar(0.0005793815402901268)*c3*t73;
+  const Scalar t85 = Scalar(552.2962772547077)*t81 + Scalar(98.07978196233896) + c3*t76
+      - Scalar(1.6518004625041296)*s3*t73;
+  const Scalar t86 = c2*t84 - Scalar(0.00035075758449164274)*s2*t85;
   // Link 5, outward
-  const Scalar t88 = c4*c5;
-  const Scalar t89 = Scalar(21.27093596059113)*s5 + t88;
-  const Scalar t90 = t49 - Scalar(0.09104273078360534)*s4;
-  const Scalar t91 = Scalar(0.24142715559960357)*t89 + t45;
+  const Scalar t87 = c4*c5;
+  const Scalar t88 = Scalar(21.27093596059113)*s5 + t87;
+  const Scalar t89 = t48 - Scalar(0.09104273078360534)*s4;
+  const Scalar t90 = Scalar(0.24142715559960357)*t88 + t44;
   // Link 5, inward
-  const Scalar t92 = t57 - Scalar(16.054)*t90;
-  const Scalar t93 = -Scalar(6.054)*t91 - t60;
-  const Scalar t94 = Scalar(10)*t67 + c5*t92;
+  const Scalar t91 = t56 - Scalar(16.054)*t89;
+  const Scalar t92 = -Scalar(6.054)*t90 - t59;
+  const Scalar t93 = Scalar(10)*t66 + c5*t91;
   // Link 4, inward
-  const Scalar t95 = -Scalar(0.1)*s5*t92 - Scalar(0.75)*t70;
-  const Scalar t96 = t73 - Scalar(6.841817186644773)*t95;
-  const Scalar t97 = Scalar(1.4616)*t78 + c4*t93 - s4*t94;
+  const Scalar t94 = -Scalar(0.1)*s5*t91 - t69;
+  const Scalar t95 = t72 - Scalar(6.841817186644773)*t94;
+  const Scalar t96 = Scalar(1.4616)*t77 + c4*t92 - s4*t93;
   // Link 3, inward
-  const Scalar t98 = Scalar(118.44) + Scalar(31.0896)*t73 - c4*t94 - s4*t93;
-  const Scalar t99 = Scalar(0.00010392949792849543)*t97 + t82;
+  const Scalar t97 = Scalar(118.44) + Scalar(31.0896)*t72 - c4*t93 - s4*t92;
+  const Scalar t98 = Scalar(0.00010392949792849543)*t96 + t81;
   // Link 2, inward
-  const Scalar t100 = Scalar(21.27093596059113)*t84 + c3*t96 - Scalar(0.6841817186644773)*s3*t98;
-  const Scalar t101 = Scalar(0.6841817186644773)*c3*t98 + Scalar(2287.6311319786537)*t82 + s3*t96;
-  const Scalar t102 = c2*t100 - s2*t101;
-  const Scalar t103 = c5*s5;
-  const Scalar t104 = (s5*s5);
+  const Scalar t99 = Scalar(21.27093596059113)*t83 + c3*t95 - Scalar(0.6841817186644773)*s3*t97;
+  const Scalar t100 = Scalar(0.6841817186644773)*c3*t97 + Scalar(2287.6311319786537)*t81 + s3*t95;
+  const Scalar t101 = c2*t99 - s2*t100;
+  const Scalar t102 = c5*s5;
+  const Scalar t103 = (s5*s5);
   // Link 6, outward
-  const Scalar t105 = c5*t9;
-  const Scalar t106 = c5*t8;
+  const Scalar t104 = c5*t9;
+  const Scalar t105 = c5*t8;
   // Link 6, inward
-  const Scalar t107 = c6*t105 - s6*t106;
+  const Scalar t106 = c6*t104 - s6*t105;
   // Link 5, inward
-  const Scalar t108 = c6*t106 + s6*t105 - Scalar(6.054)*t103;
-  const Scalar t109 = c5*t103;
-  const Scalar t110 = s5*t104 + t109;
-  const Scalar t111 = s5*t103;
-  const Scalar t112 = c5*t104 - t111;
-  const Scalar t113 = c5*t107;
-  const Scalar t114 = s5*t107;
+  const Scalar t107 = c6*t105 + s6*t104 - Scalar(6.054)*t102;
+  const Scalar t108 = c5*t102;
+  const Scalar t109 = s5*t103 + t108;
+  const Scalar t110 = s5*t102;
+  const Scalar t111 = c5*t103 - t110;
+  const Scalar t112 = c5*t106;
+  const Scalar t113 = s5*t106;
   // Link 4, inward
-  const Scalar t115 = c4*t110;
-  const Scalar t116 = s4*t110;
-  const Scalar t117 = Scalar(31.0896)*t116 + c4*t113 - s4*t108;
-  const Scalar t118 = t114 - Scalar(1.4616)*t116;
-  const Scalar t119 = Scalar(21.27093596059113)*t115 + t112;
-  const Scalar t120 = c4*t108 + s4*t113 - Scalar(1.4616)*t119;
+  const Scalar t114 = c4*t109;
+  const Scalar t115 = s4*t109;
+  const Scalar t116 = Scalar(31.0896)*t115 + c4*t112 - s4*t107;
+  const Scalar t117 = t113 - Scalar(1.4616)*t115;
+  const Scalar t118 = Scalar(21.27093596059113)*t114 + t111;
+  const Scalar t119 = c4*t107 + s4*t112 - Scalar(1.4616)*t118;
   // Link 3, inward
-  const Scalar t121 = c3*t115 + s3*t112;
-  const Scalar t122 = c3*t112 - s3*t115;
-  const Scalar t123 = t120 - Scalar(31.0896)*t122;
+  const Scalar t120 = c3*t114 + s3*t111;
+  const Scalar t121 = c3*t111 - s3*t114;
+  const Scalar t122 = t119 - Scalar(31.0896)*t121;
   // Link 2, inward
-  const Scalar t124 = Scalar(0.34749884205650766)*t121 + t116;
-  const Scalar t125 = c3*t118 + s3*t117 - Scalar(31.0896)*t124;
-  const Scalar t126 = c3*t117 - Scalar(10.8036)*t122 - s3*t118;
-  const Scalar t127 = c2*t125 + s2*t126;
+  const Scalar t123 = Scalar(0.34749884205650766)*t120 + t115;
+  const Scalar t124 = c3*t117 + s3*t116 - Scalar(31.0896)*t123;
+  const Scalar t125 = c3*t116 - Scalar(10.8036)*t121 - s3*t117;
+  const Scalar t126 = c2*t124 + s2*t125;
   // Link 4, inward
-  const Scalar t128 = Scalar(21.27093596059113)*t10 + c5;
+  const Scalar t127 = Scalar(21.27093596059113)*t10 + c5;
   // Link 3, inward
-  const Scalar t129 = c3*t10 + c5*s3;
-  const Scalar t130 = c3*c5 - s3*t10;
-  const Scalar t131 = Scalar(0.04701250578971746)*t128 + t130;
+  const Scalar t128 = c3*t10 + c5*s3;
+  const Scalar t129 = c3*c5 - s3*t10;
+  const Scalar t130 = Scalar(0.04701250578971746)*t127 + t129;
   // Link 2, inward
-  const Scalar t132 = c3*t1;
-  const Scalar t133 = s3*t1;
-  const Scalar t134 = t1 - t133;
-  const Scalar t135 = Scalar(21.27093596059113)*t134 + Scalar(7.391625615763547)*t129 + t132;
-  const Scalar t136 = Scalar(21.27093596059113)*t132 + t133 - Scalar(7.391625615763547)*t130;
-  const Scalar t137 = c2*t135 - s2*t136;
+  const Scalar t131 = c3*t1;
+  const Scalar t132 = s3*t1;
+  const Scalar t133 = t1 - t132;
+  const Scalar t134 = Scalar(21.27093596059113)*t133 + Scalar(7.391625615763547)*t128 + t131;
+  const Scalar t135 = Scalar(21.27093596059113)*t131 + t132 - Scalar(7.391625615763547)*t129;
+  const Scalar t136 = c2*t134 - s2*t135;
   // Link 3, outward
-  const Scalar t138 = Scalar(1) + t26;
-  const Scalar t139 = t32 - c3*t138;
-  const Scalar t140 = s3*t138 + t34;
-  const Scalar t141 = Scalar(0.17374942102825383)*t36 - s2;
+  const Scalar t137 = Scalar(1) + t26;
+  const Scalar t138 = t31 - c3*t137;
+  const Scalar t139 = s3*t137 + t33;
+  const Scalar t140 = Scalar(0.17374942102825383)*t35 - s2;
   // Link 5, outward
-  const Scalar t142 = Scalar(0.18805002315886984)*c4 + t41;
-  const Scalar t143 = Scalar(0.18805002315886984)*s4 + t38;
-  const Scalar t144 = Scalar(4)*s5 + c5*t142 - t43;
+  const Scalar t141 = Scalar(0.18805002315886984)*c4 + t40;
+  const Scalar t142 = Scalar(0.18805002315886984)*s4 + t37;
+  const Scalar t143 = Scalar(4)*s5 + c5*t141 - t42;
   // Link 5, inward
-  const Scalar t145 = t49 - Scalar(0.062289772019434406)*t57 - Scalar(0.484141024043852)*t143;
-  const Scalar t146 = -Scalar(6.054)*t45 - Scalar(7.7724)*t144 - t60;
-  const Scalar t147 = c5*t145 - Scalar(0.6228977201943441)*t67;
+  const Scalar t144 = t48 - Scalar(0.062289772019434406)*t56 - Scalar(0.484141024043852)*t142;
+  const Scalar t145 = -Scalar(6.054)*t44 - Scalar(7.7724)*t143 - t59;
+  const Scalar t146 = c5*t144 - Scalar(0.6228977201943441)*t66;
   // Link 4, inward
-  const Scalar t148 = t40 - Scalar(1.3333333333333333)*t69 - Scalar(2.1405333333333334)*s5*t145;
-  const Scalar t149 = Scalar(5.1313628899835795)*t148 + t73;
+  const Scalar t147 = t39 - Scalar(1.3333333333333333)*t68 - Scalar(2.1405333333333334)*s5*t144;
+  const Scalar t148 = Scalar(5.1313628899835795)*t147 + t72;
   // Link 3, inward
-  const Scalar t150 = Scalar(118.44) + Scalar(16.054)*c4*t147 + Scalar(31.0896)*t73 - s4*t146;
-  const Scalar t151 = Scalar(1.4616)*t78 + Scalar(16.054)*s4*t147 + c4*t146
-      - Scalar(2405.4768375)*t37;
+  const Scalar t149 = Scalar(118.44) + Scalar(16.054)*c4*t146 + Scalar(31.0896)*t72 - s4*t145;
+  const Scalar t150 = Scalar(1.4616)*t77 + Scalar(16.054)*s4*t146 + c4*t145
+      - Scalar(2405.4768375)*t36;
   // Link 2, inward
-  const Scalar t152 = Scalar(0.00033872962371521973)*c3*t149 + Scalar(0.0072050961340015705)*t84
-      + Scalar(1) - Scalar(0.0002317526161160507)*s3*t150;
-  const Scalar t153 = Scalar(1.4616)*s3*t149 + Scalar(148.44375) + Scalar(3343.6016625)*t82
-      + c3*t150;
+  const Scalar t151 = Scalar(0.00033872962371521973)*c3*t148 + Scalar(0.0072050961340015705)*t83
+      + Scalar(1) - Scalar(0.0002317526161160507)*s3*t149;
+  const Scalar t152 = Scalar(1.4616)*s3*t148 + Scalar(148.44375) + Scalar(3343.6016625)*t81
+      + c3*t149;
   // Link 1, inward
-  const Scalar t154 = c2*t152 - Scalar(0.0002317526161160507)*s2*t153
-      - Scalar(8.468240592880493e-05)*t102 - t87;
-  const Scalar t155 = Scalar(0.00010392949792849543)*t151 + Scalar(0.00015729729511477784)*t83 + t82
-      - Scalar(0.25)*t99;
-  const Scalar t156 = Scalar(0.6607201850016517)*t151 + t80 - Scalar(0.16518004625041294)*t97;
-  const Scalar t157 = Scalar(3)*t148 + t71 + t95;
-  const Scalar t158 = Scalar(0.6607201850016517)*t146 + t62 - Scalar(0.16518004625041294)*t93;
+  const Scalar t153 = c2*t151 - Scalar(0.0002317526161160507)*s2*t152
+      - Scalar(8.468240592880493e-05)*t101 - t86;
+  const Scalar t154 = Scalar(0.00010392949792849543)*t150 + Scalar(0.00015729729511477784)*t82 + t81
+      - Scalar(0.25)*t98;
+  const Scalar t155 = Scalar(0.6607201850016517)*t150 + t79 - Scalar(0.16518004625041294)*t96;
+  const Scalar t156 = Scalar(3)*t147 + t70 + t94;
+  const Scalar t157 = Scalar(0.6607201850016517)*t145 + t61 - Scalar(0.16518004625041294)*t92;
   // Link 5, outward
-  const Scalar t159 = t0 - s5;
-  const Scalar t160 = c5 + t1;
-  const Scalar t161 = t159*t160;
-  const Scalar t162 = s4 - t161;
-  const Scalar t163 = (t159*t159) + t47;
-  const Scalar t164 = c4*t160;
-  const Scalar t165 = t164 - t88;
+  const Scalar t158 = t0 - s5;
+  const Scalar t159 = c5 + t1;
+  const Scalar t160 = t158*t159;
+  const Scalar t161 = s4 - t160;
+  const Scalar t162 = (t158*t158) + t46;
+  const Scalar t163 = c4*t159;
+  const Scalar t164 = t163 - t87;
   // Link 6, outward
-  const Scalar t166 = t6 - s6*t159;
-  const Scalar t167 = t160*t166;
-  const Scalar t168 = c6*t159 + t3;
-  const Scalar t169 = t160*t168;
+  const Scalar t165 = t6 - s6*t158;
+  const Scalar t166 = t159*t165;
+  const Scalar t167 = c6*t158 + t3;
+  const Scalar t168 = t159*t167;
   // Link 6, inward
-  const Scalar t170 = c6*t167 + s6*t169;
-  const Scalar t171 = c6*t169 - s6*t167;
+  const Scalar t169 = c6*t166 + s6*t168;
+  const Scalar t170 = c6*t168 - s6*t166;
   // Link 5, inward
-  const Scalar t172 = Scalar(0.16518004625041294)*t170 + t88;
-  const Scalar t173 = t164 - Scalar(0.3771022798056559)*t172;
-  const Scalar t174 = t173 - Scalar(1.936564096175408)*t39;
-  const Scalar t175 = Scalar(0.1)*t10 + c4*t159;
-  const Scalar t176 = Scalar(0.062289772019434406)*t171 + s4;
-  const Scalar t177 = t161 - Scalar(2.6518004625041294)*t176;
-  const Scalar t178 = -Scalar(5.1353815659068385)*t44 - t177;
-  const Scalar t179 = c5*t162 + s5*t163;
-  const Scalar t180 = c5*t163 - s5*t162;
+  const Scalar t171 = Scalar(0.16518004625041294)*t169 + t87;
+  const Scalar t172 = t163 - Scalar(0.3771022798056559)*t171;
+  const Scalar t173 = t172 - Scalar(1.936564096175408)*t38;
+  const Scalar t174 = Scalar(0.1)*t10 + c4*t158;
+  const Scalar t175 = Scalar(0.062289772019434406)*t170 + s4;
+  const Scalar t176 = t160 - Scalar(2.6518004625041294)*t175;
+  const Scalar t177 = -Scalar(5.1353815659068385)*t43 - t176;
+  const Scalar t178 = c5*t161 + s5*t162;
+  const Scalar t179 = c5*t162 - s5*t161;
   // Link 4, inward
-  const Scalar t181 = s5*t175;
-  const Scalar t182 = Scalar(0.21052631578947367)*t181 + c4;
-  const Scalar t183 = t182 - Scalar(0.33797894736842105)*c5*t174;
-  const Scalar t184 = Scalar(0.1862769230769231)*t178 + s4;
-  const Scalar t185 = c5*t175;
-  const Scalar t186 = t40 - Scalar(1.3333333333333333)*t185;
-  const Scalar t187 = Scalar(1.6054)*s5*t174 - Scalar(0.75)*t186;
-  const Scalar t188 = c4*t179 + s4*t165;
-  const Scalar t189 = c4*t165 - s4*t179;
-  const Scalar t190 = t187 - Scalar(0.14616)*t189;
+  const Scalar t180 = s5*t174;
+  const Scalar t181 = Scalar(0.21052631578947367)*t180 + c4;
+  const Scalar t182 = t181 - Scalar(0.33797894736842105)*c5*t173;
+  const Scalar t183 = Scalar(0.1862769230769231)*t177 + s4;
+  const Scalar t184 = c5*t174;
+  const Scalar t185 = Scalar(0.75)*t39 - t184;
+  const Scalar t186 = Scalar(1.6054)*s5*t173 - t185;
+  const Scalar t187 = c4*t178 + s4*t164;
+  const Scalar t188 = c4*t164 - s4*t178;
+  const Scalar t189 = t186 - Scalar(0.14616)*t188;
   // Link 3, inward
-  const Scalar t191 = Scalar(1) - Scalar(0.11349753694581281)*t188;
-  const Scalar t192 = Scalar(0.0032311265187977517)*t180 + Scalar(1);
-  const Scalar t193 = Scalar(3.809634089856415) + t189 - Scalar(1.045365652822809)*s4*t184
-      - Scalar(1.5278421079717976)*c4*t183;
-  const Scalar t194 = Scalar(21.27093596059113)*t188 + t180;
-  const Scalar t195 = Scalar(0.04497230769230769)*t194 + c4*t184
-      - Scalar(1.4615384615384615)*s4*t183 - Scalar(296.05868769230767)*t37;
-  const Scalar t196 = c3*t191 - Scalar(35.12630541871921)*s3*t192;
-  const Scalar t197 = Scalar(0.028468692852254496)*s3*t191 + c3*t192;
+  const Scalar t190 = Scalar(1) - Scalar(0.11349753694581281)*t187;
+  const Scalar t191 = Scalar(0.0032311265187977517)*t179 + Scalar(1);
+  const Scalar t192 = Scalar(3.809634089856415) + t188 - Scalar(1.045365652822809)*s4*t183
+      - Scalar(1.5278421079717976)*c4*t182;
+  const Scalar t193 = Scalar(21.27093596059113)*t187 + t179;
+  const Scalar t194 = Scalar(0.04497230769230769)*t193 + c4*t183
+      - Scalar(1.4615384615384615)*s4*t182 - Scalar(296.05868769230767)*t36;
+  const Scalar t195 = c3*t190 - Scalar(35.12630541871921)*s3*t191;
+  const Scalar t196 = Scalar(0.028468692852254496)*s3*t190 + c3*t191;
   // Link 2, inward
-  const Scalar t198 = Scalar(3.061730249022181)*t196 + Scalar(555.1626134623797) + t189
-      - Scalar(0.3216509700993258)*c3*t190 - s3*t193;
-  const Scalar t199 = Scalar(3.10896)*c3*t193 + Scalar(334.36016625)*t197 + Scalar(59.3775)
-      - s3*t190;
+  const Scalar t197 = Scalar(3.061730249022181)*t195 + Scalar(555.1626134623797) + t188
+      - Scalar(0.3216509700993258)*c3*t189 - s3*t192;
+  const Scalar t198 = Scalar(3.10896)*c3*t192 + Scalar(334.36016625)*t196 + Scalar(59.3775)
+      - s3*t189;
   // Link 1, inward
-  const Scalar t200 = Scalar(0.0018012740335003926)*c2*t198 - Scalar(0.0005793815402901268)*s2*t199
-      - Scalar(5.7938154029012675e-05)*t127 - t87;
-  const Scalar t201 = Scalar(9621.90735)*t197 + t123;
-  const Scalar t202 = Scalar(0.16518004625041294)*t201 + Scalar(5.368351503138421)*t195 + t83;
-  const Scalar t203 = Scalar(0.16518004625041294)*t120 + Scalar(5.368351503138421)*t195 + t80;
-  const Scalar t204 = t71 - Scalar(0.1)*t114 - t187;
-  const Scalar t205 = Scalar(0.16518004625041294)*t108 + t178 + t62;
+  const Scalar t199 = Scalar(0.0018012740335003926)*c2*t197 - Scalar(0.0005793815402901268)*s2*t198
+      - Scalar(5.7938154029012675e-05)*t126 - t86;
+  const Scalar t200 = Scalar(0.00010392949792849543)*t122 + t196;
+  const Scalar t201 = Scalar(1589.3471010901883)*t200 + Scalar(5.368351503138421)*t194 + t82;
+  const Scalar t202 = Scalar(0.16518004625041294)*t119 + Scalar(5.368351503138421)*t194 + t79;
+  const Scalar t203 = t70 - Scalar(0.1)*t113 - t186;
+  const Scalar t204 = Scalar(0.16518004625041294)*t107 + t177 + t61;
   // Link 5, outward
-  const Scalar t206 = Scalar(1) + c4;
-  const Scalar t207 = (t206*t206) + t46;
-  const Scalar t208 = t1*t206;
-  const Scalar t209 = t1 + t208;
+  const Scalar t205 = Scalar(1) + c4;
+  const Scalar t206 = (t205*t205) + t45;
+  const Scalar t207 = t1*t205;
+  const Scalar t208 = t1 + t207;
   // Link 6, outward
-  const Scalar t210 = c6*t206 - t5;
-  const Scalar t211 = t1*t210;
-  const Scalar t212 = s6*t206 + t2;
-  const Scalar t213 = t1*t212;
+  const Scalar t209 = c6*t205 - t5;
+  const Scalar t210 = t1*t209;
+  const Scalar t211 = s6*t205 + t2;
+  const Scalar t212 = t1*t211;
   // Link 6, inward
-  const Scalar t214 = c6*t211 + s6*t213;
-  const Scalar t215 = c6*t213 - s6*t211;
+  const Scalar t213 = c6*t210 + s6*t212;
+  const Scalar t214 = c6*t212 - s6*t210;
   // Link 5, inward
-  const Scalar t216 = t1 - Scalar(0.16518004625041294)*t214;
-  const Scalar t217 = Scalar(0.3771022798056559)*t216 + t208;
-  const Scalar t218 = Scalar(2.6518004625041294)*t217 - Scalar(5.1353815659068385)*t39;
-  const Scalar t219 = Scalar(10)*t0*t206 + t0;
-  const Scalar t220 = t52 - Scalar(0.16518004625041294)*t215;
-  const Scalar t221 = t63 - s5*t207;
-  const Scalar t222 = c5*t207 + t65;
-  const Scalar t223 = s5*t219;
-  const Scalar t224 = c5*t218 - Scalar(0.16518004625041294)*t223;
+  const Scalar t215 = t1 - Scalar(0.16518004625041294)*t213;
+  const Scalar t216 = Scalar(2.6518004625041294)*t207 + t215;
+  const Scalar t217 = t216 - Scalar(5.1353815659068385)*t38;
+  const Scalar t218 = Scalar(10)*t0*t205 + t0;
+  const Scalar t219 = t51 - Scalar(0.16518004625041294)*t214;
+  const Scalar t220 = t62 - s5*t206;
+  const Scalar t221 = c5*t206 + t64;
+  const Scalar t222 = s5*t218;
+  const Scalar t223 = c5*t217 - Scalar(0.16518004625041294)*t222;
   // Link 4, inward
-  const Scalar t225 = c5*t219;
-  const Scalar t226 = t40 - Scalar(0.13333333333333333)*t225;
-  const Scalar t227 = Scalar(6.054)*s5*t218 - Scalar(7.5)*t226;
-  const Scalar t228 = c4*t221 - s4*t209;
-  const Scalar t229 = c4*t209 + s4*t221;
-  const Scalar t230 = t227 - Scalar(1.4616)*t229;
+  const Scalar t224 = c5*t218;
+  const Scalar t225 = Scalar(7.5)*t39 - t224;
+  const Scalar t226 = Scalar(6.054)*s5*t217 - t225;
+  const Scalar t227 = c4*t220 - s4*t208;
+  const Scalar t228 = c4*t208 + s4*t220;
+  const Scalar t229 = t226 - Scalar(1.4616)*t228;
   // Link 3, inward
-  const Scalar t231 = Scalar(0.11349753694581281)*t228 + Scalar(1);
-  const Scalar t232 = Scalar(0.0032311265187977517)*t222 + Scalar(1);
-  const Scalar t233 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t229 + c4*t224
-      + s4*t220;
-  const Scalar t234 = t222 - Scalar(21.27093596059113)*t228;
-  const Scalar t235 = Scalar(1589.3471010901883)*t37 + c4*t220 - Scalar(0.24142715559960357)*t234
-      - s4*t224;
-  const Scalar t236 = c3*t231 - Scalar(35.12630541871921)*s3*t232;
-  const Scalar t237 = Scalar(0.028468692852254496)*s3*t231 + c3*t232;
+  const Scalar t230 = Scalar(0.11349753694581281)*t227 + Scalar(1);
+  const Scalar t231 = Scalar(0.0032311265187977517)*t221 + Scalar(1);
+  const Scalar t232 = Scalar(19.56392467789891) + Scalar(5.1353815659068385)*t228 + c4*t223
+      + s4*t219;
+  const Scalar t233 = t221 - Scalar(21.27093596059113)*t227;
+  const Scalar t234 = Scalar(1589.3471010901883)*t36 + c4*t219 - Scalar(0.24142715559960357)*t233
+      - s4*t223;
+  const Scalar t235 = c3*t230 - Scalar(35.12630541871921)*s3*t231;
+  const Scalar t236 = Scalar(0.028468692852254496)*s3*t230 + c3*t231;
   // Link 2, inward
-  const Scalar t238 = Scalar(3.061730249022181)*t236 + t229;
-  const Scalar t239 = Scalar(0.0018012740335003926)*t238 + Scalar(1)
-      - Scalar(0.00035075758449164274)*s3*t233 - Scalar(5.7938154029012675e-05)*c3*t230;
-  const Scalar t240 = Scalar(3343.6016625)*t237 + Scalar(593.775) + Scalar(6.054)*c3*t233 - s3*t230;
+  const Scalar t237 = Scalar(3.061730249022181)*t235 + t228;
+  const Scalar t238 = Scalar(0.0018012740335003926)*t237 + Scalar(1)
+      - Scalar(0.00035075758449164274)*s3*t232 - Scalar(5.7938154029012675e-05)*c3*t229;
+  const Scalar t239 = Scalar(3343.6016625)*t236 + Scalar(593.775) + Scalar(6.054)*c3*t232 - s3*t229;
   // Link 1, inward
-  const Scalar t241 = Scalar(8.468240592880493e-05)*t137 + c2*t239
-      - Scalar(5.7938154029012675e-05)*s2*t240 - t87;
-  const Scalar t242 = t131 - Scalar(309.4895833333333)*t237;
-  const Scalar t243 = t83 - Scalar(5.1353815659068385)*t242 - t235;
-  const Scalar t244 = t80 - Scalar(0.24142715559960357)*t128 - t235;
-  const Scalar t245 = t71 - Scalar(0.1)*t227;
-  const Scalar t246 = t62 - t220;
+  const Scalar t240 = Scalar(8.468240592880493e-05)*t136 + c2*t238
+      - Scalar(5.7938154029012675e-05)*s2*t239 - t86;
+  const Scalar t241 = Scalar(0.0032311265187977517)*t130 - t236;
+  const Scalar t242 = t82 - Scalar(1589.3471010901883)*t241 - t234;
+  const Scalar t243 = t79 - Scalar(0.24142715559960357)*t127 - t234;
+  const Scalar t244 = t70 - Scalar(0.1)*t226;
+  const Scalar t245 = t61 - t219;
   // Link 6, outward
-  const Scalar t247 = Scalar(1) + t1;
-  const Scalar t248 = t247*t7;
-  const Scalar t249 = t247*t4;
+  const Scalar t246 = Scalar(1) + t1;
+  const Scalar t247 = t246*t7;
+  const Scalar t248 = t246*t4;
   // Link 6, inward
-  const Scalar t250 = c6*t248 + s6*t249;
-  const Scalar t251 = c6*t249 - s6*t248;
+  const Scalar t249 = c6*t247 + s6*t248;
+  const Scalar t250 = c6*t248 - s6*t247;
   // Link 5, inward
-  const Scalar t252 = t50 - Scalar(0.062289772019434406)*t250;
-  const Scalar t253 = t52 - Scalar(0.16518004625041294)*t251;
-  const Scalar t254 = c5*t252 - Scalar(0.6228977201943441)*t67;
+  const Scalar t251 = t49 - Scalar(0.062289772019434406)*t249;
+  const Scalar t252 = t51 - Scalar(0.16518004625041294)*t250;
+  const Scalar t253 = c5*t251 - Scalar(0.6228977201943441)*t66;
   // Link 4, inward
-  const Scalar t255 = Scalar(1.6054)*s5*t252 - Scalar(0.75)*t70;
-  const Scalar t256 = t73 - Scalar(6.841817186644773)*t255;
+  const Scalar t254 = Scalar(1.6054)*s5*t251 - t69;
+  const Scalar t255 = t72 - Scalar(6.841817186644773)*t254;
   // Link 3, inward
-  const Scalar t257 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t254
-      + Scalar(5.1353815659068385)*t73 + s4*t253;
-  const Scalar t258 = Scalar(1589.3471010901883)*t79 + c4*t253 - Scalar(2.6518004625041294)*s4*t254;
+  const Scalar t256 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t253
+      + Scalar(5.1353815659068385)*t72 + s4*t252;
+  const Scalar t257 = Scalar(1589.3471010901883)*t78 + c4*t252 - Scalar(2.6518004625041294)*s4*t253;
   // Link 2, inward
-  const Scalar t259 = Scalar(0.0018012740335003926)*t84 + Scalar(1)
-      + Scalar(8.468240592880493e-05)*c3*t256 - Scalar(0.00035075758449164274)*s3*t257;
-  const Scalar t260 = Scalar(2287.6311319786537)*t82 + Scalar(4.142036124794745)*c3*t257
-      + Scalar(406.25) + s3*t256;
+  const Scalar t258 = Scalar(0.0018012740335003926)*t83 + Scalar(1)
+      + Scalar(8.468240592880493e-05)*c3*t255 - Scalar(0.00035075758449164274)*s3*t256;
+  const Scalar t259 = Scalar(2287.6311319786537)*t81 + Scalar(4.142036124794745)*c3*t256
+      + Scalar(406.25) + s3*t255;
   // Link 1, inward
-  const Scalar t261 = c2*t259 - Scalar(8.468240592880493e-05)*s2*t260 - t87;
-  const Scalar t262 = t80 - t258;
-  const Scalar t263 = t71 - t255;
-  const Scalar t264 = t62 - t253;
+  const Scalar t260 = c2*t258 - Scalar(8.468240592880493e-05)*s2*t259 - t86;
+  const Scalar t261 = t79 - t257;
+  const Scalar t262 = t70 - t254;
+  const Scalar t263 = t61 - t252;
   // Link 5, inward
-  const Scalar t265 = t173 - Scalar(0.09104273078360534)*s4;
-  const Scalar t266 = -Scalar(1.4616)*t89 - Scalar(6.054)*t177;
+  const Scalar t264 = t172 - Scalar(0.09104273078360534)*s4;
+  const Scalar t265 = -Scalar(1.4616)*t88 - Scalar(6.054)*t176;
   // Link 4, inward
-  const Scalar t267 = t182 - Scalar(0.33797894736842105)*c5*t265;
-  const Scalar t268 = Scalar(0.03076923076923077)*t266 + s4;
-  const Scalar t269 = Scalar(1.6054)*s5*t265 - Scalar(0.75)*t186;
-  const Scalar t270 = t189 - Scalar(6.841817186644773)*t269;
-  const Scalar t271 = Scalar(0.04497230769230769)*t194 + c4*t268
-      - Scalar(1.4615384615384615)*s4*t267;
+  const Scalar t266 = t181 - Scalar(0.33797894736842105)*c5*t264;
+  const Scalar t267 = Scalar(0.03076923076923077)*t265 + s4;
+  const Scalar t268 = Scalar(1.6054)*s5*t264 - t185;
+  const Scalar t269 = t188 - Scalar(6.841817186644773)*t268;
+  const Scalar t270 = Scalar(0.04497230769230769)*t193 + c4*t267
+      - Scalar(1.4615384615384615)*s4*t266;
   // Link 3, inward
-  const Scalar t272 = Scalar(3.809634089856415) + t189 - Scalar(1.045365652822809)*s4*t268
-      - Scalar(1.5278421079717976)*c4*t267;
+  const Scalar t271 = Scalar(3.809634089856415) + t188 - Scalar(1.045365652822809)*s4*t267
+      - Scalar(1.5278421079717976)*c4*t266;
   // Link 2, inward
-  const Scalar t273 = s3*t272 - t189;
-  const Scalar t274 = Scalar(65.12586805555556)*t196 + c3*t270 - Scalar(21.27093596059113)*t273;
-  const Scalar t275 = Scalar(21.27093596059113)*c3*t272 + Scalar(2287.6311319786537)*t197 + s3*t270;
+  const Scalar t272 = s3*t271 - t188;
+  const Scalar t273 = Scalar(65.12586805555556)*t195 + c3*t269 - Scalar(21.27093596059113)*t272;
+  const Scalar t274 = Scalar(21.27093596059113)*c3*t271 + Scalar(2287.6311319786537)*t196 + s3*t269;
   // Link 1, inward
-  const Scalar t276 = c2*t274 - Scalar(0.6841817186644773)*t127 - s2*t275 - t102;
-  const Scalar t277 = t99 - Scalar(0.00010392949792849543)*t201
-      - Scalar(0.0033777086826761015)*t271;
-  const Scalar t278 = t97 - Scalar(32.5)*t271 - t120;
-  const Scalar t279 = t95 - Scalar(0.1)*t114 - t269;
-  const Scalar t280 = t93 - t108 - t266;
+  const Scalar t275 = c2*t273 - Scalar(0.6841817186644773)*t126 - s2*t274 - t101;
+  const Scalar t276 = t98 - Scalar(0.0033777086826761015)*t270 - t200;
+  const Scalar t277 = t96 - Scalar(32.5)*t270 - t119;
+  const Scalar t278 = t94 - Scalar(0.1)*t113 - t268;
+  const Scalar t279 = t92 - t107 - t265;
   // Link 5, inward
-  const Scalar t281 = s4 - Scalar(10.983853311439518)*t217;
-  const Scalar t282 = Scalar(6.054)*t91 - t215;
-  const Scalar t283 = Scalar(0.6841817186644773)*t223 + c5*t281;
+  const Scalar t280 = s4 - Scalar(4.142036124794745)*t216;
+  const Scalar t281 = Scalar(6.054)*t90 - t214;
+  const Scalar t282 = Scalar(0.6841817186644773)*t222 + c5*t280;
   // Link 4, inward
-  const Scalar t284 = -Scalar(5.1313628899835795)*t226 - s5*t281;
-  const Scalar t285 = t229 - t284;
-  const Scalar t286 = Scalar(0.6841817186644773)*c4*t282 + s4*t283 - t234;
+  const Scalar t283 = -Scalar(0.6841817186644773)*t225 - s5*t280;
+  const Scalar t284 = t228 - t283;
+  const Scalar t285 = Scalar(0.6841817186644773)*c4*t281 + s4*t282 - t233;
   // Link 3, inward
-  const Scalar t287 = Scalar(0.6841817186644773)*s4*t282 + Scalar(21.27093596059113)*t229
-      + Scalar(81.03448275862068) - c4*t283;
+  const Scalar t286 = Scalar(0.6841817186644773)*s4*t281 + Scalar(21.27093596059113)*t228
+      + Scalar(81.03448275862068) - c4*t282;
   // Link 2, inward
-  const Scalar t288 = Scalar(21.27093596059113)*t238 + c3*t285 - s3*t287;
-  const Scalar t289 = Scalar(2287.6311319786537)*t237 + c3*t287 + s3*t285;
+  const Scalar t287 = Scalar(21.27093596059113)*t237 + c3*t284 - s3*t286;
+  const Scalar t288 = Scalar(2287.6311319786537)*t236 + c3*t286 + s3*t284;
   // Link 1, inward
-  const Scalar t290 = c2*t288 + t137 - s2*t289 - t102;
-  const Scalar t291 = Scalar(0.00015190335417228893)*t286 + Scalar(0.0032311265187977517)*t242
-      + t99;
-  const Scalar t292 = Scalar(0.6841817186644773)*t97 + t128 + t286;
-  const Scalar t293 = t95 - Scalar(0.14616)*t284;
-  const Scalar t294 = t282 + t93;
+  const Scalar t289 = c2*t287 + t136 - s2*t288 - t101;
+  const Scalar t290 = Scalar(0.00015190335417228893)*t285 + t241 + t98;
+  const Scalar t291 = Scalar(0.6841817186644773)*t96 + t127 + t285;
+  const Scalar t292 = t94 - Scalar(0.14616)*t283;
+  const Scalar t293 = t281 + t92;
   // Link 5, inward
-  const Scalar t295 = t90 - Scalar(0.062289772019434406)*t250;
-  const Scalar t296 = t91 - Scalar(0.16518004625041294)*t251;
-  const Scalar t297 = c5*t295 - Scalar(0.6228977201943441)*t67;
+  const Scalar t294 = t89 - Scalar(0.062289772019434406)*t249;
+  const Scalar t295 = t90 - Scalar(0.16518004625041294)*t250;
+  const Scalar t296 = c5*t294 - Scalar(0.6228977201943441)*t66;
   // Link 4, inward
-  const Scalar t298 = Scalar(1.6054)*s5*t295 - Scalar(0.75)*t70;
-  const Scalar t299 = t73 - Scalar(6.841817186644773)*t298;
-  const Scalar t300 = c4*t296 - Scalar(0.24142715559960357)*t78
-      - Scalar(2.6518004625041294)*s4*t297;
+  const Scalar t297 = Scalar(1.6054)*s5*t294 - t69;
+  const Scalar t298 = t72 - Scalar(6.841817186644773)*t297;
+  const Scalar t299 = c4*t295 - Scalar(0.24142715559960357)*t77
+      - Scalar(2.6518004625041294)*s4*t296;
   // Link 3, inward
-  const Scalar t301 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t297
-      + Scalar(5.1353815659068385)*t73 + s4*t296;
+  const Scalar t300 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t296
+      + Scalar(5.1353815659068385)*t72 + s4*t295;
   // Link 2, inward
-  const Scalar t302 = Scalar(21.27093596059113)*t84 + c3*t299 - Scalar(4.142036124794745)*s3*t301;
-  const Scalar t303 = Scalar(2287.6311319786537)*t82 + Scalar(4.142036124794745)*c3*t301 + s3*t299;
+  const Scalar t301 = Scalar(21.27093596059113)*t83 + c3*t298 - Scalar(4.142036124794745)*s3*t300;
+  const Scalar t302 = Scalar(2287.6311319786537)*t81 + Scalar(4.142036124794745)*c3*t300 + s3*t298;
   // Link 1, inward
-  const Scalar t304 = c2*t302 - s2*t303 - t102;
-  const Scalar t305 = t82 - Scalar(0.0006291891804591114)*t300 - t99;
-  const Scalar t306 = Scalar(6.054)*t300 + t97;
-  const Scalar t307 = t95 - t298;
-  const Scalar t308 = Scalar(6.054)*t296 + t93;
+  const Scalar t303 = c2*t301 - s2*t302 - t101;
+  const Scalar t304 = t81 - Scalar(0.0006291891804591114)*t299 - t98;
+  const Scalar t305 = Scalar(6.054)*t299 + t96;
+  const Scalar t306 = t94 - t297;
+  const Scalar t307 = Scalar(6.054)*t295 + t92;
   // Link 5, outward
-  const Scalar t309 = Scalar(1) + t104;
+  const Scalar t308 = Scalar(1) + t103;
   // Link 6, outward
-  const Scalar t310 = c6 + t9;
-  const Scalar t311 = c5*t310;
-  const Scalar t312 = t8 - s6;
-  const Scalar t313 = c5*t312;
+  const Scalar t309 = c6 + t9;
+  const Scalar t310 = c5*t309;
+  const Scalar t311 = t8 - s6;
+  const Scalar t312 = c5*t311;
   // Link 5, inward
-  const Scalar t314 = c6*t311 - s6*t313;
-  const Scalar t315 = c5 - Scalar(0.04523249502442555)*t314;
-  const Scalar t316 = c6*t313 + s6*t311 - Scalar(6.054)*t103;
-  const Scalar t317 = s5*t309 + t109;
-  const Scalar t318 = c5*t309 - t111;
-  const Scalar t319 = Scalar(0.497557445268681)*t104 + c5*t315;
-  const Scalar t320 = t103 - Scalar(2.009818181818182)*s5*t315;
+  const Scalar t313 = c6*t310 - s6*t312;
+  const Scalar t314 = c5 - Scalar(0.04523249502442555)*t313;
+  const Scalar t315 = c6*t312 + s6*t310 - Scalar(6.054)*t102;
+  const Scalar t316 = s5*t308 + t108;
+  const Scalar t317 = c5*t308 - t110;
+  const Scalar t318 = Scalar(0.497557445268681)*t103 + c5*t314;
+  const Scalar t319 = t102 - Scalar(2.009818181818182)*s5*t314;
   // Link 4, inward
-  const Scalar t321 = Scalar(2)*t0 + c4*t317;
-  const Scalar t322 = t88 - Scalar(0.5)*s4*t317;
-  const Scalar t323 = Scalar(0.04523249502442555)*s4*t316 + Scalar(2.812520354622761)*t322
-      + c4*t319;
-  const Scalar t324 = Scalar(0.26574545454545456)*t322 + t320;
-  const Scalar t325 = c4*t316 - Scalar(1.4616)*t318 - Scalar(22.108)*s4*t319 - Scalar(31.0896)*t321;
+  const Scalar t320 = Scalar(2)*t0 + c4*t316;
+  const Scalar t321 = t87 - Scalar(0.5)*s4*t316;
+  const Scalar t322 = Scalar(0.04523249502442555)*s4*t315 + Scalar(2.812520354622761)*t321
+      + c4*t318;
+  const Scalar t323 = Scalar(0.26574545454545456)*t321 + t319;
+  const Scalar t324 = c4*t315 - Scalar(1.4616)*t317 - Scalar(22.108)*s4*t318 - Scalar(31.0896)*t320;
   // Link 3, inward
-  const Scalar t326 = c3*t318 - s3*t321;
-  const Scalar t327 = c3*t321 + s3*t318;
+  const Scalar t325 = c3*t317 - s3*t320;
+  const Scalar t326 = c3*t320 + s3*t317;
   // Link 2, inward
-  const Scalar t328 = Scalar(5.652654545454546)*t322 + c3*t324 - Scalar(0.9821454545454545)*t327
-      - Scalar(2.009818181818182)*s3*t323;
-  const Scalar t329 = Scalar(0.9821454545454545)*t326 + Scalar(2.009818181818182)*c3*t323 + s3*t324;
+  const Scalar t327 = Scalar(5.652654545454546)*t321 + c3*t323 - Scalar(0.9821454545454545)*t326
+      - Scalar(2.009818181818182)*s3*t322;
+  const Scalar t328 = Scalar(0.9821454545454545)*t325 + Scalar(2.009818181818182)*c3*t322 + s3*t323;
   // Link 1, inward
-  const Scalar t330 = Scalar(0.13287272727272728)*t137 + c2*t328 - Scalar(0.09090909090909091)*t127
-      - s2*t329;
-  const Scalar t331 = t131 - t326;
-  const Scalar t332 = t123 - Scalar(31.0896)*t331 - t325;
-  const Scalar t333 = t120 - Scalar(1.4616)*t128 - t325;
-  const Scalar t334 = t114 - Scalar(11)*t320;
-  const Scalar t335 = t108 - t316;
+  const Scalar t329 = Scalar(0.13287272727272728)*t136 + c2*t327 - Scalar(0.09090909090909091)*t126
+      - s2*t328;
+  const Scalar t330 = t130 - t325;
+  const Scalar t331 = t122 - Scalar(31.0896)*t330 - t324;
+  const Scalar t332 = t119 - Scalar(1.4616)*t127 - t324;
+  const Scalar t333 = t113 - Scalar(11)*t319;
+  const Scalar t334 = t107 - t315;
   // Link 6, outward
-  const Scalar t336 = Scalar(1) + c5;
-  const Scalar t337 = t336*t9;
-  const Scalar t338 = t336*t8;
+  const Scalar t335 = Scalar(1) + c5;
+  const Scalar t336 = t335*t9;
+  const Scalar t337 = t335*t8;
   // Link 6, inward
-  const Scalar t339 = c6*t337 - s6*t338;
+  const Scalar t338 = c6*t336 - s6*t337;
   // Link 5, inward
-  const Scalar t340 = c6*t338 + s6*t337 - Scalar(6.054)*t103;
-  const Scalar t341 = c5*t339;
-  const Scalar t342 = s5*t339;
+  const Scalar t339 = c6*t337 + s6*t336 - Scalar(6.054)*t102;
+  const Scalar t340 = c5*t338;
+  const Scalar t341 = s5*t338;
   // Link 4, inward
-  const Scalar t343 = Scalar(31.0896)*t116 + c4*t341 - s4*t340;
-  const Scalar t344 = t116 - Scalar(0.6841817186644773)*t342;
-  const Scalar t345 = c4*t340 + s4*t341 - Scalar(1.4616)*t119;
+  const Scalar t342 = Scalar(31.0896)*t115 + c4*t340 - s4*t339;
+  const Scalar t343 = t115 - Scalar(0.6841817186644773)*t341;
+  const Scalar t344 = c4*t339 + s4*t340 - Scalar(1.4616)*t118;
   // Link 2, inward
-  const Scalar t346 = Scalar(21.27093596059113)*t124 + c3*t344 - Scalar(0.6841817186644773)*s3*t343;
-  const Scalar t347 = Scalar(0.6841817186644773)*c3*t343 + s3*t344 - Scalar(7.391625615763547)*t122;
+  const Scalar t345 = Scalar(21.27093596059113)*t123 + c3*t343 - Scalar(0.6841817186644773)*s3*t342;
+  const Scalar t346 = Scalar(0.6841817186644773)*c3*t342 + s3*t343 - Scalar(7.391625615763547)*t121;
   // Link 1, inward
-  const Scalar t348 = Scalar(0.6841817186644773)*t127 + c2*t346 - s2*t347;
-  const Scalar t349 = t120 - t345;
-  const Scalar t350 = t114 - t342;
-  const Scalar t351 = t108 - t340;
+  const Scalar t347 = Scalar(0.6841817186644773)*t126 + c2*t345 - s2*t346;
+  const Scalar t348 = t119 - t344;
+  const Scalar t349 = t113 - t341;
+  const Scalar t350 = t107 - t339;
   // Link 6, inward
-  const Scalar t352 = (c6*c6) + (s6*s6);
+  const Scalar t351 = (c6*c6) + (s6*s6);
   // Link 5, inward
-  const Scalar t353 = c5*t352;
-  const Scalar t354 = s5*t352;
+  const Scalar t352 = c5*t351;
+  const Scalar t353 = s5*t351;
   // Link 4, inward
-  const Scalar t355 = Scalar(31.0896)*t1 + c4*t353;
-  const Scalar t356 = t1 - Scalar(0.6841817186644773)*t354;
-  const Scalar t357 = t128 - Scalar(0.6841817186644773)*s4*t353;
+  const Scalar t354 = Scalar(31.0896)*t1 + c4*t352;
+  const Scalar t355 = t1 - Scalar(0.6841817186644773)*t353;
+  const Scalar t356 = t127 - Scalar(0.6841817186644773)*s4*t352;
   // Link 2, inward
-  const Scalar t358 = Scalar(21.27093596059113)*t1 + Scalar(7.391625615763547)*t129 + c3*t356
-      - Scalar(0.6841817186644773)*s3*t355;
-  const Scalar t359 = Scalar(0.6841817186644773)*c3*t355 + s3*t356 - Scalar(7.391625615763547)*t130;
+  const Scalar t357 = Scalar(21.27093596059113)*t1 + Scalar(7.391625615763547)*t128 + c3*t355
+      - Scalar(0.6841817186644773)*s3*t354;
+  const Scalar t358 = Scalar(0.6841817186644773)*c3*t354 + s3*t355 - Scalar(7.391625615763547)*t129;
   // Link 1, inward
-  const Scalar t360 = c2*t358 - s2*t359 - t137;
-  const Scalar t361 = Scalar(0.04701250578971746)*t357 + t130 - t131;
-  const Scalar t362 = t128 - t357;
-  const Scalar t363 = c23*s23;
-  const Scalar t364 = (c23*c23);
-  const Scalar t365 = t363 - Scalar(0.028468692852254496)*t364;
-  const Scalar t366 = (s23*s23);
-  const Scalar t367 = t363 - Scalar(35.12630541871921)*t366;
-  const Scalar t368 = Scalar(0.03542287986286106)*t364 + t36;
-  const Scalar t369 = Scalar(1.244274896873456)*t363 + t36;
-  const Scalar t370 = t363 - Scalar(0.03467397993703832)*t364;
-  const Scalar t371 = Scalar(0.028468692852254496)*t35 + t33;
-  const Scalar t372 = Scalar(28.8400697530488)*t370 + t366;
-  const Scalar t373 = t371 - Scalar(0.02929044780295042)*t372;
+  const Scalar t359 = c2*t357 - s2*t358 - t136;
+  const Scalar t360 = Scalar(0.04701250578971746)*t356 + t129 - t130;
+  const Scalar t361 = t127 - t356;
+  const Scalar t362 = c23*s23;
+  const Scalar t363 = (c23*c23);
+  const Scalar t364 = t362 - Scalar(0.028468692852254496)*t363;
+  const Scalar t365 = (s23*s23);
+  const Scalar t366 = t362 - Scalar(35.12630541871921)*t365;
+  const Scalar t367 = Scalar(28.230341628672747)*t35 + t363;
+  const Scalar t368 = Scalar(0.8036809249408984)*t35 + t362;
+  const Scalar t369 = Scalar(0.028468692852254496)*t34 + t32;
+  const Scalar t370 = Scalar(28.8400697530488)*t362 + t365 - t363;
+  const Scalar t371 = Scalar(34.14082320377739)*t369 - t370;
   // Link 4, outward
-  const Scalar t374 = t33 - t363;
-  const Scalar t375 = Scalar(21.27093596059113)*t374 + t364;
-  const Scalar t376 = c4*t36;
-  const Scalar t377 = Scalar(0.13528823725424857)*s4*t375 + t376;
-  const Scalar t378 = c23*t12;
-  const Scalar t379 = c23*t11;
-  const Scalar t380 = t11*t12;
+  const Scalar t372 = t32 - t362;
+  const Scalar t373 = Scalar(21.27093596059113)*t372 + t363;
+  const Scalar t374 = c4*t35;
+  const Scalar t375 = Scalar(0.13528823725424857)*s4*t373 + t374;
+  const Scalar t376 = c23*t12;
+  const Scalar t377 = c23*t11;
+  const Scalar t378 = t11*t12;
   // Link 5, outward
-  const Scalar t381 = s4*t36;
-  const Scalar t382 = c4*t375 - Scalar(7.391625615763547)*t381;
-  const Scalar t383 = t35 - t366;
-  const Scalar t384 = Scalar(21.27093596059113)*t383 + t363;
-  const Scalar t385 = c5*t382 - s5*t384;
-  const Scalar t386 = t15*t18;
-  const Scalar t387 = (t15*t15);
-  const Scalar t388 = (t12*t12);
-  const Scalar t389 = t387 + t388;
-  const Scalar t390 = t12*t18;
-  const Scalar t391 = t390 - Scalar(0.6729537809891616)*t377;
-  const Scalar t392 = t12*t15;
-  const Scalar t393 = t386 - Scalar(0.24142715559960357)*t385;
+  const Scalar t379 = s4*t35;
+  const Scalar t380 = c4*t373 - Scalar(7.391625615763547)*t379;
+  const Scalar t381 = t34 - t365;
+  const Scalar t382 = Scalar(21.27093596059113)*t381 + t362;
+  const Scalar t383 = c5*t380 - s5*t382;
+  const Scalar t384 = t15*t18;
+  const Scalar t385 = (t15*t15);
+  const Scalar t386 = (t12*t12);
+  const Scalar t387 = t385 + t386;
+  const Scalar t388 = t12*t18;
+  const Scalar t389 = t388 - Scalar(0.6729537809891616)*t375;
+  const Scalar t390 = t12*t15;
+  const Scalar t391 = t384 - Scalar(0.24142715559960357)*t383;
   // Link 6, outward
-  const Scalar t394 = t18*t24;
-  const Scalar t395 = t18*t21;
+  const Scalar t392 = t18*t24;
+  const Scalar t393 = t18*t21;
   // Link 5, inward
-  const Scalar t396 = c6*t394 - Scalar(16.054)*t391 - s6*t395;
-  const Scalar t397 = c6*t395 + s6*t394 - Scalar(6.054)*t393;
-  const Scalar t398 = c5*t386;
-  const Scalar t399 = s5*t389 + t398;
-  const Scalar t400 = s5*t386;
-  const Scalar t401 = c5*t389 - t400;
+  const Scalar t394 = c6*t392 - Scalar(16.054)*t389 - s6*t393;
+  const Scalar t395 = c6*t393 + s6*t392 - Scalar(6.054)*t391;
+  const Scalar t396 = c5*t384;
+  const Scalar t397 = s5*t387 + t396;
+  const Scalar t398 = s5*t384;
+  const Scalar t399 = c5*t387 - t398;
   // Link 4, inward
-  const Scalar t402 = s5*t392;
-  const Scalar t403 = t378 - Scalar(0.25)*t402;
-  const Scalar t404 = Scalar(40)*t403 + c5*t396;
-  const Scalar t405 = Scalar(32.5)*t379 + t397;
-  const Scalar t406 = c5*t392;
-  const Scalar t407 = t380 - Scalar(1.3333333333333333)*t406;
-  const Scalar t408 = Scalar(0.1)*s5*t396 - Scalar(0.75)*t407;
-  const Scalar t409 = c4*t399 + s4*t390;
-  const Scalar t410 = c4*t390 - s4*t399;
+  const Scalar t400 = s5*t390;
+  const Scalar t401 = t376 - Scalar(0.25)*t400;
+  const Scalar t402 = Scalar(40)*t401 + c5*t394;
+  const Scalar t403 = Scalar(32.5)*t377 + t395;
+  const Scalar t404 = c5*t390;
+  const Scalar t405 = Scalar(0.75)*t378 - t404;
+  const Scalar t406 = Scalar(0.1)*s5*t394 - t405;
+  const Scalar t407 = c4*t397 + s4*t388;
+  const Scalar t408 = c4*t388 - s4*t397;
   // Link 3, inward
-  const Scalar t411 = -Scalar(0.11349753694581281)*t409 - Scalar(35.12630541871921)*t365;
-  const Scalar t412 = t367 - Scalar(0.11349753694581281)*t401;
-  const Scalar t413 = c4*t404 - s4*t405;
-  const Scalar t414 = Scalar(28.230341628672747)*t368 - Scalar(0.26249240121580547)*t410;
-  const Scalar t415 = Scalar(0.008443093549476529)*t413 + t414;
-  const Scalar t416 = Scalar(0.8036809249408984)*t369 - Scalar(0.012340425531914894)*t410;
-  const Scalar t417 = t416 - Scalar(0.08443093549476528)*t408;
-  const Scalar t418 = Scalar(34.14082320377739)*t373 - Scalar(0.0051861055588568955)*t401;
-  const Scalar t419 = t409 - Scalar(9.065088486181875)*t418;
-  const Scalar t420 = c4*t405 + s4*t404 - Scalar(31.0896)*t419;
-  const Scalar t421 = c3*t411 + s3*t412;
-  const Scalar t422 = c3*t412 - s3*t411;
+  const Scalar t409 = -Scalar(0.11349753694581281)*t407 - Scalar(35.12630541871921)*t364;
+  const Scalar t410 = t366 - Scalar(0.11349753694581281)*t399;
+  const Scalar t411 = c4*t402 - s4*t403;
+  const Scalar t412 = t367 - Scalar(0.26249240121580547)*t408;
+  const Scalar t413 = Scalar(0.008443093549476529)*t411 + t412;
+  const Scalar t414 = t368 - Scalar(0.012340425531914894)*t408;
+  const Scalar t415 = t414 - Scalar(0.08443093549476528)*t406;
+  const Scalar t416 = t371 - Scalar(0.0051861055588568955)*t399;
+  const Scalar t417 = t407 - Scalar(9.065088486181875)*t416;
+  const Scalar t418 = c4*t403 + s4*t402 - Scalar(31.0896)*t417;
+  const Scalar t419 = c3*t409 + s3*t410;
+  const Scalar t420 = c3*t410 - s3*t409;
   // Link 2, inward
-  const Scalar t423 = Scalar(0.005634437683119224)*t420 + Scalar(1.5434027777777777)*t422 - t31;
-  const Scalar t424 = t29 - Scalar(0.052359226979916636)*t410;
-  const Scalar t425 = t421 - Scalar(6.237920693102299)*t424;
-  const Scalar t426 = c3*t417 - Scalar(0.8036809249408984)*t425 - s3*t415;
-  const Scalar t427 = Scalar(0.16030982905982907)*t422 + Scalar(29.06788528904046)*t27;
-  const Scalar t428 = Scalar(5.013297872340425)*t427 + c3*t415 + s3*t417;
-  const Scalar t429 = c2*t426 - s2*t428;
+  const Scalar t421 = Scalar(0.005634437683119224)*t418 + Scalar(1.5434027777777777)*t420 - t30;
+  const Scalar t422 = t29 - Scalar(0.052359226979916636)*t408;
+  const Scalar t423 = t419 - Scalar(6.237920693102299)*t422;
+  const Scalar t424 = c3*t415 - Scalar(0.8036809249408984)*t423 - s3*t413;
+  const Scalar t425 = Scalar(0.16030982905982907)*t420 + Scalar(29.06788528904046)*t27;
+  const Scalar t426 = Scalar(5.013297872340425)*t425 + c3*t413 + s3*t415;
+  const Scalar t427 = c2*t424 - s2*t426;
   // Link 4, outward
-  const Scalar t430 = t11 - s4;
-  const Scalar t431 = c4 + t12;
-  const Scalar t432 = c23*c4;
-  const Scalar t433 = c23*s4;
-  const Scalar t434 = Scalar(0.04701250578971746) + Scalar(0.04701250578971746)*t364 - t139 - t363;
-  const Scalar t435 = c23*t431 - Scalar(0.1875)*t432;
-  const Scalar t436 = c23*t430;
-  const Scalar t437 = s23 - Scalar(0.1875)*t430*t431;
+  const Scalar t428 = t11 - s4;
+  const Scalar t429 = c4 + t12;
+  const Scalar t430 = c23*c4;
+  const Scalar t431 = c23*s4;
+  const Scalar t432 = Scalar(0.04701250578971746) + Scalar(0.04701250578971746)*t363 - t138 - t362;
+  const Scalar t433 = c23*t429 - Scalar(0.1875)*t430;
+  const Scalar t434 = c23*t428;
+  const Scalar t435 = s23 - Scalar(0.1875)*t428*t429;
   // Link 5, outward
-  const Scalar t438 = c5*t430 + t14;
-  const Scalar t439 = t16 - s5*t430;
-  const Scalar t440 = c5*t432 - s23*s5;
-  const Scalar t441 = Scalar(0.04701250578971746)*t12 + t433;
-  const Scalar t442 = Scalar(0.5)*c4*t434 + t441 - s4*t141;
-  const Scalar t443 = Scalar(1) + t366 - Scalar(0.04701250578971746)*t363 - t140;
-  const Scalar t444 = t438*t439;
-  const Scalar t445 = t433 - t444;
-  const Scalar t446 = (t431*t431) + (t438*t438);
-  const Scalar t447 = t431*t439;
-  const Scalar t448 = t440 + t447;
-  const Scalar t449 = Scalar(21.27093596059113)*t432 + t11;
-  const Scalar t450 = Scalar(0.04701250578971746)*t449 - Scalar(0.5)*s4*t434 - c4*t141;
-  const Scalar t451 = Scalar(0.5)*s5*t443 + c5*t442;
+  const Scalar t436 = c5*t428 + t14;
+  const Scalar t437 = t16 - s5*t428;
+  const Scalar t438 = c5*t430 - s23*s5;
+  const Scalar t439 = Scalar(0.04701250578971746)*t12 + t431;
+  const Scalar t440 = Scalar(0.5)*c4*t432 + t439 - s4*t140;
+  const Scalar t441 = Scalar(1) + t365 - Scalar(0.04701250578971746)*t362 - t139;
+  const Scalar t442 = t436*t437;
+  const Scalar t443 = t431 - t442;
+  const Scalar t444 = (t429*t429) + (t436*t436);
+  const Scalar t445 = t429*t437;
+  const Scalar t446 = t438 + t445;
+  const Scalar t447 = Scalar(0.04701250578971746)*t11 + t430;
+  const Scalar t448 = t447 - Scalar(0.5)*s4*t432 - c4*t140;
+  const Scalar t449 = Scalar(0.5)*s5*t441 + c5*t440;
   // Link 6, outward
-  const Scalar t452 = c6*t431 + s6*t438;
-  const Scalar t453 = t439*t452;
-  const Scalar t454 = c6*t438 - s6*t431;
-  const Scalar t455 = t439*t454;
-  const Scalar t456 = c5*s23 + s5*t432;
+  const Scalar t450 = c6*t429 + s6*t436;
+  const Scalar t451 = t437*t450;
+  const Scalar t452 = c6*t436 - s6*t429;
+  const Scalar t453 = t437*t452;
+  const Scalar t454 = c5*s23 + s5*t430;
   // Link 6, inward
-  const Scalar t457 = c6*t453 - s6*t455;
-  const Scalar t458 = c6*t455 + s6*t453;
+  const Scalar t455 = c6*t451 - s6*t453;
+  const Scalar t456 = c6*t453 + s6*t451;
   // Link 5, inward
-  const Scalar t459 = t440 - Scalar(0.16518004625041294)*t457;
-  const Scalar t460 = Scalar(0.3771022798056559)*t459 + t447;
-  const Scalar t461 = Scalar(3.873128192350816)*t450 + t460;
-  const Scalar t462 = Scalar(0.1)*t456 + t431*t438;
-  const Scalar t463 = Scalar(0.062289772019434406)*t458 + t433;
-  const Scalar t464 = t444 - Scalar(2.6518004625041294)*t463;
-  const Scalar t465 = Scalar(10.270763131813677)*t451 - t464;
-  const Scalar t466 = c5*t445 - s5*t446;
-  const Scalar t467 = c5*t446 + s5*t445;
+  const Scalar t457 = t438 - Scalar(0.16518004625041294)*t455;
+  const Scalar t458 = Scalar(0.3771022798056559)*t457 + t445;
+  const Scalar t459 = Scalar(3.873128192350816)*t448 + t458;
+  const Scalar t460 = Scalar(0.1)*t454 + t429*t436;
+  const Scalar t461 = Scalar(0.062289772019434406)*t456 + t431;
+  const Scalar t462 = t442 - Scalar(2.6518004625041294)*t461;
+  const Scalar t463 = Scalar(10.270763131813677)*t449 - t462;
+  const Scalar t464 = c5*t443 - s5*t444;
+  const Scalar t465 = c5*t444 + s5*t443;
   // Link 4, inward
-  const Scalar t468 = s5*t462;
-  const Scalar t469 = t435 - Scalar(0.25)*t468;
-  const Scalar t470 = c5*t461 - Scalar(2.4915908807773763)*t469;
-  const Scalar t471 = Scalar(0.1862769230769231)*t465 + t436;
-  const Scalar t472 = c5*t462;
-  const Scalar t473 = Scalar(0.25)*t472 + t437;
-  const Scalar t474 = Scalar(4)*t473 - Scalar(1.6054)*s5*t461;
-  const Scalar t475 = c4*t466 - s4*t448;
-  const Scalar t476 = c4*t448 + s4*t466;
+  const Scalar t466 = s5*t460;
+  const Scalar t467 = t433 - Scalar(0.25)*t466;
+  const Scalar t468 = c5*t459 - Scalar(2.4915908807773763)*t467;
+  const Scalar t469 = Scalar(0.1862769230769231)*t463 + t434;
+  const Scalar t470 = c5*t460;
+  const Scalar t471 = Scalar(4)*t435 + t470;
+  const Scalar t472 = t471 - Scalar(1.6054)*s5*t459;
+  const Scalar t473 = c4*t464 - s4*t446;
+  const Scalar t474 = c4*t446 + s4*t464;
   // Link 3, inward
-  const Scalar t477 = Scalar(0.11349753694581281)*t475 + Scalar(1) - Scalar(35.12630541871921)*t365;
-  const Scalar t478 = Scalar(0.0032311265187977517)*t467 + Scalar(1)
-      - Scalar(0.028468692852254496)*t367;
-  const Scalar t479 = Scalar(0.0016155632593988758)*t476 + Scalar(0.028468692852254496)*s23 + c23;
-  const Scalar t480 = Scalar(0.03297366185967152)*s23 + c23;
-  const Scalar t481 = Scalar(549.8381420153363)*t480 + t476;
-  const Scalar t482 = Scalar(0.13554542384329618)*c4*t470 + Scalar(0.26249240121580547)*t481
-      + Scalar(0.27440054035798717)*s4*t471 + Scalar(1) - Scalar(162.4773277608916)*t141 - t364;
-  const Scalar t483 = Scalar(1.4871654886957997)*s23 + c23;
-  const Scalar t484 = Scalar(385.6458333333333)*t483 + t476;
-  const Scalar t485 = Scalar(0.0025930527794284478)*t484 + Scalar(0.017741193072170553)*t474
-      - Scalar(0.21012669074678803)*t363 - Scalar(0.9719446095114617)*t141;
-  const Scalar t486 = t467 - Scalar(21.27093596059113)*t475;
-  const Scalar t487 = Scalar(0.1153177549691086)*c4*t471 + Scalar(0.9719446095114617)*t140
-      - Scalar(0.0051861055588568955)*t486 - Scalar(0.05696342271612521)*s4*t470
-      - Scalar(34.14082320377739)*t139 - t372;
-  const Scalar t488 = c3*t477 - Scalar(35.12630541871921)*s3*t478;
-  const Scalar t489 = Scalar(0.028468692852254496)*s3*t477 + c3*t478;
+  const Scalar t475 = Scalar(0.0032311265187977517)*t473 + Scalar(0.028468692852254496) - t364;
+  const Scalar t476 = Scalar(0.11349753694581281)*t465 + Scalar(35.12630541871921) - t366;
+  const Scalar t477 = Scalar(0.0016155632593988758)*t474 + Scalar(0.028468692852254496)*s23 + c23;
+  const Scalar t478 = Scalar(0.03297366185967152)*s23 + c23;
+  const Scalar t479 = Scalar(549.8381420153363)*t478 + t474;
+  const Scalar t480 = Scalar(0.13554542384329618)*c4*t468 + Scalar(0.26249240121580547)*t479
+      + Scalar(0.27440054035798717)*s4*t469 + Scalar(1) - Scalar(162.4773277608916)*t140 - t363;
+  const Scalar t481 = Scalar(1.4871654886957997)*s23 + c23;
+  const Scalar t482 = Scalar(385.6458333333333)*t481 + t474;
+  const Scalar t483 = Scalar(6.841817186644773)*t472 + t482 - Scalar(374.8263888888889)*t140
+      - Scalar(81.03448275862068)*t362;
+  const Scalar t484 = t465 - Scalar(21.27093596059113)*t473;
+  const Scalar t485 = Scalar(0.1153177549691086)*c4*t469 + Scalar(0.9719446095114617)*t139
+      - Scalar(0.0051861055588568955)*t484 - Scalar(0.05696342271612521)*s4*t468
+      - Scalar(34.14082320377739)*t138 - t370;
+  const Scalar t486 = Scalar(35.12630541871921)*c3*t475 - s3*t476;
+  const Scalar t487 = Scalar(0.028468692852254496)*c3*t476 + s3*t475;
   // Link 2, inward
-  const Scalar t490 = Scalar(0.004946418900510407)*t488 + t479;
-  const Scalar t491 = Scalar(0.02056572715413834)*c2 + Scalar(0.03265741700308558)*c3*t485
-      + Scalar(1) + Scalar(1.1149511001943784)*t490 + Scalar(4.852284484068129)*s2
-      - Scalar(0.006862194963196262)*s3*t482 - Scalar(0.034402227408577)*t29;
-  const Scalar t492 = Scalar(0.006862194963196262)*c3*t482 + Scalar(0.02056572715413834)*s2
-      + Scalar(0.03265741700308558)*s3*t485 + Scalar(0.034402227408577)
-      + Scalar(0.19372210813358787)*t489 + Scalar(0.21184043133935962)*c2 - t27;
+  const Scalar t488 = Scalar(0.004946418900510407)*t486 + t477;
+  const Scalar t489 = Scalar(0.02056572715413834)*c2 + Scalar(1) + Scalar(1.1149511001943784)*t488
+      + Scalar(4.852284484068129)*s2 + Scalar(8.468240592880493e-05)*c3*t483
+      - Scalar(0.006862194963196262)*s3*t480 - Scalar(0.034402227408577)*t29;
+  const Scalar t490 = Scalar(0.006862194963196262)*c3*t480 + Scalar(0.02056572715413834)*s2
+      + Scalar(0.034402227408577) + Scalar(0.19372210813358787)*t487
+      + Scalar(0.21184043133935962)*c2 + Scalar(8.468240592880493e-05)*s3*t483 - t27;
   // Link 1, inward
-  const Scalar t493 = Scalar(0.006862194963196262)*t429 + c2*t491 - s2*t492 - t87;
-  const Scalar t494 = Scalar(1.587953431372549)*t487 - Scalar(0.03411088573360379)*t83
-      - Scalar(54.21403735632184)*t489 - t31 - t423;
-  const Scalar t495 = Scalar(0.16518004625041294)*t420 + t80 - Scalar(46.55268830525272)*t487;
-  const Scalar t496 = t474 + t71 - t408;
-  const Scalar t497 = Scalar(0.16518004625041294)*t397 + t62 - t465;
+  const Scalar t491 = Scalar(0.006862194963196262)*t427 + c2*t489 - s2*t490 - t86;
+  const Scalar t492 = Scalar(1.587953431372549)*t485 - Scalar(0.03411088573360379)*t82
+      - Scalar(54.21403735632184)*t487 - t30 - t421;
+  const Scalar t493 = Scalar(0.16518004625041294)*t418 + t79 - Scalar(46.55268830525272)*t485;
+  const Scalar t494 = t472 + t70 - t406;
+  const Scalar t495 = Scalar(0.16518004625041294)*t395 + t61 - t463;
   // Link 4, outward
-  const Scalar t498 = Scalar(0.04701250578971746) + Scalar(0.04701250578971746)*t375;
+  const Scalar t496 = Scalar(1) + t373;
   // Link 5, outward
-  const Scalar t499 = Scalar(0.5)*c4*t498 + t441 - Scalar(0.17374942102825383)*t381;
-  const Scalar t500 = Scalar(1) - Scalar(0.04701250578971746)*t384;
-  const Scalar t501 = Scalar(0.04701250578971746)*t449 - Scalar(0.17374942102825383)*t376
-      - Scalar(0.5)*s4*t498;
-  const Scalar t502 = Scalar(0.5)*s5*t500 + c5*t499;
+  const Scalar t497 = Scalar(0.02350625289485873)*c4*t496 + t439 - Scalar(0.17374942102825383)*t379;
+  const Scalar t498 = Scalar(21.27093596059113) - t382;
+  const Scalar t499 = Scalar(0.02350625289485873)*s5*t498 + c5*t497;
   // Link 5, inward
-  const Scalar t503 = Scalar(3.873128192350816)*t501 + t460;
-  const Scalar t504 = Scalar(62.1792)*t502 - Scalar(6.054)*t464;
+  const Scalar t500 = Scalar(3.873128192350816)*t447 + t458 - Scalar(0.09104273078360534)*s4*t496
+      - Scalar(0.6729537809891616)*t374;
+  const Scalar t501 = Scalar(62.1792)*t499 - Scalar(6.054)*t462;
   // Link 4, inward
-  const Scalar t505 = c5*t503 - Scalar(2.4915908807773763)*t469;
-  const Scalar t506 = Scalar(0.03076923076923077)*t504 + t436;
-  const Scalar t507 = Scalar(4)*t473 - Scalar(1.6054)*s5*t503;
+  const Scalar t502 = c5*t500 - Scalar(2.4915908807773763)*t467;
+  const Scalar t503 = Scalar(0.03076923076923077)*t501 + t434;
+  const Scalar t504 = t471 - Scalar(1.6054)*s5*t500;
   // Link 3, inward
-  const Scalar t508 = Scalar(0.028481711358062604)*c4*t505 + Scalar(0.05515665961365536)*t481
-      + Scalar(0.0576588774845543)*s4*t506 + Scalar(0.21012669074678803)
-      - Scalar(5.931948265084294)*t368;
-  const Scalar t509 = Scalar(0.0025930527794284478)*t484 + Scalar(0.017741193072170553)*t507
-      - Scalar(0.1688748131741487)*t369;
-  const Scalar t510 = Scalar(0.1153177549691086)*c4*t506 + Scalar(34.14082320377739)*t373
-      - Scalar(0.0051861055588568955)*t486 - Scalar(0.05696342271612521)*s4*t505;
+  const Scalar t505 = Scalar(0.028481711358062604)*c4*t502 + Scalar(0.05515665961365536)*t479
+      + Scalar(0.0576588774845543)*s4*t503 + Scalar(0.21012669074678803)
+      - Scalar(0.21012669074678803)*t367;
+  const Scalar t506 = Scalar(0.0025930527794284478)*t482 + Scalar(0.017741193072170553)*t504
+      - Scalar(0.21012669074678803)*t368;
+  const Scalar t507 = Scalar(192.82291666666666)*t371 + Scalar(22.23590585659551)*c4*t503
+      - Scalar(10.983853311439518)*s4*t502 - t484;
   // Link 2, inward
-  const Scalar t511 = Scalar(34.14082320377739)*t490 + c3*t509 - Scalar(1.053427691642807)*t29
-      - s3*t508;
-  const Scalar t512 = Scalar(5.931948265084294)*t489 + c3*t508 + s3*t509
+  const Scalar t508 = Scalar(34.14082320377739)*t488 + c3*t506 - Scalar(1.053427691642807)*t29
+      - s3*t505;
+  const Scalar t509 = Scalar(5.931948265084294)*t487 + c3*t505 + s3*t506
       - Scalar(30.6209153009718)*t27;
   // Link 1, inward
-  const Scalar t513 = Scalar(0.21012669074678803)*t429 + c2*t511
-      - Scalar(0.0025930527794284478)*t102 - s2*t512;
-  const Scalar t514 = t99 - t489;
-  const Scalar t515 = -t31 - t423;
-  const Scalar t516 = Scalar(1.587953431372549)*t510 + Scalar(54.21403735632184)*t514 + t515;
-  const Scalar t517 = Scalar(281.829975)*t510 + t97 - t420;
-  const Scalar t518 = t507 + t95 - t408;
-  const Scalar t519 = t504 + t93 - t397;
+  const Scalar t510 = Scalar(0.21012669074678803)*t427 + c2*t508
+      - Scalar(0.0025930527794284478)*t101 - s2*t509;
+  const Scalar t511 = t98 - t487;
+  const Scalar t512 = -t30 - t421;
+  const Scalar t513 = Scalar(0.00823529411764706)*t507 + Scalar(54.21403735632184)*t511 + t512;
+  const Scalar t514 = Scalar(1.4616)*t507 + t96 - t418;
+  const Scalar t515 = t504 + t94 - t406;
+  const Scalar t516 = t501 + t92 - t395;
   // Link 4, outward
-  const Scalar t520 = Scalar(1) + c23;
+  const Scalar t517 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t521 = s5*t520 + t13;
-  const Scalar t522 = c5*t520 - t17;
-  const Scalar t523 = c5*t12;
-  const Scalar t524 = t521*t522;
-  const Scalar t525 = t11 - t524;
-  const Scalar t526 = (t521*t521) + t388;
-  const Scalar t527 = t12*t522;
-  const Scalar t528 = t527 - t523;
+  const Scalar t518 = s5*t517 + t13;
+  const Scalar t519 = c5*t517 - t17;
+  const Scalar t520 = c5*t12;
+  const Scalar t521 = t518*t519;
+  const Scalar t522 = t11 - t521;
+  const Scalar t523 = (t518*t518) + t386;
+  const Scalar t524 = t12*t519;
+  const Scalar t525 = t524 - t520;
   // Link 6, outward
-  const Scalar t529 = s6*t521 + t22;
-  const Scalar t530 = t522*t529;
-  const Scalar t531 = c6*t521 - t19;
-  const Scalar t532 = t522*t531;
-  const Scalar t533 = s5*t12;
+  const Scalar t526 = s6*t518 + t22;
+  const Scalar t527 = t519*t526;
+  const Scalar t528 = c6*t518 - t19;
+  const Scalar t529 = t519*t528;
+  const Scalar t530 = s5*t12;
   // Link 5, inward
-  const Scalar t534 = Scalar(10.8036)*t377 + Scalar(6.054)*t523 + c6*t530 - Scalar(16.054)*t527
-      - s6*t532;
-  const Scalar t535 = Scalar(10)*t12*t521 - t533;
-  const Scalar t536 = Scalar(1.4616)*t385 + Scalar(16.054)*t11 + c6*t532 + s6*t530
-      - Scalar(6.054)*t524;
-  const Scalar t537 = c5*t525 - s5*t526;
-  const Scalar t538 = c5*t526 + s5*t525;
+  const Scalar t531 = Scalar(10.8036)*t375 + Scalar(6.054)*t520 + c6*t527 - Scalar(16.054)*t524
+      - s6*t529;
+  const Scalar t532 = Scalar(10)*t12*t518 - t530;
+  const Scalar t533 = Scalar(1.4616)*t383 + Scalar(16.054)*t11 + c6*t529 + s6*t527
+      - Scalar(6.054)*t521;
+  const Scalar t534 = c5*t522 - s5*t523;
+  const Scalar t535 = c5*t523 + s5*t522;
   // Link 4, inward
-  const Scalar t539 = Scalar(40)*t12*t520 + Scalar(7.5)*t12 + c5*t534 - s5*t535;
-  const Scalar t540 = Scalar(32.5)*t11*t520 + t536;
-  const Scalar t541 = c5*t535 + s5*t534 - Scalar(7.5)*t380;
-  const Scalar t542 = c4*t537 - s4*t528;
-  const Scalar t543 = c4*t528 + s4*t537;
+  const Scalar t536 = Scalar(40)*t12*t517 + Scalar(7.5)*t12 + c5*t531 - s5*t532;
+  const Scalar t537 = Scalar(32.5)*t11*t517 + t533;
+  const Scalar t538 = c5*t532 + s5*t531 - Scalar(7.5)*t378;
+  const Scalar t539 = c4*t534 - s4*t525;
+  const Scalar t540 = c4*t525 + s4*t534;
   // Link 3, inward
-  const Scalar t544 = Scalar(0.11349753694581281)*t542 - Scalar(35.12630541871921)*t365;
-  const Scalar t545 = t367 - Scalar(0.11349753694581281)*t538;
-  const Scalar t546 = c4*t539 - s4*t540;
-  const Scalar t547 = Scalar(0.008443093549476529)*t546 + Scalar(28.230341628672747)*t368
-      - Scalar(0.26249240121580547)*t543;
-  const Scalar t548 = Scalar(0.8036809249408984)*t369 - Scalar(0.008443093549476529)*t541
-      - Scalar(0.012340425531914894)*t543;
-  const Scalar t549 = Scalar(31.0896)*t542 + Scalar(9621.90735)*t373 + c4*t540 + s4*t539
-      - Scalar(1.4616)*t538;
-  const Scalar t550 = c3*t545 - s3*t544;
-  const Scalar t551 = c3*t544 + s3*t545;
+  const Scalar t541 = Scalar(0.11349753694581281)*t539 - Scalar(35.12630541871921)*t364;
+  const Scalar t542 = t366 - Scalar(0.11349753694581281)*t535;
+  const Scalar t543 = c4*t536 - s4*t537;
+  const Scalar t544 = Scalar(0.008443093549476529)*t543 + t367 - Scalar(0.26249240121580547)*t540;
+  const Scalar t545 = t368 - Scalar(0.008443093549476529)*t538 - Scalar(0.012340425531914894)*t540;
+  const Scalar t546 = Scalar(281.829975)*t371 + Scalar(31.0896)*t539 + c4*t537 + s4*t536
+      - Scalar(1.4616)*t535;
+  const Scalar t547 = c3*t542 - s3*t541;
+  const Scalar t548 = c3*t541 + s3*t542;
   // Link 2, inward
-  const Scalar t552 = Scalar(5.013297872340425)*t29 + c3*t548 - Scalar(0.26249240121580547)*t543
-      - Scalar(0.8036809249408984)*t551 - s3*t547;
-  const Scalar t553 = Scalar(0.8036809249408984)*t550 + Scalar(145.7259674729821)*t27 + c3*t547
-      + s3*t548;
+  const Scalar t549 = Scalar(5.013297872340425)*t29 + c3*t545 - Scalar(0.26249240121580547)*t540
+      - Scalar(0.8036809249408984)*t548 - s3*t544;
+  const Scalar t550 = Scalar(0.8036809249408984)*t547 + Scalar(145.7259674729821)*t27 + c3*t544
+      + s3*t545;
   // Link 1, inward
-  const Scalar t554 = Scalar(0.008443093549476529)*t127 + c2*t552 - s2*t553 - t429;
-  const Scalar t555 = t123 - t549;
-  const Scalar t556 = Scalar(1.5434027777777777)*t550 + t515 - Scalar(0.005634437683119224)*t555;
-  const Scalar t557 = t120 + t420 - t549;
-  const Scalar t558 = Scalar(10)*t408 + t114 - t541;
-  const Scalar t559 = t108 + t397 - t536;
+  const Scalar t551 = Scalar(0.008443093549476529)*t126 + c2*t549 - s2*t550 - t427;
+  const Scalar t552 = t122 - t546;
+  const Scalar t553 = Scalar(1.5434027777777777)*t547 + t512 - Scalar(0.005634437683119224)*t552;
+  const Scalar t554 = t119 + t418 - t546;
+  const Scalar t555 = Scalar(10)*t406 + t113 - t538;
+  const Scalar t556 = t107 + t395 - t533;
   // Link 5, outward
-  const Scalar t560 = Scalar(1) + t12;
-  const Scalar t561 = (t560*t560) + t387;
-  const Scalar t562 = t18*t560;
-  const Scalar t563 = t18 + t562;
+  const Scalar t557 = Scalar(1) + t12;
+  const Scalar t558 = (t557*t557) + t385;
+  const Scalar t559 = t18*t557;
+  const Scalar t560 = t18 + t559;
   // Link 6, outward
-  const Scalar t564 = c6*t560 + t23;
-  const Scalar t565 = t18*t564;
-  const Scalar t566 = t20 - s6*t560;
-  const Scalar t567 = t18*t566;
+  const Scalar t561 = c6*t557 + t23;
+  const Scalar t562 = t18*t561;
+  const Scalar t563 = t20 - s6*t557;
+  const Scalar t564 = t18*t563;
   // Link 5, inward
-  const Scalar t568 = Scalar(10.8036)*t377 + c6*t565 - Scalar(16.054)*t562 - Scalar(6.054)*t18
-      - s6*t567;
-  const Scalar t569 = Scalar(10)*t15*t560 + t15;
-  const Scalar t570 = c6*t567 + s6*t565 - Scalar(6.054)*t393;
-  const Scalar t571 = s5*t561 + t398;
-  const Scalar t572 = c5*t561 - t400;
+  const Scalar t565 = Scalar(10.8036)*t375 + c6*t562 - Scalar(16.054)*t559 - Scalar(6.054)*t18
+      - s6*t564;
+  const Scalar t566 = Scalar(10)*t15*t557 + t15;
+  const Scalar t567 = c6*t564 + s6*t562 - Scalar(6.054)*t391;
+  const Scalar t568 = s5*t558 + t396;
+  const Scalar t569 = c5*t558 - t398;
   // Link 4, inward
-  const Scalar t573 = Scalar(40)*t378 + c5*t568 - s5*t569;
-  const Scalar t574 = Scalar(32.5)*t379 + t570;
-  const Scalar t575 = c5*t569 + s5*t568 - Scalar(7.5)*t380;
-  const Scalar t576 = c4*t571 + s4*t563;
-  const Scalar t577 = c4*t563 - s4*t571;
+  const Scalar t570 = Scalar(40)*t376 + c5*t565 - s5*t566;
+  const Scalar t571 = Scalar(32.5)*t377 + t567;
+  const Scalar t572 = c5*t566 + s5*t565 - Scalar(7.5)*t378;
+  const Scalar t573 = c4*t568 + s4*t560;
+  const Scalar t574 = c4*t560 - s4*t568;
   // Link 3, inward
-  const Scalar t578 = -Scalar(0.11349753694581281)*t576 - Scalar(35.12630541871921)*t365;
-  const Scalar t579 = t367 - Scalar(0.11349753694581281)*t572;
-  const Scalar t580 = c4*t573 - s4*t574;
-  const Scalar t581 = Scalar(0.008443093549476529)*t580 + Scalar(28.230341628672747)*t368
-      - Scalar(0.26249240121580547)*t577;
-  const Scalar t582 = Scalar(0.8036809249408984)*t369 - Scalar(0.008443093549476529)*t575
-      - Scalar(0.012340425531914894)*t577;
-  const Scalar t583 = c4*t574 + s4*t573;
-  const Scalar t584 = Scalar(0.6841817186644773)*t583 + Scalar(6583.133107553366)*t373
-      - Scalar(21.27093596059113)*t576 - t572;
-  const Scalar t585 = c3*t579 - s3*t578;
-  const Scalar t586 = c3*t578 + s3*t579;
+  const Scalar t575 = -Scalar(0.11349753694581281)*t573 - Scalar(35.12630541871921)*t364;
+  const Scalar t576 = t366 - Scalar(0.11349753694581281)*t569;
+  const Scalar t577 = c4*t570 - s4*t571;
+  const Scalar t578 = Scalar(0.008443093549476529)*t577 + t367 - Scalar(0.26249240121580547)*t574;
+  const Scalar t579 = t368 - Scalar(0.008443093549476529)*t572 - Scalar(0.012340425531914894)*t574;
+  const Scalar t580 = c4*t571 + s4*t570;
+  const Scalar t581 = Scalar(0.6841817186644773)*t580 + Scalar(192.82291666666666)*t371
+      - Scalar(21.27093596059113)*t573 - t569;
+  const Scalar t582 = c3*t576 - s3*t575;
+  const Scalar t583 = c3*t575 + s3*t576;
   // Link 2, inward
-  const Scalar t587 = Scalar(5.013297872340425)*t29 + c3*t582 - Scalar(0.26249240121580547)*t577
-      - Scalar(0.8036809249408984)*t586 - s3*t581;
-  const Scalar t588 = Scalar(0.8036809249408984)*t585 + Scalar(145.7259674729821)*t27 + c3*t581
-      + s3*t582;
+  const Scalar t584 = Scalar(5.013297872340425)*t29 + c3*t579 - Scalar(0.26249240121580547)*t574
+      - Scalar(0.8036809249408984)*t583 - s3*t578;
+  const Scalar t585 = Scalar(0.8036809249408984)*t582 + Scalar(145.7259674729821)*t27 + c3*t578
+      + s3*t579;
   // Link 1, inward
-  const Scalar t589 = c2*t587 - Scalar(0.012340425531914894)*t137 - s2*t588 - t429;
-  const Scalar t590 = Scalar(0.00823529411764706)*t584 + Scalar(0.17517241379310344)*t131
-      + Scalar(1.5434027777777777)*t585 + t515;
-  const Scalar t591 = t128 + t584 - Scalar(0.6841817186644773)*t420;
-  const Scalar t592 = t408 - Scalar(0.1)*t575;
-  const Scalar t593 = t397 - t570;
+  const Scalar t586 = c2*t584 - Scalar(0.012340425531914894)*t136 - s2*t585 - t427;
+  const Scalar t587 = Scalar(0.00823529411764706)*t581 + Scalar(0.17517241379310344)*t130
+      + Scalar(1.5434027777777777)*t582 + t512;
+  const Scalar t588 = t127 + t581 - Scalar(0.6841817186644773)*t418;
+  const Scalar t589 = t406 - Scalar(0.1)*t572;
+  const Scalar t590 = t395 - t567;
   // Link 6, outward
-  const Scalar t594 = Scalar(1) + t18;
-  const Scalar t595 = t24*t594;
-  const Scalar t596 = t21*t594;
+  const Scalar t591 = Scalar(1) + t18;
+  const Scalar t592 = t24*t591;
+  const Scalar t593 = t21*t591;
   // Link 5, inward
-  const Scalar t597 = c6*t595 - Scalar(16.054)*t391 - s6*t596;
-  const Scalar t598 = c6*t596 + s6*t595 - Scalar(6.054)*t393;
+  const Scalar t594 = c6*t592 - Scalar(16.054)*t389 - s6*t593;
+  const Scalar t595 = c6*t593 + s6*t592 - Scalar(6.054)*t391;
   // Link 4, inward
-  const Scalar t599 = Scalar(40)*t403 + c5*t597;
-  const Scalar t600 = Scalar(0.03076923076923077)*t598 + t379;
-  const Scalar t601 = Scalar(0.1)*s5*t597 - Scalar(0.75)*t407;
+  const Scalar t596 = Scalar(40)*t401 + c5*t594;
+  const Scalar t597 = Scalar(0.03076923076923077)*t595 + t377;
+  const Scalar t598 = Scalar(0.1)*s5*t594 - t405;
   // Link 3, inward
-  const Scalar t602 = Scalar(0.008443093549476529)*c4*t599 + t414
-      - Scalar(0.27440054035798717)*s4*t600;
-  const Scalar t603 = t416 - Scalar(0.08443093549476528)*t601;
-  const Scalar t604 = Scalar(0.03076923076923077)*s4*t599 + c4*t600
-      - Scalar(0.9566030769230769)*t419;
+  const Scalar t599 = Scalar(0.008443093549476529)*c4*t596 + t412
+      - Scalar(0.27440054035798717)*s4*t597;
+  const Scalar t600 = t414 - Scalar(0.08443093549476528)*t598;
   // Link 2, inward
-  const Scalar t605 = c3*t603 - Scalar(0.8036809249408984)*t425 - s3*t602;
-  const Scalar t606 = Scalar(5.013297872340425)*t427 + c3*t602 + s3*t603;
+  const Scalar t601 = c3*t600 - Scalar(0.8036809249408984)*t423 - s3*t599;
+  const Scalar t602 = Scalar(5.013297872340425)*t425 + c3*t599 + s3*t600;
   // Link 1, inward
-  const Scalar t607 = c2*t605 - s2*t606 - t429;
-  const Scalar t608 = t420 - Scalar(32.5)*t604;
-  const Scalar t609 = t408 - t601;
-  const Scalar t610 = t397 - t598;
-  const Scalar t611 = qd[0]*t456 - qd[3]*t10 - qd[4]*t0;
-  const Scalar t612 = qd[1] + qd[2];
-  const Scalar t613 = qd[3]*t554 + qd[4]*t589 + qd[5]*t607;
-  const Scalar t614 = qd[0]*t493 + qd[2]*t154 + qd[3]*t200 + qd[4]*t241 + qd[5]*t261;
-  const Scalar t615 = qd[3]*t276 + qd[4]*t290 + qd[5]*t304;
-  const Scalar t616 = qd[2]*t276 - qd[5]*t348;
-  const Scalar t617 = qd[2]*t290 - qd[5]*t360;
-  const Scalar t618 = qd[2]*t304 - qd[3]*t348 - qd[4]*t360;
-  const Scalar t619 = qd[1]*t494 + qd[2]*t516 + qd[3]*t556 + qd[4]*t590
-      - Scalar(0.005634437683119224)*qd[5]*t608;
-  const Scalar t620 = qd[3]*t202 + qd[4]*t243 + qd[5]*t262;
-  const Scalar t621 = qd[3]*t277 + qd[4]*t291 - qd[5]*t305;
-  const Scalar t622 = qd[4]*t332 + qd[5]*t349;
-  const Scalar t623 = qd[2]*t517 - qd[3]*t557;
-  const Scalar t624 = qd[0]*t495 + qd[2]*t156 + qd[3]*t203 + qd[4]*t244 + qd[5]*t262;
-  const Scalar t625 = qd[0]*t517 + qd[3]*t278 + qd[5]*t306;
-  const Scalar t626 = qd[0]*t557 + qd[4]*t333 + qd[5]*t349 - qd[2]*t278;
-  const Scalar t627 = qd[0]*t591 + qd[2]*t292 + qd[5]*t362;
-  const Scalar t628 = qd[2]*t306 - qd[3]*t349;
-  const Scalar t629 = qd[1]*t496 + qd[2]*t518 - qd[4]*t592 - qd[5]*t609;
-  const Scalar t630 = qd[0]*t496 + qd[2]*t157 + qd[3]*t204 + qd[4]*t245 + qd[5]*t263;
-  const Scalar t631 = qd[0]*t518 + qd[1]*t157 + qd[3]*t279 + qd[4]*t293 + qd[5]*t307;
-  const Scalar t632 = qd[0]*t558 + qd[4]*t334 + qd[5]*t350;
-  const Scalar t633 = qd[1]*t204 + qd[2]*t279;
-  const Scalar t634 = qd[0]*t592 - qd[1]*t245 - qd[2]*t293;
-  const Scalar t635 = qd[3]*t334 - qd[5]*t354;
-  const Scalar t636 = qd[0]*t609 - qd[1]*t263 - qd[2]*t307;
-  const Scalar t637 = qd[3]*t350 - qd[4]*t354;
-  const Scalar t638 = qd[2]*t519 - qd[3]*t559 - qd[4]*t593 - qd[5]*t610;
-  const Scalar t639 = qd[0]*t497 + qd[2]*t158 + qd[3]*t205 + qd[4]*t246 + qd[5]*t264;
-  const Scalar t640 = qd[0]*t519 + qd[3]*t280 + qd[4]*t294 + qd[5]*t308;
-  const Scalar t641 = qd[0]*t559 + qd[4]*t335 + qd[5]*t351 - qd[2]*t280;
-  const Scalar t642 = qd[0]*t593 + qd[3]*t335 - qd[2]*t294;
-  const Scalar t643 = qd[0]*t610 + qd[3]*t351 - qd[2]*t308;
-  const Scalar t644 = qd[3]*t533 - qd[4]*t15 - t456*t612;
-  const Scalar t645 = qd[0]*t533 + t10*t612 - qd[4]*s5;
-  const Scalar t646 = qd[0]*t15 + qd[3]*s5 - t0*t612;
-  C[0] = Scalar(0.0023688)*t613 + Scalar(0.0047376)*qd[0]*t429 - Scalar(0.011273199)*qd[2]*t513
-      - Scalar(0.34519567175)*qd[1]*t493;
-  C[1] = -Scalar(0.34519567175)*t614 - Scalar(0.6903913435)*qd[1]*t87;
-  C[2] = -Scalar(0.011273199)*qd[0]*t513 - Scalar(0.34519567175)*qd[1]*t154
-      - Scalar(2.9232e-05)*t615 - Scalar(5.8464e-05)*qd[2]*t102;
-  C[3] = Scalar(0.0023688)*qd[0]*t554 - Scalar(0.00022)*qd[4]*t330
-      - Scalar(0.34519567175)*qd[1]*t200 - Scalar(2.9232e-05)*t616 - Scalar(4e-05)*qd[3]*t127;
-  C[4] = Scalar(0.0023688)*qd[0]*t589 + Scalar(5.8464e-05)*qd[4]*t137 - Scalar(0.00022)*qd[3]*t330
-      - Scalar(0.34519567175)*qd[1]*t241 - Scalar(2.9232e-05)*t617;
-  C[5] = Scalar(0.0023688)*qd[0]*t607 - Scalar(0.34519567175)*qd[1]*t261 - Scalar(2.9232e-05)*t618;
-  C[6] = Scalar(0.0035496)*t619 + Scalar(0.0070992)*qd[0]*t423;
-  C[7] = Scalar(0.00024216)*qd[1]*t83 + Scalar(0.0035496)*qd[0]*t494 - Scalar(0.00012108)*t620
-      - Scalar(0.769752588)*qd[2]*t155;
-  C[8] = Scalar(0.0035496)*qd[0]*t516 + Scalar(0.192438147)*t621 - Scalar(0.384876294)*qd[2]*t99
-      - Scalar(0.769752588)*qd[1]*t155;
-  C[9] = Scalar(0.0035496)*qd[0]*t556 + Scalar(0.192438147)*qd[2]*t277 + Scalar(4e-05)*qd[3]*t123
-      - Scalar(0.00012108)*qd[1]*t202 - Scalar(2e-05)*t622;
-  C[10] = Scalar(0.0035496)*qd[0]*t590 + Scalar(0.192438147)*qd[2]*t291
-      - Scalar(0.00012108)*qd[1]*t243 - Scalar(0.000621792)*qd[5]*t361
-      - Scalar(0.001243584)*qd[4]*t131 - Scalar(2e-05)*qd[3]*t332;
-  C[11] = -Scalar(0.00012108)*qd[1]*t262 - Scalar(0.000621792)*qd[4]*t361
-      - Scalar(0.192438147)*qd[2]*t305 - Scalar(2e-05)*qd[0]*t608 - Scalar(2e-05)*qd[3]*t349;
-  C[12] = Scalar(2.9232e-05)*qd[4]*t591 + Scalar(2e-05)*t623 + Scalar(4e-05)*qd[0]*t420
-      - Scalar(0.00012108)*qd[1]*t495 - Scalar(2e-05)*qd[5]*t608;
-  C[13] = Scalar(0.00024216)*qd[1]*t80 - Scalar(0.00012108)*t624;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t292 + Scalar(2e-05)*t625 - Scalar(0.00012108)*qd[1]*t156
-      - Scalar(4e-05)*qd[2]*t97;
-  C[15] = Scalar(4e-05)*qd[3]*t120 - Scalar(0.00012108)*qd[1]*t203 - Scalar(2e-05)*t626;
-  C[16] = Scalar(2.9232e-05)*t627 - Scalar(0.00012108)*qd[1]*t244 - Scalar(2e-05)*qd[3]*t333
-      - Scalar(5.8464e-05)*qd[4]*t128;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t362 + Scalar(2e-05)*t628 - Scalar(0.00012108)*qd[1]*t262
-      - Scalar(2e-05)*qd[0]*t608;
-  C[18] = Scalar(2e-05)*qd[3]*t558 - Scalar(0.0002)*t629 - Scalar(0.0004)*qd[0]*t408;
-  C[19] = Scalar(0.0004)*qd[1]*t71 - Scalar(0.0002)*t630;
-  C[20] = Scalar(0.0004)*qd[2]*t95 - Scalar(0.0002)*t631;
-  C[21] = Scalar(2e-05)*t632 - Scalar(0.0002)*t633 - Scalar(4e-05)*qd[3]*t114;
-  C[22] = Scalar(0.0002)*t634 + Scalar(2e-05)*t635;
-  C[23] = Scalar(0.0002)*t636 + Scalar(2e-05)*t637;
-  C[24] = Scalar(2e-05)*t638 + Scalar(4e-05)*qd[0]*t397 - Scalar(0.00012108)*qd[1]*t497;
-  C[25] = Scalar(0.00024216)*qd[1]*t62 - Scalar(0.00012108)*t639;
-  C[26] = Scalar(2e-05)*t640 - Scalar(0.00012108)*qd[1]*t158 - Scalar(4e-05)*qd[2]*t93;
-  C[27] = Scalar(4e-05)*qd[3]*t108 - Scalar(0.00012108)*qd[1]*t205 - Scalar(2e-05)*t641;
-  C[28] = -Scalar(0.00012108)*qd[1]*t246 - Scalar(2e-05)*t642;
-  C[29] = -Scalar(0.00012108)*qd[1]*t264 - Scalar(2e-05)*t643;
-  C[30] = Scalar(2e-05)*t644;
-  C[31] = -Scalar(2e-05)*t611;
-  C[32] = -Scalar(2e-05)*t611;
-  C[33] = Scalar(2e-05)*t645;
-  C[34] = -Scalar(2e-05)*t646;
+  const Scalar t603 = c2*t601 - s2*t602 - t427;
+  const Scalar t604 = Scalar(31.0896)*t417 + t418 - Scalar(32.5)*c4*t597 - s4*t596;
+  const Scalar t605 = t406 - t598;
+  const Scalar t606 = t395 - t595;
+  const Scalar t607 = qd[0]*t454 - qd[3]*t10 - qd[4]*t0;
+  const Scalar t608 = qd[1] + qd[2];
+  const Scalar t609 = qd[3]*t551 + qd[4]*t586 + qd[5]*t603;
+  const Scalar t610 = qd[0]*t491 + qd[2]*t153 + qd[3]*t199 + qd[4]*t240 + qd[5]*t260;
+  const Scalar t611 = qd[3]*t275 + qd[4]*t289 + qd[5]*t303;
+  const Scalar t612 = qd[2]*t275 - qd[5]*t347;
+  const Scalar t613 = qd[2]*t289 - qd[5]*t359;
+  const Scalar t614 = qd[2]*t303 - qd[3]*t347 - qd[4]*t359;
+  const Scalar t615 = qd[1]*t492 + qd[2]*t513 + qd[3]*t553 + qd[4]*t587
+      - Scalar(0.005634437683119224)*qd[5]*t604;
+  const Scalar t616 = qd[3]*t201 + qd[4]*t242 + qd[5]*t261;
+  const Scalar t617 = qd[3]*t276 + qd[4]*t290 - qd[5]*t304;
+  const Scalar t618 = qd[4]*t331 + qd[5]*t348;
+  const Scalar t619 = qd[2]*t514 - qd[3]*t554;
+  const Scalar t620 = qd[0]*t493 + qd[2]*t155 + qd[3]*t202 + qd[4]*t243 + qd[5]*t261;
+  const Scalar t621 = qd[0]*t514 + qd[3]*t277 + qd[5]*t305;
+  const Scalar t622 = qd[0]*t554 + qd[4]*t332 + qd[5]*t348 - qd[2]*t277;
+  const Scalar t623 = qd[0]*t588 + qd[2]*t291 + qd[5]*t361;
+  const Scalar t624 = qd[2]*t305 - qd[3]*t348;
+  const Scalar t625 = qd[1]*t494 + qd[2]*t515 - qd[4]*t589 - qd[5]*t605;
+  const Scalar t626 = qd[0]*t494 + qd[2]*t156 + qd[3]*t203 + qd[4]*t244 + qd[5]*t262;
+  const Scalar t627 = qd[0]*t515 + qd[1]*t156 + qd[3]*t278 + qd[4]*t292 + qd[5]*t306;
+  const Scalar t628 = qd[0]*t555 + qd[4]*t333 + qd[5]*t349;
+  const Scalar t629 = qd[1]*t203 + qd[2]*t278;
+  const Scalar t630 = qd[0]*t589 - qd[1]*t244 - qd[2]*t292;
+  const Scalar t631 = qd[3]*t333 - qd[5]*t353;
+  const Scalar t632 = qd[0]*t605 - qd[1]*t262 - qd[2]*t306;
+  const Scalar t633 = qd[3]*t349 - qd[4]*t353;
+  const Scalar t634 = qd[2]*t516 - qd[3]*t556 - qd[4]*t590 - qd[5]*t606;
+  const Scalar t635 = qd[0]*t495 + qd[2]*t157 + qd[3]*t204 + qd[4]*t245 + qd[5]*t263;
+  const Scalar t636 = qd[0]*t516 + qd[3]*t279 + qd[4]*t293 + qd[5]*t307;
+  const Scalar t637 = qd[0]*t556 + qd[4]*t334 + qd[5]*t350 - qd[2]*t279;
+  const Scalar t638 = qd[0]*t590 + qd[3]*t334 - qd[2]*t293;
+  const Scalar t639 = qd[0]*t606 + qd[3]*t350 - qd[2]*t307;
+  const Scalar t640 = qd[3]*t530 - qd[4]*t15 - t454*t608;
+  const Scalar t641 = qd[0]*t530 + t10*t608 - qd[4]*s5;
+  const Scalar t642 = qd[0]*t15 + qd[3]*s5 - t0*t608;
+  C[0] = Scalar(0.0023688)*t609 + Scalar(0.0047376)*qd[0]*t427 - Scalar(0.011273199)*qd[2]*t510
+      - Scalar(0.34519567175)*qd[1]*t491;
+  C[1] = -Scalar(0.34519567175)*t610 - Scalar(0.6903913435)*qd[1]*t86;
+  C[2] = -Scalar(0.011273199)*qd[0]*t510 - Scalar(0.34519567175)*qd[1]*t153
+      - Scalar(2.9232e-05)*t611 - Scalar(5.8464e-05)*qd[2]*t101;
+  C[3] = Scalar(0.0023688)*qd[0]*t551 - Scalar(0.00022)*qd[4]*t329
+      - Scalar(0.34519567175)*qd[1]*t199 - Scalar(2.9232e-05)*t612 - Scalar(4e-05)*qd[3]*t126;
+  C[4] = Scalar(0.0023688)*qd[0]*t586 + Scalar(5.8464e-05)*qd[4]*t136 - Scalar(0.00022)*qd[3]*t329
+      - Scalar(0.34519567175)*qd[1]*t240 - Scalar(2.9232e-05)*t613;
+  C[5] = Scalar(0.0023688)*qd[0]*t603 - Scalar(0.34519567175)*qd[1]*t260 - Scalar(2.9232e-05)*t614;
+  C[6] = Scalar(0.0035496)*t615 + Scalar(0.0070992)*qd[0]*t421;
+  C[7] = Scalar(0.00024216)*qd[1]*t82 + Scalar(0.0035496)*qd[0]*t492 - Scalar(0.00012108)*t616
+      - Scalar(0.769752588)*qd[2]*t154;
+  C[8] = Scalar(0.0035496)*qd[0]*t513 + Scalar(0.192438147)*t617 - Scalar(0.384876294)*qd[2]*t98
+      - Scalar(0.769752588)*qd[1]*t154;
+  C[9] = Scalar(0.0035496)*qd[0]*t553 + Scalar(0.192438147)*qd[2]*t276 + Scalar(4e-05)*qd[3]*t122
+      - Scalar(0.00012108)*qd[1]*t201 - Scalar(2e-05)*t618;
+  C[10] = Scalar(0.0035496)*qd[0]*t587 + Scalar(0.192438147)*qd[2]*t290
+      - Scalar(0.00012108)*qd[1]*t242 - Scalar(0.000621792)*qd[5]*t360
+      - Scalar(0.001243584)*qd[4]*t130 - Scalar(2e-05)*qd[3]*t331;
+  C[11] = -Scalar(0.00012108)*qd[1]*t261 - Scalar(0.000621792)*qd[4]*t360
+      - Scalar(0.192438147)*qd[2]*t304 - Scalar(2e-05)*qd[0]*t604 - Scalar(2e-05)*qd[3]*t348;
+  C[12] = Scalar(2.9232e-05)*qd[4]*t588 + Scalar(2e-05)*t619 + Scalar(4e-05)*qd[0]*t418
+      - Scalar(0.00012108)*qd[1]*t493 - Scalar(2e-05)*qd[5]*t604;
+  C[13] = Scalar(0.00024216)*qd[1]*t79 - Scalar(0.00012108)*t620;
+  C[14] = Scalar(2.9232e-05)*qd[4]*t291 + Scalar(2e-05)*t621 - Scalar(0.00012108)*qd[1]*t155
+      - Scalar(4e-05)*qd[2]*t96;
+  C[15] = Scalar(4e-05)*qd[3]*t119 - Scalar(0.00012108)*qd[1]*t202 - Scalar(2e-05)*t622;
+  C[16] = Scalar(2.9232e-05)*t623 - Scalar(0.00012108)*qd[1]*t243 - Scalar(2e-05)*qd[3]*t332
+      - Scalar(5.8464e-05)*qd[4]*t127;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t361 + Scalar(2e-05)*t624 - Scalar(0.00012108)*qd[1]*t261
+      - Scalar(2e-05)*qd[0]*t604;
+  C[18] = Scalar(2e-05)*qd[3]*t555 - Scalar(0.0002)*t625 - Scalar(0.0004)*qd[0]*t406;
+  C[19] = Scalar(0.0004)*qd[1]*t70 - Scalar(0.0002)*t626;
+  C[20] = Scalar(0.0004)*qd[2]*t94 - Scalar(0.0002)*t627;
+  C[21] = Scalar(2e-05)*t628 - Scalar(0.0002)*t629 - Scalar(4e-05)*qd[3]*t113;
+  C[22] = Scalar(0.0002)*t630 + Scalar(2e-05)*t631;
+  C[23] = Scalar(0.0002)*t632 + Scalar(2e-05)*t633;
+  C[24] = Scalar(2e-05)*t634 + Scalar(4e-05)*qd[0]*t395 - Scalar(0.00012108)*qd[1]*t495;
+  C[25] = Scalar(0.00024216)*qd[1]*t61 - Scalar(0.00012108)*t635;
+  C[26] = Scalar(2e-05)*t636 - Scalar(0.00012108)*qd[1]*t157 - Scalar(4e-05)*qd[2]*t92;
+  C[27] = Scalar(4e-05)*qd[3]*t107 - Scalar(0.00012108)*qd[1]*t204 - Scalar(2e-05)*t637;
+  C[28] = -Scalar(0.00012108)*qd[1]*t245 - Scalar(2e-05)*t638;
+  C[29] = -Scalar(0.00012108)*qd[1]*t263 - Scalar(2e-05)*t639;
+  C[30] = Scalar(2e-05)*t640;
+  C[31] = -Scalar(2e-05)*t607;
+  C[32] = -Scalar(2e-05)*t607;
+  C[33] = Scalar(2e-05)*t641;
+  C[34] = -Scalar(2e-05)*t642;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1322 mul, 881 add, 0 div, 12 sin/cos, 0 sqrt.
+// 1290 mul, 881 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1620,7 +1596,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1150 mul, 739 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1114 mul, 739 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1666,7 +1642,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t24 = t22 + t23;
   const Scalar t25 = c2*s2;
   const Scalar t26 = (c2*c2);
-  const Scalar t27 = Scalar(0.034402227408577)*t26 + t25;
+  const Scalar t27 = Scalar(29.06788528904046)*t25 + t26;
   const Scalar t28 = (s2*s2);
   const Scalar t29 = Scalar(29.06788528904046)*t28 + t25;
   // Link 2, outward
@@ -1716,8 +1692,8 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t68 = c5*t61 - Scalar(0.6228977201943441)*t67;
   // Link 4, inward
   const Scalar t69 = c5*t51;
-  const Scalar t70 = t40 - Scalar(1.3333333333333333)*t69;
-  const Scalar t71 = Scalar(1.6054)*s5*t61 - Scalar(0.75)*t70;
+  const Scalar t70 = Scalar(0.75)*t40 - t69;
+  const Scalar t71 = Scalar(1.6054)*s5*t61 - t70;
   const Scalar t72 = c4*t64 - s4*t49;
   const Scalar t73 = c4*t49 + s4*t64;
   const Scalar t74 = t71 - Scalar(0.14616)*t73;
@@ -1749,7 +1725,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t93 = -Scalar(6.054)*t91 - t60;
   const Scalar t94 = Scalar(10)*t67 + c5*t92;
   // Link 4, inward
-  const Scalar t95 = -Scalar(0.1)*s5*t92 - Scalar(0.75)*t70;
+  const Scalar t95 = -Scalar(0.1)*s5*t92 - t70;
   const Scalar t96 = t73 - Scalar(6.841817186644773)*t95;
   const Scalar t97 = Scalar(1.4616)*t78 + c4*t93 - s4*t94;
   // Link 3, inward
@@ -1851,17 +1827,17 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t170 = Scalar(0.1)*t10 + c4*t154;
   const Scalar t171 = Scalar(0.062289772019434406)*t166 + s4;
   const Scalar t172 = t156 - Scalar(2.6518004625041294)*t171;
-  const Scalar t173 = -Scalar(0.3771022798056559)*t172 - Scalar(1.936564096175408)*t44;
+  const Scalar t173 = -Scalar(5.1353815659068385)*t44 - t172;
   const Scalar t174 = c5*t157 + s5*t158;
   const Scalar t175 = c5*t158 - s5*t157;
   // Link 4, inward
   const Scalar t176 = s5*t170;
   const Scalar t177 = Scalar(0.21052631578947367)*t176 + c4;
   const Scalar t178 = t177 - Scalar(0.33797894736842105)*c5*t169;
-  const Scalar t179 = Scalar(0.49396923076923077)*t173 + s4;
+  const Scalar t179 = Scalar(0.1862769230769231)*t173 + s4;
   const Scalar t180 = c5*t170;
-  const Scalar t181 = t40 - Scalar(1.3333333333333333)*t180;
-  const Scalar t182 = Scalar(1.6054)*s5*t169 - Scalar(0.75)*t181;
+  const Scalar t181 = Scalar(0.75)*t40 - t180;
+  const Scalar t182 = Scalar(1.6054)*s5*t169 - t181;
   const Scalar t183 = c4*t174 + s4*t160;
   const Scalar t184 = c4*t160 - s4*t174;
   const Scalar t185 = t182 - Scalar(0.14616)*t184;
@@ -1896,8 +1872,8 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t205 = c6*t203 - s6*t201;
   // Link 5, inward
   const Scalar t206 = t1 - Scalar(0.16518004625041294)*t204;
-  const Scalar t207 = Scalar(0.3771022798056559)*t206 + t198;
-  const Scalar t208 = Scalar(2.6518004625041294)*t207 - Scalar(5.1353815659068385)*t39;
+  const Scalar t207 = Scalar(2.6518004625041294)*t198 + t206;
+  const Scalar t208 = t207 - Scalar(5.1353815659068385)*t39;
   const Scalar t209 = Scalar(10)*t0*t196 + t0;
   const Scalar t210 = t52 - Scalar(0.16518004625041294)*t205;
   const Scalar t211 = t63 - s5*t197;
@@ -1906,8 +1882,8 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t214 = c5*t208 - Scalar(0.16518004625041294)*t213;
   // Link 4, inward
   const Scalar t215 = c5*t209;
-  const Scalar t216 = t40 - Scalar(0.13333333333333333)*t215;
-  const Scalar t217 = Scalar(6.054)*s5*t208 - Scalar(7.5)*t216;
+  const Scalar t216 = Scalar(7.5)*t40 - t215;
+  const Scalar t217 = Scalar(6.054)*s5*t208 - t216;
   const Scalar t218 = c4*t211 - s4*t199;
   const Scalar t219 = c4*t199 + s4*t211;
   const Scalar t220 = t217 - Scalar(1.4616)*t219;
@@ -1938,7 +1914,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t237 = t52 - Scalar(0.16518004625041294)*t235;
   const Scalar t238 = c5*t236 - Scalar(0.6228977201943441)*t67;
   // Link 4, inward
-  const Scalar t239 = Scalar(1.6054)*s5*t236 - Scalar(0.75)*t70;
+  const Scalar t239 = Scalar(1.6054)*s5*t236 - t70;
   const Scalar t240 = t73 - Scalar(6.841817186644773)*t239;
   // Link 3, inward
   const Scalar t241 = Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t238
@@ -1951,11 +1927,11 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
       + Scalar(406.25) + s3*t240;
   // Link 5, inward
   const Scalar t245 = t168 - Scalar(0.09104273078360534)*s4;
-  const Scalar t246 = -Scalar(0.09104273078360534)*t89 - Scalar(0.3771022798056559)*t172;
+  const Scalar t246 = -Scalar(4.142036124794745)*t172 - t89;
   // Link 4, inward
   const Scalar t247 = t177 - Scalar(0.33797894736842105)*c5*t245;
-  const Scalar t248 = Scalar(0.49396923076923077)*t246 + s4;
-  const Scalar t249 = Scalar(1.6054)*s5*t245 - Scalar(0.75)*t181;
+  const Scalar t248 = Scalar(0.04497230769230769)*t246 + s4;
+  const Scalar t249 = Scalar(1.6054)*s5*t245 - t181;
   const Scalar t250 = t184 - Scalar(6.841817186644773)*t249;
   const Scalar t251 = Scalar(0.04497230769230769)*t189 + c4*t248
       - Scalar(1.4615384615384615)*s4*t247;
@@ -1967,11 +1943,11 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t254 = Scalar(0.012340425531914894)*s3*t250 + Scalar(28.230341628672747)*t192
       + c3*t252;
   // Link 5, inward
-  const Scalar t255 = s4 - Scalar(10.983853311439518)*t207;
+  const Scalar t255 = s4 - Scalar(4.142036124794745)*t207;
   const Scalar t256 = t91 - Scalar(0.16518004625041294)*t205;
   const Scalar t257 = Scalar(0.6841817186644773)*t213 + c5*t255;
   // Link 4, inward
-  const Scalar t258 = -Scalar(5.1313628899835795)*t216 - s5*t255;
+  const Scalar t258 = -Scalar(0.6841817186644773)*t216 - s5*t255;
   const Scalar t259 = t219 - t258;
   const Scalar t260 = Scalar(4.142036124794745)*c4*t256 + s4*t257 - t224;
   // Link 3, inward
@@ -1985,7 +1961,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t265 = t91 - Scalar(0.16518004625041294)*t235;
   const Scalar t266 = c5*t264 - Scalar(0.6228977201943441)*t67;
   // Link 4, inward
-  const Scalar t267 = Scalar(1.6054)*s5*t264 - Scalar(0.75)*t70;
+  const Scalar t267 = Scalar(1.6054)*s5*t264 - t70;
   const Scalar t268 = t73 - Scalar(6.841817186644773)*t267;
   const Scalar t269 = c4*t265 - Scalar(0.24142715559960357)*t78
       - Scalar(2.6518004625041294)*s4*t266;
@@ -2061,429 +2037,421 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t316 = t314 - Scalar(0.028468692852254496)*t315;
   const Scalar t317 = (s23*s23);
   const Scalar t318 = t314 - Scalar(35.12630541871921)*t317;
-  const Scalar t319 = Scalar(0.03542287986286106)*t315 + t36;
-  const Scalar t320 = Scalar(1.244274896873456)*t314 + t36;
-  const Scalar t321 = t314 - Scalar(0.03467397993703832)*t315;
-  const Scalar t322 = Scalar(0.028468692852254496)*t35 + t33;
-  const Scalar t323 = Scalar(28.8400697530488)*t321 + t317;
-  const Scalar t324 = t322 - Scalar(0.02929044780295042)*t323;
+  const Scalar t319 = Scalar(28.230341628672747)*t36 + t315;
+  const Scalar t320 = Scalar(0.8036809249408984)*t36 + t314;
+  const Scalar t321 = Scalar(0.028468692852254496)*t35 + t33;
+  const Scalar t322 = Scalar(28.8400697530488)*t314 + t317 - t315;
+  const Scalar t323 = Scalar(34.14082320377739)*t321 - t322;
   // Link 4, outward
-  const Scalar t325 = t33 - t314;
-  const Scalar t326 = Scalar(21.27093596059113)*t325 + t315;
-  const Scalar t327 = c4*t36;
-  const Scalar t328 = Scalar(0.13528823725424857)*s4*t326 + t327;
-  const Scalar t329 = c23*t12;
-  const Scalar t330 = c23*t11;
-  const Scalar t331 = t11*t12;
+  const Scalar t324 = t33 - t314;
+  const Scalar t325 = Scalar(21.27093596059113)*t324 + t315;
+  const Scalar t326 = c4*t36;
+  const Scalar t327 = Scalar(0.13528823725424857)*s4*t325 + t326;
+  const Scalar t328 = c23*t12;
+  const Scalar t329 = c23*t11;
+  const Scalar t330 = t11*t12;
   // Link 5, outward
-  const Scalar t332 = s4*t36;
-  const Scalar t333 = c4*t326 - Scalar(7.391625615763547)*t332;
-  const Scalar t334 = t35 - t317;
-  const Scalar t335 = Scalar(21.27093596059113)*t334 + t314;
-  const Scalar t336 = c5*t333 - s5*t335;
-  const Scalar t337 = t15*t18;
-  const Scalar t338 = (t15*t15);
-  const Scalar t339 = (t12*t12);
-  const Scalar t340 = t338 + t339;
-  const Scalar t341 = t12*t18;
-  const Scalar t342 = t341 - Scalar(0.6729537809891616)*t328;
-  const Scalar t343 = t12*t15;
-  const Scalar t344 = t337 - Scalar(0.24142715559960357)*t336;
+  const Scalar t331 = s4*t36;
+  const Scalar t332 = c4*t325 - Scalar(7.391625615763547)*t331;
+  const Scalar t333 = t35 - t317;
+  const Scalar t334 = Scalar(21.27093596059113)*t333 + t314;
+  const Scalar t335 = c5*t332 - s5*t334;
+  const Scalar t336 = t15*t18;
+  const Scalar t337 = (t15*t15);
+  const Scalar t338 = (t12*t12);
+  const Scalar t339 = t337 + t338;
+  const Scalar t340 = t12*t18;
+  const Scalar t341 = t340 - Scalar(0.6729537809891616)*t327;
+  const Scalar t342 = t12*t15;
+  const Scalar t343 = t336 - Scalar(0.24142715559960357)*t335;
   // Link 6, outward
-  const Scalar t345 = t18*t24;
-  const Scalar t346 = t18*t21;
+  const Scalar t344 = t18*t24;
+  const Scalar t345 = t18*t21;
   // Link 5, inward
-  const Scalar t347 = c6*t345 - Scalar(16.054)*t342 - s6*t346;
-  const Scalar t348 = c6*t346 + s6*t345 - Scalar(6.054)*t344;
-  const Scalar t349 = c5*t337;
-  const Scalar t350 = s5*t340 + t349;
-  const Scalar t351 = s5*t337;
-  const Scalar t352 = c5*t340 - t351;
+  const Scalar t346 = c6*t344 - Scalar(16.054)*t341 - s6*t345;
+  const Scalar t347 = c6*t345 + s6*t344 - Scalar(6.054)*t343;
+  const Scalar t348 = c5*t336;
+  const Scalar t349 = s5*t339 + t348;
+  const Scalar t350 = s5*t336;
+  const Scalar t351 = c5*t339 - t350;
   // Link 4, inward
-  const Scalar t353 = s5*t343;
-  const Scalar t354 = t329 - Scalar(0.25)*t353;
-  const Scalar t355 = Scalar(40)*t354 + c5*t347;
-  const Scalar t356 = Scalar(0.03076923076923077)*t348 + t330;
-  const Scalar t357 = c5*t343;
-  const Scalar t358 = t331 - Scalar(1.3333333333333333)*t357;
-  const Scalar t359 = Scalar(0.1)*s5*t347 - Scalar(0.75)*t358;
-  const Scalar t360 = c4*t350 + s4*t341;
-  const Scalar t361 = c4*t341 - s4*t350;
+  const Scalar t352 = s5*t342;
+  const Scalar t353 = t328 - Scalar(0.25)*t352;
+  const Scalar t354 = Scalar(40)*t353 + c5*t346;
+  const Scalar t355 = Scalar(0.03076923076923077)*t347 + t329;
+  const Scalar t356 = c5*t342;
+  const Scalar t357 = Scalar(0.75)*t330 - t356;
+  const Scalar t358 = Scalar(0.1)*s5*t346 - t357;
+  const Scalar t359 = c4*t349 + s4*t340;
+  const Scalar t360 = c4*t340 - s4*t349;
   // Link 3, inward
-  const Scalar t362 = -Scalar(0.11349753694581281)*t360 - Scalar(35.12630541871921)*t316;
-  const Scalar t363 = t318 - Scalar(0.11349753694581281)*t352;
-  const Scalar t364 = Scalar(28.230341628672747)*t319 - Scalar(0.26249240121580547)*t361;
-  const Scalar t365 = Scalar(0.008443093549476529)*c4*t355 + t364
-      - Scalar(0.27440054035798717)*s4*t356;
-  const Scalar t366 = Scalar(0.8036809249408984)*t320 - Scalar(0.012340425531914894)*t361;
-  const Scalar t367 = t366 - Scalar(0.08443093549476528)*t359;
-  const Scalar t368 = Scalar(34.14082320377739)*t324 - Scalar(0.0051861055588568955)*t352;
-  const Scalar t369 = t360 - Scalar(9.065088486181875)*t368;
-  const Scalar t370 = Scalar(0.03076923076923077)*s4*t355 + c4*t356
-      - Scalar(0.9566030769230769)*t369;
-  const Scalar t371 = c3*t362 + s3*t363;
-  const Scalar t372 = c3*t363 - s3*t362;
+  const Scalar t361 = -Scalar(0.11349753694581281)*t359 - Scalar(35.12630541871921)*t316;
+  const Scalar t362 = t318 - Scalar(0.11349753694581281)*t351;
+  const Scalar t363 = t319 - Scalar(0.26249240121580547)*t360;
+  const Scalar t364 = Scalar(0.008443093549476529)*c4*t354 + t363
+      - Scalar(0.27440054035798717)*s4*t355;
+  const Scalar t365 = t320 - Scalar(0.012340425531914894)*t360;
+  const Scalar t366 = t365 - Scalar(0.08443093549476528)*t358;
+  const Scalar t367 = t323 - Scalar(0.0051861055588568955)*t351;
+  const Scalar t368 = t359 - Scalar(9.065088486181875)*t367;
+  const Scalar t369 = Scalar(0.03076923076923077)*s4*t354 + c4*t355
+      - Scalar(0.9566030769230769)*t368;
+  const Scalar t370 = c3*t361 + s3*t362;
+  const Scalar t371 = c3*t362 - s3*t361;
   // Link 2, inward
-  const Scalar t373 = Scalar(0.18311922470137482)*t370 + Scalar(1.5434027777777777)*t372 + t31;
-  const Scalar t374 = t29 - Scalar(0.052359226979916636)*t361;
-  const Scalar t375 = t371 - Scalar(6.237920693102299)*t374;
-  const Scalar t376 = c3*t367 - Scalar(0.8036809249408984)*t375 - s3*t365;
-  const Scalar t377 = Scalar(0.16030982905982907)*t372 + Scalar(29.06788528904046)*t27;
-  const Scalar t378 = Scalar(5.013297872340425)*t377 + c3*t365 + s3*t367;
-  const Scalar t379 = c2*t376 - s2*t378;
+  const Scalar t372 = Scalar(0.18311922470137482)*t369 + Scalar(1.5434027777777777)*t371 + t31;
+  const Scalar t373 = t29 - Scalar(0.052359226979916636)*t360;
+  const Scalar t374 = t370 - Scalar(6.237920693102299)*t373;
+  const Scalar t375 = c3*t366 - Scalar(0.8036809249408984)*t374 - s3*t364;
+  const Scalar t376 = Scalar(0.16030982905982907)*t371 + t27;
+  const Scalar t377 = Scalar(5.013297872340425)*t376 + c3*t364 + s3*t366;
+  const Scalar t378 = c2*t375 - s2*t377;
   // Link 4, outward
-  const Scalar t380 = t11 - s4;
-  const Scalar t381 = c4 + t12;
-  const Scalar t382 = c23*c4;
-  const Scalar t383 = c23*s4;
-  const Scalar t384 = Scalar(0.04701250578971746) + Scalar(0.04701250578971746)*t315 - t139 - t314;
-  const Scalar t385 = c23*t381 - Scalar(0.1875)*t382;
-  const Scalar t386 = c23*t380;
-  const Scalar t387 = s23 - Scalar(0.1875)*t380*t381;
+  const Scalar t379 = t11 - s4;
+  const Scalar t380 = c4 + t12;
+  const Scalar t381 = c23*c4;
+  const Scalar t382 = c23*s4;
+  const Scalar t383 = Scalar(0.04701250578971746) + Scalar(0.04701250578971746)*t315 - t139 - t314;
+  const Scalar t384 = c23*t380 - Scalar(0.1875)*t381;
+  const Scalar t385 = c23*t379;
+  const Scalar t386 = s23 - Scalar(0.1875)*t379*t380;
   // Link 5, outward
-  const Scalar t388 = c5*t380 + t14;
-  const Scalar t389 = t16 - s5*t380;
-  const Scalar t390 = c5*t382 - s23*s5;
-  const Scalar t391 = Scalar(0.04701250578971746)*t12 + t383;
-  const Scalar t392 = Scalar(0.5)*c4*t384 + t391 - s4*t141;
-  const Scalar t393 = Scalar(1) + t317 - Scalar(0.04701250578971746)*t314 - t140;
-  const Scalar t394 = t388*t389;
-  const Scalar t395 = t383 - t394;
-  const Scalar t396 = (t381*t381) + (t388*t388);
-  const Scalar t397 = t381*t389;
-  const Scalar t398 = t390 + t397;
-  const Scalar t399 = Scalar(21.27093596059113)*t382 + t11;
-  const Scalar t400 = Scalar(0.04701250578971746)*t399 - Scalar(0.5)*s4*t384 - c4*t141;
-  const Scalar t401 = Scalar(0.5)*s5*t393 + c5*t392;
+  const Scalar t387 = c5*t379 + t14;
+  const Scalar t388 = t16 - s5*t379;
+  const Scalar t389 = c5*t381 - s23*s5;
+  const Scalar t390 = Scalar(0.04701250578971746)*t12 + t382;
+  const Scalar t391 = Scalar(0.5)*c4*t383 + t390 - s4*t141;
+  const Scalar t392 = Scalar(1) + t317 - Scalar(0.04701250578971746)*t314 - t140;
+  const Scalar t393 = t387*t388;
+  const Scalar t394 = t382 - t393;
+  const Scalar t395 = (t380*t380) + (t387*t387);
+  const Scalar t396 = t380*t388;
+  const Scalar t397 = t389 + t396;
+  const Scalar t398 = Scalar(0.04701250578971746)*t11 + t381;
+  const Scalar t399 = t398 - Scalar(0.5)*s4*t383 - c4*t141;
+  const Scalar t400 = Scalar(0.5)*s5*t392 + c5*t391;
   // Link 6, outward
-  const Scalar t402 = c6*t381 + s6*t388;
-  const Scalar t403 = t389*t402;
-  const Scalar t404 = c6*t388 - s6*t381;
-  const Scalar t405 = t389*t404;
-  const Scalar t406 = c5*s23 + s5*t382;
+  const Scalar t401 = c6*t380 + s6*t387;
+  const Scalar t402 = t388*t401;
+  const Scalar t403 = c6*t387 - s6*t380;
+  const Scalar t404 = t388*t403;
+  const Scalar t405 = c5*s23 + s5*t381;
   // Link 6, inward
-  const Scalar t407 = c6*t403 - s6*t405;
-  const Scalar t408 = c6*t405 + s6*t403;
+  const Scalar t406 = c6*t402 - s6*t404;
+  const Scalar t407 = c6*t404 + s6*t402;
   // Link 5, inward
-  const Scalar t409 = t390 - Scalar(0.16518004625041294)*t407;
-  const Scalar t410 = Scalar(0.3771022798056559)*t409 + t397;
-  const Scalar t411 = Scalar(3.873128192350816)*t400 + t410;
-  const Scalar t412 = Scalar(0.1)*t406 + t381*t388;
-  const Scalar t413 = Scalar(0.062289772019434406)*t408 + t383;
-  const Scalar t414 = t394 - Scalar(2.6518004625041294)*t413;
-  const Scalar t415 = Scalar(3.873128192350816)*t401 - Scalar(0.3771022798056559)*t414;
-  const Scalar t416 = c5*t395 - s5*t396;
-  const Scalar t417 = c5*t396 + s5*t395;
+  const Scalar t408 = t389 - Scalar(0.16518004625041294)*t406;
+  const Scalar t409 = Scalar(0.3771022798056559)*t408 + t396;
+  const Scalar t410 = Scalar(3.873128192350816)*t399 + t409;
+  const Scalar t411 = Scalar(0.1)*t405 + t380*t387;
+  const Scalar t412 = Scalar(0.062289772019434406)*t407 + t382;
+  const Scalar t413 = t393 - Scalar(2.6518004625041294)*t412;
+  const Scalar t414 = Scalar(10.270763131813677)*t400 - t413;
+  const Scalar t415 = c5*t394 - s5*t395;
+  const Scalar t416 = c5*t395 + s5*t394;
   // Link 4, inward
-  const Scalar t418 = s5*t412;
-  const Scalar t419 = t385 - Scalar(0.25)*t418;
-  const Scalar t420 = c5*t411 - Scalar(2.4915908807773763)*t419;
-  const Scalar t421 = Scalar(0.49396923076923077)*t415 + t386;
-  const Scalar t422 = c5*t412;
-  const Scalar t423 = Scalar(0.25)*t422 + t387;
-  const Scalar t424 = Scalar(4)*t423 - Scalar(1.6054)*s5*t411;
-  const Scalar t425 = c4*t416 - s4*t398;
-  const Scalar t426 = c4*t398 + s4*t416;
+  const Scalar t417 = s5*t411;
+  const Scalar t418 = t384 - Scalar(0.25)*t417;
+  const Scalar t419 = c5*t410 - Scalar(2.4915908807773763)*t418;
+  const Scalar t420 = Scalar(0.1862769230769231)*t414 + t385;
+  const Scalar t421 = c5*t411;
+  const Scalar t422 = Scalar(4)*t386 + t421;
+  const Scalar t423 = t422 - Scalar(1.6054)*s5*t410;
+  const Scalar t424 = c4*t415 - s4*t397;
+  const Scalar t425 = c4*t397 + s4*t415;
   // Link 3, inward
-  const Scalar t427 = Scalar(0.11349753694581281)*t425 + Scalar(1) - Scalar(35.12630541871921)*t316;
-  const Scalar t428 = Scalar(0.0032311265187977517)*t417 + Scalar(1)
-      - Scalar(0.028468692852254496)*t318;
-  const Scalar t429 = Scalar(0.0016155632593988758)*t426 + Scalar(0.028468692852254496)*s23 + c23;
-  const Scalar t430 = Scalar(0.03297366185967152)*s23 + c23;
-  const Scalar t431 = Scalar(549.8381420153363)*t430 + t426;
-  const Scalar t432 = Scalar(0.13554542384329618)*c4*t420 + Scalar(0.26249240121580547)*t431
-      + Scalar(0.27440054035798717)*s4*t421 + Scalar(1) - Scalar(162.4773277608916)*t141 - t315;
-  const Scalar t433 = Scalar(1.4871654886957997)*s23 + c23;
-  const Scalar t434 = Scalar(385.6458333333333)*t433 + t426;
-  const Scalar t435 = Scalar(0.0025930527794284478)*t434 + Scalar(0.017741193072170553)*t424
-      - Scalar(0.21012669074678803)*t314 - Scalar(0.9719446095114617)*t141;
-  const Scalar t436 = t417 - Scalar(21.27093596059113)*t425;
-  const Scalar t437 = Scalar(0.1153177549691086)*c4*t421 + Scalar(0.9719446095114617)*t140
-      - Scalar(0.0051861055588568955)*t436 - Scalar(0.05696342271612521)*s4*t420
-      - Scalar(34.14082320377739)*t139 - t323;
-  const Scalar t438 = c3*t427 - Scalar(35.12630541871921)*s3*t428;
-  const Scalar t439 = Scalar(0.028468692852254496)*s3*t427 + c3*t428;
+  const Scalar t426 = Scalar(0.0032311265187977517)*t424 + Scalar(0.028468692852254496) - t316;
+  const Scalar t427 = Scalar(0.11349753694581281)*t416 + Scalar(35.12630541871921) - t318;
+  const Scalar t428 = Scalar(0.0016155632593988758)*t425 + Scalar(0.028468692852254496)*s23 + c23;
+  const Scalar t429 = Scalar(0.03297366185967152)*s23 + c23;
+  const Scalar t430 = Scalar(549.8381420153363)*t429 + t425;
+  const Scalar t431 = Scalar(0.13554542384329618)*c4*t419 + Scalar(0.26249240121580547)*t430
+      + Scalar(0.27440054035798717)*s4*t420 + Scalar(1) - Scalar(162.4773277608916)*t141 - t315;
+  const Scalar t432 = Scalar(1.4871654886957997)*s23 + c23;
+  const Scalar t433 = Scalar(385.6458333333333)*t432 + t425;
+  const Scalar t434 = Scalar(6.841817186644773)*t423 + t433 - Scalar(374.8263888888889)*t141
+      - Scalar(81.03448275862068)*t314;
+  const Scalar t435 = t416 - Scalar(21.27093596059113)*t424;
+  const Scalar t436 = Scalar(0.1153177549691086)*c4*t420 + Scalar(0.9719446095114617)*t140
+      - Scalar(0.0051861055588568955)*t435 - Scalar(0.05696342271612521)*s4*t419
+      - Scalar(34.14082320377739)*t139 - t322;
+  const Scalar t437 = Scalar(35.12630541871921)*c3*t426 - s3*t427;
+  const Scalar t438 = Scalar(0.028468692852254496)*c3*t427 + s3*t426;
   // Link 2, inward
-  const Scalar t440 = Scalar(0.004946418900510407)*t438 + t429;
-  const Scalar t441 = Scalar(0.02056572715413834)*c2 + Scalar(0.03265741700308558)*c3*t435
-      + Scalar(1) + Scalar(1.1149511001943784)*t440 + Scalar(4.852284484068129)*s2
-      - Scalar(0.006862194963196262)*s3*t432 - Scalar(0.034402227408577)*t29;
-  const Scalar t442 = Scalar(0.19946949602122016)*c3*t432 + Scalar(0.5978021978021978)*s2
-      + Scalar(0.9492820512820512)*s3*t435 + Scalar(1) + Scalar(5.631092017178224)*t439
-      + Scalar(6.157753357753358)*c2 - Scalar(29.06788528904046)*t27;
+  const Scalar t439 = Scalar(0.004946418900510407)*t437 + t428;
+  const Scalar t440 = Scalar(0.02056572715413834)*c2 + Scalar(1) + Scalar(1.1149511001943784)*t439
+      + Scalar(4.852284484068129)*s2 + Scalar(8.468240592880493e-05)*c3*t434
+      - Scalar(0.006862194963196262)*s3*t431 - Scalar(0.034402227408577)*t29;
+  const Scalar t441 = Scalar(2287.6311319786537)*t438 + Scalar(242.85714285714286)*s2
+      + Scalar(2501.5873015873017)*c2 + Scalar(406.25) + Scalar(81.03448275862068)*c3*t431 + s3*t434
+      - Scalar(406.25)*t27;
   // Link 4, outward
-  const Scalar t443 = Scalar(0.04701250578971746) + Scalar(0.04701250578971746)*t326;
+  const Scalar t442 = Scalar(1) + t325;
   // Link 5, outward
-  const Scalar t444 = Scalar(0.5)*c4*t443 + t391 - Scalar(0.17374942102825383)*t332;
-  const Scalar t445 = Scalar(1) - Scalar(0.04701250578971746)*t335;
-  const Scalar t446 = Scalar(0.04701250578971746)*t399 - Scalar(0.17374942102825383)*t327
-      - Scalar(0.5)*s4*t443;
-  const Scalar t447 = Scalar(0.5)*s5*t445 + c5*t444;
+  const Scalar t443 = Scalar(0.02350625289485873)*c4*t442 + t390 - Scalar(0.17374942102825383)*t331;
+  const Scalar t444 = Scalar(21.27093596059113) - t334;
+  const Scalar t445 = Scalar(0.02350625289485873)*s5*t444 + c5*t443;
   // Link 5, inward
-  const Scalar t448 = Scalar(3.873128192350816)*t446 + t410;
-  const Scalar t449 = Scalar(3.873128192350816)*t447 - Scalar(0.3771022798056559)*t414;
+  const Scalar t446 = Scalar(3.873128192350816)*t398 + t409 - Scalar(0.09104273078360534)*s4*t442
+      - Scalar(0.6729537809891616)*t326;
+  const Scalar t447 = Scalar(10.270763131813677)*t445 - t413;
   // Link 4, inward
-  const Scalar t450 = c5*t448 - Scalar(2.4915908807773763)*t419;
-  const Scalar t451 = Scalar(0.49396923076923077)*t449 + t386;
-  const Scalar t452 = Scalar(4)*t423 - Scalar(1.6054)*s5*t448;
+  const Scalar t448 = c5*t446 - Scalar(2.4915908807773763)*t418;
+  const Scalar t449 = Scalar(0.1862769230769231)*t447 + t385;
+  const Scalar t450 = t422 - Scalar(1.6054)*s5*t446;
   // Link 3, inward
-  const Scalar t453 = Scalar(0.13554542384329618)*c4*t450 + Scalar(0.26249240121580547)*t431
-      + Scalar(0.27440054035798717)*s4*t451 + Scalar(1) - Scalar(28.230341628672747)*t319;
-  const Scalar t454 = Scalar(0.0025930527794284478)*t434 + Scalar(0.017741193072170553)*t452
-      - Scalar(0.1688748131741487)*t320;
-  const Scalar t455 = Scalar(0.1153177549691086)*c4*t451 + Scalar(34.14082320377739)*t324
-      - Scalar(0.0051861055588568955)*t436 - Scalar(0.05696342271612521)*s4*t450;
+  const Scalar t451 = Scalar(0.13554542384329618)*c4*t448 + Scalar(0.26249240121580547)*t430
+      + Scalar(0.27440054035798717)*s4*t449 + Scalar(1) - t319;
+  const Scalar t452 = Scalar(0.012340425531914894)*t433 + Scalar(0.08443093549476528)*t450 - t320;
+  const Scalar t453 = Scalar(192.82291666666666)*t323 + Scalar(22.23590585659551)*c4*t449
+      - Scalar(10.983853311439518)*s4*t448 - t435;
   // Link 2, inward
-  const Scalar t456 = Scalar(34.14082320377739)*t440 + c3*t454 - Scalar(0.21012669074678803)*s3*t453
-      - Scalar(1.053427691642807)*t29;
-  const Scalar t457 = Scalar(28.230341628672747)*t439 + Scalar(4.759033687943262)*s3*t454 + c3*t453
-      - Scalar(145.7259674729821)*t27;
+  const Scalar t454 = Scalar(162.4773277608916)*t439 + c3*t452 - Scalar(5.013297872340425)*t29
+      - s3*t451;
+  const Scalar t455 = Scalar(28.230341628672747)*t438 + c3*t451 + s3*t452
+      - Scalar(5.013297872340425)*t27;
   // Link 4, outward
-  const Scalar t458 = Scalar(1) + c23;
+  const Scalar t456 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t459 = s5*t458 + t13;
-  const Scalar t460 = c5*t458 - t17;
-  const Scalar t461 = c5*t12;
-  const Scalar t462 = t459*t460;
-  const Scalar t463 = t11 - t462;
-  const Scalar t464 = (t459*t459) + t339;
-  const Scalar t465 = t12*t460;
-  const Scalar t466 = t465 - t461;
+  const Scalar t457 = s5*t456 + t13;
+  const Scalar t458 = c5*t456 - t17;
+  const Scalar t459 = c5*t12;
+  const Scalar t460 = t457*t458;
+  const Scalar t461 = t11 - t460;
+  const Scalar t462 = (t457*t457) + t338;
+  const Scalar t463 = t12*t458;
+  const Scalar t464 = t463 - t459;
   // Link 6, outward
-  const Scalar t467 = s6*t459 + t22;
-  const Scalar t468 = t460*t467;
-  const Scalar t469 = c6*t459 - t19;
-  const Scalar t470 = t460*t469;
-  const Scalar t471 = s5*t12;
+  const Scalar t465 = s6*t457 + t22;
+  const Scalar t466 = t458*t465;
+  const Scalar t467 = c6*t457 - t19;
+  const Scalar t468 = t458*t467;
+  const Scalar t469 = s5*t12;
   // Link 5, inward
-  const Scalar t472 = Scalar(10.8036)*t328 + Scalar(6.054)*t461 + c6*t468 - Scalar(16.054)*t465
-      - s6*t470;
-  const Scalar t473 = t12*t459 - Scalar(0.1)*t471;
-  const Scalar t474 = Scalar(1.4616)*t336 + Scalar(16.054)*t11 + c6*t470 + s6*t468
-      - Scalar(6.054)*t462;
-  const Scalar t475 = c5*t463 - s5*t464;
-  const Scalar t476 = c5*t464 + s5*t463;
+  const Scalar t470 = Scalar(10.8036)*t327 + Scalar(6.054)*t459 + c6*t466 - Scalar(16.054)*t463
+      - s6*t468;
+  const Scalar t471 = t12*t457 - Scalar(0.1)*t469;
+  const Scalar t472 = Scalar(1.4616)*t335 + Scalar(16.054)*t11 + c6*t468 + s6*t466
+      - Scalar(6.054)*t460;
+  const Scalar t473 = c5*t461 - s5*t462;
+  const Scalar t474 = c5*t462 + s5*t461;
   // Link 4, inward
-  const Scalar t477 = Scalar(40)*t12*t458 + Scalar(7.5)*t12 + c5*t472 - Scalar(10)*s5*t473;
-  const Scalar t478 = Scalar(0.03076923076923077)*t474 + t11*t458;
-  const Scalar t479 = Scalar(0.1)*s5*t472 + c5*t473 - Scalar(0.75)*t331;
-  const Scalar t480 = c4*t475 - s4*t466;
-  const Scalar t481 = c4*t466 + s4*t475;
+  const Scalar t475 = Scalar(40)*t12*t456 + Scalar(7.5)*t12 + c5*t470 - Scalar(10)*s5*t471;
+  const Scalar t476 = Scalar(0.03076923076923077)*t472 + t11*t456;
+  const Scalar t477 = Scalar(0.1)*s5*t470 + c5*t471 - Scalar(0.75)*t330;
+  const Scalar t478 = c4*t473 - s4*t464;
+  const Scalar t479 = c4*t464 + s4*t473;
   // Link 3, inward
-  const Scalar t482 = Scalar(0.11349753694581281)*t480 - Scalar(35.12630541871921)*t316;
-  const Scalar t483 = t318 - Scalar(0.11349753694581281)*t476;
-  const Scalar t484 = Scalar(3343.6016625)*t319 + c4*t477 - Scalar(31.0896)*t481
-      - Scalar(32.5)*s4*t478;
-  const Scalar t485 = Scalar(0.8036809249408984)*t320 - Scalar(0.012340425531914894)*t481
-      - Scalar(0.08443093549476528)*t479;
-  const Scalar t486 = Scalar(0.03076923076923077)*s4*t477 + Scalar(0.9566030769230769)*t480
-      + Scalar(296.05868769230767)*t324 + c4*t478 - Scalar(0.04497230769230769)*t476;
-  const Scalar t487 = c3*t483 - s3*t482;
-  const Scalar t488 = c3*t482 + s3*t483;
+  const Scalar t480 = Scalar(0.11349753694581281)*t478 - Scalar(35.12630541871921)*t316;
+  const Scalar t481 = t318 - Scalar(0.11349753694581281)*t474;
+  const Scalar t482 = Scalar(118.44)*t319 + c4*t475 - Scalar(31.0896)*t479 - Scalar(32.5)*s4*t476;
+  const Scalar t483 = t320 - Scalar(0.012340425531914894)*t479 - Scalar(0.08443093549476528)*t477;
+  const Scalar t484 = Scalar(0.03076923076923077)*s4*t475 + Scalar(0.9566030769230769)*t478
+      + Scalar(8.671691538461538)*t323 + c4*t476 - Scalar(0.04497230769230769)*t474;
+  const Scalar t485 = c3*t481 - s3*t480;
+  const Scalar t486 = c3*t480 + s3*t481;
   // Link 2, inward
-  const Scalar t489 = Scalar(5.013297872340425)*t29 + c3*t485 - Scalar(0.008443093549476529)*s3*t484
-      - Scalar(0.26249240121580547)*t481 - Scalar(0.8036809249408984)*t488;
-  const Scalar t490 = Scalar(118.44)*s3*t485 + Scalar(17259.7835875)*t27 + Scalar(95.18796875)*t487
-      + c3*t484;
+  const Scalar t487 = Scalar(5.013297872340425)*t29 + c3*t483 - Scalar(0.008443093549476529)*s3*t482
+      - Scalar(0.26249240121580547)*t479 - Scalar(0.8036809249408984)*t486;
+  const Scalar t488 = Scalar(118.44)*s3*t483 + Scalar(593.775)*t27 + Scalar(95.18796875)*t485
+      + c3*t482;
   // Link 5, outward
-  const Scalar t491 = Scalar(1) + t12;
-  const Scalar t492 = (t491*t491) + t338;
-  const Scalar t493 = t18*t491;
-  const Scalar t494 = t18 + t493;
+  const Scalar t489 = Scalar(1) + t12;
+  const Scalar t490 = (t489*t489) + t337;
+  const Scalar t491 = t18*t489;
+  const Scalar t492 = t18 + t491;
   // Link 6, outward
-  const Scalar t495 = c6*t491 + t23;
+  const Scalar t493 = c6*t489 + t23;
+  const Scalar t494 = t18*t493;
+  const Scalar t495 = t20 - s6*t489;
   const Scalar t496 = t18*t495;
-  const Scalar t497 = t20 - s6*t491;
-  const Scalar t498 = t18*t497;
   // Link 5, inward
-  const Scalar t499 = Scalar(10.8036)*t328 + c6*t496 - Scalar(16.054)*t493 - Scalar(6.054)*t18
-      - s6*t498;
-  const Scalar t500 = Scalar(10)*t15*t491 + t15;
-  const Scalar t501 = c6*t498 + s6*t496 - Scalar(6.054)*t344;
-  const Scalar t502 = s5*t492 + t349;
-  const Scalar t503 = c5*t492 - t351;
+  const Scalar t497 = Scalar(10.8036)*t327 + c6*t494 - Scalar(16.054)*t491 - Scalar(6.054)*t18
+      - s6*t496;
+  const Scalar t498 = Scalar(10)*t15*t489 + t15;
+  const Scalar t499 = c6*t496 + s6*t494 - Scalar(6.054)*t343;
+  const Scalar t500 = s5*t490 + t348;
+  const Scalar t501 = c5*t490 - t350;
   // Link 4, inward
-  const Scalar t504 = Scalar(40)*t329 + c5*t499 - s5*t500;
-  const Scalar t505 = Scalar(0.03076923076923077)*t501 + t330;
-  const Scalar t506 = c5*t500 + s5*t499 - Scalar(7.5)*t331;
-  const Scalar t507 = c4*t502 + s4*t494;
-  const Scalar t508 = c4*t494 - s4*t502;
+  const Scalar t502 = Scalar(40)*t328 + c5*t497 - s5*t498;
+  const Scalar t503 = Scalar(0.03076923076923077)*t499 + t329;
+  const Scalar t504 = c5*t498 + s5*t497 - Scalar(7.5)*t330;
+  const Scalar t505 = c4*t500 + s4*t492;
+  const Scalar t506 = c4*t492 - s4*t500;
   // Link 3, inward
-  const Scalar t509 = -Scalar(0.11349753694581281)*t507 - Scalar(35.12630541871921)*t316;
-  const Scalar t510 = t318 - Scalar(0.11349753694581281)*t503;
-  const Scalar t511 = Scalar(3343.6016625)*t319 + c4*t504 - Scalar(31.0896)*t508
-      - Scalar(32.5)*s4*t505;
-  const Scalar t512 = Scalar(0.8036809249408984)*t320 - Scalar(0.008443093549476529)*t506
-      - Scalar(0.012340425531914894)*t508;
-  const Scalar t513 = Scalar(0.03076923076923077)*s4*t504 + Scalar(296.05868769230767)*t324
-      + c4*t505 - Scalar(0.04497230769230769)*t503 - Scalar(0.9566030769230769)*t507;
-  const Scalar t514 = c3*t510 - s3*t509;
-  const Scalar t515 = c3*t509 + s3*t510;
+  const Scalar t507 = -Scalar(0.11349753694581281)*t505 - Scalar(35.12630541871921)*t316;
+  const Scalar t508 = t318 - Scalar(0.11349753694581281)*t501;
+  const Scalar t509 = Scalar(118.44)*t319 + c4*t502 - Scalar(31.0896)*t506 - Scalar(32.5)*s4*t503;
+  const Scalar t510 = t320 - Scalar(0.008443093549476529)*t504 - Scalar(0.012340425531914894)*t506;
+  const Scalar t511 = Scalar(0.03076923076923077)*s4*t502 + Scalar(8.671691538461538)*t323 + c4*t503
+      - Scalar(0.04497230769230769)*t501 - Scalar(0.9566030769230769)*t505;
+  const Scalar t512 = c3*t508 - s3*t507;
+  const Scalar t513 = c3*t507 + s3*t508;
   // Link 2, inward
-  const Scalar t516 = Scalar(5.013297872340425)*t29 + c3*t512 - Scalar(0.008443093549476529)*s3*t511
-      - Scalar(0.26249240121580547)*t508 - Scalar(0.8036809249408984)*t515;
-  const Scalar t517 = Scalar(118.44)*s3*t512 + Scalar(17259.7835875)*t27 + Scalar(95.18796875)*t514
-      + c3*t511;
+  const Scalar t514 = Scalar(5.013297872340425)*t29 + c3*t510 - Scalar(0.008443093549476529)*s3*t509
+      - Scalar(0.26249240121580547)*t506 - Scalar(0.8036809249408984)*t513;
+  const Scalar t515 = Scalar(118.44)*s3*t510 + Scalar(593.775)*t27 + Scalar(95.18796875)*t512
+      + c3*t509;
   // Link 6, outward
-  const Scalar t518 = Scalar(1) + t18;
-  const Scalar t519 = t24*t518;
-  const Scalar t520 = t21*t518;
+  const Scalar t516 = Scalar(1) + t18;
+  const Scalar t517 = t24*t516;
+  const Scalar t518 = t21*t516;
   // Link 5, inward
-  const Scalar t521 = c6*t519 - Scalar(16.054)*t342 - s6*t520;
-  const Scalar t522 = c6*t520 + s6*t519 - Scalar(6.054)*t344;
+  const Scalar t519 = c6*t517 - Scalar(16.054)*t341 - s6*t518;
+  const Scalar t520 = c6*t518 + s6*t517 - Scalar(6.054)*t343;
   // Link 4, inward
-  const Scalar t523 = Scalar(40)*t354 + c5*t521;
-  const Scalar t524 = Scalar(0.03076923076923077)*t522 + t330;
-  const Scalar t525 = Scalar(0.1)*s5*t521 - Scalar(0.75)*t358;
+  const Scalar t521 = Scalar(40)*t353 + c5*t519;
+  const Scalar t522 = Scalar(0.03076923076923077)*t520 + t329;
+  const Scalar t523 = Scalar(0.1)*s5*t519 - t357;
   // Link 3, inward
-  const Scalar t526 = Scalar(118.44)*t364 + c4*t523 - Scalar(32.5)*s4*t524;
-  const Scalar t527 = t366 - Scalar(0.08443093549476528)*t525;
-  const Scalar t528 = Scalar(0.03076923076923077)*s4*t523 + c4*t524
-      - Scalar(0.9566030769230769)*t369;
+  const Scalar t524 = Scalar(118.44)*t363 + c4*t521 - Scalar(32.5)*s4*t522;
+  const Scalar t525 = t365 - Scalar(0.08443093549476528)*t523;
+  const Scalar t526 = Scalar(0.03076923076923077)*s4*t521 + c4*t522
+      - Scalar(0.9566030769230769)*t368;
   // Link 2, inward
-  const Scalar t529 = c3*t527 - Scalar(0.008443093549476529)*s3*t526
-      - Scalar(0.8036809249408984)*t375;
-  const Scalar t530 = Scalar(118.44)*s3*t527 + Scalar(593.775)*t377 + c3*t526;
-  const Scalar t531 = c2*t441 - t87;
-  const Scalar t532 = s2*t457 - t379;
-  const Scalar t533 = s2*t490 - t127;
-  const Scalar t534 = c2*t489 - t379;
-  const Scalar t535 = c2*t516 - t379;
-  const Scalar t536 = c2*t529 - t379;
-  const Scalar t537 = c2*t152 - s2*t153;
-  const Scalar t538 = c2*t229 - s2*t230;
-  const Scalar t539 = c2*t243 - s2*t244;
-  const Scalar t540 = c2*t253 - t102;
-  const Scalar t541 = c2*t262 + t137 - s2*t263 - t102;
-  const Scalar t542 = c2*t271 - t102;
-  const Scalar t543 = s2*t305 - t127;
-  const Scalar t544 = c2*t312 - t137;
-  const Scalar t545 = t373 - t30;
-  const Scalar t546 = t31 - t373;
-  const Scalar t547 = t99 - t439;
-  const Scalar t548 = t83 - t225;
-  const Scalar t549 = t83 - t242;
-  const Scalar t550 = t99 - t192;
-  const Scalar t551 = t131 + t260;
-  const Scalar t552 = t99 - t227;
-  const Scalar t553 = t82 - t99;
-  const Scalar t554 = t123 - t289;
-  const Scalar t555 = t123 - t303;
-  const Scalar t556 = t131 - t311;
-  const Scalar t557 = t370 - t486;
-  const Scalar t558 = t370 - t513;
-  const Scalar t559 = t370 - t528;
-  const Scalar t560 = t80 - t225;
-  const Scalar t561 = t80 - t242;
-  const Scalar t562 = t97 - t120;
-  const Scalar t563 = t128 + t260;
-  const Scalar t564 = t120 - t289;
-  const Scalar t565 = t120 - t303;
-  const Scalar t566 = t128 - t311;
-  const Scalar t567 = t424 + t71 - t359;
-  const Scalar t568 = t452 + t95 - t359;
-  const Scalar t569 = t359 - t479;
-  const Scalar t570 = t359 - t525;
-  const Scalar t571 = t71 + t95;
-  const Scalar t572 = t71 - t182;
-  const Scalar t573 = t71 - t239;
-  const Scalar t574 = t95 - t249;
-  const Scalar t575 = t95 - t267;
-  const Scalar t576 = t114 - t300;
-  const Scalar t577 = t93 - t348;
-  const Scalar t578 = t108 + t348 - t474;
-  const Scalar t579 = t348 - t501;
-  const Scalar t580 = t348 - t522;
-  const Scalar t581 = t62 - t210;
-  const Scalar t582 = t62 - t237;
-  const Scalar t583 = t93 - t108;
-  const Scalar t584 = t108 - t280;
-  const Scalar t585 = t108 - t298;
-  B[0] = Scalar(0.023751)*s2*t442 - Scalar(0.0047376)*t379 - Scalar(0.6903913435)*t531;
-  B[1] = Scalar(0.0047376)*t532 + Scalar(5.8464e-05)*t102 - Scalar(0.022546398)*c2*t456;
-  B[2] = Scalar(0.0047376)*t534 - Scalar(4e-05)*t533;
-  B[3] = Scalar(0.0047376)*t535 - Scalar(4e-05)*s2*t517 - Scalar(5.8464e-05)*t137;
-  B[4] = Scalar(0.0047376)*t536 - Scalar(4e-05)*s2*t530;
-  B[5] = Scalar(0.6903913435)*t87 + Scalar(5.8464e-05)*t102 - Scalar(0.00016)*t537;
+  const Scalar t527 = c3*t525 - Scalar(0.008443093549476529)*s3*t524
+      - Scalar(0.8036809249408984)*t374;
+  const Scalar t528 = Scalar(118.44)*s3*t525 + Scalar(593.775)*t376 + c3*t524;
+  const Scalar t529 = c2*t440 - t87;
+  const Scalar t530 = s2*t455 - t378;
+  const Scalar t531 = s2*t488 - t127;
+  const Scalar t532 = c2*t487 - t378;
+  const Scalar t533 = c2*t514 - t378;
+  const Scalar t534 = c2*t527 - t378;
+  const Scalar t535 = c2*t152 - s2*t153;
+  const Scalar t536 = c2*t229 - s2*t230;
+  const Scalar t537 = c2*t243 - s2*t244;
+  const Scalar t538 = c2*t253 - t102;
+  const Scalar t539 = c2*t262 + t137 - s2*t263 - t102;
+  const Scalar t540 = c2*t271 - t102;
+  const Scalar t541 = s2*t305 - t127;
+  const Scalar t542 = c2*t312 - t137;
+  const Scalar t543 = t372 - t30;
+  const Scalar t544 = t31 - t372;
+  const Scalar t545 = t99 - t438;
+  const Scalar t546 = t83 - t225;
+  const Scalar t547 = t83 - t242;
+  const Scalar t548 = t99 - t192;
+  const Scalar t549 = t131 + t260;
+  const Scalar t550 = t99 - t227;
+  const Scalar t551 = t82 - t99;
+  const Scalar t552 = t123 - t289;
+  const Scalar t553 = t123 - t303;
+  const Scalar t554 = t131 - t311;
+  const Scalar t555 = t369 - t484;
+  const Scalar t556 = t369 - t511;
+  const Scalar t557 = t369 - t526;
+  const Scalar t558 = t80 - t225;
+  const Scalar t559 = t80 - t242;
+  const Scalar t560 = t97 - t120;
+  const Scalar t561 = t128 + t260;
+  const Scalar t562 = t120 - t289;
+  const Scalar t563 = t120 - t303;
+  const Scalar t564 = t128 - t311;
+  const Scalar t565 = t423 + t71 - t358;
+  const Scalar t566 = t450 + t95 - t358;
+  const Scalar t567 = t358 - t477;
+  const Scalar t568 = t358 - t523;
+  const Scalar t569 = t71 + t95;
+  const Scalar t570 = t71 - t182;
+  const Scalar t571 = t71 - t239;
+  const Scalar t572 = t95 - t249;
+  const Scalar t573 = t95 - t267;
+  const Scalar t574 = t114 - t300;
+  const Scalar t575 = t93 - t347;
+  const Scalar t576 = t108 + t347 - t472;
+  const Scalar t577 = t347 - t499;
+  const Scalar t578 = t347 - t520;
+  const Scalar t579 = t62 - t210;
+  const Scalar t580 = t62 - t237;
+  const Scalar t581 = t93 - t108;
+  const Scalar t582 = t108 - t280;
+  const Scalar t583 = t108 - t298;
+  B[0] = Scalar(5.8464e-05)*s2*t441 - Scalar(0.0047376)*t378 - Scalar(0.6903913435)*t529;
+  B[1] = Scalar(0.0047376)*t530 + Scalar(5.8464e-05)*t102 - Scalar(0.0047376)*c2*t454;
+  B[2] = Scalar(0.0047376)*t532 - Scalar(4e-05)*t531;
+  B[3] = Scalar(0.0047376)*t533 - Scalar(4e-05)*s2*t515 - Scalar(5.8464e-05)*t137;
+  B[4] = Scalar(0.0047376)*t534 - Scalar(4e-05)*s2*t528;
+  B[5] = Scalar(0.6903913435)*t87 + Scalar(5.8464e-05)*t102 - Scalar(0.00016)*t535;
   B[6] = Scalar(0.0004)*s2*t195 + Scalar(0.6903913435)*t87 + Scalar(4e-05)*t127
       - Scalar(0.001243584)*c2*t194;
-  B[7] = Scalar(0.6903913435)*t87 - Scalar(4e-05)*t538 - Scalar(5.8464e-05)*t137;
-  B[8] = Scalar(0.6903913435)*t87 - Scalar(5.8464e-05)*t539;
-  B[9] = Scalar(0.0047376)*s2*t254 + Scalar(4e-05)*t127 - Scalar(5.8464e-05)*t540;
-  B[10] = -Scalar(5.8464e-05)*t541;
-  B[11] = Scalar(0.0047376)*s2*t272 - Scalar(5.8464e-05)*t542;
+  B[7] = Scalar(0.6903913435)*t87 - Scalar(4e-05)*t536 - Scalar(5.8464e-05)*t137;
+  B[8] = Scalar(0.6903913435)*t87 - Scalar(5.8464e-05)*t537;
+  B[9] = Scalar(0.0047376)*s2*t254 + Scalar(4e-05)*t127 - Scalar(5.8464e-05)*t538;
+  B[10] = -Scalar(5.8464e-05)*t539;
+  B[11] = Scalar(0.0047376)*s2*t272 - Scalar(5.8464e-05)*t540;
   B[12] = Scalar(0.00088432)*s2*t293 + Scalar(4e-05)*t127 - Scalar(0.00044)*c2*t292
       - Scalar(5.8464e-05)*t137;
-  B[13] = Scalar(5.8464e-05)*c2*t304 - Scalar(4e-05)*t543;
-  B[14] = Scalar(5.8464e-05)*t544 - Scalar(4e-05)*s2*t313;
-  B[15] = Scalar(0.011273199)*t437 + Scalar(1.601861202)*t25 - Scalar(0.00024216)*t83
-      - Scalar(0.0070992)*t545 - Scalar(0.384876294)*t439;
-  B[16] = Scalar(0.0070992)*t546 + Scalar(0.011273199)*t455 + Scalar(0.384876294)*t547;
-  B[17] = Scalar(0.0013)*t486 + Scalar(0.0070992)*t546 + Scalar(0.010956925)*t487
+  B[13] = Scalar(5.8464e-05)*c2*t304 - Scalar(4e-05)*t541;
+  B[14] = Scalar(5.8464e-05)*t542 - Scalar(4e-05)*s2*t313;
+  B[15] = Scalar(0.011273199)*t436 + Scalar(1.601861202)*t25 - Scalar(0.00024216)*t83
+      - Scalar(0.0070992)*t543 - Scalar(0.384876294)*t438;
+  B[16] = Scalar(0.0070992)*t544 + Scalar(0.384876294)*t545 + Scalar(5.8464e-05)*t453;
+  B[17] = Scalar(0.0013)*t484 + Scalar(0.0070992)*t544 + Scalar(0.010956925)*t485
       - Scalar(4e-05)*t123;
-  B[18] = Scalar(0.0013)*t513 + Scalar(0.0070992)*t546 + Scalar(0.010956925)*t514
+  B[18] = Scalar(0.0013)*t511 + Scalar(0.0070992)*t544 + Scalar(0.010956925)*t512
       + Scalar(5.8464e-05)*t131;
-  B[19] = Scalar(0.0013)*t528 + Scalar(0.0070992)*t546 + Scalar(0.010956925)*t372;
+  B[19] = Scalar(0.0013)*t526 + Scalar(0.0070992)*t544 + Scalar(0.010956925)*t371;
   B[20] = Scalar(0.384876294)*t99 - Scalar(0.00016)*t151 - Scalar(0.00024216)*t83
       - Scalar(1.539505176)*t82;
   B[21] = -Scalar(0.00024216)*t83 - Scalar(0.0013)*t190 - Scalar(0.384876294)*t192
       - Scalar(4e-05)*t123;
-  B[22] = Scalar(5.8464e-05)*t131 - Scalar(0.00024216)*t548 - Scalar(0.384876294)*t227;
-  B[23] = -Scalar(0.00024216)*t549 - Scalar(0.384876294)*t82;
-  B[24] = Scalar(0.384876294)*t550 - Scalar(0.0013)*t251 - Scalar(4e-05)*t123;
-  B[25] = Scalar(0.384876294)*t552 + Scalar(5.8464e-05)*t551;
-  B[26] = Scalar(0.00024216)*t269 - Scalar(0.384876294)*t553;
-  B[27] = Scalar(5.8464e-05)*t131 - Scalar(0.001243584)*t290 - Scalar(4e-05)*t554;
-  B[28] = -Scalar(0.001243584)*t122 - Scalar(4e-05)*t555;
-  B[29] = Scalar(5.8464e-05)*t556 - Scalar(0.001243584)*t130;
-  B[30] = Scalar(0.011273199)*t437 - Scalar(0.00024216)*t80 - Scalar(0.0013)*t370;
-  B[31] = Scalar(0.011273199)*t455 + Scalar(4e-05)*t97 - Scalar(0.0013)*t370;
-  B[32] = -Scalar(0.0013)*t557 - Scalar(4e-05)*t120;
-  B[33] = Scalar(5.8464e-05)*t128 - Scalar(0.0013)*t558;
-  B[34] = -Scalar(0.0013)*t559;
+  B[22] = Scalar(5.8464e-05)*t131 - Scalar(0.00024216)*t546 - Scalar(0.384876294)*t227;
+  B[23] = -Scalar(0.00024216)*t547 - Scalar(0.384876294)*t82;
+  B[24] = Scalar(0.384876294)*t548 - Scalar(0.0013)*t251 - Scalar(4e-05)*t123;
+  B[25] = Scalar(0.384876294)*t550 + Scalar(5.8464e-05)*t549;
+  B[26] = Scalar(0.00024216)*t269 - Scalar(0.384876294)*t551;
+  B[27] = Scalar(5.8464e-05)*t131 - Scalar(0.001243584)*t290 - Scalar(4e-05)*t552;
+  B[28] = -Scalar(0.001243584)*t122 - Scalar(4e-05)*t553;
+  B[29] = Scalar(5.8464e-05)*t554 - Scalar(0.001243584)*t130;
+  B[30] = Scalar(0.011273199)*t436 - Scalar(0.00024216)*t80 - Scalar(0.0013)*t369;
+  B[31] = Scalar(4e-05)*t97 + Scalar(5.8464e-05)*t453 - Scalar(0.0013)*t369;
+  B[32] = -Scalar(0.0013)*t555 - Scalar(4e-05)*t120;
+  B[33] = Scalar(5.8464e-05)*t128 - Scalar(0.0013)*t556;
+  B[34] = -Scalar(0.0013)*t557;
   B[35] = Scalar(4e-05)*t97 - Scalar(0.00016)*t151 - Scalar(0.00024216)*t80;
   B[36] = -Scalar(0.00024216)*t80 - Scalar(0.0013)*t190 - Scalar(4e-05)*t120;
-  B[37] = Scalar(5.8464e-05)*t128 - Scalar(0.00024216)*t560;
-  B[38] = -Scalar(0.00024216)*t561;
-  B[39] = Scalar(4e-05)*t562 - Scalar(0.0013)*t251;
-  B[40] = Scalar(4e-05)*t97 + Scalar(5.8464e-05)*t563;
+  B[37] = Scalar(5.8464e-05)*t128 - Scalar(0.00024216)*t558;
+  B[38] = -Scalar(0.00024216)*t559;
+  B[39] = Scalar(4e-05)*t560 - Scalar(0.0013)*t251;
+  B[40] = Scalar(4e-05)*t97 + Scalar(5.8464e-05)*t561;
   B[41] = Scalar(0.00024216)*t269 + Scalar(4e-05)*t97;
-  B[42] = Scalar(5.8464e-05)*t128 - Scalar(4e-05)*t564;
-  B[43] = -Scalar(4e-05)*t565;
-  B[44] = Scalar(5.8464e-05)*t566;
-  B[45] = -Scalar(0.0004)*t567;
-  B[46] = -Scalar(0.0004)*t568;
-  B[47] = Scalar(0.0004)*t569 + Scalar(4e-05)*t114;
-  B[48] = Scalar(0.0004)*t359 - Scalar(4e-05)*t506;
-  B[49] = Scalar(0.0004)*t570;
-  B[50] = -Scalar(0.0004)*t571 - Scalar(0.0012)*t148;
-  B[51] = Scalar(4e-05)*t114 - Scalar(0.0004)*t572;
+  B[42] = Scalar(5.8464e-05)*t128 - Scalar(4e-05)*t562;
+  B[43] = -Scalar(4e-05)*t563;
+  B[44] = Scalar(5.8464e-05)*t564;
+  B[45] = -Scalar(0.0004)*t565;
+  B[46] = -Scalar(0.0004)*t566;
+  B[47] = Scalar(0.0004)*t567 + Scalar(4e-05)*t114;
+  B[48] = Scalar(0.0004)*t358 - Scalar(4e-05)*t504;
+  B[49] = Scalar(0.0004)*t568;
+  B[50] = -Scalar(0.0004)*t569 - Scalar(0.0012)*t148;
+  B[51] = Scalar(4e-05)*t114 - Scalar(0.0004)*t570;
   B[52] = Scalar(4e-05)*t217 - Scalar(0.0004)*t71;
-  B[53] = -Scalar(0.0004)*t573;
-  B[54] = Scalar(4e-05)*t114 - Scalar(0.0004)*t574;
+  B[53] = -Scalar(0.0004)*t571;
+  B[54] = Scalar(4e-05)*t114 - Scalar(0.0004)*t572;
   B[55] = Scalar(5.8464e-05)*t258 - Scalar(0.0004)*t95;
-  B[56] = -Scalar(0.0004)*t575;
+  B[56] = -Scalar(0.0004)*t573;
   B[57] = Scalar(4e-05)*t114 - Scalar(0.00044)*t284;
-  B[58] = Scalar(4e-05)*t576;
+  B[58] = Scalar(4e-05)*t574;
   B[59] = -Scalar(4e-05)*t308;
-  B[60] = Scalar(0.00064216)*t415 - Scalar(0.00024216)*t62 - Scalar(4e-05)*t348;
-  B[61] = Scalar(0.00064216)*t449 + Scalar(4e-05)*t577;
-  B[62] = -Scalar(4e-05)*t578;
-  B[63] = -Scalar(4e-05)*t579;
-  B[64] = -Scalar(4e-05)*t580;
+  B[60] = Scalar(0.00024216)*t414 - Scalar(0.00024216)*t62 - Scalar(4e-05)*t347;
+  B[61] = Scalar(0.00024216)*t447 + Scalar(4e-05)*t575;
+  B[62] = -Scalar(4e-05)*t576;
+  B[63] = -Scalar(4e-05)*t577;
+  B[64] = -Scalar(4e-05)*t578;
   B[65] = Scalar(4e-05)*t93 - Scalar(0.00016)*t146 - Scalar(0.00024216)*t62;
-  B[66] = -Scalar(0.00024216)*t62 - Scalar(0.00064216)*t173 - Scalar(4e-05)*t108;
-  B[67] = -Scalar(0.00024216)*t581;
-  B[68] = -Scalar(0.00024216)*t582;
-  B[69] = Scalar(4e-05)*t583 - Scalar(0.00064216)*t246;
+  B[66] = -Scalar(0.00024216)*t173 - Scalar(0.00024216)*t62 - Scalar(4e-05)*t108;
+  B[67] = -Scalar(0.00024216)*t579;
+  B[68] = -Scalar(0.00024216)*t580;
+  B[69] = Scalar(4e-05)*t581 - Scalar(5.8464e-05)*t246;
   B[70] = Scalar(0.00024216)*t256 + Scalar(4e-05)*t93;
   B[71] = Scalar(0.00024216)*t265 + Scalar(4e-05)*t93;
-  B[72] = -Scalar(4e-05)*t584;
-  B[73] = -Scalar(4e-05)*t585;
+  B[72] = -Scalar(4e-05)*t582;
+  B[73] = -Scalar(4e-05)*t583;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t406;
-  B[76] = -Scalar(4e-05)*t406;
-  B[77] = Scalar(4e-05)*t471;
+  B[75] = -Scalar(4e-05)*t405;
+  B[76] = -Scalar(4e-05)*t405;
+  B[77] = Scalar(4e-05)*t469;
   B[78] = -Scalar(4e-05)*t15;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2500,7 +2468,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1150 mul, 739 add, 0 div, 12 sin/cos, 0 sqrt.
+// 1114 mul, 739 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2518,7 +2486,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 294 mul, 154 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 289 mul, 154 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2570,10 +2538,10 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t25 = c6*t22 + s6*t24;
   const Scalar t26 = c6*t24 - s6*t22;
   // Link 5, inward
-  const Scalar t27 = t25 - Scalar(16.054)*t17;
-  const Scalar t28 = -Scalar(0.062289772019434406)*t27 - Scalar(1.936564096175408)*t18;
-  const Scalar t29 = t26 - Scalar(6.054)*t15;
-  const Scalar t30 = Scalar(5.1353815659068385)*t20 - Scalar(0.16518004625041294)*t29;
+  const Scalar t27 = Scalar(0.062289772019434406)*t25 - t17;
+  const Scalar t28 = -Scalar(1.936564096175408)*t18 - t27;
+  const Scalar t29 = Scalar(0.16518004625041294)*t26 - t15;
+  const Scalar t30 = Scalar(5.1353815659068385)*t20 - t29;
   const Scalar t31 = c5*t15 - s5*t16;
   const Scalar t32 = c5*t16 + s5*t15;
   const Scalar t33 = s5*t19;
@@ -2604,12 +2572,12 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 5, outward
   const Scalar t51 = Scalar(21.27093596059113)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t52 = -Scalar(0.062289772019434406)*t27 - Scalar(0.09104273078360534)*s4;
-  const Scalar t53 = Scalar(0.24142715559960357)*t51 - Scalar(0.16518004625041294)*t29;
+  const Scalar t52 = -Scalar(0.09104273078360534)*s4 - t27;
+  const Scalar t53 = Scalar(0.24142715559960357)*t51 - t29;
   const Scalar t54 = c5*t52 - Scalar(0.6228977201943441)*t33;
   // Link 4, inward
-  const Scalar t55 = Scalar(1.6054)*s5*t52 - Scalar(0.75)*t36;
-  const Scalar t56 = t39 - Scalar(6.841817186644773)*t55;
+  const Scalar t55 = Scalar(2.1405333333333334)*s5*t52 - t36;
+  const Scalar t56 = t39 - Scalar(5.1313628899835795)*t55;
   const Scalar t57 = c4*t53 - Scalar(0.24142715559960357)*t44 - Scalar(2.6518004625041294)*s4*t54;
   // Link 3, inward
   const Scalar t58 = Scalar(0.051114488348530905)*s4*t53 + Scalar(0.13554542384329618)*c4*t54
@@ -2730,7 +2698,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   C[17] = Scalar(0);
   C[18] = -Scalar(0.0004)*t111;
   C[19] = Scalar(0.0004)*t37;
-  C[20] = Scalar(0.0004)*t55;
+  C[20] = Scalar(0.0003)*t55;
   C[21] = -Scalar(4e-05)*t70;
   C[22] = Scalar(0);
   C[23] = Scalar(0);
@@ -2749,7 +2717,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 294 mul, 154 add, 0 div, 12 sin/cos, 0 sqrt.
+// 289 mul, 154 add, 0 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2792,7 +2760,7 @@ void friction(const Scalar* qd, Scalar* f) {
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// From a precomputed State (see make_state): 464 mul, 266 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 464 mul, 262 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
@@ -2870,16 +2838,17 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t37 = Scalar(1.936564096175408)*t36 + c4;
   // Link 4, inward
   const Scalar t38 = Scalar(0.24123822757449437)*t30 + c5*t35;
+  // Link 4, outward
   const Scalar t39 = c4*s23;
   const Scalar t40 = s23*s4;
+  const Scalar t41 = Scalar(0.04701250578971746)*c23 + c2 - s23;
   // Link 5, outward
-  const Scalar t41 = c23*s5 + c5*t39;
-  const Scalar t42 = Scalar(0.04701250578971746)*c23 + c2;
-  const Scalar t43 = Scalar(0.34749884205650766)*c4*t17 + s4*t42 - t40;
-  const Scalar t44 = c4*t42 - Scalar(0.34749884205650766)*s4*t17 - t39;
-  const Scalar t45 = t41 - Scalar(5.1353815659068385)*t44;
-  const Scalar t46 = c5*t43 - Scalar(0.34749884205650766)*s5*t18;
-  const Scalar t47 = t40 - Scalar(1.936564096175408)*t46;
+  const Scalar t42 = c23*s5 + c5*t39;
+  const Scalar t43 = Scalar(2.8777074308563813)*s4*t41 + c4*t17;
+  const Scalar t44 = c4*t41 - Scalar(0.34749884205650766)*s4*t17;
+  const Scalar t45 = t42 - Scalar(5.1353815659068385)*t44;
+  const Scalar t46 = c5*t43 - s5*t18;
+  const Scalar t47 = t40 - Scalar(0.6729537809891616)*t46;
   // Link 6, outward
   const Scalar t48 = c23*c5 - s5*t39;
   // Link 5, inward
@@ -2888,8 +2857,8 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   // Link 4, inward
   const Scalar t51 = Scalar(1.2388503468780971)*t39 + c5*t45 - Scalar(0.16518004625041294)*s5*t48;
   const Scalar t52 = Scalar(0.025)*c5*t48 + Scalar(0.15135)*s5*t45 + c23;
-  const Scalar t53 = c4*t49 - s4*t41;
-  const Scalar t54 = c4*t41 + s4*t49;
+  const Scalar t53 = c4*t49 - s4*t42;
+  const Scalar t54 = c4*t42 + s4*t49;
   // Link 3, inward
   const Scalar t55 = Scalar(0.02929044780295042)*c23 + c2 - Scalar(0.0006291891804591114)*c4*t51
       - Scalar(0.0016684841597440657)*s4*t47 - Scalar(0.0032311265187977517)*t54
@@ -2900,12 +2869,11 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       + Scalar(0.8036809249408984)*t18 + Scalar(28.230341628672747)*t17 + c23
       - Scalar(0.13554542384329618)*c4*t47 - Scalar(0.26249240121580547)*t53;
   const Scalar t58 = c3*t50 + s3*t53;
-  const Scalar t59 = c3*t53 - s3*t50;
+  const Scalar t59 = c23 - Scalar(0.11349753694581281)*t54 - Scalar(35.12630541871921)*s23;
+  const Scalar t60 = c3*t53 - s3*t50;
   // Link 2, inward
-  const Scalar t60 = s23 + s3*t55;
-  const Scalar t61 = c23 + c3*t56 - Scalar(0.039440262664935645)*t59
-      - Scalar(0.11349753694581281)*t54 - Scalar(0.6479190101237345)*s2
-      - Scalar(35.12630541871921)*t60;
+  const Scalar t61 = c3*t56 + t59 - Scalar(0.039440262664935645)*t60 - Scalar(0.6479190101237345)*s2
+      - Scalar(35.12630541871921)*s3*t55;
   const Scalar t62 = Scalar(1.5434027777777777)*s3*t56 + Scalar(225.6396779918864)*s2
       + Scalar(54.21403735632184)*c3*t55 + c2 - Scalar(0.060872210953346856)*t58;
   // Link 1, inward
@@ -2913,203 +2881,197 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       - Scalar(0.0018029383441299045)*s2*t62;
   const Scalar t64 = qd[1]*t1;
   const Scalar t65 = qd[1]*t0;
+  // Link 2, outward
+  const Scalar t66 = qd[1] - Scalar(0.013586642503192992)*t1 - Scalar(0.39493496574601544)*t0;
+  const Scalar t67 = Scalar(0.01028286357706917)*t1 + Scalar(2.3202220263643847)*t0 + qd[1];
   // Link 3, outward
-  const Scalar t66 = (t1*t1);
-  const Scalar t67 = (t0*t0);
-  const Scalar t68 = t66 + t67;
-  const Scalar t69 = Scalar(2)*t65 - Scalar(0.34749884205650766)*t68;
-  const Scalar t70 = t2*t4;
-  const Scalar t71 = t2*t3;
+  const Scalar t68 = (t1*t1);
+  const Scalar t69 = (t0*t0);
+  const Scalar t70 = t68 + t69;
+  const Scalar t71 = Scalar(2)*t65 - Scalar(0.34749884205650766)*t70;
+  const Scalar t72 = t2*t4;
+  const Scalar t73 = t2*t3;
   // Link 4, outward
-  const Scalar t72 = c4*t70 - qd[3]*t6;
-  const Scalar t73 = qd[3]*t5 + s4*t70;
+  const Scalar t74 = c4*t72 - qd[3]*t6;
+  const Scalar t75 = qd[3]*t5 + s4*t72;
   // Link 5, outward
-  const Scalar t74 = c5*t72 + qd[4]*t9 - s5*t71;
-  const Scalar t75 = t8*t9;
-  const Scalar t76 = t75 - t73;
-  const Scalar t77 = t10*t9;
-  const Scalar t78 = t74 + t77;
+  const Scalar t76 = c5*t74 + qd[4]*t9 - s5*t73;
+  const Scalar t77 = t8*t9;
+  const Scalar t78 = t77 - t75;
+  const Scalar t79 = t10*t9;
+  const Scalar t80 = t76 + t79;
   // Link 6, outward
-  const Scalar t79 = c5*t71 + qd[4]*t8 + s5*t72;
+  const Scalar t81 = c5*t73 + qd[4]*t8 + s5*t74;
   // Link 5, inward
-  const Scalar t80 = Scalar(0.1)*t79 + t10*t8;
-  const Scalar t81 = c5*t76 + s5*t11;
-  const Scalar t82 = c5*t11 - s5*t76;
+  const Scalar t82 = Scalar(0.1)*t81 + t10*t8;
+  const Scalar t83 = c5*t78 + s5*t11;
+  const Scalar t84 = c5*t11 - s5*t78;
   // Link 4, inward
-  const Scalar t83 = c4*t81 + s4*t78;
-  const Scalar t84 = c4*t78 - s4*t81;
+  const Scalar t85 = c4*t83 + s4*t80;
+  const Scalar t86 = c4*t80 - s4*t83;
   // Link 3, inward
-  const Scalar t85 = t3*t4;
-  const Scalar t86 = (t4*t4);
-  const Scalar t87 = (t2*t2);
-  const Scalar t88 = t86 + t87;
-  const Scalar t89 = t88 - Scalar(0.11349753694581281)*t83 - Scalar(35.12630541871921)*t85;
-  const Scalar t90 = (t3*t3);
-  const Scalar t91 = t87 + t90;
-  const Scalar t92 = Scalar(0.0032311265187977517)*t82 + t91 - Scalar(0.028468692852254496)*t85;
-  const Scalar t93 = Scalar(0.028468692852254496)*s3*t89 + c3*t92;
+  const Scalar t87 = t3*t4;
+  const Scalar t88 = (t4*t4);
+  const Scalar t89 = (t2*t2);
+  const Scalar t90 = t88 + t89;
+  const Scalar t91 = t90 - Scalar(0.11349753694581281)*t85 - Scalar(35.12630541871921)*t87;
+  const Scalar t92 = (t3*t3);
+  const Scalar t93 = t89 + t92;
+  const Scalar t94 = Scalar(0.0032311265187977517)*t84 + t93 - Scalar(0.028468692852254496)*t87;
+  const Scalar t95 = Scalar(0.028468692852254496)*s3*t91 + c3*t94;
   // Link 3, outward
-  const Scalar t94 = (qd[1]*qd[1]);
-  const Scalar t95 = Scalar(0);
-  const Scalar t96 = Scalar(0.34749884205650766)*t95 + t66 + t94 - Scalar(22.71885132005558)*s2;
-  const Scalar t97 = t0*t1;
-  const Scalar t98 = Scalar(0);
-  const Scalar t99 = Scalar(22.71885132005558)*c2 + t97 - Scalar(0.34749884205650766)*t98;
-  const Scalar t100 = c3*t96 - s3*t99;
-  const Scalar t101 = c3*t99 + s3*t96;
+  const Scalar t96 = (qd[1]*qd[1]);
+  const Scalar t97 = t68 + t96 - Scalar(22.71885132005558)*s2;
+  const Scalar t98 = Scalar(22.71885132005558)*c2 + t0*t1;
+  const Scalar t99 = c3*t97 - s3*t98;
+  const Scalar t100 = c3*t98 + s3*t97;
   // Link 4, outward
-  const Scalar t102 = Scalar(2)*t70 + t69;
-  const Scalar t103 = Scalar(2)*t71 + Scalar(21.27093596059113)*t102;
-  const Scalar t104 = t100 - t85;
-  const Scalar t105 = Scalar(21.27093596059113)*t104 + t88;
+  const Scalar t101 = Scalar(2)*t72 + t71;
+  const Scalar t102 = Scalar(2)*t73 + Scalar(21.27093596059113)*t101;
+  const Scalar t103 = t99 - t87;
+  const Scalar t104 = Scalar(21.27093596059113)*t103 + t90;
   // Link 5, outward
-  const Scalar t106 = c4*t105 + s4*t103;
-  const Scalar t107 = t91 - Scalar(0.04701250578971746)*t85 - t101;
-  const Scalar t108 = c4*t103 - s4*t105;
-  const Scalar t109 = Scalar(21.27093596059113)*s5*t107 + c5*t106;
+  const Scalar t105 = c4*t104 + s4*t102;
+  const Scalar t106 = t93 - Scalar(0.04701250578971746)*t87 - t100;
+  const Scalar t107 = c4*t102 - s4*t104;
+  const Scalar t108 = Scalar(21.27093596059113)*s5*t106 + c5*t105;
   // Link 5, inward
-  const Scalar t110 = c6*t14 - Scalar(1.4616)*t108 - Scalar(16.054)*t77 - Scalar(6.054)*t74
+  const Scalar t109 = c6*t14 - Scalar(1.4616)*t107 - Scalar(16.054)*t79 - Scalar(6.054)*t76
       - s6*t16;
-  const Scalar t111 = Scalar(1.4616)*t109 + Scalar(16.054)*t73 + c6*t16 + s6*t14
-      - Scalar(6.054)*t75;
+  const Scalar t110 = Scalar(1.4616)*t108 + Scalar(16.054)*t75 + c6*t16 + s6*t14
+      - Scalar(6.054)*t77;
   // Link 4, inward
-  const Scalar t112 = Scalar(40)*t6*t7 + c5*t110 - Scalar(10)*s5*t80 - Scalar(7.5)*t72;
-  const Scalar t113 = Scalar(32.5)*t5*t7 + t111;
-  const Scalar t114 = Scalar(0.1)*s5*t110 + Scalar(4)*t71 + c5*t80 - Scalar(0.75)*t5*t6;
+  const Scalar t111 = Scalar(40)*t6*t7 + c5*t109 - Scalar(10)*s5*t82 - Scalar(7.5)*t74;
+  const Scalar t112 = Scalar(32.5)*t5*t7 + t110;
+  const Scalar t113 = Scalar(0.1)*s5*t109 + Scalar(4)*t73 + c5*t82 - Scalar(0.75)*t5*t6;
   // Link 3, inward
-  const Scalar t115 = t86 - t87;
-  const Scalar t116 = Scalar(118.44)*t115 + c4*t112 - Scalar(17094.2479)*t70 - Scalar(31.0896)*t84
-      - Scalar(563.65995)*t71 - Scalar(9621.90735)*t69 - s4*t113;
-  const Scalar t117 = Scalar(0.0017436208674412414)*t84 + Scalar(0.011929535217851953)*t114
-      + Scalar(0.3267775566671563)*t69 + Scalar(0.6724201224417671)*t70 + t71
-      - Scalar(0.14129341512023852)*t85;
-  const Scalar t118 = c4*t113 + s4*t112;
-  const Scalar t119 = t86 - t90;
-  const Scalar t120 = Scalar(0.008443093549476529)*t118 + Scalar(2.3127585697399526)*t101
-      + Scalar(2.379516843971631)*t119 + Scalar(81.2386638804458)*t100
-      - Scalar(0.012340425531914894)*t82 - Scalar(0.26249240121580547)*t83
-      - Scalar(68.62543175869638)*t85;
-  const Scalar t121 = Scalar(0.11349753694581281)*t84 + Scalar(2)*t71
-      + Scalar(70.25261083743843)*t70;
-  const Scalar t122 = c3*t89 - Scalar(35.12630541871921)*s3*t92;
+  const Scalar t114 = t88 - t89;
+  const Scalar t115 = Scalar(118.44)*t114 + c4*t111 - Scalar(17094.2479)*t72 - Scalar(31.0896)*t86
+      - Scalar(563.65995)*t73 - Scalar(9621.90735)*t71 - s4*t112;
+  const Scalar t116 = Scalar(0.0017436208674412414)*t86 + Scalar(0.011929535217851953)*t113
+      + Scalar(0.3267775566671563)*t71 + Scalar(0.6724201224417671)*t72 + t73
+      - Scalar(0.14129341512023852)*t87;
+  const Scalar t117 = c4*t112 + s4*t111;
+  const Scalar t118 = t88 - t92;
+  const Scalar t119 = Scalar(273.923125)*t100 + Scalar(281.829975)*t118 + Scalar(9621.90735)*t99
+      + t117 - Scalar(1.4616)*t84 - Scalar(31.0896)*t85 - Scalar(8127.9961375)*t87;
+  const Scalar t120 = Scalar(0.11349753694581281)*t86 + Scalar(2)*t73
+      + Scalar(70.25261083743843)*t72;
+  const Scalar t121 = c3*t91 - Scalar(35.12630541871921)*s3*t94;
   // Link 2, inward
-  const Scalar t123 = t67 - t94;
-  const Scalar t124 = Scalar(0.0011929535217851952)*s3*t116 + Scalar(0.11355482255189162)*t122
-      + Scalar(0.3267775566671563)*t121 + Scalar(0.4234507820928729)*t64
-      + Scalar(99.90911793762196)*t65 + c3*t117 - Scalar(0.7083459773980043)*t97
-      - Scalar(20.590119615958436)*t123;
-  const Scalar t125 = t66 - t94;
-  const Scalar t126 = Scalar(0.005634437683119224)*c3*t116 + Scalar(3.3455882352941178)*t125
-      + Scalar(97.24917504789272)*t97 - Scalar(18.839315204530088)*t93 - Scalar(2)*t65
-      - Scalar(20.601307189542485)*t64 - Scalar(4.723099081586658)*s3*t117;
+  const Scalar t122 = Scalar(0.0011929535217851952)*s3*t115 + Scalar(0.11355482255189162)*t121
+      + Scalar(0.21172539104643645)*t64 + Scalar(0.3267775566671563)*t120
+      + Scalar(20.590119615958436)*qd[1]*t67 + Scalar(52.135468879197795)*t0*t66 + c3*t116;
+  const Scalar t123 = Scalar(0.0011929535217851952)*c3*t115 + Scalar(47.773649058424155)*t64
+      - Scalar(0.4234507820928729)*t65 - Scalar(0.7083459773980043)*t96
+      - Scalar(3.988761378726209)*t95 - Scalar(52.135468879197795)*t1*t66 - s3*t116;
   // LDL^T factorisation of M
-  const Scalar t127 = Scalar(1)/t63;
-  const Scalar t128 = Scalar(0.052359226979916636)*t58 + Scalar(0.19946949602122016)*t57
+  const Scalar t124 = Scalar(1)/t63;
+  const Scalar t125 = Scalar(0.052359226979916636)*t58 + Scalar(0.19946949602122016)*t57
       + Scalar(29.06788528904046)*s2 + c2;
-  const Scalar t129 = t127*t128;
-  const Scalar t130 = t127*t57;
-  const Scalar t131 = t127*t52;
-  const Scalar t132 = t127*t47;
-  const Scalar t133 = t127*t48;
-  const Scalar t134 = t129*t63;
-  const Scalar t135 = Scalar(0.0003053291738489337)*t34 + Scalar(0.0880570429714654)*t33 + Scalar(1)
-      - Scalar(3.517454108743546e-05)*t129*t134;
-  const Scalar t136 = Scalar(1)/t135;
-  const Scalar t137 = t33 - Scalar(7.967844191363598e-05)*t130*t134;
-  const Scalar t138 = t136*t137;
-  const Scalar t139 = c5*t25;
-  const Scalar t140 = Scalar(0.24127557252326662)*t131*t134 + t139 - Scalar(6.054)*s5*t22;
-  const Scalar t141 = t136*t140;
-  const Scalar t142 = Scalar(0.006031889313081666)*t132*t134 + t24;
-  const Scalar t143 = t136*t142;
-  const Scalar t144 = Scalar(0.006031889313081666)*t133*t134 + t25;
-  const Scalar t145 = t136*t144;
-  const Scalar t146 = t130*t63;
-  const Scalar t147 = t135*t138;
-  const Scalar t148 = s4*t38 + t28;
-  const Scalar t149 = Scalar(0.0006864178900565322)*c4*t37 + Scalar(0.0013292922408559588)*t148
-      + Scalar(1) - Scalar(0.033758283958942016)*t138*t147 - Scalar(6.093033808953883e-06)*t130*t146
+  const Scalar t126 = t124*t125;
+  const Scalar t127 = t124*t57;
+  const Scalar t128 = t124*t52;
+  const Scalar t129 = t124*t47;
+  const Scalar t130 = t124*t48;
+  const Scalar t131 = t126*t63;
+  const Scalar t132 = Scalar(0.0003053291738489337)*t34 + Scalar(0.0880570429714654)*t33 + Scalar(1)
+      - Scalar(3.517454108743546e-05)*t126*t131;
+  const Scalar t133 = Scalar(1)/t132;
+  const Scalar t134 = t33 - Scalar(7.967844191363598e-05)*t127*t131;
+  const Scalar t135 = t133*t134;
+  const Scalar t136 = c5*t25;
+  const Scalar t137 = Scalar(0.24127557252326662)*t128*t131 + t136 - Scalar(6.054)*s5*t22;
+  const Scalar t138 = t133*t137;
+  const Scalar t139 = Scalar(0.006031889313081666)*t129*t131 + t24;
+  const Scalar t140 = t133*t139;
+  const Scalar t141 = Scalar(0.006031889313081666)*t130*t131 + t25;
+  const Scalar t142 = t133*t141;
+  const Scalar t143 = t127*t63;
+  const Scalar t144 = t132*t135;
+  const Scalar t145 = s4*t38 + t28;
+  const Scalar t146 = Scalar(0.0006864178900565322)*c4*t37 + Scalar(0.0013292922408559588)*t145
+      + Scalar(1) - Scalar(0.033758283958942016)*t135*t144 - Scalar(6.093033808953883e-06)*t127*t143
       - Scalar(6.249335916946727e-05)*t26;
-  const Scalar t150 = Scalar(1)/t149;
-  const Scalar t151 = Scalar(0.048127116853447345)*t131*t146 + t139
-      - Scalar(0.0880570429714654)*t141*t147 - Scalar(31.0896)*s5*t35;
-  const Scalar t152 = t150*t151;
-  const Scalar t153 = Scalar(0.0012031779213361837)*t132*t146 + t37
-      - Scalar(0.0880570429714654)*t143*t147;
-  const Scalar t154 = t150*t153;
-  const Scalar t155 = Scalar(0.0012031779213361837)*t133*t146 + t25
-      - Scalar(0.0880570429714654)*t145*t147;
-  const Scalar t156 = t150*t155;
-  const Scalar t157 = t131*t63;
-  const Scalar t158 = t135*t141;
-  const Scalar t159 = t149*t152;
-  const Scalar t160 = Scalar(0.00020791033745212539)*(c5*c5) + Scalar(0.0012586891829351671)*(s5*s5)
-      + Scalar(1) - Scalar(2.0418754686104183e-09)*t141*t158
-      - Scalar(3.3793060133732214e-06)*t131*t157 - Scalar(8.889583602518345e-09)*t152*t159;
-  const Scalar t161 = Scalar(1)/t160;
-  const Scalar t162 = Scalar(0.024169169178877875)*t143*t158 + Scalar(0.10522377751335715)*t154*t159
-      + t132*t157;
-  const Scalar t163 = t161*t162;
-  const Scalar t164 = c5 - Scalar(0.00040634174986024443)*t133*t157
-      - Scalar(4.2756813881682584e-05)*t156*t159 - Scalar(9.820942496813522e-06)*t145*t158;
-  const Scalar t165 = t161*t164;
-  const Scalar t166 = t132*t63;
-  const Scalar t167 = t135*t143;
-  const Scalar t168 = t149*t154;
-  const Scalar t169 = t160*t163;
-  const Scalar t170 = Scalar(1) - Scalar(2.065405363695653e-12)*t163*t169
-      - Scalar(2.5724779419720854e-06)*t154*t168 - Scalar(5.90880274950806e-07)*t143*t167
-      - Scalar(6.11192166534207e-07)*t132*t166;
-  const Scalar t171 = Scalar(1)/t170;
-  const Scalar t172 = Scalar(0.966766767155115)*t145*t167 + Scalar(4.208951100534287)*t156*t168
-      + t133*t166 - Scalar(0.008316413498085016)*t165*t169;
-  const Scalar t173 = t171*t172;
-  const Scalar t174 = Scalar(1) - Scalar(1.279480317036901e-15)*(t173*t173)*t170
-      - Scalar(2.02384637348119e-09)*(t145*t145)*t135
-      - Scalar(2.0934174014242565e-09)*(t133*t133)*t63
-      - Scalar(4.284503066770416e-08)*(t165*t165)*t160
-      - Scalar(8.81109147560225e-09)*(t156*t156)*t149;
-  const Scalar t175 = Scalar(1)/t174;
+  const Scalar t147 = Scalar(1)/t146;
+  const Scalar t148 = Scalar(0.048127116853447345)*t128*t143 + t136
+      - Scalar(0.0880570429714654)*t138*t144 - Scalar(31.0896)*s5*t35;
+  const Scalar t149 = t147*t148;
+  const Scalar t150 = Scalar(0.0012031779213361837)*t129*t143 + t37
+      - Scalar(0.0880570429714654)*t140*t144;
+  const Scalar t151 = t147*t150;
+  const Scalar t152 = Scalar(0.0012031779213361837)*t130*t143 + t25
+      - Scalar(0.0880570429714654)*t142*t144;
+  const Scalar t153 = t147*t152;
+  const Scalar t154 = t128*t63;
+  const Scalar t155 = t132*t138;
+  const Scalar t156 = t146*t149;
+  const Scalar t157 = Scalar(0.00020791033745212539)*(c5*c5) + Scalar(0.0012586891829351671)*(s5*s5)
+      + Scalar(1) - Scalar(2.0418754686104183e-09)*t138*t155
+      - Scalar(3.3793060133732214e-06)*t128*t154 - Scalar(8.889583602518345e-09)*t149*t156;
+  const Scalar t158 = Scalar(1)/t157;
+  const Scalar t159 = Scalar(0.024169169178877875)*t140*t155 + Scalar(0.10522377751335715)*t151*t156
+      + t129*t154;
+  const Scalar t160 = t158*t159;
+  const Scalar t161 = c5 - Scalar(0.00040634174986024443)*t130*t154
+      - Scalar(4.2756813881682584e-05)*t153*t156 - Scalar(9.820942496813522e-06)*t142*t155;
+  const Scalar t162 = t158*t161;
+  const Scalar t163 = t129*t63;
+  const Scalar t164 = t132*t140;
+  const Scalar t165 = t146*t151;
+  const Scalar t166 = t157*t160;
+  const Scalar t167 = Scalar(1) - Scalar(2.065405363695653e-12)*t160*t166
+      - Scalar(2.5724779419720854e-06)*t151*t165 - Scalar(5.90880274950806e-07)*t140*t164
+      - Scalar(6.11192166534207e-07)*t129*t163;
+  const Scalar t168 = Scalar(1)/t167;
+  const Scalar t169 = Scalar(0.966766767155115)*t142*t164 + Scalar(4.208951100534287)*t153*t165
+      + t130*t163 - Scalar(0.008316413498085016)*t162*t166;
+  const Scalar t170 = t168*t169;
+  const Scalar t171 = Scalar(1) - Scalar(1.279480317036901e-15)*(t170*t170)*t167
+      - Scalar(2.02384637348119e-09)*(t142*t142)*t132
+      - Scalar(2.0934174014242565e-09)*(t130*t130)*t63
+      - Scalar(4.284503066770416e-08)*(t162*t162)*t157
+      - Scalar(8.81109147560225e-09)*(t153*t153)*t146;
+  const Scalar t172 = Scalar(1)/t171;
   // Solve L D L^T qdd = tau - h
-  const Scalar t176 = Scalar(0.21172539104643645)*s2*t126 + c2*t124;
-  const Scalar t177 = Scalar(0.033530225)*t176 + tau_f[0];
-  const Scalar t178 = Scalar(0.6673427991886409)*t120 + Scalar(225.6396779918864)*t97
-      + Scalar(3.3455882352941178)*t95 + Scalar(5244.920258620689)*c2 + t66
-      - Scalar(144.26470588235293)*s2 - Scalar(54.21403735632184)*t93
-      - Scalar(97.24917504789272)*t98 - t67;
-  const Scalar t179 = Scalar(0.006031889313081666)*t129*t177 + tau_f[1] - Scalar(0.0070992)*t178;
-  const Scalar t180 = Scalar(0.0012031779213361837)*t130*t177 + tau_f[2] - Scalar(0.0047376)*t120
-      - Scalar(0.0880570429714654)*t138*t179;
-  const Scalar t181 = Scalar(0.0004)*t114 + tau_f[3] - Scalar(0.00040634174986024443)*t131*t177
-      - Scalar(4.2756813881682584e-05)*t152*t180 - Scalar(9.820942496813522e-06)*t141*t179;
-  const Scalar t182 = Scalar(1.3562844684673424e-06)*t163*t181 + tau_f[4]
-      - Scalar(0.00015766541084384427)*t143*t179 - Scalar(0.0001630852613064091)*t132*t177
-      - Scalar(0.0006864178900565322)*t154*t180 - Scalar(4e-05)*t111;
-  const Scalar t183 = Scalar(3.807102071347994e-08)*t173*t182 + Scalar(4e-05)*t79 + tau_f[5]
-      - Scalar(0.00020791033745212539)*t165*t181 - Scalar(1.015854374650611e-05)*t133*t177
-      - Scalar(4.2756813881682584e-05)*t156*t180 - Scalar(9.820942496813522e-06)*t145*t179;
-  const Scalar t184 = t175*t183;
-  const Scalar t185 = Scalar(3.360772296246501e-08)*t173*t184 + t171*t182;
-  const Scalar t186 = Scalar(1.5228408285391978e-06)*t163*t185 + t161*t181
-      - Scalar(0.00020607455691119687)*t165*t184;
-  const Scalar t187 = t150*t180 - Scalar(0.00020607455691119687)*t156*t184
-      - Scalar(0.00020791033745212539)*t152*t186 - Scalar(0.003747684871325572)*t154*t185;
-  const Scalar t188 = t136*t179 - Scalar(0.00020607455691119687)*t145*t184
-      - Scalar(0.00020791033745212539)*t141*t186 - Scalar(0.003747684871325572)*t143*t185
-      - Scalar(0.3833683578255209)*t138*t187;
-  qdd[0] = Scalar(0.0012861013612280234)*t130*t187 + Scalar(0.0014809709522729763)*t129*t188
-      + Scalar(0.25396359366265275)*t127*t177 - Scalar(0.0009517755178369986)*t132*t185
-      - Scalar(0.0021120662583582637)*t131*t186 - Scalar(5.233543503560641e-05)*t133*t184;
-  qdd[1] = Scalar(0.24552356242033804)*t188;
-  qdd[2] = Scalar(1.0689203470420645)*t187;
-  qdd[3] = Scalar(5.197758436303135)*t186;
-  qdd[4] = Scalar(5.836060905888831)*t185;
-  qdd[5] = Scalar(5.1518639227799214)*t184;
+  const Scalar t173 = c2*t122 + s2*t123;
+  const Scalar t174 = Scalar(0.033530225)*t173 + tau_f[0];
+  const Scalar t175 = t1*t67 - t64;
+  const Scalar t176 = Scalar(0.006031889313081666)*t126*t174 + Scalar(0.0070992)*t69
+      + Scalar(0.384876294)*t95 + Scalar(1.024164)*s2 + tau_f[1] - Scalar(0.6903913435)*t175
+      - Scalar(37.2347379)*c2 - Scalar(4e-05)*t119;
+  const Scalar t177 = Scalar(0.0012031779213361837)*t127*t174 + tau_f[2]
+      - Scalar(0.0880570429714654)*t135*t176 - Scalar(4e-05)*t119;
+  const Scalar t178 = Scalar(0.0004)*t113 + tau_f[3] - Scalar(0.00040634174986024443)*t128*t174
+      - Scalar(4.2756813881682584e-05)*t149*t177 - Scalar(9.820942496813522e-06)*t138*t176;
+  const Scalar t179 = Scalar(1.3562844684673424e-06)*t160*t178 + tau_f[4]
+      - Scalar(0.00015766541084384427)*t140*t176 - Scalar(0.0001630852613064091)*t129*t174
+      - Scalar(0.0006864178900565322)*t151*t177 - Scalar(4e-05)*t110;
+  const Scalar t180 = Scalar(3.807102071347994e-08)*t170*t179 + Scalar(4e-05)*t81 + tau_f[5]
+      - Scalar(0.00020791033745212539)*t162*t178 - Scalar(1.015854374650611e-05)*t130*t174
+      - Scalar(4.2756813881682584e-05)*t153*t177 - Scalar(9.820942496813522e-06)*t142*t176;
+  const Scalar t181 = t172*t180;
+  const Scalar t182 = Scalar(3.360772296246501e-08)*t170*t181 + t168*t179;
+  const Scalar t183 = Scalar(1.5228408285391978e-06)*t160*t182 + t158*t178
+      - Scalar(0.00020607455691119687)*t162*t181;
+  const Scalar t184 = t147*t177 - Scalar(0.00020607455691119687)*t153*t181
+      - Scalar(0.00020791033745212539)*t149*t183 - Scalar(0.003747684871325572)*t151*t182;
+  const Scalar t185 = t133*t176 - Scalar(0.00020607455691119687)*t142*t181
+      - Scalar(0.00020791033745212539)*t138*t183 - Scalar(0.003747684871325572)*t140*t182
+      - Scalar(0.3833683578255209)*t135*t184;
+  qdd[0] = Scalar(0.0012861013612280234)*t127*t184 + Scalar(0.0014809709522729763)*t126*t185
+      + Scalar(0.25396359366265275)*t124*t174 - Scalar(0.0009517755178369986)*t129*t182
+      - Scalar(0.0021120662583582637)*t128*t183 - Scalar(5.233543503560641e-05)*t130*t181;
+  qdd[1] = Scalar(0.24552356242033804)*t185;
+  qdd[2] = Scalar(1.0689203470420645)*t184;
+  qdd[3] = Scalar(5.197758436303135)*t183;
+  qdd[4] = Scalar(5.836060905888831)*t182;
+  qdd[5] = Scalar(5.1518639227799214)*t181;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 464 mul, 266 add, 6 div, 12 sin/cos, 0 sqrt.
+// 464 mul, 262 add, 6 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

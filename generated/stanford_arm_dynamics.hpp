@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      143 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           113 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt
+//   inverse_dynamics:      139 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           110 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  132 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       967 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        819 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     225 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      396 mul, 207 add, 6 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  128 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       944 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        799 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     218 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      392 mul, 205 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -166,7 +166,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 143 mul, 100 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 139 mul, 98 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -259,18 +259,18 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
       - Scalar(125.2905745300503)*t63 - t55;
   const Scalar t65 = c4*t50 + s4*t53;
   const Scalar t66 = Scalar(0.007981446359799037)*t65 + Scalar(2.278702583527481)*t9 - t8;
-  const Scalar t67 = Scalar(797.8102452920916)*t59 + c4*t56 - Scalar(529.1895911612095)*t11
-      - Scalar(798.9285133185722)*qdd[1] - s4*t57;
   // Link 2, inward
-  const Scalar t68 = c2*t61 - s2*t64;
-  const Scalar t69 = t6 - Scalar(0.536544)*t58 - Scalar(0.6)*t7;
-  const Scalar t70 = t66*x.q[2] - t9;
-  const Scalar t71 = c4*t57 + s4*t56 - Scalar(529.1895911612095)*t70 - Scalar(800.4195373538796)*t4
+  const Scalar t67 = t6 - Scalar(0.536544)*t58 - Scalar(0.6)*t7;
+  const Scalar t68 = t66*x.q[2] - t9;
+  const Scalar t69 = c4*t57 + s4*t56 - Scalar(529.1895911612095)*t68 - Scalar(800.4195373538796)*t4
       - Scalar(801.1650493715333)*t2;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t68 - Scalar(0.00536544)*s2*t71
-      - Scalar(0.01)*c2*t69;
-  tau[1] = Scalar(0.018)*qdd[1] + Scalar(0.022662)*t61*x.q[2] - Scalar(0.00536544)*t67
-      - Scalar(0.008)*t59;
+  const Scalar t70 = Scalar(2.8653722061188303)*t67 + t61;
+  const Scalar t71 = t64 - Scalar(1.5373982649598217)*t69;
+  const Scalar t72 = c2*t70 - s2*t71;
+  const Scalar t73 = c4*t56 - s4*t57;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t72;
+  tau[1] = Scalar(0.022662)*t61*x.q[2] + Scalar(2.839335)*t11 + Scalar(4.3046030025)*qdd[1]
+      - Scalar(0.00536544)*t73 - Scalar(4.2886030025)*t59;
   tau[2] = -Scalar(0.022662)*t64;
   tau[3] = Scalar(0.00536544)*t58;
   tau[4] = Scalar(0.0003)*t46;
@@ -278,7 +278,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 143 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt.
+// 139 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -294,7 +294,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 113 mul, 57 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 110 mul, 56 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -332,45 +332,46 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
       - Scalar(9.499338099020386)*s4*t4;
   const Scalar t18 = Scalar(0.2398712749617451)*c4*t12 + c2 - Scalar(0.012270661785424925)*s4*t13;
   // Link 2, inward
-  const Scalar t19 = c2*t15 + s2*t16;
-  const Scalar t20 = Scalar(19.54835681696189)*s4*t12 + Scalar(800.4195373538796)*s2 + c4*t13
+  const Scalar t19 = Scalar(19.54835681696189)*s4*t12 + Scalar(800.4195373538796)*s2 + c4*t13
       - Scalar(4.2236983360171765)*t17*x.q[2] - Scalar(529.1895911612095)*t0;
   // Link 4, outward
-  const Scalar t21 = s4*x.q[2];
+  const Scalar t20 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t22 = c4*c5;
-  const Scalar t23 = c4*s5;
-  const Scalar t24 = Scalar(0.4872187797876195)*t22 + c4*x.q[2];
-  const Scalar t25 = Scalar(0.0004969202040190641)*t23 + Scalar(0.4890768769103561)*s4 + c5*t21;
+  const Scalar t21 = c4*c5;
+  const Scalar t22 = c4*s5;
+  const Scalar t23 = Scalar(0.4872187797876195)*t21 + c4*x.q[2];
+  const Scalar t24 = Scalar(0.0004969202040190641)*t22 + Scalar(0.4890768769103561)*s4 + c5*t20;
   // Link 5, inward
-  const Scalar t26 = Scalar(2.8044197655505076)*t23 + s4;
+  const Scalar t25 = Scalar(2.8044197655505076)*t22 + s4;
   // Link 4, inward
-  const Scalar t27 = Scalar(0.016288333251009042)*s5*t26 + Scalar(32.77856911284724)*c5*t24 + c4;
+  const Scalar t26 = Scalar(0.016288333251009042)*s5*t25 + Scalar(32.77856911284724)*c5*t23 + c4;
   // Link 3, inward
-  const Scalar t28 = Scalar(32.77856911284724)*s4*t25 + Scalar(652.6970873249195) + c4*t27
-      - Scalar(432.329675353392)*x.q[2];
-  const Scalar t29 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
-      - c4*t22;
-  const Scalar t30 = Scalar(1.0945871333333332)*t14 + c2;
-  M[0] = Scalar(0.00536544)*s2*t20 + Scalar(0.006)*c2*t30 + Scalar(0.15344252)*t19
-      + Scalar(0.4802666421);
+  const Scalar t27 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
+      - c4*t21;
+  const Scalar t28 = Scalar(1.0945871333333332)*t14 + c2;
+  const Scalar t29 = Scalar(0.03910259033806275)*t28 + t15;
+  const Scalar t30 = Scalar(0.03496710038390923)*t19 + t16;
+  const Scalar t31 = c2*t29 + s2*t30;
+  const Scalar t32 = t27*x.q[2] - s4*t24;
+  M[0] = Scalar(0.15344252)*t31 + Scalar(0.4802666421);
   M[6] = Scalar(0.43725759)*t18 - Scalar(0.99638)*t15*x.q[2];
-  M[7] = Scalar(0.0065675228)*t28 + Scalar(0.018) - Scalar(0.215274)*t29*x.q[2];
+  M[7] = Scalar(0.0065675228)*c4*t26 + Scalar(4.3046030025) - Scalar(0.215274)*t32
+      - Scalar(2.839335)*x.q[2];
   M[12] = -Scalar(0.99638)*t16;
   M[13] = Scalar(0.022662)*c4 - Scalar(0.215274)*s4*s5;
   M[14] = Scalar(6.47);
   M[18] = Scalar(0.0065675228)*t14;
-  M[19] = Scalar(0.022662)*t21 + Scalar(0.215274)*s5*t24 - Scalar(0.000106974)*c5*t26
+  M[19] = Scalar(0.022662)*t20 + Scalar(0.215274)*s5*t23 - Scalar(0.000106974)*c5*t25
       - Scalar(0.00536544)*s4;
   M[20] = Scalar(0);
   M[21] = Scalar(0.0003)*(c5*c5) + Scalar(0.0065675228) + Scalar(0.1048855356)*(s5*s5);
   M[24] = -Scalar(0.1052855356)*t9;
-  M[25] = Scalar(0.215274)*t25;
+  M[25] = Scalar(0.215274)*t24;
   M[26] = -Scalar(0.215274)*s5;
   M[27] = -Scalar(0.000106974)*c5;
   M[28] = Scalar(0.1052855356);
   M[30] = Scalar(0.0003)*t5;
-  M[31] = -Scalar(0.0003)*t23;
+  M[31] = -Scalar(0.0003)*t22;
   M[32] = Scalar(0);
   M[33] = Scalar(0.0003)*c5;
   M[34] = Scalar(0);
@@ -393,7 +394,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 113 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt.
+// 110 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -454,7 +455,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 132 mul, 80 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 128 mul, 79 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -540,16 +541,18 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t55 = c4*t41 + s4*t44;
   const Scalar t56 = Scalar(0.007981446359799037)*t55 + Scalar(2.278702583527481)*t17
       - Scalar(2)*t15;
-  const Scalar t57 = Scalar(797.8102452920916)*t50 + c4*t47 - Scalar(529.1895911612095)*t19
-      - s4*t48;
   // Link 2, inward
-  const Scalar t58 = c2*t51 - s2*t54;
-  const Scalar t59 = Scalar(1.6)*t16 - Scalar(0.536544)*t49;
-  const Scalar t60 = t56*x.q[2] - t17;
-  const Scalar t61 = c4*t48 + s4*t47 - Scalar(1601.584586725413)*t15
-      - Scalar(529.1895911612095)*t60;
-  v[0] = -Scalar(0.003489948)*t58 - Scalar(0.00536544)*s2*t61 - Scalar(0.01)*c2*t59;
-  v[1] = Scalar(0.022662)*t51*x.q[2] - Scalar(0.00536544)*t57 - Scalar(0.008)*t50;
+  const Scalar t57 = Scalar(2.982048070614898)*t16 - t49;
+  const Scalar t58 = t56*x.q[2] - t17;
+  const Scalar t59 = c4*t48 + s4*t47 - Scalar(1601.584586725413)*t15
+      - Scalar(529.1895911612095)*t58;
+  const Scalar t60 = Scalar(1.5373982649598217)*t57 + t51;
+  const Scalar t61 = t54 - Scalar(1.5373982649598217)*t59;
+  const Scalar t62 = c2*t60 - s2*t61;
+  const Scalar t63 = c4*t47 - s4*t48;
+  v[0] = -Scalar(0.003489948)*t62;
+  v[1] = Scalar(0.022662)*t51*x.q[2] + Scalar(2.839335)*t19 - Scalar(0.00536544)*t63
+      - Scalar(4.2886030025)*t50;
   v[2] = -Scalar(0.022662)*t54;
   v[3] = Scalar(0.00536544)*t49;
   v[4] = Scalar(0.0003)*t37;
@@ -557,7 +560,7 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 132 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
+// 128 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -574,7 +577,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 967 mul, 645 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 944 mul, 645 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -646,8 +649,8 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t51 = t1*t7;
   const Scalar t52 = (t7*t7);
   const Scalar t53 = t41 - t52;
-  const Scalar t54 = t51 - Scalar(0.0010160370025225005)*t53;
-  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - Scalar(984.2161235440387)*t54;
+  const Scalar t54 = Scalar(984.2161235440387)*t51 - t53;
+  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - t54;
   const Scalar t56 = t1*t4;
   const Scalar t57 = Scalar(0.267435)*t48 + t56;
   const Scalar t58 = t47 - Scalar(3.1637583103092175)*t48;
@@ -663,16 +666,16 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t65 = Scalar(2.8044197655505076)*t63 + t59;
   // Link 4, inward
   const Scalar t66 = c5*t48;
-  const Scalar t67 = Scalar(9.499338099020386)*t66 + t36;
-  const Scalar t68 = Scalar(0.10527049248864238)*t67 + s5*t50;
+  const Scalar t67 = Scalar(0.10527049248864238)*t36 + t66;
+  const Scalar t68 = s5*t50 + t67;
   const Scalar t69 = t51 - Scalar(0.10527049248864238)*t39;
   const Scalar t70 = s5*t57;
   const Scalar t71 = Scalar(0.07455120176537246)*t70 + t42;
   const Scalar t72 = c5*t64 - Scalar(50.15648662291772)*t71;
   const Scalar t73 = Scalar(50.15648662291772)*t36 + t65;
   const Scalar t74 = c5*t57;
-  const Scalar t75 = Scalar(0.07455120176537246)*t74 + t45;
-  const Scalar t76 = Scalar(0.267435)*s5*t64 + Scalar(13.4136)*t75;
+  const Scalar t75 = Scalar(13.4136)*t45 + t74;
+  const Scalar t76 = Scalar(0.267435)*s5*t64 + t75;
   const Scalar t77 = c4*t68 - s4*t69;
   // Link 3, inward
   const Scalar t78 = Scalar(1) - Scalar(0.21605612316586043)*t77;
@@ -684,7 +687,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t84 = c4*t72 + s4*t73 - Scalar(40015.358895619494)*t31;
   // Link 2, inward
   const Scalar t85 = t79*x.q[2];
-  const Scalar t86 = Scalar(0.03716194245473211)*t25 + t85 - Scalar(0.0004969202040190641)*t84;
+  const Scalar t86 = Scalar(26.90925)*t85 + t25 - Scalar(0.01337175)*t84;
   const Scalar t87 = c2*t79 + s2*t83;
   const Scalar t88 = t78*x.q[2];
   const Scalar t89 = Scalar(4087.5127601099334) + s4*t72 - Scalar(9314.22588666405)*t88 - c4*t73;
@@ -702,7 +705,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t100 = s4*t16;
   // Link 5, inward
   const Scalar t101 = t93 - t99;
-  const Scalar t102 = t100 - Scalar(0.0010160370025225005)*t101;
+  const Scalar t102 = Scalar(984.2161235440387)*t100 - t101;
   // Link 5, outward
   const Scalar t103 = s4*t15;
   const Scalar t104 = Scalar(0.267435)*t96 + t103;
@@ -715,26 +718,26 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t109 = c6*t107 - s6*t108;
   const Scalar t110 = c6*t108 + s6*t107;
   // Link 5, inward
-  const Scalar t111 = Scalar(2.8044197655505076)*t109 - Scalar(984.2161235440387)*t102;
+  const Scalar t111 = Scalar(2.8044197655505076)*t109 - t102;
   const Scalar t112 = Scalar(2.8044197655505076)*t110 + t106;
   // Link 4, inward
   const Scalar t113 = c5*t96;
-  const Scalar t114 = Scalar(9.499338099020386)*t113 + t91;
-  const Scalar t115 = Scalar(0.10527049248864238)*t114 - s5*t98;
+  const Scalar t114 = Scalar(0.10527049248864238)*t91 + t113;
+  const Scalar t115 = t114 - s5*t98;
   const Scalar t116 = t100 - Scalar(0.10527049248864238)*t92;
   const Scalar t117 = s5*t104;
   const Scalar t118 = t94 - Scalar(0.017650692789691995)*t117;
   const Scalar t119 = c5*t111 - Scalar(211.84586908968535)*t118;
   const Scalar t120 = Scalar(0.019937600644122384)*t112 + t91;
   const Scalar t121 = c5*t104;
-  const Scalar t122 = t91 - Scalar(0.060905764956004416)*t121;
-  const Scalar t123 = -Scalar(0.267435)*s5*t111 - Scalar(16.418807)*t122;
+  const Scalar t122 = Scalar(16.418807)*t91 - t121;
+  const Scalar t123 = -Scalar(0.267435)*s5*t111 - t122;
   const Scalar t124 = c4*t115 + s4*t116;
   const Scalar t125 = c4*t116 - s4*t115;
   // Link 3, inward
   const Scalar t126 = s5*t96;
-  const Scalar t127 = t14 - Scalar(0.0332726429675425)*t126;
-  const Scalar t128 = c5*t98 - Scalar(30.054720960264593)*t127;
+  const Scalar t127 = Scalar(30.054720960264593)*t14 - t126;
+  const Scalar t128 = c5*t98 - t127;
   const Scalar t129 = c4*t119 - Scalar(50.15648662291772)*s4*t120;
   const Scalar t130 = t125*x.q[2];
   const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
@@ -848,7 +851,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 1, inward
   const Scalar t214 = c2*t206 + s2*t213;
   const Scalar t215 = Scalar(40)*t25 + Scalar(8.72487)*t212 + t90 - Scalar(13.4136)*t214 - t136;
-  const Scalar t216 = t25 - Scalar(26.90925)*t86;
+  const Scalar t216 = t25 - t86;
   const Scalar t217 = Scalar(0.10527049248864238)*t207*x.q[2] + t131
       - Scalar(0.02492377156553973)*t211 - Scalar(0.03716194245473211)*t216;
   const Scalar t218 = Scalar(0.10527049248864238)*t209 + t128 + t83;
@@ -862,8 +865,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t223 = Scalar(0.154)*s4*t221 + t34;
   const Scalar t224 = Scalar(6.4935064935064934)*t46 + c5*t222;
   // Link 5, inward
-  const Scalar t225 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t223
-      - Scalar(984.2161235440387)*t54;
+  const Scalar t225 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t223 - t54;
   const Scalar t226 = Scalar(2.8044197655505076)*t63 + Scalar(309.90891244601494)*t224 + t56
       - Scalar(980.4768971899714)*t48;
   // Link 4, inward
@@ -878,9 +880,9 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t232 = c4*t228 - Scalar(0.019937600644122384)*s4*t227
       - Scalar(40.122338522096975)*t231*x.q[2] - Scalar(81.49519703882626)*t221;
   // Link 1, inward
-  const Scalar t233 = t87 - Scalar(0.01206556573205588)*t90;
-  const Scalar t234 = Scalar(6.178840132402934)*t233 + c2*t229 - s2*t232;
-  const Scalar t235 = Scalar(0.0004969202040190641)*t84 - Scalar(0.0004969202040190641)*t230;
+  const Scalar t233 = Scalar(82.88049)*t87 - t90;
+  const Scalar t234 = Scalar(0.07455120176537246)*t233 + c2*t229 - s2*t232;
+  const Scalar t235 = t84 - t230;
   const Scalar t236 = t76 - Scalar(13.4136)*t229;
   const Scalar t237 = t65 - t226;
   // Link 4, outward
@@ -930,355 +932,358 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t271 = Scalar(43.96699320448327) + c4*t258 - s4*t261;
   const Scalar t272 = Scalar(17.8848)*s4*t266 + c4*t265 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t273 = c2*t269 - Scalar(9.499338099020386)*s2*t270;
-  const Scalar t274 = Scalar(1457.5253) + s4*t265 - Scalar(17.8848)*c4*t266
+  const Scalar t273 = Scalar(1457.5253) + s4*t265 - Scalar(17.8848)*c4*t266
       - Scalar(75.54)*t271*x.q[2];
   // Link 1, inward
-  const Scalar t275 = Scalar(3.7392263540673434)*t90 + Scalar(32.62426383981154)*t273 + c2*t268
-      + t158 - Scalar(2.8044197655505076)*s2*t274;
-  const Scalar t276 = Scalar(0.013238019592268996)*t272 + t269*x.q[2]
+  const Scalar t274 = Scalar(32.62426383981154)*t269 + t268;
+  const Scalar t275 = Scalar(0.00904917429904191)*t273 + t270;
+  const Scalar t276 = Scalar(3.7392263540673434)*t90 + c2*t274 + t158
+      - Scalar(309.90891244601494)*s2*t275;
+  const Scalar t277 = Scalar(0.013238019592268996)*t272 + t269*x.q[2]
       - Scalar(0.3530138557938399)*t216 - t154;
-  const Scalar t277 = t147 + t83 - t270;
-  const Scalar t278 = Scalar(3.7392263540673434)*t76 + t148 + t268;
-  const Scalar t279 = Scalar(2.8044197655505076)*t143 + t65 - t256;
+  const Scalar t278 = t147 + t83 - t270;
+  const Scalar t279 = Scalar(3.7392263540673434)*t76 + t148 + t268;
+  const Scalar t280 = Scalar(2.8044197655505076)*t143 + t65 - t256;
   // Link 5, outward
-  const Scalar t280 = Scalar(1) - t1;
-  const Scalar t281 = (t280*t280);
-  const Scalar t282 = t281 + t49;
+  const Scalar t281 = Scalar(1) - t1;
+  const Scalar t282 = (t281*t281);
+  const Scalar t283 = t282 + t49;
   // Link 6, outward
-  const Scalar t283 = c6*t280 + t11;
-  const Scalar t284 = t283*t7;
-  const Scalar t285 = t8 - s6*t280;
-  const Scalar t286 = t285*t7;
+  const Scalar t284 = c6*t281 + t11;
+  const Scalar t285 = t284*t7;
+  const Scalar t286 = t8 - s6*t281;
+  const Scalar t287 = t286*t7;
   // Link 5, inward
-  const Scalar t287 = t280*t7;
-  const Scalar t288 = t281 - t52;
-  const Scalar t289 = Scalar(717.58)*t35 + c6*t284 - Scalar(0.35658)*t288 - Scalar(349.618452)*t7
-      - Scalar(350.9517853333333)*t287 - s6*t286;
-  const Scalar t290 = t280*t4;
-  const Scalar t291 = Scalar(1.3333333333333333)*t290 + t4 - Scalar(0.35658)*t48;
-  const Scalar t292 = c6*t286 + s6*t284;
-  const Scalar t293 = Scalar(2.8044197655505076)*t292 + Scalar(309.90891244601494)*t58 + t4 - t290;
+  const Scalar t288 = t281*t7;
+  const Scalar t289 = t282 - t52;
+  const Scalar t290 = Scalar(717.58)*t35 + c6*t285 - Scalar(0.35658)*t289 - Scalar(349.618452)*t7
+      - Scalar(350.9517853333333)*t288 - s6*t287;
+  const Scalar t291 = t281*t4;
+  const Scalar t292 = Scalar(1.3333333333333333)*t291 + t4 - Scalar(0.35658)*t48;
+  const Scalar t293 = c6*t287 + s6*t285;
+  const Scalar t294 = Scalar(2.8044197655505076)*t293 + Scalar(309.90891244601494)*t58 + t4 - t291;
   // Link 4, inward
-  const Scalar t294 = Scalar(0.10527049248864238)*t67 + s5*t282;
-  const Scalar t295 = Scalar(0.10527049248864238)*t39 + t287 + t7;
-  const Scalar t296 = Scalar(17.8848)*t42 + c5*t289 - s5*t291;
-  const Scalar t297 = Scalar(0.019937600644122384)*t293 + t36;
-  const Scalar t298 = c5*t291 + s5*t289 - Scalar(17.8848)*t45;
+  const Scalar t295 = s5*t283 + t67;
+  const Scalar t296 = Scalar(0.10527049248864238)*t39 + t288 + t7;
+  const Scalar t297 = Scalar(17.8848)*t42 + c5*t290 - s5*t292;
+  const Scalar t298 = Scalar(0.019937600644122384)*t294 + t36;
+  const Scalar t299 = c5*t292 + s5*t290 - Scalar(17.8848)*t45;
   // Link 3, inward
-  const Scalar t299 = Scalar(13.189400484963349)*t29 + c4*t295 - s4*t294;
-  const Scalar t300 = c5*t282 - t82;
-  const Scalar t301 = Scalar(4.628427027880747) - c4*t294 - s4*t295;
-  const Scalar t302 = Scalar(14268.676675)*t31 + c4*t296 - Scalar(17.8848)*s4*t297;
+  const Scalar t300 = Scalar(13.189400484963349)*t29 + c4*t296 - s4*t295;
+  const Scalar t301 = c5*t283 - t82;
+  const Scalar t302 = Scalar(4.628427027880747) - c4*t295 - s4*t296;
+  const Scalar t303 = Scalar(14268.676675)*t31 + c4*t297 - Scalar(17.8848)*s4*t298;
   // Link 2, inward
-  const Scalar t303 = c2*t299 - s2*t300;
-  const Scalar t304 = Scalar(1457.5253) - Scalar(17.8848)*c4*t297 - Scalar(717.58)*t301*x.q[2]
-      - s4*t296;
+  const Scalar t304 = c2*t300 - s2*t301;
+  const Scalar t305 = Scalar(1457.5253) - Scalar(17.8848)*c4*t298 - Scalar(717.58)*t302*x.q[2]
+      - s4*t297;
   // Link 1, inward
-  const Scalar t305 = Scalar(0.35658)*t167 + Scalar(1.3333333333333333)*t90 + Scalar(110.50732)*t303
-      + c2*t298 - s2*t304;
-  const Scalar t306 = t299*x.q[2] - Scalar(0.001393572842052454)*t302
+  const Scalar t306 = Scalar(0.35658)*t167 + Scalar(1.3333333333333333)*t90 + Scalar(110.50732)*t304
+      + c2*t299 - s2*t305;
+  const Scalar t307 = t300*x.q[2] - Scalar(0.001393572842052454)*t303
       - Scalar(0.03716194245473211)*t216 - t161;
-  const Scalar t307 = c5 + t83 - t300;
-  const Scalar t308 = Scalar(2.8044197655505076)*t298 + Scalar(3.7392263540673434)*t76 + s5;
-  const Scalar t309 = t65 - t293;
+  const Scalar t308 = c5 + t83 - t301;
+  const Scalar t309 = Scalar(2.8044197655505076)*t299 + Scalar(3.7392263540673434)*t76 + s5;
+  const Scalar t310 = t65 - t294;
   // Link 6, outward
-  const Scalar t310 = Scalar(1) + t7;
-  const Scalar t311 = t13*t310;
-  const Scalar t312 = t10*t310;
+  const Scalar t311 = Scalar(1) + t7;
+  const Scalar t312 = t13*t311;
+  const Scalar t313 = t10*t311;
   // Link 5, inward
-  const Scalar t313 = Scalar(0.35658)*t55 + c6*t311 + s6*t312;
-  const Scalar t314 = Scalar(0.35658)*t59 + c6*t312 - s6*t311;
+  const Scalar t314 = Scalar(0.35658)*t55 + c6*t312 + s6*t313;
+  const Scalar t315 = Scalar(0.35658)*t59 + c6*t313 - s6*t312;
   // Link 4, inward
-  const Scalar t315 = c5*t313 - Scalar(17.8848)*t71;
-  const Scalar t316 = Scalar(17.8848)*t36 + t314;
-  const Scalar t317 = Scalar(0.75)*s5*t313 + Scalar(13.4136)*t75;
+  const Scalar t316 = c5*t314 - Scalar(17.8848)*t71;
+  const Scalar t317 = Scalar(17.8848)*t36 + t315;
+  const Scalar t318 = Scalar(0.75)*s5*t314 + t75;
   // Link 3, inward
-  const Scalar t318 = c4*t315 + s4*t316 - Scalar(14268.676675)*t31;
+  const Scalar t319 = c4*t316 + s4*t317 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t319 = Scalar(1457.5253) + s4*t315 - Scalar(3321.266666666667)*t88 - c4*t316;
+  const Scalar t320 = Scalar(1457.5253) + s4*t316 - Scalar(3321.266666666667)*t88 - c4*t317;
   // Link 1, inward
-  const Scalar t320 = Scalar(0.75)*s2*t319 + Scalar(82.88049)*t233 + c2*t317;
-  const Scalar t321 = Scalar(0.0004969202040190641)*t84 - Scalar(0.001393572842052454)*t318;
-  const Scalar t322 = t76 - t317;
-  const Scalar t323 = t65 - Scalar(2.8044197655505076)*t314;
+  const Scalar t321 = Scalar(0.75)*s2*t320 + c2*t318 + t233;
+  const Scalar t322 = Scalar(0.0004969202040190641)*t84 - Scalar(0.001393572842052454)*t319;
+  const Scalar t323 = t76 - t318;
+  const Scalar t324 = t65 - Scalar(2.8044197655505076)*t315;
   // Link 5, outward
-  const Scalar t324 = Scalar(0.5)*t95 + t165;
+  const Scalar t325 = Scalar(0.5)*t95 + t165;
   // Link 5, inward
-  const Scalar t325 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.24453843845517806)*t102;
-  const Scalar t326 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t324
+  const Scalar t326 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.00024846010200953205)*t102;
+  const Scalar t327 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t325
       - Scalar(980.4768971899714)*t96;
   // Link 4, inward
-  const Scalar t327 = c5*t325 - Scalar(0.05263524624432119)*t118;
-  const Scalar t328 = Scalar(0.019937600644122384)*t326 + t91;
-  const Scalar t329 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t325 + t91
+  const Scalar t328 = c5*t326 - Scalar(0.05263524624432119)*t118;
+  const Scalar t329 = Scalar(0.019937600644122384)*t327 + t91;
+  const Scalar t330 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t326 + t91
       - Scalar(0.060905764956004416)*t121;
   // Link 3, inward
-  const Scalar t330 = Scalar(1) - Scalar(0.01663632148377125)*t125;
-  const Scalar t331 = Scalar(1058.379182322419) + s4*t328 - Scalar(80.24467704419395)*c4*t327;
+  const Scalar t331 = Scalar(1) - Scalar(0.01663632148377125)*t125;
+  const Scalar t332 = Scalar(1058.379182322419) + s4*t329 - Scalar(80.24467704419395)*c4*t328;
   // Link 2, inward
-  const Scalar t332 = c2*t330 - Scalar(0.01663632148377125)*t132;
-  const Scalar t333 = Scalar(80.24467704419395)*s4*t327 + c4*t328 - Scalar(40.122338522096975)*t134;
+  const Scalar t333 = Scalar(80.24467704419395)*s4*t328 + c4*t329 - Scalar(40.122338522096975)*t134;
   // Link 1, inward
-  const Scalar t334 = Scalar(0.060905764956004416)*t136 + Scalar(0.8169655688138608)*s2*t333
-      + c2*t329 - Scalar(303.4264304343184)*t332;
-  const Scalar t335 = Scalar(0.01663632148377125)*t131 + t330*x.q[2]
-      - Scalar(0.00041463987635239567)*t331;
-  const Scalar t336 = Scalar(16.418807)*t329 + t123;
-  const Scalar t337 = t112 - t326;
+  const Scalar t334 = t330 - Scalar(303.4264304343184)*t331;
+  const Scalar t335 = Scalar(0.060905764956004416)*t136 + Scalar(0.8169655688138608)*s2*t333
+      + Scalar(5.047899643378474)*t132 + c2*t334;
+  const Scalar t336 = Scalar(0.01663632148377125)*t131 + t331*x.q[2]
+      - Scalar(0.00041463987635239567)*t332;
+  const Scalar t337 = Scalar(16.418807)*t330 + t123;
+  const Scalar t338 = t112 - t327;
   // Link 5, outward
-  const Scalar t338 = s5 + t15;
-  const Scalar t339 = t16 - c5;
-  const Scalar t340 = t338*t339;
-  const Scalar t341 = c4 + t340;
-  const Scalar t342 = (t338*t338) + t93;
+  const Scalar t339 = s5 + t15;
+  const Scalar t340 = t16 - c5;
+  const Scalar t341 = t339*t340;
+  const Scalar t342 = c4 + t341;
+  const Scalar t343 = (t339*t339) + t93;
   // Link 6, outward
-  const Scalar t343 = s6*t338 + t21;
-  const Scalar t344 = t339*t343;
-  const Scalar t345 = c6*t338 - t18;
-  const Scalar t346 = t339*t345;
+  const Scalar t344 = s6*t339 + t21;
+  const Scalar t345 = t340*t344;
+  const Scalar t346 = c6*t339 - t18;
+  const Scalar t347 = t340*t346;
   // Link 5, inward
-  const Scalar t347 = s4*t339;
-  const Scalar t348 = c6*t344 - s6*t346;
-  const Scalar t349 = Scalar(2.8044197655505076)*t348 + t93 - (t339*t339)
-      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t347;
-  const Scalar t350 = s4*t338;
-  const Scalar t351 = Scalar(3.7392263540673434)*t350 + t341 - Scalar(2.8044197655505076)*t159;
-  const Scalar t352 = c6*t346 + s6*t344;
-  const Scalar t353 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t340
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t352 - t159 - t350;
+  const Scalar t348 = s4*t340;
+  const Scalar t349 = c6*t345 - s6*t347;
+  const Scalar t350 = Scalar(2.8044197655505076)*t349 + t93 - (t340*t340)
+      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t348;
+  const Scalar t351 = s4*t339;
+  const Scalar t352 = Scalar(3.7392263540673434)*t351 + t342 - Scalar(2.8044197655505076)*t159;
+  const Scalar t353 = c6*t347 + s6*t345;
+  const Scalar t354 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t341
+      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t353 - t159 - t351;
   // Link 4, inward
-  const Scalar t354 = Scalar(0.10527049248864238)*t91 + c5*t341 - s5*t342;
-  const Scalar t355 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t347;
-  const Scalar t356 = c5*t349 + s5*t351;
-  const Scalar t357 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
-      - Scalar(0.019937600644122384)*t356;
-  const Scalar t358 = t91 - Scalar(0.019937600644122384)*t353;
-  const Scalar t359 = c5*t351 - Scalar(61.393635836745375)*t91 - s5*t349;
-  const Scalar t360 = c4*t355 + s4*t354;
+  const Scalar t355 = Scalar(0.10527049248864238)*t91 + c5*t342 - s5*t343;
+  const Scalar t356 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t348;
+  const Scalar t357 = c5*t350 + s5*t352;
+  const Scalar t358 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
+      - Scalar(0.019937600644122384)*t357;
+  const Scalar t359 = t91 - Scalar(0.019937600644122384)*t354;
+  const Scalar t360 = c5*t352 - Scalar(61.393635836745375)*t91 - s5*t350;
+  const Scalar t361 = c4*t356 + s4*t355;
   // Link 3, inward
-  const Scalar t361 = Scalar(0.21054098497728477)*s4 + c5*t342 + s5*t341
+  const Scalar t362 = Scalar(0.21054098497728477)*s4 + c5*t343 + s5*t342
       - Scalar(30.054720960264593)*t14;
-  const Scalar t362 = c4*t354 - s4*t355;
-  const Scalar t363 = c4*t357 + s4*t358;
+  const Scalar t363 = c4*t355 - s4*t356;
+  const Scalar t364 = c4*t358 + s4*t359;
   // Link 2, inward
-  const Scalar t364 = Scalar(9.499338099020386)*c2*t360 - Scalar(9.499338099020386)*s2*t361;
-  const Scalar t365 = c4*t358 - Scalar(40.122338522096975)*t362*x.q[2] - s4*t357;
+  const Scalar t365 = c4*t359 - Scalar(40.122338522096975)*t363*x.q[2] - s4*t358;
   // Link 1, inward
-  const Scalar t366 = Scalar(32.62426383981154)*t364 + c2*t359 + t158
-      - Scalar(3.7392263540673434)*t136 - Scalar(50.15648662291772)*s2*t365;
-  const Scalar t367 = Scalar(9.499338099020386)*t131 + Scalar(9.499338099020386)*t360*x.q[2]
-      - Scalar(0.23675933280381256)*t363 - t154;
-  const Scalar t368 = t128 + t147 - t361;
-  const Scalar t369 = Scalar(3.7392263540673434)*t123 - t148 - t359;
-  const Scalar t370 = t112 + t353 - Scalar(2.8044197655505076)*t143;
+  const Scalar t366 = Scalar(309.90891244601494)*t361 + t360;
+  const Scalar t367 = Scalar(0.16184267250350476)*t365 + t362;
+  const Scalar t368 = c2*t366 + t158 - Scalar(3.7392263540673434)*t136
+      - Scalar(309.90891244601494)*s2*t367;
+  const Scalar t369 = Scalar(9.499338099020386)*t131 + Scalar(9.499338099020386)*t361*x.q[2]
+      - Scalar(0.23675933280381256)*t364 - t154;
+  const Scalar t370 = t128 + t147 - t362;
+  const Scalar t371 = Scalar(3.7392263540673434)*t123 - t148 - t360;
+  const Scalar t372 = t112 + t354 - Scalar(2.8044197655505076)*t143;
   // Link 5, outward
-  const Scalar t371 = Scalar(1) + s4;
-  const Scalar t372 = (t371*t371);
-  const Scalar t373 = t372 + t97;
+  const Scalar t373 = Scalar(1) + s4;
+  const Scalar t374 = (t373*t373);
+  const Scalar t375 = t374 + t97;
   // Link 6, outward
-  const Scalar t374 = c6*t371 + t20;
-  const Scalar t375 = t16*t374;
-  const Scalar t376 = t17 - s6*t371;
+  const Scalar t376 = c6*t373 + t20;
   const Scalar t377 = t16*t376;
+  const Scalar t378 = t17 - s6*t373;
+  const Scalar t379 = t16*t378;
   // Link 5, inward
-  const Scalar t378 = t16*t371;
-  const Scalar t379 = t372 - t99;
-  const Scalar t380 = Scalar(0.35658)*t379 + c6*t375 - Scalar(349.618452)*t16
-      - Scalar(350.9517853333333)*t378 - s6*t377;
-  const Scalar t381 = t15*t371;
-  const Scalar t382 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t381 + t15;
-  const Scalar t383 = c6*t377 + s6*t375;
-  const Scalar t384 = Scalar(2.8044197655505076)*t383 + t381 - Scalar(2012.3955353637332)*t105
+  const Scalar t380 = t16*t373;
+  const Scalar t381 = t374 - t99;
+  const Scalar t382 = Scalar(0.35658)*t381 + c6*t377 - Scalar(349.618452)*t16
+      - Scalar(350.9517853333333)*t380 - s6*t379;
+  const Scalar t383 = t15*t373;
+  const Scalar t384 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t383 + t15;
+  const Scalar t385 = c6*t379 + s6*t377;
+  const Scalar t386 = Scalar(2.8044197655505076)*t385 + t383 - Scalar(2012.3955353637332)*t105
       - t15;
   // Link 4, inward
-  const Scalar t385 = Scalar(0.10527049248864238)*t114 - s5*t373;
-  const Scalar t386 = t16 + t378 - Scalar(0.10527049248864238)*t92;
-  const Scalar t387 = c5*t380 + s5*t382 - Scalar(75.54)*t94;
-  const Scalar t388 = Scalar(0.019937600644122384)*t384 + t91;
-  const Scalar t389 = c5*t382 - Scalar(21.891742666666666)*t91 - s5*t380;
-  const Scalar t390 = c4*t386 - s4*t385;
+  const Scalar t387 = t114 - s5*t375;
+  const Scalar t388 = t16 + t380 - Scalar(0.10527049248864238)*t92;
+  const Scalar t389 = c5*t382 + s5*t384 - Scalar(75.54)*t94;
+  const Scalar t390 = Scalar(0.019937600644122384)*t386 + t91;
+  const Scalar t391 = c5*t384 - Scalar(21.891742666666666)*t91 - s5*t382;
+  const Scalar t392 = c4*t388 - s4*t387;
   // Link 3, inward
-  const Scalar t391 = c5*t373 - Scalar(30.054720960264593)*t127;
-  const Scalar t392 = c4*t385 + s4*t386;
-  const Scalar t393 = c4*t387 - Scalar(17.8848)*s4*t388;
+  const Scalar t393 = c5*t375 - t127;
+  const Scalar t394 = c4*t387 + s4*t388;
+  const Scalar t395 = c4*t389 - Scalar(17.8848)*s4*t390;
   // Link 2, inward
-  const Scalar t394 = c2*t390 + s2*t391;
-  const Scalar t395 = Scalar(17.8848)*c4*t388 + s4*t387 - Scalar(717.58)*t392*x.q[2];
+  const Scalar t396 = c2*t392 + s2*t393;
+  const Scalar t397 = Scalar(17.8848)*c4*t390 + s4*t389 - Scalar(717.58)*t394*x.q[2];
   // Link 1, inward
-  const Scalar t396 = Scalar(0.35658)*t167 + c2*t389 - Scalar(1.3333333333333333)*t136
-      - Scalar(110.50732)*t394 - s2*t395;
-  const Scalar t397 = t161 + t390*x.q[2] - Scalar(0.001393572842052454)*t393 - t131;
-  const Scalar t398 = c5 + t128 - t391;
-  const Scalar t399 = Scalar(2.8044197655505076)*t389 + s5 - Scalar(3.7392263540673434)*t123;
-  const Scalar t400 = t112 - t384;
+  const Scalar t398 = Scalar(0.35658)*t167 + c2*t391 - Scalar(1.3333333333333333)*t136
+      - Scalar(110.50732)*t396 - s2*t397;
+  const Scalar t399 = t161 + t392*x.q[2] - Scalar(0.001393572842052454)*t395 - t131;
+  const Scalar t400 = c5 + t128 - t393;
+  const Scalar t401 = Scalar(2.8044197655505076)*t391 + s5 - Scalar(3.7392263540673434)*t123;
+  const Scalar t402 = t112 - t386;
   // Link 6, outward
-  const Scalar t401 = Scalar(1) - t16;
-  const Scalar t402 = t22*t401;
-  const Scalar t403 = t19*t401;
+  const Scalar t403 = Scalar(1) - t16;
+  const Scalar t404 = t22*t403;
+  const Scalar t405 = t19*t403;
   // Link 5, inward
-  const Scalar t404 = Scalar(350.9517853333333)*t102 + c6*t402 - s6*t403;
-  const Scalar t405 = c6*t403 + s6*t402 - Scalar(0.35658)*t106;
+  const Scalar t406 = Scalar(0.35658)*t102 + c6*t404 - s6*t405;
+  const Scalar t407 = c6*t405 + s6*t404 - Scalar(0.35658)*t106;
   // Link 4, inward
-  const Scalar t406 = Scalar(75.54)*t118 + c5*t404;
-  const Scalar t407 = t91 - Scalar(0.055913401324029346)*t405;
-  const Scalar t408 = Scalar(0.75)*s5*t404 - Scalar(16.418807)*t122;
+  const Scalar t408 = Scalar(75.54)*t118 + c5*t406;
+  const Scalar t409 = t91 - Scalar(0.055913401324029346)*t407;
+  const Scalar t410 = Scalar(0.75)*s5*t406 - t122;
   // Link 3, inward
-  const Scalar t409 = Scalar(17.8848)*s4*t407 + c4*t406;
+  const Scalar t411 = Scalar(17.8848)*s4*t409 + c4*t408;
   // Link 2, inward
-  const Scalar t410 = c4*t407 - Scalar(0.055913401324029346)*s4*t406
+  const Scalar t412 = c4*t409 - Scalar(0.055913401324029346)*s4*t408
       - Scalar(40.122338522096975)*t134;
   // Link 1, inward
-  const Scalar t411 = c2*t408 - Scalar(13.4136)*s2*t410 - Scalar(82.88049)*t133 - t136;
-  const Scalar t412 = Scalar(0.001393572842052454)*t409 + t130 - t131;
-  const Scalar t413 = t123 - t408;
-  const Scalar t414 = Scalar(2.8044197655505076)*t405 + t112;
+  const Scalar t413 = c2*t410 - Scalar(13.4136)*s2*t412 - Scalar(82.88049)*t133 - t136;
+  const Scalar t414 = Scalar(0.001393572842052454)*t411 + t130 - t131;
+  const Scalar t415 = t123 - t410;
+  const Scalar t416 = Scalar(2.8044197655505076)*t407 + t112;
   // Link 5, outward
-  const Scalar t415 = Scalar(1) + t138;
+  const Scalar t417 = Scalar(1) + t138;
   // Link 6, outward
-  const Scalar t416 = c6 + t24;
-  const Scalar t417 = c5*t416;
-  const Scalar t418 = t23 - s6;
+  const Scalar t418 = c6 + t24;
   const Scalar t419 = c5*t418;
+  const Scalar t420 = t23 - s6;
+  const Scalar t421 = c5*t420;
   // Link 5, inward
-  const Scalar t420 = c6*t417 - s6*t419;
-  const Scalar t421 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t420
+  const Scalar t422 = c6*t419 - s6*t421;
+  const Scalar t423 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t422
       - t139;
-  const Scalar t422 = t137 - Scalar(6.5436461196178515)*s5;
-  const Scalar t423 = c6*t419 + s6*t417 - Scalar(349.618452)*t137;
-  const Scalar t424 = s5*t415 + t144;
-  const Scalar t425 = c5*t415 - t146;
-  const Scalar t426 = c5*t422 + s5*t421;
+  const Scalar t424 = t137 - Scalar(6.5436461196178515)*s5;
+  const Scalar t425 = c6*t421 + s6*t419 - Scalar(349.618452)*t137;
+  const Scalar t426 = s5*t417 + t144;
+  const Scalar t427 = c5*t417 - t146;
+  const Scalar t428 = c5*t424 + s5*t423;
   // Link 4, inward
-  const Scalar t427 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t428 = Scalar(50.15648662291772) + s5*t422 - c5*t421;
-  const Scalar t429 = c4*t427 - Scalar(9.499338099020386)*s4*t424;
+  const Scalar t429 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t430 = Scalar(50.15648662291772) + s5*t424 - c5*t423;
+  const Scalar t431 = c4*t429 - Scalar(9.499338099020386)*s4*t426;
   // Link 3, inward
-  const Scalar t430 = Scalar(0.10527049248864238)*s4*t427 + c4*t424;
-  const Scalar t431 = c4*t428 - Scalar(2.8044197655505076)*s4*t423;
+  const Scalar t432 = Scalar(0.10527049248864238)*s4*t429 + c4*t426;
+  const Scalar t433 = c4*t430 - Scalar(2.8044197655505076)*s4*t425;
   // Link 2, inward
-  const Scalar t432 = c2*t429 - Scalar(9.499338099020386)*s2*t425;
-  const Scalar t433 = Scalar(2.8044197655505076)*c4*t423 + s4*t428
-      - Scalar(2012.3955353637332)*t430*x.q[2];
+  const Scalar t434 = Scalar(2.8044197655505076)*c4*t425 + s4*t430
+      - Scalar(2012.3955353637332)*t432*x.q[2];
   // Link 1, inward
-  const Scalar t434 = c2*t426 - Scalar(32.62426383981154)*t432 - s2*t433 - t158 - t167;
-  const Scalar t435 = t429*x.q[2] - Scalar(0.0047204130262112785)*t431
+  const Scalar t435 = t428 - Scalar(32.62426383981154)*t431;
+  const Scalar t436 = Scalar(309.90891244601494)*s2*t427 + c2*t435 - s2*t434 - t158 - t167;
+  const Scalar t437 = t431*x.q[2] - Scalar(0.0047204130262112785)*t433
       - Scalar(9.499338099020386)*t161 - t154;
-  const Scalar t436 = c5 + t147 - t425;
-  const Scalar t437 = s5 + t148 - t426;
-  const Scalar t438 = t143 - t423;
+  const Scalar t438 = c5 + t147 - t427;
+  const Scalar t439 = s5 + t148 - t428;
+  const Scalar t440 = t143 - t425;
   // Link 6, outward
-  const Scalar t439 = Scalar(1) + c5;
-  const Scalar t440 = t24*t439;
-  const Scalar t441 = t23*t439;
+  const Scalar t441 = Scalar(1) + c5;
+  const Scalar t442 = t24*t441;
+  const Scalar t443 = t23*t441;
   // Link 5, inward
-  const Scalar t442 = Scalar(0.35658)*t139 + c6*t440 - s6*t441;
-  const Scalar t443 = c6*t441 + s6*t440 - Scalar(349.618452)*t137;
-  const Scalar t444 = t144 - Scalar(2.8044197655505076)*s5*t442;
+  const Scalar t444 = Scalar(0.35658)*t139 + c6*t442 - s6*t443;
+  const Scalar t445 = c6*t443 + s6*t442 - Scalar(349.618452)*t137;
+  const Scalar t446 = t144 - Scalar(2.8044197655505076)*s5*t444;
   // Link 4, inward
-  const Scalar t445 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t442;
+  const Scalar t447 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t444;
   // Link 3, inward
-  const Scalar t446 = c4*t445 - s4*t443;
+  const Scalar t448 = c4*t447 - s4*t445;
   // Link 2, inward
-  const Scalar t447 = c4*t443 + s4*t445 - Scalar(717.58)*t156;
+  const Scalar t449 = c4*t445 + s4*t447 - Scalar(717.58)*t156;
   // Link 1, inward
-  const Scalar t448 = c2*t444 - Scalar(2.8044197655505076)*s2*t447 - Scalar(32.62426383981154)*t155
+  const Scalar t450 = c2*t446 - Scalar(2.8044197655505076)*s2*t449 - Scalar(32.62426383981154)*t155
       - t158;
-  const Scalar t449 = t153 - Scalar(0.013238019592268996)*t446 - t154;
-  const Scalar t450 = t148 - t444;
-  const Scalar t451 = t143 - t443;
+  const Scalar t451 = t153 - Scalar(0.013238019592268996)*t448 - t154;
+  const Scalar t452 = t148 - t446;
+  const Scalar t453 = t143 - t445;
   // Link 5, inward
-  const Scalar t452 = (c6*c6) + (s6*s6);
-  const Scalar t453 = Scalar(1) - Scalar(2.8044197655505076)*t452;
-  const Scalar t454 = c5*t453;
-  const Scalar t455 = s5*t453;
+  const Scalar t454 = (c6*c6) + (s6*s6);
+  const Scalar t455 = Scalar(1) - Scalar(2.8044197655505076)*t454;
+  const Scalar t456 = c5*t455;
+  const Scalar t457 = s5*t455;
   // Link 2, inward
-  const Scalar t456 = Scalar(2012.3955353637332)*t164 + s4*t454;
+  const Scalar t458 = Scalar(2012.3955353637332)*t164 + s4*t456;
   // Link 1, inward
-  const Scalar t457 = Scalar(309.90891244601494)*t163 + c2*t455 + s2*t456 - t167;
-  const Scalar t458 = Scalar(0.0004969202040190641)*c4*t454 - t160 - t161;
-  const Scalar t459 = s5 - t455;
-  const Scalar t460 = qd[4]*s5;
-  const Scalar t461 = qd[1]*t215 - qd[5]*t320;
-  const Scalar t462 = qd[0]*t215 + qd[5]*t411;
-  const Scalar t463 = qd[0]*t275 + qd[1]*t366 - qd[4]*t434 - qd[5]*t448;
-  const Scalar t464 = qd[3]*t434 + qd[5]*t457;
-  const Scalar t465 = qd[0]*t305 + qd[1]*t396;
-  const Scalar t466 = qd[3]*t448 + qd[4]*t457;
-  const Scalar t467 = qd[0]*t320 - qd[1]*t411;
-  const Scalar t468 = qd[1]*t217 + qd[4]*t306 - qd[2]*t235 - qd[5]*t321;
-  const Scalar t469 = qd[0]*t217 - qd[4]*t397 - qd[5]*t412;
-  const Scalar t470 = qd[0]*t276 + qd[1]*t367 + qd[4]*t435 + qd[5]*t449;
-  const Scalar t471 = qd[0]*t306 + qd[5]*t458 - qd[1]*t397;
-  const Scalar t472 = qd[0]*t321 + qd[1]*t412 - qd[4]*t458;
-  const Scalar t473 = qd[1]*t218 + qd[3]*t277 + qd[4]*t307;
-  const Scalar t474 = qd[0]*t218 + qd[3]*t368 + qd[4]*t398;
-  const Scalar t475 = qd[0]*t277 + qd[1]*t368 + qd[4]*t436;
-  const Scalar t476 = qd[0]*t307 + qd[1]*t398 + qd[3]*t436;
-  const Scalar t477 = qd[1]*t219 + qd[2]*t236 + qd[5]*t322;
-  const Scalar t478 = qd[3]*t278 + qd[4]*t308;
-  const Scalar t479 = qd[0]*t219 - qd[2]*t336 - qd[5]*t413;
-  const Scalar t480 = qd[3]*t369 - qd[4]*t399;
-  const Scalar t481 = qd[0]*t236 - qd[1]*t336;
-  const Scalar t482 = qd[0]*t278 + qd[4]*t437 + qd[5]*t450 - qd[1]*t369;
-  const Scalar t483 = qd[0]*t308 + qd[1]*t399 + qd[3]*t437 + qd[5]*t459;
-  const Scalar t484 = qd[3]*t450 + qd[4]*t459;
-  const Scalar t485 = qd[0]*t322 - qd[1]*t413;
-  const Scalar t486 = qd[1]*t220 + qd[2]*t237 + qd[3]*t279 + qd[4]*t309 + qd[5]*t323;
-  const Scalar t487 = qd[0]*t220 - qd[2]*t337 - qd[3]*t370 - qd[4]*t400 - qd[5]*t414;
-  const Scalar t488 = qd[0]*t237 - qd[1]*t337;
-  const Scalar t489 = qd[0]*t279 - qd[1]*t370;
-  const Scalar t490 = qd[4]*t438 + qd[5]*t451;
-  const Scalar t491 = qd[0]*t309 - qd[1]*t400;
-  const Scalar t492 = qd[0]*t323 - qd[1]*t414;
-  const Scalar t493 = qd[1]*t178 + qd[3]*t242 + qd[4]*t4;
-  const Scalar t494 = qd[0]*t178 + qd[4]*t15 - qd[3]*t159;
-  const Scalar t495 = qd[0]*t242 + t460 - qd[1]*t159;
-  const Scalar t496 = qd[0]*t4 + qd[1]*t15 + qd[3]*s5;
-  C[0] = Scalar(0.0004)*qd[0]*t90 + Scalar(0.00268272)*qd[2]*t234 - Scalar(0.00015)*qd[4]*t305
-      - Scalar(0.0002)*t461 - Scalar(5.3487e-05)*qd[3]*t275;
-  C[1] = Scalar(0.0032837614)*qd[2]*t334 - Scalar(0.00015)*qd[4]*t396 - Scalar(0.0002)*t462
-      - Scalar(0.0004)*qd[1]*t136 - Scalar(5.3487e-05)*qd[3]*t366;
-  C[2] = Scalar(0.00268272)*qd[0]*t234 + Scalar(0.0032837614)*qd[1]*t334;
-  C[3] = Scalar(0.000106974)*qd[3]*t158 - Scalar(5.3487e-05)*t463;
-  C[4] = Scalar(0.000106974)*qd[4]*t167 + Scalar(5.3487e-05)*t464 - Scalar(0.00015)*t465;
-  C[5] = Scalar(0.0002)*t467 + Scalar(5.3487e-05)*t466;
-  C[6] = Scalar(0.011331)*qd[3]*t276 + Scalar(0.107637)*t468 - Scalar(0.215274)*qd[0]*t86;
-  C[7] = Scalar(0.011331)*qd[3]*t367 + Scalar(0.107637)*t469 + Scalar(6.47)*qd[2]*t335
+  const Scalar t459 = Scalar(309.90891244601494)*t163 + c2*t457 + s2*t458 - t167;
+  const Scalar t460 = Scalar(0.0004969202040190641)*c4*t456 - t160 - t161;
+  const Scalar t461 = s5 - t457;
+  const Scalar t462 = qd[4]*s5;
+  const Scalar t463 = qd[1]*t215 - qd[5]*t321;
+  const Scalar t464 = qd[0]*t215 + qd[5]*t413;
+  const Scalar t465 = qd[0]*t276 + qd[1]*t368 - qd[4]*t436 - qd[5]*t450;
+  const Scalar t466 = qd[3]*t436 + qd[5]*t459;
+  const Scalar t467 = qd[0]*t306 + qd[1]*t398;
+  const Scalar t468 = qd[3]*t450 + qd[4]*t459;
+  const Scalar t469 = qd[0]*t321 - qd[1]*t413;
+  const Scalar t470 = qd[1]*t217 + qd[4]*t307 - Scalar(0.0004969202040190641)*qd[2]*t235
+      - qd[5]*t322;
+  const Scalar t471 = qd[0]*t217 - qd[4]*t399 - qd[5]*t414;
+  const Scalar t472 = qd[0]*t277 + qd[1]*t369 + qd[4]*t437 + qd[5]*t451;
+  const Scalar t473 = qd[0]*t307 + qd[5]*t460 - qd[1]*t399;
+  const Scalar t474 = qd[0]*t322 + qd[1]*t414 - qd[4]*t460;
+  const Scalar t475 = qd[1]*t218 + qd[3]*t278 + qd[4]*t308;
+  const Scalar t476 = qd[0]*t218 + qd[3]*t370 + qd[4]*t400;
+  const Scalar t477 = qd[0]*t278 + qd[1]*t370 + qd[4]*t438;
+  const Scalar t478 = qd[0]*t308 + qd[1]*t400 + qd[3]*t438;
+  const Scalar t479 = qd[1]*t219 + qd[2]*t236 + qd[5]*t323;
+  const Scalar t480 = qd[3]*t279 + qd[4]*t309;
+  const Scalar t481 = qd[0]*t219 - qd[2]*t337 - qd[5]*t415;
+  const Scalar t482 = qd[3]*t371 - qd[4]*t401;
+  const Scalar t483 = qd[0]*t236 - qd[1]*t337;
+  const Scalar t484 = qd[0]*t279 + qd[4]*t439 + qd[5]*t452 - qd[1]*t371;
+  const Scalar t485 = qd[0]*t309 + qd[1]*t401 + qd[3]*t439 + qd[5]*t461;
+  const Scalar t486 = qd[3]*t452 + qd[4]*t461;
+  const Scalar t487 = qd[0]*t323 - qd[1]*t415;
+  const Scalar t488 = qd[1]*t220 + qd[2]*t237 + qd[3]*t280 + qd[4]*t310 + qd[5]*t324;
+  const Scalar t489 = qd[0]*t220 - qd[2]*t338 - qd[3]*t372 - qd[4]*t402 - qd[5]*t416;
+  const Scalar t490 = qd[0]*t237 - qd[1]*t338;
+  const Scalar t491 = qd[0]*t280 - qd[1]*t372;
+  const Scalar t492 = qd[4]*t440 + qd[5]*t453;
+  const Scalar t493 = qd[0]*t310 - qd[1]*t402;
+  const Scalar t494 = qd[0]*t324 - qd[1]*t416;
+  const Scalar t495 = qd[1]*t178 + qd[3]*t242 + qd[4]*t4;
+  const Scalar t496 = qd[0]*t178 + qd[4]*t15 - qd[3]*t159;
+  const Scalar t497 = qd[0]*t242 + t462 - qd[1]*t159;
+  const Scalar t498 = qd[0]*t4 + qd[1]*t15 + qd[3]*s5;
+  C[0] = Scalar(0.0004)*qd[0]*t90 + Scalar(0.00268272)*qd[2]*t234 - Scalar(0.00015)*qd[4]*t306
+      - Scalar(0.0002)*t463 - Scalar(5.3487e-05)*qd[3]*t276;
+  C[1] = Scalar(0.0032837614)*qd[2]*t335 - Scalar(0.00015)*qd[4]*t398 - Scalar(0.0002)*t464
+      - Scalar(0.0004)*qd[1]*t136 - Scalar(5.3487e-05)*qd[3]*t368;
+  C[2] = Scalar(0.00268272)*qd[0]*t234 + Scalar(0.0032837614)*qd[1]*t335;
+  C[3] = Scalar(0.000106974)*qd[3]*t158 - Scalar(5.3487e-05)*t465;
+  C[4] = Scalar(0.000106974)*qd[4]*t167 + Scalar(5.3487e-05)*t466 - Scalar(0.00015)*t467;
+  C[5] = Scalar(0.0002)*t469 + Scalar(5.3487e-05)*t468;
+  C[6] = Scalar(0.011331)*qd[3]*t277 + Scalar(0.107637)*t470 - Scalar(0.008)*qd[0]*t86;
+  C[7] = Scalar(0.011331)*qd[3]*t369 + Scalar(0.107637)*t471 + Scalar(6.47)*qd[2]*t336
       - Scalar(0.215274)*qd[1]*t131;
-  C[8] = Scalar(6.47)*qd[1]*t335 - Scalar(0.107637)*qd[0]*t235;
-  C[9] = Scalar(0.011331)*t470 + Scalar(0.022662)*qd[3]*t154;
-  C[10] = Scalar(0.011331)*qd[3]*t435 + Scalar(0.107637)*t471 + Scalar(0.215274)*qd[4]*t161;
-  C[11] = Scalar(0.011331)*qd[3]*t449 - Scalar(0.107637)*t472;
-  C[12] = Scalar(0.107637)*t473 - Scalar(0.215274)*qd[0]*t83;
-  C[13] = Scalar(0.107637)*t474 - Scalar(0.215274)*qd[1]*t128;
+  C[8] = Scalar(6.47)*qd[1]*t336 - Scalar(5.3487e-05)*qd[0]*t235;
+  C[9] = Scalar(0.011331)*t472 + Scalar(0.022662)*qd[3]*t154;
+  C[10] = Scalar(0.011331)*qd[3]*t437 + Scalar(0.107637)*t473 + Scalar(0.215274)*qd[4]*t161;
+  C[11] = Scalar(0.011331)*qd[3]*t451 - Scalar(0.107637)*t474;
+  C[12] = Scalar(0.107637)*t475 - Scalar(0.215274)*qd[0]*t83;
+  C[13] = Scalar(0.107637)*t476 - Scalar(0.215274)*qd[1]*t128;
   C[14] = Scalar(0);
-  C[15] = Scalar(0.107637)*t475 - Scalar(0.215274)*qd[3]*t147;
-  C[16] = Scalar(0.107637)*t476 - Scalar(0.215274)*c5*qd[4];
+  C[15] = Scalar(0.107637)*t477 - Scalar(0.215274)*qd[3]*t147;
+  C[16] = Scalar(0.107637)*t478 - Scalar(0.215274)*c5*qd[4];
   C[17] = Scalar(0);
-  C[18] = Scalar(0.0004)*qd[0]*t76 - Scalar(0.0002)*t477 - Scalar(5.3487e-05)*t478;
-  C[19] = Scalar(5.3487e-05)*t480 - Scalar(0.0002)*t479 - Scalar(0.0004)*qd[1]*t123;
-  C[20] = -Scalar(0.0002)*t481;
-  C[21] = Scalar(0.000106974)*qd[3]*t148 - Scalar(5.3487e-05)*t482;
-  C[22] = Scalar(0.000106974)*t460 - Scalar(5.3487e-05)*t483;
-  C[23] = -Scalar(0.0002)*t485 - Scalar(5.3487e-05)*t484;
-  C[24] = Scalar(0.000106974)*qd[0]*t65 - Scalar(5.3487e-05)*t486;
-  C[25] = -Scalar(0.000106974)*qd[1]*t112 - Scalar(5.3487e-05)*t487;
-  C[26] = -Scalar(5.3487e-05)*t488;
-  C[27] = Scalar(0.0003)*qd[3]*t143 - Scalar(0.00015)*t490 - Scalar(5.3487e-05)*t489;
-  C[28] = -Scalar(0.00015)*qd[3]*t438 - Scalar(5.3487e-05)*t491;
-  C[29] = -Scalar(0.00015)*qd[3]*t451 - Scalar(5.3487e-05)*t492;
-  C[30] = -Scalar(0.00015)*t493;
-  C[31] = -Scalar(0.00015)*t494;
+  C[18] = Scalar(0.0004)*qd[0]*t76 - Scalar(0.0002)*t479 - Scalar(5.3487e-05)*t480;
+  C[19] = Scalar(5.3487e-05)*t482 - Scalar(0.0002)*t481 - Scalar(0.0004)*qd[1]*t123;
+  C[20] = -Scalar(0.0002)*t483;
+  C[21] = Scalar(0.000106974)*qd[3]*t148 - Scalar(5.3487e-05)*t484;
+  C[22] = Scalar(0.000106974)*t462 - Scalar(5.3487e-05)*t485;
+  C[23] = -Scalar(0.0002)*t487 - Scalar(5.3487e-05)*t486;
+  C[24] = Scalar(0.000106974)*qd[0]*t65 - Scalar(5.3487e-05)*t488;
+  C[25] = -Scalar(0.000106974)*qd[1]*t112 - Scalar(5.3487e-05)*t489;
+  C[26] = -Scalar(5.3487e-05)*t490;
+  C[27] = Scalar(0.0003)*qd[3]*t143 - Scalar(0.00015)*t492 - Scalar(5.3487e-05)*t491;
+  C[28] = -Scalar(0.00015)*qd[3]*t440 - Scalar(5.3487e-05)*t493;
+  C[29] = -Scalar(0.00015)*qd[3]*t453 - Scalar(5.3487e-05)*t494;
+  C[30] = -Scalar(0.00015)*t495;
+  C[31] = -Scalar(0.00015)*t496;
   C[32] = Scalar(0);
-  C[33] = -Scalar(0.00015)*t495;
-  C[34] = -Scalar(0.00015)*t496;
+  C[33] = -Scalar(0.00015)*t497;
+  C[34] = -Scalar(0.00015)*t498;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 967 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt.
+// 944 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1295,7 +1300,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 819 mul, 545 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 799 mul, 545 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1367,8 +1372,8 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t51 = t1*t7;
   const Scalar t52 = (t7*t7);
   const Scalar t53 = t41 - t52;
-  const Scalar t54 = t51 - Scalar(0.0010160370025225005)*t53;
-  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - Scalar(984.2161235440387)*t54;
+  const Scalar t54 = Scalar(984.2161235440387)*t51 - t53;
+  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - t54;
   const Scalar t56 = t1*t4;
   const Scalar t57 = Scalar(0.267435)*t48 + t56;
   const Scalar t58 = t47 - Scalar(3.1637583103092175)*t48;
@@ -1384,16 +1389,16 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t65 = Scalar(2.8044197655505076)*t63 + t59;
   // Link 4, inward
   const Scalar t66 = c5*t48;
-  const Scalar t67 = Scalar(9.499338099020386)*t66 + t36;
-  const Scalar t68 = Scalar(0.10527049248864238)*t67 + s5*t50;
+  const Scalar t67 = Scalar(0.10527049248864238)*t36 + t66;
+  const Scalar t68 = s5*t50 + t67;
   const Scalar t69 = t51 - Scalar(0.10527049248864238)*t39;
   const Scalar t70 = s5*t57;
   const Scalar t71 = Scalar(0.07455120176537246)*t70 + t42;
   const Scalar t72 = c5*t64 - Scalar(50.15648662291772)*t71;
   const Scalar t73 = Scalar(50.15648662291772)*t36 + t65;
   const Scalar t74 = c5*t57;
-  const Scalar t75 = Scalar(0.07455120176537246)*t74 + t45;
-  const Scalar t76 = Scalar(0.267435)*s5*t64 + Scalar(13.4136)*t75;
+  const Scalar t75 = Scalar(13.4136)*t45 + t74;
+  const Scalar t76 = Scalar(0.267435)*s5*t64 + t75;
   const Scalar t77 = c4*t68 - s4*t69;
   // Link 3, inward
   const Scalar t78 = Scalar(1) - Scalar(0.21605612316586043)*t77;
@@ -1423,7 +1428,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t100 = s4*t16;
   // Link 5, inward
   const Scalar t101 = t93 - t99;
-  const Scalar t102 = t100 - Scalar(0.0010160370025225005)*t101;
+  const Scalar t102 = Scalar(984.2161235440387)*t100 - t101;
   // Link 5, outward
   const Scalar t103 = s4*t15;
   const Scalar t104 = Scalar(0.267435)*t96 + t103;
@@ -1436,26 +1441,26 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t109 = c6*t107 - s6*t108;
   const Scalar t110 = c6*t108 + s6*t107;
   // Link 5, inward
-  const Scalar t111 = Scalar(2.8044197655505076)*t109 - Scalar(984.2161235440387)*t102;
+  const Scalar t111 = Scalar(2.8044197655505076)*t109 - t102;
   const Scalar t112 = Scalar(2.8044197655505076)*t110 + t106;
   // Link 4, inward
   const Scalar t113 = c5*t96;
-  const Scalar t114 = Scalar(9.499338099020386)*t113 + t91;
-  const Scalar t115 = Scalar(0.10527049248864238)*t114 - s5*t98;
+  const Scalar t114 = Scalar(0.10527049248864238)*t91 + t113;
+  const Scalar t115 = t114 - s5*t98;
   const Scalar t116 = t100 - Scalar(0.10527049248864238)*t92;
   const Scalar t117 = s5*t104;
   const Scalar t118 = t94 - Scalar(0.017650692789691995)*t117;
   const Scalar t119 = c5*t111 - Scalar(211.84586908968535)*t118;
   const Scalar t120 = Scalar(0.019937600644122384)*t112 + t91;
   const Scalar t121 = c5*t104;
-  const Scalar t122 = t91 - Scalar(0.060905764956004416)*t121;
-  const Scalar t123 = -Scalar(0.267435)*s5*t111 - Scalar(16.418807)*t122;
+  const Scalar t122 = Scalar(16.418807)*t91 - t121;
+  const Scalar t123 = -Scalar(0.267435)*s5*t111 - t122;
   const Scalar t124 = c4*t115 + s4*t116;
   const Scalar t125 = c4*t116 - s4*t115;
   // Link 3, inward
   const Scalar t126 = s5*t96;
-  const Scalar t127 = t14 - Scalar(0.0332726429675425)*t126;
-  const Scalar t128 = c5*t98 - Scalar(30.054720960264593)*t127;
+  const Scalar t127 = Scalar(30.054720960264593)*t14 - t126;
+  const Scalar t128 = c5*t98 - t127;
   const Scalar t129 = c4*t119 - Scalar(50.15648662291772)*s4*t120;
   const Scalar t130 = t125*x.q[2];
   const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
@@ -1574,8 +1579,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t216 = Scalar(0.154)*s4*t214 + t34;
   const Scalar t217 = Scalar(6.4935064935064934)*t46 + c5*t215;
   // Link 5, inward
-  const Scalar t218 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t216
-      - Scalar(984.2161235440387)*t54;
+  const Scalar t218 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t216 - t54;
   const Scalar t219 = Scalar(2.8044197655505076)*t63 + Scalar(309.90891244601494)*t217 + t56
       - Scalar(980.4768971899714)*t48;
   // Link 4, inward
@@ -1610,7 +1614,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t240 = Scalar(349.618452)*t229 + c6*t235 + s6*t237 - Scalar(0.35658)*t239
       - Scalar(350.9517853333333)*t238 - Scalar(717.58)*t35;
   const Scalar t241 = t1*t227;
-  const Scalar t242 = Scalar(2.8044197655505076)*t230 + t232 - Scalar(3.7392263540673434)*t241;
+  const Scalar t242 = Scalar(0.35658)*t232 + t230 - Scalar(1.3333333333333333)*t241;
   const Scalar t243 = t230 + t241;
   const Scalar t244 = Scalar(0.35658)*t243 + Scalar(110.50732)*t47 + Scalar(350.9517853333333)*t0
       + c6*t237 - Scalar(349.618452)*t231 - s6*t235;
@@ -1623,10 +1627,10 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t250 = t41 - t247;
   const Scalar t251 = t1*t226;
   const Scalar t252 = t1 + t251;
-  const Scalar t253 = Scalar(0.35658)*s5*t242 + Scalar(17.8848)*t250
-      + Scalar(21.891742666666666)*t252 + c5*t240 - Scalar(75.54)*t28;
+  const Scalar t253 = Scalar(17.8848)*t250 + Scalar(21.891742666666666)*t252 + c5*t240 + s5*t242
+      - Scalar(75.54)*t28;
   const Scalar t254 = Scalar(17.8848)*t36 + t244;
-  const Scalar t255 = Scalar(0.019937600644122384)*c5*t242 + t0
+  const Scalar t255 = Scalar(0.055913401324029346)*c5*t242 + t0
       - Scalar(0.055913401324029346)*s5*t240 - Scalar(0.6504495437466452)*t44 - t0*t226;
   // Link 3, inward
   const Scalar t256 = Scalar(125.2905745300503)*t29 + c4*t249 + s4*t246;
@@ -1635,330 +1639,333 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t259 = Scalar(43.96699320448327) + c4*t246 - s4*t249;
   const Scalar t260 = c4*t253 + s4*t254 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t261 = c2*t256 - s2*t258;
-  const Scalar t262 = Scalar(1457.5253) + s4*t253 - Scalar(75.54)*t259*x.q[2] - c4*t254;
+  const Scalar t261 = Scalar(1457.5253) + s4*t253 - Scalar(75.54)*t259*x.q[2] - c4*t254;
   // Link 5, outward
-  const Scalar t263 = Scalar(1) - t1;
-  const Scalar t264 = (t263*t263);
-  const Scalar t265 = t264 + t49;
+  const Scalar t262 = Scalar(1) - t1;
+  const Scalar t263 = (t262*t262);
+  const Scalar t264 = t263 + t49;
   // Link 6, outward
-  const Scalar t266 = c6*t263 + t11;
-  const Scalar t267 = t266*t7;
-  const Scalar t268 = t8 - s6*t263;
-  const Scalar t269 = t268*t7;
+  const Scalar t265 = c6*t262 + t11;
+  const Scalar t266 = t265*t7;
+  const Scalar t267 = t8 - s6*t262;
+  const Scalar t268 = t267*t7;
   // Link 5, inward
-  const Scalar t270 = t263*t7;
-  const Scalar t271 = t264 - t52;
-  const Scalar t272 = Scalar(717.58)*t35 + c6*t267 - Scalar(0.35658)*t271 - Scalar(349.618452)*t7
-      - Scalar(350.9517853333333)*t270 - s6*t269;
-  const Scalar t273 = t263*t4;
-  const Scalar t274 = Scalar(1.3333333333333333)*t273 + t4 - Scalar(0.35658)*t48;
-  const Scalar t275 = t4 - t273;
-  const Scalar t276 = Scalar(0.35658)*t275 + Scalar(110.50732)*t58 + c6*t269 + s6*t267;
+  const Scalar t269 = t262*t7;
+  const Scalar t270 = t263 - t52;
+  const Scalar t271 = Scalar(717.58)*t35 + c6*t266 - Scalar(0.35658)*t270 - Scalar(349.618452)*t7
+      - Scalar(350.9517853333333)*t269 - s6*t268;
+  const Scalar t272 = t262*t4;
+  const Scalar t273 = Scalar(1.3333333333333333)*t272 + t4 - Scalar(0.35658)*t48;
+  const Scalar t274 = t4 - t272;
+  const Scalar t275 = Scalar(0.35658)*t274 + Scalar(110.50732)*t58 + c6*t268 + s6*t266;
   // Link 4, inward
-  const Scalar t277 = Scalar(0.10527049248864238)*t67 + s5*t265;
-  const Scalar t278 = Scalar(0.10527049248864238)*t39 + t270 + t7;
-  const Scalar t279 = Scalar(17.8848)*t42 + c5*t272 - s5*t274;
-  const Scalar t280 = Scalar(17.8848)*t36 + t276;
-  const Scalar t281 = c5*t274 + s5*t272 - Scalar(17.8848)*t45;
+  const Scalar t276 = s5*t264 + t67;
+  const Scalar t277 = Scalar(0.10527049248864238)*t39 + t269 + t7;
+  const Scalar t278 = Scalar(17.8848)*t42 + c5*t271 - s5*t273;
+  const Scalar t279 = Scalar(17.8848)*t36 + t275;
+  const Scalar t280 = c5*t273 + s5*t271 - Scalar(17.8848)*t45;
   // Link 3, inward
-  const Scalar t282 = Scalar(13.189400484963349)*t29 + c4*t278 - s4*t277;
-  const Scalar t283 = c5*t265 - t82;
-  const Scalar t284 = Scalar(4.628427027880747) - c4*t277 - s4*t278;
-  const Scalar t285 = Scalar(14268.676675)*t31 + c4*t279 - s4*t280;
+  const Scalar t281 = Scalar(13.189400484963349)*t29 + c4*t277 - s4*t276;
+  const Scalar t282 = c5*t264 - t82;
+  const Scalar t283 = Scalar(4.628427027880747) - c4*t276 - s4*t277;
+  const Scalar t284 = Scalar(14268.676675)*t31 + c4*t278 - s4*t279;
   // Link 2, inward
-  const Scalar t286 = c2*t282 - s2*t283;
-  const Scalar t287 = Scalar(1457.5253) - Scalar(717.58)*t284*x.q[2] - c4*t280 - s4*t279;
+  const Scalar t285 = c2*t281 - s2*t282;
+  const Scalar t286 = Scalar(1457.5253) - Scalar(717.58)*t283*x.q[2] - c4*t279 - s4*t278;
   // Link 6, outward
-  const Scalar t288 = Scalar(1) + t7;
-  const Scalar t289 = t13*t288;
-  const Scalar t290 = t10*t288;
+  const Scalar t287 = Scalar(1) + t7;
+  const Scalar t288 = t13*t287;
+  const Scalar t289 = t10*t287;
   // Link 5, inward
-  const Scalar t291 = Scalar(0.35658)*t55 + c6*t289 + s6*t290;
-  const Scalar t292 = Scalar(0.35658)*t59 + c6*t290 - s6*t289;
+  const Scalar t290 = Scalar(0.35658)*t55 + c6*t288 + s6*t289;
+  const Scalar t291 = Scalar(0.35658)*t59 + c6*t289 - s6*t288;
   // Link 4, inward
-  const Scalar t293 = c5*t291 - Scalar(17.8848)*t71;
-  const Scalar t294 = Scalar(17.8848)*t36 + t292;
-  const Scalar t295 = Scalar(0.75)*s5*t291 + Scalar(13.4136)*t75;
+  const Scalar t292 = c5*t290 - Scalar(17.8848)*t71;
+  const Scalar t293 = Scalar(17.8848)*t36 + t291;
+  const Scalar t294 = Scalar(0.75)*s5*t290 + t75;
   // Link 3, inward
-  const Scalar t296 = c4*t293 + s4*t294 - Scalar(14268.676675)*t31;
+  const Scalar t295 = c4*t292 + s4*t293 - Scalar(14268.676675)*t31;
   // Link 2, inward
-  const Scalar t297 = Scalar(1457.5253) + s4*t293 - Scalar(3321.266666666667)*t88 - c4*t294;
+  const Scalar t296 = Scalar(1457.5253) + s4*t292 - Scalar(3321.266666666667)*t88 - c4*t293;
   // Link 5, outward
-  const Scalar t298 = Scalar(0.5)*t95 + t165;
+  const Scalar t297 = Scalar(0.5)*t95 + t165;
   // Link 5, inward
-  const Scalar t299 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.24453843845517806)*t102;
-  const Scalar t300 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t298
+  const Scalar t298 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.00024846010200953205)*t102;
+  const Scalar t299 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t297
       - Scalar(980.4768971899714)*t96;
   // Link 4, inward
-  const Scalar t301 = c5*t299 - Scalar(0.05263524624432119)*t118;
-  const Scalar t302 = Scalar(0.019937600644122384)*t300 + t91;
-  const Scalar t303 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t299 + t91
+  const Scalar t300 = c5*t298 - Scalar(0.05263524624432119)*t118;
+  const Scalar t301 = Scalar(0.019937600644122384)*t299 + t91;
+  const Scalar t302 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t298 + t91
       - Scalar(0.060905764956004416)*t121;
   // Link 3, inward
-  const Scalar t304 = Scalar(1) - Scalar(0.01663632148377125)*t125;
-  const Scalar t305 = Scalar(1058.379182322419) + s4*t302 - Scalar(80.24467704419395)*c4*t301;
+  const Scalar t303 = Scalar(1) - Scalar(0.01663632148377125)*t125;
+  const Scalar t304 = Scalar(1058.379182322419) + s4*t301 - Scalar(80.24467704419395)*c4*t300;
   // Link 2, inward
-  const Scalar t306 = c2*t304 - Scalar(0.01663632148377125)*t132;
-  const Scalar t307 = Scalar(80.24467704419395)*s4*t301 + c4*t302 - Scalar(40.122338522096975)*t134;
+  const Scalar t305 = Scalar(80.24467704419395)*s4*t300 + c4*t301 - Scalar(40.122338522096975)*t134;
   // Link 5, outward
-  const Scalar t308 = s5 + t15;
-  const Scalar t309 = t16 - c5;
-  const Scalar t310 = t308*t309;
-  const Scalar t311 = c4 + t310;
-  const Scalar t312 = (t308*t308) + t93;
+  const Scalar t306 = s5 + t15;
+  const Scalar t307 = t16 - c5;
+  const Scalar t308 = t306*t307;
+  const Scalar t309 = c4 + t308;
+  const Scalar t310 = (t306*t306) + t93;
   // Link 6, outward
-  const Scalar t313 = s6*t308 + t21;
-  const Scalar t314 = t309*t313;
-  const Scalar t315 = c6*t308 - t18;
-  const Scalar t316 = t309*t315;
+  const Scalar t311 = s6*t306 + t21;
+  const Scalar t312 = t307*t311;
+  const Scalar t313 = c6*t306 - t18;
+  const Scalar t314 = t307*t313;
   // Link 5, inward
-  const Scalar t317 = s4*t309;
-  const Scalar t318 = c6*t314 - s6*t316;
-  const Scalar t319 = Scalar(2.8044197655505076)*t318 + t93 - (t309*t309)
-      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t317;
-  const Scalar t320 = s4*t308;
-  const Scalar t321 = Scalar(3.7392263540673434)*t320 + t311 - Scalar(2.8044197655505076)*t159;
-  const Scalar t322 = c6*t316 + s6*t314;
-  const Scalar t323 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t310
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t322 - t159 - t320;
+  const Scalar t315 = s4*t307;
+  const Scalar t316 = c6*t312 - s6*t314;
+  const Scalar t317 = Scalar(2.8044197655505076)*t316 + t93 - (t307*t307)
+      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t315;
+  const Scalar t318 = s4*t306;
+  const Scalar t319 = Scalar(3.7392263540673434)*t318 + t309 - Scalar(2.8044197655505076)*t159;
+  const Scalar t320 = c6*t314 + s6*t312;
+  const Scalar t321 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t308
+      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t320 - t159 - t318;
   // Link 4, inward
-  const Scalar t324 = Scalar(0.10527049248864238)*t91 + c5*t311 - s5*t312;
-  const Scalar t325 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t317;
-  const Scalar t326 = c5*t319 + s5*t321;
-  const Scalar t327 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
-      - Scalar(0.019937600644122384)*t326;
-  const Scalar t328 = t91 - Scalar(0.019937600644122384)*t323;
-  const Scalar t329 = c5*t321 - Scalar(61.393635836745375)*t91 - s5*t319;
-  const Scalar t330 = c4*t325 + s4*t324;
+  const Scalar t322 = Scalar(0.10527049248864238)*t91 + c5*t309 - s5*t310;
+  const Scalar t323 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t315;
+  const Scalar t324 = c5*t317 + s5*t319;
+  const Scalar t325 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
+      - Scalar(0.019937600644122384)*t324;
+  const Scalar t326 = t91 - Scalar(0.019937600644122384)*t321;
+  const Scalar t327 = c5*t319 - Scalar(61.393635836745375)*t91 - s5*t317;
+  const Scalar t328 = c4*t323 + s4*t322;
   // Link 3, inward
-  const Scalar t331 = Scalar(0.21054098497728477)*s4 + c5*t312 + s5*t311
+  const Scalar t329 = Scalar(0.21054098497728477)*s4 + c5*t310 + s5*t309
       - Scalar(30.054720960264593)*t14;
-  const Scalar t332 = c4*t324 - s4*t325;
-  const Scalar t333 = c4*t327 + s4*t328;
+  const Scalar t330 = c4*t322 - s4*t323;
+  const Scalar t331 = c4*t325 + s4*t326;
   // Link 2, inward
-  const Scalar t334 = c2*t330 - s2*t331;
-  const Scalar t335 = c4*t328 - Scalar(40.122338522096975)*t332*x.q[2] - s4*t327;
+  const Scalar t332 = c4*t326 - Scalar(40.122338522096975)*t330*x.q[2] - s4*t325;
   // Link 5, outward
-  const Scalar t336 = Scalar(1) + s4;
-  const Scalar t337 = (t336*t336);
-  const Scalar t338 = t337 + t97;
+  const Scalar t333 = Scalar(1) + s4;
+  const Scalar t334 = (t333*t333);
+  const Scalar t335 = t334 + t97;
   // Link 6, outward
-  const Scalar t339 = c6*t336 + t20;
-  const Scalar t340 = t16*t339;
-  const Scalar t341 = t17 - s6*t336;
-  const Scalar t342 = t16*t341;
+  const Scalar t336 = c6*t333 + t20;
+  const Scalar t337 = t16*t336;
+  const Scalar t338 = t17 - s6*t333;
+  const Scalar t339 = t16*t338;
   // Link 5, inward
-  const Scalar t343 = t16*t336;
-  const Scalar t344 = t337 - t99;
-  const Scalar t345 = Scalar(0.35658)*t344 + c6*t340 - Scalar(349.618452)*t16
-      - Scalar(350.9517853333333)*t343 - s6*t342;
-  const Scalar t346 = t15*t336;
-  const Scalar t347 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t346 + t15;
-  const Scalar t348 = t15 - t346;
-  const Scalar t349 = c6*t342 + s6*t340 - Scalar(0.35658)*t348 - Scalar(717.58)*t105;
+  const Scalar t340 = t16*t333;
+  const Scalar t341 = t334 - t99;
+  const Scalar t342 = Scalar(0.35658)*t341 + c6*t337 - Scalar(349.618452)*t16
+      - Scalar(350.9517853333333)*t340 - s6*t339;
+  const Scalar t343 = t15*t333;
+  const Scalar t344 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t343 + t15;
+  const Scalar t345 = t15 - t343;
+  const Scalar t346 = c6*t339 + s6*t337 - Scalar(0.35658)*t345 - Scalar(717.58)*t105;
   // Link 4, inward
-  const Scalar t350 = Scalar(0.10527049248864238)*t114 - s5*t338;
-  const Scalar t351 = t16 + t343 - Scalar(0.10527049248864238)*t92;
-  const Scalar t352 = c5*t345 + s5*t347 - Scalar(75.54)*t94;
-  const Scalar t353 = Scalar(0.055913401324029346)*t349 + t91;
-  const Scalar t354 = c5*t347 - Scalar(21.891742666666666)*t91 - s5*t345;
-  const Scalar t355 = c4*t351 - s4*t350;
+  const Scalar t347 = t114 - s5*t335;
+  const Scalar t348 = t16 + t340 - Scalar(0.10527049248864238)*t92;
+  const Scalar t349 = c5*t342 + s5*t344 - Scalar(75.54)*t94;
+  const Scalar t350 = Scalar(0.055913401324029346)*t346 + t91;
+  const Scalar t351 = c5*t344 - Scalar(21.891742666666666)*t91 - s5*t342;
+  const Scalar t352 = c4*t348 - s4*t347;
   // Link 3, inward
-  const Scalar t356 = c5*t338 - Scalar(30.054720960264593)*t127;
-  const Scalar t357 = c4*t350 + s4*t351;
-  const Scalar t358 = c4*t352 - Scalar(17.8848)*s4*t353;
+  const Scalar t353 = c5*t335 - t127;
+  const Scalar t354 = c4*t347 + s4*t348;
+  const Scalar t355 = c4*t349 - Scalar(17.8848)*s4*t350;
   // Link 2, inward
-  const Scalar t359 = c2*t355 + s2*t356;
-  const Scalar t360 = Scalar(0.055913401324029346)*s4*t352 + c4*t353
-      - Scalar(40.122338522096975)*t357*x.q[2];
+  const Scalar t356 = Scalar(0.055913401324029346)*s4*t349 + c4*t350
+      - Scalar(40.122338522096975)*t354*x.q[2];
   // Link 6, outward
-  const Scalar t361 = Scalar(1) - t16;
-  const Scalar t362 = t22*t361;
-  const Scalar t363 = t19*t361;
+  const Scalar t357 = Scalar(1) - t16;
+  const Scalar t358 = t22*t357;
+  const Scalar t359 = t19*t357;
   // Link 5, inward
-  const Scalar t364 = Scalar(350.9517853333333)*t102 + c6*t362 - s6*t363;
-  const Scalar t365 = c6*t363 + s6*t362 - Scalar(0.35658)*t106;
+  const Scalar t360 = Scalar(0.35658)*t102 + c6*t358 - s6*t359;
+  const Scalar t361 = c6*t359 + s6*t358 - Scalar(0.35658)*t106;
   // Link 4, inward
-  const Scalar t366 = Scalar(75.54)*t118 + c5*t364;
-  const Scalar t367 = t91 - Scalar(0.055913401324029346)*t365;
-  const Scalar t368 = Scalar(0.75)*s5*t364 - Scalar(16.418807)*t122;
+  const Scalar t362 = Scalar(75.54)*t118 + c5*t360;
+  const Scalar t363 = t91 - Scalar(0.055913401324029346)*t361;
+  const Scalar t364 = Scalar(0.75)*s5*t360 - t122;
   // Link 3, inward
-  const Scalar t369 = Scalar(17.8848)*s4*t367 + c4*t366;
+  const Scalar t365 = Scalar(17.8848)*s4*t363 + c4*t362;
   // Link 2, inward
-  const Scalar t370 = c4*t367 - Scalar(0.055913401324029346)*s4*t366
+  const Scalar t366 = c4*t363 - Scalar(0.055913401324029346)*s4*t362
       - Scalar(40.122338522096975)*t134;
   // Link 5, outward
-  const Scalar t371 = Scalar(1) + t138;
+  const Scalar t367 = Scalar(1) + t138;
   // Link 6, outward
-  const Scalar t372 = c6 + t24;
-  const Scalar t373 = c5*t372;
-  const Scalar t374 = t23 - s6;
-  const Scalar t375 = c5*t374;
+  const Scalar t368 = c6 + t24;
+  const Scalar t369 = c5*t368;
+  const Scalar t370 = t23 - s6;
+  const Scalar t371 = c5*t370;
   // Link 5, inward
-  const Scalar t376 = c6*t373 - s6*t375;
-  const Scalar t377 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t376
+  const Scalar t372 = c6*t369 - s6*t371;
+  const Scalar t373 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t372
       - t139;
-  const Scalar t378 = t137 - Scalar(6.5436461196178515)*s5;
-  const Scalar t379 = c6*t375 + s6*t373 - Scalar(349.618452)*t137;
-  const Scalar t380 = s5*t371 + t144;
-  const Scalar t381 = c5*t371 - t146;
-  const Scalar t382 = c5*t378 + s5*t377;
+  const Scalar t374 = t137 - Scalar(6.5436461196178515)*s5;
+  const Scalar t375 = c6*t371 + s6*t369 - Scalar(349.618452)*t137;
+  const Scalar t376 = s5*t367 + t144;
+  const Scalar t377 = c5*t367 - t146;
+  const Scalar t378 = c5*t374 + s5*t373;
   // Link 4, inward
-  const Scalar t383 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t384 = Scalar(50.15648662291772) + s5*t378 - c5*t377;
-  const Scalar t385 = c4*t383 - Scalar(9.499338099020386)*s4*t380;
+  const Scalar t379 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t380 = Scalar(50.15648662291772) + s5*t374 - c5*t373;
+  const Scalar t381 = c4*t379 - Scalar(9.499338099020386)*s4*t376;
   // Link 3, inward
-  const Scalar t386 = Scalar(0.10527049248864238)*s4*t383 + c4*t380;
-  const Scalar t387 = c4*t384 - Scalar(2.8044197655505076)*s4*t379;
+  const Scalar t382 = Scalar(0.10527049248864238)*s4*t379 + c4*t376;
+  const Scalar t383 = c4*t380 - Scalar(2.8044197655505076)*s4*t375;
   // Link 2, inward
-  const Scalar t388 = c2*t385 - Scalar(9.499338099020386)*s2*t381;
-  const Scalar t389 = Scalar(0.35658)*s4*t384 + c4*t379 - Scalar(717.58)*t386*x.q[2];
+  const Scalar t384 = Scalar(0.35658)*s4*t380 + c4*t375 - Scalar(717.58)*t382*x.q[2];
   // Link 6, outward
-  const Scalar t390 = Scalar(1) + c5;
-  const Scalar t391 = t24*t390;
-  const Scalar t392 = t23*t390;
+  const Scalar t385 = Scalar(1) + c5;
+  const Scalar t386 = t24*t385;
+  const Scalar t387 = t23*t385;
   // Link 5, inward
-  const Scalar t393 = Scalar(0.35658)*t139 + c6*t391 - s6*t392;
-  const Scalar t394 = c6*t392 + s6*t391 - Scalar(349.618452)*t137;
-  const Scalar t395 = t144 - Scalar(2.8044197655505076)*s5*t393;
+  const Scalar t388 = Scalar(0.35658)*t139 + c6*t386 - s6*t387;
+  const Scalar t389 = c6*t387 + s6*t386 - Scalar(349.618452)*t137;
+  const Scalar t390 = t144 - Scalar(2.8044197655505076)*s5*t388;
   // Link 4, inward
-  const Scalar t396 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t393;
+  const Scalar t391 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t388;
   // Link 3, inward
-  const Scalar t397 = c4*t396 - s4*t394;
+  const Scalar t392 = c4*t391 - s4*t389;
   // Link 2, inward
-  const Scalar t398 = c4*t394 + s4*t396 - Scalar(717.58)*t156;
+  const Scalar t393 = c4*t389 + s4*t391 - Scalar(717.58)*t156;
   // Link 5, inward
-  const Scalar t399 = (c6*c6) + (s6*s6);
-  const Scalar t400 = Scalar(1) - Scalar(2.8044197655505076)*t399;
-  const Scalar t401 = c5*t400;
-  const Scalar t402 = s5*t400;
+  const Scalar t394 = (c6*c6) + (s6*s6);
+  const Scalar t395 = Scalar(1) - Scalar(2.8044197655505076)*t394;
+  const Scalar t396 = c5*t395;
+  const Scalar t397 = s5*t395;
   // Link 2, inward
-  const Scalar t403 = Scalar(0.0004969202040190641)*s4*t401 + t164;
-  const Scalar t404 = t90 - t136;
-  const Scalar t405 = c2*t206 + s2*t213;
-  const Scalar t406 = c2*t222 - s2*t225;
-  const Scalar t407 = c2*t281 - s2*t287;
-  const Scalar t408 = c2*t295 - t90;
-  const Scalar t409 = c2*t329 + t158;
-  const Scalar t410 = c2*t368 - t136;
-  const Scalar t411 = c2*t382 - t158 - t167;
-  const Scalar t412 = c2*t395 - t158;
-  const Scalar t413 = c2*t402 - t167;
-  const Scalar t414 = t131 + t86;
-  const Scalar t415 = t86 - t85;
-  const Scalar t416 = t256*x.q[2] - t154;
-  const Scalar t417 = t282*x.q[2] + t86;
-  const Scalar t418 = t131 + t330*x.q[2];
-  const Scalar t419 = t355*x.q[2] - t131;
-  const Scalar t420 = t131 - t130;
-  const Scalar t421 = t161 + t387;
-  const Scalar t422 = t385*x.q[2] - t154;
-  const Scalar t423 = t154 - t153;
-  const Scalar t424 = c4*t401 - t161;
-  const Scalar t425 = t128 + t83;
-  const Scalar t426 = t147 + t83;
-  const Scalar t427 = c5 + t83 - t283;
-  const Scalar t428 = t128 + t147 - t331;
-  const Scalar t429 = c5 + t128 - t356;
-  const Scalar t430 = c5 + t147 - t381;
-  const Scalar t431 = t76 - t123;
-  const Scalar t432 = t76 - t295;
-  const Scalar t433 = t148 + t329;
-  const Scalar t434 = t123 - t368;
-  const Scalar t435 = s5 + t148 - t382;
-  const Scalar t436 = t148 - t395;
-  const Scalar t437 = s5 - t402;
-  const Scalar t438 = t65 - t112;
-  const Scalar t439 = t65 - t219;
-  const Scalar t440 = t143 - t244;
-  const Scalar t441 = t112 - t300;
-  const Scalar t442 = t112 + t323;
-  const Scalar t443 = t143 - t379;
-  const Scalar t444 = t143 - t394;
-  const Scalar t445 = t25 - Scalar(26.90925)*t415;
-  B[0] = Scalar(0.00536544)*t405 - Scalar(0.0004)*t404 - Scalar(0.003489948)*t212
+  const Scalar t398 = Scalar(0.0004969202040190641)*s4*t396 + t164;
+  const Scalar t399 = t90 - t136;
+  const Scalar t400 = c2*t206 + s2*t213;
+  const Scalar t401 = c2*t222 - s2*t225;
+  const Scalar t402 = c2*t280 - s2*t286;
+  const Scalar t403 = c2*t294 - t90;
+  const Scalar t404 = c2*t364 - t136;
+  const Scalar t405 = c2*t390 - t158;
+  const Scalar t406 = c2*t397 - t167;
+  const Scalar t407 = t131 + t86;
+  const Scalar t408 = t86 - t85;
+  const Scalar t409 = t256*x.q[2] - t154;
+  const Scalar t410 = t281*x.q[2] + t86;
+  const Scalar t411 = t131 + t328*x.q[2];
+  const Scalar t412 = t352*x.q[2] - t131;
+  const Scalar t413 = t131 - t130;
+  const Scalar t414 = t161 + t383;
+  const Scalar t415 = t381*x.q[2] - t154;
+  const Scalar t416 = t154 - t153;
+  const Scalar t417 = c4*t396 - t161;
+  const Scalar t418 = t128 + t83;
+  const Scalar t419 = t147 + t83;
+  const Scalar t420 = c5 + t83 - t282;
+  const Scalar t421 = t128 + t147 - t329;
+  const Scalar t422 = c5 + t128 - t353;
+  const Scalar t423 = c5 + t147 - t377;
+  const Scalar t424 = t76 - t123;
+  const Scalar t425 = t76 - t294;
+  const Scalar t426 = t148 + t327;
+  const Scalar t427 = t123 - t364;
+  const Scalar t428 = s5 + t148 - t378;
+  const Scalar t429 = t148 - t390;
+  const Scalar t430 = s5 - t397;
+  const Scalar t431 = t65 - t112;
+  const Scalar t432 = t65 - t219;
+  const Scalar t433 = t143 - t244;
+  const Scalar t434 = t112 - t299;
+  const Scalar t435 = t112 + t321;
+  const Scalar t436 = t143 - t375;
+  const Scalar t437 = t143 - t389;
+  const Scalar t438 = t25 - Scalar(26.90925)*t408;
+  const Scalar t439 = Scalar(0.6504495437466452)*t256 + t255;
+  const Scalar t440 = Scalar(0.08596116618356492)*t261 + t258;
+  const Scalar t441 = t302 - Scalar(303.4264304343184)*t303;
+  const Scalar t442 = Scalar(309.90891244601494)*t328 + t327;
+  const Scalar t443 = Scalar(0.16184267250350476)*t332 + t329;
+  const Scalar t444 = t351 - Scalar(110.50732)*t352;
+  const Scalar t445 = Scalar(0.16184267250350476)*t356 + t353;
+  const Scalar t446 = t378 - Scalar(32.62426383981154)*t381;
+  const Scalar t447 = t377 - Scalar(0.00904917429904191)*t384;
+  const Scalar t448 = c2*t442 + t158;
+  const Scalar t449 = c2*t446 - t158 - t167;
+  B[0] = Scalar(0.00536544)*t400 - Scalar(0.0004)*t399 - Scalar(0.003489948)*t212
       - Scalar(0.016)*t25;
-  B[1] = Scalar(0.00536544)*t406 + Scalar(0.033152196)*t87 - Scalar(0.0004)*t90;
-  B[2] = Scalar(0.0003)*s2*t262 - Scalar(0.000106974)*t158 - Scalar(0.0004)*t90
-      - Scalar(0.003489948)*t261 - Scalar(0.00536544)*c2*t255;
-  B[3] = -Scalar(0.000106974)*t167 - Scalar(0.0003)*t407 - Scalar(0.0004)*t90
-      - Scalar(0.033152196)*t286;
-  B[4] = Scalar(0.0003)*s2*t297 + Scalar(0.0004)*t408 + Scalar(0.033152196)*t87;
-  B[5] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t307 + Scalar(0.0065675228)*c2*t303
-      - Scalar(1.99276)*t306;
-  B[6] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t335 - Scalar(0.000106974)*t409
-      - Scalar(0.033152196)*t334;
-  B[7] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t360 + Scalar(0.033152196)*t359
-      - Scalar(0.000106974)*t167 - Scalar(0.0003)*c2*t354;
-  B[8] = Scalar(0.00536544)*s2*t370 + Scalar(0.033152196)*t133 - Scalar(0.0004)*t410;
+  B[1] = Scalar(0.00536544)*t401 + Scalar(0.033152196)*t87 - Scalar(0.0004)*t90;
+  B[2] = Scalar(0.003489948)*s2*t440 - Scalar(0.000106974)*t158 - Scalar(0.0004)*t90
+      - Scalar(0.00536544)*c2*t439;
+  B[3] = -Scalar(0.000106974)*t167 - Scalar(0.0003)*t402 - Scalar(0.0004)*t90
+      - Scalar(0.033152196)*t285;
+  B[4] = Scalar(0.0003)*s2*t296 + Scalar(0.0004)*t403 + Scalar(0.033152196)*t87;
+  B[5] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t305 + Scalar(0.0065675228)*c2*t441
+      + Scalar(0.033152196)*t132;
+  B[6] = Scalar(0.0004)*t136 + Scalar(0.033152196)*s2*t443 - Scalar(0.000106974)*t448;
+  B[7] = Scalar(0.0004)*t136 + Scalar(0.033152196)*s2*t445 - Scalar(0.000106974)*t167
+      - Scalar(0.0003)*c2*t444;
+  B[8] = Scalar(0.00536544)*s2*t366 + Scalar(0.033152196)*t133 - Scalar(0.0004)*t404;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = Scalar(0.000106974)*t411 - Scalar(0.0003)*s2*t389 - Scalar(0.003489948)*t388;
-  B[13] = Scalar(0.000106974)*t412 - Scalar(0.0003)*s2*t398 - Scalar(0.003489948)*t155;
-  B[14] = Scalar(0.000106974)*t413 + Scalar(0.033152196)*t163 + Scalar(0.215274)*s2*t403;
-  B[15] = Scalar(0.022662)*t207*x.q[2] + Scalar(0.215274)*t414 - Scalar(0.00536544)*t211
+  B[12] = Scalar(0.000106974)*t449 + Scalar(0.033152196)*s2*t447;
+  B[13] = Scalar(0.000106974)*t405 - Scalar(0.0003)*s2*t393 - Scalar(0.003489948)*t155;
+  B[14] = Scalar(0.000106974)*t406 + Scalar(0.033152196)*t163 + Scalar(0.215274)*s2*t398;
+  B[15] = Scalar(0.022662)*t207*x.q[2] + Scalar(0.215274)*t407 - Scalar(0.00536544)*t211
       - Scalar(0.008)*t25;
-  B[16] = Scalar(0.000106974)*t223 - Scalar(0.008)*t445;
-  B[17] = Scalar(0.0003)*t260 + Scalar(0.022662)*t416 + Scalar(0.215274)*t86 - Scalar(0.008)*t25;
-  B[18] = Scalar(0.215274)*t417 - Scalar(0.000106974)*t161 - Scalar(0.0003)*t285
+  B[16] = Scalar(0.000106974)*t223 - Scalar(0.008)*t438;
+  B[17] = Scalar(0.0003)*t260 + Scalar(0.022662)*t409 + Scalar(0.215274)*t86 - Scalar(0.008)*t25;
+  B[18] = Scalar(0.215274)*t410 - Scalar(0.000106974)*t161 - Scalar(0.0003)*t284
       - Scalar(0.008)*t25;
-  B[19] = Scalar(0.0003)*t296 - Scalar(0.008)*t445;
-  B[20] = Scalar(0.215274)*t131 + Scalar(12.94)*t304*x.q[2] - Scalar(0.00536544)*t305;
-  B[21] = Scalar(0.215274)*t418 - Scalar(0.00536544)*t333 - Scalar(0.022662)*t154;
-  B[22] = Scalar(0.0003)*t358 - Scalar(0.000106974)*t161 - Scalar(0.215274)*t419;
-  B[23] = Scalar(0.215274)*t420 - Scalar(0.0003)*t369;
+  B[19] = Scalar(0.0003)*t295 - Scalar(0.008)*t438;
+  B[20] = Scalar(0.215274)*t131 + Scalar(12.94)*t303*x.q[2] - Scalar(0.00536544)*t304;
+  B[21] = Scalar(0.215274)*t411 - Scalar(0.00536544)*t331 - Scalar(0.022662)*t154;
+  B[22] = Scalar(0.0003)*t355 - Scalar(0.000106974)*t161 - Scalar(0.215274)*t412;
+  B[23] = Scalar(0.215274)*t413 - Scalar(0.0003)*t365;
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = Scalar(0.022662)*t422 - Scalar(0.000106974)*t421;
-  B[28] = -Scalar(0.0003)*t397 - Scalar(0.022662)*t423;
-  B[29] = Scalar(0.000106974)*t424 - Scalar(0.215274)*t160;
-  B[30] = Scalar(0.022662)*t209 + Scalar(0.215274)*t425;
+  B[27] = Scalar(0.022662)*t415 - Scalar(0.000106974)*t414;
+  B[28] = -Scalar(0.0003)*t392 - Scalar(0.022662)*t416;
+  B[29] = Scalar(0.000106974)*t417 - Scalar(0.215274)*t160;
+  B[30] = Scalar(0.022662)*t209 + Scalar(0.215274)*t418;
   B[31] = Scalar(0);
-  B[32] = Scalar(0.215274)*t426 - Scalar(0.022662)*t258;
-  B[33] = Scalar(0.215274)*t427;
+  B[32] = Scalar(0.215274)*t419 - Scalar(0.022662)*t258;
+  B[33] = Scalar(0.215274)*t420;
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = Scalar(0.215274)*t428;
-  B[37] = Scalar(0.215274)*t429;
+  B[36] = Scalar(0.215274)*t421;
+  B[37] = Scalar(0.215274)*t422;
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = Scalar(0.215274)*t430;
+  B[42] = Scalar(0.215274)*t423;
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = Scalar(0.00536544)*t206 - Scalar(0.0004)*t431;
+  B[45] = Scalar(0.00536544)*t206 - Scalar(0.0004)*t424;
   B[46] = Scalar(0.00536544)*t222 - Scalar(0.0004)*t76;
   B[47] = -Scalar(0.000106974)*t148 - Scalar(0.0004)*t76 - Scalar(0.00536544)*t255;
-  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t281 - Scalar(0.0004)*t76;
-  B[49] = -Scalar(0.0004)*t432;
-  B[50] = Scalar(0.0004)*t123 + Scalar(0.0065675228)*t303;
-  B[51] = Scalar(0.0004)*t123 - Scalar(0.000106974)*t433;
-  B[52] = Scalar(0.0004)*t123 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t354;
-  B[53] = Scalar(0.0004)*t434;
+  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t280 - Scalar(0.0004)*t76;
+  B[49] = -Scalar(0.0004)*t425;
+  B[50] = Scalar(0.0004)*t123 + Scalar(0.0065675228)*t302;
+  B[51] = Scalar(0.0004)*t123 - Scalar(0.000106974)*t426;
+  B[52] = Scalar(0.0004)*t123 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t351;
+  B[53] = Scalar(0.0004)*t427;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -Scalar(0.000106974)*t435;
-  B[58] = -Scalar(0.000106974)*t436;
-  B[59] = -Scalar(0.000106974)*t437;
-  B[60] = Scalar(0.0003)*t195 - Scalar(0.000106974)*t438;
-  B[61] = -Scalar(0.000106974)*t439;
-  B[62] = -Scalar(0.000106974)*t65 - Scalar(0.0003)*t440;
-  B[63] = Scalar(0.0003)*t276 - Scalar(0.000106974)*t65;
-  B[64] = Scalar(0.0003)*t292 - Scalar(0.000106974)*t65;
-  B[65] = Scalar(0.000106974)*t441;
-  B[66] = Scalar(0.000106974)*t442 - Scalar(0.0003)*t143;
-  B[67] = Scalar(0.000106974)*t112 - Scalar(0.0003)*t349;
-  B[68] = Scalar(0.000106974)*t112 + Scalar(0.0003)*t365;
+  B[57] = -Scalar(0.000106974)*t428;
+  B[58] = -Scalar(0.000106974)*t429;
+  B[59] = -Scalar(0.000106974)*t430;
+  B[60] = Scalar(0.0003)*t195 - Scalar(0.000106974)*t431;
+  B[61] = -Scalar(0.000106974)*t432;
+  B[62] = -Scalar(0.000106974)*t65 - Scalar(0.0003)*t433;
+  B[63] = Scalar(0.0003)*t275 - Scalar(0.000106974)*t65;
+  B[64] = Scalar(0.0003)*t291 - Scalar(0.000106974)*t65;
+  B[65] = Scalar(0.000106974)*t434;
+  B[66] = Scalar(0.000106974)*t435 - Scalar(0.0003)*t143;
+  B[67] = Scalar(0.000106974)*t112 - Scalar(0.0003)*t346;
+  B[68] = Scalar(0.000106974)*t112 + Scalar(0.0003)*t361;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
-  B[72] = -Scalar(0.0003)*t443;
-  B[73] = -Scalar(0.0003)*t444;
+  B[72] = -Scalar(0.0003)*t436;
+  B[73] = -Scalar(0.0003)*t437;
   B[74] = Scalar(0);
   B[75] = -Scalar(0.0003)*t178;
   B[76] = Scalar(0);
@@ -1979,7 +1986,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 819 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt.
+// 799 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -1995,7 +2002,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 225 mul, 108 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 218 mul, 107 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2059,108 +2066,111 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t36 = Scalar(0.10527049248864238)*t31 + Scalar(13.189400484963349)*t9 + s5*t12
       - Scalar(30.054720960264593)*t10 - c5*t14;
   const Scalar t37 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t28 - s4*t30;
-  const Scalar t38 = Scalar(797.8102452920916)*t7 + c4*t32 - Scalar(529.1895911612095)*t8 - s4*t33;
   // Link 2, inward
-  const Scalar t39 = Scalar(0.07581845749092657)*s2*t36 + c2*t35;
-  const Scalar t40 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t37*x.q[2] - c4*t33
+  const Scalar t38 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t37*x.q[2] - c4*t33
       - s4*t32;
-  const Scalar t41 = t5*t6;
+  const Scalar t39 = t5*t6;
   // Link 5, outward
-  const Scalar t42 = (s4*s4);
-  const Scalar t43 = (t5*t5) + t42;
-  const Scalar t44 = s4*t5;
-  const Scalar t45 = Scalar(0.267435)*t41 + t44;
+  const Scalar t40 = (s4*s4);
+  const Scalar t41 = (t5*t5) + t40;
+  const Scalar t42 = s4*t5;
+  const Scalar t43 = Scalar(0.267435)*t39 + t42;
   // Link 6, outward
-  const Scalar t46 = c6*s4 + s6*t5;
+  const Scalar t44 = c6*s4 + s6*t5;
+  const Scalar t45 = t44*t6;
+  const Scalar t46 = c6*t5 - s4*s6;
   const Scalar t47 = t46*t6;
-  const Scalar t48 = c6*t5 - s4*s6;
-  const Scalar t49 = t48*t6;
   // Link 5, inward
-  const Scalar t50 = s4*t6;
-  const Scalar t51 = (t6*t6) - t42;
-  const Scalar t52 = c6*t47 - Scalar(0.35658)*t51 - Scalar(350.9517853333333)*t50 - s6*t49;
-  const Scalar t53 = s5*x.q[2];
-  const Scalar t54 = Scalar(0.35658)*t44 + c6*t49 + s6*t47 - Scalar(349.618452)*t41
-      - Scalar(717.58)*t53;
+  const Scalar t48 = s4*t6;
+  const Scalar t49 = (t6*t6) - t40;
+  const Scalar t50 = c6*t45 - Scalar(0.35658)*t49 - Scalar(350.9517853333333)*t48 - s6*t47;
+  const Scalar t51 = s5*x.q[2];
+  const Scalar t52 = Scalar(0.35658)*t42 + c6*t47 + s6*t45 - Scalar(349.618452)*t39
+      - Scalar(717.58)*t51;
   // Link 4, inward
-  const Scalar t55 = c4*s4;
-  const Scalar t56 = c5*t41 - s5*t43;
-  const Scalar t57 = Scalar(9.499338099020386)*t56 + t55;
-  const Scalar t58 = (c4*c4) - Scalar(9.499338099020386)*t50;
-  const Scalar t59 = Scalar(1.3333333333333333)*s5*t45 + Scalar(17.8848)*t42 + c5*t52
+  const Scalar t53 = c4*s4;
+  const Scalar t54 = c5*t39 - s5*t41;
+  const Scalar t55 = Scalar(9.499338099020386)*t54 + t53;
+  const Scalar t56 = (c4*c4) - Scalar(9.499338099020386)*t48;
+  const Scalar t57 = Scalar(1.3333333333333333)*s5*t43 + Scalar(17.8848)*t40 + c5*t50
       - Scalar(75.54)*x.q[2];
-  const Scalar t60 = Scalar(0.055913401324029346)*t54 + t55;
-  const Scalar t61 = Scalar(0.04567932371700331)*s5*t52 + t55 - Scalar(0.060905764956004416)*c5*t45;
-  const Scalar t62 = c4*t58 + s4*t57;
+  const Scalar t58 = Scalar(0.055913401324029346)*t52 + t53;
+  const Scalar t59 = Scalar(0.04567932371700331)*s5*t50 + t53 - Scalar(0.060905764956004416)*c5*t43;
+  const Scalar t60 = c4*t56 + s4*t55;
   // Link 3, inward
-  const Scalar t63 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t43
-      - s5*t41;
-  const Scalar t64 = c4*t57 - s4*t58;
-  const Scalar t65 = c4*t59 - Scalar(17.8848)*s4*t60;
+  const Scalar t61 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t41
+      - s5*t39;
+  const Scalar t62 = c4*t55 - s4*t56;
+  const Scalar t63 = c4*t57 - Scalar(17.8848)*s4*t58;
   // Link 2, inward
-  const Scalar t66 = Scalar(9.499338099020386)*s2*t63 + c2*t62;
-  const Scalar t67 = Scalar(0.055913401324029346)*s4*t59 + c4*t60
-      - Scalar(4.2236983360171765)*t64*x.q[2];
-  const Scalar t68 = c5*s5;
+  const Scalar t64 = Scalar(0.055913401324029346)*s4*t57 + c4*t58
+      - Scalar(4.2236983360171765)*t62*x.q[2];
+  const Scalar t65 = c5*s5;
   // Link 5, outward
-  const Scalar t69 = (s5*s5);
+  const Scalar t66 = (s5*s5);
   // Link 6, outward
-  const Scalar t70 = s6*t68;
-  const Scalar t71 = c6*t68;
+  const Scalar t67 = s6*t65;
+  const Scalar t68 = c6*t65;
   // Link 5, inward
-  const Scalar t72 = c6*t70 - s6*t71;
-  const Scalar t73 = (c5*c5) + Scalar(2.8044197655505076)*t72;
-  const Scalar t74 = c6*t71 + s6*t70;
-  const Scalar t75 = t68 - Scalar(0.002860260933825083)*t74;
-  const Scalar t76 = c5*t68;
-  const Scalar t77 = s5*t69 + t76;
-  const Scalar t78 = s5*t68;
-  const Scalar t79 = c5*t69 - t78;
-  const Scalar t80 = t76 - s5*t73;
+  const Scalar t69 = c6*t67 - s6*t68;
+  const Scalar t70 = (c5*c5) + Scalar(2.8044197655505076)*t69;
+  const Scalar t71 = c6*t68 + s6*t67;
+  const Scalar t72 = t65 - Scalar(0.002860260933825083)*t71;
+  const Scalar t73 = c5*t65;
+  const Scalar t74 = s5*t66 + t73;
+  const Scalar t75 = s5*t65;
+  const Scalar t76 = c5*t66 - t75;
+  const Scalar t77 = t73 - s5*t70;
   // Link 4, inward
-  const Scalar t81 = Scalar(50.15648662291772) + c5*t73 + t78;
-  const Scalar t82 = c4 - Scalar(9.499338099020386)*s4*t77;
+  const Scalar t78 = Scalar(50.15648662291772) + c5*t70 + t75;
+  const Scalar t79 = c4 - Scalar(9.499338099020386)*s4*t74;
   // Link 3, inward
-  const Scalar t83 = Scalar(0.10527049248864238)*s4 + c4*t77;
-  const Scalar t84 = Scalar(980.4768971899714)*s4*t75 + c4*t81;
+  const Scalar t80 = Scalar(0.10527049248864238)*s4 + c4*t74;
+  const Scalar t81 = Scalar(980.4768971899714)*s4*t72 + c4*t78;
   // Link 2, inward
-  const Scalar t85 = c2*t82 - Scalar(9.499338099020386)*s2*t79;
-  const Scalar t86 = Scalar(2.052466040894203)*t83*x.q[2] + c4*t75
-      - Scalar(0.0010199118437833482)*s4*t81;
+  const Scalar t82 = Scalar(2.052466040894203)*t80*x.q[2] + c4*t72
+      - Scalar(0.0010199118437833482)*s4*t78;
   // Link 4, inward
-  const Scalar t87 = s4*s5;
+  const Scalar t83 = s4*s5;
   // Link 2, inward
-  const Scalar t88 = c2*t87 + c5*s2;
-  const Scalar t89 = Scalar(0.0004969202040190641)*c5*s4 + c4*t53;
-  const Scalar t90 = c2*t34 + s2*t40;
-  C[0] = Scalar(0.00536544)*t90 - Scalar(0.43725759)*t39;
-  C[1] = Scalar(0.00536544)*s2*t67 + Scalar(0.0065675228)*c2*t61 - Scalar(0.003489948)*t66;
+  const Scalar t84 = c2*t83 + c5*s2;
+  const Scalar t85 = Scalar(0.0004969202040190641)*c5*s4 + c4*t51;
+  const Scalar t86 = t34 - Scalar(81.49519703882626)*t35;
+  const Scalar t87 = t36 - Scalar(0.16184267250350476)*t38;
+  const Scalar t88 = t59 - Scalar(0.5313948814916942)*t60;
+  const Scalar t89 = t61 - Scalar(0.16184267250350476)*t64;
+  const Scalar t90 = t77 - Scalar(32.62426383981154)*t79;
+  const Scalar t91 = Scalar(3.1637583103092175)*t82 + t76;
+  const Scalar t92 = c4*t32 - s4*t33;
+  const Scalar t93 = t35*x.q[2] + t8;
+  C[0] = Scalar(0.00536544)*c2*t86 - Scalar(0.033152196)*s2*t87;
+  C[1] = Scalar(0.0065675228)*c2*t88 - Scalar(0.033152196)*s2*t89;
   C[2] = Scalar(0);
-  C[3] = Scalar(0.000106974)*c2*t80 + Scalar(0.1048855356)*s2*t86 - Scalar(0.003489948)*t85;
-  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t88 + Scalar(0.215274)*s2*t89;
+  C[3] = Scalar(0.000106974)*c2*t90 + Scalar(0.033152196)*s2*t91;
+  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t84 + Scalar(0.215274)*s2*t85;
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*t35*x.q[2] - Scalar(0.00536544)*t38 - Scalar(0.008)*t7;
-  C[7] = Scalar(0.0003)*t65 + Scalar(0.022662)*t62*x.q[2];
+  C[6] = Scalar(2.839335)*t93 - Scalar(0.00536544)*t92 - Scalar(4.2886030025)*t7;
+  C[7] = Scalar(0.0003)*t63 + Scalar(0.022662)*t60*x.q[2];
   C[8] = Scalar(0);
-  C[9] = Scalar(0.022662)*t82*x.q[2] - Scalar(0.000106974)*t84;
-  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t87*x.q[2];
+  C[9] = Scalar(0.022662)*t79*x.q[2] - Scalar(0.000106974)*t81;
+  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t83*x.q[2];
   C[11] = Scalar(0);
   C[12] = Scalar(0.215274)*t36;
-  C[13] = Scalar(0.215274)*t63;
+  C[13] = Scalar(0.215274)*t61;
   C[14] = Scalar(0);
-  C[15] = -Scalar(0.215274)*t79;
+  C[15] = -Scalar(0.215274)*t76;
   C[16] = -Scalar(0.215274)*c5;
   C[17] = Scalar(0);
   C[18] = Scalar(0.00536544)*t34;
-  C[19] = Scalar(0.0065675228)*t61;
+  C[19] = Scalar(0.0065675228)*t59;
   C[20] = Scalar(0);
-  C[21] = Scalar(0.000106974)*t80;
+  C[21] = Scalar(0.000106974)*t77;
   C[22] = Scalar(0.000106974)*s5;
   C[23] = Scalar(0);
   C[24] = Scalar(0.0003)*t26;
-  C[25] = -Scalar(0.0003)*t54;
+  C[25] = -Scalar(0.0003)*t52;
   C[26] = Scalar(0);
-  C[27] = -Scalar(0.1048855356)*t75;
+  C[27] = -Scalar(0.1048855356)*t72;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2172,7 +2182,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 225 mul, 108 add, 0 div, 8 sin/cos, 0 sqrt.
+// 218 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2188,7 +2198,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 396 mul, 207 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 392 mul, 205 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2247,194 +2257,195 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       - Scalar(9.499338099020386)*s4*t19;
   const Scalar t33 = Scalar(0.2398712749617451)*c4*t27 + c2 - Scalar(0.012270661785424925)*s4*t28;
   // Link 2, inward
-  const Scalar t34 = c2*t30 + s2*t31;
-  const Scalar t35 = Scalar(19.54835681696189)*s4*t27 + Scalar(800.4195373538796)*s2 + c4*t28
+  const Scalar t34 = Scalar(19.54835681696189)*s4*t27 + Scalar(800.4195373538796)*s2 + c4*t28
       - Scalar(4.2236983360171765)*t32*x.q[2] - Scalar(529.1895911612095)*t15;
   // Link 1, inward
-  const Scalar t36 = Scalar(1.0945871333333332)*t29 + c2;
-  const Scalar t37 = Scalar(0.011171794019545543)*s2*t35 + Scalar(0.012493060050484818)*c2*t36
-      + Scalar(0.31949443610961964)*t34 + Scalar(1);
+  const Scalar t35 = Scalar(1.0945871333333332)*t29 + c2;
+  const Scalar t36 = Scalar(0.03910259033806275)*t35 + t30;
+  const Scalar t37 = Scalar(0.03496710038390923)*t34 + t31;
+  const Scalar t38 = c2*t36 + s2*t37;
+  const Scalar t39 = Scalar(0.31949443610961964)*t38 + Scalar(1);
   // Link 4, outward
-  const Scalar t38 = s4*x.q[2];
+  const Scalar t40 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t39 = c4*c5;
-  const Scalar t40 = c4*s5;
-  const Scalar t41 = Scalar(0.4872187797876195)*t39 + c4*x.q[2];
-  const Scalar t42 = Scalar(0.0004969202040190641)*t40 + Scalar(0.4890768769103561)*s4 + c5*t38;
+  const Scalar t41 = c4*c5;
+  const Scalar t42 = c4*s5;
+  const Scalar t43 = Scalar(0.4872187797876195)*t41 + c4*x.q[2];
+  const Scalar t44 = Scalar(0.0004969202040190641)*t42 + Scalar(0.4890768769103561)*s4 + c5*t40;
   // Link 5, inward
-  const Scalar t43 = Scalar(2.8044197655505076)*t40 + s4;
+  const Scalar t45 = Scalar(2.8044197655505076)*t42 + s4;
   // Link 4, inward
-  const Scalar t44 = Scalar(0.016288333251009042)*s5*t43 + Scalar(32.77856911284724)*c5*t41 + c4;
+  const Scalar t46 = Scalar(0.016288333251009042)*s5*t45 + Scalar(32.77856911284724)*c5*t43 + c4;
   // Link 3, inward
-  const Scalar t45 = Scalar(32.77856911284724)*s4*t42 + Scalar(652.6970873249195) + c4*t44
-      - Scalar(432.329675353392)*x.q[2];
-  const Scalar t46 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
-      - c4*t39;
-  const Scalar t47 = qd[1]*t1;
-  const Scalar t48 = qd[1]*t0;
+  const Scalar t47 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
+      - c4*t41;
+  const Scalar t48 = qd[1]*t1;
+  const Scalar t49 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t49 = Scalar(2)*qd[2]*t0 + Scalar(2)*t47*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t50 = Scalar(2)*qd[2]*t0 + Scalar(2)*t48*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
   // Link 4, outward
-  const Scalar t50 = qd[3]*t3 + s4*t47;
-  const Scalar t51 = c4*t47 - qd[3]*t2;
+  const Scalar t51 = qd[3]*t3 + s4*t48;
+  const Scalar t52 = c4*t48 - qd[3]*t2;
   // Link 5, outward
-  const Scalar t52 = c5*t50 + qd[4]*t6 - s5*t48;
-  const Scalar t53 = c5*t48 + qd[4]*t5 + s5*t50;
-  const Scalar t54 = t5*t6;
-  const Scalar t55 = t51 + t54;
+  const Scalar t53 = c5*t51 + qd[4]*t6 - s5*t49;
+  const Scalar t54 = c5*t49 + qd[4]*t5 + s5*t51;
+  const Scalar t55 = t5*t6;
+  const Scalar t56 = t52 + t55;
   // Link 5, inward
-  const Scalar t56 = t5*t7;
-  const Scalar t57 = t55 - Scalar(2.8044197655505076)*t53 - Scalar(3.7392263540673434)*t56;
+  const Scalar t57 = t5*t7;
+  const Scalar t58 = t56 - Scalar(2.8044197655505076)*t54 - Scalar(3.7392263540673434)*t57;
   // Link 4, inward
-  const Scalar t58 = c5*t55 + s5*t9;
-  const Scalar t59 = t2*t3;
-  const Scalar t60 = t48 + t59;
-  const Scalar t61 = Scalar(9.499338099020386)*t58 + t60;
-  const Scalar t62 = (t4*t4);
-  const Scalar t63 = t6*t7;
-  const Scalar t64 = t52 + t63;
-  const Scalar t65 = (t2*t2) + Scalar(9.499338099020386)*t64 + t62;
+  const Scalar t59 = c5*t56 + s5*t9;
+  const Scalar t60 = t2*t3;
+  const Scalar t61 = t49 + t60;
+  const Scalar t62 = Scalar(9.499338099020386)*t59 + t61;
+  const Scalar t63 = (t4*t4);
+  const Scalar t64 = t6*t7;
+  const Scalar t65 = t53 + t64;
+  const Scalar t66 = (t2*t2) + Scalar(9.499338099020386)*t65 + t63;
   // Link 3, outward
-  const Scalar t66 = t0*x.q[2];
-  const Scalar t67 = Scalar(9.81)*s2 + t1*t66 - Scalar(2)*qd[1]*qd[2];
-  const Scalar t68 = (qd[1]*qd[1]);
-  const Scalar t69 = Scalar(9.81)*c2 - t0*t66 - t68*x.q[2];
+  const Scalar t67 = t0*x.q[2];
+  const Scalar t68 = Scalar(9.81)*s2 + t1*t67 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t69 = (qd[1]*qd[1]);
+  const Scalar t70 = Scalar(9.81)*c2 - t0*t67 - t69*x.q[2];
   // Link 4, outward
-  const Scalar t70 = c4*t49 + s4*t67;
+  const Scalar t71 = c4*t50 + s4*t68;
   // Link 5, outward
-  const Scalar t71 = c4*t67 - s4*t49;
-  const Scalar t72 = c5*t70 + s5*t69;
+  const Scalar t72 = c4*t68 - s4*t50;
+  const Scalar t73 = c5*t71 + s5*t70;
   // Link 5, inward
-  const Scalar t73 = (t6*t6) - t8;
-  const Scalar t74 = Scalar(0.35658)*t73 + Scalar(717.58)*t71 + c6*t12 - Scalar(349.618452)*t52
-      - Scalar(350.9517853333333)*t63 - s6*t14;
-  const Scalar t75 = t53 - t56;
-  const Scalar t76 = Scalar(0.35658)*t75 + c6*t14 + s6*t12 - Scalar(349.618452)*t54
-      - Scalar(350.9517853333333)*t51 - Scalar(717.58)*t72;
+  const Scalar t74 = (t6*t6) - t8;
+  const Scalar t75 = Scalar(0.35658)*t74 + Scalar(717.58)*t72 + c6*t12 - Scalar(349.618452)*t53
+      - Scalar(350.9517853333333)*t64 - s6*t14;
+  const Scalar t76 = t54 - t57;
+  const Scalar t77 = Scalar(0.35658)*t76 + c6*t14 + s6*t12 - Scalar(349.618452)*t55
+      - Scalar(350.9517853333333)*t52 - Scalar(717.58)*t73;
   // Link 4, inward
-  const Scalar t77 = t3*t4;
-  const Scalar t78 = t50 + t77;
-  const Scalar t79 = Scalar(0.019937600644122384)*s5*t57 + Scalar(0.055913401324029346)*c5*t74 + t62
-      - (t3*t3) - Scalar(1.2240417934037098)*t78 - Scalar(4.2236983360171765)*t69;
-  const Scalar t80 = Scalar(0.055913401324029346)*t76 + t60;
-  const Scalar t81 = Scalar(0.019937600644122384)*c5*t57 + t2*t4 + t51
-      - Scalar(0.055913401324029346)*s5*t74 - Scalar(1.2240417934037098)*t60
-      - Scalar(4.2236983360171765)*t70;
+  const Scalar t78 = t3*t4;
+  const Scalar t79 = t51 + t78;
+  const Scalar t80 = Scalar(0.019937600644122384)*s5*t58 + Scalar(0.055913401324029346)*c5*t75 + t63
+      - (t3*t3) - Scalar(1.2240417934037098)*t79 - Scalar(4.2236983360171765)*t70;
+  const Scalar t81 = Scalar(0.055913401324029346)*t77 + t61;
+  const Scalar t82 = Scalar(0.019937600644122384)*c5*t58 + t2*t4 + t52
+      - Scalar(0.055913401324029346)*s5*t75 - Scalar(1.2240417934037098)*t61
+      - Scalar(4.2236983360171765)*t71;
   // Link 3, inward
-  const Scalar t82 = t0*t1;
-  const Scalar t83 = Scalar(125.2905745300503)*t82 + c4*t65 - Scalar(285.49995587326805)*t67
-      - s4*t61;
-  const Scalar t84 = c5*t9 - s5*t55;
-  const Scalar t85 = (t0*t0) + t68;
-  const Scalar t86 = Scalar(9.499338099020386)*t84 - Scalar(125.2905745300503)*t85
-      - Scalar(285.49995587326805)*t69 - t78;
-  const Scalar t87 = c4*t61 + s4*t65;
-  const Scalar t88 = Scalar(0.007981446359799037)*t87 + Scalar(2.278702583527481)*t49
-      - Scalar(2)*t47;
-  const Scalar t89 = Scalar(797.8102452920916)*t82 + c4*t79 - Scalar(529.1895911612095)*t67
-      - s4*t80;
+  const Scalar t83 = t0*t1;
+  const Scalar t84 = Scalar(125.2905745300503)*t83 + c4*t66 - Scalar(285.49995587326805)*t68
+      - s4*t62;
+  const Scalar t85 = c5*t9 - s5*t56;
+  const Scalar t86 = (t0*t0) + t69;
+  const Scalar t87 = Scalar(9.499338099020386)*t85 - Scalar(125.2905745300503)*t86
+      - Scalar(285.49995587326805)*t70 - t79;
+  const Scalar t88 = c4*t62 + s4*t66;
+  const Scalar t89 = Scalar(0.007981446359799037)*t88 + Scalar(2.278702583527481)*t50
+      - Scalar(2)*t48;
   // Link 2, inward
-  const Scalar t90 = c2*t83 - s2*t86;
-  const Scalar t91 = Scalar(1.6)*t48 - Scalar(0.536544)*t81;
-  const Scalar t92 = t88*x.q[2] - t49;
-  const Scalar t93 = c4*t80 + s4*t79 - Scalar(1601.584586725413)*t47
+  const Scalar t90 = c2*t84 - s2*t87;
+  const Scalar t91 = Scalar(1.6)*t49 - Scalar(0.536544)*t82;
+  const Scalar t92 = t89*x.q[2] - t50;
+  const Scalar t93 = c4*t81 + s4*t80 - Scalar(1601.584586725413)*t48
       - Scalar(529.1895911612095)*t92;
   // LDL^T factorisation of M
-  const Scalar t94 = Scalar(1)/t37;
+  const Scalar t94 = Scalar(1)/t39;
   const Scalar t95 = t30*x.q[2] - Scalar(0.4388462132921175)*t33;
   const Scalar t96 = t94*t95;
   const Scalar t97 = t31*t94;
   const Scalar t98 = t29*t94;
   const Scalar t99 = t24*t94;
   const Scalar t100 = t20*t94;
-  const Scalar t101 = t37*t96;
-  const Scalar t102 = Scalar(0.3648623777777778)*t45 + Scalar(1)
-      - Scalar(11.959666666666667)*t46*x.q[2] - Scalar(114.84050009051327)*t101*t96;
-  const Scalar t103 = Scalar(1)/t102;
-  const Scalar t104 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t101*t97;
-  const Scalar t105 = t103*t104;
-  const Scalar t106 = Scalar(50.15648662291772)*s4 + c5*t43 - Scalar(127.36964326220973)*t101*t98
-      - Scalar(2012.3955353637332)*s5*t41 - Scalar(211.84586908968535)*t38;
-  const Scalar t107 = t103*t106;
-  const Scalar t108 = t42 - Scalar(1.0146580584592733)*t101*t99;
-  const Scalar t109 = t103*t108;
-  const Scalar t110 = t40 - Scalar(2.0746391955170105)*t100*t101;
-  const Scalar t111 = t103*t110;
-  const Scalar t112 = t37*t97;
-  const Scalar t113 = t102*t105;
-  const Scalar t114 = Scalar(1) - Scalar(0.004409808037094281)*t105*t113
-      - Scalar(0.31949443610961964)*t112*t97;
-  const Scalar t115 = Scalar(1)/t114;
-  const Scalar t116 = Scalar(0.00988461589240819)*t107*t113 + t112*t98;
-  const Scalar t117 = t115*t116;
-  const Scalar t118 = Scalar(1.0146580584592733)*t112*t99 + Scalar(1.259)*t109*t113 + s5;
-  const Scalar t119 = t115*t118;
-  const Scalar t120 = Scalar(0.6068525084846143)*t111*t113 + t100*t112;
-  const Scalar t121 = t115*t120;
-  const Scalar t122 = t37*t98;
-  const Scalar t123 = t102*t107;
-  const Scalar t124 = t114*t117;
-  const Scalar t125 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
-      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t117*t124
-      - Scalar(0.013674742787221366)*t122*t98 - Scalar(9.680156451074672e-05)*t107*t123;
-  const Scalar t126 = Scalar(1)/t125;
-  const Scalar t127 = c5 - Scalar(11.959666666666667)*t109*t123
-      - Scalar(13.458902336500817)*t122*t99 - Scalar(4.23792466516676)*t119*t124;
-  const Scalar t128 = t126*t127;
-  const Scalar t129 = c5 - Scalar(0.004369004235747378)*t121*t124 - Scalar(0.005943)*t111*t123
-      - Scalar(0.013674742787221366)*t100*t122;
-  const Scalar t130 = t126*t129;
-  const Scalar t131 = t37*t99;
-  const Scalar t132 = t102*t109;
-  const Scalar t133 = t114*t119;
-  const Scalar t134 = t125*t128;
-  const Scalar t135 = Scalar(1) - Scalar(0.06803151925262889)*t119*t133
-      - Scalar(0.2192230864497095)*t131*t99 - Scalar(1.65495492924428e-05)*t128*t134
-      - Scalar(24.45355164247272)*t109*t132;
-  const Scalar t136 = Scalar(1)/t135;
-  const Scalar t137 = Scalar(0.07430026424131035)*t130*t134 + Scalar(0.314878922456657)*t121*t133
-      + Scalar(54.55477732912155)*t111*t132 + t100*t131;
-  const Scalar t138 = t136*t137;
-  const Scalar t139 = Scalar(1) - Scalar(0.00013693835917344229)*(t138*t138)*t135
-      - Scalar(0.00019957315880566315)*(t121*t121)*t114
-      - Scalar(0.0006246530025242409)*(t100*t100)*t37
-      - Scalar(0.016666666666666666)*(t111*t111)*t102
-      - Scalar(0.04567932371700331)*(t130*t130)*t125;
-  const Scalar t140 = Scalar(1)/t139;
+  const Scalar t101 = t39*t96;
+  const Scalar t102 = t47*x.q[2] - s4*t44;
+  const Scalar t103 = Scalar(0.3648623777777778)*c4*t46 + Scalar(239.14461125)
+      - Scalar(11.959666666666667)*t102 - Scalar(114.84050009051327)*t101*t96
+      - Scalar(157.74083333333334)*x.q[2];
+  const Scalar t104 = Scalar(1)/t103;
+  const Scalar t105 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t101*t97;
+  const Scalar t106 = t104*t105;
+  const Scalar t107 = Scalar(50.15648662291772)*s4 + c5*t45 - Scalar(127.36964326220973)*t101*t98
+      - Scalar(2012.3955353637332)*s5*t43 - Scalar(211.84586908968535)*t40;
+  const Scalar t108 = t104*t107;
+  const Scalar t109 = t44 - Scalar(1.0146580584592733)*t101*t99;
+  const Scalar t110 = t104*t109;
+  const Scalar t111 = t42 - Scalar(2.0746391955170105)*t100*t101;
+  const Scalar t112 = t104*t111;
+  const Scalar t113 = t39*t97;
+  const Scalar t114 = t103*t106;
+  const Scalar t115 = Scalar(1) - Scalar(0.004409808037094281)*t106*t114
+      - Scalar(0.31949443610961964)*t113*t97;
+  const Scalar t116 = Scalar(1)/t115;
+  const Scalar t117 = Scalar(0.00988461589240819)*t108*t114 + t113*t98;
+  const Scalar t118 = t116*t117;
+  const Scalar t119 = Scalar(1.0146580584592733)*t113*t99 + Scalar(1.259)*t110*t114 + s5;
+  const Scalar t120 = t116*t119;
+  const Scalar t121 = Scalar(0.6068525084846143)*t112*t114 + t100*t113;
+  const Scalar t122 = t116*t121;
+  const Scalar t123 = t39*t98;
+  const Scalar t124 = t103*t108;
+  const Scalar t125 = t115*t118;
+  const Scalar t126 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
+      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t118*t125
+      - Scalar(0.013674742787221366)*t123*t98 - Scalar(9.680156451074672e-05)*t108*t124;
+  const Scalar t127 = Scalar(1)/t126;
+  const Scalar t128 = c5 - Scalar(11.959666666666667)*t110*t124
+      - Scalar(13.458902336500817)*t123*t99 - Scalar(4.23792466516676)*t120*t125;
+  const Scalar t129 = t127*t128;
+  const Scalar t130 = c5 - Scalar(0.004369004235747378)*t122*t125 - Scalar(0.005943)*t112*t124
+      - Scalar(0.013674742787221366)*t100*t123;
+  const Scalar t131 = t127*t130;
+  const Scalar t132 = t39*t99;
+  const Scalar t133 = t103*t110;
+  const Scalar t134 = t115*t120;
+  const Scalar t135 = t126*t129;
+  const Scalar t136 = Scalar(1) - Scalar(0.06803151925262889)*t120*t134
+      - Scalar(0.2192230864497095)*t132*t99 - Scalar(1.65495492924428e-05)*t129*t135
+      - Scalar(24.45355164247272)*t110*t133;
+  const Scalar t137 = Scalar(1)/t136;
+  const Scalar t138 = Scalar(0.07430026424131035)*t131*t135 + Scalar(0.314878922456657)*t122*t134
+      + Scalar(54.55477732912155)*t112*t133 + t100*t132;
+  const Scalar t139 = t137*t138;
+  const Scalar t140 = Scalar(1) - Scalar(0.00013693835917344229)*(t139*t139)*t136
+      - Scalar(0.00019957315880566315)*(t122*t122)*t115
+      - Scalar(0.0006246530025242409)*(t100*t100)*t39
+      - Scalar(0.016666666666666666)*(t112*t112)*t103
+      - Scalar(0.04567932371700331)*(t131*t131)*t126;
+  const Scalar t141 = Scalar(1)/t140;
   // Solve L D L^T qdd = tau - h
-  const Scalar t141 = Scalar(0.3489948)*t90 + Scalar(0.536544)*s2*t93 + c2*t91;
-  const Scalar t142 = Scalar(0.01)*t141 + tau[0];
-  const Scalar t143 = t83*x.q[2] - Scalar(0.23675933280381256)*t89 - Scalar(0.3530138557938399)*t82;
-  const Scalar t144 = Scalar(2.0746391955170105)*t142*t96 + tau[1] - Scalar(0.022662)*t143;
-  const Scalar t145 = Scalar(0.010923345152723057)*t86 + Scalar(0.4820115238162147)*tau[2]
-      + t142*t97 - Scalar(0.6068525084846143)*t105*t144;
-  const Scalar t146 = Scalar(0.005943)*t107*t144 + tau[3] - Scalar(0.004369004235747378)*t117*t145
-      - Scalar(0.00536544)*t81 - Scalar(0.013674742787221366)*t142*t98;
-  const Scalar t147 = Scalar(0.016288333251009042)*t128*t146 + Scalar(0.0690287292389071)*t119*t145
-      + Scalar(0.2192230864497095)*t142*t99 + tau[4] - Scalar(0.0003)*t76
-      - Scalar(11.959666666666667)*t109*t144;
-  const Scalar t148 = t100*t142 + t138*t147;
-  const Scalar t149 = Scalar(0.0003)*t53 + Scalar(0.016666666666666666)*t111*t144 + tau[5]
-      - Scalar(0.00019957315880566315)*t121*t145 - Scalar(0.0006246530025242409)*t148
-      - Scalar(0.04567932371700331)*t130*t146;
-  const Scalar t150 = t140*t149;
-  const Scalar t151 = t136*t147 - Scalar(0.2192230864497095)*t138*t150;
-  const Scalar t152 = Scalar(0.0010160370025225005)*t128*t151 + t126*t146 - t130*t150;
-  const Scalar t153 = Scalar(0.9855536963048114)*t119*t151 + t115*t145 - t117*t152 - t121*t150;
-  const Scalar t154 = Scalar(0.016288333251009042)*t107*t152 + t103*t144 + t111*t150
-      - Scalar(0.007266688322844898)*t105*t153 - Scalar(2.04466832764063)*t109*t151;
-  const Scalar t155 = t142*t94 + t151*t99 - t100*t150 - t152*t98;
-  qdd[0] = Scalar(0.6652438626855438)*t153*t97 + Scalar(115.25773308427836)*t154*t96
-      + Scalar(2.082176675080803)*t155;
-  qdd[1] = Scalar(55.55555555555556)*t154;
-  qdd[2] = Scalar(0.3206552079624437)*t153;
-  qdd[3] = Scalar(152.26441239001105)*t152;
-  qdd[4] = Scalar(9.497980841349303)*t151;
-  qdd[5] = Scalar(3333.3333333333335)*t150;
+  const Scalar t142 = Scalar(0.3489948)*t90 + Scalar(0.536544)*s2*t93 + c2*t91;
+  const Scalar t143 = Scalar(0.01)*t142 + tau[0];
+  const Scalar t144 = c4*t80 - s4*t81;
+  const Scalar t145 = Scalar(125.2905745300503)*t68 + t84*x.q[2] - Scalar(0.23675933280381256)*t144
+      - Scalar(189.2420352351955)*t83;
+  const Scalar t146 = Scalar(2.0746391955170105)*t143*t96 + tau[1] - Scalar(0.022662)*t145;
+  const Scalar t147 = Scalar(0.010923345152723057)*t87 + Scalar(0.4820115238162147)*tau[2]
+      + t143*t97 - Scalar(0.6068525084846143)*t106*t146;
+  const Scalar t148 = Scalar(0.005943)*t108*t146 + tau[3] - Scalar(0.004369004235747378)*t118*t147
+      - Scalar(0.00536544)*t82 - Scalar(0.013674742787221366)*t143*t98;
+  const Scalar t149 = Scalar(0.016288333251009042)*t129*t148 + Scalar(0.0690287292389071)*t120*t147
+      + Scalar(0.2192230864497095)*t143*t99 + tau[4] - Scalar(0.0003)*t77
+      - Scalar(11.959666666666667)*t110*t146;
+  const Scalar t150 = t100*t143 + t139*t149;
+  const Scalar t151 = Scalar(0.0003)*t54 + Scalar(0.016666666666666666)*t112*t146 + tau[5]
+      - Scalar(0.00019957315880566315)*t122*t147 - Scalar(0.0006246530025242409)*t150
+      - Scalar(0.04567932371700331)*t131*t148;
+  const Scalar t152 = t141*t151;
+  const Scalar t153 = t137*t149 - Scalar(0.2192230864497095)*t139*t152;
+  const Scalar t154 = Scalar(0.0010160370025225005)*t129*t153 + t127*t148 - t131*t152;
+  const Scalar t155 = Scalar(0.9855536963048114)*t120*t153 + t116*t147 - t118*t154 - t122*t152;
+  const Scalar t156 = Scalar(0.016288333251009042)*t108*t154 + t104*t146 + t112*t152
+      - Scalar(0.007266688322844898)*t106*t155 - Scalar(2.04466832764063)*t110*t153;
+  const Scalar t157 = t143*t94 + t153*t99 - t100*t152 - t154*t98;
+  qdd[0] = Scalar(0.6652438626855438)*t155*t97 + Scalar(115.25773308427836)*t156*t96
+      + Scalar(2.082176675080803)*t157;
+  qdd[1] = Scalar(55.55555555555556)*t156;
+  qdd[2] = Scalar(0.3206552079624437)*t155;
+  qdd[3] = Scalar(152.26441239001105)*t154;
+  qdd[4] = Scalar(9.497980841349303)*t153;
+  qdd[5] = Scalar(3333.3333333333335)*t152;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 396 mul, 207 add, 6 div, 8 sin/cos, 0 sqrt.
+// 392 mul, 205 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -103,6 +103,9 @@ class Optimizer {
     for (int pass = 0; pass < 2; ++pass) rescale();
     inline_cancelling();
     common_sums();
+    fold_single_use();
+    group_coefficients();
+    for (int pass = 0; pass < 2; ++pass) rescale();
     eliminate_aliases();
     return emit(prefix);
   }
@@ -591,6 +594,99 @@ class Optimizer {
         }
       }
     }
+  }
+
+  // ---- 4f'. a named sum used once, as k * atom, is put back into its user when the user then
+  // factors better: k (c2 a - s2 b) + k' c2 d -> c2 (k a + k' d) - k s2 b ----
+  // What the sums named since atom `before` cost.
+  int new_atoms_cost(size_t before) const {
+    int c = 0;
+    for (size_t a = before; a < atoms_.size(); ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) c += cost(atoms_[a].poly);
+    return c;
+  }
+
+  void fold_single_use() {
+    std::vector<int> uses(atoms_.size(), 0);
+    for (Poly* p : all_polys())
+      for (const auto& [m, k] : *p)
+        for (int id : m) ++uses[id];
+    for (const auto& at : atoms_)
+      if (at.kind == Atom::Kind::Recip) uses[at.base] += 2;  // keeps its name
+    auto fold = [&](Poly& p, const std::string& section, int self) {
+      // All of them at once first (two rotated sums may only factor together), then one by one.
+      {
+        Poly candidate;
+        int folded_cost = 0;
+        std::vector<int> folded;
+        for (const auto& [m, k] : p) {
+          const bool single = m.size() == 1 && m[0] != self &&
+                              atoms_[m[0]].kind == Atom::Kind::Sum && uses[m[0]] == 1;
+          if (!single) {
+            add_into(candidate, m, k);
+            continue;
+          }
+          folded.push_back(m[0]);
+          folded_cost += cost(atoms_[m[0]].poly);
+          for (const auto& [mm, k2] : atoms_[m[0]].poly) add_into(candidate, mm, k * k2);
+        }
+        if (folded.size() >= 2) {
+          const size_t before = atoms_.size();
+          factor_poly(candidate, section);
+          if (cost(candidate) + new_atoms_cost(before) < cost(p) + folded_cost) {
+            uses.resize(atoms_.size(), 0);
+            for (size_t a = before; a < atoms_.size(); ++a)
+              for (const auto& [m2, k3] : atoms_[a].poly)
+                for (int x : m2) ++uses[x];
+            for (int id : folded)
+              for (const auto& [mm, k2] : atoms_[id].poly)
+                for (int x : mm) --uses[x];
+            for (const auto& [m2, k3] : candidate)
+              for (int x : m2) ++uses[x];
+            for (const auto& [m2, k3] : p)
+              for (int x : m2) --uses[x];
+            p = std::move(candidate);
+          }
+        }
+      }
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& [m, k] : p) {
+          if (m.size() != 1 || m[0] == self) continue;
+          const int id = m[0];
+          if (atoms_[id].kind != Atom::Kind::Sum || uses[id] != 1) continue;
+          Poly candidate = p;
+          const numeric kk = k;
+          candidate.erase(Mono{id});
+          for (const auto& [mm, k2] : atoms_[id].poly) add_into(candidate, mm, kk * k2);
+          const size_t before = atoms_.size();
+          factor_poly(candidate, section);
+          if (cost(candidate) + new_atoms_cost(before) < cost(p) + cost(atoms_[id].poly)) {
+            // The new factors count their uses; the folded atom is gone.
+            uses.resize(atoms_.size(), 0);
+            for (size_t a = before; a < atoms_.size(); ++a)
+              for (const auto& [m2, k3] : atoms_[a].poly)
+                for (int x : m2) ++uses[x];
+            for (const auto& [mm, k2] : atoms_[id].poly)
+              for (int x : mm) --uses[x];
+            for (const auto& [m2, k3] : candidate)
+              for (int x : m2) ++uses[x];
+            for (const auto& [m2, k3] : p)
+              for (int x : m2) --uses[x];
+            p = std::move(candidate);
+            changed = true;
+            break;
+          }
+        }
+      }
+    };
+    for (size_t a = 0; a < atoms_.size(); ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) {
+        Poly poly = atoms_[a].poly;
+        fold(poly, atoms_[a].section, static_cast<int>(a));
+        atoms_[a].poly = std::move(poly);
+      }
+    for (auto& out : outputs_) fold(out, "", -1);
   }
 
   // ---- 4f. a named sum that is k * another atom (left by the passes above) is replaced by it ----
