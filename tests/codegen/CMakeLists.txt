@@ -27,6 +27,15 @@ foreach(robot IN LISTS CODEGEN_ROBOTS)
     VERBATIM)
   list(APPEND CODEGEN_HEADERS ${header})
 endforeach()
+# A test-only model whose generated functions use an angle sum with a DH offset (state.cpp).
+set(header ${CODEGEN_GEN_DIR}/offset_elbow_dynamics.hpp)
+add_custom_command(
+  OUTPUT ${header}
+  COMMAND $<TARGET_FILE:symdyn> generate ${PROJECT_SOURCE_DIR}/tests/data/good/offset_elbow.yaml --out ${CODEGEN_GEN_DIR}
+  DEPENDS symdyn ${PROJECT_SOURCE_DIR}/tests/data/good/offset_elbow.yaml ${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache
+  COMMENT "Generating offset_elbow_dynamics.hpp for the codegen tests"
+  VERBATIM)
+list(APPEND CODEGEN_HEADERS ${header})
 add_custom_target(codegen_headers DEPENDS ${CODEGEN_HEADERS})
 
 set(CODEGEN_WARNINGS -Wall -Wextra -Wpedantic -Werror)

@@ -1,6 +1,8 @@
 // The State overloads of the generated functions: make_state(q, x) followed by f(x, ...) gives
 // what f(q, ...) gives, and the angle sums in the State are the cosine and sine of the sums of
-// joint angles (Craig's c23). Numeric models with and without angle sums.
+// joint angles (Craig's c23). Numeric models with and without angle sums; a test model whose sum
+// carries a DH offset against the runtime RNEA.
+#include "offset_elbow_dynamics.hpp"
 #include "puma560_akb_dynamics.hpp"
 #include "puma560_dynamics.hpp"
 #include "stanford_arm_dynamics.hpp"
@@ -11,6 +13,10 @@
 #include <cmath>
 #include <random>
 #include <vector>
+
+#include "symdyn/kinematics.hpp"
+#include "symdyn/runtime/newton_euler.hpp"
+#include "symdyn/yaml_loader.hpp"
 
 namespace {
 
@@ -106,4 +112,38 @@ TEST_CASE("make_state and the State overloads give what the q overloads give", "
   check_state_overloads<Akb, puma560_akb::State<double>>("puma560_akb");
   check_state_overloads<Puma, puma560::State<double>>("puma560");
   check_state_overloads<Stanford, stanford_arm::State<double>>("stanford_arm");
+}
+
+TEST_CASE("an angle sum with a DH offset: generated tau, M and G equal the runtime RNEA", "[codegen]") {
+  const auto model =
+      symdyn::load_yaml_model(std::string(SYMDYN_SOURCE_DIR) + "/tests/data/good/offset_elbow.yaml");
+  const auto tree = symdyn::numeric_tree(model);
+  constexpr int n = offset_elbow::dof;
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  double worst = 0;
+  for (int k = 0; k < 100; ++k) {
+    double q[n], qd[n], qdd[n], zero[n] = {}, tau[n], ref[n], M[n * n], g[n];
+    for (int i = 0; i < n; ++i) q[i] = u(gen), qd[i] = u(gen), qdd[i] = u(gen);
+    offset_elbow::State<double> x;
+    offset_elbow::make_state(q, x);
+    CHECK(std::fabs(x.c_sum[2] - std::cos(q[1] + q[2] + 0.3)) <= 4e-16);
+    offset_elbow::inverse_dynamics(q, qd, qdd, tau);
+    symdyn::rt::rnea(tree, q, qd, qdd, ref);
+    for (int i = 0; i < n; ++i) worst = std::max(worst, std::fabs(tau[i] - ref[i]) / std::max(1.0, std::fabs(ref[i])));
+    offset_elbow::gravity(q, g);
+    symdyn::rt::rnea(tree, q, zero, zero, ref);
+    for (int i = 0; i < n; ++i) worst = std::max(worst, std::fabs(g[i] - ref[i]) / std::max(1.0, std::fabs(ref[i])));
+    offset_elbow::mass_matrix(q, M);
+    symdyn::rt::NewtonEulerOptions no_gravity;
+    no_gravity.gravity = false;
+    for (int j = 0; j < n; ++j) {
+      double e[n] = {};
+      e[j] = 1;
+      symdyn::rt::rnea(tree, q, zero, e, ref, no_gravity);
+      for (int i = 0; i < n; ++i)
+        worst = std::max(worst, std::fabs(M[i * n + j] - ref[i]) / std::max(1.0, std::fabs(ref[i])));
+    }
+  }
+  CHECK(worst <= 1e-12);
 }
