@@ -244,6 +244,7 @@ template <class Robot>
 struct Bench {
   static constexpr int n = Robot::dof;
   std::vector<Vec<n>> q, qd, qdd, tau;  // tau = ID(q, qd, qdd): a torque the arm really needs
+  std::vector<typename Robot::State> states;  // make_state(q[k]), for "tau from a State"
   std::vector<KDL::JntArray> kq, kqd, kqdd, ktau;
   Runtime<n> runtime;
   Kdl kdl;
@@ -275,6 +276,8 @@ struct Bench {
       kqd.push_back(to_jnt<n>(b));
       kqdd.push_back(to_jnt<n>(c));
       ktau.push_back(to_jnt<n>(t));
+      states.emplace_back();
+      Robot::make_state(a.data(), states.back());
     }
   }
 
@@ -387,6 +390,18 @@ struct Bench {
       benchmark::ClobberMemory();
     });
 
+    // The two halves of the generated tau: the sin/cos (make_state, every joint and angle sum)
+    // and tau from a State made beforehand.
+    add("state/generated", [this](int k) {
+      typename Robot::State x;
+      Robot::make_state(q[k].data(), x);
+      benchmark::DoNotOptimize(x);
+    });
+    add("tauX/generated", [this](int k) {
+      Robot::tau(states[k], qd[k].data(), qdd[k].data(), v.data());
+      benchmark::DoNotOptimize(v);
+    });
+
     // A controller's call: tau, M and G at one configuration. The generated code fills one
     // State (the sin/cos) and shares it; KDL and the runtime do each term separately.
     add("tMG/generated", [this](int k) {
@@ -476,22 +491,28 @@ class MarkdownReporter : public benchmark::ConsoleReporter {
         << "| robot | | generated | runtime RNEA | KDL 1.5.1 | generated speed-up | runtime "
            "speed-up |\n"
         << "|---|---|---:|---:|---:|---:|---:|\n";
+    // The last two rows split the generated tau; their speed-up is against KDL's tau.
     const std::pair<const char*, const char*> quantities[] = {
         {"tau", "τ"}, {"M", "M"}, {"G", "G"}, {"FD", "q̈ (forward dynamics)"},
-        {"tMG", "τ, M and G at one q"}};
+        {"tMG", "τ, M and G at one q"}, {"tauX", "τ from a precomputed State"},
+        {"state", "make_state (the sin/cos alone)"}};
     for (const Row& robot : robots_) {
       for (const auto& [key, label] : quantities) {
         const std::string base = robot.key + "/" + key + "/";
-        const double g = ns(base + "generated"), r = ns(base + "runtime"), k = ns(base + "kdl");
+        const bool split = std::string(key) == "tauX" || std::string(key) == "state";
+        const double g = ns(base + "generated"), r = ns(base + "runtime"),
+                     k = split ? ns(robot.key + "/tau/kdl") : ns(base + "kdl");
         if (g <= 0 && r <= 0 && k <= 0) continue;  // filtered out
         out << "| " << robot.label << " | " << label << " | " << cell(g, "%.1f") << " | "
-            << cell(r, "%.0f") << " | " << cell(k, "%.0f") << " | " << ratio(k, g) << " | "
+            << cell(r, "%.0f") << " | " << (split ? std::string("–") : cell(k, "%.0f")) << " | "
+            << (std::string(key) == "state" ? std::string("–") : ratio(k, g)) << " | "
             << ratio(k, r) << " |\n";
       }
     }
     out << "\nruntime RNEA: M by one RNEA call per column; forward dynamics by RNEA and Eigen "
            "LLT. \"τ, M and G at one q\": the generated code fills one State (make_state) and "
-           "passes it to the three functions.\n";
+           "passes it to the three functions. \"τ from a precomputed State\" is compared with "
+           "KDL's τ.\n";
     out.flush();
   }
 
