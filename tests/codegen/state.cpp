@@ -3,9 +3,6 @@
 // joint angles (Craig's c23). Numeric models with and without angle sums; a test model whose sum
 // carries a DH offset against the runtime RNEA.
 #include "offset_elbow_dynamics.hpp"
-#include "puma560_akb_dynamics.hpp"
-#include "puma560_dynamics.hpp"
-#include "stanford_arm_dynamics.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -14,9 +11,12 @@
 #include <random>
 #include <vector>
 
+#include "robots.hpp"
 #include "symdyn/kinematics.hpp"
 #include "symdyn/runtime/newton_euler.hpp"
 #include "symdyn/yaml_loader.hpp"
+
+using namespace codegen_test;
 
 namespace {
 
@@ -27,91 +27,67 @@ double relative(const std::vector<double>& a, const std::vector<double>& b) {
   return worst;
 }
 
-template <class Header, class State>
-void check_state_overloads(const char* name) {
-  constexpr int n = Header::dof;
+// The q overloads come through the robot's adaptor (robots.hpp); make_state and the State
+// overloads are found by argument-dependent lookup from the State type of the robot's header.
+template <class State, class Robot>
+void check_state_overloads(const Robot& robot, const std::vector<bool>& prismatic) {
+  const Functions<double> f = functions<double>(robot);
+  const int n = f.dof;
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> u(-3.0, 3.0), stroke(0.1, 0.8);
   double worst = 0;
   for (int k = 0; k < 100; ++k) {
     std::vector<double> q(n), qd(n), qdd(n);
-    for (int i = 0; i < n; ++i) q[i] = Header::prismatic(i) ? stroke(gen) : u(gen), qd[i] = u(gen), qdd[i] = u(gen);
+    for (int i = 0; i < n; ++i) q[i] = prismatic[i] ? stroke(gen) : u(gen), qd[i] = u(gen), qdd[i] = u(gen);
     State x;
-    Header::make_state(q.data(), x);
+    make_state(q.data(), x);
     std::vector<double> a(n * n * (n + 1)), b(a.size());
-    Header::inverse_dynamics(q.data(), qd.data(), qdd.data(), a.data());
-    Header::inverse_dynamics(x, qd.data(), qdd.data(), b.data());
+    f.inverse_dynamics(q.data(), qd.data(), qdd.data(), a.data());
+    inverse_dynamics(x, qd.data(), qdd.data(), b.data());
     worst = std::max(worst, relative(b, a));
-    Header::mass_matrix(q.data(), a.data());
-    Header::mass_matrix(x, b.data());
+    f.mass_matrix(q.data(), a.data());
+    mass_matrix(x, b.data());
     worst = std::max(worst, relative(b, a));
-    Header::gravity(q.data(), a.data());
-    Header::gravity(x, b.data());
+    f.gravity(q.data(), a.data());
+    gravity(x, b.data());
     worst = std::max(worst, relative(b, a));
-    Header::coriolis_matrix(q.data(), qd.data(), a.data());
-    Header::coriolis_matrix(x, qd.data(), b.data());
+    f.coriolis_matrix(q.data(), qd.data(), a.data());
+    coriolis_matrix(x, qd.data(), b.data());
     worst = std::max(worst, relative(b, a));
-    Header::craig_coriolis(q.data(), a.data());
-    Header::craig_coriolis(x, b.data());
+    f.craig_coriolis(q.data(), a.data());
+    craig_coriolis(x, b.data());
     worst = std::max(worst, relative(b, a));
-    Header::forward_dynamics(q.data(), qd.data(), qdd.data(), a.data());
-    Header::forward_dynamics(x, qd.data(), qdd.data(), b.data());
+    f.forward_dynamics(q.data(), qd.data(), qdd.data(), a.data());
+    forward_dynamics(x, qd.data(), qdd.data(), b.data());
     worst = std::max(worst, relative(b, a));
-    Header::check_sums(q, x);
   }
-  INFO(name);
+  INFO(robot.name);
   CHECK(worst <= 1e-14);
 }
-
-struct Akb {
-  static constexpr int dof = puma560_akb::dof;
-  static bool prismatic(int) { return false; }
-  template <class... A> static void make_state(A&&... a) { puma560_akb::make_state(a...); }
-  template <class... A> static void inverse_dynamics(A&&... a) { puma560_akb::inverse_dynamics(a...); }
-  template <class... A> static void mass_matrix(A&&... a) { puma560_akb::mass_matrix(a...); }
-  template <class... A> static void gravity(A&&... a) { puma560_akb::gravity(a...); }
-  template <class... A> static void coriolis_matrix(A&&... a) { puma560_akb::coriolis_matrix(a...); }
-  template <class... A> static void craig_coriolis(A&&... a) { puma560_akb::craig_coriolis(a...); }
-  template <class... A> static void forward_dynamics(A&&... a) { puma560_akb::forward_dynamics(a...); }
-  // Joints 2 and 3 are parallel (alpha_2 = 0): c23 and s23 are stored at index 2.
-  static void check_sums(const std::vector<double>& q, const puma560_akb::State<double>& x) {
-    CHECK(std::fabs(x.c_sum[2] - std::cos(q[1] + q[2])) <= 4e-16);
-    CHECK(std::fabs(x.s_sum[2] - std::sin(q[1] + q[2])) <= 4e-16);
-  }
-};
-
-struct Puma {
-  static constexpr int dof = puma560::dof;
-  static bool prismatic(int) { return false; }
-  template <class... A> static void make_state(A&&... a) { puma560::make_state(a...); }
-  template <class... A> static void inverse_dynamics(A&&... a) { puma560::inverse_dynamics(a...); }
-  template <class... A> static void mass_matrix(A&&... a) { puma560::mass_matrix(a...); }
-  template <class... A> static void gravity(A&&... a) { puma560::gravity(a...); }
-  template <class... A> static void coriolis_matrix(A&&... a) { puma560::coriolis_matrix(a...); }
-  template <class... A> static void craig_coriolis(A&&... a) { puma560::craig_coriolis(a...); }
-  template <class... A> static void forward_dynamics(A&&... a) { puma560::forward_dynamics(a...); }
-  static void check_sums(const std::vector<double>&, const puma560::State<double>&) {}
-};
-
-struct Stanford {
-  static constexpr int dof = stanford_arm::dof;
-  static bool prismatic(int i) { return i == 2; }
-  template <class... A> static void make_state(A&&... a) { stanford_arm::make_state(a...); }
-  template <class... A> static void inverse_dynamics(A&&... a) { stanford_arm::inverse_dynamics(a...); }
-  template <class... A> static void mass_matrix(A&&... a) { stanford_arm::mass_matrix(a...); }
-  template <class... A> static void gravity(A&&... a) { stanford_arm::gravity(a...); }
-  template <class... A> static void coriolis_matrix(A&&... a) { stanford_arm::coriolis_matrix(a...); }
-  template <class... A> static void craig_coriolis(A&&... a) { stanford_arm::craig_coriolis(a...); }
-  template <class... A> static void forward_dynamics(A&&... a) { stanford_arm::forward_dynamics(a...); }
-  static void check_sums(const std::vector<double>&, const stanford_arm::State<double>&) {}
-};
 
 }  // namespace
 
 TEST_CASE("make_state and the State overloads give what the q overloads give", "[codegen]") {
-  check_state_overloads<Akb, puma560_akb::State<double>>("puma560_akb");
-  check_state_overloads<Puma, puma560::State<double>>("puma560");
-  check_state_overloads<Stanford, stanford_arm::State<double>>("stanford_arm");
+  check_state_overloads<puma560_akb::State<double>>(Puma560Akb{}, std::vector<bool>(6, false));
+  check_state_overloads<puma560::State<double>>(Puma560{}, std::vector<bool>(6, false));
+  check_state_overloads<stanford_arm::State<double>>(StanfordArm{},
+                                                     {false, false, true, false, false, false});
+}
+
+TEST_CASE("make_state stores the angle sums: c23 and s23 of the modified-DH PUMA", "[codegen]") {
+  // Joints 2 and 3 are parallel (alpha_2 = 0): cos and sin of q_2 + q_3 are stored at index 2.
+  std::mt19937 gen(6);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  double worst = 0;
+  for (int k = 0; k < 100; ++k) {
+    double q[6];
+    for (double& v : q) v = u(gen);
+    puma560_akb::State<double> x;
+    puma560_akb::make_state(q, x);
+    worst = std::max({worst, std::fabs(x.c_sum[2] - std::cos(q[1] + q[2])),
+                      std::fabs(x.s_sum[2] - std::sin(q[1] + q[2]))});
+  }
+  CHECK(worst <= 4e-16);
 }
 
 TEST_CASE("an angle sum with a DH offset: generated tau, M and G equal the runtime RNEA", "[codegen]") {

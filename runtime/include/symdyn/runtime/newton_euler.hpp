@@ -139,7 +139,6 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
     const Vec3<S>& omega_dot_p = b.parent < 0 ? zero : L[b.parent].omega_dot;
     const Vec3<S>& v_dot_p = b.parent < 0 ? base_v_dot : L[b.parent].v_dot;
 
-    const Vec3<S> omega_in = bv(mul_transpose(R, omega_p));  // ^{i+1}R_i ^i omega_i
     const Vec3<S> v_dot_in = mul_transpose(
         R, cross(omega_dot_p, li.P) + cross(omega_p, cross(omega_p, li.P)) + v_dot_p);
     if (sums && sums->top[i] != i) {
@@ -162,12 +161,13 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
                         scale(bind(qdd_sum), b.axis));
       li.v_dot = bv(v_dot_in);
     } else if (b.kind == JointKind::Revolute) {
+      const Vec3<S> omega_in = bv(mul_transpose(R, omega_p));  // ^{i+1}R_i ^i omega_i
       li.omega = bv(omega_in + scale(qd[i], b.axis));                             // (6.45)
       li.omega_dot = bv(mul_transpose(R, omega_dot_p) + cross(omega_in, scale(qd[i], b.axis)) +
                         scale(qdd[i], b.axis));                                     // (6.46)
       li.v_dot = bv(v_dot_in);                                                      // (6.47)
     } else {
-      li.omega = omega_in;                                                          // (6.45')
+      li.omega = bv(mul_transpose(R, omega_p));                                     // (6.45')
       li.omega_dot = bv(mul_transpose(R, omega_dot_p));                             // (6.46')
       li.v_dot = bv(v_dot_in + cross(scale(S(2), li.omega), scale(qd[i], b.axis)) +
                     scale(qdd[i], b.axis));                                         // (6.47')
