@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      190 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics:      182 mul, 144 add, 0 div, 10 sin/cos, 0 sqrt
 //   mass_matrix:           141 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  171 mul, 113 add, 0 div, 12 sin/cos, 0 sqrt
-//   coriolis_matrix:       1362 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt
-//   craig_coriolis:        1179 mul, 788 add, 0 div, 12 sin/cos, 0 sqrt
-//   craig_centrifugal:     312 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt
-//   forward_dynamics:      468 mul, 269 add, 6 div, 12 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  165 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt
+//   coriolis_matrix:       1209 mul, 842 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_coriolis:        1035 mul, 709 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_centrifugal:     280 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt
+//   forward_dynamics:      462 mul, 265 add, 6 div, 10 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -170,7 +170,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 190 mul, 148 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 182 mul, 144 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -181,8 +181,6 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
@@ -255,84 +253,83 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   // Link 6, outward
   const Scalar t63 = qd[5] + t47;
   const Scalar t64 = c5*t36 - qd[4]*t46 - s5*t35;
-  const Scalar t65 = c6*t48 + s6*t46;
-  const Scalar t66 = t63*t65;
-  const Scalar t67 = c6*t46 - s6*t48;
-  const Scalar t68 = t63*t67;
-  const Scalar t69 = qdd[5] + t64;
+  const Scalar t65 = qdd[5] + t64;
   // Link 5, inward
-  const Scalar t70 = c6*t66 - Scalar(1.4616)*t61 - Scalar(16.054)*t59 - Scalar(6.054)*t49 - s6*t68;
-  const Scalar t71 = t46*t48 - Scalar(0.1)*t69;
-  const Scalar t72 = Scalar(1.4616)*t62 + Scalar(16.054)*t50 + c6*t68 + s6*t66 - Scalar(6.054)*t56;
-  const Scalar t73 = c5*t57 + s5*t58;
-  const Scalar t74 = c5*t58 - s5*t57;
+  const Scalar t66 = Scalar(0.09104273078360534)*t61 + Scalar(0.3771022798056559)*t49 + t59
+      - Scalar(0.062289772019434406)*t48*t63;
+  const Scalar t67 = t46*t48 - Scalar(0.1)*t65;
+  const Scalar t68 = t56 - Scalar(0.16518004625041294)*t46*t63 - Scalar(0.24142715559960357)*t62
+      - Scalar(2.6518004625041294)*t50;
+  const Scalar t69 = c5*t57 + s5*t58;
+  const Scalar t70 = c5*t58 - s5*t57;
   // Link 4, inward
-  const Scalar t75 = Scalar(40)*t33*t34 + c5*t70 - Scalar(10)*s5*t71 - Scalar(7.5)*t35;
-  const Scalar t76 = Scalar(32.5)*t32*t34 + t72;
-  const Scalar t77 = Scalar(0.1)*s5*t70 + c5*t71 - Scalar(0.75)*t32*t33 - Scalar(4)*t36;
-  const Scalar t78 = c4*t73 + s4*t60;
-  const Scalar t79 = c4*t60 - s4*t73;
+  const Scalar t71 = Scalar(0.4671732901457581)*t35 + Scalar(0.6228977201943441)*s5*t67 + c5*t66
+      - Scalar(2.4915908807773763)*t33*t34;
+  const Scalar t72 = t32*t34 - Scalar(0.1862769230769231)*t68;
+  const Scalar t73 = c5*t67 - Scalar(0.75)*t32*t33 - Scalar(1.6054)*s5*t66 - Scalar(4)*t36;
+  const Scalar t74 = c4*t69 + s4*t60;
+  const Scalar t75 = c4*t60 - s4*t69;
   // Link 3, inward
-  const Scalar t80 = Scalar(33.962364532019706)*t38 + t41 - Scalar(0.11349753694581281)*t78;
-  const Scalar t81 = Scalar(0.003341862043757506)*t74 + t52 - Scalar(0.029444357416787054)*t53;
-  const Scalar t82 = t39 - t40;
-  const Scalar t83 = Scalar(117.6)*t82 + Scalar(266.8409625)*t44 + Scalar(9303.077025)*t25 + c4*t75
-      - Scalar(31.1832)*t79 - Scalar(7489.3756)*t29 - Scalar(7827.631225)*t28 - s4*t76;
-  const Scalar t84 = Scalar(0.012428571428571428)*t79 + Scalar(0.08503401360544217)*t77
+  const Scalar t76 = Scalar(33.962364532019706)*t38 + t41 - Scalar(0.11349753694581281)*t74;
+  const Scalar t77 = Scalar(0.003341862043757506)*t70 + t52 - Scalar(0.029444357416787054)*t53;
+  const Scalar t78 = Scalar(0.13651360544217686)*c4*t71 + Scalar(0.26516326530612244)*t75
+      + Scalar(0.2763605442176871)*s4*t72 + Scalar(63.68516666666667)*t29
+      + Scalar(66.5614900085034)*t28 + t40 - Scalar(2.2690558035714288)*t44
+      - Scalar(79.10779783163265)*t25 - t39;
+  const Scalar t79 = Scalar(0.012428571428571428)*t75 + Scalar(0.08503401360544217)*t73
       + Scalar(2.2690558035714288)*t43 + Scalar(2.8763233418367347)*t30 + t38
       - Scalar(2.329278273809524)*t25;
-  const Scalar t85 = c4*t76 + s4*t75;
-  const Scalar t86 = t39 - t51;
-  const Scalar t87 = Scalar(0.008503401360544218)*t85 + Scalar(2.2690558035714288)*t86
-      + Scalar(66.5614900085034)*t12 - Scalar(0.012428571428571428)*t74
-      - Scalar(0.26516326530612244)*t78 - Scalar(0.5038318452380952)*t21
-      - Scalar(63.68516666666667)*t37 - Scalar(79.10779783163265)*t20 - t30 - t31;
-  const Scalar t88 = c3*t80 - Scalar(33.962364532019706)*s3*t81;
-  const Scalar t89 = Scalar(0.029444357416787054)*s3*t80 + c3*t81;
-  const Scalar t90 = Scalar(0.11349753694581281)*t79 + Scalar(33.962364532019706)*t43 - t44;
+  const Scalar t80 = t39 - t51;
+  const Scalar t81 = Scalar(0.2763605442176871)*c4*t72 + Scalar(2.2690558035714288)*t80
+      + Scalar(66.5614900085034)*t12 - Scalar(0.012428571428571428)*t70
+      - Scalar(0.13651360544217686)*s4*t71 - Scalar(0.26516326530612244)*t74
+      - Scalar(0.5038318452380952)*t21 - Scalar(63.68516666666667)*t37
+      - Scalar(79.10779783163265)*t20 - t30 - t31;
+  const Scalar t82 = c3*t76 - Scalar(33.962364532019706)*s3*t77;
+  const Scalar t83 = Scalar(0.029444357416787054)*s3*t76 + c3*t77;
+  const Scalar t84 = Scalar(0.11349753694581281)*t75 + Scalar(33.962364532019706)*t43 - t44;
   // Link 2, inward
-  const Scalar t91 = t17 + t22;
-  const Scalar t92 = Scalar(0.027505605189180073)*t91 - Scalar(0.22705165731809812)*t89 - t14;
-  const Scalar t93 = qdd[1] - t13;
-  const Scalar t94 = Scalar(0.027505605189180073)*t93 + t18 - Scalar(0.006685390150147935)*t88;
-  const Scalar t95 = c2*t94 - s2*t92;
-  const Scalar t96 = t3 + t4;
-  const Scalar t97 = t17 - t22;
-  const Scalar t98 = Scalar(0.023946360153256706)*s3*t83 + Scalar(140.0332052203065)*t97
-      + Scalar(2.8160919540229883)*c3*t84 + Scalar(2005.49281848659)*t5 + Scalar(4.25)*t96
-      + Scalar(553.2963152538314)*t10 + t93 - Scalar(1.4188368055555556)*t88
-      - Scalar(6.559461805555555)*t90;
-  const Scalar t99 = Scalar(0.023946360153256706)*c3*t83 + Scalar(140.0332052203065)*t14
-      + Scalar(4.25)*t24 + Scalar(48.187052801724136)*t89 + Scalar(958.9686314655172)*t4 + t16
-      - Scalar(1046.5241870210727)*t3 - Scalar(15.21875)*t10 - Scalar(2.8160919540229883)*s3*t84
-      - t17;
-  const Scalar t100 = c2*t98 + s2*t99;
-  const Scalar t101 = t16 - t22;
-  tau[0] = Scalar(0.924226165)*t95 + Scalar(3.153482265)*qdd[0] - Scalar(0.0016704)*t100;
-  tau[1] = Scalar(0.004704)*t87 + Scalar(0.0070992)*t101 + Scalar(0.0254214)*t8
-      + Scalar(0.372123081)*t89 + Scalar(1.601861202)*t13 + Scalar(1.748114002)*qdd[1]
+  const Scalar t85 = t17 + t22;
+  const Scalar t86 = Scalar(0.027505605189180073)*t85 - Scalar(0.22705165731809812)*t83 - t14;
+  const Scalar t87 = qdd[1] - t13;
+  const Scalar t88 = Scalar(0.027505605189180073)*t87 + t18 - Scalar(0.006685390150147935)*t82;
+  const Scalar t89 = c2*t88 - s2*t86;
+  const Scalar t90 = c3*t79 - s3*t78;
+  const Scalar t91 = t3 + t4;
+  const Scalar t92 = t17 - t22;
+  const Scalar t93 = Scalar(140.0332052203065)*t92 + Scalar(2.8160919540229883)*t90
+      + Scalar(2005.49281848659)*t5 + Scalar(4.25)*t91 + Scalar(553.2963152538314)*t10 + t87
+      - Scalar(1.4188368055555556)*t82 - Scalar(6.559461805555555)*t84;
+  const Scalar t94 = c3*t78 + s3*t79;
+  const Scalar t95 = Scalar(1046.5241870210727)*t3 + Scalar(15.21875)*t10
+      + Scalar(2.8160919540229883)*t94 + t17 - Scalar(140.0332052203065)*t14 - Scalar(4.25)*t24
+      - Scalar(48.187052801724136)*t83 - Scalar(958.9686314655172)*t4 - t16;
+  const Scalar t96 = c2*t93 - s2*t95;
+  const Scalar t97 = t16 - t22;
+  tau[0] = Scalar(0.924226165)*t89 + Scalar(3.153482265)*qdd[0] - Scalar(0.0016704)*t96;
+  tau[1] = Scalar(0.004704)*t81 + Scalar(0.0070992)*t97 + Scalar(0.0254214)*t8
+      + Scalar(0.372123081)*t83 + Scalar(1.601861202)*t13 + Scalar(1.748114002)*qdd[1]
       - Scalar(0.0016704)*t6 - Scalar(0.233911466)*t2 - Scalar(37.2347379)*t9;
-  tau[2] = Scalar(0.004704)*t87;
-  tau[3] = -Scalar(0.0004)*t77;
-  tau[4] = Scalar(4e-05)*t72;
-  tau[5] = Scalar(4e-05)*t69;
+  tau[2] = Scalar(0.004704)*t81;
+  tau[3] = -Scalar(0.0004)*t73;
+  tau[4] = -Scalar(0.00024216)*t68;
+  tau[5] = Scalar(4e-05)*t65;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 190 mul, 148 add, 0 div, 12 sin/cos, 0 sqrt.
+// 182 mul, 144 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
       Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
+  Scalar sines[5], cosines[5];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
+  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -531,7 +528,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 171 mul, 113 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 165 mul, 109 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -542,8 +539,6 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
@@ -565,120 +560,119 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t12 = (t11*t11) + (t9*t9);
   // Link 6, outward
   const Scalar t13 = qd[5] + t10;
-  const Scalar t14 = c6*t11 + s6*t9;
-  const Scalar t15 = t13*t14;
-  const Scalar t16 = c6*t9 - s6*t11;
-  const Scalar t17 = t13*t16;
-  const Scalar t18 = qd[1]*t1;
-  const Scalar t19 = qd[1]*t0;
-  const Scalar t20 = (t1*t1);
-  const Scalar t21 = (qd[1]*qd[1]);
-  const Scalar t22 = t20 + t21;
-  const Scalar t23 = t0*t1;
+  const Scalar t14 = qd[1]*t1;
+  const Scalar t15 = qd[1]*t0;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t0*t1;
   // Link 3, outward
-  const Scalar t24 = c3*t22 - s3*t23;
-  const Scalar t25 = c3*t23 + s3*t22;
-  const Scalar t26 = (t0*t0);
-  const Scalar t27 = t20 + t26;
-  const Scalar t28 = Scalar(0.563918480778138)*t2 + Scalar(2)*t19 - Scalar(0.21630384437239464)*t27;
-  const Scalar t29 = t3*t5;
-  const Scalar t30 = t3*t4;
+  const Scalar t20 = c3*t18 - s3*t19;
+  const Scalar t21 = c3*t19 + s3*t18;
+  const Scalar t22 = (t0*t0);
+  const Scalar t23 = t16 + t22;
+  const Scalar t24 = Scalar(0.563918480778138)*t2 + Scalar(2)*t15 - Scalar(0.21630384437239464)*t23;
+  const Scalar t25 = t3*t5;
+  const Scalar t26 = t3*t4;
   // Link 4, outward
-  const Scalar t31 = c4*t29 - qd[3]*t7;
-  const Scalar t32 = qd[3]*t6 + s4*t29;
-  const Scalar t33 = t4*t5;
-  const Scalar t34 = (t5*t5);
-  const Scalar t35 = (t3*t3);
-  const Scalar t36 = t34 + t35;
-  const Scalar t37 = t36 - Scalar(21.27093596059113)*t24 - Scalar(21.334975369458128)*t33;
-  const Scalar t38 = Scalar(2)*t30 + Scalar(42.669950738916256)*t29 - Scalar(21.27093596059113)*t28;
+  const Scalar t27 = c4*t25 - qd[3]*t7;
+  const Scalar t28 = qd[3]*t6 + s4*t25;
+  const Scalar t29 = t4*t5;
+  const Scalar t30 = (t5*t5);
+  const Scalar t31 = (t3*t3);
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = t32 - Scalar(21.27093596059113)*t20 - Scalar(21.334975369458128)*t29;
+  const Scalar t34 = Scalar(2)*t26 + Scalar(42.669950738916256)*t25 - Scalar(21.27093596059113)*t24;
   // Link 5, outward
-  const Scalar t39 = c5*t31 + qd[4]*t10 - s5*t30;
-  const Scalar t40 = (t4*t4);
-  const Scalar t41 = t35 + t40;
-  const Scalar t42 = Scalar(21.27093596059113)*t25 + Scalar(21.334975369458128)*t41 - t33;
-  const Scalar t43 = c4*t37 + s4*t38;
-  const Scalar t44 = t10*t9;
-  const Scalar t45 = t44 - t32;
-  const Scalar t46 = t10*t11;
-  const Scalar t47 = t39 + t46;
-  const Scalar t48 = c4*t38 - s4*t37;
-  const Scalar t49 = c5*t43 + s5*t42;
+  const Scalar t35 = c5*t27 + qd[4]*t10 - s5*t26;
+  const Scalar t36 = (t4*t4);
+  const Scalar t37 = t31 + t36;
+  const Scalar t38 = Scalar(21.27093596059113)*t21 + Scalar(21.334975369458128)*t37 - t29;
+  const Scalar t39 = c4*t33 + s4*t34;
+  const Scalar t40 = t10*t9;
+  const Scalar t41 = t40 - t28;
+  const Scalar t42 = t10*t11;
+  const Scalar t43 = t35 + t42;
+  const Scalar t44 = c4*t34 - s4*t33;
+  const Scalar t45 = c5*t39 + s5*t38;
   // Link 6, outward
-  const Scalar t50 = c5*t30 + qd[4]*t9 + s5*t31;
+  const Scalar t46 = c5*t26 + qd[4]*t9 + s5*t27;
   // Link 5, inward
-  const Scalar t51 = c6*t15 - Scalar(1.4616)*t48 - Scalar(16.054)*t46 - Scalar(6.054)*t39 - s6*t17;
-  const Scalar t52 = Scalar(0.1)*t50 + t11*t9;
-  const Scalar t53 = Scalar(1.4616)*t49 + Scalar(16.054)*t32 + c6*t17 + s6*t15 - Scalar(6.054)*t44;
-  const Scalar t54 = c5*t45 + s5*t12;
-  const Scalar t55 = c5*t12 - s5*t45;
+  const Scalar t47 = Scalar(0.09104273078360534)*t44 + Scalar(0.3771022798056559)*t35 + t42
+      - Scalar(0.062289772019434406)*t11*t13;
+  const Scalar t48 = Scalar(0.1)*t46 + t11*t9;
+  const Scalar t49 = t40 - Scalar(0.16518004625041294)*t13*t9 - Scalar(0.24142715559960357)*t45
+      - Scalar(2.6518004625041294)*t28;
+  const Scalar t50 = c5*t41 + s5*t12;
+  const Scalar t51 = c5*t12 - s5*t41;
   // Link 4, inward
-  const Scalar t56 = Scalar(40)*t7*t8 + c5*t51 - Scalar(10)*s5*t52 - Scalar(7.5)*t31;
-  const Scalar t57 = Scalar(32.5)*t6*t8 + t53;
-  const Scalar t58 = Scalar(0.1)*s5*t51 + Scalar(4)*t30 + c5*t52 - Scalar(0.75)*t6*t7;
-  const Scalar t59 = c4*t54 + s4*t47;
-  const Scalar t60 = c4*t47 - s4*t54;
+  const Scalar t52 = Scalar(0.4671732901457581)*t27 + Scalar(0.6228977201943441)*s5*t48 + c5*t47
+      - Scalar(2.4915908807773763)*t7*t8;
+  const Scalar t53 = t6*t8 - Scalar(0.1862769230769231)*t49;
+  const Scalar t54 = Scalar(4)*t26 + c5*t48 - Scalar(0.75)*t6*t7 - Scalar(1.6054)*s5*t47;
+  const Scalar t55 = c4*t50 + s4*t43;
+  const Scalar t56 = c4*t43 - s4*t50;
   // Link 3, inward
-  const Scalar t61 = t36 - Scalar(0.11349753694581281)*t59 - Scalar(33.962364532019706)*t33;
-  const Scalar t62 = Scalar(0.003341862043757506)*t55 + t41 - Scalar(0.029444357416787054)*t33;
-  const Scalar t63 = t34 - t35;
-  const Scalar t64 = Scalar(117.6)*t63 + Scalar(9303.077025)*t28 + c4*t56 - Scalar(15317.006825)*t29
-      - Scalar(31.1832)*t60 - Scalar(533.681925)*t30 - s4*t57;
-  const Scalar t65 = Scalar(0.005477419906997975)*t60 + Scalar(0.037475505658168956)*t58
-      + Scalar(1.2676300588594975)*t30 + Scalar(2)*t29 - Scalar(0.4407119465400669)*t33
-      - Scalar(1.0265407620840823)*t28;
-  const Scalar t66 = c4*t57 + s4*t56;
-  const Scalar t67 = t34 - t40;
-  const Scalar t68 = Scalar(266.8409625)*t67 + t66 - Scalar(1.4616)*t55 - Scalar(273.923125)*t25
-      - Scalar(31.1832)*t59 - Scalar(7489.3756)*t33 - Scalar(9303.077025)*t24;
-  const Scalar t69 = c3*t61 - Scalar(33.962364532019706)*s3*t62;
-  const Scalar t70 = Scalar(0.029444357416787054)*s3*t61 + c3*t62;
-  const Scalar t71 = Scalar(0.11349753694581281)*t60 + Scalar(2)*t30
-      + Scalar(67.92472906403941)*t29;
+  const Scalar t57 = t32 - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*t29;
+  const Scalar t58 = Scalar(0.003341862043757506)*t51 + t37 - Scalar(0.029444357416787054)*t29;
+  const Scalar t59 = Scalar(0.13651360544217686)*c4*t52 + Scalar(0.26516326530612244)*t56
+      + Scalar(0.2763605442176871)*s4*t53 + Scalar(130.24665667517007)*t25
+      + Scalar(4.5381116071428576)*t26 + t31 - Scalar(79.10779783163265)*t24 - t30;
+  const Scalar t60 = Scalar(0.005477419906997975)*t56 + Scalar(0.037475505658168956)*t54
+      + Scalar(1.2676300588594975)*t26 + Scalar(2)*t25 - Scalar(0.4407119465400669)*t29
+      - Scalar(1.0265407620840823)*t24;
+  const Scalar t61 = t30 - t36;
+  const Scalar t62 = Scalar(182.56770833333334)*t61 + Scalar(22.23590585659551)*c4*t53
+      - Scalar(10.983853311439518)*s4*t52 - Scalar(187.41319444444446)*t21
+      - Scalar(21.334975369458128)*t55 - Scalar(5124.093869731801)*t29
+      - Scalar(6364.995227832513)*t20 - t51;
+  const Scalar t63 = c3*t57 - Scalar(33.962364532019706)*s3*t58;
+  const Scalar t64 = Scalar(0.029444357416787054)*s3*t57 + c3*t58;
+  const Scalar t65 = Scalar(0.11349753694581281)*t56 + Scalar(2)*t26
+      + Scalar(67.92472906403941)*t25;
   // Link 2, inward
-  const Scalar t72 = t21 + t26 - Scalar(36.356226053639844)*t23 - Scalar(8.254741379310344)*t70;
-  const Scalar t73 = t22 - Scalar(0.006685390150147935)*t69 - Scalar(0.027505605189180073)*t23;
-  const Scalar t74 = t21 - t26;
-  const Scalar t75 = Scalar(0.005634437683119224)*s3*t64 + Scalar(1.5034987745098038)*c3*t65
-      + Scalar(130.18736829501916)*t2 + Scalar(2)*t18 + Scalar(32.948989463601535)*t74
-      + Scalar(471.8806631733153)*t19 - Scalar(0.23529411764705882)*t23
-      - Scalar(0.333843954248366)*t69 - Scalar(1.5434027777777777)*t71;
-  const Scalar t76 = Scalar(0.023946360153256706)*c3*t64 + Scalar(140.0332052203065)*t23
-      + Scalar(48.187052801724136)*t70 + t20 - Scalar(15.21875)*t2
-      - Scalar(6.3898697916666665)*s3*t65 - Scalar(8.5)*t19 - Scalar(87.55555555555556)*t18 - t21;
-  const Scalar t77 = t20 - t26;
-  const Scalar t78 = t73 - Scalar(0.007681236767409631)*t75;
-  const Scalar t79 = Scalar(0.06570841889117043)*t76 + t72;
-  v[0] = Scalar(0.924226165)*c2*t78 - Scalar(0.0254214)*s2*t79;
-  v[1] = Scalar(0.0070992)*t77 + Scalar(0.372123081)*t70 + Scalar(1.601861202)*t23
-      + Scalar(4e-05)*t68;
-  v[2] = Scalar(4e-05)*t68;
-  v[3] = -Scalar(0.0004)*t58;
-  v[4] = Scalar(4e-05)*t53;
-  v[5] = -Scalar(4e-05)*t50;
+  const Scalar t66 = t17 + t22 - Scalar(36.356226053639844)*t19 - Scalar(8.254741379310344)*t64;
+  const Scalar t67 = t18 - Scalar(0.006685390150147935)*t63 - Scalar(0.027505605189180073)*t19;
+  const Scalar t68 = t17 - t22;
+  const Scalar t69 = Scalar(1.5034987745098038)*c3*t60 + Scalar(130.18736829501916)*t2
+      + Scalar(2)*t14 + Scalar(32.948989463601535)*t68 + Scalar(471.8806631733153)*t15
+      - Scalar(0.23529411764705882)*t19 - Scalar(0.333843954248366)*t63
+      - Scalar(0.6626098715348209)*s3*t59 - Scalar(1.5434027777777777)*t65;
+  const Scalar t70 = Scalar(15.21875)*t2 + Scalar(2.8160919540229883)*c3*t59
+      + Scalar(6.3898697916666665)*s3*t60 + Scalar(8.5)*t15 + Scalar(87.55555555555556)*t14 + t17
+      - Scalar(140.0332052203065)*t19 - Scalar(48.187052801724136)*t64 - t16;
+  const Scalar t71 = t16 - t22;
+  const Scalar t72 = t67 - Scalar(0.007681236767409631)*t69;
+  const Scalar t73 = t66 - Scalar(0.06570841889117043)*t70;
+  v[0] = Scalar(0.924226165)*c2*t72 - Scalar(0.0254214)*s2*t73;
+  v[1] = Scalar(0.0070992)*t71 + Scalar(0.372123081)*t64 + Scalar(1.601861202)*t19
+      + Scalar(5.8464e-05)*t62;
+  v[2] = Scalar(5.8464e-05)*t62;
+  v[3] = -Scalar(0.0004)*t54;
+  v[4] = -Scalar(0.00024216)*t49;
+  v[5] = -Scalar(4e-05)*t46;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 171 mul, 113 add, 0 div, 12 sin/cos, 0 sqrt.
+// 165 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
       Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
+  Scalar sines[5], cosines[5];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
+  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   coriolis_centrifugal(x, qd, v);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1362 mul, 929 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1209 mul, 842 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -689,964 +683,853 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   const Scalar t0 = c5*s4;
   const Scalar t1 = s4*s5;
-  // Link 6, outward
-  const Scalar t2 = c6*t0;
-  const Scalar t3 = c4*s6;
-  const Scalar t4 = t2 + t3;
-  const Scalar t5 = s6*t0;
-  const Scalar t6 = c4*c6;
-  const Scalar t7 = t6 - t5;
-  const Scalar t8 = c6*s5;
-  const Scalar t9 = s5*s6;
   // Link 4, inward
-  const Scalar t10 = c4*s5;
-  const Scalar t11 = c4*s23;
-  const Scalar t12 = s23*s4;
+  const Scalar t2 = c4*s5;
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
   // Link 5, outward
-  const Scalar t13 = c5*t11;
-  const Scalar t14 = c23*s5;
-  const Scalar t15 = t13 + t14;
-  const Scalar t16 = c23*c5;
-  const Scalar t17 = s5*t11;
-  const Scalar t18 = t16 - t17;
-  // Link 6, outward
-  const Scalar t19 = s6*t12;
-  const Scalar t20 = c6*t15;
-  const Scalar t21 = t20 - t19;
-  const Scalar t22 = c6*t12;
-  const Scalar t23 = s6*t15;
-  const Scalar t24 = t22 + t23;
-  const Scalar t25 = c2*s2;
-  const Scalar t26 = (c2*c2);
-  const Scalar t27 = Scalar(0.027505605189180073)*t25 - t26;
-  const Scalar t28 = (s2*s2);
-  const Scalar t29 = t25 - Scalar(0.027505605189180073)*t28;
+  const Scalar t5 = c23*s5;
+  const Scalar t6 = c5*t3;
+  const Scalar t7 = t5 + t6;
+  const Scalar t8 = c23*c5;
+  const Scalar t9 = s5*t3;
+  const Scalar t10 = t8 - t9;
+  const Scalar t11 = c2*s2;
+  const Scalar t12 = (c2*c2);
+  const Scalar t13 = Scalar(0.027505605189180073)*t11 - t12;
+  const Scalar t14 = (s2*s2);
+  const Scalar t15 = t11 - Scalar(0.027505605189180073)*t14;
   // Link 2, outward
-  const Scalar t30 = Scalar(140.0332052203065)*t25 + t26;
-  const Scalar t31 = Scalar(15.21875) - t30;
-  const Scalar t32 = Scalar(140.0332052203065)*t28 + t25;
-  const Scalar t33 = Scalar(553.2963152538314) - t32;
-  const Scalar t34 = t28 - Scalar(225.6396779918864)*t25 - t26;
+  const Scalar t16 = Scalar(140.0332052203065)*t11 + t12;
+  const Scalar t17 = Scalar(15.21875) - t16;
+  const Scalar t18 = Scalar(140.0332052203065)*t14 + t11;
+  const Scalar t19 = Scalar(553.2963152538314) - t18;
+  const Scalar t20 = t14 - Scalar(225.6396779918864)*t11 - t12;
   // Link 3, outward
-  const Scalar t35 = s3*t25;
-  const Scalar t36 = c3*t26 - t35;
-  const Scalar t37 = c3*t25;
-  const Scalar t38 = s3*t26 + t37;
-  const Scalar t39 = t26 + t28;
-  const Scalar t40 = Scalar(1) - Scalar(0.3835728952772074)*t39;
-  const Scalar t41 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t21 = s3*t11;
+  const Scalar t22 = c3*t12 - t21;
+  const Scalar t23 = c3*t11;
+  const Scalar t24 = s3*t12 + t23;
+  const Scalar t25 = t12 + t14;
+  const Scalar t26 = Scalar(1) - Scalar(0.3835728952772074)*t25;
+  const Scalar t27 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t42 = c3*s4;
-  const Scalar t43 = t42 - Scalar(0.04701250578971746)*s4;
-  const Scalar t44 = c4*s4;
+  const Scalar t28 = c3*s4;
+  const Scalar t29 = t28 - Scalar(0.04701250578971746)*s4;
+  const Scalar t30 = c4*s4;
   // Link 5, outward
-  const Scalar t45 = c3*c4;
-  const Scalar t46 = t45 - Scalar(0.04701250578971746)*c4;
-  const Scalar t47 = s3*s5;
-  const Scalar t48 = c5*t46 - Scalar(1.0030106530801297)*s5 - t47;
-  const Scalar t49 = t0*t1;
-  const Scalar t50 = (t0*t0);
-  const Scalar t51 = (c4*c4);
-  const Scalar t52 = t50 + t51;
-  const Scalar t53 = c4*t1;
-  const Scalar t54 = Scalar(1.936564096175408)*t43 + t53;
-  const Scalar t55 = c4*t0;
-  const Scalar t56 = t49 - Scalar(5.1353815659068385)*t48;
-  // Link 6, outward
-  const Scalar t57 = t1*t7;
-  const Scalar t58 = t1*t4;
-  const Scalar t59 = c6*t57;
-  const Scalar t60 = s6*t58;
+  const Scalar t31 = c3*c4;
+  const Scalar t32 = t31 - Scalar(0.04701250578971746)*c4;
+  const Scalar t33 = s3*s5;
+  const Scalar t34 = c5*t32 - Scalar(1.0030106530801297)*s5 - t33;
+  const Scalar t35 = t0*t1;
+  const Scalar t36 = (t0*t0);
+  const Scalar t37 = (c4*c4);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = c4*t1;
+  const Scalar t40 = Scalar(1.936564096175408)*t29 + t39;
+  const Scalar t41 = c4*t0;
+  const Scalar t42 = t35 - Scalar(5.1353815659068385)*t34;
   // Link 5, inward
-  const Scalar t61 = t59 + t60;
-  const Scalar t62 = s6*t57;
-  const Scalar t63 = c6*t58;
-  const Scalar t64 = t62 - t63;
-  const Scalar t65 = t54 - Scalar(0.062289772019434406)*t61;
-  const Scalar t66 = Scalar(0.16518004625041294)*t64 + t56;
-  const Scalar t67 = c5*t49;
-  const Scalar t68 = t67 - s5*t52;
-  const Scalar t69 = s5*t49;
-  const Scalar t70 = c5*t52 + t69;
-  const Scalar t71 = s5*t55;
-  const Scalar t72 = c5*t65 - Scalar(0.6228977201943441)*t71;
+  const Scalar t43 = t39 - Scalar(16.054)*t40;
+  const Scalar t44 = t35 - Scalar(6.054)*t42;
+  const Scalar t45 = c5*t35;
+  const Scalar t46 = t45 - s5*t38;
+  const Scalar t47 = s5*t35;
+  const Scalar t48 = c5*t38 + t47;
+  const Scalar t49 = s5*t41;
+  const Scalar t50 = Scalar(10)*t49 + c5*t43;
   // Link 4, inward
-  const Scalar t73 = c5*t55;
-  const Scalar t74 = Scalar(0.75)*t44 - t73;
-  const Scalar t75 = Scalar(1.6054)*s5*t65 - t74;
-  const Scalar t76 = c4*t68 - s4*t53;
-  const Scalar t77 = c4*t53 + s4*t68;
-  const Scalar t78 = t75 - Scalar(0.14616)*t77;
+  const Scalar t51 = c5*t41;
+  const Scalar t52 = Scalar(0.75)*t30 - t51;
+  const Scalar t53 = -Scalar(0.1)*s5*t43 - t52;
+  const Scalar t54 = c4*t46 - s4*t39;
+  const Scalar t55 = c4*t39 + s4*t46;
+  const Scalar t56 = t53 - Scalar(0.14616)*t55;
   // Link 3, inward
-  const Scalar t79 = Scalar(0.11349753694581281)*t76 + Scalar(1);
-  const Scalar t80 = Scalar(0.003341862043757506)*t70 + Scalar(1);
-  const Scalar t81 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t72
-      + Scalar(5.150842418235877)*t77 + s4*t66;
-  const Scalar t82 = t70 - Scalar(21.334975369458128)*t76;
-  const Scalar t83 = Scalar(0.0001571093086805868)*t82 + t41;
-  const Scalar t84 = c4*t66 - Scalar(1536.682693260654)*t83 - Scalar(2.6518004625041294)*s4*t72;
-  const Scalar t85 = c3*t79 - Scalar(33.962364532019706)*s3*t80;
-  const Scalar t86 = Scalar(0.029444357416787054)*s3*t79 + c3*t80;
-  const Scalar t87 = Scalar(1536.682693260654)*t86 + t84;
+  const Scalar t57 = Scalar(0.11349753694581281)*t54 + Scalar(1);
+  const Scalar t58 = Scalar(0.003341862043757506)*t48 + Scalar(1);
+  const Scalar t59 = s4*t44;
+  const Scalar t60 = Scalar(117.6) + Scalar(31.1832)*t55 - c4*t50 - t59;
+  const Scalar t61 = t48 - Scalar(21.334975369458128)*t54;
+  const Scalar t62 = c4*t44;
+  const Scalar t63 = Scalar(9303.077025)*t27 + t62;
+  const Scalar t64 = Scalar(1.4616)*t61 + t63 - s4*t50;
+  const Scalar t65 = c3*t57 - Scalar(33.962364532019706)*s3*t58;
+  const Scalar t66 = Scalar(0.029444357416787054)*s3*t57 + c3*t58;
+  const Scalar t67 = t64 - Scalar(9303.077025)*t66;
   // Link 2, inward
-  const Scalar t88 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t89 = c2*t85;
-  const Scalar t90 = s2*t86;
-  const Scalar t91 = t89 - Scalar(33.962364532019706)*t90;
-  const Scalar t92 = t88 - Scalar(0.006685390150147935)*t91;
-  const Scalar t93 = Scalar(1.9058021010241366)*t85 + t77;
-  const Scalar t94 = Scalar(1) - Scalar(0.001035263487254618)*s3*t81
-      - Scalar(0.001710048707060816)*c3*t78 - Scalar(0.005316473028303795)*t93;
-  const Scalar t95 = Scalar(6.897918731417245) + c3*t81 - Scalar(1.6518004625041296)*s3*t78
-      - Scalar(332.39037413280477)*t86;
-  const Scalar t96 = c2*t94 - Scalar(0.001035263487254618)*s2*t95 - Scalar(3.951179396225066)*t92;
+  const Scalar t68 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t69 = c2*t65;
+  const Scalar t70 = s2*t66;
+  const Scalar t71 = t69 - Scalar(33.962364532019706)*t70;
+  const Scalar t72 = t68 - Scalar(0.006685390150147935)*t71;
+  const Scalar t73 = Scalar(1.9058021010241366)*t65 + t55;
+  const Scalar t74 = Scalar(1) - Scalar(0.00017100487070608158)*s3*t60
+      - Scalar(0.001710048707060816)*c3*t56 - Scalar(0.005316473028303795)*t73;
+  const Scalar t75 = Scalar(41.76) + c3*t60 - Scalar(10)*s3*t56 - Scalar(2012.291325)*t66;
+  const Scalar t76 = c2*t74 - Scalar(0.00017100487070608158)*s2*t75 - Scalar(3.951179396225066)*t72;
   // Link 5, outward
-  const Scalar t97 = c4*c5;
-  const Scalar t98 = Scalar(21.334975369458128)*s5 + t97;
-  const Scalar t99 = t53 - Scalar(0.09104273078360534)*s4;
-  const Scalar t100 = Scalar(0.24142715559960357)*t98 + t49;
+  const Scalar t77 = c4*c5;
+  const Scalar t78 = Scalar(21.334975369458128)*s5 + t77;
+  const Scalar t79 = t39 - Scalar(0.09104273078360534)*s4;
+  const Scalar t80 = Scalar(0.24142715559960357)*t78 + t35;
   // Link 5, inward
-  const Scalar t101 = t61 - Scalar(16.054)*t99;
-  const Scalar t102 = -Scalar(6.054)*t100 - t64;
-  const Scalar t103 = Scalar(10)*t71 + c5*t101;
+  const Scalar t81 = t39 - Scalar(16.054)*t79;
+  const Scalar t82 = t35 - Scalar(6.054)*t80;
+  const Scalar t83 = Scalar(10)*t49 + c5*t81;
   // Link 4, inward
-  const Scalar t104 = -Scalar(0.1)*s5*t101 - t74;
-  const Scalar t105 = t77 - Scalar(6.841817186644773)*t104;
-  const Scalar t106 = Scalar(1.4616)*t82 + c4*t102 - s4*t103;
+  const Scalar t84 = -Scalar(0.1)*s5*t81 - t52;
+  const Scalar t85 = t55 - Scalar(6.841817186644773)*t84;
+  const Scalar t86 = c4*t82;
+  const Scalar t87 = Scalar(1.4616)*t61 + t86 - s4*t83;
   // Link 3, inward
-  const Scalar t107 = Scalar(117.6) + Scalar(31.1832)*t77 - c4*t103 - s4*t102;
-  const Scalar t108 = t86 - Scalar(0.00010749131683127175)*t106;
+  const Scalar t88 = s4*t82;
+  const Scalar t89 = Scalar(117.6) + Scalar(31.1832)*t55 - c4*t83 - t88;
+  const Scalar t90 = t66 - Scalar(0.00010749131683127175)*t87;
   // Link 2, inward
-  const Scalar t109 = c3*t105 - Scalar(0.6841817186644773)*s3*t107 - Scalar(21.27093596059113)*t93;
-  const Scalar t110 = Scalar(0.6841817186644773)*c3*t107 + s3*t105 - Scalar(1376.7729371921182)*t86;
-  const Scalar t111 = Scalar(105.68576388888889)*t91 + c2*t109 - s2*t110;
-  const Scalar t112 = c5*s5;
-  const Scalar t113 = (s5*s5);
-  // Link 6, outward
-  const Scalar t114 = c5*t9;
-  const Scalar t115 = c5*t8;
-  // Link 6, inward
-  const Scalar t116 = c6*t114 - s6*t115;
+  const Scalar t91 = c3*t85 - Scalar(0.6841817186644773)*s3*t89 - Scalar(21.27093596059113)*t73;
+  const Scalar t92 = Scalar(0.6841817186644773)*c3*t89 + s3*t85 - Scalar(1376.7729371921182)*t66;
+  const Scalar t93 = Scalar(105.68576388888889)*t71 + c2*t91 - s2*t92;
+  const Scalar t94 = c5*s5;
+  const Scalar t95 = (s5*s5);
   // Link 5, inward
-  const Scalar t117 = c6*t115 + s6*t114 - Scalar(6.054)*t112;
-  const Scalar t118 = c5*t112;
-  const Scalar t119 = s5*t113 + t118;
-  const Scalar t120 = s5*t112;
-  const Scalar t121 = c5*t113 - t120;
-  const Scalar t122 = c5*t116;
-  const Scalar t123 = s5*t116;
+  const Scalar t96 = c5*t94;
+  const Scalar t97 = s5*t95 + t96;
+  const Scalar t98 = s5*t94;
+  const Scalar t99 = c5*t95 - t98;
   // Link 4, inward
-  const Scalar t124 = c4*t119;
-  const Scalar t125 = s4*t119;
-  const Scalar t126 = Scalar(31.1832)*t125 + c4*t122 - s4*t117;
-  const Scalar t127 = t123 - Scalar(1.4616)*t125;
-  const Scalar t128 = Scalar(21.334975369458128)*t124 + t121;
-  const Scalar t129 = c4*t117 + s4*t122 - Scalar(1.4616)*t128;
+  const Scalar t100 = c4*t97;
+  const Scalar t101 = s4*t97;
+  const Scalar t102 = -Scalar(5.054)*s4*t94;
+  const Scalar t103 = t102 - Scalar(31.1832)*t101;
+  const Scalar t104 = -Scalar(5.054)*c4*t94;
+  const Scalar t105 = Scalar(21.334975369458128)*t100 + t99;
+  const Scalar t106 = t104 - Scalar(1.4616)*t105;
   // Link 3, inward
-  const Scalar t130 = c3*t124 + s3*t121;
-  const Scalar t131 = c3*t121 - s3*t124;
-  const Scalar t132 = Scalar(31.0896)*t131 + t129;
+  const Scalar t107 = c3*t100 + s3*t99;
+  const Scalar t108 = c3*t99 - s3*t100;
+  const Scalar t109 = Scalar(31.0896)*t108 + t106;
   // Link 2, inward
-  const Scalar t133 = c2*t130 + s2*t131;
-  const Scalar t134 = Scalar(0.21630384437239464)*t130 + t125;
-  const Scalar t135 = Scalar(31.0896)*t134 + c3*t127 + s3*t126;
-  const Scalar t136 = Scalar(6.7248)*t131 + c3*t126 - s3*t127;
-  const Scalar t137 = c2*t135 + s2*t136 - Scalar(17.532)*t133;
+  const Scalar t110 = c2*t107 + s2*t108;
+  const Scalar t111 = c3*t101;
+  const Scalar t112 = Scalar(0.21630384437239464)*t107 + t101;
+  const Scalar t113 = t111 - Scalar(21.27093596059113)*t112;
+  const Scalar t114 = Scalar(0.6841817186644773)*s3*t103 + t113;
+  const Scalar t115 = s3*t101;
+  const Scalar t116 = Scalar(4.600985221674877)*t108 + t115;
+  const Scalar t117 = Scalar(0.6841817186644773)*c3*t103 - t116;
+  const Scalar t118 = Scalar(11.995073891625616)*t110 + c2*t114 + s2*t117;
   // Link 4, inward
-  const Scalar t138 = Scalar(21.334975369458128)*t10 + c5;
+  const Scalar t119 = Scalar(21.334975369458128)*t2 + c5;
   // Link 3, inward
-  const Scalar t139 = c3*t10 + c5*s3;
-  const Scalar t140 = c3*c5 - s3*t10;
-  const Scalar t141 = Scalar(0.04701250578971746)*t138 - t140;
+  const Scalar t120 = c3*t2 + c5*s3;
+  const Scalar t121 = c3*c5 - s3*t2;
+  const Scalar t122 = Scalar(0.04701250578971746)*t119 - t121;
   // Link 2, inward
-  const Scalar t142 = c2*t139 + s2*t140;
-  const Scalar t143 = c3*t1;
-  const Scalar t144 = s3*t1;
-  const Scalar t145 = Scalar(0.21630384437239464)*t139 + t1;
-  const Scalar t146 = t143 - Scalar(21.27093596059113)*t145 - Scalar(21.334975369458128)*t144;
-  const Scalar t147 = Scalar(21.334975369458128)*t143 + Scalar(4.600985221674877)*t140 + t144;
-  const Scalar t148 = Scalar(11.995073891625616)*t142 + c2*t146 - s2*t147;
+  const Scalar t123 = c2*t120 + s2*t121;
+  const Scalar t124 = c3*t1;
+  const Scalar t125 = s3*t1;
+  const Scalar t126 = Scalar(0.21630384437239464)*t120 + t1;
+  const Scalar t127 = t124 - Scalar(21.27093596059113)*t126 - Scalar(21.334975369458128)*t125;
+  const Scalar t128 = Scalar(21.334975369458128)*t124 + Scalar(4.600985221674877)*t121 + t125;
+  const Scalar t129 = Scalar(11.995073891625616)*t123 + c2*t127 - s2*t128;
   // Link 3, outward
-  const Scalar t149 = Scalar(1) + t26;
-  const Scalar t150 = t35 - c3*t149;
-  const Scalar t151 = s3*t149 + t37;
-  const Scalar t152 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t39;
+  const Scalar t130 = Scalar(1) + t12;
+  const Scalar t131 = t21 - c3*t130;
+  const Scalar t132 = s3*t130 + t23;
+  const Scalar t133 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t25;
   // Link 5, outward
-  const Scalar t153 = t45 - Scalar(0.18805002315886984)*c4;
-  const Scalar t154 = t42 - Scalar(0.18805002315886984)*s4;
-  const Scalar t155 = c5*t153 - Scalar(4.012042612320519)*s5 - t47;
+  const Scalar t134 = t31 - Scalar(0.18805002315886984)*c4;
+  const Scalar t135 = t28 - Scalar(0.18805002315886984)*s4;
+  const Scalar t136 = c5*t134 - Scalar(4.012042612320519)*s5 - t33;
   // Link 5, inward
-  const Scalar t156 = Scalar(0.484141024043852)*t154 + t53 - Scalar(0.062289772019434406)*t61;
-  const Scalar t157 = Scalar(7.7724)*t155 - Scalar(6.054)*t49 - t64;
-  const Scalar t158 = c5*t156 - Scalar(0.6228977201943441)*t71;
+  const Scalar t137 = Scalar(0.5163013152650459)*t135 + t39;
+  const Scalar t138 = t35 - Scalar(1.5378709932726553)*t136;
+  const Scalar t139 = c5*t137 - Scalar(0.6642752756742394)*t49;
   // Link 4, inward
-  const Scalar t159 = t44 - Scalar(1.3333333333333333)*t73 - Scalar(2.1405333333333334)*s5*t156;
-  const Scalar t160 = Scalar(5.1313628899835795)*t159 + t77;
+  const Scalar t140 = t30 - Scalar(1.3333333333333333)*t51 - Scalar(2.0072)*s5*t137;
+  const Scalar t141 = Scalar(5.1313628899835795)*t140 + t55;
   // Link 3, inward
-  const Scalar t161 = Scalar(117.6) + Scalar(16.054)*c4*t158 + Scalar(31.1832)*t77 - s4*t157;
-  const Scalar t162 = Scalar(1.4616)*t82 + Scalar(16.054)*s4*t158 + Scalar(2325.76925625)*t41
-      + c4*t157;
+  const Scalar t142 = Scalar(2.9786307874950535)*c4*t139 + Scalar(23.26869806094183)
+      + Scalar(6.170003957261575)*t55 + s4*t138;
+  const Scalar t143 = c4*t138 - Scalar(0.28919667590027703)*t61 - Scalar(2.9786307874950535)*s4*t139
+      - Scalar(460.18386550257225)*t27;
   // Link 2, inward
-  const Scalar t163 = t88 - Scalar(0.02674156060059174)*t91;
-  const Scalar t164 = Scalar(0.0009997628760960353)*c3*t160 + Scalar(1)
-      - Scalar(0.0006840194828243263)*s3*t161 - Scalar(0.02126589211321518)*t93;
-  const Scalar t165 = Scalar(1.4616)*s3*t160 + Scalar(10.44) + c3*t161 - Scalar(2012.291325)*t86;
+  const Scalar t144 = t68 - Scalar(0.02674156060059174)*t71;
+  const Scalar t145 = Scalar(0.0009997628760960353)*c3*t141 + Scalar(1)
+      - Scalar(0.0034570344661941452)*s3*t142 - Scalar(0.02126589211321518)*t73;
+  const Scalar t146 = Scalar(3.4578544061302683)*c3*t142 + Scalar(7.142857142857143) + s3*t141
+      - Scalar(1376.7729371921182)*t66;
   // Link 1, inward
-  const Scalar t166 = c2*t164 - Scalar(0.0002499407190240088)*t111
-      - Scalar(0.0006840194828243263)*s2*t165 - Scalar(3.951179396225066)*t163 - t96;
-  const Scalar t167 = t86 - Scalar(0.00010749131683127175)*t162 - Scalar(0.0001626881080241298)*t87
-      - Scalar(0.25)*t108;
-  const Scalar t168 = Scalar(0.6607201850016517)*t162 + t84 - Scalar(0.16518004625041294)*t106;
-  const Scalar t169 = Scalar(3)*t159 + t104 + t75;
-  const Scalar t170 = Scalar(0.6607201850016517)*t157 + t66 - Scalar(0.16518004625041294)*t102;
+  const Scalar t147 = c2*t145 - Scalar(0.0002499407190240088)*t93
+      - Scalar(0.0009997628760960353)*s2*t146 - Scalar(3.951179396225066)*t144 - t76;
+  const Scalar t148 = Scalar(0.0005432611152652474)*t143 + Scalar(2.687282920781794e-05)*t67 + t66
+      - Scalar(0.25)*t90;
+  const Scalar t149 = Scalar(20.216)*t143 + t64 + t87;
+  const Scalar t150 = Scalar(3)*t140 + t53 + t84;
+  const Scalar t151 = Scalar(20.216)*t138 + t44 + t82;
   // Link 5, outward
-  const Scalar t171 = t0 - s5;
-  const Scalar t172 = c5 + t1;
-  const Scalar t173 = t171*t172;
-  const Scalar t174 = s4 - t173;
-  const Scalar t175 = (t171*t171) + t51;
-  const Scalar t176 = c4*t172;
-  const Scalar t177 = t176 - t97;
-  // Link 6, outward
-  const Scalar t178 = t6 - s6*t171;
-  const Scalar t179 = t172*t178;
-  const Scalar t180 = c6*t171 + t3;
-  const Scalar t181 = t172*t180;
-  // Link 6, inward
-  const Scalar t182 = c6*t179 + s6*t181;
-  const Scalar t183 = c6*t181 - s6*t179;
+  const Scalar t152 = t0 - s5;
+  const Scalar t153 = c5 + t1;
+  const Scalar t154 = t152*t153;
+  const Scalar t155 = s4 - t154;
+  const Scalar t156 = (t152*t152) + t37;
+  const Scalar t157 = c4*t153;
+  const Scalar t158 = t157 - t77;
   // Link 5, inward
-  const Scalar t184 = Scalar(0.16518004625041294)*t182 + t97;
-  const Scalar t185 = t176 - Scalar(0.3771022798056559)*t184;
-  const Scalar t186 = Scalar(1.936564096175408)*t43 + t185;
-  const Scalar t187 = Scalar(0.1)*t10 + c4*t171;
-  const Scalar t188 = Scalar(0.062289772019434406)*t183 + s4;
-  const Scalar t189 = t173 - Scalar(2.6518004625041294)*t188;
-  const Scalar t190 = Scalar(5.1353815659068385)*t48 - t189;
-  const Scalar t191 = c5*t174 + s5*t175;
-  const Scalar t192 = c5*t175 - s5*t174;
+  const Scalar t159 = t77 - Scalar(2.4866204162537167)*t157;
+  const Scalar t160 = Scalar(5.1353815659068385)*t29 - t159;
+  const Scalar t161 = Scalar(0.1)*t2 + c4*t152;
+  const Scalar t162 = s4 - Scalar(0.3148125077862215)*t154;
+  const Scalar t163 = Scalar(16.054)*t162 + Scalar(31.0896)*t34;
+  const Scalar t164 = c5*t155 + s5*t156;
+  const Scalar t165 = c5*t156 - s5*t155;
   // Link 4, inward
-  const Scalar t193 = s5*t187;
-  const Scalar t194 = Scalar(0.21052631578947367)*t193 + c4;
-  const Scalar t195 = t194 - Scalar(0.33797894736842105)*c5*t186;
-  const Scalar t196 = Scalar(0.1862769230769231)*t190 + s4;
-  const Scalar t197 = c5*t187;
-  const Scalar t198 = Scalar(0.75)*t44 - t197;
-  const Scalar t199 = Scalar(1.6054)*s5*t186 - t198;
-  const Scalar t200 = c4*t191 + s4*t177;
-  const Scalar t201 = c4*t177 - s4*t191;
-  const Scalar t202 = t199 - Scalar(0.14616)*t201;
+  const Scalar t166 = s5*t161;
+  const Scalar t167 = Scalar(0.21052631578947367)*t166 + c4;
+  const Scalar t168 = t167 - Scalar(0.12745263157894737)*c5*t160;
+  const Scalar t169 = Scalar(0.03076923076923077)*t163 + s4;
+  const Scalar t170 = c5*t161;
+  const Scalar t171 = Scalar(0.75)*t30 - t170;
+  const Scalar t172 = Scalar(0.6054)*s5*t160 - t171;
+  const Scalar t173 = c4*t164 + s4*t158;
+  const Scalar t174 = c4*t158 - s4*t164;
+  const Scalar t175 = t172 - Scalar(0.14616)*t174;
   // Link 3, inward
-  const Scalar t203 = Scalar(1) - Scalar(0.11349753694581281)*t200;
-  const Scalar t204 = Scalar(0.003341862043757506)*t192 + Scalar(1);
-  const Scalar t205 = Scalar(3.7712614484722544) + t201 - Scalar(1.042227866286975)*s4*t196
-      - Scalar(1.523256112265579)*c4*t195;
-  const Scalar t206 = Scalar(21.334975369458128)*t200 + t192;
-  const Scalar t207 = Scalar(0.04497230769230769)*t206 + Scalar(286.24852384615383)*t41 + c4*t196
-      - Scalar(1.4615384615384615)*s4*t195;
-  const Scalar t208 = c3*t203 - Scalar(33.962364532019706)*s3*t204;
-  const Scalar t209 = Scalar(0.029444357416787054)*s3*t203 + c3*t204;
+  const Scalar t176 = Scalar(1) - Scalar(0.11349753694581281)*t173;
+  const Scalar t177 = Scalar(0.003341862043757506)*t165 + Scalar(1);
+  const Scalar t178 = Scalar(3.7712614484722544) + t174 - Scalar(1.042227866286975)*s4*t169
+      - Scalar(1.523256112265579)*c4*t168;
+  const Scalar t179 = Scalar(21.334975369458128)*t173 + t165;
+  const Scalar t180 = Scalar(0.04497230769230769)*t179 + Scalar(286.24852384615383)*t27 + c4*t169
+      - Scalar(1.4615384615384615)*s4*t168;
+  const Scalar t181 = c3*t176 - Scalar(33.962364532019706)*s3*t177;
+  const Scalar t182 = Scalar(0.029444357416787054)*s3*t176 + c3*t177;
   // Link 2, inward
-  const Scalar t210 = c2*t208;
-  const Scalar t211 = s2*t209;
-  const Scalar t212 = t210 - Scalar(33.962364532019706)*t211;
-  const Scalar t213 = t88 - Scalar(0.006685390150147935)*t212;
-  const Scalar t214 = Scalar(1.9058021010241366)*t208 + t201;
-  const Scalar t215 = Scalar(1) - Scalar(0.001710048707060816)*c3*t202
-      - Scalar(0.005316473028303795)*t214 - Scalar(0.0053324790842018835)*s3*t205;
-  const Scalar t216 = Scalar(3.11832)*c3*t205 + Scalar(4.176) - Scalar(201.2291325)*t209 - s3*t202;
+  const Scalar t183 = c2*t181;
+  const Scalar t184 = s2*t182;
+  const Scalar t185 = t183 - Scalar(33.962364532019706)*t184;
+  const Scalar t186 = t68 - Scalar(0.006685390150147935)*t185;
+  const Scalar t187 = Scalar(1.9058021010241366)*t181 + t174;
+  const Scalar t188 = Scalar(1) - Scalar(0.001710048707060816)*c3*t175
+      - Scalar(0.005316473028303795)*t187 - Scalar(0.0053324790842018835)*s3*t178;
+  const Scalar t189 = Scalar(3.11832)*c3*t178 + Scalar(4.176) - Scalar(201.2291325)*t182 - s3*t175;
   // Link 1, inward
-  const Scalar t217 = c2*t215 - Scalar(0.00017100487070608158)*t137
-      - Scalar(0.001710048707060816)*s2*t216 - Scalar(3.951179396225066)*t213 - t96;
-  const Scalar t218 = Scalar(0.00010749131683127175)*t132 - t209;
-  const Scalar t219 = Scalar(1536.682693260654)*t218 + Scalar(5.368351503138421)*t207 + t87;
-  const Scalar t220 = Scalar(0.16518004625041294)*t129 + Scalar(5.368351503138421)*t207 + t84;
-  const Scalar t221 = t75 - Scalar(0.1)*t123 - t199;
-  const Scalar t222 = Scalar(0.16518004625041294)*t117 + t190 + t66;
+  const Scalar t190 = Scalar(0.0002499407190240088)*t118 + c2*t188
+      - Scalar(0.001710048707060816)*s2*t189 - Scalar(3.951179396225066)*t186 - t76;
+  const Scalar t191 = t109 - Scalar(9303.077025)*t182;
+  const Scalar t192 = t67 - Scalar(32.5)*t180 - t191;
+  const Scalar t193 = t64 - Scalar(32.5)*t180 - t106;
+  const Scalar t194 = t53 - t172;
+  const Scalar t195 = Scalar(5.054)*t94 + t44 - t163;
   // Link 5, outward
-  const Scalar t223 = Scalar(1) + c4;
-  const Scalar t224 = (t223*t223) + t50;
-  const Scalar t225 = t1*t223;
-  const Scalar t226 = t1 + t225;
+  const Scalar t196 = Scalar(1) + c4;
+  const Scalar t197 = (t196*t196) + t36;
+  const Scalar t198 = t1*t196;
+  const Scalar t199 = t1 + t198;
+  // Link 5, inward
+  const Scalar t200 = Scalar(2.4866204162537167)*t198 + t1;
+  const Scalar t201 = Scalar(31.0896)*t29 + Scalar(6.054)*t200;
+  const Scalar t202 = Scalar(10)*t0*t196 + t0;
+  const Scalar t203 = t45 - s5*t197;
+  const Scalar t204 = c5*t197 + t47;
+  const Scalar t205 = s5*t202;
+  const Scalar t206 = c5*t201 - t205;
+  // Link 4, inward
+  const Scalar t207 = c5*t202;
+  const Scalar t208 = Scalar(7.5)*t30 - t207;
+  const Scalar t209 = s5*t201 - t208;
+  const Scalar t210 = c4*t203 - s4*t199;
+  const Scalar t211 = c4*t199 + s4*t203;
+  const Scalar t212 = t209 - Scalar(1.4616)*t211;
+  // Link 3, inward
+  const Scalar t213 = Scalar(0.11349753694581281)*t210 + Scalar(1);
+  const Scalar t214 = Scalar(0.003341862043757506)*t204 + Scalar(1);
+  const Scalar t215 = Scalar(117.6) + Scalar(31.1832)*t211 + c4*t206 - t59;
+  const Scalar t216 = t204 - Scalar(21.334975369458128)*t210;
+  const Scalar t217 = Scalar(1.4616)*t216 + s4*t206 + t63;
+  const Scalar t218 = c3*t213 - Scalar(33.962364532019706)*s3*t214;
+  const Scalar t219 = Scalar(0.029444357416787054)*s3*t213 + c3*t214;
+  // Link 2, inward
+  const Scalar t220 = c2*t218;
+  const Scalar t221 = s2*t219;
+  const Scalar t222 = t220 - Scalar(33.962364532019706)*t221;
+  const Scalar t223 = t68 - Scalar(0.006685390150147935)*t222;
+  const Scalar t224 = Scalar(1.9058021010241366)*t218 + t211;
+  const Scalar t225 = Scalar(5847.78665) - Scalar(31.0896)*t224 - c3*t212 - s3*t215;
+  const Scalar t226 = Scalar(41.76) + c3*t215 - Scalar(2012.291325)*t219 - s3*t212;
+  // Link 1, inward
+  const Scalar t227 = Scalar(1.4616)*t129 + c2*t225 - Scalar(23105.654125)*t223
+      - Scalar(5847.78665)*t76 - s2*t226;
+  const Scalar t228 = Scalar(0.003341862043757506)*t122 + t219;
+  const Scalar t229 = Scalar(9303.077025)*t228 + t67 - t217;
+  const Scalar t230 = Scalar(1.4616)*t119 + t64 - t217;
+  const Scalar t231 = t53 - Scalar(0.1)*t209;
   // Link 6, outward
-  const Scalar t227 = c6*t223 - t5;
-  const Scalar t228 = t1*t227;
-  const Scalar t229 = s6*t223 + t2;
-  const Scalar t230 = t1*t229;
-  // Link 6, inward
-  const Scalar t231 = c6*t228 + s6*t230;
-  const Scalar t232 = c6*t230 - s6*t228;
+  const Scalar t232 = Scalar(1) + t1;
+  const Scalar t233 = c4*t232;
+  const Scalar t234 = t0*t232;
   // Link 5, inward
-  const Scalar t233 = t231 - Scalar(16.054)*t225;
-  const Scalar t234 = t1 - Scalar(0.16518004625041294)*t233;
-  const Scalar t235 = Scalar(5.1353815659068385)*t43 + t234;
-  const Scalar t236 = Scalar(10)*t0*t223 + t0;
-  const Scalar t237 = t56 - Scalar(0.16518004625041294)*t232;
-  const Scalar t238 = t67 - s5*t224;
-  const Scalar t239 = c5*t224 + t69;
-  const Scalar t240 = s5*t236;
-  const Scalar t241 = c5*t235 - Scalar(0.16518004625041294)*t240;
+  const Scalar t235 = t40 - Scalar(0.062289772019434406)*t233;
+  const Scalar t236 = t42 - Scalar(0.16518004625041294)*t234;
+  const Scalar t237 = c5*t235 - Scalar(0.6228977201943441)*t49;
   // Link 4, inward
-  const Scalar t242 = c5*t236;
-  const Scalar t243 = Scalar(7.5)*t44 - t242;
-  const Scalar t244 = Scalar(6.054)*s5*t235 - t243;
-  const Scalar t245 = c4*t238 - s4*t226;
-  const Scalar t246 = c4*t226 + s4*t238;
-  const Scalar t247 = t244 - Scalar(1.4616)*t246;
+  const Scalar t238 = Scalar(1.6054)*s5*t235 - t52;
+  const Scalar t239 = t55 - Scalar(6.841817186644773)*t238;
   // Link 3, inward
-  const Scalar t248 = Scalar(0.11349753694581281)*t245 + Scalar(1);
-  const Scalar t249 = Scalar(0.003341862043757506)*t239 + Scalar(1);
-  const Scalar t250 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t246 + c4*t241
-      + s4*t237;
-  const Scalar t251 = t239 - Scalar(21.334975369458128)*t245;
-  const Scalar t252 = c4*t237 - Scalar(0.24142715559960357)*t251 - Scalar(1536.682693260654)*t41
-      - s4*t241;
-  const Scalar t253 = c3*t248 - Scalar(33.962364532019706)*s3*t249;
-  const Scalar t254 = Scalar(0.029444357416787054)*s3*t248 + c3*t249;
+  const Scalar t240 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t237
+      + Scalar(5.150842418235877)*t55 + s4*t236;
+  const Scalar t241 = Scalar(0.0006507524320965191)*c4*t236 - Scalar(0.0001571093086805868)*t61
+      - Scalar(0.0017256656004092366)*s4*t237 - t27;
   // Link 2, inward
-  const Scalar t255 = c2*t253;
-  const Scalar t256 = s2*t254;
-  const Scalar t257 = t255 - Scalar(33.962364532019706)*t256;
-  const Scalar t258 = t88 - Scalar(0.006685390150147935)*t257;
-  const Scalar t259 = Scalar(1.9058021010241366)*t253 + t246;
-  const Scalar t260 = Scalar(1) - Scalar(0.00017100487070608158)*c3*t247
-      - Scalar(0.001035263487254618)*s3*t250 - Scalar(0.005316473028303795)*t259;
-  const Scalar t261 = Scalar(41.76) + Scalar(6.054)*c3*t250 - Scalar(2012.291325)*t254 - s3*t247;
+  const Scalar t242 = Scalar(0.0002499407190240088)*c3*t239 + Scalar(1)
+      - Scalar(0.001035263487254618)*s3*t240 - Scalar(0.005316473028303795)*t73;
+  const Scalar t243 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t240 + s3*t239
+      - Scalar(1376.7729371921182)*t66;
   // Link 1, inward
-  const Scalar t262 = Scalar(0.0002499407190240088)*t148 + c2*t260
-      - Scalar(0.00017100487070608158)*s2*t261 - Scalar(3.951179396225066)*t258 - t96;
-  const Scalar t263 = Scalar(0.003341862043757506)*t141 + t254;
-  const Scalar t264 = t87 - Scalar(1536.682693260654)*t263 - t252;
-  const Scalar t265 = t84 - Scalar(0.24142715559960357)*t138 - t252;
-  const Scalar t266 = t75 - Scalar(0.1)*t244;
-  const Scalar t267 = t66 - t237;
-  // Link 6, outward
-  const Scalar t268 = Scalar(1) + t1;
-  const Scalar t269 = t268*t7;
-  const Scalar t270 = t268*t4;
-  // Link 6, inward
-  const Scalar t271 = c6*t269 + s6*t270;
-  const Scalar t272 = c6*t270 - s6*t269;
+  const Scalar t244 = c2*t242 - Scalar(0.0002499407190240088)*s2*t243
+      - Scalar(3.951179396225066)*t72 - t76;
+  const Scalar t245 = Scalar(9303.077025)*t241 + t64;
+  const Scalar t246 = t53 - t238;
+  const Scalar t247 = Scalar(6.054)*t236 + t44;
   // Link 5, inward
-  const Scalar t273 = t54 - Scalar(0.062289772019434406)*t271;
-  const Scalar t274 = t56 - Scalar(0.16518004625041294)*t272;
-  const Scalar t275 = c5*t273 - Scalar(0.6228977201943441)*t71;
+  const Scalar t248 = -Scalar(4.142036124794745)*t159 - s4;
+  const Scalar t249 = Scalar(16.054)*t162 - Scalar(1.4616)*t78;
   // Link 4, inward
-  const Scalar t276 = Scalar(1.6054)*s5*t273 - t74;
-  const Scalar t277 = t77 - Scalar(6.841817186644773)*t276;
+  const Scalar t250 = t167 - Scalar(0.030770526315789474)*c5*t248;
+  const Scalar t251 = Scalar(0.03076923076923077)*t249 + s4;
+  const Scalar t252 = s5*t248 - Scalar(6.841817186644773)*t171;
+  const Scalar t253 = t174 - t252;
+  const Scalar t254 = Scalar(0.04497230769230769)*t179 + c4*t251
+      - Scalar(1.4615384615384615)*s4*t250;
   // Link 3, inward
-  const Scalar t278 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t275
-      + Scalar(5.150842418235877)*t77 + s4*t274;
-  const Scalar t279 = c4*t274 - Scalar(1536.682693260654)*t83 - Scalar(2.6518004625041294)*s4*t275;
+  const Scalar t255 = Scalar(3.7712614484722544) + t174 - Scalar(1.042227866286975)*s4*t251
+      - Scalar(1.523256112265579)*c4*t250;
   // Link 2, inward
-  const Scalar t280 = Scalar(0.0002499407190240088)*c3*t277 + Scalar(1)
-      - Scalar(0.001035263487254618)*s3*t278 - Scalar(0.005316473028303795)*t93;
-  const Scalar t281 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t278 + s3*t277
-      - Scalar(1376.7729371921182)*t86;
+  const Scalar t256 = c3*t253 - Scalar(21.27093596059113)*t187 - Scalar(21.334975369458128)*s3*t255;
+  const Scalar t257 = Scalar(21.334975369458128)*c3*t255 + s3*t253
+      - Scalar(1376.7729371921182)*t182;
   // Link 1, inward
-  const Scalar t282 = c2*t280 - Scalar(0.0002499407190240088)*s2*t281
-      - Scalar(3.951179396225066)*t92 - t96;
-  const Scalar t283 = t84 - t279;
-  const Scalar t284 = t75 - t276;
-  const Scalar t285 = t66 - t274;
+  const Scalar t258 = Scalar(105.68576388888889)*t185 + c2*t256 + t118 - s2*t257 - t93;
+  const Scalar t259 = Scalar(0.00010749131683127175)*t191 + Scalar(0.003493467797016332)*t254 + t90;
+  const Scalar t260 = t87 - Scalar(32.5)*t254 - t106;
+  const Scalar t261 = t84 - Scalar(0.14616)*t252;
+  const Scalar t262 = Scalar(5.054)*t94 + t82 - t249;
   // Link 5, inward
-  const Scalar t286 = t185 - Scalar(0.09104273078360534)*s4;
-  const Scalar t287 = -Scalar(1.4616)*t98 - Scalar(6.054)*t189;
+  const Scalar t263 = s4 - Scalar(4.142036124794745)*t200;
+  const Scalar t264 = Scalar(1.4616)*c5*t263 + t205;
   // Link 4, inward
-  const Scalar t288 = t194 - Scalar(0.33797894736842105)*c5*t286;
-  const Scalar t289 = Scalar(0.03076923076923077)*t287 + s4;
-  const Scalar t290 = Scalar(1.6054)*s5*t286 - t198;
-  const Scalar t291 = t201 - Scalar(6.841817186644773)*t290;
-  const Scalar t292 = Scalar(0.04497230769230769)*t206 + c4*t289
-      - Scalar(1.4615384615384615)*s4*t288;
+  const Scalar t265 = -Scalar(0.6841817186644773)*t208 - s5*t263;
+  const Scalar t266 = t211 - t265;
+  const Scalar t267 = Scalar(1.4616)*t216 + t86 - s4*t264;
   // Link 3, inward
-  const Scalar t293 = Scalar(3.7712614484722544) + t201 - Scalar(1.042227866286975)*s4*t289
-      - Scalar(1.523256112265579)*c4*t288;
+  const Scalar t268 = Scalar(117.6) + Scalar(31.1832)*t211 - c4*t264 - t88;
   // Link 2, inward
-  const Scalar t294 = c3*t291 - Scalar(21.27093596059113)*t214 - Scalar(21.334975369458128)*s3*t293;
-  const Scalar t295 = Scalar(21.334975369458128)*c3*t293 + s3*t291
-      - Scalar(1376.7729371921182)*t209;
+  const Scalar t269 = c3*t266 - Scalar(0.6841817186644773)*s3*t268 - Scalar(21.27093596059113)*t224;
+  const Scalar t270 = Scalar(0.6841817186644773)*c3*t268 + s3*t266
+      - Scalar(1376.7729371921182)*t219;
   // Link 1, inward
-  const Scalar t296 = Scalar(105.68576388888889)*t212 + c2*t294 - Scalar(0.6841817186644773)*t137
-      - s2*t295 - t111;
-  const Scalar t297 = Scalar(0.003493467797016332)*t292 + t108 + t218;
-  const Scalar t298 = t106 - Scalar(32.5)*t292 - t129;
-  const Scalar t299 = t104 - Scalar(0.1)*t123 - t290;
-  const Scalar t300 = t102 - t117 - t287;
+  const Scalar t271 = Scalar(105.68576388888889)*t222 + c2*t269 + t129 - s2*t270 - t93;
+  const Scalar t272 = Scalar(0.00010749131683127175)*t267 + t90 - t228;
+  const Scalar t273 = Scalar(1.4616)*t119 + t87 - t267;
+  const Scalar t274 = t84 - Scalar(0.14616)*t265;
   // Link 5, inward
-  const Scalar t301 = s4 - Scalar(4.142036124794745)*t234;
-  const Scalar t302 = Scalar(6.054)*t100 - t232;
-  const Scalar t303 = Scalar(0.6841817186644773)*t240 + c5*t301;
+  const Scalar t275 = t79 - Scalar(0.062289772019434406)*t233;
+  const Scalar t276 = t80 - Scalar(0.16518004625041294)*t234;
+  const Scalar t277 = c5*t275 - Scalar(0.6228977201943441)*t49;
   // Link 4, inward
-  const Scalar t304 = -Scalar(0.6841817186644773)*t243 - s5*t301;
-  const Scalar t305 = t246 - t304;
-  const Scalar t306 = Scalar(0.6841817186644773)*c4*t302 + s4*t303 - t251;
+  const Scalar t278 = Scalar(1.6054)*s5*t275 - t52;
+  const Scalar t279 = t55 - Scalar(6.841817186644773)*t278;
+  const Scalar t280 = c4*t276 - Scalar(0.24142715559960357)*t61
+      - Scalar(2.6518004625041294)*s4*t277;
   // Link 3, inward
-  const Scalar t307 = Scalar(0.6841817186644773)*s4*t302 + Scalar(21.334975369458128)*t246
-      + Scalar(80.45977011494253) - c4*t303;
+  const Scalar t281 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t277
+      + Scalar(5.150842418235877)*t55 + s4*t276;
   // Link 2, inward
-  const Scalar t308 = c3*t305 - Scalar(21.27093596059113)*t259 - s3*t307;
-  const Scalar t309 = c3*t307 + s3*t305 - Scalar(1376.7729371921182)*t254;
+  const Scalar t282 = c3*t279 - Scalar(21.27093596059113)*t73 - Scalar(4.142036124794745)*s3*t281;
+  const Scalar t283 = Scalar(4.142036124794745)*c3*t281 + s3*t279 - Scalar(1376.7729371921182)*t66;
   // Link 1, inward
-  const Scalar t310 = Scalar(105.68576388888889)*t257 + c2*t308 + t148 - s2*t309 - t111;
-  const Scalar t311 = t108 - Scalar(0.0001571093086805868)*t306 - t263;
-  const Scalar t312 = Scalar(0.6841817186644773)*t106 + t138 + t306;
-  const Scalar t313 = t104 - Scalar(0.14616)*t304;
-  const Scalar t314 = t102 + t302;
-  // Link 5, inward
-  const Scalar t315 = t99 - Scalar(0.062289772019434406)*t271;
-  const Scalar t316 = t100 - Scalar(0.16518004625041294)*t272;
-  const Scalar t317 = c5*t315 - Scalar(0.6228977201943441)*t71;
-  // Link 4, inward
-  const Scalar t318 = Scalar(1.6054)*s5*t315 - t74;
-  const Scalar t319 = t77 - Scalar(6.841817186644773)*t318;
-  const Scalar t320 = c4*t316 - Scalar(0.24142715559960357)*t82
-      - Scalar(2.6518004625041294)*s4*t317;
-  // Link 3, inward
-  const Scalar t321 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t317
-      + Scalar(5.150842418235877)*t77 + s4*t316;
-  // Link 2, inward
-  const Scalar t322 = c3*t319 - Scalar(21.27093596059113)*t93 - Scalar(4.142036124794745)*s3*t321;
-  const Scalar t323 = Scalar(4.142036124794745)*c3*t321 + s3*t319 - Scalar(1376.7729371921182)*t86;
-  // Link 1, inward
-  const Scalar t324 = Scalar(105.68576388888889)*t91 + c2*t322 - s2*t323 - t111;
-  const Scalar t325 = Scalar(0.0006507524320965191)*t320 + t86 - t108;
-  const Scalar t326 = Scalar(6.054)*t320 + t106;
-  const Scalar t327 = t104 - t318;
-  const Scalar t328 = Scalar(6.054)*t316 + t102;
+  const Scalar t284 = Scalar(105.68576388888889)*t71 + c2*t282 - s2*t283 - t93;
+  const Scalar t285 = Scalar(0.0006507524320965191)*t280 + t66 - t90;
+  const Scalar t286 = Scalar(6.054)*t280 + t87;
+  const Scalar t287 = t84 - t278;
+  const Scalar t288 = Scalar(6.054)*t276 + t82;
   // Link 5, outward
-  const Scalar t329 = Scalar(1) + t113;
-  // Link 6, outward
-  const Scalar t330 = c6 + t9;
-  const Scalar t331 = c5*t330;
-  const Scalar t332 = t8 - s6;
-  const Scalar t333 = c5*t332;
+  const Scalar t289 = Scalar(1) + t95;
   // Link 5, inward
-  const Scalar t334 = c6*t331 - s6*t333;
-  const Scalar t335 = c5 - Scalar(0.04523249502442555)*t334;
-  const Scalar t336 = c6*t333 + s6*t331 - Scalar(6.054)*t112;
-  const Scalar t337 = s5*t329 + t118;
-  const Scalar t338 = c5*t329 - t120;
-  const Scalar t339 = Scalar(0.497557445268681)*t113 + c5*t335;
-  const Scalar t340 = t112 - Scalar(2.009818181818182)*s5*t335;
+  const Scalar t290 = s5*t289 + t96;
+  const Scalar t291 = c5*t289 - t98;
+  const Scalar t292 = (c5*c5) + Scalar(0.5211294296001516)*t95;
   // Link 4, inward
-  const Scalar t341 = Scalar(2)*t0 + c4*t337;
-  const Scalar t342 = t97 - Scalar(0.5)*s4*t337;
-  const Scalar t343 = Scalar(0.04523249502442555)*s4*t336 + Scalar(2.8209878776913335)*t342
-      + c4*t339;
-  const Scalar t344 = Scalar(0.26574545454545456)*t342 + t340;
-  const Scalar t345 = c4*t336 - Scalar(1.4616)*t338 - Scalar(22.108)*s4*t339 - Scalar(31.1832)*t341;
+  const Scalar t293 = Scalar(2)*t0 + c4*t290;
+  const Scalar t294 = t77 - Scalar(0.5)*s4*t290;
+  const Scalar t295 = Scalar(0.04737540269092287)*t102 + Scalar(2.9546333143831722)*t294 + c4*t292;
+  const Scalar t296 = t94 - Scalar(0.28919667590027703)*t294;
+  const Scalar t297 = t104 - Scalar(1.4616)*t291 - Scalar(21.108)*s4*t292 - Scalar(31.1832)*t293;
   // Link 3, inward
-  const Scalar t346 = c3*t341 + s3*t338;
-  const Scalar t347 = c3*t338 - s3*t341;
+  const Scalar t298 = c3*t293 + s3*t291;
+  const Scalar t299 = c3*t291 - s3*t293;
   // Link 2, inward
-  const Scalar t348 = c2*t346 + s2*t347;
-  const Scalar t349 = Scalar(0.6113454545454545)*t346 + c3*t344 - Scalar(2.009818181818182)*s3*t343
-      - Scalar(5.652654545454546)*t342;
-  const Scalar t350 = Scalar(2.009818181818182)*c3*t343 + s3*t344 - Scalar(0.6113454545454545)*t347;
+  const Scalar t300 = c2*t298 + s2*t299;
+  const Scalar t301 = Scalar(2.0882469331222793)*s3*t295 + Scalar(6.151483973090621)*t294 + c3*t296
+      - Scalar(0.6652948159873368)*t298;
+  const Scalar t302 = Scalar(2.0882469331222793)*c3*t295 - Scalar(0.6652948159873368)*t299
+      - s3*t296;
   // Link 1, inward
-  const Scalar t351 = Scalar(0.13287272727272728)*t148 + c2*t349 - Scalar(0.09090909090909091)*t137
-      - Scalar(1.5938181818181818)*t348 - s2*t350;
-  const Scalar t352 = t141 + t347;
-  const Scalar t353 = t132 - Scalar(31.0896)*t352 - t345;
-  const Scalar t354 = t129 - Scalar(1.4616)*t138 - t345;
-  const Scalar t355 = t123 - Scalar(11)*t340;
-  const Scalar t356 = t117 - t336;
-  // Link 6, outward
-  const Scalar t357 = Scalar(1) + c5;
-  const Scalar t358 = t357*t9;
-  const Scalar t359 = t357*t8;
-  // Link 6, inward
-  const Scalar t360 = c6*t358 - s6*t359;
+  const Scalar t303 = t118 + t129;
+  const Scalar t304 = Scalar(1.7344677483181639)*t300 + c2*t301 + s2*t302
+      - Scalar(0.14459833795013852)*t303;
+  const Scalar t305 = t122 + t299;
+  const Scalar t306 = t109 - Scalar(31.0896)*t305 - t297;
+  const Scalar t307 = t106 - Scalar(1.4616)*t119 - t297;
   // Link 5, inward
-  const Scalar t361 = c6*t359 + s6*t358 - Scalar(6.054)*t112;
-  const Scalar t362 = c5*t360;
-  const Scalar t363 = s5*t360;
+  const Scalar t308 = s5 - Scalar(5.054)*t94;
   // Link 4, inward
-  const Scalar t364 = Scalar(31.1832)*t125 + c4*t362 - s4*t361;
-  const Scalar t365 = t125 - Scalar(0.6841817186644773)*t363;
-  const Scalar t366 = c4*t361 + s4*t362 - Scalar(1.4616)*t128;
+  const Scalar t309 = s4*t308 - Scalar(31.1832)*t101;
+  const Scalar t310 = c4*t308 - Scalar(1.4616)*t105;
   // Link 2, inward
-  const Scalar t367 = c3*t365 - Scalar(0.6841817186644773)*s3*t364 - Scalar(21.27093596059113)*t134;
-  const Scalar t368 = Scalar(0.6841817186644773)*c3*t364 + Scalar(4.600985221674877)*t131 + s3*t365;
+  const Scalar t311 = Scalar(0.6841817186644773)*s3*t309 + t113;
+  const Scalar t312 = Scalar(0.6841817186644773)*c3*t309 - t116;
   // Link 1, inward
-  const Scalar t369 = Scalar(0.6841817186644773)*t137 + Scalar(11.995073891625616)*t133 + c2*t367
-      - s2*t368;
-  const Scalar t370 = t129 - t366;
-  const Scalar t371 = t123 - t363;
-  const Scalar t372 = t117 - t361;
-  // Link 6, inward
-  const Scalar t373 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t374 = c5*t373;
-  const Scalar t375 = s5*t373;
+  const Scalar t313 = Scalar(11.995073891625616)*t110 + c2*t311 + s2*t312 - t118;
+  const Scalar t314 = t106 - t310;
+  const Scalar t315 = -Scalar(5.054)*t94 - t308;
   // Link 4, inward
-  const Scalar t376 = Scalar(31.1832)*t1 + c4*t374;
-  const Scalar t377 = t1 - Scalar(0.6841817186644773)*t375;
-  const Scalar t378 = t138 - Scalar(0.6841817186644773)*s4*t374;
+  const Scalar t316 = Scalar(31.1832)*t1 + t77;
+  const Scalar t317 = s5 - Scalar(1.4616)*t1;
+  const Scalar t318 = t119 - Scalar(0.6841817186644773)*t0;
   // Link 2, inward
-  const Scalar t379 = c3*t377 - Scalar(0.6841817186644773)*s3*t376 - Scalar(21.27093596059113)*t145;
-  const Scalar t380 = Scalar(0.6841817186644773)*c3*t376 + Scalar(4.600985221674877)*t140 + s3*t377;
+  const Scalar t319 = Scalar(31.0896)*t126 + c3*t317 + s3*t316;
+  const Scalar t320 = Scalar(6.7248)*t121 + c3*t316 - s3*t317;
   // Link 1, inward
-  const Scalar t381 = Scalar(11.995073891625616)*t142 + c2*t379 - s2*t380 - t148;
-  const Scalar t382 = t140 + t141 - Scalar(0.04701250578971746)*t378;
-  const Scalar t383 = t138 - t378;
-  const Scalar t384 = c23*s23;
-  const Scalar t385 = (c23*c23);
-  const Scalar t386 = t384 - Scalar(0.029444357416787054)*t385;
-  const Scalar t387 = (s23*s23);
-  const Scalar t388 = t384 - Scalar(33.962364532019706)*t387;
+  const Scalar t321 = Scalar(1.4616)*t129 + c2*t319 + s2*t320 - Scalar(17.532)*t123;
+  const Scalar t322 = t121 + t122 - Scalar(0.04701250578971746)*t318;
+  const Scalar t323 = t119 - t318;
+  const Scalar t324 = c23*s23;
+  const Scalar t325 = (c23*c23);
+  const Scalar t326 = t324 - Scalar(0.029444357416787054)*t325;
+  const Scalar t327 = (s23*s23);
+  const Scalar t328 = t324 - Scalar(33.962364532019706)*t327;
   // Link 3, outward
-  const Scalar t389 = Scalar(44.61034917091837)*t40 + t385;
-  const Scalar t390 = Scalar(1.3135230654761905)*t40 + t384;
-  const Scalar t391 = Scalar(0.029444357416787054)*t38 + t36;
-  const Scalar t392 = Scalar(28.066813767395253)*t384 + t387 - t385;
-  const Scalar t393 = Scalar(34.863751568876914)*t391 + t392;
-  const Scalar t394 = t384 - Scalar(0.04687139228815516)*t385;
-  const Scalar t395 = Scalar(1.0030106530801297)*t394 + t36;
+  const Scalar t329 = Scalar(44.61034917091837)*t26 + t325;
+  const Scalar t330 = Scalar(1.3135230654761905)*t26 + t324;
+  const Scalar t331 = Scalar(0.029444357416787054)*t24 + t22;
+  const Scalar t332 = Scalar(28.066813767395253)*t324 + t327 - t325;
+  const Scalar t333 = Scalar(34.863751568876914)*t331 + t332;
+  const Scalar t334 = t324 - Scalar(0.04687139228815516)*t325;
+  const Scalar t335 = Scalar(1.0030106530801297)*t334 + t22;
   // Link 4, outward
-  const Scalar t396 = c4*t40;
-  const Scalar t397 = t396 - Scalar(1.773305954825462)*s4*t395;
-  const Scalar t398 = c23*t12;
-  const Scalar t399 = c23*t11;
-  const Scalar t400 = t11*t12;
-  const Scalar t401 = Scalar(1.0030106530801297)*t387 + t38;
-  const Scalar t402 = t384 - Scalar(21.27093596059113)*t401;
+  const Scalar t336 = c4*t26;
+  const Scalar t337 = t336 - Scalar(1.773305954825462)*s4*t335;
+  const Scalar t338 = c23*t4;
+  const Scalar t339 = c23*t3;
+  const Scalar t340 = t3*t4;
+  const Scalar t341 = Scalar(1.0030106530801297)*t327 + t24;
+  const Scalar t342 = t324 - Scalar(21.27093596059113)*t341;
   // Link 5, outward
-  const Scalar t403 = s4*t40;
-  const Scalar t404 = -Scalar(11.995073891625616)*t403 - Scalar(21.27093596059113)*c4*t395;
-  const Scalar t405 = c5*t404 - s5*t402;
-  const Scalar t406 = t15*t18;
-  const Scalar t407 = (t15*t15);
-  const Scalar t408 = (t12*t12);
-  const Scalar t409 = t407 + t408;
-  const Scalar t410 = t12*t18;
-  const Scalar t411 = t410 - Scalar(1.092064283044724)*t397;
-  const Scalar t412 = t12*t15;
-  const Scalar t413 = t406 - Scalar(0.24142715559960357)*t405;
-  // Link 6, outward
-  const Scalar t414 = t18*t24;
-  const Scalar t415 = t18*t21;
+  const Scalar t343 = s4*t26;
+  const Scalar t344 = -Scalar(11.995073891625616)*t343 - Scalar(21.27093596059113)*c4*t335;
+  const Scalar t345 = c5*t344 - s5*t342;
+  const Scalar t346 = t10*t7;
+  const Scalar t347 = (t7*t7);
+  const Scalar t348 = (t4*t4);
+  const Scalar t349 = t347 + t348;
+  const Scalar t350 = t10*t4;
+  const Scalar t351 = t350 - Scalar(1.092064283044724)*t337;
+  const Scalar t352 = t4*t7;
+  const Scalar t353 = t346 - Scalar(0.24142715559960357)*t345;
   // Link 5, inward
-  const Scalar t416 = c6*t414 - Scalar(16.054)*t411 - s6*t415;
-  const Scalar t417 = c6*t415 + s6*t414 - Scalar(6.054)*t413;
-  const Scalar t418 = c5*t406;
-  const Scalar t419 = s5*t409 + t418;
-  const Scalar t420 = s5*t406;
-  const Scalar t421 = c5*t409 - t420;
+  const Scalar t354 = t350 - Scalar(16.054)*t351;
+  const Scalar t355 = t346 - Scalar(6.054)*t353;
+  const Scalar t356 = c5*t346;
+  const Scalar t357 = s5*t349 + t356;
+  const Scalar t358 = s5*t346;
+  const Scalar t359 = c5*t349 - t358;
   // Link 4, inward
-  const Scalar t422 = s5*t412;
-  const Scalar t423 = t398 - Scalar(0.25)*t422;
-  const Scalar t424 = Scalar(40)*t423 + c5*t416;
-  const Scalar t425 = Scalar(32.5)*t399 + t417;
-  const Scalar t426 = c5*t412;
-  const Scalar t427 = Scalar(0.75)*t400 - t426;
-  const Scalar t428 = Scalar(0.1)*s5*t416 - t427;
-  const Scalar t429 = c4*t419 + s4*t410;
-  const Scalar t430 = c4*t410 - s4*t419;
+  const Scalar t360 = s5*t352;
+  const Scalar t361 = t338 - Scalar(0.25)*t360;
+  const Scalar t362 = Scalar(40)*t361 + c5*t354;
+  const Scalar t363 = Scalar(0.03076923076923077)*t355 + t339;
+  const Scalar t364 = c5*t352;
+  const Scalar t365 = Scalar(0.75)*t340 - t364;
+  const Scalar t366 = Scalar(0.1)*s5*t354 - t365;
+  const Scalar t367 = c4*t357 + s4*t350;
+  const Scalar t368 = c4*t350 - s4*t357;
   // Link 3, inward
-  const Scalar t431 = -Scalar(0.11349753694581281)*t429 - Scalar(33.962364532019706)*t386;
-  const Scalar t432 = t388 - Scalar(0.11349753694581281)*t421;
-  const Scalar t433 = c4*t424 - s4*t425;
-  const Scalar t434 = t389 - Scalar(0.26516326530612244)*t430;
-  const Scalar t435 = Scalar(0.008503401360544218)*t433 + t434;
-  const Scalar t436 = t390 - Scalar(0.012428571428571428)*t430;
-  const Scalar t437 = t436 - Scalar(0.08503401360544217)*t428;
-  const Scalar t438 = -Scalar(0.005477419906997975)*t421 - t393;
-  const Scalar t439 = t429 - Scalar(8.557202676441161)*t438;
-  const Scalar t440 = c4*t425 + s4*t424 - Scalar(31.1832)*t439;
-  const Scalar t441 = c3*t431 + s3*t432;
-  const Scalar t442 = c3*t432 - s3*t431;
+  const Scalar t369 = -Scalar(0.11349753694581281)*t367 - Scalar(33.962364532019706)*t326;
+  const Scalar t370 = t328 - Scalar(0.11349753694581281)*t359;
+  const Scalar t371 = s4*t363;
+  const Scalar t372 = t329 - Scalar(0.2763605442176871)*t371;
+  const Scalar t373 = Scalar(0.008503401360544218)*c4*t362 + t372
+      - Scalar(0.26516326530612244)*t368;
+  const Scalar t374 = t330 - Scalar(0.012428571428571428)*t368;
+  const Scalar t375 = t374 - Scalar(0.08503401360544217)*t366;
+  const Scalar t376 = c4*t363;
+  const Scalar t377 = -Scalar(0.005477419906997975)*t359 - t333;
+  const Scalar t378 = t367 - Scalar(8.557202676441161)*t377;
+  const Scalar t379 = Scalar(32.5)*t376 + s4*t362 - Scalar(31.1832)*t378;
+  const Scalar t380 = c3*t369 + s3*t370;
+  const Scalar t381 = c3*t370 - s3*t369;
   // Link 2, inward
-  const Scalar t443 = Scalar(0.005634437683119224)*t440 - Scalar(1.5434027777777777)*t442 - t34;
-  const Scalar t444 = c2*t441 + s2*t442;
-  const Scalar t445 = -c2*t27;
-  const Scalar t446 = s2*t29;
-  const Scalar t447 = t445 + t446;
-  const Scalar t448 = t447 - Scalar(0.006685390150147935)*t444;
-  const Scalar t449 = t33 - Scalar(0.7444827586206897)*t430;
-  const Scalar t450 = t441 - Scalar(0.7048026919547262)*t449;
-  const Scalar t451 = Scalar(0.5038318452380952)*t450 + c3*t437 - s3*t435;
-  const Scalar t452 = Scalar(1.4188368055555556)*t442 + t31;
-  const Scalar t453 = c3*t435 + s3*t437 - Scalar(0.3551020408163265)*t452;
-  const Scalar t454 = Scalar(196.47665072278912)*t448 + c2*t451 - s2*t453;
+  const Scalar t382 = Scalar(0.005634437683119224)*t379 - Scalar(1.5434027777777777)*t381 - t20;
+  const Scalar t383 = c2*t380 + s2*t381;
+  const Scalar t384 = -c2*t13;
+  const Scalar t385 = s2*t15;
+  const Scalar t386 = t384 + t385;
+  const Scalar t387 = t386 - Scalar(0.006685390150147935)*t383;
+  const Scalar t388 = t19 - Scalar(0.7444827586206897)*t368;
+  const Scalar t389 = t380 - Scalar(0.7048026919547262)*t388;
+  const Scalar t390 = Scalar(0.5038318452380952)*t389 + c3*t375 - s3*t373;
+  const Scalar t391 = Scalar(1.4188368055555556)*t381 + t17;
+  const Scalar t392 = c3*t373 + s3*t375 - Scalar(0.3551020408163265)*t391;
+  const Scalar t393 = Scalar(196.47665072278912)*t387 + c2*t390 - s2*t392;
   // Link 4, outward
-  const Scalar t455 = t11 - s4;
-  const Scalar t456 = c4 + t12;
-  const Scalar t457 = c23*c4;
-  const Scalar t458 = c23*s4;
-  const Scalar t459 = Scalar(0.04701250578971746) + t150 - Scalar(1.0030106530801297)*t394;
-  const Scalar t460 = c23*t456 - Scalar(0.1875)*t457;
-  const Scalar t461 = c23*t455;
-  const Scalar t462 = s23 - Scalar(0.1875)*t455*t456;
+  const Scalar t394 = t3 - s4;
+  const Scalar t395 = c4 + t4;
+  const Scalar t396 = c23*c4;
+  const Scalar t397 = c23*s4;
+  const Scalar t398 = Scalar(0.04701250578971746) + t131 - Scalar(1.0030106530801297)*t334;
+  const Scalar t399 = c23*t395 - Scalar(0.1875)*t396;
+  const Scalar t400 = c23*t394;
+  const Scalar t401 = s23 - Scalar(0.1875)*t394*t395;
   // Link 5, outward
-  const Scalar t463 = c5*t455 + t14;
-  const Scalar t464 = t16 - s5*t455;
-  const Scalar t465 = c5*t457 - s23*s5;
-  const Scalar t466 = Scalar(0.9969983837450935)*t151 + Scalar(1) + t387
-      - Scalar(0.04687139228815516)*t384;
-  const Scalar t467 = Scalar(0.04687139228815516)*t12 + t458;
-  const Scalar t468 = Scalar(0.49849919187254677)*c4*t459 + t467
-      - Scalar(0.10782729161856384)*s4*t152;
-  const Scalar t469 = t463*t464;
-  const Scalar t470 = t458 - t469;
-  const Scalar t471 = (t456*t456) + (t463*t463);
-  const Scalar t472 = t456*t464;
-  const Scalar t473 = t465 + t472;
-  const Scalar t474 = Scalar(0.04687139228815516)*t11 + t457;
-  const Scalar t475 = Scalar(0.5)*s5*t466 + c5*t468;
+  const Scalar t402 = c5*t394 + t5;
+  const Scalar t403 = t8 - s5*t394;
+  const Scalar t404 = c5*t396 - s23*s5;
+  const Scalar t405 = Scalar(0.9969983837450935)*t132 + Scalar(1) + t327
+      - Scalar(0.04687139228815516)*t324;
+  const Scalar t406 = Scalar(0.04687139228815516)*t4 + t397;
+  const Scalar t407 = Scalar(0.49849919187254677)*c4*t398 + t406
+      - Scalar(0.10782729161856384)*s4*t133;
+  const Scalar t408 = t402*t403;
+  const Scalar t409 = t397 - t408;
+  const Scalar t410 = (t395*t395) + (t402*t402);
+  const Scalar t411 = t395*t403;
+  const Scalar t412 = t404 + t411;
+  const Scalar t413 = Scalar(0.04687139228815516)*t3 + t396;
+  const Scalar t414 = Scalar(0.5)*s5*t405 + c5*t407;
   // Link 6, outward
-  const Scalar t476 = c6*t456 + s6*t463;
-  const Scalar t477 = t464*t476;
-  const Scalar t478 = c6*t463 - s6*t456;
-  const Scalar t479 = t464*t478;
-  const Scalar t480 = c5*s23 + s5*t457;
-  // Link 6, inward
-  const Scalar t481 = c6*t477 - s6*t479;
-  const Scalar t482 = c6*t479 + s6*t477;
+  const Scalar t415 = c5*s23 + s5*t396;
   // Link 5, inward
-  const Scalar t483 = t465 - Scalar(0.16518004625041294)*t481;
-  const Scalar t484 = Scalar(0.3771022798056559)*t483 + t472;
-  const Scalar t485 = Scalar(3.884788837672854)*t474 + t484 - Scalar(0.4188862588762925)*c4*t152
-      - Scalar(1.936564096175408)*s4*t459;
-  const Scalar t486 = Scalar(0.1)*t480 + t456*t463;
-  const Scalar t487 = Scalar(0.062289772019434406)*t482 + t458;
-  const Scalar t488 = t469 - Scalar(2.6518004625041294)*t487;
-  const Scalar t489 = Scalar(10.301684836471754)*t475 - t488;
-  const Scalar t490 = c5*t470 - s5*t471;
-  const Scalar t491 = c5*t471 + s5*t470;
+  const Scalar t416 = Scalar(2.4866204162537167)*t411 + t404;
+  const Scalar t417 = Scalar(0.3771022798056559)*t416 + Scalar(3.884788837672854)*t413
+      - Scalar(0.4188862588762925)*c4*t133 - Scalar(1.936564096175408)*s4*t398;
+  const Scalar t418 = Scalar(0.1)*t415 + t395*t402;
+  const Scalar t419 = t397 - Scalar(0.3148125077862215)*t408;
+  const Scalar t420 = Scalar(16.054)*t419 + Scalar(62.3664)*t414;
+  const Scalar t421 = c5*t409 - s5*t410;
+  const Scalar t422 = c5*t410 + s5*t409;
   // Link 4, inward
-  const Scalar t492 = s5*t486;
-  const Scalar t493 = t460 - Scalar(0.25)*t492;
-  const Scalar t494 = c5*t485 - Scalar(2.4915908807773763)*t493;
-  const Scalar t495 = Scalar(0.1862769230769231)*t489 + t461;
-  const Scalar t496 = c5*t486;
-  const Scalar t497 = Scalar(4)*t462 + t496;
-  const Scalar t498 = t497 - Scalar(1.6054)*s5*t485;
-  const Scalar t499 = c4*t490 - s4*t473;
-  const Scalar t500 = c4*t473 + s4*t490;
+  const Scalar t423 = s5*t418;
+  const Scalar t424 = t399 - Scalar(0.25)*t423;
+  const Scalar t425 = c5*t417 - Scalar(2.4915908807773763)*t424;
+  const Scalar t426 = Scalar(0.03076923076923077)*t420 + t400;
+  const Scalar t427 = c5*t418;
+  const Scalar t428 = Scalar(4)*t401 + t427;
+  const Scalar t429 = t428 - Scalar(1.6054)*s5*t417;
+  const Scalar t430 = c4*t421 - s4*t412;
+  const Scalar t431 = c4*t412 + s4*t421;
   // Link 3, inward
-  const Scalar t501 = Scalar(0.003341862043757506)*t499 + Scalar(0.029444357416787054) - t386;
-  const Scalar t502 = Scalar(0.11349753694581281)*t491 + Scalar(33.962364532019706) - t388;
-  const Scalar t503 = Scalar(0.001670931021878753)*t500 + Scalar(0.029444357416787054)*s23 + c23;
-  const Scalar t504 = Scalar(0.03484244220149716)*s23 + c23;
-  const Scalar t505 = Scalar(491.19419511147026)*t504 + t500;
-  const Scalar t506 = t385 - Scalar(0.26516326530612244)*t505;
-  const Scalar t507 = Scalar(0.13651360544217686)*c4*t494 + Scalar(0.2763605442176871)*s4*t495
-      + Scalar(1) - Scalar(17.111320790816325)*t152 - t506;
-  const Scalar t508 = Scalar(0.6338150294297488)*s23 + c23;
-  const Scalar t509 = Scalar(365.1354166666667)*t508 + t500;
-  const Scalar t510 = Scalar(6.841817186644773)*t498 + t509 - Scalar(40.53819444444444)*t152
-      - Scalar(80.45977011494253)*t384;
-  const Scalar t511 = t491 - Scalar(21.334975369458128)*t499;
-  const Scalar t512 = Scalar(0.1217953933890491)*c4*t495 + Scalar(34.863751568876914)*t150
-      - Scalar(0.005477419906997975)*t511 - Scalar(0.06016317678362444)*s4*t494
-      - Scalar(1.0265407620840823)*t151 - t392;
-  const Scalar t513 = Scalar(33.962364532019706)*c3*t501 - s3*t502;
-  const Scalar t514 = Scalar(0.029444357416787054)*c3*t502 + s3*t501;
+  const Scalar t432 = Scalar(0.003341862043757506)*t430 + Scalar(0.029444357416787054) - t326;
+  const Scalar t433 = Scalar(0.11349753694581281)*t422 + Scalar(33.962364532019706) - t328;
+  const Scalar t434 = Scalar(0.001670931021878753)*t431 + Scalar(0.029444357416787054)*s23 + c23;
+  const Scalar t435 = Scalar(0.03484244220149716)*s23 + c23;
+  const Scalar t436 = Scalar(491.19419511147026)*t435 + t431;
+  const Scalar t437 = t325 - Scalar(0.26516326530612244)*t436;
+  const Scalar t438 = Scalar(0.13651360544217686)*c4*t425 + Scalar(0.2763605442176871)*s4*t426
+      + Scalar(1) - Scalar(17.111320790816325)*t133 - t437;
+  const Scalar t439 = Scalar(0.6338150294297488)*s23 + c23;
+  const Scalar t440 = Scalar(365.1354166666667)*t439 + t431;
+  const Scalar t441 = Scalar(6.841817186644773)*t429 + t440 - Scalar(40.53819444444444)*t133
+      - Scalar(80.45977011494253)*t324;
+  const Scalar t442 = t422 - Scalar(21.334975369458128)*t430;
+  const Scalar t443 = Scalar(0.1217953933890491)*c4*t426 + Scalar(34.863751568876914)*t131
+      - Scalar(0.005477419906997975)*t442 - Scalar(0.06016317678362444)*s4*t425
+      - Scalar(1.0265407620840823)*t132 - t332;
+  const Scalar t444 = Scalar(33.962364532019706)*c3*t432 - s3*t433;
+  const Scalar t445 = Scalar(0.029444357416787054)*c3*t433 + s3*t432;
   // Link 2, inward
-  const Scalar t515 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t514 - t29;
-  const Scalar t516 = Scalar(1) - Scalar(0.006685390150147935)*t513 - t27;
-  const Scalar t517 = c2*t516 - s2*t515;
-  const Scalar t518 = Scalar(0.0031844638521629355)*t513 + t503;
-  const Scalar t519 = Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(2.892553626037906)*s2
-      + Scalar(5.048104684200526e-05)*c3*t510 - Scalar(0.001442315624057293)*t32
-      - Scalar(0.004061693424069389)*s3*t507 - Scalar(0.642623244490706)*t518;
-  const Scalar t520 = Scalar(242.85714285714286)*s2 + Scalar(2501.5873015873017)*c2
-      + Scalar(463.39285714285717) + Scalar(80.45977011494253)*c3*t507 + s3*t510
-      - Scalar(1376.7729371921182)*t514 - Scalar(28.571428571428573)*t30;
+  const Scalar t446 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t445 - t15;
+  const Scalar t447 = Scalar(1) - Scalar(0.006685390150147935)*t444 - t13;
+  const Scalar t448 = c2*t447 - s2*t446;
+  const Scalar t449 = Scalar(0.0031844638521629355)*t444 + t434;
+  const Scalar t450 = Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(2.892553626037906)*s2
+      + Scalar(5.048104684200526e-05)*c3*t441 - Scalar(0.001442315624057293)*t18
+      - Scalar(0.004061693424069389)*s3*t438 - Scalar(0.642623244490706)*t449;
+  const Scalar t451 = Scalar(242.85714285714286)*s2 + Scalar(2501.5873015873017)*c2
+      + Scalar(463.39285714285717) + Scalar(80.45977011494253)*c3*t438 + s3*t441
+      - Scalar(1376.7729371921182)*t445 - Scalar(28.571428571428573)*t16;
   // Link 1, inward
-  const Scalar t521 = Scalar(0.004061693424069389)*t454 + c2*t519 - Scalar(0.20197207977606937)*t96
-      - Scalar(0.7980279202239307)*t517 - Scalar(5.048104684200526e-05)*s2*t520;
-  const Scalar t522 = Scalar(1.5034987745098038)*t512 + Scalar(52.41760775862069)*t514
-      - Scalar(0.03411088573360379)*t87 - t34 - t443;
-  const Scalar t523 = Scalar(0.16518004625041294)*t440 + t84 - Scalar(44.076802527254706)*t512;
-  const Scalar t524 = t498 + t75 - t428;
-  const Scalar t525 = Scalar(0.16518004625041294)*t417 + t66 - t489;
+  const Scalar t452 = Scalar(0.004061693424069389)*t393 + c2*t450 - Scalar(0.20197207977606937)*t76
+      - Scalar(0.7980279202239307)*t448 - Scalar(5.048104684200526e-05)*s2*t451;
+  const Scalar t453 = Scalar(0.005634437683119224)*t67 + Scalar(1.5034987745098038)*t443
+      + Scalar(52.41760775862069)*t445 - t20 - t382;
+  const Scalar t454 = Scalar(266.8409625)*t443 + t64 - t379;
+  const Scalar t455 = t429 + t53 - t366;
+  const Scalar t456 = t420 + t44 - t355;
   // Link 4, outward
-  const Scalar t526 = Scalar(0.04701250578971746) - t395;
+  const Scalar t457 = Scalar(0.04701250578971746) - t335;
   // Link 5, outward
-  const Scalar t527 = Scalar(21.334975369458128) - t402;
-  const Scalar t528 = Scalar(0.49849919187254677)*c4*t526 + t467 - Scalar(0.2811129069498961)*t403;
-  const Scalar t529 = Scalar(0.02343569614407758)*s5*t527 + c5*t528;
+  const Scalar t458 = Scalar(21.334975369458128) - t342;
+  const Scalar t459 = Scalar(0.49849919187254677)*c4*t457 + t406 - Scalar(0.2811129069498961)*t343;
+  const Scalar t460 = Scalar(0.02343569614407758)*s5*t458 + c5*t459;
   // Link 5, inward
-  const Scalar t530 = Scalar(3.884788837672854)*t474 + t484 - Scalar(1.092064283044724)*t396
-      - Scalar(1.936564096175408)*s4*t526;
-  const Scalar t531 = Scalar(62.3664)*t529 - Scalar(6.054)*t488;
+  const Scalar t461 = Scalar(0.3771022798056559)*t416 + Scalar(3.884788837672854)*t413
+      - Scalar(1.092064283044724)*t336 - Scalar(1.936564096175408)*s4*t457;
+  const Scalar t462 = Scalar(16.054)*t419 + Scalar(62.3664)*t460;
   // Link 4, inward
-  const Scalar t532 = c5*t530 - Scalar(2.4915908807773763)*t493;
-  const Scalar t533 = Scalar(0.03076923076923077)*t531 + t461;
-  const Scalar t534 = t497 - Scalar(1.6054)*s5*t530;
+  const Scalar t463 = c5*t461 - Scalar(2.4915908807773763)*t424;
+  const Scalar t464 = Scalar(0.03076923076923077)*t462 + t400;
+  const Scalar t465 = t428 - Scalar(1.6054)*s5*t461;
   // Link 3, inward
-  const Scalar t535 = Scalar(0.03008158839181222)*c4*t532 + Scalar(0.06089769669452455)*s4*t533
-      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t506
-      - Scalar(9.830156909473747)*t40;
-  const Scalar t536 = Scalar(0.0027387099534989874)*t509 + Scalar(0.018737752829084478)*t534
-      - Scalar(0.22035597327003345)*t390;
-  const Scalar t537 = Scalar(22.23590585659551)*c4*t533 - Scalar(10.983853311439518)*s4*t532
-      - Scalar(182.56770833333334)*t393 - t511;
+  const Scalar t466 = Scalar(0.03008158839181222)*c4*t463 + Scalar(0.06089769669452455)*s4*t464
+      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t437
+      - Scalar(9.830156909473747)*t26;
+  const Scalar t467 = Scalar(0.0027387099534989874)*t440 + Scalar(0.018737752829084478)*t465
+      - Scalar(0.22035597327003345)*t330;
+  const Scalar t468 = Scalar(22.23590585659551)*c4*t464 - Scalar(10.983853311439518)*s4*t463
+      - Scalar(182.56770833333334)*t333 - t442;
   // Link 2, inward
-  const Scalar t538 = Scalar(0.22705165731809812)*s2*t514 + t447
-      - Scalar(0.006685390150147935)*c2*t513;
-  const Scalar t539 = Scalar(0.07824885581425678)*t33 + c3*t536 - Scalar(34.863751568876914)*t518
-      - s3*t535;
-  const Scalar t540 = Scalar(0.07824885581425678)*t31 + c3*t535 + s3*t536
-      - Scalar(3.7705817467960903)*t514;
+  const Scalar t469 = Scalar(0.22705165731809812)*s2*t445 + t386
+      - Scalar(0.006685390150147935)*c2*t444;
+  const Scalar t470 = Scalar(0.07824885581425678)*t19 + c3*t467 - Scalar(34.863751568876914)*t449
+      - s3*t466;
+  const Scalar t471 = Scalar(0.07824885581425678)*t17 + c3*t466 + s3*t467
+      - Scalar(3.7705817467960903)*t445;
   // Link 1, inward
-  const Scalar t541 = Scalar(0.22035597327003345)*t454 + c2*t539
-      - Scalar(0.0027387099534989874)*t111 - Scalar(43.29480359485662)*t538 - s2*t540;
-  const Scalar t542 = t108 - t514;
-  const Scalar t543 = -t34 - t443;
-  const Scalar t544 = Scalar(0.00823529411764706)*t537 + t543 - Scalar(52.41760775862069)*t542;
-  const Scalar t545 = Scalar(1.4616)*t537 + t106 - t440;
-  const Scalar t546 = t104 + t534 - t428;
-  const Scalar t547 = t102 + t531 - t417;
+  const Scalar t472 = Scalar(0.22035597327003345)*t393 + c2*t470 - Scalar(0.0027387099534989874)*t93
+      - Scalar(43.29480359485662)*t469 - s2*t471;
+  const Scalar t473 = t90 - t445;
+  const Scalar t474 = -t20 - t382;
+  const Scalar t475 = Scalar(0.00823529411764706)*t468 + t474 - Scalar(52.41760775862069)*t473;
+  const Scalar t476 = Scalar(1.4616)*t468 + t87 - t379;
+  const Scalar t477 = t465 + t84 - t366;
+  const Scalar t478 = t462 + t82 - t355;
   // Link 4, outward
-  const Scalar t548 = Scalar(1) + c23;
+  const Scalar t479 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t549 = s5*t548 + t13;
-  const Scalar t550 = c5*t548 - t17;
-  const Scalar t551 = c5*t12;
-  const Scalar t552 = t549*t550;
-  const Scalar t553 = t11 - t552;
-  const Scalar t554 = (t549*t549) + t408;
-  const Scalar t555 = t12*t550;
-  const Scalar t556 = t555 - t551;
+  const Scalar t480 = s5*t479 + t6;
+  const Scalar t481 = c5*t479 - t9;
+  const Scalar t482 = c5*t4;
+  const Scalar t483 = t480*t481;
+  const Scalar t484 = t3 - t483;
+  const Scalar t485 = (t480*t480) + t348;
+  const Scalar t486 = t4*t481;
+  const Scalar t487 = t486 - t482;
   // Link 6, outward
-  const Scalar t557 = s6*t549 + t22;
-  const Scalar t558 = t550*t557;
-  const Scalar t559 = c6*t549 - t19;
-  const Scalar t560 = t550*t559;
-  const Scalar t561 = s5*t12;
+  const Scalar t488 = s5*t4;
   // Link 5, inward
-  const Scalar t562 = Scalar(17.532)*t397 + Scalar(6.054)*t551 + c6*t558 - Scalar(16.054)*t555
-      - s6*t560;
-  const Scalar t563 = Scalar(10)*t12*t549 - t561;
-  const Scalar t564 = Scalar(1.4616)*t405 + Scalar(16.054)*t11 + c6*t560 + s6*t558
-      - Scalar(6.054)*t552;
-  const Scalar t565 = c5*t553 - s5*t554;
-  const Scalar t566 = c5*t554 + s5*t553;
+  const Scalar t489 = t486 - Scalar(0.40215225189318454)*t482 - Scalar(1.1646074133120765)*t337;
+  const Scalar t490 = t4*t480 - Scalar(0.1)*t488;
+  const Scalar t491 = Scalar(0.09104273078360534)*t345 + t3 - Scalar(0.3148125077862215)*t483;
+  const Scalar t492 = c5*t484 - s5*t485;
+  const Scalar t493 = c5*t485 + s5*t484;
   // Link 4, inward
-  const Scalar t567 = Scalar(40)*t12*t548 + Scalar(7.5)*t12 + c5*t562 - s5*t563;
-  const Scalar t568 = Scalar(32.5)*t11*t548 + t564;
-  const Scalar t569 = c5*t563 + s5*t562 - Scalar(7.5)*t400;
-  const Scalar t570 = c4*t565 - s4*t556;
-  const Scalar t571 = c4*t556 + s4*t565;
+  const Scalar t494 = Scalar(0.6642752756742394)*s5*t490 + c5*t489 - Scalar(0.49820645675567954)*t4
+      - Scalar(2.6571011026969575)*t4*t479;
+  const Scalar t495 = Scalar(0.49396923076923077)*t491 + t3*t479;
+  const Scalar t496 = c5*t490 - Scalar(0.75)*t340 - Scalar(1.5054)*s5*t489;
+  const Scalar t497 = c4*t492 - s4*t487;
+  const Scalar t498 = c4*t487 + s4*t492;
   // Link 3, inward
-  const Scalar t572 = Scalar(0.11349753694581281)*t570 - Scalar(33.962364532019706)*t386;
-  const Scalar t573 = t388 - Scalar(0.11349753694581281)*t566;
-  const Scalar t574 = c4*t567 - s4*t568;
-  const Scalar t575 = Scalar(0.008503401360544218)*t574 + t389 - Scalar(0.26516326530612244)*t571;
-  const Scalar t576 = t390 - Scalar(0.008503401360544218)*t569 - Scalar(0.012428571428571428)*t571;
-  const Scalar t577 = Scalar(31.1832)*t570 + c4*t568 + s4*t567 - Scalar(1.4616)*t566
-      - Scalar(266.8409625)*t393;
-  const Scalar t578 = c3*t572 + s3*t573;
-  const Scalar t579 = c3*t573 - s3*t572;
+  const Scalar t499 = Scalar(0.11349753694581281)*t497 - Scalar(33.962364532019706)*t326;
+  const Scalar t500 = t328 - Scalar(0.11349753694581281)*t493;
+  const Scalar t501 = Scalar(0.12801020408163266)*c4*t494 + Scalar(0.26516326530612244)*t498
+      + Scalar(0.2763605442176871)*s4*t495 - t329;
+  const Scalar t502 = t330 - Scalar(0.012428571428571428)*t498 - Scalar(0.08503401360544217)*t496;
+  const Scalar t503 = Scalar(0.9594830769230769)*t497 + c4*t495 - Scalar(0.04497230769230769)*t493
+      - Scalar(0.4632)*s4*t494 - Scalar(8.210491153846155)*t333;
+  const Scalar t504 = c3*t499 + s3*t500;
+  const Scalar t505 = c3*t500 - s3*t499;
   // Link 2, inward
-  const Scalar t580 = c2*t578 + s2*t579;
-  const Scalar t581 = t447 - Scalar(0.006685390150147935)*t580;
-  const Scalar t582 = Scalar(0.2643673469387755)*t571 + Scalar(0.5038318452380952)*t578 + c3*t576
-      - Scalar(0.3551020408163265)*t33 - s3*t575;
-  const Scalar t583 = c3*t575 + s3*t576 - Scalar(0.3551020408163265)*t31
-      - Scalar(0.5038318452380952)*t579;
+  const Scalar t506 = c2*t504 + s2*t505;
+  const Scalar t507 = t386 - Scalar(0.006685390150147935)*t506;
+  const Scalar t508 = Scalar(0.2643673469387755)*t498 + Scalar(0.5038318452380952)*t504 + c3*t502
+      + s3*t501 - Scalar(0.3551020408163265)*t19;
+  const Scalar t509 = Scalar(0.3551020408163265)*t17 + Scalar(0.5038318452380952)*t505 + c3*t501
+      - s3*t502;
   // Link 1, inward
-  const Scalar t584 = Scalar(0.008503401360544218)*t137 + Scalar(196.47665072278912)*t581 + c2*t582
-      - s2*t583 - t454;
-  const Scalar t585 = t132 - t577;
-  const Scalar t586 = t543 - Scalar(0.005634437683119224)*t585 - Scalar(1.5434027777777777)*t579;
-  const Scalar t587 = t129 + t440 - t577;
-  const Scalar t588 = Scalar(10)*t428 + t123 - t569;
-  const Scalar t589 = t117 + t417 - t564;
+  const Scalar t510 = Scalar(196.47665072278912)*t507 + c2*t508 + s2*t509
+      - Scalar(0.012428571428571428)*t118 - t393;
+  const Scalar t511 = Scalar(0.18311922470137482)*t503 + t474 - Scalar(0.005634437683119224)*t109
+      - Scalar(1.5434027777777777)*t505;
+  const Scalar t512 = t106 + t379 - Scalar(32.5)*t503;
+  const Scalar t513 = t366 - t496;
+  const Scalar t514 = t355 - Scalar(16.054)*t491 - Scalar(5.054)*t94;
   // Link 5, outward
-  const Scalar t590 = Scalar(1) + t12;
-  const Scalar t591 = (t590*t590) + t407;
-  const Scalar t592 = t18*t590;
-  const Scalar t593 = t18 + t592;
-  // Link 6, outward
-  const Scalar t594 = c6*t590 + t23;
-  const Scalar t595 = t18*t594;
-  const Scalar t596 = t20 - s6*t590;
-  const Scalar t597 = t18*t596;
+  const Scalar t515 = Scalar(1) + t4;
+  const Scalar t516 = (t515*t515) + t347;
+  const Scalar t517 = t10*t515;
+  const Scalar t518 = t10 + t517;
   // Link 5, inward
-  const Scalar t598 = Scalar(17.532)*t397 + c6*t595 - Scalar(16.054)*t592 - Scalar(6.054)*t18
-      - s6*t597;
-  const Scalar t599 = Scalar(10)*t15*t590 + t15;
-  const Scalar t600 = c6*t597 + s6*t595 - Scalar(6.054)*t413;
-  const Scalar t601 = s5*t591 + t418;
-  const Scalar t602 = c5*t591 - t420;
+  const Scalar t519 = Scalar(2.4866204162537167)*t517 + t10 - Scalar(2.89593657086224)*t337;
+  const Scalar t520 = Scalar(10)*t515*t7 + t7;
+  const Scalar t521 = s5*t516 + t356;
+  const Scalar t522 = c5*t516 - t358;
   // Link 4, inward
-  const Scalar t603 = Scalar(40)*t398 + c5*t598 - s5*t599;
-  const Scalar t604 = Scalar(32.5)*t399 + t600;
-  const Scalar t605 = c5*t599 + s5*t598 - Scalar(7.5)*t400;
-  const Scalar t606 = c4*t601 + s4*t593;
-  const Scalar t607 = c4*t593 - s4*t601;
+  const Scalar t523 = Scalar(0.16518004625041294)*s5*t520 + c5*t519
+      - Scalar(6.607201850016518)*t338;
+  const Scalar t524 = c5*t520 - Scalar(6.054)*s5*t519 - Scalar(7.5)*t340;
+  const Scalar t525 = c4*t521 + s4*t518;
+  const Scalar t526 = c4*t518 - s4*t521;
   // Link 3, inward
-  const Scalar t608 = -Scalar(0.11349753694581281)*t606 - Scalar(33.962364532019706)*t386;
-  const Scalar t609 = t388 - Scalar(0.11349753694581281)*t602;
-  const Scalar t610 = c4*t603 - s4*t604;
-  const Scalar t611 = Scalar(0.008503401360544218)*t610 + t389 - Scalar(0.26516326530612244)*t607;
-  const Scalar t612 = t390 - Scalar(0.008503401360544218)*t605 - Scalar(0.012428571428571428)*t607;
-  const Scalar t613 = c4*t604 + s4*t603;
-  const Scalar t614 = Scalar(0.6841817186644773)*t613 - Scalar(182.56770833333334)*t393
-      - Scalar(21.334975369458128)*t606 - t602;
-  const Scalar t615 = c3*t608 + s3*t609;
-  const Scalar t616 = c3*t609 - s3*t608;
+  const Scalar t527 = -Scalar(0.11349753694581281)*t525 - Scalar(33.962364532019706)*t326;
+  const Scalar t528 = t328 - Scalar(0.11349753694581281)*t522;
+  const Scalar t529 = Scalar(0.051479591836734694)*c4*t523 + Scalar(0.26516326530612244)*t526
+      - t372;
+  const Scalar t530 = t330 - Scalar(0.008503401360544218)*t524 - Scalar(0.012428571428571428)*t526;
+  const Scalar t531 = Scalar(22.23590585659551)*t376 - Scalar(182.56770833333334)*t333
+      - Scalar(21.334975369458128)*t525 - Scalar(4.142036124794745)*s4*t523 - t522;
+  const Scalar t532 = c3*t527 + s3*t528;
+  const Scalar t533 = c3*t528 - s3*t527;
   // Link 2, inward
-  const Scalar t617 = c2*t615 + s2*t616;
-  const Scalar t618 = t447 - Scalar(0.006685390150147935)*t617;
-  const Scalar t619 = Scalar(0.2643673469387755)*t607 + Scalar(0.5038318452380952)*t615 + c3*t612
-      - Scalar(0.3551020408163265)*t33 - s3*t611;
-  const Scalar t620 = c3*t611 + s3*t612 - Scalar(0.3551020408163265)*t31
-      - Scalar(0.5038318452380952)*t616;
+  const Scalar t534 = c2*t532 + s2*t533;
+  const Scalar t535 = t386 - Scalar(0.006685390150147935)*t534;
+  const Scalar t536 = Scalar(0.2643673469387755)*t526 + Scalar(0.5038318452380952)*t532 + c3*t530
+      + s3*t529 - Scalar(0.3551020408163265)*t19;
+  const Scalar t537 = Scalar(0.3551020408163265)*t17 + Scalar(0.5038318452380952)*t533 + c3*t529
+      - s3*t530;
   // Link 1, inward
-  const Scalar t621 = Scalar(196.47665072278912)*t618 + c2*t619 - Scalar(0.012428571428571428)*t148
-      - s2*t620 - t454;
-  const Scalar t622 = Scalar(0.00823529411764706)*t614 + Scalar(0.17517241379310344)*t141 + t543
-      - Scalar(1.5434027777777777)*t616;
-  const Scalar t623 = t138 + t614 - Scalar(0.6841817186644773)*t440;
-  const Scalar t624 = t428 - Scalar(0.1)*t605;
-  const Scalar t625 = t417 - t600;
+  const Scalar t538 = Scalar(196.47665072278912)*t535 + c2*t536 + s2*t537
+      - Scalar(0.012428571428571428)*t129 - t393;
+  const Scalar t539 = Scalar(0.00823529411764706)*t531 + Scalar(0.17517241379310344)*t122 + t474
+      - Scalar(1.5434027777777777)*t533;
+  const Scalar t540 = t119 + t531 - Scalar(0.6841817186644773)*t379;
+  const Scalar t541 = t366 - Scalar(0.1)*t524;
   // Link 6, outward
-  const Scalar t626 = Scalar(1) + t18;
-  const Scalar t627 = t24*t626;
-  const Scalar t628 = t21*t626;
+  const Scalar t542 = Scalar(1) + t10;
   // Link 5, inward
-  const Scalar t629 = c6*t627 - Scalar(16.054)*t411 - s6*t628;
-  const Scalar t630 = c6*t628 + s6*t627 - Scalar(6.054)*t413;
+  const Scalar t543 = t4*t542 - Scalar(16.054)*t351;
+  const Scalar t544 = t542*t7 - Scalar(6.054)*t353;
   // Link 4, inward
-  const Scalar t631 = Scalar(40)*t423 + c5*t629;
-  const Scalar t632 = Scalar(0.03076923076923077)*t630 + t399;
-  const Scalar t633 = Scalar(0.1)*s5*t629 - t427;
+  const Scalar t545 = Scalar(40)*t361 + c5*t543;
+  const Scalar t546 = Scalar(0.03076923076923077)*t544 + t339;
+  const Scalar t547 = Scalar(0.1)*s5*t543 - t365;
   // Link 3, inward
-  const Scalar t634 = Scalar(0.008503401360544218)*c4*t631 + t434
-      - Scalar(0.2763605442176871)*s4*t632;
-  const Scalar t635 = t436 - Scalar(0.08503401360544217)*t633;
+  const Scalar t548 = Scalar(0.008503401360544218)*c4*t545 + t329 - Scalar(0.26516326530612244)*t368
+      - Scalar(0.2763605442176871)*s4*t546;
+  const Scalar t549 = t374 - Scalar(0.08503401360544217)*t547;
   // Link 2, inward
-  const Scalar t636 = Scalar(0.5038318452380952)*t450 + c3*t635 - s3*t634;
-  const Scalar t637 = c3*t634 + s3*t635 - Scalar(0.3551020408163265)*t452;
+  const Scalar t550 = Scalar(0.5038318452380952)*t389 + c3*t549 - s3*t548;
+  const Scalar t551 = c3*t548 + s3*t549 - Scalar(0.3551020408163265)*t391;
   // Link 1, inward
-  const Scalar t638 = Scalar(196.47665072278912)*t448 + c2*t636 - s2*t637 - t454;
-  const Scalar t639 = Scalar(31.1832)*t439 + t440 - Scalar(32.5)*c4*t632 - s4*t631;
-  const Scalar t640 = t428 - t633;
-  const Scalar t641 = t417 - t630;
-  const Scalar t642 = qd[0]*t480 - qd[3]*t10 - qd[4]*t0;
-  const Scalar t643 = qd[1] + qd[2];
-  const Scalar t644 = qd[3]*t584 + qd[4]*t621 + qd[5]*t638;
-  const Scalar t645 = qd[2]*t166 + qd[3]*t217 + qd[4]*t262 + qd[5]*t282;
-  const Scalar t646 = qd[3]*t296 + qd[4]*t310 + qd[5]*t324;
-  const Scalar t647 = qd[2]*t296 - qd[5]*t369;
-  const Scalar t648 = qd[2]*t310 - qd[5]*t381;
-  const Scalar t649 = qd[2]*t324 - qd[3]*t369 - qd[4]*t381;
-  const Scalar t650 = qd[1]*t522 + qd[2]*t544 + qd[3]*t586 + qd[4]*t622
-      - Scalar(0.005634437683119224)*qd[5]*t639;
-  const Scalar t651 = qd[3]*t219 + qd[4]*t264 + qd[5]*t283;
-  const Scalar t652 = qd[3]*t297 + qd[4]*t311 - qd[5]*t325;
-  const Scalar t653 = qd[4]*t353 + qd[5]*t370;
-  const Scalar t654 = qd[2]*t545 - qd[3]*t587;
-  const Scalar t655 = qd[0]*t523 + qd[2]*t168 + qd[3]*t220 + qd[4]*t265 + qd[5]*t283;
-  const Scalar t656 = qd[0]*t545 + qd[3]*t298 + qd[5]*t326;
-  const Scalar t657 = qd[0]*t587 + qd[4]*t354 + qd[5]*t370 - qd[2]*t298;
-  const Scalar t658 = qd[0]*t623 + qd[2]*t312 + qd[5]*t383;
-  const Scalar t659 = qd[2]*t326 - qd[3]*t370;
-  const Scalar t660 = qd[1]*t524 + qd[2]*t546 - qd[4]*t624 - qd[5]*t640;
-  const Scalar t661 = qd[0]*t524 + qd[2]*t169 + qd[3]*t221 + qd[4]*t266 + qd[5]*t284;
-  const Scalar t662 = qd[0]*t546 + qd[1]*t169 + qd[3]*t299 + qd[4]*t313 + qd[5]*t327;
-  const Scalar t663 = qd[0]*t588 + qd[4]*t355 + qd[5]*t371;
-  const Scalar t664 = qd[1]*t221 + qd[2]*t299;
-  const Scalar t665 = qd[0]*t624 - qd[1]*t266 - qd[2]*t313;
-  const Scalar t666 = qd[3]*t355 - qd[5]*t375;
-  const Scalar t667 = qd[0]*t640 - qd[1]*t284 - qd[2]*t327;
-  const Scalar t668 = qd[3]*t371 - qd[4]*t375;
-  const Scalar t669 = qd[2]*t547 - qd[3]*t589 - qd[4]*t625 - qd[5]*t641;
-  const Scalar t670 = qd[0]*t525 + qd[2]*t170 + qd[3]*t222 + qd[4]*t267 + qd[5]*t285;
-  const Scalar t671 = qd[0]*t547 + qd[3]*t300 + qd[4]*t314 + qd[5]*t328;
-  const Scalar t672 = qd[0]*t589 + qd[4]*t356 + qd[5]*t372 - qd[2]*t300;
-  const Scalar t673 = qd[0]*t625 + qd[3]*t356 - qd[2]*t314;
-  const Scalar t674 = qd[0]*t641 + qd[3]*t372 - qd[2]*t328;
-  const Scalar t675 = qd[3]*t561 - qd[4]*t15 - t480*t643;
-  const Scalar t676 = qd[0]*t561 + t10*t643 - qd[4]*s5;
-  const Scalar t677 = qd[0]*t15 + qd[3]*s5 - t0*t643;
-  C[0] = Scalar(0.002352)*t644 + Scalar(0.004704)*qd[0]*t454 - Scalar(0.0106736385)*qd[2]*t541
-      - Scalar(0.5790688155)*qd[1]*t521;
-  C[1] = -Scalar(0.116955733)*t645 - Scalar(0.233911466)*qd[1]*t96
-      - Scalar(0.5790688155)*qd[0]*t521;
-  C[2] = -Scalar(0.0106736385)*qd[0]*t541 - Scalar(0.116955733)*qd[1]*t166 - Scalar(2.9232e-05)*t646
-      - Scalar(5.8464e-05)*qd[2]*t111;
-  C[3] = Scalar(0.002352)*qd[0]*t584 - Scalar(0.00022)*qd[4]*t351 - Scalar(0.116955733)*qd[1]*t217
-      - Scalar(2.9232e-05)*t647 - Scalar(4e-05)*qd[3]*t137;
-  C[4] = Scalar(0.002352)*qd[0]*t621 + Scalar(5.8464e-05)*qd[4]*t148 - Scalar(0.00022)*qd[3]*t351
-      - Scalar(0.116955733)*qd[1]*t262 - Scalar(2.9232e-05)*t648;
-  C[5] = Scalar(0.002352)*qd[0]*t638 - Scalar(0.116955733)*qd[1]*t282 - Scalar(2.9232e-05)*t649;
-  C[6] = Scalar(0.0035496)*t650 + Scalar(0.0070992)*qd[0]*t443;
-  C[7] = Scalar(0.00024216)*qd[1]*t87 + Scalar(0.0035496)*qd[0]*t522
-      + Scalar(0.744246162)*qd[2]*t167 - Scalar(0.00012108)*t651;
-  C[8] = Scalar(0.0035496)*qd[0]*t544 + Scalar(0.372123081)*qd[2]*t108
-      + Scalar(0.744246162)*qd[1]*t167 - Scalar(0.1860615405)*t652;
-  C[9] = Scalar(0.0035496)*qd[0]*t586 + Scalar(4e-05)*qd[3]*t132 - Scalar(0.00012108)*qd[1]*t219
-      - Scalar(0.1860615405)*qd[2]*t297 - Scalar(2e-05)*t653;
-  C[10] = Scalar(0.000621792)*qd[5]*t382 + Scalar(0.0035496)*qd[0]*t622
-      - Scalar(0.00012108)*qd[1]*t264 - Scalar(0.001243584)*qd[4]*t141
-      - Scalar(0.1860615405)*qd[2]*t311 - Scalar(2e-05)*qd[3]*t353;
-  C[11] = Scalar(0.000621792)*qd[4]*t382 + Scalar(0.1860615405)*qd[2]*t325
-      - Scalar(0.00012108)*qd[1]*t283 - Scalar(2e-05)*qd[0]*t639 - Scalar(2e-05)*qd[3]*t370;
-  C[12] = Scalar(2.9232e-05)*qd[4]*t623 + Scalar(2e-05)*t654 + Scalar(4e-05)*qd[0]*t440
-      - Scalar(0.00012108)*qd[1]*t523 - Scalar(2e-05)*qd[5]*t639;
-  C[13] = Scalar(0.00024216)*qd[1]*t84 - Scalar(0.00012108)*t655;
-  C[14] = Scalar(2.9232e-05)*qd[4]*t312 + Scalar(2e-05)*t656 - Scalar(0.00012108)*qd[1]*t168
-      - Scalar(4e-05)*qd[2]*t106;
-  C[15] = Scalar(4e-05)*qd[3]*t129 - Scalar(0.00012108)*qd[1]*t220 - Scalar(2e-05)*t657;
-  C[16] = Scalar(2.9232e-05)*t658 - Scalar(0.00012108)*qd[1]*t265 - Scalar(2e-05)*qd[3]*t354
-      - Scalar(5.8464e-05)*qd[4]*t138;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t383 + Scalar(2e-05)*t659 - Scalar(0.00012108)*qd[1]*t283
-      - Scalar(2e-05)*qd[0]*t639;
-  C[18] = Scalar(2e-05)*qd[3]*t588 - Scalar(0.0002)*t660 - Scalar(0.0004)*qd[0]*t428;
-  C[19] = Scalar(0.0004)*qd[1]*t75 - Scalar(0.0002)*t661;
-  C[20] = Scalar(0.0004)*qd[2]*t104 - Scalar(0.0002)*t662;
-  C[21] = Scalar(2e-05)*t663 - Scalar(0.0002)*t664 - Scalar(4e-05)*qd[3]*t123;
-  C[22] = Scalar(0.0002)*t665 + Scalar(2e-05)*t666;
-  C[23] = Scalar(0.0002)*t667 + Scalar(2e-05)*t668;
-  C[24] = Scalar(2e-05)*t669 + Scalar(4e-05)*qd[0]*t417 - Scalar(0.00012108)*qd[1]*t525;
-  C[25] = Scalar(0.00024216)*qd[1]*t66 - Scalar(0.00012108)*t670;
-  C[26] = Scalar(2e-05)*t671 - Scalar(0.00012108)*qd[1]*t170 - Scalar(4e-05)*qd[2]*t102;
-  C[27] = Scalar(4e-05)*qd[3]*t117 - Scalar(0.00012108)*qd[1]*t222 - Scalar(2e-05)*t672;
-  C[28] = -Scalar(0.00012108)*qd[1]*t267 - Scalar(2e-05)*t673;
-  C[29] = -Scalar(0.00012108)*qd[1]*t285 - Scalar(2e-05)*t674;
-  C[30] = Scalar(2e-05)*t675;
-  C[31] = -Scalar(2e-05)*t642;
-  C[32] = -Scalar(2e-05)*t642;
-  C[33] = Scalar(2e-05)*t676;
-  C[34] = -Scalar(2e-05)*t677;
+  const Scalar t552 = Scalar(196.47665072278912)*t387 + c2*t550 - s2*t551 - t393;
+  const Scalar t553 = Scalar(31.1832)*t378 + t379 - Scalar(32.5)*c4*t546 - s4*t545;
+  const Scalar t554 = t366 - t547;
+  const Scalar t555 = t355 - t544;
+  const Scalar t556 = qd[0]*t415 - qd[3]*t2 - qd[4]*t0;
+  const Scalar t557 = qd[4]*s5;
+  const Scalar t558 = qd[1] + qd[2];
+  const Scalar t559 = qd[3]*t510 + qd[4]*t538 + qd[5]*t552;
+  const Scalar t560 = qd[2]*t147 + qd[3]*t190 + qd[5]*t244;
+  const Scalar t561 = qd[3]*t258 + qd[4]*t271 + qd[5]*t284;
+  const Scalar t562 = qd[2]*t258 - qd[5]*t313;
+  const Scalar t563 = qd[1]*t227 + qd[5]*t321;
+  const Scalar t564 = qd[2]*t284 - qd[3]*t313;
+  const Scalar t565 = qd[1]*t453 + qd[2]*t475 + qd[3]*t511 + qd[4]*t539
+      - Scalar(0.005634437683119224)*qd[5]*t553;
+  const Scalar t566 = qd[3]*t192 + qd[4]*t229;
+  const Scalar t567 = qd[3]*t259 + qd[4]*t272 - qd[5]*t285;
+  const Scalar t568 = qd[1]*t192 - qd[4]*t306 - qd[5]*t314;
+  const Scalar t569 = qd[1]*t229 - qd[3]*t306;
+  const Scalar t570 = Scalar(0.00010749131683127175)*qd[1]*t245 + qd[2]*t285;
+  const Scalar t571 = qd[1]*t454 + qd[2]*t476 - qd[3]*t512;
+  const Scalar t572 = qd[0]*t454 + qd[2]*t149 + qd[3]*t193 + qd[4]*t230 + qd[5]*t245;
+  const Scalar t573 = qd[0]*t476 + qd[1]*t149 + qd[3]*t260 + qd[4]*t273 + qd[5]*t286;
+  const Scalar t574 = qd[0]*t512 + qd[4]*t307 + qd[5]*t314 - qd[1]*t193 - qd[2]*t260;
+  const Scalar t575 = qd[1]*t230 + qd[2]*t273 - qd[3]*t307;
+  const Scalar t576 = qd[0]*t540 + qd[5]*t323;
+  const Scalar t577 = qd[1]*t245 + qd[2]*t286 - qd[3]*t314;
+  const Scalar t578 = qd[1]*t455 + qd[2]*t477 - qd[3]*t513 - qd[4]*t541 - qd[5]*t554;
+  const Scalar t579 = qd[0]*t455 + qd[2]*t150 + qd[3]*t194 + qd[4]*t231 + qd[5]*t246;
+  const Scalar t580 = qd[0]*t477 + qd[1]*t150 + qd[3]*t261 + qd[4]*t274 + qd[5]*t287;
+  const Scalar t581 = qd[0]*t513 - qd[1]*t194 - qd[2]*t261;
+  const Scalar t582 = qd[0]*t541 - qd[1]*t231 - qd[2]*t274;
+  const Scalar t583 = qd[0]*t554 - qd[1]*t246 - qd[2]*t287;
+  const Scalar t584 = qd[1]*t456 + qd[2]*t478 - qd[3]*t514 - qd[5]*t555;
+  const Scalar t585 = qd[0]*t456 + qd[2]*t151 + qd[3]*t195 + qd[5]*t247;
+  const Scalar t586 = qd[0]*t478 + qd[1]*t151 + qd[3]*t262 + qd[5]*t288;
+  const Scalar t587 = qd[0]*t514 + qd[5]*t315 - qd[1]*t195 - qd[2]*t262;
+  const Scalar t588 = qd[0]*t555 + qd[3]*t315 - qd[1]*t247 - qd[2]*t288;
+  const Scalar t589 = qd[3]*t488 - qd[4]*t7 - t415*t558;
+  const Scalar t590 = qd[0]*t488 + t2*t558 - t557;
+  const Scalar t591 = qd[0]*t7 + qd[3]*s5 - t0*t558;
+  C[0] = Scalar(0.002352)*t559 + Scalar(0.004704)*qd[0]*t393 - Scalar(0.0106736385)*qd[2]*t472
+      - Scalar(0.5790688155)*qd[1]*t452;
+  C[1] = -Scalar(0.116955733)*t560 - Scalar(0.233911466)*qd[1]*t76 - Scalar(0.5790688155)*qd[0]*t452
+      - Scalar(2e-05)*qd[4]*t227;
+  C[2] = -Scalar(0.0106736385)*qd[0]*t472 - Scalar(0.116955733)*qd[1]*t147 - Scalar(2.9232e-05)*t561
+      - Scalar(5.8464e-05)*qd[2]*t93;
+  C[3] = Scalar(0.00020216)*qd[4]*t304 + Scalar(0.002352)*qd[0]*t510 + Scalar(5.8464e-05)*qd[3]*t118
+      - Scalar(0.116955733)*qd[1]*t190 - Scalar(2.9232e-05)*t562;
+  C[4] = Scalar(0.00020216)*qd[3]*t304 + Scalar(0.002352)*qd[0]*t538 + Scalar(5.8464e-05)*qd[4]*t129
+      - Scalar(2.9232e-05)*qd[2]*t271 - Scalar(2e-05)*t563;
+  C[5] = Scalar(0.002352)*qd[0]*t552 - Scalar(0.116955733)*qd[1]*t244 - Scalar(2.9232e-05)*t564
+      - Scalar(2e-05)*qd[4]*t321;
+  C[6] = Scalar(0.0035496)*t565 + Scalar(0.0070992)*qd[0]*t382;
+  C[7] = Scalar(0.0035496)*qd[0]*t453 + Scalar(0.744246162)*qd[2]*t148 + Scalar(2e-05)*qd[5]*t245
+      + Scalar(2e-05)*t566 - Scalar(4e-05)*qd[1]*t67;
+  C[8] = Scalar(0.0035496)*qd[0]*t475 + Scalar(0.372123081)*qd[2]*t90
+      + Scalar(0.744246162)*qd[1]*t148 - Scalar(0.1860615405)*t567;
+  C[9] = Scalar(0.0035496)*qd[0]*t511 + Scalar(2e-05)*t568 + Scalar(4e-05)*qd[3]*t109
+      - Scalar(0.1860615405)*qd[2]*t259;
+  C[10] = Scalar(0.000621792)*qd[5]*t322 + Scalar(0.0035496)*qd[0]*t539 + Scalar(2e-05)*t569
+      - Scalar(0.001243584)*qd[4]*t122 - Scalar(0.1860615405)*qd[2]*t272;
+  C[11] = Scalar(0.000621792)*qd[4]*t322 + Scalar(0.1860615405)*t570 - Scalar(2e-05)*qd[0]*t553
+      - Scalar(2e-05)*qd[3]*t314;
+  C[12] = Scalar(2.9232e-05)*qd[4]*t540 + Scalar(2e-05)*t571 + Scalar(4e-05)*qd[0]*t379
+      - Scalar(2e-05)*qd[5]*t553;
+  C[13] = Scalar(2e-05)*t572 - Scalar(4e-05)*qd[1]*t64;
+  C[14] = Scalar(2e-05)*t573 - Scalar(4e-05)*qd[2]*t87;
+  C[15] = Scalar(4e-05)*qd[3]*t106 - Scalar(2e-05)*t574;
+  C[16] = Scalar(2.9232e-05)*t576 + Scalar(2e-05)*t575 - Scalar(5.8464e-05)*qd[4]*t119;
+  C[17] = Scalar(2.9232e-05)*qd[4]*t323 + Scalar(2e-05)*t577 - Scalar(2e-05)*qd[0]*t553;
+  C[18] = -Scalar(0.0002)*t578 - Scalar(0.0004)*qd[0]*t366;
+  C[19] = Scalar(0.0004)*qd[1]*t53 - Scalar(0.0002)*t579;
+  C[20] = Scalar(0.0004)*qd[2]*t84 - Scalar(0.0002)*t580;
+  C[21] = Scalar(0.0002)*t581 + Scalar(0.00020216)*qd[4]*t94;
+  C[22] = Scalar(0.0002)*t582 + Scalar(0.00020216)*qd[3]*t94 - Scalar(2e-05)*qd[5]*s5;
+  C[23] = Scalar(0.0002)*t583 - Scalar(2e-05)*t557;
+  C[24] = Scalar(2e-05)*t584 + Scalar(4e-05)*qd[0]*t355;
+  C[25] = Scalar(2e-05)*t585 - Scalar(4e-05)*qd[1]*t44;
+  C[26] = Scalar(2e-05)*t586 - Scalar(4e-05)*qd[2]*t82;
+  C[27] = -Scalar(0.00020216)*qd[3]*t94 - Scalar(2e-05)*t587;
+  C[28] = Scalar(0);
+  C[29] = -Scalar(2e-05)*t588;
+  C[30] = Scalar(2e-05)*t589;
+  C[31] = -Scalar(2e-05)*t556;
+  C[32] = -Scalar(2e-05)*t556;
+  C[33] = Scalar(2e-05)*t590;
+  C[34] = -Scalar(2e-05)*t591;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1362 mul, 929 add, 0 div, 12 sin/cos, 0 sqrt.
+// 1209 mul, 842 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
       Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
+  Scalar sines[5], cosines[5];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
+  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   coriolis_matrix(x, qd, C);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1179 mul, 788 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1035 mul, 709 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1657,896 +1540,797 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   const Scalar t0 = c5*s4;
   const Scalar t1 = s4*s5;
-  // Link 6, outward
-  const Scalar t2 = c6*t0;
-  const Scalar t3 = c4*s6;
-  const Scalar t4 = t2 + t3;
-  const Scalar t5 = s6*t0;
-  const Scalar t6 = c4*c6;
-  const Scalar t7 = t6 - t5;
-  const Scalar t8 = c6*s5;
-  const Scalar t9 = s5*s6;
   // Link 4, inward
-  const Scalar t10 = c4*s5;
-  const Scalar t11 = c4*s23;
-  const Scalar t12 = s23*s4;
+  const Scalar t2 = c4*s5;
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
   // Link 5, outward
-  const Scalar t13 = c5*t11;
-  const Scalar t14 = c23*s5;
-  const Scalar t15 = t13 + t14;
-  const Scalar t16 = c23*c5;
-  const Scalar t17 = s5*t11;
-  const Scalar t18 = t16 - t17;
-  // Link 6, outward
-  const Scalar t19 = s6*t12;
-  const Scalar t20 = c6*t15;
-  const Scalar t21 = t20 - t19;
-  const Scalar t22 = c6*t12;
-  const Scalar t23 = s6*t15;
-  const Scalar t24 = t22 + t23;
-  const Scalar t25 = c2*s2;
-  const Scalar t26 = (c2*c2);
-  const Scalar t27 = Scalar(0.027505605189180073)*t25 - t26;
-  const Scalar t28 = (s2*s2);
-  const Scalar t29 = t25 - Scalar(0.027505605189180073)*t28;
+  const Scalar t5 = c23*s5;
+  const Scalar t6 = c5*t3;
+  const Scalar t7 = t5 + t6;
+  const Scalar t8 = s5*t3;
+  const Scalar t9 = c23*c5;
+  const Scalar t10 = t9 - t8;
+  const Scalar t11 = c2*s2;
+  const Scalar t12 = (c2*c2);
+  const Scalar t13 = Scalar(0.027505605189180073)*t11 - t12;
+  const Scalar t14 = (s2*s2);
+  const Scalar t15 = t11 - Scalar(0.027505605189180073)*t14;
   // Link 2, outward
-  const Scalar t30 = Scalar(140.0332052203065)*t25 + t26;
-  const Scalar t31 = Scalar(15.21875) - t30;
-  const Scalar t32 = Scalar(140.0332052203065)*t28 + t25;
-  const Scalar t33 = Scalar(553.2963152538314) - t32;
-  const Scalar t34 = t26 - t28;
-  const Scalar t35 = Scalar(225.6396779918864)*t25 + t34;
+  const Scalar t16 = Scalar(140.0332052203065)*t11 + t12;
+  const Scalar t17 = Scalar(15.21875) - t16;
+  const Scalar t18 = Scalar(140.0332052203065)*t14 + t11;
+  const Scalar t19 = Scalar(553.2963152538314) - t18;
+  const Scalar t20 = t12 - t14;
+  const Scalar t21 = Scalar(225.6396779918864)*t11 + t20;
   // Link 3, outward
-  const Scalar t36 = s3*t25;
-  const Scalar t37 = c3*t26 - t36;
-  const Scalar t38 = c3*t25;
-  const Scalar t39 = s3*t26 + t38;
-  const Scalar t40 = t26 + t28;
-  const Scalar t41 = Scalar(1) - Scalar(0.3835728952772074)*t40;
-  const Scalar t42 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t22 = s3*t11;
+  const Scalar t23 = c3*t12 - t22;
+  const Scalar t24 = c3*t11;
+  const Scalar t25 = s3*t12 + t24;
+  const Scalar t26 = t12 + t14;
+  const Scalar t27 = Scalar(1) - Scalar(0.3835728952772074)*t26;
+  const Scalar t28 = Scalar(0.029444357416787054)*s3 + c3;
   // Link 4, outward
-  const Scalar t43 = c3*s4;
-  const Scalar t44 = t43 - Scalar(0.04701250578971746)*s4;
-  const Scalar t45 = c4*s4;
+  const Scalar t29 = c3*s4;
+  const Scalar t30 = t29 - Scalar(0.04701250578971746)*s4;
+  const Scalar t31 = c4*s4;
   // Link 5, outward
-  const Scalar t46 = c3*c4;
-  const Scalar t47 = t46 - Scalar(0.04701250578971746)*c4;
-  const Scalar t48 = s3*s5;
-  const Scalar t49 = c5*t47 - Scalar(1.0030106530801297)*s5 - t48;
-  const Scalar t50 = t0*t1;
-  const Scalar t51 = (t0*t0);
-  const Scalar t52 = (c4*c4);
-  const Scalar t53 = t51 + t52;
-  const Scalar t54 = c4*t1;
-  const Scalar t55 = Scalar(1.936564096175408)*t44 + t54;
-  const Scalar t56 = c4*t0;
-  const Scalar t57 = t50 - Scalar(5.1353815659068385)*t49;
-  // Link 6, outward
-  const Scalar t58 = t1*t7;
-  const Scalar t59 = t1*t4;
-  const Scalar t60 = c6*t58;
-  const Scalar t61 = s6*t59;
+  const Scalar t32 = c3*c4;
+  const Scalar t33 = t32 - Scalar(0.04701250578971746)*c4;
+  const Scalar t34 = s3*s5;
+  const Scalar t35 = c5*t33 - Scalar(1.0030106530801297)*s5 - t34;
+  const Scalar t36 = t0*t1;
+  const Scalar t37 = (t0*t0);
+  const Scalar t38 = (c4*c4);
+  const Scalar t39 = t37 + t38;
+  const Scalar t40 = c4*t1;
+  const Scalar t41 = Scalar(1.936564096175408)*t30 + t40;
+  const Scalar t42 = c4*t0;
+  const Scalar t43 = t36 - Scalar(5.1353815659068385)*t35;
   // Link 5, inward
-  const Scalar t62 = t60 + t61;
-  const Scalar t63 = s6*t58;
-  const Scalar t64 = c6*t59;
-  const Scalar t65 = t63 - t64;
-  const Scalar t66 = t55 - Scalar(0.062289772019434406)*t62;
-  const Scalar t67 = Scalar(0.16518004625041294)*t65 + t57;
-  const Scalar t68 = c5*t50;
-  const Scalar t69 = t68 - s5*t53;
-  const Scalar t70 = s5*t50;
-  const Scalar t71 = c5*t53 + t70;
-  const Scalar t72 = s5*t56;
-  const Scalar t73 = c5*t66 - Scalar(0.6228977201943441)*t72;
+  const Scalar t44 = t40 - Scalar(16.054)*t41;
+  const Scalar t45 = t36 - Scalar(6.054)*t43;
+  const Scalar t46 = c5*t36;
+  const Scalar t47 = t46 - s5*t39;
+  const Scalar t48 = s5*t36;
+  const Scalar t49 = c5*t39 + t48;
+  const Scalar t50 = s5*t42;
+  const Scalar t51 = Scalar(10)*t50 + c5*t44;
   // Link 4, inward
-  const Scalar t74 = c5*t56;
-  const Scalar t75 = Scalar(0.75)*t45 - t74;
-  const Scalar t76 = Scalar(1.6054)*s5*t66 - t75;
-  const Scalar t77 = c4*t69 - s4*t54;
-  const Scalar t78 = c4*t54 + s4*t69;
-  const Scalar t79 = t76 - Scalar(0.14616)*t78;
+  const Scalar t52 = c5*t42;
+  const Scalar t53 = Scalar(0.75)*t31 - t52;
+  const Scalar t54 = -Scalar(0.1)*s5*t44 - t53;
+  const Scalar t55 = c4*t47 - s4*t40;
+  const Scalar t56 = c4*t40 + s4*t47;
+  const Scalar t57 = t54 - Scalar(0.14616)*t56;
   // Link 3, inward
-  const Scalar t80 = Scalar(0.11349753694581281)*t77 + Scalar(1);
-  const Scalar t81 = Scalar(0.003341862043757506)*t71 + Scalar(1);
-  const Scalar t82 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t73
-      + Scalar(5.150842418235877)*t78 + s4*t67;
-  const Scalar t83 = t71 - Scalar(21.334975369458128)*t77;
-  const Scalar t84 = Scalar(0.0001571093086805868)*t83 + t42;
-  const Scalar t85 = c4*t67 - Scalar(1536.682693260654)*t84 - Scalar(2.6518004625041294)*s4*t73;
-  const Scalar t86 = c3*t80 - Scalar(33.962364532019706)*s3*t81;
-  const Scalar t87 = Scalar(0.029444357416787054)*s3*t80 + c3*t81;
-  const Scalar t88 = Scalar(1536.682693260654)*t87 + t85;
+  const Scalar t58 = Scalar(0.11349753694581281)*t55 + Scalar(1);
+  const Scalar t59 = Scalar(0.003341862043757506)*t49 + Scalar(1);
+  const Scalar t60 = s4*t45;
+  const Scalar t61 = Scalar(117.6) + Scalar(31.1832)*t56 - c4*t51 - t60;
+  const Scalar t62 = t49 - Scalar(21.334975369458128)*t55;
+  const Scalar t63 = c4*t45;
+  const Scalar t64 = Scalar(9303.077025)*t28 + t63;
+  const Scalar t65 = Scalar(1.4616)*t62 + t64 - s4*t51;
+  const Scalar t66 = c3*t58 - Scalar(33.962364532019706)*s3*t59;
+  const Scalar t67 = Scalar(0.029444357416787054)*s3*t58 + c3*t59;
+  const Scalar t68 = t65 - Scalar(9303.077025)*t67;
   // Link 2, inward
-  const Scalar t89 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t90 = c2*t86;
-  const Scalar t91 = s2*t87;
-  const Scalar t92 = t90 - Scalar(33.962364532019706)*t91;
-  const Scalar t93 = t89 - Scalar(0.006685390150147935)*t92;
-  const Scalar t94 = Scalar(1.9058021010241366)*t86 + t78;
-  const Scalar t95 = Scalar(1) - Scalar(0.001035263487254618)*s3*t82
-      - Scalar(0.001710048707060816)*c3*t79 - Scalar(0.005316473028303795)*t94;
-  const Scalar t96 = Scalar(6.897918731417245) + c3*t82 - Scalar(1.6518004625041296)*s3*t79
-      - Scalar(332.39037413280477)*t87;
-  const Scalar t97 = c2*t95 - Scalar(0.001035263487254618)*s2*t96 - Scalar(3.951179396225066)*t93;
+  const Scalar t69 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t70 = c2*t66;
+  const Scalar t71 = s2*t67;
+  const Scalar t72 = t70 - Scalar(33.962364532019706)*t71;
+  const Scalar t73 = t69 - Scalar(0.006685390150147935)*t72;
+  const Scalar t74 = Scalar(1.9058021010241366)*t66 + t56;
+  const Scalar t75 = Scalar(1) - Scalar(0.00017100487070608158)*s3*t61
+      - Scalar(0.001710048707060816)*c3*t57 - Scalar(0.005316473028303795)*t74;
+  const Scalar t76 = Scalar(41.76) + c3*t61 - Scalar(10)*s3*t57 - Scalar(2012.291325)*t67;
+  const Scalar t77 = c2*t75 - Scalar(0.00017100487070608158)*s2*t76 - Scalar(3.951179396225066)*t73;
   // Link 5, outward
-  const Scalar t98 = c4*c5;
-  const Scalar t99 = Scalar(21.334975369458128)*s5 + t98;
-  const Scalar t100 = t54 - Scalar(0.09104273078360534)*s4;
-  const Scalar t101 = Scalar(0.24142715559960357)*t99 + t50;
+  const Scalar t78 = c4*c5;
+  const Scalar t79 = Scalar(21.334975369458128)*s5 + t78;
+  const Scalar t80 = t40 - Scalar(0.09104273078360534)*s4;
+  const Scalar t81 = Scalar(0.24142715559960357)*t79 + t36;
   // Link 5, inward
-  const Scalar t102 = t62 - Scalar(16.054)*t100;
-  const Scalar t103 = -Scalar(6.054)*t101 - t65;
-  const Scalar t104 = Scalar(10)*t72 + c5*t102;
+  const Scalar t82 = t40 - Scalar(16.054)*t80;
+  const Scalar t83 = t36 - Scalar(6.054)*t81;
+  const Scalar t84 = Scalar(10)*t50 + c5*t82;
   // Link 4, inward
-  const Scalar t105 = -Scalar(0.1)*s5*t102 - t75;
-  const Scalar t106 = t78 - Scalar(6.841817186644773)*t105;
-  const Scalar t107 = Scalar(1.4616)*t83 + c4*t103 - s4*t104;
+  const Scalar t85 = -Scalar(0.1)*s5*t82 - t53;
+  const Scalar t86 = t56 - Scalar(6.841817186644773)*t85;
+  const Scalar t87 = c4*t83;
+  const Scalar t88 = Scalar(1.4616)*t62 + t87 - s4*t84;
   // Link 3, inward
-  const Scalar t108 = Scalar(117.6) + Scalar(31.1832)*t78 - c4*t104 - s4*t103;
-  const Scalar t109 = t87 - Scalar(0.00010749131683127175)*t107;
+  const Scalar t89 = s4*t83;
+  const Scalar t90 = Scalar(117.6) + Scalar(31.1832)*t56 - c4*t84 - t89;
+  const Scalar t91 = t67 - Scalar(0.00010749131683127175)*t88;
   // Link 2, inward
-  const Scalar t110 = c3*t106 - Scalar(0.6841817186644773)*s3*t108 - Scalar(21.27093596059113)*t94;
-  const Scalar t111 = Scalar(0.6841817186644773)*c3*t108 + s3*t106 - Scalar(1376.7729371921182)*t87;
-  const Scalar t112 = Scalar(105.68576388888889)*t92 + c2*t110 - s2*t111;
-  const Scalar t113 = c5*s5;
-  const Scalar t114 = (s5*s5);
-  // Link 6, outward
-  const Scalar t115 = c5*t9;
-  const Scalar t116 = c5*t8;
-  // Link 6, inward
-  const Scalar t117 = c6*t115 - s6*t116;
+  const Scalar t92 = c3*t86 - Scalar(0.6841817186644773)*s3*t90 - Scalar(21.27093596059113)*t74;
+  const Scalar t93 = Scalar(0.6841817186644773)*c3*t90 + s3*t86 - Scalar(1376.7729371921182)*t67;
+  const Scalar t94 = Scalar(105.68576388888889)*t72 + c2*t92 - s2*t93;
+  const Scalar t95 = c5*s5;
+  const Scalar t96 = (s5*s5);
   // Link 5, inward
-  const Scalar t118 = c6*t116 + s6*t115 - Scalar(6.054)*t113;
-  const Scalar t119 = c5*t113;
-  const Scalar t120 = s5*t114 + t119;
-  const Scalar t121 = s5*t113;
-  const Scalar t122 = c5*t114 - t121;
-  const Scalar t123 = c5*t117;
-  const Scalar t124 = s5*t117;
+  const Scalar t97 = c5*t95;
+  const Scalar t98 = s5*t96 + t97;
+  const Scalar t99 = s5*t95;
+  const Scalar t100 = c5*t96 - t99;
   // Link 4, inward
-  const Scalar t125 = c4*t120;
-  const Scalar t126 = s4*t120;
-  const Scalar t127 = Scalar(31.1832)*t126 + c4*t123 - s4*t118;
-  const Scalar t128 = t124 - Scalar(1.4616)*t126;
-  const Scalar t129 = Scalar(21.334975369458128)*t125 + t122;
-  const Scalar t130 = c4*t118 + s4*t123 - Scalar(1.4616)*t129;
+  const Scalar t101 = c4*t98;
+  const Scalar t102 = s4*t98;
+  const Scalar t103 = -Scalar(5.054)*s4*t95;
+  const Scalar t104 = t103 - Scalar(31.1832)*t102;
+  const Scalar t105 = -Scalar(5.054)*c4*t95;
+  const Scalar t106 = Scalar(21.334975369458128)*t101 + t100;
+  const Scalar t107 = t105 - Scalar(1.4616)*t106;
   // Link 3, inward
-  const Scalar t131 = c3*t125 + s3*t122;
-  const Scalar t132 = c3*t122 - s3*t125;
-  const Scalar t133 = Scalar(31.0896)*t132 + t130;
+  const Scalar t108 = c3*t101 + s3*t100;
+  const Scalar t109 = c3*t100 - s3*t101;
+  const Scalar t110 = Scalar(31.0896)*t109 + t107;
   // Link 2, inward
-  const Scalar t134 = c2*t131 + s2*t132;
-  const Scalar t135 = Scalar(0.21630384437239464)*t131 + t126;
-  const Scalar t136 = Scalar(31.0896)*t135 + c3*t128 + s3*t127;
-  const Scalar t137 = Scalar(6.7248)*t132 + c3*t127 - s3*t128;
-  const Scalar t138 = c2*t136 + s2*t137 - Scalar(17.532)*t134;
+  const Scalar t111 = c2*t108 + s2*t109;
+  const Scalar t112 = c3*t102;
+  const Scalar t113 = Scalar(0.21630384437239464)*t108 + t102;
+  const Scalar t114 = t112 - Scalar(21.27093596059113)*t113;
+  const Scalar t115 = Scalar(0.6841817186644773)*s3*t104 + t114;
+  const Scalar t116 = s3*t102;
+  const Scalar t117 = Scalar(4.600985221674877)*t109 + t116;
+  const Scalar t118 = Scalar(0.6841817186644773)*c3*t104 - t117;
+  const Scalar t119 = Scalar(11.995073891625616)*t111 + c2*t115 + s2*t118;
   // Link 4, inward
-  const Scalar t139 = Scalar(21.334975369458128)*t10 + c5;
+  const Scalar t120 = Scalar(21.334975369458128)*t2 + c5;
   // Link 3, inward
-  const Scalar t140 = c3*t10 + c5*s3;
-  const Scalar t141 = c3*c5 - s3*t10;
-  const Scalar t142 = t139 - Scalar(21.27093596059113)*t141;
+  const Scalar t121 = c3*t2 + c5*s3;
+  const Scalar t122 = c3*c5 - s3*t2;
+  const Scalar t123 = t120 - Scalar(21.27093596059113)*t122;
   // Link 2, inward
-  const Scalar t143 = c2*t140 + s2*t141;
-  const Scalar t144 = c3*t1;
-  const Scalar t145 = s3*t1;
-  const Scalar t146 = Scalar(0.21630384437239464)*t140 + t1;
-  const Scalar t147 = t144 - Scalar(21.27093596059113)*t146 - Scalar(21.334975369458128)*t145;
-  const Scalar t148 = Scalar(21.334975369458128)*t144 + Scalar(4.600985221674877)*t141 + t145;
-  const Scalar t149 = Scalar(11.995073891625616)*t143 + c2*t147 - s2*t148;
+  const Scalar t124 = c2*t121 + s2*t122;
+  const Scalar t125 = c3*t1;
+  const Scalar t126 = s3*t1;
+  const Scalar t127 = Scalar(0.21630384437239464)*t121 + t1;
+  const Scalar t128 = t125 - Scalar(21.27093596059113)*t127 - Scalar(21.334975369458128)*t126;
+  const Scalar t129 = Scalar(21.334975369458128)*t125 + Scalar(4.600985221674877)*t122 + t126;
+  const Scalar t130 = Scalar(11.995073891625616)*t124 + c2*t128 - s2*t129;
   // Link 3, outward
-  const Scalar t150 = Scalar(1) + t26;
-  const Scalar t151 = t36 - c3*t150;
-  const Scalar t152 = s3*t150 + t38;
-  const Scalar t153 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t40;
+  const Scalar t131 = Scalar(1) + t12;
+  const Scalar t132 = t22 - c3*t131;
+  const Scalar t133 = s3*t131 + t24;
+  const Scalar t134 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t26;
   // Link 5, outward
-  const Scalar t154 = t46 - Scalar(0.18805002315886984)*c4;
-  const Scalar t155 = t43 - Scalar(0.18805002315886984)*s4;
-  const Scalar t156 = c5*t154 - Scalar(4.012042612320519)*s5 - t48;
+  const Scalar t135 = t32 - Scalar(0.18805002315886984)*c4;
+  const Scalar t136 = t29 - Scalar(0.18805002315886984)*s4;
+  const Scalar t137 = c5*t135 - Scalar(4.012042612320519)*s5 - t34;
   // Link 5, inward
-  const Scalar t157 = Scalar(0.484141024043852)*t155 + t54 - Scalar(0.062289772019434406)*t62;
-  const Scalar t158 = Scalar(7.7724)*t156 - Scalar(6.054)*t50 - t65;
-  const Scalar t159 = c5*t157 - Scalar(0.6228977201943441)*t72;
+  const Scalar t138 = Scalar(0.5163013152650459)*t136 + t40;
+  const Scalar t139 = t36 - Scalar(1.5378709932726553)*t137;
+  const Scalar t140 = c5*t138 - Scalar(0.6642752756742394)*t50;
   // Link 4, inward
-  const Scalar t160 = t45 - Scalar(1.3333333333333333)*t74 - Scalar(2.1405333333333334)*s5*t157;
-  const Scalar t161 = Scalar(5.1313628899835795)*t160 + t78;
+  const Scalar t141 = t31 - Scalar(1.3333333333333333)*t52 - Scalar(2.0072)*s5*t138;
+  const Scalar t142 = Scalar(5.1313628899835795)*t141 + t56;
   // Link 3, inward
-  const Scalar t162 = Scalar(117.6) + Scalar(16.054)*c4*t159 + Scalar(31.1832)*t78 - s4*t158;
-  const Scalar t163 = Scalar(1.4616)*t83 + Scalar(16.054)*s4*t159 + Scalar(2325.76925625)*t42
-      + c4*t158;
+  const Scalar t143 = Scalar(2.9786307874950535)*c4*t140 + Scalar(23.26869806094183)
+      + Scalar(6.170003957261575)*t56 + s4*t139;
+  const Scalar t144 = c4*t139 - Scalar(0.28919667590027703)*t62 - Scalar(2.9786307874950535)*s4*t140
+      - Scalar(460.18386550257225)*t28;
   // Link 2, inward
-  const Scalar t164 = t89 - Scalar(0.02674156060059174)*t92;
-  const Scalar t165 = Scalar(1.4616)*c3*t161 + Scalar(1461.9466625) - Scalar(31.0896)*t94 - s3*t162;
-  const Scalar t166 = Scalar(1.4616)*s3*t161 + Scalar(10.44) + c3*t162 - Scalar(2012.291325)*t87;
+  const Scalar t145 = t69 - Scalar(0.02674156060059174)*t72;
+  const Scalar t146 = Scalar(1000.2371801450465) + c3*t142 - Scalar(21.27093596059113)*t74
+      - Scalar(3.4578544061302683)*s3*t143;
+  const Scalar t147 = Scalar(3.4578544061302683)*c3*t143 + Scalar(7.142857142857143) + s3*t142
+      - Scalar(1376.7729371921182)*t67;
   // Link 5, outward
-  const Scalar t167 = t0 - s5;
-  const Scalar t168 = c5 + t1;
-  const Scalar t169 = t167*t168;
-  const Scalar t170 = s4 - t169;
-  const Scalar t171 = (t167*t167) + t52;
-  const Scalar t172 = c4*t168;
-  const Scalar t173 = t172 - t98;
-  // Link 6, outward
-  const Scalar t174 = t6 - s6*t167;
-  const Scalar t175 = t168*t174;
-  const Scalar t176 = c6*t167 + t3;
-  const Scalar t177 = t168*t176;
-  // Link 6, inward
-  const Scalar t178 = c6*t175 + s6*t177;
-  const Scalar t179 = c6*t177 - s6*t175;
+  const Scalar t148 = t0 - s5;
+  const Scalar t149 = c5 + t1;
+  const Scalar t150 = t148*t149;
+  const Scalar t151 = s4 - t150;
+  const Scalar t152 = (t148*t148) + t38;
+  const Scalar t153 = c4*t149;
+  const Scalar t154 = t153 - t78;
   // Link 5, inward
-  const Scalar t180 = Scalar(0.16518004625041294)*t178 + t98;
-  const Scalar t181 = t172 - Scalar(0.3771022798056559)*t180;
-  const Scalar t182 = Scalar(1.936564096175408)*t44 + t181;
-  const Scalar t183 = Scalar(0.1)*t10 + c4*t167;
-  const Scalar t184 = Scalar(0.062289772019434406)*t179 + s4;
-  const Scalar t185 = t169 - Scalar(2.6518004625041294)*t184;
-  const Scalar t186 = Scalar(5.1353815659068385)*t49 - t185;
-  const Scalar t187 = c5*t170 + s5*t171;
-  const Scalar t188 = c5*t171 - s5*t170;
+  const Scalar t155 = t78 - Scalar(2.4866204162537167)*t153;
+  const Scalar t156 = Scalar(5.1353815659068385)*t30 - t155;
+  const Scalar t157 = Scalar(0.1)*t2 + c4*t148;
+  const Scalar t158 = s4 - Scalar(0.3148125077862215)*t150;
+  const Scalar t159 = Scalar(1.936564096175408)*t35 + t158;
+  const Scalar t160 = c5*t151 + s5*t152;
+  const Scalar t161 = c5*t152 - s5*t151;
   // Link 4, inward
-  const Scalar t189 = s5*t183;
-  const Scalar t190 = Scalar(0.21052631578947367)*t189 + c4;
-  const Scalar t191 = t190 - Scalar(0.33797894736842105)*c5*t182;
-  const Scalar t192 = Scalar(0.1862769230769231)*t186 + s4;
-  const Scalar t193 = c5*t183;
-  const Scalar t194 = Scalar(0.75)*t45 - t193;
-  const Scalar t195 = Scalar(1.6054)*s5*t182 - t194;
-  const Scalar t196 = c4*t187 + s4*t173;
-  const Scalar t197 = c4*t173 - s4*t187;
-  const Scalar t198 = t195 - Scalar(0.14616)*t197;
+  const Scalar t162 = s5*t157;
+  const Scalar t163 = Scalar(0.21052631578947367)*t162 + c4;
+  const Scalar t164 = t163 - Scalar(0.12745263157894737)*c5*t156;
+  const Scalar t165 = Scalar(0.49396923076923077)*t159 + s4;
+  const Scalar t166 = c5*t157;
+  const Scalar t167 = Scalar(0.75)*t31 - t166;
+  const Scalar t168 = Scalar(0.6054)*s5*t156 - t167;
+  const Scalar t169 = c4*t160 + s4*t154;
+  const Scalar t170 = c4*t154 - s4*t160;
+  const Scalar t171 = t168 - Scalar(0.14616)*t170;
   // Link 3, inward
-  const Scalar t199 = Scalar(1) - Scalar(0.11349753694581281)*t196;
-  const Scalar t200 = Scalar(0.003341862043757506)*t188 + Scalar(1);
-  const Scalar t201 = Scalar(3.7712614484722544) + t197 - Scalar(1.042227866286975)*s4*t192
-      - Scalar(1.523256112265579)*c4*t191;
-  const Scalar t202 = Scalar(21.334975369458128)*t196 + t188;
-  const Scalar t203 = Scalar(0.04497230769230769)*t202 + Scalar(286.24852384615383)*t42 + c4*t192
-      - Scalar(1.4615384615384615)*s4*t191;
-  const Scalar t204 = c3*t199 - Scalar(33.962364532019706)*s3*t200;
-  const Scalar t205 = Scalar(0.029444357416787054)*s3*t199 + c3*t200;
+  const Scalar t172 = Scalar(1) - Scalar(0.11349753694581281)*t169;
+  const Scalar t173 = Scalar(0.003341862043757506)*t161 + Scalar(1);
+  const Scalar t174 = Scalar(3.7712614484722544) + t170 - Scalar(1.042227866286975)*s4*t165
+      - Scalar(1.523256112265579)*c4*t164;
+  const Scalar t175 = Scalar(21.334975369458128)*t169 + t161;
+  const Scalar t176 = Scalar(0.04497230769230769)*t175 + Scalar(286.24852384615383)*t28 + c4*t165
+      - Scalar(1.4615384615384615)*s4*t164;
+  const Scalar t177 = c3*t172 - Scalar(33.962364532019706)*s3*t173;
+  const Scalar t178 = Scalar(0.029444357416787054)*s3*t172 + c3*t173;
   // Link 2, inward
-  const Scalar t206 = c2*t204;
-  const Scalar t207 = s2*t205;
-  const Scalar t208 = t206 - Scalar(33.962364532019706)*t207;
-  const Scalar t209 = t89 - Scalar(0.006685390150147935)*t208;
-  const Scalar t210 = Scalar(1.9058021010241366)*t204 + t197;
-  const Scalar t211 = Scalar(584.778665) - Scalar(3.10896)*t210 - Scalar(3.11832)*s3*t201 - c3*t198;
-  const Scalar t212 = Scalar(3.11832)*c3*t201 + Scalar(4.176) - Scalar(201.2291325)*t205 - s3*t198;
+  const Scalar t179 = c2*t177;
+  const Scalar t180 = s2*t178;
+  const Scalar t181 = t179 - Scalar(33.962364532019706)*t180;
+  const Scalar t182 = t69 - Scalar(0.006685390150147935)*t181;
+  const Scalar t183 = Scalar(1.9058021010241366)*t177 + t170;
+  const Scalar t184 = Scalar(584.778665) - Scalar(3.10896)*t183 - Scalar(3.11832)*s3*t174 - c3*t171;
+  const Scalar t185 = Scalar(3.11832)*c3*t174 + Scalar(4.176) - Scalar(201.2291325)*t178 - s3*t171;
   // Link 5, outward
-  const Scalar t213 = Scalar(1) + c4;
-  const Scalar t214 = (t213*t213) + t51;
-  const Scalar t215 = t1*t213;
-  const Scalar t216 = t1 + t215;
+  const Scalar t186 = Scalar(1) + c4;
+  const Scalar t187 = (t186*t186) + t37;
+  const Scalar t188 = t1*t186;
+  const Scalar t189 = t1 + t188;
+  // Link 5, inward
+  const Scalar t190 = Scalar(2.4866204162537167)*t188 + t1;
+  const Scalar t191 = Scalar(31.0896)*t30 + Scalar(6.054)*t190;
+  const Scalar t192 = Scalar(10)*t0*t186 + t0;
+  const Scalar t193 = t46 - s5*t187;
+  const Scalar t194 = c5*t187 + t48;
+  const Scalar t195 = s5*t192;
+  const Scalar t196 = c5*t191 - t195;
+  // Link 4, inward
+  const Scalar t197 = c5*t192;
+  const Scalar t198 = Scalar(7.5)*t31 - t197;
+  const Scalar t199 = s5*t191 - t198;
+  const Scalar t200 = c4*t193 - s4*t189;
+  const Scalar t201 = c4*t189 + s4*t193;
+  const Scalar t202 = t199 - Scalar(1.4616)*t201;
+  // Link 3, inward
+  const Scalar t203 = Scalar(0.11349753694581281)*t200 + Scalar(1);
+  const Scalar t204 = Scalar(0.003341862043757506)*t194 + Scalar(1);
+  const Scalar t205 = Scalar(117.6) + Scalar(31.1832)*t201 + c4*t196 - t60;
+  const Scalar t206 = t194 - Scalar(21.334975369458128)*t200;
+  const Scalar t207 = Scalar(1.4616)*t206 + s4*t196 + t64;
+  const Scalar t208 = c3*t203 - Scalar(33.962364532019706)*s3*t204;
+  const Scalar t209 = Scalar(0.029444357416787054)*s3*t203 + c3*t204;
+  // Link 2, inward
+  const Scalar t210 = c2*t208;
+  const Scalar t211 = s2*t209;
+  const Scalar t212 = t210 - Scalar(33.962364532019706)*t211;
+  const Scalar t213 = t69 - Scalar(0.006685390150147935)*t212;
+  const Scalar t214 = Scalar(1.9058021010241366)*t208 + t201;
+  const Scalar t215 = Scalar(5847.78665) - Scalar(31.0896)*t214 - c3*t202 - s3*t205;
+  const Scalar t216 = Scalar(41.76) + c3*t205 - Scalar(2012.291325)*t209 - s3*t202;
   // Link 6, outward
-  const Scalar t217 = c6*t213 - t5;
-  const Scalar t218 = t1*t217;
-  const Scalar t219 = s6*t213 + t2;
-  const Scalar t220 = t1*t219;
-  // Link 6, inward
-  const Scalar t221 = c6*t218 + s6*t220;
-  const Scalar t222 = c6*t220 - s6*t218;
+  const Scalar t217 = Scalar(1) + t1;
+  const Scalar t218 = c4*t217;
+  const Scalar t219 = t0*t217;
   // Link 5, inward
-  const Scalar t223 = t221 - Scalar(16.054)*t215;
-  const Scalar t224 = t1 - Scalar(0.16518004625041294)*t223;
-  const Scalar t225 = Scalar(5.1353815659068385)*t44 + t224;
-  const Scalar t226 = Scalar(10)*t0*t213 + t0;
-  const Scalar t227 = t57 - Scalar(0.16518004625041294)*t222;
-  const Scalar t228 = t68 - s5*t214;
-  const Scalar t229 = c5*t214 + t70;
-  const Scalar t230 = s5*t226;
-  const Scalar t231 = c5*t225 - Scalar(0.16518004625041294)*t230;
+  const Scalar t220 = t41 - Scalar(0.062289772019434406)*t218;
+  const Scalar t221 = t43 - Scalar(0.16518004625041294)*t219;
+  const Scalar t222 = c5*t220 - Scalar(0.6228977201943441)*t50;
   // Link 4, inward
-  const Scalar t232 = c5*t226;
-  const Scalar t233 = Scalar(7.5)*t45 - t232;
-  const Scalar t234 = Scalar(6.054)*s5*t225 - t233;
-  const Scalar t235 = c4*t228 - s4*t216;
-  const Scalar t236 = c4*t216 + s4*t228;
-  const Scalar t237 = t234 - Scalar(1.4616)*t236;
+  const Scalar t223 = Scalar(1.6054)*s5*t220 - t53;
+  const Scalar t224 = t56 - Scalar(6.841817186644773)*t223;
   // Link 3, inward
-  const Scalar t238 = Scalar(0.11349753694581281)*t235 + Scalar(1);
-  const Scalar t239 = Scalar(0.003341862043757506)*t229 + Scalar(1);
-  const Scalar t240 = Scalar(19.425173439048564) + Scalar(5.150842418235877)*t236 + c4*t231
-      + s4*t227;
-  const Scalar t241 = t229 - Scalar(21.334975369458128)*t235;
-  const Scalar t242 = c4*t227 - Scalar(0.24142715559960357)*t241 - Scalar(1536.682693260654)*t42
-      - s4*t231;
-  const Scalar t243 = c3*t238 - Scalar(33.962364532019706)*s3*t239;
-  const Scalar t244 = Scalar(0.029444357416787054)*s3*t238 + c3*t239;
+  const Scalar t225 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t222
+      + Scalar(5.150842418235877)*t56 + s4*t221;
+  const Scalar t226 = c4*t221 - Scalar(0.24142715559960357)*t62 - Scalar(1536.682693260654)*t28
+      - Scalar(2.6518004625041294)*s4*t222;
   // Link 2, inward
-  const Scalar t245 = c2*t243;
-  const Scalar t246 = s2*t244;
-  const Scalar t247 = t245 - Scalar(33.962364532019706)*t246;
-  const Scalar t248 = t89 - Scalar(0.006685390150147935)*t247;
-  const Scalar t249 = Scalar(1.9058021010241366)*t243 + t236;
-  const Scalar t250 = Scalar(5847.78665) - Scalar(31.0896)*t249 - Scalar(6.054)*s3*t240 - c3*t237;
-  const Scalar t251 = Scalar(41.76) + Scalar(6.054)*c3*t240 - Scalar(2012.291325)*t244 - s3*t237;
-  // Link 6, outward
-  const Scalar t252 = Scalar(1) + t1;
-  const Scalar t253 = t252*t7;
-  const Scalar t254 = t252*t4;
-  // Link 6, inward
-  const Scalar t255 = c6*t253 + s6*t254;
-  const Scalar t256 = c6*t254 - s6*t253;
+  const Scalar t227 = Scalar(4000.948720580186) + c3*t224 - Scalar(21.27093596059113)*t74
+      - Scalar(4.142036124794745)*s3*t225;
+  const Scalar t228 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t225 + s3*t224
+      - Scalar(1376.7729371921182)*t67;
   // Link 5, inward
-  const Scalar t257 = t55 - Scalar(0.062289772019434406)*t255;
-  const Scalar t258 = t57 - Scalar(0.16518004625041294)*t256;
-  const Scalar t259 = c5*t257 - Scalar(0.6228977201943441)*t72;
+  const Scalar t229 = -Scalar(4.142036124794745)*t155 - s4;
+  const Scalar t230 = t158 - Scalar(0.09104273078360534)*t79;
   // Link 4, inward
-  const Scalar t260 = Scalar(1.6054)*s5*t257 - t75;
-  const Scalar t261 = t78 - Scalar(6.841817186644773)*t260;
+  const Scalar t231 = t163 - Scalar(0.030770526315789474)*c5*t229;
+  const Scalar t232 = Scalar(0.49396923076923077)*t230 + s4;
+  const Scalar t233 = s5*t229 - Scalar(6.841817186644773)*t167;
+  const Scalar t234 = t170 - t233;
+  const Scalar t235 = Scalar(0.04497230769230769)*t175 + c4*t232
+      - Scalar(1.4615384615384615)*s4*t231;
   // Link 3, inward
-  const Scalar t262 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t259
-      + Scalar(5.150842418235877)*t78 + s4*t258;
-  const Scalar t263 = c4*t258 - Scalar(1536.682693260654)*t84 - Scalar(2.6518004625041294)*s4*t259;
+  const Scalar t236 = Scalar(0.26516326530612244)*t170 + Scalar(1)
+      - Scalar(0.2763605442176871)*s4*t232 - Scalar(0.4039115646258503)*c4*t231;
   // Link 2, inward
-  const Scalar t264 = Scalar(4000.948720580186) + c3*t261 - Scalar(21.27093596059113)*t94
-      - Scalar(4.142036124794745)*s3*t262;
-  const Scalar t265 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t262 + s3*t261
-      - Scalar(1376.7729371921182)*t87;
+  const Scalar t237 = c3*t234 - Scalar(21.27093596059113)*t183 - Scalar(80.45977011494253)*s3*t236;
+  const Scalar t238 = Scalar(0.012428571428571428)*s3*t234 + c3*t236
+      - Scalar(17.111320790816325)*t178;
   // Link 5, inward
-  const Scalar t266 = t181 - Scalar(0.09104273078360534)*s4;
-  const Scalar t267 = -Scalar(4.142036124794745)*t185 - t99;
+  const Scalar t239 = s4 - Scalar(4.142036124794745)*t190;
+  const Scalar t240 = Scalar(1.4616)*c5*t239 + t195;
   // Link 4, inward
-  const Scalar t268 = t190 - Scalar(0.33797894736842105)*c5*t266;
-  const Scalar t269 = Scalar(0.04497230769230769)*t267 + s4;
-  const Scalar t270 = Scalar(1.6054)*s5*t266 - t194;
-  const Scalar t271 = t197 - Scalar(6.841817186644773)*t270;
-  const Scalar t272 = Scalar(0.04497230769230769)*t202 + c4*t269
-      - Scalar(1.4615384615384615)*s4*t268;
+  const Scalar t241 = -Scalar(0.6841817186644773)*t198 - s5*t239;
+  const Scalar t242 = t201 - t241;
+  const Scalar t243 = Scalar(1.4616)*t206 + t87 - s4*t240;
   // Link 3, inward
-  const Scalar t273 = Scalar(0.26516326530612244)*t197 + Scalar(1)
-      - Scalar(0.2763605442176871)*s4*t269 - Scalar(0.4039115646258503)*c4*t268;
+  const Scalar t244 = Scalar(117.6) + Scalar(31.1832)*t201 - c4*t240 - t89;
   // Link 2, inward
-  const Scalar t274 = c3*t271 - Scalar(21.27093596059113)*t210 - Scalar(80.45977011494253)*s3*t273;
-  const Scalar t275 = Scalar(0.012428571428571428)*s3*t271 + c3*t273
-      - Scalar(17.111320790816325)*t205;
+  const Scalar t245 = c3*t242 - Scalar(0.6841817186644773)*s3*t244 - Scalar(21.27093596059113)*t214;
+  const Scalar t246 = Scalar(1.4616)*s3*t242 + c3*t244 - Scalar(2012.291325)*t209;
   // Link 5, inward
-  const Scalar t276 = s4 - Scalar(4.142036124794745)*t224;
-  const Scalar t277 = t101 - Scalar(0.16518004625041294)*t222;
-  const Scalar t278 = Scalar(0.6841817186644773)*t230 + c5*t276;
+  const Scalar t247 = t80 - Scalar(0.062289772019434406)*t218;
+  const Scalar t248 = t81 - Scalar(0.16518004625041294)*t219;
+  const Scalar t249 = c5*t247 - Scalar(0.6228977201943441)*t50;
   // Link 4, inward
-  const Scalar t279 = -Scalar(0.6841817186644773)*t233 - s5*t276;
-  const Scalar t280 = t236 - t279;
-  const Scalar t281 = Scalar(4.142036124794745)*c4*t277 + s4*t278 - t241;
+  const Scalar t250 = Scalar(1.6054)*s5*t247 - t53;
+  const Scalar t251 = t56 - Scalar(6.841817186644773)*t250;
+  const Scalar t252 = c4*t248 - Scalar(0.24142715559960357)*t62
+      - Scalar(2.6518004625041294)*s4*t249;
   // Link 3, inward
-  const Scalar t282 = Scalar(21.334975369458128)*t236 + Scalar(4.142036124794745)*s4*t277
-      + Scalar(80.45977011494253) - c4*t278;
+  const Scalar t253 = Scalar(0.051479591836734694)*s4*t248 + Scalar(0.13651360544217686)*c4*t249
+      + Scalar(0.26516326530612244)*t56 + Scalar(1);
   // Link 2, inward
-  const Scalar t283 = c3*t280 - Scalar(21.27093596059113)*t249 - s3*t282;
-  const Scalar t284 = c3*t282 + s3*t280 - Scalar(1376.7729371921182)*t244;
-  // Link 5, inward
-  const Scalar t285 = t100 - Scalar(0.062289772019434406)*t255;
-  const Scalar t286 = t101 - Scalar(0.16518004625041294)*t256;
-  const Scalar t287 = c5*t285 - Scalar(0.6228977201943441)*t72;
-  // Link 4, inward
-  const Scalar t288 = Scalar(1.6054)*s5*t285 - t75;
-  const Scalar t289 = t78 - Scalar(6.841817186644773)*t288;
-  const Scalar t290 = c4*t286 - Scalar(0.24142715559960357)*t83
-      - Scalar(2.6518004625041294)*s4*t287;
-  // Link 3, inward
-  const Scalar t291 = Scalar(0.051479591836734694)*s4*t286 + Scalar(0.13651360544217686)*c4*t287
-      + Scalar(0.26516326530612244)*t78 + Scalar(1);
-  // Link 2, inward
-  const Scalar t292 = c3*t289 - Scalar(21.27093596059113)*t94 - Scalar(80.45977011494253)*s3*t291;
-  const Scalar t293 = Scalar(0.012428571428571428)*s3*t289 + c3*t291
-      - Scalar(17.111320790816325)*t87;
+  const Scalar t254 = c3*t251 - Scalar(21.27093596059113)*t74 - Scalar(80.45977011494253)*s3*t253;
+  const Scalar t255 = Scalar(0.012428571428571428)*s3*t251 + c3*t253
+      - Scalar(17.111320790816325)*t67;
   // Link 5, outward
-  const Scalar t294 = Scalar(1) + t114;
-  // Link 6, outward
-  const Scalar t295 = c6 + t9;
-  const Scalar t296 = c5*t295;
-  const Scalar t297 = t8 - s6;
-  const Scalar t298 = c5*t297;
+  const Scalar t256 = Scalar(1) + t96;
   // Link 5, inward
-  const Scalar t299 = c6*t296 - s6*t298;
-  const Scalar t300 = c5 - Scalar(0.04523249502442555)*t299;
-  const Scalar t301 = c6*t298 + s6*t296 - Scalar(6.054)*t113;
-  const Scalar t302 = s5*t294 + t119;
-  const Scalar t303 = c5*t294 - t121;
-  const Scalar t304 = Scalar(0.497557445268681)*t114 + c5*t300;
-  const Scalar t305 = t113 - Scalar(2.009818181818182)*s5*t300;
+  const Scalar t257 = s5*t256 + t97;
+  const Scalar t258 = c5*t256 - t99;
+  const Scalar t259 = (c5*c5) + Scalar(0.5211294296001516)*t96;
   // Link 4, inward
-  const Scalar t306 = Scalar(2)*t0 + c4*t302;
-  const Scalar t307 = t98 - Scalar(0.5)*s4*t302;
-  const Scalar t308 = Scalar(0.04523249502442555)*s4*t301 + Scalar(2.8209878776913335)*t307
-      + c4*t304;
-  const Scalar t309 = Scalar(0.26574545454545456)*t307 + t305;
-  const Scalar t310 = c4*t301 - Scalar(1.4616)*t303 - Scalar(22.108)*s4*t304 - Scalar(31.1832)*t306;
+  const Scalar t260 = Scalar(2)*t0 + c4*t257;
+  const Scalar t261 = t78 - Scalar(0.5)*s4*t257;
+  const Scalar t262 = Scalar(0.04737540269092287)*t103 + Scalar(2.9546333143831722)*t261 + c4*t259;
+  const Scalar t263 = t95 - Scalar(0.28919667590027703)*t261;
+  const Scalar t264 = t105 - Scalar(1.4616)*t258 - Scalar(21.108)*s4*t259 - Scalar(31.1832)*t260;
   // Link 3, inward
-  const Scalar t311 = c3*t306 + s3*t303;
-  const Scalar t312 = c3*t303 - s3*t306;
+  const Scalar t265 = c3*t260 + s3*t258;
+  const Scalar t266 = c3*t258 - s3*t260;
   // Link 2, inward
-  const Scalar t313 = Scalar(0.6113454545454545)*t311 + c3*t309 - Scalar(2.009818181818182)*s3*t308
-      - Scalar(5.652654545454546)*t307;
-  const Scalar t314 = Scalar(0.497557445268681)*s3*t309 + c3*t308 - Scalar(0.3041794825402569)*t312;
-  // Link 6, outward
-  const Scalar t315 = Scalar(1) + c5;
-  const Scalar t316 = t315*t9;
-  const Scalar t317 = t315*t8;
-  // Link 6, inward
-  const Scalar t318 = c6*t316 - s6*t317;
+  const Scalar t267 = Scalar(2.0882469331222793)*s3*t262 + Scalar(6.151483973090621)*t261 + c3*t263
+      - Scalar(0.6652948159873368)*t265;
+  const Scalar t268 = c3*t262 - Scalar(0.31859010801591814)*t266
+      - Scalar(0.47887057039984837)*s3*t263;
   // Link 5, inward
-  const Scalar t319 = c6*t317 + s6*t316 - Scalar(6.054)*t113;
-  const Scalar t320 = c5*t318;
-  const Scalar t321 = s5*t318;
+  const Scalar t269 = s5 - Scalar(5.054)*t95;
   // Link 4, inward
-  const Scalar t322 = Scalar(31.1832)*t126 + c4*t320 - s4*t319;
-  const Scalar t323 = t126 - Scalar(0.6841817186644773)*t321;
-  const Scalar t324 = c4*t319 + s4*t320 - Scalar(1.4616)*t129;
+  const Scalar t270 = s4*t269 - Scalar(31.1832)*t102;
+  const Scalar t271 = c4*t269 - Scalar(1.4616)*t106;
   // Link 2, inward
-  const Scalar t325 = c3*t323 - Scalar(0.6841817186644773)*s3*t322 - Scalar(21.27093596059113)*t135;
-  const Scalar t326 = Scalar(1.4616)*s3*t323 + Scalar(6.7248)*t132 + c3*t322;
-  // Link 6, inward
-  const Scalar t327 = (c6*c6) + (s6*s6);
-  // Link 5, inward
-  const Scalar t328 = c5*t327;
-  const Scalar t329 = s5*t327;
+  const Scalar t272 = Scalar(0.6841817186644773)*s3*t270 + t114;
+  const Scalar t273 = c3*t270 - Scalar(1.4616)*t117;
   // Link 4, inward
-  const Scalar t330 = Scalar(31.1832)*t1 + c4*t328;
-  const Scalar t331 = t1 - Scalar(0.6841817186644773)*t329;
-  const Scalar t332 = t139 - Scalar(0.6841817186644773)*s4*t328;
+  const Scalar t274 = Scalar(31.1832)*t1 + t78;
+  const Scalar t275 = s5 - Scalar(1.4616)*t1;
+  const Scalar t276 = t120 - Scalar(0.6841817186644773)*t0;
   // Link 2, inward
-  const Scalar t333 = c3*t331 - Scalar(0.6841817186644773)*s3*t330 - Scalar(21.27093596059113)*t146;
-  const Scalar t334 = Scalar(1.4616)*s3*t331 + Scalar(6.7248)*t141 + c3*t330;
-  const Scalar t335 = c23*s23;
-  const Scalar t336 = (c23*c23);
-  const Scalar t337 = t335 - Scalar(0.029444357416787054)*t336;
-  const Scalar t338 = (s23*s23);
-  const Scalar t339 = t335 - Scalar(33.962364532019706)*t338;
+  const Scalar t277 = Scalar(31.0896)*t127 + c3*t275 + s3*t274;
+  const Scalar t278 = Scalar(6.7248)*t122 + c3*t274 - s3*t275;
+  const Scalar t279 = c23*s23;
+  const Scalar t280 = (c23*c23);
+  const Scalar t281 = t279 - Scalar(0.029444357416787054)*t280;
+  const Scalar t282 = (s23*s23);
+  const Scalar t283 = t279 - Scalar(33.962364532019706)*t282;
   // Link 3, outward
-  const Scalar t340 = Scalar(44.61034917091837)*t41 + t336;
-  const Scalar t341 = Scalar(1.3135230654761905)*t41 + t335;
-  const Scalar t342 = Scalar(0.029444357416787054)*t39 + t37;
-  const Scalar t343 = Scalar(28.066813767395253)*t335 + t338 - t336;
-  const Scalar t344 = Scalar(34.863751568876914)*t342 + t343;
-  const Scalar t345 = t335 - Scalar(0.04687139228815516)*t336;
-  const Scalar t346 = Scalar(1.0030106530801297)*t345 + t37;
+  const Scalar t284 = Scalar(44.61034917091837)*t27 + t280;
+  const Scalar t285 = Scalar(1.3135230654761905)*t27 + t279;
+  const Scalar t286 = Scalar(0.029444357416787054)*t25 + t23;
+  const Scalar t287 = Scalar(28.066813767395253)*t279 + t282 - t280;
+  const Scalar t288 = Scalar(34.863751568876914)*t286 + t287;
+  const Scalar t289 = t279 - Scalar(0.04687139228815516)*t280;
+  const Scalar t290 = Scalar(1.0030106530801297)*t289 + t23;
   // Link 4, outward
-  const Scalar t347 = c4*t41;
-  const Scalar t348 = t347 - Scalar(1.773305954825462)*s4*t346;
-  const Scalar t349 = c23*t12;
-  const Scalar t350 = c23*t11;
-  const Scalar t351 = t11*t12;
-  const Scalar t352 = Scalar(1.0030106530801297)*t338 + t39;
-  const Scalar t353 = t335 - Scalar(21.27093596059113)*t352;
+  const Scalar t291 = c4*t27;
+  const Scalar t292 = t291 - Scalar(1.773305954825462)*s4*t290;
+  const Scalar t293 = c23*t4;
+  const Scalar t294 = c23*t3;
+  const Scalar t295 = t3*t4;
+  const Scalar t296 = Scalar(1.0030106530801297)*t282 + t25;
+  const Scalar t297 = t279 - Scalar(21.27093596059113)*t296;
   // Link 5, outward
-  const Scalar t354 = s4*t41;
-  const Scalar t355 = -Scalar(11.995073891625616)*t354 - Scalar(21.27093596059113)*c4*t346;
-  const Scalar t356 = c5*t355 - s5*t353;
-  const Scalar t357 = t15*t18;
-  const Scalar t358 = (t15*t15);
-  const Scalar t359 = (t12*t12);
-  const Scalar t360 = t358 + t359;
-  const Scalar t361 = t12*t18;
-  const Scalar t362 = t361 - Scalar(1.092064283044724)*t348;
-  const Scalar t363 = t12*t15;
-  const Scalar t364 = t357 - Scalar(0.24142715559960357)*t356;
-  // Link 6, outward
-  const Scalar t365 = t18*t24;
-  const Scalar t366 = t18*t21;
+  const Scalar t298 = s4*t27;
+  const Scalar t299 = -Scalar(11.995073891625616)*t298 - Scalar(21.27093596059113)*c4*t290;
+  const Scalar t300 = c5*t299 - s5*t297;
+  const Scalar t301 = t10*t7;
+  const Scalar t302 = (t7*t7);
+  const Scalar t303 = (t4*t4);
+  const Scalar t304 = t302 + t303;
+  const Scalar t305 = t10*t4;
+  const Scalar t306 = t305 - Scalar(1.092064283044724)*t292;
+  const Scalar t307 = t4*t7;
+  const Scalar t308 = t301 - Scalar(0.24142715559960357)*t300;
   // Link 5, inward
-  const Scalar t367 = c6*t365 - Scalar(16.054)*t362 - s6*t366;
-  const Scalar t368 = c6*t366 + s6*t365 - Scalar(6.054)*t364;
-  const Scalar t369 = c5*t357;
-  const Scalar t370 = s5*t360 + t369;
-  const Scalar t371 = s5*t357;
-  const Scalar t372 = c5*t360 - t371;
+  const Scalar t309 = t305 - Scalar(16.054)*t306;
+  const Scalar t310 = t301 - Scalar(6.054)*t308;
+  const Scalar t311 = c5*t301;
+  const Scalar t312 = s5*t304 + t311;
+  const Scalar t313 = s5*t301;
+  const Scalar t314 = c5*t304 - t313;
   // Link 4, inward
-  const Scalar t373 = s5*t363;
-  const Scalar t374 = t349 - Scalar(0.25)*t373;
-  const Scalar t375 = Scalar(40)*t374 + c5*t367;
-  const Scalar t376 = Scalar(0.03076923076923077)*t368 + t350;
-  const Scalar t377 = c5*t363;
-  const Scalar t378 = Scalar(0.75)*t351 - t377;
-  const Scalar t379 = Scalar(0.1)*s5*t367 - t378;
-  const Scalar t380 = c4*t370 + s4*t361;
-  const Scalar t381 = c4*t361 - s4*t370;
+  const Scalar t315 = s5*t307;
+  const Scalar t316 = t293 - Scalar(0.25)*t315;
+  const Scalar t317 = Scalar(40)*t316 + c5*t309;
+  const Scalar t318 = Scalar(0.03076923076923077)*t310 + t294;
+  const Scalar t319 = c5*t307;
+  const Scalar t320 = Scalar(0.75)*t295 - t319;
+  const Scalar t321 = Scalar(0.1)*s5*t309 - t320;
+  const Scalar t322 = c4*t312 + s4*t305;
+  const Scalar t323 = c4*t305 - s4*t312;
   // Link 3, inward
-  const Scalar t382 = -Scalar(0.11349753694581281)*t380 - Scalar(33.962364532019706)*t337;
-  const Scalar t383 = t339 - Scalar(0.11349753694581281)*t372;
-  const Scalar t384 = t340 - Scalar(0.26516326530612244)*t381;
-  const Scalar t385 = Scalar(0.008503401360544218)*c4*t375 + t384
-      - Scalar(0.2763605442176871)*s4*t376;
-  const Scalar t386 = t341 - Scalar(0.012428571428571428)*t381;
-  const Scalar t387 = t386 - Scalar(0.08503401360544217)*t379;
-  const Scalar t388 = -Scalar(0.005477419906997975)*t372 - t344;
-  const Scalar t389 = t380 - Scalar(8.557202676441161)*t388;
-  const Scalar t390 = Scalar(0.03076923076923077)*s4*t375 + c4*t376
-      - Scalar(0.9594830769230769)*t389;
-  const Scalar t391 = c3*t382 + s3*t383;
-  const Scalar t392 = c3*t383 - s3*t382;
+  const Scalar t324 = -Scalar(0.11349753694581281)*t322 - Scalar(33.962364532019706)*t281;
+  const Scalar t325 = t283 - Scalar(0.11349753694581281)*t314;
+  const Scalar t326 = s4*t318;
+  const Scalar t327 = t284 - Scalar(0.2763605442176871)*t326;
+  const Scalar t328 = Scalar(0.008503401360544218)*c4*t317 + t327
+      - Scalar(0.26516326530612244)*t323;
+  const Scalar t329 = t285 - Scalar(0.012428571428571428)*t323;
+  const Scalar t330 = t329 - Scalar(0.08503401360544217)*t321;
+  const Scalar t331 = c4*t318;
+  const Scalar t332 = -Scalar(0.005477419906997975)*t314 - t288;
+  const Scalar t333 = t322 - Scalar(8.557202676441161)*t332;
+  const Scalar t334 = Scalar(0.03076923076923077)*s4*t317 + t331 - Scalar(0.9594830769230769)*t333;
+  const Scalar t335 = c3*t324 + s3*t325;
+  const Scalar t336 = c3*t325 - s3*t324;
   // Link 2, inward
-  const Scalar t393 = Scalar(0.18311922470137482)*t390 + t35 - Scalar(1.5434027777777777)*t392;
-  const Scalar t394 = c2*t391 + s2*t392;
-  const Scalar t395 = -c2*t27;
-  const Scalar t396 = s2*t29;
-  const Scalar t397 = t395 + t396;
-  const Scalar t398 = t397 - Scalar(0.006685390150147935)*t394;
-  const Scalar t399 = t33 - Scalar(0.7444827586206897)*t381;
-  const Scalar t400 = t391 - Scalar(0.7048026919547262)*t399;
-  const Scalar t401 = Scalar(0.5038318452380952)*t400 + c3*t387 - s3*t385;
-  const Scalar t402 = Scalar(1.4188368055555556)*t392 + t31;
-  const Scalar t403 = c3*t385 + s3*t387 - Scalar(0.3551020408163265)*t402;
-  const Scalar t404 = Scalar(196.47665072278912)*t398 + c2*t401 - s2*t403;
+  const Scalar t337 = Scalar(0.18311922470137482)*t334 + t21 - Scalar(1.5434027777777777)*t336;
+  const Scalar t338 = c2*t335 + s2*t336;
+  const Scalar t339 = -c2*t13;
+  const Scalar t340 = s2*t15;
+  const Scalar t341 = t339 + t340;
+  const Scalar t342 = t341 - Scalar(0.006685390150147935)*t338;
+  const Scalar t343 = t19 - Scalar(0.7444827586206897)*t323;
+  const Scalar t344 = t335 - Scalar(0.7048026919547262)*t343;
+  const Scalar t345 = Scalar(0.5038318452380952)*t344 + c3*t330 - s3*t328;
+  const Scalar t346 = Scalar(1.4188368055555556)*t336 + t17;
+  const Scalar t347 = c3*t328 + s3*t330 - Scalar(0.3551020408163265)*t346;
+  const Scalar t348 = Scalar(196.47665072278912)*t342 + c2*t345 - s2*t347;
   // Link 4, outward
-  const Scalar t405 = t11 - s4;
-  const Scalar t406 = c4 + t12;
-  const Scalar t407 = c23*c4;
-  const Scalar t408 = c23*s4;
-  const Scalar t409 = Scalar(0.04701250578971746) + t151 - Scalar(1.0030106530801297)*t345;
-  const Scalar t410 = c23*t406 - Scalar(0.1875)*t407;
-  const Scalar t411 = c23*t405;
-  const Scalar t412 = s23 - Scalar(0.1875)*t405*t406;
+  const Scalar t349 = t3 - s4;
+  const Scalar t350 = c4 + t4;
+  const Scalar t351 = c23*c4;
+  const Scalar t352 = c23*s4;
+  const Scalar t353 = Scalar(0.04701250578971746) + t132 - Scalar(1.0030106530801297)*t289;
+  const Scalar t354 = c23*t350 - Scalar(0.1875)*t351;
+  const Scalar t355 = c23*t349;
+  const Scalar t356 = s23 - Scalar(0.1875)*t349*t350;
   // Link 5, outward
-  const Scalar t413 = c5*t405 + t14;
-  const Scalar t414 = t16 - s5*t405;
-  const Scalar t415 = c5*t407 - s23*s5;
-  const Scalar t416 = Scalar(0.9969983837450935)*t152 + Scalar(1) + t338
-      - Scalar(0.04687139228815516)*t335;
-  const Scalar t417 = Scalar(0.04687139228815516)*t12 + t408;
-  const Scalar t418 = Scalar(0.49849919187254677)*c4*t409 + t417
-      - Scalar(0.10782729161856384)*s4*t153;
-  const Scalar t419 = t413*t414;
-  const Scalar t420 = t408 - t419;
-  const Scalar t421 = (t406*t406) + (t413*t413);
-  const Scalar t422 = t406*t414;
-  const Scalar t423 = t415 + t422;
-  const Scalar t424 = Scalar(0.04687139228815516)*t11 + t407;
-  const Scalar t425 = Scalar(0.5)*s5*t416 + c5*t418;
+  const Scalar t357 = c5*t349 + t5;
+  const Scalar t358 = t9 - s5*t349;
+  const Scalar t359 = c5*t351 - s23*s5;
+  const Scalar t360 = Scalar(0.9969983837450935)*t133 + Scalar(1) + t282
+      - Scalar(0.04687139228815516)*t279;
+  const Scalar t361 = Scalar(0.04687139228815516)*t4 + t352;
+  const Scalar t362 = Scalar(0.49849919187254677)*c4*t353 + t361
+      - Scalar(0.10782729161856384)*s4*t134;
+  const Scalar t363 = t357*t358;
+  const Scalar t364 = t352 - t363;
+  const Scalar t365 = (t350*t350) + (t357*t357);
+  const Scalar t366 = t350*t358;
+  const Scalar t367 = t359 + t366;
+  const Scalar t368 = Scalar(0.04687139228815516)*t3 + t351;
+  const Scalar t369 = Scalar(0.5)*s5*t360 + c5*t362;
   // Link 6, outward
-  const Scalar t426 = c6*t406 + s6*t413;
-  const Scalar t427 = t414*t426;
-  const Scalar t428 = c6*t413 - s6*t406;
-  const Scalar t429 = t414*t428;
-  const Scalar t430 = c5*s23 + s5*t407;
-  // Link 6, inward
-  const Scalar t431 = c6*t427 - s6*t429;
-  const Scalar t432 = c6*t429 + s6*t427;
+  const Scalar t370 = c5*s23 + s5*t351;
   // Link 5, inward
-  const Scalar t433 = t415 - Scalar(0.16518004625041294)*t431;
-  const Scalar t434 = Scalar(0.3771022798056559)*t433 + t422;
-  const Scalar t435 = Scalar(3.884788837672854)*t424 + t434 - Scalar(0.4188862588762925)*c4*t153
-      - Scalar(1.936564096175408)*s4*t409;
-  const Scalar t436 = Scalar(0.1)*t430 + t406*t413;
-  const Scalar t437 = Scalar(0.062289772019434406)*t432 + t408;
-  const Scalar t438 = t419 - Scalar(2.6518004625041294)*t437;
-  const Scalar t439 = Scalar(10.301684836471754)*t425 - t438;
-  const Scalar t440 = c5*t420 - s5*t421;
-  const Scalar t441 = c5*t421 + s5*t420;
+  const Scalar t371 = Scalar(2.4866204162537167)*t366 + t359;
+  const Scalar t372 = Scalar(0.3771022798056559)*t371 + Scalar(3.884788837672854)*t368
+      - Scalar(0.4188862588762925)*c4*t134 - Scalar(1.936564096175408)*s4*t353;
+  const Scalar t373 = Scalar(0.1)*t370 + t350*t357;
+  const Scalar t374 = t352 - Scalar(0.3148125077862215)*t363;
+  const Scalar t375 = Scalar(3.884788837672854)*t369 + t374;
+  const Scalar t376 = c5*t364 - s5*t365;
+  const Scalar t377 = c5*t365 + s5*t364;
   // Link 4, inward
-  const Scalar t442 = s5*t436;
-  const Scalar t443 = t410 - Scalar(0.25)*t442;
-  const Scalar t444 = c5*t435 - Scalar(2.4915908807773763)*t443;
-  const Scalar t445 = Scalar(0.1862769230769231)*t439 + t411;
-  const Scalar t446 = c5*t436;
-  const Scalar t447 = Scalar(4)*t412 + t446;
-  const Scalar t448 = t447 - Scalar(1.6054)*s5*t435;
-  const Scalar t449 = c4*t440 - s4*t423;
-  const Scalar t450 = c4*t423 + s4*t440;
+  const Scalar t378 = s5*t373;
+  const Scalar t379 = t354 - Scalar(0.25)*t378;
+  const Scalar t380 = c5*t372 - Scalar(2.4915908807773763)*t379;
+  const Scalar t381 = Scalar(0.49396923076923077)*t375 + t355;
+  const Scalar t382 = c5*t373;
+  const Scalar t383 = Scalar(4)*t356 + t382;
+  const Scalar t384 = t383 - Scalar(1.6054)*s5*t372;
+  const Scalar t385 = c4*t376 - s4*t367;
+  const Scalar t386 = c4*t367 + s4*t376;
   // Link 3, inward
-  const Scalar t451 = Scalar(0.003341862043757506)*t449 + Scalar(0.029444357416787054) - t337;
-  const Scalar t452 = Scalar(0.11349753694581281)*t441 + Scalar(33.962364532019706) - t339;
-  const Scalar t453 = Scalar(0.001670931021878753)*t450 + Scalar(0.029444357416787054)*s23 + c23;
-  const Scalar t454 = Scalar(0.03484244220149716)*s23 + c23;
-  const Scalar t455 = Scalar(491.19419511147026)*t454 + t450;
-  const Scalar t456 = t336 - Scalar(0.26516326530612244)*t455;
-  const Scalar t457 = Scalar(0.13651360544217686)*c4*t444 + Scalar(0.2763605442176871)*s4*t445
-      + Scalar(1) - Scalar(17.111320790816325)*t153 - t456;
-  const Scalar t458 = Scalar(0.6338150294297488)*s23 + c23;
-  const Scalar t459 = Scalar(365.1354166666667)*t458 + t450;
-  const Scalar t460 = Scalar(6.841817186644773)*t448 + t459 - Scalar(40.53819444444444)*t153
-      - Scalar(80.45977011494253)*t335;
-  const Scalar t461 = t441 - Scalar(21.334975369458128)*t449;
-  const Scalar t462 = Scalar(0.1217953933890491)*c4*t445 + Scalar(34.863751568876914)*t151
-      - Scalar(0.005477419906997975)*t461 - Scalar(0.06016317678362444)*s4*t444
-      - Scalar(1.0265407620840823)*t152 - t343;
-  const Scalar t463 = Scalar(33.962364532019706)*c3*t451 - s3*t452;
-  const Scalar t464 = Scalar(0.029444357416787054)*c3*t452 + s3*t451;
+  const Scalar t387 = Scalar(0.003341862043757506)*t385 + Scalar(0.029444357416787054) - t281;
+  const Scalar t388 = Scalar(0.11349753694581281)*t377 + Scalar(33.962364532019706) - t283;
+  const Scalar t389 = Scalar(0.001670931021878753)*t386 + Scalar(0.029444357416787054)*s23 + c23;
+  const Scalar t390 = Scalar(0.03484244220149716)*s23 + c23;
+  const Scalar t391 = Scalar(491.19419511147026)*t390 + t386;
+  const Scalar t392 = t280 - Scalar(0.26516326530612244)*t391;
+  const Scalar t393 = Scalar(0.13651360544217686)*c4*t380 + Scalar(0.2763605442176871)*s4*t381
+      + Scalar(1) - Scalar(17.111320790816325)*t134 - t392;
+  const Scalar t394 = Scalar(0.6338150294297488)*s23 + c23;
+  const Scalar t395 = Scalar(365.1354166666667)*t394 + t386;
+  const Scalar t396 = Scalar(6.841817186644773)*t384 + t395 - Scalar(40.53819444444444)*t134
+      - Scalar(80.45977011494253)*t279;
+  const Scalar t397 = t377 - Scalar(21.334975369458128)*t385;
+  const Scalar t398 = Scalar(0.1217953933890491)*c4*t381 + Scalar(34.863751568876914)*t132
+      - Scalar(0.005477419906997975)*t397 - Scalar(0.06016317678362444)*s4*t380
+      - Scalar(1.0265407620840823)*t133 - t287;
+  const Scalar t399 = Scalar(33.962364532019706)*c3*t387 - s3*t388;
+  const Scalar t400 = Scalar(0.029444357416787054)*c3*t388 + s3*t387;
   // Link 2, inward
-  const Scalar t465 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t464 - t29;
-  const Scalar t466 = Scalar(1) - Scalar(0.006685390150147935)*t463 - t27;
-  const Scalar t467 = c2*t466 - s2*t465;
-  const Scalar t468 = Scalar(0.0031844638521629355)*t463 + t453;
-  const Scalar t469 = Scalar(0.035)*c3*t460 + Scalar(2005.49281848659)*s2
-      + Scalar(693.3295204741379) + Scalar(8.5)*c2 - Scalar(2.8160919540229883)*s3*t457
-      - Scalar(445.54966594827584)*t468 - t32;
-  const Scalar t470 = Scalar(0.035)*s3*t460 + Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t457
-      + Scalar(8.5)*s2 + Scalar(87.55555555555556)*c2 - Scalar(48.187052801724136)*t464 - t30;
+  const Scalar t401 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t400 - t15;
+  const Scalar t402 = Scalar(1) - Scalar(0.006685390150147935)*t399 - t13;
+  const Scalar t403 = c2*t402 - s2*t401;
+  const Scalar t404 = Scalar(0.0031844638521629355)*t399 + t389;
+  const Scalar t405 = Scalar(0.035)*c3*t396 + Scalar(2005.49281848659)*s2
+      + Scalar(693.3295204741379) + Scalar(8.5)*c2 - Scalar(2.8160919540229883)*s3*t393
+      - Scalar(445.54966594827584)*t404 - t18;
+  const Scalar t406 = Scalar(0.035)*s3*t396 + Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t393
+      + Scalar(8.5)*s2 + Scalar(87.55555555555556)*c2 - Scalar(48.187052801724136)*t400 - t16;
   // Link 4, outward
-  const Scalar t471 = Scalar(0.04701250578971746) - t346;
+  const Scalar t407 = Scalar(0.04701250578971746) - t290;
   // Link 5, outward
-  const Scalar t472 = Scalar(21.334975369458128) - t353;
-  const Scalar t473 = Scalar(0.49849919187254677)*c4*t471 + t417 - Scalar(0.2811129069498961)*t354;
-  const Scalar t474 = Scalar(0.02343569614407758)*s5*t472 + c5*t473;
+  const Scalar t408 = Scalar(21.334975369458128) - t297;
+  const Scalar t409 = Scalar(0.49849919187254677)*c4*t407 + t361 - Scalar(0.2811129069498961)*t298;
+  const Scalar t410 = Scalar(0.02343569614407758)*s5*t408 + c5*t409;
   // Link 5, inward
-  const Scalar t475 = Scalar(3.884788837672854)*t424 + t434 - Scalar(1.092064283044724)*t347
-      - Scalar(1.936564096175408)*s4*t471;
-  const Scalar t476 = Scalar(10.301684836471754)*t474 - t438;
+  const Scalar t411 = Scalar(0.3771022798056559)*t371 + Scalar(3.884788837672854)*t368
+      - Scalar(1.092064283044724)*t291 - Scalar(1.936564096175408)*s4*t407;
+  const Scalar t412 = Scalar(3.884788837672854)*t410 + t374;
   // Link 4, inward
-  const Scalar t477 = c5*t475 - Scalar(2.4915908807773763)*t443;
-  const Scalar t478 = Scalar(0.1862769230769231)*t476 + t411;
-  const Scalar t479 = t447 - Scalar(1.6054)*s5*t475;
+  const Scalar t413 = c5*t411 - Scalar(2.4915908807773763)*t379;
+  const Scalar t414 = Scalar(0.49396923076923077)*t412 + t355;
+  const Scalar t415 = t383 - Scalar(1.6054)*s5*t411;
   // Link 3, inward
-  const Scalar t480 = Scalar(0.13651360544217686)*c4*t477 + Scalar(0.2763605442176871)*s4*t478
-      + Scalar(1) - Scalar(44.61034917091837)*t41 - t456;
-  const Scalar t481 = Scalar(0.012428571428571428)*t459 + Scalar(0.08503401360544217)*t479 - t341;
-  const Scalar t482 = Scalar(22.23590585659551)*c4*t478 - Scalar(10.983853311439518)*s4*t477
-      - Scalar(182.56770833333334)*t344 - t461;
+  const Scalar t416 = Scalar(0.13651360544217686)*c4*t413 + Scalar(0.2763605442176871)*s4*t414
+      + Scalar(1) - Scalar(44.61034917091837)*t27 - t392;
+  const Scalar t417 = Scalar(0.012428571428571428)*t395 + Scalar(0.08503401360544217)*t415 - t285;
+  const Scalar t418 = Scalar(22.23590585659551)*c4*t414 - Scalar(10.983853311439518)*s4*t413
+      - Scalar(182.56770833333334)*t288 - t397;
   // Link 2, inward
-  const Scalar t483 = Scalar(0.3551020408163265)*t33 + c3*t481 - Scalar(158.2155956632653)*t468
-      - s3*t480;
-  const Scalar t484 = Scalar(0.3551020408163265)*t31 + c3*t480 + s3*t481
-      - Scalar(17.111320790816325)*t464;
+  const Scalar t419 = Scalar(0.3551020408163265)*t19 + c3*t417 - Scalar(158.2155956632653)*t404
+      - s3*t416;
+  const Scalar t420 = Scalar(0.3551020408163265)*t17 + c3*t416 + s3*t417
+      - Scalar(17.111320790816325)*t400;
   // Link 4, outward
-  const Scalar t485 = Scalar(1) + c23;
+  const Scalar t421 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t486 = s5*t485 + t13;
-  const Scalar t487 = c5*t485 - t17;
-  const Scalar t488 = c5*t12;
-  const Scalar t489 = t486*t487;
-  const Scalar t490 = t11 - t489;
-  const Scalar t491 = (t486*t486) + t359;
-  const Scalar t492 = t12*t487;
-  const Scalar t493 = t492 - t488;
+  const Scalar t422 = s5*t421 + t6;
+  const Scalar t423 = c5*t421 - t8;
+  const Scalar t424 = c5*t4;
+  const Scalar t425 = t422*t423;
+  const Scalar t426 = t3 - t425;
+  const Scalar t427 = (t422*t422) + t303;
+  const Scalar t428 = t4*t423;
+  const Scalar t429 = t428 - t424;
   // Link 6, outward
-  const Scalar t494 = s6*t486 + t22;
-  const Scalar t495 = t487*t494;
-  const Scalar t496 = c6*t486 - t19;
-  const Scalar t497 = t487*t496;
-  const Scalar t498 = s5*t12;
+  const Scalar t430 = s5*t4;
   // Link 5, inward
-  const Scalar t499 = Scalar(17.532)*t348 + Scalar(6.054)*t488 + c6*t495 - Scalar(16.054)*t492
-      - s6*t497;
-  const Scalar t500 = t12*t486 - Scalar(0.1)*t498;
-  const Scalar t501 = Scalar(1.4616)*t356 + Scalar(16.054)*t11 + c6*t497 + s6*t495
-      - Scalar(6.054)*t489;
-  const Scalar t502 = c5*t490 - s5*t491;
-  const Scalar t503 = c5*t491 + s5*t490;
+  const Scalar t431 = t428 - Scalar(0.40215225189318454)*t424 - Scalar(1.1646074133120765)*t292;
+  const Scalar t432 = t4*t422 - Scalar(0.1)*t430;
+  const Scalar t433 = Scalar(0.09104273078360534)*t300 + t3 - Scalar(0.3148125077862215)*t425;
+  const Scalar t434 = c5*t426 - s5*t427;
+  const Scalar t435 = c5*t427 + s5*t426;
   // Link 4, inward
-  const Scalar t504 = Scalar(40)*t12*t485 + Scalar(7.5)*t12 + c5*t499 - Scalar(10)*s5*t500;
-  const Scalar t505 = Scalar(0.03076923076923077)*t501 + t11*t485;
-  const Scalar t506 = Scalar(0.1)*s5*t499 + c5*t500 - Scalar(0.75)*t351;
-  const Scalar t507 = c4*t502 - s4*t493;
-  const Scalar t508 = c4*t493 + s4*t502;
+  const Scalar t436 = Scalar(0.6642752756742394)*s5*t432 + c5*t431 - Scalar(0.49820645675567954)*t4
+      - Scalar(2.6571011026969575)*t4*t421;
+  const Scalar t437 = Scalar(0.49396923076923077)*t433 + t3*t421;
+  const Scalar t438 = c5*t432 - Scalar(0.75)*t295 - Scalar(1.5054)*s5*t431;
+  const Scalar t439 = c4*t434 - s4*t429;
+  const Scalar t440 = c4*t429 + s4*t434;
   // Link 3, inward
-  const Scalar t509 = Scalar(0.11349753694581281)*t507 - Scalar(33.962364532019706)*t337;
-  const Scalar t510 = t339 - Scalar(0.11349753694581281)*t503;
-  const Scalar t511 = Scalar(117.6)*t340 + c4*t504 - Scalar(31.1832)*t508 - Scalar(32.5)*s4*t505;
-  const Scalar t512 = t341 - Scalar(0.012428571428571428)*t508 - Scalar(0.08503401360544217)*t506;
-  const Scalar t513 = Scalar(0.03076923076923077)*s4*t504 + Scalar(0.9594830769230769)*t507
-      + c4*t505 - Scalar(0.04497230769230769)*t503 - Scalar(8.210491153846155)*t344;
-  const Scalar t514 = c3*t509 + s3*t510;
-  const Scalar t515 = c3*t510 - s3*t509;
+  const Scalar t441 = Scalar(0.11349753694581281)*t439 - Scalar(33.962364532019706)*t281;
+  const Scalar t442 = t283 - Scalar(0.11349753694581281)*t435;
+  const Scalar t443 = Scalar(2.071422877640494)*t440 + Scalar(2.158894645941278)*s4*t437 + c4*t436
+      - Scalar(7.811877241929055)*t284;
+  const Scalar t444 = t285 - Scalar(0.012428571428571428)*t440 - Scalar(0.08503401360544217)*t438;
+  const Scalar t445 = Scalar(0.9594830769230769)*t439 + c4*t437 - Scalar(0.04497230769230769)*t435
+      - Scalar(0.4632)*s4*t436 - Scalar(8.210491153846155)*t288;
+  const Scalar t446 = c3*t441 + s3*t442;
+  const Scalar t447 = c3*t442 - s3*t441;
   // Link 2, inward
-  const Scalar t516 = c2*t514 + s2*t515;
-  const Scalar t517 = t397 - Scalar(0.006685390150147935)*t516;
-  const Scalar t518 = Scalar(0.2643673469387755)*t508 + Scalar(0.5038318452380952)*t514 + c3*t512
-      - Scalar(0.008503401360544218)*s3*t511 - Scalar(0.3551020408163265)*t33;
-  const Scalar t519 = Scalar(117.6)*s3*t512 + c3*t511 - Scalar(41.76)*t31 - Scalar(59.250625)*t515;
+  const Scalar t448 = c2*t446 + s2*t447;
+  const Scalar t449 = t341 - Scalar(0.006685390150147935)*t448;
+  const Scalar t450 = Scalar(0.12801020408163266)*s3*t443 + Scalar(0.2643673469387755)*t440
+      + Scalar(0.5038318452380952)*t446 + c3*t444 - Scalar(0.3551020408163265)*t19;
+  const Scalar t451 = Scalar(2.774013551215624)*t17 + Scalar(3.9358725255745983)*t447 + c3*t443
+      - Scalar(7.811877241929055)*s3*t444;
   // Link 5, outward
-  const Scalar t520 = Scalar(1) + t12;
-  const Scalar t521 = (t520*t520) + t358;
-  const Scalar t522 = t18*t520;
-  const Scalar t523 = t18 + t522;
-  // Link 6, outward
-  const Scalar t524 = c6*t520 + t23;
-  const Scalar t525 = t18*t524;
-  const Scalar t526 = t20 - s6*t520;
-  const Scalar t527 = t18*t526;
+  const Scalar t452 = Scalar(1) + t4;
+  const Scalar t453 = (t452*t452) + t302;
+  const Scalar t454 = t10*t452;
+  const Scalar t455 = t10 + t454;
   // Link 5, inward
-  const Scalar t528 = Scalar(17.532)*t348 + c6*t525 - Scalar(16.054)*t522 - Scalar(6.054)*t18
-      - s6*t527;
-  const Scalar t529 = Scalar(10)*t15*t520 + t15;
-  const Scalar t530 = c6*t527 + s6*t525 - Scalar(6.054)*t364;
-  const Scalar t531 = s5*t521 + t369;
-  const Scalar t532 = c5*t521 - t371;
+  const Scalar t456 = Scalar(2.4866204162537167)*t454 + t10 - Scalar(2.89593657086224)*t292;
+  const Scalar t457 = Scalar(10)*t452*t7 + t7;
+  const Scalar t458 = s5*t453 + t311;
+  const Scalar t459 = c5*t453 - t313;
   // Link 4, inward
-  const Scalar t533 = Scalar(40)*t349 + c5*t528 - s5*t529;
-  const Scalar t534 = Scalar(0.03076923076923077)*t530 + t350;
-  const Scalar t535 = c5*t529 + s5*t528 - Scalar(7.5)*t351;
-  const Scalar t536 = c4*t531 + s4*t523;
-  const Scalar t537 = c4*t523 - s4*t531;
+  const Scalar t460 = Scalar(0.16518004625041294)*s5*t457 + c5*t456
+      - Scalar(6.607201850016518)*t293;
+  const Scalar t461 = c5*t457 - Scalar(6.054)*s5*t456 - Scalar(7.5)*t295;
+  const Scalar t462 = c4*t458 + s4*t455;
+  const Scalar t463 = c4*t455 - s4*t458;
   // Link 3, inward
-  const Scalar t538 = -Scalar(0.11349753694581281)*t536 - Scalar(33.962364532019706)*t337;
-  const Scalar t539 = t339 - Scalar(0.11349753694581281)*t532;
-  const Scalar t540 = Scalar(117.6)*t340 + c4*t533 - Scalar(31.1832)*t537 - Scalar(32.5)*s4*t534;
-  const Scalar t541 = t341 - Scalar(0.008503401360544218)*t535 - Scalar(0.012428571428571428)*t537;
-  const Scalar t542 = Scalar(0.03076923076923077)*s4*t533 + c4*t534
-      - Scalar(0.04497230769230769)*t532 - Scalar(0.9594830769230769)*t536
-      - Scalar(8.210491153846155)*t344;
-  const Scalar t543 = c3*t538 + s3*t539;
-  const Scalar t544 = c3*t539 - s3*t538;
+  const Scalar t464 = -Scalar(0.11349753694581281)*t462 - Scalar(33.962364532019706)*t281;
+  const Scalar t465 = t283 - Scalar(0.11349753694581281)*t459;
+  const Scalar t466 = Scalar(5.150842418235877)*t463 + c4*t460 - Scalar(19.425173439048564)*t327;
+  const Scalar t467 = t285 - Scalar(0.008503401360544218)*t461 - Scalar(0.012428571428571428)*t463;
+  const Scalar t468 = t331 - Scalar(0.04497230769230769)*t459 - Scalar(0.1862769230769231)*s4*t460
+      - Scalar(0.9594830769230769)*t462 - Scalar(8.210491153846155)*t288;
+  const Scalar t469 = c3*t464 + s3*t465;
+  const Scalar t470 = c3*t465 - s3*t464;
   // Link 2, inward
-  const Scalar t545 = c2*t543 + s2*t544;
-  const Scalar t546 = t397 - Scalar(0.006685390150147935)*t545;
-  const Scalar t547 = Scalar(0.2643673469387755)*t537 + Scalar(0.5038318452380952)*t543 + c3*t541
-      - Scalar(0.008503401360544218)*s3*t540 - Scalar(0.3551020408163265)*t33;
-  const Scalar t548 = Scalar(117.6)*s3*t541 + c3*t540 - Scalar(41.76)*t31 - Scalar(59.250625)*t544;
+  const Scalar t471 = c2*t469 + s2*t470;
+  const Scalar t472 = t341 - Scalar(0.006685390150147935)*t471;
+  const Scalar t473 = Scalar(0.051479591836734694)*s3*t466 + Scalar(0.2643673469387755)*t463
+      + Scalar(0.5038318452380952)*t469 + c3*t467 - Scalar(0.3551020408163265)*t19;
+  const Scalar t474 = Scalar(6.897918731417245)*t17 + Scalar(9.787020977865874)*t470 + c3*t466
+      - Scalar(19.425173439048564)*s3*t467;
   // Link 6, outward
-  const Scalar t549 = Scalar(1) + t18;
-  const Scalar t550 = t24*t549;
-  const Scalar t551 = t21*t549;
+  const Scalar t475 = Scalar(1) + t10;
   // Link 5, inward
-  const Scalar t552 = c6*t550 - Scalar(16.054)*t362 - s6*t551;
-  const Scalar t553 = c6*t551 + s6*t550 - Scalar(6.054)*t364;
+  const Scalar t476 = t4*t475 - Scalar(16.054)*t306;
+  const Scalar t477 = t475*t7 - Scalar(6.054)*t308;
   // Link 4, inward
-  const Scalar t554 = Scalar(40)*t374 + c5*t552;
-  const Scalar t555 = Scalar(0.03076923076923077)*t553 + t350;
-  const Scalar t556 = Scalar(0.1)*s5*t552 - t378;
+  const Scalar t478 = Scalar(40)*t316 + c5*t476;
+  const Scalar t479 = Scalar(0.03076923076923077)*t477 + t294;
+  const Scalar t480 = Scalar(0.1)*s5*t476 - t320;
   // Link 3, inward
-  const Scalar t557 = Scalar(117.6)*t384 + c4*t554 - Scalar(32.5)*s4*t555;
-  const Scalar t558 = t386 - Scalar(0.08503401360544217)*t556;
-  const Scalar t559 = Scalar(0.03076923076923077)*s4*t554 + c4*t555
-      - Scalar(0.9594830769230769)*t389;
+  const Scalar t481 = Scalar(117.6)*t284 + c4*t478 - Scalar(31.1832)*t323 - Scalar(32.5)*s4*t479;
+  const Scalar t482 = t329 - Scalar(0.08503401360544217)*t480;
+  const Scalar t483 = Scalar(0.03076923076923077)*s4*t478 + c4*t479
+      - Scalar(0.9594830769230769)*t333;
   // Link 2, inward
-  const Scalar t560 = Scalar(0.5038318452380952)*t400 + c3*t558
-      - Scalar(0.008503401360544218)*s3*t557;
-  const Scalar t561 = Scalar(117.6)*s3*t558 + c3*t557 - Scalar(41.76)*t402;
-  const Scalar t562 = c2*t469 - s2*t470;
-  const Scalar t563 = s2*t519 - t138;
-  const Scalar t564 = c2*t518 - t404;
-  const Scalar t565 = c2*t547 - t404;
-  const Scalar t566 = c2*t560 - t404;
-  const Scalar t567 = c2*t165 - s2*t166;
-  const Scalar t568 = c2*t211 - s2*t212;
-  const Scalar t569 = c2*t250 - s2*t251;
-  const Scalar t570 = c2*t264 - s2*t265;
-  const Scalar t571 = c2*t274 - t112;
-  const Scalar t572 = c2*t283 + t149 - s2*t284 - t112;
-  const Scalar t573 = c2*t292 - t112;
-  const Scalar t574 = s2*t326 - t138;
-  const Scalar t575 = c2*t333 - t149;
-  const Scalar t576 = t393 - t34;
-  const Scalar t577 = t35 - t393;
-  const Scalar t578 = t109 - t464;
-  const Scalar t579 = t88 - t242;
-  const Scalar t580 = t88 - t263;
-  const Scalar t581 = t109 - t205;
-  const Scalar t582 = t142 + t281;
-  const Scalar t583 = t109 - t244;
-  const Scalar t584 = t87 - t109;
-  const Scalar t585 = t133 - t310;
-  const Scalar t586 = t133 - t324;
-  const Scalar t587 = t142 - t332;
-  const Scalar t588 = t390 - t513;
-  const Scalar t589 = t390 - t542;
-  const Scalar t590 = t390 - t559;
-  const Scalar t591 = t85 - t242;
-  const Scalar t592 = t85 - t263;
-  const Scalar t593 = t107 - t130;
-  const Scalar t594 = t139 + t281;
-  const Scalar t595 = t130 - t310;
-  const Scalar t596 = t130 - t324;
-  const Scalar t597 = t139 - t332;
-  const Scalar t598 = t448 + t76 - t379;
-  const Scalar t599 = t105 + t479 - t379;
-  const Scalar t600 = t379 - t506;
-  const Scalar t601 = t379 - t556;
-  const Scalar t602 = t105 + t76;
-  const Scalar t603 = t76 - t195;
-  const Scalar t604 = t76 - t260;
-  const Scalar t605 = t105 - t270;
-  const Scalar t606 = t105 - t288;
-  const Scalar t607 = t124 - t321;
-  const Scalar t608 = t103 - t368;
-  const Scalar t609 = t118 + t368 - t501;
-  const Scalar t610 = t368 - t530;
-  const Scalar t611 = t368 - t553;
-  const Scalar t612 = t67 - t227;
-  const Scalar t613 = t67 - t258;
-  const Scalar t614 = t103 - t118;
-  const Scalar t615 = t118 - t301;
-  const Scalar t616 = t118 - t319;
-  const Scalar t617 = Scalar(0.7613113361183884)*t483 + t463;
-  const Scalar t618 = Scalar(0.022416323086121532)*t484 + t464;
-  const Scalar t619 = t311 - Scalar(0.6274241387177732)*t313;
-  const Scalar t620 = Scalar(1.2610084417065937)*t314 + t312;
-  const Scalar t621 = c2*t619 + s2*t620;
-  B[0] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t467 - Scalar(0.0016704)*t562
-      - Scalar(0.004704)*t404;
-  B[1] = Scalar(0.2098470825)*s2*t618 + Scalar(0.924226165)*t397 + Scalar(5.8464e-05)*t112
-      - Scalar(0.004704)*t404 - Scalar(0.0061788125)*c2*t617;
-  B[2] = Scalar(0.004704)*t564 + Scalar(0.924226165)*t517 - Scalar(4e-05)*t563;
-  B[3] = Scalar(0.004704)*t565 + Scalar(0.924226165)*t546 - Scalar(4e-05)*s2*t548
-      - Scalar(5.8464e-05)*t149;
-  B[4] = Scalar(0.004704)*t566 + Scalar(0.924226165)*t398 - Scalar(4e-05)*s2*t561;
-  B[5] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t164 + Scalar(5.8464e-05)*t112
-      - Scalar(0.00016)*t567;
-  B[6] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t209 + Scalar(4e-05)*t138
-      - Scalar(0.0004)*t568;
-  B[7] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t248 - Scalar(4e-05)*t569
-      - Scalar(5.8464e-05)*t149;
-  B[8] = Scalar(0.233911466)*t97 + Scalar(0.924226165)*t93 - Scalar(5.8464e-05)*t570;
-  B[9] = Scalar(0.004704)*s2*t275 + Scalar(4e-05)*t138 - Scalar(0.0061788125)*t208
-      - Scalar(5.8464e-05)*t571;
-  B[10] = -Scalar(0.0061788125)*t247 - Scalar(5.8464e-05)*t572;
-  B[11] = Scalar(0.004704)*s2*t293 - Scalar(0.0061788125)*t92 - Scalar(5.8464e-05)*t573;
-  B[12] = Scalar(0.00070128)*t621 + Scalar(4e-05)*t138 - Scalar(5.8464e-05)*t149;
-  B[13] = Scalar(0.00070128)*t134 + Scalar(5.8464e-05)*c2*t325 - Scalar(4e-05)*t574;
-  B[14] = Scalar(0.00070128)*t143 + Scalar(5.8464e-05)*t575 - Scalar(4e-05)*s2*t334;
-  B[15] = Scalar(0.0106736385)*t462 + Scalar(0.372123081)*t464 + Scalar(1.601861202)*t25
-      - Scalar(0.00024216)*t88 - Scalar(0.0070992)*t576;
-  B[16] = Scalar(0.0070992)*t577 + Scalar(5.8464e-05)*t482 - Scalar(0.372123081)*t578;
-  B[17] = Scalar(0.0013)*t513 + Scalar(0.0070992)*t577 - Scalar(0.010956925)*t515
-      - Scalar(4e-05)*t133;
-  B[18] = Scalar(0.0013)*t542 + Scalar(0.0070992)*t577 + Scalar(5.8464e-05)*t142
-      - Scalar(0.010956925)*t544;
-  B[19] = Scalar(0.0013)*t559 + Scalar(0.0070992)*t577 - Scalar(0.010956925)*t392;
-  B[20] = Scalar(1.488492324)*t87 - Scalar(0.00016)*t163 - Scalar(0.00024216)*t88
-      - Scalar(0.372123081)*t109;
-  B[21] = Scalar(0.372123081)*t205 - Scalar(0.00024216)*t88 - Scalar(0.0013)*t203
-      - Scalar(4e-05)*t133;
-  B[22] = Scalar(0.372123081)*t244 + Scalar(5.8464e-05)*t142 - Scalar(0.00024216)*t579;
-  B[23] = Scalar(0.372123081)*t87 - Scalar(0.00024216)*t580;
-  B[24] = -Scalar(0.0013)*t272 - Scalar(0.372123081)*t581 - Scalar(4e-05)*t133;
-  B[25] = Scalar(5.8464e-05)*t582 - Scalar(0.372123081)*t583;
-  B[26] = Scalar(0.00024216)*t290 + Scalar(0.372123081)*t584;
-  B[27] = Scalar(0.001243584)*t312 + Scalar(5.8464e-05)*t142 - Scalar(4e-05)*t585;
-  B[28] = Scalar(0.001243584)*t132 - Scalar(4e-05)*t586;
-  B[29] = Scalar(0.001243584)*t141 + Scalar(5.8464e-05)*t587;
-  B[30] = Scalar(0.0106736385)*t462 - Scalar(0.00024216)*t85 - Scalar(0.0013)*t390;
-  B[31] = Scalar(4e-05)*t107 + Scalar(5.8464e-05)*t482 - Scalar(0.0013)*t390;
-  B[32] = -Scalar(0.0013)*t588 - Scalar(4e-05)*t130;
-  B[33] = Scalar(5.8464e-05)*t139 - Scalar(0.0013)*t589;
-  B[34] = -Scalar(0.0013)*t590;
-  B[35] = Scalar(4e-05)*t107 - Scalar(0.00016)*t163 - Scalar(0.00024216)*t85;
-  B[36] = -Scalar(0.00024216)*t85 - Scalar(0.0013)*t203 - Scalar(4e-05)*t130;
-  B[37] = Scalar(5.8464e-05)*t139 - Scalar(0.00024216)*t591;
-  B[38] = -Scalar(0.00024216)*t592;
-  B[39] = Scalar(4e-05)*t593 - Scalar(0.0013)*t272;
-  B[40] = Scalar(4e-05)*t107 + Scalar(5.8464e-05)*t594;
-  B[41] = Scalar(0.00024216)*t290 + Scalar(4e-05)*t107;
-  B[42] = Scalar(5.8464e-05)*t139 - Scalar(4e-05)*t595;
-  B[43] = -Scalar(4e-05)*t596;
-  B[44] = Scalar(5.8464e-05)*t597;
-  B[45] = -Scalar(0.0004)*t598;
-  B[46] = -Scalar(0.0004)*t599;
-  B[47] = Scalar(0.0004)*t600 + Scalar(4e-05)*t124;
-  B[48] = Scalar(0.0004)*t379 - Scalar(4e-05)*t535;
-  B[49] = Scalar(0.0004)*t601;
-  B[50] = -Scalar(0.0004)*t602 - Scalar(0.0012)*t160;
-  B[51] = Scalar(4e-05)*t124 - Scalar(0.0004)*t603;
-  B[52] = Scalar(4e-05)*t234 - Scalar(0.0004)*t76;
-  B[53] = -Scalar(0.0004)*t604;
-  B[54] = Scalar(4e-05)*t124 - Scalar(0.0004)*t605;
-  B[55] = Scalar(5.8464e-05)*t279 - Scalar(0.0004)*t105;
-  B[56] = -Scalar(0.0004)*t606;
-  B[57] = Scalar(4e-05)*t124 - Scalar(0.00044)*t305;
-  B[58] = Scalar(4e-05)*t607;
-  B[59] = -Scalar(4e-05)*t329;
-  B[60] = Scalar(0.00024216)*t439 - Scalar(0.00024216)*t67 - Scalar(4e-05)*t368;
-  B[61] = Scalar(0.00024216)*t476 + Scalar(4e-05)*t608;
-  B[62] = -Scalar(4e-05)*t609;
-  B[63] = -Scalar(4e-05)*t610;
-  B[64] = -Scalar(4e-05)*t611;
-  B[65] = Scalar(4e-05)*t103 - Scalar(0.00016)*t158 - Scalar(0.00024216)*t67;
-  B[66] = -Scalar(0.00024216)*t186 - Scalar(0.00024216)*t67 - Scalar(4e-05)*t118;
-  B[67] = -Scalar(0.00024216)*t612;
-  B[68] = -Scalar(0.00024216)*t613;
-  B[69] = Scalar(4e-05)*t614 - Scalar(5.8464e-05)*t267;
-  B[70] = Scalar(0.00024216)*t277 + Scalar(4e-05)*t103;
-  B[71] = Scalar(0.00024216)*t286 + Scalar(4e-05)*t103;
-  B[72] = -Scalar(4e-05)*t615;
-  B[73] = -Scalar(4e-05)*t616;
+  const Scalar t484 = Scalar(0.5038318452380952)*t344 + c3*t482
+      - Scalar(0.008503401360544218)*s3*t481;
+  const Scalar t485 = Scalar(117.6)*s3*t482 + c3*t481 - Scalar(41.76)*t346;
+  const Scalar t486 = c2*t405 - s2*t406;
+  const Scalar t487 = c2*t450 - t348;
+  const Scalar t488 = c2*t473 - t348;
+  const Scalar t489 = c2*t484 - t348;
+  const Scalar t490 = c2*t146 - s2*t147;
+  const Scalar t491 = c2*t184 - s2*t185;
+  const Scalar t492 = c2*t215 - s2*t216;
+  const Scalar t493 = c2*t227 - s2*t228;
+  const Scalar t494 = c2*t237 + t119 - t94;
+  const Scalar t495 = c2*t245 + t130 - t94;
+  const Scalar t496 = c2*t254 - t94;
+  const Scalar t497 = t119 + t130;
+  const Scalar t498 = c2*t272 - t119;
+  const Scalar t499 = c2*t277 + s2*t278;
+  const Scalar t500 = t337 - t20;
+  const Scalar t501 = t21 - t337;
+  const Scalar t502 = t91 - t400;
+  const Scalar t503 = t68 - t110;
+  const Scalar t504 = t68 - t207;
+  const Scalar t505 = t91 - t178;
+  const Scalar t506 = t91 - t209;
+  const Scalar t507 = t67 - t91;
+  const Scalar t508 = t110 - t264;
+  const Scalar t509 = t110 - t271;
+  const Scalar t510 = t123 - t276;
+  const Scalar t511 = t334 - t445;
+  const Scalar t512 = t334 - t468;
+  const Scalar t513 = t334 - t483;
+  const Scalar t514 = t65 + t88;
+  const Scalar t515 = t65 - t107;
+  const Scalar t516 = t65 - t207;
+  const Scalar t517 = t88 - t107;
+  const Scalar t518 = t88 - t243;
+  const Scalar t519 = t107 - t264;
+  const Scalar t520 = t107 - t271;
+  const Scalar t521 = t120 - t276;
+  const Scalar t522 = t384 + t54 - t321;
+  const Scalar t523 = t415 + t85 - t321;
+  const Scalar t524 = t321 - t438;
+  const Scalar t525 = t321 - t480;
+  const Scalar t526 = t54 + t85;
+  const Scalar t527 = t54 - t168;
+  const Scalar t528 = t54 - t223;
+  const Scalar t529 = t85 - Scalar(0.14616)*t233;
+  const Scalar t530 = t85 - t250;
+  const Scalar t531 = t45 - t310;
+  const Scalar t532 = t83 - t310;
+  const Scalar t533 = t310 - Scalar(5.054)*t95;
+  const Scalar t534 = t310 - t477;
+  const Scalar t535 = t45 + t83;
+  const Scalar t536 = Scalar(5.054)*t95 + t45;
+  const Scalar t537 = Scalar(5.054)*t95 + t83;
+  const Scalar t538 = -Scalar(5.054)*t95 - t269;
+  const Scalar t539 = Scalar(6.054)*t226 + t65;
+  const Scalar t540 = Scalar(0.7613113361183884)*t419 + t399;
+  const Scalar t541 = Scalar(0.022416323086121532)*t420 + t400;
+  const Scalar t542 = Scalar(0.5765457449235684)*t267 + t265;
+  const Scalar t543 = Scalar(1.2039698836413415)*t268 + t266;
+  const Scalar t544 = c2*t542 + s2*t543;
+  B[0] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t403 - Scalar(0.0016704)*t486
+      - Scalar(0.004704)*t348;
+  B[1] = Scalar(0.2098470825)*s2*t541 + Scalar(0.924226165)*t341 + Scalar(5.8464e-05)*t94
+      - Scalar(0.004704)*t348 - Scalar(0.0061788125)*c2*t540;
+  B[2] = Scalar(0.00060216)*s2*t451 + Scalar(0.004704)*t487 + Scalar(0.924226165)*t449
+      - Scalar(5.8464e-05)*t119;
+  B[3] = Scalar(0.00024216)*s2*t474 + Scalar(0.004704)*t488 + Scalar(0.924226165)*t472
+      - Scalar(5.8464e-05)*t130;
+  B[4] = Scalar(0.004704)*t489 + Scalar(0.924226165)*t342 - Scalar(4e-05)*s2*t485;
+  B[5] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t145 + Scalar(5.8464e-05)*t94
+      - Scalar(0.000233856)*t490;
+  B[6] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t182 - Scalar(0.0004)*t491
+      - Scalar(5.8464e-05)*t119;
+  B[7] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t213 - Scalar(4e-05)*t492
+      - Scalar(5.8464e-05)*t130;
+  B[8] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t73 - Scalar(5.8464e-05)*t493;
+  B[9] = Scalar(0.004704)*s2*t238 - Scalar(0.0061788125)*t181 - Scalar(5.8464e-05)*t494;
+  B[10] = Scalar(4e-05)*s2*t246 - Scalar(0.0061788125)*t212 - Scalar(5.8464e-05)*t495;
+  B[11] = Scalar(0.004704)*s2*t255 - Scalar(0.0061788125)*t72 - Scalar(5.8464e-05)*t496;
+  B[12] = Scalar(0.00070128)*t544 - Scalar(5.8464e-05)*t497;
+  B[13] = Scalar(0.00070128)*t111 + Scalar(4e-05)*s2*t273 + Scalar(5.8464e-05)*t498;
+  B[14] = Scalar(0.00070128)*t124 - Scalar(4e-05)*t499 - Scalar(5.8464e-05)*t130;
+  B[15] = Scalar(0.0106736385)*t398 + Scalar(0.372123081)*t400 + Scalar(1.601861202)*t11
+      + Scalar(4e-05)*t68 - Scalar(0.0070992)*t500;
+  B[16] = Scalar(0.0070992)*t501 + Scalar(5.8464e-05)*t418 - Scalar(0.372123081)*t502;
+  B[17] = Scalar(0.0013)*t445 + Scalar(0.0070992)*t501 - Scalar(0.010956925)*t447
+      - Scalar(4e-05)*t110;
+  B[18] = Scalar(0.0013)*t468 + Scalar(0.0070992)*t501 + Scalar(5.8464e-05)*t123
+      - Scalar(0.010956925)*t470;
+  B[19] = Scalar(0.0013)*t483 + Scalar(0.0070992)*t501 - Scalar(0.010956925)*t336;
+  B[20] = Scalar(0.00080864)*t144 + Scalar(1.488492324)*t67 + Scalar(4e-05)*t68
+      - Scalar(0.372123081)*t91;
+  B[21] = Scalar(0.372123081)*t178 + Scalar(4e-05)*t503 - Scalar(0.0013)*t176;
+  B[22] = Scalar(0.372123081)*t209 + Scalar(4e-05)*t504 + Scalar(5.8464e-05)*t123;
+  B[23] = Scalar(4e-05)*t539;
+  B[24] = -Scalar(0.0013)*t235 - Scalar(0.372123081)*t505 - Scalar(4e-05)*t110;
+  B[25] = Scalar(5.8464e-05)*t123 - Scalar(0.372123081)*t506 - Scalar(4e-05)*t243;
+  B[26] = Scalar(0.00024216)*t252 + Scalar(0.372123081)*t507;
+  B[27] = Scalar(0.001243584)*t266 + Scalar(5.8464e-05)*t123 - Scalar(4e-05)*t508;
+  B[28] = Scalar(0.001243584)*t109 - Scalar(4e-05)*t509;
+  B[29] = Scalar(0.001243584)*t122 + Scalar(5.8464e-05)*t510;
+  B[30] = Scalar(0.0106736385)*t398 + Scalar(4e-05)*t65 - Scalar(0.0013)*t334;
+  B[31] = Scalar(4e-05)*t88 + Scalar(5.8464e-05)*t418 - Scalar(0.0013)*t334;
+  B[32] = -Scalar(0.0013)*t511 - Scalar(4e-05)*t107;
+  B[33] = Scalar(5.8464e-05)*t120 - Scalar(0.0013)*t512;
+  B[34] = -Scalar(0.0013)*t513;
+  B[35] = Scalar(0.00080864)*t144 + Scalar(4e-05)*t514;
+  B[36] = Scalar(4e-05)*t515 - Scalar(0.0013)*t176;
+  B[37] = Scalar(4e-05)*t516 + Scalar(5.8464e-05)*t120;
+  B[38] = Scalar(4e-05)*t539;
+  B[39] = Scalar(4e-05)*t517 - Scalar(0.0013)*t235;
+  B[40] = Scalar(4e-05)*t518 + Scalar(5.8464e-05)*t120;
+  B[41] = Scalar(0.00024216)*t252 + Scalar(4e-05)*t88;
+  B[42] = Scalar(5.8464e-05)*t120 - Scalar(4e-05)*t519;
+  B[43] = -Scalar(4e-05)*t520;
+  B[44] = Scalar(5.8464e-05)*t521;
+  B[45] = -Scalar(0.0004)*t522;
+  B[46] = -Scalar(0.0004)*t523;
+  B[47] = Scalar(0.0004)*t524;
+  B[48] = Scalar(0.0004)*t321 - Scalar(4e-05)*t461;
+  B[49] = Scalar(0.0004)*t525;
+  B[50] = -Scalar(0.0004)*t526 - Scalar(0.0012)*t141;
+  B[51] = -Scalar(0.0004)*t527;
+  B[52] = Scalar(4e-05)*t199 - Scalar(0.0004)*t54;
+  B[53] = -Scalar(0.0004)*t528;
+  B[54] = -Scalar(0.0004)*t529;
+  B[55] = Scalar(5.8464e-05)*t241 - Scalar(0.0004)*t85;
+  B[56] = -Scalar(0.0004)*t530;
+  B[57] = Scalar(0.00040432)*t95;
+  B[58] = Scalar(0);
+  B[59] = -Scalar(4e-05)*s5;
+  B[60] = Scalar(0.00064216)*t375 + Scalar(4e-05)*t531;
+  B[61] = Scalar(0.00064216)*t412 + Scalar(4e-05)*t532;
+  B[62] = Scalar(0.00064216)*t433 - Scalar(4e-05)*t533;
+  B[63] = Scalar(0);
+  B[64] = -Scalar(4e-05)*t534;
+  B[65] = Scalar(0.00080864)*t139 + Scalar(4e-05)*t535;
+  B[66] = Scalar(4e-05)*t536 - Scalar(0.00064216)*t159;
+  B[67] = Scalar(0);
+  B[68] = Scalar(0.00024216)*t221 + Scalar(4e-05)*t45;
+  B[69] = Scalar(4e-05)*t537 - Scalar(0.00064216)*t230;
+  B[70] = Scalar(0);
+  B[71] = Scalar(0.00024216)*t248 + Scalar(4e-05)*t83;
+  B[72] = Scalar(0);
+  B[73] = -Scalar(4e-05)*t538;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t430;
-  B[76] = -Scalar(4e-05)*t430;
-  B[77] = Scalar(4e-05)*t498;
-  B[78] = -Scalar(4e-05)*t15;
+  B[75] = -Scalar(4e-05)*t370;
+  B[76] = -Scalar(4e-05)*t370;
+  B[77] = Scalar(4e-05)*t430;
+  B[78] = -Scalar(4e-05)*t7;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t10;
+  B[81] = Scalar(4e-05)*t2;
   B[82] = Scalar(4e-05)*t0;
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t10;
+  B[84] = Scalar(4e-05)*t2;
   B[85] = Scalar(4e-05)*t0;
   B[86] = Scalar(0);
   B[87] = -Scalar(4e-05)*s5;
@@ -2556,25 +2340,24 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1179 mul, 788 add, 0 div, 12 sin/cos, 0 sqrt.
+// 1035 mul, 709 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
       Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
+  Scalar sines[5], cosines[5];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
+  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   craig_coriolis(x, B);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 312 mul, 172 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 280 mul, 154 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2585,8 +2368,6 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 5, outward
@@ -2617,193 +2398,171 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t18 = c3*s4 - Scalar(0.04701250578971746)*s4;
   const Scalar t19 = c4*t0;
   const Scalar t20 = c5*t14 - Scalar(1.0030106530801297)*s5 - s3*s5;
-  // Link 6, outward
-  const Scalar t21 = c4*c6 - s6*t0;
-  const Scalar t22 = t1*t21;
-  const Scalar t23 = c4*s6 + c6*t0;
-  const Scalar t24 = t1*t23;
-  // Link 6, inward
-  const Scalar t25 = c6*t22 + s6*t24;
-  const Scalar t26 = c6*t24 - s6*t22;
   // Link 5, inward
-  const Scalar t27 = Scalar(0.062289772019434406)*t25 - t17;
-  const Scalar t28 = Scalar(1.936564096175408)*t18 - t27;
-  const Scalar t29 = Scalar(0.16518004625041294)*t26 - t15;
-  const Scalar t30 = -Scalar(5.1353815659068385)*t20 - t29;
-  const Scalar t31 = c5*t15 - s5*t16;
-  const Scalar t32 = c5*t16 + s5*t15;
-  const Scalar t33 = s5*t19;
-  const Scalar t34 = c5*t28 - Scalar(0.6228977201943441)*t33;
+  const Scalar t21 = Scalar(0.9377102279805656)*t17 + Scalar(1.936564096175408)*t18;
+  const Scalar t22 = Scalar(0.8348199537495871)*t15 - Scalar(5.1353815659068385)*t20;
+  const Scalar t23 = c5*t15 - s5*t16;
+  const Scalar t24 = c5*t16 + s5*t15;
+  const Scalar t25 = s5*t19;
+  const Scalar t26 = c5*t21 - Scalar(0.6228977201943441)*t25;
   // Link 4, inward
-  const Scalar t35 = c5*t19;
-  const Scalar t36 = t13 - Scalar(1.3333333333333333)*t35;
-  const Scalar t37 = Scalar(1.6054)*s5*t28 - Scalar(0.75)*t36;
-  const Scalar t38 = c4*t31 - s4*t17;
-  const Scalar t39 = c4*t17 + s4*t31;
-  const Scalar t40 = t37 - Scalar(0.14616)*t39;
+  const Scalar t27 = c5*t19;
+  const Scalar t28 = t13 - Scalar(1.3333333333333333)*t27;
+  const Scalar t29 = Scalar(1.6054)*s5*t21 - Scalar(0.75)*t28;
+  const Scalar t30 = c4*t23 - s4*t17;
+  const Scalar t31 = c4*t17 + s4*t23;
+  const Scalar t32 = t29 - Scalar(0.14616)*t31;
   // Link 3, inward
-  const Scalar t41 = Scalar(0.11349753694581281)*t38 + Scalar(1);
-  const Scalar t42 = Scalar(0.003341862043757506)*t32 + Scalar(1);
-  const Scalar t43 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t34
-      + Scalar(5.150842418235877)*t39 + s4*t30;
-  const Scalar t44 = t32 - Scalar(21.334975369458128)*t38;
-  const Scalar t45 = Scalar(0.0001571093086805868)*t44 + Scalar(0.0017256656004092366)*s4*t34
-      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t30;
-  const Scalar t46 = c3*t41 - Scalar(33.962364532019706)*s3*t42;
-  const Scalar t47 = Scalar(0.029444357416787054)*s3*t41 + c3*t42;
+  const Scalar t33 = Scalar(0.11349753694581281)*t30 + Scalar(1);
+  const Scalar t34 = Scalar(0.003341862043757506)*t24 + Scalar(1);
+  const Scalar t35 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t26
+      + Scalar(5.150842418235877)*t31 + s4*t22;
+  const Scalar t36 = t24 - Scalar(21.334975369458128)*t30;
+  const Scalar t37 = Scalar(0.0001571093086805868)*t36 + Scalar(0.0017256656004092366)*s4*t26
+      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t22;
+  const Scalar t38 = c3*t33 - Scalar(33.962364532019706)*s3*t34;
+  const Scalar t39 = Scalar(0.029444357416787054)*s3*t33 + c3*t34;
   // Link 2, inward
-  const Scalar t48 = c2*t46;
-  const Scalar t49 = s2*t47;
-  const Scalar t50 = t48 - Scalar(33.962364532019706)*t49;
-  const Scalar t51 = c2 - Scalar(0.006685390150147935)*t50 - Scalar(0.027505605189180073)*s2;
-  const Scalar t52 = Scalar(1.9058021010241366)*t46 + t39;
-  const Scalar t53 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t40
-      - Scalar(5.1353815659068385)*t52 - s3*t43;
-  const Scalar t54 = Scalar(6.897918731417245) + c3*t43 - Scalar(1.6518004625041296)*s3*t40
-      - Scalar(332.39037413280477)*t47;
+  const Scalar t40 = c2*t38;
+  const Scalar t41 = s2*t39;
+  const Scalar t42 = t40 - Scalar(33.962364532019706)*t41;
+  const Scalar t43 = c2 - Scalar(0.006685390150147935)*t42 - Scalar(0.027505605189180073)*s2;
+  const Scalar t44 = Scalar(1.9058021010241366)*t38 + t31;
+  const Scalar t45 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t32
+      - Scalar(5.1353815659068385)*t44 - s3*t35;
+  const Scalar t46 = Scalar(6.897918731417245) + c3*t35 - Scalar(1.6518004625041296)*s3*t32
+      - Scalar(332.39037413280477)*t39;
   // Link 5, outward
-  const Scalar t55 = Scalar(21.334975369458128)*s5 + c4*c5;
+  const Scalar t47 = Scalar(21.334975369458128)*s5 + c4*c5;
   // Link 5, inward
-  const Scalar t56 = -Scalar(0.09104273078360534)*s4 - t27;
-  const Scalar t57 = Scalar(0.24142715559960357)*t55 - t29;
-  const Scalar t58 = c5*t56 - Scalar(0.6228977201943441)*t33;
+  const Scalar t48 = Scalar(0.9377102279805656)*t17 - Scalar(0.09104273078360534)*s4;
+  const Scalar t49 = Scalar(0.24142715559960357)*t47 + Scalar(0.8348199537495871)*t15;
+  const Scalar t50 = c5*t48 - Scalar(0.6228977201943441)*t25;
   // Link 4, inward
-  const Scalar t59 = Scalar(2.1405333333333334)*s5*t56 - t36;
-  const Scalar t60 = t39 - Scalar(5.1313628899835795)*t59;
-  const Scalar t61 = c4*t57 - Scalar(0.24142715559960357)*t44 - Scalar(2.6518004625041294)*s4*t58;
+  const Scalar t51 = Scalar(2.1405333333333334)*s5*t48 - t28;
+  const Scalar t52 = t31 - Scalar(5.1313628899835795)*t51;
+  const Scalar t53 = c4*t49 - Scalar(0.24142715559960357)*t36 - Scalar(2.6518004625041294)*s4*t50;
   // Link 3, inward
-  const Scalar t62 = Scalar(0.051479591836734694)*s4*t57 + Scalar(0.13651360544217686)*c4*t58
-      + Scalar(0.26516326530612244)*t39 + Scalar(1);
+  const Scalar t54 = Scalar(0.051479591836734694)*s4*t49 + Scalar(0.13651360544217686)*c4*t50
+      + Scalar(0.26516326530612244)*t31 + Scalar(1);
   // Link 2, inward
-  const Scalar t63 = c3*t60 - Scalar(21.27093596059113)*t52 - Scalar(80.45977011494253)*s3*t62;
-  const Scalar t64 = Scalar(0.012428571428571428)*s3*t60 + c3*t62 - Scalar(17.111320790816325)*t47;
-  const Scalar t65 = c5*s5;
+  const Scalar t55 = c3*t52 - Scalar(21.27093596059113)*t44 - Scalar(80.45977011494253)*s3*t54;
+  const Scalar t56 = Scalar(0.012428571428571428)*s3*t52 + c3*t54 - Scalar(17.111320790816325)*t39;
   // Link 5, outward
-  const Scalar t66 = (s5*s5);
-  // Link 6, outward
-  const Scalar t67 = s6*t65;
-  const Scalar t68 = c6*t65;
-  // Link 6, inward
-  const Scalar t69 = c6*t67 - s6*t68;
+  const Scalar t57 = c5*s5;
+  const Scalar t58 = (s5*s5);
   // Link 5, inward
-  const Scalar t70 = Scalar(6.054)*t65 - c6*t68 - s6*t67;
-  const Scalar t71 = c5*t65 + s5*t66;
-  const Scalar t72 = c5*t66 - s5*t65;
-  const Scalar t73 = c5*t69;
-  const Scalar t74 = s5*t69;
+  const Scalar t59 = c5*t57 + s5*t58;
+  const Scalar t60 = c5*t58 - s5*t57;
   // Link 4, inward
-  const Scalar t75 = c4*t71;
-  const Scalar t76 = s4*t71;
-  const Scalar t77 = Scalar(31.1832)*t76 + c4*t73 + s4*t70;
-  const Scalar t78 = t74 - Scalar(1.4616)*t76;
-  const Scalar t79 = Scalar(1.4616)*t72 + Scalar(31.1832)*t75 + c4*t70 - s4*t73;
+  const Scalar t61 = c4*t59;
+  const Scalar t62 = s4*t59;
+  const Scalar t63 = Scalar(6.170003957261575)*t62 + s4*t57;
+  const Scalar t64 = Scalar(0.28919667590027703)*t60 + Scalar(6.170003957261575)*t61 + c4*t57;
   // Link 3, inward
-  const Scalar t80 = c3*t75 + s3*t72;
-  const Scalar t81 = c3*t72 - s3*t75;
+  const Scalar t65 = c3*t61 + s3*t60;
+  const Scalar t66 = c3*t60 - s3*t61;
   // Link 2, inward
-  const Scalar t82 = c2*t80 + s2*t81;
-  const Scalar t83 = Scalar(31.0896)*t76 + Scalar(6.7248)*t80 + c3*t78 + s3*t77;
-  const Scalar t84 = Scalar(6.7248)*t81 + c3*t77 - s3*t78;
+  const Scalar t67 = c3*t62 - Scalar(21.27093596059113)*t62 - Scalar(3.4578544061302683)*s3*t63
+      - Scalar(4.600985221674877)*t65;
+  const Scalar t68 = Scalar(0.28919667590027703)*s3*t62 + Scalar(1.3305896319746735)*t66 + c3*t63;
   // Link 4, inward
-  const Scalar t85 = Scalar(21.334975369458128)*t2 + c5;
+  const Scalar t69 = Scalar(21.334975369458128)*t2 + c5;
   // Link 3, inward
-  const Scalar t86 = c3*t2 + c5*s3;
-  const Scalar t87 = c3*c5 - s3*t2;
+  const Scalar t70 = c3*t2 + c5*s3;
+  const Scalar t71 = c3*c5 - s3*t2;
   // Link 2, inward
-  const Scalar t88 = c3*t1;
-  const Scalar t89 = s3*t1;
-  const Scalar t90 = t88 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t89
-      - Scalar(4.600985221674877)*t86;
-  const Scalar t91 = Scalar(0.04687139228815516)*t89 + Scalar(0.2156545832371277)*t87 + t88;
+  const Scalar t72 = c3*t1;
+  const Scalar t73 = s3*t1;
+  const Scalar t74 = t72 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t73
+      - Scalar(4.600985221674877)*t70;
+  const Scalar t75 = Scalar(0.04687139228815516)*t73 + Scalar(0.2156545832371277)*t71 + t72;
   // Link 4, outward
-  const Scalar t92 = c23*s23;
-  const Scalar t93 = (c23*c23);
-  const Scalar t94 = t93 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t92;
+  const Scalar t76 = c23*s23;
+  const Scalar t77 = (c23*c23);
+  const Scalar t78 = t77 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t76;
   // Link 5, outward
-  const Scalar t95 = (s23*s23);
-  const Scalar t96 = t92 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t95;
-  const Scalar t97 = c4*t94 - Scalar(4.600985221674877)*s4*t12;
-  const Scalar t98 = t5*t6;
-  const Scalar t99 = (t4*t4) + (t5*t5);
-  const Scalar t100 = t4*t6;
-  const Scalar t101 = Scalar(4.600985221674877)*c4*t12 + s4*t94;
-  const Scalar t102 = t4*t5;
-  const Scalar t103 = c5*t97 - s5*t96;
-  // Link 6, outward
-  const Scalar t104 = c6*t4 + s6*t5;
-  const Scalar t105 = t104*t6;
-  const Scalar t106 = c6*t5 - s6*t4;
-  const Scalar t107 = t106*t6;
+  const Scalar t79 = (s23*s23);
+  const Scalar t80 = t76 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t79;
+  const Scalar t81 = c4*t78 - Scalar(4.600985221674877)*s4*t12;
+  const Scalar t82 = t5*t6;
+  const Scalar t83 = (t4*t4) + (t5*t5);
+  const Scalar t84 = t4*t6;
+  const Scalar t85 = Scalar(4.600985221674877)*c4*t12 + s4*t78;
+  const Scalar t86 = t4*t5;
+  const Scalar t87 = c5*t81 - s5*t80;
   // Link 5, inward
-  const Scalar t108 = Scalar(1.4616)*t101 + c6*t105 - Scalar(16.054)*t100 - s6*t107;
-  const Scalar t109 = Scalar(1.4616)*t103 + c6*t107 + s6*t105 - Scalar(6.054)*t98;
-  const Scalar t110 = c5*t98 + s5*t99;
-  const Scalar t111 = c5*t99 - s5*t98;
+  const Scalar t88 = t84 - Scalar(0.09709047429254683)*t85;
+  const Scalar t89 = t82 - Scalar(0.28919667590027703)*t87;
+  const Scalar t90 = c5*t82 + s5*t83;
+  const Scalar t91 = c5*t83 - s5*t82;
   // Link 4, inward
-  const Scalar t112 = Scalar(0.025)*c5*t108 + c23*t4 - Scalar(0.25)*s5*t102;
-  const Scalar t113 = Scalar(0.03076923076923077)*t109 + c23*t3;
-  const Scalar t114 = Scalar(0.1)*s5*t108 + c5*t102 - Scalar(0.75)*t3*t4;
-  const Scalar t115 = c4*t110 + s4*t100;
-  const Scalar t116 = c4*t100 - s4*t110;
+  const Scalar t92 = c23*t4 - Scalar(0.25)*s5*t86 - Scalar(0.37635)*c5*t88;
+  const Scalar t93 = c23*t3 - Scalar(0.15550769230769232)*t89;
+  const Scalar t94 = c5*t86 - Scalar(0.75)*t3*t4 - Scalar(1.5054)*s5*t88;
+  const Scalar t95 = c4*t90 + s4*t84;
+  const Scalar t96 = c4*t84 - s4*t90;
   // Link 3, inward
-  const Scalar t117 = t93 - Scalar(0.11349753694581281)*t115 - Scalar(33.962364532019706)*t92;
-  const Scalar t118 = t92 - Scalar(0.11349753694581281)*t111 - Scalar(33.962364532019706)*t95;
-  const Scalar t119 = Scalar(0.3401360544217687)*c4*t112 + Scalar(17.111320790816325)*t12 + t93
-      - Scalar(0.26516326530612244)*t116 - Scalar(0.2763605442176871)*s4*t113;
-  const Scalar t120 = Scalar(0.5038318452380952)*t12 + t92 - Scalar(0.012428571428571428)*t116
-      - Scalar(0.08503401360544217)*t114;
-  const Scalar t121 = Scalar(0.1217953933890491)*c4*t113 + Scalar(0.14990202263267582)*s4*t112 + t93
-      - Scalar(0.005477419906997975)*t111 - Scalar(0.11686061880398142)*t115
-      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t92
-      - Scalar(34.863751568876914)*t9 - t95;
-  const Scalar t122 = c3*t117 + s3*t118;
-  const Scalar t123 = c3*t118 - s3*t117;
+  const Scalar t97 = t77 - Scalar(0.11349753694581281)*t95 - Scalar(33.962364532019706)*t76;
+  const Scalar t98 = t76 - Scalar(0.11349753694581281)*t91 - Scalar(33.962364532019706)*t79;
+  const Scalar t99 = Scalar(0.3401360544217687)*c4*t92 + Scalar(17.111320790816325)*t12 + t77
+      - Scalar(0.26516326530612244)*t96 - Scalar(0.2763605442176871)*s4*t93;
+  const Scalar t100 = Scalar(0.5038318452380952)*t12 + t76 - Scalar(0.012428571428571428)*t96
+      - Scalar(0.08503401360544217)*t94;
+  const Scalar t101 = Scalar(0.1217953933890491)*c4*t93 + Scalar(0.14990202263267582)*s4*t92 + t77
+      - Scalar(0.005477419906997975)*t91 - Scalar(0.11686061880398142)*t95
+      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t76
+      - Scalar(34.863751568876914)*t9 - t79;
+  const Scalar t102 = c3*t97 + s3*t98;
+  const Scalar t103 = c3*t98 - s3*t97;
   // Link 2, inward
-  const Scalar t124 = t8 - Scalar(0.006685390150147935)*t123 - Scalar(0.027505605189180073)*t11;
-  const Scalar t125 = t7 - Scalar(0.006685390150147935)*t122 - Scalar(0.027505605189180073)*t8;
-  const Scalar t126 = c2*t125 + s2*t124;
-  const Scalar t127 = Scalar(196.47665072278912) + s3*t119 - Scalar(0.2643673469387755)*t116
-      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t122
-      - Scalar(49.72607695578231)*t11 - c3*t120;
-  const Scalar t128 = Scalar(0.5038318452380952)*t123 + Scalar(5.404209183673469)
-      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t119 - s3*t120;
-  const Scalar t129 = c2*t127 - s2*t128;
-  const Scalar t130 = c2*t53 - s2*t54;
-  const Scalar t131 = c2*t83 + s2*t84;
-  const Scalar t132 = t7 - t11;
-  const Scalar t133 = t45 - t47;
-  const Scalar t134 = Scalar(0.08336755646817248)*t90 + t86;
-  const Scalar t135 = t87 - Scalar(1.7786447638603695)*t91;
-  const Scalar t136 = c2*t134 + s2*t135;
-  C[0] = Scalar(0.924226165)*t126 - Scalar(0.004704)*t129;
-  C[1] = Scalar(0.924226165)*t51 - Scalar(0.00024216)*t130;
-  C[2] = Scalar(0.004704)*s2*t64 - Scalar(0.0061788125)*t50 - Scalar(5.8464e-05)*c2*t63;
-  C[3] = Scalar(0.00070128)*t82 - Scalar(4e-05)*t131;
-  C[4] = Scalar(0.00070128)*t136;
+  const Scalar t104 = t8 - Scalar(0.006685390150147935)*t103 - Scalar(0.027505605189180073)*t11;
+  const Scalar t105 = t7 - Scalar(0.006685390150147935)*t102 - Scalar(0.027505605189180073)*t8;
+  const Scalar t106 = c2*t105 + s2*t104;
+  const Scalar t107 = Scalar(196.47665072278912) + s3*t99 - Scalar(0.2643673469387755)*t96
+      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t102
+      - Scalar(49.72607695578231)*t11 - c3*t100;
+  const Scalar t108 = Scalar(0.5038318452380952)*t103 + Scalar(5.404209183673469)
+      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t99 - s3*t100;
+  const Scalar t109 = c2*t107 - s2*t108;
+  const Scalar t110 = c2*t45 - s2*t46;
+  const Scalar t111 = t7 - t11;
+  const Scalar t112 = t37 - t39;
+  const Scalar t113 = Scalar(0.08336755646817248)*t67 + t65;
+  const Scalar t114 = t66 - Scalar(0.2882728724617842)*t68;
+  const Scalar t115 = Scalar(0.08336755646817248)*t74 + t70;
+  const Scalar t116 = t71 - Scalar(1.7786447638603695)*t75;
+  const Scalar t117 = c2*t113 + s2*t114;
+  const Scalar t118 = c2*t115 + s2*t116;
+  C[0] = Scalar(0.924226165)*t106 - Scalar(0.004704)*t109;
+  C[1] = Scalar(0.924226165)*t43 - Scalar(0.00024216)*t110;
+  C[2] = Scalar(0.004704)*s2*t56 - Scalar(0.0061788125)*t42 - Scalar(5.8464e-05)*c2*t55;
+  C[3] = Scalar(0.00070128)*t117;
+  C[4] = Scalar(0.00070128)*t118;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t132 + Scalar(0.0106736385)*t121 + Scalar(1.601861202)*t8
-      - Scalar(0.010956925)*t123;
-  C[7] = -Scalar(0.372123081)*t133;
-  C[8] = Scalar(0.00024216)*t61 + Scalar(0.372123081)*t47;
-  C[9] = Scalar(0.001243584)*t81 - Scalar(4e-05)*t79;
-  C[10] = Scalar(0.001243584)*t87 - Scalar(5.8464e-05)*t85;
+  C[6] = Scalar(0.0070992)*t111 + Scalar(0.0106736385)*t101 + Scalar(1.601861202)*t8
+      - Scalar(0.010956925)*t103;
+  C[7] = -Scalar(0.372123081)*t112;
+  C[8] = Scalar(0.00024216)*t53 + Scalar(0.372123081)*t39;
+  C[9] = Scalar(0.001243584)*t66 - Scalar(0.00020216)*t64;
+  C[10] = Scalar(0.001243584)*t71 - Scalar(5.8464e-05)*t69;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t121;
-  C[13] = -Scalar(0.372123081)*t45;
-  C[14] = Scalar(0.00024216)*t61;
-  C[15] = -Scalar(4e-05)*t79;
-  C[16] = -Scalar(5.8464e-05)*t85;
+  C[12] = Scalar(0.0106736385)*t101;
+  C[13] = -Scalar(0.372123081)*t37;
+  C[14] = Scalar(0.00024216)*t53;
+  C[15] = -Scalar(0.00020216)*t64;
+  C[16] = -Scalar(5.8464e-05)*t69;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t114;
-  C[19] = Scalar(0.0004)*t37;
-  C[20] = Scalar(0.0003)*t59;
-  C[21] = -Scalar(4e-05)*t74;
+  C[18] = -Scalar(0.0004)*t94;
+  C[19] = Scalar(0.0004)*t29;
+  C[20] = Scalar(0.0003)*t51;
+  C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = Scalar(4e-05)*t109;
-  C[25] = Scalar(0.00024216)*t30;
-  C[26] = Scalar(0.00024216)*t57;
-  C[27] = -Scalar(4e-05)*t70;
+  C[24] = -Scalar(0.00020216)*t89;
+  C[25] = Scalar(0.00024216)*t22;
+  C[26] = Scalar(0.00024216)*t49;
+  C[27] = -Scalar(0.00020216)*t57;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2815,25 +2574,24 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 312 mul, 172 add, 0 div, 12 sin/cos, 0 sqrt.
+// 280 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
       Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
+  Scalar sines[5], cosines[5];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
+  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   craig_centrifugal(x, C);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 468 mul, 269 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 462 mul, 265 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2844,8 +2602,6 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
@@ -2867,292 +2623,287 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t12 = (t11*t11) + (t9*t9);
   // Link 6, outward
   const Scalar t13 = qd[5] + t10;
-  const Scalar t14 = c6*t11 + s6*t9;
-  const Scalar t15 = t13*t14;
-  const Scalar t16 = c6*t9 - s6*t11;
-  const Scalar t17 = t13*t16;
   // Link 3, outward
-  const Scalar t18 = c2*c3 - s2*s3;
-  const Scalar t19 = c2*s3 + c3*s2;
+  const Scalar t14 = c2*c3 - s2*s3;
+  const Scalar t15 = c2*s3 + c3*s2;
   // Link 5, outward
-  const Scalar t20 = c5*s4;
-  const Scalar t21 = Scalar(1.0030106530801297)*c4 + c4*s3;
-  const Scalar t22 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t23 = Scalar(5.1353815659068385)*t22 + t20;
-  const Scalar t24 = c3*s5 + c5*t21 - Scalar(0.04701250578971746)*s5;
-  const Scalar t25 = Scalar(1.936564096175408)*t24 + c4;
+  const Scalar t16 = c5*s4;
+  const Scalar t17 = Scalar(1.0030106530801297)*c4 + c4*s3;
+  const Scalar t18 = Scalar(1.0030106530801297)*s4 + s3*s4;
+  const Scalar t19 = Scalar(5.1353815659068385)*t18 + t16;
+  const Scalar t20 = c3*s5 + c5*t17 - Scalar(0.04701250578971746)*s5;
+  const Scalar t21 = Scalar(1.936564096175408)*t20 + c4;
   // Link 6, outward
-  const Scalar t26 = s4*s5;
+  const Scalar t22 = s4*s5;
   // Link 5, inward
-  const Scalar t27 = c4*s5;
+  const Scalar t23 = c4*s5;
   // Link 4, inward
-  const Scalar t28 = c4*c5;
-  const Scalar t29 = c4*t28 + s4*t20;
-  const Scalar t30 = s5*t26;
-  const Scalar t31 = Scalar(0.13333333333333333)*t30 + s4;
-  const Scalar t32 = Scalar(1.2388503468780971)*t31 + c5*t23;
+  const Scalar t24 = c4*c5;
+  const Scalar t25 = c4*t24 + s4*t16;
+  const Scalar t26 = s5*t22;
+  const Scalar t27 = Scalar(0.13333333333333333)*t26 + s4;
+  const Scalar t28 = Scalar(1.2388503468780971)*t27 + c5*t19;
   // Link 3, inward
-  const Scalar t33 = c3 - Scalar(33.962364532019706)*s3;
-  const Scalar t34 = Scalar(0.0007734140541348765)*s4*t32 + Scalar(0.0020509397464620596)*c4*t25
-      + Scalar(0.003983733916897701)*t29 + Scalar(1) - Scalar(0.00018672315519054105)*t27
-      - Scalar(0.034994382991005046)*t33;
-  const Scalar t35 = Scalar(8.81076388888889)*t33 - c3*t27 - s3*t29;
+  const Scalar t29 = c3 - Scalar(33.962364532019706)*s3;
+  const Scalar t30 = Scalar(0.0007734140541348765)*s4*t28 + Scalar(0.0020509397464620596)*c4*t21
+      + Scalar(0.003983733916897701)*t25 + Scalar(1) - Scalar(0.00018672315519054105)*t23
+      - Scalar(0.034994382991005046)*t29;
+  const Scalar t31 = Scalar(8.81076388888889)*t29 - c3*t23 - s3*t25;
   // Link 5, outward
-  const Scalar t36 = Scalar(0.19414300007696453)*t20 + s4;
-  const Scalar t37 = t28 - Scalar(0.04687139228815516)*s5;
-  const Scalar t38 = Scalar(1.942394418836427)*t37 + c4;
+  const Scalar t32 = Scalar(0.19414300007696453)*t16 + s4;
+  const Scalar t33 = t24 - Scalar(0.04687139228815516)*s5;
+  const Scalar t34 = Scalar(1.942394418836427)*t33 + c4;
   // Link 4, inward
-  const Scalar t39 = Scalar(0.24051412298930194)*t31 + c5*t36;
-  const Scalar t40 = c4*s23;
-  const Scalar t41 = s23*s4;
+  const Scalar t35 = Scalar(0.24051412298930194)*t27 + c5*t32;
+  const Scalar t36 = c4*s23;
+  const Scalar t37 = s23*s4;
   // Link 5, outward
-  const Scalar t42 = c23*s5 + c5*t40;
-  const Scalar t43 = c2 - Scalar(0.04701250578971746)*c23;
-  const Scalar t44 = Scalar(1.0030106530801297)*t41 + s4*t43 - Scalar(0.3476146364057434)*c4*t18;
-  const Scalar t45 = Scalar(0.3476146364057434)*s4*t18 + Scalar(1.0030106530801297)*t40 + c4*t43;
-  const Scalar t46 = Scalar(5.1353815659068385)*t45 + t42;
-  const Scalar t47 = Scalar(0.3476146364057434)*s5*t19 + c5*t44;
-  const Scalar t48 = Scalar(1.936564096175408)*t47 + t41;
+  const Scalar t38 = c23*s5 + c5*t36;
+  const Scalar t39 = c2 - Scalar(0.04701250578971746)*c23;
+  const Scalar t40 = Scalar(1.0030106530801297)*t37 + s4*t39 - Scalar(0.3476146364057434)*c4*t14;
+  const Scalar t41 = Scalar(0.3476146364057434)*s4*t14 + Scalar(1.0030106530801297)*t36 + c4*t39;
+  const Scalar t42 = Scalar(5.1353815659068385)*t41 + t38;
+  const Scalar t43 = Scalar(0.3476146364057434)*s5*t15 + c5*t40;
+  const Scalar t44 = Scalar(1.936564096175408)*t43 + t37;
   // Link 6, outward
-  const Scalar t49 = c23*c5 - s5*t40;
+  const Scalar t45 = c23*c5 - s5*t36;
   // Link 5, inward
-  const Scalar t50 = c5*t41;
-  const Scalar t51 = s5*t41;
+  const Scalar t46 = c5*t37;
+  const Scalar t47 = s5*t37;
   // Link 4, inward
-  const Scalar t52 = Scalar(1.2388503468780971)*t40 + c5*t46 - Scalar(0.16518004625041294)*s5*t49;
-  const Scalar t53 = Scalar(0.025)*c5*t49 + Scalar(0.15135)*s5*t46 + c23;
-  const Scalar t54 = c4*t50 - s4*t42;
-  const Scalar t55 = c4*t42 + s4*t50;
+  const Scalar t48 = Scalar(1.2388503468780971)*t36 + c5*t42 - Scalar(0.16518004625041294)*s5*t45;
+  const Scalar t49 = Scalar(0.025)*c5*t45 + Scalar(0.15135)*s5*t42 + c23;
+  const Scalar t50 = c4*t46 - s4*t38;
+  const Scalar t51 = c4*t38 + s4*t46;
   // Link 3, inward
-  const Scalar t56 = Scalar(0.0006507524320965191)*c4*t52 + Scalar(0.0017256656004092366)*s4*t48
-      + Scalar(0.0033519232310129134)*t55 + Scalar(0.805042845487996)*s23 + c2
+  const Scalar t52 = Scalar(0.0006507524320965191)*c4*t48 + Scalar(0.0017256656004092366)*s4*t44
+      + Scalar(0.0033519232310129134)*t51 + Scalar(0.805042845487996)*s23 + c2
       - Scalar(0.028683086443649003)*c23;
-  const Scalar t57 = Scalar(0.005335803612783696)*t55 + Scalar(0.9741454377026401)*s23 + c2
-      - Scalar(0.14602637145001907)*t53;
-  const Scalar t58 = Scalar(0.012428571428571428)*t51 + Scalar(0.051479591836734694)*s4*t52
-      + Scalar(0.8096912202380953)*t19 + Scalar(27.49902838010204)*t18 + c23
-      - Scalar(0.13651360544217686)*c4*t48 - Scalar(0.26516326530612244)*t54;
-  const Scalar t59 = c3*t54 - s3*t51;
-  const Scalar t60 = c3*t51 + s3*t54;
+  const Scalar t53 = Scalar(0.005335803612783696)*t51 + Scalar(0.9741454377026401)*s23 + c2
+      - Scalar(0.14602637145001907)*t49;
+  const Scalar t54 = Scalar(0.012428571428571428)*t47 + Scalar(0.051479591836734694)*s4*t48
+      + Scalar(0.8096912202380953)*t15 + Scalar(27.49902838010204)*t14 + c23
+      - Scalar(0.13651360544217686)*c4*t44 - Scalar(0.26516326530612244)*t50;
+  const Scalar t55 = c3*t50 - s3*t47;
+  const Scalar t56 = c3*t47 + s3*t50;
   // Link 2, inward
-  const Scalar t61 = s23 + s3*t56;
-  const Scalar t62 = Scalar(0.6479190101237345)*s2 + c23 + c3*t57 - Scalar(0.024549953568177203)*t59
-      - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*t61;
+  const Scalar t57 = s23 + s3*t52;
+  const Scalar t58 = Scalar(0.6479190101237345)*s2 + c23 + c3*t53 - Scalar(0.024549953568177203)*t55
+      - Scalar(0.11349753694581281)*t51 - Scalar(33.962364532019706)*t57;
   // Link 1, inward
-  const Scalar t63 = Scalar(15.624180070727812)*t62 + t59;
-  const Scalar t64 = Scalar(0.6164271047227926)*t60 + Scalar(15.624180070727812)*s3*t57
-      + Scalar(530.6340990759753)*c3*t56 - Scalar(10.123203285420944)*c2
+  const Scalar t59 = Scalar(15.624180070727812)*t58 + t55;
+  const Scalar t60 = Scalar(0.6164271047227926)*t56 + Scalar(15.624180070727812)*s3*t53
+      + Scalar(530.6340990759753)*c3*t52 - Scalar(10.123203285420944)*c2
       - Scalar(2284.1963295687883)*s2;
-  const Scalar t65 = c2*t63 - s2*t64;
-  const Scalar t66 = Scalar(1) - Scalar(0.00022238273155469925)*t65;
-  const Scalar t67 = qd[1]*t1;
-  const Scalar t68 = qd[1]*t0;
+  const Scalar t61 = c2*t59 - s2*t60;
+  const Scalar t62 = Scalar(1) - Scalar(0.00022238273155469925)*t61;
+  const Scalar t63 = qd[1]*t1;
+  const Scalar t64 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t69 = (t1*t1);
-  const Scalar t70 = (t0*t0);
-  const Scalar t71 = t69 + t70;
-  const Scalar t72 = Scalar(0.563918480778138)*t2 + Scalar(2)*t68 - Scalar(0.21630384437239464)*t71;
-  const Scalar t73 = t3*t5;
-  const Scalar t74 = t3*t4;
+  const Scalar t65 = (t1*t1);
+  const Scalar t66 = (t0*t0);
+  const Scalar t67 = t65 + t66;
+  const Scalar t68 = Scalar(0.563918480778138)*t2 + Scalar(2)*t64 - Scalar(0.21630384437239464)*t67;
+  const Scalar t69 = t3*t5;
+  const Scalar t70 = t3*t4;
   // Link 4, outward
-  const Scalar t75 = c4*t73 - qd[3]*t7;
-  const Scalar t76 = qd[3]*t6 + s4*t73;
+  const Scalar t71 = c4*t69 - qd[3]*t7;
+  const Scalar t72 = qd[3]*t6 + s4*t69;
   // Link 5, outward
-  const Scalar t77 = c5*t75 + qd[4]*t10 - s5*t74;
-  const Scalar t78 = t10*t9;
-  const Scalar t79 = t78 - t76;
-  const Scalar t80 = t10*t11;
-  const Scalar t81 = t77 + t80;
+  const Scalar t73 = c5*t71 + qd[4]*t10 - s5*t70;
+  const Scalar t74 = t10*t9;
+  const Scalar t75 = t74 - t72;
+  const Scalar t76 = t10*t11;
+  const Scalar t77 = t73 + t76;
   // Link 6, outward
-  const Scalar t82 = c5*t74 + qd[4]*t9 + s5*t75;
+  const Scalar t78 = c5*t70 + qd[4]*t9 + s5*t71;
   // Link 5, inward
-  const Scalar t83 = Scalar(0.1)*t82 + t11*t9;
-  const Scalar t84 = c5*t79 + s5*t12;
-  const Scalar t85 = c5*t12 - s5*t79;
+  const Scalar t79 = Scalar(0.1)*t78 + t11*t9;
+  const Scalar t80 = c5*t75 + s5*t12;
+  const Scalar t81 = c5*t12 - s5*t75;
   // Link 4, inward
-  const Scalar t86 = c4*t84 + s4*t81;
-  const Scalar t87 = c4*t81 - s4*t84;
+  const Scalar t82 = c4*t80 + s4*t77;
+  const Scalar t83 = c4*t77 - s4*t80;
   // Link 3, inward
-  const Scalar t88 = t4*t5;
-  const Scalar t89 = (t5*t5);
-  const Scalar t90 = (t3*t3);
-  const Scalar t91 = t89 + t90;
-  const Scalar t92 = t91 - Scalar(0.11349753694581281)*t86 - Scalar(33.962364532019706)*t88;
-  const Scalar t93 = (t4*t4);
-  const Scalar t94 = t90 + t93;
-  const Scalar t95 = Scalar(0.003341862043757506)*t85 + t94 - Scalar(0.029444357416787054)*t88;
-  const Scalar t96 = c3*t92 - Scalar(33.962364532019706)*s3*t95;
-  const Scalar t97 = Scalar(0.029444357416787054)*s3*t92 + c3*t95;
+  const Scalar t84 = t4*t5;
+  const Scalar t85 = (t5*t5);
+  const Scalar t86 = (t3*t3);
+  const Scalar t87 = t85 + t86;
+  const Scalar t88 = t87 - Scalar(0.11349753694581281)*t82 - Scalar(33.962364532019706)*t84;
+  const Scalar t89 = (t4*t4);
+  const Scalar t90 = t86 + t89;
+  const Scalar t91 = Scalar(0.003341862043757506)*t81 + t90 - Scalar(0.029444357416787054)*t84;
+  const Scalar t92 = c3*t88 - Scalar(33.962364532019706)*s3*t91;
+  const Scalar t93 = Scalar(0.029444357416787054)*s3*t88 + c3*t91;
   // Link 2, inward
-  const Scalar t98 = t0*t1;
-  const Scalar t99 = (qd[1]*qd[1]);
-  const Scalar t100 = t70 + t99 - Scalar(36.356226053639844)*t98 - Scalar(8.254741379310344)*t97;
-  const Scalar t101 = t69 + t99;
-  const Scalar t102 = t101 - Scalar(0.006685390150147935)*t96 - Scalar(0.027505605189180073)*t98;
+  const Scalar t94 = t0*t1;
+  const Scalar t95 = (qd[1]*qd[1]);
+  const Scalar t96 = t66 + t95 - Scalar(36.356226053639844)*t94 - Scalar(8.254741379310344)*t93;
+  const Scalar t97 = t65 + t95;
+  const Scalar t98 = t97 - Scalar(0.006685390150147935)*t92 - Scalar(0.027505605189180073)*t94;
   // Link 3, outward
-  const Scalar t103 = Scalar(0);
-  const Scalar t104 = Scalar(0.009520897043832823)*t103 + c2 - Scalar(0.04401630988786952)*t98;
-  const Scalar t105 = Scalar(22.71885132005558)*s2 + t101;
-  const Scalar t106 = Scalar(22.71885132005558)*s3*t104 + c3*t105;
-  const Scalar t107 = c3*t104 - Scalar(0.04401630988786952)*s3*t105;
+  const Scalar t99 = Scalar(0);
+  const Scalar t100 = Scalar(0.009520897043832823)*t99 + c2 - Scalar(0.04401630988786952)*t94;
+  const Scalar t101 = Scalar(22.71885132005558)*s2 + t97;
+  const Scalar t102 = Scalar(22.71885132005558)*s3*t100 + c3*t101;
+  const Scalar t103 = c3*t100 - Scalar(0.04401630988786952)*s3*t101;
   // Link 4, outward
-  const Scalar t108 = t91 - Scalar(21.27093596059113)*t106 - Scalar(21.334975369458128)*t88;
-  const Scalar t109 = Scalar(2)*t74 + Scalar(42.669950738916256)*t73
-      - Scalar(21.27093596059113)*t72;
+  const Scalar t104 = t87 - Scalar(21.27093596059113)*t102 - Scalar(21.334975369458128)*t84;
+  const Scalar t105 = Scalar(2)*t70 + Scalar(42.669950738916256)*t69
+      - Scalar(21.27093596059113)*t68;
   // Link 5, outward
-  const Scalar t110 = Scalar(21.334975369458128)*t94 - Scalar(483.2512315270936)*t107 - t88;
-  const Scalar t111 = c4*t108 + s4*t109;
-  const Scalar t112 = c4*t109 - s4*t108;
-  const Scalar t113 = c5*t111 + s5*t110;
+  const Scalar t106 = Scalar(21.334975369458128)*t90 - Scalar(483.2512315270936)*t103 - t84;
+  const Scalar t107 = c4*t104 + s4*t105;
+  const Scalar t108 = c4*t105 - s4*t104;
+  const Scalar t109 = c5*t107 + s5*t106;
   // Link 5, inward
-  const Scalar t114 = c6*t15 - Scalar(1.4616)*t112 - Scalar(16.054)*t80 - Scalar(6.054)*t77
-      - s6*t17;
-  const Scalar t115 = Scalar(1.4616)*t113 + Scalar(16.054)*t76 + c6*t17 + s6*t15
-      - Scalar(6.054)*t78;
+  const Scalar t110 = Scalar(0.09104273078360534)*t108 + Scalar(0.3771022798056559)*t73 + t76
+      - Scalar(0.062289772019434406)*t11*t13;
+  const Scalar t111 = t74 - Scalar(0.16518004625041294)*t13*t9 - Scalar(0.24142715559960357)*t109
+      - Scalar(2.6518004625041294)*t72;
   // Link 4, inward
-  const Scalar t116 = Scalar(40)*t7*t8 + c5*t114 - Scalar(10)*s5*t83 - Scalar(7.5)*t75;
-  const Scalar t117 = Scalar(32.5)*t6*t8 + t115;
-  const Scalar t118 = Scalar(0.1)*s5*t114 + Scalar(4)*t74 + c5*t83 - Scalar(0.75)*t6*t7;
+  const Scalar t112 = Scalar(0.4671732901457581)*t71 + Scalar(0.6228977201943441)*s5*t79 + c5*t110
+      - Scalar(2.4915908807773763)*t7*t8;
+  const Scalar t113 = t6*t8 - Scalar(0.1862769230769231)*t111;
+  const Scalar t114 = Scalar(4)*t70 + c5*t79 - Scalar(0.75)*t6*t7 - Scalar(1.6054)*s5*t110;
   // Link 3, inward
-  const Scalar t119 = t89 - t90;
-  const Scalar t120 = Scalar(117.6)*t119 + Scalar(9303.077025)*t72 + c4*t116
-      - Scalar(15317.006825)*t73 - Scalar(31.1832)*t87 - Scalar(533.681925)*t74 - s4*t117;
-  const Scalar t121 = Scalar(0.00432099244469327)*t87 + Scalar(0.02956344037146463)*t118
-      + Scalar(1.5777473767065957)*t73 + t74 - Scalar(0.34766605876842405)*t88
-      - Scalar(0.8098109972302752)*t72;
-  const Scalar t122 = c4*t117 + s4*t116;
-  const Scalar t123 = t89 - t93;
-  const Scalar t124 = Scalar(266.8409625)*t123 + Scalar(6223.21875)*t107 + t122 - Scalar(1.4616)*t85
-      - Scalar(31.1832)*t86 - Scalar(7489.3756)*t88 - Scalar(9303.077025)*t106;
-  const Scalar t125 = Scalar(0.11349753694581281)*t87 + Scalar(2)*t74
-      + Scalar(67.92472906403941)*t73;
+  const Scalar t115 = Scalar(0.13651360544217686)*c4*t112 + Scalar(0.26516326530612244)*t83
+      + Scalar(0.2763605442176871)*s4*t113 + Scalar(130.24665667517007)*t69
+      + Scalar(4.5381116071428576)*t70 + t86 - Scalar(79.10779783163265)*t68 - t85;
+  const Scalar t116 = Scalar(0.00432099244469327)*t83 + Scalar(0.02956344037146463)*t114
+      + Scalar(1.5777473767065957)*t69 + t70 - Scalar(0.34766605876842405)*t84
+      - Scalar(0.8098109972302752)*t68;
+  const Scalar t117 = t85 - t89;
+  const Scalar t118 = Scalar(182.56770833333334)*t117 + Scalar(22.23590585659551)*c4*t113
+      + Scalar(4257.8125)*t103 - Scalar(10.983853311439518)*s4*t112 - Scalar(21.334975369458128)*t82
+      - Scalar(5124.093869731801)*t84 - Scalar(6364.995227832513)*t102 - t81;
+  const Scalar t119 = Scalar(0.11349753694581281)*t83 + Scalar(2)*t70
+      + Scalar(67.92472906403941)*t69;
   // Link 2, inward
-  const Scalar t126 = c2*t102 - Scalar(0.027505605189180073)*s2*t100;
-  const Scalar t127 = t99 - t70;
-  const Scalar t128 = Scalar(0.0029563440371464626)*s3*t120 + Scalar(1.0493838794255084)*t67
-      + Scalar(17.28806919323219)*t127 + Scalar(247.59198047334763)*t68
-      + Scalar(68.30826279681233)*t2 + c3*t121 - Scalar(0.12345692699123628)*t98
-      - Scalar(0.17516523191595115)*t96 - Scalar(0.8098109972302752)*t125;
-  const Scalar t129 = Scalar(0.023946360153256706)*c3*t120 + Scalar(140.0332052203065)*t98
-      + Scalar(48.187052801724136)*t97 + t69 - Scalar(15.21875)*t2
-      - Scalar(8.099991020114942)*s3*t121 - Scalar(8.5)*t68 - Scalar(87.55555555555556)*t67 - t99;
+  const Scalar t120 = c2*t98 - Scalar(0.027505605189180073)*s2*t96;
+  const Scalar t121 = t95 - t66;
+  const Scalar t122 = Scalar(1.0493838794255084)*t63 + Scalar(17.28806919323219)*t121
+      + Scalar(247.59198047334763)*t64 + Scalar(68.30826279681233)*t2 + c3*t116
+      - Scalar(0.12345692699123628)*t94 - Scalar(0.17516523191595115)*t92
+      - Scalar(0.34766605876842405)*s3*t115 - Scalar(0.8098109972302752)*t119;
+  const Scalar t123 = Scalar(15.21875)*t2 + Scalar(2.8160919540229883)*c3*t115
+      + Scalar(8.099991020114942)*s3*t116 + Scalar(8.5)*t64 + Scalar(87.55555555555556)*t63 + t95
+      - Scalar(140.0332052203065)*t94 - Scalar(48.187052801724136)*t93 - t65;
   // LDL^T factorisation of M
-  const Scalar t130 = Scalar(1)/t66;
-  const Scalar t131 = Scalar(0.052359226979916636)*t60 + Scalar(29.06465828807208)*s2 + c2
-      - Scalar(0.19805481874447392)*t58;
-  const Scalar t132 = t130*t131;
-  const Scalar t133 = t130*t58;
-  const Scalar t134 = t130*t53;
-  const Scalar t135 = t130*t48;
-  const Scalar t136 = t130*t49;
-  const Scalar t137 = t132*t66;
-  const Scalar t138 = Scalar(0.1791103146830123)*t34 + Scalar(1)
-      - Scalar(0.00010233016043086475)*t132*t137 - Scalar(0.0007113860987196647)*t35;
-  const Scalar t139 = Scalar(1)/t138;
-  const Scalar t140 = Scalar(0.00011315362497182903)*t133*t137 + t34;
-  const Scalar t141 = t139*t140;
-  const Scalar t142 = c5*t26;
-  const Scalar t143 = t142 - Scalar(0.30126695511953355)*t134*t137 - Scalar(6.054)*s5*t23;
-  const Scalar t144 = t139*t143;
-  const Scalar t145 = t25 - Scalar(0.007531673877988338)*t135*t137;
-  const Scalar t146 = t139*t145;
-  const Scalar t147 = t26 - Scalar(0.007531673877988338)*t136*t137;
-  const Scalar t148 = t139*t147;
-  const Scalar t149 = t133*t66;
-  const Scalar t150 = t138*t141;
-  const Scalar t151 = s4*t39 + t29;
-  const Scalar t152 = Scalar(0.0020509397464620596)*c4*t38 + Scalar(0.003983733916897701)*t151
-      + Scalar(1) - Scalar(0.00018672315519054105)*t27 - Scalar(0.1791103146830123)*t141*t150
-      - Scalar(2.2410620684075775e-05)*t133*t149;
-  const Scalar t153 = Scalar(1)/t152;
-  const Scalar t154 = Scalar(0.059667372189898774)*t134*t149 + t142
-      - Scalar(0.1791103146830123)*t144*t150 - Scalar(31.1832)*s5*t36;
-  const Scalar t155 = t153*t154;
-  const Scalar t156 = Scalar(0.0014916843047474693)*t135*t149 + t38
-      - Scalar(0.1791103146830123)*t146*t150;
-  const Scalar t157 = t153*t156;
-  const Scalar t158 = Scalar(0.0014916843047474693)*t136*t149 + t26
-      - Scalar(0.1791103146830123)*t148*t150;
-  const Scalar t159 = t153*t158;
-  const Scalar t160 = t134*t66;
-  const Scalar t161 = t138*t144;
-  const Scalar t162 = t152*t155;
-  const Scalar t163 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
-      - Scalar(0.0005073756138596835)*t134*t160 - Scalar(3.1938142308179572e-06)*t155*t162
-      - Scalar(5.720450719208872e-07)*t144*t161;
-  const Scalar t164 = Scalar(1)/t163;
-  const Scalar t165 = Scalar(0.045098349727079184)*t146*t161 + Scalar(0.25179091336472614)*t157*t162
-      + t135*t160;
-  const Scalar t166 = t164*t165;
-  const Scalar t167 = c5 - Scalar(0.0001277525692327183)*t159*t162
-      - Scalar(0.0005073756138596835)*t136*t160 - Scalar(2.288180287683549e-05)*t148*t161;
-  const Scalar t168 = t164*t167;
-  const Scalar t169 = t135*t66;
-  const Scalar t170 = t138*t146;
-  const Scalar t171 = t152*t157;
-  const Scalar t172 = t163*t166;
-  const Scalar t173 = Scalar(1) - Scalar(0.00020363520262258397)*t135*t169
-      - Scalar(0.00036734446338471696)*t146*t170 - Scalar(0.0020509397464620596)*t157*t171
-      - Scalar(1.0331953593407456e-07)*t166*t172;
-  const Scalar t174 = Scalar(1)/t173;
-  const Scalar t175 = Scalar(1.8039339890831674)*t148*t170 + Scalar(10.071636534589045)*t159*t171
-      + t136*t169 - t168*t172;
-  const Scalar t176 = t174*t175;
-  const Scalar t177 = Scalar(1) - Scalar(0.0001277525692327183)*(t159*t159)*t152
-      - Scalar(0.025)*(t168*t168)*t163 - Scalar(1.2684390346492086e-05)*(t136*t136)*t66
-      - Scalar(2.288180287683549e-05)*(t148*t148)*t138
-      - Scalar(2.582988398351864e-09)*(t176*t176)*t173;
-  const Scalar t178 = Scalar(1)/t177;
+  const Scalar t124 = Scalar(1)/t62;
+  const Scalar t125 = Scalar(0.052359226979916636)*t56 + Scalar(29.06465828807208)*s2 + c2
+      - Scalar(0.19805481874447392)*t54;
+  const Scalar t126 = t124*t125;
+  const Scalar t127 = t124*t54;
+  const Scalar t128 = t124*t49;
+  const Scalar t129 = t124*t44;
+  const Scalar t130 = t124*t45;
+  const Scalar t131 = t126*t62;
+  const Scalar t132 = Scalar(0.1791103146830123)*t30 + Scalar(1)
+      - Scalar(0.00010233016043086475)*t126*t131 - Scalar(0.0007113860987196647)*t31;
+  const Scalar t133 = Scalar(1)/t132;
+  const Scalar t134 = Scalar(0.00011315362497182903)*t127*t131 + t30;
+  const Scalar t135 = t133*t134;
+  const Scalar t136 = c5*t22;
+  const Scalar t137 = t136 - Scalar(0.30126695511953355)*t128*t131 - Scalar(6.054)*s5*t19;
+  const Scalar t138 = t133*t137;
+  const Scalar t139 = t21 - Scalar(0.007531673877988338)*t129*t131;
+  const Scalar t140 = t133*t139;
+  const Scalar t141 = t22 - Scalar(0.007531673877988338)*t130*t131;
+  const Scalar t142 = t133*t141;
+  const Scalar t143 = t127*t62;
+  const Scalar t144 = t132*t135;
+  const Scalar t145 = s4*t35 + t25;
+  const Scalar t146 = Scalar(0.0020509397464620596)*c4*t34 + Scalar(0.003983733916897701)*t145
+      + Scalar(1) - Scalar(0.00018672315519054105)*t23 - Scalar(0.1791103146830123)*t135*t144
+      - Scalar(2.2410620684075775e-05)*t127*t143;
+  const Scalar t147 = Scalar(1)/t146;
+  const Scalar t148 = Scalar(0.059667372189898774)*t128*t143 + t136
+      - Scalar(0.1791103146830123)*t138*t144 - Scalar(31.1832)*s5*t32;
+  const Scalar t149 = t147*t148;
+  const Scalar t150 = Scalar(0.0014916843047474693)*t129*t143 + t34
+      - Scalar(0.1791103146830123)*t140*t144;
+  const Scalar t151 = t147*t150;
+  const Scalar t152 = Scalar(0.0014916843047474693)*t130*t143 + t22
+      - Scalar(0.1791103146830123)*t142*t144;
+  const Scalar t153 = t147*t152;
+  const Scalar t154 = t128*t62;
+  const Scalar t155 = t132*t138;
+  const Scalar t156 = t146*t149;
+  const Scalar t157 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
+      - Scalar(0.0005073756138596835)*t128*t154 - Scalar(3.1938142308179572e-06)*t149*t156
+      - Scalar(5.720450719208872e-07)*t138*t155;
+  const Scalar t158 = Scalar(1)/t157;
+  const Scalar t159 = Scalar(0.045098349727079184)*t140*t155 + Scalar(0.25179091336472614)*t151*t156
+      + t129*t154;
+  const Scalar t160 = t158*t159;
+  const Scalar t161 = c5 - Scalar(0.0001277525692327183)*t153*t156
+      - Scalar(0.0005073756138596835)*t130*t154 - Scalar(2.288180287683549e-05)*t142*t155;
+  const Scalar t162 = t158*t161;
+  const Scalar t163 = t129*t62;
+  const Scalar t164 = t132*t140;
+  const Scalar t165 = t146*t151;
+  const Scalar t166 = t157*t160;
+  const Scalar t167 = Scalar(1) - Scalar(0.00020363520262258397)*t129*t163
+      - Scalar(0.00036734446338471696)*t140*t164 - Scalar(0.0020509397464620596)*t151*t165
+      - Scalar(1.0331953593407456e-07)*t160*t166;
+  const Scalar t168 = Scalar(1)/t167;
+  const Scalar t169 = Scalar(1.8039339890831674)*t142*t164 + Scalar(10.071636534589045)*t153*t165
+      + t130*t163 - t162*t166;
+  const Scalar t170 = t168*t169;
+  const Scalar t171 = Scalar(1) - Scalar(0.0001277525692327183)*(t153*t153)*t146
+      - Scalar(0.025)*(t162*t162)*t157 - Scalar(1.2684390346492086e-05)*(t130*t130)*t62
+      - Scalar(2.288180287683549e-05)*(t142*t142)*t132
+      - Scalar(2.582988398351864e-09)*(t170*t170)*t167;
+  const Scalar t172 = Scalar(1)/t171;
   // Solve L D L^T qdd = tau - h
-  const Scalar t179 = Scalar(0.12345692699123628)*s2*t129 + c2*t128
-      - Scalar(68.30826279681233)*t126;
-  const Scalar t180 = Scalar(0.013530225)*t179 + tau[0];
-  const Scalar t181 = t69 - t70;
-  const Scalar t182 = Scalar(0.233911466)*t103 + Scalar(37.2347379)*c2 + tau[1]
-      - Scalar(0.0070992)*t181 - Scalar(0.007531673877988338)*t132*t180 - Scalar(0.372123081)*t97
-      - Scalar(1.024164)*s2 - Scalar(1.601861202)*t98 - Scalar(4e-05)*t124;
-  const Scalar t183 = Scalar(0.0014916843047474693)*t133*t180 + tau[2]
-      - Scalar(0.1791103146830123)*t141*t182 - Scalar(4e-05)*t124;
-  const Scalar t184 = Scalar(0.0004)*t118 + tau[3] - Scalar(0.0001277525692327183)*t155*t183
-      - Scalar(0.0005073756138596835)*t134*t180 - Scalar(2.288180287683549e-05)*t144*t182;
-  const Scalar t185 = t135*t180 - t166*t184;
-  const Scalar t186 = tau[4] - Scalar(0.00020363520262258397)*t185
-      - Scalar(0.00036734446338471696)*t146*t182 - Scalar(0.0020509397464620596)*t157*t183
-      - Scalar(4e-05)*t115;
-  const Scalar t187 = t136*t180 - t176*t186;
-  const Scalar t188 = Scalar(4e-05)*t82 + tau[5] - Scalar(0.0001277525692327183)*t159*t183
-      - Scalar(0.025)*t168*t184 - Scalar(1.2684390346492086e-05)*t187
-      - Scalar(2.288180287683549e-05)*t148*t182;
-  const Scalar t189 = t178*t188;
-  const Scalar t190 = Scalar(0.00020363520262258397)*t176*t189 + t174*t186;
-  const Scalar t191 = Scalar(0.0005073756138596835)*t166*t190 + t164*t184 - t168*t189;
-  const Scalar t192 = t153*t183 - Scalar(0.025)*t155*t191 - t157*t190 - t159*t189;
-  const Scalar t193 = t139*t182 - Scalar(0.025)*t144*t191 - t141*t192 - t146*t190 - t148*t189;
-  const Scalar t194 = t130*t180 - t134*t191 - t135*t190 - t136*t189;
-  qdd[0] = Scalar(0.004764162560390258)*t133*t192 + Scalar(0.3171097586623022)*t194
-      - Scalar(0.004308456925218506)*t132*t193;
-  qdd[1] = Scalar(0.5720450719208873)*t193;
-  qdd[2] = Scalar(3.1938142308179573)*t192;
-  qdd[3] = Scalar(625)*t191;
-  qdd[4] = Scalar(1557.2443004858603)*t190;
-  qdd[5] = Scalar(25000)*t189;
+  const Scalar t173 = c2*t122 - Scalar(0.12345692699123628)*s2*t123
+      - Scalar(68.30826279681233)*t120;
+  const Scalar t174 = Scalar(0.013530225)*t173 + tau[0];
+  const Scalar t175 = t65 - t66;
+  const Scalar t176 = Scalar(0.233911466)*t99 + Scalar(37.2347379)*c2 + tau[1]
+      - Scalar(0.0070992)*t175 - Scalar(0.007531673877988338)*t126*t174 - Scalar(0.372123081)*t93
+      - Scalar(1.024164)*s2 - Scalar(1.601861202)*t94 - Scalar(5.8464e-05)*t118;
+  const Scalar t177 = Scalar(0.0014916843047474693)*t127*t174 + tau[2]
+      - Scalar(0.1791103146830123)*t135*t176 - Scalar(5.8464e-05)*t118;
+  const Scalar t178 = Scalar(0.0004)*t114 + tau[3] - Scalar(0.0001277525692327183)*t149*t177
+      - Scalar(0.0005073756138596835)*t128*t174 - Scalar(2.288180287683549e-05)*t138*t176;
+  const Scalar t179 = t129*t174 - t160*t178;
+  const Scalar t180 = Scalar(0.00024216)*t111 + tau[4] - Scalar(0.00020363520262258397)*t179
+      - Scalar(0.00036734446338471696)*t140*t176 - Scalar(0.0020509397464620596)*t151*t177;
+  const Scalar t181 = t130*t174 - t170*t180;
+  const Scalar t182 = Scalar(4e-05)*t78 + tau[5] - Scalar(0.0001277525692327183)*t153*t177
+      - Scalar(0.025)*t162*t178 - Scalar(1.2684390346492086e-05)*t181
+      - Scalar(2.288180287683549e-05)*t142*t176;
+  const Scalar t183 = t172*t182;
+  const Scalar t184 = Scalar(0.00020363520262258397)*t170*t183 + t168*t180;
+  const Scalar t185 = Scalar(0.0005073756138596835)*t160*t184 + t158*t178 - t162*t183;
+  const Scalar t186 = t147*t177 - Scalar(0.025)*t149*t185 - t151*t184 - t153*t183;
+  const Scalar t187 = t133*t176 - Scalar(0.025)*t138*t185 - t135*t186 - t140*t184 - t142*t183;
+  const Scalar t188 = t124*t174 - t128*t185 - t129*t184 - t130*t183;
+  qdd[0] = Scalar(0.004764162560390258)*t127*t186 + Scalar(0.3171097586623022)*t188
+      - Scalar(0.004308456925218506)*t126*t187;
+  qdd[1] = Scalar(0.5720450719208873)*t187;
+  qdd[2] = Scalar(3.1938142308179573)*t186;
+  qdd[3] = Scalar(625)*t185;
+  qdd[4] = Scalar(1557.2443004858603)*t184;
+  qdd[5] = Scalar(25000)*t183;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 468 mul, 269 add, 6 div, 12 sin/cos, 0 sqrt.
+// 462 mul, 265 add, 6 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
-  const Scalar angles[6] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5]),
+  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
       Scalar(q[1] + q[2])};
-  Scalar sines[6], cosines[6];
+  Scalar sines[5], cosines[5];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s[5] = sines[4]; x.c[5] = cosines[4];
-  x.s_sum[2] = sines[5]; x.c_sum[2] = cosines[5];
+  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   forward_dynamics(x, qd, tau, qdd);
 }
 

@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      139 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      131 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt
 //   mass_matrix:           110 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  128 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       944 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        799 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     218 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      392 mul, 205 add, 6 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  120 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
+//   coriolis_matrix:       826 mul, 572 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_coriolis:        683 mul, 478 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_centrifugal:     184 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics:      383 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -166,7 +166,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 139 mul, 98 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 131 mul, 94 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -175,8 +175,6 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -218,78 +216,71 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t33 = c5*t21 - s5*t14;
   // Link 6, outward
   const Scalar t34 = qd[5] + t23;
-  const Scalar t35 = c6*t24 + s6*t22;
-  const Scalar t36 = t34*t35;
-  const Scalar t37 = c6*t22 - s6*t24;
-  const Scalar t38 = t34*t37;
-  const Scalar t39 = qdd[5] + t26;
+  const Scalar t35 = qdd[5] + t26;
   // Link 5, inward
-  const Scalar t40 = t23*t24;
-  const Scalar t41 = (t23*t23) - t30;
-  const Scalar t42 = Scalar(0.35658)*t41 + Scalar(717.58)*t32 + c6*t36 - Scalar(349.618452)*t25
-      - Scalar(350.9517853333333)*t40 - s6*t38;
-  const Scalar t43 = t22*t24;
-  const Scalar t44 = Scalar(2.8044197655505076)*t39 - Scalar(3.7392263540673434)*t43 - t29;
-  const Scalar t45 = t26 + t43;
-  const Scalar t46 = Scalar(350.9517853333333)*t27 + c6*t38 + s6*t36 - Scalar(0.35658)*t45
-      - Scalar(349.618452)*t28 - Scalar(717.58)*t33;
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) + Scalar(2.8044197655505076)*t24*t34 + Scalar(2012.3955353637332)*t32
+      - Scalar(980.4768971899714)*t25 - Scalar(984.2161235440387)*t36 - t30;
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = Scalar(2.8044197655505076)*t35 - Scalar(3.7392263540673434)*t38 - t29;
+  const Scalar t40 = Scalar(2012.3955353637332)*t33 + Scalar(980.4768971899714)*t28 + t26 + t38
+      - Scalar(2.8044197655505076)*t22*t34 - Scalar(984.2161235440387)*t27;
   // Link 4, inward
-  const Scalar t47 = s5*t31 - c5*t29;
-  const Scalar t48 = t15*t16;
-  const Scalar t49 = t20 - t48;
-  const Scalar t50 = Scalar(9.499338099020386)*t47 - t49;
-  const Scalar t51 = (t17*t17);
-  const Scalar t52 = t25 + t40;
-  const Scalar t53 = (t15*t15) + Scalar(9.499338099020386)*t52 + t51;
-  const Scalar t54 = t16*t17;
-  const Scalar t55 = t18 + t54;
-  const Scalar t56 = Scalar(0.019937600644122384)*s5*t44 + Scalar(0.055913401324029346)*c5*t42
-      + Scalar(4.2236983360171765)*t14 + t51 - (t16*t16) - Scalar(1.2240417934037098)*t55;
-  const Scalar t57 = Scalar(0.055913401324029346)*t46 - t49;
-  const Scalar t58 = Scalar(0.019937600644122384)*c5*t44 + Scalar(1.2240417934037098)*t49 + t15*t17
-      + t19 - Scalar(0.055913401324029346)*s5*t42 - Scalar(4.2236983360171765)*t21;
+  const Scalar t41 = s5*t31 - c5*t29;
+  const Scalar t42 = t15*t16;
+  const Scalar t43 = t20 - t42;
+  const Scalar t44 = Scalar(9.499338099020386)*t41 - t43;
+  const Scalar t45 = (t17*t17);
+  const Scalar t46 = t25 + t36;
+  const Scalar t47 = (t15*t15) + Scalar(9.499338099020386)*t46 + t45;
+  const Scalar t48 = (t16*t16) - t45;
+  const Scalar t49 = t16*t17;
+  const Scalar t50 = t18 + t49;
+  const Scalar t51 = Scalar(211.84586908968535)*t14 + c5*t37 + s5*t39
+      - Scalar(50.15648662291772)*t48 - Scalar(61.393635836745375)*t50;
+  const Scalar t52 = -Scalar(50.15648662291772)*t43 - t40;
+  const Scalar t53 = t15*t17 + t19;
+  const Scalar t54 = Scalar(50.15648662291772)*t53 + Scalar(61.393635836745375)*t43 + c5*t39
+      - Scalar(211.84586908968535)*t21 - s5*t37;
   // Link 3, inward
-  const Scalar t59 = t0*t1;
-  const Scalar t60 = qdd[1] - t59;
-  const Scalar t61 = c4*t53 - Scalar(125.2905745300503)*t60 - Scalar(285.49995587326805)*t11
-      - s4*t50;
-  const Scalar t62 = c5*t31 + s5*t29;
-  const Scalar t63 = (t0*t0) + t13;
-  const Scalar t64 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*t62
-      - Scalar(125.2905745300503)*t63 - t55;
-  const Scalar t65 = c4*t50 + s4*t53;
-  const Scalar t66 = Scalar(0.007981446359799037)*t65 + Scalar(2.278702583527481)*t9 - t8;
+  const Scalar t55 = t0*t1;
+  const Scalar t56 = qdd[1] - t55;
+  const Scalar t57 = c4*t47 - Scalar(125.2905745300503)*t56 - Scalar(285.49995587326805)*t11
+      - s4*t44;
+  const Scalar t58 = c5*t31 + s5*t29;
+  const Scalar t59 = (t0*t0) + t13;
+  const Scalar t60 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*t58
+      - Scalar(125.2905745300503)*t59 - t50;
+  const Scalar t61 = c4*t44 + s4*t47;
+  const Scalar t62 = Scalar(0.007981446359799037)*t61 + Scalar(2.278702583527481)*t9 - t8;
   // Link 2, inward
-  const Scalar t67 = t6 - Scalar(0.536544)*t58 - Scalar(0.6)*t7;
-  const Scalar t68 = t66*x.q[2] - t9;
-  const Scalar t69 = c4*t57 + s4*t56 - Scalar(529.1895911612095)*t68 - Scalar(800.4195373538796)*t4
-      - Scalar(801.1650493715333)*t2;
-  const Scalar t70 = Scalar(2.8653722061188303)*t67 + t61;
-  const Scalar t71 = t64 - Scalar(1.5373982649598217)*t69;
-  const Scalar t72 = c2*t70 - s2*t71;
-  const Scalar t73 = c4*t56 - s4*t57;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t72;
-  tau[1] = Scalar(0.022662)*t61*x.q[2] + Scalar(2.839335)*t11 + Scalar(4.3046030025)*qdd[1]
-      - Scalar(0.00536544)*t73 - Scalar(4.2886030025)*t59;
-  tau[2] = -Scalar(0.022662)*t64;
-  tau[3] = Scalar(0.00536544)*t58;
-  tau[4] = Scalar(0.0003)*t46;
-  tau[5] = Scalar(0.0003)*t39;
+  const Scalar t63 = t6 - Scalar(0.0106974)*t54 - Scalar(0.6)*t7;
+  const Scalar t64 = Scalar(3.767572336480197e-05)*c4*t52 + Scalar(3.767572336480197e-05)*s4*t51
+      + t9 - Scalar(1.5125383241146255)*t4 - Scalar(1.5139471046917676)*t2 - t62*x.q[2];
+  const Scalar t65 = Scalar(2.8653722061188303)*t63 + t57;
+  const Scalar t66 = t60 - Scalar(813.575159286041)*t64;
+  const Scalar t67 = c2*t65 - s2*t66;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t67;
+  tau[1] = Scalar(0.000106974)*s4*t52 + Scalar(0.022662)*t57*x.q[2] + Scalar(2.839335)*t11
+      + Scalar(4.3046030025)*qdd[1] - Scalar(0.000106974)*c4*t51 - Scalar(4.2886030025)*t55;
+  tau[2] = -Scalar(0.022662)*t60;
+  tau[3] = Scalar(0.000106974)*t54;
+  tau[4] = -Scalar(0.000106974)*t40;
+  tau[5] = Scalar(0.0003)*t35;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 139 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt.
+// 131 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
   x.q[2] = q[2];
-  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[4], cosines[4];
+  const Scalar angles[3] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  x.s[5] = sines[3]; x.c[5] = cosines[3];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -455,7 +446,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 128 mul, 79 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 120 mul, 75 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -464,8 +455,6 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -481,103 +470,95 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = qd[5] + t6;
-  const Scalar t11 = c6*t7 + s6*t5;
-  const Scalar t12 = t10*t11;
-  const Scalar t13 = c6*t5 - s6*t7;
-  const Scalar t14 = t10*t13;
-  const Scalar t15 = qd[1]*t1;
-  const Scalar t16 = qd[1]*t0;
+  const Scalar t11 = qd[1]*t1;
+  const Scalar t12 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t17 = Scalar(2)*qd[2]*t0 + Scalar(2)*t15*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
-  const Scalar t18 = t0*x.q[2];
-  const Scalar t19 = t1*t18 - Scalar(2)*qd[1]*qd[2];
-  const Scalar t20 = (qd[1]*qd[1]);
-  const Scalar t21 = t0*t18 + t20*x.q[2];
+  const Scalar t13 = Scalar(2)*qd[2]*t0 + Scalar(2)*t11*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t14 = t0*x.q[2];
+  const Scalar t15 = t1*t14 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t16 = (qd[1]*qd[1]);
+  const Scalar t17 = t0*t14 + t16*x.q[2];
   // Link 4, outward
-  const Scalar t22 = qd[3]*t3 + s4*t15;
-  const Scalar t23 = c4*t15 - qd[3]*t2;
-  const Scalar t24 = c4*t17 + s4*t19;
+  const Scalar t18 = qd[3]*t3 + s4*t11;
+  const Scalar t19 = c4*t11 - qd[3]*t2;
+  const Scalar t20 = c4*t13 + s4*t15;
   // Link 5, outward
-  const Scalar t25 = c5*t22 + qd[4]*t6 - s5*t16;
-  const Scalar t26 = c5*t16 + qd[4]*t5 + s5*t22;
-  const Scalar t27 = t5*t6;
-  const Scalar t28 = t23 + t27;
-  const Scalar t29 = c4*t19 - s4*t17;
-  const Scalar t30 = c5*t24 - s5*t21;
+  const Scalar t21 = c5*t18 + qd[4]*t6 - s5*t12;
+  const Scalar t22 = c5*t12 + qd[4]*t5 + s5*t18;
+  const Scalar t23 = t5*t6;
+  const Scalar t24 = t19 + t23;
+  const Scalar t25 = c4*t15 - s4*t13;
+  const Scalar t26 = c5*t20 - s5*t17;
   // Link 5, inward
-  const Scalar t31 = t6*t7;
-  const Scalar t32 = (t6*t6) - t8;
-  const Scalar t33 = Scalar(0.35658)*t32 + Scalar(717.58)*t29 + c6*t12 - Scalar(349.618452)*t25
-      - Scalar(350.9517853333333)*t31 - s6*t14;
-  const Scalar t34 = t5*t7;
-  const Scalar t35 = t28 - Scalar(2.8044197655505076)*t26 - Scalar(3.7392263540673434)*t34;
-  const Scalar t36 = t26 - t34;
-  const Scalar t37 = Scalar(0.35658)*t36 + c6*t14 + s6*t12 - Scalar(349.618452)*t27
-      - Scalar(350.9517853333333)*t23 - Scalar(717.58)*t30;
+  const Scalar t27 = t6*t7;
+  const Scalar t28 = (t6*t6) + Scalar(2.8044197655505076)*t10*t7 + Scalar(2012.3955353637332)*t25
+      - Scalar(980.4768971899714)*t21 - Scalar(984.2161235440387)*t27 - t8;
+  const Scalar t29 = t5*t7;
+  const Scalar t30 = t24 - Scalar(2.8044197655505076)*t22 - Scalar(3.7392263540673434)*t29;
+  const Scalar t31 = Scalar(2012.3955353637332)*t26 + Scalar(980.4768971899714)*t23
+      + Scalar(984.2161235440387)*t19 + t29 - Scalar(2.8044197655505076)*t10*t5 - t22;
   // Link 4, inward
-  const Scalar t38 = c5*t28 + s5*t9;
-  const Scalar t39 = t2*t3;
-  const Scalar t40 = t16 + t39;
-  const Scalar t41 = Scalar(9.499338099020386)*t38 + t40;
-  const Scalar t42 = (t4*t4);
-  const Scalar t43 = t25 + t31;
-  const Scalar t44 = (t2*t2) + Scalar(9.499338099020386)*t43 + t42;
-  const Scalar t45 = t3*t4;
-  const Scalar t46 = t22 + t45;
-  const Scalar t47 = Scalar(0.019937600644122384)*s5*t35 + Scalar(0.055913401324029346)*c5*t33
-      + Scalar(4.2236983360171765)*t21 + t42 - (t3*t3) - Scalar(1.2240417934037098)*t46;
-  const Scalar t48 = Scalar(0.055913401324029346)*t37 + t40;
-  const Scalar t49 = Scalar(0.019937600644122384)*c5*t35 + t2*t4 + t23
-      - Scalar(0.055913401324029346)*s5*t33 - Scalar(1.2240417934037098)*t40
-      - Scalar(4.2236983360171765)*t24;
+  const Scalar t32 = c5*t24 + s5*t9;
+  const Scalar t33 = t2*t3;
+  const Scalar t34 = t12 + t33;
+  const Scalar t35 = Scalar(9.499338099020386)*t32 + t34;
+  const Scalar t36 = (t4*t4);
+  const Scalar t37 = t21 + t27;
+  const Scalar t38 = (t2*t2) + Scalar(9.499338099020386)*t37 + t36;
+  const Scalar t39 = (t3*t3) - t36;
+  const Scalar t40 = t3*t4;
+  const Scalar t41 = t18 + t40;
+  const Scalar t42 = Scalar(211.84586908968535)*t17 + c5*t28 + s5*t30
+      - Scalar(50.15648662291772)*t39 - Scalar(61.393635836745375)*t41;
+  const Scalar t43 = Scalar(50.15648662291772)*t34 - t31;
+  const Scalar t44 = t19 + t2*t4;
+  const Scalar t45 = Scalar(50.15648662291772)*t44 + c5*t30 - Scalar(211.84586908968535)*t20
+      - Scalar(61.393635836745375)*t34 - s5*t28;
   // Link 3, inward
-  const Scalar t50 = t0*t1;
-  const Scalar t51 = Scalar(125.2905745300503)*t50 + c4*t44 - Scalar(285.49995587326805)*t19
-      - s4*t41;
-  const Scalar t52 = c5*t9 - s5*t28;
-  const Scalar t53 = (t0*t0) + t20;
-  const Scalar t54 = Scalar(285.49995587326805)*t21 + Scalar(9.499338099020386)*t52
-      - Scalar(125.2905745300503)*t53 - t46;
-  const Scalar t55 = c4*t41 + s4*t44;
-  const Scalar t56 = Scalar(0.007981446359799037)*t55 + Scalar(2.278702583527481)*t17
-      - Scalar(2)*t15;
+  const Scalar t46 = t0*t1;
+  const Scalar t47 = Scalar(125.2905745300503)*t46 + c4*t38 - Scalar(285.49995587326805)*t15
+      - s4*t35;
+  const Scalar t48 = c5*t9 - s5*t24;
+  const Scalar t49 = (t0*t0) + t16;
+  const Scalar t50 = Scalar(285.49995587326805)*t17 + Scalar(9.499338099020386)*t48
+      - Scalar(125.2905745300503)*t49 - t41;
+  const Scalar t51 = c4*t35 + s4*t38;
+  const Scalar t52 = Scalar(0.007981446359799037)*t51 + Scalar(2.278702583527481)*t13
+      - Scalar(2)*t11;
   // Link 2, inward
-  const Scalar t57 = Scalar(2.982048070614898)*t16 - t49;
-  const Scalar t58 = t56*x.q[2] - t17;
-  const Scalar t59 = c4*t48 + s4*t47 - Scalar(1601.584586725413)*t15
-      - Scalar(529.1895911612095)*t58;
-  const Scalar t60 = Scalar(1.5373982649598217)*t57 + t51;
-  const Scalar t61 = t54 - Scalar(1.5373982649598217)*t59;
-  const Scalar t62 = c2*t60 - s2*t61;
-  const Scalar t63 = c4*t47 - s4*t48;
-  v[0] = -Scalar(0.003489948)*t62;
-  v[1] = Scalar(0.022662)*t51*x.q[2] + Scalar(2.839335)*t19 - Scalar(0.00536544)*t63
-      - Scalar(4.2886030025)*t50;
-  v[2] = -Scalar(0.022662)*t54;
-  v[3] = Scalar(0.00536544)*t49;
-  v[4] = Scalar(0.0003)*t37;
-  v[5] = -Scalar(0.0003)*t26;
+  const Scalar t53 = Scalar(149.56905416269373)*t12 - t45;
+  const Scalar t54 = Scalar(3.767572336480197e-05)*c4*t43 + Scalar(3.767572336480197e-05)*s4*t42
+      + t13 - Scalar(3.026485428806393)*t11 - t52*x.q[2];
+  const Scalar t55 = Scalar(0.030652032637735575)*t53 + t47;
+  const Scalar t56 = t50 - Scalar(813.575159286041)*t54;
+  const Scalar t57 = c2*t55 - s2*t56;
+  v[0] = -Scalar(0.003489948)*t57;
+  v[1] = Scalar(0.000106974)*s4*t43 + Scalar(0.022662)*t47*x.q[2] + Scalar(2.839335)*t15
+      - Scalar(0.000106974)*c4*t42 - Scalar(4.2886030025)*t46;
+  v[2] = -Scalar(0.022662)*t50;
+  v[3] = Scalar(0.000106974)*t45;
+  v[4] = -Scalar(0.000106974)*t31;
+  v[5] = -Scalar(0.0003)*t22;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 128 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt.
+// 120 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
   x.q[2] = q[2];
-  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[4], cosines[4];
+  const Scalar angles[3] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  x.s[5] = sines[3]; x.c[5] = cosines[3];
   coriolis_centrifugal(x, qd, v);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 944 mul, 645 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 826 mul, 572 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -586,8 +567,6 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar t0 = s2*s4;
   const Scalar t1 = c4*s2;
   // Link 5, outward
@@ -597,710 +576,616 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t5 = c2*c5;
   const Scalar t6 = s5*t0;
   const Scalar t7 = t5 - t6;
-  // Link 6, outward
-  const Scalar t8 = c6*t4;
-  const Scalar t9 = s6*t1;
-  const Scalar t10 = t8 + t9;
-  const Scalar t11 = s6*t4;
-  const Scalar t12 = c6*t1;
-  const Scalar t13 = t12 - t11;
   // Link 3, outward
-  const Scalar t14 = Scalar(0.4388462132921175) - x.q[2];
-  const Scalar t15 = c4*c5;
-  const Scalar t16 = c4*s5;
-  // Link 6, outward
-  const Scalar t17 = c6*t15;
-  const Scalar t18 = s4*s6;
-  const Scalar t19 = t17 - t18;
-  const Scalar t20 = s6*t15;
-  const Scalar t21 = c6*s4;
-  const Scalar t22 = t20 + t21;
-  const Scalar t23 = c6*s5;
-  const Scalar t24 = s5*s6;
-  const Scalar t25 = c2*s2;
+  const Scalar t8 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t9 = c4*c5;
+  const Scalar t10 = c4*s5;
+  const Scalar t11 = c2*s2;
+  const Scalar t12 = t11*x.q[2];
+  const Scalar t13 = (s2*s2);
+  const Scalar t14 = t13*x.q[2];
+  const Scalar t15 = t11 - Scalar(2.278702583527481)*t12;
+  const Scalar t16 = t13 - Scalar(2.278702583527481)*t14;
+  const Scalar t17 = t11 - Scalar(0.6633025763757451)*t12;
+  // Link 4, outward
+  const Scalar t18 = s4*t12;
+  const Scalar t19 = c4 - Scalar(6.4935064935064934)*t18;
+  const Scalar t20 = c4*t12;
+  const Scalar t21 = Scalar(0.154)*s4 + t20;
+  const Scalar t22 = t0*t1;
+  const Scalar t23 = (t0*t0);
+  const Scalar t24 = (c2*c2);
+  const Scalar t25 = t23 + t24;
+  const Scalar t26 = c2*t1;
+  const Scalar t27 = (t1*t1);
+  const Scalar t28 = Scalar(4.2236983360171765)*t14 + t24 - Scalar(1.2240417934037098)*t26 - t27;
+  const Scalar t29 = c2*t0;
+  const Scalar t30 = t19 - Scalar(1.8818397294171718)*t22;
+  const Scalar t31 = Scalar(0.6504495437466452)*t30 + t29;
+  // Link 5, outward
+  const Scalar t32 = s5*t14;
+  const Scalar t33 = Scalar(6.4935064935064934)*t32 + c5*t19;
+  const Scalar t34 = t4*t7;
+  const Scalar t35 = (t4*t4);
+  const Scalar t36 = t27 + t35;
+  const Scalar t37 = (t7*t7);
+  const Scalar t38 = t1*t7;
+  const Scalar t39 = Scalar(2012.3955353637332)*t21 - t27;
+  const Scalar t40 = -Scalar(984.2161235440387)*t38 - t37 - t39;
+  const Scalar t41 = t1*t4;
+  const Scalar t42 = Scalar(0.267435)*t34 + t41;
+  const Scalar t43 = Scalar(309.90891244601494)*t33 + t41 - Scalar(980.4768971899714)*t34;
+  // Link 5, inward
+  const Scalar t44 = Scalar(2.8044197655505076)*t38 + t40;
+  const Scalar t45 = Scalar(0.35658)*t43 + t34;
+  // Link 4, inward
+  const Scalar t46 = c5*t34;
+  const Scalar t47 = Scalar(0.10527049248864238)*t22 + t46;
+  const Scalar t48 = s5*t36 + t47;
+  const Scalar t49 = t38 - Scalar(0.10527049248864238)*t25;
+  const Scalar t50 = s5*t42;
+  const Scalar t51 = Scalar(0.07455120176537246)*t50 + t28;
+  const Scalar t52 = c5*t44 - Scalar(50.15648662291772)*t51;
+  const Scalar t53 = Scalar(0.055913401324029346)*t45 + t22;
+  const Scalar t54 = c5*t42;
+  const Scalar t55 = Scalar(13.4136)*t31 + t54;
+  const Scalar t56 = Scalar(0.267435)*s5*t44 + t55;
+  const Scalar t57 = c4*t48 - s4*t49;
+  // Link 3, inward
+  const Scalar t58 = Scalar(1) - Scalar(0.21605612316586043)*t57;
+  const Scalar t59 = c4*t49 + s4*t48 - Scalar(13.189400484963349)*t15;
+  const Scalar t60 = s5*t34;
+  const Scalar t61 = Scalar(0.007981446359799037)*t26 + t16;
+  const Scalar t62 = Scalar(13.189400484963349)*t61 + t60;
+  const Scalar t63 = c5*t36 - t62;
+  const Scalar t64 = Scalar(50.15648662291772)*s4*t53 + c4*t52 - Scalar(40015.358895619494)*t17;
+  // Link 2, inward
+  const Scalar t65 = t59*x.q[2];
+  const Scalar t66 = Scalar(26.90925)*t65 + t11 - Scalar(0.01337175)*t64;
+  const Scalar t67 = c2*t59 + s2*t63;
+  const Scalar t68 = t58*x.q[2];
+  const Scalar t69 = Scalar(4087.5127601099334) + s4*t52 - Scalar(50.15648662291772)*c4*t53
+      - Scalar(9314.22588666405)*t68;
+  const Scalar t70 = Scalar(0.267435)*s2*t69 + Scalar(82.88049)*t67 + c2*t56;
+  const Scalar t71 = c4*s4;
+  const Scalar t72 = (c4*c4);
+  const Scalar t73 = (s4*s4);
+  const Scalar t74 = x.q[2] - Scalar(0.23675933280381256)*t73;
+  const Scalar t75 = s5*x.q[2];
+  const Scalar t76 = t10*t9;
+  // Link 5, outward
+  const Scalar t77 = (t9*t9);
+  const Scalar t78 = t73 + t77;
+  const Scalar t79 = s4*t10;
+  const Scalar t80 = (t10*t10);
+  const Scalar t81 = t73 - t80;
+  const Scalar t82 = t81 - Scalar(984.2161235440387)*t79;
+  const Scalar t83 = s4*t9;
+  const Scalar t84 = Scalar(0.267435)*t76 + t83;
+  const Scalar t85 = t83 - Scalar(2012.3955353637332)*t75 - Scalar(980.4768971899714)*t76;
+  // Link 5, inward
+  const Scalar t86 = Scalar(2.8044197655505076)*t79 + t82;
+  const Scalar t87 = Scalar(0.35658)*t85 + t76;
+  // Link 4, inward
+  const Scalar t88 = c5*t76;
+  const Scalar t89 = Scalar(0.10527049248864238)*t71 + t88;
+  const Scalar t90 = t89 - s5*t78;
+  const Scalar t91 = t79 - Scalar(0.10527049248864238)*t72;
+  const Scalar t92 = s5*t84;
+  const Scalar t93 = t74 - Scalar(0.017650692789691995)*t92;
+  const Scalar t94 = c5*t86 - Scalar(211.84586908968535)*t93;
+  const Scalar t95 = Scalar(0.055913401324029346)*t87 + t71;
+  const Scalar t96 = c5*t84;
+  const Scalar t97 = Scalar(16.418807)*t71 - t96;
+  const Scalar t98 = -Scalar(0.267435)*s5*t86 - t97;
+  const Scalar t99 = c4*t90 + s4*t91;
+  const Scalar t100 = c4*t91 - s4*t90;
+  // Link 3, inward
+  const Scalar t101 = s5*t76;
+  const Scalar t102 = Scalar(30.054720960264593)*t8 - t101;
+  const Scalar t103 = c5*t78 - t102;
+  const Scalar t104 = c4*t94 - Scalar(50.15648662291772)*s4*t95;
+  const Scalar t105 = t100*x.q[2];
+  const Scalar t106 = t105 - Scalar(0.0004969202040190641)*t104;
+  // Link 2, inward
+  const Scalar t107 = s2*t103;
+  const Scalar t108 = c2*t100 + t107;
+  const Scalar t109 = t99*x.q[2];
+  const Scalar t110 = Scalar(0.019937600644122384)*s4*t94 + c4*t95
+      - Scalar(40.122338522096975)*t109;
+  const Scalar t111 = c2*t98 - Scalar(13.4136)*s2*t110 - Scalar(82.88049)*t108;
+  const Scalar t112 = c5*s5;
+  const Scalar t113 = (s5*s5);
+  const Scalar t114 = (c5*c5);
+  // Link 5, inward
+  const Scalar t115 = c5*t112;
+  const Scalar t116 = s5*t113 + t115;
+  const Scalar t117 = s5*t112;
+  const Scalar t118 = c5*t113 - t117;
+  const Scalar t119 = t115 - s5*t114;
+  // Link 4, inward
+  const Scalar t120 = c5*t114 + t117;
+  const Scalar t121 = Scalar(0.019937600644122384)*t120 + Scalar(1);
+  const Scalar t122 = Scalar(0.10527049248864238)*s4 + c4*t116;
+  const Scalar t123 = c4 - Scalar(9.499338099020386)*s4*t116;
+  // Link 3, inward
+  const Scalar t124 = c4*t121;
+  const Scalar t125 = -Scalar(348.618452)*s4*t112;
+  const Scalar t126 = t124 - Scalar(0.055913401324029346)*t125;
+  const Scalar t127 = t123*x.q[2];
+  const Scalar t128 = t127 - Scalar(0.23675933280381256)*t126;
+  // Link 2, inward
+  const Scalar t129 = -Scalar(348.618452)*c4*t112;
+  const Scalar t130 = t122*x.q[2];
+  const Scalar t131 = s4*t121;
+  const Scalar t132 = t130 - Scalar(0.02492377156553973)*t131;
+  const Scalar t133 = t129 - Scalar(717.58)*t132;
+  const Scalar t134 = t119 - Scalar(32.62426383981154)*t123;
+  const Scalar t135 = t118 - Scalar(0.00904917429904191)*t133;
+  const Scalar t136 = Scalar(309.90891244601494)*s2*t135 + c2*t134;
+  // Link 4, inward
+  const Scalar t137 = s4*s5;
+  // Link 3, inward
+  const Scalar t138 = t137*x.q[2];
+  const Scalar t139 = Scalar(0.0004969202040190641)*t9 - t138;
+  // Link 2, inward
+  const Scalar t140 = c5*s2;
+  const Scalar t141 = c2*t137 + t140;
+  const Scalar t142 = c5*s4;
+  const Scalar t143 = t10*x.q[2];
+  const Scalar t144 = Scalar(2012.3955353637332)*t143 + t142;
+  const Scalar t145 = Scalar(309.90891244601494)*t141 + s2*t144 + t2;
   // Link 3, outward
-  const Scalar t26 = t25*x.q[2];
-  const Scalar t27 = (s2*s2);
-  const Scalar t28 = t27*x.q[2];
-  const Scalar t29 = t25 - Scalar(2.278702583527481)*t26;
-  const Scalar t30 = t27 - Scalar(2.278702583527481)*t28;
-  const Scalar t31 = t25 - Scalar(0.6633025763757451)*t26;
+  const Scalar t146 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t147 = t14 + x.q[2];
   // Link 4, outward
-  const Scalar t32 = s4*t26;
-  const Scalar t33 = c4 - Scalar(6.4935064935064934)*t32;
-  const Scalar t34 = c4*t26;
-  const Scalar t35 = Scalar(0.154)*s4 + t34;
-  const Scalar t36 = t0*t1;
-  const Scalar t37 = (t0*t0);
-  const Scalar t38 = (c2*c2);
-  const Scalar t39 = t37 + t38;
-  const Scalar t40 = c2*t1;
-  const Scalar t41 = (t1*t1);
-  const Scalar t42 = Scalar(4.2236983360171765)*t28 + t38 - Scalar(1.2240417934037098)*t40 - t41;
-  const Scalar t43 = c2*t0;
-  const Scalar t44 = t33 - Scalar(1.8818397294171718)*t36;
-  const Scalar t45 = Scalar(0.6504495437466452)*t44 + t43;
+  const Scalar t148 = c4 + t0;
+  const Scalar t149 = t1 - s4;
+  const Scalar t150 = c2*s4;
+  const Scalar t151 = c2*c4;
+  const Scalar t152 = c4*t146 - Scalar(6.4935064935064934)*t18;
   // Link 5, outward
-  const Scalar t46 = s5*t28;
-  const Scalar t47 = Scalar(6.4935064935064934)*t46 + c5*t33;
-  const Scalar t48 = t4*t7;
-  const Scalar t49 = (t4*t4);
-  const Scalar t50 = t41 + t49;
-  const Scalar t51 = t1*t7;
-  const Scalar t52 = (t7*t7);
-  const Scalar t53 = t41 - t52;
-  const Scalar t54 = Scalar(984.2161235440387)*t51 - t53;
-  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - t54;
-  const Scalar t56 = t1*t4;
-  const Scalar t57 = Scalar(0.267435)*t48 + t56;
-  const Scalar t58 = t47 - Scalar(3.1637583103092175)*t48;
-  const Scalar t59 = Scalar(309.90891244601494)*t58 + t56;
-  // Link 6, outward
-  const Scalar t60 = t13*t7;
-  const Scalar t61 = t10*t7;
-  // Link 6, inward
-  const Scalar t62 = c6*t60 + s6*t61;
-  const Scalar t63 = c6*t61 - s6*t60;
+  const Scalar t153 = c5*t148 + t2;
+  const Scalar t154 = t5 - s5*t148;
+  const Scalar t155 = c5*t150 - s2*s5;
+  const Scalar t156 = s5*t150 + t140;
+  const Scalar t157 = t153*t154;
+  const Scalar t158 = t151 + t157;
+  const Scalar t159 = (t149*t149);
+  const Scalar t160 = (t153*t153) + t159;
+  const Scalar t161 = Scalar(0.154)*s4*t146 + t20;
+  const Scalar t162 = Scalar(6.4935064935064934)*s5*t147 + c5*t152;
   // Link 5, inward
-  const Scalar t64 = Scalar(2.8044197655505076)*t62 + t55;
-  const Scalar t65 = Scalar(2.8044197655505076)*t63 + t59;
+  const Scalar t163 = t149*t154;
+  const Scalar t164 = Scalar(980.4768971899714)*t155 + t159 - (t154*t154)
+      - Scalar(2012.3955353637332)*t161 - Scalar(981.4117037784882)*t163;
+  const Scalar t165 = t149*t153;
+  const Scalar t166 = Scalar(3.7392263540673434)*t165 + t158 - Scalar(2.8044197655505076)*t156;
+  const Scalar t167 = Scalar(309.90891244601494)*t162 + t156 + t165 - Scalar(977.6724774244209)*t157
+      - Scalar(984.2161235440387)*t151;
   // Link 4, inward
-  const Scalar t66 = c5*t48;
-  const Scalar t67 = Scalar(0.10527049248864238)*t36 + t66;
-  const Scalar t68 = s5*t50 + t67;
-  const Scalar t69 = t51 - Scalar(0.10527049248864238)*t39;
-  const Scalar t70 = s5*t57;
-  const Scalar t71 = Scalar(0.07455120176537246)*t70 + t42;
-  const Scalar t72 = c5*t64 - Scalar(50.15648662291772)*t71;
-  const Scalar t73 = Scalar(50.15648662291772)*t36 + t65;
-  const Scalar t74 = c5*t57;
-  const Scalar t75 = Scalar(13.4136)*t45 + t74;
-  const Scalar t76 = Scalar(0.267435)*s5*t64 + t75;
-  const Scalar t77 = c4*t68 - s4*t69;
+  const Scalar t168 = c5*t158 + s5*t160;
+  const Scalar t169 = t148*t149;
+  const Scalar t170 = s2 + t169;
+  const Scalar t171 = Scalar(9.499338099020386)*t168 + t170;
+  const Scalar t172 = t155 - t163;
+  const Scalar t173 = (t148*t148) + Scalar(9.499338099020386)*t172 + t24;
+  const Scalar t174 = c5*t164 - s5*t166;
+  const Scalar t175 = c2*t149;
+  const Scalar t176 = t150 + t175;
+  const Scalar t177 = Scalar(4.2236983360171765)*t147 + t24 - Scalar(0.019937600644122384)*t174
+      - Scalar(1.2240417934037098)*t176 - t159;
+  const Scalar t178 = Scalar(0.019937600644122384)*t167 + t170;
+  const Scalar t179 = c5*t166 + s5*t164;
+  const Scalar t180 = Scalar(0.019937600644122384)*t179 + Scalar(0.6504495437466452)*t152 + c2*t148
+      + t151 - Scalar(1.2240417934037098)*t170;
   // Link 3, inward
-  const Scalar t78 = Scalar(1) - Scalar(0.21605612316586043)*t77;
-  const Scalar t79 = c4*t69 + s4*t68 - Scalar(13.189400484963349)*t29;
-  const Scalar t80 = s5*t48;
-  const Scalar t81 = Scalar(0.007981446359799037)*t40 + t30;
-  const Scalar t82 = Scalar(13.189400484963349)*t81 + t80;
-  const Scalar t83 = c5*t50 - t82;
-  const Scalar t84 = c4*t72 + s4*t73 - Scalar(40015.358895619494)*t31;
+  const Scalar t181 = Scalar(125.2905745300503)*t15 + c4*t173 - s4*t171;
+  const Scalar t182 = c5*t160 - s5*t158;
+  const Scalar t183 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 + t176
+      - Scalar(285.49995587326805)*t147 - Scalar(9.499338099020386)*t182;
+  const Scalar t184 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t146 - c4*t171
+      - s4*t173;
+  const Scalar t185 = Scalar(797.8102452920916)*t17 + c4*t177 - s4*t178;
   // Link 2, inward
-  const Scalar t85 = t79*x.q[2];
-  const Scalar t86 = Scalar(26.90925)*t85 + t25 - Scalar(0.01337175)*t84;
-  const Scalar t87 = c2*t79 + s2*t83;
-  const Scalar t88 = t78*x.q[2];
-  const Scalar t89 = Scalar(4087.5127601099334) + s4*t72 - Scalar(9314.22588666405)*t88 - c4*t73;
-  const Scalar t90 = Scalar(0.267435)*s2*t89 + Scalar(82.88049)*t87 + c2*t76;
-  const Scalar t91 = c4*s4;
-  const Scalar t92 = (c4*c4);
-  const Scalar t93 = (s4*s4);
-  const Scalar t94 = x.q[2] - Scalar(0.23675933280381256)*t93;
-  const Scalar t95 = s5*x.q[2];
-  const Scalar t96 = t15*t16;
-  // Link 5, outward
-  const Scalar t97 = (t15*t15);
-  const Scalar t98 = t93 + t97;
-  const Scalar t99 = (t16*t16);
-  const Scalar t100 = s4*t16;
-  // Link 5, inward
-  const Scalar t101 = t93 - t99;
-  const Scalar t102 = Scalar(984.2161235440387)*t100 - t101;
-  // Link 5, outward
-  const Scalar t103 = s4*t15;
-  const Scalar t104 = Scalar(0.267435)*t96 + t103;
-  const Scalar t105 = Scalar(0.4872187797876195)*t96 + t95;
-  const Scalar t106 = t103 - Scalar(2012.3955353637332)*t105;
-  // Link 6, outward
-  const Scalar t107 = t16*t22;
-  const Scalar t108 = t16*t19;
-  // Link 6, inward
-  const Scalar t109 = c6*t107 - s6*t108;
-  const Scalar t110 = c6*t108 + s6*t107;
-  // Link 5, inward
-  const Scalar t111 = Scalar(2.8044197655505076)*t109 - t102;
-  const Scalar t112 = Scalar(2.8044197655505076)*t110 + t106;
-  // Link 4, inward
-  const Scalar t113 = c5*t96;
-  const Scalar t114 = Scalar(0.10527049248864238)*t91 + t113;
-  const Scalar t115 = t114 - s5*t98;
-  const Scalar t116 = t100 - Scalar(0.10527049248864238)*t92;
-  const Scalar t117 = s5*t104;
-  const Scalar t118 = t94 - Scalar(0.017650692789691995)*t117;
-  const Scalar t119 = c5*t111 - Scalar(211.84586908968535)*t118;
-  const Scalar t120 = Scalar(0.019937600644122384)*t112 + t91;
-  const Scalar t121 = c5*t104;
-  const Scalar t122 = Scalar(16.418807)*t91 - t121;
-  const Scalar t123 = -Scalar(0.267435)*s5*t111 - t122;
-  const Scalar t124 = c4*t115 + s4*t116;
-  const Scalar t125 = c4*t116 - s4*t115;
-  // Link 3, inward
-  const Scalar t126 = s5*t96;
-  const Scalar t127 = Scalar(30.054720960264593)*t14 - t126;
-  const Scalar t128 = c5*t98 - t127;
-  const Scalar t129 = c4*t119 - Scalar(50.15648662291772)*s4*t120;
-  const Scalar t130 = t125*x.q[2];
-  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
-  // Link 2, inward
-  const Scalar t132 = s2*t128;
-  const Scalar t133 = c2*t125 + t132;
-  const Scalar t134 = t124*x.q[2];
-  const Scalar t135 = Scalar(0.019937600644122384)*s4*t119 + c4*t120
-      - Scalar(40.122338522096975)*t134;
-  const Scalar t136 = c2*t123 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
-  const Scalar t137 = c5*s5;
-  const Scalar t138 = (s5*s5);
-  const Scalar t139 = (c5*c5);
-  // Link 6, outward
-  const Scalar t140 = c5*t24;
-  const Scalar t141 = c5*t23;
-  // Link 5, inward
-  const Scalar t142 = Scalar(0.35658)*t139 + c6*t140 - s6*t141;
-  const Scalar t143 = c6*t141 + s6*t140 - Scalar(349.618452)*t137;
-  const Scalar t144 = c5*t137;
-  const Scalar t145 = s5*t138 + t144;
-  const Scalar t146 = s5*t137;
-  const Scalar t147 = c5*t138 - t146;
-  const Scalar t148 = t144 - Scalar(2.8044197655505076)*s5*t142;
-  // Link 4, inward
-  const Scalar t149 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t142;
-  const Scalar t150 = Scalar(0.10527049248864238)*s4 + c4*t145;
-  const Scalar t151 = c4 - Scalar(9.499338099020386)*s4*t145;
-  // Link 3, inward
-  const Scalar t152 = c4*t149 - s4*t143;
-  const Scalar t153 = t151*x.q[2];
-  const Scalar t154 = t153 - Scalar(0.013238019592268996)*t152;
-  // Link 2, inward
-  const Scalar t155 = c2*t151 - Scalar(9.499338099020386)*s2*t147;
-  const Scalar t156 = t150*x.q[2];
-  const Scalar t157 = c4*t143 + s4*t149 - Scalar(717.58)*t156;
-  const Scalar t158 = c2*t148 - Scalar(2.8044197655505076)*s2*t157 - Scalar(32.62426383981154)*t155;
-  // Link 4, inward
-  const Scalar t159 = s4*s5;
-  // Link 3, inward
-  const Scalar t160 = t159*x.q[2];
-  const Scalar t161 = Scalar(0.0004969202040190641)*t15 - t160;
-  // Link 2, inward
-  const Scalar t162 = c5*s2;
-  const Scalar t163 = c2*t159 + t162;
-  const Scalar t164 = t16*x.q[2];
-  const Scalar t165 = c5*s4;
-  const Scalar t166 = Scalar(2012.3955353637332)*t164 + t165;
-  const Scalar t167 = Scalar(309.90891244601494)*t163 + s2*t166 + t2;
+  const Scalar t186 = c2*t181 + s2*t183;
+  const Scalar t187 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t146
+      - Scalar(4.2236983360171765)*t184*x.q[2] - c4*t178 - s4*t177;
+  // Link 1, inward
+  const Scalar t188 = c2*t180 + s2*t187;
+  const Scalar t189 = Scalar(40)*t11 + Scalar(8.72487)*t186 + t70 - Scalar(13.4136)*t188 - t111;
+  const Scalar t190 = t11 - t66;
+  const Scalar t191 = Scalar(0.10527049248864238)*t181*x.q[2] + t106
+      - Scalar(0.02492377156553973)*t185 - Scalar(0.03716194245473211)*t190;
+  const Scalar t192 = Scalar(0.10527049248864238)*t183 + t103 + t63;
+  const Scalar t193 = t56 - Scalar(13.4136)*t180 - t98;
+  const Scalar t194 = t45 - Scalar(0.35658)*t167 - t87;
   // Link 3, outward
-  const Scalar t168 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t169 = t28 + x.q[2];
+  const Scalar t195 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t170 = c4 + t0;
-  const Scalar t171 = t1 - s4;
-  const Scalar t172 = c2*s4;
-  const Scalar t173 = c2*c4;
-  const Scalar t174 = c4*t168 - Scalar(6.4935064935064934)*t32;
+  const Scalar t196 = c4*t195 - Scalar(6.4935064935064934)*t18;
   // Link 5, outward
-  const Scalar t175 = c5*t170 + t2;
-  const Scalar t176 = t5 - s5*t170;
-  const Scalar t177 = c5*t172 - s2*s5;
-  const Scalar t178 = s5*t172 + t162;
-  const Scalar t179 = t175*t176;
-  const Scalar t180 = t173 + t179;
-  const Scalar t181 = (t171*t171);
-  const Scalar t182 = (t175*t175) + t181;
-  const Scalar t183 = Scalar(0.154)*s4*t168 + t34;
-  const Scalar t184 = Scalar(6.4935064935064934)*s5*t169 + c5*t174;
-  // Link 6, outward
-  const Scalar t185 = c6*t171 - s6*t175;
-  const Scalar t186 = t176*t185;
-  const Scalar t187 = c6*t175 + s6*t171;
-  const Scalar t188 = t176*t187;
+  const Scalar t197 = Scalar(0.154)*s4*t195 + t20;
+  const Scalar t198 = Scalar(6.4935064935064934)*t32 + c5*t196;
   // Link 5, inward
-  const Scalar t189 = t171*t176;
-  const Scalar t190 = (t176*t176) - t181;
-  const Scalar t191 = Scalar(349.618452)*t177 + c6*t186 + s6*t188 - Scalar(0.35658)*t190
-      - Scalar(350.9517853333333)*t189 - Scalar(717.58)*t183;
-  const Scalar t192 = t171*t175;
-  const Scalar t193 = Scalar(3.7392263540673434)*t192 + t180 - Scalar(2.8044197655505076)*t178;
-  const Scalar t194 = c6*t188 - s6*t186;
-  const Scalar t195 = Scalar(2.8044197655505076)*t194 + Scalar(309.90891244601494)*t184 + t178
-      + t192 - Scalar(980.4768971899714)*t179 - Scalar(984.2161235440387)*t173;
+  const Scalar t199 = t27 - Scalar(2012.3955353637332)*t197 - Scalar(981.4117037784882)*t38 - t37;
+  const Scalar t200 = Scalar(0.35658)*t41 + Scalar(110.50732)*t198 - Scalar(348.618452)*t34;
   // Link 4, inward
-  const Scalar t196 = c5*t180 + s5*t182;
-  const Scalar t197 = t170*t171;
-  const Scalar t198 = s2 + t197;
-  const Scalar t199 = Scalar(9.499338099020386)*t196 + t198;
-  const Scalar t200 = t177 - t189;
-  const Scalar t201 = (t170*t170) + Scalar(9.499338099020386)*t200 + t38;
-  const Scalar t202 = c2*t171;
-  const Scalar t203 = t172 + t202;
-  const Scalar t204 = Scalar(0.019937600644122384)*s5*t193 + Scalar(4.2236983360171765)*t169 + t38
-      - Scalar(0.055913401324029346)*c5*t191 - Scalar(1.2240417934037098)*t203 - t181;
-  const Scalar t205 = Scalar(0.019937600644122384)*t195 + t198;
-  const Scalar t206 = Scalar(0.019937600644122384)*c5*t193 + Scalar(0.055913401324029346)*s5*t191
-      + Scalar(0.6504495437466452)*t174 + c2*t170 + t173 - Scalar(1.2240417934037098)*t198;
+  const Scalar t201 = c5*t199 - Scalar(50.15648662291772)*t51;
+  const Scalar t202 = Scalar(0.055913401324029346)*t200 + t22;
+  const Scalar t203 = Scalar(0.019937600644122384)*s5*t199 + Scalar(0.07455120176537246)*t54
+      + Scalar(0.6504495437466452)*t196 + t29 - Scalar(1.2240417934037098)*t22;
   // Link 3, inward
-  const Scalar t207 = Scalar(125.2905745300503)*t29 + c4*t201 - s4*t199;
-  const Scalar t208 = c5*t182 - s5*t180;
-  const Scalar t209 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t27 + t203
-      - Scalar(285.49995587326805)*t169 - Scalar(9.499338099020386)*t208;
-  const Scalar t210 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t168 - c4*t199
-      - s4*t201;
-  const Scalar t211 = Scalar(797.8102452920916)*t31 + c4*t204 - s4*t205;
+  const Scalar t204 = Scalar(50.15648662291772)*s4*t202 + c4*t201 - Scalar(40015.358895619494)*t17;
   // Link 2, inward
-  const Scalar t212 = c2*t207 + s2*t209;
-  const Scalar t213 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t168
-      - Scalar(4.2236983360171765)*t210*x.q[2] - c4*t205 - s4*t204;
+  const Scalar t205 = t57 - Scalar(4.628427027880747)*t195;
+  const Scalar t206 = c4*t202 - Scalar(0.019937600644122384)*s4*t201
+      - Scalar(40.122338522096975)*t205*x.q[2] - Scalar(81.49519703882626)*t195;
   // Link 1, inward
-  const Scalar t214 = c2*t206 + s2*t213;
-  const Scalar t215 = Scalar(40)*t25 + Scalar(8.72487)*t212 + t90 - Scalar(13.4136)*t214 - t136;
-  const Scalar t216 = t25 - t86;
-  const Scalar t217 = Scalar(0.10527049248864238)*t207*x.q[2] + t131
-      - Scalar(0.02492377156553973)*t211 - Scalar(0.03716194245473211)*t216;
-  const Scalar t218 = Scalar(0.10527049248864238)*t209 + t128 + t83;
-  const Scalar t219 = t76 - Scalar(13.4136)*t206 - t123;
-  const Scalar t220 = t65 - t112 - t195;
-  // Link 3, outward
-  const Scalar t221 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t207 = Scalar(82.88049)*t67 - t70;
+  const Scalar t208 = Scalar(0.07455120176537246)*t207 + c2*t203 - s2*t206;
+  const Scalar t209 = t64 - t204;
+  const Scalar t210 = t56 - Scalar(13.4136)*t203;
+  const Scalar t211 = t45 - t200;
   // Link 4, outward
-  const Scalar t222 = c4*t221 - Scalar(6.4935064935064934)*t32;
+  const Scalar t212 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t223 = Scalar(0.154)*s4*t221 + t34;
-  const Scalar t224 = Scalar(6.4935064935064934)*t46 + c5*t222;
+  const Scalar t213 = s5*t212 + t3;
+  const Scalar t214 = c5*t212 - t6;
+  const Scalar t215 = c5*t1;
+  const Scalar t216 = s5*t1;
+  const Scalar t217 = t213*t214;
+  const Scalar t218 = t0 - t217;
+  const Scalar t219 = (t213*t213) + t27;
   // Link 5, inward
-  const Scalar t225 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t223 - t54;
-  const Scalar t226 = Scalar(2.8044197655505076)*t63 + Scalar(309.90891244601494)*t224 + t56
-      - Scalar(980.4768971899714)*t48;
+  const Scalar t220 = t1*t214;
+  const Scalar t221 = Scalar(980.4768971899714)*t215 - (t214*t214) - Scalar(981.4117037784882)*t220
+      - t39;
+  const Scalar t222 = t1*t213;
+  const Scalar t223 = Scalar(2.8044197655505076)*t216 + t218 - Scalar(3.7392263540673434)*t222;
+  const Scalar t224 = Scalar(309.90891244601494)*t33 + Scalar(984.2161235440387)*t0 + t216 + t222
+      - Scalar(977.6724774244209)*t217;
   // Link 4, inward
-  const Scalar t227 = c5*t225 - Scalar(50.15648662291772)*t71;
-  const Scalar t228 = Scalar(0.019937600644122384)*t226 + t36;
-  const Scalar t229 = Scalar(0.019937600644122384)*s5*t225 + Scalar(0.07455120176537246)*t74
-      + Scalar(0.6504495437466452)*t222 + t43 - Scalar(1.2240417934037098)*t36;
+  const Scalar t225 = c5*t218 - s5*t219;
+  const Scalar t226 = Scalar(9.499338099020386)*t225 - t22;
+  const Scalar t227 = (t212*t212);
+  const Scalar t228 = t215 - t220;
+  const Scalar t229 = Scalar(9.499338099020386)*t228 + t227 + t23;
+  const Scalar t230 = t27 - t227;
+  const Scalar t231 = t1*t212;
+  const Scalar t232 = t1 + t231;
+  const Scalar t233 = Scalar(50.15648662291772)*t230 + Scalar(61.393635836745375)*t232 + c5*t221
+      + s5*t223 - Scalar(211.84586908968535)*t14;
+  const Scalar t234 = Scalar(50.15648662291772)*t22 + t224;
+  const Scalar t235 = t0 - t0*t212;
+  const Scalar t236 = Scalar(50.15648662291772)*t235 + c5*t223 - Scalar(32.62426383981154)*t30
+      - s5*t221;
   // Link 3, inward
-  const Scalar t230 = Scalar(50.15648662291772)*s4*t228 + c4*t227 - Scalar(40015.358895619494)*t31;
+  const Scalar t237 = Scalar(125.2905745300503)*t15 + c4*t229 + s4*t226;
+  const Scalar t238 = c5*t219 + s5*t218 - Scalar(0.10527049248864238)*t232
+      - Scalar(13.189400484963349)*t16;
+  const Scalar t239 = Scalar(43.96699320448327) + c4*t226 - s4*t229;
+  const Scalar t240 = c4*t233 + s4*t234 - Scalar(40015.358895619494)*t17;
   // Link 2, inward
-  const Scalar t231 = t77 - Scalar(4.628427027880747)*t221;
-  const Scalar t232 = c4*t228 - Scalar(0.019937600644122384)*s4*t227
-      - Scalar(40.122338522096975)*t231*x.q[2] - Scalar(81.49519703882626)*t221;
+  const Scalar t241 = Scalar(4087.5127601099334) + s4*t233 - Scalar(211.84586908968535)*t239*x.q[2]
+      - c4*t234;
   // Link 1, inward
-  const Scalar t233 = Scalar(82.88049)*t87 - t90;
-  const Scalar t234 = Scalar(0.07455120176537246)*t233 + c2*t229 - s2*t232;
-  const Scalar t235 = t84 - t230;
-  const Scalar t236 = t76 - Scalar(13.4136)*t229;
-  const Scalar t237 = t65 - t226;
-  // Link 4, outward
-  const Scalar t238 = Scalar(1) + c2;
+  const Scalar t242 = Scalar(32.62426383981154)*t237 + t236;
+  const Scalar t243 = Scalar(3.7392263540673434)*t70 + c2*t242 + t136
+      - Scalar(309.90891244601494)*s2*t238 - s2*t241;
+  const Scalar t244 = Scalar(0.0047204130262112785)*t240 + t237*x.q[2]
+      - Scalar(0.3530138557938399)*t190 - t128;
+  const Scalar t245 = t118 + t63 - t238;
+  const Scalar t246 = Scalar(3.7392263540673434)*t56 + t119 + t236;
+  const Scalar t247 = t45 - Scalar(0.35658)*t224 - Scalar(348.618452)*t112;
   // Link 5, outward
-  const Scalar t239 = s5*t238 + t3;
-  const Scalar t240 = c5*t238 - t6;
-  const Scalar t241 = c5*t1;
-  const Scalar t242 = s5*t1;
-  const Scalar t243 = t239*t240;
-  const Scalar t244 = t0 - t243;
-  const Scalar t245 = (t239*t239) + t41;
-  // Link 6, outward
-  const Scalar t246 = t12 - s6*t239;
-  const Scalar t247 = t240*t246;
-  const Scalar t248 = c6*t239 + t9;
-  const Scalar t249 = t240*t248;
+  const Scalar t248 = Scalar(1) - t1;
+  const Scalar t249 = (t248*t248);
+  const Scalar t250 = t249 + t35;
   // Link 5, inward
-  const Scalar t250 = t1*t240;
-  const Scalar t251 = (t240*t240) - t41;
-  const Scalar t252 = Scalar(349.618452)*t241 + c6*t247 + s6*t249 - Scalar(0.35658)*t251
-      - Scalar(350.9517853333333)*t250 - Scalar(717.58)*t35;
-  const Scalar t253 = t1*t239;
-  const Scalar t254 = Scalar(2.8044197655505076)*t242 + t244 - Scalar(3.7392263540673434)*t253;
-  const Scalar t255 = c6*t249 - s6*t247;
-  const Scalar t256 = Scalar(2.8044197655505076)*t255 + Scalar(309.90891244601494)*t47
-      + Scalar(984.2161235440387)*t0 + t242 + t253 - Scalar(980.4768971899714)*t243;
+  const Scalar t251 = t248*t7;
+  const Scalar t252 = t249 - t37;
+  const Scalar t253 = Scalar(0.0010199118437833482)*t252 + Scalar(1.000953420311275)*t251 + t7
+      - Scalar(2.052466040894203)*t21;
+  const Scalar t254 = t248*t4;
+  const Scalar t255 = Scalar(1.3333333333333333)*t254 + t4 - Scalar(0.35658)*t34;
+  const Scalar t256 = Scalar(309.90891244601494)*t33 + t4 - Scalar(977.6724774244209)*t34 - t254;
   // Link 4, inward
-  const Scalar t257 = c5*t244 - s5*t245;
-  const Scalar t258 = Scalar(9.499338099020386)*t257 - t36;
-  const Scalar t259 = (t238*t238);
-  const Scalar t260 = t241 - t250;
-  const Scalar t261 = Scalar(9.499338099020386)*t260 + t259 + t37;
-  const Scalar t262 = t41 - t259;
-  const Scalar t263 = t1*t238;
-  const Scalar t264 = t1 + t263;
-  const Scalar t265 = Scalar(0.35658)*s5*t254 + Scalar(17.8848)*t262
-      + Scalar(21.891742666666666)*t264 + c5*t252 - Scalar(75.54)*t28;
-  const Scalar t266 = Scalar(0.019937600644122384)*t256 + t36;
-  const Scalar t267 = t0 - t0*t238;
-  const Scalar t268 = Scalar(50.15648662291772)*t267 + c5*t254 - Scalar(2.8044197655505076)*s5*t252
-      - Scalar(32.62426383981154)*t44;
+  const Scalar t257 = s5*t250 + t47;
+  const Scalar t258 = Scalar(0.10527049248864238)*t25 + t251 + t7;
+  const Scalar t259 = Scalar(0.002860260933825083)*s5*t255 + c5*t253
+      - Scalar(0.051155194749274845)*t28;
+  const Scalar t260 = Scalar(0.019937600644122384)*t256 + t22;
+  const Scalar t261 = c5*t255 - Scalar(17.8848)*t31 - Scalar(349.618452)*s5*t253;
   // Link 3, inward
-  const Scalar t269 = Scalar(125.2905745300503)*t29 + c4*t261 + s4*t258;
-  const Scalar t270 = c5*t245 + s5*t244 - Scalar(0.10527049248864238)*t264
-      - Scalar(13.189400484963349)*t30;
-  const Scalar t271 = Scalar(43.96699320448327) + c4*t258 - s4*t261;
-  const Scalar t272 = Scalar(17.8848)*s4*t266 + c4*t265 - Scalar(14268.676675)*t31;
+  const Scalar t262 = Scalar(13.189400484963349)*t15 + c4*t258 - s4*t257;
+  const Scalar t263 = c5*t250 - t62;
+  const Scalar t264 = Scalar(4.628427027880747) - c4*t257 - s4*t258;
+  const Scalar t265 = Scalar(0.051155194749274845)*s4*t260 + c4*t259
+      - Scalar(40.81213847088368)*t17;
   // Link 2, inward
-  const Scalar t273 = Scalar(1457.5253) + s4*t265 - Scalar(17.8848)*c4*t266
-      - Scalar(75.54)*t271*x.q[2];
+  const Scalar t266 = Scalar(19.54835681696189)*s4*t259 + Scalar(81.49519703882626)
+      - Scalar(40.122338522096975)*t264*x.q[2] - c4*t260;
   // Link 1, inward
-  const Scalar t274 = Scalar(32.62426383981154)*t269 + t268;
-  const Scalar t275 = Scalar(0.00904917429904191)*t273 + t270;
-  const Scalar t276 = Scalar(3.7392263540673434)*t90 + c2*t274 + t158
-      - Scalar(309.90891244601494)*s2*t275;
-  const Scalar t277 = Scalar(0.013238019592268996)*t272 + t269*x.q[2]
-      - Scalar(0.3530138557938399)*t216 - t154;
-  const Scalar t278 = t147 + t83 - t270;
-  const Scalar t279 = Scalar(3.7392263540673434)*t76 + t148 + t268;
-  const Scalar t280 = Scalar(2.8044197655505076)*t143 + t65 - t256;
+  const Scalar t267 = Scalar(110.50732)*t262 + t261;
+  const Scalar t268 = Scalar(0.16184267250350476)*t266 + t263;
+  const Scalar t269 = Scalar(0.35658)*t145 + Scalar(1.3333333333333333)*t70 + c2*t267
+      - Scalar(110.50732)*s2*t268;
+  const Scalar t270 = Scalar(0.4872187797876195)*t265 + t262*x.q[2]
+      - Scalar(0.03716194245473211)*t190 - t139;
+  const Scalar t271 = c5 + t63 - t263;
+  const Scalar t272 = Scalar(2.8044197655505076)*t261 + Scalar(3.7392263540673434)*t56 + s5;
+  const Scalar t273 = t45 - Scalar(0.35658)*t256;
+  // Link 6, outward
+  const Scalar t274 = Scalar(1) + t7;
+  // Link 5, inward
+  const Scalar t275 = Scalar(0.35658)*t40 + t1*t274;
+  const Scalar t276 = Scalar(0.35658)*t43 + t274*t4;
+  // Link 4, inward
+  const Scalar t277 = c5*t275 - Scalar(17.8848)*t51;
+  const Scalar t278 = Scalar(17.8848)*t22 + t276;
+  const Scalar t279 = Scalar(0.75)*s5*t275 + t55;
+  // Link 3, inward
+  const Scalar t280 = c4*t277 + s4*t278 - Scalar(14268.676675)*t17;
+  // Link 2, inward
+  const Scalar t281 = Scalar(1457.5253) + s4*t277 - Scalar(3321.266666666667)*t68 - c4*t278;
+  // Link 1, inward
+  const Scalar t282 = Scalar(0.75)*s2*t281 + c2*t279 + t207;
+  const Scalar t283 = Scalar(0.0004969202040190641)*t64 - Scalar(0.001393572842052454)*t280;
+  const Scalar t284 = t56 - t279;
+  const Scalar t285 = t45 - t276;
   // Link 5, outward
-  const Scalar t281 = Scalar(1) - t1;
-  const Scalar t282 = (t281*t281);
-  const Scalar t283 = t282 + t49;
-  // Link 6, outward
-  const Scalar t284 = c6*t281 + t11;
-  const Scalar t285 = t284*t7;
-  const Scalar t286 = t8 - s6*t281;
-  const Scalar t287 = t286*t7;
+  const Scalar t286 = Scalar(0.5)*t75 + t142;
   // Link 5, inward
-  const Scalar t288 = t281*t7;
-  const Scalar t289 = t282 - t52;
-  const Scalar t290 = Scalar(717.58)*t35 + c6*t285 - Scalar(0.35658)*t289 - Scalar(349.618452)*t7
-      - Scalar(350.9517853333333)*t288 - s6*t287;
-  const Scalar t291 = t281*t4;
-  const Scalar t292 = Scalar(1.3333333333333333)*t291 + t4 - Scalar(0.35658)*t48;
-  const Scalar t293 = c6*t287 + s6*t285;
-  const Scalar t294 = Scalar(2.8044197655505076)*t293 + Scalar(309.90891244601494)*t58 + t4 - t291;
+  const Scalar t287 = Scalar(0.00024846010200953205)*t81 + c4 - Scalar(0.2438416520341518)*t79;
+  const Scalar t288 = Scalar(0.35658)*t83 - Scalar(1435.16)*t286 - Scalar(348.618452)*t76;
   // Link 4, inward
-  const Scalar t295 = s5*t283 + t67;
-  const Scalar t296 = Scalar(0.10527049248864238)*t39 + t288 + t7;
-  const Scalar t297 = Scalar(17.8848)*t42 + c5*t290 - s5*t292;
-  const Scalar t298 = Scalar(0.019937600644122384)*t294 + t36;
-  const Scalar t299 = c5*t292 + s5*t290 - Scalar(17.8848)*t45;
+  const Scalar t289 = c5*t287 - Scalar(0.05263524624432119)*t93;
+  const Scalar t290 = Scalar(0.055913401324029346)*t288 + t71;
+  const Scalar t291 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t287 + t71
+      - Scalar(0.060905764956004416)*t96;
   // Link 3, inward
-  const Scalar t300 = Scalar(13.189400484963349)*t29 + c4*t296 - s4*t295;
-  const Scalar t301 = c5*t283 - t82;
-  const Scalar t302 = Scalar(4.628427027880747) - c4*t295 - s4*t296;
-  const Scalar t303 = Scalar(14268.676675)*t31 + c4*t297 - Scalar(17.8848)*s4*t298;
+  const Scalar t292 = Scalar(1) - Scalar(0.01663632148377125)*t100;
+  const Scalar t293 = Scalar(1058.379182322419) + s4*t290 - Scalar(80.24467704419395)*c4*t289;
   // Link 2, inward
-  const Scalar t304 = c2*t300 - s2*t301;
-  const Scalar t305 = Scalar(1457.5253) - Scalar(17.8848)*c4*t298 - Scalar(717.58)*t302*x.q[2]
-      - s4*t297;
+  const Scalar t294 = Scalar(80.24467704419395)*s4*t289 + c4*t290 - Scalar(40.122338522096975)*t109;
   // Link 1, inward
-  const Scalar t306 = Scalar(0.35658)*t167 + Scalar(1.3333333333333333)*t90 + Scalar(110.50732)*t304
-      + c2*t299 - s2*t305;
-  const Scalar t307 = t300*x.q[2] - Scalar(0.001393572842052454)*t303
-      - Scalar(0.03716194245473211)*t216 - t161;
-  const Scalar t308 = c5 + t83 - t301;
-  const Scalar t309 = Scalar(2.8044197655505076)*t299 + Scalar(3.7392263540673434)*t76 + s5;
-  const Scalar t310 = t65 - t294;
-  // Link 6, outward
-  const Scalar t311 = Scalar(1) + t7;
-  const Scalar t312 = t13*t311;
-  const Scalar t313 = t10*t311;
-  // Link 5, inward
-  const Scalar t314 = Scalar(0.35658)*t55 + c6*t312 + s6*t313;
-  const Scalar t315 = Scalar(0.35658)*t59 + c6*t313 - s6*t312;
-  // Link 4, inward
-  const Scalar t316 = c5*t314 - Scalar(17.8848)*t71;
-  const Scalar t317 = Scalar(17.8848)*t36 + t315;
-  const Scalar t318 = Scalar(0.75)*s5*t314 + t75;
-  // Link 3, inward
-  const Scalar t319 = c4*t316 + s4*t317 - Scalar(14268.676675)*t31;
-  // Link 2, inward
-  const Scalar t320 = Scalar(1457.5253) + s4*t316 - Scalar(3321.266666666667)*t88 - c4*t317;
-  // Link 1, inward
-  const Scalar t321 = Scalar(0.75)*s2*t320 + c2*t318 + t233;
-  const Scalar t322 = Scalar(0.0004969202040190641)*t84 - Scalar(0.001393572842052454)*t319;
-  const Scalar t323 = t76 - t318;
-  const Scalar t324 = t65 - Scalar(2.8044197655505076)*t315;
+  const Scalar t295 = t291 - Scalar(303.4264304343184)*t292;
+  const Scalar t296 = Scalar(0.060905764956004416)*t111 + Scalar(0.8169655688138608)*s2*t294
+      + Scalar(5.047899643378474)*t107 + c2*t295;
+  const Scalar t297 = Scalar(0.01663632148377125)*t106 + t292*x.q[2]
+      - Scalar(0.00041463987635239567)*t293;
+  const Scalar t298 = Scalar(16.418807)*t291 + t98;
+  const Scalar t299 = t87 - t288;
   // Link 5, outward
-  const Scalar t325 = Scalar(0.5)*t95 + t165;
+  const Scalar t300 = s5 + t9;
+  const Scalar t301 = t10 - c5;
+  const Scalar t302 = t300*t301;
+  const Scalar t303 = c4 + t302;
+  const Scalar t304 = (t300*t300) + t73;
   // Link 5, inward
-  const Scalar t326 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.00024846010200953205)*t102;
-  const Scalar t327 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t325
-      - Scalar(980.4768971899714)*t96;
+  const Scalar t305 = s4*t301;
+  const Scalar t306 = t73 - (t301*t301) - Scalar(980.4768971899714)*t142
+      - Scalar(981.4117037784882)*t305;
+  const Scalar t307 = s4*t300;
+  const Scalar t308 = Scalar(3.7392263540673434)*t307 + t303 - Scalar(2.8044197655505076)*t137;
+  const Scalar t309 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t302
+      + Scalar(984.2161235440387)*c4 - t137 - t307;
   // Link 4, inward
-  const Scalar t328 = c5*t326 - Scalar(0.05263524624432119)*t118;
-  const Scalar t329 = Scalar(0.019937600644122384)*t327 + t91;
-  const Scalar t330 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t326 + t91
-      - Scalar(0.060905764956004416)*t121;
+  const Scalar t310 = Scalar(0.10527049248864238)*t71 + c5*t303 - s5*t304;
+  const Scalar t311 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t72 - t142 - t305;
+  const Scalar t312 = c5*t306 + s5*t308;
+  const Scalar t313 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t74
+      - Scalar(0.019937600644122384)*t312;
+  const Scalar t314 = t71 - Scalar(0.019937600644122384)*t309;
+  const Scalar t315 = c5*t308 - Scalar(61.393635836745375)*t71 - s5*t306;
+  const Scalar t316 = c4*t311 + s4*t310;
   // Link 3, inward
-  const Scalar t331 = Scalar(1) - Scalar(0.01663632148377125)*t125;
-  const Scalar t332 = Scalar(1058.379182322419) + s4*t329 - Scalar(80.24467704419395)*c4*t328;
+  const Scalar t317 = Scalar(0.21054098497728477)*s4 + c5*t304 + s5*t303
+      - Scalar(30.054720960264593)*t8;
+  const Scalar t318 = c4*t310 - s4*t311;
+  const Scalar t319 = c4*t313 + s4*t314;
   // Link 2, inward
-  const Scalar t333 = Scalar(80.24467704419395)*s4*t328 + c4*t329 - Scalar(40.122338522096975)*t134;
+  const Scalar t320 = c4*t314 - Scalar(40.122338522096975)*t318*x.q[2] - s4*t313;
   // Link 1, inward
-  const Scalar t334 = t330 - Scalar(303.4264304343184)*t331;
-  const Scalar t335 = Scalar(0.060905764956004416)*t136 + Scalar(0.8169655688138608)*s2*t333
-      + Scalar(5.047899643378474)*t132 + c2*t334;
-  const Scalar t336 = Scalar(0.01663632148377125)*t131 + t331*x.q[2]
-      - Scalar(0.00041463987635239567)*t332;
-  const Scalar t337 = Scalar(16.418807)*t330 + t123;
-  const Scalar t338 = t112 - t327;
+  const Scalar t321 = Scalar(309.90891244601494)*t316 + t315;
+  const Scalar t322 = Scalar(0.16184267250350476)*t320 + t317;
+  const Scalar t323 = c2*t321 + t136 - Scalar(3.7392263540673434)*t111
+      - Scalar(309.90891244601494)*s2*t322;
+  const Scalar t324 = Scalar(9.499338099020386)*t106 + Scalar(9.499338099020386)*t316*x.q[2]
+      - Scalar(0.23675933280381256)*t319 - t128;
+  const Scalar t325 = t103 + t118 - t317;
+  const Scalar t326 = Scalar(3.7392263540673434)*t98 - t119 - t315;
+  const Scalar t327 = Scalar(0.35658)*t309 + Scalar(348.618452)*t112 + t87;
   // Link 5, outward
-  const Scalar t339 = s5 + t15;
-  const Scalar t340 = t16 - c5;
-  const Scalar t341 = t339*t340;
-  const Scalar t342 = c4 + t341;
-  const Scalar t343 = (t339*t339) + t93;
-  // Link 6, outward
-  const Scalar t344 = s6*t339 + t21;
-  const Scalar t345 = t340*t344;
-  const Scalar t346 = c6*t339 - t18;
-  const Scalar t347 = t340*t346;
+  const Scalar t328 = Scalar(1) + s4;
+  const Scalar t329 = (t328*t328);
+  const Scalar t330 = t329 + t77;
   // Link 5, inward
-  const Scalar t348 = s4*t340;
-  const Scalar t349 = c6*t345 - s6*t347;
-  const Scalar t350 = Scalar(2.8044197655505076)*t349 + t93 - (t340*t340)
-      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t348;
-  const Scalar t351 = s4*t339;
-  const Scalar t352 = Scalar(3.7392263540673434)*t351 + t342 - Scalar(2.8044197655505076)*t159;
-  const Scalar t353 = c6*t347 + s6*t345;
-  const Scalar t354 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t341
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t353 - t159 - t351;
+  const Scalar t331 = t10*t328;
+  const Scalar t332 = t329 - t80;
+  const Scalar t333 = Scalar(1.000953420311275)*t331 + t10 - Scalar(0.0010199118437833482)*t332;
+  const Scalar t334 = t328*t9;
+  const Scalar t335 = Scalar(0.35658)*t76 + Scalar(1.3333333333333333)*t334 + t9;
+  const Scalar t336 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t76 + t9 - t334;
   // Link 4, inward
-  const Scalar t355 = Scalar(0.10527049248864238)*t91 + c5*t342 - s5*t343;
-  const Scalar t356 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t348;
-  const Scalar t357 = c5*t350 + s5*t352;
-  const Scalar t358 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
-      - Scalar(0.019937600644122384)*t357;
-  const Scalar t359 = t91 - Scalar(0.019937600644122384)*t354;
-  const Scalar t360 = c5*t352 - Scalar(61.393635836745375)*t91 - s5*t350;
-  const Scalar t361 = c4*t356 + s4*t355;
+  const Scalar t337 = t89 - s5*t330;
+  const Scalar t338 = t10 + t331 - Scalar(0.10527049248864238)*t72;
+  const Scalar t339 = Scalar(0.21606411094114678)*t74 + c5*t333
+      - Scalar(0.002860260933825083)*s5*t335;
+  const Scalar t340 = t71 - Scalar(0.019937600644122384)*t336;
+  const Scalar t341 = Scalar(349.618452)*s5*t333 + c5*t335 - Scalar(21.891742666666666)*t71;
+  const Scalar t342 = c4*t338 - s4*t337;
   // Link 3, inward
-  const Scalar t362 = Scalar(0.21054098497728477)*s4 + c5*t343 + s5*t342
-      - Scalar(30.054720960264593)*t14;
-  const Scalar t363 = c4*t355 - s4*t356;
-  const Scalar t364 = c4*t358 + s4*t359;
+  const Scalar t343 = c5*t330 - t102;
+  const Scalar t344 = c4*t337 + s4*t338;
+  const Scalar t345 = Scalar(0.051155194749274845)*s4*t340 + c4*t339;
   // Link 2, inward
-  const Scalar t365 = c4*t359 - Scalar(40.122338522096975)*t363*x.q[2] - s4*t358;
+  const Scalar t346 = c4*t340 - Scalar(19.54835681696189)*s4*t339
+      - Scalar(40.122338522096975)*t344*x.q[2];
   // Link 1, inward
-  const Scalar t366 = Scalar(309.90891244601494)*t361 + t360;
-  const Scalar t367 = Scalar(0.16184267250350476)*t365 + t362;
-  const Scalar t368 = c2*t366 + t158 - Scalar(3.7392263540673434)*t136
-      - Scalar(309.90891244601494)*s2*t367;
-  const Scalar t369 = Scalar(9.499338099020386)*t131 + Scalar(9.499338099020386)*t361*x.q[2]
-      - Scalar(0.23675933280381256)*t364 - t154;
-  const Scalar t370 = t128 + t147 - t362;
-  const Scalar t371 = Scalar(3.7392263540673434)*t123 - t148 - t360;
-  const Scalar t372 = t112 + t354 - Scalar(2.8044197655505076)*t143;
+  const Scalar t347 = t341 - Scalar(110.50732)*t342;
+  const Scalar t348 = Scalar(0.16184267250350476)*t346 + t343;
+  const Scalar t349 = Scalar(0.35658)*t145 + c2*t347 - Scalar(1.3333333333333333)*t111
+      - Scalar(110.50732)*s2*t348;
+  const Scalar t350 = Scalar(0.4872187797876195)*t345 + t139 + t342*x.q[2] - t106;
+  const Scalar t351 = c5 + t103 - t343;
+  const Scalar t352 = Scalar(2.8044197655505076)*t341 + s5 - Scalar(3.7392263540673434)*t98;
+  const Scalar t353 = Scalar(0.35658)*t336 + t87;
+  // Link 6, outward
+  const Scalar t354 = Scalar(1) - t10;
+  // Link 5, inward
+  const Scalar t355 = s4*t354 - Scalar(0.35658)*t82;
+  const Scalar t356 = t354*t9 - Scalar(0.35658)*t85;
+  // Link 4, inward
+  const Scalar t357 = Scalar(75.54)*t93 + c5*t355;
+  const Scalar t358 = t71 - Scalar(0.055913401324029346)*t356;
+  const Scalar t359 = Scalar(0.75)*s5*t355 - t97;
+  // Link 3, inward
+  const Scalar t360 = Scalar(17.8848)*s4*t358 + c4*t357;
+  // Link 2, inward
+  const Scalar t361 = c4*t358 - Scalar(0.055913401324029346)*s4*t357
+      - Scalar(40.122338522096975)*t109;
+  // Link 1, inward
+  const Scalar t362 = c2*t359 - Scalar(13.4136)*s2*t361 - Scalar(82.88049)*t108 - t111;
+  const Scalar t363 = Scalar(0.001393572842052454)*t360 + t105 - t106;
+  const Scalar t364 = t98 - t359;
+  const Scalar t365 = t356 + t87;
   // Link 5, outward
-  const Scalar t373 = Scalar(1) + s4;
-  const Scalar t374 = (t373*t373);
-  const Scalar t375 = t374 + t97;
-  // Link 6, outward
-  const Scalar t376 = c6*t373 + t20;
-  const Scalar t377 = t16*t376;
-  const Scalar t378 = t17 - s6*t373;
-  const Scalar t379 = t16*t378;
+  const Scalar t366 = Scalar(1) + t113;
   // Link 5, inward
-  const Scalar t380 = t16*t373;
-  const Scalar t381 = t374 - t99;
-  const Scalar t382 = Scalar(0.35658)*t381 + c6*t377 - Scalar(349.618452)*t16
-      - Scalar(350.9517853333333)*t380 - s6*t379;
-  const Scalar t383 = t15*t373;
-  const Scalar t384 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t383 + t15;
-  const Scalar t385 = c6*t379 + s6*t377;
-  const Scalar t386 = Scalar(2.8044197655505076)*t385 + t383 - Scalar(2012.3955353637332)*t105
-      - t15;
+  const Scalar t367 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t114;
+  const Scalar t368 = t112 - Scalar(6.5436461196178515)*s5;
+  const Scalar t369 = s5*t366 + t115;
+  const Scalar t370 = c5*t366 - t117;
+  const Scalar t371 = c5*t368 + s5*t367;
   // Link 4, inward
-  const Scalar t387 = t114 - s5*t375;
-  const Scalar t388 = t16 + t380 - Scalar(0.10527049248864238)*t92;
-  const Scalar t389 = c5*t382 + s5*t384 - Scalar(75.54)*t94;
-  const Scalar t390 = Scalar(0.019937600644122384)*t386 + t91;
-  const Scalar t391 = c5*t384 - Scalar(21.891742666666666)*t91 - s5*t382;
-  const Scalar t392 = c4*t388 - s4*t387;
+  const Scalar t372 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t373 = Scalar(50.15648662291772) + s5*t368 - c5*t367;
+  const Scalar t374 = c4*t372 - Scalar(9.499338099020386)*s4*t369;
   // Link 3, inward
-  const Scalar t393 = c5*t375 - t127;
-  const Scalar t394 = c4*t387 + s4*t388;
-  const Scalar t395 = c4*t389 - Scalar(17.8848)*s4*t390;
+  const Scalar t375 = Scalar(0.10527049248864238)*s4*t372 + c4*t369;
+  const Scalar t376 = c4*t373 - Scalar(2.8044197655505076)*t125;
   // Link 2, inward
-  const Scalar t396 = c2*t392 + s2*t393;
-  const Scalar t397 = Scalar(17.8848)*c4*t390 + s4*t389 - Scalar(717.58)*t394*x.q[2];
+  const Scalar t377 = Scalar(2.8044197655505076)*t129 + s4*t373
+      - Scalar(2012.3955353637332)*t375*x.q[2];
   // Link 1, inward
-  const Scalar t398 = Scalar(0.35658)*t167 + c2*t391 - Scalar(1.3333333333333333)*t136
-      - Scalar(110.50732)*t396 - s2*t397;
-  const Scalar t399 = t161 + t392*x.q[2] - Scalar(0.001393572842052454)*t395 - t131;
-  const Scalar t400 = c5 + t128 - t393;
-  const Scalar t401 = Scalar(2.8044197655505076)*t391 + s5 - Scalar(3.7392263540673434)*t123;
-  const Scalar t402 = t112 - t386;
-  // Link 6, outward
-  const Scalar t403 = Scalar(1) - t16;
-  const Scalar t404 = t22*t403;
-  const Scalar t405 = t19*t403;
+  const Scalar t378 = t371 - Scalar(32.62426383981154)*t374;
+  const Scalar t379 = Scalar(309.90891244601494)*s2*t370 + c2*t378 - s2*t377 - t136 - t145;
+  const Scalar t380 = t374*x.q[2] - Scalar(0.0047204130262112785)*t376
+      - Scalar(9.499338099020386)*t139 - t128;
+  const Scalar t381 = c5 + t118 - t370;
+  const Scalar t382 = s5 + t119 - t371;
   // Link 5, inward
-  const Scalar t406 = Scalar(0.35658)*t102 + c6*t404 - s6*t405;
-  const Scalar t407 = c6*t405 + s6*t404 - Scalar(0.35658)*t106;
-  // Link 4, inward
-  const Scalar t408 = Scalar(75.54)*t118 + c5*t406;
-  const Scalar t409 = t91 - Scalar(0.055913401324029346)*t407;
-  const Scalar t410 = Scalar(0.75)*s5*t406 - t122;
+  const Scalar t383 = s5 - Scalar(348.618452)*t112;
   // Link 3, inward
-  const Scalar t411 = Scalar(17.8848)*s4*t409 + c4*t408;
+  const Scalar t384 = t124 - Scalar(0.055913401324029346)*s4*t383;
   // Link 2, inward
-  const Scalar t412 = c4*t409 - Scalar(0.055913401324029346)*s4*t408
-      - Scalar(40.122338522096975)*t134;
+  const Scalar t385 = c4*t383 - Scalar(717.58)*t132;
   // Link 1, inward
-  const Scalar t413 = c2*t410 - Scalar(13.4136)*s2*t412 - Scalar(82.88049)*t133 - t136;
-  const Scalar t414 = Scalar(0.001393572842052454)*t411 + t130 - t131;
-  const Scalar t415 = t123 - t410;
-  const Scalar t416 = Scalar(2.8044197655505076)*t407 + t112;
-  // Link 5, outward
-  const Scalar t417 = Scalar(1) + t138;
-  // Link 6, outward
-  const Scalar t418 = c6 + t24;
-  const Scalar t419 = c5*t418;
-  const Scalar t420 = t23 - s6;
-  const Scalar t421 = c5*t420;
-  // Link 5, inward
-  const Scalar t422 = c6*t419 - s6*t421;
-  const Scalar t423 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t422
-      - t139;
-  const Scalar t424 = t137 - Scalar(6.5436461196178515)*s5;
-  const Scalar t425 = c6*t421 + s6*t419 - Scalar(349.618452)*t137;
-  const Scalar t426 = s5*t417 + t144;
-  const Scalar t427 = c5*t417 - t146;
-  const Scalar t428 = c5*t424 + s5*t423;
-  // Link 4, inward
-  const Scalar t429 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t430 = Scalar(50.15648662291772) + s5*t424 - c5*t423;
-  const Scalar t431 = c4*t429 - Scalar(9.499338099020386)*s4*t426;
-  // Link 3, inward
-  const Scalar t432 = Scalar(0.10527049248864238)*s4*t429 + c4*t426;
-  const Scalar t433 = c4*t430 - Scalar(2.8044197655505076)*s4*t425;
+  const Scalar t386 = s2*t133 - s2*t385;
+  const Scalar t387 = t127 - Scalar(0.23675933280381256)*t384 - t128;
+  const Scalar t388 = -Scalar(348.618452)*t112 - t383;
   // Link 2, inward
-  const Scalar t434 = Scalar(2.8044197655505076)*c4*t425 + s4*t430
-      - Scalar(2012.3955353637332)*t432*x.q[2];
+  const Scalar t389 = t142 - Scalar(1115.2590842684406)*t143;
   // Link 1, inward
-  const Scalar t435 = t428 - Scalar(32.62426383981154)*t431;
-  const Scalar t436 = Scalar(309.90891244601494)*s2*t427 + c2*t435 - s2*t434 - t158 - t167;
-  const Scalar t437 = t431*x.q[2] - Scalar(0.0047204130262112785)*t433
-      - Scalar(9.499338099020386)*t161 - t154;
-  const Scalar t438 = c5 + t147 - t427;
-  const Scalar t439 = s5 + t148 - t428;
-  const Scalar t440 = t143 - t425;
-  // Link 6, outward
-  const Scalar t441 = Scalar(1) + c5;
-  const Scalar t442 = t24*t441;
-  const Scalar t443 = t23*t441;
-  // Link 5, inward
-  const Scalar t444 = Scalar(0.35658)*t139 + c6*t442 - s6*t443;
-  const Scalar t445 = c6*t443 + s6*t442 - Scalar(349.618452)*t137;
-  const Scalar t446 = t144 - Scalar(2.8044197655505076)*s5*t444;
-  // Link 4, inward
-  const Scalar t447 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t444;
-  // Link 3, inward
-  const Scalar t448 = c4*t447 - s4*t445;
-  // Link 2, inward
-  const Scalar t449 = c4*t445 + s4*t447 - Scalar(717.58)*t156;
-  // Link 1, inward
-  const Scalar t450 = c2*t446 - Scalar(2.8044197655505076)*s2*t449 - Scalar(32.62426383981154)*t155
-      - t158;
-  const Scalar t451 = t153 - Scalar(0.013238019592268996)*t448 - t154;
-  const Scalar t452 = t148 - t446;
-  const Scalar t453 = t143 - t445;
-  // Link 5, inward
-  const Scalar t454 = (c6*c6) + (s6*s6);
-  const Scalar t455 = Scalar(1) - Scalar(2.8044197655505076)*t454;
-  const Scalar t456 = c5*t455;
-  const Scalar t457 = s5*t455;
-  // Link 2, inward
-  const Scalar t458 = Scalar(2012.3955353637332)*t164 + s4*t456;
-  // Link 1, inward
-  const Scalar t459 = Scalar(309.90891244601494)*t163 + c2*t457 + s2*t458 - t167;
-  const Scalar t460 = Scalar(0.0004969202040190641)*c4*t456 - t160 - t161;
-  const Scalar t461 = s5 - t457;
-  const Scalar t462 = qd[4]*s5;
-  const Scalar t463 = qd[1]*t215 - qd[5]*t321;
-  const Scalar t464 = qd[0]*t215 + qd[5]*t413;
-  const Scalar t465 = qd[0]*t276 + qd[1]*t368 - qd[4]*t436 - qd[5]*t450;
-  const Scalar t466 = qd[3]*t436 + qd[5]*t459;
-  const Scalar t467 = qd[0]*t306 + qd[1]*t398;
-  const Scalar t468 = qd[3]*t450 + qd[4]*t459;
-  const Scalar t469 = qd[0]*t321 - qd[1]*t413;
-  const Scalar t470 = qd[1]*t217 + qd[4]*t307 - Scalar(0.0004969202040190641)*qd[2]*t235
-      - qd[5]*t322;
-  const Scalar t471 = qd[0]*t217 - qd[4]*t399 - qd[5]*t414;
-  const Scalar t472 = qd[0]*t277 + qd[1]*t369 + qd[4]*t437 + qd[5]*t451;
-  const Scalar t473 = qd[0]*t307 + qd[5]*t460 - qd[1]*t399;
-  const Scalar t474 = qd[0]*t322 + qd[1]*t414 - qd[4]*t460;
-  const Scalar t475 = qd[1]*t218 + qd[3]*t278 + qd[4]*t308;
-  const Scalar t476 = qd[0]*t218 + qd[3]*t370 + qd[4]*t400;
-  const Scalar t477 = qd[0]*t278 + qd[1]*t370 + qd[4]*t438;
-  const Scalar t478 = qd[0]*t308 + qd[1]*t400 + qd[3]*t438;
-  const Scalar t479 = qd[1]*t219 + qd[2]*t236 + qd[5]*t323;
-  const Scalar t480 = qd[3]*t279 + qd[4]*t309;
-  const Scalar t481 = qd[0]*t219 - qd[2]*t337 - qd[5]*t415;
-  const Scalar t482 = qd[3]*t371 - qd[4]*t401;
-  const Scalar t483 = qd[0]*t236 - qd[1]*t337;
-  const Scalar t484 = qd[0]*t279 + qd[4]*t439 + qd[5]*t452 - qd[1]*t371;
-  const Scalar t485 = qd[0]*t309 + qd[1]*t401 + qd[3]*t439 + qd[5]*t461;
-  const Scalar t486 = qd[3]*t452 + qd[4]*t461;
-  const Scalar t487 = qd[0]*t323 - qd[1]*t415;
-  const Scalar t488 = qd[1]*t220 + qd[2]*t237 + qd[3]*t280 + qd[4]*t310 + qd[5]*t324;
-  const Scalar t489 = qd[0]*t220 - qd[2]*t338 - qd[3]*t372 - qd[4]*t402 - qd[5]*t416;
-  const Scalar t490 = qd[0]*t237 - qd[1]*t338;
-  const Scalar t491 = qd[0]*t280 - qd[1]*t372;
-  const Scalar t492 = qd[4]*t440 + qd[5]*t453;
-  const Scalar t493 = qd[0]*t310 - qd[1]*t402;
-  const Scalar t494 = qd[0]*t324 - qd[1]*t416;
-  const Scalar t495 = qd[1]*t178 + qd[3]*t242 + qd[4]*t4;
-  const Scalar t496 = qd[0]*t178 + qd[4]*t15 - qd[3]*t159;
-  const Scalar t497 = qd[0]*t242 + t462 - qd[1]*t159;
-  const Scalar t498 = qd[0]*t4 + qd[1]*t15 + qd[3]*s5;
-  C[0] = Scalar(0.0004)*qd[0]*t90 + Scalar(0.00268272)*qd[2]*t234 - Scalar(0.00015)*qd[4]*t306
-      - Scalar(0.0002)*t463 - Scalar(5.3487e-05)*qd[3]*t276;
-  C[1] = Scalar(0.0032837614)*qd[2]*t335 - Scalar(0.00015)*qd[4]*t398 - Scalar(0.0002)*t464
-      - Scalar(0.0004)*qd[1]*t136 - Scalar(5.3487e-05)*qd[3]*t368;
-  C[2] = Scalar(0.00268272)*qd[0]*t234 + Scalar(0.0032837614)*qd[1]*t335;
-  C[3] = Scalar(0.000106974)*qd[3]*t158 - Scalar(5.3487e-05)*t465;
-  C[4] = Scalar(0.000106974)*qd[4]*t167 + Scalar(5.3487e-05)*t466 - Scalar(0.00015)*t467;
-  C[5] = Scalar(0.0002)*t469 + Scalar(5.3487e-05)*t468;
-  C[6] = Scalar(0.011331)*qd[3]*t277 + Scalar(0.107637)*t470 - Scalar(0.008)*qd[0]*t86;
-  C[7] = Scalar(0.011331)*qd[3]*t369 + Scalar(0.107637)*t471 + Scalar(6.47)*qd[2]*t336
-      - Scalar(0.215274)*qd[1]*t131;
-  C[8] = Scalar(6.47)*qd[1]*t336 - Scalar(5.3487e-05)*qd[0]*t235;
-  C[9] = Scalar(0.011331)*t472 + Scalar(0.022662)*qd[3]*t154;
-  C[10] = Scalar(0.011331)*qd[3]*t437 + Scalar(0.107637)*t473 + Scalar(0.215274)*qd[4]*t161;
-  C[11] = Scalar(0.011331)*qd[3]*t451 - Scalar(0.107637)*t474;
-  C[12] = Scalar(0.107637)*t475 - Scalar(0.215274)*qd[0]*t83;
-  C[13] = Scalar(0.107637)*t476 - Scalar(0.215274)*qd[1]*t128;
+  const Scalar t390 = Scalar(0.5541947716887881)*t145 + s2*t389 + t2
+      - Scalar(171.74989897733985)*t141;
+  const Scalar t391 = qd[4]*s5;
+  const Scalar t392 = qd[1]*t189 - qd[5]*t282;
+  const Scalar t393 = qd[0]*t189 + qd[5]*t362;
+  const Scalar t394 = qd[0]*t243 + qd[1]*t323 - Scalar(2.8044197655505076)*qd[5]*t386 - qd[4]*t379;
+  const Scalar t395 = qd[0]*t269 + qd[1]*t349;
+  const Scalar t396 = qd[0]*t282 - qd[1]*t362;
+  const Scalar t397 = qd[1]*t191 + qd[4]*t270 - Scalar(0.0004969202040190641)*qd[2]*t209
+      - qd[5]*t283;
+  const Scalar t398 = qd[0]*t191 - qd[4]*t350 - qd[5]*t363;
+  const Scalar t399 = qd[0]*t244 + qd[1]*t324 + qd[4]*t380 + qd[5]*t387;
+  const Scalar t400 = qd[0]*t270 - Scalar(0.001393572842052454)*qd[5]*t9 - qd[1]*t350;
+  const Scalar t401 = Scalar(0.001393572842052454)*qd[4]*t9 + qd[0]*t283 + qd[1]*t363;
+  const Scalar t402 = qd[1]*t192 + qd[3]*t245 + qd[4]*t271;
+  const Scalar t403 = qd[0]*t192 + qd[3]*t325 + qd[4]*t351;
+  const Scalar t404 = qd[0]*t245 + qd[1]*t325 + qd[4]*t381;
+  const Scalar t405 = qd[0]*t271 + qd[1]*t351 + qd[3]*t381;
+  const Scalar t406 = qd[1]*t193 + qd[2]*t210 + qd[5]*t284;
+  const Scalar t407 = qd[3]*t246 + qd[4]*t272;
+  const Scalar t408 = qd[0]*t193 - qd[2]*t298 - qd[5]*t364;
+  const Scalar t409 = qd[3]*t326 - qd[4]*t352;
+  const Scalar t410 = qd[0]*t210 - qd[1]*t298;
+  const Scalar t411 = qd[0]*t246 + qd[4]*t382 - qd[1]*t326;
+  const Scalar t412 = qd[0]*t272 + qd[1]*t352 + qd[3]*t382;
+  const Scalar t413 = qd[0]*t284 - qd[1]*t364;
+  const Scalar t414 = qd[1]*t194 + qd[2]*t211 + qd[3]*t247 + qd[4]*t273 + qd[5]*t285;
+  const Scalar t415 = qd[0]*t194 - qd[2]*t299 - qd[3]*t327 - qd[4]*t353 - qd[5]*t365;
+  const Scalar t416 = qd[0]*t211 - qd[1]*t299;
+  const Scalar t417 = qd[0]*t247 + qd[5]*t388 - qd[1]*t327;
+  const Scalar t418 = qd[0]*t273 - qd[1]*t353;
+  const Scalar t419 = qd[0]*t285 + qd[3]*t388 - qd[1]*t365;
+  const Scalar t420 = qd[1]*t156 + qd[3]*t216 + qd[4]*t4;
+  const Scalar t421 = qd[0]*t156 + qd[4]*t9 - qd[3]*t137;
+  const Scalar t422 = qd[0]*t216 + t391 - qd[1]*t137;
+  const Scalar t423 = qd[0]*t4 + qd[1]*t9 + qd[3]*s5;
+  C[0] = Scalar(0.0004)*qd[0]*t70 + Scalar(0.00268272)*qd[2]*t208 - Scalar(0.00015)*qd[4]*t269
+      - Scalar(0.0002)*t392 - Scalar(5.3487e-05)*qd[3]*t243;
+  C[1] = Scalar(0.0032837614)*qd[2]*t296 - Scalar(0.00015)*qd[4]*t349 - Scalar(0.0002)*t393
+      - Scalar(0.0004)*qd[1]*t111 - Scalar(5.3487e-05)*qd[3]*t323;
+  C[2] = Scalar(0.00268272)*qd[0]*t208 + Scalar(0.0032837614)*qd[1]*t296;
+  C[3] = Scalar(0.000106974)*qd[3]*t136 - Scalar(5.3487e-05)*t394;
+  C[4] = Scalar(0.000106974)*qd[4]*t145 + Scalar(5.3487e-05)*qd[3]*t379 - Scalar(0.00015)*t395
+      - Scalar(9.6513e-05)*qd[5]*t390;
+  C[5] = Scalar(0.00015)*qd[3]*t386 + Scalar(0.0002)*t396 - Scalar(9.6513e-05)*qd[4]*t390;
+  C[6] = Scalar(0.011331)*qd[3]*t244 + Scalar(0.107637)*t397 - Scalar(0.008)*qd[0]*t66;
+  C[7] = Scalar(0.011331)*qd[3]*t324 + Scalar(0.107637)*t398 + Scalar(6.47)*qd[2]*t297
+      - Scalar(0.215274)*qd[1]*t106;
+  C[8] = Scalar(6.47)*qd[1]*t297 - Scalar(5.3487e-05)*qd[0]*t209;
+  C[9] = Scalar(0.011331)*t399 + Scalar(0.022662)*qd[3]*t128;
+  C[10] = Scalar(0.011331)*qd[3]*t380 + Scalar(0.107637)*t400 + Scalar(0.215274)*qd[4]*t139;
+  C[11] = Scalar(0.011331)*qd[3]*t387 - Scalar(0.107637)*t401;
+  C[12] = Scalar(0.107637)*t402 - Scalar(0.215274)*qd[0]*t63;
+  C[13] = Scalar(0.107637)*t403 - Scalar(0.215274)*qd[1]*t103;
   C[14] = Scalar(0);
-  C[15] = Scalar(0.107637)*t477 - Scalar(0.215274)*qd[3]*t147;
-  C[16] = Scalar(0.107637)*t478 - Scalar(0.215274)*c5*qd[4];
+  C[15] = Scalar(0.107637)*t404 - Scalar(0.215274)*qd[3]*t118;
+  C[16] = Scalar(0.107637)*t405 - Scalar(0.215274)*c5*qd[4];
   C[17] = Scalar(0);
-  C[18] = Scalar(0.0004)*qd[0]*t76 - Scalar(0.0002)*t479 - Scalar(5.3487e-05)*t480;
-  C[19] = Scalar(5.3487e-05)*t482 - Scalar(0.0002)*t481 - Scalar(0.0004)*qd[1]*t123;
-  C[20] = -Scalar(0.0002)*t483;
-  C[21] = Scalar(0.000106974)*qd[3]*t148 - Scalar(5.3487e-05)*t484;
-  C[22] = Scalar(0.000106974)*t462 - Scalar(5.3487e-05)*t485;
-  C[23] = -Scalar(0.0002)*t487 - Scalar(5.3487e-05)*t486;
-  C[24] = Scalar(0.000106974)*qd[0]*t65 - Scalar(5.3487e-05)*t488;
-  C[25] = -Scalar(0.000106974)*qd[1]*t112 - Scalar(5.3487e-05)*t489;
-  C[26] = -Scalar(5.3487e-05)*t490;
-  C[27] = Scalar(0.0003)*qd[3]*t143 - Scalar(0.00015)*t492 - Scalar(5.3487e-05)*t491;
-  C[28] = -Scalar(0.00015)*qd[3]*t440 - Scalar(5.3487e-05)*t493;
-  C[29] = -Scalar(0.00015)*qd[3]*t453 - Scalar(5.3487e-05)*t494;
-  C[30] = -Scalar(0.00015)*t495;
-  C[31] = -Scalar(0.00015)*t496;
+  C[18] = Scalar(0.0004)*qd[0]*t56 - Scalar(0.0002)*t406 - Scalar(5.3487e-05)*t407;
+  C[19] = Scalar(5.3487e-05)*t409 - Scalar(0.0002)*t408 - Scalar(0.0004)*qd[1]*t98;
+  C[20] = -Scalar(0.0002)*t410;
+  C[21] = Scalar(0.000106974)*qd[3]*t119 - Scalar(5.3487e-05)*t411;
+  C[22] = Scalar(0.000106974)*t391 - Scalar(0.00015)*qd[5]*s5 - Scalar(5.3487e-05)*t412;
+  C[23] = -Scalar(0.00015)*t391 - Scalar(0.0002)*t413;
+  C[24] = Scalar(0.0003)*qd[0]*t45 - Scalar(0.00015)*t414;
+  C[25] = -Scalar(0.00015)*t415 - Scalar(0.0003)*qd[1]*t87;
+  C[26] = -Scalar(0.00015)*t416;
+  C[27] = -Scalar(0.00015)*t417 - Scalar(0.1045855356)*qd[3]*t112;
+  C[28] = -Scalar(0.00015)*t418;
+  C[29] = -Scalar(0.00015)*t419;
+  C[30] = -Scalar(0.00015)*t420;
+  C[31] = -Scalar(0.00015)*t421;
   C[32] = Scalar(0);
-  C[33] = -Scalar(0.00015)*t497;
-  C[34] = -Scalar(0.00015)*t498;
+  C[33] = -Scalar(0.00015)*t422;
+  C[34] = -Scalar(0.00015)*t423;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 944 mul, 645 add, 0 div, 8 sin/cos, 0 sqrt.
+// 826 mul, 572 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
   x.q[2] = q[2];
-  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[4], cosines[4];
+  const Scalar angles[3] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  x.s[5] = sines[3]; x.c[5] = cosines[3];
   coriolis_matrix(x, qd, C);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 799 mul, 545 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 683 mul, 478 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1309,8 +1194,6 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   const Scalar t0 = s2*s4;
   const Scalar t1 = c4*s2;
   // Link 5, outward
@@ -1320,661 +1203,573 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t5 = c2*c5;
   const Scalar t6 = s5*t0;
   const Scalar t7 = t5 - t6;
-  // Link 6, outward
-  const Scalar t8 = c6*t4;
-  const Scalar t9 = s6*t1;
-  const Scalar t10 = t8 + t9;
-  const Scalar t11 = s6*t4;
-  const Scalar t12 = c6*t1;
-  const Scalar t13 = t12 - t11;
   // Link 3, outward
-  const Scalar t14 = Scalar(0.4388462132921175) - x.q[2];
-  const Scalar t15 = c4*c5;
-  const Scalar t16 = c4*s5;
-  // Link 6, outward
-  const Scalar t17 = c6*t15;
-  const Scalar t18 = s4*s6;
-  const Scalar t19 = t17 - t18;
-  const Scalar t20 = s6*t15;
-  const Scalar t21 = c6*s4;
-  const Scalar t22 = t20 + t21;
-  const Scalar t23 = c6*s5;
-  const Scalar t24 = s5*s6;
-  const Scalar t25 = c2*s2;
+  const Scalar t8 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t9 = c4*c5;
+  const Scalar t10 = c4*s5;
+  const Scalar t11 = c2*s2;
+  const Scalar t12 = t11*x.q[2];
+  const Scalar t13 = (s2*s2);
+  const Scalar t14 = t13*x.q[2];
+  const Scalar t15 = t11 - Scalar(2.278702583527481)*t12;
+  const Scalar t16 = t13 - Scalar(2.278702583527481)*t14;
+  const Scalar t17 = t11 - Scalar(0.6633025763757451)*t12;
+  // Link 4, outward
+  const Scalar t18 = s4*t12;
+  const Scalar t19 = c4 - Scalar(6.4935064935064934)*t18;
+  const Scalar t20 = c4*t12;
+  const Scalar t21 = Scalar(0.154)*s4 + t20;
+  const Scalar t22 = t0*t1;
+  const Scalar t23 = (t0*t0);
+  const Scalar t24 = (c2*c2);
+  const Scalar t25 = t23 + t24;
+  const Scalar t26 = c2*t1;
+  const Scalar t27 = (t1*t1);
+  const Scalar t28 = Scalar(4.2236983360171765)*t14 + t24 - Scalar(1.2240417934037098)*t26 - t27;
+  const Scalar t29 = c2*t0;
+  const Scalar t30 = t19 - Scalar(1.8818397294171718)*t22;
+  const Scalar t31 = Scalar(0.6504495437466452)*t30 + t29;
+  // Link 5, outward
+  const Scalar t32 = s5*t14;
+  const Scalar t33 = Scalar(6.4935064935064934)*t32 + c5*t19;
+  const Scalar t34 = t4*t7;
+  const Scalar t35 = (t4*t4);
+  const Scalar t36 = t27 + t35;
+  const Scalar t37 = (t7*t7);
+  const Scalar t38 = t1*t7;
+  const Scalar t39 = Scalar(2012.3955353637332)*t21 - t27;
+  const Scalar t40 = -Scalar(984.2161235440387)*t38 - t37 - t39;
+  const Scalar t41 = t1*t4;
+  const Scalar t42 = Scalar(0.267435)*t34 + t41;
+  const Scalar t43 = Scalar(309.90891244601494)*t33 + t41 - Scalar(980.4768971899714)*t34;
+  // Link 5, inward
+  const Scalar t44 = Scalar(2.8044197655505076)*t38 + t40;
+  const Scalar t45 = Scalar(0.35658)*t43 + t34;
+  // Link 4, inward
+  const Scalar t46 = c5*t34;
+  const Scalar t47 = Scalar(0.10527049248864238)*t22 + t46;
+  const Scalar t48 = s5*t36 + t47;
+  const Scalar t49 = t38 - Scalar(0.10527049248864238)*t25;
+  const Scalar t50 = s5*t42;
+  const Scalar t51 = Scalar(0.07455120176537246)*t50 + t28;
+  const Scalar t52 = c5*t44 - Scalar(50.15648662291772)*t51;
+  const Scalar t53 = Scalar(0.055913401324029346)*t45 + t22;
+  const Scalar t54 = c5*t42;
+  const Scalar t55 = Scalar(13.4136)*t31 + t54;
+  const Scalar t56 = Scalar(0.267435)*s5*t44 + t55;
+  const Scalar t57 = c4*t48 - s4*t49;
+  // Link 3, inward
+  const Scalar t58 = Scalar(1) - Scalar(0.21605612316586043)*t57;
+  const Scalar t59 = c4*t49 + s4*t48 - Scalar(13.189400484963349)*t15;
+  const Scalar t60 = s5*t34;
+  const Scalar t61 = Scalar(0.007981446359799037)*t26 + t16;
+  const Scalar t62 = Scalar(13.189400484963349)*t61 + t60;
+  const Scalar t63 = c5*t36 - t62;
+  const Scalar t64 = Scalar(50.15648662291772)*s4*t53 + c4*t52 - Scalar(40015.358895619494)*t17;
+  // Link 2, inward
+  const Scalar t65 = t59*x.q[2];
+  const Scalar t66 = Scalar(0.03716194245473211)*t11 + t65 - Scalar(0.0004969202040190641)*t64;
+  const Scalar t67 = c2*t59 + s2*t63;
+  const Scalar t68 = t58*x.q[2];
+  const Scalar t69 = Scalar(4087.5127601099334) + s4*t52 - Scalar(50.15648662291772)*c4*t53
+      - Scalar(9314.22588666405)*t68;
+  const Scalar t70 = Scalar(0.267435)*s2*t69 + Scalar(82.88049)*t67 + c2*t56;
+  const Scalar t71 = c4*s4;
+  const Scalar t72 = (c4*c4);
+  const Scalar t73 = (s4*s4);
+  const Scalar t74 = x.q[2] - Scalar(0.23675933280381256)*t73;
+  const Scalar t75 = s5*x.q[2];
+  const Scalar t76 = t10*t9;
+  // Link 5, outward
+  const Scalar t77 = (t9*t9);
+  const Scalar t78 = t73 + t77;
+  const Scalar t79 = s4*t10;
+  const Scalar t80 = (t10*t10);
+  const Scalar t81 = t73 - t80;
+  const Scalar t82 = t81 - Scalar(984.2161235440387)*t79;
+  const Scalar t83 = s4*t9;
+  const Scalar t84 = Scalar(0.267435)*t76 + t83;
+  const Scalar t85 = t83 - Scalar(2012.3955353637332)*t75 - Scalar(980.4768971899714)*t76;
+  // Link 5, inward
+  const Scalar t86 = Scalar(2.8044197655505076)*t79 + t82;
+  const Scalar t87 = Scalar(0.35658)*t85 + t76;
+  // Link 4, inward
+  const Scalar t88 = c5*t76;
+  const Scalar t89 = Scalar(0.10527049248864238)*t71 + t88;
+  const Scalar t90 = t89 - s5*t78;
+  const Scalar t91 = t79 - Scalar(0.10527049248864238)*t72;
+  const Scalar t92 = s5*t84;
+  const Scalar t93 = t74 - Scalar(0.017650692789691995)*t92;
+  const Scalar t94 = c5*t86 - Scalar(211.84586908968535)*t93;
+  const Scalar t95 = Scalar(0.055913401324029346)*t87 + t71;
+  const Scalar t96 = c5*t84;
+  const Scalar t97 = Scalar(16.418807)*t71 - t96;
+  const Scalar t98 = -Scalar(0.267435)*s5*t86 - t97;
+  const Scalar t99 = c4*t90 + s4*t91;
+  const Scalar t100 = c4*t91 - s4*t90;
+  // Link 3, inward
+  const Scalar t101 = s5*t76;
+  const Scalar t102 = Scalar(30.054720960264593)*t8 - t101;
+  const Scalar t103 = c5*t78 - t102;
+  const Scalar t104 = c4*t94 - Scalar(50.15648662291772)*s4*t95;
+  const Scalar t105 = t100*x.q[2];
+  const Scalar t106 = t105 - Scalar(0.0004969202040190641)*t104;
+  // Link 2, inward
+  const Scalar t107 = s2*t103;
+  const Scalar t108 = c2*t100 + t107;
+  const Scalar t109 = t99*x.q[2];
+  const Scalar t110 = Scalar(0.019937600644122384)*s4*t94 + c4*t95
+      - Scalar(40.122338522096975)*t109;
+  const Scalar t111 = c2*t98 - Scalar(13.4136)*s2*t110 - Scalar(82.88049)*t108;
+  const Scalar t112 = c5*s5;
+  const Scalar t113 = (s5*s5);
+  const Scalar t114 = (c5*c5);
+  // Link 5, inward
+  const Scalar t115 = c5*t112;
+  const Scalar t116 = s5*t113 + t115;
+  const Scalar t117 = s5*t112;
+  const Scalar t118 = c5*t113 - t117;
+  const Scalar t119 = t115 - s5*t114;
+  // Link 4, inward
+  const Scalar t120 = c5*t114 + t117;
+  const Scalar t121 = Scalar(0.019937600644122384)*t120 + Scalar(1);
+  const Scalar t122 = Scalar(0.10527049248864238)*s4 + c4*t116;
+  const Scalar t123 = c4 - Scalar(9.499338099020386)*s4*t116;
+  // Link 3, inward
+  const Scalar t124 = c4*t121;
+  const Scalar t125 = -Scalar(348.618452)*s4*t112;
+  const Scalar t126 = t124 - Scalar(0.055913401324029346)*t125;
+  const Scalar t127 = t123*x.q[2];
+  const Scalar t128 = t127 - Scalar(0.23675933280381256)*t126;
+  // Link 2, inward
+  const Scalar t129 = c2*t123 - Scalar(9.499338099020386)*s2*t118;
+  const Scalar t130 = -Scalar(348.618452)*c4*t112;
+  const Scalar t131 = t122*x.q[2];
+  const Scalar t132 = s4*t121;
+  const Scalar t133 = t131 - Scalar(0.02492377156553973)*t132;
+  const Scalar t134 = t130 - Scalar(717.58)*t133;
+  const Scalar t135 = c2*t119;
+  const Scalar t136 = t135 - Scalar(2.8044197655505076)*s2*t134 - Scalar(32.62426383981154)*t129;
+  // Link 4, inward
+  const Scalar t137 = s4*s5;
+  // Link 3, inward
+  const Scalar t138 = t137*x.q[2];
+  const Scalar t139 = t9 - Scalar(2012.3955353637332)*t138;
+  // Link 2, inward
+  const Scalar t140 = c5*s2;
+  const Scalar t141 = c2*t137 + t140;
+  const Scalar t142 = c5*s4;
+  const Scalar t143 = t10*x.q[2];
+  const Scalar t144 = Scalar(2012.3955353637332)*t143 + t142;
+  const Scalar t145 = Scalar(309.90891244601494)*t141 + s2*t144 + t2;
   // Link 3, outward
-  const Scalar t26 = t25*x.q[2];
-  const Scalar t27 = (s2*s2);
-  const Scalar t28 = t27*x.q[2];
-  const Scalar t29 = t25 - Scalar(2.278702583527481)*t26;
-  const Scalar t30 = t27 - Scalar(2.278702583527481)*t28;
-  const Scalar t31 = t25 - Scalar(0.6633025763757451)*t26;
+  const Scalar t146 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
+  const Scalar t147 = t14 + x.q[2];
   // Link 4, outward
-  const Scalar t32 = s4*t26;
-  const Scalar t33 = c4 - Scalar(6.4935064935064934)*t32;
-  const Scalar t34 = c4*t26;
-  const Scalar t35 = Scalar(0.154)*s4 + t34;
-  const Scalar t36 = t0*t1;
-  const Scalar t37 = (t0*t0);
-  const Scalar t38 = (c2*c2);
-  const Scalar t39 = t37 + t38;
-  const Scalar t40 = c2*t1;
-  const Scalar t41 = (t1*t1);
-  const Scalar t42 = Scalar(4.2236983360171765)*t28 + t38 - Scalar(1.2240417934037098)*t40 - t41;
-  const Scalar t43 = c2*t0;
-  const Scalar t44 = t33 - Scalar(1.8818397294171718)*t36;
-  const Scalar t45 = Scalar(0.6504495437466452)*t44 + t43;
+  const Scalar t148 = c4 + t0;
+  const Scalar t149 = t1 - s4;
+  const Scalar t150 = c2*s4;
+  const Scalar t151 = c2*c4;
+  const Scalar t152 = c4*t146 - Scalar(6.4935064935064934)*t18;
   // Link 5, outward
-  const Scalar t46 = s5*t28;
-  const Scalar t47 = Scalar(6.4935064935064934)*t46 + c5*t33;
-  const Scalar t48 = t4*t7;
-  const Scalar t49 = (t4*t4);
-  const Scalar t50 = t41 + t49;
-  const Scalar t51 = t1*t7;
-  const Scalar t52 = (t7*t7);
-  const Scalar t53 = t41 - t52;
-  const Scalar t54 = Scalar(984.2161235440387)*t51 - t53;
-  const Scalar t55 = -Scalar(2012.3955353637332)*t35 - t54;
-  const Scalar t56 = t1*t4;
-  const Scalar t57 = Scalar(0.267435)*t48 + t56;
-  const Scalar t58 = t47 - Scalar(3.1637583103092175)*t48;
-  const Scalar t59 = Scalar(309.90891244601494)*t58 + t56;
-  // Link 6, outward
-  const Scalar t60 = t13*t7;
-  const Scalar t61 = t10*t7;
-  // Link 6, inward
-  const Scalar t62 = c6*t60 + s6*t61;
-  const Scalar t63 = c6*t61 - s6*t60;
+  const Scalar t153 = c5*t148 + t2;
+  const Scalar t154 = t5 - s5*t148;
+  const Scalar t155 = c5*t150 - s2*s5;
+  const Scalar t156 = s5*t150 + t140;
+  const Scalar t157 = t153*t154;
+  const Scalar t158 = t151 + t157;
+  const Scalar t159 = (t149*t149);
+  const Scalar t160 = (t153*t153) + t159;
+  const Scalar t161 = Scalar(0.154)*s4*t146 + t20;
+  const Scalar t162 = Scalar(6.4935064935064934)*s5*t147 + c5*t152;
   // Link 5, inward
-  const Scalar t64 = Scalar(2.8044197655505076)*t62 + t55;
-  const Scalar t65 = Scalar(2.8044197655505076)*t63 + t59;
+  const Scalar t163 = t149*t154;
+  const Scalar t164 = Scalar(980.4768971899714)*t155 + t159 - (t154*t154)
+      - Scalar(2012.3955353637332)*t161 - Scalar(981.4117037784882)*t163;
+  const Scalar t165 = t149*t153;
+  const Scalar t166 = Scalar(3.7392263540673434)*t165 + t158 - Scalar(2.8044197655505076)*t156;
+  const Scalar t167 = Scalar(309.90891244601494)*t162 + t156 + t165 - Scalar(977.6724774244209)*t157
+      - Scalar(984.2161235440387)*t151;
   // Link 4, inward
-  const Scalar t66 = c5*t48;
-  const Scalar t67 = Scalar(0.10527049248864238)*t36 + t66;
-  const Scalar t68 = s5*t50 + t67;
-  const Scalar t69 = t51 - Scalar(0.10527049248864238)*t39;
-  const Scalar t70 = s5*t57;
-  const Scalar t71 = Scalar(0.07455120176537246)*t70 + t42;
-  const Scalar t72 = c5*t64 - Scalar(50.15648662291772)*t71;
-  const Scalar t73 = Scalar(50.15648662291772)*t36 + t65;
-  const Scalar t74 = c5*t57;
-  const Scalar t75 = Scalar(13.4136)*t45 + t74;
-  const Scalar t76 = Scalar(0.267435)*s5*t64 + t75;
-  const Scalar t77 = c4*t68 - s4*t69;
+  const Scalar t168 = c5*t158 + s5*t160;
+  const Scalar t169 = t148*t149;
+  const Scalar t170 = s2 + t169;
+  const Scalar t171 = Scalar(9.499338099020386)*t168 + t170;
+  const Scalar t172 = t155 - t163;
+  const Scalar t173 = (t148*t148) + Scalar(9.499338099020386)*t172 + t24;
+  const Scalar t174 = c5*t164 - s5*t166;
+  const Scalar t175 = c2*t149;
+  const Scalar t176 = t150 + t175;
+  const Scalar t177 = Scalar(4.2236983360171765)*t147 + t24 - Scalar(0.019937600644122384)*t174
+      - Scalar(1.2240417934037098)*t176 - t159;
+  const Scalar t178 = Scalar(0.019937600644122384)*t167 + t170;
+  const Scalar t179 = c5*t166 + s5*t164;
+  const Scalar t180 = Scalar(0.019937600644122384)*t179 + Scalar(0.6504495437466452)*t152 + c2*t148
+      + t151 - Scalar(1.2240417934037098)*t170;
   // Link 3, inward
-  const Scalar t78 = Scalar(1) - Scalar(0.21605612316586043)*t77;
-  const Scalar t79 = c4*t69 + s4*t68 - Scalar(13.189400484963349)*t29;
-  const Scalar t80 = s5*t48;
-  const Scalar t81 = Scalar(0.007981446359799037)*t40 + t30;
-  const Scalar t82 = Scalar(13.189400484963349)*t81 + t80;
-  const Scalar t83 = c5*t50 - t82;
-  const Scalar t84 = c4*t72 + s4*t73 - Scalar(40015.358895619494)*t31;
+  const Scalar t181 = Scalar(125.2905745300503)*t15 + c4*t173 - s4*t171;
+  const Scalar t182 = c5*t160 - s5*t158;
+  const Scalar t183 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 + t176
+      - Scalar(285.49995587326805)*t147 - Scalar(9.499338099020386)*t182;
+  const Scalar t184 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t146 - c4*t171
+      - s4*t173;
+  const Scalar t185 = Scalar(797.8102452920916)*t17 + c4*t177 - s4*t178;
   // Link 2, inward
-  const Scalar t85 = t79*x.q[2];
-  const Scalar t86 = Scalar(0.03716194245473211)*t25 + t85 - Scalar(0.0004969202040190641)*t84;
-  const Scalar t87 = c2*t79 + s2*t83;
-  const Scalar t88 = t78*x.q[2];
-  const Scalar t89 = Scalar(4087.5127601099334) + s4*t72 - Scalar(9314.22588666405)*t88 - c4*t73;
-  const Scalar t90 = Scalar(0.267435)*s2*t89 + Scalar(82.88049)*t87 + c2*t76;
-  const Scalar t91 = c4*s4;
-  const Scalar t92 = (c4*c4);
-  const Scalar t93 = (s4*s4);
-  const Scalar t94 = x.q[2] - Scalar(0.23675933280381256)*t93;
-  const Scalar t95 = s5*x.q[2];
-  const Scalar t96 = t15*t16;
-  // Link 5, outward
-  const Scalar t97 = (t15*t15);
-  const Scalar t98 = t93 + t97;
-  const Scalar t99 = (t16*t16);
-  const Scalar t100 = s4*t16;
-  // Link 5, inward
-  const Scalar t101 = t93 - t99;
-  const Scalar t102 = Scalar(984.2161235440387)*t100 - t101;
-  // Link 5, outward
-  const Scalar t103 = s4*t15;
-  const Scalar t104 = Scalar(0.267435)*t96 + t103;
-  const Scalar t105 = Scalar(0.4872187797876195)*t96 + t95;
-  const Scalar t106 = t103 - Scalar(2012.3955353637332)*t105;
-  // Link 6, outward
-  const Scalar t107 = t16*t22;
-  const Scalar t108 = t16*t19;
-  // Link 6, inward
-  const Scalar t109 = c6*t107 - s6*t108;
-  const Scalar t110 = c6*t108 + s6*t107;
-  // Link 5, inward
-  const Scalar t111 = Scalar(2.8044197655505076)*t109 - t102;
-  const Scalar t112 = Scalar(2.8044197655505076)*t110 + t106;
-  // Link 4, inward
-  const Scalar t113 = c5*t96;
-  const Scalar t114 = Scalar(0.10527049248864238)*t91 + t113;
-  const Scalar t115 = t114 - s5*t98;
-  const Scalar t116 = t100 - Scalar(0.10527049248864238)*t92;
-  const Scalar t117 = s5*t104;
-  const Scalar t118 = t94 - Scalar(0.017650692789691995)*t117;
-  const Scalar t119 = c5*t111 - Scalar(211.84586908968535)*t118;
-  const Scalar t120 = Scalar(0.019937600644122384)*t112 + t91;
-  const Scalar t121 = c5*t104;
-  const Scalar t122 = Scalar(16.418807)*t91 - t121;
-  const Scalar t123 = -Scalar(0.267435)*s5*t111 - t122;
-  const Scalar t124 = c4*t115 + s4*t116;
-  const Scalar t125 = c4*t116 - s4*t115;
-  // Link 3, inward
-  const Scalar t126 = s5*t96;
-  const Scalar t127 = Scalar(30.054720960264593)*t14 - t126;
-  const Scalar t128 = c5*t98 - t127;
-  const Scalar t129 = c4*t119 - Scalar(50.15648662291772)*s4*t120;
-  const Scalar t130 = t125*x.q[2];
-  const Scalar t131 = t130 - Scalar(0.0004969202040190641)*t129;
-  // Link 2, inward
-  const Scalar t132 = s2*t128;
-  const Scalar t133 = c2*t125 + t132;
-  const Scalar t134 = t124*x.q[2];
-  const Scalar t135 = Scalar(0.019937600644122384)*s4*t119 + c4*t120
-      - Scalar(40.122338522096975)*t134;
-  const Scalar t136 = c2*t123 - Scalar(13.4136)*s2*t135 - Scalar(82.88049)*t133;
-  const Scalar t137 = c5*s5;
-  const Scalar t138 = (s5*s5);
-  const Scalar t139 = (c5*c5);
-  // Link 6, outward
-  const Scalar t140 = c5*t24;
-  const Scalar t141 = c5*t23;
-  // Link 5, inward
-  const Scalar t142 = Scalar(0.35658)*t139 + c6*t140 - s6*t141;
-  const Scalar t143 = c6*t141 + s6*t140 - Scalar(349.618452)*t137;
-  const Scalar t144 = c5*t137;
-  const Scalar t145 = s5*t138 + t144;
-  const Scalar t146 = s5*t137;
-  const Scalar t147 = c5*t138 - t146;
-  const Scalar t148 = t144 - Scalar(2.8044197655505076)*s5*t142;
-  // Link 4, inward
-  const Scalar t149 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t142;
-  const Scalar t150 = Scalar(0.10527049248864238)*s4 + c4*t145;
-  const Scalar t151 = c4 - Scalar(9.499338099020386)*s4*t145;
-  // Link 3, inward
-  const Scalar t152 = c4*t149 - s4*t143;
-  const Scalar t153 = t151*x.q[2];
-  const Scalar t154 = t153 - Scalar(0.013238019592268996)*t152;
-  // Link 2, inward
-  const Scalar t155 = c2*t151 - Scalar(9.499338099020386)*s2*t147;
-  const Scalar t156 = t150*x.q[2];
-  const Scalar t157 = c4*t143 + s4*t149 - Scalar(717.58)*t156;
-  const Scalar t158 = c2*t148 - Scalar(2.8044197655505076)*s2*t157 - Scalar(32.62426383981154)*t155;
-  // Link 4, inward
-  const Scalar t159 = s4*s5;
-  // Link 3, inward
-  const Scalar t160 = t159*x.q[2];
-  const Scalar t161 = t15 - Scalar(2012.3955353637332)*t160;
-  // Link 2, inward
-  const Scalar t162 = c5*s2;
-  const Scalar t163 = c2*t159 + t162;
-  const Scalar t164 = t16*x.q[2];
-  const Scalar t165 = c5*s4;
-  const Scalar t166 = Scalar(2012.3955353637332)*t164 + t165;
-  const Scalar t167 = Scalar(309.90891244601494)*t163 + s2*t166 + t2;
+  const Scalar t186 = c2*t181 + s2*t183;
+  const Scalar t187 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t146
+      - Scalar(4.2236983360171765)*t184*x.q[2] - c4*t178 - s4*t177;
   // Link 3, outward
-  const Scalar t168 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t169 = t28 + x.q[2];
+  const Scalar t188 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t170 = c4 + t0;
-  const Scalar t171 = t1 - s4;
-  const Scalar t172 = c2*s4;
-  const Scalar t173 = c2*c4;
-  const Scalar t174 = c4*t168 - Scalar(6.4935064935064934)*t32;
+  const Scalar t189 = c4*t188 - Scalar(6.4935064935064934)*t18;
   // Link 5, outward
-  const Scalar t175 = c5*t170 + t2;
-  const Scalar t176 = t5 - s5*t170;
-  const Scalar t177 = c5*t172 - s2*s5;
-  const Scalar t178 = s5*t172 + t162;
-  const Scalar t179 = t175*t176;
-  const Scalar t180 = t173 + t179;
-  const Scalar t181 = (t171*t171);
-  const Scalar t182 = (t175*t175) + t181;
-  const Scalar t183 = Scalar(0.154)*s4*t168 + t34;
-  const Scalar t184 = Scalar(6.4935064935064934)*s5*t169 + c5*t174;
-  // Link 6, outward
-  const Scalar t185 = c6*t171 - s6*t175;
-  const Scalar t186 = t176*t185;
-  const Scalar t187 = c6*t175 + s6*t171;
-  const Scalar t188 = t176*t187;
+  const Scalar t190 = Scalar(0.154)*s4*t188 + t20;
+  const Scalar t191 = Scalar(6.4935064935064934)*t32 + c5*t189;
   // Link 5, inward
-  const Scalar t189 = t171*t176;
-  const Scalar t190 = (t176*t176) - t181;
-  const Scalar t191 = Scalar(349.618452)*t177 + c6*t186 + s6*t188 - Scalar(0.35658)*t190
-      - Scalar(350.9517853333333)*t189 - Scalar(717.58)*t183;
-  const Scalar t192 = t171*t175;
-  const Scalar t193 = Scalar(3.7392263540673434)*t192 + t180 - Scalar(2.8044197655505076)*t178;
-  const Scalar t194 = t178 + t192;
-  const Scalar t195 = Scalar(0.35658)*t194 + Scalar(110.50732)*t184 + c6*t188
-      - Scalar(349.618452)*t179 - Scalar(350.9517853333333)*t173 - s6*t186;
+  const Scalar t192 = t27 - Scalar(2012.3955353637332)*t190 - Scalar(981.4117037784882)*t38 - t37;
+  const Scalar t193 = Scalar(309.90891244601494)*t191 + t41 - Scalar(977.6724774244209)*t34;
   // Link 4, inward
-  const Scalar t196 = c5*t180 + s5*t182;
-  const Scalar t197 = t170*t171;
-  const Scalar t198 = s2 + t197;
-  const Scalar t199 = Scalar(9.499338099020386)*t196 + t198;
-  const Scalar t200 = t177 - t189;
-  const Scalar t201 = (t170*t170) + Scalar(9.499338099020386)*t200 + t38;
-  const Scalar t202 = c2*t171;
-  const Scalar t203 = t172 + t202;
-  const Scalar t204 = Scalar(0.019937600644122384)*s5*t193 + Scalar(4.2236983360171765)*t169 + t38
-      - Scalar(0.055913401324029346)*c5*t191 - Scalar(1.2240417934037098)*t203 - t181;
-  const Scalar t205 = Scalar(0.055913401324029346)*t195 + t198;
-  const Scalar t206 = Scalar(0.019937600644122384)*c5*t193 + Scalar(0.055913401324029346)*s5*t191
-      + Scalar(0.6504495437466452)*t174 + c2*t170 + t173 - Scalar(1.2240417934037098)*t198;
+  const Scalar t194 = c5*t192 - Scalar(50.15648662291772)*t51;
+  const Scalar t195 = Scalar(0.019937600644122384)*t193 + t22;
+  const Scalar t196 = Scalar(0.019937600644122384)*s5*t192 + Scalar(0.07455120176537246)*t54
+      + Scalar(0.6504495437466452)*t189 + t29 - Scalar(1.2240417934037098)*t22;
   // Link 3, inward
-  const Scalar t207 = Scalar(125.2905745300503)*t29 + c4*t201 - s4*t199;
-  const Scalar t208 = c5*t182 - s5*t180;
-  const Scalar t209 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t27 + t203
-      - Scalar(285.49995587326805)*t169 - Scalar(9.499338099020386)*t208;
-  const Scalar t210 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t168 - c4*t199
-      - s4*t201;
-  const Scalar t211 = Scalar(797.8102452920916)*t31 + c4*t204 - s4*t205;
+  const Scalar t197 = Scalar(50.15648662291772)*s4*t195 + c4*t194 - Scalar(40015.358895619494)*t17;
   // Link 2, inward
-  const Scalar t212 = c2*t207 + s2*t209;
-  const Scalar t213 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t168
-      - Scalar(4.2236983360171765)*t210*x.q[2] - c4*t205 - s4*t204;
-  // Link 3, outward
-  const Scalar t214 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t198 = t57 - Scalar(4.628427027880747)*t188;
+  const Scalar t199 = c4*t195 - Scalar(0.019937600644122384)*s4*t194
+      - Scalar(40.122338522096975)*t198*x.q[2] - Scalar(81.49519703882626)*t188;
   // Link 4, outward
-  const Scalar t215 = c4*t214 - Scalar(6.4935064935064934)*t32;
+  const Scalar t200 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t216 = Scalar(0.154)*s4*t214 + t34;
-  const Scalar t217 = Scalar(6.4935064935064934)*t46 + c5*t215;
+  const Scalar t201 = s5*t200 + t3;
+  const Scalar t202 = c5*t200 - t6;
+  const Scalar t203 = c5*t1;
+  const Scalar t204 = s5*t1;
+  const Scalar t205 = t201*t202;
+  const Scalar t206 = t0 - t205;
+  const Scalar t207 = (t201*t201) + t27;
   // Link 5, inward
-  const Scalar t218 = Scalar(2.8044197655505076)*t62 - Scalar(2012.3955353637332)*t216 - t54;
-  const Scalar t219 = Scalar(2.8044197655505076)*t63 + Scalar(309.90891244601494)*t217 + t56
-      - Scalar(980.4768971899714)*t48;
+  const Scalar t208 = t1*t202;
+  const Scalar t209 = Scalar(980.4768971899714)*t203 - (t202*t202) - Scalar(981.4117037784882)*t208
+      - t39;
+  const Scalar t210 = t1*t201;
+  const Scalar t211 = Scalar(2.8044197655505076)*t204 + t206 - Scalar(3.7392263540673434)*t210;
+  const Scalar t212 = Scalar(309.90891244601494)*t33 + Scalar(984.2161235440387)*t0 + t204 + t210
+      - Scalar(977.6724774244209)*t205;
   // Link 4, inward
-  const Scalar t220 = c5*t218 - Scalar(50.15648662291772)*t71;
-  const Scalar t221 = Scalar(0.019937600644122384)*t219 + t36;
-  const Scalar t222 = Scalar(0.019937600644122384)*s5*t218 + Scalar(0.07455120176537246)*t74
-      + Scalar(0.6504495437466452)*t215 + t43 - Scalar(1.2240417934037098)*t36;
+  const Scalar t213 = c5*t206 - s5*t207;
+  const Scalar t214 = Scalar(9.499338099020386)*t213 - t22;
+  const Scalar t215 = (t200*t200);
+  const Scalar t216 = t203 - t208;
+  const Scalar t217 = Scalar(9.499338099020386)*t216 + t215 + t23;
+  const Scalar t218 = t27 - t215;
+  const Scalar t219 = t1*t200;
+  const Scalar t220 = t1 + t219;
+  const Scalar t221 = Scalar(50.15648662291772)*t218 + Scalar(61.393635836745375)*t220 + c5*t209
+      + s5*t211 - Scalar(211.84586908968535)*t14;
+  const Scalar t222 = Scalar(50.15648662291772)*t22 + t212;
+  const Scalar t223 = t0 - t0*t200;
+  const Scalar t224 = Scalar(50.15648662291772)*t223 + c5*t211 - Scalar(32.62426383981154)*t30
+      - s5*t209;
   // Link 3, inward
-  const Scalar t223 = Scalar(50.15648662291772)*s4*t221 + c4*t220 - Scalar(40015.358895619494)*t31;
+  const Scalar t225 = Scalar(125.2905745300503)*t15 + c4*t217 + s4*t214;
+  const Scalar t226 = c5*t207 + s5*t206;
+  const Scalar t227 = Scalar(9.499338099020386)*t226 - Scalar(125.2905745300503)*t16 - t220;
+  const Scalar t228 = Scalar(43.96699320448327) + c4*t214 - s4*t217;
+  const Scalar t229 = c4*t221 + s4*t222 - Scalar(40015.358895619494)*t17;
   // Link 2, inward
-  const Scalar t224 = t77 - Scalar(4.628427027880747)*t214;
-  const Scalar t225 = c4*t221 - Scalar(0.019937600644122384)*s4*t220
-      - Scalar(40.122338522096975)*t224*x.q[2] - Scalar(81.49519703882626)*t214;
-  // Link 4, outward
-  const Scalar t226 = Scalar(1) + c2;
+  const Scalar t230 = c2*t225 - s2*t227;
+  const Scalar t231 = Scalar(4087.5127601099334) + s4*t221 - Scalar(211.84586908968535)*t228*x.q[2]
+      - c4*t222;
   // Link 5, outward
-  const Scalar t227 = s5*t226 + t3;
-  const Scalar t228 = c5*t226 - t6;
-  const Scalar t229 = c5*t1;
-  const Scalar t230 = s5*t1;
-  const Scalar t231 = t227*t228;
-  const Scalar t232 = t0 - t231;
-  const Scalar t233 = (t227*t227) + t41;
-  // Link 6, outward
-  const Scalar t234 = t12 - s6*t227;
-  const Scalar t235 = t228*t234;
-  const Scalar t236 = c6*t227 + t9;
-  const Scalar t237 = t228*t236;
+  const Scalar t232 = Scalar(1) - t1;
+  const Scalar t233 = (t232*t232);
+  const Scalar t234 = t233 + t35;
   // Link 5, inward
-  const Scalar t238 = t1*t228;
-  const Scalar t239 = (t228*t228) - t41;
-  const Scalar t240 = Scalar(349.618452)*t229 + c6*t235 + s6*t237 - Scalar(0.35658)*t239
-      - Scalar(350.9517853333333)*t238 - Scalar(717.58)*t35;
-  const Scalar t241 = t1*t227;
-  const Scalar t242 = Scalar(0.35658)*t232 + t230 - Scalar(1.3333333333333333)*t241;
-  const Scalar t243 = t230 + t241;
-  const Scalar t244 = Scalar(0.35658)*t243 + Scalar(110.50732)*t47 + Scalar(350.9517853333333)*t0
-      + c6*t237 - Scalar(349.618452)*t231 - s6*t235;
+  const Scalar t235 = t232*t7;
+  const Scalar t236 = t233 - t37;
+  const Scalar t237 = Scalar(0.0010199118437833482)*t236 + Scalar(1.000953420311275)*t235 + t7
+      - Scalar(2.052466040894203)*t21;
+  const Scalar t238 = t232*t4;
+  const Scalar t239 = Scalar(1.3333333333333333)*t238 + t4 - Scalar(0.35658)*t34;
+  const Scalar t240 = Scalar(309.90891244601494)*t33 + t4 - Scalar(977.6724774244209)*t34 - t238;
   // Link 4, inward
-  const Scalar t245 = c5*t232 - s5*t233;
-  const Scalar t246 = Scalar(9.499338099020386)*t245 - t36;
-  const Scalar t247 = (t226*t226);
-  const Scalar t248 = t229 - t238;
-  const Scalar t249 = Scalar(9.499338099020386)*t248 + t247 + t37;
-  const Scalar t250 = t41 - t247;
-  const Scalar t251 = t1*t226;
-  const Scalar t252 = t1 + t251;
-  const Scalar t253 = Scalar(17.8848)*t250 + Scalar(21.891742666666666)*t252 + c5*t240 + s5*t242
-      - Scalar(75.54)*t28;
-  const Scalar t254 = Scalar(17.8848)*t36 + t244;
-  const Scalar t255 = Scalar(0.055913401324029346)*c5*t242 + t0
-      - Scalar(0.055913401324029346)*s5*t240 - Scalar(0.6504495437466452)*t44 - t0*t226;
+  const Scalar t241 = s5*t234 + t47;
+  const Scalar t242 = Scalar(0.10527049248864238)*t25 + t235 + t7;
+  const Scalar t243 = Scalar(0.002860260933825083)*s5*t239 + c5*t237
+      - Scalar(0.051155194749274845)*t28;
+  const Scalar t244 = Scalar(0.019937600644122384)*t240 + t22;
+  const Scalar t245 = c5*t239 - Scalar(17.8848)*t31 - Scalar(349.618452)*s5*t237;
   // Link 3, inward
-  const Scalar t256 = Scalar(125.2905745300503)*t29 + c4*t249 + s4*t246;
-  const Scalar t257 = c5*t233 + s5*t232;
-  const Scalar t258 = Scalar(9.499338099020386)*t257 - Scalar(125.2905745300503)*t30 - t252;
-  const Scalar t259 = Scalar(43.96699320448327) + c4*t246 - s4*t249;
-  const Scalar t260 = c4*t253 + s4*t254 - Scalar(14268.676675)*t31;
+  const Scalar t246 = Scalar(13.189400484963349)*t15 + c4*t242 - s4*t241;
+  const Scalar t247 = c5*t234 - t62;
+  const Scalar t248 = Scalar(4.628427027880747) - c4*t241 - s4*t242;
+  const Scalar t249 = Scalar(0.051155194749274845)*s4*t244 + c4*t243
+      - Scalar(40.81213847088368)*t17;
   // Link 2, inward
-  const Scalar t261 = Scalar(1457.5253) + s4*t253 - Scalar(75.54)*t259*x.q[2] - c4*t254;
+  const Scalar t250 = Scalar(19.54835681696189)*s4*t243 + Scalar(81.49519703882626)
+      - Scalar(40.122338522096975)*t248*x.q[2] - c4*t244;
+  // Link 6, outward
+  const Scalar t251 = Scalar(1) + t7;
+  // Link 5, inward
+  const Scalar t252 = Scalar(0.35658)*t40 + t1*t251;
+  const Scalar t253 = Scalar(0.35658)*t43 + t251*t4;
+  // Link 4, inward
+  const Scalar t254 = c5*t252 - Scalar(17.8848)*t51;
+  const Scalar t255 = Scalar(17.8848)*t22 + t253;
+  const Scalar t256 = Scalar(0.75)*s5*t252 + t55;
+  // Link 3, inward
+  const Scalar t257 = c4*t254 + s4*t255 - Scalar(14268.676675)*t17;
+  // Link 2, inward
+  const Scalar t258 = Scalar(1457.5253) + s4*t254 - Scalar(3321.266666666667)*t68 - c4*t255;
   // Link 5, outward
-  const Scalar t262 = Scalar(1) - t1;
-  const Scalar t263 = (t262*t262);
-  const Scalar t264 = t263 + t49;
-  // Link 6, outward
-  const Scalar t265 = c6*t262 + t11;
-  const Scalar t266 = t265*t7;
-  const Scalar t267 = t8 - s6*t262;
-  const Scalar t268 = t267*t7;
+  const Scalar t259 = Scalar(0.5)*t75 + t142;
   // Link 5, inward
-  const Scalar t269 = t262*t7;
-  const Scalar t270 = t263 - t52;
-  const Scalar t271 = Scalar(717.58)*t35 + c6*t266 - Scalar(0.35658)*t270 - Scalar(349.618452)*t7
-      - Scalar(350.9517853333333)*t269 - s6*t268;
-  const Scalar t272 = t262*t4;
-  const Scalar t273 = Scalar(1.3333333333333333)*t272 + t4 - Scalar(0.35658)*t48;
-  const Scalar t274 = t4 - t272;
-  const Scalar t275 = Scalar(0.35658)*t274 + Scalar(110.50732)*t58 + c6*t268 + s6*t266;
+  const Scalar t260 = Scalar(0.00024846010200953205)*t81 + c4 - Scalar(0.2438416520341518)*t79;
+  const Scalar t261 = t83 - Scalar(4024.7910707274664)*t259 - Scalar(977.6724774244209)*t76;
   // Link 4, inward
-  const Scalar t276 = s5*t264 + t67;
-  const Scalar t277 = Scalar(0.10527049248864238)*t39 + t269 + t7;
-  const Scalar t278 = Scalar(17.8848)*t42 + c5*t271 - s5*t273;
-  const Scalar t279 = Scalar(17.8848)*t36 + t275;
-  const Scalar t280 = c5*t273 + s5*t271 - Scalar(17.8848)*t45;
+  const Scalar t262 = c5*t260 - Scalar(0.05263524624432119)*t93;
+  const Scalar t263 = Scalar(0.019937600644122384)*t261 + t71;
+  const Scalar t264 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t260 + t71
+      - Scalar(0.060905764956004416)*t96;
   // Link 3, inward
-  const Scalar t281 = Scalar(13.189400484963349)*t29 + c4*t277 - s4*t276;
-  const Scalar t282 = c5*t264 - t82;
-  const Scalar t283 = Scalar(4.628427027880747) - c4*t276 - s4*t277;
-  const Scalar t284 = Scalar(14268.676675)*t31 + c4*t278 - s4*t279;
+  const Scalar t265 = Scalar(1) - Scalar(0.01663632148377125)*t100;
+  const Scalar t266 = Scalar(1058.379182322419) + s4*t263 - Scalar(80.24467704419395)*c4*t262;
   // Link 2, inward
-  const Scalar t285 = c2*t281 - s2*t282;
-  const Scalar t286 = Scalar(1457.5253) - Scalar(717.58)*t283*x.q[2] - c4*t279 - s4*t278;
-  // Link 6, outward
-  const Scalar t287 = Scalar(1) + t7;
-  const Scalar t288 = t13*t287;
-  const Scalar t289 = t10*t287;
-  // Link 5, inward
-  const Scalar t290 = Scalar(0.35658)*t55 + c6*t288 + s6*t289;
-  const Scalar t291 = Scalar(0.35658)*t59 + c6*t289 - s6*t288;
-  // Link 4, inward
-  const Scalar t292 = c5*t290 - Scalar(17.8848)*t71;
-  const Scalar t293 = Scalar(17.8848)*t36 + t291;
-  const Scalar t294 = Scalar(0.75)*s5*t290 + t75;
-  // Link 3, inward
-  const Scalar t295 = c4*t292 + s4*t293 - Scalar(14268.676675)*t31;
-  // Link 2, inward
-  const Scalar t296 = Scalar(1457.5253) + s4*t292 - Scalar(3321.266666666667)*t88 - c4*t293;
+  const Scalar t267 = Scalar(80.24467704419395)*s4*t262 + c4*t263 - Scalar(40.122338522096975)*t109;
   // Link 5, outward
-  const Scalar t297 = Scalar(0.5)*t95 + t165;
+  const Scalar t268 = s5 + t9;
+  const Scalar t269 = t10 - c5;
+  const Scalar t270 = t268*t269;
+  const Scalar t271 = c4 + t270;
+  const Scalar t272 = (t268*t268) + t73;
   // Link 5, inward
-  const Scalar t298 = Scalar(0.000696786421026227)*t109 + c4 - Scalar(0.00024846010200953205)*t102;
-  const Scalar t299 = Scalar(2.8044197655505076)*t110 + t103 - Scalar(4024.7910707274664)*t297
-      - Scalar(980.4768971899714)*t96;
+  const Scalar t273 = s4*t269;
+  const Scalar t274 = t73 - (t269*t269) - Scalar(980.4768971899714)*t142
+      - Scalar(981.4117037784882)*t273;
+  const Scalar t275 = s4*t268;
+  const Scalar t276 = Scalar(3.7392263540673434)*t275 + t271 - Scalar(2.8044197655505076)*t137;
+  const Scalar t277 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t270
+      + Scalar(984.2161235440387)*c4 - t137 - t275;
   // Link 4, inward
-  const Scalar t300 = c5*t298 - Scalar(0.05263524624432119)*t118;
-  const Scalar t301 = Scalar(0.019937600644122384)*t299 + t91;
-  const Scalar t302 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t298 + t91
-      - Scalar(0.060905764956004416)*t121;
+  const Scalar t278 = Scalar(0.10527049248864238)*t71 + c5*t271 - s5*t272;
+  const Scalar t279 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t72 - t142 - t273;
+  const Scalar t280 = c5*t274 + s5*t276;
+  const Scalar t281 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t74
+      - Scalar(0.019937600644122384)*t280;
+  const Scalar t282 = t71 - Scalar(0.019937600644122384)*t277;
+  const Scalar t283 = c5*t276 - Scalar(61.393635836745375)*t71 - s5*t274;
+  const Scalar t284 = c4*t279 + s4*t278;
   // Link 3, inward
-  const Scalar t303 = Scalar(1) - Scalar(0.01663632148377125)*t125;
-  const Scalar t304 = Scalar(1058.379182322419) + s4*t301 - Scalar(80.24467704419395)*c4*t300;
+  const Scalar t285 = Scalar(0.21054098497728477)*s4 + c5*t272 + s5*t271
+      - Scalar(30.054720960264593)*t8;
+  const Scalar t286 = c4*t278 - s4*t279;
+  const Scalar t287 = c4*t281 + s4*t282;
   // Link 2, inward
-  const Scalar t305 = Scalar(80.24467704419395)*s4*t300 + c4*t301 - Scalar(40.122338522096975)*t134;
+  const Scalar t288 = c4*t282 - Scalar(40.122338522096975)*t286*x.q[2] - s4*t281;
   // Link 5, outward
-  const Scalar t306 = s5 + t15;
-  const Scalar t307 = t16 - c5;
-  const Scalar t308 = t306*t307;
-  const Scalar t309 = c4 + t308;
-  const Scalar t310 = (t306*t306) + t93;
-  // Link 6, outward
-  const Scalar t311 = s6*t306 + t21;
-  const Scalar t312 = t307*t311;
-  const Scalar t313 = c6*t306 - t18;
-  const Scalar t314 = t307*t313;
+  const Scalar t289 = Scalar(1) + s4;
+  const Scalar t290 = (t289*t289);
+  const Scalar t291 = t290 + t77;
   // Link 5, inward
-  const Scalar t315 = s4*t307;
-  const Scalar t316 = c6*t312 - s6*t314;
-  const Scalar t317 = Scalar(2.8044197655505076)*t316 + t93 - (t307*t307)
-      - Scalar(980.4768971899714)*t165 - Scalar(984.2161235440387)*t315;
-  const Scalar t318 = s4*t306;
-  const Scalar t319 = Scalar(3.7392263540673434)*t318 + t309 - Scalar(2.8044197655505076)*t159;
-  const Scalar t320 = c6*t314 + s6*t312;
-  const Scalar t321 = Scalar(2012.3955353637332)*t95 + Scalar(980.4768971899714)*t308
-      + Scalar(984.2161235440387)*c4 - Scalar(2.8044197655505076)*t320 - t159 - t318;
+  const Scalar t292 = t10*t289;
+  const Scalar t293 = t290 - t80;
+  const Scalar t294 = Scalar(1.000953420311275)*t292 + t10 - Scalar(0.0010199118437833482)*t293;
+  const Scalar t295 = t289*t9;
+  const Scalar t296 = Scalar(0.35658)*t76 + Scalar(1.3333333333333333)*t295 + t9;
+  const Scalar t297 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t76 + t9 - t295;
   // Link 4, inward
-  const Scalar t322 = Scalar(0.10527049248864238)*t91 + c5*t309 - s5*t310;
-  const Scalar t323 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t92 - t165 - t315;
-  const Scalar t324 = c5*t317 + s5*t319;
-  const Scalar t325 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t94
-      - Scalar(0.019937600644122384)*t324;
-  const Scalar t326 = t91 - Scalar(0.019937600644122384)*t321;
-  const Scalar t327 = c5*t319 - Scalar(61.393635836745375)*t91 - s5*t317;
-  const Scalar t328 = c4*t323 + s4*t322;
+  const Scalar t298 = t89 - s5*t291;
+  const Scalar t299 = t10 + t292 - Scalar(0.10527049248864238)*t72;
+  const Scalar t300 = Scalar(0.21606411094114678)*t74 + c5*t294
+      - Scalar(0.002860260933825083)*s5*t296;
+  const Scalar t301 = t71 - Scalar(0.019937600644122384)*t297;
+  const Scalar t302 = Scalar(349.618452)*s5*t294 + c5*t296 - Scalar(21.891742666666666)*t71;
+  const Scalar t303 = c4*t299 - s4*t298;
   // Link 3, inward
-  const Scalar t329 = Scalar(0.21054098497728477)*s4 + c5*t310 + s5*t309
-      - Scalar(30.054720960264593)*t14;
-  const Scalar t330 = c4*t322 - s4*t323;
-  const Scalar t331 = c4*t325 + s4*t326;
+  const Scalar t304 = c5*t291 - t102;
+  const Scalar t305 = c4*t298 + s4*t299;
+  const Scalar t306 = Scalar(0.051155194749274845)*s4*t301 + c4*t300;
   // Link 2, inward
-  const Scalar t332 = c4*t326 - Scalar(40.122338522096975)*t330*x.q[2] - s4*t325;
+  const Scalar t307 = c4*t301 - Scalar(19.54835681696189)*s4*t300
+      - Scalar(40.122338522096975)*t305*x.q[2];
+  // Link 6, outward
+  const Scalar t308 = Scalar(1) - t10;
+  // Link 5, inward
+  const Scalar t309 = s4*t308 - Scalar(0.35658)*t82;
+  const Scalar t310 = t308*t9 - Scalar(0.35658)*t85;
+  // Link 4, inward
+  const Scalar t311 = Scalar(75.54)*t93 + c5*t309;
+  const Scalar t312 = t71 - Scalar(0.055913401324029346)*t310;
+  const Scalar t313 = Scalar(0.75)*s5*t309 - t97;
+  // Link 3, inward
+  const Scalar t314 = Scalar(17.8848)*s4*t312 + c4*t311;
+  // Link 2, inward
+  const Scalar t315 = c4*t312 - Scalar(0.055913401324029346)*s4*t311
+      - Scalar(40.122338522096975)*t109;
   // Link 5, outward
-  const Scalar t333 = Scalar(1) + s4;
-  const Scalar t334 = (t333*t333);
-  const Scalar t335 = t334 + t97;
-  // Link 6, outward
-  const Scalar t336 = c6*t333 + t20;
-  const Scalar t337 = t16*t336;
-  const Scalar t338 = t17 - s6*t333;
-  const Scalar t339 = t16*t338;
+  const Scalar t316 = Scalar(1) + t113;
   // Link 5, inward
-  const Scalar t340 = t16*t333;
-  const Scalar t341 = t334 - t99;
-  const Scalar t342 = Scalar(0.35658)*t341 + c6*t337 - Scalar(349.618452)*t16
-      - Scalar(350.9517853333333)*t340 - s6*t339;
-  const Scalar t343 = t15*t333;
-  const Scalar t344 = Scalar(0.35658)*t96 + Scalar(1.3333333333333333)*t343 + t15;
-  const Scalar t345 = t15 - t343;
-  const Scalar t346 = c6*t339 + s6*t337 - Scalar(0.35658)*t345 - Scalar(717.58)*t105;
+  const Scalar t317 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t114;
+  const Scalar t318 = t112 - Scalar(6.5436461196178515)*s5;
+  const Scalar t319 = s5*t316 + t115;
+  const Scalar t320 = c5*t316 - t117;
+  const Scalar t321 = c5*t318 + s5*t317;
   // Link 4, inward
-  const Scalar t347 = t114 - s5*t335;
-  const Scalar t348 = t16 + t340 - Scalar(0.10527049248864238)*t92;
-  const Scalar t349 = c5*t342 + s5*t344 - Scalar(75.54)*t94;
-  const Scalar t350 = Scalar(0.055913401324029346)*t346 + t91;
-  const Scalar t351 = c5*t344 - Scalar(21.891742666666666)*t91 - s5*t342;
-  const Scalar t352 = c4*t348 - s4*t347;
+  const Scalar t322 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t323 = Scalar(50.15648662291772) + s5*t318 - c5*t317;
+  const Scalar t324 = c4*t322 - Scalar(9.499338099020386)*s4*t319;
   // Link 3, inward
-  const Scalar t353 = c5*t335 - t127;
-  const Scalar t354 = c4*t347 + s4*t348;
-  const Scalar t355 = c4*t349 - Scalar(17.8848)*s4*t350;
+  const Scalar t325 = Scalar(0.10527049248864238)*s4*t322 + c4*t319;
+  const Scalar t326 = c4*t323 - Scalar(2.8044197655505076)*t125;
   // Link 2, inward
-  const Scalar t356 = Scalar(0.055913401324029346)*s4*t349 + c4*t350
-      - Scalar(40.122338522096975)*t354*x.q[2];
-  // Link 6, outward
-  const Scalar t357 = Scalar(1) - t16;
-  const Scalar t358 = t22*t357;
-  const Scalar t359 = t19*t357;
+  const Scalar t327 = Scalar(0.35658)*s4*t323 + t130 - Scalar(717.58)*t325*x.q[2];
   // Link 5, inward
-  const Scalar t360 = Scalar(0.35658)*t102 + c6*t358 - s6*t359;
-  const Scalar t361 = c6*t359 + s6*t358 - Scalar(0.35658)*t106;
-  // Link 4, inward
-  const Scalar t362 = Scalar(75.54)*t118 + c5*t360;
-  const Scalar t363 = t91 - Scalar(0.055913401324029346)*t361;
-  const Scalar t364 = Scalar(0.75)*s5*t360 - t122;
+  const Scalar t328 = s5 - Scalar(348.618452)*t112;
   // Link 3, inward
-  const Scalar t365 = Scalar(17.8848)*s4*t363 + c4*t362;
+  const Scalar t329 = t124 - Scalar(0.055913401324029346)*s4*t328;
   // Link 2, inward
-  const Scalar t366 = c4*t363 - Scalar(0.055913401324029346)*s4*t362
-      - Scalar(40.122338522096975)*t134;
-  // Link 5, outward
-  const Scalar t367 = Scalar(1) + t138;
-  // Link 6, outward
-  const Scalar t368 = c6 + t24;
-  const Scalar t369 = c5*t368;
-  const Scalar t370 = t23 - s6;
-  const Scalar t371 = c5*t370;
-  // Link 5, inward
-  const Scalar t372 = c6*t369 - s6*t371;
-  const Scalar t373 = Scalar(1) + Scalar(1964.6930207340101)*c5 - Scalar(2.8044197655505076)*t372
-      - t139;
-  const Scalar t374 = t137 - Scalar(6.5436461196178515)*s5;
-  const Scalar t375 = c6*t371 + s6*t369 - Scalar(349.618452)*t137;
-  const Scalar t376 = s5*t367 + t144;
-  const Scalar t377 = c5*t367 - t146;
-  const Scalar t378 = c5*t374 + s5*t373;
-  // Link 4, inward
-  const Scalar t379 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t380 = Scalar(50.15648662291772) + s5*t374 - c5*t373;
-  const Scalar t381 = c4*t379 - Scalar(9.499338099020386)*s4*t376;
-  // Link 3, inward
-  const Scalar t382 = Scalar(0.10527049248864238)*s4*t379 + c4*t376;
-  const Scalar t383 = c4*t380 - Scalar(2.8044197655505076)*s4*t375;
-  // Link 2, inward
-  const Scalar t384 = Scalar(0.35658)*s4*t380 + c4*t375 - Scalar(717.58)*t382*x.q[2];
-  // Link 6, outward
-  const Scalar t385 = Scalar(1) + c5;
-  const Scalar t386 = t24*t385;
-  const Scalar t387 = t23*t385;
-  // Link 5, inward
-  const Scalar t388 = Scalar(0.35658)*t139 + c6*t386 - s6*t387;
-  const Scalar t389 = c6*t387 + s6*t386 - Scalar(349.618452)*t137;
-  const Scalar t390 = t144 - Scalar(2.8044197655505076)*s5*t388;
-  // Link 4, inward
-  const Scalar t391 = Scalar(0.35658)*t146 + Scalar(17.8848) + c5*t388;
-  // Link 3, inward
-  const Scalar t392 = c4*t391 - s4*t389;
-  // Link 2, inward
-  const Scalar t393 = c4*t389 + s4*t391 - Scalar(717.58)*t156;
-  // Link 5, inward
-  const Scalar t394 = (c6*c6) + (s6*s6);
-  const Scalar t395 = Scalar(1) - Scalar(2.8044197655505076)*t394;
-  const Scalar t396 = c5*t395;
-  const Scalar t397 = s5*t395;
-  // Link 2, inward
-  const Scalar t398 = Scalar(0.0004969202040190641)*s4*t396 + t164;
-  const Scalar t399 = t90 - t136;
-  const Scalar t400 = c2*t206 + s2*t213;
-  const Scalar t401 = c2*t222 - s2*t225;
-  const Scalar t402 = c2*t280 - s2*t286;
-  const Scalar t403 = c2*t294 - t90;
-  const Scalar t404 = c2*t364 - t136;
-  const Scalar t405 = c2*t390 - t158;
-  const Scalar t406 = c2*t397 - t167;
-  const Scalar t407 = t131 + t86;
-  const Scalar t408 = t86 - t85;
-  const Scalar t409 = t256*x.q[2] - t154;
-  const Scalar t410 = t281*x.q[2] + t86;
-  const Scalar t411 = t131 + t328*x.q[2];
-  const Scalar t412 = t352*x.q[2] - t131;
-  const Scalar t413 = t131 - t130;
-  const Scalar t414 = t161 + t383;
-  const Scalar t415 = t381*x.q[2] - t154;
-  const Scalar t416 = t154 - t153;
-  const Scalar t417 = c4*t396 - t161;
-  const Scalar t418 = t128 + t83;
-  const Scalar t419 = t147 + t83;
-  const Scalar t420 = c5 + t83 - t282;
-  const Scalar t421 = t128 + t147 - t329;
-  const Scalar t422 = c5 + t128 - t353;
-  const Scalar t423 = c5 + t147 - t377;
-  const Scalar t424 = t76 - t123;
-  const Scalar t425 = t76 - t294;
-  const Scalar t426 = t148 + t327;
-  const Scalar t427 = t123 - t364;
-  const Scalar t428 = s5 + t148 - t378;
-  const Scalar t429 = t148 - t390;
-  const Scalar t430 = s5 - t397;
-  const Scalar t431 = t65 - t112;
-  const Scalar t432 = t65 - t219;
-  const Scalar t433 = t143 - t244;
-  const Scalar t434 = t112 - t299;
-  const Scalar t435 = t112 + t321;
-  const Scalar t436 = t143 - t375;
-  const Scalar t437 = t143 - t389;
-  const Scalar t438 = t25 - Scalar(26.90925)*t408;
-  const Scalar t439 = Scalar(0.6504495437466452)*t256 + t255;
-  const Scalar t440 = Scalar(0.08596116618356492)*t261 + t258;
-  const Scalar t441 = t302 - Scalar(303.4264304343184)*t303;
-  const Scalar t442 = Scalar(309.90891244601494)*t328 + t327;
-  const Scalar t443 = Scalar(0.16184267250350476)*t332 + t329;
-  const Scalar t444 = t351 - Scalar(110.50732)*t352;
-  const Scalar t445 = Scalar(0.16184267250350476)*t356 + t353;
-  const Scalar t446 = t378 - Scalar(32.62426383981154)*t381;
-  const Scalar t447 = t377 - Scalar(0.00904917429904191)*t384;
-  const Scalar t448 = c2*t442 + t158;
-  const Scalar t449 = c2*t446 - t158 - t167;
-  B[0] = Scalar(0.00536544)*t400 - Scalar(0.0004)*t399 - Scalar(0.003489948)*t212
-      - Scalar(0.016)*t25;
-  B[1] = Scalar(0.00536544)*t401 + Scalar(0.033152196)*t87 - Scalar(0.0004)*t90;
-  B[2] = Scalar(0.003489948)*s2*t440 - Scalar(0.000106974)*t158 - Scalar(0.0004)*t90
-      - Scalar(0.00536544)*c2*t439;
-  B[3] = -Scalar(0.000106974)*t167 - Scalar(0.0003)*t402 - Scalar(0.0004)*t90
-      - Scalar(0.033152196)*t285;
-  B[4] = Scalar(0.0003)*s2*t296 + Scalar(0.0004)*t403 + Scalar(0.033152196)*t87;
-  B[5] = Scalar(0.0004)*t136 + Scalar(0.00536544)*s2*t305 + Scalar(0.0065675228)*c2*t441
-      + Scalar(0.033152196)*t132;
-  B[6] = Scalar(0.0004)*t136 + Scalar(0.033152196)*s2*t443 - Scalar(0.000106974)*t448;
-  B[7] = Scalar(0.0004)*t136 + Scalar(0.033152196)*s2*t445 - Scalar(0.000106974)*t167
-      - Scalar(0.0003)*c2*t444;
-  B[8] = Scalar(0.00536544)*s2*t366 + Scalar(0.033152196)*t133 - Scalar(0.0004)*t404;
+  const Scalar t330 = c4*t328 - Scalar(717.58)*t133;
+  const Scalar t331 = t142 - Scalar(1115.2590842684406)*t143;
+  const Scalar t332 = t70 - t111;
+  const Scalar t333 = c2*t180 + s2*t187;
+  const Scalar t334 = c2*t196 - s2*t199;
+  const Scalar t335 = c2*t224 + t136 - s2*t231;
+  const Scalar t336 = c2*t256 - t70;
+  const Scalar t337 = c2*t313 - t111;
+  const Scalar t338 = t136 - t135;
+  const Scalar t339 = s2*t331 + t2;
+  const Scalar t340 = t106 + t66;
+  const Scalar t341 = t66 - t65;
+  const Scalar t342 = t225*x.q[2] - t128;
+  const Scalar t343 = t246*x.q[2] + t66;
+  const Scalar t344 = t106 + t284*x.q[2];
+  const Scalar t345 = t303*x.q[2] - t106;
+  const Scalar t346 = t106 - t105;
+  const Scalar t347 = t139 + t326;
+  const Scalar t348 = t324*x.q[2] - t128;
+  const Scalar t349 = t128 - t127;
+  const Scalar t350 = t103 + t63;
+  const Scalar t351 = t118 + t63;
+  const Scalar t352 = c5 + t63 - t247;
+  const Scalar t353 = t103 + t118 - t285;
+  const Scalar t354 = c5 + t103 - t304;
+  const Scalar t355 = c5 + t118 - t320;
+  const Scalar t356 = t56 - t98;
+  const Scalar t357 = t119 + t224;
+  const Scalar t358 = t56 - t256;
+  const Scalar t359 = t119 + t283;
+  const Scalar t360 = t98 - t313;
+  const Scalar t361 = s5 + t119 - t321;
+  const Scalar t362 = t45 - t87;
+  const Scalar t363 = t45 - Scalar(348.618452)*t112;
+  const Scalar t364 = t45 - t253;
+  const Scalar t365 = Scalar(348.618452)*t112 + t87;
+  const Scalar t366 = t310 + t87;
+  const Scalar t367 = -Scalar(348.618452)*t112 - t328;
+  const Scalar t368 = t11 - Scalar(26.90925)*t341;
+  const Scalar t369 = Scalar(110.50732)*t246 + t245;
+  const Scalar t370 = Scalar(0.16184267250350476)*t250 + t247;
+  const Scalar t371 = t264 - Scalar(303.4264304343184)*t265;
+  const Scalar t372 = Scalar(309.90891244601494)*t284 + t283;
+  const Scalar t373 = Scalar(0.16184267250350476)*t288 + t285;
+  const Scalar t374 = t302 - Scalar(110.50732)*t303;
+  const Scalar t375 = Scalar(0.16184267250350476)*t307 + t304;
+  const Scalar t376 = t321 - Scalar(32.62426383981154)*t324;
+  const Scalar t377 = t320 - Scalar(0.00904917429904191)*t327;
+  const Scalar t378 = c2*t372 + t136;
+  const Scalar t379 = c2*t376 - t136 - t145;
+  B[0] = Scalar(0.00536544)*t333 - Scalar(0.0004)*t332 - Scalar(0.003489948)*t186
+      - Scalar(0.016)*t11;
+  B[1] = Scalar(0.00536544)*t334 + Scalar(0.033152196)*t67 - Scalar(0.0004)*t70;
+  B[2] = -Scalar(0.000106974)*t335 - Scalar(0.0004)*t70 - Scalar(0.003489948)*t230;
+  B[3] = Scalar(0.033152196)*s2*t370 - Scalar(0.000106974)*t145 - Scalar(0.0003)*c2*t369
+      - Scalar(0.0004)*t70;
+  B[4] = Scalar(0.0003)*s2*t258 + Scalar(0.0004)*t336 + Scalar(0.033152196)*t67;
+  B[5] = Scalar(0.0004)*t111 + Scalar(0.00536544)*s2*t267 + Scalar(0.0065675228)*c2*t371
+      + Scalar(0.033152196)*t107;
+  B[6] = Scalar(0.0004)*t111 + Scalar(0.033152196)*s2*t373 - Scalar(0.000106974)*t378;
+  B[7] = Scalar(0.0004)*t111 + Scalar(0.033152196)*s2*t375 - Scalar(0.000106974)*t145
+      - Scalar(0.0003)*c2*t374;
+  B[8] = Scalar(0.00536544)*s2*t315 + Scalar(0.033152196)*t108 - Scalar(0.0004)*t337;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = Scalar(0.000106974)*t449 + Scalar(0.033152196)*s2*t447;
-  B[13] = Scalar(0.000106974)*t405 - Scalar(0.0003)*s2*t393 - Scalar(0.003489948)*t155;
-  B[14] = Scalar(0.000106974)*t406 + Scalar(0.033152196)*t163 + Scalar(0.215274)*s2*t398;
-  B[15] = Scalar(0.022662)*t207*x.q[2] + Scalar(0.215274)*t407 - Scalar(0.00536544)*t211
-      - Scalar(0.008)*t25;
-  B[16] = Scalar(0.000106974)*t223 - Scalar(0.008)*t438;
-  B[17] = Scalar(0.0003)*t260 + Scalar(0.022662)*t409 + Scalar(0.215274)*t86 - Scalar(0.008)*t25;
-  B[18] = Scalar(0.215274)*t410 - Scalar(0.000106974)*t161 - Scalar(0.0003)*t284
-      - Scalar(0.008)*t25;
-  B[19] = Scalar(0.0003)*t295 - Scalar(0.008)*t438;
-  B[20] = Scalar(0.215274)*t131 + Scalar(12.94)*t303*x.q[2] - Scalar(0.00536544)*t304;
-  B[21] = Scalar(0.215274)*t411 - Scalar(0.00536544)*t331 - Scalar(0.022662)*t154;
-  B[22] = Scalar(0.0003)*t355 - Scalar(0.000106974)*t161 - Scalar(0.215274)*t412;
-  B[23] = Scalar(0.215274)*t413 - Scalar(0.0003)*t365;
+  B[12] = Scalar(0.000106974)*t379 + Scalar(0.033152196)*s2*t377;
+  B[13] = -Scalar(0.000106974)*t338 - Scalar(0.0003)*s2*t330 - Scalar(0.003489948)*t129;
+  B[14] = Scalar(0.033152196)*t141 - Scalar(0.000106974)*t145 - Scalar(0.000193026)*t339;
+  B[15] = Scalar(0.022662)*t181*x.q[2] + Scalar(0.215274)*t340 - Scalar(0.00536544)*t185
+      - Scalar(0.008)*t11;
+  B[16] = Scalar(0.000106974)*t197 - Scalar(0.008)*t368;
+  B[17] = Scalar(0.000106974)*t229 + Scalar(0.022662)*t342 + Scalar(0.215274)*t66
+      - Scalar(0.008)*t11;
+  B[18] = Scalar(0.1048855356)*t249 + Scalar(0.215274)*t343 - Scalar(0.000106974)*t139
+      - Scalar(0.008)*t11;
+  B[19] = Scalar(0.0003)*t257 - Scalar(0.008)*t368;
+  B[20] = Scalar(0.215274)*t106 + Scalar(12.94)*t265*x.q[2] - Scalar(0.00536544)*t266;
+  B[21] = Scalar(0.215274)*t344 - Scalar(0.00536544)*t287 - Scalar(0.022662)*t128;
+  B[22] = -Scalar(0.000106974)*t139 - Scalar(0.1048855356)*t306 - Scalar(0.215274)*t345;
+  B[23] = Scalar(0.215274)*t346 - Scalar(0.0003)*t314;
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = Scalar(0.022662)*t415 - Scalar(0.000106974)*t414;
-  B[28] = -Scalar(0.0003)*t392 - Scalar(0.022662)*t416;
-  B[29] = Scalar(0.000106974)*t417 - Scalar(0.215274)*t160;
-  B[30] = Scalar(0.022662)*t209 + Scalar(0.215274)*t418;
+  B[27] = Scalar(0.022662)*t348 - Scalar(0.000106974)*t347;
+  B[28] = -Scalar(0.00536544)*t329 - Scalar(0.022662)*t349;
+  B[29] = -Scalar(0.0003)*t9;
+  B[30] = Scalar(0.022662)*t183 + Scalar(0.215274)*t350;
   B[31] = Scalar(0);
-  B[32] = Scalar(0.215274)*t419 - Scalar(0.022662)*t258;
-  B[33] = Scalar(0.215274)*t420;
+  B[32] = Scalar(0.215274)*t351 - Scalar(0.022662)*t227;
+  B[33] = Scalar(0.215274)*t352;
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = Scalar(0.215274)*t421;
-  B[37] = Scalar(0.215274)*t422;
+  B[36] = Scalar(0.215274)*t353;
+  B[37] = Scalar(0.215274)*t354;
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = Scalar(0.215274)*t423;
+  B[42] = Scalar(0.215274)*t355;
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = Scalar(0.00536544)*t206 - Scalar(0.0004)*t424;
-  B[46] = Scalar(0.00536544)*t222 - Scalar(0.0004)*t76;
-  B[47] = -Scalar(0.000106974)*t148 - Scalar(0.0004)*t76 - Scalar(0.00536544)*t255;
-  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t280 - Scalar(0.0004)*t76;
-  B[49] = -Scalar(0.0004)*t425;
-  B[50] = Scalar(0.0004)*t123 + Scalar(0.0065675228)*t302;
-  B[51] = Scalar(0.0004)*t123 - Scalar(0.000106974)*t426;
-  B[52] = Scalar(0.0004)*t123 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t351;
-  B[53] = Scalar(0.0004)*t427;
+  B[45] = Scalar(0.00536544)*t180 - Scalar(0.0004)*t356;
+  B[46] = Scalar(0.00536544)*t196 - Scalar(0.0004)*t56;
+  B[47] = -Scalar(0.000106974)*t357 - Scalar(0.0004)*t56;
+  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t245 - Scalar(0.0004)*t56;
+  B[49] = -Scalar(0.0004)*t358;
+  B[50] = Scalar(0.0004)*t98 + Scalar(0.0065675228)*t264;
+  B[51] = Scalar(0.0004)*t98 - Scalar(0.000106974)*t359;
+  B[52] = Scalar(0.0004)*t98 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t302;
+  B[53] = Scalar(0.0004)*t360;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -Scalar(0.000106974)*t428;
-  B[58] = -Scalar(0.000106974)*t429;
-  B[59] = -Scalar(0.000106974)*t430;
-  B[60] = Scalar(0.0003)*t195 - Scalar(0.000106974)*t431;
-  B[61] = -Scalar(0.000106974)*t432;
-  B[62] = -Scalar(0.000106974)*t65 - Scalar(0.0003)*t433;
-  B[63] = Scalar(0.0003)*t275 - Scalar(0.000106974)*t65;
-  B[64] = Scalar(0.0003)*t291 - Scalar(0.000106974)*t65;
-  B[65] = Scalar(0.000106974)*t434;
-  B[66] = Scalar(0.000106974)*t435 - Scalar(0.0003)*t143;
-  B[67] = Scalar(0.000106974)*t112 - Scalar(0.0003)*t346;
-  B[68] = Scalar(0.000106974)*t112 + Scalar(0.0003)*t361;
+  B[57] = -Scalar(0.000106974)*t361;
+  B[58] = Scalar(0);
+  B[59] = -Scalar(0.0003)*s5;
+  B[60] = Scalar(0.000106974)*t167 - Scalar(0.0003)*t362;
+  B[61] = Scalar(0.000106974)*t193 - Scalar(0.0003)*t45;
+  B[62] = Scalar(0.000106974)*t212 - Scalar(0.0003)*t363;
+  B[63] = Scalar(0.000106974)*t240 - Scalar(0.0003)*t45;
+  B[64] = -Scalar(0.0003)*t364;
+  B[65] = Scalar(0.0003)*t87 - Scalar(0.000106974)*t261;
+  B[66] = Scalar(0.000106974)*t277 + Scalar(0.0003)*t365;
+  B[67] = Scalar(0.000106974)*t297 + Scalar(0.0003)*t87;
+  B[68] = Scalar(0.0003)*t366;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
-  B[72] = -Scalar(0.0003)*t436;
-  B[73] = -Scalar(0.0003)*t437;
+  B[72] = Scalar(0);
+  B[73] = -Scalar(0.0003)*t367;
   B[74] = Scalar(0);
-  B[75] = -Scalar(0.0003)*t178;
+  B[75] = -Scalar(0.0003)*t156;
   B[76] = Scalar(0);
-  B[77] = -Scalar(0.0003)*t230;
+  B[77] = -Scalar(0.0003)*t204;
   B[78] = -Scalar(0.0003)*t4;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(0.0003)*t159;
-  B[82] = -Scalar(0.0003)*t15;
+  B[81] = Scalar(0.0003)*t137;
+  B[82] = -Scalar(0.0003)*t9;
   B[83] = Scalar(0);
   B[84] = Scalar(0);
   B[85] = Scalar(0);
@@ -1986,23 +1781,22 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 799 mul, 545 add, 0 div, 8 sin/cos, 0 sqrt.
+// 683 mul, 478 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
   x.q[2] = q[2];
-  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[4], cosines[4];
+  const Scalar angles[3] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  x.s[5] = sines[3]; x.c[5] = cosines[3];
   craig_coriolis(x, B);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 218 mul, 107 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 184 mul, 91 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2011,8 +1805,6 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   // Link 4, outward
   const Scalar t0 = s2*s4;
   const Scalar t1 = c4*s2;
@@ -2037,140 +1829,119 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t16 = t1*t3;
   const Scalar t17 = Scalar(0.267435)*t12 + t16;
   const Scalar t18 = Scalar(6.4935064935064934)*s5*t10 + c5*t11;
-  // Link 6, outward
-  const Scalar t19 = c6*t1 - s6*t3;
-  const Scalar t20 = t19*t4;
-  const Scalar t21 = c6*t3 + s6*t1;
-  const Scalar t22 = t21*t4;
   // Link 5, inward
-  const Scalar t23 = t1*t4;
-  const Scalar t24 = (t4*t4) - t13;
-  const Scalar t25 = c6*t20 + s6*t22 - Scalar(0.35658)*t24 - Scalar(350.9517853333333)*t23
-      - Scalar(717.58)*t15;
-  const Scalar t26 = Scalar(0.35658)*t16 + Scalar(110.50732)*t18 + c6*t22 - Scalar(349.618452)*t12
-      - s6*t20;
+  const Scalar t19 = t1*t4;
+  const Scalar t20 = t13 - (t4*t4) - Scalar(2012.3955353637332)*t15 - Scalar(981.4117037784882)*t19;
+  const Scalar t21 = Scalar(309.90891244601494)*t18 + t16 - Scalar(977.6724774244209)*t12;
   // Link 4, inward
-  const Scalar t27 = t0*t1;
-  const Scalar t28 = Scalar(0.10527049248864238)*t27 + c5*t12 + s5*t14;
-  const Scalar t29 = (c2*c2);
-  const Scalar t30 = (t0*t0) + t29 - Scalar(9.499338099020386)*t23;
-  const Scalar t31 = c2*t1;
-  const Scalar t32 = Scalar(0.07455120176537246)*s5*t17 + Scalar(4.2236983360171765)*t10 + t29
-      - Scalar(0.055913401324029346)*c5*t25 - Scalar(1.2240417934037098)*t31 - t13;
-  const Scalar t33 = Scalar(0.055913401324029346)*t26 + t27;
-  const Scalar t34 = Scalar(0.055913401324029346)*s5*t25 + Scalar(0.07455120176537246)*c5*t17
-      + Scalar(0.6504495437466452)*t11 + c2*t0 - Scalar(1.2240417934037098)*t27;
+  const Scalar t22 = t0*t1;
+  const Scalar t23 = Scalar(0.10527049248864238)*t22 + c5*t12 + s5*t14;
+  const Scalar t24 = (c2*c2);
+  const Scalar t25 = (t0*t0) + t24 - Scalar(9.499338099020386)*t19;
+  const Scalar t26 = c2*t1;
+  const Scalar t27 = Scalar(0.07455120176537246)*s5*t17 + Scalar(4.2236983360171765)*t10 + t24
+      - Scalar(0.019937600644122384)*c5*t20 - Scalar(1.2240417934037098)*t26 - t13;
+  const Scalar t28 = Scalar(0.019937600644122384)*t21 + t22;
+  const Scalar t29 = Scalar(0.019937600644122384)*s5*t20 + Scalar(0.07455120176537246)*c5*t17
+      + Scalar(0.6504495437466452)*t11 + c2*t0 - Scalar(1.2240417934037098)*t22;
   // Link 3, inward
-  const Scalar t35 = Scalar(0.007981446359799037)*c4*t30 + t7 - Scalar(0.07581845749092657)*s4*t28
+  const Scalar t30 = Scalar(0.007981446359799037)*c4*t25 + t7 - Scalar(0.07581845749092657)*s4*t23
       - Scalar(2.278702583527481)*t8;
-  const Scalar t36 = Scalar(0.10527049248864238)*t31 + Scalar(13.189400484963349)*t9 + s5*t12
+  const Scalar t31 = Scalar(0.10527049248864238)*t26 + Scalar(13.189400484963349)*t9 + s5*t12
       - Scalar(30.054720960264593)*t10 - c5*t14;
-  const Scalar t37 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t28 - s4*t30;
+  const Scalar t32 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t23 - s4*t25;
   // Link 2, inward
-  const Scalar t38 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t37*x.q[2] - c4*t33
-      - s4*t32;
-  const Scalar t39 = t5*t6;
+  const Scalar t33 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t32*x.q[2] - c4*t28
+      - s4*t27;
+  const Scalar t34 = t5*t6;
   // Link 5, outward
-  const Scalar t40 = (s4*s4);
-  const Scalar t41 = (t5*t5) + t40;
-  const Scalar t42 = s4*t5;
-  const Scalar t43 = Scalar(0.267435)*t39 + t42;
-  // Link 6, outward
-  const Scalar t44 = c6*s4 + s6*t5;
-  const Scalar t45 = t44*t6;
-  const Scalar t46 = c6*t5 - s4*s6;
-  const Scalar t47 = t46*t6;
+  const Scalar t35 = (s4*s4);
+  const Scalar t36 = (t5*t5) + t35;
+  const Scalar t37 = s4*t5;
+  const Scalar t38 = Scalar(3.7392263540673434)*t37 + t34;
   // Link 5, inward
-  const Scalar t48 = s4*t6;
-  const Scalar t49 = (t6*t6) - t40;
-  const Scalar t50 = c6*t45 - Scalar(0.35658)*t49 - Scalar(350.9517853333333)*t48 - s6*t47;
-  const Scalar t51 = s5*x.q[2];
-  const Scalar t52 = Scalar(0.35658)*t42 + c6*t47 + s6*t45 - Scalar(349.618452)*t39
-      - Scalar(717.58)*t51;
+  const Scalar t39 = s4*t6;
+  const Scalar t40 = t35 - (t6*t6) - Scalar(981.4117037784882)*t39;
+  const Scalar t41 = s5*x.q[2];
+  const Scalar t42 = Scalar(0.485825206945567)*t34 + t41 - Scalar(0.0004969202040190641)*t37;
   // Link 4, inward
-  const Scalar t53 = c4*s4;
-  const Scalar t54 = c5*t39 - s5*t41;
-  const Scalar t55 = Scalar(9.499338099020386)*t54 + t53;
-  const Scalar t56 = (c4*c4) - Scalar(9.499338099020386)*t48;
-  const Scalar t57 = Scalar(1.3333333333333333)*s5*t43 + Scalar(17.8848)*t40 + c5*t50
-      - Scalar(75.54)*x.q[2];
-  const Scalar t58 = Scalar(0.055913401324029346)*t52 + t53;
-  const Scalar t59 = Scalar(0.04567932371700331)*s5*t50 + t53 - Scalar(0.060905764956004416)*c5*t43;
-  const Scalar t60 = c4*t56 + s4*t55;
+  const Scalar t43 = c4*s4;
+  const Scalar t44 = c5*t34 - s5*t36;
+  const Scalar t45 = Scalar(9.499338099020386)*t44 + t43;
+  const Scalar t46 = (c4*c4) - Scalar(9.499338099020386)*t39;
+  const Scalar t47 = Scalar(50.15648662291772)*t35 + c5*t40 + s5*t38
+      - Scalar(211.84586908968535)*x.q[2];
+  const Scalar t48 = t43 - Scalar(40.122338522096975)*t42;
+  const Scalar t49 = Scalar(61.393635836745375)*t43 + s5*t40 - c5*t38;
+  const Scalar t50 = c4*t46 + s4*t45;
   // Link 3, inward
-  const Scalar t61 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t41
-      - s5*t39;
-  const Scalar t62 = c4*t55 - s4*t56;
-  const Scalar t63 = c4*t57 - Scalar(17.8848)*s4*t58;
+  const Scalar t51 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t36
+      - s5*t34;
+  const Scalar t52 = c4*t45 - s4*t46;
+  const Scalar t53 = c4*t47 - Scalar(50.15648662291772)*s4*t48;
   // Link 2, inward
-  const Scalar t64 = Scalar(0.055913401324029346)*s4*t57 + c4*t58
-      - Scalar(4.2236983360171765)*t62*x.q[2];
-  const Scalar t65 = c5*s5;
+  const Scalar t54 = Scalar(0.019937600644122384)*s4*t47 + c4*t48
+      - Scalar(4.2236983360171765)*t52*x.q[2];
   // Link 5, outward
-  const Scalar t66 = (s5*s5);
-  // Link 6, outward
-  const Scalar t67 = s6*t65;
-  const Scalar t68 = c6*t65;
+  const Scalar t55 = c5*s5;
+  const Scalar t56 = (s5*s5);
+  const Scalar t57 = (c5*c5);
   // Link 5, inward
-  const Scalar t69 = c6*t67 - s6*t68;
-  const Scalar t70 = (c5*c5) + Scalar(2.8044197655505076)*t69;
-  const Scalar t71 = c6*t68 + s6*t67;
-  const Scalar t72 = t65 - Scalar(0.002860260933825083)*t71;
-  const Scalar t73 = c5*t65;
-  const Scalar t74 = s5*t66 + t73;
-  const Scalar t75 = s5*t65;
-  const Scalar t76 = c5*t66 - t75;
-  const Scalar t77 = t73 - s5*t70;
+  const Scalar t58 = c5*t55;
+  const Scalar t59 = s5*t56 + t58;
+  const Scalar t60 = s5*t55;
+  const Scalar t61 = c5*t56 - t60;
+  const Scalar t62 = t58 - s5*t57;
   // Link 4, inward
-  const Scalar t78 = Scalar(50.15648662291772) + c5*t70 + t75;
-  const Scalar t79 = c4 - Scalar(9.499338099020386)*s4*t74;
+  const Scalar t63 = Scalar(50.15648662291772) + c5*t57 + t60;
+  const Scalar t64 = c4 - Scalar(9.499338099020386)*s4*t59;
   // Link 3, inward
-  const Scalar t80 = Scalar(0.10527049248864238)*s4 + c4*t74;
-  const Scalar t81 = Scalar(980.4768971899714)*s4*t72 + c4*t78;
+  const Scalar t65 = Scalar(0.10527049248864238)*s4 + c4*t59;
+  const Scalar t66 = Scalar(977.6724774244209)*s4*t55 + c4*t63;
   // Link 2, inward
-  const Scalar t82 = Scalar(2.052466040894203)*t80*x.q[2] + c4*t72
-      - Scalar(0.0010199118437833482)*s4*t78;
+  const Scalar t67 = Scalar(2.0583534689093277)*t65*x.q[2] + c4*t55
+      - Scalar(0.0010228374257137715)*s4*t63;
   // Link 4, inward
-  const Scalar t83 = s4*s5;
+  const Scalar t68 = s4*s5;
   // Link 2, inward
-  const Scalar t84 = c2*t83 + c5*s2;
-  const Scalar t85 = Scalar(0.0004969202040190641)*c5*s4 + c4*t51;
-  const Scalar t86 = t34 - Scalar(81.49519703882626)*t35;
-  const Scalar t87 = t36 - Scalar(0.16184267250350476)*t38;
-  const Scalar t88 = t59 - Scalar(0.5313948814916942)*t60;
-  const Scalar t89 = t61 - Scalar(0.16184267250350476)*t64;
-  const Scalar t90 = t77 - Scalar(32.62426383981154)*t79;
-  const Scalar t91 = Scalar(3.1637583103092175)*t82 + t76;
-  const Scalar t92 = c4*t32 - s4*t33;
-  const Scalar t93 = t35*x.q[2] + t8;
-  C[0] = Scalar(0.00536544)*c2*t86 - Scalar(0.033152196)*s2*t87;
-  C[1] = Scalar(0.0065675228)*c2*t88 - Scalar(0.033152196)*s2*t89;
+  const Scalar t69 = c2*t68 + c5*s2;
+  const Scalar t70 = Scalar(0.0004969202040190641)*c5*s4 + c4*t41;
+  const Scalar t71 = t29 - Scalar(81.49519703882626)*t30;
+  const Scalar t72 = t31 - Scalar(0.16184267250350476)*t33;
+  const Scalar t73 = t49 - Scalar(32.62426383981154)*t50;
+  const Scalar t74 = t51 - Scalar(0.16184267250350476)*t54;
+  const Scalar t75 = t62 - Scalar(32.62426383981154)*t64;
+  const Scalar t76 = Scalar(3.1547091360101756)*t67 + t61;
+  const Scalar t77 = c4*t27 - s4*t28;
+  const Scalar t78 = t30*x.q[2] + t8;
+  C[0] = Scalar(0.00536544)*c2*t71 - Scalar(0.033152196)*s2*t72;
+  C[1] = Scalar(0.000106974)*c2*t73 - Scalar(0.033152196)*s2*t74;
   C[2] = Scalar(0);
-  C[3] = Scalar(0.000106974)*c2*t90 + Scalar(0.033152196)*s2*t91;
-  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t84 + Scalar(0.215274)*s2*t85;
+  C[3] = Scalar(0.000106974)*c2*t75 + Scalar(0.033152196)*s2*t76;
+  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t69 + Scalar(0.215274)*s2*t70;
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*t93 - Scalar(0.00536544)*t92 - Scalar(4.2886030025)*t7;
-  C[7] = Scalar(0.0003)*t63 + Scalar(0.022662)*t60*x.q[2];
+  C[6] = Scalar(2.839335)*t78 - Scalar(0.00536544)*t77 - Scalar(4.2886030025)*t7;
+  C[7] = Scalar(0.000106974)*t53 + Scalar(0.022662)*t50*x.q[2];
   C[8] = Scalar(0);
-  C[9] = Scalar(0.022662)*t79*x.q[2] - Scalar(0.000106974)*t81;
-  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t83*x.q[2];
+  C[9] = Scalar(0.022662)*t64*x.q[2] - Scalar(0.000106974)*t66;
+  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t68*x.q[2];
   C[11] = Scalar(0);
-  C[12] = Scalar(0.215274)*t36;
-  C[13] = Scalar(0.215274)*t61;
+  C[12] = Scalar(0.215274)*t31;
+  C[13] = Scalar(0.215274)*t51;
   C[14] = Scalar(0);
-  C[15] = -Scalar(0.215274)*t76;
+  C[15] = -Scalar(0.215274)*t61;
   C[16] = -Scalar(0.215274)*c5;
   C[17] = Scalar(0);
-  C[18] = Scalar(0.00536544)*t34;
-  C[19] = Scalar(0.0065675228)*t59;
+  C[18] = Scalar(0.00536544)*t29;
+  C[19] = Scalar(0.000106974)*t49;
   C[20] = Scalar(0);
-  C[21] = Scalar(0.000106974)*t77;
+  C[21] = Scalar(0.000106974)*t62;
   C[22] = Scalar(0.000106974)*s5;
   C[23] = Scalar(0);
-  C[24] = Scalar(0.0003)*t26;
-  C[25] = -Scalar(0.0003)*t52;
+  C[24] = Scalar(0.000106974)*t21;
+  C[25] = Scalar(0.215274)*t42;
   C[26] = Scalar(0);
-  C[27] = -Scalar(0.1048855356)*t72;
+  C[27] = -Scalar(0.1045855356)*t55;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2182,23 +1953,22 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 218 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt.
+// 184 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
   x.q[2] = q[2];
-  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[4], cosines[4];
+  const Scalar angles[3] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  x.s[5] = sines[3]; x.c[5] = cosines[3];
   craig_centrifugal(x, C);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 392 mul, 205 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 383 mul, 201 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2207,8 +1977,6 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c6 = x.c[5];
-  const Scalar s6 = x.s[5];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
   const Scalar t1 = c2*qd[0];
@@ -2224,239 +1992,230 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = qd[5] + t6;
-  const Scalar t11 = c6*t7 + s6*t5;
-  const Scalar t12 = t10*t11;
-  const Scalar t13 = c6*t5 - s6*t7;
-  const Scalar t14 = t10*t13;
   // Link 3, outward
-  const Scalar t15 = s2*x.q[2];
+  const Scalar t11 = s2*x.q[2];
   // Link 4, outward
-  const Scalar t16 = s2*s4;
-  const Scalar t17 = c4*s2;
-  const Scalar t18 = Scalar(6.4935064935064934)*c4*t15 + c2*s4;
+  const Scalar t12 = s2*s4;
+  const Scalar t13 = c4*s2;
+  const Scalar t14 = Scalar(6.4935064935064934)*c4*t11 + c2*s4;
   // Link 5, outward
-  const Scalar t19 = c2*s5 + c5*t16;
-  const Scalar t20 = c2*c5 - s5*t16;
-  const Scalar t21 = c2*c4 - Scalar(6.4935064935064934)*s4*t15;
-  const Scalar t22 = t19 - Scalar(0.3160797702977073)*t21;
-  const Scalar t23 = c5*t18 - s2*s5;
-  const Scalar t24 = Scalar(0.0010160370025225005)*t20 + Scalar(0.314878922456657)*t23 + t17;
+  const Scalar t15 = c2*s5 + c5*t12;
+  const Scalar t16 = c2*c5 - s5*t12;
+  const Scalar t17 = c2*c4 - Scalar(6.4935064935064934)*s4*t11;
+  const Scalar t18 = t15 - Scalar(0.3160797702977073)*t17;
+  const Scalar t19 = c5*t14 - s2*s5;
+  const Scalar t20 = Scalar(0.0010160370025225005)*t16 + Scalar(0.314878922456657)*t19 + t13;
   // Link 5, inward
-  const Scalar t25 = Scalar(2.8044197655505076)*t20 + t17;
+  const Scalar t21 = Scalar(2.8044197655505076)*t16 + t13;
   // Link 4, inward
-  const Scalar t26 = c2 - Scalar(9.499338099020386)*c5*t17;
-  const Scalar t27 = Scalar(0.06261609632281842)*t16 + c5*t22 - Scalar(0.0010199118437833482)*s5*t25
+  const Scalar t22 = c2 - Scalar(9.499338099020386)*c5*t13;
+  const Scalar t23 = Scalar(0.06261609632281842)*t12 + c5*t18 - Scalar(0.0010199118437833482)*s5*t21
       - Scalar(0.0332738730849366)*s2;
-  const Scalar t28 = Scalar(19.622908018727262)*t24 + c2;
-  const Scalar t29 = Scalar(0.016288333251009042)*c5*t25 + Scalar(0.8169655688138608)*t17
-      + Scalar(15.970334446345584)*s5*t22 + c2 - Scalar(0.5313948814916942)*t18;
+  const Scalar t24 = Scalar(19.622908018727262)*t20 + c2;
+  const Scalar t25 = Scalar(0.016288333251009042)*c5*t21 + Scalar(0.8169655688138608)*t13
+      + Scalar(15.970334446345584)*s5*t18 + c2 - Scalar(0.5313948814916942)*t14;
   // Link 3, inward
-  const Scalar t30 = c2 - Scalar(0.0227443344908569)*s4*t26 - Scalar(0.21605612316586043)*c4*t19;
-  const Scalar t31 = s2 - Scalar(0.0227443344908569)*t16 - Scalar(0.21605612316586043)*s5*t17;
-  const Scalar t32 = Scalar(125.2905745300503)*s2 + c4*t26 - Scalar(285.49995587326805)*t15
-      - Scalar(9.499338099020386)*s4*t19;
-  const Scalar t33 = Scalar(0.2398712749617451)*c4*t27 + c2 - Scalar(0.012270661785424925)*s4*t28;
+  const Scalar t26 = c2 - Scalar(0.0227443344908569)*s4*t22 - Scalar(0.21605612316586043)*c4*t15;
+  const Scalar t27 = s2 - Scalar(0.0227443344908569)*t12 - Scalar(0.21605612316586043)*s5*t13;
+  const Scalar t28 = Scalar(125.2905745300503)*s2 + c4*t22 - Scalar(285.49995587326805)*t11
+      - Scalar(9.499338099020386)*s4*t15;
+  const Scalar t29 = Scalar(0.2398712749617451)*c4*t23 + c2 - Scalar(0.012270661785424925)*s4*t24;
   // Link 2, inward
-  const Scalar t34 = Scalar(19.54835681696189)*s4*t27 + Scalar(800.4195373538796)*s2 + c4*t28
-      - Scalar(4.2236983360171765)*t32*x.q[2] - Scalar(529.1895911612095)*t15;
+  const Scalar t30 = Scalar(19.54835681696189)*s4*t23 + Scalar(800.4195373538796)*s2 + c4*t24
+      - Scalar(4.2236983360171765)*t28*x.q[2] - Scalar(529.1895911612095)*t11;
   // Link 1, inward
-  const Scalar t35 = Scalar(1.0945871333333332)*t29 + c2;
-  const Scalar t36 = Scalar(0.03910259033806275)*t35 + t30;
-  const Scalar t37 = Scalar(0.03496710038390923)*t34 + t31;
-  const Scalar t38 = c2*t36 + s2*t37;
-  const Scalar t39 = Scalar(0.31949443610961964)*t38 + Scalar(1);
+  const Scalar t31 = Scalar(1.0945871333333332)*t25 + c2;
+  const Scalar t32 = Scalar(0.03910259033806275)*t31 + t26;
+  const Scalar t33 = Scalar(0.03496710038390923)*t30 + t27;
+  const Scalar t34 = c2*t32 + s2*t33;
+  const Scalar t35 = Scalar(0.31949443610961964)*t34 + Scalar(1);
   // Link 4, outward
-  const Scalar t40 = s4*x.q[2];
+  const Scalar t36 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t41 = c4*c5;
-  const Scalar t42 = c4*s5;
-  const Scalar t43 = Scalar(0.4872187797876195)*t41 + c4*x.q[2];
-  const Scalar t44 = Scalar(0.0004969202040190641)*t42 + Scalar(0.4890768769103561)*s4 + c5*t40;
+  const Scalar t37 = c4*c5;
+  const Scalar t38 = c4*s5;
+  const Scalar t39 = Scalar(0.4872187797876195)*t37 + c4*x.q[2];
+  const Scalar t40 = Scalar(0.0004969202040190641)*t38 + Scalar(0.4890768769103561)*s4 + c5*t36;
   // Link 5, inward
-  const Scalar t45 = Scalar(2.8044197655505076)*t42 + s4;
+  const Scalar t41 = Scalar(2.8044197655505076)*t38 + s4;
   // Link 4, inward
-  const Scalar t46 = Scalar(0.016288333251009042)*s5*t45 + Scalar(32.77856911284724)*c5*t43 + c4;
+  const Scalar t42 = Scalar(0.016288333251009042)*s5*t41 + Scalar(32.77856911284724)*c5*t39 + c4;
   // Link 3, inward
-  const Scalar t47 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
-      - c4*t41;
-  const Scalar t48 = qd[1]*t1;
-  const Scalar t49 = qd[1]*t0;
+  const Scalar t43 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
+      - c4*t37;
+  const Scalar t44 = qd[1]*t1;
+  const Scalar t45 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t50 = Scalar(2)*qd[2]*t0 + Scalar(2)*t48*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t46 = Scalar(2)*qd[2]*t0 + Scalar(2)*t44*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
   // Link 4, outward
-  const Scalar t51 = qd[3]*t3 + s4*t48;
-  const Scalar t52 = c4*t48 - qd[3]*t2;
+  const Scalar t47 = qd[3]*t3 + s4*t44;
+  const Scalar t48 = c4*t44 - qd[3]*t2;
   // Link 5, outward
-  const Scalar t53 = c5*t51 + qd[4]*t6 - s5*t49;
-  const Scalar t54 = c5*t49 + qd[4]*t5 + s5*t51;
-  const Scalar t55 = t5*t6;
-  const Scalar t56 = t52 + t55;
+  const Scalar t49 = c5*t47 + qd[4]*t6 - s5*t45;
+  const Scalar t50 = c5*t45 + qd[4]*t5 + s5*t47;
+  const Scalar t51 = t5*t6;
+  const Scalar t52 = t48 + t51;
   // Link 5, inward
-  const Scalar t57 = t5*t7;
-  const Scalar t58 = t56 - Scalar(2.8044197655505076)*t54 - Scalar(3.7392263540673434)*t57;
+  const Scalar t53 = t5*t7;
+  const Scalar t54 = t52 - Scalar(2.8044197655505076)*t50 - Scalar(3.7392263540673434)*t53;
   // Link 4, inward
-  const Scalar t59 = c5*t56 + s5*t9;
-  const Scalar t60 = t2*t3;
+  const Scalar t55 = c5*t52 + s5*t9;
+  const Scalar t56 = t2*t3;
+  const Scalar t57 = t45 + t56;
+  const Scalar t58 = Scalar(9.499338099020386)*t55 + t57;
+  const Scalar t59 = (t4*t4);
+  const Scalar t60 = t6*t7;
   const Scalar t61 = t49 + t60;
-  const Scalar t62 = Scalar(9.499338099020386)*t59 + t61;
-  const Scalar t63 = (t4*t4);
-  const Scalar t64 = t6*t7;
-  const Scalar t65 = t53 + t64;
-  const Scalar t66 = (t2*t2) + Scalar(9.499338099020386)*t65 + t63;
+  const Scalar t62 = (t2*t2) + Scalar(9.499338099020386)*t61 + t59;
   // Link 3, outward
-  const Scalar t67 = t0*x.q[2];
-  const Scalar t68 = Scalar(9.81)*s2 + t1*t67 - Scalar(2)*qd[1]*qd[2];
-  const Scalar t69 = (qd[1]*qd[1]);
-  const Scalar t70 = Scalar(9.81)*c2 - t0*t67 - t69*x.q[2];
+  const Scalar t63 = t0*x.q[2];
+  const Scalar t64 = Scalar(9.81)*s2 + t1*t63 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t65 = (qd[1]*qd[1]);
+  const Scalar t66 = Scalar(9.81)*c2 - t0*t63 - t65*x.q[2];
   // Link 4, outward
-  const Scalar t71 = c4*t50 + s4*t68;
+  const Scalar t67 = c4*t46 + s4*t64;
   // Link 5, outward
-  const Scalar t72 = c4*t68 - s4*t50;
-  const Scalar t73 = c5*t71 + s5*t70;
+  const Scalar t68 = c4*t64 - s4*t46;
+  const Scalar t69 = c5*t67 + s5*t66;
   // Link 5, inward
-  const Scalar t74 = (t6*t6) - t8;
-  const Scalar t75 = Scalar(0.35658)*t74 + Scalar(717.58)*t72 + c6*t12 - Scalar(349.618452)*t53
-      - Scalar(350.9517853333333)*t64 - s6*t14;
-  const Scalar t76 = t54 - t57;
-  const Scalar t77 = Scalar(0.35658)*t76 + c6*t14 + s6*t12 - Scalar(349.618452)*t55
-      - Scalar(350.9517853333333)*t52 - Scalar(717.58)*t73;
+  const Scalar t70 = (t6*t6) + Scalar(2.8044197655505076)*t10*t7 + Scalar(2012.3955353637332)*t68
+      - Scalar(980.4768971899714)*t49 - Scalar(984.2161235440387)*t60 - t8;
+  const Scalar t71 = Scalar(2012.3955353637332)*t69 + Scalar(980.4768971899714)*t51
+      + Scalar(984.2161235440387)*t48 + t53 - Scalar(2.8044197655505076)*t10*t5 - t50;
   // Link 4, inward
-  const Scalar t78 = t3*t4;
-  const Scalar t79 = t51 + t78;
-  const Scalar t80 = Scalar(0.019937600644122384)*s5*t58 + Scalar(0.055913401324029346)*c5*t75 + t63
-      - (t3*t3) - Scalar(1.2240417934037098)*t79 - Scalar(4.2236983360171765)*t70;
-  const Scalar t81 = Scalar(0.055913401324029346)*t77 + t61;
-  const Scalar t82 = Scalar(0.019937600644122384)*c5*t58 + t2*t4 + t52
-      - Scalar(0.055913401324029346)*s5*t75 - Scalar(1.2240417934037098)*t61
-      - Scalar(4.2236983360171765)*t71;
+  const Scalar t72 = (t3*t3) - t59;
+  const Scalar t73 = t3*t4;
+  const Scalar t74 = t47 + t73;
+  const Scalar t75 = c5*t70 + s5*t54 - Scalar(211.84586908968535)*t66
+      - Scalar(50.15648662291772)*t72 - Scalar(61.393635836745375)*t74;
+  const Scalar t76 = Scalar(50.15648662291772)*t57 - t71;
+  const Scalar t77 = t2*t4 + t48;
+  const Scalar t78 = Scalar(50.15648662291772)*t77 + c5*t54 - Scalar(211.84586908968535)*t67
+      - Scalar(61.393635836745375)*t57 - s5*t70;
   // Link 3, inward
-  const Scalar t83 = t0*t1;
-  const Scalar t84 = Scalar(125.2905745300503)*t83 + c4*t66 - Scalar(285.49995587326805)*t68
-      - s4*t62;
-  const Scalar t85 = c5*t9 - s5*t56;
-  const Scalar t86 = (t0*t0) + t69;
-  const Scalar t87 = Scalar(9.499338099020386)*t85 - Scalar(125.2905745300503)*t86
-      - Scalar(285.49995587326805)*t70 - t79;
-  const Scalar t88 = c4*t62 + s4*t66;
-  const Scalar t89 = Scalar(0.007981446359799037)*t88 + Scalar(2.278702583527481)*t50
-      - Scalar(2)*t48;
+  const Scalar t79 = t0*t1;
+  const Scalar t80 = Scalar(125.2905745300503)*t79 + c4*t62 - Scalar(285.49995587326805)*t64
+      - s4*t58;
+  const Scalar t81 = c5*t9 - s5*t52;
+  const Scalar t82 = (t0*t0) + t65;
+  const Scalar t83 = Scalar(9.499338099020386)*t81 - Scalar(125.2905745300503)*t82
+      - Scalar(285.49995587326805)*t66 - t74;
+  const Scalar t84 = c4*t58 + s4*t62;
+  const Scalar t85 = Scalar(0.007981446359799037)*t84 + Scalar(2.278702583527481)*t46
+      - Scalar(2)*t44;
   // Link 2, inward
-  const Scalar t90 = c2*t84 - s2*t87;
-  const Scalar t91 = Scalar(1.6)*t49 - Scalar(0.536544)*t82;
-  const Scalar t92 = t89*x.q[2] - t50;
-  const Scalar t93 = c4*t81 + s4*t80 - Scalar(1601.584586725413)*t48
-      - Scalar(529.1895911612095)*t92;
+  const Scalar t86 = c2*t80 - s2*t83;
+  const Scalar t87 = Scalar(1.6)*t45 - Scalar(0.0106974)*t78;
+  const Scalar t88 = Scalar(3.767572336480197e-05)*c4*t76 + Scalar(3.767572336480197e-05)*s4*t75
+      + t46 - Scalar(3.026485428806393)*t44 - t85*x.q[2];
   // LDL^T factorisation of M
-  const Scalar t94 = Scalar(1)/t39;
-  const Scalar t95 = t30*x.q[2] - Scalar(0.4388462132921175)*t33;
-  const Scalar t96 = t94*t95;
-  const Scalar t97 = t31*t94;
-  const Scalar t98 = t29*t94;
-  const Scalar t99 = t24*t94;
-  const Scalar t100 = t20*t94;
-  const Scalar t101 = t39*t96;
-  const Scalar t102 = t47*x.q[2] - s4*t44;
-  const Scalar t103 = Scalar(0.3648623777777778)*c4*t46 + Scalar(239.14461125)
-      - Scalar(11.959666666666667)*t102 - Scalar(114.84050009051327)*t101*t96
+  const Scalar t89 = Scalar(1)/t35;
+  const Scalar t90 = t26*x.q[2] - Scalar(0.4388462132921175)*t29;
+  const Scalar t91 = t89*t90;
+  const Scalar t92 = t27*t89;
+  const Scalar t93 = t25*t89;
+  const Scalar t94 = t20*t89;
+  const Scalar t95 = t16*t89;
+  const Scalar t96 = t35*t91;
+  const Scalar t97 = t43*x.q[2] - s4*t40;
+  const Scalar t98 = Scalar(0.3648623777777778)*c4*t42 + Scalar(239.14461125)
+      - Scalar(11.959666666666667)*t97 - Scalar(114.84050009051327)*t91*t96
       - Scalar(157.74083333333334)*x.q[2];
-  const Scalar t104 = Scalar(1)/t103;
-  const Scalar t105 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t101*t97;
-  const Scalar t106 = t104*t105;
-  const Scalar t107 = Scalar(50.15648662291772)*s4 + c5*t45 - Scalar(127.36964326220973)*t101*t98
-      - Scalar(2012.3955353637332)*s5*t43 - Scalar(211.84586908968535)*t40;
-  const Scalar t108 = t104*t107;
-  const Scalar t109 = t44 - Scalar(1.0146580584592733)*t101*t99;
-  const Scalar t110 = t104*t109;
-  const Scalar t111 = t42 - Scalar(2.0746391955170105)*t100*t101;
-  const Scalar t112 = t104*t111;
-  const Scalar t113 = t39*t97;
-  const Scalar t114 = t103*t106;
-  const Scalar t115 = Scalar(1) - Scalar(0.004409808037094281)*t106*t114
-      - Scalar(0.31949443610961964)*t113*t97;
-  const Scalar t116 = Scalar(1)/t115;
-  const Scalar t117 = Scalar(0.00988461589240819)*t108*t114 + t113*t98;
-  const Scalar t118 = t116*t117;
-  const Scalar t119 = Scalar(1.0146580584592733)*t113*t99 + Scalar(1.259)*t110*t114 + s5;
-  const Scalar t120 = t116*t119;
-  const Scalar t121 = Scalar(0.6068525084846143)*t112*t114 + t100*t113;
-  const Scalar t122 = t116*t121;
-  const Scalar t123 = t39*t98;
-  const Scalar t124 = t103*t108;
-  const Scalar t125 = t115*t118;
-  const Scalar t126 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
-      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t118*t125
-      - Scalar(0.013674742787221366)*t123*t98 - Scalar(9.680156451074672e-05)*t108*t124;
-  const Scalar t127 = Scalar(1)/t126;
-  const Scalar t128 = c5 - Scalar(11.959666666666667)*t110*t124
-      - Scalar(13.458902336500817)*t123*t99 - Scalar(4.23792466516676)*t120*t125;
-  const Scalar t129 = t127*t128;
-  const Scalar t130 = c5 - Scalar(0.004369004235747378)*t122*t125 - Scalar(0.005943)*t112*t124
-      - Scalar(0.013674742787221366)*t100*t123;
-  const Scalar t131 = t127*t130;
-  const Scalar t132 = t39*t99;
-  const Scalar t133 = t103*t110;
-  const Scalar t134 = t115*t120;
-  const Scalar t135 = t126*t129;
-  const Scalar t136 = Scalar(1) - Scalar(0.06803151925262889)*t120*t134
-      - Scalar(0.2192230864497095)*t132*t99 - Scalar(1.65495492924428e-05)*t129*t135
-      - Scalar(24.45355164247272)*t110*t133;
-  const Scalar t137 = Scalar(1)/t136;
-  const Scalar t138 = Scalar(0.07430026424131035)*t131*t135 + Scalar(0.314878922456657)*t122*t134
-      + Scalar(54.55477732912155)*t112*t133 + t100*t132;
-  const Scalar t139 = t137*t138;
-  const Scalar t140 = Scalar(1) - Scalar(0.00013693835917344229)*(t139*t139)*t136
-      - Scalar(0.00019957315880566315)*(t122*t122)*t115
-      - Scalar(0.0006246530025242409)*(t100*t100)*t39
-      - Scalar(0.016666666666666666)*(t112*t112)*t103
-      - Scalar(0.04567932371700331)*(t131*t131)*t126;
-  const Scalar t141 = Scalar(1)/t140;
+  const Scalar t99 = Scalar(1)/t98;
+  const Scalar t100 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t92*t96;
+  const Scalar t101 = t100*t99;
+  const Scalar t102 = Scalar(50.15648662291772)*s4 + c5*t41 - Scalar(127.36964326220973)*t93*t96
+      - Scalar(2012.3955353637332)*s5*t39 - Scalar(211.84586908968535)*t36;
+  const Scalar t103 = t102*t99;
+  const Scalar t104 = t40 - Scalar(1.0146580584592733)*t94*t96;
+  const Scalar t105 = t104*t99;
+  const Scalar t106 = t38 - Scalar(2.0746391955170105)*t95*t96;
+  const Scalar t107 = t106*t99;
+  const Scalar t108 = t35*t92;
+  const Scalar t109 = t101*t98;
+  const Scalar t110 = Scalar(1) - Scalar(0.004409808037094281)*t101*t109
+      - Scalar(0.31949443610961964)*t108*t92;
+  const Scalar t111 = Scalar(1)/t110;
+  const Scalar t112 = Scalar(0.00988461589240819)*t103*t109 + t108*t93;
+  const Scalar t113 = t111*t112;
+  const Scalar t114 = Scalar(1.0146580584592733)*t108*t94 + Scalar(1.259)*t105*t109 + s5;
+  const Scalar t115 = t111*t114;
+  const Scalar t116 = Scalar(0.6068525084846143)*t107*t109 + t108*t95;
+  const Scalar t117 = t111*t116;
+  const Scalar t118 = t35*t93;
+  const Scalar t119 = t103*t98;
+  const Scalar t120 = t110*t113;
+  const Scalar t121 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
+      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t113*t120
+      - Scalar(0.013674742787221366)*t118*t93 - Scalar(9.680156451074672e-05)*t103*t119;
+  const Scalar t122 = Scalar(1)/t121;
+  const Scalar t123 = c5 - Scalar(11.959666666666667)*t105*t119
+      - Scalar(13.458902336500817)*t118*t94 - Scalar(4.23792466516676)*t115*t120;
+  const Scalar t124 = t122*t123;
+  const Scalar t125 = c5 - Scalar(0.004369004235747378)*t117*t120 - Scalar(0.005943)*t107*t119
+      - Scalar(0.013674742787221366)*t118*t95;
+  const Scalar t126 = t122*t125;
+  const Scalar t127 = t35*t94;
+  const Scalar t128 = t105*t98;
+  const Scalar t129 = t110*t115;
+  const Scalar t130 = t121*t124;
+  const Scalar t131 = Scalar(1) - Scalar(0.06803151925262889)*t115*t129
+      - Scalar(0.2192230864497095)*t127*t94 - Scalar(1.65495492924428e-05)*t124*t130
+      - Scalar(24.45355164247272)*t105*t128;
+  const Scalar t132 = Scalar(1)/t131;
+  const Scalar t133 = Scalar(0.07430026424131035)*t126*t130 + Scalar(0.314878922456657)*t117*t129
+      + Scalar(54.55477732912155)*t107*t128 + t127*t95;
+  const Scalar t134 = t132*t133;
+  const Scalar t135 = Scalar(1) - Scalar(0.00013693835917344229)*(t134*t134)*t131
+      - Scalar(0.00019957315880566315)*(t117*t117)*t110
+      - Scalar(0.0006246530025242409)*(t95*t95)*t35 - Scalar(0.016666666666666666)*(t107*t107)*t98
+      - Scalar(0.04567932371700331)*(t126*t126)*t121;
+  const Scalar t136 = Scalar(1)/t135;
   // Solve L D L^T qdd = tau - h
-  const Scalar t142 = Scalar(0.3489948)*t90 + Scalar(0.536544)*s2*t93 + c2*t91;
-  const Scalar t143 = Scalar(0.01)*t142 + tau[0];
-  const Scalar t144 = c4*t80 - s4*t81;
-  const Scalar t145 = Scalar(125.2905745300503)*t68 + t84*x.q[2] - Scalar(0.23675933280381256)*t144
-      - Scalar(189.2420352351955)*t83;
-  const Scalar t146 = Scalar(2.0746391955170105)*t143*t96 + tau[1] - Scalar(0.022662)*t145;
-  const Scalar t147 = Scalar(0.010923345152723057)*t87 + Scalar(0.4820115238162147)*tau[2]
-      + t143*t97 - Scalar(0.6068525084846143)*t106*t146;
-  const Scalar t148 = Scalar(0.005943)*t108*t146 + tau[3] - Scalar(0.004369004235747378)*t118*t147
-      - Scalar(0.00536544)*t82 - Scalar(0.013674742787221366)*t143*t98;
-  const Scalar t149 = Scalar(0.016288333251009042)*t129*t148 + Scalar(0.0690287292389071)*t120*t147
-      + Scalar(0.2192230864497095)*t143*t99 + tau[4] - Scalar(0.0003)*t77
-      - Scalar(11.959666666666667)*t110*t146;
-  const Scalar t150 = t100*t143 + t139*t149;
-  const Scalar t151 = Scalar(0.0003)*t54 + Scalar(0.016666666666666666)*t112*t146 + tau[5]
-      - Scalar(0.00019957315880566315)*t122*t147 - Scalar(0.0006246530025242409)*t150
-      - Scalar(0.04567932371700331)*t131*t148;
-  const Scalar t152 = t141*t151;
-  const Scalar t153 = t137*t149 - Scalar(0.2192230864497095)*t139*t152;
-  const Scalar t154 = Scalar(0.0010160370025225005)*t129*t153 + t127*t148 - t131*t152;
-  const Scalar t155 = Scalar(0.9855536963048114)*t120*t153 + t116*t147 - t118*t154 - t122*t152;
-  const Scalar t156 = Scalar(0.016288333251009042)*t108*t154 + t104*t146 + t112*t152
-      - Scalar(0.007266688322844898)*t106*t155 - Scalar(2.04466832764063)*t110*t153;
-  const Scalar t157 = t143*t94 + t153*t99 - t100*t152 - t154*t98;
-  qdd[0] = Scalar(0.6652438626855438)*t155*t97 + Scalar(115.25773308427836)*t156*t96
-      + Scalar(2.082176675080803)*t157;
-  qdd[1] = Scalar(55.55555555555556)*t156;
-  qdd[2] = Scalar(0.3206552079624437)*t155;
-  qdd[3] = Scalar(152.26441239001105)*t154;
-  qdd[4] = Scalar(9.497980841349303)*t153;
-  qdd[5] = Scalar(3333.3333333333335)*t152;
+  const Scalar t137 = Scalar(0.3489948)*t86 + Scalar(283.9335)*s2*t88 + c2*t87;
+  const Scalar t138 = Scalar(0.01)*t137 + tau[0];
+  const Scalar t139 = Scalar(211.84586908968535)*t80*x.q[2] + Scalar(26542.2906500645)*t64 + s4*t76
+      - Scalar(40090.14342270084)*t79 - c4*t75;
+  const Scalar t140 = Scalar(2.0746391955170105)*t138*t91 + tau[1] - Scalar(0.000106974)*t139;
+  const Scalar t141 = Scalar(0.010923345152723057)*t83 + Scalar(0.4820115238162147)*tau[2]
+      + t138*t92 - Scalar(0.6068525084846143)*t101*t140;
+  const Scalar t142 = Scalar(0.005943)*t103*t140 + tau[3] - Scalar(0.000106974)*t78
+      - Scalar(0.004369004235747378)*t113*t141 - Scalar(0.013674742787221366)*t138*t93;
+  const Scalar t143 = Scalar(0.000106974)*t71 + Scalar(0.016288333251009042)*t124*t142
+      + Scalar(0.0690287292389071)*t115*t141 + Scalar(0.2192230864497095)*t138*t94 + tau[4]
+      - Scalar(11.959666666666667)*t105*t140;
+  const Scalar t144 = t134*t143 + t138*t95;
+  const Scalar t145 = Scalar(0.0003)*t50 + Scalar(0.016666666666666666)*t107*t140 + tau[5]
+      - Scalar(0.00019957315880566315)*t117*t141 - Scalar(0.0006246530025242409)*t144
+      - Scalar(0.04567932371700331)*t126*t142;
+  const Scalar t146 = t136*t145;
+  const Scalar t147 = t132*t143 - Scalar(0.2192230864497095)*t134*t146;
+  const Scalar t148 = Scalar(0.0010160370025225005)*t124*t147 + t122*t142 - t126*t146;
+  const Scalar t149 = Scalar(0.9855536963048114)*t115*t147 + t111*t141 - t113*t148 - t117*t146;
+  const Scalar t150 = Scalar(0.016288333251009042)*t103*t148 + t107*t146 + t140*t99
+      - Scalar(0.007266688322844898)*t101*t149 - Scalar(2.04466832764063)*t105*t147;
+  const Scalar t151 = t138*t89 + t147*t94 - t146*t95 - t148*t93;
+  qdd[0] = Scalar(0.6652438626855438)*t149*t92 + Scalar(115.25773308427836)*t150*t91
+      + Scalar(2.082176675080803)*t151;
+  qdd[1] = Scalar(55.55555555555556)*t150;
+  qdd[2] = Scalar(0.3206552079624437)*t149;
+  qdd[3] = Scalar(152.26441239001105)*t148;
+  qdd[4] = Scalar(9.497980841349303)*t147;
+  qdd[5] = Scalar(3333.3333333333335)*t146;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 392 mul, 205 add, 6 div, 8 sin/cos, 0 sqrt.
+// 383 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
   x.q[2] = q[2];
-  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4]), Scalar(q[5])};
-  Scalar sines[4], cosines[4];
+  const Scalar angles[3] = {Scalar(q[1]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[3], cosines[3];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  x.s[5] = sines[3]; x.c[5] = cosines[3];
   forward_dynamics(x, qd, tau, qdd);
 }
 

@@ -31,6 +31,7 @@
 #include "support/model_to_dh.hpp"
 #include "symdyn/codegen.hpp"
 #include "symdyn/kinematics.hpp"
+#include "symdyn/regroup.hpp"
 #include "symdyn/runtime/newton_euler.hpp"
 #include "symdyn/terms.hpp"
 #include "symdyn/yaml_loader.hpp"
@@ -484,4 +485,40 @@ TEST_CASE("the generator finds the runs of parallel joints and uses c23 where it
   CHECK(tau.sum_cos == std::vector<int>{2});  // c23 = cos(q_2 + q_3)
   CHECK(tau.sum_sin == std::vector<int>{2});
   CHECK(runs(robot("stanford_arm").model).sums.joints.empty());  // no parallel neighbours
+}
+
+TEST_CASE("a last link symmetric about its axis needs no cos and sin of its angle") {
+  auto free_leaves = [](const symdyn::Model& model) {
+    const symdyn::SymbolTable sym(model);
+    return symdyn::angle_free_leaves(symdyn::regroup(symdyn::build_tree(model, sym)));
+  };
+  auto uses = [](const symdyn::Model& model, int joint) {
+    const symdyn::SymbolTable sym(model);
+    const auto g = symdyn::generate_model(model, sym, symdyn::build_tree(model, sym), "");
+    const auto& tau = g.functions.front();
+    REQUIRE(tau.name == "inverse_dynamics");
+    return std::count(tau.cos_joints.begin(), tau.cos_joints.end(), joint) +
+           std::count(tau.sin_joints.begin(), tau.sin_joints.end(), joint);
+  };
+  // PUMA 560 (AKB): link 6 has its centre of mass on z6 and Ixx = Iyy. Links 4 and 5 are
+  // symmetric too, but links beyond them move with their angles.
+  symdyn::Model puma = robot("puma560_akb").model;
+  CHECK(free_leaves(puma) == std::vector<bool>{false, false, false, false, false, true});
+  CHECK(uses(puma, 5) == 0);
+  SECTION("a product of inertia breaks the symmetry") {
+    puma.links[5].inertia.ixy = symdyn::Expr("1e-6");
+    CHECK(free_leaves(puma).back() == false);
+    CHECK(uses(puma, 5) == 2);
+  }
+  SECTION("so does a centre of mass off the axis") {
+    puma.links[5].com[0] = symdyn::Expr("0.001");
+    CHECK(free_leaves(puma).back() == false);
+  }
+  SECTION("and unequal inertias across the axis") {
+    puma.links[5].inertia.iyy = symdyn::Expr("0.16e-3");
+    CHECK(free_leaves(puma).back() == false);
+  }
+  SECTION("the two-link arms: link 2's centre of mass is off the axis") {
+    CHECK(free_leaves(robot("craig_2r").model) == std::vector<bool>{false, false});
+  }
 }

@@ -38,8 +38,17 @@ class Generator {
     }
     sums_.top = sums.top;
     sums_.pos.resize(n_);
+    // A leaf whose angle no torque depends on is computed at theta = 0 (see angle_free_leaves);
+    // it then needs no angle sum either.
+    const auto free = angle_free_leaves(tree_);
     for (int i = 0; i < n_; ++i)
-      if (sums.top[i] != i) {
+      if (free[i]) {
+        pos_[i].c = 1;
+        pos_[i].s = 0;
+        sums_.top[i] = i;
+      }
+    for (int i = 0; i < n_; ++i)
+      if (sums_.top[i] != i) {
         sums_.pos[i].c = sums.c[i];
         sums_.pos[i].s = sums.s[i];
       }

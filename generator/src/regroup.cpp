@@ -95,4 +95,28 @@ SymTree regroup(const SymTree& in) {
   return t;
 }
 
+std::vector<bool> angle_free_leaves(const SymTree& t) {
+  const int n = t.dof();
+  std::vector<bool> leaf(n, true), out(n, false);
+  for (const auto& b : t.bodies)
+    if (b.parent >= 0) leaf[b.parent] = false;
+  for (int i = 0; i < n; ++i) {
+    const auto& b = t.bodies[i];
+    if (!leaf[i] || b.kind != rt::JointKind::Revolute || !b.has_moments) continue;
+    const V3& a = b.axis;
+    if (!is_zero(expand(rt::cross(b.h, a)))) continue;
+    // J = alpha a a^T + beta (E - a a^T) with alpha = a^T J a and 2 beta = tr J - alpha.
+    const ex alpha = rt::dot(a, rt::mul(b.J, a)).expand();
+    const ex beta = ((b.J[0] + b.J[4] + b.J[8] - alpha) / 2).expand();
+    bool invariant = true;
+    for (int r = 0; r < 3 && invariant; ++r)
+      for (int c = 0; c < 3 && invariant; ++c) {
+        const ex want = alpha * a[r] * a[c] + beta * ((r == c ? 1 : 0) - a[r] * a[c]);
+        invariant = (b.J[3 * r + c] - want).expand().is_zero();
+      }
+    out[i] = invariant;
+  }
+  return out;
+}
+
 }  // namespace symdyn
