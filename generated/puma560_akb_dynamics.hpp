@@ -8,13 +8,13 @@
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      182 mul, 144 add, 0 div, 10 sin/cos, 0 sqrt
-//   mass_matrix:           141 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           133 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  165 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt
-//   coriolis_matrix:       1209 mul, 842 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        1035 mul, 709 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_centrifugal:     280 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt
-//   forward_dynamics:      462 mul, 265 add, 6 div, 10 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  164 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt
+//   coriolis_matrix:       1158 mul, 836 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_coriolis:        914 mul, 689 add, 0 div, 10 sin/cos, 0 sqrt
+//   craig_centrifugal:     270 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt
+//   forward_dynamics:      455 mul, 263 add, 6 div, 10 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -185,12 +185,12 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = c2*qd[0];
+  const Scalar t1 = qd[0]*c2;
   const Scalar t2 = qdd[0]*s2;
   const Scalar t3 = qd[1]*t1;
   const Scalar t4 = t2 + t3;
   const Scalar t5 = qd[1]*t0;
-  const Scalar t6 = c2*qdd[0];
+  const Scalar t6 = qdd[0]*c2;
   const Scalar t7 = t6 - t5;
   const Scalar t8 = Scalar(40.28747433264887)*s2 + t6;
   const Scalar t9 = c2 - Scalar(0.024821610601427114)*t2;
@@ -200,11 +200,11 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t12 = qdd[1] + qdd[2];
   const Scalar t13 = t0*t1;
   const Scalar t14 = qdd[1] + t13;
-  const Scalar t15 = Scalar(4.623126338329764)*t14 - Scalar(105.0321199143469)*t9 - t2;
+  const Scalar t15 = Scalar(4.623126338329764)*t14 - (t2 + Scalar(105.0321199143469)*t9);
   const Scalar t16 = (t1*t1);
   const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = Scalar(0.563918480778138)*t8 + t18 - Scalar(0.21630384437239464)*t6;
+  const Scalar t18 = t17 + t16;
+  const Scalar t19 = t18 + (Scalar(0.563918480778138)*t8 - Scalar(0.21630384437239464)*t6);
   const Scalar t20 = c3*t19 - Scalar(0.21630384437239464)*s3*t15;
   const Scalar t21 = Scalar(4.623126338329764)*s3*t19 + c3*t15;
   const Scalar t22 = (t0*t0);
@@ -212,105 +212,104 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t24 = t7 - t5;
   const Scalar t25 = Scalar(0.563918480778138)*t10 - Scalar(0.21630384437239464)*t23 - t24;
   const Scalar t26 = qd[0]*s23;
-  const Scalar t27 = c23*qd[0];
+  const Scalar t27 = qd[0]*c23;
   const Scalar t28 = t11*t27;
   const Scalar t29 = qdd[0]*s23 + t28;
   const Scalar t30 = t11*t26;
-  const Scalar t31 = c23*qdd[0] - t30;
+  const Scalar t31 = qdd[0]*c23 - t30;
   // Link 4, outward
-  const Scalar t32 = c4*t26 - s4*t11;
-  const Scalar t33 = c4*t11 + s4*t26;
+  const Scalar t32 = c4*t26 - t11*s4;
+  const Scalar t33 = t11*c4 + s4*t26;
   const Scalar t34 = qd[3] + t27;
-  const Scalar t35 = c4*t29 - qd[3]*t33 - s4*t12;
+  const Scalar t35 = c4*t29 - t12*s4 - qd[3]*t33;
   const Scalar t36 = qdd[3] + t31;
   const Scalar t37 = t26*t27;
   const Scalar t38 = t12 - t37;
   const Scalar t39 = (t27*t27);
   const Scalar t40 = (t11*t11);
-  const Scalar t41 = t39 + t40;
-  const Scalar t42 = Scalar(21.334975369458128)*t38 + t41 - Scalar(21.27093596059113)*t20;
+  const Scalar t41 = t40 + t39;
+  const Scalar t42 = t41 + Scalar(21.334975369458128)*t38 - Scalar(21.27093596059113)*t20;
   const Scalar t43 = t28 + t29;
   const Scalar t44 = t31 - t30;
-  const Scalar t45 = Scalar(21.334975369458128)*t43 - Scalar(21.27093596059113)*t25 - t44;
+  const Scalar t45 = Scalar(21.334975369458128)*t43 - t44 - Scalar(21.27093596059113)*t25;
   // Link 5, outward
-  const Scalar t46 = c5*t32 + s5*t34;
+  const Scalar t46 = s5*t34 + c5*t32;
   const Scalar t47 = c5*t34 - s5*t32;
   const Scalar t48 = qd[4] + t33;
-  const Scalar t49 = c5*t35 + qd[4]*t47 + s5*t36;
-  const Scalar t50 = c4*t12 + qd[3]*t32 + qdd[4] + s4*t29;
+  const Scalar t49 = c5*t35 + (s5*t36 + qd[4]*t47);
+  const Scalar t50 = s4*t29 + (qdd[4] + t12*c4 + qd[3]*t32);
   const Scalar t51 = (t26*t26);
   const Scalar t52 = t40 + t51;
   const Scalar t53 = t12 + t37;
-  const Scalar t54 = Scalar(21.334975369458128)*t52 + Scalar(4.600985221674877)*t21 - t53;
-  const Scalar t55 = c4*t42 + s4*t45;
+  const Scalar t54 = Scalar(21.334975369458128)*t52 - t53 + Scalar(4.600985221674877)*t21;
+  const Scalar t55 = s4*t45 + c4*t42;
   const Scalar t56 = t46*t47;
   const Scalar t57 = t56 - t50;
-  const Scalar t58 = (t46*t46) + (t48*t48);
-  const Scalar t59 = t47*t48;
-  const Scalar t60 = t49 + t59;
+  const Scalar t58 = (t48*t48) + (t46*t46);
+  const Scalar t59 = t48*t47;
+  const Scalar t60 = t59 + t49;
   const Scalar t61 = c4*t45 - s4*t42;
-  const Scalar t62 = c5*t55 + s5*t54;
+  const Scalar t62 = s5*t54 + c5*t55;
   // Link 6, outward
   const Scalar t63 = qd[5] + t47;
   const Scalar t64 = c5*t36 - qd[4]*t46 - s5*t35;
   const Scalar t65 = qdd[5] + t64;
   // Link 5, inward
-  const Scalar t66 = Scalar(0.09104273078360534)*t61 + Scalar(0.3771022798056559)*t49 + t59
-      - Scalar(0.062289772019434406)*t48*t63;
-  const Scalar t67 = t46*t48 - Scalar(0.1)*t65;
-  const Scalar t68 = t56 - Scalar(0.16518004625041294)*t46*t63 - Scalar(0.24142715559960357)*t62
-      - Scalar(2.6518004625041294)*t50;
+  const Scalar t66 = t59 - Scalar(0.062289772019434406)*t48*t63 + Scalar(0.3771022798056559)*t49
+      + Scalar(0.09104273078360534)*t61;
+  const Scalar t67 = t48*t46 - Scalar(0.1)*t65;
+  const Scalar t68 = t56 - Scalar(0.16518004625041294)*t46*t63 - Scalar(2.6518004625041294)*t50
+      - Scalar(0.24142715559960357)*t62;
   const Scalar t69 = c5*t57 + s5*t58;
   const Scalar t70 = c5*t58 - s5*t57;
   // Link 4, inward
-  const Scalar t71 = Scalar(0.4671732901457581)*t35 + Scalar(0.6228977201943441)*s5*t67 + c5*t66
-      - Scalar(2.4915908807773763)*t33*t34;
-  const Scalar t72 = t32*t34 - Scalar(0.1862769230769231)*t68;
-  const Scalar t73 = c5*t67 - Scalar(0.75)*t32*t33 - Scalar(1.6054)*s5*t66 - Scalar(4)*t36;
+  const Scalar t71 = Scalar(0.4671732901457581)*t35 - Scalar(2.4915908807773763)*t34*t33
+      + Scalar(0.6228977201943441)*s5*t67 + c5*t66;
+  const Scalar t72 = t34*t32 - Scalar(0.1862769230769231)*t68;
+  const Scalar t73 = c5*t67 - (Scalar(4)*t36 + t33*(Scalar(0.75)*t32)) - Scalar(1.6054)*s5*t66;
   const Scalar t74 = c4*t69 + s4*t60;
   const Scalar t75 = c4*t60 - s4*t69;
   // Link 3, inward
-  const Scalar t76 = Scalar(33.962364532019706)*t38 + t41 - Scalar(0.11349753694581281)*t74;
-  const Scalar t77 = Scalar(0.003341862043757506)*t70 + t52 - Scalar(0.029444357416787054)*t53;
-  const Scalar t78 = Scalar(0.13651360544217686)*c4*t71 + Scalar(0.26516326530612244)*t75
-      + Scalar(0.2763605442176871)*s4*t72 + Scalar(63.68516666666667)*t29
-      + Scalar(66.5614900085034)*t28 + t40 - Scalar(2.2690558035714288)*t44
-      - Scalar(79.10779783163265)*t25 - t39;
-  const Scalar t79 = Scalar(0.012428571428571428)*t75 + Scalar(0.08503401360544217)*t73
-      + Scalar(2.2690558035714288)*t43 + Scalar(2.8763233418367347)*t30 + t38
-      - Scalar(2.329278273809524)*t25;
-  const Scalar t80 = t39 - t51;
-  const Scalar t81 = Scalar(0.2763605442176871)*c4*t72 + Scalar(2.2690558035714288)*t80
-      + Scalar(66.5614900085034)*t12 - Scalar(0.012428571428571428)*t70
-      - Scalar(0.13651360544217686)*s4*t71 - Scalar(0.26516326530612244)*t74
-      - Scalar(0.5038318452380952)*t21 - Scalar(63.68516666666667)*t37
-      - Scalar(79.10779783163265)*t20 - t30 - t31;
-  const Scalar t82 = c3*t76 - Scalar(33.962364532019706)*s3*t77;
-  const Scalar t83 = Scalar(0.029444357416787054)*s3*t76 + c3*t77;
-  const Scalar t84 = Scalar(0.11349753694581281)*t75 + Scalar(33.962364532019706)*t43 - t44;
+  const Scalar t76 = t41 + Scalar(33.962364532019706)*t38 - Scalar(0.11349753694581281)*t74;
+  const Scalar t77 = t52 - Scalar(0.029444357416787054)*t53 + Scalar(0.003341862043757506)*t70;
+  const Scalar t78 = t39 - t40;
+  const Scalar t79 = Scalar(187.44327646072796)*t28 + Scalar(179.34328544061302)*t29
+      - Scalar(2.8160919540229883)*t78 - Scalar(6.3898697916666665)*t44
+      - Scalar(222.77483297413792)*t25 + Scalar(0.7467241379310345)*t75
+      + Scalar(0.3844348659003831)*c4*t71 + Scalar(0.7782567049808429)*s4*t72;
+  const Scalar t80 = Scalar(6.3898697916666665)*t43
+      + (Scalar(8.099991020114942)*t30 + Scalar(2.8160919540229883)*t38)
+      - Scalar(6.559461805555555)*t25 + Scalar(0.035)*t75 + Scalar(0.23946360153256704)*t73;
+  const Scalar t81 = t39 - t51;
+  const Scalar t82 = Scalar(66.5614900085034)*t12 - t30 - Scalar(63.68516666666667)*t37
+      + (Scalar(2.2690558035714288)*t81 - t31) - Scalar(0.5038318452380952)*t21
+      - (Scalar(79.10779783163265)*t20 + Scalar(0.012428571428571428)*t70)
+      - Scalar(0.26516326530612244)*t74 - Scalar(0.13651360544217686)*s4*t71
+      + Scalar(0.2763605442176871)*c4*t72;
+  const Scalar t83 = c3*t76 - Scalar(33.962364532019706)*s3*t77;
+  const Scalar t84 = c3*t77 + Scalar(0.029444357416787054)*s3*t76;
+  const Scalar t85 = Scalar(33.962364532019706)*t43 - t44 + Scalar(0.11349753694581281)*t75;
   // Link 2, inward
-  const Scalar t85 = t17 + t22;
-  const Scalar t86 = Scalar(0.027505605189180073)*t85 - Scalar(0.22705165731809812)*t83 - t14;
-  const Scalar t87 = qdd[1] - t13;
-  const Scalar t88 = Scalar(0.027505605189180073)*t87 + t18 - Scalar(0.006685390150147935)*t82;
-  const Scalar t89 = c2*t88 - s2*t86;
-  const Scalar t90 = c3*t79 - s3*t78;
+  const Scalar t86 = t17 + t22;
+  const Scalar t87 = Scalar(0.027505605189180073)*t86 - t14 - Scalar(0.22705165731809812)*t84;
+  const Scalar t88 = qdd[1] - t13;
+  const Scalar t89 = t18 + Scalar(0.027505605189180073)*t88 - Scalar(0.006685390150147935)*t83;
+  const Scalar t90 = c2*t89 - s2*t87;
   const Scalar t91 = t3 + t4;
   const Scalar t92 = t17 - t22;
-  const Scalar t93 = Scalar(140.0332052203065)*t92 + Scalar(2.8160919540229883)*t90
-      + Scalar(2005.49281848659)*t5 + Scalar(4.25)*t91 + Scalar(553.2963152538314)*t10 + t87
-      - Scalar(1.4188368055555556)*t82 - Scalar(6.559461805555555)*t84;
-  const Scalar t94 = c3*t78 + s3*t79;
-  const Scalar t95 = Scalar(1046.5241870210727)*t3 + Scalar(15.21875)*t10
-      + Scalar(2.8160919540229883)*t94 + t17 - Scalar(140.0332052203065)*t14 - Scalar(4.25)*t24
-      - Scalar(48.187052801724136)*t83 - Scalar(958.9686314655172)*t4 - t16;
-  const Scalar t96 = c2*t93 - s2*t95;
-  const Scalar t97 = t16 - t22;
-  tau[0] = Scalar(0.924226165)*t89 + Scalar(3.153482265)*qdd[0] - Scalar(0.0016704)*t96;
-  tau[1] = Scalar(0.004704)*t81 + Scalar(0.0070992)*t97 + Scalar(0.0254214)*t8
-      + Scalar(0.372123081)*t83 + Scalar(1.601861202)*t13 + Scalar(1.748114002)*qdd[1]
-      - Scalar(0.0016704)*t6 - Scalar(0.233911466)*t2 - Scalar(37.2347379)*t9;
-  tau[2] = Scalar(0.004704)*t81;
+  const Scalar t93 = t88 + Scalar(140.0332052203065)*t92
+      + (Scalar(553.2963152538314)*t10 + Scalar(2005.49281848659)*t5 + Scalar(4.25)*t91)
+      - Scalar(6.559461805555555)*t85 - Scalar(1.4188368055555556)*t83 + c3*t80 - s3*t79;
+  const Scalar t94 = Scalar(1046.5241870210727)*t3 + (t17 + Scalar(15.21875)*t10 - t16)
+      - Scalar(140.0332052203065)*t14 - Scalar(958.9686314655172)*t4 - Scalar(4.25)*t24
+      - Scalar(48.187052801724136)*t84 + s3*t80 + c3*t79;
+  const Scalar t95 = c2*t93 - s2*t94;
+  const Scalar t96 = t16 - t22;
+  tau[0] = Scalar(3.153482265)*qdd[0] + Scalar(0.924226165)*t90 - Scalar(0.0016704)*t95;
+  tau[1] = Scalar(0.0070992)*t96 + (Scalar(0.0254214)*t8 - Scalar(0.233911466)*t2)
+      + (Scalar(1.601861202)*t13 + (Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t6) - Scalar(37.2347379)*t9)
+      + Scalar(0.372123081)*t84 + Scalar(0.004704)*t82;
+  tau[2] = Scalar(0.004704)*t82;
   tau[3] = -Scalar(0.0004)*t73;
   tau[4] = -Scalar(0.00024216)*t68;
   tau[5] = Scalar(4e-05)*t65;
@@ -334,7 +333,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 141 mul, 80 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 133 mul, 80 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -351,95 +350,89 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   // Link 4, outward
   const Scalar t2 = c4*t0;
   const Scalar t3 = s4*t0;
-  const Scalar t4 = Scalar(1.0030106530801297)*t0 + c2 - Scalar(0.04701250578971746)*t1;
+  const Scalar t4 = Scalar(1.0030106530801297)*t0 + (c2 - Scalar(0.04701250578971746)*t1);
   // Link 5, outward
-  const Scalar t5 = c5*t2 + s5*t1;
+  const Scalar t5 = s5*t1 + c5*t2;
   const Scalar t6 = c4*t1 - Scalar(2.876748834110593)*s4*t4;
   const Scalar t7 = Scalar(0.3476146364057434)*s4*t1 + c4*t4;
-  const Scalar t8 = Scalar(5.1353815659068385)*t7 + t5;
+  const Scalar t8 = t5 + Scalar(5.1353815659068385)*t7;
   const Scalar t9 = c5*t6 - s5*t0;
-  const Scalar t10 = t3 - Scalar(0.6731780241684315)*t9;
+  const Scalar t10 = Scalar(0.00064216)*t3 - Scalar(0.000432288)*t9;
   // Link 6, outward
   const Scalar t11 = c5*t1 - s5*t2;
   // Link 5, inward
   const Scalar t12 = c5*t3;
   const Scalar t13 = s5*t3;
   // Link 4, inward
-  const Scalar t14 = Scalar(1.2388503468780971)*t2 + c5*t8 - Scalar(0.16518004625041294)*s5*t11;
-  const Scalar t15 = Scalar(40)*t1 + Scalar(6.054)*s5*t8 + c5*t11;
+  const Scalar t14 = Scalar(1.2388503468780971)*t2 - Scalar(0.16518004625041294)*s5*t11 + c5*t8;
+  const Scalar t15 = Scalar(40)*t1 + c5*t11 + Scalar(6.054)*s5*t8;
   const Scalar t16 = c4*t12 - s4*t5;
-  const Scalar t17 = c4*t5 + s4*t12;
+  const Scalar t17 = s4*t12 + c4*t5;
   // Link 3, inward
-  const Scalar t18 = Scalar(0.0006507524320965191)*c4*t14 + Scalar(0.0017256656004092366)*s4*t10
-      + Scalar(0.0033519232310129134)*t17 + Scalar(0.805042845487996)*t0 + c2
-      - Scalar(0.028683086443649003)*t1;
-  const Scalar t19 = Scalar(0.005335803612783696)*t17 + Scalar(0.9741454377026401)*t0 + c2
+  const Scalar t18 = Scalar(2.6872829207817936)*s4*t10
+      + (Scalar(0.805042845487996)*t0 + (c2 - Scalar(0.028683086443649003)*t1) + Scalar(0.0033519232310129134)*t17 + Scalar(0.0006507524320965191)*c4*t14);
+  const Scalar t19 = c2 + Scalar(0.9741454377026401)*t0 + Scalar(0.005335803612783696)*t17
       - Scalar(0.003650659286250476)*t15;
-  const Scalar t20 = Scalar(1.942394418836427)*t16 + c4*t10 - Scalar(0.09104273078360534)*t13
-      - Scalar(0.3771022798056559)*s4*t14 - Scalar(208.76328251526098)*t1
-      - Scalar(5.931212626136788)*t0;
+  const Scalar t20 = c4*t10
+      + (Scalar(0.001247328)*t16 - (Scalar(0.0038087875)*t0 + Scalar(0.1340594295)*t1 + Scalar(5.8464e-05)*t13) - Scalar(0.00024216)*s4*t14);
   const Scalar t21 = c3*t16 - s3*t13;
   const Scalar t22 = c3*t13 + s3*t16;
-  const Scalar t23 = Scalar(0.11349753694581281)*t17 + Scalar(33.962364532019706)*t0 - t1;
+  const Scalar t23 = Scalar(33.962364532019706)*t0 - t1 + Scalar(0.11349753694581281)*t17;
   // Link 2, inward
-  const Scalar t24 = Scalar(0.6479190101237345)*s2 + c3*t19 - Scalar(0.024549953568177203)*t21
-      - Scalar(33.962364532019706)*s3*t18 - t23;
-  const Scalar t25 = Scalar(0.03789046653144016)*t22 + Scalar(225.6396779918864)*s2 + c2
+  const Scalar t24 = Scalar(0.6479190101237345)*s2 - t23 - Scalar(0.024549953568177203)*t21 + c3*t19
+      - Scalar(33.962364532019706)*s3*t18;
+  const Scalar t25 = c2 + Scalar(225.6396779918864)*s2 + Scalar(0.03789046653144016)*t22
       - Scalar(1.5434027777777777)*s3*t19 - Scalar(52.41760775862069)*c3*t18;
   // Link 5, outward
   const Scalar t26 = c5*s4;
   const Scalar t27 = Scalar(1.0030106530801297)*c4 + c4*s3;
   const Scalar t28 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t29 = Scalar(5.1353815659068385)*t28 + t26;
-  const Scalar t30 = c3*s5 + c5*t27 - Scalar(0.04701250578971746)*s5;
-  const Scalar t31 = Scalar(1.936564096175408)*t30 + c4;
+  const Scalar t29 = t26 + Scalar(5.1353815659068385)*t28;
+  const Scalar t30 = c3*s5 - Scalar(0.04701250578971746)*s5 + c5*t27;
+  const Scalar t31 = Scalar(0.00064216)*c4 + Scalar(0.001243584)*t30;
   // Link 6, outward
-  const Scalar t32 = s4*s5;
+  const Scalar t32 = s5*(Scalar(4e-05)*s4);
   // Link 5, inward
   const Scalar t33 = c4*s5;
   // Link 4, inward
   const Scalar t34 = c4*c5;
   const Scalar t35 = c4*t34 + s4*t26;
-  const Scalar t36 = s5*t32;
-  const Scalar t37 = Scalar(0.13333333333333333)*t36 + s4;
-  const Scalar t38 = Scalar(1.2388503468780971)*t37 + c5*t29;
+  const Scalar t36 = s4 + Scalar(3333.3333333333335)*s5*t32;
+  const Scalar t37 = Scalar(1.2388503468780971)*t36 + c5*t29;
   // Link 3, inward
-  const Scalar t39 = c3 - Scalar(33.962364532019706)*s3;
-  const Scalar t40 = Scalar(10.983853311439518)*c4*t31 + Scalar(21.334975369458128)*t35
-      + Scalar(4.142036124794745)*s4*t38 + Scalar(5355.522184592228)
-      - Scalar(187.41319444444446)*t39 - t33;
-  const Scalar t41 = Scalar(8.81076388888889)*t39 - c3*t33 - s3*t35;
+  const Scalar t38 = c3 - Scalar(33.962364532019706)*s3;
+  const Scalar t39 = c4*t31
+      + (Scalar(0.001247328)*t35 + (Scalar(0.313105249) - Scalar(5.8464e-05)*t33 - Scalar(0.010956925)*t38) + Scalar(0.00024216)*s4*t37);
+  const Scalar t40 = Scalar(8.81076388888889)*t38 - c3*t33 - s3*t35;
   // Link 5, outward
-  const Scalar t42 = Scalar(0.19414300007696453)*t26 + s4;
-  const Scalar t43 = t34 - Scalar(0.04687139228815516)*s5;
-  const Scalar t44 = Scalar(1.942394418836427)*t43 + c4;
+  const Scalar t41 = s4 + Scalar(0.19414300007696453)*t26;
+  const Scalar t42 = t34 - Scalar(0.04687139228815516)*s5;
+  const Scalar t43 = Scalar(0.00064216)*c4 + Scalar(0.001247328)*t42;
   // Link 4, inward
-  const Scalar t45 = Scalar(0.24051412298930194)*t37 + c5*t42;
-  const Scalar t46 = c5*t32;
-  const Scalar t47 = s4*t45 + t35;
-  const Scalar t48 = Scalar(15.624180070727812)*t24 + t21;
-  const Scalar t49 = t22 - Scalar(10.123203285420944)*t25;
-  const Scalar t50 = c2*t48 - s2*t49;
-  M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t50;
-  M[6] = Scalar(0.00064216)*t20 + Scalar(0.001243584)*t22 + Scalar(0.023751)*c2
-      + Scalar(0.690314699)*s2;
-  M[7] = Scalar(1.748114002) + Scalar(5.8464e-05)*t40 - Scalar(0.001243584)*t41;
-  M[12] = Scalar(0.00064216)*t20;
-  M[13] = Scalar(5.8464e-05)*t40;
-  M[14] = Scalar(0.00064216)*c4*t44 + Scalar(0.001247328)*t47 + Scalar(0.313105249)
-      - Scalar(5.8464e-05)*t33;
+  const Scalar t44 = c5*t41 + Scalar(0.24051412298930194)*t36;
+  const Scalar t45 = c5*t32;
+  const Scalar t46 = t35 + s4*t44;
+  const Scalar t47 = t21 + Scalar(15.624180070727812)*t24;
+  const Scalar t48 = t22 - Scalar(10.123203285420944)*t25;
+  const Scalar t49 = c2*t47 - s2*t48;
+  M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t49;
+  M[6] = Scalar(0.023751)*c2 + Scalar(0.690314699)*s2 + Scalar(0.001243584)*t22 + t20;
+  M[7] = Scalar(1.748114002) - Scalar(0.001243584)*t40 + t39;
+  M[12] = t20;
+  M[13] = t39;
+  M[14] = Scalar(0.313105249) - Scalar(5.8464e-05)*t33 + c4*t43 + Scalar(0.001247328)*t46;
   M[18] = Scalar(4e-05)*t15;
-  M[19] = Scalar(4e-05)*t46 - Scalar(0.00024216)*s5*t29;
-  M[20] = Scalar(4e-05)*t46 - Scalar(0.001247328)*s5*t42;
-  M[21] = Scalar(0.00024216)*(s5*s5) + Scalar(0.0016) + Scalar(4e-05)*(c5*c5);
-  M[24] = Scalar(0.00064216)*t10;
-  M[25] = Scalar(0.00064216)*t31;
-  M[26] = Scalar(0.00064216)*t44;
+  M[19] = t45 - Scalar(0.00024216)*s5*t29;
+  M[20] = t45 - Scalar(0.001247328)*s5*t41;
+  M[21] = Scalar(4e-05)*(c5*c5) + (Scalar(0.0016) + Scalar(0.00024216)*(s5*s5));
+  M[24] = t10;
+  M[25] = t31;
+  M[26] = t43;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
   M[30] = Scalar(4e-05)*t11;
-  M[31] = Scalar(4e-05)*t32;
-  M[32] = Scalar(4e-05)*t32;
+  M[31] = t32;
+  M[32] = t32;
   M[33] = Scalar(4e-05)*c5;
   M[34] = Scalar(0);
   M[35] = Scalar(4e-05);
@@ -461,7 +454,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 141 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
+// 133 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -499,13 +492,13 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   // Link 4, inward
   const Scalar t6 = c4*t4 - s4*t3;
   // Link 3, inward
-  const Scalar t7 = Scalar(299.234375)*t0 + c4*t3 + s4*t4 - Scalar(8.81076388888889)*t1;
+  const Scalar t7 = s4*t4 + (Scalar(299.234375)*t0 - Scalar(8.81076388888889)*t1 + c4*t3);
   // Link 2, inward
   const Scalar t8 = c3*t5 + s3*t6;
   const Scalar t9 = c3*t6 - s3*t5;
   const Scalar t10 = c2*t8 + s2*t9;
   g[0] = Scalar(0.0282528)*t10;
-  g[1] = Scalar(1.024164)*s2 - Scalar(0.0282528)*t7 - Scalar(37.2347379)*c2;
+  g[1] = Scalar(1.024164)*s2 - Scalar(37.2347379)*c2 - Scalar(0.0282528)*t7;
   g[2] = -Scalar(0.0282528)*t7;
   g[3] = Scalar(0.0282528)*t5;
   g[4] = -Scalar(0.0282528)*t3;
@@ -528,7 +521,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 165 mul, 109 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 164 mul, 109 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -543,18 +536,18 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = c2*qd[0];
+  const Scalar t1 = qd[0]*c2;
   const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
   const Scalar t3 = qd[1] + qd[2];
   const Scalar t4 = qd[0]*s23;
-  const Scalar t5 = c23*qd[0];
+  const Scalar t5 = qd[0]*c23;
   // Link 4, outward
-  const Scalar t6 = c4*t4 - s4*t3;
-  const Scalar t7 = c4*t3 + s4*t4;
+  const Scalar t6 = c4*t4 - t3*s4;
+  const Scalar t7 = t3*c4 + s4*t4;
   const Scalar t8 = qd[3] + t5;
   // Link 5, outward
-  const Scalar t9 = c5*t6 + s5*t8;
+  const Scalar t9 = s5*t8 + c5*t6;
   const Scalar t10 = c5*t8 - s5*t6;
   const Scalar t11 = qd[4] + t7;
   const Scalar t12 = (t11*t11) + (t9*t9);
@@ -564,7 +557,7 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t15 = qd[1]*t0;
   const Scalar t16 = (t1*t1);
   const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
+  const Scalar t18 = t17 + t16;
   const Scalar t19 = t0*t1;
   // Link 3, outward
   const Scalar t20 = c3*t18 - s3*t19;
@@ -576,85 +569,82 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t26 = t3*t4;
   // Link 4, outward
   const Scalar t27 = c4*t25 - qd[3]*t7;
-  const Scalar t28 = qd[3]*t6 + s4*t25;
+  const Scalar t28 = s4*t25 + qd[3]*t6;
   const Scalar t29 = t4*t5;
   const Scalar t30 = (t5*t5);
   const Scalar t31 = (t3*t3);
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = t32 - Scalar(21.27093596059113)*t20 - Scalar(21.334975369458128)*t29;
+  const Scalar t32 = t31 + t30;
+  const Scalar t33 = t32 - Scalar(21.334975369458128)*t29 - Scalar(21.27093596059113)*t20;
   const Scalar t34 = Scalar(2)*t26 + Scalar(42.669950738916256)*t25 - Scalar(21.27093596059113)*t24;
   // Link 5, outward
-  const Scalar t35 = c5*t27 + qd[4]*t10 - s5*t26;
+  const Scalar t35 = qd[4]*t10 + (c5*t27 - s5*t26);
   const Scalar t36 = (t4*t4);
   const Scalar t37 = t31 + t36;
-  const Scalar t38 = Scalar(21.27093596059113)*t21 + Scalar(21.334975369458128)*t37 - t29;
+  const Scalar t38 = Scalar(21.334975369458128)*t37 - t29 + Scalar(21.27093596059113)*t21;
   const Scalar t39 = c4*t33 + s4*t34;
   const Scalar t40 = t10*t9;
   const Scalar t41 = t40 - t28;
-  const Scalar t42 = t10*t11;
-  const Scalar t43 = t35 + t42;
+  const Scalar t42 = t11*t10;
+  const Scalar t43 = t42 + t35;
   const Scalar t44 = c4*t34 - s4*t33;
-  const Scalar t45 = c5*t39 + s5*t38;
+  const Scalar t45 = s5*t38 + c5*t39;
   // Link 6, outward
-  const Scalar t46 = c5*t26 + qd[4]*t9 + s5*t27;
+  const Scalar t46 = s5*t27 + (c5*t26 + qd[4]*t9);
   // Link 5, inward
-  const Scalar t47 = Scalar(0.09104273078360534)*t44 + Scalar(0.3771022798056559)*t35 + t42
-      - Scalar(0.062289772019434406)*t11*t13;
-  const Scalar t48 = Scalar(0.1)*t46 + t11*t9;
-  const Scalar t49 = t40 - Scalar(0.16518004625041294)*t13*t9 - Scalar(0.24142715559960357)*t45
-      - Scalar(2.6518004625041294)*t28;
+  const Scalar t47 = Scalar(0.09104273078360534)*t44
+      + (t42 - Scalar(0.062289772019434406)*t11*t13 + Scalar(0.3771022798056559)*t35);
+  const Scalar t48 = t11*t9 + Scalar(0.1)*t46;
+  const Scalar t49 = t40 - Scalar(2.6518004625041294)*t28 - Scalar(0.16518004625041294)*t9*t13
+      - Scalar(0.24142715559960357)*t45;
   const Scalar t50 = c5*t41 + s5*t12;
   const Scalar t51 = c5*t12 - s5*t41;
   // Link 4, inward
-  const Scalar t52 = Scalar(0.4671732901457581)*t27 + Scalar(0.6228977201943441)*s5*t48 + c5*t47
-      - Scalar(2.4915908807773763)*t7*t8;
-  const Scalar t53 = t6*t8 - Scalar(0.1862769230769231)*t49;
-  const Scalar t54 = Scalar(4)*t26 + c5*t48 - Scalar(0.75)*t6*t7 - Scalar(1.6054)*s5*t47;
+  const Scalar t52 = Scalar(0.06377551020408163)*t27 - Scalar(0.3401360544217687)*t8*t7
+      + Scalar(0.08503401360544217)*s5*t48 + Scalar(0.13651360544217686)*c5*t47;
+  const Scalar t53 = Scalar(0.2763605442176871)*t8*t6 - Scalar(0.051479591836734694)*t49;
+  const Scalar t54 = Scalar(4)*t26 - t7*(Scalar(0.75)*t6) + c5*t48 - Scalar(1.6054)*s5*t47;
   const Scalar t55 = c4*t50 + s4*t43;
   const Scalar t56 = c4*t43 - s4*t50;
   // Link 3, inward
-  const Scalar t57 = t32 - Scalar(0.11349753694581281)*t55 - Scalar(33.962364532019706)*t29;
-  const Scalar t58 = Scalar(0.003341862043757506)*t51 + t37 - Scalar(0.029444357416787054)*t29;
-  const Scalar t59 = Scalar(0.13651360544217686)*c4*t52 + Scalar(0.26516326530612244)*t56
-      + Scalar(0.2763605442176871)*s4*t53 + Scalar(130.24665667517007)*t25
-      + Scalar(4.5381116071428576)*t26 + t31 - Scalar(79.10779783163265)*t24 - t30;
-  const Scalar t60 = Scalar(0.005477419906997975)*t56 + Scalar(0.037475505658168956)*t54
-      + Scalar(1.2676300588594975)*t26 + Scalar(2)*t25 - Scalar(0.4407119465400669)*t29
-      - Scalar(1.0265407620840823)*t24;
+  const Scalar t57 = t32 - Scalar(33.962364532019706)*t29 - Scalar(0.11349753694581281)*t55;
+  const Scalar t58 = t37 - Scalar(0.029444357416787054)*t29 + Scalar(0.003341862043757506)*t51;
+  const Scalar t59 = t31 - t30 + (Scalar(130.24665667517007)*t25 + Scalar(4.5381116071428576)*t26)
+      - Scalar(79.10779783163265)*t24 + Scalar(0.26516326530612244)*t56 + c4*t52 + s4*t53;
+  const Scalar t60 = Scalar(2)*t25
+      + (Scalar(1.2676300588594975)*t26 - Scalar(0.4407119465400669)*t29)
+      - Scalar(1.0265407620840823)*t24 + Scalar(0.005477419906997975)*t56
+      + Scalar(0.037475505658168956)*t54;
   const Scalar t61 = t30 - t36;
-  const Scalar t62 = Scalar(182.56770833333334)*t61 + Scalar(22.23590585659551)*c4*t53
-      - Scalar(10.983853311439518)*s4*t52 - Scalar(187.41319444444446)*t21
-      - Scalar(21.334975369458128)*t55 - Scalar(5124.093869731801)*t29
-      - Scalar(6364.995227832513)*t20 - t51;
+  const Scalar t62 = Scalar(2.2690558035714288)*t61 - Scalar(63.68516666666667)*t29
+      - Scalar(2.329278273809524)*t21 - Scalar(79.10779783163265)*t20
+      - Scalar(0.012428571428571428)*t51 - Scalar(0.26516326530612244)*t55 - s4*t52 + c4*t53;
   const Scalar t63 = c3*t57 - Scalar(33.962364532019706)*s3*t58;
-  const Scalar t64 = Scalar(0.029444357416787054)*s3*t57 + c3*t58;
-  const Scalar t65 = Scalar(0.11349753694581281)*t56 + Scalar(2)*t26
-      + Scalar(67.92472906403941)*t25;
+  const Scalar t64 = c3*t58 + Scalar(0.029444357416787054)*s3*t57;
+  const Scalar t65 = Scalar(2)*t26 + Scalar(67.92472906403941)*t25
+      + Scalar(0.11349753694581281)*t56;
   // Link 2, inward
   const Scalar t66 = t17 + t22 - Scalar(36.356226053639844)*t19 - Scalar(8.254741379310344)*t64;
-  const Scalar t67 = t18 - Scalar(0.006685390150147935)*t63 - Scalar(0.027505605189180073)*t19;
+  const Scalar t67 = t18 - Scalar(0.027505605189180073)*t19 - Scalar(0.006685390150147935)*t63;
   const Scalar t68 = t17 - t22;
-  const Scalar t69 = Scalar(1.5034987745098038)*c3*t60 + Scalar(130.18736829501916)*t2
-      + Scalar(2)*t14 + Scalar(32.948989463601535)*t68 + Scalar(471.8806631733153)*t15
-      - Scalar(0.23529411764705882)*t19 - Scalar(0.333843954248366)*t63
-      - Scalar(0.6626098715348209)*s3*t59 - Scalar(1.5434027777777777)*t65;
-  const Scalar t70 = Scalar(15.21875)*t2 + Scalar(2.8160919540229883)*c3*t59
-      + Scalar(6.3898697916666665)*s3*t60 + Scalar(8.5)*t15 + Scalar(87.55555555555556)*t14 + t17
-      - Scalar(140.0332052203065)*t19 - Scalar(48.187052801724136)*t64 - t16;
+  const Scalar t69 = Scalar(1.5034987745098038)*c3*t60
+      + (Scalar(32.948989463601535)*t68 + (Scalar(130.18736829501916)*t2 - Scalar(0.23529411764705882)*t19 + (Scalar(2)*t14 + Scalar(471.8806631733153)*t15)) - Scalar(1.5434027777777777)*t65 - Scalar(0.333843954248366)*t63)
+      - Scalar(0.6626098715348209)*s3*t59;
+  const Scalar t70 = Scalar(2.8160919540229883)*c3*t59
+      + (Scalar(6.3898697916666665)*s3*t60 + (Scalar(8.5)*t15 - Scalar(140.0332052203065)*t19 + (Scalar(87.55555555555556)*t14 + (t17 + Scalar(15.21875)*t2 - t16)) - Scalar(48.187052801724136)*t64));
   const Scalar t71 = t16 - t22;
   const Scalar t72 = t67 - Scalar(0.007681236767409631)*t69;
   const Scalar t73 = t66 - Scalar(0.06570841889117043)*t70;
   v[0] = Scalar(0.924226165)*c2*t72 - Scalar(0.0254214)*s2*t73;
-  v[1] = Scalar(0.0070992)*t71 + Scalar(0.372123081)*t64 + Scalar(1.601861202)*t19
-      + Scalar(5.8464e-05)*t62;
-  v[2] = Scalar(5.8464e-05)*t62;
+  v[1] = Scalar(1.601861202)*t19 + Scalar(0.0070992)*t71 + Scalar(0.372123081)*t64
+      + Scalar(0.004704)*t62;
+  v[2] = Scalar(0.004704)*t62;
   v[3] = -Scalar(0.0004)*t54;
   v[4] = -Scalar(0.00024216)*t49;
   v[5] = -Scalar(4e-05)*t46;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 165 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt.
+// 164 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -672,7 +662,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1209 mul, 842 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1158 mul, 836 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -698,17 +688,17 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t8 = c23*c5;
   const Scalar t9 = s5*t3;
   const Scalar t10 = t8 - t9;
+  // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = Scalar(0.027505605189180073)*t11 - t12;
+  const Scalar t13 = t12 - Scalar(0.027505605189180073)*t11;
   const Scalar t14 = (s2*s2);
   const Scalar t15 = t11 - Scalar(0.027505605189180073)*t14;
-  // Link 2, outward
-  const Scalar t16 = Scalar(140.0332052203065)*t11 + t12;
-  const Scalar t17 = Scalar(15.21875) - t16;
-  const Scalar t18 = Scalar(140.0332052203065)*t14 + t11;
-  const Scalar t19 = Scalar(553.2963152538314) - t18;
-  const Scalar t20 = t14 - Scalar(225.6396779918864)*t11 - t12;
+  const Scalar t16 = t11 + Scalar(0.007141163400685967)*t12;
+  const Scalar t17 = Scalar(5.404209183673469) - Scalar(49.72607695578231)*t16;
+  const Scalar t18 = t11 + Scalar(140.0332052203065)*t14;
+  const Scalar t19 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t18;
+  const Scalar t20 = t14 - t12 - Scalar(225.6396779918864)*t11;
   // Link 3, outward
   const Scalar t21 = s3*t11;
   const Scalar t22 = c3*t12 - t21;
@@ -716,22 +706,22 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t24 = s3*t12 + t23;
   const Scalar t25 = t12 + t14;
   const Scalar t26 = Scalar(1) - Scalar(0.3835728952772074)*t25;
-  const Scalar t27 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t27 = Scalar(273.923125)*s3 + Scalar(9303.077025)*c3;
   // Link 4, outward
   const Scalar t28 = c3*s4;
-  const Scalar t29 = t28 - Scalar(0.04701250578971746)*s4;
+  const Scalar t29 = Scalar(1.936564096175408)*t28 - Scalar(0.09104273078360534)*s4;
   const Scalar t30 = c4*s4;
   // Link 5, outward
   const Scalar t31 = c3*c4;
   const Scalar t32 = t31 - Scalar(0.04701250578971746)*c4;
   const Scalar t33 = s3*s5;
-  const Scalar t34 = c5*t32 - Scalar(1.0030106530801297)*s5 - t33;
+  const Scalar t34 = c5*t32 - (Scalar(1.0030106530801297)*s5 + t33);
   const Scalar t35 = t0*t1;
   const Scalar t36 = (t0*t0);
   const Scalar t37 = (c4*c4);
-  const Scalar t38 = t36 + t37;
+  const Scalar t38 = t37 + t36;
   const Scalar t39 = c4*t1;
-  const Scalar t40 = Scalar(1.936564096175408)*t29 + t39;
+  const Scalar t40 = t39 + t29;
   const Scalar t41 = c4*t0;
   const Scalar t42 = t35 - Scalar(5.1353815659068385)*t34;
   // Link 5, inward
@@ -740,61 +730,61 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t45 = c5*t35;
   const Scalar t46 = t45 - s5*t38;
   const Scalar t47 = s5*t35;
-  const Scalar t48 = c5*t38 + t47;
-  const Scalar t49 = s5*t41;
-  const Scalar t50 = Scalar(10)*t49 + c5*t43;
+  const Scalar t48 = t47 + c5*t38;
+  const Scalar t49 = Scalar(10)*s5*t41;
+  const Scalar t50 = t49 + c5*t43;
   // Link 4, inward
   const Scalar t51 = c5*t41;
   const Scalar t52 = Scalar(0.75)*t30 - t51;
-  const Scalar t53 = -Scalar(0.1)*s5*t43 - t52;
+  const Scalar t53 = -(t52 + Scalar(0.1)*s5*t43);
   const Scalar t54 = c4*t46 - s4*t39;
   const Scalar t55 = c4*t39 + s4*t46;
   const Scalar t56 = t53 - Scalar(0.14616)*t55;
   // Link 3, inward
-  const Scalar t57 = Scalar(0.11349753694581281)*t54 + Scalar(1);
-  const Scalar t58 = Scalar(0.003341862043757506)*t48 + Scalar(1);
+  const Scalar t57 = Scalar(1) + Scalar(0.11349753694581281)*t54;
+  const Scalar t58 = Scalar(1) + Scalar(0.003341862043757506)*t48;
   const Scalar t59 = s4*t44;
   const Scalar t60 = Scalar(117.6) + Scalar(31.1832)*t55 - c4*t50 - t59;
-  const Scalar t61 = t48 - Scalar(21.334975369458128)*t54;
+  const Scalar t61 = Scalar(1.4616)*t48 - Scalar(31.1832)*t54;
   const Scalar t62 = c4*t44;
-  const Scalar t63 = Scalar(9303.077025)*t27 + t62;
-  const Scalar t64 = Scalar(1.4616)*t61 + t63 - s4*t50;
+  const Scalar t63 = t27 + t62;
+  const Scalar t64 = t61 - s4*t50 + t63;
   const Scalar t65 = c3*t57 - Scalar(33.962364532019706)*s3*t58;
-  const Scalar t66 = Scalar(0.029444357416787054)*s3*t57 + c3*t58;
+  const Scalar t66 = c3*t58 + Scalar(0.029444357416787054)*s3*t57;
   const Scalar t67 = t64 - Scalar(9303.077025)*t66;
   // Link 2, inward
-  const Scalar t68 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t69 = c2*t65;
-  const Scalar t70 = s2*t66;
-  const Scalar t71 = t69 - Scalar(33.962364532019706)*t70;
-  const Scalar t72 = t68 - Scalar(0.006685390150147935)*t71;
-  const Scalar t73 = Scalar(1.9058021010241366)*t65 + t55;
-  const Scalar t74 = Scalar(1) - Scalar(0.00017100487070608158)*s3*t60
-      - Scalar(0.001710048707060816)*c3*t56 - Scalar(0.005316473028303795)*t73;
-  const Scalar t75 = Scalar(41.76) + c3*t60 - Scalar(10)*s3*t56 - Scalar(2012.291325)*t66;
-  const Scalar t76 = c2*t74 - Scalar(0.00017100487070608158)*s2*t75 - Scalar(3.951179396225066)*t72;
+  const Scalar t68 = c2*t65;
+  const Scalar t69 = s2*t66;
+  const Scalar t70 = Scalar(105.68576388888889)*t68 - Scalar(3589.338439039409)*t69;
+  const Scalar t71 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t72 = Scalar(3.951179396225066)*t71 - Scalar(0.0002499407190240088)*t70;
+  const Scalar t73 = Scalar(21.27093596059113)*t55 + Scalar(40.53819444444444)*t65;
+  const Scalar t74 = Scalar(1) - Scalar(0.001710048707060816)*c3*t56
+      - Scalar(0.00017100487070608158)*s3*t60 - Scalar(0.0002499407190240088)*t73;
+  const Scalar t75 = c3*t60 + (Scalar(41.76) - Scalar(10)*s3*t56 - Scalar(2012.291325)*t66);
+  const Scalar t76 = c2*t74 - Scalar(0.00017100487070608158)*s2*t75 - t72;
   // Link 5, outward
   const Scalar t77 = c4*c5;
   const Scalar t78 = Scalar(21.334975369458128)*s5 + t77;
   const Scalar t79 = t39 - Scalar(0.09104273078360534)*s4;
-  const Scalar t80 = Scalar(0.24142715559960357)*t78 + t35;
+  const Scalar t80 = t35 + Scalar(0.24142715559960357)*t78;
   // Link 5, inward
   const Scalar t81 = t39 - Scalar(16.054)*t79;
   const Scalar t82 = t35 - Scalar(6.054)*t80;
-  const Scalar t83 = Scalar(10)*t49 + c5*t81;
+  const Scalar t83 = t49 + c5*t81;
   // Link 4, inward
-  const Scalar t84 = -Scalar(0.1)*s5*t81 - t52;
+  const Scalar t84 = -(t52 + Scalar(0.1)*s5*t81);
   const Scalar t85 = t55 - Scalar(6.841817186644773)*t84;
   const Scalar t86 = c4*t82;
-  const Scalar t87 = Scalar(1.4616)*t61 + t86 - s4*t83;
+  const Scalar t87 = t61 + (t86 - s4*t83);
   // Link 3, inward
   const Scalar t88 = s4*t82;
-  const Scalar t89 = Scalar(117.6) + Scalar(31.1832)*t55 - c4*t83 - t88;
+  const Scalar t89 = Scalar(117.6) - t88 + Scalar(31.1832)*t55 - c4*t83;
   const Scalar t90 = t66 - Scalar(0.00010749131683127175)*t87;
   // Link 2, inward
-  const Scalar t91 = c3*t85 - Scalar(0.6841817186644773)*s3*t89 - Scalar(21.27093596059113)*t73;
-  const Scalar t92 = Scalar(0.6841817186644773)*c3*t89 + s3*t85 - Scalar(1376.7729371921182)*t66;
-  const Scalar t93 = Scalar(105.68576388888889)*t71 + c2*t91 - s2*t92;
+  const Scalar t91 = c3*t85 - Scalar(0.6841817186644773)*s3*t89 - t73;
+  const Scalar t92 = s3*t85 + Scalar(0.6841817186644773)*c3*t89 - Scalar(1376.7729371921182)*t66;
+  const Scalar t93 = c2*t91 + (t70 - s2*t92);
   const Scalar t94 = c5*s5;
   const Scalar t95 = (s5*s5);
   // Link 5, inward
@@ -806,712 +796,690 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t100 = c4*t97;
   const Scalar t101 = s4*t97;
   const Scalar t102 = -Scalar(5.054)*s4*t94;
-  const Scalar t103 = t102 - Scalar(31.1832)*t101;
+  const Scalar t103 = Scalar(0.6841817186644773)*t102 - Scalar(21.334975369458128)*t101;
   const Scalar t104 = -Scalar(5.054)*c4*t94;
-  const Scalar t105 = Scalar(21.334975369458128)*t100 + t99;
-  const Scalar t106 = t104 - Scalar(1.4616)*t105;
+  const Scalar t105 = Scalar(1.4616)*t99 + Scalar(31.1832)*t100;
+  const Scalar t106 = t104 - t105;
   // Link 3, inward
-  const Scalar t107 = c3*t100 + s3*t99;
+  const Scalar t107 = s3*t99 + c3*t100;
   const Scalar t108 = c3*t99 - s3*t100;
   const Scalar t109 = Scalar(31.0896)*t108 + t106;
   // Link 2, inward
   const Scalar t110 = c2*t107 + s2*t108;
   const Scalar t111 = c3*t101;
-  const Scalar t112 = Scalar(0.21630384437239464)*t107 + t101;
+  const Scalar t112 = t101 + Scalar(0.21630384437239464)*t107;
   const Scalar t113 = t111 - Scalar(21.27093596059113)*t112;
-  const Scalar t114 = Scalar(0.6841817186644773)*s3*t103 + t113;
+  const Scalar t114 = s3*t103 + t113;
   const Scalar t115 = s3*t101;
-  const Scalar t116 = Scalar(4.600985221674877)*t108 + t115;
-  const Scalar t117 = Scalar(0.6841817186644773)*c3*t103 - t116;
-  const Scalar t118 = Scalar(11.995073891625616)*t110 + c2*t114 + s2*t117;
+  const Scalar t116 = t115 + Scalar(4.600985221674877)*t108;
+  const Scalar t117 = c3*t103 - t116;
+  const Scalar t118 = Scalar(11.995073891625616)*t110 + s2*t117 + c2*t114;
   // Link 4, inward
-  const Scalar t119 = Scalar(21.334975369458128)*t2 + c5;
+  const Scalar t119 = Scalar(1.4616)*c5 + Scalar(31.1832)*t2;
   // Link 3, inward
-  const Scalar t120 = c3*t2 + c5*s3;
+  const Scalar t120 = c5*s3 + c3*t2;
   const Scalar t121 = c3*c5 - s3*t2;
-  const Scalar t122 = Scalar(0.04701250578971746)*t119 - t121;
+  const Scalar t122 = t119 - Scalar(31.0896)*t121;
   // Link 2, inward
   const Scalar t123 = c2*t120 + s2*t121;
   const Scalar t124 = c3*t1;
   const Scalar t125 = s3*t1;
-  const Scalar t126 = Scalar(0.21630384437239464)*t120 + t1;
-  const Scalar t127 = t124 - Scalar(21.27093596059113)*t126 - Scalar(21.334975369458128)*t125;
-  const Scalar t128 = Scalar(21.334975369458128)*t124 + Scalar(4.600985221674877)*t121 + t125;
-  const Scalar t129 = Scalar(11.995073891625616)*t123 + c2*t127 - s2*t128;
+  const Scalar t126 = t1 + Scalar(0.21630384437239464)*t120;
+  const Scalar t127 = t124 - Scalar(21.334975369458128)*t125 - Scalar(21.27093596059113)*t126;
+  const Scalar t128 = Scalar(4.600985221674877)*t121 + (t125 + Scalar(21.334975369458128)*t124);
+  const Scalar t129 = Scalar(11.995073891625616)*t123 - s2*t128 + c2*t127;
   // Link 3, outward
   const Scalar t130 = Scalar(1) + t12;
   const Scalar t131 = t21 - c3*t130;
-  const Scalar t132 = s3*t130 + t23;
-  const Scalar t133 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t25;
+  const Scalar t132 = t23 + s3*t130;
+  const Scalar t133 = Scalar(0.2811129069498961) + Scalar(0.9969983837450935)*s2
+      - Scalar(0.10782729161856384)*t25;
   // Link 5, outward
   const Scalar t134 = t31 - Scalar(0.18805002315886984)*c4;
   const Scalar t135 = t28 - Scalar(0.18805002315886984)*s4;
-  const Scalar t136 = c5*t134 - Scalar(4.012042612320519)*s5 - t33;
+  const Scalar t136 = c5*t134 - (Scalar(4.012042612320519)*s5 + t33);
   // Link 5, inward
-  const Scalar t137 = Scalar(0.5163013152650459)*t135 + t39;
+  const Scalar t137 = t39 + Scalar(0.5163013152650459)*t135;
   const Scalar t138 = t35 - Scalar(1.5378709932726553)*t136;
-  const Scalar t139 = c5*t137 - Scalar(0.6642752756742394)*t49;
+  const Scalar t139 = c5*t137 - Scalar(0.06642752756742394)*t49;
   // Link 4, inward
   const Scalar t140 = t30 - Scalar(1.3333333333333333)*t51 - Scalar(2.0072)*s5*t137;
   const Scalar t141 = Scalar(5.1313628899835795)*t140 + t55;
   // Link 3, inward
-  const Scalar t142 = Scalar(2.9786307874950535)*c4*t139 + Scalar(23.26869806094183)
-      + Scalar(6.170003957261575)*t55 + s4*t138;
-  const Scalar t143 = c4*t138 - Scalar(0.28919667590027703)*t61 - Scalar(2.9786307874950535)*s4*t139
-      - Scalar(460.18386550257225)*t27;
+  const Scalar t142 = Scalar(6.170003957261575)*t55
+      + (s4*t138 + (Scalar(23.26869806094183) + Scalar(2.9786307874950535)*c4*t139));
+  const Scalar t143 = Scalar(20.216)*c4*t138 - t27 - Scalar(60.216)*s4*t139 - Scalar(4)*t61;
   // Link 2, inward
-  const Scalar t144 = t68 - Scalar(0.02674156060059174)*t71;
-  const Scalar t145 = Scalar(0.0009997628760960353)*c3*t141 + Scalar(1)
-      - Scalar(0.0034570344661941452)*s3*t142 - Scalar(0.02126589211321518)*t73;
-  const Scalar t146 = Scalar(3.4578544061302683)*c3*t142 + Scalar(7.142857142857143) + s3*t141
+  const Scalar t144 = t71 - Scalar(0.00025302897586761136)*t70;
+  const Scalar t145 = Scalar(1000.2371801450465) + c3*t141 - Scalar(3.4578544061302683)*s3*t142
+      - t73;
+  const Scalar t146 = Scalar(7.142857142857143) + s3*t141 + Scalar(3.4578544061302683)*c3*t142
       - Scalar(1376.7729371921182)*t66;
   // Link 1, inward
-  const Scalar t147 = c2*t145 - Scalar(0.0002499407190240088)*t93
-      - Scalar(0.0009997628760960353)*s2*t146 - Scalar(3.951179396225066)*t144 - t76;
-  const Scalar t148 = Scalar(0.0005432611152652474)*t143 + Scalar(2.687282920781794e-05)*t67 + t66
-      - Scalar(0.25)*t90;
-  const Scalar t149 = Scalar(20.216)*t143 + t64 + t87;
-  const Scalar t150 = Scalar(3)*t140 + t53 + t84;
-  const Scalar t151 = Scalar(20.216)*t138 + t44 + t82;
+  const Scalar t147 = Scalar(0.0009997628760960353)*c2*t145 - Scalar(0.0009997628760960353)*s2*t146
+      - Scalar(0.0002499407190240088)*t93 - Scalar(3.951179396225066)*t144 - t76;
+  const Scalar t148 = t87 + t143;
+  const Scalar t149 = Scalar(27909.231075)*t66 + t148 + t67;
+  const Scalar t150 = t64 + t148;
+  const Scalar t151 = Scalar(3)*t140 + t84 + t53;
+  const Scalar t152 = t44 + (t82 + Scalar(20.216)*t138);
   // Link 5, outward
-  const Scalar t152 = t0 - s5;
-  const Scalar t153 = c5 + t1;
-  const Scalar t154 = t152*t153;
-  const Scalar t155 = s4 - t154;
-  const Scalar t156 = (t152*t152) + t37;
-  const Scalar t157 = c4*t153;
-  const Scalar t158 = t157 - t77;
+  const Scalar t153 = t0 - s5;
+  const Scalar t154 = c5 + t1;
+  const Scalar t155 = t153*t154;
+  const Scalar t156 = s4 - t155;
+  const Scalar t157 = t37 + (t153*t153);
+  const Scalar t158 = c4*t154;
+  const Scalar t159 = t158 - t77;
   // Link 5, inward
-  const Scalar t159 = t77 - Scalar(2.4866204162537167)*t157;
-  const Scalar t160 = Scalar(5.1353815659068385)*t29 - t159;
-  const Scalar t161 = Scalar(0.1)*t2 + c4*t152;
-  const Scalar t162 = s4 - Scalar(0.3148125077862215)*t154;
-  const Scalar t163 = Scalar(16.054)*t162 + Scalar(31.0896)*t34;
-  const Scalar t164 = c5*t155 + s5*t156;
-  const Scalar t165 = c5*t156 - s5*t155;
+  const Scalar t160 = Scalar(0.9377102279805656)*t158 - Scalar(0.3771022798056559)*t77;
+  const Scalar t161 = t29 + t160;
+  const Scalar t162 = Scalar(0.1)*t2 + c4*t153;
+  const Scalar t163 = s4 - Scalar(0.3148125077862215)*t155;
+  const Scalar t164 = Scalar(1.936564096175408)*t34 + t163;
+  const Scalar t165 = c5*t156 + s5*t157;
+  const Scalar t166 = c5*t157 - s5*t156;
   // Link 4, inward
-  const Scalar t166 = s5*t161;
-  const Scalar t167 = Scalar(0.21052631578947367)*t166 + c4;
-  const Scalar t168 = t167 - Scalar(0.12745263157894737)*c5*t160;
-  const Scalar t169 = Scalar(0.03076923076923077)*t163 + s4;
-  const Scalar t170 = c5*t161;
-  const Scalar t171 = Scalar(0.75)*t30 - t170;
-  const Scalar t172 = Scalar(0.6054)*s5*t160 - t171;
-  const Scalar t173 = c4*t164 + s4*t158;
-  const Scalar t174 = c4*t158 - s4*t164;
-  const Scalar t175 = t172 - Scalar(0.14616)*t174;
+  const Scalar t167 = Scalar(0.21052631578947367)*s5*t162;
+  const Scalar t168 = c4 + t167;
+  const Scalar t169 = t168 - Scalar(0.33797894736842105)*c5*t161;
+  const Scalar t170 = s4 + Scalar(0.49396923076923077)*t164;
+  const Scalar t171 = c5*t162;
+  const Scalar t172 = Scalar(0.75)*t30 - t171;
+  const Scalar t173 = Scalar(1.6054)*s5*t161 - t172;
+  const Scalar t174 = s4*t159 + c4*t165;
+  const Scalar t175 = c4*t159 - s4*t165;
+  const Scalar t176 = t173 - Scalar(0.14616)*t175;
   // Link 3, inward
-  const Scalar t176 = Scalar(1) - Scalar(0.11349753694581281)*t173;
-  const Scalar t177 = Scalar(0.003341862043757506)*t165 + Scalar(1);
-  const Scalar t178 = Scalar(3.7712614484722544) + t174 - Scalar(1.042227866286975)*s4*t169
-      - Scalar(1.523256112265579)*c4*t168;
-  const Scalar t179 = Scalar(21.334975369458128)*t173 + t165;
-  const Scalar t180 = Scalar(0.04497230769230769)*t179 + Scalar(286.24852384615383)*t27 + c4*t169
-      - Scalar(1.4615384615384615)*s4*t168;
-  const Scalar t181 = c3*t176 - Scalar(33.962364532019706)*s3*t177;
-  const Scalar t182 = Scalar(0.029444357416787054)*s3*t176 + c3*t177;
+  const Scalar t177 = Scalar(1) - Scalar(0.11349753694581281)*t174;
+  const Scalar t178 = Scalar(1) + Scalar(0.003341862043757506)*t166;
+  const Scalar t179 = Scalar(3.7712614484722544) + t175
+      - (Scalar(1.042227866286975)*s4*t170 + Scalar(1.523256112265579)*c4*t169);
+  const Scalar t180 = t166 + Scalar(21.334975369458128)*t174;
+  const Scalar t181 = Scalar(1.4616)*t180 + (t27 + Scalar(32.5)*c4*t170 - Scalar(47.5)*s4*t169);
+  const Scalar t182 = c3*t177 - Scalar(33.962364532019706)*s3*t178;
+  const Scalar t183 = c3*t178 + Scalar(0.029444357416787054)*s3*t177;
   // Link 2, inward
-  const Scalar t183 = c2*t181;
-  const Scalar t184 = s2*t182;
-  const Scalar t185 = t183 - Scalar(33.962364532019706)*t184;
-  const Scalar t186 = t68 - Scalar(0.006685390150147935)*t185;
-  const Scalar t187 = Scalar(1.9058021010241366)*t181 + t174;
-  const Scalar t188 = Scalar(1) - Scalar(0.001710048707060816)*c3*t175
-      - Scalar(0.005316473028303795)*t187 - Scalar(0.0053324790842018835)*s3*t178;
-  const Scalar t189 = Scalar(3.11832)*c3*t178 + Scalar(4.176) - Scalar(201.2291325)*t182 - s3*t175;
+  const Scalar t184 = c2*t182;
+  const Scalar t185 = s2*t183;
+  const Scalar t186 = t184 - Scalar(33.962364532019706)*t185;
+  const Scalar t187 = t71 - Scalar(0.006685390150147935)*t186;
+  const Scalar t188 = t175 + Scalar(1.9058021010241366)*t182;
+  const Scalar t189 = Scalar(1) - Scalar(0.001710048707060816)*c3*t176
+      - Scalar(0.0053324790842018835)*s3*t179 - Scalar(0.005316473028303795)*t188;
+  const Scalar t190 = Scalar(3.11832)*c3*t179 + (Scalar(4.176) - s3*t176)
+      - Scalar(201.2291325)*t183;
   // Link 1, inward
-  const Scalar t190 = Scalar(0.0002499407190240088)*t118 + c2*t188
-      - Scalar(0.001710048707060816)*s2*t189 - Scalar(3.951179396225066)*t186 - t76;
-  const Scalar t191 = t109 - Scalar(9303.077025)*t182;
-  const Scalar t192 = t67 - Scalar(32.5)*t180 - t191;
-  const Scalar t193 = t64 - Scalar(32.5)*t180 - t106;
-  const Scalar t194 = t53 - t172;
-  const Scalar t195 = Scalar(5.054)*t94 + t44 - t163;
+  const Scalar t191 = Scalar(0.0002499407190240088)*t118 - Scalar(0.001710048707060816)*s2*t190
+      + c2*t189 - Scalar(3.951179396225066)*t187 - t76;
+  const Scalar t192 = t109 - Scalar(9303.077025)*t183;
+  const Scalar t193 = t67 - t181 - t192;
+  const Scalar t194 = t64 - t106 - t181;
+  const Scalar t195 = t53 - t173;
+  const Scalar t196 = Scalar(5.054)*t94 - Scalar(16.054)*t164 + t44;
   // Link 5, outward
-  const Scalar t196 = Scalar(1) + c4;
-  const Scalar t197 = (t196*t196) + t36;
-  const Scalar t198 = t1*t196;
-  const Scalar t199 = t1 + t198;
+  const Scalar t197 = Scalar(1) + c4;
+  const Scalar t198 = (t197*t197) + t36;
+  const Scalar t199 = t1*t197;
+  const Scalar t200 = t1 + t199;
   // Link 5, inward
-  const Scalar t200 = Scalar(2.4866204162537167)*t198 + t1;
-  const Scalar t201 = Scalar(31.0896)*t29 + Scalar(6.054)*t200;
-  const Scalar t202 = Scalar(10)*t0*t196 + t0;
-  const Scalar t203 = t45 - s5*t197;
-  const Scalar t204 = c5*t197 + t47;
-  const Scalar t205 = s5*t202;
-  const Scalar t206 = c5*t201 - t205;
+  const Scalar t201 = t199 + t29;
+  const Scalar t202 = Scalar(6.054)*t1 - t199 + Scalar(16.054)*t201;
+  const Scalar t203 = t0 + t197*(Scalar(10)*t0);
+  const Scalar t204 = t45 - s5*t198;
+  const Scalar t205 = t47 + c5*t198;
+  const Scalar t206 = s5*t203;
+  const Scalar t207 = c5*t202 - t206;
   // Link 4, inward
-  const Scalar t207 = c5*t202;
-  const Scalar t208 = Scalar(7.5)*t30 - t207;
-  const Scalar t209 = s5*t201 - t208;
-  const Scalar t210 = c4*t203 - s4*t199;
-  const Scalar t211 = c4*t199 + s4*t203;
-  const Scalar t212 = t209 - Scalar(1.4616)*t211;
+  const Scalar t208 = c5*t203;
+  const Scalar t209 = Scalar(7.5)*t30 - t208;
+  const Scalar t210 = s5*t202 - t209;
+  const Scalar t211 = c4*t204 - s4*t200;
+  const Scalar t212 = c4*t200 + s4*t204;
+  const Scalar t213 = t210 - Scalar(1.4616)*t212;
   // Link 3, inward
-  const Scalar t213 = Scalar(0.11349753694581281)*t210 + Scalar(1);
-  const Scalar t214 = Scalar(0.003341862043757506)*t204 + Scalar(1);
-  const Scalar t215 = Scalar(117.6) + Scalar(31.1832)*t211 + c4*t206 - t59;
-  const Scalar t216 = t204 - Scalar(21.334975369458128)*t210;
-  const Scalar t217 = Scalar(1.4616)*t216 + s4*t206 + t63;
-  const Scalar t218 = c3*t213 - Scalar(33.962364532019706)*s3*t214;
-  const Scalar t219 = Scalar(0.029444357416787054)*s3*t213 + c3*t214;
+  const Scalar t214 = Scalar(1) + Scalar(0.11349753694581281)*t211;
+  const Scalar t215 = Scalar(1) + Scalar(0.003341862043757506)*t205;
+  const Scalar t216 = Scalar(117.6) + Scalar(31.1832)*t212 + c4*t207 - t59;
+  const Scalar t217 = Scalar(1.4616)*t205 - Scalar(31.1832)*t211;
+  const Scalar t218 = s4*t207 + t217 + t63;
+  const Scalar t219 = c3*t214 - Scalar(33.962364532019706)*s3*t215;
+  const Scalar t220 = c3*t215 + Scalar(0.029444357416787054)*s3*t214;
   // Link 2, inward
-  const Scalar t220 = c2*t218;
-  const Scalar t221 = s2*t219;
-  const Scalar t222 = t220 - Scalar(33.962364532019706)*t221;
-  const Scalar t223 = t68 - Scalar(0.006685390150147935)*t222;
-  const Scalar t224 = Scalar(1.9058021010241366)*t218 + t211;
-  const Scalar t225 = Scalar(5847.78665) - Scalar(31.0896)*t224 - c3*t212 - s3*t215;
-  const Scalar t226 = Scalar(41.76) + c3*t215 - Scalar(2012.291325)*t219 - s3*t212;
+  const Scalar t221 = c2*t219;
+  const Scalar t222 = s2*t220;
+  const Scalar t223 = t221 - Scalar(33.962364532019706)*t222;
+  const Scalar t224 = t71 - Scalar(0.006685390150147935)*t223;
+  const Scalar t225 = t212 + Scalar(1.9058021010241366)*t219;
+  const Scalar t226 = Scalar(5847.78665) - c3*t213 - s3*t216 - Scalar(31.0896)*t225;
+  const Scalar t227 = c3*t216 + (Scalar(41.76) - s3*t213 - Scalar(2012.291325)*t220);
   // Link 1, inward
-  const Scalar t227 = Scalar(1.4616)*t129 + c2*t225 - Scalar(23105.654125)*t223
-      - Scalar(5847.78665)*t76 - s2*t226;
-  const Scalar t228 = Scalar(0.003341862043757506)*t122 + t219;
-  const Scalar t229 = Scalar(9303.077025)*t228 + t67 - t217;
-  const Scalar t230 = Scalar(1.4616)*t119 + t64 - t217;
-  const Scalar t231 = t53 - Scalar(0.1)*t209;
+  const Scalar t228 = Scalar(1.4616)*t129 - s2*t227 + c2*t226 - Scalar(23105.654125)*t224
+      - Scalar(5847.78665)*t76;
+  const Scalar t229 = Scalar(9303.077025)*t220 + (t122 - t218) + t67;
+  const Scalar t230 = t64 + (t119 - t218);
+  const Scalar t231 = Scalar(0.0002)*t53 - Scalar(2e-05)*t210;
   // Link 6, outward
   const Scalar t232 = Scalar(1) + t1;
-  const Scalar t233 = c4*t232;
-  const Scalar t234 = t0*t232;
+  const Scalar t233 = Scalar(0.062289772019434406)*c4*t232;
+  const Scalar t234 = Scalar(0.16518004625041294)*t0*t232;
   // Link 5, inward
-  const Scalar t235 = t40 - Scalar(0.062289772019434406)*t233;
-  const Scalar t236 = t42 - Scalar(0.16518004625041294)*t234;
-  const Scalar t237 = c5*t235 - Scalar(0.6228977201943441)*t49;
+  const Scalar t235 = t40 - t233;
+  const Scalar t236 = t42 - t234;
+  const Scalar t237 = Scalar(16.054)*c5*t235 - t49;
   // Link 4, inward
   const Scalar t238 = Scalar(1.6054)*s5*t235 - t52;
   const Scalar t239 = t55 - Scalar(6.841817186644773)*t238;
   // Link 3, inward
-  const Scalar t240 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t237
-      + Scalar(5.150842418235877)*t55 + s4*t236;
-  const Scalar t241 = Scalar(0.0006507524320965191)*c4*t236 - Scalar(0.0001571093086805868)*t61
-      - Scalar(0.0017256656004092366)*s4*t237 - t27;
+  const Scalar t240 = Scalar(19.425173439048564) + Scalar(0.16518004625041294)*c4*t237
+      + (Scalar(5.150842418235877)*t55 + s4*t236);
+  const Scalar t241 = Scalar(6.054)*c4*t236 - t27 - s4*t237 - t61;
   // Link 2, inward
-  const Scalar t242 = Scalar(0.0002499407190240088)*c3*t239 + Scalar(1)
-      - Scalar(0.001035263487254618)*s3*t240 - Scalar(0.005316473028303795)*t73;
-  const Scalar t243 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t240 + s3*t239
+  const Scalar t242 = Scalar(4000.948720580186) + c3*t239 - Scalar(4.142036124794745)*s3*t240 - t73;
+  const Scalar t243 = Scalar(28.571428571428573) + s3*t239 + Scalar(4.142036124794745)*c3*t240
       - Scalar(1376.7729371921182)*t66;
   // Link 1, inward
-  const Scalar t244 = c2*t242 - Scalar(0.0002499407190240088)*s2*t243
-      - Scalar(3.951179396225066)*t72 - t76;
-  const Scalar t245 = Scalar(9303.077025)*t241 + t64;
+  const Scalar t244 = Scalar(0.0002499407190240088)*c2*t242 - Scalar(0.0002499407190240088)*s2*t243
+      - t72 - t76;
+  const Scalar t245 = t241 + t64;
   const Scalar t246 = t53 - t238;
-  const Scalar t247 = Scalar(6.054)*t236 + t44;
+  const Scalar t247 = Scalar(0.00012108)*t236 + Scalar(2e-05)*t44;
   // Link 5, inward
-  const Scalar t248 = -Scalar(4.142036124794745)*t159 - s4;
-  const Scalar t249 = Scalar(16.054)*t162 - Scalar(1.4616)*t78;
+  const Scalar t248 = t160 - Scalar(0.09104273078360534)*s4;
+  const Scalar t249 = t163 - Scalar(0.09104273078360534)*t78;
   // Link 4, inward
-  const Scalar t250 = t167 - Scalar(0.030770526315789474)*c5*t248;
-  const Scalar t251 = Scalar(0.03076923076923077)*t249 + s4;
-  const Scalar t252 = s5*t248 - Scalar(6.841817186644773)*t171;
-  const Scalar t253 = t174 - t252;
-  const Scalar t254 = Scalar(0.04497230769230769)*t179 + c4*t251
-      - Scalar(1.4615384615384615)*s4*t250;
+  const Scalar t250 = t168 - Scalar(0.33797894736842105)*c5*t248;
+  const Scalar t251 = s4 + Scalar(0.49396923076923077)*t249;
+  const Scalar t252 = Scalar(1.6054)*s5*t248 - t172;
+  const Scalar t253 = t175 - Scalar(6.841817186644773)*t252;
+  const Scalar t254 = c4*t251 - Scalar(1.4615384615384615)*s4*t250
+      + Scalar(0.04497230769230769)*t180;
   // Link 3, inward
-  const Scalar t255 = Scalar(3.7712614484722544) + t174 - Scalar(1.042227866286975)*s4*t251
-      - Scalar(1.523256112265579)*c4*t250;
+  const Scalar t255 = Scalar(80.45977011494253) + Scalar(21.334975369458128)*t175
+      - (Scalar(22.23590585659551)*s4*t251 + Scalar(32.49863163656267)*c4*t250);
   // Link 2, inward
-  const Scalar t256 = c3*t253 - Scalar(21.27093596059113)*t187 - Scalar(21.334975369458128)*s3*t255;
-  const Scalar t257 = Scalar(21.334975369458128)*c3*t255 + s3*t253
-      - Scalar(1376.7729371921182)*t182;
+  const Scalar t256 = c3*t253 - s3*t255 - Scalar(21.27093596059113)*t188;
+  const Scalar t257 = s3*t253 + c3*t255 - Scalar(1376.7729371921182)*t183;
   // Link 1, inward
-  const Scalar t258 = Scalar(105.68576388888889)*t185 + c2*t256 + t118 - s2*t257 - t93;
-  const Scalar t259 = Scalar(0.00010749131683127175)*t191 + Scalar(0.003493467797016332)*t254 + t90;
-  const Scalar t260 = t87 - Scalar(32.5)*t254 - t106;
-  const Scalar t261 = t84 - Scalar(0.14616)*t252;
-  const Scalar t262 = Scalar(5.054)*t94 + t82 - t249;
+  const Scalar t258 = c2*t256 + (Scalar(105.68576388888889)*t186 + (t118 - s2*t257) - t93);
+  const Scalar t259 = t90 + Scalar(0.003493467797016332)*t254 + Scalar(0.00010749131683127175)*t192;
+  const Scalar t260 = t87 - t106 - Scalar(32.5)*t254;
+  const Scalar t261 = t84 - t252;
+  const Scalar t262 = Scalar(5.054)*t94 + t82 - Scalar(16.054)*t249;
   // Link 5, inward
-  const Scalar t263 = s4 - Scalar(4.142036124794745)*t200;
-  const Scalar t264 = Scalar(1.4616)*c5*t263 + t205;
+  const Scalar t263 = s4 - Scalar(4.142036124794745)*t1 - Scalar(10.299671592775042)*t199;
+  const Scalar t264 = Scalar(1.4616)*c5*t263 + t206;
   // Link 4, inward
-  const Scalar t265 = -Scalar(0.6841817186644773)*t208 - s5*t263;
-  const Scalar t266 = t211 - t265;
-  const Scalar t267 = Scalar(1.4616)*t216 + t86 - s4*t264;
+  const Scalar t265 = -(s5*t263 + Scalar(0.6841817186644773)*t209);
+  const Scalar t266 = t212 - t265;
+  const Scalar t267 = t86 - s4*t264 + t217;
   // Link 3, inward
-  const Scalar t268 = Scalar(117.6) + Scalar(31.1832)*t211 - c4*t264 - t88;
+  const Scalar t268 = Scalar(31.1832)*t212 + (Scalar(117.6) - c4*t264 - t88);
   // Link 2, inward
-  const Scalar t269 = c3*t266 - Scalar(0.6841817186644773)*s3*t268 - Scalar(21.27093596059113)*t224;
-  const Scalar t270 = Scalar(0.6841817186644773)*c3*t268 + s3*t266
-      - Scalar(1376.7729371921182)*t219;
+  const Scalar t269 = c3*t266 - Scalar(0.6841817186644773)*s3*t268 - Scalar(21.27093596059113)*t225;
+  const Scalar t270 = s3*t266 + Scalar(0.6841817186644773)*c3*t268
+      - Scalar(1376.7729371921182)*t220;
   // Link 1, inward
-  const Scalar t271 = Scalar(105.68576388888889)*t222 + c2*t269 + t129 - s2*t270 - t93;
-  const Scalar t272 = Scalar(0.00010749131683127175)*t267 + t90 - t228;
-  const Scalar t273 = Scalar(1.4616)*t119 + t87 - t267;
-  const Scalar t274 = t84 - Scalar(0.14616)*t265;
+  const Scalar t271 = Scalar(105.68576388888889)*t223 + (t129 - s2*t270) + c2*t269 - t93;
+  const Scalar t272 = t122 - t267;
+  const Scalar t273 = t90 - (t220 + Scalar(0.00010749131683127175)*t272);
+  const Scalar t274 = t87 + (t119 - t267);
+  const Scalar t275 = Scalar(0.0002)*t84 - Scalar(2.9232e-05)*t265;
   // Link 5, inward
-  const Scalar t275 = t79 - Scalar(0.062289772019434406)*t233;
-  const Scalar t276 = t80 - Scalar(0.16518004625041294)*t234;
-  const Scalar t277 = c5*t275 - Scalar(0.6228977201943441)*t49;
+  const Scalar t276 = t79 - t233;
+  const Scalar t277 = t80 - t234;
+  const Scalar t278 = Scalar(16.054)*c5*t276 - t49;
   // Link 4, inward
-  const Scalar t278 = Scalar(1.6054)*s5*t275 - t52;
-  const Scalar t279 = t55 - Scalar(6.841817186644773)*t278;
-  const Scalar t280 = c4*t276 - Scalar(0.24142715559960357)*t61
-      - Scalar(2.6518004625041294)*s4*t277;
+  const Scalar t279 = Scalar(1.6054)*s5*t276 - t52;
+  const Scalar t280 = t55 - Scalar(6.841817186644773)*t279;
+  const Scalar t281 = Scalar(6.054)*c4*t277 - s4*t278 - t61;
   // Link 3, inward
-  const Scalar t281 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t277
-      + Scalar(5.150842418235877)*t55 + s4*t276;
+  const Scalar t282 = Scalar(0.6841817186644773)*c4*t278
+      + (Scalar(80.45977011494253) + Scalar(4.142036124794745)*s4*t277)
+      + Scalar(21.334975369458128)*t55;
   // Link 2, inward
-  const Scalar t282 = c3*t279 - Scalar(21.27093596059113)*t73 - Scalar(4.142036124794745)*s3*t281;
-  const Scalar t283 = Scalar(4.142036124794745)*c3*t281 + s3*t279 - Scalar(1376.7729371921182)*t66;
+  const Scalar t283 = c3*t280 - s3*t282 - t73;
+  const Scalar t284 = s3*t280 + c3*t282 - Scalar(1376.7729371921182)*t66;
   // Link 1, inward
-  const Scalar t284 = Scalar(105.68576388888889)*t71 + c2*t282 - s2*t283 - t93;
-  const Scalar t285 = Scalar(0.0006507524320965191)*t280 + t66 - t90;
-  const Scalar t286 = Scalar(6.054)*t280 + t87;
-  const Scalar t287 = t84 - t278;
-  const Scalar t288 = Scalar(6.054)*t276 + t82;
+  const Scalar t285 = c2*t283 + (t70 - s2*t284) - t93;
+  const Scalar t286 = Scalar(0.00010749131683127175)*t281 + t66 - t90;
+  const Scalar t287 = Scalar(2e-05)*t281 + Scalar(2e-05)*t87;
+  const Scalar t288 = t84 - t279;
+  const Scalar t289 = Scalar(0.00012108)*t277 + Scalar(2e-05)*t82;
   // Link 5, outward
-  const Scalar t289 = Scalar(1) + t95;
+  const Scalar t290 = Scalar(1) + t95;
   // Link 5, inward
-  const Scalar t290 = s5*t289 + t96;
-  const Scalar t291 = c5*t289 - t98;
-  const Scalar t292 = (c5*c5) + Scalar(0.5211294296001516)*t95;
+  const Scalar t291 = t96 + s5*t290;
+  const Scalar t292 = c5*t290 - t98;
+  const Scalar t293 = (c5*c5) + Scalar(0.5211294296001516)*t95;
   // Link 4, inward
-  const Scalar t293 = Scalar(2)*t0 + c4*t290;
-  const Scalar t294 = t77 - Scalar(0.5)*s4*t290;
-  const Scalar t295 = Scalar(0.04737540269092287)*t102 + Scalar(2.9546333143831722)*t294 + c4*t292;
-  const Scalar t296 = t94 - Scalar(0.28919667590027703)*t294;
-  const Scalar t297 = t104 - Scalar(1.4616)*t291 - Scalar(21.108)*s4*t292 - Scalar(31.1832)*t293;
+  const Scalar t294 = Scalar(2)*t0 + c4*t291;
+  const Scalar t295 = t77 - Scalar(0.5)*s4*t291;
+  const Scalar t296 = Scalar(0.09893153937475267)*t102 + Scalar(2.0882469331222793)*c4*t293
+      + Scalar(6.170003957261575)*t295;
+  const Scalar t297 = t94 - Scalar(0.28919667590027703)*t295;
+  const Scalar t298 = t104 - Scalar(21.108)*s4*t293 - Scalar(1.4616)*t292 - Scalar(31.1832)*t294;
   // Link 3, inward
-  const Scalar t298 = c3*t293 + s3*t291;
-  const Scalar t299 = c3*t291 - s3*t293;
+  const Scalar t299 = s3*t292 + c3*t294;
+  const Scalar t300 = c3*t292 - s3*t294;
   // Link 2, inward
-  const Scalar t300 = c2*t298 + s2*t299;
-  const Scalar t301 = Scalar(2.0882469331222793)*s3*t295 + Scalar(6.151483973090621)*t294 + c3*t296
-      - Scalar(0.6652948159873368)*t298;
-  const Scalar t302 = Scalar(2.0882469331222793)*c3*t295 - Scalar(0.6652948159873368)*t299
-      - s3*t296;
+  const Scalar t301 = c2*t299 + s2*t300;
+  const Scalar t302 = Scalar(6.151483973090621)*t295 - Scalar(0.6652948159873368)*t299
+      + (c3*t297 + s3*t296);
+  const Scalar t303 = c3*t296 - Scalar(0.6652948159873368)*t300 - s3*t297;
   // Link 1, inward
-  const Scalar t303 = t118 + t129;
-  const Scalar t304 = Scalar(1.7344677483181639)*t300 + c2*t301 + s2*t302
-      - Scalar(0.14459833795013852)*t303;
-  const Scalar t305 = t122 + t299;
-  const Scalar t306 = t109 - Scalar(31.0896)*t305 - t297;
-  const Scalar t307 = t106 - Scalar(1.4616)*t119 - t297;
+  const Scalar t304 = t129 + t118;
+  const Scalar t305 = s2*t303 + (Scalar(1.7344677483181639)*t301 + c2*t302)
+      - Scalar(0.14459833795013852)*t304;
+  const Scalar t306 = t109 - t122 - (t298 + Scalar(31.0896)*t300);
+  const Scalar t307 = t106 - t119 - t298;
   // Link 5, inward
   const Scalar t308 = s5 - Scalar(5.054)*t94;
   // Link 4, inward
-  const Scalar t309 = s4*t308 - Scalar(31.1832)*t101;
-  const Scalar t310 = c4*t308 - Scalar(1.4616)*t105;
+  const Scalar t309 = Scalar(0.6841817186644773)*s4*t308 - Scalar(21.334975369458128)*t101;
+  const Scalar t310 = c4*t308 - t105;
   // Link 2, inward
-  const Scalar t311 = Scalar(0.6841817186644773)*s3*t309 + t113;
-  const Scalar t312 = Scalar(0.6841817186644773)*c3*t309 - t116;
+  const Scalar t311 = s3*t309 + t113;
+  const Scalar t312 = c3*t309 - t116;
   // Link 1, inward
-  const Scalar t313 = Scalar(11.995073891625616)*t110 + c2*t311 + s2*t312 - t118;
+  const Scalar t313 = Scalar(11.995073891625616)*t110 + s2*t312 + c2*t311 - t118;
   const Scalar t314 = t106 - t310;
-  const Scalar t315 = -Scalar(5.054)*t94 - t308;
+  const Scalar t315 = -(Scalar(5.054)*t94 + t308);
   // Link 4, inward
-  const Scalar t316 = Scalar(31.1832)*t1 + t77;
+  const Scalar t316 = t77 + Scalar(31.1832)*t1;
   const Scalar t317 = s5 - Scalar(1.4616)*t1;
-  const Scalar t318 = t119 - Scalar(0.6841817186644773)*t0;
   // Link 2, inward
-  const Scalar t319 = Scalar(31.0896)*t126 + c3*t317 + s3*t316;
-  const Scalar t320 = Scalar(6.7248)*t121 + c3*t316 - s3*t317;
+  const Scalar t318 = c3*t317 + s3*t316 + Scalar(31.0896)*t126;
+  const Scalar t319 = Scalar(6.7248)*t121 + c3*t316 - s3*t317;
   // Link 1, inward
-  const Scalar t321 = Scalar(1.4616)*t129 + c2*t319 + s2*t320 - Scalar(17.532)*t123;
-  const Scalar t322 = t121 + t122 - Scalar(0.04701250578971746)*t318;
-  const Scalar t323 = t119 - t318;
-  const Scalar t324 = c23*s23;
-  const Scalar t325 = (c23*c23);
-  const Scalar t326 = t324 - Scalar(0.029444357416787054)*t325;
-  const Scalar t327 = (s23*s23);
-  const Scalar t328 = t324 - Scalar(33.962364532019706)*t327;
+  const Scalar t320 = c2*t318 + (s2*t319 - Scalar(17.532)*t123) + Scalar(1.4616)*t129;
   // Link 3, outward
-  const Scalar t329 = Scalar(44.61034917091837)*t26 + t325;
-  const Scalar t330 = Scalar(1.3135230654761905)*t26 + t324;
-  const Scalar t331 = Scalar(0.029444357416787054)*t24 + t22;
-  const Scalar t332 = Scalar(28.066813767395253)*t324 + t327 - t325;
-  const Scalar t333 = Scalar(34.863751568876914)*t331 + t332;
-  const Scalar t334 = t324 - Scalar(0.04687139228815516)*t325;
-  const Scalar t335 = Scalar(1.0030106530801297)*t334 + t22;
+  const Scalar t321 = c23*s23;
+  const Scalar t322 = (c23*c23);
+  const Scalar t323 = t322 - Scalar(33.962364532019706)*t321;
+  const Scalar t324 = (s23*s23);
+  const Scalar t325 = t321 - Scalar(33.962364532019706)*t324;
+  const Scalar t326 = t322 + Scalar(44.61034917091837)*t26;
+  const Scalar t327 = t321 + Scalar(1.3135230654761905)*t26;
+  const Scalar t328 = t322 - t324;
+  const Scalar t329 = t22 + Scalar(0.029444357416787054)*t24;
+  const Scalar t330 = t321 - Scalar(0.03562926694449668)*t328;
+  const Scalar t331 = Scalar(0.805042845487996)*t330 + t329;
+  const Scalar t332 = t321 - Scalar(0.04687139228815516)*t322;
+  const Scalar t333 = t22 + Scalar(1.0030106530801297)*t332;
   // Link 4, outward
-  const Scalar t336 = c4*t26;
-  const Scalar t337 = t336 - Scalar(1.773305954825462)*s4*t335;
-  const Scalar t338 = c23*t4;
-  const Scalar t339 = c23*t3;
-  const Scalar t340 = t3*t4;
-  const Scalar t341 = Scalar(1.0030106530801297)*t327 + t24;
-  const Scalar t342 = t324 - Scalar(21.27093596059113)*t341;
+  const Scalar t334 = c4*t26;
+  const Scalar t335 = t334 - Scalar(1.773305954825462)*s4*t333;
+  const Scalar t336 = Scalar(40)*c23*t4;
+  const Scalar t337 = c23*t3;
+  const Scalar t338 = t4*(Scalar(0.75)*t3);
+  const Scalar t339 = t321 - Scalar(21.334975369458128)*t324;
+  const Scalar t340 = t24 - Scalar(0.04701250578971746)*t339;
   // Link 5, outward
-  const Scalar t343 = s4*t26;
-  const Scalar t344 = -Scalar(11.995073891625616)*t343 - Scalar(21.27093596059113)*c4*t335;
-  const Scalar t345 = c5*t344 - s5*t342;
-  const Scalar t346 = t10*t7;
-  const Scalar t347 = (t7*t7);
-  const Scalar t348 = (t4*t4);
-  const Scalar t349 = t347 + t348;
-  const Scalar t350 = t10*t4;
-  const Scalar t351 = t350 - Scalar(1.092064283044724)*t337;
-  const Scalar t352 = t4*t7;
-  const Scalar t353 = t346 - Scalar(0.24142715559960357)*t345;
+  const Scalar t341 = s4*t26;
+  const Scalar t342 = -(Scalar(11.995073891625616)*t341 + Scalar(21.27093596059113)*c4*t333);
+  const Scalar t343 = Scalar(21.27093596059113)*s5*t340 + c5*t342;
+  const Scalar t344 = t10*t7;
+  const Scalar t345 = (t7*t7);
+  const Scalar t346 = (t4*t4);
+  const Scalar t347 = t346 + t345;
+  const Scalar t348 = t4*t10;
+  const Scalar t349 = Scalar(16.054)*t348 - Scalar(17.532)*t335;
+  const Scalar t350 = t4*t7;
+  const Scalar t351 = Scalar(6.054)*t344 - Scalar(1.4616)*t343;
   // Link 5, inward
-  const Scalar t354 = t350 - Scalar(16.054)*t351;
-  const Scalar t355 = t346 - Scalar(6.054)*t353;
-  const Scalar t356 = c5*t346;
-  const Scalar t357 = s5*t349 + t356;
-  const Scalar t358 = s5*t346;
-  const Scalar t359 = c5*t349 - t358;
+  const Scalar t352 = t348 - t349;
+  const Scalar t353 = t344 - t351;
+  const Scalar t354 = c5*t344;
+  const Scalar t355 = t354 + s5*t347;
+  const Scalar t356 = s5*t344;
+  const Scalar t357 = c5*t347 - t356;
   // Link 4, inward
-  const Scalar t360 = s5*t352;
-  const Scalar t361 = t338 - Scalar(0.25)*t360;
-  const Scalar t362 = Scalar(40)*t361 + c5*t354;
-  const Scalar t363 = Scalar(0.03076923076923077)*t355 + t339;
-  const Scalar t364 = c5*t352;
-  const Scalar t365 = Scalar(0.75)*t340 - t364;
-  const Scalar t366 = Scalar(0.1)*s5*t354 - t365;
-  const Scalar t367 = c4*t357 + s4*t350;
-  const Scalar t368 = c4*t350 - s4*t357;
+  const Scalar t358 = Scalar(10)*s5*t350;
+  const Scalar t359 = t336 - t358;
+  const Scalar t360 = t359 + c5*t352;
+  const Scalar t361 = t337 + Scalar(0.03076923076923077)*t353;
+  const Scalar t362 = c5*t350;
+  const Scalar t363 = t338 - t362;
+  const Scalar t364 = Scalar(0.1)*s5*t352 - t363;
+  const Scalar t365 = s4*t348 + c4*t355;
+  const Scalar t366 = c4*t348 - s4*t355;
   // Link 3, inward
-  const Scalar t369 = -Scalar(0.11349753694581281)*t367 - Scalar(33.962364532019706)*t326;
-  const Scalar t370 = t328 - Scalar(0.11349753694581281)*t359;
-  const Scalar t371 = s4*t363;
-  const Scalar t372 = t329 - Scalar(0.2763605442176871)*t371;
-  const Scalar t373 = Scalar(0.008503401360544218)*c4*t362 + t372
-      - Scalar(0.26516326530612244)*t368;
-  const Scalar t374 = t330 - Scalar(0.012428571428571428)*t368;
-  const Scalar t375 = t374 - Scalar(0.08503401360544217)*t366;
-  const Scalar t376 = c4*t363;
-  const Scalar t377 = -Scalar(0.005477419906997975)*t359 - t333;
-  const Scalar t378 = t367 - Scalar(8.557202676441161)*t377;
-  const Scalar t379 = Scalar(32.5)*t376 + s4*t362 - Scalar(31.1832)*t378;
-  const Scalar t380 = c3*t369 + s3*t370;
-  const Scalar t381 = c3*t370 - s3*t369;
+  const Scalar t367 = t323 - Scalar(0.11349753694581281)*t365;
+  const Scalar t368 = t325 - Scalar(0.11349753694581281)*t357;
+  const Scalar t369 = s4*t361;
+  const Scalar t370 = t326 - Scalar(0.2763605442176871)*t369;
+  const Scalar t371 = c4*t360 - Scalar(31.1832)*t366 + Scalar(117.6)*t370;
+  const Scalar t372 = t327 - Scalar(0.012428571428571428)*t366;
+  const Scalar t373 = t372 - Scalar(0.08503401360544217)*t364;
+  const Scalar t374 = c4*t361;
+  const Scalar t375 = t374 - Scalar(286.24852384615383)*t331;
+  const Scalar t376 = t357 + Scalar(21.334975369458128)*t365;
+  const Scalar t377 = s4*t360 - Scalar(1.4616)*t376 + Scalar(32.5)*t375;
+  const Scalar t378 = s3*t368 + c3*t367;
+  const Scalar t379 = c3*t368 - s3*t367;
   // Link 2, inward
-  const Scalar t382 = Scalar(0.005634437683119224)*t379 - Scalar(1.5434027777777777)*t381 - t20;
-  const Scalar t383 = c2*t380 + s2*t381;
-  const Scalar t384 = -c2*t13;
-  const Scalar t385 = s2*t15;
-  const Scalar t386 = t384 + t385;
-  const Scalar t387 = t386 - Scalar(0.006685390150147935)*t383;
-  const Scalar t388 = t19 - Scalar(0.7444827586206897)*t368;
-  const Scalar t389 = t380 - Scalar(0.7048026919547262)*t388;
-  const Scalar t390 = Scalar(0.5038318452380952)*t389 + c3*t375 - s3*t373;
-  const Scalar t391 = Scalar(1.4188368055555556)*t381 + t17;
-  const Scalar t392 = c3*t373 + s3*t375 - Scalar(0.3551020408163265)*t391;
-  const Scalar t393 = Scalar(196.47665072278912)*t387 + c2*t390 - s2*t392;
+  const Scalar t380 = Scalar(0.005634437683119224)*t377 - (t20 + Scalar(1.5434027777777777)*t379);
+  const Scalar t381 = c2*t378 + s2*t379;
+  const Scalar t382 = c2*t13;
+  const Scalar t383 = s2*t15;
+  const Scalar t384 = t382 + t383;
+  const Scalar t385 = Scalar(196.47665072278912)*t384 - Scalar(1.3135230654761905)*t381;
+  const Scalar t386 = t19 - Scalar(0.2643673469387755)*t366;
+  const Scalar t387 = Scalar(0.5038318452380952)*t378 - t386;
+  const Scalar t388 = c3*t373 + t387 - Scalar(0.008503401360544218)*s3*t371;
+  const Scalar t389 = Scalar(117.6)*t17 + Scalar(59.250625)*t379;
+  const Scalar t390 = Scalar(117.6)*s3*t373 - t389 + c3*t371;
+  const Scalar t391 = c2*t388 + (t385 - Scalar(0.008503401360544218)*s2*t390);
   // Link 4, outward
-  const Scalar t394 = t3 - s4;
-  const Scalar t395 = c4 + t4;
-  const Scalar t396 = c23*c4;
-  const Scalar t397 = c23*s4;
-  const Scalar t398 = Scalar(0.04701250578971746) + t131 - Scalar(1.0030106530801297)*t334;
-  const Scalar t399 = c23*t395 - Scalar(0.1875)*t396;
-  const Scalar t400 = c23*t394;
-  const Scalar t401 = s23 - Scalar(0.1875)*t394*t395;
+  const Scalar t392 = t3 - s4;
+  const Scalar t393 = c4 + t4;
+  const Scalar t394 = c23*c4;
+  const Scalar t395 = c23*s4;
+  const Scalar t396 = Scalar(0.02343569614407758) - Scalar(0.5)*t332
+      + Scalar(0.49849919187254677)*t131;
+  const Scalar t397 = Scalar(2.4915908807773763)*c23*t393 - Scalar(0.4671732901457581)*t394;
+  const Scalar t398 = c23*t392;
+  const Scalar t399 = Scalar(4)*s23 - t393*(Scalar(0.75)*t392);
   // Link 5, outward
-  const Scalar t402 = c5*t394 + t5;
-  const Scalar t403 = t8 - s5*t394;
-  const Scalar t404 = c5*t396 - s23*s5;
-  const Scalar t405 = Scalar(0.9969983837450935)*t132 + Scalar(1) + t327
-      - Scalar(0.04687139228815516)*t324;
-  const Scalar t406 = Scalar(0.04687139228815516)*t4 + t397;
-  const Scalar t407 = Scalar(0.49849919187254677)*c4*t398 + t406
-      - Scalar(0.10782729161856384)*s4*t133;
-  const Scalar t408 = t402*t403;
-  const Scalar t409 = t397 - t408;
-  const Scalar t410 = (t395*t395) + (t402*t402);
-  const Scalar t411 = t395*t403;
-  const Scalar t412 = t404 + t411;
-  const Scalar t413 = Scalar(0.04687139228815516)*t3 + t396;
-  const Scalar t414 = Scalar(0.5)*s5*t405 + c5*t407;
+  const Scalar t400 = t5 + c5*t392;
+  const Scalar t401 = t8 - s5*t392;
+  const Scalar t402 = c5*t394 - s23*s5;
+  const Scalar t403 = Scalar(21.334975369458128) - t339 + Scalar(21.27093596059113)*t132;
+  const Scalar t404 = t395 + Scalar(0.04687139228815516)*t4;
+  const Scalar t405 = t404 - s4*t133 + c4*t396;
+  const Scalar t406 = t400*t401;
+  const Scalar t407 = t395 - t406;
+  const Scalar t408 = (t393*t393) + (t400*t400);
+  const Scalar t409 = t393*t401;
+  const Scalar t410 = t402 + t409;
+  const Scalar t411 = t394 + Scalar(0.04687139228815516)*t3;
+  const Scalar t412 = t411 - c4*t133 - s4*t396;
+  const Scalar t413 = Scalar(0.02343569614407758)*s5*t403 + c5*t405;
   // Link 6, outward
-  const Scalar t415 = c5*s23 + s5*t396;
+  const Scalar t414 = c5*s23 + s5*t394;
   // Link 5, inward
-  const Scalar t416 = Scalar(2.4866204162537167)*t411 + t404;
-  const Scalar t417 = Scalar(0.3771022798056559)*t416 + Scalar(3.884788837672854)*t413
-      - Scalar(0.4188862588762925)*c4*t133 - Scalar(1.936564096175408)*s4*t398;
-  const Scalar t418 = Scalar(0.1)*t415 + t395*t402;
-  const Scalar t419 = t397 - Scalar(0.3148125077862215)*t408;
-  const Scalar t420 = Scalar(16.054)*t419 + Scalar(62.3664)*t414;
-  const Scalar t421 = c5*t409 - s5*t410;
-  const Scalar t422 = c5*t410 + s5*t409;
+  const Scalar t415 = Scalar(0.3771022798056559)*t402 + Scalar(0.9377102279805656)*t409;
+  const Scalar t416 = t415 + Scalar(3.884788837672854)*t412;
+  const Scalar t417 = Scalar(0.1)*t414 + t393*t400;
+  const Scalar t418 = t395 - Scalar(0.3148125077862215)*t406;
+  const Scalar t419 = t418 + Scalar(3.884788837672854)*t413;
+  const Scalar t420 = c5*t407 - s5*t408;
+  const Scalar t421 = c5*t408 + s5*t407;
   // Link 4, inward
-  const Scalar t423 = s5*t418;
-  const Scalar t424 = t399 - Scalar(0.25)*t423;
-  const Scalar t425 = c5*t417 - Scalar(2.4915908807773763)*t424;
-  const Scalar t426 = Scalar(0.03076923076923077)*t420 + t400;
-  const Scalar t427 = c5*t418;
-  const Scalar t428 = Scalar(4)*t401 + t427;
-  const Scalar t429 = t428 - Scalar(1.6054)*s5*t417;
-  const Scalar t430 = c4*t421 - s4*t412;
-  const Scalar t431 = c4*t412 + s4*t421;
+  const Scalar t422 = Scalar(0.6228977201943441)*s5*t417;
+  const Scalar t423 = t397 - t422;
+  const Scalar t424 = c5*t416 - t423;
+  const Scalar t425 = t398 + Scalar(0.49396923076923077)*t419;
+  const Scalar t426 = c5*t417;
+  const Scalar t427 = t399 + t426;
+  const Scalar t428 = t427 - Scalar(1.6054)*s5*t416;
+  const Scalar t429 = c4*t420 - s4*t410;
+  const Scalar t430 = c4*t410 + s4*t420;
   // Link 3, inward
-  const Scalar t432 = Scalar(0.003341862043757506)*t430 + Scalar(0.029444357416787054) - t326;
-  const Scalar t433 = Scalar(0.11349753694581281)*t422 + Scalar(33.962364532019706) - t328;
-  const Scalar t434 = Scalar(0.001670931021878753)*t431 + Scalar(0.029444357416787054)*s23 + c23;
-  const Scalar t435 = Scalar(0.03484244220149716)*s23 + c23;
-  const Scalar t436 = Scalar(491.19419511147026)*t435 + t431;
-  const Scalar t437 = t325 - Scalar(0.26516326530612244)*t436;
-  const Scalar t438 = Scalar(0.13651360544217686)*c4*t425 + Scalar(0.2763605442176871)*s4*t426
-      + Scalar(1) - Scalar(17.111320790816325)*t133 - t437;
-  const Scalar t439 = Scalar(0.6338150294297488)*s23 + c23;
-  const Scalar t440 = Scalar(365.1354166666667)*t439 + t431;
-  const Scalar t441 = Scalar(6.841817186644773)*t429 + t440 - Scalar(40.53819444444444)*t133
-      - Scalar(80.45977011494253)*t324;
-  const Scalar t442 = t422 - Scalar(21.334975369458128)*t430;
-  const Scalar t443 = Scalar(0.1217953933890491)*c4*t426 + Scalar(34.863751568876914)*t131
-      - Scalar(0.005477419906997975)*t442 - Scalar(0.06016317678362444)*s4*t425
-      - Scalar(1.0265407620840823)*t132 - t332;
-  const Scalar t444 = Scalar(33.962364532019706)*c3*t432 - s3*t433;
-  const Scalar t445 = Scalar(0.029444357416787054)*c3*t433 + s3*t432;
-  // Link 2, inward
-  const Scalar t446 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t445 - t15;
-  const Scalar t447 = Scalar(1) - Scalar(0.006685390150147935)*t444 - t13;
-  const Scalar t448 = c2*t447 - s2*t446;
-  const Scalar t449 = Scalar(0.0031844638521629355)*t444 + t434;
-  const Scalar t450 = Scalar(0.012259682804486992)*c2 + Scalar(1) + Scalar(2.892553626037906)*s2
-      + Scalar(5.048104684200526e-05)*c3*t441 - Scalar(0.001442315624057293)*t18
-      - Scalar(0.004061693424069389)*s3*t438 - Scalar(0.642623244490706)*t449;
-  const Scalar t451 = Scalar(242.85714285714286)*s2 + Scalar(2501.5873015873017)*c2
-      + Scalar(463.39285714285717) + Scalar(80.45977011494253)*c3*t438 + s3*t441
-      - Scalar(1376.7729371921182)*t445 - Scalar(28.571428571428573)*t16;
+  const Scalar t431 = Scalar(1) + t323 + Scalar(0.11349753694581281)*t429;
+  const Scalar t432 = Scalar(299.234375) - Scalar(8.81076388888889)*t325 + t421;
+  const Scalar t433 = c23 + Scalar(0.029444357416787054)*s23 + Scalar(0.001670931021878753)*t430;
+  const Scalar t434 = c23 + Scalar(0.03484244220149716)*s23;
+  const Scalar t435 = Scalar(491.19419511147026)*t434 + t430;
+  const Scalar t436 = Scalar(0.0006948082886184033)*c4*t424
+      + (Scalar(0.005089663307681838) - Scalar(0.005089663307681838)*t322 - Scalar(0.8076884828293084)*t133 + Scalar(0.0013495917419736759)*t435)
+      + Scalar(0.001406582121595746)*s4*t425;
+  const Scalar t437 = c23 + Scalar(0.6338150294297488)*s23;
+  const Scalar t438 = t437 + Scalar(0.0027387099534989874)*t430;
+  const Scalar t439 = Scalar(0.023097460133040055)*t438
+      + (Scalar(0.00043279449895253724)*t428 - (Scalar(0.005089663307681838)*t321 + Scalar(0.02378186836984863)*t133));
+  const Scalar t440 = Scalar(1.4616)*t421 - Scalar(31.1832)*t429;
+  const Scalar t441 = Scalar(9303.077025)*t131 - (Scalar(273.923125)*t132 + Scalar(7489.3756)*t330)
+      - t440 - Scalar(16.054)*s4*t424 + Scalar(32.5)*c4*t425;
+  const Scalar t442 = Scalar(0.006685390150147935)*c3*t431 - Scalar(0.0007587753155635882)*s3*t432;
+  const Scalar t443 = Scalar(0.17517241379310344)*c3*t432 + Scalar(1.5434027777777777)*s3*t431;
+  const Scalar t444 = t433 + Scalar(0.47633178926625086)*t442;
   // Link 1, inward
-  const Scalar t452 = Scalar(0.004061693424069389)*t393 + c2*t450 - Scalar(0.20197207977606937)*t76
-      - Scalar(0.7980279202239307)*t448 - Scalar(5.048104684200526e-05)*s2*t451;
-  const Scalar t453 = Scalar(0.005634437683119224)*t67 + Scalar(1.5034987745098038)*t443
-      + Scalar(52.41760775862069)*t445 - t20 - t382;
-  const Scalar t454 = Scalar(266.8409625)*t443 + t64 - t379;
-  const Scalar t455 = t429 + t53 - t366;
-  const Scalar t456 = t420 + t44 - t355;
+  const Scalar t445 = s3*t436
+      + (Scalar(0.0018073498276257956)*t18 + (t13 - (Scalar(3.624627099796509)*s2 + (Scalar(0.2530889893168086) + Scalar(0.015362473534819262)*c2))) - t442 - c3*t439 + Scalar(0.8052641119503471)*t444);
+  const Scalar t446 = Scalar(0.2530889893168086)*t16
+      - (Scalar(0.1582435182410141)*c2 + (Scalar(0.0018073498276257956) + Scalar(0.015362473534819262)*s2) + t15)
+      - Scalar(0.0026701103260495266)*t443 - s3*t439 - c3*t436;
+  const Scalar t447 = c2*t445 - s2*t446;
+  const Scalar t448 = Scalar(0.002352)*t391 - (Scalar(0.116955733)*t76 + Scalar(0.4621130825)*t447);
+  const Scalar t449 = t443 + (Scalar(0.005634437683119224)*t67 - t20)
+      + Scalar(0.005634437683119224)*t441 - t380;
+  const Scalar t450 = t64 + t441 - t377;
+  const Scalar t451 = t428 + (t53 - t364);
+  const Scalar t452 = Scalar(16.054)*t419 + (t44 - t353);
   // Link 4, outward
-  const Scalar t457 = Scalar(0.04701250578971746) - t335;
+  const Scalar t453 = Scalar(0.02343569614407758) - Scalar(0.49849919187254677)*t333;
   // Link 5, outward
-  const Scalar t458 = Scalar(21.334975369458128) - t342;
-  const Scalar t459 = Scalar(0.49849919187254677)*c4*t457 + t406 - Scalar(0.2811129069498961)*t343;
-  const Scalar t460 = Scalar(0.02343569614407758)*s5*t458 + c5*t459;
+  const Scalar t454 = Scalar(1.0030106530801297) + t340;
+  const Scalar t455 = t404 - Scalar(0.2811129069498961)*t341 + c4*t453;
+  const Scalar t456 = t411 - Scalar(0.2811129069498961)*t334 - s4*t453;
+  const Scalar t457 = Scalar(0.49849919187254677)*s5*t454 + c5*t455;
   // Link 5, inward
-  const Scalar t461 = Scalar(0.3771022798056559)*t416 + Scalar(3.884788837672854)*t413
-      - Scalar(1.092064283044724)*t336 - Scalar(1.936564096175408)*s4*t457;
-  const Scalar t462 = Scalar(16.054)*t419 + Scalar(62.3664)*t460;
+  const Scalar t458 = t415 + Scalar(3.884788837672854)*t456;
+  const Scalar t459 = t418 + Scalar(3.884788837672854)*t457;
   // Link 4, inward
-  const Scalar t463 = c5*t461 - Scalar(2.4915908807773763)*t424;
-  const Scalar t464 = Scalar(0.03076923076923077)*t462 + t400;
-  const Scalar t465 = t428 - Scalar(1.6054)*s5*t461;
+  const Scalar t460 = c5*t458 - t423;
+  const Scalar t461 = t398 + Scalar(0.49396923076923077)*t459;
+  const Scalar t462 = t427 - Scalar(1.6054)*s5*t458;
   // Link 3, inward
-  const Scalar t466 = Scalar(0.03008158839181222)*c4*t463 + Scalar(0.06089769669452455)*s4*t464
-      + Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t437
-      - Scalar(9.830156909473747)*t26;
-  const Scalar t467 = Scalar(0.0027387099534989874)*t440 + Scalar(0.018737752829084478)*t465
-      - Scalar(0.22035597327003345)*t330;
-  const Scalar t468 = Scalar(22.23590585659551)*c4*t464 - Scalar(10.983853311439518)*s4*t463
-      - Scalar(182.56770833333334)*t333 - t442;
+  const Scalar t463 = Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t326
+      + Scalar(0.05843030940199071)*t435 + Scalar(0.03008158839181222)*c4*t460
+      + Scalar(0.06089769669452455)*s4*t461;
+  const Scalar t464 = t438 - Scalar(0.22035597327003345)*t327 + Scalar(0.018737752829084478)*t462;
+  const Scalar t465 = Scalar(32.5)*c4*t461
+      - (Scalar(9303.077025)*t331 + t440 + Scalar(16.054)*s4*t460);
   // Link 2, inward
-  const Scalar t469 = Scalar(0.22705165731809812)*s2*t445 + t386
-      - Scalar(0.006685390150147935)*c2*t444;
-  const Scalar t470 = Scalar(0.07824885581425678)*t19 + c3*t467 - Scalar(34.863751568876914)*t449
-      - s3*t466;
-  const Scalar t471 = Scalar(0.07824885581425678)*t17 + c3*t466 + s3*t467
-      - Scalar(3.7705817467960903)*t445;
+  const Scalar t466 = t384 + Scalar(0.004331591368374815)*s2*t443 - c2*t442;
+  const Scalar t467 = Scalar(0.22035597327003345)*t19 + c3*t464 - Scalar(34.863751568876914)*t444
+      - s3*t463;
+  const Scalar t468 = Scalar(0.22035597327003345)*t17 - Scalar(0.07193349540405101)*t443 + s3*t464
+      + c3*t463;
   // Link 1, inward
-  const Scalar t472 = Scalar(0.22035597327003345)*t393 + c2*t470 - Scalar(0.0027387099534989874)*t93
-      - Scalar(43.29480359485662)*t469 - s2*t471;
-  const Scalar t473 = t90 - t445;
-  const Scalar t474 = -t20 - t382;
-  const Scalar t475 = Scalar(0.00823529411764706)*t468 + t474 - Scalar(52.41760775862069)*t473;
-  const Scalar t476 = Scalar(1.4616)*t468 + t87 - t379;
-  const Scalar t477 = t465 + t84 - t366;
-  const Scalar t478 = t462 + t82 - t355;
+  const Scalar t469 = c2*t467 - (Scalar(0.0027387099534989874)*t93 + Scalar(43.29480359485662)*t466)
+      - s2*t468 + Scalar(0.22035597327003345)*t391;
+  const Scalar t470 = -(t20 + t380);
+  const Scalar t471 = t443 - Scalar(52.41760775862069)*t90 + Scalar(0.005634437683119224)*t465
+      + t470;
+  const Scalar t472 = t87 + t465 - t377;
+  const Scalar t473 = t462 + (t84 - t364);
+  const Scalar t474 = t82 - t353 + Scalar(16.054)*t459;
   // Link 4, outward
-  const Scalar t479 = Scalar(1) + c23;
+  const Scalar t475 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t480 = s5*t479 + t6;
-  const Scalar t481 = c5*t479 - t9;
-  const Scalar t482 = c5*t4;
-  const Scalar t483 = t480*t481;
-  const Scalar t484 = t3 - t483;
-  const Scalar t485 = (t480*t480) + t348;
-  const Scalar t486 = t4*t481;
-  const Scalar t487 = t486 - t482;
+  const Scalar t476 = s5*t475 + t6;
+  const Scalar t477 = c5*t475 - t9;
+  const Scalar t478 = c5*t4;
+  const Scalar t479 = t476*t477;
+  const Scalar t480 = t3 - t479;
+  const Scalar t481 = t346 + (t476*t476);
+  const Scalar t482 = t4*t477;
+  const Scalar t483 = t482 - t478;
   // Link 6, outward
-  const Scalar t488 = s5*t4;
+  const Scalar t484 = Scalar(2e-05)*s5*t4;
   // Link 5, inward
-  const Scalar t489 = t486 - Scalar(0.40215225189318454)*t482 - Scalar(1.1646074133120765)*t337;
-  const Scalar t490 = t4*t480 - Scalar(0.1)*t488;
-  const Scalar t491 = Scalar(0.09104273078360534)*t345 + t3 - Scalar(0.3148125077862215)*t483;
-  const Scalar t492 = c5*t484 - s5*t485;
-  const Scalar t493 = c5*t485 + s5*t484;
+  const Scalar t485 = t482 - Scalar(0.40215225189318454)*t478 - Scalar(1.1646074133120765)*t335;
+  const Scalar t486 = t4*t476 - Scalar(5000)*t484;
+  const Scalar t487 = t3 - Scalar(0.3148125077862215)*t479 + Scalar(0.09104273078360534)*t343;
+  const Scalar t488 = c5*t480 - s5*t481;
+  const Scalar t489 = c5*t481 + s5*t480;
   // Link 4, inward
-  const Scalar t494 = Scalar(0.6642752756742394)*s5*t490 + c5*t489 - Scalar(0.49820645675567954)*t4
-      - Scalar(2.6571011026969575)*t4*t479;
-  const Scalar t495 = Scalar(0.49396923076923077)*t491 + t3*t479;
-  const Scalar t496 = c5*t490 - Scalar(0.75)*t340 - Scalar(1.5054)*s5*t489;
-  const Scalar t497 = c4*t492 - s4*t487;
-  const Scalar t498 = c4*t487 + s4*t492;
+  const Scalar t490 = Scalar(0.6642752756742394)*s5*t486
+      - (Scalar(0.49820645675567954)*t4 + t475*(Scalar(2.6571011026969575)*t4)) + c5*t485;
+  const Scalar t491 = t3*t475 + Scalar(0.49396923076923077)*t487;
+  const Scalar t492 = c5*t486 - t338 - Scalar(1.5054)*s5*t485;
+  const Scalar t493 = c4*t488 - s4*t483;
+  const Scalar t494 = c4*t483 + s4*t488;
   // Link 3, inward
-  const Scalar t499 = Scalar(0.11349753694581281)*t497 - Scalar(33.962364532019706)*t326;
-  const Scalar t500 = t328 - Scalar(0.11349753694581281)*t493;
-  const Scalar t501 = Scalar(0.12801020408163266)*c4*t494 + Scalar(0.26516326530612244)*t498
-      + Scalar(0.2763605442176871)*s4*t495 - t329;
-  const Scalar t502 = t330 - Scalar(0.012428571428571428)*t498 - Scalar(0.08503401360544217)*t496;
-  const Scalar t503 = Scalar(0.9594830769230769)*t497 + c4*t495 - Scalar(0.04497230769230769)*t493
-      - Scalar(0.4632)*s4*t494 - Scalar(8.210491153846155)*t333;
-  const Scalar t504 = c3*t499 + s3*t500;
-  const Scalar t505 = c3*t500 - s3*t499;
+  const Scalar t495 = t323 + Scalar(0.11349753694581281)*t493;
+  const Scalar t496 = t325 - Scalar(0.11349753694581281)*t489;
+  const Scalar t497 = Scalar(0.26516326530612244)*t494 - t326 + Scalar(0.12801020408163266)*c4*t490
+      + Scalar(0.2763605442176871)*s4*t491;
+  const Scalar t498 = t327 - Scalar(0.012428571428571428)*t494 - Scalar(0.08503401360544217)*t492;
+  const Scalar t499 = Scalar(0.9594830769230769)*t493
+      - (Scalar(286.24852384615383)*t331 + Scalar(0.04497230769230769)*t489)
+      - Scalar(0.4632)*s4*t490 + c4*t491;
+  const Scalar t500 = s3*t496 + c3*t495;
+  const Scalar t501 = c3*t496 - s3*t495;
   // Link 2, inward
-  const Scalar t506 = c2*t504 + s2*t505;
-  const Scalar t507 = t386 - Scalar(0.006685390150147935)*t506;
-  const Scalar t508 = Scalar(0.2643673469387755)*t498 + Scalar(0.5038318452380952)*t504 + c3*t502
-      + s3*t501 - Scalar(0.3551020408163265)*t19;
-  const Scalar t509 = Scalar(0.3551020408163265)*t17 + Scalar(0.5038318452380952)*t505 + c3*t501
-      - s3*t502;
+  const Scalar t502 = c2*t500 + s2*t501;
+  const Scalar t503 = t384 - Scalar(0.006685390150147935)*t502;
+  const Scalar t504 = c3*t498
+      + (Scalar(0.2643673469387755)*t494 - t19 + Scalar(0.5038318452380952)*t500) + s3*t497;
+  const Scalar t505 = c3*t497 + (t17 + Scalar(0.5038318452380952)*t501 - s3*t498);
   // Link 1, inward
-  const Scalar t510 = Scalar(196.47665072278912)*t507 + c2*t508 + s2*t509
-      - Scalar(0.012428571428571428)*t118 - t393;
-  const Scalar t511 = Scalar(0.18311922470137482)*t503 + t474 - Scalar(0.005634437683119224)*t109
-      - Scalar(1.5434027777777777)*t505;
-  const Scalar t512 = t106 + t379 - Scalar(32.5)*t503;
-  const Scalar t513 = t366 - t496;
-  const Scalar t514 = t355 - Scalar(16.054)*t491 - Scalar(5.054)*t94;
+  const Scalar t506 = Scalar(196.47665072278912)*t503 - Scalar(0.012428571428571428)*t118
+      + (c2*t504 + s2*t505) - t391;
+  const Scalar t507 = Scalar(0.18311922470137482)*t499
+      - (Scalar(0.005634437683119224)*t109 + Scalar(1.5434027777777777)*t501) + t470;
+  const Scalar t508 = t106 - Scalar(32.5)*t499 + t377;
+  const Scalar t509 = t364 - t492;
+  const Scalar t510 = t353 - (Scalar(5.054)*t94 + Scalar(16.054)*t487);
   // Link 5, outward
-  const Scalar t515 = Scalar(1) + t4;
-  const Scalar t516 = (t515*t515) + t347;
-  const Scalar t517 = t10*t515;
-  const Scalar t518 = t10 + t517;
+  const Scalar t511 = Scalar(1) + t4;
+  const Scalar t512 = (t511*t511) + t345;
+  const Scalar t513 = t511*t10;
+  const Scalar t514 = t10 + t513;
   // Link 5, inward
-  const Scalar t519 = Scalar(2.4866204162537167)*t517 + t10 - Scalar(2.89593657086224)*t337;
-  const Scalar t520 = Scalar(10)*t515*t7 + t7;
-  const Scalar t521 = s5*t516 + t356;
-  const Scalar t522 = c5*t516 - t358;
+  const Scalar t515 = t10 + Scalar(2.4866204162537167)*t513 - Scalar(2.89593657086224)*t335;
+  const Scalar t516 = Scalar(0.1)*t7 + t511*t7;
+  const Scalar t517 = t354 + s5*t512;
+  const Scalar t518 = c5*t512 - t356;
   // Link 4, inward
-  const Scalar t523 = Scalar(0.16518004625041294)*s5*t520 + c5*t519
-      - Scalar(6.607201850016518)*t338;
-  const Scalar t524 = c5*t520 - Scalar(6.054)*s5*t519 - Scalar(7.5)*t340;
-  const Scalar t525 = c4*t521 + s4*t518;
-  const Scalar t526 = c4*t518 - s4*t521;
+  const Scalar t519 = Scalar(1.6518004625041296)*s5*t516 - Scalar(0.16518004625041294)*t336
+      + c5*t515;
+  const Scalar t520 = c5*t516 - t338 - Scalar(0.6054)*s5*t515;
+  const Scalar t521 = s4*t514 + c4*t517;
+  const Scalar t522 = c4*t514 - s4*t517;
   // Link 3, inward
-  const Scalar t527 = -Scalar(0.11349753694581281)*t525 - Scalar(33.962364532019706)*t326;
-  const Scalar t528 = t328 - Scalar(0.11349753694581281)*t522;
-  const Scalar t529 = Scalar(0.051479591836734694)*c4*t523 + Scalar(0.26516326530612244)*t526
-      - t372;
-  const Scalar t530 = t330 - Scalar(0.008503401360544218)*t524 - Scalar(0.012428571428571428)*t526;
-  const Scalar t531 = Scalar(22.23590585659551)*t376 - Scalar(182.56770833333334)*t333
-      - Scalar(21.334975369458128)*t525 - Scalar(4.142036124794745)*s4*t523 - t522;
-  const Scalar t532 = c3*t527 + s3*t528;
-  const Scalar t533 = c3*t528 - s3*t527;
+  const Scalar t523 = t323 - Scalar(0.11349753694581281)*t521;
+  const Scalar t524 = t325 - Scalar(0.11349753694581281)*t518;
+  const Scalar t525 = Scalar(0.26516326530612244)*t522 + Scalar(0.051479591836734694)*c4*t519
+      - t370;
+  const Scalar t526 = t327 - Scalar(0.012428571428571428)*t522 - Scalar(0.08503401360544217)*t520;
+  const Scalar t527 = t375
+      - (Scalar(0.04497230769230769)*t518 + Scalar(0.9594830769230769)*t521 + Scalar(0.1862769230769231)*s4*t519);
+  const Scalar t528 = s3*t524 + c3*t523;
+  const Scalar t529 = c3*t524 - s3*t523;
   // Link 2, inward
-  const Scalar t534 = c2*t532 + s2*t533;
-  const Scalar t535 = t386 - Scalar(0.006685390150147935)*t534;
-  const Scalar t536 = Scalar(0.2643673469387755)*t526 + Scalar(0.5038318452380952)*t532 + c3*t530
-      + s3*t529 - Scalar(0.3551020408163265)*t19;
-  const Scalar t537 = Scalar(0.3551020408163265)*t17 + Scalar(0.5038318452380952)*t533 + c3*t529
-      - s3*t530;
+  const Scalar t530 = c2*t528 + s2*t529;
+  const Scalar t531 = t384 - Scalar(0.006685390150147935)*t530;
+  const Scalar t532 = c3*t526
+      + (Scalar(0.2643673469387755)*t522 - t19 + Scalar(0.5038318452380952)*t528) + s3*t525;
+  const Scalar t533 = t17 + Scalar(0.5038318452380952)*t529 - s3*t526 + c3*t525;
   // Link 1, inward
-  const Scalar t538 = Scalar(196.47665072278912)*t535 + c2*t536 + s2*t537
-      - Scalar(0.012428571428571428)*t129 - t393;
-  const Scalar t539 = Scalar(0.00823529411764706)*t531 + Scalar(0.17517241379310344)*t122 + t474
-      - Scalar(1.5434027777777777)*t533;
-  const Scalar t540 = t119 + t531 - Scalar(0.6841817186644773)*t379;
-  const Scalar t541 = t366 - Scalar(0.1)*t524;
+  const Scalar t534 = s2*t533
+      + (Scalar(196.47665072278912)*t531 - Scalar(0.012428571428571428)*t129 + c2*t532) - t391;
+  const Scalar t535 = Scalar(0.005634437683119224)*t122 - Scalar(1.5434027777777777)*t529
+      + Scalar(0.18311922470137482)*t527 + t470;
+  const Scalar t536 = t119 - t377;
+  const Scalar t537 = Scalar(0.00065)*t527 + Scalar(2e-05)*t536;
+  const Scalar t538 = t364 - t520;
   // Link 6, outward
-  const Scalar t542 = Scalar(1) + t10;
+  const Scalar t539 = Scalar(1) + t10;
   // Link 5, inward
-  const Scalar t543 = t4*t542 - Scalar(16.054)*t351;
-  const Scalar t544 = t542*t7 - Scalar(6.054)*t353;
+  const Scalar t540 = t4*t539 - t349;
+  const Scalar t541 = t7*t539 - t351;
   // Link 4, inward
-  const Scalar t545 = Scalar(40)*t361 + c5*t543;
-  const Scalar t546 = Scalar(0.03076923076923077)*t544 + t339;
-  const Scalar t547 = Scalar(0.1)*s5*t543 - t365;
+  const Scalar t542 = t359 + c5*t540;
+  const Scalar t543 = t337 + Scalar(0.03076923076923077)*t541;
+  const Scalar t544 = Scalar(0.1)*s5*t540 - t363;
   // Link 3, inward
-  const Scalar t548 = Scalar(0.008503401360544218)*c4*t545 + t329 - Scalar(0.26516326530612244)*t368
-      - Scalar(0.2763605442176871)*s4*t546;
-  const Scalar t549 = t374 - Scalar(0.08503401360544217)*t547;
+  const Scalar t545 = Scalar(117.6)*t326 - Scalar(31.1832)*t366 + c4*t542 - Scalar(32.5)*s4*t543;
+  const Scalar t546 = t372 - Scalar(0.08503401360544217)*t544;
+  const Scalar t547 = Scalar(0.03076923076923077)*s4*t542
+      - (Scalar(286.24852384615383)*t331 + Scalar(0.04497230769230769)*t376) + c4*t543;
   // Link 2, inward
-  const Scalar t550 = Scalar(0.5038318452380952)*t389 + c3*t549 - s3*t548;
-  const Scalar t551 = c3*t548 + s3*t549 - Scalar(0.3551020408163265)*t391;
+  const Scalar t548 = c3*t546 + t387 - Scalar(0.008503401360544218)*s3*t545;
+  const Scalar t549 = Scalar(117.6)*s3*t546 - t389 + c3*t545;
   // Link 1, inward
-  const Scalar t552 = Scalar(196.47665072278912)*t387 + c2*t550 - s2*t551 - t393;
-  const Scalar t553 = Scalar(31.1832)*t378 + t379 - Scalar(32.5)*c4*t546 - s4*t545;
-  const Scalar t554 = t366 - t547;
-  const Scalar t555 = t355 - t544;
-  const Scalar t556 = qd[0]*t415 - qd[3]*t2 - qd[4]*t0;
-  const Scalar t557 = qd[4]*s5;
-  const Scalar t558 = qd[1] + qd[2];
-  const Scalar t559 = qd[3]*t510 + qd[4]*t538 + qd[5]*t552;
-  const Scalar t560 = qd[2]*t147 + qd[3]*t190 + qd[5]*t244;
-  const Scalar t561 = qd[3]*t258 + qd[4]*t271 + qd[5]*t284;
-  const Scalar t562 = qd[2]*t258 - qd[5]*t313;
-  const Scalar t563 = qd[1]*t227 + qd[5]*t321;
-  const Scalar t564 = qd[2]*t284 - qd[3]*t313;
-  const Scalar t565 = qd[1]*t453 + qd[2]*t475 + qd[3]*t511 + qd[4]*t539
-      - Scalar(0.005634437683119224)*qd[5]*t553;
-  const Scalar t566 = qd[3]*t192 + qd[4]*t229;
-  const Scalar t567 = qd[3]*t259 + qd[4]*t272 - qd[5]*t285;
-  const Scalar t568 = qd[1]*t192 - qd[4]*t306 - qd[5]*t314;
-  const Scalar t569 = qd[1]*t229 - qd[3]*t306;
-  const Scalar t570 = Scalar(0.00010749131683127175)*qd[1]*t245 + qd[2]*t285;
-  const Scalar t571 = qd[1]*t454 + qd[2]*t476 - qd[3]*t512;
-  const Scalar t572 = qd[0]*t454 + qd[2]*t149 + qd[3]*t193 + qd[4]*t230 + qd[5]*t245;
-  const Scalar t573 = qd[0]*t476 + qd[1]*t149 + qd[3]*t260 + qd[4]*t273 + qd[5]*t286;
-  const Scalar t574 = qd[0]*t512 + qd[4]*t307 + qd[5]*t314 - qd[1]*t193 - qd[2]*t260;
-  const Scalar t575 = qd[1]*t230 + qd[2]*t273 - qd[3]*t307;
-  const Scalar t576 = qd[0]*t540 + qd[5]*t323;
-  const Scalar t577 = qd[1]*t245 + qd[2]*t286 - qd[3]*t314;
-  const Scalar t578 = qd[1]*t455 + qd[2]*t477 - qd[3]*t513 - qd[4]*t541 - qd[5]*t554;
-  const Scalar t579 = qd[0]*t455 + qd[2]*t150 + qd[3]*t194 + qd[4]*t231 + qd[5]*t246;
-  const Scalar t580 = qd[0]*t477 + qd[1]*t150 + qd[3]*t261 + qd[4]*t274 + qd[5]*t287;
-  const Scalar t581 = qd[0]*t513 - qd[1]*t194 - qd[2]*t261;
-  const Scalar t582 = qd[0]*t541 - qd[1]*t231 - qd[2]*t274;
-  const Scalar t583 = qd[0]*t554 - qd[1]*t246 - qd[2]*t287;
-  const Scalar t584 = qd[1]*t456 + qd[2]*t478 - qd[3]*t514 - qd[5]*t555;
-  const Scalar t585 = qd[0]*t456 + qd[2]*t151 + qd[3]*t195 + qd[5]*t247;
-  const Scalar t586 = qd[0]*t478 + qd[1]*t151 + qd[3]*t262 + qd[5]*t288;
-  const Scalar t587 = qd[0]*t514 + qd[5]*t315 - qd[1]*t195 - qd[2]*t262;
-  const Scalar t588 = qd[0]*t555 + qd[3]*t315 - qd[1]*t247 - qd[2]*t288;
-  const Scalar t589 = qd[3]*t488 - qd[4]*t7 - t415*t558;
-  const Scalar t590 = qd[0]*t488 + t2*t558 - t557;
-  const Scalar t591 = qd[0]*t7 + qd[3]*s5 - t0*t558;
-  C[0] = Scalar(0.002352)*t559 + Scalar(0.004704)*qd[0]*t393 - Scalar(0.0106736385)*qd[2]*t472
-      - Scalar(0.5790688155)*qd[1]*t452;
-  C[1] = -Scalar(0.116955733)*t560 - Scalar(0.233911466)*qd[1]*t76 - Scalar(0.5790688155)*qd[0]*t452
-      - Scalar(2e-05)*qd[4]*t227;
-  C[2] = -Scalar(0.0106736385)*qd[0]*t472 - Scalar(0.116955733)*qd[1]*t147 - Scalar(2.9232e-05)*t561
-      - Scalar(5.8464e-05)*qd[2]*t93;
-  C[3] = Scalar(0.00020216)*qd[4]*t304 + Scalar(0.002352)*qd[0]*t510 + Scalar(5.8464e-05)*qd[3]*t118
-      - Scalar(0.116955733)*qd[1]*t190 - Scalar(2.9232e-05)*t562;
-  C[4] = Scalar(0.00020216)*qd[3]*t304 + Scalar(0.002352)*qd[0]*t538 + Scalar(5.8464e-05)*qd[4]*t129
-      - Scalar(2.9232e-05)*qd[2]*t271 - Scalar(2e-05)*t563;
-  C[5] = Scalar(0.002352)*qd[0]*t552 - Scalar(0.116955733)*qd[1]*t244 - Scalar(2.9232e-05)*t564
-      - Scalar(2e-05)*qd[4]*t321;
-  C[6] = Scalar(0.0035496)*t565 + Scalar(0.0070992)*qd[0]*t382;
-  C[7] = Scalar(0.0035496)*qd[0]*t453 + Scalar(0.744246162)*qd[2]*t148 + Scalar(2e-05)*qd[5]*t245
-      + Scalar(2e-05)*t566 - Scalar(4e-05)*qd[1]*t67;
-  C[8] = Scalar(0.0035496)*qd[0]*t475 + Scalar(0.372123081)*qd[2]*t90
-      + Scalar(0.744246162)*qd[1]*t148 - Scalar(0.1860615405)*t567;
-  C[9] = Scalar(0.0035496)*qd[0]*t511 + Scalar(2e-05)*t568 + Scalar(4e-05)*qd[3]*t109
-      - Scalar(0.1860615405)*qd[2]*t259;
-  C[10] = Scalar(0.000621792)*qd[5]*t322 + Scalar(0.0035496)*qd[0]*t539 + Scalar(2e-05)*t569
-      - Scalar(0.001243584)*qd[4]*t122 - Scalar(0.1860615405)*qd[2]*t272;
-  C[11] = Scalar(0.000621792)*qd[4]*t322 + Scalar(0.1860615405)*t570 - Scalar(2e-05)*qd[0]*t553
-      - Scalar(2e-05)*qd[3]*t314;
-  C[12] = Scalar(2.9232e-05)*qd[4]*t540 + Scalar(2e-05)*t571 + Scalar(4e-05)*qd[0]*t379
-      - Scalar(2e-05)*qd[5]*t553;
-  C[13] = Scalar(2e-05)*t572 - Scalar(4e-05)*qd[1]*t64;
-  C[14] = Scalar(2e-05)*t573 - Scalar(4e-05)*qd[2]*t87;
-  C[15] = Scalar(4e-05)*qd[3]*t106 - Scalar(2e-05)*t574;
-  C[16] = Scalar(2.9232e-05)*t576 + Scalar(2e-05)*t575 - Scalar(5.8464e-05)*qd[4]*t119;
-  C[17] = Scalar(2.9232e-05)*qd[4]*t323 + Scalar(2e-05)*t577 - Scalar(2e-05)*qd[0]*t553;
-  C[18] = -Scalar(0.0002)*t578 - Scalar(0.0004)*qd[0]*t366;
-  C[19] = Scalar(0.0004)*qd[1]*t53 - Scalar(0.0002)*t579;
-  C[20] = Scalar(0.0004)*qd[2]*t84 - Scalar(0.0002)*t580;
-  C[21] = Scalar(0.0002)*t581 + Scalar(0.00020216)*qd[4]*t94;
-  C[22] = Scalar(0.0002)*t582 + Scalar(0.00020216)*qd[3]*t94 - Scalar(2e-05)*qd[5]*s5;
-  C[23] = Scalar(0.0002)*t583 - Scalar(2e-05)*t557;
-  C[24] = Scalar(2e-05)*t584 + Scalar(4e-05)*qd[0]*t355;
-  C[25] = Scalar(2e-05)*t585 - Scalar(4e-05)*qd[1]*t44;
-  C[26] = Scalar(2e-05)*t586 - Scalar(4e-05)*qd[2]*t82;
-  C[27] = -Scalar(0.00020216)*qd[3]*t94 - Scalar(2e-05)*t587;
+  const Scalar t550 = c2*t548 + (t385 - Scalar(0.008503401360544218)*s2*t549) - t391;
+  const Scalar t551 = Scalar(2e-05)*t377 - Scalar(0.00065)*t547;
+  const Scalar t552 = t364 - t544;
+  const Scalar t553 = t353 - t541;
+  const Scalar t554 = qd[0]*t414 - (qd[3]*t2 + qd[4]*t0);
+  const Scalar t555 = Scalar(2e-05)*qd[4]*s5;
+  const Scalar t556 = Scalar(2e-05)*qd[1] + Scalar(2e-05)*qd[2];
+  const Scalar t557 = qd[5]*t550 + (qd[3]*t506 + qd[4]*t534);
+  const Scalar t558 = qd[3]*t191 + (qd[5]*t244 + qd[2]*t147);
+  const Scalar t559 = qd[3]*t258 + (qd[5]*t285 + qd[4]*t271);
+  const Scalar t560 = qd[2]*t258 - qd[5]*t313;
+  const Scalar t561 = qd[5]*t320 + qd[1]*t228;
+  const Scalar t562 = qd[2]*t285 - qd[3]*t313;
+  const Scalar t563 = qd[1]*t449 - Scalar(281.7218841559612)*qd[5]*t551 + qd[2]*t471
+      + (qd[3]*t507 + qd[4]*t535);
+  const Scalar t564 = qd[5]*t245 + qd[2]*t149 + (qd[4]*t229 + qd[3]*t193);
+  const Scalar t565 = qd[4]*t273 - qd[5]*t286 + qd[3]*t259;
+  const Scalar t566 = qd[1]*t193 - (qd[5]*t314 + qd[4]*t306);
+  const Scalar t567 = qd[1]*t229 - qd[3]*t306;
+  const Scalar t568 = qd[1]*t245 - qd[3]*t314;
+  const Scalar t569 = qd[1]*t450 + qd[2]*t472 - qd[3]*t508;
+  const Scalar t570 = qd[3]*t194 + qd[4]*t230 + (qd[5]*t245 + qd[2]*t150) + qd[0]*t450;
+  const Scalar t571 = qd[3]*t260 + (qd[4]*t274 + qd[1]*t150) + qd[0]*t472;
+  const Scalar t572 = qd[5]*t314 + qd[4]*t307 - qd[1]*t194 - qd[2]*t260 + qd[0]*t508;
+  const Scalar t573 = qd[1]*t230 + (qd[2]*t274 - qd[3]*t307);
+  const Scalar t574 = qd[1]*t245 - qd[3]*t314;
+  const Scalar t575 = qd[1]*t451 - qd[5]*t552 + (qd[2]*t473 - (qd[3]*t509 + qd[4]*t538));
+  const Scalar t576 = qd[5]*t246 + (qd[2]*t151 + qd[3]*t195) + qd[0]*t451;
+  const Scalar t577 = qd[3]*t261 + (qd[5]*t288 + qd[1]*t151) + qd[0]*t473;
+  const Scalar t578 = qd[0]*t509 - (qd[1]*t195 + qd[2]*t261);
+  const Scalar t579 = qd[0]*t552 - (qd[2]*t288 + qd[1]*t246);
+  const Scalar t580 = qd[2]*t474 + (qd[1]*t452 - qd[5]*t553 - qd[3]*t510);
+  const Scalar t581 = qd[2]*t152 + qd[3]*t196 + qd[0]*t452;
+  const Scalar t582 = qd[3]*t262 + qd[1]*t152 + qd[0]*t474;
+  const Scalar t583 = qd[5]*t315 - qd[2]*t262 - qd[1]*t196 + qd[0]*t510;
+  const Scalar t584 = qd[3]*t315 + qd[0]*t553;
+  const Scalar t585 = qd[3]*s5 + qd[0]*t7;
+  C[0] = Scalar(0.002352)*t557
+      + (Scalar(0.004704)*qd[0]*t391 - Scalar(0.0106736385)*qd[2]*t469 - qd[1]*t448);
+  C[1] = -(Scalar(0.233911466)*qd[1]*t76 + Scalar(2e-05)*qd[4]*t228 + Scalar(0.116955733)*t558 + qd[0]*t448);
+  C[2] = -(Scalar(2.9232e-05)*t559 + (Scalar(5.8464e-05)*qd[2]*t93 + Scalar(0.116955733)*qd[1]*t147) + Scalar(0.0106736385)*qd[0]*t469);
+  C[3] = Scalar(5.8464e-05)*qd[3]*t118 + Scalar(0.00020216)*qd[4]*t305
+      - Scalar(0.116955733)*qd[1]*t191 - Scalar(2.9232e-05)*t560 + Scalar(0.002352)*qd[0]*t506;
+  C[4] = Scalar(5.8464e-05)*qd[4]*t129 + Scalar(0.00020216)*qd[3]*t305
+      - Scalar(2.9232e-05)*qd[2]*t271 - Scalar(2e-05)*t561 + Scalar(0.002352)*qd[0]*t534;
+  C[5] = Scalar(0.002352)*qd[0]*t550
+      - (Scalar(2.9232e-05)*t562 + (Scalar(2e-05)*qd[4]*t320 + Scalar(0.116955733)*qd[1]*t244));
+  C[6] = Scalar(0.0070992)*qd[0]*t380 + Scalar(0.0035496)*t563;
+  C[7] = Scalar(2e-05)*t564 - Scalar(4e-05)*qd[1]*t67 + Scalar(0.0035496)*qd[0]*t449;
+  C[8] = Scalar(0.372123081)*qd[2]*t90 + Scalar(2e-05)*qd[1]*t149 - Scalar(0.1860615405)*t565
+      + Scalar(0.0035496)*qd[0]*t471;
+  C[9] = Scalar(2e-05)*t566 + (Scalar(4e-05)*qd[3]*t109 - Scalar(0.1860615405)*qd[2]*t259)
+      + Scalar(0.0035496)*qd[0]*t507;
+  C[10] = Scalar(2e-05)*qd[5]*t0 - Scalar(4e-05)*qd[4]*t122 - Scalar(0.1860615405)*qd[2]*t273
+      + Scalar(2e-05)*t567 + Scalar(0.0035496)*qd[0]*t535;
+  C[11] = Scalar(2e-05)*qd[4]*t0 + Scalar(0.1860615405)*qd[2]*t286 + Scalar(2e-05)*t568
+      - qd[0]*t551;
+  C[12] = Scalar(2e-05)*t569 + (Scalar(4e-05)*qd[0]*t377 - qd[5]*t551 + qd[4]*t537);
+  C[13] = Scalar(2e-05)*t570 - Scalar(4e-05)*qd[1]*t64;
+  C[14] = qd[5]*t287 - Scalar(4e-05)*qd[2]*t87 + Scalar(2e-05)*t571;
+  C[15] = Scalar(4e-05)*qd[3]*t106 - Scalar(2e-05)*t572;
+  C[16] = Scalar(2e-05)*qd[5]*t0 - Scalar(4e-05)*qd[4]*t119 + Scalar(2e-05)*t573 + qd[0]*t537;
+  C[17] = Scalar(2e-05)*qd[4]*t0 + qd[2]*t287 + Scalar(2e-05)*t574 - qd[0]*t551;
+  C[18] = -(Scalar(0.0004)*qd[0]*t364 + Scalar(0.0002)*t575);
+  C[19] = Scalar(0.0004)*qd[1]*t53 - qd[4]*t231 - Scalar(0.0002)*t576;
+  C[20] = Scalar(0.0004)*qd[2]*t84 - qd[4]*t275 - Scalar(0.0002)*t577;
+  C[21] = Scalar(0.00020216)*qd[4]*t94 + Scalar(0.0002)*t578;
+  C[22] = Scalar(0.00020216)*qd[3]*t94 - Scalar(2e-05)*qd[5]*s5 - qd[1]*t231 - qd[2]*t275
+      + Scalar(0.0002)*qd[0]*t538;
+  C[23] = Scalar(0.0002)*t579 - t555;
+  C[24] = Scalar(4e-05)*qd[0]*t353 + Scalar(2e-05)*t580;
+  C[25] = qd[5]*t247 - Scalar(4e-05)*qd[1]*t44 + Scalar(2e-05)*t581;
+  C[26] = qd[5]*t289 - Scalar(4e-05)*qd[2]*t82 + Scalar(2e-05)*t582;
+  C[27] = -(Scalar(0.00020216)*qd[3]*t94 + Scalar(2e-05)*t583);
   C[28] = Scalar(0);
-  C[29] = -Scalar(2e-05)*t588;
-  C[30] = Scalar(2e-05)*t589;
-  C[31] = -Scalar(2e-05)*t556;
-  C[32] = -Scalar(2e-05)*t556;
-  C[33] = Scalar(2e-05)*t590;
-  C[34] = -Scalar(2e-05)*t591;
+  C[29] = qd[2]*t289 + qd[1]*t247 - Scalar(2e-05)*t584;
+  C[30] = qd[3]*t484 - Scalar(2e-05)*qd[4]*t7 - t556*t414;
+  C[31] = -Scalar(2e-05)*t554;
+  C[32] = -Scalar(2e-05)*t554;
+  C[33] = qd[0]*t484 + (t556*t2 - t555);
+  C[34] = t556*t0 - Scalar(2e-05)*t585;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1209 mul, 842 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1158 mul, 836 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1529,7 +1497,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 1035 mul, 709 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 914 mul, 689 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1555,104 +1523,104 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t8 = s5*t3;
   const Scalar t9 = c23*c5;
   const Scalar t10 = t9 - t8;
+  // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = Scalar(0.027505605189180073)*t11 - t12;
+  const Scalar t13 = t12 - Scalar(0.027505605189180073)*t11;
   const Scalar t14 = (s2*s2);
   const Scalar t15 = t11 - Scalar(0.027505605189180073)*t14;
-  // Link 2, outward
-  const Scalar t16 = Scalar(140.0332052203065)*t11 + t12;
-  const Scalar t17 = Scalar(15.21875) - t16;
-  const Scalar t18 = Scalar(140.0332052203065)*t14 + t11;
-  const Scalar t19 = Scalar(553.2963152538314) - t18;
-  const Scalar t20 = t12 - t14;
-  const Scalar t21 = Scalar(225.6396779918864)*t11 + t20;
+  const Scalar t16 = t12 + Scalar(140.0332052203065)*t11;
+  const Scalar t17 = Scalar(635.535) - Scalar(41.76)*t16;
+  const Scalar t18 = t11 + Scalar(140.0332052203065)*t14;
+  const Scalar t19 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t18;
   // Link 3, outward
-  const Scalar t22 = s3*t11;
-  const Scalar t23 = c3*t12 - t22;
-  const Scalar t24 = c3*t11;
-  const Scalar t25 = s3*t12 + t24;
-  const Scalar t26 = t12 + t14;
-  const Scalar t27 = Scalar(1) - Scalar(0.3835728952772074)*t26;
-  const Scalar t28 = Scalar(0.029444357416787054)*s3 + c3;
+  const Scalar t20 = s3*t11;
+  const Scalar t21 = c3*t12 - t20;
+  const Scalar t22 = c3*t11;
+  const Scalar t23 = s3*t12 + t22;
+  const Scalar t24 = t12 + t14;
+  const Scalar t25 = Scalar(1) - Scalar(0.3835728952772074)*t24;
+  const Scalar t26 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3;
   // Link 4, outward
-  const Scalar t29 = c3*s4;
-  const Scalar t30 = t29 - Scalar(0.04701250578971746)*s4;
-  const Scalar t31 = c4*s4;
+  const Scalar t27 = c3*s4;
+  const Scalar t28 = Scalar(1.936564096175408)*t27 - Scalar(0.09104273078360534)*s4;
+  const Scalar t29 = c4*s4;
   // Link 5, outward
-  const Scalar t32 = c3*c4;
-  const Scalar t33 = t32 - Scalar(0.04701250578971746)*c4;
-  const Scalar t34 = s3*s5;
-  const Scalar t35 = c5*t33 - Scalar(1.0030106530801297)*s5 - t34;
-  const Scalar t36 = t0*t1;
-  const Scalar t37 = (t0*t0);
-  const Scalar t38 = (c4*c4);
-  const Scalar t39 = t37 + t38;
-  const Scalar t40 = c4*t1;
-  const Scalar t41 = Scalar(1.936564096175408)*t30 + t40;
-  const Scalar t42 = c4*t0;
-  const Scalar t43 = t36 - Scalar(5.1353815659068385)*t35;
+  const Scalar t30 = c3*c4;
+  const Scalar t31 = t30 - Scalar(0.04701250578971746)*c4;
+  const Scalar t32 = s3*s5;
+  const Scalar t33 = c5*t31 - (Scalar(1.0030106530801297)*s5 + t32);
+  const Scalar t34 = t0*t1;
+  const Scalar t35 = (t0*t0);
+  const Scalar t36 = (c4*c4);
+  const Scalar t37 = t36 + t35;
+  const Scalar t38 = c4*t1;
+  const Scalar t39 = t38 + t28;
+  const Scalar t40 = c4*t0;
+  const Scalar t41 = t34 - Scalar(5.1353815659068385)*t33;
   // Link 5, inward
-  const Scalar t44 = t40 - Scalar(16.054)*t41;
-  const Scalar t45 = t36 - Scalar(6.054)*t43;
-  const Scalar t46 = c5*t36;
-  const Scalar t47 = t46 - s5*t39;
-  const Scalar t48 = s5*t36;
-  const Scalar t49 = c5*t39 + t48;
-  const Scalar t50 = s5*t42;
-  const Scalar t51 = Scalar(10)*t50 + c5*t44;
+  const Scalar t42 = t38 - Scalar(16.054)*t39;
+  const Scalar t43 = Scalar(4e-05)*t34 - Scalar(0.00024216)*t41;
+  const Scalar t44 = c5*t34;
+  const Scalar t45 = t44 - s5*t37;
+  const Scalar t46 = s5*t34;
+  const Scalar t47 = t46 + c5*t37;
+  const Scalar t48 = Scalar(10)*s5*t40;
+  const Scalar t49 = t48 + c5*t42;
   // Link 4, inward
-  const Scalar t52 = c5*t42;
-  const Scalar t53 = Scalar(0.75)*t31 - t52;
-  const Scalar t54 = -Scalar(0.1)*s5*t44 - t53;
-  const Scalar t55 = c4*t47 - s4*t40;
-  const Scalar t56 = c4*t40 + s4*t47;
-  const Scalar t57 = t54 - Scalar(0.14616)*t56;
+  const Scalar t50 = c5*t40;
+  const Scalar t51 = Scalar(0.75)*t29 - t50;
+  const Scalar t52 = -(Scalar(0.0004)*t51 + Scalar(4e-05)*s5*t42);
+  const Scalar t53 = c4*t45 - s4*t38;
+  const Scalar t54 = c4*t38 + s4*t45;
+  const Scalar t55 = Scalar(17104.54296661193)*t52 - t54;
   // Link 3, inward
-  const Scalar t58 = Scalar(0.11349753694581281)*t55 + Scalar(1);
-  const Scalar t59 = Scalar(0.003341862043757506)*t49 + Scalar(1);
-  const Scalar t60 = s4*t45;
-  const Scalar t61 = Scalar(117.6) + Scalar(31.1832)*t56 - c4*t51 - t60;
-  const Scalar t62 = t49 - Scalar(21.334975369458128)*t55;
-  const Scalar t63 = c4*t45;
-  const Scalar t64 = Scalar(9303.077025)*t28 + t63;
-  const Scalar t65 = Scalar(1.4616)*t62 + t64 - s4*t51;
-  const Scalar t66 = c3*t58 - Scalar(33.962364532019706)*s3*t59;
-  const Scalar t67 = Scalar(0.029444357416787054)*s3*t58 + c3*t59;
-  const Scalar t68 = t65 - Scalar(9303.077025)*t67;
+  const Scalar t56 = Scalar(40.53819444444444) + Scalar(4.600985221674877)*t53;
+  const Scalar t57 = Scalar(1376.7729371921182) + Scalar(4.600985221674877)*t47;
+  const Scalar t58 = Scalar(25000)*s4*t43;
+  const Scalar t59 = Scalar(117.6) + Scalar(31.1832)*t54 - c4*t49 - t58;
+  const Scalar t60 = Scalar(5.8464e-05)*t47 - Scalar(0.001247328)*t53;
+  const Scalar t61 = c4*t43;
+  const Scalar t62 = t26 + t61;
+  const Scalar t63 = t60 - Scalar(4e-05)*s4*t49 + t62;
+  const Scalar t64 = c3*t56 - s3*t57;
+  const Scalar t65 = c3*t57 + s3*t56;
+  const Scalar t66 = t63 - Scalar(0.00027028645824411134)*t65;
   // Link 2, inward
-  const Scalar t69 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t70 = c2*t66;
-  const Scalar t71 = s2*t67;
-  const Scalar t72 = t70 - Scalar(33.962364532019706)*t71;
-  const Scalar t73 = t69 - Scalar(0.006685390150147935)*t72;
-  const Scalar t74 = Scalar(1.9058021010241366)*t66 + t56;
-  const Scalar t75 = Scalar(1) - Scalar(0.00017100487070608158)*s3*t61
-      - Scalar(0.001710048707060816)*c3*t57 - Scalar(0.005316473028303795)*t74;
-  const Scalar t76 = Scalar(41.76) + c3*t61 - Scalar(10)*s3*t57 - Scalar(2012.291325)*t67;
-  const Scalar t77 = c2*t75 - Scalar(0.00017100487070608158)*s2*t76 - Scalar(3.951179396225066)*t73;
+  const Scalar t67 = Scalar(0.0001524195289079229)*c2*t64;
+  const Scalar t68 = Scalar(0.0001524195289079229)*s2*t65;
+  const Scalar t69 = t67 - t68;
+  const Scalar t70 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t71 = Scalar(0.924226165)*t70 - t69;
+  const Scalar t72 = Scalar(21.27093596059113)*t54 + t64;
+  const Scalar t73 = Scalar(4000.948720580186) - c3*t55 - Scalar(0.6841817186644773)*s3*t59 - t72;
+  const Scalar t74 = Scalar(28.571428571428573) - s3*t55
+      + (Scalar(0.6841817186644773)*c3*t59 - t65);
+  const Scalar t75 = c2*t73 - s2*t74;
+  const Scalar t76 = Scalar(5.8464e-05)*t75 - t71;
   // Link 5, outward
-  const Scalar t78 = c4*c5;
-  const Scalar t79 = Scalar(21.334975369458128)*s5 + t78;
-  const Scalar t80 = t40 - Scalar(0.09104273078360534)*s4;
-  const Scalar t81 = Scalar(0.24142715559960357)*t79 + t36;
+  const Scalar t77 = c4*c5;
+  const Scalar t78 = Scalar(21.334975369458128)*s5 + t77;
+  const Scalar t79 = t38 - Scalar(0.09104273078360534)*s4;
+  const Scalar t80 = t34 + Scalar(0.24142715559960357)*t78;
   // Link 5, inward
-  const Scalar t82 = t40 - Scalar(16.054)*t80;
-  const Scalar t83 = t36 - Scalar(6.054)*t81;
-  const Scalar t84 = Scalar(10)*t50 + c5*t82;
+  const Scalar t81 = t38 - Scalar(16.054)*t79;
+  const Scalar t82 = Scalar(4e-05)*t34 - Scalar(0.00024216)*t80;
+  const Scalar t83 = t48 + c5*t81;
   // Link 4, inward
-  const Scalar t85 = -Scalar(0.1)*s5*t82 - t53;
-  const Scalar t86 = t56 - Scalar(6.841817186644773)*t85;
-  const Scalar t87 = c4*t83;
-  const Scalar t88 = Scalar(1.4616)*t62 + t87 - s4*t84;
+  const Scalar t84 = -(Scalar(0.0004)*t51 + Scalar(4e-05)*s5*t81);
+  const Scalar t85 = t54 - Scalar(17104.54296661193)*t84;
+  const Scalar t86 = c4*t82;
+  const Scalar t87 = t60 + (t86 - Scalar(4e-05)*s4*t83);
   // Link 3, inward
-  const Scalar t89 = s4*t83;
-  const Scalar t90 = Scalar(117.6) + Scalar(31.1832)*t56 - c4*t84 - t89;
-  const Scalar t91 = t67 - Scalar(0.00010749131683127175)*t88;
+  const Scalar t88 = Scalar(25000)*s4*t82;
+  const Scalar t89 = Scalar(117.6) - t88 + Scalar(31.1832)*t54 - c4*t83;
+  const Scalar t90 = Scalar(0.00027028645824411134)*t65 - t87;
   // Link 2, inward
-  const Scalar t92 = c3*t86 - Scalar(0.6841817186644773)*s3*t90 - Scalar(21.27093596059113)*t74;
-  const Scalar t93 = Scalar(0.6841817186644773)*c3*t90 + s3*t86 - Scalar(1376.7729371921182)*t67;
-  const Scalar t94 = Scalar(105.68576388888889)*t72 + c2*t92 - s2*t93;
+  const Scalar t91 = c3*t85 - Scalar(0.6841817186644773)*s3*t89 - t72;
+  const Scalar t92 = s3*t85 + Scalar(0.6841817186644773)*c3*t89 - t65;
+  const Scalar t93 = c2*t91 - s2*t92;
+  const Scalar t94 = t69 + Scalar(5.8464e-05)*t93;
   const Scalar t95 = c5*s5;
   const Scalar t96 = (s5*s5);
   // Link 5, inward
@@ -1663,667 +1631,615 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 4, inward
   const Scalar t101 = c4*t98;
   const Scalar t102 = s4*t98;
-  const Scalar t103 = -Scalar(5.054)*s4*t95;
-  const Scalar t104 = t103 - Scalar(31.1832)*t102;
-  const Scalar t105 = -Scalar(5.054)*c4*t95;
-  const Scalar t106 = Scalar(21.334975369458128)*t101 + t100;
-  const Scalar t107 = t105 - Scalar(1.4616)*t106;
+  const Scalar t103 = -Scalar(3.4578544061302683)*s4*t95;
+  const Scalar t104 = t103 - Scalar(21.334975369458128)*t102;
+  const Scalar t105 = -Scalar(0.00020216)*c4*t95;
+  const Scalar t106 = Scalar(5.8464e-05)*t100 + Scalar(0.001247328)*t101;
+  const Scalar t107 = t105 - t106;
   // Link 3, inward
-  const Scalar t108 = c3*t101 + s3*t100;
+  const Scalar t108 = s3*t100 + c3*t101;
   const Scalar t109 = c3*t100 - s3*t101;
-  const Scalar t110 = Scalar(31.0896)*t109 + t107;
+  const Scalar t110 = Scalar(0.001243584)*t109 + t107;
   // Link 2, inward
   const Scalar t111 = c2*t108 + s2*t109;
   const Scalar t112 = c3*t102;
-  const Scalar t113 = Scalar(0.21630384437239464)*t108 + t102;
+  const Scalar t113 = t102 + Scalar(0.21630384437239464)*t108;
   const Scalar t114 = t112 - Scalar(21.27093596059113)*t113;
-  const Scalar t115 = Scalar(0.6841817186644773)*s3*t104 + t114;
+  const Scalar t115 = s3*t104 + t114;
   const Scalar t116 = s3*t102;
-  const Scalar t117 = Scalar(4.600985221674877)*t109 + t116;
-  const Scalar t118 = Scalar(0.6841817186644773)*c3*t104 - t117;
-  const Scalar t119 = Scalar(11.995073891625616)*t111 + c2*t115 + s2*t118;
+  const Scalar t117 = t116 + Scalar(4.600985221674877)*t109;
+  const Scalar t118 = c3*t104 - t117;
+  const Scalar t119 = s2*t118 + c2*t115;
+  const Scalar t120 = Scalar(0.00070128)*t111 + Scalar(5.8464e-05)*t119;
   // Link 4, inward
-  const Scalar t120 = Scalar(21.334975369458128)*t2 + c5;
+  const Scalar t121 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t2;
   // Link 3, inward
-  const Scalar t121 = c3*t2 + c5*s3;
-  const Scalar t122 = c3*c5 - s3*t2;
-  const Scalar t123 = t120 - Scalar(21.27093596059113)*t122;
+  const Scalar t122 = c5*s3 + c3*t2;
+  const Scalar t123 = c3*c5 - s3*t2;
+  const Scalar t124 = t121 - Scalar(0.001243584)*t123;
   // Link 2, inward
-  const Scalar t124 = c2*t121 + s2*t122;
-  const Scalar t125 = c3*t1;
-  const Scalar t126 = s3*t1;
-  const Scalar t127 = Scalar(0.21630384437239464)*t121 + t1;
-  const Scalar t128 = t125 - Scalar(21.27093596059113)*t127 - Scalar(21.334975369458128)*t126;
-  const Scalar t129 = Scalar(21.334975369458128)*t125 + Scalar(4.600985221674877)*t122 + t126;
-  const Scalar t130 = Scalar(11.995073891625616)*t124 + c2*t128 - s2*t129;
+  const Scalar t125 = c2*t122 + s2*t123;
+  const Scalar t126 = c3*t1;
+  const Scalar t127 = s3*t1;
+  const Scalar t128 = t1 + Scalar(0.21630384437239464)*t122;
+  const Scalar t129 = t126 - Scalar(21.334975369458128)*t127 - Scalar(21.27093596059113)*t128;
+  const Scalar t130 = Scalar(4.600985221674877)*t123 + (t127 + Scalar(21.334975369458128)*t126);
+  const Scalar t131 = c2*t129 - s2*t130;
+  const Scalar t132 = Scalar(0.00070128)*t125 + Scalar(5.8464e-05)*t131;
   // Link 3, outward
-  const Scalar t131 = Scalar(1) + t12;
-  const Scalar t132 = t22 - c3*t131;
-  const Scalar t133 = s3*t131 + t24;
-  const Scalar t134 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t26;
+  const Scalar t133 = Scalar(1) + t12;
+  const Scalar t134 = t20 - c3*t133;
+  const Scalar t135 = t22 + s3*t133;
+  const Scalar t136 = Scalar(0.2811129069498961) + Scalar(0.9969983837450935)*s2
+      - Scalar(0.10782729161856384)*t24;
   // Link 5, outward
-  const Scalar t135 = t32 - Scalar(0.18805002315886984)*c4;
-  const Scalar t136 = t29 - Scalar(0.18805002315886984)*s4;
-  const Scalar t137 = c5*t135 - Scalar(4.012042612320519)*s5 - t34;
+  const Scalar t137 = t30 - Scalar(0.18805002315886984)*c4;
+  const Scalar t138 = t27 - Scalar(0.18805002315886984)*s4;
+  const Scalar t139 = c5*t137 - (Scalar(4.012042612320519)*s5 + t32);
   // Link 5, inward
-  const Scalar t138 = Scalar(0.5163013152650459)*t136 + t40;
-  const Scalar t139 = t36 - Scalar(1.5378709932726553)*t137;
-  const Scalar t140 = c5*t138 - Scalar(0.6642752756742394)*t50;
+  const Scalar t140 = t38 + Scalar(0.5163013152650459)*t138;
+  const Scalar t141 = Scalar(0.00080864)*t34 - Scalar(0.001243584)*t139;
+  const Scalar t142 = c5*t140 - Scalar(0.06642752756742394)*t48;
   // Link 4, inward
-  const Scalar t141 = t31 - Scalar(1.3333333333333333)*t52 - Scalar(2.0072)*s5*t138;
-  const Scalar t142 = Scalar(5.1313628899835795)*t141 + t56;
+  const Scalar t143 = t29 - Scalar(1.3333333333333333)*t50 - Scalar(2.0072)*s5*t140;
+  const Scalar t144 = Scalar(5.1313628899835795)*t143 + t54;
   // Link 3, inward
-  const Scalar t143 = Scalar(2.9786307874950535)*c4*t140 + Scalar(23.26869806094183)
-      + Scalar(6.170003957261575)*t56 + s4*t139;
-  const Scalar t144 = c4*t139 - Scalar(0.28919667590027703)*t62 - Scalar(2.9786307874950535)*s4*t140
-      - Scalar(460.18386550257225)*t28;
+  const Scalar t145 = Scalar(80.45977011494253) + Scalar(10.299671592775042)*c4*t142
+      + (Scalar(4276.135741652983)*s4*t141 + Scalar(21.334975369458128)*t54);
+  const Scalar t146 = c4*t141 - (t26 + Scalar(0.00240864)*s4*t142) - Scalar(4)*t60;
   // Link 2, inward
-  const Scalar t145 = t69 - Scalar(0.02674156060059174)*t72;
-  const Scalar t146 = Scalar(1000.2371801450465) + c3*t142 - Scalar(21.27093596059113)*t74
-      - Scalar(3.4578544061302683)*s3*t143;
-  const Scalar t147 = Scalar(3.4578544061302683)*c3*t143 + Scalar(7.142857142857143) + s3*t142
-      - Scalar(1376.7729371921182)*t67;
+  const Scalar t147 = Scalar(0.23105654125)*t70 - t69;
+  const Scalar t148 = Scalar(1000.2371801450465) + c3*t144 - s3*t145 - t72;
+  const Scalar t149 = Scalar(7.142857142857143) + s3*t144 + c3*t145 - t65;
   // Link 5, outward
-  const Scalar t148 = t0 - s5;
-  const Scalar t149 = c5 + t1;
-  const Scalar t150 = t148*t149;
-  const Scalar t151 = s4 - t150;
-  const Scalar t152 = (t148*t148) + t38;
-  const Scalar t153 = c4*t149;
-  const Scalar t154 = t153 - t78;
+  const Scalar t150 = t0 - s5;
+  const Scalar t151 = c5 + t1;
+  const Scalar t152 = t150*t151;
+  const Scalar t153 = s4 - t152;
+  const Scalar t154 = t36 + (t150*t150);
+  const Scalar t155 = c4*t151;
+  const Scalar t156 = t155 - t77;
   // Link 5, inward
-  const Scalar t155 = t78 - Scalar(2.4866204162537167)*t153;
-  const Scalar t156 = Scalar(5.1353815659068385)*t30 - t155;
-  const Scalar t157 = Scalar(0.1)*t2 + c4*t148;
-  const Scalar t158 = s4 - Scalar(0.3148125077862215)*t150;
-  const Scalar t159 = Scalar(1.936564096175408)*t35 + t158;
-  const Scalar t160 = c5*t151 + s5*t152;
-  const Scalar t161 = c5*t152 - s5*t151;
+  const Scalar t157 = Scalar(0.9377102279805656)*t155 - Scalar(0.3771022798056559)*t77;
+  const Scalar t158 = t28 + t157;
+  const Scalar t159 = Scalar(0.1)*t2 + c4*t150;
+  const Scalar t160 = s4 - Scalar(0.3148125077862215)*t152;
+  const Scalar t161 = Scalar(1.936564096175408)*t33 + t160;
+  const Scalar t162 = c5*t153 + s5*t154;
+  const Scalar t163 = c5*t154 - s5*t153;
   // Link 4, inward
-  const Scalar t162 = s5*t157;
-  const Scalar t163 = Scalar(0.21052631578947367)*t162 + c4;
-  const Scalar t164 = t163 - Scalar(0.12745263157894737)*c5*t156;
-  const Scalar t165 = Scalar(0.49396923076923077)*t159 + s4;
-  const Scalar t166 = c5*t157;
-  const Scalar t167 = Scalar(0.75)*t31 - t166;
-  const Scalar t168 = Scalar(0.6054)*s5*t156 - t167;
-  const Scalar t169 = c4*t160 + s4*t154;
-  const Scalar t170 = c4*t154 - s4*t160;
-  const Scalar t171 = t168 - Scalar(0.14616)*t170;
+  const Scalar t164 = Scalar(0.21052631578947367)*s5*t159;
+  const Scalar t165 = c4 + t164;
+  const Scalar t166 = t165 - Scalar(0.33797894736842105)*c5*t158;
+  const Scalar t167 = s4 + Scalar(0.49396923076923077)*t161;
+  const Scalar t168 = c5*t159;
+  const Scalar t169 = Scalar(0.75)*t29 - t168;
+  const Scalar t170 = Scalar(1.6054)*s5*t158 - t169;
+  const Scalar t171 = s4*t156 + c4*t162;
+  const Scalar t172 = c4*t156 - s4*t162;
+  const Scalar t173 = t170 - Scalar(0.14616)*t172;
   // Link 3, inward
-  const Scalar t172 = Scalar(1) - Scalar(0.11349753694581281)*t169;
-  const Scalar t173 = Scalar(0.003341862043757506)*t161 + Scalar(1);
-  const Scalar t174 = Scalar(3.7712614484722544) + t170 - Scalar(1.042227866286975)*s4*t165
-      - Scalar(1.523256112265579)*c4*t164;
-  const Scalar t175 = Scalar(21.334975369458128)*t169 + t161;
-  const Scalar t176 = Scalar(0.04497230769230769)*t175 + Scalar(286.24852384615383)*t28 + c4*t165
-      - Scalar(1.4615384615384615)*s4*t164;
-  const Scalar t177 = c3*t172 - Scalar(33.962364532019706)*s3*t173;
-  const Scalar t178 = Scalar(0.029444357416787054)*s3*t172 + c3*t173;
+  const Scalar t174 = Scalar(1) - Scalar(0.11349753694581281)*t171;
+  const Scalar t175 = Scalar(1) + Scalar(0.003341862043757506)*t163;
+  const Scalar t176 = Scalar(11.76) + Scalar(3.11832)*t172
+      - (Scalar(3.25)*s4*t167 + Scalar(4.75)*c4*t166);
+  const Scalar t177 = Scalar(5.8464e-05)*t163 + Scalar(0.001247328)*t171;
+  const Scalar t178 = t26 + Scalar(0.0013)*c4*t167 + (t177 - Scalar(0.0019)*s4*t166);
+  const Scalar t179 = c3*t174 - Scalar(33.962364532019706)*s3*t175;
+  const Scalar t180 = c3*t175 + Scalar(0.029444357416787054)*s3*t174;
   // Link 2, inward
-  const Scalar t179 = c2*t177;
-  const Scalar t180 = s2*t178;
-  const Scalar t181 = t179 - Scalar(33.962364532019706)*t180;
-  const Scalar t182 = t69 - Scalar(0.006685390150147935)*t181;
-  const Scalar t183 = Scalar(1.9058021010241366)*t177 + t170;
-  const Scalar t184 = Scalar(584.778665) - Scalar(3.10896)*t183 - Scalar(3.11832)*s3*t174 - c3*t171;
-  const Scalar t185 = Scalar(3.11832)*c3*t174 + Scalar(4.176) - Scalar(201.2291325)*t178 - s3*t171;
+  const Scalar t181 = c2*t179;
+  const Scalar t182 = s2*t180;
+  const Scalar t183 = t181 - Scalar(33.962364532019706)*t182;
+  const Scalar t184 = t70 - Scalar(0.006685390150147935)*t183;
+  const Scalar t185 = t172 + Scalar(1.9058021010241366)*t179;
+  const Scalar t186 = Scalar(584.778665) - c3*t173 - s3*t176 - Scalar(3.10896)*t185;
+  const Scalar t187 = Scalar(4.176) - s3*t173 + c3*t176 - Scalar(201.2291325)*t180;
   // Link 5, outward
-  const Scalar t186 = Scalar(1) + c4;
-  const Scalar t187 = (t186*t186) + t37;
-  const Scalar t188 = t1*t186;
-  const Scalar t189 = t1 + t188;
+  const Scalar t188 = Scalar(1) + c4;
+  const Scalar t189 = (t188*t188) + t35;
+  const Scalar t190 = t1*t188;
+  const Scalar t191 = t1 + t190;
   // Link 5, inward
-  const Scalar t190 = Scalar(2.4866204162537167)*t188 + t1;
-  const Scalar t191 = Scalar(31.0896)*t30 + Scalar(6.054)*t190;
-  const Scalar t192 = Scalar(10)*t0*t186 + t0;
-  const Scalar t193 = t46 - s5*t187;
-  const Scalar t194 = c5*t187 + t48;
-  const Scalar t195 = s5*t192;
-  const Scalar t196 = c5*t191 - t195;
+  const Scalar t192 = t190 + t28;
+  const Scalar t193 = Scalar(6.054)*t1 - t190 + Scalar(16.054)*t192;
+  const Scalar t194 = t0 + t188*(Scalar(10)*t0);
+  const Scalar t195 = t44 - s5*t189;
+  const Scalar t196 = t46 + c5*t189;
+  const Scalar t197 = s5*t194;
+  const Scalar t198 = c5*t193 - t197;
   // Link 4, inward
-  const Scalar t197 = c5*t192;
-  const Scalar t198 = Scalar(7.5)*t31 - t197;
-  const Scalar t199 = s5*t191 - t198;
-  const Scalar t200 = c4*t193 - s4*t189;
-  const Scalar t201 = c4*t189 + s4*t193;
-  const Scalar t202 = t199 - Scalar(1.4616)*t201;
+  const Scalar t199 = c5*t194;
+  const Scalar t200 = Scalar(7.5)*t29 - t199;
+  const Scalar t201 = s5*t193 - t200;
+  const Scalar t202 = c4*t195 - s4*t191;
+  const Scalar t203 = c4*t191 + s4*t195;
+  const Scalar t204 = t201 - Scalar(1.4616)*t203;
   // Link 3, inward
-  const Scalar t203 = Scalar(0.11349753694581281)*t200 + Scalar(1);
-  const Scalar t204 = Scalar(0.003341862043757506)*t194 + Scalar(1);
-  const Scalar t205 = Scalar(117.6) + Scalar(31.1832)*t201 + c4*t196 - t60;
-  const Scalar t206 = t194 - Scalar(21.334975369458128)*t200;
-  const Scalar t207 = Scalar(1.4616)*t206 + s4*t196 + t64;
-  const Scalar t208 = c3*t203 - Scalar(33.962364532019706)*s3*t204;
-  const Scalar t209 = Scalar(0.029444357416787054)*s3*t203 + c3*t204;
+  const Scalar t205 = Scalar(1) + Scalar(0.11349753694581281)*t202;
+  const Scalar t206 = Scalar(1) + Scalar(0.003341862043757506)*t196;
+  const Scalar t207 = Scalar(117.6) + Scalar(31.1832)*t203 + c4*t198 - t58;
+  const Scalar t208 = Scalar(5.8464e-05)*t196 - Scalar(0.001247328)*t202;
+  const Scalar t209 = Scalar(4e-05)*s4*t198 + t208 + t62;
+  const Scalar t210 = c3*t205 - Scalar(33.962364532019706)*s3*t206;
+  const Scalar t211 = c3*t206 + Scalar(0.029444357416787054)*s3*t205;
   // Link 2, inward
-  const Scalar t210 = c2*t208;
-  const Scalar t211 = s2*t209;
-  const Scalar t212 = t210 - Scalar(33.962364532019706)*t211;
-  const Scalar t213 = t69 - Scalar(0.006685390150147935)*t212;
-  const Scalar t214 = Scalar(1.9058021010241366)*t208 + t201;
-  const Scalar t215 = Scalar(5847.78665) - Scalar(31.0896)*t214 - c3*t202 - s3*t205;
-  const Scalar t216 = Scalar(41.76) + c3*t205 - Scalar(2012.291325)*t209 - s3*t202;
+  const Scalar t212 = c2*t210;
+  const Scalar t213 = s2*t211;
+  const Scalar t214 = t212 - Scalar(33.962364532019706)*t213;
+  const Scalar t215 = t70 - Scalar(0.006685390150147935)*t214;
+  const Scalar t216 = t203 + Scalar(1.9058021010241366)*t210;
+  const Scalar t217 = Scalar(5847.78665) - c3*t204 - s3*t207 - Scalar(31.0896)*t216;
+  const Scalar t218 = c3*t207 + (Scalar(41.76) - s3*t204 - Scalar(2012.291325)*t211);
   // Link 6, outward
-  const Scalar t217 = Scalar(1) + t1;
-  const Scalar t218 = c4*t217;
-  const Scalar t219 = t0*t217;
+  const Scalar t219 = Scalar(1) + t1;
+  const Scalar t220 = Scalar(0.062289772019434406)*c4*t219;
+  const Scalar t221 = Scalar(0.16518004625041294)*t0*t219;
   // Link 5, inward
-  const Scalar t220 = t41 - Scalar(0.062289772019434406)*t218;
-  const Scalar t221 = t43 - Scalar(0.16518004625041294)*t219;
-  const Scalar t222 = c5*t220 - Scalar(0.6228977201943441)*t50;
+  const Scalar t222 = t39 - t220;
+  const Scalar t223 = t41 - t221;
+  const Scalar t224 = c5*t222 - Scalar(0.062289772019434406)*t48;
   // Link 4, inward
-  const Scalar t223 = Scalar(1.6054)*s5*t220 - t53;
-  const Scalar t224 = t56 - Scalar(6.841817186644773)*t223;
+  const Scalar t225 = Scalar(1.6054)*s5*t222 - t51;
+  const Scalar t226 = t54 - Scalar(6.841817186644773)*t225;
   // Link 3, inward
-  const Scalar t225 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t222
-      + Scalar(5.150842418235877)*t56 + s4*t221;
-  const Scalar t226 = c4*t221 - Scalar(0.24142715559960357)*t62 - Scalar(1536.682693260654)*t28
-      - Scalar(2.6518004625041294)*s4*t222;
+  const Scalar t227 = Scalar(21.334975369458128)*t54 + Scalar(4.142036124794745)*s4*t223
+      + (Scalar(80.45977011494253) + Scalar(10.983853311439518)*c4*t224);
+  const Scalar t228 = Scalar(0.00024216)*c4*t223 - t26 - Scalar(0.00064216)*s4*t224 - t60;
   // Link 2, inward
-  const Scalar t227 = Scalar(4000.948720580186) + c3*t224 - Scalar(21.27093596059113)*t74
-      - Scalar(4.142036124794745)*s3*t225;
-  const Scalar t228 = Scalar(28.571428571428573) + Scalar(4.142036124794745)*c3*t225 + s3*t224
-      - Scalar(1376.7729371921182)*t67;
+  const Scalar t229 = Scalar(4000.948720580186) + c3*t226 - s3*t227 - t72;
+  const Scalar t230 = Scalar(28.571428571428573) + s3*t226 + c3*t227 - t65;
   // Link 5, inward
-  const Scalar t229 = -Scalar(4.142036124794745)*t155 - s4;
-  const Scalar t230 = t158 - Scalar(0.09104273078360534)*t79;
+  const Scalar t231 = t157 - Scalar(0.09104273078360534)*s4;
+  const Scalar t232 = t160 - Scalar(0.09104273078360534)*t78;
   // Link 4, inward
-  const Scalar t231 = t163 - Scalar(0.030770526315789474)*c5*t229;
-  const Scalar t232 = Scalar(0.49396923076923077)*t230 + s4;
-  const Scalar t233 = s5*t229 - Scalar(6.841817186644773)*t167;
-  const Scalar t234 = t170 - t233;
-  const Scalar t235 = Scalar(0.04497230769230769)*t175 + c4*t232
-      - Scalar(1.4615384615384615)*s4*t231;
+  const Scalar t233 = t165 - Scalar(0.33797894736842105)*c5*t231;
+  const Scalar t234 = s4 + Scalar(0.49396923076923077)*t232;
+  const Scalar t235 = Scalar(1.6054)*s5*t231 - t169;
+  const Scalar t236 = t172 - Scalar(6.841817186644773)*t235;
+  const Scalar t237 = Scalar(0.0013)*c4*t234 - Scalar(0.0019)*s4*t233 + t177;
   // Link 3, inward
-  const Scalar t236 = Scalar(0.26516326530612244)*t170 + Scalar(1)
-      - Scalar(0.2763605442176871)*s4*t232 - Scalar(0.4039115646258503)*c4*t231;
+  const Scalar t238 = Scalar(1) + Scalar(0.26516326530612244)*t172
+      - (Scalar(0.2763605442176871)*s4*t234 + Scalar(0.4039115646258503)*c4*t233);
   // Link 2, inward
-  const Scalar t237 = c3*t234 - Scalar(21.27093596059113)*t183 - Scalar(80.45977011494253)*s3*t236;
-  const Scalar t238 = Scalar(0.012428571428571428)*s3*t234 + c3*t236
-      - Scalar(17.111320790816325)*t178;
+  const Scalar t239 = c3*t236 - Scalar(80.45977011494253)*s3*t238 - Scalar(21.27093596059113)*t185;
+  const Scalar t240 = Scalar(0.012428571428571428)*s3*t236 + c3*t238
+      - Scalar(17.111320790816325)*t180;
   // Link 5, inward
-  const Scalar t239 = s4 - Scalar(4.142036124794745)*t190;
-  const Scalar t240 = Scalar(1.4616)*c5*t239 + t195;
+  const Scalar t241 = s4 - Scalar(4.142036124794745)*t1 - Scalar(10.299671592775042)*t190;
+  const Scalar t242 = Scalar(1.4616)*c5*t241 + t197;
   // Link 4, inward
-  const Scalar t241 = -Scalar(0.6841817186644773)*t198 - s5*t239;
-  const Scalar t242 = t201 - t241;
-  const Scalar t243 = Scalar(1.4616)*t206 + t87 - s4*t240;
+  const Scalar t243 = -(s5*t241 + Scalar(0.6841817186644773)*t200);
+  const Scalar t244 = t203 - t243;
+  const Scalar t245 = t86 - Scalar(4e-05)*s4*t242 + t208;
   // Link 3, inward
-  const Scalar t244 = Scalar(117.6) + Scalar(31.1832)*t201 - c4*t240 - t89;
+  const Scalar t246 = Scalar(31.1832)*t203 + (Scalar(117.6) - c4*t242 - t88);
   // Link 2, inward
-  const Scalar t245 = c3*t242 - Scalar(0.6841817186644773)*s3*t244 - Scalar(21.27093596059113)*t214;
-  const Scalar t246 = Scalar(1.4616)*s3*t242 + c3*t244 - Scalar(2012.291325)*t209;
+  const Scalar t247 = c3*t244 - Scalar(0.6841817186644773)*s3*t246 - Scalar(21.27093596059113)*t216;
+  const Scalar t248 = Scalar(1.4616)*s3*t244 + c3*t246 - Scalar(2012.291325)*t211;
   // Link 5, inward
-  const Scalar t247 = t80 - Scalar(0.062289772019434406)*t218;
-  const Scalar t248 = t81 - Scalar(0.16518004625041294)*t219;
-  const Scalar t249 = c5*t247 - Scalar(0.6228977201943441)*t50;
+  const Scalar t249 = t79 - t220;
+  const Scalar t250 = t80 - t221;
+  const Scalar t251 = c5*t249 - Scalar(0.062289772019434406)*t48;
   // Link 4, inward
-  const Scalar t250 = Scalar(1.6054)*s5*t247 - t53;
-  const Scalar t251 = t56 - Scalar(6.841817186644773)*t250;
-  const Scalar t252 = c4*t248 - Scalar(0.24142715559960357)*t62
-      - Scalar(2.6518004625041294)*s4*t249;
+  const Scalar t252 = Scalar(1.6054)*s5*t249 - t51;
+  const Scalar t253 = t54 - Scalar(6.841817186644773)*t252;
+  const Scalar t254 = Scalar(0.00024216)*c4*t250 - Scalar(0.00064216)*s4*t251 - t60;
   // Link 3, inward
-  const Scalar t253 = Scalar(0.051479591836734694)*s4*t248 + Scalar(0.13651360544217686)*c4*t249
-      + Scalar(0.26516326530612244)*t56 + Scalar(1);
+  const Scalar t255 = Scalar(10.983853311439518)*c4*t251
+      + (Scalar(80.45977011494253) + Scalar(4.142036124794745)*s4*t250)
+      + Scalar(21.334975369458128)*t54;
   // Link 2, inward
-  const Scalar t254 = c3*t251 - Scalar(21.27093596059113)*t74 - Scalar(80.45977011494253)*s3*t253;
-  const Scalar t255 = Scalar(0.012428571428571428)*s3*t251 + c3*t253
-      - Scalar(17.111320790816325)*t67;
+  const Scalar t256 = c3*t253 - s3*t255 - t72;
+  const Scalar t257 = s3*t253 + c3*t255 - t65;
   // Link 5, outward
-  const Scalar t256 = Scalar(1) + t96;
+  const Scalar t258 = Scalar(1) + t96;
   // Link 5, inward
-  const Scalar t257 = s5*t256 + t97;
-  const Scalar t258 = c5*t256 - t99;
-  const Scalar t259 = (c5*c5) + Scalar(0.5211294296001516)*t96;
+  const Scalar t259 = t97 + s5*t258;
+  const Scalar t260 = c5*t258 - t99;
+  const Scalar t261 = (c5*c5) + Scalar(0.5211294296001516)*t96;
   // Link 4, inward
-  const Scalar t260 = Scalar(2)*t0 + c4*t257;
-  const Scalar t261 = t78 - Scalar(0.5)*s4*t257;
-  const Scalar t262 = Scalar(0.04737540269092287)*t103 + Scalar(2.9546333143831722)*t261 + c4*t259;
-  const Scalar t263 = t95 - Scalar(0.28919667590027703)*t261;
-  const Scalar t264 = t105 - Scalar(1.4616)*t258 - Scalar(21.108)*s4*t259 - Scalar(31.1832)*t260;
+  const Scalar t262 = Scalar(2)*t0 + c4*t259;
+  const Scalar t263 = t77 - Scalar(0.5)*s4*t259;
+  const Scalar t264 = Scalar(0.06924388857305287)*t103 + c4*t261 + Scalar(2.9546333143831722)*t263;
+  const Scalar t265 = t95 - Scalar(0.28919667590027703)*t263;
+  const Scalar t266 = t105 - Scalar(0.00084432)*s4*t261 - Scalar(5.8464e-05)*t260
+      - Scalar(0.001247328)*t262;
   // Link 3, inward
-  const Scalar t265 = c3*t260 + s3*t258;
-  const Scalar t266 = c3*t258 - s3*t260;
+  const Scalar t267 = s3*t260 + c3*t262;
+  const Scalar t268 = c3*t260 - s3*t262;
   // Link 2, inward
-  const Scalar t267 = Scalar(2.0882469331222793)*s3*t262 + Scalar(6.151483973090621)*t261 + c3*t263
-      - Scalar(0.6652948159873368)*t265;
-  const Scalar t268 = c3*t262 - Scalar(0.31859010801591814)*t266
-      - Scalar(0.47887057039984837)*s3*t263;
+  const Scalar t269 = Scalar(2.0882469331222793)*s3*t264 + c3*t265
+      + (Scalar(6.151483973090621)*t263 - Scalar(0.6652948159873368)*t267);
+  const Scalar t270 = c3*t264
+      - (Scalar(0.31859010801591814)*t268 + Scalar(0.47887057039984837)*s3*t265);
   // Link 5, inward
-  const Scalar t269 = s5 - Scalar(5.054)*t95;
+  const Scalar t271 = s5 - Scalar(5.054)*t95;
   // Link 4, inward
-  const Scalar t270 = s4*t269 - Scalar(31.1832)*t102;
-  const Scalar t271 = c4*t269 - Scalar(1.4616)*t106;
+  const Scalar t272 = s4*t271 - Scalar(31.1832)*t102;
+  const Scalar t273 = Scalar(4e-05)*c4*t271 - t106;
   // Link 2, inward
-  const Scalar t272 = Scalar(0.6841817186644773)*s3*t270 + t114;
-  const Scalar t273 = c3*t270 - Scalar(1.4616)*t117;
+  const Scalar t274 = Scalar(0.6841817186644773)*s3*t272 + t114;
+  const Scalar t275 = c3*t272 - Scalar(1.4616)*t117;
   // Link 4, inward
-  const Scalar t274 = Scalar(31.1832)*t1 + t78;
-  const Scalar t275 = s5 - Scalar(1.4616)*t1;
-  const Scalar t276 = t120 - Scalar(0.6841817186644773)*t0;
+  const Scalar t276 = t77 + Scalar(31.1832)*t1;
+  const Scalar t277 = s5 - Scalar(1.4616)*t1;
   // Link 2, inward
-  const Scalar t277 = Scalar(31.0896)*t127 + c3*t275 + s3*t274;
-  const Scalar t278 = Scalar(6.7248)*t122 + c3*t274 - s3*t275;
-  const Scalar t279 = c23*s23;
-  const Scalar t280 = (c23*c23);
-  const Scalar t281 = t279 - Scalar(0.029444357416787054)*t280;
-  const Scalar t282 = (s23*s23);
-  const Scalar t283 = t279 - Scalar(33.962364532019706)*t282;
+  const Scalar t278 = c3*t277 + s3*t276 + Scalar(31.0896)*t128;
+  const Scalar t279 = Scalar(6.7248)*t123 + c3*t276 - s3*t277;
   // Link 3, outward
-  const Scalar t284 = Scalar(44.61034917091837)*t27 + t280;
-  const Scalar t285 = Scalar(1.3135230654761905)*t27 + t279;
-  const Scalar t286 = Scalar(0.029444357416787054)*t25 + t23;
-  const Scalar t287 = Scalar(28.066813767395253)*t279 + t282 - t280;
-  const Scalar t288 = Scalar(34.863751568876914)*t286 + t287;
-  const Scalar t289 = t279 - Scalar(0.04687139228815516)*t280;
-  const Scalar t290 = Scalar(1.0030106530801297)*t289 + t23;
+  const Scalar t280 = c23*s23;
+  const Scalar t281 = (c23*c23);
+  const Scalar t282 = t281 - Scalar(33.962364532019706)*t280;
+  const Scalar t283 = (s23*s23);
+  const Scalar t284 = t280 - Scalar(33.962364532019706)*t283;
+  const Scalar t285 = Scalar(117.6)*t281 + Scalar(5246.1770625)*t25;
+  const Scalar t286 = t280 + Scalar(1.3135230654761905)*t25;
+  const Scalar t287 = t281 - t283;
+  const Scalar t288 = t21 + Scalar(0.029444357416787054)*t23;
+  const Scalar t289 = t280 - Scalar(0.03562926694449668)*t287;
+  const Scalar t290 = Scalar(0.805042845487996)*t289 + t288;
+  const Scalar t291 = t280 - Scalar(0.04687139228815516)*t281;
+  const Scalar t292 = t21 + Scalar(1.0030106530801297)*t291;
   // Link 4, outward
-  const Scalar t291 = c4*t27;
-  const Scalar t292 = t291 - Scalar(1.773305954825462)*s4*t290;
-  const Scalar t293 = c23*t4;
-  const Scalar t294 = c23*t3;
-  const Scalar t295 = t3*t4;
-  const Scalar t296 = Scalar(1.0030106530801297)*t282 + t25;
-  const Scalar t297 = t279 - Scalar(21.27093596059113)*t296;
+  const Scalar t293 = c4*t25;
+  const Scalar t294 = t293 - Scalar(1.773305954825462)*s4*t292;
+  const Scalar t295 = Scalar(40)*c23*t4;
+  const Scalar t296 = c23*t3;
+  const Scalar t297 = t4*(Scalar(0.75)*t3);
+  const Scalar t298 = t280 - Scalar(21.334975369458128)*t283;
+  const Scalar t299 = t23 - Scalar(0.04701250578971746)*t298;
   // Link 5, outward
-  const Scalar t298 = s4*t27;
-  const Scalar t299 = -Scalar(11.995073891625616)*t298 - Scalar(21.27093596059113)*c4*t290;
-  const Scalar t300 = c5*t299 - s5*t297;
-  const Scalar t301 = t10*t7;
-  const Scalar t302 = (t7*t7);
-  const Scalar t303 = (t4*t4);
-  const Scalar t304 = t302 + t303;
-  const Scalar t305 = t10*t4;
-  const Scalar t306 = t305 - Scalar(1.092064283044724)*t292;
-  const Scalar t307 = t4*t7;
-  const Scalar t308 = t301 - Scalar(0.24142715559960357)*t300;
+  const Scalar t300 = s4*t25;
+  const Scalar t301 = -(Scalar(11.995073891625616)*t300 + Scalar(21.27093596059113)*c4*t292);
+  const Scalar t302 = Scalar(21.27093596059113)*s5*t299 + c5*t301;
+  const Scalar t303 = t10*t7;
+  const Scalar t304 = (t7*t7);
+  const Scalar t305 = (t4*t4);
+  const Scalar t306 = t305 + t304;
+  const Scalar t307 = t4*t10;
+  const Scalar t308 = Scalar(16.054)*t307 - Scalar(17.532)*t294;
+  const Scalar t309 = t4*t7;
+  const Scalar t310 = Scalar(6.054)*t303 - Scalar(1.4616)*t302;
   // Link 5, inward
-  const Scalar t309 = t305 - Scalar(16.054)*t306;
-  const Scalar t310 = t301 - Scalar(6.054)*t308;
-  const Scalar t311 = c5*t301;
-  const Scalar t312 = s5*t304 + t311;
-  const Scalar t313 = s5*t301;
-  const Scalar t314 = c5*t304 - t313;
+  const Scalar t311 = t307 - t308;
+  const Scalar t312 = Scalar(4e-05)*t303 - Scalar(4e-05)*t310;
+  const Scalar t313 = c5*t303;
+  const Scalar t314 = t313 + s5*t306;
+  const Scalar t315 = s5*t303;
+  const Scalar t316 = c5*t306 - t315;
   // Link 4, inward
-  const Scalar t315 = s5*t307;
-  const Scalar t316 = t293 - Scalar(0.25)*t315;
-  const Scalar t317 = Scalar(40)*t316 + c5*t309;
-  const Scalar t318 = Scalar(0.03076923076923077)*t310 + t294;
-  const Scalar t319 = c5*t307;
-  const Scalar t320 = Scalar(0.75)*t295 - t319;
-  const Scalar t321 = Scalar(0.1)*s5*t309 - t320;
-  const Scalar t322 = c4*t312 + s4*t305;
-  const Scalar t323 = c4*t305 - s4*t312;
+  const Scalar t317 = Scalar(10)*s5*t309;
+  const Scalar t318 = t295 - t317;
+  const Scalar t319 = t318 + c5*t311;
+  const Scalar t320 = t296 + Scalar(769.2307692307693)*t312;
+  const Scalar t321 = c5*t309;
+  const Scalar t322 = t297 - t321;
+  const Scalar t323 = Scalar(4e-05)*s5*t311 - Scalar(0.0004)*t322;
+  const Scalar t324 = s4*t307 + c4*t314;
+  const Scalar t325 = c4*t307 - s4*t314;
   // Link 3, inward
-  const Scalar t324 = -Scalar(0.11349753694581281)*t322 - Scalar(33.962364532019706)*t281;
-  const Scalar t325 = t283 - Scalar(0.11349753694581281)*t314;
-  const Scalar t326 = s4*t318;
-  const Scalar t327 = t284 - Scalar(0.2763605442176871)*t326;
-  const Scalar t328 = Scalar(0.008503401360544218)*c4*t317 + t327
-      - Scalar(0.26516326530612244)*t323;
-  const Scalar t329 = t285 - Scalar(0.012428571428571428)*t323;
-  const Scalar t330 = t329 - Scalar(0.08503401360544217)*t321;
-  const Scalar t331 = c4*t318;
-  const Scalar t332 = -Scalar(0.005477419906997975)*t314 - t288;
-  const Scalar t333 = t322 - Scalar(8.557202676441161)*t332;
-  const Scalar t334 = Scalar(0.03076923076923077)*s4*t317 + t331 - Scalar(0.9594830769230769)*t333;
-  const Scalar t335 = c3*t324 + s3*t325;
-  const Scalar t336 = c3*t325 - s3*t324;
+  const Scalar t326 = t282 - Scalar(0.11349753694581281)*t324;
+  const Scalar t327 = t284 - Scalar(0.11349753694581281)*t316;
+  const Scalar t328 = s4*t320;
+  const Scalar t329 = t285 - Scalar(32.5)*t328;
+  const Scalar t330 = c4*t319 - Scalar(31.1832)*t325 + t329;
+  const Scalar t331 = t286 - Scalar(0.012428571428571428)*t325;
+  const Scalar t332 = t331 - Scalar(212.58503401360545)*t323;
+  const Scalar t333 = c4*t320;
+  const Scalar t334 = t333 - Scalar(286.24852384615383)*t290;
+  const Scalar t335 = t316 + Scalar(21.334975369458128)*t324;
+  const Scalar t336 = Scalar(4e-05)*s4*t319 - Scalar(5.8464e-05)*t335 + Scalar(0.0013)*t334;
+  const Scalar t337 = s3*t327 + c3*t326;
+  const Scalar t338 = c3*t327 - s3*t326;
   // Link 2, inward
-  const Scalar t337 = Scalar(0.18311922470137482)*t334 + t21 - Scalar(1.5434027777777777)*t336;
-  const Scalar t338 = c2*t335 + s2*t336;
-  const Scalar t339 = -c2*t13;
-  const Scalar t340 = s2*t15;
-  const Scalar t341 = t339 + t340;
-  const Scalar t342 = t341 - Scalar(0.006685390150147935)*t338;
-  const Scalar t343 = t19 - Scalar(0.7444827586206897)*t323;
-  const Scalar t344 = t335 - Scalar(0.7048026919547262)*t343;
-  const Scalar t345 = Scalar(0.5038318452380952)*t344 + c3*t330 - s3*t328;
-  const Scalar t346 = Scalar(1.4188368055555556)*t336 + t17;
-  const Scalar t347 = c3*t328 + s3*t330 - Scalar(0.3551020408163265)*t346;
-  const Scalar t348 = Scalar(196.47665072278912)*t342 + c2*t345 - s2*t347;
+  const Scalar t339 = c2*t337 + s2*t338;
+  const Scalar t340 = c2*t13;
+  const Scalar t341 = s2*t15;
+  const Scalar t342 = t340 + t341;
+  const Scalar t343 = Scalar(0.924226165)*t342 - Scalar(0.0061788125)*t339;
+  const Scalar t344 = t19 - Scalar(0.2643673469387755)*t325;
+  const Scalar t345 = Scalar(0.5038318452380952)*t337 - t344;
+  const Scalar t346 = c3*t332 + t345 - Scalar(0.008503401360544218)*s3*t330;
+  const Scalar t347 = t17 + Scalar(59.250625)*t338;
+  const Scalar t348 = Scalar(117.6)*s3*t332 - t347 + c3*t330;
+  const Scalar t349 = t343 + Scalar(0.004704)*c2*t346 - Scalar(4e-05)*s2*t348;
   // Link 4, outward
-  const Scalar t349 = t3 - s4;
-  const Scalar t350 = c4 + t4;
-  const Scalar t351 = c23*c4;
-  const Scalar t352 = c23*s4;
-  const Scalar t353 = Scalar(0.04701250578971746) + t132 - Scalar(1.0030106530801297)*t289;
-  const Scalar t354 = c23*t350 - Scalar(0.1875)*t351;
-  const Scalar t355 = c23*t349;
-  const Scalar t356 = s23 - Scalar(0.1875)*t349*t350;
+  const Scalar t350 = t3 - s4;
+  const Scalar t351 = c4 + t4;
+  const Scalar t352 = c23*c4;
+  const Scalar t353 = c23*s4;
+  const Scalar t354 = Scalar(0.02343569614407758) - Scalar(0.5)*t291
+      + Scalar(0.49849919187254677)*t134;
+  const Scalar t355 = Scalar(2.4915908807773763)*c23*t351 - Scalar(0.4671732901457581)*t352;
+  const Scalar t356 = c23*t350;
+  const Scalar t357 = Scalar(4)*s23 - t351*(Scalar(0.75)*t350);
   // Link 5, outward
-  const Scalar t357 = c5*t349 + t5;
-  const Scalar t358 = t9 - s5*t349;
-  const Scalar t359 = c5*t351 - s23*s5;
-  const Scalar t360 = Scalar(0.9969983837450935)*t133 + Scalar(1) + t282
-      - Scalar(0.04687139228815516)*t279;
-  const Scalar t361 = Scalar(0.04687139228815516)*t4 + t352;
-  const Scalar t362 = Scalar(0.49849919187254677)*c4*t353 + t361
-      - Scalar(0.10782729161856384)*s4*t134;
-  const Scalar t363 = t357*t358;
-  const Scalar t364 = t352 - t363;
-  const Scalar t365 = (t350*t350) + (t357*t357);
-  const Scalar t366 = t350*t358;
-  const Scalar t367 = t359 + t366;
-  const Scalar t368 = Scalar(0.04687139228815516)*t3 + t351;
-  const Scalar t369 = Scalar(0.5)*s5*t360 + c5*t362;
+  const Scalar t358 = t5 + c5*t350;
+  const Scalar t359 = t9 - s5*t350;
+  const Scalar t360 = c5*t352 - s23*s5;
+  const Scalar t361 = Scalar(21.334975369458128) - t298 + Scalar(21.27093596059113)*t135;
+  const Scalar t362 = t353 + Scalar(0.04687139228815516)*t4;
+  const Scalar t363 = t362 - s4*t136 + c4*t354;
+  const Scalar t364 = t358*t359;
+  const Scalar t365 = t353 - t364;
+  const Scalar t366 = (t351*t351) + (t358*t358);
+  const Scalar t367 = t351*t359;
+  const Scalar t368 = t360 + t367;
+  const Scalar t369 = t352 + Scalar(0.04687139228815516)*t3;
+  const Scalar t370 = t369 - c4*t136 - s4*t354;
+  const Scalar t371 = Scalar(0.02343569614407758)*s5*t361 + c5*t363;
   // Link 6, outward
-  const Scalar t370 = c5*s23 + s5*t351;
+  const Scalar t372 = c5*s23 + s5*t352;
   // Link 5, inward
-  const Scalar t371 = Scalar(2.4866204162537167)*t366 + t359;
-  const Scalar t372 = Scalar(0.3771022798056559)*t371 + Scalar(3.884788837672854)*t368
-      - Scalar(0.4188862588762925)*c4*t134 - Scalar(1.936564096175408)*s4*t353;
-  const Scalar t373 = Scalar(0.1)*t370 + t350*t357;
-  const Scalar t374 = t352 - Scalar(0.3148125077862215)*t363;
-  const Scalar t375 = Scalar(3.884788837672854)*t369 + t374;
-  const Scalar t376 = c5*t364 - s5*t365;
-  const Scalar t377 = c5*t365 + s5*t364;
+  const Scalar t373 = Scalar(0.3771022798056559)*t360 + Scalar(0.9377102279805656)*t367;
+  const Scalar t374 = t373 + Scalar(3.884788837672854)*t370;
+  const Scalar t375 = Scalar(0.1)*t372 + t351*t358;
+  const Scalar t376 = t353 - Scalar(0.3148125077862215)*t364;
+  const Scalar t377 = t376 + Scalar(3.884788837672854)*t371;
+  const Scalar t378 = c5*t365 - s5*t366;
+  const Scalar t379 = c5*t366 + s5*t365;
   // Link 4, inward
-  const Scalar t378 = s5*t373;
-  const Scalar t379 = t354 - Scalar(0.25)*t378;
-  const Scalar t380 = c5*t372 - Scalar(2.4915908807773763)*t379;
-  const Scalar t381 = Scalar(0.49396923076923077)*t375 + t355;
-  const Scalar t382 = c5*t373;
-  const Scalar t383 = Scalar(4)*t356 + t382;
-  const Scalar t384 = t383 - Scalar(1.6054)*s5*t372;
-  const Scalar t385 = c4*t376 - s4*t367;
-  const Scalar t386 = c4*t367 + s4*t376;
+  const Scalar t380 = Scalar(0.6228977201943441)*s5*t375;
+  const Scalar t381 = t355 - t380;
+  const Scalar t382 = c5*t374 - t381;
+  const Scalar t383 = t356 + Scalar(0.49396923076923077)*t377;
+  const Scalar t384 = c5*t375;
+  const Scalar t385 = t357 + t384;
+  const Scalar t386 = t385 - Scalar(1.6054)*s5*t374;
+  const Scalar t387 = c4*t378 - s4*t368;
+  const Scalar t388 = c4*t368 + s4*t378;
   // Link 3, inward
-  const Scalar t387 = Scalar(0.003341862043757506)*t385 + Scalar(0.029444357416787054) - t281;
-  const Scalar t388 = Scalar(0.11349753694581281)*t377 + Scalar(33.962364532019706) - t283;
-  const Scalar t389 = Scalar(0.001670931021878753)*t386 + Scalar(0.029444357416787054)*s23 + c23;
-  const Scalar t390 = Scalar(0.03484244220149716)*s23 + c23;
-  const Scalar t391 = Scalar(491.19419511147026)*t390 + t386;
-  const Scalar t392 = t280 - Scalar(0.26516326530612244)*t391;
-  const Scalar t393 = Scalar(0.13651360544217686)*c4*t380 + Scalar(0.2763605442176871)*s4*t381
-      + Scalar(1) - Scalar(17.111320790816325)*t134 - t392;
-  const Scalar t394 = Scalar(0.6338150294297488)*s23 + c23;
-  const Scalar t395 = Scalar(365.1354166666667)*t394 + t386;
-  const Scalar t396 = Scalar(6.841817186644773)*t384 + t395 - Scalar(40.53819444444444)*t134
-      - Scalar(80.45977011494253)*t279;
-  const Scalar t397 = t377 - Scalar(21.334975369458128)*t385;
-  const Scalar t398 = Scalar(0.1217953933890491)*c4*t381 + Scalar(34.863751568876914)*t132
-      - Scalar(0.005477419906997975)*t397 - Scalar(0.06016317678362444)*s4*t380
-      - Scalar(1.0265407620840823)*t133 - t287;
-  const Scalar t399 = Scalar(33.962364532019706)*c3*t387 - s3*t388;
-  const Scalar t400 = Scalar(0.029444357416787054)*c3*t388 + s3*t387;
+  const Scalar t389 = Scalar(1) + t282 + Scalar(0.11349753694581281)*t387;
+  const Scalar t390 = Scalar(299.234375) - Scalar(8.81076388888889)*t284 + t379;
+  const Scalar t391 = c23 + Scalar(0.029444357416787054)*s23 + Scalar(0.001670931021878753)*t388;
+  const Scalar t392 = c23 + Scalar(0.03484244220149716)*s23;
+  const Scalar t393 = Scalar(491.19419511147026)*t392 + t388;
+  const Scalar t394 = Scalar(0.3844348659003831)*c4*t382
+      + (Scalar(2.8160919540229883) - Scalar(2.8160919540229883)*t281 - Scalar(446.89106142241377)*t136 + Scalar(0.7467241379310345)*t393)
+      + Scalar(0.7782567049808429)*s4*t383;
+  const Scalar t395 = c23 + Scalar(0.6338150294297488)*s23;
+  const Scalar t396 = Scalar(365.1354166666667)*t395 + t388;
+  const Scalar t397 = Scalar(0.035)*t396
+      - (Scalar(2.8160919540229883)*t280 + Scalar(13.15842013888889)*t136)
+      + Scalar(0.23946360153256704)*t386;
+  const Scalar t398 = Scalar(5.8464e-05)*t379 - Scalar(0.001247328)*t387;
+  const Scalar t399 = Scalar(0.372123081)*t134
+      - (Scalar(0.010956925)*t135 + Scalar(0.299575024)*t289) - t398 - Scalar(0.00064216)*s4*t382
+      + Scalar(0.0013)*c4*t383;
+  const Scalar t400 = Scalar(0.006685390150147935)*c3*t389 - Scalar(0.0007587753155635882)*s3*t390;
+  const Scalar t401 = Scalar(0.001243584)*c3*t390 + Scalar(0.010956925)*s3*t389;
   // Link 2, inward
-  const Scalar t401 = Scalar(0.027505605189180073) - Scalar(0.22705165731809812)*t400 - t15;
-  const Scalar t402 = Scalar(1) - Scalar(0.006685390150147935)*t399 - t13;
-  const Scalar t403 = c2*t402 - s2*t401;
-  const Scalar t404 = Scalar(0.0031844638521629355)*t399 + t389;
-  const Scalar t405 = Scalar(0.035)*c3*t396 + Scalar(2005.49281848659)*s2
-      + Scalar(693.3295204741379) + Scalar(8.5)*c2 - Scalar(2.8160919540229883)*s3*t393
-      - Scalar(445.54966594827584)*t404 - t18;
-  const Scalar t406 = Scalar(0.035)*s3*t396 + Scalar(16.21875) + Scalar(2.8160919540229883)*c3*t393
-      + Scalar(8.5)*s2 + Scalar(87.55555555555556)*c2 - Scalar(48.187052801724136)*t400 - t16;
+  const Scalar t402 = Scalar(0.027505605189180073) - t15 - Scalar(0.6101520408461256)*t401;
+  const Scalar t403 = Scalar(1) + t13 - t400;
+  const Scalar t404 = c2*t403 - s2*t402;
+  const Scalar t405 = t391 + Scalar(0.47633178926625086)*t400;
+  const Scalar t406 = Scalar(8.5)*c2 + (Scalar(693.3295204741379) + Scalar(2005.49281848659)*s2)
+      - t18 + c3*t397 - Scalar(445.54966594827584)*t405 - s3*t394;
+  const Scalar t407 = c3*t394
+      + (s3*t397 + (Scalar(87.55555555555556)*c2 + (Scalar(16.21875) + Scalar(8.5)*s2) - t16 - Scalar(129.49224399688376)*t401));
   // Link 4, outward
-  const Scalar t407 = Scalar(0.04701250578971746) - t290;
+  const Scalar t408 = Scalar(0.02343569614407758) - Scalar(0.49849919187254677)*t292;
   // Link 5, outward
-  const Scalar t408 = Scalar(21.334975369458128) - t297;
-  const Scalar t409 = Scalar(0.49849919187254677)*c4*t407 + t361 - Scalar(0.2811129069498961)*t298;
-  const Scalar t410 = Scalar(0.02343569614407758)*s5*t408 + c5*t409;
+  const Scalar t409 = Scalar(1.0030106530801297) + t299;
+  const Scalar t410 = t362 - Scalar(0.2811129069498961)*t300 + c4*t408;
+  const Scalar t411 = t369 - Scalar(0.2811129069498961)*t293 - s4*t408;
+  const Scalar t412 = Scalar(0.49849919187254677)*s5*t409 + c5*t410;
   // Link 5, inward
-  const Scalar t411 = Scalar(0.3771022798056559)*t371 + Scalar(3.884788837672854)*t368
-      - Scalar(1.092064283044724)*t291 - Scalar(1.936564096175408)*s4*t407;
-  const Scalar t412 = Scalar(3.884788837672854)*t410 + t374;
+  const Scalar t413 = t373 + Scalar(3.884788837672854)*t411;
+  const Scalar t414 = t376 + Scalar(3.884788837672854)*t412;
   // Link 4, inward
-  const Scalar t413 = c5*t411 - Scalar(2.4915908807773763)*t379;
-  const Scalar t414 = Scalar(0.49396923076923077)*t412 + t355;
-  const Scalar t415 = t383 - Scalar(1.6054)*s5*t411;
+  const Scalar t415 = c5*t413 - t381;
+  const Scalar t416 = t356 + Scalar(0.49396923076923077)*t414;
+  const Scalar t417 = t385 - Scalar(1.6054)*s5*t413;
   // Link 3, inward
-  const Scalar t416 = Scalar(0.13651360544217686)*c4*t413 + Scalar(0.2763605442176871)*s4*t414
-      + Scalar(1) - Scalar(44.61034917091837)*t27 - t392;
-  const Scalar t417 = Scalar(0.012428571428571428)*t395 + Scalar(0.08503401360544217)*t415 - t285;
-  const Scalar t418 = Scalar(22.23590585659551)*c4*t414 - Scalar(10.983853311439518)*s4*t413
-      - Scalar(182.56770833333334)*t288 - t397;
+  const Scalar t418 = Scalar(1) - Scalar(0.008503401360544218)*t285
+      + Scalar(0.26516326530612244)*t393 + Scalar(0.13651360544217686)*c4*t415
+      + Scalar(0.2763605442176871)*s4*t416;
+  const Scalar t419 = Scalar(0.012428571428571428)*t396 - t286 + Scalar(0.08503401360544217)*t417;
+  const Scalar t420 = Scalar(0.0013)*c4*t416
+      - (Scalar(0.372123081)*t290 + t398 + Scalar(0.00064216)*s4*t415);
   // Link 2, inward
-  const Scalar t419 = Scalar(0.3551020408163265)*t19 + c3*t417 - Scalar(158.2155956632653)*t404
-      - s3*t416;
-  const Scalar t420 = Scalar(0.3551020408163265)*t17 + c3*t416 + s3*t417
-      - Scalar(17.111320790816325)*t400;
+  const Scalar t421 = t342 + Scalar(0.6101520408461256)*s2*t401 - c2*t400;
+  const Scalar t422 = t19 + c3*t419 - Scalar(158.2155956632653)*t405 - s3*t418;
+  const Scalar t423 = Scalar(0.008503401360544218)*t17 - Scalar(45.98296011317913)*t401 + s3*t419
+      + c3*t418;
   // Link 4, outward
-  const Scalar t421 = Scalar(1) + c23;
+  const Scalar t424 = Scalar(1) + c23;
   // Link 5, outward
-  const Scalar t422 = s5*t421 + t6;
-  const Scalar t423 = c5*t421 - t8;
-  const Scalar t424 = c5*t4;
-  const Scalar t425 = t422*t423;
-  const Scalar t426 = t3 - t425;
-  const Scalar t427 = (t422*t422) + t303;
-  const Scalar t428 = t4*t423;
-  const Scalar t429 = t428 - t424;
+  const Scalar t425 = s5*t424 + t6;
+  const Scalar t426 = c5*t424 - t8;
+  const Scalar t427 = c5*t4;
+  const Scalar t428 = t425*t426;
+  const Scalar t429 = t3 - t428;
+  const Scalar t430 = t305 + (t425*t425);
+  const Scalar t431 = t4*t426;
+  const Scalar t432 = t431 - t427;
   // Link 6, outward
-  const Scalar t430 = s5*t4;
+  const Scalar t433 = s5*t4;
   // Link 5, inward
-  const Scalar t431 = t428 - Scalar(0.40215225189318454)*t424 - Scalar(1.1646074133120765)*t292;
-  const Scalar t432 = t4*t422 - Scalar(0.1)*t430;
-  const Scalar t433 = Scalar(0.09104273078360534)*t300 + t3 - Scalar(0.3148125077862215)*t425;
-  const Scalar t434 = c5*t426 - s5*t427;
-  const Scalar t435 = c5*t427 + s5*t426;
+  const Scalar t434 = t431 - Scalar(0.40215225189318454)*t427 - Scalar(1.1646074133120765)*t294;
+  const Scalar t435 = t4*t425 - Scalar(0.1)*t433;
+  const Scalar t436 = t3 - Scalar(0.3148125077862215)*t428 + Scalar(0.09104273078360534)*t302;
+  const Scalar t437 = c5*t429 - s5*t430;
+  const Scalar t438 = c5*t430 + s5*t429;
   // Link 4, inward
-  const Scalar t436 = Scalar(0.6642752756742394)*s5*t432 + c5*t431 - Scalar(0.49820645675567954)*t4
-      - Scalar(2.6571011026969575)*t4*t421;
-  const Scalar t437 = Scalar(0.49396923076923077)*t433 + t3*t421;
-  const Scalar t438 = c5*t432 - Scalar(0.75)*t295 - Scalar(1.5054)*s5*t431;
-  const Scalar t439 = c4*t434 - s4*t429;
-  const Scalar t440 = c4*t429 + s4*t434;
+  const Scalar t439 = Scalar(0.6642752756742394)*s5*t435
+      - (Scalar(0.49820645675567954)*t4 + t424*(Scalar(2.6571011026969575)*t4)) + c5*t434;
+  const Scalar t440 = t3*t424 + Scalar(0.49396923076923077)*t436;
+  const Scalar t441 = c5*t435 - t297 - Scalar(1.5054)*s5*t434;
+  const Scalar t442 = c4*t437 - s4*t432;
+  const Scalar t443 = c4*t432 + s4*t437;
   // Link 3, inward
-  const Scalar t441 = Scalar(0.11349753694581281)*t439 - Scalar(33.962364532019706)*t281;
-  const Scalar t442 = t283 - Scalar(0.11349753694581281)*t435;
-  const Scalar t443 = Scalar(2.071422877640494)*t440 + Scalar(2.158894645941278)*s4*t437 + c4*t436
-      - Scalar(7.811877241929055)*t284;
-  const Scalar t444 = t285 - Scalar(0.012428571428571428)*t440 - Scalar(0.08503401360544217)*t438;
-  const Scalar t445 = Scalar(0.9594830769230769)*t439 + c4*t437 - Scalar(0.04497230769230769)*t435
-      - Scalar(0.4632)*s4*t436 - Scalar(8.210491153846155)*t288;
-  const Scalar t446 = c3*t441 + s3*t442;
-  const Scalar t447 = c3*t442 - s3*t441;
+  const Scalar t444 = t282 + Scalar(0.11349753694581281)*t442;
+  const Scalar t445 = t284 - Scalar(0.11349753694581281)*t438;
+  const Scalar t446 = Scalar(2.071422877640494)*t443 - Scalar(0.06642752756742394)*t285 + c4*t439
+      + Scalar(2.158894645941278)*s4*t440;
+  const Scalar t447 = t286 - Scalar(0.012428571428571428)*t443 - Scalar(0.08503401360544217)*t441;
+  const Scalar t448 = Scalar(0.9594830769230769)*t442
+      - (Scalar(286.24852384615383)*t290 + Scalar(0.04497230769230769)*t438)
+      - Scalar(0.4632)*s4*t439 + c4*t440;
+  const Scalar t449 = s3*t445 + c3*t444;
+  const Scalar t450 = c3*t445 - s3*t444;
   // Link 2, inward
-  const Scalar t448 = c2*t446 + s2*t447;
-  const Scalar t449 = t341 - Scalar(0.006685390150147935)*t448;
-  const Scalar t450 = Scalar(0.12801020408163266)*s3*t443 + Scalar(0.2643673469387755)*t440
-      + Scalar(0.5038318452380952)*t446 + c3*t444 - Scalar(0.3551020408163265)*t19;
-  const Scalar t451 = Scalar(2.774013551215624)*t17 + Scalar(3.9358725255745983)*t447 + c3*t443
-      - Scalar(7.811877241929055)*s3*t444;
+  const Scalar t451 = c2*t449 + s2*t450;
+  const Scalar t452 = t342 - Scalar(0.006685390150147935)*t451;
+  const Scalar t453 = Scalar(0.12801020408163266)*s3*t446
+      + (c3*t447 + (Scalar(0.2643673469387755)*t443 - t19 + Scalar(0.5038318452380952)*t449));
+  const Scalar t454 = Scalar(0.06642752756742394)*t17 + Scalar(3.9358725255745983)*t450
+      - Scalar(7.811877241929055)*s3*t447 + c3*t446;
   // Link 5, outward
-  const Scalar t452 = Scalar(1) + t4;
-  const Scalar t453 = (t452*t452) + t302;
-  const Scalar t454 = t10*t452;
-  const Scalar t455 = t10 + t454;
+  const Scalar t455 = Scalar(1) + t4;
+  const Scalar t456 = (t455*t455) + t304;
+  const Scalar t457 = t455*t10;
+  const Scalar t458 = t10 + t457;
   // Link 5, inward
-  const Scalar t456 = Scalar(2.4866204162537167)*t454 + t10 - Scalar(2.89593657086224)*t292;
-  const Scalar t457 = Scalar(10)*t452*t7 + t7;
-  const Scalar t458 = s5*t453 + t311;
-  const Scalar t459 = c5*t453 - t313;
+  const Scalar t459 = t10 + Scalar(2.4866204162537167)*t457 - Scalar(2.89593657086224)*t294;
+  const Scalar t460 = t7 + Scalar(10)*t455*t7;
+  const Scalar t461 = t313 + s5*t456;
+  const Scalar t462 = c5*t456 - t315;
   // Link 4, inward
-  const Scalar t460 = Scalar(0.16518004625041294)*s5*t457 + c5*t456
-      - Scalar(6.607201850016518)*t293;
-  const Scalar t461 = c5*t457 - Scalar(6.054)*s5*t456 - Scalar(7.5)*t295;
-  const Scalar t462 = c4*t458 + s4*t455;
-  const Scalar t463 = c4*t455 - s4*t458;
+  const Scalar t463 = s5*t460 - t295;
+  const Scalar t464 = Scalar(0.16518004625041294)*t463 + c5*t459;
+  const Scalar t465 = c5*t460 - Scalar(10)*t297 - Scalar(6.054)*s5*t459;
+  const Scalar t466 = s4*t458 + c4*t461;
+  const Scalar t467 = c4*t458 - s4*t461;
   // Link 3, inward
-  const Scalar t464 = -Scalar(0.11349753694581281)*t462 - Scalar(33.962364532019706)*t281;
-  const Scalar t465 = t283 - Scalar(0.11349753694581281)*t459;
-  const Scalar t466 = Scalar(5.150842418235877)*t463 + c4*t460 - Scalar(19.425173439048564)*t327;
-  const Scalar t467 = t285 - Scalar(0.008503401360544218)*t461 - Scalar(0.012428571428571428)*t463;
-  const Scalar t468 = t331 - Scalar(0.04497230769230769)*t459 - Scalar(0.1862769230769231)*s4*t460
-      - Scalar(0.9594830769230769)*t462 - Scalar(8.210491153846155)*t288;
-  const Scalar t469 = c3*t464 + s3*t465;
-  const Scalar t470 = c3*t465 - s3*t464;
+  const Scalar t468 = t282 - Scalar(0.11349753694581281)*t466;
+  const Scalar t469 = t284 - Scalar(0.11349753694581281)*t462;
+  const Scalar t470 = Scalar(5.150842418235877)*t467 + c4*t464 - Scalar(0.16518004625041294)*t329;
+  const Scalar t471 = t286 - Scalar(0.012428571428571428)*t467 - Scalar(0.008503401360544218)*t465;
+  const Scalar t472 = Scalar(0.0013)*t334
+      - (Scalar(5.8464e-05)*t462 + Scalar(0.001247328)*t466 + Scalar(0.00024216)*s4*t464);
+  const Scalar t473 = s3*t469 + c3*t468;
+  const Scalar t474 = c3*t469 - s3*t468;
   // Link 2, inward
-  const Scalar t471 = c2*t469 + s2*t470;
-  const Scalar t472 = t341 - Scalar(0.006685390150147935)*t471;
-  const Scalar t473 = Scalar(0.051479591836734694)*s3*t466 + Scalar(0.2643673469387755)*t463
-      + Scalar(0.5038318452380952)*t469 + c3*t467 - Scalar(0.3551020408163265)*t19;
-  const Scalar t474 = Scalar(6.897918731417245)*t17 + Scalar(9.787020977865874)*t470 + c3*t466
-      - Scalar(19.425173439048564)*s3*t467;
+  const Scalar t475 = c2*t473 + s2*t474;
+  const Scalar t476 = t342 - Scalar(0.006685390150147935)*t475;
+  const Scalar t477 = c3*t471
+      + (Scalar(0.2643673469387755)*t467 - t19 + Scalar(0.5038318452380952)*t473)
+      + Scalar(0.051479591836734694)*s3*t470;
+  const Scalar t478 = Scalar(9.787020977865874)*t474
+      + (Scalar(0.16518004625041294)*t17 - Scalar(19.425173439048564)*s3*t471) + c3*t470;
   // Link 6, outward
-  const Scalar t475 = Scalar(1) + t10;
+  const Scalar t479 = Scalar(1) + t10;
   // Link 5, inward
-  const Scalar t476 = t4*t475 - Scalar(16.054)*t306;
-  const Scalar t477 = t475*t7 - Scalar(6.054)*t308;
+  const Scalar t480 = t4*t479 - t308;
+  const Scalar t481 = t7*t479 - t310;
   // Link 4, inward
-  const Scalar t478 = Scalar(40)*t316 + c5*t476;
-  const Scalar t479 = Scalar(0.03076923076923077)*t477 + t294;
-  const Scalar t480 = Scalar(0.1)*s5*t476 - t320;
+  const Scalar t482 = t318 + c5*t480;
+  const Scalar t483 = t296 + Scalar(0.03076923076923077)*t481;
+  const Scalar t484 = Scalar(0.1)*s5*t480 - t322;
   // Link 3, inward
-  const Scalar t481 = Scalar(117.6)*t284 + c4*t478 - Scalar(31.1832)*t323 - Scalar(32.5)*s4*t479;
-  const Scalar t482 = t329 - Scalar(0.08503401360544217)*t480;
-  const Scalar t483 = Scalar(0.03076923076923077)*s4*t478 + c4*t479
-      - Scalar(0.9594830769230769)*t333;
+  const Scalar t485 = t285 - Scalar(31.1832)*t325 + c4*t482 - Scalar(32.5)*s4*t483;
+  const Scalar t486 = t331 - Scalar(0.08503401360544217)*t484;
+  const Scalar t487 = Scalar(0.03076923076923077)*s4*t482
+      - (Scalar(286.24852384615383)*t290 + Scalar(0.04497230769230769)*t335) + c4*t483;
   // Link 2, inward
-  const Scalar t484 = Scalar(0.5038318452380952)*t344 + c3*t482
-      - Scalar(0.008503401360544218)*s3*t481;
-  const Scalar t485 = Scalar(117.6)*s3*t482 + c3*t481 - Scalar(41.76)*t346;
-  const Scalar t486 = c2*t405 - s2*t406;
-  const Scalar t487 = c2*t450 - t348;
-  const Scalar t488 = c2*t473 - t348;
-  const Scalar t489 = c2*t484 - t348;
-  const Scalar t490 = c2*t146 - s2*t147;
-  const Scalar t491 = c2*t184 - s2*t185;
-  const Scalar t492 = c2*t215 - s2*t216;
-  const Scalar t493 = c2*t227 - s2*t228;
-  const Scalar t494 = c2*t237 + t119 - t94;
-  const Scalar t495 = c2*t245 + t130 - t94;
-  const Scalar t496 = c2*t254 - t94;
-  const Scalar t497 = t119 + t130;
-  const Scalar t498 = c2*t272 - t119;
-  const Scalar t499 = c2*t277 + s2*t278;
-  const Scalar t500 = t337 - t20;
-  const Scalar t501 = t21 - t337;
-  const Scalar t502 = t91 - t400;
-  const Scalar t503 = t68 - t110;
-  const Scalar t504 = t68 - t207;
-  const Scalar t505 = t91 - t178;
-  const Scalar t506 = t91 - t209;
-  const Scalar t507 = t67 - t91;
-  const Scalar t508 = t110 - t264;
-  const Scalar t509 = t110 - t271;
-  const Scalar t510 = t123 - t276;
-  const Scalar t511 = t334 - t445;
-  const Scalar t512 = t334 - t468;
-  const Scalar t513 = t334 - t483;
-  const Scalar t514 = t65 + t88;
-  const Scalar t515 = t65 - t107;
-  const Scalar t516 = t65 - t207;
-  const Scalar t517 = t88 - t107;
-  const Scalar t518 = t88 - t243;
-  const Scalar t519 = t107 - t264;
-  const Scalar t520 = t107 - t271;
-  const Scalar t521 = t120 - t276;
-  const Scalar t522 = t384 + t54 - t321;
-  const Scalar t523 = t415 + t85 - t321;
-  const Scalar t524 = t321 - t438;
-  const Scalar t525 = t321 - t480;
-  const Scalar t526 = t54 + t85;
-  const Scalar t527 = t54 - t168;
-  const Scalar t528 = t54 - t223;
-  const Scalar t529 = t85 - Scalar(0.14616)*t233;
-  const Scalar t530 = t85 - t250;
-  const Scalar t531 = t45 - t310;
-  const Scalar t532 = t83 - t310;
-  const Scalar t533 = t310 - Scalar(5.054)*t95;
-  const Scalar t534 = t310 - t477;
-  const Scalar t535 = t45 + t83;
-  const Scalar t536 = Scalar(5.054)*t95 + t45;
-  const Scalar t537 = Scalar(5.054)*t95 + t83;
-  const Scalar t538 = -Scalar(5.054)*t95 - t269;
-  const Scalar t539 = Scalar(6.054)*t226 + t65;
-  const Scalar t540 = Scalar(0.7613113361183884)*t419 + t399;
-  const Scalar t541 = Scalar(0.022416323086121532)*t420 + t400;
-  const Scalar t542 = Scalar(0.5765457449235684)*t267 + t265;
-  const Scalar t543 = Scalar(1.2039698836413415)*t268 + t266;
-  const Scalar t544 = c2*t542 + s2*t543;
-  B[0] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t403 - Scalar(0.0016704)*t486
-      - Scalar(0.004704)*t348;
-  B[1] = Scalar(0.2098470825)*s2*t541 + Scalar(0.924226165)*t341 + Scalar(5.8464e-05)*t94
-      - Scalar(0.004704)*t348 - Scalar(0.0061788125)*c2*t540;
-  B[2] = Scalar(0.00060216)*s2*t451 + Scalar(0.004704)*t487 + Scalar(0.924226165)*t449
-      - Scalar(5.8464e-05)*t119;
-  B[3] = Scalar(0.00024216)*s2*t474 + Scalar(0.004704)*t488 + Scalar(0.924226165)*t472
-      - Scalar(5.8464e-05)*t130;
-  B[4] = Scalar(0.004704)*t489 + Scalar(0.924226165)*t342 - Scalar(4e-05)*s2*t485;
-  B[5] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t145 + Scalar(5.8464e-05)*t94
-      - Scalar(0.000233856)*t490;
-  B[6] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t182 - Scalar(0.0004)*t491
-      - Scalar(5.8464e-05)*t119;
-  B[7] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t213 - Scalar(4e-05)*t492
-      - Scalar(5.8464e-05)*t130;
-  B[8] = Scalar(0.233911466)*t77 + Scalar(0.924226165)*t73 - Scalar(5.8464e-05)*t493;
-  B[9] = Scalar(0.004704)*s2*t238 - Scalar(0.0061788125)*t181 - Scalar(5.8464e-05)*t494;
-  B[10] = Scalar(4e-05)*s2*t246 - Scalar(0.0061788125)*t212 - Scalar(5.8464e-05)*t495;
-  B[11] = Scalar(0.004704)*s2*t255 - Scalar(0.0061788125)*t72 - Scalar(5.8464e-05)*t496;
-  B[12] = Scalar(0.00070128)*t544 - Scalar(5.8464e-05)*t497;
-  B[13] = Scalar(0.00070128)*t111 + Scalar(4e-05)*s2*t273 + Scalar(5.8464e-05)*t498;
-  B[14] = Scalar(0.00070128)*t124 - Scalar(4e-05)*t499 - Scalar(5.8464e-05)*t130;
-  B[15] = Scalar(0.0106736385)*t398 + Scalar(0.372123081)*t400 + Scalar(1.601861202)*t11
-      + Scalar(4e-05)*t68 - Scalar(0.0070992)*t500;
-  B[16] = Scalar(0.0070992)*t501 + Scalar(5.8464e-05)*t418 - Scalar(0.372123081)*t502;
-  B[17] = Scalar(0.0013)*t445 + Scalar(0.0070992)*t501 - Scalar(0.010956925)*t447
-      - Scalar(4e-05)*t110;
-  B[18] = Scalar(0.0013)*t468 + Scalar(0.0070992)*t501 + Scalar(5.8464e-05)*t123
-      - Scalar(0.010956925)*t470;
-  B[19] = Scalar(0.0013)*t483 + Scalar(0.0070992)*t501 - Scalar(0.010956925)*t336;
-  B[20] = Scalar(0.00080864)*t144 + Scalar(1.488492324)*t67 + Scalar(4e-05)*t68
-      - Scalar(0.372123081)*t91;
-  B[21] = Scalar(0.372123081)*t178 + Scalar(4e-05)*t503 - Scalar(0.0013)*t176;
-  B[22] = Scalar(0.372123081)*t209 + Scalar(4e-05)*t504 + Scalar(5.8464e-05)*t123;
-  B[23] = Scalar(4e-05)*t539;
-  B[24] = -Scalar(0.0013)*t235 - Scalar(0.372123081)*t505 - Scalar(4e-05)*t110;
-  B[25] = Scalar(5.8464e-05)*t123 - Scalar(0.372123081)*t506 - Scalar(4e-05)*t243;
-  B[26] = Scalar(0.00024216)*t252 + Scalar(0.372123081)*t507;
-  B[27] = Scalar(0.001243584)*t266 + Scalar(5.8464e-05)*t123 - Scalar(4e-05)*t508;
-  B[28] = Scalar(0.001243584)*t109 - Scalar(4e-05)*t509;
-  B[29] = Scalar(0.001243584)*t122 + Scalar(5.8464e-05)*t510;
-  B[30] = Scalar(0.0106736385)*t398 + Scalar(4e-05)*t65 - Scalar(0.0013)*t334;
-  B[31] = Scalar(4e-05)*t88 + Scalar(5.8464e-05)*t418 - Scalar(0.0013)*t334;
-  B[32] = -Scalar(0.0013)*t511 - Scalar(4e-05)*t107;
-  B[33] = Scalar(5.8464e-05)*t120 - Scalar(0.0013)*t512;
-  B[34] = -Scalar(0.0013)*t513;
-  B[35] = Scalar(0.00080864)*t144 + Scalar(4e-05)*t514;
-  B[36] = Scalar(4e-05)*t515 - Scalar(0.0013)*t176;
-  B[37] = Scalar(4e-05)*t516 + Scalar(5.8464e-05)*t120;
-  B[38] = Scalar(4e-05)*t539;
-  B[39] = Scalar(4e-05)*t517 - Scalar(0.0013)*t235;
-  B[40] = Scalar(4e-05)*t518 + Scalar(5.8464e-05)*t120;
-  B[41] = Scalar(0.00024216)*t252 + Scalar(4e-05)*t88;
-  B[42] = Scalar(5.8464e-05)*t120 - Scalar(4e-05)*t519;
-  B[43] = -Scalar(4e-05)*t520;
-  B[44] = Scalar(5.8464e-05)*t521;
-  B[45] = -Scalar(0.0004)*t522;
-  B[46] = -Scalar(0.0004)*t523;
-  B[47] = Scalar(0.0004)*t524;
-  B[48] = Scalar(0.0004)*t321 - Scalar(4e-05)*t461;
-  B[49] = Scalar(0.0004)*t525;
-  B[50] = -Scalar(0.0004)*t526 - Scalar(0.0012)*t141;
-  B[51] = -Scalar(0.0004)*t527;
-  B[52] = Scalar(4e-05)*t199 - Scalar(0.0004)*t54;
-  B[53] = -Scalar(0.0004)*t528;
-  B[54] = -Scalar(0.0004)*t529;
-  B[55] = Scalar(5.8464e-05)*t241 - Scalar(0.0004)*t85;
-  B[56] = -Scalar(0.0004)*t530;
+  const Scalar t488 = c3*t486 + t345 - Scalar(0.008503401360544218)*s3*t485;
+  const Scalar t489 = Scalar(117.6)*s3*t486 - t347 + c3*t485;
+  const Scalar t490 = c2*t406 - s2*t407;
+  const Scalar t491 = c2*t422 - s2*t423;
+  const Scalar t492 = c2*t148 - s2*t149;
+  const Scalar t493 = c2*t186 - s2*t187;
+  const Scalar t494 = c2*t217 - s2*t218;
+  const Scalar t495 = c2*t229 - s2*t230;
+  const Scalar t496 = c2*t256 - s2*t257;
+  const Scalar t497 = s2*t279 + c2*t278;
+  const Scalar t498 = Scalar(0.010956925)*t338 - t336;
+  const Scalar t499 = t228 + t63;
+  const Scalar t500 = t254 + t87;
+  const Scalar t501 = t107 - t273;
+  const Scalar t502 = t110 - Scalar(0.372123081)*t180;
+  const Scalar t503 = t124 + Scalar(0.372123081)*t211;
+  const Scalar t504 = t336 - Scalar(0.0013)*t487;
+  const Scalar t505 = t401 + t498;
+  const Scalar t506 = t267 + Scalar(0.5765457449235684)*t269;
+  const Scalar t507 = t268 + Scalar(1.2039698836413415)*t270;
+  const Scalar t508 = c2*t506 + s2*t507;
+  const Scalar t509 = c2*t274 - t119;
+  B[0] = t76 + Scalar(0.924226165)*t404 - Scalar(0.0016704)*t490 - t349;
+  B[1] = t94 + Scalar(0.924226165)*t421 - Scalar(0.004704)*t491 - t349;
+  B[2] = Scalar(0.00060216)*s2*t454 - t120 + (Scalar(0.004704)*c2*t453 + Scalar(0.924226165)*t452)
+      - t349;
+  B[3] = Scalar(0.004704)*c2*t477 + (Scalar(0.924226165)*t476 - t132 + Scalar(0.00024216)*s2*t478)
+      - t349;
+  B[4] = t343 + Scalar(0.004704)*c2*t488 - Scalar(4e-05)*s2*t489 - t349;
+  B[5] = Scalar(4)*t147 - Scalar(0.000233856)*t492 + t94 + t76;
+  B[6] = Scalar(0.924226165)*t184 - t120 + (t76 - Scalar(0.0004)*t493);
+  B[7] = t76 + (Scalar(0.924226165)*t215 - t132 - Scalar(4e-05)*t494);
+  B[8] = t71 - Scalar(5.8464e-05)*t495 + t76;
+  B[9] = t94
+      + (Scalar(0.004704)*s2*t240 - t120 - Scalar(0.0061788125)*t183 - Scalar(5.8464e-05)*c2*t239);
+  B[10] = Scalar(4e-05)*s2*t248 - t132 - Scalar(0.0061788125)*t214 - Scalar(5.8464e-05)*c2*t247
+      + t94;
+  B[11] = t94 - (t69 + Scalar(5.8464e-05)*t496);
+  B[12] = Scalar(0.00070128)*t508 - (t132 + t120);
+  B[13] = Scalar(4e-05)*s2*t275 + Scalar(5.8464e-05)*t509;
+  B[14] = -(Scalar(4e-05)*t497 + Scalar(5.8464e-05)*t131);
+  B[15] = t66 + t399 + t505;
+  B[16] = t420 - t90 + t505;
+  B[17] = Scalar(0.0013)*t448 - (t110 + Scalar(0.010956925)*t450) + t498;
+  B[18] = t124 - Scalar(0.010956925)*t474 + t472 + t498;
+  B[19] = -t504;
+  B[20] = t146 + Scalar(0.0010811458329764454)*t65 + t66 - t90;
+  B[21] = t66 - t178 - t502;
+  B[22] = t66 + (t503 - t209);
+  B[23] = t499;
+  B[24] = -(t237 + t90 + t502);
+  B[25] = t503 - t245 - t90;
+  B[26] = t500;
+  B[27] = t124 - t110 + (t266 + Scalar(0.001243584)*t268);
+  B[28] = -t501;
+  B[29] = Scalar(4e-05)*t0;
+  B[30] = t63 + t399 - t336;
+  B[31] = t87 + t420 - t336;
+  B[32] = Scalar(0.0013)*t448 - t107 - t336;
+  B[33] = t472 + (t121 - t336);
+  B[34] = -t504;
+  B[35] = t63 + (t87 + t146);
+  B[36] = t63 - t107 - t178;
+  B[37] = t63 + (t121 - t209);
+  B[38] = t499;
+  B[39] = t87 - t107 - t237;
+  B[40] = t87 + (t121 - t245);
+  B[41] = t500;
+  B[42] = t121 - t107 + t266;
+  B[43] = -t501;
+  B[44] = Scalar(4e-05)*t0;
+  B[45] = t323 - t52 - Scalar(0.0004)*t386;
+  B[46] = t323 - t84 - Scalar(0.0004)*t417;
+  B[47] = t323 - Scalar(0.0004)*t441;
+  B[48] = t323 - Scalar(4e-05)*t465;
+  B[49] = t323 - Scalar(0.0004)*t484;
+  B[50] = -(Scalar(0.0012)*t143 + t84 + t52);
+  B[51] = Scalar(0.0004)*t170 - t52;
+  B[52] = Scalar(4e-05)*t201 - t52;
+  B[53] = Scalar(0.0004)*t225 - t52;
+  B[54] = Scalar(0.0004)*t235 - t84;
+  B[55] = Scalar(5.8464e-05)*t243 - t84;
+  B[56] = Scalar(0.0004)*t252 - t84;
   B[57] = Scalar(0.00040432)*t95;
   B[58] = Scalar(0);
   B[59] = -Scalar(4e-05)*s5;
-  B[60] = Scalar(0.00064216)*t375 + Scalar(4e-05)*t531;
-  B[61] = Scalar(0.00064216)*t412 + Scalar(4e-05)*t532;
-  B[62] = Scalar(0.00064216)*t433 - Scalar(4e-05)*t533;
+  B[60] = t43 + Scalar(0.00064216)*t377 - t312;
+  B[61] = Scalar(0.00064216)*t414 + (t82 - t312);
+  B[62] = Scalar(0.00020216)*t95 + Scalar(0.00064216)*t436 - t312;
   B[63] = Scalar(0);
-  B[64] = -Scalar(4e-05)*t534;
-  B[65] = Scalar(0.00080864)*t139 + Scalar(4e-05)*t535;
-  B[66] = Scalar(4e-05)*t536 - Scalar(0.00064216)*t159;
+  B[64] = Scalar(4e-05)*t481 - t312;
+  B[65] = t141 + t82 + t43;
+  B[66] = Scalar(0.00020216)*t95 - Scalar(0.00064216)*t161 + t43;
   B[67] = Scalar(0);
-  B[68] = Scalar(0.00024216)*t221 + Scalar(4e-05)*t45;
-  B[69] = Scalar(4e-05)*t537 - Scalar(0.00064216)*t230;
+  B[68] = Scalar(0.00024216)*t223 + t43;
+  B[69] = Scalar(0.00020216)*t95 + t82 - Scalar(0.00064216)*t232;
   B[70] = Scalar(0);
-  B[71] = Scalar(0.00024216)*t248 + Scalar(4e-05)*t83;
+  B[71] = Scalar(0.00024216)*t250 + t82;
   B[72] = Scalar(0);
-  B[73] = -Scalar(4e-05)*t538;
+  B[73] = Scalar(0.00020216)*t95 + Scalar(4e-05)*t271;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t370;
-  B[76] = -Scalar(4e-05)*t370;
-  B[77] = Scalar(4e-05)*t430;
+  B[75] = -Scalar(4e-05)*t372;
+  B[76] = -Scalar(4e-05)*t372;
+  B[77] = Scalar(4e-05)*t433;
   B[78] = -Scalar(4e-05)*t7;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2340,7 +2256,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 1035 mul, 709 add, 0 div, 10 sin/cos, 0 sqrt.
+// 914 mul, 689 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2357,7 +2273,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 280 mul, 154 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 270 mul, 154 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2389,7 +2305,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t11 = (s2*s2);
   const Scalar t12 = Scalar(2.607066381156317) - t11 - t7;
   // Link 4, outward
-  const Scalar t13 = c4*s4;
+  const Scalar t13 = s4*(Scalar(0.75)*c4);
   // Link 5, outward
   const Scalar t14 = c3*c4 - Scalar(0.04701250578971746)*c4;
   const Scalar t15 = t0*t1;
@@ -2397,56 +2313,54 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t17 = c4*t1;
   const Scalar t18 = c3*s4 - Scalar(0.04701250578971746)*s4;
   const Scalar t19 = c4*t0;
-  const Scalar t20 = c5*t14 - Scalar(1.0030106530801297)*s5 - s3*s5;
+  const Scalar t20 = c5*t14 - (Scalar(1.0030106530801297)*s5 + s3*s5);
   // Link 5, inward
   const Scalar t21 = Scalar(0.9377102279805656)*t17 + Scalar(1.936564096175408)*t18;
-  const Scalar t22 = Scalar(0.8348199537495871)*t15 - Scalar(5.1353815659068385)*t20;
+  const Scalar t22 = Scalar(0.00020216)*t15 - Scalar(0.001243584)*t20;
   const Scalar t23 = c5*t15 - s5*t16;
-  const Scalar t24 = c5*t16 + s5*t15;
-  const Scalar t25 = s5*t19;
-  const Scalar t26 = c5*t21 - Scalar(0.6228977201943441)*t25;
+  const Scalar t24 = s5*t15 + c5*t16;
+  const Scalar t25 = Scalar(0.6228977201943441)*s5*t19;
+  const Scalar t26 = c5*t21 - t25;
   // Link 4, inward
   const Scalar t27 = c5*t19;
-  const Scalar t28 = t13 - Scalar(1.3333333333333333)*t27;
-  const Scalar t29 = Scalar(1.6054)*s5*t21 - Scalar(0.75)*t28;
+  const Scalar t28 = t13 - t27;
+  const Scalar t29 = Scalar(1.6054)*s5*t21 - t28;
   const Scalar t30 = c4*t23 - s4*t17;
   const Scalar t31 = c4*t17 + s4*t23;
-  const Scalar t32 = t29 - Scalar(0.14616)*t31;
+  const Scalar t32 = Scalar(1.6518004625041296)*t29 - Scalar(0.24142715559960357)*t31;
   // Link 3, inward
-  const Scalar t33 = Scalar(0.11349753694581281)*t30 + Scalar(1);
-  const Scalar t34 = Scalar(0.003341862043757506)*t24 + Scalar(1);
-  const Scalar t35 = Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t26
-      + Scalar(5.150842418235877)*t31 + s4*t22;
-  const Scalar t36 = t24 - Scalar(21.334975369458128)*t30;
-  const Scalar t37 = Scalar(0.0001571093086805868)*t36 + Scalar(0.0017256656004092366)*s4*t26
-      + Scalar(0.029444357416787054)*s3 + c3 - Scalar(0.0006507524320965191)*c4*t22;
+  const Scalar t33 = Scalar(1) + Scalar(0.11349753694581281)*t30;
+  const Scalar t34 = Scalar(1) + Scalar(0.003341862043757506)*t24;
+  const Scalar t35 = Scalar(5.150842418235877)*t31
+      + (Scalar(4129.501156260324)*s4*t22 + (Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t26));
+  const Scalar t36 = Scalar(5.8464e-05)*t24 - Scalar(0.001247328)*t30;
+  const Scalar t37 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3 + Scalar(0.00064216)*s4*t26
+      - c4*t22 + t36;
   const Scalar t38 = c3*t33 - Scalar(33.962364532019706)*s3*t34;
-  const Scalar t39 = Scalar(0.029444357416787054)*s3*t33 + c3*t34;
+  const Scalar t39 = c3*t34 + Scalar(0.029444357416787054)*s3*t33;
   // Link 2, inward
   const Scalar t40 = c2*t38;
   const Scalar t41 = s2*t39;
   const Scalar t42 = t40 - Scalar(33.962364532019706)*t41;
-  const Scalar t43 = c2 - Scalar(0.006685390150147935)*t42 - Scalar(0.027505605189180073)*s2;
-  const Scalar t44 = Scalar(1.9058021010241366)*t38 + t31;
-  const Scalar t45 = Scalar(965.9376693095475) - Scalar(1.6518004625041296)*c3*t32
-      - Scalar(5.1353815659068385)*t44 - s3*t35;
-  const Scalar t46 = Scalar(6.897918731417245) + c3*t35 - Scalar(1.6518004625041296)*s3*t32
-      - Scalar(332.39037413280477)*t39;
+  const Scalar t43 = c2 - Scalar(0.027505605189180073)*s2 - Scalar(0.006685390150147935)*t42;
+  const Scalar t44 = t31 + Scalar(1.9058021010241366)*t38;
+  const Scalar t45 = Scalar(965.9376693095475) - c3*t32 - s3*t35 - Scalar(5.1353815659068385)*t44;
+  const Scalar t46 = Scalar(6.897918731417245) - s3*t32 + c3*t35 - Scalar(332.39037413280477)*t39;
   // Link 5, outward
   const Scalar t47 = Scalar(21.334975369458128)*s5 + c4*c5;
   // Link 5, inward
   const Scalar t48 = Scalar(0.9377102279805656)*t17 - Scalar(0.09104273078360534)*s4;
-  const Scalar t49 = Scalar(0.24142715559960357)*t47 + Scalar(0.8348199537495871)*t15;
-  const Scalar t50 = c5*t48 - Scalar(0.6228977201943441)*t25;
+  const Scalar t49 = Scalar(0.00020216)*t15 + Scalar(5.8464e-05)*t47;
+  const Scalar t50 = c5*t48 - t25;
   // Link 4, inward
-  const Scalar t51 = Scalar(2.1405333333333334)*s5*t48 - t28;
-  const Scalar t52 = t31 - Scalar(5.1313628899835795)*t51;
-  const Scalar t53 = c4*t49 - Scalar(0.24142715559960357)*t36 - Scalar(2.6518004625041294)*s4*t50;
+  const Scalar t51 = Scalar(1.6054)*s5*t48 - t28;
+  const Scalar t52 = t31 - Scalar(6.841817186644773)*t51;
+  const Scalar t53 = c4*t49 - Scalar(0.00064216)*s4*t50 - t36;
   // Link 3, inward
-  const Scalar t54 = Scalar(0.051479591836734694)*s4*t49 + Scalar(0.13651360544217686)*c4*t50
-      + Scalar(0.26516326530612244)*t31 + Scalar(1);
+  const Scalar t54 = Scalar(0.26516326530612244)*t31
+      + (Scalar(1) + Scalar(212.58503401360545)*s4*t49 + Scalar(0.13651360544217686)*c4*t50);
   // Link 2, inward
-  const Scalar t55 = c3*t52 - Scalar(21.27093596059113)*t44 - Scalar(80.45977011494253)*s3*t54;
+  const Scalar t55 = c3*t52 - Scalar(80.45977011494253)*s3*t54 - Scalar(21.27093596059113)*t44;
   const Scalar t56 = Scalar(0.012428571428571428)*s3*t52 + c3*t54 - Scalar(17.111320790816325)*t39;
   // Link 5, outward
   const Scalar t57 = c5*s5;
@@ -2457,33 +2371,33 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 4, inward
   const Scalar t61 = c4*t59;
   const Scalar t62 = s4*t59;
-  const Scalar t63 = Scalar(6.170003957261575)*t62 + s4*t57;
-  const Scalar t64 = Scalar(0.28919667590027703)*t60 + Scalar(6.170003957261575)*t61 + c4*t57;
+  const Scalar t63 = s4*t57 + Scalar(6.170003957261575)*t62;
+  const Scalar t64 = Scalar(0.00020216)*c4*t57 + Scalar(5.8464e-05)*t60 + Scalar(0.001247328)*t61;
   // Link 3, inward
-  const Scalar t65 = c3*t61 + s3*t60;
+  const Scalar t65 = s3*t60 + c3*t61;
   const Scalar t66 = c3*t60 - s3*t61;
   // Link 2, inward
   const Scalar t67 = c3*t62 - Scalar(21.27093596059113)*t62 - Scalar(3.4578544061302683)*s3*t63
       - Scalar(4.600985221674877)*t65;
-  const Scalar t68 = Scalar(0.28919667590027703)*s3*t62 + Scalar(1.3305896319746735)*t66 + c3*t63;
+  const Scalar t68 = c3*t63 + (Scalar(0.28919667590027703)*s3*t62 + Scalar(1.3305896319746735)*t66);
   // Link 4, inward
-  const Scalar t69 = Scalar(21.334975369458128)*t2 + c5;
+  const Scalar t69 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t2;
   // Link 3, inward
-  const Scalar t70 = c3*t2 + c5*s3;
+  const Scalar t70 = c5*s3 + c3*t2;
   const Scalar t71 = c3*c5 - s3*t2;
   // Link 2, inward
   const Scalar t72 = c3*t1;
   const Scalar t73 = s3*t1;
   const Scalar t74 = t72 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t73
       - Scalar(4.600985221674877)*t70;
-  const Scalar t75 = Scalar(0.04687139228815516)*t73 + Scalar(0.2156545832371277)*t71 + t72;
+  const Scalar t75 = Scalar(0.2156545832371277)*t71 + (t72 + Scalar(0.04687139228815516)*t73);
   // Link 4, outward
   const Scalar t76 = c23*s23;
   const Scalar t77 = (c23*c23);
-  const Scalar t78 = t77 - Scalar(21.27093596059113)*t9 - Scalar(21.334975369458128)*t76;
+  const Scalar t78 = t77 - Scalar(21.334975369458128)*t76 - Scalar(21.27093596059113)*t9;
   // Link 5, outward
   const Scalar t79 = (s23*s23);
-  const Scalar t80 = t76 - Scalar(21.27093596059113)*t10 - Scalar(21.334975369458128)*t79;
+  const Scalar t80 = t76 - Scalar(21.334975369458128)*t79 - Scalar(21.27093596059113)*t10;
   const Scalar t81 = c4*t78 - Scalar(4.600985221674877)*s4*t12;
   const Scalar t82 = t5*t6;
   const Scalar t83 = (t4*t4) + (t5*t5);
@@ -2499,69 +2413,68 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 4, inward
   const Scalar t92 = c23*t4 - Scalar(0.25)*s5*t86 - Scalar(0.37635)*c5*t88;
   const Scalar t93 = c23*t3 - Scalar(0.15550769230769232)*t89;
-  const Scalar t94 = c5*t86 - Scalar(0.75)*t3*t4 - Scalar(1.5054)*s5*t88;
-  const Scalar t95 = c4*t90 + s4*t84;
+  const Scalar t94 = c5*t86 - t4*(Scalar(0.75)*t3) - Scalar(1.5054)*s5*t88;
+  const Scalar t95 = s4*t84 + c4*t90;
   const Scalar t96 = c4*t84 - s4*t90;
   // Link 3, inward
-  const Scalar t97 = t77 - Scalar(0.11349753694581281)*t95 - Scalar(33.962364532019706)*t76;
-  const Scalar t98 = t76 - Scalar(0.11349753694581281)*t91 - Scalar(33.962364532019706)*t79;
-  const Scalar t99 = Scalar(0.3401360544217687)*c4*t92 + Scalar(17.111320790816325)*t12 + t77
-      - Scalar(0.26516326530612244)*t96 - Scalar(0.2763605442176871)*s4*t93;
-  const Scalar t100 = Scalar(0.5038318452380952)*t12 + t76 - Scalar(0.012428571428571428)*t96
+  const Scalar t97 = t77 - Scalar(33.962364532019706)*t76 - Scalar(0.11349753694581281)*t95;
+  const Scalar t98 = t76 - Scalar(33.962364532019706)*t79 - Scalar(0.11349753694581281)*t91;
+  const Scalar t99 = t77 + Scalar(17.111320790816325)*t12 - Scalar(0.26516326530612244)*t96
+      + Scalar(0.3401360544217687)*c4*t92 - Scalar(0.2763605442176871)*s4*t93;
+  const Scalar t100 = t76 + Scalar(0.5038318452380952)*t12 - Scalar(0.012428571428571428)*t96
       - Scalar(0.08503401360544217)*t94;
-  const Scalar t101 = Scalar(0.1217953933890491)*c4*t93 + Scalar(0.14990202263267582)*s4*t92 + t77
-      - Scalar(0.005477419906997975)*t91 - Scalar(0.11686061880398142)*t95
-      - Scalar(1.0265407620840823)*t10 - Scalar(28.066813767395253)*t76
-      - Scalar(34.863751568876914)*t9 - t79;
-  const Scalar t102 = c3*t97 + s3*t98;
+  const Scalar t101 = t77 - t79 - Scalar(28.066813767395253)*t76 - Scalar(1.0265407620840823)*t10
+      - Scalar(34.863751568876914)*t9 - Scalar(0.005477419906997975)*t91
+      - Scalar(0.11686061880398142)*t95 + Scalar(0.14990202263267582)*s4*t92
+      + Scalar(0.1217953933890491)*c4*t93;
+  const Scalar t102 = s3*t98 + c3*t97;
   const Scalar t103 = c3*t98 - s3*t97;
   // Link 2, inward
-  const Scalar t104 = t8 - Scalar(0.006685390150147935)*t103 - Scalar(0.027505605189180073)*t11;
-  const Scalar t105 = t7 - Scalar(0.006685390150147935)*t102 - Scalar(0.027505605189180073)*t8;
+  const Scalar t104 = t8 - Scalar(0.027505605189180073)*t11 - Scalar(0.006685390150147935)*t103;
+  const Scalar t105 = t7 - Scalar(0.027505605189180073)*t8 - Scalar(0.006685390150147935)*t102;
   const Scalar t106 = c2*t105 + s2*t104;
-  const Scalar t107 = Scalar(196.47665072278912) + s3*t99 - Scalar(0.2643673469387755)*t96
-      - Scalar(0.3551020408163265)*t8 - Scalar(0.5038318452380952)*t102
-      - Scalar(49.72607695578231)*t11 - c3*t100;
-  const Scalar t108 = Scalar(0.5038318452380952)*t103 + Scalar(5.404209183673469)
-      - Scalar(0.3551020408163265)*t7 - Scalar(49.72607695578231)*t8 - c3*t99 - s3*t100;
+  const Scalar t107 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t8
+      - Scalar(49.72607695578231)*t11 - Scalar(0.2643673469387755)*t96
+      - Scalar(0.5038318452380952)*t102 - c3*t100 + s3*t99;
+  const Scalar t108 = Scalar(5.404209183673469) - Scalar(0.3551020408163265)*t7
+      - Scalar(49.72607695578231)*t8 + Scalar(0.5038318452380952)*t103 - s3*t100 - c3*t99;
   const Scalar t109 = c2*t107 - s2*t108;
   const Scalar t110 = c2*t45 - s2*t46;
   const Scalar t111 = t7 - t11;
-  const Scalar t112 = t37 - t39;
-  const Scalar t113 = Scalar(0.08336755646817248)*t67 + t65;
-  const Scalar t114 = t66 - Scalar(0.2882728724617842)*t68;
-  const Scalar t115 = Scalar(0.08336755646817248)*t74 + t70;
-  const Scalar t116 = t71 - Scalar(1.7786447638603695)*t75;
-  const Scalar t117 = c2*t113 + s2*t114;
-  const Scalar t118 = c2*t115 + s2*t116;
+  const Scalar t112 = t65 + Scalar(0.08336755646817248)*t67;
+  const Scalar t113 = t66 - Scalar(0.2882728724617842)*t68;
+  const Scalar t114 = t70 + Scalar(0.08336755646817248)*t74;
+  const Scalar t115 = t71 - Scalar(1.7786447638603695)*t75;
+  const Scalar t116 = c2*t112 + s2*t113;
+  const Scalar t117 = c2*t114 + s2*t115;
   C[0] = Scalar(0.924226165)*t106 - Scalar(0.004704)*t109;
   C[1] = Scalar(0.924226165)*t43 - Scalar(0.00024216)*t110;
   C[2] = Scalar(0.004704)*s2*t56 - Scalar(0.0061788125)*t42 - Scalar(5.8464e-05)*c2*t55;
-  C[3] = Scalar(0.00070128)*t117;
-  C[4] = Scalar(0.00070128)*t118;
+  C[3] = Scalar(0.00070128)*t116;
+  C[4] = Scalar(0.00070128)*t117;
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0070992)*t111 + Scalar(0.0106736385)*t101 + Scalar(1.601861202)*t8
-      - Scalar(0.010956925)*t103;
-  C[7] = -Scalar(0.372123081)*t112;
-  C[8] = Scalar(0.00024216)*t53 + Scalar(0.372123081)*t39;
-  C[9] = Scalar(0.001243584)*t66 - Scalar(0.00020216)*t64;
-  C[10] = Scalar(0.001243584)*t71 - Scalar(5.8464e-05)*t69;
+  C[6] = Scalar(1.601861202)*t8 + Scalar(0.0070992)*t111 - Scalar(0.010956925)*t103
+      + Scalar(0.0106736385)*t101;
+  C[7] = Scalar(0.372123081)*t39 - t37;
+  C[8] = t53 + Scalar(0.372123081)*t39;
+  C[9] = Scalar(0.001243584)*t66 - t64;
+  C[10] = Scalar(0.001243584)*t71 - t69;
   C[11] = Scalar(0);
   C[12] = Scalar(0.0106736385)*t101;
-  C[13] = -Scalar(0.372123081)*t37;
-  C[14] = Scalar(0.00024216)*t53;
-  C[15] = -Scalar(0.00020216)*t64;
-  C[16] = -Scalar(5.8464e-05)*t69;
+  C[13] = -t37;
+  C[14] = t53;
+  C[15] = -t64;
+  C[16] = -t69;
   C[17] = Scalar(0);
   C[18] = -Scalar(0.0004)*t94;
   C[19] = Scalar(0.0004)*t29;
-  C[20] = Scalar(0.0003)*t51;
+  C[20] = Scalar(0.0004)*t51;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
   C[24] = -Scalar(0.00020216)*t89;
-  C[25] = Scalar(0.00024216)*t22;
-  C[26] = Scalar(0.00024216)*t49;
+  C[25] = t22;
+  C[26] = t49;
   C[27] = -Scalar(0.00020216)*t57;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
@@ -2574,7 +2487,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 280 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt.
+// 270 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2591,7 +2504,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 462 mul, 265 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 455 mul, 263 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2606,18 +2519,18 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = c2*qd[0];
+  const Scalar t1 = qd[0]*c2;
   const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
   const Scalar t3 = qd[1] + qd[2];
   const Scalar t4 = qd[0]*s23;
-  const Scalar t5 = c23*qd[0];
+  const Scalar t5 = qd[0]*c23;
   // Link 4, outward
-  const Scalar t6 = c4*t4 - s4*t3;
-  const Scalar t7 = c4*t3 + s4*t4;
+  const Scalar t6 = c4*t4 - t3*s4;
+  const Scalar t7 = t3*c4 + s4*t4;
   const Scalar t8 = qd[3] + t5;
   // Link 5, outward
-  const Scalar t9 = c5*t6 + s5*t8;
+  const Scalar t9 = s5*t8 + c5*t6;
   const Scalar t10 = c5*t8 - s5*t6;
   const Scalar t11 = qd[4] + t7;
   const Scalar t12 = (t11*t11) + (t9*t9);
@@ -2630,217 +2543,212 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t16 = c5*s4;
   const Scalar t17 = Scalar(1.0030106530801297)*c4 + c4*s3;
   const Scalar t18 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t19 = Scalar(5.1353815659068385)*t18 + t16;
-  const Scalar t20 = c3*s5 + c5*t17 - Scalar(0.04701250578971746)*s5;
-  const Scalar t21 = Scalar(1.936564096175408)*t20 + c4;
+  const Scalar t19 = t16 + Scalar(5.1353815659068385)*t18;
+  const Scalar t20 = c3*s5 - Scalar(0.04701250578971746)*s5 + c5*t17;
+  const Scalar t21 = c4 + Scalar(1.936564096175408)*t20;
   // Link 6, outward
   const Scalar t22 = s4*s5;
   // Link 5, inward
-  const Scalar t23 = c4*s5;
+  const Scalar t23 = s5*(Scalar(0.00018672315519054105)*c4);
   // Link 4, inward
   const Scalar t24 = c4*c5;
   const Scalar t25 = c4*t24 + s4*t16;
   const Scalar t26 = s5*t22;
-  const Scalar t27 = Scalar(0.13333333333333333)*t26 + s4;
+  const Scalar t27 = s4 + Scalar(0.13333333333333333)*t26;
   const Scalar t28 = Scalar(1.2388503468780971)*t27 + c5*t19;
   // Link 3, inward
   const Scalar t29 = c3 - Scalar(33.962364532019706)*s3;
-  const Scalar t30 = Scalar(0.0007734140541348765)*s4*t28 + Scalar(0.0020509397464620596)*c4*t21
-      + Scalar(0.003983733916897701)*t25 + Scalar(1) - Scalar(0.00018672315519054105)*t23
-      - Scalar(0.034994382991005046)*t29;
-  const Scalar t31 = Scalar(8.81076388888889)*t29 - c3*t23 - s3*t25;
+  const Scalar t30 = Scalar(0.0020509397464620596)*c4*t21
+      + (Scalar(0.003983733916897701)*t25 + (Scalar(1) - t23 - Scalar(0.034994382991005046)*t29) + Scalar(0.0007734140541348765)*s4*t28);
+  const Scalar t31 = t29 - Scalar(607.8385770098765)*c3*t23 - Scalar(0.11349753694581281)*s3*t25;
   // Link 5, outward
-  const Scalar t32 = Scalar(0.19414300007696453)*t16 + s4;
+  const Scalar t32 = s4 + Scalar(0.19414300007696453)*t16;
   const Scalar t33 = t24 - Scalar(0.04687139228815516)*s5;
-  const Scalar t34 = Scalar(1.942394418836427)*t33 + c4;
+  const Scalar t34 = c4 + Scalar(1.942394418836427)*t33;
   // Link 4, inward
-  const Scalar t35 = Scalar(0.24051412298930194)*t27 + c5*t32;
+  const Scalar t35 = c5*t32 + Scalar(0.24051412298930194)*t27;
+  // Link 4, outward
   const Scalar t36 = c4*s23;
   const Scalar t37 = s23*s4;
+  const Scalar t38 = Scalar(1.0030106530801297)*s23 + (c2 - Scalar(0.04701250578971746)*c23);
   // Link 5, outward
-  const Scalar t38 = c23*s5 + c5*t36;
-  const Scalar t39 = c2 - Scalar(0.04701250578971746)*c23;
-  const Scalar t40 = Scalar(1.0030106530801297)*t37 + s4*t39 - Scalar(0.3476146364057434)*c4*t14;
-  const Scalar t41 = Scalar(0.3476146364057434)*s4*t14 + Scalar(1.0030106530801297)*t36 + c4*t39;
-  const Scalar t42 = Scalar(5.1353815659068385)*t41 + t38;
-  const Scalar t43 = Scalar(0.3476146364057434)*s5*t15 + c5*t40;
-  const Scalar t44 = Scalar(1.936564096175408)*t43 + t37;
+  const Scalar t39 = c23*s5 + c5*t36;
+  const Scalar t40 = c4*t14 - Scalar(2.876748834110593)*s4*t38;
+  const Scalar t41 = Scalar(0.3476146364057434)*s4*t14 + c4*t38;
+  const Scalar t42 = t39 + Scalar(5.1353815659068385)*t41;
+  const Scalar t43 = c5*t40 - s5*t15;
+  const Scalar t44 = t37 - Scalar(0.6731780241684315)*t43;
   // Link 6, outward
   const Scalar t45 = c23*c5 - s5*t36;
   // Link 5, inward
   const Scalar t46 = c5*t37;
   const Scalar t47 = s5*t37;
   // Link 4, inward
-  const Scalar t48 = Scalar(1.2388503468780971)*t36 + c5*t42 - Scalar(0.16518004625041294)*s5*t45;
-  const Scalar t49 = Scalar(0.025)*c5*t45 + Scalar(0.15135)*s5*t42 + c23;
-  const Scalar t50 = c4*t46 - s4*t38;
-  const Scalar t51 = c4*t38 + s4*t46;
+  const Scalar t48 = Scalar(1.2388503468780971)*t36 - Scalar(0.16518004625041294)*s5*t45 + c5*t42;
+  const Scalar t49 = c23 + Scalar(0.025)*c5*t45 + Scalar(0.15135)*s5*t42;
+  const Scalar t50 = c4*t46 - s4*t39;
+  const Scalar t51 = s4*t46 + c4*t39;
   // Link 3, inward
-  const Scalar t52 = Scalar(0.0006507524320965191)*c4*t48 + Scalar(0.0017256656004092366)*s4*t44
-      + Scalar(0.0033519232310129134)*t51 + Scalar(0.805042845487996)*s23 + c2
-      - Scalar(0.028683086443649003)*c23;
-  const Scalar t53 = Scalar(0.005335803612783696)*t51 + Scalar(0.9741454377026401)*s23 + c2
+  const Scalar t52 = Scalar(0.0017256656004092366)*s4*t44
+      + (Scalar(0.805042845487996)*s23 + (c2 - Scalar(0.028683086443649003)*c23) + Scalar(0.0033519232310129134)*t51 + Scalar(0.0006507524320965191)*c4*t48);
+  const Scalar t53 = c2 + Scalar(0.9741454377026401)*s23 + Scalar(0.005335803612783696)*t51
       - Scalar(0.14602637145001907)*t49;
-  const Scalar t54 = Scalar(0.012428571428571428)*t47 + Scalar(0.051479591836734694)*s4*t48
-      + Scalar(0.8096912202380953)*t15 + Scalar(27.49902838010204)*t14 + c23
-      - Scalar(0.13651360544217686)*c4*t44 - Scalar(0.26516326530612244)*t50;
+  const Scalar t54 = Scalar(0.8096912202380953)*t15 + Scalar(27.49902838010204)*t14
+      + (c23 + Scalar(0.012428571428571428)*t47) - Scalar(0.26516326530612244)*t50
+      + Scalar(0.051479591836734694)*s4*t48 - Scalar(0.13651360544217686)*c4*t44;
   const Scalar t55 = c3*t50 - s3*t47;
   const Scalar t56 = c3*t47 + s3*t50;
+  const Scalar t57 = c23 - Scalar(33.962364532019706)*s23 - Scalar(0.11349753694581281)*t51;
   // Link 2, inward
-  const Scalar t57 = s23 + s3*t52;
-  const Scalar t58 = Scalar(0.6479190101237345)*s2 + c23 + c3*t53 - Scalar(0.024549953568177203)*t55
-      - Scalar(0.11349753694581281)*t51 - Scalar(33.962364532019706)*t57;
+  const Scalar t58 = Scalar(0.6479190101237345)*s2 + t57 - Scalar(0.024549953568177203)*t55 + c3*t53
+      - Scalar(33.962364532019706)*s3*t52;
   // Link 1, inward
-  const Scalar t59 = Scalar(15.624180070727812)*t58 + t55;
-  const Scalar t60 = Scalar(0.6164271047227926)*t56 + Scalar(15.624180070727812)*s3*t53
-      + Scalar(530.6340990759753)*c3*t52 - Scalar(10.123203285420944)*c2
-      - Scalar(2284.1963295687883)*s2;
+  const Scalar t59 = t55 + Scalar(15.624180070727812)*t58;
+  const Scalar t60 = Scalar(0.6164271047227926)*t56
+      - (Scalar(10.123203285420944)*c2 + Scalar(2284.1963295687883)*s2)
+      + Scalar(15.624180070727812)*s3*t53 + Scalar(530.6340990759753)*c3*t52;
   const Scalar t61 = c2*t59 - s2*t60;
   const Scalar t62 = Scalar(1) - Scalar(0.00022238273155469925)*t61;
   const Scalar t63 = qd[1]*t1;
   const Scalar t64 = qd[1]*t0;
+  // Link 2, outward
+  const Scalar t65 = Scalar(129.20066015162348)*qd[1] - Scalar(0.12345692699123628)*t1
+      - Scalar(17.28806919323219)*t0;
+  const Scalar t66 = Scalar(6.848151693427461)*t0 + (qd[1] + Scalar(0.03034994445291536)*t1);
   // Link 3, outward
-  const Scalar t65 = (t1*t1);
-  const Scalar t66 = (t0*t0);
-  const Scalar t67 = t65 + t66;
-  const Scalar t68 = Scalar(0.563918480778138)*t2 + Scalar(2)*t64 - Scalar(0.21630384437239464)*t67;
-  const Scalar t69 = t3*t5;
-  const Scalar t70 = t3*t4;
+  const Scalar t67 = (t1*t1);
+  const Scalar t68 = (t0*t0);
+  const Scalar t69 = t67 + t68;
+  const Scalar t70 = Scalar(0.563918480778138)*t2 + Scalar(2)*t64 - Scalar(0.21630384437239464)*t69;
+  const Scalar t71 = t3*t5;
+  const Scalar t72 = t3*t4;
   // Link 4, outward
-  const Scalar t71 = c4*t69 - qd[3]*t7;
-  const Scalar t72 = qd[3]*t6 + s4*t69;
+  const Scalar t73 = c4*t71 - qd[3]*t7;
+  const Scalar t74 = s4*t71 + qd[3]*t6;
   // Link 5, outward
-  const Scalar t73 = c5*t71 + qd[4]*t10 - s5*t70;
-  const Scalar t74 = t10*t9;
-  const Scalar t75 = t74 - t72;
-  const Scalar t76 = t10*t11;
-  const Scalar t77 = t73 + t76;
+  const Scalar t75 = qd[4]*t10 + (c5*t73 - s5*t72);
+  const Scalar t76 = t10*t9;
+  const Scalar t77 = t76 - t74;
+  const Scalar t78 = t11*t10;
+  const Scalar t79 = t78 + t75;
   // Link 6, outward
-  const Scalar t78 = c5*t70 + qd[4]*t9 + s5*t71;
+  const Scalar t80 = s5*t73 + (c5*t72 + qd[4]*t9);
   // Link 5, inward
-  const Scalar t79 = Scalar(0.1)*t78 + t11*t9;
-  const Scalar t80 = c5*t75 + s5*t12;
-  const Scalar t81 = c5*t12 - s5*t75;
+  const Scalar t81 = t11*t9 + Scalar(0.1)*t80;
+  const Scalar t82 = c5*t77 + s5*t12;
+  const Scalar t83 = c5*t12 - s5*t77;
   // Link 4, inward
-  const Scalar t82 = c4*t80 + s4*t77;
-  const Scalar t83 = c4*t77 - s4*t80;
+  const Scalar t84 = c4*t82 + s4*t79;
+  const Scalar t85 = c4*t79 - s4*t82;
   // Link 3, inward
-  const Scalar t84 = t4*t5;
-  const Scalar t85 = (t5*t5);
-  const Scalar t86 = (t3*t3);
-  const Scalar t87 = t85 + t86;
-  const Scalar t88 = t87 - Scalar(0.11349753694581281)*t82 - Scalar(33.962364532019706)*t84;
-  const Scalar t89 = (t4*t4);
-  const Scalar t90 = t86 + t89;
-  const Scalar t91 = Scalar(0.003341862043757506)*t81 + t90 - Scalar(0.029444357416787054)*t84;
-  const Scalar t92 = c3*t88 - Scalar(33.962364532019706)*s3*t91;
-  const Scalar t93 = Scalar(0.029444357416787054)*s3*t88 + c3*t91;
+  const Scalar t86 = t4*t5;
+  const Scalar t87 = (t5*t5);
+  const Scalar t88 = (t3*t3);
+  const Scalar t89 = t88 + t87;
+  const Scalar t90 = t89 - Scalar(33.962364532019706)*t86 - Scalar(0.11349753694581281)*t84;
+  const Scalar t91 = (t4*t4);
+  const Scalar t92 = t88 + t91;
+  const Scalar t93 = t92 - Scalar(0.029444357416787054)*t86 + Scalar(0.003341862043757506)*t83;
+  const Scalar t94 = c3*t90 - Scalar(33.962364532019706)*s3*t93;
+  const Scalar t95 = c3*t93 + Scalar(0.029444357416787054)*s3*t90;
   // Link 2, inward
-  const Scalar t94 = t0*t1;
-  const Scalar t95 = (qd[1]*qd[1]);
-  const Scalar t96 = t66 + t95 - Scalar(36.356226053639844)*t94 - Scalar(8.254741379310344)*t93;
-  const Scalar t97 = t65 + t95;
-  const Scalar t98 = t97 - Scalar(0.006685390150147935)*t92 - Scalar(0.027505605189180073)*t94;
+  const Scalar t96 = (qd[1]*qd[1]);
+  const Scalar t97 = t0*t1;
+  const Scalar t98 = t96 + t68 - Scalar(36.356226053639844)*t97 - Scalar(8.254741379310344)*t95;
+  const Scalar t99 = t96 + t67;
+  const Scalar t100 = t99 - Scalar(0.027505605189180073)*t97 - Scalar(0.006685390150147935)*t94;
   // Link 3, outward
-  const Scalar t99 = Scalar(0);
-  const Scalar t100 = Scalar(0.009520897043832823)*t99 + c2 - Scalar(0.04401630988786952)*t94;
-  const Scalar t101 = Scalar(22.71885132005558)*s2 + t97;
-  const Scalar t102 = Scalar(22.71885132005558)*s3*t100 + c3*t101;
-  const Scalar t103 = c3*t100 - Scalar(0.04401630988786952)*s3*t101;
+  const Scalar t101 = c2 - Scalar(0.04401630988786952)*t97;
+  const Scalar t102 = Scalar(22.71885132005558)*s2 + t99;
+  const Scalar t103 = Scalar(22.71885132005558)*s3*t101 + c3*t102;
+  const Scalar t104 = c3*t101 - Scalar(0.04401630988786952)*s3*t102;
   // Link 4, outward
-  const Scalar t104 = t87 - Scalar(21.27093596059113)*t102 - Scalar(21.334975369458128)*t84;
-  const Scalar t105 = Scalar(2)*t70 + Scalar(42.669950738916256)*t69
-      - Scalar(21.27093596059113)*t68;
+  const Scalar t105 = t89 - Scalar(21.334975369458128)*t86 - Scalar(21.27093596059113)*t103;
+  const Scalar t106 = Scalar(2)*t72 + Scalar(42.669950738916256)*t71
+      - Scalar(21.27093596059113)*t70;
   // Link 5, outward
-  const Scalar t106 = Scalar(21.334975369458128)*t90 - Scalar(483.2512315270936)*t103 - t84;
-  const Scalar t107 = c4*t104 + s4*t105;
-  const Scalar t108 = c4*t105 - s4*t104;
-  const Scalar t109 = c5*t107 + s5*t106;
+  const Scalar t107 = Scalar(21.334975369458128)*t92 - t86 - Scalar(483.2512315270936)*t104;
+  const Scalar t108 = s4*t106 + c4*t105;
+  const Scalar t109 = c4*t106 - s4*t105;
+  const Scalar t110 = s5*t107 + c5*t108;
   // Link 5, inward
-  const Scalar t110 = Scalar(0.09104273078360534)*t108 + Scalar(0.3771022798056559)*t73 + t76
-      - Scalar(0.062289772019434406)*t11*t13;
-  const Scalar t111 = t74 - Scalar(0.16518004625041294)*t13*t9 - Scalar(0.24142715559960357)*t109
-      - Scalar(2.6518004625041294)*t72;
+  const Scalar t111 = t78 - Scalar(0.062289772019434406)*t11*t13 + Scalar(0.3771022798056559)*t75
+      + Scalar(0.09104273078360534)*t109;
+  const Scalar t112 = t76 - Scalar(2.6518004625041294)*t74 - Scalar(0.16518004625041294)*t9*t13
+      - Scalar(0.24142715559960357)*t110;
   // Link 4, inward
-  const Scalar t112 = Scalar(0.4671732901457581)*t71 + Scalar(0.6228977201943441)*s5*t79 + c5*t110
-      - Scalar(2.4915908807773763)*t7*t8;
-  const Scalar t113 = t6*t8 - Scalar(0.1862769230769231)*t111;
-  const Scalar t114 = Scalar(4)*t70 + c5*t79 - Scalar(0.75)*t6*t7 - Scalar(1.6054)*s5*t110;
+  const Scalar t113 = Scalar(0.06377551020408163)*t73 - Scalar(0.3401360544217687)*t8*t7
+      + Scalar(0.08503401360544217)*s5*t81 + Scalar(0.13651360544217686)*c5*t111;
+  const Scalar t114 = Scalar(0.2763605442176871)*t8*t6 - Scalar(0.051479591836734694)*t112;
+  const Scalar t115 = Scalar(4)*t72 - t7*(Scalar(0.75)*t6) + c5*t81 - Scalar(1.6054)*s5*t111;
   // Link 3, inward
-  const Scalar t115 = Scalar(0.13651360544217686)*c4*t112 + Scalar(0.26516326530612244)*t83
-      + Scalar(0.2763605442176871)*s4*t113 + Scalar(130.24665667517007)*t69
-      + Scalar(4.5381116071428576)*t70 + t86 - Scalar(79.10779783163265)*t68 - t85;
-  const Scalar t116 = Scalar(0.00432099244469327)*t83 + Scalar(0.02956344037146463)*t114
-      + Scalar(1.5777473767065957)*t69 + t70 - Scalar(0.34766605876842405)*t84
-      - Scalar(0.8098109972302752)*t68;
-  const Scalar t117 = t85 - t89;
-  const Scalar t118 = Scalar(182.56770833333334)*t117 + Scalar(22.23590585659551)*c4*t113
-      + Scalar(4257.8125)*t103 - Scalar(10.983853311439518)*s4*t112 - Scalar(21.334975369458128)*t82
-      - Scalar(5124.093869731801)*t84 - Scalar(6364.995227832513)*t102 - t81;
-  const Scalar t119 = Scalar(0.11349753694581281)*t83 + Scalar(2)*t70
-      + Scalar(67.92472906403941)*t69;
+  const Scalar t116 = t88 - t87 + (Scalar(130.24665667517007)*t71 + Scalar(4.5381116071428576)*t72)
+      - Scalar(79.10779783163265)*t70 + Scalar(0.26516326530612244)*t85 + c4*t113 + s4*t114;
+  const Scalar t117 = Scalar(1.5777473767065957)*t71 + (t72 - Scalar(0.34766605876842405)*t86)
+      - Scalar(0.8098109972302752)*t70 + Scalar(0.00432099244469327)*t85
+      + Scalar(0.02956344037146463)*t115;
+  const Scalar t118 = t87 - t91;
+  const Scalar t119 = Scalar(2.2690558035714288)*t118 - Scalar(63.68516666666667)*t86
+      + Scalar(52.918526785714285)*t104 - Scalar(79.10779783163265)*t103
+      - Scalar(0.012428571428571428)*t83 - Scalar(0.26516326530612244)*t84 - s4*t113 + c4*t114;
+  const Scalar t120 = Scalar(2)*t72 + Scalar(67.92472906403941)*t71
+      + Scalar(0.11349753694581281)*t85;
   // Link 2, inward
-  const Scalar t120 = c2*t98 - Scalar(0.027505605189180073)*s2*t96;
-  const Scalar t121 = t95 - t66;
-  const Scalar t122 = Scalar(1.0493838794255084)*t63 + Scalar(17.28806919323219)*t121
-      + Scalar(247.59198047334763)*t64 + Scalar(68.30826279681233)*t2 + c3*t116
-      - Scalar(0.12345692699123628)*t94 - Scalar(0.17516523191595115)*t92
-      - Scalar(0.34766605876842405)*s3*t115 - Scalar(0.8098109972302752)*t119;
-  const Scalar t123 = Scalar(15.21875)*t2 + Scalar(2.8160919540229883)*c3*t115
-      + Scalar(8.099991020114942)*s3*t116 + Scalar(8.5)*t64 + Scalar(87.55555555555556)*t63 + t95
-      - Scalar(140.0332052203065)*t94 - Scalar(48.187052801724136)*t93 - t65;
+  const Scalar t121 = c2*t100 - Scalar(0.027505605189180073)*s2*t98;
+  const Scalar t122 = c3*t117
+      + (t0*t65 + (Scalar(68.30826279681233)*t2 + Scalar(0.5246919397127542)*t63 + Scalar(17.28806919323219)*qd[1]*t66) - Scalar(0.8098109972302752)*t120 - Scalar(0.17516523191595115)*t94)
+      - Scalar(0.34766605876842405)*s3*t116;
+  const Scalar t123 = Scalar(0.12345692699123628)*t96 + Scalar(1.8788601076478773)*t2
+      + Scalar(1.0493838794255084)*t64 - Scalar(118.39132032172414)*t63 + t1*t65
+      - Scalar(5.949025459665305)*t95 + s3*t117 + Scalar(0.34766605876842405)*c3*t116;
   // LDL^T factorisation of M
   const Scalar t124 = Scalar(1)/t62;
-  const Scalar t125 = Scalar(0.052359226979916636)*t56 + Scalar(29.06465828807208)*s2 + c2
+  const Scalar t125 = c2 + Scalar(29.06465828807208)*s2 + Scalar(0.052359226979916636)*t56
       - Scalar(0.19805481874447392)*t54;
-  const Scalar t126 = t124*t125;
-  const Scalar t127 = t124*t54;
-  const Scalar t128 = t124*t49;
-  const Scalar t129 = t124*t44;
-  const Scalar t130 = t124*t45;
-  const Scalar t131 = t126*t62;
-  const Scalar t132 = Scalar(0.1791103146830123)*t30 + Scalar(1)
-      - Scalar(0.00010233016043086475)*t126*t131 - Scalar(0.0007113860987196647)*t31;
+  const Scalar t126 = Scalar(0.007531673877988338)*t125*t124;
+  const Scalar t127 = Scalar(0.01502370214176767)*t54*t124;
+  const Scalar t128 = t49*t124;
+  const Scalar t129 = t44*t124;
+  const Scalar t130 = t45*t124;
+  const Scalar t131 = t62*t126;
+  const Scalar t132 = Scalar(1) - Scalar(0.006267854949656767)*t31 + Scalar(0.1791103146830123)*t30
+      - Scalar(1.8039339890831674)*t126*t131;
   const Scalar t133 = Scalar(1)/t132;
-  const Scalar t134 = Scalar(0.00011315362497182903)*t127*t131 + t30;
-  const Scalar t135 = t133*t134;
+  const Scalar t134 = t30 + t127*t131;
+  const Scalar t135 = t134*t133;
   const Scalar t136 = c5*t22;
-  const Scalar t137 = t136 - Scalar(0.30126695511953355)*t128*t131 - Scalar(6.054)*s5*t19;
-  const Scalar t138 = t133*t137;
-  const Scalar t139 = t21 - Scalar(0.007531673877988338)*t129*t131;
-  const Scalar t140 = t133*t139;
-  const Scalar t141 = t22 - Scalar(0.007531673877988338)*t130*t131;
-  const Scalar t142 = t133*t141;
-  const Scalar t143 = t127*t62;
-  const Scalar t144 = t132*t135;
-  const Scalar t145 = s4*t35 + t25;
-  const Scalar t146 = Scalar(0.0020509397464620596)*c4*t34 + Scalar(0.003983733916897701)*t145
-      + Scalar(1) - Scalar(0.00018672315519054105)*t23 - Scalar(0.1791103146830123)*t135*t144
-      - Scalar(2.2410620684075775e-05)*t127*t143;
+  const Scalar t137 = t136 - Scalar(6.054)*s5*t19 - Scalar(40)*t128*t131;
+  const Scalar t138 = t137*t133;
+  const Scalar t139 = t21 - t129*t131;
+  const Scalar t140 = t139*t133;
+  const Scalar t141 = t22 - t130*t131;
+  const Scalar t142 = t141*t133;
+  const Scalar t143 = Scalar(0.09928872994629002)*t62*t127;
+  const Scalar t144 = Scalar(0.1791103146830123)*t132*t135;
+  const Scalar t145 = t25 + s4*t35;
+  const Scalar t146 = Scalar(1) - t23 + Scalar(0.0020509397464620596)*c4*t34
+      + Scalar(0.003983733916897701)*t145 - t127*t143 - t135*t144;
   const Scalar t147 = Scalar(1)/t146;
-  const Scalar t148 = Scalar(0.059667372189898774)*t128*t143 + t136
-      - Scalar(0.1791103146830123)*t138*t144 - Scalar(31.1832)*s5*t32;
-  const Scalar t149 = t147*t148;
-  const Scalar t150 = Scalar(0.0014916843047474693)*t129*t143 + t34
-      - Scalar(0.1791103146830123)*t140*t144;
-  const Scalar t151 = t147*t150;
-  const Scalar t152 = Scalar(0.0014916843047474693)*t130*t143 + t22
-      - Scalar(0.1791103146830123)*t142*t144;
-  const Scalar t153 = t147*t152;
-  const Scalar t154 = t128*t62;
+  const Scalar t148 = t136 - Scalar(31.1832)*s5*t32 + Scalar(40)*t128*t143 - t138*t144;
+  const Scalar t149 = t148*t147;
+  const Scalar t150 = t34 + t129*t143 - t140*t144;
+  const Scalar t151 = t150*t147;
+  const Scalar t152 = t22 + t130*t143 - t142*t144;
+  const Scalar t153 = t152*t147;
+  const Scalar t154 = t62*t128;
   const Scalar t155 = t132*t138;
   const Scalar t156 = t146*t149;
-  const Scalar t157 = Scalar(0.025)*(c5*c5) + Scalar(0.15135)*(s5*s5) + Scalar(1)
-      - Scalar(0.0005073756138596835)*t128*t154 - Scalar(3.1938142308179572e-06)*t149*t156
-      - Scalar(5.720450719208872e-07)*t138*t155;
+  const Scalar t157 = Scalar(0.15135)*(s5*s5) + (Scalar(1) + Scalar(0.025)*(c5*c5))
+      - Scalar(0.0005073756138596835)*t128*t154 - Scalar(5.720450719208872e-07)*t138*t155
+      - Scalar(3.1938142308179572e-06)*t149*t156;
   const Scalar t158 = Scalar(1)/t157;
-  const Scalar t159 = Scalar(0.045098349727079184)*t140*t155 + Scalar(0.25179091336472614)*t151*t156
-      + t129*t154;
-  const Scalar t160 = t158*t159;
-  const Scalar t161 = c5 - Scalar(0.0001277525692327183)*t153*t156
-      - Scalar(0.0005073756138596835)*t130*t154 - Scalar(2.288180287683549e-05)*t142*t155;
-  const Scalar t162 = t158*t161;
-  const Scalar t163 = t129*t62;
+  const Scalar t159 = t129*t154 + Scalar(0.045098349727079184)*t140*t155
+      + Scalar(0.25179091336472614)*t151*t156;
+  const Scalar t160 = t159*t158;
+  const Scalar t161 = c5 - Scalar(0.0005073756138596835)*t130*t154
+      - Scalar(2.288180287683549e-05)*t142*t155 - Scalar(0.0001277525692327183)*t153*t156;
+  const Scalar t162 = t161*t158;
+  const Scalar t163 = t62*t129;
   const Scalar t164 = t132*t140;
   const Scalar t165 = t146*t151;
   const Scalar t166 = t157*t160;
@@ -2848,41 +2756,39 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       - Scalar(0.00036734446338471696)*t140*t164 - Scalar(0.0020509397464620596)*t151*t165
       - Scalar(1.0331953593407456e-07)*t160*t166;
   const Scalar t168 = Scalar(1)/t167;
-  const Scalar t169 = Scalar(1.8039339890831674)*t142*t164 + Scalar(10.071636534589045)*t153*t165
-      + t130*t163 - t162*t166;
-  const Scalar t170 = t168*t169;
-  const Scalar t171 = Scalar(1) - Scalar(0.0001277525692327183)*(t153*t153)*t146
-      - Scalar(0.025)*(t162*t162)*t157 - Scalar(1.2684390346492086e-05)*(t130*t130)*t62
-      - Scalar(2.288180287683549e-05)*(t142*t142)*t132
-      - Scalar(2.582988398351864e-09)*(t170*t170)*t167;
+  const Scalar t169 = t130*t163 + Scalar(1.8039339890831674)*t142*t164
+      + Scalar(10.071636534589045)*t153*t165 - t162*t166;
+  const Scalar t170 = t169*t168;
+  const Scalar t171 = Scalar(1) - Scalar(1.2684390346492086e-05)*t62*(t130*t130)
+      - Scalar(2.288180287683549e-05)*t132*(t142*t142)
+      - Scalar(0.0001277525692327183)*t146*(t153*t153) - Scalar(0.025)*t157*(t162*t162)
+      - Scalar(2.582988398351864e-09)*t167*(t170*t170);
   const Scalar t172 = Scalar(1)/t171;
   // Solve L D L^T qdd = tau - h
-  const Scalar t173 = c2*t122 - Scalar(0.12345692699123628)*s2*t123
-      - Scalar(68.30826279681233)*t120;
-  const Scalar t174 = Scalar(0.013530225)*t173 + tau[0];
-  const Scalar t175 = t65 - t66;
-  const Scalar t176 = Scalar(0.233911466)*t99 + Scalar(37.2347379)*c2 + tau[1]
-      - Scalar(0.0070992)*t175 - Scalar(0.007531673877988338)*t126*t174 - Scalar(0.372123081)*t93
-      - Scalar(1.024164)*s2 - Scalar(1.601861202)*t94 - Scalar(5.8464e-05)*t118;
-  const Scalar t177 = Scalar(0.0014916843047474693)*t127*t174 + tau[2]
-      - Scalar(0.1791103146830123)*t135*t176 - Scalar(5.8464e-05)*t118;
-  const Scalar t178 = Scalar(0.0004)*t114 + tau[3] - Scalar(0.0001277525692327183)*t149*t177
-      - Scalar(0.0005073756138596835)*t128*t174 - Scalar(2.288180287683549e-05)*t138*t176;
-  const Scalar t179 = t129*t174 - t160*t178;
-  const Scalar t180 = Scalar(0.00024216)*t111 + tau[4] - Scalar(0.00020363520262258397)*t179
-      - Scalar(0.00036734446338471696)*t140*t176 - Scalar(0.0020509397464620596)*t151*t177;
-  const Scalar t181 = t130*t174 - t170*t180;
-  const Scalar t182 = Scalar(4e-05)*t78 + tau[5] - Scalar(0.0001277525692327183)*t153*t177
-      - Scalar(0.025)*t162*t178 - Scalar(1.2684390346492086e-05)*t181
-      - Scalar(2.288180287683549e-05)*t142*t176;
-  const Scalar t183 = t172*t182;
-  const Scalar t184 = Scalar(0.00020363520262258397)*t170*t183 + t168*t180;
-  const Scalar t185 = Scalar(0.0005073756138596835)*t160*t184 + t158*t178 - t162*t183;
-  const Scalar t186 = t147*t177 - Scalar(0.025)*t149*t185 - t151*t184 - t153*t183;
-  const Scalar t187 = t133*t176 - Scalar(0.025)*t138*t185 - t135*t186 - t140*t184 - t142*t183;
-  const Scalar t188 = t124*t174 - t128*t185 - t129*t184 - t130*t183;
-  qdd[0] = Scalar(0.004764162560390258)*t127*t186 + Scalar(0.3171097586623022)*t188
-      - Scalar(0.004308456925218506)*t126*t187;
+  const Scalar t173 = c2*t122 - Scalar(68.30826279681233)*t121 - s2*t123;
+  const Scalar t174 = tau[0] + Scalar(0.013530225)*t173;
+  const Scalar t175 = t1*t66 - t63;
+  const Scalar t176 = Scalar(0.0070992)*t68
+      + (Scalar(37.2347379)*c2 + (tau[1] - Scalar(1.024164)*s2)) - Scalar(0.233911466)*t175
+      - Scalar(0.372123081)*t95 - Scalar(0.004704)*t119 - t174*t126;
+  const Scalar t177 = tau[2] - Scalar(0.004704)*t119 + Scalar(0.09928872994629002)*t174*t127
+      - Scalar(0.1791103146830123)*t176*t135;
+  const Scalar t178 = tau[3] + Scalar(0.0004)*t115 - Scalar(0.0005073756138596835)*t174*t128
+      - Scalar(2.288180287683549e-05)*t176*t138 - Scalar(0.0001277525692327183)*t177*t149;
+  const Scalar t179 = t174*t129 - t178*t160;
+  const Scalar t180 = tau[4] + Scalar(0.00024216)*t112 - Scalar(0.00036734446338471696)*t176*t140
+      - Scalar(0.0020509397464620596)*t177*t151 - Scalar(0.00020363520262258397)*t179;
+  const Scalar t181 = t174*t130 - t180*t170;
+  const Scalar t182 = tau[5] + Scalar(4e-05)*t80 - Scalar(2.288180287683549e-05)*t176*t142
+      - Scalar(0.0001277525692327183)*t177*t153 - Scalar(0.025)*t178*t162
+      - Scalar(1.2684390346492086e-05)*t181;
+  const Scalar t183 = t182*t172;
+  const Scalar t184 = t180*t168 + Scalar(0.00020363520262258397)*t170*t183;
+  const Scalar t185 = t178*t158 - t162*t183 + Scalar(0.0005073756138596835)*t160*t184;
+  const Scalar t186 = t177*t147 - t153*t183 - t151*t184 - Scalar(0.025)*t149*t185;
+  const Scalar t187 = t176*t133 - t142*t183 - t140*t184 - Scalar(0.025)*t138*t185 - t135*t186;
+  const Scalar t188 = t174*t124 - t130*t183 - t129*t184 - t128*t185 + t127*t186;
+  qdd[0] = Scalar(0.3171097586623022)*t188 - Scalar(0.5720450719208873)*t126*t187;
   qdd[1] = Scalar(0.5720450719208873)*t187;
   qdd[2] = Scalar(3.1938142308179573)*t186;
   qdd[3] = Scalar(625)*t185;
@@ -2891,7 +2797,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 462 mul, 265 add, 6 div, 10 sin/cos, 0 sqrt.
+// 455 mul, 263 add, 6 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -8,13 +8,13 @@
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      131 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt
-//   mass_matrix:           110 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt
+//   mass_matrix:           109 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  120 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_matrix:       826 mul, 572 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_coriolis:        683 mul, 478 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_centrifugal:     184 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics:      383 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt
+//   coriolis_matrix:       807 mul, 573 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_coriolis:        620 mul, 469 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_centrifugal:     183 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics:      382 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -177,92 +177,94 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s5 = x.s[4];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = c2*qd[0];
+  const Scalar t1 = qd[0]*c2;
   const Scalar t2 = qd[1]*t1;
   const Scalar t3 = qdd[0]*s2;
-  const Scalar t4 = t2 + t3;
-  const Scalar t5 = c2*qdd[0];
+  const Scalar t4 = t3 + t2;
+  const Scalar t5 = qdd[0]*c2;
   const Scalar t6 = qd[1]*t0;
   const Scalar t7 = t5 - t6;
   // Link 3, outward
   const Scalar t8 = t2 + t4;
-  const Scalar t9 = Scalar(2)*qd[2]*t0 + t8*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
-  const Scalar t10 = t0*x.q[2];
-  const Scalar t11 = Scalar(0.154)*t5 + Scalar(9.81)*s2 + t1*t10 - Scalar(2)*qd[1]*qd[2]
-      - qdd[1]*x.q[2];
+  const Scalar t9 = Scalar(2)*qd[2]*t0 - Scalar(0.154)*(qd[0]*qd[0]) + x.q[2]*t8;
+  const Scalar t10 = x.q[2]*t0;
+  const Scalar t11 = Scalar(0.154)*t5
+      + (Scalar(9.81)*s2 - (qdd[1]*x.q[2] + qd[2]*(Scalar(2)*qd[1]))) + t1*t10;
   const Scalar t12 = c2 - Scalar(0.015698267074413862)*t3;
   const Scalar t13 = (qd[1]*qd[1]);
-  const Scalar t14 = t0*t10 + t13*x.q[2] - Scalar(9.81)*t12 - qdd[2];
+  const Scalar t14 = x.q[2]*t13 - qdd[2] + t0*t10 - Scalar(9.81)*t12;
   // Link 4, outward
-  const Scalar t15 = c4*qd[1] + s4*t0;
+  const Scalar t15 = qd[1]*c4 + s4*t0;
   const Scalar t16 = c4*t0 - qd[1]*s4;
   const Scalar t17 = qd[3] + t1;
-  const Scalar t18 = c4*qdd[1] + qd[3]*t16 + s4*t4;
-  const Scalar t19 = c4*t4 - qd[3]*t15 - qdd[1]*s4;
+  const Scalar t18 = s4*t4 + (qdd[1]*c4 + qd[3]*t16);
+  const Scalar t19 = c4*t4 - qdd[1]*s4 - qd[3]*t15;
   const Scalar t20 = qdd[3] + t7;
-  const Scalar t21 = c4*t9 + s4*t11;
+  const Scalar t21 = s4*t11 + c4*t9;
   // Link 5, outward
-  const Scalar t22 = c5*t15 + s5*t17;
+  const Scalar t22 = s5*t17 + c5*t15;
   const Scalar t23 = c5*t17 - s5*t15;
   const Scalar t24 = qd[4] - t16;
-  const Scalar t25 = c5*t18 + qd[4]*t23 + s5*t20;
+  const Scalar t25 = c5*t18 + (s5*t20 + qd[4]*t23);
   const Scalar t26 = c5*t20 - qd[4]*t22 - s5*t18;
   const Scalar t27 = qdd[4] - t19;
   const Scalar t28 = t22*t23;
-  const Scalar t29 = t27 - t28;
+  const Scalar t29 = t28 - t27;
   const Scalar t30 = (t24*t24);
-  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t31 = t30 + (t22*t22);
   const Scalar t32 = c4*t11 - s4*t9;
   const Scalar t33 = c5*t21 - s5*t14;
   // Link 6, outward
   const Scalar t34 = qd[5] + t23;
   const Scalar t35 = qdd[5] + t26;
   // Link 5, inward
-  const Scalar t36 = t23*t24;
-  const Scalar t37 = (t23*t23) + Scalar(2.8044197655505076)*t24*t34 + Scalar(2012.3955353637332)*t32
-      - Scalar(980.4768971899714)*t25 - Scalar(984.2161235440387)*t36 - t30;
-  const Scalar t38 = t22*t24;
-  const Scalar t39 = Scalar(2.8044197655505076)*t35 - Scalar(3.7392263540673434)*t38 - t29;
-  const Scalar t40 = Scalar(2012.3955353637332)*t33 + Scalar(980.4768971899714)*t28 + t26 + t38
-      - Scalar(2.8044197655505076)*t22*t34 - Scalar(984.2161235440387)*t27;
+  const Scalar t36 = t24*t23;
+  const Scalar t37 = (t23*t23) - t30 + Scalar(2.8044197655505076)*t24*t34
+      - Scalar(984.2161235440387)*t36 + Scalar(2012.3955353637332)*t32
+      - Scalar(980.4768971899714)*t25;
+  const Scalar t38 = t24*t22;
+  const Scalar t39 = t29 - Scalar(3.7392263540673434)*t38 + Scalar(2.8044197655505076)*t35;
+  const Scalar t40 = Scalar(980.4768971899714)*t28 - Scalar(984.2161235440387)*t27
+      + (t26 + (t38 - Scalar(2.8044197655505076)*t22*t34)) + Scalar(2012.3955353637332)*t33;
   // Link 4, inward
-  const Scalar t41 = s5*t31 - c5*t29;
+  const Scalar t41 = s5*t31 + c5*t29;
   const Scalar t42 = t15*t16;
   const Scalar t43 = t20 - t42;
   const Scalar t44 = Scalar(9.499338099020386)*t41 - t43;
   const Scalar t45 = (t17*t17);
-  const Scalar t46 = t25 + t36;
-  const Scalar t47 = (t15*t15) + Scalar(9.499338099020386)*t46 + t45;
+  const Scalar t46 = t36 + t25;
+  const Scalar t47 = t45 + (t15*t15) + Scalar(9.499338099020386)*t46;
   const Scalar t48 = (t16*t16) - t45;
-  const Scalar t49 = t16*t17;
-  const Scalar t50 = t18 + t49;
-  const Scalar t51 = Scalar(211.84586908968535)*t14 + c5*t37 + s5*t39
-      - Scalar(50.15648662291772)*t48 - Scalar(61.393635836745375)*t50;
-  const Scalar t52 = -Scalar(50.15648662291772)*t43 - t40;
-  const Scalar t53 = t15*t17 + t19;
-  const Scalar t54 = Scalar(50.15648662291772)*t53 + Scalar(61.393635836745375)*t43 + c5*t39
-      - Scalar(211.84586908968535)*t21 - s5*t37;
+  const Scalar t49 = t17*t16;
+  const Scalar t50 = t49 + t18;
+  const Scalar t51 = s5*t39
+      + (Scalar(211.84586908968535)*t14 - Scalar(50.15648662291772)*t48 - Scalar(61.393635836745375)*t50 + c5*t37);
+  const Scalar t52 = -(Scalar(50.15648662291772)*t43 + t40);
+  const Scalar t53 = t17*t15 + t19;
+  const Scalar t54 = Scalar(61.393635836745375)*t43 + Scalar(50.15648662291772)*t53
+      - Scalar(211.84586908968535)*t21 + c5*t39 - s5*t37;
   // Link 3, inward
   const Scalar t55 = t0*t1;
   const Scalar t56 = qdd[1] - t55;
-  const Scalar t57 = c4*t47 - Scalar(125.2905745300503)*t56 - Scalar(285.49995587326805)*t11
+  const Scalar t57 = c4*t47 - (Scalar(125.2905745300503)*t56 + Scalar(285.49995587326805)*t11)
       - s4*t44;
-  const Scalar t58 = c5*t31 + s5*t29;
-  const Scalar t59 = (t0*t0) + t13;
-  const Scalar t60 = Scalar(285.49995587326805)*t14 + Scalar(9.499338099020386)*t58
-      - Scalar(125.2905745300503)*t59 - t50;
-  const Scalar t61 = c4*t44 + s4*t47;
-  const Scalar t62 = Scalar(0.007981446359799037)*t61 + Scalar(2.278702583527481)*t9 - t8;
+  const Scalar t58 = c5*t31 - s5*t29;
+  const Scalar t59 = t13 + (t0*t0);
+  const Scalar t60 = Scalar(285.49995587326805)*t14 - Scalar(125.2905745300503)*t59 - t50
+      + Scalar(9.499338099020386)*t58;
+  const Scalar t61 = s4*t47 + c4*t44;
+  const Scalar t62 = Scalar(2.278702583527481)*t9 - t8 + Scalar(0.007981446359799037)*t61;
   // Link 2, inward
-  const Scalar t63 = t6 - Scalar(0.0106974)*t54 - Scalar(0.6)*t7;
-  const Scalar t64 = Scalar(3.767572336480197e-05)*c4*t52 + Scalar(3.767572336480197e-05)*s4*t51
-      + t9 - Scalar(1.5125383241146255)*t4 - Scalar(1.5139471046917676)*t2 - t62*x.q[2];
-  const Scalar t65 = Scalar(2.8653722061188303)*t63 + t57;
+  const Scalar t63 = t6 - Scalar(0.6)*t7 - Scalar(0.0106974)*t54;
+  const Scalar t64 = Scalar(3.767572336480197e-05)*s4*t51
+      + (t9 - (Scalar(1.5139471046917676)*t2 + Scalar(1.5125383241146255)*t4) + Scalar(3.767572336480197e-05)*c4*t52)
+      - x.q[2]*t62;
+  const Scalar t65 = t57 + Scalar(2.8653722061188303)*t63;
   const Scalar t66 = t60 - Scalar(813.575159286041)*t64;
   const Scalar t67 = c2*t65 - s2*t66;
   tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t67;
-  tau[1] = Scalar(0.000106974)*s4*t52 + Scalar(0.022662)*t57*x.q[2] + Scalar(2.839335)*t11
-      + Scalar(4.3046030025)*qdd[1] - Scalar(0.000106974)*c4*t51 - Scalar(4.2886030025)*t55;
+  tau[1] = Scalar(4.3046030025)*qdd[1] - Scalar(4.2886030025)*t55 + Scalar(2.839335)*t11
+      + Scalar(0.000106974)*s4*t52 + (Scalar(0.022662)*x.q[2]*t57 - Scalar(0.000106974)*c4*t51);
   tau[2] = -Scalar(0.022662)*t60;
   tau[3] = Scalar(0.000106974)*t54;
   tau[4] = -Scalar(0.000106974)*t40;
@@ -285,7 +287,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 110 mul, 56 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 109 mul, 56 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -295,67 +297,67 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
   // Link 3, outward
-  const Scalar t0 = s2*x.q[2];
+  const Scalar t0 = Scalar(6.4935064935064934)*x.q[2]*s2;
   // Link 4, outward
   const Scalar t1 = s2*s4;
   const Scalar t2 = c4*s2;
-  const Scalar t3 = Scalar(6.4935064935064934)*c4*t0 + c2*s4;
+  const Scalar t3 = c2*s4 + c4*t0;
   // Link 5, outward
   const Scalar t4 = c2*s5 + c5*t1;
   const Scalar t5 = c2*c5 - s5*t1;
-  const Scalar t6 = c2*c4 - Scalar(6.4935064935064934)*s4*t0;
+  const Scalar t6 = c2*c4 - s4*t0;
   const Scalar t7 = t4 - Scalar(0.3160797702977073)*t6;
   const Scalar t8 = c5*t3 - s2*s5;
-  const Scalar t9 = Scalar(0.0010160370025225005)*t5 + Scalar(0.314878922456657)*t8 + t2;
+  const Scalar t9 = t2 + Scalar(0.0010160370025225005)*t5 + Scalar(0.314878922456657)*t8;
   // Link 5, inward
-  const Scalar t10 = Scalar(2.8044197655505076)*t5 + t2;
+  const Scalar t10 = t2 + Scalar(2.8044197655505076)*t5;
   // Link 4, inward
   const Scalar t11 = c2 - Scalar(9.499338099020386)*c5*t2;
-  const Scalar t12 = Scalar(0.06261609632281842)*t1 + c5*t7 - Scalar(0.0010199118437833482)*s5*t10
-      - Scalar(0.0332738730849366)*s2;
-  const Scalar t13 = Scalar(19.622908018727262)*t9 + c2;
-  const Scalar t14 = Scalar(0.016288333251009042)*c5*t10 + Scalar(0.8169655688138608)*t2
-      + Scalar(15.970334446345584)*s5*t7 + c2 - Scalar(0.5313948814916942)*t3;
+  const Scalar t12 = c5*t7
+      + (Scalar(0.06261609632281842)*t1 - Scalar(0.0332738730849366)*s2 - Scalar(0.0010199118437833482)*s5*t10);
+  const Scalar t13 = c2 + Scalar(19.622908018727262)*t9;
+  const Scalar t14 = Scalar(15.970334446345584)*s5*t7
+      + (c2 + Scalar(0.8169655688138608)*t2 - Scalar(0.5313948814916942)*t3 + Scalar(0.016288333251009042)*c5*t10);
   // Link 3, inward
   const Scalar t15 = c2 - Scalar(0.0227443344908569)*s4*t11 - Scalar(0.21605612316586043)*c4*t4;
   const Scalar t16 = s2 - Scalar(0.0227443344908569)*t1 - Scalar(0.21605612316586043)*s5*t2;
-  const Scalar t17 = Scalar(125.2905745300503)*s2 + c4*t11 - Scalar(285.49995587326805)*t0
-      - Scalar(9.499338099020386)*s4*t4;
-  const Scalar t18 = Scalar(0.2398712749617451)*c4*t12 + c2 - Scalar(0.012270661785424925)*s4*t13;
+  const Scalar t17 = c4*t11
+      + (Scalar(125.2905745300503)*s2 - Scalar(43.96699320448327)*t0 - Scalar(9.499338099020386)*s4*t4);
+  const Scalar t18 = c2 + Scalar(0.2398712749617451)*c4*t12 - Scalar(0.012270661785424925)*s4*t13;
   // Link 2, inward
-  const Scalar t19 = Scalar(19.54835681696189)*s4*t12 + Scalar(800.4195373538796)*s2 + c4*t13
-      - Scalar(4.2236983360171765)*t17*x.q[2] - Scalar(529.1895911612095)*t0;
+  const Scalar t19 = Scalar(800.4195373538796)*s2 - Scalar(81.49519703882626)*t0
+      - Scalar(4.2236983360171765)*x.q[2]*t17 + Scalar(19.54835681696189)*s4*t12 + c4*t13;
   // Link 4, outward
-  const Scalar t20 = s4*x.q[2];
+  const Scalar t20 = x.q[2]*s4;
   // Link 5, outward
   const Scalar t21 = c4*c5;
   const Scalar t22 = c4*s5;
-  const Scalar t23 = Scalar(0.4872187797876195)*t21 + c4*x.q[2];
-  const Scalar t24 = Scalar(0.0004969202040190641)*t22 + Scalar(0.4890768769103561)*s4 + c5*t20;
+  const Scalar t23 = x.q[2]*c4 + Scalar(0.4872187797876195)*t21;
+  const Scalar t24 = c5*t20 + (Scalar(0.4890768769103561)*s4 + Scalar(0.0004969202040190641)*t22);
   // Link 5, inward
-  const Scalar t25 = Scalar(2.8044197655505076)*t22 + s4;
+  const Scalar t25 = s4 + Scalar(2.8044197655505076)*t22;
   // Link 4, inward
-  const Scalar t26 = Scalar(0.016288333251009042)*s5*t25 + Scalar(32.77856911284724)*c5*t23 + c4;
+  const Scalar t26 = Scalar(32.77856911284724)*c5*t23 + (c4 + Scalar(0.016288333251009042)*s5*t25);
   // Link 3, inward
-  const Scalar t27 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
-      - c4*t21;
-  const Scalar t28 = Scalar(1.0945871333333332)*t14 + c2;
-  const Scalar t29 = Scalar(0.03910259033806275)*t28 + t15;
-  const Scalar t30 = Scalar(0.03496710038390923)*t19 + t16;
+  const Scalar t27 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c4*t21
+      - c5*(s4*s4);
+  const Scalar t28 = c2 + Scalar(1.0945871333333332)*t14;
+  const Scalar t29 = t15 + Scalar(0.03910259033806275)*t28;
+  const Scalar t30 = t16 + Scalar(0.03496710038390923)*t19;
   const Scalar t31 = c2*t29 + s2*t30;
-  const Scalar t32 = t27*x.q[2] - s4*t24;
-  M[0] = Scalar(0.15344252)*t31 + Scalar(0.4802666421);
-  M[6] = Scalar(0.43725759)*t18 - Scalar(0.99638)*t15*x.q[2];
-  M[7] = Scalar(0.0065675228)*c4*t26 + Scalar(4.3046030025) - Scalar(0.215274)*t32
-      - Scalar(2.839335)*x.q[2];
+  const Scalar t32 = x.q[2]*t27 - s4*t24;
+  M[0] = Scalar(0.4802666421) + Scalar(0.15344252)*t31;
+  M[6] = Scalar(0.43725759)*t18 - Scalar(0.99638)*x.q[2]*t15;
+  M[7] = Scalar(4.3046030025) - Scalar(2.839335)*x.q[2] + Scalar(0.0065675228)*c4*t26
+      - Scalar(0.215274)*t32;
   M[12] = -Scalar(0.99638)*t16;
-  M[13] = Scalar(0.022662)*c4 - Scalar(0.215274)*s4*s5;
+  M[13] = Scalar(0.022662)*c4 - s5*(Scalar(0.215274)*s4);
   M[14] = Scalar(6.47);
   M[18] = Scalar(0.0065675228)*t14;
-  M[19] = Scalar(0.022662)*t20 + Scalar(0.215274)*s5*t23 - Scalar(0.000106974)*c5*t25
-      - Scalar(0.00536544)*s4;
+  M[19] = Scalar(0.215274)*s5*t23
+      + (Scalar(0.022662)*t20 - Scalar(0.00536544)*s4 - Scalar(0.000106974)*c5*t25);
   M[20] = Scalar(0);
-  M[21] = Scalar(0.0003)*(c5*c5) + Scalar(0.0065675228) + Scalar(0.1048855356)*(s5*s5);
+  M[21] = Scalar(0.1048855356)*(s5*s5) + (Scalar(0.0065675228) + Scalar(0.0003)*(c5*c5));
   M[24] = -Scalar(0.1052855356)*t9;
   M[25] = Scalar(0.215274)*t24;
   M[26] = -Scalar(0.215274)*s5;
@@ -385,7 +387,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 110 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt.
+// 109 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -416,16 +418,15 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar t2 = c2*s5 + c5*t0;
   // Link 4, inward
   const Scalar t3 = c2 - Scalar(9.499338099020386)*c5*t1;
-  const Scalar t4 = Scalar(0.10527049248864238)*t0 + s5*t1;
+  const Scalar t4 = Scalar(0.22231422)*t0 + Scalar(2.11183794)*s5*t1;
   // Link 3, inward
-  const Scalar t5 = Scalar(125.2905745300503)*s2 + c4*t3 - Scalar(9.499338099020386)*s4*t2;
+  const Scalar t5 = c4*t3 + (Scalar(125.2905745300503)*s2 - Scalar(9.499338099020386)*s4*t2);
   // Link 2, inward
   const Scalar t6 = Scalar(0.10527049248864238)*s4*t3 + c4*t2;
-  const Scalar t7 = c2*t4 - s2*t6;
-  g[0] = -Scalar(2.11183794)*t7;
-  g[1] = Scalar(0.22231422)*t5 - Scalar(63.4707)*s2*x.q[2];
+  g[0] = Scalar(2.11183794)*s2*t6 - c2*t4;
+  g[1] = Scalar(0.22231422)*t5 - Scalar(63.4707)*x.q[2]*s2;
   g[2] = Scalar(63.4707)*c2;
-  g[3] = -Scalar(2.11183794)*t4;
+  g[3] = -t4;
   g[4] = -Scalar(2.11183794)*t2;
   g[5] = Scalar(0);
 }
@@ -457,84 +458,86 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar s5 = x.s[4];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = c2*qd[0];
+  const Scalar t1 = qd[0]*c2;
   // Link 4, outward
-  const Scalar t2 = c4*qd[1] + s4*t0;
+  const Scalar t2 = qd[1]*c4 + s4*t0;
   const Scalar t3 = c4*t0 - qd[1]*s4;
   const Scalar t4 = qd[3] + t1;
   // Link 5, outward
-  const Scalar t5 = c5*t2 + s5*t4;
+  const Scalar t5 = s5*t4 + c5*t2;
   const Scalar t6 = c5*t4 - s5*t2;
   const Scalar t7 = qd[4] - t3;
   const Scalar t8 = (t7*t7);
-  const Scalar t9 = (t5*t5) + t8;
+  const Scalar t9 = t8 + (t5*t5);
   // Link 6, outward
   const Scalar t10 = qd[5] + t6;
   const Scalar t11 = qd[1]*t1;
   const Scalar t12 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t13 = Scalar(2)*qd[2]*t0 + Scalar(2)*t11*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
-  const Scalar t14 = t0*x.q[2];
-  const Scalar t15 = t1*t14 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t13 = Scalar(2)*qd[2]*t0 - Scalar(0.154)*(qd[0]*qd[0]) + Scalar(2)*x.q[2]*t11;
+  const Scalar t14 = x.q[2]*t0;
+  const Scalar t15 = t1*t14 - qd[2]*(Scalar(2)*qd[1]);
   const Scalar t16 = (qd[1]*qd[1]);
-  const Scalar t17 = t0*t14 + t16*x.q[2];
+  const Scalar t17 = x.q[2]*t16 + t0*t14;
   // Link 4, outward
-  const Scalar t18 = qd[3]*t3 + s4*t11;
+  const Scalar t18 = s4*t11 + qd[3]*t3;
   const Scalar t19 = c4*t11 - qd[3]*t2;
   const Scalar t20 = c4*t13 + s4*t15;
   // Link 5, outward
-  const Scalar t21 = c5*t18 + qd[4]*t6 - s5*t12;
-  const Scalar t22 = c5*t12 + qd[4]*t5 + s5*t18;
+  const Scalar t21 = qd[4]*t6 + (c5*t18 - s5*t12);
+  const Scalar t22 = s5*t18 + (c5*t12 + qd[4]*t5);
   const Scalar t23 = t5*t6;
   const Scalar t24 = t19 + t23;
   const Scalar t25 = c4*t15 - s4*t13;
   const Scalar t26 = c5*t20 - s5*t17;
   // Link 5, inward
-  const Scalar t27 = t6*t7;
-  const Scalar t28 = (t6*t6) + Scalar(2.8044197655505076)*t10*t7 + Scalar(2012.3955353637332)*t25
-      - Scalar(980.4768971899714)*t21 - Scalar(984.2161235440387)*t27 - t8;
-  const Scalar t29 = t5*t7;
-  const Scalar t30 = t24 - Scalar(2.8044197655505076)*t22 - Scalar(3.7392263540673434)*t29;
-  const Scalar t31 = Scalar(2012.3955353637332)*t26 + Scalar(980.4768971899714)*t23
-      + Scalar(984.2161235440387)*t19 + t29 - Scalar(2.8044197655505076)*t10*t5 - t22;
+  const Scalar t27 = t7*t6;
+  const Scalar t28 = (t6*t6) - t8 + Scalar(2.8044197655505076)*t7*t10
+      + (Scalar(2012.3955353637332)*t25 - Scalar(984.2161235440387)*t27)
+      - Scalar(980.4768971899714)*t21;
+  const Scalar t29 = t7*t5;
+  const Scalar t30 = t24 - Scalar(3.7392263540673434)*t29 - Scalar(2.8044197655505076)*t22;
+  const Scalar t31 = Scalar(984.2161235440387)*t19 + t29
+      + (Scalar(980.4768971899714)*t23 - Scalar(2.8044197655505076)*t5*t10)
+      + (Scalar(2012.3955353637332)*t26 - t22);
   // Link 4, inward
   const Scalar t32 = c5*t24 + s5*t9;
   const Scalar t33 = t2*t3;
   const Scalar t34 = t12 + t33;
-  const Scalar t35 = Scalar(9.499338099020386)*t32 + t34;
+  const Scalar t35 = t34 + Scalar(9.499338099020386)*t32;
   const Scalar t36 = (t4*t4);
-  const Scalar t37 = t21 + t27;
-  const Scalar t38 = (t2*t2) + Scalar(9.499338099020386)*t37 + t36;
+  const Scalar t37 = t27 + t21;
+  const Scalar t38 = t36 + (t2*t2) + Scalar(9.499338099020386)*t37;
   const Scalar t39 = (t3*t3) - t36;
-  const Scalar t40 = t3*t4;
-  const Scalar t41 = t18 + t40;
-  const Scalar t42 = Scalar(211.84586908968535)*t17 + c5*t28 + s5*t30
-      - Scalar(50.15648662291772)*t39 - Scalar(61.393635836745375)*t41;
+  const Scalar t40 = t4*t3;
+  const Scalar t41 = t40 + t18;
+  const Scalar t42 = s5*t30
+      + (Scalar(211.84586908968535)*t17 - Scalar(50.15648662291772)*t39 - Scalar(61.393635836745375)*t41 + c5*t28);
   const Scalar t43 = Scalar(50.15648662291772)*t34 - t31;
-  const Scalar t44 = t19 + t2*t4;
-  const Scalar t45 = Scalar(50.15648662291772)*t44 + c5*t30 - Scalar(211.84586908968535)*t20
-      - Scalar(61.393635836745375)*t34 - s5*t28;
+  const Scalar t44 = t4*t2 + t19;
+  const Scalar t45 = Scalar(50.15648662291772)*t44
+      - (Scalar(61.393635836745375)*t34 + Scalar(211.84586908968535)*t20) + c5*t30 - s5*t28;
   // Link 3, inward
   const Scalar t46 = t0*t1;
-  const Scalar t47 = Scalar(125.2905745300503)*t46 + c4*t38 - Scalar(285.49995587326805)*t15
+  const Scalar t47 = Scalar(125.2905745300503)*t46 - Scalar(285.49995587326805)*t15 + c4*t38
       - s4*t35;
   const Scalar t48 = c5*t9 - s5*t24;
-  const Scalar t49 = (t0*t0) + t16;
-  const Scalar t50 = Scalar(285.49995587326805)*t17 + Scalar(9.499338099020386)*t48
-      - Scalar(125.2905745300503)*t49 - t41;
+  const Scalar t49 = t16 + (t0*t0);
+  const Scalar t50 = Scalar(285.49995587326805)*t17 - Scalar(125.2905745300503)*t49 - t41
+      + Scalar(9.499338099020386)*t48;
   const Scalar t51 = c4*t35 + s4*t38;
-  const Scalar t52 = Scalar(0.007981446359799037)*t51 + Scalar(2.278702583527481)*t13
-      - Scalar(2)*t11;
+  const Scalar t52 = Scalar(2.278702583527481)*t13 - Scalar(2)*t11
+      + Scalar(0.007981446359799037)*t51;
   // Link 2, inward
   const Scalar t53 = Scalar(149.56905416269373)*t12 - t45;
-  const Scalar t54 = Scalar(3.767572336480197e-05)*c4*t43 + Scalar(3.767572336480197e-05)*s4*t42
-      + t13 - Scalar(3.026485428806393)*t11 - t52*x.q[2];
-  const Scalar t55 = Scalar(0.030652032637735575)*t53 + t47;
+  const Scalar t54 = Scalar(3.767572336480197e-05)*s4*t42
+      + (t13 - Scalar(3.026485428806393)*t11 + Scalar(3.767572336480197e-05)*c4*t43) - x.q[2]*t52;
+  const Scalar t55 = t47 + Scalar(0.030652032637735575)*t53;
   const Scalar t56 = t50 - Scalar(813.575159286041)*t54;
   const Scalar t57 = c2*t55 - s2*t56;
   v[0] = -Scalar(0.003489948)*t57;
-  v[1] = Scalar(0.000106974)*s4*t43 + Scalar(0.022662)*t47*x.q[2] + Scalar(2.839335)*t15
-      - Scalar(0.000106974)*c4*t42 - Scalar(4.2886030025)*t46;
+  v[1] = Scalar(0.022662)*x.q[2]*t47
+      + (Scalar(2.839335)*t15 - Scalar(4.2886030025)*t46 + Scalar(0.000106974)*s4*t43 - Scalar(0.000106974)*c4*t42);
   v[2] = -Scalar(0.022662)*t50;
   v[3] = Scalar(0.000106974)*t45;
   v[4] = -Scalar(0.000106974)*t31;
@@ -558,7 +561,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 826 mul, 572 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 807 mul, 573 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -577,599 +580,586 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t6 = s5*t0;
   const Scalar t7 = t5 - t6;
   // Link 3, outward
-  const Scalar t8 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t8 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2];
   const Scalar t9 = c4*c5;
   const Scalar t10 = c4*s5;
   const Scalar t11 = c2*s2;
-  const Scalar t12 = t11*x.q[2];
+  const Scalar t12 = x.q[2]*t11;
   const Scalar t13 = (s2*s2);
-  const Scalar t14 = t13*x.q[2];
-  const Scalar t15 = t11 - Scalar(2.278702583527481)*t12;
-  const Scalar t16 = t13 - Scalar(2.278702583527481)*t14;
-  const Scalar t17 = t11 - Scalar(0.6633025763757451)*t12;
+  const Scalar t14 = x.q[2]*t13;
+  const Scalar t15 = Scalar(125.2905745300503)*t11 - Scalar(285.49995587326805)*t12;
+  const Scalar t16 = Scalar(13.189400484963349)*t13 - Scalar(30.054720960264593)*t14;
+  const Scalar t17 = Scalar(40015.358895619494)*t11 - Scalar(26542.2906500645)*t12;
   // Link 4, outward
-  const Scalar t18 = s4*t12;
-  const Scalar t19 = c4 - Scalar(6.4935064935064934)*t18;
+  const Scalar t18 = Scalar(6.4935064935064934)*s4*t12;
+  const Scalar t19 = c4 - t18;
   const Scalar t20 = c4*t12;
-  const Scalar t21 = Scalar(0.154)*s4 + t20;
+  const Scalar t21 = Scalar(309.90891244601494)*s4 + Scalar(2012.3955353637332)*t20;
   const Scalar t22 = t0*t1;
   const Scalar t23 = (t0*t0);
   const Scalar t24 = (c2*c2);
-  const Scalar t25 = t23 + t24;
+  const Scalar t25 = t24 + t23;
   const Scalar t26 = c2*t1;
   const Scalar t27 = (t1*t1);
-  const Scalar t28 = Scalar(4.2236983360171765)*t14 + t24 - Scalar(1.2240417934037098)*t26 - t27;
+  const Scalar t28 = t24 - t27 + (Scalar(4.2236983360171765)*t14 - Scalar(1.2240417934037098)*t26);
   const Scalar t29 = c2*t0;
   const Scalar t30 = t19 - Scalar(1.8818397294171718)*t22;
-  const Scalar t31 = Scalar(0.6504495437466452)*t30 + t29;
+  const Scalar t31 = Scalar(13.4136)*t29 + Scalar(8.72487)*t30;
   // Link 5, outward
   const Scalar t32 = s5*t14;
-  const Scalar t33 = Scalar(6.4935064935064934)*t32 + c5*t19;
+  const Scalar t33 = Scalar(2012.3955353637332)*t32 + Scalar(309.90891244601494)*c5*t19;
   const Scalar t34 = t4*t7;
   const Scalar t35 = (t4*t4);
   const Scalar t36 = t27 + t35;
   const Scalar t37 = (t7*t7);
   const Scalar t38 = t1*t7;
-  const Scalar t39 = Scalar(2012.3955353637332)*t21 - t27;
-  const Scalar t40 = -Scalar(984.2161235440387)*t38 - t37 - t39;
+  const Scalar t39 = t21 - t27;
+  const Scalar t40 = -(t37 + Scalar(984.2161235440387)*t38 + t39);
   const Scalar t41 = t1*t4;
-  const Scalar t42 = Scalar(0.267435)*t34 + t41;
-  const Scalar t43 = Scalar(309.90891244601494)*t33 + t41 - Scalar(980.4768971899714)*t34;
+  const Scalar t42 = t34 + Scalar(3.7392263540673434)*t41;
+  const Scalar t43 = t33 + (t41 - Scalar(980.4768971899714)*t34);
   // Link 5, inward
   const Scalar t44 = Scalar(2.8044197655505076)*t38 + t40;
-  const Scalar t45 = Scalar(0.35658)*t43 + t34;
+  const Scalar t45 = t34 + Scalar(0.35658)*t43;
   // Link 4, inward
   const Scalar t46 = c5*t34;
   const Scalar t47 = Scalar(0.10527049248864238)*t22 + t46;
   const Scalar t48 = s5*t36 + t47;
   const Scalar t49 = t38 - Scalar(0.10527049248864238)*t25;
-  const Scalar t50 = s5*t42;
-  const Scalar t51 = Scalar(0.07455120176537246)*t50 + t28;
-  const Scalar t52 = c5*t44 - Scalar(50.15648662291772)*t51;
-  const Scalar t53 = Scalar(0.055913401324029346)*t45 + t22;
-  const Scalar t54 = c5*t42;
-  const Scalar t55 = Scalar(13.4136)*t31 + t54;
-  const Scalar t56 = Scalar(0.267435)*s5*t44 + t55;
-  const Scalar t57 = c4*t48 - s4*t49;
+  const Scalar t50 = Scalar(50.15648662291772)*t28 + s5*t42;
+  const Scalar t51 = c5*t44 - t50;
+  const Scalar t52 = Scalar(50.15648662291772)*t22 + Scalar(2.8044197655505076)*t45;
+  const Scalar t53 = Scalar(0.267435)*c5*t42;
+  const Scalar t54 = t31 + t53;
+  const Scalar t55 = t54 + Scalar(0.267435)*s5*t44;
+  const Scalar t56 = c4*t48 - s4*t49;
   // Link 3, inward
-  const Scalar t58 = Scalar(1) - Scalar(0.21605612316586043)*t57;
-  const Scalar t59 = c4*t49 + s4*t48 - Scalar(13.189400484963349)*t15;
-  const Scalar t60 = s5*t34;
-  const Scalar t61 = Scalar(0.007981446359799037)*t26 + t16;
-  const Scalar t62 = Scalar(13.189400484963349)*t61 + t60;
-  const Scalar t63 = c5*t36 - t62;
-  const Scalar t64 = Scalar(50.15648662291772)*s4*t53 + c4*t52 - Scalar(40015.358895619494)*t17;
+  const Scalar t57 = Scalar(1) - Scalar(0.21605612316586043)*t56;
+  const Scalar t58 = c4*t49 - Scalar(0.10527049248864238)*t15 + s4*t48;
+  const Scalar t59 = s5*t34;
+  const Scalar t60 = Scalar(0.10527049248864238)*t26 + t16;
+  const Scalar t61 = t59 + t60;
+  const Scalar t62 = c5*t36 - t61;
+  const Scalar t63 = c4*t51 - t17 + s4*t52;
   // Link 2, inward
-  const Scalar t65 = t59*x.q[2];
-  const Scalar t66 = Scalar(26.90925)*t65 + t11 - Scalar(0.01337175)*t64;
-  const Scalar t67 = c2*t59 + s2*t63;
-  const Scalar t68 = t58*x.q[2];
-  const Scalar t69 = Scalar(4087.5127601099334) + s4*t52 - Scalar(50.15648662291772)*c4*t53
-      - Scalar(9314.22588666405)*t68;
-  const Scalar t70 = Scalar(0.267435)*s2*t69 + Scalar(82.88049)*t67 + c2*t56;
-  const Scalar t71 = c4*s4;
-  const Scalar t72 = (c4*c4);
-  const Scalar t73 = (s4*s4);
-  const Scalar t74 = x.q[2] - Scalar(0.23675933280381256)*t73;
-  const Scalar t75 = s5*x.q[2];
-  const Scalar t76 = t10*t9;
+  const Scalar t64 = x.q[2]*t58;
+  const Scalar t65 = Scalar(0.03716194245473211)*t11 + t64 - Scalar(0.0004969202040190641)*t63;
+  const Scalar t66 = s2*t62 + c2*t58;
+  const Scalar t67 = x.q[2]*t57;
+  const Scalar t68 = Scalar(4087.5127601099334) + s4*t51 - c4*t52 - Scalar(9314.22588666405)*t67;
+  const Scalar t69 = c2*t55 + Scalar(82.88049)*t66 + Scalar(0.267435)*s2*t68;
+  const Scalar t70 = c4*s4;
+  const Scalar t71 = Scalar(0.10527049248864238)*(c4*c4);
+  // Link 4, outward
+  const Scalar t72 = (s4*s4);
+  const Scalar t73 = Scalar(4.2236983360171765)*x.q[2] - t72;
+  const Scalar t74 = x.q[2]*s5;
+  const Scalar t75 = t10*t9;
   // Link 5, outward
-  const Scalar t77 = (t9*t9);
-  const Scalar t78 = t73 + t77;
-  const Scalar t79 = s4*t10;
-  const Scalar t80 = (t10*t10);
-  const Scalar t81 = t73 - t80;
-  const Scalar t82 = t81 - Scalar(984.2161235440387)*t79;
-  const Scalar t83 = s4*t9;
-  const Scalar t84 = Scalar(0.267435)*t76 + t83;
-  const Scalar t85 = t83 - Scalar(2012.3955353637332)*t75 - Scalar(980.4768971899714)*t76;
+  const Scalar t76 = (t9*t9);
+  const Scalar t77 = t72 + t76;
+  const Scalar t78 = s4*t10;
+  const Scalar t79 = (t10*t10);
+  const Scalar t80 = t72 - t79;
+  const Scalar t81 = t80 - Scalar(984.2161235440387)*t78;
+  const Scalar t82 = s4*t9;
+  const Scalar t83 = t82 + Scalar(0.267435)*t75;
+  const Scalar t84 = t82 - Scalar(2012.3955353637332)*t74 - Scalar(980.4768971899714)*t75;
   // Link 5, inward
-  const Scalar t86 = Scalar(2.8044197655505076)*t79 + t82;
-  const Scalar t87 = Scalar(0.35658)*t85 + t76;
+  const Scalar t85 = Scalar(2.8044197655505076)*t78 + t81;
+  const Scalar t86 = t75 + Scalar(0.35658)*t84;
   // Link 4, inward
-  const Scalar t88 = c5*t76;
-  const Scalar t89 = Scalar(0.10527049248864238)*t71 + t88;
-  const Scalar t90 = t89 - s5*t78;
-  const Scalar t91 = t79 - Scalar(0.10527049248864238)*t72;
-  const Scalar t92 = s5*t84;
-  const Scalar t93 = t74 - Scalar(0.017650692789691995)*t92;
-  const Scalar t94 = c5*t86 - Scalar(211.84586908968535)*t93;
-  const Scalar t95 = Scalar(0.055913401324029346)*t87 + t71;
-  const Scalar t96 = c5*t84;
-  const Scalar t97 = Scalar(16.418807)*t71 - t96;
-  const Scalar t98 = -Scalar(0.267435)*s5*t86 - t97;
-  const Scalar t99 = c4*t90 + s4*t91;
-  const Scalar t100 = c4*t91 - s4*t90;
+  const Scalar t87 = c5*t75;
+  const Scalar t88 = Scalar(0.10527049248864238)*t70 + t87;
+  const Scalar t89 = t88 - s5*t77;
+  const Scalar t90 = t78 - t71;
+  const Scalar t91 = s5*t83;
+  const Scalar t92 = t73 - Scalar(0.07455120176537246)*t91;
+  const Scalar t93 = c5*t85 - Scalar(50.15648662291772)*t92;
+  const Scalar t94 = t70 + Scalar(0.055913401324029346)*t86;
+  const Scalar t95 = c5*t83;
+  const Scalar t96 = Scalar(16.418807)*t70 - t95;
+  const Scalar t97 = -(Scalar(0.267435)*s5*t85 + t96);
+  const Scalar t98 = s4*t90 + c4*t89;
+  const Scalar t99 = c4*t90 - s4*t89;
   // Link 3, inward
-  const Scalar t101 = s5*t76;
-  const Scalar t102 = Scalar(30.054720960264593)*t8 - t101;
-  const Scalar t103 = c5*t78 - t102;
-  const Scalar t104 = c4*t94 - Scalar(50.15648662291772)*s4*t95;
-  const Scalar t105 = t100*x.q[2];
-  const Scalar t106 = t105 - Scalar(0.0004969202040190641)*t104;
+  const Scalar t100 = s5*t75;
+  const Scalar t101 = t8 - t100;
+  const Scalar t102 = c5*t77 - t101;
+  const Scalar t103 = c4*t93 - Scalar(50.15648662291772)*s4*t94;
+  const Scalar t104 = x.q[2]*t99;
+  const Scalar t105 = t104 - Scalar(0.0004969202040190641)*t103;
   // Link 2, inward
-  const Scalar t107 = s2*t103;
-  const Scalar t108 = c2*t100 + t107;
-  const Scalar t109 = t99*x.q[2];
-  const Scalar t110 = Scalar(0.019937600644122384)*s4*t94 + c4*t95
-      - Scalar(40.122338522096975)*t109;
-  const Scalar t111 = c2*t98 - Scalar(13.4136)*s2*t110 - Scalar(82.88049)*t108;
-  const Scalar t112 = c5*s5;
-  const Scalar t113 = (s5*s5);
-  const Scalar t114 = (c5*c5);
+  const Scalar t106 = s2*t102;
+  const Scalar t107 = t106 + c2*t99;
+  const Scalar t108 = Scalar(40.122338522096975)*x.q[2]*t98;
+  const Scalar t109 = Scalar(0.019937600644122384)*s4*t93 + (c4*t94 - t108);
+  const Scalar t110 = c2*t97 - Scalar(82.88049)*t107 - Scalar(13.4136)*s2*t109;
+  const Scalar t111 = c5*s5;
+  const Scalar t112 = (s5*s5);
+  const Scalar t113 = (c5*c5);
   // Link 5, inward
-  const Scalar t115 = c5*t112;
-  const Scalar t116 = s5*t113 + t115;
-  const Scalar t117 = s5*t112;
-  const Scalar t118 = c5*t113 - t117;
-  const Scalar t119 = t115 - s5*t114;
+  const Scalar t114 = c5*t111;
+  const Scalar t115 = s5*t112 + t114;
+  const Scalar t116 = s5*t111;
+  const Scalar t117 = c5*t112 - t116;
+  const Scalar t118 = t114 - s5*t113;
   // Link 4, inward
-  const Scalar t120 = c5*t114 + t117;
-  const Scalar t121 = Scalar(0.019937600644122384)*t120 + Scalar(1);
-  const Scalar t122 = Scalar(0.10527049248864238)*s4 + c4*t116;
-  const Scalar t123 = c4 - Scalar(9.499338099020386)*s4*t116;
+  const Scalar t119 = t116 + (Scalar(50.15648662291772) + c5*t113);
+  const Scalar t120 = Scalar(0.10527049248864238)*s4 + c4*t115;
+  const Scalar t121 = c4 - Scalar(9.499338099020386)*s4*t115;
   // Link 3, inward
-  const Scalar t124 = c4*t121;
-  const Scalar t125 = -Scalar(348.618452)*s4*t112;
-  const Scalar t126 = t124 - Scalar(0.055913401324029346)*t125;
-  const Scalar t127 = t123*x.q[2];
-  const Scalar t128 = t127 - Scalar(0.23675933280381256)*t126;
+  const Scalar t122 = Scalar(0.019937600644122384)*c4*t119;
+  const Scalar t123 = -Scalar(348.618452)*s4*t111;
+  const Scalar t124 = t122 - Scalar(0.055913401324029346)*t123;
+  const Scalar t125 = x.q[2]*t121;
+  const Scalar t126 = t125 - Scalar(0.23675933280381256)*t124;
   // Link 2, inward
-  const Scalar t129 = -Scalar(348.618452)*c4*t112;
-  const Scalar t130 = t122*x.q[2];
-  const Scalar t131 = s4*t121;
-  const Scalar t132 = t130 - Scalar(0.02492377156553973)*t131;
-  const Scalar t133 = t129 - Scalar(717.58)*t132;
-  const Scalar t134 = t119 - Scalar(32.62426383981154)*t123;
-  const Scalar t135 = t118 - Scalar(0.00904917429904191)*t133;
-  const Scalar t136 = Scalar(309.90891244601494)*s2*t135 + c2*t134;
+  const Scalar t127 = -Scalar(348.618452)*c4*t111;
+  const Scalar t128 = Scalar(717.58)*x.q[2]*t120;
+  const Scalar t129 = Scalar(0.35658)*s4*t119;
+  const Scalar t130 = t128 - t129;
+  const Scalar t131 = t127 - t130;
+  const Scalar t132 = t118 - Scalar(32.62426383981154)*t121;
+  const Scalar t133 = -(Scalar(309.90891244601494)*s2*t117 + c2*t132);
+  const Scalar t134 = -(Scalar(2.8044197655505076)*s2*t131 + t133);
   // Link 4, inward
-  const Scalar t137 = s4*s5;
+  const Scalar t135 = s4*s5;
   // Link 3, inward
-  const Scalar t138 = t137*x.q[2];
-  const Scalar t139 = Scalar(0.0004969202040190641)*t9 - t138;
+  const Scalar t136 = x.q[2]*t135;
+  const Scalar t137 = Scalar(0.0004969202040190641)*t9 - t136;
   // Link 2, inward
-  const Scalar t140 = c5*s2;
-  const Scalar t141 = c2*t137 + t140;
-  const Scalar t142 = c5*s4;
-  const Scalar t143 = t10*x.q[2];
-  const Scalar t144 = Scalar(2012.3955353637332)*t143 + t142;
-  const Scalar t145 = Scalar(309.90891244601494)*t141 + s2*t144 + t2;
+  const Scalar t138 = c5*s2;
+  const Scalar t139 = t138 + c2*t135;
+  const Scalar t140 = c5*s4;
+  const Scalar t141 = x.q[2]*t10;
+  const Scalar t142 = t140 + Scalar(2012.3955353637332)*t141;
+  const Scalar t143 = s2*t142 + (t2 + Scalar(309.90891244601494)*t139);
   // Link 3, outward
-  const Scalar t146 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t147 = t14 + x.q[2];
+  const Scalar t144 = Scalar(1) - Scalar(12.987012987012987)*x.q[2]*c2;
+  const Scalar t145 = x.q[2] + t14;
   // Link 4, outward
-  const Scalar t148 = c4 + t0;
-  const Scalar t149 = t1 - s4;
-  const Scalar t150 = c2*s4;
-  const Scalar t151 = c2*c4;
-  const Scalar t152 = c4*t146 - Scalar(6.4935064935064934)*t18;
+  const Scalar t146 = c4 + t0;
+  const Scalar t147 = t1 - s4;
+  const Scalar t148 = c2*s4;
+  const Scalar t149 = c2*c4;
+  const Scalar t150 = c4*t144 - t18;
   // Link 5, outward
-  const Scalar t153 = c5*t148 + t2;
-  const Scalar t154 = t5 - s5*t148;
-  const Scalar t155 = c5*t150 - s2*s5;
-  const Scalar t156 = s5*t150 + t140;
-  const Scalar t157 = t153*t154;
-  const Scalar t158 = t151 + t157;
-  const Scalar t159 = (t149*t149);
-  const Scalar t160 = (t153*t153) + t159;
-  const Scalar t161 = Scalar(0.154)*s4*t146 + t20;
-  const Scalar t162 = Scalar(6.4935064935064934)*s5*t147 + c5*t152;
+  const Scalar t151 = t2 + c5*t146;
+  const Scalar t152 = t5 - s5*t146;
+  const Scalar t153 = c5*t148 - s2*s5;
+  const Scalar t154 = t138 + s5*t148;
+  const Scalar t155 = t151*t152;
+  const Scalar t156 = t149 + t155;
+  const Scalar t157 = (t147*t147);
+  const Scalar t158 = t157 + (t151*t151);
+  const Scalar t159 = Scalar(0.154)*s4*t144 + t20;
+  const Scalar t160 = Scalar(6.4935064935064934)*s5*t145 + c5*t150;
   // Link 5, inward
-  const Scalar t163 = t149*t154;
-  const Scalar t164 = Scalar(980.4768971899714)*t155 + t159 - (t154*t154)
-      - Scalar(2012.3955353637332)*t161 - Scalar(981.4117037784882)*t163;
-  const Scalar t165 = t149*t153;
-  const Scalar t166 = Scalar(3.7392263540673434)*t165 + t158 - Scalar(2.8044197655505076)*t156;
-  const Scalar t167 = Scalar(309.90891244601494)*t162 + t156 + t165 - Scalar(977.6724774244209)*t157
-      - Scalar(984.2161235440387)*t151;
+  const Scalar t161 = t147*t152;
+  const Scalar t162 = t157 + Scalar(980.4768971899714)*t153
+      - ((t152*t152) + Scalar(2012.3955353637332)*t159) - Scalar(981.4117037784882)*t161;
+  const Scalar t163 = t147*t151;
+  const Scalar t164 = t156 + (Scalar(3.7392263540673434)*t163 - Scalar(2.8044197655505076)*t154);
+  const Scalar t165 = Scalar(309.90891244601494)*t160
+      + (t154 - Scalar(984.2161235440387)*t149 + t163 - Scalar(977.6724774244209)*t155);
   // Link 4, inward
-  const Scalar t168 = c5*t158 + s5*t160;
-  const Scalar t169 = t148*t149;
-  const Scalar t170 = s2 + t169;
-  const Scalar t171 = Scalar(9.499338099020386)*t168 + t170;
-  const Scalar t172 = t155 - t163;
-  const Scalar t173 = (t148*t148) + Scalar(9.499338099020386)*t172 + t24;
-  const Scalar t174 = c5*t164 - s5*t166;
-  const Scalar t175 = c2*t149;
-  const Scalar t176 = t150 + t175;
-  const Scalar t177 = Scalar(4.2236983360171765)*t147 + t24 - Scalar(0.019937600644122384)*t174
-      - Scalar(1.2240417934037098)*t176 - t159;
-  const Scalar t178 = Scalar(0.019937600644122384)*t167 + t170;
-  const Scalar t179 = c5*t166 + s5*t164;
-  const Scalar t180 = Scalar(0.019937600644122384)*t179 + Scalar(0.6504495437466452)*t152 + c2*t148
-      + t151 - Scalar(1.2240417934037098)*t170;
+  const Scalar t166 = c5*t156 + s5*t158;
+  const Scalar t167 = t146*t147;
+  const Scalar t168 = s2 + t167;
+  const Scalar t169 = t168 + Scalar(9.499338099020386)*t166;
+  const Scalar t170 = t153 - t161;
+  const Scalar t171 = t24 + (t146*t146) + Scalar(9.499338099020386)*t170;
+  const Scalar t172 = c5*t162 - s5*t164;
+  const Scalar t173 = c2*t147;
+  const Scalar t174 = t148 + t173;
+  const Scalar t175 = Scalar(4.2236983360171765)*t145 + (t24 - t157)
+      - Scalar(1.2240417934037098)*t174 - Scalar(0.019937600644122384)*t172;
+  const Scalar t176 = t168 + Scalar(0.019937600644122384)*t165;
+  const Scalar t177 = c5*t164 + s5*t162;
+  const Scalar t178 = t149 + c2*t146 + Scalar(0.6504495437466452)*t150
+      - Scalar(1.2240417934037098)*t168 + Scalar(0.019937600644122384)*t177;
   // Link 3, inward
-  const Scalar t181 = Scalar(125.2905745300503)*t15 + c4*t173 - s4*t171;
-  const Scalar t182 = c5*t160 - s5*t158;
-  const Scalar t183 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 + t176
-      - Scalar(285.49995587326805)*t147 - Scalar(9.499338099020386)*t182;
-  const Scalar t184 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t146 - c4*t171
-      - s4*t173;
-  const Scalar t185 = Scalar(797.8102452920916)*t17 + c4*t177 - s4*t178;
+  const Scalar t179 = t15 + c4*t171 - s4*t169;
+  const Scalar t180 = c5*t158 - s5*t156;
+  const Scalar t181 = t174
+      + (Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 - Scalar(285.49995587326805)*t145)
+      - Scalar(9.499338099020386)*t180;
+  const Scalar t182 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t144 - s4*t171
+      - c4*t169;
+  const Scalar t183 = Scalar(0.019937600644122384)*t17 - s4*t176 + c4*t175;
   // Link 2, inward
-  const Scalar t186 = c2*t181 + s2*t183;
-  const Scalar t187 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t146
-      - Scalar(4.2236983360171765)*t184*x.q[2] - c4*t178 - s4*t177;
+  const Scalar t184 = s2*t181 + c2*t179;
+  const Scalar t185 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t144 - c4*t176
+      - Scalar(4.2236983360171765)*x.q[2]*t182 - s4*t175;
   // Link 1, inward
-  const Scalar t188 = c2*t180 + s2*t187;
-  const Scalar t189 = Scalar(40)*t11 + Scalar(8.72487)*t186 + t70 - Scalar(13.4136)*t188 - t111;
-  const Scalar t190 = t11 - t66;
-  const Scalar t191 = Scalar(0.10527049248864238)*t181*x.q[2] + t106
-      - Scalar(0.02492377156553973)*t185 - Scalar(0.03716194245473211)*t190;
-  const Scalar t192 = Scalar(0.10527049248864238)*t183 + t103 + t63;
-  const Scalar t193 = t56 - Scalar(13.4136)*t180 - t98;
-  const Scalar t194 = t45 - Scalar(0.35658)*t167 - t87;
+  const Scalar t186 = c2*t178 + s2*t185;
+  const Scalar t187 = Scalar(40)*t11 - t110 + Scalar(8.72487)*t184 + t69 - Scalar(13.4136)*t186;
+  const Scalar t188 = Scalar(0.03716194245473211)*t11 - t65;
+  const Scalar t189 = Scalar(0.10527049248864238)*x.q[2]*t179 + t105
+      - Scalar(0.02492377156553973)*t183 - t188;
+  const Scalar t190 = t102 + t62 + Scalar(0.10527049248864238)*t181;
+  const Scalar t191 = t55 - t97 - Scalar(13.4136)*t178;
+  const Scalar t192 = t45 - (t86 + Scalar(0.35658)*t165);
   // Link 3, outward
-  const Scalar t195 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t193 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t196 = c4*t195 - Scalar(6.4935064935064934)*t18;
+  const Scalar t194 = c4*t193 - t18;
   // Link 5, outward
-  const Scalar t197 = Scalar(0.154)*s4*t195 + t20;
-  const Scalar t198 = Scalar(6.4935064935064934)*t32 + c5*t196;
+  const Scalar t195 = Scalar(0.154)*s4*t193 + t20;
+  const Scalar t196 = Scalar(6.4935064935064934)*t32 + c5*t194;
   // Link 5, inward
-  const Scalar t199 = t27 - Scalar(2012.3955353637332)*t197 - Scalar(981.4117037784882)*t38 - t37;
-  const Scalar t200 = Scalar(0.35658)*t41 + Scalar(110.50732)*t198 - Scalar(348.618452)*t34;
+  const Scalar t197 = t27 - t37 - (Scalar(2012.3955353637332)*t195 + Scalar(981.4117037784882)*t38);
+  const Scalar t198 = Scalar(0.35658)*t41 - Scalar(348.618452)*t34 + Scalar(110.50732)*t196;
   // Link 4, inward
-  const Scalar t201 = c5*t199 - Scalar(50.15648662291772)*t51;
-  const Scalar t202 = Scalar(0.055913401324029346)*t200 + t22;
-  const Scalar t203 = Scalar(0.019937600644122384)*s5*t199 + Scalar(0.07455120176537246)*t54
-      + Scalar(0.6504495437466452)*t196 + t29 - Scalar(1.2240417934037098)*t22;
+  const Scalar t199 = c5*t197 - t50;
+  const Scalar t200 = t22 + Scalar(0.055913401324029346)*t198;
+  const Scalar t201 = Scalar(0.07455120176537246)*t53
+      + (t29 - Scalar(1.2240417934037098)*t22 + Scalar(0.6504495437466452)*t194 + Scalar(0.019937600644122384)*s5*t197);
   // Link 3, inward
-  const Scalar t204 = Scalar(50.15648662291772)*s4*t202 + c4*t201 - Scalar(40015.358895619494)*t17;
+  const Scalar t202 = Scalar(50.15648662291772)*s4*t200 + (c4*t199 - t17);
   // Link 2, inward
-  const Scalar t205 = t57 - Scalar(4.628427027880747)*t195;
-  const Scalar t206 = c4*t202 - Scalar(0.019937600644122384)*s4*t201
-      - Scalar(40.122338522096975)*t205*x.q[2] - Scalar(81.49519703882626)*t195;
+  const Scalar t203 = t56 - Scalar(4.628427027880747)*t193;
+  const Scalar t204 = c4*t200
+      - (Scalar(40.122338522096975)*x.q[2]*t203 + (Scalar(81.49519703882626)*t193 + Scalar(0.019937600644122384)*s4*t199));
   // Link 1, inward
-  const Scalar t207 = Scalar(82.88049)*t67 - t70;
-  const Scalar t208 = Scalar(0.07455120176537246)*t207 + c2*t203 - s2*t206;
-  const Scalar t209 = t64 - t204;
-  const Scalar t210 = t56 - Scalar(13.4136)*t203;
-  const Scalar t211 = t45 - t200;
+  const Scalar t205 = Scalar(82.88049)*t66 - t69;
+  const Scalar t206 = c2*t201 - s2*t204 + Scalar(0.07455120176537246)*t205;
+  const Scalar t207 = t63 - t202;
+  const Scalar t208 = Scalar(0.0002)*t55 - Scalar(0.00268272)*t201;
+  const Scalar t209 = t45 - t198;
   // Link 4, outward
-  const Scalar t212 = Scalar(1) + c2;
+  const Scalar t210 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t213 = s5*t212 + t3;
-  const Scalar t214 = c5*t212 - t6;
-  const Scalar t215 = c5*t1;
-  const Scalar t216 = s5*t1;
-  const Scalar t217 = t213*t214;
-  const Scalar t218 = t0 - t217;
-  const Scalar t219 = (t213*t213) + t27;
+  const Scalar t211 = s5*t210 + t3;
+  const Scalar t212 = c5*t210 - t6;
+  const Scalar t213 = c5*t1;
+  const Scalar t214 = Scalar(0.00015)*s5*t1;
+  const Scalar t215 = t211*t212;
+  const Scalar t216 = t0 - t215;
+  const Scalar t217 = t27 + (t211*t211);
   // Link 5, inward
-  const Scalar t220 = t1*t214;
-  const Scalar t221 = Scalar(980.4768971899714)*t215 - (t214*t214) - Scalar(981.4117037784882)*t220
+  const Scalar t218 = t1*t212;
+  const Scalar t219 = Scalar(980.4768971899714)*t213 - (t212*t212) - Scalar(981.4117037784882)*t218
       - t39;
-  const Scalar t222 = t1*t213;
-  const Scalar t223 = Scalar(2.8044197655505076)*t216 + t218 - Scalar(3.7392263540673434)*t222;
-  const Scalar t224 = Scalar(309.90891244601494)*t33 + Scalar(984.2161235440387)*t0 + t216 + t222
-      - Scalar(977.6724774244209)*t217;
+  const Scalar t220 = t1*t211;
+  const Scalar t221 = t216 + (Scalar(18696.131770336717)*t214 - Scalar(3.7392263540673434)*t220);
+  const Scalar t222 = Scalar(984.2161235440387)*t0 + Scalar(6666.666666666667)*t214 + t220
+      - Scalar(977.6724774244209)*t215 + t33;
   // Link 4, inward
-  const Scalar t225 = c5*t218 - s5*t219;
-  const Scalar t226 = Scalar(9.499338099020386)*t225 - t22;
-  const Scalar t227 = (t212*t212);
-  const Scalar t228 = t215 - t220;
-  const Scalar t229 = Scalar(9.499338099020386)*t228 + t227 + t23;
-  const Scalar t230 = t27 - t227;
-  const Scalar t231 = t1*t212;
-  const Scalar t232 = t1 + t231;
-  const Scalar t233 = Scalar(50.15648662291772)*t230 + Scalar(61.393635836745375)*t232 + c5*t221
-      + s5*t223 - Scalar(211.84586908968535)*t14;
-  const Scalar t234 = Scalar(50.15648662291772)*t22 + t224;
-  const Scalar t235 = t0 - t0*t212;
-  const Scalar t236 = Scalar(50.15648662291772)*t235 + c5*t223 - Scalar(32.62426383981154)*t30
-      - s5*t221;
+  const Scalar t223 = c5*t216 - s5*t217;
+  const Scalar t224 = Scalar(9.499338099020386)*t223 - t22;
+  const Scalar t225 = (t210*t210);
+  const Scalar t226 = t213 - t218;
+  const Scalar t227 = t225 + t23 + Scalar(9.499338099020386)*t226;
+  const Scalar t228 = t27 - t225;
+  const Scalar t229 = t1*t210;
+  const Scalar t230 = t1 + t229;
+  const Scalar t231 = s5*t221
+      + (Scalar(61.393635836745375)*t230 + (Scalar(50.15648662291772)*t228 - Scalar(211.84586908968535)*t14) + c5*t219);
+  const Scalar t232 = Scalar(50.15648662291772)*t22 + t222;
+  const Scalar t233 = t0 - t0*t210;
+  const Scalar t234 = Scalar(50.15648662291772)*t233 - Scalar(32.62426383981154)*t30 + c5*t221
+      - s5*t219;
   // Link 3, inward
-  const Scalar t237 = Scalar(125.2905745300503)*t15 + c4*t229 + s4*t226;
-  const Scalar t238 = c5*t219 + s5*t218 - Scalar(0.10527049248864238)*t232
-      - Scalar(13.189400484963349)*t16;
-  const Scalar t239 = Scalar(43.96699320448327) + c4*t226 - s4*t229;
-  const Scalar t240 = c4*t233 + s4*t234 - Scalar(40015.358895619494)*t17;
+  const Scalar t235 = t15 + c4*t227 + s4*t224;
+  const Scalar t236 = s5*t216 + (c5*t217 - (Scalar(0.10527049248864238)*t230 + t16));
+  const Scalar t237 = Scalar(43.96699320448327) - s4*t227 + c4*t224;
+  const Scalar t238 = s4*t232 - t17 + c4*t231;
   // Link 2, inward
-  const Scalar t241 = Scalar(4087.5127601099334) + s4*t233 - Scalar(211.84586908968535)*t239*x.q[2]
-      - c4*t234;
+  const Scalar t239 = Scalar(4087.5127601099334) - c4*t232 + s4*t231
+      - Scalar(211.84586908968535)*x.q[2]*t237;
   // Link 1, inward
-  const Scalar t242 = Scalar(32.62426383981154)*t237 + t236;
-  const Scalar t243 = Scalar(3.7392263540673434)*t70 + c2*t242 + t136
-      - Scalar(309.90891244601494)*s2*t238 - s2*t241;
-  const Scalar t244 = Scalar(0.0047204130262112785)*t240 + t237*x.q[2]
-      - Scalar(0.3530138557938399)*t190 - t128;
-  const Scalar t245 = t118 + t63 - t238;
-  const Scalar t246 = Scalar(3.7392263540673434)*t56 + t119 + t236;
-  const Scalar t247 = t45 - Scalar(0.35658)*t224 - Scalar(348.618452)*t112;
+  const Scalar t240 = t234 + Scalar(32.62426383981154)*t235;
+  const Scalar t241 = t134 - Scalar(309.90891244601494)*s2*t236 + c2*t240 - s2*t239
+      + Scalar(3.7392263540673434)*t69;
+  const Scalar t242 = Scalar(0.0047204130262112785)*t238 + (x.q[2]*t235 - t126)
+      - Scalar(9.499338099020386)*t188;
+  const Scalar t243 = t117 + t62 - t236;
+  const Scalar t244 = Scalar(3.7392263540673434)*t55 + (t118 + t234);
+  const Scalar t245 = t45 - (Scalar(348.618452)*t111 + Scalar(0.35658)*t222);
   // Link 5, outward
-  const Scalar t248 = Scalar(1) - t1;
-  const Scalar t249 = (t248*t248);
-  const Scalar t250 = t249 + t35;
+  const Scalar t246 = Scalar(1) - t1;
+  const Scalar t247 = (t246*t246);
+  const Scalar t248 = t247 + t35;
   // Link 5, inward
-  const Scalar t251 = t248*t7;
-  const Scalar t252 = t249 - t37;
-  const Scalar t253 = Scalar(0.0010199118437833482)*t252 + Scalar(1.000953420311275)*t251 + t7
-      - Scalar(2.052466040894203)*t21;
-  const Scalar t254 = t248*t4;
-  const Scalar t255 = Scalar(1.3333333333333333)*t254 + t4 - Scalar(0.35658)*t34;
-  const Scalar t256 = Scalar(309.90891244601494)*t33 + t4 - Scalar(977.6724774244209)*t34 - t254;
+  const Scalar t249 = t246*t7;
+  const Scalar t250 = Scalar(981.4117037784882)*t249 - t37
+      + (t247 + Scalar(980.4768971899714)*t7 - t21);
+  const Scalar t251 = t246*t4;
+  const Scalar t252 = Scalar(1.3333333333333333)*t251 + (t4 - Scalar(0.35658)*t34);
+  const Scalar t253 = t33 + (t4 - t251 - Scalar(977.6724774244209)*t34);
   // Link 4, inward
-  const Scalar t257 = s5*t250 + t47;
-  const Scalar t258 = Scalar(0.10527049248864238)*t25 + t251 + t7;
-  const Scalar t259 = Scalar(0.002860260933825083)*s5*t255 + c5*t253
-      - Scalar(0.051155194749274845)*t28;
-  const Scalar t260 = Scalar(0.019937600644122384)*t256 + t22;
-  const Scalar t261 = c5*t255 - Scalar(17.8848)*t31 - Scalar(349.618452)*s5*t253;
+  const Scalar t254 = s5*t248 + t47;
+  const Scalar t255 = t249 + (t7 + Scalar(0.10527049248864238)*t25);
+  const Scalar t256 = s5*t252 + (Scalar(0.35658)*c5*t250 - Scalar(17.8848)*t28);
+  const Scalar t257 = Scalar(50.15648662291772)*t22 + t253;
+  const Scalar t258 = c5*t252 - (Scalar(0.35658)*s5*t250 + Scalar(1.3333333333333333)*t31);
   // Link 3, inward
-  const Scalar t262 = Scalar(13.189400484963349)*t15 + c4*t258 - s4*t257;
-  const Scalar t263 = c5*t250 - t62;
-  const Scalar t264 = Scalar(4.628427027880747) - c4*t257 - s4*t258;
-  const Scalar t265 = Scalar(0.051155194749274845)*s4*t260 + c4*t259
-      - Scalar(40.81213847088368)*t17;
+  const Scalar t259 = Scalar(0.10527049248864238)*t15 + c4*t255 - s4*t254;
+  const Scalar t260 = c5*t248 - t61;
+  const Scalar t261 = Scalar(4.628427027880747) - s4*t255 - c4*t254;
+  const Scalar t262 = s4*t257 - t17 + Scalar(2.8044197655505076)*c4*t256;
   // Link 2, inward
-  const Scalar t266 = Scalar(19.54835681696189)*s4*t259 + Scalar(81.49519703882626)
-      - Scalar(40.122338522096975)*t264*x.q[2] - c4*t260;
+  const Scalar t263 = c2*t259 - s2*t260;
+  const Scalar t264 = Scalar(1457.5253) - Scalar(0.35658)*c4*t257 - Scalar(717.58)*x.q[2]*t261
+      + s4*t256;
   // Link 1, inward
-  const Scalar t267 = Scalar(110.50732)*t262 + t261;
-  const Scalar t268 = Scalar(0.16184267250350476)*t266 + t263;
-  const Scalar t269 = Scalar(0.35658)*t145 + Scalar(1.3333333333333333)*t70 + c2*t267
-      - Scalar(110.50732)*s2*t268;
-  const Scalar t270 = Scalar(0.4872187797876195)*t265 + t262*x.q[2]
-      - Scalar(0.03716194245473211)*t190 - t139;
-  const Scalar t271 = c5 + t63 - t263;
-  const Scalar t272 = Scalar(2.8044197655505076)*t261 + Scalar(3.7392263540673434)*t56 + s5;
-  const Scalar t273 = t45 - Scalar(0.35658)*t256;
+  const Scalar t265 = Scalar(0.35658)*t143 + c2*t258 + Scalar(110.50732)*t263 - s2*t264
+      + Scalar(1.3333333333333333)*t69;
+  const Scalar t266 = x.q[2]*t259 - t137 + Scalar(0.0004969202040190641)*t262 - t188;
+  const Scalar t267 = t62 + (c5 - t260);
+  const Scalar t268 = Scalar(0.0002)*t55 + (Scalar(5.3487e-05)*s5 + Scalar(0.00015)*t258);
+  const Scalar t269 = Scalar(0.00015)*t45 - Scalar(5.3487e-05)*t253;
   // Link 6, outward
-  const Scalar t274 = Scalar(1) + t7;
+  const Scalar t270 = Scalar(1) + t7;
   // Link 5, inward
-  const Scalar t275 = Scalar(0.35658)*t40 + t1*t274;
-  const Scalar t276 = Scalar(0.35658)*t43 + t274*t4;
+  const Scalar t271 = t1*t270 + Scalar(0.35658)*t40;
+  const Scalar t272 = t4*t270 + Scalar(0.35658)*t43;
   // Link 4, inward
-  const Scalar t277 = c5*t275 - Scalar(17.8848)*t51;
-  const Scalar t278 = Scalar(17.8848)*t22 + t276;
-  const Scalar t279 = Scalar(0.75)*s5*t275 + t55;
+  const Scalar t273 = c5*t271 - Scalar(0.35658)*t50;
+  const Scalar t274 = Scalar(17.8848)*t22 + t272;
+  const Scalar t275 = t54 + Scalar(0.75)*s5*t271;
   // Link 3, inward
-  const Scalar t280 = c4*t277 + s4*t278 - Scalar(14268.676675)*t17;
+  const Scalar t276 = c4*t273 + (s4*t274 - Scalar(0.35658)*t17);
   // Link 2, inward
-  const Scalar t281 = Scalar(1457.5253) + s4*t277 - Scalar(3321.266666666667)*t68 - c4*t278;
+  const Scalar t277 = Scalar(1457.5253) - c4*t274 + s4*t273 - Scalar(3321.266666666667)*t67;
   // Link 1, inward
-  const Scalar t282 = Scalar(0.75)*s2*t281 + c2*t279 + t207;
-  const Scalar t283 = Scalar(0.0004969202040190641)*t64 - Scalar(0.001393572842052454)*t280;
-  const Scalar t284 = t56 - t279;
-  const Scalar t285 = t45 - t276;
+  const Scalar t278 = c2*t275 + Scalar(0.75)*s2*t277 + t205;
+  const Scalar t279 = Scalar(0.0004969202040190641)*t63 - Scalar(0.001393572842052454)*t276;
+  const Scalar t280 = t55 - t275;
+  const Scalar t281 = t45 - t272;
   // Link 5, outward
-  const Scalar t286 = Scalar(0.5)*t75 + t142;
+  const Scalar t282 = t140 + Scalar(0.5)*t74;
   // Link 5, inward
-  const Scalar t287 = Scalar(0.00024846010200953205)*t81 + c4 - Scalar(0.2438416520341518)*t79;
-  const Scalar t288 = Scalar(0.35658)*t83 - Scalar(1435.16)*t286 - Scalar(348.618452)*t76;
+  const Scalar t283 = t80 + (Scalar(4024.7910707274664)*c4 - Scalar(981.4117037784882)*t78);
+  const Scalar t284 = Scalar(0.35658)*t82 - Scalar(348.618452)*t75 - Scalar(1435.16)*t282;
   // Link 4, inward
-  const Scalar t289 = c5*t287 - Scalar(0.05263524624432119)*t93;
-  const Scalar t290 = Scalar(0.055913401324029346)*t288 + t71;
-  const Scalar t291 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t287 + t71
-      - Scalar(0.060905764956004416)*t96;
+  const Scalar t285 = Scalar(0.019937600644122384)*c5*t283 - t92;
+  const Scalar t286 = t70 + Scalar(0.055913401324029346)*t284;
+  const Scalar t287 = Scalar(5.3487e-05)*s5*t283
+      + (Scalar(0.022662)*s4 + Scalar(0.0032837614)*t70 - Scalar(0.0002)*t95);
   // Link 3, inward
-  const Scalar t292 = Scalar(1) - Scalar(0.01663632148377125)*t100;
-  const Scalar t293 = Scalar(1058.379182322419) + s4*t290 - Scalar(80.24467704419395)*c4*t289;
+  const Scalar t288 = Scalar(1) - Scalar(0.01663632148377125)*t99;
+  const Scalar t289 = Scalar(1058.379182322419) + s4*t286 - c4*t285;
   // Link 2, inward
-  const Scalar t294 = Scalar(80.24467704419395)*s4*t289 + c4*t290 - Scalar(40.122338522096975)*t109;
+  const Scalar t290 = c4*t286 - t108 + s4*t285;
   // Link 1, inward
-  const Scalar t295 = t291 - Scalar(303.4264304343184)*t292;
-  const Scalar t296 = Scalar(0.060905764956004416)*t111 + Scalar(0.8169655688138608)*s2*t294
-      + Scalar(5.047899643378474)*t107 + c2*t295;
-  const Scalar t297 = Scalar(0.01663632148377125)*t106 + t292*x.q[2]
-      - Scalar(0.00041463987635239567)*t293;
-  const Scalar t298 = Scalar(16.418807)*t291 + t98;
-  const Scalar t299 = t87 - t288;
+  const Scalar t291 = t287 - Scalar(0.99638)*t288;
+  const Scalar t292 = Scalar(0.016576098)*t106 + Scalar(0.00268272)*s2*t290 + c2*t291
+      + Scalar(0.0002)*t110;
+  const Scalar t293 = Scalar(6.47)*x.q[2]*t288 - Scalar(0.00268272)*t289 + Scalar(0.107637)*t105;
+  const Scalar t294 = Scalar(0.0002)*t97 + t287;
+  const Scalar t295 = t86 - t284;
   // Link 5, outward
-  const Scalar t300 = s5 + t9;
-  const Scalar t301 = t10 - c5;
-  const Scalar t302 = t300*t301;
-  const Scalar t303 = c4 + t302;
-  const Scalar t304 = (t300*t300) + t73;
+  const Scalar t296 = s5 + t9;
+  const Scalar t297 = t10 - c5;
+  const Scalar t298 = t296*t297;
+  const Scalar t299 = c4 + t298;
+  const Scalar t300 = t72 + (t296*t296);
   // Link 5, inward
-  const Scalar t305 = s4*t301;
-  const Scalar t306 = t73 - (t301*t301) - Scalar(980.4768971899714)*t142
-      - Scalar(981.4117037784882)*t305;
-  const Scalar t307 = s4*t300;
-  const Scalar t308 = Scalar(3.7392263540673434)*t307 + t303 - Scalar(2.8044197655505076)*t137;
-  const Scalar t309 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t302
-      + Scalar(984.2161235440387)*c4 - t137 - t307;
+  const Scalar t301 = s4*t297;
+  const Scalar t302 = t72 - Scalar(980.4768971899714)*t140 - (t297*t297)
+      - Scalar(981.4117037784882)*t301;
+  const Scalar t303 = s4*t296;
+  const Scalar t304 = t299 + (Scalar(3.7392263540673434)*t303 - Scalar(2.8044197655505076)*t135);
+  const Scalar t305 = Scalar(2012.3955353637332)*t74 + (Scalar(984.2161235440387)*c4 - t135) - t303
+      + Scalar(977.6724774244209)*t298;
   // Link 4, inward
-  const Scalar t310 = Scalar(0.10527049248864238)*t71 + c5*t303 - s5*t304;
-  const Scalar t311 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t72 - t142 - t305;
-  const Scalar t312 = c5*t306 + s5*t308;
-  const Scalar t313 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t74
-      - Scalar(0.019937600644122384)*t312;
-  const Scalar t314 = t71 - Scalar(0.019937600644122384)*t309;
-  const Scalar t315 = c5*t308 - Scalar(61.393635836745375)*t71 - s5*t306;
-  const Scalar t316 = c4*t311 + s4*t310;
+  const Scalar t306 = Scalar(0.10527049248864238)*t70 + c5*t299 - s5*t300;
+  const Scalar t307 = Scalar(0.10527049248864238) - t140 + t71 - t301;
+  const Scalar t308 = c5*t302 + s5*t304;
+  const Scalar t309 = Scalar(1) + Scalar(2.4480835868074196)*s4 + t73
+      - Scalar(0.019937600644122384)*t308;
+  const Scalar t310 = t70 - Scalar(0.019937600644122384)*t305;
+  const Scalar t311 = c5*t304 - (Scalar(61.393635836745375)*t70 + s5*t302);
+  const Scalar t312 = Scalar(9.499338099020386)*c4*t307 + Scalar(9.499338099020386)*s4*t306;
   // Link 3, inward
-  const Scalar t317 = Scalar(0.21054098497728477)*s4 + c5*t304 + s5*t303
-      - Scalar(30.054720960264593)*t8;
-  const Scalar t318 = c4*t310 - s4*t311;
-  const Scalar t319 = c4*t313 + s4*t314;
+  const Scalar t313 = s5*t299 + (Scalar(0.21054098497728477)*s4 - t8 + c5*t300);
+  const Scalar t314 = c4*t306 - s4*t307;
+  const Scalar t315 = s4*t310 + c4*t309;
   // Link 2, inward
-  const Scalar t320 = c4*t314 - Scalar(40.122338522096975)*t318*x.q[2] - s4*t313;
+  const Scalar t316 = c4*t310 - Scalar(40.122338522096975)*x.q[2]*t314 - s4*t309;
   // Link 1, inward
-  const Scalar t321 = Scalar(309.90891244601494)*t316 + t315;
-  const Scalar t322 = Scalar(0.16184267250350476)*t320 + t317;
-  const Scalar t323 = c2*t321 + t136 - Scalar(3.7392263540673434)*t111
-      - Scalar(309.90891244601494)*s2*t322;
-  const Scalar t324 = Scalar(9.499338099020386)*t106 + Scalar(9.499338099020386)*t316*x.q[2]
-      - Scalar(0.23675933280381256)*t319 - t128;
-  const Scalar t325 = t103 + t118 - t317;
-  const Scalar t326 = Scalar(3.7392263540673434)*t98 - t119 - t315;
-  const Scalar t327 = Scalar(0.35658)*t309 + Scalar(348.618452)*t112 + t87;
+  const Scalar t317 = t311 + Scalar(32.62426383981154)*t312;
+  const Scalar t318 = t313 + Scalar(0.16184267250350476)*t316;
+  const Scalar t319 = t134 + c2*t317 - Scalar(3.7392263540673434)*t110
+      - Scalar(309.90891244601494)*s2*t318;
+  const Scalar t320 = Scalar(9.499338099020386)*t105
+      + (x.q[2]*t312 - t126 - Scalar(0.23675933280381256)*t315);
+  const Scalar t321 = t117 + t102 - t313;
+  const Scalar t322 = Scalar(3.7392263540673434)*t97 - t118 - t311;
+  const Scalar t323 = t86 + (Scalar(348.618452)*t111 + Scalar(0.35658)*t305);
   // Link 5, outward
-  const Scalar t328 = Scalar(1) + s4;
-  const Scalar t329 = (t328*t328);
-  const Scalar t330 = t329 + t77;
+  const Scalar t324 = Scalar(1) + s4;
+  const Scalar t325 = (t324*t324);
+  const Scalar t326 = t325 + t76;
   // Link 5, inward
-  const Scalar t331 = t10*t328;
-  const Scalar t332 = t329 - t80;
-  const Scalar t333 = Scalar(1.000953420311275)*t331 + t10 - Scalar(0.0010199118437833482)*t332;
-  const Scalar t334 = t328*t9;
-  const Scalar t335 = Scalar(0.35658)*t76 + Scalar(1.3333333333333333)*t334 + t9;
-  const Scalar t336 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t76 + t9 - t334;
+  const Scalar t327 = t10*t324;
+  const Scalar t328 = t325 - t79;
+  const Scalar t329 = t10 + Scalar(1.000953420311275)*t327 - Scalar(0.0010199118437833482)*t328;
+  const Scalar t330 = t324*t9;
+  const Scalar t331 = Scalar(1.3333333333333333)*t330 + (t9 + Scalar(0.35658)*t75);
+  const Scalar t332 = t9 + Scalar(2012.3955353637332)*t74 + (Scalar(977.6724774244209)*t75 - t330);
   // Link 4, inward
-  const Scalar t337 = t89 - s5*t330;
-  const Scalar t338 = t10 + t331 - Scalar(0.10527049248864238)*t72;
-  const Scalar t339 = Scalar(0.21606411094114678)*t74 + c5*t333
-      - Scalar(0.002860260933825083)*s5*t335;
-  const Scalar t340 = t71 - Scalar(0.019937600644122384)*t336;
-  const Scalar t341 = Scalar(349.618452)*s5*t333 + c5*t335 - Scalar(21.891742666666666)*t71;
-  const Scalar t342 = c4*t338 - s4*t337;
+  const Scalar t333 = t88 - s5*t326;
+  const Scalar t334 = t10 + t327 - t71;
+  const Scalar t335 = c5*t329
+      + (Scalar(0.051155194749274845)*t73 - Scalar(0.002860260933825083)*s5*t331);
+  const Scalar t336 = t70 - Scalar(0.019937600644122384)*t332;
+  const Scalar t337 = Scalar(0.0524427678)*s5*t329
+      + (Scalar(0.00015)*c5*t331 - Scalar(0.0032837614)*t70);
+  const Scalar t338 = c4*t334 - s4*t333;
   // Link 3, inward
-  const Scalar t343 = c5*t330 - t102;
-  const Scalar t344 = c4*t337 + s4*t338;
-  const Scalar t345 = Scalar(0.051155194749274845)*s4*t340 + c4*t339;
+  const Scalar t339 = c5*t326 - t101;
+  const Scalar t340 = s4*t334 + c4*t333;
+  const Scalar t341 = Scalar(0.051155194749274845)*s4*t336 + c4*t335;
   // Link 2, inward
-  const Scalar t346 = c4*t340 - Scalar(19.54835681696189)*s4*t339
-      - Scalar(40.122338522096975)*t344*x.q[2];
+  const Scalar t342 = c4*t336 - Scalar(40.122338522096975)*x.q[2]*t340
+      - Scalar(19.54835681696189)*s4*t335;
   // Link 1, inward
-  const Scalar t347 = t341 - Scalar(110.50732)*t342;
-  const Scalar t348 = Scalar(0.16184267250350476)*t346 + t343;
-  const Scalar t349 = Scalar(0.35658)*t145 + c2*t347 - Scalar(1.3333333333333333)*t111
-      - Scalar(110.50732)*s2*t348;
-  const Scalar t350 = Scalar(0.4872187797876195)*t345 + t139 + t342*x.q[2] - t106;
-  const Scalar t351 = c5 + t103 - t343;
-  const Scalar t352 = Scalar(2.8044197655505076)*t341 + s5 - Scalar(3.7392263540673434)*t98;
-  const Scalar t353 = Scalar(0.35658)*t336 + t87;
+  const Scalar t343 = t337 - Scalar(0.016576098)*t338;
+  const Scalar t344 = t339 + Scalar(0.16184267250350476)*t342;
+  const Scalar t345 = Scalar(5.3487e-05)*t143 + c2*t343 - Scalar(0.016576098)*s2*t344
+      - Scalar(0.0002)*t110;
+  const Scalar t346 = t137 + x.q[2]*t338 + Scalar(0.4872187797876195)*t341 - t105;
+  const Scalar t347 = c5 + t102 - t339;
+  const Scalar t348 = t337 + (Scalar(5.3487e-05)*s5 - Scalar(0.0002)*t97);
+  const Scalar t349 = Scalar(5.3487e-05)*t332 + Scalar(0.00015)*t86;
   // Link 6, outward
-  const Scalar t354 = Scalar(1) - t10;
+  const Scalar t350 = Scalar(1) - t10;
   // Link 5, inward
-  const Scalar t355 = s4*t354 - Scalar(0.35658)*t82;
-  const Scalar t356 = t354*t9 - Scalar(0.35658)*t85;
+  const Scalar t351 = s4*t350 - Scalar(0.35658)*t81;
+  const Scalar t352 = t9*t350 - Scalar(0.35658)*t84;
   // Link 4, inward
-  const Scalar t357 = Scalar(75.54)*t93 + c5*t355;
-  const Scalar t358 = t71 - Scalar(0.055913401324029346)*t356;
-  const Scalar t359 = Scalar(0.75)*s5*t355 - t97;
+  const Scalar t353 = c5*t351 + Scalar(17.8848)*t92;
+  const Scalar t354 = t70 - Scalar(0.055913401324029346)*t352;
+  const Scalar t355 = Scalar(0.75)*s5*t351 - t96;
   // Link 3, inward
-  const Scalar t360 = Scalar(17.8848)*s4*t358 + c4*t357;
+  const Scalar t356 = Scalar(17.8848)*s4*t354 + c4*t353;
   // Link 2, inward
-  const Scalar t361 = c4*t358 - Scalar(0.055913401324029346)*s4*t357
-      - Scalar(40.122338522096975)*t109;
+  const Scalar t357 = c4*t354 - t108 - Scalar(0.055913401324029346)*s4*t353;
   // Link 1, inward
-  const Scalar t362 = c2*t359 - Scalar(13.4136)*s2*t361 - Scalar(82.88049)*t108 - t111;
-  const Scalar t363 = Scalar(0.001393572842052454)*t360 + t105 - t106;
-  const Scalar t364 = t98 - t359;
-  const Scalar t365 = t356 + t87;
+  const Scalar t358 = c2*t355 - Scalar(82.88049)*t107 - Scalar(13.4136)*s2*t357 - t110;
+  const Scalar t359 = t104 + Scalar(0.001393572842052454)*t356 - t105;
+  const Scalar t360 = t97 - t355;
+  const Scalar t361 = t352 + t86;
   // Link 5, outward
-  const Scalar t366 = Scalar(1) + t113;
+  const Scalar t362 = Scalar(1) + t112;
   // Link 5, inward
-  const Scalar t367 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t114;
-  const Scalar t368 = t112 - Scalar(6.5436461196178515)*s5;
-  const Scalar t369 = s5*t366 + t115;
-  const Scalar t370 = c5*t366 - t117;
-  const Scalar t371 = c5*t368 + s5*t367;
+  const Scalar t363 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t113;
+  const Scalar t364 = t111 - Scalar(6.5436461196178515)*s5;
+  const Scalar t365 = t114 + s5*t362;
+  const Scalar t366 = c5*t362 - t116;
+  const Scalar t367 = c5*t364 + s5*t363;
   // Link 4, inward
-  const Scalar t372 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t373 = Scalar(50.15648662291772) + s5*t368 - c5*t367;
-  const Scalar t374 = c4*t372 - Scalar(9.499338099020386)*s4*t369;
+  const Scalar t368 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t369 = Scalar(50.15648662291772) + s5*t364 - c5*t363;
+  const Scalar t370 = c4*t368 - Scalar(9.499338099020386)*s4*t365;
   // Link 3, inward
-  const Scalar t375 = Scalar(0.10527049248864238)*s4*t372 + c4*t369;
-  const Scalar t376 = c4*t373 - Scalar(2.8044197655505076)*t125;
+  const Scalar t371 = Scalar(0.10527049248864238)*s4*t368 + c4*t365;
+  const Scalar t372 = c4*t369 - Scalar(2.8044197655505076)*t123;
   // Link 2, inward
-  const Scalar t377 = Scalar(2.8044197655505076)*t129 + s4*t373
-      - Scalar(2012.3955353637332)*t375*x.q[2];
+  const Scalar t373 = Scalar(2.8044197655505076)*t127 + s4*t369
+      - Scalar(2012.3955353637332)*x.q[2]*t371;
   // Link 1, inward
-  const Scalar t378 = t371 - Scalar(32.62426383981154)*t374;
-  const Scalar t379 = Scalar(309.90891244601494)*s2*t370 + c2*t378 - s2*t377 - t136 - t145;
-  const Scalar t380 = t374*x.q[2] - Scalar(0.0047204130262112785)*t376
-      - Scalar(9.499338099020386)*t139 - t128;
-  const Scalar t381 = c5 + t118 - t370;
-  const Scalar t382 = s5 + t119 - t371;
+  const Scalar t374 = t367 - Scalar(32.62426383981154)*t370;
+  const Scalar t375 = Scalar(309.90891244601494)*s2*t366 - t143 + c2*t374 - s2*t373 - t134;
+  const Scalar t376 = x.q[2]*t370 - Scalar(9.499338099020386)*t137
+      - (Scalar(0.0047204130262112785)*t372 + t126);
+  const Scalar t377 = c5 + t117 - t366;
+  const Scalar t378 = s5 + t118 - t367;
   // Link 5, inward
-  const Scalar t383 = s5 - Scalar(348.618452)*t112;
+  const Scalar t379 = s5 - Scalar(348.618452)*t111;
   // Link 3, inward
-  const Scalar t384 = t124 - Scalar(0.055913401324029346)*s4*t383;
+  const Scalar t380 = t122 - Scalar(0.055913401324029346)*s4*t379;
   // Link 2, inward
-  const Scalar t385 = c4*t383 - Scalar(717.58)*t132;
+  const Scalar t381 = c4*t379 - t130;
   // Link 1, inward
-  const Scalar t386 = s2*t133 - s2*t385;
-  const Scalar t387 = t127 - Scalar(0.23675933280381256)*t384 - t128;
-  const Scalar t388 = -Scalar(348.618452)*t112 - t383;
+  const Scalar t382 = -(Scalar(2.8044197655505076)*s2*t381 + t133 + t134);
+  const Scalar t383 = t125 - Scalar(0.23675933280381256)*t380 - t126;
+  const Scalar t384 = -(Scalar(348.618452)*t111 + t379);
   // Link 2, inward
-  const Scalar t389 = t142 - Scalar(1115.2590842684406)*t143;
+  const Scalar t385 = t140 - Scalar(1115.2590842684406)*t141;
   // Link 1, inward
-  const Scalar t390 = Scalar(0.5541947716887881)*t145 + s2*t389 + t2
-      - Scalar(171.74989897733985)*t141;
-  const Scalar t391 = qd[4]*s5;
-  const Scalar t392 = qd[1]*t189 - qd[5]*t282;
-  const Scalar t393 = qd[0]*t189 + qd[5]*t362;
-  const Scalar t394 = qd[0]*t243 + qd[1]*t323 - Scalar(2.8044197655505076)*qd[5]*t386 - qd[4]*t379;
-  const Scalar t395 = qd[0]*t269 + qd[1]*t349;
-  const Scalar t396 = qd[0]*t282 - qd[1]*t362;
-  const Scalar t397 = qd[1]*t191 + qd[4]*t270 - Scalar(0.0004969202040190641)*qd[2]*t209
-      - qd[5]*t283;
-  const Scalar t398 = qd[0]*t191 - qd[4]*t350 - qd[5]*t363;
-  const Scalar t399 = qd[0]*t244 + qd[1]*t324 + qd[4]*t380 + qd[5]*t387;
-  const Scalar t400 = qd[0]*t270 - Scalar(0.001393572842052454)*qd[5]*t9 - qd[1]*t350;
-  const Scalar t401 = Scalar(0.001393572842052454)*qd[4]*t9 + qd[0]*t283 + qd[1]*t363;
-  const Scalar t402 = qd[1]*t192 + qd[3]*t245 + qd[4]*t271;
-  const Scalar t403 = qd[0]*t192 + qd[3]*t325 + qd[4]*t351;
-  const Scalar t404 = qd[0]*t245 + qd[1]*t325 + qd[4]*t381;
-  const Scalar t405 = qd[0]*t271 + qd[1]*t351 + qd[3]*t381;
-  const Scalar t406 = qd[1]*t193 + qd[2]*t210 + qd[5]*t284;
-  const Scalar t407 = qd[3]*t246 + qd[4]*t272;
-  const Scalar t408 = qd[0]*t193 - qd[2]*t298 - qd[5]*t364;
-  const Scalar t409 = qd[3]*t326 - qd[4]*t352;
-  const Scalar t410 = qd[0]*t210 - qd[1]*t298;
-  const Scalar t411 = qd[0]*t246 + qd[4]*t382 - qd[1]*t326;
-  const Scalar t412 = qd[0]*t272 + qd[1]*t352 + qd[3]*t382;
-  const Scalar t413 = qd[0]*t284 - qd[1]*t364;
-  const Scalar t414 = qd[1]*t194 + qd[2]*t211 + qd[3]*t247 + qd[4]*t273 + qd[5]*t285;
-  const Scalar t415 = qd[0]*t194 - qd[2]*t299 - qd[3]*t327 - qd[4]*t353 - qd[5]*t365;
-  const Scalar t416 = qd[0]*t211 - qd[1]*t299;
-  const Scalar t417 = qd[0]*t247 + qd[5]*t388 - qd[1]*t327;
-  const Scalar t418 = qd[0]*t273 - qd[1]*t353;
-  const Scalar t419 = qd[0]*t285 + qd[3]*t388 - qd[1]*t365;
-  const Scalar t420 = qd[1]*t156 + qd[3]*t216 + qd[4]*t4;
-  const Scalar t421 = qd[0]*t156 + qd[4]*t9 - qd[3]*t137;
-  const Scalar t422 = qd[0]*t216 + t391 - qd[1]*t137;
-  const Scalar t423 = qd[0]*t4 + qd[1]*t9 + qd[3]*s5;
-  C[0] = Scalar(0.0004)*qd[0]*t70 + Scalar(0.00268272)*qd[2]*t208 - Scalar(0.00015)*qd[4]*t269
-      - Scalar(0.0002)*t392 - Scalar(5.3487e-05)*qd[3]*t243;
-  C[1] = Scalar(0.0032837614)*qd[2]*t296 - Scalar(0.00015)*qd[4]*t349 - Scalar(0.0002)*t393
-      - Scalar(0.0004)*qd[1]*t111 - Scalar(5.3487e-05)*qd[3]*t323;
-  C[2] = Scalar(0.00268272)*qd[0]*t208 + Scalar(0.0032837614)*qd[1]*t296;
-  C[3] = Scalar(0.000106974)*qd[3]*t136 - Scalar(5.3487e-05)*t394;
-  C[4] = Scalar(0.000106974)*qd[4]*t145 + Scalar(5.3487e-05)*qd[3]*t379 - Scalar(0.00015)*t395
-      - Scalar(9.6513e-05)*qd[5]*t390;
-  C[5] = Scalar(0.00015)*qd[3]*t386 + Scalar(0.0002)*t396 - Scalar(9.6513e-05)*qd[4]*t390;
-  C[6] = Scalar(0.011331)*qd[3]*t244 + Scalar(0.107637)*t397 - Scalar(0.008)*qd[0]*t66;
-  C[7] = Scalar(0.011331)*qd[3]*t324 + Scalar(0.107637)*t398 + Scalar(6.47)*qd[2]*t297
-      - Scalar(0.215274)*qd[1]*t106;
-  C[8] = Scalar(6.47)*qd[1]*t297 - Scalar(5.3487e-05)*qd[0]*t209;
-  C[9] = Scalar(0.011331)*t399 + Scalar(0.022662)*qd[3]*t128;
-  C[10] = Scalar(0.011331)*qd[3]*t380 + Scalar(0.107637)*t400 + Scalar(0.215274)*qd[4]*t139;
-  C[11] = Scalar(0.011331)*qd[3]*t387 - Scalar(0.107637)*t401;
-  C[12] = Scalar(0.107637)*t402 - Scalar(0.215274)*qd[0]*t63;
-  C[13] = Scalar(0.107637)*t403 - Scalar(0.215274)*qd[1]*t103;
+  const Scalar t386 = s2*t385 + (t2 - Scalar(171.74989897733985)*t139)
+      + Scalar(0.5541947716887881)*t143;
+  const Scalar t387 = Scalar(0.00015)*qd[4]*s5;
+  const Scalar t388 = qd[1]*t187 - qd[5]*t278;
+  const Scalar t389 = qd[5]*t358 + qd[0]*t187;
+  const Scalar t390 = qd[1]*t319 - (qd[5]*t382 + qd[4]*t375) + qd[0]*t241;
+  const Scalar t391 = qd[0]*t278 - qd[1]*t358;
+  const Scalar t392 = qd[4]*t266
+      + (qd[1]*t189 - (Scalar(0.0004969202040190641)*qd[2]*t207 + qd[5]*t279));
+  const Scalar t393 = qd[0]*t189 - (qd[4]*t346 + qd[5]*t359);
+  const Scalar t394 = qd[5]*t383 + qd[4]*t376 + qd[1]*t320 + qd[0]*t242;
+  const Scalar t395 = qd[0]*t266 - (Scalar(0.001393572842052454)*qd[5]*t9 + qd[1]*t346);
+  const Scalar t396 = Scalar(0.001393572842052454)*qd[4]*t9 + qd[1]*t359 + qd[0]*t279;
+  const Scalar t397 = qd[3]*t243 + qd[4]*t267 + qd[1]*t190;
+  const Scalar t398 = qd[4]*t347 + qd[3]*t321 + qd[0]*t190;
+  const Scalar t399 = qd[0]*t243 + (qd[4]*t377 + qd[1]*t321);
+  const Scalar t400 = qd[3]*t377 + qd[1]*t347 + qd[0]*t267;
+  const Scalar t401 = qd[5]*t280 + qd[1]*t191;
+  const Scalar t402 = qd[0]*t191 - qd[5]*t360;
+  const Scalar t403 = qd[4]*t378 - qd[1]*t322 + qd[0]*t244;
+  const Scalar t404 = qd[0]*t280 - qd[1]*t360;
+  const Scalar t405 = qd[2]*t209 + qd[3]*t245 + (qd[5]*t281 + qd[1]*t192);
+  const Scalar t406 = qd[0]*t192 - (qd[2]*t295 + qd[5]*t361 + qd[3]*t323);
+  const Scalar t407 = qd[0]*t209 - qd[1]*t295;
+  const Scalar t408 = qd[5]*t384 - qd[1]*t323 + qd[0]*t245;
+  const Scalar t409 = qd[3]*t384 - qd[1]*t361 + qd[0]*t281;
+  const Scalar t410 = qd[1]*t154 + qd[4]*t4;
+  const Scalar t411 = qd[4]*t9 - qd[3]*t135 + qd[0]*t154;
+  const Scalar t412 = qd[3]*s5 + qd[1]*t9 + qd[0]*t4;
+  C[0] = Scalar(0.00268272)*qd[2]*t206
+      + (Scalar(0.0004)*qd[0]*t69 - Scalar(0.00015)*qd[4]*t265 - Scalar(5.3487e-05)*qd[3]*t241)
+      - Scalar(0.0002)*t388;
+  C[1] = qd[2]*t292 - Scalar(0.0004)*qd[1]*t110 - (qd[4]*t345 + Scalar(5.3487e-05)*qd[3]*t319)
+      - Scalar(0.0002)*t389;
+  C[2] = qd[1]*t292 + Scalar(0.00268272)*qd[0]*t206;
+  C[3] = Scalar(0.000106974)*qd[3]*t134 - Scalar(5.3487e-05)*t390;
+  C[4] = Scalar(0.000106974)*qd[4]*t143 - Scalar(9.6513e-05)*qd[5]*t386
+      + Scalar(5.3487e-05)*qd[3]*t375 - qd[1]*t345 - Scalar(0.00015)*qd[0]*t265;
+  C[5] = Scalar(5.3487e-05)*qd[3]*t382 - Scalar(9.6513e-05)*qd[4]*t386 + Scalar(0.0002)*t391;
+  C[6] = Scalar(0.011331)*qd[3]*t242 - Scalar(0.215274)*qd[0]*t65 + Scalar(0.107637)*t392;
+  C[7] = qd[2]*t293 + (Scalar(0.011331)*qd[3]*t320 - Scalar(0.215274)*qd[1]*t105)
+      + Scalar(0.107637)*t393;
+  C[8] = qd[1]*t293 - Scalar(5.3487e-05)*qd[0]*t207;
+  C[9] = Scalar(0.022662)*qd[3]*t126 + Scalar(0.011331)*t394;
+  C[10] = Scalar(0.215274)*qd[4]*t137 + Scalar(0.011331)*qd[3]*t376 + Scalar(0.107637)*t395;
+  C[11] = Scalar(0.011331)*qd[3]*t383 - Scalar(0.107637)*t396;
+  C[12] = Scalar(0.107637)*t397 - Scalar(0.215274)*qd[0]*t62;
+  C[13] = Scalar(0.107637)*t398 - Scalar(0.215274)*qd[1]*t102;
   C[14] = Scalar(0);
-  C[15] = Scalar(0.107637)*t404 - Scalar(0.215274)*qd[3]*t118;
-  C[16] = Scalar(0.107637)*t405 - Scalar(0.215274)*c5*qd[4];
+  C[15] = Scalar(0.107637)*t399 - Scalar(0.215274)*qd[3]*t117;
+  C[16] = Scalar(0.107637)*t400 - Scalar(0.215274)*qd[4]*c5;
   C[17] = Scalar(0);
-  C[18] = Scalar(0.0004)*qd[0]*t56 - Scalar(0.0002)*t406 - Scalar(5.3487e-05)*t407;
-  C[19] = Scalar(5.3487e-05)*t409 - Scalar(0.0002)*t408 - Scalar(0.0004)*qd[1]*t98;
-  C[20] = -Scalar(0.0002)*t410;
-  C[21] = Scalar(0.000106974)*qd[3]*t119 - Scalar(5.3487e-05)*t411;
-  C[22] = Scalar(0.000106974)*t391 - Scalar(0.00015)*qd[5]*s5 - Scalar(5.3487e-05)*t412;
-  C[23] = -Scalar(0.00015)*t391 - Scalar(0.0002)*t413;
-  C[24] = Scalar(0.0003)*qd[0]*t45 - Scalar(0.00015)*t414;
-  C[25] = -Scalar(0.00015)*t415 - Scalar(0.0003)*qd[1]*t87;
-  C[26] = -Scalar(0.00015)*t416;
-  C[27] = -Scalar(0.00015)*t417 - Scalar(0.1045855356)*qd[3]*t112;
-  C[28] = -Scalar(0.00015)*t418;
-  C[29] = -Scalar(0.00015)*t419;
-  C[30] = -Scalar(0.00015)*t420;
-  C[31] = -Scalar(0.00015)*t421;
+  C[18] = Scalar(0.0004)*qd[0]*t55 - Scalar(5.3487e-05)*qd[3]*t244 - qd[2]*t208 - qd[4]*t268
+      - Scalar(0.0002)*t401;
+  C[19] = Scalar(5.3487e-05)*qd[3]*t322 + (qd[2]*t294 - Scalar(0.0004)*qd[1]*t97) - qd[4]*t348
+      - Scalar(0.0002)*t402;
+  C[20] = qd[1]*t294 - qd[0]*t208;
+  C[21] = Scalar(0.000106974)*qd[3]*t118 - Scalar(5.3487e-05)*t403;
+  C[22] = Scalar(0.71316)*t387 - Scalar(0.00015)*qd[5]*s5 - Scalar(5.3487e-05)*qd[3]*t378
+      - qd[1]*t348 - qd[0]*t268;
+  C[23] = -(t387 + Scalar(0.0002)*t404);
+  C[24] = Scalar(0.0003)*qd[0]*t45 - qd[4]*t269 - Scalar(0.00015)*t405;
+  C[25] = qd[4]*t349 - Scalar(0.0003)*qd[1]*t86 - Scalar(0.00015)*t406;
+  C[26] = -Scalar(0.00015)*t407;
+  C[27] = -(Scalar(0.1045855356)*qd[3]*t111 + Scalar(0.00015)*t408);
+  C[28] = qd[1]*t349 - qd[0]*t269;
+  C[29] = -Scalar(0.00015)*t409;
+  C[30] = -(qd[3]*t214 + Scalar(0.00015)*t410);
+  C[31] = -Scalar(0.00015)*t411;
   C[32] = Scalar(0);
-  C[33] = -Scalar(0.00015)*t422;
-  C[34] = -Scalar(0.00015)*t423;
+  C[33] = Scalar(0.00015)*qd[1]*t135 - t387 - qd[0]*t214;
+  C[34] = -Scalar(0.00015)*t412;
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 826 mul, 572 add, 0 div, 6 sin/cos, 0 sqrt.
+// 807 mul, 573 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1185,7 +1175,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 683 mul, 478 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 620 mul, 469 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1204,571 +1194,533 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t6 = s5*t0;
   const Scalar t7 = t5 - t6;
   // Link 3, outward
-  const Scalar t8 = Scalar(0.4388462132921175) - x.q[2];
+  const Scalar t8 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2];
   const Scalar t9 = c4*c5;
   const Scalar t10 = c4*s5;
   const Scalar t11 = c2*s2;
-  const Scalar t12 = t11*x.q[2];
+  const Scalar t12 = x.q[2]*t11;
   const Scalar t13 = (s2*s2);
-  const Scalar t14 = t13*x.q[2];
-  const Scalar t15 = t11 - Scalar(2.278702583527481)*t12;
-  const Scalar t16 = t13 - Scalar(2.278702583527481)*t14;
-  const Scalar t17 = t11 - Scalar(0.6633025763757451)*t12;
+  const Scalar t14 = x.q[2]*t13;
+  const Scalar t15 = Scalar(125.2905745300503)*t11 - Scalar(285.49995587326805)*t12;
+  const Scalar t16 = Scalar(13.189400484963349)*t13 - Scalar(30.054720960264593)*t14;
+  const Scalar t17 = Scalar(40015.358895619494)*t11 - Scalar(26542.2906500645)*t12;
   // Link 4, outward
-  const Scalar t18 = s4*t12;
-  const Scalar t19 = c4 - Scalar(6.4935064935064934)*t18;
+  const Scalar t18 = Scalar(6.4935064935064934)*s4*t12;
+  const Scalar t19 = c4 - t18;
   const Scalar t20 = c4*t12;
-  const Scalar t21 = Scalar(0.154)*s4 + t20;
+  const Scalar t21 = Scalar(309.90891244601494)*s4 + Scalar(2012.3955353637332)*t20;
   const Scalar t22 = t0*t1;
   const Scalar t23 = (t0*t0);
   const Scalar t24 = (c2*c2);
-  const Scalar t25 = t23 + t24;
+  const Scalar t25 = t24 + t23;
   const Scalar t26 = c2*t1;
   const Scalar t27 = (t1*t1);
-  const Scalar t28 = Scalar(4.2236983360171765)*t14 + t24 - Scalar(1.2240417934037098)*t26 - t27;
-  const Scalar t29 = c2*t0;
+  const Scalar t28 = t24 - t27 + (Scalar(4.2236983360171765)*t14 - Scalar(1.2240417934037098)*t26);
+  const Scalar t29 = Scalar(0.00536544)*c2*t0;
   const Scalar t30 = t19 - Scalar(1.8818397294171718)*t22;
-  const Scalar t31 = Scalar(0.6504495437466452)*t30 + t29;
+  const Scalar t31 = t29 + Scalar(0.003489948)*t30;
   // Link 5, outward
   const Scalar t32 = s5*t14;
-  const Scalar t33 = Scalar(6.4935064935064934)*t32 + c5*t19;
+  const Scalar t33 = Scalar(2012.3955353637332)*t32 + Scalar(309.90891244601494)*c5*t19;
   const Scalar t34 = t4*t7;
   const Scalar t35 = (t4*t4);
   const Scalar t36 = t27 + t35;
   const Scalar t37 = (t7*t7);
   const Scalar t38 = t1*t7;
-  const Scalar t39 = Scalar(2012.3955353637332)*t21 - t27;
-  const Scalar t40 = -Scalar(984.2161235440387)*t38 - t37 - t39;
+  const Scalar t39 = t21 - t27;
+  const Scalar t40 = -(t37 + Scalar(984.2161235440387)*t38 + t39);
   const Scalar t41 = t1*t4;
-  const Scalar t42 = Scalar(0.267435)*t34 + t41;
-  const Scalar t43 = Scalar(309.90891244601494)*t33 + t41 - Scalar(980.4768971899714)*t34;
+  const Scalar t42 = t34 + Scalar(3.7392263540673434)*t41;
+  const Scalar t43 = t33 + (t41 - Scalar(980.4768971899714)*t34);
   // Link 5, inward
   const Scalar t44 = Scalar(2.8044197655505076)*t38 + t40;
-  const Scalar t45 = Scalar(0.35658)*t43 + t34;
+  const Scalar t45 = Scalar(0.0003)*t34 + Scalar(0.000106974)*t43;
   // Link 4, inward
   const Scalar t46 = c5*t34;
   const Scalar t47 = Scalar(0.10527049248864238)*t22 + t46;
   const Scalar t48 = s5*t36 + t47;
   const Scalar t49 = t38 - Scalar(0.10527049248864238)*t25;
-  const Scalar t50 = s5*t42;
-  const Scalar t51 = Scalar(0.07455120176537246)*t50 + t28;
-  const Scalar t52 = c5*t44 - Scalar(50.15648662291772)*t51;
-  const Scalar t53 = Scalar(0.055913401324029346)*t45 + t22;
-  const Scalar t54 = c5*t42;
-  const Scalar t55 = Scalar(13.4136)*t31 + t54;
-  const Scalar t56 = Scalar(0.267435)*s5*t44 + t55;
-  const Scalar t57 = c4*t48 - s4*t49;
+  const Scalar t50 = Scalar(50.15648662291772)*t28 + s5*t42;
+  const Scalar t51 = c5*t44 - t50;
+  const Scalar t52 = Scalar(50.15648662291772)*t22 + Scalar(9348.065885168358)*t45;
+  const Scalar t53 = Scalar(0.000106974)*c5*t42;
+  const Scalar t54 = t31 + t53;
+  const Scalar t55 = t54 + Scalar(0.000106974)*s5*t44;
+  const Scalar t56 = c4*t48 - s4*t49;
   // Link 3, inward
-  const Scalar t58 = Scalar(1) - Scalar(0.21605612316586043)*t57;
-  const Scalar t59 = c4*t49 + s4*t48 - Scalar(13.189400484963349)*t15;
-  const Scalar t60 = s5*t34;
-  const Scalar t61 = Scalar(0.007981446359799037)*t26 + t16;
-  const Scalar t62 = Scalar(13.189400484963349)*t61 + t60;
-  const Scalar t63 = c5*t36 - t62;
-  const Scalar t64 = Scalar(50.15648662291772)*s4*t53 + c4*t52 - Scalar(40015.358895619494)*t17;
+  const Scalar t57 = Scalar(1) - Scalar(0.21605612316586043)*t56;
+  const Scalar t58 = c4*t49 - Scalar(0.10527049248864238)*t15 + s4*t48;
+  const Scalar t59 = s5*t34;
+  const Scalar t60 = Scalar(0.10527049248864238)*t26 + t16;
+  const Scalar t61 = t59 + t60;
+  const Scalar t62 = c5*t36 - t61;
+  const Scalar t63 = c4*t51 - t17 + s4*t52;
+  const Scalar t64 = Scalar(0.215274)*x.q[2]*t58;
   // Link 2, inward
-  const Scalar t65 = t59*x.q[2];
-  const Scalar t66 = Scalar(0.03716194245473211)*t11 + t65 - Scalar(0.0004969202040190641)*t64;
-  const Scalar t67 = c2*t59 + s2*t63;
-  const Scalar t68 = t58*x.q[2];
-  const Scalar t69 = Scalar(4087.5127601099334) + s4*t52 - Scalar(50.15648662291772)*c4*t53
-      - Scalar(9314.22588666405)*t68;
-  const Scalar t70 = Scalar(0.267435)*s2*t69 + Scalar(82.88049)*t67 + c2*t56;
-  const Scalar t71 = c4*s4;
-  const Scalar t72 = (c4*c4);
-  const Scalar t73 = (s4*s4);
-  const Scalar t74 = x.q[2] - Scalar(0.23675933280381256)*t73;
-  const Scalar t75 = s5*x.q[2];
-  const Scalar t76 = t10*t9;
+  const Scalar t65 = Scalar(0.033152196)*s2*t62 + Scalar(0.033152196)*c2*t58;
+  const Scalar t66 = x.q[2]*t57;
+  const Scalar t67 = Scalar(4087.5127601099334) + s4*t51 - c4*t52 - Scalar(9314.22588666405)*t66;
+  const Scalar t68 = c2*t55 + t65 + Scalar(0.000106974)*s2*t67;
+  const Scalar t69 = c4*s4;
+  const Scalar t70 = Scalar(0.10527049248864238)*(c4*c4);
+  // Link 4, outward
+  const Scalar t71 = (s4*s4);
+  const Scalar t72 = Scalar(4.2236983360171765)*x.q[2] - t71;
+  const Scalar t73 = x.q[2]*s5;
+  const Scalar t74 = t9*(Scalar(977.6724774244209)*t10);
   // Link 5, outward
-  const Scalar t77 = (t9*t9);
-  const Scalar t78 = t73 + t77;
-  const Scalar t79 = s4*t10;
-  const Scalar t80 = (t10*t10);
-  const Scalar t81 = t73 - t80;
-  const Scalar t82 = t81 - Scalar(984.2161235440387)*t79;
-  const Scalar t83 = s4*t9;
-  const Scalar t84 = Scalar(0.267435)*t76 + t83;
-  const Scalar t85 = t83 - Scalar(2012.3955353637332)*t75 - Scalar(980.4768971899714)*t76;
+  const Scalar t75 = (t9*t9);
+  const Scalar t76 = t71 + t75;
+  const Scalar t77 = s4*t10;
+  const Scalar t78 = (t10*t10);
+  const Scalar t79 = t71 - t78;
+  const Scalar t80 = t79 - Scalar(984.2161235440387)*t77;
+  const Scalar t81 = s4*t9;
+  const Scalar t82 = t81 + Scalar(0.00027354252694576246)*t74;
+  const Scalar t83 = t81 - Scalar(2012.3955353637332)*t73 - Scalar(1.0028684654936164)*t74;
   // Link 5, inward
-  const Scalar t86 = Scalar(2.8044197655505076)*t79 + t82;
-  const Scalar t87 = Scalar(0.35658)*t85 + t76;
+  const Scalar t84 = Scalar(2.8044197655505076)*t77 + t80;
+  const Scalar t85 = Scalar(3.0685122771413144e-07)*t74 + Scalar(0.000106974)*t83;
   // Link 4, inward
-  const Scalar t88 = c5*t76;
-  const Scalar t89 = Scalar(0.10527049248864238)*t71 + t88;
-  const Scalar t90 = t89 - s5*t78;
-  const Scalar t91 = t79 - Scalar(0.10527049248864238)*t72;
-  const Scalar t92 = s5*t84;
-  const Scalar t93 = t74 - Scalar(0.017650692789691995)*t92;
-  const Scalar t94 = c5*t86 - Scalar(211.84586908968535)*t93;
-  const Scalar t95 = Scalar(0.055913401324029346)*t87 + t71;
-  const Scalar t96 = c5*t84;
-  const Scalar t97 = Scalar(16.418807)*t71 - t96;
-  const Scalar t98 = -Scalar(0.267435)*s5*t86 - t97;
-  const Scalar t99 = c4*t90 + s4*t91;
-  const Scalar t100 = c4*t91 - s4*t90;
+  const Scalar t86 = Scalar(0.0010228374257137715)*c5*t74;
+  const Scalar t87 = Scalar(0.10527049248864238)*t69 + t86;
+  const Scalar t88 = t87 - s5*t76;
+  const Scalar t89 = t77 - t70;
+  const Scalar t90 = s5*t82;
+  const Scalar t91 = t72 - Scalar(0.07455120176537246)*t90;
+  const Scalar t92 = c5*t84 - Scalar(50.15648662291772)*t91;
+  const Scalar t93 = t69 + Scalar(186.37800441343114)*t85;
+  const Scalar t94 = Scalar(0.0004)*c5*t82;
+  const Scalar t95 = Scalar(0.0065675228)*t69 - t94;
+  const Scalar t96 = -(Scalar(0.000106974)*s5*t84 + t95);
+  const Scalar t97 = s4*t89 + c4*t88;
+  const Scalar t98 = c4*t89 - s4*t88;
   // Link 3, inward
-  const Scalar t101 = s5*t76;
-  const Scalar t102 = Scalar(30.054720960264593)*t8 - t101;
-  const Scalar t103 = c5*t78 - t102;
-  const Scalar t104 = c4*t94 - Scalar(50.15648662291772)*s4*t95;
-  const Scalar t105 = t100*x.q[2];
-  const Scalar t106 = t105 - Scalar(0.0004969202040190641)*t104;
+  const Scalar t99 = Scalar(0.0010228374257137715)*s5*t74;
+  const Scalar t100 = t8 - t99;
+  const Scalar t101 = c5*t76 - t100;
+  const Scalar t102 = c4*t92 - Scalar(50.15648662291772)*s4*t93;
+  const Scalar t103 = Scalar(0.215274)*x.q[2]*t98;
+  const Scalar t104 = t103 - Scalar(0.000106974)*t102;
   // Link 2, inward
-  const Scalar t107 = s2*t103;
-  const Scalar t108 = c2*t100 + t107;
-  const Scalar t109 = t99*x.q[2];
-  const Scalar t110 = Scalar(0.019937600644122384)*s4*t94 + c4*t95
-      - Scalar(40.122338522096975)*t109;
-  const Scalar t111 = c2*t98 - Scalar(13.4136)*s2*t110 - Scalar(82.88049)*t108;
-  const Scalar t112 = c5*s5;
-  const Scalar t113 = (s5*s5);
-  const Scalar t114 = (c5*c5);
+  const Scalar t105 = s2*t101;
+  const Scalar t106 = t105 + c2*t98;
+  const Scalar t107 = Scalar(40.122338522096975)*x.q[2]*t97;
+  const Scalar t108 = Scalar(0.019937600644122384)*s4*t92 + (c4*t93 - t107);
+  const Scalar t109 = c2*t96 - Scalar(0.033152196)*t106 - Scalar(0.00536544)*s2*t108;
+  const Scalar t110 = c5*s5;
+  const Scalar t111 = (s5*s5);
+  const Scalar t112 = (c5*c5);
   // Link 5, inward
-  const Scalar t115 = c5*t112;
-  const Scalar t116 = s5*t113 + t115;
-  const Scalar t117 = s5*t112;
-  const Scalar t118 = c5*t113 - t117;
-  const Scalar t119 = t115 - s5*t114;
+  const Scalar t113 = c5*t110;
+  const Scalar t114 = s5*t111 + t113;
+  const Scalar t115 = s5*t110;
+  const Scalar t116 = Scalar(0.215274)*c5*t111 - Scalar(0.215274)*t115;
+  const Scalar t117 = Scalar(0.000106974)*t113 - Scalar(0.000106974)*s5*t112;
   // Link 4, inward
-  const Scalar t120 = c5*t114 + t117;
-  const Scalar t121 = Scalar(0.019937600644122384)*t120 + Scalar(1);
-  const Scalar t122 = Scalar(0.10527049248864238)*s4 + c4*t116;
-  const Scalar t123 = c4 - Scalar(9.499338099020386)*s4*t116;
+  const Scalar t118 = t115 + (Scalar(50.15648662291772) + c5*t112);
+  const Scalar t119 = Scalar(0.10527049248864238)*s4 + c4*t114;
+  const Scalar t120 = Scalar(0.003489948)*c4 - Scalar(0.033152196)*s4*t114;
   // Link 3, inward
-  const Scalar t124 = c4*t121;
-  const Scalar t125 = -Scalar(348.618452)*s4*t112;
-  const Scalar t126 = t124 - Scalar(0.055913401324029346)*t125;
-  const Scalar t127 = t123*x.q[2];
-  const Scalar t128 = t127 - Scalar(0.23675933280381256)*t126;
+  const Scalar t121 = Scalar(0.019937600644122384)*c4*t118;
+  const Scalar t122 = -Scalar(348.618452)*s4*t110;
+  const Scalar t123 = t121 - Scalar(0.055913401324029346)*t122;
+  const Scalar t124 = Scalar(6.4935064935064934)*x.q[2]*t120;
+  const Scalar t125 = t124 - Scalar(0.00536544)*t123;
   // Link 2, inward
-  const Scalar t129 = c2*t123 - Scalar(9.499338099020386)*s2*t118;
-  const Scalar t130 = -Scalar(348.618452)*c4*t112;
-  const Scalar t131 = t122*x.q[2];
-  const Scalar t132 = s4*t121;
-  const Scalar t133 = t131 - Scalar(0.02492377156553973)*t132;
-  const Scalar t134 = t130 - Scalar(717.58)*t133;
-  const Scalar t135 = c2*t119;
-  const Scalar t136 = t135 - Scalar(2.8044197655505076)*s2*t134 - Scalar(32.62426383981154)*t129;
+  const Scalar t126 = -Scalar(348.618452)*c4*t110;
+  const Scalar t127 = Scalar(717.58)*x.q[2]*t119;
+  const Scalar t128 = Scalar(0.35658)*s4*t118;
+  const Scalar t129 = t127 - t128;
+  const Scalar t130 = t126 - t129;
+  const Scalar t131 = t117 - t120;
+  const Scalar t132 = -(Scalar(0.154)*s2*t116 + c2*t131);
+  const Scalar t133 = -(t132 + Scalar(0.0003)*s2*t130);
   // Link 4, inward
-  const Scalar t137 = s4*s5;
+  const Scalar t134 = s4*s5;
   // Link 3, inward
-  const Scalar t138 = t137*x.q[2];
-  const Scalar t139 = t9 - Scalar(2012.3955353637332)*t138;
+  const Scalar t135 = Scalar(0.215274)*x.q[2]*t134;
+  const Scalar t136 = Scalar(0.000106974)*t9 - t135;
   // Link 2, inward
-  const Scalar t140 = c5*s2;
-  const Scalar t141 = c2*t137 + t140;
-  const Scalar t142 = c5*s4;
-  const Scalar t143 = t10*x.q[2];
-  const Scalar t144 = Scalar(2012.3955353637332)*t143 + t142;
-  const Scalar t145 = Scalar(309.90891244601494)*t141 + s2*t144 + t2;
+  const Scalar t137 = c5*s2;
+  const Scalar t138 = t137 + c2*t134;
+  const Scalar t139 = c5*s4;
+  const Scalar t140 = x.q[2]*t10;
+  const Scalar t141 = t139 + Scalar(2012.3955353637332)*t140;
+  const Scalar t142 = t2 + s2*t141;
+  const Scalar t143 = Scalar(0.033152196)*t138 + Scalar(0.000106974)*t142;
   // Link 3, outward
-  const Scalar t146 = Scalar(1) - Scalar(12.987012987012987)*c2*x.q[2];
-  const Scalar t147 = t14 + x.q[2];
+  const Scalar t144 = Scalar(1) - Scalar(12.987012987012987)*x.q[2]*c2;
+  const Scalar t145 = x.q[2] + t14;
   // Link 4, outward
-  const Scalar t148 = c4 + t0;
-  const Scalar t149 = t1 - s4;
-  const Scalar t150 = c2*s4;
-  const Scalar t151 = c2*c4;
-  const Scalar t152 = c4*t146 - Scalar(6.4935064935064934)*t18;
+  const Scalar t146 = c4 + t0;
+  const Scalar t147 = t1 - s4;
+  const Scalar t148 = c2*s4;
+  const Scalar t149 = c2*c4;
+  const Scalar t150 = c4*t144 - t18;
   // Link 5, outward
-  const Scalar t153 = c5*t148 + t2;
-  const Scalar t154 = t5 - s5*t148;
-  const Scalar t155 = c5*t150 - s2*s5;
-  const Scalar t156 = s5*t150 + t140;
-  const Scalar t157 = t153*t154;
-  const Scalar t158 = t151 + t157;
-  const Scalar t159 = (t149*t149);
-  const Scalar t160 = (t153*t153) + t159;
-  const Scalar t161 = Scalar(0.154)*s4*t146 + t20;
-  const Scalar t162 = Scalar(6.4935064935064934)*s5*t147 + c5*t152;
+  const Scalar t151 = t2 + c5*t146;
+  const Scalar t152 = t5 - s5*t146;
+  const Scalar t153 = c5*t148 - s2*s5;
+  const Scalar t154 = t137 + s5*t148;
+  const Scalar t155 = t151*t152;
+  const Scalar t156 = t149 + t155;
+  const Scalar t157 = (t147*t147);
+  const Scalar t158 = t157 + (t151*t151);
+  const Scalar t159 = Scalar(0.154)*s4*t144 + t20;
+  const Scalar t160 = Scalar(6.4935064935064934)*s5*t145 + c5*t150;
   // Link 5, inward
-  const Scalar t163 = t149*t154;
-  const Scalar t164 = Scalar(980.4768971899714)*t155 + t159 - (t154*t154)
-      - Scalar(2012.3955353637332)*t161 - Scalar(981.4117037784882)*t163;
-  const Scalar t165 = t149*t153;
-  const Scalar t166 = Scalar(3.7392263540673434)*t165 + t158 - Scalar(2.8044197655505076)*t156;
-  const Scalar t167 = Scalar(309.90891244601494)*t162 + t156 + t165 - Scalar(977.6724774244209)*t157
-      - Scalar(984.2161235440387)*t151;
+  const Scalar t161 = t147*t152;
+  const Scalar t162 = t157 + Scalar(980.4768971899714)*t153
+      - ((t152*t152) + Scalar(2012.3955353637332)*t159) - Scalar(981.4117037784882)*t161;
+  const Scalar t163 = t147*t151;
+  const Scalar t164 = t156 + (Scalar(3.7392263540673434)*t163 - Scalar(2.8044197655505076)*t154);
+  const Scalar t165 = Scalar(309.90891244601494)*t160
+      + (t154 - Scalar(984.2161235440387)*t149 + t163 - Scalar(977.6724774244209)*t155);
   // Link 4, inward
-  const Scalar t168 = c5*t158 + s5*t160;
-  const Scalar t169 = t148*t149;
-  const Scalar t170 = s2 + t169;
-  const Scalar t171 = Scalar(9.499338099020386)*t168 + t170;
-  const Scalar t172 = t155 - t163;
-  const Scalar t173 = (t148*t148) + Scalar(9.499338099020386)*t172 + t24;
-  const Scalar t174 = c5*t164 - s5*t166;
-  const Scalar t175 = c2*t149;
-  const Scalar t176 = t150 + t175;
-  const Scalar t177 = Scalar(4.2236983360171765)*t147 + t24 - Scalar(0.019937600644122384)*t174
-      - Scalar(1.2240417934037098)*t176 - t159;
-  const Scalar t178 = Scalar(0.019937600644122384)*t167 + t170;
-  const Scalar t179 = c5*t166 + s5*t164;
-  const Scalar t180 = Scalar(0.019937600644122384)*t179 + Scalar(0.6504495437466452)*t152 + c2*t148
-      + t151 - Scalar(1.2240417934037098)*t170;
+  const Scalar t166 = c5*t156 + s5*t158;
+  const Scalar t167 = t146*t147;
+  const Scalar t168 = s2 + t167;
+  const Scalar t169 = t168 + Scalar(9.499338099020386)*t166;
+  const Scalar t170 = t153 - t161;
+  const Scalar t171 = t24 + (t146*t146) + Scalar(9.499338099020386)*t170;
+  const Scalar t172 = c5*t162 - s5*t164;
+  const Scalar t173 = c2*t147;
+  const Scalar t174 = t148 + t173;
+  const Scalar t175 = Scalar(4.2236983360171765)*t145 + (t24 - t157)
+      - Scalar(1.2240417934037098)*t174 - Scalar(0.019937600644122384)*t172;
+  const Scalar t176 = t168 + Scalar(0.019937600644122384)*t165;
+  const Scalar t177 = c5*t164 + s5*t162;
+  const Scalar t178 = t149 + c2*t146 + Scalar(0.6504495437466452)*t150
+      - Scalar(1.2240417934037098)*t168 + Scalar(0.019937600644122384)*t177;
   // Link 3, inward
-  const Scalar t181 = Scalar(125.2905745300503)*t15 + c4*t173 - s4*t171;
-  const Scalar t182 = c5*t160 - s5*t158;
-  const Scalar t183 = Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 + t176
-      - Scalar(285.49995587326805)*t147 - Scalar(9.499338099020386)*t182;
-  const Scalar t184 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t146 - c4*t171
-      - s4*t173;
-  const Scalar t185 = Scalar(797.8102452920916)*t17 + c4*t177 - s4*t178;
+  const Scalar t179 = t15 + c4*t171 - s4*t169;
+  const Scalar t180 = c5*t158 - s5*t156;
+  const Scalar t181 = t174
+      + (Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 - Scalar(285.49995587326805)*t145)
+      - Scalar(9.499338099020386)*t180;
+  const Scalar t182 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t144 - s4*t171
+      - c4*t169;
+  const Scalar t183 = Scalar(0.019937600644122384)*t17 - s4*t176 + c4*t175;
   // Link 2, inward
-  const Scalar t186 = c2*t181 + s2*t183;
-  const Scalar t187 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t146
-      - Scalar(4.2236983360171765)*t184*x.q[2] - c4*t178 - s4*t177;
+  const Scalar t184 = s2*t181 + c2*t179;
+  const Scalar t185 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t144 - c4*t176
+      - Scalar(4.2236983360171765)*x.q[2]*t182 - s4*t175;
   // Link 3, outward
-  const Scalar t188 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t186 = Scalar(1) - Scalar(12.987012987012987)*s2;
   // Link 4, outward
-  const Scalar t189 = c4*t188 - Scalar(6.4935064935064934)*t18;
+  const Scalar t187 = c4*t186 - t18;
   // Link 5, outward
-  const Scalar t190 = Scalar(0.154)*s4*t188 + t20;
-  const Scalar t191 = Scalar(6.4935064935064934)*t32 + c5*t189;
+  const Scalar t188 = Scalar(0.154)*s4*t186 + t20;
+  const Scalar t189 = Scalar(6.4935064935064934)*t32 + c5*t187;
   // Link 5, inward
-  const Scalar t192 = t27 - Scalar(2012.3955353637332)*t190 - Scalar(981.4117037784882)*t38 - t37;
-  const Scalar t193 = Scalar(309.90891244601494)*t191 + t41 - Scalar(977.6724774244209)*t34;
+  const Scalar t190 = t27 - t37 - (Scalar(2012.3955353637332)*t188 + Scalar(981.4117037784882)*t38);
+  const Scalar t191 = t41 - Scalar(977.6724774244209)*t34 + Scalar(309.90891244601494)*t189;
   // Link 4, inward
-  const Scalar t194 = c5*t192 - Scalar(50.15648662291772)*t51;
-  const Scalar t195 = Scalar(0.019937600644122384)*t193 + t22;
-  const Scalar t196 = Scalar(0.019937600644122384)*s5*t192 + Scalar(0.07455120176537246)*t54
-      + Scalar(0.6504495437466452)*t189 + t29 - Scalar(1.2240417934037098)*t22;
+  const Scalar t192 = c5*t190 - t50;
+  const Scalar t193 = t22 + Scalar(0.019937600644122384)*t191;
+  const Scalar t194 = Scalar(0.000106974)*s5*t190
+      + (t29 - Scalar(0.0065675228)*t22 + Scalar(0.003489948)*t187 + t53);
   // Link 3, inward
-  const Scalar t197 = Scalar(50.15648662291772)*s4*t195 + c4*t194 - Scalar(40015.358895619494)*t17;
+  const Scalar t195 = Scalar(50.15648662291772)*s4*t193 + (c4*t192 - t17);
   // Link 2, inward
-  const Scalar t198 = t57 - Scalar(4.628427027880747)*t188;
-  const Scalar t199 = c4*t195 - Scalar(0.019937600644122384)*s4*t194
-      - Scalar(40.122338522096975)*t198*x.q[2] - Scalar(81.49519703882626)*t188;
+  const Scalar t196 = t56 - Scalar(4.628427027880747)*t186;
+  const Scalar t197 = c4*t193
+      - (Scalar(40.122338522096975)*x.q[2]*t196 + (Scalar(81.49519703882626)*t186 + Scalar(0.019937600644122384)*s4*t192));
   // Link 4, outward
-  const Scalar t200 = Scalar(1) + c2;
+  const Scalar t198 = Scalar(1) + c2;
   // Link 5, outward
-  const Scalar t201 = s5*t200 + t3;
-  const Scalar t202 = c5*t200 - t6;
-  const Scalar t203 = c5*t1;
-  const Scalar t204 = s5*t1;
-  const Scalar t205 = t201*t202;
-  const Scalar t206 = t0 - t205;
-  const Scalar t207 = (t201*t201) + t27;
+  const Scalar t199 = s5*t198 + t3;
+  const Scalar t200 = c5*t198 - t6;
+  const Scalar t201 = c5*t1;
+  const Scalar t202 = s5*t1;
+  const Scalar t203 = t199*t200;
+  const Scalar t204 = t0 - t203;
+  const Scalar t205 = t27 + (t199*t199);
   // Link 5, inward
-  const Scalar t208 = t1*t202;
-  const Scalar t209 = Scalar(980.4768971899714)*t203 - (t202*t202) - Scalar(981.4117037784882)*t208
+  const Scalar t206 = t1*t200;
+  const Scalar t207 = Scalar(980.4768971899714)*t201 - (t200*t200) - Scalar(981.4117037784882)*t206
       - t39;
-  const Scalar t210 = t1*t201;
-  const Scalar t211 = Scalar(2.8044197655505076)*t204 + t206 - Scalar(3.7392263540673434)*t210;
-  const Scalar t212 = Scalar(309.90891244601494)*t33 + Scalar(984.2161235440387)*t0 + t204 + t210
-      - Scalar(977.6724774244209)*t205;
+  const Scalar t208 = t1*t199;
+  const Scalar t209 = t204 + (Scalar(2.8044197655505076)*t202 - Scalar(3.7392263540673434)*t208);
+  const Scalar t210 = Scalar(984.2161235440387)*t0 + t202 + t208 - Scalar(977.6724774244209)*t203
+      + t33;
   // Link 4, inward
-  const Scalar t213 = c5*t206 - s5*t207;
-  const Scalar t214 = Scalar(9.499338099020386)*t213 - t22;
-  const Scalar t215 = (t200*t200);
-  const Scalar t216 = t203 - t208;
-  const Scalar t217 = Scalar(9.499338099020386)*t216 + t215 + t23;
-  const Scalar t218 = t27 - t215;
-  const Scalar t219 = t1*t200;
-  const Scalar t220 = t1 + t219;
-  const Scalar t221 = Scalar(50.15648662291772)*t218 + Scalar(61.393635836745375)*t220 + c5*t209
-      + s5*t211 - Scalar(211.84586908968535)*t14;
-  const Scalar t222 = Scalar(50.15648662291772)*t22 + t212;
-  const Scalar t223 = t0 - t0*t200;
-  const Scalar t224 = Scalar(50.15648662291772)*t223 + c5*t211 - Scalar(32.62426383981154)*t30
-      - s5*t209;
+  const Scalar t211 = c5*t204 - s5*t205;
+  const Scalar t212 = Scalar(9.499338099020386)*t211 - t22;
+  const Scalar t213 = (t198*t198);
+  const Scalar t214 = t201 - t206;
+  const Scalar t215 = t213 + t23 + Scalar(9.499338099020386)*t214;
+  const Scalar t216 = t27 - t213;
+  const Scalar t217 = t1*t198;
+  const Scalar t218 = t1 + t217;
+  const Scalar t219 = s5*t209
+      + (Scalar(61.393635836745375)*t218 + (Scalar(50.15648662291772)*t216 - Scalar(211.84586908968535)*t14) + c5*t207);
+  const Scalar t220 = Scalar(50.15648662291772)*t22 + t210;
+  const Scalar t221 = t0 - t0*t198;
+  const Scalar t222 = Scalar(50.15648662291772)*t221 - Scalar(32.62426383981154)*t30 + c5*t209
+      - s5*t207;
   // Link 3, inward
-  const Scalar t225 = Scalar(125.2905745300503)*t15 + c4*t217 + s4*t214;
-  const Scalar t226 = c5*t207 + s5*t206;
-  const Scalar t227 = Scalar(9.499338099020386)*t226 - Scalar(125.2905745300503)*t16 - t220;
-  const Scalar t228 = Scalar(43.96699320448327) + c4*t214 - s4*t217;
-  const Scalar t229 = c4*t221 + s4*t222 - Scalar(40015.358895619494)*t17;
+  const Scalar t223 = t15 + c4*t215 + s4*t212;
+  const Scalar t224 = s5*t204 + (c5*t205 - (Scalar(0.10527049248864238)*t218 + t16));
+  const Scalar t225 = Scalar(43.96699320448327) - s4*t215 + c4*t212;
+  const Scalar t226 = s4*t220 - t17 + c4*t219;
   // Link 2, inward
-  const Scalar t230 = c2*t225 - s2*t227;
-  const Scalar t231 = Scalar(4087.5127601099334) + s4*t221 - Scalar(211.84586908968535)*t228*x.q[2]
-      - c4*t222;
+  const Scalar t227 = Scalar(4087.5127601099334) - c4*t220 + s4*t219
+      - Scalar(211.84586908968535)*x.q[2]*t225;
   // Link 5, outward
-  const Scalar t232 = Scalar(1) - t1;
-  const Scalar t233 = (t232*t232);
-  const Scalar t234 = t233 + t35;
+  const Scalar t228 = Scalar(1) - t1;
+  const Scalar t229 = (t228*t228);
+  const Scalar t230 = t229 + t35;
   // Link 5, inward
-  const Scalar t235 = t232*t7;
-  const Scalar t236 = t233 - t37;
-  const Scalar t237 = Scalar(0.0010199118437833482)*t236 + Scalar(1.000953420311275)*t235 + t7
-      - Scalar(2.052466040894203)*t21;
-  const Scalar t238 = t232*t4;
-  const Scalar t239 = Scalar(1.3333333333333333)*t238 + t4 - Scalar(0.35658)*t34;
-  const Scalar t240 = Scalar(309.90891244601494)*t33 + t4 - Scalar(977.6724774244209)*t34 - t238;
+  const Scalar t231 = t228*t7;
+  const Scalar t232 = Scalar(981.4117037784882)*t231 - t37
+      + (t229 + Scalar(980.4768971899714)*t7 - t21);
+  const Scalar t233 = t228*t4;
+  const Scalar t234 = Scalar(1.3333333333333333)*t233 + (t4 - Scalar(0.35658)*t34);
+  const Scalar t235 = t33 + (t4 - t233 - Scalar(977.6724774244209)*t34);
   // Link 4, inward
-  const Scalar t241 = s5*t234 + t47;
-  const Scalar t242 = Scalar(0.10527049248864238)*t25 + t235 + t7;
-  const Scalar t243 = Scalar(0.002860260933825083)*s5*t239 + c5*t237
-      - Scalar(0.051155194749274845)*t28;
-  const Scalar t244 = Scalar(0.019937600644122384)*t240 + t22;
-  const Scalar t245 = c5*t239 - Scalar(17.8848)*t31 - Scalar(349.618452)*s5*t237;
+  const Scalar t236 = s5*t230 + t47;
+  const Scalar t237 = t231 + (t7 + Scalar(0.10527049248864238)*t25);
+  const Scalar t238 = Scalar(0.055913401324029346)*s5*t234
+      + (Scalar(0.019937600644122384)*c5*t232 - t28);
+  const Scalar t239 = t22 + Scalar(0.019937600644122384)*t235;
+  const Scalar t240 = Scalar(0.0003)*c5*t234 - (t31 + Scalar(0.000106974)*s5*t232);
   // Link 3, inward
-  const Scalar t246 = Scalar(13.189400484963349)*t15 + c4*t242 - s4*t241;
-  const Scalar t247 = c5*t234 - t62;
-  const Scalar t248 = Scalar(4.628427027880747) - c4*t241 - s4*t242;
-  const Scalar t249 = Scalar(0.051155194749274845)*s4*t244 + c4*t243
-      - Scalar(40.81213847088368)*t17;
+  const Scalar t241 = Scalar(0.10527049248864238)*t15 + c4*t237 - s4*t236;
+  const Scalar t242 = c5*t230 - t61;
+  const Scalar t243 = Scalar(4.628427027880747) - s4*t237 - c4*t236;
+  const Scalar t244 = c4*t238 + (s4*t239 - Scalar(0.019937600644122384)*t17);
   // Link 2, inward
-  const Scalar t250 = Scalar(19.54835681696189)*s4*t243 + Scalar(81.49519703882626)
-      - Scalar(40.122338522096975)*t248*x.q[2] - c4*t244;
+  const Scalar t245 = s4*t238
+      + (Scalar(81.49519703882626) - Scalar(40.122338522096975)*x.q[2]*t243 - c4*t239);
   // Link 6, outward
-  const Scalar t251 = Scalar(1) + t7;
+  const Scalar t246 = Scalar(1) + t7;
   // Link 5, inward
-  const Scalar t252 = Scalar(0.35658)*t40 + t1*t251;
-  const Scalar t253 = Scalar(0.35658)*t43 + t251*t4;
+  const Scalar t247 = t1*t246 + Scalar(0.35658)*t40;
+  const Scalar t248 = t4*t246 + Scalar(0.35658)*t43;
   // Link 4, inward
-  const Scalar t254 = c5*t252 - Scalar(17.8848)*t51;
-  const Scalar t255 = Scalar(17.8848)*t22 + t253;
-  const Scalar t256 = Scalar(0.75)*s5*t252 + t55;
+  const Scalar t249 = c5*t247 - Scalar(0.35658)*t50;
+  const Scalar t250 = Scalar(17.8848)*t22 + t248;
+  const Scalar t251 = t54 + Scalar(0.0003)*s5*t247;
   // Link 3, inward
-  const Scalar t257 = c4*t254 + s4*t255 - Scalar(14268.676675)*t17;
+  const Scalar t252 = c4*t249 + (s4*t250 - Scalar(0.35658)*t17);
   // Link 2, inward
-  const Scalar t258 = Scalar(1457.5253) + s4*t254 - Scalar(3321.266666666667)*t68 - c4*t255;
+  const Scalar t253 = Scalar(1457.5253) - c4*t250 + s4*t249 - Scalar(3321.266666666667)*t66;
   // Link 5, outward
-  const Scalar t259 = Scalar(0.5)*t75 + t142;
+  const Scalar t254 = t139 + Scalar(0.5)*t73;
   // Link 5, inward
-  const Scalar t260 = Scalar(0.00024846010200953205)*t81 + c4 - Scalar(0.2438416520341518)*t79;
-  const Scalar t261 = t83 - Scalar(4024.7910707274664)*t259 - Scalar(977.6724774244209)*t76;
+  const Scalar t255 = t79 + (Scalar(4024.7910707274664)*c4 - Scalar(981.4117037784882)*t77);
+  const Scalar t256 = t81 - t74 - Scalar(4024.7910707274664)*t254;
   // Link 4, inward
-  const Scalar t262 = c5*t260 - Scalar(0.05263524624432119)*t93;
-  const Scalar t263 = Scalar(0.019937600644122384)*t261 + t71;
-  const Scalar t264 = Scalar(6.9012322271648605)*s4 + Scalar(65.55713822569447)*s5*t260 + t71
-      - Scalar(0.060905764956004416)*t96;
+  const Scalar t257 = Scalar(0.019937600644122384)*c5*t255 - t91;
+  const Scalar t258 = t69 + Scalar(0.019937600644122384)*t256;
+  const Scalar t259 = Scalar(0.045324)*s4 + Scalar(0.0065675228)*t69 + Scalar(0.000106974)*s5*t255
+      - t94;
   // Link 3, inward
-  const Scalar t265 = Scalar(1) - Scalar(0.01663632148377125)*t100;
-  const Scalar t266 = Scalar(1058.379182322419) + s4*t263 - Scalar(80.24467704419395)*c4*t262;
+  const Scalar t260 = Scalar(1) - Scalar(0.01663632148377125)*t98;
+  const Scalar t261 = Scalar(1058.379182322419) + s4*t258 - c4*t257;
   // Link 2, inward
-  const Scalar t267 = Scalar(80.24467704419395)*s4*t262 + c4*t263 - Scalar(40.122338522096975)*t109;
+  const Scalar t262 = c4*t258 - t107 + s4*t257;
   // Link 5, outward
-  const Scalar t268 = s5 + t9;
-  const Scalar t269 = t10 - c5;
-  const Scalar t270 = t268*t269;
-  const Scalar t271 = c4 + t270;
-  const Scalar t272 = (t268*t268) + t73;
+  const Scalar t263 = s5 + t9;
+  const Scalar t264 = t10 - c5;
+  const Scalar t265 = t263*t264;
+  const Scalar t266 = c4 + t265;
+  const Scalar t267 = t71 + (t263*t263);
   // Link 5, inward
-  const Scalar t273 = s4*t269;
-  const Scalar t274 = t73 - (t269*t269) - Scalar(980.4768971899714)*t142
-      - Scalar(981.4117037784882)*t273;
-  const Scalar t275 = s4*t268;
-  const Scalar t276 = Scalar(3.7392263540673434)*t275 + t271 - Scalar(2.8044197655505076)*t137;
-  const Scalar t277 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t270
-      + Scalar(984.2161235440387)*c4 - t137 - t275;
+  const Scalar t268 = s4*t264;
+  const Scalar t269 = t71 - Scalar(980.4768971899714)*t139 - (t264*t264)
+      - Scalar(981.4117037784882)*t268;
+  const Scalar t270 = s4*t263;
+  const Scalar t271 = t266 + (Scalar(3.7392263540673434)*t270 - Scalar(2.8044197655505076)*t134);
+  const Scalar t272 = Scalar(2012.3955353637332)*t73 + (Scalar(984.2161235440387)*c4 - t134) - t270
+      + Scalar(977.6724774244209)*t265;
   // Link 4, inward
-  const Scalar t278 = Scalar(0.10527049248864238)*t71 + c5*t271 - s5*t272;
-  const Scalar t279 = Scalar(0.10527049248864238) + Scalar(0.10527049248864238)*t72 - t142 - t273;
-  const Scalar t280 = c5*t274 + s5*t276;
-  const Scalar t281 = Scalar(1) + Scalar(2.4480835868074196)*s4 + Scalar(4.2236983360171765)*t74
-      - Scalar(0.019937600644122384)*t280;
-  const Scalar t282 = t71 - Scalar(0.019937600644122384)*t277;
-  const Scalar t283 = c5*t276 - Scalar(61.393635836745375)*t71 - s5*t274;
-  const Scalar t284 = c4*t279 + s4*t278;
+  const Scalar t273 = Scalar(0.10527049248864238)*t69 + c5*t266 - s5*t267;
+  const Scalar t274 = Scalar(0.10527049248864238) - t139 + t70 - t268;
+  const Scalar t275 = c5*t269 + s5*t271;
+  const Scalar t276 = Scalar(1) + Scalar(2.4480835868074196)*s4 + t72
+      - Scalar(0.019937600644122384)*t275;
+  const Scalar t277 = t69 - Scalar(0.019937600644122384)*t272;
+  const Scalar t278 = c5*t271 - (Scalar(61.393635836745375)*t69 + s5*t269);
+  const Scalar t279 = c4*t274 + s4*t273;
   // Link 3, inward
-  const Scalar t285 = Scalar(0.21054098497728477)*s4 + c5*t272 + s5*t271
-      - Scalar(30.054720960264593)*t8;
-  const Scalar t286 = c4*t278 - s4*t279;
-  const Scalar t287 = c4*t281 + s4*t282;
+  const Scalar t280 = s5*t266 + (Scalar(0.21054098497728477)*s4 - t8 + c5*t267);
+  const Scalar t281 = c4*t273 - s4*t274;
+  const Scalar t282 = s4*t277 + c4*t276;
   // Link 2, inward
-  const Scalar t288 = c4*t282 - Scalar(40.122338522096975)*t286*x.q[2] - s4*t281;
+  const Scalar t283 = c4*t277 - Scalar(40.122338522096975)*x.q[2]*t281 - s4*t276;
   // Link 5, outward
-  const Scalar t289 = Scalar(1) + s4;
-  const Scalar t290 = (t289*t289);
-  const Scalar t291 = t290 + t77;
+  const Scalar t284 = Scalar(1) + s4;
+  const Scalar t285 = (t284*t284);
+  const Scalar t286 = t285 + t75;
   // Link 5, inward
-  const Scalar t292 = t10*t289;
-  const Scalar t293 = t290 - t80;
-  const Scalar t294 = Scalar(1.000953420311275)*t292 + t10 - Scalar(0.0010199118437833482)*t293;
-  const Scalar t295 = t289*t9;
-  const Scalar t296 = Scalar(0.35658)*t76 + Scalar(1.3333333333333333)*t295 + t9;
-  const Scalar t297 = Scalar(2012.3955353637332)*t75 + Scalar(977.6724774244209)*t76 + t9 - t295;
+  const Scalar t287 = t10*t284;
+  const Scalar t288 = t285 - t78;
+  const Scalar t289 = t10 + Scalar(1.000953420311275)*t287 - Scalar(0.0010199118437833482)*t288;
+  const Scalar t290 = t284*t9;
+  const Scalar t291 = Scalar(0.00036472336926101663)*t74 + (t9 + Scalar(1.3333333333333333)*t290);
+  const Scalar t292 = t9 + Scalar(2012.3955353637332)*t73 + (t74 - t290);
   // Link 4, inward
-  const Scalar t298 = t89 - s5*t291;
-  const Scalar t299 = t10 + t292 - Scalar(0.10527049248864238)*t72;
-  const Scalar t300 = Scalar(0.21606411094114678)*t74 + c5*t294
-      - Scalar(0.002860260933825083)*s5*t296;
-  const Scalar t301 = t71 - Scalar(0.019937600644122384)*t297;
-  const Scalar t302 = Scalar(349.618452)*s5*t294 + c5*t296 - Scalar(21.891742666666666)*t71;
-  const Scalar t303 = c4*t299 - s4*t298;
+  const Scalar t293 = t87 - s5*t286;
+  const Scalar t294 = t10 + t287 - t70;
+  const Scalar t295 = c5*t289
+      + (Scalar(0.051155194749274845)*t72 - Scalar(0.002860260933825083)*s5*t291);
+  const Scalar t296 = t69 - Scalar(0.019937600644122384)*t292;
+  const Scalar t297 = Scalar(0.1048855356)*s5*t289
+      + (Scalar(0.0003)*c5*t291 - Scalar(0.0065675228)*t69);
+  const Scalar t298 = c4*t294 - s4*t293;
   // Link 3, inward
-  const Scalar t304 = c5*t291 - t102;
-  const Scalar t305 = c4*t298 + s4*t299;
-  const Scalar t306 = Scalar(0.051155194749274845)*s4*t301 + c4*t300;
+  const Scalar t299 = c5*t286 - t100;
+  const Scalar t300 = s4*t294 + c4*t293;
+  const Scalar t301 = Scalar(0.051155194749274845)*s4*t296 + c4*t295;
   // Link 2, inward
-  const Scalar t307 = c4*t301 - Scalar(19.54835681696189)*s4*t300
-      - Scalar(40.122338522096975)*t305*x.q[2];
+  const Scalar t302 = c4*t296 - Scalar(19.54835681696189)*s4*t295
+      - Scalar(40.122338522096975)*x.q[2]*t300;
   // Link 6, outward
-  const Scalar t308 = Scalar(1) - t10;
+  const Scalar t303 = Scalar(1) - t10;
   // Link 5, inward
-  const Scalar t309 = s4*t308 - Scalar(0.35658)*t82;
-  const Scalar t310 = t308*t9 - Scalar(0.35658)*t85;
+  const Scalar t304 = s4*t303 - Scalar(0.35658)*t80;
+  const Scalar t305 = t9*t303 - Scalar(0.35658)*t83;
   // Link 4, inward
-  const Scalar t311 = Scalar(75.54)*t93 + c5*t309;
-  const Scalar t312 = t71 - Scalar(0.055913401324029346)*t310;
-  const Scalar t313 = Scalar(0.75)*s5*t309 - t97;
+  const Scalar t306 = c5*t304 + Scalar(17.8848)*t91;
+  const Scalar t307 = t69 - Scalar(0.055913401324029346)*t305;
+  const Scalar t308 = Scalar(0.0003)*s5*t304 - t95;
   // Link 3, inward
-  const Scalar t314 = Scalar(17.8848)*s4*t312 + c4*t311;
+  const Scalar t309 = Scalar(17.8848)*s4*t307 + c4*t306;
   // Link 2, inward
-  const Scalar t315 = c4*t312 - Scalar(0.055913401324029346)*s4*t311
-      - Scalar(40.122338522096975)*t109;
+  const Scalar t310 = c4*t307 - t107 - Scalar(0.055913401324029346)*s4*t306;
   // Link 5, outward
-  const Scalar t316 = Scalar(1) + t113;
+  const Scalar t311 = Scalar(1) + t111;
   // Link 5, inward
-  const Scalar t317 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t114;
-  const Scalar t318 = t112 - Scalar(6.5436461196178515)*s5;
-  const Scalar t319 = s5*t316 + t115;
-  const Scalar t320 = c5*t316 - t117;
-  const Scalar t321 = c5*t318 + s5*t317;
+  const Scalar t312 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t112;
+  const Scalar t313 = t110 - Scalar(6.5436461196178515)*s5;
+  const Scalar t314 = t113 + s5*t311;
+  const Scalar t315 = c5*t311 - t115;
+  const Scalar t316 = c5*t313 + s5*t312;
   // Link 4, inward
-  const Scalar t322 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t323 = Scalar(50.15648662291772) + s5*t318 - c5*t317;
-  const Scalar t324 = c4*t322 - Scalar(9.499338099020386)*s4*t319;
+  const Scalar t317 = Scalar(1) + Scalar(18.998676198040773)*c5;
+  const Scalar t318 = Scalar(50.15648662291772) + s5*t313 - c5*t312;
+  const Scalar t319 = c4*t317 - Scalar(9.499338099020386)*s4*t314;
   // Link 3, inward
-  const Scalar t325 = Scalar(0.10527049248864238)*s4*t322 + c4*t319;
-  const Scalar t326 = c4*t323 - Scalar(2.8044197655505076)*t125;
+  const Scalar t320 = Scalar(0.10527049248864238)*s4*t317 + c4*t314;
+  const Scalar t321 = c4*t318 - Scalar(2.8044197655505076)*t122;
   // Link 2, inward
-  const Scalar t327 = Scalar(0.35658)*s4*t323 + t130 - Scalar(717.58)*t325*x.q[2];
+  const Scalar t322 = t126 + Scalar(0.35658)*s4*t318 - Scalar(717.58)*x.q[2]*t320;
   // Link 5, inward
-  const Scalar t328 = s5 - Scalar(348.618452)*t112;
+  const Scalar t323 = s5 - Scalar(348.618452)*t110;
   // Link 3, inward
-  const Scalar t329 = t124 - Scalar(0.055913401324029346)*s4*t328;
+  const Scalar t324 = t121 - Scalar(0.055913401324029346)*s4*t323;
   // Link 2, inward
-  const Scalar t330 = c4*t328 - Scalar(717.58)*t133;
-  const Scalar t331 = t142 - Scalar(1115.2590842684406)*t143;
-  const Scalar t332 = t70 - t111;
-  const Scalar t333 = c2*t180 + s2*t187;
-  const Scalar t334 = c2*t196 - s2*t199;
-  const Scalar t335 = c2*t224 + t136 - s2*t231;
-  const Scalar t336 = c2*t256 - t70;
-  const Scalar t337 = c2*t313 - t111;
-  const Scalar t338 = t136 - t135;
-  const Scalar t339 = s2*t331 + t2;
-  const Scalar t340 = t106 + t66;
-  const Scalar t341 = t66 - t65;
-  const Scalar t342 = t225*x.q[2] - t128;
-  const Scalar t343 = t246*x.q[2] + t66;
-  const Scalar t344 = t106 + t284*x.q[2];
-  const Scalar t345 = t303*x.q[2] - t106;
-  const Scalar t346 = t106 - t105;
-  const Scalar t347 = t139 + t326;
-  const Scalar t348 = t324*x.q[2] - t128;
-  const Scalar t349 = t128 - t127;
-  const Scalar t350 = t103 + t63;
-  const Scalar t351 = t118 + t63;
-  const Scalar t352 = c5 + t63 - t247;
-  const Scalar t353 = t103 + t118 - t285;
-  const Scalar t354 = c5 + t103 - t304;
-  const Scalar t355 = c5 + t118 - t320;
-  const Scalar t356 = t56 - t98;
-  const Scalar t357 = t119 + t224;
-  const Scalar t358 = t56 - t256;
-  const Scalar t359 = t119 + t283;
-  const Scalar t360 = t98 - t313;
-  const Scalar t361 = s5 + t119 - t321;
-  const Scalar t362 = t45 - t87;
-  const Scalar t363 = t45 - Scalar(348.618452)*t112;
-  const Scalar t364 = t45 - t253;
-  const Scalar t365 = Scalar(348.618452)*t112 + t87;
-  const Scalar t366 = t310 + t87;
-  const Scalar t367 = -Scalar(348.618452)*t112 - t328;
-  const Scalar t368 = t11 - Scalar(26.90925)*t341;
-  const Scalar t369 = Scalar(110.50732)*t246 + t245;
-  const Scalar t370 = Scalar(0.16184267250350476)*t250 + t247;
-  const Scalar t371 = t264 - Scalar(303.4264304343184)*t265;
-  const Scalar t372 = Scalar(309.90891244601494)*t284 + t283;
-  const Scalar t373 = Scalar(0.16184267250350476)*t288 + t285;
-  const Scalar t374 = t302 - Scalar(110.50732)*t303;
-  const Scalar t375 = Scalar(0.16184267250350476)*t307 + t304;
-  const Scalar t376 = t321 - Scalar(32.62426383981154)*t324;
-  const Scalar t377 = t320 - Scalar(0.00904917429904191)*t327;
-  const Scalar t378 = c2*t372 + t136;
-  const Scalar t379 = c2*t376 - t136 - t145;
-  B[0] = Scalar(0.00536544)*t333 - Scalar(0.0004)*t332 - Scalar(0.003489948)*t186
-      - Scalar(0.016)*t11;
-  B[1] = Scalar(0.00536544)*t334 + Scalar(0.033152196)*t67 - Scalar(0.0004)*t70;
-  B[2] = -Scalar(0.000106974)*t335 - Scalar(0.0004)*t70 - Scalar(0.003489948)*t230;
-  B[3] = Scalar(0.033152196)*s2*t370 - Scalar(0.000106974)*t145 - Scalar(0.0003)*c2*t369
-      - Scalar(0.0004)*t70;
-  B[4] = Scalar(0.0003)*s2*t258 + Scalar(0.0004)*t336 + Scalar(0.033152196)*t67;
-  B[5] = Scalar(0.0004)*t111 + Scalar(0.00536544)*s2*t267 + Scalar(0.0065675228)*c2*t371
-      + Scalar(0.033152196)*t107;
-  B[6] = Scalar(0.0004)*t111 + Scalar(0.033152196)*s2*t373 - Scalar(0.000106974)*t378;
-  B[7] = Scalar(0.0004)*t111 + Scalar(0.033152196)*s2*t375 - Scalar(0.000106974)*t145
-      - Scalar(0.0003)*c2*t374;
-  B[8] = Scalar(0.00536544)*s2*t315 + Scalar(0.033152196)*t108 - Scalar(0.0004)*t337;
+  const Scalar t325 = c4*t323 - t129;
+  const Scalar t326 = t139 - Scalar(1115.2590842684406)*t140;
+  const Scalar t327 = c2*t178 + s2*t185;
+  const Scalar t328 = t2 + s2*t326;
+  const Scalar t329 = t101 + t62;
+  const Scalar t330 = t62 - t224;
+  const Scalar t331 = t62 + (c5 - t242);
+  const Scalar t332 = t101 - t280;
+  const Scalar t333 = c5 + t101 - t299;
+  const Scalar t334 = c5 - t315;
+  const Scalar t335 = s5 - t316;
+  const Scalar t336 = -(Scalar(348.618452)*t110 + t323);
+  const Scalar t337 = Scalar(0.000106974)*t63 - t64;
+  const Scalar t338 = t65 - t68;
+  const Scalar t339 = t222 + Scalar(32.62426383981154)*t223;
+  const Scalar t340 = t224 + Scalar(0.003226754571552364)*t227;
+  const Scalar t341 = Scalar(0.033152196)*t241 + t240;
+  const Scalar t342 = t242 + Scalar(0.16184267250350476)*t245;
+  const Scalar t343 = t259 - Scalar(1.99276)*t260;
+  const Scalar t344 = t278 + Scalar(309.90891244601494)*t279;
+  const Scalar t345 = t280 + Scalar(0.16184267250350476)*t283;
+  const Scalar t346 = t297 - Scalar(0.033152196)*t298;
+  const Scalar t347 = t299 + Scalar(0.16184267250350476)*t302;
+  const Scalar t348 = t316 - Scalar(32.62426383981154)*t319;
+  const Scalar t349 = t315 - Scalar(0.00904917429904191)*t322;
+  const Scalar t350 = t63 - t195;
+  B[0] = t109 - Scalar(0.016)*t11 - Scalar(0.003489948)*t184 - t68 + Scalar(0.00536544)*t327;
+  B[1] = c2*t194 - Scalar(0.00536544)*s2*t197 + t338;
+  B[2] = Scalar(0.033152196)*s2*t340 - (t133 + Scalar(0.000106974)*c2*t339) - t68;
+  B[3] = Scalar(0.033152196)*s2*t342 - (t143 + c2*t341) - t68;
+  B[4] = c2*t251 + Scalar(0.0003)*s2*t253 + t338;
+  B[5] = Scalar(0.033152196)*t105 + Scalar(0.00536544)*s2*t262 + c2*t343 + t109;
+  B[6] = Scalar(0.033152196)*s2*t345 + (t109 - (t133 + Scalar(0.000106974)*c2*t344));
+  B[7] = t109 + (Scalar(0.033152196)*s2*t347 - (t143 + c2*t346));
+  B[8] = Scalar(0.033152196)*t106 - c2*t308 + Scalar(0.00536544)*s2*t310 + t109;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = Scalar(0.000106974)*t379 + Scalar(0.033152196)*s2*t377;
-  B[13] = -Scalar(0.000106974)*t338 - Scalar(0.0003)*s2*t330 - Scalar(0.003489948)*t129;
-  B[14] = Scalar(0.033152196)*t141 - Scalar(0.000106974)*t145 - Scalar(0.000193026)*t339;
-  B[15] = Scalar(0.022662)*t181*x.q[2] + Scalar(0.215274)*t340 - Scalar(0.00536544)*t185
-      - Scalar(0.008)*t11;
-  B[16] = Scalar(0.000106974)*t197 - Scalar(0.008)*t368;
-  B[17] = Scalar(0.000106974)*t229 + Scalar(0.022662)*t342 + Scalar(0.215274)*t66
-      - Scalar(0.008)*t11;
-  B[18] = Scalar(0.1048855356)*t249 + Scalar(0.215274)*t343 - Scalar(0.000106974)*t139
-      - Scalar(0.008)*t11;
-  B[19] = Scalar(0.0003)*t257 - Scalar(0.008)*t368;
-  B[20] = Scalar(0.215274)*t106 + Scalar(12.94)*t265*x.q[2] - Scalar(0.00536544)*t266;
-  B[21] = Scalar(0.215274)*t344 - Scalar(0.00536544)*t287 - Scalar(0.022662)*t128;
-  B[22] = -Scalar(0.000106974)*t139 - Scalar(0.1048855356)*t306 - Scalar(0.215274)*t345;
-  B[23] = Scalar(0.215274)*t346 - Scalar(0.0003)*t314;
+  B[12] = Scalar(0.000106974)*c2*t348 - t143 - t133 + Scalar(0.033152196)*s2*t349;
+  B[13] = -(t132 + Scalar(0.0003)*s2*t325 + t133);
+  B[14] = -(Scalar(0.000106974)*t142 + Scalar(0.000193026)*t328);
+  B[15] = Scalar(0.022662)*x.q[2]*t179 + t104 - Scalar(0.00536544)*t183 - t337;
+  B[16] = -Scalar(0.000106974)*t350;
+  B[17] = Scalar(0.000106974)*t226 + (Scalar(0.022662)*x.q[2]*t223 - t125) - t337;
+  B[18] = Scalar(0.215274)*x.q[2]*t241 - t136 + Scalar(0.00536544)*t244 - t337;
+  B[19] = Scalar(0.0003)*t252 - Scalar(0.000106974)*t63;
+  B[20] = Scalar(12.94)*x.q[2]*t260 - Scalar(0.00536544)*t261 + t104;
+  B[21] = Scalar(0.215274)*x.q[2]*t279 - t125 - Scalar(0.00536544)*t282 + t104;
+  B[22] = t104 - (t136 + Scalar(0.215274)*x.q[2]*t298 + Scalar(0.1048855356)*t301);
+  B[23] = t104 - (t103 + Scalar(0.0003)*t309);
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = Scalar(0.022662)*t348 - Scalar(0.000106974)*t347;
-  B[28] = -Scalar(0.00536544)*t329 - Scalar(0.022662)*t349;
+  B[27] = Scalar(0.022662)*x.q[2]*t319 - t136 - Scalar(0.000106974)*t321 - t125;
+  B[28] = t124 - Scalar(0.00536544)*t324 - t125;
   B[29] = -Scalar(0.0003)*t9;
-  B[30] = Scalar(0.022662)*t183 + Scalar(0.215274)*t350;
+  B[30] = Scalar(0.215274)*t329 + Scalar(0.022662)*t181;
   B[31] = Scalar(0);
-  B[32] = Scalar(0.215274)*t351 - Scalar(0.022662)*t227;
-  B[33] = Scalar(0.215274)*t352;
+  B[32] = t116 + Scalar(0.215274)*t330;
+  B[33] = Scalar(0.215274)*t331;
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = Scalar(0.215274)*t353;
-  B[37] = Scalar(0.215274)*t354;
+  B[36] = t116 + Scalar(0.215274)*t332;
+  B[37] = Scalar(0.215274)*t333;
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = Scalar(0.215274)*t355;
+  B[42] = t116 + Scalar(0.215274)*t334;
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = Scalar(0.00536544)*t180 - Scalar(0.0004)*t356;
-  B[46] = Scalar(0.00536544)*t196 - Scalar(0.0004)*t56;
-  B[47] = -Scalar(0.000106974)*t357 - Scalar(0.0004)*t56;
-  B[48] = -Scalar(0.000106974)*s5 - Scalar(0.0003)*t245 - Scalar(0.0004)*t56;
-  B[49] = -Scalar(0.0004)*t358;
-  B[50] = Scalar(0.0004)*t98 + Scalar(0.0065675228)*t264;
-  B[51] = Scalar(0.0004)*t98 - Scalar(0.000106974)*t359;
-  B[52] = Scalar(0.0004)*t98 - Scalar(0.000106974)*s5 - Scalar(0.0003)*t302;
-  B[53] = Scalar(0.0004)*t360;
+  B[45] = t96 - t55 + Scalar(0.00536544)*t178;
+  B[46] = t194 - t55;
+  B[47] = -(Scalar(0.000106974)*t222 + (t117 + t55));
+  B[48] = -(t55 + (Scalar(0.000106974)*s5 + t240));
+  B[49] = t251 - t55;
+  B[50] = t259 + t96;
+  B[51] = t96 - t117 - Scalar(0.000106974)*t278;
+  B[52] = t96 - (Scalar(0.000106974)*s5 + t297);
+  B[53] = t96 - t308;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -Scalar(0.000106974)*t361;
+  B[57] = -(t117 + Scalar(0.000106974)*t335);
   B[58] = Scalar(0);
   B[59] = -Scalar(0.0003)*s5;
-  B[60] = Scalar(0.000106974)*t167 - Scalar(0.0003)*t362;
-  B[61] = Scalar(0.000106974)*t193 - Scalar(0.0003)*t45;
-  B[62] = Scalar(0.000106974)*t212 - Scalar(0.0003)*t363;
-  B[63] = Scalar(0.000106974)*t240 - Scalar(0.0003)*t45;
-  B[64] = -Scalar(0.0003)*t364;
-  B[65] = Scalar(0.0003)*t87 - Scalar(0.000106974)*t261;
-  B[66] = Scalar(0.000106974)*t277 + Scalar(0.0003)*t365;
-  B[67] = Scalar(0.000106974)*t297 + Scalar(0.0003)*t87;
-  B[68] = Scalar(0.0003)*t366;
+  B[60] = t85 + Scalar(0.000106974)*t165 - t45;
+  B[61] = Scalar(0.000106974)*t191 - t45;
+  B[62] = Scalar(0.1045855356)*t110 + Scalar(0.000106974)*t210 - t45;
+  B[63] = Scalar(0.000106974)*t235 - t45;
+  B[64] = Scalar(0.0003)*t248 - t45;
+  B[65] = t85 - Scalar(0.000106974)*t256;
+  B[66] = Scalar(0.1045855356)*t110 + Scalar(0.000106974)*t272 + t85;
+  B[67] = Scalar(0.000106974)*t292 + t85;
+  B[68] = t85 + Scalar(0.0003)*t305;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
   B[72] = Scalar(0);
-  B[73] = -Scalar(0.0003)*t367;
+  B[73] = -Scalar(0.0003)*t336;
   B[74] = Scalar(0);
-  B[75] = -Scalar(0.0003)*t156;
+  B[75] = -Scalar(0.0003)*t154;
   B[76] = Scalar(0);
-  B[77] = -Scalar(0.0003)*t204;
+  B[77] = -Scalar(0.0003)*t202;
   B[78] = -Scalar(0.0003)*t4;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(0.0003)*t137;
+  B[81] = Scalar(0.0003)*t134;
   B[82] = -Scalar(0.0003)*t9;
   B[83] = Scalar(0);
   B[84] = Scalar(0);
@@ -1781,7 +1733,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 683 mul, 478 add, 0 div, 6 sin/cos, 0 sqrt.
+// 620 mul, 469 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -1796,7 +1748,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 184 mul, 91 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 183 mul, 91 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1810,78 +1762,79 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t1 = c4*s2;
   // Link 5, outward
   const Scalar t2 = c2*s5;
-  const Scalar t3 = c5*t0 + t2;
+  const Scalar t3 = t2 + c5*t0;
   const Scalar t4 = c2*c5 - s5*t0;
   const Scalar t5 = c4*c5;
   const Scalar t6 = c4*s5;
   // Link 3, outward
   const Scalar t7 = c2*s2;
-  const Scalar t8 = t7*x.q[2];
+  const Scalar t8 = x.q[2]*t7;
   const Scalar t9 = (s2*s2);
-  const Scalar t10 = t9*x.q[2];
+  const Scalar t10 = x.q[2]*t9;
   // Link 4, outward
   const Scalar t11 = c4 - Scalar(6.4935064935064934)*s4*t8;
   const Scalar t12 = t3*t4;
   // Link 5, outward
   const Scalar t13 = (t1*t1);
-  const Scalar t14 = (t3*t3) + t13;
+  const Scalar t14 = t13 + (t3*t3);
   const Scalar t15 = Scalar(0.154)*s4 + c4*t8;
   const Scalar t16 = t1*t3;
-  const Scalar t17 = Scalar(0.267435)*t12 + t16;
+  const Scalar t17 = Scalar(0.019937600644122384)*t12 + Scalar(0.07455120176537246)*t16;
   const Scalar t18 = Scalar(6.4935064935064934)*s5*t10 + c5*t11;
   // Link 5, inward
   const Scalar t19 = t1*t4;
-  const Scalar t20 = t13 - (t4*t4) - Scalar(2012.3955353637332)*t15 - Scalar(981.4117037784882)*t19;
-  const Scalar t21 = Scalar(309.90891244601494)*t18 + t16 - Scalar(977.6724774244209)*t12;
+  const Scalar t20 = t13 - (t4*t4)
+      - (Scalar(2012.3955353637332)*t15 + Scalar(981.4117037784882)*t19);
+  const Scalar t21 = t16 - Scalar(977.6724774244209)*t12 + Scalar(309.90891244601494)*t18;
   // Link 4, inward
   const Scalar t22 = t0*t1;
   const Scalar t23 = Scalar(0.10527049248864238)*t22 + c5*t12 + s5*t14;
   const Scalar t24 = (c2*c2);
-  const Scalar t25 = (t0*t0) + t24 - Scalar(9.499338099020386)*t19;
+  const Scalar t25 = t24 + (t0*t0) - Scalar(9.499338099020386)*t19;
   const Scalar t26 = c2*t1;
-  const Scalar t27 = Scalar(0.07455120176537246)*s5*t17 + Scalar(4.2236983360171765)*t10 + t24
-      - Scalar(0.019937600644122384)*c5*t20 - Scalar(1.2240417934037098)*t26 - t13;
-  const Scalar t28 = Scalar(0.019937600644122384)*t21 + t22;
-  const Scalar t29 = Scalar(0.019937600644122384)*s5*t20 + Scalar(0.07455120176537246)*c5*t17
-      + Scalar(0.6504495437466452)*t11 + c2*t0 - Scalar(1.2240417934037098)*t22;
+  const Scalar t27 = t24 - t13 + (Scalar(4.2236983360171765)*t10 - Scalar(1.2240417934037098)*t26)
+      + s5*t17 - Scalar(0.019937600644122384)*c5*t20;
+  const Scalar t28 = t22 + Scalar(0.019937600644122384)*t21;
+  const Scalar t29 = Scalar(0.019937600644122384)*s5*t20
+      + (c2*t0 - Scalar(1.2240417934037098)*t22 + Scalar(0.6504495437466452)*t11 + c5*t17);
   // Link 3, inward
-  const Scalar t30 = Scalar(0.007981446359799037)*c4*t25 + t7 - Scalar(0.07581845749092657)*s4*t23
-      - Scalar(2.278702583527481)*t8;
-  const Scalar t31 = Scalar(0.10527049248864238)*t26 + Scalar(13.189400484963349)*t9 + s5*t12
-      - Scalar(30.054720960264593)*t10 - c5*t14;
-  const Scalar t32 = Scalar(43.96699320448327) - Scalar(9.499338099020386)*c4*t23 - s4*t25;
+  const Scalar t30 = t7 - Scalar(2.278702583527481)*t8 + Scalar(0.007981446359799037)*c4*t25
+      - Scalar(0.07581845749092657)*s4*t23;
+  const Scalar t31 = Scalar(13.189400484963349)*t9 + Scalar(0.10527049248864238)*t26
+      - Scalar(30.054720960264593)*t10 + s5*t12 - c5*t14;
+  const Scalar t32 = Scalar(43.96699320448327) - s4*t25 - Scalar(9.499338099020386)*c4*t23;
   // Link 2, inward
-  const Scalar t33 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*t32*x.q[2] - c4*t28
-      - s4*t27;
+  const Scalar t33 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*x.q[2]*t32 - s4*t27
+      - c4*t28;
   const Scalar t34 = t5*t6;
   // Link 5, outward
   const Scalar t35 = (s4*s4);
-  const Scalar t36 = (t5*t5) + t35;
+  const Scalar t36 = t35 + (t5*t5);
   const Scalar t37 = s4*t5;
-  const Scalar t38 = Scalar(3.7392263540673434)*t37 + t34;
+  const Scalar t38 = t34 + Scalar(3.7392263540673434)*t37;
   // Link 5, inward
   const Scalar t39 = s4*t6;
   const Scalar t40 = t35 - (t6*t6) - Scalar(981.4117037784882)*t39;
-  const Scalar t41 = s5*x.q[2];
-  const Scalar t42 = Scalar(0.485825206945567)*t34 + t41 - Scalar(0.0004969202040190641)*t37;
+  const Scalar t41 = x.q[2]*s5;
+  const Scalar t42 = Scalar(0.485825206945567)*t34 + (t41 - Scalar(0.0004969202040190641)*t37);
   // Link 4, inward
   const Scalar t43 = c4*s4;
   const Scalar t44 = c5*t34 - s5*t36;
-  const Scalar t45 = Scalar(9.499338099020386)*t44 + t43;
+  const Scalar t45 = t43 + Scalar(9.499338099020386)*t44;
   const Scalar t46 = (c4*c4) - Scalar(9.499338099020386)*t39;
-  const Scalar t47 = Scalar(50.15648662291772)*t35 + c5*t40 + s5*t38
-      - Scalar(211.84586908968535)*x.q[2];
+  const Scalar t47 = s5*t38
+      + (Scalar(50.15648662291772)*t35 - Scalar(211.84586908968535)*x.q[2] + c5*t40);
   const Scalar t48 = t43 - Scalar(40.122338522096975)*t42;
-  const Scalar t49 = Scalar(61.393635836745375)*t43 + s5*t40 - c5*t38;
+  const Scalar t49 = s5*t40 + (Scalar(61.393635836745375)*t43 - c5*t38);
   const Scalar t50 = c4*t46 + s4*t45;
   // Link 3, inward
-  const Scalar t51 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c5*t36
-      - s5*t34;
+  const Scalar t51 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - s5*t34
+      - c5*t36;
   const Scalar t52 = c4*t45 - s4*t46;
   const Scalar t53 = c4*t47 - Scalar(50.15648662291772)*s4*t48;
   // Link 2, inward
   const Scalar t54 = Scalar(0.019937600644122384)*s4*t47 + c4*t48
-      - Scalar(4.2236983360171765)*t52*x.q[2];
+      - Scalar(4.2236983360171765)*x.q[2]*t52;
   // Link 5, outward
   const Scalar t55 = c5*s5;
   const Scalar t56 = (s5*s5);
@@ -1893,38 +1846,38 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t61 = c5*t56 - t60;
   const Scalar t62 = t58 - s5*t57;
   // Link 4, inward
-  const Scalar t63 = Scalar(50.15648662291772) + c5*t57 + t60;
+  const Scalar t63 = t60 + (Scalar(50.15648662291772) + c5*t57);
   const Scalar t64 = c4 - Scalar(9.499338099020386)*s4*t59;
   // Link 3, inward
   const Scalar t65 = Scalar(0.10527049248864238)*s4 + c4*t59;
   const Scalar t66 = Scalar(977.6724774244209)*s4*t55 + c4*t63;
   // Link 2, inward
-  const Scalar t67 = Scalar(2.0583534689093277)*t65*x.q[2] + c4*t55
-      - Scalar(0.0010228374257137715)*s4*t63;
+  const Scalar t67 = Scalar(2.0583534689093277)*x.q[2]*t65
+      + (c4*t55 - Scalar(0.0010228374257137715)*s4*t63);
   // Link 4, inward
   const Scalar t68 = s4*s5;
   // Link 2, inward
-  const Scalar t69 = c2*t68 + c5*s2;
-  const Scalar t70 = Scalar(0.0004969202040190641)*c5*s4 + c4*t41;
+  const Scalar t69 = c5*s2 + c2*t68;
+  const Scalar t70 = c4*t41 + s4*(Scalar(0.0004969202040190641)*c5);
   const Scalar t71 = t29 - Scalar(81.49519703882626)*t30;
   const Scalar t72 = t31 - Scalar(0.16184267250350476)*t33;
   const Scalar t73 = t49 - Scalar(32.62426383981154)*t50;
   const Scalar t74 = t51 - Scalar(0.16184267250350476)*t54;
   const Scalar t75 = t62 - Scalar(32.62426383981154)*t64;
-  const Scalar t76 = Scalar(3.1547091360101756)*t67 + t61;
+  const Scalar t76 = t61 + Scalar(3.1547091360101756)*t67;
   const Scalar t77 = c4*t27 - s4*t28;
-  const Scalar t78 = t30*x.q[2] + t8;
+  const Scalar t78 = t8 + x.q[2]*t30;
   C[0] = Scalar(0.00536544)*c2*t71 - Scalar(0.033152196)*s2*t72;
   C[1] = Scalar(0.000106974)*c2*t73 - Scalar(0.033152196)*s2*t74;
   C[2] = Scalar(0);
   C[3] = Scalar(0.000106974)*c2*t75 + Scalar(0.033152196)*s2*t76;
-  C[4] = Scalar(0.000106974)*t2 + Scalar(0.033152196)*t69 + Scalar(0.215274)*s2*t70;
+  C[4] = Scalar(0.215274)*s2*t70 + (Scalar(0.000106974)*t2 + Scalar(0.033152196)*t69);
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*t78 - Scalar(0.00536544)*t77 - Scalar(4.2886030025)*t7;
-  C[7] = Scalar(0.000106974)*t53 + Scalar(0.022662)*t50*x.q[2];
+  C[6] = Scalar(2.839335)*t78 - Scalar(4.2886030025)*t7 - Scalar(0.00536544)*t77;
+  C[7] = Scalar(0.000106974)*t53 + Scalar(0.022662)*x.q[2]*t50;
   C[8] = Scalar(0);
-  C[9] = Scalar(0.022662)*t64*x.q[2] - Scalar(0.000106974)*t66;
-  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*t68*x.q[2];
+  C[9] = Scalar(0.022662)*x.q[2]*t64 - Scalar(0.000106974)*t66;
+  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*x.q[2]*t68;
   C[11] = Scalar(0);
   C[12] = Scalar(0.215274)*t31;
   C[13] = Scalar(0.215274)*t51;
@@ -1953,7 +1906,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 184 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt.
+// 183 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -1968,7 +1921,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 383 mul, 201 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 382 mul, 201 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -1979,233 +1932,236 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar s5 = x.s[4];
   // Link 2, outward
   const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = c2*qd[0];
+  const Scalar t1 = qd[0]*c2;
   // Link 4, outward
-  const Scalar t2 = c4*qd[1] + s4*t0;
+  const Scalar t2 = qd[1]*c4 + s4*t0;
   const Scalar t3 = c4*t0 - qd[1]*s4;
   const Scalar t4 = qd[3] + t1;
   // Link 5, outward
-  const Scalar t5 = c5*t2 + s5*t4;
+  const Scalar t5 = s5*t4 + c5*t2;
   const Scalar t6 = c5*t4 - s5*t2;
   const Scalar t7 = qd[4] - t3;
   const Scalar t8 = (t7*t7);
-  const Scalar t9 = (t5*t5) + t8;
+  const Scalar t9 = t8 + (t5*t5);
   // Link 6, outward
   const Scalar t10 = qd[5] + t6;
   // Link 3, outward
-  const Scalar t11 = s2*x.q[2];
+  const Scalar t11 = Scalar(6.4935064935064934)*x.q[2]*s2;
   // Link 4, outward
   const Scalar t12 = s2*s4;
   const Scalar t13 = c4*s2;
-  const Scalar t14 = Scalar(6.4935064935064934)*c4*t11 + c2*s4;
+  const Scalar t14 = c2*s4 + c4*t11;
   // Link 5, outward
   const Scalar t15 = c2*s5 + c5*t12;
   const Scalar t16 = c2*c5 - s5*t12;
-  const Scalar t17 = c2*c4 - Scalar(6.4935064935064934)*s4*t11;
+  const Scalar t17 = c2*c4 - s4*t11;
   const Scalar t18 = t15 - Scalar(0.3160797702977073)*t17;
   const Scalar t19 = c5*t14 - s2*s5;
-  const Scalar t20 = Scalar(0.0010160370025225005)*t16 + Scalar(0.314878922456657)*t19 + t13;
+  const Scalar t20 = t13 + Scalar(0.0010160370025225005)*t16 + Scalar(0.314878922456657)*t19;
   // Link 5, inward
-  const Scalar t21 = Scalar(2.8044197655505076)*t16 + t13;
+  const Scalar t21 = t13 + Scalar(2.8044197655505076)*t16;
   // Link 4, inward
   const Scalar t22 = c2 - Scalar(9.499338099020386)*c5*t13;
-  const Scalar t23 = Scalar(0.06261609632281842)*t12 + c5*t18 - Scalar(0.0010199118437833482)*s5*t21
-      - Scalar(0.0332738730849366)*s2;
-  const Scalar t24 = Scalar(19.622908018727262)*t20 + c2;
-  const Scalar t25 = Scalar(0.016288333251009042)*c5*t21 + Scalar(0.8169655688138608)*t13
-      + Scalar(15.970334446345584)*s5*t18 + c2 - Scalar(0.5313948814916942)*t14;
+  const Scalar t23 = c5*t18
+      + (Scalar(0.06261609632281842)*t12 - Scalar(0.0332738730849366)*s2 - Scalar(0.0010199118437833482)*s5*t21);
+  const Scalar t24 = c2 + Scalar(19.622908018727262)*t20;
+  const Scalar t25 = Scalar(15.970334446345584)*s5*t18
+      + (c2 + Scalar(0.8169655688138608)*t13 - Scalar(0.5313948814916942)*t14 + Scalar(0.016288333251009042)*c5*t21);
   // Link 3, inward
   const Scalar t26 = c2 - Scalar(0.0227443344908569)*s4*t22 - Scalar(0.21605612316586043)*c4*t15;
   const Scalar t27 = s2 - Scalar(0.0227443344908569)*t12 - Scalar(0.21605612316586043)*s5*t13;
-  const Scalar t28 = Scalar(125.2905745300503)*s2 + c4*t22 - Scalar(285.49995587326805)*t11
-      - Scalar(9.499338099020386)*s4*t15;
-  const Scalar t29 = Scalar(0.2398712749617451)*c4*t23 + c2 - Scalar(0.012270661785424925)*s4*t24;
+  const Scalar t28 = c4*t22
+      + (Scalar(125.2905745300503)*s2 - Scalar(43.96699320448327)*t11 - Scalar(9.499338099020386)*s4*t15);
+  const Scalar t29 = c2 + Scalar(0.2398712749617451)*c4*t23 - Scalar(0.012270661785424925)*s4*t24;
   // Link 2, inward
-  const Scalar t30 = Scalar(19.54835681696189)*s4*t23 + Scalar(800.4195373538796)*s2 + c4*t24
-      - Scalar(4.2236983360171765)*t28*x.q[2] - Scalar(529.1895911612095)*t11;
+  const Scalar t30 = Scalar(800.4195373538796)*s2 - Scalar(81.49519703882626)*t11
+      - Scalar(4.2236983360171765)*x.q[2]*t28 + Scalar(19.54835681696189)*s4*t23 + c4*t24;
   // Link 1, inward
-  const Scalar t31 = Scalar(1.0945871333333332)*t25 + c2;
-  const Scalar t32 = Scalar(0.03910259033806275)*t31 + t26;
-  const Scalar t33 = Scalar(0.03496710038390923)*t30 + t27;
+  const Scalar t31 = c2 + Scalar(1.0945871333333332)*t25;
+  const Scalar t32 = t26 + Scalar(0.03910259033806275)*t31;
+  const Scalar t33 = t27 + Scalar(0.03496710038390923)*t30;
   const Scalar t34 = c2*t32 + s2*t33;
-  const Scalar t35 = Scalar(0.31949443610961964)*t34 + Scalar(1);
+  const Scalar t35 = Scalar(1) + Scalar(0.31949443610961964)*t34;
   // Link 4, outward
-  const Scalar t36 = s4*x.q[2];
+  const Scalar t36 = x.q[2]*s4;
   // Link 5, outward
   const Scalar t37 = c4*c5;
   const Scalar t38 = c4*s5;
-  const Scalar t39 = Scalar(0.4872187797876195)*t37 + c4*x.q[2];
-  const Scalar t40 = Scalar(0.0004969202040190641)*t38 + Scalar(0.4890768769103561)*s4 + c5*t36;
+  const Scalar t39 = x.q[2]*c4 + Scalar(0.4872187797876195)*t37;
+  const Scalar t40 = c5*t36 + (Scalar(0.4890768769103561)*s4 + Scalar(0.0004969202040190641)*t38);
   // Link 5, inward
-  const Scalar t41 = Scalar(2.8044197655505076)*t38 + s4;
+  const Scalar t41 = s4 + Scalar(2.8044197655505076)*t38;
   // Link 4, inward
-  const Scalar t42 = Scalar(0.016288333251009042)*s5*t41 + Scalar(32.77856911284724)*c5*t39 + c4;
+  const Scalar t42 = Scalar(32.77856911284724)*c5*t39 + (c4 + Scalar(0.016288333251009042)*s5*t41);
   // Link 3, inward
-  const Scalar t43 = Scalar(13.189400484963349) - (s4*s4)*c5 - Scalar(30.054720960264593)*x.q[2]
-      - c4*t37;
+  const Scalar t43 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c4*t37
+      - c5*(s4*s4);
   const Scalar t44 = qd[1]*t1;
   const Scalar t45 = qd[1]*t0;
   // Link 3, outward
-  const Scalar t46 = Scalar(2)*qd[2]*t0 + Scalar(2)*t44*x.q[2] - Scalar(0.154)*(qd[0]*qd[0]);
+  const Scalar t46 = Scalar(2)*qd[2]*t0 - Scalar(0.154)*(qd[0]*qd[0]) + Scalar(2)*x.q[2]*t44;
   // Link 4, outward
-  const Scalar t47 = qd[3]*t3 + s4*t44;
+  const Scalar t47 = s4*t44 + qd[3]*t3;
   const Scalar t48 = c4*t44 - qd[3]*t2;
   // Link 5, outward
-  const Scalar t49 = c5*t47 + qd[4]*t6 - s5*t45;
-  const Scalar t50 = c5*t45 + qd[4]*t5 + s5*t47;
+  const Scalar t49 = qd[4]*t6 + (c5*t47 - s5*t45);
+  const Scalar t50 = s5*t47 + (c5*t45 + qd[4]*t5);
   const Scalar t51 = t5*t6;
   const Scalar t52 = t48 + t51;
   // Link 5, inward
-  const Scalar t53 = t5*t7;
-  const Scalar t54 = t52 - Scalar(2.8044197655505076)*t50 - Scalar(3.7392263540673434)*t53;
+  const Scalar t53 = t7*t5;
+  const Scalar t54 = t52 - Scalar(3.7392263540673434)*t53 - Scalar(2.8044197655505076)*t50;
   // Link 4, inward
   const Scalar t55 = c5*t52 + s5*t9;
   const Scalar t56 = t2*t3;
   const Scalar t57 = t45 + t56;
-  const Scalar t58 = Scalar(9.499338099020386)*t55 + t57;
+  const Scalar t58 = t57 + Scalar(9.499338099020386)*t55;
   const Scalar t59 = (t4*t4);
-  const Scalar t60 = t6*t7;
-  const Scalar t61 = t49 + t60;
-  const Scalar t62 = (t2*t2) + Scalar(9.499338099020386)*t61 + t59;
+  const Scalar t60 = t7*t6;
+  const Scalar t61 = t60 + t49;
+  const Scalar t62 = t59 + (t2*t2) + Scalar(9.499338099020386)*t61;
   // Link 3, outward
-  const Scalar t63 = t0*x.q[2];
-  const Scalar t64 = Scalar(9.81)*s2 + t1*t63 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t63 = x.q[2]*t0;
+  const Scalar t64 = Scalar(9.81)*s2 - qd[2]*(Scalar(2)*qd[1]) + t1*t63;
   const Scalar t65 = (qd[1]*qd[1]);
-  const Scalar t66 = Scalar(9.81)*c2 - t0*t63 - t65*x.q[2];
+  const Scalar t66 = Scalar(9.81)*c2 - x.q[2]*t65 - t0*t63;
   // Link 4, outward
   const Scalar t67 = c4*t46 + s4*t64;
   // Link 5, outward
   const Scalar t68 = c4*t64 - s4*t46;
-  const Scalar t69 = c5*t67 + s5*t66;
+  const Scalar t69 = s5*t66 + c5*t67;
   // Link 5, inward
-  const Scalar t70 = (t6*t6) + Scalar(2.8044197655505076)*t10*t7 + Scalar(2012.3955353637332)*t68
-      - Scalar(980.4768971899714)*t49 - Scalar(984.2161235440387)*t60 - t8;
-  const Scalar t71 = Scalar(2012.3955353637332)*t69 + Scalar(980.4768971899714)*t51
-      + Scalar(984.2161235440387)*t48 + t53 - Scalar(2.8044197655505076)*t10*t5 - t50;
+  const Scalar t70 = (t6*t6) - t8 + Scalar(2.8044197655505076)*t7*t10
+      + (Scalar(2012.3955353637332)*t68 - Scalar(984.2161235440387)*t60)
+      - Scalar(980.4768971899714)*t49;
+  const Scalar t71 = Scalar(984.2161235440387)*t48 + t53
+      + (Scalar(980.4768971899714)*t51 - Scalar(2.8044197655505076)*t5*t10)
+      + (Scalar(2012.3955353637332)*t69 - t50);
   // Link 4, inward
   const Scalar t72 = (t3*t3) - t59;
-  const Scalar t73 = t3*t4;
-  const Scalar t74 = t47 + t73;
-  const Scalar t75 = c5*t70 + s5*t54 - Scalar(211.84586908968535)*t66
-      - Scalar(50.15648662291772)*t72 - Scalar(61.393635836745375)*t74;
+  const Scalar t73 = t4*t3;
+  const Scalar t74 = t73 + t47;
+  const Scalar t75 = s5*t54
+      + (c5*t70 - (Scalar(211.84586908968535)*t66 + Scalar(50.15648662291772)*t72 + Scalar(61.393635836745375)*t74));
   const Scalar t76 = Scalar(50.15648662291772)*t57 - t71;
-  const Scalar t77 = t2*t4 + t48;
-  const Scalar t78 = Scalar(50.15648662291772)*t77 + c5*t54 - Scalar(211.84586908968535)*t67
-      - Scalar(61.393635836745375)*t57 - s5*t70;
+  const Scalar t77 = t4*t2 + t48;
+  const Scalar t78 = Scalar(50.15648662291772)*t77
+      - (Scalar(61.393635836745375)*t57 + Scalar(211.84586908968535)*t67) + c5*t54 - s5*t70;
   // Link 3, inward
   const Scalar t79 = t0*t1;
-  const Scalar t80 = Scalar(125.2905745300503)*t79 + c4*t62 - Scalar(285.49995587326805)*t64
+  const Scalar t80 = Scalar(125.2905745300503)*t79 - Scalar(285.49995587326805)*t64 + c4*t62
       - s4*t58;
   const Scalar t81 = c5*t9 - s5*t52;
-  const Scalar t82 = (t0*t0) + t65;
-  const Scalar t83 = Scalar(9.499338099020386)*t81 - Scalar(125.2905745300503)*t82
-      - Scalar(285.49995587326805)*t66 - t74;
+  const Scalar t82 = t65 + (t0*t0);
+  const Scalar t83 = Scalar(9.499338099020386)*t81
+      - (Scalar(125.2905745300503)*t82 + Scalar(285.49995587326805)*t66 + t74);
   const Scalar t84 = c4*t58 + s4*t62;
-  const Scalar t85 = Scalar(0.007981446359799037)*t84 + Scalar(2.278702583527481)*t46
-      - Scalar(2)*t44;
+  const Scalar t85 = Scalar(2.278702583527481)*t46 - Scalar(2)*t44
+      + Scalar(0.007981446359799037)*t84;
   // Link 2, inward
   const Scalar t86 = c2*t80 - s2*t83;
   const Scalar t87 = Scalar(1.6)*t45 - Scalar(0.0106974)*t78;
-  const Scalar t88 = Scalar(3.767572336480197e-05)*c4*t76 + Scalar(3.767572336480197e-05)*s4*t75
-      + t46 - Scalar(3.026485428806393)*t44 - t85*x.q[2];
+  const Scalar t88 = Scalar(3.767572336480197e-05)*s4*t75
+      + (t46 - Scalar(3.026485428806393)*t44 + Scalar(3.767572336480197e-05)*c4*t76) - x.q[2]*t85;
   // LDL^T factorisation of M
   const Scalar t89 = Scalar(1)/t35;
-  const Scalar t90 = t26*x.q[2] - Scalar(0.4388462132921175)*t29;
-  const Scalar t91 = t89*t90;
+  const Scalar t90 = x.q[2]*t26 - Scalar(0.4388462132921175)*t29;
+  const Scalar t91 = t90*t89;
   const Scalar t92 = t27*t89;
   const Scalar t93 = t25*t89;
   const Scalar t94 = t20*t89;
   const Scalar t95 = t16*t89;
   const Scalar t96 = t35*t91;
-  const Scalar t97 = t43*x.q[2] - s4*t40;
-  const Scalar t98 = Scalar(0.3648623777777778)*c4*t42 + Scalar(239.14461125)
-      - Scalar(11.959666666666667)*t97 - Scalar(114.84050009051327)*t91*t96
-      - Scalar(157.74083333333334)*x.q[2];
+  const Scalar t97 = x.q[2]*t43 - s4*t40;
+  const Scalar t98 = Scalar(239.14461125) - Scalar(157.74083333333334)*x.q[2]
+      + Scalar(0.3648623777777778)*c4*t42 - Scalar(11.959666666666667)*t97
+      - Scalar(114.84050009051327)*t91*t96;
   const Scalar t99 = Scalar(1)/t98;
-  const Scalar t100 = c4 - Scalar(9.499338099020386)*s4*s5 - Scalar(91.21564741105105)*t92*t96;
+  const Scalar t100 = c4 - s5*(Scalar(9.499338099020386)*s4) - Scalar(91.21564741105105)*t92*t96;
   const Scalar t101 = t100*t99;
-  const Scalar t102 = Scalar(50.15648662291772)*s4 + c5*t41 - Scalar(127.36964326220973)*t93*t96
-      - Scalar(2012.3955353637332)*s5*t39 - Scalar(211.84586908968535)*t36;
+  const Scalar t102 = c5*t41
+      + (Scalar(50.15648662291772)*s4 - Scalar(211.84586908968535)*t36 - Scalar(2012.3955353637332)*s5*t39)
+      - Scalar(127.36964326220973)*t93*t96;
   const Scalar t103 = t102*t99;
   const Scalar t104 = t40 - Scalar(1.0146580584592733)*t94*t96;
   const Scalar t105 = t104*t99;
   const Scalar t106 = t38 - Scalar(2.0746391955170105)*t95*t96;
   const Scalar t107 = t106*t99;
   const Scalar t108 = t35*t92;
-  const Scalar t109 = t101*t98;
-  const Scalar t110 = Scalar(1) - Scalar(0.004409808037094281)*t101*t109
-      - Scalar(0.31949443610961964)*t108*t92;
+  const Scalar t109 = t98*t101;
+  const Scalar t110 = Scalar(1) - Scalar(0.31949443610961964)*t92*t108
+      - Scalar(0.004409808037094281)*t101*t109;
   const Scalar t111 = Scalar(1)/t110;
-  const Scalar t112 = Scalar(0.00988461589240819)*t103*t109 + t108*t93;
-  const Scalar t113 = t111*t112;
-  const Scalar t114 = Scalar(1.0146580584592733)*t108*t94 + Scalar(1.259)*t105*t109 + s5;
-  const Scalar t115 = t111*t114;
-  const Scalar t116 = Scalar(0.6068525084846143)*t107*t109 + t108*t95;
-  const Scalar t117 = t111*t116;
-  const Scalar t118 = t35*t93;
-  const Scalar t119 = t103*t98;
-  const Scalar t120 = t110*t113;
-  const Scalar t121 = Scalar(0.04567932371700331)*(c5*c5) + Scalar(1)
-      + Scalar(15.970334446345584)*(s5*s5) - Scalar(0.004369004235747378)*t113*t120
-      - Scalar(0.013674742787221366)*t118*t93 - Scalar(9.680156451074672e-05)*t103*t119;
+  const Scalar t112 = t93*t108 + Scalar(0.00988461589240819)*t103*t109;
+  const Scalar t113 = t112*t111;
+  const Scalar t114 = s5 + Scalar(1.0146580584592733)*t94*t108 + Scalar(1.259)*t105*t109;
+  const Scalar t115 = t114*t111;
+  const Scalar t116 = t95*t108 + Scalar(0.6068525084846143)*t107*t109;
+  const Scalar t117 = t116*t111;
+  const Scalar t118 = Scalar(0.013674742787221366)*t35*t93;
+  const Scalar t119 = t98*t103;
+  const Scalar t120 = Scalar(0.004369004235747378)*t110*t113;
+  const Scalar t121 = Scalar(15.970334446345584)*(s5*s5)
+      + (Scalar(1) + Scalar(0.04567932371700331)*(c5*c5)) - t93*t118
+      - Scalar(9.680156451074672e-05)*t103*t119 - t113*t120;
   const Scalar t122 = Scalar(1)/t121;
-  const Scalar t123 = c5 - Scalar(11.959666666666667)*t105*t119
-      - Scalar(13.458902336500817)*t118*t94 - Scalar(4.23792466516676)*t115*t120;
-  const Scalar t124 = t122*t123;
-  const Scalar t125 = c5 - Scalar(0.004369004235747378)*t117*t120 - Scalar(0.005943)*t107*t119
-      - Scalar(0.013674742787221366)*t118*t95;
-  const Scalar t126 = t122*t125;
+  const Scalar t123 = c5 - Scalar(984.2161235440387)*t94*t118 - Scalar(11.959666666666667)*t105*t119
+      - Scalar(969.9978385216202)*t115*t120;
+  const Scalar t124 = t123*t122;
+  const Scalar t125 = c5 - t95*t118 - Scalar(0.005943)*t107*t119 - t117*t120;
+  const Scalar t126 = t125*t122;
   const Scalar t127 = t35*t94;
-  const Scalar t128 = t105*t98;
+  const Scalar t128 = t98*t105;
   const Scalar t129 = t110*t115;
   const Scalar t130 = t121*t124;
-  const Scalar t131 = Scalar(1) - Scalar(0.06803151925262889)*t115*t129
-      - Scalar(0.2192230864497095)*t127*t94 - Scalar(1.65495492924428e-05)*t124*t130
-      - Scalar(24.45355164247272)*t105*t128;
+  const Scalar t131 = Scalar(1) - Scalar(0.2192230864497095)*t94*t127
+      - Scalar(24.45355164247272)*t105*t128 - Scalar(0.06803151925262889)*t115*t129
+      - Scalar(1.65495492924428e-05)*t124*t130;
   const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = Scalar(0.07430026424131035)*t126*t130 + Scalar(0.314878922456657)*t117*t129
-      + Scalar(54.55477732912155)*t107*t128 + t127*t95;
-  const Scalar t134 = t132*t133;
-  const Scalar t135 = Scalar(1) - Scalar(0.00013693835917344229)*(t134*t134)*t131
-      - Scalar(0.00019957315880566315)*(t117*t117)*t110
-      - Scalar(0.0006246530025242409)*(t95*t95)*t35 - Scalar(0.016666666666666666)*(t107*t107)*t98
-      - Scalar(0.04567932371700331)*(t126*t126)*t121;
+  const Scalar t133 = t95*t127 + Scalar(54.55477732912155)*t107*t128
+      + Scalar(0.314878922456657)*t117*t129 + Scalar(0.07430026424131035)*t126*t130;
+  const Scalar t134 = t133*t132;
+  const Scalar t135 = Scalar(1) - Scalar(0.0006246530025242409)*t35*(t95*t95)
+      - Scalar(0.016666666666666666)*t98*(t107*t107)
+      - Scalar(0.00019957315880566315)*t110*(t117*t117)
+      - Scalar(0.04567932371700331)*t121*(t126*t126)
+      - Scalar(0.00013693835917344229)*t131*(t134*t134);
   const Scalar t136 = Scalar(1)/t135;
   // Solve L D L^T qdd = tau - h
-  const Scalar t137 = Scalar(0.3489948)*t86 + Scalar(283.9335)*s2*t88 + c2*t87;
-  const Scalar t138 = Scalar(0.01)*t137 + tau[0];
-  const Scalar t139 = Scalar(211.84586908968535)*t80*x.q[2] + Scalar(26542.2906500645)*t64 + s4*t76
-      - Scalar(40090.14342270084)*t79 - c4*t75;
-  const Scalar t140 = Scalar(2.0746391955170105)*t138*t91 + tau[1] - Scalar(0.000106974)*t139;
-  const Scalar t141 = Scalar(0.010923345152723057)*t83 + Scalar(0.4820115238162147)*tau[2]
-      + t138*t92 - Scalar(0.6068525084846143)*t101*t140;
-  const Scalar t142 = Scalar(0.005943)*t103*t140 + tau[3] - Scalar(0.000106974)*t78
-      - Scalar(0.004369004235747378)*t113*t141 - Scalar(0.013674742787221366)*t138*t93;
-  const Scalar t143 = Scalar(0.000106974)*t71 + Scalar(0.016288333251009042)*t124*t142
-      + Scalar(0.0690287292389071)*t115*t141 + Scalar(0.2192230864497095)*t138*t94 + tau[4]
-      - Scalar(11.959666666666667)*t105*t140;
-  const Scalar t144 = t134*t143 + t138*t95;
-  const Scalar t145 = Scalar(0.0003)*t50 + Scalar(0.016666666666666666)*t107*t140 + tau[5]
-      - Scalar(0.00019957315880566315)*t117*t141 - Scalar(0.0006246530025242409)*t144
-      - Scalar(0.04567932371700331)*t126*t142;
-  const Scalar t146 = t136*t145;
-  const Scalar t147 = t132*t143 - Scalar(0.2192230864497095)*t134*t146;
-  const Scalar t148 = Scalar(0.0010160370025225005)*t124*t147 + t122*t142 - t126*t146;
-  const Scalar t149 = Scalar(0.9855536963048114)*t115*t147 + t111*t141 - t113*t148 - t117*t146;
-  const Scalar t150 = Scalar(0.016288333251009042)*t103*t148 + t107*t146 + t140*t99
-      - Scalar(0.007266688322844898)*t101*t149 - Scalar(2.04466832764063)*t105*t147;
-  const Scalar t151 = t138*t89 + t147*t94 - t146*t95 - t148*t93;
-  qdd[0] = Scalar(0.6652438626855438)*t149*t92 + Scalar(115.25773308427836)*t150*t91
-      + Scalar(2.082176675080803)*t151;
+  const Scalar t137 = Scalar(283.9335)*s2*t88 + (c2*t87 + Scalar(0.3489948)*t86);
+  const Scalar t138 = Scalar(2.0746391955170105)*tau[0] + Scalar(0.020746391955170106)*t137;
+  const Scalar t139 = Scalar(211.84586908968535)*x.q[2]*t80
+      + (Scalar(26542.2906500645)*t64 - Scalar(40090.14342270084)*t79 + s4*t76 - c4*t75);
+  const Scalar t140 = tau[1] - Scalar(0.000106974)*t139 + t138*t91;
+  const Scalar t141 = tau[2] + Scalar(0.022662)*t83 + t138*t92 - Scalar(1.259)*t140*t101;
+  const Scalar t142 = tau[3] - Scalar(0.000106974)*t78 - Scalar(0.006591383608663361)*t138*t93
+      + Scalar(0.005943)*t140*t103 - Scalar(0.0021059103892320905)*t141*t113;
+  const Scalar t143 = tau[4] + Scalar(0.000106974)*t71 + Scalar(0.10566805395531825)*t138*t94
+      - Scalar(11.959666666666667)*t140*t105 + Scalar(0.0332726429675425)*t141*t115
+      + Scalar(0.016288333251009042)*t142*t124;
+  const Scalar t144 = tau[5] + Scalar(0.0003)*t50 - Scalar(0.0003010899456030832)*t138*t95
+      + Scalar(0.016666666666666666)*t140*t107 - Scalar(9.61965623887331e-05)*t141*t117
+      - Scalar(0.04567932371700331)*t142*t126 - Scalar(0.0006246530025242409)*t143*t134;
+  const Scalar t145 = t144*t136;
+  const Scalar t146 = Scalar(2.04466832764063)*t143*t132 - Scalar(0.44823850155134476)*t134*t145;
+  const Scalar t147 = t142*t122 - t126*t145 + Scalar(0.0004969202040190641)*t124*t146;
+  const Scalar t148 = t117*t145 + t113*t147;
+  const Scalar t149 = t141*t111 + t115*t146 - Scalar(2.0746391955170105)*t148;
+  const Scalar t150 = t140*t99 + t107*t145 - t105*t146 + Scalar(0.016288333251009042)*t103*t147
+      - Scalar(0.0035026275115919627)*t101*t149;
+  const Scalar t151 = t95*t145 + t93*t147;
+  qdd[0] = Scalar(1.0036331520102773)*t138*t89 + Scalar(1.0183444654241085)*t94*t146
+      - Scalar(2.082176675080803)*t151 + Scalar(0.3206552079624437)*t92*t149
+      + Scalar(115.25773308427836)*t91*t150;
   qdd[1] = Scalar(55.55555555555556)*t150;
-  qdd[2] = Scalar(0.3206552079624437)*t149;
-  qdd[3] = Scalar(152.26441239001105)*t148;
-  qdd[4] = Scalar(9.497980841349303)*t147;
-  qdd[5] = Scalar(3333.3333333333335)*t146;
+  qdd[2] = Scalar(0.1545595054095827)*t149;
+  qdd[3] = Scalar(152.26441239001105)*t147;
+  qdd[4] = Scalar(4.645242806841513)*t146;
+  qdd[5] = Scalar(3333.3333333333335)*t145;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 383 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt.
+// 382 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -1,6 +1,7 @@
 #include "symdyn/cpp_printer.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -119,6 +120,114 @@ std::string CppPrinter::print(const ex& e) const {
     return name + "(" + args + ")";
   }
   throw std::logic_error("unsupported expression in generated code");
+}
+
+// Combines operands pairwise, the two shallowest first (ties by text, for determinism).
+CppPrinter::Node CppPrinter::huffman(std::vector<Node> nodes,
+                                     const std::function<Node(const Node&, const Node&)>& combine) {
+  auto less = [](const Node& a, const Node& b) {
+    return a.depth != b.depth ? a.depth < b.depth : a.text < b.text;
+  };
+  while (nodes.size() > 1) {
+    std::sort(nodes.begin(), nodes.end(), less);
+    Node c = combine(nodes[0], nodes[1]);
+    nodes.erase(nodes.begin(), nodes.begin() + 2);
+    nodes.push_back(std::move(c));
+  }
+  return nodes.front();
+}
+
+std::string CppPrinter::signed_text(const Node& n) const {
+  if (!n.negative) return n.text;
+  return n.op == '+' ? "-(" + n.text + ")" : "-" + n.text;
+}
+
+CppPrinter::Node CppPrinter::schedule(const ex& e) const {
+  if (is_a<GiNaC::symbol>(e)) {
+    const std::string name = ex_to<GiNaC::symbol>(e).get_name();
+    auto d = depth_.find(name);
+    return {print(e), d == depth_.end() ? 0 : d->second, false, 0};
+  }
+  if (is_a<GiNaC::numeric>(e)) {
+    const auto& n = ex_to<GiNaC::numeric>(e);
+    return {number(n.is_negative() ? -n : n), 0, n.is_negative(), 0};
+  }
+  if (is_a<GiNaC::constant>(e)) return {print(e), 0, false, 0};
+  auto operand = [](const Node& n, bool right, char op) {
+    const bool wrap = n.op == '+' ? op != '+' || right : right && n.op != 0 && op != '+';
+    return wrap ? "(" + n.text + ")" : n.text;
+  };
+  if (is_a<GiNaC::add>(e)) {
+    std::vector<Node> terms;
+    for (size_t i = 0; i < e.nops(); ++i) terms.push_back(schedule(e.op(i)));
+    return huffman(terms, [&](const Node& a, const Node& b) {
+      Node c;
+      c.op = '+';
+      c.depth = std::max(a.depth, b.depth) + 1;
+      if (a.negative == b.negative) {
+        c.text = operand(a, false, '+') + " + " + operand(b, true, '+');
+        c.negative = a.negative;
+      } else {
+        const Node& pos = a.negative ? b : a;
+        const Node& neg = a.negative ? a : b;
+        c.text = operand(pos, false, '+') + " - " + operand(neg, true, '+');
+      }
+      return c;
+    });
+  }
+  auto product = [&](const std::vector<Node>& factors) {
+    return huffman(factors, [&](const Node& a, const Node& b) {
+      return Node{operand(a, false, '*') + "*" + operand(b, true, '*'),
+                  std::max(a.depth, b.depth) + 1, a.negative != b.negative, '*'};
+    });
+  };
+  if (is_a<GiNaC::mul>(e)) {
+    GiNaC::numeric k = 1;
+    std::vector<Node> num, den;
+    for (size_t i = 0; i < e.nops(); ++i) {
+      const ex f = e.op(i);
+      if (is_a<GiNaC::numeric>(f)) {
+        k *= ex_to<GiNaC::numeric>(f);
+      } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+                 ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
+        den.push_back(schedule(GiNaC::pow(f.op(0), -f.op(1))));
+      } else {
+        num.push_back(schedule(f));
+      }
+    }
+    const bool negative = k.is_negative();
+    if (negative) k = -k;
+    if (k != 1 || num.empty()) num.push_back({number(k), 0, false, 0});
+    Node r = product(num);
+    if (!den.empty()) {
+      const Node d = product(den);
+      r = {operand(r, false, '/') + "/" + operand(d, true, '/'), std::max(r.depth, d.depth) + 4,
+           r.negative != d.negative, '/'};
+    }
+    r.negative = r.negative != negative;
+    return r;
+  }
+  if (is_a<GiNaC::power>(e)) {
+    const ex b = e.op(0), x = e.op(1);
+    if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_pos_integer()) {
+      const Node f = schedule(b);
+      const int k = ex_to<GiNaC::numeric>(x).to_int();
+      std::string p;
+      for (int i = 0; i < k; ++i) p += (i ? "*" : "") + operand(f, i > 0, '*');
+      return {k > 1 ? "(" + p + ")" : p, f.depth + k - 1, f.negative && k % 2 == 1, 0};
+    }
+  }
+  // sqrt, reciprocal powers and functions: arguments scheduled, the call as print() has it.
+  const std::string s = print(e);
+  int d = 0;
+  for (size_t i = 0; i < e.nops(); ++i) d = std::max(d, schedule(e.op(i)).depth);
+  return {s, d + 8, false, 0};
+}
+
+std::string CppPrinter::print_scheduled(const ex& e, int& depth) const {
+  const Node n = schedule(e);
+  depth = n.depth;
+  return signed_text(n);
 }
 
 }  // namespace symdyn

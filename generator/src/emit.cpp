@@ -134,7 +134,7 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
   for (const auto& [k, v] : f.names) names[k] = v;
   if (variant == Variant::FromState)
     for (int i = 0; i < g.dof; ++i) names["q" + std::to_string(i + 1)] = fmt::format("x.q[{}]", i);
-  const CppPrinter pr(names);
+  CppPrinter pr(names);
   std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
   joints.insert(f.sin_joints.begin(), f.sin_joints.end());
   auto has = [](const std::vector<int>& v, int j) { return std::count(v.begin(), v.end(), j) > 0; };
@@ -200,12 +200,28 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     } else if (!f.sum_cos.empty() || !f.sum_sin.empty()) {
       throw std::logic_error("emit: angle sums in a function without a State overload");
     }
+    // Sums and products as balanced trees (CppPrinter::print_scheduled). The sines and cosines
+    // count as ready after kTrigDepth operations, about the chain of detail::sin_cos.
+    constexpr int kTrigDepth = 12;
+    for (int j = 0; j < g.dof; ++j) {
+      pr.set_depth("c" + std::to_string(j + 1), kTrigDepth);
+      pr.set_depth("s" + std::to_string(j + 1), kTrigDepth);
+      if (g.sums.top[j] != j) {
+        pr.set_depth("c" + g.sums.label[j], kTrigDepth);
+        pr.set_depth("s" + g.sums.label[j], kTrigDepth);
+      }
+    }
     for (const auto& a : f.program.body) {
       if (!a.comment.empty()) body.push_back("// " + a.comment);
-      body.push_back("const Scalar " + a.lhs.get_name() + " = " + pr.print(a.rhs) + ";");
+      int depth = 0;
+      const std::string rhs = pr.print_scheduled(a.rhs, depth);
+      body.push_back("const Scalar " + a.lhs.get_name() + " = " + rhs + ";");
+      pr.set_depth(a.lhs.get_name(), depth);
     }
-    for (size_t k = 0; k < f.program.outputs.size(); ++k)
-      body.push_back(f.outputs[k] + " = " + pr.print(f.program.outputs[k]) + ";");
+    for (size_t k = 0; k < f.program.outputs.size(); ++k) {
+      int depth = 0;
+      body.push_back(f.outputs[k] + " = " + pr.print_scheduled(f.program.outputs[k], depth) + ";");
+    }
     all = f.prologue;
     all.insert(all.end(), body.begin(), body.end());
     all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());

@@ -82,6 +82,8 @@ struct Atom {
   Kind kind = Kind::Input;
   ex symbol;          // inputs: the original symbol
   Poly poly;          // Sum
+  // Sum: the value is scale * (its key in sums_, a normalized sum).
+  numeric scale = 1;
   int base = -1;      // Recip: 1 / atom base
   std::string section;
 };
@@ -126,7 +128,7 @@ class Optimizer {
     Poly q;
     for (const auto& [m, k] : p) q.emplace(m, k / lead);
     auto it = sums_.find(q);
-    if (it != sums_.end()) return {lead, it->second};
+    if (it != sums_.end()) return {lead / atoms_[it->second].scale, it->second};
     Atom a;
     a.kind = Atom::Kind::Sum;
     a.poly = q;
@@ -438,9 +440,12 @@ class Optimizer {
       auto unit = [](const numeric& k) { return k == 1 || k == -1; };
       std::set<numeric, NumericLess> unique{numeric(1)};
       for (const auto& [m, k] : own) unique.insert(k.is_negative() ? -k : k);
+      // A use k a becomes (k lambda) a': lambda = 1/|k| makes it a unit.
       for (const auto& [p, m] : occ[a]) {
         const numeric k = p->at(m);
+        if (k.is_zero()) continue;
         unique.insert(k.is_negative() ? -k : k);
+        unique.insert(k.is_negative() ? -1 / k : 1 / k);
       }
       const std::vector<numeric> candidates(unique.begin(), unique.end());
       auto score = [&](const numeric& lambda) {
@@ -472,12 +477,22 @@ class Optimizer {
         p->at(m) = p->at(m) * ex_to<numeric>(GiNaC::pow(best, mult));
       }
     }
+    // Rescaling an atom changes what every key that mentions it means: the keys are rebuilt
+    // from the sums as they now are.
+    sums_.clear();
+    for (size_t a = 0; a < n; ++a) {
+      if (atoms_[a].kind != Atom::Kind::Sum || atoms_[a].poly.empty()) continue;
+      const numeric lead = atoms_[a].poly.begin()->second;
+      Poly q;
+      for (const auto& [m, k] : atoms_[a].poly) q.emplace(m, k / lead);
+      if (sums_.emplace(q, static_cast<int>(a)).second) atoms_[a].scale = lead;
+    }
   }
 
   // ---- 4c. equal coefficients: k a + k b - k c -> k (a + b - c), one multiplication for the
   // group instead of one per term (the group is a named sum, shared where it recurs) ----
   void group_coefficients() {
-    auto group = [&](Poly& p, const std::string& section) {
+    auto group = [&](Poly& p, const std::string& section, int self) {
       for (int guard = 0; guard < 16; ++guard) {
         std::map<numeric, std::vector<Mono>, NumericLess> by_coef;
         for (const auto& [m, k] : p)
@@ -489,9 +504,10 @@ class Optimizer {
         if (!best) return;
         Poly q;
         for (const Mono& m : *best) q.emplace(m, p.at(m) / best_k);
-        for (const Mono& m : *best) p.erase(m);
         section_ = section;
         auto [k, id] = atomize(q);
+        if (id == self) return;  // all of the sum: that is rescale()'s job
+        for (const Mono& m : *best) p.erase(m);
         add_into(p, Mono{id}, k * best_k);
       }
     };
@@ -499,10 +515,10 @@ class Optimizer {
     for (size_t a = 0; a < n; ++a)
       if (atoms_[a].kind == Atom::Kind::Sum) {
         Poly poly = atoms_[a].poly;
-        group(poly, atoms_[a].section);
+        group(poly, atoms_[a].section, static_cast<int>(a));
         atoms_[a].poly = std::move(poly);
       }
-    for (auto& out : outputs_) group(out, "");
+    for (auto& out : outputs_) group(out, "", -1);
   }
 
   // ---- 4d. cancellation hidden by a name: with t7 = t6 - t5, t5 + t7 is t6. A term k * atom of

@@ -4,11 +4,21 @@
 //  * numbers print as `Scalar(v)` with the shortest decimal that reads back as the same double;
 //  * x^2 prints as `x*x`, x^-1 as a division, sqrt(x) as `sqrt(x)`;
 //  * operands are sorted by their printed text, so the output is deterministic.
+//
+// `print_scheduled` prints for speed rather than for reading. A sum or product of k operands
+// becomes a balanced tree of k - 1 operations instead of a left-to-right chain: the two operands
+// that are ready first are combined first, as in Huffman's algorithm, with a symbol's readiness
+// its `depth` (the length of the chain of operations that computes it, set with `set_depth`).
+// The number of operations is the same; the longest chain through a function gets shorter, and
+// that chain, not the count, bounds how fast an out-of-order CPU runs straight-line code.
+// Compilers keep the tree as written (floating-point addition is not associative).
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace symdyn {
 
@@ -17,8 +27,21 @@ class CppPrinter {
   // `names`: symbol name -> C++ text (e.g. "qd1" -> "qd[0]", "l1" -> "p.l1").
   explicit CppPrinter(std::map<std::string, std::string> names) : names_(std::move(names)) {}
   std::string print(const GiNaC::ex& e) const;
+  // The balanced form (see above); `depth` receives the expression's depth.
+  std::string print_scheduled(const GiNaC::ex& e, int& depth) const;
+  void set_depth(const std::string& symbol, int depth) { depth_[symbol] = depth; }
 
  private:
+  struct Node {
+    std::string text;  // of the magnitude when `negative`
+    int depth = 0;
+    bool negative = false;
+    char op = 0;  // 0 for an operand, '+', '*' or '/'
+  };
+  Node schedule(const GiNaC::ex& e) const;
+  static Node huffman(std::vector<Node> nodes,
+                      const std::function<Node(const Node&, const Node&)>& combine);
+  std::string signed_text(const Node& n) const;
   struct Term {
     std::string text;
     bool negative = false;
@@ -27,6 +50,7 @@ class CppPrinter {
   std::string factor(const GiNaC::ex& e) const;  // parenthesised when needed
   std::string number(const GiNaC::numeric& n) const;
   std::map<std::string, std::string> names_;
+  std::map<std::string, int> depth_;
 };
 
 }  // namespace symdyn
