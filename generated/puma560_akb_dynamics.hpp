@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      182 mul, 144 add, 0 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics:      186 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           133 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  164 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt
-//   coriolis_matrix:       1158 mul, 836 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        914 mul, 689 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_centrifugal:     270 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt
-//   forward_dynamics:      455 mul, 263 add, 6 div, 10 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  168 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       1162 mul, 838 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        918 mul, 691 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     273 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      459 mul, 265 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -123,9 +123,9 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.q[3] = q[3];
   x.q[4] = q[4];
   x.q[5] = q[5];
-  const Scalar angles[7] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[5]), Scalar(q[1] + q[2])};
-  Scalar sines[7], cosines[7];
+  const Scalar angles[6] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
+      Scalar(q[5])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[0] = sines[0]; x.c[0] = cosines[0];
   x.s[1] = sines[1]; x.c[1] = cosines[1];
@@ -133,7 +133,8 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.s[3] = sines[3]; x.c[3] = cosines[3];
   x.s[4] = sines[4]; x.c[4] = cosines[4];
   x.s[5] = sines[5]; x.c[5] = cosines[5];
-  x.s_sum[2] = sines[6]; x.c_sum[2] = cosines[6];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
 }
 
 template <class Scalar>
@@ -316,19 +317,19 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 182 mul, 144 add, 0 div, 10 sin/cos, 0 sqrt.
+// 186 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -644,19 +645,19 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 164 mul, 109 add, 0 div, 10 sin/cos, 0 sqrt.
+// 168 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   coriolis_centrifugal(x, qd, v);
 }
 
@@ -1479,25 +1480,25 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1158 mul, 836 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1162 mul, 838 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   coriolis_matrix(x, qd, C);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 914 mul, 689 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 918 mul, 691 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1508,746 +1509,742 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  const Scalar t0 = c5*s4;
-  const Scalar t1 = s4*s5;
-  // Link 4, inward
-  const Scalar t2 = c4*s5;
-  const Scalar t3 = c4*s23;
-  const Scalar t4 = s23*s4;
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = s4*t0;
   // Link 5, outward
-  const Scalar t5 = c23*s5;
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = t5 + t6;
-  const Scalar t8 = s5*t3;
-  const Scalar t9 = c23*c5;
-  const Scalar t10 = t9 - t8;
+  const Scalar t4 = c5*t2;
+  const Scalar t5 = s5*t1;
+  const Scalar t6 = t5 + t4;
+  const Scalar t7 = s5*t2;
+  const Scalar t8 = c5*t1;
+  const Scalar t9 = t8 - t7;
+  const Scalar t10 = c5*s4;
+  const Scalar t11 = s4*s5;
+  // Link 4, inward
+  const Scalar t12 = c4*s5;
   // Link 2, outward
-  const Scalar t11 = c2*s2;
-  const Scalar t12 = (c2*c2);
-  const Scalar t13 = t12 - Scalar(0.027505605189180073)*t11;
-  const Scalar t14 = (s2*s2);
-  const Scalar t15 = t11 - Scalar(0.027505605189180073)*t14;
-  const Scalar t16 = t12 + Scalar(140.0332052203065)*t11;
-  const Scalar t17 = Scalar(635.535) - Scalar(41.76)*t16;
-  const Scalar t18 = t11 + Scalar(140.0332052203065)*t14;
-  const Scalar t19 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t18;
+  const Scalar t13 = c2*s2;
+  const Scalar t14 = (c2*c2);
+  const Scalar t15 = t14 - Scalar(0.027505605189180073)*t13;
+  const Scalar t16 = (s2*s2);
+  const Scalar t17 = t13 - Scalar(0.027505605189180073)*t16;
+  const Scalar t18 = t14 + Scalar(140.0332052203065)*t13;
+  const Scalar t19 = Scalar(635.535) - Scalar(41.76)*t18;
+  const Scalar t20 = t13 + Scalar(140.0332052203065)*t16;
+  const Scalar t21 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t20;
   // Link 3, outward
-  const Scalar t20 = s3*t11;
-  const Scalar t21 = c3*t12 - t20;
-  const Scalar t22 = c3*t11;
-  const Scalar t23 = s3*t12 + t22;
-  const Scalar t24 = t12 + t14;
-  const Scalar t25 = Scalar(1) - Scalar(0.3835728952772074)*t24;
-  const Scalar t26 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3;
+  const Scalar t22 = s3*t13;
+  const Scalar t23 = c3*t14 - t22;
+  const Scalar t24 = c3*t13;
+  const Scalar t25 = s3*t14 + t24;
+  const Scalar t26 = t14 + t16;
+  const Scalar t27 = Scalar(1) - Scalar(0.3835728952772074)*t26;
+  const Scalar t28 = t0*t1;
+  const Scalar t29 = (t1*t1);
+  const Scalar t30 = t28 - Scalar(0.029444357416787054)*t29;
+  const Scalar t31 = (t0*t0);
+  const Scalar t32 = t31 - Scalar(0.029444357416787054)*t28;
+  const Scalar t33 = Scalar(117.6)*t29 + Scalar(5246.1770625)*t27;
+  const Scalar t34 = t28 + Scalar(1.3135230654761905)*t27;
+  const Scalar t35 = t29 - t31;
+  const Scalar t36 = t23 + Scalar(0.029444357416787054)*t25;
+  const Scalar t37 = t28 - Scalar(0.03562926694449668)*t35;
+  const Scalar t38 = t36 + Scalar(0.805042845487996)*t37;
+  const Scalar t39 = Scalar(21.334975369458128)*t28 - t29;
+  const Scalar t40 = Scalar(21.27093596059113)*t23 + t39;
   // Link 4, outward
-  const Scalar t27 = c3*s4;
-  const Scalar t28 = Scalar(1.936564096175408)*t27 - Scalar(0.09104273078360534)*s4;
-  const Scalar t29 = c4*s4;
+  const Scalar t41 = c4*t27;
+  const Scalar t42 = t41 - Scalar(0.08336755646817248)*s4*t40;
+  const Scalar t43 = Scalar(40)*t1*t3;
+  const Scalar t44 = t1*t2;
+  const Scalar t45 = t3*(Scalar(0.75)*t2);
+  const Scalar t46 = t28 - Scalar(21.334975369458128)*t31;
+  const Scalar t47 = Scalar(21.27093596059113)*t25 - t46;
   // Link 5, outward
-  const Scalar t30 = c3*c4;
-  const Scalar t31 = t30 - Scalar(0.04701250578971746)*c4;
-  const Scalar t32 = s3*s5;
-  const Scalar t33 = c5*t31 - (Scalar(1.0030106530801297)*s5 + t32);
-  const Scalar t34 = t0*t1;
-  const Scalar t35 = (t0*t0);
-  const Scalar t36 = (c4*c4);
-  const Scalar t37 = t36 + t35;
-  const Scalar t38 = c4*t1;
-  const Scalar t39 = t38 + t28;
-  const Scalar t40 = c4*t0;
-  const Scalar t41 = t34 - Scalar(5.1353815659068385)*t33;
+  const Scalar t48 = s4*t27;
+  const Scalar t49 = Scalar(0.5622258138997922)*t48 + Scalar(0.04687139228815516)*c4*t40;
+  const Scalar t50 = c5*t49 - Scalar(0.04687139228815516)*s5*t47;
+  const Scalar t51 = t6*t9;
+  const Scalar t52 = (t6*t6);
+  const Scalar t53 = (t3*t3);
+  const Scalar t54 = t53 + t52;
+  const Scalar t55 = t3*t9;
+  const Scalar t56 = Scalar(16.054)*t55 - Scalar(17.532)*t42;
+  const Scalar t57 = t3*t6;
+  const Scalar t58 = Scalar(6.054)*t51 + Scalar(31.1832)*t50;
   // Link 5, inward
-  const Scalar t42 = t38 - Scalar(16.054)*t39;
-  const Scalar t43 = Scalar(4e-05)*t34 - Scalar(0.00024216)*t41;
-  const Scalar t44 = c5*t34;
-  const Scalar t45 = t44 - s5*t37;
-  const Scalar t46 = s5*t34;
-  const Scalar t47 = t46 + c5*t37;
-  const Scalar t48 = Scalar(10)*s5*t40;
-  const Scalar t49 = t48 + c5*t42;
+  const Scalar t59 = t55 - t56;
+  const Scalar t60 = Scalar(4e-05)*t51 - Scalar(4e-05)*t58;
+  const Scalar t61 = c5*t51;
+  const Scalar t62 = t61 + s5*t54;
+  const Scalar t63 = s5*t51;
+  const Scalar t64 = c5*t54 - t63;
   // Link 4, inward
-  const Scalar t50 = c5*t40;
-  const Scalar t51 = Scalar(0.75)*t29 - t50;
-  const Scalar t52 = -(Scalar(0.0004)*t51 + Scalar(4e-05)*s5*t42);
-  const Scalar t53 = c4*t45 - s4*t38;
-  const Scalar t54 = c4*t38 + s4*t45;
-  const Scalar t55 = Scalar(17104.54296661193)*t52 - t54;
+  const Scalar t65 = Scalar(10)*s5*t57;
+  const Scalar t66 = t43 - t65;
+  const Scalar t67 = t66 + c5*t59;
+  const Scalar t68 = t44 + Scalar(769.2307692307693)*t60;
+  const Scalar t69 = c5*t57;
+  const Scalar t70 = t45 - t69;
+  const Scalar t71 = Scalar(4e-05)*s5*t59 - Scalar(0.0004)*t70;
+  const Scalar t72 = s4*t55 + c4*t62;
+  const Scalar t73 = c4*t55 - s4*t62;
   // Link 3, inward
-  const Scalar t56 = Scalar(40.53819444444444) + Scalar(4.600985221674877)*t53;
-  const Scalar t57 = Scalar(1376.7729371921182) + Scalar(4.600985221674877)*t47;
-  const Scalar t58 = Scalar(25000)*s4*t43;
-  const Scalar t59 = Scalar(117.6) + Scalar(31.1832)*t54 - c4*t49 - t58;
-  const Scalar t60 = Scalar(5.8464e-05)*t47 - Scalar(0.001247328)*t53;
-  const Scalar t61 = c4*t43;
-  const Scalar t62 = t26 + t61;
-  const Scalar t63 = t60 - Scalar(4e-05)*s4*t49 + t62;
-  const Scalar t64 = c3*t56 - s3*t57;
-  const Scalar t65 = c3*t57 + s3*t56;
-  const Scalar t66 = t63 - Scalar(0.00027028645824411134)*t65;
+  const Scalar t74 = t30 + Scalar(0.003341862043757506)*t72;
+  const Scalar t75 = t32 + Scalar(0.003341862043757506)*t64;
+  const Scalar t76 = s4*t68;
+  const Scalar t77 = t33 - Scalar(32.5)*t76;
+  const Scalar t78 = c4*t67 - Scalar(31.1832)*t73 + t77;
+  const Scalar t79 = t34 - Scalar(0.012428571428571428)*t73;
+  const Scalar t80 = t79 - Scalar(212.58503401360545)*t71;
+  const Scalar t81 = c4*t68;
+  const Scalar t82 = Scalar(286.24852384615383)*t38 - t81;
+  const Scalar t83 = t64 + Scalar(21.334975369458128)*t72;
+  const Scalar t84 = Scalar(4e-05)*s4*t67 - Scalar(5.8464e-05)*t83 - Scalar(0.0013)*t82;
+  const Scalar t85 = s3*t75 + c3*t74;
+  const Scalar t86 = c3*t75 - s3*t74;
   // Link 2, inward
-  const Scalar t67 = Scalar(0.0001524195289079229)*c2*t64;
-  const Scalar t68 = Scalar(0.0001524195289079229)*s2*t65;
-  const Scalar t69 = t67 - t68;
-  const Scalar t70 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t71 = Scalar(0.924226165)*t70 - t69;
-  const Scalar t72 = Scalar(21.27093596059113)*t54 + t64;
-  const Scalar t73 = Scalar(4000.948720580186) - c3*t55 - Scalar(0.6841817186644773)*s3*t59 - t72;
-  const Scalar t74 = Scalar(28.571428571428573) - s3*t55
-      + (Scalar(0.6841817186644773)*c3*t59 - t65);
-  const Scalar t75 = c2*t73 - s2*t74;
-  const Scalar t76 = Scalar(5.8464e-05)*t75 - t71;
-  // Link 5, outward
-  const Scalar t77 = c4*c5;
-  const Scalar t78 = Scalar(21.334975369458128)*s5 + t77;
-  const Scalar t79 = t38 - Scalar(0.09104273078360534)*s4;
-  const Scalar t80 = t34 + Scalar(0.24142715559960357)*t78;
-  // Link 5, inward
-  const Scalar t81 = t38 - Scalar(16.054)*t79;
-  const Scalar t82 = Scalar(4e-05)*t34 - Scalar(0.00024216)*t80;
-  const Scalar t83 = t48 + c5*t81;
-  // Link 4, inward
-  const Scalar t84 = -(Scalar(0.0004)*t51 + Scalar(4e-05)*s5*t81);
-  const Scalar t85 = t54 - Scalar(17104.54296661193)*t84;
-  const Scalar t86 = c4*t82;
-  const Scalar t87 = t60 + (t86 - Scalar(4e-05)*s4*t83);
-  // Link 3, inward
-  const Scalar t88 = Scalar(25000)*s4*t82;
-  const Scalar t89 = Scalar(117.6) - t88 + Scalar(31.1832)*t54 - c4*t83;
-  const Scalar t90 = Scalar(0.00027028645824411134)*t65 - t87;
-  // Link 2, inward
-  const Scalar t91 = c3*t85 - Scalar(0.6841817186644773)*s3*t89 - t72;
-  const Scalar t92 = s3*t85 + Scalar(0.6841817186644773)*c3*t89 - t65;
-  const Scalar t93 = c2*t91 - s2*t92;
-  const Scalar t94 = t69 + Scalar(5.8464e-05)*t93;
-  const Scalar t95 = c5*s5;
-  const Scalar t96 = (s5*s5);
-  // Link 5, inward
-  const Scalar t97 = c5*t95;
-  const Scalar t98 = s5*t96 + t97;
-  const Scalar t99 = s5*t95;
-  const Scalar t100 = c5*t96 - t99;
-  // Link 4, inward
-  const Scalar t101 = c4*t98;
-  const Scalar t102 = s4*t98;
-  const Scalar t103 = -Scalar(3.4578544061302683)*s4*t95;
-  const Scalar t104 = t103 - Scalar(21.334975369458128)*t102;
-  const Scalar t105 = -Scalar(0.00020216)*c4*t95;
-  const Scalar t106 = Scalar(5.8464e-05)*t100 + Scalar(0.001247328)*t101;
-  const Scalar t107 = t105 - t106;
-  // Link 3, inward
-  const Scalar t108 = s3*t100 + c3*t101;
-  const Scalar t109 = c3*t100 - s3*t101;
-  const Scalar t110 = Scalar(0.001243584)*t109 + t107;
-  // Link 2, inward
-  const Scalar t111 = c2*t108 + s2*t109;
-  const Scalar t112 = c3*t102;
-  const Scalar t113 = t102 + Scalar(0.21630384437239464)*t108;
-  const Scalar t114 = t112 - Scalar(21.27093596059113)*t113;
-  const Scalar t115 = s3*t104 + t114;
-  const Scalar t116 = s3*t102;
-  const Scalar t117 = t116 + Scalar(4.600985221674877)*t109;
-  const Scalar t118 = c3*t104 - t117;
-  const Scalar t119 = s2*t118 + c2*t115;
-  const Scalar t120 = Scalar(0.00070128)*t111 + Scalar(5.8464e-05)*t119;
-  // Link 4, inward
-  const Scalar t121 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t2;
-  // Link 3, inward
-  const Scalar t122 = c5*s3 + c3*t2;
-  const Scalar t123 = c3*c5 - s3*t2;
-  const Scalar t124 = t121 - Scalar(0.001243584)*t123;
-  // Link 2, inward
-  const Scalar t125 = c2*t122 + s2*t123;
-  const Scalar t126 = c3*t1;
-  const Scalar t127 = s3*t1;
-  const Scalar t128 = t1 + Scalar(0.21630384437239464)*t122;
-  const Scalar t129 = t126 - Scalar(21.334975369458128)*t127 - Scalar(21.27093596059113)*t128;
-  const Scalar t130 = Scalar(4.600985221674877)*t123 + (t127 + Scalar(21.334975369458128)*t126);
-  const Scalar t131 = c2*t129 - s2*t130;
-  const Scalar t132 = Scalar(0.00070128)*t125 + Scalar(5.8464e-05)*t131;
+  const Scalar t87 = c2*t85 + s2*t86;
+  const Scalar t88 = c2*t15;
+  const Scalar t89 = s2*t17;
+  const Scalar t90 = t88 + t89;
+  const Scalar t91 = Scalar(0.924226165)*t90 + Scalar(0.2098470825)*t87;
+  const Scalar t92 = t21 - Scalar(0.2643673469387755)*t73;
+  const Scalar t93 = t92 + Scalar(17.111320790816325)*t85;
+  const Scalar t94 = c3*t80 - t93 - Scalar(0.008503401360544218)*s3*t78;
+  const Scalar t95 = t19 - Scalar(2012.291325)*t86;
+  const Scalar t96 = Scalar(117.6)*s3*t80 - t95 + c3*t78;
+  const Scalar t97 = t91 + Scalar(0.004704)*c2*t94 - Scalar(4e-05)*s2*t96;
   // Link 3, outward
-  const Scalar t133 = Scalar(1) + t12;
-  const Scalar t134 = t20 - c3*t133;
-  const Scalar t135 = t22 + s3*t133;
-  const Scalar t136 = Scalar(0.2811129069498961) + Scalar(0.9969983837450935)*s2
-      - Scalar(0.10782729161856384)*t24;
+  const Scalar t98 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3;
+  // Link 4, outward
+  const Scalar t99 = c3*s4;
+  const Scalar t100 = Scalar(1.936564096175408)*t99 - Scalar(0.09104273078360534)*s4;
+  const Scalar t101 = c4*s4;
   // Link 5, outward
-  const Scalar t137 = t30 - Scalar(0.18805002315886984)*c4;
-  const Scalar t138 = t27 - Scalar(0.18805002315886984)*s4;
-  const Scalar t139 = c5*t137 - (Scalar(4.012042612320519)*s5 + t32);
+  const Scalar t102 = c3*c4;
+  const Scalar t103 = t102 - Scalar(0.04701250578971746)*c4;
+  const Scalar t104 = s3*s5;
+  const Scalar t105 = c5*t103 - (Scalar(1.0030106530801297)*s5 + t104);
+  const Scalar t106 = t10*t11;
+  const Scalar t107 = (t10*t10);
+  const Scalar t108 = (c4*c4);
+  const Scalar t109 = t108 + t107;
+  const Scalar t110 = c4*t11;
+  const Scalar t111 = t110 + t100;
+  const Scalar t112 = c4*t10;
+  const Scalar t113 = t106 - Scalar(5.1353815659068385)*t105;
   // Link 5, inward
-  const Scalar t140 = t38 + Scalar(0.5163013152650459)*t138;
-  const Scalar t141 = Scalar(0.00080864)*t34 - Scalar(0.001243584)*t139;
-  const Scalar t142 = c5*t140 - Scalar(0.06642752756742394)*t48;
+  const Scalar t114 = t110 - Scalar(16.054)*t111;
+  const Scalar t115 = Scalar(4e-05)*t106 - Scalar(0.00024216)*t113;
+  const Scalar t116 = c5*t106;
+  const Scalar t117 = t116 - s5*t109;
+  const Scalar t118 = s5*t106;
+  const Scalar t119 = t118 + c5*t109;
+  const Scalar t120 = Scalar(10)*s5*t112;
+  const Scalar t121 = t120 + c5*t114;
   // Link 4, inward
-  const Scalar t143 = t29 - Scalar(1.3333333333333333)*t50 - Scalar(2.0072)*s5*t140;
-  const Scalar t144 = Scalar(5.1313628899835795)*t143 + t54;
+  const Scalar t122 = c5*t112;
+  const Scalar t123 = Scalar(0.75)*t101 - t122;
+  const Scalar t124 = -(Scalar(0.0004)*t123 + Scalar(4e-05)*s5*t114);
+  const Scalar t125 = c4*t117 - s4*t110;
+  const Scalar t126 = c4*t110 + s4*t117;
+  const Scalar t127 = Scalar(17104.54296661193)*t124 - t126;
   // Link 3, inward
-  const Scalar t145 = Scalar(80.45977011494253) + Scalar(10.299671592775042)*c4*t142
-      + (Scalar(4276.135741652983)*s4*t141 + Scalar(21.334975369458128)*t54);
-  const Scalar t146 = c4*t141 - (t26 + Scalar(0.00240864)*s4*t142) - Scalar(4)*t60;
+  const Scalar t128 = Scalar(40.53819444444444) + Scalar(4.600985221674877)*t125;
+  const Scalar t129 = Scalar(1376.7729371921182) + Scalar(4.600985221674877)*t119;
+  const Scalar t130 = Scalar(25000)*s4*t115;
+  const Scalar t131 = Scalar(117.6) + Scalar(31.1832)*t126 - c4*t121 - t130;
+  const Scalar t132 = Scalar(5.8464e-05)*t119 - Scalar(0.001247328)*t125;
+  const Scalar t133 = c4*t115;
+  const Scalar t134 = t98 + t133;
+  const Scalar t135 = t132 - Scalar(4e-05)*s4*t121 + t134;
+  const Scalar t136 = c3*t128 - s3*t129;
+  const Scalar t137 = c3*t129 + s3*t128;
+  const Scalar t138 = t135 - Scalar(0.00027028645824411134)*t137;
   // Link 2, inward
-  const Scalar t147 = Scalar(0.23105654125)*t70 - t69;
-  const Scalar t148 = Scalar(1000.2371801450465) + c3*t144 - s3*t145 - t72;
-  const Scalar t149 = Scalar(7.142857142857143) + s3*t144 + c3*t145 - t65;
+  const Scalar t139 = Scalar(0.0001524195289079229)*c2*t136;
+  const Scalar t140 = Scalar(0.0001524195289079229)*s2*t137;
+  const Scalar t141 = t139 - t140;
+  const Scalar t142 = c2 - Scalar(0.027505605189180073)*s2;
+  const Scalar t143 = Scalar(0.924226165)*t142 - t141;
+  const Scalar t144 = Scalar(21.27093596059113)*t126 + t136;
+  const Scalar t145 = Scalar(4000.948720580186) - c3*t127 - Scalar(0.6841817186644773)*s3*t131
+      - t144;
+  const Scalar t146 = Scalar(28.571428571428573) - s3*t127
+      + (Scalar(0.6841817186644773)*c3*t131 - t137);
+  const Scalar t147 = c2*t145 - s2*t146;
+  const Scalar t148 = Scalar(5.8464e-05)*t147 - t143;
   // Link 5, outward
-  const Scalar t150 = t0 - s5;
-  const Scalar t151 = c5 + t1;
-  const Scalar t152 = t150*t151;
-  const Scalar t153 = s4 - t152;
-  const Scalar t154 = t36 + (t150*t150);
-  const Scalar t155 = c4*t151;
-  const Scalar t156 = t155 - t77;
+  const Scalar t149 = c4*c5;
+  const Scalar t150 = Scalar(21.334975369458128)*s5 + t149;
+  const Scalar t151 = t110 - Scalar(0.09104273078360534)*s4;
+  const Scalar t152 = t106 + Scalar(0.24142715559960357)*t150;
   // Link 5, inward
-  const Scalar t157 = Scalar(0.9377102279805656)*t155 - Scalar(0.3771022798056559)*t77;
-  const Scalar t158 = t28 + t157;
-  const Scalar t159 = Scalar(0.1)*t2 + c4*t150;
-  const Scalar t160 = s4 - Scalar(0.3148125077862215)*t152;
-  const Scalar t161 = Scalar(1.936564096175408)*t33 + t160;
-  const Scalar t162 = c5*t153 + s5*t154;
-  const Scalar t163 = c5*t154 - s5*t153;
+  const Scalar t153 = t110 - Scalar(16.054)*t151;
+  const Scalar t154 = Scalar(4e-05)*t106 - Scalar(0.00024216)*t152;
+  const Scalar t155 = t120 + c5*t153;
   // Link 4, inward
-  const Scalar t164 = Scalar(0.21052631578947367)*s5*t159;
-  const Scalar t165 = c4 + t164;
-  const Scalar t166 = t165 - Scalar(0.33797894736842105)*c5*t158;
-  const Scalar t167 = s4 + Scalar(0.49396923076923077)*t161;
-  const Scalar t168 = c5*t159;
-  const Scalar t169 = Scalar(0.75)*t29 - t168;
-  const Scalar t170 = Scalar(1.6054)*s5*t158 - t169;
-  const Scalar t171 = s4*t156 + c4*t162;
-  const Scalar t172 = c4*t156 - s4*t162;
-  const Scalar t173 = t170 - Scalar(0.14616)*t172;
+  const Scalar t156 = -(Scalar(0.0004)*t123 + Scalar(4e-05)*s5*t153);
+  const Scalar t157 = t126 - Scalar(17104.54296661193)*t156;
+  const Scalar t158 = c4*t154;
+  const Scalar t159 = t132 + (t158 - Scalar(4e-05)*s4*t155);
   // Link 3, inward
-  const Scalar t174 = Scalar(1) - Scalar(0.11349753694581281)*t171;
-  const Scalar t175 = Scalar(1) + Scalar(0.003341862043757506)*t163;
-  const Scalar t176 = Scalar(11.76) + Scalar(3.11832)*t172
-      - (Scalar(3.25)*s4*t167 + Scalar(4.75)*c4*t166);
-  const Scalar t177 = Scalar(5.8464e-05)*t163 + Scalar(0.001247328)*t171;
-  const Scalar t178 = t26 + Scalar(0.0013)*c4*t167 + (t177 - Scalar(0.0019)*s4*t166);
-  const Scalar t179 = c3*t174 - Scalar(33.962364532019706)*s3*t175;
-  const Scalar t180 = c3*t175 + Scalar(0.029444357416787054)*s3*t174;
+  const Scalar t160 = Scalar(25000)*s4*t154;
+  const Scalar t161 = Scalar(117.6) - t160 + Scalar(31.1832)*t126 - c4*t155;
+  const Scalar t162 = Scalar(0.00027028645824411134)*t137 - t159;
   // Link 2, inward
-  const Scalar t181 = c2*t179;
-  const Scalar t182 = s2*t180;
-  const Scalar t183 = t181 - Scalar(33.962364532019706)*t182;
-  const Scalar t184 = t70 - Scalar(0.006685390150147935)*t183;
-  const Scalar t185 = t172 + Scalar(1.9058021010241366)*t179;
-  const Scalar t186 = Scalar(584.778665) - c3*t173 - s3*t176 - Scalar(3.10896)*t185;
-  const Scalar t187 = Scalar(4.176) - s3*t173 + c3*t176 - Scalar(201.2291325)*t180;
-  // Link 5, outward
-  const Scalar t188 = Scalar(1) + c4;
-  const Scalar t189 = (t188*t188) + t35;
-  const Scalar t190 = t1*t188;
-  const Scalar t191 = t1 + t190;
+  const Scalar t163 = c3*t157 - Scalar(0.6841817186644773)*s3*t161 - t144;
+  const Scalar t164 = s3*t157 + Scalar(0.6841817186644773)*c3*t161 - t137;
+  const Scalar t165 = c2*t163 - s2*t164;
+  const Scalar t166 = t141 + Scalar(5.8464e-05)*t165;
+  const Scalar t167 = c5*s5;
+  const Scalar t168 = (s5*s5);
   // Link 5, inward
-  const Scalar t192 = t190 + t28;
-  const Scalar t193 = Scalar(6.054)*t1 - t190 + Scalar(16.054)*t192;
-  const Scalar t194 = t0 + t188*(Scalar(10)*t0);
-  const Scalar t195 = t44 - s5*t189;
-  const Scalar t196 = t46 + c5*t189;
-  const Scalar t197 = s5*t194;
-  const Scalar t198 = c5*t193 - t197;
+  const Scalar t169 = c5*t167;
+  const Scalar t170 = s5*t168 + t169;
+  const Scalar t171 = s5*t167;
+  const Scalar t172 = c5*t168 - t171;
   // Link 4, inward
-  const Scalar t199 = c5*t194;
-  const Scalar t200 = Scalar(7.5)*t29 - t199;
-  const Scalar t201 = s5*t193 - t200;
-  const Scalar t202 = c4*t195 - s4*t191;
-  const Scalar t203 = c4*t191 + s4*t195;
-  const Scalar t204 = t201 - Scalar(1.4616)*t203;
+  const Scalar t173 = c4*t170;
+  const Scalar t174 = s4*t170;
+  const Scalar t175 = -Scalar(3.4578544061302683)*s4*t167;
+  const Scalar t176 = t175 - Scalar(21.334975369458128)*t174;
+  const Scalar t177 = -Scalar(0.00020216)*c4*t167;
+  const Scalar t178 = Scalar(5.8464e-05)*t172 + Scalar(0.001247328)*t173;
+  const Scalar t179 = t177 - t178;
   // Link 3, inward
-  const Scalar t205 = Scalar(1) + Scalar(0.11349753694581281)*t202;
-  const Scalar t206 = Scalar(1) + Scalar(0.003341862043757506)*t196;
-  const Scalar t207 = Scalar(117.6) + Scalar(31.1832)*t203 + c4*t198 - t58;
-  const Scalar t208 = Scalar(5.8464e-05)*t196 - Scalar(0.001247328)*t202;
-  const Scalar t209 = Scalar(4e-05)*s4*t198 + t208 + t62;
-  const Scalar t210 = c3*t205 - Scalar(33.962364532019706)*s3*t206;
-  const Scalar t211 = c3*t206 + Scalar(0.029444357416787054)*s3*t205;
+  const Scalar t180 = s3*t172 + c3*t173;
+  const Scalar t181 = c3*t172 - s3*t173;
+  const Scalar t182 = Scalar(0.001243584)*t181 + t179;
   // Link 2, inward
-  const Scalar t212 = c2*t210;
-  const Scalar t213 = s2*t211;
-  const Scalar t214 = t212 - Scalar(33.962364532019706)*t213;
-  const Scalar t215 = t70 - Scalar(0.006685390150147935)*t214;
-  const Scalar t216 = t203 + Scalar(1.9058021010241366)*t210;
-  const Scalar t217 = Scalar(5847.78665) - c3*t204 - s3*t207 - Scalar(31.0896)*t216;
-  const Scalar t218 = c3*t207 + (Scalar(41.76) - s3*t204 - Scalar(2012.291325)*t211);
-  // Link 6, outward
-  const Scalar t219 = Scalar(1) + t1;
-  const Scalar t220 = Scalar(0.062289772019434406)*c4*t219;
-  const Scalar t221 = Scalar(0.16518004625041294)*t0*t219;
-  // Link 5, inward
-  const Scalar t222 = t39 - t220;
-  const Scalar t223 = t41 - t221;
-  const Scalar t224 = c5*t222 - Scalar(0.062289772019434406)*t48;
+  const Scalar t183 = c2*t180 + s2*t181;
+  const Scalar t184 = c3*t174;
+  const Scalar t185 = t174 + Scalar(0.21630384437239464)*t180;
+  const Scalar t186 = t184 - Scalar(21.27093596059113)*t185;
+  const Scalar t187 = s3*t176 + t186;
+  const Scalar t188 = s3*t174;
+  const Scalar t189 = t188 + Scalar(4.600985221674877)*t181;
+  const Scalar t190 = c3*t176 - t189;
+  const Scalar t191 = s2*t190 + c2*t187;
+  const Scalar t192 = Scalar(0.00070128)*t183 + Scalar(5.8464e-05)*t191;
   // Link 4, inward
-  const Scalar t225 = Scalar(1.6054)*s5*t222 - t51;
-  const Scalar t226 = t54 - Scalar(6.841817186644773)*t225;
+  const Scalar t193 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t12;
   // Link 3, inward
-  const Scalar t227 = Scalar(21.334975369458128)*t54 + Scalar(4.142036124794745)*s4*t223
-      + (Scalar(80.45977011494253) + Scalar(10.983853311439518)*c4*t224);
-  const Scalar t228 = Scalar(0.00024216)*c4*t223 - t26 - Scalar(0.00064216)*s4*t224 - t60;
+  const Scalar t194 = c5*s3 + c3*t12;
+  const Scalar t195 = c3*c5 - s3*t12;
+  const Scalar t196 = t193 - Scalar(0.001243584)*t195;
   // Link 2, inward
-  const Scalar t229 = Scalar(4000.948720580186) + c3*t226 - s3*t227 - t72;
-  const Scalar t230 = Scalar(28.571428571428573) + s3*t226 + c3*t227 - t65;
-  // Link 5, inward
-  const Scalar t231 = t157 - Scalar(0.09104273078360534)*s4;
-  const Scalar t232 = t160 - Scalar(0.09104273078360534)*t78;
-  // Link 4, inward
-  const Scalar t233 = t165 - Scalar(0.33797894736842105)*c5*t231;
-  const Scalar t234 = s4 + Scalar(0.49396923076923077)*t232;
-  const Scalar t235 = Scalar(1.6054)*s5*t231 - t169;
-  const Scalar t236 = t172 - Scalar(6.841817186644773)*t235;
-  const Scalar t237 = Scalar(0.0013)*c4*t234 - Scalar(0.0019)*s4*t233 + t177;
-  // Link 3, inward
-  const Scalar t238 = Scalar(1) + Scalar(0.26516326530612244)*t172
-      - (Scalar(0.2763605442176871)*s4*t234 + Scalar(0.4039115646258503)*c4*t233);
-  // Link 2, inward
-  const Scalar t239 = c3*t236 - Scalar(80.45977011494253)*s3*t238 - Scalar(21.27093596059113)*t185;
-  const Scalar t240 = Scalar(0.012428571428571428)*s3*t236 + c3*t238
-      - Scalar(17.111320790816325)*t180;
-  // Link 5, inward
-  const Scalar t241 = s4 - Scalar(4.142036124794745)*t1 - Scalar(10.299671592775042)*t190;
-  const Scalar t242 = Scalar(1.4616)*c5*t241 + t197;
-  // Link 4, inward
-  const Scalar t243 = -(s5*t241 + Scalar(0.6841817186644773)*t200);
-  const Scalar t244 = t203 - t243;
-  const Scalar t245 = t86 - Scalar(4e-05)*s4*t242 + t208;
-  // Link 3, inward
-  const Scalar t246 = Scalar(31.1832)*t203 + (Scalar(117.6) - c4*t242 - t88);
-  // Link 2, inward
-  const Scalar t247 = c3*t244 - Scalar(0.6841817186644773)*s3*t246 - Scalar(21.27093596059113)*t216;
-  const Scalar t248 = Scalar(1.4616)*s3*t244 + c3*t246 - Scalar(2012.291325)*t211;
-  // Link 5, inward
-  const Scalar t249 = t79 - t220;
-  const Scalar t250 = t80 - t221;
-  const Scalar t251 = c5*t249 - Scalar(0.062289772019434406)*t48;
-  // Link 4, inward
-  const Scalar t252 = Scalar(1.6054)*s5*t249 - t51;
-  const Scalar t253 = t54 - Scalar(6.841817186644773)*t252;
-  const Scalar t254 = Scalar(0.00024216)*c4*t250 - Scalar(0.00064216)*s4*t251 - t60;
-  // Link 3, inward
-  const Scalar t255 = Scalar(10.983853311439518)*c4*t251
-      + (Scalar(80.45977011494253) + Scalar(4.142036124794745)*s4*t250)
-      + Scalar(21.334975369458128)*t54;
-  // Link 2, inward
-  const Scalar t256 = c3*t253 - s3*t255 - t72;
-  const Scalar t257 = s3*t253 + c3*t255 - t65;
-  // Link 5, outward
-  const Scalar t258 = Scalar(1) + t96;
-  // Link 5, inward
-  const Scalar t259 = t97 + s5*t258;
-  const Scalar t260 = c5*t258 - t99;
-  const Scalar t261 = (c5*c5) + Scalar(0.5211294296001516)*t96;
-  // Link 4, inward
-  const Scalar t262 = Scalar(2)*t0 + c4*t259;
-  const Scalar t263 = t77 - Scalar(0.5)*s4*t259;
-  const Scalar t264 = Scalar(0.06924388857305287)*t103 + c4*t261 + Scalar(2.9546333143831722)*t263;
-  const Scalar t265 = t95 - Scalar(0.28919667590027703)*t263;
-  const Scalar t266 = t105 - Scalar(0.00084432)*s4*t261 - Scalar(5.8464e-05)*t260
-      - Scalar(0.001247328)*t262;
-  // Link 3, inward
-  const Scalar t267 = s3*t260 + c3*t262;
-  const Scalar t268 = c3*t260 - s3*t262;
-  // Link 2, inward
-  const Scalar t269 = Scalar(2.0882469331222793)*s3*t264 + c3*t265
-      + (Scalar(6.151483973090621)*t263 - Scalar(0.6652948159873368)*t267);
-  const Scalar t270 = c3*t264
-      - (Scalar(0.31859010801591814)*t268 + Scalar(0.47887057039984837)*s3*t265);
-  // Link 5, inward
-  const Scalar t271 = s5 - Scalar(5.054)*t95;
-  // Link 4, inward
-  const Scalar t272 = s4*t271 - Scalar(31.1832)*t102;
-  const Scalar t273 = Scalar(4e-05)*c4*t271 - t106;
-  // Link 2, inward
-  const Scalar t274 = Scalar(0.6841817186644773)*s3*t272 + t114;
-  const Scalar t275 = c3*t272 - Scalar(1.4616)*t117;
-  // Link 4, inward
-  const Scalar t276 = t77 + Scalar(31.1832)*t1;
-  const Scalar t277 = s5 - Scalar(1.4616)*t1;
-  // Link 2, inward
-  const Scalar t278 = c3*t277 + s3*t276 + Scalar(31.0896)*t128;
-  const Scalar t279 = Scalar(6.7248)*t123 + c3*t276 - s3*t277;
+  const Scalar t197 = c2*t194 + s2*t195;
+  const Scalar t198 = c3*t11;
+  const Scalar t199 = s3*t11;
+  const Scalar t200 = t11 + Scalar(0.21630384437239464)*t194;
+  const Scalar t201 = t198 - Scalar(21.334975369458128)*t199 - Scalar(21.27093596059113)*t200;
+  const Scalar t202 = Scalar(4.600985221674877)*t195 + (t199 + Scalar(21.334975369458128)*t198);
+  const Scalar t203 = c2*t201 - s2*t202;
+  const Scalar t204 = Scalar(0.00070128)*t197 + Scalar(5.8464e-05)*t203;
   // Link 3, outward
-  const Scalar t280 = c23*s23;
-  const Scalar t281 = (c23*c23);
-  const Scalar t282 = t281 - Scalar(33.962364532019706)*t280;
-  const Scalar t283 = (s23*s23);
-  const Scalar t284 = t280 - Scalar(33.962364532019706)*t283;
-  const Scalar t285 = Scalar(117.6)*t281 + Scalar(5246.1770625)*t25;
-  const Scalar t286 = t280 + Scalar(1.3135230654761905)*t25;
-  const Scalar t287 = t281 - t283;
-  const Scalar t288 = t21 + Scalar(0.029444357416787054)*t23;
-  const Scalar t289 = t280 - Scalar(0.03562926694449668)*t287;
-  const Scalar t290 = Scalar(0.805042845487996)*t289 + t288;
-  const Scalar t291 = t280 - Scalar(0.04687139228815516)*t281;
-  const Scalar t292 = t21 + Scalar(1.0030106530801297)*t291;
+  const Scalar t205 = Scalar(1) + t14;
+  const Scalar t206 = t22 - c3*t205;
+  const Scalar t207 = t24 + s3*t205;
+  const Scalar t208 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t26;
   // Link 4, outward
-  const Scalar t293 = c4*t25;
-  const Scalar t294 = t293 - Scalar(1.773305954825462)*s4*t292;
-  const Scalar t295 = Scalar(40)*c23*t4;
-  const Scalar t296 = c23*t3;
-  const Scalar t297 = t4*(Scalar(0.75)*t3);
-  const Scalar t298 = t280 - Scalar(21.334975369458128)*t283;
-  const Scalar t299 = t23 - Scalar(0.04701250578971746)*t298;
+  const Scalar t209 = t2 - s4;
+  const Scalar t210 = c4 + t3;
+  const Scalar t211 = c4*t1;
+  const Scalar t212 = s4*t1;
+  const Scalar t213 = Scalar(1) + Scalar(21.27093596059113)*t206 - t39;
+  const Scalar t214 = Scalar(2.4915908807773763)*t1*t210 - Scalar(0.4671732901457581)*t211;
+  const Scalar t215 = t1*t209;
+  const Scalar t216 = Scalar(4)*t0 - t210*(Scalar(0.75)*t209);
   // Link 5, outward
-  const Scalar t300 = s4*t25;
-  const Scalar t301 = -(Scalar(11.995073891625616)*t300 + Scalar(21.27093596059113)*c4*t292);
-  const Scalar t302 = Scalar(21.27093596059113)*s5*t299 + c5*t301;
-  const Scalar t303 = t10*t7;
-  const Scalar t304 = (t7*t7);
-  const Scalar t305 = (t4*t4);
-  const Scalar t306 = t305 + t304;
-  const Scalar t307 = t4*t10;
-  const Scalar t308 = Scalar(16.054)*t307 - Scalar(17.532)*t294;
-  const Scalar t309 = t4*t7;
-  const Scalar t310 = Scalar(6.054)*t303 - Scalar(1.4616)*t302;
-  // Link 5, inward
-  const Scalar t311 = t307 - t308;
-  const Scalar t312 = Scalar(4e-05)*t303 - Scalar(4e-05)*t310;
-  const Scalar t313 = c5*t303;
-  const Scalar t314 = t313 + s5*t306;
-  const Scalar t315 = s5*t303;
-  const Scalar t316 = c5*t306 - t315;
-  // Link 4, inward
-  const Scalar t317 = Scalar(10)*s5*t309;
-  const Scalar t318 = t295 - t317;
-  const Scalar t319 = t318 + c5*t311;
-  const Scalar t320 = t296 + Scalar(769.2307692307693)*t312;
-  const Scalar t321 = c5*t309;
-  const Scalar t322 = t297 - t321;
-  const Scalar t323 = Scalar(4e-05)*s5*t311 - Scalar(0.0004)*t322;
-  const Scalar t324 = s4*t307 + c4*t314;
-  const Scalar t325 = c4*t307 - s4*t314;
-  // Link 3, inward
-  const Scalar t326 = t282 - Scalar(0.11349753694581281)*t324;
-  const Scalar t327 = t284 - Scalar(0.11349753694581281)*t316;
-  const Scalar t328 = s4*t320;
-  const Scalar t329 = t285 - Scalar(32.5)*t328;
-  const Scalar t330 = c4*t319 - Scalar(31.1832)*t325 + t329;
-  const Scalar t331 = t286 - Scalar(0.012428571428571428)*t325;
-  const Scalar t332 = t331 - Scalar(212.58503401360545)*t323;
-  const Scalar t333 = c4*t320;
-  const Scalar t334 = t333 - Scalar(286.24852384615383)*t290;
-  const Scalar t335 = t316 + Scalar(21.334975369458128)*t324;
-  const Scalar t336 = Scalar(4e-05)*s4*t319 - Scalar(5.8464e-05)*t335 + Scalar(0.0013)*t334;
-  const Scalar t337 = s3*t327 + c3*t326;
-  const Scalar t338 = c3*t327 - s3*t326;
-  // Link 2, inward
-  const Scalar t339 = c2*t337 + s2*t338;
-  const Scalar t340 = c2*t13;
-  const Scalar t341 = s2*t15;
-  const Scalar t342 = t340 + t341;
-  const Scalar t343 = Scalar(0.924226165)*t342 - Scalar(0.0061788125)*t339;
-  const Scalar t344 = t19 - Scalar(0.2643673469387755)*t325;
-  const Scalar t345 = Scalar(0.5038318452380952)*t337 - t344;
-  const Scalar t346 = c3*t332 + t345 - Scalar(0.008503401360544218)*s3*t330;
-  const Scalar t347 = t17 + Scalar(59.250625)*t338;
-  const Scalar t348 = Scalar(117.6)*s3*t332 - t347 + c3*t330;
-  const Scalar t349 = t343 + Scalar(0.004704)*c2*t346 - Scalar(4e-05)*s2*t348;
-  // Link 4, outward
-  const Scalar t350 = t3 - s4;
-  const Scalar t351 = c4 + t4;
-  const Scalar t352 = c23*c4;
-  const Scalar t353 = c23*s4;
-  const Scalar t354 = Scalar(0.02343569614407758) - Scalar(0.5)*t291
-      + Scalar(0.49849919187254677)*t134;
-  const Scalar t355 = Scalar(2.4915908807773763)*c23*t351 - Scalar(0.4671732901457581)*t352;
-  const Scalar t356 = c23*t350;
-  const Scalar t357 = Scalar(4)*s23 - t351*(Scalar(0.75)*t350);
-  // Link 5, outward
-  const Scalar t358 = t5 + c5*t350;
-  const Scalar t359 = t9 - s5*t350;
-  const Scalar t360 = c5*t352 - s23*s5;
-  const Scalar t361 = Scalar(21.334975369458128) - t298 + Scalar(21.27093596059113)*t135;
-  const Scalar t362 = t353 + Scalar(0.04687139228815516)*t4;
-  const Scalar t363 = t362 - s4*t136 + c4*t354;
-  const Scalar t364 = t358*t359;
-  const Scalar t365 = t353 - t364;
-  const Scalar t366 = (t351*t351) + (t358*t358);
-  const Scalar t367 = t351*t359;
-  const Scalar t368 = t360 + t367;
-  const Scalar t369 = t352 + Scalar(0.04687139228815516)*t3;
-  const Scalar t370 = t369 - c4*t136 - s4*t354;
-  const Scalar t371 = Scalar(0.02343569614407758)*s5*t361 + c5*t363;
+  const Scalar t217 = t5 + c5*t209;
+  const Scalar t218 = t8 - s5*t209;
+  const Scalar t219 = c5*t211 - s5*t0;
+  const Scalar t220 = Scalar(21.334975369458128) + Scalar(21.27093596059113)*t207 - t46;
+  const Scalar t221 = Scalar(2)*t3 + Scalar(42.669950738916256)*t212;
+  const Scalar t222 = t221 - Scalar(4.600985221674877)*s4*t208 + c4*t213;
+  const Scalar t223 = t217*t218;
+  const Scalar t224 = t212 - t223;
+  const Scalar t225 = (t210*t210) + (t217*t217);
+  const Scalar t226 = t210*t218;
+  const Scalar t227 = t219 + t226;
+  const Scalar t228 = t2 + Scalar(21.334975369458128)*t211;
+  const Scalar t229 = t228 - Scalar(2.3004926108374386)*c4*t208 - Scalar(0.5)*s4*t213;
+  const Scalar t230 = s5*t220 + c5*t222;
   // Link 6, outward
-  const Scalar t372 = c5*s23 + s5*t352;
+  const Scalar t231 = c5*t0 + s5*t211;
   // Link 5, inward
-  const Scalar t373 = Scalar(0.3771022798056559)*t360 + Scalar(0.9377102279805656)*t367;
-  const Scalar t374 = t373 + Scalar(3.884788837672854)*t370;
-  const Scalar t375 = Scalar(0.1)*t372 + t351*t358;
-  const Scalar t376 = t353 - Scalar(0.3148125077862215)*t364;
-  const Scalar t377 = t376 + Scalar(3.884788837672854)*t371;
-  const Scalar t378 = c5*t365 - s5*t366;
-  const Scalar t379 = c5*t366 + s5*t365;
+  const Scalar t232 = Scalar(0.3771022798056559)*t219 + Scalar(0.9377102279805656)*t226;
+  const Scalar t233 = t232 + Scalar(0.18208546156721067)*t229;
+  const Scalar t234 = Scalar(0.1)*t231 + t210*t217;
+  const Scalar t235 = t212 - Scalar(0.3148125077862215)*t223;
+  const Scalar t236 = t235 + Scalar(0.09104273078360534)*t230;
+  const Scalar t237 = c5*t224 - s5*t225;
+  const Scalar t238 = c5*t225 + s5*t224;
   // Link 4, inward
-  const Scalar t380 = Scalar(0.6228977201943441)*s5*t375;
-  const Scalar t381 = t355 - t380;
-  const Scalar t382 = c5*t374 - t381;
-  const Scalar t383 = t356 + Scalar(0.49396923076923077)*t377;
-  const Scalar t384 = c5*t375;
-  const Scalar t385 = t357 + t384;
-  const Scalar t386 = t385 - Scalar(1.6054)*s5*t374;
-  const Scalar t387 = c4*t378 - s4*t368;
-  const Scalar t388 = c4*t368 + s4*t378;
+  const Scalar t239 = Scalar(0.6228977201943441)*s5*t234;
+  const Scalar t240 = t214 - t239;
+  const Scalar t241 = c5*t233 - t240;
+  const Scalar t242 = t215 + Scalar(0.49396923076923077)*t236;
+  const Scalar t243 = c5*t234;
+  const Scalar t244 = t216 + t243;
+  const Scalar t245 = t244 - Scalar(1.6054)*s5*t233;
+  const Scalar t246 = c4*t237 - s4*t227;
+  const Scalar t247 = c4*t227 + s4*t237;
   // Link 3, inward
-  const Scalar t389 = Scalar(1) + t282 + Scalar(0.11349753694581281)*t387;
-  const Scalar t390 = Scalar(299.234375) - Scalar(8.81076388888889)*t284 + t379;
-  const Scalar t391 = c23 + Scalar(0.029444357416787054)*s23 + Scalar(0.001670931021878753)*t388;
-  const Scalar t392 = c23 + Scalar(0.03484244220149716)*s23;
-  const Scalar t393 = Scalar(491.19419511147026)*t392 + t388;
-  const Scalar t394 = Scalar(0.3844348659003831)*c4*t382
-      + (Scalar(2.8160919540229883) - Scalar(2.8160919540229883)*t281 - Scalar(446.89106142241377)*t136 + Scalar(0.7467241379310345)*t393)
-      + Scalar(0.7782567049808429)*s4*t383;
-  const Scalar t395 = c23 + Scalar(0.6338150294297488)*s23;
-  const Scalar t396 = Scalar(365.1354166666667)*t395 + t388;
-  const Scalar t397 = Scalar(0.035)*t396
-      - (Scalar(2.8160919540229883)*t280 + Scalar(13.15842013888889)*t136)
-      + Scalar(0.23946360153256704)*t386;
-  const Scalar t398 = Scalar(5.8464e-05)*t379 - Scalar(0.001247328)*t387;
-  const Scalar t399 = Scalar(0.372123081)*t134
-      - (Scalar(0.010956925)*t135 + Scalar(0.299575024)*t289) - t398 - Scalar(0.00064216)*s4*t382
-      + Scalar(0.0013)*c4*t383;
-  const Scalar t400 = Scalar(0.006685390150147935)*c3*t389 - Scalar(0.0007587753155635882)*s3*t390;
-  const Scalar t401 = Scalar(0.001243584)*c3*t390 + Scalar(0.010956925)*s3*t389;
+  const Scalar t248 = Scalar(8.81076388888889) - Scalar(299.234375)*t30 + t246;
+  const Scalar t249 = Scalar(1) + t32 + Scalar(0.003341862043757506)*t238;
+  const Scalar t250 = t0 + Scalar(33.962364532019706)*t1 + Scalar(0.056748768472906407)*t247;
+  const Scalar t251 = t0 + Scalar(28.700628796825)*t1;
+  const Scalar t252 = Scalar(17.114405352882322)*t251 + t247;
+  const Scalar t253 = Scalar(0.7467241379310345)*t252
+      + (Scalar(2.8160919540229883) - Scalar(2.8160919540229883)*t29 - Scalar(48.187052801724136)*t208 + Scalar(0.3844348659003831)*c4*t241)
+      + Scalar(0.7782567049808429)*s4*t242;
+  const Scalar t254 = t0 + Scalar(1.5777473767065957)*t1;
+  const Scalar t255 = Scalar(231.42831486042692)*t254 + t247;
+  const Scalar t256 = Scalar(0.23946360153256704)*t245
+      + (Scalar(0.035)*t255 - (Scalar(1.4188368055555556)*t208 + Scalar(2.8160919540229883)*t28));
+  const Scalar t257 = Scalar(5.8464e-05)*t238 - Scalar(0.001247328)*t246;
+  const Scalar t258 = Scalar(0.0013)*c4*t242
+      + (Scalar(0.372123081)*t206 - Scalar(0.010956925)*t207 - Scalar(0.299575024)*t37 - Scalar(0.00064216)*s4*t241 - t257);
+  const Scalar t259 = Scalar(0.0007587753155635882)*c3*t248 - Scalar(0.22705165731809812)*s3*t249;
+  const Scalar t260 = Scalar(0.372123081)*c3*t249 + Scalar(0.001243584)*s3*t248;
   // Link 2, inward
-  const Scalar t402 = Scalar(0.027505605189180073) - t15 - Scalar(0.6101520408461256)*t401;
-  const Scalar t403 = Scalar(1) + t13 - t400;
-  const Scalar t404 = c2*t403 - s2*t402;
-  const Scalar t405 = t391 + Scalar(0.47633178926625086)*t400;
-  const Scalar t406 = Scalar(8.5)*c2 + (Scalar(693.3295204741379) + Scalar(2005.49281848659)*s2)
-      - t18 + c3*t397 - Scalar(445.54966594827584)*t405 - s3*t394;
-  const Scalar t407 = c3*t394
-      + (s3*t397 + (Scalar(87.55555555555556)*c2 + (Scalar(16.21875) + Scalar(8.5)*s2) - t16 - Scalar(129.49224399688376)*t401));
+  const Scalar t261 = Scalar(0.027505605189180073) - t17 - Scalar(0.6101520408461256)*t260;
+  const Scalar t262 = Scalar(1) + t15 - t259;
+  const Scalar t263 = c2*t262 - s2*t261;
+  const Scalar t264 = t250 + Scalar(16.177353865249604)*t259;
+  const Scalar t265 = Scalar(8.5)*c2 + (Scalar(693.3295204741379) + Scalar(2005.49281848659)*s2)
+      - t20 + c3*t256 - Scalar(13.11892361111111)*t264 - s3*t253;
+  const Scalar t266 = Scalar(87.55555555555556)*c2 + (Scalar(16.21875) + Scalar(8.5)*s2) - t18
+      - Scalar(129.49224399688376)*t260 + s3*t256 + c3*t253;
   // Link 4, outward
-  const Scalar t408 = Scalar(0.02343569614407758) - Scalar(0.49849919187254677)*t292;
+  const Scalar t267 = Scalar(1) - t40;
   // Link 5, outward
-  const Scalar t409 = Scalar(1.0030106530801297) + t299;
-  const Scalar t410 = t362 - Scalar(0.2811129069498961)*t300 + c4*t408;
-  const Scalar t411 = t369 - Scalar(0.2811129069498961)*t293 - s4*t408;
-  const Scalar t412 = Scalar(0.49849919187254677)*s5*t409 + c5*t410;
+  const Scalar t268 = Scalar(21.334975369458128) + t47;
+  const Scalar t269 = t221 - Scalar(11.995073891625616)*t48 + c4*t267;
+  const Scalar t270 = t228 - Scalar(5.997536945812808)*t41 - Scalar(0.5)*s4*t267;
+  const Scalar t271 = s5*t268 + c5*t269;
   // Link 5, inward
-  const Scalar t413 = t373 + Scalar(3.884788837672854)*t411;
-  const Scalar t414 = t376 + Scalar(3.884788837672854)*t412;
+  const Scalar t272 = t232 + Scalar(0.18208546156721067)*t270;
+  const Scalar t273 = t235 + Scalar(0.09104273078360534)*t271;
   // Link 4, inward
-  const Scalar t415 = c5*t413 - t381;
-  const Scalar t416 = t356 + Scalar(0.49396923076923077)*t414;
-  const Scalar t417 = t385 - Scalar(1.6054)*s5*t413;
+  const Scalar t274 = c5*t272 - t240;
+  const Scalar t275 = t215 + Scalar(0.49396923076923077)*t273;
+  const Scalar t276 = t244 - Scalar(1.6054)*s5*t272;
   // Link 3, inward
-  const Scalar t418 = Scalar(1) - Scalar(0.008503401360544218)*t285
-      + Scalar(0.26516326530612244)*t393 + Scalar(0.13651360544217686)*c4*t415
-      + Scalar(0.2763605442176871)*s4*t416;
-  const Scalar t419 = Scalar(0.012428571428571428)*t396 - t286 + Scalar(0.08503401360544217)*t417;
-  const Scalar t420 = Scalar(0.0013)*c4*t416
-      - (Scalar(0.372123081)*t290 + t398 + Scalar(0.00064216)*s4*t415);
+  const Scalar t277 = Scalar(0.26516326530612244)*t252
+      + (Scalar(1) - Scalar(0.008503401360544218)*t33 + Scalar(0.13651360544217686)*c4*t274)
+      + Scalar(0.2763605442176871)*s4*t275;
+  const Scalar t278 = Scalar(0.08503401360544217)*t276 + (Scalar(0.012428571428571428)*t255 - t34);
+  const Scalar t279 = Scalar(0.0013)*c4*t275
+      - (t257 + (Scalar(0.372123081)*t38 + Scalar(0.00064216)*s4*t274));
   // Link 2, inward
-  const Scalar t421 = t342 + Scalar(0.6101520408461256)*s2*t401 - c2*t400;
-  const Scalar t422 = t19 + c3*t419 - Scalar(158.2155956632653)*t405 - s3*t418;
-  const Scalar t423 = Scalar(0.008503401360544218)*t17 - Scalar(45.98296011317913)*t401 + s3*t419
-      + c3*t418;
+  const Scalar t280 = t90 + Scalar(0.6101520408461256)*s2*t260 - c2*t259;
+  const Scalar t281 = t21 + c3*t278 - (Scalar(4.658556547619048)*t264 + s3*t277);
+  const Scalar t282 = Scalar(0.008503401360544218)*t19 - Scalar(45.98296011317913)*t260 + s3*t278
+      + c3*t277;
   // Link 4, outward
-  const Scalar t424 = Scalar(1) + c23;
+  const Scalar t283 = Scalar(1) + t1;
   // Link 5, outward
-  const Scalar t425 = s5*t424 + t6;
-  const Scalar t426 = c5*t424 - t8;
-  const Scalar t427 = c5*t4;
-  const Scalar t428 = t425*t426;
-  const Scalar t429 = t3 - t428;
-  const Scalar t430 = t305 + (t425*t425);
-  const Scalar t431 = t4*t426;
-  const Scalar t432 = t431 - t427;
+  const Scalar t284 = s5*t283 + t4;
+  const Scalar t285 = c5*t283 - t7;
+  const Scalar t286 = c5*t3;
+  const Scalar t287 = t284*t285;
+  const Scalar t288 = t2 - t287;
+  const Scalar t289 = t53 + (t284*t284);
+  const Scalar t290 = t3*t285;
+  const Scalar t291 = t290 - t286;
   // Link 6, outward
-  const Scalar t433 = s5*t4;
+  const Scalar t292 = s5*t3;
   // Link 5, inward
-  const Scalar t434 = t431 - Scalar(0.40215225189318454)*t427 - Scalar(1.1646074133120765)*t294;
-  const Scalar t435 = t4*t425 - Scalar(0.1)*t433;
-  const Scalar t436 = t3 - Scalar(0.3148125077862215)*t428 + Scalar(0.09104273078360534)*t302;
-  const Scalar t437 = c5*t429 - s5*t430;
-  const Scalar t438 = c5*t430 + s5*t429;
+  const Scalar t293 = t290 - Scalar(0.40215225189318454)*t286 - Scalar(1.1646074133120765)*t42;
+  const Scalar t294 = t3*t284 - Scalar(0.1)*t292;
+  const Scalar t295 = t2 - Scalar(0.3148125077862215)*t287 - Scalar(1.942394418836427)*t50;
+  const Scalar t296 = c5*t288 - s5*t289;
+  const Scalar t297 = c5*t289 + s5*t288;
   // Link 4, inward
-  const Scalar t439 = Scalar(0.6642752756742394)*s5*t435
-      - (Scalar(0.49820645675567954)*t4 + t424*(Scalar(2.6571011026969575)*t4)) + c5*t434;
-  const Scalar t440 = t3*t424 + Scalar(0.49396923076923077)*t436;
-  const Scalar t441 = c5*t435 - t297 - Scalar(1.5054)*s5*t434;
-  const Scalar t442 = c4*t437 - s4*t432;
-  const Scalar t443 = c4*t432 + s4*t437;
+  const Scalar t298 = Scalar(0.6642752756742394)*s5*t294
+      - (Scalar(0.49820645675567954)*t3 + t3*(Scalar(2.6571011026969575)*t283)) + c5*t293;
+  const Scalar t299 = t2*t283 + Scalar(0.49396923076923077)*t295;
+  const Scalar t300 = c5*t294 - t45 - Scalar(1.5054)*s5*t293;
+  const Scalar t301 = c4*t296 - s4*t291;
+  const Scalar t302 = c4*t291 + s4*t296;
   // Link 3, inward
-  const Scalar t444 = t282 + Scalar(0.11349753694581281)*t442;
-  const Scalar t445 = t284 - Scalar(0.11349753694581281)*t438;
-  const Scalar t446 = Scalar(2.071422877640494)*t443 - Scalar(0.06642752756742394)*t285 + c4*t439
-      + Scalar(2.158894645941278)*s4*t440;
-  const Scalar t447 = t286 - Scalar(0.012428571428571428)*t443 - Scalar(0.08503401360544217)*t441;
-  const Scalar t448 = Scalar(0.9594830769230769)*t442
-      - (Scalar(286.24852384615383)*t290 + Scalar(0.04497230769230769)*t438)
-      - Scalar(0.4632)*s4*t439 + c4*t440;
-  const Scalar t449 = s3*t445 + c3*t444;
-  const Scalar t450 = c3*t445 - s3*t444;
+  const Scalar t303 = t30 - Scalar(0.003341862043757506)*t301;
+  const Scalar t304 = t32 + Scalar(0.003341862043757506)*t297;
+  const Scalar t305 = Scalar(2.071422877640494)*t302 - Scalar(0.06642752756742394)*t33 + c4*t298
+      + Scalar(2.158894645941278)*s4*t299;
+  const Scalar t306 = t34 - Scalar(0.012428571428571428)*t302 - Scalar(0.08503401360544217)*t300;
+  const Scalar t307 = Scalar(0.9594830769230769)*t301
+      - (Scalar(286.24852384615383)*t38 + Scalar(0.04497230769230769)*t297) - Scalar(0.4632)*s4*t298
+      + c4*t299;
+  const Scalar t308 = s3*t304 + c3*t303;
+  const Scalar t309 = c3*t304 - s3*t303;
   // Link 2, inward
-  const Scalar t451 = c2*t449 + s2*t450;
-  const Scalar t452 = t342 - Scalar(0.006685390150147935)*t451;
-  const Scalar t453 = Scalar(0.12801020408163266)*s3*t446
-      + (c3*t447 + (Scalar(0.2643673469387755)*t443 - t19 + Scalar(0.5038318452380952)*t449));
-  const Scalar t454 = Scalar(0.06642752756742394)*t17 + Scalar(3.9358725255745983)*t450
-      - Scalar(7.811877241929055)*s3*t447 + c3*t446;
+  const Scalar t310 = c2*t308 + s2*t309;
+  const Scalar t311 = t90 + Scalar(0.22705165731809812)*t310;
+  const Scalar t312 = Scalar(0.12801020408163266)*s3*t305
+      + (Scalar(0.2643673469387755)*t302 - t21 + c3*t306 - Scalar(17.111320790816325)*t308);
+  const Scalar t313 = Scalar(0.06642752756742394)*t19 - Scalar(7.811877241929055)*s3*t306
+      - Scalar(133.67153746512554)*t309 + c3*t305;
   // Link 5, outward
-  const Scalar t455 = Scalar(1) + t4;
-  const Scalar t456 = (t455*t455) + t304;
-  const Scalar t457 = t455*t10;
-  const Scalar t458 = t10 + t457;
+  const Scalar t314 = Scalar(1) + t3;
+  const Scalar t315 = (t314*t314) + t52;
+  const Scalar t316 = t314*t9;
+  const Scalar t317 = t9 + t316;
   // Link 5, inward
-  const Scalar t459 = t10 + Scalar(2.4866204162537167)*t457 - Scalar(2.89593657086224)*t294;
-  const Scalar t460 = t7 + Scalar(10)*t455*t7;
-  const Scalar t461 = t313 + s5*t456;
-  const Scalar t462 = c5*t456 - t315;
+  const Scalar t318 = t9 + Scalar(2.4866204162537167)*t316 - Scalar(2.89593657086224)*t42;
+  const Scalar t319 = t6 + Scalar(10)*t314*t6;
+  const Scalar t320 = t61 + s5*t315;
+  const Scalar t321 = c5*t315 - t63;
   // Link 4, inward
-  const Scalar t463 = s5*t460 - t295;
-  const Scalar t464 = Scalar(0.16518004625041294)*t463 + c5*t459;
-  const Scalar t465 = c5*t460 - Scalar(10)*t297 - Scalar(6.054)*s5*t459;
-  const Scalar t466 = s4*t458 + c4*t461;
-  const Scalar t467 = c4*t458 - s4*t461;
+  const Scalar t322 = s5*t319 - t43;
+  const Scalar t323 = Scalar(0.16518004625041294)*t322 + c5*t318;
+  const Scalar t324 = c5*t319 - Scalar(10)*t45 - Scalar(6.054)*s5*t318;
+  const Scalar t325 = s4*t317 + c4*t320;
+  const Scalar t326 = c4*t317 - s4*t320;
   // Link 3, inward
-  const Scalar t468 = t282 - Scalar(0.11349753694581281)*t466;
-  const Scalar t469 = t284 - Scalar(0.11349753694581281)*t462;
-  const Scalar t470 = Scalar(5.150842418235877)*t467 + c4*t464 - Scalar(0.16518004625041294)*t329;
-  const Scalar t471 = t286 - Scalar(0.012428571428571428)*t467 - Scalar(0.008503401360544218)*t465;
-  const Scalar t472 = Scalar(0.0013)*t334
-      - (Scalar(5.8464e-05)*t462 + Scalar(0.001247328)*t466 + Scalar(0.00024216)*s4*t464);
-  const Scalar t473 = s3*t469 + c3*t468;
-  const Scalar t474 = c3*t469 - s3*t468;
+  const Scalar t327 = t30 + Scalar(0.003341862043757506)*t325;
+  const Scalar t328 = t32 + Scalar(0.003341862043757506)*t321;
+  const Scalar t329 = Scalar(5.150842418235877)*t326 + c4*t323 - Scalar(0.16518004625041294)*t77;
+  const Scalar t330 = t34 - Scalar(0.012428571428571428)*t326 - Scalar(0.008503401360544218)*t324;
+  const Scalar t331 = -(Scalar(0.00024216)*s4*t323 + (Scalar(5.8464e-05)*t321 + Scalar(0.001247328)*t325) + Scalar(0.0013)*t82);
+  const Scalar t332 = s3*t328 + c3*t327;
+  const Scalar t333 = c3*t328 - s3*t327;
   // Link 2, inward
-  const Scalar t475 = c2*t473 + s2*t474;
-  const Scalar t476 = t342 - Scalar(0.006685390150147935)*t475;
-  const Scalar t477 = c3*t471
-      + (Scalar(0.2643673469387755)*t467 - t19 + Scalar(0.5038318452380952)*t473)
-      + Scalar(0.051479591836734694)*s3*t470;
-  const Scalar t478 = Scalar(9.787020977865874)*t474
-      + (Scalar(0.16518004625041294)*t17 - Scalar(19.425173439048564)*s3*t471) + c3*t470;
+  const Scalar t334 = c2*t332 + s2*t333;
+  const Scalar t335 = t90 + Scalar(0.22705165731809812)*t334;
+  const Scalar t336 = Scalar(0.2643673469387755)*t326 - t21 + c3*t330
+      - Scalar(17.111320790816325)*t332 + Scalar(0.051479591836734694)*s3*t329;
+  const Scalar t337 = Scalar(0.16518004625041294)*t19 - Scalar(19.425173439048564)*s3*t330
+      - Scalar(332.39037413280477)*t333 + c3*t329;
   // Link 6, outward
-  const Scalar t479 = Scalar(1) + t10;
+  const Scalar t338 = Scalar(1) + t9;
   // Link 5, inward
-  const Scalar t480 = t4*t479 - t308;
-  const Scalar t481 = t7*t479 - t310;
+  const Scalar t339 = t3*t338 - t56;
+  const Scalar t340 = t6*t338 - t58;
   // Link 4, inward
-  const Scalar t482 = t318 + c5*t480;
-  const Scalar t483 = t296 + Scalar(0.03076923076923077)*t481;
-  const Scalar t484 = Scalar(0.1)*s5*t480 - t322;
+  const Scalar t341 = t66 + c5*t339;
+  const Scalar t342 = t44 + Scalar(0.03076923076923077)*t340;
+  const Scalar t343 = Scalar(0.1)*s5*t339 - t70;
   // Link 3, inward
-  const Scalar t485 = t285 - Scalar(31.1832)*t325 + c4*t482 - Scalar(32.5)*s4*t483;
-  const Scalar t486 = t331 - Scalar(0.08503401360544217)*t484;
-  const Scalar t487 = Scalar(0.03076923076923077)*s4*t482
-      - (Scalar(286.24852384615383)*t290 + Scalar(0.04497230769230769)*t335) + c4*t483;
+  const Scalar t344 = t33 - Scalar(31.1832)*t73 + c4*t341 - Scalar(32.5)*s4*t342;
+  const Scalar t345 = t79 - Scalar(0.08503401360544217)*t343;
+  const Scalar t346 = Scalar(0.03076923076923077)*s4*t341 - Scalar(286.24852384615383)*t38
+      - Scalar(0.04497230769230769)*t83 + c4*t342;
   // Link 2, inward
-  const Scalar t488 = c3*t486 + t345 - Scalar(0.008503401360544218)*s3*t485;
-  const Scalar t489 = Scalar(117.6)*s3*t486 - t347 + c3*t485;
-  const Scalar t490 = c2*t406 - s2*t407;
-  const Scalar t491 = c2*t422 - s2*t423;
-  const Scalar t492 = c2*t148 - s2*t149;
-  const Scalar t493 = c2*t186 - s2*t187;
-  const Scalar t494 = c2*t217 - s2*t218;
-  const Scalar t495 = c2*t229 - s2*t230;
-  const Scalar t496 = c2*t256 - s2*t257;
-  const Scalar t497 = s2*t279 + c2*t278;
-  const Scalar t498 = Scalar(0.010956925)*t338 - t336;
-  const Scalar t499 = t228 + t63;
-  const Scalar t500 = t254 + t87;
-  const Scalar t501 = t107 - t273;
-  const Scalar t502 = t110 - Scalar(0.372123081)*t180;
-  const Scalar t503 = t124 + Scalar(0.372123081)*t211;
-  const Scalar t504 = t336 - Scalar(0.0013)*t487;
-  const Scalar t505 = t401 + t498;
-  const Scalar t506 = t267 + Scalar(0.5765457449235684)*t269;
-  const Scalar t507 = t268 + Scalar(1.2039698836413415)*t270;
-  const Scalar t508 = c2*t506 + s2*t507;
-  const Scalar t509 = c2*t274 - t119;
-  B[0] = t76 + Scalar(0.924226165)*t404 - Scalar(0.0016704)*t490 - t349;
-  B[1] = t94 + Scalar(0.924226165)*t421 - Scalar(0.004704)*t491 - t349;
-  B[2] = Scalar(0.00060216)*s2*t454 - t120 + (Scalar(0.004704)*c2*t453 + Scalar(0.924226165)*t452)
-      - t349;
-  B[3] = Scalar(0.004704)*c2*t477 + (Scalar(0.924226165)*t476 - t132 + Scalar(0.00024216)*s2*t478)
-      - t349;
-  B[4] = t343 + Scalar(0.004704)*c2*t488 - Scalar(4e-05)*s2*t489 - t349;
-  B[5] = Scalar(4)*t147 - Scalar(0.000233856)*t492 + t94 + t76;
-  B[6] = Scalar(0.924226165)*t184 - t120 + (t76 - Scalar(0.0004)*t493);
-  B[7] = t76 + (Scalar(0.924226165)*t215 - t132 - Scalar(4e-05)*t494);
-  B[8] = t71 - Scalar(5.8464e-05)*t495 + t76;
-  B[9] = t94
-      + (Scalar(0.004704)*s2*t240 - t120 - Scalar(0.0061788125)*t183 - Scalar(5.8464e-05)*c2*t239);
-  B[10] = Scalar(4e-05)*s2*t248 - t132 - Scalar(0.0061788125)*t214 - Scalar(5.8464e-05)*c2*t247
-      + t94;
-  B[11] = t94 - (t69 + Scalar(5.8464e-05)*t496);
-  B[12] = Scalar(0.00070128)*t508 - (t132 + t120);
-  B[13] = Scalar(4e-05)*s2*t275 + Scalar(5.8464e-05)*t509;
-  B[14] = -(Scalar(4e-05)*t497 + Scalar(5.8464e-05)*t131);
-  B[15] = t66 + t399 + t505;
-  B[16] = t420 - t90 + t505;
-  B[17] = Scalar(0.0013)*t448 - (t110 + Scalar(0.010956925)*t450) + t498;
-  B[18] = t124 - Scalar(0.010956925)*t474 + t472 + t498;
-  B[19] = -t504;
-  B[20] = t146 + Scalar(0.0010811458329764454)*t65 + t66 - t90;
-  B[21] = t66 - t178 - t502;
-  B[22] = t66 + (t503 - t209);
-  B[23] = t499;
-  B[24] = -(t237 + t90 + t502);
-  B[25] = t503 - t245 - t90;
-  B[26] = t500;
-  B[27] = t124 - t110 + (t266 + Scalar(0.001243584)*t268);
-  B[28] = -t501;
-  B[29] = Scalar(4e-05)*t0;
-  B[30] = t63 + t399 - t336;
-  B[31] = t87 + t420 - t336;
-  B[32] = Scalar(0.0013)*t448 - t107 - t336;
-  B[33] = t472 + (t121 - t336);
-  B[34] = -t504;
-  B[35] = t63 + (t87 + t146);
-  B[36] = t63 - t107 - t178;
-  B[37] = t63 + (t121 - t209);
-  B[38] = t499;
-  B[39] = t87 - t107 - t237;
-  B[40] = t87 + (t121 - t245);
-  B[41] = t500;
-  B[42] = t121 - t107 + t266;
-  B[43] = -t501;
-  B[44] = Scalar(4e-05)*t0;
-  B[45] = t323 - t52 - Scalar(0.0004)*t386;
-  B[46] = t323 - t84 - Scalar(0.0004)*t417;
-  B[47] = t323 - Scalar(0.0004)*t441;
-  B[48] = t323 - Scalar(4e-05)*t465;
-  B[49] = t323 - Scalar(0.0004)*t484;
-  B[50] = -(Scalar(0.0012)*t143 + t84 + t52);
-  B[51] = Scalar(0.0004)*t170 - t52;
-  B[52] = Scalar(4e-05)*t201 - t52;
-  B[53] = Scalar(0.0004)*t225 - t52;
-  B[54] = Scalar(0.0004)*t235 - t84;
-  B[55] = Scalar(5.8464e-05)*t243 - t84;
-  B[56] = Scalar(0.0004)*t252 - t84;
-  B[57] = Scalar(0.00040432)*t95;
+  const Scalar t347 = c3*t345 - t93 - Scalar(0.008503401360544218)*s3*t344;
+  const Scalar t348 = Scalar(117.6)*s3*t345 - t95 + c3*t344;
+  // Link 5, outward
+  const Scalar t349 = t102 - Scalar(0.18805002315886984)*c4;
+  const Scalar t350 = t99 - Scalar(0.18805002315886984)*s4;
+  const Scalar t351 = c5*t349 - (Scalar(4.012042612320519)*s5 + t104);
+  // Link 5, inward
+  const Scalar t352 = t110 + Scalar(0.5163013152650459)*t350;
+  const Scalar t353 = Scalar(0.00080864)*t106 - Scalar(0.001243584)*t351;
+  const Scalar t354 = c5*t352 - Scalar(0.06642752756742394)*t120;
+  // Link 4, inward
+  const Scalar t355 = t101 - Scalar(1.3333333333333333)*t122 - Scalar(2.0072)*s5*t352;
+  const Scalar t356 = Scalar(5.1313628899835795)*t355 + t126;
+  // Link 3, inward
+  const Scalar t357 = Scalar(80.45977011494253) + Scalar(10.299671592775042)*c4*t354
+      + (Scalar(4276.135741652983)*s4*t353 + Scalar(21.334975369458128)*t126);
+  const Scalar t358 = c4*t353 - (t98 + Scalar(0.00240864)*s4*t354) - Scalar(4)*t132;
+  // Link 2, inward
+  const Scalar t359 = Scalar(0.23105654125)*t142 - t141;
+  const Scalar t360 = Scalar(1000.2371801450465) + c3*t356 - s3*t357 - t144;
+  const Scalar t361 = Scalar(7.142857142857143) + s3*t356 + c3*t357 - t137;
+  // Link 5, outward
+  const Scalar t362 = t10 - s5;
+  const Scalar t363 = c5 + t11;
+  const Scalar t364 = t362*t363;
+  const Scalar t365 = s4 - t364;
+  const Scalar t366 = t108 + (t362*t362);
+  const Scalar t367 = c4*t363;
+  const Scalar t368 = t367 - t149;
+  // Link 5, inward
+  const Scalar t369 = Scalar(0.9377102279805656)*t367 - Scalar(0.3771022798056559)*t149;
+  const Scalar t370 = t100 + t369;
+  const Scalar t371 = Scalar(0.1)*t12 + c4*t362;
+  const Scalar t372 = s4 - Scalar(0.3148125077862215)*t364;
+  const Scalar t373 = Scalar(1.936564096175408)*t105 + t372;
+  const Scalar t374 = c5*t365 + s5*t366;
+  const Scalar t375 = c5*t366 - s5*t365;
+  // Link 4, inward
+  const Scalar t376 = Scalar(0.21052631578947367)*s5*t371;
+  const Scalar t377 = c4 + t376;
+  const Scalar t378 = t377 - Scalar(0.33797894736842105)*c5*t370;
+  const Scalar t379 = s4 + Scalar(0.49396923076923077)*t373;
+  const Scalar t380 = c5*t371;
+  const Scalar t381 = Scalar(0.75)*t101 - t380;
+  const Scalar t382 = Scalar(1.6054)*s5*t370 - t381;
+  const Scalar t383 = s4*t368 + c4*t374;
+  const Scalar t384 = c4*t368 - s4*t374;
+  const Scalar t385 = t382 - Scalar(0.14616)*t384;
+  // Link 3, inward
+  const Scalar t386 = Scalar(1) - Scalar(0.11349753694581281)*t383;
+  const Scalar t387 = Scalar(1) + Scalar(0.003341862043757506)*t375;
+  const Scalar t388 = Scalar(11.76) + Scalar(3.11832)*t384
+      - (Scalar(3.25)*s4*t379 + Scalar(4.75)*c4*t378);
+  const Scalar t389 = Scalar(5.8464e-05)*t375 + Scalar(0.001247328)*t383;
+  const Scalar t390 = t98 + Scalar(0.0013)*c4*t379 + (t389 - Scalar(0.0019)*s4*t378);
+  const Scalar t391 = c3*t386 - Scalar(33.962364532019706)*s3*t387;
+  const Scalar t392 = c3*t387 + Scalar(0.029444357416787054)*s3*t386;
+  // Link 2, inward
+  const Scalar t393 = c2*t391;
+  const Scalar t394 = s2*t392;
+  const Scalar t395 = t393 - Scalar(33.962364532019706)*t394;
+  const Scalar t396 = t142 - Scalar(0.006685390150147935)*t395;
+  const Scalar t397 = t384 + Scalar(1.9058021010241366)*t391;
+  const Scalar t398 = Scalar(584.778665) - c3*t385 - s3*t388 - Scalar(3.10896)*t397;
+  const Scalar t399 = Scalar(4.176) - s3*t385 + c3*t388 - Scalar(201.2291325)*t392;
+  // Link 5, outward
+  const Scalar t400 = Scalar(1) + c4;
+  const Scalar t401 = (t400*t400) + t107;
+  const Scalar t402 = t11*t400;
+  const Scalar t403 = t11 + t402;
+  // Link 5, inward
+  const Scalar t404 = t402 + t100;
+  const Scalar t405 = Scalar(6.054)*t11 - t402 + Scalar(16.054)*t404;
+  const Scalar t406 = t10 + t400*(Scalar(10)*t10);
+  const Scalar t407 = t116 - s5*t401;
+  const Scalar t408 = t118 + c5*t401;
+  const Scalar t409 = s5*t406;
+  const Scalar t410 = c5*t405 - t409;
+  // Link 4, inward
+  const Scalar t411 = c5*t406;
+  const Scalar t412 = Scalar(7.5)*t101 - t411;
+  const Scalar t413 = s5*t405 - t412;
+  const Scalar t414 = c4*t407 - s4*t403;
+  const Scalar t415 = c4*t403 + s4*t407;
+  const Scalar t416 = t413 - Scalar(1.4616)*t415;
+  // Link 3, inward
+  const Scalar t417 = Scalar(1) + Scalar(0.11349753694581281)*t414;
+  const Scalar t418 = Scalar(1) + Scalar(0.003341862043757506)*t408;
+  const Scalar t419 = Scalar(117.6) + Scalar(31.1832)*t415 + c4*t410 - t130;
+  const Scalar t420 = Scalar(5.8464e-05)*t408 - Scalar(0.001247328)*t414;
+  const Scalar t421 = Scalar(4e-05)*s4*t410 + t420 + t134;
+  const Scalar t422 = c3*t417 - Scalar(33.962364532019706)*s3*t418;
+  const Scalar t423 = c3*t418 + Scalar(0.029444357416787054)*s3*t417;
+  // Link 2, inward
+  const Scalar t424 = c2*t422;
+  const Scalar t425 = s2*t423;
+  const Scalar t426 = t424 - Scalar(33.962364532019706)*t425;
+  const Scalar t427 = t142 - Scalar(0.006685390150147935)*t426;
+  const Scalar t428 = t415 + Scalar(1.9058021010241366)*t422;
+  const Scalar t429 = Scalar(5847.78665) - c3*t416 - s3*t419 - Scalar(31.0896)*t428;
+  const Scalar t430 = c3*t419 + (Scalar(41.76) - s3*t416 - Scalar(2012.291325)*t423);
+  // Link 6, outward
+  const Scalar t431 = Scalar(1) + t11;
+  const Scalar t432 = Scalar(0.062289772019434406)*c4*t431;
+  const Scalar t433 = Scalar(0.16518004625041294)*t10*t431;
+  // Link 5, inward
+  const Scalar t434 = t111 - t432;
+  const Scalar t435 = t113 - t433;
+  const Scalar t436 = c5*t434 - Scalar(0.062289772019434406)*t120;
+  // Link 4, inward
+  const Scalar t437 = Scalar(1.6054)*s5*t434 - t123;
+  const Scalar t438 = t126 - Scalar(6.841817186644773)*t437;
+  // Link 3, inward
+  const Scalar t439 = Scalar(21.334975369458128)*t126 + Scalar(4.142036124794745)*s4*t435
+      + (Scalar(80.45977011494253) + Scalar(10.983853311439518)*c4*t436);
+  const Scalar t440 = Scalar(0.00024216)*c4*t435 - t98 - Scalar(0.00064216)*s4*t436 - t132;
+  // Link 2, inward
+  const Scalar t441 = Scalar(4000.948720580186) + c3*t438 - s3*t439 - t144;
+  const Scalar t442 = Scalar(28.571428571428573) + s3*t438 + c3*t439 - t137;
+  // Link 5, inward
+  const Scalar t443 = t369 - Scalar(0.09104273078360534)*s4;
+  const Scalar t444 = t372 - Scalar(0.09104273078360534)*t150;
+  // Link 4, inward
+  const Scalar t445 = t377 - Scalar(0.33797894736842105)*c5*t443;
+  const Scalar t446 = s4 + Scalar(0.49396923076923077)*t444;
+  const Scalar t447 = Scalar(1.6054)*s5*t443 - t381;
+  const Scalar t448 = t384 - Scalar(6.841817186644773)*t447;
+  const Scalar t449 = Scalar(0.0013)*c4*t446 - Scalar(0.0019)*s4*t445 + t389;
+  // Link 3, inward
+  const Scalar t450 = Scalar(1) + Scalar(0.26516326530612244)*t384
+      - (Scalar(0.2763605442176871)*s4*t446 + Scalar(0.4039115646258503)*c4*t445);
+  // Link 2, inward
+  const Scalar t451 = c3*t448 - Scalar(80.45977011494253)*s3*t450 - Scalar(21.27093596059113)*t397;
+  const Scalar t452 = Scalar(0.012428571428571428)*s3*t448 + c3*t450
+      - Scalar(17.111320790816325)*t392;
+  // Link 5, inward
+  const Scalar t453 = s4 - Scalar(4.142036124794745)*t11 - Scalar(10.299671592775042)*t402;
+  const Scalar t454 = Scalar(1.4616)*c5*t453 + t409;
+  // Link 4, inward
+  const Scalar t455 = -(s5*t453 + Scalar(0.6841817186644773)*t412);
+  const Scalar t456 = t415 - t455;
+  const Scalar t457 = t158 - Scalar(4e-05)*s4*t454 + t420;
+  // Link 3, inward
+  const Scalar t458 = Scalar(31.1832)*t415 + (Scalar(117.6) - c4*t454 - t160);
+  // Link 2, inward
+  const Scalar t459 = c3*t456 - Scalar(0.6841817186644773)*s3*t458 - Scalar(21.27093596059113)*t428;
+  const Scalar t460 = Scalar(1.4616)*s3*t456 + c3*t458 - Scalar(2012.291325)*t423;
+  // Link 5, inward
+  const Scalar t461 = t151 - t432;
+  const Scalar t462 = t152 - t433;
+  const Scalar t463 = c5*t461 - Scalar(0.062289772019434406)*t120;
+  // Link 4, inward
+  const Scalar t464 = Scalar(1.6054)*s5*t461 - t123;
+  const Scalar t465 = t126 - Scalar(6.841817186644773)*t464;
+  const Scalar t466 = Scalar(0.00024216)*c4*t462 - Scalar(0.00064216)*s4*t463 - t132;
+  // Link 3, inward
+  const Scalar t467 = Scalar(10.983853311439518)*c4*t463
+      + (Scalar(80.45977011494253) + Scalar(4.142036124794745)*s4*t462)
+      + Scalar(21.334975369458128)*t126;
+  // Link 2, inward
+  const Scalar t468 = c3*t465 - s3*t467 - t144;
+  const Scalar t469 = s3*t465 + c3*t467 - t137;
+  // Link 5, outward
+  const Scalar t470 = Scalar(1) + t168;
+  // Link 5, inward
+  const Scalar t471 = t169 + s5*t470;
+  const Scalar t472 = c5*t470 - t171;
+  const Scalar t473 = (c5*c5) + Scalar(0.5211294296001516)*t168;
+  // Link 4, inward
+  const Scalar t474 = Scalar(2)*t10 + c4*t471;
+  const Scalar t475 = t149 - Scalar(0.5)*s4*t471;
+  const Scalar t476 = Scalar(0.06924388857305287)*t175 + c4*t473 + Scalar(2.9546333143831722)*t475;
+  const Scalar t477 = t167 - Scalar(0.28919667590027703)*t475;
+  const Scalar t478 = t177 - Scalar(0.00084432)*s4*t473 - Scalar(5.8464e-05)*t472
+      - Scalar(0.001247328)*t474;
+  // Link 3, inward
+  const Scalar t479 = s3*t472 + c3*t474;
+  const Scalar t480 = c3*t472 - s3*t474;
+  // Link 2, inward
+  const Scalar t481 = Scalar(2.0882469331222793)*s3*t476 + c3*t477
+      + (Scalar(6.151483973090621)*t475 - Scalar(0.6652948159873368)*t479);
+  const Scalar t482 = c3*t476
+      - (Scalar(0.31859010801591814)*t480 + Scalar(0.47887057039984837)*s3*t477);
+  // Link 5, inward
+  const Scalar t483 = s5 - Scalar(5.054)*t167;
+  // Link 4, inward
+  const Scalar t484 = s4*t483 - Scalar(31.1832)*t174;
+  const Scalar t485 = Scalar(4e-05)*c4*t483 - t178;
+  // Link 2, inward
+  const Scalar t486 = Scalar(0.6841817186644773)*s3*t484 + t186;
+  const Scalar t487 = c3*t484 - Scalar(1.4616)*t189;
+  // Link 4, inward
+  const Scalar t488 = t149 + Scalar(31.1832)*t11;
+  const Scalar t489 = s5 - Scalar(1.4616)*t11;
+  // Link 2, inward
+  const Scalar t490 = c3*t489 + s3*t488 + Scalar(31.0896)*t200;
+  const Scalar t491 = Scalar(6.7248)*t195 + c3*t488 - s3*t489;
+  const Scalar t492 = c2*t265 - s2*t266;
+  const Scalar t493 = c2*t281 - s2*t282;
+  const Scalar t494 = c2*t360 - s2*t361;
+  const Scalar t495 = c2*t398 - s2*t399;
+  const Scalar t496 = c2*t429 - s2*t430;
+  const Scalar t497 = c2*t441 - s2*t442;
+  const Scalar t498 = c2*t468 - s2*t469;
+  const Scalar t499 = s2*t491 + c2*t490;
+  const Scalar t500 = -(Scalar(0.372123081)*t86 + t84);
+  const Scalar t501 = t84 - Scalar(0.0013)*t346;
+  const Scalar t502 = t135 + t440;
+  const Scalar t503 = t159 + t466;
+  const Scalar t504 = t179 - t485;
+  const Scalar t505 = t182 - Scalar(0.372123081)*t392;
+  const Scalar t506 = t196 + Scalar(0.372123081)*t423;
+  const Scalar t507 = t260 + t500;
+  const Scalar t508 = t479 + Scalar(0.5765457449235684)*t481;
+  const Scalar t509 = t480 + Scalar(1.2039698836413415)*t482;
+  const Scalar t510 = c2*t508 + s2*t509;
+  const Scalar t511 = c2*t486 - t191;
+  B[0] = t148 + Scalar(0.924226165)*t263 - Scalar(0.0016704)*t492 - t97;
+  B[1] = t166 + Scalar(0.924226165)*t280 - Scalar(0.004704)*t493 - t97;
+  B[2] = Scalar(0.924226165)*t311 + (Scalar(0.004704)*c2*t312 + (Scalar(0.00060216)*s2*t313 - t192))
+      - t97;
+  B[3] = Scalar(0.004704)*c2*t336 + (Scalar(0.924226165)*t335 - t204 + Scalar(0.00024216)*s2*t337)
+      - t97;
+  B[4] = t91 + Scalar(0.004704)*c2*t347 - Scalar(4e-05)*s2*t348 - t97;
+  B[5] = Scalar(4)*t359 - Scalar(0.000233856)*t494 + t166 + t148;
+  B[6] = Scalar(0.924226165)*t396 - t192 + (t148 - Scalar(0.0004)*t495);
+  B[7] = t148 + (Scalar(0.924226165)*t427 - t204 - Scalar(4e-05)*t496);
+  B[8] = t143 - Scalar(5.8464e-05)*t497 + t148;
+  B[9] = t166
+      + (Scalar(0.004704)*s2*t452 - t192 - Scalar(0.0061788125)*t395 - Scalar(5.8464e-05)*c2*t451);
+  B[10] = Scalar(4e-05)*s2*t460 - t204 - Scalar(0.0061788125)*t426 - Scalar(5.8464e-05)*c2*t459
+      + t166;
+  B[11] = t166 - (t141 + Scalar(5.8464e-05)*t498);
+  B[12] = Scalar(0.00070128)*t510 - (t204 + t192);
+  B[13] = Scalar(4e-05)*s2*t487 + Scalar(5.8464e-05)*t511;
+  B[14] = -(Scalar(4e-05)*t499 + Scalar(5.8464e-05)*t203);
+  B[15] = t138 + t258 + t507;
+  B[16] = t279 - t162 + t507;
+  B[17] = Scalar(0.0013)*t307 + (Scalar(0.372123081)*t309 - t182) + t500;
+  B[18] = t196 + Scalar(0.372123081)*t333 + t331 + t500;
+  B[19] = -t501;
+  B[20] = t358 + Scalar(0.0010811458329764454)*t137 + (t138 - t162);
+  B[21] = t138 - t390 - t505;
+  B[22] = t506 + (t138 - t421);
+  B[23] = t502;
+  B[24] = -(t449 + t162 + t505);
+  B[25] = t506 - (t457 + t162);
+  B[26] = t503;
+  B[27] = t196 - t182 + (t478 + Scalar(0.001243584)*t480);
+  B[28] = -t504;
+  B[29] = Scalar(4e-05)*t10;
+  B[30] = t135 + t258 - t84;
+  B[31] = t159 + t279 - t84;
+  B[32] = Scalar(0.0013)*t307 - t179 - t84;
+  B[33] = t193 + t331 - t84;
+  B[34] = -t501;
+  B[35] = t358 + (t159 + t135);
+  B[36] = t135 - t179 - t390;
+  B[37] = t193 + t135 - t421;
+  B[38] = t502;
+  B[39] = t159 - t179 - t449;
+  B[40] = t193 + t159 - t457;
+  B[41] = t503;
+  B[42] = t193 - t179 + t478;
+  B[43] = -t504;
+  B[44] = Scalar(4e-05)*t10;
+  B[45] = t71 - t124 - Scalar(0.0004)*t245;
+  B[46] = t71 - t156 - Scalar(0.0004)*t276;
+  B[47] = t71 - Scalar(0.0004)*t300;
+  B[48] = t71 - Scalar(4e-05)*t324;
+  B[49] = t71 - Scalar(0.0004)*t343;
+  B[50] = -(Scalar(0.0012)*t355 + t156 + t124);
+  B[51] = Scalar(0.0004)*t382 - t124;
+  B[52] = Scalar(4e-05)*t413 - t124;
+  B[53] = Scalar(0.0004)*t437 - t124;
+  B[54] = Scalar(0.0004)*t447 - t156;
+  B[55] = Scalar(5.8464e-05)*t455 - t156;
+  B[56] = Scalar(0.0004)*t464 - t156;
+  B[57] = Scalar(0.00040432)*t167;
   B[58] = Scalar(0);
   B[59] = -Scalar(4e-05)*s5;
-  B[60] = t43 + Scalar(0.00064216)*t377 - t312;
-  B[61] = Scalar(0.00064216)*t414 + (t82 - t312);
-  B[62] = Scalar(0.00020216)*t95 + Scalar(0.00064216)*t436 - t312;
+  B[60] = t115 + Scalar(0.00064216)*t236 - t60;
+  B[61] = t154 + Scalar(0.00064216)*t273 - t60;
+  B[62] = Scalar(0.00020216)*t167 + Scalar(0.00064216)*t295 - t60;
   B[63] = Scalar(0);
-  B[64] = Scalar(4e-05)*t481 - t312;
-  B[65] = t141 + t82 + t43;
-  B[66] = Scalar(0.00020216)*t95 - Scalar(0.00064216)*t161 + t43;
+  B[64] = Scalar(4e-05)*t340 - t60;
+  B[65] = t154 + t353 + t115;
+  B[66] = Scalar(0.00020216)*t167 - Scalar(0.00064216)*t373 + t115;
   B[67] = Scalar(0);
-  B[68] = Scalar(0.00024216)*t223 + t43;
-  B[69] = Scalar(0.00020216)*t95 + t82 - Scalar(0.00064216)*t232;
+  B[68] = Scalar(0.00024216)*t435 + t115;
+  B[69] = Scalar(0.00020216)*t167 + t154 - Scalar(0.00064216)*t444;
   B[70] = Scalar(0);
-  B[71] = Scalar(0.00024216)*t250 + t82;
+  B[71] = Scalar(0.00024216)*t462 + t154;
   B[72] = Scalar(0);
-  B[73] = Scalar(0.00020216)*t95 + Scalar(4e-05)*t271;
+  B[73] = Scalar(0.00020216)*t167 + Scalar(4e-05)*t483;
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t372;
-  B[76] = -Scalar(4e-05)*t372;
-  B[77] = Scalar(4e-05)*t433;
-  B[78] = -Scalar(4e-05)*t7;
+  B[75] = -Scalar(4e-05)*t231;
+  B[76] = -Scalar(4e-05)*t231;
+  B[77] = Scalar(4e-05)*t292;
+  B[78] = -Scalar(4e-05)*t6;
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t2;
-  B[82] = Scalar(4e-05)*t0;
+  B[81] = Scalar(4e-05)*t12;
+  B[82] = Scalar(4e-05)*t10;
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t2;
-  B[85] = Scalar(4e-05)*t0;
+  B[84] = Scalar(4e-05)*t12;
+  B[85] = Scalar(4e-05)*t10;
   B[86] = Scalar(0);
   B[87] = -Scalar(4e-05)*s5;
   B[88] = Scalar(0);
@@ -2256,24 +2253,22 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 914 mul, 689 add, 0 div, 10 sin/cos, 0 sqrt.
+// 918 mul, 691 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   craig_coriolis(x, B);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 270 mul, 154 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 273 mul, 156 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2284,198 +2279,200 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  // Link 5, outward
-  const Scalar t0 = c5*s4;
-  const Scalar t1 = s4*s5;
-  // Link 4, inward
-  const Scalar t2 = c4*s5;
-  // Link 4, outward
-  const Scalar t3 = c4*s23;
-  const Scalar t4 = s23*s4;
-  // Link 5, outward
-  const Scalar t5 = c23*s5 + c5*t3;
-  const Scalar t6 = c23*c5 - s5*t3;
   // Link 3, outward
-  const Scalar t7 = (c2*c2);
-  const Scalar t8 = c2*s2;
-  const Scalar t9 = c3*t7 - s3*t8;
-  const Scalar t10 = c3*t8 + s3*t7;
-  const Scalar t11 = (s2*s2);
-  const Scalar t12 = Scalar(2.607066381156317) - t11 - t7;
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t13 = s4*(Scalar(0.75)*c4);
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = s4*t0;
   // Link 5, outward
-  const Scalar t14 = c3*c4 - Scalar(0.04701250578971746)*c4;
+  const Scalar t4 = s5*t1 + c5*t2;
+  const Scalar t5 = c5*t1 - s5*t2;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
+  // Link 4, inward
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = c3*t9 - s3*t10;
+  const Scalar t12 = c3*t10 + s3*t9;
+  const Scalar t13 = (s2*s2);
+  const Scalar t14 = Scalar(2.607066381156317) - t13 - t9;
+  // Link 4, outward
   const Scalar t15 = t0*t1;
-  const Scalar t16 = (c4*c4) + (t0*t0);
-  const Scalar t17 = c4*t1;
-  const Scalar t18 = c3*s4 - Scalar(0.04701250578971746)*s4;
-  const Scalar t19 = c4*t0;
-  const Scalar t20 = c5*t14 - (Scalar(1.0030106530801297)*s5 + s3*s5);
-  // Link 5, inward
-  const Scalar t21 = Scalar(0.9377102279805656)*t17 + Scalar(1.936564096175408)*t18;
-  const Scalar t22 = Scalar(0.00020216)*t15 - Scalar(0.001243584)*t20;
-  const Scalar t23 = c5*t15 - s5*t16;
-  const Scalar t24 = s5*t15 + c5*t16;
-  const Scalar t25 = Scalar(0.6228977201943441)*s5*t19;
-  const Scalar t26 = c5*t21 - t25;
-  // Link 4, inward
-  const Scalar t27 = c5*t19;
-  const Scalar t28 = t13 - t27;
-  const Scalar t29 = Scalar(1.6054)*s5*t21 - t28;
-  const Scalar t30 = c4*t23 - s4*t17;
-  const Scalar t31 = c4*t17 + s4*t23;
-  const Scalar t32 = Scalar(1.6518004625041296)*t29 - Scalar(0.24142715559960357)*t31;
-  // Link 3, inward
-  const Scalar t33 = Scalar(1) + Scalar(0.11349753694581281)*t30;
-  const Scalar t34 = Scalar(1) + Scalar(0.003341862043757506)*t24;
-  const Scalar t35 = Scalar(5.150842418235877)*t31
-      + (Scalar(4129.501156260324)*s4*t22 + (Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t26));
-  const Scalar t36 = Scalar(5.8464e-05)*t24 - Scalar(0.001247328)*t30;
-  const Scalar t37 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3 + Scalar(0.00064216)*s4*t26
-      - c4*t22 + t36;
-  const Scalar t38 = c3*t33 - Scalar(33.962364532019706)*s3*t34;
-  const Scalar t39 = c3*t34 + Scalar(0.029444357416787054)*s3*t33;
-  // Link 2, inward
-  const Scalar t40 = c2*t38;
-  const Scalar t41 = s2*t39;
-  const Scalar t42 = t40 - Scalar(33.962364532019706)*t41;
-  const Scalar t43 = c2 - Scalar(0.027505605189180073)*s2 - Scalar(0.006685390150147935)*t42;
-  const Scalar t44 = t31 + Scalar(1.9058021010241366)*t38;
-  const Scalar t45 = Scalar(965.9376693095475) - c3*t32 - s3*t35 - Scalar(5.1353815659068385)*t44;
-  const Scalar t46 = Scalar(6.897918731417245) - s3*t32 + c3*t35 - Scalar(332.39037413280477)*t39;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = Scalar(0.9969983837450935)*t11 + (t15 - Scalar(0.04687139228815516)*t16);
   // Link 5, outward
-  const Scalar t47 = Scalar(21.334975369458128)*s5 + c4*c5;
+  const Scalar t18 = (t0*t0);
+  const Scalar t19 = Scalar(0.9969983837450935)*t12 + (t18 - Scalar(0.04687139228815516)*t15);
+  const Scalar t20 = Scalar(0.2156545832371277)*s4*t14 + c4*t17;
+  const Scalar t21 = t4*t5;
+  const Scalar t22 = (t3*t3) + (t4*t4);
+  const Scalar t23 = t3*t5;
+  const Scalar t24 = c4*t14 - Scalar(4.637044967880086)*s4*t17;
+  const Scalar t25 = Scalar(0.6642752756742394)*t3*t4;
+  const Scalar t26 = c5*t20 - s5*t19;
   // Link 5, inward
-  const Scalar t48 = Scalar(0.9377102279805656)*t17 - Scalar(0.09104273078360534)*s4;
-  const Scalar t49 = Scalar(0.00020216)*t15 + Scalar(5.8464e-05)*t47;
-  const Scalar t50 = c5*t48 - t25;
+  const Scalar t27 = t23 - Scalar(0.44671183738541254)*t24;
+  const Scalar t28 = t21 + Scalar(6.170003957261575)*t26;
+  const Scalar t29 = c5*t21 + s5*t22;
+  const Scalar t30 = c5*t22 - s5*t21;
   // Link 4, inward
-  const Scalar t51 = Scalar(1.6054)*s5*t48 - t28;
-  const Scalar t52 = t31 - Scalar(6.841817186644773)*t51;
-  const Scalar t53 = c4*t49 - Scalar(0.00064216)*s4*t50 - t36;
+  const Scalar t31 = s5*t25 - Scalar(2.6571011026969575)*t1*t3 + c5*t27;
+  const Scalar t32 = t1*t2 - Scalar(0.15550769230769232)*t28;
+  const Scalar t33 = c5*t25 - t3*(Scalar(0.49820645675567954)*t2) - s5*t27;
+  const Scalar t34 = s4*t23 + c4*t29;
+  const Scalar t35 = c4*t23 - s4*t29;
   // Link 3, inward
-  const Scalar t54 = Scalar(0.26516326530612244)*t31
-      + (Scalar(1) + Scalar(212.58503401360545)*s4*t49 + Scalar(0.13651360544217686)*c4*t50);
+  const Scalar t36 = t15 - Scalar(0.029444357416787054)*t16 + Scalar(0.003341862043757506)*t34;
+  const Scalar t37 = t18 - Scalar(0.029444357416787054)*t15 + Scalar(0.003341862043757506)*t30;
+  const Scalar t38 = Scalar(2.071422877640494)*t35
+      - (Scalar(133.67153746512554)*t14 + Scalar(7.811877241929055)*t16) + c4*t31
+      + Scalar(2.158894645941278)*s4*t32;
+  const Scalar t39 = Scalar(3.9358725255745983)*t14 + Scalar(7.811877241929055)*t15
+      - Scalar(0.09709047429254683)*t35 - t33;
+  const Scalar t40 = t16 - t18 - Scalar(34.863751568876914)*t11
+      - (Scalar(1.0265407620840823)*t12 + Scalar(28.066813767395253)*t15)
+      - Scalar(0.005477419906997975)*t30 - Scalar(0.11686061880398142)*t34
+      - Scalar(0.056415626217807546)*s4*t31 + Scalar(0.1217953933890491)*c4*t32;
+  const Scalar t41 = s3*t37 + c3*t36;
+  const Scalar t42 = c3*t37 - s3*t36;
   // Link 2, inward
-  const Scalar t55 = c3*t52 - Scalar(80.45977011494253)*s3*t54 - Scalar(21.27093596059113)*t44;
-  const Scalar t56 = Scalar(0.012428571428571428)*s3*t52 + c3*t54 - Scalar(17.111320790816325)*t39;
-  // Link 5, outward
-  const Scalar t57 = c5*s5;
-  const Scalar t58 = (s5*s5);
-  // Link 5, inward
-  const Scalar t59 = c5*t57 + s5*t58;
-  const Scalar t60 = c5*t58 - s5*t57;
-  // Link 4, inward
-  const Scalar t61 = c4*t59;
-  const Scalar t62 = s4*t59;
-  const Scalar t63 = s4*t57 + Scalar(6.170003957261575)*t62;
-  const Scalar t64 = Scalar(0.00020216)*c4*t57 + Scalar(5.8464e-05)*t60 + Scalar(0.001247328)*t61;
-  // Link 3, inward
-  const Scalar t65 = s3*t60 + c3*t61;
-  const Scalar t66 = c3*t60 - s3*t61;
-  // Link 2, inward
-  const Scalar t67 = c3*t62 - Scalar(21.27093596059113)*t62 - Scalar(3.4578544061302683)*s3*t63
-      - Scalar(4.600985221674877)*t65;
-  const Scalar t68 = c3*t63 + (Scalar(0.28919667590027703)*s3*t62 + Scalar(1.3305896319746735)*t66);
-  // Link 4, inward
-  const Scalar t69 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t2;
-  // Link 3, inward
-  const Scalar t70 = c5*s3 + c3*t2;
-  const Scalar t71 = c3*c5 - s3*t2;
-  // Link 2, inward
-  const Scalar t72 = c3*t1;
-  const Scalar t73 = s3*t1;
-  const Scalar t74 = t72 - Scalar(21.27093596059113)*t1 - Scalar(21.334975369458128)*t73
-      - Scalar(4.600985221674877)*t70;
-  const Scalar t75 = Scalar(0.2156545832371277)*t71 + (t72 + Scalar(0.04687139228815516)*t73);
+  const Scalar t43 = t10 - Scalar(0.027505605189180073)*t13 + Scalar(0.22705165731809812)*t42;
+  const Scalar t44 = t9 - Scalar(0.027505605189180073)*t10 + Scalar(0.22705165731809812)*t41;
+  const Scalar t45 = c2*t44 + s2*t43;
+  const Scalar t46 = Scalar(133.67153746512554)*t41
+      + (Scalar(1534.8514763518) - Scalar(2.774013551215624)*t10 - Scalar(388.4540089012887)*t13 - Scalar(2.0652052610601834)*t35 - c3*t39)
+      - s3*t38;
+  const Scalar t47 = Scalar(42.21701873256277) - Scalar(2.774013551215624)*t9
+      - Scalar(388.4540089012887)*t10 - s3*t39 - Scalar(133.67153746512554)*t42 + c3*t38;
   // Link 4, outward
-  const Scalar t76 = c23*s23;
-  const Scalar t77 = (c23*c23);
-  const Scalar t78 = t77 - Scalar(21.334975369458128)*t76 - Scalar(21.27093596059113)*t9;
+  const Scalar t48 = s4*(Scalar(0.75)*c4);
   // Link 5, outward
-  const Scalar t79 = (s23*s23);
-  const Scalar t80 = t76 - Scalar(21.334975369458128)*t79 - Scalar(21.27093596059113)*t10;
-  const Scalar t81 = c4*t78 - Scalar(4.600985221674877)*s4*t12;
-  const Scalar t82 = t5*t6;
-  const Scalar t83 = (t4*t4) + (t5*t5);
-  const Scalar t84 = t4*t6;
-  const Scalar t85 = Scalar(4.600985221674877)*c4*t12 + s4*t78;
-  const Scalar t86 = t4*t5;
-  const Scalar t87 = c5*t81 - s5*t80;
+  const Scalar t49 = c3*c4 - Scalar(0.04701250578971746)*c4;
+  const Scalar t50 = t6*t7;
+  const Scalar t51 = (c4*c4) + (t6*t6);
+  const Scalar t52 = c4*t7;
+  const Scalar t53 = c3*s4 - Scalar(0.04701250578971746)*s4;
+  const Scalar t54 = c4*t6;
+  const Scalar t55 = c5*t49 - (Scalar(1.0030106530801297)*s5 + s3*s5);
   // Link 5, inward
-  const Scalar t88 = t84 - Scalar(0.09709047429254683)*t85;
-  const Scalar t89 = t82 - Scalar(0.28919667590027703)*t87;
-  const Scalar t90 = c5*t82 + s5*t83;
-  const Scalar t91 = c5*t83 - s5*t82;
+  const Scalar t56 = Scalar(0.9377102279805656)*t52 + Scalar(1.936564096175408)*t53;
+  const Scalar t57 = Scalar(0.00020216)*t50 - Scalar(0.001243584)*t55;
+  const Scalar t58 = c5*t50 - s5*t51;
+  const Scalar t59 = s5*t50 + c5*t51;
+  const Scalar t60 = Scalar(0.6228977201943441)*s5*t54;
+  const Scalar t61 = c5*t56 - t60;
   // Link 4, inward
-  const Scalar t92 = c23*t4 - Scalar(0.25)*s5*t86 - Scalar(0.37635)*c5*t88;
-  const Scalar t93 = c23*t3 - Scalar(0.15550769230769232)*t89;
-  const Scalar t94 = c5*t86 - t4*(Scalar(0.75)*t3) - Scalar(1.5054)*s5*t88;
-  const Scalar t95 = s4*t84 + c4*t90;
-  const Scalar t96 = c4*t84 - s4*t90;
+  const Scalar t62 = c5*t54;
+  const Scalar t63 = t48 - t62;
+  const Scalar t64 = Scalar(1.6054)*s5*t56 - t63;
+  const Scalar t65 = c4*t58 - s4*t52;
+  const Scalar t66 = c4*t52 + s4*t58;
+  const Scalar t67 = Scalar(1.6518004625041296)*t64 - Scalar(0.24142715559960357)*t66;
   // Link 3, inward
-  const Scalar t97 = t77 - Scalar(33.962364532019706)*t76 - Scalar(0.11349753694581281)*t95;
-  const Scalar t98 = t76 - Scalar(33.962364532019706)*t79 - Scalar(0.11349753694581281)*t91;
-  const Scalar t99 = t77 + Scalar(17.111320790816325)*t12 - Scalar(0.26516326530612244)*t96
-      + Scalar(0.3401360544217687)*c4*t92 - Scalar(0.2763605442176871)*s4*t93;
-  const Scalar t100 = t76 + Scalar(0.5038318452380952)*t12 - Scalar(0.012428571428571428)*t96
-      - Scalar(0.08503401360544217)*t94;
-  const Scalar t101 = t77 - t79 - Scalar(28.066813767395253)*t76 - Scalar(1.0265407620840823)*t10
-      - Scalar(34.863751568876914)*t9 - Scalar(0.005477419906997975)*t91
-      - Scalar(0.11686061880398142)*t95 + Scalar(0.14990202263267582)*s4*t92
-      + Scalar(0.1217953933890491)*c4*t93;
-  const Scalar t102 = s3*t98 + c3*t97;
-  const Scalar t103 = c3*t98 - s3*t97;
+  const Scalar t68 = Scalar(1) + Scalar(0.11349753694581281)*t65;
+  const Scalar t69 = Scalar(1) + Scalar(0.003341862043757506)*t59;
+  const Scalar t70 = Scalar(5.150842418235877)*t66
+      + (Scalar(4129.501156260324)*s4*t57 + (Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t61));
+  const Scalar t71 = Scalar(5.8464e-05)*t59 - Scalar(0.001247328)*t65;
+  const Scalar t72 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3 + Scalar(0.00064216)*s4*t61
+      - c4*t57 + t71;
+  const Scalar t73 = c3*t68 - Scalar(33.962364532019706)*s3*t69;
+  const Scalar t74 = c3*t69 + Scalar(0.029444357416787054)*s3*t68;
   // Link 2, inward
-  const Scalar t104 = t8 - Scalar(0.027505605189180073)*t11 - Scalar(0.006685390150147935)*t103;
-  const Scalar t105 = t7 - Scalar(0.027505605189180073)*t8 - Scalar(0.006685390150147935)*t102;
-  const Scalar t106 = c2*t105 + s2*t104;
-  const Scalar t107 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t8
-      - Scalar(49.72607695578231)*t11 - Scalar(0.2643673469387755)*t96
-      - Scalar(0.5038318452380952)*t102 - c3*t100 + s3*t99;
-  const Scalar t108 = Scalar(5.404209183673469) - Scalar(0.3551020408163265)*t7
-      - Scalar(49.72607695578231)*t8 + Scalar(0.5038318452380952)*t103 - s3*t100 - c3*t99;
-  const Scalar t109 = c2*t107 - s2*t108;
-  const Scalar t110 = c2*t45 - s2*t46;
-  const Scalar t111 = t7 - t11;
-  const Scalar t112 = t65 + Scalar(0.08336755646817248)*t67;
-  const Scalar t113 = t66 - Scalar(0.2882728724617842)*t68;
-  const Scalar t114 = t70 + Scalar(0.08336755646817248)*t74;
-  const Scalar t115 = t71 - Scalar(1.7786447638603695)*t75;
-  const Scalar t116 = c2*t112 + s2*t113;
-  const Scalar t117 = c2*t114 + s2*t115;
-  C[0] = Scalar(0.924226165)*t106 - Scalar(0.004704)*t109;
-  C[1] = Scalar(0.924226165)*t43 - Scalar(0.00024216)*t110;
-  C[2] = Scalar(0.004704)*s2*t56 - Scalar(0.0061788125)*t42 - Scalar(5.8464e-05)*c2*t55;
-  C[3] = Scalar(0.00070128)*t116;
-  C[4] = Scalar(0.00070128)*t117;
+  const Scalar t75 = c2*t73;
+  const Scalar t76 = s2*t74;
+  const Scalar t77 = t75 - Scalar(33.962364532019706)*t76;
+  const Scalar t78 = c2 - Scalar(0.027505605189180073)*s2 - Scalar(0.006685390150147935)*t77;
+  const Scalar t79 = t66 + Scalar(1.9058021010241366)*t73;
+  const Scalar t80 = Scalar(965.9376693095475) - c3*t67 - s3*t70 - Scalar(5.1353815659068385)*t79;
+  const Scalar t81 = Scalar(6.897918731417245) - s3*t67 + c3*t70 - Scalar(332.39037413280477)*t74;
+  // Link 5, outward
+  const Scalar t82 = Scalar(21.334975369458128)*s5 + c4*c5;
+  // Link 5, inward
+  const Scalar t83 = Scalar(0.9377102279805656)*t52 - Scalar(0.09104273078360534)*s4;
+  const Scalar t84 = Scalar(0.00020216)*t50 + Scalar(5.8464e-05)*t82;
+  const Scalar t85 = c5*t83 - t60;
+  // Link 4, inward
+  const Scalar t86 = Scalar(1.6054)*s5*t83 - t63;
+  const Scalar t87 = t66 - Scalar(6.841817186644773)*t86;
+  const Scalar t88 = c4*t84 - Scalar(0.00064216)*s4*t85 - t71;
+  // Link 3, inward
+  const Scalar t89 = Scalar(0.26516326530612244)*t66
+      + (Scalar(1) + Scalar(212.58503401360545)*s4*t84 + Scalar(0.13651360544217686)*c4*t85);
+  // Link 2, inward
+  const Scalar t90 = c3*t87 - Scalar(80.45977011494253)*s3*t89 - Scalar(21.27093596059113)*t79;
+  const Scalar t91 = Scalar(0.012428571428571428)*s3*t87 + c3*t89 - Scalar(17.111320790816325)*t74;
+  // Link 5, outward
+  const Scalar t92 = c5*s5;
+  const Scalar t93 = (s5*s5);
+  // Link 5, inward
+  const Scalar t94 = c5*t92 + s5*t93;
+  const Scalar t95 = c5*t93 - s5*t92;
+  // Link 4, inward
+  const Scalar t96 = c4*t94;
+  const Scalar t97 = s4*t94;
+  const Scalar t98 = s4*t92 + Scalar(6.170003957261575)*t97;
+  const Scalar t99 = Scalar(0.00020216)*c4*t92 + Scalar(5.8464e-05)*t95 + Scalar(0.001247328)*t96;
+  // Link 3, inward
+  const Scalar t100 = s3*t95 + c3*t96;
+  const Scalar t101 = c3*t95 - s3*t96;
+  // Link 2, inward
+  const Scalar t102 = c3*t97 - Scalar(21.27093596059113)*t97 - Scalar(3.4578544061302683)*s3*t98
+      - Scalar(4.600985221674877)*t100;
+  const Scalar t103 = c3*t98
+      + (Scalar(0.28919667590027703)*s3*t97 + Scalar(1.3305896319746735)*t101);
+  // Link 4, inward
+  const Scalar t104 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t8;
+  // Link 3, inward
+  const Scalar t105 = c5*s3 + c3*t8;
+  const Scalar t106 = c3*c5 - s3*t8;
+  // Link 2, inward
+  const Scalar t107 = c3*t7;
+  const Scalar t108 = s3*t7;
+  const Scalar t109 = t107 - Scalar(21.27093596059113)*t7 - Scalar(21.334975369458128)*t108
+      - Scalar(4.600985221674877)*t105;
+  const Scalar t110 = Scalar(0.2156545832371277)*t106 + (t107 + Scalar(0.04687139228815516)*t108);
+  const Scalar t111 = c2*t46 - s2*t47;
+  const Scalar t112 = c2*t80 - s2*t81;
+  const Scalar t113 = t9 - t13;
+  const Scalar t114 = t100 + Scalar(0.08336755646817248)*t102;
+  const Scalar t115 = t101 - Scalar(0.2882728724617842)*t103;
+  const Scalar t116 = t105 + Scalar(0.08336755646817248)*t109;
+  const Scalar t117 = t106 - Scalar(1.7786447638603695)*t110;
+  const Scalar t118 = c2*t114 + s2*t115;
+  const Scalar t119 = c2*t116 + s2*t117;
+  C[0] = Scalar(0.924226165)*t45 - Scalar(0.00060216)*t111;
+  C[1] = Scalar(0.924226165)*t78 - Scalar(0.00024216)*t112;
+  C[2] = Scalar(0.004704)*s2*t91 - Scalar(0.0061788125)*t77 - Scalar(5.8464e-05)*c2*t90;
+  C[3] = Scalar(0.00070128)*t118;
+  C[4] = Scalar(0.00070128)*t119;
   C[5] = Scalar(0);
-  C[6] = Scalar(1.601861202)*t8 + Scalar(0.0070992)*t111 - Scalar(0.010956925)*t103
-      + Scalar(0.0106736385)*t101;
-  C[7] = Scalar(0.372123081)*t39 - t37;
-  C[8] = t53 + Scalar(0.372123081)*t39;
-  C[9] = Scalar(0.001243584)*t66 - t64;
-  C[10] = Scalar(0.001243584)*t71 - t69;
+  C[6] = Scalar(0.0106736385)*t40
+      + (Scalar(1.601861202)*t10 + Scalar(0.0070992)*t113 + Scalar(0.372123081)*t42);
+  C[7] = Scalar(0.372123081)*t74 - t72;
+  C[8] = t88 + Scalar(0.372123081)*t74;
+  C[9] = Scalar(0.001243584)*t101 - t99;
+  C[10] = Scalar(0.001243584)*t106 - t104;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t101;
-  C[13] = -t37;
-  C[14] = t53;
-  C[15] = -t64;
-  C[16] = -t69;
+  C[12] = Scalar(0.0106736385)*t40;
+  C[13] = -t72;
+  C[14] = t88;
+  C[15] = -t99;
+  C[16] = -t104;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t94;
-  C[19] = Scalar(0.0004)*t29;
-  C[20] = Scalar(0.0004)*t51;
+  C[18] = -Scalar(0.00060216)*t33;
+  C[19] = Scalar(0.0004)*t64;
+  C[20] = Scalar(0.0004)*t86;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -Scalar(0.00020216)*t89;
-  C[25] = t22;
-  C[26] = t49;
-  C[27] = -Scalar(0.00020216)*t57;
+  C[24] = -Scalar(0.00020216)*t28;
+  C[25] = t57;
+  C[26] = t84;
+  C[27] = -Scalar(0.00020216)*t92;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2487,19 +2484,17 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 270 mul, 154 add, 0 div, 10 sin/cos, 0 sqrt.
+// 273 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   craig_centrifugal(x, C);
 }
 
@@ -2797,19 +2792,19 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 455 mul, 263 add, 6 div, 10 sin/cos, 0 sqrt.
+// 459 mul, 265 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   forward_dynamics(x, qd, tau, qdd);
 }
 

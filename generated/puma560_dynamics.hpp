@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      167 mul, 144 add, 0 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics:      171 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           129 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  151 mul, 99 add, 0 div, 10 sin/cos, 0 sqrt
-//   coriolis_matrix:       1083 mul, 788 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_coriolis:        852 mul, 641 add, 0 div, 10 sin/cos, 0 sqrt
-//   craig_centrifugal:     247 mul, 136 add, 0 div, 10 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  155 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       1087 mul, 790 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        856 mul, 643 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     251 mul, 138 add, 0 div, 8 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      443 mul, 258 add, 6 div, 10 sin/cos, 0 sqrt
+//   forward_dynamics:      447 mul, 260 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -124,9 +124,9 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.q[3] = q[3];
   x.q[4] = q[4];
   x.q[5] = q[5];
-  const Scalar angles[7] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[5]), Scalar(q[1] + q[2])};
-  Scalar sines[7], cosines[7];
+  const Scalar angles[6] = {Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
+      Scalar(q[5])};
+  Scalar sines[6], cosines[6];
   detail::sin_cos(angles, sines, cosines);
   x.s[0] = sines[0]; x.c[0] = cosines[0];
   x.s[1] = sines[1]; x.c[1] = cosines[1];
@@ -134,7 +134,8 @@ void make_state(const Scalar* q, State<Scalar>& x) {
   x.s[3] = sines[3]; x.c[3] = cosines[3];
   x.s[4] = sines[4]; x.c[4] = cosines[4];
   x.s[5] = sines[5]; x.c[5] = cosines[5];
-  x.s_sum[2] = sines[6]; x.c_sum[2] = cosines[6];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
 }
 
 template <class Scalar>
@@ -322,19 +323,19 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 167 mul, 144 add, 0 div, 10 sin/cos, 0 sqrt.
+// 171 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
@@ -650,19 +651,19 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 151 mul, 99 add, 0 div, 10 sin/cos, 0 sqrt.
+// 155 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   coriolis_centrifugal(x, qd, v);
 }
 
@@ -1441,19 +1442,19 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1083 mul, 788 add, 0 div, 10 sin/cos, 0 sqrt.
+// 1087 mul, 790 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   coriolis_matrix(x, qd, C);
 }
 
@@ -2174,24 +2175,24 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 852 mul, 641 add, 0 div, 10 sin/cos, 0 sqrt.
+// 856 mul, 643 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   craig_coriolis(x, B);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 247 mul, 136 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 251 mul, 138 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2202,188 +2203,184 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  // Link 5, outward
-  const Scalar t0 = c5*s4;
-  const Scalar t1 = s4*s5;
-  // Link 4, inward
-  const Scalar t2 = c4*s5;
-  // Link 4, outward
-  const Scalar t3 = c4*s23;
-  const Scalar t4 = s23*s4;
-  // Link 5, outward
-  const Scalar t5 = c23*s5 + c5*t3;
-  const Scalar t6 = c23*c5 - s5*t3;
   // Link 3, outward
-  const Scalar t7 = (c2*c2);
-  const Scalar t8 = c2*s2;
-  const Scalar t9 = c3*t7 - s3*t8;
-  const Scalar t10 = c3*t8 + s3*t7;
-  const Scalar t11 = (s2*s2);
-  const Scalar t12 = t11 + t7;
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t13 = s4*(Scalar(0.75)*c4);
+  const Scalar t2 = c4*t0;
+  const Scalar t3 = s4*t0;
   // Link 5, outward
-  const Scalar t14 = Scalar(0.04701250578971746)*c4 + c3*c4;
+  const Scalar t4 = s5*t1 + c5*t2;
+  const Scalar t5 = c5*t1 - s5*t2;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
+  // Link 4, inward
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = c3*t9 - s3*t10;
+  const Scalar t12 = c3*t10 + s3*t9;
+  const Scalar t13 = (s2*s2);
+  const Scalar t14 = t13 + t9;
+  // Link 4, outward
   const Scalar t15 = t0*t1;
-  const Scalar t16 = (c4*c4) + (t0*t0);
-  const Scalar t17 = c4*t1;
-  const Scalar t18 = Scalar(0.04701250578971746)*s4 + c3*s4;
-  const Scalar t19 = c4*t0;
-  const Scalar t20 = s5 - s3*s5 + c5*t14;
-  // Link 5, inward
-  const Scalar t21 = Scalar(0.9377102279805656)*t17 - Scalar(1.936564096175408)*t18;
-  const Scalar t22 = Scalar(0.00020216)*t15 + Scalar(0.001243584)*t20;
-  const Scalar t23 = c5*t15 - s5*t16;
-  const Scalar t24 = s5*t15 + c5*t16;
-  const Scalar t25 = Scalar(0.6228977201943441)*s5*t19;
-  const Scalar t26 = c5*t21 - t25;
-  // Link 4, inward
-  const Scalar t27 = c5*t19;
-  const Scalar t28 = t13 - t27;
-  const Scalar t29 = Scalar(1.6054)*s5*t21 - t28;
-  const Scalar t30 = c4*t23 - s4*t17;
-  const Scalar t31 = c4*t17 + s4*t23;
-  const Scalar t32 = Scalar(1.6518004625041296)*t29 - Scalar(0.24142715559960357)*t31;
-  // Link 3, inward
-  const Scalar t33 = Scalar(1) + Scalar(0.11349753694581281)*t30;
-  const Scalar t34 = Scalar(309.4895833333333) + t24;
-  const Scalar t35 = Scalar(5.1353815659068385)*t31
-      + (Scalar(4129.501156260324)*s4*t22 + (Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t26));
-  const Scalar t36 = Scalar(5.8464e-05)*t24 - Scalar(0.001243584)*t30;
-  const Scalar t37 = c4*t22
-      + (Scalar(0.010956925)*s3 + Scalar(0.384876294)*c3 - Scalar(0.00064216)*s4*t26) - t36;
-  const Scalar t38 = c3*t33 - Scalar(0.11349753694581281)*s3*t34;
-  const Scalar t39 = Scalar(0.001243584)*c3*t34 + Scalar(0.010956925)*s3*t33;
-  // Link 2, inward
-  const Scalar t40 = t31 + Scalar(3.061730249022181)*t38;
-  const Scalar t41 = Scalar(2850.971851255368) - c3*t32 - s3*t35 + Scalar(5.1353815659068385)*t40;
-  const Scalar t42 = Scalar(1434.996870071472)*t39 + (Scalar(98.07978196233896) - s3*t32 + c3*t35);
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = t15 - t11 - Scalar(0.04701250578971746)*t16;
   // Link 5, outward
-  const Scalar t43 = Scalar(21.27093596059113)*s5 + c4*c5;
+  const Scalar t18 = Scalar(0.34749884205650766)*s4*t14 + c4*t17;
+  const Scalar t19 = (t0*t0);
+  const Scalar t20 = t19 - t12 - Scalar(0.04701250578971746)*t15;
+  const Scalar t21 = t4*t5;
+  const Scalar t22 = (t3*t3) + (t4*t4);
+  const Scalar t23 = t3*t5;
+  const Scalar t24 = c4*t14 - Scalar(2.8777074308563813)*s4*t17;
+  const Scalar t25 = t3*t4;
+  const Scalar t26 = c5*t18 - s5*t20;
   // Link 5, inward
-  const Scalar t44 = Scalar(0.9377102279805656)*t17 - Scalar(0.09104273078360534)*s4;
-  const Scalar t45 = Scalar(0.00020216)*t15 + Scalar(5.8464e-05)*t43;
-  const Scalar t46 = c5*t44 - t25;
+  const Scalar t27 = t23 - Scalar(0.7176564368274213)*t24;
+  const Scalar t28 = t21 + Scalar(6.151483973090621)*t26;
+  const Scalar t29 = c5*t21 + s5*t22;
+  const Scalar t30 = c5*t22 - s5*t21;
   // Link 4, inward
-  const Scalar t47 = Scalar(1.6054)*s5*t44 - t28;
-  const Scalar t48 = t31 - Scalar(6.841817186644773)*t47;
-  const Scalar t49 = c4*t45 - Scalar(0.00064216)*s4*t46 - t36;
+  const Scalar t31 = Scalar(0.6642752756742394)*s5*t25 - Scalar(2.6571011026969575)*t1*t3 + c5*t27;
+  const Scalar t32 = t1*t2 - Scalar(0.15550769230769232)*t28;
+  const Scalar t33 = c5*t25 - t3*(Scalar(0.75)*t2) - Scalar(1.5054)*s5*t27;
+  const Scalar t34 = s4*t23 + c4*t29;
+  const Scalar t35 = c4*t23 - s4*t29;
   // Link 3, inward
-  const Scalar t50 = Scalar(0.26249240121580547)*t31
-      + (Scalar(1) + Scalar(211.0773387369132)*s4*t45 + Scalar(0.13554542384329618)*c4*t46);
+  const Scalar t36 = t15 - Scalar(0.028468692852254496)*t16 + Scalar(0.0032311265187977517)*t34;
+  const Scalar t37 = t19 - Scalar(0.028468692852254496)*t15 + Scalar(0.0032311265187977517)*t30;
+  const Scalar t38 = Scalar(0.052359226979916636)*t35
+      + (Scalar(0.02535303776683087)*c4*t31 - (Scalar(5.631092017178224)*t14 + Scalar(0.19946949602122016)*t16))
+      + Scalar(0.05473453749315818)*s4*t32;
+  const Scalar t39 = Scalar(0.16030982905982907)*t14 + Scalar(0.19946949602122016)*t15
+      - Scalar(0.0024615384615384616)*t35 - Scalar(0.01684139615174098)*t33;
+  const Scalar t40 = Scalar(0.1153177549691086)*c4*t32
+      + (Scalar(0.9719446095114617)*t12 - Scalar(28.8400697530488)*t15 + (Scalar(34.14082320377739)*t11 + (t16 - t19)) - Scalar(0.0051861055588568955)*t30 - Scalar(0.0534151841016911)*s4*t31 - Scalar(0.11031331922731072)*t34);
+  const Scalar t41 = c3*t37 - s3*t36;
+  const Scalar t42 = s3*t37 + c3*t36;
   // Link 2, inward
-  const Scalar t51 = c3*t48 - Scalar(81.03448275862068)*s3*t50 + Scalar(21.27093596059113)*t40;
-  const Scalar t52 = Scalar(0.012340425531914894)*s3*t48 + c3*t50 + Scalar(73.34913079544657)*t39;
-  // Link 5, outward
-  const Scalar t53 = c5*s5;
-  const Scalar t54 = (s5*s5);
-  // Link 5, inward
-  const Scalar t55 = c5*t53 + s5*t54;
-  const Scalar t56 = c5*t54 - s5*t53;
-  // Link 4, inward
-  const Scalar t57 = c4*t55;
-  const Scalar t58 = s4*t55;
-  const Scalar t59 = s4*t53 + Scalar(6.151483973090621)*t58;
-  const Scalar t60 = Scalar(0.00020216)*c4*t53 + Scalar(5.8464e-05)*t56 + Scalar(0.001243584)*t57;
-  // Link 3, inward
-  const Scalar t61 = c3*t56 - s3*t57;
-  const Scalar t62 = s3*t56 + c3*t57;
-  // Link 2, inward
-  const Scalar t63 = Scalar(7.391625615763547)*t62
-      + (Scalar(21.27093596059113)*t58 + c3*t58 - Scalar(3.4578544061302683)*s3*t59);
-  const Scalar t64 = c3*t59 + (Scalar(0.28919667590027703)*s3*t58 - Scalar(2.1376335575781558)*t61);
-  // Link 4, inward
-  const Scalar t65 = Scalar(5.8464e-05)*c5 + Scalar(0.001243584)*t2;
-  // Link 3, inward
-  const Scalar t66 = c3*c5 - s3*t2;
-  const Scalar t67 = c5*s3 + c3*t2;
-  // Link 2, inward
-  const Scalar t68 = c3*t1;
-  const Scalar t69 = s3*t1;
-  const Scalar t70 = Scalar(0.04701250578971746)*t68 + (t1 - t69) + Scalar(0.34749884205650766)*t67;
-  const Scalar t71 = t68 + Scalar(0.04701250578971746)*t69 - Scalar(0.34749884205650766)*t66;
+  const Scalar t43 = t10 + Scalar(29.06788528904046)*t13 - Scalar(0.052359226979916636)*t35 + c3*t39
+      + (Scalar(5.631092017178224)*t42 + s3*t38);
+  const Scalar t44 = t9 + Scalar(29.06788528904046)*t10 + s3*t39
+      - (Scalar(5.631092017178224)*t41 + c3*t38);
   // Link 4, outward
-  const Scalar t72 = (c23*c23);
-  const Scalar t73 = c23*s23;
-  const Scalar t74 = t9 - t73;
-  const Scalar t75 = t72 + Scalar(21.27093596059113)*t74;
+  const Scalar t45 = s4*(Scalar(0.75)*c4);
   // Link 5, outward
-  const Scalar t76 = c4*t75 - Scalar(7.391625615763547)*s4*t12;
-  const Scalar t77 = (s23*s23);
-  const Scalar t78 = t10 - t77;
-  const Scalar t79 = t73 + Scalar(21.27093596059113)*t78;
-  const Scalar t80 = t5*t6;
-  const Scalar t81 = (t4*t4) + (t5*t5);
-  const Scalar t82 = t4*t6;
-  const Scalar t83 = c4*t12 + Scalar(0.13528823725424857)*s4*t75;
-  const Scalar t84 = t4*t5;
-  const Scalar t85 = c5*t76 - s5*t79;
+  const Scalar t46 = Scalar(0.04701250578971746)*c4 + c3*c4;
+  const Scalar t47 = t6*t7;
+  const Scalar t48 = (c4*c4) + (t6*t6);
+  const Scalar t49 = c4*t7;
+  const Scalar t50 = Scalar(0.04701250578971746)*s4 + c3*s4;
+  const Scalar t51 = c4*t6;
+  const Scalar t52 = s5 - s3*s5 + c5*t46;
   // Link 5, inward
-  const Scalar t86 = t82 - Scalar(0.7176564368274213)*t83;
-  const Scalar t87 = t80 - Scalar(0.28919667590027703)*t85;
-  const Scalar t88 = c5*t80 + s5*t81;
-  const Scalar t89 = c5*t81 - s5*t80;
+  const Scalar t53 = Scalar(0.9377102279805656)*t49 - Scalar(1.936564096175408)*t50;
+  const Scalar t54 = Scalar(0.00020216)*t47 + Scalar(0.001243584)*t52;
+  const Scalar t55 = c5*t47 - s5*t48;
+  const Scalar t56 = s5*t47 + c5*t48;
+  const Scalar t57 = Scalar(0.6228977201943441)*s5*t51;
+  const Scalar t58 = c5*t53 - t57;
   // Link 4, inward
-  const Scalar t90 = c23*t4 - Scalar(0.25)*s5*t84 - Scalar(0.37635)*c5*t86;
-  const Scalar t91 = c23*t3 - Scalar(0.15550769230769232)*t87;
-  const Scalar t92 = c5*t84 - t4*(Scalar(0.75)*t3) - Scalar(1.5054)*s5*t86;
-  const Scalar t93 = s4*t82 + c4*t88;
-  const Scalar t94 = c4*t82 - s4*t88;
+  const Scalar t59 = c5*t51;
+  const Scalar t60 = t45 - t59;
+  const Scalar t61 = Scalar(1.6054)*s5*t53 - t60;
+  const Scalar t62 = c4*t55 - s4*t49;
+  const Scalar t63 = c4*t49 + s4*t55;
+  const Scalar t64 = Scalar(1.6518004625041296)*t61 - Scalar(0.24142715559960357)*t63;
   // Link 3, inward
-  const Scalar t95 = t72 - Scalar(35.12630541871921)*t73 - Scalar(0.11349753694581281)*t93;
-  const Scalar t96 = t73 - Scalar(35.12630541871921)*t77 - Scalar(0.11349753694581281)*t89;
-  const Scalar t97 = Scalar(0.19946949602122016)*t72 + Scalar(5.631092017178224)*t12
-      - Scalar(0.052359226979916636)*t94 + Scalar(0.06736558460696392)*c4*t90
-      - Scalar(0.05473453749315818)*s4*t91;
-  const Scalar t98 = Scalar(0.19946949602122016)*t73 + Scalar(0.16030982905982907)*t12
-      - Scalar(0.0024615384615384616)*t94 - Scalar(0.01684139615174098)*t92;
-  const Scalar t99 = Scalar(34.14082320377739)*t9
-      + (t72 - t77 - Scalar(28.8400697530488)*t73 + Scalar(0.9719446095114617)*t10)
-      - Scalar(0.0051861055588568955)*t89 - Scalar(0.11031331922731072)*t93
-      + Scalar(0.14192954457736442)*s4*t90 + Scalar(0.1153177549691086)*c4*t91;
-  const Scalar t100 = c3*t96 - s3*t95;
-  const Scalar t101 = s3*t96 + c3*t95;
+  const Scalar t65 = Scalar(1) + Scalar(0.11349753694581281)*t62;
+  const Scalar t66 = Scalar(309.4895833333333) + t56;
+  const Scalar t67 = Scalar(5.1353815659068385)*t63
+      + (Scalar(4129.501156260324)*s4*t54 + (Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t58));
+  const Scalar t68 = Scalar(5.8464e-05)*t56 - Scalar(0.001243584)*t62;
+  const Scalar t69 = c4*t54
+      + (Scalar(0.010956925)*s3 + Scalar(0.384876294)*c3 - Scalar(0.00064216)*s4*t58) - t68;
+  const Scalar t70 = c3*t65 - Scalar(0.11349753694581281)*s3*t66;
+  const Scalar t71 = Scalar(0.001243584)*c3*t66 + Scalar(0.010956925)*s3*t65;
   // Link 2, inward
-  const Scalar t102 = c3*t98
-      + (t8 + Scalar(29.06788528904046)*t11 - Scalar(0.052359226979916636)*t94 - Scalar(0.16030982905982907)*t101)
-      - s3*t97;
-  const Scalar t103 = s3*t98
-      + (t7 + Scalar(29.06788528904046)*t8 + Scalar(0.16030982905982907)*t100) + c3*t97;
-  const Scalar t104 = c2*t102 - s2*t103;
-  const Scalar t105 = c2*t41 - s2*t42;
-  const Scalar t106 = c2*t70 - s2*t71;
-  const Scalar t107 = t7 - t11;
+  const Scalar t72 = t63 + Scalar(3.061730249022181)*t70;
+  const Scalar t73 = Scalar(2850.971851255368) - c3*t64 - s3*t67 + Scalar(5.1353815659068385)*t72;
+  const Scalar t74 = Scalar(1434.996870071472)*t71 + (Scalar(98.07978196233896) - s3*t64 + c3*t67);
+  // Link 5, outward
+  const Scalar t75 = Scalar(21.27093596059113)*s5 + c4*c5;
+  // Link 5, inward
+  const Scalar t76 = Scalar(0.9377102279805656)*t49 - Scalar(0.09104273078360534)*s4;
+  const Scalar t77 = Scalar(0.00020216)*t47 + Scalar(5.8464e-05)*t75;
+  const Scalar t78 = c5*t76 - t57;
+  // Link 4, inward
+  const Scalar t79 = Scalar(1.6054)*s5*t76 - t60;
+  const Scalar t80 = t63 - Scalar(6.841817186644773)*t79;
+  const Scalar t81 = c4*t77 - Scalar(0.00064216)*s4*t78 - t68;
+  // Link 3, inward
+  const Scalar t82 = Scalar(0.26249240121580547)*t63
+      + (Scalar(1) + Scalar(211.0773387369132)*s4*t77 + Scalar(0.13554542384329618)*c4*t78);
+  // Link 2, inward
+  const Scalar t83 = c3*t80 - Scalar(81.03448275862068)*s3*t82 + Scalar(21.27093596059113)*t72;
+  const Scalar t84 = Scalar(0.012340425531914894)*s3*t80 + c3*t82 + Scalar(73.34913079544657)*t71;
+  // Link 5, outward
+  const Scalar t85 = c5*s5;
+  const Scalar t86 = (s5*s5);
+  // Link 5, inward
+  const Scalar t87 = c5*t85 + s5*t86;
+  const Scalar t88 = c5*t86 - s5*t85;
+  // Link 4, inward
+  const Scalar t89 = c4*t87;
+  const Scalar t90 = s4*t87;
+  const Scalar t91 = s4*t85 + Scalar(6.151483973090621)*t90;
+  const Scalar t92 = Scalar(0.00020216)*c4*t85 + Scalar(5.8464e-05)*t88 + Scalar(0.001243584)*t89;
+  // Link 3, inward
+  const Scalar t93 = c3*t88 - s3*t89;
+  const Scalar t94 = s3*t88 + c3*t89;
+  // Link 2, inward
+  const Scalar t95 = Scalar(7.391625615763547)*t94
+      + (Scalar(21.27093596059113)*t90 + c3*t90 - Scalar(3.4578544061302683)*s3*t91);
+  const Scalar t96 = c3*t91 + (Scalar(0.28919667590027703)*s3*t90 - Scalar(2.1376335575781558)*t93);
+  // Link 4, inward
+  const Scalar t97 = Scalar(5.8464e-05)*c5 + Scalar(0.001243584)*t8;
+  // Link 3, inward
+  const Scalar t98 = c3*c5 - s3*t8;
+  const Scalar t99 = c5*s3 + c3*t8;
+  // Link 2, inward
+  const Scalar t100 = c3*t7;
+  const Scalar t101 = s3*t7;
+  const Scalar t102 = Scalar(0.04701250578971746)*t100 + (t7 - t101)
+      + Scalar(0.34749884205650766)*t99;
+  const Scalar t103 = t100 + Scalar(0.04701250578971746)*t101 - Scalar(0.34749884205650766)*t98;
+  const Scalar t104 = c2*t43 - s2*t44;
+  const Scalar t105 = c2*t73 - s2*t74;
+  const Scalar t106 = c2*t102 - s2*t103;
+  const Scalar t107 = t9 - t13;
   C[0] = Scalar(0.023751)*t104;
   C[1] = -Scalar(0.00024216)*t105;
-  C[2] = Scalar(0.0047376)*s2*t52 - Scalar(5.8464e-05)*c2*t51;
-  C[3] = Scalar(5.8464e-05)*c2*t63 - Scalar(0.00020216)*s2*t64;
+  C[2] = Scalar(0.0047376)*s2*t84 - Scalar(5.8464e-05)*c2*t83;
+  C[3] = Scalar(5.8464e-05)*c2*t95 - Scalar(0.00020216)*s2*t96;
   C[4] = Scalar(0.001243584)*t106;
   C[5] = Scalar(0);
-  C[6] = Scalar(1.601861202)*t8 + Scalar(0.0070992)*t107 + Scalar(0.010956925)*t100
-      + Scalar(0.011273199)*t99;
-  C[7] = t37 - t39;
-  C[8] = t49 - t39;
-  C[9] = -(t60 + Scalar(0.001243584)*t61);
-  C[10] = -(t65 + Scalar(0.001243584)*t66);
+  C[6] = Scalar(1.601861202)*t10 + Scalar(0.0070992)*t107 + Scalar(0.011273199)*t40
+      - Scalar(0.384876294)*t41;
+  C[7] = t69 - t71;
+  C[8] = t81 - t71;
+  C[9] = -(t92 + Scalar(0.001243584)*t93);
+  C[10] = -(t97 + Scalar(0.001243584)*t98);
   C[11] = Scalar(0);
-  C[12] = Scalar(0.011273199)*t99;
-  C[13] = t37;
-  C[14] = t49;
-  C[15] = -t60;
-  C[16] = -t65;
+  C[12] = Scalar(0.011273199)*t40;
+  C[13] = t69;
+  C[14] = t81;
+  C[15] = -t92;
+  C[16] = -t97;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t92;
-  C[19] = Scalar(0.0004)*t29;
-  C[20] = Scalar(0.0004)*t47;
+  C[18] = -Scalar(0.0004)*t33;
+  C[19] = Scalar(0.0004)*t61;
+  C[20] = Scalar(0.0004)*t79;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -Scalar(0.00020216)*t87;
-  C[25] = t22;
-  C[26] = t45;
-  C[27] = -Scalar(0.00020216)*t53;
+  C[24] = -Scalar(0.00020216)*t28;
+  C[25] = t54;
+  C[26] = t77;
+  C[27] = -Scalar(0.00020216)*t85;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2395,19 +2392,17 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 247 mul, 136 add, 0 div, 10 sin/cos, 0 sqrt.
+// 251 mul, 138 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
   craig_centrifugal(x, C);
 }
 
@@ -2739,19 +2734,19 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 443 mul, 258 add, 6 div, 10 sin/cos, 0 sqrt.
+// 447 mul, 260 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
-  const Scalar angles[5] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4]),
-      Scalar(q[1] + q[2])};
-  Scalar sines[5], cosines[5];
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
   detail::sin_cos(angles, sines, cosines);
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.s_sum[2] = sines[4]; x.c_sum[2] = cosines[4];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   forward_dynamics(x, qd, tau, qdd);
 }
 

@@ -195,8 +195,27 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   f.sin_joints.assign(ss.begin(), ss.end());
   f.sum_cos.assign(sum_c.begin(), sum_c.end());
   f.sum_sin.assign(sum_s.begin(), sum_s.end());
+  // cos(a + b) = cos a cos b - sin a sin b and sin(a + b) = sin a cos b + cos a sin b, one joint
+  // at a time along the run: both of every shorter sum and of every joint of the run.
+  std::set<int> need(sum_c.begin(), sum_c.end()), joints;
+  need.insert(sum_s.begin(), sum_s.end());
+  for (auto it = need.rbegin(); it != need.rend(); ++it)  // inserts only smaller, later, items
+    for (const auto& run : sums.joints) {
+      if (run.back() != *it) continue;
+      for (size_t k = 0; k < run.size(); ++k) {
+        joints.insert(run[k]);
+        if (k >= 1 && k + 1 < run.size()) need.insert(run[k]);
+      }
+    }
+  f.formula_sums.assign(need.begin(), need.end());
+  f.formula_joints.assign(joints.begin(), joints.end());
+  std::set<int> c_all = cs, s_all = ss;
+  c_all.insert(joints.begin(), joints.end());
+  s_all.insert(joints.begin(), joints.end());
   f.ops = count_ops(f.program);
-  f.ops.trig += static_cast<int>(cs.size() + ss.size() + sum_c.size() + sum_s.size());
+  f.ops.trig += static_cast<int>(c_all.size() + s_all.size());
+  f.sum_ops.mul = 4 * static_cast<int>(need.size());
+  f.sum_ops.add = 2 * static_cast<int>(need.size());
   return f;
 }
 
@@ -257,12 +276,16 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   };
 
   // Each function is built without and, where the robot has parallel joints, with angle sums;
-  // the one with fewer multiplications and additions is kept (the plain one on a tie).
+  // the cheaper q overload is kept (the plain one on a tie). A sine or cosine is costed as 12
+  // operations: detail::sin_cos takes about 50 for both, on two-wide vectors at -O3.
+  auto cost = [](const GeneratedFunction& f) {
+    return f.ops.mul + f.ops.add + f.ops.div + f.sum_ops.mul + f.sum_ops.add + 12 * f.ops.trig;
+  };
   auto cheaper = [&](const std::function<GeneratedFunction(bool)>& build) {
     GeneratedFunction plain = build(false);
     if (g.sums.joints.empty()) return plain;
     GeneratedFunction summed = build(true);
-    return summed.ops.mul + summed.ops.add < plain.ops.mul + plain.ops.add ? summed : plain;
+    return cost(summed) < cost(plain) ? summed : plain;
   };
 
   // inverse_dynamics

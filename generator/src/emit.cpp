@@ -125,6 +125,24 @@ std::string sum_angle(const GeneratedModel& g, int i) {
   return a;
 }
 
+// x.c_sum[i] and x.s_sum[i] from the joints' x.c and x.s by the addition formulas, for the sums
+// `sums` (increasing, each run's shorter sums included).
+std::vector<std::string> sum_formulas(const GeneratedModel& g, const std::vector<int>& sums) {
+  std::vector<std::string> out;
+  for (int i : sums)
+    for (const auto& run : g.sums.joints) {
+      if (run.back() != i) continue;
+      const int before = run[run.size() - 2];  // the run so far ends at `before`
+      const std::string c = g.sums.top[before] == before ? fmt::format("x.c[{}]", before)
+                                                         : fmt::format("x.c_sum[{}]", before);
+      const std::string s = g.sums.top[before] == before ? fmt::format("x.s[{}]", before)
+                                                         : fmt::format("x.s_sum[{}]", before);
+      out.push_back(fmt::format("x.c_sum[{0}] = {1}*x.c[{0}] - {2}*x.s[{0}];", i, c, s));
+      out.push_back(fmt::format("x.s_sum[{0}] = {2}*x.c[{0}] + {1}*x.s[{0}];", i, c, s));
+    }
+  return out;
+}
+
 bool takes_q(const GeneratedFunction& f) { return f.arguments.rfind("const Scalar* q,", 0) == 0; }
 
 std::vector<std::string> function_lines(const GeneratedModel& g, const GeneratedFunction& f,
@@ -148,27 +166,20 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     for (int j = 0; j < g.dof; ++j)
       if (!g.revolute[j]) all.push_back(fmt::format("x.q[{0}] = q[{0}];", j));
     std::vector<TrigItem> both;
-    for (int j : joints) {
-      if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
+    std::set<int> wrapper_joints = joints;
+    wrapper_joints.insert(f.formula_joints.begin(), f.formula_joints.end());
+    for (int j : wrapper_joints) {
+      if ((has(f.cos_joints, j) && has(f.sin_joints, j)) || has(f.formula_joints, j)) {
         both.push_back({angle(j), fmt::format("x.s[{}]", j), fmt::format("x.c[{}]", j)});
         continue;
       }
       if (has(f.cos_joints, j)) all.push_back(fmt::format("x.c[{}] = cos({});", j, angle(j)));
       if (has(f.sin_joints, j)) all.push_back(fmt::format("x.s[{}] = sin({});", j, angle(j)));
     }
-    std::set<int> sum_joints(f.sum_cos.begin(), f.sum_cos.end());
-    sum_joints.insert(f.sum_sin.begin(), f.sum_sin.end());
-    for (int i : sum_joints) {
-      const std::string a = sum_angle(g, i);
-      if (has(f.sum_cos, i) && has(f.sum_sin, i)) {
-        both.push_back({a, fmt::format("x.s_sum[{}]", i), fmt::format("x.c_sum[{}]", i)});
-        continue;
-      }
-      if (has(f.sum_cos, i)) all.push_back(fmt::format("x.c_sum[{}] = cos({});", i, a));
-      if (has(f.sum_sin, i)) all.push_back(fmt::format("x.s_sum[{}] = sin({});", i, a));
-    }
     const auto batch = sin_cos_batch(both);
     all.insert(all.end(), batch.begin(), batch.end());
+    const auto formulas = sum_formulas(g, f.formula_sums);
+    all.insert(all.end(), formulas.begin(), formulas.end());
     std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
     const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
     static const std::regex arg_name("\\*\\s*([A-Za-z_][A-Za-z0-9_]*)");
@@ -359,14 +370,15 @@ std::string emit_header(const GeneratedModel& g) {
   for (const auto& f : g.functions) {
     mu::data count;
     count.set("padded_name", f.name + ":" + std::string(width - f.name.size() + 1, ' '));
-    count.set("mul", std::to_string(f.ops.mul));
-    count.set("add", std::to_string(f.ops.add));
+    count.set("mul", std::to_string(f.ops.mul + f.sum_ops.mul));
+    count.set("add", std::to_string(f.ops.add + f.sum_ops.add));
     count.set("div", std::to_string(f.ops.div));
     count.set("trig", std::to_string(f.ops.trig));
     count.set("sqrt", std::to_string(f.ops.sqrt));
     counts.push_back(count);
-    const std::string ops = fmt::format("{} mul, {} add, {} div, {} sin/cos, {} sqrt.", f.ops.mul,
-                                        f.ops.add, f.ops.div, f.ops.trig, f.ops.sqrt);
+    const std::string ops =
+        fmt::format("{} mul, {} add, {} div, {} sin/cos, {} sqrt.", f.ops.mul + f.sum_ops.mul,
+                    f.ops.add + f.sum_ops.add, f.ops.div, f.ops.trig, f.ops.sqrt);
     if (takes_q(f)) {
       const std::string state_args =
           "const State<Scalar>& x" + f.arguments.substr(std::string("const Scalar* q").size());
@@ -406,14 +418,16 @@ std::string emit_header(const GeneratedModel& g) {
     used_sums.insert(f.sum_sin.begin(), f.sum_sin.end());
   }
   mu::data which{mu::data::type::list};
+  std::set<int> formula_sums;
+  for (const auto& f : g.functions) formula_sums.insert(f.formula_sums.begin(), f.formula_sums.end());
   for (int i : used_sums) {
-    items.push_back({sum_angle(g, i), fmt::format("x.s_sum[{}]", i), fmt::format("x.c_sum[{}]", i)});
     mu::data entry;
     entry.set("entry", fmt::format("c_sum[{0}], s_sum[{0}]: c{1}, s{1} of {2}", i, g.sums.label[i],
                                    sum_angle(g, i)));
     which.push_back(entry);
   }
   for (const auto& l : sin_cos_batch(items)) push_state(l);
+  for (const auto& l : sum_formulas(g, {formula_sums.begin(), formula_sums.end()})) push_state(l);
   d.set("has_sums", used_sums.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
   d.set("sum_entries", which);
   d.set("state_lines", state_lines);
@@ -428,8 +442,8 @@ std::string stats_table(const GeneratedModel& g) {
   std::string out = fmt::format("{:<22} {:>6} {:>6} {:>6} {:>8} {:>5}\n", "function", "mul",
                                 "add", "div", "sin/cos", "sqrt");
   for (const auto& f : g.functions)
-    out += fmt::format("{:<22} {:>6} {:>6} {:>6} {:>8} {:>5}\n", f.name, f.ops.mul, f.ops.add,
-                       f.ops.div, f.ops.trig, f.ops.sqrt);
+    out += fmt::format("{:<22} {:>6} {:>6} {:>6} {:>8} {:>5}\n", f.name, f.ops.mul + f.sum_ops.mul,
+                       f.ops.add + f.sum_ops.add, f.ops.div, f.ops.trig, f.ops.sqrt);
   return out;
 }
 

@@ -75,7 +75,10 @@ TEST_CASE("make_state and the State overloads give what the q overloads give", "
 }
 
 TEST_CASE("make_state stores the angle sums: c23 and s23 of the modified-DH PUMA", "[codegen]") {
-  // Joints 2 and 3 are parallel (alpha_2 = 0): cos and sin of q_2 + q_3 are stored at index 2.
+  // Joints 2 and 3 are parallel (alpha_2 = 0): cos and sin of q_2 + q_3 are stored at index 2,
+  // made by the addition formulas from the joints' cos and sin (each within 1 ulp of 1): the
+  // error bound is 2 sqrt(2) * 2^-52 for the four products plus three roundings of 2^-53,
+  // about 9.6e-16.
   std::mt19937 gen(6);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   double worst = 0;
@@ -87,7 +90,7 @@ TEST_CASE("make_state stores the angle sums: c23 and s23 of the modified-DH PUMA
     worst = std::max({worst, std::fabs(x.c_sum[2] - std::cos(q[1] + q[2])),
                       std::fabs(x.s_sum[2] - std::sin(q[1] + q[2]))});
   }
-  CHECK(worst <= 4e-16);
+  CHECK(worst <= 9.6e-16);
 }
 
 TEST_CASE("an angle sum with a DH offset: generated tau, M and G equal the runtime RNEA", "[codegen]") {
@@ -103,7 +106,7 @@ TEST_CASE("an angle sum with a DH offset: generated tau, M and G equal the runti
     for (int i = 0; i < n; ++i) q[i] = u(gen), qd[i] = u(gen), qdd[i] = u(gen);
     offset_elbow::State<double> x;
     offset_elbow::make_state(q, x);
-    CHECK(std::fabs(x.c_sum[2] - std::cos(q[1] + q[2] + 0.3)) <= 4e-16);
+    CHECK(std::fabs(x.c_sum[2] - std::cos(q[1] + q[2] + 0.3)) <= 9.6e-16);
     offset_elbow::inverse_dynamics(q, qd, qdd, tau);
     symdyn::rt::rnea(tree, q, qd, qdd, ref);
     for (int i = 0; i < n; ++i) worst = std::max(worst, std::fabs(tau[i] - ref[i]) / std::max(1.0, std::fabs(ref[i])));

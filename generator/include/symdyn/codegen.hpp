@@ -49,8 +49,14 @@ struct GeneratedFunction {
   std::vector<std::string> epilogue;  // statements after the outputs
   std::vector<int> cos_joints, sin_joints;  // trig values the program uses (0-based joints)
   std::vector<int> sum_cos, sum_sin;  // i whose angle-sum cos / sin (AngleSumSymbols) it uses
+  // The sums the addition formulas make for it (with a run's shorter sums), in order, and the
+  // joints whose sin and cos they read (every joint of those runs).
+  std::vector<int> formula_sums, formula_joints;
   std::map<std::string, std::string> names;  // symbol name -> C++ text, beyond cpp_names()
-  OpCount ops;  // of the whole function, trig included
+  OpCount ops;  // of the whole function from a State, trig included
+  // The angle sums' cos and sin, made from the joints' by the addition formulas (4 mul + 2 add
+  // each) in make_state and in the q overload: what the q overload costs beyond `ops`.
+  OpCount sum_ops;
 };
 
 struct GeneratedModel {
