@@ -188,24 +188,24 @@ void inverse_dynamics(
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   // Link 1, outward
-  const Scalar t0 = p.g*c1;
+  const Scalar t0 = c1*p.g;
   const Scalar t1 = (p.l1*p.l1);
   const Scalar t2 = p.m1 + p.m2;
   const Scalar t3 = t1*t2;
-  const Scalar t4 = p.l1*t2;
+  const Scalar t4 = t2*p.l1;
   // Link 2, outward
   const Scalar t5 = qdd[0] + qdd[1];
-  const Scalar t6 = p.g*s1 - p.l1*(qd[0]*qd[0]);
-  const Scalar t7 = p.l1*qdd[0] + t0;
+  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
+  const Scalar t7 = t0 + p.l1*qdd[0];
   const Scalar t8 = qd[0] + qd[1];
   const Scalar t9 = (t8*t8);
-  const Scalar t10 = c2*t7 - s2*t6;
+  const Scalar t10 = t7*c2 - t6*s2;
   const Scalar t11 = p.l2*p.m2;
   const Scalar t12 = t11*t5;
-  const Scalar t13 = p.l2*t12 + t11*t10;
+  const Scalar t13 = t10*t11 + t12*p.l2;
   // Link 2, inward
-  const Scalar t14 = t12*c2 - t11*t9*s2;
-  tau[0] = p.l1*t14 + (qdd[0]*t3 + t4*t0) + t13;
+  const Scalar t14 = c2*t12 - s2*(t9*t11);
+  tau[0] = t13 + (t0*t4 + t3*qdd[0] + t14*p.l1);
   tau[1] = t13;
 }
 
@@ -231,13 +231,13 @@ void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M)
   const Scalar c2 = x.c[1];
   // Link 2, outward
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = p.l2*t0;
-  const Scalar t2 = p.l1*c2;
-  const Scalar t3 = t0*t2;
-  const Scalar t4 = t1 + t3;
+  const Scalar t1 = t0*p.l2;
+  const Scalar t2 = c2*p.l1;
+  const Scalar t3 = t2*t0;
+  const Scalar t4 = t3 + t1;
   const Scalar t5 = (p.l1*p.l1);
   const Scalar t6 = p.m1 + p.m2;
-  M[0] = t4 + (t5*t6 + t3);
+  M[0] = t3 + t5*t6 + t4;
   M[2] = t4;
   M[3] = t1;
   M[1] = M[2];
@@ -262,13 +262,13 @@ void gravity(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   // Link 1, outward
-  const Scalar t0 = p.g*c1;
+  const Scalar t0 = c1*p.g;
   const Scalar t1 = p.m1 + p.m2;
-  const Scalar t2 = p.l1*t1;
+  const Scalar t2 = t1*p.l1;
   // Link 2, outward
-  const Scalar t3 = c2*t0 - s2*(p.g*s1);
-  const Scalar t4 = p.l2*p.m2*t3;
-  g[0] = t2*t0 + t4;
+  const Scalar t3 = t0*c2 - s1*p.g*s2;
+  const Scalar t4 = t3*(p.l2*p.m2);
+  g[0] = t4 + t0*t2;
   g[1] = t4;
 }
 
@@ -295,10 +295,10 @@ void coriolis_centrifugal(
   const Scalar t0 = qd[0] + qd[1];
   const Scalar t1 = (t0*t0);
   const Scalar t2 = p.l1*p.l2;
-  const Scalar t3 = p.m2*s2;
-  const Scalar t4 = t2*t3;
-  const Scalar t5 = (qd[0]*qd[0])*t4;
-  v[0] = t5 - t1*t4;
+  const Scalar t3 = s2*p.m2;
+  const Scalar t4 = t3*t2;
+  const Scalar t5 = t4*(qd[0]*qd[0]);
+  v[0] = t5 - t4*t1;
   v[1] = t5;
 }
 
@@ -322,16 +322,16 @@ void coriolis_matrix(
   const Scalar s2 = x.s[1];
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*s2;
-  const Scalar t2 = p.l1*s2;
-  const Scalar t3 = t0*t2;
-  const Scalar t4 = p.l1*t1;
+  const Scalar t1 = s2*t0;
+  const Scalar t2 = s2*p.l1;
+  const Scalar t3 = t2*t0;
+  const Scalar t4 = t1*p.l1;
   const Scalar t5 = t4 - t3;
   // Link 1, inward
-  const Scalar t6 = Scalar(3)*t3 - t4 - t5;
-  C[0] = -(qd[0]*t5 + Scalar(0.5)*qd[1]*t6);
-  C[1] = -(qd[1]*t4 + Scalar(0.5)*qd[0]*t6);
-  C[2] = qd[0]*t3;
+  const Scalar t6 = t3*Scalar(3) - t4 - t5;
+  C[0] = -(t6*(Scalar(0.5)*qd[1]) + t5*qd[0]);
+  C[1] = -(t6*(Scalar(0.5)*qd[0]) + t4*qd[1]);
+  C[2] = t3*qd[0];
   C[3] = Scalar(0);
 }
 
@@ -354,13 +354,13 @@ void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar*
   const Scalar s2 = x.s[1];
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*s2;
-  const Scalar t2 = p.l1*s2;
-  const Scalar t3 = t0*t2;
+  const Scalar t1 = s2*t0;
+  const Scalar t2 = s2*p.l1;
+  const Scalar t3 = t2*t0;
   // Link 1, inward
-  const Scalar t4 = p.l1*t1;
+  const Scalar t4 = t1*p.l1;
   const Scalar t5 = t4 - t3;
-  B[0] = t5 + (t4 - Scalar(3)*t3);
+  B[0] = t4 - t3*Scalar(3) + t5;
   B[1] = Scalar(0);
 }
 
@@ -381,10 +381,10 @@ template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C) {
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*s2;
+  const Scalar t1 = s2*t0;
   // Link 2, outward
-  const Scalar t2 = p.l1*t1;
-  const Scalar t3 = p.l1*t1;
+  const Scalar t2 = t1*p.l1;
+  const Scalar t3 = t1*p.l1;
   C[0] = t2 - t3;
   C[1] = -t3;
   C[2] = t2;
@@ -412,36 +412,36 @@ void forward_dynamics(
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   // Link 1, outward
-  const Scalar t0 = p.g*c1;
+  const Scalar t0 = c1*p.g;
   // Link 2, outward
   const Scalar t1 = qd[0] + qd[1];
   const Scalar t2 = (t1*t1);
   const Scalar t3 = p.l2*p.m2;
-  const Scalar t4 = p.l2*t3;
-  const Scalar t5 = p.l1*c2;
-  const Scalar t6 = t3*t5;
-  const Scalar t7 = t4 + t6;
+  const Scalar t4 = t3*p.l2;
+  const Scalar t5 = c2*p.l1;
+  const Scalar t6 = t5*t3;
+  const Scalar t7 = t6 + t4;
   // Link 1, inward
   const Scalar t8 = (p.l1*p.l1);
   const Scalar t9 = p.m1 + p.m2;
-  const Scalar t10 = t7 + (t8*t9 + t6);
+  const Scalar t10 = t6 + t8*t9 + t7;
   // Link 1, outward
-  const Scalar t11 = p.l1*t9;
+  const Scalar t11 = t9*p.l1;
   // Link 2, outward
-  const Scalar t12 = p.g*s1 - p.l1*(qd[0]*qd[0]);
-  const Scalar t13 = c2*t0 - s2*t12;
-  const Scalar t14 = t3*t13;
+  const Scalar t12 = s1*p.g - (qd[0]*qd[0])*p.l1;
+  const Scalar t13 = t0*c2 - t12*s2;
+  const Scalar t14 = t13*t3;
   // LDL^T factorisation of M
   const Scalar t15 = Scalar(1)/t10;
-  const Scalar t16 = t7*t15;
-  const Scalar t17 = t4 - t10*(t16*t16);
+  const Scalar t16 = t15*t7;
+  const Scalar t17 = t4 - (t16*t16)*t10;
   const Scalar t18 = Scalar(1)/t17;
   // Solve L D L^T qdd = tau - h
-  const Scalar t19 = p.l1*t3*t2*s2 - t11*t0 - t14;
-  const Scalar t20 = tau[0] + t19;
-  const Scalar t21 = tau[1] - t14 - t20*t16;
-  const Scalar t22 = t21*t18;
-  qdd[0] = t20*t15 - t16*t22;
+  const Scalar t19 = s2*(t2*(t3*p.l1)) - t0*t11 - t14;
+  const Scalar t20 = t19 + tau[0];
+  const Scalar t21 = tau[1] - t14 - t16*t20;
+  const Scalar t22 = t18*t21;
+  qdd[0] = t15*t20 - t22*t16;
   qdd[1] = t22;
 }
 

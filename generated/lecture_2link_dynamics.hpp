@@ -189,23 +189,23 @@ void inverse_dynamics(
   const Scalar t0 = (p.l1*p.l1);
   const Scalar t1 = p.m1 + p.m2;
   const Scalar t2 = p.l2*p.m2;
-  const Scalar t3 = p.l2*t2;
+  const Scalar t3 = t2*p.l2;
   const Scalar t4 = t0*t1 + t3;
-  const Scalar t5 = qd[0]*s2;
+  const Scalar t5 = s2*qd[0];
   // Link 2, outward
-  const Scalar t6 = qd[0]*c2;
-  const Scalar t7 = qd[1]*t5;
-  const Scalar t8 = qdd[0]*c2 - t7;
-  const Scalar t9 = p.g*c2 + p.l1*qd[0]*t5;
+  const Scalar t6 = c2*qd[0];
+  const Scalar t7 = t5*qd[1];
+  const Scalar t8 = c2*qdd[0] - t7;
+  const Scalar t9 = t5*(p.l1*qd[0]) + c2*p.g;
   // Link 2, inward
   const Scalar t10 = t8 - t7;
-  const Scalar t11 = -t2*t10;
-  const Scalar t12 = p.l1*qdd[0]*t2 - Scalar(2)*t3*t7;
-  const Scalar t13 = qdd[0]*s2;
-  const Scalar t14 = -t3*t13;
-  const Scalar t15 = qdd[1] + t5*t6;
-  tau[0] = qdd[0]*t4 + s2*t14 + c2*t12 - p.l1*t11;
-  tau[1] = t2*t9 + t3*t15;
+  const Scalar t11 = -t10*t2;
+  const Scalar t12 = p.l1*qdd[0]*t2 - t7*(t3*Scalar(2));
+  const Scalar t13 = s2*qdd[0];
+  const Scalar t14 = -t13*t3;
+  const Scalar t15 = t5*t6 + qdd[1];
+  tau[0] = t12*c2 + (t14*s2 + t4*qdd[0]) - t11*p.l1;
+  tau[1] = t15*t3 + t9*t2;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
@@ -227,9 +227,9 @@ void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M)
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = (p.l1*p.l1);
-  const Scalar t2 = p.l2*t0;
+  const Scalar t2 = t0*p.l2;
   const Scalar t3 = p.m1 + p.m2;
-  M[0] = t1*t3 + t2 + Scalar(2)*p.l1*t0*c2 - t2*(s2*s2);
+  M[0] = c2*(Scalar(2)*p.l1*t0) + (t1*t3 + t2) - (s2*s2)*t2;
   M[2] = Scalar(0);
   M[3] = t2;
   M[1] = M[2];
@@ -250,7 +250,7 @@ template <class Scalar>
 void gravity(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
   g[0] = Scalar(0);
-  g[1] = p.m2*(p.g*p.l2)*c2;
+  g[1] = c2*(p.g*p.l2*p.m2);
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
@@ -270,16 +270,16 @@ void coriolis_centrifugal(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  const Scalar t0 = qd[0]*s2;
+  const Scalar t0 = s2*qd[0];
   // Link 2, outward
-  const Scalar t1 = qd[0]*c2;
+  const Scalar t1 = c2*qd[0];
   const Scalar t2 = p.l2*p.m2;
-  const Scalar t3 = qd[1]*t0;
-  const Scalar t4 = p.l1*t2;
-  const Scalar t5 = p.l2*t2;
-  const Scalar t6 = t4 + t5*c2;
-  v[0] = -t6*(Scalar(2)*t3);
-  v[1] = qd[0]*t4*t0 + t1*(t5*t0);
+  const Scalar t3 = t0*qd[1];
+  const Scalar t4 = t2*p.l1;
+  const Scalar t5 = t2*p.l2;
+  const Scalar t6 = c2*t5 + t4;
+  v[0] = -t3*Scalar(2)*t6;
+  v[1] = t0*t5*t1 + t0*(t4*qd[0]);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -302,11 +302,11 @@ void coriolis_matrix(
   const Scalar s2 = x.s[1];
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*s2;
-  const Scalar t2 = p.l1 + p.l2*c2;
-  const Scalar t3 = t1*t2;
-  const Scalar t4 = qd[0]*t3;
-  C[0] = -qd[1]*t3;
+  const Scalar t1 = s2*t0;
+  const Scalar t2 = c2*p.l2 + p.l1;
+  const Scalar t3 = t2*t1;
+  const Scalar t4 = t3*qd[0];
+  C[0] = -t3*qd[1];
   C[1] = -t4;
   C[2] = t4;
   C[3] = Scalar(0);
@@ -330,9 +330,9 @@ void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar*
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*s2;
-  const Scalar t2 = p.l1 + p.l2*c2;
-  B[0] = -Scalar(2)*t1*t2;
+  const Scalar t1 = s2*t0;
+  const Scalar t2 = c2*p.l2 + p.l1;
+  B[0] = -t1*Scalar(2)*t2;
   B[1] = Scalar(0);
 }
 
@@ -353,11 +353,11 @@ void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scal
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*s2;
-  const Scalar t2 = p.l1 + p.l2*c2;
+  const Scalar t1 = s2*t0;
+  const Scalar t2 = c2*p.l2 + p.l1;
   C[0] = Scalar(0);
   C[1] = Scalar(0);
-  C[2] = t1*t2;
+  C[2] = t2*t1;
   C[3] = Scalar(0);
 }
 
@@ -378,29 +378,29 @@ void forward_dynamics(
     Scalar* qdd) {
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  const Scalar t0 = qd[0]*s2;
+  const Scalar t0 = s2*qd[0];
   // Link 2, outward
-  const Scalar t1 = qd[0]*c2;
-  const Scalar t2 = p.g*c2 + p.l1*qd[0]*t0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t0*(p.l1*qd[0]) + c2*p.g;
   // LDL^T factorisation of M
   const Scalar t3 = p.l2*p.m2;
-  const Scalar t4 = p.l1*t3;
-  const Scalar t5 = p.l2*t3;
+  const Scalar t4 = t3*p.l1;
+  const Scalar t5 = t3*p.l2;
   const Scalar t6 = (p.l1*p.l1);
   const Scalar t7 = p.m1 + p.m2;
-  const Scalar t8 = t5*(s2*s2) - (t5 + t6*t7);
-  const Scalar t9 = t4*c2 - Scalar(0.5)*t8;
+  const Scalar t8 = (s2*s2)*t5 - (t5 + t6*t7);
+  const Scalar t9 = c2*t4 - t8*Scalar(0.5);
   const Scalar t10 = Scalar(1)/t9;
   const Scalar t11 = t5;
   const Scalar t12 = Scalar(1)/t11;
   // Solve L D L^T qdd = tau - h
-  const Scalar t13 = qd[1]*t0;
-  const Scalar t14 = t4 + t5*c2;
+  const Scalar t13 = t0*qd[1];
+  const Scalar t14 = c2*t5 + t4;
   const Scalar t15 = t13*t14;
-  const Scalar t16 = t1*(t5*t0) + t3*t2;
+  const Scalar t16 = t2*t3 + t0*t5*t1;
   const Scalar t17 = tau[1] - t16;
-  qdd[0] = Scalar(0.5)*tau[0]*t10 + t15*t10;
-  qdd[1] = t12*t17;
+  qdd[0] = t10*(Scalar(0.5)*tau[0]) + t10*t15;
+  qdd[1] = t17*t12;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.

@@ -185,135 +185,127 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
-  const Scalar t2 = qdd[0]*s2;
-  const Scalar t3 = qd[1]*t1;
-  const Scalar t4 = t2 + t3;
-  const Scalar t5 = qd[1]*t0;
-  const Scalar t6 = qdd[0]*c2;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = s2*qdd[0];
+  const Scalar t3 = t1*qd[1];
+  const Scalar t4 = t3 + t2;
+  const Scalar t5 = t0*qd[1];
+  const Scalar t6 = c2*qdd[0];
   const Scalar t7 = t6 - t5;
-  const Scalar t8 = Scalar(40.28747433264887)*s2 + t6;
-  const Scalar t9 = c2 - Scalar(0.024821610601427114)*t2;
+  const Scalar t8 = s2*Scalar(40.28747433264887) + t6;
+  const Scalar t9 = c2 - t2*Scalar(0.024821610601427114);
   const Scalar t10 = (qd[0]*qd[0]);
   // Link 3, outward
   const Scalar t11 = qd[1] + qd[2];
   const Scalar t12 = qdd[1] + qdd[2];
   const Scalar t13 = t0*t1;
-  const Scalar t14 = qdd[1] + t13;
-  const Scalar t15 = Scalar(4.623126338329764)*t14 - (t2 + Scalar(105.0321199143469)*t9);
+  const Scalar t14 = t13 + qdd[1];
+  const Scalar t15 = t14*Scalar(4.623126338329764) - t2 - t9*Scalar(105.0321199143469);
   const Scalar t16 = (t1*t1);
   const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t17 + t16;
-  const Scalar t19 = t18 + (Scalar(0.563918480778138)*t8 - Scalar(0.21630384437239464)*t6);
-  const Scalar t20 = c3*t19 - Scalar(0.21630384437239464)*s3*t15;
-  const Scalar t21 = Scalar(4.623126338329764)*s3*t19 + c3*t15;
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t18 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
+  const Scalar t20 = t19*c3 - t15*(s3*Scalar(0.21630384437239464));
+  const Scalar t21 = t15*c3 + t19*(s3*Scalar(4.623126338329764));
   const Scalar t22 = (t0*t0);
   const Scalar t23 = t16 + t22;
   const Scalar t24 = t7 - t5;
-  const Scalar t25 = Scalar(0.563918480778138)*t10 - Scalar(0.21630384437239464)*t23 - t24;
-  const Scalar t26 = qd[0]*s23;
-  const Scalar t27 = qd[0]*c23;
-  const Scalar t28 = t11*t27;
-  const Scalar t29 = qdd[0]*s23 + t28;
-  const Scalar t30 = t11*t26;
-  const Scalar t31 = qdd[0]*c23 - t30;
+  const Scalar t25 = t10*Scalar(0.563918480778138) - t23*Scalar(0.21630384437239464) - t24;
+  const Scalar t26 = s23*qd[0];
+  const Scalar t27 = c23*qd[0];
+  const Scalar t28 = t27*t11;
+  const Scalar t29 = t28 + s23*qdd[0];
+  const Scalar t30 = t26*t11;
+  const Scalar t31 = c23*qdd[0] - t30;
   // Link 4, outward
-  const Scalar t32 = c4*t26 - t11*s4;
-  const Scalar t33 = t11*c4 + s4*t26;
-  const Scalar t34 = qd[3] + t27;
-  const Scalar t35 = c4*t29 - t12*s4 - qd[3]*t33;
-  const Scalar t36 = qdd[3] + t31;
+  const Scalar t32 = t26*c4 - s4*t11;
+  const Scalar t33 = t26*s4 + c4*t11;
+  const Scalar t34 = t27 + qd[3];
+  const Scalar t35 = t29*c4 - s4*t12 - t33*qd[3];
+  const Scalar t36 = t31 + qdd[3];
   const Scalar t37 = t26*t27;
   const Scalar t38 = t12 - t37;
   const Scalar t39 = (t27*t27);
   const Scalar t40 = (t11*t11);
-  const Scalar t41 = t40 + t39;
-  const Scalar t42 = t41 + Scalar(21.334975369458128)*t38 - Scalar(21.27093596059113)*t20;
-  const Scalar t43 = t28 + t29;
+  const Scalar t41 = t39 + t40;
+  const Scalar t42 = t38*Scalar(21.334975369458128) + t41 - t20*Scalar(21.27093596059113);
+  const Scalar t43 = t29 + t28;
   const Scalar t44 = t31 - t30;
-  const Scalar t45 = Scalar(21.334975369458128)*t43 - t44 - Scalar(21.27093596059113)*t25;
+  const Scalar t45 = t43*Scalar(21.334975369458128) - t44 - t25*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t46 = s5*t34 + c5*t32;
-  const Scalar t47 = c5*t34 - s5*t32;
-  const Scalar t48 = qd[4] + t33;
-  const Scalar t49 = c5*t35 + (s5*t36 + qd[4]*t47);
-  const Scalar t50 = s4*t29 + (qdd[4] + t12*c4 + qd[3]*t32);
+  const Scalar t46 = t32*c5 + t34*s5;
+  const Scalar t47 = t34*c5 - t32*s5;
+  const Scalar t48 = t33 + qd[4];
+  const Scalar t49 = t35*c5 + (t47*qd[4] + t36*s5);
+  const Scalar t50 = t29*s4 + (c4*t12 + qdd[4]) + t32*qd[3];
   const Scalar t51 = (t26*t26);
-  const Scalar t52 = t40 + t51;
-  const Scalar t53 = t12 + t37;
-  const Scalar t54 = Scalar(21.334975369458128)*t52 - t53 + Scalar(4.600985221674877)*t21;
-  const Scalar t55 = s4*t45 + c4*t42;
+  const Scalar t52 = t51 + t40;
+  const Scalar t53 = t37 + t12;
+  const Scalar t54 = t21*Scalar(4.600985221674877) + (t52*Scalar(21.334975369458128) - t53);
+  const Scalar t55 = t42*c4 + t45*s4;
   const Scalar t56 = t46*t47;
   const Scalar t57 = t56 - t50;
-  const Scalar t58 = (t48*t48) + (t46*t46);
-  const Scalar t59 = t48*t47;
-  const Scalar t60 = t59 + t49;
-  const Scalar t61 = c4*t45 - s4*t42;
-  const Scalar t62 = s5*t54 + c5*t55;
+  const Scalar t58 = (t46*t46) + (t48*t48);
+  const Scalar t59 = t47*t48;
+  const Scalar t60 = t49 + t59;
+  const Scalar t61 = t45*c4 - t42*s4;
+  const Scalar t62 = t55*c5 + t54*s5;
   // Link 6, outward
-  const Scalar t63 = qd[5] + t47;
-  const Scalar t64 = c5*t36 - qd[4]*t46 - s5*t35;
-  const Scalar t65 = qdd[5] + t64;
+  const Scalar t63 = t47 + qd[5];
+  const Scalar t64 = t36*c5 - t46*qd[4] - t35*s5;
+  const Scalar t65 = t64 + qdd[5];
   // Link 5, inward
-  const Scalar t66 = t59 - Scalar(0.062289772019434406)*t48*t63 + Scalar(0.3771022798056559)*t49
-      + Scalar(0.09104273078360534)*t61;
-  const Scalar t67 = t48*t46 - Scalar(0.1)*t65;
-  const Scalar t68 = t56 - Scalar(0.16518004625041294)*t46*t63 - Scalar(2.6518004625041294)*t50
-      - Scalar(0.24142715559960357)*t62;
-  const Scalar t69 = c5*t57 + s5*t58;
-  const Scalar t70 = c5*t58 - s5*t57;
+  const Scalar t66 = t61*Scalar(0.09104273078360534)
+      + (t49*Scalar(0.3771022798056559) + (t59 - t63*(t48*Scalar(0.062289772019434406))));
+  const Scalar t67 = t46*t48 - t65*Scalar(0.1);
+  const Scalar t68 = t56 - t46*Scalar(0.16518004625041294)*t63 - t50*Scalar(2.6518004625041294)
+      - t62*Scalar(0.24142715559960357);
+  const Scalar t69 = t57*c5 + t58*s5;
+  const Scalar t70 = t58*c5 - t57*s5;
   // Link 4, inward
-  const Scalar t71 = Scalar(0.4671732901457581)*t35 - Scalar(2.4915908807773763)*t34*t33
-      + Scalar(0.6228977201943441)*s5*t67 + c5*t66;
-  const Scalar t72 = t34*t32 - Scalar(0.1862769230769231)*t68;
-  const Scalar t73 = c5*t67 - (Scalar(4)*t36 + t33*(Scalar(0.75)*t32)) - Scalar(1.6054)*s5*t66;
-  const Scalar t74 = c4*t69 + s4*t60;
-  const Scalar t75 = c4*t60 - s4*t69;
+  const Scalar t71 = t66*c5
+      + (t67*(s5*Scalar(0.6228977201943441)) + (t35*Scalar(0.4671732901457581) - t33*(t34*Scalar(2.4915908807773763))));
+  const Scalar t72 = t32*t34 - t68*Scalar(0.1862769230769231);
+  const Scalar t73 = t67*c5 - (t32*Scalar(0.75)*t33 + t36*Scalar(4)) - t66*(s5*Scalar(1.6054));
+  const Scalar t74 = t60*s4 + t69*c4;
+  const Scalar t75 = t60*c4 - t69*s4;
   // Link 3, inward
-  const Scalar t76 = t41 + Scalar(33.962364532019706)*t38 - Scalar(0.11349753694581281)*t74;
-  const Scalar t77 = t52 - Scalar(0.029444357416787054)*t53 + Scalar(0.003341862043757506)*t70;
+  const Scalar t76 = t38*Scalar(33.962364532019706) + t41 - t74*Scalar(0.11349753694581281);
+  const Scalar t77 = t70*Scalar(0.003341862043757506) + (t52 - t53*Scalar(0.029444357416787054));
   const Scalar t78 = t39 - t40;
-  const Scalar t79 = Scalar(187.44327646072796)*t28 + Scalar(179.34328544061302)*t29
-      - Scalar(2.8160919540229883)*t78 - Scalar(6.3898697916666665)*t44
-      - Scalar(222.77483297413792)*t25 + Scalar(0.7467241379310345)*t75
-      + Scalar(0.3844348659003831)*c4*t71 + Scalar(0.7782567049808429)*s4*t72;
-  const Scalar t80 = Scalar(6.3898697916666665)*t43
-      + (Scalar(8.099991020114942)*t30 + Scalar(2.8160919540229883)*t38)
-      - Scalar(6.559461805555555)*t25 + Scalar(0.035)*t75 + Scalar(0.23946360153256704)*t73;
+  const Scalar t79 = t72*(s4*Scalar(0.7782567049808429))
+      + (t71*(c4*Scalar(0.3844348659003831)) + (t75*Scalar(0.7467241379310345) + (t29*Scalar(179.34328544061302) + t28*Scalar(187.44327646072796) - t78*Scalar(2.8160919540229883) - t44*Scalar(6.3898697916666665) - t25*Scalar(222.77483297413792))));
+  const Scalar t80 = t73*Scalar(0.23946360153256704)
+      + (t75*Scalar(0.035) + (t38*Scalar(2.8160919540229883) + t30*Scalar(8.099991020114942) + t43*Scalar(6.3898697916666665) - t25*Scalar(6.559461805555555)));
   const Scalar t81 = t39 - t51;
-  const Scalar t82 = Scalar(66.5614900085034)*t12 - t30 - Scalar(63.68516666666667)*t37
-      + (Scalar(2.2690558035714288)*t81 - t31) - Scalar(0.5038318452380952)*t21
-      - (Scalar(79.10779783163265)*t20 + Scalar(0.012428571428571428)*t70)
-      - Scalar(0.26516326530612244)*t74 - Scalar(0.13651360544217686)*s4*t71
-      + Scalar(0.2763605442176871)*c4*t72;
-  const Scalar t83 = c3*t76 - Scalar(33.962364532019706)*s3*t77;
-  const Scalar t84 = c3*t77 + Scalar(0.029444357416787054)*s3*t76;
-  const Scalar t85 = Scalar(33.962364532019706)*t43 - t44 + Scalar(0.11349753694581281)*t75;
+  const Scalar t82 = t72*(c4*Scalar(0.2763605442176871))
+      + (t12*Scalar(66.5614900085034) - t30 - t31 - t37*Scalar(63.68516666666667) + t81*Scalar(2.2690558035714288) - t20*Scalar(79.10779783163265) - t21*Scalar(0.5038318452380952) - t70*Scalar(0.012428571428571428) - t74*Scalar(0.26516326530612244) - t71*(s4*Scalar(0.13651360544217686)));
+  const Scalar t83 = t76*c3 - t77*(s3*Scalar(33.962364532019706));
+  const Scalar t84 = t76*(s3*Scalar(0.029444357416787054)) + t77*c3;
+  const Scalar t85 = t75*Scalar(0.11349753694581281) + (t43*Scalar(33.962364532019706) - t44);
   // Link 2, inward
-  const Scalar t86 = t17 + t22;
-  const Scalar t87 = Scalar(0.027505605189180073)*t86 - t14 - Scalar(0.22705165731809812)*t84;
+  const Scalar t86 = t22 + t17;
+  const Scalar t87 = t86*Scalar(0.027505605189180073) - t14 - t84*Scalar(0.22705165731809812);
   const Scalar t88 = qdd[1] - t13;
-  const Scalar t89 = t18 + Scalar(0.027505605189180073)*t88 - Scalar(0.006685390150147935)*t83;
-  const Scalar t90 = c2*t89 - s2*t87;
-  const Scalar t91 = t3 + t4;
+  const Scalar t89 = t88*Scalar(0.027505605189180073) + t18 - t83*Scalar(0.006685390150147935);
+  const Scalar t90 = t89*c2 - t87*s2;
+  const Scalar t91 = t4 + t3;
   const Scalar t92 = t17 - t22;
-  const Scalar t93 = t88 + Scalar(140.0332052203065)*t92
-      + (Scalar(553.2963152538314)*t10 + Scalar(2005.49281848659)*t5 + Scalar(4.25)*t91)
-      - Scalar(6.559461805555555)*t85 - Scalar(1.4188368055555556)*t83 + c3*t80 - s3*t79;
-  const Scalar t94 = Scalar(1046.5241870210727)*t3 + (t17 + Scalar(15.21875)*t10 - t16)
-      - Scalar(140.0332052203065)*t14 - Scalar(958.9686314655172)*t4 - Scalar(4.25)*t24
-      - Scalar(48.187052801724136)*t84 + s3*t80 + c3*t79;
-  const Scalar t95 = c2*t93 - s2*t94;
+  const Scalar t93 = t80*c3
+      + (t5*Scalar(2005.49281848659) + t10*Scalar(553.2963152538314) + t88 + t92*Scalar(140.0332052203065) + t91*Scalar(4.25) - t85*Scalar(6.559461805555555) - t83*Scalar(1.4188368055555556))
+      - t79*s3;
+  const Scalar t94 = t79*c3
+      + (t80*s3 + (t10*Scalar(15.21875) + t17 - t16 + t3*Scalar(1046.5241870210727) - t14*Scalar(140.0332052203065) - t4*Scalar(958.9686314655172) - t24*Scalar(4.25) - t84*Scalar(48.187052801724136)));
+  const Scalar t95 = t93*c2 - t94*s2;
   const Scalar t96 = t16 - t22;
-  tau[0] = Scalar(3.153482265)*qdd[0] + Scalar(0.924226165)*t90 - Scalar(0.0016704)*t95;
-  tau[1] = Scalar(0.0070992)*t96 + (Scalar(0.0254214)*t8 - Scalar(0.233911466)*t2)
-      + (Scalar(1.601861202)*t13 + (Scalar(1.748114002)*qdd[1] - Scalar(0.0016704)*t6) - Scalar(37.2347379)*t9)
-      + Scalar(0.372123081)*t84 + Scalar(0.004704)*t82;
-  tau[2] = Scalar(0.004704)*t82;
-  tau[3] = -Scalar(0.0004)*t73;
-  tau[4] = -Scalar(0.00024216)*t68;
-  tau[5] = Scalar(4e-05)*t65;
+  tau[0] = t90*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t95*Scalar(0.0016704);
+  tau[1] = t82*Scalar(0.004704)
+      + (t84*Scalar(0.372123081) + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214)) + (t96*Scalar(0.0070992) - t9*Scalar(37.2347379))));
+  tau[2] = t82*Scalar(0.004704);
+  tau[3] = -t73*Scalar(0.0004);
+  tau[4] = -t68*Scalar(0.00024216);
+  tau[5] = t65*Scalar(4e-05);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
@@ -349,92 +341,96 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
-  const Scalar t4 = Scalar(1.0030106530801297)*t0 + (c2 - Scalar(0.04701250578971746)*t1);
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
+  const Scalar t4 = t0*Scalar(1.0030106530801297) + c2 - t1*Scalar(0.04701250578971746);
   // Link 5, outward
-  const Scalar t5 = s5*t1 + c5*t2;
-  const Scalar t6 = c4*t1 - Scalar(2.876748834110593)*s4*t4;
-  const Scalar t7 = Scalar(0.3476146364057434)*s4*t1 + c4*t4;
-  const Scalar t8 = t5 + Scalar(5.1353815659068385)*t7;
-  const Scalar t9 = c5*t6 - s5*t0;
-  const Scalar t10 = Scalar(0.00064216)*t3 - Scalar(0.000432288)*t9;
+  const Scalar t5 = t2*c5 + t1*s5;
+  const Scalar t6 = t1*c4 - t4*(s4*Scalar(2.876748834110593));
+  const Scalar t7 = t4*c4 + t1*(s4*Scalar(0.3476146364057434));
+  const Scalar t8 = t7*Scalar(5.1353815659068385) + t5;
+  const Scalar t9 = t6*c5 - t0*s5;
+  const Scalar t10 = t3*Scalar(0.00064216) - t9*Scalar(0.000432288);
   // Link 6, outward
-  const Scalar t11 = c5*t1 - s5*t2;
+  const Scalar t11 = t1*c5 - t2*s5;
   // Link 5, inward
-  const Scalar t12 = c5*t3;
-  const Scalar t13 = s5*t3;
+  const Scalar t12 = t3*c5;
+  const Scalar t13 = t3*s5;
   // Link 4, inward
-  const Scalar t14 = Scalar(1.2388503468780971)*t2 - Scalar(0.16518004625041294)*s5*t11 + c5*t8;
-  const Scalar t15 = Scalar(40)*t1 + c5*t11 + Scalar(6.054)*s5*t8;
-  const Scalar t16 = c4*t12 - s4*t5;
-  const Scalar t17 = s4*t12 + c4*t5;
+  const Scalar t14 = t8*c5 + (t2*Scalar(1.2388503468780971) - t11*(s5*Scalar(0.16518004625041294)));
+  const Scalar t15 = t8*(s5*Scalar(6.054)) + (t11*c5 + t1*Scalar(40));
+  const Scalar t16 = t12*c4 - t5*s4;
+  const Scalar t17 = t5*c4 + t12*s4;
   // Link 3, inward
-  const Scalar t18 = Scalar(2.6872829207817936)*s4*t10
-      + (Scalar(0.805042845487996)*t0 + (c2 - Scalar(0.028683086443649003)*t1) + Scalar(0.0033519232310129134)*t17 + Scalar(0.0006507524320965191)*c4*t14);
-  const Scalar t19 = c2 + Scalar(0.9741454377026401)*t0 + Scalar(0.005335803612783696)*t17
-      - Scalar(0.003650659286250476)*t15;
-  const Scalar t20 = c4*t10
-      + (Scalar(0.001247328)*t16 - (Scalar(0.0038087875)*t0 + Scalar(0.1340594295)*t1 + Scalar(5.8464e-05)*t13) - Scalar(0.00024216)*s4*t14);
-  const Scalar t21 = c3*t16 - s3*t13;
-  const Scalar t22 = c3*t13 + s3*t16;
-  const Scalar t23 = Scalar(33.962364532019706)*t0 - t1 + Scalar(0.11349753694581281)*t17;
+  const Scalar t18 = t10*(s4*Scalar(2.6872829207817936))
+      + (t17*Scalar(0.0033519232310129134) + (t0*Scalar(0.805042845487996) + c2 - t1*Scalar(0.028683086443649003)))
+      + t14*(c4*Scalar(0.0006507524320965191));
+  const Scalar t19 = t17*Scalar(0.005335803612783696) + (t0*Scalar(0.9741454377026401) + c2)
+      - t15*Scalar(0.003650659286250476);
+  const Scalar t20 = t10*c4
+      + (t16*Scalar(0.001247328) - (t13*Scalar(5.8464e-05) + (t0*Scalar(0.0038087875) + t1*Scalar(0.1340594295))))
+      - t14*(s4*Scalar(0.00024216));
+  const Scalar t21 = t16*c3 - t13*s3;
+  const Scalar t22 = t16*s3 + t13*c3;
+  const Scalar t23 = t17*Scalar(0.11349753694581281) + (t0*Scalar(33.962364532019706) - t1);
   // Link 2, inward
-  const Scalar t24 = Scalar(0.6479190101237345)*s2 - t23 - Scalar(0.024549953568177203)*t21 + c3*t19
-      - Scalar(33.962364532019706)*s3*t18;
-  const Scalar t25 = c2 + Scalar(225.6396779918864)*s2 + Scalar(0.03789046653144016)*t22
-      - Scalar(1.5434027777777777)*s3*t19 - Scalar(52.41760775862069)*c3*t18;
+  const Scalar t24 = t19*c3
+      + (s2*Scalar(0.6479190101237345) - t23 - t21*Scalar(0.024549953568177203))
+      - t18*(s3*Scalar(33.962364532019706));
+  const Scalar t25 = t22*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2)
+      - t19*(s3*Scalar(1.5434027777777777)) - t18*(c3*Scalar(52.41760775862069));
   // Link 5, outward
   const Scalar t26 = c5*s4;
-  const Scalar t27 = Scalar(1.0030106530801297)*c4 + c4*s3;
-  const Scalar t28 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t29 = t26 + Scalar(5.1353815659068385)*t28;
-  const Scalar t30 = c3*s5 - Scalar(0.04701250578971746)*s5 + c5*t27;
-  const Scalar t31 = Scalar(0.00064216)*c4 + Scalar(0.001243584)*t30;
+  const Scalar t27 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t28 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t29 = t28*Scalar(5.1353815659068385) + t26;
+  const Scalar t30 = t27*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t31 = t30*Scalar(0.001243584) + c4*Scalar(0.00064216);
   // Link 6, outward
-  const Scalar t32 = s5*(Scalar(4e-05)*s4);
+  const Scalar t32 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
   const Scalar t33 = c4*s5;
   // Link 4, inward
   const Scalar t34 = c4*c5;
-  const Scalar t35 = c4*t34 + s4*t26;
-  const Scalar t36 = s4 + Scalar(3333.3333333333335)*s5*t32;
-  const Scalar t37 = Scalar(1.2388503468780971)*t36 + c5*t29;
+  const Scalar t35 = t26*s4 + t34*c4;
+  const Scalar t36 = t32*(s5*Scalar(3333.3333333333335)) + s4;
+  const Scalar t37 = t29*c5 + t36*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t38 = c3 - Scalar(33.962364532019706)*s3;
-  const Scalar t39 = c4*t31
-      + (Scalar(0.001247328)*t35 + (Scalar(0.313105249) - Scalar(5.8464e-05)*t33 - Scalar(0.010956925)*t38) + Scalar(0.00024216)*s4*t37);
-  const Scalar t40 = Scalar(8.81076388888889)*t38 - c3*t33 - s3*t35;
+  const Scalar t38 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t39 = t31*c4
+      + (Scalar(0.313105249) - t33*Scalar(5.8464e-05) - t38*Scalar(0.010956925) + t35*Scalar(0.001247328))
+      + t37*(s4*Scalar(0.00024216));
+  const Scalar t40 = t38*Scalar(8.81076388888889) - t33*c3 - t35*s3;
   // Link 5, outward
-  const Scalar t41 = s4 + Scalar(0.19414300007696453)*t26;
-  const Scalar t42 = t34 - Scalar(0.04687139228815516)*s5;
-  const Scalar t43 = Scalar(0.00064216)*c4 + Scalar(0.001247328)*t42;
+  const Scalar t41 = t26*Scalar(0.19414300007696453) + s4;
+  const Scalar t42 = t34 - s5*Scalar(0.04687139228815516);
+  const Scalar t43 = t42*Scalar(0.001247328) + c4*Scalar(0.00064216);
   // Link 4, inward
-  const Scalar t44 = c5*t41 + Scalar(0.24051412298930194)*t36;
-  const Scalar t45 = c5*t32;
-  const Scalar t46 = t35 + s4*t44;
-  const Scalar t47 = t21 + Scalar(15.624180070727812)*t24;
-  const Scalar t48 = t22 - Scalar(10.123203285420944)*t25;
-  const Scalar t49 = c2*t47 - s2*t48;
-  M[0] = Scalar(3.153482265) - Scalar(0.00070128)*t49;
-  M[6] = Scalar(0.023751)*c2 + Scalar(0.690314699)*s2 + Scalar(0.001243584)*t22 + t20;
-  M[7] = Scalar(1.748114002) - Scalar(0.001243584)*t40 + t39;
+  const Scalar t44 = t36*Scalar(0.24051412298930194) + t41*c5;
+  const Scalar t45 = t32*c5;
+  const Scalar t46 = t44*s4 + t35;
+  const Scalar t47 = t24*Scalar(15.624180070727812) + t21;
+  const Scalar t48 = t22 - t25*Scalar(10.123203285420944);
+  const Scalar t49 = t47*c2 - t48*s2;
+  M[0] = Scalar(3.153482265) - t49*Scalar(0.00070128);
+  M[6] = t20 + (t22*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)));
+  M[7] = t39 + (Scalar(1.748114002) - t40*Scalar(0.001243584));
   M[12] = t20;
   M[13] = t39;
-  M[14] = Scalar(0.313105249) - Scalar(5.8464e-05)*t33 + c4*t43 + Scalar(0.001247328)*t46;
-  M[18] = Scalar(4e-05)*t15;
-  M[19] = t45 - Scalar(0.00024216)*s5*t29;
-  M[20] = t45 - Scalar(0.001247328)*s5*t41;
-  M[21] = Scalar(4e-05)*(c5*c5) + (Scalar(0.0016) + Scalar(0.00024216)*(s5*s5));
+  M[14] = t46*Scalar(0.001247328) + (t43*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05)));
+  M[18] = t15*Scalar(4e-05);
+  M[19] = t45 - t29*(s5*Scalar(0.00024216));
+  M[20] = t45 - t41*(s5*Scalar(0.001247328));
+  M[21] = (c5*c5)*Scalar(4e-05) + Scalar(0.0016) + (s5*s5)*Scalar(0.00024216);
   M[24] = t10;
   M[25] = t31;
   M[26] = t43;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
-  M[30] = Scalar(4e-05)*t11;
+  M[30] = t11*Scalar(4e-05);
   M[31] = t32;
   M[32] = t32;
-  M[33] = Scalar(4e-05)*c5;
+  M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(4e-05);
   M[1] = M[6];
@@ -485,24 +481,24 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 5, outward
-  const Scalar t2 = s4*t0;
-  const Scalar t3 = c4*c5*t0 + s5*t1;
+  const Scalar t2 = t0*s4;
+  const Scalar t3 = t0*(c4*c5) + t1*s5;
   // Link 5, inward
-  const Scalar t4 = c5*t2;
-  const Scalar t5 = s5*t2;
+  const Scalar t4 = t2*c5;
+  const Scalar t5 = t2*s5;
   // Link 4, inward
-  const Scalar t6 = c4*t4 - s4*t3;
+  const Scalar t6 = t4*c4 - t3*s4;
   // Link 3, inward
-  const Scalar t7 = s4*t4 + (Scalar(299.234375)*t0 - Scalar(8.81076388888889)*t1 + c4*t3);
+  const Scalar t7 = t3*c4 + (t0*Scalar(299.234375) - t1*Scalar(8.81076388888889)) + t4*s4;
   // Link 2, inward
-  const Scalar t8 = c3*t5 + s3*t6;
-  const Scalar t9 = c3*t6 - s3*t5;
-  const Scalar t10 = c2*t8 + s2*t9;
-  g[0] = Scalar(0.0282528)*t10;
-  g[1] = Scalar(1.024164)*s2 - Scalar(37.2347379)*c2 - Scalar(0.0282528)*t7;
-  g[2] = -Scalar(0.0282528)*t7;
-  g[3] = Scalar(0.0282528)*t5;
-  g[4] = -Scalar(0.0282528)*t3;
+  const Scalar t8 = t6*s3 + t5*c3;
+  const Scalar t9 = t6*c3 - t5*s3;
+  const Scalar t10 = t8*c2 + t9*s2;
+  g[0] = t10*Scalar(0.0282528);
+  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t7*Scalar(0.0282528);
+  g[2] = -t7*Scalar(0.0282528);
+  g[3] = t5*Scalar(0.0282528);
+  g[4] = -t3*Scalar(0.0282528);
   g[5] = Scalar(0);
 }
 
@@ -536,112 +532,109 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
   const Scalar t3 = qd[1] + qd[2];
-  const Scalar t4 = qd[0]*s23;
-  const Scalar t5 = qd[0]*c23;
+  const Scalar t4 = s23*qd[0];
+  const Scalar t5 = c23*qd[0];
   // Link 4, outward
-  const Scalar t6 = c4*t4 - t3*s4;
-  const Scalar t7 = t3*c4 + s4*t4;
-  const Scalar t8 = qd[3] + t5;
+  const Scalar t6 = t4*c4 - s4*t3;
+  const Scalar t7 = t4*s4 + c4*t3;
+  const Scalar t8 = t5 + qd[3];
   // Link 5, outward
-  const Scalar t9 = s5*t8 + c5*t6;
-  const Scalar t10 = c5*t8 - s5*t6;
-  const Scalar t11 = qd[4] + t7;
-  const Scalar t12 = (t11*t11) + (t9*t9);
+  const Scalar t9 = t6*c5 + t8*s5;
+  const Scalar t10 = t8*c5 - t6*s5;
+  const Scalar t11 = t7 + qd[4];
+  const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
-  const Scalar t13 = qd[5] + t10;
-  const Scalar t14 = qd[1]*t1;
-  const Scalar t15 = qd[1]*t0;
+  const Scalar t13 = t10 + qd[5];
+  const Scalar t14 = t1*qd[1];
+  const Scalar t15 = t0*qd[1];
   const Scalar t16 = (t1*t1);
   const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t17 + t16;
+  const Scalar t18 = t16 + t17;
   const Scalar t19 = t0*t1;
   // Link 3, outward
-  const Scalar t20 = c3*t18 - s3*t19;
-  const Scalar t21 = c3*t19 + s3*t18;
+  const Scalar t20 = t18*c3 - t19*s3;
+  const Scalar t21 = t18*s3 + t19*c3;
   const Scalar t22 = (t0*t0);
   const Scalar t23 = t16 + t22;
-  const Scalar t24 = Scalar(0.563918480778138)*t2 + Scalar(2)*t15 - Scalar(0.21630384437239464)*t23;
-  const Scalar t25 = t3*t5;
-  const Scalar t26 = t3*t4;
+  const Scalar t24 = t15*Scalar(2) + t2*Scalar(0.563918480778138) - t23*Scalar(0.21630384437239464);
+  const Scalar t25 = t5*t3;
+  const Scalar t26 = t4*t3;
   // Link 4, outward
-  const Scalar t27 = c4*t25 - qd[3]*t7;
-  const Scalar t28 = s4*t25 + qd[3]*t6;
+  const Scalar t27 = t25*c4 - t7*qd[3];
+  const Scalar t28 = t6*qd[3] + t25*s4;
   const Scalar t29 = t4*t5;
   const Scalar t30 = (t5*t5);
   const Scalar t31 = (t3*t3);
-  const Scalar t32 = t31 + t30;
-  const Scalar t33 = t32 - Scalar(21.334975369458128)*t29 - Scalar(21.27093596059113)*t20;
-  const Scalar t34 = Scalar(2)*t26 + Scalar(42.669950738916256)*t25 - Scalar(21.27093596059113)*t24;
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t20*Scalar(21.27093596059113);
+  const Scalar t34 = t25*Scalar(42.669950738916256) + t26*Scalar(2) - t24*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t35 = qd[4]*t10 + (c5*t27 - s5*t26);
+  const Scalar t35 = t10*qd[4] - t26*s5 + t27*c5;
   const Scalar t36 = (t4*t4);
-  const Scalar t37 = t31 + t36;
-  const Scalar t38 = Scalar(21.334975369458128)*t37 - t29 + Scalar(21.27093596059113)*t21;
-  const Scalar t39 = c4*t33 + s4*t34;
+  const Scalar t37 = t36 + t31;
+  const Scalar t38 = t21*Scalar(21.27093596059113) + (t37*Scalar(21.334975369458128) - t29);
+  const Scalar t39 = t33*c4 + t34*s4;
   const Scalar t40 = t10*t9;
   const Scalar t41 = t40 - t28;
-  const Scalar t42 = t11*t10;
-  const Scalar t43 = t42 + t35;
-  const Scalar t44 = c4*t34 - s4*t33;
-  const Scalar t45 = s5*t38 + c5*t39;
+  const Scalar t42 = t10*t11;
+  const Scalar t43 = t35 + t42;
+  const Scalar t44 = t34*c4 - t33*s4;
+  const Scalar t45 = t39*c5 + t38*s5;
   // Link 6, outward
-  const Scalar t46 = s5*t27 + (c5*t26 + qd[4]*t9);
+  const Scalar t46 = t27*s5 + t26*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t47 = Scalar(0.09104273078360534)*t44
-      + (t42 - Scalar(0.062289772019434406)*t11*t13 + Scalar(0.3771022798056559)*t35);
-  const Scalar t48 = t11*t9 + Scalar(0.1)*t46;
-  const Scalar t49 = t40 - Scalar(2.6518004625041294)*t28 - Scalar(0.16518004625041294)*t9*t13
-      - Scalar(0.24142715559960357)*t45;
-  const Scalar t50 = c5*t41 + s5*t12;
-  const Scalar t51 = c5*t12 - s5*t41;
+  const Scalar t47 = t35*Scalar(0.3771022798056559) + (t42 - t13*(t11*Scalar(0.062289772019434406)))
+      + t44*Scalar(0.09104273078360534);
+  const Scalar t48 = t46*Scalar(0.1) + t9*t11;
+  const Scalar t49 = t40 - t28*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t45*Scalar(0.24142715559960357);
+  const Scalar t50 = t12*s5 + t41*c5;
+  const Scalar t51 = t12*c5 - t41*s5;
   // Link 4, inward
-  const Scalar t52 = Scalar(0.06377551020408163)*t27 - Scalar(0.3401360544217687)*t8*t7
-      + Scalar(0.08503401360544217)*s5*t48 + Scalar(0.13651360544217686)*c5*t47;
-  const Scalar t53 = Scalar(0.2763605442176871)*t8*t6 - Scalar(0.051479591836734694)*t49;
-  const Scalar t54 = Scalar(4)*t26 - t7*(Scalar(0.75)*t6) + c5*t48 - Scalar(1.6054)*s5*t47;
-  const Scalar t55 = c4*t50 + s4*t43;
-  const Scalar t56 = c4*t43 - s4*t50;
+  const Scalar t52 = t47*(c5*Scalar(0.13651360544217686))
+      + (t48*(s5*Scalar(0.08503401360544217)) + (t27*Scalar(0.06377551020408163) - t7*(t8*Scalar(0.3401360544217687))));
+  const Scalar t53 = t6*(t8*Scalar(0.2763605442176871)) - t49*Scalar(0.051479591836734694);
+  const Scalar t54 = t48*c5 + (t26*Scalar(4) - t6*Scalar(0.75)*t7) - t47*(s5*Scalar(1.6054));
+  const Scalar t55 = t43*s4 + t50*c4;
+  const Scalar t56 = t43*c4 - t50*s4;
   // Link 3, inward
-  const Scalar t57 = t32 - Scalar(33.962364532019706)*t29 - Scalar(0.11349753694581281)*t55;
-  const Scalar t58 = t37 - Scalar(0.029444357416787054)*t29 + Scalar(0.003341862043757506)*t51;
-  const Scalar t59 = t31 - t30 + (Scalar(130.24665667517007)*t25 + Scalar(4.5381116071428576)*t26)
-      - Scalar(79.10779783163265)*t24 + Scalar(0.26516326530612244)*t56 + c4*t52 + s4*t53;
-  const Scalar t60 = Scalar(2)*t25
-      + (Scalar(1.2676300588594975)*t26 - Scalar(0.4407119465400669)*t29)
-      - Scalar(1.0265407620840823)*t24 + Scalar(0.005477419906997975)*t56
-      + Scalar(0.037475505658168956)*t54;
+  const Scalar t57 = t32 - t29*Scalar(33.962364532019706) - t55*Scalar(0.11349753694581281);
+  const Scalar t58 = t51*Scalar(0.003341862043757506) + (t37 - t29*Scalar(0.029444357416787054));
+  const Scalar t59 = t53*s4
+      + (t52*c4 + (t56*Scalar(0.26516326530612244) + (t25*Scalar(130.24665667517007) + t26*Scalar(4.5381116071428576) + (t31 - t30) - t24*Scalar(79.10779783163265))));
+  const Scalar t60 = t54*Scalar(0.037475505658168956)
+      + (t56*Scalar(0.005477419906997975) + (t25*Scalar(2) + t26*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669) - t24*Scalar(1.0265407620840823)));
   const Scalar t61 = t30 - t36;
-  const Scalar t62 = Scalar(2.2690558035714288)*t61 - Scalar(63.68516666666667)*t29
-      - Scalar(2.329278273809524)*t21 - Scalar(79.10779783163265)*t20
-      - Scalar(0.012428571428571428)*t51 - Scalar(0.26516326530612244)*t55 - s4*t52 + c4*t53;
-  const Scalar t63 = c3*t57 - Scalar(33.962364532019706)*s3*t58;
-  const Scalar t64 = c3*t58 + Scalar(0.029444357416787054)*s3*t57;
-  const Scalar t65 = Scalar(2)*t26 + Scalar(67.92472906403941)*t25
-      + Scalar(0.11349753694581281)*t56;
+  const Scalar t62 = t53*c4
+      + (t61*Scalar(2.2690558035714288) - t29*Scalar(63.68516666666667) - t20*Scalar(79.10779783163265) - t21*Scalar(2.329278273809524) - t51*Scalar(0.012428571428571428) - t55*Scalar(0.26516326530612244) - t52*s4);
+  const Scalar t63 = t57*c3 - t58*(s3*Scalar(33.962364532019706));
+  const Scalar t64 = t57*(s3*Scalar(0.029444357416787054)) + t58*c3;
+  const Scalar t65 = t56*Scalar(0.11349753694581281)
+      + (t25*Scalar(67.92472906403941) + t26*Scalar(2));
   // Link 2, inward
-  const Scalar t66 = t17 + t22 - Scalar(36.356226053639844)*t19 - Scalar(8.254741379310344)*t64;
-  const Scalar t67 = t18 - Scalar(0.027505605189180073)*t19 - Scalar(0.006685390150147935)*t63;
+  const Scalar t66 = t22 + t17 - t19*Scalar(36.356226053639844) - t64*Scalar(8.254741379310344);
+  const Scalar t67 = t18 - t19*Scalar(0.027505605189180073) - t63*Scalar(0.006685390150147935);
   const Scalar t68 = t17 - t22;
-  const Scalar t69 = Scalar(1.5034987745098038)*c3*t60
-      + (Scalar(32.948989463601535)*t68 + (Scalar(130.18736829501916)*t2 - Scalar(0.23529411764705882)*t19 + (Scalar(2)*t14 + Scalar(471.8806631733153)*t15)) - Scalar(1.5434027777777777)*t65 - Scalar(0.333843954248366)*t63)
-      - Scalar(0.6626098715348209)*s3*t59;
-  const Scalar t70 = Scalar(2.8160919540229883)*c3*t59
-      + (Scalar(6.3898697916666665)*s3*t60 + (Scalar(8.5)*t15 - Scalar(140.0332052203065)*t19 + (Scalar(87.55555555555556)*t14 + (t17 + Scalar(15.21875)*t2 - t16)) - Scalar(48.187052801724136)*t64));
+  const Scalar t69 = t60*(c3*Scalar(1.5034987745098038))
+      + (t14*Scalar(2) + t2*Scalar(130.18736829501916) + (t15*Scalar(471.8806631733153) - t19*Scalar(0.23529411764705882)) + t68*Scalar(32.948989463601535) - t65*Scalar(1.5434027777777777))
+      - t63*Scalar(0.333843954248366) - t59*(s3*Scalar(0.6626098715348209));
+  const Scalar t70 = t59*(c3*Scalar(2.8160919540229883))
+      + (t60*(s3*Scalar(6.3898697916666665)) + (t14*Scalar(87.55555555555556) + t15*Scalar(8.5) + (t2*Scalar(15.21875) + t17 - t16 - t19*Scalar(140.0332052203065))) - t64*Scalar(48.187052801724136));
   const Scalar t71 = t16 - t22;
-  const Scalar t72 = t67 - Scalar(0.007681236767409631)*t69;
-  const Scalar t73 = t66 - Scalar(0.06570841889117043)*t70;
-  v[0] = Scalar(0.924226165)*c2*t72 - Scalar(0.0254214)*s2*t73;
-  v[1] = Scalar(1.601861202)*t19 + Scalar(0.0070992)*t71 + Scalar(0.372123081)*t64
-      + Scalar(0.004704)*t62;
-  v[2] = Scalar(0.004704)*t62;
-  v[3] = -Scalar(0.0004)*t54;
-  v[4] = -Scalar(0.00024216)*t49;
-  v[5] = -Scalar(4e-05)*t46;
+  const Scalar t72 = t67 - t69*Scalar(0.007681236767409631);
+  const Scalar t73 = t66 - t70*Scalar(0.06570841889117043);
+  v[0] = t72*(c2*Scalar(0.924226165)) - t73*(s2*Scalar(0.0254214));
+  v[1] = t62*Scalar(0.004704)
+      + (t64*Scalar(0.372123081) + (t71*Scalar(0.0070992) + t19*Scalar(1.601861202)));
+  v[2] = t62*Scalar(0.004704);
+  v[3] = -t54*Scalar(0.0004);
+  v[4] = -t49*Scalar(0.00024216);
+  v[5] = -t46*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -684,797 +677,804 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t4 = s23*s4;
   // Link 5, outward
   const Scalar t5 = c23*s5;
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = t5 + t6;
+  const Scalar t6 = t3*c5;
+  const Scalar t7 = t6 + t5;
   const Scalar t8 = c23*c5;
-  const Scalar t9 = s5*t3;
+  const Scalar t9 = t3*s5;
   const Scalar t10 = t8 - t9;
   // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = t12 - Scalar(0.027505605189180073)*t11;
+  const Scalar t13 = t12 - t11*Scalar(0.027505605189180073);
   const Scalar t14 = (s2*s2);
-  const Scalar t15 = t11 - Scalar(0.027505605189180073)*t14;
-  const Scalar t16 = t11 + Scalar(0.007141163400685967)*t12;
-  const Scalar t17 = Scalar(5.404209183673469) - Scalar(49.72607695578231)*t16;
-  const Scalar t18 = t11 + Scalar(140.0332052203065)*t14;
-  const Scalar t19 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t18;
-  const Scalar t20 = t14 - t12 - Scalar(225.6396779918864)*t11;
+  const Scalar t15 = t11 - t14*Scalar(0.027505605189180073);
+  const Scalar t16 = t12*Scalar(0.007141163400685967) + t11;
+  const Scalar t17 = Scalar(5.404209183673469) - t16*Scalar(49.72607695578231);
+  const Scalar t18 = t14*Scalar(140.0332052203065) + t11;
+  const Scalar t19 = Scalar(196.47665072278912) - t18*Scalar(0.3551020408163265);
+  const Scalar t20 = t14 - t12 - t11*Scalar(225.6396779918864);
   // Link 3, outward
-  const Scalar t21 = s3*t11;
-  const Scalar t22 = c3*t12 - t21;
-  const Scalar t23 = c3*t11;
-  const Scalar t24 = s3*t12 + t23;
+  const Scalar t21 = t11*s3;
+  const Scalar t22 = t12*c3 - t21;
+  const Scalar t23 = t11*c3;
+  const Scalar t24 = t12*s3 + t23;
   const Scalar t25 = t12 + t14;
-  const Scalar t26 = Scalar(1) - Scalar(0.3835728952772074)*t25;
-  const Scalar t27 = Scalar(273.923125)*s3 + Scalar(9303.077025)*c3;
+  const Scalar t26 = Scalar(1) - t25*Scalar(0.3835728952772074);
+  const Scalar t27 = c3*Scalar(9303.077025) + s3*Scalar(273.923125);
   // Link 4, outward
   const Scalar t28 = c3*s4;
-  const Scalar t29 = Scalar(1.936564096175408)*t28 - Scalar(0.09104273078360534)*s4;
+  const Scalar t29 = t28*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
   const Scalar t30 = c4*s4;
   // Link 5, outward
   const Scalar t31 = c3*c4;
-  const Scalar t32 = t31 - Scalar(0.04701250578971746)*c4;
+  const Scalar t32 = t31 - c4*Scalar(0.04701250578971746);
   const Scalar t33 = s3*s5;
-  const Scalar t34 = c5*t32 - (Scalar(1.0030106530801297)*s5 + t33);
+  const Scalar t34 = t32*c5 - (s5*Scalar(1.0030106530801297) + t33);
   const Scalar t35 = t0*t1;
   const Scalar t36 = (t0*t0);
   const Scalar t37 = (c4*c4);
-  const Scalar t38 = t37 + t36;
-  const Scalar t39 = c4*t1;
-  const Scalar t40 = t39 + t29;
-  const Scalar t41 = c4*t0;
-  const Scalar t42 = t35 - Scalar(5.1353815659068385)*t34;
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = t1*c4;
+  const Scalar t40 = t29 + t39;
+  const Scalar t41 = t0*c4;
+  const Scalar t42 = t35 - t34*Scalar(5.1353815659068385);
   // Link 5, inward
-  const Scalar t43 = t39 - Scalar(16.054)*t40;
-  const Scalar t44 = t35 - Scalar(6.054)*t42;
-  const Scalar t45 = c5*t35;
-  const Scalar t46 = t45 - s5*t38;
-  const Scalar t47 = s5*t35;
-  const Scalar t48 = t47 + c5*t38;
-  const Scalar t49 = Scalar(10)*s5*t41;
-  const Scalar t50 = t49 + c5*t43;
+  const Scalar t43 = t39 - t40*Scalar(16.054);
+  const Scalar t44 = t35 - t42*Scalar(6.054);
+  const Scalar t45 = t35*c5;
+  const Scalar t46 = t45 - t38*s5;
+  const Scalar t47 = t35*s5;
+  const Scalar t48 = t38*c5 + t47;
+  const Scalar t49 = t41*(s5*Scalar(10));
+  const Scalar t50 = t43*c5 + t49;
   // Link 4, inward
-  const Scalar t51 = c5*t41;
-  const Scalar t52 = Scalar(0.75)*t30 - t51;
-  const Scalar t53 = -(t52 + Scalar(0.1)*s5*t43);
-  const Scalar t54 = c4*t46 - s4*t39;
-  const Scalar t55 = c4*t39 + s4*t46;
-  const Scalar t56 = t53 - Scalar(0.14616)*t55;
+  const Scalar t51 = t41*c5;
+  const Scalar t52 = t30*Scalar(0.75) - t51;
+  const Scalar t53 = -(t43*(s5*Scalar(0.1)) + t52);
+  const Scalar t54 = t46*c4 - t39*s4;
+  const Scalar t55 = t46*s4 + t39*c4;
+  const Scalar t56 = t53 - t55*Scalar(0.14616);
   // Link 3, inward
-  const Scalar t57 = Scalar(1) + Scalar(0.11349753694581281)*t54;
-  const Scalar t58 = Scalar(1) + Scalar(0.003341862043757506)*t48;
-  const Scalar t59 = s4*t44;
-  const Scalar t60 = Scalar(117.6) + Scalar(31.1832)*t55 - c4*t50 - t59;
-  const Scalar t61 = Scalar(1.4616)*t48 - Scalar(31.1832)*t54;
-  const Scalar t62 = c4*t44;
-  const Scalar t63 = t27 + t62;
-  const Scalar t64 = t61 - s4*t50 + t63;
-  const Scalar t65 = c3*t57 - Scalar(33.962364532019706)*s3*t58;
-  const Scalar t66 = c3*t58 + Scalar(0.029444357416787054)*s3*t57;
-  const Scalar t67 = t64 - Scalar(9303.077025)*t66;
+  const Scalar t57 = t54*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t58 = t48*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t59 = t44*s4;
+  const Scalar t60 = t55*Scalar(31.1832) + Scalar(117.6) - t50*c4 - t59;
+  const Scalar t61 = t48*Scalar(1.4616) - t54*Scalar(31.1832);
+  const Scalar t62 = t44*c4;
+  const Scalar t63 = t62 + t27;
+  const Scalar t64 = t61 - t50*s4 + t63;
+  const Scalar t65 = t57*c3 - t58*(s3*Scalar(33.962364532019706));
+  const Scalar t66 = t57*(s3*Scalar(0.029444357416787054)) + t58*c3;
+  const Scalar t67 = t64 - t66*Scalar(9303.077025);
   // Link 2, inward
-  const Scalar t68 = c2*t65;
-  const Scalar t69 = s2*t66;
-  const Scalar t70 = Scalar(105.68576388888889)*t68 - Scalar(3589.338439039409)*t69;
-  const Scalar t71 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t72 = Scalar(3.951179396225066)*t71 - Scalar(0.0002499407190240088)*t70;
-  const Scalar t73 = Scalar(21.27093596059113)*t55 + Scalar(40.53819444444444)*t65;
-  const Scalar t74 = Scalar(1) - Scalar(0.001710048707060816)*c3*t56
-      - Scalar(0.00017100487070608158)*s3*t60 - Scalar(0.0002499407190240088)*t73;
-  const Scalar t75 = c3*t60 + (Scalar(41.76) - Scalar(10)*s3*t56 - Scalar(2012.291325)*t66);
-  const Scalar t76 = c2*t74 - Scalar(0.00017100487070608158)*s2*t75 - t72;
+  const Scalar t68 = t65*c2;
+  const Scalar t69 = t66*s2;
+  const Scalar t70 = t68*Scalar(105.68576388888889) - t69*Scalar(3589.338439039409);
+  const Scalar t71 = c2 - s2*Scalar(0.027505605189180073);
+  const Scalar t72 = t71*Scalar(3.951179396225066) - t70*Scalar(0.0002499407190240088);
+  const Scalar t73 = t65*Scalar(40.53819444444444) + t55*Scalar(21.27093596059113);
+  const Scalar t74 = Scalar(1) - t56*(c3*Scalar(0.001710048707060816))
+      - t60*(s3*Scalar(0.00017100487070608158)) - t73*Scalar(0.0002499407190240088);
+  const Scalar t75 = t60*c3 + (Scalar(41.76) - t56*(s3*Scalar(10))) - t66*Scalar(2012.291325);
+  const Scalar t76 = t74*c2 - (t72 + t75*(s2*Scalar(0.00017100487070608158)));
   // Link 5, outward
   const Scalar t77 = c4*c5;
-  const Scalar t78 = Scalar(21.334975369458128)*s5 + t77;
-  const Scalar t79 = t39 - Scalar(0.09104273078360534)*s4;
-  const Scalar t80 = t35 + Scalar(0.24142715559960357)*t78;
+  const Scalar t78 = s5*Scalar(21.334975369458128) + t77;
+  const Scalar t79 = t39 - s4*Scalar(0.09104273078360534);
+  const Scalar t80 = t78*Scalar(0.24142715559960357) + t35;
   // Link 5, inward
-  const Scalar t81 = t39 - Scalar(16.054)*t79;
-  const Scalar t82 = t35 - Scalar(6.054)*t80;
-  const Scalar t83 = t49 + c5*t81;
+  const Scalar t81 = t39 - t79*Scalar(16.054);
+  const Scalar t82 = t35 - t80*Scalar(6.054);
+  const Scalar t83 = t81*c5 + t49;
   // Link 4, inward
-  const Scalar t84 = -(t52 + Scalar(0.1)*s5*t81);
-  const Scalar t85 = t55 - Scalar(6.841817186644773)*t84;
-  const Scalar t86 = c4*t82;
-  const Scalar t87 = t61 + (t86 - s4*t83);
+  const Scalar t84 = -(t81*(s5*Scalar(0.1)) + t52);
+  const Scalar t85 = t55 - t84*Scalar(6.841817186644773);
+  const Scalar t86 = t82*c4;
+  const Scalar t87 = t61 + (t86 - t83*s4);
   // Link 3, inward
-  const Scalar t88 = s4*t82;
-  const Scalar t89 = Scalar(117.6) - t88 + Scalar(31.1832)*t55 - c4*t83;
-  const Scalar t90 = t66 - Scalar(0.00010749131683127175)*t87;
+  const Scalar t88 = t82*s4;
+  const Scalar t89 = Scalar(117.6) - t88 + t55*Scalar(31.1832) - t83*c4;
+  const Scalar t90 = t66 - t87*Scalar(0.00010749131683127175);
   // Link 2, inward
-  const Scalar t91 = c3*t85 - Scalar(0.6841817186644773)*s3*t89 - t73;
-  const Scalar t92 = s3*t85 + Scalar(0.6841817186644773)*c3*t89 - Scalar(1376.7729371921182)*t66;
-  const Scalar t93 = c2*t91 + (t70 - s2*t92);
+  const Scalar t91 = t85*c3 - t89*(s3*Scalar(0.6841817186644773)) - t73;
+  const Scalar t92 = t89*(c3*Scalar(0.6841817186644773)) + t85*s3 - t66*Scalar(1376.7729371921182);
+  const Scalar t93 = t70 - t92*s2 + t91*c2;
   const Scalar t94 = c5*s5;
   const Scalar t95 = (s5*s5);
   // Link 5, inward
-  const Scalar t96 = c5*t94;
-  const Scalar t97 = s5*t95 + t96;
-  const Scalar t98 = s5*t94;
-  const Scalar t99 = c5*t95 - t98;
+  const Scalar t96 = t94*c5;
+  const Scalar t97 = t95*s5 + t96;
+  const Scalar t98 = t94*s5;
+  const Scalar t99 = t95*c5 - t98;
   // Link 4, inward
-  const Scalar t100 = c4*t97;
-  const Scalar t101 = s4*t97;
-  const Scalar t102 = -Scalar(5.054)*s4*t94;
-  const Scalar t103 = Scalar(0.6841817186644773)*t102 - Scalar(21.334975369458128)*t101;
-  const Scalar t104 = -Scalar(5.054)*c4*t94;
-  const Scalar t105 = Scalar(1.4616)*t99 + Scalar(31.1832)*t100;
+  const Scalar t100 = t97*c4;
+  const Scalar t101 = t97*s4;
+  const Scalar t102 = -s4*Scalar(5.054)*t94;
+  const Scalar t103 = t102*Scalar(0.6841817186644773) - t101*Scalar(21.334975369458128);
+  const Scalar t104 = -c4*Scalar(5.054)*t94;
+  const Scalar t105 = t100*Scalar(31.1832) + t99*Scalar(1.4616);
   const Scalar t106 = t104 - t105;
   // Link 3, inward
-  const Scalar t107 = s3*t99 + c3*t100;
-  const Scalar t108 = c3*t99 - s3*t100;
-  const Scalar t109 = Scalar(31.0896)*t108 + t106;
+  const Scalar t107 = t100*c3 + t99*s3;
+  const Scalar t108 = t99*c3 - t100*s3;
+  const Scalar t109 = t106 + t108*Scalar(31.0896);
   // Link 2, inward
-  const Scalar t110 = c2*t107 + s2*t108;
-  const Scalar t111 = c3*t101;
-  const Scalar t112 = t101 + Scalar(0.21630384437239464)*t107;
-  const Scalar t113 = t111 - Scalar(21.27093596059113)*t112;
-  const Scalar t114 = s3*t103 + t113;
-  const Scalar t115 = s3*t101;
-  const Scalar t116 = t115 + Scalar(4.600985221674877)*t108;
-  const Scalar t117 = c3*t103 - t116;
-  const Scalar t118 = Scalar(11.995073891625616)*t110 + s2*t117 + c2*t114;
+  const Scalar t110 = t107*c2 + t108*s2;
+  const Scalar t111 = t101*c3;
+  const Scalar t112 = t107*Scalar(0.21630384437239464) + t101;
+  const Scalar t113 = t111 - t112*Scalar(21.27093596059113);
+  const Scalar t114 = t113 + t103*s3;
+  const Scalar t115 = t101*s3;
+  const Scalar t116 = t108*Scalar(4.600985221674877) + t115;
+  const Scalar t117 = t103*c3 - t116;
+  const Scalar t118 = t114*c2 + (t117*s2 + t110*Scalar(11.995073891625616));
   // Link 4, inward
-  const Scalar t119 = Scalar(1.4616)*c5 + Scalar(31.1832)*t2;
+  const Scalar t119 = t2*Scalar(31.1832) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t120 = c5*s3 + c3*t2;
-  const Scalar t121 = c3*c5 - s3*t2;
-  const Scalar t122 = t119 - Scalar(31.0896)*t121;
+  const Scalar t120 = t2*c3 + c5*s3;
+  const Scalar t121 = c3*c5 - t2*s3;
+  const Scalar t122 = t119 - t121*Scalar(31.0896);
   // Link 2, inward
-  const Scalar t123 = c2*t120 + s2*t121;
-  const Scalar t124 = c3*t1;
-  const Scalar t125 = s3*t1;
-  const Scalar t126 = t1 + Scalar(0.21630384437239464)*t120;
-  const Scalar t127 = t124 - Scalar(21.334975369458128)*t125 - Scalar(21.27093596059113)*t126;
-  const Scalar t128 = Scalar(4.600985221674877)*t121 + (t125 + Scalar(21.334975369458128)*t124);
-  const Scalar t129 = Scalar(11.995073891625616)*t123 - s2*t128 + c2*t127;
+  const Scalar t123 = t120*c2 + t121*s2;
+  const Scalar t124 = t1*c3;
+  const Scalar t125 = t1*s3;
+  const Scalar t126 = t120*Scalar(0.21630384437239464) + t1;
+  const Scalar t127 = t124 - t125*Scalar(21.334975369458128) - t126*Scalar(21.27093596059113);
+  const Scalar t128 = t121*Scalar(4.600985221674877) + (t124*Scalar(21.334975369458128) + t125);
+  const Scalar t129 = t127*c2 + (t123*Scalar(11.995073891625616) - t128*s2);
   // Link 3, outward
-  const Scalar t130 = Scalar(1) + t12;
-  const Scalar t131 = t21 - c3*t130;
-  const Scalar t132 = t23 + s3*t130;
-  const Scalar t133 = Scalar(0.2811129069498961) + Scalar(0.9969983837450935)*s2
-      - Scalar(0.10782729161856384)*t25;
+  const Scalar t130 = t12 + Scalar(1);
+  const Scalar t131 = t21 - t130*c3;
+  const Scalar t132 = t130*s3 + t23;
+  const Scalar t133 = s2*Scalar(0.9969983837450935) + Scalar(0.2811129069498961)
+      - t25*Scalar(0.10782729161856384);
   // Link 5, outward
-  const Scalar t134 = t31 - Scalar(0.18805002315886984)*c4;
-  const Scalar t135 = t28 - Scalar(0.18805002315886984)*s4;
-  const Scalar t136 = c5*t134 - (Scalar(4.012042612320519)*s5 + t33);
+  const Scalar t134 = t31 - c4*Scalar(0.18805002315886984);
+  const Scalar t135 = t28 - s4*Scalar(0.18805002315886984);
+  const Scalar t136 = t134*c5 - (s5*Scalar(4.012042612320519) + t33);
   // Link 5, inward
-  const Scalar t137 = t39 + Scalar(0.5163013152650459)*t135;
-  const Scalar t138 = t35 - Scalar(1.5378709932726553)*t136;
-  const Scalar t139 = c5*t137 - Scalar(0.06642752756742394)*t49;
+  const Scalar t137 = t135*Scalar(0.5163013152650459) + t39;
+  const Scalar t138 = t35 - t136*Scalar(1.5378709932726553);
+  const Scalar t139 = t137*c5 - t49*Scalar(0.06642752756742394);
   // Link 4, inward
-  const Scalar t140 = t30 - Scalar(1.3333333333333333)*t51 - Scalar(2.0072)*s5*t137;
-  const Scalar t141 = Scalar(5.1313628899835795)*t140 + t55;
+  const Scalar t140 = t30 - t51*Scalar(1.3333333333333333) - t137*(s5*Scalar(2.0072));
+  const Scalar t141 = t140*Scalar(5.1313628899835795) + t55;
   // Link 3, inward
-  const Scalar t142 = Scalar(6.170003957261575)*t55
-      + (s4*t138 + (Scalar(23.26869806094183) + Scalar(2.9786307874950535)*c4*t139));
-  const Scalar t143 = Scalar(20.216)*c4*t138 - t27 - Scalar(60.216)*s4*t139 - Scalar(4)*t61;
+  const Scalar t142 = t138*s4 + Scalar(23.26869806094183) + t139*(c4*Scalar(2.9786307874950535))
+      + t55*Scalar(6.170003957261575);
+  const Scalar t143 = t138*(c4*Scalar(20.216)) - t27 - t139*(s4*Scalar(60.216)) - t61*Scalar(4);
   // Link 2, inward
-  const Scalar t144 = t71 - Scalar(0.00025302897586761136)*t70;
-  const Scalar t145 = Scalar(1000.2371801450465) + c3*t141 - Scalar(3.4578544061302683)*s3*t142
+  const Scalar t144 = t71 - t70*Scalar(0.00025302897586761136);
+  const Scalar t145 = t141*c3 + Scalar(1000.2371801450465) - t142*(s3*Scalar(3.4578544061302683))
       - t73;
-  const Scalar t146 = Scalar(7.142857142857143) + s3*t141 + Scalar(3.4578544061302683)*c3*t142
-      - Scalar(1376.7729371921182)*t66;
+  const Scalar t146 = t142*(c3*Scalar(3.4578544061302683)) + (t141*s3 + Scalar(7.142857142857143))
+      - t66*Scalar(1376.7729371921182);
   // Link 1, inward
-  const Scalar t147 = Scalar(0.0009997628760960353)*c2*t145 - Scalar(0.0009997628760960353)*s2*t146
-      - Scalar(0.0002499407190240088)*t93 - Scalar(3.951179396225066)*t144 - t76;
-  const Scalar t148 = t87 + t143;
-  const Scalar t149 = Scalar(27909.231075)*t66 + t148 + t67;
-  const Scalar t150 = t64 + t148;
-  const Scalar t151 = Scalar(3)*t140 + t84 + t53;
-  const Scalar t152 = t44 + (t82 + Scalar(20.216)*t138);
+  const Scalar t147 = t145*(c2*Scalar(0.0009997628760960353))
+      - t146*(s2*Scalar(0.0009997628760960353)) - t144*Scalar(3.951179396225066)
+      - t93*Scalar(0.0002499407190240088) - t76;
+  const Scalar t148 = t143 + t87;
+  const Scalar t149 = t148 + t66*Scalar(27909.231075) + t67;
+  const Scalar t150 = t148 + t64;
+  const Scalar t151 = t140*Scalar(3) + t84 + t53;
+  const Scalar t152 = t138*Scalar(20.216) + t82 + t44;
   // Link 5, outward
   const Scalar t153 = t0 - s5;
-  const Scalar t154 = c5 + t1;
+  const Scalar t154 = t1 + c5;
   const Scalar t155 = t153*t154;
   const Scalar t156 = s4 - t155;
-  const Scalar t157 = t37 + (t153*t153);
-  const Scalar t158 = c4*t154;
+  const Scalar t157 = (t153*t153) + t37;
+  const Scalar t158 = t154*c4;
   const Scalar t159 = t158 - t77;
   // Link 5, inward
-  const Scalar t160 = Scalar(0.9377102279805656)*t158 - Scalar(0.3771022798056559)*t77;
-  const Scalar t161 = t29 + t160;
-  const Scalar t162 = Scalar(0.1)*t2 + c4*t153;
-  const Scalar t163 = s4 - Scalar(0.3148125077862215)*t155;
-  const Scalar t164 = Scalar(1.936564096175408)*t34 + t163;
-  const Scalar t165 = c5*t156 + s5*t157;
-  const Scalar t166 = c5*t157 - s5*t156;
+  const Scalar t160 = t158*Scalar(0.9377102279805656) - t77*Scalar(0.3771022798056559);
+  const Scalar t161 = t160 + t29;
+  const Scalar t162 = t153*c4 + t2*Scalar(0.1);
+  const Scalar t163 = s4 - t155*Scalar(0.3148125077862215);
+  const Scalar t164 = t163 + t34*Scalar(1.936564096175408);
+  const Scalar t165 = t156*c5 + t157*s5;
+  const Scalar t166 = t157*c5 - t156*s5;
   // Link 4, inward
-  const Scalar t167 = Scalar(0.21052631578947367)*s5*t162;
-  const Scalar t168 = c4 + t167;
-  const Scalar t169 = t168 - Scalar(0.33797894736842105)*c5*t161;
-  const Scalar t170 = s4 + Scalar(0.49396923076923077)*t164;
-  const Scalar t171 = c5*t162;
-  const Scalar t172 = Scalar(0.75)*t30 - t171;
-  const Scalar t173 = Scalar(1.6054)*s5*t161 - t172;
-  const Scalar t174 = s4*t159 + c4*t165;
-  const Scalar t175 = c4*t159 - s4*t165;
-  const Scalar t176 = t173 - Scalar(0.14616)*t175;
+  const Scalar t167 = t162*(s5*Scalar(0.21052631578947367));
+  const Scalar t168 = t167 + c4;
+  const Scalar t169 = t168 - t161*(c5*Scalar(0.33797894736842105));
+  const Scalar t170 = t164*Scalar(0.49396923076923077) + s4;
+  const Scalar t171 = t162*c5;
+  const Scalar t172 = t30*Scalar(0.75) - t171;
+  const Scalar t173 = t161*(s5*Scalar(1.6054)) - t172;
+  const Scalar t174 = t165*c4 + t159*s4;
+  const Scalar t175 = t159*c4 - t165*s4;
+  const Scalar t176 = t173 - t175*Scalar(0.14616);
   // Link 3, inward
-  const Scalar t177 = Scalar(1) - Scalar(0.11349753694581281)*t174;
-  const Scalar t178 = Scalar(1) + Scalar(0.003341862043757506)*t166;
-  const Scalar t179 = Scalar(3.7712614484722544) + t175
-      - (Scalar(1.042227866286975)*s4*t170 + Scalar(1.523256112265579)*c4*t169);
-  const Scalar t180 = t166 + Scalar(21.334975369458128)*t174;
-  const Scalar t181 = Scalar(1.4616)*t180 + (t27 + Scalar(32.5)*c4*t170 - Scalar(47.5)*s4*t169);
-  const Scalar t182 = c3*t177 - Scalar(33.962364532019706)*s3*t178;
-  const Scalar t183 = c3*t178 + Scalar(0.029444357416787054)*s3*t177;
+  const Scalar t177 = Scalar(1) - t174*Scalar(0.11349753694581281);
+  const Scalar t178 = t166*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t179 = t175 + Scalar(3.7712614484722544)
+      - (t169*(c4*Scalar(1.523256112265579)) + t170*(s4*Scalar(1.042227866286975)));
+  const Scalar t180 = t174*Scalar(21.334975369458128) + t166;
+  const Scalar t181 = t180*Scalar(1.4616) + (t27 - t169*(s4*Scalar(47.5)) + t170*(c4*Scalar(32.5)));
+  const Scalar t182 = t177*c3 - t178*(s3*Scalar(33.962364532019706));
+  const Scalar t183 = t177*(s3*Scalar(0.029444357416787054)) + t178*c3;
   // Link 2, inward
-  const Scalar t184 = c2*t182;
-  const Scalar t185 = s2*t183;
-  const Scalar t186 = t184 - Scalar(33.962364532019706)*t185;
-  const Scalar t187 = t71 - Scalar(0.006685390150147935)*t186;
-  const Scalar t188 = t175 + Scalar(1.9058021010241366)*t182;
-  const Scalar t189 = Scalar(1) - Scalar(0.001710048707060816)*c3*t176
-      - Scalar(0.0053324790842018835)*s3*t179 - Scalar(0.005316473028303795)*t188;
-  const Scalar t190 = Scalar(3.11832)*c3*t179 + (Scalar(4.176) - s3*t176)
-      - Scalar(201.2291325)*t183;
+  const Scalar t184 = t182*c2;
+  const Scalar t185 = t183*s2;
+  const Scalar t186 = t184 - t185*Scalar(33.962364532019706);
+  const Scalar t187 = t71 - t186*Scalar(0.006685390150147935);
+  const Scalar t188 = t182*Scalar(1.9058021010241366) + t175;
+  const Scalar t189 = Scalar(1) - t176*(c3*Scalar(0.001710048707060816))
+      - t179*(s3*Scalar(0.0053324790842018835)) - t188*Scalar(0.005316473028303795);
+  const Scalar t190 = Scalar(4.176) - t176*s3 + t179*(c3*Scalar(3.11832))
+      - t183*Scalar(201.2291325);
   // Link 1, inward
-  const Scalar t191 = Scalar(0.0002499407190240088)*t118 - Scalar(0.001710048707060816)*s2*t190
-      + c2*t189 - Scalar(3.951179396225066)*t187 - t76;
-  const Scalar t192 = t109 - Scalar(9303.077025)*t183;
+  const Scalar t191 = t189*c2
+      + (t118*Scalar(0.0002499407190240088) - t190*(s2*Scalar(0.001710048707060816)))
+      - t187*Scalar(3.951179396225066) - t76;
+  const Scalar t192 = t109 - t183*Scalar(9303.077025);
   const Scalar t193 = t67 - t181 - t192;
   const Scalar t194 = t64 - t106 - t181;
   const Scalar t195 = t53 - t173;
-  const Scalar t196 = Scalar(5.054)*t94 - Scalar(16.054)*t164 + t44;
+  const Scalar t196 = t44 + (t94*Scalar(5.054) - t164*Scalar(16.054));
   // Link 5, outward
-  const Scalar t197 = Scalar(1) + c4;
+  const Scalar t197 = c4 + Scalar(1);
   const Scalar t198 = (t197*t197) + t36;
   const Scalar t199 = t1*t197;
-  const Scalar t200 = t1 + t199;
+  const Scalar t200 = t199 + t1;
   // Link 5, inward
-  const Scalar t201 = t199 + t29;
-  const Scalar t202 = Scalar(6.054)*t1 - t199 + Scalar(16.054)*t201;
-  const Scalar t203 = t0 + t197*(Scalar(10)*t0);
-  const Scalar t204 = t45 - s5*t198;
-  const Scalar t205 = t47 + c5*t198;
-  const Scalar t206 = s5*t203;
-  const Scalar t207 = c5*t202 - t206;
+  const Scalar t201 = t29 + t199;
+  const Scalar t202 = t201*Scalar(16.054) + (t1*Scalar(6.054) - t199);
+  const Scalar t203 = t0*Scalar(10)*t197 + t0;
+  const Scalar t204 = t45 - t198*s5;
+  const Scalar t205 = t198*c5 + t47;
+  const Scalar t206 = t203*s5;
+  const Scalar t207 = t202*c5 - t206;
   // Link 4, inward
-  const Scalar t208 = c5*t203;
-  const Scalar t209 = Scalar(7.5)*t30 - t208;
-  const Scalar t210 = s5*t202 - t209;
-  const Scalar t211 = c4*t204 - s4*t200;
-  const Scalar t212 = c4*t200 + s4*t204;
-  const Scalar t213 = t210 - Scalar(1.4616)*t212;
+  const Scalar t208 = t203*c5;
+  const Scalar t209 = t30*Scalar(7.5) - t208;
+  const Scalar t210 = t202*s5 - t209;
+  const Scalar t211 = t204*c4 - t200*s4;
+  const Scalar t212 = t204*s4 + t200*c4;
+  const Scalar t213 = t210 - t212*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t214 = Scalar(1) + Scalar(0.11349753694581281)*t211;
-  const Scalar t215 = Scalar(1) + Scalar(0.003341862043757506)*t205;
-  const Scalar t216 = Scalar(117.6) + Scalar(31.1832)*t212 + c4*t207 - t59;
-  const Scalar t217 = Scalar(1.4616)*t205 - Scalar(31.1832)*t211;
-  const Scalar t218 = s4*t207 + t217 + t63;
-  const Scalar t219 = c3*t214 - Scalar(33.962364532019706)*s3*t215;
-  const Scalar t220 = c3*t215 + Scalar(0.029444357416787054)*s3*t214;
+  const Scalar t214 = t211*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t215 = t205*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t216 = t207*c4 + (t212*Scalar(31.1832) + Scalar(117.6)) - t59;
+  const Scalar t217 = t205*Scalar(1.4616) - t211*Scalar(31.1832);
+  const Scalar t218 = t207*s4 + t217 + t63;
+  const Scalar t219 = t214*c3 - t215*(s3*Scalar(33.962364532019706));
+  const Scalar t220 = t214*(s3*Scalar(0.029444357416787054)) + t215*c3;
   // Link 2, inward
-  const Scalar t221 = c2*t219;
-  const Scalar t222 = s2*t220;
-  const Scalar t223 = t221 - Scalar(33.962364532019706)*t222;
-  const Scalar t224 = t71 - Scalar(0.006685390150147935)*t223;
-  const Scalar t225 = t212 + Scalar(1.9058021010241366)*t219;
-  const Scalar t226 = Scalar(5847.78665) - c3*t213 - s3*t216 - Scalar(31.0896)*t225;
-  const Scalar t227 = c3*t216 + (Scalar(41.76) - s3*t213 - Scalar(2012.291325)*t220);
+  const Scalar t221 = t219*c2;
+  const Scalar t222 = t220*s2;
+  const Scalar t223 = t221 - t222*Scalar(33.962364532019706);
+  const Scalar t224 = t71 - t223*Scalar(0.006685390150147935);
+  const Scalar t225 = t219*Scalar(1.9058021010241366) + t212;
+  const Scalar t226 = Scalar(5847.78665) - t213*c3 - t216*s3 - t225*Scalar(31.0896);
+  const Scalar t227 = t216*c3 + (Scalar(41.76) - t213*s3) - t220*Scalar(2012.291325);
   // Link 1, inward
-  const Scalar t228 = Scalar(1.4616)*t129 - s2*t227 + c2*t226 - Scalar(23105.654125)*t224
-      - Scalar(5847.78665)*t76;
-  const Scalar t229 = Scalar(9303.077025)*t220 + (t122 - t218) + t67;
-  const Scalar t230 = t64 + (t119 - t218);
-  const Scalar t231 = Scalar(0.0002)*t53 - Scalar(2e-05)*t210;
+  const Scalar t228 = t129*Scalar(1.4616) - t227*s2 + t226*c2 - t224*Scalar(23105.654125)
+      - t76*Scalar(5847.78665);
+  const Scalar t229 = t122 - t218 + t220*Scalar(9303.077025) + t67;
+  const Scalar t230 = t119 - t218 + t64;
+  const Scalar t231 = t53*Scalar(0.0002) - t210*Scalar(2e-05);
   // Link 6, outward
-  const Scalar t232 = Scalar(1) + t1;
-  const Scalar t233 = Scalar(0.062289772019434406)*c4*t232;
-  const Scalar t234 = Scalar(0.16518004625041294)*t0*t232;
+  const Scalar t232 = t1 + Scalar(1);
+  const Scalar t233 = t232*(c4*Scalar(0.062289772019434406));
+  const Scalar t234 = t0*Scalar(0.16518004625041294)*t232;
   // Link 5, inward
   const Scalar t235 = t40 - t233;
   const Scalar t236 = t42 - t234;
-  const Scalar t237 = Scalar(16.054)*c5*t235 - t49;
+  const Scalar t237 = t235*(c5*Scalar(16.054)) - t49;
   // Link 4, inward
-  const Scalar t238 = Scalar(1.6054)*s5*t235 - t52;
-  const Scalar t239 = t55 - Scalar(6.841817186644773)*t238;
+  const Scalar t238 = t235*(s5*Scalar(1.6054)) - t52;
+  const Scalar t239 = t55 - t238*Scalar(6.841817186644773);
   // Link 3, inward
-  const Scalar t240 = Scalar(19.425173439048564) + Scalar(0.16518004625041294)*c4*t237
-      + (Scalar(5.150842418235877)*t55 + s4*t236);
-  const Scalar t241 = Scalar(6.054)*c4*t236 - t27 - s4*t237 - t61;
+  const Scalar t240 = t236*s4 + Scalar(19.425173439048564)
+      + (t237*(c4*Scalar(0.16518004625041294)) + t55*Scalar(5.150842418235877));
+  const Scalar t241 = t236*(c4*Scalar(6.054)) - t27 - t237*s4 - t61;
   // Link 2, inward
-  const Scalar t242 = Scalar(4000.948720580186) + c3*t239 - Scalar(4.142036124794745)*s3*t240 - t73;
-  const Scalar t243 = Scalar(28.571428571428573) + s3*t239 + Scalar(4.142036124794745)*c3*t240
-      - Scalar(1376.7729371921182)*t66;
+  const Scalar t242 = t239*c3 + Scalar(4000.948720580186) - t240*(s3*Scalar(4.142036124794745))
+      - t73;
+  const Scalar t243 = t239*s3 + Scalar(28.571428571428573) + t240*(c3*Scalar(4.142036124794745))
+      - t66*Scalar(1376.7729371921182);
   // Link 1, inward
-  const Scalar t244 = Scalar(0.0002499407190240088)*c2*t242 - Scalar(0.0002499407190240088)*s2*t243
-      - t72 - t76;
+  const Scalar t244 = t242*(c2*Scalar(0.0002499407190240088))
+      - t243*(s2*Scalar(0.0002499407190240088)) - t72 - t76;
   const Scalar t245 = t241 + t64;
   const Scalar t246 = t53 - t238;
-  const Scalar t247 = Scalar(0.00012108)*t236 + Scalar(2e-05)*t44;
+  const Scalar t247 = t44*Scalar(2e-05) + t236*Scalar(0.00012108);
   // Link 5, inward
-  const Scalar t248 = t160 - Scalar(0.09104273078360534)*s4;
-  const Scalar t249 = t163 - Scalar(0.09104273078360534)*t78;
+  const Scalar t248 = t160 - s4*Scalar(0.09104273078360534);
+  const Scalar t249 = t163 - t78*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t250 = t168 - Scalar(0.33797894736842105)*c5*t248;
-  const Scalar t251 = s4 + Scalar(0.49396923076923077)*t249;
-  const Scalar t252 = Scalar(1.6054)*s5*t248 - t172;
-  const Scalar t253 = t175 - Scalar(6.841817186644773)*t252;
-  const Scalar t254 = c4*t251 - Scalar(1.4615384615384615)*s4*t250
-      + Scalar(0.04497230769230769)*t180;
+  const Scalar t250 = t168 - t248*(c5*Scalar(0.33797894736842105));
+  const Scalar t251 = t249*Scalar(0.49396923076923077) + s4;
+  const Scalar t252 = t248*(s5*Scalar(1.6054)) - t172;
+  const Scalar t253 = t175 - t252*Scalar(6.841817186644773);
+  const Scalar t254 = t180*Scalar(0.04497230769230769)
+      + (t251*c4 - t250*(s4*Scalar(1.4615384615384615)));
   // Link 3, inward
-  const Scalar t255 = Scalar(80.45977011494253) + Scalar(21.334975369458128)*t175
-      - (Scalar(22.23590585659551)*s4*t251 + Scalar(32.49863163656267)*c4*t250);
+  const Scalar t255 = t175*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      - (t250*(c4*Scalar(32.49863163656267)) + t251*(s4*Scalar(22.23590585659551)));
   // Link 2, inward
-  const Scalar t256 = c3*t253 - s3*t255 - Scalar(21.27093596059113)*t188;
-  const Scalar t257 = s3*t253 + c3*t255 - Scalar(1376.7729371921182)*t183;
+  const Scalar t256 = t253*c3 - t255*s3 - t188*Scalar(21.27093596059113);
+  const Scalar t257 = t255*c3 + t253*s3 - t183*Scalar(1376.7729371921182);
   // Link 1, inward
-  const Scalar t258 = c2*t256 + (Scalar(105.68576388888889)*t186 + (t118 - s2*t257) - t93);
-  const Scalar t259 = t90 + Scalar(0.003493467797016332)*t254 + Scalar(0.00010749131683127175)*t192;
-  const Scalar t260 = t87 - t106 - Scalar(32.5)*t254;
+  const Scalar t258 = t118 - t257*s2 + t186*Scalar(105.68576388888889) - t93 + t256*c2;
+  const Scalar t259 = t192*Scalar(0.00010749131683127175)
+      + (t254*Scalar(0.003493467797016332) + t90);
+  const Scalar t260 = t87 - t106 - t254*Scalar(32.5);
   const Scalar t261 = t84 - t252;
-  const Scalar t262 = Scalar(5.054)*t94 + t82 - Scalar(16.054)*t249;
+  const Scalar t262 = t82 + t94*Scalar(5.054) - t249*Scalar(16.054);
   // Link 5, inward
-  const Scalar t263 = s4 - Scalar(4.142036124794745)*t1 - Scalar(10.299671592775042)*t199;
-  const Scalar t264 = Scalar(1.4616)*c5*t263 + t206;
+  const Scalar t263 = s4 - t1*Scalar(4.142036124794745) - t199*Scalar(10.299671592775042);
+  const Scalar t264 = t206 + t263*(c5*Scalar(1.4616));
   // Link 4, inward
-  const Scalar t265 = -(s5*t263 + Scalar(0.6841817186644773)*t209);
+  const Scalar t265 = -(t209*Scalar(0.6841817186644773) + t263*s5);
   const Scalar t266 = t212 - t265;
-  const Scalar t267 = t86 - s4*t264 + t217;
+  const Scalar t267 = t217 + (t86 - t264*s4);
   // Link 3, inward
-  const Scalar t268 = Scalar(31.1832)*t212 + (Scalar(117.6) - c4*t264 - t88);
+  const Scalar t268 = Scalar(117.6) - t264*c4 - t88 + t212*Scalar(31.1832);
   // Link 2, inward
-  const Scalar t269 = c3*t266 - Scalar(0.6841817186644773)*s3*t268 - Scalar(21.27093596059113)*t225;
-  const Scalar t270 = s3*t266 + Scalar(0.6841817186644773)*c3*t268
-      - Scalar(1376.7729371921182)*t220;
+  const Scalar t269 = t266*c3 - t268*(s3*Scalar(0.6841817186644773))
+      - t225*Scalar(21.27093596059113);
+  const Scalar t270 = t268*(c3*Scalar(0.6841817186644773)) + t266*s3
+      - t220*Scalar(1376.7729371921182);
   // Link 1, inward
-  const Scalar t271 = Scalar(105.68576388888889)*t223 + (t129 - s2*t270) + c2*t269 - t93;
+  const Scalar t271 = t129 - t270*s2 + t223*Scalar(105.68576388888889) + t269*c2 - t93;
   const Scalar t272 = t122 - t267;
-  const Scalar t273 = t90 - (t220 + Scalar(0.00010749131683127175)*t272);
-  const Scalar t274 = t87 + (t119 - t267);
-  const Scalar t275 = Scalar(0.0002)*t84 - Scalar(2.9232e-05)*t265;
+  const Scalar t273 = t90 - (t272*Scalar(0.00010749131683127175) + t220);
+  const Scalar t274 = t119 - t267 + t87;
+  const Scalar t275 = t84*Scalar(0.0002) - t265*Scalar(2.9232e-05);
   // Link 5, inward
   const Scalar t276 = t79 - t233;
   const Scalar t277 = t80 - t234;
-  const Scalar t278 = Scalar(16.054)*c5*t276 - t49;
+  const Scalar t278 = t276*(c5*Scalar(16.054)) - t49;
   // Link 4, inward
-  const Scalar t279 = Scalar(1.6054)*s5*t276 - t52;
-  const Scalar t280 = t55 - Scalar(6.841817186644773)*t279;
-  const Scalar t281 = Scalar(6.054)*c4*t277 - s4*t278 - t61;
+  const Scalar t279 = t276*(s5*Scalar(1.6054)) - t52;
+  const Scalar t280 = t55 - t279*Scalar(6.841817186644773);
+  const Scalar t281 = t277*(c4*Scalar(6.054)) - t278*s4 - t61;
   // Link 3, inward
-  const Scalar t282 = Scalar(0.6841817186644773)*c4*t278
-      + (Scalar(80.45977011494253) + Scalar(4.142036124794745)*s4*t277)
-      + Scalar(21.334975369458128)*t55;
+  const Scalar t282 = t277*(s4*Scalar(4.142036124794745)) + Scalar(80.45977011494253)
+      + t278*(c4*Scalar(0.6841817186644773)) + t55*Scalar(21.334975369458128);
   // Link 2, inward
-  const Scalar t283 = c3*t280 - s3*t282 - t73;
-  const Scalar t284 = s3*t280 + c3*t282 - Scalar(1376.7729371921182)*t66;
+  const Scalar t283 = t280*c3 - t282*s3 - t73;
+  const Scalar t284 = t282*c3 + t280*s3 - t66*Scalar(1376.7729371921182);
   // Link 1, inward
-  const Scalar t285 = c2*t283 + (t70 - s2*t284) - t93;
-  const Scalar t286 = Scalar(0.00010749131683127175)*t281 + t66 - t90;
-  const Scalar t287 = Scalar(2e-05)*t281 + Scalar(2e-05)*t87;
+  const Scalar t285 = t283*c2 + (t70 - t284*s2) - t93;
+  const Scalar t286 = t281*Scalar(0.00010749131683127175) + t66 - t90;
+  const Scalar t287 = t281*Scalar(2e-05) + t87*Scalar(2e-05);
   const Scalar t288 = t84 - t279;
-  const Scalar t289 = Scalar(0.00012108)*t277 + Scalar(2e-05)*t82;
+  const Scalar t289 = t82*Scalar(2e-05) + t277*Scalar(0.00012108);
   // Link 5, outward
-  const Scalar t290 = Scalar(1) + t95;
+  const Scalar t290 = t95 + Scalar(1);
   // Link 5, inward
-  const Scalar t291 = t96 + s5*t290;
-  const Scalar t292 = c5*t290 - t98;
-  const Scalar t293 = (c5*c5) + Scalar(0.5211294296001516)*t95;
+  const Scalar t291 = t290*s5 + t96;
+  const Scalar t292 = t290*c5 - t98;
+  const Scalar t293 = t95*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t294 = Scalar(2)*t0 + c4*t291;
-  const Scalar t295 = t77 - Scalar(0.5)*s4*t291;
-  const Scalar t296 = Scalar(0.09893153937475267)*t102 + Scalar(2.0882469331222793)*c4*t293
-      + Scalar(6.170003957261575)*t295;
-  const Scalar t297 = t94 - Scalar(0.28919667590027703)*t295;
-  const Scalar t298 = t104 - Scalar(21.108)*s4*t293 - Scalar(1.4616)*t292 - Scalar(31.1832)*t294;
+  const Scalar t294 = t291*c4 + t0*Scalar(2);
+  const Scalar t295 = t77 - t291*(s4*Scalar(0.5));
+  const Scalar t296 = t295*Scalar(6.170003957261575)
+      + (t293*(c4*Scalar(2.0882469331222793)) + t102*Scalar(0.09893153937475267));
+  const Scalar t297 = t94 - t295*Scalar(0.28919667590027703);
+  const Scalar t298 = t104 - t293*(s4*Scalar(21.108)) - t292*Scalar(1.4616) - t294*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t299 = s3*t292 + c3*t294;
-  const Scalar t300 = c3*t292 - s3*t294;
+  const Scalar t299 = t294*c3 + t292*s3;
+  const Scalar t300 = t292*c3 - t294*s3;
   // Link 2, inward
-  const Scalar t301 = c2*t299 + s2*t300;
-  const Scalar t302 = Scalar(6.151483973090621)*t295 - Scalar(0.6652948159873368)*t299
-      + (c3*t297 + s3*t296);
-  const Scalar t303 = c3*t296 - Scalar(0.6652948159873368)*t300 - s3*t297;
+  const Scalar t301 = t299*c2 + t300*s2;
+  const Scalar t302 = t296*s3 + t295*Scalar(6.151483973090621)
+      + (t297*c3 - t299*Scalar(0.6652948159873368));
+  const Scalar t303 = t296*c3 - t297*s3 - t300*Scalar(0.6652948159873368);
   // Link 1, inward
-  const Scalar t304 = t129 + t118;
-  const Scalar t305 = s2*t303 + (Scalar(1.7344677483181639)*t301 + c2*t302)
-      - Scalar(0.14459833795013852)*t304;
-  const Scalar t306 = t109 - t122 - (t298 + Scalar(31.0896)*t300);
+  const Scalar t304 = t118 + t129;
+  const Scalar t305 = t302*c2 + t301*Scalar(1.7344677483181639) + t303*s2
+      - t304*Scalar(0.14459833795013852);
+  const Scalar t306 = t109 - t122 - t298 - t300*Scalar(31.0896);
   const Scalar t307 = t106 - t119 - t298;
   // Link 5, inward
-  const Scalar t308 = s5 - Scalar(5.054)*t94;
+  const Scalar t308 = s5 - t94*Scalar(5.054);
   // Link 4, inward
-  const Scalar t309 = Scalar(0.6841817186644773)*s4*t308 - Scalar(21.334975369458128)*t101;
-  const Scalar t310 = c4*t308 - t105;
+  const Scalar t309 = t308*(s4*Scalar(0.6841817186644773)) - t101*Scalar(21.334975369458128);
+  const Scalar t310 = t308*c4 - t105;
   // Link 2, inward
-  const Scalar t311 = s3*t309 + t113;
-  const Scalar t312 = c3*t309 - t116;
+  const Scalar t311 = t113 + t309*s3;
+  const Scalar t312 = t309*c3 - t116;
   // Link 1, inward
-  const Scalar t313 = Scalar(11.995073891625616)*t110 + s2*t312 + c2*t311 - t118;
+  const Scalar t313 = t311*c2 + (t312*s2 + t110*Scalar(11.995073891625616)) - t118;
   const Scalar t314 = t106 - t310;
-  const Scalar t315 = -(Scalar(5.054)*t94 + t308);
+  const Scalar t315 = -(t308 + t94*Scalar(5.054));
   // Link 4, inward
-  const Scalar t316 = t77 + Scalar(31.1832)*t1;
-  const Scalar t317 = s5 - Scalar(1.4616)*t1;
+  const Scalar t316 = t1*Scalar(31.1832) + t77;
+  const Scalar t317 = s5 - t1*Scalar(1.4616);
   // Link 2, inward
-  const Scalar t318 = c3*t317 + s3*t316 + Scalar(31.0896)*t126;
-  const Scalar t319 = Scalar(6.7248)*t121 + c3*t316 - s3*t317;
+  const Scalar t318 = t126*Scalar(31.0896) + (t316*s3 + t317*c3);
+  const Scalar t319 = t121*Scalar(6.7248) + t316*c3 - t317*s3;
   // Link 1, inward
-  const Scalar t320 = c2*t318 + (s2*t319 - Scalar(17.532)*t123) + Scalar(1.4616)*t129;
+  const Scalar t320 = t129*Scalar(1.4616) + (t318*c2 + (t319*s2 - t123*Scalar(17.532)));
   // Link 3, outward
   const Scalar t321 = c23*s23;
   const Scalar t322 = (c23*c23);
-  const Scalar t323 = t322 - Scalar(33.962364532019706)*t321;
+  const Scalar t323 = t322 - t321*Scalar(33.962364532019706);
   const Scalar t324 = (s23*s23);
-  const Scalar t325 = t321 - Scalar(33.962364532019706)*t324;
-  const Scalar t326 = t322 + Scalar(44.61034917091837)*t26;
-  const Scalar t327 = t321 + Scalar(1.3135230654761905)*t26;
+  const Scalar t325 = t321 - t324*Scalar(33.962364532019706);
+  const Scalar t326 = t26*Scalar(44.61034917091837) + t322;
+  const Scalar t327 = t26*Scalar(1.3135230654761905) + t321;
   const Scalar t328 = t322 - t324;
-  const Scalar t329 = t22 + Scalar(0.029444357416787054)*t24;
-  const Scalar t330 = t321 - Scalar(0.03562926694449668)*t328;
-  const Scalar t331 = Scalar(0.805042845487996)*t330 + t329;
-  const Scalar t332 = t321 - Scalar(0.04687139228815516)*t322;
-  const Scalar t333 = t22 + Scalar(1.0030106530801297)*t332;
+  const Scalar t329 = t24*Scalar(0.029444357416787054) + t22;
+  const Scalar t330 = t321 - t328*Scalar(0.03562926694449668);
+  const Scalar t331 = t329 + t330*Scalar(0.805042845487996);
+  const Scalar t332 = t321 - t322*Scalar(0.04687139228815516);
+  const Scalar t333 = t332*Scalar(1.0030106530801297) + t22;
   // Link 4, outward
-  const Scalar t334 = c4*t26;
-  const Scalar t335 = t334 - Scalar(1.773305954825462)*s4*t333;
-  const Scalar t336 = Scalar(40)*c23*t4;
-  const Scalar t337 = c23*t3;
-  const Scalar t338 = t4*(Scalar(0.75)*t3);
-  const Scalar t339 = t321 - Scalar(21.334975369458128)*t324;
-  const Scalar t340 = t24 - Scalar(0.04701250578971746)*t339;
+  const Scalar t334 = t26*c4;
+  const Scalar t335 = t334 - t333*(s4*Scalar(1.773305954825462));
+  const Scalar t336 = c23*Scalar(40)*t4;
+  const Scalar t337 = t3*c23;
+  const Scalar t338 = t3*Scalar(0.75)*t4;
+  const Scalar t339 = t321 - t324*Scalar(21.334975369458128);
+  const Scalar t340 = t24 - t339*Scalar(0.04701250578971746);
   // Link 5, outward
-  const Scalar t341 = s4*t26;
-  const Scalar t342 = -(Scalar(11.995073891625616)*t341 + Scalar(21.27093596059113)*c4*t333);
-  const Scalar t343 = Scalar(21.27093596059113)*s5*t340 + c5*t342;
+  const Scalar t341 = t26*s4;
+  const Scalar t342 = -(t333*(c4*Scalar(21.27093596059113)) + t341*Scalar(11.995073891625616));
+  const Scalar t343 = t342*c5 + t340*(s5*Scalar(21.27093596059113));
   const Scalar t344 = t10*t7;
   const Scalar t345 = (t7*t7);
   const Scalar t346 = (t4*t4);
-  const Scalar t347 = t346 + t345;
-  const Scalar t348 = t4*t10;
-  const Scalar t349 = Scalar(16.054)*t348 - Scalar(17.532)*t335;
-  const Scalar t350 = t4*t7;
-  const Scalar t351 = Scalar(6.054)*t344 - Scalar(1.4616)*t343;
+  const Scalar t347 = t345 + t346;
+  const Scalar t348 = t10*t4;
+  const Scalar t349 = t348*Scalar(16.054) - t335*Scalar(17.532);
+  const Scalar t350 = t7*t4;
+  const Scalar t351 = t344*Scalar(6.054) - t343*Scalar(1.4616);
   // Link 5, inward
   const Scalar t352 = t348 - t349;
   const Scalar t353 = t344 - t351;
-  const Scalar t354 = c5*t344;
-  const Scalar t355 = t354 + s5*t347;
-  const Scalar t356 = s5*t344;
-  const Scalar t357 = c5*t347 - t356;
+  const Scalar t354 = t344*c5;
+  const Scalar t355 = t347*s5 + t354;
+  const Scalar t356 = t344*s5;
+  const Scalar t357 = t347*c5 - t356;
   // Link 4, inward
-  const Scalar t358 = Scalar(10)*s5*t350;
+  const Scalar t358 = t350*(s5*Scalar(10));
   const Scalar t359 = t336 - t358;
-  const Scalar t360 = t359 + c5*t352;
-  const Scalar t361 = t337 + Scalar(0.03076923076923077)*t353;
-  const Scalar t362 = c5*t350;
+  const Scalar t360 = t352*c5 + t359;
+  const Scalar t361 = t353*Scalar(0.03076923076923077) + t337;
+  const Scalar t362 = t350*c5;
   const Scalar t363 = t338 - t362;
-  const Scalar t364 = Scalar(0.1)*s5*t352 - t363;
-  const Scalar t365 = s4*t348 + c4*t355;
-  const Scalar t366 = c4*t348 - s4*t355;
+  const Scalar t364 = t352*(s5*Scalar(0.1)) - t363;
+  const Scalar t365 = t355*c4 + t348*s4;
+  const Scalar t366 = t348*c4 - t355*s4;
   // Link 3, inward
-  const Scalar t367 = t323 - Scalar(0.11349753694581281)*t365;
-  const Scalar t368 = t325 - Scalar(0.11349753694581281)*t357;
-  const Scalar t369 = s4*t361;
-  const Scalar t370 = t326 - Scalar(0.2763605442176871)*t369;
-  const Scalar t371 = c4*t360 - Scalar(31.1832)*t366 + Scalar(117.6)*t370;
-  const Scalar t372 = t327 - Scalar(0.012428571428571428)*t366;
-  const Scalar t373 = t372 - Scalar(0.08503401360544217)*t364;
-  const Scalar t374 = c4*t361;
-  const Scalar t375 = t374 - Scalar(286.24852384615383)*t331;
-  const Scalar t376 = t357 + Scalar(21.334975369458128)*t365;
-  const Scalar t377 = s4*t360 - Scalar(1.4616)*t376 + Scalar(32.5)*t375;
-  const Scalar t378 = s3*t368 + c3*t367;
-  const Scalar t379 = c3*t368 - s3*t367;
+  const Scalar t367 = t323 - t365*Scalar(0.11349753694581281);
+  const Scalar t368 = t325 - t357*Scalar(0.11349753694581281);
+  const Scalar t369 = t361*s4;
+  const Scalar t370 = t326 - t369*Scalar(0.2763605442176871);
+  const Scalar t371 = t370*Scalar(117.6) + (t360*c4 - t366*Scalar(31.1832));
+  const Scalar t372 = t327 - t366*Scalar(0.012428571428571428);
+  const Scalar t373 = t372 - t364*Scalar(0.08503401360544217);
+  const Scalar t374 = t361*c4;
+  const Scalar t375 = t374 - t331*Scalar(286.24852384615383);
+  const Scalar t376 = t365*Scalar(21.334975369458128) + t357;
+  const Scalar t377 = t375*Scalar(32.5) + (t360*s4 - t376*Scalar(1.4616));
+  const Scalar t378 = t367*c3 + t368*s3;
+  const Scalar t379 = t368*c3 - t367*s3;
   // Link 2, inward
-  const Scalar t380 = Scalar(0.005634437683119224)*t377 - (t20 + Scalar(1.5434027777777777)*t379);
-  const Scalar t381 = c2*t378 + s2*t379;
-  const Scalar t382 = c2*t13;
-  const Scalar t383 = s2*t15;
+  const Scalar t380 = t377*Scalar(0.005634437683119224) - (t379*Scalar(1.5434027777777777) + t20);
+  const Scalar t381 = t378*c2 + t379*s2;
+  const Scalar t382 = t13*c2;
+  const Scalar t383 = t15*s2;
   const Scalar t384 = t382 + t383;
-  const Scalar t385 = Scalar(196.47665072278912)*t384 - Scalar(1.3135230654761905)*t381;
-  const Scalar t386 = t19 - Scalar(0.2643673469387755)*t366;
-  const Scalar t387 = Scalar(0.5038318452380952)*t378 - t386;
-  const Scalar t388 = c3*t373 + t387 - Scalar(0.008503401360544218)*s3*t371;
-  const Scalar t389 = Scalar(117.6)*t17 + Scalar(59.250625)*t379;
-  const Scalar t390 = Scalar(117.6)*s3*t373 - t389 + c3*t371;
-  const Scalar t391 = c2*t388 + (t385 - Scalar(0.008503401360544218)*s2*t390);
+  const Scalar t385 = t384*Scalar(196.47665072278912) - t381*Scalar(1.3135230654761905);
+  const Scalar t386 = t19 - t366*Scalar(0.2643673469387755);
+  const Scalar t387 = t378*Scalar(0.5038318452380952) - t386;
+  const Scalar t388 = t373*c3 + t387 - t371*(s3*Scalar(0.008503401360544218));
+  const Scalar t389 = t379*Scalar(59.250625) + t17*Scalar(117.6);
+  const Scalar t390 = t371*c3 + (t373*(s3*Scalar(117.6)) - t389);
+  const Scalar t391 = t388*c2 + t385 - t390*(s2*Scalar(0.008503401360544218));
   // Link 4, outward
   const Scalar t392 = t3 - s4;
-  const Scalar t393 = c4 + t4;
+  const Scalar t393 = t4 + c4;
   const Scalar t394 = c23*c4;
   const Scalar t395 = c23*s4;
-  const Scalar t396 = Scalar(0.02343569614407758) - Scalar(0.5)*t332
-      + Scalar(0.49849919187254677)*t131;
-  const Scalar t397 = Scalar(2.4915908807773763)*c23*t393 - Scalar(0.4671732901457581)*t394;
-  const Scalar t398 = c23*t392;
-  const Scalar t399 = Scalar(4)*s23 - t393*(Scalar(0.75)*t392);
+  const Scalar t396 = Scalar(0.02343569614407758) - t332*Scalar(0.5)
+      + t131*Scalar(0.49849919187254677);
+  const Scalar t397 = t393*(c23*Scalar(2.4915908807773763)) - t394*Scalar(0.4671732901457581);
+  const Scalar t398 = t392*c23;
+  const Scalar t399 = s23*Scalar(4) - t392*Scalar(0.75)*t393;
   // Link 5, outward
-  const Scalar t400 = t5 + c5*t392;
-  const Scalar t401 = t8 - s5*t392;
-  const Scalar t402 = c5*t394 - s23*s5;
-  const Scalar t403 = Scalar(21.334975369458128) - t339 + Scalar(21.27093596059113)*t132;
-  const Scalar t404 = t395 + Scalar(0.04687139228815516)*t4;
-  const Scalar t405 = t404 - s4*t133 + c4*t396;
+  const Scalar t400 = t392*c5 + t5;
+  const Scalar t401 = t8 - t392*s5;
+  const Scalar t402 = t394*c5 - s23*s5;
+  const Scalar t403 = t132*Scalar(21.27093596059113) + (Scalar(21.334975369458128) - t339);
+  const Scalar t404 = t4*Scalar(0.04687139228815516) + t395;
+  const Scalar t405 = t396*c4 + (t404 - t133*s4);
   const Scalar t406 = t400*t401;
   const Scalar t407 = t395 - t406;
-  const Scalar t408 = (t393*t393) + (t400*t400);
-  const Scalar t409 = t393*t401;
-  const Scalar t410 = t402 + t409;
-  const Scalar t411 = t394 + Scalar(0.04687139228815516)*t3;
-  const Scalar t412 = t411 - c4*t133 - s4*t396;
-  const Scalar t413 = Scalar(0.02343569614407758)*s5*t403 + c5*t405;
+  const Scalar t408 = (t400*t400) + (t393*t393);
+  const Scalar t409 = t401*t393;
+  const Scalar t410 = t409 + t402;
+  const Scalar t411 = t3*Scalar(0.04687139228815516) + t394;
+  const Scalar t412 = t411 - t133*c4 - t396*s4;
+  const Scalar t413 = t405*c5 + t403*(s5*Scalar(0.02343569614407758));
   // Link 6, outward
-  const Scalar t414 = c5*s23 + s5*t394;
+  const Scalar t414 = t394*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t415 = Scalar(0.3771022798056559)*t402 + Scalar(0.9377102279805656)*t409;
-  const Scalar t416 = t415 + Scalar(3.884788837672854)*t412;
-  const Scalar t417 = Scalar(0.1)*t414 + t393*t400;
-  const Scalar t418 = t395 - Scalar(0.3148125077862215)*t406;
-  const Scalar t419 = t418 + Scalar(3.884788837672854)*t413;
-  const Scalar t420 = c5*t407 - s5*t408;
-  const Scalar t421 = c5*t408 + s5*t407;
+  const Scalar t415 = t409*Scalar(0.9377102279805656) + t402*Scalar(0.3771022798056559);
+  const Scalar t416 = t412*Scalar(3.884788837672854) + t415;
+  const Scalar t417 = t400*t393 + t414*Scalar(0.1);
+  const Scalar t418 = t395 - t406*Scalar(0.3148125077862215);
+  const Scalar t419 = t413*Scalar(3.884788837672854) + t418;
+  const Scalar t420 = t407*c5 - t408*s5;
+  const Scalar t421 = t407*s5 + t408*c5;
   // Link 4, inward
-  const Scalar t422 = Scalar(0.6228977201943441)*s5*t417;
+  const Scalar t422 = t417*(s5*Scalar(0.6228977201943441));
   const Scalar t423 = t397 - t422;
-  const Scalar t424 = c5*t416 - t423;
-  const Scalar t425 = t398 + Scalar(0.49396923076923077)*t419;
-  const Scalar t426 = c5*t417;
-  const Scalar t427 = t399 + t426;
-  const Scalar t428 = t427 - Scalar(1.6054)*s5*t416;
-  const Scalar t429 = c4*t420 - s4*t410;
-  const Scalar t430 = c4*t410 + s4*t420;
+  const Scalar t424 = t416*c5 - t423;
+  const Scalar t425 = t419*Scalar(0.49396923076923077) + t398;
+  const Scalar t426 = t417*c5;
+  const Scalar t427 = t426 + t399;
+  const Scalar t428 = t427 - t416*(s5*Scalar(1.6054));
+  const Scalar t429 = t420*c4 - t410*s4;
+  const Scalar t430 = t420*s4 + t410*c4;
   // Link 3, inward
-  const Scalar t431 = Scalar(1) + t323 + Scalar(0.11349753694581281)*t429;
-  const Scalar t432 = Scalar(299.234375) - Scalar(8.81076388888889)*t325 + t421;
-  const Scalar t433 = c23 + Scalar(0.029444357416787054)*s23 + Scalar(0.001670931021878753)*t430;
-  const Scalar t434 = c23 + Scalar(0.03484244220149716)*s23;
-  const Scalar t435 = Scalar(491.19419511147026)*t434 + t430;
-  const Scalar t436 = Scalar(0.0006948082886184033)*c4*t424
-      + (Scalar(0.005089663307681838) - Scalar(0.005089663307681838)*t322 - Scalar(0.8076884828293084)*t133 + Scalar(0.0013495917419736759)*t435)
-      + Scalar(0.001406582121595746)*s4*t425;
-  const Scalar t437 = c23 + Scalar(0.6338150294297488)*s23;
-  const Scalar t438 = t437 + Scalar(0.0027387099534989874)*t430;
-  const Scalar t439 = Scalar(0.023097460133040055)*t438
-      + (Scalar(0.00043279449895253724)*t428 - (Scalar(0.005089663307681838)*t321 + Scalar(0.02378186836984863)*t133));
-  const Scalar t440 = Scalar(1.4616)*t421 - Scalar(31.1832)*t429;
-  const Scalar t441 = Scalar(9303.077025)*t131 - (Scalar(273.923125)*t132 + Scalar(7489.3756)*t330)
-      - t440 - Scalar(16.054)*s4*t424 + Scalar(32.5)*c4*t425;
-  const Scalar t442 = Scalar(0.006685390150147935)*c3*t431 - Scalar(0.0007587753155635882)*s3*t432;
-  const Scalar t443 = Scalar(0.17517241379310344)*c3*t432 + Scalar(1.5434027777777777)*s3*t431;
-  const Scalar t444 = t433 + Scalar(0.47633178926625086)*t442;
+  const Scalar t431 = t429*Scalar(0.11349753694581281) + (t323 + Scalar(1));
+  const Scalar t432 = t421 + (Scalar(299.234375) - t325*Scalar(8.81076388888889));
+  const Scalar t433 = t430*Scalar(0.001670931021878753) + (s23*Scalar(0.029444357416787054) + c23);
+  const Scalar t434 = s23*Scalar(0.03484244220149716) + c23;
+  const Scalar t435 = t430 + t434*Scalar(491.19419511147026);
+  const Scalar t436 = t425*(s4*Scalar(0.001406582121595746))
+      + (t424*(c4*Scalar(0.0006948082886184033)) + (t435*Scalar(0.0013495917419736759) + (Scalar(0.005089663307681838) - t322*Scalar(0.005089663307681838) - t133*Scalar(0.8076884828293084))));
+  const Scalar t437 = s23*Scalar(0.6338150294297488) + c23;
+  const Scalar t438 = t430*Scalar(0.0027387099534989874) + t437;
+  const Scalar t439 = t428*Scalar(0.00043279449895253724)
+      - (t133*Scalar(0.02378186836984863) + t321*Scalar(0.005089663307681838))
+      + t438*Scalar(0.023097460133040055);
+  const Scalar t440 = t421*Scalar(1.4616) - t429*Scalar(31.1832);
+  const Scalar t441 = t425*(c4*Scalar(32.5))
+      + (t131*Scalar(9303.077025) - t132*Scalar(273.923125) - t330*Scalar(7489.3756) - t440 - t424*(s4*Scalar(16.054)));
+  const Scalar t442 = t431*(c3*Scalar(0.006685390150147935))
+      - t432*(s3*Scalar(0.0007587753155635882));
+  const Scalar t443 = t431*(s3*Scalar(1.5434027777777777)) + t432*(c3*Scalar(0.17517241379310344));
+  const Scalar t444 = t442*Scalar(0.47633178926625086) + t433;
   // Link 1, inward
-  const Scalar t445 = s3*t436
-      + (Scalar(0.0018073498276257956)*t18 + (t13 - (Scalar(3.624627099796509)*s2 + (Scalar(0.2530889893168086) + Scalar(0.015362473534819262)*c2))) - t442 - c3*t439 + Scalar(0.8052641119503471)*t444);
-  const Scalar t446 = Scalar(0.2530889893168086)*t16
-      - (Scalar(0.1582435182410141)*c2 + (Scalar(0.0018073498276257956) + Scalar(0.015362473534819262)*s2) + t15)
-      - Scalar(0.0026701103260495266)*t443 - s3*t439 - c3*t436;
-  const Scalar t447 = c2*t445 - s2*t446;
-  const Scalar t448 = Scalar(0.002352)*t391 - (Scalar(0.116955733)*t76 + Scalar(0.4621130825)*t447);
-  const Scalar t449 = t443 + (Scalar(0.005634437683119224)*t67 - t20)
-      + Scalar(0.005634437683119224)*t441 - t380;
-  const Scalar t450 = t64 + t441 - t377;
-  const Scalar t451 = t428 + (t53 - t364);
-  const Scalar t452 = Scalar(16.054)*t419 + (t44 - t353);
+  const Scalar t445 = t13
+      - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509))
+      + t18*Scalar(0.0018073498276257956) - t442 - t439*c3 + t436*s3
+      + t444*Scalar(0.8052641119503471);
+  const Scalar t446 = t16*Scalar(0.2530889893168086)
+      - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t15)
+      - t443*Scalar(0.0026701103260495266) - t439*s3 - t436*c3;
+  const Scalar t447 = t445*c2 - t446*s2;
+  const Scalar t448 = t391*Scalar(0.002352) - (t447*Scalar(0.4621130825) + t76*Scalar(0.116955733));
+  const Scalar t449 = t441*Scalar(0.005634437683119224)
+      + (t443 - t20 + t67*Scalar(0.005634437683119224)) - t380;
+  const Scalar t450 = t441 + t64 - t377;
+  const Scalar t451 = t53 - t364 + t428;
+  const Scalar t452 = t419*Scalar(16.054) + (t44 - t353);
   // Link 4, outward
-  const Scalar t453 = Scalar(0.02343569614407758) - Scalar(0.49849919187254677)*t333;
+  const Scalar t453 = Scalar(0.02343569614407758) - t333*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t454 = Scalar(1.0030106530801297) + t340;
-  const Scalar t455 = t404 - Scalar(0.2811129069498961)*t341 + c4*t453;
-  const Scalar t456 = t411 - Scalar(0.2811129069498961)*t334 - s4*t453;
-  const Scalar t457 = Scalar(0.49849919187254677)*s5*t454 + c5*t455;
+  const Scalar t454 = t340 + Scalar(1.0030106530801297);
+  const Scalar t455 = t453*c4 + (t404 - t341*Scalar(0.2811129069498961));
+  const Scalar t456 = t411 - t334*Scalar(0.2811129069498961) - t453*s4;
+  const Scalar t457 = t455*c5 + t454*(s5*Scalar(0.49849919187254677));
   // Link 5, inward
-  const Scalar t458 = t415 + Scalar(3.884788837672854)*t456;
-  const Scalar t459 = t418 + Scalar(3.884788837672854)*t457;
+  const Scalar t458 = t456*Scalar(3.884788837672854) + t415;
+  const Scalar t459 = t457*Scalar(3.884788837672854) + t418;
   // Link 4, inward
-  const Scalar t460 = c5*t458 - t423;
-  const Scalar t461 = t398 + Scalar(0.49396923076923077)*t459;
-  const Scalar t462 = t427 - Scalar(1.6054)*s5*t458;
+  const Scalar t460 = t458*c5 - t423;
+  const Scalar t461 = t459*Scalar(0.49396923076923077) + t398;
+  const Scalar t462 = t427 - t458*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t463 = Scalar(0.22035597327003345) - Scalar(0.22035597327003345)*t326
-      + Scalar(0.05843030940199071)*t435 + Scalar(0.03008158839181222)*c4*t460
-      + Scalar(0.06089769669452455)*s4*t461;
-  const Scalar t464 = t438 - Scalar(0.22035597327003345)*t327 + Scalar(0.018737752829084478)*t462;
-  const Scalar t465 = Scalar(32.5)*c4*t461
-      - (Scalar(9303.077025)*t331 + t440 + Scalar(16.054)*s4*t460);
+  const Scalar t463 = t461*(s4*Scalar(0.06089769669452455))
+      + (t460*(c4*Scalar(0.03008158839181222)) + (t435*Scalar(0.05843030940199071) + (Scalar(0.22035597327003345) - t326*Scalar(0.22035597327003345))));
+  const Scalar t464 = t462*Scalar(0.018737752829084478) + (t438 - t327*Scalar(0.22035597327003345));
+  const Scalar t465 = t461*(c4*Scalar(32.5))
+      - (t460*(s4*Scalar(16.054)) + (t440 + t331*Scalar(9303.077025)));
   // Link 2, inward
-  const Scalar t466 = t384 + Scalar(0.004331591368374815)*s2*t443 - c2*t442;
-  const Scalar t467 = Scalar(0.22035597327003345)*t19 + c3*t464 - Scalar(34.863751568876914)*t444
-      - s3*t463;
-  const Scalar t468 = Scalar(0.22035597327003345)*t17 - Scalar(0.07193349540405101)*t443 + s3*t464
-      + c3*t463;
+  const Scalar t466 = t384 - t442*c2 + t443*(s2*Scalar(0.004331591368374815));
+  const Scalar t467 = t464*c3 + t19*Scalar(0.22035597327003345) - t444*Scalar(34.863751568876914)
+      - t463*s3;
+  const Scalar t468 = t463*c3
+      + (t17*Scalar(0.22035597327003345) - t443*Scalar(0.07193349540405101) + t464*s3);
   // Link 1, inward
-  const Scalar t469 = c2*t467 - (Scalar(0.0027387099534989874)*t93 + Scalar(43.29480359485662)*t466)
-      - s2*t468 + Scalar(0.22035597327003345)*t391;
-  const Scalar t470 = -(t20 + t380);
-  const Scalar t471 = t443 - Scalar(52.41760775862069)*t90 + Scalar(0.005634437683119224)*t465
-      + t470;
-  const Scalar t472 = t87 + t465 - t377;
+  const Scalar t469 = t391*Scalar(0.22035597327003345)
+      + (t467*c2 - (t466*Scalar(43.29480359485662) + t93*Scalar(0.0027387099534989874)) - t468*s2);
+  const Scalar t470 = -(t380 + t20);
+  const Scalar t471 = t470
+      + (t465*Scalar(0.005634437683119224) + (t443 - t90*Scalar(52.41760775862069)));
+  const Scalar t472 = t465 + t87 - t377;
   const Scalar t473 = t462 + (t84 - t364);
-  const Scalar t474 = t82 - t353 + Scalar(16.054)*t459;
+  const Scalar t474 = t459*Scalar(16.054) + (t82 - t353);
   // Link 4, outward
-  const Scalar t475 = Scalar(1) + c23;
+  const Scalar t475 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t476 = s5*t475 + t6;
-  const Scalar t477 = c5*t475 - t9;
-  const Scalar t478 = c5*t4;
+  const Scalar t476 = t475*s5 + t6;
+  const Scalar t477 = t475*c5 - t9;
+  const Scalar t478 = t4*c5;
   const Scalar t479 = t476*t477;
   const Scalar t480 = t3 - t479;
-  const Scalar t481 = t346 + (t476*t476);
-  const Scalar t482 = t4*t477;
+  const Scalar t481 = (t476*t476) + t346;
+  const Scalar t482 = t477*t4;
   const Scalar t483 = t482 - t478;
   // Link 6, outward
-  const Scalar t484 = Scalar(2e-05)*s5*t4;
+  const Scalar t484 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t485 = t482 - Scalar(0.40215225189318454)*t478 - Scalar(1.1646074133120765)*t335;
-  const Scalar t486 = t4*t476 - Scalar(5000)*t484;
-  const Scalar t487 = t3 - Scalar(0.3148125077862215)*t479 + Scalar(0.09104273078360534)*t343;
-  const Scalar t488 = c5*t480 - s5*t481;
-  const Scalar t489 = c5*t481 + s5*t480;
+  const Scalar t485 = t482 - t478*Scalar(0.40215225189318454) - t335*Scalar(1.1646074133120765);
+  const Scalar t486 = t476*t4 - t484*Scalar(5000);
+  const Scalar t487 = t343*Scalar(0.09104273078360534) + (t3 - t479*Scalar(0.3148125077862215));
+  const Scalar t488 = t480*c5 - t481*s5;
+  const Scalar t489 = t480*s5 + t481*c5;
   // Link 4, inward
-  const Scalar t490 = Scalar(0.6642752756742394)*s5*t486
-      - (Scalar(0.49820645675567954)*t4 + t475*(Scalar(2.6571011026969575)*t4)) + c5*t485;
-  const Scalar t491 = t3*t475 + Scalar(0.49396923076923077)*t487;
-  const Scalar t492 = c5*t486 - t338 - Scalar(1.5054)*s5*t485;
-  const Scalar t493 = c4*t488 - s4*t483;
-  const Scalar t494 = c4*t483 + s4*t488;
+  const Scalar t490 = t485*c5
+      + (t486*(s5*Scalar(0.6642752756742394)) - (t4*Scalar(2.6571011026969575)*t475 + t4*Scalar(0.49820645675567954)));
+  const Scalar t491 = t487*Scalar(0.49396923076923077) + t3*t475;
+  const Scalar t492 = t486*c5 - t338 - t485*(s5*Scalar(1.5054));
+  const Scalar t493 = t488*c4 - t483*s4;
+  const Scalar t494 = t488*s4 + t483*c4;
   // Link 3, inward
-  const Scalar t495 = t323 + Scalar(0.11349753694581281)*t493;
-  const Scalar t496 = t325 - Scalar(0.11349753694581281)*t489;
-  const Scalar t497 = Scalar(0.26516326530612244)*t494 - t326 + Scalar(0.12801020408163266)*c4*t490
-      + Scalar(0.2763605442176871)*s4*t491;
-  const Scalar t498 = t327 - Scalar(0.012428571428571428)*t494 - Scalar(0.08503401360544217)*t492;
-  const Scalar t499 = Scalar(0.9594830769230769)*t493
-      - (Scalar(286.24852384615383)*t331 + Scalar(0.04497230769230769)*t489)
-      - Scalar(0.4632)*s4*t490 + c4*t491;
-  const Scalar t500 = s3*t496 + c3*t495;
-  const Scalar t501 = c3*t496 - s3*t495;
+  const Scalar t495 = t493*Scalar(0.11349753694581281) + t323;
+  const Scalar t496 = t325 - t489*Scalar(0.11349753694581281);
+  const Scalar t497 = t491*(s4*Scalar(0.2763605442176871))
+      + (t490*(c4*Scalar(0.12801020408163266)) + (t494*Scalar(0.26516326530612244) - t326));
+  const Scalar t498 = t327 - t494*Scalar(0.012428571428571428) - t492*Scalar(0.08503401360544217);
+  const Scalar t499 = t491*c4
+      + (t493*Scalar(0.9594830769230769) - (t489*Scalar(0.04497230769230769) + t331*Scalar(286.24852384615383)) - t490*(s4*Scalar(0.4632)));
+  const Scalar t500 = t495*c3 + t496*s3;
+  const Scalar t501 = t496*c3 - t495*s3;
   // Link 2, inward
-  const Scalar t502 = c2*t500 + s2*t501;
-  const Scalar t503 = t384 - Scalar(0.006685390150147935)*t502;
-  const Scalar t504 = c3*t498
-      + (Scalar(0.2643673469387755)*t494 - t19 + Scalar(0.5038318452380952)*t500) + s3*t497;
-  const Scalar t505 = c3*t497 + (t17 + Scalar(0.5038318452380952)*t501 - s3*t498);
+  const Scalar t502 = t500*c2 + t501*s2;
+  const Scalar t503 = t384 - t502*Scalar(0.006685390150147935);
+  const Scalar t504 = t497*s3
+      + (t498*c3 + (t494*Scalar(0.2643673469387755) - t19) + t500*Scalar(0.5038318452380952));
+  const Scalar t505 = t17 - t498*s3 + t501*Scalar(0.5038318452380952) + t497*c3;
   // Link 1, inward
-  const Scalar t506 = Scalar(196.47665072278912)*t503 - Scalar(0.012428571428571428)*t118
-      + (c2*t504 + s2*t505) - t391;
-  const Scalar t507 = Scalar(0.18311922470137482)*t499
-      - (Scalar(0.005634437683119224)*t109 + Scalar(1.5434027777777777)*t501) + t470;
-  const Scalar t508 = t106 - Scalar(32.5)*t499 + t377;
+  const Scalar t506 = t503*Scalar(196.47665072278912) - t118*Scalar(0.012428571428571428)
+      + (t504*c2 + t505*s2) - t391;
+  const Scalar t507 = t470
+      + (t499*Scalar(0.18311922470137482) - (t501*Scalar(1.5434027777777777) + t109*Scalar(0.005634437683119224)));
+  const Scalar t508 = t377 + (t106 - t499*Scalar(32.5));
   const Scalar t509 = t364 - t492;
-  const Scalar t510 = t353 - (Scalar(5.054)*t94 + Scalar(16.054)*t487);
+  const Scalar t510 = t353 - t94*Scalar(5.054) - t487*Scalar(16.054);
   // Link 5, outward
-  const Scalar t511 = Scalar(1) + t4;
-  const Scalar t512 = (t511*t511) + t345;
-  const Scalar t513 = t511*t10;
-  const Scalar t514 = t10 + t513;
+  const Scalar t511 = t4 + Scalar(1);
+  const Scalar t512 = t345 + (t511*t511);
+  const Scalar t513 = t10*t511;
+  const Scalar t514 = t513 + t10;
   // Link 5, inward
-  const Scalar t515 = t10 + Scalar(2.4866204162537167)*t513 - Scalar(2.89593657086224)*t335;
-  const Scalar t516 = Scalar(0.1)*t7 + t511*t7;
-  const Scalar t517 = t354 + s5*t512;
-  const Scalar t518 = c5*t512 - t356;
+  const Scalar t515 = t513*Scalar(2.4866204162537167) + t10 - t335*Scalar(2.89593657086224);
+  const Scalar t516 = t7*Scalar(0.1) + t7*t511;
+  const Scalar t517 = t512*s5 + t354;
+  const Scalar t518 = t512*c5 - t356;
   // Link 4, inward
-  const Scalar t519 = Scalar(1.6518004625041296)*s5*t516 - Scalar(0.16518004625041294)*t336
-      + c5*t515;
-  const Scalar t520 = c5*t516 - t338 - Scalar(0.6054)*s5*t515;
-  const Scalar t521 = s4*t514 + c4*t517;
-  const Scalar t522 = c4*t514 - s4*t517;
+  const Scalar t519 = t515*c5
+      + (t516*(s5*Scalar(1.6518004625041296)) - t336*Scalar(0.16518004625041294));
+  const Scalar t520 = t516*c5 - t338 - t515*(s5*Scalar(0.6054));
+  const Scalar t521 = t517*c4 + t514*s4;
+  const Scalar t522 = t514*c4 - t517*s4;
   // Link 3, inward
-  const Scalar t523 = t323 - Scalar(0.11349753694581281)*t521;
-  const Scalar t524 = t325 - Scalar(0.11349753694581281)*t518;
-  const Scalar t525 = Scalar(0.26516326530612244)*t522 + Scalar(0.051479591836734694)*c4*t519
+  const Scalar t523 = t323 - t521*Scalar(0.11349753694581281);
+  const Scalar t524 = t325 - t518*Scalar(0.11349753694581281);
+  const Scalar t525 = t519*(c4*Scalar(0.051479591836734694)) + t522*Scalar(0.26516326530612244)
       - t370;
-  const Scalar t526 = t327 - Scalar(0.012428571428571428)*t522 - Scalar(0.08503401360544217)*t520;
+  const Scalar t526 = t327 - t522*Scalar(0.012428571428571428) - t520*Scalar(0.08503401360544217);
   const Scalar t527 = t375
-      - (Scalar(0.04497230769230769)*t518 + Scalar(0.9594830769230769)*t521 + Scalar(0.1862769230769231)*s4*t519);
-  const Scalar t528 = s3*t524 + c3*t523;
-  const Scalar t529 = c3*t524 - s3*t523;
+      - (t519*(s4*Scalar(0.1862769230769231)) + (t521*Scalar(0.9594830769230769) + t518*Scalar(0.04497230769230769)));
+  const Scalar t528 = t523*c3 + t524*s3;
+  const Scalar t529 = t524*c3 - t523*s3;
   // Link 2, inward
-  const Scalar t530 = c2*t528 + s2*t529;
-  const Scalar t531 = t384 - Scalar(0.006685390150147935)*t530;
-  const Scalar t532 = c3*t526
-      + (Scalar(0.2643673469387755)*t522 - t19 + Scalar(0.5038318452380952)*t528) + s3*t525;
-  const Scalar t533 = t17 + Scalar(0.5038318452380952)*t529 - s3*t526 + c3*t525;
+  const Scalar t530 = t528*c2 + t529*s2;
+  const Scalar t531 = t384 - t530*Scalar(0.006685390150147935);
+  const Scalar t532 = t525*s3
+      + (t526*c3 + (t522*Scalar(0.2643673469387755) - t19) + t528*Scalar(0.5038318452380952));
+  const Scalar t533 = t525*c3 + (t17 - t526*s3 + t529*Scalar(0.5038318452380952));
   // Link 1, inward
-  const Scalar t534 = s2*t533
-      + (Scalar(196.47665072278912)*t531 - Scalar(0.012428571428571428)*t129 + c2*t532) - t391;
-  const Scalar t535 = Scalar(0.005634437683119224)*t122 - Scalar(1.5434027777777777)*t529
-      + Scalar(0.18311922470137482)*t527 + t470;
+  const Scalar t534 = t532*c2
+      + (t531*Scalar(196.47665072278912) - t129*Scalar(0.012428571428571428)) + t533*s2 - t391;
+  const Scalar t535 = t470
+      + (t527*Scalar(0.18311922470137482) + (t122*Scalar(0.005634437683119224) - t529*Scalar(1.5434027777777777)));
   const Scalar t536 = t119 - t377;
-  const Scalar t537 = Scalar(0.00065)*t527 + Scalar(2e-05)*t536;
+  const Scalar t537 = t536*Scalar(2e-05) + t527*Scalar(0.00065);
   const Scalar t538 = t364 - t520;
   // Link 6, outward
-  const Scalar t539 = Scalar(1) + t10;
+  const Scalar t539 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t540 = t4*t539 - t349;
-  const Scalar t541 = t7*t539 - t351;
+  const Scalar t540 = t539*t4 - t349;
+  const Scalar t541 = t539*t7 - t351;
   // Link 4, inward
-  const Scalar t542 = t359 + c5*t540;
-  const Scalar t543 = t337 + Scalar(0.03076923076923077)*t541;
-  const Scalar t544 = Scalar(0.1)*s5*t540 - t363;
+  const Scalar t542 = t540*c5 + t359;
+  const Scalar t543 = t541*Scalar(0.03076923076923077) + t337;
+  const Scalar t544 = t540*(s5*Scalar(0.1)) - t363;
   // Link 3, inward
-  const Scalar t545 = Scalar(117.6)*t326 - Scalar(31.1832)*t366 + c4*t542 - Scalar(32.5)*s4*t543;
-  const Scalar t546 = t372 - Scalar(0.08503401360544217)*t544;
-  const Scalar t547 = Scalar(0.03076923076923077)*s4*t542
-      - (Scalar(286.24852384615383)*t331 + Scalar(0.04497230769230769)*t376) + c4*t543;
+  const Scalar t545 = t542*c4 + (t326*Scalar(117.6) - t366*Scalar(31.1832))
+      - t543*(s4*Scalar(32.5));
+  const Scalar t546 = t372 - t544*Scalar(0.08503401360544217);
+  const Scalar t547 = t543*c4
+      + (t542*(s4*Scalar(0.03076923076923077)) - (t376*Scalar(0.04497230769230769) + t331*Scalar(286.24852384615383)));
   // Link 2, inward
-  const Scalar t548 = c3*t546 + t387 - Scalar(0.008503401360544218)*s3*t545;
-  const Scalar t549 = Scalar(117.6)*s3*t546 - t389 + c3*t545;
+  const Scalar t548 = t387 + t546*c3 - t545*(s3*Scalar(0.008503401360544218));
+  const Scalar t549 = t545*c3 + (t546*(s3*Scalar(117.6)) - t389);
   // Link 1, inward
-  const Scalar t550 = c2*t548 + (t385 - Scalar(0.008503401360544218)*s2*t549) - t391;
-  const Scalar t551 = Scalar(2e-05)*t377 - Scalar(0.00065)*t547;
+  const Scalar t550 = t548*c2 + t385 - t549*(s2*Scalar(0.008503401360544218)) - t391;
+  const Scalar t551 = t377*Scalar(2e-05) - t547*Scalar(0.00065);
   const Scalar t552 = t364 - t544;
   const Scalar t553 = t353 - t541;
-  const Scalar t554 = qd[0]*t414 - (qd[3]*t2 + qd[4]*t0);
-  const Scalar t555 = Scalar(2e-05)*qd[4]*s5;
+  const Scalar t554 = t414*qd[0] - (t0*qd[4] + t2*qd[3]);
+  const Scalar t555 = s5*(Scalar(2e-05)*qd[4]);
   const Scalar t556 = Scalar(2e-05)*qd[1] + Scalar(2e-05)*qd[2];
-  const Scalar t557 = qd[5]*t550 + (qd[3]*t506 + qd[4]*t534);
-  const Scalar t558 = qd[3]*t191 + (qd[5]*t244 + qd[2]*t147);
-  const Scalar t559 = qd[3]*t258 + (qd[5]*t285 + qd[4]*t271);
-  const Scalar t560 = qd[2]*t258 - qd[5]*t313;
-  const Scalar t561 = qd[5]*t320 + qd[1]*t228;
-  const Scalar t562 = qd[2]*t285 - qd[3]*t313;
-  const Scalar t563 = qd[1]*t449 - Scalar(281.7218841559612)*qd[5]*t551 + qd[2]*t471
-      + (qd[3]*t507 + qd[4]*t535);
-  const Scalar t564 = qd[5]*t245 + qd[2]*t149 + (qd[4]*t229 + qd[3]*t193);
-  const Scalar t565 = qd[4]*t273 - qd[5]*t286 + qd[3]*t259;
-  const Scalar t566 = qd[1]*t193 - (qd[5]*t314 + qd[4]*t306);
-  const Scalar t567 = qd[1]*t229 - qd[3]*t306;
-  const Scalar t568 = qd[1]*t245 - qd[3]*t314;
-  const Scalar t569 = qd[1]*t450 + qd[2]*t472 - qd[3]*t508;
-  const Scalar t570 = qd[3]*t194 + qd[4]*t230 + (qd[5]*t245 + qd[2]*t150) + qd[0]*t450;
-  const Scalar t571 = qd[3]*t260 + (qd[4]*t274 + qd[1]*t150) + qd[0]*t472;
-  const Scalar t572 = qd[5]*t314 + qd[4]*t307 - qd[1]*t194 - qd[2]*t260 + qd[0]*t508;
-  const Scalar t573 = qd[1]*t230 + (qd[2]*t274 - qd[3]*t307);
-  const Scalar t574 = qd[1]*t245 - qd[3]*t314;
-  const Scalar t575 = qd[1]*t451 - qd[5]*t552 + (qd[2]*t473 - (qd[3]*t509 + qd[4]*t538));
-  const Scalar t576 = qd[5]*t246 + (qd[2]*t151 + qd[3]*t195) + qd[0]*t451;
-  const Scalar t577 = qd[3]*t261 + (qd[5]*t288 + qd[1]*t151) + qd[0]*t473;
-  const Scalar t578 = qd[0]*t509 - (qd[1]*t195 + qd[2]*t261);
-  const Scalar t579 = qd[0]*t552 - (qd[2]*t288 + qd[1]*t246);
-  const Scalar t580 = qd[2]*t474 + (qd[1]*t452 - qd[5]*t553 - qd[3]*t510);
-  const Scalar t581 = qd[2]*t152 + qd[3]*t196 + qd[0]*t452;
-  const Scalar t582 = qd[3]*t262 + qd[1]*t152 + qd[0]*t474;
-  const Scalar t583 = qd[5]*t315 - qd[2]*t262 - qd[1]*t196 + qd[0]*t510;
-  const Scalar t584 = qd[3]*t315 + qd[0]*t553;
-  const Scalar t585 = qd[3]*s5 + qd[0]*t7;
-  C[0] = Scalar(0.002352)*t557
-      + (Scalar(0.004704)*qd[0]*t391 - Scalar(0.0106736385)*qd[2]*t469 - qd[1]*t448);
-  C[1] = -(Scalar(0.233911466)*qd[1]*t76 + Scalar(2e-05)*qd[4]*t228 + Scalar(0.116955733)*t558 + qd[0]*t448);
-  C[2] = -(Scalar(2.9232e-05)*t559 + (Scalar(5.8464e-05)*qd[2]*t93 + Scalar(0.116955733)*qd[1]*t147) + Scalar(0.0106736385)*qd[0]*t469);
-  C[3] = Scalar(5.8464e-05)*qd[3]*t118 + Scalar(0.00020216)*qd[4]*t305
-      - Scalar(0.116955733)*qd[1]*t191 - Scalar(2.9232e-05)*t560 + Scalar(0.002352)*qd[0]*t506;
-  C[4] = Scalar(5.8464e-05)*qd[4]*t129 + Scalar(0.00020216)*qd[3]*t305
-      - Scalar(2.9232e-05)*qd[2]*t271 - Scalar(2e-05)*t561 + Scalar(0.002352)*qd[0]*t534;
-  C[5] = Scalar(0.002352)*qd[0]*t550
-      - (Scalar(2.9232e-05)*t562 + (Scalar(2e-05)*qd[4]*t320 + Scalar(0.116955733)*qd[1]*t244));
-  C[6] = Scalar(0.0070992)*qd[0]*t380 + Scalar(0.0035496)*t563;
-  C[7] = Scalar(2e-05)*t564 - Scalar(4e-05)*qd[1]*t67 + Scalar(0.0035496)*qd[0]*t449;
-  C[8] = Scalar(0.372123081)*qd[2]*t90 + Scalar(2e-05)*qd[1]*t149 - Scalar(0.1860615405)*t565
-      + Scalar(0.0035496)*qd[0]*t471;
-  C[9] = Scalar(2e-05)*t566 + (Scalar(4e-05)*qd[3]*t109 - Scalar(0.1860615405)*qd[2]*t259)
-      + Scalar(0.0035496)*qd[0]*t507;
-  C[10] = Scalar(2e-05)*qd[5]*t0 - Scalar(4e-05)*qd[4]*t122 - Scalar(0.1860615405)*qd[2]*t273
-      + Scalar(2e-05)*t567 + Scalar(0.0035496)*qd[0]*t535;
-  C[11] = Scalar(2e-05)*qd[4]*t0 + Scalar(0.1860615405)*qd[2]*t286 + Scalar(2e-05)*t568
-      - qd[0]*t551;
-  C[12] = Scalar(2e-05)*t569 + (Scalar(4e-05)*qd[0]*t377 - qd[5]*t551 + qd[4]*t537);
-  C[13] = Scalar(2e-05)*t570 - Scalar(4e-05)*qd[1]*t64;
-  C[14] = qd[5]*t287 - Scalar(4e-05)*qd[2]*t87 + Scalar(2e-05)*t571;
-  C[15] = Scalar(4e-05)*qd[3]*t106 - Scalar(2e-05)*t572;
-  C[16] = Scalar(2e-05)*qd[5]*t0 - Scalar(4e-05)*qd[4]*t119 + Scalar(2e-05)*t573 + qd[0]*t537;
-  C[17] = Scalar(2e-05)*qd[4]*t0 + qd[2]*t287 + Scalar(2e-05)*t574 - qd[0]*t551;
-  C[18] = -(Scalar(0.0004)*qd[0]*t364 + Scalar(0.0002)*t575);
-  C[19] = Scalar(0.0004)*qd[1]*t53 - qd[4]*t231 - Scalar(0.0002)*t576;
-  C[20] = Scalar(0.0004)*qd[2]*t84 - qd[4]*t275 - Scalar(0.0002)*t577;
-  C[21] = Scalar(0.00020216)*qd[4]*t94 + Scalar(0.0002)*t578;
-  C[22] = Scalar(0.00020216)*qd[3]*t94 - Scalar(2e-05)*qd[5]*s5 - qd[1]*t231 - qd[2]*t275
-      + Scalar(0.0002)*qd[0]*t538;
-  C[23] = Scalar(0.0002)*t579 - t555;
-  C[24] = Scalar(4e-05)*qd[0]*t353 + Scalar(2e-05)*t580;
-  C[25] = qd[5]*t247 - Scalar(4e-05)*qd[1]*t44 + Scalar(2e-05)*t581;
-  C[26] = qd[5]*t289 - Scalar(4e-05)*qd[2]*t82 + Scalar(2e-05)*t582;
-  C[27] = -(Scalar(0.00020216)*qd[3]*t94 + Scalar(2e-05)*t583);
+  const Scalar t557 = t506*qd[3] + t534*qd[4] + t550*qd[5];
+  const Scalar t558 = t147*qd[2] + t244*qd[5] + t191*qd[3];
+  const Scalar t559 = t258*qd[3] + (t271*qd[4] + t285*qd[5]);
+  const Scalar t560 = t258*qd[2] - t313*qd[5];
+  const Scalar t561 = t228*qd[1] + t320*qd[5];
+  const Scalar t562 = t285*qd[2] - t313*qd[3];
+  const Scalar t563 = t449*qd[1] - t551*(Scalar(281.7218841559612)*qd[5]) + t471*qd[2]
+      + (t507*qd[3] + t535*qd[4]);
+  const Scalar t564 = t149*qd[2] + t245*qd[5] + t229*qd[4] + t193*qd[3];
+  const Scalar t565 = t259*qd[3] + (t273*qd[4] - t286*qd[5]);
+  const Scalar t566 = t193*qd[1] - (t306*qd[4] + t314*qd[5]);
+  const Scalar t567 = t229*qd[1] - t306*qd[3];
+  const Scalar t568 = t245*qd[1] - t314*qd[3];
+  const Scalar t569 = t450*qd[1] + t472*qd[2] - t508*qd[3];
+  const Scalar t570 = t450*qd[0] + (t150*qd[2] + t245*qd[5] + (t194*qd[3] + t230*qd[4]));
+  const Scalar t571 = t472*qd[0] + (t150*qd[1] + t274*qd[4] + t260*qd[3]);
+  const Scalar t572 = t508*qd[0] + (t307*qd[4] + t314*qd[5] - t194*qd[1] - t260*qd[2]);
+  const Scalar t573 = t230*qd[1] + (t274*qd[2] - t307*qd[3]);
+  const Scalar t574 = t245*qd[1] - t314*qd[3];
+  const Scalar t575 = t451*qd[1] - t552*qd[5] + (t473*qd[2] - (t509*qd[3] + t538*qd[4]));
+  const Scalar t576 = t451*qd[0] + (t151*qd[2] + t195*qd[3] + t246*qd[5]);
+  const Scalar t577 = t473*qd[0] + (t151*qd[1] + t288*qd[5] + t261*qd[3]);
+  const Scalar t578 = t509*qd[0] - (t195*qd[1] + t261*qd[2]);
+  const Scalar t579 = t552*qd[0] - (t246*qd[1] + t288*qd[2]);
+  const Scalar t580 = t452*qd[1] - t553*qd[5] - t510*qd[3] + t474*qd[2];
+  const Scalar t581 = t452*qd[0] + (t152*qd[2] + t196*qd[3]);
+  const Scalar t582 = t474*qd[0] + (t152*qd[1] + t262*qd[3]);
+  const Scalar t583 = t510*qd[0] + (t315*qd[5] - t262*qd[2] - t196*qd[1]);
+  const Scalar t584 = t553*qd[0] + t315*qd[3];
+  const Scalar t585 = t7*qd[0] + s5*qd[3];
+  C[0] = t391*(Scalar(0.004704)*qd[0]) - t448*qd[1] - t469*(Scalar(0.0106736385)*qd[2])
+      + t557*Scalar(0.002352);
+  C[1] = -(t448*qd[0] + (t558*Scalar(0.116955733) + (t228*(Scalar(2e-05)*qd[4]) + t76*(Scalar(0.233911466)*qd[1]))));
+  C[2] = -(t469*(Scalar(0.0106736385)*qd[0]) + (t147*(Scalar(0.116955733)*qd[1]) + t93*(Scalar(5.8464e-05)*qd[2]) + t559*Scalar(2.9232e-05)));
+  C[3] = t506*(Scalar(0.002352)*qd[0])
+      + (t305*(Scalar(0.00020216)*qd[4]) + t118*(Scalar(5.8464e-05)*qd[3]) - t191*(Scalar(0.116955733)*qd[1]) - t560*Scalar(2.9232e-05));
+  C[4] = t534*(Scalar(0.002352)*qd[0])
+      + (t305*(Scalar(0.00020216)*qd[3]) + t129*(Scalar(5.8464e-05)*qd[4]) - t271*(Scalar(2.9232e-05)*qd[2]) - t561*Scalar(2e-05));
+  C[5] = t550*(Scalar(0.002352)*qd[0])
+      - (t244*(Scalar(0.116955733)*qd[1]) + t320*(Scalar(2e-05)*qd[4]) + t562*Scalar(2.9232e-05));
+  C[6] = t563*Scalar(0.0035496) + t380*(Scalar(0.0070992)*qd[0]);
+  C[7] = t449*(Scalar(0.0035496)*qd[0]) + (t564*Scalar(2e-05) - t67*(Scalar(4e-05)*qd[1]));
+  C[8] = t471*(Scalar(0.0035496)*qd[0])
+      + (t149*(Scalar(2e-05)*qd[1]) + t90*(Scalar(0.372123081)*qd[2]) - t565*Scalar(0.1860615405));
+  C[9] = t507*(Scalar(0.0035496)*qd[0])
+      + (t109*(Scalar(4e-05)*qd[3]) - t259*(Scalar(0.1860615405)*qd[2]) + t566*Scalar(2e-05));
+  C[10] = t535*(Scalar(0.0035496)*qd[0])
+      + (t567*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t122*(Scalar(4e-05)*qd[4]) - t273*(Scalar(0.1860615405)*qd[2])));
+  C[11] = t286*(Scalar(0.1860615405)*qd[2]) + t0*(Scalar(2e-05)*qd[4]) + t568*Scalar(2e-05)
+      - t551*qd[0];
+  C[12] = t377*(Scalar(4e-05)*qd[0]) - t551*qd[5] + t537*qd[4] + t569*Scalar(2e-05);
+  C[13] = t570*Scalar(2e-05) - t64*(Scalar(4e-05)*qd[1]);
+  C[14] = t571*Scalar(2e-05) + (t287*qd[5] - t87*(Scalar(4e-05)*qd[2]));
+  C[15] = t106*(Scalar(4e-05)*qd[3]) - t572*Scalar(2e-05);
+  C[16] = t537*qd[0]
+      + (t573*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t119*(Scalar(4e-05)*qd[4])));
+  C[17] = t574*Scalar(2e-05) + (t287*qd[2] + t0*(Scalar(2e-05)*qd[4])) - t551*qd[0];
+  C[18] = -(t575*Scalar(0.0002) + t364*(Scalar(0.0004)*qd[0]));
+  C[19] = t53*(Scalar(0.0004)*qd[1]) - t231*qd[4] - t576*Scalar(0.0002);
+  C[20] = t84*(Scalar(0.0004)*qd[2]) - t275*qd[4] - t577*Scalar(0.0002);
+  C[21] = t578*Scalar(0.0002) + t94*(Scalar(0.00020216)*qd[4]);
+  C[22] = t538*(Scalar(0.0002)*qd[0])
+      + (t94*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t231*qd[1] - t275*qd[2]);
+  C[23] = t579*Scalar(0.0002) - t555;
+  C[24] = t580*Scalar(2e-05) + t353*(Scalar(4e-05)*qd[0]);
+  C[25] = t581*Scalar(2e-05) + (t247*qd[5] - t44*(Scalar(4e-05)*qd[1]));
+  C[26] = t582*Scalar(2e-05) + (t289*qd[5] - t82*(Scalar(4e-05)*qd[2]));
+  C[27] = -(t583*Scalar(2e-05) + t94*(Scalar(0.00020216)*qd[3]));
   C[28] = Scalar(0);
-  C[29] = qd[2]*t289 + qd[1]*t247 - Scalar(2e-05)*t584;
-  C[30] = qd[3]*t484 - Scalar(2e-05)*qd[4]*t7 - t556*t414;
-  C[31] = -Scalar(2e-05)*t554;
-  C[32] = -Scalar(2e-05)*t554;
-  C[33] = qd[0]*t484 + (t556*t2 - t555);
-  C[34] = t556*t0 - Scalar(2e-05)*t585;
+  C[29] = t247*qd[1] + t289*qd[2] - t584*Scalar(2e-05);
+  C[30] = t484*qd[3] - t414*t556 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t554*Scalar(2e-05);
+  C[32] = -t554*Scalar(2e-05);
+  C[33] = t2*t556 - t555 + t484*qd[0];
+  C[34] = t0*t556 - t585*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
@@ -1512,14 +1512,14 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
   // Link 5, outward
-  const Scalar t4 = c5*t2;
-  const Scalar t5 = s5*t1;
-  const Scalar t6 = t5 + t4;
-  const Scalar t7 = s5*t2;
-  const Scalar t8 = c5*t1;
+  const Scalar t4 = t2*c5;
+  const Scalar t5 = t1*s5;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = t2*s5;
+  const Scalar t8 = t1*c5;
   const Scalar t9 = t8 - t7;
   const Scalar t10 = c5*s4;
   const Scalar t11 = s4*s5;
@@ -1528,725 +1528,728 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 2, outward
   const Scalar t13 = c2*s2;
   const Scalar t14 = (c2*c2);
-  const Scalar t15 = t14 - Scalar(0.027505605189180073)*t13;
+  const Scalar t15 = t14 - t13*Scalar(0.027505605189180073);
   const Scalar t16 = (s2*s2);
-  const Scalar t17 = t13 - Scalar(0.027505605189180073)*t16;
-  const Scalar t18 = t14 + Scalar(140.0332052203065)*t13;
-  const Scalar t19 = Scalar(635.535) - Scalar(41.76)*t18;
-  const Scalar t20 = t13 + Scalar(140.0332052203065)*t16;
-  const Scalar t21 = Scalar(196.47665072278912) - Scalar(0.3551020408163265)*t20;
+  const Scalar t17 = t13 - t16*Scalar(0.027505605189180073);
+  const Scalar t18 = t13*Scalar(140.0332052203065) + t14;
+  const Scalar t19 = Scalar(635.535) - t18*Scalar(41.76);
+  const Scalar t20 = t16*Scalar(140.0332052203065) + t13;
+  const Scalar t21 = Scalar(196.47665072278912) - t20*Scalar(0.3551020408163265);
   // Link 3, outward
-  const Scalar t22 = s3*t13;
-  const Scalar t23 = c3*t14 - t22;
-  const Scalar t24 = c3*t13;
-  const Scalar t25 = s3*t14 + t24;
+  const Scalar t22 = t13*s3;
+  const Scalar t23 = t14*c3 - t22;
+  const Scalar t24 = t13*c3;
+  const Scalar t25 = t14*s3 + t24;
   const Scalar t26 = t14 + t16;
-  const Scalar t27 = Scalar(1) - Scalar(0.3835728952772074)*t26;
+  const Scalar t27 = Scalar(1) - t26*Scalar(0.3835728952772074);
   const Scalar t28 = t0*t1;
   const Scalar t29 = (t1*t1);
-  const Scalar t30 = t28 - Scalar(0.029444357416787054)*t29;
+  const Scalar t30 = t28 - t29*Scalar(0.029444357416787054);
   const Scalar t31 = (t0*t0);
-  const Scalar t32 = t31 - Scalar(0.029444357416787054)*t28;
-  const Scalar t33 = Scalar(117.6)*t29 + Scalar(5246.1770625)*t27;
-  const Scalar t34 = t28 + Scalar(1.3135230654761905)*t27;
+  const Scalar t32 = t31 - t28*Scalar(0.029444357416787054);
+  const Scalar t33 = t27*Scalar(5246.1770625) + t29*Scalar(117.6);
+  const Scalar t34 = t27*Scalar(1.3135230654761905) + t28;
   const Scalar t35 = t29 - t31;
-  const Scalar t36 = t23 + Scalar(0.029444357416787054)*t25;
-  const Scalar t37 = t28 - Scalar(0.03562926694449668)*t35;
-  const Scalar t38 = t36 + Scalar(0.805042845487996)*t37;
-  const Scalar t39 = Scalar(21.334975369458128)*t28 - t29;
-  const Scalar t40 = Scalar(21.27093596059113)*t23 + t39;
+  const Scalar t36 = t25*Scalar(0.029444357416787054) + t23;
+  const Scalar t37 = t28 - t35*Scalar(0.03562926694449668);
+  const Scalar t38 = t37*Scalar(0.805042845487996) + t36;
+  const Scalar t39 = t28*Scalar(21.334975369458128) - t29;
+  const Scalar t40 = t39 + t23*Scalar(21.27093596059113);
   // Link 4, outward
-  const Scalar t41 = c4*t27;
-  const Scalar t42 = t41 - Scalar(0.08336755646817248)*s4*t40;
-  const Scalar t43 = Scalar(40)*t1*t3;
-  const Scalar t44 = t1*t2;
-  const Scalar t45 = t3*(Scalar(0.75)*t2);
-  const Scalar t46 = t28 - Scalar(21.334975369458128)*t31;
-  const Scalar t47 = Scalar(21.27093596059113)*t25 - t46;
+  const Scalar t41 = t27*c4;
+  const Scalar t42 = t41 - t40*(s4*Scalar(0.08336755646817248));
+  const Scalar t43 = t1*Scalar(40)*t3;
+  const Scalar t44 = t2*t1;
+  const Scalar t45 = t2*Scalar(0.75)*t3;
+  const Scalar t46 = t28 - t31*Scalar(21.334975369458128);
+  const Scalar t47 = t25*Scalar(21.27093596059113) - t46;
   // Link 5, outward
-  const Scalar t48 = s4*t27;
-  const Scalar t49 = Scalar(0.5622258138997922)*t48 + Scalar(0.04687139228815516)*c4*t40;
-  const Scalar t50 = c5*t49 - Scalar(0.04687139228815516)*s5*t47;
+  const Scalar t48 = t27*s4;
+  const Scalar t49 = t40*(c4*Scalar(0.04687139228815516)) + t48*Scalar(0.5622258138997922);
+  const Scalar t50 = t49*c5 - t47*(s5*Scalar(0.04687139228815516));
   const Scalar t51 = t6*t9;
   const Scalar t52 = (t6*t6);
   const Scalar t53 = (t3*t3);
-  const Scalar t54 = t53 + t52;
-  const Scalar t55 = t3*t9;
-  const Scalar t56 = Scalar(16.054)*t55 - Scalar(17.532)*t42;
-  const Scalar t57 = t3*t6;
-  const Scalar t58 = Scalar(6.054)*t51 + Scalar(31.1832)*t50;
+  const Scalar t54 = t52 + t53;
+  const Scalar t55 = t9*t3;
+  const Scalar t56 = t55*Scalar(16.054) - t42*Scalar(17.532);
+  const Scalar t57 = t6*t3;
+  const Scalar t58 = t50*Scalar(31.1832) + t51*Scalar(6.054);
   // Link 5, inward
   const Scalar t59 = t55 - t56;
-  const Scalar t60 = Scalar(4e-05)*t51 - Scalar(4e-05)*t58;
-  const Scalar t61 = c5*t51;
-  const Scalar t62 = t61 + s5*t54;
-  const Scalar t63 = s5*t51;
-  const Scalar t64 = c5*t54 - t63;
+  const Scalar t60 = t51*Scalar(4e-05) - t58*Scalar(4e-05);
+  const Scalar t61 = t51*c5;
+  const Scalar t62 = t54*s5 + t61;
+  const Scalar t63 = t51*s5;
+  const Scalar t64 = t54*c5 - t63;
   // Link 4, inward
-  const Scalar t65 = Scalar(10)*s5*t57;
+  const Scalar t65 = t57*(s5*Scalar(10));
   const Scalar t66 = t43 - t65;
-  const Scalar t67 = t66 + c5*t59;
-  const Scalar t68 = t44 + Scalar(769.2307692307693)*t60;
-  const Scalar t69 = c5*t57;
+  const Scalar t67 = t59*c5 + t66;
+  const Scalar t68 = t60*Scalar(769.2307692307693) + t44;
+  const Scalar t69 = t57*c5;
   const Scalar t70 = t45 - t69;
-  const Scalar t71 = Scalar(4e-05)*s5*t59 - Scalar(0.0004)*t70;
-  const Scalar t72 = s4*t55 + c4*t62;
-  const Scalar t73 = c4*t55 - s4*t62;
+  const Scalar t71 = t59*(s5*Scalar(4e-05)) - t70*Scalar(0.0004);
+  const Scalar t72 = t62*c4 + t55*s4;
+  const Scalar t73 = t55*c4 - t62*s4;
   // Link 3, inward
-  const Scalar t74 = t30 + Scalar(0.003341862043757506)*t72;
-  const Scalar t75 = t32 + Scalar(0.003341862043757506)*t64;
-  const Scalar t76 = s4*t68;
-  const Scalar t77 = t33 - Scalar(32.5)*t76;
-  const Scalar t78 = c4*t67 - Scalar(31.1832)*t73 + t77;
-  const Scalar t79 = t34 - Scalar(0.012428571428571428)*t73;
-  const Scalar t80 = t79 - Scalar(212.58503401360545)*t71;
-  const Scalar t81 = c4*t68;
-  const Scalar t82 = Scalar(286.24852384615383)*t38 - t81;
-  const Scalar t83 = t64 + Scalar(21.334975369458128)*t72;
-  const Scalar t84 = Scalar(4e-05)*s4*t67 - Scalar(5.8464e-05)*t83 - Scalar(0.0013)*t82;
-  const Scalar t85 = s3*t75 + c3*t74;
-  const Scalar t86 = c3*t75 - s3*t74;
+  const Scalar t74 = t72*Scalar(0.003341862043757506) + t30;
+  const Scalar t75 = t64*Scalar(0.003341862043757506) + t32;
+  const Scalar t76 = t68*s4;
+  const Scalar t77 = t33 - t76*Scalar(32.5);
+  const Scalar t78 = t77 + (t67*c4 - t73*Scalar(31.1832));
+  const Scalar t79 = t34 - t73*Scalar(0.012428571428571428);
+  const Scalar t80 = t79 - t71*Scalar(212.58503401360545);
+  const Scalar t81 = t68*c4;
+  const Scalar t82 = t38*Scalar(286.24852384615383) - t81;
+  const Scalar t83 = t72*Scalar(21.334975369458128) + t64;
+  const Scalar t84 = t67*(s4*Scalar(4e-05)) - t83*Scalar(5.8464e-05) - t82*Scalar(0.0013);
+  const Scalar t85 = t74*c3 + t75*s3;
+  const Scalar t86 = t75*c3 - t74*s3;
   // Link 2, inward
-  const Scalar t87 = c2*t85 + s2*t86;
-  const Scalar t88 = c2*t15;
-  const Scalar t89 = s2*t17;
+  const Scalar t87 = t85*c2 + t86*s2;
+  const Scalar t88 = t15*c2;
+  const Scalar t89 = t17*s2;
   const Scalar t90 = t88 + t89;
-  const Scalar t91 = Scalar(0.924226165)*t90 + Scalar(0.2098470825)*t87;
-  const Scalar t92 = t21 - Scalar(0.2643673469387755)*t73;
-  const Scalar t93 = t92 + Scalar(17.111320790816325)*t85;
-  const Scalar t94 = c3*t80 - t93 - Scalar(0.008503401360544218)*s3*t78;
-  const Scalar t95 = t19 - Scalar(2012.291325)*t86;
-  const Scalar t96 = Scalar(117.6)*s3*t80 - t95 + c3*t78;
-  const Scalar t97 = t91 + Scalar(0.004704)*c2*t94 - Scalar(4e-05)*s2*t96;
+  const Scalar t91 = t87*Scalar(0.2098470825) + t90*Scalar(0.924226165);
+  const Scalar t92 = t21 - t73*Scalar(0.2643673469387755);
+  const Scalar t93 = t85*Scalar(17.111320790816325) + t92;
+  const Scalar t94 = t80*c3 - t93 - t78*(s3*Scalar(0.008503401360544218));
+  const Scalar t95 = t19 - t86*Scalar(2012.291325);
+  const Scalar t96 = t78*c3 + (t80*(s3*Scalar(117.6)) - t95);
+  const Scalar t97 = t94*(c2*Scalar(0.004704)) + t91 - t96*(s2*Scalar(4e-05));
   // Link 3, outward
-  const Scalar t98 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3;
+  const Scalar t98 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
   // Link 4, outward
   const Scalar t99 = c3*s4;
-  const Scalar t100 = Scalar(1.936564096175408)*t99 - Scalar(0.09104273078360534)*s4;
+  const Scalar t100 = t99*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
   const Scalar t101 = c4*s4;
   // Link 5, outward
   const Scalar t102 = c3*c4;
-  const Scalar t103 = t102 - Scalar(0.04701250578971746)*c4;
+  const Scalar t103 = t102 - c4*Scalar(0.04701250578971746);
   const Scalar t104 = s3*s5;
-  const Scalar t105 = c5*t103 - (Scalar(1.0030106530801297)*s5 + t104);
+  const Scalar t105 = t103*c5 - (s5*Scalar(1.0030106530801297) + t104);
   const Scalar t106 = t10*t11;
   const Scalar t107 = (t10*t10);
   const Scalar t108 = (c4*c4);
-  const Scalar t109 = t108 + t107;
-  const Scalar t110 = c4*t11;
-  const Scalar t111 = t110 + t100;
-  const Scalar t112 = c4*t10;
-  const Scalar t113 = t106 - Scalar(5.1353815659068385)*t105;
+  const Scalar t109 = t107 + t108;
+  const Scalar t110 = t11*c4;
+  const Scalar t111 = t100 + t110;
+  const Scalar t112 = t10*c4;
+  const Scalar t113 = t106 - t105*Scalar(5.1353815659068385);
   // Link 5, inward
-  const Scalar t114 = t110 - Scalar(16.054)*t111;
-  const Scalar t115 = Scalar(4e-05)*t106 - Scalar(0.00024216)*t113;
-  const Scalar t116 = c5*t106;
-  const Scalar t117 = t116 - s5*t109;
-  const Scalar t118 = s5*t106;
-  const Scalar t119 = t118 + c5*t109;
-  const Scalar t120 = Scalar(10)*s5*t112;
-  const Scalar t121 = t120 + c5*t114;
+  const Scalar t114 = t110 - t111*Scalar(16.054);
+  const Scalar t115 = t106*Scalar(4e-05) - t113*Scalar(0.00024216);
+  const Scalar t116 = t106*c5;
+  const Scalar t117 = t116 - t109*s5;
+  const Scalar t118 = t106*s5;
+  const Scalar t119 = t109*c5 + t118;
+  const Scalar t120 = t112*(s5*Scalar(10));
+  const Scalar t121 = t114*c5 + t120;
   // Link 4, inward
-  const Scalar t122 = c5*t112;
-  const Scalar t123 = Scalar(0.75)*t101 - t122;
-  const Scalar t124 = -(Scalar(0.0004)*t123 + Scalar(4e-05)*s5*t114);
-  const Scalar t125 = c4*t117 - s4*t110;
-  const Scalar t126 = c4*t110 + s4*t117;
-  const Scalar t127 = Scalar(17104.54296661193)*t124 - t126;
+  const Scalar t122 = t112*c5;
+  const Scalar t123 = t101*Scalar(0.75) - t122;
+  const Scalar t124 = -(t114*(s5*Scalar(4e-05)) + t123*Scalar(0.0004));
+  const Scalar t125 = t117*c4 - t110*s4;
+  const Scalar t126 = t117*s4 + t110*c4;
+  const Scalar t127 = t124*Scalar(17104.54296661193) - t126;
   // Link 3, inward
-  const Scalar t128 = Scalar(40.53819444444444) + Scalar(4.600985221674877)*t125;
-  const Scalar t129 = Scalar(1376.7729371921182) + Scalar(4.600985221674877)*t119;
-  const Scalar t130 = Scalar(25000)*s4*t115;
-  const Scalar t131 = Scalar(117.6) + Scalar(31.1832)*t126 - c4*t121 - t130;
-  const Scalar t132 = Scalar(5.8464e-05)*t119 - Scalar(0.001247328)*t125;
-  const Scalar t133 = c4*t115;
-  const Scalar t134 = t98 + t133;
-  const Scalar t135 = t132 - Scalar(4e-05)*s4*t121 + t134;
-  const Scalar t136 = c3*t128 - s3*t129;
-  const Scalar t137 = c3*t129 + s3*t128;
-  const Scalar t138 = t135 - Scalar(0.00027028645824411134)*t137;
+  const Scalar t128 = t125*Scalar(4.600985221674877) + Scalar(40.53819444444444);
+  const Scalar t129 = t119*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
+  const Scalar t130 = t115*(s4*Scalar(25000));
+  const Scalar t131 = t126*Scalar(31.1832) + Scalar(117.6) - t121*c4 - t130;
+  const Scalar t132 = t119*Scalar(5.8464e-05) - t125*Scalar(0.001247328);
+  const Scalar t133 = t115*c4;
+  const Scalar t134 = t133 + t98;
+  const Scalar t135 = t132 - t121*(s4*Scalar(4e-05)) + t134;
+  const Scalar t136 = t128*c3 - t129*s3;
+  const Scalar t137 = t128*s3 + t129*c3;
+  const Scalar t138 = t135 - t137*Scalar(0.00027028645824411134);
   // Link 2, inward
-  const Scalar t139 = Scalar(0.0001524195289079229)*c2*t136;
-  const Scalar t140 = Scalar(0.0001524195289079229)*s2*t137;
+  const Scalar t139 = t136*(c2*Scalar(0.0001524195289079229));
+  const Scalar t140 = t137*(s2*Scalar(0.0001524195289079229));
   const Scalar t141 = t139 - t140;
-  const Scalar t142 = c2 - Scalar(0.027505605189180073)*s2;
-  const Scalar t143 = Scalar(0.924226165)*t142 - t141;
-  const Scalar t144 = Scalar(21.27093596059113)*t126 + t136;
-  const Scalar t145 = Scalar(4000.948720580186) - c3*t127 - Scalar(0.6841817186644773)*s3*t131
+  const Scalar t142 = c2 - s2*Scalar(0.027505605189180073);
+  const Scalar t143 = t142*Scalar(0.924226165) - t141;
+  const Scalar t144 = t136 + t126*Scalar(21.27093596059113);
+  const Scalar t145 = Scalar(4000.948720580186) - t127*c3 - t131*(s3*Scalar(0.6841817186644773))
       - t144;
-  const Scalar t146 = Scalar(28.571428571428573) - s3*t127
-      + (Scalar(0.6841817186644773)*c3*t131 - t137);
-  const Scalar t147 = c2*t145 - s2*t146;
-  const Scalar t148 = Scalar(5.8464e-05)*t147 - t143;
+  const Scalar t146 = Scalar(28.571428571428573) - t127*s3 - t137
+      + t131*(c3*Scalar(0.6841817186644773));
+  const Scalar t147 = t145*c2 - t146*s2;
+  const Scalar t148 = t147*Scalar(5.8464e-05) - t143;
   // Link 5, outward
   const Scalar t149 = c4*c5;
-  const Scalar t150 = Scalar(21.334975369458128)*s5 + t149;
-  const Scalar t151 = t110 - Scalar(0.09104273078360534)*s4;
-  const Scalar t152 = t106 + Scalar(0.24142715559960357)*t150;
+  const Scalar t150 = s5*Scalar(21.334975369458128) + t149;
+  const Scalar t151 = t110 - s4*Scalar(0.09104273078360534);
+  const Scalar t152 = t150*Scalar(0.24142715559960357) + t106;
   // Link 5, inward
-  const Scalar t153 = t110 - Scalar(16.054)*t151;
-  const Scalar t154 = Scalar(4e-05)*t106 - Scalar(0.00024216)*t152;
-  const Scalar t155 = t120 + c5*t153;
+  const Scalar t153 = t110 - t151*Scalar(16.054);
+  const Scalar t154 = t106*Scalar(4e-05) - t152*Scalar(0.00024216);
+  const Scalar t155 = t153*c5 + t120;
   // Link 4, inward
-  const Scalar t156 = -(Scalar(0.0004)*t123 + Scalar(4e-05)*s5*t153);
-  const Scalar t157 = t126 - Scalar(17104.54296661193)*t156;
-  const Scalar t158 = c4*t154;
-  const Scalar t159 = t132 + (t158 - Scalar(4e-05)*s4*t155);
+  const Scalar t156 = -(t153*(s5*Scalar(4e-05)) + t123*Scalar(0.0004));
+  const Scalar t157 = t126 - t156*Scalar(17104.54296661193);
+  const Scalar t158 = t154*c4;
+  const Scalar t159 = t132 + (t158 - t155*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t160 = Scalar(25000)*s4*t154;
-  const Scalar t161 = Scalar(117.6) - t160 + Scalar(31.1832)*t126 - c4*t155;
-  const Scalar t162 = Scalar(0.00027028645824411134)*t137 - t159;
+  const Scalar t160 = t154*(s4*Scalar(25000));
+  const Scalar t161 = Scalar(117.6) - t160 + t126*Scalar(31.1832) - t155*c4;
+  const Scalar t162 = t137*Scalar(0.00027028645824411134) - t159;
   // Link 2, inward
-  const Scalar t163 = c3*t157 - Scalar(0.6841817186644773)*s3*t161 - t144;
-  const Scalar t164 = s3*t157 + Scalar(0.6841817186644773)*c3*t161 - t137;
-  const Scalar t165 = c2*t163 - s2*t164;
-  const Scalar t166 = t141 + Scalar(5.8464e-05)*t165;
+  const Scalar t163 = t157*c3 - t161*(s3*Scalar(0.6841817186644773)) - t144;
+  const Scalar t164 = t157*s3 - t137 + t161*(c3*Scalar(0.6841817186644773));
+  const Scalar t165 = t163*c2 - t164*s2;
+  const Scalar t166 = t165*Scalar(5.8464e-05) + t141;
   const Scalar t167 = c5*s5;
   const Scalar t168 = (s5*s5);
   // Link 5, inward
-  const Scalar t169 = c5*t167;
-  const Scalar t170 = s5*t168 + t169;
-  const Scalar t171 = s5*t167;
-  const Scalar t172 = c5*t168 - t171;
+  const Scalar t169 = t167*c5;
+  const Scalar t170 = t168*s5 + t169;
+  const Scalar t171 = t167*s5;
+  const Scalar t172 = t168*c5 - t171;
   // Link 4, inward
-  const Scalar t173 = c4*t170;
-  const Scalar t174 = s4*t170;
-  const Scalar t175 = -Scalar(3.4578544061302683)*s4*t167;
-  const Scalar t176 = t175 - Scalar(21.334975369458128)*t174;
-  const Scalar t177 = -Scalar(0.00020216)*c4*t167;
-  const Scalar t178 = Scalar(5.8464e-05)*t172 + Scalar(0.001247328)*t173;
+  const Scalar t173 = t170*c4;
+  const Scalar t174 = t170*s4;
+  const Scalar t175 = -s4*Scalar(3.4578544061302683)*t167;
+  const Scalar t176 = t175 - t174*Scalar(21.334975369458128);
+  const Scalar t177 = -c4*Scalar(0.00020216)*t167;
+  const Scalar t178 = t173*Scalar(0.001247328) + t172*Scalar(5.8464e-05);
   const Scalar t179 = t177 - t178;
   // Link 3, inward
-  const Scalar t180 = s3*t172 + c3*t173;
-  const Scalar t181 = c3*t172 - s3*t173;
-  const Scalar t182 = Scalar(0.001243584)*t181 + t179;
+  const Scalar t180 = t173*c3 + t172*s3;
+  const Scalar t181 = t172*c3 - t173*s3;
+  const Scalar t182 = t179 + t181*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t183 = c2*t180 + s2*t181;
-  const Scalar t184 = c3*t174;
-  const Scalar t185 = t174 + Scalar(0.21630384437239464)*t180;
-  const Scalar t186 = t184 - Scalar(21.27093596059113)*t185;
-  const Scalar t187 = s3*t176 + t186;
-  const Scalar t188 = s3*t174;
-  const Scalar t189 = t188 + Scalar(4.600985221674877)*t181;
-  const Scalar t190 = c3*t176 - t189;
-  const Scalar t191 = s2*t190 + c2*t187;
-  const Scalar t192 = Scalar(0.00070128)*t183 + Scalar(5.8464e-05)*t191;
+  const Scalar t183 = t180*c2 + t181*s2;
+  const Scalar t184 = t174*c3;
+  const Scalar t185 = t180*Scalar(0.21630384437239464) + t174;
+  const Scalar t186 = t184 - t185*Scalar(21.27093596059113);
+  const Scalar t187 = t186 + t176*s3;
+  const Scalar t188 = t174*s3;
+  const Scalar t189 = t181*Scalar(4.600985221674877) + t188;
+  const Scalar t190 = t176*c3 - t189;
+  const Scalar t191 = t187*c2 + t190*s2;
+  const Scalar t192 = t191*Scalar(5.8464e-05) + t183*Scalar(0.00070128);
   // Link 4, inward
-  const Scalar t193 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t12;
+  const Scalar t193 = t12*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t194 = c5*s3 + c3*t12;
-  const Scalar t195 = c3*c5 - s3*t12;
-  const Scalar t196 = t193 - Scalar(0.001243584)*t195;
+  const Scalar t194 = t12*c3 + c5*s3;
+  const Scalar t195 = c3*c5 - t12*s3;
+  const Scalar t196 = t193 - t195*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t197 = c2*t194 + s2*t195;
-  const Scalar t198 = c3*t11;
-  const Scalar t199 = s3*t11;
-  const Scalar t200 = t11 + Scalar(0.21630384437239464)*t194;
-  const Scalar t201 = t198 - Scalar(21.334975369458128)*t199 - Scalar(21.27093596059113)*t200;
-  const Scalar t202 = Scalar(4.600985221674877)*t195 + (t199 + Scalar(21.334975369458128)*t198);
-  const Scalar t203 = c2*t201 - s2*t202;
-  const Scalar t204 = Scalar(0.00070128)*t197 + Scalar(5.8464e-05)*t203;
+  const Scalar t197 = t194*c2 + t195*s2;
+  const Scalar t198 = t11*c3;
+  const Scalar t199 = t11*s3;
+  const Scalar t200 = t194*Scalar(0.21630384437239464) + t11;
+  const Scalar t201 = t198 - t199*Scalar(21.334975369458128) - t200*Scalar(21.27093596059113);
+  const Scalar t202 = t195*Scalar(4.600985221674877) + (t198*Scalar(21.334975369458128) + t199);
+  const Scalar t203 = t201*c2 - t202*s2;
+  const Scalar t204 = t203*Scalar(5.8464e-05) + t197*Scalar(0.00070128);
   // Link 3, outward
-  const Scalar t205 = Scalar(1) + t14;
-  const Scalar t206 = t22 - c3*t205;
-  const Scalar t207 = t24 + s3*t205;
-  const Scalar t208 = Scalar(2.607066381156317) + Scalar(9.246252676659529)*s2 - t26;
+  const Scalar t205 = t14 + Scalar(1);
+  const Scalar t206 = t22 - t205*c3;
+  const Scalar t207 = t205*s3 + t24;
+  const Scalar t208 = s2*Scalar(9.246252676659529) + Scalar(2.607066381156317) - t26;
   // Link 4, outward
   const Scalar t209 = t2 - s4;
-  const Scalar t210 = c4 + t3;
-  const Scalar t211 = c4*t1;
-  const Scalar t212 = s4*t1;
-  const Scalar t213 = Scalar(1) + Scalar(21.27093596059113)*t206 - t39;
-  const Scalar t214 = Scalar(2.4915908807773763)*t1*t210 - Scalar(0.4671732901457581)*t211;
-  const Scalar t215 = t1*t209;
-  const Scalar t216 = Scalar(4)*t0 - t210*(Scalar(0.75)*t209);
+  const Scalar t210 = t3 + c4;
+  const Scalar t211 = t1*c4;
+  const Scalar t212 = t1*s4;
+  const Scalar t213 = t206*Scalar(21.27093596059113) + Scalar(1) - t39;
+  const Scalar t214 = t210*(t1*Scalar(2.4915908807773763)) - t211*Scalar(0.4671732901457581);
+  const Scalar t215 = t209*t1;
+  const Scalar t216 = t0*Scalar(4) - t209*Scalar(0.75)*t210;
   // Link 5, outward
-  const Scalar t217 = t5 + c5*t209;
-  const Scalar t218 = t8 - s5*t209;
-  const Scalar t219 = c5*t211 - s5*t0;
-  const Scalar t220 = Scalar(21.334975369458128) + Scalar(21.27093596059113)*t207 - t46;
-  const Scalar t221 = Scalar(2)*t3 + Scalar(42.669950738916256)*t212;
-  const Scalar t222 = t221 - Scalar(4.600985221674877)*s4*t208 + c4*t213;
+  const Scalar t217 = t209*c5 + t5;
+  const Scalar t218 = t8 - t209*s5;
+  const Scalar t219 = t211*c5 - t0*s5;
+  const Scalar t220 = t207*Scalar(21.27093596059113) + Scalar(21.334975369458128) - t46;
+  const Scalar t221 = t212*Scalar(42.669950738916256) + t3*Scalar(2);
+  const Scalar t222 = t213*c4 + (t221 - t208*(s4*Scalar(4.600985221674877)));
   const Scalar t223 = t217*t218;
   const Scalar t224 = t212 - t223;
-  const Scalar t225 = (t210*t210) + (t217*t217);
-  const Scalar t226 = t210*t218;
-  const Scalar t227 = t219 + t226;
-  const Scalar t228 = t2 + Scalar(21.334975369458128)*t211;
-  const Scalar t229 = t228 - Scalar(2.3004926108374386)*c4*t208 - Scalar(0.5)*s4*t213;
-  const Scalar t230 = s5*t220 + c5*t222;
+  const Scalar t225 = (t217*t217) + (t210*t210);
+  const Scalar t226 = t218*t210;
+  const Scalar t227 = t226 + t219;
+  const Scalar t228 = t211*Scalar(21.334975369458128) + t2;
+  const Scalar t229 = t228 - t208*(c4*Scalar(2.3004926108374386)) - t213*(s4*Scalar(0.5));
+  const Scalar t230 = t222*c5 + t220*s5;
   // Link 6, outward
-  const Scalar t231 = c5*t0 + s5*t211;
+  const Scalar t231 = t211*s5 + t0*c5;
   // Link 5, inward
-  const Scalar t232 = Scalar(0.3771022798056559)*t219 + Scalar(0.9377102279805656)*t226;
-  const Scalar t233 = t232 + Scalar(0.18208546156721067)*t229;
-  const Scalar t234 = Scalar(0.1)*t231 + t210*t217;
-  const Scalar t235 = t212 - Scalar(0.3148125077862215)*t223;
-  const Scalar t236 = t235 + Scalar(0.09104273078360534)*t230;
-  const Scalar t237 = c5*t224 - s5*t225;
-  const Scalar t238 = c5*t225 + s5*t224;
+  const Scalar t232 = t226*Scalar(0.9377102279805656) + t219*Scalar(0.3771022798056559);
+  const Scalar t233 = t229*Scalar(0.18208546156721067) + t232;
+  const Scalar t234 = t217*t210 + t231*Scalar(0.1);
+  const Scalar t235 = t212 - t223*Scalar(0.3148125077862215);
+  const Scalar t236 = t230*Scalar(0.09104273078360534) + t235;
+  const Scalar t237 = t224*c5 - t225*s5;
+  const Scalar t238 = t224*s5 + t225*c5;
   // Link 4, inward
-  const Scalar t239 = Scalar(0.6228977201943441)*s5*t234;
+  const Scalar t239 = t234*(s5*Scalar(0.6228977201943441));
   const Scalar t240 = t214 - t239;
-  const Scalar t241 = c5*t233 - t240;
-  const Scalar t242 = t215 + Scalar(0.49396923076923077)*t236;
-  const Scalar t243 = c5*t234;
-  const Scalar t244 = t216 + t243;
-  const Scalar t245 = t244 - Scalar(1.6054)*s5*t233;
-  const Scalar t246 = c4*t237 - s4*t227;
-  const Scalar t247 = c4*t227 + s4*t237;
+  const Scalar t241 = t233*c5 - t240;
+  const Scalar t242 = t236*Scalar(0.49396923076923077) + t215;
+  const Scalar t243 = t234*c5;
+  const Scalar t244 = t243 + t216;
+  const Scalar t245 = t244 - t233*(s5*Scalar(1.6054));
+  const Scalar t246 = t237*c4 - t227*s4;
+  const Scalar t247 = t237*s4 + t227*c4;
   // Link 3, inward
-  const Scalar t248 = Scalar(8.81076388888889) - Scalar(299.234375)*t30 + t246;
-  const Scalar t249 = Scalar(1) + t32 + Scalar(0.003341862043757506)*t238;
-  const Scalar t250 = t0 + Scalar(33.962364532019706)*t1 + Scalar(0.056748768472906407)*t247;
-  const Scalar t251 = t0 + Scalar(28.700628796825)*t1;
-  const Scalar t252 = Scalar(17.114405352882322)*t251 + t247;
-  const Scalar t253 = Scalar(0.7467241379310345)*t252
-      + (Scalar(2.8160919540229883) - Scalar(2.8160919540229883)*t29 - Scalar(48.187052801724136)*t208 + Scalar(0.3844348659003831)*c4*t241)
-      + Scalar(0.7782567049808429)*s4*t242;
-  const Scalar t254 = t0 + Scalar(1.5777473767065957)*t1;
-  const Scalar t255 = Scalar(231.42831486042692)*t254 + t247;
-  const Scalar t256 = Scalar(0.23946360153256704)*t245
-      + (Scalar(0.035)*t255 - (Scalar(1.4188368055555556)*t208 + Scalar(2.8160919540229883)*t28));
-  const Scalar t257 = Scalar(5.8464e-05)*t238 - Scalar(0.001247328)*t246;
-  const Scalar t258 = Scalar(0.0013)*c4*t242
-      + (Scalar(0.372123081)*t206 - Scalar(0.010956925)*t207 - Scalar(0.299575024)*t37 - Scalar(0.00064216)*s4*t241 - t257);
-  const Scalar t259 = Scalar(0.0007587753155635882)*c3*t248 - Scalar(0.22705165731809812)*s3*t249;
-  const Scalar t260 = Scalar(0.372123081)*c3*t249 + Scalar(0.001243584)*s3*t248;
+  const Scalar t248 = t246 + (Scalar(8.81076388888889) - t30*Scalar(299.234375));
+  const Scalar t249 = t238*Scalar(0.003341862043757506) + (t32 + Scalar(1));
+  const Scalar t250 = t247*Scalar(0.056748768472906407) + (t1*Scalar(33.962364532019706) + t0);
+  const Scalar t251 = t1*Scalar(28.700628796825) + t0;
+  const Scalar t252 = t247 + t251*Scalar(17.114405352882322);
+  const Scalar t253 = t241*(c4*Scalar(0.3844348659003831))
+      + (Scalar(2.8160919540229883) - t208*Scalar(48.187052801724136) - t29*Scalar(2.8160919540229883))
+      + t252*Scalar(0.7467241379310345) + t242*(s4*Scalar(0.7782567049808429));
+  const Scalar t254 = t1*Scalar(1.5777473767065957) + t0;
+  const Scalar t255 = t247 + t254*Scalar(231.42831486042692);
+  const Scalar t256 = t245*Scalar(0.23946360153256704)
+      - (t208*Scalar(1.4188368055555556) + t28*Scalar(2.8160919540229883)) + t255*Scalar(0.035);
+  const Scalar t257 = t238*Scalar(5.8464e-05) - t246*Scalar(0.001247328);
+  const Scalar t258 = t206*Scalar(0.372123081) - t207*Scalar(0.010956925) - t37*Scalar(0.299575024)
+      - t241*(s4*Scalar(0.00064216)) - t257 + t242*(c4*Scalar(0.0013));
+  const Scalar t259 = t248*(c3*Scalar(0.0007587753155635882))
+      - t249*(s3*Scalar(0.22705165731809812));
+  const Scalar t260 = t248*(s3*Scalar(0.001243584)) + t249*(c3*Scalar(0.372123081));
   // Link 2, inward
-  const Scalar t261 = Scalar(0.027505605189180073) - t17 - Scalar(0.6101520408461256)*t260;
-  const Scalar t262 = Scalar(1) + t15 - t259;
-  const Scalar t263 = c2*t262 - s2*t261;
-  const Scalar t264 = t250 + Scalar(16.177353865249604)*t259;
-  const Scalar t265 = Scalar(8.5)*c2 + (Scalar(693.3295204741379) + Scalar(2005.49281848659)*s2)
-      - t20 + c3*t256 - Scalar(13.11892361111111)*t264 - s3*t253;
-  const Scalar t266 = Scalar(87.55555555555556)*c2 + (Scalar(16.21875) + Scalar(8.5)*s2) - t18
-      - Scalar(129.49224399688376)*t260 + s3*t256 + c3*t253;
+  const Scalar t261 = Scalar(0.027505605189180073) - t17 - t260*Scalar(0.6101520408461256);
+  const Scalar t262 = t15 + Scalar(1) - t259;
+  const Scalar t263 = t262*c2 - t261*s2;
+  const Scalar t264 = t259*Scalar(16.177353865249604) + t250;
+  const Scalar t265 = t256*c3
+      + (c2*Scalar(8.5) + Scalar(693.3295204741379) + s2*Scalar(2005.49281848659) - t20) - t253*s3
+      - t264*Scalar(13.11892361111111);
+  const Scalar t266 = c2*Scalar(87.55555555555556) + Scalar(16.21875) + s2*Scalar(8.5) - t18
+      - t260*Scalar(129.49224399688376) + t256*s3 + t253*c3;
   // Link 4, outward
   const Scalar t267 = Scalar(1) - t40;
   // Link 5, outward
-  const Scalar t268 = Scalar(21.334975369458128) + t47;
-  const Scalar t269 = t221 - Scalar(11.995073891625616)*t48 + c4*t267;
-  const Scalar t270 = t228 - Scalar(5.997536945812808)*t41 - Scalar(0.5)*s4*t267;
-  const Scalar t271 = s5*t268 + c5*t269;
+  const Scalar t268 = t47 + Scalar(21.334975369458128);
+  const Scalar t269 = t267*c4 + (t221 - t48*Scalar(11.995073891625616));
+  const Scalar t270 = t228 - t41*Scalar(5.997536945812808) - t267*(s4*Scalar(0.5));
+  const Scalar t271 = t269*c5 + t268*s5;
   // Link 5, inward
-  const Scalar t272 = t232 + Scalar(0.18208546156721067)*t270;
-  const Scalar t273 = t235 + Scalar(0.09104273078360534)*t271;
+  const Scalar t272 = t270*Scalar(0.18208546156721067) + t232;
+  const Scalar t273 = t271*Scalar(0.09104273078360534) + t235;
   // Link 4, inward
-  const Scalar t274 = c5*t272 - t240;
-  const Scalar t275 = t215 + Scalar(0.49396923076923077)*t273;
-  const Scalar t276 = t244 - Scalar(1.6054)*s5*t272;
+  const Scalar t274 = t272*c5 - t240;
+  const Scalar t275 = t273*Scalar(0.49396923076923077) + t215;
+  const Scalar t276 = t244 - t272*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t277 = Scalar(0.26516326530612244)*t252
-      + (Scalar(1) - Scalar(0.008503401360544218)*t33 + Scalar(0.13651360544217686)*c4*t274)
-      + Scalar(0.2763605442176871)*s4*t275;
-  const Scalar t278 = Scalar(0.08503401360544217)*t276 + (Scalar(0.012428571428571428)*t255 - t34);
-  const Scalar t279 = Scalar(0.0013)*c4*t275
-      - (t257 + (Scalar(0.372123081)*t38 + Scalar(0.00064216)*s4*t274));
+  const Scalar t277 = t252*Scalar(0.26516326530612244)
+      + (Scalar(1) - t33*Scalar(0.008503401360544218)) + t274*(c4*Scalar(0.13651360544217686))
+      + t275*(s4*Scalar(0.2763605442176871));
+  const Scalar t278 = t255*Scalar(0.012428571428571428) - t34 + t276*Scalar(0.08503401360544217);
+  const Scalar t279 = t275*(c4*Scalar(0.0013))
+      - (t257 + t38*Scalar(0.372123081) + t274*(s4*Scalar(0.00064216)));
   // Link 2, inward
-  const Scalar t280 = t90 + Scalar(0.6101520408461256)*s2*t260 - c2*t259;
-  const Scalar t281 = t21 + c3*t278 - (Scalar(4.658556547619048)*t264 + s3*t277);
-  const Scalar t282 = Scalar(0.008503401360544218)*t19 - Scalar(45.98296011317913)*t260 + s3*t278
-      + c3*t277;
+  const Scalar t280 = t90 - t259*c2 + t260*(s2*Scalar(0.6101520408461256));
+  const Scalar t281 = t278*c3 + t21 - (t264*Scalar(4.658556547619048) + t277*s3);
+  const Scalar t282 = t19*Scalar(0.008503401360544218) - t260*Scalar(45.98296011317913) + t278*s3
+      + t277*c3;
   // Link 4, outward
-  const Scalar t283 = Scalar(1) + t1;
+  const Scalar t283 = t1 + Scalar(1);
   // Link 5, outward
-  const Scalar t284 = s5*t283 + t4;
-  const Scalar t285 = c5*t283 - t7;
-  const Scalar t286 = c5*t3;
+  const Scalar t284 = t283*s5 + t4;
+  const Scalar t285 = t283*c5 - t7;
+  const Scalar t286 = t3*c5;
   const Scalar t287 = t284*t285;
   const Scalar t288 = t2 - t287;
-  const Scalar t289 = t53 + (t284*t284);
-  const Scalar t290 = t3*t285;
+  const Scalar t289 = (t284*t284) + t53;
+  const Scalar t290 = t285*t3;
   const Scalar t291 = t290 - t286;
   // Link 6, outward
-  const Scalar t292 = s5*t3;
+  const Scalar t292 = t3*s5;
   // Link 5, inward
-  const Scalar t293 = t290 - Scalar(0.40215225189318454)*t286 - Scalar(1.1646074133120765)*t42;
-  const Scalar t294 = t3*t284 - Scalar(0.1)*t292;
-  const Scalar t295 = t2 - Scalar(0.3148125077862215)*t287 - Scalar(1.942394418836427)*t50;
-  const Scalar t296 = c5*t288 - s5*t289;
-  const Scalar t297 = c5*t289 + s5*t288;
+  const Scalar t293 = t290 - t286*Scalar(0.40215225189318454) - t42*Scalar(1.1646074133120765);
+  const Scalar t294 = t284*t3 - t292*Scalar(0.1);
+  const Scalar t295 = t2 - t287*Scalar(0.3148125077862215) - t50*Scalar(1.942394418836427);
+  const Scalar t296 = t288*c5 - t289*s5;
+  const Scalar t297 = t288*s5 + t289*c5;
   // Link 4, inward
-  const Scalar t298 = Scalar(0.6642752756742394)*s5*t294
-      - (Scalar(0.49820645675567954)*t3 + t3*(Scalar(2.6571011026969575)*t283)) + c5*t293;
-  const Scalar t299 = t2*t283 + Scalar(0.49396923076923077)*t295;
-  const Scalar t300 = c5*t294 - t45 - Scalar(1.5054)*s5*t293;
-  const Scalar t301 = c4*t296 - s4*t291;
-  const Scalar t302 = c4*t291 + s4*t296;
+  const Scalar t298 = t293*c5
+      + (t294*(s5*Scalar(0.6642752756742394)) - (t283*Scalar(2.6571011026969575)*t3 + t3*Scalar(0.49820645675567954)));
+  const Scalar t299 = t295*Scalar(0.49396923076923077) + t2*t283;
+  const Scalar t300 = t294*c5 - t45 - t293*(s5*Scalar(1.5054));
+  const Scalar t301 = t296*c4 - t291*s4;
+  const Scalar t302 = t296*s4 + t291*c4;
   // Link 3, inward
-  const Scalar t303 = t30 - Scalar(0.003341862043757506)*t301;
-  const Scalar t304 = t32 + Scalar(0.003341862043757506)*t297;
-  const Scalar t305 = Scalar(2.071422877640494)*t302 - Scalar(0.06642752756742394)*t33 + c4*t298
-      + Scalar(2.158894645941278)*s4*t299;
-  const Scalar t306 = t34 - Scalar(0.012428571428571428)*t302 - Scalar(0.08503401360544217)*t300;
-  const Scalar t307 = Scalar(0.9594830769230769)*t301
-      - (Scalar(286.24852384615383)*t38 + Scalar(0.04497230769230769)*t297) - Scalar(0.4632)*s4*t298
-      + c4*t299;
-  const Scalar t308 = s3*t304 + c3*t303;
-  const Scalar t309 = c3*t304 - s3*t303;
+  const Scalar t303 = t30 - t301*Scalar(0.003341862043757506);
+  const Scalar t304 = t297*Scalar(0.003341862043757506) + t32;
+  const Scalar t305 = t299*(s4*Scalar(2.158894645941278))
+      + (t298*c4 + (t302*Scalar(2.071422877640494) - t33*Scalar(0.06642752756742394)));
+  const Scalar t306 = t34 - t302*Scalar(0.012428571428571428) - t300*Scalar(0.08503401360544217);
+  const Scalar t307 = t299*c4
+      + (t301*Scalar(0.9594830769230769) - (t297*Scalar(0.04497230769230769) + t38*Scalar(286.24852384615383)) - t298*(s4*Scalar(0.4632)));
+  const Scalar t308 = t303*c3 + t304*s3;
+  const Scalar t309 = t304*c3 - t303*s3;
   // Link 2, inward
-  const Scalar t310 = c2*t308 + s2*t309;
-  const Scalar t311 = t90 + Scalar(0.22705165731809812)*t310;
-  const Scalar t312 = Scalar(0.12801020408163266)*s3*t305
-      + (Scalar(0.2643673469387755)*t302 - t21 + c3*t306 - Scalar(17.111320790816325)*t308);
-  const Scalar t313 = Scalar(0.06642752756742394)*t19 - Scalar(7.811877241929055)*s3*t306
-      - Scalar(133.67153746512554)*t309 + c3*t305;
+  const Scalar t310 = t308*c2 + t309*s2;
+  const Scalar t311 = t310*Scalar(0.22705165731809812) + t90;
+  const Scalar t312 = t305*(s3*Scalar(0.12801020408163266))
+      + (t306*c3 + (t302*Scalar(0.2643673469387755) - t21) - t308*Scalar(17.111320790816325));
+  const Scalar t313 = t19*Scalar(0.06642752756742394) - t306*(s3*Scalar(7.811877241929055))
+      - t309*Scalar(133.67153746512554) + t305*c3;
   // Link 5, outward
-  const Scalar t314 = Scalar(1) + t3;
-  const Scalar t315 = (t314*t314) + t52;
-  const Scalar t316 = t314*t9;
-  const Scalar t317 = t9 + t316;
+  const Scalar t314 = t3 + Scalar(1);
+  const Scalar t315 = t52 + (t314*t314);
+  const Scalar t316 = t9*t314;
+  const Scalar t317 = t316 + t9;
   // Link 5, inward
-  const Scalar t318 = t9 + Scalar(2.4866204162537167)*t316 - Scalar(2.89593657086224)*t42;
-  const Scalar t319 = t6 + Scalar(10)*t314*t6;
-  const Scalar t320 = t61 + s5*t315;
-  const Scalar t321 = c5*t315 - t63;
+  const Scalar t318 = t316*Scalar(2.4866204162537167) + t9 - t42*Scalar(2.89593657086224);
+  const Scalar t319 = t314*Scalar(10)*t6 + t6;
+  const Scalar t320 = t315*s5 + t61;
+  const Scalar t321 = t315*c5 - t63;
   // Link 4, inward
-  const Scalar t322 = s5*t319 - t43;
-  const Scalar t323 = Scalar(0.16518004625041294)*t322 + c5*t318;
-  const Scalar t324 = c5*t319 - Scalar(10)*t45 - Scalar(6.054)*s5*t318;
-  const Scalar t325 = s4*t317 + c4*t320;
-  const Scalar t326 = c4*t317 - s4*t320;
+  const Scalar t322 = t319*s5 - t43;
+  const Scalar t323 = t318*c5 + t322*Scalar(0.16518004625041294);
+  const Scalar t324 = t319*c5 - t45*Scalar(10) - t318*(s5*Scalar(6.054));
+  const Scalar t325 = t320*c4 + t317*s4;
+  const Scalar t326 = t317*c4 - t320*s4;
   // Link 3, inward
-  const Scalar t327 = t30 + Scalar(0.003341862043757506)*t325;
-  const Scalar t328 = t32 + Scalar(0.003341862043757506)*t321;
-  const Scalar t329 = Scalar(5.150842418235877)*t326 + c4*t323 - Scalar(0.16518004625041294)*t77;
-  const Scalar t330 = t34 - Scalar(0.012428571428571428)*t326 - Scalar(0.008503401360544218)*t324;
-  const Scalar t331 = -(Scalar(0.00024216)*s4*t323 + (Scalar(5.8464e-05)*t321 + Scalar(0.001247328)*t325) + Scalar(0.0013)*t82);
-  const Scalar t332 = s3*t328 + c3*t327;
-  const Scalar t333 = c3*t328 - s3*t327;
+  const Scalar t327 = t325*Scalar(0.003341862043757506) + t30;
+  const Scalar t328 = t321*Scalar(0.003341862043757506) + t32;
+  const Scalar t329 = t323*c4 + t326*Scalar(5.150842418235877) - t77*Scalar(0.16518004625041294);
+  const Scalar t330 = t34 - t326*Scalar(0.012428571428571428) - t324*Scalar(0.008503401360544218);
+  const Scalar t331 = -(t82*Scalar(0.0013) + (t323*(s4*Scalar(0.00024216)) + (t325*Scalar(0.001247328) + t321*Scalar(5.8464e-05))));
+  const Scalar t332 = t327*c3 + t328*s3;
+  const Scalar t333 = t328*c3 - t327*s3;
   // Link 2, inward
-  const Scalar t334 = c2*t332 + s2*t333;
-  const Scalar t335 = t90 + Scalar(0.22705165731809812)*t334;
-  const Scalar t336 = Scalar(0.2643673469387755)*t326 - t21 + c3*t330
-      - Scalar(17.111320790816325)*t332 + Scalar(0.051479591836734694)*s3*t329;
-  const Scalar t337 = Scalar(0.16518004625041294)*t19 - Scalar(19.425173439048564)*s3*t330
-      - Scalar(332.39037413280477)*t333 + c3*t329;
+  const Scalar t334 = t332*c2 + t333*s2;
+  const Scalar t335 = t334*Scalar(0.22705165731809812) + t90;
+  const Scalar t336 = t329*(s3*Scalar(0.051479591836734694))
+      + (t330*c3 + (t326*Scalar(0.2643673469387755) - t21) - t332*Scalar(17.111320790816325));
+  const Scalar t337 = t329*c3
+      + (t19*Scalar(0.16518004625041294) - t330*(s3*Scalar(19.425173439048564)) - t333*Scalar(332.39037413280477));
   // Link 6, outward
-  const Scalar t338 = Scalar(1) + t9;
+  const Scalar t338 = t9 + Scalar(1);
   // Link 5, inward
-  const Scalar t339 = t3*t338 - t56;
-  const Scalar t340 = t6*t338 - t58;
+  const Scalar t339 = t338*t3 - t56;
+  const Scalar t340 = t338*t6 - t58;
   // Link 4, inward
-  const Scalar t341 = t66 + c5*t339;
-  const Scalar t342 = t44 + Scalar(0.03076923076923077)*t340;
-  const Scalar t343 = Scalar(0.1)*s5*t339 - t70;
+  const Scalar t341 = t339*c5 + t66;
+  const Scalar t342 = t340*Scalar(0.03076923076923077) + t44;
+  const Scalar t343 = t339*(s5*Scalar(0.1)) - t70;
   // Link 3, inward
-  const Scalar t344 = t33 - Scalar(31.1832)*t73 + c4*t341 - Scalar(32.5)*s4*t342;
-  const Scalar t345 = t79 - Scalar(0.08503401360544217)*t343;
-  const Scalar t346 = Scalar(0.03076923076923077)*s4*t341 - Scalar(286.24852384615383)*t38
-      - Scalar(0.04497230769230769)*t83 + c4*t342;
+  const Scalar t344 = t341*c4 + (t33 - t73*Scalar(31.1832)) - t342*(s4*Scalar(32.5));
+  const Scalar t345 = t79 - t343*Scalar(0.08503401360544217);
+  const Scalar t346 = t341*(s4*Scalar(0.03076923076923077)) - t38*Scalar(286.24852384615383)
+      - t83*Scalar(0.04497230769230769) + t342*c4;
   // Link 2, inward
-  const Scalar t347 = c3*t345 - t93 - Scalar(0.008503401360544218)*s3*t344;
-  const Scalar t348 = Scalar(117.6)*s3*t345 - t95 + c3*t344;
+  const Scalar t347 = t345*c3 - t93 - t344*(s3*Scalar(0.008503401360544218));
+  const Scalar t348 = t344*c3 + (t345*(s3*Scalar(117.6)) - t95);
   // Link 5, outward
-  const Scalar t349 = t102 - Scalar(0.18805002315886984)*c4;
-  const Scalar t350 = t99 - Scalar(0.18805002315886984)*s4;
-  const Scalar t351 = c5*t349 - (Scalar(4.012042612320519)*s5 + t104);
+  const Scalar t349 = t102 - c4*Scalar(0.18805002315886984);
+  const Scalar t350 = t99 - s4*Scalar(0.18805002315886984);
+  const Scalar t351 = t349*c5 - (s5*Scalar(4.012042612320519) + t104);
   // Link 5, inward
-  const Scalar t352 = t110 + Scalar(0.5163013152650459)*t350;
-  const Scalar t353 = Scalar(0.00080864)*t106 - Scalar(0.001243584)*t351;
-  const Scalar t354 = c5*t352 - Scalar(0.06642752756742394)*t120;
+  const Scalar t352 = t350*Scalar(0.5163013152650459) + t110;
+  const Scalar t353 = t106*Scalar(0.00080864) - t351*Scalar(0.001243584);
+  const Scalar t354 = t352*c5 - t120*Scalar(0.06642752756742394);
   // Link 4, inward
-  const Scalar t355 = t101 - Scalar(1.3333333333333333)*t122 - Scalar(2.0072)*s5*t352;
-  const Scalar t356 = Scalar(5.1313628899835795)*t355 + t126;
+  const Scalar t355 = t101 - t122*Scalar(1.3333333333333333) - t352*(s5*Scalar(2.0072));
+  const Scalar t356 = t126 + t355*Scalar(5.1313628899835795);
   // Link 3, inward
-  const Scalar t357 = Scalar(80.45977011494253) + Scalar(10.299671592775042)*c4*t354
-      + (Scalar(4276.135741652983)*s4*t353 + Scalar(21.334975369458128)*t126);
-  const Scalar t358 = c4*t353 - (t98 + Scalar(0.00240864)*s4*t354) - Scalar(4)*t132;
+  const Scalar t357 = t126*Scalar(21.334975369458128) + t354*(c4*Scalar(10.299671592775042))
+      + (t353*(s4*Scalar(4276.135741652983)) + Scalar(80.45977011494253));
+  const Scalar t358 = t353*c4 - t98 - t354*(s4*Scalar(0.00240864)) - t132*Scalar(4);
   // Link 2, inward
-  const Scalar t359 = Scalar(0.23105654125)*t142 - t141;
-  const Scalar t360 = Scalar(1000.2371801450465) + c3*t356 - s3*t357 - t144;
-  const Scalar t361 = Scalar(7.142857142857143) + s3*t356 + c3*t357 - t137;
+  const Scalar t359 = t142*Scalar(0.23105654125) - t141;
+  const Scalar t360 = t356*c3 + Scalar(1000.2371801450465) - t357*s3 - t144;
+  const Scalar t361 = t356*s3 + Scalar(7.142857142857143) - t137 + t357*c3;
   // Link 5, outward
   const Scalar t362 = t10 - s5;
-  const Scalar t363 = c5 + t11;
+  const Scalar t363 = t11 + c5;
   const Scalar t364 = t362*t363;
   const Scalar t365 = s4 - t364;
-  const Scalar t366 = t108 + (t362*t362);
-  const Scalar t367 = c4*t363;
+  const Scalar t366 = (t362*t362) + t108;
+  const Scalar t367 = t363*c4;
   const Scalar t368 = t367 - t149;
   // Link 5, inward
-  const Scalar t369 = Scalar(0.9377102279805656)*t367 - Scalar(0.3771022798056559)*t149;
-  const Scalar t370 = t100 + t369;
-  const Scalar t371 = Scalar(0.1)*t12 + c4*t362;
-  const Scalar t372 = s4 - Scalar(0.3148125077862215)*t364;
-  const Scalar t373 = Scalar(1.936564096175408)*t105 + t372;
-  const Scalar t374 = c5*t365 + s5*t366;
-  const Scalar t375 = c5*t366 - s5*t365;
+  const Scalar t369 = t367*Scalar(0.9377102279805656) - t149*Scalar(0.3771022798056559);
+  const Scalar t370 = t369 + t100;
+  const Scalar t371 = t362*c4 + t12*Scalar(0.1);
+  const Scalar t372 = s4 - t364*Scalar(0.3148125077862215);
+  const Scalar t373 = t105*Scalar(1.936564096175408) + t372;
+  const Scalar t374 = t365*c5 + t366*s5;
+  const Scalar t375 = t366*c5 - t365*s5;
   // Link 4, inward
-  const Scalar t376 = Scalar(0.21052631578947367)*s5*t371;
-  const Scalar t377 = c4 + t376;
-  const Scalar t378 = t377 - Scalar(0.33797894736842105)*c5*t370;
-  const Scalar t379 = s4 + Scalar(0.49396923076923077)*t373;
-  const Scalar t380 = c5*t371;
-  const Scalar t381 = Scalar(0.75)*t101 - t380;
-  const Scalar t382 = Scalar(1.6054)*s5*t370 - t381;
-  const Scalar t383 = s4*t368 + c4*t374;
-  const Scalar t384 = c4*t368 - s4*t374;
-  const Scalar t385 = t382 - Scalar(0.14616)*t384;
+  const Scalar t376 = t371*(s5*Scalar(0.21052631578947367));
+  const Scalar t377 = t376 + c4;
+  const Scalar t378 = t377 - t370*(c5*Scalar(0.33797894736842105));
+  const Scalar t379 = t373*Scalar(0.49396923076923077) + s4;
+  const Scalar t380 = t371*c5;
+  const Scalar t381 = t101*Scalar(0.75) - t380;
+  const Scalar t382 = t370*(s5*Scalar(1.6054)) - t381;
+  const Scalar t383 = t374*c4 + t368*s4;
+  const Scalar t384 = t368*c4 - t374*s4;
+  const Scalar t385 = t382 - t384*Scalar(0.14616);
   // Link 3, inward
-  const Scalar t386 = Scalar(1) - Scalar(0.11349753694581281)*t383;
-  const Scalar t387 = Scalar(1) + Scalar(0.003341862043757506)*t375;
-  const Scalar t388 = Scalar(11.76) + Scalar(3.11832)*t384
-      - (Scalar(3.25)*s4*t379 + Scalar(4.75)*c4*t378);
-  const Scalar t389 = Scalar(5.8464e-05)*t375 + Scalar(0.001247328)*t383;
-  const Scalar t390 = t98 + Scalar(0.0013)*c4*t379 + (t389 - Scalar(0.0019)*s4*t378);
-  const Scalar t391 = c3*t386 - Scalar(33.962364532019706)*s3*t387;
-  const Scalar t392 = c3*t387 + Scalar(0.029444357416787054)*s3*t386;
+  const Scalar t386 = Scalar(1) - t383*Scalar(0.11349753694581281);
+  const Scalar t387 = t375*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t388 = Scalar(11.76) - t378*(c4*Scalar(4.75))
+      + (t384*Scalar(3.11832) - t379*(s4*Scalar(3.25)));
+  const Scalar t389 = t383*Scalar(0.001247328) + t375*Scalar(5.8464e-05);
+  const Scalar t390 = t389 + t379*(c4*Scalar(0.0013)) + (t98 - t378*(s4*Scalar(0.0019)));
+  const Scalar t391 = t386*c3 - t387*(s3*Scalar(33.962364532019706));
+  const Scalar t392 = t386*(s3*Scalar(0.029444357416787054)) + t387*c3;
   // Link 2, inward
-  const Scalar t393 = c2*t391;
-  const Scalar t394 = s2*t392;
-  const Scalar t395 = t393 - Scalar(33.962364532019706)*t394;
-  const Scalar t396 = t142 - Scalar(0.006685390150147935)*t395;
-  const Scalar t397 = t384 + Scalar(1.9058021010241366)*t391;
-  const Scalar t398 = Scalar(584.778665) - c3*t385 - s3*t388 - Scalar(3.10896)*t397;
-  const Scalar t399 = Scalar(4.176) - s3*t385 + c3*t388 - Scalar(201.2291325)*t392;
+  const Scalar t393 = t391*c2;
+  const Scalar t394 = t392*s2;
+  const Scalar t395 = t393 - t394*Scalar(33.962364532019706);
+  const Scalar t396 = t142 - t395*Scalar(0.006685390150147935);
+  const Scalar t397 = t391*Scalar(1.9058021010241366) + t384;
+  const Scalar t398 = Scalar(584.778665) - t385*c3 - t388*s3 - t397*Scalar(3.10896);
+  const Scalar t399 = Scalar(4.176) - t385*s3 + t388*c3 - t392*Scalar(201.2291325);
   // Link 5, outward
-  const Scalar t400 = Scalar(1) + c4;
+  const Scalar t400 = c4 + Scalar(1);
   const Scalar t401 = (t400*t400) + t107;
   const Scalar t402 = t11*t400;
-  const Scalar t403 = t11 + t402;
+  const Scalar t403 = t402 + t11;
   // Link 5, inward
-  const Scalar t404 = t402 + t100;
-  const Scalar t405 = Scalar(6.054)*t11 - t402 + Scalar(16.054)*t404;
-  const Scalar t406 = t10 + t400*(Scalar(10)*t10);
-  const Scalar t407 = t116 - s5*t401;
-  const Scalar t408 = t118 + c5*t401;
-  const Scalar t409 = s5*t406;
-  const Scalar t410 = c5*t405 - t409;
+  const Scalar t404 = t100 + t402;
+  const Scalar t405 = t404*Scalar(16.054) + (t11*Scalar(6.054) - t402);
+  const Scalar t406 = t10*Scalar(10)*t400 + t10;
+  const Scalar t407 = t116 - t401*s5;
+  const Scalar t408 = t401*c5 + t118;
+  const Scalar t409 = t406*s5;
+  const Scalar t410 = t405*c5 - t409;
   // Link 4, inward
-  const Scalar t411 = c5*t406;
-  const Scalar t412 = Scalar(7.5)*t101 - t411;
-  const Scalar t413 = s5*t405 - t412;
-  const Scalar t414 = c4*t407 - s4*t403;
-  const Scalar t415 = c4*t403 + s4*t407;
-  const Scalar t416 = t413 - Scalar(1.4616)*t415;
+  const Scalar t411 = t406*c5;
+  const Scalar t412 = t101*Scalar(7.5) - t411;
+  const Scalar t413 = t405*s5 - t412;
+  const Scalar t414 = t407*c4 - t403*s4;
+  const Scalar t415 = t407*s4 + t403*c4;
+  const Scalar t416 = t413 - t415*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t417 = Scalar(1) + Scalar(0.11349753694581281)*t414;
-  const Scalar t418 = Scalar(1) + Scalar(0.003341862043757506)*t408;
-  const Scalar t419 = Scalar(117.6) + Scalar(31.1832)*t415 + c4*t410 - t130;
-  const Scalar t420 = Scalar(5.8464e-05)*t408 - Scalar(0.001247328)*t414;
-  const Scalar t421 = Scalar(4e-05)*s4*t410 + t420 + t134;
-  const Scalar t422 = c3*t417 - Scalar(33.962364532019706)*s3*t418;
-  const Scalar t423 = c3*t418 + Scalar(0.029444357416787054)*s3*t417;
+  const Scalar t417 = t414*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t418 = t408*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t419 = t410*c4 - t130 + (t415*Scalar(31.1832) + Scalar(117.6));
+  const Scalar t420 = t408*Scalar(5.8464e-05) - t414*Scalar(0.001247328);
+  const Scalar t421 = t134 + (t410*(s4*Scalar(4e-05)) + t420);
+  const Scalar t422 = t417*c3 - t418*(s3*Scalar(33.962364532019706));
+  const Scalar t423 = t417*(s3*Scalar(0.029444357416787054)) + t418*c3;
   // Link 2, inward
-  const Scalar t424 = c2*t422;
-  const Scalar t425 = s2*t423;
-  const Scalar t426 = t424 - Scalar(33.962364532019706)*t425;
-  const Scalar t427 = t142 - Scalar(0.006685390150147935)*t426;
-  const Scalar t428 = t415 + Scalar(1.9058021010241366)*t422;
-  const Scalar t429 = Scalar(5847.78665) - c3*t416 - s3*t419 - Scalar(31.0896)*t428;
-  const Scalar t430 = c3*t419 + (Scalar(41.76) - s3*t416 - Scalar(2012.291325)*t423);
+  const Scalar t424 = t422*c2;
+  const Scalar t425 = t423*s2;
+  const Scalar t426 = t424 - t425*Scalar(33.962364532019706);
+  const Scalar t427 = t142 - t426*Scalar(0.006685390150147935);
+  const Scalar t428 = t422*Scalar(1.9058021010241366) + t415;
+  const Scalar t429 = Scalar(5847.78665) - t416*c3 - t419*s3 - t428*Scalar(31.0896);
+  const Scalar t430 = t419*c3 + (Scalar(41.76) - t416*s3) - t423*Scalar(2012.291325);
   // Link 6, outward
-  const Scalar t431 = Scalar(1) + t11;
-  const Scalar t432 = Scalar(0.062289772019434406)*c4*t431;
-  const Scalar t433 = Scalar(0.16518004625041294)*t10*t431;
+  const Scalar t431 = t11 + Scalar(1);
+  const Scalar t432 = t431*(c4*Scalar(0.062289772019434406));
+  const Scalar t433 = t10*Scalar(0.16518004625041294)*t431;
   // Link 5, inward
   const Scalar t434 = t111 - t432;
   const Scalar t435 = t113 - t433;
-  const Scalar t436 = c5*t434 - Scalar(0.062289772019434406)*t120;
+  const Scalar t436 = t434*c5 - t120*Scalar(0.062289772019434406);
   // Link 4, inward
-  const Scalar t437 = Scalar(1.6054)*s5*t434 - t123;
-  const Scalar t438 = t126 - Scalar(6.841817186644773)*t437;
+  const Scalar t437 = t434*(s5*Scalar(1.6054)) - t123;
+  const Scalar t438 = t126 - t437*Scalar(6.841817186644773);
   // Link 3, inward
-  const Scalar t439 = Scalar(21.334975369458128)*t126 + Scalar(4.142036124794745)*s4*t435
-      + (Scalar(80.45977011494253) + Scalar(10.983853311439518)*c4*t436);
-  const Scalar t440 = Scalar(0.00024216)*c4*t435 - t98 - Scalar(0.00064216)*s4*t436 - t132;
+  const Scalar t439 = t126*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      + (t435*(s4*Scalar(4.142036124794745)) + t436*(c4*Scalar(10.983853311439518)));
+  const Scalar t440 = t435*(c4*Scalar(0.00024216)) - t98 - (t132 + t436*(s4*Scalar(0.00064216)));
   // Link 2, inward
-  const Scalar t441 = Scalar(4000.948720580186) + c3*t438 - s3*t439 - t144;
-  const Scalar t442 = Scalar(28.571428571428573) + s3*t438 + c3*t439 - t137;
+  const Scalar t441 = t438*c3 + Scalar(4000.948720580186) - t439*s3 - t144;
+  const Scalar t442 = t438*s3 + Scalar(28.571428571428573) - t137 + t439*c3;
   // Link 5, inward
-  const Scalar t443 = t369 - Scalar(0.09104273078360534)*s4;
-  const Scalar t444 = t372 - Scalar(0.09104273078360534)*t150;
+  const Scalar t443 = t369 - s4*Scalar(0.09104273078360534);
+  const Scalar t444 = t372 - t150*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t445 = t377 - Scalar(0.33797894736842105)*c5*t443;
-  const Scalar t446 = s4 + Scalar(0.49396923076923077)*t444;
-  const Scalar t447 = Scalar(1.6054)*s5*t443 - t381;
-  const Scalar t448 = t384 - Scalar(6.841817186644773)*t447;
-  const Scalar t449 = Scalar(0.0013)*c4*t446 - Scalar(0.0019)*s4*t445 + t389;
+  const Scalar t445 = t377 - t443*(c5*Scalar(0.33797894736842105));
+  const Scalar t446 = t444*Scalar(0.49396923076923077) + s4;
+  const Scalar t447 = t443*(s5*Scalar(1.6054)) - t381;
+  const Scalar t448 = t384 - t447*Scalar(6.841817186644773);
+  const Scalar t449 = t389 + (t446*(c4*Scalar(0.0013)) - t445*(s4*Scalar(0.0019)));
   // Link 3, inward
-  const Scalar t450 = Scalar(1) + Scalar(0.26516326530612244)*t384
-      - (Scalar(0.2763605442176871)*s4*t446 + Scalar(0.4039115646258503)*c4*t445);
+  const Scalar t450 = t384*Scalar(0.26516326530612244) + Scalar(1)
+      - (t445*(c4*Scalar(0.4039115646258503)) + t446*(s4*Scalar(0.2763605442176871)));
   // Link 2, inward
-  const Scalar t451 = c3*t448 - Scalar(80.45977011494253)*s3*t450 - Scalar(21.27093596059113)*t397;
-  const Scalar t452 = Scalar(0.012428571428571428)*s3*t448 + c3*t450
-      - Scalar(17.111320790816325)*t392;
+  const Scalar t451 = t448*c3 - t450*(s3*Scalar(80.45977011494253))
+      - t397*Scalar(21.27093596059113);
+  const Scalar t452 = t450*c3 + t448*(s3*Scalar(0.012428571428571428))
+      - t392*Scalar(17.111320790816325);
   // Link 5, inward
-  const Scalar t453 = s4 - Scalar(4.142036124794745)*t11 - Scalar(10.299671592775042)*t402;
-  const Scalar t454 = Scalar(1.4616)*c5*t453 + t409;
+  const Scalar t453 = s4 - t11*Scalar(4.142036124794745) - t402*Scalar(10.299671592775042);
+  const Scalar t454 = t409 + t453*(c5*Scalar(1.4616));
   // Link 4, inward
-  const Scalar t455 = -(s5*t453 + Scalar(0.6841817186644773)*t412);
+  const Scalar t455 = -(t412*Scalar(0.6841817186644773) + t453*s5);
   const Scalar t456 = t415 - t455;
-  const Scalar t457 = t158 - Scalar(4e-05)*s4*t454 + t420;
+  const Scalar t457 = t420 + (t158 - t454*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t458 = Scalar(31.1832)*t415 + (Scalar(117.6) - c4*t454 - t160);
+  const Scalar t458 = Scalar(117.6) - t160 - t454*c4 + t415*Scalar(31.1832);
   // Link 2, inward
-  const Scalar t459 = c3*t456 - Scalar(0.6841817186644773)*s3*t458 - Scalar(21.27093596059113)*t428;
-  const Scalar t460 = Scalar(1.4616)*s3*t456 + c3*t458 - Scalar(2012.291325)*t423;
+  const Scalar t459 = t456*c3 - t458*(s3*Scalar(0.6841817186644773))
+      - t428*Scalar(21.27093596059113);
+  const Scalar t460 = t458*c3 + t456*(s3*Scalar(1.4616)) - t423*Scalar(2012.291325);
   // Link 5, inward
   const Scalar t461 = t151 - t432;
   const Scalar t462 = t152 - t433;
-  const Scalar t463 = c5*t461 - Scalar(0.062289772019434406)*t120;
+  const Scalar t463 = t461*c5 - t120*Scalar(0.062289772019434406);
   // Link 4, inward
-  const Scalar t464 = Scalar(1.6054)*s5*t461 - t123;
-  const Scalar t465 = t126 - Scalar(6.841817186644773)*t464;
-  const Scalar t466 = Scalar(0.00024216)*c4*t462 - Scalar(0.00064216)*s4*t463 - t132;
+  const Scalar t464 = t461*(s5*Scalar(1.6054)) - t123;
+  const Scalar t465 = t126 - t464*Scalar(6.841817186644773);
+  const Scalar t466 = t462*(c4*Scalar(0.00024216)) - t463*(s4*Scalar(0.00064216)) - t132;
   // Link 3, inward
-  const Scalar t467 = Scalar(10.983853311439518)*c4*t463
-      + (Scalar(80.45977011494253) + Scalar(4.142036124794745)*s4*t462)
-      + Scalar(21.334975369458128)*t126;
+  const Scalar t467 = t126*Scalar(21.334975369458128)
+      + (t462*(s4*Scalar(4.142036124794745)) + Scalar(80.45977011494253) + t463*(c4*Scalar(10.983853311439518)));
   // Link 2, inward
-  const Scalar t468 = c3*t465 - s3*t467 - t144;
-  const Scalar t469 = s3*t465 + c3*t467 - t137;
+  const Scalar t468 = t465*c3 - t467*s3 - t144;
+  const Scalar t469 = t467*c3 + t465*s3 - t137;
   // Link 5, outward
-  const Scalar t470 = Scalar(1) + t168;
+  const Scalar t470 = t168 + Scalar(1);
   // Link 5, inward
-  const Scalar t471 = t169 + s5*t470;
-  const Scalar t472 = c5*t470 - t171;
-  const Scalar t473 = (c5*c5) + Scalar(0.5211294296001516)*t168;
+  const Scalar t471 = t470*s5 + t169;
+  const Scalar t472 = t470*c5 - t171;
+  const Scalar t473 = t168*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t474 = Scalar(2)*t10 + c4*t471;
-  const Scalar t475 = t149 - Scalar(0.5)*s4*t471;
-  const Scalar t476 = Scalar(0.06924388857305287)*t175 + c4*t473 + Scalar(2.9546333143831722)*t475;
-  const Scalar t477 = t167 - Scalar(0.28919667590027703)*t475;
-  const Scalar t478 = t177 - Scalar(0.00084432)*s4*t473 - Scalar(5.8464e-05)*t472
-      - Scalar(0.001247328)*t474;
+  const Scalar t474 = t471*c4 + t10*Scalar(2);
+  const Scalar t475 = t149 - t471*(s4*Scalar(0.5));
+  const Scalar t476 = t475*Scalar(2.9546333143831722)
+      + (t473*c4 + t175*Scalar(0.06924388857305287));
+  const Scalar t477 = t167 - t475*Scalar(0.28919667590027703);
+  const Scalar t478 = t177 - t473*(s4*Scalar(0.00084432)) - t472*Scalar(5.8464e-05)
+      - t474*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t479 = s3*t472 + c3*t474;
-  const Scalar t480 = c3*t472 - s3*t474;
+  const Scalar t479 = t474*c3 + t472*s3;
+  const Scalar t480 = t472*c3 - t474*s3;
   // Link 2, inward
-  const Scalar t481 = Scalar(2.0882469331222793)*s3*t476 + c3*t477
-      + (Scalar(6.151483973090621)*t475 - Scalar(0.6652948159873368)*t479);
-  const Scalar t482 = c3*t476
-      - (Scalar(0.31859010801591814)*t480 + Scalar(0.47887057039984837)*s3*t477);
+  const Scalar t481 = t476*(s3*Scalar(2.0882469331222793)) + t475*Scalar(6.151483973090621)
+      + (t477*c3 - t479*Scalar(0.6652948159873368));
+  const Scalar t482 = t476*c3 - t477*(s3*Scalar(0.47887057039984837))
+      - t480*Scalar(0.31859010801591814);
   // Link 5, inward
-  const Scalar t483 = s5 - Scalar(5.054)*t167;
+  const Scalar t483 = s5 - t167*Scalar(5.054);
   // Link 4, inward
-  const Scalar t484 = s4*t483 - Scalar(31.1832)*t174;
-  const Scalar t485 = Scalar(4e-05)*c4*t483 - t178;
+  const Scalar t484 = t483*s4 - t174*Scalar(31.1832);
+  const Scalar t485 = t483*(c4*Scalar(4e-05)) - t178;
   // Link 2, inward
-  const Scalar t486 = Scalar(0.6841817186644773)*s3*t484 + t186;
-  const Scalar t487 = c3*t484 - Scalar(1.4616)*t189;
+  const Scalar t486 = t186 + t484*(s3*Scalar(0.6841817186644773));
+  const Scalar t487 = t484*c3 - t189*Scalar(1.4616);
   // Link 4, inward
-  const Scalar t488 = t149 + Scalar(31.1832)*t11;
-  const Scalar t489 = s5 - Scalar(1.4616)*t11;
+  const Scalar t488 = t11*Scalar(31.1832) + t149;
+  const Scalar t489 = s5 - t11*Scalar(1.4616);
   // Link 2, inward
-  const Scalar t490 = c3*t489 + s3*t488 + Scalar(31.0896)*t200;
-  const Scalar t491 = Scalar(6.7248)*t195 + c3*t488 - s3*t489;
-  const Scalar t492 = c2*t265 - s2*t266;
-  const Scalar t493 = c2*t281 - s2*t282;
-  const Scalar t494 = c2*t360 - s2*t361;
-  const Scalar t495 = c2*t398 - s2*t399;
-  const Scalar t496 = c2*t429 - s2*t430;
-  const Scalar t497 = c2*t441 - s2*t442;
-  const Scalar t498 = c2*t468 - s2*t469;
-  const Scalar t499 = s2*t491 + c2*t490;
-  const Scalar t500 = -(Scalar(0.372123081)*t86 + t84);
-  const Scalar t501 = t84 - Scalar(0.0013)*t346;
+  const Scalar t490 = t200*Scalar(31.0896) + (t488*s3 + t489*c3);
+  const Scalar t491 = t195*Scalar(6.7248) + t488*c3 - t489*s3;
+  const Scalar t492 = t265*c2 - t266*s2;
+  const Scalar t493 = t281*c2 - t282*s2;
+  const Scalar t494 = t360*c2 - t361*s2;
+  const Scalar t495 = t398*c2 - t399*s2;
+  const Scalar t496 = t429*c2 - t430*s2;
+  const Scalar t497 = t441*c2 - t442*s2;
+  const Scalar t498 = t468*c2 - t469*s2;
+  const Scalar t499 = t490*c2 + t491*s2;
+  const Scalar t500 = -(t84 + t86*Scalar(0.372123081));
+  const Scalar t501 = t84 - t346*Scalar(0.0013);
   const Scalar t502 = t135 + t440;
   const Scalar t503 = t159 + t466;
   const Scalar t504 = t179 - t485;
-  const Scalar t505 = t182 - Scalar(0.372123081)*t392;
-  const Scalar t506 = t196 + Scalar(0.372123081)*t423;
-  const Scalar t507 = t260 + t500;
-  const Scalar t508 = t479 + Scalar(0.5765457449235684)*t481;
-  const Scalar t509 = t480 + Scalar(1.2039698836413415)*t482;
-  const Scalar t510 = c2*t508 + s2*t509;
-  const Scalar t511 = c2*t486 - t191;
-  B[0] = t148 + Scalar(0.924226165)*t263 - Scalar(0.0016704)*t492 - t97;
-  B[1] = t166 + Scalar(0.924226165)*t280 - Scalar(0.004704)*t493 - t97;
-  B[2] = Scalar(0.924226165)*t311 + (Scalar(0.004704)*c2*t312 + (Scalar(0.00060216)*s2*t313 - t192))
-      - t97;
-  B[3] = Scalar(0.004704)*c2*t336 + (Scalar(0.924226165)*t335 - t204 + Scalar(0.00024216)*s2*t337)
-      - t97;
-  B[4] = t91 + Scalar(0.004704)*c2*t347 - Scalar(4e-05)*s2*t348 - t97;
-  B[5] = Scalar(4)*t359 - Scalar(0.000233856)*t494 + t166 + t148;
-  B[6] = Scalar(0.924226165)*t396 - t192 + (t148 - Scalar(0.0004)*t495);
-  B[7] = t148 + (Scalar(0.924226165)*t427 - t204 - Scalar(4e-05)*t496);
-  B[8] = t143 - Scalar(5.8464e-05)*t497 + t148;
-  B[9] = t166
-      + (Scalar(0.004704)*s2*t452 - t192 - Scalar(0.0061788125)*t395 - Scalar(5.8464e-05)*c2*t451);
-  B[10] = Scalar(4e-05)*s2*t460 - t204 - Scalar(0.0061788125)*t426 - Scalar(5.8464e-05)*c2*t459
-      + t166;
-  B[11] = t166 - (t141 + Scalar(5.8464e-05)*t498);
-  B[12] = Scalar(0.00070128)*t510 - (t204 + t192);
-  B[13] = Scalar(4e-05)*s2*t487 + Scalar(5.8464e-05)*t511;
-  B[14] = -(Scalar(4e-05)*t499 + Scalar(5.8464e-05)*t203);
-  B[15] = t138 + t258 + t507;
-  B[16] = t279 - t162 + t507;
-  B[17] = Scalar(0.0013)*t307 + (Scalar(0.372123081)*t309 - t182) + t500;
-  B[18] = t196 + Scalar(0.372123081)*t333 + t331 + t500;
+  const Scalar t505 = t182 - t392*Scalar(0.372123081);
+  const Scalar t506 = t423*Scalar(0.372123081) + t196;
+  const Scalar t507 = t500 + t260;
+  const Scalar t508 = t481*Scalar(0.5765457449235684) + t479;
+  const Scalar t509 = t482*Scalar(1.2039698836413415) + t480;
+  const Scalar t510 = t508*c2 + t509*s2;
+  const Scalar t511 = t486*c2 - t191;
+  B[0] = t263*Scalar(0.924226165) + t148 - t492*Scalar(0.0016704) - t97;
+  B[1] = t280*Scalar(0.924226165) + t166 - t493*Scalar(0.004704) - t97;
+  B[2] = t311*Scalar(0.924226165) + t313*(s2*Scalar(0.00060216))
+      + (t312*(c2*Scalar(0.004704)) - t192) - t97;
+  B[3] = t336*(c2*Scalar(0.004704)) + (t335*Scalar(0.924226165) - t204)
+      + t337*(s2*Scalar(0.00024216)) - t97;
+  B[4] = t347*(c2*Scalar(0.004704)) + t91 - t348*(s2*Scalar(4e-05)) - t97;
+  B[5] = t148 + (t166 + (t359*Scalar(4) - t494*Scalar(0.000233856)));
+  B[6] = t148 - t192 + t396*Scalar(0.924226165) - t495*Scalar(0.0004);
+  B[7] = t148 + (t427*Scalar(0.924226165) - t204) - t496*Scalar(4e-05);
+  B[8] = t148 + (t143 - t497*Scalar(5.8464e-05));
+  B[9] = t166 - t451*(c2*Scalar(5.8464e-05))
+      + (t452*(s2*Scalar(0.004704)) - t192 - t395*Scalar(0.0061788125));
+  B[10] = t166
+      + (t460*(s2*Scalar(4e-05)) - t204 - t426*Scalar(0.0061788125) - t459*(c2*Scalar(5.8464e-05)));
+  B[11] = t166 - (t498*Scalar(5.8464e-05) + t141);
+  B[12] = t510*Scalar(0.00070128) - (t192 + t204);
+  B[13] = t511*Scalar(5.8464e-05) + t487*(s2*Scalar(4e-05));
+  B[14] = -(t203*Scalar(5.8464e-05) + t499*Scalar(4e-05));
+  B[15] = t507 + (t258 + t138);
+  B[16] = t507 + (t279 - t162);
+  B[17] = t500 + (t307*Scalar(0.0013) + (t309*Scalar(0.372123081) - t182));
+  B[18] = t331 + (t333*Scalar(0.372123081) + t196) + t500;
   B[19] = -t501;
-  B[20] = t358 + Scalar(0.0010811458329764454)*t137 + (t138 - t162);
+  B[20] = t137*Scalar(0.0010811458329764454) + t358 + t138 - t162;
   B[21] = t138 - t390 - t505;
-  B[22] = t506 + (t138 - t421);
+  B[22] = t138 - t421 + t506;
   B[23] = t502;
-  B[24] = -(t449 + t162 + t505);
-  B[25] = t506 - (t457 + t162);
+  B[24] = -(t162 + t449 + t505);
+  B[25] = t506 - (t162 + t457);
   B[26] = t503;
-  B[27] = t196 - t182 + (t478 + Scalar(0.001243584)*t480);
+  B[27] = t196 - t182 + t478 + t480*Scalar(0.001243584);
   B[28] = -t504;
-  B[29] = Scalar(4e-05)*t10;
-  B[30] = t135 + t258 - t84;
-  B[31] = t159 + t279 - t84;
-  B[32] = Scalar(0.0013)*t307 - t179 - t84;
-  B[33] = t193 + t331 - t84;
+  B[29] = t10*Scalar(4e-05);
+  B[30] = t258 + t135 - t84;
+  B[31] = t279 + t159 - t84;
+  B[32] = t307*Scalar(0.0013) - t179 - t84;
+  B[33] = t331 + t193 - t84;
   B[34] = -t501;
-  B[35] = t358 + (t159 + t135);
+  B[35] = t135 + t159 + t358;
   B[36] = t135 - t179 - t390;
-  B[37] = t193 + t135 - t421;
+  B[37] = t135 + t193 - t421;
   B[38] = t502;
   B[39] = t159 - t179 - t449;
-  B[40] = t193 + t159 - t457;
+  B[40] = t159 + t193 - t457;
   B[41] = t503;
   B[42] = t193 - t179 + t478;
   B[43] = -t504;
-  B[44] = Scalar(4e-05)*t10;
-  B[45] = t71 - t124 - Scalar(0.0004)*t245;
-  B[46] = t71 - t156 - Scalar(0.0004)*t276;
-  B[47] = t71 - Scalar(0.0004)*t300;
-  B[48] = t71 - Scalar(4e-05)*t324;
-  B[49] = t71 - Scalar(0.0004)*t343;
-  B[50] = -(Scalar(0.0012)*t355 + t156 + t124);
-  B[51] = Scalar(0.0004)*t382 - t124;
-  B[52] = Scalar(4e-05)*t413 - t124;
-  B[53] = Scalar(0.0004)*t437 - t124;
-  B[54] = Scalar(0.0004)*t447 - t156;
-  B[55] = Scalar(5.8464e-05)*t455 - t156;
-  B[56] = Scalar(0.0004)*t464 - t156;
-  B[57] = Scalar(0.00040432)*t167;
+  B[44] = t10*Scalar(4e-05);
+  B[45] = t71 - t124 - t245*Scalar(0.0004);
+  B[46] = t71 - t156 - t276*Scalar(0.0004);
+  B[47] = t71 - t300*Scalar(0.0004);
+  B[48] = t71 - t324*Scalar(4e-05);
+  B[49] = t71 - t343*Scalar(0.0004);
+  B[50] = -(t124 + (t156 + t355*Scalar(0.0012)));
+  B[51] = t382*Scalar(0.0004) - t124;
+  B[52] = t413*Scalar(4e-05) - t124;
+  B[53] = t437*Scalar(0.0004) - t124;
+  B[54] = t447*Scalar(0.0004) - t156;
+  B[55] = t455*Scalar(5.8464e-05) - t156;
+  B[56] = t464*Scalar(0.0004) - t156;
+  B[57] = t167*Scalar(0.00040432);
   B[58] = Scalar(0);
-  B[59] = -Scalar(4e-05)*s5;
-  B[60] = t115 + Scalar(0.00064216)*t236 - t60;
-  B[61] = t154 + Scalar(0.00064216)*t273 - t60;
-  B[62] = Scalar(0.00020216)*t167 + Scalar(0.00064216)*t295 - t60;
+  B[59] = -s5*Scalar(4e-05);
+  B[60] = t236*Scalar(0.00064216) + t115 - t60;
+  B[61] = t273*Scalar(0.00064216) + t154 - t60;
+  B[62] = t295*Scalar(0.00064216) + t167*Scalar(0.00020216) - t60;
   B[63] = Scalar(0);
-  B[64] = Scalar(4e-05)*t340 - t60;
-  B[65] = t154 + t353 + t115;
-  B[66] = Scalar(0.00020216)*t167 - Scalar(0.00064216)*t373 + t115;
+  B[64] = t340*Scalar(4e-05) - t60;
+  B[65] = t115 + (t154 + t353);
+  B[66] = t115 + (t167*Scalar(0.00020216) - t373*Scalar(0.00064216));
   B[67] = Scalar(0);
-  B[68] = Scalar(0.00024216)*t435 + t115;
-  B[69] = Scalar(0.00020216)*t167 + t154 - Scalar(0.00064216)*t444;
+  B[68] = t115 + t435*Scalar(0.00024216);
+  B[69] = t154 + t167*Scalar(0.00020216) - t444*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = Scalar(0.00024216)*t462 + t154;
+  B[71] = t154 + t462*Scalar(0.00024216);
   B[72] = Scalar(0);
-  B[73] = Scalar(0.00020216)*t167 + Scalar(4e-05)*t483;
+  B[73] = t483*Scalar(4e-05) + t167*Scalar(0.00020216);
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t231;
-  B[76] = -Scalar(4e-05)*t231;
-  B[77] = Scalar(4e-05)*t292;
-  B[78] = -Scalar(4e-05)*t6;
+  B[75] = -t231*Scalar(4e-05);
+  B[76] = -t231*Scalar(4e-05);
+  B[77] = t292*Scalar(4e-05);
+  B[78] = -t6*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t12;
-  B[82] = Scalar(4e-05)*t10;
+  B[81] = t12*Scalar(4e-05);
+  B[82] = t10*Scalar(4e-05);
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t12;
-  B[85] = Scalar(4e-05)*t10;
+  B[84] = t12*Scalar(4e-05);
+  B[85] = t10*Scalar(4e-05);
   B[86] = Scalar(0);
-  B[87] = -Scalar(4e-05)*s5;
+  B[87] = -s5*Scalar(4e-05);
   B[88] = Scalar(0);
   B[89] = Scalar(0);
 }
@@ -2283,11 +2286,11 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
   // Link 5, outward
-  const Scalar t4 = s5*t1 + c5*t2;
-  const Scalar t5 = c5*t1 - s5*t2;
+  const Scalar t4 = t2*c5 + t1*s5;
+  const Scalar t5 = t1*c5 - t2*s5;
   const Scalar t6 = c5*s4;
   const Scalar t7 = s4*s5;
   // Link 4, inward
@@ -2295,184 +2298,182 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 3, outward
   const Scalar t9 = (c2*c2);
   const Scalar t10 = c2*s2;
-  const Scalar t11 = c3*t9 - s3*t10;
-  const Scalar t12 = c3*t10 + s3*t9;
+  const Scalar t11 = t9*c3 - t10*s3;
+  const Scalar t12 = t10*c3 + t9*s3;
   const Scalar t13 = (s2*s2);
   const Scalar t14 = Scalar(2.607066381156317) - t13 - t9;
   // Link 4, outward
   const Scalar t15 = t0*t1;
   const Scalar t16 = (t1*t1);
-  const Scalar t17 = Scalar(0.9969983837450935)*t11 + (t15 - Scalar(0.04687139228815516)*t16);
+  const Scalar t17 = t11*Scalar(0.9969983837450935) + t15 - t16*Scalar(0.04687139228815516);
   // Link 5, outward
   const Scalar t18 = (t0*t0);
-  const Scalar t19 = Scalar(0.9969983837450935)*t12 + (t18 - Scalar(0.04687139228815516)*t15);
-  const Scalar t20 = Scalar(0.2156545832371277)*s4*t14 + c4*t17;
+  const Scalar t19 = t12*Scalar(0.9969983837450935) + t18 - t15*Scalar(0.04687139228815516);
+  const Scalar t20 = t17*c4 + t14*(s4*Scalar(0.2156545832371277));
   const Scalar t21 = t4*t5;
-  const Scalar t22 = (t3*t3) + (t4*t4);
-  const Scalar t23 = t3*t5;
-  const Scalar t24 = c4*t14 - Scalar(4.637044967880086)*s4*t17;
-  const Scalar t25 = Scalar(0.6642752756742394)*t3*t4;
-  const Scalar t26 = c5*t20 - s5*t19;
+  const Scalar t22 = (t4*t4) + (t3*t3);
+  const Scalar t23 = t5*t3;
+  const Scalar t24 = t14*c4 - t17*(s4*Scalar(4.637044967880086));
+  const Scalar t25 = t4*(t3*Scalar(0.6642752756742394));
+  const Scalar t26 = t20*c5 - t19*s5;
   // Link 5, inward
-  const Scalar t27 = t23 - Scalar(0.44671183738541254)*t24;
-  const Scalar t28 = t21 + Scalar(6.170003957261575)*t26;
-  const Scalar t29 = c5*t21 + s5*t22;
-  const Scalar t30 = c5*t22 - s5*t21;
+  const Scalar t27 = t23 - t24*Scalar(0.44671183738541254);
+  const Scalar t28 = t26*Scalar(6.170003957261575) + t21;
+  const Scalar t29 = t22*s5 + t21*c5;
+  const Scalar t30 = t22*c5 - t21*s5;
   // Link 4, inward
-  const Scalar t31 = s5*t25 - Scalar(2.6571011026969575)*t1*t3 + c5*t27;
-  const Scalar t32 = t1*t2 - Scalar(0.15550769230769232)*t28;
-  const Scalar t33 = c5*t25 - t3*(Scalar(0.49820645675567954)*t2) - s5*t27;
-  const Scalar t34 = s4*t23 + c4*t29;
-  const Scalar t35 = c4*t23 - s4*t29;
+  const Scalar t31 = t27*c5 + (t25*s5 - t1*Scalar(2.6571011026969575)*t3);
+  const Scalar t32 = t2*t1 - t28*Scalar(0.15550769230769232);
+  const Scalar t33 = t25*c5 - t2*Scalar(0.49820645675567954)*t3 - t27*s5;
+  const Scalar t34 = t29*c4 + t23*s4;
+  const Scalar t35 = t23*c4 - t29*s4;
   // Link 3, inward
-  const Scalar t36 = t15 - Scalar(0.029444357416787054)*t16 + Scalar(0.003341862043757506)*t34;
-  const Scalar t37 = t18 - Scalar(0.029444357416787054)*t15 + Scalar(0.003341862043757506)*t30;
-  const Scalar t38 = Scalar(2.071422877640494)*t35
-      - (Scalar(133.67153746512554)*t14 + Scalar(7.811877241929055)*t16) + c4*t31
-      + Scalar(2.158894645941278)*s4*t32;
-  const Scalar t39 = Scalar(3.9358725255745983)*t14 + Scalar(7.811877241929055)*t15
-      - Scalar(0.09709047429254683)*t35 - t33;
-  const Scalar t40 = t16 - t18 - Scalar(34.863751568876914)*t11
-      - (Scalar(1.0265407620840823)*t12 + Scalar(28.066813767395253)*t15)
-      - Scalar(0.005477419906997975)*t30 - Scalar(0.11686061880398142)*t34
-      - Scalar(0.056415626217807546)*s4*t31 + Scalar(0.1217953933890491)*c4*t32;
-  const Scalar t41 = s3*t37 + c3*t36;
-  const Scalar t42 = c3*t37 - s3*t36;
+  const Scalar t36 = t34*Scalar(0.003341862043757506) + (t15 - t16*Scalar(0.029444357416787054));
+  const Scalar t37 = t30*Scalar(0.003341862043757506) + (t18 - t15*Scalar(0.029444357416787054));
+  const Scalar t38 = t32*(s4*Scalar(2.158894645941278))
+      + (t31*c4 + (t35*Scalar(2.071422877640494) - (t14*Scalar(133.67153746512554) + t16*Scalar(7.811877241929055))));
+  const Scalar t39 = t14*Scalar(3.9358725255745983) + t15*Scalar(7.811877241929055) - t33
+      - t35*Scalar(0.09709047429254683);
+  const Scalar t40 = t32*(c4*Scalar(0.1217953933890491))
+      + (t16 - t18 - t15*Scalar(28.066813767395253) - (t11*Scalar(34.863751568876914) + t12*Scalar(1.0265407620840823)) - t30*Scalar(0.005477419906997975) - t34*Scalar(0.11686061880398142) - t31*(s4*Scalar(0.056415626217807546)));
+  const Scalar t41 = t36*c3 + t37*s3;
+  const Scalar t42 = t37*c3 - t36*s3;
   // Link 2, inward
-  const Scalar t43 = t10 - Scalar(0.027505605189180073)*t13 + Scalar(0.22705165731809812)*t42;
-  const Scalar t44 = t9 - Scalar(0.027505605189180073)*t10 + Scalar(0.22705165731809812)*t41;
-  const Scalar t45 = c2*t44 + s2*t43;
-  const Scalar t46 = Scalar(133.67153746512554)*t41
-      + (Scalar(1534.8514763518) - Scalar(2.774013551215624)*t10 - Scalar(388.4540089012887)*t13 - Scalar(2.0652052610601834)*t35 - c3*t39)
-      - s3*t38;
-  const Scalar t47 = Scalar(42.21701873256277) - Scalar(2.774013551215624)*t9
-      - Scalar(388.4540089012887)*t10 - s3*t39 - Scalar(133.67153746512554)*t42 + c3*t38;
+  const Scalar t43 = t42*Scalar(0.22705165731809812) + (t10 - t13*Scalar(0.027505605189180073));
+  const Scalar t44 = t41*Scalar(0.22705165731809812) + (t9 - t10*Scalar(0.027505605189180073));
+  const Scalar t45 = t43*s2 + t44*c2;
+  const Scalar t46 = Scalar(1534.8514763518) - t10*Scalar(2.774013551215624)
+      - t13*Scalar(388.4540089012887) - t35*Scalar(2.0652052610601834) - t39*c3
+      + t41*Scalar(133.67153746512554) - t38*s3;
+  const Scalar t47 = Scalar(42.21701873256277) - t10*Scalar(388.4540089012887)
+      - t9*Scalar(2.774013551215624) - t39*s3 - t42*Scalar(133.67153746512554) + t38*c3;
   // Link 4, outward
-  const Scalar t48 = s4*(Scalar(0.75)*c4);
+  const Scalar t48 = c4*Scalar(0.75)*s4;
   // Link 5, outward
-  const Scalar t49 = c3*c4 - Scalar(0.04701250578971746)*c4;
+  const Scalar t49 = c3*c4 - c4*Scalar(0.04701250578971746);
   const Scalar t50 = t6*t7;
-  const Scalar t51 = (c4*c4) + (t6*t6);
-  const Scalar t52 = c4*t7;
-  const Scalar t53 = c3*s4 - Scalar(0.04701250578971746)*s4;
-  const Scalar t54 = c4*t6;
-  const Scalar t55 = c5*t49 - (Scalar(1.0030106530801297)*s5 + s3*s5);
+  const Scalar t51 = (t6*t6) + (c4*c4);
+  const Scalar t52 = t7*c4;
+  const Scalar t53 = c3*s4 - s4*Scalar(0.04701250578971746);
+  const Scalar t54 = t6*c4;
+  const Scalar t55 = t49*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
   // Link 5, inward
-  const Scalar t56 = Scalar(0.9377102279805656)*t52 + Scalar(1.936564096175408)*t53;
-  const Scalar t57 = Scalar(0.00020216)*t50 - Scalar(0.001243584)*t55;
-  const Scalar t58 = c5*t50 - s5*t51;
-  const Scalar t59 = s5*t50 + c5*t51;
-  const Scalar t60 = Scalar(0.6228977201943441)*s5*t54;
-  const Scalar t61 = c5*t56 - t60;
+  const Scalar t56 = t52*Scalar(0.9377102279805656) + t53*Scalar(1.936564096175408);
+  const Scalar t57 = t50*Scalar(0.00020216) - t55*Scalar(0.001243584);
+  const Scalar t58 = t50*c5 - t51*s5;
+  const Scalar t59 = t51*c5 + t50*s5;
+  const Scalar t60 = t54*(s5*Scalar(0.6228977201943441));
+  const Scalar t61 = t56*c5 - t60;
   // Link 4, inward
-  const Scalar t62 = c5*t54;
+  const Scalar t62 = t54*c5;
   const Scalar t63 = t48 - t62;
-  const Scalar t64 = Scalar(1.6054)*s5*t56 - t63;
-  const Scalar t65 = c4*t58 - s4*t52;
-  const Scalar t66 = c4*t52 + s4*t58;
-  const Scalar t67 = Scalar(1.6518004625041296)*t64 - Scalar(0.24142715559960357)*t66;
+  const Scalar t64 = t56*(s5*Scalar(1.6054)) - t63;
+  const Scalar t65 = t58*c4 - t52*s4;
+  const Scalar t66 = t58*s4 + t52*c4;
+  const Scalar t67 = t64*Scalar(1.6518004625041296) - t66*Scalar(0.24142715559960357);
   // Link 3, inward
-  const Scalar t68 = Scalar(1) + Scalar(0.11349753694581281)*t65;
-  const Scalar t69 = Scalar(1) + Scalar(0.003341862043757506)*t59;
-  const Scalar t70 = Scalar(5.150842418235877)*t66
-      + (Scalar(4129.501156260324)*s4*t57 + (Scalar(19.425173439048564) + Scalar(2.6518004625041294)*c4*t61));
-  const Scalar t71 = Scalar(5.8464e-05)*t59 - Scalar(0.001247328)*t65;
-  const Scalar t72 = Scalar(0.010956925)*s3 + Scalar(0.372123081)*c3 + Scalar(0.00064216)*s4*t61
-      - c4*t57 + t71;
-  const Scalar t73 = c3*t68 - Scalar(33.962364532019706)*s3*t69;
-  const Scalar t74 = c3*t69 + Scalar(0.029444357416787054)*s3*t68;
+  const Scalar t68 = t65*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t69 = t59*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t70 = t57*(s4*Scalar(4129.501156260324)) + Scalar(19.425173439048564)
+      + t61*(c4*Scalar(2.6518004625041294)) + t66*Scalar(5.150842418235877);
+  const Scalar t71 = t59*Scalar(5.8464e-05) - t65*Scalar(0.001247328);
+  const Scalar t72 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t57*c4
+      + t61*(s4*Scalar(0.00064216)) + t71;
+  const Scalar t73 = t68*c3 - t69*(s3*Scalar(33.962364532019706));
+  const Scalar t74 = t68*(s3*Scalar(0.029444357416787054)) + t69*c3;
   // Link 2, inward
-  const Scalar t75 = c2*t73;
-  const Scalar t76 = s2*t74;
-  const Scalar t77 = t75 - Scalar(33.962364532019706)*t76;
-  const Scalar t78 = c2 - Scalar(0.027505605189180073)*s2 - Scalar(0.006685390150147935)*t77;
-  const Scalar t79 = t66 + Scalar(1.9058021010241366)*t73;
-  const Scalar t80 = Scalar(965.9376693095475) - c3*t67 - s3*t70 - Scalar(5.1353815659068385)*t79;
-  const Scalar t81 = Scalar(6.897918731417245) - s3*t67 + c3*t70 - Scalar(332.39037413280477)*t74;
+  const Scalar t75 = t73*c2;
+  const Scalar t76 = t74*s2;
+  const Scalar t77 = t75 - t76*Scalar(33.962364532019706);
+  const Scalar t78 = c2 - s2*Scalar(0.027505605189180073) - t77*Scalar(0.006685390150147935);
+  const Scalar t79 = t73*Scalar(1.9058021010241366) + t66;
+  const Scalar t80 = Scalar(965.9376693095475) - t67*c3 - t70*s3 - t79*Scalar(5.1353815659068385);
+  const Scalar t81 = Scalar(6.897918731417245) - t67*s3 + t70*c3 - t74*Scalar(332.39037413280477);
   // Link 5, outward
-  const Scalar t82 = Scalar(21.334975369458128)*s5 + c4*c5;
+  const Scalar t82 = c4*c5 + s5*Scalar(21.334975369458128);
   // Link 5, inward
-  const Scalar t83 = Scalar(0.9377102279805656)*t52 - Scalar(0.09104273078360534)*s4;
-  const Scalar t84 = Scalar(0.00020216)*t50 + Scalar(5.8464e-05)*t82;
-  const Scalar t85 = c5*t83 - t60;
+  const Scalar t83 = t52*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
+  const Scalar t84 = t50*Scalar(0.00020216) + t82*Scalar(5.8464e-05);
+  const Scalar t85 = t83*c5 - t60;
   // Link 4, inward
-  const Scalar t86 = Scalar(1.6054)*s5*t83 - t63;
-  const Scalar t87 = t66 - Scalar(6.841817186644773)*t86;
-  const Scalar t88 = c4*t84 - Scalar(0.00064216)*s4*t85 - t71;
+  const Scalar t86 = t83*(s5*Scalar(1.6054)) - t63;
+  const Scalar t87 = t66 - t86*Scalar(6.841817186644773);
+  const Scalar t88 = t84*c4 - t85*(s4*Scalar(0.00064216)) - t71;
   // Link 3, inward
-  const Scalar t89 = Scalar(0.26516326530612244)*t66
-      + (Scalar(1) + Scalar(212.58503401360545)*s4*t84 + Scalar(0.13651360544217686)*c4*t85);
+  const Scalar t89 = t66*Scalar(0.26516326530612244)
+      + (t85*(c4*Scalar(0.13651360544217686)) + (t84*(s4*Scalar(212.58503401360545)) + Scalar(1)));
   // Link 2, inward
-  const Scalar t90 = c3*t87 - Scalar(80.45977011494253)*s3*t89 - Scalar(21.27093596059113)*t79;
-  const Scalar t91 = Scalar(0.012428571428571428)*s3*t87 + c3*t89 - Scalar(17.111320790816325)*t74;
+  const Scalar t90 = t87*c3 - t89*(s3*Scalar(80.45977011494253)) - t79*Scalar(21.27093596059113);
+  const Scalar t91 = t89*c3 + t87*(s3*Scalar(0.012428571428571428))
+      - t74*Scalar(17.111320790816325);
   // Link 5, outward
   const Scalar t92 = c5*s5;
   const Scalar t93 = (s5*s5);
   // Link 5, inward
-  const Scalar t94 = c5*t92 + s5*t93;
-  const Scalar t95 = c5*t93 - s5*t92;
+  const Scalar t94 = t92*c5 + t93*s5;
+  const Scalar t95 = t93*c5 - t92*s5;
   // Link 4, inward
-  const Scalar t96 = c4*t94;
-  const Scalar t97 = s4*t94;
-  const Scalar t98 = s4*t92 + Scalar(6.170003957261575)*t97;
-  const Scalar t99 = Scalar(0.00020216)*c4*t92 + Scalar(5.8464e-05)*t95 + Scalar(0.001247328)*t96;
+  const Scalar t96 = t94*c4;
+  const Scalar t97 = t94*s4;
+  const Scalar t98 = t97*Scalar(6.170003957261575) + t92*s4;
+  const Scalar t99 = t95*Scalar(5.8464e-05) + c4*Scalar(0.00020216)*t92 + t96*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t100 = s3*t95 + c3*t96;
-  const Scalar t101 = c3*t95 - s3*t96;
+  const Scalar t100 = t96*c3 + t95*s3;
+  const Scalar t101 = t95*c3 - t96*s3;
   // Link 2, inward
-  const Scalar t102 = c3*t97 - Scalar(21.27093596059113)*t97 - Scalar(3.4578544061302683)*s3*t98
-      - Scalar(4.600985221674877)*t100;
-  const Scalar t103 = c3*t98
-      + (Scalar(0.28919667590027703)*s3*t97 + Scalar(1.3305896319746735)*t101);
+  const Scalar t102 = t97*c3 - t97*Scalar(21.27093596059113) - t100*Scalar(4.600985221674877)
+      - t98*(s3*Scalar(3.4578544061302683));
+  const Scalar t103 = t101*Scalar(1.3305896319746735) + t97*(s3*Scalar(0.28919667590027703))
+      + t98*c3;
   // Link 4, inward
-  const Scalar t104 = Scalar(5.8464e-05)*c5 + Scalar(0.001247328)*t8;
+  const Scalar t104 = t8*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t105 = c5*s3 + c3*t8;
-  const Scalar t106 = c3*c5 - s3*t8;
+  const Scalar t105 = t8*c3 + c5*s3;
+  const Scalar t106 = c3*c5 - t8*s3;
   // Link 2, inward
-  const Scalar t107 = c3*t7;
-  const Scalar t108 = s3*t7;
-  const Scalar t109 = t107 - Scalar(21.27093596059113)*t7 - Scalar(21.334975369458128)*t108
-      - Scalar(4.600985221674877)*t105;
-  const Scalar t110 = Scalar(0.2156545832371277)*t106 + (t107 + Scalar(0.04687139228815516)*t108);
-  const Scalar t111 = c2*t46 - s2*t47;
-  const Scalar t112 = c2*t80 - s2*t81;
+  const Scalar t107 = t7*c3;
+  const Scalar t108 = t7*s3;
+  const Scalar t109 = t107 - t7*Scalar(21.27093596059113) - t108*Scalar(21.334975369458128)
+      - t105*Scalar(4.600985221674877);
+  const Scalar t110 = t106*Scalar(0.2156545832371277) + (t108*Scalar(0.04687139228815516) + t107);
+  const Scalar t111 = t46*c2 - t47*s2;
+  const Scalar t112 = t80*c2 - t81*s2;
   const Scalar t113 = t9 - t13;
-  const Scalar t114 = t100 + Scalar(0.08336755646817248)*t102;
-  const Scalar t115 = t101 - Scalar(0.2882728724617842)*t103;
-  const Scalar t116 = t105 + Scalar(0.08336755646817248)*t109;
-  const Scalar t117 = t106 - Scalar(1.7786447638603695)*t110;
-  const Scalar t118 = c2*t114 + s2*t115;
-  const Scalar t119 = c2*t116 + s2*t117;
-  C[0] = Scalar(0.924226165)*t45 - Scalar(0.00060216)*t111;
-  C[1] = Scalar(0.924226165)*t78 - Scalar(0.00024216)*t112;
-  C[2] = Scalar(0.004704)*s2*t91 - Scalar(0.0061788125)*t77 - Scalar(5.8464e-05)*c2*t90;
-  C[3] = Scalar(0.00070128)*t118;
-  C[4] = Scalar(0.00070128)*t119;
+  const Scalar t114 = t102*Scalar(0.08336755646817248) + t100;
+  const Scalar t115 = t101 - t103*Scalar(0.2882728724617842);
+  const Scalar t116 = t109*Scalar(0.08336755646817248) + t105;
+  const Scalar t117 = t106 - t110*Scalar(1.7786447638603695);
+  const Scalar t118 = t114*c2 + t115*s2;
+  const Scalar t119 = t116*c2 + t117*s2;
+  C[0] = t45*Scalar(0.924226165) - t111*Scalar(0.00060216);
+  C[1] = t78*Scalar(0.924226165) - t112*Scalar(0.00024216);
+  C[2] = t91*(s2*Scalar(0.004704)) - t77*Scalar(0.0061788125) - t90*(c2*Scalar(5.8464e-05));
+  C[3] = t118*Scalar(0.00070128);
+  C[4] = t119*Scalar(0.00070128);
   C[5] = Scalar(0);
-  C[6] = Scalar(0.0106736385)*t40
-      + (Scalar(1.601861202)*t10 + Scalar(0.0070992)*t113 + Scalar(0.372123081)*t42);
-  C[7] = Scalar(0.372123081)*t74 - t72;
-  C[8] = t88 + Scalar(0.372123081)*t74;
-  C[9] = Scalar(0.001243584)*t101 - t99;
-  C[10] = Scalar(0.001243584)*t106 - t104;
+  C[6] = t40*Scalar(0.0106736385)
+      + (t42*Scalar(0.372123081) + (t113*Scalar(0.0070992) + t10*Scalar(1.601861202)));
+  C[7] = t74*Scalar(0.372123081) - t72;
+  C[8] = t74*Scalar(0.372123081) + t88;
+  C[9] = t101*Scalar(0.001243584) - t99;
+  C[10] = t106*Scalar(0.001243584) - t104;
   C[11] = Scalar(0);
-  C[12] = Scalar(0.0106736385)*t40;
+  C[12] = t40*Scalar(0.0106736385);
   C[13] = -t72;
   C[14] = t88;
   C[15] = -t99;
   C[16] = -t104;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.00060216)*t33;
-  C[19] = Scalar(0.0004)*t64;
-  C[20] = Scalar(0.0004)*t86;
+  C[18] = -t33*Scalar(0.00060216);
+  C[19] = t64*Scalar(0.0004);
+  C[20] = t86*Scalar(0.0004);
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -Scalar(0.00020216)*t28;
+  C[24] = -t28*Scalar(0.00020216);
   C[25] = t57;
   C[26] = t84;
-  C[27] = -Scalar(0.00020216)*t92;
+  C[27] = -t92*Scalar(0.00020216);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2513,282 +2514,283 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   const Scalar t2 = (qd[0]*qd[0]);
   // Link 3, outward
   const Scalar t3 = qd[1] + qd[2];
-  const Scalar t4 = qd[0]*s23;
-  const Scalar t5 = qd[0]*c23;
+  const Scalar t4 = s23*qd[0];
+  const Scalar t5 = c23*qd[0];
   // Link 4, outward
-  const Scalar t6 = c4*t4 - t3*s4;
-  const Scalar t7 = t3*c4 + s4*t4;
-  const Scalar t8 = qd[3] + t5;
+  const Scalar t6 = t4*c4 - s4*t3;
+  const Scalar t7 = t4*s4 + c4*t3;
+  const Scalar t8 = t5 + qd[3];
   // Link 5, outward
-  const Scalar t9 = s5*t8 + c5*t6;
-  const Scalar t10 = c5*t8 - s5*t6;
-  const Scalar t11 = qd[4] + t7;
-  const Scalar t12 = (t11*t11) + (t9*t9);
+  const Scalar t9 = t6*c5 + t8*s5;
+  const Scalar t10 = t8*c5 - t6*s5;
+  const Scalar t11 = t7 + qd[4];
+  const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
-  const Scalar t13 = qd[5] + t10;
+  const Scalar t13 = t10 + qd[5];
   // Link 3, outward
   const Scalar t14 = c2*c3 - s2*s3;
   const Scalar t15 = c2*s3 + c3*s2;
   // Link 5, outward
   const Scalar t16 = c5*s4;
-  const Scalar t17 = Scalar(1.0030106530801297)*c4 + c4*s3;
-  const Scalar t18 = Scalar(1.0030106530801297)*s4 + s3*s4;
-  const Scalar t19 = t16 + Scalar(5.1353815659068385)*t18;
-  const Scalar t20 = c3*s5 - Scalar(0.04701250578971746)*s5 + c5*t17;
-  const Scalar t21 = c4 + Scalar(1.936564096175408)*t20;
+  const Scalar t17 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t18 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t19 = t18*Scalar(5.1353815659068385) + t16;
+  const Scalar t20 = t17*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t21 = t20*Scalar(1.936564096175408) + c4;
   // Link 6, outward
   const Scalar t22 = s4*s5;
   // Link 5, inward
-  const Scalar t23 = s5*(Scalar(0.00018672315519054105)*c4);
+  const Scalar t23 = c4*Scalar(0.00018672315519054105)*s5;
   // Link 4, inward
   const Scalar t24 = c4*c5;
-  const Scalar t25 = c4*t24 + s4*t16;
-  const Scalar t26 = s5*t22;
-  const Scalar t27 = s4 + Scalar(0.13333333333333333)*t26;
-  const Scalar t28 = Scalar(1.2388503468780971)*t27 + c5*t19;
+  const Scalar t25 = t16*s4 + t24*c4;
+  const Scalar t26 = t22*s5;
+  const Scalar t27 = t26*Scalar(0.13333333333333333) + s4;
+  const Scalar t28 = t19*c5 + t27*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t29 = c3 - Scalar(33.962364532019706)*s3;
-  const Scalar t30 = Scalar(0.0020509397464620596)*c4*t21
-      + (Scalar(0.003983733916897701)*t25 + (Scalar(1) - t23 - Scalar(0.034994382991005046)*t29) + Scalar(0.0007734140541348765)*s4*t28);
-  const Scalar t31 = t29 - Scalar(607.8385770098765)*c3*t23 - Scalar(0.11349753694581281)*s3*t25;
+  const Scalar t29 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t30 = t21*(c4*Scalar(0.0020509397464620596))
+      + (Scalar(1) - t23 - t29*Scalar(0.034994382991005046) + t25*Scalar(0.003983733916897701))
+      + t28*(s4*Scalar(0.0007734140541348765));
+  const Scalar t31 = t29 - t23*(c3*Scalar(607.8385770098765))
+      - t25*(s3*Scalar(0.11349753694581281));
   // Link 5, outward
-  const Scalar t32 = s4 + Scalar(0.19414300007696453)*t16;
-  const Scalar t33 = t24 - Scalar(0.04687139228815516)*s5;
-  const Scalar t34 = c4 + Scalar(1.942394418836427)*t33;
+  const Scalar t32 = t16*Scalar(0.19414300007696453) + s4;
+  const Scalar t33 = t24 - s5*Scalar(0.04687139228815516);
+  const Scalar t34 = t33*Scalar(1.942394418836427) + c4;
   // Link 4, inward
-  const Scalar t35 = c5*t32 + Scalar(0.24051412298930194)*t27;
+  const Scalar t35 = t27*Scalar(0.24051412298930194) + t32*c5;
   // Link 4, outward
   const Scalar t36 = c4*s23;
   const Scalar t37 = s23*s4;
-  const Scalar t38 = Scalar(1.0030106530801297)*s23 + (c2 - Scalar(0.04701250578971746)*c23);
+  const Scalar t38 = c2 - c23*Scalar(0.04701250578971746) + s23*Scalar(1.0030106530801297);
   // Link 5, outward
-  const Scalar t39 = c23*s5 + c5*t36;
-  const Scalar t40 = c4*t14 - Scalar(2.876748834110593)*s4*t38;
-  const Scalar t41 = Scalar(0.3476146364057434)*s4*t14 + c4*t38;
-  const Scalar t42 = t39 + Scalar(5.1353815659068385)*t41;
-  const Scalar t43 = c5*t40 - s5*t15;
-  const Scalar t44 = t37 - Scalar(0.6731780241684315)*t43;
+  const Scalar t39 = t36*c5 + c23*s5;
+  const Scalar t40 = t14*c4 - t38*(s4*Scalar(2.876748834110593));
+  const Scalar t41 = t38*c4 + t14*(s4*Scalar(0.3476146364057434));
+  const Scalar t42 = t41*Scalar(5.1353815659068385) + t39;
+  const Scalar t43 = t40*c5 - t15*s5;
+  const Scalar t44 = t37 - t43*Scalar(0.6731780241684315);
   // Link 6, outward
-  const Scalar t45 = c23*c5 - s5*t36;
+  const Scalar t45 = c23*c5 - t36*s5;
   // Link 5, inward
-  const Scalar t46 = c5*t37;
-  const Scalar t47 = s5*t37;
+  const Scalar t46 = t37*c5;
+  const Scalar t47 = t37*s5;
   // Link 4, inward
-  const Scalar t48 = Scalar(1.2388503468780971)*t36 - Scalar(0.16518004625041294)*s5*t45 + c5*t42;
-  const Scalar t49 = c23 + Scalar(0.025)*c5*t45 + Scalar(0.15135)*s5*t42;
-  const Scalar t50 = c4*t46 - s4*t39;
-  const Scalar t51 = s4*t46 + c4*t39;
+  const Scalar t48 = t42*c5
+      + (t36*Scalar(1.2388503468780971) - t45*(s5*Scalar(0.16518004625041294)));
+  const Scalar t49 = t42*(s5*Scalar(0.15135)) + (t45*(c5*Scalar(0.025)) + c23);
+  const Scalar t50 = t46*c4 - t39*s4;
+  const Scalar t51 = t39*c4 + t46*s4;
   // Link 3, inward
-  const Scalar t52 = Scalar(0.0017256656004092366)*s4*t44
-      + (Scalar(0.805042845487996)*s23 + (c2 - Scalar(0.028683086443649003)*c23) + Scalar(0.0033519232310129134)*t51 + Scalar(0.0006507524320965191)*c4*t48);
-  const Scalar t53 = c2 + Scalar(0.9741454377026401)*s23 + Scalar(0.005335803612783696)*t51
-      - Scalar(0.14602637145001907)*t49;
-  const Scalar t54 = Scalar(0.8096912202380953)*t15 + Scalar(27.49902838010204)*t14
-      + (c23 + Scalar(0.012428571428571428)*t47) - Scalar(0.26516326530612244)*t50
-      + Scalar(0.051479591836734694)*s4*t48 - Scalar(0.13651360544217686)*c4*t44;
-  const Scalar t55 = c3*t50 - s3*t47;
-  const Scalar t56 = c3*t47 + s3*t50;
-  const Scalar t57 = c23 - Scalar(33.962364532019706)*s23 - Scalar(0.11349753694581281)*t51;
+  const Scalar t52 = t44*(s4*Scalar(0.0017256656004092366))
+      + (t51*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
+      + t48*(c4*Scalar(0.0006507524320965191));
+  const Scalar t53 = t51*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t49*Scalar(0.14602637145001907);
+  const Scalar t54 = t14*Scalar(27.49902838010204) + c23
+      + (t15*Scalar(0.8096912202380953) + t47*Scalar(0.012428571428571428))
+      - t50*Scalar(0.26516326530612244) - t44*(c4*Scalar(0.13651360544217686))
+      + t48*(s4*Scalar(0.051479591836734694));
+  const Scalar t55 = t50*c3 - t47*s3;
+  const Scalar t56 = t50*s3 + t47*c3;
+  const Scalar t57 = c23 - s23*Scalar(33.962364532019706) - t51*Scalar(0.11349753694581281);
   // Link 2, inward
-  const Scalar t58 = Scalar(0.6479190101237345)*s2 + t57 - Scalar(0.024549953568177203)*t55 + c3*t53
-      - Scalar(33.962364532019706)*s3*t52;
+  const Scalar t58 = t53*c3
+      + (t57 + s2*Scalar(0.6479190101237345) - t55*Scalar(0.024549953568177203))
+      - t52*(s3*Scalar(33.962364532019706));
   // Link 1, inward
-  const Scalar t59 = t55 + Scalar(15.624180070727812)*t58;
-  const Scalar t60 = Scalar(0.6164271047227926)*t56
-      - (Scalar(10.123203285420944)*c2 + Scalar(2284.1963295687883)*s2)
-      + Scalar(15.624180070727812)*s3*t53 + Scalar(530.6340990759753)*c3*t52;
-  const Scalar t61 = c2*t59 - s2*t60;
-  const Scalar t62 = Scalar(1) - Scalar(0.00022238273155469925)*t61;
-  const Scalar t63 = qd[1]*t1;
-  const Scalar t64 = qd[1]*t0;
+  const Scalar t59 = t58*Scalar(15.624180070727812) + t55;
+  const Scalar t60 = t52*(c3*Scalar(530.6340990759753))
+      + (t53*(s3*Scalar(15.624180070727812)) + (t56*Scalar(0.6164271047227926) - (c2*Scalar(10.123203285420944) + s2*Scalar(2284.1963295687883))));
+  const Scalar t61 = t59*c2 - t60*s2;
+  const Scalar t62 = Scalar(1) - t61*Scalar(0.00022238273155469925);
+  const Scalar t63 = t1*qd[1];
+  const Scalar t64 = t0*qd[1];
   // Link 2, outward
-  const Scalar t65 = Scalar(129.20066015162348)*qd[1] - Scalar(0.12345692699123628)*t1
-      - Scalar(17.28806919323219)*t0;
-  const Scalar t66 = Scalar(6.848151693427461)*t0 + (qd[1] + Scalar(0.03034994445291536)*t1);
+  const Scalar t65 = Scalar(129.20066015162348)*qd[1] - t0*Scalar(17.28806919323219)
+      - t1*Scalar(0.12345692699123628);
+  const Scalar t66 = t0*Scalar(6.848151693427461) + qd[1] + t1*Scalar(0.03034994445291536);
   // Link 3, outward
   const Scalar t67 = (t1*t1);
   const Scalar t68 = (t0*t0);
   const Scalar t69 = t67 + t68;
-  const Scalar t70 = Scalar(0.563918480778138)*t2 + Scalar(2)*t64 - Scalar(0.21630384437239464)*t69;
-  const Scalar t71 = t3*t5;
-  const Scalar t72 = t3*t4;
+  const Scalar t70 = t64*Scalar(2) + t2*Scalar(0.563918480778138) - t69*Scalar(0.21630384437239464);
+  const Scalar t71 = t5*t3;
+  const Scalar t72 = t4*t3;
   // Link 4, outward
-  const Scalar t73 = c4*t71 - qd[3]*t7;
-  const Scalar t74 = s4*t71 + qd[3]*t6;
+  const Scalar t73 = t71*c4 - t7*qd[3];
+  const Scalar t74 = t6*qd[3] + t71*s4;
   // Link 5, outward
-  const Scalar t75 = qd[4]*t10 + (c5*t73 - s5*t72);
+  const Scalar t75 = t10*qd[4] - t72*s5 + t73*c5;
   const Scalar t76 = t10*t9;
   const Scalar t77 = t76 - t74;
-  const Scalar t78 = t11*t10;
-  const Scalar t79 = t78 + t75;
+  const Scalar t78 = t10*t11;
+  const Scalar t79 = t75 + t78;
   // Link 6, outward
-  const Scalar t80 = s5*t73 + (c5*t72 + qd[4]*t9);
+  const Scalar t80 = t73*s5 + t72*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t81 = t11*t9 + Scalar(0.1)*t80;
-  const Scalar t82 = c5*t77 + s5*t12;
-  const Scalar t83 = c5*t12 - s5*t77;
+  const Scalar t81 = t80*Scalar(0.1) + t9*t11;
+  const Scalar t82 = t12*s5 + t77*c5;
+  const Scalar t83 = t12*c5 - t77*s5;
   // Link 4, inward
-  const Scalar t84 = c4*t82 + s4*t79;
-  const Scalar t85 = c4*t79 - s4*t82;
+  const Scalar t84 = t79*s4 + t82*c4;
+  const Scalar t85 = t79*c4 - t82*s4;
   // Link 3, inward
   const Scalar t86 = t4*t5;
   const Scalar t87 = (t5*t5);
   const Scalar t88 = (t3*t3);
-  const Scalar t89 = t88 + t87;
-  const Scalar t90 = t89 - Scalar(33.962364532019706)*t86 - Scalar(0.11349753694581281)*t84;
+  const Scalar t89 = t87 + t88;
+  const Scalar t90 = t89 - t86*Scalar(33.962364532019706) - t84*Scalar(0.11349753694581281);
   const Scalar t91 = (t4*t4);
-  const Scalar t92 = t88 + t91;
-  const Scalar t93 = t92 - Scalar(0.029444357416787054)*t86 + Scalar(0.003341862043757506)*t83;
-  const Scalar t94 = c3*t90 - Scalar(33.962364532019706)*s3*t93;
-  const Scalar t95 = c3*t93 + Scalar(0.029444357416787054)*s3*t90;
+  const Scalar t92 = t91 + t88;
+  const Scalar t93 = t83*Scalar(0.003341862043757506) + (t92 - t86*Scalar(0.029444357416787054));
+  const Scalar t94 = t90*c3 - t93*(s3*Scalar(33.962364532019706));
+  const Scalar t95 = t90*(s3*Scalar(0.029444357416787054)) + t93*c3;
   // Link 2, inward
   const Scalar t96 = (qd[1]*qd[1]);
   const Scalar t97 = t0*t1;
-  const Scalar t98 = t96 + t68 - Scalar(36.356226053639844)*t97 - Scalar(8.254741379310344)*t95;
-  const Scalar t99 = t96 + t67;
-  const Scalar t100 = t99 - Scalar(0.027505605189180073)*t97 - Scalar(0.006685390150147935)*t94;
+  const Scalar t98 = t68 + t96 - t97*Scalar(36.356226053639844) - t95*Scalar(8.254741379310344);
+  const Scalar t99 = t67 + t96;
+  const Scalar t100 = t99 - t97*Scalar(0.027505605189180073) - t94*Scalar(0.006685390150147935);
   // Link 3, outward
-  const Scalar t101 = c2 - Scalar(0.04401630988786952)*t97;
-  const Scalar t102 = Scalar(22.71885132005558)*s2 + t99;
-  const Scalar t103 = Scalar(22.71885132005558)*s3*t101 + c3*t102;
-  const Scalar t104 = c3*t101 - Scalar(0.04401630988786952)*s3*t102;
+  const Scalar t101 = c2 - t97*Scalar(0.04401630988786952);
+  const Scalar t102 = t99 + s2*Scalar(22.71885132005558);
+  const Scalar t103 = t101*(s3*Scalar(22.71885132005558)) + t102*c3;
+  const Scalar t104 = t101*c3 - t102*(s3*Scalar(0.04401630988786952));
   // Link 4, outward
-  const Scalar t105 = t89 - Scalar(21.334975369458128)*t86 - Scalar(21.27093596059113)*t103;
-  const Scalar t106 = Scalar(2)*t72 + Scalar(42.669950738916256)*t71
-      - Scalar(21.27093596059113)*t70;
+  const Scalar t105 = t89 - t86*Scalar(21.334975369458128) - t103*Scalar(21.27093596059113);
+  const Scalar t106 = t71*Scalar(42.669950738916256) + t72*Scalar(2)
+      - t70*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t107 = Scalar(21.334975369458128)*t92 - t86 - Scalar(483.2512315270936)*t104;
-  const Scalar t108 = s4*t106 + c4*t105;
-  const Scalar t109 = c4*t106 - s4*t105;
-  const Scalar t110 = s5*t107 + c5*t108;
+  const Scalar t107 = t92*Scalar(21.334975369458128) - t86 - t104*Scalar(483.2512315270936);
+  const Scalar t108 = t105*c4 + t106*s4;
+  const Scalar t109 = t106*c4 - t105*s4;
+  const Scalar t110 = t108*c5 + t107*s5;
   // Link 5, inward
-  const Scalar t111 = t78 - Scalar(0.062289772019434406)*t11*t13 + Scalar(0.3771022798056559)*t75
-      + Scalar(0.09104273078360534)*t109;
-  const Scalar t112 = t76 - Scalar(2.6518004625041294)*t74 - Scalar(0.16518004625041294)*t9*t13
-      - Scalar(0.24142715559960357)*t110;
+  const Scalar t111 = t109*Scalar(0.09104273078360534)
+      + (t75*Scalar(0.3771022798056559) + (t78 - t13*(t11*Scalar(0.062289772019434406))));
+  const Scalar t112 = t76 - t74*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t110*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t113 = Scalar(0.06377551020408163)*t73 - Scalar(0.3401360544217687)*t8*t7
-      + Scalar(0.08503401360544217)*s5*t81 + Scalar(0.13651360544217686)*c5*t111;
-  const Scalar t114 = Scalar(0.2763605442176871)*t8*t6 - Scalar(0.051479591836734694)*t112;
-  const Scalar t115 = Scalar(4)*t72 - t7*(Scalar(0.75)*t6) + c5*t81 - Scalar(1.6054)*s5*t111;
+  const Scalar t113 = t111*(c5*Scalar(0.13651360544217686))
+      + (t81*(s5*Scalar(0.08503401360544217)) + (t73*Scalar(0.06377551020408163) - t7*(t8*Scalar(0.3401360544217687))));
+  const Scalar t114 = t6*(t8*Scalar(0.2763605442176871)) - t112*Scalar(0.051479591836734694);
+  const Scalar t115 = t81*c5 + (t72*Scalar(4) - t6*Scalar(0.75)*t7) - t111*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t116 = t88 - t87 + (Scalar(130.24665667517007)*t71 + Scalar(4.5381116071428576)*t72)
-      - Scalar(79.10779783163265)*t70 + Scalar(0.26516326530612244)*t85 + c4*t113 + s4*t114;
-  const Scalar t117 = Scalar(1.5777473767065957)*t71 + (t72 - Scalar(0.34766605876842405)*t86)
-      - Scalar(0.8098109972302752)*t70 + Scalar(0.00432099244469327)*t85
-      + Scalar(0.02956344037146463)*t115;
+  const Scalar t116 = t114*s4
+      + (t113*c4 + (t85*Scalar(0.26516326530612244) + (t71*Scalar(130.24665667517007) + t72*Scalar(4.5381116071428576) + (t88 - t87) - t70*Scalar(79.10779783163265))));
+  const Scalar t117 = t115*Scalar(0.02956344037146463)
+      + (t85*Scalar(0.00432099244469327) + (t71*Scalar(1.5777473767065957) + t72 - t86*Scalar(0.34766605876842405) - t70*Scalar(0.8098109972302752)));
   const Scalar t118 = t87 - t91;
-  const Scalar t119 = Scalar(2.2690558035714288)*t118 - Scalar(63.68516666666667)*t86
-      + Scalar(52.918526785714285)*t104 - Scalar(79.10779783163265)*t103
-      - Scalar(0.012428571428571428)*t83 - Scalar(0.26516326530612244)*t84 - s4*t113 + c4*t114;
-  const Scalar t120 = Scalar(2)*t72 + Scalar(67.92472906403941)*t71
-      + Scalar(0.11349753694581281)*t85;
+  const Scalar t119 = t114*c4
+      + (t118*Scalar(2.2690558035714288) - t86*Scalar(63.68516666666667) - t103*Scalar(79.10779783163265) + t104*Scalar(52.918526785714285) - t83*Scalar(0.012428571428571428) - t84*Scalar(0.26516326530612244) - t113*s4);
+  const Scalar t120 = t85*Scalar(0.11349753694581281)
+      + (t71*Scalar(67.92472906403941) + t72*Scalar(2));
   // Link 2, inward
-  const Scalar t121 = c2*t100 - Scalar(0.027505605189180073)*s2*t98;
-  const Scalar t122 = c3*t117
-      + (t0*t65 + (Scalar(68.30826279681233)*t2 + Scalar(0.5246919397127542)*t63 + Scalar(17.28806919323219)*qd[1]*t66) - Scalar(0.8098109972302752)*t120 - Scalar(0.17516523191595115)*t94)
-      - Scalar(0.34766605876842405)*s3*t116;
-  const Scalar t123 = Scalar(0.12345692699123628)*t96 + Scalar(1.8788601076478773)*t2
-      + Scalar(1.0493838794255084)*t64 - Scalar(118.39132032172414)*t63 + t1*t65
-      - Scalar(5.949025459665305)*t95 + s3*t117 + Scalar(0.34766605876842405)*c3*t116;
+  const Scalar t121 = t100*c2 - t98*(s2*Scalar(0.027505605189180073));
+  const Scalar t122 = t117*c3
+      + (t65*t0 + (t63*Scalar(0.5246919397127542) + t2*Scalar(68.30826279681233)) + t66*(Scalar(17.28806919323219)*qd[1]) - t120*Scalar(0.8098109972302752) - t94*Scalar(0.17516523191595115))
+      - t116*(s3*Scalar(0.34766605876842405));
+  const Scalar t123 = t116*(c3*Scalar(0.34766605876842405))
+      + (t117*s3 + (t2*Scalar(1.8788601076478773) + t96*Scalar(0.12345692699123628) - t63*Scalar(118.39132032172414) + t64*Scalar(1.0493838794255084) + t65*t1 - t95*Scalar(5.949025459665305)));
   // LDL^T factorisation of M
   const Scalar t124 = Scalar(1)/t62;
-  const Scalar t125 = c2 + Scalar(29.06465828807208)*s2 + Scalar(0.052359226979916636)*t56
-      - Scalar(0.19805481874447392)*t54;
-  const Scalar t126 = Scalar(0.007531673877988338)*t125*t124;
-  const Scalar t127 = Scalar(0.01502370214176767)*t54*t124;
-  const Scalar t128 = t49*t124;
-  const Scalar t129 = t44*t124;
-  const Scalar t130 = t45*t124;
-  const Scalar t131 = t62*t126;
-  const Scalar t132 = Scalar(1) - Scalar(0.006267854949656767)*t31 + Scalar(0.1791103146830123)*t30
-      - Scalar(1.8039339890831674)*t126*t131;
+  const Scalar t125 = t56*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t54*Scalar(0.19805481874447392);
+  const Scalar t126 = t124*(t125*Scalar(0.007531673877988338));
+  const Scalar t127 = t124*(t54*Scalar(0.01502370214176767));
+  const Scalar t128 = t124*t49;
+  const Scalar t129 = t124*t44;
+  const Scalar t130 = t124*t45;
+  const Scalar t131 = t126*t62;
+  const Scalar t132 = t30*Scalar(0.1791103146830123)
+      + (Scalar(1) - t31*Scalar(0.006267854949656767)) - t126*Scalar(1.8039339890831674)*t131;
   const Scalar t133 = Scalar(1)/t132;
-  const Scalar t134 = t30 + t127*t131;
-  const Scalar t135 = t134*t133;
-  const Scalar t136 = c5*t22;
-  const Scalar t137 = t136 - Scalar(6.054)*s5*t19 - Scalar(40)*t128*t131;
-  const Scalar t138 = t137*t133;
-  const Scalar t139 = t21 - t129*t131;
-  const Scalar t140 = t139*t133;
-  const Scalar t141 = t22 - t130*t131;
-  const Scalar t142 = t141*t133;
-  const Scalar t143 = Scalar(0.09928872994629002)*t62*t127;
-  const Scalar t144 = Scalar(0.1791103146830123)*t132*t135;
-  const Scalar t145 = t25 + s4*t35;
-  const Scalar t146 = Scalar(1) - t23 + Scalar(0.0020509397464620596)*c4*t34
-      + Scalar(0.003983733916897701)*t145 - t127*t143 - t135*t144;
+  const Scalar t134 = t131*t127 + t30;
+  const Scalar t135 = t133*t134;
+  const Scalar t136 = t22*c5;
+  const Scalar t137 = t136 - t19*(s5*Scalar(6.054)) - t128*Scalar(40)*t131;
+  const Scalar t138 = t133*t137;
+  const Scalar t139 = t21 - t131*t129;
+  const Scalar t140 = t133*t139;
+  const Scalar t141 = t22 - t131*t130;
+  const Scalar t142 = t133*t141;
+  const Scalar t143 = t127*(t62*Scalar(0.09928872994629002));
+  const Scalar t144 = t135*(t132*Scalar(0.1791103146830123));
+  const Scalar t145 = t35*s4 + t25;
+  const Scalar t146 = t145*Scalar(0.003983733916897701)
+      + (t34*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23)) - t143*t127 - t144*t135;
   const Scalar t147 = Scalar(1)/t146;
-  const Scalar t148 = t136 - Scalar(31.1832)*s5*t32 + Scalar(40)*t128*t143 - t138*t144;
-  const Scalar t149 = t148*t147;
-  const Scalar t150 = t34 + t129*t143 - t140*t144;
-  const Scalar t151 = t150*t147;
-  const Scalar t152 = t22 + t130*t143 - t142*t144;
-  const Scalar t153 = t152*t147;
-  const Scalar t154 = t62*t128;
-  const Scalar t155 = t132*t138;
-  const Scalar t156 = t146*t149;
-  const Scalar t157 = Scalar(0.15135)*(s5*s5) + (Scalar(1) + Scalar(0.025)*(c5*c5))
-      - Scalar(0.0005073756138596835)*t128*t154 - Scalar(5.720450719208872e-07)*t138*t155
-      - Scalar(3.1938142308179572e-06)*t149*t156;
+  const Scalar t148 = t128*Scalar(40)*t143 + (t136 - t32*(s5*Scalar(31.1832))) - t144*t138;
+  const Scalar t149 = t147*t148;
+  const Scalar t150 = t143*t129 + t34 - t144*t140;
+  const Scalar t151 = t147*t150;
+  const Scalar t152 = t143*t130 + t22 - t144*t142;
+  const Scalar t153 = t147*t152;
+  const Scalar t154 = t128*t62;
+  const Scalar t155 = t138*t132;
+  const Scalar t156 = t149*t146;
+  const Scalar t157 = (c5*c5)*Scalar(0.025) + Scalar(1) + (s5*s5)*Scalar(0.15135)
+      - t128*Scalar(0.0005073756138596835)*t154 - t138*Scalar(5.720450719208872e-07)*t155
+      - t149*Scalar(3.1938142308179572e-06)*t156;
   const Scalar t158 = Scalar(1)/t157;
-  const Scalar t159 = t129*t154 + Scalar(0.045098349727079184)*t140*t155
-      + Scalar(0.25179091336472614)*t151*t156;
-  const Scalar t160 = t159*t158;
-  const Scalar t161 = c5 - Scalar(0.0005073756138596835)*t130*t154
-      - Scalar(2.288180287683549e-05)*t142*t155 - Scalar(0.0001277525692327183)*t153*t156;
-  const Scalar t162 = t161*t158;
-  const Scalar t163 = t62*t129;
-  const Scalar t164 = t132*t140;
-  const Scalar t165 = t146*t151;
-  const Scalar t166 = t157*t160;
-  const Scalar t167 = Scalar(1) - Scalar(0.00020363520262258397)*t129*t163
-      - Scalar(0.00036734446338471696)*t140*t164 - Scalar(0.0020509397464620596)*t151*t165
-      - Scalar(1.0331953593407456e-07)*t160*t166;
+  const Scalar t159 = t151*Scalar(0.25179091336472614)*t156
+      + (t140*Scalar(0.045098349727079184)*t155 + t154*t129);
+  const Scalar t160 = t158*t159;
+  const Scalar t161 = c5 - t130*Scalar(0.0005073756138596835)*t154
+      - t142*Scalar(2.288180287683549e-05)*t155 - t153*Scalar(0.0001277525692327183)*t156;
+  const Scalar t162 = t158*t161;
+  const Scalar t163 = t129*t62;
+  const Scalar t164 = t140*t132;
+  const Scalar t165 = t151*t146;
+  const Scalar t166 = t160*t157;
+  const Scalar t167 = Scalar(1) - t129*Scalar(0.00020363520262258397)*t163
+      - t140*Scalar(0.00036734446338471696)*t164 - t151*Scalar(0.0020509397464620596)*t165
+      - t160*Scalar(1.0331953593407456e-07)*t166;
   const Scalar t168 = Scalar(1)/t167;
-  const Scalar t169 = t130*t163 + Scalar(1.8039339890831674)*t142*t164
-      + Scalar(10.071636534589045)*t153*t165 - t162*t166;
-  const Scalar t170 = t169*t168;
-  const Scalar t171 = Scalar(1) - Scalar(1.2684390346492086e-05)*t62*(t130*t130)
-      - Scalar(2.288180287683549e-05)*t132*(t142*t142)
-      - Scalar(0.0001277525692327183)*t146*(t153*t153) - Scalar(0.025)*t157*(t162*t162)
-      - Scalar(2.582988398351864e-09)*t167*(t170*t170);
+  const Scalar t169 = t153*Scalar(10.071636534589045)*t165
+      + (t142*Scalar(1.8039339890831674)*t164 + t163*t130) - t166*t162;
+  const Scalar t170 = t168*t169;
+  const Scalar t171 = Scalar(1) - (t130*t130)*(t62*Scalar(1.2684390346492086e-05))
+      - (t142*t142)*(t132*Scalar(2.288180287683549e-05))
+      - (t153*t153)*(t146*Scalar(0.0001277525692327183)) - (t162*t162)*(t157*Scalar(0.025))
+      - (t170*t170)*(t167*Scalar(2.582988398351864e-09));
   const Scalar t172 = Scalar(1)/t171;
   // Solve L D L^T qdd = tau - h
-  const Scalar t173 = c2*t122 - Scalar(68.30826279681233)*t121 - s2*t123;
-  const Scalar t174 = tau[0] + Scalar(0.013530225)*t173;
-  const Scalar t175 = t1*t66 - t63;
-  const Scalar t176 = Scalar(0.0070992)*t68
-      + (Scalar(37.2347379)*c2 + (tau[1] - Scalar(1.024164)*s2)) - Scalar(0.233911466)*t175
-      - Scalar(0.372123081)*t95 - Scalar(0.004704)*t119 - t174*t126;
-  const Scalar t177 = tau[2] - Scalar(0.004704)*t119 + Scalar(0.09928872994629002)*t174*t127
-      - Scalar(0.1791103146830123)*t176*t135;
-  const Scalar t178 = tau[3] + Scalar(0.0004)*t115 - Scalar(0.0005073756138596835)*t174*t128
-      - Scalar(2.288180287683549e-05)*t176*t138 - Scalar(0.0001277525692327183)*t177*t149;
-  const Scalar t179 = t174*t129 - t178*t160;
-  const Scalar t180 = tau[4] + Scalar(0.00024216)*t112 - Scalar(0.00036734446338471696)*t176*t140
-      - Scalar(0.0020509397464620596)*t177*t151 - Scalar(0.00020363520262258397)*t179;
-  const Scalar t181 = t174*t130 - t180*t170;
-  const Scalar t182 = tau[5] + Scalar(4e-05)*t80 - Scalar(2.288180287683549e-05)*t176*t142
-      - Scalar(0.0001277525692327183)*t177*t153 - Scalar(0.025)*t178*t162
-      - Scalar(1.2684390346492086e-05)*t181;
-  const Scalar t183 = t182*t172;
-  const Scalar t184 = t180*t168 + Scalar(0.00020363520262258397)*t170*t183;
-  const Scalar t185 = t178*t158 - t162*t183 + Scalar(0.0005073756138596835)*t160*t184;
-  const Scalar t186 = t177*t147 - t153*t183 - t151*t184 - Scalar(0.025)*t149*t185;
-  const Scalar t187 = t176*t133 - t142*t183 - t140*t184 - Scalar(0.025)*t138*t185 - t135*t186;
-  const Scalar t188 = t174*t124 - t130*t183 - t129*t184 - t128*t185 + t127*t186;
-  qdd[0] = Scalar(0.3171097586623022)*t188 - Scalar(0.5720450719208873)*t126*t187;
-  qdd[1] = Scalar(0.5720450719208873)*t187;
-  qdd[2] = Scalar(3.1938142308179573)*t186;
-  qdd[3] = Scalar(625)*t185;
-  qdd[4] = Scalar(1557.2443004858603)*t184;
-  qdd[5] = Scalar(25000)*t183;
+  const Scalar t173 = t122*c2 - t121*Scalar(68.30826279681233) - t123*s2;
+  const Scalar t174 = t173*Scalar(0.013530225) + tau[0];
+  const Scalar t175 = t66*t1 - t63;
+  const Scalar t176 = c2*Scalar(37.2347379) + tau[1] - s2*Scalar(1.024164) + t68*Scalar(0.0070992)
+      - t175*Scalar(0.233911466) - t95*Scalar(0.372123081) - t119*Scalar(0.004704) - t126*t174;
+  const Scalar t177 = t127*(t174*Scalar(0.09928872994629002)) + (tau[2] - t119*Scalar(0.004704))
+      - t135*(t176*Scalar(0.1791103146830123));
+  const Scalar t178 = t115*Scalar(0.0004) + tau[3] - t128*(t174*Scalar(0.0005073756138596835))
+      - t138*(t176*Scalar(2.288180287683549e-05)) - t149*(t177*Scalar(0.0001277525692327183));
+  const Scalar t179 = t129*t174 - t160*t178;
+  const Scalar t180 = t112*Scalar(0.00024216) + tau[4] - t140*(t176*Scalar(0.00036734446338471696))
+      - t151*(t177*Scalar(0.0020509397464620596)) - t179*Scalar(0.00020363520262258397);
+  const Scalar t181 = t130*t174 - t170*t180;
+  const Scalar t182 = t80*Scalar(4e-05) + tau[5] - t142*(t176*Scalar(2.288180287683549e-05))
+      - t153*(t177*Scalar(0.0001277525692327183)) - t162*(t178*Scalar(0.025))
+      - t181*Scalar(1.2684390346492086e-05);
+  const Scalar t183 = t172*t182;
+  const Scalar t184 = t183*(t170*Scalar(0.00020363520262258397)) + t168*t180;
+  const Scalar t185 = t184*(t160*Scalar(0.0005073756138596835)) + (t158*t178 - t183*t162);
+  const Scalar t186 = t147*t177 - t183*t153 - t184*t151 - t185*(t149*Scalar(0.025));
+  const Scalar t187 = t133*t176 - t183*t142 - t184*t140 - t185*(t138*Scalar(0.025)) - t186*t135;
+  const Scalar t188 = t186*t127 + (t124*t174 - t183*t130 - t184*t129 - t185*t128);
+  qdd[0] = t188*Scalar(0.3171097586623022) - t187*(t126*Scalar(0.5720450719208873));
+  qdd[1] = t187*Scalar(0.5720450719208873);
+  qdd[2] = t186*Scalar(3.1938142308179573);
+  qdd[3] = t185*Scalar(625);
+  qdd[4] = t184*Scalar(1557.2443004858603);
+  qdd[5] = t183*Scalar(25000);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.

@@ -189,128 +189,121 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
-  const Scalar t2 = qd[1]*t1;
-  const Scalar t3 = qdd[0]*s2 + t2;
-  const Scalar t4 = qd[1]*t0;
-  const Scalar t5 = qdd[0]*c2 - t4;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = t2 + s2*qdd[0];
+  const Scalar t4 = t0*qd[1];
+  const Scalar t5 = c2*qdd[0] - t4;
   // Link 3, outward
   const Scalar t6 = qd[1] + qd[2];
   const Scalar t7 = qdd[1] + qdd[2];
   const Scalar t8 = (t1*t1);
   const Scalar t9 = (qd[1]*qd[1]);
-  const Scalar t10 = t4 + t5;
-  const Scalar t11 = t8 + (t9 - Scalar(22.71885132005558)*s2) - Scalar(0.34749884205650766)*t10;
+  const Scalar t10 = t5 + t4;
+  const Scalar t11 = t8 + (t9 - s2*Scalar(22.71885132005558)) - t10*Scalar(0.34749884205650766);
   const Scalar t12 = t3 - t2;
   const Scalar t13 = t0*t1;
-  const Scalar t14 = qdd[1] + t13;
-  const Scalar t15 = Scalar(22.71885132005558)*c2 + t14 - Scalar(0.34749884205650766)*t12;
-  const Scalar t16 = c3*t11 - s3*t15;
-  const Scalar t17 = c3*t15 + s3*t11;
+  const Scalar t14 = t13 + qdd[1];
+  const Scalar t15 = t14 + c2*Scalar(22.71885132005558) - t12*Scalar(0.34749884205650766);
+  const Scalar t16 = t11*c3 - t15*s3;
+  const Scalar t17 = t11*s3 + t15*c3;
   const Scalar t18 = (t0*t0);
   const Scalar t19 = t18 + t8;
   const Scalar t20 = t5 - t4;
-  const Scalar t21 = -(Scalar(0.34749884205650766)*t19 + t20);
-  const Scalar t22 = qd[0]*s23;
-  const Scalar t23 = qd[0]*c23;
-  const Scalar t24 = t6*t23;
-  const Scalar t25 = qdd[0]*s23 + t24;
-  const Scalar t26 = t6*t22;
-  const Scalar t27 = qdd[0]*c23 - t26;
+  const Scalar t21 = -(t19*Scalar(0.34749884205650766) + t20);
+  const Scalar t22 = s23*qd[0];
+  const Scalar t23 = c23*qd[0];
+  const Scalar t24 = t23*t6;
+  const Scalar t25 = t24 + s23*qdd[0];
+  const Scalar t26 = t22*t6;
+  const Scalar t27 = c23*qdd[0] - t26;
   // Link 4, outward
-  const Scalar t28 = c4*t22 - t6*s4;
-  const Scalar t29 = t6*c4 + s4*t22;
-  const Scalar t30 = qd[3] + t23;
-  const Scalar t31 = c4*t25 - t7*s4 - qd[3]*t29;
-  const Scalar t32 = qdd[3] + t27;
-  const Scalar t33 = t24 + t25;
-  const Scalar t34 = t33 + t21;
+  const Scalar t28 = t22*c4 - s4*t6;
+  const Scalar t29 = t22*s4 + c4*t6;
+  const Scalar t30 = t23 + qd[3];
+  const Scalar t31 = t25*c4 - s4*t7 - t29*qd[3];
+  const Scalar t32 = t27 + qdd[3];
+  const Scalar t33 = t25 + t24;
+  const Scalar t34 = t21 + t33;
   const Scalar t35 = t27 - t26;
-  const Scalar t36 = Scalar(21.27093596059113)*t34 - t35;
+  const Scalar t36 = t34*Scalar(21.27093596059113) - t35;
   const Scalar t37 = t22*t23;
   const Scalar t38 = t7 - t37;
-  const Scalar t39 = t38 + t16;
+  const Scalar t39 = t16 + t38;
   const Scalar t40 = (t23*t23);
   const Scalar t41 = (t6*t6);
-  const Scalar t42 = t41 + t40;
-  const Scalar t43 = t42 + Scalar(21.27093596059113)*t39;
+  const Scalar t42 = t40 + t41;
+  const Scalar t43 = t39*Scalar(21.27093596059113) + t42;
   // Link 5, outward
-  const Scalar t44 = s5*t30 + c5*t28;
-  const Scalar t45 = c5*t30 - s5*t28;
-  const Scalar t46 = qd[4] + t29;
-  const Scalar t47 = c5*t31 + (s5*t32 + qd[4]*t45);
-  const Scalar t48 = s4*t25 + (t7*c4 + qd[3]*t28);
-  const Scalar t49 = qdd[4] + t48;
-  const Scalar t50 = s4*t36 + c4*t43;
-  const Scalar t51 = t7 + t37;
+  const Scalar t44 = t28*c5 + t30*s5;
+  const Scalar t45 = t30*c5 - t28*s5;
+  const Scalar t46 = t29 + qd[4];
+  const Scalar t47 = t31*c5 + (t45*qd[4] + t32*s5);
+  const Scalar t48 = t25*s4 + c4*t7 + t28*qd[3];
+  const Scalar t49 = t48 + qdd[4];
+  const Scalar t50 = t43*c4 + t36*s4;
+  const Scalar t51 = t37 + t7;
   const Scalar t52 = (t22*t22);
-  const Scalar t53 = t41 + t52;
-  const Scalar t54 = t53 - Scalar(0.04701250578971746)*t51 - t17;
+  const Scalar t53 = t52 + t41;
+  const Scalar t54 = t53 - t51*Scalar(0.04701250578971746) - t17;
   const Scalar t55 = t44*t45;
   const Scalar t56 = t55 - t49;
-  const Scalar t57 = (t46*t46) + (t44*t44);
-  const Scalar t58 = t46*t45;
-  const Scalar t59 = t58 + t47;
-  const Scalar t60 = c4*t36 - s4*t43;
-  const Scalar t61 = Scalar(21.27093596059113)*s5*t54 + c5*t50;
+  const Scalar t57 = (t44*t44) + (t46*t46);
+  const Scalar t58 = t45*t46;
+  const Scalar t59 = t47 + t58;
+  const Scalar t60 = t36*c4 - t43*s4;
+  const Scalar t61 = t50*c5 + t54*(s5*Scalar(21.27093596059113));
   // Link 6, outward
-  const Scalar t62 = qd[5] + t45;
-  const Scalar t63 = qdd[5] + c5*t32 - qd[4]*t44 - s5*t31;
+  const Scalar t62 = t45 + qd[5];
+  const Scalar t63 = t32*c5 + qdd[5] - t44*qd[4] - t31*s5;
   // Link 5, inward
-  const Scalar t64 = t58 - Scalar(0.062289772019434406)*t46*t62 + Scalar(0.3771022798056559)*t47
-      + Scalar(0.09104273078360534)*t60;
-  const Scalar t65 = t46*t44 - Scalar(0.1)*t63;
-  const Scalar t66 = t55 - Scalar(0.16518004625041294)*t44*t62 - Scalar(2.6518004625041294)*t49
-      - Scalar(0.24142715559960357)*t61;
-  const Scalar t67 = s5*t57 + c5*t56;
-  const Scalar t68 = c5*t57 - s5*t56;
+  const Scalar t64 = t60*Scalar(0.09104273078360534)
+      + (t47*Scalar(0.3771022798056559) + (t58 - t62*(t46*Scalar(0.062289772019434406))));
+  const Scalar t65 = t44*t46 - t63*Scalar(0.1);
+  const Scalar t66 = t55 - t44*Scalar(0.16518004625041294)*t62 - t49*Scalar(2.6518004625041294)
+      - t61*Scalar(0.24142715559960357);
+  const Scalar t67 = t56*c5 + t57*s5;
+  const Scalar t68 = t57*c5 - t56*s5;
   // Link 4, inward
-  const Scalar t69 = Scalar(0.06332320162107397)*t31 - Scalar(0.33772374197906113)*t30*t29
-      + Scalar(0.08443093549476528)*s5*t65 + Scalar(0.13554542384329618)*c5*t64;
-  const Scalar t70 = Scalar(0.27440054035798717)*t30*t28 - Scalar(0.051114488348530905)*t66;
-  const Scalar t71 = c5*t65 - (Scalar(4)*t32 + t29*(Scalar(0.75)*t28)) - Scalar(1.6054)*s5*t64;
-  const Scalar t72 = s4*t59 + c4*t67;
-  const Scalar t73 = c4*t59 - s4*t67;
+  const Scalar t69 = t64*(c5*Scalar(0.13554542384329618))
+      + (t65*(s5*Scalar(0.08443093549476528)) + (t31*Scalar(0.06332320162107397) - t29*(t30*Scalar(0.33772374197906113))));
+  const Scalar t70 = t28*(t30*Scalar(0.27440054035798717)) - t66*Scalar(0.051114488348530905);
+  const Scalar t71 = t65*c5 - (t28*Scalar(0.75)*t29 + t32*Scalar(4)) - t64*(s5*Scalar(1.6054));
+  const Scalar t72 = t67*c4 + t59*s4;
+  const Scalar t73 = t59*c4 - t67*s4;
   // Link 3, inward
-  const Scalar t74 = t42 + Scalar(35.12630541871921)*t38 - Scalar(0.11349753694581281)*t72;
-  const Scalar t75 = t53 - Scalar(0.028468692852254496)*t51 + Scalar(0.0032311265187977517)*t68;
-  const Scalar t76 = Scalar(68.62543175869638)*t25 + (Scalar(75.70290241894631)*t24 + (t41 - t40))
-      - Scalar(2.379516843971631)*t35 + Scalar(81.2386638804458)*t21
-      + Scalar(0.26249240121580547)*t73 + c4*t69 + s4*t70;
-  const Scalar t77 = Scalar(2.3127585697399526)*t21
-      + (Scalar(7.077470660249916)*t26 + t38 + Scalar(2.379516843971631)*t33)
-      + Scalar(0.012340425531914894)*t73 + Scalar(0.08443093549476528)*t71;
+  const Scalar t74 = t38*Scalar(35.12630541871921) + t42 - t72*Scalar(0.11349753694581281);
+  const Scalar t75 = t68*Scalar(0.0032311265187977517) + (t53 - t51*Scalar(0.028468692852254496));
+  const Scalar t76 = t70*s4
+      + (t69*c4 + (t73*Scalar(0.26249240121580547) + (t21*Scalar(81.2386638804458) + (t24*Scalar(75.70290241894631) + (t41 - t40) + t25*Scalar(68.62543175869638) - t35*Scalar(2.379516843971631)))));
+  const Scalar t77 = t71*Scalar(0.08443093549476528)
+      + (t73*Scalar(0.012340425531914894) + (t21*Scalar(2.3127585697399526) + (t33*Scalar(2.379516843971631) + (t26*Scalar(7.077470660249916) + t38))));
   const Scalar t78 = t40 - t52;
-  const Scalar t79 = Scalar(81.2386638804458)*t16
-      + (Scalar(75.70290241894631)*t7 - t26 - Scalar(68.62543175869638)*t37 + (Scalar(2.379516843971631)*t78 - t27) + Scalar(2.3127585697399526)*t17)
-      - Scalar(0.012340425531914894)*t68 - Scalar(0.26249240121580547)*t72 - s4*t69 + c4*t70;
-  const Scalar t80 = c3*t75 + Scalar(0.028468692852254496)*s3*t74;
-  const Scalar t81 = Scalar(35.12630541871921)*t33 - t35 + Scalar(0.11349753694581281)*t73;
-  const Scalar t82 = c3*t74 - Scalar(35.12630541871921)*s3*t75;
+  const Scalar t79 = t70*c4
+      + (t16*Scalar(81.2386638804458) + (t7*Scalar(75.70290241894631) - t26 - (t27 + t37*Scalar(68.62543175869638)) + t78*Scalar(2.379516843971631)) + t17*Scalar(2.3127585697399526) - t68*Scalar(0.012340425531914894) - t72*Scalar(0.26249240121580547) - t69*s4);
+  const Scalar t80 = t74*(s3*Scalar(0.028468692852254496)) + t75*c3;
+  const Scalar t81 = t73*Scalar(0.11349753694581281) + (t33*Scalar(35.12630541871921) - t35);
+  const Scalar t82 = t74*c3 - t75*(s3*Scalar(35.12630541871921));
   // Link 2, inward
-  const Scalar t83 = c3*t77 - s3*t76;
+  const Scalar t83 = t77*c3 - t76*s3;
   const Scalar t84 = qdd[1] - t13;
   const Scalar t85 = t18 - t9;
-  const Scalar t86 = t2 + Scalar(471.8806631733153)*t4 - Scalar(97.24917504789272)*t85
-      + (t3 + Scalar(3.3455882352941178)*t84) + Scalar(1.5434027777777777)*t81
-      + Scalar(0.5363306781045751)*t82 + Scalar(0.6673427991886409)*t83;
-  const Scalar t87 = s3*t77 + c3*t76;
+  const Scalar t86 = t83*Scalar(0.6673427991886409)
+      + (t82*Scalar(0.5363306781045751) + (t81*Scalar(1.5434027777777777) + (t3 + t2 + t4*Scalar(471.8806631733153) + (t84*Scalar(3.3455882352941178) - t85*Scalar(97.24917504789272)))));
+  const Scalar t87 = t76*c3 + t77*s3;
   const Scalar t88 = t8 - t9;
-  const Scalar t89 = Scalar(246.2409851814289)*t2 - Scalar(225.6396779918864)*t3 - t20
-      - (Scalar(3.3455882352941178)*t88 + Scalar(97.24917504789272)*t14)
-      + Scalar(18.839315204530088)*t80 + Scalar(0.6673427991886409)*t87;
-  const Scalar t90 = c2*t86 - s2*t89;
+  const Scalar t89 = t87*Scalar(0.6673427991886409)
+      + (t80*Scalar(18.839315204530088) + (t2*Scalar(246.2409851814289) - t14*Scalar(97.24917504789272) - t88*Scalar(3.3455882352941178) - (t20 + t3*Scalar(225.6396779918864))));
+  const Scalar t90 = t86*c2 - t89*s2;
   const Scalar t91 = t8 - t18;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - Scalar(0.0070992)*t90;
-  tau[1] = Scalar(0.0070992)*t91
-      + (Scalar(1.601861202)*t13 + (Scalar(37.2347379)*c2 + (Scalar(4.072928847)*qdd[1] - Scalar(1.024164)*s2)))
-      - Scalar(0.023751)*t10 - Scalar(0.6903913435)*t12 - Scalar(0.384876294)*t80
-      + Scalar(0.0047376)*t79;
-  tau[2] = Scalar(0.576873331938)*qdd[2] + Scalar(0.0047376)*t79;
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - Scalar(0.0004)*t71;
-  tau[4] = Scalar(0.170706291657)*qdd[4] - Scalar(0.00024216)*t66;
-  tau[5] = Scalar(0.194064505668)*qdd[5] + Scalar(4e-05)*t63;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t90*Scalar(0.0070992);
+  tau[1] = t79*Scalar(0.0047376)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t13*Scalar(1.601861202) + t91*Scalar(0.0070992) - t10*Scalar(0.023751) - t12*Scalar(0.6903913435) - t80*Scalar(0.384876294));
+  tau[2] = t79*Scalar(0.0047376) + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - t71*Scalar(0.0004);
+  tau[4] = Scalar(0.170706291657)*qdd[4] - t66*Scalar(0.00024216);
+  tau[5] = t63*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
   Scalar f[dof];
   friction(qd, f);
   tau[0] += f[0];
@@ -355,91 +348,93 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
-  const Scalar t4 = Scalar(0.04701250578971746)*t1 + (c2 - t0);
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
+  const Scalar t4 = c2 - t0 + t1*Scalar(0.04701250578971746);
   // Link 5, outward
-  const Scalar t5 = s5*t1 + c5*t2;
-  const Scalar t6 = c4*t1 + Scalar(2.8777074308563813)*s4*t4;
-  const Scalar t7 = c4*t4 - Scalar(0.34749884205650766)*s4*t1;
-  const Scalar t8 = t5 - Scalar(5.1353815659068385)*t7;
-  const Scalar t9 = c5*t6 - s5*t0;
-  const Scalar t10 = Scalar(0.00064216)*t3 - Scalar(0.000432144)*t9;
+  const Scalar t5 = t2*c5 + t1*s5;
+  const Scalar t6 = t4*(s4*Scalar(2.8777074308563813)) + t1*c4;
+  const Scalar t7 = t4*c4 - t1*(s4*Scalar(0.34749884205650766));
+  const Scalar t8 = t5 - t7*Scalar(5.1353815659068385);
+  const Scalar t9 = t6*c5 - t0*s5;
+  const Scalar t10 = t3*Scalar(0.00064216) - t9*Scalar(0.000432144);
   // Link 6, outward
-  const Scalar t11 = c5*t1 - s5*t2;
+  const Scalar t11 = t1*c5 - t2*s5;
   // Link 5, inward
-  const Scalar t12 = c5*t3;
-  const Scalar t13 = s5*t3;
+  const Scalar t12 = t3*c5;
+  const Scalar t13 = t3*s5;
   // Link 4, inward
-  const Scalar t14 = Scalar(1.2388503468780971)*t2 - Scalar(0.16518004625041294)*s5*t11 + c5*t8;
-  const Scalar t15 = Scalar(40)*t1 + c5*t11 + Scalar(6.054)*s5*t8;
-  const Scalar t16 = c4*t12 - s4*t5;
-  const Scalar t17 = s4*t12 + c4*t5;
+  const Scalar t14 = t8*c5 + (t2*Scalar(1.2388503468780971) - t11*(s5*Scalar(0.16518004625041294)));
+  const Scalar t15 = t8*(s5*Scalar(6.054)) + (t11*c5 + t1*Scalar(40));
+  const Scalar t16 = t12*c4 - t5*s4;
+  const Scalar t17 = t5*c4 + t12*s4;
   // Link 3, inward
-  const Scalar t18 = c2 + Scalar(0.02929044780295042)*t1 - Scalar(0.8447385577351252)*t0
-      - Scalar(0.0032311265187977517)*t17 - Scalar(0.0006291891804591114)*c4*t14
-      - Scalar(2.598237448212386)*s4*t10;
-  const Scalar t19 = c2 - Scalar(1.0288652153774895)*t0 - Scalar(0.005335803612783696)*t17
-      + Scalar(0.003650659286250476)*t15;
-  const Scalar t20 = c4*t10
-      + (Scalar(0.001243584)*t16 - (Scalar(0.00380751875)*t0 + Scalar(0.1384816665)*t1 + Scalar(5.8464e-05)*t13) - Scalar(0.00024216)*s4*t14);
-  const Scalar t21 = c3*t13 + s3*t16;
-  const Scalar t22 = Scalar(35.12630541871921)*t0 - t1 + Scalar(0.11349753694581281)*t17;
-  const Scalar t23 = c3*t16 - s3*t13;
+  const Scalar t18 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042)
+      - t17*Scalar(0.0032311265187977517) - t10*(s4*Scalar(2.598237448212386))
+      - t14*(c4*Scalar(0.0006291891804591114));
+  const Scalar t19 = t15*Scalar(0.003650659286250476)
+      + (c2 - t0*Scalar(1.0288652153774895) - t17*Scalar(0.005335803612783696));
+  const Scalar t20 = t10*c4
+      + (t16*Scalar(0.001243584) - (t13*Scalar(5.8464e-05) + (t0*Scalar(0.00380751875) + t1*Scalar(0.1384816665))))
+      - t14*(s4*Scalar(0.00024216));
+  const Scalar t21 = t16*s3 + t13*c3;
+  const Scalar t22 = t17*Scalar(0.11349753694581281) + (t0*Scalar(35.12630541871921) - t1);
+  const Scalar t23 = t16*c3 - t13*s3;
   // Link 2, inward
-  const Scalar t24 = c3*t19
-      - (Scalar(0.039440262664935645)*t23 + (Scalar(0.6479190101237345)*s2 + t22))
-      - Scalar(35.12630541871921)*s3*t18;
-  const Scalar t25 = Scalar(54.21403735632184)*c3*t18
-      + (c2 + Scalar(225.6396779918864)*s2 - Scalar(0.060872210953346856)*t21 + Scalar(1.5434027777777777)*s3*t19);
+  const Scalar t24 = t19*c3
+      - (t22 + s2*Scalar(0.6479190101237345) + t23*Scalar(0.039440262664935645))
+      - t18*(s3*Scalar(35.12630541871921));
+  const Scalar t25 = t18*(c3*Scalar(54.21403735632184))
+      + (t19*(s3*Scalar(1.5434027777777777)) + (s2*Scalar(225.6396779918864) + c2 - t21*Scalar(0.060872210953346856)));
   // Link 5, outward
   const Scalar t26 = c5*s4;
   const Scalar t27 = c4 - c4*s3;
   const Scalar t28 = s3*s4 - s4;
-  const Scalar t29 = t26 - Scalar(5.1353815659068385)*t28;
-  const Scalar t30 = Scalar(0.04701250578971746)*s5 + c3*s5 - c5*t27;
-  const Scalar t31 = Scalar(0.00064216)*c4 - Scalar(0.001243584)*t30;
+  const Scalar t29 = t26 - t28*Scalar(5.1353815659068385);
+  const Scalar t30 = c3*s5 + s5*Scalar(0.04701250578971746) - t27*c5;
+  const Scalar t31 = c4*Scalar(0.00064216) - t30*Scalar(0.001243584);
   // Link 6, outward
-  const Scalar t32 = s5*(Scalar(4e-05)*s4);
+  const Scalar t32 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
   const Scalar t33 = c4*s5;
   // Link 4, inward
   const Scalar t34 = c4*c5;
-  const Scalar t35 = c4*t34 + s4*t26;
-  const Scalar t36 = s4 + Scalar(3333.3333333333335)*s5*t32;
-  const Scalar t37 = Scalar(1.2388503468780971)*t36 + c5*t29;
+  const Scalar t35 = t26*s4 + t34*c4;
+  const Scalar t36 = t32*(s5*Scalar(3333.3333333333335)) + s4;
+  const Scalar t37 = t29*c5 + t36*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t38 = c3 - Scalar(35.12630541871921)*s3;
-  const Scalar t39 = c4*t31
-      + (Scalar(0.001243584)*t35 + (Scalar(0.010956925)*t38 + (Scalar(0.3586500705) - Scalar(5.8464e-05)*t33)) + Scalar(0.00024216)*s4*t37);
-  const Scalar t40 = Scalar(8.81076388888889)*t38 - c3*t33 - s3*t35;
+  const Scalar t38 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t39 = t31*c4
+      + (Scalar(0.3586500705) - t33*Scalar(5.8464e-05) + t38*Scalar(0.010956925) + t35*Scalar(0.001243584))
+      + t37*(s4*Scalar(0.00024216));
+  const Scalar t40 = t38*Scalar(8.81076388888889) - t33*c3 - t35*s3;
   // Link 5, outward
-  const Scalar t41 = s4 + Scalar(0.19472749729813185)*t26;
-  const Scalar t42 = t34 - Scalar(0.04701250578971746)*s5;
-  const Scalar t43 = Scalar(0.00064216)*c4 + Scalar(0.001243584)*t42;
+  const Scalar t41 = t26*Scalar(0.19472749729813185) + s4;
+  const Scalar t42 = t34 - s5*Scalar(0.04701250578971746);
+  const Scalar t43 = t42*Scalar(0.001243584) + c4*Scalar(0.00064216);
   // Link 4, inward
-  const Scalar t44 = c5*t41 + Scalar(0.24123822757449437)*t36;
-  const Scalar t45 = c5*t32;
-  const Scalar t46 = t35 + s4*t44;
-  M[0] = Scalar(0.010956925)*c2*t24 + (Scalar(3.937572254267) - Scalar(0.0070992)*s2*t25);
-  M[6] = t20 - (Scalar(0.023751)*c2 + Scalar(0.6903913435)*s2 + Scalar(0.001243584)*t21);
-  M[7] = Scalar(4.072928847) + Scalar(0.001243584)*t40 + t39;
+  const Scalar t44 = t36*Scalar(0.24123822757449437) + t41*c5;
+  const Scalar t45 = t32*c5;
+  const Scalar t46 = t44*s4 + t35;
+  M[0] = t24*(c2*Scalar(0.010956925)) + Scalar(3.937572254267) - t25*(s2*Scalar(0.0070992));
+  M[6] = t20 - (t21*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435)));
+  M[7] = t39 + (t40*Scalar(0.001243584) + Scalar(4.072928847));
   M[12] = t20;
   M[13] = t39;
-  M[14] = Scalar(0.935523402438) - Scalar(5.8464e-05)*t33 + c4*t43 + Scalar(0.001243584)*t46;
-  M[18] = Scalar(4e-05)*t15;
-  M[19] = t45 - Scalar(0.00024216)*s5*t29;
-  M[20] = t45 - Scalar(0.001243584)*s5*t41;
-  M[21] = Scalar(4e-05)*(c5*c5) + (Scalar(0.19239062612368) + Scalar(0.00024216)*(s5*s5));
+  M[14] = t46*Scalar(0.001243584) + (t43*c4 + (Scalar(0.935523402438) - t33*Scalar(5.8464e-05)));
+  M[18] = t15*Scalar(4e-05);
+  M[19] = t45 - t29*(s5*Scalar(0.00024216));
+  M[20] = t45 - t41*(s5*Scalar(0.001243584));
+  M[21] = (c5*c5)*Scalar(4e-05) + Scalar(0.19239062612368) + (s5*s5)*Scalar(0.00024216);
   M[24] = t10;
   M[25] = t31;
   M[26] = t43;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = Scalar(4e-05)*t11;
+  M[30] = t11*Scalar(4e-05);
   M[31] = t32;
   M[32] = t32;
-  M[33] = Scalar(4e-05)*c5;
+  M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
   M[1] = M[6];
@@ -490,24 +485,24 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 5, outward
-  const Scalar t2 = s4*t0;
-  const Scalar t3 = c4*c5*t0 + s5*t1;
+  const Scalar t2 = t0*s4;
+  const Scalar t3 = t0*(c4*c5) + t1*s5;
   // Link 5, inward
-  const Scalar t4 = c5*t2;
-  const Scalar t5 = s5*t2;
+  const Scalar t4 = t2*c5;
+  const Scalar t5 = t2*s5;
   // Link 4, inward
-  const Scalar t6 = c4*t4 - s4*t3;
+  const Scalar t6 = t4*c4 - t3*s4;
   // Link 3, inward
-  const Scalar t7 = s4*t4 + (Scalar(309.4895833333333)*t0 - Scalar(8.81076388888889)*t1 + c4*t3);
+  const Scalar t7 = t3*c4 + (t0*Scalar(309.4895833333333) - t1*Scalar(8.81076388888889)) + t4*s4;
   // Link 2, inward
-  const Scalar t8 = c3*t5 + s3*t6;
-  const Scalar t9 = c3*t6 - s3*t5;
-  const Scalar t10 = c2*t8 + s2*t9;
-  g[0] = Scalar(0.0282528)*t10;
-  g[1] = Scalar(37.2347379)*c2 - Scalar(1.024164)*s2 - Scalar(0.0282528)*t7;
-  g[2] = -Scalar(0.0282528)*t7;
-  g[3] = Scalar(0.0282528)*t5;
-  g[4] = -Scalar(0.0282528)*t3;
+  const Scalar t8 = t6*s3 + t5*c3;
+  const Scalar t9 = t6*c3 - t5*s3;
+  const Scalar t10 = t8*c2 + t9*s2;
+  g[0] = t10*Scalar(0.0282528);
+  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t7*Scalar(0.0282528);
+  g[2] = -t7*Scalar(0.0282528);
+  g[3] = t5*Scalar(0.0282528);
+  g[4] = -t3*Scalar(0.0282528);
   g[5] = Scalar(0);
 }
 
@@ -541,113 +536,108 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Scalar t3 = qd[0]*s23;
-  const Scalar t4 = qd[0]*c23;
+  const Scalar t3 = s23*qd[0];
+  const Scalar t4 = c23*qd[0];
   // Link 4, outward
-  const Scalar t5 = c4*t3 - t2*s4;
-  const Scalar t6 = t2*c4 + s4*t3;
-  const Scalar t7 = qd[3] + t4;
+  const Scalar t5 = t3*c4 - s4*t2;
+  const Scalar t6 = t3*s4 + c4*t2;
+  const Scalar t7 = t4 + qd[3];
   // Link 5, outward
-  const Scalar t8 = s5*t7 + c5*t5;
-  const Scalar t9 = c5*t7 - s5*t5;
-  const Scalar t10 = qd[4] + t6;
-  const Scalar t11 = (t10*t10) + (t8*t8);
+  const Scalar t8 = t5*c5 + t7*s5;
+  const Scalar t9 = t7*c5 - t5*s5;
+  const Scalar t10 = t6 + qd[4];
+  const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
-  const Scalar t12 = qd[5] + t9;
-  const Scalar t13 = qd[1]*t1;
-  const Scalar t14 = qd[1]*t0;
+  const Scalar t12 = t9 + qd[5];
+  const Scalar t13 = t1*qd[1];
+  const Scalar t14 = t0*qd[1];
   // Link 3, outward
   const Scalar t15 = (t1*t1);
   const Scalar t16 = (qd[1]*qd[1]);
-  const Scalar t17 = t16 + t15;
+  const Scalar t17 = t15 + t16;
   const Scalar t18 = t0*t1;
-  const Scalar t19 = c3*t17 - s3*t18;
-  const Scalar t20 = c3*t18 + s3*t17;
+  const Scalar t19 = t17*c3 - t18*s3;
+  const Scalar t20 = t17*s3 + t18*c3;
   const Scalar t21 = (t0*t0);
   const Scalar t22 = t15 + t21;
-  const Scalar t23 = Scalar(2)*t14 - Scalar(0.34749884205650766)*t22;
-  const Scalar t24 = t2*t4;
-  const Scalar t25 = t2*t3;
+  const Scalar t23 = t14*Scalar(2) - t22*Scalar(0.34749884205650766);
+  const Scalar t24 = t4*t2;
+  const Scalar t25 = t3*t2;
   // Link 4, outward
-  const Scalar t26 = c4*t24 - qd[3]*t6;
-  const Scalar t27 = s4*t24 + qd[3]*t5;
-  const Scalar t28 = Scalar(2)*t24 + t23;
-  const Scalar t29 = Scalar(2)*t25 + Scalar(21.27093596059113)*t28;
+  const Scalar t26 = t24*c4 - t6*qd[3];
+  const Scalar t27 = t5*qd[3] + t24*s4;
+  const Scalar t28 = t23 + t24*Scalar(2);
+  const Scalar t29 = t28*Scalar(21.27093596059113) + t25*Scalar(2);
   const Scalar t30 = t3*t4;
   const Scalar t31 = t19 - t30;
   const Scalar t32 = (t4*t4);
   const Scalar t33 = (t2*t2);
-  const Scalar t34 = t33 + t32;
-  const Scalar t35 = t34 + Scalar(21.27093596059113)*t31;
+  const Scalar t34 = t32 + t33;
+  const Scalar t35 = t31*Scalar(21.27093596059113) + t34;
   // Link 5, outward
-  const Scalar t36 = qd[4]*t9 + (c5*t26 - s5*t25);
-  const Scalar t37 = c4*t35 + s4*t29;
+  const Scalar t36 = t26*c5 - t25*s5 + t9*qd[4];
+  const Scalar t37 = t29*s4 + t35*c4;
   const Scalar t38 = (t3*t3);
-  const Scalar t39 = t33 + t38;
-  const Scalar t40 = t39 - Scalar(0.04701250578971746)*t30 - t20;
+  const Scalar t39 = t38 + t33;
+  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t20;
   const Scalar t41 = t8*t9;
   const Scalar t42 = t41 - t27;
-  const Scalar t43 = t10*t9;
-  const Scalar t44 = t43 + t36;
-  const Scalar t45 = c4*t29 - s4*t35;
-  const Scalar t46 = Scalar(21.27093596059113)*s5*t40 + c5*t37;
+  const Scalar t43 = t9*t10;
+  const Scalar t44 = t36 + t43;
+  const Scalar t45 = t29*c4 - t35*s4;
+  const Scalar t46 = t37*c5 + t40*(s5*Scalar(21.27093596059113));
   // Link 6, outward
-  const Scalar t47 = s5*t26 + (c5*t25 + qd[4]*t8);
+  const Scalar t47 = t26*s5 + t25*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t48 = t43 - Scalar(0.062289772019434406)*t10*t12 + Scalar(0.3771022798056559)*t36
-      + Scalar(0.09104273078360534)*t45;
-  const Scalar t49 = t10*t8 + Scalar(0.1)*t47;
-  const Scalar t50 = t41 - Scalar(2.6518004625041294)*t27 - Scalar(0.16518004625041294)*t8*t12
-      - Scalar(0.24142715559960357)*t46;
-  const Scalar t51 = c5*t42 + s5*t11;
-  const Scalar t52 = c5*t11 - s5*t42;
+  const Scalar t48 = t45*Scalar(0.09104273078360534)
+      + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t49 = t47*Scalar(0.1) + t8*t10;
+  const Scalar t50 = t41 - t27*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t46*Scalar(0.24142715559960357);
+  const Scalar t51 = t11*s5 + t42*c5;
+  const Scalar t52 = t11*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t53 = Scalar(0.06332320162107397)*t26 - Scalar(0.33772374197906113)*t7*t6
-      + Scalar(0.08443093549476528)*s5*t49 + Scalar(0.13554542384329618)*c5*t48;
-  const Scalar t54 = Scalar(0.27440054035798717)*t7*t5 - Scalar(0.051114488348530905)*t50;
-  const Scalar t55 = Scalar(4)*t25 - t6*(Scalar(0.75)*t5) + c5*t49 - Scalar(1.6054)*s5*t48;
-  const Scalar t56 = c4*t51 + s4*t44;
-  const Scalar t57 = c4*t44 - s4*t51;
+  const Scalar t53 = t48*(c5*Scalar(0.13554542384329618))
+      + (t49*(s5*Scalar(0.08443093549476528)) + (t26*Scalar(0.06332320162107397) - t6*(t7*Scalar(0.33772374197906113))));
+  const Scalar t54 = t5*(t7*Scalar(0.27440054035798717)) - t50*Scalar(0.051114488348530905);
+  const Scalar t55 = t49*c5 + (t25*Scalar(4) - t5*Scalar(0.75)*t6) - t48*(s5*Scalar(1.6054));
+  const Scalar t56 = t44*s4 + t51*c4;
+  const Scalar t57 = t44*c4 - t51*s4;
   // Link 3, inward
-  const Scalar t58 = t34 - Scalar(35.12630541871921)*t30 - Scalar(0.11349753694581281)*t56;
-  const Scalar t59 = t39 - Scalar(0.028468692852254496)*t30 + Scalar(0.0032311265187977517)*t52;
-  const Scalar t60 = t33 - t32 + (Scalar(144.3283341776427)*t24 + Scalar(4.759033687943262)*t25)
-      + Scalar(81.2386638804458)*t23 + Scalar(0.26249240121580547)*t57 + c4*t53 + s4*t54;
-  const Scalar t61 = Scalar(4.723099081586658)*t25
-      + (Scalar(3.175906862745098)*t24 - Scalar(0.6673427991886409)*t30)
-      + Scalar(1.5434027777777777)*t23 + Scalar(0.00823529411764706)*t57
-      + Scalar(0.05634437683119225)*t55;
+  const Scalar t58 = t34 - t30*Scalar(35.12630541871921) - t56*Scalar(0.11349753694581281);
+  const Scalar t59 = t52*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
+  const Scalar t60 = t54*s4
+      + (t53*c4 + (t57*Scalar(0.26249240121580547) + (t23*Scalar(81.2386638804458) + (t24*Scalar(144.3283341776427) + t25*Scalar(4.759033687943262) + (t33 - t32)))));
+  const Scalar t61 = t55*Scalar(0.05634437683119225)
+      + (t57*Scalar(0.00823529411764706) + (t23*Scalar(1.5434027777777777) + (t24*Scalar(3.175906862745098) + t25*Scalar(4.723099081586658) - t30*Scalar(0.6673427991886409))));
   const Scalar t62 = t32 - t38;
-  const Scalar t63 = Scalar(81.2386638804458)*t19
-      + (Scalar(2.379516843971631)*t62 - Scalar(68.62543175869638)*t30 + Scalar(2.3127585697399526)*t20)
-      - Scalar(0.012340425531914894)*t52 - Scalar(0.26249240121580547)*t56 - s4*t53 + c4*t54;
-  const Scalar t64 = c3*t59 + Scalar(0.028468692852254496)*s3*t58;
-  const Scalar t65 = Scalar(2)*t25 + Scalar(70.25261083743843)*t24
-      + Scalar(0.11349753694581281)*t57;
-  const Scalar t66 = c3*t58 - Scalar(35.12630541871921)*s3*t59;
+  const Scalar t63 = t54*c4
+      + (t19*Scalar(81.2386638804458) + (t62*Scalar(2.379516843971631) - t30*Scalar(68.62543175869638)) + t20*Scalar(2.3127585697399526) - t52*Scalar(0.012340425531914894) - t56*Scalar(0.26249240121580547) - t53*s4);
+  const Scalar t64 = t58*(s3*Scalar(0.028468692852254496)) + t59*c3;
+  const Scalar t65 = t57*Scalar(0.11349753694581281)
+      + (t24*Scalar(70.25261083743843) + t25*Scalar(2));
+  const Scalar t66 = t58*c3 - t59*(s3*Scalar(35.12630541871921));
   // Link 2, inward
   const Scalar t67 = t21 - t16;
-  const Scalar t68 = Scalar(471.8806631733153)*t14
-      + (Scalar(2)*t13 - Scalar(3.3455882352941178)*t18) - Scalar(97.24917504789272)*t67
-      + Scalar(1.5434027777777777)*t65 + Scalar(0.5363306781045751)*t66 + c3*t61
-      - Scalar(0.6673427991886409)*s3*t60;
+  const Scalar t68 = t61*c3
+      + (t66*Scalar(0.5363306781045751) + (t65*Scalar(1.5434027777777777) + (t13*Scalar(2) + t14*Scalar(471.8806631733153) - t18*Scalar(3.3455882352941178) - t67*Scalar(97.24917504789272))))
+      - t60*(s3*Scalar(0.6673427991886409));
   const Scalar t69 = t15 - t16;
-  const Scalar t70 = Scalar(2)*t14 + Scalar(20.601307189542485)*t13 - Scalar(97.24917504789272)*t18
-      - Scalar(3.3455882352941178)*t69 + Scalar(18.839315204530088)*t64 + s3*t61
-      + Scalar(0.6673427991886409)*c3*t60;
-  const Scalar t71 = c2*t68 - s2*t70;
+  const Scalar t70 = t60*(c3*Scalar(0.6673427991886409))
+      + (t61*s3 + (t64*Scalar(18.839315204530088) + (t13*Scalar(20.601307189542485) + t14*Scalar(2) - t18*Scalar(97.24917504789272) - t69*Scalar(3.3455882352941178))));
+  const Scalar t71 = t68*c2 - t70*s2;
   const Scalar t72 = t15 - t21;
-  v[0] = -Scalar(0.0070992)*t71;
-  v[1] = Scalar(1.601861202)*t18 + Scalar(0.0070992)*t72 - Scalar(0.384876294)*t64
-      + Scalar(0.0047376)*t63;
-  v[2] = Scalar(0.0047376)*t63;
-  v[3] = -Scalar(0.0004)*t55;
-  v[4] = -Scalar(0.00024216)*t50;
-  v[5] = -Scalar(4e-05)*t47;
+  v[0] = -t71*Scalar(0.0070992);
+  v[1] = t63*Scalar(0.0047376)
+      + (t72*Scalar(0.0070992) + t18*Scalar(1.601861202) - t64*Scalar(0.384876294));
+  v[2] = t63*Scalar(0.0047376);
+  v[3] = -t55*Scalar(0.0004);
+  v[4] = -t50*Scalar(0.00024216);
+  v[5] = -t47*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -690,753 +680,755 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t4 = s23*s4;
   // Link 5, outward
   const Scalar t5 = c23*s5;
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = t5 + t6;
+  const Scalar t6 = t3*c5;
+  const Scalar t7 = t6 + t5;
   const Scalar t8 = c23*c5;
-  const Scalar t9 = s5*t3;
+  const Scalar t9 = t3*s5;
   const Scalar t10 = t8 - t9;
   // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = Scalar(17259.7835875)*t11 + Scalar(593.775)*t12;
+  const Scalar t13 = t11*Scalar(17259.7835875) + t12*Scalar(593.775);
   const Scalar t14 = (s2*s2);
-  const Scalar t15 = Scalar(145.7259674729821)*t14 + Scalar(5.013297872340425)*t11;
-  const Scalar t16 = t14 - t12 - Scalar(225.6396779918864)*t11;
+  const Scalar t15 = t11*Scalar(5.013297872340425) + t14*Scalar(145.7259674729821);
+  const Scalar t16 = t14 - t12 - t11*Scalar(225.6396779918864);
   // Link 3, outward
-  const Scalar t17 = s3*t11;
-  const Scalar t18 = c3*t12 - t17;
-  const Scalar t19 = c3*t11;
-  const Scalar t20 = s3*t12 + t19;
+  const Scalar t17 = t11*s3;
+  const Scalar t18 = t12*c3 - t17;
+  const Scalar t19 = t11*c3;
+  const Scalar t20 = t12*s3 + t19;
   const Scalar t21 = t12 + t14;
-  const Scalar t22 = Scalar(273.923125)*s3 + Scalar(9621.90735)*c3;
+  const Scalar t22 = c3*Scalar(9621.90735) + s3*Scalar(273.923125);
   // Link 4, outward
   const Scalar t23 = c3*s4;
-  const Scalar t24 = Scalar(0.09104273078360534)*s4 + Scalar(1.936564096175408)*t23;
+  const Scalar t24 = t23*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
   const Scalar t25 = c4*s4;
   // Link 5, outward
   const Scalar t26 = c3*c4;
-  const Scalar t27 = Scalar(0.04701250578971746)*c4 + t26;
+  const Scalar t27 = c4*Scalar(0.04701250578971746) + t26;
   const Scalar t28 = s3*s5;
-  const Scalar t29 = s5 - t28 + c5*t27;
+  const Scalar t29 = t27*c5 + (s5 - t28);
   const Scalar t30 = t0*t1;
   const Scalar t31 = (t0*t0);
   const Scalar t32 = (c4*c4);
-  const Scalar t33 = t32 + t31;
-  const Scalar t34 = c4*t1;
+  const Scalar t33 = t31 + t32;
+  const Scalar t34 = t1*c4;
   const Scalar t35 = t34 - t24;
-  const Scalar t36 = c4*t0;
-  const Scalar t37 = t30 + Scalar(5.1353815659068385)*t29;
+  const Scalar t36 = t0*c4;
+  const Scalar t37 = t29*Scalar(5.1353815659068385) + t30;
   // Link 5, inward
-  const Scalar t38 = t34 - Scalar(16.054)*t35;
-  const Scalar t39 = t30 - Scalar(6.054)*t37;
-  const Scalar t40 = c5*t30;
-  const Scalar t41 = t40 - s5*t33;
-  const Scalar t42 = s5*t30;
-  const Scalar t43 = t42 + c5*t33;
-  const Scalar t44 = Scalar(10)*s5*t36;
-  const Scalar t45 = t44 + c5*t38;
+  const Scalar t38 = t34 - t35*Scalar(16.054);
+  const Scalar t39 = t30 - t37*Scalar(6.054);
+  const Scalar t40 = t30*c5;
+  const Scalar t41 = t40 - t33*s5;
+  const Scalar t42 = t30*s5;
+  const Scalar t43 = t33*c5 + t42;
+  const Scalar t44 = t36*(s5*Scalar(10));
+  const Scalar t45 = t38*c5 + t44;
   // Link 4, inward
-  const Scalar t46 = c5*t36;
-  const Scalar t47 = Scalar(0.75)*t25 - t46;
-  const Scalar t48 = -(t47 + Scalar(0.1)*s5*t38);
-  const Scalar t49 = c4*t41 - s4*t34;
-  const Scalar t50 = c4*t34 + s4*t41;
-  const Scalar t51 = Scalar(6.841817186644773)*t48 - t50;
+  const Scalar t46 = t36*c5;
+  const Scalar t47 = t25*Scalar(0.75) - t46;
+  const Scalar t48 = -(t38*(s5*Scalar(0.1)) + t47);
+  const Scalar t49 = t41*c4 - t34*s4;
+  const Scalar t50 = t41*s4 + t34*c4;
+  const Scalar t51 = t48*Scalar(6.841817186644773) - t50;
   // Link 3, inward
-  const Scalar t52 = Scalar(65.12586805555556) + Scalar(7.391625615763547)*t49;
-  const Scalar t53 = Scalar(2287.6311319786537) + Scalar(7.391625615763547)*t43;
-  const Scalar t54 = s4*t39;
-  const Scalar t55 = Scalar(118.44) + Scalar(31.0896)*t50 - c4*t45 - t54;
-  const Scalar t56 = Scalar(1.4616)*t43 - Scalar(31.0896)*t49;
-  const Scalar t57 = c4*t39;
+  const Scalar t52 = t49*Scalar(7.391625615763547) + Scalar(65.12586805555556);
+  const Scalar t53 = t43*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
+  const Scalar t54 = t39*s4;
+  const Scalar t55 = t50*Scalar(31.0896) + Scalar(118.44) - t45*c4 - t54;
+  const Scalar t56 = t43*Scalar(1.4616) - t49*Scalar(31.0896);
+  const Scalar t57 = t39*c4;
   const Scalar t58 = t22 - t57;
-  const Scalar t59 = t56 - s4*t45 - t58;
-  const Scalar t60 = c3*t52 - s3*t53;
-  const Scalar t61 = c3*t53 + s3*t52;
-  const Scalar t62 = t59 + Scalar(4.206057180939687)*t61;
+  const Scalar t59 = t56 - t45*s4 - t58;
+  const Scalar t60 = t52*c3 - t53*s3;
+  const Scalar t61 = t52*s3 + t53*c3;
+  const Scalar t62 = t61*Scalar(4.206057180939687) + t59;
   // Link 2, inward
-  const Scalar t63 = Scalar(21.27093596059113)*t50 + t60;
-  const Scalar t64 = t63
-      + (Scalar(11808.828398672687) - c3*t51 - Scalar(0.6841817186644773)*s3*t55);
-  const Scalar t65 = c3*t55 + (Scalar(1.4616)*t61 + (Scalar(593.775) - Scalar(1.4616)*s3*t51));
-  const Scalar t66 = Scalar(1.4616)*c2*t64 - s2*t65;
+  const Scalar t63 = t60 + t50*Scalar(21.27093596059113);
+  const Scalar t64 = Scalar(11808.828398672687) - t51*c3 - t55*(s3*Scalar(0.6841817186644773))
+      + t63;
+  const Scalar t65 = Scalar(593.775) - t51*(s3*Scalar(1.4616)) + t55*c3 + t61*Scalar(1.4616);
+  const Scalar t66 = t64*(c2*Scalar(1.4616)) - t65*s2;
   // Link 5, outward
   const Scalar t67 = c4*c5;
-  const Scalar t68 = Scalar(21.27093596059113)*s5 + t67;
-  const Scalar t69 = t34 - Scalar(0.09104273078360534)*s4;
-  const Scalar t70 = t30 + Scalar(0.24142715559960357)*t68;
+  const Scalar t68 = s5*Scalar(21.27093596059113) + t67;
+  const Scalar t69 = t34 - s4*Scalar(0.09104273078360534);
+  const Scalar t70 = t68*Scalar(0.24142715559960357) + t30;
   // Link 5, inward
-  const Scalar t71 = t34 - Scalar(16.054)*t69;
-  const Scalar t72 = t30 - Scalar(6.054)*t70;
-  const Scalar t73 = t44 + c5*t71;
+  const Scalar t71 = t34 - t69*Scalar(16.054);
+  const Scalar t72 = t30 - t70*Scalar(6.054);
+  const Scalar t73 = t71*c5 + t44;
   // Link 4, inward
-  const Scalar t74 = -(t47 + Scalar(0.1)*s5*t71);
-  const Scalar t75 = t50 - Scalar(6.841817186644773)*t74;
-  const Scalar t76 = c4*t72;
-  const Scalar t77 = t56 + (t76 - s4*t73);
+  const Scalar t74 = -(t71*(s5*Scalar(0.1)) + t47);
+  const Scalar t75 = t50 - t74*Scalar(6.841817186644773);
+  const Scalar t76 = t72*c4;
+  const Scalar t77 = t56 + (t76 - t73*s4);
   // Link 3, inward
-  const Scalar t78 = s4*t72;
-  const Scalar t79 = t78 + c4*t73;
-  const Scalar t80 = Scalar(81.03448275862068) + Scalar(21.27093596059113)*t50
-      - Scalar(0.6841817186644773)*t79;
-  const Scalar t81 = Scalar(0.00010392949792849543)*t77 + Scalar(0.00043713341107360455)*t61;
+  const Scalar t78 = t72*s4;
+  const Scalar t79 = t73*c4 + t78;
+  const Scalar t80 = t50*Scalar(21.27093596059113) + Scalar(81.03448275862068)
+      - t79*Scalar(0.6841817186644773);
+  const Scalar t81 = t61*Scalar(0.00043713341107360455) + t77*Scalar(0.00010392949792849543);
   // Link 2, inward
-  const Scalar t82 = t63 + (c3*t75 - s3*t80);
-  const Scalar t83 = c3*t80 + (s3*t75 + t61);
-  const Scalar t84 = c2*t82 - s2*t83;
+  const Scalar t82 = t63 + t75*c3 - t80*s3;
+  const Scalar t83 = t61 + t75*s3 + t80*c3;
+  const Scalar t84 = t82*c2 - t83*s2;
   const Scalar t85 = c5*s5;
   const Scalar t86 = (s5*s5);
   // Link 5, inward
-  const Scalar t87 = c5*t85;
-  const Scalar t88 = s5*t86 + t87;
-  const Scalar t89 = s5*t85;
-  const Scalar t90 = c5*t86 - t89;
+  const Scalar t87 = t85*c5;
+  const Scalar t88 = t86*s5 + t87;
+  const Scalar t89 = t85*s5;
+  const Scalar t90 = t86*c5 - t89;
   // Link 4, inward
-  const Scalar t91 = c4*t88;
-  const Scalar t92 = s4*t88;
-  const Scalar t93 = -Scalar(5.054)*s4*t85;
-  const Scalar t94 = Scalar(0.6841817186644773)*t93 - Scalar(21.27093596059113)*t92;
-  const Scalar t95 = -Scalar(5.054)*c4*t85;
-  const Scalar t96 = Scalar(0.04701250578971746)*t90 + t91;
-  const Scalar t97 = t95 - Scalar(31.0896)*t96;
+  const Scalar t91 = t88*c4;
+  const Scalar t92 = t88*s4;
+  const Scalar t93 = -s4*Scalar(5.054)*t85;
+  const Scalar t94 = t93*Scalar(0.6841817186644773) - t92*Scalar(21.27093596059113);
+  const Scalar t95 = -c4*Scalar(5.054)*t85;
+  const Scalar t96 = t90*Scalar(0.04701250578971746) + t91;
+  const Scalar t97 = t95 - t96*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t98 = s3*t90 + c3*t91;
-  const Scalar t99 = c3*t90 - s3*t91;
-  const Scalar t100 = t97 - Scalar(31.0896)*t99;
+  const Scalar t98 = t91*c3 + t90*s3;
+  const Scalar t99 = t90*c3 - t91*s3;
+  const Scalar t100 = t97 - t99*Scalar(31.0896);
   // Link 2, inward
-  const Scalar t101 = c3*t92;
-  const Scalar t102 = Scalar(21.27093596059113)*t92 + Scalar(7.391625615763547)*t98;
-  const Scalar t103 = t101 + t102;
-  const Scalar t104 = s3*t94 + t103;
-  const Scalar t105 = Scalar(7.391625615763547)*t99 - s3*t92;
-  const Scalar t106 = c3*t94 + t105;
-  const Scalar t107 = s2*t106 + c2*t104;
+  const Scalar t101 = t92*c3;
+  const Scalar t102 = t98*Scalar(7.391625615763547) + t92*Scalar(21.27093596059113);
+  const Scalar t103 = t102 + t101;
+  const Scalar t104 = t103 + t94*s3;
+  const Scalar t105 = t99*Scalar(7.391625615763547) - t92*s3;
+  const Scalar t106 = t105 + t94*c3;
+  const Scalar t107 = t104*c2 + t106*s2;
   // Link 4, inward
-  const Scalar t108 = Scalar(1.4616)*c5 + Scalar(31.0896)*t2;
+  const Scalar t108 = t2*Scalar(31.0896) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t109 = c5*s3 + c3*t2;
-  const Scalar t110 = c3*c5 - s3*t2;
-  const Scalar t111 = t108 + Scalar(31.0896)*t110;
+  const Scalar t109 = t2*c3 + c5*s3;
+  const Scalar t110 = c3*c5 - t2*s3;
+  const Scalar t111 = t110*Scalar(31.0896) + t108;
   // Link 2, inward
-  const Scalar t112 = c3*t1;
-  const Scalar t113 = s3*t1;
+  const Scalar t112 = t1*c3;
+  const Scalar t113 = t1*s3;
   const Scalar t114 = t1 - t113;
-  const Scalar t115 = Scalar(7.391625615763547)*t109 + (t112 + Scalar(21.27093596059113)*t114);
-  const Scalar t116 = t113 + Scalar(21.27093596059113)*t112 - Scalar(7.391625615763547)*t110;
-  const Scalar t117 = c2*t115 - s2*t116;
+  const Scalar t115 = t109*Scalar(7.391625615763547) + t112 + t114*Scalar(21.27093596059113);
+  const Scalar t116 = t112*Scalar(21.27093596059113) + t113 - t110*Scalar(7.391625615763547);
+  const Scalar t117 = t115*c2 - t116*s2;
   // Link 3, outward
-  const Scalar t118 = Scalar(1) + t12;
-  const Scalar t119 = t17 - c3*t118;
-  const Scalar t120 = t19 + s3*t118;
-  const Scalar t121 = Scalar(0.17374942102825383)*t21 - s2;
+  const Scalar t118 = t12 + Scalar(1);
+  const Scalar t119 = t17 - t118*c3;
+  const Scalar t120 = t118*s3 + t19;
+  const Scalar t121 = t21*Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t122 = Scalar(0.18805002315886984)*c4 + t26;
-  const Scalar t123 = Scalar(0.18805002315886984)*s4 + t23;
-  const Scalar t124 = Scalar(4)*s5 - t28 + c5*t122;
+  const Scalar t122 = c4*Scalar(0.18805002315886984) + t26;
+  const Scalar t123 = s4*Scalar(0.18805002315886984) + t23;
+  const Scalar t124 = t122*c5 + (s5*Scalar(4) - t28);
   // Link 5, inward
-  const Scalar t125 = t34 - Scalar(0.5163013152650459)*t123;
-  const Scalar t126 = Scalar(20.216)*t30 + Scalar(31.0896)*t124;
-  const Scalar t127 = c5*t125 - Scalar(0.06642752756742394)*t44;
+  const Scalar t125 = t34 - t123*Scalar(0.5163013152650459);
+  const Scalar t126 = t124*Scalar(31.0896) + t30*Scalar(20.216);
+  const Scalar t127 = t125*c5 - t44*Scalar(0.06642752756742394);
   // Link 4, inward
-  const Scalar t128 = t25 - Scalar(1.3333333333333333)*t46 - Scalar(2.0072)*s5*t125;
-  const Scalar t129 = Scalar(5.1313628899835795)*t128 + t50;
+  const Scalar t128 = t25 - t46*Scalar(1.3333333333333333) - t125*(s5*Scalar(2.0072));
+  const Scalar t129 = t128*Scalar(5.1313628899835795) + t50;
   // Link 3, inward
-  const Scalar t130 = Scalar(81.03448275862068) + Scalar(0.17104542966611933)*s4*t126
-      + (Scalar(10.299671592775042)*c4*t127 + Scalar(21.27093596059113)*t50);
-  const Scalar t131 = c4*t126 + (t22 - Scalar(60.216)*s4*t127) - Scalar(4)*t56;
+  const Scalar t130 = t126*(s4*Scalar(0.17104542966611933)) + Scalar(81.03448275862068)
+      + t127*(c4*Scalar(10.299671592775042)) + t50*Scalar(21.27093596059113);
+  const Scalar t131 = t126*c4 + t22 - t127*(s4*Scalar(60.216)) - t56*Scalar(4);
   // Link 2, inward
-  const Scalar t132 = Scalar(2952.207099668172) + c3*t129 - s3*t130 + t63;
-  const Scalar t133 = t61 + (Scalar(101.5625) + s3*t129 + c3*t130);
+  const Scalar t132 = t129*c3 + Scalar(2952.207099668172) - t130*s3 + t63;
+  const Scalar t133 = t130*c3 + (t129*s3 + Scalar(101.5625)) + t61;
   // Link 1, inward
-  const Scalar t134 = c2*t132 - s2*t133 - Scalar(0.17104542966611933)*t66 - Scalar(0.25)*t84;
-  const Scalar t135 = t77 + t131;
-  const Scalar t136 = Scalar(12.618171542819061)*t61 - t135 - t62;
-  const Scalar t137 = t59 + t135;
-  const Scalar t138 = Scalar(3)*t128 + t74 + t48;
-  const Scalar t139 = t126 + t72 + t39;
+  const Scalar t134 = t132*c2 - t133*s2 - t66*Scalar(0.17104542966611933) - t84*Scalar(0.25);
+  const Scalar t135 = t131 + t77;
+  const Scalar t136 = t61*Scalar(12.618171542819061) - t135 - t62;
+  const Scalar t137 = t135 + t59;
+  const Scalar t138 = t128*Scalar(3) + t74 + t48;
+  const Scalar t139 = t39 + (t126 + t72);
   // Link 5, outward
   const Scalar t140 = t0 - s5;
-  const Scalar t141 = c5 + t1;
+  const Scalar t141 = t1 + c5;
   const Scalar t142 = t140*t141;
   const Scalar t143 = s4 - t142;
-  const Scalar t144 = t32 + (t140*t140);
-  const Scalar t145 = c4*t141;
+  const Scalar t144 = (t140*t140) + t32;
+  const Scalar t145 = t141*c4;
   const Scalar t146 = t145 - t67;
   // Link 5, inward
-  const Scalar t147 = Scalar(0.9377102279805656)*t145 - Scalar(0.3771022798056559)*t67;
+  const Scalar t147 = t145*Scalar(0.9377102279805656) - t67*Scalar(0.3771022798056559);
   const Scalar t148 = t147 - t24;
-  const Scalar t149 = Scalar(0.1)*t2 + c4*t140;
-  const Scalar t150 = s4 - Scalar(0.3148125077862215)*t142;
-  const Scalar t151 = t150 - Scalar(1.936564096175408)*t29;
-  const Scalar t152 = c5*t143 + s5*t144;
-  const Scalar t153 = c5*t144 - s5*t143;
+  const Scalar t149 = t140*c4 + t2*Scalar(0.1);
+  const Scalar t150 = s4 - t142*Scalar(0.3148125077862215);
+  const Scalar t151 = t150 - t29*Scalar(1.936564096175408);
+  const Scalar t152 = t143*c5 + t144*s5;
+  const Scalar t153 = t144*c5 - t143*s5;
   // Link 4, inward
-  const Scalar t154 = Scalar(0.21052631578947367)*s5*t149;
-  const Scalar t155 = c4 + t154;
-  const Scalar t156 = t155 - Scalar(0.33797894736842105)*c5*t148;
-  const Scalar t157 = s4 + Scalar(0.49396923076923077)*t151;
-  const Scalar t158 = c5*t149;
-  const Scalar t159 = Scalar(0.75)*t25 - t158;
-  const Scalar t160 = Scalar(1.6054)*s5*t148 - t159;
-  const Scalar t161 = s4*t146 + c4*t152;
-  const Scalar t162 = c4*t146 - s4*t152;
-  const Scalar t163 = t160 - Scalar(0.14616)*t162;
+  const Scalar t154 = t149*(s5*Scalar(0.21052631578947367));
+  const Scalar t155 = t154 + c4;
+  const Scalar t156 = t155 - t148*(c5*Scalar(0.33797894736842105));
+  const Scalar t157 = t151*Scalar(0.49396923076923077) + s4;
+  const Scalar t158 = t149*c5;
+  const Scalar t159 = t25*Scalar(0.75) - t158;
+  const Scalar t160 = t148*(s5*Scalar(1.6054)) - t159;
+  const Scalar t161 = t152*c4 + t146*s4;
+  const Scalar t162 = t146*c4 - t152*s4;
+  const Scalar t163 = t160 - t162*Scalar(0.14616);
   // Link 3, inward
-  const Scalar t164 = Scalar(1) - Scalar(0.11349753694581281)*t161;
-  const Scalar t165 = Scalar(1) + Scalar(0.0032311265187977517)*t153;
-  const Scalar t166 = Scalar(3.809634089856415) + t162
-      - (Scalar(1.045365652822809)*s4*t157 + Scalar(1.5278421079717976)*c4*t156);
-  const Scalar t167 = t153 + Scalar(21.27093596059113)*t161;
-  const Scalar t168 = Scalar(1.4616)*t167 + (Scalar(32.5)*c4*t157 - t22 - Scalar(47.5)*s4*t156);
-  const Scalar t169 = c3*t164 - Scalar(35.12630541871921)*s3*t165;
-  const Scalar t170 = c3*t165 + Scalar(0.028468692852254496)*s3*t164;
+  const Scalar t164 = Scalar(1) - t161*Scalar(0.11349753694581281);
+  const Scalar t165 = t153*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t166 = t162 + Scalar(3.809634089856415)
+      - (t156*(c4*Scalar(1.5278421079717976)) + t157*(s4*Scalar(1.045365652822809)));
+  const Scalar t167 = t161*Scalar(21.27093596059113) + t153;
+  const Scalar t168 = t157*(c4*Scalar(32.5)) - (t156*(s4*Scalar(47.5)) + t22) + t167*Scalar(1.4616);
+  const Scalar t169 = t164*c3 - t165*(s3*Scalar(35.12630541871921));
+  const Scalar t170 = t164*(s3*Scalar(0.028468692852254496)) + t165*c3;
   // Link 2, inward
-  const Scalar t171 = t162 + Scalar(3.061730249022181)*t169;
-  const Scalar t172 = Scalar(555.1626134623797) - Scalar(0.3216509700993258)*c3*t163 - s3*t166
-      + t171;
-  const Scalar t173 = Scalar(3.10896)*c3*t166 + (Scalar(59.3775) - s3*t163)
-      + Scalar(334.36016625)*t170;
+  const Scalar t171 = t169*Scalar(3.061730249022181) + t162;
+  const Scalar t172 = t171
+      + (Scalar(555.1626134623797) - t163*(c3*Scalar(0.3216509700993258)) - t166*s3);
+  const Scalar t173 = Scalar(59.3775) - t163*s3 + t166*(c3*Scalar(3.10896))
+      + t170*Scalar(334.36016625);
   // Link 1, inward
-  const Scalar t174 = Scalar(0.000621792)*c2*t172
-      + (Scalar(2.9232e-05)*t107 - Scalar(0.0002)*s2*t173) - Scalar(2e-05)*t66;
-  const Scalar t175 = t100 + Scalar(9621.90735)*t170;
+  const Scalar t174 = t107*Scalar(2.9232e-05) - t173*(s2*Scalar(0.0002))
+      + t172*(c2*Scalar(0.000621792)) - t66*Scalar(2e-05);
+  const Scalar t175 = t170*Scalar(9621.90735) + t100;
   const Scalar t176 = t62 - t168 - t175;
   const Scalar t177 = t59 - t97 - t168;
   const Scalar t178 = t48 - t160;
-  const Scalar t179 = Scalar(5.054)*t85 - Scalar(16.054)*t151 + t39;
+  const Scalar t179 = t39 + (t85*Scalar(5.054) - t151*Scalar(16.054));
   // Link 5, outward
-  const Scalar t180 = Scalar(1) + c4;
+  const Scalar t180 = c4 + Scalar(1);
   const Scalar t181 = (t180*t180) + t31;
   const Scalar t182 = t1*t180;
-  const Scalar t183 = t1 + t182;
+  const Scalar t183 = t182 + t1;
   // Link 5, inward
   const Scalar t184 = t24 - t182;
-  const Scalar t185 = Scalar(6.054)*t1 - t182 - Scalar(16.054)*t184;
-  const Scalar t186 = t0 + t180*(Scalar(10)*t0);
-  const Scalar t187 = t40 - s5*t181;
-  const Scalar t188 = t42 + c5*t181;
-  const Scalar t189 = s5*t186;
-  const Scalar t190 = c5*t185 - t189;
+  const Scalar t185 = t1*Scalar(6.054) - t182 - t184*Scalar(16.054);
+  const Scalar t186 = t0*Scalar(10)*t180 + t0;
+  const Scalar t187 = t40 - t181*s5;
+  const Scalar t188 = t181*c5 + t42;
+  const Scalar t189 = t186*s5;
+  const Scalar t190 = t185*c5 - t189;
   // Link 4, inward
-  const Scalar t191 = c5*t186;
-  const Scalar t192 = Scalar(7.5)*t25 - t191;
-  const Scalar t193 = s5*t185 - t192;
-  const Scalar t194 = c4*t187 - s4*t183;
-  const Scalar t195 = c4*t183 + s4*t187;
-  const Scalar t196 = t193 - Scalar(1.4616)*t195;
+  const Scalar t191 = t186*c5;
+  const Scalar t192 = t25*Scalar(7.5) - t191;
+  const Scalar t193 = t185*s5 - t192;
+  const Scalar t194 = t187*c4 - t183*s4;
+  const Scalar t195 = t187*s4 + t183*c4;
+  const Scalar t196 = t193 - t195*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t197 = Scalar(1) + Scalar(0.11349753694581281)*t194;
-  const Scalar t198 = Scalar(1) + Scalar(0.0032311265187977517)*t188;
-  const Scalar t199 = Scalar(118.44) + Scalar(31.0896)*t195 + c4*t190 - t54;
-  const Scalar t200 = Scalar(1.4616)*t188 - Scalar(31.0896)*t194;
-  const Scalar t201 = s4*t190 + t200 - t58;
-  const Scalar t202 = c3*t197 - Scalar(35.12630541871921)*s3*t198;
-  const Scalar t203 = c3*t198 + Scalar(0.028468692852254496)*s3*t197;
+  const Scalar t197 = t194*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t198 = t188*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t199 = t190*c4 + (t195*Scalar(31.0896) + Scalar(118.44)) - t54;
+  const Scalar t200 = t188*Scalar(1.4616) - t194*Scalar(31.0896);
+  const Scalar t201 = t190*s4 + t200 - t58;
+  const Scalar t202 = t197*c3 - t198*(s3*Scalar(35.12630541871921));
+  const Scalar t203 = t197*(s3*Scalar(0.028468692852254496)) + t198*c3;
   // Link 2, inward
-  const Scalar t204 = t195 + Scalar(3.061730249022181)*t202;
-  const Scalar t205 = Scalar(17259.7835875) - c3*t196 - s3*t199 + Scalar(31.0896)*t204;
-  const Scalar t206 = c3*t199 + (Scalar(593.775) - s3*t196 + Scalar(3343.6016625)*t203);
+  const Scalar t204 = t202*Scalar(3.061730249022181) + t195;
+  const Scalar t205 = t204*Scalar(31.0896) + (Scalar(17259.7835875) - t196*c3 - t199*s3);
+  const Scalar t206 = t199*c3 + (Scalar(593.775) - t196*s3) + t203*Scalar(3343.6016625);
   // Link 1, inward
-  const Scalar t207 = Scalar(1.4616)*t117 - s2*t206 + c2*t205 - t66;
-  const Scalar t208 = t111 - t201 - Scalar(9621.90735)*t203 + t62;
-  const Scalar t209 = t59 + (t108 - t201);
-  const Scalar t210 = Scalar(0.0002)*t48 - Scalar(2e-05)*t193;
+  const Scalar t207 = t117*Scalar(1.4616) - t206*s2 + t205*c2 - t66;
+  const Scalar t208 = t111 - t201 - t203*Scalar(9621.90735) + t62;
+  const Scalar t209 = t108 - t201 + t59;
+  const Scalar t210 = t48*Scalar(0.0002) - t193*Scalar(2e-05);
   // Link 6, outward
-  const Scalar t211 = Scalar(1) + t1;
-  const Scalar t212 = Scalar(0.062289772019434406)*c4*t211;
-  const Scalar t213 = Scalar(0.16518004625041294)*t0*t211;
+  const Scalar t211 = t1 + Scalar(1);
+  const Scalar t212 = t211*(c4*Scalar(0.062289772019434406));
+  const Scalar t213 = t0*Scalar(0.16518004625041294)*t211;
   // Link 5, inward
   const Scalar t214 = t35 - t212;
   const Scalar t215 = t37 - t213;
-  const Scalar t216 = Scalar(16.054)*c5*t214 - t44;
+  const Scalar t216 = t214*(c5*Scalar(16.054)) - t44;
   // Link 4, inward
-  const Scalar t217 = Scalar(1.6054)*s5*t214 - t47;
-  const Scalar t218 = t50 - Scalar(6.841817186644773)*t217;
+  const Scalar t217 = t214*(s5*Scalar(1.6054)) - t47;
+  const Scalar t218 = t50 - t217*Scalar(6.841817186644773);
   // Link 3, inward
-  const Scalar t219 = Scalar(21.27093596059113)*t50 + Scalar(4.142036124794745)*s4*t215
-      + (Scalar(81.03448275862068) + Scalar(0.6841817186644773)*c4*t216);
-  const Scalar t220 = t22 + Scalar(6.054)*c4*t215 - s4*t216 - t56;
+  const Scalar t219 = t215*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
+      + (t216*(c4*Scalar(0.6841817186644773)) + t50*Scalar(21.27093596059113));
+  const Scalar t220 = t215*(c4*Scalar(6.054)) + t22 - t216*s4 - t56;
   // Link 2, inward
-  const Scalar t221 = Scalar(11808.828398672687) + c3*t218 - s3*t219 + t63;
-  const Scalar t222 = t61 + (Scalar(406.25) + s3*t218 + c3*t219);
+  const Scalar t221 = t218*c3 + Scalar(11808.828398672687) - t219*s3 + t63;
+  const Scalar t222 = t218*s3 + Scalar(406.25) + t219*c3 + t61;
   // Link 1, inward
-  const Scalar t223 = c2*t221 - s2*t222 - Scalar(0.6841817186644773)*t66;
+  const Scalar t223 = t221*c2 - t222*s2 - t66*Scalar(0.6841817186644773);
   const Scalar t224 = t220 + t59;
   const Scalar t225 = t48 - t217;
-  const Scalar t226 = Scalar(0.00012108)*t215 + Scalar(2e-05)*t39;
+  const Scalar t226 = t39*Scalar(2e-05) + t215*Scalar(0.00012108);
   // Link 5, inward
-  const Scalar t227 = t147 - Scalar(0.09104273078360534)*s4;
-  const Scalar t228 = t150 - Scalar(0.09104273078360534)*t68;
+  const Scalar t227 = t147 - s4*Scalar(0.09104273078360534);
+  const Scalar t228 = t150 - t68*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t229 = t155 - Scalar(0.33797894736842105)*c5*t227;
-  const Scalar t230 = s4 + Scalar(0.49396923076923077)*t228;
-  const Scalar t231 = Scalar(1.6054)*s5*t227 - t159;
-  const Scalar t232 = t162 - Scalar(6.841817186644773)*t231;
-  const Scalar t233 = c4*t230 - Scalar(1.4615384615384615)*s4*t229
-      + Scalar(0.04497230769230769)*t167;
+  const Scalar t229 = t155 - t227*(c5*Scalar(0.33797894736842105));
+  const Scalar t230 = t228*Scalar(0.49396923076923077) + s4;
+  const Scalar t231 = t227*(s5*Scalar(1.6054)) - t159;
+  const Scalar t232 = t162 - t231*Scalar(6.841817186644773);
+  const Scalar t233 = t167*Scalar(0.04497230769230769)
+      + (t230*c4 - t229*(s4*Scalar(1.4615384615384615)));
   // Link 3, inward
-  const Scalar t234 = Scalar(81.03448275862068) + Scalar(21.27093596059113)*t162
-      - (Scalar(22.23590585659551)*s4*t230 + Scalar(32.49863163656267)*c4*t229);
+  const Scalar t234 = t162*Scalar(21.27093596059113) + Scalar(81.03448275862068)
+      - (t229*(c4*Scalar(32.49863163656267)) + t230*(s4*Scalar(22.23590585659551)));
   // Link 2, inward
-  const Scalar t235 = c3*t232 - s3*t234 + Scalar(21.27093596059113)*t171;
-  const Scalar t236 = Scalar(2287.6311319786537)*t170 + (s3*t232 + c3*t234);
+  const Scalar t235 = t171*Scalar(21.27093596059113) + (t232*c3 - t234*s3);
+  const Scalar t236 = t170*Scalar(2287.6311319786537) + (t234*c3 + t232*s3);
   // Link 1, inward
-  const Scalar t237 = c2*t235 + (t107 - s2*t236 - t84);
-  const Scalar t238 = t81 - Scalar(0.0033777086826761015)*t233
-      - Scalar(0.00010392949792849543)*t175;
-  const Scalar t239 = t77 - t97 - Scalar(32.5)*t233;
+  const Scalar t237 = t107 - t236*s2 - t84 + t235*c2;
+  const Scalar t238 = t81 - t233*Scalar(0.0033777086826761015)
+      - t175*Scalar(0.00010392949792849543);
+  const Scalar t239 = t77 - t97 - t233*Scalar(32.5);
   const Scalar t240 = t74 - t231;
-  const Scalar t241 = Scalar(5.054)*t85 + t72 - Scalar(16.054)*t228;
+  const Scalar t241 = t72 + t85*Scalar(5.054) - t228*Scalar(16.054);
   // Link 5, inward
-  const Scalar t242 = s4 - Scalar(4.142036124794745)*t1 - Scalar(10.299671592775042)*t182;
-  const Scalar t243 = Scalar(1.4616)*c5*t242 + t189;
+  const Scalar t242 = s4 - t1*Scalar(4.142036124794745) - t182*Scalar(10.299671592775042);
+  const Scalar t243 = t189 + t242*(c5*Scalar(1.4616));
   // Link 4, inward
-  const Scalar t244 = -(s5*t242 + Scalar(0.6841817186644773)*t192);
+  const Scalar t244 = -(t192*Scalar(0.6841817186644773) + t242*s5);
   const Scalar t245 = t195 - t244;
-  const Scalar t246 = t76 - s4*t243 + t200;
+  const Scalar t246 = t200 + (t76 - t243*s4);
   // Link 3, inward
-  const Scalar t247 = Scalar(31.0896)*t195 + (Scalar(118.44) - c4*t243 - t78);
+  const Scalar t247 = Scalar(118.44) - t243*c4 - t78 + t195*Scalar(31.0896);
   // Link 2, inward
-  const Scalar t248 = c3*t245 - Scalar(0.6841817186644773)*s3*t247 + Scalar(21.27093596059113)*t204;
-  const Scalar t249 = Scalar(2287.6311319786537)*t203
-      + (s3*t245 + Scalar(0.6841817186644773)*c3*t247);
+  const Scalar t248 = t204*Scalar(21.27093596059113)
+      + (t245*c3 - t247*(s3*Scalar(0.6841817186644773)));
+  const Scalar t249 = t203*Scalar(2287.6311319786537)
+      + (t247*(c3*Scalar(0.6841817186644773)) + t245*s3);
   // Link 1, inward
-  const Scalar t250 = t117 - s2*t249 + c2*t248 - t84;
+  const Scalar t250 = t248*c2 + (t117 - t249*s2) - t84;
   const Scalar t251 = t111 - t246;
-  const Scalar t252 = Scalar(0.00010392949792849543)*t251 - t203 + t81;
-  const Scalar t253 = t77 + (t108 - t246);
-  const Scalar t254 = Scalar(0.0002)*t74 - Scalar(2.9232e-05)*t244;
+  const Scalar t252 = t251*Scalar(0.00010392949792849543) - t203 + t81;
+  const Scalar t253 = t108 - t246 + t77;
+  const Scalar t254 = t74*Scalar(0.0002) - t244*Scalar(2.9232e-05);
   // Link 5, inward
   const Scalar t255 = t69 - t212;
   const Scalar t256 = t70 - t213;
-  const Scalar t257 = Scalar(16.054)*c5*t255 - t44;
+  const Scalar t257 = t255*(c5*Scalar(16.054)) - t44;
   // Link 4, inward
-  const Scalar t258 = Scalar(1.6054)*s5*t255 - t47;
-  const Scalar t259 = t50 - Scalar(6.841817186644773)*t258;
-  const Scalar t260 = Scalar(6.054)*c4*t256 - s4*t257 - t56;
+  const Scalar t258 = t255*(s5*Scalar(1.6054)) - t47;
+  const Scalar t259 = t50 - t258*Scalar(6.841817186644773);
+  const Scalar t260 = t256*(c4*Scalar(6.054)) - t257*s4 - t56;
   // Link 3, inward
-  const Scalar t261 = Scalar(0.6841817186644773)*c4*t257
-      + (Scalar(81.03448275862068) + Scalar(4.142036124794745)*s4*t256)
-      + Scalar(21.27093596059113)*t50;
+  const Scalar t261 = t256*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
+      + t257*(c4*Scalar(0.6841817186644773)) + t50*Scalar(21.27093596059113);
   // Link 2, inward
-  const Scalar t262 = c3*t259 - s3*t261 + t63;
-  const Scalar t263 = s3*t259 + c3*t261 + t61;
+  const Scalar t262 = t63 + (t259*c3 - t261*s3);
+  const Scalar t263 = t261*c3 + t259*s3 + t61;
   // Link 1, inward
-  const Scalar t264 = c2*t262 - s2*t263 - t84;
-  const Scalar t265 = Scalar(2e-05)*t260 + Scalar(2e-05)*t77;
+  const Scalar t264 = t262*c2 - t263*s2 - t84;
+  const Scalar t265 = t260*Scalar(2e-05) + t77*Scalar(2e-05);
   const Scalar t266 = t74 - t258;
-  const Scalar t267 = Scalar(0.00012108)*t256 + Scalar(2e-05)*t72;
+  const Scalar t267 = t72*Scalar(2e-05) + t256*Scalar(0.00012108);
   // Link 5, outward
-  const Scalar t268 = Scalar(1) + t86;
+  const Scalar t268 = t86 + Scalar(1);
   // Link 5, inward
-  const Scalar t269 = t87 + s5*t268;
-  const Scalar t270 = c5*t268 - t89;
-  const Scalar t271 = (c5*c5) + Scalar(0.5211294296001516)*t86;
+  const Scalar t269 = t268*s5 + t87;
+  const Scalar t270 = t268*c5 - t89;
+  const Scalar t271 = t86*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t272 = Scalar(2)*t0 + c4*t269;
-  const Scalar t273 = Scalar(6.151483973090621)*t67 - Scalar(3.0757419865453106)*s4*t269;
-  const Scalar t274 = Scalar(0.09893153937475267)*t93 + Scalar(2.0882469331222793)*c4*t271 + t273;
-  const Scalar t275 = t85 - Scalar(0.04701250578971746)*t273;
-  const Scalar t276 = t95 - Scalar(21.108)*s4*t271 - Scalar(1.4616)*t270 - Scalar(31.0896)*t272;
+  const Scalar t272 = t269*c4 + t0*Scalar(2);
+  const Scalar t273 = t67*Scalar(6.151483973090621) - t269*(s4*Scalar(3.0757419865453106));
+  const Scalar t274 = t273
+      + (t271*(c4*Scalar(2.0882469331222793)) + t93*Scalar(0.09893153937475267));
+  const Scalar t275 = t85 - t273*Scalar(0.04701250578971746);
+  const Scalar t276 = t95 - t271*(s4*Scalar(21.108)) - t270*Scalar(1.4616) - t272*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t277 = c3*t270 - s3*t272;
-  const Scalar t278 = s3*t270 + c3*t272;
+  const Scalar t277 = t270*c3 - t272*s3;
+  const Scalar t278 = t272*c3 + t270*s3;
   // Link 2, inward
-  const Scalar t279 = s3*t274 - t273 + (Scalar(1.0688167787890779)*t278 + c3*t275);
-  const Scalar t280 = c3*t274 + Scalar(1.0688167787890779)*t277 - s3*t275;
+  const Scalar t279 = t274*s3 - t273 + t275*c3 + t278*Scalar(1.0688167787890779);
+  const Scalar t280 = t274*c3 - t275*s3 + t277*Scalar(1.0688167787890779);
   // Link 1, inward
-  const Scalar t281 = t117 + t107;
-  const Scalar t282 = c2*t279 + s2*t280 - Scalar(0.14459833795013852)*t281;
-  const Scalar t283 = t100 - t111 + (Scalar(31.0896)*t277 - t276);
+  const Scalar t281 = t107 + t117;
+  const Scalar t282 = t279*c2 + t280*s2 - t281*Scalar(0.14459833795013852);
+  const Scalar t283 = t100 - t111 - t276 + t277*Scalar(31.0896);
   const Scalar t284 = t97 - t108 - t276;
   // Link 5, inward
-  const Scalar t285 = s5 + t85;
-  const Scalar t286 = Scalar(0.00012108)*t85 - Scalar(2e-05)*t285;
+  const Scalar t285 = t85 + s5;
+  const Scalar t286 = t85*Scalar(0.00012108) - t285*Scalar(2e-05);
   // Link 4, inward
-  const Scalar t287 = Scalar(21.27093596059113)*t92 + Scalar(34209.08593322386)*s4*t286;
+  const Scalar t287 = t286*(s4*Scalar(34209.08593322386)) + t92*Scalar(21.27093596059113);
   // Link 2, inward
-  const Scalar t288 = t103 - s3*t287;
-  const Scalar t289 = c3*t287 - t105;
+  const Scalar t288 = t103 - t287*s3;
+  const Scalar t289 = t287*c3 - t105;
   // Link 1, inward
-  const Scalar t290 = c2*t288 - s2*t289 - t107;
-  const Scalar t291 = c4*t286 + Scalar(0.000621792)*t96 + Scalar(2e-05)*t97;
-  const Scalar t292 = t286 - Scalar(0.00010108)*t85;
+  const Scalar t290 = t288*c2 - t289*s2 - t107;
+  const Scalar t291 = t97*Scalar(2e-05) + (t96*Scalar(0.000621792) + t286*c4);
+  const Scalar t292 = t286 - t85*Scalar(0.00010108);
   // Link 4, inward
-  const Scalar t293 = t67 + Scalar(31.0896)*t1;
-  const Scalar t294 = s5 - Scalar(1.4616)*t1;
+  const Scalar t293 = t1*Scalar(31.0896) + t67;
+  const Scalar t294 = s5 - t1*Scalar(1.4616);
   // Link 2, inward
-  const Scalar t295 = c3*t294 + s3*t293 - (Scalar(31.0896)*t1 + Scalar(10.8036)*t109);
-  const Scalar t296 = c3*t293 - Scalar(10.8036)*t110 - s3*t294;
+  const Scalar t295 = t293*s3 + t294*c3 - (t109*Scalar(10.8036) + t1*Scalar(31.0896));
+  const Scalar t296 = t293*c3 - t110*Scalar(10.8036) - t294*s3;
   // Link 1, inward
-  const Scalar t297 = c2*t295 + s2*t296 + Scalar(1.4616)*t117;
+  const Scalar t297 = t117*Scalar(1.4616) + (t295*c2 + t296*s2);
   // Link 3, outward
   const Scalar t298 = c23*s23;
   const Scalar t299 = (c23*c23);
-  const Scalar t300 = t299 - Scalar(35.12630541871921)*t298;
+  const Scalar t300 = t299 - t298*Scalar(35.12630541871921);
   const Scalar t301 = (s23*s23);
-  const Scalar t302 = t298 - Scalar(35.12630541871921)*t301;
-  const Scalar t303 = t299 + Scalar(28.230341628672747)*t21;
-  const Scalar t304 = t298 + Scalar(0.8036809249408984)*t21;
+  const Scalar t302 = t298 - t301*Scalar(35.12630541871921);
+  const Scalar t303 = t21*Scalar(28.230341628672747) + t299;
+  const Scalar t304 = t21*Scalar(0.8036809249408984) + t298;
   const Scalar t305 = t299 - t301;
-  const Scalar t306 = t18 + Scalar(0.028468692852254496)*t20;
-  const Scalar t307 = t298 - Scalar(0.03467397993703832)*t305;
-  const Scalar t308 = t306 - Scalar(0.8447385577351252)*t307;
+  const Scalar t306 = t20*Scalar(0.028468692852254496) + t18;
+  const Scalar t307 = t298 - t305*Scalar(0.03467397993703832);
+  const Scalar t308 = t306 - t307*Scalar(0.8447385577351252);
   // Link 4, outward
   const Scalar t309 = t18 - t298;
-  const Scalar t310 = t299 + Scalar(21.27093596059113)*t309;
-  const Scalar t311 = c4*t21;
-  const Scalar t312 = t311 + Scalar(0.13528823725424857)*s4*t310;
-  const Scalar t313 = Scalar(40)*c23*t4;
-  const Scalar t314 = c23*t3;
-  const Scalar t315 = t4*(Scalar(0.75)*t3);
+  const Scalar t310 = t309*Scalar(21.27093596059113) + t299;
+  const Scalar t311 = t21*c4;
+  const Scalar t312 = t310*(s4*Scalar(0.13528823725424857)) + t311;
+  const Scalar t313 = c23*Scalar(40)*t4;
+  const Scalar t314 = t3*c23;
+  const Scalar t315 = t3*Scalar(0.75)*t4;
   // Link 5, outward
-  const Scalar t316 = s4*t21;
-  const Scalar t317 = c4*t310 - Scalar(7.391625615763547)*t316;
+  const Scalar t316 = t21*s4;
+  const Scalar t317 = t310*c4 - t316*Scalar(7.391625615763547);
   const Scalar t318 = t20 - t301;
-  const Scalar t319 = t298 + Scalar(21.27093596059113)*t318;
-  const Scalar t320 = c5*t317 - s5*t319;
+  const Scalar t319 = t318*Scalar(21.27093596059113) + t298;
+  const Scalar t320 = t317*c5 - t319*s5;
   const Scalar t321 = t10*t7;
   const Scalar t322 = (t7*t7);
   const Scalar t323 = (t4*t4);
-  const Scalar t324 = t323 + t322;
-  const Scalar t325 = t4*t10;
-  const Scalar t326 = Scalar(16.054)*t325 - Scalar(10.8036)*t312;
-  const Scalar t327 = t4*t7;
-  const Scalar t328 = Scalar(6.054)*t321 - Scalar(1.4616)*t320;
+  const Scalar t324 = t322 + t323;
+  const Scalar t325 = t10*t4;
+  const Scalar t326 = t325*Scalar(16.054) - t312*Scalar(10.8036);
+  const Scalar t327 = t7*t4;
+  const Scalar t328 = t321*Scalar(6.054) - t320*Scalar(1.4616);
   // Link 5, inward
   const Scalar t329 = t325 - t326;
   const Scalar t330 = t321 - t328;
-  const Scalar t331 = c5*t321;
-  const Scalar t332 = t331 + s5*t324;
-  const Scalar t333 = s5*t321;
-  const Scalar t334 = c5*t324 - t333;
+  const Scalar t331 = t321*c5;
+  const Scalar t332 = t324*s5 + t331;
+  const Scalar t333 = t321*s5;
+  const Scalar t334 = t324*c5 - t333;
   // Link 4, inward
-  const Scalar t335 = Scalar(10)*s5*t327;
+  const Scalar t335 = t327*(s5*Scalar(10));
   const Scalar t336 = t313 - t335;
-  const Scalar t337 = t336 + c5*t329;
-  const Scalar t338 = t314 + Scalar(0.03076923076923077)*t330;
-  const Scalar t339 = c5*t327;
+  const Scalar t337 = t329*c5 + t336;
+  const Scalar t338 = t330*Scalar(0.03076923076923077) + t314;
+  const Scalar t339 = t327*c5;
   const Scalar t340 = t315 - t339;
-  const Scalar t341 = Scalar(0.1)*s5*t329 - t340;
-  const Scalar t342 = s4*t325 + c4*t332;
-  const Scalar t343 = c4*t325 - s4*t332;
+  const Scalar t341 = t329*(s5*Scalar(0.1)) - t340;
+  const Scalar t342 = t332*c4 + t325*s4;
+  const Scalar t343 = t325*c4 - t332*s4;
   // Link 3, inward
-  const Scalar t344 = t300 - Scalar(0.11349753694581281)*t342;
-  const Scalar t345 = t302 - Scalar(0.11349753694581281)*t334;
-  const Scalar t346 = s4*t338;
-  const Scalar t347 = t303 - Scalar(0.27440054035798717)*t346;
-  const Scalar t348 = c4*t337 - Scalar(31.0896)*t343 + Scalar(118.44)*t347;
-  const Scalar t349 = t304 - Scalar(0.012340425531914894)*t343;
-  const Scalar t350 = t349 - Scalar(0.08443093549476528)*t341;
-  const Scalar t351 = c4*t338;
-  const Scalar t352 = Scalar(296.05868769230767)*t308 + t351;
-  const Scalar t353 = t334 + Scalar(21.27093596059113)*t342;
-  const Scalar t354 = s4*t337 - Scalar(1.4616)*t353 + Scalar(32.5)*t352;
-  const Scalar t355 = s3*t345 + c3*t344;
-  const Scalar t356 = c3*t345 - s3*t344;
+  const Scalar t344 = t300 - t342*Scalar(0.11349753694581281);
+  const Scalar t345 = t302 - t334*Scalar(0.11349753694581281);
+  const Scalar t346 = t338*s4;
+  const Scalar t347 = t303 - t346*Scalar(0.27440054035798717);
+  const Scalar t348 = t347*Scalar(118.44) + (t337*c4 - t343*Scalar(31.0896));
+  const Scalar t349 = t304 - t343*Scalar(0.012340425531914894);
+  const Scalar t350 = t349 - t341*Scalar(0.08443093549476528);
+  const Scalar t351 = t338*c4;
+  const Scalar t352 = t351 + t308*Scalar(296.05868769230767);
+  const Scalar t353 = t342*Scalar(21.27093596059113) + t334;
+  const Scalar t354 = t352*Scalar(32.5) + (t337*s4 - t353*Scalar(1.4616));
+  const Scalar t355 = t344*c3 + t345*s3;
+  const Scalar t356 = t345*c3 - t344*s3;
   // Link 2, inward
-  const Scalar t357 = Scalar(1.5434027777777777)*t356 - t16 + Scalar(0.005634437683119224)*t354;
-  const Scalar t358 = t15 - Scalar(0.26249240121580547)*t343;
-  const Scalar t359 = Scalar(0.8036809249408984)*t355 - t358;
-  const Scalar t360 = c3*t350 - t359 - Scalar(0.008443093549476529)*s3*t348;
-  const Scalar t361 = t13 + Scalar(95.18796875)*t356;
-  const Scalar t362 = t361 + Scalar(118.44)*s3*t350 + c3*t348;
-  const Scalar t363 = c2*t360 - Scalar(0.008443093549476529)*s2*t362;
+  const Scalar t357 = t354*Scalar(0.005634437683119224) + (t356*Scalar(1.5434027777777777) - t16);
+  const Scalar t358 = t15 - t343*Scalar(0.26249240121580547);
+  const Scalar t359 = t355*Scalar(0.8036809249408984) - t358;
+  const Scalar t360 = t350*c3 - t359 - t348*(s3*Scalar(0.008443093549476529));
+  const Scalar t361 = t356*Scalar(95.18796875) + t13;
+  const Scalar t362 = t348*c3 + (t350*(s3*Scalar(118.44)) + t361);
+  const Scalar t363 = t360*c2 - t362*(s2*Scalar(0.008443093549476529));
   // Link 4, outward
   const Scalar t364 = t3 - s4;
-  const Scalar t365 = c4 + t4;
+  const Scalar t365 = t4 + c4;
   const Scalar t366 = c23*c4;
   const Scalar t367 = c23*s4;
-  const Scalar t368 = Scalar(0.04701250578971746) - t298 + Scalar(0.04701250578971746)*t299 - t119;
-  const Scalar t369 = Scalar(2.4915908807773763)*c23*t365 - Scalar(0.4671732901457581)*t366;
-  const Scalar t370 = c23*t364;
-  const Scalar t371 = Scalar(4)*s23 - t365*(Scalar(0.75)*t364);
+  const Scalar t368 = Scalar(0.04701250578971746) - t298 + t299*Scalar(0.04701250578971746) - t119;
+  const Scalar t369 = t365*(c23*Scalar(2.4915908807773763)) - t366*Scalar(0.4671732901457581);
+  const Scalar t370 = t364*c23;
+  const Scalar t371 = s23*Scalar(4) - t364*Scalar(0.75)*t365;
   // Link 5, outward
-  const Scalar t372 = t5 + c5*t364;
-  const Scalar t373 = t8 - s5*t364;
-  const Scalar t374 = c5*t366 - s23*s5;
-  const Scalar t375 = t367 + Scalar(0.04701250578971746)*t4;
-  const Scalar t376 = Scalar(0.5)*c4*t368 + (t375 - s4*t121);
-  const Scalar t377 = Scalar(1) + t301 - Scalar(0.04701250578971746)*t298 - t120;
+  const Scalar t372 = t364*c5 + t5;
+  const Scalar t373 = t8 - t364*s5;
+  const Scalar t374 = t366*c5 - s23*s5;
+  const Scalar t375 = t4*Scalar(0.04701250578971746) + t367;
+  const Scalar t376 = t368*(c4*Scalar(0.5)) + (t375 - t121*s4);
+  const Scalar t377 = t301 + Scalar(1) - t298*Scalar(0.04701250578971746) - t120;
   const Scalar t378 = t372*t373;
   const Scalar t379 = t367 - t378;
-  const Scalar t380 = (t365*t365) + (t372*t372);
-  const Scalar t381 = t365*t373;
-  const Scalar t382 = t374 + t381;
-  const Scalar t383 = t366 + Scalar(0.04701250578971746)*t3;
-  const Scalar t384 = t383 - c4*t121 - Scalar(0.5)*s4*t368;
-  const Scalar t385 = Scalar(0.5)*s5*t377 + c5*t376;
+  const Scalar t380 = (t372*t372) + (t365*t365);
+  const Scalar t381 = t373*t365;
+  const Scalar t382 = t381 + t374;
+  const Scalar t383 = t3*Scalar(0.04701250578971746) + t366;
+  const Scalar t384 = t383 - t121*c4 - t368*(s4*Scalar(0.5));
+  const Scalar t385 = t376*c5 + t377*(s5*Scalar(0.5));
   // Link 6, outward
-  const Scalar t386 = c5*s23 + s5*t366;
+  const Scalar t386 = t366*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t387 = Scalar(0.3771022798056559)*t374 + Scalar(0.9377102279805656)*t381;
-  const Scalar t388 = t387 + Scalar(3.873128192350816)*t384;
-  const Scalar t389 = Scalar(0.1)*t386 + t365*t372;
-  const Scalar t390 = t367 - Scalar(0.3148125077862215)*t378;
-  const Scalar t391 = t390 + Scalar(3.873128192350816)*t385;
-  const Scalar t392 = c5*t379 - s5*t380;
-  const Scalar t393 = c5*t380 + s5*t379;
+  const Scalar t387 = t381*Scalar(0.9377102279805656) + t374*Scalar(0.3771022798056559);
+  const Scalar t388 = t384*Scalar(3.873128192350816) + t387;
+  const Scalar t389 = t372*t365 + t386*Scalar(0.1);
+  const Scalar t390 = t367 - t378*Scalar(0.3148125077862215);
+  const Scalar t391 = t385*Scalar(3.873128192350816) + t390;
+  const Scalar t392 = t379*c5 - t380*s5;
+  const Scalar t393 = t379*s5 + t380*c5;
   // Link 4, inward
-  const Scalar t394 = Scalar(0.6228977201943441)*s5*t389;
+  const Scalar t394 = t389*(s5*Scalar(0.6228977201943441));
   const Scalar t395 = t369 - t394;
-  const Scalar t396 = c5*t388 - t395;
-  const Scalar t397 = t370 + Scalar(0.49396923076923077)*t391;
-  const Scalar t398 = c5*t389;
-  const Scalar t399 = t371 + t398;
-  const Scalar t400 = t399 - Scalar(1.6054)*s5*t388;
-  const Scalar t401 = c4*t392 - s4*t382;
-  const Scalar t402 = c4*t382 + s4*t392;
+  const Scalar t396 = t388*c5 - t395;
+  const Scalar t397 = t391*Scalar(0.49396923076923077) + t370;
+  const Scalar t398 = t389*c5;
+  const Scalar t399 = t398 + t371;
+  const Scalar t400 = t399 - t388*(s5*Scalar(1.6054));
+  const Scalar t401 = t392*c4 - t382*s4;
+  const Scalar t402 = t392*s4 + t382*c4;
   // Link 3, inward
-  const Scalar t403 = Scalar(1) + t300 + Scalar(0.11349753694581281)*t401;
-  const Scalar t404 = Scalar(35.12630541871921) - t302 + Scalar(0.11349753694581281)*t393;
-  const Scalar t405 = c23 + Scalar(0.028468692852254496)*s23 + Scalar(0.0016155632593988758)*t402;
-  const Scalar t406 = c23 + Scalar(0.03297366185967152)*s23;
-  const Scalar t407 = Scalar(549.8381420153363)*t406 + t402;
-  const Scalar t408 = Scalar(0.0018012740335003926)*t407
-      + (Scalar(0.006862194963196262) - Scalar(0.006862194963196262)*t299 - Scalar(1.1149511001943784)*t121 + Scalar(0.0009301391247817695)*c4*t396)
-      + Scalar(0.001882990005942912)*s4*t397;
-  const Scalar t409 = c23 + Scalar(1.4871654886957997)*s23;
-  const Scalar t410 = t409 + Scalar(0.0025930527794284478)*t402;
-  const Scalar t411 = Scalar(0.0005793815402901268)*t400
-      - (Scalar(0.006862194963196262)*t298 + Scalar(0.031741200416716985)*t121)
-      + Scalar(0.03265741700308558)*t410;
-  const Scalar t412 = Scalar(1.4616)*t393 - Scalar(31.0896)*t401;
-  const Scalar t413 = Scalar(273.923125)*t120 - Scalar(8127.9961375)*t307 - Scalar(9621.90735)*t119
-      - Scalar(16.054)*s4*t396 - t412 + Scalar(32.5)*c4*t397;
-  const Scalar t414 = c3*t403 - s3*t404;
-  const Scalar t415 = Scalar(1.5434027777777777)*c3*t404 + Scalar(1.5434027777777777)*s3*t403;
+  const Scalar t403 = t401*Scalar(0.11349753694581281) + (t300 + Scalar(1));
+  const Scalar t404 = t393*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t302);
+  const Scalar t405 = t402*Scalar(0.0016155632593988758) + (s23*Scalar(0.028468692852254496) + c23);
+  const Scalar t406 = s23*Scalar(0.03297366185967152) + c23;
+  const Scalar t407 = t402 + t406*Scalar(549.8381420153363);
+  const Scalar t408 = t396*(c4*Scalar(0.0009301391247817695))
+      + (Scalar(0.006862194963196262) - t299*Scalar(0.006862194963196262) - t121*Scalar(1.1149511001943784))
+      + t407*Scalar(0.0018012740335003926) + t397*(s4*Scalar(0.001882990005942912));
+  const Scalar t409 = s23*Scalar(1.4871654886957997) + c23;
+  const Scalar t410 = t402*Scalar(0.0025930527794284478) + t409;
+  const Scalar t411 = t400*Scalar(0.0005793815402901268)
+      - (t121*Scalar(0.031741200416716985) + t298*Scalar(0.006862194963196262))
+      + t410*Scalar(0.03265741700308558);
+  const Scalar t412 = t393*Scalar(1.4616) - t401*Scalar(31.0896);
+  const Scalar t413 = t120*Scalar(273.923125) - t119*Scalar(9621.90735) - t307*Scalar(8127.9961375)
+      - t396*(s4*Scalar(16.054)) - t412 + t397*(c4*Scalar(32.5));
+  const Scalar t414 = t403*c3 - t404*s3;
+  const Scalar t415 = t403*(s3*Scalar(1.5434027777777777)) + t404*(c3*Scalar(1.5434027777777777));
   // Link 2, inward
-  const Scalar t416 = t405 + Scalar(0.004946418900510407)*t414;
-  const Scalar t417 = t15 - Scalar(162.4773277608916)*t416;
-  const Scalar t418 = Scalar(4.852284484068129)*s2 + (Scalar(1) + Scalar(0.02056572715413834)*c2)
-      + c3*t411 - s3*t408 - Scalar(0.006862194963196262)*t417;
-  const Scalar t419 = t13 - Scalar(61.67409448818898)*t415;
-  const Scalar t420 = Scalar(0.21184043133935962)*c2
-      + (Scalar(0.034402227408577) + Scalar(0.02056572715413834)*s2) + s3*t411 + c3*t408
-      - Scalar(5.7938154029012675e-05)*t419;
+  const Scalar t416 = t414*Scalar(0.004946418900510407) + t405;
+  const Scalar t417 = t15 - t416*Scalar(162.4773277608916);
+  const Scalar t418 = t411*c3
+      + (c2*Scalar(0.02056572715413834) + Scalar(1) + s2*Scalar(4.852284484068129)) - t408*s3
+      - t417*Scalar(0.006862194963196262);
+  const Scalar t419 = t13 - t415*Scalar(61.67409448818898);
+  const Scalar t420 = t408*c3
+      + (t411*s3 + (c2*Scalar(0.21184043133935962) + Scalar(0.034402227408577) + s2*Scalar(0.02056572715413834)))
+      - t419*Scalar(5.7938154029012675e-05);
   // Link 1, inward
-  const Scalar t421 = c2*t418 - (Scalar(5.7938154029012675e-05)*t66 + s2*t420)
-      + Scalar(0.006862194963196262)*t363;
-  const Scalar t422 = Scalar(0.005634437683119224)*t413
-      + (Scalar(0.005634437683119224)*t62 - t16 - t415) - t357;
-  const Scalar t423 = t59 + t413 - t354;
-  const Scalar t424 = t48 + t400 - t341;
-  const Scalar t425 = t39 + Scalar(16.054)*t391 - t330;
+  const Scalar t421 = t363*Scalar(0.006862194963196262)
+      + (t418*c2 - (t420*s2 + t66*Scalar(5.7938154029012675e-05)));
+  const Scalar t422 = t413*Scalar(0.005634437683119224)
+      + (t62*Scalar(0.005634437683119224) - (t415 + t16)) - t357;
+  const Scalar t423 = t413 + t59 - t354;
+  const Scalar t424 = t400 + t48 - t341;
+  const Scalar t425 = t391*Scalar(16.054) + t39 - t330;
   // Link 4, outward
-  const Scalar t426 = Scalar(0.02350625289485873) + Scalar(0.02350625289485873)*t310;
+  const Scalar t426 = t310*Scalar(0.02350625289485873) + Scalar(0.02350625289485873);
   // Link 5, outward
-  const Scalar t427 = t375 - Scalar(0.17374942102825383)*t316 + c4*t426;
+  const Scalar t427 = t426*c4 + (t375 - t316*Scalar(0.17374942102825383));
   const Scalar t428 = Scalar(21.27093596059113) - t319;
-  const Scalar t429 = Scalar(0.02350625289485873)*s5*t428 + c5*t427;
+  const Scalar t429 = t427*c5 + t428*(s5*Scalar(0.02350625289485873));
   // Link 5, inward
-  const Scalar t430 = Scalar(3.873128192350816)*t383 - Scalar(0.6729537809891616)*t311 + t387
-      - Scalar(3.873128192350816)*s4*t426;
-  const Scalar t431 = t390 + Scalar(3.873128192350816)*t429;
+  const Scalar t430 = t387 + (t383*Scalar(3.873128192350816) - t311*Scalar(0.6729537809891616))
+      - t426*(s4*Scalar(3.873128192350816));
+  const Scalar t431 = t429*Scalar(3.873128192350816) + t390;
   // Link 4, inward
-  const Scalar t432 = c5*t430 - t395;
-  const Scalar t433 = t370 + Scalar(0.49396923076923077)*t431;
-  const Scalar t434 = t399 - Scalar(1.6054)*s5*t430;
+  const Scalar t432 = t430*c5 - t395;
+  const Scalar t433 = t431*Scalar(0.49396923076923077) + t370;
+  const Scalar t434 = t399 - t430*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t435 = Scalar(0.028481711358062604)*c4*t432
-      + (Scalar(0.21012669074678803) - Scalar(0.21012669074678803)*t303 + Scalar(0.05515665961365536)*t407)
-      + Scalar(0.0576588774845543)*s4*t433;
-  const Scalar t436 = Scalar(0.017741193072170553)*t434 + (t410 - Scalar(0.21012669074678803)*t304);
-  const Scalar t437 = Scalar(9621.90735)*t308 - t412 - Scalar(16.054)*s4*t432
-      + Scalar(32.5)*c4*t433;
+  const Scalar t435 = t433*(s4*Scalar(0.0576588774845543))
+      + (t407*Scalar(0.05515665961365536) + (Scalar(0.21012669074678803) - t303*Scalar(0.21012669074678803)) + t432*(c4*Scalar(0.028481711358062604)));
+  const Scalar t436 = t410 - t304*Scalar(0.21012669074678803) + t434*Scalar(0.017741193072170553);
+  const Scalar t437 = t433*(c4*Scalar(32.5))
+      + (t308*Scalar(9621.90735) - t412 - t432*(s4*Scalar(16.054)));
   // Link 2, inward
-  const Scalar t438 = c3*t436 - Scalar(0.21012669074678803)*t417 - s3*t435;
-  const Scalar t439 = s3*t436 - Scalar(0.0017741193072170552)*t419 + c3*t435;
+  const Scalar t438 = t436*c3 - t417*Scalar(0.21012669074678803) - t435*s3;
+  const Scalar t439 = t435*c3 + (t436*s3 - t419*Scalar(0.0017741193072170552));
   // Link 1, inward
-  const Scalar t440 = c2*t438 - (Scalar(0.0025930527794284478)*t84 + s2*t439)
-      + Scalar(0.21012669074678803)*t363;
-  const Scalar t441 = -(t16 + t357);
-  const Scalar t442 = Scalar(54.21403735632184)*t81 - t415 + Scalar(0.005634437683119224)*t437
-      + t441;
-  const Scalar t443 = t77 + t437 - t354;
-  const Scalar t444 = t74 + t434 - t341;
-  const Scalar t445 = t72 - t330 + Scalar(16.054)*t431;
+  const Scalar t440 = t363*Scalar(0.21012669074678803)
+      + (t438*c2 - (t439*s2 + t84*Scalar(0.0025930527794284478)));
+  const Scalar t441 = -(t357 + t16);
+  const Scalar t442 = t441
+      + (t437*Scalar(0.005634437683119224) + (t81*Scalar(54.21403735632184) - t415));
+  const Scalar t443 = t437 + t77 - t354;
+  const Scalar t444 = t434 + t74 - t341;
+  const Scalar t445 = t431*Scalar(16.054) + (t72 - t330);
   // Link 4, outward
-  const Scalar t446 = Scalar(1) + c23;
+  const Scalar t446 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t447 = s5*t446 + t6;
-  const Scalar t448 = c5*t446 - t9;
-  const Scalar t449 = c5*t4;
+  const Scalar t447 = t446*s5 + t6;
+  const Scalar t448 = t446*c5 - t9;
+  const Scalar t449 = t4*c5;
   const Scalar t450 = t447*t448;
   const Scalar t451 = t3 - t450;
-  const Scalar t452 = t323 + (t447*t447);
-  const Scalar t453 = t4*t448;
+  const Scalar t452 = (t447*t447) + t323;
+  const Scalar t453 = t448*t4;
   const Scalar t454 = t453 - t449;
   // Link 6, outward
-  const Scalar t455 = Scalar(2e-05)*s5*t4;
+  const Scalar t455 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t456 = t453 - Scalar(0.40215225189318454)*t449 - Scalar(0.7176564368274213)*t312;
-  const Scalar t457 = t4*t447 - Scalar(5000)*t455;
-  const Scalar t458 = t3 - Scalar(0.3148125077862215)*t450 + Scalar(0.09104273078360534)*t320;
-  const Scalar t459 = c5*t451 - s5*t452;
-  const Scalar t460 = c5*t452 + s5*t451;
+  const Scalar t456 = t453 - t449*Scalar(0.40215225189318454) - t312*Scalar(0.7176564368274213);
+  const Scalar t457 = t447*t4 - t455*Scalar(5000);
+  const Scalar t458 = t320*Scalar(0.09104273078360534) + (t3 - t450*Scalar(0.3148125077862215));
+  const Scalar t459 = t451*c5 - t452*s5;
+  const Scalar t460 = t451*s5 + t452*c5;
   // Link 4, inward
-  const Scalar t461 = Scalar(0.6642752756742394)*s5*t457
-      - (Scalar(0.49820645675567954)*t4 + t446*(Scalar(2.6571011026969575)*t4)) + c5*t456;
-  const Scalar t462 = t3*t446 + Scalar(0.49396923076923077)*t458;
-  const Scalar t463 = c5*t457 - t315 - Scalar(1.5054)*s5*t456;
-  const Scalar t464 = c4*t459 - s4*t454;
-  const Scalar t465 = c4*t454 + s4*t459;
+  const Scalar t461 = t456*c5
+      + (t457*(s5*Scalar(0.6642752756742394)) - (t4*Scalar(2.6571011026969575)*t446 + t4*Scalar(0.49820645675567954)));
+  const Scalar t462 = t458*Scalar(0.49396923076923077) + t3*t446;
+  const Scalar t463 = t457*c5 - t315 - t456*(s5*Scalar(1.5054));
+  const Scalar t464 = t459*c4 - t454*s4;
+  const Scalar t465 = t459*s4 + t454*c4;
   // Link 3, inward
-  const Scalar t466 = t300 + Scalar(0.11349753694581281)*t464;
-  const Scalar t467 = t302 - Scalar(0.11349753694581281)*t460;
-  const Scalar t468 = Scalar(0.26249240121580547)*t465 - t303 + Scalar(0.12710233029381965)*c4*t461
-      + Scalar(0.27440054035798717)*s4*t462;
-  const Scalar t469 = t304 - Scalar(0.012340425531914894)*t465 - Scalar(0.08443093549476528)*t463;
-  const Scalar t470 = Scalar(296.05868769230767)*t308 - Scalar(0.04497230769230769)*t460
-      + Scalar(0.9566030769230769)*t464 - Scalar(0.4632)*s4*t461 + c4*t462;
-  const Scalar t471 = c3*t467 - s3*t466;
-  const Scalar t472 = s3*t467 + c3*t466;
+  const Scalar t466 = t464*Scalar(0.11349753694581281) + t300;
+  const Scalar t467 = t302 - t460*Scalar(0.11349753694581281);
+  const Scalar t468 = t462*(s4*Scalar(0.27440054035798717))
+      + (t461*(c4*Scalar(0.12710233029381965)) + (t465*Scalar(0.26249240121580547) - t303));
+  const Scalar t469 = t304 - t465*Scalar(0.012340425531914894) - t463*Scalar(0.08443093549476528);
+  const Scalar t470 = t462*c4
+      + (t464*Scalar(0.9566030769230769) + (t308*Scalar(296.05868769230767) - t460*Scalar(0.04497230769230769)) - t461*(s4*Scalar(0.4632)));
+  const Scalar t471 = t467*c3 - t466*s3;
+  const Scalar t472 = t466*c3 + t467*s3;
   // Link 2, inward
-  const Scalar t473 = c3*t469
-      + (t15 - Scalar(0.26249240121580547)*t465 - Scalar(0.8036809249408984)*t472) + s3*t468;
-  const Scalar t474 = c3*t468
-      - (Scalar(0.008443093549476529)*t13 + Scalar(0.8036809249408984)*t471 + s3*t469);
+  const Scalar t473 = t468*s3
+      + (t15 - t465*Scalar(0.26249240121580547) - t472*Scalar(0.8036809249408984) + t469*c3);
+  const Scalar t474 = t468*c3
+      - (t469*s3 + (t471*Scalar(0.8036809249408984) + t13*Scalar(0.008443093549476529)));
   // Link 1, inward
-  const Scalar t475 = s2*t474 + (c2*t473 - Scalar(0.012340425531914894)*t107) - t363;
-  const Scalar t476 = Scalar(1.5434027777777777)*t471 - Scalar(0.005634437683119224)*t100
-      + Scalar(0.18311922470137482)*t470 + t441;
-  const Scalar t477 = t97 - Scalar(32.5)*t470 + t354;
+  const Scalar t475 = t473*c2 - t107*Scalar(0.012340425531914894) + t474*s2 - t363;
+  const Scalar t476 = t441
+      + (t470*Scalar(0.18311922470137482) + (t471*Scalar(1.5434027777777777) - t100*Scalar(0.005634437683119224)));
+  const Scalar t477 = t354 + (t97 - t470*Scalar(32.5));
   const Scalar t478 = t341 - t463;
-  const Scalar t479 = t330 - (Scalar(5.054)*t85 + Scalar(16.054)*t458);
+  const Scalar t479 = t330 - t85*Scalar(5.054) - t458*Scalar(16.054);
   // Link 5, outward
-  const Scalar t480 = Scalar(1) + t4;
-  const Scalar t481 = (t480*t480) + t322;
-  const Scalar t482 = t480*t10;
-  const Scalar t483 = t10 + t482;
+  const Scalar t480 = t4 + Scalar(1);
+  const Scalar t481 = t322 + (t480*t480);
+  const Scalar t482 = t10*t480;
+  const Scalar t483 = t482 + t10;
   // Link 5, inward
-  const Scalar t484 = t10 + Scalar(2.4866204162537167)*t482 - Scalar(1.7845391476709613)*t312;
-  const Scalar t485 = Scalar(0.1)*t7 + t480*t7;
-  const Scalar t486 = t331 + s5*t481;
-  const Scalar t487 = c5*t481 - t333;
+  const Scalar t484 = t482*Scalar(2.4866204162537167) + t10 - t312*Scalar(1.7845391476709613);
+  const Scalar t485 = t7*Scalar(0.1) + t7*t480;
+  const Scalar t486 = t481*s5 + t331;
+  const Scalar t487 = t481*c5 - t333;
   // Link 4, inward
-  const Scalar t488 = Scalar(1.6518004625041296)*s5*t485 - Scalar(0.16518004625041294)*t313
-      + c5*t484;
-  const Scalar t489 = c5*t485 - t315 - Scalar(0.6054)*s5*t484;
-  const Scalar t490 = s4*t483 + c4*t486;
-  const Scalar t491 = c4*t483 - s4*t486;
+  const Scalar t488 = t484*c5
+      + (t485*(s5*Scalar(1.6518004625041296)) - t313*Scalar(0.16518004625041294));
+  const Scalar t489 = t485*c5 - t315 - t484*(s5*Scalar(0.6054));
+  const Scalar t490 = t486*c4 + t483*s4;
+  const Scalar t491 = t483*c4 - t486*s4;
   // Link 3, inward
-  const Scalar t492 = t300 - Scalar(0.11349753694581281)*t490;
-  const Scalar t493 = t302 - Scalar(0.11349753694581281)*t487;
-  const Scalar t494 = Scalar(0.26249240121580547)*t491 + Scalar(0.051114488348530905)*c4*t488
+  const Scalar t492 = t300 - t490*Scalar(0.11349753694581281);
+  const Scalar t493 = t302 - t487*Scalar(0.11349753694581281);
+  const Scalar t494 = t488*(c4*Scalar(0.051114488348530905)) + t491*Scalar(0.26249240121580547)
       - t347;
-  const Scalar t495 = t304 - Scalar(0.012340425531914894)*t491 - Scalar(0.08443093549476528)*t489;
+  const Scalar t495 = t304 - t491*Scalar(0.012340425531914894) - t489*Scalar(0.08443093549476528);
   const Scalar t496 = t352
-      - (Scalar(0.04497230769230769)*t487 + Scalar(0.9566030769230769)*t490 + Scalar(0.1862769230769231)*s4*t488);
-  const Scalar t497 = c3*t493 - s3*t492;
-  const Scalar t498 = s3*t493 + c3*t492;
+      - (t488*(s4*Scalar(0.1862769230769231)) + (t490*Scalar(0.9566030769230769) + t487*Scalar(0.04497230769230769)));
+  const Scalar t497 = t493*c3 - t492*s3;
+  const Scalar t498 = t492*c3 + t493*s3;
   // Link 2, inward
-  const Scalar t499 = c3*t495
-      + (t15 - Scalar(0.26249240121580547)*t491 - Scalar(0.8036809249408984)*t498) + s3*t494;
-  const Scalar t500 = c3*t494
-      - (Scalar(0.008443093549476529)*t13 + Scalar(0.8036809249408984)*t497 + s3*t495);
+  const Scalar t499 = t494*s3
+      + (t15 - t491*Scalar(0.26249240121580547) - t498*Scalar(0.8036809249408984) + t495*c3);
+  const Scalar t500 = t494*c3
+      - (t495*s3 + (t497*Scalar(0.8036809249408984) + t13*Scalar(0.008443093549476529)));
   // Link 1, inward
-  const Scalar t501 = s2*t500 + (c2*t499 - Scalar(0.012340425531914894)*t117) - t363;
-  const Scalar t502 = Scalar(0.005634437683119224)*t111 + Scalar(1.5434027777777777)*t497
-      + Scalar(0.18311922470137482)*t496 + t441;
+  const Scalar t501 = t499*c2 - t117*Scalar(0.012340425531914894) + t500*s2 - t363;
+  const Scalar t502 = t441
+      + (t496*Scalar(0.18311922470137482) + (t497*Scalar(1.5434027777777777) + t111*Scalar(0.005634437683119224)));
   const Scalar t503 = t108 - t354;
-  const Scalar t504 = Scalar(0.00065)*t496 + Scalar(2e-05)*t503;
+  const Scalar t504 = t503*Scalar(2e-05) + t496*Scalar(0.00065);
   const Scalar t505 = t341 - t489;
   // Link 6, outward
-  const Scalar t506 = Scalar(1) + t10;
+  const Scalar t506 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t507 = t4*t506 - t326;
-  const Scalar t508 = t7*t506 - t328;
+  const Scalar t507 = t506*t4 - t326;
+  const Scalar t508 = t506*t7 - t328;
   // Link 4, inward
-  const Scalar t509 = t336 + c5*t507;
-  const Scalar t510 = t314 + Scalar(0.03076923076923077)*t508;
-  const Scalar t511 = Scalar(0.1)*s5*t507 - t340;
+  const Scalar t509 = t507*c5 + t336;
+  const Scalar t510 = t508*Scalar(0.03076923076923077) + t314;
+  const Scalar t511 = t507*(s5*Scalar(0.1)) - t340;
   // Link 3, inward
-  const Scalar t512 = Scalar(118.44)*t303 - Scalar(31.0896)*t343 + c4*t509 - Scalar(32.5)*s4*t510;
-  const Scalar t513 = t349 - Scalar(0.08443093549476528)*t511;
-  const Scalar t514 = Scalar(296.05868769230767)*t308 - Scalar(0.04497230769230769)*t353
-      + Scalar(0.03076923076923077)*s4*t509 + c4*t510;
+  const Scalar t512 = t509*c4 + (t303*Scalar(118.44) - t343*Scalar(31.0896))
+      - t510*(s4*Scalar(32.5));
+  const Scalar t513 = t349 - t511*Scalar(0.08443093549476528);
+  const Scalar t514 = t510*c4
+      + (t509*(s4*Scalar(0.03076923076923077)) + (t308*Scalar(296.05868769230767) - t353*Scalar(0.04497230769230769)));
   // Link 2, inward
-  const Scalar t515 = c3*t513 - t359 - Scalar(0.008443093549476529)*s3*t512;
-  const Scalar t516 = t361 + Scalar(118.44)*s3*t513 + c3*t512;
+  const Scalar t515 = t513*c3 - t359 - t512*(s3*Scalar(0.008443093549476529));
+  const Scalar t516 = t512*c3 + (t513*(s3*Scalar(118.44)) + t361);
   // Link 1, inward
-  const Scalar t517 = c2*t515 - Scalar(0.008443093549476529)*s2*t516 - t363;
-  const Scalar t518 = Scalar(2e-05)*t354 - Scalar(0.00065)*t514;
+  const Scalar t517 = t515*c2 - t516*(s2*Scalar(0.008443093549476529)) - t363;
+  const Scalar t518 = t354*Scalar(2e-05) - t514*Scalar(0.00065);
   const Scalar t519 = t341 - t511;
   const Scalar t520 = t330 - t508;
-  const Scalar t521 = qd[0]*t386 - (qd[3]*t2 + qd[4]*t0);
-  const Scalar t522 = Scalar(2e-05)*qd[4]*s5;
+  const Scalar t521 = t386*qd[0] - (t0*qd[4] + t2*qd[3]);
+  const Scalar t522 = s5*(Scalar(2e-05)*qd[4]);
   const Scalar t523 = Scalar(2e-05)*qd[1] + Scalar(2e-05)*qd[2];
-  const Scalar t524 = qd[5]*t517 + (qd[3]*t475 + qd[4]*t501);
-  const Scalar t525 = qd[4]*t250 + (qd[5]*t264 + qd[3]*t237);
-  const Scalar t526 = qd[2]*t237 - qd[5]*t290;
-  const Scalar t527 = qd[5]*t297 + qd[1]*t207;
-  const Scalar t528 = qd[1]*t223 + (qd[2]*t264 - qd[3]*t290);
-  const Scalar t529 = qd[1]*t422 - Scalar(281.7218841559612)*qd[5]*t518 + qd[2]*t442
-      + (qd[3]*t476 + qd[4]*t502);
-  const Scalar t530 = qd[2]*t136 - qd[5]*t224 - qd[4]*t208 - qd[3]*t176;
-  const Scalar t531 = qd[4]*t252 + qd[3]*t238;
-  const Scalar t532 = qd[1]*t176 - qd[4]*t283;
-  const Scalar t533 = qd[1]*t208 - qd[3]*t283;
-  const Scalar t534 = qd[1]*t423 + qd[2]*t443 - qd[3]*t477;
-  const Scalar t535 = qd[3]*t177 + qd[4]*t209 + (qd[5]*t224 + qd[2]*t137) + qd[0]*t423;
-  const Scalar t536 = qd[3]*t239 + (qd[4]*t253 + qd[1]*t137) + qd[0]*t443;
-  const Scalar t537 = qd[4]*t284 - qd[1]*t177 - qd[2]*t239 + qd[0]*t477;
-  const Scalar t538 = qd[1]*t209 + (qd[2]*t253 - qd[3]*t284);
-  const Scalar t539 = qd[1]*t424 + qd[2]*t444 - qd[5]*t519 - (qd[3]*t478 + qd[4]*t505);
-  const Scalar t540 = qd[5]*t225 + (qd[2]*t138 + qd[3]*t178) + qd[0]*t424;
-  const Scalar t541 = qd[3]*t240 + (qd[5]*t266 + qd[1]*t138) + qd[0]*t444;
-  const Scalar t542 = qd[0]*t478 - (qd[1]*t178 + qd[2]*t240);
-  const Scalar t543 = qd[0]*t519 - (qd[2]*t266 + qd[1]*t225);
-  const Scalar t544 = qd[1]*t425 - qd[5]*t520 - qd[3]*t479 + qd[2]*t445;
-  const Scalar t545 = qd[2]*t139 + qd[3]*t179 + qd[0]*t425;
-  const Scalar t546 = qd[3]*t241 + qd[1]*t139 + qd[0]*t445;
-  const Scalar t547 = qd[0]*t479 - (qd[2]*t241 + qd[1]*t179);
-  const Scalar t548 = qd[3]*s5 + qd[0]*t7;
-  C[0] = Scalar(0.0023688)*t524
-      + (Scalar(0.0047376)*qd[0]*t363 - Scalar(0.011273199)*qd[2]*t440 - Scalar(0.34519567175)*qd[1]*t421);
-  C[1] = -(Scalar(4e-05)*qd[1]*t66 + Scalar(2.9232e-05)*qd[5]*t223 + (Scalar(0.000116928)*qd[2]*t134 + (Scalar(2e-05)*qd[4]*t207 + qd[3]*t174)) + Scalar(0.34519567175)*qd[0]*t421);
-  C[2] = -(Scalar(5.8464e-05)*qd[2]*t84 + Scalar(0.000116928)*qd[1]*t134 + Scalar(2.9232e-05)*t525 + Scalar(0.011273199)*qd[0]*t440);
-  C[3] = Scalar(5.8464e-05)*qd[3]*t107 + Scalar(0.00020216)*qd[4]*t282 - qd[1]*t174
-      - Scalar(2.9232e-05)*t526 + Scalar(0.0023688)*qd[0]*t475;
-  C[4] = Scalar(5.8464e-05)*qd[4]*t117 + Scalar(0.00020216)*qd[3]*t282
-      - Scalar(2.9232e-05)*qd[2]*t250 - Scalar(2e-05)*t527 + Scalar(0.0023688)*qd[0]*t501;
-  C[5] = Scalar(0.0023688)*qd[0]*t517 - (Scalar(2e-05)*qd[4]*t297 + Scalar(2.9232e-05)*t528);
-  C[6] = Scalar(0.0070992)*qd[0]*t357 + Scalar(0.0035496)*t529;
-  C[7] = Scalar(0.0035496)*qd[0]*t422 - (Scalar(4e-05)*qd[1]*t62 + Scalar(2e-05)*t530);
-  C[8] = qd[5]*t265 - Scalar(0.384876294)*qd[2]*t81 - Scalar(2e-05)*qd[1]*t136
-      + Scalar(0.192438147)*t531 + Scalar(0.0035496)*qd[0]*t442;
-  C[9] = Scalar(2e-05)*t532
-      + (Scalar(4e-05)*qd[3]*t100 - qd[5]*t291 + Scalar(0.192438147)*qd[2]*t238)
-      + Scalar(0.0035496)*qd[0]*t476;
-  C[10] = Scalar(2e-05)*qd[5]*t0 - Scalar(4e-05)*qd[4]*t111 + Scalar(0.192438147)*qd[2]*t252
-      + Scalar(2e-05)*t533 + Scalar(0.0035496)*qd[0]*t502;
-  C[11] = qd[2]*t265 + (Scalar(2e-05)*qd[4]*t0 - qd[3]*t291 + Scalar(2e-05)*qd[1]*t224)
-      - qd[0]*t518;
-  C[12] = Scalar(2e-05)*t534 + (Scalar(4e-05)*qd[0]*t354 - qd[5]*t518 + qd[4]*t504);
-  C[13] = Scalar(2e-05)*t535 - Scalar(4e-05)*qd[1]*t59;
-  C[14] = qd[5]*t265 - Scalar(4e-05)*qd[2]*t77 + Scalar(2e-05)*t536;
-  C[15] = Scalar(4e-05)*qd[3]*t97 - qd[5]*t291 - Scalar(2e-05)*t537;
-  C[16] = Scalar(2e-05)*qd[5]*t0 - Scalar(4e-05)*qd[4]*t108 + Scalar(2e-05)*t538 + qd[0]*t504;
-  C[17] = qd[2]*t265 + (Scalar(2e-05)*qd[4]*t0 - qd[3]*t291 + Scalar(2e-05)*qd[1]*t224)
-      - qd[0]*t518;
-  C[18] = -(Scalar(0.0004)*qd[0]*t341 + Scalar(0.0002)*t539);
-  C[19] = Scalar(0.0004)*qd[1]*t48 - qd[4]*t210 - Scalar(0.0002)*t540;
-  C[20] = Scalar(0.0004)*qd[2]*t74 - qd[4]*t254 - Scalar(0.0002)*t541;
-  C[21] = Scalar(0.00020216)*qd[4]*t85 + Scalar(0.0002)*t542;
-  C[22] = Scalar(0.00020216)*qd[3]*t85 - Scalar(2e-05)*qd[5]*s5 - qd[1]*t210 - qd[2]*t254
-      + Scalar(0.0002)*qd[0]*t505;
-  C[23] = Scalar(0.0002)*t543 - t522;
-  C[24] = Scalar(4e-05)*qd[0]*t330 + Scalar(2e-05)*t544;
-  C[25] = qd[5]*t226 - Scalar(4e-05)*qd[1]*t39 + Scalar(2e-05)*t545;
-  C[26] = qd[5]*t267 - Scalar(4e-05)*qd[2]*t72 + Scalar(2e-05)*t546;
-  C[27] = -(Scalar(0.00020216)*qd[3]*t85 + qd[5]*t292 + Scalar(2e-05)*t547);
+  const Scalar t524 = t475*qd[3] + t501*qd[4] + t517*qd[5];
+  const Scalar t525 = t237*qd[3] + t264*qd[5] + t250*qd[4];
+  const Scalar t526 = t237*qd[2] - t290*qd[5];
+  const Scalar t527 = t207*qd[1] + t297*qd[5];
+  const Scalar t528 = t223*qd[1] + (t264*qd[2] - t290*qd[3]);
+  const Scalar t529 = t422*qd[1] - t518*(Scalar(281.7218841559612)*qd[5]) + t442*qd[2]
+      + (t476*qd[3] + t502*qd[4]);
+  const Scalar t530 = t136*qd[2] - t224*qd[5] - t208*qd[4] - t176*qd[3];
+  const Scalar t531 = t238*qd[3] + t252*qd[4];
+  const Scalar t532 = t176*qd[1] - t283*qd[4];
+  const Scalar t533 = t208*qd[1] - t283*qd[3];
+  const Scalar t534 = t423*qd[1] + t443*qd[2] - t477*qd[3];
+  const Scalar t535 = t423*qd[0] + (t137*qd[2] + t224*qd[5] + (t177*qd[3] + t209*qd[4]));
+  const Scalar t536 = t443*qd[0] + (t137*qd[1] + t253*qd[4] + t239*qd[3]);
+  const Scalar t537 = t477*qd[0] + (t284*qd[4] - t177*qd[1] - t239*qd[2]);
+  const Scalar t538 = t209*qd[1] + (t253*qd[2] - t284*qd[3]);
+  const Scalar t539 = t424*qd[1] + t444*qd[2] - t519*qd[5] - (t478*qd[3] + t505*qd[4]);
+  const Scalar t540 = t424*qd[0] + (t138*qd[2] + t178*qd[3] + t225*qd[5]);
+  const Scalar t541 = t444*qd[0] + (t138*qd[1] + t266*qd[5] + t240*qd[3]);
+  const Scalar t542 = t478*qd[0] - (t178*qd[1] + t240*qd[2]);
+  const Scalar t543 = t519*qd[0] - (t225*qd[1] + t266*qd[2]);
+  const Scalar t544 = t425*qd[1] - t520*qd[5] - t479*qd[3] + t445*qd[2];
+  const Scalar t545 = t425*qd[0] + (t139*qd[2] + t179*qd[3]);
+  const Scalar t546 = t445*qd[0] + (t139*qd[1] + t241*qd[3]);
+  const Scalar t547 = t479*qd[0] - (t179*qd[1] + t241*qd[2]);
+  const Scalar t548 = t7*qd[0] + s5*qd[3];
+  C[0] = t363*(Scalar(0.0047376)*qd[0]) - t421*(Scalar(0.34519567175)*qd[1])
+      - t440*(Scalar(0.011273199)*qd[2]) + t524*Scalar(0.0023688);
+  C[1] = -(t421*(Scalar(0.34519567175)*qd[0]) + (t134*(Scalar(0.000116928)*qd[2]) + (t174*qd[3] + t66*(Scalar(4e-05)*qd[1])) + (t207*(Scalar(2e-05)*qd[4]) + t223*(Scalar(2.9232e-05)*qd[5]))));
+  C[2] = -(t440*(Scalar(0.011273199)*qd[0]) + (t525*Scalar(2.9232e-05) + (t134*(Scalar(0.000116928)*qd[1]) + t84*(Scalar(5.8464e-05)*qd[2]))));
+  C[3] = t475*(Scalar(0.0023688)*qd[0])
+      + (t282*(Scalar(0.00020216)*qd[4]) + t107*(Scalar(5.8464e-05)*qd[3]) - t174*qd[1] - t526*Scalar(2.9232e-05));
+  C[4] = t501*(Scalar(0.0023688)*qd[0])
+      + (t282*(Scalar(0.00020216)*qd[3]) + t117*(Scalar(5.8464e-05)*qd[4]) - t250*(Scalar(2.9232e-05)*qd[2]) - t527*Scalar(2e-05));
+  C[5] = t517*(Scalar(0.0023688)*qd[0]) - (t528*Scalar(2.9232e-05) + t297*(Scalar(2e-05)*qd[4]));
+  C[6] = t529*Scalar(0.0035496) + t357*(Scalar(0.0070992)*qd[0]);
+  C[7] = t422*(Scalar(0.0035496)*qd[0]) - (t530*Scalar(2e-05) + t62*(Scalar(4e-05)*qd[1]));
+  C[8] = t442*(Scalar(0.0035496)*qd[0])
+      + (t531*Scalar(0.192438147) + (t265*qd[5] - t81*(Scalar(0.384876294)*qd[2]) - t136*(Scalar(2e-05)*qd[1])));
+  C[9] = t476*(Scalar(0.0035496)*qd[0])
+      + (t238*(Scalar(0.192438147)*qd[2]) + (t100*(Scalar(4e-05)*qd[3]) - t291*qd[5]) + t532*Scalar(2e-05));
+  C[10] = t502*(Scalar(0.0035496)*qd[0])
+      + (t533*Scalar(2e-05) + (t252*(Scalar(0.192438147)*qd[2]) + (t0*(Scalar(2e-05)*qd[5]) - t111*(Scalar(4e-05)*qd[4]))));
+  C[11] = t224*(Scalar(2e-05)*qd[1]) + (t0*(Scalar(2e-05)*qd[4]) - t291*qd[3]) + t265*qd[2]
+      - t518*qd[0];
+  C[12] = t354*(Scalar(4e-05)*qd[0]) - t518*qd[5] + t504*qd[4] + t534*Scalar(2e-05);
+  C[13] = t535*Scalar(2e-05) - t59*(Scalar(4e-05)*qd[1]);
+  C[14] = t536*Scalar(2e-05) + (t265*qd[5] - t77*(Scalar(4e-05)*qd[2]));
+  C[15] = t97*(Scalar(4e-05)*qd[3]) - t291*qd[5] - t537*Scalar(2e-05);
+  C[16] = t504*qd[0]
+      + (t538*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t108*(Scalar(4e-05)*qd[4])));
+  C[17] = t224*(Scalar(2e-05)*qd[1]) + (t0*(Scalar(2e-05)*qd[4]) - t291*qd[3]) + t265*qd[2]
+      - t518*qd[0];
+  C[18] = -(t539*Scalar(0.0002) + t341*(Scalar(0.0004)*qd[0]));
+  C[19] = t48*(Scalar(0.0004)*qd[1]) - t210*qd[4] - t540*Scalar(0.0002);
+  C[20] = t74*(Scalar(0.0004)*qd[2]) - t254*qd[4] - t541*Scalar(0.0002);
+  C[21] = t542*Scalar(0.0002) + t85*(Scalar(0.00020216)*qd[4]);
+  C[22] = t505*(Scalar(0.0002)*qd[0])
+      + (t85*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t210*qd[1] - t254*qd[2]);
+  C[23] = t543*Scalar(0.0002) - t522;
+  C[24] = t544*Scalar(2e-05) + t330*(Scalar(4e-05)*qd[0]);
+  C[25] = t545*Scalar(2e-05) + (t226*qd[5] - t39*(Scalar(4e-05)*qd[1]));
+  C[26] = t546*Scalar(2e-05) + (t267*qd[5] - t72*(Scalar(4e-05)*qd[2]));
+  C[27] = -(t547*Scalar(2e-05) + (t292*qd[5] + t85*(Scalar(0.00020216)*qd[3])));
   C[28] = Scalar(0);
-  C[29] = qd[2]*t267 - qd[3]*t292 + qd[1]*t226 - Scalar(2e-05)*qd[0]*t520;
-  C[30] = qd[3]*t455 - Scalar(2e-05)*qd[4]*t7 - t523*t386;
-  C[31] = -Scalar(2e-05)*t521;
-  C[32] = -Scalar(2e-05)*t521;
-  C[33] = qd[0]*t455 + (t523*t2 - t522);
-  C[34] = t523*t0 - Scalar(2e-05)*t548;
+  C[29] = t226*qd[1] + (t267*qd[2] - t292*qd[3]) - t520*(Scalar(2e-05)*qd[0]);
+  C[30] = t455*qd[3] - t386*t523 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t521*Scalar(2e-05);
+  C[32] = -t521*Scalar(2e-05);
+  C[33] = t2*t523 - t522 + t455*qd[0];
+  C[34] = t0*t523 - t548*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
@@ -1481,694 +1473,694 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t4 = s23*s4;
   // Link 5, outward
   const Scalar t5 = c23*s5;
-  const Scalar t6 = c5*t3;
-  const Scalar t7 = t5 + t6;
-  const Scalar t8 = s5*t3;
+  const Scalar t6 = t3*c5;
+  const Scalar t7 = t6 + t5;
+  const Scalar t8 = t3*s5;
   const Scalar t9 = c23*c5;
   const Scalar t10 = t9 - t8;
   // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = Scalar(17259.7835875)*t11 + Scalar(593.775)*t12;
+  const Scalar t13 = t11*Scalar(17259.7835875) + t12*Scalar(593.775);
   const Scalar t14 = (s2*s2);
-  const Scalar t15 = Scalar(145.7259674729821)*t14 + Scalar(5.013297872340425)*t11;
+  const Scalar t15 = t11*Scalar(5.013297872340425) + t14*Scalar(145.7259674729821);
   // Link 3, outward
-  const Scalar t16 = s3*t11;
-  const Scalar t17 = c3*t12 - t16;
-  const Scalar t18 = c3*t11;
-  const Scalar t19 = s3*t12 + t18;
+  const Scalar t16 = t11*s3;
+  const Scalar t17 = t12*c3 - t16;
+  const Scalar t18 = t11*c3;
+  const Scalar t19 = t12*s3 + t18;
   const Scalar t20 = t12 + t14;
-  const Scalar t21 = Scalar(0.010956925)*s3 + Scalar(0.384876294)*c3;
+  const Scalar t21 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925);
   // Link 4, outward
   const Scalar t22 = c3*s4;
-  const Scalar t23 = Scalar(0.09104273078360534)*s4 + Scalar(1.936564096175408)*t22;
+  const Scalar t23 = t22*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
   const Scalar t24 = c4*s4;
   // Link 5, outward
   const Scalar t25 = c3*c4;
-  const Scalar t26 = Scalar(0.04701250578971746)*c4 + t25;
+  const Scalar t26 = c4*Scalar(0.04701250578971746) + t25;
   const Scalar t27 = s3*s5;
-  const Scalar t28 = s5 - t27 + c5*t26;
+  const Scalar t28 = t26*c5 + (s5 - t27);
   const Scalar t29 = t0*t1;
   const Scalar t30 = (t0*t0);
   const Scalar t31 = (c4*c4);
-  const Scalar t32 = t31 + t30;
-  const Scalar t33 = c4*t1;
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = t1*c4;
   const Scalar t34 = t33 - t23;
-  const Scalar t35 = c4*t0;
-  const Scalar t36 = t29 + Scalar(5.1353815659068385)*t28;
+  const Scalar t35 = t0*c4;
+  const Scalar t36 = t28*Scalar(5.1353815659068385) + t29;
   // Link 5, inward
-  const Scalar t37 = t33 - Scalar(16.054)*t34;
-  const Scalar t38 = Scalar(4e-05)*t29 - Scalar(0.00024216)*t36;
-  const Scalar t39 = c5*t29;
-  const Scalar t40 = t39 - s5*t32;
-  const Scalar t41 = s5*t29;
-  const Scalar t42 = t41 + c5*t32;
-  const Scalar t43 = Scalar(10)*s5*t35;
-  const Scalar t44 = t43 + c5*t37;
+  const Scalar t37 = t33 - t34*Scalar(16.054);
+  const Scalar t38 = t29*Scalar(4e-05) - t36*Scalar(0.00024216);
+  const Scalar t39 = t29*c5;
+  const Scalar t40 = t39 - t32*s5;
+  const Scalar t41 = t29*s5;
+  const Scalar t42 = t32*c5 + t41;
+  const Scalar t43 = t35*(s5*Scalar(10));
+  const Scalar t44 = t37*c5 + t43;
   // Link 4, inward
-  const Scalar t45 = c5*t35;
-  const Scalar t46 = Scalar(0.75)*t24 - t45;
-  const Scalar t47 = -(Scalar(0.0004)*t46 + Scalar(4e-05)*s5*t37);
-  const Scalar t48 = c4*t40 - s4*t33;
-  const Scalar t49 = c4*t33 + s4*t40;
-  const Scalar t50 = Scalar(17104.54296661193)*t47 - t49;
+  const Scalar t45 = t35*c5;
+  const Scalar t46 = t24*Scalar(0.75) - t45;
+  const Scalar t47 = -(t37*(s5*Scalar(4e-05)) + t46*Scalar(0.0004));
+  const Scalar t48 = t40*c4 - t33*s4;
+  const Scalar t49 = t40*s4 + t33*c4;
+  const Scalar t50 = t47*Scalar(17104.54296661193) - t49;
   // Link 3, inward
-  const Scalar t51 = Scalar(65.12586805555556) + Scalar(7.391625615763547)*t48;
-  const Scalar t52 = Scalar(2287.6311319786537) + Scalar(7.391625615763547)*t42;
-  const Scalar t53 = Scalar(25000)*s4*t38;
-  const Scalar t54 = c4*t44 + t53;
-  const Scalar t55 = Scalar(81.03448275862068) + Scalar(21.27093596059113)*t49
-      - Scalar(0.6841817186644773)*t54;
-  const Scalar t56 = Scalar(5.8464e-05)*t42 - Scalar(0.001243584)*t48;
-  const Scalar t57 = c4*t38;
+  const Scalar t51 = t48*Scalar(7.391625615763547) + Scalar(65.12586805555556);
+  const Scalar t52 = t42*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
+  const Scalar t53 = t38*(s4*Scalar(25000));
+  const Scalar t54 = t44*c4 + t53;
+  const Scalar t55 = t49*Scalar(21.27093596059113) + Scalar(81.03448275862068)
+      - t54*Scalar(0.6841817186644773);
+  const Scalar t56 = t42*Scalar(5.8464e-05) - t48*Scalar(0.001243584);
+  const Scalar t57 = t38*c4;
   const Scalar t58 = t21 - t57;
-  const Scalar t59 = t56 - Scalar(4e-05)*s4*t44 - t58;
-  const Scalar t60 = c3*t51 - s3*t52;
-  const Scalar t61 = c3*t52 + s3*t51;
-  const Scalar t62 = t59 + Scalar(0.00016824228723758748)*t61;
+  const Scalar t59 = t56 - t44*(s4*Scalar(4e-05)) - t58;
+  const Scalar t60 = t51*c3 - t52*s3;
+  const Scalar t61 = t51*s3 + t52*c3;
+  const Scalar t62 = t61*Scalar(0.00016824228723758748) + t59;
   // Link 2, inward
-  const Scalar t63 = Scalar(21.27093596059113)*t49 + t60;
-  const Scalar t64 = Scalar(11808.828398672687) - c3*t50 + t63 - s3*t55;
-  const Scalar t65 = c3*t55 + (t61 + (Scalar(406.25) - s3*t50));
-  const Scalar t66 = Scalar(5.8464e-05)*c2*t64 - Scalar(5.8464e-05)*s2*t65;
+  const Scalar t63 = t60 + t49*Scalar(21.27093596059113);
+  const Scalar t64 = Scalar(11808.828398672687) - t50*c3 + t63 - t55*s3;
+  const Scalar t65 = Scalar(406.25) - t50*s3 + t61 + t55*c3;
+  const Scalar t66 = t64*(c2*Scalar(5.8464e-05)) - t65*(s2*Scalar(5.8464e-05));
   // Link 5, outward
   const Scalar t67 = c4*c5;
-  const Scalar t68 = Scalar(21.27093596059113)*s5 + t67;
-  const Scalar t69 = t33 - Scalar(0.09104273078360534)*s4;
-  const Scalar t70 = t29 + Scalar(0.24142715559960357)*t68;
+  const Scalar t68 = s5*Scalar(21.27093596059113) + t67;
+  const Scalar t69 = t33 - s4*Scalar(0.09104273078360534);
+  const Scalar t70 = t68*Scalar(0.24142715559960357) + t29;
   // Link 5, inward
-  const Scalar t71 = t33 - Scalar(16.054)*t69;
-  const Scalar t72 = Scalar(4e-05)*t29 - Scalar(0.00024216)*t70;
-  const Scalar t73 = t43 + c5*t71;
+  const Scalar t71 = t33 - t69*Scalar(16.054);
+  const Scalar t72 = t29*Scalar(4e-05) - t70*Scalar(0.00024216);
+  const Scalar t73 = t71*c5 + t43;
   // Link 4, inward
-  const Scalar t74 = -(Scalar(0.0004)*t46 + Scalar(4e-05)*s5*t71);
-  const Scalar t75 = t49 - Scalar(17104.54296661193)*t74;
-  const Scalar t76 = c4*t72;
-  const Scalar t77 = t56 + (t76 - Scalar(4e-05)*s4*t73);
+  const Scalar t74 = -(t71*(s5*Scalar(4e-05)) + t46*Scalar(0.0004));
+  const Scalar t75 = t49 - t74*Scalar(17104.54296661193);
+  const Scalar t76 = t72*c4;
+  const Scalar t77 = t56 + (t76 - t73*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t78 = Scalar(25000)*s4*t72;
-  const Scalar t79 = t78 + c4*t73;
-  const Scalar t80 = Scalar(81.03448275862068) + Scalar(21.27093596059113)*t49
-      - Scalar(0.6841817186644773)*t79;
-  const Scalar t81 = t77 + Scalar(0.00016824228723758748)*t61;
+  const Scalar t78 = t72*(s4*Scalar(25000));
+  const Scalar t79 = t73*c4 + t78;
+  const Scalar t80 = t49*Scalar(21.27093596059113) + Scalar(81.03448275862068)
+      - t79*Scalar(0.6841817186644773);
+  const Scalar t81 = t61*Scalar(0.00016824228723758748) + t77;
   // Link 2, inward
-  const Scalar t82 = t63 + (c3*t75 - s3*t80);
-  const Scalar t83 = c3*t80 + (s3*t75 + t61);
-  const Scalar t84 = Scalar(5.8464e-05)*c2*t82 - Scalar(5.8464e-05)*s2*t83;
+  const Scalar t82 = t63 + t75*c3 - t80*s3;
+  const Scalar t83 = t61 + t75*s3 + t80*c3;
+  const Scalar t84 = t82*(c2*Scalar(5.8464e-05)) - t83*(s2*Scalar(5.8464e-05));
   const Scalar t85 = c5*s5;
   const Scalar t86 = (s5*s5);
   // Link 5, inward
-  const Scalar t87 = c5*t85;
-  const Scalar t88 = s5*t86 + t87;
-  const Scalar t89 = s5*t85;
-  const Scalar t90 = c5*t86 - t89;
+  const Scalar t87 = t85*c5;
+  const Scalar t88 = t86*s5 + t87;
+  const Scalar t89 = t85*s5;
+  const Scalar t90 = t86*c5 - t89;
   // Link 4, inward
-  const Scalar t91 = c4*t88;
-  const Scalar t92 = s4*t88;
-  const Scalar t93 = -Scalar(3.4578544061302683)*s4*t85;
-  const Scalar t94 = t93 - Scalar(21.27093596059113)*t92;
-  const Scalar t95 = -Scalar(0.00020216)*c4*t85;
-  const Scalar t96 = Scalar(5.8464e-05)*t90 + Scalar(0.001243584)*t91;
+  const Scalar t91 = t88*c4;
+  const Scalar t92 = t88*s4;
+  const Scalar t93 = -s4*Scalar(3.4578544061302683)*t85;
+  const Scalar t94 = t93 - t92*Scalar(21.27093596059113);
+  const Scalar t95 = -c4*Scalar(0.00020216)*t85;
+  const Scalar t96 = t91*Scalar(0.001243584) + t90*Scalar(5.8464e-05);
   const Scalar t97 = t95 - t96;
   // Link 3, inward
-  const Scalar t98 = s3*t90 + c3*t91;
-  const Scalar t99 = c3*t90 - s3*t91;
-  const Scalar t100 = t97 - Scalar(0.001243584)*t99;
+  const Scalar t98 = t91*c3 + t90*s3;
+  const Scalar t99 = t90*c3 - t91*s3;
+  const Scalar t100 = t97 - t99*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t101 = c3*t92;
-  const Scalar t102 = t92 + Scalar(0.34749884205650766)*t98;
-  const Scalar t103 = t101 + Scalar(21.27093596059113)*t102;
-  const Scalar t104 = s3*t94 + t103;
-  const Scalar t105 = s3*t92;
-  const Scalar t106 = Scalar(7.391625615763547)*t99 - t105;
-  const Scalar t107 = c3*t94 + t106;
-  const Scalar t108 = Scalar(5.8464e-05)*s2*t107 + Scalar(5.8464e-05)*c2*t104;
+  const Scalar t101 = t92*c3;
+  const Scalar t102 = t98*Scalar(0.34749884205650766) + t92;
+  const Scalar t103 = t102*Scalar(21.27093596059113) + t101;
+  const Scalar t104 = t103 + t94*s3;
+  const Scalar t105 = t92*s3;
+  const Scalar t106 = t99*Scalar(7.391625615763547) - t105;
+  const Scalar t107 = t106 + t94*c3;
+  const Scalar t108 = t104*(c2*Scalar(5.8464e-05)) + t107*(s2*Scalar(5.8464e-05));
   // Link 4, inward
-  const Scalar t109 = Scalar(5.8464e-05)*c5 + Scalar(0.001243584)*t2;
+  const Scalar t109 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t110 = c5*s3 + c3*t2;
-  const Scalar t111 = c3*c5 - s3*t2;
-  const Scalar t112 = t109 + Scalar(0.001243584)*t111;
+  const Scalar t110 = t2*c3 + c5*s3;
+  const Scalar t111 = c3*c5 - t2*s3;
+  const Scalar t112 = t111*Scalar(0.001243584) + t109;
   // Link 2, inward
-  const Scalar t113 = c3*t1;
-  const Scalar t114 = s3*t1;
-  const Scalar t115 = t1 + Scalar(0.34749884205650766)*t110;
-  const Scalar t116 = Scalar(0.04701250578971746)*t113 - t114 + t115;
-  const Scalar t117 = t114 + Scalar(21.27093596059113)*t113 - Scalar(7.391625615763547)*t111;
-  const Scalar t118 = Scalar(0.001243584)*c2*t116 - Scalar(5.8464e-05)*s2*t117;
+  const Scalar t113 = t1*c3;
+  const Scalar t114 = t1*s3;
+  const Scalar t115 = t110*Scalar(0.34749884205650766) + t1;
+  const Scalar t116 = t115 + (t113*Scalar(0.04701250578971746) - t114);
+  const Scalar t117 = t113*Scalar(21.27093596059113) + t114 - t111*Scalar(7.391625615763547);
+  const Scalar t118 = t116*(c2*Scalar(0.001243584)) - t117*(s2*Scalar(5.8464e-05));
   // Link 3, outward
-  const Scalar t119 = Scalar(1) + t12;
-  const Scalar t120 = t16 - c3*t119;
-  const Scalar t121 = t18 + s3*t119;
-  const Scalar t122 = Scalar(0.17374942102825383)*t20 - s2;
+  const Scalar t119 = t12 + Scalar(1);
+  const Scalar t120 = t16 - t119*c3;
+  const Scalar t121 = t119*s3 + t18;
+  const Scalar t122 = t20*Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t123 = Scalar(0.18805002315886984)*c4 + t25;
-  const Scalar t124 = Scalar(0.18805002315886984)*s4 + t22;
-  const Scalar t125 = Scalar(4)*s5 - t27 + c5*t123;
+  const Scalar t123 = c4*Scalar(0.18805002315886984) + t25;
+  const Scalar t124 = s4*Scalar(0.18805002315886984) + t22;
+  const Scalar t125 = t123*c5 + (s5*Scalar(4) - t27);
   // Link 5, inward
-  const Scalar t126 = t33 - Scalar(0.5163013152650459)*t124;
-  const Scalar t127 = Scalar(0.00080864)*t29 + Scalar(0.001243584)*t125;
-  const Scalar t128 = c5*t126 - Scalar(0.06642752756742394)*t43;
+  const Scalar t126 = t33 - t124*Scalar(0.5163013152650459);
+  const Scalar t127 = t125*Scalar(0.001243584) + t29*Scalar(0.00080864);
+  const Scalar t128 = t126*c5 - t43*Scalar(0.06642752756742394);
   // Link 4, inward
-  const Scalar t129 = t24 - Scalar(1.3333333333333333)*t45 - Scalar(2.0072)*s5*t126;
-  const Scalar t130 = Scalar(5.1313628899835795)*t129 + t49;
+  const Scalar t129 = t24 - t45*Scalar(1.3333333333333333) - t126*(s5*Scalar(2.0072));
+  const Scalar t130 = t129*Scalar(5.1313628899835795) + t49;
   // Link 3, inward
-  const Scalar t131 = Scalar(81.03448275862068) + Scalar(10.299671592775042)*c4*t128
-      + (Scalar(4276.135741652983)*s4*t127 + Scalar(21.27093596059113)*t49);
-  const Scalar t132 = c4*t127 + (t21 - Scalar(0.00240864)*s4*t128) - Scalar(4)*t56;
+  const Scalar t131 = t127*(s4*Scalar(4276.135741652983)) + Scalar(81.03448275862068)
+      + t128*(c4*Scalar(10.299671592775042)) + t49*Scalar(21.27093596059113);
+  const Scalar t132 = t127*c4 + t21 - t128*(s4*Scalar(0.00240864)) - t56*Scalar(4);
   // Link 2, inward
-  const Scalar t133 = Scalar(2952.207099668172) + c3*t130 - s3*t131 + t63;
-  const Scalar t134 = t61 + (Scalar(101.5625) + s3*t130 + c3*t131);
+  const Scalar t133 = t130*c3 + Scalar(2952.207099668172) - t131*s3 + t63;
+  const Scalar t134 = t131*c3 + (t130*s3 + Scalar(101.5625)) + t61;
   // Link 5, outward
   const Scalar t135 = t0 - s5;
-  const Scalar t136 = c5 + t1;
+  const Scalar t136 = t1 + c5;
   const Scalar t137 = t135*t136;
   const Scalar t138 = s4 - t137;
-  const Scalar t139 = t31 + (t135*t135);
-  const Scalar t140 = c4*t136;
+  const Scalar t139 = (t135*t135) + t31;
+  const Scalar t140 = t136*c4;
   const Scalar t141 = t140 - t67;
   // Link 5, inward
-  const Scalar t142 = Scalar(0.9377102279805656)*t140 - Scalar(0.3771022798056559)*t67;
+  const Scalar t142 = t140*Scalar(0.9377102279805656) - t67*Scalar(0.3771022798056559);
   const Scalar t143 = t142 - t23;
-  const Scalar t144 = Scalar(0.1)*t2 + c4*t135;
-  const Scalar t145 = s4 - Scalar(0.3148125077862215)*t137;
-  const Scalar t146 = t145 - Scalar(1.936564096175408)*t28;
-  const Scalar t147 = c5*t138 + s5*t139;
-  const Scalar t148 = c5*t139 - s5*t138;
+  const Scalar t144 = t135*c4 + t2*Scalar(0.1);
+  const Scalar t145 = s4 - t137*Scalar(0.3148125077862215);
+  const Scalar t146 = t145 - t28*Scalar(1.936564096175408);
+  const Scalar t147 = t138*c5 + t139*s5;
+  const Scalar t148 = t139*c5 - t138*s5;
   // Link 4, inward
-  const Scalar t149 = Scalar(0.21052631578947367)*s5*t144;
-  const Scalar t150 = c4 + t149;
-  const Scalar t151 = t150 - Scalar(0.33797894736842105)*c5*t143;
-  const Scalar t152 = s4 + Scalar(0.49396923076923077)*t146;
-  const Scalar t153 = c5*t144;
-  const Scalar t154 = Scalar(0.75)*t24 - t153;
-  const Scalar t155 = Scalar(1.6054)*s5*t143 - t154;
-  const Scalar t156 = s4*t141 + c4*t147;
-  const Scalar t157 = c4*t141 - s4*t147;
-  const Scalar t158 = t155 - Scalar(0.14616)*t157;
+  const Scalar t149 = t144*(s5*Scalar(0.21052631578947367));
+  const Scalar t150 = t149 + c4;
+  const Scalar t151 = t150 - t143*(c5*Scalar(0.33797894736842105));
+  const Scalar t152 = t146*Scalar(0.49396923076923077) + s4;
+  const Scalar t153 = t144*c5;
+  const Scalar t154 = t24*Scalar(0.75) - t153;
+  const Scalar t155 = t143*(s5*Scalar(1.6054)) - t154;
+  const Scalar t156 = t147*c4 + t141*s4;
+  const Scalar t157 = t141*c4 - t147*s4;
+  const Scalar t158 = t155 - t157*Scalar(0.14616);
   // Link 3, inward
-  const Scalar t159 = Scalar(1) - Scalar(0.11349753694581281)*t156;
-  const Scalar t160 = Scalar(309.4895833333333) + t148;
-  const Scalar t161 = Scalar(3.809634089856415) + t157
-      - (Scalar(1.045365652822809)*s4*t152 + Scalar(1.5278421079717976)*c4*t151);
-  const Scalar t162 = Scalar(5.8464e-05)*t148 + Scalar(0.001243584)*t156;
-  const Scalar t163 = t162 + (Scalar(0.0013)*c4*t152 - t21 - Scalar(0.0019)*s4*t151);
-  const Scalar t164 = c3*t159 - Scalar(0.11349753694581281)*s3*t160;
-  const Scalar t165 = Scalar(0.001243584)*c3*t160 + Scalar(0.010956925)*s3*t159;
+  const Scalar t159 = Scalar(1) - t156*Scalar(0.11349753694581281);
+  const Scalar t160 = t148 + Scalar(309.4895833333333);
+  const Scalar t161 = t157 + Scalar(3.809634089856415)
+      - (t151*(c4*Scalar(1.5278421079717976)) + t152*(s4*Scalar(1.045365652822809)));
+  const Scalar t162 = t156*Scalar(0.001243584) + t148*Scalar(5.8464e-05);
+  const Scalar t163 = t152*(c4*Scalar(0.0013)) - (t151*(s4*Scalar(0.0019)) + t21) + t162;
+  const Scalar t164 = t159*c3 - t160*(s3*Scalar(0.11349753694581281));
+  const Scalar t165 = t159*(s3*Scalar(0.010956925)) + t160*(c3*Scalar(0.001243584));
   // Link 2, inward
-  const Scalar t166 = t157 + Scalar(3.061730249022181)*t164;
-  const Scalar t167 = Scalar(555.1626134623797) - Scalar(0.3216509700993258)*c3*t158 - s3*t161
-      + t166;
-  const Scalar t168 = Scalar(3.10896)*c3*t161 + (Scalar(59.3775) - s3*t158)
-      + Scalar(868.7471051412691)*t165;
+  const Scalar t166 = t164*Scalar(3.061730249022181) + t157;
+  const Scalar t167 = t166
+      + (Scalar(555.1626134623797) - t158*(c3*Scalar(0.3216509700993258)) - t161*s3);
+  const Scalar t168 = Scalar(59.3775) - t158*s3 + t161*(c3*Scalar(3.10896))
+      + t165*Scalar(868.7471051412691);
   // Link 5, outward
-  const Scalar t169 = Scalar(1) + c4;
+  const Scalar t169 = c4 + Scalar(1);
   const Scalar t170 = (t169*t169) + t30;
   const Scalar t171 = t1*t169;
-  const Scalar t172 = t1 + t171;
+  const Scalar t172 = t171 + t1;
   // Link 5, inward
   const Scalar t173 = t23 - t171;
-  const Scalar t174 = Scalar(6.054)*t1 - t171 - Scalar(16.054)*t173;
-  const Scalar t175 = t0 + t169*(Scalar(10)*t0);
-  const Scalar t176 = t39 - s5*t170;
-  const Scalar t177 = t41 + c5*t170;
-  const Scalar t178 = s5*t175;
-  const Scalar t179 = c5*t174 - t178;
+  const Scalar t174 = t1*Scalar(6.054) - t171 - t173*Scalar(16.054);
+  const Scalar t175 = t0*Scalar(10)*t169 + t0;
+  const Scalar t176 = t39 - t170*s5;
+  const Scalar t177 = t170*c5 + t41;
+  const Scalar t178 = t175*s5;
+  const Scalar t179 = t174*c5 - t178;
   // Link 4, inward
-  const Scalar t180 = c5*t175;
-  const Scalar t181 = Scalar(7.5)*t24 - t180;
-  const Scalar t182 = s5*t174 - t181;
-  const Scalar t183 = c4*t176 - s4*t172;
-  const Scalar t184 = c4*t172 + s4*t176;
-  const Scalar t185 = t182 - Scalar(1.4616)*t184;
+  const Scalar t180 = t175*c5;
+  const Scalar t181 = t24*Scalar(7.5) - t180;
+  const Scalar t182 = t174*s5 - t181;
+  const Scalar t183 = t176*c4 - t172*s4;
+  const Scalar t184 = t176*s4 + t172*c4;
+  const Scalar t185 = t182 - t184*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t186 = Scalar(1) + Scalar(0.11349753694581281)*t183;
-  const Scalar t187 = Scalar(309.4895833333333) + t177;
-  const Scalar t188 = Scalar(118.44) + Scalar(31.0896)*t184 + c4*t179 - t53;
-  const Scalar t189 = Scalar(5.8464e-05)*t177 - Scalar(0.001243584)*t183;
-  const Scalar t190 = Scalar(4e-05)*s4*t179 + t189 - t58;
-  const Scalar t191 = c3*t186 - Scalar(0.11349753694581281)*s3*t187;
-  const Scalar t192 = Scalar(10.8036)*c3*t187 + Scalar(95.18796875)*s3*t186;
+  const Scalar t186 = t183*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t187 = t177 + Scalar(309.4895833333333);
+  const Scalar t188 = t179*c4 + (t184*Scalar(31.0896) + Scalar(118.44)) - t53;
+  const Scalar t189 = t177*Scalar(5.8464e-05) - t183*Scalar(0.001243584);
+  const Scalar t190 = t179*(s4*Scalar(4e-05)) + t189 - t58;
+  const Scalar t191 = t186*c3 - t187*(s3*Scalar(0.11349753694581281));
+  const Scalar t192 = t186*(s3*Scalar(95.18796875)) + t187*(c3*Scalar(10.8036));
   // Link 2, inward
-  const Scalar t193 = t184 + Scalar(3.061730249022181)*t191;
-  const Scalar t194 = Scalar(17259.7835875) - c3*t185 - s3*t188 + Scalar(31.0896)*t193;
-  const Scalar t195 = Scalar(593.775) - s3*t185 + t192 + c3*t188;
+  const Scalar t193 = t191*Scalar(3.061730249022181) + t184;
+  const Scalar t194 = t193*Scalar(31.0896) + (Scalar(17259.7835875) - t185*c3 - t188*s3);
+  const Scalar t195 = Scalar(593.775) - t185*s3 + t192 + t188*c3;
   // Link 6, outward
-  const Scalar t196 = Scalar(1) + t1;
-  const Scalar t197 = Scalar(0.062289772019434406)*c4*t196;
-  const Scalar t198 = Scalar(0.16518004625041294)*t0*t196;
+  const Scalar t196 = t1 + Scalar(1);
+  const Scalar t197 = t196*(c4*Scalar(0.062289772019434406));
+  const Scalar t198 = t0*Scalar(0.16518004625041294)*t196;
   // Link 5, inward
   const Scalar t199 = t34 - t197;
   const Scalar t200 = t36 - t198;
-  const Scalar t201 = c5*t199 - Scalar(0.062289772019434406)*t43;
+  const Scalar t201 = t199*c5 - t43*Scalar(0.062289772019434406);
   // Link 4, inward
-  const Scalar t202 = Scalar(1.6054)*s5*t199 - t46;
-  const Scalar t203 = t49 - Scalar(6.841817186644773)*t202;
+  const Scalar t202 = t199*(s5*Scalar(1.6054)) - t46;
+  const Scalar t203 = t49 - t202*Scalar(6.841817186644773);
   // Link 3, inward
-  const Scalar t204 = Scalar(21.27093596059113)*t49 + Scalar(4.142036124794745)*s4*t200
-      + (Scalar(81.03448275862068) + Scalar(10.983853311439518)*c4*t201);
-  const Scalar t205 = t21 + Scalar(0.00024216)*c4*t200 - Scalar(0.00064216)*s4*t201 - t56;
+  const Scalar t204 = t200*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
+      + (t201*(c4*Scalar(10.983853311439518)) + t49*Scalar(21.27093596059113));
+  const Scalar t205 = t200*(c4*Scalar(0.00024216)) + t21 - t201*(s4*Scalar(0.00064216)) - t56;
   // Link 2, inward
-  const Scalar t206 = Scalar(11808.828398672687) + c3*t203 - s3*t204 + t63;
-  const Scalar t207 = t61 + (Scalar(406.25) + s3*t203 + c3*t204);
+  const Scalar t206 = t203*c3 + Scalar(11808.828398672687) - t204*s3 + t63;
+  const Scalar t207 = t203*s3 + Scalar(406.25) + t204*c3 + t61;
   // Link 5, inward
-  const Scalar t208 = t142 - Scalar(0.09104273078360534)*s4;
-  const Scalar t209 = t145 - Scalar(0.09104273078360534)*t68;
+  const Scalar t208 = t142 - s4*Scalar(0.09104273078360534);
+  const Scalar t209 = t145 - t68*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t210 = t150 - Scalar(0.33797894736842105)*c5*t208;
-  const Scalar t211 = s4 + Scalar(0.49396923076923077)*t209;
-  const Scalar t212 = Scalar(1.6054)*s5*t208 - t154;
-  const Scalar t213 = t157 - Scalar(6.841817186644773)*t212;
-  const Scalar t214 = Scalar(0.0013)*c4*t211 - Scalar(0.0019)*s4*t210 + t162;
+  const Scalar t210 = t150 - t208*(c5*Scalar(0.33797894736842105));
+  const Scalar t211 = t209*Scalar(0.49396923076923077) + s4;
+  const Scalar t212 = t208*(s5*Scalar(1.6054)) - t154;
+  const Scalar t213 = t157 - t212*Scalar(6.841817186644773);
+  const Scalar t214 = t162 + (t211*(c4*Scalar(0.0013)) - t210*(s4*Scalar(0.0019)));
   // Link 3, inward
-  const Scalar t215 = Scalar(1) + Scalar(0.26249240121580547)*t157
-      - (Scalar(0.27440054035798717)*s4*t211 + Scalar(0.4010469436001351)*c4*t210);
+  const Scalar t215 = t157*Scalar(0.26249240121580547) + Scalar(1)
+      - (t210*(c4*Scalar(0.4010469436001351)) + t211*(s4*Scalar(0.27440054035798717)));
   // Link 2, inward
-  const Scalar t216 = c3*t213 - Scalar(81.03448275862068)*s3*t215 + Scalar(21.27093596059113)*t166;
-  const Scalar t217 = Scalar(0.012340425531914894)*s3*t213 + c3*t215
-      + Scalar(73.34913079544657)*t165;
+  const Scalar t216 = t166*Scalar(21.27093596059113)
+      + (t213*c3 - t215*(s3*Scalar(81.03448275862068)));
+  const Scalar t217 = t165*Scalar(73.34913079544657)
+      + (t215*c3 + t213*(s3*Scalar(0.012340425531914894)));
   // Link 5, inward
-  const Scalar t218 = s4 - Scalar(4.142036124794745)*t1 - Scalar(10.299671592775042)*t171;
-  const Scalar t219 = Scalar(1.4616)*c5*t218 + t178;
+  const Scalar t218 = s4 - t1*Scalar(4.142036124794745) - t171*Scalar(10.299671592775042);
+  const Scalar t219 = t178 + t218*(c5*Scalar(1.4616));
   // Link 4, inward
-  const Scalar t220 = -(s5*t218 + Scalar(0.6841817186644773)*t181);
+  const Scalar t220 = -(t181*Scalar(0.6841817186644773) + t218*s5);
   const Scalar t221 = t184 - t220;
-  const Scalar t222 = t76 - Scalar(4e-05)*s4*t219 + t189;
+  const Scalar t222 = t189 + (t76 - t219*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t223 = Scalar(31.0896)*t184 + (Scalar(118.44) - c4*t219 - t78);
+  const Scalar t223 = Scalar(118.44) - t219*c4 - t78 + t184*Scalar(31.0896);
   // Link 2, inward
-  const Scalar t224 = c3*t221 - Scalar(0.6841817186644773)*s3*t223 + Scalar(21.27093596059113)*t193;
-  const Scalar t225 = t192 + (Scalar(1.4616)*s3*t221 + c3*t223);
+  const Scalar t224 = t193*Scalar(21.27093596059113)
+      + (t221*c3 - t223*(s3*Scalar(0.6841817186644773)));
+  const Scalar t225 = t192 + t221*(s3*Scalar(1.4616)) + t223*c3;
   // Link 5, inward
   const Scalar t226 = t69 - t197;
   const Scalar t227 = t70 - t198;
-  const Scalar t228 = c5*t226 - Scalar(0.062289772019434406)*t43;
+  const Scalar t228 = t226*c5 - t43*Scalar(0.062289772019434406);
   // Link 4, inward
-  const Scalar t229 = Scalar(1.6054)*s5*t226 - t46;
-  const Scalar t230 = t49 - Scalar(6.841817186644773)*t229;
-  const Scalar t231 = Scalar(0.00024216)*c4*t227 - Scalar(0.00064216)*s4*t228 - t56;
+  const Scalar t229 = t226*(s5*Scalar(1.6054)) - t46;
+  const Scalar t230 = t49 - t229*Scalar(6.841817186644773);
+  const Scalar t231 = t227*(c4*Scalar(0.00024216)) - t228*(s4*Scalar(0.00064216)) - t56;
   // Link 3, inward
-  const Scalar t232 = Scalar(10.983853311439518)*c4*t228
-      + (Scalar(81.03448275862068) + Scalar(4.142036124794745)*s4*t227)
-      + Scalar(21.27093596059113)*t49;
+  const Scalar t232 = t227*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
+      + t228*(c4*Scalar(10.983853311439518)) + t49*Scalar(21.27093596059113);
   // Link 2, inward
-  const Scalar t233 = c3*t230 - s3*t232 + t63;
-  const Scalar t234 = s3*t230 + c3*t232 + t61;
+  const Scalar t233 = t63 + (t230*c3 - t232*s3);
+  const Scalar t234 = t232*c3 + t230*s3 + t61;
   // Link 5, outward
-  const Scalar t235 = Scalar(1) + t86;
+  const Scalar t235 = t86 + Scalar(1);
   // Link 5, inward
-  const Scalar t236 = t87 + s5*t235;
-  const Scalar t237 = c5*t235 - t89;
-  const Scalar t238 = (c5*c5) + Scalar(0.5211294296001516)*t86;
+  const Scalar t236 = t235*s5 + t87;
+  const Scalar t237 = t235*c5 - t89;
+  const Scalar t238 = t86*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t239 = Scalar(2)*t0 + c4*t236;
-  const Scalar t240 = t67 - Scalar(0.5)*s4*t236;
-  const Scalar t241 = Scalar(0.06924388857305287)*t93 + c4*t238 + Scalar(2.9457646389994316)*t240;
-  const Scalar t242 = t85 - Scalar(0.28919667590027703)*t240;
-  const Scalar t243 = t95 - Scalar(0.00084432)*s4*t238 - Scalar(5.8464e-05)*t237
-      - Scalar(0.001243584)*t239;
+  const Scalar t239 = t236*c4 + t0*Scalar(2);
+  const Scalar t240 = t67 - t236*(s4*Scalar(0.5));
+  const Scalar t241 = t240*Scalar(2.9457646389994316) + (t238*c4 + t93*Scalar(0.06924388857305287));
+  const Scalar t242 = t85 - t240*Scalar(0.28919667590027703);
+  const Scalar t243 = t95 - t238*(s4*Scalar(0.00084432)) - t237*Scalar(5.8464e-05)
+      - t239*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t244 = c3*t237 - s3*t239;
-  const Scalar t245 = s3*t237 + c3*t239;
+  const Scalar t244 = t237*c3 - t239*s3;
+  const Scalar t245 = t239*c3 + t237*s3;
   // Link 2, inward
-  const Scalar t246 = Scalar(1.0688167787890779)*t245 - Scalar(6.151483973090621)*t240
-      + (Scalar(2.0882469331222793)*s3*t241 + c3*t242);
-  const Scalar t247 = c3*t241
-      + (Scalar(0.5118249005116543)*t244 - Scalar(0.47887057039984837)*s3*t242);
+  const Scalar t246 = t241*(s3*Scalar(2.0882469331222793)) - t240*Scalar(6.151483973090621)
+      + (t242*c3 + t245*Scalar(1.0688167787890779));
+  const Scalar t247 = t241*c3 - t242*(s3*Scalar(0.47887057039984837))
+      + t244*Scalar(0.5118249005116543);
   // Link 5, inward
-  const Scalar t248 = s5 + t85;
-  const Scalar t249 = t85 - Scalar(0.16518004625041294)*t248;
+  const Scalar t248 = t85 + s5;
+  const Scalar t249 = t85 - t248*Scalar(0.16518004625041294);
   // Link 4, inward
-  const Scalar t250 = Scalar(5.1353815659068385)*t92 + s4*t249;
-  const Scalar t251 = Scalar(0.00024216)*c4*t249 + t96;
+  const Scalar t250 = t249*s4 + t92*Scalar(5.1353815659068385);
+  const Scalar t251 = t96 + t249*(c4*Scalar(0.00024216));
   // Link 2, inward
-  const Scalar t252 = t103 - Scalar(4.142036124794745)*s3*t250;
-  const Scalar t253 = c3*t250 - Scalar(0.24142715559960357)*t106;
+  const Scalar t252 = t103 - t250*(s3*Scalar(4.142036124794745));
+  const Scalar t253 = t250*c3 - t106*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t254 = t67 + Scalar(31.0896)*t1;
-  const Scalar t255 = s5 - Scalar(1.4616)*t1;
+  const Scalar t254 = t1*Scalar(31.0896) + t67;
+  const Scalar t255 = s5 - t1*Scalar(1.4616);
   // Link 2, inward
-  const Scalar t256 = c3*t255 + s3*t254 - Scalar(31.0896)*t115;
-  const Scalar t257 = c3*t254 - Scalar(10.8036)*t111 - s3*t255;
+  const Scalar t256 = t254*s3 + t255*c3 - t115*Scalar(31.0896);
+  const Scalar t257 = t254*c3 - t111*Scalar(10.8036) - t255*s3;
   // Link 3, outward
   const Scalar t258 = c23*s23;
   const Scalar t259 = (c23*c23);
-  const Scalar t260 = t259 - Scalar(35.12630541871921)*t258;
+  const Scalar t260 = t259 - t258*Scalar(35.12630541871921);
   const Scalar t261 = (s23*s23);
-  const Scalar t262 = t258 - Scalar(35.12630541871921)*t261;
-  const Scalar t263 = Scalar(118.44)*t259 + Scalar(3343.6016625)*t20;
-  const Scalar t264 = t258 + Scalar(0.8036809249408984)*t20;
+  const Scalar t262 = t258 - t261*Scalar(35.12630541871921);
+  const Scalar t263 = t20*Scalar(3343.6016625) + t259*Scalar(118.44);
+  const Scalar t264 = t20*Scalar(0.8036809249408984) + t258;
   const Scalar t265 = t259 - t261;
-  const Scalar t266 = t17 + Scalar(0.028468692852254496)*t19;
-  const Scalar t267 = t258 - Scalar(0.03467397993703832)*t265;
-  const Scalar t268 = t266 - Scalar(0.8447385577351252)*t267;
+  const Scalar t266 = t19*Scalar(0.028468692852254496) + t17;
+  const Scalar t267 = t258 - t265*Scalar(0.03467397993703832);
+  const Scalar t268 = t266 - t267*Scalar(0.8447385577351252);
   // Link 4, outward
   const Scalar t269 = t17 - t258;
-  const Scalar t270 = t259 + Scalar(21.27093596059113)*t269;
-  const Scalar t271 = c4*t20;
-  const Scalar t272 = t271 + Scalar(0.13528823725424857)*s4*t270;
-  const Scalar t273 = Scalar(40)*c23*t4;
-  const Scalar t274 = c23*t3;
-  const Scalar t275 = t4*(Scalar(0.75)*t3);
+  const Scalar t270 = t269*Scalar(21.27093596059113) + t259;
+  const Scalar t271 = t20*c4;
+  const Scalar t272 = t270*(s4*Scalar(0.13528823725424857)) + t271;
+  const Scalar t273 = c23*Scalar(40)*t4;
+  const Scalar t274 = t3*c23;
+  const Scalar t275 = t3*Scalar(0.75)*t4;
   // Link 5, outward
-  const Scalar t276 = s4*t20;
-  const Scalar t277 = c4*t270 - Scalar(7.391625615763547)*t276;
+  const Scalar t276 = t20*s4;
+  const Scalar t277 = t270*c4 - t276*Scalar(7.391625615763547);
   const Scalar t278 = t19 - t261;
-  const Scalar t279 = t258 + Scalar(21.27093596059113)*t278;
-  const Scalar t280 = c5*t277 - s5*t279;
+  const Scalar t279 = t278*Scalar(21.27093596059113) + t258;
+  const Scalar t280 = t277*c5 - t279*s5;
   const Scalar t281 = t10*t7;
   const Scalar t282 = (t7*t7);
   const Scalar t283 = (t4*t4);
-  const Scalar t284 = t283 + t282;
-  const Scalar t285 = t4*t10;
-  const Scalar t286 = Scalar(16.054)*t285 - Scalar(10.8036)*t272;
-  const Scalar t287 = t4*t7;
-  const Scalar t288 = Scalar(6.054)*t281 - Scalar(1.4616)*t280;
+  const Scalar t284 = t282 + t283;
+  const Scalar t285 = t10*t4;
+  const Scalar t286 = t285*Scalar(16.054) - t272*Scalar(10.8036);
+  const Scalar t287 = t7*t4;
+  const Scalar t288 = t281*Scalar(6.054) - t280*Scalar(1.4616);
   // Link 5, inward
   const Scalar t289 = t285 - t286;
-  const Scalar t290 = Scalar(4e-05)*t281 - Scalar(4e-05)*t288;
-  const Scalar t291 = c5*t281;
-  const Scalar t292 = t291 + s5*t284;
-  const Scalar t293 = s5*t281;
-  const Scalar t294 = c5*t284 - t293;
+  const Scalar t290 = t281*Scalar(4e-05) - t288*Scalar(4e-05);
+  const Scalar t291 = t281*c5;
+  const Scalar t292 = t284*s5 + t291;
+  const Scalar t293 = t281*s5;
+  const Scalar t294 = t284*c5 - t293;
   // Link 4, inward
-  const Scalar t295 = Scalar(10)*s5*t287;
+  const Scalar t295 = t287*(s5*Scalar(10));
   const Scalar t296 = t273 - t295;
-  const Scalar t297 = t296 + c5*t289;
-  const Scalar t298 = t274 + Scalar(769.2307692307693)*t290;
-  const Scalar t299 = c5*t287;
+  const Scalar t297 = t289*c5 + t296;
+  const Scalar t298 = t290*Scalar(769.2307692307693) + t274;
+  const Scalar t299 = t287*c5;
   const Scalar t300 = t275 - t299;
-  const Scalar t301 = Scalar(4e-05)*s5*t289 - Scalar(0.0004)*t300;
-  const Scalar t302 = s4*t285 + c4*t292;
-  const Scalar t303 = c4*t285 - s4*t292;
+  const Scalar t301 = t289*(s5*Scalar(4e-05)) - t300*Scalar(0.0004);
+  const Scalar t302 = t292*c4 + t285*s4;
+  const Scalar t303 = t285*c4 - t292*s4;
   // Link 3, inward
-  const Scalar t304 = t260 - Scalar(0.11349753694581281)*t302;
-  const Scalar t305 = t262 - Scalar(0.11349753694581281)*t294;
-  const Scalar t306 = s4*t298;
-  const Scalar t307 = t263 - Scalar(32.5)*t306;
-  const Scalar t308 = c4*t297 - Scalar(31.0896)*t303 + t307;
-  const Scalar t309 = t264 - Scalar(0.012340425531914894)*t303;
-  const Scalar t310 = t309 - Scalar(211.0773387369132)*t301;
-  const Scalar t311 = c4*t298;
-  const Scalar t312 = Scalar(296.05868769230767)*t268 + t311;
-  const Scalar t313 = t294 + Scalar(21.27093596059113)*t302;
-  const Scalar t314 = Scalar(4e-05)*s4*t297 - Scalar(5.8464e-05)*t313 + Scalar(0.0013)*t312;
-  const Scalar t315 = s3*t305 + c3*t304;
-  const Scalar t316 = c3*t305 - s3*t304;
+  const Scalar t304 = t260 - t302*Scalar(0.11349753694581281);
+  const Scalar t305 = t262 - t294*Scalar(0.11349753694581281);
+  const Scalar t306 = t298*s4;
+  const Scalar t307 = t263 - t306*Scalar(32.5);
+  const Scalar t308 = t307 + (t297*c4 - t303*Scalar(31.0896));
+  const Scalar t309 = t264 - t303*Scalar(0.012340425531914894);
+  const Scalar t310 = t309 - t301*Scalar(211.0773387369132);
+  const Scalar t311 = t298*c4;
+  const Scalar t312 = t311 + t268*Scalar(296.05868769230767);
+  const Scalar t313 = t302*Scalar(21.27093596059113) + t294;
+  const Scalar t314 = t312*Scalar(0.0013) + (t297*(s4*Scalar(4e-05)) - t313*Scalar(5.8464e-05));
+  const Scalar t315 = t304*c3 + t305*s3;
+  const Scalar t316 = t305*c3 - t304*s3;
   // Link 2, inward
-  const Scalar t317 = t15 - Scalar(0.26249240121580547)*t303;
-  const Scalar t318 = Scalar(0.8036809249408984)*t315 - t317;
-  const Scalar t319 = c3*t310 - t318 - Scalar(0.008443093549476529)*s3*t308;
-  const Scalar t320 = t13 + Scalar(95.18796875)*t316;
-  const Scalar t321 = t320 + Scalar(118.44)*s3*t310 + c3*t308;
-  const Scalar t322 = Scalar(0.0047376)*c2*t319 - Scalar(4e-05)*s2*t321;
+  const Scalar t317 = t15 - t303*Scalar(0.26249240121580547);
+  const Scalar t318 = t315*Scalar(0.8036809249408984) - t317;
+  const Scalar t319 = t310*c3 - t318 - t308*(s3*Scalar(0.008443093549476529));
+  const Scalar t320 = t316*Scalar(95.18796875) + t13;
+  const Scalar t321 = t308*c3 + (t310*(s3*Scalar(118.44)) + t320);
+  const Scalar t322 = t319*(c2*Scalar(0.0047376)) - t321*(s2*Scalar(4e-05));
   // Link 4, outward
   const Scalar t323 = t3 - s4;
-  const Scalar t324 = c4 + t4;
+  const Scalar t324 = t4 + c4;
   const Scalar t325 = c23*c4;
   const Scalar t326 = c23*s4;
-  const Scalar t327 = Scalar(0.04701250578971746) - t258 + Scalar(0.04701250578971746)*t259 - t120;
-  const Scalar t328 = Scalar(2.4915908807773763)*c23*t324 - Scalar(0.4671732901457581)*t325;
-  const Scalar t329 = c23*t323;
-  const Scalar t330 = Scalar(4)*s23 - t324*(Scalar(0.75)*t323);
+  const Scalar t327 = Scalar(0.04701250578971746) - t258 + t259*Scalar(0.04701250578971746) - t120;
+  const Scalar t328 = t324*(c23*Scalar(2.4915908807773763)) - t325*Scalar(0.4671732901457581);
+  const Scalar t329 = t323*c23;
+  const Scalar t330 = s23*Scalar(4) - t323*Scalar(0.75)*t324;
   // Link 5, outward
-  const Scalar t331 = t5 + c5*t323;
-  const Scalar t332 = t9 - s5*t323;
-  const Scalar t333 = c5*t325 - s23*s5;
-  const Scalar t334 = t326 + Scalar(0.04701250578971746)*t4;
-  const Scalar t335 = Scalar(0.5)*c4*t327 + (t334 - s4*t122);
-  const Scalar t336 = Scalar(1) + t261 - Scalar(0.04701250578971746)*t258 - t121;
+  const Scalar t331 = t323*c5 + t5;
+  const Scalar t332 = t9 - t323*s5;
+  const Scalar t333 = t325*c5 - s23*s5;
+  const Scalar t334 = t4*Scalar(0.04701250578971746) + t326;
+  const Scalar t335 = t327*(c4*Scalar(0.5)) + (t334 - t122*s4);
+  const Scalar t336 = t261 + Scalar(1) - t258*Scalar(0.04701250578971746) - t121;
   const Scalar t337 = t331*t332;
   const Scalar t338 = t326 - t337;
-  const Scalar t339 = (t324*t324) + (t331*t331);
-  const Scalar t340 = t324*t332;
-  const Scalar t341 = t333 + t340;
-  const Scalar t342 = t325 + Scalar(0.04701250578971746)*t3;
-  const Scalar t343 = t342 - c4*t122 - Scalar(0.5)*s4*t327;
-  const Scalar t344 = Scalar(0.5)*s5*t336 + c5*t335;
+  const Scalar t339 = (t331*t331) + (t324*t324);
+  const Scalar t340 = t332*t324;
+  const Scalar t341 = t340 + t333;
+  const Scalar t342 = t3*Scalar(0.04701250578971746) + t325;
+  const Scalar t343 = t342 - t122*c4 - t327*(s4*Scalar(0.5));
+  const Scalar t344 = t335*c5 + t336*(s5*Scalar(0.5));
   // Link 6, outward
-  const Scalar t345 = c5*s23 + s5*t325;
+  const Scalar t345 = t325*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t346 = Scalar(0.3771022798056559)*t333 + Scalar(0.9377102279805656)*t340;
-  const Scalar t347 = t346 + Scalar(3.873128192350816)*t343;
-  const Scalar t348 = Scalar(0.1)*t345 + t324*t331;
-  const Scalar t349 = t326 - Scalar(0.3148125077862215)*t337;
-  const Scalar t350 = t349 + Scalar(3.873128192350816)*t344;
-  const Scalar t351 = c5*t338 - s5*t339;
-  const Scalar t352 = c5*t339 + s5*t338;
+  const Scalar t346 = t340*Scalar(0.9377102279805656) + t333*Scalar(0.3771022798056559);
+  const Scalar t347 = t343*Scalar(3.873128192350816) + t346;
+  const Scalar t348 = t331*t324 + t345*Scalar(0.1);
+  const Scalar t349 = t326 - t337*Scalar(0.3148125077862215);
+  const Scalar t350 = t344*Scalar(3.873128192350816) + t349;
+  const Scalar t351 = t338*c5 - t339*s5;
+  const Scalar t352 = t338*s5 + t339*c5;
   // Link 4, inward
-  const Scalar t353 = Scalar(0.6228977201943441)*s5*t348;
+  const Scalar t353 = t348*(s5*Scalar(0.6228977201943441));
   const Scalar t354 = t328 - t353;
-  const Scalar t355 = c5*t347 - t354;
-  const Scalar t356 = t329 + Scalar(0.49396923076923077)*t350;
-  const Scalar t357 = c5*t348;
-  const Scalar t358 = t330 + t357;
-  const Scalar t359 = t358 - Scalar(1.6054)*s5*t347;
-  const Scalar t360 = c4*t351 - s4*t341;
-  const Scalar t361 = c4*t341 + s4*t351;
+  const Scalar t355 = t347*c5 - t354;
+  const Scalar t356 = t350*Scalar(0.49396923076923077) + t329;
+  const Scalar t357 = t348*c5;
+  const Scalar t358 = t357 + t330;
+  const Scalar t359 = t358 - t347*(s5*Scalar(1.6054));
+  const Scalar t360 = t351*c4 - t341*s4;
+  const Scalar t361 = t351*s4 + t341*c4;
   // Link 3, inward
-  const Scalar t362 = Scalar(1) + t260 + Scalar(0.11349753694581281)*t360;
-  const Scalar t363 = Scalar(35.12630541871921) - t262 + Scalar(0.11349753694581281)*t352;
-  const Scalar t364 = c23 + Scalar(0.028468692852254496)*s23 + Scalar(0.0016155632593988758)*t361;
-  const Scalar t365 = c23 + Scalar(0.03297366185967152)*s23;
-  const Scalar t366 = Scalar(144.3283341776427)*t365 + Scalar(0.26249240121580547)*t361;
-  const Scalar t367 = Scalar(0.27440054035798717)*s4*t356
-      + (t366 + (Scalar(1) - t259 - Scalar(162.4773277608916)*t122 + Scalar(0.13554542384329618)*c4*t355));
-  const Scalar t368 = c23 + Scalar(1.4871654886957997)*s23;
-  const Scalar t369 = Scalar(385.6458333333333)*t368 + t361;
-  const Scalar t370 = Scalar(6.841817186644773)*t359
-      + (t369 - (Scalar(81.03448275862068)*t258 + Scalar(374.8263888888889)*t122));
-  const Scalar t371 = Scalar(5.8464e-05)*t352 - Scalar(0.001243584)*t360;
-  const Scalar t372 = Scalar(0.0013)*c4*t356
-      + (Scalar(0.010956925)*t121 - Scalar(0.3251198455)*t267 - Scalar(0.384876294)*t120 - Scalar(0.00064216)*s4*t355 - t371);
-  const Scalar t373 = c3*t362 - s3*t363;
-  const Scalar t374 = c3*t363 + s3*t362;
+  const Scalar t362 = t360*Scalar(0.11349753694581281) + (t260 + Scalar(1));
+  const Scalar t363 = t352*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t262);
+  const Scalar t364 = t361*Scalar(0.0016155632593988758) + (s23*Scalar(0.028468692852254496) + c23);
+  const Scalar t365 = s23*Scalar(0.03297366185967152) + c23;
+  const Scalar t366 = t361*Scalar(0.26249240121580547) + t365*Scalar(144.3283341776427);
+  const Scalar t367 = t355*(c4*Scalar(0.13554542384329618))
+      + (Scalar(1) - t259 - t122*Scalar(162.4773277608916)) + t366
+      + t356*(s4*Scalar(0.27440054035798717));
+  const Scalar t368 = s23*Scalar(1.4871654886957997) + c23;
+  const Scalar t369 = t361 + t368*Scalar(385.6458333333333);
+  const Scalar t370 = t359*Scalar(6.841817186644773)
+      + (t369 - (t122*Scalar(374.8263888888889) + t258*Scalar(81.03448275862068)));
+  const Scalar t371 = t352*Scalar(5.8464e-05) - t360*Scalar(0.001243584);
+  const Scalar t372 = t121*Scalar(0.010956925) - t120*Scalar(0.384876294)
+      - t267*Scalar(0.3251198455) - t355*(s4*Scalar(0.00064216)) - t371 + t356*(c4*Scalar(0.0013));
+  const Scalar t373 = t362*c3 - t363*s3;
+  const Scalar t374 = t362*s3 + t363*c3;
   // Link 2, inward
-  const Scalar t375 = t364 + Scalar(0.004946418900510407)*t373;
-  const Scalar t376 = t15 - Scalar(162.4773277608916)*t375;
-  const Scalar t377 = s3*t367 + t376;
-  const Scalar t378 = Scalar(57299.794813902576)*s2
-      + (Scalar(11808.828398672687) + Scalar(242.85714285714286)*c2) + c3*t370
-      - Scalar(81.03448275862068)*t377;
-  const Scalar t379 = t13 - Scalar(95.18796875)*t374;
-  const Scalar t380 = Scalar(3656.32)*c2 + (Scalar(593.775) + Scalar(354.96)*s2)
-      + Scalar(1.4616)*s3*t370 + Scalar(118.44)*c3*t367 - t379;
+  const Scalar t375 = t373*Scalar(0.004946418900510407) + t364;
+  const Scalar t376 = t15 - t375*Scalar(162.4773277608916);
+  const Scalar t377 = t376 + t367*s3;
+  const Scalar t378 = t370*c3
+      + (c2*Scalar(242.85714285714286) + Scalar(11808.828398672687) + s2*Scalar(57299.794813902576))
+      - t377*Scalar(81.03448275862068);
+  const Scalar t379 = t13 - t374*Scalar(95.18796875);
+  const Scalar t380 = t367*(c3*Scalar(118.44))
+      + (t370*(s3*Scalar(1.4616)) + (c2*Scalar(3656.32) + Scalar(593.775) + s2*Scalar(354.96)))
+      - t379;
   // Link 4, outward
-  const Scalar t381 = Scalar(0.02350625289485873) + Scalar(0.02350625289485873)*t270;
+  const Scalar t381 = t270*Scalar(0.02350625289485873) + Scalar(0.02350625289485873);
   // Link 5, outward
-  const Scalar t382 = t334 - Scalar(0.17374942102825383)*t276 + c4*t381;
+  const Scalar t382 = t381*c4 + (t334 - t276*Scalar(0.17374942102825383));
   const Scalar t383 = Scalar(21.27093596059113) - t279;
-  const Scalar t384 = Scalar(0.02350625289485873)*s5*t383 + c5*t382;
+  const Scalar t384 = t382*c5 + t383*(s5*Scalar(0.02350625289485873));
   // Link 5, inward
-  const Scalar t385 = Scalar(3.873128192350816)*t342 - Scalar(0.6729537809891616)*t271 + t346
-      - Scalar(3.873128192350816)*s4*t381;
-  const Scalar t386 = t349 + Scalar(3.873128192350816)*t384;
+  const Scalar t385 = t346 + (t342*Scalar(3.873128192350816) - t271*Scalar(0.6729537809891616))
+      - t381*(s4*Scalar(3.873128192350816));
+  const Scalar t386 = t384*Scalar(3.873128192350816) + t349;
   // Link 4, inward
-  const Scalar t387 = c5*t385 - t354;
-  const Scalar t388 = t329 + Scalar(0.49396923076923077)*t386;
-  const Scalar t389 = t358 - Scalar(1.6054)*s5*t385;
+  const Scalar t387 = t385*c5 - t354;
+  const Scalar t388 = t386*Scalar(0.49396923076923077) + t329;
+  const Scalar t389 = t358 - t385*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t390 = Scalar(0.13554542384329618)*c4*t387
-      + (Scalar(1) - Scalar(0.008443093549476529)*t263 + t366)
-      + Scalar(0.27440054035798717)*s4*t388;
-  const Scalar t391 = Scalar(0.012340425531914894)*t369 - t264 + Scalar(0.08443093549476528)*t389;
-  const Scalar t392 = Scalar(0.384876294)*t268 - t371 - Scalar(0.00064216)*s4*t387
-      + Scalar(0.0013)*c4*t388;
+  const Scalar t390 = t388*(s4*Scalar(0.27440054035798717))
+      + (t366 + (Scalar(1) - t263*Scalar(0.008443093549476529)) + t387*(c4*Scalar(0.13554542384329618)));
+  const Scalar t391 = t369*Scalar(0.012340425531914894) - t264 + t389*Scalar(0.08443093549476528);
+  const Scalar t392 = t388*(c4*Scalar(0.0013))
+      + (t268*Scalar(0.384876294) - t371 - t387*(s4*Scalar(0.00064216)));
   // Link 2, inward
-  const Scalar t393 = c3*t391 - t376 - s3*t390;
-  const Scalar t394 = s3*t391 - Scalar(0.008443093549476529)*t379 + c3*t390;
+  const Scalar t393 = t391*c3 - t376 - t390*s3;
+  const Scalar t394 = t390*c3 + (t391*s3 - t379*Scalar(0.008443093549476529));
   // Link 4, outward
-  const Scalar t395 = Scalar(1) + c23;
+  const Scalar t395 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t396 = s5*t395 + t6;
-  const Scalar t397 = c5*t395 - t8;
-  const Scalar t398 = c5*t4;
+  const Scalar t396 = t395*s5 + t6;
+  const Scalar t397 = t395*c5 - t8;
+  const Scalar t398 = t4*c5;
   const Scalar t399 = t396*t397;
   const Scalar t400 = t3 - t399;
-  const Scalar t401 = t283 + (t396*t396);
-  const Scalar t402 = t4*t397;
+  const Scalar t401 = (t396*t396) + t283;
+  const Scalar t402 = t397*t4;
   const Scalar t403 = t402 - t398;
   // Link 6, outward
-  const Scalar t404 = s5*t4;
+  const Scalar t404 = t4*s5;
   // Link 5, inward
-  const Scalar t405 = t402 - Scalar(0.40215225189318454)*t398 - Scalar(0.7176564368274213)*t272;
-  const Scalar t406 = t4*t396 - Scalar(0.1)*t404;
-  const Scalar t407 = t3 - Scalar(0.3148125077862215)*t399 + Scalar(0.09104273078360534)*t280;
-  const Scalar t408 = c5*t400 - s5*t401;
-  const Scalar t409 = c5*t401 + s5*t400;
+  const Scalar t405 = t402 - t398*Scalar(0.40215225189318454) - t272*Scalar(0.7176564368274213);
+  const Scalar t406 = t396*t4 - t404*Scalar(0.1);
+  const Scalar t407 = t280*Scalar(0.09104273078360534) + (t3 - t399*Scalar(0.3148125077862215));
+  const Scalar t408 = t400*c5 - t401*s5;
+  const Scalar t409 = t400*s5 + t401*c5;
   // Link 4, inward
-  const Scalar t410 = Scalar(0.6642752756742394)*s5*t406
-      - (Scalar(0.49820645675567954)*t4 + t4*(Scalar(2.6571011026969575)*t395)) + c5*t405;
-  const Scalar t411 = t3*t395 + Scalar(0.49396923076923077)*t407;
-  const Scalar t412 = c5*t406 - t275 - Scalar(1.5054)*s5*t405;
-  const Scalar t413 = c4*t408 - s4*t403;
-  const Scalar t414 = c4*t403 + s4*t408;
+  const Scalar t410 = t405*c5
+      + (t406*(s5*Scalar(0.6642752756742394)) - (t395*Scalar(2.6571011026969575)*t4 + t4*Scalar(0.49820645675567954)));
+  const Scalar t411 = t407*Scalar(0.49396923076923077) + t3*t395;
+  const Scalar t412 = t406*c5 - t275 - t405*(s5*Scalar(1.5054));
+  const Scalar t413 = t408*c4 - t403*s4;
+  const Scalar t414 = t408*s4 + t403*c4;
   // Link 3, inward
-  const Scalar t415 = t260 + Scalar(0.11349753694581281)*t413;
-  const Scalar t416 = t262 - Scalar(0.11349753694581281)*t409;
-  const Scalar t417 = Scalar(2.0652052610601834)*t414 - Scalar(0.06642752756742394)*t263 + c4*t410
-      + Scalar(2.158894645941278)*s4*t411;
-  const Scalar t418 = t264 - Scalar(0.012340425531914894)*t414 - Scalar(0.08443093549476528)*t412;
-  const Scalar t419 = Scalar(296.05868769230767)*t268 - Scalar(0.04497230769230769)*t409
-      + Scalar(0.9566030769230769)*t413 - Scalar(0.4632)*s4*t410 + c4*t411;
-  const Scalar t420 = c3*t416 - s3*t415;
-  const Scalar t421 = s3*t416 + c3*t415;
+  const Scalar t415 = t413*Scalar(0.11349753694581281) + t260;
+  const Scalar t416 = t262 - t409*Scalar(0.11349753694581281);
+  const Scalar t417 = t411*(s4*Scalar(2.158894645941278))
+      + (t410*c4 + (t414*Scalar(2.0652052610601834) - t263*Scalar(0.06642752756742394)));
+  const Scalar t418 = t264 - t414*Scalar(0.012340425531914894) - t412*Scalar(0.08443093549476528);
+  const Scalar t419 = t411*c4
+      + (t413*Scalar(0.9566030769230769) + (t268*Scalar(296.05868769230767) - t409*Scalar(0.04497230769230769)) - t410*(s4*Scalar(0.4632)));
+  const Scalar t420 = t416*c3 - t415*s3;
+  const Scalar t421 = t415*c3 + t416*s3;
   // Link 2, inward
-  const Scalar t422 = c3*t418
-      + (t15 - Scalar(0.26249240121580547)*t414 - Scalar(0.8036809249408984)*t421)
-      + Scalar(0.12710233029381965)*s3*t417;
-  const Scalar t423 = c3*t417
-      - (Scalar(0.06642752756742394)*t13 + Scalar(6.323101418227713)*t420 + Scalar(7.867676365085692)*s3*t418);
+  const Scalar t422 = t417*(s3*Scalar(0.12710233029381965))
+      + (t15 - t414*Scalar(0.26249240121580547) - t421*Scalar(0.8036809249408984) + t418*c3);
+  const Scalar t423 = t417*c3
+      - (t418*(s3*Scalar(7.867676365085692)) + (t420*Scalar(6.323101418227713) + t13*Scalar(0.06642752756742394)));
   // Link 5, outward
-  const Scalar t424 = Scalar(1) + t4;
-  const Scalar t425 = (t424*t424) + t282;
-  const Scalar t426 = t424*t10;
-  const Scalar t427 = t10 + t426;
+  const Scalar t424 = t4 + Scalar(1);
+  const Scalar t425 = t282 + (t424*t424);
+  const Scalar t426 = t10*t424;
+  const Scalar t427 = t426 + t10;
   // Link 5, inward
-  const Scalar t428 = t10 + Scalar(2.4866204162537167)*t426 - Scalar(1.7845391476709613)*t272;
-  const Scalar t429 = t7 + Scalar(10)*t424*t7;
-  const Scalar t430 = t291 + s5*t425;
-  const Scalar t431 = c5*t425 - t293;
+  const Scalar t428 = t426*Scalar(2.4866204162537167) + t10 - t272*Scalar(1.7845391476709613);
+  const Scalar t429 = t424*Scalar(10)*t7 + t7;
+  const Scalar t430 = t425*s5 + t291;
+  const Scalar t431 = t425*c5 - t293;
   // Link 4, inward
-  const Scalar t432 = s5*t429 - t273;
-  const Scalar t433 = Scalar(0.16518004625041294)*t432 + c5*t428;
-  const Scalar t434 = c5*t429 - Scalar(10)*t275 - Scalar(6.054)*s5*t428;
-  const Scalar t435 = s4*t427 + c4*t430;
-  const Scalar t436 = c4*t427 - s4*t430;
+  const Scalar t432 = t429*s5 - t273;
+  const Scalar t433 = t428*c5 + t432*Scalar(0.16518004625041294);
+  const Scalar t434 = t429*c5 - t275*Scalar(10) - t428*(s5*Scalar(6.054));
+  const Scalar t435 = t430*c4 + t427*s4;
+  const Scalar t436 = t427*c4 - t430*s4;
   // Link 3, inward
-  const Scalar t437 = t260 - Scalar(0.11349753694581281)*t435;
-  const Scalar t438 = t262 - Scalar(0.11349753694581281)*t431;
-  const Scalar t439 = Scalar(5.1353815659068385)*t436 + c4*t433 - Scalar(0.16518004625041294)*t307;
-  const Scalar t440 = t264 - Scalar(0.012340425531914894)*t436 - Scalar(0.008443093549476529)*t434;
-  const Scalar t441 = Scalar(0.0013)*t312
-      - (Scalar(5.8464e-05)*t431 + Scalar(0.001243584)*t435 + Scalar(0.00024216)*s4*t433);
-  const Scalar t442 = c3*t438 - s3*t437;
-  const Scalar t443 = s3*t438 + c3*t437;
+  const Scalar t437 = t260 - t435*Scalar(0.11349753694581281);
+  const Scalar t438 = t262 - t431*Scalar(0.11349753694581281);
+  const Scalar t439 = t433*c4 + t436*Scalar(5.1353815659068385) - t307*Scalar(0.16518004625041294);
+  const Scalar t440 = t264 - t436*Scalar(0.012340425531914894) - t434*Scalar(0.008443093549476529);
+  const Scalar t441 = t312*Scalar(0.0013)
+      - (t433*(s4*Scalar(0.00024216)) + (t435*Scalar(0.001243584) + t431*Scalar(5.8464e-05)));
+  const Scalar t442 = t438*c3 - t437*s3;
+  const Scalar t443 = t437*c3 + t438*s3;
   // Link 2, inward
-  const Scalar t444 = c3*t440
-      + (t15 - Scalar(0.26249240121580547)*t436 - Scalar(0.8036809249408984)*t443)
-      + Scalar(0.051114488348530905)*s3*t439;
-  const Scalar t445 = c3*t439
-      - (Scalar(0.16518004625041294)*t13 + Scalar(15.723153080607863)*t442 + Scalar(19.56392467789891)*s3*t440);
+  const Scalar t444 = t439*(s3*Scalar(0.051114488348530905))
+      + (t15 - t436*Scalar(0.26249240121580547) - t443*Scalar(0.8036809249408984) + t440*c3);
+  const Scalar t445 = t439*c3
+      - (t440*(s3*Scalar(19.56392467789891)) + (t442*Scalar(15.723153080607863) + t13*Scalar(0.16518004625041294)));
   // Link 6, outward
-  const Scalar t446 = Scalar(1) + t10;
+  const Scalar t446 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t447 = t4*t446 - t286;
-  const Scalar t448 = t7*t446 - t288;
+  const Scalar t447 = t446*t4 - t286;
+  const Scalar t448 = t446*t7 - t288;
   // Link 4, inward
-  const Scalar t449 = t296 + c5*t447;
-  const Scalar t450 = t274 + Scalar(0.03076923076923077)*t448;
-  const Scalar t451 = Scalar(0.1)*s5*t447 - t300;
+  const Scalar t449 = t447*c5 + t296;
+  const Scalar t450 = t448*Scalar(0.03076923076923077) + t274;
+  const Scalar t451 = t447*(s5*Scalar(0.1)) - t300;
   // Link 3, inward
-  const Scalar t452 = t263 - Scalar(31.0896)*t303 + c4*t449 - Scalar(32.5)*s4*t450;
-  const Scalar t453 = t309 - Scalar(0.08443093549476528)*t451;
-  const Scalar t454 = Scalar(296.05868769230767)*t268 - Scalar(0.04497230769230769)*t313
-      + Scalar(0.03076923076923077)*s4*t449 + c4*t450;
+  const Scalar t452 = t449*c4 + (t263 - t303*Scalar(31.0896)) - t450*(s4*Scalar(32.5));
+  const Scalar t453 = t309 - t451*Scalar(0.08443093549476528);
+  const Scalar t454 = t450*c4
+      + (t449*(s4*Scalar(0.03076923076923077)) + (t268*Scalar(296.05868769230767) - t313*Scalar(0.04497230769230769)));
   // Link 2, inward
-  const Scalar t455 = c3*t453 - t318 - Scalar(0.008443093549476529)*s3*t452;
-  const Scalar t456 = t320 + Scalar(118.44)*s3*t453 + c3*t452;
-  const Scalar t457 = c2*t393 - s2*t394;
-  const Scalar t458 = c2*t133 - s2*t134;
-  const Scalar t459 = c2*t194 - s2*t195;
-  const Scalar t460 = c2*t206 - s2*t207;
-  const Scalar t461 = c2*t233 - s2*t234;
-  const Scalar t462 = s2*t257 + c2*t256;
-  const Scalar t463 = -(Scalar(0.010956925)*t316 + t314);
+  const Scalar t455 = t453*c3 - t318 - t452*(s3*Scalar(0.008443093549476529));
+  const Scalar t456 = t452*c3 + (t453*(s3*Scalar(118.44)) + t320);
+  const Scalar t457 = t393*c2 - t394*s2;
+  const Scalar t458 = t133*c2 - t134*s2;
+  const Scalar t459 = t194*c2 - t195*s2;
+  const Scalar t460 = t206*c2 - t207*s2;
+  const Scalar t461 = t233*c2 - t234*s2;
+  const Scalar t462 = t256*c2 + t257*s2;
+  const Scalar t463 = -(t314 + t316*Scalar(0.010956925));
   const Scalar t464 = t205 + t59;
   const Scalar t465 = t231 + t77;
   const Scalar t466 = t251 + t97;
-  const Scalar t467 = t100 + t165;
-  const Scalar t468 = t112 - Scalar(0.00011510829723425524)*t192;
-  const Scalar t469 = t314 - Scalar(0.0013)*t454;
-  const Scalar t470 = Scalar(0.010956925)*t374 - t463;
-  B[0] = t66 + Scalar(4e-05)*s2*t380 - Scalar(5.8464e-05)*c2*t378 - t322;
-  B[1] = t84 - Scalar(0.0047376)*t457 - t322;
-  B[2] = Scalar(0.0047376)*c2*t422 + (Scalar(0.00060216)*s2*t423 - t108) - t322;
-  B[3] = Scalar(0.00024216)*s2*t445 - t118 + (Scalar(0.0047376)*c2*t444 - t322);
-  B[4] = Scalar(0.0047376)*c2*t455 - Scalar(4e-05)*s2*t456 - t322;
-  B[5] = t84 + (t66 - Scalar(0.000233856)*t458);
-  B[6] = t66 + (Scalar(0.0004)*s2*t168 - t108 - Scalar(0.001243584)*c2*t167);
-  B[7] = t66 - t118 - Scalar(4e-05)*t459;
-  B[8] = t66 - Scalar(5.8464e-05)*t460;
-  B[9] = Scalar(0.0047376)*s2*t217 - t108 + t84 - Scalar(5.8464e-05)*c2*t216;
-  B[10] = t84 + (Scalar(4e-05)*s2*t225 - t118 - Scalar(5.8464e-05)*c2*t224);
-  B[11] = t84 - Scalar(5.8464e-05)*t461;
-  B[12] = Scalar(0.00084432)*s2*t247 + (Scalar(0.00040432)*c2*t246 - t118) - t108;
-  B[13] = Scalar(5.8464e-05)*c2*t252 - Scalar(0.00024216)*s2*t253 - t108;
-  B[14] = -(t118 + Scalar(4e-05)*t462);
-  B[15] = t62 + t372 - t470;
-  B[16] = t81 + t392 - t470;
-  B[17] = Scalar(0.010956925)*t420 - t100 + Scalar(0.0013)*t419 + t463;
-  B[18] = t112 + Scalar(0.010956925)*t442 + t441 + t463;
+  const Scalar t467 = t165 + t100;
+  const Scalar t468 = t112 - t192*Scalar(0.00011510829723425524);
+  const Scalar t469 = t314 - t454*Scalar(0.0013);
+  const Scalar t470 = t374*Scalar(0.010956925) - t463;
+  B[0] = t380*(s2*Scalar(4e-05)) + t66 - t378*(c2*Scalar(5.8464e-05)) - t322;
+  B[1] = t84 - t457*Scalar(0.0047376) - t322;
+  B[2] = t422*(c2*Scalar(0.0047376)) - t108 + t423*(s2*Scalar(0.00060216)) - t322;
+  B[3] = t444*(c2*Scalar(0.0047376)) + t445*(s2*Scalar(0.00024216)) - (t322 + t118);
+  B[4] = t455*(c2*Scalar(0.0047376)) - t456*(s2*Scalar(4e-05)) - t322;
+  B[5] = t66 - t458*Scalar(0.000233856) + t84;
+  B[6] = t168*(s2*Scalar(0.0004)) - t108 - t167*(c2*Scalar(0.001243584)) + t66;
+  B[7] = t66 - t118 - t459*Scalar(4e-05);
+  B[8] = t66 - t460*Scalar(5.8464e-05);
+  B[9] = t217*(s2*Scalar(0.0047376)) - t108 + t84 - t216*(c2*Scalar(5.8464e-05));
+  B[10] = t225*(s2*Scalar(4e-05)) - t118 - t224*(c2*Scalar(5.8464e-05)) + t84;
+  B[11] = t84 - t461*Scalar(5.8464e-05);
+  B[12] = t247*(s2*Scalar(0.00084432)) - t108 + (t246*(c2*Scalar(0.00040432)) - t118);
+  B[13] = t252*(c2*Scalar(5.8464e-05)) - t253*(s2*Scalar(0.00024216)) - t108;
+  B[14] = -(t462*Scalar(4e-05) + t118);
+  B[15] = t372 + t62 - t470;
+  B[16] = t392 + t81 - t470;
+  B[17] = t463 + (t419*Scalar(0.0013) + (t420*Scalar(0.010956925) - t100));
+  B[18] = t441 + (t442*Scalar(0.010956925) + t112) + t463;
   B[19] = -t469;
-  B[20] = t81 + (t132 - Scalar(0.0006729691489503499)*t61 + t62);
-  B[21] = t62 - (t163 + t467);
-  B[22] = t62 + (t468 - t190);
+  B[20] = t132 - t61*Scalar(0.0006729691489503499) + t62 + t81;
+  B[21] = t62 - (t467 + t163);
+  B[22] = t468 - t190 + t62;
   B[23] = t464;
-  B[24] = t81 - (t214 + t467);
-  B[25] = t81 + (t468 - t222);
+  B[24] = t81 - (t467 + t214);
+  B[25] = t468 - t222 + t81;
   B[26] = t465;
-  B[27] = t112 - t100 + (t243 - Scalar(0.001243584)*t244);
+  B[27] = t112 - t100 + t243 - t244*Scalar(0.001243584);
   B[28] = -t466;
-  B[29] = Scalar(4e-05)*t0;
-  B[30] = t59 + t372 - t314;
-  B[31] = t77 + t392 - t314;
-  B[32] = Scalar(0.0013)*t419 - t97 - t314;
-  B[33] = t441 + (t109 - t314);
+  B[29] = t0*Scalar(4e-05);
+  B[30] = t372 + t59 - t314;
+  B[31] = t392 + t77 - t314;
+  B[32] = t419*Scalar(0.0013) - t97 - t314;
+  B[33] = t109 - t314 + t441;
   B[34] = -t469;
-  B[35] = t59 + (t77 + t132);
+  B[35] = t132 + t77 + t59;
   B[36] = t59 - t97 - t163;
-  B[37] = t59 + (t109 - t190);
+  B[37] = t109 - t190 + t59;
   B[38] = t464;
   B[39] = t77 - t97 - t214;
-  B[40] = t77 + (t109 - t222);
+  B[40] = t109 - t222 + t77;
   B[41] = t465;
   B[42] = t109 - t97 + t243;
   B[43] = -t466;
-  B[44] = Scalar(4e-05)*t0;
-  B[45] = t301 - (t47 + Scalar(0.0004)*t359);
-  B[46] = t301 - (t74 + Scalar(0.0004)*t389);
-  B[47] = t301 - Scalar(0.0004)*t412;
-  B[48] = t301 - Scalar(4e-05)*t434;
-  B[49] = t301 - Scalar(0.0004)*t451;
-  B[50] = -(Scalar(0.0012)*t129 + t74 + t47);
-  B[51] = Scalar(0.0004)*t155 - t47;
-  B[52] = Scalar(4e-05)*t182 - t47;
-  B[53] = Scalar(0.0004)*t202 - t47;
-  B[54] = Scalar(0.0004)*t212 - t74;
-  B[55] = Scalar(5.8464e-05)*t220 - t74;
-  B[56] = Scalar(0.0004)*t229 - t74;
-  B[57] = Scalar(0.00040432)*t85;
+  B[44] = t0*Scalar(4e-05);
+  B[45] = t301 - (t359*Scalar(0.0004) + t47);
+  B[46] = t301 - t74 - t389*Scalar(0.0004);
+  B[47] = t301 - t412*Scalar(0.0004);
+  B[48] = t301 - t434*Scalar(4e-05);
+  B[49] = t301 - t451*Scalar(0.0004);
+  B[50] = -(t129*Scalar(0.0012) + t74 + t47);
+  B[51] = t155*Scalar(0.0004) - t47;
+  B[52] = t182*Scalar(4e-05) - t47;
+  B[53] = t202*Scalar(0.0004) - t47;
+  B[54] = t212*Scalar(0.0004) - t74;
+  B[55] = t220*Scalar(5.8464e-05) - t74;
+  B[56] = t229*Scalar(0.0004) - t74;
+  B[57] = t85*Scalar(0.00040432);
   B[58] = Scalar(0);
-  B[59] = -Scalar(4e-05)*s5;
-  B[60] = t38 + Scalar(0.00064216)*t350 - t290;
-  B[61] = Scalar(0.00064216)*t386 + (t72 - t290);
-  B[62] = Scalar(0.00020216)*t85 + Scalar(0.00064216)*t407 - t290;
+  B[59] = -s5*Scalar(4e-05);
+  B[60] = t350*Scalar(0.00064216) + t38 - t290;
+  B[61] = t386*Scalar(0.00064216) + (t72 - t290);
+  B[62] = t407*Scalar(0.00064216) + t85*Scalar(0.00020216) - t290;
   B[63] = Scalar(0);
-  B[64] = Scalar(4e-05)*t448 - t290;
-  B[65] = t127 + t72 + t38;
-  B[66] = Scalar(0.00020216)*t85 - Scalar(0.00064216)*t146 + t38;
+  B[64] = t448*Scalar(4e-05) - t290;
+  B[65] = t38 + (t127 + t72);
+  B[66] = t38 + (t85*Scalar(0.00020216) - t146*Scalar(0.00064216));
   B[67] = Scalar(0);
-  B[68] = Scalar(0.00024216)*t200 + t38;
-  B[69] = Scalar(0.00020216)*t85 + t72 - Scalar(0.00064216)*t209;
+  B[68] = t200*Scalar(0.00024216) + t38;
+  B[69] = t72 + t85*Scalar(0.00020216) - t209*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = Scalar(0.00024216)*t227 + t72;
+  B[71] = t227*Scalar(0.00024216) + t72;
   B[72] = Scalar(0);
-  B[73] = Scalar(0.00020216)*t85 - Scalar(0.00024216)*t249;
+  B[73] = t85*Scalar(0.00020216) - t249*Scalar(0.00024216);
   B[74] = Scalar(0);
-  B[75] = -Scalar(4e-05)*t345;
-  B[76] = -Scalar(4e-05)*t345;
-  B[77] = Scalar(4e-05)*t404;
-  B[78] = -Scalar(4e-05)*t7;
+  B[75] = -t345*Scalar(4e-05);
+  B[76] = -t345*Scalar(4e-05);
+  B[77] = t404*Scalar(4e-05);
+  B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(4e-05)*t2;
-  B[82] = Scalar(4e-05)*t0;
+  B[81] = t2*Scalar(4e-05);
+  B[82] = t0*Scalar(4e-05);
   B[83] = Scalar(0);
-  B[84] = Scalar(4e-05)*t2;
-  B[85] = Scalar(4e-05)*t0;
+  B[84] = t2*Scalar(4e-05);
+  B[85] = t0*Scalar(4e-05);
   B[86] = Scalar(0);
-  B[87] = -Scalar(4e-05)*s5;
+  B[87] = -s5*Scalar(4e-05);
   B[88] = Scalar(0);
   B[89] = Scalar(0);
 }
@@ -2207,11 +2199,11 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t2 = c4*t0;
-  const Scalar t3 = s4*t0;
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
   // Link 5, outward
-  const Scalar t4 = s5*t1 + c5*t2;
-  const Scalar t5 = c5*t1 - s5*t2;
+  const Scalar t4 = t2*c5 + t1*s5;
+  const Scalar t5 = t1*c5 - t2*s5;
   const Scalar t6 = c5*s4;
   const Scalar t7 = s4*s5;
   // Link 4, inward
@@ -2219,168 +2211,173 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   // Link 3, outward
   const Scalar t9 = (c2*c2);
   const Scalar t10 = c2*s2;
-  const Scalar t11 = c3*t9 - s3*t10;
-  const Scalar t12 = c3*t10 + s3*t9;
+  const Scalar t11 = t9*c3 - t10*s3;
+  const Scalar t12 = t10*c3 + t9*s3;
   const Scalar t13 = (s2*s2);
   const Scalar t14 = t13 + t9;
   // Link 4, outward
   const Scalar t15 = t0*t1;
   const Scalar t16 = (t1*t1);
-  const Scalar t17 = t15 - t11 - Scalar(0.04701250578971746)*t16;
+  const Scalar t17 = t15 - t11 - t16*Scalar(0.04701250578971746);
   // Link 5, outward
-  const Scalar t18 = Scalar(0.34749884205650766)*s4*t14 + c4*t17;
+  const Scalar t18 = t17*c4 + t14*(s4*Scalar(0.34749884205650766));
   const Scalar t19 = (t0*t0);
-  const Scalar t20 = t19 - t12 - Scalar(0.04701250578971746)*t15;
+  const Scalar t20 = t19 - t12 - t15*Scalar(0.04701250578971746);
   const Scalar t21 = t4*t5;
-  const Scalar t22 = (t3*t3) + (t4*t4);
-  const Scalar t23 = t3*t5;
-  const Scalar t24 = c4*t14 - Scalar(2.8777074308563813)*s4*t17;
-  const Scalar t25 = t3*t4;
-  const Scalar t26 = c5*t18 - s5*t20;
+  const Scalar t22 = (t4*t4) + (t3*t3);
+  const Scalar t23 = t5*t3;
+  const Scalar t24 = t14*c4 - t17*(s4*Scalar(2.8777074308563813));
+  const Scalar t25 = t4*t3;
+  const Scalar t26 = t18*c5 - t20*s5;
   // Link 5, inward
-  const Scalar t27 = t23 - Scalar(0.7176564368274213)*t24;
-  const Scalar t28 = t21 + Scalar(6.151483973090621)*t26;
-  const Scalar t29 = c5*t21 + s5*t22;
-  const Scalar t30 = c5*t22 - s5*t21;
+  const Scalar t27 = t23 - t24*Scalar(0.7176564368274213);
+  const Scalar t28 = t26*Scalar(6.151483973090621) + t21;
+  const Scalar t29 = t22*s5 + t21*c5;
+  const Scalar t30 = t22*c5 - t21*s5;
   // Link 4, inward
-  const Scalar t31 = Scalar(0.6642752756742394)*s5*t25 - Scalar(2.6571011026969575)*t1*t3 + c5*t27;
-  const Scalar t32 = t1*t2 - Scalar(0.15550769230769232)*t28;
-  const Scalar t33 = c5*t25 - t3*(Scalar(0.75)*t2) - Scalar(1.5054)*s5*t27;
-  const Scalar t34 = s4*t23 + c4*t29;
-  const Scalar t35 = c4*t23 - s4*t29;
+  const Scalar t31 = t27*c5
+      + (t25*(s5*Scalar(0.6642752756742394)) - t1*Scalar(2.6571011026969575)*t3);
+  const Scalar t32 = t2*t1 - t28*Scalar(0.15550769230769232);
+  const Scalar t33 = t25*c5 - t2*Scalar(0.75)*t3 - t27*(s5*Scalar(1.5054));
+  const Scalar t34 = t29*c4 + t23*s4;
+  const Scalar t35 = t23*c4 - t29*s4;
   // Link 3, inward
-  const Scalar t36 = t15 - Scalar(0.028468692852254496)*t16 + Scalar(0.0032311265187977517)*t34;
-  const Scalar t37 = t19 - Scalar(0.028468692852254496)*t15 + Scalar(0.0032311265187977517)*t30;
-  const Scalar t38 = Scalar(0.052359226979916636)*t35
-      + (Scalar(0.02535303776683087)*c4*t31 - (Scalar(5.631092017178224)*t14 + Scalar(0.19946949602122016)*t16))
-      + Scalar(0.05473453749315818)*s4*t32;
-  const Scalar t39 = Scalar(0.16030982905982907)*t14 + Scalar(0.19946949602122016)*t15
-      - Scalar(0.0024615384615384616)*t35 - Scalar(0.01684139615174098)*t33;
-  const Scalar t40 = Scalar(0.1153177549691086)*c4*t32
-      + (Scalar(0.9719446095114617)*t12 - Scalar(28.8400697530488)*t15 + (Scalar(34.14082320377739)*t11 + (t16 - t19)) - Scalar(0.0051861055588568955)*t30 - Scalar(0.0534151841016911)*s4*t31 - Scalar(0.11031331922731072)*t34);
-  const Scalar t41 = c3*t37 - s3*t36;
-  const Scalar t42 = s3*t37 + c3*t36;
+  const Scalar t36 = t34*Scalar(0.0032311265187977517) + (t15 - t16*Scalar(0.028468692852254496));
+  const Scalar t37 = t30*Scalar(0.0032311265187977517) + (t19 - t15*Scalar(0.028468692852254496));
+  const Scalar t38 = t31*(c4*Scalar(0.02535303776683087))
+      - (t16*Scalar(0.19946949602122016) + t14*Scalar(5.631092017178224))
+      + t35*Scalar(0.052359226979916636) + t32*(s4*Scalar(0.05473453749315818));
+  const Scalar t39 = t15*Scalar(0.19946949602122016) + t14*Scalar(0.16030982905982907)
+      - t33*Scalar(0.01684139615174098) - t35*Scalar(0.0024615384615384616);
+  const Scalar t40 = t11*Scalar(34.14082320377739) + t12*Scalar(0.9719446095114617)
+      + (t16 - t19 - t15*Scalar(28.8400697530488)) - t30*Scalar(0.0051861055588568955)
+      - t31*(s4*Scalar(0.0534151841016911)) - t34*Scalar(0.11031331922731072)
+      + t32*(c4*Scalar(0.1153177549691086));
+  const Scalar t41 = t37*c3 - t36*s3;
+  const Scalar t42 = t36*c3 + t37*s3;
   // Link 2, inward
-  const Scalar t43 = t10 + Scalar(29.06788528904046)*t13 - Scalar(0.052359226979916636)*t35 + c3*t39
-      + (Scalar(5.631092017178224)*t42 + s3*t38);
-  const Scalar t44 = t9 + Scalar(29.06788528904046)*t10 + s3*t39
-      - (Scalar(5.631092017178224)*t41 + c3*t38);
+  const Scalar t43 = t38*s3
+      + (t39*c3 + (t13*Scalar(29.06788528904046) + t10 - t35*Scalar(0.052359226979916636)))
+      + t42*Scalar(5.631092017178224);
+  const Scalar t44 = t39*s3 + (t10*Scalar(29.06788528904046) + t9) - t38*c3
+      - t41*Scalar(5.631092017178224);
   // Link 4, outward
-  const Scalar t45 = s4*(Scalar(0.75)*c4);
+  const Scalar t45 = c4*Scalar(0.75)*s4;
   // Link 5, outward
-  const Scalar t46 = Scalar(0.04701250578971746)*c4 + c3*c4;
+  const Scalar t46 = c3*c4 + c4*Scalar(0.04701250578971746);
   const Scalar t47 = t6*t7;
-  const Scalar t48 = (c4*c4) + (t6*t6);
-  const Scalar t49 = c4*t7;
-  const Scalar t50 = Scalar(0.04701250578971746)*s4 + c3*s4;
-  const Scalar t51 = c4*t6;
-  const Scalar t52 = s5 - s3*s5 + c5*t46;
+  const Scalar t48 = (t6*t6) + (c4*c4);
+  const Scalar t49 = t7*c4;
+  const Scalar t50 = c3*s4 + s4*Scalar(0.04701250578971746);
+  const Scalar t51 = t6*c4;
+  const Scalar t52 = t46*c5 + (s5 - s3*s5);
   // Link 5, inward
-  const Scalar t53 = Scalar(0.9377102279805656)*t49 - Scalar(1.936564096175408)*t50;
-  const Scalar t54 = Scalar(0.00020216)*t47 + Scalar(0.001243584)*t52;
-  const Scalar t55 = c5*t47 - s5*t48;
-  const Scalar t56 = s5*t47 + c5*t48;
-  const Scalar t57 = Scalar(0.6228977201943441)*s5*t51;
-  const Scalar t58 = c5*t53 - t57;
+  const Scalar t53 = t49*Scalar(0.9377102279805656) - t50*Scalar(1.936564096175408);
+  const Scalar t54 = t52*Scalar(0.001243584) + t47*Scalar(0.00020216);
+  const Scalar t55 = t47*c5 - t48*s5;
+  const Scalar t56 = t48*c5 + t47*s5;
+  const Scalar t57 = t51*(s5*Scalar(0.6228977201943441));
+  const Scalar t58 = t53*c5 - t57;
   // Link 4, inward
-  const Scalar t59 = c5*t51;
+  const Scalar t59 = t51*c5;
   const Scalar t60 = t45 - t59;
-  const Scalar t61 = Scalar(1.6054)*s5*t53 - t60;
-  const Scalar t62 = c4*t55 - s4*t49;
-  const Scalar t63 = c4*t49 + s4*t55;
-  const Scalar t64 = Scalar(1.6518004625041296)*t61 - Scalar(0.24142715559960357)*t63;
+  const Scalar t61 = t53*(s5*Scalar(1.6054)) - t60;
+  const Scalar t62 = t55*c4 - t49*s4;
+  const Scalar t63 = t55*s4 + t49*c4;
+  const Scalar t64 = t61*Scalar(1.6518004625041296) - t63*Scalar(0.24142715559960357);
   // Link 3, inward
-  const Scalar t65 = Scalar(1) + Scalar(0.11349753694581281)*t62;
-  const Scalar t66 = Scalar(309.4895833333333) + t56;
-  const Scalar t67 = Scalar(5.1353815659068385)*t63
-      + (Scalar(4129.501156260324)*s4*t54 + (Scalar(19.56392467789891) + Scalar(2.6518004625041294)*c4*t58));
-  const Scalar t68 = Scalar(5.8464e-05)*t56 - Scalar(0.001243584)*t62;
-  const Scalar t69 = c4*t54
-      + (Scalar(0.010956925)*s3 + Scalar(0.384876294)*c3 - Scalar(0.00064216)*s4*t58) - t68;
-  const Scalar t70 = c3*t65 - Scalar(0.11349753694581281)*s3*t66;
-  const Scalar t71 = Scalar(0.001243584)*c3*t66 + Scalar(0.010956925)*s3*t65;
+  const Scalar t65 = t62*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t66 = t56 + Scalar(309.4895833333333);
+  const Scalar t67 = t54*(s4*Scalar(4129.501156260324)) + Scalar(19.56392467789891)
+      + t58*(c4*Scalar(2.6518004625041294)) + t63*Scalar(5.1353815659068385);
+  const Scalar t68 = t56*Scalar(5.8464e-05) - t62*Scalar(0.001243584);
+  const Scalar t69 = t54*c4 + (c3*Scalar(0.384876294) + s3*Scalar(0.010956925))
+      - t58*(s4*Scalar(0.00064216)) - t68;
+  const Scalar t70 = t65*c3 - t66*(s3*Scalar(0.11349753694581281));
+  const Scalar t71 = t65*(s3*Scalar(0.010956925)) + t66*(c3*Scalar(0.001243584));
   // Link 2, inward
-  const Scalar t72 = t63 + Scalar(3.061730249022181)*t70;
-  const Scalar t73 = Scalar(2850.971851255368) - c3*t64 - s3*t67 + Scalar(5.1353815659068385)*t72;
-  const Scalar t74 = Scalar(1434.996870071472)*t71 + (Scalar(98.07978196233896) - s3*t64 + c3*t67);
+  const Scalar t72 = t70*Scalar(3.061730249022181) + t63;
+  const Scalar t73 = t72*Scalar(5.1353815659068385) + (Scalar(2850.971851255368) - t64*c3 - t67*s3);
+  const Scalar t74 = Scalar(98.07978196233896) - t64*s3 + t67*c3 + t71*Scalar(1434.996870071472);
   // Link 5, outward
-  const Scalar t75 = Scalar(21.27093596059113)*s5 + c4*c5;
+  const Scalar t75 = c4*c5 + s5*Scalar(21.27093596059113);
   // Link 5, inward
-  const Scalar t76 = Scalar(0.9377102279805656)*t49 - Scalar(0.09104273078360534)*s4;
-  const Scalar t77 = Scalar(0.00020216)*t47 + Scalar(5.8464e-05)*t75;
-  const Scalar t78 = c5*t76 - t57;
+  const Scalar t76 = t49*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
+  const Scalar t77 = t47*Scalar(0.00020216) + t75*Scalar(5.8464e-05);
+  const Scalar t78 = t76*c5 - t57;
   // Link 4, inward
-  const Scalar t79 = Scalar(1.6054)*s5*t76 - t60;
-  const Scalar t80 = t63 - Scalar(6.841817186644773)*t79;
-  const Scalar t81 = c4*t77 - Scalar(0.00064216)*s4*t78 - t68;
+  const Scalar t79 = t76*(s5*Scalar(1.6054)) - t60;
+  const Scalar t80 = t63 - t79*Scalar(6.841817186644773);
+  const Scalar t81 = t77*c4 - t78*(s4*Scalar(0.00064216)) - t68;
   // Link 3, inward
-  const Scalar t82 = Scalar(0.26249240121580547)*t63
-      + (Scalar(1) + Scalar(211.0773387369132)*s4*t77 + Scalar(0.13554542384329618)*c4*t78);
+  const Scalar t82 = t63*Scalar(0.26249240121580547)
+      + (t78*(c4*Scalar(0.13554542384329618)) + (t77*(s4*Scalar(211.0773387369132)) + Scalar(1)));
   // Link 2, inward
-  const Scalar t83 = c3*t80 - Scalar(81.03448275862068)*s3*t82 + Scalar(21.27093596059113)*t72;
-  const Scalar t84 = Scalar(0.012340425531914894)*s3*t80 + c3*t82 + Scalar(73.34913079544657)*t71;
+  const Scalar t83 = t72*Scalar(21.27093596059113) + (t80*c3 - t82*(s3*Scalar(81.03448275862068)));
+  const Scalar t84 = t71*Scalar(73.34913079544657)
+      + (t82*c3 + t80*(s3*Scalar(0.012340425531914894)));
   // Link 5, outward
   const Scalar t85 = c5*s5;
   const Scalar t86 = (s5*s5);
   // Link 5, inward
-  const Scalar t87 = c5*t85 + s5*t86;
-  const Scalar t88 = c5*t86 - s5*t85;
+  const Scalar t87 = t85*c5 + t86*s5;
+  const Scalar t88 = t86*c5 - t85*s5;
   // Link 4, inward
-  const Scalar t89 = c4*t87;
-  const Scalar t90 = s4*t87;
-  const Scalar t91 = s4*t85 + Scalar(6.151483973090621)*t90;
-  const Scalar t92 = Scalar(0.00020216)*c4*t85 + Scalar(5.8464e-05)*t88 + Scalar(0.001243584)*t89;
+  const Scalar t89 = t87*c4;
+  const Scalar t90 = t87*s4;
+  const Scalar t91 = t90*Scalar(6.151483973090621) + t85*s4;
+  const Scalar t92 = t88*Scalar(5.8464e-05) + c4*Scalar(0.00020216)*t85 + t89*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t93 = c3*t88 - s3*t89;
-  const Scalar t94 = s3*t88 + c3*t89;
+  const Scalar t93 = t88*c3 - t89*s3;
+  const Scalar t94 = t89*c3 + t88*s3;
   // Link 2, inward
-  const Scalar t95 = Scalar(7.391625615763547)*t94
-      + (Scalar(21.27093596059113)*t90 + c3*t90 - Scalar(3.4578544061302683)*s3*t91);
-  const Scalar t96 = c3*t91 + (Scalar(0.28919667590027703)*s3*t90 - Scalar(2.1376335575781558)*t93);
+  const Scalar t95 = t90*Scalar(21.27093596059113) + t90*c3 - t91*(s3*Scalar(3.4578544061302683))
+      + t94*Scalar(7.391625615763547);
+  const Scalar t96 = t91*c3 + t90*(s3*Scalar(0.28919667590027703)) - t93*Scalar(2.1376335575781558);
   // Link 4, inward
-  const Scalar t97 = Scalar(5.8464e-05)*c5 + Scalar(0.001243584)*t8;
+  const Scalar t97 = t8*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t98 = c3*c5 - s3*t8;
-  const Scalar t99 = c5*s3 + c3*t8;
+  const Scalar t98 = c3*c5 - t8*s3;
+  const Scalar t99 = t8*c3 + c5*s3;
   // Link 2, inward
-  const Scalar t100 = c3*t7;
-  const Scalar t101 = s3*t7;
-  const Scalar t102 = Scalar(0.04701250578971746)*t100 + (t7 - t101)
-      + Scalar(0.34749884205650766)*t99;
-  const Scalar t103 = t100 + Scalar(0.04701250578971746)*t101 - Scalar(0.34749884205650766)*t98;
-  const Scalar t104 = c2*t43 - s2*t44;
-  const Scalar t105 = c2*t73 - s2*t74;
-  const Scalar t106 = c2*t102 - s2*t103;
+  const Scalar t100 = t7*c3;
+  const Scalar t101 = t7*s3;
+  const Scalar t102 = t100*Scalar(0.04701250578971746) + (t7 - t101)
+      + t99*Scalar(0.34749884205650766);
+  const Scalar t103 = t101*Scalar(0.04701250578971746) + t100 - t98*Scalar(0.34749884205650766);
+  const Scalar t104 = t43*c2 - t44*s2;
+  const Scalar t105 = t73*c2 - t74*s2;
+  const Scalar t106 = t102*c2 - t103*s2;
   const Scalar t107 = t9 - t13;
-  C[0] = Scalar(0.023751)*t104;
-  C[1] = -Scalar(0.00024216)*t105;
-  C[2] = Scalar(0.0047376)*s2*t84 - Scalar(5.8464e-05)*c2*t83;
-  C[3] = Scalar(5.8464e-05)*c2*t95 - Scalar(0.00020216)*s2*t96;
-  C[4] = Scalar(0.001243584)*t106;
+  C[0] = t104*Scalar(0.023751);
+  C[1] = -t105*Scalar(0.00024216);
+  C[2] = t84*(s2*Scalar(0.0047376)) - t83*(c2*Scalar(5.8464e-05));
+  C[3] = t95*(c2*Scalar(5.8464e-05)) - t96*(s2*Scalar(0.00020216));
+  C[4] = t106*Scalar(0.001243584);
   C[5] = Scalar(0);
-  C[6] = Scalar(1.601861202)*t10 + Scalar(0.0070992)*t107 + Scalar(0.011273199)*t40
-      - Scalar(0.384876294)*t41;
+  C[6] = t40*Scalar(0.011273199) + (t107*Scalar(0.0070992) + t10*Scalar(1.601861202))
+      - t41*Scalar(0.384876294);
   C[7] = t69 - t71;
   C[8] = t81 - t71;
-  C[9] = -(t92 + Scalar(0.001243584)*t93);
-  C[10] = -(t97 + Scalar(0.001243584)*t98);
+  C[9] = -(t93*Scalar(0.001243584) + t92);
+  C[10] = -(t98*Scalar(0.001243584) + t97);
   C[11] = Scalar(0);
-  C[12] = Scalar(0.011273199)*t40;
+  C[12] = t40*Scalar(0.011273199);
   C[13] = t69;
   C[14] = t81;
   C[15] = -t92;
   C[16] = -t97;
   C[17] = Scalar(0);
-  C[18] = -Scalar(0.0004)*t33;
-  C[19] = Scalar(0.0004)*t61;
-  C[20] = Scalar(0.0004)*t79;
+  C[18] = -t33*Scalar(0.0004);
+  C[19] = t61*Scalar(0.0004);
+  C[20] = t79*Scalar(0.0004);
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -Scalar(0.00020216)*t28;
+  C[24] = -t28*Scalar(0.00020216);
   C[25] = t54;
   C[26] = t77;
-  C[27] = -Scalar(0.00020216)*t85;
+  C[27] = -t85*Scalar(0.00020216);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2455,23 +2452,23 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Scalar t3 = qd[0]*s23;
-  const Scalar t4 = qd[0]*c23;
+  const Scalar t3 = s23*qd[0];
+  const Scalar t4 = c23*qd[0];
   // Link 4, outward
-  const Scalar t5 = c4*t3 - t2*s4;
-  const Scalar t6 = t2*c4 + s4*t3;
-  const Scalar t7 = qd[3] + t4;
+  const Scalar t5 = t3*c4 - s4*t2;
+  const Scalar t6 = t3*s4 + c4*t2;
+  const Scalar t7 = t4 + qd[3];
   // Link 5, outward
-  const Scalar t8 = s5*t7 + c5*t5;
-  const Scalar t9 = c5*t7 - s5*t5;
-  const Scalar t10 = qd[4] + t6;
-  const Scalar t11 = (t10*t10) + (t8*t8);
+  const Scalar t8 = t5*c5 + t7*s5;
+  const Scalar t9 = t7*c5 - t5*s5;
+  const Scalar t10 = t6 + qd[4];
+  const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
-  const Scalar t12 = qd[5] + t9;
+  const Scalar t12 = t9 + qd[5];
   // Link 3, outward
   const Scalar t13 = c2*c3 - s2*s3;
   const Scalar t14 = c2*s3 + c3*s2;
@@ -2479,257 +2476,255 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t15 = c5*s4;
   const Scalar t16 = c4 - c4*s3;
   const Scalar t17 = s3*s4 - s4;
-  const Scalar t18 = t15 - Scalar(5.1353815659068385)*t17;
-  const Scalar t19 = Scalar(0.04701250578971746)*s5 + c3*s5 - c5*t16;
-  const Scalar t20 = c4 - Scalar(1.936564096175408)*t19;
+  const Scalar t18 = t15 - t17*Scalar(5.1353815659068385);
+  const Scalar t19 = c3*s5 + s5*Scalar(0.04701250578971746) - t16*c5;
+  const Scalar t20 = c4 - t19*Scalar(1.936564096175408);
   // Link 6, outward
   const Scalar t21 = s4*s5;
   // Link 5, inward
   const Scalar t22 = c4*s5;
   // Link 4, inward
   const Scalar t23 = c4*c5;
-  const Scalar t24 = c4*t23 + s4*t15;
-  const Scalar t25 = s5*t21;
-  const Scalar t26 = s4 + Scalar(0.13333333333333333)*t25;
-  const Scalar t27 = Scalar(1.2388503468780971)*t26 + c5*t18;
+  const Scalar t24 = t15*s4 + t23*c4;
+  const Scalar t25 = t21*s5;
+  const Scalar t26 = t25*Scalar(0.13333333333333333) + s4;
+  const Scalar t27 = t18*c5 + t26*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t28 = c3 - Scalar(35.12630541871921)*s3;
-  const Scalar t29 = Scalar(0.0017904917712821139)*c4*t20
-      + (Scalar(0.003467402078762452)*t24 + (Scalar(0.03055046102381848)*t28 + (Scalar(1) - Scalar(0.00016301126030309813)*t22)) + Scalar(0.0006751985289237521)*s4*t27);
-  const Scalar t30 = Scalar(8.81076388888889)*t28 - c3*t22 - s3*t24;
+  const Scalar t28 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t29 = t20*(c4*Scalar(0.0017904917712821139))
+      + (Scalar(1) - t22*Scalar(0.00016301126030309813) + t28*Scalar(0.03055046102381848) + t24*Scalar(0.003467402078762452))
+      + t27*(s4*Scalar(0.0006751985289237521));
+  const Scalar t30 = t28*Scalar(8.81076388888889) - t22*c3 - t24*s3;
   // Link 5, outward
-  const Scalar t31 = s4 + Scalar(0.19472749729813185)*t15;
-  const Scalar t32 = t23 - Scalar(0.04701250578971746)*s5;
-  const Scalar t33 = c4 + Scalar(1.936564096175408)*t32;
+  const Scalar t31 = t15*Scalar(0.19472749729813185) + s4;
+  const Scalar t32 = t23 - s5*Scalar(0.04701250578971746);
+  const Scalar t33 = t32*Scalar(1.936564096175408) + c4;
   // Link 4, inward
-  const Scalar t34 = c5*t31 + Scalar(0.24123822757449437)*t26;
+  const Scalar t34 = t26*Scalar(0.24123822757449437) + t31*c5;
   // Link 4, outward
   const Scalar t35 = c4*s23;
   const Scalar t36 = s23*s4;
-  const Scalar t37 = Scalar(0.04701250578971746)*c23 + (c2 - s23);
+  const Scalar t37 = c2 - s23 + c23*Scalar(0.04701250578971746);
   // Link 5, outward
-  const Scalar t38 = c23*s5 + c5*t35;
-  const Scalar t39 = Scalar(2.8777074308563813)*s4*t37 + c4*t13;
-  const Scalar t40 = c4*t37 - Scalar(0.34749884205650766)*s4*t13;
-  const Scalar t41 = t38 - Scalar(5.1353815659068385)*t40;
-  const Scalar t42 = c5*t39 - s5*t14;
-  const Scalar t43 = t36 - Scalar(0.6729537809891616)*t42;
+  const Scalar t38 = t35*c5 + c23*s5;
+  const Scalar t39 = t13*c4 + t37*(s4*Scalar(2.8777074308563813));
+  const Scalar t40 = t37*c4 - t13*(s4*Scalar(0.34749884205650766));
+  const Scalar t41 = t38 - t40*Scalar(5.1353815659068385);
+  const Scalar t42 = t39*c5 - t14*s5;
+  const Scalar t43 = t36 - t42*Scalar(0.6729537809891616);
   // Link 6, outward
-  const Scalar t44 = c23*c5 - s5*t35;
+  const Scalar t44 = c23*c5 - t35*s5;
   // Link 5, inward
-  const Scalar t45 = c5*t36;
-  const Scalar t46 = s5*t36;
+  const Scalar t45 = t36*c5;
+  const Scalar t46 = t36*s5;
   // Link 4, inward
-  const Scalar t47 = Scalar(1.2388503468780971)*t35 - Scalar(0.16518004625041294)*s5*t44 + c5*t41;
-  const Scalar t48 = c23 + Scalar(0.025)*c5*t44 + Scalar(0.15135)*s5*t41;
-  const Scalar t49 = c4*t45 - s4*t38;
-  const Scalar t50 = s4*t45 + c4*t38;
+  const Scalar t47 = t41*c5
+      + (t35*Scalar(1.2388503468780971) - t44*(s5*Scalar(0.16518004625041294)));
+  const Scalar t48 = t41*(s5*Scalar(0.15135)) + (t44*(c5*Scalar(0.025)) + c23);
+  const Scalar t49 = t45*c4 - t38*s4;
+  const Scalar t50 = t38*c4 + t45*s4;
   // Link 3, inward
-  const Scalar t51 = c2 + Scalar(0.02929044780295042)*c23 - Scalar(0.8447385577351252)*s23
-      - Scalar(0.0032311265187977517)*t50 - Scalar(0.0006291891804591114)*c4*t47
-      - Scalar(0.0016684841597440657)*s4*t43;
-  const Scalar t52 = c2 - Scalar(1.0288652153774895)*s23 - Scalar(0.005335803612783696)*t50
-      + Scalar(0.14602637145001907)*t48;
-  const Scalar t53 = Scalar(0.8036809249408984)*t14 + Scalar(28.230341628672747)*t13
-      + (c23 + Scalar(0.012340425531914894)*t46) - Scalar(0.26249240121580547)*t49
-      + Scalar(0.051114488348530905)*s4*t47 - Scalar(0.13554542384329618)*c4*t43;
-  const Scalar t54 = c3*t46 + s3*t49;
-  const Scalar t55 = c23 - Scalar(35.12630541871921)*s23 - Scalar(0.11349753694581281)*t50;
-  const Scalar t56 = c3*t49 - s3*t46;
+  const Scalar t51 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
+      - t50*Scalar(0.0032311265187977517) - t43*(s4*Scalar(0.0016684841597440657))
+      - t47*(c4*Scalar(0.0006291891804591114));
+  const Scalar t52 = t48*Scalar(0.14602637145001907)
+      + (c2 - s23*Scalar(1.0288652153774895) - t50*Scalar(0.005335803612783696));
+  const Scalar t53 = t13*Scalar(28.230341628672747) + c23
+      + (t14*Scalar(0.8036809249408984) + t46*Scalar(0.012340425531914894))
+      - t49*Scalar(0.26249240121580547) - t43*(c4*Scalar(0.13554542384329618))
+      + t47*(s4*Scalar(0.051114488348530905));
+  const Scalar t54 = t49*s3 + t46*c3;
+  const Scalar t55 = c23 - s23*Scalar(35.12630541871921) - t50*Scalar(0.11349753694581281);
+  const Scalar t56 = t49*c3 - t46*s3;
   // Link 2, inward
-  const Scalar t57 = t55 - Scalar(0.6479190101237345)*s2 - Scalar(0.039440262664935645)*t56 + c3*t52
-      - Scalar(35.12630541871921)*s3*t51;
-  const Scalar t58 = Scalar(54.21403735632184)*c3*t51
-      + (c2 + Scalar(225.6396779918864)*s2 - Scalar(0.060872210953346856)*t54 + Scalar(1.5434027777777777)*s3*t52);
+  const Scalar t57 = t52*c3
+      + (t55 - s2*Scalar(0.6479190101237345) - t56*Scalar(0.039440262664935645))
+      - t51*(s3*Scalar(35.12630541871921));
+  const Scalar t58 = t51*(c3*Scalar(54.21403735632184))
+      + (t52*(s3*Scalar(1.5434027777777777)) + (s2*Scalar(225.6396779918864) + c2 - t54*Scalar(0.060872210953346856)));
   // Link 1, inward
-  const Scalar t59 = Scalar(0.0027826600484921614)*c2*t57
-      + (Scalar(1) - Scalar(0.0018029383441299045)*s2*t58);
-  const Scalar t60 = qd[1]*t1;
-  const Scalar t61 = qd[1]*t0;
+  const Scalar t59 = t57*(c2*Scalar(0.0027826600484921614)) + Scalar(1)
+      - t58*(s2*Scalar(0.0018029383441299045));
+  const Scalar t60 = t1*qd[1];
+  const Scalar t61 = t0*qd[1];
   // Link 2, outward
-  const Scalar t62 = Scalar(52.135468879197795)*qd[1] - Scalar(0.7083459773980043)*t1
-      - Scalar(20.590119615958436)*t0;
-  const Scalar t63 = Scalar(2.3202220263643847)*t0 + (qd[1] + Scalar(0.01028286357706917)*t1);
+  const Scalar t62 = Scalar(52.135468879197795)*qd[1] - t0*Scalar(20.590119615958436)
+      - t1*Scalar(0.7083459773980043);
+  const Scalar t63 = t0*Scalar(2.3202220263643847) + qd[1] + t1*Scalar(0.01028286357706917);
   // Link 3, outward
   const Scalar t64 = (t1*t1);
   const Scalar t65 = (t0*t0);
   const Scalar t66 = t64 + t65;
-  const Scalar t67 = Scalar(2)*t61 - Scalar(0.34749884205650766)*t66;
-  const Scalar t68 = t2*t4;
-  const Scalar t69 = t2*t3;
+  const Scalar t67 = t61*Scalar(2) - t66*Scalar(0.34749884205650766);
+  const Scalar t68 = t4*t2;
+  const Scalar t69 = t3*t2;
   // Link 4, outward
-  const Scalar t70 = c4*t68 - qd[3]*t6;
-  const Scalar t71 = s4*t68 + qd[3]*t5;
+  const Scalar t70 = t68*c4 - t6*qd[3];
+  const Scalar t71 = t5*qd[3] + t68*s4;
   // Link 5, outward
-  const Scalar t72 = qd[4]*t9 + (c5*t70 - s5*t69);
+  const Scalar t72 = t70*c5 - t69*s5 + t9*qd[4];
   const Scalar t73 = t8*t9;
   const Scalar t74 = t73 - t71;
-  const Scalar t75 = t10*t9;
-  const Scalar t76 = t75 + t72;
+  const Scalar t75 = t9*t10;
+  const Scalar t76 = t72 + t75;
   // Link 6, outward
-  const Scalar t77 = s5*t70 + (c5*t69 + qd[4]*t8);
+  const Scalar t77 = t70*s5 + t69*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t78 = t10*t8 + Scalar(0.1)*t77;
-  const Scalar t79 = c5*t74 + s5*t11;
-  const Scalar t80 = c5*t11 - s5*t74;
+  const Scalar t78 = t77*Scalar(0.1) + t8*t10;
+  const Scalar t79 = t11*s5 + t74*c5;
+  const Scalar t80 = t11*c5 - t74*s5;
   // Link 4, inward
-  const Scalar t81 = c4*t79 + s4*t76;
-  const Scalar t82 = c4*t76 - s4*t79;
+  const Scalar t81 = t76*s4 + t79*c4;
+  const Scalar t82 = t76*c4 - t79*s4;
   // Link 3, inward
   const Scalar t83 = t3*t4;
   const Scalar t84 = (t4*t4);
   const Scalar t85 = (t2*t2);
-  const Scalar t86 = t85 + t84;
-  const Scalar t87 = t86 - Scalar(35.12630541871921)*t83 - Scalar(0.11349753694581281)*t81;
+  const Scalar t86 = t84 + t85;
+  const Scalar t87 = t86 - t83*Scalar(35.12630541871921) - t81*Scalar(0.11349753694581281);
   const Scalar t88 = (t3*t3);
-  const Scalar t89 = t85 + t88;
-  const Scalar t90 = t89 - Scalar(0.028468692852254496)*t83 + Scalar(0.0032311265187977517)*t80;
-  const Scalar t91 = c3*t90 + Scalar(0.028468692852254496)*s3*t87;
+  const Scalar t89 = t88 + t85;
+  const Scalar t90 = t80*Scalar(0.0032311265187977517) + (t89 - t83*Scalar(0.028468692852254496));
+  const Scalar t91 = t87*(s3*Scalar(0.028468692852254496)) + t90*c3;
   // Link 3, outward
   const Scalar t92 = (qd[1]*qd[1]);
-  const Scalar t93 = t64 + (t92 - Scalar(22.71885132005558)*s2);
-  const Scalar t94 = Scalar(22.71885132005558)*c2 + t0*t1;
-  const Scalar t95 = c3*t93 - s3*t94;
-  const Scalar t96 = c3*t94 + s3*t93;
+  const Scalar t93 = t64 + (t92 - s2*Scalar(22.71885132005558));
+  const Scalar t94 = t0*t1 + c2*Scalar(22.71885132005558);
+  const Scalar t95 = t93*c3 - t94*s3;
+  const Scalar t96 = t93*s3 + t94*c3;
   // Link 4, outward
-  const Scalar t97 = Scalar(2)*t68 + t67;
-  const Scalar t98 = Scalar(2)*t69 + Scalar(21.27093596059113)*t97;
+  const Scalar t97 = t67 + t68*Scalar(2);
+  const Scalar t98 = t97*Scalar(21.27093596059113) + t69*Scalar(2);
   const Scalar t99 = t95 - t83;
-  const Scalar t100 = t86 + Scalar(21.27093596059113)*t99;
+  const Scalar t100 = t99*Scalar(21.27093596059113) + t86;
   // Link 5, outward
-  const Scalar t101 = c4*t100 + s4*t98;
-  const Scalar t102 = t89 - Scalar(0.04701250578971746)*t83 - t96;
-  const Scalar t103 = c4*t98 - s4*t100;
-  const Scalar t104 = Scalar(21.27093596059113)*s5*t102 + c5*t101;
+  const Scalar t101 = t100*c4 + t98*s4;
+  const Scalar t102 = t89 - t83*Scalar(0.04701250578971746) - t96;
+  const Scalar t103 = t98*c4 - t100*s4;
+  const Scalar t104 = t101*c5 + t102*(s5*Scalar(21.27093596059113));
   // Link 5, inward
-  const Scalar t105 = t75 - Scalar(0.062289772019434406)*t10*t12 + Scalar(0.3771022798056559)*t72
-      + Scalar(0.09104273078360534)*t103;
-  const Scalar t106 = t73 - Scalar(2.6518004625041294)*t71 - Scalar(0.16518004625041294)*t8*t12
-      - Scalar(0.24142715559960357)*t104;
+  const Scalar t105 = t103*Scalar(0.09104273078360534)
+      + (t72*Scalar(0.3771022798056559) + (t75 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t106 = t73 - t71*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t104*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t107 = Scalar(0.06332320162107397)*t70 - Scalar(0.33772374197906113)*t7*t6
-      + Scalar(0.08443093549476528)*s5*t78 + Scalar(0.13554542384329618)*c5*t105;
-  const Scalar t108 = Scalar(0.27440054035798717)*t7*t5 - Scalar(0.051114488348530905)*t106;
-  const Scalar t109 = Scalar(4)*t69 - t6*(Scalar(0.75)*t5) + c5*t78 - Scalar(1.6054)*s5*t105;
+  const Scalar t107 = t105*(c5*Scalar(0.13554542384329618))
+      + (t78*(s5*Scalar(0.08443093549476528)) + (t70*Scalar(0.06332320162107397) - t6*(t7*Scalar(0.33772374197906113))));
+  const Scalar t108 = t5*(t7*Scalar(0.27440054035798717)) - t106*Scalar(0.051114488348530905);
+  const Scalar t109 = t78*c5 + (t69*Scalar(4) - t5*Scalar(0.75)*t6) - t105*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t110 = t85 - t84 + (Scalar(144.3283341776427)*t68 + Scalar(4.759033687943262)*t69)
-      + Scalar(81.2386638804458)*t67 + Scalar(0.26249240121580547)*t82 + c4*t107 + s4*t108;
-  const Scalar t111 = Scalar(0.6724201224417671)*t68 + (t69 - Scalar(0.14129341512023852)*t83)
-      + Scalar(0.3267775566671563)*t67 + Scalar(0.0017436208674412414)*t82
-      + Scalar(0.011929535217851953)*t109;
+  const Scalar t110 = t108*s4
+      + (t107*c4 + (t82*Scalar(0.26249240121580547) + (t67*Scalar(81.2386638804458) + (t68*Scalar(144.3283341776427) + t69*Scalar(4.759033687943262) + (t85 - t84)))));
+  const Scalar t111 = t109*Scalar(0.011929535217851953)
+      + (t82*Scalar(0.0017436208674412414) + (t67*Scalar(0.3267775566671563) + (t68*Scalar(0.6724201224417671) + t69 - t83*Scalar(0.14129341512023852))));
   const Scalar t112 = t84 - t88;
-  const Scalar t113 = Scalar(81.2386638804458)*t95
-      + (Scalar(2.379516843971631)*t112 - Scalar(68.62543175869638)*t83 + Scalar(2.3127585697399526)*t96)
-      - Scalar(0.012340425531914894)*t80 - Scalar(0.26249240121580547)*t81 - s4*t107 + c4*t108;
-  const Scalar t114 = Scalar(2)*t69 + Scalar(70.25261083743843)*t68
-      + Scalar(0.11349753694581281)*t82;
-  const Scalar t115 = c3*t87 - Scalar(35.12630541871921)*s3*t90;
+  const Scalar t113 = t108*c4
+      + (t95*Scalar(81.2386638804458) + (t112*Scalar(2.379516843971631) - t83*Scalar(68.62543175869638)) + t96*Scalar(2.3127585697399526) - t80*Scalar(0.012340425531914894) - t81*Scalar(0.26249240121580547) - t107*s4);
+  const Scalar t114 = t82*Scalar(0.11349753694581281)
+      + (t68*Scalar(70.25261083743843) + t69*Scalar(2));
+  const Scalar t115 = t87*c3 - t90*(s3*Scalar(35.12630541871921));
   // Link 2, inward
-  const Scalar t116 = c3*t111
-      + (t0*t62 + (Scalar(0.21172539104643645)*t60 + Scalar(20.590119615958436)*qd[1]*t63) + Scalar(0.3267775566671563)*t114 + Scalar(0.11355482255189162)*t115)
-      - Scalar(0.14129341512023852)*s3*t110;
-  const Scalar t117 = Scalar(0.7083459773980043)*t92 + Scalar(0.4234507820928729)*t61
-      - Scalar(47.773649058424155)*t60 + t1*t62 + Scalar(3.988761378726209)*t91 + s3*t111
-      + Scalar(0.14129341512023852)*c3*t110;
+  const Scalar t116 = t111*c3
+      + (t115*Scalar(0.11355482255189162) + (t114*Scalar(0.3267775566671563) + (t62*t0 + t60*Scalar(0.21172539104643645) + t63*(Scalar(20.590119615958436)*qd[1]))))
+      - t110*(s3*Scalar(0.14129341512023852));
+  const Scalar t117 = t110*(c3*Scalar(0.14129341512023852))
+      + (t111*s3 + (t91*Scalar(3.988761378726209) + (t62*t1 + (t92*Scalar(0.7083459773980043) - t60*Scalar(47.773649058424155) + t61*Scalar(0.4234507820928729)))));
   // LDL^T factorisation of M
   const Scalar t118 = Scalar(1)/t59;
-  const Scalar t119 = c2 + Scalar(29.06788528904046)*s2 + Scalar(0.052359226979916636)*t54
-      + Scalar(0.19946949602122016)*t53;
-  const Scalar t120 = Scalar(0.006031889313081666)*t119*t118;
-  const Scalar t121 = Scalar(0.0012031779213361837)*t53*t118;
-  const Scalar t122 = t48*t118;
-  const Scalar t123 = t43*t118;
-  const Scalar t124 = t44*t118;
-  const Scalar t125 = t59*t120;
-  const Scalar t126 = Scalar(1) + Scalar(0.0003053291738489337)*t30 + Scalar(0.0880570429714654)*t29
-      - Scalar(0.966766767155115)*t120*t125;
+  const Scalar t119 = t53*Scalar(0.19946949602122016)
+      + (t54*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t120 = t118*(t119*Scalar(0.006031889313081666));
+  const Scalar t121 = t118*(t53*Scalar(0.0012031779213361837));
+  const Scalar t122 = t118*t48;
+  const Scalar t123 = t118*t43;
+  const Scalar t124 = t118*t44;
+  const Scalar t125 = t120*t59;
+  const Scalar t126 = t29*Scalar(0.0880570429714654)
+      + (t30*Scalar(0.0003053291738489337) + Scalar(1)) - t120*Scalar(0.966766767155115)*t125;
   const Scalar t127 = Scalar(1)/t126;
-  const Scalar t128 = t29 - Scalar(10.978869316204415)*t121*t125;
-  const Scalar t129 = Scalar(0.3833683578255209)*t128*t127;
-  const Scalar t130 = c5*t21;
-  const Scalar t131 = t130 - Scalar(6.054)*s5*t18 + Scalar(40)*t122*t125;
-  const Scalar t132 = t131*t127;
-  const Scalar t133 = t20 + t123*t125;
-  const Scalar t134 = t133*t127;
-  const Scalar t135 = t21 + t124*t125;
-  const Scalar t136 = Scalar(9.820942496813522e-06)*t135*t127;
-  const Scalar t137 = t59*t121;
-  const Scalar t138 = Scalar(0.22969303849417333)*t126*t129;
-  const Scalar t139 = t24 + s4*t34;
-  const Scalar t140 = Scalar(1) - Scalar(6.249335916946727e-05)*t22
-      + Scalar(0.0006864178900565322)*c4*t33 + Scalar(0.0013292922408559588)*t139
-      - Scalar(4.208951100534287)*t121*t137 - t129*t138;
+  const Scalar t128 = t29 - t121*Scalar(10.978869316204415)*t125;
+  const Scalar t129 = t127*(t128*Scalar(0.3833683578255209));
+  const Scalar t130 = t21*c5;
+  const Scalar t131 = t122*Scalar(40)*t125 + (t130 - t18*(s5*Scalar(6.054)));
+  const Scalar t132 = t127*t131;
+  const Scalar t133 = t125*t123 + t20;
+  const Scalar t134 = t127*t133;
+  const Scalar t135 = t125*t124 + t21;
+  const Scalar t136 = t127*(t135*Scalar(9.820942496813522e-06));
+  const Scalar t137 = t121*t59;
+  const Scalar t138 = t129*(t126*Scalar(0.22969303849417333));
+  const Scalar t139 = t34*s4 + t24;
+  const Scalar t140 = t139*Scalar(0.0013292922408559588)
+      + (t33*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
+      - t121*Scalar(4.208951100534287)*t137 - t138*t129;
   const Scalar t141 = Scalar(1)/t140;
-  const Scalar t142 = t130 - Scalar(31.0896)*s5*t31 + Scalar(40)*t122*t137 - t132*t138;
-  const Scalar t143 = t142*t141;
-  const Scalar t144 = t33 + t123*t137 - t134*t138;
-  const Scalar t145 = t144*t141;
-  const Scalar t146 = t21 + t124*t137 - Scalar(101823.221175)*t136*t138;
-  const Scalar t147 = Scalar(4.2756813881682584e-05)*t146*t141;
-  const Scalar t148 = t59*t122;
-  const Scalar t149 = t126*t132;
-  const Scalar t150 = t140*t143;
-  const Scalar t151 = Scalar(0.0012586891829351671)*(s5*s5)
-      + (Scalar(1) + Scalar(0.00020791033745212539)*(c5*c5))
-      - Scalar(3.3793060133732214e-06)*t122*t148 - Scalar(2.0418754686104183e-09)*t132*t149
-      - Scalar(8.889583602518345e-09)*t143*t150;
+  const Scalar t142 = t122*Scalar(40)*t137 + (t130 - t31*(s5*Scalar(31.0896))) - t138*t132;
+  const Scalar t143 = t141*t142;
+  const Scalar t144 = t137*t123 + t33 - t138*t134;
+  const Scalar t145 = t141*t144;
+  const Scalar t146 = t137*t124 + t21 - t136*Scalar(101823.221175)*t138;
+  const Scalar t147 = t141*(t146*Scalar(4.2756813881682584e-05));
+  const Scalar t148 = t122*t59;
+  const Scalar t149 = t132*t126;
+  const Scalar t150 = t143*t140;
+  const Scalar t151 = (c5*c5)*Scalar(0.00020791033745212539) + Scalar(1)
+      + (s5*s5)*Scalar(0.0012586891829351671) - t122*Scalar(3.3793060133732214e-06)*t148
+      - t132*Scalar(2.0418754686104183e-09)*t149 - t143*Scalar(8.889583602518345e-09)*t150;
   const Scalar t152 = Scalar(1)/t151;
-  const Scalar t153 = t123*t148 + Scalar(0.024169169178877875)*t134*t149
-      + Scalar(0.10522377751335715)*t145*t150;
-  const Scalar t154 = t153*t152;
-  const Scalar t155 = c5 - Scalar(0.00040634174986024443)*t124*t148 - t136*t149 - t147*t150;
-  const Scalar t156 = t155*t152;
-  const Scalar t157 = t59*t123;
-  const Scalar t158 = t126*t134;
-  const Scalar t159 = t140*t145;
-  const Scalar t160 = t151*t154;
-  const Scalar t161 = Scalar(1) - Scalar(6.11192166534207e-07)*t123*t157
-      - Scalar(5.90880274950806e-07)*t134*t158 - Scalar(2.5724779419720854e-06)*t145*t159
-      - Scalar(2.065405363695653e-12)*t154*t160;
+  const Scalar t153 = t145*Scalar(0.10522377751335715)*t150
+      + (t134*Scalar(0.024169169178877875)*t149 + t148*t123);
+  const Scalar t154 = t152*t153;
+  const Scalar t155 = c5 - t124*Scalar(0.00040634174986024443)*t148 - t149*t136 - t150*t147;
+  const Scalar t156 = t152*t155;
+  const Scalar t157 = t123*t59;
+  const Scalar t158 = t134*t126;
+  const Scalar t159 = t145*t140;
+  const Scalar t160 = t154*t151;
+  const Scalar t161 = Scalar(1) - t123*Scalar(6.11192166534207e-07)*t157
+      - t134*Scalar(5.90880274950806e-07)*t158 - t145*Scalar(2.5724779419720854e-06)*t159
+      - t154*Scalar(2.065405363695653e-12)*t160;
   const Scalar t162 = Scalar(1)/t161;
-  const Scalar t163 = t136*t158 + t147*t159;
-  const Scalar t164 = t124*t157 + Scalar(98439.306356675)*t163
-      - Scalar(0.008316413498085016)*t156*t160;
-  const Scalar t165 = t164*t162;
-  const Scalar t166 = Scalar(1) - Scalar(2.0934174014242565e-09)*t59*(t124*t124)
-      - Scalar(20.983175186908923)*t126*(t136*t136) - Scalar(4.8196892659366535)*t140*(t147*t147)
-      - Scalar(4.284503066770416e-08)*t151*(t156*t156)
-      - Scalar(1.279480317036901e-15)*t161*(t165*t165);
+  const Scalar t163 = t159*t147 + t158*t136;
+  const Scalar t164 = t163*Scalar(98439.306356675) + t157*t124
+      - t156*Scalar(0.008316413498085016)*t160;
+  const Scalar t165 = t162*t164;
+  const Scalar t166 = Scalar(1) - (t124*t124)*(t59*Scalar(2.0934174014242565e-09))
+      - (t136*t136)*(t126*Scalar(20.983175186908923))
+      - (t147*t147)*(t140*Scalar(4.8196892659366535))
+      - (t156*t156)*(t151*Scalar(4.284503066770416e-08))
+      - (t165*t165)*(t161*Scalar(1.279480317036901e-15));
   const Scalar t167 = Scalar(1)/t166;
   // Solve L D L^T qdd = tau - h
-  const Scalar t168 = c2*t116 - s2*t117;
-  const Scalar t169 = tau_f[0] + Scalar(0.033530225)*t168;
-  const Scalar t170 = t1*t63 - t60;
-  const Scalar t171 = Scalar(0.0070992)*t65
-      + (tau_f[1] + Scalar(1.024164)*s2 - Scalar(37.2347379)*c2) - Scalar(0.6903913435)*t170
-      + Scalar(0.384876294)*t91 - Scalar(0.0047376)*t113 + t169*t120;
-  const Scalar t172 = tau_f[2] - Scalar(0.0047376)*t113 + t169*t121
-      - Scalar(0.22969303849417333)*t171*t129;
-  const Scalar t173 = Scalar(0.00020791033745212539)*tau_f[3] + Scalar(8.316413498085016e-08)*t109
-      - Scalar(8.448265033433054e-08)*t169*t122 - Scalar(2.0418754686104183e-09)*t171*t132
-      - Scalar(8.889583602518345e-09)*t172*t143;
-  const Scalar t174 = tau_f[4] + Scalar(0.00024216)*t106 - Scalar(0.0001630852613064091)*t169*t123
-      - Scalar(0.00015766541084384427)*t171*t134 - Scalar(0.0006864178900565322)*t172*t145
-      + Scalar(0.006523410452256364)*t173*t154;
-  const Scalar t175 = tau_f[5] + Scalar(4e-05)*t77 - Scalar(1.015854374650611e-05)*t169*t124
-      - t171*t136 - t172*t147 - t173*t156 + Scalar(3.807102071347994e-08)*t174*t165;
-  const Scalar t176 = t175*t167;
-  const Scalar t177 = Scalar(0.003747684871325572)*t174*t162
-      + Scalar(1.2595115490613115e-10)*t165*t176;
-  const Scalar t178 = t173*t152 - Scalar(4.284503066770416e-08)*t156*t176
-      + Scalar(8.448265033433054e-08)*t154*t177;
-  const Scalar t179 = t172*t141 - Scalar(4.8196892659366535)*t147*t176 - t145*t177 - t143*t178;
-  const Scalar t180 = t171*t127 - Scalar(20.983175186908923)*t136*t176 - t134*t177 - t132*t178
-      - t129*t179;
-  const Scalar t181 = t118*t169 - t123*t177;
-  qdd[0] = Scalar(0.25396359366265275)*t181 - Scalar(5.233543503560641e-05)*t124*t176
-      - Scalar(10.15854374650611)*t122*t178 + Scalar(1.0689203470420645)*t121*t179
-      + Scalar(0.24552356242033804)*t120*t180;
-  qdd[1] = Scalar(0.24552356242033804)*t180;
-  qdd[2] = Scalar(1.0689203470420645)*t179;
-  qdd[3] = Scalar(25000)*t178;
-  qdd[4] = Scalar(1557.2443004858603)*t177;
-  qdd[5] = Scalar(5.1518639227799214)*t176;
+  const Scalar t168 = t116*c2 - t117*s2;
+  const Scalar t169 = t168*Scalar(0.033530225) + tau_f[0];
+  const Scalar t170 = t63*t1 - t60;
+  const Scalar t171 = t120*t169
+      + (t91*Scalar(0.384876294) + (t65*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164)) - t170*Scalar(0.6903913435)) - t113*Scalar(0.0047376));
+  const Scalar t172 = t121*t169 + (tau_f[2] - t113*Scalar(0.0047376))
+      - t129*(t171*Scalar(0.22969303849417333));
+  const Scalar t173 = t109*Scalar(8.316413498085016e-08) + Scalar(0.00020791033745212539)*tau_f[3]
+      - t122*(t169*Scalar(8.448265033433054e-08)) - t132*(t171*Scalar(2.0418754686104183e-09))
+      - t143*(t172*Scalar(8.889583602518345e-09));
+  const Scalar t174 = t154*(t173*Scalar(0.006523410452256364))
+      + (t106*Scalar(0.00024216) + tau_f[4] - t123*(t169*Scalar(0.0001630852613064091)) - t134*(t171*Scalar(0.00015766541084384427)) - t145*(t172*Scalar(0.0006864178900565322)));
+  const Scalar t175 = t165*(t174*Scalar(3.807102071347994e-08))
+      + (t77*Scalar(4e-05) + tau_f[5] - t124*(t169*Scalar(1.015854374650611e-05)) - t136*t171 - t147*t172 - t156*t173);
+  const Scalar t176 = t167*t175;
+  const Scalar t177 = t176*(t165*Scalar(1.2595115490613115e-10))
+      + t162*(t174*Scalar(0.003747684871325572));
+  const Scalar t178 = t177*(t154*Scalar(8.448265033433054e-08))
+      + (t152*t173 - t176*(t156*Scalar(4.284503066770416e-08)));
+  const Scalar t179 = t141*t172 - t176*(t147*Scalar(4.8196892659366535)) - t177*t145 - t178*t143;
+  const Scalar t180 = t127*t171 - t176*(t136*Scalar(20.983175186908923)) - t177*t134 - t178*t132
+      - t179*t129;
+  const Scalar t181 = t118*t169 - t177*t123;
+  qdd[0] = t180*(t120*Scalar(0.24552356242033804))
+      + (t179*(t121*Scalar(1.0689203470420645)) + (t181*Scalar(0.25396359366265275) - (t178*(t122*Scalar(10.15854374650611)) + t176*(t124*Scalar(5.233543503560641e-05)))));
+  qdd[1] = t180*Scalar(0.24552356242033804);
+  qdd[2] = t179*Scalar(1.0689203470420645);
+  qdd[3] = t178*Scalar(25000);
+  qdd[4] = t177*Scalar(1557.2443004858603);
+  qdd[5] = t176*Scalar(5.1518639227799214);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T

@@ -176,99 +176,101 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
-  const Scalar t2 = qd[1]*t1;
-  const Scalar t3 = qdd[0]*s2;
-  const Scalar t4 = t3 + t2;
-  const Scalar t5 = qdd[0]*c2;
-  const Scalar t6 = qd[1]*t0;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t4 = t2 + t3;
+  const Scalar t5 = c2*qdd[0];
+  const Scalar t6 = t0*qd[1];
   const Scalar t7 = t5 - t6;
   // Link 3, outward
-  const Scalar t8 = t2 + t4;
-  const Scalar t9 = Scalar(2)*qd[2]*t0 - Scalar(0.154)*(qd[0]*qd[0]) + x.q[2]*t8;
-  const Scalar t10 = x.q[2]*t0;
-  const Scalar t11 = Scalar(0.154)*t5
-      + (Scalar(9.81)*s2 - (qdd[1]*x.q[2] + qd[2]*(Scalar(2)*qd[1]))) + t1*t10;
-  const Scalar t12 = c2 - Scalar(0.015698267074413862)*t3;
+  const Scalar t8 = t4 + t2;
+  const Scalar t9 = t8*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t10 = t0*x.q[2];
+  const Scalar t11 = s2*Scalar(9.81) - (Scalar(2)*qd[1]*qd[2] + qdd[1]*x.q[2]) + t5*Scalar(0.154)
+      + t10*t1;
+  const Scalar t12 = c2 - t3*Scalar(0.015698267074413862);
   const Scalar t13 = (qd[1]*qd[1]);
-  const Scalar t14 = x.q[2]*t13 - qdd[2] + t0*t10 - Scalar(9.81)*t12;
+  const Scalar t14 = t10*t0 + (t13*x.q[2] - qdd[2]) - t12*Scalar(9.81);
   // Link 4, outward
-  const Scalar t15 = qd[1]*c4 + s4*t0;
-  const Scalar t16 = c4*t0 - qd[1]*s4;
-  const Scalar t17 = qd[3] + t1;
-  const Scalar t18 = s4*t4 + (qdd[1]*c4 + qd[3]*t16);
-  const Scalar t19 = c4*t4 - qdd[1]*s4 - qd[3]*t15;
-  const Scalar t20 = qdd[3] + t7;
-  const Scalar t21 = s4*t11 + c4*t9;
+  const Scalar t15 = t0*s4 + c4*qd[1];
+  const Scalar t16 = t0*c4 - s4*qd[1];
+  const Scalar t17 = t1 + qd[3];
+  const Scalar t18 = t16*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t19 = t4*c4 - (t15*qd[3] + s4*qdd[1]);
+  const Scalar t20 = t7 + qdd[3];
+  const Scalar t21 = t9*c4 + t11*s4;
   // Link 5, outward
-  const Scalar t22 = s5*t17 + c5*t15;
-  const Scalar t23 = c5*t17 - s5*t15;
+  const Scalar t22 = t15*c5 + t17*s5;
+  const Scalar t23 = t17*c5 - t15*s5;
   const Scalar t24 = qd[4] - t16;
-  const Scalar t25 = c5*t18 + (s5*t20 + qd[4]*t23);
-  const Scalar t26 = c5*t20 - qd[4]*t22 - s5*t18;
+  const Scalar t25 = t18*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t18*s5;
   const Scalar t27 = qdd[4] - t19;
   const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
   const Scalar t30 = (t24*t24);
-  const Scalar t31 = t30 + (t22*t22);
-  const Scalar t32 = c4*t11 - s4*t9;
-  const Scalar t33 = c5*t21 - s5*t14;
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t11*c4 - t9*s4;
+  const Scalar t33 = t21*c5 - t14*s5;
   // Link 6, outward
-  const Scalar t34 = qd[5] + t23;
-  const Scalar t35 = qdd[5] + t26;
+  const Scalar t34 = t23 + qd[5];
+  const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t24*t23;
-  const Scalar t37 = (t23*t23) - t30 + Scalar(2.8044197655505076)*t24*t34
-      - Scalar(984.2161235440387)*t36 + Scalar(2012.3955353637332)*t32
-      - Scalar(980.4768971899714)*t25;
-  const Scalar t38 = t24*t22;
-  const Scalar t39 = t29 - Scalar(3.7392263540673434)*t38 + Scalar(2.8044197655505076)*t35;
-  const Scalar t40 = Scalar(980.4768971899714)*t28 - Scalar(984.2161235440387)*t27
-      + (t26 + (t38 - Scalar(2.8044197655505076)*t22*t34)) + Scalar(2012.3955353637332)*t33;
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 + t34*(t24*Scalar(2.8044197655505076))
+      - t36*Scalar(984.2161235440387) - t25*Scalar(980.4768971899714)
+      + t32*Scalar(2012.3955353637332);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t33*Scalar(2012.3955353637332)
+      + (t26 + t28*Scalar(980.4768971899714) + (t38 - t22*Scalar(2.8044197655505076)*t34 - t27*Scalar(984.2161235440387)));
   // Link 4, inward
-  const Scalar t41 = s5*t31 + c5*t29;
+  const Scalar t41 = t29*c5 + t31*s5;
   const Scalar t42 = t15*t16;
   const Scalar t43 = t20 - t42;
-  const Scalar t44 = Scalar(9.499338099020386)*t41 - t43;
+  const Scalar t44 = t41*Scalar(9.499338099020386) - t43;
   const Scalar t45 = (t17*t17);
-  const Scalar t46 = t36 + t25;
-  const Scalar t47 = t45 + (t15*t15) + Scalar(9.499338099020386)*t46;
+  const Scalar t46 = t25 + t36;
+  const Scalar t47 = t46*Scalar(9.499338099020386) + ((t15*t15) + t45);
   const Scalar t48 = (t16*t16) - t45;
-  const Scalar t49 = t17*t16;
-  const Scalar t50 = t49 + t18;
-  const Scalar t51 = s5*t39
-      + (Scalar(211.84586908968535)*t14 - Scalar(50.15648662291772)*t48 - Scalar(61.393635836745375)*t50 + c5*t37);
-  const Scalar t52 = -(Scalar(50.15648662291772)*t43 + t40);
-  const Scalar t53 = t17*t15 + t19;
-  const Scalar t54 = Scalar(61.393635836745375)*t43 + Scalar(50.15648662291772)*t53
-      - Scalar(211.84586908968535)*t21 + c5*t39 - s5*t37;
+  const Scalar t49 = t16*t17;
+  const Scalar t50 = t18 + t49;
+  const Scalar t51 = t37*c5
+      + (t14*Scalar(211.84586908968535) - t48*Scalar(50.15648662291772) - t50*Scalar(61.393635836745375))
+      + t39*s5;
+  const Scalar t52 = -(t40 + t43*Scalar(50.15648662291772));
+  const Scalar t53 = t19 + t15*t17;
+  const Scalar t54 = t53*Scalar(50.15648662291772) + t43*Scalar(61.393635836745375)
+      - t21*Scalar(211.84586908968535) - t37*s5 + t39*c5;
   // Link 3, inward
   const Scalar t55 = t0*t1;
   const Scalar t56 = qdd[1] - t55;
-  const Scalar t57 = c4*t47 - (Scalar(125.2905745300503)*t56 + Scalar(285.49995587326805)*t11)
-      - s4*t44;
-  const Scalar t58 = c5*t31 - s5*t29;
-  const Scalar t59 = t13 + (t0*t0);
-  const Scalar t60 = Scalar(285.49995587326805)*t14 - Scalar(125.2905745300503)*t59 - t50
-      + Scalar(9.499338099020386)*t58;
-  const Scalar t61 = s4*t47 + c4*t44;
-  const Scalar t62 = Scalar(2.278702583527481)*t9 - t8 + Scalar(0.007981446359799037)*t61;
+  const Scalar t57 = t47*c4 - (t11*Scalar(285.49995587326805) + t56*Scalar(125.2905745300503))
+      - t44*s4;
+  const Scalar t58 = t31*c5 - t29*s5;
+  const Scalar t59 = (t0*t0) + t13;
+  const Scalar t60 = t58*Scalar(9.499338099020386)
+      + (t14*Scalar(285.49995587326805) - t59*Scalar(125.2905745300503) - t50);
+  const Scalar t61 = t44*c4 + t47*s4;
+  const Scalar t62 = t61*Scalar(0.007981446359799037) + (t9*Scalar(2.278702583527481) - t8);
   // Link 2, inward
-  const Scalar t63 = t6 - Scalar(0.6)*t7 - Scalar(0.0106974)*t54;
-  const Scalar t64 = Scalar(3.767572336480197e-05)*s4*t51
-      + (t9 - (Scalar(1.5139471046917676)*t2 + Scalar(1.5125383241146255)*t4) + Scalar(3.767572336480197e-05)*c4*t52)
-      - x.q[2]*t62;
-  const Scalar t65 = t57 + Scalar(2.8653722061188303)*t63;
-  const Scalar t66 = t60 - Scalar(813.575159286041)*t64;
-  const Scalar t67 = c2*t65 - s2*t66;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - Scalar(0.003489948)*t67;
-  tau[1] = Scalar(4.3046030025)*qdd[1] - Scalar(4.2886030025)*t55 + Scalar(2.839335)*t11
-      + Scalar(0.000106974)*s4*t52 + (Scalar(0.022662)*x.q[2]*t57 - Scalar(0.000106974)*c4*t51);
-  tau[2] = -Scalar(0.022662)*t60;
-  tau[3] = Scalar(0.000106974)*t54;
-  tau[4] = -Scalar(0.000106974)*t40;
-  tau[5] = Scalar(0.0003)*t35;
+  const Scalar t63 = t6 - t7*Scalar(0.6) - t54*Scalar(0.0106974);
+  const Scalar t64 = t51*(s4*Scalar(3.767572336480197e-05))
+      + (t52*(c4*Scalar(3.767572336480197e-05)) + (t9 - (t4*Scalar(1.5125383241146255) + t2*Scalar(1.5139471046917676))))
+      - t62*x.q[2];
+  const Scalar t65 = t63*Scalar(2.8653722061188303) + t57;
+  const Scalar t66 = t60 - t64*Scalar(813.575159286041);
+  const Scalar t67 = t65*c2 - t66*s2;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - t67*Scalar(0.003489948);
+  tau[1] = t52*(s4*Scalar(0.000106974))
+      + (t11*Scalar(2.839335) + (Scalar(4.3046030025)*qdd[1] - t55*Scalar(4.2886030025)))
+      - t51*(c4*Scalar(0.000106974)) + t57*(Scalar(0.022662)*x.q[2]);
+  tau[2] = -t60*Scalar(0.022662);
+  tau[3] = t54*Scalar(0.000106974);
+  tau[4] = -t40*Scalar(0.000106974);
+  tau[5] = t35*Scalar(0.0003);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
@@ -297,76 +299,80 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
   // Link 3, outward
-  const Scalar t0 = Scalar(6.4935064935064934)*x.q[2]*s2;
+  const Scalar t0 = s2*(Scalar(6.4935064935064934)*x.q[2]);
   // Link 4, outward
   const Scalar t1 = s2*s4;
   const Scalar t2 = c4*s2;
-  const Scalar t3 = c2*s4 + c4*t0;
+  const Scalar t3 = t0*c4 + c2*s4;
   // Link 5, outward
-  const Scalar t4 = c2*s5 + c5*t1;
-  const Scalar t5 = c2*c5 - s5*t1;
-  const Scalar t6 = c2*c4 - s4*t0;
-  const Scalar t7 = t4 - Scalar(0.3160797702977073)*t6;
-  const Scalar t8 = c5*t3 - s2*s5;
-  const Scalar t9 = t2 + Scalar(0.0010160370025225005)*t5 + Scalar(0.314878922456657)*t8;
+  const Scalar t4 = t1*c5 + c2*s5;
+  const Scalar t5 = c2*c5 - t1*s5;
+  const Scalar t6 = c2*c4 - t0*s4;
+  const Scalar t7 = t4 - t6*Scalar(0.3160797702977073);
+  const Scalar t8 = t3*c5 - s2*s5;
+  const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
   // Link 5, inward
-  const Scalar t10 = t2 + Scalar(2.8044197655505076)*t5;
+  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
   // Link 4, inward
-  const Scalar t11 = c2 - Scalar(9.499338099020386)*c5*t2;
-  const Scalar t12 = c5*t7
-      + (Scalar(0.06261609632281842)*t1 - Scalar(0.0332738730849366)*s2 - Scalar(0.0010199118437833482)*s5*t10);
-  const Scalar t13 = c2 + Scalar(19.622908018727262)*t9;
-  const Scalar t14 = Scalar(15.970334446345584)*s5*t7
-      + (c2 + Scalar(0.8169655688138608)*t2 - Scalar(0.5313948814916942)*t3 + Scalar(0.016288333251009042)*c5*t10);
+  const Scalar t11 = c2 - c5*Scalar(9.499338099020386)*t2;
+  const Scalar t12 = t1*Scalar(0.06261609632281842) - s2*Scalar(0.0332738730849366)
+      - t10*(s5*Scalar(0.0010199118437833482)) + t7*c5;
+  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
+  const Scalar t14 = t10*(c5*Scalar(0.016288333251009042))
+      + (t2*Scalar(0.8169655688138608) + c2 - t3*Scalar(0.5313948814916942))
+      + t7*(s5*Scalar(15.970334446345584));
   // Link 3, inward
-  const Scalar t15 = c2 - Scalar(0.0227443344908569)*s4*t11 - Scalar(0.21605612316586043)*c4*t4;
-  const Scalar t16 = s2 - Scalar(0.0227443344908569)*t1 - Scalar(0.21605612316586043)*s5*t2;
-  const Scalar t17 = c4*t11
-      + (Scalar(125.2905745300503)*s2 - Scalar(43.96699320448327)*t0 - Scalar(9.499338099020386)*s4*t4);
-  const Scalar t18 = c2 + Scalar(0.2398712749617451)*c4*t12 - Scalar(0.012270661785424925)*s4*t13;
+  const Scalar t15 = c2 - t11*(s4*Scalar(0.0227443344908569)) - t4*(c4*Scalar(0.21605612316586043));
+  const Scalar t16 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
+  const Scalar t17 = t11*c4 + (s2*Scalar(125.2905745300503) - t0*Scalar(43.96699320448327))
+      - t4*(s4*Scalar(9.499338099020386));
+  const Scalar t18 = t12*(c4*Scalar(0.2398712749617451)) + c2
+      - t13*(s4*Scalar(0.012270661785424925));
   // Link 2, inward
-  const Scalar t19 = Scalar(800.4195373538796)*s2 - Scalar(81.49519703882626)*t0
-      - Scalar(4.2236983360171765)*x.q[2]*t17 + Scalar(19.54835681696189)*s4*t12 + c4*t13;
+  const Scalar t19 = t12*(s4*Scalar(19.54835681696189))
+      + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t17*(Scalar(4.2236983360171765)*x.q[2]))
+      + t13*c4;
   // Link 4, outward
-  const Scalar t20 = x.q[2]*s4;
+  const Scalar t20 = s4*x.q[2];
   // Link 5, outward
   const Scalar t21 = c4*c5;
   const Scalar t22 = c4*s5;
-  const Scalar t23 = x.q[2]*c4 + Scalar(0.4872187797876195)*t21;
-  const Scalar t24 = c5*t20 + (Scalar(0.4890768769103561)*s4 + Scalar(0.0004969202040190641)*t22);
+  const Scalar t23 = t21*Scalar(0.4872187797876195) + c4*x.q[2];
+  const Scalar t24 = t20*c5 + s4*Scalar(0.4890768769103561) + t22*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t25 = s4 + Scalar(2.8044197655505076)*t22;
+  const Scalar t25 = t22*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t26 = Scalar(32.77856911284724)*c5*t23 + (c4 + Scalar(0.016288333251009042)*s5*t25);
+  const Scalar t26 = t23*(c5*Scalar(32.77856911284724)) + c4
+      + t25*(s5*Scalar(0.016288333251009042));
   // Link 3, inward
-  const Scalar t27 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c4*t21
-      - c5*(s4*s4);
-  const Scalar t28 = c2 + Scalar(1.0945871333333332)*t14;
-  const Scalar t29 = t15 + Scalar(0.03910259033806275)*t28;
-  const Scalar t30 = t16 + Scalar(0.03496710038390923)*t19;
-  const Scalar t31 = c2*t29 + s2*t30;
-  const Scalar t32 = x.q[2]*t27 - s4*t24;
-  M[0] = Scalar(0.4802666421) + Scalar(0.15344252)*t31;
-  M[6] = Scalar(0.43725759)*t18 - Scalar(0.99638)*x.q[2]*t15;
-  M[7] = Scalar(4.3046030025) - Scalar(2.839335)*x.q[2] + Scalar(0.0065675228)*c4*t26
-      - Scalar(0.215274)*t32;
-  M[12] = -Scalar(0.99638)*t16;
-  M[13] = Scalar(0.022662)*c4 - s5*(Scalar(0.215274)*s4);
+  const Scalar t27 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - (s4*s4)*c5
+      - t21*c4;
+  const Scalar t28 = t14*Scalar(1.0945871333333332) + c2;
+  const Scalar t29 = t28*Scalar(0.03910259033806275) + t15;
+  const Scalar t30 = t19*Scalar(0.03496710038390923) + t16;
+  const Scalar t31 = t30*s2 + t29*c2;
+  const Scalar t32 = t27*x.q[2] - t24*s4;
+  M[0] = t31*Scalar(0.15344252) + Scalar(0.4802666421);
+  M[6] = t18*Scalar(0.43725759) - t15*(Scalar(0.99638)*x.q[2]);
+  M[7] = t26*(c4*Scalar(0.0065675228)) + (Scalar(4.3046030025) - Scalar(2.839335)*x.q[2])
+      - t32*Scalar(0.215274);
+  M[12] = -t16*Scalar(0.99638);
+  M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
   M[14] = Scalar(6.47);
-  M[18] = Scalar(0.0065675228)*t14;
-  M[19] = Scalar(0.215274)*s5*t23
-      + (Scalar(0.022662)*t20 - Scalar(0.00536544)*s4 - Scalar(0.000106974)*c5*t25);
+  M[18] = t14*Scalar(0.0065675228);
+  M[19] = t23*(s5*Scalar(0.215274)) + (t20*Scalar(0.022662) - s4*Scalar(0.00536544))
+      - t25*(c5*Scalar(0.000106974));
   M[20] = Scalar(0);
-  M[21] = Scalar(0.1048855356)*(s5*s5) + (Scalar(0.0065675228) + Scalar(0.0003)*(c5*c5));
-  M[24] = -Scalar(0.1052855356)*t9;
-  M[25] = Scalar(0.215274)*t24;
-  M[26] = -Scalar(0.215274)*s5;
-  M[27] = -Scalar(0.000106974)*c5;
+  M[21] = (c5*c5)*Scalar(0.0003) + Scalar(0.0065675228) + (s5*s5)*Scalar(0.1048855356);
+  M[24] = -t9*Scalar(0.1052855356);
+  M[25] = t24*Scalar(0.215274);
+  M[26] = -s5*Scalar(0.215274);
+  M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
-  M[30] = Scalar(0.0003)*t5;
-  M[31] = -Scalar(0.0003)*t22;
+  M[30] = t5*Scalar(0.0003);
+  M[31] = -t22*Scalar(0.0003);
   M[32] = Scalar(0);
-  M[33] = Scalar(0.0003)*c5;
+  M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
   M[35] = Scalar(0.0003);
   M[1] = M[6];
@@ -415,19 +421,19 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar t0 = s2*s4;
   // Link 5, outward
   const Scalar t1 = c4*s2;
-  const Scalar t2 = c2*s5 + c5*t0;
+  const Scalar t2 = t0*c5 + c2*s5;
   // Link 4, inward
-  const Scalar t3 = c2 - Scalar(9.499338099020386)*c5*t1;
-  const Scalar t4 = Scalar(0.22231422)*t0 + Scalar(2.11183794)*s5*t1;
+  const Scalar t3 = c2 - c5*Scalar(9.499338099020386)*t1;
+  const Scalar t4 = s5*Scalar(2.11183794)*t1 + t0*Scalar(0.22231422);
   // Link 3, inward
-  const Scalar t5 = c4*t3 + (Scalar(125.2905745300503)*s2 - Scalar(9.499338099020386)*s4*t2);
+  const Scalar t5 = s2*Scalar(125.2905745300503) - t2*(s4*Scalar(9.499338099020386)) + t3*c4;
   // Link 2, inward
-  const Scalar t6 = Scalar(0.10527049248864238)*s4*t3 + c4*t2;
-  g[0] = Scalar(2.11183794)*s2*t6 - c2*t4;
-  g[1] = Scalar(0.22231422)*t5 - Scalar(63.4707)*x.q[2]*s2;
-  g[2] = Scalar(63.4707)*c2;
+  const Scalar t6 = t2*c4 + t3*(s4*Scalar(0.10527049248864238));
+  g[0] = t6*(s2*Scalar(2.11183794)) - t4*c2;
+  g[1] = t5*Scalar(0.22231422) - s2*(Scalar(63.4707)*x.q[2]);
+  g[2] = c2*Scalar(63.4707);
   g[3] = -t4;
-  g[4] = -Scalar(2.11183794)*t2;
+  g[4] = -t2*Scalar(2.11183794);
   g[5] = Scalar(0);
 }
 
@@ -457,91 +463,92 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 4, outward
-  const Scalar t2 = qd[1]*c4 + s4*t0;
-  const Scalar t3 = c4*t0 - qd[1]*s4;
-  const Scalar t4 = qd[3] + t1;
+  const Scalar t2 = t0*s4 + c4*qd[1];
+  const Scalar t3 = t0*c4 - s4*qd[1];
+  const Scalar t4 = t1 + qd[3];
   // Link 5, outward
-  const Scalar t5 = s5*t4 + c5*t2;
-  const Scalar t6 = c5*t4 - s5*t2;
+  const Scalar t5 = t2*c5 + t4*s5;
+  const Scalar t6 = t4*c5 - t2*s5;
   const Scalar t7 = qd[4] - t3;
   const Scalar t8 = (t7*t7);
-  const Scalar t9 = t8 + (t5*t5);
+  const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
-  const Scalar t10 = qd[5] + t6;
-  const Scalar t11 = qd[1]*t1;
-  const Scalar t12 = qd[1]*t0;
+  const Scalar t10 = t6 + qd[5];
+  const Scalar t11 = t1*qd[1];
+  const Scalar t12 = t0*qd[1];
   // Link 3, outward
-  const Scalar t13 = Scalar(2)*qd[2]*t0 - Scalar(0.154)*(qd[0]*qd[0]) + Scalar(2)*x.q[2]*t11;
-  const Scalar t14 = x.q[2]*t0;
-  const Scalar t15 = t1*t14 - qd[2]*(Scalar(2)*qd[1]);
+  const Scalar t13 = t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154) + t11*(Scalar(2)*x.q[2]);
+  const Scalar t14 = t0*x.q[2];
+  const Scalar t15 = t14*t1 - Scalar(2)*qd[1]*qd[2];
   const Scalar t16 = (qd[1]*qd[1]);
-  const Scalar t17 = x.q[2]*t16 + t0*t14;
+  const Scalar t17 = t14*t0 + t16*x.q[2];
   // Link 4, outward
-  const Scalar t18 = s4*t11 + qd[3]*t3;
-  const Scalar t19 = c4*t11 - qd[3]*t2;
-  const Scalar t20 = c4*t13 + s4*t15;
+  const Scalar t18 = t3*qd[3] + t11*s4;
+  const Scalar t19 = t11*c4 - t2*qd[3];
+  const Scalar t20 = t13*c4 + t15*s4;
   // Link 5, outward
-  const Scalar t21 = qd[4]*t6 + (c5*t18 - s5*t12);
-  const Scalar t22 = s5*t18 + (c5*t12 + qd[4]*t5);
+  const Scalar t21 = t18*c5 - t12*s5 + t6*qd[4];
+  const Scalar t22 = t18*s5 + t12*c5 + t5*qd[4];
   const Scalar t23 = t5*t6;
-  const Scalar t24 = t19 + t23;
-  const Scalar t25 = c4*t15 - s4*t13;
-  const Scalar t26 = c5*t20 - s5*t17;
+  const Scalar t24 = t23 + t19;
+  const Scalar t25 = t15*c4 - t13*s4;
+  const Scalar t26 = t20*c5 - t17*s5;
   // Link 5, inward
-  const Scalar t27 = t7*t6;
-  const Scalar t28 = (t6*t6) - t8 + Scalar(2.8044197655505076)*t7*t10
-      + (Scalar(2012.3955353637332)*t25 - Scalar(984.2161235440387)*t27)
-      - Scalar(980.4768971899714)*t21;
-  const Scalar t29 = t7*t5;
-  const Scalar t30 = t24 - Scalar(3.7392263540673434)*t29 - Scalar(2.8044197655505076)*t22;
-  const Scalar t31 = Scalar(984.2161235440387)*t19 + t29
-      + (Scalar(980.4768971899714)*t23 - Scalar(2.8044197655505076)*t5*t10)
-      + (Scalar(2012.3955353637332)*t26 - t22);
+  const Scalar t27 = t6*t7;
+  const Scalar t28 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
+      + (t25*Scalar(2012.3955353637332) - t27*Scalar(984.2161235440387))
+      - t21*Scalar(980.4768971899714);
+  const Scalar t29 = t5*t7;
+  const Scalar t30 = t24 - t29*Scalar(3.7392263540673434) - t22*Scalar(2.8044197655505076);
+  const Scalar t31 = t19*Scalar(984.2161235440387) + t29 - t10*(t5*Scalar(2.8044197655505076))
+      + t23*Scalar(980.4768971899714) - t22 + t26*Scalar(2012.3955353637332);
   // Link 4, inward
-  const Scalar t32 = c5*t24 + s5*t9;
+  const Scalar t32 = t24*c5 + t9*s5;
   const Scalar t33 = t2*t3;
-  const Scalar t34 = t12 + t33;
-  const Scalar t35 = t34 + Scalar(9.499338099020386)*t32;
+  const Scalar t34 = t33 + t12;
+  const Scalar t35 = t32*Scalar(9.499338099020386) + t34;
   const Scalar t36 = (t4*t4);
-  const Scalar t37 = t27 + t21;
-  const Scalar t38 = t36 + (t2*t2) + Scalar(9.499338099020386)*t37;
+  const Scalar t37 = t21 + t27;
+  const Scalar t38 = t37*Scalar(9.499338099020386) + ((t2*t2) + t36);
   const Scalar t39 = (t3*t3) - t36;
-  const Scalar t40 = t4*t3;
-  const Scalar t41 = t40 + t18;
-  const Scalar t42 = s5*t30
-      + (Scalar(211.84586908968535)*t17 - Scalar(50.15648662291772)*t39 - Scalar(61.393635836745375)*t41 + c5*t28);
-  const Scalar t43 = Scalar(50.15648662291772)*t34 - t31;
-  const Scalar t44 = t4*t2 + t19;
-  const Scalar t45 = Scalar(50.15648662291772)*t44
-      - (Scalar(61.393635836745375)*t34 + Scalar(211.84586908968535)*t20) + c5*t30 - s5*t28;
+  const Scalar t40 = t3*t4;
+  const Scalar t41 = t18 + t40;
+  const Scalar t42 = t28*c5
+      + (t17*Scalar(211.84586908968535) - t39*Scalar(50.15648662291772) - t41*Scalar(61.393635836745375))
+      + t30*s5;
+  const Scalar t43 = t34*Scalar(50.15648662291772) - t31;
+  const Scalar t44 = t19 + t2*t4;
+  const Scalar t45 = t44*Scalar(50.15648662291772)
+      - (t20*Scalar(211.84586908968535) + t34*Scalar(61.393635836745375)) - t28*s5 + t30*c5;
   // Link 3, inward
   const Scalar t46 = t0*t1;
-  const Scalar t47 = Scalar(125.2905745300503)*t46 - Scalar(285.49995587326805)*t15 + c4*t38
-      - s4*t35;
-  const Scalar t48 = c5*t9 - s5*t24;
-  const Scalar t49 = t16 + (t0*t0);
-  const Scalar t50 = Scalar(285.49995587326805)*t17 - Scalar(125.2905745300503)*t49 - t41
-      + Scalar(9.499338099020386)*t48;
-  const Scalar t51 = c4*t35 + s4*t38;
-  const Scalar t52 = Scalar(2.278702583527481)*t13 - Scalar(2)*t11
-      + Scalar(0.007981446359799037)*t51;
+  const Scalar t47 = t46*Scalar(125.2905745300503) - t15*Scalar(285.49995587326805) - t35*s4
+      + t38*c4;
+  const Scalar t48 = t9*c5 - t24*s5;
+  const Scalar t49 = (t0*t0) + t16;
+  const Scalar t50 = t48*Scalar(9.499338099020386)
+      + (t17*Scalar(285.49995587326805) - t49*Scalar(125.2905745300503) - t41);
+  const Scalar t51 = t35*c4 + t38*s4;
+  const Scalar t52 = t51*Scalar(0.007981446359799037)
+      + (t13*Scalar(2.278702583527481) - t11*Scalar(2));
   // Link 2, inward
-  const Scalar t53 = Scalar(149.56905416269373)*t12 - t45;
-  const Scalar t54 = Scalar(3.767572336480197e-05)*s4*t42
-      + (t13 - Scalar(3.026485428806393)*t11 + Scalar(3.767572336480197e-05)*c4*t43) - x.q[2]*t52;
-  const Scalar t55 = t47 + Scalar(0.030652032637735575)*t53;
-  const Scalar t56 = t50 - Scalar(813.575159286041)*t54;
-  const Scalar t57 = c2*t55 - s2*t56;
-  v[0] = -Scalar(0.003489948)*t57;
-  v[1] = Scalar(0.022662)*x.q[2]*t47
-      + (Scalar(2.839335)*t15 - Scalar(4.2886030025)*t46 + Scalar(0.000106974)*s4*t43 - Scalar(0.000106974)*c4*t42);
-  v[2] = -Scalar(0.022662)*t50;
-  v[3] = Scalar(0.000106974)*t45;
-  v[4] = -Scalar(0.000106974)*t31;
-  v[5] = -Scalar(0.0003)*t22;
+  const Scalar t53 = t12*Scalar(149.56905416269373) - t45;
+  const Scalar t54 = t42*(s4*Scalar(3.767572336480197e-05))
+      + (t43*(c4*Scalar(3.767572336480197e-05)) + (t13 - t11*Scalar(3.026485428806393)))
+      - t52*x.q[2];
+  const Scalar t55 = t53*Scalar(0.030652032637735575) + t47;
+  const Scalar t56 = t50 - t54*Scalar(813.575159286041);
+  const Scalar t57 = t55*c2 - t56*s2;
+  v[0] = -t57*Scalar(0.003489948);
+  v[1] = t43*(s4*Scalar(0.000106974)) + (t15*Scalar(2.839335) - t46*Scalar(4.2886030025))
+      - t42*(c4*Scalar(0.000106974)) + t47*(Scalar(0.022662)*x.q[2]);
+  v[2] = -t50*Scalar(0.022662);
+  v[3] = t45*Scalar(0.000106974);
+  v[4] = -t31*Scalar(0.000106974);
+  v[5] = -t22*Scalar(0.0003);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -574,586 +581,589 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t1 = c4*s2;
   // Link 5, outward
   const Scalar t2 = c2*s5;
-  const Scalar t3 = c5*t0;
-  const Scalar t4 = t2 + t3;
+  const Scalar t3 = t0*c5;
+  const Scalar t4 = t3 + t2;
   const Scalar t5 = c2*c5;
-  const Scalar t6 = s5*t0;
+  const Scalar t6 = t0*s5;
   const Scalar t7 = t5 - t6;
   // Link 3, outward
   const Scalar t8 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2];
   const Scalar t9 = c4*c5;
   const Scalar t10 = c4*s5;
   const Scalar t11 = c2*s2;
-  const Scalar t12 = x.q[2]*t11;
+  const Scalar t12 = t11*x.q[2];
   const Scalar t13 = (s2*s2);
-  const Scalar t14 = x.q[2]*t13;
-  const Scalar t15 = Scalar(125.2905745300503)*t11 - Scalar(285.49995587326805)*t12;
-  const Scalar t16 = Scalar(13.189400484963349)*t13 - Scalar(30.054720960264593)*t14;
-  const Scalar t17 = Scalar(40015.358895619494)*t11 - Scalar(26542.2906500645)*t12;
+  const Scalar t14 = t13*x.q[2];
+  const Scalar t15 = t11*Scalar(125.2905745300503) - t12*Scalar(285.49995587326805);
+  const Scalar t16 = t13*Scalar(13.189400484963349) - t14*Scalar(30.054720960264593);
+  const Scalar t17 = t11*Scalar(40015.358895619494) - t12*Scalar(26542.2906500645);
   // Link 4, outward
-  const Scalar t18 = Scalar(6.4935064935064934)*s4*t12;
+  const Scalar t18 = t12*(s4*Scalar(6.4935064935064934));
   const Scalar t19 = c4 - t18;
-  const Scalar t20 = c4*t12;
-  const Scalar t21 = Scalar(309.90891244601494)*s4 + Scalar(2012.3955353637332)*t20;
+  const Scalar t20 = t12*c4;
+  const Scalar t21 = t20*Scalar(2012.3955353637332) + s4*Scalar(309.90891244601494);
   const Scalar t22 = t0*t1;
   const Scalar t23 = (t0*t0);
   const Scalar t24 = (c2*c2);
-  const Scalar t25 = t24 + t23;
-  const Scalar t26 = c2*t1;
+  const Scalar t25 = t23 + t24;
+  const Scalar t26 = t1*c2;
   const Scalar t27 = (t1*t1);
-  const Scalar t28 = t24 - t27 + (Scalar(4.2236983360171765)*t14 - Scalar(1.2240417934037098)*t26);
-  const Scalar t29 = c2*t0;
-  const Scalar t30 = t19 - Scalar(1.8818397294171718)*t22;
-  const Scalar t31 = Scalar(13.4136)*t29 + Scalar(8.72487)*t30;
+  const Scalar t28 = t14*Scalar(4.2236983360171765) + (t24 - t27) - t26*Scalar(1.2240417934037098);
+  const Scalar t29 = t0*c2;
+  const Scalar t30 = t19 - t22*Scalar(1.8818397294171718);
+  const Scalar t31 = t30*Scalar(8.72487) + t29*Scalar(13.4136);
   // Link 5, outward
-  const Scalar t32 = s5*t14;
-  const Scalar t33 = Scalar(2012.3955353637332)*t32 + Scalar(309.90891244601494)*c5*t19;
+  const Scalar t32 = t14*s5;
+  const Scalar t33 = t19*(c5*Scalar(309.90891244601494)) + t32*Scalar(2012.3955353637332);
   const Scalar t34 = t4*t7;
   const Scalar t35 = (t4*t4);
-  const Scalar t36 = t27 + t35;
+  const Scalar t36 = t35 + t27;
   const Scalar t37 = (t7*t7);
-  const Scalar t38 = t1*t7;
+  const Scalar t38 = t7*t1;
   const Scalar t39 = t21 - t27;
-  const Scalar t40 = -(t37 + Scalar(984.2161235440387)*t38 + t39);
-  const Scalar t41 = t1*t4;
-  const Scalar t42 = t34 + Scalar(3.7392263540673434)*t41;
-  const Scalar t43 = t33 + (t41 - Scalar(980.4768971899714)*t34);
+  const Scalar t40 = -(t38*Scalar(984.2161235440387) + t37 + t39);
+  const Scalar t41 = t4*t1;
+  const Scalar t42 = t41*Scalar(3.7392263540673434) + t34;
+  const Scalar t43 = t33 + (t41 - t34*Scalar(980.4768971899714));
   // Link 5, inward
-  const Scalar t44 = Scalar(2.8044197655505076)*t38 + t40;
-  const Scalar t45 = t34 + Scalar(0.35658)*t43;
+  const Scalar t44 = t40 + t38*Scalar(2.8044197655505076);
+  const Scalar t45 = t43*Scalar(0.35658) + t34;
   // Link 4, inward
-  const Scalar t46 = c5*t34;
-  const Scalar t47 = Scalar(0.10527049248864238)*t22 + t46;
-  const Scalar t48 = s5*t36 + t47;
-  const Scalar t49 = t38 - Scalar(0.10527049248864238)*t25;
-  const Scalar t50 = Scalar(50.15648662291772)*t28 + s5*t42;
-  const Scalar t51 = c5*t44 - t50;
-  const Scalar t52 = Scalar(50.15648662291772)*t22 + Scalar(2.8044197655505076)*t45;
-  const Scalar t53 = Scalar(0.267435)*c5*t42;
+  const Scalar t46 = t34*c5;
+  const Scalar t47 = t46 + t22*Scalar(0.10527049248864238);
+  const Scalar t48 = t36*s5 + t47;
+  const Scalar t49 = t38 - t25*Scalar(0.10527049248864238);
+  const Scalar t50 = t42*s5 + t28*Scalar(50.15648662291772);
+  const Scalar t51 = t44*c5 - t50;
+  const Scalar t52 = t45*Scalar(2.8044197655505076) + t22*Scalar(50.15648662291772);
+  const Scalar t53 = t42*(c5*Scalar(0.267435));
   const Scalar t54 = t31 + t53;
-  const Scalar t55 = t54 + Scalar(0.267435)*s5*t44;
-  const Scalar t56 = c4*t48 - s4*t49;
+  const Scalar t55 = t44*(s5*Scalar(0.267435)) + t54;
+  const Scalar t56 = t48*c4 - t49*s4;
   // Link 3, inward
-  const Scalar t57 = Scalar(1) - Scalar(0.21605612316586043)*t56;
-  const Scalar t58 = c4*t49 - Scalar(0.10527049248864238)*t15 + s4*t48;
-  const Scalar t59 = s5*t34;
-  const Scalar t60 = Scalar(0.10527049248864238)*t26 + t16;
+  const Scalar t57 = Scalar(1) - t56*Scalar(0.21605612316586043);
+  const Scalar t58 = t48*s4 + (t49*c4 - t15*Scalar(0.10527049248864238));
+  const Scalar t59 = t34*s5;
+  const Scalar t60 = t16 + t26*Scalar(0.10527049248864238);
   const Scalar t61 = t59 + t60;
-  const Scalar t62 = c5*t36 - t61;
-  const Scalar t63 = c4*t51 - t17 + s4*t52;
+  const Scalar t62 = t36*c5 - t61;
+  const Scalar t63 = t51*c4 - t17 + t52*s4;
   // Link 2, inward
-  const Scalar t64 = x.q[2]*t58;
-  const Scalar t65 = Scalar(0.03716194245473211)*t11 + t64 - Scalar(0.0004969202040190641)*t63;
-  const Scalar t66 = s2*t62 + c2*t58;
-  const Scalar t67 = x.q[2]*t57;
-  const Scalar t68 = Scalar(4087.5127601099334) + s4*t51 - c4*t52 - Scalar(9314.22588666405)*t67;
-  const Scalar t69 = c2*t55 + Scalar(82.88049)*t66 + Scalar(0.267435)*s2*t68;
+  const Scalar t64 = t58*x.q[2];
+  const Scalar t65 = t64 + t11*Scalar(0.03716194245473211) - t63*Scalar(0.0004969202040190641);
+  const Scalar t66 = t58*c2 + t62*s2;
+  const Scalar t67 = t57*x.q[2];
+  const Scalar t68 = t51*s4 + Scalar(4087.5127601099334) - t52*c4 - t67*Scalar(9314.22588666405);
+  const Scalar t69 = t68*(s2*Scalar(0.267435)) + (t66*Scalar(82.88049) + t55*c2);
   const Scalar t70 = c4*s4;
-  const Scalar t71 = Scalar(0.10527049248864238)*(c4*c4);
+  const Scalar t71 = (c4*c4)*Scalar(0.10527049248864238);
   // Link 4, outward
   const Scalar t72 = (s4*s4);
   const Scalar t73 = Scalar(4.2236983360171765)*x.q[2] - t72;
-  const Scalar t74 = x.q[2]*s5;
+  const Scalar t74 = s5*x.q[2];
   const Scalar t75 = t10*t9;
   // Link 5, outward
   const Scalar t76 = (t9*t9);
-  const Scalar t77 = t72 + t76;
-  const Scalar t78 = s4*t10;
+  const Scalar t77 = t76 + t72;
+  const Scalar t78 = t10*s4;
   const Scalar t79 = (t10*t10);
   const Scalar t80 = t72 - t79;
-  const Scalar t81 = t80 - Scalar(984.2161235440387)*t78;
-  const Scalar t82 = s4*t9;
-  const Scalar t83 = t82 + Scalar(0.267435)*t75;
-  const Scalar t84 = t82 - Scalar(2012.3955353637332)*t74 - Scalar(980.4768971899714)*t75;
+  const Scalar t81 = t80 - t78*Scalar(984.2161235440387);
+  const Scalar t82 = t9*s4;
+  const Scalar t83 = t75*Scalar(0.267435) + t82;
+  const Scalar t84 = t82 - t74*Scalar(2012.3955353637332) - t75*Scalar(980.4768971899714);
   // Link 5, inward
-  const Scalar t85 = Scalar(2.8044197655505076)*t78 + t81;
-  const Scalar t86 = t75 + Scalar(0.35658)*t84;
+  const Scalar t85 = t81 + t78*Scalar(2.8044197655505076);
+  const Scalar t86 = t84*Scalar(0.35658) + t75;
   // Link 4, inward
-  const Scalar t87 = c5*t75;
-  const Scalar t88 = Scalar(0.10527049248864238)*t70 + t87;
-  const Scalar t89 = t88 - s5*t77;
+  const Scalar t87 = t75*c5;
+  const Scalar t88 = t87 + t70*Scalar(0.10527049248864238);
+  const Scalar t89 = t88 - t77*s5;
   const Scalar t90 = t78 - t71;
-  const Scalar t91 = s5*t83;
-  const Scalar t92 = t73 - Scalar(0.07455120176537246)*t91;
-  const Scalar t93 = c5*t85 - Scalar(50.15648662291772)*t92;
-  const Scalar t94 = t70 + Scalar(0.055913401324029346)*t86;
-  const Scalar t95 = c5*t83;
-  const Scalar t96 = Scalar(16.418807)*t70 - t95;
-  const Scalar t97 = -(Scalar(0.267435)*s5*t85 + t96);
-  const Scalar t98 = s4*t90 + c4*t89;
-  const Scalar t99 = c4*t90 - s4*t89;
+  const Scalar t91 = t83*s5;
+  const Scalar t92 = t73 - t91*Scalar(0.07455120176537246);
+  const Scalar t93 = t85*c5 - t92*Scalar(50.15648662291772);
+  const Scalar t94 = t86*Scalar(0.055913401324029346) + t70;
+  const Scalar t95 = t83*c5;
+  const Scalar t96 = t70*Scalar(16.418807) - t95;
+  const Scalar t97 = -(t85*(s5*Scalar(0.267435)) + t96);
+  const Scalar t98 = t89*c4 + t90*s4;
+  const Scalar t99 = t90*c4 - t89*s4;
   // Link 3, inward
-  const Scalar t100 = s5*t75;
+  const Scalar t100 = t75*s5;
   const Scalar t101 = t8 - t100;
-  const Scalar t102 = c5*t77 - t101;
-  const Scalar t103 = c4*t93 - Scalar(50.15648662291772)*s4*t94;
-  const Scalar t104 = x.q[2]*t99;
-  const Scalar t105 = t104 - Scalar(0.0004969202040190641)*t103;
+  const Scalar t102 = t77*c5 - t101;
+  const Scalar t103 = t93*c4 - t94*(s4*Scalar(50.15648662291772));
+  const Scalar t104 = t99*x.q[2];
+  const Scalar t105 = t104 - t103*Scalar(0.0004969202040190641);
   // Link 2, inward
-  const Scalar t106 = s2*t102;
-  const Scalar t107 = t106 + c2*t99;
-  const Scalar t108 = Scalar(40.122338522096975)*x.q[2]*t98;
-  const Scalar t109 = Scalar(0.019937600644122384)*s4*t93 + (c4*t94 - t108);
-  const Scalar t110 = c2*t97 - Scalar(82.88049)*t107 - Scalar(13.4136)*s2*t109;
+  const Scalar t106 = t102*s2;
+  const Scalar t107 = t99*c2 + t106;
+  const Scalar t108 = t98*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t109 = t93*(s4*Scalar(0.019937600644122384)) + (t94*c4 - t108);
+  const Scalar t110 = t97*c2 - t107*Scalar(82.88049) - t109*(s2*Scalar(13.4136));
   const Scalar t111 = c5*s5;
   const Scalar t112 = (s5*s5);
   const Scalar t113 = (c5*c5);
   // Link 5, inward
-  const Scalar t114 = c5*t111;
-  const Scalar t115 = s5*t112 + t114;
-  const Scalar t116 = s5*t111;
-  const Scalar t117 = c5*t112 - t116;
-  const Scalar t118 = t114 - s5*t113;
+  const Scalar t114 = t111*c5;
+  const Scalar t115 = t112*s5 + t114;
+  const Scalar t116 = t111*s5;
+  const Scalar t117 = t112*c5 - t116;
+  const Scalar t118 = t114 - t113*s5;
   // Link 4, inward
-  const Scalar t119 = t116 + (Scalar(50.15648662291772) + c5*t113);
-  const Scalar t120 = Scalar(0.10527049248864238)*s4 + c4*t115;
-  const Scalar t121 = c4 - Scalar(9.499338099020386)*s4*t115;
+  const Scalar t119 = t113*c5 + Scalar(50.15648662291772) + t116;
+  const Scalar t120 = t115*c4 + s4*Scalar(0.10527049248864238);
+  const Scalar t121 = c4 - t115*(s4*Scalar(9.499338099020386));
   // Link 3, inward
-  const Scalar t122 = Scalar(0.019937600644122384)*c4*t119;
-  const Scalar t123 = -Scalar(348.618452)*s4*t111;
-  const Scalar t124 = t122 - Scalar(0.055913401324029346)*t123;
-  const Scalar t125 = x.q[2]*t121;
-  const Scalar t126 = t125 - Scalar(0.23675933280381256)*t124;
+  const Scalar t122 = t119*(c4*Scalar(0.019937600644122384));
+  const Scalar t123 = -s4*Scalar(348.618452)*t111;
+  const Scalar t124 = t122 - t123*Scalar(0.055913401324029346);
+  const Scalar t125 = t121*x.q[2];
+  const Scalar t126 = t125 - t124*Scalar(0.23675933280381256);
   // Link 2, inward
-  const Scalar t127 = -Scalar(348.618452)*c4*t111;
-  const Scalar t128 = Scalar(717.58)*x.q[2]*t120;
-  const Scalar t129 = Scalar(0.35658)*s4*t119;
+  const Scalar t127 = -c4*Scalar(348.618452)*t111;
+  const Scalar t128 = t120*(Scalar(717.58)*x.q[2]);
+  const Scalar t129 = t119*(s4*Scalar(0.35658));
   const Scalar t130 = t128 - t129;
   const Scalar t131 = t127 - t130;
-  const Scalar t132 = t118 - Scalar(32.62426383981154)*t121;
-  const Scalar t133 = -(Scalar(309.90891244601494)*s2*t117 + c2*t132);
-  const Scalar t134 = -(Scalar(2.8044197655505076)*s2*t131 + t133);
+  const Scalar t132 = t118 - t121*Scalar(32.62426383981154);
+  const Scalar t133 = -(t132*c2 + t117*(s2*Scalar(309.90891244601494)));
+  const Scalar t134 = -(t131*(s2*Scalar(2.8044197655505076)) + t133);
   // Link 4, inward
   const Scalar t135 = s4*s5;
   // Link 3, inward
-  const Scalar t136 = x.q[2]*t135;
-  const Scalar t137 = Scalar(0.0004969202040190641)*t9 - t136;
+  const Scalar t136 = t135*x.q[2];
+  const Scalar t137 = t9*Scalar(0.0004969202040190641) - t136;
   // Link 2, inward
   const Scalar t138 = c5*s2;
-  const Scalar t139 = t138 + c2*t135;
+  const Scalar t139 = t135*c2 + t138;
   const Scalar t140 = c5*s4;
-  const Scalar t141 = x.q[2]*t10;
-  const Scalar t142 = t140 + Scalar(2012.3955353637332)*t141;
-  const Scalar t143 = s2*t142 + (t2 + Scalar(309.90891244601494)*t139);
+  const Scalar t141 = t10*x.q[2];
+  const Scalar t142 = t141*Scalar(2012.3955353637332) + t140;
+  const Scalar t143 = t139*Scalar(309.90891244601494) + t2 + t142*s2;
   // Link 3, outward
-  const Scalar t144 = Scalar(1) - Scalar(12.987012987012987)*x.q[2]*c2;
-  const Scalar t145 = x.q[2] + t14;
+  const Scalar t144 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
+  const Scalar t145 = t14 + x.q[2];
   // Link 4, outward
-  const Scalar t146 = c4 + t0;
+  const Scalar t146 = t0 + c4;
   const Scalar t147 = t1 - s4;
   const Scalar t148 = c2*s4;
   const Scalar t149 = c2*c4;
-  const Scalar t150 = c4*t144 - t18;
+  const Scalar t150 = t144*c4 - t18;
   // Link 5, outward
-  const Scalar t151 = t2 + c5*t146;
-  const Scalar t152 = t5 - s5*t146;
-  const Scalar t153 = c5*t148 - s2*s5;
-  const Scalar t154 = t138 + s5*t148;
+  const Scalar t151 = t146*c5 + t2;
+  const Scalar t152 = t5 - t146*s5;
+  const Scalar t153 = t148*c5 - s2*s5;
+  const Scalar t154 = t148*s5 + t138;
   const Scalar t155 = t151*t152;
-  const Scalar t156 = t149 + t155;
+  const Scalar t156 = t155 + t149;
   const Scalar t157 = (t147*t147);
-  const Scalar t158 = t157 + (t151*t151);
-  const Scalar t159 = Scalar(0.154)*s4*t144 + t20;
-  const Scalar t160 = Scalar(6.4935064935064934)*s5*t145 + c5*t150;
+  const Scalar t158 = (t151*t151) + t157;
+  const Scalar t159 = t144*(s4*Scalar(0.154)) + t20;
+  const Scalar t160 = t150*c5 + t145*(s5*Scalar(6.4935064935064934));
   // Link 5, inward
-  const Scalar t161 = t147*t152;
-  const Scalar t162 = t157 + Scalar(980.4768971899714)*t153
-      - ((t152*t152) + Scalar(2012.3955353637332)*t159) - Scalar(981.4117037784882)*t161;
-  const Scalar t163 = t147*t151;
-  const Scalar t164 = t156 + (Scalar(3.7392263540673434)*t163 - Scalar(2.8044197655505076)*t154);
-  const Scalar t165 = Scalar(309.90891244601494)*t160
-      + (t154 - Scalar(984.2161235440387)*t149 + t163 - Scalar(977.6724774244209)*t155);
+  const Scalar t161 = t152*t147;
+  const Scalar t162 = t153*Scalar(980.4768971899714) + t157 - (t152*t152)
+      - t159*Scalar(2012.3955353637332) - t161*Scalar(981.4117037784882);
+  const Scalar t163 = t151*t147;
+  const Scalar t164 = t156 - t154*Scalar(2.8044197655505076) + t163*Scalar(3.7392263540673434);
+  const Scalar t165 = t160*Scalar(309.90891244601494)
+      + (t163 + (t154 - t149*Scalar(984.2161235440387)) - t155*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t166 = c5*t156 + s5*t158;
+  const Scalar t166 = t156*c5 + t158*s5;
   const Scalar t167 = t146*t147;
-  const Scalar t168 = s2 + t167;
-  const Scalar t169 = t168 + Scalar(9.499338099020386)*t166;
+  const Scalar t168 = t167 + s2;
+  const Scalar t169 = t166*Scalar(9.499338099020386) + t168;
   const Scalar t170 = t153 - t161;
-  const Scalar t171 = t24 + (t146*t146) + Scalar(9.499338099020386)*t170;
-  const Scalar t172 = c5*t162 - s5*t164;
-  const Scalar t173 = c2*t147;
-  const Scalar t174 = t148 + t173;
-  const Scalar t175 = Scalar(4.2236983360171765)*t145 + (t24 - t157)
-      - Scalar(1.2240417934037098)*t174 - Scalar(0.019937600644122384)*t172;
-  const Scalar t176 = t168 + Scalar(0.019937600644122384)*t165;
-  const Scalar t177 = c5*t164 + s5*t162;
-  const Scalar t178 = t149 + c2*t146 + Scalar(0.6504495437466452)*t150
-      - Scalar(1.2240417934037098)*t168 + Scalar(0.019937600644122384)*t177;
+  const Scalar t171 = t170*Scalar(9.499338099020386) + ((t146*t146) + t24);
+  const Scalar t172 = t162*c5 - t164*s5;
+  const Scalar t173 = t147*c2;
+  const Scalar t174 = t173 + t148;
+  const Scalar t175 = t145*Scalar(4.2236983360171765) + (t24 - t157)
+      - t174*Scalar(1.2240417934037098) - t172*Scalar(0.019937600644122384);
+  const Scalar t176 = t165*Scalar(0.019937600644122384) + t168;
+  const Scalar t177 = t162*s5 + t164*c5;
+  const Scalar t178 = t177*Scalar(0.019937600644122384)
+      + (t150*Scalar(0.6504495437466452) + (t146*c2 + t149) - t168*Scalar(1.2240417934037098));
   // Link 3, inward
-  const Scalar t179 = t15 + c4*t171 - s4*t169;
-  const Scalar t180 = c5*t158 - s5*t156;
-  const Scalar t181 = t174
-      + (Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 - Scalar(285.49995587326805)*t145)
-      - Scalar(9.499338099020386)*t180;
-  const Scalar t182 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t144 - s4*t171
-      - c4*t169;
-  const Scalar t183 = Scalar(0.019937600644122384)*t17 - s4*t176 + c4*t175;
+  const Scalar t179 = t171*c4 + t15 - t169*s4;
+  const Scalar t180 = t158*c5 - t156*s5;
+  const Scalar t181 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
+      - t145*Scalar(285.49995587326805) + t174 - t180*Scalar(9.499338099020386);
+  const Scalar t182 = t144*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t171*s4
+      - t169*c4;
+  const Scalar t183 = t175*c4 + (t17*Scalar(0.019937600644122384) - t176*s4);
   // Link 2, inward
-  const Scalar t184 = s2*t181 + c2*t179;
-  const Scalar t185 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t144 - c4*t176
-      - Scalar(4.2236983360171765)*x.q[2]*t182 - s4*t175;
+  const Scalar t184 = t179*c2 + t181*s2;
+  const Scalar t185 = t144*Scalar(81.49519703882626) + c2*Scalar(1601.584586725413) - t176*c4
+      - t175*s4 - t182*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 1, inward
-  const Scalar t186 = c2*t178 + s2*t185;
-  const Scalar t187 = Scalar(40)*t11 - t110 + Scalar(8.72487)*t184 + t69 - Scalar(13.4136)*t186;
-  const Scalar t188 = Scalar(0.03716194245473211)*t11 - t65;
-  const Scalar t189 = Scalar(0.10527049248864238)*x.q[2]*t179 + t105
-      - Scalar(0.02492377156553973)*t183 - t188;
-  const Scalar t190 = t102 + t62 + Scalar(0.10527049248864238)*t181;
-  const Scalar t191 = t55 - t97 - Scalar(13.4136)*t178;
-  const Scalar t192 = t45 - (t86 + Scalar(0.35658)*t165);
+  const Scalar t186 = t185*s2 + t178*c2;
+  const Scalar t187 = t184*Scalar(8.72487) + (t11*Scalar(40) - t110) + t69 - t186*Scalar(13.4136);
+  const Scalar t188 = t11*Scalar(0.03716194245473211) - t65;
+  const Scalar t189 = t105 + t179*(Scalar(0.10527049248864238)*x.q[2])
+      - t183*Scalar(0.02492377156553973) - t188;
+  const Scalar t190 = t181*Scalar(0.10527049248864238) + (t62 + t102);
+  const Scalar t191 = t55 - t97 - t178*Scalar(13.4136);
+  const Scalar t192 = t45 - (t165*Scalar(0.35658) + t86);
   // Link 3, outward
-  const Scalar t193 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t193 = Scalar(1) - s2*Scalar(12.987012987012987);
   // Link 4, outward
-  const Scalar t194 = c4*t193 - t18;
+  const Scalar t194 = t193*c4 - t18;
   // Link 5, outward
-  const Scalar t195 = Scalar(0.154)*s4*t193 + t20;
-  const Scalar t196 = Scalar(6.4935064935064934)*t32 + c5*t194;
+  const Scalar t195 = t193*(s4*Scalar(0.154)) + t20;
+  const Scalar t196 = t194*c5 + t32*Scalar(6.4935064935064934);
   // Link 5, inward
-  const Scalar t197 = t27 - t37 - (Scalar(2012.3955353637332)*t195 + Scalar(981.4117037784882)*t38);
-  const Scalar t198 = Scalar(0.35658)*t41 - Scalar(348.618452)*t34 + Scalar(110.50732)*t196;
+  const Scalar t197 = t27 - t37 - t195*Scalar(2012.3955353637332) - t38*Scalar(981.4117037784882);
+  const Scalar t198 = t196*Scalar(110.50732) + (t41*Scalar(0.35658) - t34*Scalar(348.618452));
   // Link 4, inward
-  const Scalar t199 = c5*t197 - t50;
-  const Scalar t200 = t22 + Scalar(0.055913401324029346)*t198;
-  const Scalar t201 = Scalar(0.07455120176537246)*t53
-      + (t29 - Scalar(1.2240417934037098)*t22 + Scalar(0.6504495437466452)*t194 + Scalar(0.019937600644122384)*s5*t197);
+  const Scalar t199 = t197*c5 - t50;
+  const Scalar t200 = t198*Scalar(0.055913401324029346) + t22;
+  const Scalar t201 = t197*(s5*Scalar(0.019937600644122384))
+      + (t194*Scalar(0.6504495437466452) + (t29 - t22*Scalar(1.2240417934037098)))
+      + t53*Scalar(0.07455120176537246);
   // Link 3, inward
-  const Scalar t202 = Scalar(50.15648662291772)*s4*t200 + (c4*t199 - t17);
+  const Scalar t202 = t199*c4 - t17 + t200*(s4*Scalar(50.15648662291772));
   // Link 2, inward
-  const Scalar t203 = t56 - Scalar(4.628427027880747)*t193;
-  const Scalar t204 = c4*t200
-      - (Scalar(40.122338522096975)*x.q[2]*t203 + (Scalar(81.49519703882626)*t193 + Scalar(0.019937600644122384)*s4*t199));
+  const Scalar t203 = t56 - t193*Scalar(4.628427027880747);
+  const Scalar t204 = t200*c4
+      - (t199*(s4*Scalar(0.019937600644122384)) + t193*Scalar(81.49519703882626))
+      - t203*(Scalar(40.122338522096975)*x.q[2]);
   // Link 1, inward
-  const Scalar t205 = Scalar(82.88049)*t66 - t69;
-  const Scalar t206 = c2*t201 - s2*t204 + Scalar(0.07455120176537246)*t205;
+  const Scalar t205 = t66*Scalar(82.88049) - t69;
+  const Scalar t206 = t205*Scalar(0.07455120176537246) + (t201*c2 - t204*s2);
   const Scalar t207 = t63 - t202;
-  const Scalar t208 = Scalar(0.0002)*t55 - Scalar(0.00268272)*t201;
+  const Scalar t208 = t55*Scalar(0.0002) - t201*Scalar(0.00268272);
   const Scalar t209 = t45 - t198;
   // Link 4, outward
-  const Scalar t210 = Scalar(1) + c2;
+  const Scalar t210 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t211 = s5*t210 + t3;
-  const Scalar t212 = c5*t210 - t6;
-  const Scalar t213 = c5*t1;
-  const Scalar t214 = Scalar(0.00015)*s5*t1;
+  const Scalar t211 = t210*s5 + t3;
+  const Scalar t212 = t210*c5 - t6;
+  const Scalar t213 = t1*c5;
+  const Scalar t214 = s5*Scalar(0.00015)*t1;
   const Scalar t215 = t211*t212;
   const Scalar t216 = t0 - t215;
-  const Scalar t217 = t27 + (t211*t211);
+  const Scalar t217 = (t211*t211) + t27;
   // Link 5, inward
-  const Scalar t218 = t1*t212;
-  const Scalar t219 = Scalar(980.4768971899714)*t213 - (t212*t212) - Scalar(981.4117037784882)*t218
+  const Scalar t218 = t212*t1;
+  const Scalar t219 = t213*Scalar(980.4768971899714) - (t212*t212) - t218*Scalar(981.4117037784882)
       - t39;
-  const Scalar t220 = t1*t211;
-  const Scalar t221 = t216 + (Scalar(18696.131770336717)*t214 - Scalar(3.7392263540673434)*t220);
-  const Scalar t222 = Scalar(984.2161235440387)*t0 + Scalar(6666.666666666667)*t214 + t220
-      - Scalar(977.6724774244209)*t215 + t33;
+  const Scalar t220 = t211*t1;
+  const Scalar t221 = t216 + t214*Scalar(18696.131770336717) - t220*Scalar(3.7392263540673434);
+  const Scalar t222 = t214*Scalar(6666.666666666667) + t0*Scalar(984.2161235440387) + t220
+      - t215*Scalar(977.6724774244209) + t33;
   // Link 4, inward
-  const Scalar t223 = c5*t216 - s5*t217;
-  const Scalar t224 = Scalar(9.499338099020386)*t223 - t22;
+  const Scalar t223 = t216*c5 - t217*s5;
+  const Scalar t224 = t223*Scalar(9.499338099020386) - t22;
   const Scalar t225 = (t210*t210);
   const Scalar t226 = t213 - t218;
-  const Scalar t227 = t225 + t23 + Scalar(9.499338099020386)*t226;
+  const Scalar t227 = t226*Scalar(9.499338099020386) + (t225 + t23);
   const Scalar t228 = t27 - t225;
   const Scalar t229 = t1*t210;
-  const Scalar t230 = t1 + t229;
-  const Scalar t231 = s5*t221
-      + (Scalar(61.393635836745375)*t230 + (Scalar(50.15648662291772)*t228 - Scalar(211.84586908968535)*t14) + c5*t219);
-  const Scalar t232 = Scalar(50.15648662291772)*t22 + t222;
+  const Scalar t230 = t229 + t1;
+  const Scalar t231 = t219*c5
+      + (t228*Scalar(50.15648662291772) - t14*Scalar(211.84586908968535) + t230*Scalar(61.393635836745375))
+      + t221*s5;
+  const Scalar t232 = t222 + t22*Scalar(50.15648662291772);
   const Scalar t233 = t0 - t0*t210;
-  const Scalar t234 = Scalar(50.15648662291772)*t233 - Scalar(32.62426383981154)*t30 + c5*t221
-      - s5*t219;
+  const Scalar t234 = t233*Scalar(50.15648662291772) - t30*Scalar(32.62426383981154) - t219*s5
+      + t221*c5;
   // Link 3, inward
-  const Scalar t235 = t15 + c4*t227 + s4*t224;
-  const Scalar t236 = s5*t216 + (c5*t217 - (Scalar(0.10527049248864238)*t230 + t16));
-  const Scalar t237 = Scalar(43.96699320448327) - s4*t227 + c4*t224;
-  const Scalar t238 = s4*t232 - t17 + c4*t231;
+  const Scalar t235 = t224*s4 + (t227*c4 + t15);
+  const Scalar t236 = t216*s5 - (t16 + t230*Scalar(0.10527049248864238)) + t217*c5;
+  const Scalar t237 = t224*c4 + (Scalar(43.96699320448327) - t227*s4);
+  const Scalar t238 = t231*c4 + (t232*s4 - t17);
   // Link 2, inward
-  const Scalar t239 = Scalar(4087.5127601099334) - c4*t232 + s4*t231
-      - Scalar(211.84586908968535)*x.q[2]*t237;
+  const Scalar t239 = t231*s4 + (Scalar(4087.5127601099334) - t232*c4)
+      - t237*(Scalar(211.84586908968535)*x.q[2]);
   // Link 1, inward
-  const Scalar t240 = t234 + Scalar(32.62426383981154)*t235;
-  const Scalar t241 = t134 - Scalar(309.90891244601494)*s2*t236 + c2*t240 - s2*t239
-      + Scalar(3.7392263540673434)*t69;
-  const Scalar t242 = Scalar(0.0047204130262112785)*t238 + (x.q[2]*t235 - t126)
-      - Scalar(9.499338099020386)*t188;
-  const Scalar t243 = t117 + t62 - t236;
-  const Scalar t244 = Scalar(3.7392263540673434)*t55 + (t118 + t234);
-  const Scalar t245 = t45 - (Scalar(348.618452)*t111 + Scalar(0.35658)*t222);
+  const Scalar t240 = t235*Scalar(32.62426383981154) + t234;
+  const Scalar t241 = t69*Scalar(3.7392263540673434)
+      + (t134 - t236*(s2*Scalar(309.90891244601494)) - t239*s2 + t240*c2);
+  const Scalar t242 = t235*x.q[2] - t126 + t238*Scalar(0.0047204130262112785)
+      - t188*Scalar(9.499338099020386);
+  const Scalar t243 = t62 + t117 - t236;
+  const Scalar t244 = t234 + t118 + t55*Scalar(3.7392263540673434);
+  const Scalar t245 = t45 - (t222*Scalar(0.35658) + t111*Scalar(348.618452));
   // Link 5, outward
   const Scalar t246 = Scalar(1) - t1;
   const Scalar t247 = (t246*t246);
-  const Scalar t248 = t247 + t35;
+  const Scalar t248 = t35 + t247;
   // Link 5, inward
-  const Scalar t249 = t246*t7;
-  const Scalar t250 = Scalar(981.4117037784882)*t249 - t37
-      + (t247 + Scalar(980.4768971899714)*t7 - t21);
-  const Scalar t251 = t246*t4;
-  const Scalar t252 = Scalar(1.3333333333333333)*t251 + (t4 - Scalar(0.35658)*t34);
-  const Scalar t253 = t33 + (t4 - t251 - Scalar(977.6724774244209)*t34);
+  const Scalar t249 = t7*t246;
+  const Scalar t250 = t247 - t37 + t249*Scalar(981.4117037784882)
+      + (t7*Scalar(980.4768971899714) - t21);
+  const Scalar t251 = t4*t246;
+  const Scalar t252 = t251*Scalar(1.3333333333333333) + t4 - t34*Scalar(0.35658);
+  const Scalar t253 = t33 + (t4 - t251 - t34*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t254 = s5*t248 + t47;
-  const Scalar t255 = t249 + (t7 + Scalar(0.10527049248864238)*t25);
-  const Scalar t256 = s5*t252 + (Scalar(0.35658)*c5*t250 - Scalar(17.8848)*t28);
-  const Scalar t257 = Scalar(50.15648662291772)*t22 + t253;
-  const Scalar t258 = c5*t252 - (Scalar(0.35658)*s5*t250 + Scalar(1.3333333333333333)*t31);
+  const Scalar t254 = t248*s5 + t47;
+  const Scalar t255 = t249 + t7 + t25*Scalar(0.10527049248864238);
+  const Scalar t256 = t250*(c5*Scalar(0.35658)) - t28*Scalar(17.8848) + t252*s5;
+  const Scalar t257 = t253 + t22*Scalar(50.15648662291772);
+  const Scalar t258 = t252*c5 - t250*(s5*Scalar(0.35658)) - t31*Scalar(1.3333333333333333);
   // Link 3, inward
-  const Scalar t259 = Scalar(0.10527049248864238)*t15 + c4*t255 - s4*t254;
-  const Scalar t260 = c5*t248 - t61;
-  const Scalar t261 = Scalar(4.628427027880747) - s4*t255 - c4*t254;
-  const Scalar t262 = s4*t257 - t17 + Scalar(2.8044197655505076)*c4*t256;
+  const Scalar t259 = t255*c4 + t15*Scalar(0.10527049248864238) - t254*s4;
+  const Scalar t260 = t248*c5 - t61;
+  const Scalar t261 = Scalar(4.628427027880747) - t255*s4 - t254*c4;
+  const Scalar t262 = t256*(c4*Scalar(2.8044197655505076)) + (t257*s4 - t17);
   // Link 2, inward
-  const Scalar t263 = c2*t259 - s2*t260;
-  const Scalar t264 = Scalar(1457.5253) - Scalar(0.35658)*c4*t257 - Scalar(717.58)*x.q[2]*t261
-      + s4*t256;
+  const Scalar t263 = t259*c2 - t260*s2;
+  const Scalar t264 = Scalar(1457.5253) - t257*(c4*Scalar(0.35658)) - t261*(Scalar(717.58)*x.q[2])
+      + t256*s4;
   // Link 1, inward
-  const Scalar t265 = Scalar(0.35658)*t143 + c2*t258 + Scalar(110.50732)*t263 - s2*t264
-      + Scalar(1.3333333333333333)*t69;
-  const Scalar t266 = x.q[2]*t259 - t137 + Scalar(0.0004969202040190641)*t262 - t188;
-  const Scalar t267 = t62 + (c5 - t260);
-  const Scalar t268 = Scalar(0.0002)*t55 + (Scalar(5.3487e-05)*s5 + Scalar(0.00015)*t258);
-  const Scalar t269 = Scalar(0.00015)*t45 - Scalar(5.3487e-05)*t253;
+  const Scalar t265 = t69*Scalar(1.3333333333333333)
+      + (t258*c2 + t143*Scalar(0.35658) + t263*Scalar(110.50732) - t264*s2);
+  const Scalar t266 = t262*Scalar(0.0004969202040190641) + (t259*x.q[2] - t137) - t188;
+  const Scalar t267 = c5 - t260 + t62;
+  const Scalar t268 = t258*Scalar(0.00015) + s5*Scalar(5.3487e-05) + t55*Scalar(0.0002);
+  const Scalar t269 = t45*Scalar(0.00015) - t253*Scalar(5.3487e-05);
   // Link 6, outward
-  const Scalar t270 = Scalar(1) + t7;
+  const Scalar t270 = t7 + Scalar(1);
   // Link 5, inward
-  const Scalar t271 = t1*t270 + Scalar(0.35658)*t40;
-  const Scalar t272 = t4*t270 + Scalar(0.35658)*t43;
+  const Scalar t271 = t40*Scalar(0.35658) + t270*t1;
+  const Scalar t272 = t43*Scalar(0.35658) + t270*t4;
   // Link 4, inward
-  const Scalar t273 = c5*t271 - Scalar(0.35658)*t50;
-  const Scalar t274 = Scalar(17.8848)*t22 + t272;
-  const Scalar t275 = t54 + Scalar(0.75)*s5*t271;
+  const Scalar t273 = t271*c5 - t50*Scalar(0.35658);
+  const Scalar t274 = t272 + t22*Scalar(17.8848);
+  const Scalar t275 = t271*(s5*Scalar(0.75)) + t54;
   // Link 3, inward
-  const Scalar t276 = c4*t273 + (s4*t274 - Scalar(0.35658)*t17);
+  const Scalar t276 = t273*c4 + (t274*s4 - t17*Scalar(0.35658));
   // Link 2, inward
-  const Scalar t277 = Scalar(1457.5253) - c4*t274 + s4*t273 - Scalar(3321.266666666667)*t67;
+  const Scalar t277 = Scalar(1457.5253) - t274*c4 + t273*s4 - t67*Scalar(3321.266666666667);
   // Link 1, inward
-  const Scalar t278 = c2*t275 + Scalar(0.75)*s2*t277 + t205;
-  const Scalar t279 = Scalar(0.0004969202040190641)*t63 - Scalar(0.001393572842052454)*t276;
+  const Scalar t278 = t205 + (t277*(s2*Scalar(0.75)) + t275*c2);
+  const Scalar t279 = t63*Scalar(0.0004969202040190641) - t276*Scalar(0.001393572842052454);
   const Scalar t280 = t55 - t275;
   const Scalar t281 = t45 - t272;
   // Link 5, outward
-  const Scalar t282 = t140 + Scalar(0.5)*t74;
+  const Scalar t282 = t74*Scalar(0.5) + t140;
   // Link 5, inward
-  const Scalar t283 = t80 + (Scalar(4024.7910707274664)*c4 - Scalar(981.4117037784882)*t78);
-  const Scalar t284 = Scalar(0.35658)*t82 - Scalar(348.618452)*t75 - Scalar(1435.16)*t282;
+  const Scalar t283 = c4*Scalar(4024.7910707274664) - t78*Scalar(981.4117037784882) + t80;
+  const Scalar t284 = t82*Scalar(0.35658) - t75*Scalar(348.618452) - t282*Scalar(1435.16);
   // Link 4, inward
-  const Scalar t285 = Scalar(0.019937600644122384)*c5*t283 - t92;
-  const Scalar t286 = t70 + Scalar(0.055913401324029346)*t284;
-  const Scalar t287 = Scalar(5.3487e-05)*s5*t283
-      + (Scalar(0.022662)*s4 + Scalar(0.0032837614)*t70 - Scalar(0.0002)*t95);
+  const Scalar t285 = t283*(c5*Scalar(0.019937600644122384)) - t92;
+  const Scalar t286 = t284*Scalar(0.055913401324029346) + t70;
+  const Scalar t287 = t283*(s5*Scalar(5.3487e-05))
+      + (t70*Scalar(0.0032837614) + s4*Scalar(0.022662)) - t95*Scalar(0.0002);
   // Link 3, inward
-  const Scalar t288 = Scalar(1) - Scalar(0.01663632148377125)*t99;
-  const Scalar t289 = Scalar(1058.379182322419) + s4*t286 - c4*t285;
+  const Scalar t288 = Scalar(1) - t99*Scalar(0.01663632148377125);
+  const Scalar t289 = t286*s4 + Scalar(1058.379182322419) - t285*c4;
   // Link 2, inward
-  const Scalar t290 = c4*t286 - t108 + s4*t285;
+  const Scalar t290 = t285*s4 + (t286*c4 - t108);
   // Link 1, inward
-  const Scalar t291 = t287 - Scalar(0.99638)*t288;
-  const Scalar t292 = Scalar(0.016576098)*t106 + Scalar(0.00268272)*s2*t290 + c2*t291
-      + Scalar(0.0002)*t110;
-  const Scalar t293 = Scalar(6.47)*x.q[2]*t288 - Scalar(0.00268272)*t289 + Scalar(0.107637)*t105;
-  const Scalar t294 = Scalar(0.0002)*t97 + t287;
+  const Scalar t291 = t287 - t288*Scalar(0.99638);
+  const Scalar t292 = t110*Scalar(0.0002)
+      + (t290*(s2*Scalar(0.00268272)) + t106*Scalar(0.016576098) + t291*c2);
+  const Scalar t293 = t105*Scalar(0.107637)
+      + (t288*(Scalar(6.47)*x.q[2]) - t289*Scalar(0.00268272));
+  const Scalar t294 = t287 + t97*Scalar(0.0002);
   const Scalar t295 = t86 - t284;
   // Link 5, outward
-  const Scalar t296 = s5 + t9;
+  const Scalar t296 = t9 + s5;
   const Scalar t297 = t10 - c5;
   const Scalar t298 = t296*t297;
-  const Scalar t299 = c4 + t298;
-  const Scalar t300 = t72 + (t296*t296);
+  const Scalar t299 = t298 + c4;
+  const Scalar t300 = (t296*t296) + t72;
   // Link 5, inward
-  const Scalar t301 = s4*t297;
-  const Scalar t302 = t72 - Scalar(980.4768971899714)*t140 - (t297*t297)
-      - Scalar(981.4117037784882)*t301;
-  const Scalar t303 = s4*t296;
-  const Scalar t304 = t299 + (Scalar(3.7392263540673434)*t303 - Scalar(2.8044197655505076)*t135);
-  const Scalar t305 = Scalar(2012.3955353637332)*t74 + (Scalar(984.2161235440387)*c4 - t135) - t303
-      + Scalar(977.6724774244209)*t298;
+  const Scalar t301 = t297*s4;
+  const Scalar t302 = t72 - t140*Scalar(980.4768971899714) - (t297*t297)
+      - t301*Scalar(981.4117037784882);
+  const Scalar t303 = t296*s4;
+  const Scalar t304 = t299 - t135*Scalar(2.8044197655505076) + t303*Scalar(3.7392263540673434);
+  const Scalar t305 = c4*Scalar(984.2161235440387) - t135 + t74*Scalar(2012.3955353637332) - t303
+      + t298*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t306 = Scalar(0.10527049248864238)*t70 + c5*t299 - s5*t300;
+  const Scalar t306 = t299*c5 + t70*Scalar(0.10527049248864238) - t300*s5;
   const Scalar t307 = Scalar(0.10527049248864238) - t140 + t71 - t301;
-  const Scalar t308 = c5*t302 + s5*t304;
-  const Scalar t309 = Scalar(1) + Scalar(2.4480835868074196)*s4 + t73
-      - Scalar(0.019937600644122384)*t308;
-  const Scalar t310 = t70 - Scalar(0.019937600644122384)*t305;
-  const Scalar t311 = c5*t304 - (Scalar(61.393635836745375)*t70 + s5*t302);
-  const Scalar t312 = Scalar(9.499338099020386)*c4*t307 + Scalar(9.499338099020386)*s4*t306;
+  const Scalar t308 = t304*s5 + t302*c5;
+  const Scalar t309 = s4*Scalar(2.4480835868074196) + Scalar(1) + t73
+      - t308*Scalar(0.019937600644122384);
+  const Scalar t310 = t70 - t305*Scalar(0.019937600644122384);
+  const Scalar t311 = t304*c5 - (t302*s5 + t70*Scalar(61.393635836745375));
+  const Scalar t312 = t306*(s4*Scalar(9.499338099020386)) + t307*(c4*Scalar(9.499338099020386));
   // Link 3, inward
-  const Scalar t313 = s5*t299 + (Scalar(0.21054098497728477)*s4 - t8 + c5*t300);
-  const Scalar t314 = c4*t306 - s4*t307;
-  const Scalar t315 = s4*t310 + c4*t309;
+  const Scalar t313 = t299*s5 + (s4*Scalar(0.21054098497728477) - t8) + t300*c5;
+  const Scalar t314 = t306*c4 - t307*s4;
+  const Scalar t315 = t309*c4 + t310*s4;
   // Link 2, inward
-  const Scalar t316 = c4*t310 - Scalar(40.122338522096975)*x.q[2]*t314 - s4*t309;
+  const Scalar t316 = t310*c4 - t314*(Scalar(40.122338522096975)*x.q[2]) - t309*s4;
   // Link 1, inward
-  const Scalar t317 = t311 + Scalar(32.62426383981154)*t312;
-  const Scalar t318 = t313 + Scalar(0.16184267250350476)*t316;
-  const Scalar t319 = t134 + c2*t317 - Scalar(3.7392263540673434)*t110
-      - Scalar(309.90891244601494)*s2*t318;
-  const Scalar t320 = Scalar(9.499338099020386)*t105
-      + (x.q[2]*t312 - t126 - Scalar(0.23675933280381256)*t315);
-  const Scalar t321 = t117 + t102 - t313;
-  const Scalar t322 = Scalar(3.7392263540673434)*t97 - t118 - t311;
-  const Scalar t323 = t86 + (Scalar(348.618452)*t111 + Scalar(0.35658)*t305);
+  const Scalar t317 = t312*Scalar(32.62426383981154) + t311;
+  const Scalar t318 = t316*Scalar(0.16184267250350476) + t313;
+  const Scalar t319 = t317*c2 + t134 - t110*Scalar(3.7392263540673434)
+      - t318*(s2*Scalar(309.90891244601494));
+  const Scalar t320 = t105*Scalar(9.499338099020386)
+      + (t312*x.q[2] - t126 - t315*Scalar(0.23675933280381256));
+  const Scalar t321 = t102 + t117 - t313;
+  const Scalar t322 = t97*Scalar(3.7392263540673434) - (t311 + t118);
+  const Scalar t323 = t305*Scalar(0.35658) + t111*Scalar(348.618452) + t86;
   // Link 5, outward
-  const Scalar t324 = Scalar(1) + s4;
+  const Scalar t324 = s4 + Scalar(1);
   const Scalar t325 = (t324*t324);
   const Scalar t326 = t325 + t76;
   // Link 5, inward
   const Scalar t327 = t10*t324;
   const Scalar t328 = t325 - t79;
-  const Scalar t329 = t10 + Scalar(1.000953420311275)*t327 - Scalar(0.0010199118437833482)*t328;
+  const Scalar t329 = t327*Scalar(1.000953420311275) + t10 - t328*Scalar(0.0010199118437833482);
   const Scalar t330 = t324*t9;
-  const Scalar t331 = Scalar(1.3333333333333333)*t330 + (t9 + Scalar(0.35658)*t75);
-  const Scalar t332 = t9 + Scalar(2012.3955353637332)*t74 + (Scalar(977.6724774244209)*t75 - t330);
+  const Scalar t331 = t330*Scalar(1.3333333333333333) + t9 + t75*Scalar(0.35658);
+  const Scalar t332 = t75*Scalar(977.6724774244209) + t74*Scalar(2012.3955353637332) + (t9 - t330);
   // Link 4, inward
-  const Scalar t333 = t88 - s5*t326;
-  const Scalar t334 = t10 + t327 - t71;
-  const Scalar t335 = c5*t329
-      + (Scalar(0.051155194749274845)*t73 - Scalar(0.002860260933825083)*s5*t331);
-  const Scalar t336 = t70 - Scalar(0.019937600644122384)*t332;
-  const Scalar t337 = Scalar(0.0524427678)*s5*t329
-      + (Scalar(0.00015)*c5*t331 - Scalar(0.0032837614)*t70);
-  const Scalar t338 = c4*t334 - s4*t333;
+  const Scalar t333 = t88 - t326*s5;
+  const Scalar t334 = t327 + t10 - t71;
+  const Scalar t335 = t329*c5 + t73*Scalar(0.051155194749274845)
+      - t331*(s5*Scalar(0.002860260933825083));
+  const Scalar t336 = t70 - t332*Scalar(0.019937600644122384);
+  const Scalar t337 = t329*(s5*Scalar(0.0524427678)) - t70*Scalar(0.0032837614)
+      + t331*(c5*Scalar(0.00015));
+  const Scalar t338 = t334*c4 - t333*s4;
   // Link 3, inward
-  const Scalar t339 = c5*t326 - t101;
-  const Scalar t340 = s4*t334 + c4*t333;
-  const Scalar t341 = Scalar(0.051155194749274845)*s4*t336 + c4*t335;
+  const Scalar t339 = t326*c5 - t101;
+  const Scalar t340 = t333*c4 + t334*s4;
+  const Scalar t341 = t335*c4 + t336*(s4*Scalar(0.051155194749274845));
   // Link 2, inward
-  const Scalar t342 = c4*t336 - Scalar(40.122338522096975)*x.q[2]*t340
-      - Scalar(19.54835681696189)*s4*t335;
+  const Scalar t342 = t336*c4 - t340*(Scalar(40.122338522096975)*x.q[2])
+      - t335*(s4*Scalar(19.54835681696189));
   // Link 1, inward
-  const Scalar t343 = t337 - Scalar(0.016576098)*t338;
-  const Scalar t344 = t339 + Scalar(0.16184267250350476)*t342;
-  const Scalar t345 = Scalar(5.3487e-05)*t143 + c2*t343 - Scalar(0.016576098)*s2*t344
-      - Scalar(0.0002)*t110;
-  const Scalar t346 = t137 + x.q[2]*t338 + Scalar(0.4872187797876195)*t341 - t105;
-  const Scalar t347 = c5 + t102 - t339;
-  const Scalar t348 = t337 + (Scalar(5.3487e-05)*s5 - Scalar(0.0002)*t97);
-  const Scalar t349 = Scalar(5.3487e-05)*t332 + Scalar(0.00015)*t86;
+  const Scalar t343 = t337 - t338*Scalar(0.016576098);
+  const Scalar t344 = t342*Scalar(0.16184267250350476) + t339;
+  const Scalar t345 = t343*c2 + t143*Scalar(5.3487e-05) - t344*(s2*Scalar(0.016576098))
+      - t110*Scalar(0.0002);
+  const Scalar t346 = t341*Scalar(0.4872187797876195) + (t338*x.q[2] + t137) - t105;
+  const Scalar t347 = t102 + c5 - t339;
+  const Scalar t348 = t337 + s5*Scalar(5.3487e-05) - t97*Scalar(0.0002);
+  const Scalar t349 = t86*Scalar(0.00015) + t332*Scalar(5.3487e-05);
   // Link 6, outward
   const Scalar t350 = Scalar(1) - t10;
   // Link 5, inward
-  const Scalar t351 = s4*t350 - Scalar(0.35658)*t81;
-  const Scalar t352 = t9*t350 - Scalar(0.35658)*t84;
+  const Scalar t351 = t350*s4 - t81*Scalar(0.35658);
+  const Scalar t352 = t350*t9 - t84*Scalar(0.35658);
   // Link 4, inward
-  const Scalar t353 = c5*t351 + Scalar(17.8848)*t92;
-  const Scalar t354 = t70 - Scalar(0.055913401324029346)*t352;
-  const Scalar t355 = Scalar(0.75)*s5*t351 - t96;
+  const Scalar t353 = t92*Scalar(17.8848) + t351*c5;
+  const Scalar t354 = t70 - t352*Scalar(0.055913401324029346);
+  const Scalar t355 = t351*(s5*Scalar(0.75)) - t96;
   // Link 3, inward
-  const Scalar t356 = Scalar(17.8848)*s4*t354 + c4*t353;
+  const Scalar t356 = t353*c4 + t354*(s4*Scalar(17.8848));
   // Link 2, inward
-  const Scalar t357 = c4*t354 - t108 - Scalar(0.055913401324029346)*s4*t353;
+  const Scalar t357 = t354*c4 - t108 - t353*(s4*Scalar(0.055913401324029346));
   // Link 1, inward
-  const Scalar t358 = c2*t355 - Scalar(82.88049)*t107 - Scalar(13.4136)*s2*t357 - t110;
-  const Scalar t359 = t104 + Scalar(0.001393572842052454)*t356 - t105;
+  const Scalar t358 = t355*c2 - t107*Scalar(82.88049) - t357*(s2*Scalar(13.4136)) - t110;
+  const Scalar t359 = t356*Scalar(0.001393572842052454) + t104 - t105;
   const Scalar t360 = t97 - t355;
   const Scalar t361 = t352 + t86;
   // Link 5, outward
-  const Scalar t362 = Scalar(1) + t112;
+  const Scalar t362 = t112 + Scalar(1);
   // Link 5, inward
-  const Scalar t363 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t113;
-  const Scalar t364 = t111 - Scalar(6.5436461196178515)*s5;
-  const Scalar t365 = t114 + s5*t362;
-  const Scalar t366 = c5*t362 - t116;
-  const Scalar t367 = c5*t364 + s5*t363;
+  const Scalar t363 = c5*Scalar(1961.8886009684595) + Scalar(1) - t113;
+  const Scalar t364 = t111 - s5*Scalar(6.5436461196178515);
+  const Scalar t365 = t362*s5 + t114;
+  const Scalar t366 = t362*c5 - t116;
+  const Scalar t367 = t363*s5 + t364*c5;
   // Link 4, inward
-  const Scalar t368 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t369 = Scalar(50.15648662291772) + s5*t364 - c5*t363;
-  const Scalar t370 = c4*t368 - Scalar(9.499338099020386)*s4*t365;
+  const Scalar t368 = c5*Scalar(18.998676198040773) + Scalar(1);
+  const Scalar t369 = t364*s5 + Scalar(50.15648662291772) - t363*c5;
+  const Scalar t370 = t368*c4 - t365*(s4*Scalar(9.499338099020386));
   // Link 3, inward
-  const Scalar t371 = Scalar(0.10527049248864238)*s4*t368 + c4*t365;
-  const Scalar t372 = c4*t369 - Scalar(2.8044197655505076)*t123;
+  const Scalar t371 = t365*c4 + t368*(s4*Scalar(0.10527049248864238));
+  const Scalar t372 = t369*c4 - t123*Scalar(2.8044197655505076);
   // Link 2, inward
-  const Scalar t373 = Scalar(2.8044197655505076)*t127 + s4*t369
-      - Scalar(2012.3955353637332)*x.q[2]*t371;
+  const Scalar t373 = t369*s4 + t127*Scalar(2.8044197655505076)
+      - t371*(Scalar(2012.3955353637332)*x.q[2]);
   // Link 1, inward
-  const Scalar t374 = t367 - Scalar(32.62426383981154)*t370;
-  const Scalar t375 = Scalar(309.90891244601494)*s2*t366 - t143 + c2*t374 - s2*t373 - t134;
-  const Scalar t376 = x.q[2]*t370 - Scalar(9.499338099020386)*t137
-      - (Scalar(0.0047204130262112785)*t372 + t126);
-  const Scalar t377 = c5 + t117 - t366;
-  const Scalar t378 = s5 + t118 - t367;
+  const Scalar t374 = t367 - t370*Scalar(32.62426383981154);
+  const Scalar t375 = t374*c2 - t134 + (t366*(s2*Scalar(309.90891244601494)) - t143 - t373*s2);
+  const Scalar t376 = t370*x.q[2] - t137*Scalar(9.499338099020386) - t126
+      - t372*Scalar(0.0047204130262112785);
+  const Scalar t377 = t117 + c5 - t366;
+  const Scalar t378 = t118 + s5 - t367;
   // Link 5, inward
-  const Scalar t379 = s5 - Scalar(348.618452)*t111;
+  const Scalar t379 = s5 - t111*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t380 = t122 - Scalar(0.055913401324029346)*s4*t379;
+  const Scalar t380 = t122 - t379*(s4*Scalar(0.055913401324029346));
   // Link 2, inward
-  const Scalar t381 = c4*t379 - t130;
+  const Scalar t381 = t379*c4 - t130;
   // Link 1, inward
-  const Scalar t382 = -(Scalar(2.8044197655505076)*s2*t381 + t133 + t134);
-  const Scalar t383 = t125 - Scalar(0.23675933280381256)*t380 - t126;
-  const Scalar t384 = -(Scalar(348.618452)*t111 + t379);
+  const Scalar t382 = -(t133 + t381*(s2*Scalar(2.8044197655505076)) + t134);
+  const Scalar t383 = t125 - t380*Scalar(0.23675933280381256) - t126;
+  const Scalar t384 = -(t379 + t111*Scalar(348.618452));
   // Link 2, inward
-  const Scalar t385 = t140 - Scalar(1115.2590842684406)*t141;
+  const Scalar t385 = t140 - t141*Scalar(1115.2590842684406);
   // Link 1, inward
-  const Scalar t386 = s2*t385 + (t2 - Scalar(171.74989897733985)*t139)
-      + Scalar(0.5541947716887881)*t143;
-  const Scalar t387 = Scalar(0.00015)*qd[4]*s5;
-  const Scalar t388 = qd[1]*t187 - qd[5]*t278;
-  const Scalar t389 = qd[5]*t358 + qd[0]*t187;
-  const Scalar t390 = qd[1]*t319 - (qd[5]*t382 + qd[4]*t375) + qd[0]*t241;
-  const Scalar t391 = qd[0]*t278 - qd[1]*t358;
-  const Scalar t392 = qd[4]*t266
-      + (qd[1]*t189 - (Scalar(0.0004969202040190641)*qd[2]*t207 + qd[5]*t279));
-  const Scalar t393 = qd[0]*t189 - (qd[4]*t346 + qd[5]*t359);
-  const Scalar t394 = qd[5]*t383 + qd[4]*t376 + qd[1]*t320 + qd[0]*t242;
-  const Scalar t395 = qd[0]*t266 - (Scalar(0.001393572842052454)*qd[5]*t9 + qd[1]*t346);
-  const Scalar t396 = Scalar(0.001393572842052454)*qd[4]*t9 + qd[1]*t359 + qd[0]*t279;
-  const Scalar t397 = qd[3]*t243 + qd[4]*t267 + qd[1]*t190;
-  const Scalar t398 = qd[4]*t347 + qd[3]*t321 + qd[0]*t190;
-  const Scalar t399 = qd[0]*t243 + (qd[4]*t377 + qd[1]*t321);
-  const Scalar t400 = qd[3]*t377 + qd[1]*t347 + qd[0]*t267;
-  const Scalar t401 = qd[5]*t280 + qd[1]*t191;
-  const Scalar t402 = qd[0]*t191 - qd[5]*t360;
-  const Scalar t403 = qd[4]*t378 - qd[1]*t322 + qd[0]*t244;
-  const Scalar t404 = qd[0]*t280 - qd[1]*t360;
-  const Scalar t405 = qd[2]*t209 + qd[3]*t245 + (qd[5]*t281 + qd[1]*t192);
-  const Scalar t406 = qd[0]*t192 - (qd[2]*t295 + qd[5]*t361 + qd[3]*t323);
-  const Scalar t407 = qd[0]*t209 - qd[1]*t295;
-  const Scalar t408 = qd[5]*t384 - qd[1]*t323 + qd[0]*t245;
-  const Scalar t409 = qd[3]*t384 - qd[1]*t361 + qd[0]*t281;
-  const Scalar t410 = qd[1]*t154 + qd[4]*t4;
-  const Scalar t411 = qd[4]*t9 - qd[3]*t135 + qd[0]*t154;
-  const Scalar t412 = qd[3]*s5 + qd[1]*t9 + qd[0]*t4;
-  C[0] = Scalar(0.00268272)*qd[2]*t206
-      + (Scalar(0.0004)*qd[0]*t69 - Scalar(0.00015)*qd[4]*t265 - Scalar(5.3487e-05)*qd[3]*t241)
-      - Scalar(0.0002)*t388;
-  C[1] = qd[2]*t292 - Scalar(0.0004)*qd[1]*t110 - (qd[4]*t345 + Scalar(5.3487e-05)*qd[3]*t319)
-      - Scalar(0.0002)*t389;
-  C[2] = qd[1]*t292 + Scalar(0.00268272)*qd[0]*t206;
-  C[3] = Scalar(0.000106974)*qd[3]*t134 - Scalar(5.3487e-05)*t390;
-  C[4] = Scalar(0.000106974)*qd[4]*t143 - Scalar(9.6513e-05)*qd[5]*t386
-      + Scalar(5.3487e-05)*qd[3]*t375 - qd[1]*t345 - Scalar(0.00015)*qd[0]*t265;
-  C[5] = Scalar(5.3487e-05)*qd[3]*t382 - Scalar(9.6513e-05)*qd[4]*t386 + Scalar(0.0002)*t391;
-  C[6] = Scalar(0.011331)*qd[3]*t242 - Scalar(0.215274)*qd[0]*t65 + Scalar(0.107637)*t392;
-  C[7] = qd[2]*t293 + (Scalar(0.011331)*qd[3]*t320 - Scalar(0.215274)*qd[1]*t105)
-      + Scalar(0.107637)*t393;
-  C[8] = qd[1]*t293 - Scalar(5.3487e-05)*qd[0]*t207;
-  C[9] = Scalar(0.022662)*qd[3]*t126 + Scalar(0.011331)*t394;
-  C[10] = Scalar(0.215274)*qd[4]*t137 + Scalar(0.011331)*qd[3]*t376 + Scalar(0.107637)*t395;
-  C[11] = Scalar(0.011331)*qd[3]*t383 - Scalar(0.107637)*t396;
-  C[12] = Scalar(0.107637)*t397 - Scalar(0.215274)*qd[0]*t62;
-  C[13] = Scalar(0.107637)*t398 - Scalar(0.215274)*qd[1]*t102;
+  const Scalar t386 = t143*Scalar(0.5541947716887881)
+      + (t2 - t139*Scalar(171.74989897733985) + t385*s2);
+  const Scalar t387 = s5*(Scalar(0.00015)*qd[4]);
+  const Scalar t388 = t187*qd[1] - t278*qd[5];
+  const Scalar t389 = t187*qd[0] + t358*qd[5];
+  const Scalar t390 = t241*qd[0] + (t319*qd[1] - (t375*qd[4] + t382*qd[5]));
+  const Scalar t391 = t278*qd[0] - t358*qd[1];
+  const Scalar t392 = t189*qd[1] - (t279*qd[5] + t207*(Scalar(0.0004969202040190641)*qd[2]))
+      + t266*qd[4];
+  const Scalar t393 = t189*qd[0] - (t346*qd[4] + t359*qd[5]);
+  const Scalar t394 = t242*qd[0] + (t320*qd[1] + (t376*qd[4] + t383*qd[5]));
+  const Scalar t395 = t266*qd[0] - (t346*qd[1] + t9*(Scalar(0.001393572842052454)*qd[5]));
+  const Scalar t396 = t279*qd[0] + (t359*qd[1] + t9*(Scalar(0.001393572842052454)*qd[4]));
+  const Scalar t397 = t190*qd[1] + (t243*qd[3] + t267*qd[4]);
+  const Scalar t398 = t190*qd[0] + (t321*qd[3] + t347*qd[4]);
+  const Scalar t399 = t243*qd[0] + (t321*qd[1] + t377*qd[4]);
+  const Scalar t400 = t267*qd[0] + (t347*qd[1] + t377*qd[3]);
+  const Scalar t401 = t191*qd[1] + t280*qd[5];
+  const Scalar t402 = t191*qd[0] - t360*qd[5];
+  const Scalar t403 = t244*qd[0] + (t378*qd[4] - t322*qd[1]);
+  const Scalar t404 = t280*qd[0] - t360*qd[1];
+  const Scalar t405 = t192*qd[1] + t281*qd[5] + (t209*qd[2] + t245*qd[3]);
+  const Scalar t406 = t192*qd[0] - (t295*qd[2] + t361*qd[5] + t323*qd[3]);
+  const Scalar t407 = t209*qd[0] - t295*qd[1];
+  const Scalar t408 = t245*qd[0] + (t384*qd[5] - t323*qd[1]);
+  const Scalar t409 = t281*qd[0] + (t384*qd[3] - t361*qd[1]);
+  const Scalar t410 = t154*qd[1] + t4*qd[4];
+  const Scalar t411 = t154*qd[0] + (t9*qd[4] - t135*qd[3]);
+  const Scalar t412 = t4*qd[0] + (t9*qd[1] + s5*qd[3]);
+  C[0] = t206*(Scalar(0.00268272)*qd[2]) - t265*(Scalar(0.00015)*qd[4])
+      + (t69*(Scalar(0.0004)*qd[0]) - t241*(Scalar(5.3487e-05)*qd[3])) - t388*Scalar(0.0002);
+  C[1] = t292*qd[2] - t110*(Scalar(0.0004)*qd[1]) - t345*qd[4] - t319*(Scalar(5.3487e-05)*qd[3])
+      - t389*Scalar(0.0002);
+  C[2] = t206*(Scalar(0.00268272)*qd[0]) + t292*qd[1];
+  C[3] = t134*(Scalar(0.000106974)*qd[3]) - t390*Scalar(5.3487e-05);
+  C[4] = t375*(Scalar(5.3487e-05)*qd[3])
+      + (t143*(Scalar(0.000106974)*qd[4]) - t386*(Scalar(9.6513e-05)*qd[5])) - t345*qd[1]
+      - t265*(Scalar(0.00015)*qd[0]);
+  C[5] = t391*Scalar(0.0002) + (t382*(Scalar(5.3487e-05)*qd[3]) - t386*(Scalar(9.6513e-05)*qd[4]));
+  C[6] = t392*Scalar(0.107637) + (t242*(Scalar(0.011331)*qd[3]) - t65*(Scalar(0.215274)*qd[0]));
+  C[7] = t393*Scalar(0.107637)
+      + (t293*qd[2] - t105*(Scalar(0.215274)*qd[1]) + t320*(Scalar(0.011331)*qd[3]));
+  C[8] = t293*qd[1] - t207*(Scalar(5.3487e-05)*qd[0]);
+  C[9] = t394*Scalar(0.011331) + t126*(Scalar(0.022662)*qd[3]);
+  C[10] = t395*Scalar(0.107637) + (t376*(Scalar(0.011331)*qd[3]) + t137*(Scalar(0.215274)*qd[4]));
+  C[11] = t383*(Scalar(0.011331)*qd[3]) - t396*Scalar(0.107637);
+  C[12] = t397*Scalar(0.107637) - t62*(Scalar(0.215274)*qd[0]);
+  C[13] = t398*Scalar(0.107637) - t102*(Scalar(0.215274)*qd[1]);
   C[14] = Scalar(0);
-  C[15] = Scalar(0.107637)*t399 - Scalar(0.215274)*qd[3]*t117;
-  C[16] = Scalar(0.107637)*t400 - Scalar(0.215274)*qd[4]*c5;
+  C[15] = t399*Scalar(0.107637) - t117*(Scalar(0.215274)*qd[3]);
+  C[16] = t400*Scalar(0.107637) - c5*(Scalar(0.215274)*qd[4]);
   C[17] = Scalar(0);
-  C[18] = Scalar(0.0004)*qd[0]*t55 - Scalar(5.3487e-05)*qd[3]*t244 - qd[2]*t208 - qd[4]*t268
-      - Scalar(0.0002)*t401;
-  C[19] = Scalar(5.3487e-05)*qd[3]*t322 + (qd[2]*t294 - Scalar(0.0004)*qd[1]*t97) - qd[4]*t348
-      - Scalar(0.0002)*t402;
-  C[20] = qd[1]*t294 - qd[0]*t208;
-  C[21] = Scalar(0.000106974)*qd[3]*t118 - Scalar(5.3487e-05)*t403;
-  C[22] = Scalar(0.71316)*t387 - Scalar(0.00015)*qd[5]*s5 - Scalar(5.3487e-05)*qd[3]*t378
-      - qd[1]*t348 - qd[0]*t268;
-  C[23] = -(t387 + Scalar(0.0002)*t404);
-  C[24] = Scalar(0.0003)*qd[0]*t45 - qd[4]*t269 - Scalar(0.00015)*t405;
-  C[25] = qd[4]*t349 - Scalar(0.0003)*qd[1]*t86 - Scalar(0.00015)*t406;
-  C[26] = -Scalar(0.00015)*t407;
-  C[27] = -(Scalar(0.1045855356)*qd[3]*t111 + Scalar(0.00015)*t408);
-  C[28] = qd[1]*t349 - qd[0]*t269;
-  C[29] = -Scalar(0.00015)*t409;
-  C[30] = -(qd[3]*t214 + Scalar(0.00015)*t410);
-  C[31] = -Scalar(0.00015)*t411;
+  C[18] = t55*(Scalar(0.0004)*qd[0]) - t208*qd[2] - (t268*qd[4] + t244*(Scalar(5.3487e-05)*qd[3]))
+      - t401*Scalar(0.0002);
+  C[19] = t294*qd[2] - t97*(Scalar(0.0004)*qd[1]) + t322*(Scalar(5.3487e-05)*qd[3]) - t348*qd[4]
+      - t402*Scalar(0.0002);
+  C[20] = t294*qd[1] - t208*qd[0];
+  C[21] = t118*(Scalar(0.000106974)*qd[3]) - t403*Scalar(5.3487e-05);
+  C[22] = t387*Scalar(0.71316) - s5*(Scalar(0.00015)*qd[5]) - t378*(Scalar(5.3487e-05)*qd[3])
+      - t348*qd[1] - t268*qd[0];
+  C[23] = -(t404*Scalar(0.0002) + t387);
+  C[24] = t45*(Scalar(0.0003)*qd[0]) - t269*qd[4] - t405*Scalar(0.00015);
+  C[25] = t349*qd[4] - t86*(Scalar(0.0003)*qd[1]) - t406*Scalar(0.00015);
+  C[26] = -t407*Scalar(0.00015);
+  C[27] = -(t408*Scalar(0.00015) + t111*(Scalar(0.1045855356)*qd[3]));
+  C[28] = t349*qd[1] - t269*qd[0];
+  C[29] = -t409*Scalar(0.00015);
+  C[30] = -(t410*Scalar(0.00015) + t214*qd[3]);
+  C[31] = -t411*Scalar(0.00015);
   C[32] = Scalar(0);
-  C[33] = Scalar(0.00015)*qd[1]*t135 - t387 - qd[0]*t214;
-  C[34] = -Scalar(0.00015)*t412;
+  C[33] = t135*(Scalar(0.00015)*qd[1]) - t387 - t214*qd[0];
+  C[34] = -t412*Scalar(0.00015);
   C[35] = Scalar(0);
 }
 
@@ -1188,545 +1198,546 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t1 = c4*s2;
   // Link 5, outward
   const Scalar t2 = c2*s5;
-  const Scalar t3 = c5*t0;
-  const Scalar t4 = t2 + t3;
+  const Scalar t3 = t0*c5;
+  const Scalar t4 = t3 + t2;
   const Scalar t5 = c2*c5;
-  const Scalar t6 = s5*t0;
+  const Scalar t6 = t0*s5;
   const Scalar t7 = t5 - t6;
   // Link 3, outward
   const Scalar t8 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2];
   const Scalar t9 = c4*c5;
   const Scalar t10 = c4*s5;
   const Scalar t11 = c2*s2;
-  const Scalar t12 = x.q[2]*t11;
+  const Scalar t12 = t11*x.q[2];
   const Scalar t13 = (s2*s2);
-  const Scalar t14 = x.q[2]*t13;
-  const Scalar t15 = Scalar(125.2905745300503)*t11 - Scalar(285.49995587326805)*t12;
-  const Scalar t16 = Scalar(13.189400484963349)*t13 - Scalar(30.054720960264593)*t14;
-  const Scalar t17 = Scalar(40015.358895619494)*t11 - Scalar(26542.2906500645)*t12;
+  const Scalar t14 = t13*x.q[2];
+  const Scalar t15 = t11*Scalar(125.2905745300503) - t12*Scalar(285.49995587326805);
+  const Scalar t16 = t13*Scalar(13.189400484963349) - t14*Scalar(30.054720960264593);
+  const Scalar t17 = t11*Scalar(40015.358895619494) - t12*Scalar(26542.2906500645);
   // Link 4, outward
-  const Scalar t18 = Scalar(6.4935064935064934)*s4*t12;
+  const Scalar t18 = t12*(s4*Scalar(6.4935064935064934));
   const Scalar t19 = c4 - t18;
-  const Scalar t20 = c4*t12;
-  const Scalar t21 = Scalar(309.90891244601494)*s4 + Scalar(2012.3955353637332)*t20;
+  const Scalar t20 = t12*c4;
+  const Scalar t21 = t20*Scalar(2012.3955353637332) + s4*Scalar(309.90891244601494);
   const Scalar t22 = t0*t1;
   const Scalar t23 = (t0*t0);
   const Scalar t24 = (c2*c2);
-  const Scalar t25 = t24 + t23;
-  const Scalar t26 = c2*t1;
+  const Scalar t25 = t23 + t24;
+  const Scalar t26 = t1*c2;
   const Scalar t27 = (t1*t1);
-  const Scalar t28 = t24 - t27 + (Scalar(4.2236983360171765)*t14 - Scalar(1.2240417934037098)*t26);
-  const Scalar t29 = Scalar(0.00536544)*c2*t0;
-  const Scalar t30 = t19 - Scalar(1.8818397294171718)*t22;
-  const Scalar t31 = t29 + Scalar(0.003489948)*t30;
+  const Scalar t28 = t14*Scalar(4.2236983360171765) + (t24 - t27) - t26*Scalar(1.2240417934037098);
+  const Scalar t29 = c2*Scalar(0.00536544)*t0;
+  const Scalar t30 = t19 - t22*Scalar(1.8818397294171718);
+  const Scalar t31 = t30*Scalar(0.003489948) + t29;
   // Link 5, outward
-  const Scalar t32 = s5*t14;
-  const Scalar t33 = Scalar(2012.3955353637332)*t32 + Scalar(309.90891244601494)*c5*t19;
+  const Scalar t32 = t14*s5;
+  const Scalar t33 = t19*(c5*Scalar(309.90891244601494)) + t32*Scalar(2012.3955353637332);
   const Scalar t34 = t4*t7;
   const Scalar t35 = (t4*t4);
-  const Scalar t36 = t27 + t35;
+  const Scalar t36 = t35 + t27;
   const Scalar t37 = (t7*t7);
-  const Scalar t38 = t1*t7;
+  const Scalar t38 = t7*t1;
   const Scalar t39 = t21 - t27;
-  const Scalar t40 = -(t37 + Scalar(984.2161235440387)*t38 + t39);
-  const Scalar t41 = t1*t4;
-  const Scalar t42 = t34 + Scalar(3.7392263540673434)*t41;
-  const Scalar t43 = t33 + (t41 - Scalar(980.4768971899714)*t34);
+  const Scalar t40 = -(t38*Scalar(984.2161235440387) + t37 + t39);
+  const Scalar t41 = t4*t1;
+  const Scalar t42 = t41*Scalar(3.7392263540673434) + t34;
+  const Scalar t43 = t33 + (t41 - t34*Scalar(980.4768971899714));
   // Link 5, inward
-  const Scalar t44 = Scalar(2.8044197655505076)*t38 + t40;
-  const Scalar t45 = Scalar(0.0003)*t34 + Scalar(0.000106974)*t43;
+  const Scalar t44 = t40 + t38*Scalar(2.8044197655505076);
+  const Scalar t45 = t43*Scalar(0.000106974) + t34*Scalar(0.0003);
   // Link 4, inward
-  const Scalar t46 = c5*t34;
-  const Scalar t47 = Scalar(0.10527049248864238)*t22 + t46;
-  const Scalar t48 = s5*t36 + t47;
-  const Scalar t49 = t38 - Scalar(0.10527049248864238)*t25;
-  const Scalar t50 = Scalar(50.15648662291772)*t28 + s5*t42;
-  const Scalar t51 = c5*t44 - t50;
-  const Scalar t52 = Scalar(50.15648662291772)*t22 + Scalar(9348.065885168358)*t45;
-  const Scalar t53 = Scalar(0.000106974)*c5*t42;
+  const Scalar t46 = t34*c5;
+  const Scalar t47 = t46 + t22*Scalar(0.10527049248864238);
+  const Scalar t48 = t36*s5 + t47;
+  const Scalar t49 = t38 - t25*Scalar(0.10527049248864238);
+  const Scalar t50 = t42*s5 + t28*Scalar(50.15648662291772);
+  const Scalar t51 = t44*c5 - t50;
+  const Scalar t52 = t45*Scalar(9348.065885168358) + t22*Scalar(50.15648662291772);
+  const Scalar t53 = t42*(c5*Scalar(0.000106974));
   const Scalar t54 = t31 + t53;
-  const Scalar t55 = t54 + Scalar(0.000106974)*s5*t44;
-  const Scalar t56 = c4*t48 - s4*t49;
+  const Scalar t55 = t44*(s5*Scalar(0.000106974)) + t54;
+  const Scalar t56 = t48*c4 - t49*s4;
   // Link 3, inward
-  const Scalar t57 = Scalar(1) - Scalar(0.21605612316586043)*t56;
-  const Scalar t58 = c4*t49 - Scalar(0.10527049248864238)*t15 + s4*t48;
-  const Scalar t59 = s5*t34;
-  const Scalar t60 = Scalar(0.10527049248864238)*t26 + t16;
+  const Scalar t57 = Scalar(1) - t56*Scalar(0.21605612316586043);
+  const Scalar t58 = t48*s4 + (t49*c4 - t15*Scalar(0.10527049248864238));
+  const Scalar t59 = t34*s5;
+  const Scalar t60 = t16 + t26*Scalar(0.10527049248864238);
   const Scalar t61 = t59 + t60;
-  const Scalar t62 = c5*t36 - t61;
-  const Scalar t63 = c4*t51 - t17 + s4*t52;
-  const Scalar t64 = Scalar(0.215274)*x.q[2]*t58;
+  const Scalar t62 = t36*c5 - t61;
+  const Scalar t63 = t51*c4 - t17 + t52*s4;
+  const Scalar t64 = t58*(Scalar(0.215274)*x.q[2]);
   // Link 2, inward
-  const Scalar t65 = Scalar(0.033152196)*s2*t62 + Scalar(0.033152196)*c2*t58;
-  const Scalar t66 = x.q[2]*t57;
-  const Scalar t67 = Scalar(4087.5127601099334) + s4*t51 - c4*t52 - Scalar(9314.22588666405)*t66;
-  const Scalar t68 = c2*t55 + t65 + Scalar(0.000106974)*s2*t67;
+  const Scalar t65 = t58*(c2*Scalar(0.033152196)) + t62*(s2*Scalar(0.033152196));
+  const Scalar t66 = t57*x.q[2];
+  const Scalar t67 = t51*s4 + Scalar(4087.5127601099334) - t52*c4 - t66*Scalar(9314.22588666405);
+  const Scalar t68 = t67*(s2*Scalar(0.000106974)) + (t55*c2 + t65);
   const Scalar t69 = c4*s4;
-  const Scalar t70 = Scalar(0.10527049248864238)*(c4*c4);
+  const Scalar t70 = (c4*c4)*Scalar(0.10527049248864238);
   // Link 4, outward
   const Scalar t71 = (s4*s4);
   const Scalar t72 = Scalar(4.2236983360171765)*x.q[2] - t71;
-  const Scalar t73 = x.q[2]*s5;
-  const Scalar t74 = t9*(Scalar(977.6724774244209)*t10);
+  const Scalar t73 = s5*x.q[2];
+  const Scalar t74 = t10*Scalar(977.6724774244209)*t9;
   // Link 5, outward
   const Scalar t75 = (t9*t9);
-  const Scalar t76 = t71 + t75;
-  const Scalar t77 = s4*t10;
+  const Scalar t76 = t75 + t71;
+  const Scalar t77 = t10*s4;
   const Scalar t78 = (t10*t10);
   const Scalar t79 = t71 - t78;
-  const Scalar t80 = t79 - Scalar(984.2161235440387)*t77;
-  const Scalar t81 = s4*t9;
-  const Scalar t82 = t81 + Scalar(0.00027354252694576246)*t74;
-  const Scalar t83 = t81 - Scalar(2012.3955353637332)*t73 - Scalar(1.0028684654936164)*t74;
+  const Scalar t80 = t79 - t77*Scalar(984.2161235440387);
+  const Scalar t81 = t9*s4;
+  const Scalar t82 = t74*Scalar(0.00027354252694576246) + t81;
+  const Scalar t83 = t81 - t73*Scalar(2012.3955353637332) - t74*Scalar(1.0028684654936164);
   // Link 5, inward
-  const Scalar t84 = Scalar(2.8044197655505076)*t77 + t80;
-  const Scalar t85 = Scalar(3.0685122771413144e-07)*t74 + Scalar(0.000106974)*t83;
+  const Scalar t84 = t80 + t77*Scalar(2.8044197655505076);
+  const Scalar t85 = t83*Scalar(0.000106974) + t74*Scalar(3.0685122771413144e-07);
   // Link 4, inward
-  const Scalar t86 = Scalar(0.0010228374257137715)*c5*t74;
-  const Scalar t87 = Scalar(0.10527049248864238)*t69 + t86;
-  const Scalar t88 = t87 - s5*t76;
+  const Scalar t86 = t74*(c5*Scalar(0.0010228374257137715));
+  const Scalar t87 = t86 + t69*Scalar(0.10527049248864238);
+  const Scalar t88 = t87 - t76*s5;
   const Scalar t89 = t77 - t70;
-  const Scalar t90 = s5*t82;
-  const Scalar t91 = t72 - Scalar(0.07455120176537246)*t90;
-  const Scalar t92 = c5*t84 - Scalar(50.15648662291772)*t91;
-  const Scalar t93 = t69 + Scalar(186.37800441343114)*t85;
-  const Scalar t94 = Scalar(0.0004)*c5*t82;
-  const Scalar t95 = Scalar(0.0065675228)*t69 - t94;
-  const Scalar t96 = -(Scalar(0.000106974)*s5*t84 + t95);
-  const Scalar t97 = s4*t89 + c4*t88;
-  const Scalar t98 = c4*t89 - s4*t88;
+  const Scalar t90 = t82*s5;
+  const Scalar t91 = t72 - t90*Scalar(0.07455120176537246);
+  const Scalar t92 = t84*c5 - t91*Scalar(50.15648662291772);
+  const Scalar t93 = t85*Scalar(186.37800441343114) + t69;
+  const Scalar t94 = t82*(c5*Scalar(0.0004));
+  const Scalar t95 = t69*Scalar(0.0065675228) - t94;
+  const Scalar t96 = -(t95 + t84*(s5*Scalar(0.000106974)));
+  const Scalar t97 = t88*c4 + t89*s4;
+  const Scalar t98 = t89*c4 - t88*s4;
   // Link 3, inward
-  const Scalar t99 = Scalar(0.0010228374257137715)*s5*t74;
+  const Scalar t99 = t74*(s5*Scalar(0.0010228374257137715));
   const Scalar t100 = t8 - t99;
-  const Scalar t101 = c5*t76 - t100;
-  const Scalar t102 = c4*t92 - Scalar(50.15648662291772)*s4*t93;
-  const Scalar t103 = Scalar(0.215274)*x.q[2]*t98;
-  const Scalar t104 = t103 - Scalar(0.000106974)*t102;
+  const Scalar t101 = t76*c5 - t100;
+  const Scalar t102 = t92*c4 - t93*(s4*Scalar(50.15648662291772));
+  const Scalar t103 = t98*(Scalar(0.215274)*x.q[2]);
+  const Scalar t104 = t103 - t102*Scalar(0.000106974);
   // Link 2, inward
-  const Scalar t105 = s2*t101;
-  const Scalar t106 = t105 + c2*t98;
-  const Scalar t107 = Scalar(40.122338522096975)*x.q[2]*t97;
-  const Scalar t108 = Scalar(0.019937600644122384)*s4*t92 + (c4*t93 - t107);
-  const Scalar t109 = c2*t96 - Scalar(0.033152196)*t106 - Scalar(0.00536544)*s2*t108;
+  const Scalar t105 = t101*s2;
+  const Scalar t106 = t98*c2 + t105;
+  const Scalar t107 = t97*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t108 = t92*(s4*Scalar(0.019937600644122384)) + (t93*c4 - t107);
+  const Scalar t109 = t96*c2 - t106*Scalar(0.033152196) - t108*(s2*Scalar(0.00536544));
   const Scalar t110 = c5*s5;
   const Scalar t111 = (s5*s5);
   const Scalar t112 = (c5*c5);
   // Link 5, inward
-  const Scalar t113 = c5*t110;
-  const Scalar t114 = s5*t111 + t113;
-  const Scalar t115 = s5*t110;
-  const Scalar t116 = Scalar(0.215274)*c5*t111 - Scalar(0.215274)*t115;
-  const Scalar t117 = Scalar(0.000106974)*t113 - Scalar(0.000106974)*s5*t112;
+  const Scalar t113 = t110*c5;
+  const Scalar t114 = t111*s5 + t113;
+  const Scalar t115 = t110*s5;
+  const Scalar t116 = c5*Scalar(0.215274)*t111 - t115*Scalar(0.215274);
+  const Scalar t117 = t113*Scalar(0.000106974) - s5*Scalar(0.000106974)*t112;
   // Link 4, inward
-  const Scalar t118 = t115 + (Scalar(50.15648662291772) + c5*t112);
-  const Scalar t119 = Scalar(0.10527049248864238)*s4 + c4*t114;
-  const Scalar t120 = Scalar(0.003489948)*c4 - Scalar(0.033152196)*s4*t114;
+  const Scalar t118 = t112*c5 + Scalar(50.15648662291772) + t115;
+  const Scalar t119 = t114*c4 + s4*Scalar(0.10527049248864238);
+  const Scalar t120 = c4*Scalar(0.003489948) - t114*(s4*Scalar(0.033152196));
   // Link 3, inward
-  const Scalar t121 = Scalar(0.019937600644122384)*c4*t118;
-  const Scalar t122 = -Scalar(348.618452)*s4*t110;
-  const Scalar t123 = t121 - Scalar(0.055913401324029346)*t122;
-  const Scalar t124 = Scalar(6.4935064935064934)*x.q[2]*t120;
-  const Scalar t125 = t124 - Scalar(0.00536544)*t123;
+  const Scalar t121 = t118*(c4*Scalar(0.019937600644122384));
+  const Scalar t122 = -s4*Scalar(348.618452)*t110;
+  const Scalar t123 = t121 - t122*Scalar(0.055913401324029346);
+  const Scalar t124 = t120*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t125 = t124 - t123*Scalar(0.00536544);
   // Link 2, inward
-  const Scalar t126 = -Scalar(348.618452)*c4*t110;
-  const Scalar t127 = Scalar(717.58)*x.q[2]*t119;
-  const Scalar t128 = Scalar(0.35658)*s4*t118;
+  const Scalar t126 = -c4*Scalar(348.618452)*t110;
+  const Scalar t127 = t119*(Scalar(717.58)*x.q[2]);
+  const Scalar t128 = t118*(s4*Scalar(0.35658));
   const Scalar t129 = t127 - t128;
   const Scalar t130 = t126 - t129;
   const Scalar t131 = t117 - t120;
-  const Scalar t132 = -(Scalar(0.154)*s2*t116 + c2*t131);
-  const Scalar t133 = -(t132 + Scalar(0.0003)*s2*t130);
+  const Scalar t132 = -(t131*c2 + t116*(s2*Scalar(0.154)));
+  const Scalar t133 = -(t130*(s2*Scalar(0.0003)) + t132);
   // Link 4, inward
   const Scalar t134 = s4*s5;
   // Link 3, inward
-  const Scalar t135 = Scalar(0.215274)*x.q[2]*t134;
-  const Scalar t136 = Scalar(0.000106974)*t9 - t135;
+  const Scalar t135 = t134*(Scalar(0.215274)*x.q[2]);
+  const Scalar t136 = t9*Scalar(0.000106974) - t135;
   // Link 2, inward
   const Scalar t137 = c5*s2;
-  const Scalar t138 = t137 + c2*t134;
+  const Scalar t138 = t134*c2 + t137;
   const Scalar t139 = c5*s4;
-  const Scalar t140 = x.q[2]*t10;
-  const Scalar t141 = t139 + Scalar(2012.3955353637332)*t140;
-  const Scalar t142 = t2 + s2*t141;
-  const Scalar t143 = Scalar(0.033152196)*t138 + Scalar(0.000106974)*t142;
+  const Scalar t140 = t10*x.q[2];
+  const Scalar t141 = t140*Scalar(2012.3955353637332) + t139;
+  const Scalar t142 = t141*s2 + t2;
+  const Scalar t143 = t142*Scalar(0.000106974) + t138*Scalar(0.033152196);
   // Link 3, outward
-  const Scalar t144 = Scalar(1) - Scalar(12.987012987012987)*x.q[2]*c2;
-  const Scalar t145 = x.q[2] + t14;
+  const Scalar t144 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
+  const Scalar t145 = t14 + x.q[2];
   // Link 4, outward
-  const Scalar t146 = c4 + t0;
+  const Scalar t146 = t0 + c4;
   const Scalar t147 = t1 - s4;
   const Scalar t148 = c2*s4;
   const Scalar t149 = c2*c4;
-  const Scalar t150 = c4*t144 - t18;
+  const Scalar t150 = t144*c4 - t18;
   // Link 5, outward
-  const Scalar t151 = t2 + c5*t146;
-  const Scalar t152 = t5 - s5*t146;
-  const Scalar t153 = c5*t148 - s2*s5;
-  const Scalar t154 = t137 + s5*t148;
+  const Scalar t151 = t146*c5 + t2;
+  const Scalar t152 = t5 - t146*s5;
+  const Scalar t153 = t148*c5 - s2*s5;
+  const Scalar t154 = t148*s5 + t137;
   const Scalar t155 = t151*t152;
-  const Scalar t156 = t149 + t155;
+  const Scalar t156 = t155 + t149;
   const Scalar t157 = (t147*t147);
-  const Scalar t158 = t157 + (t151*t151);
-  const Scalar t159 = Scalar(0.154)*s4*t144 + t20;
-  const Scalar t160 = Scalar(6.4935064935064934)*s5*t145 + c5*t150;
+  const Scalar t158 = (t151*t151) + t157;
+  const Scalar t159 = t144*(s4*Scalar(0.154)) + t20;
+  const Scalar t160 = t150*c5 + t145*(s5*Scalar(6.4935064935064934));
   // Link 5, inward
-  const Scalar t161 = t147*t152;
-  const Scalar t162 = t157 + Scalar(980.4768971899714)*t153
-      - ((t152*t152) + Scalar(2012.3955353637332)*t159) - Scalar(981.4117037784882)*t161;
-  const Scalar t163 = t147*t151;
-  const Scalar t164 = t156 + (Scalar(3.7392263540673434)*t163 - Scalar(2.8044197655505076)*t154);
-  const Scalar t165 = Scalar(309.90891244601494)*t160
-      + (t154 - Scalar(984.2161235440387)*t149 + t163 - Scalar(977.6724774244209)*t155);
+  const Scalar t161 = t152*t147;
+  const Scalar t162 = t153*Scalar(980.4768971899714) + t157 - (t152*t152)
+      - t159*Scalar(2012.3955353637332) - t161*Scalar(981.4117037784882);
+  const Scalar t163 = t151*t147;
+  const Scalar t164 = t156 - t154*Scalar(2.8044197655505076) + t163*Scalar(3.7392263540673434);
+  const Scalar t165 = t160*Scalar(309.90891244601494)
+      + (t163 + (t154 - t149*Scalar(984.2161235440387)) - t155*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t166 = c5*t156 + s5*t158;
+  const Scalar t166 = t156*c5 + t158*s5;
   const Scalar t167 = t146*t147;
-  const Scalar t168 = s2 + t167;
-  const Scalar t169 = t168 + Scalar(9.499338099020386)*t166;
+  const Scalar t168 = t167 + s2;
+  const Scalar t169 = t166*Scalar(9.499338099020386) + t168;
   const Scalar t170 = t153 - t161;
-  const Scalar t171 = t24 + (t146*t146) + Scalar(9.499338099020386)*t170;
-  const Scalar t172 = c5*t162 - s5*t164;
-  const Scalar t173 = c2*t147;
-  const Scalar t174 = t148 + t173;
-  const Scalar t175 = Scalar(4.2236983360171765)*t145 + (t24 - t157)
-      - Scalar(1.2240417934037098)*t174 - Scalar(0.019937600644122384)*t172;
-  const Scalar t176 = t168 + Scalar(0.019937600644122384)*t165;
-  const Scalar t177 = c5*t164 + s5*t162;
-  const Scalar t178 = t149 + c2*t146 + Scalar(0.6504495437466452)*t150
-      - Scalar(1.2240417934037098)*t168 + Scalar(0.019937600644122384)*t177;
+  const Scalar t171 = t170*Scalar(9.499338099020386) + ((t146*t146) + t24);
+  const Scalar t172 = t162*c5 - t164*s5;
+  const Scalar t173 = t147*c2;
+  const Scalar t174 = t173 + t148;
+  const Scalar t175 = t145*Scalar(4.2236983360171765) + (t24 - t157)
+      - t174*Scalar(1.2240417934037098) - t172*Scalar(0.019937600644122384);
+  const Scalar t176 = t165*Scalar(0.019937600644122384) + t168;
+  const Scalar t177 = t162*s5 + t164*c5;
+  const Scalar t178 = t177*Scalar(0.019937600644122384)
+      + (t150*Scalar(0.6504495437466452) + (t146*c2 + t149) - t168*Scalar(1.2240417934037098));
   // Link 3, inward
-  const Scalar t179 = t15 + c4*t171 - s4*t169;
-  const Scalar t180 = c5*t158 - s5*t156;
-  const Scalar t181 = t174
-      + (Scalar(125.2905745300503) + Scalar(125.2905745300503)*t13 - Scalar(285.49995587326805)*t145)
-      - Scalar(9.499338099020386)*t180;
-  const Scalar t182 = Scalar(250.5811490601006)*c2 + Scalar(43.96699320448327)*t144 - s4*t171
-      - c4*t169;
-  const Scalar t183 = Scalar(0.019937600644122384)*t17 - s4*t176 + c4*t175;
+  const Scalar t179 = t171*c4 + t15 - t169*s4;
+  const Scalar t180 = t158*c5 - t156*s5;
+  const Scalar t181 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
+      - t145*Scalar(285.49995587326805) + t174 - t180*Scalar(9.499338099020386);
+  const Scalar t182 = t144*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t171*s4
+      - t169*c4;
+  const Scalar t183 = t175*c4 + (t17*Scalar(0.019937600644122384) - t176*s4);
   // Link 2, inward
-  const Scalar t184 = s2*t181 + c2*t179;
-  const Scalar t185 = Scalar(1601.584586725413)*c2 + Scalar(81.49519703882626)*t144 - c4*t176
-      - Scalar(4.2236983360171765)*x.q[2]*t182 - s4*t175;
+  const Scalar t184 = t179*c2 + t181*s2;
+  const Scalar t185 = t144*Scalar(81.49519703882626) + c2*Scalar(1601.584586725413) - t176*c4
+      - t175*s4 - t182*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 3, outward
-  const Scalar t186 = Scalar(1) - Scalar(12.987012987012987)*s2;
+  const Scalar t186 = Scalar(1) - s2*Scalar(12.987012987012987);
   // Link 4, outward
-  const Scalar t187 = c4*t186 - t18;
+  const Scalar t187 = t186*c4 - t18;
   // Link 5, outward
-  const Scalar t188 = Scalar(0.154)*s4*t186 + t20;
-  const Scalar t189 = Scalar(6.4935064935064934)*t32 + c5*t187;
+  const Scalar t188 = t186*(s4*Scalar(0.154)) + t20;
+  const Scalar t189 = t187*c5 + t32*Scalar(6.4935064935064934);
   // Link 5, inward
-  const Scalar t190 = t27 - t37 - (Scalar(2012.3955353637332)*t188 + Scalar(981.4117037784882)*t38);
-  const Scalar t191 = t41 - Scalar(977.6724774244209)*t34 + Scalar(309.90891244601494)*t189;
+  const Scalar t190 = t27 - t37 - t188*Scalar(2012.3955353637332) - t38*Scalar(981.4117037784882);
+  const Scalar t191 = t189*Scalar(309.90891244601494) + (t41 - t34*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t192 = c5*t190 - t50;
-  const Scalar t193 = t22 + Scalar(0.019937600644122384)*t191;
-  const Scalar t194 = Scalar(0.000106974)*s5*t190
-      + (t29 - Scalar(0.0065675228)*t22 + Scalar(0.003489948)*t187 + t53);
+  const Scalar t192 = t190*c5 - t50;
+  const Scalar t193 = t191*Scalar(0.019937600644122384) + t22;
+  const Scalar t194 = t190*(s5*Scalar(0.000106974))
+      + (t53 + (t187*Scalar(0.003489948) + (t29 - t22*Scalar(0.0065675228))));
   // Link 3, inward
-  const Scalar t195 = Scalar(50.15648662291772)*s4*t193 + (c4*t192 - t17);
+  const Scalar t195 = t192*c4 - t17 + t193*(s4*Scalar(50.15648662291772));
   // Link 2, inward
-  const Scalar t196 = t56 - Scalar(4.628427027880747)*t186;
-  const Scalar t197 = c4*t193
-      - (Scalar(40.122338522096975)*x.q[2]*t196 + (Scalar(81.49519703882626)*t186 + Scalar(0.019937600644122384)*s4*t192));
+  const Scalar t196 = t56 - t186*Scalar(4.628427027880747);
+  const Scalar t197 = t193*c4
+      - (t192*(s4*Scalar(0.019937600644122384)) + t186*Scalar(81.49519703882626))
+      - t196*(Scalar(40.122338522096975)*x.q[2]);
   // Link 4, outward
-  const Scalar t198 = Scalar(1) + c2;
+  const Scalar t198 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t199 = s5*t198 + t3;
-  const Scalar t200 = c5*t198 - t6;
-  const Scalar t201 = c5*t1;
-  const Scalar t202 = s5*t1;
+  const Scalar t199 = t198*s5 + t3;
+  const Scalar t200 = t198*c5 - t6;
+  const Scalar t201 = t1*c5;
+  const Scalar t202 = t1*s5;
   const Scalar t203 = t199*t200;
   const Scalar t204 = t0 - t203;
-  const Scalar t205 = t27 + (t199*t199);
+  const Scalar t205 = (t199*t199) + t27;
   // Link 5, inward
-  const Scalar t206 = t1*t200;
-  const Scalar t207 = Scalar(980.4768971899714)*t201 - (t200*t200) - Scalar(981.4117037784882)*t206
+  const Scalar t206 = t200*t1;
+  const Scalar t207 = t201*Scalar(980.4768971899714) - (t200*t200) - t206*Scalar(981.4117037784882)
       - t39;
-  const Scalar t208 = t1*t199;
-  const Scalar t209 = t204 + (Scalar(2.8044197655505076)*t202 - Scalar(3.7392263540673434)*t208);
-  const Scalar t210 = Scalar(984.2161235440387)*t0 + t202 + t208 - Scalar(977.6724774244209)*t203
+  const Scalar t208 = t199*t1;
+  const Scalar t209 = t204 + t202*Scalar(2.8044197655505076) - t208*Scalar(3.7392263540673434);
+  const Scalar t210 = t208 + (t0*Scalar(984.2161235440387) + t202) - t203*Scalar(977.6724774244209)
       + t33;
   // Link 4, inward
-  const Scalar t211 = c5*t204 - s5*t205;
-  const Scalar t212 = Scalar(9.499338099020386)*t211 - t22;
+  const Scalar t211 = t204*c5 - t205*s5;
+  const Scalar t212 = t211*Scalar(9.499338099020386) - t22;
   const Scalar t213 = (t198*t198);
   const Scalar t214 = t201 - t206;
-  const Scalar t215 = t213 + t23 + Scalar(9.499338099020386)*t214;
+  const Scalar t215 = t214*Scalar(9.499338099020386) + (t213 + t23);
   const Scalar t216 = t27 - t213;
   const Scalar t217 = t1*t198;
-  const Scalar t218 = t1 + t217;
-  const Scalar t219 = s5*t209
-      + (Scalar(61.393635836745375)*t218 + (Scalar(50.15648662291772)*t216 - Scalar(211.84586908968535)*t14) + c5*t207);
-  const Scalar t220 = Scalar(50.15648662291772)*t22 + t210;
+  const Scalar t218 = t217 + t1;
+  const Scalar t219 = t207*c5
+      + (t216*Scalar(50.15648662291772) - t14*Scalar(211.84586908968535) + t218*Scalar(61.393635836745375))
+      + t209*s5;
+  const Scalar t220 = t210 + t22*Scalar(50.15648662291772);
   const Scalar t221 = t0 - t0*t198;
-  const Scalar t222 = Scalar(50.15648662291772)*t221 - Scalar(32.62426383981154)*t30 + c5*t209
-      - s5*t207;
+  const Scalar t222 = t221*Scalar(50.15648662291772) - t30*Scalar(32.62426383981154) - t207*s5
+      + t209*c5;
   // Link 3, inward
-  const Scalar t223 = t15 + c4*t215 + s4*t212;
-  const Scalar t224 = s5*t204 + (c5*t205 - (Scalar(0.10527049248864238)*t218 + t16));
-  const Scalar t225 = Scalar(43.96699320448327) - s4*t215 + c4*t212;
-  const Scalar t226 = s4*t220 - t17 + c4*t219;
+  const Scalar t223 = t212*s4 + (t215*c4 + t15);
+  const Scalar t224 = t204*s5 - (t16 + t218*Scalar(0.10527049248864238)) + t205*c5;
+  const Scalar t225 = t212*c4 + (Scalar(43.96699320448327) - t215*s4);
+  const Scalar t226 = t219*c4 + (t220*s4 - t17);
   // Link 2, inward
-  const Scalar t227 = Scalar(4087.5127601099334) - c4*t220 + s4*t219
-      - Scalar(211.84586908968535)*x.q[2]*t225;
+  const Scalar t227 = t219*s4 + (Scalar(4087.5127601099334) - t220*c4)
+      - t225*(Scalar(211.84586908968535)*x.q[2]);
   // Link 5, outward
   const Scalar t228 = Scalar(1) - t1;
   const Scalar t229 = (t228*t228);
-  const Scalar t230 = t229 + t35;
+  const Scalar t230 = t35 + t229;
   // Link 5, inward
-  const Scalar t231 = t228*t7;
-  const Scalar t232 = Scalar(981.4117037784882)*t231 - t37
-      + (t229 + Scalar(980.4768971899714)*t7 - t21);
-  const Scalar t233 = t228*t4;
-  const Scalar t234 = Scalar(1.3333333333333333)*t233 + (t4 - Scalar(0.35658)*t34);
-  const Scalar t235 = t33 + (t4 - t233 - Scalar(977.6724774244209)*t34);
+  const Scalar t231 = t7*t228;
+  const Scalar t232 = t229 - t37 + t231*Scalar(981.4117037784882)
+      + (t7*Scalar(980.4768971899714) - t21);
+  const Scalar t233 = t4*t228;
+  const Scalar t234 = t233*Scalar(1.3333333333333333) + t4 - t34*Scalar(0.35658);
+  const Scalar t235 = t33 + (t4 - t233 - t34*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t236 = s5*t230 + t47;
-  const Scalar t237 = t231 + (t7 + Scalar(0.10527049248864238)*t25);
-  const Scalar t238 = Scalar(0.055913401324029346)*s5*t234
-      + (Scalar(0.019937600644122384)*c5*t232 - t28);
-  const Scalar t239 = t22 + Scalar(0.019937600644122384)*t235;
-  const Scalar t240 = Scalar(0.0003)*c5*t234 - (t31 + Scalar(0.000106974)*s5*t232);
+  const Scalar t236 = t230*s5 + t47;
+  const Scalar t237 = t231 + t7 + t25*Scalar(0.10527049248864238);
+  const Scalar t238 = t232*(c5*Scalar(0.019937600644122384)) - t28
+      + t234*(s5*Scalar(0.055913401324029346));
+  const Scalar t239 = t235*Scalar(0.019937600644122384) + t22;
+  const Scalar t240 = t234*(c5*Scalar(0.0003)) - (t232*(s5*Scalar(0.000106974)) + t31);
   // Link 3, inward
-  const Scalar t241 = Scalar(0.10527049248864238)*t15 + c4*t237 - s4*t236;
-  const Scalar t242 = c5*t230 - t61;
-  const Scalar t243 = Scalar(4.628427027880747) - s4*t237 - c4*t236;
-  const Scalar t244 = c4*t238 + (s4*t239 - Scalar(0.019937600644122384)*t17);
+  const Scalar t241 = t237*c4 + t15*Scalar(0.10527049248864238) - t236*s4;
+  const Scalar t242 = t230*c5 - t61;
+  const Scalar t243 = Scalar(4.628427027880747) - t237*s4 - t236*c4;
+  const Scalar t244 = t238*c4 + (t239*s4 - t17*Scalar(0.019937600644122384));
   // Link 2, inward
-  const Scalar t245 = s4*t238
-      + (Scalar(81.49519703882626) - Scalar(40.122338522096975)*x.q[2]*t243 - c4*t239);
+  const Scalar t245 = Scalar(81.49519703882626) - t239*c4 - t243*(Scalar(40.122338522096975)*x.q[2])
+      + t238*s4;
   // Link 6, outward
-  const Scalar t246 = Scalar(1) + t7;
+  const Scalar t246 = t7 + Scalar(1);
   // Link 5, inward
-  const Scalar t247 = t1*t246 + Scalar(0.35658)*t40;
-  const Scalar t248 = t4*t246 + Scalar(0.35658)*t43;
+  const Scalar t247 = t40*Scalar(0.35658) + t246*t1;
+  const Scalar t248 = t43*Scalar(0.35658) + t246*t4;
   // Link 4, inward
-  const Scalar t249 = c5*t247 - Scalar(0.35658)*t50;
-  const Scalar t250 = Scalar(17.8848)*t22 + t248;
-  const Scalar t251 = t54 + Scalar(0.0003)*s5*t247;
+  const Scalar t249 = t247*c5 - t50*Scalar(0.35658);
+  const Scalar t250 = t248 + t22*Scalar(17.8848);
+  const Scalar t251 = t247*(s5*Scalar(0.0003)) + t54;
   // Link 3, inward
-  const Scalar t252 = c4*t249 + (s4*t250 - Scalar(0.35658)*t17);
+  const Scalar t252 = t249*c4 + (t250*s4 - t17*Scalar(0.35658));
   // Link 2, inward
-  const Scalar t253 = Scalar(1457.5253) - c4*t250 + s4*t249 - Scalar(3321.266666666667)*t66;
+  const Scalar t253 = Scalar(1457.5253) - t250*c4 + t249*s4 - t66*Scalar(3321.266666666667);
   // Link 5, outward
-  const Scalar t254 = t139 + Scalar(0.5)*t73;
+  const Scalar t254 = t73*Scalar(0.5) + t139;
   // Link 5, inward
-  const Scalar t255 = t79 + (Scalar(4024.7910707274664)*c4 - Scalar(981.4117037784882)*t77);
-  const Scalar t256 = t81 - t74 - Scalar(4024.7910707274664)*t254;
+  const Scalar t255 = c4*Scalar(4024.7910707274664) - t77*Scalar(981.4117037784882) + t79;
+  const Scalar t256 = t81 - t74 - t254*Scalar(4024.7910707274664);
   // Link 4, inward
-  const Scalar t257 = Scalar(0.019937600644122384)*c5*t255 - t91;
-  const Scalar t258 = t69 + Scalar(0.019937600644122384)*t256;
-  const Scalar t259 = Scalar(0.045324)*s4 + Scalar(0.0065675228)*t69 + Scalar(0.000106974)*s5*t255
-      - t94;
+  const Scalar t257 = t255*(c5*Scalar(0.019937600644122384)) - t91;
+  const Scalar t258 = t256*Scalar(0.019937600644122384) + t69;
+  const Scalar t259 = t255*(s5*Scalar(0.000106974))
+      + (t69*Scalar(0.0065675228) + s4*Scalar(0.045324)) - t94;
   // Link 3, inward
-  const Scalar t260 = Scalar(1) - Scalar(0.01663632148377125)*t98;
-  const Scalar t261 = Scalar(1058.379182322419) + s4*t258 - c4*t257;
+  const Scalar t260 = Scalar(1) - t98*Scalar(0.01663632148377125);
+  const Scalar t261 = t258*s4 + Scalar(1058.379182322419) - t257*c4;
   // Link 2, inward
-  const Scalar t262 = c4*t258 - t107 + s4*t257;
+  const Scalar t262 = t257*s4 + (t258*c4 - t107);
   // Link 5, outward
-  const Scalar t263 = s5 + t9;
+  const Scalar t263 = t9 + s5;
   const Scalar t264 = t10 - c5;
   const Scalar t265 = t263*t264;
-  const Scalar t266 = c4 + t265;
-  const Scalar t267 = t71 + (t263*t263);
+  const Scalar t266 = t265 + c4;
+  const Scalar t267 = (t263*t263) + t71;
   // Link 5, inward
-  const Scalar t268 = s4*t264;
-  const Scalar t269 = t71 - Scalar(980.4768971899714)*t139 - (t264*t264)
-      - Scalar(981.4117037784882)*t268;
-  const Scalar t270 = s4*t263;
-  const Scalar t271 = t266 + (Scalar(3.7392263540673434)*t270 - Scalar(2.8044197655505076)*t134);
-  const Scalar t272 = Scalar(2012.3955353637332)*t73 + (Scalar(984.2161235440387)*c4 - t134) - t270
-      + Scalar(977.6724774244209)*t265;
+  const Scalar t268 = t264*s4;
+  const Scalar t269 = t71 - t139*Scalar(980.4768971899714) - (t264*t264)
+      - t268*Scalar(981.4117037784882);
+  const Scalar t270 = t263*s4;
+  const Scalar t271 = t266 - t134*Scalar(2.8044197655505076) + t270*Scalar(3.7392263540673434);
+  const Scalar t272 = c4*Scalar(984.2161235440387) - t134 + t73*Scalar(2012.3955353637332) - t270
+      + t265*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t273 = Scalar(0.10527049248864238)*t69 + c5*t266 - s5*t267;
+  const Scalar t273 = t266*c5 + t69*Scalar(0.10527049248864238) - t267*s5;
   const Scalar t274 = Scalar(0.10527049248864238) - t139 + t70 - t268;
-  const Scalar t275 = c5*t269 + s5*t271;
-  const Scalar t276 = Scalar(1) + Scalar(2.4480835868074196)*s4 + t72
-      - Scalar(0.019937600644122384)*t275;
-  const Scalar t277 = t69 - Scalar(0.019937600644122384)*t272;
-  const Scalar t278 = c5*t271 - (Scalar(61.393635836745375)*t69 + s5*t269);
-  const Scalar t279 = c4*t274 + s4*t273;
+  const Scalar t275 = t271*s5 + t269*c5;
+  const Scalar t276 = s4*Scalar(2.4480835868074196) + Scalar(1) + t72
+      - t275*Scalar(0.019937600644122384);
+  const Scalar t277 = t69 - t272*Scalar(0.019937600644122384);
+  const Scalar t278 = t271*c5 - (t269*s5 + t69*Scalar(61.393635836745375));
+  const Scalar t279 = t273*s4 + t274*c4;
   // Link 3, inward
-  const Scalar t280 = s5*t266 + (Scalar(0.21054098497728477)*s4 - t8 + c5*t267);
-  const Scalar t281 = c4*t273 - s4*t274;
-  const Scalar t282 = s4*t277 + c4*t276;
+  const Scalar t280 = t266*s5 + (s4*Scalar(0.21054098497728477) - t8) + t267*c5;
+  const Scalar t281 = t273*c4 - t274*s4;
+  const Scalar t282 = t276*c4 + t277*s4;
   // Link 2, inward
-  const Scalar t283 = c4*t277 - Scalar(40.122338522096975)*x.q[2]*t281 - s4*t276;
+  const Scalar t283 = t277*c4 - t281*(Scalar(40.122338522096975)*x.q[2]) - t276*s4;
   // Link 5, outward
-  const Scalar t284 = Scalar(1) + s4;
+  const Scalar t284 = s4 + Scalar(1);
   const Scalar t285 = (t284*t284);
   const Scalar t286 = t285 + t75;
   // Link 5, inward
   const Scalar t287 = t10*t284;
   const Scalar t288 = t285 - t78;
-  const Scalar t289 = t10 + Scalar(1.000953420311275)*t287 - Scalar(0.0010199118437833482)*t288;
+  const Scalar t289 = t287*Scalar(1.000953420311275) + t10 - t288*Scalar(0.0010199118437833482);
   const Scalar t290 = t284*t9;
-  const Scalar t291 = Scalar(0.00036472336926101663)*t74 + (t9 + Scalar(1.3333333333333333)*t290);
-  const Scalar t292 = t9 + Scalar(2012.3955353637332)*t73 + (t74 - t290);
+  const Scalar t291 = t290*Scalar(1.3333333333333333) + t9 + t74*Scalar(0.00036472336926101663);
+  const Scalar t292 = t74 + t73*Scalar(2012.3955353637332) + (t9 - t290);
   // Link 4, inward
-  const Scalar t293 = t87 - s5*t286;
-  const Scalar t294 = t10 + t287 - t70;
-  const Scalar t295 = c5*t289
-      + (Scalar(0.051155194749274845)*t72 - Scalar(0.002860260933825083)*s5*t291);
-  const Scalar t296 = t69 - Scalar(0.019937600644122384)*t292;
-  const Scalar t297 = Scalar(0.1048855356)*s5*t289
-      + (Scalar(0.0003)*c5*t291 - Scalar(0.0065675228)*t69);
-  const Scalar t298 = c4*t294 - s4*t293;
+  const Scalar t293 = t87 - t286*s5;
+  const Scalar t294 = t287 + t10 - t70;
+  const Scalar t295 = t289*c5 + t72*Scalar(0.051155194749274845)
+      - t291*(s5*Scalar(0.002860260933825083));
+  const Scalar t296 = t69 - t292*Scalar(0.019937600644122384);
+  const Scalar t297 = t289*(s5*Scalar(0.1048855356)) - t69*Scalar(0.0065675228)
+      + t291*(c5*Scalar(0.0003));
+  const Scalar t298 = t294*c4 - t293*s4;
   // Link 3, inward
-  const Scalar t299 = c5*t286 - t100;
-  const Scalar t300 = s4*t294 + c4*t293;
-  const Scalar t301 = Scalar(0.051155194749274845)*s4*t296 + c4*t295;
+  const Scalar t299 = t286*c5 - t100;
+  const Scalar t300 = t293*c4 + t294*s4;
+  const Scalar t301 = t295*c4 + t296*(s4*Scalar(0.051155194749274845));
   // Link 2, inward
-  const Scalar t302 = c4*t296 - Scalar(19.54835681696189)*s4*t295
-      - Scalar(40.122338522096975)*x.q[2]*t300;
+  const Scalar t302 = t296*c4 - t295*(s4*Scalar(19.54835681696189))
+      - t300*(Scalar(40.122338522096975)*x.q[2]);
   // Link 6, outward
   const Scalar t303 = Scalar(1) - t10;
   // Link 5, inward
-  const Scalar t304 = s4*t303 - Scalar(0.35658)*t80;
-  const Scalar t305 = t9*t303 - Scalar(0.35658)*t83;
+  const Scalar t304 = t303*s4 - t80*Scalar(0.35658);
+  const Scalar t305 = t303*t9 - t83*Scalar(0.35658);
   // Link 4, inward
-  const Scalar t306 = c5*t304 + Scalar(17.8848)*t91;
-  const Scalar t307 = t69 - Scalar(0.055913401324029346)*t305;
-  const Scalar t308 = Scalar(0.0003)*s5*t304 - t95;
+  const Scalar t306 = t91*Scalar(17.8848) + t304*c5;
+  const Scalar t307 = t69 - t305*Scalar(0.055913401324029346);
+  const Scalar t308 = t304*(s5*Scalar(0.0003)) - t95;
   // Link 3, inward
-  const Scalar t309 = Scalar(17.8848)*s4*t307 + c4*t306;
+  const Scalar t309 = t306*c4 + t307*(s4*Scalar(17.8848));
   // Link 2, inward
-  const Scalar t310 = c4*t307 - t107 - Scalar(0.055913401324029346)*s4*t306;
+  const Scalar t310 = t307*c4 - t107 - t306*(s4*Scalar(0.055913401324029346));
   // Link 5, outward
-  const Scalar t311 = Scalar(1) + t111;
+  const Scalar t311 = t111 + Scalar(1);
   // Link 5, inward
-  const Scalar t312 = Scalar(1) + Scalar(1961.8886009684595)*c5 - t112;
-  const Scalar t313 = t110 - Scalar(6.5436461196178515)*s5;
-  const Scalar t314 = t113 + s5*t311;
-  const Scalar t315 = c5*t311 - t115;
-  const Scalar t316 = c5*t313 + s5*t312;
+  const Scalar t312 = c5*Scalar(1961.8886009684595) + Scalar(1) - t112;
+  const Scalar t313 = t110 - s5*Scalar(6.5436461196178515);
+  const Scalar t314 = t311*s5 + t113;
+  const Scalar t315 = t311*c5 - t115;
+  const Scalar t316 = t312*s5 + t313*c5;
   // Link 4, inward
-  const Scalar t317 = Scalar(1) + Scalar(18.998676198040773)*c5;
-  const Scalar t318 = Scalar(50.15648662291772) + s5*t313 - c5*t312;
-  const Scalar t319 = c4*t317 - Scalar(9.499338099020386)*s4*t314;
+  const Scalar t317 = c5*Scalar(18.998676198040773) + Scalar(1);
+  const Scalar t318 = t313*s5 + Scalar(50.15648662291772) - t312*c5;
+  const Scalar t319 = t317*c4 - t314*(s4*Scalar(9.499338099020386));
   // Link 3, inward
-  const Scalar t320 = Scalar(0.10527049248864238)*s4*t317 + c4*t314;
-  const Scalar t321 = c4*t318 - Scalar(2.8044197655505076)*t122;
+  const Scalar t320 = t314*c4 + t317*(s4*Scalar(0.10527049248864238));
+  const Scalar t321 = t318*c4 - t122*Scalar(2.8044197655505076);
   // Link 2, inward
-  const Scalar t322 = t126 + Scalar(0.35658)*s4*t318 - Scalar(717.58)*x.q[2]*t320;
+  const Scalar t322 = t318*(s4*Scalar(0.35658)) + t126 - t320*(Scalar(717.58)*x.q[2]);
   // Link 5, inward
-  const Scalar t323 = s5 - Scalar(348.618452)*t110;
+  const Scalar t323 = s5 - t110*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t324 = t121 - Scalar(0.055913401324029346)*s4*t323;
+  const Scalar t324 = t121 - t323*(s4*Scalar(0.055913401324029346));
   // Link 2, inward
-  const Scalar t325 = c4*t323 - t129;
-  const Scalar t326 = t139 - Scalar(1115.2590842684406)*t140;
-  const Scalar t327 = c2*t178 + s2*t185;
-  const Scalar t328 = t2 + s2*t326;
-  const Scalar t329 = t101 + t62;
+  const Scalar t325 = t323*c4 - t129;
+  const Scalar t326 = t139 - t140*Scalar(1115.2590842684406);
+  const Scalar t327 = t185*s2 + t178*c2;
+  const Scalar t328 = t326*s2 + t2;
+  const Scalar t329 = t62 + t101;
   const Scalar t330 = t62 - t224;
-  const Scalar t331 = t62 + (c5 - t242);
+  const Scalar t331 = c5 - t242 + t62;
   const Scalar t332 = t101 - t280;
-  const Scalar t333 = c5 + t101 - t299;
+  const Scalar t333 = t101 + c5 - t299;
   const Scalar t334 = c5 - t315;
   const Scalar t335 = s5 - t316;
-  const Scalar t336 = -(Scalar(348.618452)*t110 + t323);
-  const Scalar t337 = Scalar(0.000106974)*t63 - t64;
+  const Scalar t336 = -(t323 + t110*Scalar(348.618452));
+  const Scalar t337 = t63*Scalar(0.000106974) - t64;
   const Scalar t338 = t65 - t68;
-  const Scalar t339 = t222 + Scalar(32.62426383981154)*t223;
-  const Scalar t340 = t224 + Scalar(0.003226754571552364)*t227;
-  const Scalar t341 = Scalar(0.033152196)*t241 + t240;
-  const Scalar t342 = t242 + Scalar(0.16184267250350476)*t245;
-  const Scalar t343 = t259 - Scalar(1.99276)*t260;
-  const Scalar t344 = t278 + Scalar(309.90891244601494)*t279;
-  const Scalar t345 = t280 + Scalar(0.16184267250350476)*t283;
-  const Scalar t346 = t297 - Scalar(0.033152196)*t298;
-  const Scalar t347 = t299 + Scalar(0.16184267250350476)*t302;
-  const Scalar t348 = t316 - Scalar(32.62426383981154)*t319;
-  const Scalar t349 = t315 - Scalar(0.00904917429904191)*t322;
+  const Scalar t339 = t223*Scalar(32.62426383981154) + t222;
+  const Scalar t340 = t227*Scalar(0.003226754571552364) + t224;
+  const Scalar t341 = t240 + t241*Scalar(0.033152196);
+  const Scalar t342 = t245*Scalar(0.16184267250350476) + t242;
+  const Scalar t343 = t259 - t260*Scalar(1.99276);
+  const Scalar t344 = t279*Scalar(309.90891244601494) + t278;
+  const Scalar t345 = t283*Scalar(0.16184267250350476) + t280;
+  const Scalar t346 = t297 - t298*Scalar(0.033152196);
+  const Scalar t347 = t302*Scalar(0.16184267250350476) + t299;
+  const Scalar t348 = t316 - t319*Scalar(32.62426383981154);
+  const Scalar t349 = t315 - t322*Scalar(0.00904917429904191);
   const Scalar t350 = t63 - t195;
-  B[0] = t109 - Scalar(0.016)*t11 - Scalar(0.003489948)*t184 - t68 + Scalar(0.00536544)*t327;
-  B[1] = c2*t194 - Scalar(0.00536544)*s2*t197 + t338;
-  B[2] = Scalar(0.033152196)*s2*t340 - (t133 + Scalar(0.000106974)*c2*t339) - t68;
-  B[3] = Scalar(0.033152196)*s2*t342 - (t143 + c2*t341) - t68;
-  B[4] = c2*t251 + Scalar(0.0003)*s2*t253 + t338;
-  B[5] = Scalar(0.033152196)*t105 + Scalar(0.00536544)*s2*t262 + c2*t343 + t109;
-  B[6] = Scalar(0.033152196)*s2*t345 + (t109 - (t133 + Scalar(0.000106974)*c2*t344));
-  B[7] = t109 + (Scalar(0.033152196)*s2*t347 - (t143 + c2*t346));
-  B[8] = Scalar(0.033152196)*t106 - c2*t308 + Scalar(0.00536544)*s2*t310 + t109;
+  B[0] = t327*Scalar(0.00536544) + (t109 - t11*Scalar(0.016) - t184*Scalar(0.003489948) - t68);
+  B[1] = t338 + (t194*c2 - t197*(s2*Scalar(0.00536544)));
+  B[2] = t340*(s2*Scalar(0.033152196)) - (t339*(c2*Scalar(0.000106974)) + t133) - t68;
+  B[3] = t342*(s2*Scalar(0.033152196)) - (t341*c2 + t143) - t68;
+  B[4] = t338 + (t253*(s2*Scalar(0.0003)) + t251*c2);
+  B[5] = t109 + (t262*(s2*Scalar(0.00536544)) + t105*Scalar(0.033152196) + t343*c2);
+  B[6] = t109 - (t344*(c2*Scalar(0.000106974)) + t133) + t345*(s2*Scalar(0.033152196));
+  B[7] = t109 - (t346*c2 + t143) + t347*(s2*Scalar(0.033152196));
+  B[8] = t109 + (t310*(s2*Scalar(0.00536544)) + (t106*Scalar(0.033152196) - t308*c2));
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = Scalar(0.000106974)*c2*t348 - t143 - t133 + Scalar(0.033152196)*s2*t349;
-  B[13] = -(t132 + Scalar(0.0003)*s2*t325 + t133);
-  B[14] = -(Scalar(0.000106974)*t142 + Scalar(0.000193026)*t328);
-  B[15] = Scalar(0.022662)*x.q[2]*t179 + t104 - Scalar(0.00536544)*t183 - t337;
-  B[16] = -Scalar(0.000106974)*t350;
-  B[17] = Scalar(0.000106974)*t226 + (Scalar(0.022662)*x.q[2]*t223 - t125) - t337;
-  B[18] = Scalar(0.215274)*x.q[2]*t241 - t136 + Scalar(0.00536544)*t244 - t337;
-  B[19] = Scalar(0.0003)*t252 - Scalar(0.000106974)*t63;
-  B[20] = Scalar(12.94)*x.q[2]*t260 - Scalar(0.00536544)*t261 + t104;
-  B[21] = Scalar(0.215274)*x.q[2]*t279 - t125 - Scalar(0.00536544)*t282 + t104;
-  B[22] = t104 - (t136 + Scalar(0.215274)*x.q[2]*t298 + Scalar(0.1048855356)*t301);
-  B[23] = t104 - (t103 + Scalar(0.0003)*t309);
+  B[12] = t348*(c2*Scalar(0.000106974)) - t143 - t133 + t349*(s2*Scalar(0.033152196));
+  B[13] = -(t133 + (t325*(s2*Scalar(0.0003)) + t132));
+  B[14] = -(t142*Scalar(0.000106974) + t328*Scalar(0.000193026));
+  B[15] = t104 + t179*(Scalar(0.022662)*x.q[2]) - t183*Scalar(0.00536544) - t337;
+  B[16] = -t350*Scalar(0.000106974);
+  B[17] = t223*(Scalar(0.022662)*x.q[2]) - t125 + t226*Scalar(0.000106974) - t337;
+  B[18] = t244*Scalar(0.00536544) + (t241*(Scalar(0.215274)*x.q[2]) - t136) - t337;
+  B[19] = t252*Scalar(0.0003) - t63*Scalar(0.000106974);
+  B[20] = t104 + (t260*(Scalar(12.94)*x.q[2]) - t261*Scalar(0.00536544));
+  B[21] = t104 + (t279*(Scalar(0.215274)*x.q[2]) - t125 - t282*Scalar(0.00536544));
+  B[22] = t104 - (t301*Scalar(0.1048855356) + (t298*(Scalar(0.215274)*x.q[2]) + t136));
+  B[23] = t104 - (t309*Scalar(0.0003) + t103);
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = Scalar(0.022662)*x.q[2]*t319 - t136 - Scalar(0.000106974)*t321 - t125;
-  B[28] = t124 - Scalar(0.00536544)*t324 - t125;
-  B[29] = -Scalar(0.0003)*t9;
-  B[30] = Scalar(0.215274)*t329 + Scalar(0.022662)*t181;
+  B[27] = t319*(Scalar(0.022662)*x.q[2]) - t136 - t125 - t321*Scalar(0.000106974);
+  B[28] = t124 - t324*Scalar(0.00536544) - t125;
+  B[29] = -t9*Scalar(0.0003);
+  B[30] = t181*Scalar(0.022662) + t329*Scalar(0.215274);
   B[31] = Scalar(0);
-  B[32] = t116 + Scalar(0.215274)*t330;
-  B[33] = Scalar(0.215274)*t331;
+  B[32] = t330*Scalar(0.215274) + t116;
+  B[33] = t331*Scalar(0.215274);
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = t116 + Scalar(0.215274)*t332;
-  B[37] = Scalar(0.215274)*t333;
+  B[36] = t332*Scalar(0.215274) + t116;
+  B[37] = t333*Scalar(0.215274);
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = t116 + Scalar(0.215274)*t334;
+  B[42] = t334*Scalar(0.215274) + t116;
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = t96 - t55 + Scalar(0.00536544)*t178;
+  B[45] = t178*Scalar(0.00536544) + (t96 - t55);
   B[46] = t194 - t55;
-  B[47] = -(Scalar(0.000106974)*t222 + (t117 + t55));
-  B[48] = -(t55 + (Scalar(0.000106974)*s5 + t240));
+  B[47] = -(t222*Scalar(0.000106974) + (t55 + t117));
+  B[48] = -(t240 + s5*Scalar(0.000106974) + t55);
   B[49] = t251 - t55;
   B[50] = t259 + t96;
-  B[51] = t96 - t117 - Scalar(0.000106974)*t278;
-  B[52] = t96 - (Scalar(0.000106974)*s5 + t297);
+  B[51] = t96 - t117 - t278*Scalar(0.000106974);
+  B[52] = t96 - (t297 + s5*Scalar(0.000106974));
   B[53] = t96 - t308;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -(t117 + Scalar(0.000106974)*t335);
+  B[57] = -(t335*Scalar(0.000106974) + t117);
   B[58] = Scalar(0);
-  B[59] = -Scalar(0.0003)*s5;
-  B[60] = t85 + Scalar(0.000106974)*t165 - t45;
-  B[61] = Scalar(0.000106974)*t191 - t45;
-  B[62] = Scalar(0.1045855356)*t110 + Scalar(0.000106974)*t210 - t45;
-  B[63] = Scalar(0.000106974)*t235 - t45;
-  B[64] = Scalar(0.0003)*t248 - t45;
-  B[65] = t85 - Scalar(0.000106974)*t256;
-  B[66] = Scalar(0.1045855356)*t110 + Scalar(0.000106974)*t272 + t85;
-  B[67] = Scalar(0.000106974)*t292 + t85;
-  B[68] = t85 + Scalar(0.0003)*t305;
+  B[59] = -s5*Scalar(0.0003);
+  B[60] = t165*Scalar(0.000106974) + t85 - t45;
+  B[61] = t191*Scalar(0.000106974) - t45;
+  B[62] = t210*Scalar(0.000106974) + t110*Scalar(0.1045855356) - t45;
+  B[63] = t235*Scalar(0.000106974) - t45;
+  B[64] = t248*Scalar(0.0003) - t45;
+  B[65] = t85 - t256*Scalar(0.000106974);
+  B[66] = t272*Scalar(0.000106974) + t110*Scalar(0.1045855356) + t85;
+  B[67] = t85 + t292*Scalar(0.000106974);
+  B[68] = t305*Scalar(0.0003) + t85;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
   B[72] = Scalar(0);
-  B[73] = -Scalar(0.0003)*t336;
+  B[73] = -t336*Scalar(0.0003);
   B[74] = Scalar(0);
-  B[75] = -Scalar(0.0003)*t154;
+  B[75] = -t154*Scalar(0.0003);
   B[76] = Scalar(0);
-  B[77] = -Scalar(0.0003)*t202;
-  B[78] = -Scalar(0.0003)*t4;
+  B[77] = -t202*Scalar(0.0003);
+  B[78] = -t4*Scalar(0.0003);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = Scalar(0.0003)*t134;
-  B[82] = -Scalar(0.0003)*t9;
+  B[81] = t134*Scalar(0.0003);
+  B[82] = -t9*Scalar(0.0003);
   B[83] = Scalar(0);
   B[84] = Scalar(0);
   B[85] = Scalar(0);
   B[86] = Scalar(0);
-  B[87] = -Scalar(0.0003)*s5;
+  B[87] = -s5*Scalar(0.0003);
   B[88] = Scalar(0);
   B[89] = Scalar(0);
 }
@@ -1762,139 +1773,141 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t1 = c4*s2;
   // Link 5, outward
   const Scalar t2 = c2*s5;
-  const Scalar t3 = t2 + c5*t0;
-  const Scalar t4 = c2*c5 - s5*t0;
+  const Scalar t3 = t0*c5 + t2;
+  const Scalar t4 = c2*c5 - t0*s5;
   const Scalar t5 = c4*c5;
   const Scalar t6 = c4*s5;
   // Link 3, outward
   const Scalar t7 = c2*s2;
-  const Scalar t8 = x.q[2]*t7;
+  const Scalar t8 = t7*x.q[2];
   const Scalar t9 = (s2*s2);
-  const Scalar t10 = x.q[2]*t9;
+  const Scalar t10 = t9*x.q[2];
   // Link 4, outward
-  const Scalar t11 = c4 - Scalar(6.4935064935064934)*s4*t8;
+  const Scalar t11 = c4 - t8*(s4*Scalar(6.4935064935064934));
   const Scalar t12 = t3*t4;
   // Link 5, outward
   const Scalar t13 = (t1*t1);
-  const Scalar t14 = t13 + (t3*t3);
-  const Scalar t15 = Scalar(0.154)*s4 + c4*t8;
-  const Scalar t16 = t1*t3;
-  const Scalar t17 = Scalar(0.019937600644122384)*t12 + Scalar(0.07455120176537246)*t16;
-  const Scalar t18 = Scalar(6.4935064935064934)*s5*t10 + c5*t11;
+  const Scalar t14 = (t3*t3) + t13;
+  const Scalar t15 = t8*c4 + s4*Scalar(0.154);
+  const Scalar t16 = t3*t1;
+  const Scalar t17 = t12*Scalar(0.019937600644122384) + t16*Scalar(0.07455120176537246);
+  const Scalar t18 = t11*c5 + t10*(s5*Scalar(6.4935064935064934));
   // Link 5, inward
-  const Scalar t19 = t1*t4;
-  const Scalar t20 = t13 - (t4*t4)
-      - (Scalar(2012.3955353637332)*t15 + Scalar(981.4117037784882)*t19);
-  const Scalar t21 = t16 - Scalar(977.6724774244209)*t12 + Scalar(309.90891244601494)*t18;
+  const Scalar t19 = t4*t1;
+  const Scalar t20 = t13 - (t4*t4) - t15*Scalar(2012.3955353637332) - t19*Scalar(981.4117037784882);
+  const Scalar t21 = t18*Scalar(309.90891244601494) + (t16 - t12*Scalar(977.6724774244209));
   // Link 4, inward
   const Scalar t22 = t0*t1;
-  const Scalar t23 = Scalar(0.10527049248864238)*t22 + c5*t12 + s5*t14;
+  const Scalar t23 = t12*c5 + t22*Scalar(0.10527049248864238) + t14*s5;
   const Scalar t24 = (c2*c2);
-  const Scalar t25 = t24 + (t0*t0) - Scalar(9.499338099020386)*t19;
-  const Scalar t26 = c2*t1;
-  const Scalar t27 = t24 - t13 + (Scalar(4.2236983360171765)*t10 - Scalar(1.2240417934037098)*t26)
-      + s5*t17 - Scalar(0.019937600644122384)*c5*t20;
-  const Scalar t28 = t22 + Scalar(0.019937600644122384)*t21;
-  const Scalar t29 = Scalar(0.019937600644122384)*s5*t20
-      + (c2*t0 - Scalar(1.2240417934037098)*t22 + Scalar(0.6504495437466452)*t11 + c5*t17);
+  const Scalar t25 = (t0*t0) + t24 - t19*Scalar(9.499338099020386);
+  const Scalar t26 = t1*c2;
+  const Scalar t27 = t17*s5
+      + (t10*Scalar(4.2236983360171765) + (t24 - t13) - t26*Scalar(1.2240417934037098))
+      - t20*(c5*Scalar(0.019937600644122384));
+  const Scalar t28 = t21*Scalar(0.019937600644122384) + t22;
+  const Scalar t29 = t17*c5
+      + (t11*Scalar(0.6504495437466452) + (t0*c2 - t22*Scalar(1.2240417934037098)))
+      + t20*(s5*Scalar(0.019937600644122384));
   // Link 3, inward
-  const Scalar t30 = t7 - Scalar(2.278702583527481)*t8 + Scalar(0.007981446359799037)*c4*t25
-      - Scalar(0.07581845749092657)*s4*t23;
-  const Scalar t31 = Scalar(13.189400484963349)*t9 + Scalar(0.10527049248864238)*t26
-      - Scalar(30.054720960264593)*t10 + s5*t12 - c5*t14;
-  const Scalar t32 = Scalar(43.96699320448327) - s4*t25 - Scalar(9.499338099020386)*c4*t23;
+  const Scalar t30 = t25*(c4*Scalar(0.007981446359799037)) + (t7 - t8*Scalar(2.278702583527481))
+      - t23*(s4*Scalar(0.07581845749092657));
+  const Scalar t31 = t12*s5
+      + (t9*Scalar(13.189400484963349) - t10*Scalar(30.054720960264593) + t26*Scalar(0.10527049248864238))
+      - t14*c5;
+  const Scalar t32 = Scalar(43.96699320448327) - t25*s4 - t23*(c4*Scalar(9.499338099020386));
   // Link 2, inward
-  const Scalar t33 = Scalar(81.49519703882626) - Scalar(4.2236983360171765)*x.q[2]*t32 - s4*t27
-      - c4*t28;
+  const Scalar t33 = Scalar(81.49519703882626) - t27*s4 - t32*(Scalar(4.2236983360171765)*x.q[2])
+      - t28*c4;
   const Scalar t34 = t5*t6;
   // Link 5, outward
   const Scalar t35 = (s4*s4);
-  const Scalar t36 = t35 + (t5*t5);
-  const Scalar t37 = s4*t5;
-  const Scalar t38 = t34 + Scalar(3.7392263540673434)*t37;
+  const Scalar t36 = (t5*t5) + t35;
+  const Scalar t37 = t5*s4;
+  const Scalar t38 = t37*Scalar(3.7392263540673434) + t34;
   // Link 5, inward
-  const Scalar t39 = s4*t6;
-  const Scalar t40 = t35 - (t6*t6) - Scalar(981.4117037784882)*t39;
-  const Scalar t41 = x.q[2]*s5;
-  const Scalar t42 = Scalar(0.485825206945567)*t34 + (t41 - Scalar(0.0004969202040190641)*t37);
+  const Scalar t39 = t6*s4;
+  const Scalar t40 = t35 - (t6*t6) - t39*Scalar(981.4117037784882);
+  const Scalar t41 = s5*x.q[2];
+  const Scalar t42 = t34*Scalar(0.485825206945567) + t41 - t37*Scalar(0.0004969202040190641);
   // Link 4, inward
   const Scalar t43 = c4*s4;
-  const Scalar t44 = c5*t34 - s5*t36;
-  const Scalar t45 = t43 + Scalar(9.499338099020386)*t44;
-  const Scalar t46 = (c4*c4) - Scalar(9.499338099020386)*t39;
-  const Scalar t47 = s5*t38
-      + (Scalar(50.15648662291772)*t35 - Scalar(211.84586908968535)*x.q[2] + c5*t40);
-  const Scalar t48 = t43 - Scalar(40.122338522096975)*t42;
-  const Scalar t49 = s5*t40 + (Scalar(61.393635836745375)*t43 - c5*t38);
-  const Scalar t50 = c4*t46 + s4*t45;
+  const Scalar t44 = t34*c5 - t36*s5;
+  const Scalar t45 = t44*Scalar(9.499338099020386) + t43;
+  const Scalar t46 = (c4*c4) - t39*Scalar(9.499338099020386);
+  const Scalar t47 = t38*s5 + (t35*Scalar(50.15648662291772) - Scalar(211.84586908968535)*x.q[2])
+      + t40*c5;
+  const Scalar t48 = t43 - t42*Scalar(40.122338522096975);
+  const Scalar t49 = t43*Scalar(61.393635836745375) - t38*c5 + t40*s5;
+  const Scalar t50 = t45*s4 + t46*c4;
   // Link 3, inward
-  const Scalar t51 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - s5*t34
-      - c5*t36;
-  const Scalar t52 = c4*t45 - s4*t46;
-  const Scalar t53 = c4*t47 - Scalar(50.15648662291772)*s4*t48;
+  const Scalar t51 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - t34*s5
+      - t36*c5;
+  const Scalar t52 = t45*c4 - t46*s4;
+  const Scalar t53 = t47*c4 - t48*(s4*Scalar(50.15648662291772));
   // Link 2, inward
-  const Scalar t54 = Scalar(0.019937600644122384)*s4*t47 + c4*t48
-      - Scalar(4.2236983360171765)*x.q[2]*t52;
+  const Scalar t54 = t47*(s4*Scalar(0.019937600644122384)) + t48*c4
+      - t52*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 5, outward
   const Scalar t55 = c5*s5;
   const Scalar t56 = (s5*s5);
   const Scalar t57 = (c5*c5);
   // Link 5, inward
-  const Scalar t58 = c5*t55;
-  const Scalar t59 = s5*t56 + t58;
-  const Scalar t60 = s5*t55;
-  const Scalar t61 = c5*t56 - t60;
-  const Scalar t62 = t58 - s5*t57;
+  const Scalar t58 = t55*c5;
+  const Scalar t59 = t56*s5 + t58;
+  const Scalar t60 = t55*s5;
+  const Scalar t61 = t56*c5 - t60;
+  const Scalar t62 = t58 - t57*s5;
   // Link 4, inward
-  const Scalar t63 = t60 + (Scalar(50.15648662291772) + c5*t57);
-  const Scalar t64 = c4 - Scalar(9.499338099020386)*s4*t59;
+  const Scalar t63 = t57*c5 + Scalar(50.15648662291772) + t60;
+  const Scalar t64 = c4 - t59*(s4*Scalar(9.499338099020386));
   // Link 3, inward
-  const Scalar t65 = Scalar(0.10527049248864238)*s4 + c4*t59;
-  const Scalar t66 = Scalar(977.6724774244209)*s4*t55 + c4*t63;
+  const Scalar t65 = t59*c4 + s4*Scalar(0.10527049248864238);
+  const Scalar t66 = t63*c4 + s4*Scalar(977.6724774244209)*t55;
   // Link 2, inward
-  const Scalar t67 = Scalar(2.0583534689093277)*x.q[2]*t65
-      + (c4*t55 - Scalar(0.0010228374257137715)*s4*t63);
+  const Scalar t67 = t55*c4 - t63*(s4*Scalar(0.0010228374257137715))
+      + t65*(Scalar(2.0583534689093277)*x.q[2]);
   // Link 4, inward
   const Scalar t68 = s4*s5;
   // Link 2, inward
-  const Scalar t69 = c5*s2 + c2*t68;
-  const Scalar t70 = c4*t41 + s4*(Scalar(0.0004969202040190641)*c5);
-  const Scalar t71 = t29 - Scalar(81.49519703882626)*t30;
-  const Scalar t72 = t31 - Scalar(0.16184267250350476)*t33;
-  const Scalar t73 = t49 - Scalar(32.62426383981154)*t50;
-  const Scalar t74 = t51 - Scalar(0.16184267250350476)*t54;
-  const Scalar t75 = t62 - Scalar(32.62426383981154)*t64;
-  const Scalar t76 = t61 + Scalar(3.1547091360101756)*t67;
-  const Scalar t77 = c4*t27 - s4*t28;
-  const Scalar t78 = t8 + x.q[2]*t30;
-  C[0] = Scalar(0.00536544)*c2*t71 - Scalar(0.033152196)*s2*t72;
-  C[1] = Scalar(0.000106974)*c2*t73 - Scalar(0.033152196)*s2*t74;
+  const Scalar t69 = t68*c2 + c5*s2;
+  const Scalar t70 = c5*Scalar(0.0004969202040190641)*s4 + t41*c4;
+  const Scalar t71 = t29 - t30*Scalar(81.49519703882626);
+  const Scalar t72 = t31 - t33*Scalar(0.16184267250350476);
+  const Scalar t73 = t49 - t50*Scalar(32.62426383981154);
+  const Scalar t74 = t51 - t54*Scalar(0.16184267250350476);
+  const Scalar t75 = t62 - t64*Scalar(32.62426383981154);
+  const Scalar t76 = t67*Scalar(3.1547091360101756) + t61;
+  const Scalar t77 = t27*c4 - t28*s4;
+  const Scalar t78 = t30*x.q[2] + t8;
+  C[0] = t71*(c2*Scalar(0.00536544)) - t72*(s2*Scalar(0.033152196));
+  C[1] = t73*(c2*Scalar(0.000106974)) - t74*(s2*Scalar(0.033152196));
   C[2] = Scalar(0);
-  C[3] = Scalar(0.000106974)*c2*t75 + Scalar(0.033152196)*s2*t76;
-  C[4] = Scalar(0.215274)*s2*t70 + (Scalar(0.000106974)*t2 + Scalar(0.033152196)*t69);
+  C[3] = t76*(s2*Scalar(0.033152196)) + t75*(c2*Scalar(0.000106974));
+  C[4] = t69*Scalar(0.033152196) + t2*Scalar(0.000106974) + t70*(s2*Scalar(0.215274));
   C[5] = Scalar(0);
-  C[6] = Scalar(2.839335)*t78 - Scalar(4.2886030025)*t7 - Scalar(0.00536544)*t77;
-  C[7] = Scalar(0.000106974)*t53 + Scalar(0.022662)*x.q[2]*t50;
+  C[6] = t78*Scalar(2.839335) - t7*Scalar(4.2886030025) - t77*Scalar(0.00536544);
+  C[7] = t50*(Scalar(0.022662)*x.q[2]) + t53*Scalar(0.000106974);
   C[8] = Scalar(0);
-  C[9] = Scalar(0.022662)*x.q[2]*t64 - Scalar(0.000106974)*t66;
-  C[10] = Scalar(0.000106974)*t5 - Scalar(0.215274)*x.q[2]*t68;
+  C[9] = t64*(Scalar(0.022662)*x.q[2]) - t66*Scalar(0.000106974);
+  C[10] = t5*Scalar(0.000106974) - t68*(Scalar(0.215274)*x.q[2]);
   C[11] = Scalar(0);
-  C[12] = Scalar(0.215274)*t31;
-  C[13] = Scalar(0.215274)*t51;
+  C[12] = t31*Scalar(0.215274);
+  C[13] = t51*Scalar(0.215274);
   C[14] = Scalar(0);
-  C[15] = -Scalar(0.215274)*t61;
-  C[16] = -Scalar(0.215274)*c5;
+  C[15] = -t61*Scalar(0.215274);
+  C[16] = -c5*Scalar(0.215274);
   C[17] = Scalar(0);
-  C[18] = Scalar(0.00536544)*t29;
-  C[19] = Scalar(0.000106974)*t49;
+  C[18] = t29*Scalar(0.00536544);
+  C[19] = t49*Scalar(0.000106974);
   C[20] = Scalar(0);
-  C[21] = Scalar(0.000106974)*t62;
-  C[22] = Scalar(0.000106974)*s5;
+  C[21] = t62*Scalar(0.000106974);
+  C[22] = s5*Scalar(0.000106974);
   C[23] = Scalar(0);
-  C[24] = Scalar(0.000106974)*t21;
-  C[25] = Scalar(0.215274)*t42;
+  C[24] = t21*Scalar(0.000106974);
+  C[25] = t42*Scalar(0.215274);
   C[26] = Scalar(0);
-  C[27] = -Scalar(0.1045855356)*t55;
+  C[27] = -t55*Scalar(0.1045855356);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -1931,233 +1944,240 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
   // Link 2, outward
-  const Scalar t0 = qd[0]*s2;
-  const Scalar t1 = qd[0]*c2;
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 4, outward
-  const Scalar t2 = qd[1]*c4 + s4*t0;
-  const Scalar t3 = c4*t0 - qd[1]*s4;
-  const Scalar t4 = qd[3] + t1;
+  const Scalar t2 = t0*s4 + c4*qd[1];
+  const Scalar t3 = t0*c4 - s4*qd[1];
+  const Scalar t4 = t1 + qd[3];
   // Link 5, outward
-  const Scalar t5 = s5*t4 + c5*t2;
-  const Scalar t6 = c5*t4 - s5*t2;
+  const Scalar t5 = t2*c5 + t4*s5;
+  const Scalar t6 = t4*c5 - t2*s5;
   const Scalar t7 = qd[4] - t3;
   const Scalar t8 = (t7*t7);
-  const Scalar t9 = t8 + (t5*t5);
+  const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
-  const Scalar t10 = qd[5] + t6;
+  const Scalar t10 = t6 + qd[5];
   // Link 3, outward
-  const Scalar t11 = Scalar(6.4935064935064934)*x.q[2]*s2;
+  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
   // Link 4, outward
   const Scalar t12 = s2*s4;
   const Scalar t13 = c4*s2;
-  const Scalar t14 = c2*s4 + c4*t11;
+  const Scalar t14 = t11*c4 + c2*s4;
   // Link 5, outward
-  const Scalar t15 = c2*s5 + c5*t12;
-  const Scalar t16 = c2*c5 - s5*t12;
-  const Scalar t17 = c2*c4 - s4*t11;
-  const Scalar t18 = t15 - Scalar(0.3160797702977073)*t17;
-  const Scalar t19 = c5*t14 - s2*s5;
-  const Scalar t20 = t13 + Scalar(0.0010160370025225005)*t16 + Scalar(0.314878922456657)*t19;
+  const Scalar t15 = t12*c5 + c2*s5;
+  const Scalar t16 = c2*c5 - t12*s5;
+  const Scalar t17 = c2*c4 - t11*s4;
+  const Scalar t18 = t15 - t17*Scalar(0.3160797702977073);
+  const Scalar t19 = t14*c5 - s2*s5;
+  const Scalar t20 = t19*Scalar(0.314878922456657) + (t16*Scalar(0.0010160370025225005) + t13);
   // Link 5, inward
-  const Scalar t21 = t13 + Scalar(2.8044197655505076)*t16;
+  const Scalar t21 = t16*Scalar(2.8044197655505076) + t13;
   // Link 4, inward
-  const Scalar t22 = c2 - Scalar(9.499338099020386)*c5*t13;
-  const Scalar t23 = c5*t18
-      + (Scalar(0.06261609632281842)*t12 - Scalar(0.0332738730849366)*s2 - Scalar(0.0010199118437833482)*s5*t21);
-  const Scalar t24 = c2 + Scalar(19.622908018727262)*t20;
-  const Scalar t25 = Scalar(15.970334446345584)*s5*t18
-      + (c2 + Scalar(0.8169655688138608)*t13 - Scalar(0.5313948814916942)*t14 + Scalar(0.016288333251009042)*c5*t21);
+  const Scalar t22 = c2 - c5*Scalar(9.499338099020386)*t13;
+  const Scalar t23 = t18*c5 + (t12*Scalar(0.06261609632281842) - s2*Scalar(0.0332738730849366))
+      - t21*(s5*Scalar(0.0010199118437833482));
+  const Scalar t24 = t20*Scalar(19.622908018727262) + c2;
+  const Scalar t25 = t18*(s5*Scalar(15.970334446345584))
+      + (t13*Scalar(0.8169655688138608) + c2 - t14*Scalar(0.5313948814916942))
+      + t21*(c5*Scalar(0.016288333251009042));
   // Link 3, inward
-  const Scalar t26 = c2 - Scalar(0.0227443344908569)*s4*t22 - Scalar(0.21605612316586043)*c4*t15;
-  const Scalar t27 = s2 - Scalar(0.0227443344908569)*t12 - Scalar(0.21605612316586043)*s5*t13;
-  const Scalar t28 = c4*t22
-      + (Scalar(125.2905745300503)*s2 - Scalar(43.96699320448327)*t11 - Scalar(9.499338099020386)*s4*t15);
-  const Scalar t29 = c2 + Scalar(0.2398712749617451)*c4*t23 - Scalar(0.012270661785424925)*s4*t24;
+  const Scalar t26 = c2 - t15*(c4*Scalar(0.21605612316586043))
+      - t22*(s4*Scalar(0.0227443344908569));
+  const Scalar t27 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
+  const Scalar t28 = s2*Scalar(125.2905745300503) - t11*Scalar(43.96699320448327)
+      - t15*(s4*Scalar(9.499338099020386)) + t22*c4;
+  const Scalar t29 = t23*(c4*Scalar(0.2398712749617451)) + c2
+      - t24*(s4*Scalar(0.012270661785424925));
   // Link 2, inward
-  const Scalar t30 = Scalar(800.4195373538796)*s2 - Scalar(81.49519703882626)*t11
-      - Scalar(4.2236983360171765)*x.q[2]*t28 + Scalar(19.54835681696189)*s4*t23 + c4*t24;
+  const Scalar t30 = t23*(s4*Scalar(19.54835681696189))
+      + (s2*Scalar(800.4195373538796) - t11*Scalar(81.49519703882626) - t28*(Scalar(4.2236983360171765)*x.q[2]))
+      + t24*c4;
   // Link 1, inward
-  const Scalar t31 = c2 + Scalar(1.0945871333333332)*t25;
-  const Scalar t32 = t26 + Scalar(0.03910259033806275)*t31;
-  const Scalar t33 = t27 + Scalar(0.03496710038390923)*t30;
-  const Scalar t34 = c2*t32 + s2*t33;
-  const Scalar t35 = Scalar(1) + Scalar(0.31949443610961964)*t34;
+  const Scalar t31 = t25*Scalar(1.0945871333333332) + c2;
+  const Scalar t32 = t31*Scalar(0.03910259033806275) + t26;
+  const Scalar t33 = t30*Scalar(0.03496710038390923) + t27;
+  const Scalar t34 = t33*s2 + t32*c2;
+  const Scalar t35 = t34*Scalar(0.31949443610961964) + Scalar(1);
   // Link 4, outward
-  const Scalar t36 = x.q[2]*s4;
+  const Scalar t36 = s4*x.q[2];
   // Link 5, outward
   const Scalar t37 = c4*c5;
   const Scalar t38 = c4*s5;
-  const Scalar t39 = x.q[2]*c4 + Scalar(0.4872187797876195)*t37;
-  const Scalar t40 = c5*t36 + (Scalar(0.4890768769103561)*s4 + Scalar(0.0004969202040190641)*t38);
+  const Scalar t39 = t37*Scalar(0.4872187797876195) + c4*x.q[2];
+  const Scalar t40 = t36*c5 + s4*Scalar(0.4890768769103561) + t38*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t41 = s4 + Scalar(2.8044197655505076)*t38;
+  const Scalar t41 = t38*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t42 = Scalar(32.77856911284724)*c5*t39 + (c4 + Scalar(0.016288333251009042)*s5*t41);
+  const Scalar t42 = t39*(c5*Scalar(32.77856911284724)) + c4
+      + t41*(s5*Scalar(0.016288333251009042));
   // Link 3, inward
-  const Scalar t43 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - c4*t37
-      - c5*(s4*s4);
-  const Scalar t44 = qd[1]*t1;
-  const Scalar t45 = qd[1]*t0;
+  const Scalar t43 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - (s4*s4)*c5
+      - t37*c4;
+  const Scalar t44 = t1*qd[1];
+  const Scalar t45 = t0*qd[1];
   // Link 3, outward
-  const Scalar t46 = Scalar(2)*qd[2]*t0 - Scalar(0.154)*(qd[0]*qd[0]) + Scalar(2)*x.q[2]*t44;
+  const Scalar t46 = t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154) + t44*(Scalar(2)*x.q[2]);
   // Link 4, outward
-  const Scalar t47 = s4*t44 + qd[3]*t3;
-  const Scalar t48 = c4*t44 - qd[3]*t2;
+  const Scalar t47 = t3*qd[3] + t44*s4;
+  const Scalar t48 = t44*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t49 = qd[4]*t6 + (c5*t47 - s5*t45);
-  const Scalar t50 = s5*t47 + (c5*t45 + qd[4]*t5);
+  const Scalar t49 = t47*c5 - t45*s5 + t6*qd[4];
+  const Scalar t50 = t47*s5 + t45*c5 + t5*qd[4];
   const Scalar t51 = t5*t6;
-  const Scalar t52 = t48 + t51;
+  const Scalar t52 = t51 + t48;
   // Link 5, inward
-  const Scalar t53 = t7*t5;
-  const Scalar t54 = t52 - Scalar(3.7392263540673434)*t53 - Scalar(2.8044197655505076)*t50;
+  const Scalar t53 = t5*t7;
+  const Scalar t54 = t52 - t53*Scalar(3.7392263540673434) - t50*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t55 = c5*t52 + s5*t9;
+  const Scalar t55 = t52*c5 + t9*s5;
   const Scalar t56 = t2*t3;
-  const Scalar t57 = t45 + t56;
-  const Scalar t58 = t57 + Scalar(9.499338099020386)*t55;
+  const Scalar t57 = t56 + t45;
+  const Scalar t58 = t55*Scalar(9.499338099020386) + t57;
   const Scalar t59 = (t4*t4);
-  const Scalar t60 = t7*t6;
-  const Scalar t61 = t60 + t49;
-  const Scalar t62 = t59 + (t2*t2) + Scalar(9.499338099020386)*t61;
+  const Scalar t60 = t6*t7;
+  const Scalar t61 = t49 + t60;
+  const Scalar t62 = t61*Scalar(9.499338099020386) + ((t2*t2) + t59);
   // Link 3, outward
-  const Scalar t63 = x.q[2]*t0;
-  const Scalar t64 = Scalar(9.81)*s2 - qd[2]*(Scalar(2)*qd[1]) + t1*t63;
+  const Scalar t63 = t0*x.q[2];
+  const Scalar t64 = t63*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
   const Scalar t65 = (qd[1]*qd[1]);
-  const Scalar t66 = Scalar(9.81)*c2 - x.q[2]*t65 - t0*t63;
+  const Scalar t66 = c2*Scalar(9.81) - t65*x.q[2] - t63*t0;
   // Link 4, outward
-  const Scalar t67 = c4*t46 + s4*t64;
+  const Scalar t67 = t46*c4 + t64*s4;
   // Link 5, outward
-  const Scalar t68 = c4*t64 - s4*t46;
-  const Scalar t69 = s5*t66 + c5*t67;
+  const Scalar t68 = t64*c4 - t46*s4;
+  const Scalar t69 = t67*c5 + t66*s5;
   // Link 5, inward
-  const Scalar t70 = (t6*t6) - t8 + Scalar(2.8044197655505076)*t7*t10
-      + (Scalar(2012.3955353637332)*t68 - Scalar(984.2161235440387)*t60)
-      - Scalar(980.4768971899714)*t49;
-  const Scalar t71 = Scalar(984.2161235440387)*t48 + t53
-      + (Scalar(980.4768971899714)*t51 - Scalar(2.8044197655505076)*t5*t10)
-      + (Scalar(2012.3955353637332)*t69 - t50);
+  const Scalar t70 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
+      + (t68*Scalar(2012.3955353637332) - t60*Scalar(984.2161235440387))
+      - t49*Scalar(980.4768971899714);
+  const Scalar t71 = t48*Scalar(984.2161235440387) + t53 - t10*(t5*Scalar(2.8044197655505076))
+      + t51*Scalar(980.4768971899714) - t50 + t69*Scalar(2012.3955353637332);
   // Link 4, inward
   const Scalar t72 = (t3*t3) - t59;
-  const Scalar t73 = t4*t3;
-  const Scalar t74 = t73 + t47;
-  const Scalar t75 = s5*t54
-      + (c5*t70 - (Scalar(211.84586908968535)*t66 + Scalar(50.15648662291772)*t72 + Scalar(61.393635836745375)*t74));
-  const Scalar t76 = Scalar(50.15648662291772)*t57 - t71;
-  const Scalar t77 = t4*t2 + t48;
-  const Scalar t78 = Scalar(50.15648662291772)*t77
-      - (Scalar(61.393635836745375)*t57 + Scalar(211.84586908968535)*t67) + c5*t54 - s5*t70;
+  const Scalar t73 = t3*t4;
+  const Scalar t74 = t47 + t73;
+  const Scalar t75 = t54*s5
+      - (t72*Scalar(50.15648662291772) + t66*Scalar(211.84586908968535) + t74*Scalar(61.393635836745375))
+      + t70*c5;
+  const Scalar t76 = t57*Scalar(50.15648662291772) - t71;
+  const Scalar t77 = t48 + t2*t4;
+  const Scalar t78 = t54*c5
+      + (t77*Scalar(50.15648662291772) - (t67*Scalar(211.84586908968535) + t57*Scalar(61.393635836745375)))
+      - t70*s5;
   // Link 3, inward
   const Scalar t79 = t0*t1;
-  const Scalar t80 = Scalar(125.2905745300503)*t79 - Scalar(285.49995587326805)*t64 + c4*t62
-      - s4*t58;
-  const Scalar t81 = c5*t9 - s5*t52;
-  const Scalar t82 = t65 + (t0*t0);
-  const Scalar t83 = Scalar(9.499338099020386)*t81
-      - (Scalar(125.2905745300503)*t82 + Scalar(285.49995587326805)*t66 + t74);
-  const Scalar t84 = c4*t58 + s4*t62;
-  const Scalar t85 = Scalar(2.278702583527481)*t46 - Scalar(2)*t44
-      + Scalar(0.007981446359799037)*t84;
+  const Scalar t80 = t79*Scalar(125.2905745300503) - t64*Scalar(285.49995587326805) - t58*s4
+      + t62*c4;
+  const Scalar t81 = t9*c5 - t52*s5;
+  const Scalar t82 = (t0*t0) + t65;
+  const Scalar t83 = t81*Scalar(9.499338099020386)
+      - (t66*Scalar(285.49995587326805) + t82*Scalar(125.2905745300503) + t74);
+  const Scalar t84 = t58*c4 + t62*s4;
+  const Scalar t85 = t84*Scalar(0.007981446359799037)
+      + (t46*Scalar(2.278702583527481) - t44*Scalar(2));
   // Link 2, inward
-  const Scalar t86 = c2*t80 - s2*t83;
-  const Scalar t87 = Scalar(1.6)*t45 - Scalar(0.0106974)*t78;
-  const Scalar t88 = Scalar(3.767572336480197e-05)*s4*t75
-      + (t46 - Scalar(3.026485428806393)*t44 + Scalar(3.767572336480197e-05)*c4*t76) - x.q[2]*t85;
+  const Scalar t86 = t80*c2 - t83*s2;
+  const Scalar t87 = t45*Scalar(1.6) - t78*Scalar(0.0106974);
+  const Scalar t88 = t75*(s4*Scalar(3.767572336480197e-05))
+      + (t76*(c4*Scalar(3.767572336480197e-05)) + (t46 - t44*Scalar(3.026485428806393)))
+      - t85*x.q[2];
   // LDL^T factorisation of M
   const Scalar t89 = Scalar(1)/t35;
-  const Scalar t90 = x.q[2]*t26 - Scalar(0.4388462132921175)*t29;
-  const Scalar t91 = t90*t89;
-  const Scalar t92 = t27*t89;
-  const Scalar t93 = t25*t89;
-  const Scalar t94 = t20*t89;
-  const Scalar t95 = t16*t89;
-  const Scalar t96 = t35*t91;
-  const Scalar t97 = x.q[2]*t43 - s4*t40;
-  const Scalar t98 = Scalar(239.14461125) - Scalar(157.74083333333334)*x.q[2]
-      + Scalar(0.3648623777777778)*c4*t42 - Scalar(11.959666666666667)*t97
-      - Scalar(114.84050009051327)*t91*t96;
+  const Scalar t90 = t26*x.q[2] - t29*Scalar(0.4388462132921175);
+  const Scalar t91 = t89*t90;
+  const Scalar t92 = t89*t27;
+  const Scalar t93 = t89*t25;
+  const Scalar t94 = t89*t20;
+  const Scalar t95 = t89*t16;
+  const Scalar t96 = t91*t35;
+  const Scalar t97 = t43*x.q[2] - t40*s4;
+  const Scalar t98 = t42*(c4*Scalar(0.3648623777777778))
+      + (Scalar(239.14461125) - Scalar(157.74083333333334)*x.q[2]) - t97*Scalar(11.959666666666667)
+      - t91*Scalar(114.84050009051327)*t96;
   const Scalar t99 = Scalar(1)/t98;
-  const Scalar t100 = c4 - s5*(Scalar(9.499338099020386)*s4) - Scalar(91.21564741105105)*t92*t96;
-  const Scalar t101 = t100*t99;
-  const Scalar t102 = c5*t41
-      + (Scalar(50.15648662291772)*s4 - Scalar(211.84586908968535)*t36 - Scalar(2012.3955353637332)*s5*t39)
-      - Scalar(127.36964326220973)*t93*t96;
-  const Scalar t103 = t102*t99;
-  const Scalar t104 = t40 - Scalar(1.0146580584592733)*t94*t96;
-  const Scalar t105 = t104*t99;
-  const Scalar t106 = t38 - Scalar(2.0746391955170105)*t95*t96;
-  const Scalar t107 = t106*t99;
-  const Scalar t108 = t35*t92;
-  const Scalar t109 = t98*t101;
-  const Scalar t110 = Scalar(1) - Scalar(0.31949443610961964)*t92*t108
-      - Scalar(0.004409808037094281)*t101*t109;
+  const Scalar t100 = c4 - s4*Scalar(9.499338099020386)*s5 - t92*Scalar(91.21564741105105)*t96;
+  const Scalar t101 = t99*t100;
+  const Scalar t102 = s4*Scalar(50.15648662291772) - t36*Scalar(211.84586908968535)
+      - t39*(s5*Scalar(2012.3955353637332)) + t41*c5 - t93*Scalar(127.36964326220973)*t96;
+  const Scalar t103 = t99*t102;
+  const Scalar t104 = t40 - t94*Scalar(1.0146580584592733)*t96;
+  const Scalar t105 = t99*t104;
+  const Scalar t106 = t38 - t95*Scalar(2.0746391955170105)*t96;
+  const Scalar t107 = t99*t106;
+  const Scalar t108 = t92*t35;
+  const Scalar t109 = t101*t98;
+  const Scalar t110 = Scalar(1) - t108*(t92*Scalar(0.31949443610961964))
+      - t101*Scalar(0.004409808037094281)*t109;
   const Scalar t111 = Scalar(1)/t110;
-  const Scalar t112 = t93*t108 + Scalar(0.00988461589240819)*t103*t109;
-  const Scalar t113 = t112*t111;
-  const Scalar t114 = s5 + Scalar(1.0146580584592733)*t94*t108 + Scalar(1.259)*t105*t109;
-  const Scalar t115 = t114*t111;
-  const Scalar t116 = t95*t108 + Scalar(0.6068525084846143)*t107*t109;
-  const Scalar t117 = t116*t111;
-  const Scalar t118 = Scalar(0.013674742787221366)*t35*t93;
-  const Scalar t119 = t98*t103;
-  const Scalar t120 = Scalar(0.004369004235747378)*t110*t113;
-  const Scalar t121 = Scalar(15.970334446345584)*(s5*s5)
-      + (Scalar(1) + Scalar(0.04567932371700331)*(c5*c5)) - t93*t118
-      - Scalar(9.680156451074672e-05)*t103*t119 - t113*t120;
+  const Scalar t112 = t103*Scalar(0.00988461589240819)*t109 + t108*t93;
+  const Scalar t113 = t111*t112;
+  const Scalar t114 = t105*Scalar(1.259)*t109 + (t108*(t94*Scalar(1.0146580584592733)) + s5);
+  const Scalar t115 = t111*t114;
+  const Scalar t116 = t107*Scalar(0.6068525084846143)*t109 + t108*t95;
+  const Scalar t117 = t111*t116;
+  const Scalar t118 = t93*(t35*Scalar(0.013674742787221366));
+  const Scalar t119 = t103*t98;
+  const Scalar t120 = t113*(t110*Scalar(0.004369004235747378));
+  const Scalar t121 = (c5*c5)*Scalar(0.04567932371700331) + Scalar(1)
+      + (s5*s5)*Scalar(15.970334446345584) - t118*t93 - t103*Scalar(9.680156451074672e-05)*t119
+      - t120*t113;
   const Scalar t122 = Scalar(1)/t121;
-  const Scalar t123 = c5 - Scalar(984.2161235440387)*t94*t118 - Scalar(11.959666666666667)*t105*t119
-      - Scalar(969.9978385216202)*t115*t120;
-  const Scalar t124 = t123*t122;
-  const Scalar t125 = c5 - t95*t118 - Scalar(0.005943)*t107*t119 - t117*t120;
-  const Scalar t126 = t125*t122;
-  const Scalar t127 = t35*t94;
-  const Scalar t128 = t98*t105;
-  const Scalar t129 = t110*t115;
-  const Scalar t130 = t121*t124;
-  const Scalar t131 = Scalar(1) - Scalar(0.2192230864497095)*t94*t127
-      - Scalar(24.45355164247272)*t105*t128 - Scalar(0.06803151925262889)*t115*t129
-      - Scalar(1.65495492924428e-05)*t124*t130;
+  const Scalar t123 = c5 - t118*(t94*Scalar(984.2161235440387))
+      - t105*Scalar(11.959666666666667)*t119 - t115*Scalar(969.9978385216202)*t120;
+  const Scalar t124 = t122*t123;
+  const Scalar t125 = c5 - t118*t95 - t107*Scalar(0.005943)*t119 - t120*t117;
+  const Scalar t126 = t122*t125;
+  const Scalar t127 = t94*t35;
+  const Scalar t128 = t105*t98;
+  const Scalar t129 = t115*t110;
+  const Scalar t130 = t124*t121;
+  const Scalar t131 = Scalar(1) - t127*(t94*Scalar(0.2192230864497095))
+      - t105*Scalar(24.45355164247272)*t128 - t115*Scalar(0.06803151925262889)*t129
+      - t124*Scalar(1.65495492924428e-05)*t130;
   const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t95*t127 + Scalar(54.55477732912155)*t107*t128
-      + Scalar(0.314878922456657)*t117*t129 + Scalar(0.07430026424131035)*t126*t130;
-  const Scalar t134 = t133*t132;
-  const Scalar t135 = Scalar(1) - Scalar(0.0006246530025242409)*t35*(t95*t95)
-      - Scalar(0.016666666666666666)*t98*(t107*t107)
-      - Scalar(0.00019957315880566315)*t110*(t117*t117)
-      - Scalar(0.04567932371700331)*t121*(t126*t126)
-      - Scalar(0.00013693835917344229)*t131*(t134*t134);
+  const Scalar t133 = t126*Scalar(0.07430026424131035)*t130
+      + (t117*Scalar(0.314878922456657)*t129 + (t107*Scalar(54.55477732912155)*t128 + t127*t95));
+  const Scalar t134 = t132*t133;
+  const Scalar t135 = Scalar(1) - (t95*t95)*(t35*Scalar(0.0006246530025242409))
+      - (t107*t107)*(t98*Scalar(0.016666666666666666))
+      - (t117*t117)*(t110*Scalar(0.00019957315880566315))
+      - (t126*t126)*(t121*Scalar(0.04567932371700331))
+      - (t134*t134)*(t131*Scalar(0.00013693835917344229));
   const Scalar t136 = Scalar(1)/t135;
   // Solve L D L^T qdd = tau - h
-  const Scalar t137 = Scalar(283.9335)*s2*t88 + (c2*t87 + Scalar(0.3489948)*t86);
-  const Scalar t138 = Scalar(2.0746391955170105)*tau[0] + Scalar(0.020746391955170106)*t137;
-  const Scalar t139 = Scalar(211.84586908968535)*x.q[2]*t80
-      + (Scalar(26542.2906500645)*t64 - Scalar(40090.14342270084)*t79 + s4*t76 - c4*t75);
-  const Scalar t140 = tau[1] - Scalar(0.000106974)*t139 + t138*t91;
-  const Scalar t141 = tau[2] + Scalar(0.022662)*t83 + t138*t92 - Scalar(1.259)*t140*t101;
-  const Scalar t142 = tau[3] - Scalar(0.000106974)*t78 - Scalar(0.006591383608663361)*t138*t93
-      + Scalar(0.005943)*t140*t103 - Scalar(0.0021059103892320905)*t141*t113;
-  const Scalar t143 = tau[4] + Scalar(0.000106974)*t71 + Scalar(0.10566805395531825)*t138*t94
-      - Scalar(11.959666666666667)*t140*t105 + Scalar(0.0332726429675425)*t141*t115
-      + Scalar(0.016288333251009042)*t142*t124;
-  const Scalar t144 = tau[5] + Scalar(0.0003)*t50 - Scalar(0.0003010899456030832)*t138*t95
-      + Scalar(0.016666666666666666)*t140*t107 - Scalar(9.61965623887331e-05)*t141*t117
-      - Scalar(0.04567932371700331)*t142*t126 - Scalar(0.0006246530025242409)*t143*t134;
-  const Scalar t145 = t144*t136;
-  const Scalar t146 = Scalar(2.04466832764063)*t143*t132 - Scalar(0.44823850155134476)*t134*t145;
-  const Scalar t147 = t142*t122 - t126*t145 + Scalar(0.0004969202040190641)*t124*t146;
-  const Scalar t148 = t117*t145 + t113*t147;
-  const Scalar t149 = t141*t111 + t115*t146 - Scalar(2.0746391955170105)*t148;
-  const Scalar t150 = t140*t99 + t107*t145 - t105*t146 + Scalar(0.016288333251009042)*t103*t147
-      - Scalar(0.0035026275115919627)*t101*t149;
-  const Scalar t151 = t95*t145 + t93*t147;
-  qdd[0] = Scalar(1.0036331520102773)*t138*t89 + Scalar(1.0183444654241085)*t94*t146
-      - Scalar(2.082176675080803)*t151 + Scalar(0.3206552079624437)*t92*t149
-      + Scalar(115.25773308427836)*t91*t150;
-  qdd[1] = Scalar(55.55555555555556)*t150;
-  qdd[2] = Scalar(0.1545595054095827)*t149;
-  qdd[3] = Scalar(152.26441239001105)*t147;
-  qdd[4] = Scalar(4.645242806841513)*t146;
-  qdd[5] = Scalar(3333.3333333333335)*t145;
+  const Scalar t137 = t86*Scalar(0.3489948) + t87*c2 + t88*(s2*Scalar(283.9335));
+  const Scalar t138 = t137*Scalar(0.020746391955170106) + Scalar(2.0746391955170105)*tau[0];
+  const Scalar t139 = t76*s4 + (t64*Scalar(26542.2906500645) - t79*Scalar(40090.14342270084))
+      - t75*c4 + t80*(Scalar(211.84586908968535)*x.q[2]);
+  const Scalar t140 = t91*t138 + (tau[1] - t139*Scalar(0.000106974));
+  const Scalar t141 = t92*t138 + (t83*Scalar(0.022662) + tau[2]) - t101*(t140*Scalar(1.259));
+  const Scalar t142 = t103*(t140*Scalar(0.005943))
+      + (tau[3] - t78*Scalar(0.000106974) - t93*(t138*Scalar(0.006591383608663361)))
+      - t113*(t141*Scalar(0.0021059103892320905));
+  const Scalar t143 = t124*(t142*Scalar(0.016288333251009042))
+      + (t115*(t141*Scalar(0.0332726429675425)) + (t94*(t138*Scalar(0.10566805395531825)) + (t71*Scalar(0.000106974) + tau[4]) - t105*(t140*Scalar(11.959666666666667))));
+  const Scalar t144 = t107*(t140*Scalar(0.016666666666666666))
+      + (t50*Scalar(0.0003) + tau[5] - t95*(t138*Scalar(0.0003010899456030832)))
+      - t117*(t141*Scalar(9.61965623887331e-05)) - t126*(t142*Scalar(0.04567932371700331))
+      - t134*(t143*Scalar(0.0006246530025242409));
+  const Scalar t145 = t136*t144;
+  const Scalar t146 = t132*(t143*Scalar(2.04466832764063))
+      - t145*(t134*Scalar(0.44823850155134476));
+  const Scalar t147 = t146*(t124*Scalar(0.0004969202040190641)) + (t122*t142 - t145*t126);
+  const Scalar t148 = t147*t113 + t145*t117;
+  const Scalar t149 = t146*t115 + t111*t141 - t148*Scalar(2.0746391955170105);
+  const Scalar t150 = t147*(t103*Scalar(0.016288333251009042)) + (t145*t107 + t99*t140 - t146*t105)
+      - t149*(t101*Scalar(0.0035026275115919627));
+  const Scalar t151 = t147*t93 + t145*t95;
+  qdd[0] = t150*(t91*Scalar(115.25773308427836))
+      + (t149*(t92*Scalar(0.3206552079624437)) + (t146*(t94*Scalar(1.0183444654241085)) + t89*(t138*Scalar(1.0036331520102773)) - t151*Scalar(2.082176675080803)));
+  qdd[1] = t150*Scalar(55.55555555555556);
+  qdd[2] = t149*Scalar(0.1545595054095827);
+  qdd[3] = t147*Scalar(152.26441239001105);
+  qdd[4] = t146*Scalar(4.645242806841513);
+  qdd[5] = t145*Scalar(3333.3333333333335);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.

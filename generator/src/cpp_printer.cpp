@@ -160,7 +160,10 @@ CppPrinter::Node CppPrinter::schedule(const ex& e) const {
   if (is_a<GiNaC::add>(e)) {
     std::vector<Node> terms;
     for (size_t i = 0; i < e.nops(); ++i) terms.push_back(schedule(e.op(i)));
-    return huffman(terms, [&](const Node& a, const Node& b) {
+    return huffman(terms, [&](const Node& x, const Node& y) {
+      // The later-ready operand on the left, so that a chain reads left to right.
+      const Node& a = y.depth > x.depth ? y : x;
+      const Node& b = y.depth > x.depth ? x : y;
       Node c;
       c.op = '+';
       c.depth = std::max(a.depth, b.depth) + 1;
@@ -176,7 +179,9 @@ CppPrinter::Node CppPrinter::schedule(const ex& e) const {
     });
   }
   auto product = [&](const std::vector<Node>& factors) {
-    return huffman(factors, [&](const Node& a, const Node& b) {
+    return huffman(factors, [&](const Node& x, const Node& y) {
+      const Node& a = y.depth > x.depth ? y : x;
+      const Node& b = y.depth > x.depth ? x : y;
       return Node{operand(a, false, '*') + "*" + operand(b, true, '*'),
                   std::max(a.depth, b.depth) + 1, a.negative != b.negative, '*'};
     });

@@ -1,0 +1,82 @@
+// The C++ printer's balanced form (CppPrinter::print_scheduled): the same value as the
+// expression, checked by parsing the printed text back into GiNaC, and the shorter chain it
+// promises.
+#include <catch2/catch.hpp>
+
+#include <ginac/ginac.h>
+
+#include <regex>
+#include <string>
+
+#include "symdyn/cpp_printer.hpp"
+
+namespace {
+
+using GiNaC::ex;
+
+const GiNaC::symbol a("a"), b("b"), c("c"), d("d"), t("t"), u("u");
+
+// The printed C++ back as an expression: Scalar(k) is k.
+ex parse_back(const std::string& text) {
+  GiNaC::symtab table;
+  for (const auto& s : {a, b, c, d, t, u}) table[s.get_name()] = s;
+  GiNaC::parser reader(table, true);
+  return reader(std::regex_replace(text, std::regex("Scalar\\("), "("));
+}
+
+struct Printed {
+  std::string text;
+  int depth;
+};
+
+Printed scheduled(const ex& e, int t_depth = 0) {
+  symdyn::CppPrinter pr({});
+  pr.set_depth("t", t_depth);
+  Printed p;
+  p.text = pr.print_scheduled(e, p.depth);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("the scheduled printer keeps the value and balances sums and products") {
+  SECTION("four ready operands: two levels instead of a chain of three") {
+    const auto p = scheduled(a + b + c + d);
+    CHECK(p.text == "a + b + (c + d)");
+    CHECK(p.depth == 2);
+  }
+  SECTION("an operand that is ready late is added last (printed first, as the left operand)") {
+    const auto p = scheduled(a + b + c + t, 5);
+    CHECK(p.depth == 6);
+    CHECK(p.text == "t + (a + b + c)");
+  }
+  SECTION("signs: subtractions where a term is negative, one minus for an all-negative sum") {
+    CHECK(scheduled(a - b - c - d).text == "a - b - (c + d)");
+    CHECK(scheduled(-a - b).text == "-(a + b)");
+    CHECK(scheduled(-2 * a * b).text == "-Scalar(2)*a*b");
+  }
+  SECTION("products: the coefficient meets the first-ready factor") {
+    const auto p = scheduled(3 * a * b * t, 4);
+    CHECK(p.depth == 5);
+    CHECK(p.text == "t*(Scalar(3)*a*b)");
+  }
+  SECTION("every printed form parses back to the same expression") {
+    const ex cases[] = {
+        a + b + c + d,
+        a - b - c - d,
+        -a - b + 2 * c * d,
+        -(a + b) * (c - d),
+        ex(3) / 8 * a * (b - c) * (c + 2 * d) - t,
+        GiNaC::pow(a - b, 2) * c - GiNaC::pow(-a - b, 3),
+        a / (b + c) - d / (t * u),
+        -GiNaC::pow(c + d, -1) + GiNaC::sqrt(a * a + b),
+        (a + b) * (c + d) * (t - u) - (a - b) * u,
+    };
+    for (const ex& e : cases)
+      for (int depth : {0, 3, 9}) {
+        const auto p = scheduled(e, depth);
+        INFO(e << " printed as " << p.text);
+        CHECK((parse_back(p.text) - e).expand().is_zero());
+      }
+  }
+}
