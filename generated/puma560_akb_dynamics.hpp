@@ -104,7 +104,8 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
 }  // namespace detail
 
 // The per-configuration state: q and the cosine and sine of every revolute joint angle,
-// and of the angle sums of consecutive parallel joints (Craig's c23), at the last joint's index:
+// and of the angle sums of consecutive parallel joints (Craig's c23, made from the joints' cos
+// and sin by the addition formulas), at the last joint's index:
 //   c_sum[2], s_sum[2]: c23, s23 of q[1] + q[2]
 template <class Scalar>
 struct State {

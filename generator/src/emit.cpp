@@ -411,16 +411,12 @@ std::string emit_header(const GeneratedModel& g) {
   std::vector<TrigItem> items;
   for (int j : revolute)
     items.push_back({joint_angle(g, j), fmt::format("x.s[{}]", j), fmt::format("x.c[{}]", j)});
-  // The angle sums some function reads (a function keeps its plain form where that is cheaper).
-  std::set<int> used_sums;
-  for (const auto& f : g.functions) {
-    used_sums.insert(f.sum_cos.begin(), f.sum_cos.end());
-    used_sums.insert(f.sum_sin.begin(), f.sum_sin.end());
-  }
-  mu::data which{mu::data::type::list};
+  // The angle sums some function reads (a function keeps its plain form where that is cheaper),
+  // with the shorter sums of their runs that the addition formulas go through.
   std::set<int> formula_sums;
   for (const auto& f : g.functions) formula_sums.insert(f.formula_sums.begin(), f.formula_sums.end());
-  for (int i : used_sums) {
+  mu::data which{mu::data::type::list};
+  for (int i : formula_sums) {
     mu::data entry;
     entry.set("entry", fmt::format("c_sum[{0}], s_sum[{0}]: c{1}, s{1} of {2}", i, g.sums.label[i],
                                    sum_angle(g, i)));
@@ -428,7 +424,7 @@ std::string emit_header(const GeneratedModel& g) {
   }
   for (const auto& l : sin_cos_batch(items)) push_state(l);
   for (const auto& l : sum_formulas(g, {formula_sums.begin(), formula_sums.end()})) push_state(l);
-  d.set("has_sums", used_sums.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
+  d.set("has_sums", formula_sums.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
   d.set("sum_entries", which);
   d.set("state_lines", state_lines);
   d.set("declarations", decls);
