@@ -9,9 +9,9 @@
 // becomes a balanced tree of k - 1 operations instead of a left-to-right chain: the two operands
 // that are ready first are combined first, as in Huffman's algorithm, with a symbol's readiness
 // its `depth` (the length of the chain of operations that computes it, set with `set_depth`).
-// The number of operations is the same; the longest chain through a function gets shorter, and
-// that chain, not the count, bounds how fast an out-of-order CPU runs straight-line code.
-// Compilers keep the tree as written (floating-point addition is not associative).
+// The number of operations is the same; the longest chain through a function gets shorter, so
+// an out-of-order CPU can overlap more of it. Compilers keep the tree as written
+// (floating-point addition is not associative).
 
 #include <ginac/ginac.h>
 
