@@ -32,6 +32,26 @@ std::string CppPrinter::factor(const ex& e) const {
   return s;
 }
 
+namespace {
+
+// A product as coefficient * (factors) / (denominators); the denominators with positive powers.
+void split_product(const ex& e, GiNaC::numeric& k, std::vector<ex>& num, std::vector<ex>& den) {
+  k = 1;
+  for (size_t i = 0; i < e.nops(); ++i) {
+    const ex f = e.op(i);
+    if (is_a<GiNaC::numeric>(f)) {
+      k *= ex_to<GiNaC::numeric>(f);
+    } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+               ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
+      den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
+    } else {
+      num.push_back(f);
+    }
+  }
+}
+
+}  // namespace
+
 CppPrinter::Term CppPrinter::term(const ex& e) const {
   if (is_a<GiNaC::numeric>(e)) {
     const auto& n = ex_to<GiNaC::numeric>(e);
@@ -39,19 +59,12 @@ CppPrinter::Term CppPrinter::term(const ex& e) const {
     return {number(n), false};
   }
   if (!is_a<GiNaC::mul>(e)) return {print(e), false};
-  GiNaC::numeric k = 1;
+  GiNaC::numeric k;
+  std::vector<ex> num_ex, den_ex;
+  split_product(e, k, num_ex, den_ex);
   std::vector<std::string> num, den;
-  for (size_t i = 0; i < e.nops(); ++i) {
-    const ex f = e.op(i);
-    if (is_a<GiNaC::numeric>(f)) {
-      k *= ex_to<GiNaC::numeric>(f);
-    } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
-               ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
-      den.push_back(factor(GiNaC::pow(f.op(0), -f.op(1))));
-    } else {
-      num.push_back(factor(f));
-    }
-  }
+  for (const ex& f : num_ex) num.push_back(factor(f));
+  for (const ex& f : den_ex) den.push_back(factor(f));
   Term t;
   t.negative = k.is_negative();
   if (t.negative) k = -k;
@@ -187,19 +200,12 @@ CppPrinter::Node CppPrinter::schedule(const ex& e) const {
     });
   };
   if (is_a<GiNaC::mul>(e)) {
-    GiNaC::numeric k = 1;
+    GiNaC::numeric k;
+    std::vector<ex> num_ex, den_ex;
+    split_product(e, k, num_ex, den_ex);
     std::vector<Node> num, den;
-    for (size_t i = 0; i < e.nops(); ++i) {
-      const ex f = e.op(i);
-      if (is_a<GiNaC::numeric>(f)) {
-        k *= ex_to<GiNaC::numeric>(f);
-      } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
-                 ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
-        den.push_back(schedule(GiNaC::pow(f.op(0), -f.op(1))));
-      } else {
-        num.push_back(schedule(f));
-      }
-    }
+    for (const ex& f : num_ex) num.push_back(schedule(f));
+    for (const ex& f : den_ex) den.push_back(schedule(f));
     const bool negative = k.is_negative();
     if (negative) k = -k;
     if (k != 1 || num.empty()) num.push_back({number(k), 0, false, 0});
