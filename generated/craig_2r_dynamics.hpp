@@ -11,7 +11,7 @@
 //   mass_matrix:           6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
 //   gravity:               8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt
-//   coriolis_matrix:       13 mul, 5 add, 0 div, 1 sin/cos, 0 sqrt
+//   coriolis_matrix:       11 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
 //   craig_coriolis:        6 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt
 //   craig_centrifugal:     4 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
 //   forward_dynamics:      26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
@@ -315,7 +315,7 @@ void coriolis_centrifugal(
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 13 mul, 5 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 11 mul, 4 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, Scalar* C) {
@@ -328,16 +328,16 @@ void coriolis_matrix(
   const Scalar t4 = t1*p.l1;
   const Scalar t5 = t4 - t3;
   // Link 1, inward
-  const Scalar t6 = t3*Scalar(3) - t4 - t5;
-  C[0] = -(t6*(Scalar(0.5)*qd[1]) + t5*qd[0]);
-  C[1] = -(t6*(Scalar(0.5)*qd[0]) + t4*qd[1]);
+  const Scalar t6 = t3*Scalar(2) - t4;
+  C[0] = -(t6*qd[1] + t5*qd[0]);
+  C[1] = -(t6*qd[0] + t4*qd[1]);
   C[2] = t3*qd[0];
   C[3] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 13 mul, 5 add, 0 div, 1 sin/cos, 0 sqrt.
+// 11 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
   using std::sin;

@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      186 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      180 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           133 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
-//   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  168 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt
+//   gravity:               28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  163 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_matrix:       1162 mul, 838 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_coriolis:        918 mul, 691 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     273 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      459 mul, 265 add, 6 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     268 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      450 mul, 268 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -172,7 +172,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 182 mul, 144 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 176 mul, 144 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -202,13 +202,13 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t12 = qdd[1] + qdd[2];
   const Scalar t13 = t0*t1;
   const Scalar t14 = t13 + qdd[1];
-  const Scalar t15 = t14*Scalar(4.623126338329764) - t2 - t9*Scalar(105.0321199143469);
+  const Scalar t15 = t14 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
   const Scalar t16 = (t1*t1);
   const Scalar t17 = (qd[1]*qd[1]);
   const Scalar t18 = t16 + t17;
   const Scalar t19 = t18 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
-  const Scalar t20 = t19*c3 - t15*(s3*Scalar(0.21630384437239464));
-  const Scalar t21 = t15*c3 + t19*(s3*Scalar(4.623126338329764));
+  const Scalar t20 = t19*c3 - t15*s3;
+  const Scalar t21 = t15*(c3*Scalar(187.41319444444446)) + t19*(s3*Scalar(187.41319444444446));
   const Scalar t22 = (t0*t0);
   const Scalar t23 = t16 + t22;
   const Scalar t24 = t7 - t5;
@@ -243,7 +243,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t51 = (t26*t26);
   const Scalar t52 = t51 + t40;
   const Scalar t53 = t37 + t12;
-  const Scalar t54 = t21*Scalar(4.600985221674877) + (t52*Scalar(21.334975369458128) - t53);
+  const Scalar t54 = t21*Scalar(0.11349753694581281) + (t52*Scalar(21.334975369458128) - t53);
   const Scalar t55 = t42*c4 + t45*s4;
   const Scalar t56 = t46*t47;
   const Scalar t57 = t56 - t50;
@@ -253,64 +253,72 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t61 = t45*c4 - t42*s4;
   const Scalar t62 = t55*c5 + t54*s5;
   // Link 6, outward
-  const Scalar t63 = t47 + qd[5];
+  const Scalar t63 = t47*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
   const Scalar t64 = t36*c5 - t46*qd[4] - t35*s5;
   const Scalar t65 = t64 + qdd[5];
   // Link 5, inward
-  const Scalar t66 = t61*Scalar(0.09104273078360534)
-      + (t49*Scalar(0.3771022798056559) + (t59 - t63*(t48*Scalar(0.062289772019434406))));
-  const Scalar t67 = t46*t48 - t65*Scalar(0.1);
-  const Scalar t68 = t56 - t46*Scalar(0.16518004625041294)*t63 - t50*Scalar(2.6518004625041294)
-      - t62*Scalar(0.24142715559960357);
-  const Scalar t69 = t57*c5 + t58*s5;
-  const Scalar t70 = t58*c5 - t57*s5;
+  const Scalar t66 = t63*t48 - t61;
+  const Scalar t67 = t49*Scalar(0.3771022798056559) + t59 - t66*Scalar(0.09104273078360534);
+  const Scalar t68 = t46*(t48*Scalar(1.3333333333333333)) - t65*Scalar(0.13333333333333333);
+  const Scalar t69 = t62 + t63*t46;
+  const Scalar t70 = t56*Scalar(0.3771022798056559) - t50 - t69*Scalar(0.09104273078360534);
+  const Scalar t71 = t57*c5 + t58*s5;
+  const Scalar t72 = t58*c5 - t57*s5;
   // Link 4, inward
-  const Scalar t71 = t66*c5
-      + (t67*(s5*Scalar(0.6228977201943441)) + (t35*Scalar(0.4671732901457581) - t33*(t34*Scalar(2.4915908807773763))));
-  const Scalar t72 = t32*t34 - t68*Scalar(0.1862769230769231);
-  const Scalar t73 = t67*c5 - (t32*Scalar(0.75)*t33 + t36*Scalar(4)) - t66*(s5*Scalar(1.6054));
-  const Scalar t74 = t60*s4 + t69*c4;
-  const Scalar t75 = t60*c4 - t69*s4;
+  const Scalar t73 = t68*s5 + t35;
+  const Scalar t74 = t67*c5
+      + (t73*Scalar(0.4671732901457581) - t33*(t34*Scalar(2.4915908807773763)));
+  const Scalar t75 = t32*(t34*Scalar(2.0244175906316184)) - t70;
+  const Scalar t76 = t68*c5 - t32*t33;
+  const Scalar t77 = t76*Scalar(0.4671732901457581) - t36*Scalar(2.4915908807773763) - t67*s5;
+  const Scalar t78 = t60*s4 + t71*c4;
+  const Scalar t79 = t60*c4 - t71*s4;
   // Link 3, inward
-  const Scalar t76 = t38*Scalar(33.962364532019706) + t41 - t74*Scalar(0.11349753694581281);
-  const Scalar t77 = t70*Scalar(0.003341862043757506) + (t52 - t53*Scalar(0.029444357416787054));
-  const Scalar t78 = t39 - t40;
-  const Scalar t79 = t72*(s4*Scalar(0.7782567049808429))
-      + (t71*(c4*Scalar(0.3844348659003831)) + (t75*Scalar(0.7467241379310345) + (t29*Scalar(179.34328544061302) + t28*Scalar(187.44327646072796) - t78*Scalar(2.8160919540229883) - t44*Scalar(6.3898697916666665) - t25*Scalar(222.77483297413792))));
-  const Scalar t80 = t73*Scalar(0.23946360153256704)
-      + (t75*Scalar(0.035) + (t38*Scalar(2.8160919540229883) + t30*Scalar(8.099991020114942) + t43*Scalar(6.3898697916666665) - t25*Scalar(6.559461805555555)));
-  const Scalar t81 = t39 - t51;
-  const Scalar t82 = t72*(c4*Scalar(0.2763605442176871))
-      + (t12*Scalar(66.5614900085034) - t30 - t31 - t37*Scalar(63.68516666666667) + t81*Scalar(2.2690558035714288) - t20*Scalar(79.10779783163265) - t21*Scalar(0.5038318452380952) - t70*Scalar(0.012428571428571428) - t74*Scalar(0.26516326530612244) - t71*(s4*Scalar(0.13651360544217686)));
-  const Scalar t83 = t76*c3 - t77*(s3*Scalar(33.962364532019706));
-  const Scalar t84 = t76*(s3*Scalar(0.029444357416787054)) + t77*c3;
-  const Scalar t85 = t75*Scalar(0.11349753694581281) + (t43*Scalar(33.962364532019706) - t44);
+  const Scalar t80 = t41*Scalar(0.029444357416787054) + t38 - t78*Scalar(0.003341862043757506);
+  const Scalar t81 = t72*Scalar(0.003341862043757506) + (t52 - t53*Scalar(0.029444357416787054));
+  const Scalar t82 = t39 - t40;
+  const Scalar t83 = t74*c4
+      + (t79*Scalar(1.942394418836427) + (t29*Scalar(466.51149869191477) + t28*Scalar(487.58136445745606) - t82*Scalar(7.325277189485487) - t44*Scalar(16.621462719571447) - t25*Scalar(579.486546966488)))
+      + t75*s4;
+  const Scalar t84 = t77
+      + (t79*Scalar(0.09104273078360534) + (t38*Scalar(7.325277189485487) + t30*Scalar(21.069865765541298) + t43*Scalar(16.621462719571447) - t25*Scalar(17.062609007101035)));
+  const Scalar t85 = t72 + t21;
+  const Scalar t86 = t75*c4 - t74*s4;
+  const Scalar t87 = t31 + t30;
+  const Scalar t88 = t39 - t51;
+  const Scalar t89 = t86*Scalar(0.0017256656004092366)
+      + (t12*Scalar(0.8414023880448308) - t37*Scalar(0.805042845487996) + t88*Scalar(0.028683086443649003) - t87*Scalar(0.012640978859357558) - t20 - t85*Scalar(0.0001571093086805868) - t78*Scalar(0.0033519232310129134));
+  const Scalar t90 = t80*(c3*Scalar(125.3451678709356)) - t81*(s3*Scalar(125.3451678709356));
+  const Scalar t91 = t80*s3 + t81*c3;
+  const Scalar t92 = t79*Scalar(0.11349753694581281) + (t43*Scalar(33.962364532019706) - t44);
   // Link 2, inward
-  const Scalar t86 = t22 + t17;
-  const Scalar t87 = t86*Scalar(0.027505605189180073) - t14 - t84*Scalar(0.22705165731809812);
-  const Scalar t88 = qdd[1] - t13;
-  const Scalar t89 = t88*Scalar(0.027505605189180073) + t18 - t83*Scalar(0.006685390150147935);
-  const Scalar t90 = t89*c2 - t87*s2;
-  const Scalar t91 = t4 + t3;
-  const Scalar t92 = t17 - t22;
-  const Scalar t93 = t80*c3
-      + (t5*Scalar(2005.49281848659) + t10*Scalar(553.2963152538314) + t88 + t92*Scalar(140.0332052203065) + t91*Scalar(4.25) - t85*Scalar(6.559461805555555) - t83*Scalar(1.4188368055555556))
-      - t79*s3;
-  const Scalar t94 = t79*c3
-      + (t80*s3 + (t10*Scalar(15.21875) + t17 - t16 + t3*Scalar(1046.5241870210727) - t14*Scalar(140.0332052203065) - t4*Scalar(958.9686314655172) - t24*Scalar(4.25) - t84*Scalar(48.187052801724136)));
-  const Scalar t95 = t93*c2 - t94*s2;
-  const Scalar t96 = t16 - t22;
-  tau[0] = t90*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t95*Scalar(0.0016704);
-  tau[1] = t82*Scalar(0.004704)
-      + (t84*Scalar(0.372123081) + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214)) + (t96*Scalar(0.0070992) - t9*Scalar(37.2347379))));
-  tau[2] = t82*Scalar(0.004704);
-  tau[3] = -t73*Scalar(0.0004);
-  tau[4] = -t68*Scalar(0.00024216);
+  const Scalar t93 = t22 + t17;
+  const Scalar t94 = t93*Scalar(0.027505605189180073) - t14 - t91*Scalar(0.22705165731809812);
+  const Scalar t95 = qdd[1] - t13;
+  const Scalar t96 = t95*Scalar(0.027505605189180073) + t18 - t90*Scalar(0.0018114113306057944);
+  const Scalar t97 = t96*c2 - t94*s2;
+  const Scalar t98 = t4 + t3;
+  const Scalar t99 = t17 - t22;
+  const Scalar t100 = t84*c3
+      + (t5*Scalar(5216.7297931979565) + t10*Scalar(1439.2459278061542) + t95*Scalar(2.601220879531581) + t99*Scalar(364.25729724679206) + t98*Scalar(11.05518873800922) - t92*Scalar(17.062609007101035) - t90)
+      - t83*s3;
+  const Scalar t101 = t16 - t17;
+  const Scalar t102 = t83*c3
+      + (t84*s3 + (t3*Scalar(2722.2405662140277) + t10*Scalar(39.587330260371246) - t4*Scalar(2494.4892269839293) - (t101*Scalar(2.601220879531581) + t14*Scalar(364.25729724679206) + t24*Scalar(11.05518873800922)) - t91*Scalar(125.3451678709356)));
+  const Scalar t103 = t100*c2 - t102*s2;
+  const Scalar t104 = t16 - t22;
+  const Scalar t105 = t89 + t91;
+  tau[0] = t97*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t103*Scalar(0.00064216);
+  tau[1] = t105*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t104*Scalar(0.0070992) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
+  tau[2] = t89*Scalar(0.372123081);
+  tau[3] = -t77*Scalar(0.00064216);
+  tau[4] = -t70*Scalar(0.00064216);
   tau[5] = t65*Scalar(4e-05);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 186 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
+// 180 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -467,7 +475,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 29 mul, 12 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 28 mul, 12 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -490,21 +498,22 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   // Link 4, inward
   const Scalar t6 = t4*c4 - t3*s4;
   // Link 3, inward
-  const Scalar t7 = t3*c4 + (t0*Scalar(299.234375) - t1*Scalar(8.81076388888889)) + t4*s4;
+  const Scalar t7 = t3*c4 + t4*s4;
+  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.45420895) - t1*Scalar(0.24892875));
   // Link 2, inward
-  const Scalar t8 = t6*s3 + t5*c3;
-  const Scalar t9 = t6*c3 - t5*s3;
-  const Scalar t10 = t8*c2 + t9*s2;
-  g[0] = t10*Scalar(0.0282528);
-  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t7*Scalar(0.0282528);
-  g[2] = -t7*Scalar(0.0282528);
+  const Scalar t9 = t6*s3 + t5*c3;
+  const Scalar t10 = t6*c3 - t5*s3;
+  const Scalar t11 = t10*s2 + t9*c2;
+  g[0] = t11*Scalar(0.0282528);
+  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t8;
+  g[2] = -t8;
   g[3] = t5*Scalar(0.0282528);
   g[4] = -t3*Scalar(0.0282528);
   g[5] = Scalar(0);
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// 28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -519,7 +528,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 164 mul, 109 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 159 mul, 109 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -550,16 +559,16 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t11 = t7 + qd[4];
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
-  const Scalar t13 = t10 + qd[5];
+  const Scalar t13 = t10*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
   const Scalar t14 = t1*qd[1];
   const Scalar t15 = t0*qd[1];
   const Scalar t16 = (t1*t1);
   const Scalar t17 = (qd[1]*qd[1]);
+  // Link 3, outward
   const Scalar t18 = t16 + t17;
   const Scalar t19 = t0*t1;
-  // Link 3, outward
-  const Scalar t20 = t18*c3 - t19*s3;
-  const Scalar t21 = t18*s3 + t19*c3;
+  const Scalar t20 = t18*(c3*Scalar(6364.995227832513)) - t19*(s3*Scalar(6364.995227832513));
+  const Scalar t21 = t18*(s3*Scalar(4.623126338329764)) + t19*(c3*Scalar(4.623126338329764));
   const Scalar t22 = (t0*t0);
   const Scalar t23 = t16 + t22;
   const Scalar t24 = t15*Scalar(2) + t2*Scalar(0.563918480778138) - t23*Scalar(0.21630384437239464);
@@ -572,13 +581,13 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t30 = (t5*t5);
   const Scalar t31 = (t3*t3);
   const Scalar t32 = t30 + t31;
-  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t20*Scalar(21.27093596059113);
+  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t20*Scalar(0.003341862043757506);
   const Scalar t34 = t25*Scalar(42.669950738916256) + t26*Scalar(2) - t24*Scalar(21.27093596059113);
   // Link 5, outward
   const Scalar t35 = t10*qd[4] - t26*s5 + t27*c5;
   const Scalar t36 = (t4*t4);
   const Scalar t37 = t36 + t31;
-  const Scalar t38 = t21*Scalar(21.27093596059113) + (t37*Scalar(21.334975369458128) - t29);
+  const Scalar t38 = t21*Scalar(4.600985221674877) + (t37*Scalar(21.334975369458128) - t29);
   const Scalar t39 = t33*c4 + t34*s4;
   const Scalar t40 = t10*t9;
   const Scalar t41 = t40 - t28;
@@ -589,57 +598,63 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   // Link 6, outward
   const Scalar t46 = t27*s5 + t26*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t47 = t35*Scalar(0.3771022798056559) + (t42 - t13*(t11*Scalar(0.062289772019434406)))
-      + t44*Scalar(0.09104273078360534);
-  const Scalar t48 = t46*Scalar(0.1) + t9*t11;
-  const Scalar t49 = t40 - t28*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
-      - t45*Scalar(0.24142715559960357);
-  const Scalar t50 = t12*s5 + t41*c5;
-  const Scalar t51 = t12*c5 - t41*s5;
+  const Scalar t47 = t13*t11 - t44;
+  const Scalar t48 = t35*Scalar(0.3771022798056559) + t42 - t47*Scalar(0.09104273078360534);
+  const Scalar t49 = t46*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t50 = t45 + t13*t9;
+  const Scalar t51 = t40*Scalar(0.3771022798056559) - t28 - t50*Scalar(0.09104273078360534);
+  const Scalar t52 = t12*s5 + t41*c5;
+  const Scalar t53 = t12*c5 - t41*s5;
   // Link 4, inward
-  const Scalar t52 = t47*(c5*Scalar(0.13651360544217686))
-      + (t48*(s5*Scalar(0.08503401360544217)) + (t27*Scalar(0.06377551020408163) - t7*(t8*Scalar(0.3401360544217687))));
-  const Scalar t53 = t6*(t8*Scalar(0.2763605442176871)) - t49*Scalar(0.051479591836734694);
-  const Scalar t54 = t48*c5 + (t26*Scalar(4) - t6*Scalar(0.75)*t7) - t47*(s5*Scalar(1.6054));
-  const Scalar t55 = t43*s4 + t50*c4;
-  const Scalar t56 = t43*c4 - t50*s4;
+  const Scalar t54 = t49*s5 + t27;
+  const Scalar t55 = t48*c5 - t7*(t8*Scalar(2.4915908807773763)) + t54*Scalar(0.4671732901457581);
+  const Scalar t56 = t6*(t8*Scalar(2.0244175906316184)) - t51;
+  const Scalar t57 = t49*c5 - t6*t7;
+  const Scalar t58 = t26*Scalar(2.4915908807773763) - t48*s5 + t57*Scalar(0.4671732901457581);
+  const Scalar t59 = t43*s4 + t52*c4;
+  const Scalar t60 = t43*c4 - t52*s4;
   // Link 3, inward
-  const Scalar t57 = t32 - t29*Scalar(33.962364532019706) - t55*Scalar(0.11349753694581281);
-  const Scalar t58 = t51*Scalar(0.003341862043757506) + (t37 - t29*Scalar(0.029444357416787054));
-  const Scalar t59 = t53*s4
-      + (t52*c4 + (t56*Scalar(0.26516326530612244) + (t25*Scalar(130.24665667517007) + t26*Scalar(4.5381116071428576) + (t31 - t30) - t24*Scalar(79.10779783163265))));
-  const Scalar t60 = t54*Scalar(0.037475505658168956)
-      + (t56*Scalar(0.005477419906997975) + (t25*Scalar(2) + t26*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669) - t24*Scalar(1.0265407620840823)));
-  const Scalar t61 = t30 - t36;
-  const Scalar t62 = t53*c4
-      + (t61*Scalar(2.2690558035714288) - t29*Scalar(63.68516666666667) - t20*Scalar(79.10779783163265) - t21*Scalar(2.329278273809524) - t51*Scalar(0.012428571428571428) - t55*Scalar(0.26516326530612244) - t52*s4);
-  const Scalar t63 = t57*c3 - t58*(s3*Scalar(33.962364532019706));
-  const Scalar t64 = t57*(s3*Scalar(0.029444357416787054)) + t58*c3;
-  const Scalar t65 = t56*Scalar(0.11349753694581281)
+  const Scalar t61 = t32*Scalar(0.029444357416787054) - t29 - t59*Scalar(0.003341862043757506);
+  const Scalar t62 = t53*Scalar(0.003341862043757506) + (t37 - t29*Scalar(0.029444357416787054));
+  const Scalar t63 = t30 - t31;
+  const Scalar t64 = t55*c4
+      + (t60*Scalar(1.942394418836427) + (t25*Scalar(954.0928631493708) + t26*Scalar(33.242925439142894) - t63*Scalar(7.325277189485487) - t24*Scalar(579.486546966488)))
+      + t56*s4;
+  const Scalar t65 = t58
+      + (t60*Scalar(0.09104273078360534) + (t25*Scalar(33.242925439142894) + t26*Scalar(21.069865765541298) - t29*Scalar(7.325277189485487) - t24*Scalar(17.062609007101035)));
+  const Scalar t66 = t53 + t20;
+  const Scalar t67 = t56*c4 - t55*s4;
+  const Scalar t68 = t30 - t36;
+  const Scalar t69 = t67*Scalar(0.00064216)
+      + (t68*Scalar(0.0106736385) - t29*Scalar(0.299575024) - t21*Scalar(0.002370025) - t66*Scalar(5.8464e-05) - t59*Scalar(0.001247328));
+  const Scalar t70 = t61*(c3*Scalar(125.3451678709356)) - t62*(s3*Scalar(125.3451678709356));
+  const Scalar t71 = t61*s3 + t62*c3;
+  const Scalar t72 = t60*Scalar(0.11349753694581281)
       + (t25*Scalar(67.92472906403941) + t26*Scalar(2));
   // Link 2, inward
-  const Scalar t66 = t22 + t17 - t19*Scalar(36.356226053639844) - t64*Scalar(8.254741379310344);
-  const Scalar t67 = t18 - t19*Scalar(0.027505605189180073) - t63*Scalar(0.006685390150147935);
-  const Scalar t68 = t17 - t22;
-  const Scalar t69 = t60*(c3*Scalar(1.5034987745098038))
-      + (t14*Scalar(2) + t2*Scalar(130.18736829501916) + (t15*Scalar(471.8806631733153) - t19*Scalar(0.23529411764705882)) + t68*Scalar(32.948989463601535) - t65*Scalar(1.5434027777777777))
-      - t63*Scalar(0.333843954248366) - t59*(s3*Scalar(0.6626098715348209));
-  const Scalar t70 = t59*(c3*Scalar(2.8160919540229883))
-      + (t60*(s3*Scalar(6.3898697916666665)) + (t14*Scalar(87.55555555555556) + t15*Scalar(8.5) + (t2*Scalar(15.21875) + t17 - t16 - t19*Scalar(140.0332052203065))) - t64*Scalar(48.187052801724136));
-  const Scalar t71 = t16 - t22;
-  const Scalar t72 = t67 - t69*Scalar(0.007681236767409631);
-  const Scalar t73 = t66 - t70*Scalar(0.06570841889117043);
-  v[0] = t72*(c2*Scalar(0.924226165)) - t73*(s2*Scalar(0.0254214));
-  v[1] = t62*Scalar(0.004704)
-      + (t64*Scalar(0.372123081) + (t71*Scalar(0.0070992) + t19*Scalar(1.601861202)));
-  v[2] = t62*Scalar(0.004704);
-  v[3] = -t54*Scalar(0.0004);
-  v[4] = -t49*Scalar(0.00024216);
+  const Scalar t73 = t22 + t17;
+  const Scalar t74 = t73*Scalar(0.027505605189180073) - t19 - t71*Scalar(0.22705165731809812);
+  const Scalar t75 = t18 - t19*Scalar(0.027505605189180073) - t70*Scalar(0.0018114113306057944);
+  const Scalar t76 = t75*c2 - t74*s2;
+  const Scalar t77 = t17 - t22;
+  const Scalar t78 = t65*c3
+      + (t14*Scalar(22.11037747601844) + t2*Scalar(1439.2459278061542) + (t15*Scalar(5216.7297931979565) - t19*Scalar(2.601220879531581)) + t77*Scalar(364.25729724679206) - t72*Scalar(17.062609007101035) - t70)
+      - t64*s3;
+  const Scalar t79 = t16 - t17;
+  const Scalar t80 = t64*c3
+      + (t14*Scalar(227.7513392300984) + t2*Scalar(39.587330260371246) + (t15*Scalar(22.11037747601844) - t19*Scalar(364.25729724679206)) - t79*Scalar(2.601220879531581) - t71*Scalar(125.3451678709356) + t65*s3);
+  const Scalar t81 = t78*c2 - t80*s2;
+  const Scalar t82 = t16 - t22;
+  v[0] = t76*Scalar(0.924226165) - t81*Scalar(0.00064216);
+  v[1] = t69 + (t71*Scalar(0.372123081) + (t82*Scalar(0.0070992) + t19*Scalar(1.601861202)));
+  v[2] = t69;
+  v[3] = -t58*Scalar(0.00064216);
+  v[4] = -t51*Scalar(0.00064216);
   v[5] = -t46*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 168 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt.
+// 163 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -2272,7 +2287,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 273 mul, 156 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 264 mul, 154 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2283,198 +2298,204 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 5, outward
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
+  // Link 4, inward
+  const Scalar t2 = c4*s5;
+  // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5 + c23*s5;
+  const Scalar t6 = c23*c5 - t3*s5;
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = t7*c3 - t8*s3;
+  const Scalar t10 = t7*s3 + t8*c3;
+  const Scalar t11 = (s2*s2);
+  const Scalar t12 = t11 + t7;
+  const Scalar t13 = Scalar(11.995073891625616) - t12*Scalar(4.600985221674877);
   // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
+  const Scalar t14 = c4*Scalar(0.75)*s4;
   // Link 5, outward
-  const Scalar t4 = t2*c5 + t1*s5;
-  const Scalar t5 = t1*c5 - t2*s5;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
+  const Scalar t15 = c3*c4 - c4*Scalar(0.04701250578971746);
+  const Scalar t16 = t0*t1;
+  const Scalar t17 = (t0*t0) + (c4*c4);
+  const Scalar t18 = t1*c4;
+  const Scalar t19 = c3*s4 - s4*Scalar(0.04701250578971746);
+  const Scalar t20 = t0*c4;
+  const Scalar t21 = t15*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  // Link 5, inward
+  const Scalar t22 = t18*Scalar(0.9377102279805656) + t19*Scalar(1.936564096175408);
+  const Scalar t23 = t16*Scalar(0.3148125077862215) - t21*Scalar(1.936564096175408);
+  const Scalar t24 = t16*c5 - t17*s5;
+  const Scalar t25 = t17*(c5*Scalar(0.09104273078360534)) + t16*(s5*Scalar(0.09104273078360534));
+  const Scalar t26 = t20*(s5*Scalar(0.6228977201943441));
+  const Scalar t27 = t22*c5 - t26;
   // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = t9*c3 - t10*s3;
-  const Scalar t12 = t10*c3 + t9*s3;
-  const Scalar t13 = (s2*s2);
-  const Scalar t14 = Scalar(2.607066381156317) - t13 - t9;
+  const Scalar t28 = t20*c5;
+  const Scalar t29 = t14 - t28;
+  const Scalar t30 = t22*(s5*Scalar(1.6054)) - t29;
+  const Scalar t31 = t24*(c4*Scalar(1.942394418836427)) - t18*(s4*Scalar(1.942394418836427));
+  const Scalar t32 = t24*s4 + t18*c4;
+  const Scalar t33 = t30*Scalar(0.08503401360544217) - t32*Scalar(0.012428571428571428);
+  // Link 3, inward
+  const Scalar t34 = t31*Scalar(0.0017204858144925152) + Scalar(0.029444357416787054);
+  const Scalar t35 = t25*Scalar(0.03670652247569992) + Scalar(1);
+  const Scalar t36 = t23*s4 + t27*c4;
+  const Scalar t37 = t32*Scalar(0.26516326530612244) + Scalar(1) + t36*Scalar(0.13651360544217686);
+  const Scalar t38 = t25 - t31;
+  const Scalar t39 = t23*c4 - t27*s4 - t38;
+  const Scalar t40 = s3*Scalar(0.029444357416787054) + c3 - t39*Scalar(0.0017256656004092366);
+  const Scalar t41 = t34*c3 - t35*s3;
+  const Scalar t42 = t34*s3 + t35*c3;
+  // Link 2, inward
+  const Scalar t43 = t41*(c2*Scalar(3589.338439039409)) - t42*(s2*Scalar(3589.338439039409));
+  const Scalar t44 = c2 - s2*Scalar(0.027505605189180073) - t43*Scalar(6.325724396690284e-05);
+  const Scalar t45 = t37*s3 + t33*c3;
+  const Scalar t46 = t41*Scalar(64.72554568087078) + t32;
+  const Scalar t47 = Scalar(188.09462489063867) - t45*Scalar(3.7826154083680716) - t46;
+  const Scalar t48 = t37*c3 - t33*s3;
+  const Scalar t49 = Scalar(1.3432144511347845) - t42*Scalar(64.72554568087078)
+      + t48*Scalar(3.7826154083680716);
+  // Link 5, outward
+  const Scalar t50 = c4*c5 + s5*Scalar(21.334975369458128);
+  // Link 5, inward
+  const Scalar t51 = t18*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
+  const Scalar t52 = t16*Scalar(3.4578544061302683) + t50;
+  const Scalar t53 = t51*c5 - t26;
+  // Link 4, inward
+  const Scalar t54 = t51*(s5*Scalar(1.6054)) - t29;
+  const Scalar t55 = t32 - t54*Scalar(6.841817186644773);
+  const Scalar t56 = t38 + t53*s4;
+  const Scalar t57 = t52*(c4*Scalar(5.8464e-05)) - t56*Scalar(0.00064216);
+  // Link 3, inward
+  const Scalar t58 = t32*Scalar(21.334975369458128)
+      + (t53*(c4*Scalar(10.983853311439518)) + (t52*s4 + Scalar(80.45977011494253)));
+  // Link 2, inward
+  const Scalar t59 = t55*c3 - t58*s3 - t46*Scalar(21.27093596059113);
+  const Scalar t60 = t58*c3 + t55*s3 - t42*Scalar(1376.7729371921182);
+  // Link 5, outward
+  const Scalar t61 = c5*s5;
+  const Scalar t62 = (s5*s5);
+  // Link 5, inward
+  const Scalar t63 = t61*c5 + t62*s5;
+  const Scalar t64 = t62*c5 - t61*s5;
+  // Link 4, inward
+  const Scalar t65 = t63*c4;
+  const Scalar t66 = t63*(s4*Scalar(0.28919667590027703));
+  const Scalar t67 = t66*Scalar(21.334975369458128) + t61*s4;
+  const Scalar t68 = t64*Scalar(5.8464e-05) + c4*Scalar(0.00020216)*t61 + t65*Scalar(0.001247328);
+  // Link 3, inward
+  const Scalar t69 = t65*c3 + t64*s3;
+  const Scalar t70 = t64*c3 - t65*s3;
+  // Link 2, inward
+  const Scalar t71 = t69*c2 + t70*s2;
+  const Scalar t72 = t66*c3 - t66*Scalar(21.27093596059113) - t67*s3
+      - t69*Scalar(1.3305896319746735);
+  const Scalar t73 = t67*c3 + t66*s3 + t70*Scalar(1.3305896319746735);
+  // Link 4, inward
+  const Scalar t74 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t75 = t2*c3 + c5*s3;
+  const Scalar t76 = c3*c5 - t2*s3;
+  // Link 2, inward
+  const Scalar t77 = t75*c2 + t76*s2;
+  const Scalar t78 = t1*c3;
+  const Scalar t79 = t1*s3;
+  const Scalar t80 = t78*Scalar(0.04687139228815516) - (t1*Scalar(0.9969983837450935) + t79)
+      - t75*Scalar(0.2156545832371277);
+  const Scalar t81 = t76*Scalar(0.2156545832371277) + (t79*Scalar(0.04687139228815516) + t78);
   // Link 4, outward
-  const Scalar t15 = t0*t1;
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = t11*Scalar(0.9969983837450935) + t15 - t16*Scalar(0.04687139228815516);
+  const Scalar t82 = c23*s23;
+  const Scalar t83 = (c23*c23);
+  const Scalar t84 = t83 - t82*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t18 = (t0*t0);
-  const Scalar t19 = t12*Scalar(0.9969983837450935) + t18 - t15*Scalar(0.04687139228815516);
-  const Scalar t20 = t17*c4 + t14*(s4*Scalar(0.2156545832371277));
-  const Scalar t21 = t4*t5;
-  const Scalar t22 = (t4*t4) + (t3*t3);
-  const Scalar t23 = t5*t3;
-  const Scalar t24 = t14*c4 - t17*(s4*Scalar(4.637044967880086));
-  const Scalar t25 = t4*(t3*Scalar(0.6642752756742394));
-  const Scalar t26 = t20*c5 - t19*s5;
+  const Scalar t85 = (s23*s23);
+  const Scalar t86 = t82 - t85*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
+  const Scalar t87 = t84*c4 - t13*s4;
+  const Scalar t88 = t5*t6;
+  const Scalar t89 = (t5*t5) + (t4*t4);
+  const Scalar t90 = t6*t4;
+  const Scalar t91 = t84*s4 + t13*c4;
+  const Scalar t92 = t5*t4;
+  const Scalar t93 = t87*c5 - t86*s5;
   // Link 5, inward
-  const Scalar t27 = t23 - t24*Scalar(0.44671183738541254);
-  const Scalar t28 = t26*Scalar(6.170003957261575) + t21;
-  const Scalar t29 = t22*s5 + t21*c5;
-  const Scalar t30 = t22*c5 - t21*s5;
+  const Scalar t94 = t90*Scalar(1.5054) - t91*Scalar(0.14616);
+  const Scalar t95 = t88 - t93*Scalar(0.28919667590027703);
+  const Scalar t96 = t89*s5 + t88*c5;
+  const Scalar t97 = t89*c5 - t88*s5;
   // Link 4, inward
-  const Scalar t31 = t27*c5 + (t25*s5 - t1*Scalar(2.6571011026969575)*t3);
-  const Scalar t32 = t2*t1 - t28*Scalar(0.15550769230769232);
-  const Scalar t33 = t25*c5 - t2*Scalar(0.49820645675567954)*t3 - t27*s5;
-  const Scalar t34 = t29*c4 + t23*s4;
-  const Scalar t35 = t23*c4 - t29*s4;
+  const Scalar t98 = t94*c5 + t92*s5;
+  const Scalar t99 = c23*Scalar(1.282741989276277)*t4 - t98*Scalar(0.32068549731906926);
+  const Scalar t100 = c23*Scalar(1.042227866286975)*t3 - t95*Scalar(0.1620744503450576);
+  const Scalar t101 = t92*c5 - t3*Scalar(0.75)*t4 - t94*s5;
+  const Scalar t102 = t96*c4 + t90*s4;
+  const Scalar t103 = t90*c4 - t96*s4;
   // Link 3, inward
-  const Scalar t36 = t34*Scalar(0.003341862043757506) + (t15 - t16*Scalar(0.029444357416787054));
-  const Scalar t37 = t30*Scalar(0.003341862043757506) + (t18 - t15*Scalar(0.029444357416787054));
-  const Scalar t38 = t32*(s4*Scalar(2.158894645941278))
-      + (t31*c4 + (t35*Scalar(2.071422877640494) - (t14*Scalar(133.67153746512554) + t16*Scalar(7.811877241929055))));
-  const Scalar t39 = t14*Scalar(3.9358725255745983) + t15*Scalar(7.811877241929055) - t33
-      - t35*Scalar(0.09709047429254683);
-  const Scalar t40 = t32*(c4*Scalar(0.1217953933890491))
-      + (t16 - t18 - t15*Scalar(28.066813767395253) - (t11*Scalar(34.863751568876914) + t12*Scalar(1.0265407620840823)) - t30*Scalar(0.005477419906997975) - t34*Scalar(0.11686061880398142) - t31*(s4*Scalar(0.056415626217807546)));
-  const Scalar t41 = t36*c3 + t37*s3;
-  const Scalar t42 = t37*c3 - t36*s3;
+  const Scalar t104 = t83 - t82*Scalar(33.962364532019706) - t102*Scalar(0.11349753694581281);
+  const Scalar t105 = t82 - t85*Scalar(33.962364532019706) - t97*Scalar(0.11349753694581281);
+  const Scalar t106 = t99*c4 - (t100*s4 + t103);
+  const Scalar t107 = t106*Scalar(0.26516326530612244) + (t13*Scalar(3.7190558035714285) + t83);
+  const Scalar t108 = t13*Scalar(0.10950520833333334) + t82 - t103*Scalar(0.012428571428571428)
+      - t101*Scalar(0.08503401360544217);
+  const Scalar t109 = t100*c4 - t102 + t99*s4;
+  const Scalar t110 = t83 - t85;
+  const Scalar t111 = t109*Scalar(0.11383923865500585)
+      + (t110*Scalar(0.9741454377026401) - (t10 + t82*Scalar(27.341158582357732)) - t9*Scalar(33.962364532019706) - t97*Scalar(0.005335803612783696));
+  const Scalar t112 = t104*c3 + t105*s3;
+  const Scalar t113 = t105*c3 - t104*s3;
   // Link 2, inward
-  const Scalar t43 = t42*Scalar(0.22705165731809812) + (t10 - t13*Scalar(0.027505605189180073));
-  const Scalar t44 = t41*Scalar(0.22705165731809812) + (t9 - t10*Scalar(0.027505605189180073));
-  const Scalar t45 = t43*s2 + t44*c2;
-  const Scalar t46 = Scalar(1534.8514763518) - t10*Scalar(2.774013551215624)
-      - t13*Scalar(388.4540089012887) - t35*Scalar(2.0652052610601834) - t39*c3
-      + t41*Scalar(133.67153746512554) - t38*s3;
-  const Scalar t47 = Scalar(42.21701873256277) - t10*Scalar(388.4540089012887)
-      - t9*Scalar(2.774013551215624) - t39*s3 - t42*Scalar(133.67153746512554) + t38*c3;
-  // Link 4, outward
-  const Scalar t48 = c4*Scalar(0.75)*s4;
-  // Link 5, outward
-  const Scalar t49 = c3*c4 - c4*Scalar(0.04701250578971746);
-  const Scalar t50 = t6*t7;
-  const Scalar t51 = (t6*t6) + (c4*c4);
-  const Scalar t52 = t7*c4;
-  const Scalar t53 = c3*s4 - s4*Scalar(0.04701250578971746);
-  const Scalar t54 = t6*c4;
-  const Scalar t55 = t49*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
-  // Link 5, inward
-  const Scalar t56 = t52*Scalar(0.9377102279805656) + t53*Scalar(1.936564096175408);
-  const Scalar t57 = t50*Scalar(0.00020216) - t55*Scalar(0.001243584);
-  const Scalar t58 = t50*c5 - t51*s5;
-  const Scalar t59 = t51*c5 + t50*s5;
-  const Scalar t60 = t54*(s5*Scalar(0.6228977201943441));
-  const Scalar t61 = t56*c5 - t60;
-  // Link 4, inward
-  const Scalar t62 = t54*c5;
-  const Scalar t63 = t48 - t62;
-  const Scalar t64 = t56*(s5*Scalar(1.6054)) - t63;
-  const Scalar t65 = t58*c4 - t52*s4;
-  const Scalar t66 = t58*s4 + t52*c4;
-  const Scalar t67 = t64*Scalar(1.6518004625041296) - t66*Scalar(0.24142715559960357);
-  // Link 3, inward
-  const Scalar t68 = t65*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t69 = t59*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t70 = t57*(s4*Scalar(4129.501156260324)) + Scalar(19.425173439048564)
-      + t61*(c4*Scalar(2.6518004625041294)) + t66*Scalar(5.150842418235877);
-  const Scalar t71 = t59*Scalar(5.8464e-05) - t65*Scalar(0.001247328);
-  const Scalar t72 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t57*c4
-      + t61*(s4*Scalar(0.00064216)) + t71;
-  const Scalar t73 = t68*c3 - t69*(s3*Scalar(33.962364532019706));
-  const Scalar t74 = t68*(s3*Scalar(0.029444357416787054)) + t69*c3;
-  // Link 2, inward
-  const Scalar t75 = t73*c2;
-  const Scalar t76 = t74*s2;
-  const Scalar t77 = t75 - t76*Scalar(33.962364532019706);
-  const Scalar t78 = c2 - s2*Scalar(0.027505605189180073) - t77*Scalar(0.006685390150147935);
-  const Scalar t79 = t73*Scalar(1.9058021010241366) + t66;
-  const Scalar t80 = Scalar(965.9376693095475) - t67*c3 - t70*s3 - t79*Scalar(5.1353815659068385);
-  const Scalar t81 = Scalar(6.897918731417245) - t67*s3 + t70*c3 - t74*Scalar(332.39037413280477);
-  // Link 5, outward
-  const Scalar t82 = c4*c5 + s5*Scalar(21.334975369458128);
-  // Link 5, inward
-  const Scalar t83 = t52*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
-  const Scalar t84 = t50*Scalar(0.00020216) + t82*Scalar(5.8464e-05);
-  const Scalar t85 = t83*c5 - t60;
-  // Link 4, inward
-  const Scalar t86 = t83*(s5*Scalar(1.6054)) - t63;
-  const Scalar t87 = t66 - t86*Scalar(6.841817186644773);
-  const Scalar t88 = t84*c4 - t85*(s4*Scalar(0.00064216)) - t71;
-  // Link 3, inward
-  const Scalar t89 = t66*Scalar(0.26516326530612244)
-      + (t85*(c4*Scalar(0.13651360544217686)) + (t84*(s4*Scalar(212.58503401360545)) + Scalar(1)));
-  // Link 2, inward
-  const Scalar t90 = t87*c3 - t89*(s3*Scalar(80.45977011494253)) - t79*Scalar(21.27093596059113);
-  const Scalar t91 = t89*c3 + t87*(s3*Scalar(0.012428571428571428))
-      - t74*Scalar(17.111320790816325);
-  // Link 5, outward
-  const Scalar t92 = c5*s5;
-  const Scalar t93 = (s5*s5);
-  // Link 5, inward
-  const Scalar t94 = t92*c5 + t93*s5;
-  const Scalar t95 = t93*c5 - t92*s5;
-  // Link 4, inward
-  const Scalar t96 = t94*c4;
-  const Scalar t97 = t94*s4;
-  const Scalar t98 = t97*Scalar(6.170003957261575) + t92*s4;
-  const Scalar t99 = t95*Scalar(5.8464e-05) + c4*Scalar(0.00020216)*t92 + t96*Scalar(0.001247328);
-  // Link 3, inward
-  const Scalar t100 = t96*c3 + t95*s3;
-  const Scalar t101 = t95*c3 - t96*s3;
-  // Link 2, inward
-  const Scalar t102 = t97*c3 - t97*Scalar(21.27093596059113) - t100*Scalar(4.600985221674877)
-      - t98*(s3*Scalar(3.4578544061302683));
-  const Scalar t103 = t101*Scalar(1.3305896319746735) + t97*(s3*Scalar(0.28919667590027703))
-      + t98*c3;
-  // Link 4, inward
-  const Scalar t104 = t8*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t105 = t8*c3 + c5*s3;
-  const Scalar t106 = c3*c5 - t8*s3;
-  // Link 2, inward
-  const Scalar t107 = t7*c3;
-  const Scalar t108 = t7*s3;
-  const Scalar t109 = t107 - t7*Scalar(21.27093596059113) - t108*Scalar(21.334975369458128)
-      - t105*Scalar(4.600985221674877);
-  const Scalar t110 = t106*Scalar(0.2156545832371277) + (t108*Scalar(0.04687139228815516) + t107);
-  const Scalar t111 = t46*c2 - t47*s2;
-  const Scalar t112 = t80*c2 - t81*s2;
-  const Scalar t113 = t9 - t13;
-  const Scalar t114 = t102*Scalar(0.08336755646817248) + t100;
-  const Scalar t115 = t101 - t103*Scalar(0.2882728724617842);
-  const Scalar t116 = t109*Scalar(0.08336755646817248) + t105;
-  const Scalar t117 = t106 - t110*Scalar(1.7786447638603695);
-  const Scalar t118 = t114*c2 + t115*s2;
-  const Scalar t119 = t116*c2 + t117*s2;
-  C[0] = t45*Scalar(0.924226165) - t111*Scalar(0.00060216);
-  C[1] = t78*Scalar(0.924226165) - t112*Scalar(0.00024216);
-  C[2] = t91*(s2*Scalar(0.004704)) - t77*Scalar(0.0061788125) - t90*(c2*Scalar(5.8464e-05));
-  C[3] = t118*Scalar(0.00070128);
-  C[4] = t119*Scalar(0.00070128);
+  const Scalar t114 = t8 - t11*Scalar(0.027505605189180073) - t113*Scalar(0.006685390150147935);
+  const Scalar t115 = t7 - t8*Scalar(0.027505605189180073) - t112*Scalar(0.006685390150147935);
+  const Scalar t116 = t114*s2 + t115*c2;
+  const Scalar t117 = t108*c3 - t107*s3;
+  const Scalar t118 = Scalar(553.2963152538314) - t8 - t11*Scalar(140.0332052203065)
+      - t103*Scalar(0.7444827586206897) - t112*Scalar(1.4188368055555556)
+      - t117*Scalar(2.8160919540229883);
+  const Scalar t119 = t107*c3 + t108*s3;
+  const Scalar t120 = t113*Scalar(1.4188368055555556)
+      + (Scalar(15.21875) - t7 - t8*Scalar(140.0332052203065)) - t119*Scalar(2.8160919540229883);
+  const Scalar t121 = t118*c2 - t120*s2;
+  const Scalar t122 = t47*c2 - t49*s2;
+  const Scalar t123 = t59*c2 + (t43 - t60*s2);
+  const Scalar t124 = t72*c2 - t73*s2;
+  const Scalar t125 = t80*c2 - t81*s2;
+  const Scalar t126 = t7 - t11;
+  const Scalar t127 = t111 - t113;
+  const Scalar t128 = t40 - t42;
+  C[0] = t116*Scalar(0.924226165) - t121*Scalar(0.0016704);
+  C[1] = t44*Scalar(0.924226165) - t122*Scalar(0.001243584);
+  C[2] = -t123*Scalar(5.8464e-05);
+  C[3] = t124*Scalar(0.00020216) + t71*Scalar(0.00070128);
+  C[4] = t125*Scalar(0.001247328) + t77*Scalar(0.00070128);
   C[5] = Scalar(0);
-  C[6] = t40*Scalar(0.0106736385)
-      + (t42*Scalar(0.372123081) + (t113*Scalar(0.0070992) + t10*Scalar(1.601861202)));
-  C[7] = t74*Scalar(0.372123081) - t72;
-  C[8] = t74*Scalar(0.372123081) + t88;
-  C[9] = t101*Scalar(0.001243584) - t99;
-  C[10] = t106*Scalar(0.001243584) - t104;
+  C[6] = t127*Scalar(0.010956925) + (t126*Scalar(0.0070992) + t8*Scalar(1.601861202));
+  C[7] = -t128*Scalar(0.372123081);
+  C[8] = t42*Scalar(0.372123081) + t57;
+  C[9] = t70*Scalar(0.001243584) - t68;
+  C[10] = t76*Scalar(0.001243584) - t74;
   C[11] = Scalar(0);
-  C[12] = t40*Scalar(0.0106736385);
-  C[13] = -t72;
-  C[14] = t88;
-  C[15] = -t99;
-  C[16] = -t104;
+  C[12] = t111*Scalar(0.010956925);
+  C[13] = -t40*Scalar(0.372123081);
+  C[14] = t57;
+  C[15] = -t68;
+  C[16] = -t74;
   C[17] = Scalar(0);
-  C[18] = -t33*Scalar(0.00060216);
-  C[19] = t64*Scalar(0.0004);
-  C[20] = t86*Scalar(0.0004);
+  C[18] = -t101*Scalar(0.0004);
+  C[19] = t30*Scalar(0.0004);
+  C[20] = t54*Scalar(0.0004);
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t28*Scalar(0.00020216);
-  C[25] = t57;
-  C[26] = t84;
-  C[27] = -t92*Scalar(0.00020216);
+  C[24] = -t95*Scalar(0.00020216);
+  C[25] = t23*Scalar(0.00064216);
+  C[26] = t52*Scalar(5.8464e-05);
+  C[27] = -t61*Scalar(0.00020216);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2486,7 +2507,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 273 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt.
+// 268 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2497,11 +2518,13 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   craig_centrifugal(x, C);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 455 mul, 263 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 446 mul, 266 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2532,7 +2555,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t11 = t7 + qd[4];
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
-  const Scalar t13 = t10 + qd[5];
+  const Scalar t13 = t10*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
   // Link 3, outward
   const Scalar t14 = c2*c3 - s2*s3;
   const Scalar t15 = c2*s3 + c3*s2;
@@ -2546,256 +2569,277 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   // Link 6, outward
   const Scalar t22 = s4*s5;
   // Link 5, inward
-  const Scalar t23 = c4*Scalar(0.00018672315519054105)*s5;
+  const Scalar t23 = c4*s5;
   // Link 4, inward
   const Scalar t24 = c4*c5;
   const Scalar t25 = t16*s4 + t24*c4;
-  const Scalar t26 = t22*s5;
-  const Scalar t27 = t26*Scalar(0.13333333333333333) + s4;
+  const Scalar t26 = s5*Scalar(0.13333333333333333)*t22;
+  const Scalar t27 = t26 + s4;
   const Scalar t28 = t19*c5 + t27*Scalar(1.2388503468780971);
   // Link 3, inward
   const Scalar t29 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t30 = t21*(c4*Scalar(0.0020509397464620596))
-      + (Scalar(1) - t23 - t29*Scalar(0.034994382991005046) + t25*Scalar(0.003983733916897701))
-      + t28*(s4*Scalar(0.0007734140541348765));
-  const Scalar t31 = t29 - t23*(c3*Scalar(607.8385770098765))
-      - t25*(s3*Scalar(0.11349753694581281));
+  const Scalar t30 = t21*(c4*Scalar(0.05860768418146515))
+      + (Scalar(28.57601462089044) - t23*Scalar(0.005335803612783696) - t29 + t25*Scalar(0.11383923865500585))
+      + t28*(s4*Scalar(0.022101091318960382));
+  const Scalar t31 = t25*s3 + t23*c3;
+  const Scalar t32 = t29 - t31*Scalar(0.11349753694581281);
   // Link 5, outward
-  const Scalar t32 = t16*Scalar(0.19414300007696453) + s4;
-  const Scalar t33 = t24 - s5*Scalar(0.04687139228815516);
-  const Scalar t34 = t33*Scalar(1.942394418836427) + c4;
+  const Scalar t33 = t16*Scalar(0.19414300007696453) + s4;
+  const Scalar t34 = t24 - s5*Scalar(0.04687139228815516);
+  const Scalar t35 = t34*Scalar(1.942394418836427) + c4;
   // Link 4, inward
-  const Scalar t35 = t27*Scalar(0.24051412298930194) + t32*c5;
+  const Scalar t36 = t27*Scalar(0.24051412298930194) + t33*c5;
   // Link 4, outward
-  const Scalar t36 = c4*s23;
-  const Scalar t37 = s23*s4;
-  const Scalar t38 = c2 - c23*Scalar(0.04701250578971746) + s23*Scalar(1.0030106530801297);
+  const Scalar t37 = c4*s23;
+  const Scalar t38 = s23*s4;
+  const Scalar t39 = c2 - c23*Scalar(0.04701250578971746) + s23*Scalar(1.0030106530801297);
   // Link 5, outward
-  const Scalar t39 = t36*c5 + c23*s5;
-  const Scalar t40 = t14*c4 - t38*(s4*Scalar(2.876748834110593));
-  const Scalar t41 = t38*c4 + t14*(s4*Scalar(0.3476146364057434));
-  const Scalar t42 = t41*Scalar(5.1353815659068385) + t39;
-  const Scalar t43 = t40*c5 - t15*s5;
-  const Scalar t44 = t37 - t43*Scalar(0.6731780241684315);
+  const Scalar t40 = t37*c5 + c23*s5;
+  const Scalar t41 = t14*c4 - t39*(s4*Scalar(2.876748834110593));
+  const Scalar t42 = t39*c4 + t14*(s4*Scalar(0.3476146364057434));
+  const Scalar t43 = t42*Scalar(31.0896) + t40*Scalar(6.054);
+  const Scalar t44 = t41*c5 - t15*s5;
+  const Scalar t45 = t38 - t44*Scalar(0.6731780241684315);
   // Link 6, outward
-  const Scalar t45 = c23*c5 - t36*s5;
+  const Scalar t46 = c23*c5 - t37*s5;
   // Link 5, inward
-  const Scalar t46 = t37*c5;
-  const Scalar t47 = t37*s5;
+  const Scalar t47 = t38*c5;
+  const Scalar t48 = t38*s5;
   // Link 4, inward
-  const Scalar t48 = t42*c5
-      + (t36*Scalar(1.2388503468780971) - t45*(s5*Scalar(0.16518004625041294)));
-  const Scalar t49 = t42*(s5*Scalar(0.15135)) + (t45*(c5*Scalar(0.025)) + c23);
-  const Scalar t50 = t46*c4 - t39*s4;
-  const Scalar t51 = t39*c4 + t46*s4;
+  const Scalar t49 = t43*c5 - t46*s5;
+  const Scalar t50 = t49*Scalar(0.062289772019434406) + t37*Scalar(0.4671732901457581);
+  const Scalar t51 = t43*s5 + t46*c5;
+  const Scalar t52 = t51*Scalar(0.025) + c23;
+  const Scalar t53 = t47*c4 - t40*s4;
+  const Scalar t54 = t40*c4 + t47*s4;
   // Link 3, inward
-  const Scalar t52 = t44*(s4*Scalar(0.0017256656004092366))
-      + (t51*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
-      + t48*(c4*Scalar(0.0006507524320965191));
-  const Scalar t53 = t51*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t49*Scalar(0.14602637145001907);
-  const Scalar t54 = t14*Scalar(27.49902838010204) + c23
-      + (t15*Scalar(0.8096912202380953) + t47*Scalar(0.012428571428571428))
-      - t50*Scalar(0.26516326530612244) - t44*(c4*Scalar(0.13651360544217686))
-      + t48*(s4*Scalar(0.051479591836734694));
-  const Scalar t55 = t50*c3 - t47*s3;
-  const Scalar t56 = t50*s3 + t47*c3;
-  const Scalar t57 = c23 - s23*Scalar(33.962364532019706) - t51*Scalar(0.11349753694581281);
+  const Scalar t55 = t50*c4 + t45*s4;
+  const Scalar t56 = t55*Scalar(2.387282893171544)
+      + (t54*Scalar(4.637044967880086) + (c2*Scalar(1383.3983203961457) - c23*Scalar(39.680133609921484) + s23*Scalar(1113.6949202950273)));
+  const Scalar t57 = t54*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t52*Scalar(0.14602637145001907);
+  const Scalar t58 = t45*c4 - t50*s4;
+  const Scalar t59 = t14*Scalar(27.49902838010204) + c23
+      + (t15*Scalar(0.8096912202380953) + t48*Scalar(0.012428571428571428))
+      - t53*Scalar(0.26516326530612244) - t58*Scalar(0.13651360544217686);
+  const Scalar t60 = t53*c3 - t48*s3;
+  const Scalar t61 = t53*s3 + t48*c3;
+  const Scalar t62 = c23 - s23*Scalar(33.962364532019706) - t54*Scalar(0.11349753694581281);
   // Link 2, inward
-  const Scalar t58 = t53*c3
-      + (t57 + s2*Scalar(0.6479190101237345) - t55*Scalar(0.024549953568177203))
-      - t52*(s3*Scalar(33.962364532019706));
+  const Scalar t63 = t60*c2 - t61*s2;
+  const Scalar t64 = t56*s3 + t60;
+  const Scalar t65 = t57*c3 + t62;
+  const Scalar t66 = t65*Scalar(1.5434027777777777) + s2 - t64*Scalar(0.03789046653144016);
+  const Scalar t67 = t56*c3 - t61;
+  const Scalar t68 = s2*Scalar(225.6396779918864) + c2 - t57*(s3*Scalar(1.5434027777777777))
+      - t67*Scalar(0.03789046653144016);
   // Link 1, inward
-  const Scalar t59 = t58*Scalar(15.624180070727812) + t55;
-  const Scalar t60 = t52*(c3*Scalar(530.6340990759753))
-      + (t53*(s3*Scalar(15.624180070727812)) + (t56*Scalar(0.6164271047227926) - (c2*Scalar(10.123203285420944) + s2*Scalar(2284.1963295687883))));
-  const Scalar t61 = t59*c2 - t60*s2;
-  const Scalar t62 = Scalar(1) - t61*Scalar(0.00022238273155469925);
-  const Scalar t63 = t1*qd[1];
-  const Scalar t64 = t0*qd[1];
+  const Scalar t69 = t66*c2 + t68*s2;
+  const Scalar t70 = Scalar(1) - t63*Scalar(0.00022238273155469925)
+      - t69*Scalar(0.0022512255986954157);
+  const Scalar t71 = t1*qd[1];
+  const Scalar t72 = t0*qd[1];
   // Link 2, outward
-  const Scalar t65 = Scalar(129.20066015162348)*qd[1] - t0*Scalar(17.28806919323219)
-      - t1*Scalar(0.12345692699123628);
-  const Scalar t66 = t0*Scalar(6.848151693427461) + qd[1] + t1*Scalar(0.03034994445291536);
+  const Scalar t73 = Scalar(2722.2405662140277)*qd[1] - t0*Scalar(364.25729724679206)
+      - t1*Scalar(2.601220879531581);
+  const Scalar t74 = t0*Scalar(225.6396779918864) + (t1 + Scalar(32.948989463601535)*qd[1]);
   // Link 3, outward
-  const Scalar t67 = (t1*t1);
-  const Scalar t68 = (t0*t0);
-  const Scalar t69 = t67 + t68;
-  const Scalar t70 = t64*Scalar(2) + t2*Scalar(0.563918480778138) - t69*Scalar(0.21630384437239464);
-  const Scalar t71 = t5*t3;
-  const Scalar t72 = t4*t3;
+  const Scalar t75 = (t1*t1);
+  const Scalar t76 = (t0*t0);
+  const Scalar t77 = t75 + t76;
+  const Scalar t78 = t72*Scalar(2) + t2*Scalar(0.563918480778138) - t77*Scalar(0.21630384437239464);
+  const Scalar t79 = t5*t3;
+  const Scalar t80 = t4*t3;
   // Link 4, outward
-  const Scalar t73 = t71*c4 - t7*qd[3];
-  const Scalar t74 = t6*qd[3] + t71*s4;
+  const Scalar t81 = t79*c4 - t7*qd[3];
+  const Scalar t82 = t6*qd[3] + t79*s4;
   // Link 5, outward
-  const Scalar t75 = t10*qd[4] - t72*s5 + t73*c5;
-  const Scalar t76 = t10*t9;
-  const Scalar t77 = t76 - t74;
-  const Scalar t78 = t10*t11;
-  const Scalar t79 = t75 + t78;
+  const Scalar t83 = t10*qd[4] - t80*s5 + t81*c5;
+  const Scalar t84 = t10*t9;
+  const Scalar t85 = t84 - t82;
+  const Scalar t86 = t10*t11;
+  const Scalar t87 = t83 + t86;
   // Link 6, outward
-  const Scalar t80 = t73*s5 + t72*c5 + t9*qd[4];
+  const Scalar t88 = t81*s5 + t80*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t81 = t80*Scalar(0.1) + t9*t11;
-  const Scalar t82 = t12*s5 + t77*c5;
-  const Scalar t83 = t12*c5 - t77*s5;
+  const Scalar t89 = t88*Scalar(0.1) + t9*t11;
+  const Scalar t90 = t12*s5 + t85*c5;
+  const Scalar t91 = t12*c5 - t85*s5;
   // Link 4, inward
-  const Scalar t84 = t79*s4 + t82*c4;
-  const Scalar t85 = t79*c4 - t82*s4;
+  const Scalar t92 = t87*s4 + t90*c4;
+  const Scalar t93 = t87*c4 - t90*s4;
   // Link 3, inward
-  const Scalar t86 = t4*t5;
-  const Scalar t87 = (t5*t5);
-  const Scalar t88 = (t3*t3);
-  const Scalar t89 = t87 + t88;
-  const Scalar t90 = t89 - t86*Scalar(33.962364532019706) - t84*Scalar(0.11349753694581281);
-  const Scalar t91 = (t4*t4);
-  const Scalar t92 = t91 + t88;
-  const Scalar t93 = t83*Scalar(0.003341862043757506) + (t92 - t86*Scalar(0.029444357416787054));
-  const Scalar t94 = t90*c3 - t93*(s3*Scalar(33.962364532019706));
-  const Scalar t95 = t90*(s3*Scalar(0.029444357416787054)) + t93*c3;
+  const Scalar t94 = t4*t5;
+  const Scalar t95 = (t5*t5);
+  const Scalar t96 = (t3*t3);
+  const Scalar t97 = t95 + t96;
+  const Scalar t98 = t97*Scalar(0.029444357416787054) - t94 - t92*Scalar(0.003341862043757506);
+  const Scalar t99 = (t4*t4);
+  const Scalar t100 = t99 + t96;
+  const Scalar t101 = t91*Scalar(0.003341862043757506) + (t100 - t94*Scalar(0.029444357416787054));
+  const Scalar t102 = t98*(c3*Scalar(125.3451678709356)) - t101*(s3*Scalar(125.3451678709356));
+  const Scalar t103 = t98*s3 + t101*c3;
   // Link 2, inward
-  const Scalar t96 = (qd[1]*qd[1]);
-  const Scalar t97 = t0*t1;
-  const Scalar t98 = t68 + t96 - t97*Scalar(36.356226053639844) - t95*Scalar(8.254741379310344);
-  const Scalar t99 = t67 + t96;
-  const Scalar t100 = t99 - t97*Scalar(0.027505605189180073) - t94*Scalar(0.006685390150147935);
+  const Scalar t104 = t0*t1;
+  const Scalar t105 = (qd[1]*qd[1]);
+  const Scalar t106 = t76 + t105;
+  const Scalar t107 = t106*Scalar(0.027505605189180073) - t104 - t103*Scalar(0.22705165731809812);
+  const Scalar t108 = t75 + t105;
+  const Scalar t109 = t108 - t104*Scalar(0.027505605189180073) - t102*Scalar(0.0018114113306057944);
   // Link 3, outward
-  const Scalar t101 = c2 - t97*Scalar(0.04401630988786952);
-  const Scalar t102 = t99 + s2*Scalar(22.71885132005558);
-  const Scalar t103 = t101*(s3*Scalar(22.71885132005558)) + t102*c3;
-  const Scalar t104 = t101*c3 - t102*(s3*Scalar(0.04401630988786952));
+  const Scalar t110 = c2*Scalar(22.71885132005558) - t104;
+  const Scalar t111 = Scalar(0);
+  const Scalar t112 = t108 + (s2*Scalar(22.71885132005558) + Scalar(0.9192913385826772)*t111);
+  const Scalar t113 = t112*c3 + t110*s3;
+  const Scalar t114 = t110*(c3*Scalar(187.41319444444446)) - t112*(s3*Scalar(187.41319444444446));
   // Link 4, outward
-  const Scalar t105 = t89 - t86*Scalar(21.334975369458128) - t103*Scalar(21.27093596059113);
-  const Scalar t106 = t71*Scalar(42.669950738916256) + t72*Scalar(2)
-      - t70*Scalar(21.27093596059113);
+  const Scalar t115 = t97 - t94*Scalar(21.334975369458128) - t113*Scalar(21.27093596059113);
+  const Scalar t116 = t79*Scalar(42.669950738916256) + t80*Scalar(2)
+      - t78*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t107 = t92*Scalar(21.334975369458128) - t86 - t104*Scalar(483.2512315270936);
-  const Scalar t108 = t105*c4 + t106*s4;
-  const Scalar t109 = t106*c4 - t105*s4;
-  const Scalar t110 = t108*c5 + t107*s5;
+  const Scalar t117 = t100*Scalar(21.334975369458128) - t94 - t114*Scalar(0.11349753694581281);
+  const Scalar t118 = t115*c4 + t116*s4;
+  const Scalar t119 = t116*c4 - t115*s4;
+  const Scalar t120 = t118*c5 + t117*s5;
   // Link 5, inward
-  const Scalar t111 = t109*Scalar(0.09104273078360534)
-      + (t75*Scalar(0.3771022798056559) + (t78 - t13*(t11*Scalar(0.062289772019434406))));
-  const Scalar t112 = t76 - t74*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
-      - t110*Scalar(0.24142715559960357);
+  const Scalar t121 = t13*t11 - t119;
+  const Scalar t122 = t83*Scalar(0.3771022798056559) + t86 - t121*Scalar(0.09104273078360534);
+  const Scalar t123 = t120 + t13*t9;
+  const Scalar t124 = t84*Scalar(0.3771022798056559) - t82 - t123*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t113 = t111*(c5*Scalar(0.13651360544217686))
-      + (t81*(s5*Scalar(0.08503401360544217)) + (t73*Scalar(0.06377551020408163) - t7*(t8*Scalar(0.3401360544217687))));
-  const Scalar t114 = t6*(t8*Scalar(0.2763605442176871)) - t112*Scalar(0.051479591836734694);
-  const Scalar t115 = t81*c5 + (t72*Scalar(4) - t6*Scalar(0.75)*t7) - t111*(s5*Scalar(1.6054));
+  const Scalar t125 = t122*c5
+      + (t89*(s5*Scalar(0.6228977201943441)) + (t81*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763))));
+  const Scalar t126 = t6*(t8*Scalar(2.0244175906316184)) - t124;
+  const Scalar t127 = t89*c5 + (t80*Scalar(4) - t6*Scalar(0.75)*t7) - t122*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t116 = t114*s4
-      + (t113*c4 + (t85*Scalar(0.26516326530612244) + (t71*Scalar(130.24665667517007) + t72*Scalar(4.5381116071428576) + (t88 - t87) - t70*Scalar(79.10779783163265))));
-  const Scalar t117 = t115*Scalar(0.02956344037146463)
-      + (t85*Scalar(0.00432099244469327) + (t71*Scalar(1.5777473767065957) + t72 - t86*Scalar(0.34766605876842405) - t70*Scalar(0.8098109972302752)));
-  const Scalar t118 = t87 - t91;
-  const Scalar t119 = t114*c4
-      + (t118*Scalar(2.2690558035714288) - t86*Scalar(63.68516666666667) - t103*Scalar(79.10779783163265) + t104*Scalar(52.918526785714285) - t83*Scalar(0.012428571428571428) - t84*Scalar(0.26516326530612244) - t113*s4);
-  const Scalar t120 = t85*Scalar(0.11349753694581281)
-      + (t71*Scalar(67.92472906403941) + t72*Scalar(2));
+  const Scalar t128 = t95 - t96;
+  const Scalar t129 = t125*c4
+      + (t93*Scalar(1.942394418836427) + (t79*Scalar(954.0928631493708) + t80*Scalar(33.242925439142894) - t128*Scalar(7.325277189485487) - t78*Scalar(579.486546966488)))
+      + t126*s4;
+  const Scalar t130 = t127*Scalar(0.02956344037146463)
+      + (t93*Scalar(0.00432099244469327) + (t79*Scalar(1.5777473767065957) + t80 - t94*Scalar(0.34766605876842405) - t78*Scalar(0.8098109972302752)));
+  const Scalar t131 = t91 - t114;
+  const Scalar t132 = t126*c4 - t125*s4;
+  const Scalar t133 = t95 - t99;
+  const Scalar t134 = t132*Scalar(0.0017256656004092366)
+      + (t133*Scalar(0.028683086443649003) - t94*Scalar(0.805042845487996) - t113 - t131*Scalar(0.0001571093086805868) - t92*Scalar(0.0033519232310129134));
+  const Scalar t135 = t93*Scalar(0.11349753694581281)
+      + (t79*Scalar(67.92472906403941) + t80*Scalar(2));
   // Link 2, inward
-  const Scalar t121 = t100*c2 - t98*(s2*Scalar(0.027505605189180073));
-  const Scalar t122 = t117*c3
-      + (t65*t0 + (t63*Scalar(0.5246919397127542) + t2*Scalar(68.30826279681233)) + t66*(Scalar(17.28806919323219)*qd[1]) - t120*Scalar(0.8098109972302752) - t94*Scalar(0.17516523191595115))
-      - t116*(s3*Scalar(0.34766605876842405));
-  const Scalar t123 = t116*(c3*Scalar(0.34766605876842405))
-      + (t117*s3 + (t2*Scalar(1.8788601076478773) + t96*Scalar(0.12345692699123628) - t63*Scalar(118.39132032172414) + t64*Scalar(1.0493838794255084) + t65*t1 - t95*Scalar(5.949025459665305)));
+  const Scalar t136 = t109*c2 - t107*s2;
+  const Scalar t137 = t129*s3 + (t102 - t73*t0);
+  const Scalar t138 = t74*qd[1] + t71;
+  const Scalar t139 = t130*c3
+      + (t138*Scalar(0.5246919397127542) + t2*Scalar(68.30826279681233) - t135*Scalar(0.8098109972302752))
+      - t137*Scalar(0.04746114717234932);
+  const Scalar t140 = t129*c3 + t73*t1;
+  const Scalar t141 = t140*Scalar(0.04746114717234932)
+      + (t130*s3 + (t105*Scalar(0.12345692699123628) + t2*Scalar(1.8788601076478773) - t71*Scalar(118.39132032172414) + t72*Scalar(1.0493838794255084) - t103*Scalar(5.949025459665305)));
   // LDL^T factorisation of M
-  const Scalar t124 = Scalar(1)/t62;
-  const Scalar t125 = t56*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t54*Scalar(0.19805481874447392);
-  const Scalar t126 = t124*(t125*Scalar(0.007531673877988338));
-  const Scalar t127 = t124*(t54*Scalar(0.01502370214176767));
-  const Scalar t128 = t124*t49;
-  const Scalar t129 = t124*t44;
-  const Scalar t130 = t124*t45;
-  const Scalar t131 = t126*t62;
-  const Scalar t132 = t30*Scalar(0.1791103146830123)
-      + (Scalar(1) - t31*Scalar(0.006267854949656767)) - t126*Scalar(1.8039339890831674)*t131;
-  const Scalar t133 = Scalar(1)/t132;
-  const Scalar t134 = t131*t127 + t30;
-  const Scalar t135 = t133*t134;
-  const Scalar t136 = t22*c5;
-  const Scalar t137 = t136 - t19*(s5*Scalar(6.054)) - t128*Scalar(40)*t131;
-  const Scalar t138 = t133*t137;
-  const Scalar t139 = t21 - t131*t129;
-  const Scalar t140 = t133*t139;
-  const Scalar t141 = t22 - t131*t130;
-  const Scalar t142 = t133*t141;
-  const Scalar t143 = t127*(t62*Scalar(0.09928872994629002));
-  const Scalar t144 = t135*(t132*Scalar(0.1791103146830123));
-  const Scalar t145 = t35*s4 + t25;
-  const Scalar t146 = t145*Scalar(0.003983733916897701)
-      + (t34*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23)) - t143*t127 - t144*t135;
-  const Scalar t147 = Scalar(1)/t146;
-  const Scalar t148 = t128*Scalar(40)*t143 + (t136 - t32*(s5*Scalar(31.1832))) - t144*t138;
-  const Scalar t149 = t147*t148;
-  const Scalar t150 = t143*t129 + t34 - t144*t140;
-  const Scalar t151 = t147*t150;
-  const Scalar t152 = t143*t130 + t22 - t144*t142;
-  const Scalar t153 = t147*t152;
-  const Scalar t154 = t128*t62;
-  const Scalar t155 = t138*t132;
-  const Scalar t156 = t149*t146;
-  const Scalar t157 = (c5*c5)*Scalar(0.025) + Scalar(1) + (s5*s5)*Scalar(0.15135)
-      - t128*Scalar(0.0005073756138596835)*t154 - t138*Scalar(5.720450719208872e-07)*t155
-      - t149*Scalar(3.1938142308179572e-06)*t156;
-  const Scalar t158 = Scalar(1)/t157;
-  const Scalar t159 = t151*Scalar(0.25179091336472614)*t156
-      + (t140*Scalar(0.045098349727079184)*t155 + t154*t129);
-  const Scalar t160 = t158*t159;
-  const Scalar t161 = c5 - t130*Scalar(0.0005073756138596835)*t154
-      - t142*Scalar(2.288180287683549e-05)*t155 - t153*Scalar(0.0001277525692327183)*t156;
-  const Scalar t162 = t158*t161;
-  const Scalar t163 = t129*t62;
-  const Scalar t164 = t140*t132;
-  const Scalar t165 = t151*t146;
-  const Scalar t166 = t160*t157;
-  const Scalar t167 = Scalar(1) - t129*Scalar(0.00020363520262258397)*t163
-      - t140*Scalar(0.00036734446338471696)*t164 - t151*Scalar(0.0020509397464620596)*t165
-      - t160*Scalar(1.0331953593407456e-07)*t166;
-  const Scalar t168 = Scalar(1)/t167;
-  const Scalar t169 = t153*Scalar(10.071636534589045)*t165
-      + (t142*Scalar(1.8039339890831674)*t164 + t163*t130) - t166*t162;
-  const Scalar t170 = t168*t169;
-  const Scalar t171 = Scalar(1) - (t130*t130)*(t62*Scalar(1.2684390346492086e-05))
-      - (t142*t142)*(t132*Scalar(2.288180287683549e-05))
-      - (t153*t153)*(t146*Scalar(0.0001277525692327183)) - (t162*t162)*(t157*Scalar(0.025))
-      - (t170*t170)*(t167*Scalar(2.582988398351864e-09));
-  const Scalar t172 = Scalar(1)/t171;
+  const Scalar t142 = Scalar(1)/t70;
+  const Scalar t143 = t61*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t59*Scalar(0.19805481874447392);
+  const Scalar t144 = t142*(t143*Scalar(0.013586642503192992));
+  const Scalar t145 = t142*(t59*Scalar(0.01502370214176767));
+  const Scalar t146 = t142*t52;
+  const Scalar t147 = t142*t45;
+  const Scalar t148 = t142*t46;
+  const Scalar t149 = t144*(t70*Scalar(0.5543440092884112));
+  const Scalar t150 = t30 - t32;
+  const Scalar t151 = t150*Scalar(0.006267854949656767) + Scalar(1) - t149*t144;
+  const Scalar t152 = Scalar(1)/t151;
+  const Scalar t153 = t149*t145 + t30*Scalar(0.034994382991005046);
+  const Scalar t154 = t152*t153;
+  const Scalar t155 = t22*c5;
+  const Scalar t156 = t155 - t19*(s5*Scalar(6.054)) - t146*Scalar(40)*t149;
+  const Scalar t157 = t152*(t156*Scalar(0.1791103146830123));
+  const Scalar t158 = t21 - t149*t147;
+  const Scalar t159 = t152*(t158*Scalar(0.1791103146830123));
+  const Scalar t160 = t22 - t149*t148;
+  const Scalar t161 = t152*(t160*Scalar(0.1791103146830123));
+  const Scalar t162 = t145*(t70*Scalar(0.09928872994629002));
+  const Scalar t163 = t154*t151;
+  const Scalar t164 = t36*s4 + t25;
+  const Scalar t165 = t164*Scalar(0.003983733916897701)
+      + (t35*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23*Scalar(0.00018672315519054105)))
+      - t162*t145 - t154*Scalar(0.1791103146830123)*t163;
+  const Scalar t166 = Scalar(1)/t165;
+  const Scalar t167 = t146*Scalar(40)*t162 + (t155 - t33*(s5*Scalar(31.1832))) - t163*t157;
+  const Scalar t168 = t166*t167;
+  const Scalar t169 = t162*t147 + t35 - t163*t159;
+  const Scalar t170 = t166*t169;
+  const Scalar t171 = t162*t148 + t22 - t163*t161;
+  const Scalar t172 = t166*t171;
+  const Scalar t173 = t146*t70;
+  const Scalar t174 = t157*(t151*Scalar(5.583151376679731));
+  const Scalar t175 = t168*t165;
+  const Scalar t176 = t175*t168 + t174*t157;
+  const Scalar t177 = (c5*c5)*Scalar(0.025) + Scalar(1) + (s5*s5)*Scalar(0.15135)
+      - t146*Scalar(0.0005073756138596835)*t173 - t176*Scalar(3.1938142308179572e-06);
+  const Scalar t178 = Scalar(1)/t177;
+  const Scalar t179 = t175*t170 + t174*t159;
+  const Scalar t180 = t179*Scalar(0.25179091336472614) + t173*t147;
+  const Scalar t181 = t178*t180;
+  const Scalar t182 = t175*t172 + t174*t161;
+  const Scalar t183 = c5 - t148*Scalar(0.0005073756138596835)*t173
+      - t182*Scalar(0.0001277525692327183);
+  const Scalar t184 = t178*t183;
+  const Scalar t185 = t147*t70;
+  const Scalar t186 = t159*(t151*Scalar(5.583151376679731));
+  const Scalar t187 = t170*t165;
+  const Scalar t188 = t181*t177;
+  const Scalar t189 = t187*t170 + t186*t159;
+  const Scalar t190 = Scalar(1) - t147*Scalar(0.00020363520262258397)*t185
+      - t189*Scalar(0.0020509397464620596) - t181*Scalar(1.0331953593407456e-07)*t188;
+  const Scalar t191 = Scalar(1)/t190;
+  const Scalar t192 = t187*t172 + t186*t161;
+  const Scalar t193 = t192*Scalar(10.071636534589045) + t185*t148 - t188*t184;
+  const Scalar t194 = t191*t193;
+  const Scalar t195 = Scalar(1) - (t148*t148)*(t70*Scalar(1.2684390346492086e-05))
+      - (t161*t161)*(t151*Scalar(0.0007132619327860237))
+      - (t172*t172)*(t165*Scalar(0.0001277525692327183)) - (t184*t184)*(t177*Scalar(0.025))
+      - (t194*t194)*(t190*Scalar(2.582988398351864e-09));
+  const Scalar t196 = Scalar(1)/t195;
   // Solve L D L^T qdd = tau - h
-  const Scalar t173 = t122*c2 - t121*Scalar(68.30826279681233) - t123*s2;
-  const Scalar t174 = t173*Scalar(0.013530225) + tau[0];
-  const Scalar t175 = t66*t1 - t63;
-  const Scalar t176 = c2*Scalar(37.2347379) + tau[1] - s2*Scalar(1.024164) + t68*Scalar(0.0070992)
-      - t175*Scalar(0.233911466) - t95*Scalar(0.372123081) - t119*Scalar(0.004704) - t126*t174;
-  const Scalar t177 = t127*(t174*Scalar(0.09928872994629002)) + (tau[2] - t119*Scalar(0.004704))
-      - t135*(t176*Scalar(0.1791103146830123));
-  const Scalar t178 = t115*Scalar(0.0004) + tau[3] - t128*(t174*Scalar(0.0005073756138596835))
-      - t138*(t176*Scalar(2.288180287683549e-05)) - t149*(t177*Scalar(0.0001277525692327183));
-  const Scalar t179 = t129*t174 - t160*t178;
-  const Scalar t180 = t112*Scalar(0.00024216) + tau[4] - t140*(t176*Scalar(0.00036734446338471696))
-      - t151*(t177*Scalar(0.0020509397464620596)) - t179*Scalar(0.00020363520262258397);
-  const Scalar t181 = t130*t174 - t170*t180;
-  const Scalar t182 = t80*Scalar(4e-05) + tau[5] - t142*(t176*Scalar(2.288180287683549e-05))
-      - t153*(t177*Scalar(0.0001277525692327183)) - t162*(t178*Scalar(0.025))
-      - t181*Scalar(1.2684390346492086e-05);
-  const Scalar t183 = t172*t182;
-  const Scalar t184 = t183*(t170*Scalar(0.00020363520262258397)) + t168*t180;
-  const Scalar t185 = t184*(t160*Scalar(0.0005073756138596835)) + (t158*t178 - t183*t162);
-  const Scalar t186 = t147*t177 - t183*t153 - t184*t151 - t185*(t149*Scalar(0.025));
-  const Scalar t187 = t133*t176 - t183*t142 - t184*t140 - t185*(t138*Scalar(0.025)) - t186*t135;
-  const Scalar t188 = t186*t127 + (t124*t174 - t183*t130 - t184*t129 - t185*t128);
-  qdd[0] = t188*Scalar(0.3171097586623022) - t187*(t126*Scalar(0.5720450719208873));
-  qdd[1] = t187*Scalar(0.5720450719208873);
-  qdd[2] = t186*Scalar(3.1938142308179573);
-  qdd[3] = t185*Scalar(625);
-  qdd[4] = t184*Scalar(1557.2443004858603);
-  qdd[5] = t183*Scalar(25000);
+  const Scalar t197 = t139*c2 - t136*Scalar(68.30826279681233) - t141*s2;
+  const Scalar t198 = t197*Scalar(0.013530225) + tau[0];
+  const Scalar t199 = t74*t1 - t76;
+  const Scalar t200 = t134 + t103;
+  const Scalar t201 = t71*Scalar(0.00628207634033057)
+      + (c2 - Scalar(0.00019066066797800664)*t111 - s2*Scalar(0.027505605189180073))
+      - t199*Scalar(0.00019066066797800664) - t200*Scalar(0.009993976109067763);
+  const Scalar t202 = t201*Scalar(37.2347379) + tau[1] - t144*(t198*Scalar(0.5543440092884112));
+  const Scalar t203 = t145*(t198*Scalar(0.09928872994629002)) + (tau[2] - t134*Scalar(0.372123081))
+      - t154*(t202*Scalar(0.1791103146830123));
+  const Scalar t204 = t168*t203 + t157*t202;
+  const Scalar t205 = t127*Scalar(0.0004) + tau[3] - t146*(t198*Scalar(0.0005073756138596835))
+      - t204*Scalar(0.0001277525692327183);
+  const Scalar t206 = t147*t198 - t181*t205;
+  const Scalar t207 = t170*t203 + t159*t202;
+  const Scalar t208 = t124*Scalar(0.00064216) + tau[4] - t207*Scalar(0.0020509397464620596)
+      - t206*Scalar(0.00020363520262258397);
+  const Scalar t209 = t148*t198 - t194*t208;
+  const Scalar t210 = t172*t203 + t161*t202;
+  const Scalar t211 = t88*Scalar(4e-05) + tau[5] - t210*Scalar(0.0001277525692327183)
+      - t184*(t205*Scalar(0.025)) - t209*Scalar(1.2684390346492086e-05);
+  const Scalar t212 = t196*t211;
+  const Scalar t213 = t212*(t194*Scalar(0.00020363520262258397)) + t191*t208;
+  const Scalar t214 = t213*(t181*Scalar(0.0005073756138596835)) + (t178*t205 - t212*t184);
+  const Scalar t215 = t166*t203 - t212*t172 - t213*t170 - t214*(t168*Scalar(0.025));
+  const Scalar t216 = t213*t159 + t212*t161;
+  const Scalar t217 = t152*t202 - t214*(t157*Scalar(0.13957878441699328))
+      - t216*Scalar(5.583151376679731) - t215*t154;
+  const Scalar t218 = t215*t145 + (t142*t198 - t212*t148 - t213*t147 - t214*t146) - t217*t144;
+  qdd[0] = t218*Scalar(0.3171097586623022);
+  qdd[1] = t217*Scalar(0.5720450719208873);
+  qdd[2] = t215*Scalar(3.1938142308179573);
+  qdd[3] = t214*Scalar(625);
+  qdd[4] = t213*Scalar(1557.2443004858603);
+  qdd[5] = t212*Scalar(25000);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 459 mul, 265 add, 6 div, 8 sin/cos, 0 sqrt.
+// 450 mul, 268 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      171 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           129 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
-//   gravity:               29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  155 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      170 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
+//   gravity:               28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  151 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_matrix:       1087 mul, 790 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_coriolis:        856 mul, 643 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     251 mul, 138 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     246 mul, 139 add, 0 div, 8 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      447 mul, 260 add, 6 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      444 mul, 262 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -176,7 +176,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// From a precomputed State (see make_state): 167 mul, 144 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 166 mul, 144 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -199,112 +199,124 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   // Link 3, outward
   const Scalar t6 = qd[1] + qd[2];
   const Scalar t7 = qdd[1] + qdd[2];
-  const Scalar t8 = (t1*t1);
-  const Scalar t9 = (qd[1]*qd[1]);
-  const Scalar t10 = t5 + t4;
-  const Scalar t11 = t8 + (t9 - s2*Scalar(22.71885132005558)) - t10*Scalar(0.34749884205650766);
-  const Scalar t12 = t3 - t2;
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = t13 + qdd[1];
-  const Scalar t15 = t14 + c2*Scalar(22.71885132005558) - t12*Scalar(0.34749884205650766);
-  const Scalar t16 = t11*c3 - t15*s3;
-  const Scalar t17 = t11*s3 + t15*c3;
-  const Scalar t18 = (t0*t0);
-  const Scalar t19 = t18 + t8;
-  const Scalar t20 = t5 - t4;
-  const Scalar t21 = -(t19*Scalar(0.34749884205650766) + t20);
-  const Scalar t22 = s23*qd[0];
-  const Scalar t23 = c23*qd[0];
-  const Scalar t24 = t23*t6;
-  const Scalar t25 = t24 + s23*qdd[0];
-  const Scalar t26 = t22*t6;
-  const Scalar t27 = c23*qdd[0] - t26;
+  const Scalar t8 = t5 + t4;
+  const Scalar t9 = (t1*t1);
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = t9 + t10;
+  const Scalar t12 = t11*Scalar(0.04401630988786952) - s2 - t8*Scalar(0.015295616717635066);
+  const Scalar t13 = t3 - t2;
+  const Scalar t14 = t0*t1;
+  const Scalar t15 = t14 + qdd[1];
+  const Scalar t16 = t15*Scalar(0.04401630988786952) + c2 - t13*Scalar(0.015295616717635066);
+  const Scalar t17 = t12*(c3*Scalar(22.71885132005558)) - t16*(s3*Scalar(22.71885132005558));
+  const Scalar t18 = t12*s3 + t16*c3;
+  const Scalar t19 = (t0*t0);
+  const Scalar t20 = t19 + t9;
+  const Scalar t21 = t5 - t4;
+  const Scalar t22 = -(t20*Scalar(0.34749884205650766) + t21);
+  const Scalar t23 = s23*qd[0];
+  const Scalar t24 = c23*qd[0];
+  const Scalar t25 = t24*t6;
+  const Scalar t26 = t25 + s23*qdd[0];
+  const Scalar t27 = t23*t6;
+  const Scalar t28 = c23*qdd[0] - t27;
   // Link 4, outward
-  const Scalar t28 = t22*c4 - s4*t6;
-  const Scalar t29 = t22*s4 + c4*t6;
-  const Scalar t30 = t23 + qd[3];
-  const Scalar t31 = t25*c4 - s4*t7 - t29*qd[3];
-  const Scalar t32 = t27 + qdd[3];
-  const Scalar t33 = t25 + t24;
-  const Scalar t34 = t21 + t33;
-  const Scalar t35 = t27 - t26;
-  const Scalar t36 = t34*Scalar(21.27093596059113) - t35;
-  const Scalar t37 = t22*t23;
-  const Scalar t38 = t7 - t37;
-  const Scalar t39 = t16 + t38;
-  const Scalar t40 = (t23*t23);
-  const Scalar t41 = (t6*t6);
-  const Scalar t42 = t40 + t41;
-  const Scalar t43 = t39*Scalar(21.27093596059113) + t42;
+  const Scalar t29 = t23*c4 - s4*t6;
+  const Scalar t30 = t23*s4 + c4*t6;
+  const Scalar t31 = t24 + qd[3];
+  const Scalar t32 = t26*c4 - s4*t7 - t30*qd[3];
+  const Scalar t33 = t28 + qdd[3];
+  const Scalar t34 = t26 + t25;
+  const Scalar t35 = t22 + t34;
+  const Scalar t36 = t28 - t27;
+  const Scalar t37 = t35*Scalar(21.27093596059113) - t36;
+  const Scalar t38 = t23*t24;
+  const Scalar t39 = t7 - t38;
+  const Scalar t40 = t17 + t39;
+  const Scalar t41 = (t24*t24);
+  const Scalar t42 = (t6*t6);
+  const Scalar t43 = t41 + t42;
+  const Scalar t44 = t40*Scalar(21.27093596059113) + t43;
   // Link 5, outward
-  const Scalar t44 = t28*c5 + t30*s5;
-  const Scalar t45 = t30*c5 - t28*s5;
-  const Scalar t46 = t29 + qd[4];
-  const Scalar t47 = t31*c5 + (t45*qd[4] + t32*s5);
-  const Scalar t48 = t25*s4 + c4*t7 + t28*qd[3];
-  const Scalar t49 = t48 + qdd[4];
-  const Scalar t50 = t43*c4 + t36*s4;
-  const Scalar t51 = t37 + t7;
-  const Scalar t52 = (t22*t22);
-  const Scalar t53 = t52 + t41;
-  const Scalar t54 = t53 - t51*Scalar(0.04701250578971746) - t17;
-  const Scalar t55 = t44*t45;
-  const Scalar t56 = t55 - t49;
-  const Scalar t57 = (t44*t44) + (t46*t46);
-  const Scalar t58 = t45*t46;
-  const Scalar t59 = t47 + t58;
-  const Scalar t60 = t36*c4 - t43*s4;
-  const Scalar t61 = t50*c5 + t54*(s5*Scalar(21.27093596059113));
+  const Scalar t45 = t29*c5 + t31*s5;
+  const Scalar t46 = t31*c5 - t29*s5;
+  const Scalar t47 = t30 + qd[4];
+  const Scalar t48 = t32*c5 + (t46*qd[4] + t33*s5);
+  const Scalar t49 = t26*s4 + c4*t7 + t29*qd[3];
+  const Scalar t50 = t49 + qdd[4];
+  const Scalar t51 = t44*c4 + t37*s4;
+  const Scalar t52 = (t23*t23);
+  const Scalar t53 = t52 + t42;
+  const Scalar t54 = t38 + t7;
+  const Scalar t55 = t53*Scalar(21.27093596059113) - t54 - t18*Scalar(483.2512315270936);
+  const Scalar t56 = t45*t46;
+  const Scalar t57 = t56 - t50;
+  const Scalar t58 = (t45*t45) + (t47*t47);
+  const Scalar t59 = t46*t47;
+  const Scalar t60 = t48 + t59;
+  const Scalar t61 = t37*c4 - t44*s4;
+  const Scalar t62 = t51*c5 + t55*s5;
   // Link 6, outward
-  const Scalar t62 = t45 + qd[5];
-  const Scalar t63 = t32*c5 + qdd[5] - t44*qd[4] - t31*s5;
+  const Scalar t63 = t46*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
+  const Scalar t64 = t33*c5 + qdd[5] - t45*qd[4] - t32*s5;
   // Link 5, inward
-  const Scalar t64 = t60*Scalar(0.09104273078360534)
-      + (t47*Scalar(0.3771022798056559) + (t58 - t62*(t46*Scalar(0.062289772019434406))));
-  const Scalar t65 = t44*t46 - t63*Scalar(0.1);
-  const Scalar t66 = t55 - t44*Scalar(0.16518004625041294)*t62 - t49*Scalar(2.6518004625041294)
-      - t61*Scalar(0.24142715559960357);
-  const Scalar t67 = t56*c5 + t57*s5;
-  const Scalar t68 = t57*c5 - t56*s5;
+  const Scalar t65 = t63*t47 - t61;
+  const Scalar t66 = t48*Scalar(0.3771022798056559) + t59 - t65*Scalar(0.09104273078360534);
+  const Scalar t67 = t45*(t47*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
+  const Scalar t68 = t62 + t63*t45;
+  const Scalar t69 = t56*Scalar(0.3771022798056559) - t50 - t68*Scalar(0.09104273078360534);
+  const Scalar t70 = t57*c5 + t58*s5;
+  const Scalar t71 = t58*c5 - t57*s5;
   // Link 4, inward
-  const Scalar t69 = t64*(c5*Scalar(0.13554542384329618))
-      + (t65*(s5*Scalar(0.08443093549476528)) + (t31*Scalar(0.06332320162107397) - t29*(t30*Scalar(0.33772374197906113))));
-  const Scalar t70 = t28*(t30*Scalar(0.27440054035798717)) - t66*Scalar(0.051114488348530905);
-  const Scalar t71 = t65*c5 - (t28*Scalar(0.75)*t29 + t32*Scalar(4)) - t64*(s5*Scalar(1.6054));
-  const Scalar t72 = t67*c4 + t59*s4;
-  const Scalar t73 = t59*c4 - t67*s4;
+  const Scalar t72 = t67*s5 + t32;
+  const Scalar t73 = t66*c5
+      + (t72*Scalar(0.4671732901457581) - t30*(t31*Scalar(2.4915908807773763)));
+  const Scalar t74 = t29*(t31*Scalar(2.0244175906316184)) - t69;
+  const Scalar t75 = t67*c5 - t29*t30;
+  const Scalar t76 = t75*Scalar(0.4671732901457581) - t33*Scalar(2.4915908807773763) - t66*s5;
+  const Scalar t77 = t70*(c4*Scalar(0.0032311265187977517))
+      + t60*(s4*Scalar(0.0032311265187977517));
+  const Scalar t78 = t60*(c4*Scalar(0.0032311265187977517))
+      - t70*(s4*Scalar(0.0032311265187977517));
   // Link 3, inward
-  const Scalar t74 = t38*Scalar(35.12630541871921) + t42 - t72*Scalar(0.11349753694581281);
-  const Scalar t75 = t68*Scalar(0.0032311265187977517) + (t53 - t51*Scalar(0.028468692852254496));
-  const Scalar t76 = t70*s4
-      + (t69*c4 + (t73*Scalar(0.26249240121580547) + (t21*Scalar(81.2386638804458) + (t24*Scalar(75.70290241894631) + (t41 - t40) + t25*Scalar(68.62543175869638) - t35*Scalar(2.379516843971631)))));
-  const Scalar t77 = t71*Scalar(0.08443093549476528)
-      + (t73*Scalar(0.012340425531914894) + (t21*Scalar(2.3127585697399526) + (t33*Scalar(2.379516843971631) + (t26*Scalar(7.077470660249916) + t38))));
-  const Scalar t78 = t40 - t52;
-  const Scalar t79 = t70*c4
-      + (t16*Scalar(81.2386638804458) + (t7*Scalar(75.70290241894631) - t26 - (t27 + t37*Scalar(68.62543175869638)) + t78*Scalar(2.379516843971631)) + t17*Scalar(2.3127585697399526) - t68*Scalar(0.012340425531914894) - t72*Scalar(0.26249240121580547) - t69*s4);
-  const Scalar t80 = t74*(s3*Scalar(0.028468692852254496)) + t75*c3;
-  const Scalar t81 = t73*Scalar(0.11349753694581281) + (t33*Scalar(35.12630541871921) - t35);
-  const Scalar t82 = t74*c3 - t75*(s3*Scalar(35.12630541871921));
+  const Scalar t79 = t43*Scalar(0.028468692852254496) + t39 - t77;
+  const Scalar t80 = t71*Scalar(0.0032311265187977517) + (t53 - t54*Scalar(0.028468692852254496));
+  const Scalar t81 = t41 - t42;
+  const Scalar t82 = t78 + t22;
+  const Scalar t83 = t73*c4
+      + (t82*Scalar(599.3464152236203) + (t26*Scalar(506.29102637971846) + t25*Scalar(558.505778154977) - t81*Scalar(7.377600597981812) - t36*Scalar(17.5551248909929)))
+      + t74*s4;
+  const Scalar t84 = t76
+      + (t78*Scalar(28.176776815746855) + (t22*Scalar(17.062609007101035) + (t34*Scalar(17.5551248909929) + (t39*Scalar(7.377600597981812) + t27*Scalar(52.214751775258506)))));
+  const Scalar t85 = t74*c4 - t73*s4;
+  const Scalar t86 = t28 + t27;
+  const Scalar t87 = t41 - t52;
+  const Scalar t88 = t85*Scalar(0.0016684841597440657)
+      + (t17 + (t7*Scalar(0.9318580439771122) - t38*Scalar(0.8447385577351252) + t87*Scalar(0.02929044780295042) - t86*Scalar(0.012309409734651)) + t18*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t77);
+  const Scalar t89 = t79*s3 + t80*c3;
+  const Scalar t90 = t78 + t34;
+  const Scalar t91 = t90*Scalar(35.12630541871921) - t36;
+  const Scalar t92 = t79*(c3*Scalar(208.27218528092686)) - t80*(s3*Scalar(208.27218528092686));
   // Link 2, inward
-  const Scalar t83 = t77*c3 - t76*s3;
-  const Scalar t84 = qdd[1] - t13;
-  const Scalar t85 = t18 - t9;
-  const Scalar t86 = t83*Scalar(0.6673427991886409)
-      + (t82*Scalar(0.5363306781045751) + (t81*Scalar(1.5434027777777777) + (t3 + t2 + t4*Scalar(471.8806631733153) + (t84*Scalar(3.3455882352941178) - t85*Scalar(97.24917504789272)))));
-  const Scalar t87 = t76*c3 + t77*s3;
-  const Scalar t88 = t8 - t9;
-  const Scalar t89 = t87*Scalar(0.6673427991886409)
-      + (t80*Scalar(18.839315204530088) + (t2*Scalar(246.2409851814289) - t14*Scalar(97.24917504789272) - t88*Scalar(3.3455882352941178) - (t20 + t3*Scalar(225.6396779918864))));
-  const Scalar t90 = t86*c2 - t89*s2;
-  const Scalar t91 = t8 - t18;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - t90*Scalar(0.0070992);
-  tau[1] = t79*Scalar(0.0047376)
-      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t13*Scalar(1.601861202) + t91*Scalar(0.0070992) - t10*Scalar(0.023751) - t12*Scalar(0.6903913435) - t80*Scalar(0.384876294));
-  tau[2] = t79*Scalar(0.0047376) + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - t71*Scalar(0.0004);
-  tau[4] = Scalar(0.170706291657)*qdd[4] - t66*Scalar(0.00024216);
-  tau[5] = t63*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
+  const Scalar t93 = t3 + t2;
+  const Scalar t94 = qdd[1] - t14;
+  const Scalar t95 = t19 - t10;
+  const Scalar t96 = t84*c3
+      + (t91*Scalar(17.062609007101035) + (t92 + (t93*Scalar(11.05518873800922) - t95*Scalar(1075.1079847701508) + (t94*Scalar(36.986109380839665) + t4*Scalar(5216.7297931979565)))))
+      - t83*s3;
+  const Scalar t97 = t9 - t10;
+  const Scalar t98 = t83*c3
+      + (t84*s3 + (t89*Scalar(208.27218528092686) + (t2*Scalar(2722.2405662140277) - t15*Scalar(1075.1079847701508) - t21*Scalar(11.05518873800922) - (t3*Scalar(2494.4892269839293) + t97*Scalar(36.986109380839665)))));
+  const Scalar t99 = t96*c2 - t98*s2;
+  const Scalar t100 = t9 - t19;
+  const Scalar t101 = t88 - t89;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t99*Scalar(0.00064216);
+  tau[1] = t101*Scalar(0.384876294)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t100*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
+  tau[2] = t88*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - t76*Scalar(0.00064216);
+  tau[4] = Scalar(0.170706291657)*qdd[4] - t69*Scalar(0.00064216);
+  tau[5] = t64*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
   Scalar f[dof];
   friction(qd, f);
   tau[0] += f[0];
@@ -317,7 +329,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 171 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
+// 170 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -334,7 +346,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// From a precomputed State (see make_state): 129 mul, 78 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 125 mul, 78 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -356,85 +368,93 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t5 = t2*c5 + t1*s5;
   const Scalar t6 = t4*(s4*Scalar(2.8777074308563813)) + t1*c4;
   const Scalar t7 = t4*c4 - t1*(s4*Scalar(0.34749884205650766));
-  const Scalar t8 = t5 - t7*Scalar(5.1353815659068385);
+  const Scalar t8 = t5*Scalar(6.054) - t7*Scalar(31.0896);
   const Scalar t9 = t6*c5 - t0*s5;
-  const Scalar t10 = t3*Scalar(0.00064216) - t9*Scalar(0.000432144);
+  const Scalar t10 = t3 - t9*Scalar(0.6729537809891616);
   // Link 6, outward
   const Scalar t11 = t1*c5 - t2*s5;
   // Link 5, inward
   const Scalar t12 = t3*c5;
   const Scalar t13 = t3*s5;
   // Link 4, inward
-  const Scalar t14 = t8*c5 + (t2*Scalar(1.2388503468780971) - t11*(s5*Scalar(0.16518004625041294)));
-  const Scalar t15 = t8*(s5*Scalar(6.054)) + (t11*c5 + t1*Scalar(40));
-  const Scalar t16 = t12*c4 - t5*s4;
-  const Scalar t17 = t5*c4 + t12*s4;
+  const Scalar t14 = t8*c5 - t11*s5;
+  const Scalar t15 = t14*Scalar(0.062289772019434406) + t2*Scalar(0.4671732901457581);
+  const Scalar t16 = t8*s5 + (t11*c5 + t1*Scalar(40));
+  const Scalar t17 = t12*c4 - t5*s4;
+  const Scalar t18 = t5*(c4*Scalar(0.0032311265187977517)) + t12*(s4*Scalar(0.0032311265187977517));
   // Link 3, inward
-  const Scalar t18 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042)
-      - t17*Scalar(0.0032311265187977517) - t10*(s4*Scalar(2.598237448212386))
-      - t14*(c4*Scalar(0.0006291891804591114));
-  const Scalar t19 = t15*Scalar(0.003650659286250476)
-      + (c2 - t0*Scalar(1.0288652153774895) - t17*Scalar(0.005335803612783696));
-  const Scalar t20 = t10*c4
-      + (t16*Scalar(0.001243584) - (t13*Scalar(5.8464e-05) + (t0*Scalar(0.00380751875) + t1*Scalar(0.1384816665))))
-      - t14*(s4*Scalar(0.00024216));
-  const Scalar t21 = t16*s3 + t13*c3;
-  const Scalar t22 = t17*Scalar(0.11349753694581281) + (t0*Scalar(35.12630541871921) - t1);
-  const Scalar t23 = t16*c3 - t13*s3;
+  const Scalar t19 = t15*c4 + t10*s4;
+  const Scalar t20 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042) - t18
+      - t19*Scalar(0.0016684841597440657);
+  const Scalar t21 = t16*Scalar(0.09256173867969936)
+      + (c2*Scalar(25.354800714576623) - t0*Scalar(26.086672498056203) - t18*Scalar(41.87030017771854));
+  const Scalar t22 = t10*c4 - t15*s4;
+  const Scalar t23 = t22*Scalar(0.5163784673974576)
+      + (t17 - (t13*Scalar(0.04701250578971746) + (t0*Scalar(3.061730249022181) + t1*Scalar(111.35690592674078))));
+  const Scalar t24 = t17*s3 + t13*c3;
+  const Scalar t25 = t18 + (t0 - t1*Scalar(0.028468692852254496));
   // Link 2, inward
-  const Scalar t24 = t19*c3
-      - (t22 + s2*Scalar(0.6479190101237345) + t23*Scalar(0.039440262664935645))
-      - t18*(s3*Scalar(35.12630541871921));
-  const Scalar t25 = t18*(c3*Scalar(54.21403735632184))
-      + (t19*(s3*Scalar(1.5434027777777777)) + (s2*Scalar(225.6396779918864) + c2 - t21*Scalar(0.060872210953346856)));
+  const Scalar t26 = t17 - t21;
+  const Scalar t27 = t13*s3 - t26*c3;
+  const Scalar t28 = t20*s3 + t25;
+  const Scalar t29 = t27*Scalar(0.060872210953346856) - s2 - t28*Scalar(54.21403735632184);
+  const Scalar t30 = t21*s3 - t24;
+  const Scalar t31 = t20*(c3*Scalar(54.21403735632184))
+      + (t30*Scalar(0.060872210953346856) + (s2*Scalar(225.6396779918864) + c2));
   // Link 5, outward
-  const Scalar t26 = c5*s4;
-  const Scalar t27 = c4 - c4*s3;
-  const Scalar t28 = s3*s4 - s4;
-  const Scalar t29 = t26 - t28*Scalar(5.1353815659068385);
-  const Scalar t30 = c3*s5 + s5*Scalar(0.04701250578971746) - t27*c5;
-  const Scalar t31 = c4*Scalar(0.00064216) - t30*Scalar(0.001243584);
+  const Scalar t32 = c5*s4;
+  const Scalar t33 = c4 - c4*s3;
+  const Scalar t34 = s3*s4 - s4;
+  const Scalar t35 = t32 - t34*Scalar(5.1353815659068385);
+  const Scalar t36 = c3*s5 + s5*Scalar(0.04701250578971746) - t33*c5;
+  const Scalar t37 = c4*Scalar(0.5163784673974576) - t36;
   // Link 6, outward
-  const Scalar t32 = s4*Scalar(4e-05)*s5;
+  const Scalar t38 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t33 = c4*s5;
+  const Scalar t39 = c4*s5;
   // Link 4, inward
-  const Scalar t34 = c4*c5;
-  const Scalar t35 = t26*s4 + t34*c4;
-  const Scalar t36 = t32*(s5*Scalar(3333.3333333333335)) + s4;
-  const Scalar t37 = t29*c5 + t36*Scalar(1.2388503468780971);
+  const Scalar t40 = c4*c5;
+  const Scalar t41 = t32*s4 + t40*c4;
+  const Scalar t42 = t38*(s5*Scalar(3333.3333333333335));
+  const Scalar t43 = t42 + s4;
+  const Scalar t44 = t35*c5 + t43*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t38 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t39 = t31*c4
-      + (Scalar(0.3586500705) - t33*Scalar(5.8464e-05) + t38*Scalar(0.010956925) + t35*Scalar(0.001243584))
-      + t37*(s4*Scalar(0.00024216));
-  const Scalar t40 = t38*Scalar(8.81076388888889) - t33*c3 - t35*s3;
+  const Scalar t45 = t37*c4 + t41;
+  const Scalar t46 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t47 = t44*(s4*Scalar(0.022101091318960382))
+      + (Scalar(32.73273025963032) - t39*Scalar(0.005335803612783696) + t46)
+      + t45*Scalar(0.11349753694581281);
+  const Scalar t48 = t41*s3 + t39*c3;
+  const Scalar t49 = t46 - t48*Scalar(0.11349753694581281);
   // Link 5, outward
-  const Scalar t41 = t26*Scalar(0.19472749729813185) + s4;
-  const Scalar t42 = t34 - s5*Scalar(0.04701250578971746);
-  const Scalar t43 = t42*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  const Scalar t50 = t32*Scalar(0.19472749729813185) + s4;
+  const Scalar t51 = t40 - s5*Scalar(0.04701250578971746);
+  const Scalar t52 = t51 + c4*Scalar(0.5163784673974576);
   // Link 4, inward
-  const Scalar t44 = t36*Scalar(0.24123822757449437) + t41*c5;
-  const Scalar t45 = t32*c5;
-  const Scalar t46 = t44*s4 + t35;
-  M[0] = t24*(c2*Scalar(0.010956925)) + Scalar(3.937572254267) - t25*(s2*Scalar(0.0070992));
-  M[6] = t20 - (t21*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435)));
-  M[7] = t39 + (t40*Scalar(0.001243584) + Scalar(4.072928847));
-  M[12] = t20;
-  M[13] = t39;
-  M[14] = t46*Scalar(0.001243584) + (t43*c4 + (Scalar(0.935523402438) - t33*Scalar(5.8464e-05)));
-  M[18] = t15*Scalar(4e-05);
-  M[19] = t45 - t29*(s5*Scalar(0.00024216));
-  M[20] = t45 - t41*(s5*Scalar(0.001243584));
+  const Scalar t53 = t43*Scalar(0.24123822757449437) + t50*c5;
+  const Scalar t54 = t38*c5;
+  const Scalar t55 = t29*c2 - t31*s2;
+  const Scalar t56 = t23 - t24;
+  const Scalar t57 = t47 + t49;
+  const Scalar t58 = t53*s4 + (t52*c4 + t41);
+  M[0] = t55*Scalar(0.0070992) + Scalar(3.937572254267);
+  M[6] = t56*Scalar(0.001243584) - (c2*Scalar(0.023751) + s2*Scalar(0.6903913435));
+  M[7] = t57*Scalar(0.010956925) + Scalar(4.072928847);
+  M[12] = t23*Scalar(0.001243584);
+  M[13] = t47*Scalar(0.010956925);
+  M[14] = t58*Scalar(0.001243584) + (Scalar(0.935523402438) - t39*Scalar(5.8464e-05));
+  M[18] = t16*Scalar(4e-05);
+  M[19] = t54 - t35*(s5*Scalar(0.00024216));
+  M[20] = t54 - t50*(s5*Scalar(0.001243584));
   M[21] = (c5*c5)*Scalar(4e-05) + Scalar(0.19239062612368) + (s5*s5)*Scalar(0.00024216);
-  M[24] = t10;
-  M[25] = t31;
-  M[26] = t43;
+  M[24] = t10*Scalar(0.00064216);
+  M[25] = t37*Scalar(0.001243584);
+  M[26] = t52*Scalar(0.001243584);
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
   M[30] = t11*Scalar(4e-05);
-  M[31] = t32;
-  M[32] = t32;
+  M[31] = t38;
+  M[32] = t38;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
@@ -456,7 +476,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// 129 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt.
+// 125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -471,7 +491,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 29 mul, 12 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 28 mul, 12 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -494,21 +514,22 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   // Link 4, inward
   const Scalar t6 = t4*c4 - t3*s4;
   // Link 3, inward
-  const Scalar t7 = t3*c4 + (t0*Scalar(309.4895833333333) - t1*Scalar(8.81076388888889)) + t4*s4;
+  const Scalar t7 = t3*c4 + t4*s4;
+  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.7439473) - t1*Scalar(0.24892875));
   // Link 2, inward
-  const Scalar t8 = t6*s3 + t5*c3;
-  const Scalar t9 = t6*c3 - t5*s3;
-  const Scalar t10 = t8*c2 + t9*s2;
-  g[0] = t10*Scalar(0.0282528);
-  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t7*Scalar(0.0282528);
-  g[2] = -t7*Scalar(0.0282528);
+  const Scalar t9 = t6*s3 + t5*c3;
+  const Scalar t10 = t6*c3 - t5*s3;
+  const Scalar t11 = t10*s2 + t9*c2;
+  g[0] = t11*Scalar(0.0282528);
+  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t8;
+  g[2] = -t8;
   g[3] = t5*Scalar(0.0282528);
   g[4] = -t3*Scalar(0.0282528);
   g[5] = Scalar(0);
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 29 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// 28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -523,7 +544,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 151 mul, 99 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 147 mul, 99 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -553,16 +574,16 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t10 = t6 + qd[4];
   const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
-  const Scalar t12 = t9 + qd[5];
+  const Scalar t12 = t9*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
   const Scalar t13 = t1*qd[1];
   const Scalar t14 = t0*qd[1];
-  // Link 3, outward
   const Scalar t15 = (t1*t1);
   const Scalar t16 = (qd[1]*qd[1]);
+  // Link 3, outward
   const Scalar t17 = t15 + t16;
   const Scalar t18 = t0*t1;
   const Scalar t19 = t17*c3 - t18*s3;
-  const Scalar t20 = t17*s3 + t18*c3;
+  const Scalar t20 = t17*(s3*Scalar(2.8777074308563813)) + t18*(c3*Scalar(2.8777074308563813));
   const Scalar t21 = (t0*t0);
   const Scalar t22 = t15 + t21;
   const Scalar t23 = t14*Scalar(2) - t22*Scalar(0.34749884205650766);
@@ -584,65 +605,72 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t37 = t29*s4 + t35*c4;
   const Scalar t38 = (t3*t3);
   const Scalar t39 = t38 + t33;
-  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t20;
+  const Scalar t40 = t39*Scalar(21.27093596059113) - t30 - t20*Scalar(7.391625615763547);
   const Scalar t41 = t8*t9;
   const Scalar t42 = t41 - t27;
   const Scalar t43 = t9*t10;
   const Scalar t44 = t36 + t43;
   const Scalar t45 = t29*c4 - t35*s4;
-  const Scalar t46 = t37*c5 + t40*(s5*Scalar(21.27093596059113));
+  const Scalar t46 = t37*c5 + t40*s5;
   // Link 6, outward
   const Scalar t47 = t26*s5 + t25*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t48 = t45*Scalar(0.09104273078360534)
-      + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t49 = t47*Scalar(0.1) + t8*t10;
-  const Scalar t50 = t41 - t27*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t46*Scalar(0.24142715559960357);
-  const Scalar t51 = t11*s5 + t42*c5;
-  const Scalar t52 = t11*c5 - t42*s5;
+  const Scalar t48 = t12*t10 - t45;
+  const Scalar t49 = t36*Scalar(0.3771022798056559) + t43 - t48*Scalar(0.09104273078360534);
+  const Scalar t50 = t47*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t51 = t46 + t12*t8;
+  const Scalar t52 = t41*Scalar(0.3771022798056559) - t27 - t51*Scalar(0.09104273078360534);
+  const Scalar t53 = t11*s5 + t42*c5;
+  const Scalar t54 = t11*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t53 = t48*(c5*Scalar(0.13554542384329618))
-      + (t49*(s5*Scalar(0.08443093549476528)) + (t26*Scalar(0.06332320162107397) - t6*(t7*Scalar(0.33772374197906113))));
-  const Scalar t54 = t5*(t7*Scalar(0.27440054035798717)) - t50*Scalar(0.051114488348530905);
-  const Scalar t55 = t49*c5 + (t25*Scalar(4) - t5*Scalar(0.75)*t6) - t48*(s5*Scalar(1.6054));
-  const Scalar t56 = t44*s4 + t51*c4;
-  const Scalar t57 = t44*c4 - t51*s4;
+  const Scalar t55 = t50*s5 + t26;
+  const Scalar t56 = t49*c5 + (t55*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763)));
+  const Scalar t57 = t5*(t7*Scalar(2.0244175906316184)) - t52;
+  const Scalar t58 = t50*c5 - t5*t6;
+  const Scalar t59 = t58*Scalar(0.4671732901457581) + t25*Scalar(2.4915908807773763) - t49*s5;
+  const Scalar t60 = t44*(s4*Scalar(0.0032311265187977517))
+      + t53*(c4*Scalar(0.0032311265187977517));
+  const Scalar t61 = t44*(c4*Scalar(0.0032311265187977517))
+      - t53*(s4*Scalar(0.0032311265187977517));
   // Link 3, inward
-  const Scalar t58 = t34 - t30*Scalar(35.12630541871921) - t56*Scalar(0.11349753694581281);
-  const Scalar t59 = t52*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
-  const Scalar t60 = t54*s4
-      + (t53*c4 + (t57*Scalar(0.26249240121580547) + (t23*Scalar(81.2386638804458) + (t24*Scalar(144.3283341776427) + t25*Scalar(4.759033687943262) + (t33 - t32)))));
-  const Scalar t61 = t55*Scalar(0.05634437683119225)
-      + (t57*Scalar(0.00823529411764706) + (t23*Scalar(1.5434027777777777) + (t24*Scalar(3.175906862745098) + t25*Scalar(4.723099081586658) - t30*Scalar(0.6673427991886409))));
-  const Scalar t62 = t32 - t38;
-  const Scalar t63 = t54*c4
-      + (t19*Scalar(81.2386638804458) + (t62*Scalar(2.379516843971631) - t30*Scalar(68.62543175869638)) + t20*Scalar(2.3127585697399526) - t52*Scalar(0.012340425531914894) - t56*Scalar(0.26249240121580547) - t53*s4);
-  const Scalar t64 = t58*(s3*Scalar(0.028468692852254496)) + t59*c3;
-  const Scalar t65 = t57*Scalar(0.11349753694581281)
-      + (t24*Scalar(70.25261083743843) + t25*Scalar(2));
-  const Scalar t66 = t58*c3 - t59*(s3*Scalar(35.12630541871921));
+  const Scalar t62 = t34*Scalar(0.028468692852254496) - t30 - t60;
+  const Scalar t63 = t54*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
+  const Scalar t64 = t32 - t33;
+  const Scalar t65 = t61 + t23;
+  const Scalar t66 = t56*c4
+      + (t65*Scalar(599.3464152236203) + (t24*Scalar(1064.7968045346954) + t25*Scalar(35.1102497819858) - t64*Scalar(7.377600597981812)))
+      + t57*s4;
+  const Scalar t67 = t59
+      + (t61*Scalar(28.176776815746855) + (t23*Scalar(17.062609007101035) + (t24*Scalar(35.1102497819858) + t25*Scalar(52.214751775258506) - t30*Scalar(7.377600597981812))));
+  const Scalar t68 = t57*c4 - t56*s4;
+  const Scalar t69 = t32 - t38;
+  const Scalar t70 = t68*Scalar(0.0016684841597440657)
+      + (t19 + (t69*Scalar(0.02929044780295042) - t30*Scalar(0.8447385577351252)) + t20*Scalar(0.009892837801020814) - t54*Scalar(0.00015190335417228893) - t60);
+  const Scalar t71 = t62*s3 + t63*c3;
+  const Scalar t72 = t61 + t24*Scalar(2);
+  const Scalar t73 = t72*Scalar(35.12630541871921) + t25*Scalar(2);
+  const Scalar t74 = t62*(c3*Scalar(208.27218528092686)) - t63*(s3*Scalar(208.27218528092686));
   // Link 2, inward
-  const Scalar t67 = t21 - t16;
-  const Scalar t68 = t61*c3
-      + (t66*Scalar(0.5363306781045751) + (t65*Scalar(1.5434027777777777) + (t13*Scalar(2) + t14*Scalar(471.8806631733153) - t18*Scalar(3.3455882352941178) - t67*Scalar(97.24917504789272))))
-      - t60*(s3*Scalar(0.6673427991886409));
-  const Scalar t69 = t15 - t16;
-  const Scalar t70 = t60*(c3*Scalar(0.6673427991886409))
-      + (t61*s3 + (t64*Scalar(18.839315204530088) + (t13*Scalar(20.601307189542485) + t14*Scalar(2) - t18*Scalar(97.24917504789272) - t69*Scalar(3.3455882352941178))));
-  const Scalar t71 = t68*c2 - t70*s2;
-  const Scalar t72 = t15 - t21;
-  v[0] = -t71*Scalar(0.0070992);
-  v[1] = t63*Scalar(0.0047376)
-      + (t72*Scalar(0.0070992) + t18*Scalar(1.601861202) - t64*Scalar(0.384876294));
-  v[2] = t63*Scalar(0.0047376);
-  v[3] = -t55*Scalar(0.0004);
-  v[4] = -t50*Scalar(0.00024216);
+  const Scalar t75 = t21 - t16;
+  const Scalar t76 = t67*c3
+      + (t73*Scalar(17.062609007101035) + (t74 + (t13*Scalar(22.11037747601844) + t14*Scalar(5216.7297931979565) - t18*Scalar(36.986109380839665) - t75*Scalar(1075.1079847701508))))
+      - t66*s3;
+  const Scalar t77 = t15 - t16;
+  const Scalar t78 = t66*c3
+      + (t67*s3 + (t71*Scalar(208.27218528092686) + (t13*Scalar(227.7513392300984) + t14*Scalar(22.11037747601844) - t18*Scalar(1075.1079847701508) - t77*Scalar(36.986109380839665))));
+  const Scalar t79 = t76*c2 - t78*s2;
+  const Scalar t80 = t15 - t21;
+  const Scalar t81 = t70 - t71;
+  v[0] = -t79*Scalar(0.00064216);
+  v[1] = t81*Scalar(0.384876294) + (t80*Scalar(0.0070992) + t18*Scalar(1.601861202));
+  v[2] = t70*Scalar(0.384876294);
+  v[3] = -t59*Scalar(0.00064216);
+  v[4] = -t52*Scalar(0.00064216);
   v[5] = -t47*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 155 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt.
+// 151 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -2185,7 +2213,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 251 mul, 138 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 242 mul, 137 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2196,189 +2224,196 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 5, outward
-  const Scalar t4 = t2*c5 + t1*s5;
-  const Scalar t5 = t1*c5 - t2*s5;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = t9*c3 - t10*s3;
-  const Scalar t12 = t10*c3 + t9*s3;
-  const Scalar t13 = (s2*s2);
-  const Scalar t14 = t13 + t9;
+  const Scalar t2 = c4*s5;
   // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5 + c23*s5;
+  const Scalar t6 = c23*c5 - t3*s5;
+  // Link 3, outward
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = t7*c3 - t8*s3;
+  const Scalar t10 = t7*s3 + t8*c3;
+  const Scalar t11 = (s2*s2);
+  const Scalar t12 = t11 + t7;
+  // Link 4, outward
+  const Scalar t13 = c4*Scalar(0.75)*s4;
+  // Link 5, outward
+  const Scalar t14 = c3*c4 + c4*Scalar(0.04701250578971746);
   const Scalar t15 = t0*t1;
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = t15 - t11 - t16*Scalar(0.04701250578971746);
-  // Link 5, outward
-  const Scalar t18 = t17*c4 + t14*(s4*Scalar(0.34749884205650766));
-  const Scalar t19 = (t0*t0);
-  const Scalar t20 = t19 - t12 - t15*Scalar(0.04701250578971746);
-  const Scalar t21 = t4*t5;
-  const Scalar t22 = (t4*t4) + (t3*t3);
-  const Scalar t23 = t5*t3;
-  const Scalar t24 = t14*c4 - t17*(s4*Scalar(2.8777074308563813));
-  const Scalar t25 = t4*t3;
-  const Scalar t26 = t18*c5 - t20*s5;
+  const Scalar t16 = (t0*t0) + (c4*c4);
+  const Scalar t17 = t1*c4;
+  const Scalar t18 = c3*s4 + s4*Scalar(0.04701250578971746);
+  const Scalar t19 = t0*c4;
+  const Scalar t20 = t14*c5 + (s5 - s3*s5);
   // Link 5, inward
-  const Scalar t27 = t23 - t24*Scalar(0.7176564368274213);
-  const Scalar t28 = t26*Scalar(6.151483973090621) + t21;
-  const Scalar t29 = t22*s5 + t21*c5;
-  const Scalar t30 = t22*c5 - t21*s5;
+  const Scalar t21 = t17*Scalar(0.9377102279805656) - t18*Scalar(1.936564096175408);
+  const Scalar t22 = t20 + t15*Scalar(0.16256240028819927);
+  const Scalar t23 = t15*c5 - t16*s5;
+  const Scalar t24 = t16*(c5*Scalar(0.09104273078360534)) + t15*(s5*Scalar(0.09104273078360534));
+  const Scalar t25 = t19*(s5*Scalar(0.6228977201943441));
+  const Scalar t26 = t21*c5 - t25;
   // Link 4, inward
-  const Scalar t31 = t27*c5
-      + (t25*(s5*Scalar(0.6642752756742394)) - t1*Scalar(2.6571011026969575)*t3);
-  const Scalar t32 = t2*t1 - t28*Scalar(0.15550769230769232);
-  const Scalar t33 = t25*c5 - t2*Scalar(0.75)*t3 - t27*(s5*Scalar(1.5054));
-  const Scalar t34 = t29*c4 + t23*s4;
-  const Scalar t35 = t23*c4 - t29*s4;
+  const Scalar t27 = t19*c5;
+  const Scalar t28 = t13 - t27;
+  const Scalar t29 = t21*(s5*Scalar(1.6054)) - t28;
+  const Scalar t30 = t23*c4 - t17*s4;
+  const Scalar t31 = t23*(s4*Scalar(0.26249240121580547)) + t17*(c4*Scalar(0.26249240121580547));
+  const Scalar t32 = t29*Scalar(0.08443093549476528) - t31*Scalar(0.04701250578971746);
   // Link 3, inward
-  const Scalar t36 = t34*Scalar(0.0032311265187977517) + (t15 - t16*Scalar(0.028468692852254496));
-  const Scalar t37 = t30*Scalar(0.0032311265187977517) + (t19 - t15*Scalar(0.028468692852254496));
-  const Scalar t38 = t31*(c4*Scalar(0.02535303776683087))
-      - (t16*Scalar(0.19946949602122016) + t14*Scalar(5.631092017178224))
-      + t35*Scalar(0.052359226979916636) + t32*(s4*Scalar(0.05473453749315818));
-  const Scalar t39 = t15*Scalar(0.19946949602122016) + t14*Scalar(0.16030982905982907)
-      - t33*Scalar(0.01684139615174098) - t35*Scalar(0.0024615384615384616);
-  const Scalar t40 = t11*Scalar(34.14082320377739) + t12*Scalar(0.9719446095114617)
-      + (t16 - t19 - t15*Scalar(28.8400697530488)) - t30*Scalar(0.0051861055588568955)
-      - t31*(s4*Scalar(0.0534151841016911)) - t34*Scalar(0.11031331922731072)
-      + t32*(c4*Scalar(0.1153177549691086));
-  const Scalar t41 = t37*c3 - t36*s3;
-  const Scalar t42 = t36*c3 + t37*s3;
+  const Scalar t33 = t30*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
+  const Scalar t34 = t24*Scalar(0.03549021971317673) + Scalar(1);
+  const Scalar t35 = t22*(s4*Scalar(0.26249240121580547)) + Scalar(1)
+      + t26*(c4*Scalar(0.13554542384329618)) + t31;
+  const Scalar t36 = t26*s4 + t24;
+  const Scalar t37 = t30 + t22*c4;
+  const Scalar t38 = s3*Scalar(0.028468692852254496) + c3 - t36*Scalar(0.0016684841597440657)
+      + t37*Scalar(0.0032311265187977517);
+  const Scalar t39 = t33*(c3*Scalar(28.230341628672747)) - t34*(s3*Scalar(28.230341628672747));
+  const Scalar t40 = t33*s3 + t34*c3;
   // Link 2, inward
-  const Scalar t43 = t38*s3
-      + (t39*c3 + (t13*Scalar(29.06788528904046) + t10 - t35*Scalar(0.052359226979916636)))
-      + t42*Scalar(5.631092017178224);
-  const Scalar t44 = t39*s3 + (t10*Scalar(29.06788528904046) + t9) - t38*c3
-      - t41*Scalar(5.631092017178224);
+  const Scalar t41 = t39 + t31;
+  const Scalar t42 = Scalar(145.7259674729821) - t32*c3 - t35*s3 + t41;
+  const Scalar t43 = Scalar(5.013297872340425) - t32*s3 + t35*c3 + t40*Scalar(28.230341628672747);
+  // Link 5, outward
+  const Scalar t44 = c4*c5 + s5*Scalar(21.27093596059113);
+  // Link 5, inward
+  const Scalar t45 = t17*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
+  const Scalar t46 = t15*Scalar(0.3148125077862215) + t44*Scalar(0.09104273078360534);
+  const Scalar t47 = t45*c5 - t25;
+  // Link 4, inward
+  const Scalar t48 = t45*(s5*Scalar(1.6054)) - t28;
+  const Scalar t49 = t31*Scalar(0.04701250578971746) - t48*Scalar(0.08443093549476528);
+  const Scalar t50 = t46*c4 - t24 - t47*s4;
+  const Scalar t51 = t50*Scalar(0.00064216) + t30*Scalar(0.001243584);
+  // Link 3, inward
+  const Scalar t52 = t47*c4 + t46*s4;
+  const Scalar t53 = t52*Scalar(0.13554542384329618) + (t31 + Scalar(1));
+  // Link 2, inward
+  const Scalar t54 = t41 + (t49*c3 - t53*s3);
+  const Scalar t55 = t40*Scalar(28.230341628672747) + (t53*c3 + t49*s3);
+  // Link 5, outward
+  const Scalar t56 = c5*s5;
+  const Scalar t57 = (s5*s5);
+  // Link 5, inward
+  const Scalar t58 = t56*c5 + t57*s5;
+  const Scalar t59 = t57*c5 - t56*s5;
+  // Link 4, inward
+  const Scalar t60 = t58*c4;
+  const Scalar t61 = t58*(s4*Scalar(0.13528823725424857));
+  const Scalar t62 = t61*Scalar(45.469466510455554) + t56*s4;
+  const Scalar t63 = t59*Scalar(0.04701250578971746) + c4*Scalar(0.16256240028819927)*t56 + t60;
+  // Link 3, inward
+  const Scalar t64 = t59*c3 - t60*s3;
+  const Scalar t65 = t60*c3 + t59*s3;
+  // Link 2, inward
+  const Scalar t66 = t61*(c3*Scalar(2.1376335575781558)) + t61*Scalar(45.469466510455554) - t62*s3
+      + t65*Scalar(2.1376335575781558);
+  const Scalar t67 = t62*c3 + t61*(s3*Scalar(2.1376335575781558)) - t64*Scalar(2.1376335575781558);
+  // Link 4, inward
+  const Scalar t68 = c5*Scalar(0.04701250578971746) + t2;
+  // Link 3, inward
+  const Scalar t69 = c3*c5 - t2*s3;
+  const Scalar t70 = t2*c3 + c5*s3;
+  // Link 2, inward
+  const Scalar t71 = t1*c3;
+  const Scalar t72 = t1*s3;
+  const Scalar t73 = t1 - t72 + t71*Scalar(0.04701250578971746) + t70*Scalar(0.34749884205650766);
+  const Scalar t74 = t72*Scalar(0.04701250578971746) + t71 - t69*Scalar(0.34749884205650766);
   // Link 4, outward
-  const Scalar t45 = c4*Scalar(0.75)*s4;
+  const Scalar t75 = (c23*c23);
+  const Scalar t76 = c23*s23;
+  const Scalar t77 = t9 - t76;
+  const Scalar t78 = t77*Scalar(21.27093596059113) + t75;
   // Link 5, outward
-  const Scalar t46 = c3*c4 + c4*Scalar(0.04701250578971746);
-  const Scalar t47 = t6*t7;
-  const Scalar t48 = (t6*t6) + (c4*c4);
-  const Scalar t49 = t7*c4;
-  const Scalar t50 = c3*s4 + s4*Scalar(0.04701250578971746);
-  const Scalar t51 = t6*c4;
-  const Scalar t52 = t46*c5 + (s5 - s3*s5);
+  const Scalar t79 = t78*c4 - t12*(s4*Scalar(7.391625615763547));
+  const Scalar t80 = (s23*s23);
+  const Scalar t81 = t10 - t80;
+  const Scalar t82 = t81*Scalar(21.27093596059113) + t76;
+  const Scalar t83 = t5*t6;
+  const Scalar t84 = (t5*t5) + (t4*t4);
+  const Scalar t85 = t6*t4;
+  const Scalar t86 = t78*(s4*Scalar(0.13528823725424857)) + t12*c4;
+  const Scalar t87 = t5*t4;
+  const Scalar t88 = t79*c5 - t82*s5;
   // Link 5, inward
-  const Scalar t53 = t49*Scalar(0.9377102279805656) - t50*Scalar(1.936564096175408);
-  const Scalar t54 = t52*Scalar(0.001243584) + t47*Scalar(0.00020216);
-  const Scalar t55 = t47*c5 - t48*s5;
-  const Scalar t56 = t48*c5 + t47*s5;
-  const Scalar t57 = t51*(s5*Scalar(0.6228977201943441));
-  const Scalar t58 = t53*c5 - t57;
+  const Scalar t89 = t85*Scalar(1.5054) - t86*Scalar(1.08036);
+  const Scalar t90 = t83 - t88*Scalar(0.28919667590027703);
+  const Scalar t91 = t84*s5 + t83*c5;
+  const Scalar t92 = t84*c5 - t83*s5;
   // Link 4, inward
-  const Scalar t59 = t51*c5;
-  const Scalar t60 = t45 - t59;
-  const Scalar t61 = t53*(s5*Scalar(1.6054)) - t60;
-  const Scalar t62 = t55*c4 - t49*s4;
-  const Scalar t63 = t55*s4 + t49*c4;
-  const Scalar t64 = t61*Scalar(1.6518004625041296) - t63*Scalar(0.24142715559960357);
+  const Scalar t93 = t89*c5 + t87*s5;
+  const Scalar t94 = c23*Scalar(1.2866038803973032)*t4 - t93*Scalar(0.3216509700993258);
+  const Scalar t95 = c23*Scalar(1.045365652822809)*t3 - t90*Scalar(0.16256240028819927);
+  const Scalar t96 = t87*c5 - t3*Scalar(0.75)*t4 - t89*s5;
+  const Scalar t97 = t91*c4 + t85*s4;
+  const Scalar t98 = t85*c4 - t91*s4;
   // Link 3, inward
-  const Scalar t65 = t62*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t66 = t56 + Scalar(309.4895833333333);
-  const Scalar t67 = t54*(s4*Scalar(4129.501156260324)) + Scalar(19.56392467789891)
-      + t58*(c4*Scalar(2.6518004625041294)) + t63*Scalar(5.1353815659068385);
-  const Scalar t68 = t56*Scalar(5.8464e-05) - t62*Scalar(0.001243584);
-  const Scalar t69 = t54*c4 + (c3*Scalar(0.384876294) + s3*Scalar(0.010956925))
-      - t58*(s4*Scalar(0.00064216)) - t68;
-  const Scalar t70 = t65*c3 - t66*(s3*Scalar(0.11349753694581281));
-  const Scalar t71 = t65*(s3*Scalar(0.010956925)) + t66*(c3*Scalar(0.001243584));
+  const Scalar t99 = t75 - t76*Scalar(35.12630541871921) - t97*Scalar(0.11349753694581281);
+  const Scalar t100 = t76 - t80*Scalar(35.12630541871921) - t92*Scalar(0.11349753694581281);
+  const Scalar t101 = t94*c4 - t98 - t95*s4;
+  const Scalar t102 = t101*Scalar(0.26249240121580547) + (t12*Scalar(28.230341628672747) + t75);
+  const Scalar t103 = t12*Scalar(0.8036809249408984) + t76 - t98*Scalar(0.012340425531914894)
+      - t96*Scalar(0.08443093549476528);
+  const Scalar t104 = t94*s4 - t97 + t95*c4;
+  const Scalar t105 = t75 - t80;
+  const Scalar t106 = t104*Scalar(0.11349753694581281)
+      + (t10 - t76*Scalar(29.672544577972378) + t105*Scalar(1.0288652153774895) + t9*Scalar(35.12630541871921) - t92*Scalar(0.005335803612783696));
+  const Scalar t107 = t100*c3 - t99*s3;
+  const Scalar t108 = t99*c3 + t100*s3;
   // Link 2, inward
-  const Scalar t72 = t70*Scalar(3.061730249022181) + t63;
-  const Scalar t73 = t72*Scalar(5.1353815659068385) + (Scalar(2850.971851255368) - t64*c3 - t67*s3);
-  const Scalar t74 = Scalar(98.07978196233896) - t64*s3 + t67*c3 + t71*Scalar(1434.996870071472);
-  // Link 5, outward
-  const Scalar t75 = c4*c5 + s5*Scalar(21.27093596059113);
-  // Link 5, inward
-  const Scalar t76 = t49*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
-  const Scalar t77 = t47*Scalar(0.00020216) + t75*Scalar(5.8464e-05);
-  const Scalar t78 = t76*c5 - t57;
-  // Link 4, inward
-  const Scalar t79 = t76*(s5*Scalar(1.6054)) - t60;
-  const Scalar t80 = t63 - t79*Scalar(6.841817186644773);
-  const Scalar t81 = t77*c4 - t78*(s4*Scalar(0.00064216)) - t68;
-  // Link 3, inward
-  const Scalar t82 = t63*Scalar(0.26249240121580547)
-      + (t78*(c4*Scalar(0.13554542384329618)) + (t77*(s4*Scalar(211.0773387369132)) + Scalar(1)));
-  // Link 2, inward
-  const Scalar t83 = t72*Scalar(21.27093596059113) + (t80*c3 - t82*(s3*Scalar(81.03448275862068)));
-  const Scalar t84 = t71*Scalar(73.34913079544657)
-      + (t82*c3 + t80*(s3*Scalar(0.012340425531914894)));
-  // Link 5, outward
-  const Scalar t85 = c5*s5;
-  const Scalar t86 = (s5*s5);
-  // Link 5, inward
-  const Scalar t87 = t85*c5 + t86*s5;
-  const Scalar t88 = t86*c5 - t85*s5;
-  // Link 4, inward
-  const Scalar t89 = t87*c4;
-  const Scalar t90 = t87*s4;
-  const Scalar t91 = t90*Scalar(6.151483973090621) + t85*s4;
-  const Scalar t92 = t88*Scalar(5.8464e-05) + c4*Scalar(0.00020216)*t85 + t89*Scalar(0.001243584);
-  // Link 3, inward
-  const Scalar t93 = t88*c3 - t89*s3;
-  const Scalar t94 = t89*c3 + t88*s3;
-  // Link 2, inward
-  const Scalar t95 = t90*Scalar(21.27093596059113) + t90*c3 - t91*(s3*Scalar(3.4578544061302683))
-      + t94*Scalar(7.391625615763547);
-  const Scalar t96 = t91*c3 + t90*(s3*Scalar(0.28919667590027703)) - t93*Scalar(2.1376335575781558);
-  // Link 4, inward
-  const Scalar t97 = t8*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t98 = c3*c5 - t8*s3;
-  const Scalar t99 = t8*c3 + c5*s3;
-  // Link 2, inward
-  const Scalar t100 = t7*c3;
-  const Scalar t101 = t7*s3;
-  const Scalar t102 = t100*Scalar(0.04701250578971746) + (t7 - t101)
-      + t99*Scalar(0.34749884205650766);
-  const Scalar t103 = t101*Scalar(0.04701250578971746) + t100 - t98*Scalar(0.34749884205650766);
-  const Scalar t104 = t43*c2 - t44*s2;
-  const Scalar t105 = t73*c2 - t74*s2;
-  const Scalar t106 = t102*c2 - t103*s2;
-  const Scalar t107 = t9 - t13;
-  C[0] = t104*Scalar(0.023751);
-  C[1] = -t105*Scalar(0.00024216);
-  C[2] = t84*(s2*Scalar(0.0047376)) - t83*(c2*Scalar(5.8464e-05));
-  C[3] = t95*(c2*Scalar(5.8464e-05)) - t96*(s2*Scalar(0.00020216));
-  C[4] = t106*Scalar(0.001243584);
+  const Scalar t109 = t103*c3 - t102*s3;
+  const Scalar t110 = t109*Scalar(0.19946949602122016)
+      + (t11*Scalar(29.06788528904046) + t8 - t98*Scalar(0.052359226979916636) - t108*Scalar(0.16030982905982907));
+  const Scalar t111 = t102*c3 + t103*s3;
+  const Scalar t112 = t111*Scalar(0.19946949602122016)
+      + (t107*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7));
+  const Scalar t113 = t110*c2 - t112*s2;
+  const Scalar t114 = t42*c2 - t43*s2;
+  const Scalar t115 = t54*c2 - t55*s2;
+  const Scalar t116 = t66*c2 - t67*s2;
+  const Scalar t117 = t73*c2 - t74*s2;
+  const Scalar t118 = t7 - t11;
+  const Scalar t119 = t106 + t107;
+  const Scalar t120 = t38 - t40;
+  const Scalar t121 = t63 + t64;
+  const Scalar t122 = t69 + t68;
+  C[0] = t113*Scalar(0.023751);
+  C[1] = -t114*Scalar(0.0047376);
+  C[2] = -t115*Scalar(0.0047376);
+  C[3] = t116*Scalar(0.00020216);
+  C[4] = t117*Scalar(0.001243584);
   C[5] = Scalar(0);
-  C[6] = t40*Scalar(0.011273199) + (t107*Scalar(0.0070992) + t10*Scalar(1.601861202))
-      - t41*Scalar(0.384876294);
-  C[7] = t69 - t71;
-  C[8] = t81 - t71;
-  C[9] = -(t93*Scalar(0.001243584) + t92);
-  C[10] = -(t98*Scalar(0.001243584) + t97);
+  C[6] = t119*Scalar(0.010956925) + (t118*Scalar(0.0070992) + t8*Scalar(1.601861202));
+  C[7] = t120*Scalar(0.384876294);
+  C[8] = t51 - t40*Scalar(0.384876294);
+  C[9] = -t121*Scalar(0.001243584);
+  C[10] = -t122*Scalar(0.001243584);
   C[11] = Scalar(0);
-  C[12] = t40*Scalar(0.011273199);
-  C[13] = t69;
-  C[14] = t81;
-  C[15] = -t92;
-  C[16] = -t97;
+  C[12] = t106*Scalar(0.010956925);
+  C[13] = t38*Scalar(0.384876294);
+  C[14] = t51;
+  C[15] = -t63*Scalar(0.001243584);
+  C[16] = -t68*Scalar(0.001243584);
   C[17] = Scalar(0);
-  C[18] = -t33*Scalar(0.0004);
-  C[19] = t61*Scalar(0.0004);
-  C[20] = t79*Scalar(0.0004);
+  C[18] = -t96*Scalar(0.0004);
+  C[19] = t29*Scalar(0.0004);
+  C[20] = t48*Scalar(0.0004);
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t28*Scalar(0.00020216);
-  C[25] = t54;
-  C[26] = t77;
-  C[27] = -t85*Scalar(0.00020216);
+  C[24] = -t90*Scalar(0.00020216);
+  C[25] = t22*Scalar(0.001243584);
+  C[26] = t46*Scalar(0.00064216);
+  C[27] = -t56*Scalar(0.00020216);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2390,7 +2425,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 251 mul, 138 add, 0 div, 8 sin/cos, 0 sqrt.
+// 246 mul, 139 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2401,6 +2436,8 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   craig_centrifugal(x, C);
 }
 
@@ -2430,7 +2467,7 @@ void friction(const Scalar* qd, Scalar* f) {
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// From a precomputed State (see make_state): 443 mul, 258 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 440 mul, 260 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
@@ -2469,7 +2506,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t10 = t6 + qd[4];
   const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
-  const Scalar t12 = t9 + qd[5];
+  const Scalar t12 = t9*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
   // Link 3, outward
   const Scalar t13 = c2*c3 - s2*s3;
   const Scalar t14 = c2*s3 + c3*s2;
@@ -2487,250 +2524,280 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   // Link 4, inward
   const Scalar t23 = c4*c5;
   const Scalar t24 = t15*s4 + t23*c4;
-  const Scalar t25 = t21*s5;
-  const Scalar t26 = t25*Scalar(0.13333333333333333) + s4;
+  const Scalar t25 = s5*Scalar(0.13333333333333333)*t21;
+  const Scalar t26 = t25 + s4;
   const Scalar t27 = t18*c5 + t26*Scalar(1.2388503468780971);
   // Link 3, inward
   const Scalar t28 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t29 = t20*(c4*Scalar(0.0017904917712821139))
-      + (Scalar(1) - t22*Scalar(0.00016301126030309813) + t28*Scalar(0.03055046102381848) + t24*Scalar(0.003467402078762452))
-      + t27*(s4*Scalar(0.0006751985289237521));
-  const Scalar t30 = t28*Scalar(8.81076388888889) - t22*c3 - t24*s3;
+  const Scalar t29 = t20*(c4*Scalar(0.05860768418146515))
+      + (Scalar(32.73273025963032) - t22*Scalar(0.005335803612783696) + t28 + t24*Scalar(0.11349753694581281))
+      + t27*(s4*Scalar(0.022101091318960382));
+  const Scalar t30 = t24*s3 + t22*c3;
+  const Scalar t31 = t28 - t30*Scalar(0.11349753694581281);
   // Link 5, outward
-  const Scalar t31 = t15*Scalar(0.19472749729813185) + s4;
-  const Scalar t32 = t23 - s5*Scalar(0.04701250578971746);
-  const Scalar t33 = t32*Scalar(1.936564096175408) + c4;
+  const Scalar t32 = t15*Scalar(0.19472749729813185) + s4;
+  const Scalar t33 = t23 - s5*Scalar(0.04701250578971746);
+  const Scalar t34 = t33*Scalar(1.936564096175408) + c4;
   // Link 4, inward
-  const Scalar t34 = t26*Scalar(0.24123822757449437) + t31*c5;
+  const Scalar t35 = t26*Scalar(0.24123822757449437) + t32*c5;
   // Link 4, outward
-  const Scalar t35 = c4*s23;
-  const Scalar t36 = s23*s4;
-  const Scalar t37 = c2 - s23 + c23*Scalar(0.04701250578971746);
+  const Scalar t36 = c4*s23;
+  const Scalar t37 = s23*s4;
+  const Scalar t38 = c2 - s23 + c23*Scalar(0.04701250578971746);
   // Link 5, outward
-  const Scalar t38 = t35*c5 + c23*s5;
-  const Scalar t39 = t13*c4 + t37*(s4*Scalar(2.8777074308563813));
-  const Scalar t40 = t37*c4 - t13*(s4*Scalar(0.34749884205650766));
-  const Scalar t41 = t38 - t40*Scalar(5.1353815659068385);
-  const Scalar t42 = t39*c5 - t14*s5;
-  const Scalar t43 = t36 - t42*Scalar(0.6729537809891616);
+  const Scalar t39 = t36*c5 + c23*s5;
+  const Scalar t40 = t13*c4 + t38*(s4*Scalar(2.8777074308563813));
+  const Scalar t41 = t38*c4 - t13*(s4*Scalar(0.34749884205650766));
+  const Scalar t42 = t39*Scalar(6.054) - t41*Scalar(31.0896);
+  const Scalar t43 = t40*c5 - t14*s5;
+  const Scalar t44 = t37 - t43*Scalar(0.6729537809891616);
   // Link 6, outward
-  const Scalar t44 = c23*c5 - t35*s5;
+  const Scalar t45 = c23*c5 - t36*s5;
   // Link 5, inward
-  const Scalar t45 = t36*c5;
-  const Scalar t46 = t36*s5;
+  const Scalar t46 = t37*c5;
+  const Scalar t47 = t37*s5;
   // Link 4, inward
-  const Scalar t47 = t41*c5
-      + (t35*Scalar(1.2388503468780971) - t44*(s5*Scalar(0.16518004625041294)));
-  const Scalar t48 = t41*(s5*Scalar(0.15135)) + (t44*(c5*Scalar(0.025)) + c23);
-  const Scalar t49 = t45*c4 - t38*s4;
-  const Scalar t50 = t38*c4 + t45*s4;
+  const Scalar t48 = t42*c5 - t45*s5;
+  const Scalar t49 = t48*Scalar(0.062289772019434406) + t36*Scalar(0.4671732901457581);
+  const Scalar t50 = t42*s5 + t45*c5;
+  const Scalar t51 = t50*Scalar(0.025) + c23;
+  const Scalar t52 = t46*c4 - t39*s4;
+  const Scalar t53 = t39*(c4*Scalar(0.0032311265187977517))
+      + t46*(s4*Scalar(0.0032311265187977517));
   // Link 3, inward
-  const Scalar t51 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
-      - t50*Scalar(0.0032311265187977517) - t43*(s4*Scalar(0.0016684841597440657))
-      - t47*(c4*Scalar(0.0006291891804591114));
-  const Scalar t52 = t48*Scalar(0.14602637145001907)
-      + (c2 - s23*Scalar(1.0288652153774895) - t50*Scalar(0.005335803612783696));
-  const Scalar t53 = t13*Scalar(28.230341628672747) + c23
-      + (t14*Scalar(0.8036809249408984) + t46*Scalar(0.012340425531914894))
-      - t49*Scalar(0.26249240121580547) - t43*(c4*Scalar(0.13554542384329618))
-      + t47*(s4*Scalar(0.051114488348530905));
-  const Scalar t54 = t49*s3 + t46*c3;
-  const Scalar t55 = c23 - s23*Scalar(35.12630541871921) - t50*Scalar(0.11349753694581281);
-  const Scalar t56 = t49*c3 - t46*s3;
+  const Scalar t54 = t49*c4 + t44*s4;
+  const Scalar t55 = c2 - t53;
+  const Scalar t56 = t55*Scalar(890.6204737309786)
+      + (c23*Scalar(26.086672498056203) - s23*Scalar(752.3414544688808))
+      - t54*Scalar(1.4859861527638936);
+  const Scalar t57 = t51*Scalar(0.14602637145001907)
+      + (c2 - s23*Scalar(1.0288652153774895) - t53*Scalar(1.6513756368689207));
+  const Scalar t58 = t44*c4 - t49*s4;
+  const Scalar t59 = t13*Scalar(28.230341628672747) + c23
+      + (t14*Scalar(0.8036809249408984) + t47*Scalar(0.012340425531914894))
+      - t52*Scalar(0.26249240121580547) - t58*Scalar(0.13554542384329618);
+  const Scalar t60 = t52*s3 + t47*c3;
+  const Scalar t61 = t53 + s23;
+  const Scalar t62 = c23 - t61*Scalar(35.12630541871921);
   // Link 2, inward
-  const Scalar t57 = t52*c3
-      + (t55 - s2*Scalar(0.6479190101237345) - t56*Scalar(0.039440262664935645))
-      - t51*(s3*Scalar(35.12630541871921));
-  const Scalar t58 = t51*(c3*Scalar(54.21403735632184))
-      + (t52*(s3*Scalar(1.5434027777777777)) + (s2*Scalar(225.6396779918864) + c2 - t54*Scalar(0.060872210953346856)));
+  const Scalar t63 = t47 - t56;
+  const Scalar t64 = t52*c3 - t63*s3;
+  const Scalar t65 = t57*c3 + t62;
+  const Scalar t66 = t65*Scalar(1.5434027777777777) - s2 - t64*Scalar(0.060872210953346856);
+  const Scalar t67 = t56*c3 - t60;
+  const Scalar t68 = t67*Scalar(0.060872210953346856)
+      + (t57*(s3*Scalar(1.5434027777777777)) + (s2*Scalar(225.6396779918864) + c2));
   // Link 1, inward
-  const Scalar t59 = t57*(c2*Scalar(0.0027826600484921614)) + Scalar(1)
-      - t58*(s2*Scalar(0.0018029383441299045));
-  const Scalar t60 = t1*qd[1];
-  const Scalar t61 = t0*qd[1];
+  const Scalar t69 = t66*c2 - t68*s2;
+  const Scalar t70 = t69*Scalar(0.0018029383441299045) + Scalar(1);
+  const Scalar t71 = t1*qd[1];
+  const Scalar t72 = t0*qd[1];
   // Link 2, outward
-  const Scalar t62 = Scalar(52.135468879197795)*qd[1] - t0*Scalar(20.590119615958436)
-      - t1*Scalar(0.7083459773980043);
-  const Scalar t63 = t0*Scalar(2.3202220263643847) + qd[1] + t1*Scalar(0.01028286357706917);
+  const Scalar t73 = Scalar(2722.2405662140277)*qd[1] - t0*Scalar(1075.1079847701508)
+      - t1*Scalar(36.986109380839665);
+  const Scalar t74 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
   // Link 3, outward
-  const Scalar t64 = (t1*t1);
-  const Scalar t65 = (t0*t0);
-  const Scalar t66 = t64 + t65;
-  const Scalar t67 = t61*Scalar(2) - t66*Scalar(0.34749884205650766);
-  const Scalar t68 = t4*t2;
-  const Scalar t69 = t3*t2;
+  const Scalar t75 = (t1*t1);
+  const Scalar t76 = (t0*t0);
+  const Scalar t77 = t75 + t76;
+  const Scalar t78 = t72*Scalar(2) - t77*Scalar(0.34749884205650766);
+  const Scalar t79 = t4*t2;
+  const Scalar t80 = t3*t2;
   // Link 4, outward
-  const Scalar t70 = t68*c4 - t6*qd[3];
-  const Scalar t71 = t5*qd[3] + t68*s4;
+  const Scalar t81 = t79*c4 - t6*qd[3];
+  const Scalar t82 = t5*qd[3] + t79*s4;
   // Link 5, outward
-  const Scalar t72 = t70*c5 - t69*s5 + t9*qd[4];
-  const Scalar t73 = t8*t9;
-  const Scalar t74 = t73 - t71;
-  const Scalar t75 = t9*t10;
-  const Scalar t76 = t72 + t75;
+  const Scalar t83 = t81*c5 - t80*s5 + t9*qd[4];
+  const Scalar t84 = t8*t9;
+  const Scalar t85 = t84 - t82;
+  const Scalar t86 = t9*t10;
+  const Scalar t87 = t83 + t86;
   // Link 6, outward
-  const Scalar t77 = t70*s5 + t69*c5 + t8*qd[4];
+  const Scalar t88 = t8*qd[4] + t80*c5 + t81*s5;
   // Link 5, inward
-  const Scalar t78 = t77*Scalar(0.1) + t8*t10;
-  const Scalar t79 = t11*s5 + t74*c5;
-  const Scalar t80 = t11*c5 - t74*s5;
+  const Scalar t89 = t88*Scalar(0.1) + t8*t10;
+  const Scalar t90 = t11*s5 + t85*c5;
+  const Scalar t91 = t11*c5 - t85*s5;
   // Link 4, inward
-  const Scalar t81 = t76*s4 + t79*c4;
-  const Scalar t82 = t76*c4 - t79*s4;
+  const Scalar t92 = t87*(s4*Scalar(0.0032311265187977517))
+      + t90*(c4*Scalar(0.0032311265187977517));
+  const Scalar t93 = t87*(c4*Scalar(0.0032311265187977517))
+      - t90*(s4*Scalar(0.0032311265187977517));
   // Link 3, inward
-  const Scalar t83 = t3*t4;
-  const Scalar t84 = (t4*t4);
-  const Scalar t85 = (t2*t2);
-  const Scalar t86 = t84 + t85;
-  const Scalar t87 = t86 - t83*Scalar(35.12630541871921) - t81*Scalar(0.11349753694581281);
-  const Scalar t88 = (t3*t3);
-  const Scalar t89 = t88 + t85;
-  const Scalar t90 = t80*Scalar(0.0032311265187977517) + (t89 - t83*Scalar(0.028468692852254496));
-  const Scalar t91 = t87*(s3*Scalar(0.028468692852254496)) + t90*c3;
+  const Scalar t94 = t3*t4;
+  const Scalar t95 = (t4*t4);
+  const Scalar t96 = (t2*t2);
+  const Scalar t97 = t95 + t96;
+  const Scalar t98 = t97*Scalar(0.028468692852254496) - t94 - t92;
+  const Scalar t99 = (t3*t3);
+  const Scalar t100 = t99 + t96;
+  const Scalar t101 = t91*Scalar(0.0032311265187977517) + (t100 - t94*Scalar(0.028468692852254496));
+  const Scalar t102 = t98*s3 + t101*c3;
   // Link 3, outward
-  const Scalar t92 = (qd[1]*qd[1]);
-  const Scalar t93 = t64 + (t92 - s2*Scalar(22.71885132005558));
-  const Scalar t94 = t0*t1 + c2*Scalar(22.71885132005558);
-  const Scalar t95 = t93*c3 - t94*s3;
-  const Scalar t96 = t93*s3 + t94*c3;
+  const Scalar t103 = Scalar(0);
+  const Scalar t104 = (qd[1]*qd[1]);
+  const Scalar t105 = t75 + t104;
+  const Scalar t106 = t105*Scalar(0.04401630988786952) + (Scalar(0.004571876645271141)*t103 - s2);
+  const Scalar t107 = t0*Scalar(0.04401630988786952)*t1 + c2;
+  const Scalar t108 = t106*(c3*Scalar(22.71885132005558)) - t107*(s3*Scalar(22.71885132005558));
+  const Scalar t109 = t106*s3 + t107*c3;
   // Link 4, outward
-  const Scalar t97 = t67 + t68*Scalar(2);
-  const Scalar t98 = t97*Scalar(21.27093596059113) + t69*Scalar(2);
-  const Scalar t99 = t95 - t83;
-  const Scalar t100 = t99*Scalar(21.27093596059113) + t86;
+  const Scalar t110 = t78 + t79*Scalar(2);
+  const Scalar t111 = t110*Scalar(21.27093596059113) + t80*Scalar(2);
+  const Scalar t112 = t108 - t94;
+  const Scalar t113 = t112*Scalar(21.27093596059113) + t97;
   // Link 5, outward
-  const Scalar t101 = t100*c4 + t98*s4;
-  const Scalar t102 = t89 - t83*Scalar(0.04701250578971746) - t96;
-  const Scalar t103 = t98*c4 - t100*s4;
-  const Scalar t104 = t101*c5 + t102*(s5*Scalar(21.27093596059113));
+  const Scalar t114 = t113*c4 + t111*s4;
+  const Scalar t115 = t100*Scalar(21.27093596059113) - t94 - t109*Scalar(483.2512315270936);
+  const Scalar t116 = t111*c4 - t113*s4;
+  const Scalar t117 = t114*c5 + t115*s5;
   // Link 5, inward
-  const Scalar t105 = t103*Scalar(0.09104273078360534)
-      + (t72*Scalar(0.3771022798056559) + (t75 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t106 = t73 - t71*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t104*Scalar(0.24142715559960357);
+  const Scalar t118 = t12*t10 - t116;
+  const Scalar t119 = t83*Scalar(0.3771022798056559) + t86 - t118*Scalar(0.09104273078360534);
+  const Scalar t120 = t117 + t12*t8;
+  const Scalar t121 = t84*Scalar(0.3771022798056559) - t82 - t120*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t107 = t105*(c5*Scalar(0.13554542384329618))
-      + (t78*(s5*Scalar(0.08443093549476528)) + (t70*Scalar(0.06332320162107397) - t6*(t7*Scalar(0.33772374197906113))));
-  const Scalar t108 = t5*(t7*Scalar(0.27440054035798717)) - t106*Scalar(0.051114488348530905);
-  const Scalar t109 = t78*c5 + (t69*Scalar(4) - t5*Scalar(0.75)*t6) - t105*(s5*Scalar(1.6054));
+  const Scalar t122 = t119*c5
+      + (t89*(s5*Scalar(0.6228977201943441)) + (t81*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763))));
+  const Scalar t123 = t5*(t7*Scalar(2.0244175906316184)) - t121;
+  const Scalar t124 = t89*c5 + (t80*Scalar(4) - t5*Scalar(0.75)*t6) - t119*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t110 = t108*s4
-      + (t107*c4 + (t82*Scalar(0.26249240121580547) + (t67*Scalar(81.2386638804458) + (t68*Scalar(144.3283341776427) + t69*Scalar(4.759033687943262) + (t85 - t84)))));
-  const Scalar t111 = t109*Scalar(0.011929535217851953)
-      + (t82*Scalar(0.0017436208674412414) + (t67*Scalar(0.3267775566671563) + (t68*Scalar(0.6724201224417671) + t69 - t83*Scalar(0.14129341512023852))));
-  const Scalar t112 = t84 - t88;
-  const Scalar t113 = t108*c4
-      + (t95*Scalar(81.2386638804458) + (t112*Scalar(2.379516843971631) - t83*Scalar(68.62543175869638)) + t96*Scalar(2.3127585697399526) - t80*Scalar(0.012340425531914894) - t81*Scalar(0.26249240121580547) - t107*s4);
-  const Scalar t114 = t82*Scalar(0.11349753694581281)
-      + (t68*Scalar(70.25261083743843) + t69*Scalar(2));
-  const Scalar t115 = t87*c3 - t90*(s3*Scalar(35.12630541871921));
+  const Scalar t125 = t95 - t96;
+  const Scalar t126 = t93 + t78;
+  const Scalar t127 = t122*c4
+      + (t126*Scalar(599.3464152236203) + (t79*Scalar(1064.7968045346954) + t80*Scalar(35.1102497819858) - t125*Scalar(7.377600597981812)))
+      + t123*s4;
+  const Scalar t128 = t124*Scalar(0.011929535217851953)
+      + (t93*Scalar(0.539632495755695) + (t78*Scalar(0.3267775566671563) + (t79*Scalar(0.6724201224417671) + t80 - t94*Scalar(0.14129341512023852))));
+  const Scalar t129 = t123*c4 - t122*s4;
+  const Scalar t130 = t95 - t99;
+  const Scalar t131 = t129*Scalar(0.0016684841597440657)
+      + (t108 + (t130*Scalar(0.02929044780295042) - t94*Scalar(0.8447385577351252)) + t109*Scalar(0.6467760001866989) - t91*Scalar(0.00015190335417228893) - t92);
+  const Scalar t132 = t93 + t79*Scalar(2);
+  const Scalar t133 = t132*Scalar(35.12630541871921) + t80*Scalar(2);
+  const Scalar t134 = t98*(c3*Scalar(208.27218528092686)) - t101*(s3*Scalar(208.27218528092686));
   // Link 2, inward
-  const Scalar t116 = t111*c3
-      + (t115*Scalar(0.11355482255189162) + (t114*Scalar(0.3267775566671563) + (t62*t0 + t60*Scalar(0.21172539104643645) + t63*(Scalar(20.590119615958436)*qd[1]))))
-      - t110*(s3*Scalar(0.14129341512023852));
-  const Scalar t117 = t110*(c3*Scalar(0.14129341512023852))
-      + (t111*s3 + (t91*Scalar(3.988761378726209) + (t62*t1 + (t92*Scalar(0.7083459773980043) - t60*Scalar(47.773649058424155) + t61*Scalar(0.4234507820928729)))));
+  const Scalar t135 = t127*s3 - (t134 + t73*t0);
+  const Scalar t136 = t74*qd[1] + t71;
+  const Scalar t137 = t128*c3 + (t133*Scalar(0.3267775566671563) + t136*Scalar(0.21172539104643645))
+      - t135*Scalar(0.019151675838739526);
+  const Scalar t138 = t127*c3 + t73*t1;
+  const Scalar t139 = t138*Scalar(0.019151675838739526)
+      + (t128*s3 + (t102*Scalar(3.988761378726209) + (t104*Scalar(0.7083459773980043) - t71*Scalar(47.773649058424155) + t72*Scalar(0.4234507820928729))));
   // LDL^T factorisation of M
-  const Scalar t118 = Scalar(1)/t59;
-  const Scalar t119 = t53*Scalar(0.19946949602122016)
-      + (t54*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
-  const Scalar t120 = t118*(t119*Scalar(0.006031889313081666));
-  const Scalar t121 = t118*(t53*Scalar(0.0012031779213361837));
-  const Scalar t122 = t118*t48;
-  const Scalar t123 = t118*t43;
-  const Scalar t124 = t118*t44;
-  const Scalar t125 = t120*t59;
-  const Scalar t126 = t29*Scalar(0.0880570429714654)
-      + (t30*Scalar(0.0003053291738489337) + Scalar(1)) - t120*Scalar(0.966766767155115)*t125;
-  const Scalar t127 = Scalar(1)/t126;
-  const Scalar t128 = t29 - t121*Scalar(10.978869316204415)*t125;
-  const Scalar t129 = t127*(t128*Scalar(0.3833683578255209));
-  const Scalar t130 = t21*c5;
-  const Scalar t131 = t122*Scalar(40)*t125 + (t130 - t18*(s5*Scalar(6.054)));
-  const Scalar t132 = t127*t131;
-  const Scalar t133 = t125*t123 + t20;
-  const Scalar t134 = t127*t133;
-  const Scalar t135 = t125*t124 + t21;
-  const Scalar t136 = t127*(t135*Scalar(9.820942496813522e-06));
-  const Scalar t137 = t121*t59;
-  const Scalar t138 = t129*(t126*Scalar(0.22969303849417333));
-  const Scalar t139 = t34*s4 + t24;
-  const Scalar t140 = t139*Scalar(0.0013292922408559588)
-      + (t33*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
-      - t121*Scalar(4.208951100534287)*t137 - t138*t129;
-  const Scalar t141 = Scalar(1)/t140;
-  const Scalar t142 = t122*Scalar(40)*t137 + (t130 - t31*(s5*Scalar(31.0896))) - t138*t132;
-  const Scalar t143 = t141*t142;
-  const Scalar t144 = t137*t123 + t33 - t138*t134;
-  const Scalar t145 = t141*t144;
-  const Scalar t146 = t137*t124 + t21 - t136*Scalar(101823.221175)*t138;
-  const Scalar t147 = t141*(t146*Scalar(4.2756813881682584e-05));
-  const Scalar t148 = t122*t59;
-  const Scalar t149 = t132*t126;
-  const Scalar t150 = t143*t140;
-  const Scalar t151 = (c5*c5)*Scalar(0.00020791033745212539) + Scalar(1)
-      + (s5*s5)*Scalar(0.0012586891829351671) - t122*Scalar(3.3793060133732214e-06)*t148
-      - t132*Scalar(2.0418754686104183e-09)*t149 - t143*Scalar(8.889583602518345e-09)*t150;
-  const Scalar t152 = Scalar(1)/t151;
-  const Scalar t153 = t145*Scalar(0.10522377751335715)*t150
-      + (t134*Scalar(0.024169169178877875)*t149 + t148*t123);
-  const Scalar t154 = t152*t153;
-  const Scalar t155 = c5 - t124*Scalar(0.00040634174986024443)*t148 - t149*t136 - t150*t147;
-  const Scalar t156 = t152*t155;
-  const Scalar t157 = t123*t59;
-  const Scalar t158 = t134*t126;
-  const Scalar t159 = t145*t140;
-  const Scalar t160 = t154*t151;
-  const Scalar t161 = Scalar(1) - t123*Scalar(6.11192166534207e-07)*t157
-      - t134*Scalar(5.90880274950806e-07)*t158 - t145*Scalar(2.5724779419720854e-06)*t159
-      - t154*Scalar(2.065405363695653e-12)*t160;
-  const Scalar t162 = Scalar(1)/t161;
-  const Scalar t163 = t159*t147 + t158*t136;
-  const Scalar t164 = t163*Scalar(98439.306356675) + t157*t124
-      - t156*Scalar(0.008316413498085016)*t160;
-  const Scalar t165 = t162*t164;
-  const Scalar t166 = Scalar(1) - (t124*t124)*(t59*Scalar(2.0934174014242565e-09))
-      - (t136*t136)*(t126*Scalar(20.983175186908923))
-      - (t147*t147)*(t140*Scalar(4.8196892659366535))
-      - (t156*t156)*(t151*Scalar(4.284503066770416e-08))
-      - (t165*t165)*(t161*Scalar(1.279480317036901e-15));
-  const Scalar t167 = Scalar(1)/t166;
+  const Scalar t140 = Scalar(1)/t70;
+  const Scalar t141 = t59*Scalar(0.19946949602122016)
+      + (t60*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t142 = t140*t141;
+  const Scalar t143 = t140*t59;
+  const Scalar t144 = t140*t51;
+  const Scalar t145 = t140*t44;
+  const Scalar t146 = t140*t45;
+  const Scalar t147 = t142*(t70*Scalar(0.006031889313081666));
+  const Scalar t148 = t29 + t31;
+  const Scalar t149 = t148*Scalar(0.0026901832591724626) + Scalar(1)
+      - t142*Scalar(0.005831430131045449)*t147;
+  const Scalar t150 = Scalar(1)/t149;
+  const Scalar t151 = t29*Scalar(0.03055046102381848) - t143*Scalar(0.013209533162492435)*t147;
+  const Scalar t152 = t150*t151;
+  const Scalar t153 = t21*c5;
+  const Scalar t154 = t144*Scalar(40)*t147 + (t153 - t18*(s5*Scalar(6.054)));
+  const Scalar t155 = t150*t154;
+  const Scalar t156 = t147*t145 + t20;
+  const Scalar t157 = t150*(t156*Scalar(0.22969303849417333));
+  const Scalar t158 = t147*t146 + t21;
+  const Scalar t159 = t150*(t158*Scalar(0.22969303849417333));
+  const Scalar t160 = t143*(t70*Scalar(0.003138438258599776));
+  const Scalar t161 = t152*t149;
+  const Scalar t162 = t35*s4 + t24;
+  const Scalar t163 = t162*Scalar(0.0013292922408559588)
+      + (t34*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
+      - t143*Scalar(0.001941422231983722)*t160 - t152*Scalar(0.033758283958942016)*t161;
+  const Scalar t164 = Scalar(1)/t163;
+  const Scalar t165 = t144*Scalar(15.334734313020837)*t160 + (t153 - t32*(s5*Scalar(31.0896)))
+      - t155*Scalar(0.0880570429714654)*t161;
+  const Scalar t166 = t164*t165;
+  const Scalar t167 = t160*t145 - t161*t157;
+  const Scalar t168 = t167*Scalar(0.3833683578255209) + t34;
+  const Scalar t169 = t164*t168;
+  const Scalar t170 = t160*t146 - t161*t159;
+  const Scalar t171 = t170*Scalar(0.3833683578255209) + t21;
+  const Scalar t172 = t164*t171;
+  const Scalar t173 = t144*t70;
+  const Scalar t174 = t155*t149;
+  const Scalar t175 = t166*t163;
+  const Scalar t176 = (c5*c5)*Scalar(0.00020791033745212539) + Scalar(1)
+      + (s5*s5)*Scalar(0.0012586891829351671) - t144*Scalar(3.3793060133732214e-06)*t173
+      - t155*Scalar(2.0418754686104183e-09)*t174 - t166*Scalar(8.889583602518345e-09)*t175;
+  const Scalar t177 = Scalar(1)/t176;
+  const Scalar t178 = t175*t169 + t174*t157;
+  const Scalar t179 = t178*Scalar(0.10522377751335715) + t173*t145;
+  const Scalar t180 = t177*t179;
+  const Scalar t181 = t175*t172 + t174*t159;
+  const Scalar t182 = c5 - t146*Scalar(0.00040634174986024443)*t173
+      - t181*Scalar(4.2756813881682584e-05);
+  const Scalar t183 = t177*(t182*Scalar(0.008316413498085016));
+  const Scalar t184 = t145*t70;
+  const Scalar t185 = t157*(t149*Scalar(4.353636516612876));
+  const Scalar t186 = t169*t163;
+  const Scalar t187 = t180*t176;
+  const Scalar t188 = t186*t169 + t185*t157;
+  const Scalar t189 = Scalar(1) - t145*Scalar(6.11192166534207e-07)*t184
+      - t188*Scalar(2.5724779419720854e-06) - t180*Scalar(2.065405363695653e-12)*t187;
+  const Scalar t190 = Scalar(1)/t189;
+  const Scalar t191 = t186*t172 + t185*t159;
+  const Scalar t192 = t191*Scalar(4.208951100534287) + t184*t146 - t187*t183;
+  const Scalar t193 = t190*t192;
+  const Scalar t194 = Scalar(1) - (t146*t146)*(t70*Scalar(2.0934174014242565e-09))
+      - (t159*t159)*(t149*Scalar(3.836028959939838e-08))
+      - (t172*t172)*(t163*Scalar(8.81109147560225e-09))
+      - (t183*t183)*(t176*Scalar(0.0006194814536297671))
+      - (t193*t193)*(t189*Scalar(1.279480317036901e-15));
+  const Scalar t195 = Scalar(1)/t194;
   // Solve L D L^T qdd = tau - h
-  const Scalar t168 = t116*c2 - t117*s2;
-  const Scalar t169 = t168*Scalar(0.033530225) + tau_f[0];
-  const Scalar t170 = t63*t1 - t60;
-  const Scalar t171 = t120*t169
-      + (t91*Scalar(0.384876294) + (t65*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164)) - t170*Scalar(0.6903913435)) - t113*Scalar(0.0047376));
-  const Scalar t172 = t121*t169 + (tau_f[2] - t113*Scalar(0.0047376))
-      - t129*(t171*Scalar(0.22969303849417333));
-  const Scalar t173 = t109*Scalar(8.316413498085016e-08) + Scalar(0.00020791033745212539)*tau_f[3]
-      - t122*(t169*Scalar(8.448265033433054e-08)) - t132*(t171*Scalar(2.0418754686104183e-09))
-      - t143*(t172*Scalar(8.889583602518345e-09));
-  const Scalar t174 = t154*(t173*Scalar(0.006523410452256364))
-      + (t106*Scalar(0.00024216) + tau_f[4] - t123*(t169*Scalar(0.0001630852613064091)) - t134*(t171*Scalar(0.00015766541084384427)) - t145*(t172*Scalar(0.0006864178900565322)));
-  const Scalar t175 = t165*(t174*Scalar(3.807102071347994e-08))
-      + (t77*Scalar(4e-05) + tau_f[5] - t124*(t169*Scalar(1.015854374650611e-05)) - t136*t171 - t147*t172 - t156*t173);
-  const Scalar t176 = t167*t175;
-  const Scalar t177 = t176*(t165*Scalar(1.2595115490613115e-10))
-      + t162*(t174*Scalar(0.003747684871325572));
-  const Scalar t178 = t177*(t154*Scalar(8.448265033433054e-08))
-      + (t152*t173 - t176*(t156*Scalar(4.284503066770416e-08)));
-  const Scalar t179 = t141*t172 - t176*(t147*Scalar(4.8196892659366535)) - t177*t145 - t178*t143;
-  const Scalar t180 = t127*t171 - t176*(t136*Scalar(20.983175186908923)) - t177*t134 - t178*t132
-      - t179*t129;
-  const Scalar t181 = t118*t169 - t177*t123;
-  qdd[0] = t180*(t120*Scalar(0.24552356242033804))
-      + (t179*(t121*Scalar(1.0689203470420645)) + (t181*Scalar(0.25396359366265275) - (t178*(t122*Scalar(10.15854374650611)) + t176*(t124*Scalar(5.233543503560641e-05)))));
-  qdd[1] = t180*Scalar(0.24552356242033804);
-  qdd[2] = t179*Scalar(1.0689203470420645);
-  qdd[3] = t178*Scalar(25000);
-  qdd[4] = t177*Scalar(1557.2443004858603);
-  qdd[5] = t176*Scalar(5.1518639227799214);
+  const Scalar t196 = t137*c2 - t139*s2;
+  const Scalar t197 = t196*Scalar(8.946916870345136) + Scalar(266.8313997399402)*tau_f[0];
+  const Scalar t198 = t74*t1 - t76;
+  const Scalar t199 = t102 - t131;
+  const Scalar t200 = t198*Scalar(0.00019066066797800664)
+      + (c2 + Scalar(0.00019066066797800664)*t103 - s2*Scalar(0.027505605189180073) - t71*Scalar(0.01854159267494132))
+      - t199*Scalar(0.010336484576140927);
+  const Scalar t201 = t142*(t197*Scalar(2.2605620324146553e-05))
+      + (tau_f[1] - t200*Scalar(37.2347379));
+  const Scalar t202 = t143*(t197*Scalar(4.5091316933045645e-06))
+      + (tau_f[2] - t131*Scalar(0.384876294)) - t152*(t201*Scalar(0.0880570429714654));
+  const Scalar t203 = t124*Scalar(262.6669790458038) + Scalar(656667.4476145096)*tau_f[3]
+      - t144*t197 - t155*(t201*Scalar(6.449093242551404)) - t166*(t202*Scalar(28.077007839813135));
+  const Scalar t204 = t169*t202 + t157*t201;
+  const Scalar t205 = t180*(t203*Scalar(2.065405363695653e-12))
+      + (t121*Scalar(0.00064216) + tau_f[4] - t145*(t197*Scalar(6.11192166534207e-07)) - t204*Scalar(0.0006864178900565322));
+  const Scalar t206 = t183*t203 + t146*t197 - t193*t205;
+  const Scalar t207 = t172*t202 + t159*t201;
+  const Scalar t208 = t88*Scalar(4e-05) + tau_f[5] - t207*Scalar(4.2756813881682584e-05)
+      - t206*Scalar(3.807102071347994e-08);
+  const Scalar t209 = t195*(t208*Scalar(0.054987162471402624));
+  const Scalar t210 = t209*(t193*Scalar(6.11192166534207e-07)) + t190*t205;
+  const Scalar t211 = t210*t180 + t177*t203;
+  const Scalar t212 = t211*Scalar(3.1661435054745884e-10)
+      - t209*(t183*Scalar(9.369212178313929e-05));
+  const Scalar t213 = t210*t169 + t209*t172;
+  const Scalar t214 = t164*t202 - t213*Scalar(0.003747684871325572) - t212*t166;
+  const Scalar t215 = t210*t157 + t209*t159;
+  const Scalar t216 = t150*t201 - t215*Scalar(0.016316057708560636) - t212*t155
+      - t214*(t152*Scalar(0.3833683578255209));
+  const Scalar t217 = t140*t197 - t209*t146 - t210*t145;
+  qdd[0] = t216*(t142*Scalar(0.0014809709522729763))
+      + (t214*(t143*Scalar(0.0012861013612280234)) + (t217*Scalar(0.0009517755178369986) - t212*(t144*Scalar(10.15854374650611))));
+  qdd[1] = t216*Scalar(0.24552356242033804);
+  qdd[2] = t214*Scalar(1.0689203470420645);
+  qdd[3] = t212*Scalar(25000);
+  qdd[4] = t210*Scalar(5.836060905888831);
+  qdd[5] = t209*Scalar(93.6921217831393);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 447 mul, 260 add, 6 div, 8 sin/cos, 0 sqrt.
+// 444 mul, 262 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -8,13 +8,13 @@
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      131 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt
-//   mass_matrix:           109 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt
-//   gravity:               24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  120 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
+//   mass_matrix:           104 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt
+//   gravity:               22 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  118 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_matrix:       807 mul, 573 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_coriolis:        620 mul, 469 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_centrifugal:     183 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics:      382 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt
+//   craig_centrifugal:     177 mul, 92 add, 0 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics:      371 mul, 202 add, 6 div, 6 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -289,7 +289,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 109 mul, 56 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 104 mul, 57 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -308,69 +308,70 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t4 = t1*c5 + c2*s5;
   const Scalar t5 = c2*c5 - t1*s5;
   const Scalar t6 = c2*c4 - t0*s4;
-  const Scalar t7 = t4 - t6*Scalar(0.3160797702977073);
+  const Scalar t7 = t4*Scalar(30.053609853212713) - t6*Scalar(9.499338099020386);
   const Scalar t8 = t3*c5 - s2*s5;
   const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
   // Link 5, inward
-  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
+  const Scalar t10 = t5*Scalar(0.08596116618356492) + t2*Scalar(0.030652032637735575);
   // Link 4, inward
-  const Scalar t11 = c2 - c5*Scalar(9.499338099020386)*t2;
-  const Scalar t12 = t1*Scalar(0.06261609632281842) - s2*Scalar(0.0332738730849366)
-      - t10*(s5*Scalar(0.0010199118437833482)) + t7*c5;
-  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
-  const Scalar t14 = t10*(c5*Scalar(0.016288333251009042))
-      + (t2*Scalar(0.8169655688138608) + c2 - t3*Scalar(0.5313948814916942))
-      + t7*(s5*Scalar(15.970334446345584));
+  const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
+  const Scalar t12 = t7*c5 - (t10*s5 + s2);
+  const Scalar t13 = t12*Scalar(0.6504495437466452) + t1*Scalar(1.2240417934037098);
+  const Scalar t14 = t9*Scalar(19.622908018727262) + c2;
+  const Scalar t15 = t10*c5 - t3 + t7*s5;
+  const Scalar t16 = t15*Scalar(0.5313948814916942) + (t2*Scalar(0.8169655688138608) + c2);
   // Link 3, inward
-  const Scalar t15 = c2 - t11*(s4*Scalar(0.0227443344908569)) - t4*(c4*Scalar(0.21605612316586043));
-  const Scalar t16 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
-  const Scalar t17 = t11*c4 + (s2*Scalar(125.2905745300503) - t0*Scalar(43.96699320448327))
-      - t4*(s4*Scalar(9.499338099020386));
-  const Scalar t18 = t12*(c4*Scalar(0.2398712749617451)) + c2
-      - t13*(s4*Scalar(0.012270661785424925));
+  const Scalar t17 = t11*s4 + t4*c4;
+  const Scalar t18 = c2 - t17*Scalar(0.21605612316586043);
+  const Scalar t19 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
+  const Scalar t20 = t11*c4 - t4*s4;
+  const Scalar t21 = t20*Scalar(40.122338522096975)
+      + (s2*Scalar(529.1895911612095) - t0*Scalar(185.70331603745453));
+  const Scalar t22 = t13*c4 - t14*s4;
+  const Scalar t23 = t22*Scalar(0.012270661785424925) + c2;
   // Link 2, inward
-  const Scalar t19 = t12*(s4*Scalar(19.54835681696189))
-      + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t17*(Scalar(4.2236983360171765)*x.q[2]))
-      + t13*c4;
+  const Scalar t24 = t13*s4
+      + (t14*c4 + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t21*x.q[2]));
   // Link 4, outward
-  const Scalar t20 = s4*x.q[2];
+  const Scalar t25 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t21 = c4*c5;
-  const Scalar t22 = c4*s5;
-  const Scalar t23 = t21*Scalar(0.4872187797876195) + c4*x.q[2];
-  const Scalar t24 = t20*c5 + s4*Scalar(0.4890768769103561) + t22*Scalar(0.0004969202040190641);
+  const Scalar t26 = c4*c5;
+  const Scalar t27 = c4*s5;
+  const Scalar t28 = t26*Scalar(980.4768971899714) + c4*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t29 = t25*c5 + s4*Scalar(0.4890768769103561) + t27*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t25 = t22*Scalar(2.8044197655505076) + s4;
+  const Scalar t30 = t27*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t26 = t23*(c5*Scalar(32.77856911284724)) + c4
-      + t25*(s5*Scalar(0.016288333251009042));
+  const Scalar t31 = t28*c5 + t30*s5;
+  const Scalar t32 = t31*Scalar(0.016288333251009042) + c4;
   // Link 3, inward
-  const Scalar t27 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - (s4*s4)*c5
-      - t21*c4;
-  const Scalar t28 = t14*Scalar(1.0945871333333332) + c2;
-  const Scalar t29 = t28*Scalar(0.03910259033806275) + t15;
-  const Scalar t30 = t19*Scalar(0.03496710038390923) + t16;
-  const Scalar t31 = t30*s2 + t29*c2;
-  const Scalar t32 = t27*x.q[2] - t24*s4;
-  M[0] = t31*Scalar(0.15344252) + Scalar(0.4802666421);
-  M[6] = t18*Scalar(0.43725759) - t15*(Scalar(0.99638)*x.q[2]);
-  M[7] = t26*(c4*Scalar(0.0065675228)) + (Scalar(4.3046030025) - Scalar(2.839335)*x.q[2])
-      - t32*Scalar(0.215274);
-  M[12] = -t16*Scalar(0.99638);
+  const Scalar t33 = t32*(c4*Scalar(0.002313049640144611))
+      + (t29*(s4*Scalar(0.07581845749092657)) + (Scalar(1.509720762960341) - x.q[2]));
+  const Scalar t34 = (s4*s4)*c5 + t26*c4;
+  const Scalar t35 = Scalar(1) - Scalar(2.278702583527481)*x.q[2] - t34*Scalar(0.07581845749092657);
+  const Scalar t36 = t16*Scalar(1.0945871333333332) + c2;
+  const Scalar t37 = t35*x.q[2] - t33;
+  const Scalar t38 = t30*c5 - t28*s5;
+  const Scalar t39 = t36*Scalar(0.03910259033806275) + t18;
+  const Scalar t40 = t24*Scalar(0.03496710038390923) + t19;
+  const Scalar t41 = t39*c2 + t40*s2;
+  M[0] = t41*Scalar(0.15344252) + Scalar(0.4802666421);
+  M[6] = t23*Scalar(0.43725759) - t18*(Scalar(0.99638)*x.q[2]);
+  M[7] = Scalar(0.018) - t37*Scalar(2.839335);
+  M[12] = -t19*Scalar(0.99638);
   M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
   M[14] = Scalar(6.47);
-  M[18] = t14*Scalar(0.0065675228);
-  M[19] = t23*(s5*Scalar(0.215274)) + (t20*Scalar(0.022662) - s4*Scalar(0.00536544))
-      - t25*(c5*Scalar(0.000106974));
+  M[18] = t16*Scalar(0.0065675228);
+  M[19] = t25*Scalar(0.022662) - s4*Scalar(0.00536544) - t38*Scalar(0.000106974);
   M[20] = Scalar(0);
   M[21] = (c5*c5)*Scalar(0.0003) + Scalar(0.0065675228) + (s5*s5)*Scalar(0.1048855356);
   M[24] = -t9*Scalar(0.1052855356);
-  M[25] = t24*Scalar(0.215274);
+  M[25] = t29*Scalar(0.215274);
   M[26] = -s5*Scalar(0.215274);
   M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
   M[30] = t5*Scalar(0.0003);
-  M[31] = -t22*Scalar(0.0003);
+  M[31] = -t27*Scalar(0.0003);
   M[32] = Scalar(0);
   M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
@@ -393,7 +394,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 109 mul, 56 add, 0 div, 6 sin/cos, 0 sqrt.
+// 104 mul, 57 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -408,7 +409,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 24 mul, 8 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 22 mul, 8 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -423,22 +424,24 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar t1 = c4*s2;
   const Scalar t2 = t0*c5 + c2*s5;
   // Link 4, inward
-  const Scalar t3 = c2 - c5*Scalar(9.499338099020386)*t1;
-  const Scalar t4 = s5*Scalar(2.11183794)*t1 + t0*Scalar(0.22231422);
+  const Scalar t3 = c2*Scalar(0.10527049248864238) - t1*c5;
+  const Scalar t4 = t0*Scalar(0.10527049248864238) + t1*s5;
   // Link 3, inward
-  const Scalar t5 = s2*Scalar(125.2905745300503) - t2*(s4*Scalar(9.499338099020386)) + t3*c4;
+  const Scalar t5 = t3*c4 - t2*s4;
+  const Scalar t6 = t5*Scalar(2.11183794) + s2*Scalar(27.85387635);
   // Link 2, inward
-  const Scalar t6 = t2*c4 + t3*(s4*Scalar(0.10527049248864238));
-  g[0] = t6*(s2*Scalar(2.11183794)) - t4*c2;
-  g[1] = t5*Scalar(0.22231422) - s2*(Scalar(63.4707)*x.q[2]);
+  const Scalar t7 = t2*c4 + t3*s4;
+  const Scalar t8 = t4*c2 - t7*s2;
+  g[0] = -t8*Scalar(2.11183794);
+  g[1] = t6 - s2*(Scalar(63.4707)*x.q[2]);
   g[2] = c2*Scalar(63.4707);
-  g[3] = -t4;
+  g[3] = -t4*Scalar(2.11183794);
   g[4] = -t2*Scalar(2.11183794);
   g[5] = Scalar(0);
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 24 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt.
+// 22 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -453,7 +456,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 120 mul, 75 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 118 mul, 75 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -476,7 +479,7 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t8 = (t7*t7);
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
-  const Scalar t10 = t6 + qd[5];
+  const Scalar t10 = t6*Scalar(2.8044197655505076) + Scalar(2.8044197655505076)*qd[5];
   const Scalar t11 = t1*qd[1];
   const Scalar t12 = t0*qd[1];
   // Link 3, outward
@@ -498,61 +501,62 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t26 = t20*c5 - t17*s5;
   // Link 5, inward
   const Scalar t27 = t6*t7;
-  const Scalar t28 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
-      + (t25*Scalar(2012.3955353637332) - t27*Scalar(984.2161235440387))
-      - t21*Scalar(980.4768971899714);
+  const Scalar t28 = (t6*t6) - t8 + t25*Scalar(2012.3955353637332) - t27*Scalar(984.2161235440387)
+      + t10*t7 - t21*Scalar(980.4768971899714);
   const Scalar t29 = t5*t7;
   const Scalar t30 = t24 - t29*Scalar(3.7392263540673434) - t22*Scalar(2.8044197655505076);
-  const Scalar t31 = t19*Scalar(984.2161235440387) + t29 - t10*(t5*Scalar(2.8044197655505076))
-      + t23*Scalar(980.4768971899714) - t22 + t26*Scalar(2012.3955353637332);
+  const Scalar t31 = t10*t5 - t29 + t22;
+  const Scalar t32 = t26*Scalar(2.052466040894203) + (t19*Scalar(1.0038136812451002) + t23)
+      - t31*Scalar(0.0010199118437833482);
   // Link 4, inward
-  const Scalar t32 = t24*c5 + t9*s5;
-  const Scalar t33 = t2*t3;
-  const Scalar t34 = t33 + t12;
-  const Scalar t35 = t32*Scalar(9.499338099020386) + t34;
-  const Scalar t36 = (t4*t4);
-  const Scalar t37 = t21 + t27;
-  const Scalar t38 = t37*Scalar(9.499338099020386) + ((t2*t2) + t36);
-  const Scalar t39 = (t3*t3) - t36;
-  const Scalar t40 = t3*t4;
-  const Scalar t41 = t18 + t40;
-  const Scalar t42 = t28*c5
-      + (t17*Scalar(211.84586908968535) - t39*Scalar(50.15648662291772) - t41*Scalar(61.393635836745375))
-      + t30*s5;
-  const Scalar t43 = t34*Scalar(50.15648662291772) - t31;
-  const Scalar t44 = t19 + t2*t4;
-  const Scalar t45 = t44*Scalar(50.15648662291772)
-      - (t20*Scalar(211.84586908968535) + t34*Scalar(61.393635836745375)) - t28*s5 + t30*c5;
+  const Scalar t33 = t24*c5 + t9*s5;
+  const Scalar t34 = t2*t3;
+  const Scalar t35 = t34 + t12;
+  const Scalar t36 = t33*Scalar(9.499338099020386) + t35;
+  const Scalar t37 = (t4*t4);
+  const Scalar t38 = t21 + t27;
+  const Scalar t39 = t38*Scalar(9.499338099020386) + ((t2*t2) + t37);
+  const Scalar t40 = t28*c5 + t30*s5;
+  const Scalar t41 = t3*t4;
+  const Scalar t42 = t18 + t41;
+  const Scalar t43 = t40*Scalar(0.019937600644122384)
+      + (t17*Scalar(4.2236983360171765) + (t37 - (t3*t3)) - t42*Scalar(1.2240417934037098));
+  const Scalar t44 = t35 - t32*Scalar(19.54835681696189);
+  const Scalar t45 = t19 + t2*t4;
+  const Scalar t46 = t30*c5
+      + (t45*Scalar(50.15648662291772) - (t20*Scalar(211.84586908968535) + t35*Scalar(61.393635836745375)))
+      - t28*s5;
   // Link 3, inward
-  const Scalar t46 = t0*t1;
-  const Scalar t47 = t46*Scalar(125.2905745300503) - t15*Scalar(285.49995587326805) - t35*s4
-      + t38*c4;
-  const Scalar t48 = t9*c5 - t24*s5;
-  const Scalar t49 = (t0*t0) + t16;
-  const Scalar t50 = t48*Scalar(9.499338099020386)
-      + (t17*Scalar(285.49995587326805) - t49*Scalar(125.2905745300503) - t41);
-  const Scalar t51 = t35*c4 + t38*s4;
-  const Scalar t52 = t51*Scalar(0.007981446359799037)
+  const Scalar t47 = t0*t1;
+  const Scalar t48 = t47*Scalar(125.2905745300503) - t15*Scalar(285.49995587326805) - t36*s4
+      + t39*c4;
+  const Scalar t49 = t9*c5 - t24*s5;
+  const Scalar t50 = (t0*t0) + t16;
+  const Scalar t51 = t49*Scalar(9.499338099020386)
+      + (t17*Scalar(285.49995587326805) - t50*Scalar(125.2905745300503) - t42);
+  const Scalar t52 = t36*c4 + t39*s4;
+  const Scalar t53 = t52*Scalar(0.007981446359799037)
       + (t13*Scalar(2.278702583527481) - t11*Scalar(2));
   // Link 2, inward
-  const Scalar t53 = t12*Scalar(149.56905416269373) - t45;
-  const Scalar t54 = t42*(s4*Scalar(3.767572336480197e-05))
-      + (t43*(c4*Scalar(3.767572336480197e-05)) + (t13 - t11*Scalar(3.026485428806393)))
-      - t52*x.q[2];
-  const Scalar t55 = t53*Scalar(0.030652032637735575) + t47;
-  const Scalar t56 = t50 - t54*Scalar(813.575159286041);
-  const Scalar t57 = t55*c2 - t56*s2;
-  v[0] = -t57*Scalar(0.003489948);
-  v[1] = t43*(s4*Scalar(0.000106974)) + (t15*Scalar(2.839335) - t46*Scalar(4.2886030025))
-      - t42*(c4*Scalar(0.000106974)) + t47*(Scalar(0.022662)*x.q[2]);
-  v[2] = -t50*Scalar(0.022662);
-  v[3] = t45*Scalar(0.000106974);
-  v[4] = -t31*Scalar(0.000106974);
+  const Scalar t54 = t12*Scalar(149.56905416269373) - t46;
+  const Scalar t55 = t53*x.q[2] - t13;
+  const Scalar t56 = t43*s4 + (t44*c4 - t11*Scalar(1601.584586725413))
+      - t55*Scalar(529.1895911612095);
+  const Scalar t57 = t54*Scalar(0.030652032637735575) + t48;
+  const Scalar t58 = t51 - t56*Scalar(1.5373982649598217);
+  const Scalar t59 = t57*c2 - t58*s2;
+  const Scalar t60 = t43*c4 - t44*s4;
+  v[0] = -t59*Scalar(0.003489948);
+  v[1] = t48*(Scalar(0.022662)*x.q[2]) + (t15*Scalar(2.839335) - t47*Scalar(4.2886030025))
+      - t60*Scalar(0.00536544);
+  v[2] = -t51*Scalar(0.022662);
+  v[3] = t46*Scalar(0.000106974);
+  v[4] = -t32*Scalar(0.1048855356);
   v[5] = -t22*Scalar(0.0003);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 120 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt.
+// 118 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -1759,7 +1763,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 183 mul, 91 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 177 mul, 92 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1790,7 +1794,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t14 = (t3*t3) + t13;
   const Scalar t15 = t8*c4 + s4*Scalar(0.154);
   const Scalar t16 = t3*t1;
-  const Scalar t17 = t12*Scalar(0.019937600644122384) + t16*Scalar(0.07455120176537246);
+  const Scalar t17 = t16*Scalar(3.7392263540673434) + t12;
   const Scalar t18 = t11*c5 + t10*(s5*Scalar(6.4935064935064934));
   // Link 5, inward
   const Scalar t19 = t4*t1;
@@ -1798,116 +1802,122 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t21 = t18*Scalar(309.90891244601494) + (t16 - t12*Scalar(977.6724774244209));
   // Link 4, inward
   const Scalar t22 = t0*t1;
-  const Scalar t23 = t12*c5 + t22*Scalar(0.10527049248864238) + t14*s5;
-  const Scalar t24 = (c2*c2);
-  const Scalar t25 = (t0*t0) + t24 - t19*Scalar(9.499338099020386);
-  const Scalar t26 = t1*c2;
-  const Scalar t27 = t17*s5
-      + (t10*Scalar(4.2236983360171765) + (t24 - t13) - t26*Scalar(1.2240417934037098))
-      - t20*(c5*Scalar(0.019937600644122384));
-  const Scalar t28 = t21*Scalar(0.019937600644122384) + t22;
-  const Scalar t29 = t17*c5
-      + (t11*Scalar(0.6504495437466452) + (t0*c2 - t22*Scalar(1.2240417934037098)))
-      + t20*(s5*Scalar(0.019937600644122384));
+  const Scalar t23 = t14*s5 + t12*c5;
+  const Scalar t24 = t23*Scalar(9.499338099020386) + t22;
+  const Scalar t25 = (c2*c2);
+  const Scalar t26 = (t0*t0) + t25 - t19*Scalar(9.499338099020386);
+  const Scalar t27 = t1*c2;
+  const Scalar t28 = t20*c5 - t17*s5;
+  const Scalar t29 = t10*Scalar(4.2236983360171765) + (t25 - t13) - t27*Scalar(1.2240417934037098)
+      - t28*Scalar(0.019937600644122384);
+  const Scalar t30 = t21*Scalar(0.019937600644122384) + t22;
+  const Scalar t31 = t20*s5 + t17*c5;
+  const Scalar t32 = t31*Scalar(0.000106974)
+      + (t11*Scalar(0.003489948) + (c2*Scalar(0.00536544)*t0 - t22*Scalar(0.0065675228)));
   // Link 3, inward
-  const Scalar t30 = t25*(c4*Scalar(0.007981446359799037)) + (t7 - t8*Scalar(2.278702583527481))
-      - t23*(s4*Scalar(0.07581845749092657));
-  const Scalar t31 = t12*s5
-      + (t9*Scalar(13.189400484963349) - t10*Scalar(30.054720960264593) + t26*Scalar(0.10527049248864238))
-      - t14*c5;
-  const Scalar t32 = Scalar(43.96699320448327) - t25*s4 - t23*(c4*Scalar(9.499338099020386));
+  const Scalar t33 = t26*c4 - t24*s4;
+  const Scalar t34 = t33*Scalar(0.007981446359799037) + (t7 - t8*Scalar(2.278702583527481));
+  const Scalar t35 = t14*c5 - t12*s5;
+  const Scalar t36 = t9 - t10*Scalar(2.278702583527481) + t27*Scalar(0.007981446359799037)
+      - t35*Scalar(0.07581845749092657);
+  const Scalar t37 = t24*c4 + t26*s4;
+  const Scalar t38 = Scalar(185.70331603745453) - t37*Scalar(4.2236983360171765);
+  const Scalar t39 = t29*c4 - t30*s4;
+  const Scalar t40 = t39*Scalar(0.0018896819149554385) + (t7*Scalar(1.5076075920946277) - t8);
   // Link 2, inward
-  const Scalar t33 = Scalar(81.49519703882626) - t27*s4 - t32*(Scalar(4.2236983360171765)*x.q[2])
-      - t28*c4;
-  const Scalar t34 = t5*t6;
+  const Scalar t41 = t38*x.q[2] + (t29*s4 + t30*c4);
+  const Scalar t42 = Scalar(1) - t41*Scalar(0.012270661785424925);
+  const Scalar t43 = t5*t6;
   // Link 5, outward
-  const Scalar t35 = (s4*s4);
-  const Scalar t36 = (t5*t5) + t35;
-  const Scalar t37 = t5*s4;
-  const Scalar t38 = t37*Scalar(3.7392263540673434) + t34;
+  const Scalar t44 = (s4*s4);
+  const Scalar t45 = (t5*t5) + t44;
+  const Scalar t46 = t5*s4;
+  const Scalar t47 = t46*Scalar(3.7392263540673434) + t43;
   // Link 5, inward
-  const Scalar t39 = t6*s4;
-  const Scalar t40 = t35 - (t6*t6) - t39*Scalar(981.4117037784882);
-  const Scalar t41 = s5*x.q[2];
-  const Scalar t42 = t34*Scalar(0.485825206945567) + t41 - t37*Scalar(0.0004969202040190641);
+  const Scalar t48 = t6*s4;
+  const Scalar t49 = t44 - (t6*t6) - t48*Scalar(981.4117037784882);
+  const Scalar t50 = s5*x.q[2];
+  const Scalar t51 = t43*Scalar(0.485825206945567) + t50 - t46*Scalar(0.0004969202040190641);
   // Link 4, inward
-  const Scalar t43 = c4*s4;
-  const Scalar t44 = t34*c5 - t36*s5;
-  const Scalar t45 = t44*Scalar(9.499338099020386) + t43;
-  const Scalar t46 = (c4*c4) - t39*Scalar(9.499338099020386);
-  const Scalar t47 = t38*s5 + (t35*Scalar(50.15648662291772) - Scalar(211.84586908968535)*x.q[2])
-      + t40*c5;
-  const Scalar t48 = t43 - t42*Scalar(40.122338522096975);
-  const Scalar t49 = t43*Scalar(61.393635836745375) - t38*c5 + t40*s5;
-  const Scalar t50 = t45*s4 + t46*c4;
+  const Scalar t52 = c4*s4;
+  const Scalar t53 = t43*c5 - t45*s5;
+  const Scalar t54 = t53*Scalar(9.499338099020386) + t52;
+  const Scalar t55 = (c4*c4) - t48*Scalar(9.499338099020386);
+  const Scalar t56 = t47*s5 + t49*c5;
+  const Scalar t57 = t56*Scalar(0.019937600644122384) + (t44 - Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t58 = t52 - t51*Scalar(40.122338522096975);
+  const Scalar t59 = t47*c5 - t49*s5;
+  const Scalar t60 = t52*Scalar(0.0065675228) - t59*Scalar(0.000106974);
+  const Scalar t61 = t54*s4 + t55*c4;
   // Link 3, inward
-  const Scalar t51 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - t34*s5
-      - t36*c5;
-  const Scalar t52 = t45*c4 - t46*s4;
-  const Scalar t53 = t47*c4 - t48*(s4*Scalar(50.15648662291772));
+  const Scalar t62 = t45*c5 + t43*s5;
+  const Scalar t63 = Scalar(125.2905745300503) - Scalar(285.49995587326805)*x.q[2]
+      - t62*Scalar(9.499338099020386);
+  const Scalar t64 = t54*c4 - t55*s4;
+  const Scalar t65 = t57*c4 - t58*s4;
   // Link 2, inward
-  const Scalar t54 = t47*(s4*Scalar(0.019937600644122384)) + t48*c4
-      - t52*(Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t66 = t57*s4 + t58*c4 - t64*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 5, outward
-  const Scalar t55 = c5*s5;
-  const Scalar t56 = (s5*s5);
-  const Scalar t57 = (c5*c5);
+  const Scalar t67 = c5*s5;
+  const Scalar t68 = (s5*s5);
+  const Scalar t69 = (c5*c5);
   // Link 5, inward
-  const Scalar t58 = t55*c5;
-  const Scalar t59 = t56*s5 + t58;
-  const Scalar t60 = t55*s5;
-  const Scalar t61 = t56*c5 - t60;
-  const Scalar t62 = t58 - t57*s5;
+  const Scalar t70 = t67*c5;
+  const Scalar t71 = t68*s5 + t70;
+  const Scalar t72 = t67*s5;
+  const Scalar t73 = t68*c5 - t72;
+  const Scalar t74 = t70*Scalar(0.000106974) - s5*Scalar(0.000106974)*t69;
   // Link 4, inward
-  const Scalar t63 = t57*c5 + Scalar(50.15648662291772) + t60;
-  const Scalar t64 = c4 - t59*(s4*Scalar(9.499338099020386));
+  const Scalar t75 = t69*c5 + t72;
+  const Scalar t76 = t75*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
+  const Scalar t77 = c4 - t71*(s4*Scalar(9.499338099020386));
   // Link 3, inward
-  const Scalar t65 = t59*c4 + s4*Scalar(0.10527049248864238);
-  const Scalar t66 = t63*c4 + s4*Scalar(977.6724774244209)*t55;
+  const Scalar t78 = t71*c4 + s4*Scalar(0.10527049248864238);
+  const Scalar t79 = t76*(c4*Scalar(4.615017897802489)) + s4*Scalar(4.615017897802489)*t67;
   // Link 2, inward
-  const Scalar t67 = t55*c4 - t63*(s4*Scalar(0.0010228374257137715))
-      + t65*(Scalar(2.0583534689093277)*x.q[2]);
+  const Scalar t80 = t67*c4 - t76*s4 + t78*(Scalar(2.0583534689093277)*x.q[2]);
   // Link 4, inward
-  const Scalar t68 = s4*s5;
+  const Scalar t81 = s4*s5;
   // Link 2, inward
-  const Scalar t69 = t68*c2 + c5*s2;
-  const Scalar t70 = c5*Scalar(0.0004969202040190641)*s4 + t41*c4;
-  const Scalar t71 = t29 - t30*Scalar(81.49519703882626);
-  const Scalar t72 = t31 - t33*Scalar(0.16184267250350476);
-  const Scalar t73 = t49 - t50*Scalar(32.62426383981154);
-  const Scalar t74 = t51 - t54*Scalar(0.16184267250350476);
-  const Scalar t75 = t62 - t64*Scalar(32.62426383981154);
-  const Scalar t76 = t67*Scalar(3.1547091360101756) + t61;
-  const Scalar t77 = t27*c4 - t28*s4;
-  const Scalar t78 = t30*x.q[2] + t8;
-  C[0] = t71*(c2*Scalar(0.00536544)) - t72*(s2*Scalar(0.033152196));
-  C[1] = t73*(c2*Scalar(0.000106974)) - t74*(s2*Scalar(0.033152196));
+  const Scalar t82 = t81*c2 + c5*s2;
+  const Scalar t83 = c4*Scalar(2012.3955353637332)*t50 + c5*s4;
+  const Scalar t84 = t36 - t42;
+  const Scalar t85 = -(t84*s2 + t34*c2);
+  const Scalar t86 = t83*s2 + t2;
+  const Scalar t87 = t34*x.q[2] - t40;
+  const Scalar t88 = t77*x.q[2] - t79;
+  const Scalar t89 = t60 - t61*Scalar(0.003489948);
+  const Scalar t90 = t63 - t66*Scalar(1.5373982649598217);
+  const Scalar t91 = t74 - t77*Scalar(0.003489948);
+  const Scalar t92 = t80*Scalar(3.1547091360101756) + t73;
+  C[0] = t85*Scalar(0.43725759) + t32*c2;
+  C[1] = t89*c2 - t90*(s2*Scalar(0.003489948));
   C[2] = Scalar(0);
-  C[3] = t76*(s2*Scalar(0.033152196)) + t75*(c2*Scalar(0.000106974));
-  C[4] = t69*Scalar(0.033152196) + t2*Scalar(0.000106974) + t70*(s2*Scalar(0.215274));
+  C[3] = t92*(s2*Scalar(0.033152196)) + t91*c2;
+  C[4] = t86*Scalar(0.000106974) + t82*Scalar(0.033152196);
   C[5] = Scalar(0);
-  C[6] = t78*Scalar(2.839335) - t7*Scalar(4.2886030025) - t77*Scalar(0.00536544);
-  C[7] = t50*(Scalar(0.022662)*x.q[2]) + t53*Scalar(0.000106974);
+  C[6] = t87*Scalar(2.839335) - t7*Scalar(0.008);
+  C[7] = t65*Scalar(0.00536544) + t61*(Scalar(0.022662)*x.q[2]);
   C[8] = Scalar(0);
-  C[9] = t64*(Scalar(0.022662)*x.q[2]) - t66*Scalar(0.000106974);
-  C[10] = t5*Scalar(0.000106974) - t68*(Scalar(0.215274)*x.q[2]);
+  C[9] = t88*Scalar(0.022662);
+  C[10] = t5*Scalar(0.000106974) - t81*(Scalar(0.215274)*x.q[2]);
   C[11] = Scalar(0);
-  C[12] = t31*Scalar(0.215274);
-  C[13] = t51*Scalar(0.215274);
+  C[12] = t36*Scalar(2.839335);
+  C[13] = t63*Scalar(0.022662);
   C[14] = Scalar(0);
-  C[15] = -t61*Scalar(0.215274);
+  C[15] = -t73*Scalar(0.215274);
   C[16] = -c5*Scalar(0.215274);
   C[17] = Scalar(0);
-  C[18] = t29*Scalar(0.00536544);
-  C[19] = t49*Scalar(0.000106974);
+  C[18] = t32;
+  C[19] = t60;
   C[20] = Scalar(0);
-  C[21] = t62*Scalar(0.000106974);
+  C[21] = t74;
   C[22] = s5*Scalar(0.000106974);
   C[23] = Scalar(0);
   C[24] = t21*Scalar(0.000106974);
-  C[25] = t42*Scalar(0.215274);
+  C[25] = t51*Scalar(0.215274);
   C[26] = Scalar(0);
-  C[27] = -t55*Scalar(0.1045855356);
+  C[27] = -t67*Scalar(0.1045855356);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -1919,7 +1929,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 183 mul, 91 add, 0 div, 6 sin/cos, 0 sqrt.
+// 177 mul, 92 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -1934,7 +1944,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 382 mul, 201 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 371 mul, 202 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -1957,7 +1967,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t8 = (t7*t7);
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
-  const Scalar t10 = t6 + qd[5];
+  const Scalar t10 = t6*Scalar(2.8044197655505076) + Scalar(2.8044197655505076)*qd[5];
   // Link 3, outward
   const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
   // Link 4, outward
@@ -1968,220 +1978,226 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t15 = t12*c5 + c2*s5;
   const Scalar t16 = c2*c5 - t12*s5;
   const Scalar t17 = c2*c4 - t11*s4;
-  const Scalar t18 = t15 - t17*Scalar(0.3160797702977073);
+  const Scalar t18 = t15*Scalar(30.053609853212713) - t17*Scalar(9.499338099020386);
   const Scalar t19 = t14*c5 - s2*s5;
   const Scalar t20 = t19*Scalar(0.314878922456657) + (t16*Scalar(0.0010160370025225005) + t13);
   // Link 5, inward
-  const Scalar t21 = t16*Scalar(2.8044197655505076) + t13;
+  const Scalar t21 = t16*Scalar(0.08596116618356492) + t13*Scalar(0.030652032637735575);
   // Link 4, inward
-  const Scalar t22 = c2 - c5*Scalar(9.499338099020386)*t13;
-  const Scalar t23 = t18*c5 + (t12*Scalar(0.06261609632281842) - s2*Scalar(0.0332738730849366))
-      - t21*(s5*Scalar(0.0010199118437833482));
-  const Scalar t24 = t20*Scalar(19.622908018727262) + c2;
-  const Scalar t25 = t18*(s5*Scalar(15.970334446345584))
-      + (t13*Scalar(0.8169655688138608) + c2 - t14*Scalar(0.5313948814916942))
-      + t21*(c5*Scalar(0.016288333251009042));
+  const Scalar t22 = c2*Scalar(0.10527049248864238) - t13*c5;
+  const Scalar t23 = t18*c5 - s2 - t21*s5;
+  const Scalar t24 = t23*Scalar(0.6504495437466452) + t12*Scalar(1.2240417934037098);
+  const Scalar t25 = t20*Scalar(19.622908018727262) + c2;
+  const Scalar t26 = t18*s5 - t14 + t21*c5;
+  const Scalar t27 = t26*Scalar(0.5313948814916942) + (t13*Scalar(0.8169655688138608) + c2);
   // Link 3, inward
-  const Scalar t26 = c2 - t15*(c4*Scalar(0.21605612316586043))
-      - t22*(s4*Scalar(0.0227443344908569));
-  const Scalar t27 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
-  const Scalar t28 = s2*Scalar(125.2905745300503) - t11*Scalar(43.96699320448327)
-      - t15*(s4*Scalar(9.499338099020386)) + t22*c4;
-  const Scalar t29 = t23*(c4*Scalar(0.2398712749617451)) + c2
-      - t24*(s4*Scalar(0.012270661785424925));
+  const Scalar t28 = t15*c4 + t22*s4;
+  const Scalar t29 = c2 - t28*Scalar(0.21605612316586043);
+  const Scalar t30 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
+  const Scalar t31 = t22*c4 - t15*s4;
+  const Scalar t32 = t31*Scalar(40.122338522096975)
+      + (s2*Scalar(529.1895911612095) - t11*Scalar(185.70331603745453));
+  const Scalar t33 = t24*c4 - t25*s4;
+  const Scalar t34 = t33*Scalar(0.012270661785424925) + c2;
   // Link 2, inward
-  const Scalar t30 = t23*(s4*Scalar(19.54835681696189))
-      + (s2*Scalar(800.4195373538796) - t11*Scalar(81.49519703882626) - t28*(Scalar(4.2236983360171765)*x.q[2]))
-      + t24*c4;
+  const Scalar t35 = t24*s4
+      + (t25*c4 + (s2*Scalar(800.4195373538796) - t11*Scalar(81.49519703882626) - t32*x.q[2]));
   // Link 1, inward
-  const Scalar t31 = t25*Scalar(1.0945871333333332) + c2;
-  const Scalar t32 = t31*Scalar(0.03910259033806275) + t26;
-  const Scalar t33 = t30*Scalar(0.03496710038390923) + t27;
-  const Scalar t34 = t33*s2 + t32*c2;
-  const Scalar t35 = t34*Scalar(0.31949443610961964) + Scalar(1);
+  const Scalar t36 = t27*Scalar(1.0945871333333332) + c2;
+  const Scalar t37 = t36*Scalar(0.03910259033806275) + t29;
+  const Scalar t38 = t35*Scalar(0.03496710038390923) + t30;
+  const Scalar t39 = t37*c2 + t38*s2;
+  const Scalar t40 = t39*Scalar(0.31949443610961964) + Scalar(1);
   // Link 4, outward
-  const Scalar t36 = s4*x.q[2];
+  const Scalar t41 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t37 = c4*c5;
-  const Scalar t38 = c4*s5;
-  const Scalar t39 = t37*Scalar(0.4872187797876195) + c4*x.q[2];
-  const Scalar t40 = t36*c5 + s4*Scalar(0.4890768769103561) + t38*Scalar(0.0004969202040190641);
+  const Scalar t42 = c4*c5;
+  const Scalar t43 = c4*s5;
+  const Scalar t44 = t42*Scalar(980.4768971899714) + c4*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t45 = t41*c5 + s4*Scalar(0.4890768769103561) + t43*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t41 = t38*Scalar(2.8044197655505076) + s4;
+  const Scalar t46 = t43*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t42 = t39*(c5*Scalar(32.77856911284724)) + c4
-      + t41*(s5*Scalar(0.016288333251009042));
+  const Scalar t47 = t44*c5 + t46*s5;
+  const Scalar t48 = t47*Scalar(0.016288333251009042) + c4;
   // Link 3, inward
-  const Scalar t43 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - (s4*s4)*c5
-      - t37*c4;
-  const Scalar t44 = t1*qd[1];
-  const Scalar t45 = t0*qd[1];
+  const Scalar t49 = t48*(c4*Scalar(0.002313049640144611))
+      + (t45*(s4*Scalar(0.07581845749092657)) + (Scalar(1.509720762960341) - x.q[2]));
+  const Scalar t50 = (s4*s4)*c5 + t42*c4;
+  const Scalar t51 = Scalar(1) - Scalar(2.278702583527481)*x.q[2] - t50*Scalar(0.07581845749092657);
+  const Scalar t52 = t1*qd[1];
+  const Scalar t53 = t0*qd[1];
   // Link 3, outward
-  const Scalar t46 = t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154) + t44*(Scalar(2)*x.q[2]);
+  const Scalar t54 = t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154) + t52*(Scalar(2)*x.q[2]);
   // Link 4, outward
-  const Scalar t47 = t3*qd[3] + t44*s4;
-  const Scalar t48 = t44*c4 - t2*qd[3];
+  const Scalar t55 = t3*qd[3] + t52*s4;
+  const Scalar t56 = t52*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t49 = t47*c5 - t45*s5 + t6*qd[4];
-  const Scalar t50 = t47*s5 + t45*c5 + t5*qd[4];
-  const Scalar t51 = t5*t6;
-  const Scalar t52 = t51 + t48;
+  const Scalar t57 = t55*c5 - t53*s5 + t6*qd[4];
+  const Scalar t58 = t5*qd[4] + t53*c5 + t55*s5;
+  const Scalar t59 = t5*t6;
+  const Scalar t60 = t59 + t56;
   // Link 5, inward
-  const Scalar t53 = t5*t7;
-  const Scalar t54 = t52 - t53*Scalar(3.7392263540673434) - t50*Scalar(2.8044197655505076);
+  const Scalar t61 = t5*t7;
+  const Scalar t62 = t60 - t61*Scalar(3.7392263540673434) - t58*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t55 = t52*c5 + t9*s5;
-  const Scalar t56 = t2*t3;
-  const Scalar t57 = t56 + t45;
-  const Scalar t58 = t55*Scalar(9.499338099020386) + t57;
-  const Scalar t59 = (t4*t4);
-  const Scalar t60 = t6*t7;
-  const Scalar t61 = t49 + t60;
-  const Scalar t62 = t61*Scalar(9.499338099020386) + ((t2*t2) + t59);
+  const Scalar t63 = t60*c5 + t9*s5;
+  const Scalar t64 = t2*t3;
+  const Scalar t65 = t64 + t53;
+  const Scalar t66 = t63*Scalar(9.499338099020386) + t65;
+  const Scalar t67 = (t4*t4);
+  const Scalar t68 = t6*t7;
+  const Scalar t69 = t57 + t68;
+  const Scalar t70 = t69*Scalar(9.499338099020386) + ((t2*t2) + t67);
   // Link 3, outward
-  const Scalar t63 = t0*x.q[2];
-  const Scalar t64 = t63*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
-  const Scalar t65 = (qd[1]*qd[1]);
-  const Scalar t66 = c2*Scalar(9.81) - t65*x.q[2] - t63*t0;
+  const Scalar t71 = t0*x.q[2];
+  const Scalar t72 = t71*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
+  const Scalar t73 = (qd[1]*qd[1]);
+  const Scalar t74 = c2*Scalar(9.81) - t73*x.q[2] - t71*t0;
   // Link 4, outward
-  const Scalar t67 = t46*c4 + t64*s4;
+  const Scalar t75 = t54*c4 + t72*s4;
   // Link 5, outward
-  const Scalar t68 = t64*c4 - t46*s4;
-  const Scalar t69 = t67*c5 + t66*s5;
+  const Scalar t76 = t72*c4 - t54*s4;
+  const Scalar t77 = t75*c5 + t74*s5;
   // Link 5, inward
-  const Scalar t70 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
-      + (t68*Scalar(2012.3955353637332) - t60*Scalar(984.2161235440387))
-      - t49*Scalar(980.4768971899714);
-  const Scalar t71 = t48*Scalar(984.2161235440387) + t53 - t10*(t5*Scalar(2.8044197655505076))
-      + t51*Scalar(980.4768971899714) - t50 + t69*Scalar(2012.3955353637332);
+  const Scalar t78 = (t6*t6) - t8 - t68*Scalar(984.2161235440387) + t76*Scalar(2012.3955353637332)
+      + t10*t7 - t57*Scalar(980.4768971899714);
+  const Scalar t79 = t10*t5 - t61 + t58;
+  const Scalar t80 = t59*Scalar(0.4872187797876195) + t56*Scalar(0.4890768769103561) + t77
+      - t79*Scalar(0.0004969202040190641);
   // Link 4, inward
-  const Scalar t72 = (t3*t3) - t59;
-  const Scalar t73 = t3*t4;
-  const Scalar t74 = t47 + t73;
-  const Scalar t75 = t54*s5
-      - (t72*Scalar(50.15648662291772) + t66*Scalar(211.84586908968535) + t74*Scalar(61.393635836745375))
-      + t70*c5;
-  const Scalar t76 = t57*Scalar(50.15648662291772) - t71;
-  const Scalar t77 = t48 + t2*t4;
-  const Scalar t78 = t54*c5
-      + (t77*Scalar(50.15648662291772) - (t67*Scalar(211.84586908968535) + t57*Scalar(61.393635836745375)))
-      - t70*s5;
+  const Scalar t81 = t78*c5 + t62*s5;
+  const Scalar t82 = t3*t4;
+  const Scalar t83 = t55 + t82;
+  const Scalar t84 = t81*Scalar(0.019937600644122384)
+      + (t67 - (t3*t3) - t74*Scalar(4.2236983360171765) - t83*Scalar(1.2240417934037098));
+  const Scalar t85 = t65 - t80*Scalar(40.122338522096975);
+  const Scalar t86 = t56 + t2*t4;
+  const Scalar t87 = t62*c5
+      + (t86*Scalar(50.15648662291772) - (t75*Scalar(211.84586908968535) + t65*Scalar(61.393635836745375)))
+      - t78*s5;
   // Link 3, inward
-  const Scalar t79 = t0*t1;
-  const Scalar t80 = t79*Scalar(125.2905745300503) - t64*Scalar(285.49995587326805) - t58*s4
-      + t62*c4;
-  const Scalar t81 = t9*c5 - t52*s5;
-  const Scalar t82 = (t0*t0) + t65;
-  const Scalar t83 = t81*Scalar(9.499338099020386)
-      - (t66*Scalar(285.49995587326805) + t82*Scalar(125.2905745300503) + t74);
-  const Scalar t84 = t58*c4 + t62*s4;
-  const Scalar t85 = t84*Scalar(0.007981446359799037)
-      + (t46*Scalar(2.278702583527481) - t44*Scalar(2));
+  const Scalar t88 = t0*t1;
+  const Scalar t89 = t88*Scalar(125.2905745300503) - t72*Scalar(285.49995587326805) - t66*s4
+      + t70*c4;
+  const Scalar t90 = t9*c5 - t60*s5;
+  const Scalar t91 = (t0*t0) + t73;
+  const Scalar t92 = t90*Scalar(9.499338099020386)
+      - (t74*Scalar(285.49995587326805) + t91*Scalar(125.2905745300503) + t83);
+  const Scalar t93 = t66*c4 + t70*s4;
+  const Scalar t94 = t93*Scalar(0.007981446359799037)
+      + (t54*Scalar(2.278702583527481) - t52*Scalar(2));
   // Link 2, inward
-  const Scalar t86 = t80*c2 - t83*s2;
-  const Scalar t87 = t45*Scalar(1.6) - t78*Scalar(0.0106974);
-  const Scalar t88 = t75*(s4*Scalar(3.767572336480197e-05))
-      + (t76*(c4*Scalar(3.767572336480197e-05)) + (t46 - t44*Scalar(3.026485428806393)))
-      - t85*x.q[2];
+  const Scalar t95 = t89*c2 - t92*s2;
+  const Scalar t96 = t53*Scalar(1.6) - t87*Scalar(0.0106974);
+  const Scalar t97 = t94*x.q[2] - t54;
+  const Scalar t98 = t84*s4 + (t85*c4 - t52*Scalar(1601.584586725413))
+      - t97*Scalar(529.1895911612095);
   // LDL^T factorisation of M
-  const Scalar t89 = Scalar(1)/t35;
-  const Scalar t90 = t26*x.q[2] - t29*Scalar(0.4388462132921175);
-  const Scalar t91 = t89*t90;
-  const Scalar t92 = t89*t27;
-  const Scalar t93 = t89*t25;
-  const Scalar t94 = t89*t20;
-  const Scalar t95 = t89*t16;
-  const Scalar t96 = t91*t35;
-  const Scalar t97 = t43*x.q[2] - t40*s4;
-  const Scalar t98 = t42*(c4*Scalar(0.3648623777777778))
-      + (Scalar(239.14461125) - Scalar(157.74083333333334)*x.q[2]) - t97*Scalar(11.959666666666667)
-      - t91*Scalar(114.84050009051327)*t96;
-  const Scalar t99 = Scalar(1)/t98;
-  const Scalar t100 = c4 - s4*Scalar(9.499338099020386)*s5 - t92*Scalar(91.21564741105105)*t96;
+  const Scalar t99 = Scalar(1)/t40;
+  const Scalar t100 = t29*x.q[2] - t34*Scalar(0.4388462132921175);
   const Scalar t101 = t99*t100;
-  const Scalar t102 = s4*Scalar(50.15648662291772) - t36*Scalar(211.84586908968535)
-      - t39*(s5*Scalar(2012.3955353637332)) + t41*c5 - t93*Scalar(127.36964326220973)*t96;
-  const Scalar t103 = t99*t102;
-  const Scalar t104 = t40 - t94*Scalar(1.0146580584592733)*t96;
-  const Scalar t105 = t99*t104;
-  const Scalar t106 = t38 - t95*Scalar(2.0746391955170105)*t96;
-  const Scalar t107 = t99*t106;
-  const Scalar t108 = t92*t35;
-  const Scalar t109 = t101*t98;
-  const Scalar t110 = Scalar(1) - t108*(t92*Scalar(0.31949443610961964))
-      - t101*Scalar(0.004409808037094281)*t109;
-  const Scalar t111 = Scalar(1)/t110;
-  const Scalar t112 = t103*Scalar(0.00988461589240819)*t109 + t108*t93;
-  const Scalar t113 = t111*t112;
-  const Scalar t114 = t105*Scalar(1.259)*t109 + (t108*(t94*Scalar(1.0146580584592733)) + s5);
-  const Scalar t115 = t111*t114;
-  const Scalar t116 = t107*Scalar(0.6068525084846143)*t109 + t108*t95;
-  const Scalar t117 = t111*t116;
-  const Scalar t118 = t93*(t35*Scalar(0.013674742787221366));
-  const Scalar t119 = t103*t98;
-  const Scalar t120 = t113*(t110*Scalar(0.004369004235747378));
-  const Scalar t121 = (c5*c5)*Scalar(0.04567932371700331) + Scalar(1)
-      + (s5*s5)*Scalar(15.970334446345584) - t118*t93 - t103*Scalar(9.680156451074672e-05)*t119
-      - t120*t113;
-  const Scalar t122 = Scalar(1)/t121;
-  const Scalar t123 = c5 - t118*(t94*Scalar(984.2161235440387))
-      - t105*Scalar(11.959666666666667)*t119 - t115*Scalar(969.9978385216202)*t120;
-  const Scalar t124 = t122*t123;
-  const Scalar t125 = c5 - t118*t95 - t107*Scalar(0.005943)*t119 - t120*t117;
-  const Scalar t126 = t122*t125;
-  const Scalar t127 = t94*t35;
-  const Scalar t128 = t105*t98;
-  const Scalar t129 = t115*t110;
-  const Scalar t130 = t124*t121;
-  const Scalar t131 = Scalar(1) - t127*(t94*Scalar(0.2192230864497095))
-      - t105*Scalar(24.45355164247272)*t128 - t115*Scalar(0.06803151925262889)*t129
-      - t124*Scalar(1.65495492924428e-05)*t130;
-  const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t126*Scalar(0.07430026424131035)*t130
-      + (t117*Scalar(0.314878922456657)*t129 + (t107*Scalar(54.55477732912155)*t128 + t127*t95));
-  const Scalar t134 = t132*t133;
-  const Scalar t135 = Scalar(1) - (t95*t95)*(t35*Scalar(0.0006246530025242409))
-      - (t107*t107)*(t98*Scalar(0.016666666666666666))
-      - (t117*t117)*(t110*Scalar(0.00019957315880566315))
-      - (t126*t126)*(t121*Scalar(0.04567932371700331))
-      - (t134*t134)*(t131*Scalar(0.00013693835917344229));
-  const Scalar t136 = Scalar(1)/t135;
+  const Scalar t102 = t99*t30;
+  const Scalar t103 = t99*t27;
+  const Scalar t104 = t99*t20;
+  const Scalar t105 = t99*t16;
+  const Scalar t106 = t101*t40;
+  const Scalar t107 = t51*x.q[2] - t49;
+  const Scalar t108 = Scalar(1) - t107*Scalar(157.74083333333334)
+      - t101*Scalar(114.84050009051327)*t106;
+  const Scalar t109 = Scalar(1)/t108;
+  const Scalar t110 = c4 - s4*Scalar(9.499338099020386)*s5 - t102*Scalar(91.21564741105105)*t106;
+  const Scalar t111 = t109*t110;
+  const Scalar t112 = s4*Scalar(50.15648662291772) - t41*Scalar(211.84586908968535) - t44*s5
+      + t46*c5 - t103*Scalar(127.36964326220973)*t106;
+  const Scalar t113 = t109*t112;
+  const Scalar t114 = t45 - t104*Scalar(1.0146580584592733)*t106;
+  const Scalar t115 = t109*t114;
+  const Scalar t116 = t43 - t105*Scalar(2.0746391955170105)*t106;
+  const Scalar t117 = t109*t116;
+  const Scalar t118 = t102*t40;
+  const Scalar t119 = t111*t108;
+  const Scalar t120 = Scalar(1) - t102*Scalar(0.31949443610961964)*t118
+      - t111*Scalar(0.004409808037094281)*t119;
+  const Scalar t121 = Scalar(1)/t120;
+  const Scalar t122 = t113*Scalar(0.00988461589240819)*t119 + t118*t103;
+  const Scalar t123 = t121*t122;
+  const Scalar t124 = t115*Scalar(1.259)*t119 + (t104*Scalar(1.0146580584592733)*t118 + s5);
+  const Scalar t125 = t121*t124;
+  const Scalar t126 = t117*Scalar(0.6068525084846143)*t119 + t118*t105;
+  const Scalar t127 = t121*t126;
+  const Scalar t128 = t103*(t40*Scalar(3.1299449598455498));
+  const Scalar t129 = t113*t108;
+  const Scalar t130 = t123*t120;
+  const Scalar t131 = t130*t123 + t128*t103;
+  const Scalar t132 = (c5*c5)*Scalar(0.04567932371700331) + Scalar(1)
+      + (s5*s5)*Scalar(15.970334446345584) - t113*Scalar(9.680156451074672e-05)*t129
+      - t131*Scalar(0.004369004235747378);
+  const Scalar t133 = Scalar(1)/t132;
+  const Scalar t134 = c5 - t104*Scalar(4.3000444126547706)*t128
+      - t115*Scalar(11.959666666666667)*t129 - t125*Scalar(4.23792466516676)*t130;
+  const Scalar t135 = t133*t134;
+  const Scalar t136 = t130*t127 + t128*t105;
+  const Scalar t137 = c5 - t117*Scalar(0.005943)*t129 - t136*Scalar(0.004369004235747378);
+  const Scalar t138 = t133*t137;
+  const Scalar t139 = t104*t40;
+  const Scalar t140 = t115*t108;
+  const Scalar t141 = t125*t120;
+  const Scalar t142 = t135*t132;
+  const Scalar t143 = Scalar(1) - t104*Scalar(0.2192230864497095)*t139
+      - t115*Scalar(24.45355164247272)*t140 - t125*Scalar(0.06803151925262889)*t141
+      - t135*Scalar(1.65495492924428e-05)*t142;
+  const Scalar t144 = Scalar(1)/t143;
+  const Scalar t145 = t138*Scalar(0.07430026424131035)*t142
+      + (t127*Scalar(0.314878922456657)*t141 + (t117*Scalar(54.55477732912155)*t140 + t139*t105));
+  const Scalar t146 = t144*t145;
+  const Scalar t147 = Scalar(1) - (t105*t105)*(t40*Scalar(0.0006246530025242409))
+      - (t117*t117)*(t108*Scalar(0.016666666666666666))
+      - (t127*t127)*(t120*Scalar(0.00019957315880566315))
+      - (t138*t138)*(t132*Scalar(0.04567932371700331))
+      - (t146*t146)*(t143*Scalar(0.00013693835917344229));
+  const Scalar t148 = Scalar(1)/t147;
   // Solve L D L^T qdd = tau - h
-  const Scalar t137 = t86*Scalar(0.3489948) + t87*c2 + t88*(s2*Scalar(283.9335));
-  const Scalar t138 = t137*Scalar(0.020746391955170106) + Scalar(2.0746391955170105)*tau[0];
-  const Scalar t139 = t76*s4 + (t64*Scalar(26542.2906500645) - t79*Scalar(40090.14342270084))
-      - t75*c4 + t80*(Scalar(211.84586908968535)*x.q[2]);
-  const Scalar t140 = t91*t138 + (tau[1] - t139*Scalar(0.000106974));
-  const Scalar t141 = t92*t138 + (t83*Scalar(0.022662) + tau[2]) - t101*(t140*Scalar(1.259));
-  const Scalar t142 = t103*(t140*Scalar(0.005943))
-      + (tau[3] - t78*Scalar(0.000106974) - t93*(t138*Scalar(0.006591383608663361)))
-      - t113*(t141*Scalar(0.0021059103892320905));
-  const Scalar t143 = t124*(t142*Scalar(0.016288333251009042))
-      + (t115*(t141*Scalar(0.0332726429675425)) + (t94*(t138*Scalar(0.10566805395531825)) + (t71*Scalar(0.000106974) + tau[4]) - t105*(t140*Scalar(11.959666666666667))));
-  const Scalar t144 = t107*(t140*Scalar(0.016666666666666666))
-      + (t50*Scalar(0.0003) + tau[5] - t95*(t138*Scalar(0.0003010899456030832)))
-      - t117*(t141*Scalar(9.61965623887331e-05)) - t126*(t142*Scalar(0.04567932371700331))
-      - t134*(t143*Scalar(0.0006246530025242409));
-  const Scalar t145 = t136*t144;
-  const Scalar t146 = t132*(t143*Scalar(2.04466832764063))
-      - t145*(t134*Scalar(0.44823850155134476));
-  const Scalar t147 = t146*(t124*Scalar(0.0004969202040190641)) + (t122*t142 - t145*t126);
-  const Scalar t148 = t147*t113 + t145*t117;
-  const Scalar t149 = t146*t115 + t111*t141 - t148*Scalar(2.0746391955170105);
-  const Scalar t150 = t147*(t103*Scalar(0.016288333251009042)) + (t145*t107 + t99*t140 - t146*t105)
-      - t149*(t101*Scalar(0.0035026275115919627));
-  const Scalar t151 = t147*t93 + t145*t95;
-  qdd[0] = t150*(t91*Scalar(115.25773308427836))
-      + (t149*(t92*Scalar(0.3206552079624437)) + (t146*(t94*Scalar(1.0183444654241085)) + t89*(t138*Scalar(1.0036331520102773)) - t151*Scalar(2.082176675080803)));
-  qdd[1] = t150*Scalar(55.55555555555556);
-  qdd[2] = t149*Scalar(0.1545595054095827);
-  qdd[3] = t147*Scalar(152.26441239001105);
-  qdd[4] = t146*Scalar(4.645242806841513);
-  qdd[5] = t145*Scalar(3333.3333333333335);
+  const Scalar t149 = t98*(s2*Scalar(0.536544)) + (t95*Scalar(0.3489948) + t96*c2);
+  const Scalar t150 = t149*Scalar(0.01) + tau[0];
+  const Scalar t151 = t84*c4 - t85*s4;
+  const Scalar t152 = t89*x.q[2] + (t72*Scalar(125.2905745300503) - t88*Scalar(189.2420352351955))
+      - t151*Scalar(0.23675933280381256);
+  const Scalar t153 = t101*(t150*Scalar(115.25773308427836))
+      + (Scalar(55.55555555555556)*tau[1] - t152*Scalar(1.259));
+  const Scalar t154 = t92 - t111*t153;
+  const Scalar t155 = t154*Scalar(0.010923345152723057)
+      + (t102*t150 + Scalar(0.4820115238162147)*tau[2]);
+  const Scalar t156 = t87 - t113*t153;
+  const Scalar t157 = tau[3] - t103*(t150*Scalar(0.013674742787221366)) - t156*Scalar(0.000106974)
+      - t123*(t155*Scalar(0.004369004235747378));
+  const Scalar t158 = t80 - t115*t153;
+  const Scalar t159 = t135*(t157*Scalar(0.016288333251009042))
+      + (t125*(t155*Scalar(0.0690287292389071)) + (t158*Scalar(0.215274) + (t104*(t150*Scalar(0.2192230864497095)) + tau[4])));
+  const Scalar t160 = t117*t153 + t58;
+  const Scalar t161 = t146*t159 + t105*t150;
+  const Scalar t162 = t160*Scalar(0.0003) + tau[5] - t127*(t155*Scalar(0.00019957315880566315))
+      - t138*(t157*Scalar(0.04567932371700331)) - t161*Scalar(0.0006246530025242409);
+  const Scalar t163 = t148*t162;
+  const Scalar t164 = t144*t159 - t163*(t146*Scalar(0.2192230864497095));
+  const Scalar t165 = t164*(t135*Scalar(0.0010160370025225005)) + (t133*t157 - t163*t138);
+  const Scalar t166 = t121*t155 - t163*t127 - t165*t123;
+  const Scalar t167 = t166*Scalar(0.3206552079624437) + t164*(t125*Scalar(0.31602292544677435));
+  const Scalar t168 = t165*(t113*Scalar(0.9049074028338356))
+      + (t163*(t117*Scalar(55.55555555555556)) + t109*t153 - t164*(t115*Scalar(113.59268486892388)))
+      - t167*(t111*Scalar(1.259));
+  const Scalar t169 = t164*t104 + (t99*t150 - t163*t105) - t165*t103;
+  const Scalar t170 = t168*t101 + t167*t102;
+  qdd[0] = t170*Scalar(2.0746391955170105) + t169*Scalar(2.082176675080803);
+  qdd[1] = t168;
+  qdd[2] = t167;
+  qdd[3] = t165*Scalar(152.26441239001105);
+  qdd[4] = t164*Scalar(9.497980841349303);
+  qdd[5] = t163*Scalar(3333.3333333333335);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 382 mul, 201 add, 6 div, 6 sin/cos, 0 sqrt.
+// 371 mul, 202 add, 6 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

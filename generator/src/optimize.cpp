@@ -3,6 +3,7 @@
 #include "symdyn/cpp_printer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -90,7 +91,8 @@ struct Atom {
 
 class Optimizer {
  public:
-  Optimizer(const Program& p, size_t distribute) : p_(p), distribute_(distribute) {}
+  Optimizer(const Program& p, size_t distribute, bool grouped_score)
+      : p_(p), distribute_(distribute), grouped_score_(grouped_score) {}
 
   Program run(const std::string& prefix) {
     index_inputs();
@@ -447,18 +449,64 @@ class Optimizer {
         unique.insert(k.is_negative() ? -k : k);
         unique.insert(k.is_negative() ? -1 / k : 1 / k);
       }
+      // Or equal to another coefficient of a sum it is used in: more candidates, and scales
+      // that make coefficients equal leave terms for group_coefficients.
+      for (const auto& [p, m] : occ[a]) {
+        const numeric k = p->at(m);
+        if (k.is_zero() || !grouped_score_) continue;
+        for (const auto& [m2, k2] : *p)
+          if (!m2.empty() && std::find(m2.begin(), m2.end(), static_cast<int>(a)) == m2.end())
+            unique.insert(k2 / k > 0 ? k2 / k : -(k2 / k));
+      }
       const std::vector<numeric> candidates(unique.begin(), unique.end());
-      auto score = [&](const numeric& lambda) {
-        // own terms become k / lambda, uses become k * lambda
-        int c = 0;
+      // The cost: the multiplications by coefficients in the atom's own sum and the sums that
+      // use it (own terms become k / lambda, uses k lambda^mult); with grouped_score_, equal
+      // magnitudes in one sum count once, as group_coefficients() will make them.
+      std::set<const Poly*> users;
+      for (const auto& [p, m] : occ[a]) users.insert(p);
+      std::vector<std::pair<double, int>> own_terms;
+      std::vector<std::vector<std::pair<double, int>>> user_terms;
+      if (grouped_score_) {
         for (const auto& [m, k] : own)
-          if (!m.empty() && !unit(k / lambda)) ++c;
-        for (const auto& [p, m] : occ[a]) {
-          const int mult = static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a)));
-          numeric scaled = p->at(m);
-          for (int r = 0; r < mult; ++r) scaled *= lambda;
-          if (!unit(scaled)) ++c;
+          if (!m.empty()) own_terms.emplace_back(std::fabs(k.to_double()), -1);
+        for (const Poly* p : users) {
+          user_terms.emplace_back();
+          for (const auto& [m, k] : *p)
+            if (!m.empty())
+              user_terms.back().emplace_back(
+                  std::fabs(k.to_double()),
+                  static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a))));
         }
+      }
+      auto score = [&](const numeric& lambda) {
+        if (!grouped_score_) {  // each non-unit coefficient costs one multiplication
+          int c = 0;
+          for (const auto& [m, k] : own)
+            if (!m.empty() && !unit(k / lambda)) ++c;
+          for (const auto& [p, m] : occ[a]) {
+            const int mult = static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a)));
+            numeric scaled = p->at(m);
+            for (int r = 0; r < mult; ++r) scaled *= lambda;
+            if (!unit(scaled)) ++c;
+          }
+          return c;
+        }
+        // In doubles (only the choice depends on it): |coefficient| and the power of lambda.
+        auto distinct = [&](const std::vector<std::pair<double, int>>& terms) {
+          const double l = lambda.to_double();
+          std::vector<double> v;
+          for (const auto& [k, power] : terms) {
+            const double x = k * std::pow(l, power);
+            if (std::fabs(x - 1) > 1e-12) v.push_back(x);
+          }
+          std::sort(v.begin(), v.end());
+          int count = 0;
+          for (size_t i = 0; i < v.size(); ++i)
+            if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) ++count;
+          return count;
+        };
+        int c = distinct(own_terms);
+        for (const auto& t : user_terms) c += distinct(t);
         return c;
       };
       numeric best = 1;
@@ -828,6 +876,7 @@ class Optimizer {
   // A product with a sum of at most this many terms (all of degree 1) is distributed instead
   // of naming the sum: that can expose shared products, or only multiply the work.
   size_t distribute_;
+  bool grouped_score_;  // see rescale()
   const CppPrinter printer_{{}};
   std::vector<Atom> atoms_;
   size_t normalized_atoms_ = 0;
@@ -843,16 +892,17 @@ class Optimizer {
 }  // namespace
 
 Program optimize(const Program& p, const std::string& prefix) {
-  // Which products are better distributed depends on the program: both ways, the cheaper kept
-  // (the first on a tie).
+  // Which products are better distributed, and which scales are better, depends on the
+  // program: every way, the cheapest kept (the first on a tie).
   Program best;
   int best_cost = -1;
-  for (size_t distribute : {2, 3}) {
-    Program candidate = Optimizer(p, distribute).run(prefix);
-    const OpCount ops = count_ops(candidate);
-    const int c = ops.mul + ops.add + ops.div;
-    if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;
-  }
+  for (bool grouped : {false, true})
+    for (size_t distribute : {2, 3}) {
+      Program candidate = Optimizer(p, distribute, grouped).run(prefix);
+      const OpCount ops = count_ops(candidate);
+      const int c = ops.mul + ops.add + ops.div;
+      if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;
+    }
   return best;
 }
 
