@@ -537,6 +537,33 @@ class Optimizer {
     }
   }
 
+  // Applies f(poly, section, self) to every named sum (on a copy: f may name new atoms) and to
+  // every output (self -1).
+  void for_each_sum(const std::function<void(Poly&, const std::string&, int)>& f) {
+    for (size_t a = 0; a < atoms_.size(); ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) {
+        Poly poly = atoms_[a].poly;
+        f(poly, atoms_[a].section, static_cast<int>(a));
+        atoms_[a].poly = std::move(poly);
+      }
+    for (auto& out : outputs_) f(out, "", -1);
+  }
+
+  // p with its term k * atom `id` replaced by k times the atom's terms.
+  Poly inlined(const Poly& p, int id) const {
+    Poly r = p;
+    const numeric k = p.at(Mono{id});
+    r.erase(Mono{id});
+    for (const auto& [m, k2] : atoms_[id].poly) add_into(r, m, k * k2);
+    return r;
+  }
+
+  // uses[x] += delta for every atom x in p's monomials.
+  static void tally(const Poly& p, std::vector<int>& uses, int delta) {
+    for (const auto& [m, k] : p)
+      for (int x : m) uses[x] += delta;
+  }
+
   // ---- 4c. equal coefficients: k a + k b - k c -> k (a + b - c), one multiplication for the
   // group instead of one per term (the group is a named sum, shared where it recurs) ----
   void group_coefficients() {
@@ -559,31 +586,18 @@ class Optimizer {
         add_into(p, Mono{id}, k * best_k);
       }
     };
-    const size_t n = atoms_.size();
-    for (size_t a = 0; a < n; ++a)
-      if (atoms_[a].kind == Atom::Kind::Sum) {
-        Poly poly = atoms_[a].poly;
-        group(poly, atoms_[a].section, static_cast<int>(a));
-        atoms_[a].poly = std::move(poly);
-      }
-    for (auto& out : outputs_) group(out, "", -1);
+    for_each_sum(group);
   }
 
   // ---- 4d. cancellation hidden by a name: with t7 = t6 - t5, t5 + t7 is t6. A term k * atom of
   // a sum is replaced by the atom's terms where that makes the sum cheaper. ----
   void inline_cancelling() {
-    auto improve = [&](Poly& p, int self) {
+    for_each_sum([&](Poly& p, const std::string&, int self) {
       for (bool changed = true; changed;) {
         changed = false;
         for (const auto& [m, k] : p) {
-          if (m.size() != 1 || m[0] == self) continue;
-          const Atom& at = atoms_[m[0]];
-          if (at.kind != Atom::Kind::Sum) continue;
-          Poly candidate = p;
-          const numeric kk = k;
-          const int id = m[0];
-          candidate.erase(Mono{id});
-          for (const auto& [mm, k2] : at.poly) add_into(candidate, mm, kk * k2);
+          if (m.size() != 1 || m[0] == self || atoms_[m[0]].kind != Atom::Kind::Sum) continue;
+          Poly candidate = inlined(p, m[0]);
           if (cost(candidate) < cost(p)) {
             p = std::move(candidate);
             changed = true;
@@ -591,14 +605,7 @@ class Optimizer {
           }
         }
       }
-    };
-    for (size_t a = 0; a < atoms_.size(); ++a)
-      if (atoms_[a].kind == Atom::Kind::Sum) {
-        Poly poly = atoms_[a].poly;
-        improve(poly, static_cast<int>(a));
-        atoms_[a].poly = std::move(poly);
-      }
-    for (auto& out : outputs_) improve(out, -1);
+    });
   }
 
   // ---- 4e. common partial sums: k a + k r b in several sums -> one named (a + r b) ----
@@ -672,21 +679,30 @@ class Optimizer {
 
   void fold_single_use() {
     std::vector<int> uses(atoms_.size(), 0);
-    for (Poly* p : all_polys())
-      for (const auto& [m, k] : *p)
-        for (int id : m) ++uses[id];
+    for (Poly* p : all_polys()) tally(*p, uses, 1);
     for (const auto& at : atoms_)
       if (at.kind == Atom::Kind::Recip) uses[at.base] += 2;  // keeps its name
-    auto fold = [&](Poly& p, const std::string& section, int self) {
+    // p becomes `candidate`, the atoms `folded` are gone and those named since `before` are new.
+    auto accept = [&](Poly& p, Poly& candidate, const std::vector<int>& folded, size_t before) {
+      uses.resize(atoms_.size(), 0);
+      for (size_t a = before; a < atoms_.size(); ++a) tally(atoms_[a].poly, uses, 1);
+      for (int id : folded) tally(atoms_[id].poly, uses, -1);
+      tally(candidate, uses, 1);
+      tally(p, uses, -1);
+      p = std::move(candidate);
+    };
+    for_each_sum([&](Poly& p, const std::string& section, int self) {
+      auto single = [&](const Mono& m) {
+        return m.size() == 1 && m[0] != self && atoms_[m[0]].kind == Atom::Kind::Sum &&
+               uses[m[0]] == 1;
+      };
       // All of them at once first (two rotated sums may only factor together), then one by one.
       {
         Poly candidate;
         int folded_cost = 0;
         std::vector<int> folded;
         for (const auto& [m, k] : p) {
-          const bool single = m.size() == 1 && m[0] != self &&
-                              atoms_[m[0]].kind == Atom::Kind::Sum && uses[m[0]] == 1;
-          if (!single) {
+          if (!single(m)) {
             add_into(candidate, m, k);
             continue;
           }
@@ -697,60 +713,26 @@ class Optimizer {
         if (folded.size() >= 2) {
           const size_t before = atoms_.size();
           factor_poly(candidate, section);
-          if (cost(candidate) + new_atoms_cost(before) < cost(p) + folded_cost) {
-            uses.resize(atoms_.size(), 0);
-            for (size_t a = before; a < atoms_.size(); ++a)
-              for (const auto& [m2, k3] : atoms_[a].poly)
-                for (int x : m2) ++uses[x];
-            for (int id : folded)
-              for (const auto& [mm, k2] : atoms_[id].poly)
-                for (int x : mm) --uses[x];
-            for (const auto& [m2, k3] : candidate)
-              for (int x : m2) ++uses[x];
-            for (const auto& [m2, k3] : p)
-              for (int x : m2) --uses[x];
-            p = std::move(candidate);
-          }
+          if (cost(candidate) + new_atoms_cost(before) < cost(p) + folded_cost)
+            accept(p, candidate, folded, before);
         }
       }
       for (bool changed = true; changed;) {
         changed = false;
         for (const auto& [m, k] : p) {
-          if (m.size() != 1 || m[0] == self) continue;
+          if (!single(m)) continue;
           const int id = m[0];
-          if (atoms_[id].kind != Atom::Kind::Sum || uses[id] != 1) continue;
-          Poly candidate = p;
-          const numeric kk = k;
-          candidate.erase(Mono{id});
-          for (const auto& [mm, k2] : atoms_[id].poly) add_into(candidate, mm, kk * k2);
+          Poly candidate = inlined(p, id);
           const size_t before = atoms_.size();
           factor_poly(candidate, section);
           if (cost(candidate) + new_atoms_cost(before) < cost(p) + cost(atoms_[id].poly)) {
-            // The new factors count their uses; the folded atom is gone.
-            uses.resize(atoms_.size(), 0);
-            for (size_t a = before; a < atoms_.size(); ++a)
-              for (const auto& [m2, k3] : atoms_[a].poly)
-                for (int x : m2) ++uses[x];
-            for (const auto& [mm, k2] : atoms_[id].poly)
-              for (int x : mm) --uses[x];
-            for (const auto& [m2, k3] : candidate)
-              for (int x : m2) ++uses[x];
-            for (const auto& [m2, k3] : p)
-              for (int x : m2) --uses[x];
-            p = std::move(candidate);
+            accept(p, candidate, {id}, before);
             changed = true;
             break;
           }
         }
       }
-    };
-    for (size_t a = 0; a < atoms_.size(); ++a)
-      if (atoms_[a].kind == Atom::Kind::Sum) {
-        Poly poly = atoms_[a].poly;
-        fold(poly, atoms_[a].section, static_cast<int>(a));
-        atoms_[a].poly = std::move(poly);
-      }
-    for (auto& out : outputs_) fold(out, "", -1);
+    });
   }
 
   // ---- 4f. a named sum that is k * another atom (left by the passes above) is replaced by it ----
