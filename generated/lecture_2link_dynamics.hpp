@@ -8,13 +8,13 @@
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      25 mul, 11 add, 0 div, 2 sin/cos, 0 sqrt
-//   mass_matrix:           9 mul, 4 add, 0 div, 2 sin/cos, 0 sqrt
+//   mass_matrix:           8 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt
 //   gravity:               3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  13 mul, 2 add, 0 div, 2 sin/cos, 0 sqrt
 //   coriolis_matrix:       6 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
 //   craig_coriolis:        5 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
 //   craig_centrifugal:     4 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
-//   forward_dynamics:      24 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt
+//   forward_dynamics:      21 mul, 8 add, 2 div, 2 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -220,27 +220,28 @@ void inverse_dynamics(
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 9 mul, 4 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 8 mul, 3 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
-  const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = (p.l1*p.l1);
-  const Scalar t2 = t0*p.l2;
+  const Scalar t2 = c2*t0;
   const Scalar t3 = p.m1 + p.m2;
-  M[0] = c2*(Scalar(2)*p.l1*t0) + (t1*t3 + t2) - (s2*s2)*t2;
+  const Scalar t4 = c2*p.l2 + Scalar(2)*p.l1;
+  M[0] = t4*t2 + t1*t3;
   M[2] = Scalar(0);
-  M[3] = t2;
+  M[3] = t0*p.l2;
   M[1] = M[2];
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 9 mul, 4 add, 0 div, 2 sin/cos, 0 sqrt.
+// 8 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
+  using std::cos;
   State<Scalar> x;
-  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
+  x.c[1] = cos(q[1]);
   mass_matrix(p, x, M);
 }
 
@@ -371,7 +372,7 @@ void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) 
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 24 mul, 9 add, 2 div, 0 sqrt.
+// From a precomputed State (see make_state): 21 mul, 8 add, 2 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
@@ -384,27 +385,29 @@ void forward_dynamics(
   const Scalar t2 = t0*(p.l1*qd[0]) + c2*p.g;
   // LDL^T factorisation of M
   const Scalar t3 = p.l2*p.m2;
-  const Scalar t4 = t3*p.l1;
-  const Scalar t5 = t3*p.l2;
-  const Scalar t6 = (p.l1*p.l1);
-  const Scalar t7 = p.m1 + p.m2;
-  const Scalar t8 = (s2*s2)*t5 - (t5 + t6*t7);
-  const Scalar t9 = c2*t4 - t8*Scalar(0.5);
-  const Scalar t10 = Scalar(1)/t9;
-  const Scalar t11 = t5;
-  const Scalar t12 = Scalar(1)/t11;
+  const Scalar t4 = t3*p.l2;
+  const Scalar t5 = c2*t4;
+  const Scalar t6 = t3*p.l1;
+  const Scalar t7 = t5 + t6*Scalar(2);
+  const Scalar t8 = (p.l1*p.l1);
+  const Scalar t9 = p.m1 + p.m2;
+  const Scalar t10 = t7*c2 + t8*t9;
+  const Scalar t11 = Scalar(1)/t10;
+  const Scalar t12 = t4;
+  const Scalar t13 = Scalar(1)/t12;
   // Solve L D L^T qdd = tau - h
-  const Scalar t13 = t0*qd[1];
-  const Scalar t14 = c2*t5 + t4;
-  const Scalar t15 = t13*t14;
-  const Scalar t16 = t2*t3 + t0*t5*t1;
-  const Scalar t17 = tau[1] - t16;
-  qdd[0] = t10*(Scalar(0.5)*tau[0]) + t10*t15;
-  qdd[1] = t17*t12;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t5 + t6;
+  const Scalar t16 = t14*t15;
+  const Scalar t17 = t2*t3 + t0*t4*t1;
+  const Scalar t18 = t16*Scalar(2) + tau[0];
+  const Scalar t19 = tau[1] - t17;
+  qdd[0] = t11*t18;
+  qdd[1] = t19*t13;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 24 mul, 9 add, 2 div, 2 sin/cos, 0 sqrt.
+// 21 mul, 8 add, 2 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,

@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      180 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           133 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      172 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  163 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       1162 mul, 838 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        918 mul, 691 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     268 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      450 mul, 268 add, 6 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  157 mul, 109 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       1012 mul, 829 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        821 mul, 688 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     243 mul, 148 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      428 mul, 259 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -172,7 +172,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 176 mul, 144 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 172 mul, 144 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -183,8 +183,6 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = s2*qd[0];
   const Scalar t1 = c2*qd[0];
@@ -198,127 +196,136 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t9 = c2 - t2*Scalar(0.024821610601427114);
   const Scalar t10 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t11 = qd[1] + qd[2];
-  const Scalar t12 = qdd[1] + qdd[2];
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = t13 + qdd[1];
-  const Scalar t15 = t14 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t18 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
-  const Scalar t20 = t19*c3 - t15*s3;
-  const Scalar t21 = t15*(c3*Scalar(187.41319444444446)) + t19*(s3*Scalar(187.41319444444446));
-  const Scalar t22 = (t0*t0);
-  const Scalar t23 = t16 + t22;
-  const Scalar t24 = t7 - t5;
-  const Scalar t25 = t10*Scalar(0.563918480778138) - t23*Scalar(0.21630384437239464) - t24;
-  const Scalar t26 = s23*qd[0];
-  const Scalar t27 = c23*qd[0];
-  const Scalar t28 = t27*t11;
-  const Scalar t29 = t28 + s23*qdd[0];
-  const Scalar t30 = t26*t11;
-  const Scalar t31 = c23*qdd[0] - t30;
+  const Scalar t11 = t0*c3 + t1*s3;
+  const Scalar t12 = t1*c3 - t0*s3;
+  const Scalar t13 = qd[1] + qd[2];
+  const Scalar t14 = t12*qd[2] + t4*c3 + t7*s3;
+  const Scalar t15 = t7*c3 - (t11*qd[2] + t4*s3);
+  const Scalar t16 = qdd[1] + qdd[2];
+  const Scalar t17 = t0*t1;
+  const Scalar t18 = t17 + qdd[1];
+  const Scalar t19 = t18 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
+  const Scalar t20 = (t1*t1);
+  const Scalar t21 = (qd[1]*qd[1]);
+  const Scalar t22 = t20 + t21;
+  const Scalar t23 = t22 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
+  const Scalar t24 = t23*c3 - t19*s3;
+  const Scalar t25 = t19*c3 + t23*s3;
+  const Scalar t26 = t25*Scalar(187.41319444444446);
+  const Scalar t27 = t7 - t5;
+  const Scalar t28 = t27*Scalar(298.3361882359732) - t10*Scalar(103.70602560032324);
   // Link 4, outward
-  const Scalar t32 = t26*c4 - s4*t11;
-  const Scalar t33 = t26*s4 + c4*t11;
-  const Scalar t34 = t27 + qd[3];
-  const Scalar t35 = t29*c4 - s4*t12 - t33*qd[3];
-  const Scalar t36 = t31 + qdd[3];
-  const Scalar t37 = t26*t27;
-  const Scalar t38 = t12 - t37;
-  const Scalar t39 = (t27*t27);
-  const Scalar t40 = (t11*t11);
-  const Scalar t41 = t39 + t40;
-  const Scalar t42 = t38*Scalar(21.334975369458128) + t41 - t20*Scalar(21.27093596059113);
-  const Scalar t43 = t29 + t28;
-  const Scalar t44 = t31 - t30;
-  const Scalar t45 = t43*Scalar(21.334975369458128) - t44 - t25*Scalar(21.27093596059113);
+  const Scalar t29 = t11*c4 - s4*t13;
+  const Scalar t30 = t11*s4 + c4*t13;
+  const Scalar t31 = t12 + qd[3];
+  const Scalar t32 = t14*c4 - (t30*qd[3] + s4*t16);
+  const Scalar t33 = t15 + qdd[3];
+  const Scalar t34 = t11*t12;
+  const Scalar t35 = t16 - t34;
+  const Scalar t36 = (t13*t13);
+  const Scalar t37 = (t12*t12);
+  const Scalar t38 = t37 + t36;
+  const Scalar t39 = t24*Scalar(21.27093596059113) - (t35*Scalar(21.334975369458128) + t38);
+  const Scalar t40 = t11*t13;
+  const Scalar t41 = t15 - t40;
+  const Scalar t42 = t12*t13;
+  const Scalar t43 = t14 + t42;
+  const Scalar t44 = t43*Scalar(299.234375);
+  const Scalar t45 = t44 + t28;
+  const Scalar t46 = t45*Scalar(0.07129854439169339) - t41;
   // Link 5, outward
-  const Scalar t46 = t32*c5 + t34*s5;
-  const Scalar t47 = t34*c5 - t32*s5;
-  const Scalar t48 = t33 + qd[4];
-  const Scalar t49 = t35*c5 + (t47*qd[4] + t36*s5);
-  const Scalar t50 = t29*s4 + (c4*t12 + qdd[4]) + t32*qd[3];
-  const Scalar t51 = (t26*t26);
-  const Scalar t52 = t51 + t40;
-  const Scalar t53 = t37 + t12;
-  const Scalar t54 = t21*Scalar(0.11349753694581281) + (t52*Scalar(21.334975369458128) - t53);
-  const Scalar t55 = t42*c4 + t45*s4;
-  const Scalar t56 = t46*t47;
-  const Scalar t57 = t56 - t50;
-  const Scalar t58 = (t46*t46) + (t48*t48);
+  const Scalar t47 = t29*c5 + t31*s5;
+  const Scalar t48 = t31*c5 - t29*s5;
+  const Scalar t49 = t30 + qd[4];
+  const Scalar t50 = t32*c5 + (t33*s5 + t48*qd[4]);
+  const Scalar t51 = t14*s4 + (t29*qd[3] + (c4*t16 + qdd[4]));
+  const Scalar t52 = (t11*t11);
+  const Scalar t53 = t52 + t36;
+  const Scalar t54 = t34 + t16;
+  const Scalar t55 = t54*Scalar(8.81076388888889);
+  const Scalar t56 = t26 - t55;
+  const Scalar t57 = t56*Scalar(0.005319787577926576) + t53;
+  const Scalar t58 = t39*c4 - t46*s4;
   const Scalar t59 = t47*t48;
-  const Scalar t60 = t49 + t59;
-  const Scalar t61 = t45*c4 - t42*s4;
-  const Scalar t62 = t55*c5 + t54*s5;
+  const Scalar t60 = t59 - t51;
+  const Scalar t61 = (t47*t47) + (t49*t49);
+  const Scalar t62 = t48*t49;
+  const Scalar t63 = t50 + t62;
+  const Scalar t64 = t46*c4 + t39*s4;
+  const Scalar t65 = t58*(c5*Scalar(0.04687139228815516)) - t57*s5;
   // Link 6, outward
-  const Scalar t63 = t47*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
-  const Scalar t64 = t36*c5 - t46*qd[4] - t35*s5;
-  const Scalar t65 = t64 + qdd[5];
+  const Scalar t66 = t48 + qd[5];
+  const Scalar t67 = t66*Scalar(0.16518004625041294);
+  const Scalar t68 = t33*c5 - t47*qd[4] - t32*s5;
+  const Scalar t69 = t68 + qdd[5];
   // Link 5, inward
-  const Scalar t66 = t63*t48 - t61;
-  const Scalar t67 = t49*Scalar(0.3771022798056559) + t59 - t66*Scalar(0.09104273078360534);
-  const Scalar t68 = t46*(t48*Scalar(1.3333333333333333)) - t65*Scalar(0.13333333333333333);
-  const Scalar t69 = t62 + t63*t46;
-  const Scalar t70 = t56*Scalar(0.3771022798056559) - t50 - t69*Scalar(0.09104273078360534);
-  const Scalar t71 = t57*c5 + t58*s5;
-  const Scalar t72 = t58*c5 - t57*s5;
+  const Scalar t70 = t67*t49 - t50;
+  const Scalar t71 = t64*Scalar(0.19488) + (t62*Scalar(2.1405333333333334) - t70*Scalar(0.8072));
+  const Scalar t72 = t47*(t49*Scalar(1.3333333333333333)) - t69*Scalar(0.13333333333333333);
+  const Scalar t73 = t67*t47 - t59;
+  const Scalar t74 = t65 - (t73*Scalar(0.19414300007696453) + t51*Scalar(0.5148284973960338));
+  const Scalar t75 = t60*c5 + t61*s5;
+  const Scalar t76 = t61*c5 - t60*s5;
   // Link 4, inward
-  const Scalar t73 = t68*s5 + t35;
-  const Scalar t74 = t67*c5
-      + (t73*Scalar(0.4671732901457581) - t33*(t34*Scalar(2.4915908807773763)));
-  const Scalar t75 = t32*(t34*Scalar(2.0244175906316184)) - t70;
-  const Scalar t76 = t68*c5 - t32*t33;
-  const Scalar t77 = t76*Scalar(0.4671732901457581) - t36*Scalar(2.4915908807773763) - t67*s5;
-  const Scalar t78 = t60*s4 + t71*c4;
-  const Scalar t79 = t60*c4 - t71*s4;
+  const Scalar t77 = t71*c5 + t32;
+  const Scalar t78 = t77 + t72*s5;
+  const Scalar t79 = t78*Scalar(0.24051412298930194) - t30*(t31*Scalar(1.282741989276277));
+  const Scalar t80 = t29*(t31*Scalar(1.042227866286975)) - t74;
+  const Scalar t81 = t71*s5 + t29*t30;
+  const Scalar t82 = t72*c5 - t33*Scalar(5.333333333333333) - t81;
+  const Scalar t83 = t63*s4 + t75*c4;
+  const Scalar t84 = t63*c4 - t75*s4;
   // Link 3, inward
-  const Scalar t80 = t41*Scalar(0.029444357416787054) + t38 - t78*Scalar(0.003341862043757506);
-  const Scalar t81 = t72*Scalar(0.003341862043757506) + (t52 - t53*Scalar(0.029444357416787054));
-  const Scalar t82 = t39 - t40;
-  const Scalar t83 = t74*c4
-      + (t79*Scalar(1.942394418836427) + (t29*Scalar(466.51149869191477) + t28*Scalar(487.58136445745606) - t82*Scalar(7.325277189485487) - t44*Scalar(16.621462719571447) - t25*Scalar(579.486546966488)))
-      + t75*s4;
-  const Scalar t84 = t77
-      + (t79*Scalar(0.09104273078360534) + (t38*Scalar(7.325277189485487) + t30*Scalar(21.069865765541298) + t43*Scalar(16.621462719571447) - t25*Scalar(17.062609007101035)));
-  const Scalar t85 = t72 + t21;
-  const Scalar t86 = t75*c4 - t74*s4;
-  const Scalar t87 = t31 + t30;
-  const Scalar t88 = t39 - t51;
-  const Scalar t89 = t86*Scalar(0.0017256656004092366)
-      + (t12*Scalar(0.8414023880448308) - t37*Scalar(0.805042845487996) + t88*Scalar(0.028683086443649003) - t87*Scalar(0.012640978859357558) - t20 - t85*Scalar(0.0001571093086805868) - t78*Scalar(0.0033519232310129134));
-  const Scalar t90 = t80*(c3*Scalar(125.3451678709356)) - t81*(s3*Scalar(125.3451678709356));
-  const Scalar t91 = t80*s3 + t81*c3;
-  const Scalar t92 = t79*Scalar(0.11349753694581281) + (t43*Scalar(33.962364532019706) - t44);
+  const Scalar t85 = t83*Scalar(0.003341862043757506) - (t38*Scalar(0.029444357416787054) + t35);
+  const Scalar t86 = t76 - t55;
+  const Scalar t87 = t86*Scalar(0.003341862043757506) + t53;
+  const Scalar t88 = t79*c4 + (t80*s4 + t84);
+  const Scalar t89 = t88 + t28;
+  const Scalar t90 = t89*Scalar(0.26516326530612244)
+      + (t14*Scalar(63.68516666666667) + (t36 - t37 + t42*Scalar(66.5614900085034)) - t41*Scalar(2.2690558035714288));
+  const Scalar t91 = -(t82*Scalar(0.06377551020408163) + (t84*Scalar(0.012428571428571428) + (t44*Scalar(0.007582871465123045) + (t28*Scalar(0.0078075619574758) + (t35 + t40*Scalar(2.8763233418367347))))));
+  const Scalar t92 = t80*c4 - t83 - t79*s4;
+  const Scalar t93 = t76 + t26;
+  const Scalar t94 = t15 + t40;
+  const Scalar t95 = t37 - t52;
+  const Scalar t96 = t92*Scalar(0.0033519232310129134)
+      + (t16*Scalar(0.8414023880448308) - t34*Scalar(0.805042845487996) + t95*Scalar(0.028683086443649003) - t24 - t94*Scalar(0.012640978859357558) - t93*Scalar(0.0001571093086805868));
+  const Scalar t97 = t85*c3 + t87*s3;
+  const Scalar t98 = t87*c3 - t85*s3;
+  const Scalar t99 = t84 + t44;
+  const Scalar t100 = t99*Scalar(0.2643673469387755) - t41*Scalar(2.329278273809524);
   // Link 2, inward
-  const Scalar t93 = t22 + t17;
-  const Scalar t94 = t93*Scalar(0.027505605189180073) - t14 - t91*Scalar(0.22705165731809812);
-  const Scalar t95 = qdd[1] - t13;
-  const Scalar t96 = t95*Scalar(0.027505605189180073) + t18 - t90*Scalar(0.0018114113306057944);
-  const Scalar t97 = t96*c2 - t94*s2;
-  const Scalar t98 = t4 + t3;
-  const Scalar t99 = t17 - t22;
-  const Scalar t100 = t84*c3
-      + (t5*Scalar(5216.7297931979565) + t10*Scalar(1439.2459278061542) + t95*Scalar(2.601220879531581) + t99*Scalar(364.25729724679206) + t98*Scalar(11.05518873800922) - t92*Scalar(17.062609007101035) - t90)
-      - t83*s3;
-  const Scalar t101 = t16 - t17;
-  const Scalar t102 = t83*c3
-      + (t84*s3 + (t3*Scalar(2722.2405662140277) + t10*Scalar(39.587330260371246) - t4*Scalar(2494.4892269839293) - (t101*Scalar(2.601220879531581) + t14*Scalar(364.25729724679206) + t24*Scalar(11.05518873800922)) - t91*Scalar(125.3451678709356)));
-  const Scalar t103 = t100*c2 - t102*s2;
-  const Scalar t104 = t16 - t22;
-  const Scalar t105 = t89 + t91;
-  tau[0] = t97*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t103*Scalar(0.00064216);
-  tau[1] = t105*Scalar(0.372123081)
-      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t104*Scalar(0.0070992) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
-  tau[2] = t89*Scalar(0.372123081);
-  tau[3] = -t77*Scalar(0.00064216);
-  tau[4] = -t70*Scalar(0.00064216);
-  tau[5] = t65*Scalar(4e-05);
+  const Scalar t101 = (t0*t0);
+  const Scalar t102 = t101 + t21;
+  const Scalar t103 = t102*Scalar(0.027505605189180073) - t18 - t98*Scalar(0.22705165731809812);
+  const Scalar t104 = qdd[1] - t17;
+  const Scalar t105 = t90*s3 + t91*c3;
+  const Scalar t106 = t4 + t3;
+  const Scalar t107 = t21 - t101;
+  const Scalar t108 = t105
+      + (t100 - (t106*Scalar(1.5091836734693878) + t107*Scalar(49.72607695578231)));
+  const Scalar t109 = t108*Scalar(0.005089663307681838);
+  const Scalar t110 = t90*c3 - t91*s3;
+  const Scalar t111 = t20 - t21;
+  const Scalar t112 = t110*Scalar(0.005089663307681838)
+      + (t3*Scalar(1.8914353090187617) + t10*Scalar(0.027505605189180073) - t4*Scalar(1.7331917907777477) - (t111*Scalar(0.0018073498276257956) + t18*Scalar(0.2530889893168086) + t27*Scalar(0.007681236767409631)) - t98*Scalar(0.08709086157499123));
+  const Scalar t113 = t109
+      + (t97*Scalar(0.13996079574310688) + (t104*Scalar(0.02569825536155428) - t5*Scalar(3.624627099796509) + (t22 - t10)));
+  const Scalar t114 = t113*c2 - t103*s2;
+  const Scalar t115 = t20 - t101;
+  const Scalar t116 = t96 + t98;
+  const Scalar t117 = t114 + t112*s2;
+  tau[0] = t117*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0];
+  tau[1] = t116*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t115*Scalar(0.0070992) + (t17*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
+  tau[2] = t96*Scalar(0.372123081);
+  tau[3] = -t82*Scalar(0.0003);
+  tau[4] = -t74*Scalar(0.001247328);
+  tau[5] = t69*Scalar(4e-05);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 180 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
+// 172 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -329,13 +336,11 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
-  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   inverse_dynamics(x, qd, qdd, tau);
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 133 mul, 80 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 125 mul, 78 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -352,12 +357,13 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   // Link 4, outward
   const Scalar t2 = t0*c4;
   const Scalar t3 = t0*s4;
-  const Scalar t4 = t0*Scalar(1.0030106530801297) + c2 - t1*Scalar(0.04701250578971746);
+  const Scalar t4 = t0*Scalar(2.8854097268487675) + c2*Scalar(2.876748834110593)
+      - t1*Scalar(0.13524317121918722);
   // Link 5, outward
   const Scalar t5 = t2*c5 + t1*s5;
-  const Scalar t6 = t1*c4 - t4*(s4*Scalar(2.876748834110593));
-  const Scalar t7 = t4*c4 + t1*(s4*Scalar(0.3476146364057434));
-  const Scalar t8 = t7*Scalar(5.1353815659068385) + t5;
+  const Scalar t6 = t1*c4 - t4*s4;
+  const Scalar t7 = t4*c4 + t1*s4;
+  const Scalar t8 = t7*Scalar(10.8072) + t5*Scalar(6.054);
   const Scalar t9 = t6*c5 - t0*s5;
   const Scalar t10 = t3*Scalar(0.00064216) - t9*Scalar(0.000432288);
   // Link 6, outward
@@ -366,28 +372,28 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t12 = t3*c5;
   const Scalar t13 = t3*s5;
   // Link 4, inward
-  const Scalar t14 = t8*c5 + (t2*Scalar(1.2388503468780971) - t11*(s5*Scalar(0.16518004625041294)));
-  const Scalar t15 = t8*(s5*Scalar(6.054)) + (t11*c5 + t1*Scalar(40));
+  const Scalar t14 = t8*c5 + (t2*Scalar(7.5) - t11*s5);
+  const Scalar t15 = t8*s5 + (t11*c5 + t1*Scalar(40));
   const Scalar t16 = t12*c4 - t5*s4;
   const Scalar t17 = t5*c4 + t12*s4;
   // Link 3, inward
-  const Scalar t18 = t10*(s4*Scalar(2.6872829207817936))
-      + (t17*Scalar(0.0033519232310129134) + (t0*Scalar(0.805042845487996) + c2 - t1*Scalar(0.028683086443649003)))
-      + t14*(c4*Scalar(0.0006507524320965191));
-  const Scalar t19 = t17*Scalar(0.005335803612783696) + (t0*Scalar(0.9741454377026401) + c2)
-      - t15*Scalar(0.003650659286250476);
+  const Scalar t18 = t10*(s4*Scalar(140.8609420779806))
+      + (t17*Scalar(0.17569979716024342) + (t0*Scalar(42.198420103673655) + c2*Scalar(52.41760775862069) - t1*Scalar(1.5034987745098038)))
+      + t14*(c4*Scalar(0.005634437683119224));
+  const Scalar t19 = t17*Scalar(0.00823529411764706)
+      + (t0*Scalar(1.5034987745098038) + c2*Scalar(1.5434027777777777))
+      - t15*Scalar(0.005634437683119224);
   const Scalar t20 = t10*c4
       + (t16*Scalar(0.001247328) - (t13*Scalar(5.8464e-05) + (t0*Scalar(0.0038087875) + t1*Scalar(0.1340594295))))
-      - t14*(s4*Scalar(0.00024216));
+      - t14*(s4*Scalar(4e-05));
   const Scalar t21 = t16*c3 - t13*s3;
   const Scalar t22 = t16*s3 + t13*c3;
   const Scalar t23 = t17*Scalar(0.11349753694581281) + (t0*Scalar(33.962364532019706) - t1);
   // Link 2, inward
   const Scalar t24 = t19*c3
-      + (s2*Scalar(0.6479190101237345) - t23 - t21*Scalar(0.024549953568177203))
-      - t18*(s3*Scalar(33.962364532019706));
-  const Scalar t25 = t22*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2)
-      - t19*(s3*Scalar(1.5434027777777777)) - t18*(c3*Scalar(52.41760775862069));
+      + (s2 - t21*Scalar(0.03789046653144016) - t23*Scalar(1.5434027777777777)) - t18*s3;
+  const Scalar t25 = t22*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t19*s3
+      - t18*c3;
   // Link 5, outward
   const Scalar t26 = c5*s4;
   const Scalar t27 = c4*Scalar(1.0030106530801297) + c4*s3;
@@ -400,40 +406,40 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   // Link 5, inward
   const Scalar t33 = c4*s5;
   // Link 4, inward
-  const Scalar t34 = c4*c5;
-  const Scalar t35 = t26*s4 + t34*c4;
-  const Scalar t36 = t32*(s5*Scalar(3333.3333333333335)) + s4;
-  const Scalar t37 = t29*c5 + t36*Scalar(1.2388503468780971);
+  const Scalar t34 = t32*(s5*Scalar(3333.3333333333335));
+  const Scalar t35 = t34 + s4;
+  const Scalar t36 = t35*Scalar(0.24051412298930194);
+  const Scalar t37 = t29*(c5*Scalar(0.19414300007696453)) + t36;
   // Link 3, inward
   const Scalar t38 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t39 = t31*c4
-      + (Scalar(0.313105249) - t33*Scalar(5.8464e-05) - t38*Scalar(0.010956925) + t35*Scalar(0.001247328))
-      + t37*(s4*Scalar(0.00024216));
-  const Scalar t40 = t38*Scalar(8.81076388888889) - t33*c3 - t35*s3;
+  const Scalar t39 = t37*s4 + c5;
+  const Scalar t40 = t39*Scalar(0.001247328)
+      + (t31*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05) - t38*Scalar(0.010956925)));
+  const Scalar t41 = t38*Scalar(8.81076388888889) - (t33*c3 + c5*s3);
   // Link 5, outward
-  const Scalar t41 = t26*Scalar(0.19414300007696453) + s4;
-  const Scalar t42 = t34 - s5*Scalar(0.04687139228815516);
-  const Scalar t43 = t42*Scalar(0.001247328) + c4*Scalar(0.00064216);
+  const Scalar t42 = t26*Scalar(0.19414300007696453) + s4;
+  const Scalar t43 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t44 = t43*Scalar(0.001247328) + c4*Scalar(0.00064216);
   // Link 4, inward
-  const Scalar t44 = t36*Scalar(0.24051412298930194) + t41*c5;
-  const Scalar t45 = t32*c5;
-  const Scalar t46 = t44*s4 + t35;
-  const Scalar t47 = t24*Scalar(15.624180070727812) + t21;
-  const Scalar t48 = t22 - t25*Scalar(10.123203285420944);
-  const Scalar t49 = t47*c2 - t48*s2;
-  M[0] = Scalar(3.153482265) - t49*Scalar(0.00070128);
+  const Scalar t45 = t36 + t42*c5;
+  const Scalar t46 = t32*c5;
+  const Scalar t47 = t45*s4 + c5;
+  const Scalar t48 = t24*Scalar(10.123203285420944) + t21;
+  const Scalar t49 = t22 - t25*Scalar(10.123203285420944);
+  const Scalar t50 = t48*c2 - t49*s2;
+  M[0] = Scalar(3.153482265) - t50*Scalar(0.00070128);
   M[6] = t20 + (t22*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)));
-  M[7] = t39 + (Scalar(1.748114002) - t40*Scalar(0.001243584));
+  M[7] = t40 + (Scalar(1.748114002) - t41*Scalar(0.001243584));
   M[12] = t20;
-  M[13] = t39;
-  M[14] = t46*Scalar(0.001247328) + (t43*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05)));
+  M[13] = t40;
+  M[14] = t47*Scalar(0.001247328) + (t44*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05)));
   M[18] = t15*Scalar(4e-05);
-  M[19] = t45 - t29*(s5*Scalar(0.00024216));
-  M[20] = t45 - t41*(s5*Scalar(0.001247328));
-  M[21] = (c5*c5)*Scalar(4e-05) + Scalar(0.0016) + (s5*s5)*Scalar(0.00024216);
+  M[19] = t46 - t29*(s5*Scalar(0.00024216));
+  M[20] = t46 - t42*(s5*Scalar(0.001247328));
+  M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.00164);
   M[24] = t10;
   M[25] = t31;
-  M[26] = t43;
+  M[26] = t44;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
   M[30] = t11*Scalar(4e-05);
@@ -460,7 +466,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 133 mul, 80 add, 0 div, 8 sin/cos, 0 sqrt.
+// 125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -528,7 +534,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 159 mul, 109 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 153 mul, 107 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -559,102 +565,106 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t11 = t7 + qd[4];
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
-  const Scalar t13 = t10*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
-  const Scalar t14 = t1*qd[1];
-  const Scalar t15 = t0*qd[1];
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t13 = t10 + qd[5];
+  const Scalar t14 = t13*Scalar(0.6841817186644773);
+  const Scalar t15 = t1*qd[1];
+  const Scalar t16 = t0*qd[1];
   // Link 3, outward
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t0*t1;
-  const Scalar t20 = t18*(c3*Scalar(6364.995227832513)) - t19*(s3*Scalar(6364.995227832513));
-  const Scalar t21 = t18*(s3*Scalar(4.623126338329764)) + t19*(c3*Scalar(4.623126338329764));
-  const Scalar t22 = (t0*t0);
-  const Scalar t23 = t16 + t22;
-  const Scalar t24 = t15*Scalar(2) + t2*Scalar(0.563918480778138) - t23*Scalar(0.21630384437239464);
-  const Scalar t25 = t5*t3;
-  const Scalar t26 = t4*t3;
+  const Scalar t17 = (t1*t1);
+  const Scalar t18 = (qd[1]*qd[1]);
+  const Scalar t19 = t17 + t18;
+  const Scalar t20 = t19*Scalar(4.623126338329764);
+  const Scalar t21 = t0*t1;
+  const Scalar t22 = t21*Scalar(4.623126338329764);
+  const Scalar t23 = t20*c3 - t22*s3;
+  const Scalar t24 = t20*s3 + t22*c3;
+  const Scalar t25 = -(t16*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
+  const Scalar t26 = t5*t3;
+  const Scalar t27 = t4*t3;
   // Link 4, outward
-  const Scalar t27 = t25*c4 - t7*qd[3];
-  const Scalar t28 = t6*qd[3] + t25*s4;
-  const Scalar t29 = t4*t5;
-  const Scalar t30 = (t5*t5);
-  const Scalar t31 = (t3*t3);
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t20*Scalar(0.003341862043757506);
-  const Scalar t34 = t25*Scalar(42.669950738916256) + t26*Scalar(2) - t24*Scalar(21.27093596059113);
+  const Scalar t28 = t26*c4 - t7*qd[3];
+  const Scalar t29 = t6*qd[3] + t26*s4;
+  const Scalar t30 = t4*t5;
+  const Scalar t31 = (t5*t5);
+  const Scalar t32 = (t3*t3);
+  const Scalar t33 = t31 + t32;
+  const Scalar t34 = t33 - t30*Scalar(21.334975369458128) - t23*Scalar(4.600985221674877);
+  const Scalar t35 = t27*Scalar(2);
+  const Scalar t36 = t25*Scalar(0.03670652247569992) + (t26*Scalar(42.669950738916256) + t35);
   // Link 5, outward
-  const Scalar t35 = t10*qd[4] - t26*s5 + t27*c5;
-  const Scalar t36 = (t4*t4);
-  const Scalar t37 = t36 + t31;
-  const Scalar t38 = t21*Scalar(4.600985221674877) + (t37*Scalar(21.334975369458128) - t29);
-  const Scalar t39 = t33*c4 + t34*s4;
-  const Scalar t40 = t10*t9;
-  const Scalar t41 = t40 - t28;
-  const Scalar t42 = t10*t11;
-  const Scalar t43 = t35 + t42;
-  const Scalar t44 = t34*c4 - t33*s4;
-  const Scalar t45 = t39*c5 + t38*s5;
+  const Scalar t37 = t10*qd[4] - t27*s5 + t28*c5;
+  const Scalar t38 = (t4*t4);
+  const Scalar t39 = t38 + t32;
+  const Scalar t40 = t24*Scalar(4.600985221674877) + (t39*Scalar(21.334975369458128) - t30);
+  const Scalar t41 = t34*c4 + t36*s4;
+  const Scalar t42 = t10*t9;
+  const Scalar t43 = t42 - t29;
+  const Scalar t44 = t10*t11;
+  const Scalar t45 = t37 + t44;
+  const Scalar t46 = t36*c4 - t34*s4;
+  const Scalar t47 = t41*c5 + t40*s5;
   // Link 6, outward
-  const Scalar t46 = t27*s5 + t26*c5 + t9*qd[4];
+  const Scalar t48 = t28*s5 + t27*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t47 = t13*t11 - t44;
-  const Scalar t48 = t35*Scalar(0.3771022798056559) + t42 - t47*Scalar(0.09104273078360534);
-  const Scalar t49 = t46*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t50 = t45 + t13*t9;
-  const Scalar t51 = t40*Scalar(0.3771022798056559) - t28 - t50*Scalar(0.09104273078360534);
-  const Scalar t52 = t12*s5 + t41*c5;
-  const Scalar t53 = t12*c5 - t41*s5;
+  const Scalar t49 = t14*t11 - t46;
+  const Scalar t50 = t37*Scalar(0.3771022798056559) + t44 - t49*Scalar(0.09104273078360534);
+  const Scalar t51 = t48*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t52 = t47 + t14*t9;
+  const Scalar t53 = t42*Scalar(0.3771022798056559) - t29 - t52*Scalar(0.09104273078360534);
+  const Scalar t54 = t12*s5 + t43*c5;
+  const Scalar t55 = t12*c5 - t43*s5;
   // Link 4, inward
-  const Scalar t54 = t49*s5 + t27;
-  const Scalar t55 = t48*c5 - t7*(t8*Scalar(2.4915908807773763)) + t54*Scalar(0.4671732901457581);
-  const Scalar t56 = t6*(t8*Scalar(2.0244175906316184)) - t51;
-  const Scalar t57 = t49*c5 - t6*t7;
-  const Scalar t58 = t26*Scalar(2.4915908807773763) - t48*s5 + t57*Scalar(0.4671732901457581);
-  const Scalar t59 = t43*s4 + t52*c4;
-  const Scalar t60 = t43*c4 - t52*s4;
+  const Scalar t56 = t51*s5 + t28;
+  const Scalar t57 = t50*c5 + (t56*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
+  const Scalar t58 = t6*(t8*Scalar(2.0244175906316184)) - t53;
+  const Scalar t59 = t51*c5 - t6*t7;
+  const Scalar t60 = t59*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t50*s5;
+  const Scalar t61 = t45*s4 + t54*c4;
+  const Scalar t62 = t45*c4 - t54*s4;
   // Link 3, inward
-  const Scalar t61 = t32*Scalar(0.029444357416787054) - t29 - t59*Scalar(0.003341862043757506);
-  const Scalar t62 = t53*Scalar(0.003341862043757506) + (t37 - t29*Scalar(0.029444357416787054));
-  const Scalar t63 = t30 - t31;
-  const Scalar t64 = t55*c4
-      + (t60*Scalar(1.942394418836427) + (t25*Scalar(954.0928631493708) + t26*Scalar(33.242925439142894) - t63*Scalar(7.325277189485487) - t24*Scalar(579.486546966488)))
-      + t56*s4;
-  const Scalar t65 = t58
-      + (t60*Scalar(0.09104273078360534) + (t25*Scalar(33.242925439142894) + t26*Scalar(21.069865765541298) - t29*Scalar(7.325277189485487) - t24*Scalar(17.062609007101035)));
-  const Scalar t66 = t53 + t20;
-  const Scalar t67 = t56*c4 - t55*s4;
-  const Scalar t68 = t30 - t36;
-  const Scalar t69 = t67*Scalar(0.00064216)
-      + (t68*Scalar(0.0106736385) - t29*Scalar(0.299575024) - t21*Scalar(0.002370025) - t66*Scalar(5.8464e-05) - t59*Scalar(0.001247328));
-  const Scalar t70 = t61*(c3*Scalar(125.3451678709356)) - t62*(s3*Scalar(125.3451678709356));
-  const Scalar t71 = t61*s3 + t62*c3;
-  const Scalar t72 = t60*Scalar(0.11349753694581281)
-      + (t25*Scalar(67.92472906403941) + t26*Scalar(2));
+  const Scalar t63 = t33*Scalar(0.029444357416787054) - t30 - t61*Scalar(0.003341862043757506);
+  const Scalar t64 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
+  const Scalar t65 = t31 - t32;
+  const Scalar t66 = t57*c4
+      + (t62*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t65*Scalar(7.325277189485487))))
+      + t58*s4;
+  const Scalar t67 = t60
+      + (t62*Scalar(0.09104273078360534) + (t25*Scalar(0.029444357416787054) + (t26*Scalar(33.242925439142894) + t27*Scalar(21.069865765541298) - t30*Scalar(7.325277189485487))));
+  const Scalar t68 = t55 + t23*Scalar(1376.7729371921182);
+  const Scalar t69 = t58*c4 - t57*s4;
+  const Scalar t70 = t31 - t38;
+  const Scalar t71 = t69*Scalar(0.00064216)
+      + (t70*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t68*Scalar(5.8464e-05) - t61*Scalar(0.001247328));
+  const Scalar t72 = t63*c3 - t64*s3;
+  const Scalar t73 = t63*s3 + t64*c3;
+  const Scalar t74 = t62*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
   // Link 2, inward
-  const Scalar t73 = t22 + t17;
-  const Scalar t74 = t73*Scalar(0.027505605189180073) - t19 - t71*Scalar(0.22705165731809812);
-  const Scalar t75 = t18 - t19*Scalar(0.027505605189180073) - t70*Scalar(0.0018114113306057944);
-  const Scalar t76 = t75*c2 - t74*s2;
-  const Scalar t77 = t17 - t22;
-  const Scalar t78 = t65*c3
-      + (t14*Scalar(22.11037747601844) + t2*Scalar(1439.2459278061542) + (t15*Scalar(5216.7297931979565) - t19*Scalar(2.601220879531581)) + t77*Scalar(364.25729724679206) - t72*Scalar(17.062609007101035) - t70)
-      - t64*s3;
-  const Scalar t79 = t16 - t17;
-  const Scalar t80 = t64*c3
-      + (t14*Scalar(227.7513392300984) + t2*Scalar(39.587330260371246) + (t15*Scalar(22.11037747601844) - t19*Scalar(364.25729724679206)) - t79*Scalar(2.601220879531581) - t71*Scalar(125.3451678709356) + t65*s3);
-  const Scalar t81 = t78*c2 - t80*s2;
-  const Scalar t82 = t16 - t22;
-  v[0] = t76*Scalar(0.924226165) - t81*Scalar(0.00064216);
-  v[1] = t69 + (t71*Scalar(0.372123081) + (t82*Scalar(0.0070992) + t19*Scalar(1.601861202)));
-  v[2] = t69;
-  v[3] = -t58*Scalar(0.00064216);
-  v[4] = -t51*Scalar(0.00064216);
-  v[5] = -t46*Scalar(4e-05);
+  const Scalar t75 = (t0*t0);
+  const Scalar t76 = t75 + t18;
+  const Scalar t77 = t76*Scalar(0.027505605189180073) - t21 - t73*Scalar(0.22705165731809812);
+  const Scalar t78 = t19 - t21*Scalar(0.027505605189180073) - t72*Scalar(0.22705165731809812);
+  const Scalar t79 = t78*c2 - t77*s2;
+  const Scalar t80 = t18 - t75;
+  const Scalar t81 = t67*c3 - t72*Scalar(125.3451678709356) - t66*s3;
+  const Scalar t82 = t81*Scalar(0.0006948082886184033)
+      + (t15*Scalar(0.015362473534819262) + t2 + (t16*Scalar(3.624627099796509) - t21*Scalar(0.0018073498276257956)) + t80*Scalar(0.2530889893168086) - t74*Scalar(0.011855242163588823));
+  const Scalar t83 = t17 - t18;
+  const Scalar t84 = t66*c3 + t67*s3;
+  const Scalar t85 = t84*Scalar(0.0006948082886184033)
+      + (t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073) + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086)) - t83*Scalar(0.0018073498276257956) - t73*Scalar(0.08709086157499123));
+  const Scalar t86 = t82*c2 - t85*s2;
+  const Scalar t87 = t17 - t75;
+  const Scalar t88 = t79 - t86;
+  v[0] = t88*Scalar(0.924226165);
+  v[1] = t71 + (t73*Scalar(0.372123081) + (t87*Scalar(0.0070992) + t21*Scalar(1.601861202)));
+  v[2] = t71;
+  v[3] = -t60*Scalar(0.00064216);
+  v[4] = -t53*Scalar(0.00064216);
+  v[5] = -t48*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 163 mul, 111 add, 0 div, 8 sin/cos, 0 sqrt.
+// 157 mul, 109 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -672,851 +682,9 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1158 mul, 836 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 1012 mul, 829 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
-  const Scalar c2 = x.c[1];
-  const Scalar s2 = x.s[1];
-  const Scalar c3 = x.c[2];
-  const Scalar s3 = x.s[2];
-  const Scalar c4 = x.c[3];
-  const Scalar s4 = x.s[3];
-  const Scalar c5 = x.c[4];
-  const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  const Scalar t0 = c5*s4;
-  const Scalar t1 = s4*s5;
-  // Link 4, inward
-  const Scalar t2 = c4*s5;
-  const Scalar t3 = c4*s23;
-  const Scalar t4 = s23*s4;
-  // Link 5, outward
-  const Scalar t5 = c23*s5;
-  const Scalar t6 = t3*c5;
-  const Scalar t7 = t6 + t5;
-  const Scalar t8 = c23*c5;
-  const Scalar t9 = t3*s5;
-  const Scalar t10 = t8 - t9;
-  // Link 2, outward
-  const Scalar t11 = c2*s2;
-  const Scalar t12 = (c2*c2);
-  const Scalar t13 = t12 - t11*Scalar(0.027505605189180073);
-  const Scalar t14 = (s2*s2);
-  const Scalar t15 = t11 - t14*Scalar(0.027505605189180073);
-  const Scalar t16 = t12*Scalar(0.007141163400685967) + t11;
-  const Scalar t17 = Scalar(5.404209183673469) - t16*Scalar(49.72607695578231);
-  const Scalar t18 = t14*Scalar(140.0332052203065) + t11;
-  const Scalar t19 = Scalar(196.47665072278912) - t18*Scalar(0.3551020408163265);
-  const Scalar t20 = t14 - t12 - t11*Scalar(225.6396779918864);
-  // Link 3, outward
-  const Scalar t21 = t11*s3;
-  const Scalar t22 = t12*c3 - t21;
-  const Scalar t23 = t11*c3;
-  const Scalar t24 = t12*s3 + t23;
-  const Scalar t25 = t12 + t14;
-  const Scalar t26 = Scalar(1) - t25*Scalar(0.3835728952772074);
-  const Scalar t27 = c3*Scalar(9303.077025) + s3*Scalar(273.923125);
-  // Link 4, outward
-  const Scalar t28 = c3*s4;
-  const Scalar t29 = t28*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
-  const Scalar t30 = c4*s4;
-  // Link 5, outward
-  const Scalar t31 = c3*c4;
-  const Scalar t32 = t31 - c4*Scalar(0.04701250578971746);
-  const Scalar t33 = s3*s5;
-  const Scalar t34 = t32*c5 - (s5*Scalar(1.0030106530801297) + t33);
-  const Scalar t35 = t0*t1;
-  const Scalar t36 = (t0*t0);
-  const Scalar t37 = (c4*c4);
-  const Scalar t38 = t36 + t37;
-  const Scalar t39 = t1*c4;
-  const Scalar t40 = t29 + t39;
-  const Scalar t41 = t0*c4;
-  const Scalar t42 = t35 - t34*Scalar(5.1353815659068385);
-  // Link 5, inward
-  const Scalar t43 = t39 - t40*Scalar(16.054);
-  const Scalar t44 = t35 - t42*Scalar(6.054);
-  const Scalar t45 = t35*c5;
-  const Scalar t46 = t45 - t38*s5;
-  const Scalar t47 = t35*s5;
-  const Scalar t48 = t38*c5 + t47;
-  const Scalar t49 = t41*(s5*Scalar(10));
-  const Scalar t50 = t43*c5 + t49;
-  // Link 4, inward
-  const Scalar t51 = t41*c5;
-  const Scalar t52 = t30*Scalar(0.75) - t51;
-  const Scalar t53 = -(t43*(s5*Scalar(0.1)) + t52);
-  const Scalar t54 = t46*c4 - t39*s4;
-  const Scalar t55 = t46*s4 + t39*c4;
-  const Scalar t56 = t53 - t55*Scalar(0.14616);
-  // Link 3, inward
-  const Scalar t57 = t54*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t58 = t48*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t59 = t44*s4;
-  const Scalar t60 = t55*Scalar(31.1832) + Scalar(117.6) - t50*c4 - t59;
-  const Scalar t61 = t48*Scalar(1.4616) - t54*Scalar(31.1832);
-  const Scalar t62 = t44*c4;
-  const Scalar t63 = t62 + t27;
-  const Scalar t64 = t61 - t50*s4 + t63;
-  const Scalar t65 = t57*c3 - t58*(s3*Scalar(33.962364532019706));
-  const Scalar t66 = t57*(s3*Scalar(0.029444357416787054)) + t58*c3;
-  const Scalar t67 = t64 - t66*Scalar(9303.077025);
-  // Link 2, inward
-  const Scalar t68 = t65*c2;
-  const Scalar t69 = t66*s2;
-  const Scalar t70 = t68*Scalar(105.68576388888889) - t69*Scalar(3589.338439039409);
-  const Scalar t71 = c2 - s2*Scalar(0.027505605189180073);
-  const Scalar t72 = t71*Scalar(3.951179396225066) - t70*Scalar(0.0002499407190240088);
-  const Scalar t73 = t65*Scalar(40.53819444444444) + t55*Scalar(21.27093596059113);
-  const Scalar t74 = Scalar(1) - t56*(c3*Scalar(0.001710048707060816))
-      - t60*(s3*Scalar(0.00017100487070608158)) - t73*Scalar(0.0002499407190240088);
-  const Scalar t75 = t60*c3 + (Scalar(41.76) - t56*(s3*Scalar(10))) - t66*Scalar(2012.291325);
-  const Scalar t76 = t74*c2 - (t72 + t75*(s2*Scalar(0.00017100487070608158)));
-  // Link 5, outward
-  const Scalar t77 = c4*c5;
-  const Scalar t78 = s5*Scalar(21.334975369458128) + t77;
-  const Scalar t79 = t39 - s4*Scalar(0.09104273078360534);
-  const Scalar t80 = t78*Scalar(0.24142715559960357) + t35;
-  // Link 5, inward
-  const Scalar t81 = t39 - t79*Scalar(16.054);
-  const Scalar t82 = t35 - t80*Scalar(6.054);
-  const Scalar t83 = t81*c5 + t49;
-  // Link 4, inward
-  const Scalar t84 = -(t81*(s5*Scalar(0.1)) + t52);
-  const Scalar t85 = t55 - t84*Scalar(6.841817186644773);
-  const Scalar t86 = t82*c4;
-  const Scalar t87 = t61 + (t86 - t83*s4);
-  // Link 3, inward
-  const Scalar t88 = t82*s4;
-  const Scalar t89 = Scalar(117.6) - t88 + t55*Scalar(31.1832) - t83*c4;
-  const Scalar t90 = t66 - t87*Scalar(0.00010749131683127175);
-  // Link 2, inward
-  const Scalar t91 = t85*c3 - t89*(s3*Scalar(0.6841817186644773)) - t73;
-  const Scalar t92 = t89*(c3*Scalar(0.6841817186644773)) + t85*s3 - t66*Scalar(1376.7729371921182);
-  const Scalar t93 = t70 - t92*s2 + t91*c2;
-  const Scalar t94 = c5*s5;
-  const Scalar t95 = (s5*s5);
-  // Link 5, inward
-  const Scalar t96 = t94*c5;
-  const Scalar t97 = t95*s5 + t96;
-  const Scalar t98 = t94*s5;
-  const Scalar t99 = t95*c5 - t98;
-  // Link 4, inward
-  const Scalar t100 = t97*c4;
-  const Scalar t101 = t97*s4;
-  const Scalar t102 = -s4*Scalar(5.054)*t94;
-  const Scalar t103 = t102*Scalar(0.6841817186644773) - t101*Scalar(21.334975369458128);
-  const Scalar t104 = -c4*Scalar(5.054)*t94;
-  const Scalar t105 = t100*Scalar(31.1832) + t99*Scalar(1.4616);
-  const Scalar t106 = t104 - t105;
-  // Link 3, inward
-  const Scalar t107 = t100*c3 + t99*s3;
-  const Scalar t108 = t99*c3 - t100*s3;
-  const Scalar t109 = t106 + t108*Scalar(31.0896);
-  // Link 2, inward
-  const Scalar t110 = t107*c2 + t108*s2;
-  const Scalar t111 = t101*c3;
-  const Scalar t112 = t107*Scalar(0.21630384437239464) + t101;
-  const Scalar t113 = t111 - t112*Scalar(21.27093596059113);
-  const Scalar t114 = t113 + t103*s3;
-  const Scalar t115 = t101*s3;
-  const Scalar t116 = t108*Scalar(4.600985221674877) + t115;
-  const Scalar t117 = t103*c3 - t116;
-  const Scalar t118 = t114*c2 + (t117*s2 + t110*Scalar(11.995073891625616));
-  // Link 4, inward
-  const Scalar t119 = t2*Scalar(31.1832) + c5*Scalar(1.4616);
-  // Link 3, inward
-  const Scalar t120 = t2*c3 + c5*s3;
-  const Scalar t121 = c3*c5 - t2*s3;
-  const Scalar t122 = t119 - t121*Scalar(31.0896);
-  // Link 2, inward
-  const Scalar t123 = t120*c2 + t121*s2;
-  const Scalar t124 = t1*c3;
-  const Scalar t125 = t1*s3;
-  const Scalar t126 = t120*Scalar(0.21630384437239464) + t1;
-  const Scalar t127 = t124 - t125*Scalar(21.334975369458128) - t126*Scalar(21.27093596059113);
-  const Scalar t128 = t121*Scalar(4.600985221674877) + (t124*Scalar(21.334975369458128) + t125);
-  const Scalar t129 = t127*c2 + (t123*Scalar(11.995073891625616) - t128*s2);
-  // Link 3, outward
-  const Scalar t130 = t12 + Scalar(1);
-  const Scalar t131 = t21 - t130*c3;
-  const Scalar t132 = t130*s3 + t23;
-  const Scalar t133 = s2*Scalar(0.9969983837450935) + Scalar(0.2811129069498961)
-      - t25*Scalar(0.10782729161856384);
-  // Link 5, outward
-  const Scalar t134 = t31 - c4*Scalar(0.18805002315886984);
-  const Scalar t135 = t28 - s4*Scalar(0.18805002315886984);
-  const Scalar t136 = t134*c5 - (s5*Scalar(4.012042612320519) + t33);
-  // Link 5, inward
-  const Scalar t137 = t135*Scalar(0.5163013152650459) + t39;
-  const Scalar t138 = t35 - t136*Scalar(1.5378709932726553);
-  const Scalar t139 = t137*c5 - t49*Scalar(0.06642752756742394);
-  // Link 4, inward
-  const Scalar t140 = t30 - t51*Scalar(1.3333333333333333) - t137*(s5*Scalar(2.0072));
-  const Scalar t141 = t140*Scalar(5.1313628899835795) + t55;
-  // Link 3, inward
-  const Scalar t142 = t138*s4 + Scalar(23.26869806094183) + t139*(c4*Scalar(2.9786307874950535))
-      + t55*Scalar(6.170003957261575);
-  const Scalar t143 = t138*(c4*Scalar(20.216)) - t27 - t139*(s4*Scalar(60.216)) - t61*Scalar(4);
-  // Link 2, inward
-  const Scalar t144 = t71 - t70*Scalar(0.00025302897586761136);
-  const Scalar t145 = t141*c3 + Scalar(1000.2371801450465) - t142*(s3*Scalar(3.4578544061302683))
-      - t73;
-  const Scalar t146 = t142*(c3*Scalar(3.4578544061302683)) + (t141*s3 + Scalar(7.142857142857143))
-      - t66*Scalar(1376.7729371921182);
-  // Link 1, inward
-  const Scalar t147 = t145*(c2*Scalar(0.0009997628760960353))
-      - t146*(s2*Scalar(0.0009997628760960353)) - t144*Scalar(3.951179396225066)
-      - t93*Scalar(0.0002499407190240088) - t76;
-  const Scalar t148 = t143 + t87;
-  const Scalar t149 = t148 + t66*Scalar(27909.231075) + t67;
-  const Scalar t150 = t148 + t64;
-  const Scalar t151 = t140*Scalar(3) + t84 + t53;
-  const Scalar t152 = t138*Scalar(20.216) + t82 + t44;
-  // Link 5, outward
-  const Scalar t153 = t0 - s5;
-  const Scalar t154 = t1 + c5;
-  const Scalar t155 = t153*t154;
-  const Scalar t156 = s4 - t155;
-  const Scalar t157 = (t153*t153) + t37;
-  const Scalar t158 = t154*c4;
-  const Scalar t159 = t158 - t77;
-  // Link 5, inward
-  const Scalar t160 = t158*Scalar(0.9377102279805656) - t77*Scalar(0.3771022798056559);
-  const Scalar t161 = t160 + t29;
-  const Scalar t162 = t153*c4 + t2*Scalar(0.1);
-  const Scalar t163 = s4 - t155*Scalar(0.3148125077862215);
-  const Scalar t164 = t163 + t34*Scalar(1.936564096175408);
-  const Scalar t165 = t156*c5 + t157*s5;
-  const Scalar t166 = t157*c5 - t156*s5;
-  // Link 4, inward
-  const Scalar t167 = t162*(s5*Scalar(0.21052631578947367));
-  const Scalar t168 = t167 + c4;
-  const Scalar t169 = t168 - t161*(c5*Scalar(0.33797894736842105));
-  const Scalar t170 = t164*Scalar(0.49396923076923077) + s4;
-  const Scalar t171 = t162*c5;
-  const Scalar t172 = t30*Scalar(0.75) - t171;
-  const Scalar t173 = t161*(s5*Scalar(1.6054)) - t172;
-  const Scalar t174 = t165*c4 + t159*s4;
-  const Scalar t175 = t159*c4 - t165*s4;
-  const Scalar t176 = t173 - t175*Scalar(0.14616);
-  // Link 3, inward
-  const Scalar t177 = Scalar(1) - t174*Scalar(0.11349753694581281);
-  const Scalar t178 = t166*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t179 = t175 + Scalar(3.7712614484722544)
-      - (t169*(c4*Scalar(1.523256112265579)) + t170*(s4*Scalar(1.042227866286975)));
-  const Scalar t180 = t174*Scalar(21.334975369458128) + t166;
-  const Scalar t181 = t180*Scalar(1.4616) + (t27 - t169*(s4*Scalar(47.5)) + t170*(c4*Scalar(32.5)));
-  const Scalar t182 = t177*c3 - t178*(s3*Scalar(33.962364532019706));
-  const Scalar t183 = t177*(s3*Scalar(0.029444357416787054)) + t178*c3;
-  // Link 2, inward
-  const Scalar t184 = t182*c2;
-  const Scalar t185 = t183*s2;
-  const Scalar t186 = t184 - t185*Scalar(33.962364532019706);
-  const Scalar t187 = t71 - t186*Scalar(0.006685390150147935);
-  const Scalar t188 = t182*Scalar(1.9058021010241366) + t175;
-  const Scalar t189 = Scalar(1) - t176*(c3*Scalar(0.001710048707060816))
-      - t179*(s3*Scalar(0.0053324790842018835)) - t188*Scalar(0.005316473028303795);
-  const Scalar t190 = Scalar(4.176) - t176*s3 + t179*(c3*Scalar(3.11832))
-      - t183*Scalar(201.2291325);
-  // Link 1, inward
-  const Scalar t191 = t189*c2
-      + (t118*Scalar(0.0002499407190240088) - t190*(s2*Scalar(0.001710048707060816)))
-      - t187*Scalar(3.951179396225066) - t76;
-  const Scalar t192 = t109 - t183*Scalar(9303.077025);
-  const Scalar t193 = t67 - t181 - t192;
-  const Scalar t194 = t64 - t106 - t181;
-  const Scalar t195 = t53 - t173;
-  const Scalar t196 = t44 + (t94*Scalar(5.054) - t164*Scalar(16.054));
-  // Link 5, outward
-  const Scalar t197 = c4 + Scalar(1);
-  const Scalar t198 = (t197*t197) + t36;
-  const Scalar t199 = t1*t197;
-  const Scalar t200 = t199 + t1;
-  // Link 5, inward
-  const Scalar t201 = t29 + t199;
-  const Scalar t202 = t201*Scalar(16.054) + (t1*Scalar(6.054) - t199);
-  const Scalar t203 = t0*Scalar(10)*t197 + t0;
-  const Scalar t204 = t45 - t198*s5;
-  const Scalar t205 = t198*c5 + t47;
-  const Scalar t206 = t203*s5;
-  const Scalar t207 = t202*c5 - t206;
-  // Link 4, inward
-  const Scalar t208 = t203*c5;
-  const Scalar t209 = t30*Scalar(7.5) - t208;
-  const Scalar t210 = t202*s5 - t209;
-  const Scalar t211 = t204*c4 - t200*s4;
-  const Scalar t212 = t204*s4 + t200*c4;
-  const Scalar t213 = t210 - t212*Scalar(1.4616);
-  // Link 3, inward
-  const Scalar t214 = t211*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t215 = t205*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t216 = t207*c4 + (t212*Scalar(31.1832) + Scalar(117.6)) - t59;
-  const Scalar t217 = t205*Scalar(1.4616) - t211*Scalar(31.1832);
-  const Scalar t218 = t207*s4 + t217 + t63;
-  const Scalar t219 = t214*c3 - t215*(s3*Scalar(33.962364532019706));
-  const Scalar t220 = t214*(s3*Scalar(0.029444357416787054)) + t215*c3;
-  // Link 2, inward
-  const Scalar t221 = t219*c2;
-  const Scalar t222 = t220*s2;
-  const Scalar t223 = t221 - t222*Scalar(33.962364532019706);
-  const Scalar t224 = t71 - t223*Scalar(0.006685390150147935);
-  const Scalar t225 = t219*Scalar(1.9058021010241366) + t212;
-  const Scalar t226 = Scalar(5847.78665) - t213*c3 - t216*s3 - t225*Scalar(31.0896);
-  const Scalar t227 = t216*c3 + (Scalar(41.76) - t213*s3) - t220*Scalar(2012.291325);
-  // Link 1, inward
-  const Scalar t228 = t129*Scalar(1.4616) - t227*s2 + t226*c2 - t224*Scalar(23105.654125)
-      - t76*Scalar(5847.78665);
-  const Scalar t229 = t122 - t218 + t220*Scalar(9303.077025) + t67;
-  const Scalar t230 = t119 - t218 + t64;
-  const Scalar t231 = t53*Scalar(0.0002) - t210*Scalar(2e-05);
-  // Link 6, outward
-  const Scalar t232 = t1 + Scalar(1);
-  const Scalar t233 = t232*(c4*Scalar(0.062289772019434406));
-  const Scalar t234 = t0*Scalar(0.16518004625041294)*t232;
-  // Link 5, inward
-  const Scalar t235 = t40 - t233;
-  const Scalar t236 = t42 - t234;
-  const Scalar t237 = t235*(c5*Scalar(16.054)) - t49;
-  // Link 4, inward
-  const Scalar t238 = t235*(s5*Scalar(1.6054)) - t52;
-  const Scalar t239 = t55 - t238*Scalar(6.841817186644773);
-  // Link 3, inward
-  const Scalar t240 = t236*s4 + Scalar(19.425173439048564)
-      + (t237*(c4*Scalar(0.16518004625041294)) + t55*Scalar(5.150842418235877));
-  const Scalar t241 = t236*(c4*Scalar(6.054)) - t27 - t237*s4 - t61;
-  // Link 2, inward
-  const Scalar t242 = t239*c3 + Scalar(4000.948720580186) - t240*(s3*Scalar(4.142036124794745))
-      - t73;
-  const Scalar t243 = t239*s3 + Scalar(28.571428571428573) + t240*(c3*Scalar(4.142036124794745))
-      - t66*Scalar(1376.7729371921182);
-  // Link 1, inward
-  const Scalar t244 = t242*(c2*Scalar(0.0002499407190240088))
-      - t243*(s2*Scalar(0.0002499407190240088)) - t72 - t76;
-  const Scalar t245 = t241 + t64;
-  const Scalar t246 = t53 - t238;
-  const Scalar t247 = t44*Scalar(2e-05) + t236*Scalar(0.00012108);
-  // Link 5, inward
-  const Scalar t248 = t160 - s4*Scalar(0.09104273078360534);
-  const Scalar t249 = t163 - t78*Scalar(0.09104273078360534);
-  // Link 4, inward
-  const Scalar t250 = t168 - t248*(c5*Scalar(0.33797894736842105));
-  const Scalar t251 = t249*Scalar(0.49396923076923077) + s4;
-  const Scalar t252 = t248*(s5*Scalar(1.6054)) - t172;
-  const Scalar t253 = t175 - t252*Scalar(6.841817186644773);
-  const Scalar t254 = t180*Scalar(0.04497230769230769)
-      + (t251*c4 - t250*(s4*Scalar(1.4615384615384615)));
-  // Link 3, inward
-  const Scalar t255 = t175*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      - (t250*(c4*Scalar(32.49863163656267)) + t251*(s4*Scalar(22.23590585659551)));
-  // Link 2, inward
-  const Scalar t256 = t253*c3 - t255*s3 - t188*Scalar(21.27093596059113);
-  const Scalar t257 = t255*c3 + t253*s3 - t183*Scalar(1376.7729371921182);
-  // Link 1, inward
-  const Scalar t258 = t118 - t257*s2 + t186*Scalar(105.68576388888889) - t93 + t256*c2;
-  const Scalar t259 = t192*Scalar(0.00010749131683127175)
-      + (t254*Scalar(0.003493467797016332) + t90);
-  const Scalar t260 = t87 - t106 - t254*Scalar(32.5);
-  const Scalar t261 = t84 - t252;
-  const Scalar t262 = t82 + t94*Scalar(5.054) - t249*Scalar(16.054);
-  // Link 5, inward
-  const Scalar t263 = s4 - t1*Scalar(4.142036124794745) - t199*Scalar(10.299671592775042);
-  const Scalar t264 = t206 + t263*(c5*Scalar(1.4616));
-  // Link 4, inward
-  const Scalar t265 = -(t209*Scalar(0.6841817186644773) + t263*s5);
-  const Scalar t266 = t212 - t265;
-  const Scalar t267 = t217 + (t86 - t264*s4);
-  // Link 3, inward
-  const Scalar t268 = Scalar(117.6) - t264*c4 - t88 + t212*Scalar(31.1832);
-  // Link 2, inward
-  const Scalar t269 = t266*c3 - t268*(s3*Scalar(0.6841817186644773))
-      - t225*Scalar(21.27093596059113);
-  const Scalar t270 = t268*(c3*Scalar(0.6841817186644773)) + t266*s3
-      - t220*Scalar(1376.7729371921182);
-  // Link 1, inward
-  const Scalar t271 = t129 - t270*s2 + t223*Scalar(105.68576388888889) + t269*c2 - t93;
-  const Scalar t272 = t122 - t267;
-  const Scalar t273 = t90 - (t272*Scalar(0.00010749131683127175) + t220);
-  const Scalar t274 = t119 - t267 + t87;
-  const Scalar t275 = t84*Scalar(0.0002) - t265*Scalar(2.9232e-05);
-  // Link 5, inward
-  const Scalar t276 = t79 - t233;
-  const Scalar t277 = t80 - t234;
-  const Scalar t278 = t276*(c5*Scalar(16.054)) - t49;
-  // Link 4, inward
-  const Scalar t279 = t276*(s5*Scalar(1.6054)) - t52;
-  const Scalar t280 = t55 - t279*Scalar(6.841817186644773);
-  const Scalar t281 = t277*(c4*Scalar(6.054)) - t278*s4 - t61;
-  // Link 3, inward
-  const Scalar t282 = t277*(s4*Scalar(4.142036124794745)) + Scalar(80.45977011494253)
-      + t278*(c4*Scalar(0.6841817186644773)) + t55*Scalar(21.334975369458128);
-  // Link 2, inward
-  const Scalar t283 = t280*c3 - t282*s3 - t73;
-  const Scalar t284 = t282*c3 + t280*s3 - t66*Scalar(1376.7729371921182);
-  // Link 1, inward
-  const Scalar t285 = t283*c2 + (t70 - t284*s2) - t93;
-  const Scalar t286 = t281*Scalar(0.00010749131683127175) + t66 - t90;
-  const Scalar t287 = t281*Scalar(2e-05) + t87*Scalar(2e-05);
-  const Scalar t288 = t84 - t279;
-  const Scalar t289 = t82*Scalar(2e-05) + t277*Scalar(0.00012108);
-  // Link 5, outward
-  const Scalar t290 = t95 + Scalar(1);
-  // Link 5, inward
-  const Scalar t291 = t290*s5 + t96;
-  const Scalar t292 = t290*c5 - t98;
-  const Scalar t293 = t95*Scalar(0.5211294296001516) + (c5*c5);
-  // Link 4, inward
-  const Scalar t294 = t291*c4 + t0*Scalar(2);
-  const Scalar t295 = t77 - t291*(s4*Scalar(0.5));
-  const Scalar t296 = t295*Scalar(6.170003957261575)
-      + (t293*(c4*Scalar(2.0882469331222793)) + t102*Scalar(0.09893153937475267));
-  const Scalar t297 = t94 - t295*Scalar(0.28919667590027703);
-  const Scalar t298 = t104 - t293*(s4*Scalar(21.108)) - t292*Scalar(1.4616) - t294*Scalar(31.1832);
-  // Link 3, inward
-  const Scalar t299 = t294*c3 + t292*s3;
-  const Scalar t300 = t292*c3 - t294*s3;
-  // Link 2, inward
-  const Scalar t301 = t299*c2 + t300*s2;
-  const Scalar t302 = t296*s3 + t295*Scalar(6.151483973090621)
-      + (t297*c3 - t299*Scalar(0.6652948159873368));
-  const Scalar t303 = t296*c3 - t297*s3 - t300*Scalar(0.6652948159873368);
-  // Link 1, inward
-  const Scalar t304 = t118 + t129;
-  const Scalar t305 = t302*c2 + t301*Scalar(1.7344677483181639) + t303*s2
-      - t304*Scalar(0.14459833795013852);
-  const Scalar t306 = t109 - t122 - t298 - t300*Scalar(31.0896);
-  const Scalar t307 = t106 - t119 - t298;
-  // Link 5, inward
-  const Scalar t308 = s5 - t94*Scalar(5.054);
-  // Link 4, inward
-  const Scalar t309 = t308*(s4*Scalar(0.6841817186644773)) - t101*Scalar(21.334975369458128);
-  const Scalar t310 = t308*c4 - t105;
-  // Link 2, inward
-  const Scalar t311 = t113 + t309*s3;
-  const Scalar t312 = t309*c3 - t116;
-  // Link 1, inward
-  const Scalar t313 = t311*c2 + (t312*s2 + t110*Scalar(11.995073891625616)) - t118;
-  const Scalar t314 = t106 - t310;
-  const Scalar t315 = -(t308 + t94*Scalar(5.054));
-  // Link 4, inward
-  const Scalar t316 = t1*Scalar(31.1832) + t77;
-  const Scalar t317 = s5 - t1*Scalar(1.4616);
-  // Link 2, inward
-  const Scalar t318 = t126*Scalar(31.0896) + (t316*s3 + t317*c3);
-  const Scalar t319 = t121*Scalar(6.7248) + t316*c3 - t317*s3;
-  // Link 1, inward
-  const Scalar t320 = t129*Scalar(1.4616) + (t318*c2 + (t319*s2 - t123*Scalar(17.532)));
-  // Link 3, outward
-  const Scalar t321 = c23*s23;
-  const Scalar t322 = (c23*c23);
-  const Scalar t323 = t322 - t321*Scalar(33.962364532019706);
-  const Scalar t324 = (s23*s23);
-  const Scalar t325 = t321 - t324*Scalar(33.962364532019706);
-  const Scalar t326 = t26*Scalar(44.61034917091837) + t322;
-  const Scalar t327 = t26*Scalar(1.3135230654761905) + t321;
-  const Scalar t328 = t322 - t324;
-  const Scalar t329 = t24*Scalar(0.029444357416787054) + t22;
-  const Scalar t330 = t321 - t328*Scalar(0.03562926694449668);
-  const Scalar t331 = t329 + t330*Scalar(0.805042845487996);
-  const Scalar t332 = t321 - t322*Scalar(0.04687139228815516);
-  const Scalar t333 = t332*Scalar(1.0030106530801297) + t22;
-  // Link 4, outward
-  const Scalar t334 = t26*c4;
-  const Scalar t335 = t334 - t333*(s4*Scalar(1.773305954825462));
-  const Scalar t336 = c23*Scalar(40)*t4;
-  const Scalar t337 = t3*c23;
-  const Scalar t338 = t3*Scalar(0.75)*t4;
-  const Scalar t339 = t321 - t324*Scalar(21.334975369458128);
-  const Scalar t340 = t24 - t339*Scalar(0.04701250578971746);
-  // Link 5, outward
-  const Scalar t341 = t26*s4;
-  const Scalar t342 = -(t333*(c4*Scalar(21.27093596059113)) + t341*Scalar(11.995073891625616));
-  const Scalar t343 = t342*c5 + t340*(s5*Scalar(21.27093596059113));
-  const Scalar t344 = t10*t7;
-  const Scalar t345 = (t7*t7);
-  const Scalar t346 = (t4*t4);
-  const Scalar t347 = t345 + t346;
-  const Scalar t348 = t10*t4;
-  const Scalar t349 = t348*Scalar(16.054) - t335*Scalar(17.532);
-  const Scalar t350 = t7*t4;
-  const Scalar t351 = t344*Scalar(6.054) - t343*Scalar(1.4616);
-  // Link 5, inward
-  const Scalar t352 = t348 - t349;
-  const Scalar t353 = t344 - t351;
-  const Scalar t354 = t344*c5;
-  const Scalar t355 = t347*s5 + t354;
-  const Scalar t356 = t344*s5;
-  const Scalar t357 = t347*c5 - t356;
-  // Link 4, inward
-  const Scalar t358 = t350*(s5*Scalar(10));
-  const Scalar t359 = t336 - t358;
-  const Scalar t360 = t352*c5 + t359;
-  const Scalar t361 = t353*Scalar(0.03076923076923077) + t337;
-  const Scalar t362 = t350*c5;
-  const Scalar t363 = t338 - t362;
-  const Scalar t364 = t352*(s5*Scalar(0.1)) - t363;
-  const Scalar t365 = t355*c4 + t348*s4;
-  const Scalar t366 = t348*c4 - t355*s4;
-  // Link 3, inward
-  const Scalar t367 = t323 - t365*Scalar(0.11349753694581281);
-  const Scalar t368 = t325 - t357*Scalar(0.11349753694581281);
-  const Scalar t369 = t361*s4;
-  const Scalar t370 = t326 - t369*Scalar(0.2763605442176871);
-  const Scalar t371 = t370*Scalar(117.6) + (t360*c4 - t366*Scalar(31.1832));
-  const Scalar t372 = t327 - t366*Scalar(0.012428571428571428);
-  const Scalar t373 = t372 - t364*Scalar(0.08503401360544217);
-  const Scalar t374 = t361*c4;
-  const Scalar t375 = t374 - t331*Scalar(286.24852384615383);
-  const Scalar t376 = t365*Scalar(21.334975369458128) + t357;
-  const Scalar t377 = t375*Scalar(32.5) + (t360*s4 - t376*Scalar(1.4616));
-  const Scalar t378 = t367*c3 + t368*s3;
-  const Scalar t379 = t368*c3 - t367*s3;
-  // Link 2, inward
-  const Scalar t380 = t377*Scalar(0.005634437683119224) - (t379*Scalar(1.5434027777777777) + t20);
-  const Scalar t381 = t378*c2 + t379*s2;
-  const Scalar t382 = t13*c2;
-  const Scalar t383 = t15*s2;
-  const Scalar t384 = t382 + t383;
-  const Scalar t385 = t384*Scalar(196.47665072278912) - t381*Scalar(1.3135230654761905);
-  const Scalar t386 = t19 - t366*Scalar(0.2643673469387755);
-  const Scalar t387 = t378*Scalar(0.5038318452380952) - t386;
-  const Scalar t388 = t373*c3 + t387 - t371*(s3*Scalar(0.008503401360544218));
-  const Scalar t389 = t379*Scalar(59.250625) + t17*Scalar(117.6);
-  const Scalar t390 = t371*c3 + (t373*(s3*Scalar(117.6)) - t389);
-  const Scalar t391 = t388*c2 + t385 - t390*(s2*Scalar(0.008503401360544218));
-  // Link 4, outward
-  const Scalar t392 = t3 - s4;
-  const Scalar t393 = t4 + c4;
-  const Scalar t394 = c23*c4;
-  const Scalar t395 = c23*s4;
-  const Scalar t396 = Scalar(0.02343569614407758) - t332*Scalar(0.5)
-      + t131*Scalar(0.49849919187254677);
-  const Scalar t397 = t393*(c23*Scalar(2.4915908807773763)) - t394*Scalar(0.4671732901457581);
-  const Scalar t398 = t392*c23;
-  const Scalar t399 = s23*Scalar(4) - t392*Scalar(0.75)*t393;
-  // Link 5, outward
-  const Scalar t400 = t392*c5 + t5;
-  const Scalar t401 = t8 - t392*s5;
-  const Scalar t402 = t394*c5 - s23*s5;
-  const Scalar t403 = t132*Scalar(21.27093596059113) + (Scalar(21.334975369458128) - t339);
-  const Scalar t404 = t4*Scalar(0.04687139228815516) + t395;
-  const Scalar t405 = t396*c4 + (t404 - t133*s4);
-  const Scalar t406 = t400*t401;
-  const Scalar t407 = t395 - t406;
-  const Scalar t408 = (t400*t400) + (t393*t393);
-  const Scalar t409 = t401*t393;
-  const Scalar t410 = t409 + t402;
-  const Scalar t411 = t3*Scalar(0.04687139228815516) + t394;
-  const Scalar t412 = t411 - t133*c4 - t396*s4;
-  const Scalar t413 = t405*c5 + t403*(s5*Scalar(0.02343569614407758));
-  // Link 6, outward
-  const Scalar t414 = t394*s5 + c5*s23;
-  // Link 5, inward
-  const Scalar t415 = t409*Scalar(0.9377102279805656) + t402*Scalar(0.3771022798056559);
-  const Scalar t416 = t412*Scalar(3.884788837672854) + t415;
-  const Scalar t417 = t400*t393 + t414*Scalar(0.1);
-  const Scalar t418 = t395 - t406*Scalar(0.3148125077862215);
-  const Scalar t419 = t413*Scalar(3.884788837672854) + t418;
-  const Scalar t420 = t407*c5 - t408*s5;
-  const Scalar t421 = t407*s5 + t408*c5;
-  // Link 4, inward
-  const Scalar t422 = t417*(s5*Scalar(0.6228977201943441));
-  const Scalar t423 = t397 - t422;
-  const Scalar t424 = t416*c5 - t423;
-  const Scalar t425 = t419*Scalar(0.49396923076923077) + t398;
-  const Scalar t426 = t417*c5;
-  const Scalar t427 = t426 + t399;
-  const Scalar t428 = t427 - t416*(s5*Scalar(1.6054));
-  const Scalar t429 = t420*c4 - t410*s4;
-  const Scalar t430 = t420*s4 + t410*c4;
-  // Link 3, inward
-  const Scalar t431 = t429*Scalar(0.11349753694581281) + (t323 + Scalar(1));
-  const Scalar t432 = t421 + (Scalar(299.234375) - t325*Scalar(8.81076388888889));
-  const Scalar t433 = t430*Scalar(0.001670931021878753) + (s23*Scalar(0.029444357416787054) + c23);
-  const Scalar t434 = s23*Scalar(0.03484244220149716) + c23;
-  const Scalar t435 = t430 + t434*Scalar(491.19419511147026);
-  const Scalar t436 = t425*(s4*Scalar(0.001406582121595746))
-      + (t424*(c4*Scalar(0.0006948082886184033)) + (t435*Scalar(0.0013495917419736759) + (Scalar(0.005089663307681838) - t322*Scalar(0.005089663307681838) - t133*Scalar(0.8076884828293084))));
-  const Scalar t437 = s23*Scalar(0.6338150294297488) + c23;
-  const Scalar t438 = t430*Scalar(0.0027387099534989874) + t437;
-  const Scalar t439 = t428*Scalar(0.00043279449895253724)
-      - (t133*Scalar(0.02378186836984863) + t321*Scalar(0.005089663307681838))
-      + t438*Scalar(0.023097460133040055);
-  const Scalar t440 = t421*Scalar(1.4616) - t429*Scalar(31.1832);
-  const Scalar t441 = t425*(c4*Scalar(32.5))
-      + (t131*Scalar(9303.077025) - t132*Scalar(273.923125) - t330*Scalar(7489.3756) - t440 - t424*(s4*Scalar(16.054)));
-  const Scalar t442 = t431*(c3*Scalar(0.006685390150147935))
-      - t432*(s3*Scalar(0.0007587753155635882));
-  const Scalar t443 = t431*(s3*Scalar(1.5434027777777777)) + t432*(c3*Scalar(0.17517241379310344));
-  const Scalar t444 = t442*Scalar(0.47633178926625086) + t433;
-  // Link 1, inward
-  const Scalar t445 = t13
-      - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509))
-      + t18*Scalar(0.0018073498276257956) - t442 - t439*c3 + t436*s3
-      + t444*Scalar(0.8052641119503471);
-  const Scalar t446 = t16*Scalar(0.2530889893168086)
-      - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t15)
-      - t443*Scalar(0.0026701103260495266) - t439*s3 - t436*c3;
-  const Scalar t447 = t445*c2 - t446*s2;
-  const Scalar t448 = t391*Scalar(0.002352) - (t447*Scalar(0.4621130825) + t76*Scalar(0.116955733));
-  const Scalar t449 = t441*Scalar(0.005634437683119224)
-      + (t443 - t20 + t67*Scalar(0.005634437683119224)) - t380;
-  const Scalar t450 = t441 + t64 - t377;
-  const Scalar t451 = t53 - t364 + t428;
-  const Scalar t452 = t419*Scalar(16.054) + (t44 - t353);
-  // Link 4, outward
-  const Scalar t453 = Scalar(0.02343569614407758) - t333*Scalar(0.49849919187254677);
-  // Link 5, outward
-  const Scalar t454 = t340 + Scalar(1.0030106530801297);
-  const Scalar t455 = t453*c4 + (t404 - t341*Scalar(0.2811129069498961));
-  const Scalar t456 = t411 - t334*Scalar(0.2811129069498961) - t453*s4;
-  const Scalar t457 = t455*c5 + t454*(s5*Scalar(0.49849919187254677));
-  // Link 5, inward
-  const Scalar t458 = t456*Scalar(3.884788837672854) + t415;
-  const Scalar t459 = t457*Scalar(3.884788837672854) + t418;
-  // Link 4, inward
-  const Scalar t460 = t458*c5 - t423;
-  const Scalar t461 = t459*Scalar(0.49396923076923077) + t398;
-  const Scalar t462 = t427 - t458*(s5*Scalar(1.6054));
-  // Link 3, inward
-  const Scalar t463 = t461*(s4*Scalar(0.06089769669452455))
-      + (t460*(c4*Scalar(0.03008158839181222)) + (t435*Scalar(0.05843030940199071) + (Scalar(0.22035597327003345) - t326*Scalar(0.22035597327003345))));
-  const Scalar t464 = t462*Scalar(0.018737752829084478) + (t438 - t327*Scalar(0.22035597327003345));
-  const Scalar t465 = t461*(c4*Scalar(32.5))
-      - (t460*(s4*Scalar(16.054)) + (t440 + t331*Scalar(9303.077025)));
-  // Link 2, inward
-  const Scalar t466 = t384 - t442*c2 + t443*(s2*Scalar(0.004331591368374815));
-  const Scalar t467 = t464*c3 + t19*Scalar(0.22035597327003345) - t444*Scalar(34.863751568876914)
-      - t463*s3;
-  const Scalar t468 = t463*c3
-      + (t17*Scalar(0.22035597327003345) - t443*Scalar(0.07193349540405101) + t464*s3);
-  // Link 1, inward
-  const Scalar t469 = t391*Scalar(0.22035597327003345)
-      + (t467*c2 - (t466*Scalar(43.29480359485662) + t93*Scalar(0.0027387099534989874)) - t468*s2);
-  const Scalar t470 = -(t380 + t20);
-  const Scalar t471 = t470
-      + (t465*Scalar(0.005634437683119224) + (t443 - t90*Scalar(52.41760775862069)));
-  const Scalar t472 = t465 + t87 - t377;
-  const Scalar t473 = t462 + (t84 - t364);
-  const Scalar t474 = t459*Scalar(16.054) + (t82 - t353);
-  // Link 4, outward
-  const Scalar t475 = c23 + Scalar(1);
-  // Link 5, outward
-  const Scalar t476 = t475*s5 + t6;
-  const Scalar t477 = t475*c5 - t9;
-  const Scalar t478 = t4*c5;
-  const Scalar t479 = t476*t477;
-  const Scalar t480 = t3 - t479;
-  const Scalar t481 = (t476*t476) + t346;
-  const Scalar t482 = t477*t4;
-  const Scalar t483 = t482 - t478;
-  // Link 6, outward
-  const Scalar t484 = s5*Scalar(2e-05)*t4;
-  // Link 5, inward
-  const Scalar t485 = t482 - t478*Scalar(0.40215225189318454) - t335*Scalar(1.1646074133120765);
-  const Scalar t486 = t476*t4 - t484*Scalar(5000);
-  const Scalar t487 = t343*Scalar(0.09104273078360534) + (t3 - t479*Scalar(0.3148125077862215));
-  const Scalar t488 = t480*c5 - t481*s5;
-  const Scalar t489 = t480*s5 + t481*c5;
-  // Link 4, inward
-  const Scalar t490 = t485*c5
-      + (t486*(s5*Scalar(0.6642752756742394)) - (t4*Scalar(2.6571011026969575)*t475 + t4*Scalar(0.49820645675567954)));
-  const Scalar t491 = t487*Scalar(0.49396923076923077) + t3*t475;
-  const Scalar t492 = t486*c5 - t338 - t485*(s5*Scalar(1.5054));
-  const Scalar t493 = t488*c4 - t483*s4;
-  const Scalar t494 = t488*s4 + t483*c4;
-  // Link 3, inward
-  const Scalar t495 = t493*Scalar(0.11349753694581281) + t323;
-  const Scalar t496 = t325 - t489*Scalar(0.11349753694581281);
-  const Scalar t497 = t491*(s4*Scalar(0.2763605442176871))
-      + (t490*(c4*Scalar(0.12801020408163266)) + (t494*Scalar(0.26516326530612244) - t326));
-  const Scalar t498 = t327 - t494*Scalar(0.012428571428571428) - t492*Scalar(0.08503401360544217);
-  const Scalar t499 = t491*c4
-      + (t493*Scalar(0.9594830769230769) - (t489*Scalar(0.04497230769230769) + t331*Scalar(286.24852384615383)) - t490*(s4*Scalar(0.4632)));
-  const Scalar t500 = t495*c3 + t496*s3;
-  const Scalar t501 = t496*c3 - t495*s3;
-  // Link 2, inward
-  const Scalar t502 = t500*c2 + t501*s2;
-  const Scalar t503 = t384 - t502*Scalar(0.006685390150147935);
-  const Scalar t504 = t497*s3
-      + (t498*c3 + (t494*Scalar(0.2643673469387755) - t19) + t500*Scalar(0.5038318452380952));
-  const Scalar t505 = t17 - t498*s3 + t501*Scalar(0.5038318452380952) + t497*c3;
-  // Link 1, inward
-  const Scalar t506 = t503*Scalar(196.47665072278912) - t118*Scalar(0.012428571428571428)
-      + (t504*c2 + t505*s2) - t391;
-  const Scalar t507 = t470
-      + (t499*Scalar(0.18311922470137482) - (t501*Scalar(1.5434027777777777) + t109*Scalar(0.005634437683119224)));
-  const Scalar t508 = t377 + (t106 - t499*Scalar(32.5));
-  const Scalar t509 = t364 - t492;
-  const Scalar t510 = t353 - t94*Scalar(5.054) - t487*Scalar(16.054);
-  // Link 5, outward
-  const Scalar t511 = t4 + Scalar(1);
-  const Scalar t512 = t345 + (t511*t511);
-  const Scalar t513 = t10*t511;
-  const Scalar t514 = t513 + t10;
-  // Link 5, inward
-  const Scalar t515 = t513*Scalar(2.4866204162537167) + t10 - t335*Scalar(2.89593657086224);
-  const Scalar t516 = t7*Scalar(0.1) + t7*t511;
-  const Scalar t517 = t512*s5 + t354;
-  const Scalar t518 = t512*c5 - t356;
-  // Link 4, inward
-  const Scalar t519 = t515*c5
-      + (t516*(s5*Scalar(1.6518004625041296)) - t336*Scalar(0.16518004625041294));
-  const Scalar t520 = t516*c5 - t338 - t515*(s5*Scalar(0.6054));
-  const Scalar t521 = t517*c4 + t514*s4;
-  const Scalar t522 = t514*c4 - t517*s4;
-  // Link 3, inward
-  const Scalar t523 = t323 - t521*Scalar(0.11349753694581281);
-  const Scalar t524 = t325 - t518*Scalar(0.11349753694581281);
-  const Scalar t525 = t519*(c4*Scalar(0.051479591836734694)) + t522*Scalar(0.26516326530612244)
-      - t370;
-  const Scalar t526 = t327 - t522*Scalar(0.012428571428571428) - t520*Scalar(0.08503401360544217);
-  const Scalar t527 = t375
-      - (t519*(s4*Scalar(0.1862769230769231)) + (t521*Scalar(0.9594830769230769) + t518*Scalar(0.04497230769230769)));
-  const Scalar t528 = t523*c3 + t524*s3;
-  const Scalar t529 = t524*c3 - t523*s3;
-  // Link 2, inward
-  const Scalar t530 = t528*c2 + t529*s2;
-  const Scalar t531 = t384 - t530*Scalar(0.006685390150147935);
-  const Scalar t532 = t525*s3
-      + (t526*c3 + (t522*Scalar(0.2643673469387755) - t19) + t528*Scalar(0.5038318452380952));
-  const Scalar t533 = t525*c3 + (t17 - t526*s3 + t529*Scalar(0.5038318452380952));
-  // Link 1, inward
-  const Scalar t534 = t532*c2
-      + (t531*Scalar(196.47665072278912) - t129*Scalar(0.012428571428571428)) + t533*s2 - t391;
-  const Scalar t535 = t470
-      + (t527*Scalar(0.18311922470137482) + (t122*Scalar(0.005634437683119224) - t529*Scalar(1.5434027777777777)));
-  const Scalar t536 = t119 - t377;
-  const Scalar t537 = t536*Scalar(2e-05) + t527*Scalar(0.00065);
-  const Scalar t538 = t364 - t520;
-  // Link 6, outward
-  const Scalar t539 = t10 + Scalar(1);
-  // Link 5, inward
-  const Scalar t540 = t539*t4 - t349;
-  const Scalar t541 = t539*t7 - t351;
-  // Link 4, inward
-  const Scalar t542 = t540*c5 + t359;
-  const Scalar t543 = t541*Scalar(0.03076923076923077) + t337;
-  const Scalar t544 = t540*(s5*Scalar(0.1)) - t363;
-  // Link 3, inward
-  const Scalar t545 = t542*c4 + (t326*Scalar(117.6) - t366*Scalar(31.1832))
-      - t543*(s4*Scalar(32.5));
-  const Scalar t546 = t372 - t544*Scalar(0.08503401360544217);
-  const Scalar t547 = t543*c4
-      + (t542*(s4*Scalar(0.03076923076923077)) - (t376*Scalar(0.04497230769230769) + t331*Scalar(286.24852384615383)));
-  // Link 2, inward
-  const Scalar t548 = t387 + t546*c3 - t545*(s3*Scalar(0.008503401360544218));
-  const Scalar t549 = t545*c3 + (t546*(s3*Scalar(117.6)) - t389);
-  // Link 1, inward
-  const Scalar t550 = t548*c2 + t385 - t549*(s2*Scalar(0.008503401360544218)) - t391;
-  const Scalar t551 = t377*Scalar(2e-05) - t547*Scalar(0.00065);
-  const Scalar t552 = t364 - t544;
-  const Scalar t553 = t353 - t541;
-  const Scalar t554 = t414*qd[0] - (t0*qd[4] + t2*qd[3]);
-  const Scalar t555 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t556 = Scalar(2e-05)*qd[1] + Scalar(2e-05)*qd[2];
-  const Scalar t557 = t506*qd[3] + t534*qd[4] + t550*qd[5];
-  const Scalar t558 = t147*qd[2] + t244*qd[5] + t191*qd[3];
-  const Scalar t559 = t258*qd[3] + (t271*qd[4] + t285*qd[5]);
-  const Scalar t560 = t258*qd[2] - t313*qd[5];
-  const Scalar t561 = t228*qd[1] + t320*qd[5];
-  const Scalar t562 = t285*qd[2] - t313*qd[3];
-  const Scalar t563 = t449*qd[1] - t551*(Scalar(281.7218841559612)*qd[5]) + t471*qd[2]
-      + (t507*qd[3] + t535*qd[4]);
-  const Scalar t564 = t149*qd[2] + t245*qd[5] + t229*qd[4] + t193*qd[3];
-  const Scalar t565 = t259*qd[3] + (t273*qd[4] - t286*qd[5]);
-  const Scalar t566 = t193*qd[1] - (t306*qd[4] + t314*qd[5]);
-  const Scalar t567 = t229*qd[1] - t306*qd[3];
-  const Scalar t568 = t245*qd[1] - t314*qd[3];
-  const Scalar t569 = t450*qd[1] + t472*qd[2] - t508*qd[3];
-  const Scalar t570 = t450*qd[0] + (t150*qd[2] + t245*qd[5] + (t194*qd[3] + t230*qd[4]));
-  const Scalar t571 = t472*qd[0] + (t150*qd[1] + t274*qd[4] + t260*qd[3]);
-  const Scalar t572 = t508*qd[0] + (t307*qd[4] + t314*qd[5] - t194*qd[1] - t260*qd[2]);
-  const Scalar t573 = t230*qd[1] + (t274*qd[2] - t307*qd[3]);
-  const Scalar t574 = t245*qd[1] - t314*qd[3];
-  const Scalar t575 = t451*qd[1] - t552*qd[5] + (t473*qd[2] - (t509*qd[3] + t538*qd[4]));
-  const Scalar t576 = t451*qd[0] + (t151*qd[2] + t195*qd[3] + t246*qd[5]);
-  const Scalar t577 = t473*qd[0] + (t151*qd[1] + t288*qd[5] + t261*qd[3]);
-  const Scalar t578 = t509*qd[0] - (t195*qd[1] + t261*qd[2]);
-  const Scalar t579 = t552*qd[0] - (t246*qd[1] + t288*qd[2]);
-  const Scalar t580 = t452*qd[1] - t553*qd[5] - t510*qd[3] + t474*qd[2];
-  const Scalar t581 = t452*qd[0] + (t152*qd[2] + t196*qd[3]);
-  const Scalar t582 = t474*qd[0] + (t152*qd[1] + t262*qd[3]);
-  const Scalar t583 = t510*qd[0] + (t315*qd[5] - t262*qd[2] - t196*qd[1]);
-  const Scalar t584 = t553*qd[0] + t315*qd[3];
-  const Scalar t585 = t7*qd[0] + s5*qd[3];
-  C[0] = t391*(Scalar(0.004704)*qd[0]) - t448*qd[1] - t469*(Scalar(0.0106736385)*qd[2])
-      + t557*Scalar(0.002352);
-  C[1] = -(t448*qd[0] + (t558*Scalar(0.116955733) + (t228*(Scalar(2e-05)*qd[4]) + t76*(Scalar(0.233911466)*qd[1]))));
-  C[2] = -(t469*(Scalar(0.0106736385)*qd[0]) + (t147*(Scalar(0.116955733)*qd[1]) + t93*(Scalar(5.8464e-05)*qd[2]) + t559*Scalar(2.9232e-05)));
-  C[3] = t506*(Scalar(0.002352)*qd[0])
-      + (t305*(Scalar(0.00020216)*qd[4]) + t118*(Scalar(5.8464e-05)*qd[3]) - t191*(Scalar(0.116955733)*qd[1]) - t560*Scalar(2.9232e-05));
-  C[4] = t534*(Scalar(0.002352)*qd[0])
-      + (t305*(Scalar(0.00020216)*qd[3]) + t129*(Scalar(5.8464e-05)*qd[4]) - t271*(Scalar(2.9232e-05)*qd[2]) - t561*Scalar(2e-05));
-  C[5] = t550*(Scalar(0.002352)*qd[0])
-      - (t244*(Scalar(0.116955733)*qd[1]) + t320*(Scalar(2e-05)*qd[4]) + t562*Scalar(2.9232e-05));
-  C[6] = t563*Scalar(0.0035496) + t380*(Scalar(0.0070992)*qd[0]);
-  C[7] = t449*(Scalar(0.0035496)*qd[0]) + (t564*Scalar(2e-05) - t67*(Scalar(4e-05)*qd[1]));
-  C[8] = t471*(Scalar(0.0035496)*qd[0])
-      + (t149*(Scalar(2e-05)*qd[1]) + t90*(Scalar(0.372123081)*qd[2]) - t565*Scalar(0.1860615405));
-  C[9] = t507*(Scalar(0.0035496)*qd[0])
-      + (t109*(Scalar(4e-05)*qd[3]) - t259*(Scalar(0.1860615405)*qd[2]) + t566*Scalar(2e-05));
-  C[10] = t535*(Scalar(0.0035496)*qd[0])
-      + (t567*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t122*(Scalar(4e-05)*qd[4]) - t273*(Scalar(0.1860615405)*qd[2])));
-  C[11] = t286*(Scalar(0.1860615405)*qd[2]) + t0*(Scalar(2e-05)*qd[4]) + t568*Scalar(2e-05)
-      - t551*qd[0];
-  C[12] = t377*(Scalar(4e-05)*qd[0]) - t551*qd[5] + t537*qd[4] + t569*Scalar(2e-05);
-  C[13] = t570*Scalar(2e-05) - t64*(Scalar(4e-05)*qd[1]);
-  C[14] = t571*Scalar(2e-05) + (t287*qd[5] - t87*(Scalar(4e-05)*qd[2]));
-  C[15] = t106*(Scalar(4e-05)*qd[3]) - t572*Scalar(2e-05);
-  C[16] = t537*qd[0]
-      + (t573*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t119*(Scalar(4e-05)*qd[4])));
-  C[17] = t574*Scalar(2e-05) + (t287*qd[2] + t0*(Scalar(2e-05)*qd[4])) - t551*qd[0];
-  C[18] = -(t575*Scalar(0.0002) + t364*(Scalar(0.0004)*qd[0]));
-  C[19] = t53*(Scalar(0.0004)*qd[1]) - t231*qd[4] - t576*Scalar(0.0002);
-  C[20] = t84*(Scalar(0.0004)*qd[2]) - t275*qd[4] - t577*Scalar(0.0002);
-  C[21] = t578*Scalar(0.0002) + t94*(Scalar(0.00020216)*qd[4]);
-  C[22] = t538*(Scalar(0.0002)*qd[0])
-      + (t94*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t231*qd[1] - t275*qd[2]);
-  C[23] = t579*Scalar(0.0002) - t555;
-  C[24] = t580*Scalar(2e-05) + t353*(Scalar(4e-05)*qd[0]);
-  C[25] = t581*Scalar(2e-05) + (t247*qd[5] - t44*(Scalar(4e-05)*qd[1]));
-  C[26] = t582*Scalar(2e-05) + (t289*qd[5] - t82*(Scalar(4e-05)*qd[2]));
-  C[27] = -(t583*Scalar(2e-05) + t94*(Scalar(0.00020216)*qd[3]));
-  C[28] = Scalar(0);
-  C[29] = t247*qd[1] + t289*qd[2] - t584*Scalar(2e-05);
-  C[30] = t484*qd[3] - t414*t556 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t554*Scalar(2e-05);
-  C[32] = -t554*Scalar(2e-05);
-  C[33] = t2*t556 - t555 + t484*qd[0];
-  C[34] = t0*t556 - t585*Scalar(2e-05);
-  C[35] = Scalar(0);
-}
-
-// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
-// dM/dt - 2 C is skew-symmetric (row-major).
-// 1162 mul, 838 add, 0 div, 8 sin/cos, 0 sqrt.
-template <class Scalar>
-void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
-  State<Scalar> x;
-  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
-  Scalar sines[4], cosines[4];
-  detail::sin_cos(angles, sines, cosines);
-  x.s[1] = sines[0]; x.c[1] = cosines[0];
-  x.s[2] = sines[1]; x.c[2] = cosines[1];
-  x.s[3] = sines[2]; x.c[3] = cosines[2];
-  x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
-  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
-  coriolis_matrix(x, qd, C);
-}
-
-// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
-// (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 918 mul, 691 add, 0 div, 0 sqrt.
-template <class Scalar>
-void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -1547,722 +715,1586 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t15 = t14 - t13*Scalar(0.027505605189180073);
   const Scalar t16 = (s2*s2);
   const Scalar t17 = t13 - t16*Scalar(0.027505605189180073);
-  const Scalar t18 = t13*Scalar(140.0332052203065) + t14;
-  const Scalar t19 = Scalar(635.535) - t18*Scalar(41.76);
+  const Scalar t18 = t14*Scalar(0.007141163400685967) + t13;
+  const Scalar t19 = Scalar(6.674407537831922) - t18*Scalar(61.41362992815955);
   const Scalar t20 = t16*Scalar(140.0332052203065) + t13;
-  const Scalar t21 = Scalar(196.47665072278912) - t20*Scalar(0.3551020408163265);
+  const Scalar t21 = Scalar(242.6562692195351) - t20*Scalar(0.43856476634624536);
+  const Scalar t22 = t16 - t14 - t13*Scalar(225.6396779918864);
   // Link 3, outward
-  const Scalar t22 = t13*s3;
-  const Scalar t23 = t14*c3 - t22;
-  const Scalar t24 = t13*c3;
-  const Scalar t25 = t14*s3 + t24;
-  const Scalar t26 = t14 + t16;
-  const Scalar t27 = Scalar(1) - t26*Scalar(0.3835728952772074);
-  const Scalar t28 = t0*t1;
-  const Scalar t29 = (t1*t1);
-  const Scalar t30 = t28 - t29*Scalar(0.029444357416787054);
-  const Scalar t31 = (t0*t0);
-  const Scalar t32 = t31 - t28*Scalar(0.029444357416787054);
-  const Scalar t33 = t27*Scalar(5246.1770625) + t29*Scalar(117.6);
-  const Scalar t34 = t27*Scalar(1.3135230654761905) + t28;
-  const Scalar t35 = t29 - t31;
-  const Scalar t36 = t25*Scalar(0.029444357416787054) + t23;
-  const Scalar t37 = t28 - t35*Scalar(0.03562926694449668);
-  const Scalar t38 = t37*Scalar(0.805042845487996) + t36;
-  const Scalar t39 = t28*Scalar(21.334975369458128) - t29;
-  const Scalar t40 = t39 + t23*Scalar(21.27093596059113);
+  const Scalar t23 = t13*s3;
+  const Scalar t24 = t14*c3 - t23;
+  const Scalar t25 = t13*c3;
+  const Scalar t26 = t14*s3 + t25;
+  const Scalar t27 = t0*t1;
+  const Scalar t28 = (t1*t1);
+  const Scalar t29 = t27 - t28*Scalar(0.029444357416787054);
+  const Scalar t30 = (t0*t0);
+  const Scalar t31 = t30 - t27*Scalar(0.029444357416787054);
+  const Scalar t32 = t28*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t33 = t27*Scalar(1.2350387098256335) + Scalar(1);
+  const Scalar t34 = t28 - t30;
+  const Scalar t35 = t34*Scalar(266.8409625);
+  const Scalar t36 = t26*Scalar(0.029444357416787054) + t24;
+  const Scalar t37 = t35 - t36*Scalar(9303.077025);
+  const Scalar t38 = t27*Scalar(7489.3756) - t37;
   // Link 4, outward
-  const Scalar t41 = t27*c4;
-  const Scalar t42 = t41 - t40*(s4*Scalar(0.08336755646817248));
-  const Scalar t43 = t1*Scalar(40)*t3;
-  const Scalar t44 = t2*t1;
-  const Scalar t45 = t2*Scalar(0.75)*t3;
-  const Scalar t46 = t28 - t31*Scalar(21.334975369458128);
-  const Scalar t47 = t25*Scalar(21.27093596059113) - t46;
+  const Scalar t39 = t27*Scalar(21.334975369458128) - t28;
+  const Scalar t40 = t39 + t24*Scalar(21.27093596059113);
+  const Scalar t41 = t40*Scalar(0.13524317121918722);
+  const Scalar t42 = c4 - t41*s4;
+  const Scalar t43 = t42*Scalar(1.08072);
+  const Scalar t44 = t1*Scalar(40)*t3;
+  const Scalar t45 = t1*Scalar(32.5)*t2;
+  const Scalar t46 = t2*Scalar(0.75)*t3;
+  const Scalar t47 = t27 - t30*Scalar(21.334975369458128);
+  const Scalar t48 = t26*Scalar(21.27093596059113) - t47;
   // Link 5, outward
-  const Scalar t48 = t27*s4;
-  const Scalar t49 = t40*(c4*Scalar(0.04687139228815516)) + t48*Scalar(0.5622258138997922);
-  const Scalar t50 = t49*c5 - t47*(s5*Scalar(0.04687139228815516));
+  const Scalar t49 = t41*c4 + s4;
+  const Scalar t50 = t49*(c5*Scalar(10.8072)) - t48*(s5*Scalar(1.4616));
   const Scalar t51 = t6*t9;
   const Scalar t52 = (t6*t6);
   const Scalar t53 = (t3*t3);
   const Scalar t54 = t52 + t53;
   const Scalar t55 = t9*t3;
-  const Scalar t56 = t55*Scalar(16.054) - t42*Scalar(17.532);
+  const Scalar t56 = t55*Scalar(16.054) - t43*Scalar(10);
   const Scalar t57 = t6*t3;
-  const Scalar t58 = t50*Scalar(31.1832) + t51*Scalar(6.054);
+  const Scalar t58 = t50 + t51*Scalar(6.054);
   // Link 5, inward
   const Scalar t59 = t55 - t56;
-  const Scalar t60 = t51*Scalar(4e-05) - t58*Scalar(4e-05);
+  const Scalar t60 = t51 - t58;
   const Scalar t61 = t51*c5;
   const Scalar t62 = t54*s5 + t61;
   const Scalar t63 = t51*s5;
   const Scalar t64 = t54*c5 - t63;
   // Link 4, inward
   const Scalar t65 = t57*(s5*Scalar(10));
-  const Scalar t66 = t43 - t65;
+  const Scalar t66 = t44 - t65;
   const Scalar t67 = t59*c5 + t66;
-  const Scalar t68 = t60*Scalar(769.2307692307693) + t44;
+  const Scalar t68 = t60 + t45;
   const Scalar t69 = t57*c5;
-  const Scalar t70 = t45 - t69;
-  const Scalar t71 = t59*(s5*Scalar(4e-05)) - t70*Scalar(0.0004);
+  const Scalar t70 = t46 - t69;
+  const Scalar t71 = t59*(s5*Scalar(0.1)) - t70;
   const Scalar t72 = t62*c4 + t55*s4;
   const Scalar t73 = t55*c4 - t62*s4;
   // Link 3, inward
-  const Scalar t74 = t72*Scalar(0.003341862043757506) + t30;
-  const Scalar t75 = t64*Scalar(0.003341862043757506) + t32;
+  const Scalar t74 = t72*Scalar(0.003341862043757506) + t29;
+  const Scalar t75 = t64*Scalar(0.003341862043757506) + t31;
   const Scalar t76 = t68*s4;
-  const Scalar t77 = t33 - t76*Scalar(32.5);
-  const Scalar t78 = t77 + (t67*c4 - t73*Scalar(31.1832));
-  const Scalar t79 = t34 - t73*Scalar(0.012428571428571428);
-  const Scalar t80 = t79 - t71*Scalar(212.58503401360545);
+  const Scalar t77 = t32 - t76*Scalar(0.032068549731906926);
+  const Scalar t78 = t67*(c4*Scalar(0.032068549731906926)) - t73 + t77;
+  const Scalar t79 = t33 - t73*Scalar(0.015349766822118588);
+  const Scalar t80 = t79 - t71*Scalar(0.10502029845456066);
   const Scalar t81 = t68*c4;
-  const Scalar t82 = t38*Scalar(286.24852384615383) - t81;
-  const Scalar t83 = t72*Scalar(21.334975369458128) + t64;
-  const Scalar t84 = t67*(s4*Scalar(4e-05)) - t83*Scalar(5.8464e-05) - t82*Scalar(0.0013);
+  const Scalar t82 = t64*Scalar(1.4616) + t38;
+  const Scalar t83 = t72*Scalar(31.1832) + t82;
+  const Scalar t84 = t67*s4 + (t81 - t83);
   const Scalar t85 = t74*c3 + t75*s3;
-  const Scalar t86 = t75*c3 - t74*s3;
+  const Scalar t86 = t85*Scalar(21.133143552902336);
+  const Scalar t87 = t75*c3 - t74*s3;
+  const Scalar t88 = t87*Scalar(21.133143552902336);
   // Link 2, inward
-  const Scalar t87 = t85*c2 + t86*s2;
-  const Scalar t88 = t15*c2;
-  const Scalar t89 = t17*s2;
-  const Scalar t90 = t88 + t89;
-  const Scalar t91 = t87*Scalar(0.2098470825) + t90*Scalar(0.924226165);
-  const Scalar t92 = t21 - t73*Scalar(0.2643673469387755);
-  const Scalar t93 = t85*Scalar(17.111320790816325) + t92;
-  const Scalar t94 = t80*c3 - t93 - t78*(s3*Scalar(0.008503401360544218));
-  const Scalar t95 = t19 - t86*Scalar(2012.291325);
-  const Scalar t96 = t78*c3 + (t80*(s3*Scalar(117.6)) - t95);
-  const Scalar t97 = t94*(c2*Scalar(0.004704)) + t91 - t96*(s2*Scalar(4e-05));
+  const Scalar t89 = t84 + t88*Scalar(440.21264520877946);
+  const Scalar t90 = t89*Scalar(0.005634437683119224) - t22;
+  const Scalar t91 = t86*c2 + t88*s2;
+  const Scalar t92 = t15*c2;
+  const Scalar t93 = t17*s2;
+  const Scalar t94 = t92 + t93;
+  const Scalar t95 = t91*Scalar(169.8440381126576) + t94*Scalar(15808.466150109469);
+  const Scalar t96 = t21 - t73*Scalar(0.32650390708329097);
+  const Scalar t97 = t86 + t96;
+  const Scalar t98 = t80*c3 - t97 - t78*(s3*Scalar(0.32748689707682566));
+  const Scalar t99 = t19 - t88;
+  const Scalar t100 = t78*(c3*Scalar(0.32748689707682566)) + (t80*s3 - t99);
+  const Scalar t101 = t95*Scalar(0.015349766822118588) - t100*s2 + t98*c2;
   // Link 3, outward
-  const Scalar t98 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
+  const Scalar t102 = c3*Scalar(9303.077025) + s3*Scalar(273.923125);
   // Link 4, outward
-  const Scalar t99 = c3*s4;
-  const Scalar t100 = t99*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
-  const Scalar t101 = c4*s4;
+  const Scalar t103 = c3*s4;
+  const Scalar t104 = t103*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
+  const Scalar t105 = c4*Scalar(0.75)*s4;
   // Link 5, outward
-  const Scalar t102 = c3*c4;
-  const Scalar t103 = t102 - c4*Scalar(0.04701250578971746);
-  const Scalar t104 = s3*s5;
-  const Scalar t105 = t103*c5 - (s5*Scalar(1.0030106530801297) + t104);
-  const Scalar t106 = t10*t11;
-  const Scalar t107 = (t10*t10);
-  const Scalar t108 = (c4*c4);
-  const Scalar t109 = t107 + t108;
-  const Scalar t110 = t11*c4;
-  const Scalar t111 = t100 + t110;
-  const Scalar t112 = t10*c4;
-  const Scalar t113 = t106 - t105*Scalar(5.1353815659068385);
+  const Scalar t106 = c3*c4;
+  const Scalar t107 = t106 - c4*Scalar(0.04701250578971746);
+  const Scalar t108 = s3*s5;
+  const Scalar t109 = t107*c5 - (s5*Scalar(1.0030106530801297) + t108);
+  const Scalar t110 = t10*t11;
+  const Scalar t111 = (t10*t10);
+  const Scalar t112 = (c4*c4);
+  const Scalar t113 = t111 + t112;
+  const Scalar t114 = t11*c4;
+  const Scalar t115 = t104 + t114;
+  const Scalar t116 = t10*c4;
+  const Scalar t117 = t110*Scalar(6.054) - t109*Scalar(31.0896);
   // Link 5, inward
-  const Scalar t114 = t110 - t111*Scalar(16.054);
-  const Scalar t115 = t106*Scalar(4e-05) - t113*Scalar(0.00024216);
-  const Scalar t116 = t106*c5;
-  const Scalar t117 = t116 - t109*s5;
-  const Scalar t118 = t106*s5;
-  const Scalar t119 = t109*c5 + t118;
-  const Scalar t120 = t112*(s5*Scalar(10));
-  const Scalar t121 = t114*c5 + t120;
+  const Scalar t118 = t114 - t115*Scalar(16.054);
+  const Scalar t119 = t110 - t117;
+  const Scalar t120 = t110*c5;
+  const Scalar t121 = t120 - t113*s5;
+  const Scalar t122 = t110*s5;
+  const Scalar t123 = t113*c5 + t122;
+  const Scalar t124 = t116*(s5*Scalar(10));
+  const Scalar t125 = t118*c5 + t124;
   // Link 4, inward
-  const Scalar t122 = t112*c5;
-  const Scalar t123 = t101*Scalar(0.75) - t122;
-  const Scalar t124 = -(t114*(s5*Scalar(4e-05)) + t123*Scalar(0.0004));
-  const Scalar t125 = t117*c4 - t110*s4;
-  const Scalar t126 = t117*s4 + t110*c4;
-  const Scalar t127 = t124*Scalar(17104.54296661193) - t126;
+  const Scalar t126 = t116*c5;
+  const Scalar t127 = t105 - t126;
+  const Scalar t128 = -(t118*(s5*Scalar(0.1)) + t127);
+  const Scalar t129 = t121*c4 - t114*s4;
+  const Scalar t130 = t121*s4 + t114*c4;
+  const Scalar t131 = t128*Scalar(6.841817186644773) - t130;
   // Link 3, inward
-  const Scalar t128 = t125*Scalar(4.600985221674877) + Scalar(40.53819444444444);
-  const Scalar t129 = t119*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
-  const Scalar t130 = t115*(s4*Scalar(25000));
-  const Scalar t131 = t126*Scalar(31.1832) + Scalar(117.6) - t121*c4 - t130;
-  const Scalar t132 = t119*Scalar(5.8464e-05) - t125*Scalar(0.001247328);
-  const Scalar t133 = t115*c4;
-  const Scalar t134 = t133 + t98;
-  const Scalar t135 = t132 - t121*(s4*Scalar(4e-05)) + t134;
-  const Scalar t136 = t128*c3 - t129*s3;
-  const Scalar t137 = t128*s3 + t129*c3;
-  const Scalar t138 = t135 - t137*Scalar(0.00027028645824411134);
+  const Scalar t132 = t129*Scalar(4.600985221674877) + Scalar(40.53819444444444);
+  const Scalar t133 = t123*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
+  const Scalar t134 = t119*s4;
+  const Scalar t135 = t125*c4 + t134;
+  const Scalar t136 = t130*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      - t135*Scalar(0.6841817186644773);
+  const Scalar t137 = t123*Scalar(1.4616) - t129*Scalar(31.1832);
+  const Scalar t138 = t119*c4;
+  const Scalar t139 = t138 + t102;
+  const Scalar t140 = t137 - t125*s4 + t139;
+  const Scalar t141 = t132*c3 - t133*s3;
+  const Scalar t142 = t132*s3 + t133*c3;
+  const Scalar t143 = t140 - t142*Scalar(6.757161456102784);
   // Link 2, inward
-  const Scalar t139 = t136*(c2*Scalar(0.0001524195289079229));
-  const Scalar t140 = t137*(s2*Scalar(0.0001524195289079229));
-  const Scalar t141 = t139 - t140;
-  const Scalar t142 = c2 - s2*Scalar(0.027505605189180073);
-  const Scalar t143 = t142*Scalar(0.924226165) - t141;
-  const Scalar t144 = t136 + t126*Scalar(21.27093596059113);
-  const Scalar t145 = Scalar(4000.948720580186) - t127*c3 - t131*(s3*Scalar(0.6841817186644773))
-      - t144;
-  const Scalar t146 = Scalar(28.571428571428573) - t127*s3 - t137
-      + t131*(c3*Scalar(0.6841817186644773));
-  const Scalar t147 = t145*c2 - t146*s2;
-  const Scalar t148 = t147*Scalar(5.8464e-05) - t143;
+  const Scalar t144 = t141*(c2*Scalar(2.607066381156317));
+  const Scalar t145 = t142*(s2*Scalar(2.607066381156317));
+  const Scalar t146 = t144 - t145;
+  const Scalar t147 = c2*Scalar(15808.466150109469) - s2*Scalar(434.82142857142856);
+  const Scalar t148 = t147 - t146;
+  const Scalar t149 = t141 + t130*Scalar(21.27093596059113);
+  const Scalar t150 = t136*s3 + t131*c3;
+  const Scalar t151 = Scalar(4000.948720580186) - t149 - t150;
+  const Scalar t152 = Scalar(28.571428571428573) - t131*s3 - t142 + t136*c3;
+  const Scalar t153 = t151*c2 - (t152*s2 + t148);
   // Link 5, outward
-  const Scalar t149 = c4*c5;
-  const Scalar t150 = s5*Scalar(21.334975369458128) + t149;
-  const Scalar t151 = t110 - s4*Scalar(0.09104273078360534);
-  const Scalar t152 = t150*Scalar(0.24142715559960357) + t106;
+  const Scalar t154 = c4*c5;
+  const Scalar t155 = t154*Scalar(1.4616) + s5*Scalar(31.1832);
+  const Scalar t156 = t114 - s4*Scalar(0.09104273078360534);
+  const Scalar t157 = t110*Scalar(6.054) + t155;
   // Link 5, inward
-  const Scalar t153 = t110 - t151*Scalar(16.054);
-  const Scalar t154 = t106*Scalar(4e-05) - t152*Scalar(0.00024216);
-  const Scalar t155 = t153*c5 + t120;
+  const Scalar t158 = t114 - t156*Scalar(16.054);
+  const Scalar t159 = t110 - t157;
+  const Scalar t160 = t158*c5 + t124;
   // Link 4, inward
-  const Scalar t156 = -(t153*(s5*Scalar(4e-05)) + t123*Scalar(0.0004));
-  const Scalar t157 = t126 - t156*Scalar(17104.54296661193);
-  const Scalar t158 = t154*c4;
-  const Scalar t159 = t132 + (t158 - t155*(s4*Scalar(4e-05)));
+  const Scalar t161 = -(t158*(s5*Scalar(0.1)) + t127);
+  const Scalar t162 = t130 - t161*Scalar(6.841817186644773);
+  const Scalar t163 = t159*c4;
+  const Scalar t164 = t137 + (t163 - t160*s4);
   // Link 3, inward
-  const Scalar t160 = t154*(s4*Scalar(25000));
-  const Scalar t161 = Scalar(117.6) - t160 + t126*Scalar(31.1832) - t155*c4;
-  const Scalar t162 = t137*Scalar(0.00027028645824411134) - t159;
+  const Scalar t165 = t159*s4;
+  const Scalar t166 = t130*Scalar(31.1832) + (Scalar(117.6) - t165) - t160*c4;
+  const Scalar t167 = t142*Scalar(6.757161456102784) - t164;
   // Link 2, inward
-  const Scalar t163 = t157*c3 - t161*(s3*Scalar(0.6841817186644773)) - t144;
-  const Scalar t164 = t157*s3 - t137 + t161*(c3*Scalar(0.6841817186644773));
-  const Scalar t165 = t163*c2 - t164*s2;
-  const Scalar t166 = t165*Scalar(5.8464e-05) + t141;
-  const Scalar t167 = c5*s5;
-  const Scalar t168 = (s5*s5);
+  const Scalar t168 = t162*c3 - t166*(s3*Scalar(0.6841817186644773)) - t149;
+  const Scalar t169 = t162*s3 - t142 + t166*(c3*Scalar(0.6841817186644773));
+  const Scalar t170 = t168*c2 + t146 - t169*s2;
+  const Scalar t171 = c5*s5;
+  const Scalar t172 = (s5*s5);
   // Link 5, inward
-  const Scalar t169 = t167*c5;
-  const Scalar t170 = t168*s5 + t169;
-  const Scalar t171 = t167*s5;
-  const Scalar t172 = t168*c5 - t171;
+  const Scalar t173 = -t171*Scalar(5.054);
   // Link 4, inward
-  const Scalar t173 = t170*c4;
-  const Scalar t174 = t170*s4;
-  const Scalar t175 = -s4*Scalar(3.4578544061302683)*t167;
-  const Scalar t176 = t175 - t174*Scalar(21.334975369458128);
-  const Scalar t177 = -c4*Scalar(0.00020216)*t167;
-  const Scalar t178 = t173*Scalar(0.001247328) + t172*Scalar(5.8464e-05);
-  const Scalar t179 = t177 - t178;
+  const Scalar t174 = t173*s4;
+  const Scalar t175 = t174*Scalar(0.6841817186644773) - t11*Scalar(21.334975369458128);
+  const Scalar t176 = t173*c4;
+  const Scalar t177 = t176 - t12*Scalar(31.1832);
+  const Scalar t178 = t12*c3;
+  const Scalar t179 = t12*s3;
   // Link 3, inward
-  const Scalar t180 = t173*c3 + t172*s3;
-  const Scalar t181 = t172*c3 - t173*s3;
-  const Scalar t182 = t179 + t181*Scalar(0.001243584);
+  const Scalar t180 = t177 - t179*Scalar(31.0896);
   // Link 2, inward
-  const Scalar t183 = t180*c2 + t181*s2;
-  const Scalar t184 = t174*c3;
-  const Scalar t185 = t180*Scalar(0.21630384437239464) + t174;
-  const Scalar t186 = t184 - t185*Scalar(21.27093596059113);
-  const Scalar t187 = t186 + t176*s3;
-  const Scalar t188 = t174*s3;
-  const Scalar t189 = t181*Scalar(4.600985221674877) + t188;
-  const Scalar t190 = t176*c3 - t189;
-  const Scalar t191 = t187*c2 + t190*s2;
-  const Scalar t192 = t191*Scalar(5.8464e-05) + t183*Scalar(0.00070128);
+  const Scalar t181 = t178*c2 - t179*s2;
+  const Scalar t182 = t11*c3;
+  const Scalar t183 = t11*Scalar(21.27093596059113) - t182;
+  const Scalar t184 = t178*Scalar(4.600985221674877) + t183;
+  const Scalar t185 = t175*s3 - t184;
+  const Scalar t186 = t11*s3;
+  const Scalar t187 = t179*Scalar(4.600985221674877) - t186;
+  const Scalar t188 = t175*c3 + t187;
+  const Scalar t189 = t185*c2 + t181*Scalar(11.995073891625616) + t188*s2;
   // Link 4, inward
-  const Scalar t193 = t12*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  const Scalar t190 = t12*Scalar(31.1832) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t194 = t12*c3 + c5*s3;
-  const Scalar t195 = c3*c5 - t12*s3;
-  const Scalar t196 = t193 - t195*Scalar(0.001243584);
+  const Scalar t191 = t178 + c5*s3;
+  const Scalar t192 = c3*c5 - t179;
+  const Scalar t193 = t190 - t192*Scalar(31.0896);
   // Link 2, inward
-  const Scalar t197 = t194*c2 + t195*s2;
-  const Scalar t198 = t11*c3;
-  const Scalar t199 = t11*s3;
-  const Scalar t200 = t194*Scalar(0.21630384437239464) + t11;
-  const Scalar t201 = t198 - t199*Scalar(21.334975369458128) - t200*Scalar(21.27093596059113);
-  const Scalar t202 = t195*Scalar(4.600985221674877) + (t198*Scalar(21.334975369458128) + t199);
-  const Scalar t203 = t201*c2 - t202*s2;
-  const Scalar t204 = t203*Scalar(5.8464e-05) + t197*Scalar(0.00070128);
+  const Scalar t194 = t191*c2 + t192*s2;
+  const Scalar t195 = -(t183 + t186*Scalar(21.334975369458128) + t191*Scalar(4.600985221674877));
+  const Scalar t196 = t182*Scalar(21.334975369458128) + t186 + t192*Scalar(4.600985221674877);
+  const Scalar t197 = t194*Scalar(11.995073891625616) + t195*c2 - t196*s2;
   // Link 3, outward
-  const Scalar t205 = t14 + Scalar(1);
-  const Scalar t206 = t22 - t205*c3;
-  const Scalar t207 = t205*s3 + t24;
-  const Scalar t208 = s2*Scalar(9.246252676659529) + Scalar(2.607066381156317) - t26;
+  const Scalar t198 = t14 + Scalar(1);
+  const Scalar t199 = t23 - t198*c3;
+  const Scalar t200 = t198*s3 + t25;
+  const Scalar t201 = s2*Scalar(42.54187192118226) + Scalar(7.394088669950739);
   // Link 4, outward
-  const Scalar t209 = t2 - s4;
-  const Scalar t210 = t3 + c4;
-  const Scalar t211 = t1*c4;
-  const Scalar t212 = t1*s4;
-  const Scalar t213 = t206*Scalar(21.27093596059113) + Scalar(1) - t39;
-  const Scalar t214 = t210*(t1*Scalar(2.4915908807773763)) - t211*Scalar(0.4671732901457581);
-  const Scalar t215 = t209*t1;
-  const Scalar t216 = t0*Scalar(4) - t209*Scalar(0.75)*t210;
+  const Scalar t202 = t2 - s4;
+  const Scalar t203 = t3 + c4;
+  const Scalar t204 = t1*c4;
+  const Scalar t205 = t1*s4;
+  const Scalar t206 = t199*Scalar(21.27093596059113) + Scalar(1) - t39;
+  const Scalar t207 = t203*(t1*Scalar(2.4915908807773763)) - t204*Scalar(0.4671732901457581);
+  const Scalar t208 = t202*(t1*Scalar(2.0244175906316184));
+  const Scalar t209 = t0*Scalar(4) - t202*Scalar(0.75)*t203;
   // Link 5, outward
-  const Scalar t217 = t209*c5 + t5;
-  const Scalar t218 = t8 - t209*s5;
-  const Scalar t219 = t211*c5 - t0*s5;
-  const Scalar t220 = t207*Scalar(21.27093596059113) + Scalar(21.334975369458128) - t46;
-  const Scalar t221 = t212*Scalar(42.669950738916256) + t3*Scalar(2);
-  const Scalar t222 = t213*c4 + (t221 - t208*(s4*Scalar(4.600985221674877)));
-  const Scalar t223 = t217*t218;
-  const Scalar t224 = t212 - t223;
-  const Scalar t225 = (t217*t217) + (t210*t210);
-  const Scalar t226 = t218*t210;
-  const Scalar t227 = t226 + t219;
-  const Scalar t228 = t211*Scalar(21.334975369458128) + t2;
-  const Scalar t229 = t228 - t208*(c4*Scalar(2.3004926108374386)) - t213*(s4*Scalar(0.5));
-  const Scalar t230 = t222*c5 + t220*s5;
+  const Scalar t210 = t202*c5 + t5;
+  const Scalar t211 = t8 - t202*s5;
+  const Scalar t212 = t204*c5 - t0*s5;
+  const Scalar t213 = t200*Scalar(21.27093596059113) + Scalar(21.334975369458128) - t47;
+  const Scalar t214 = t205*Scalar(42.669950738916256) + t3*Scalar(2);
+  const Scalar t215 = t206*c4 + (t214 - t201*s4);
+  const Scalar t216 = t210*t211;
+  const Scalar t217 = t205 - t216;
+  const Scalar t218 = (t210*t210) + (t203*t203);
+  const Scalar t219 = t211*t203;
+  const Scalar t220 = t219 + t212;
+  const Scalar t221 = t2*Scalar(2) + t204*Scalar(42.669950738916256);
+  const Scalar t222 = t221 - t201*c4 - t206*s4;
+  const Scalar t223 = t215*c5 + t213*s5;
   // Link 6, outward
-  const Scalar t231 = t211*s5 + t0*c5;
+  const Scalar t224 = t204*s5 + t0*c5;
   // Link 5, inward
-  const Scalar t232 = t226*Scalar(0.9377102279805656) + t219*Scalar(0.3771022798056559);
-  const Scalar t233 = t229*Scalar(0.18208546156721067) + t232;
-  const Scalar t234 = t217*t210 + t231*Scalar(0.1);
-  const Scalar t235 = t212 - t223*Scalar(0.3148125077862215);
-  const Scalar t236 = t230*Scalar(0.09104273078360534) + t235;
-  const Scalar t237 = t224*c5 - t225*s5;
-  const Scalar t238 = t224*s5 + t225*c5;
+  const Scalar t225 = t219*Scalar(0.9377102279805656) + t212*Scalar(0.3771022798056559);
+  const Scalar t226 = t222*Scalar(0.09104273078360534) + t225;
+  const Scalar t227 = t210*t203 + t224*Scalar(0.1);
+  const Scalar t228 = t205 - t216*Scalar(0.3148125077862215);
+  const Scalar t229 = t223*Scalar(0.09104273078360534) + t228;
+  const Scalar t230 = t217*c5 - t218*s5;
+  const Scalar t231 = t217*s5 + t218*c5;
   // Link 4, inward
-  const Scalar t239 = t234*(s5*Scalar(0.6228977201943441));
-  const Scalar t240 = t214 - t239;
-  const Scalar t241 = t233*c5 - t240;
-  const Scalar t242 = t236*Scalar(0.49396923076923077) + t215;
-  const Scalar t243 = t234*c5;
-  const Scalar t244 = t243 + t216;
-  const Scalar t245 = t244 - t233*(s5*Scalar(1.6054));
-  const Scalar t246 = t237*c4 - t227*s4;
-  const Scalar t247 = t237*s4 + t227*c4;
+  const Scalar t232 = t227*(s5*Scalar(0.6228977201943441));
+  const Scalar t233 = t207 - t232;
+  const Scalar t234 = t226*c5 - t233;
+  const Scalar t235 = t229 + t208;
+  const Scalar t236 = t227*c5;
+  const Scalar t237 = t236 + t209;
+  const Scalar t238 = t237 - t226*(s5*Scalar(1.6054));
+  const Scalar t239 = t230*c4 - t220*s4;
+  const Scalar t240 = t230*s4 + t220*c4;
   // Link 3, inward
-  const Scalar t248 = t246 + (Scalar(8.81076388888889) - t30*Scalar(299.234375));
-  const Scalar t249 = t238*Scalar(0.003341862043757506) + (t32 + Scalar(1));
-  const Scalar t250 = t247*Scalar(0.056748768472906407) + (t1*Scalar(33.962364532019706) + t0);
-  const Scalar t251 = t1*Scalar(28.700628796825) + t0;
-  const Scalar t252 = t247 + t251*Scalar(17.114405352882322);
-  const Scalar t253 = t241*(c4*Scalar(0.3844348659003831))
-      + (Scalar(2.8160919540229883) - t208*Scalar(48.187052801724136) - t29*Scalar(2.8160919540229883))
-      + t252*Scalar(0.7467241379310345) + t242*(s4*Scalar(0.7782567049808429));
-  const Scalar t254 = t1*Scalar(1.5777473767065957) + t0;
-  const Scalar t255 = t247 + t254*Scalar(231.42831486042692);
-  const Scalar t256 = t245*Scalar(0.23946360153256704)
-      - (t208*Scalar(1.4188368055555556) + t28*Scalar(2.8160919540229883)) + t255*Scalar(0.035);
-  const Scalar t257 = t238*Scalar(5.8464e-05) - t246*Scalar(0.001247328);
-  const Scalar t258 = t206*Scalar(0.372123081) - t207*Scalar(0.010956925) - t37*Scalar(0.299575024)
-      - t241*(s4*Scalar(0.00064216)) - t257 + t242*(c4*Scalar(0.0013));
-  const Scalar t259 = t248*(c3*Scalar(0.0007587753155635882))
-      - t249*(s3*Scalar(0.22705165731809812));
-  const Scalar t260 = t248*(s3*Scalar(0.001243584)) + t249*(c3*Scalar(0.372123081));
+  const Scalar t241 = t239*Scalar(0.11349753694581281)
+      + (Scalar(1) - t29*Scalar(33.962364532019706));
+  const Scalar t242 = t231*Scalar(0.11349753694581281)
+      + (t31*Scalar(33.962364532019706) + Scalar(33.962364532019706));
+  const Scalar t243 = t240*Scalar(0.056748768472906407) + (t1*Scalar(33.962364532019706) + t0);
+  const Scalar t244 = t1*Scalar(28.700628796825) + t0;
+  const Scalar t245 = t240 - t28*Scalar(3.7712614484722544);
+  const Scalar t246 = t245*Scalar(0.05843030940199071) + t244;
+  const Scalar t247 = t235*s4 + t234*c4;
+  const Scalar t248 = t246*Scalar(1.2202321897899153) + (Scalar(0.26888545179658097) - t201)
+      + t247*Scalar(0.03670652247569992);
+  const Scalar t249 = t1*Scalar(1.5777473767065957) + t0;
+  const Scalar t250 = t240 - t27*Scalar(80.45977011494253);
+  const Scalar t251 = t250*Scalar(0.14616) + t249*Scalar(33.8255625);
+  const Scalar t252 = t251 + (t238 - t201*Scalar(1.28778125));
+  const Scalar t253 = t231 - t239*Scalar(21.334975369458128);
+  const Scalar t254 = t253*Scalar(1.4616) + t27*Scalar(7489.3756);
+  const Scalar t255 = t235*c4 - t234*s4;
+  const Scalar t256 = t199*Scalar(9303.077025) - t200*Scalar(273.923125) + t35 - t254
+      + t255*Scalar(16.054);
+  const Scalar t257 = t241*c3 - t242*s3;
+  const Scalar t258 = t257*Scalar(0.006685390150147935);
+  const Scalar t259 = t241*s3 + t242*c3;
+  const Scalar t260 = t259*Scalar(0.006685390150147935);
   // Link 2, inward
-  const Scalar t261 = Scalar(0.027505605189180073) - t17 - t260*Scalar(0.6101520408461256);
-  const Scalar t262 = t15 + Scalar(1) - t259;
-  const Scalar t263 = t262*c2 - t261*s2;
-  const Scalar t264 = t259*Scalar(16.177353865249604) + t250;
-  const Scalar t265 = t256*c3
-      + (c2*Scalar(8.5) + Scalar(693.3295204741379) + s2*Scalar(2005.49281848659) - t20) - t253*s3
-      - t264*Scalar(13.11892361111111);
-  const Scalar t266 = c2*Scalar(87.55555555555556) + Scalar(16.21875) + s2*Scalar(8.5) - t18
-      - t260*Scalar(129.49224399688376) + t256*s3 + t253*c3;
+  const Scalar t261 = t15 + Scalar(1) - t258;
+  const Scalar t262 = t258*Scalar(16.177353865249604) + t243;
+  const Scalar t263 = t252*(c3*Scalar(0.23946360153256704))
+      + (c2*Scalar(8.5) + Scalar(693.3295204741379) + s2*Scalar(2005.49281848659) - t20)
+      - t248*(s3*Scalar(10.473203125)) - t262*Scalar(13.11892361111111);
+  // Link 1, inward
+  const Scalar t264 = t261 - t263*Scalar(0.0018073498276257956);
+  const Scalar t265 = t18*Scalar(0.2530889893168086)
+      - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t17)
+      - t252*(s3*Scalar(0.00043279449895253724)) - t260*Scalar(0.6164271047227926)
+      - t248*(c3*Scalar(0.018928741862658693));
+  const Scalar t266 = t264*c2 - t265*s2;
+  const Scalar t267 = t101*Scalar(0.00190439375) - t153*Scalar(2.9232e-05)
+      - t266*Scalar(0.4621130825);
+  const Scalar t268 = t90 + (t22 - t260*Scalar(230.86203544061303));
+  const Scalar t269 = t256 + t143 - t268*Scalar(177.48);
+  const Scalar t270 = t84 - t140 - t256;
+  const Scalar t271 = t71 - (t238 + t128);
+  const Scalar t272 = t60 - t119 - t229*Scalar(16.054);
   // Link 4, outward
-  const Scalar t267 = Scalar(1) - t40;
+  const Scalar t273 = Scalar(1) - t40;
   // Link 5, outward
-  const Scalar t268 = t47 + Scalar(21.334975369458128);
-  const Scalar t269 = t267*c4 + (t221 - t48*Scalar(11.995073891625616));
-  const Scalar t270 = t228 - t41*Scalar(5.997536945812808) - t267*(s4*Scalar(0.5));
-  const Scalar t271 = t269*c5 + t268*s5;
+  const Scalar t274 = t48 + Scalar(21.334975369458128);
+  const Scalar t275 = t273*c4 + (t214 - s4*Scalar(7.394088669950739));
+  const Scalar t276 = t273*s4 - t221;
+  const Scalar t277 = t276*Scalar(0.13524317121918722) + c4;
+  const Scalar t278 = t275*c5 + t274*s5;
   // Link 5, inward
-  const Scalar t272 = t270*Scalar(0.18208546156721067) + t232;
-  const Scalar t273 = t271*Scalar(0.09104273078360534) + t235;
+  const Scalar t279 = t225 - t277*Scalar(0.6731780241684315);
+  const Scalar t280 = t278*Scalar(0.09104273078360534) + t228;
   // Link 4, inward
-  const Scalar t274 = t272*c5 - t240;
-  const Scalar t275 = t273*Scalar(0.49396923076923077) + t215;
-  const Scalar t276 = t244 - t272*(s5*Scalar(1.6054));
+  const Scalar t281 = t279*c5 - t233;
+  const Scalar t282 = t280 + t208;
+  const Scalar t283 = t237 - t279*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t277 = t252*Scalar(0.26516326530612244)
-      + (Scalar(1) - t33*Scalar(0.008503401360544218)) + t274*(c4*Scalar(0.13651360544217686))
-      + t275*(s4*Scalar(0.2763605442176871));
-  const Scalar t278 = t255*Scalar(0.012428571428571428) - t34 + t276*Scalar(0.08503401360544217);
-  const Scalar t279 = t275*(c4*Scalar(0.0013))
-      - (t257 + t38*Scalar(0.372123081) + t274*(s4*Scalar(0.00064216)));
+  const Scalar t284 = t281*c4 + t282*s4;
+  const Scalar t285 = Scalar(32.72732582219407) - t246*Scalar(5.604743504330447)
+      - t284*Scalar(0.1685995871389517);
+  const Scalar t286 = t251 + t283;
+  const Scalar t287 = Scalar(1) - t286*Scalar(0.10502029845456066);
+  const Scalar t288 = t282*c4 - t281*s4;
+  const Scalar t289 = t288*Scalar(16.054) + (t37 - t254);
   // Link 2, inward
-  const Scalar t280 = t90 - t259*c2 + t260*(s2*Scalar(0.6101520408461256));
-  const Scalar t281 = t278*c3 + t21 - (t264*Scalar(4.658556547619048) + t277*s3);
-  const Scalar t282 = t19*Scalar(0.008503401360544218) - t260*Scalar(45.98296011317913) + t278*s3
-      + t277*c3;
+  const Scalar t290 = t262*Scalar(5.753497668221186) - t285*s3 + (t287*c3 - t21);
+  const Scalar t291 = t260*Scalar(93.07636774170257) - t19 + t287*s3 + t285*c3;
+  // Link 1, inward
+  const Scalar t292 = t260 - t291*Scalar(0.0041210556941979675);
+  const Scalar t293 = t258 - t290*Scalar(0.0041210556941979675);
+  const Scalar t294 = t293*c2 - t94;
+  const Scalar t295 = t292*s2 - t294;
+  const Scalar t296 = t295*Scalar(15808.466150109469) + (t170 - t101*Scalar(65.14756944444444));
+  const Scalar t297 = t260*Scalar(40973.39405) - t167 - t89 + t289;
+  const Scalar t298 = t84 - t164;
+  const Scalar t299 = t298 - t289;
+  const Scalar t300 = t71 - (t283 + t161);
+  const Scalar t301 = t60 - t159 - t280*Scalar(16.054);
   // Link 4, outward
-  const Scalar t283 = t1 + Scalar(1);
+  const Scalar t302 = t1 + Scalar(1);
   // Link 5, outward
-  const Scalar t284 = t283*s5 + t4;
-  const Scalar t285 = t283*c5 - t7;
-  const Scalar t286 = t3*c5;
-  const Scalar t287 = t284*t285;
-  const Scalar t288 = t2 - t287;
-  const Scalar t289 = (t284*t284) + t53;
-  const Scalar t290 = t285*t3;
-  const Scalar t291 = t290 - t286;
+  const Scalar t303 = t302*s5 + t4;
+  const Scalar t304 = t302*c5 - t7;
+  const Scalar t305 = t3*c5;
+  const Scalar t306 = t303*t304;
+  const Scalar t307 = t2 - t306;
+  const Scalar t308 = (t303*t303) + t53;
+  const Scalar t309 = t304*t3;
+  const Scalar t310 = t309 - t305;
   // Link 6, outward
-  const Scalar t292 = t3*s5;
+  const Scalar t311 = t3*(s5*Scalar(2e-05));
   // Link 5, inward
-  const Scalar t293 = t290 - t286*Scalar(0.40215225189318454) - t42*Scalar(1.1646074133120765);
-  const Scalar t294 = t284*t3 - t292*Scalar(0.1);
-  const Scalar t295 = t2 - t287*Scalar(0.3148125077862215) - t50*Scalar(1.942394418836427);
-  const Scalar t296 = t288*c5 - t289*s5;
-  const Scalar t297 = t288*s5 + t289*c5;
+  const Scalar t312 = t309*Scalar(1.5054) - t305*Scalar(0.6054) - t43;
+  const Scalar t313 = t303*t3 - t311*Scalar(5000);
+  const Scalar t314 = t2*Scalar(16.054) - t306*Scalar(5.054) - t50;
+  const Scalar t315 = t307*c5 - t308*s5;
+  const Scalar t316 = t307*s5 + t308*c5;
   // Link 4, inward
-  const Scalar t298 = t293*c5
-      + (t294*(s5*Scalar(0.6642752756742394)) - (t283*Scalar(2.6571011026969575)*t3 + t3*Scalar(0.49820645675567954)));
-  const Scalar t299 = t295*Scalar(0.49396923076923077) + t2*t283;
-  const Scalar t300 = t294*c5 - t45 - t293*(s5*Scalar(1.5054));
-  const Scalar t301 = t296*c4 - t291*s4;
-  const Scalar t302 = t296*s4 + t291*c4;
+  const Scalar t317 = t312*c5 + (t313*s5 - (t3*Scalar(4)*t302 + t3*Scalar(0.75)));
+  const Scalar t318 = t314 + t2*Scalar(32.5)*t302;
+  const Scalar t319 = t313*c5 - t46 - t312*s5;
+  const Scalar t320 = t315*c4 - t310*s4;
+  const Scalar t321 = t315*s4 + t310*c4;
   // Link 3, inward
-  const Scalar t303 = t30 - t301*Scalar(0.003341862043757506);
-  const Scalar t304 = t297*Scalar(0.003341862043757506) + t32;
-  const Scalar t305 = t299*(s4*Scalar(2.158894645941278))
-      + (t298*c4 + (t302*Scalar(2.071422877640494) - t33*Scalar(0.06642752756742394)));
-  const Scalar t306 = t34 - t302*Scalar(0.012428571428571428) - t300*Scalar(0.08503401360544217);
-  const Scalar t307 = t299*c4
-      + (t301*Scalar(0.9594830769230769) - (t297*Scalar(0.04497230769230769) + t38*Scalar(286.24852384615383)) - t298*(s4*Scalar(0.4632)));
-  const Scalar t308 = t303*c3 + t304*s3;
-  const Scalar t309 = t304*c3 - t303*s3;
+  const Scalar t322 = t29 - t320*Scalar(0.003341862043757506);
+  const Scalar t323 = t316*Scalar(0.003341862043757506) + t31;
+  const Scalar t324 = t32 - t321;
+  const Scalar t325 = t317*(c4*Scalar(0.10502029845456066)) - t324*Scalar(0.32748689707682566)
+      + t318*(s4*Scalar(0.010502029845456068));
+  const Scalar t326 = t33 - t321*Scalar(0.015349766822118588) - t319*Scalar(0.10502029845456066);
+  const Scalar t327 = t320*Scalar(31.1832) - (t316*Scalar(1.4616) + t38) - t317*(s4*Scalar(10))
+      + t318*c4;
+  const Scalar t328 = t322*c3 + t323*s3;
+  const Scalar t329 = t323*c3 - t322*s3;
   // Link 2, inward
-  const Scalar t310 = t308*c2 + t309*s2;
-  const Scalar t311 = t310*Scalar(0.22705165731809812) + t90;
-  const Scalar t312 = t305*(s3*Scalar(0.12801020408163266))
-      + (t306*c3 + (t302*Scalar(0.2643673469387755) - t21) - t308*Scalar(17.111320790816325));
-  const Scalar t313 = t19*Scalar(0.06642752756742394) - t306*(s3*Scalar(7.811877241929055))
-      - t309*Scalar(133.67153746512554) + t305*c3;
+  const Scalar t330 = t328*c2 + t329*s2;
+  const Scalar t331 = t330*Scalar(0.22705165731809812) + t94;
+  const Scalar t332 = t325*s3 - t328*Scalar(21.133143552902336)
+      + (t326*c3 + (t321*Scalar(0.32650390708329097) - t21));
+  const Scalar t333 = t19 - t326*s3 - t329*Scalar(21.133143552902336) + t325*c3;
+  // Link 1, inward
+  const Scalar t334 = t332*c2 + t333*s2 - t101;
+  const Scalar t335 = t334*Scalar(65.14756944444444) + (t331*Scalar(15808.466150109469) - t189);
+  const Scalar t336 = t327 - t180 + t329*Scalar(9303.077025) - t89;
+  const Scalar t337 = t84 + t177;
+  const Scalar t338 = t337 - t327;
+  const Scalar t339 = t71 - t319;
+  const Scalar t340 = t173 - t314 + t60;
   // Link 5, outward
-  const Scalar t314 = t3 + Scalar(1);
-  const Scalar t315 = t52 + (t314*t314);
-  const Scalar t316 = t9*t314;
-  const Scalar t317 = t316 + t9;
+  const Scalar t341 = t3 + Scalar(1);
+  const Scalar t342 = t52 + (t341*t341);
+  const Scalar t343 = t9*t341;
+  const Scalar t344 = t343 + t9;
   // Link 5, inward
-  const Scalar t318 = t316*Scalar(2.4866204162537167) + t9 - t42*Scalar(2.89593657086224);
-  const Scalar t319 = t314*Scalar(10)*t6 + t6;
-  const Scalar t320 = t315*s5 + t61;
-  const Scalar t321 = t315*c5 - t63;
+  const Scalar t345 = t343*Scalar(1.5054) + t9*Scalar(0.6054) - t43;
+  const Scalar t346 = t6*Scalar(0.1) + t6*t341;
+  const Scalar t347 = t342*s5 + t61;
+  const Scalar t348 = t342*c5 - t63;
   // Link 4, inward
-  const Scalar t322 = t319*s5 - t43;
-  const Scalar t323 = t318*c5 + t322*Scalar(0.16518004625041294);
-  const Scalar t324 = t319*c5 - t45*Scalar(10) - t318*(s5*Scalar(6.054));
-  const Scalar t325 = t320*c4 + t317*s4;
-  const Scalar t326 = t317*c4 - t320*s4;
+  const Scalar t349 = t345*c5 + t346*s5;
+  const Scalar t350 = t349*Scalar(10) - t44;
+  const Scalar t351 = t346*c5 - t46 - t345*s5;
+  const Scalar t352 = t347*c4 + t344*s4;
+  const Scalar t353 = t344*c4 - t347*s4;
   // Link 3, inward
-  const Scalar t327 = t325*Scalar(0.003341862043757506) + t30;
-  const Scalar t328 = t321*Scalar(0.003341862043757506) + t32;
-  const Scalar t329 = t323*c4 + t326*Scalar(5.150842418235877) - t77*Scalar(0.16518004625041294);
-  const Scalar t330 = t34 - t326*Scalar(0.012428571428571428) - t324*Scalar(0.008503401360544218);
-  const Scalar t331 = -(t82*Scalar(0.0013) + (t323*(s4*Scalar(0.00024216)) + (t325*Scalar(0.001247328) + t321*Scalar(5.8464e-05))));
-  const Scalar t332 = t327*c3 + t328*s3;
-  const Scalar t333 = t328*c3 - t327*s3;
+  const Scalar t354 = t352*Scalar(0.003341862043757506) + t29;
+  const Scalar t355 = t348*Scalar(0.003341862043757506) + t31;
+  const Scalar t356 = t353 - t77;
+  const Scalar t357 = t356*Scalar(0.32748689707682566) + t350*(c4*Scalar(0.010502029845456068));
+  const Scalar t358 = t33 - t353*Scalar(0.015349766822118588) - t351*Scalar(0.10502029845456066);
+  const Scalar t359 = t38 - t81;
+  const Scalar t360 = -(t350*s4 + (t352*Scalar(31.1832) + t348*Scalar(1.4616)) + t359);
+  const Scalar t361 = t354*c3 + t355*s3;
+  const Scalar t362 = t355*c3 - t354*s3;
   // Link 2, inward
-  const Scalar t334 = t332*c2 + t333*s2;
-  const Scalar t335 = t334*Scalar(0.22705165731809812) + t90;
-  const Scalar t336 = t329*(s3*Scalar(0.051479591836734694))
-      + (t330*c3 + (t326*Scalar(0.2643673469387755) - t21) - t332*Scalar(17.111320790816325));
-  const Scalar t337 = t329*c3
-      + (t19*Scalar(0.16518004625041294) - t330*(s3*Scalar(19.425173439048564)) - t333*Scalar(332.39037413280477));
+  const Scalar t363 = t361*c2 + t362*s2;
+  const Scalar t364 = t363*Scalar(0.22705165731809812) + t94;
+  const Scalar t365 = t357*s3
+      + (t358*c3 + (t353*Scalar(0.32650390708329097) - t21) - t361*Scalar(21.133143552902336));
+  const Scalar t366 = t357*c3 + (t19 - t358*s3 - t362*Scalar(21.133143552902336));
+  // Link 1, inward
+  const Scalar t367 = t365*c2 - t101 + t366*s2;
+  const Scalar t368 = t367*Scalar(65.14756944444444) + (t364*Scalar(15808.466150109469) - t197);
+  const Scalar t369 = t360 + (t362*Scalar(9303.077025) + t193) - t89;
+  const Scalar t370 = t84 - t190 - t360;
+  const Scalar t371 = t71 - t351;
   // Link 6, outward
-  const Scalar t338 = t9 + Scalar(1);
+  const Scalar t372 = t9 + Scalar(1);
   // Link 5, inward
-  const Scalar t339 = t338*t3 - t56;
-  const Scalar t340 = t338*t6 - t58;
+  const Scalar t373 = t372*t3 - t56;
+  const Scalar t374 = t372*t6 - t58;
   // Link 4, inward
-  const Scalar t341 = t339*c5 + t66;
-  const Scalar t342 = t340*Scalar(0.03076923076923077) + t44;
-  const Scalar t343 = t339*(s5*Scalar(0.1)) - t70;
+  const Scalar t375 = t373*c5 + t66;
+  const Scalar t376 = t374 + t45;
+  const Scalar t377 = t373*(s5*Scalar(0.1)) - t70;
   // Link 3, inward
-  const Scalar t344 = t341*c4 + (t33 - t73*Scalar(31.1832)) - t342*(s4*Scalar(32.5));
-  const Scalar t345 = t79 - t343*Scalar(0.08503401360544217);
-  const Scalar t346 = t341*(s4*Scalar(0.03076923076923077)) - t38*Scalar(286.24852384615383)
-      - t83*Scalar(0.04497230769230769) + t342*c4;
+  const Scalar t378 = t32 - t73;
+  const Scalar t379 = t375*c4 + (t378*Scalar(31.1832) - t376*s4);
+  const Scalar t380 = t79 - t377*Scalar(0.10502029845456066);
   // Link 2, inward
-  const Scalar t347 = t345*c3 - t93 - t344*(s3*Scalar(0.008503401360544218));
-  const Scalar t348 = t344*c3 + (t345*(s3*Scalar(117.6)) - t95);
+  const Scalar t381 = t380*c3 - (t379*(s3*Scalar(0.010502029845456068)) + t97);
+  const Scalar t382 = t379*(c3*Scalar(0.010502029845456068)) - t99 + t380*s3;
+  // Link 1, inward
+  const Scalar t383 = t381*c2 - t382*s2 - t101;
+  const Scalar t384 = t383*Scalar(65.14756944444444) + t95;
+  const Scalar t385 = t83 - t376*c4 - t375*s4 + t84;
+  const Scalar t386 = t71 - t377;
+  const Scalar t387 = t60 - t374;
   // Link 5, outward
-  const Scalar t349 = t102 - c4*Scalar(0.18805002315886984);
-  const Scalar t350 = t99 - s4*Scalar(0.18805002315886984);
-  const Scalar t351 = t349*c5 - (s5*Scalar(4.012042612320519) + t104);
+  const Scalar t388 = t106 - c4*Scalar(0.18805002315886984);
+  const Scalar t389 = t103 - s4*Scalar(0.18805002315886984);
+  const Scalar t390 = t388*c5 - (s5*Scalar(4.012042612320519) + t108);
   // Link 5, inward
-  const Scalar t352 = t350*Scalar(0.5163013152650459) + t110;
-  const Scalar t353 = t106*Scalar(0.00080864) - t351*Scalar(0.001243584);
-  const Scalar t354 = t352*c5 - t120*Scalar(0.06642752756742394);
+  const Scalar t391 = t114*Scalar(15.054) + t389*Scalar(7.7724);
+  const Scalar t392 = t110*Scalar(20.216) - t390*Scalar(31.0896);
+  const Scalar t393 = t391*c5 - t124;
   // Link 4, inward
-  const Scalar t355 = t101 - t122*Scalar(1.3333333333333333) - t352*(s5*Scalar(2.0072));
-  const Scalar t356 = t126 + t355*Scalar(5.1313628899835795);
+  const Scalar t394 = t105 - t126 - t391*(s5*Scalar(0.1));
+  const Scalar t395 = t130 + t394*Scalar(6.841817186644773);
   // Link 3, inward
-  const Scalar t357 = t126*Scalar(21.334975369458128) + t354*(c4*Scalar(10.299671592775042))
-      + (t353*(s4*Scalar(4276.135741652983)) + Scalar(80.45977011494253));
-  const Scalar t358 = t353*c4 - t98 - t354*(s4*Scalar(0.00240864)) - t132*Scalar(4);
+  const Scalar t396 = t130*Scalar(21.334975369458128) + t393*(c4*Scalar(0.6841817186644773))
+      + (t392*(s4*Scalar(0.17104542966611933)) + Scalar(80.45977011494253));
+  const Scalar t397 = t137 + t393*s4;
+  const Scalar t398 = t392*c4 - t102 - t397*Scalar(4);
   // Link 2, inward
-  const Scalar t359 = t142*Scalar(0.23105654125) - t141;
-  const Scalar t360 = t356*c3 + Scalar(1000.2371801450465) - t357*s3 - t144;
-  const Scalar t361 = t356*s3 + Scalar(7.142857142857143) - t137 + t357*c3;
+  const Scalar t399 = t395*c3 + Scalar(1000.2371801450465) - t396*s3 - t149;
+  const Scalar t400 = t395*s3 + Scalar(7.142857142857143) - t142 + t396*c3;
+  // Link 1, inward
+  const Scalar t401 = t400*s2 - t146;
+  const Scalar t402 = t399*c2 - t401;
+  const Scalar t403 = t402*Scalar(4) - (t153 + (t170 + t147));
+  const Scalar t404 = t142*Scalar(27.028645824411136) + t398 + t143 - t167;
+  const Scalar t405 = t140 + t164 + t398;
+  const Scalar t406 = t128 + (t161 + t394*Scalar(4));
+  const Scalar t407 = t119 + (t392 + t159);
   // Link 5, outward
-  const Scalar t362 = t10 - s5;
-  const Scalar t363 = t11 + c5;
-  const Scalar t364 = t362*t363;
-  const Scalar t365 = s4 - t364;
-  const Scalar t366 = (t362*t362) + t108;
-  const Scalar t367 = t363*c4;
-  const Scalar t368 = t367 - t149;
+  const Scalar t408 = t10 - s5;
+  const Scalar t409 = t11 + c5;
+  const Scalar t410 = t408*t409;
+  const Scalar t411 = s4 - t410;
+  const Scalar t412 = (t408*t408) + t112;
+  const Scalar t413 = t409*c4;
+  const Scalar t414 = t413 - t154;
   // Link 5, inward
-  const Scalar t369 = t367*Scalar(0.9377102279805656) - t149*Scalar(0.3771022798056559);
-  const Scalar t370 = t369 + t100;
-  const Scalar t371 = t362*c4 + t12*Scalar(0.1);
-  const Scalar t372 = s4 - t364*Scalar(0.3148125077862215);
-  const Scalar t373 = t105*Scalar(1.936564096175408) + t372;
-  const Scalar t374 = t365*c5 + t366*s5;
-  const Scalar t375 = t366*c5 - t365*s5;
+  const Scalar t415 = t413*Scalar(0.9377102279805656) - t154*Scalar(0.3771022798056559);
+  const Scalar t416 = t415 + t104;
+  const Scalar t417 = t408*c4 + t12*Scalar(0.1);
+  const Scalar t418 = s4*Scalar(16.054) - t410*Scalar(5.054);
+  const Scalar t419 = t109*Scalar(31.0896) + t418;
+  const Scalar t420 = t411*c5 + t412*s5;
+  const Scalar t421 = t412*c5 - t411*s5;
   // Link 4, inward
-  const Scalar t376 = t371*(s5*Scalar(0.21052631578947367));
-  const Scalar t377 = t376 + c4;
-  const Scalar t378 = t377 - t370*(c5*Scalar(0.33797894736842105));
-  const Scalar t379 = t373*Scalar(0.49396923076923077) + s4;
-  const Scalar t380 = t371*c5;
-  const Scalar t381 = t101*Scalar(0.75) - t380;
-  const Scalar t382 = t370*(s5*Scalar(1.6054)) - t381;
-  const Scalar t383 = t374*c4 + t368*s4;
-  const Scalar t384 = t368*c4 - t374*s4;
-  const Scalar t385 = t382 - t384*Scalar(0.14616);
+  const Scalar t422 = t417*(s5*Scalar(10));
+  const Scalar t423 = t422 + c4*Scalar(47.5);
+  const Scalar t424 = t423 - t416*(c5*Scalar(16.054));
+  const Scalar t425 = t419 + s4*Scalar(32.5);
+  const Scalar t426 = t417*c5;
+  const Scalar t427 = t105 - t426;
+  const Scalar t428 = t416*(s5*Scalar(1.6054)) - t427;
+  const Scalar t429 = t420*c4 + t414*s4;
+  const Scalar t430 = t414*c4 - t420*s4;
+  const Scalar t431 = t428*Scalar(6.841817186644773) - t430;
   // Link 3, inward
-  const Scalar t386 = Scalar(1) - t383*Scalar(0.11349753694581281);
-  const Scalar t387 = t375*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t388 = Scalar(11.76) - t378*(c4*Scalar(4.75))
-      + (t384*Scalar(3.11832) - t379*(s4*Scalar(3.25)));
-  const Scalar t389 = t383*Scalar(0.001247328) + t375*Scalar(5.8464e-05);
-  const Scalar t390 = t389 + t379*(c4*Scalar(0.0013)) + (t98 - t378*(s4*Scalar(0.0019)));
-  const Scalar t391 = t386*c3 - t387*(s3*Scalar(33.962364532019706));
-  const Scalar t392 = t386*(s3*Scalar(0.029444357416787054)) + t387*c3;
+  const Scalar t432 = Scalar(40.53819444444444) - t429*Scalar(4.600985221674877);
+  const Scalar t433 = t421*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
+  const Scalar t434 = t424*c4 + t425*s4;
+  const Scalar t435 = t430*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      - t434*Scalar(0.6841817186644773);
+  const Scalar t436 = t429*Scalar(31.1832) + t421*Scalar(1.4616);
+  const Scalar t437 = t425*c4 + t102 - t424*s4 + t436;
+  const Scalar t438 = t432*c3 - t433*s3;
+  const Scalar t439 = t432*s3 + t433*c3;
   // Link 2, inward
-  const Scalar t393 = t391*c2;
-  const Scalar t394 = t392*s2;
-  const Scalar t395 = t393 - t394*Scalar(33.962364532019706);
-  const Scalar t396 = t142 - t395*Scalar(0.006685390150147935);
-  const Scalar t397 = t391*Scalar(1.9058021010241366) + t384;
-  const Scalar t398 = Scalar(584.778665) - t385*c3 - t388*s3 - t397*Scalar(3.10896);
-  const Scalar t399 = Scalar(4.176) - t385*s3 + t388*c3 - t392*Scalar(201.2291325);
+  const Scalar t440 = t438 + t430*Scalar(21.27093596059113);
+  const Scalar t441 = Scalar(4000.948720580186) - t431*c3 - t435*s3 - t440;
+  const Scalar t442 = Scalar(28.571428571428573) - t431*s3 - t439 + t435*c3;
+  // Link 1, inward
+  const Scalar t443 = t438*(c2*Scalar(2.607066381156317));
+  const Scalar t444 = t439*(s2*Scalar(2.607066381156317));
+  const Scalar t445 = t443 - t444;
+  const Scalar t446 = t441*c2 + (t445 + (t189 - t147) - t442*s2) - t153;
+  const Scalar t447 = t180 - t439*Scalar(6.757161456102784);
+  const Scalar t448 = t143 - t437 - t447;
+  const Scalar t449 = t140 - t177 - t437;
+  const Scalar t450 = t128 - t428;
+  const Scalar t451 = t119 - (t419 + t173);
   // Link 5, outward
-  const Scalar t400 = c4 + Scalar(1);
-  const Scalar t401 = (t400*t400) + t107;
-  const Scalar t402 = t11*t400;
-  const Scalar t403 = t402 + t11;
+  const Scalar t452 = c4 + Scalar(1);
+  const Scalar t453 = (t452*t452) + t111;
+  const Scalar t454 = t11*t452;
+  const Scalar t455 = t454 + t11;
   // Link 5, inward
-  const Scalar t404 = t100 + t402;
-  const Scalar t405 = t404*Scalar(16.054) + (t11*Scalar(6.054) - t402);
-  const Scalar t406 = t10*Scalar(10)*t400 + t10;
-  const Scalar t407 = t116 - t401*s5;
-  const Scalar t408 = t401*c5 + t118;
-  const Scalar t409 = t406*s5;
-  const Scalar t410 = t405*c5 - t409;
+  const Scalar t456 = t104 + t454;
+  const Scalar t457 = t456*Scalar(16.054) + (t11*Scalar(6.054) - t454);
+  const Scalar t458 = t10*Scalar(10)*t452 + t10;
+  const Scalar t459 = t120 - t453*s5;
+  const Scalar t460 = t453*c5 + t122;
+  const Scalar t461 = t458*s5;
+  const Scalar t462 = t457*c5 - t461;
   // Link 4, inward
-  const Scalar t411 = t406*c5;
-  const Scalar t412 = t101*Scalar(7.5) - t411;
-  const Scalar t413 = t405*s5 - t412;
-  const Scalar t414 = t407*c4 - t403*s4;
-  const Scalar t415 = t407*s4 + t403*c4;
-  const Scalar t416 = t413 - t415*Scalar(1.4616);
+  const Scalar t463 = t458*c5;
+  const Scalar t464 = t105*Scalar(10) - t463;
+  const Scalar t465 = t457*s5 - t464;
+  const Scalar t466 = t459*c4 - t455*s4;
+  const Scalar t467 = t459*s4 + t455*c4;
+  const Scalar t468 = t467*Scalar(1.4616);
+  const Scalar t469 = t465 - t468;
   // Link 3, inward
-  const Scalar t417 = t414*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t418 = t408*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t419 = t410*c4 - t130 + (t415*Scalar(31.1832) + Scalar(117.6));
-  const Scalar t420 = t408*Scalar(5.8464e-05) - t414*Scalar(0.001247328);
-  const Scalar t421 = t134 + (t410*(s4*Scalar(4e-05)) + t420);
-  const Scalar t422 = t417*c3 - t418*(s3*Scalar(33.962364532019706));
-  const Scalar t423 = t417*(s3*Scalar(0.029444357416787054)) + t418*c3;
+  const Scalar t470 = t466*Scalar(6.7248) + Scalar(59.250625);
+  const Scalar t471 = t460*Scalar(6.7248) + Scalar(2012.291325);
+  const Scalar t472 = Scalar(117.6) - t134 + t462*c4 + t468*Scalar(21.334975369458128);
+  const Scalar t473 = t460*Scalar(1.4616) - t466*Scalar(31.1832);
+  const Scalar t474 = t139 + t462*s4 + t473;
+  const Scalar t475 = t470*c3 - t471*s3;
+  const Scalar t476 = t470*s3 + t471*c3;
   // Link 2, inward
-  const Scalar t424 = t422*c2;
-  const Scalar t425 = t423*s2;
-  const Scalar t426 = t424 - t425*Scalar(33.962364532019706);
-  const Scalar t427 = t142 - t426*Scalar(0.006685390150147935);
-  const Scalar t428 = t422*Scalar(1.9058021010241366) + t415;
-  const Scalar t429 = Scalar(5847.78665) - t416*c3 - t419*s3 - t428*Scalar(31.0896);
-  const Scalar t430 = t419*c3 + (Scalar(41.76) - t416*s3) - t423*Scalar(2012.291325);
+  const Scalar t477 = t475 + t468*Scalar(21.27093596059113);
+  const Scalar t478 = Scalar(5847.78665) - t469*c3 - t472*s3 - t477;
+  const Scalar t479 = Scalar(41.76) - t469*s3 - t476 + t472*c3;
+  // Link 1, inward
+  const Scalar t480 = t475*(c2*Scalar(1.783707157331908));
+  const Scalar t481 = t476*(s2*Scalar(1.783707157331908));
+  const Scalar t482 = t480 - t481;
+  const Scalar t483 = t153 - t197;
+  const Scalar t484 = t478*c2 - t479*s2;
+  const Scalar t485 = t484*Scalar(0.6841817186644773) + (t482 - t147) - t483;
+  const Scalar t486 = t143 + (t193 - t474 + t476*Scalar(4.623126338329764));
+  const Scalar t487 = t140 + t190 - t474;
+  const Scalar t488 = t128*Scalar(0.0002) - t465*Scalar(2e-05);
   // Link 6, outward
-  const Scalar t431 = t11 + Scalar(1);
-  const Scalar t432 = t431*(c4*Scalar(0.062289772019434406));
-  const Scalar t433 = t10*Scalar(0.16518004625041294)*t431;
+  const Scalar t489 = t11 + Scalar(1);
+  const Scalar t490 = t489*(c4*Scalar(0.062289772019434406));
+  const Scalar t491 = t489*t10;
   // Link 5, inward
-  const Scalar t434 = t111 - t432;
-  const Scalar t435 = t113 - t433;
-  const Scalar t436 = t434*c5 - t120*Scalar(0.062289772019434406);
+  const Scalar t492 = t115 - t490;
+  const Scalar t493 = t117 - t491;
+  const Scalar t494 = t492*(c5*Scalar(16.054)) - t124;
   // Link 4, inward
-  const Scalar t437 = t434*(s5*Scalar(1.6054)) - t123;
-  const Scalar t438 = t126 - t437*Scalar(6.841817186644773);
+  const Scalar t495 = t492*(s5*Scalar(1.6054)) - t127;
+  const Scalar t496 = t130 - t495*Scalar(6.841817186644773);
   // Link 3, inward
-  const Scalar t439 = t126*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      + (t435*(s4*Scalar(4.142036124794745)) + t436*(c4*Scalar(10.983853311439518)));
-  const Scalar t440 = t435*(c4*Scalar(0.00024216)) - t98 - (t132 + t436*(s4*Scalar(0.00064216)));
+  const Scalar t497 = t493*s4 + t494*c4;
+  const Scalar t498 = t497*Scalar(0.6841817186644773)
+      + (t130*Scalar(21.334975369458128) + Scalar(80.45977011494253));
+  const Scalar t499 = t493*c4 - t102 - (t137 + t494*s4);
   // Link 2, inward
-  const Scalar t441 = t438*c3 + Scalar(4000.948720580186) - t439*s3 - t144;
-  const Scalar t442 = t438*s3 + Scalar(28.571428571428573) - t137 + t439*c3;
+  const Scalar t500 = t496*c3 + Scalar(4000.948720580186) - t149 - t498*s3;
+  const Scalar t501 = t496*s3 + Scalar(28.571428571428573) - t142 + t498*c3;
+  // Link 1, inward
+  const Scalar t502 = t500*c2 - (t148 + t501*s2) - t153;
+  const Scalar t503 = t140 + t499;
+  const Scalar t504 = t128 - t495;
+  const Scalar t505 = t119 + t493;
+  const Scalar t506 = t505*Scalar(2e-05);
   // Link 5, inward
-  const Scalar t443 = t369 - s4*Scalar(0.09104273078360534);
-  const Scalar t444 = t372 - t150*Scalar(0.09104273078360534);
+  const Scalar t507 = t415 - s4*Scalar(0.09104273078360534);
+  const Scalar t508 = t418 - t155;
   // Link 4, inward
-  const Scalar t445 = t377 - t443*(c5*Scalar(0.33797894736842105));
-  const Scalar t446 = t444*Scalar(0.49396923076923077) + s4;
-  const Scalar t447 = t443*(s5*Scalar(1.6054)) - t381;
-  const Scalar t448 = t384 - t447*Scalar(6.841817186644773);
-  const Scalar t449 = t389 + (t446*(c4*Scalar(0.0013)) - t445*(s4*Scalar(0.0019)));
+  const Scalar t509 = t423 - t507*(c5*Scalar(16.054));
+  const Scalar t510 = t508 + s4*Scalar(32.5);
+  const Scalar t511 = t507*(s5*Scalar(1.6054)) - t427;
+  const Scalar t512 = t430 - t511*Scalar(6.841817186644773);
+  const Scalar t513 = t436 + (t510*c4 - t509*s4);
   // Link 3, inward
-  const Scalar t450 = t384*Scalar(0.26516326530612244) + Scalar(1)
-      - (t445*(c4*Scalar(0.4039115646258503)) + t446*(s4*Scalar(0.2763605442176871)));
+  const Scalar t514 = t509*c4 + t510*s4;
+  const Scalar t515 = t430*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      - t514*Scalar(0.6841817186644773);
   // Link 2, inward
-  const Scalar t451 = t448*c3 - t450*(s3*Scalar(80.45977011494253))
-      - t397*Scalar(21.27093596059113);
-  const Scalar t452 = t450*c3 + t448*(s3*Scalar(0.012428571428571428))
-      - t392*Scalar(17.111320790816325);
+  const Scalar t516 = t512*c3 - t440 - t515*s3;
+  const Scalar t517 = t512*s3 - t439 + t515*c3;
+  // Link 1, inward
+  const Scalar t518 = t445 + t189 - t517*s2 - t170 + t516*c2;
+  const Scalar t519 = t167 + t513 + t447;
+  const Scalar t520 = t164 - t177 - t513;
+  const Scalar t521 = t161 - t511;
+  const Scalar t522 = t159 - t173 - t508;
   // Link 5, inward
-  const Scalar t453 = s4 - t11*Scalar(4.142036124794745) - t402*Scalar(10.299671592775042);
-  const Scalar t454 = t409 + t453*(c5*Scalar(1.4616));
+  const Scalar t523 = s4*Scalar(1.4616) - t11*Scalar(6.054) - t454*Scalar(15.054);
+  const Scalar t524 = t461 + t523*c5;
   // Link 4, inward
-  const Scalar t455 = -(t412*Scalar(0.6841817186644773) + t453*s5);
-  const Scalar t456 = t415 - t455;
-  const Scalar t457 = t420 + (t158 - t454*(s4*Scalar(4e-05)));
+  const Scalar t525 = -(t464 + t523*s5);
+  const Scalar t526 = t468 - t525;
+  const Scalar t527 = t473 + (t163 - t524*s4);
   // Link 3, inward
-  const Scalar t458 = Scalar(117.6) - t160 - t454*c4 + t415*Scalar(31.1832);
+  const Scalar t528 = t468*Scalar(21.334975369458128) + (Scalar(117.6) - t165 - t524*c4);
   // Link 2, inward
-  const Scalar t459 = t456*c3 - t458*(s3*Scalar(0.6841817186644773))
-      - t428*Scalar(21.27093596059113);
-  const Scalar t460 = t458*c3 + t456*(s3*Scalar(1.4616)) - t423*Scalar(2012.291325);
+  const Scalar t529 = t526*c3 - t528*s3;
+  const Scalar t530 = t529 - t477;
+  const Scalar t531 = t526*s3 - t476 + t528*c3;
+  // Link 1, inward
+  const Scalar t532 = t482 + t197 + t530*(c2*Scalar(0.6841817186644773))
+      - t531*(s2*Scalar(0.6841817186644773)) - t170;
+  const Scalar t533 = t193 - t527;
+  const Scalar t534 = t167 - (t476*Scalar(4.623126338329764) + t533);
+  const Scalar t535 = t164 + t190 - t527;
+  const Scalar t536 = t161*Scalar(0.0002) - t525*Scalar(2e-05);
   // Link 5, inward
-  const Scalar t461 = t151 - t432;
-  const Scalar t462 = t152 - t433;
-  const Scalar t463 = t461*c5 - t120*Scalar(0.062289772019434406);
+  const Scalar t537 = t156 - t490;
+  const Scalar t538 = t157 - t491;
+  const Scalar t539 = t537*(c5*Scalar(16.054)) - t124;
   // Link 4, inward
-  const Scalar t464 = t461*(s5*Scalar(1.6054)) - t123;
-  const Scalar t465 = t126 - t464*Scalar(6.841817186644773);
-  const Scalar t466 = t462*(c4*Scalar(0.00024216)) - t463*(s4*Scalar(0.00064216)) - t132;
+  const Scalar t540 = t537*(s5*Scalar(1.6054)) - t127;
+  const Scalar t541 = t130 - t540*Scalar(6.841817186644773);
+  const Scalar t542 = t538*c4 - t539*s4 - t137;
   // Link 3, inward
-  const Scalar t467 = t126*Scalar(21.334975369458128)
-      + (t462*(s4*Scalar(4.142036124794745)) + Scalar(80.45977011494253) + t463*(c4*Scalar(10.983853311439518)));
+  const Scalar t543 = t539*c4 + t538*s4;
+  const Scalar t544 = t130*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      + t543*Scalar(0.6841817186644773);
   // Link 2, inward
-  const Scalar t468 = t465*c3 - t467*s3 - t144;
-  const Scalar t469 = t467*c3 + t465*s3 - t137;
+  const Scalar t545 = t541*c3 - t544*s3 - t149;
+  const Scalar t546 = t541*s3 - t142 + t544*c3;
+  // Link 1, inward
+  const Scalar t547 = t545*c2 + t146 - t546*s2 - t170;
+  const Scalar t548 = t164 + t542;
+  const Scalar t549 = t548*Scalar(2e-05);
+  const Scalar t550 = t161 - t540;
+  const Scalar t551 = t159 + t538;
+  const Scalar t552 = t551*Scalar(2e-05);
   // Link 5, outward
-  const Scalar t470 = t168 + Scalar(1);
+  const Scalar t553 = t172 + Scalar(1);
   // Link 5, inward
-  const Scalar t471 = t470*s5 + t169;
-  const Scalar t472 = t470*c5 - t171;
-  const Scalar t473 = t168*Scalar(0.5211294296001516) + (c5*c5);
+  const Scalar t554 = t553*s5 + t171*c5;
+  const Scalar t555 = t553*c5 - t171*s5;
+  const Scalar t556 = t172*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t474 = t471*c4 + t10*Scalar(2);
-  const Scalar t475 = t149 - t471*(s4*Scalar(0.5));
-  const Scalar t476 = t475*Scalar(2.9546333143831722)
-      + (t473*c4 + t175*Scalar(0.06924388857305287));
-  const Scalar t477 = t167 - t475*Scalar(0.28919667590027703);
-  const Scalar t478 = t177 - t473*(s4*Scalar(0.00084432)) - t472*Scalar(5.8464e-05)
-      - t474*Scalar(0.001247328);
+  const Scalar t557 = t554*c4 + t10*Scalar(2);
+  const Scalar t558 = t154 - t554*(s4*Scalar(0.5));
+  const Scalar t559 = t558*Scalar(6.170003957261575)
+      + (t174*Scalar(0.09893153937475267) + t556*(c4*Scalar(2.0882469331222793)));
+  const Scalar t560 = t171 - t558*Scalar(0.28919667590027703);
+  const Scalar t561 = t176 - t556*(s4*Scalar(21.108)) - t555*Scalar(1.4616) - t557*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t479 = t474*c3 + t472*s3;
-  const Scalar t480 = t472*c3 - t474*s3;
+  const Scalar t562 = t557*c3 + t555*s3;
+  const Scalar t563 = t555*c3 - t557*s3;
   // Link 2, inward
-  const Scalar t481 = t476*(s3*Scalar(2.0882469331222793)) + t475*Scalar(6.151483973090621)
-      + (t477*c3 - t479*Scalar(0.6652948159873368));
-  const Scalar t482 = t476*c3 - t477*(s3*Scalar(0.47887057039984837))
-      - t480*Scalar(0.31859010801591814);
+  const Scalar t564 = t559*s3 + t558*Scalar(6.151483973090621)
+      + (t560*c3 - t562*Scalar(0.6652948159873368));
+  const Scalar t565 = t559*c3 - t560*s3 - t563*Scalar(0.6652948159873368);
+  // Link 1, inward
+  const Scalar t566 = t564*Scalar(0.5765457449235684) + t562;
+  const Scalar t567 = t565*Scalar(0.5765457449235684) + t563;
+  const Scalar t568 = t566*c2 + t567*s2;
+  const Scalar t569 = t568*Scalar(11.995073891625616) - (t189 + t197);
+  const Scalar t570 = t180 - t193 - t561 - t563*Scalar(31.0896);
+  const Scalar t571 = t177 - t190 - t561;
   // Link 5, inward
-  const Scalar t483 = s5 - t167*Scalar(5.054);
+  const Scalar t572 = s5 - t171*Scalar(5.054);
   // Link 4, inward
-  const Scalar t484 = t483*s4 - t174*Scalar(31.1832);
-  const Scalar t485 = t483*(c4*Scalar(4e-05)) - t178;
+  const Scalar t573 = t572*(s4*Scalar(0.6841817186644773)) - t11*Scalar(21.334975369458128);
+  const Scalar t574 = t572*c4 - t12*Scalar(31.1832);
   // Link 2, inward
-  const Scalar t486 = t186 + t484*(s3*Scalar(0.6841817186644773));
-  const Scalar t487 = t484*c3 - t189*Scalar(1.4616);
+  const Scalar t575 = t573*s3 - t184;
+  const Scalar t576 = t573*c3 + t187;
+  // Link 1, inward
+  const Scalar t577 = t575*c2 + t181*Scalar(11.995073891625616) + t576*s2 - t189;
+  const Scalar t578 = t177 - t574;
+  const Scalar t579 = t173 - t572;
   // Link 4, inward
-  const Scalar t488 = t11*Scalar(31.1832) + t149;
-  const Scalar t489 = s5 - t11*Scalar(1.4616);
+  const Scalar t580 = t11*Scalar(31.1832) + t154;
+  const Scalar t581 = s5 - t11*Scalar(1.4616);
   // Link 2, inward
-  const Scalar t490 = t200*Scalar(31.0896) + (t488*s3 + t489*c3);
-  const Scalar t491 = t195*Scalar(6.7248) + t488*c3 - t489*s3;
-  const Scalar t492 = t265*c2 - t266*s2;
-  const Scalar t493 = t281*c2 - t282*s2;
-  const Scalar t494 = t360*c2 - t361*s2;
-  const Scalar t495 = t398*c2 - t399*s2;
-  const Scalar t496 = t429*c2 - t430*s2;
-  const Scalar t497 = t441*c2 - t442*s2;
-  const Scalar t498 = t468*c2 - t469*s2;
-  const Scalar t499 = t490*c2 + t491*s2;
-  const Scalar t500 = -(t84 + t86*Scalar(0.372123081));
-  const Scalar t501 = t84 - t346*Scalar(0.0013);
-  const Scalar t502 = t135 + t440;
-  const Scalar t503 = t159 + t466;
-  const Scalar t504 = t179 - t485;
-  const Scalar t505 = t182 - t392*Scalar(0.372123081);
-  const Scalar t506 = t423*Scalar(0.372123081) + t196;
-  const Scalar t507 = t500 + t260;
-  const Scalar t508 = t481*Scalar(0.5765457449235684) + t479;
-  const Scalar t509 = t482*Scalar(1.2039698836413415) + t480;
-  const Scalar t510 = t508*c2 + t509*s2;
-  const Scalar t511 = t486*c2 - t191;
-  B[0] = t263*Scalar(0.924226165) + t148 - t492*Scalar(0.0016704) - t97;
-  B[1] = t280*Scalar(0.924226165) + t166 - t493*Scalar(0.004704) - t97;
-  B[2] = t311*Scalar(0.924226165) + t313*(s2*Scalar(0.00060216))
-      + (t312*(c2*Scalar(0.004704)) - t192) - t97;
-  B[3] = t336*(c2*Scalar(0.004704)) + (t335*Scalar(0.924226165) - t204)
-      + t337*(s2*Scalar(0.00024216)) - t97;
-  B[4] = t347*(c2*Scalar(0.004704)) + t91 - t348*(s2*Scalar(4e-05)) - t97;
-  B[5] = t148 + (t166 + (t359*Scalar(4) - t494*Scalar(0.000233856)));
-  B[6] = t148 - t192 + t396*Scalar(0.924226165) - t495*Scalar(0.0004);
-  B[7] = t148 + (t427*Scalar(0.924226165) - t204) - t496*Scalar(4e-05);
-  B[8] = t148 + (t143 - t497*Scalar(5.8464e-05));
-  B[9] = t166 - t451*(c2*Scalar(5.8464e-05))
-      + (t452*(s2*Scalar(0.004704)) - t192 - t395*Scalar(0.0061788125));
-  B[10] = t166
-      + (t460*(s2*Scalar(4e-05)) - t204 - t426*Scalar(0.0061788125) - t459*(c2*Scalar(5.8464e-05)));
-  B[11] = t166 - (t498*Scalar(5.8464e-05) + t141);
-  B[12] = t510*Scalar(0.00070128) - (t192 + t204);
-  B[13] = t511*Scalar(5.8464e-05) + t487*(s2*Scalar(4e-05));
-  B[14] = -(t203*Scalar(5.8464e-05) + t499*Scalar(4e-05));
-  B[15] = t507 + (t258 + t138);
-  B[16] = t507 + (t279 - t162);
-  B[17] = t500 + (t307*Scalar(0.0013) + (t309*Scalar(0.372123081) - t182));
-  B[18] = t331 + (t333*Scalar(0.372123081) + t196) + t500;
-  B[19] = -t501;
-  B[20] = t137*Scalar(0.0010811458329764454) + t358 + t138 - t162;
-  B[21] = t138 - t390 - t505;
-  B[22] = t138 - t421 + t506;
-  B[23] = t502;
-  B[24] = -(t162 + t449 + t505);
-  B[25] = t506 - (t162 + t457);
-  B[26] = t503;
-  B[27] = t196 - t182 + t478 + t480*Scalar(0.001243584);
-  B[28] = -t504;
-  B[29] = t10*Scalar(4e-05);
-  B[30] = t258 + t135 - t84;
-  B[31] = t279 + t159 - t84;
-  B[32] = t307*Scalar(0.0013) - t179 - t84;
-  B[33] = t331 + t193 - t84;
-  B[34] = -t501;
-  B[35] = t135 + t159 + t358;
-  B[36] = t135 - t179 - t390;
-  B[37] = t135 + t193 - t421;
-  B[38] = t502;
-  B[39] = t159 - t179 - t449;
-  B[40] = t159 + t193 - t457;
-  B[41] = t503;
-  B[42] = t193 - t179 + t478;
-  B[43] = -t504;
-  B[44] = t10*Scalar(4e-05);
-  B[45] = t71 - t124 - t245*Scalar(0.0004);
-  B[46] = t71 - t156 - t276*Scalar(0.0004);
-  B[47] = t71 - t300*Scalar(0.0004);
-  B[48] = t71 - t324*Scalar(4e-05);
-  B[49] = t71 - t343*Scalar(0.0004);
-  B[50] = -(t124 + (t156 + t355*Scalar(0.0012)));
-  B[51] = t382*Scalar(0.0004) - t124;
-  B[52] = t413*Scalar(4e-05) - t124;
-  B[53] = t437*Scalar(0.0004) - t124;
-  B[54] = t447*Scalar(0.0004) - t156;
-  B[55] = t455*Scalar(5.8464e-05) - t156;
-  B[56] = t464*Scalar(0.0004) - t156;
-  B[57] = t167*Scalar(0.00040432);
+  const Scalar t582 = t191*Scalar(6.7248) + t11*Scalar(31.0896) + (t580*s3 + t581*c3);
+  const Scalar t583 = t192*Scalar(6.7248) + t580*c3 - t581*s3;
+  // Link 1, inward
+  const Scalar t584 = t582*c2 + t583*s2;
+  const Scalar t585 = t197 - t194*Scalar(11.995073891625616) + t584*Scalar(0.6841817186644773);
+  const Scalar t586 = t224*qd[0] - (t10*qd[4] + t12*qd[3]);
+  const Scalar t587 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t588 = qd[1] + qd[2];
+  const Scalar t589 = t588*Scalar(2e-05);
+  const Scalar t590 = t296*qd[2] + (t335*qd[3] + t384*qd[5] + t368*qd[4]);
+  const Scalar t591 = t403*qd[2] + (t446*qd[3] + t502*qd[5]);
+  const Scalar t592 = t518*qd[3] + (t532*qd[4] + t547*qd[5]);
+  const Scalar t593 = t518*qd[2] - t577*qd[5];
+  const Scalar t594 = t485*qd[1] + t585*qd[5];
+  const Scalar t595 = t547*qd[2] - t577*qd[3];
+  const Scalar t596 = t269*qd[1] + (t297*qd[2] + (t336*qd[3] - t385*qd[5] + t369*qd[4]));
+  const Scalar t597 = t404*qd[2] + t448*qd[3] + (t486*qd[4] + t503*qd[5]);
+  const Scalar t598 = t448*qd[1] - (t570*qd[4] + t578*qd[5]);
+  const Scalar t599 = t486*qd[1] - t570*qd[3];
+  const Scalar t600 = t503*qd[1] - t578*qd[3];
+  const Scalar t601 = t405*qd[2] + t503*qd[5] + (t449*qd[3] + t487*qd[4]);
+  const Scalar t602 = t405*qd[1] + (t520*qd[3] + t535*qd[4]);
+  const Scalar t603 = t449*qd[1] + (t520*qd[2] - (t571*qd[4] + t578*qd[5]));
+  const Scalar t604 = t487*qd[1] + (t535*qd[2] - t571*qd[3]);
+  const Scalar t605 = t503*qd[1] - t578*qd[3];
+  const Scalar t606 = t271*qd[1] + t339*qd[3] + t300*qd[2] + (t371*qd[4] + t386*qd[5]);
+  const Scalar t607 = t271*qd[0] - (t406*qd[2] + t450*qd[3] + t504*qd[5]);
+  const Scalar t608 = t300*qd[0] - (t406*qd[1] + t550*qd[5] + t521*qd[3]);
+  const Scalar t609 = t339*qd[0] - (t450*qd[1] + t521*qd[2]);
+  const Scalar t610 = t386*qd[0] - (t504*qd[1] + t550*qd[2]);
+  const Scalar t611 = t272*qd[1] + t301*qd[2] + (t340*qd[3] + t387*qd[5]);
+  const Scalar t612 = t272*qd[0] - (t407*qd[2] + t451*qd[3]);
+  const Scalar t613 = t301*qd[0] - (t407*qd[1] + t522*qd[3]);
+  const Scalar t614 = t340*qd[0] + (t579*qd[5] - t522*qd[2] - t451*qd[1]);
+  const Scalar t615 = t387*qd[0] + t579*qd[3];
+  const Scalar t616 = t6*qd[0] + s5*qd[3];
+  const Scalar t617 = t299*qd[2] + t338*qd[3];
+  const Scalar t618 = t296*qd[0] - (t403*qd[1] + t592);
+  const Scalar t619 = t335*qd[0] + (t569*qd[4] - t446*qd[1] - t593);
+  const Scalar t620 = t368*qd[0] + (t569*qd[3] - t532*qd[2] - t594);
+  const Scalar t621 = t384*qd[0] - (t502*qd[1] + t585*qd[4] + t595);
+  const Scalar t622 = t269*qd[0] + t597;
+  const Scalar t623 = t297*qd[0] + (t404*qd[1] - t519*qd[3] + (t548*qd[5] - t534*qd[4]));
+  const Scalar t624 = t336*qd[0] + (t598 - t519*qd[2]);
+  const Scalar t625 = t369*qd[0] + (t10*qd[5] - t534*qd[2] + t599);
+  const Scalar t626 = t600 + (t548*qd[2] + t10*qd[4]) - t385*qd[0];
+  const Scalar t627 = t270*qd[0] - t601;
+  const Scalar t628 = t370*qd[0] - t604;
+  const Scalar t629 = t385*qd[0] - t605;
+  const Scalar t630 = t270*qd[1] + t385*qd[5] + t370*qd[4] + t617;
+  const Scalar t631 = t591 + t485*qd[4];
+  const Scalar t632 = t299*qd[0] - t602;
+  const Scalar t633 = t338*qd[0] - t603;
+  C[0] = t590*Scalar(2.9232e-05) + (t101*(Scalar(0.0038087875)*qd[0]) - t267*qd[1]);
+  C[1] = -(t267*qd[0] + (t631*Scalar(2.9232e-05) + t153*(Scalar(5.8464e-05)*qd[1])));
+  C[2] = t618*Scalar(2.9232e-05) - t170*(Scalar(5.8464e-05)*qd[2]);
+  C[3] = t619*Scalar(2.9232e-05) + t189*(Scalar(5.8464e-05)*qd[3]);
+  C[4] = t620*Scalar(2.9232e-05) + t197*(Scalar(5.8464e-05)*qd[4]);
+  C[5] = t621*Scalar(2.9232e-05);
+  C[6] = t596*Scalar(2e-05) + t90*(Scalar(0.0070992)*qd[0]);
+  C[7] = t622*Scalar(2e-05) - t143*(Scalar(4e-05)*qd[1]);
+  C[8] = t623*Scalar(2e-05) + t167*(Scalar(4e-05)*qd[2]);
+  C[9] = t624*Scalar(2e-05) + t180*(Scalar(4e-05)*qd[3]);
+  C[10] = t625*Scalar(2e-05) - t193*(Scalar(4e-05)*qd[4]);
+  C[11] = t626*Scalar(2e-05);
+  C[12] = t84*(Scalar(4e-05)*qd[0]) - t630*Scalar(2e-05);
+  C[13] = -(t627*Scalar(2e-05) + t140*(Scalar(4e-05)*qd[1]));
+  C[14] = t549*qd[5] - t164*(Scalar(4e-05)*qd[2]) - t632*Scalar(2e-05);
+  C[15] = t177*(Scalar(4e-05)*qd[3]) - t633*Scalar(2e-05);
+  C[16] = t10*(Scalar(2e-05)*qd[5]) - t190*(Scalar(4e-05)*qd[4]) - t628*Scalar(2e-05);
+  C[17] = t549*qd[2] + t10*(Scalar(2e-05)*qd[4]) - t629*Scalar(2e-05);
+  C[18] = t606*Scalar(0.0002) - t71*(Scalar(0.0004)*qd[0]);
+  C[19] = t607*Scalar(0.0002) + (t128*(Scalar(0.0004)*qd[1]) - t488*qd[4]);
+  C[20] = t608*Scalar(0.0002) + (t161*(Scalar(0.0004)*qd[2]) - t536*qd[4]);
+  C[21] = t609*Scalar(0.0002) + t171*(Scalar(0.00020216)*qd[4]);
+  C[22] = t371*(Scalar(0.0002)*qd[0])
+      + (t171*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t536*qd[2] - t488*qd[1]);
+  C[23] = t610*Scalar(0.0002) - t587;
+  C[24] = t60*(Scalar(4e-05)*qd[0]) - t611*Scalar(2e-05);
+  C[25] = t506*qd[5] - t119*(Scalar(4e-05)*qd[1]) - t612*Scalar(2e-05);
+  C[26] = t552*qd[5] - t159*(Scalar(4e-05)*qd[2]) - t613*Scalar(2e-05);
+  C[27] = t173*(Scalar(4e-05)*qd[3]) - t614*Scalar(2e-05);
+  C[28] = Scalar(0);
+  C[29] = t506*qd[1] + t552*qd[2] - t615*Scalar(2e-05);
+  C[30] = t311*qd[3] - t224*t589 - t6*(Scalar(2e-05)*qd[4]);
+  C[31] = -t586*Scalar(2e-05);
+  C[32] = -t586*Scalar(2e-05);
+  C[33] = t311*qd[0] + (t12*t589 - t587);
+  C[34] = t10*t589 - t616*Scalar(2e-05);
+  C[35] = Scalar(0);
+}
+
+// C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
+// dM/dt - 2 C is skew-symmetric (row-major).
+// 1012 mul, 829 add, 0 div, 8 sin/cos, 0 sqrt.
+template <class Scalar>
+void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
+  State<Scalar> x;
+  const Scalar angles[4] = {Scalar(q[1]), Scalar(q[2]), Scalar(q[3]), Scalar(q[4])};
+  Scalar sines[4], cosines[4];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[1] = sines[0]; x.c[1] = cosines[0];
+  x.s[2] = sines[1]; x.c[2] = cosines[1];
+  x.s[3] = sines[2]; x.c[3] = cosines[2];
+  x.s[4] = sines[3]; x.c[4] = cosines[3];
+  coriolis_matrix(x, qd, C);
+}
+
+// B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
+// (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
+// From a precomputed State (see make_state): 821 mul, 688 add, 0 div, 0 sqrt.
+template <class Scalar>
+void craig_coriolis(const State<Scalar>& x, Scalar* B) {
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
+  // Link 5, outward
+  const Scalar t4 = t2*c5;
+  const Scalar t5 = t1*s5;
+  const Scalar t6 = t4 + t5;
+  const Scalar t7 = t2*s5;
+  const Scalar t8 = t1*c5;
+  const Scalar t9 = t8 - t7;
+  const Scalar t10 = c5*s4;
+  const Scalar t11 = s4*s5;
+  // Link 4, inward
+  const Scalar t12 = c4*Scalar(0.001247328)*s5;
+  // Link 2, outward
+  const Scalar t13 = c2*s2;
+  const Scalar t14 = (c2*c2);
+  const Scalar t15 = t14 - t13*Scalar(0.027505605189180073);
+  const Scalar t16 = (s2*s2)*Scalar(0.027505605189180073);
+  const Scalar t17 = t13 - t16;
+  const Scalar t18 = t13*Scalar(140.0332052203065) + t14;
+  const Scalar t19 = Scalar(6.674407537831922) - t18*Scalar(0.43856476634624536);
+  const Scalar t20 = t16*Scalar(5091.078864005203) + t13;
+  const Scalar t21 = Scalar(242.6562692195351) - t20*Scalar(0.43856476634624536);
+  const Scalar t22 = t14*Scalar(0.004431844651169721) + t13;
+  const Scalar t23 = t16*Scalar(0.25810012) - t22*Scalar(1.601861202);
+  // Link 3, outward
+  const Scalar t24 = t13*s3;
+  const Scalar t25 = t14*c3 - t24;
+  const Scalar t26 = t13*c3;
+  const Scalar t27 = t14*s3 + t26;
+  const Scalar t28 = t0*t1;
+  const Scalar t29 = (t1*t1);
+  const Scalar t30 = t28 - t29*Scalar(0.029444357416787054);
+  const Scalar t31 = (t0*t0);
+  const Scalar t32 = t31 - t28*Scalar(0.029444357416787054);
+  const Scalar t33 = t29*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t34 = t28*Scalar(1.2350387098256335) + Scalar(1);
+  const Scalar t35 = t27*Scalar(0.029444357416787054) + t25;
+  const Scalar t36 = t29 - t31;
+  const Scalar t37 = t28 - t36*Scalar(0.03562926694449668);
+  const Scalar t38 = t37*Scalar(0.805042845487996) + t35;
+  const Scalar t39 = t38*Scalar(9303.077025);
+  // Link 4, outward
+  const Scalar t40 = t28*Scalar(21.334975369458128) - t29;
+  const Scalar t41 = t40 + t25*Scalar(21.27093596059113);
+  const Scalar t42 = t41*Scalar(0.13524317121918722);
+  const Scalar t43 = c4 - t42*s4;
+  const Scalar t44 = t1*Scalar(40)*t3;
+  const Scalar t45 = t2*t1;
+  const Scalar t46 = t2*Scalar(0.75)*t3;
+  const Scalar t47 = t28 - t31*Scalar(21.334975369458128);
+  const Scalar t48 = t27*Scalar(21.27093596059113) - t47;
+  // Link 5, outward
+  const Scalar t49 = t42*c4 + s4;
+  const Scalar t50 = t49*(c5*Scalar(10.8072)) - t48*(s5*Scalar(1.4616));
+  const Scalar t51 = t6*t9;
+  const Scalar t52 = (t6*t6);
+  const Scalar t53 = (t3*t3);
+  const Scalar t54 = t52 + t53;
+  const Scalar t55 = t9*t3;
+  const Scalar t56 = t55*Scalar(16.054) - t43*Scalar(10.8072);
+  const Scalar t57 = t6*t3;
+  const Scalar t58 = t50 + t51*Scalar(6.054);
+  // Link 5, inward
+  const Scalar t59 = t55 - t56;
+  const Scalar t60 = t58 - t51;
+  const Scalar t61 = -t60*Scalar(4e-05);
+  const Scalar t62 = t51*c5;
+  const Scalar t63 = t54*s5 + t62;
+  const Scalar t64 = t51*s5;
+  const Scalar t65 = t54*c5 - t64;
+  // Link 4, inward
+  const Scalar t66 = t57*(s5*Scalar(10));
+  const Scalar t67 = t44 - t66;
+  const Scalar t68 = t59*c5 + t67;
+  const Scalar t69 = t61*Scalar(769.2307692307693) + t45;
+  const Scalar t70 = t57*c5;
+  const Scalar t71 = t46 - t70;
+  const Scalar t72 = t71*Scalar(10);
+  const Scalar t73 = t59*s5 - t72;
+  const Scalar t74 = t73*Scalar(4e-05);
+  const Scalar t75 = t63*c4 + t55*s4;
+  const Scalar t76 = t55*c4 - t63*s4;
+  // Link 3, inward
+  const Scalar t77 = t75*Scalar(0.003341862043757506) + t30;
+  const Scalar t78 = t65*Scalar(0.003341862043757506) + t32;
+  const Scalar t79 = t69*s4;
+  const Scalar t80 = t33 - t79*Scalar(1.042227866286975);
+  const Scalar t81 = t80 + (t68*(c4*Scalar(0.032068549731906926)) - t76);
+  const Scalar t82 = t34 - t76*Scalar(0.015349766822118588);
+  const Scalar t83 = t82 - t74*Scalar(262.5507461364017);
+  const Scalar t84 = t69*c4;
+  const Scalar t85 = t39 - t84*Scalar(32.5);
+  const Scalar t86 = t75*Scalar(31.1832) + t65*Scalar(1.4616);
+  const Scalar t87 = t68*s4 - t86 - t85;
+  const Scalar t88 = t87*Scalar(4e-05);
+  const Scalar t89 = t77*c3 + t78*s3;
+  const Scalar t90 = t89*Scalar(21.133143552902336);
+  const Scalar t91 = t78*c3 - t77*s3;
+  const Scalar t92 = t91*Scalar(21.133143552902336);
+  // Link 2, inward
+  const Scalar t93 = t88 + (t92*Scalar(0.017608505808351178) - t23);
+  const Scalar t94 = t90*c2 + t92*s2;
+  const Scalar t95 = t15*c2;
+  const Scalar t96 = t17*s2;
+  const Scalar t97 = t95 + t96;
+  const Scalar t98 = t94*Scalar(0.009929761844218416) + t97*Scalar(0.924226165);
+  const Scalar t99 = t21 - t76*Scalar(0.32650390708329097);
+  const Scalar t100 = t90 + t99;
+  const Scalar t101 = t83*c3 - t100 - t81*(s3*Scalar(0.32748689707682566));
+  const Scalar t102 = t19 - t92;
+  const Scalar t103 = t81*(c3*Scalar(0.32748689707682566)) + (t83*s3 - t102);
+  const Scalar t104 = t101*c2 - t103*s2;
+  const Scalar t105 = t104*Scalar(0.0038087875) + t98;
+  // Link 3, outward
+  const Scalar t106 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
+  // Link 4, outward
+  const Scalar t107 = c3*s4;
+  const Scalar t108 = t107*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
+  const Scalar t109 = c4*Scalar(0.0003)*s4;
+  // Link 5, outward
+  const Scalar t110 = c3*c4;
+  const Scalar t111 = t110 - c4*Scalar(0.04701250578971746);
+  const Scalar t112 = s3*s5;
+  const Scalar t113 = t111*c5 - (s5*Scalar(1.0030106530801297) + t112);
+  const Scalar t114 = t10*t11;
+  const Scalar t115 = (t10*t10);
+  const Scalar t116 = (c4*c4);
+  const Scalar t117 = t115 + t116;
+  const Scalar t118 = t11*c4;
+  const Scalar t119 = t108 + t118;
+  const Scalar t120 = c4*Scalar(0.0004)*t10;
+  const Scalar t121 = t114*Scalar(0.00024216) - t113*Scalar(0.001243584);
+  // Link 5, inward
+  const Scalar t122 = t118*Scalar(4e-05) - t119*Scalar(0.00064216);
+  const Scalar t123 = t114*Scalar(4e-05) - t121;
+  const Scalar t124 = t114*c5;
+  const Scalar t125 = t124 - t117*s5;
+  const Scalar t126 = t114*s5;
+  const Scalar t127 = t117*c5 + t126;
+  const Scalar t128 = t120*s5;
+  const Scalar t129 = t122*c5 + t128;
+  // Link 4, inward
+  const Scalar t130 = t120*c5;
+  const Scalar t131 = t109 - t130;
+  const Scalar t132 = -(t122*s5 + t131);
+  const Scalar t133 = t125*c4 - t118*s4;
+  const Scalar t134 = t125*s4 + t118*c4;
+  const Scalar t135 = t132*Scalar(17104.54296661193) - t134;
+  // Link 3, inward
+  const Scalar t136 = t133*Scalar(4.600985221674877) + Scalar(40.53819444444444);
+  const Scalar t137 = t127*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
+  const Scalar t138 = t123*(s4*Scalar(17104.54296661193));
+  const Scalar t139 = t134*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      - (t129*(c4*Scalar(17104.54296661193)) + t138);
+  const Scalar t140 = t127*Scalar(5.8464e-05) - t133*Scalar(0.001247328);
+  const Scalar t141 = t123*c4;
+  const Scalar t142 = t141 + t106;
+  const Scalar t143 = t140 - t129*s4 + t142;
+  const Scalar t144 = t136*c3 - t137*s3;
+  const Scalar t145 = t136*s3 + t137*c3;
+  const Scalar t146 = t143 - t145*Scalar(0.00027028645824411134);
+  // Link 2, inward
+  const Scalar t147 = t144*(c2*Scalar(0.0001524195289079229));
+  const Scalar t148 = t145*(s2*Scalar(0.0001524195289079229));
+  const Scalar t149 = t147 - t148;
+  const Scalar t150 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
+  const Scalar t151 = t150 - t149;
+  const Scalar t152 = t144 + t134*Scalar(21.27093596059113);
+  const Scalar t153 = Scalar(4000.948720580186) - t135*c3 - t139*s3 - t152;
+  const Scalar t154 = Scalar(28.571428571428573) - t135*s3 - t145 + t139*c3;
+  const Scalar t155 = t153*c2 - t154*s2;
+  const Scalar t156 = t155*Scalar(5.8464e-05) - t151;
+  // Link 5, outward
+  const Scalar t157 = c4*c5;
+  const Scalar t158 = s5*Scalar(21.334975369458128) + t157;
+  const Scalar t159 = t118 - s4*Scalar(0.09104273078360534);
+  const Scalar t160 = t114*Scalar(0.00024216) + t158*Scalar(5.8464e-05);
+  // Link 5, inward
+  const Scalar t161 = t118*Scalar(4e-05) - t159*Scalar(0.00064216);
+  const Scalar t162 = t114*Scalar(4e-05) - t160;
+  const Scalar t163 = t161*c5 + t128;
+  // Link 4, inward
+  const Scalar t164 = -(t161*s5 + t131);
+  const Scalar t165 = t134 - t164*Scalar(17104.54296661193);
+  const Scalar t166 = t162*c4;
+  const Scalar t167 = t140 + (t166 - t163*s4);
+  // Link 3, inward
+  const Scalar t168 = t162*(s4*Scalar(17104.54296661193));
+  const Scalar t169 = t134*Scalar(21.334975369458128) + (Scalar(80.45977011494253) - t168)
+      - t163*(c4*Scalar(17104.54296661193));
+  const Scalar t170 = t145*Scalar(0.00027028645824411134) - t167;
+  // Link 2, inward
+  const Scalar t171 = t165*c3 - t169*s3 - t152;
+  const Scalar t172 = t165*s3 - t145 + t169*c3;
+  const Scalar t173 = t171*c2 - t172*s2;
+  const Scalar t174 = t173*Scalar(5.8464e-05) + t149;
+  const Scalar t175 = c5*s5;
+  const Scalar t176 = (s5*s5);
+  // Link 5, inward
+  const Scalar t177 = -t175*Scalar(0.00020216);
+  // Link 4, inward
+  const Scalar t178 = t177*(s4*Scalar(17104.54296661193));
+  const Scalar t179 = t178 - t11*Scalar(21.334975369458128);
+  const Scalar t180 = t177*c4;
+  const Scalar t181 = t180 - t12;
+  const Scalar t182 = t12*(c3*Scalar(801.7137432976731));
+  const Scalar t183 = t12*(s3*Scalar(801.7137432976731));
+  // Link 3, inward
+  const Scalar t184 = t181 - t183*Scalar(0.001243584);
+  // Link 2, inward
+  const Scalar t185 = t182*c2 - t183*s2;
+  const Scalar t186 = t11*c3;
+  const Scalar t187 = t11*Scalar(21.27093596059113) - t186;
+  const Scalar t188 = t182*Scalar(4.600985221674877) + t187;
+  const Scalar t189 = t179*s3 - t188;
+  const Scalar t190 = t11*s3;
+  const Scalar t191 = t183*Scalar(4.600985221674877) - t190;
+  const Scalar t192 = t179*c3 + t191;
+  const Scalar t193 = t189*c2 + t192*s2;
+  const Scalar t194 = t193*Scalar(5.8464e-05) + t185*Scalar(0.00070128);
+  // Link 4, inward
+  const Scalar t195 = t12 + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t196 = t182 + c5*s3;
+  const Scalar t197 = c3*c5 - t183;
+  const Scalar t198 = t195 - t197*Scalar(0.001243584);
+  // Link 2, inward
+  const Scalar t199 = t196*c2 + t197*s2;
+  const Scalar t200 = -(t196*Scalar(4.600985221674877) + (t187 + t190*Scalar(21.334975369458128)));
+  const Scalar t201 = t197*Scalar(4.600985221674877) + (t186*Scalar(21.334975369458128) + t190);
+  const Scalar t202 = t200*c2 - t201*s2;
+  const Scalar t203 = t202*Scalar(5.8464e-05) + t199*Scalar(0.00070128);
+  // Link 3, outward
+  const Scalar t204 = t14 + Scalar(1);
+  const Scalar t205 = t24 - t204*c3;
+  const Scalar t206 = t204*s3 + t26;
+  const Scalar t207 = s2*Scalar(42.54187192118226) + Scalar(7.394088669950739);
+  // Link 4, outward
+  const Scalar t208 = t2 - s4;
+  const Scalar t209 = t3 + c4;
+  const Scalar t210 = t1*c4;
+  const Scalar t211 = t1*s4;
+  const Scalar t212 = t205*Scalar(21.27093596059113) + Scalar(1) - t40;
+  const Scalar t213 = t209*(t1*Scalar(2.4915908807773763)) - t210*Scalar(0.4671732901457581);
+  const Scalar t214 = t208*(t1*Scalar(2.0244175906316184));
+  const Scalar t215 = t0*Scalar(2.4915908807773763) - t208*Scalar(0.4671732901457581)*t209;
+  // Link 5, outward
+  const Scalar t216 = t208*c5 + t5;
+  const Scalar t217 = t8 - t208*s5;
+  const Scalar t218 = t210*c5 - t0*s5;
+  const Scalar t219 = t206*Scalar(21.27093596059113) + Scalar(21.334975369458128) - t47;
+  const Scalar t220 = t211*Scalar(42.669950738916256) + t3*Scalar(2);
+  const Scalar t221 = t212*c4 + (t220 - t207*s4);
+  const Scalar t222 = t216*t217;
+  const Scalar t223 = t211 - t222;
+  const Scalar t224 = (t216*t216) + (t209*t209);
+  const Scalar t225 = t217*t209;
+  const Scalar t226 = t225 + t218;
+  const Scalar t227 = t2*Scalar(2) + t210*Scalar(42.669950738916256);
+  const Scalar t228 = t227 - t207*c4 - t212*s4;
+  const Scalar t229 = t221*c5 + t219*s5;
+  // Link 6, outward
+  const Scalar t230 = t210*s5 + t0*c5;
+  // Link 5, inward
+  const Scalar t231 = t225*Scalar(0.9377102279805656) + t218*Scalar(0.3771022798056559);
+  const Scalar t232 = t228*Scalar(0.09104273078360534) + t231;
+  const Scalar t233 = t216*(t209*Scalar(0.6228977201943441)) + t230*Scalar(0.062289772019434406);
+  const Scalar t234 = t211 - t222*Scalar(0.3148125077862215);
+  const Scalar t235 = t229*Scalar(0.09104273078360534) + t234;
+  const Scalar t236 = t223*c5 - t224*s5;
+  const Scalar t237 = t223*s5 + t224*c5;
+  // Link 4, inward
+  const Scalar t238 = t233*s5;
+  const Scalar t239 = t213 - t238;
+  const Scalar t240 = t232*c5 - t239;
+  const Scalar t241 = t235 + t214;
+  const Scalar t242 = t233*c5;
+  const Scalar t243 = t242 + t215;
+  const Scalar t244 = t243 - t232*s5;
+  const Scalar t245 = t236*c4 - t226*s4;
+  const Scalar t246 = t236*s4 + t226*c4;
+  // Link 3, inward
+  const Scalar t247 = t245*Scalar(0.11349753694581281)
+      + (Scalar(1) - t30*Scalar(33.962364532019706));
+  const Scalar t248 = t237*Scalar(0.11349753694581281)
+      + (t32*Scalar(33.962364532019706) + Scalar(33.962364532019706));
+  const Scalar t249 = t246*Scalar(0.056748768472906407) + (t1*Scalar(33.962364532019706) + t0);
+  const Scalar t250 = t1*Scalar(28.700628796825) + t0;
+  const Scalar t251 = t246 - t29*Scalar(3.7712614484722544);
+  const Scalar t252 = t251*Scalar(0.05843030940199071) + t250;
+  const Scalar t253 = t241*s4 + t240*c4;
+  const Scalar t254 = t252*Scalar(12.779739583333333)
+      + (Scalar(2.8160919540229883) - t207*Scalar(10.473203125)) + t253*Scalar(0.3844348659003831);
+  const Scalar t255 = t1*Scalar(1.5777473767065957) + t0;
+  const Scalar t256 = t246 - t28*Scalar(80.45977011494253);
+  const Scalar t257 = t256*Scalar(0.00432099244469327) + t255;
+  const Scalar t258 = t257*Scalar(8.099991020114942)
+      + (t244*Scalar(0.3844348659003831) - t207*Scalar(0.3083767361111111));
+  const Scalar t259 = t237*Scalar(5.8464e-05) - t245*Scalar(0.001247328);
+  const Scalar t260 = t241*c4 - t240*s4;
+  const Scalar t261 = t260*Scalar(0.00064216)
+      + (t205*Scalar(0.372123081) - t206*Scalar(0.010956925) - t37*Scalar(0.299575024) - t259);
+  const Scalar t262 = t247*c3 - t248*s3;
+  const Scalar t263 = t262*Scalar(0.006685390150147935);
+  const Scalar t264 = t247*s3 + t248*c3;
+  const Scalar t265 = t264*Scalar(0.006685390150147935);
+  // Link 2, inward
+  const Scalar t266 = Scalar(0.027505605189180073) - t17 - t265;
+  const Scalar t267 = t15 + Scalar(1) - t263;
+  const Scalar t268 = t267*c2 - t266*s2;
+  const Scalar t269 = t263*Scalar(16.177353865249604) + t249;
+  const Scalar t270 = t258*c3 - t20 - t254*s3;
+  const Scalar t271 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
+      + s2*Scalar(3.624627099796509) - t269*Scalar(0.023710484327177647)
+      + t270*Scalar(0.0018073498276257956);
+  const Scalar t272 = t254*c3 + (t258*s3 - t18);
+  const Scalar t273 = t272*Scalar(0.0018073498276257956)
+      + (c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587) + s2*Scalar(0.015362473534819262) - t265*Scalar(0.3835728952772074));
+  // Link 4, outward
+  const Scalar t274 = Scalar(1) - t41;
+  // Link 5, outward
+  const Scalar t275 = t48 + Scalar(21.334975369458128);
+  const Scalar t276 = t274*c4 + (t220 - s4*Scalar(7.394088669950739));
+  const Scalar t277 = t274*s4 - t227;
+  const Scalar t278 = t277*Scalar(0.13524317121918722) + c4;
+  const Scalar t279 = t276*c5 + t275*s5;
+  // Link 5, inward
+  const Scalar t280 = t231 - t278*Scalar(0.6731780241684315);
+  const Scalar t281 = t279*Scalar(0.09104273078360534) + t234;
+  // Link 4, inward
+  const Scalar t282 = t280*c5 - t239;
+  const Scalar t283 = t281 + t214;
+  const Scalar t284 = t243 - t280*s5;
+  // Link 3, inward
+  const Scalar t285 = t282*c4 + t283*s4;
+  const Scalar t286 = Scalar(32.72732582219407) - t252*Scalar(5.604743504330447)
+      - t285*Scalar(0.1685995871389517);
+  const Scalar t287 = Scalar(1) - t257*Scalar(3.552370669143395) - t284*Scalar(0.1685995871389517);
+  const Scalar t288 = t283*c4 - t282*s4;
+  const Scalar t289 = t288*Scalar(0.00064216) - (t259 + t38*Scalar(0.372123081));
+  // Link 2, inward
+  const Scalar t290 = t269*Scalar(5.753497668221186) - t286*s3 + (t287*c3 - t21);
+  const Scalar t291 = t265*Scalar(93.07636774170257) - t19 + t287*s3 + t286*c3;
+  // Link 4, outward
+  const Scalar t292 = t1 + Scalar(1);
+  // Link 5, outward
+  const Scalar t293 = t292*s5 + t4;
+  const Scalar t294 = t292*c5 - t7;
+  const Scalar t295 = t3*c5;
+  const Scalar t296 = t293*t294;
+  const Scalar t297 = t2 - t296;
+  const Scalar t298 = (t293*t293) + t53;
+  const Scalar t299 = t294*t3;
+  const Scalar t300 = t299 - t295;
+  // Link 6, outward
+  const Scalar t301 = t3*s5;
+  // Link 5, inward
+  const Scalar t302 = t299*Scalar(1.5054) - t295*Scalar(0.6054) - t43*Scalar(1.08072);
+  const Scalar t303 = t293*t3 - t301*Scalar(0.1);
+  const Scalar t304 = t2 - t296*Scalar(0.3148125077862215) - t50*Scalar(0.062289772019434406);
+  const Scalar t305 = t297*c5 - t298*s5;
+  const Scalar t306 = t297*s5 + t298*c5;
+  // Link 4, inward
+  const Scalar t307 = t302*c5 + (t303*s5 - (t292*Scalar(4)*t3 + t3*Scalar(0.75)));
+  const Scalar t308 = t304*Scalar(0.49396923076923077) + t2*t292;
+  const Scalar t309 = t303*c5 - t46 - t302*s5;
+  const Scalar t310 = t305*c4 - t300*s4;
+  const Scalar t311 = t305*s4 + t300*c4;
+  // Link 3, inward
+  const Scalar t312 = t30 - t310*Scalar(0.003341862043757506);
+  const Scalar t313 = t306*Scalar(0.003341862043757506) + t32;
+  const Scalar t314 = t33 - t311;
+  const Scalar t315 = t308*(s4*Scalar(0.34131596997732216))
+      + (t307*(c4*Scalar(0.10502029845456066)) - t314*Scalar(0.32748689707682566));
+  const Scalar t316 = t34 - t311*Scalar(0.015349766822118588) - t309*Scalar(0.10502029845456066);
+  const Scalar t317 = t308*(c4*Scalar(0.0013))
+      + (t310*Scalar(0.001247328) - (t306*Scalar(5.8464e-05) + t39*Scalar(4e-05)) - t307*(s4*Scalar(0.0004)));
+  const Scalar t318 = t312*c3 + t313*s3;
+  const Scalar t319 = t313*c3 - t312*s3;
+  // Link 2, inward
+  const Scalar t320 = t318*c2 + t319*s2;
+  const Scalar t321 = t320*Scalar(0.22705165731809812) + t97;
+  const Scalar t322 = t315*s3
+      + (t316*c3 + (t311*Scalar(0.32650390708329097) - t21) - t318*Scalar(21.133143552902336));
+  const Scalar t323 = t19 - t316*s3 - t319*Scalar(21.133143552902336) + t315*c3;
+  // Link 5, outward
+  const Scalar t324 = t3 + Scalar(1);
+  const Scalar t325 = t52 + (t324*t324);
+  const Scalar t326 = t9*t324;
+  const Scalar t327 = t326 + t9;
+  // Link 5, inward
+  const Scalar t328 = t326*Scalar(15.054) + t9*Scalar(6.054) - t43*Scalar(10.8072);
+  const Scalar t329 = t324*Scalar(10)*t6 + t6;
+  const Scalar t330 = t325*s5 + t62;
+  const Scalar t331 = t325*c5 - t64;
+  // Link 4, inward
+  const Scalar t332 = t329*s5 - t44;
+  const Scalar t333 = t328*c5 + t332;
+  const Scalar t334 = t329*c5 - t46*Scalar(10) - t328*s5;
+  const Scalar t335 = t330*c4 + t327*s4;
+  const Scalar t336 = t327*c4 - t330*s4;
+  // Link 3, inward
+  const Scalar t337 = t335*Scalar(0.003341862043757506) + t30;
+  const Scalar t338 = t331*Scalar(0.003341862043757506) + t32;
+  const Scalar t339 = t336 - t80;
+  const Scalar t340 = t339*Scalar(0.32748689707682566) + t333*(c4*Scalar(0.010502029845456068));
+  const Scalar t341 = t34 - t336*Scalar(0.015349766822118588) - t334*Scalar(0.010502029845456068);
+  const Scalar t342 = t85 + t333*s4;
+  const Scalar t343 = -(t342*Scalar(4e-05) + (t335*Scalar(0.001247328) + t331*Scalar(5.8464e-05)));
+  const Scalar t344 = t337*c3 + t338*s3;
+  const Scalar t345 = t338*c3 - t337*s3;
+  // Link 2, inward
+  const Scalar t346 = t344*c2 + t345*s2;
+  const Scalar t347 = t346*Scalar(0.22705165731809812) + t97;
+  const Scalar t348 = t340*s3
+      + (t341*c3 + (t336*Scalar(0.32650390708329097) - t21) - t344*Scalar(21.133143552902336));
+  const Scalar t349 = t340*c3 + (t19 - t341*s3 - t345*Scalar(21.133143552902336));
+  // Link 6, outward
+  const Scalar t350 = t9 + Scalar(1);
+  // Link 5, inward
+  const Scalar t351 = t350*t3 - t56;
+  const Scalar t352 = t350*t6 - t58;
+  // Link 4, inward
+  const Scalar t353 = t351*c5 + t67;
+  const Scalar t354 = t352 + t45*Scalar(32.5);
+  const Scalar t355 = t351*s5 - t72;
+  // Link 3, inward
+  const Scalar t356 = t353*c4 - t354*s4;
+  const Scalar t357 = t33 - t76;
+  const Scalar t358 = t356*Scalar(0.010502029845456068) + t357*Scalar(0.32748689707682566);
+  const Scalar t359 = t82 - t355*Scalar(0.010502029845456068);
+  const Scalar t360 = t353*s4 - (t86 + t39) + t354*c4;
+  // Link 2, inward
+  const Scalar t361 = t359*c3 - t100 - t358*s3;
+  const Scalar t362 = t358*c3 + (t359*s3 - t102);
+  // Link 5, outward
+  const Scalar t363 = t110 - c4*Scalar(0.18805002315886984);
+  const Scalar t364 = t107 - s4*Scalar(0.18805002315886984);
+  const Scalar t365 = t363*c5 - (s5*Scalar(4.012042612320519) + t112);
+  // Link 5, inward
+  const Scalar t366 = t118*Scalar(0.00060216) + t364*Scalar(0.000310896);
+  const Scalar t367 = t114*Scalar(0.00080864) - t365*Scalar(0.001243584);
+  const Scalar t368 = t366*c5 - t128;
+  // Link 4, inward
+  const Scalar t369 = t109 - t130 - t366*s5;
+  const Scalar t370 = t134 + t369*Scalar(17104.54296661193);
+  // Link 3, inward
+  const Scalar t371 = t367*s4 + t368*(c4*Scalar(4));
+  const Scalar t372 = t134*Scalar(21.334975369458128) + Scalar(80.45977011494253)
+      + t371*Scalar(4276.135741652983);
+  const Scalar t373 = t140 + t368*s4;
+  const Scalar t374 = t367*c4 - t106 - t373*Scalar(4);
+  // Link 2, inward
+  const Scalar t375 = t150 - t149*Scalar(4);
+  const Scalar t376 = t370*c3 + Scalar(1000.2371801450465) - t372*s3 - t152;
+  const Scalar t377 = t370*s3 + Scalar(7.142857142857143) - t145 + t372*c3;
+  // Link 5, outward
+  const Scalar t378 = t10 - s5;
+  const Scalar t379 = t11 + c5;
+  const Scalar t380 = t378*t379;
+  const Scalar t381 = s4 - t380;
+  const Scalar t382 = (t378*t378) + t116;
+  const Scalar t383 = t379*c4;
+  const Scalar t384 = t383 - t157;
+  // Link 5, inward
+  const Scalar t385 = t383*Scalar(0.9377102279805656) - t157*Scalar(0.3771022798056559);
+  const Scalar t386 = t385 + t108;
+  const Scalar t387 = t12*Scalar(80.17137432976732) + t378*c4;
+  const Scalar t388 = s4 - t380*Scalar(0.3148125077862215);
+  const Scalar t389 = t113*Scalar(1.936564096175408) + t388;
+  const Scalar t390 = t381*c5 + t382*s5;
+  const Scalar t391 = t382*c5 - t381*s5;
+  // Link 4, inward
+  const Scalar t392 = t387*s5;
+  const Scalar t393 = t392 + c4*Scalar(4.75);
+  const Scalar t394 = t393 - t386*(c5*Scalar(1.6054));
+  const Scalar t395 = t389*Scalar(0.49396923076923077) + s4;
+  const Scalar t396 = t387*(c5*Scalar(0.0004));
+  const Scalar t397 = t109 - t396;
+  const Scalar t398 = t386*(s5*Scalar(0.00064216)) - t397;
+  const Scalar t399 = t390*c4 + t384*s4;
+  const Scalar t400 = t384*c4 - t390*s4;
+  const Scalar t401 = t400*Scalar(3.11832);
+  const Scalar t402 = t398*Scalar(2500) - t401*Scalar(0.04687139228815516);
+  // Link 3, inward
+  const Scalar t403 = Scalar(0.029444357416787054) - t399*Scalar(0.003341862043757506);
+  const Scalar t404 = t391*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t405 = Scalar(11.76) - t394*c4 + (t401 - t395*(s4*Scalar(3.25)));
+  const Scalar t406 = t399*Scalar(0.001247328) + t391*Scalar(5.8464e-05);
+  const Scalar t407 = t106 - t394*(s4*Scalar(0.0004)) + t395*(c4*Scalar(0.0013)) + t406;
+  const Scalar t408 = t403*c3 - t404*s3;
+  const Scalar t409 = t403*s3 + t404*c3;
+  const Scalar t410 = t409*Scalar(201.2291325);
+  // Link 2, inward
+  const Scalar t411 = t408*(c2*Scalar(0.2098470825));
+  const Scalar t412 = t410*s2;
+  const Scalar t413 = t411 - t412*Scalar(0.0010428265524625269);
+  const Scalar t414 = t150 - t413;
+  const Scalar t415 = t408*Scalar(201.83496360757294) + t401;
+  const Scalar t416 = Scalar(584.778665) - t402*c3 - t405*s3 - t415*Scalar(0.9969983837450935);
+  const Scalar t417 = Scalar(4.176) - t402*s3 + t405*c3 - t410;
+  // Link 5, outward
+  const Scalar t418 = c4 + Scalar(1);
+  const Scalar t419 = (t418*t418) + t115;
+  const Scalar t420 = t11*t418;
+  const Scalar t421 = t420 + t11;
+  // Link 5, inward
+  const Scalar t422 = t108 + t420;
+  const Scalar t423 = t422*Scalar(16.054) + (t11*Scalar(6.054) - t420);
+  const Scalar t424 = t10*Scalar(10)*t418 + t10;
+  const Scalar t425 = t124 - t419*s5;
+  const Scalar t426 = t419*c5 + t126;
+  const Scalar t427 = t424*s5;
+  const Scalar t428 = t423*c5 - t427;
+  // Link 4, inward
+  const Scalar t429 = t424*c5;
+  const Scalar t430 = t109*Scalar(25000) - t429;
+  const Scalar t431 = t423*s5 - t430;
+  const Scalar t432 = t425*c4 - t421*s4;
+  const Scalar t433 = t425*s4 + t421*c4;
+  const Scalar t434 = t433*Scalar(1.4616);
+  const Scalar t435 = t431 - t434;
+  // Link 3, inward
+  const Scalar t436 = t432*Scalar(6.7248) + Scalar(59.250625);
+  const Scalar t437 = t426*Scalar(6.7248) + Scalar(2012.291325);
+  const Scalar t438 = Scalar(117.6) - t138*Scalar(1.4616)
+      + (t428*c4 + t434*Scalar(21.334975369458128));
+  const Scalar t439 = t426*Scalar(5.8464e-05) - t432*Scalar(0.001247328);
+  const Scalar t440 = t142 + t428*(s4*Scalar(4e-05)) + t439;
+  const Scalar t441 = t436*c3 - t437*s3;
+  const Scalar t442 = t436*s3 + t437*c3;
+  // Link 2, inward
+  const Scalar t443 = t441 + t434*Scalar(21.27093596059113);
+  const Scalar t444 = Scalar(5847.78665) - t435*c3 - t438*s3 - t443;
+  const Scalar t445 = Scalar(41.76) - t435*s3 - t442 + t438*c3;
+  // Link 6, outward
+  const Scalar t446 = t11 + Scalar(1);
+  const Scalar t447 = t446*(c4*Scalar(0.062289772019434406));
+  const Scalar t448 = t10*Scalar(4e-05)*t446;
+  // Link 5, inward
+  const Scalar t449 = t119 - t447;
+  const Scalar t450 = t449*Scalar(0.00064216);
+  const Scalar t451 = t121 - t448;
+  const Scalar t452 = t450*c5 - t128;
+  // Link 4, inward
+  const Scalar t453 = t450*s5 - t131;
+  const Scalar t454 = t134 - t453*Scalar(17104.54296661193);
+  // Link 3, inward
+  const Scalar t455 = t452*c4 + t451*s4;
+  const Scalar t456 = t455*Scalar(17104.54296661193)
+      + (t134*Scalar(21.334975369458128) + Scalar(80.45977011494253));
+  const Scalar t457 = t451*c4 - t106 - t140 - t452*s4;
+  // Link 2, inward
+  const Scalar t458 = t454*c3 + Scalar(4000.948720580186) - t152 - t456*s3;
+  const Scalar t459 = Scalar(28.571428571428573) - t145 + t454*s3 + t456*c3;
+  // Link 5, inward
+  const Scalar t460 = t385 - s4*Scalar(0.09104273078360534);
+  const Scalar t461 = t388 - t158*Scalar(0.09104273078360534);
+  // Link 4, inward
+  const Scalar t462 = t393 - t460*(c5*Scalar(1.6054));
+  const Scalar t463 = t461*Scalar(0.49396923076923077) + s4;
+  const Scalar t464 = t460*(s5*Scalar(0.00064216)) - t397;
+  const Scalar t465 = t401*Scalar(0.003985662609537003) - t464*Scalar(212.58503401360545);
+  const Scalar t466 = t406 + (t463*(c4*Scalar(0.0013)) - t462*(s4*Scalar(0.0004)));
+  // Link 3, inward
+  const Scalar t467 = t462*c4 - t401;
+  const Scalar t468 = Scalar(1) - t463*(s4*Scalar(0.2763605442176871))
+      - t467*Scalar(0.08503401360544217);
+  // Link 2, inward
+  const Scalar t469 = t465*c3 - t468*s3 - t415*Scalar(0.08477877412798414);
+  const Scalar t470 = t468*c3 + t465*s3 - t410*Scalar(0.08503401360544217);
+  // Link 5, inward
+  const Scalar t471 = s4*Scalar(1.4616) - t11*Scalar(6.054) - t420*Scalar(15.054);
+  const Scalar t472 = t427 + t471*c5;
+  // Link 4, inward
+  const Scalar t473 = -(t430 + t471*s5);
+  const Scalar t474 = t434 - t473;
+  const Scalar t475 = t439 + (t166 - t472*(s4*Scalar(4e-05)));
+  // Link 3, inward
+  const Scalar t476 = Scalar(117.6) - t168*Scalar(1.4616) - t472*c4
+      + t434*Scalar(21.334975369458128);
+  // Link 2, inward
+  const Scalar t477 = t441*c2;
+  const Scalar t478 = t442*s2;
+  const Scalar t479 = t477 - t478;
+  const Scalar t480 = t479*Scalar(0.00010428265524625267);
+  const Scalar t481 = t474*c3 - t476*s3;
+  const Scalar t482 = t481 - t443;
+  const Scalar t483 = t474*s3 - t442 + t476*c3;
+  // Link 5, inward
+  const Scalar t484 = t159 - t447;
+  const Scalar t485 = t484*Scalar(0.00064216);
+  const Scalar t486 = t160 - t448;
+  const Scalar t487 = t485*c5 - t128;
+  // Link 4, inward
+  const Scalar t488 = t485*s5 - t131;
+  const Scalar t489 = t134 - t488*Scalar(17104.54296661193);
+  const Scalar t490 = t486*c4 - t487*s4 - t140;
+  // Link 3, inward
+  const Scalar t491 = t487*c4 + t486*s4;
+  const Scalar t492 = t491*Scalar(17104.54296661193)
+      + (t134*Scalar(21.334975369458128) + Scalar(80.45977011494253));
+  // Link 2, inward
+  const Scalar t493 = t489*c3 - t152 - t492*s3;
+  const Scalar t494 = t489*s3 - t145 + t492*c3;
+  // Link 5, outward
+  const Scalar t495 = t176 + Scalar(1);
+  // Link 5, inward
+  const Scalar t496 = t495*s5 + t175*c5;
+  const Scalar t497 = t495*c5 - t175*s5;
+  const Scalar t498 = t176*Scalar(0.5211294296001516) + (c5*c5);
+  // Link 4, inward
+  const Scalar t499 = t496*c4 + t10*Scalar(2);
+  const Scalar t500 = t157 - t496*(s4*Scalar(0.5));
+  const Scalar t501 = t500*Scalar(6.170003957261575)
+      + (t178*Scalar(0.14459833795013852) + t498*(c4*Scalar(2.0882469331222793)));
+  const Scalar t502 = t175 - t500*Scalar(0.28919667590027703);
+  const Scalar t503 = t180 - t498*(s4*Scalar(0.00084432)) - t497*Scalar(5.8464e-05)
+      - t499*Scalar(0.001247328);
+  // Link 3, inward
+  const Scalar t504 = t499*c3 + t497*s3;
+  const Scalar t505 = t497*c3 - t499*s3;
+  // Link 2, inward
+  const Scalar t506 = t501*s3 + t500*Scalar(6.151483973090621)
+      + (t502*c3 - t504*Scalar(0.6652948159873368));
+  const Scalar t507 = t501*c3 - t502*s3 - t505*Scalar(0.6652948159873368);
+  // Link 5, inward
+  const Scalar t508 = s5*Scalar(4e-05) - t175*Scalar(0.00020216);
+  // Link 4, inward
+  const Scalar t509 = t508*(s4*Scalar(17104.54296661193)) - t11*Scalar(21.334975369458128);
+  const Scalar t510 = t508*c4 - t12;
+  // Link 2, inward
+  const Scalar t511 = t509*s3 - t188;
+  const Scalar t512 = t509*c3 + t191;
+  // Link 4, inward
+  const Scalar t513 = t11*Scalar(31.1832) + t157;
+  const Scalar t514 = s5 - t11*Scalar(1.4616);
+  // Link 2, inward
+  const Scalar t515 = t196*Scalar(6.7248) + t514*c3 + (t513*s3 + t11*Scalar(31.0896));
+  const Scalar t516 = t197*Scalar(6.7248) + (t513*c3 - t514*s3);
+  const Scalar t517 = t271*c2 - t273*s2;
+  const Scalar t518 = t376*c2 - t377*s2;
+  const Scalar t519 = t416*c2 - t417*s2;
+  const Scalar t520 = t444*c2 - t445*s2;
+  const Scalar t521 = t458*c2 - t459*s2;
+  const Scalar t522 = t493*c2 - t494*s2;
+  const Scalar t523 = t515*c2 + t516*s2;
+  const Scalar t524 = -(t93 + t23);
+  const Scalar t525 = t88 - t360*Scalar(4e-05);
+  const Scalar t526 = t143 + t457;
+  const Scalar t527 = t167 + t490;
+  const Scalar t528 = t181 - t510;
+  const Scalar t529 = t184 - t410*Scalar(0.0018492505353319057);
+  const Scalar t530 = t10*Scalar(4e-05);
+  const Scalar t531 = t442*Scalar(0.00018492505353319058) + t198;
+  const Scalar t532 = t263 - t290*Scalar(0.0041210556941979675);
+  const Scalar t533 = t265 - t291*Scalar(0.0041210556941979675);
+  const Scalar t534 = t506*Scalar(0.5765457449235684) + t504;
+  const Scalar t535 = t507*Scalar(0.5765457449235684) + t505;
+  const Scalar t536 = t532*c2 - t97;
+  const Scalar t537 = t322*c2 + t323*s2;
+  const Scalar t538 = t348*c2 + t349*s2;
+  const Scalar t539 = t361*c2 - t362*s2;
+  const Scalar t540 = t469*c2 - t470*s2;
+  const Scalar t541 = t534*c2 + t535*s2;
+  const Scalar t542 = t511*c2 - t193 + t512*s2;
+  const Scalar t543 = t268 - t517;
+  const Scalar t544 = t533*s2 - t536;
+  const Scalar t545 = t482*c2 - t483*s2;
+  B[0] = t156 - t105 + t543*Scalar(0.924226165);
+  B[1] = t544*Scalar(0.924226165) + (t174 - t105);
+  B[2] = t537*Scalar(0.0038087875) + (t321*Scalar(0.924226165) - t194) - t105;
+  B[3] = t347*Scalar(0.924226165) - t203 - t105 + t538*Scalar(0.0038087875);
+  B[4] = t539*Scalar(0.0038087875) + t98 - t105;
+  B[5] = t156 + (t174 + (t375 - t518*Scalar(0.000233856)));
+  B[6] = t156 + (t414 - t194) - t519*Scalar(0.0004);
+  B[7] = t150 - t203 - t480 - t520*Scalar(4e-05) + t156;
+  B[8] = t151 - t521*Scalar(5.8464e-05) + t156;
+  B[9] = t174 - (t413 + t194) - t540*Scalar(0.004704);
+  B[10] = t174 - (t545*Scalar(4e-05) + (t480 + t203));
+  B[11] = t174 - t149 - t522*Scalar(5.8464e-05);
+  B[12] = t541*Scalar(0.00070128) - (t194 + t203);
+  B[13] = t542*Scalar(5.8464e-05);
+  B[14] = -(t523*Scalar(4e-05) + t202*Scalar(5.8464e-05));
+  B[15] = t261 + (t146 - t23) + t265*Scalar(1.638935762) - t93;
+  B[16] = t524 + (t265*Scalar(1.638935762) - t170 + t289);
+  B[17] = t524 + (t317 + (t319*Scalar(0.372123081) - t184));
+  B[18] = t343 + (t345*Scalar(0.372123081) + t198) + t524;
+  B[19] = -t525;
+  B[20] = t145*Scalar(0.0010811458329764454) + t374 + t146 - t170;
+  B[21] = t146 - t407 - t529;
+  B[22] = t146 - t440 + t531;
+  B[23] = t526;
+  B[24] = -(t529 + (t170 + t466));
+  B[25] = t531 - (t170 + t475);
+  B[26] = t527;
+  B[27] = t503 + (t198 - t184) + t505*Scalar(0.001243584);
+  B[28] = -t528;
+  B[29] = t530;
+  B[30] = t261 + t143 - t88;
+  B[31] = t289 + t167 - t88;
+  B[32] = t317 - t181 - t88;
+  B[33] = t195 - t88 + t343;
+  B[34] = -t525;
+  B[35] = t143 + t167 + t374;
+  B[36] = t143 - t181 - t407;
+  B[37] = t143 + t195 - t440;
+  B[38] = t526;
+  B[39] = t167 - t181 - t466;
+  B[40] = t167 + t195 - t475;
+  B[41] = t527;
+  B[42] = t503 + (t195 - t181);
+  B[43] = -t528;
+  B[44] = t530;
+  B[45] = t74 - (t244*Scalar(0.00064216) + t132);
+  B[46] = t74 - t164 - t284*Scalar(0.00064216);
+  B[47] = t74 - t309*Scalar(0.0004);
+  B[48] = t74 - t334*Scalar(4e-05);
+  B[49] = t74 - t355*Scalar(4e-05);
+  B[50] = -(t132 + (t164 + t369*Scalar(4)));
+  B[51] = t398 - t132;
+  B[52] = t431*Scalar(4e-05) - t132;
+  B[53] = t453 - t132;
+  B[54] = t464 - t164;
+  B[55] = t473*Scalar(4e-05) - t164;
+  B[56] = t488 - t164;
+  B[57] = t175*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t236*Scalar(0.00064216) + t115 - t60;
-  B[61] = t273*Scalar(0.00064216) + t154 - t60;
-  B[62] = t295*Scalar(0.00064216) + t167*Scalar(0.00020216) - t60;
+  B[60] = t235*Scalar(0.00064216) + t123 - t61;
+  B[61] = t281*Scalar(0.00064216) + t162 - t61;
+  B[62] = t304*Scalar(0.00064216) - t177 - t61;
   B[63] = Scalar(0);
-  B[64] = t340*Scalar(4e-05) - t60;
-  B[65] = t115 + (t154 + t353);
-  B[66] = t115 + (t167*Scalar(0.00020216) - t373*Scalar(0.00064216));
+  B[64] = t352*Scalar(4e-05) - t61;
+  B[65] = t123 + (t367 + t162);
+  B[66] = t123 - t177 - t389*Scalar(0.00064216);
   B[67] = Scalar(0);
-  B[68] = t115 + t435*Scalar(0.00024216);
-  B[69] = t154 + t167*Scalar(0.00020216) - t444*Scalar(0.00064216);
+  B[68] = t123 + t451;
+  B[69] = t162 - t177 - t461*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t154 + t462*Scalar(0.00024216);
+  B[71] = t162 + t486;
   B[72] = Scalar(0);
-  B[73] = t483*Scalar(4e-05) + t167*Scalar(0.00020216);
+  B[73] = t508 - t177;
   B[74] = Scalar(0);
-  B[75] = -t231*Scalar(4e-05);
-  B[76] = -t231*Scalar(4e-05);
-  B[77] = t292*Scalar(4e-05);
+  B[75] = -t230*Scalar(4e-05);
+  B[76] = -t230*Scalar(4e-05);
+  B[77] = t301*Scalar(4e-05);
   B[78] = -t6*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = t12*Scalar(4e-05);
+  B[81] = t12*Scalar(0.032068549731906926);
   B[82] = t10*Scalar(4e-05);
   B[83] = Scalar(0);
-  B[84] = t12*Scalar(4e-05);
+  B[84] = t12*Scalar(0.032068549731906926);
   B[85] = t10*Scalar(4e-05);
   B[86] = Scalar(0);
   B[87] = -s5*Scalar(4e-05);
@@ -2272,7 +2304,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 918 mul, 691 add, 0 div, 8 sin/cos, 0 sqrt.
+// 821 mul, 688 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2287,7 +2319,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 264 mul, 154 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 243 mul, 148 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2298,204 +2330,196 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  // Link 5, outward
-  const Scalar t0 = c5*s4;
-  const Scalar t1 = s4*s5;
-  // Link 4, inward
-  const Scalar t2 = c4*s5;
-  // Link 4, outward
-  const Scalar t3 = c4*s23;
-  const Scalar t4 = s23*s4;
-  // Link 5, outward
-  const Scalar t5 = t3*c5 + c23*s5;
-  const Scalar t6 = c23*c5 - t3*s5;
   // Link 3, outward
-  const Scalar t7 = (c2*c2);
-  const Scalar t8 = c2*s2;
-  const Scalar t9 = t7*c3 - t8*s3;
-  const Scalar t10 = t7*s3 + t8*c3;
-  const Scalar t11 = (s2*s2);
-  const Scalar t12 = t11 + t7;
-  const Scalar t13 = Scalar(11.995073891625616) - t12*Scalar(4.600985221674877);
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t14 = c4*Scalar(0.75)*s4;
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
   // Link 5, outward
-  const Scalar t15 = c3*c4 - c4*Scalar(0.04701250578971746);
-  const Scalar t16 = t0*t1;
-  const Scalar t17 = (t0*t0) + (c4*c4);
-  const Scalar t18 = t1*c4;
-  const Scalar t19 = c3*s4 - s4*Scalar(0.04701250578971746);
-  const Scalar t20 = t0*c4;
-  const Scalar t21 = t15*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
-  // Link 5, inward
-  const Scalar t22 = t18*Scalar(0.9377102279805656) + t19*Scalar(1.936564096175408);
-  const Scalar t23 = t16*Scalar(0.3148125077862215) - t21*Scalar(1.936564096175408);
-  const Scalar t24 = t16*c5 - t17*s5;
-  const Scalar t25 = t17*(c5*Scalar(0.09104273078360534)) + t16*(s5*Scalar(0.09104273078360534));
-  const Scalar t26 = t20*(s5*Scalar(0.6228977201943441));
-  const Scalar t27 = t22*c5 - t26;
+  const Scalar t4 = t2*c5 + t1*s5;
+  const Scalar t5 = t1*c5 - t2*s5;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
   // Link 4, inward
-  const Scalar t28 = t20*c5;
-  const Scalar t29 = t14 - t28;
-  const Scalar t30 = t22*(s5*Scalar(1.6054)) - t29;
-  const Scalar t31 = t24*(c4*Scalar(1.942394418836427)) - t18*(s4*Scalar(1.942394418836427));
-  const Scalar t32 = t24*s4 + t18*c4;
-  const Scalar t33 = t30*Scalar(0.08503401360544217) - t32*Scalar(0.012428571428571428);
-  // Link 3, inward
-  const Scalar t34 = t31*Scalar(0.0017204858144925152) + Scalar(0.029444357416787054);
-  const Scalar t35 = t25*Scalar(0.03670652247569992) + Scalar(1);
-  const Scalar t36 = t23*s4 + t27*c4;
-  const Scalar t37 = t32*Scalar(0.26516326530612244) + Scalar(1) + t36*Scalar(0.13651360544217686);
-  const Scalar t38 = t25 - t31;
-  const Scalar t39 = t23*c4 - t27*s4 - t38;
-  const Scalar t40 = s3*Scalar(0.029444357416787054) + c3 - t39*Scalar(0.0017256656004092366);
-  const Scalar t41 = t34*c3 - t35*s3;
-  const Scalar t42 = t34*s3 + t35*c3;
-  // Link 2, inward
-  const Scalar t43 = t41*(c2*Scalar(3589.338439039409)) - t42*(s2*Scalar(3589.338439039409));
-  const Scalar t44 = c2 - s2*Scalar(0.027505605189180073) - t43*Scalar(6.325724396690284e-05);
-  const Scalar t45 = t37*s3 + t33*c3;
-  const Scalar t46 = t41*Scalar(64.72554568087078) + t32;
-  const Scalar t47 = Scalar(188.09462489063867) - t45*Scalar(3.7826154083680716) - t46;
-  const Scalar t48 = t37*c3 - t33*s3;
-  const Scalar t49 = Scalar(1.3432144511347845) - t42*Scalar(64.72554568087078)
-      + t48*Scalar(3.7826154083680716);
-  // Link 5, outward
-  const Scalar t50 = c4*c5 + s5*Scalar(21.334975369458128);
-  // Link 5, inward
-  const Scalar t51 = t18*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
-  const Scalar t52 = t16*Scalar(3.4578544061302683) + t50;
-  const Scalar t53 = t51*c5 - t26;
-  // Link 4, inward
-  const Scalar t54 = t51*(s5*Scalar(1.6054)) - t29;
-  const Scalar t55 = t32 - t54*Scalar(6.841817186644773);
-  const Scalar t56 = t38 + t53*s4;
-  const Scalar t57 = t52*(c4*Scalar(5.8464e-05)) - t56*Scalar(0.00064216);
-  // Link 3, inward
-  const Scalar t58 = t32*Scalar(21.334975369458128)
-      + (t53*(c4*Scalar(10.983853311439518)) + (t52*s4 + Scalar(80.45977011494253)));
-  // Link 2, inward
-  const Scalar t59 = t55*c3 - t58*s3 - t46*Scalar(21.27093596059113);
-  const Scalar t60 = t58*c3 + t55*s3 - t42*Scalar(1376.7729371921182);
-  // Link 5, outward
-  const Scalar t61 = c5*s5;
-  const Scalar t62 = (s5*s5);
-  // Link 5, inward
-  const Scalar t63 = t61*c5 + t62*s5;
-  const Scalar t64 = t62*c5 - t61*s5;
-  // Link 4, inward
-  const Scalar t65 = t63*c4;
-  const Scalar t66 = t63*(s4*Scalar(0.28919667590027703));
-  const Scalar t67 = t66*Scalar(21.334975369458128) + t61*s4;
-  const Scalar t68 = t64*Scalar(5.8464e-05) + c4*Scalar(0.00020216)*t61 + t65*Scalar(0.001247328);
-  // Link 3, inward
-  const Scalar t69 = t65*c3 + t64*s3;
-  const Scalar t70 = t64*c3 - t65*s3;
-  // Link 2, inward
-  const Scalar t71 = t69*c2 + t70*s2;
-  const Scalar t72 = t66*c3 - t66*Scalar(21.27093596059113) - t67*s3
-      - t69*Scalar(1.3305896319746735);
-  const Scalar t73 = t67*c3 + t66*s3 + t70*Scalar(1.3305896319746735);
-  // Link 4, inward
-  const Scalar t74 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t75 = t2*c3 + c5*s3;
-  const Scalar t76 = c3*c5 - t2*s3;
-  // Link 2, inward
-  const Scalar t77 = t75*c2 + t76*s2;
-  const Scalar t78 = t1*c3;
-  const Scalar t79 = t1*s3;
-  const Scalar t80 = t78*Scalar(0.04687139228815516) - (t1*Scalar(0.9969983837450935) + t79)
-      - t75*Scalar(0.2156545832371277);
-  const Scalar t81 = t76*Scalar(0.2156545832371277) + (t79*Scalar(0.04687139228815516) + t78);
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = t9*c3 - t10*s3;
+  const Scalar t12 = t10*c3 + t9*s3;
   // Link 4, outward
-  const Scalar t82 = c23*s23;
-  const Scalar t83 = (c23*c23);
-  const Scalar t84 = t83 - t82*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
+  const Scalar t13 = t0*t1;
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = t11*Scalar(0.9969983837450935) + t13 - t14*Scalar(0.04687139228815516);
   // Link 5, outward
-  const Scalar t85 = (s23*s23);
-  const Scalar t86 = t82 - t85*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
-  const Scalar t87 = t84*c4 - t13*s4;
-  const Scalar t88 = t5*t6;
-  const Scalar t89 = (t5*t5) + (t4*t4);
-  const Scalar t90 = t6*t4;
-  const Scalar t91 = t84*s4 + t13*c4;
-  const Scalar t92 = t5*t4;
-  const Scalar t93 = t87*c5 - t86*s5;
+  const Scalar t16 = (t0*t0);
+  const Scalar t17 = t12*Scalar(0.9969983837450935) + t16 - t13*Scalar(0.04687139228815516);
+  const Scalar t18 = t15*c4 + s4*Scalar(0.3465712306626645);
+  const Scalar t19 = t4*t5;
+  const Scalar t20 = (t4*t4) + (t3*t3);
+  const Scalar t21 = t5*t3;
+  const Scalar t22 = c4 - t15*(s4*Scalar(2.8854097268487675));
+  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
+  const Scalar t24 = t18*c5 - t17*s5;
   // Link 5, inward
-  const Scalar t94 = t90*Scalar(1.5054) - t91*Scalar(0.14616);
-  const Scalar t95 = t88 - t93*Scalar(0.28919667590027703);
-  const Scalar t96 = t89*s5 + t88*c5;
-  const Scalar t97 = t89*c5 - t88*s5;
+  const Scalar t25 = t21 - t22*Scalar(0.717895575926664);
+  const Scalar t26 = t24*Scalar(6.170003957261575) + t19;
+  const Scalar t27 = t20*s5 + t19*c5;
+  const Scalar t28 = t20*c5 - t19*s5;
   // Link 4, inward
-  const Scalar t98 = t94*c5 + t92*s5;
-  const Scalar t99 = c23*Scalar(1.282741989276277)*t4 - t98*Scalar(0.32068549731906926);
-  const Scalar t100 = c23*Scalar(1.042227866286975)*t3 - t95*Scalar(0.1620744503450576);
-  const Scalar t101 = t92*c5 - t3*Scalar(0.75)*t4 - t94*s5;
-  const Scalar t102 = t96*c4 + t90*s4;
-  const Scalar t103 = t90*c4 - t96*s4;
+  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
+  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
+  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
+  const Scalar t32 = t27*c4 + t21*s4;
+  const Scalar t33 = t21*c4 - t27*s4;
   // Link 3, inward
-  const Scalar t104 = t83 - t82*Scalar(33.962364532019706) - t102*Scalar(0.11349753694581281);
-  const Scalar t105 = t82 - t85*Scalar(33.962364532019706) - t97*Scalar(0.11349753694581281);
-  const Scalar t106 = t99*c4 - (t100*s4 + t103);
-  const Scalar t107 = t106*Scalar(0.26516326530612244) + (t13*Scalar(3.7190558035714285) + t83);
-  const Scalar t108 = t13*Scalar(0.10950520833333334) + t82 - t103*Scalar(0.012428571428571428)
-      - t101*Scalar(0.08503401360544217);
-  const Scalar t109 = t100*c4 - t102 + t99*s4;
-  const Scalar t110 = t83 - t85;
-  const Scalar t111 = t109*Scalar(0.11383923865500585)
-      + (t110*Scalar(0.9741454377026401) - (t10 + t82*Scalar(27.341158582357732)) - t9*Scalar(33.962364532019706) - t97*Scalar(0.005335803612783696));
-  const Scalar t112 = t104*c3 + t105*s3;
-  const Scalar t113 = t105*c3 - t104*s3;
+  const Scalar t34 = t32*Scalar(0.003341862043757506) + (t13 - t14*Scalar(0.029444357416787054));
+  const Scalar t35 = t28*Scalar(0.003341862043757506) + (t16 - t13*Scalar(0.029444357416787054));
+  const Scalar t36 = t14*Scalar(80.45977011494253) + Scalar(2212.5655018472908)
+      - t33*Scalar(21.334975369458128) - t29*(c4*Scalar(10.299671592775042))
+      - t30*(s4*Scalar(22.23590585659551));
+  const Scalar t37 = t13*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t33
+      - t31*Scalar(10.299671592775042);
+  const Scalar t38 = t30*(c4*Scalar(0.1217953933890491))
+      + (t14 - t16 - t13*Scalar(28.066813767395253) - (t11*Scalar(34.863751568876914) + t12*Scalar(1.0265407620840823)) - t28*Scalar(0.005477419906997975) - t32*Scalar(0.11686061880398142) - t29*(s4*Scalar(0.056415626217807546)));
+  const Scalar t39 = t34*c3 + t35*s3;
+  const Scalar t40 = t35*c3 - t34*s3;
   // Link 2, inward
-  const Scalar t114 = t8 - t11*Scalar(0.027505605189180073) - t113*Scalar(0.006685390150147935);
-  const Scalar t115 = t7 - t8*Scalar(0.027505605189180073) - t112*Scalar(0.006685390150147935);
-  const Scalar t116 = t114*s2 + t115*c2;
-  const Scalar t117 = t108*c3 - t107*s3;
-  const Scalar t118 = Scalar(553.2963152538314) - t8 - t11*Scalar(140.0332052203065)
-      - t103*Scalar(0.7444827586206897) - t112*Scalar(1.4188368055555556)
-      - t117*Scalar(2.8160919540229883);
-  const Scalar t119 = t107*c3 + t108*s3;
-  const Scalar t120 = t113*Scalar(1.4188368055555556)
-      + (Scalar(15.21875) - t7 - t8*Scalar(140.0332052203065)) - t119*Scalar(2.8160919540229883);
-  const Scalar t121 = t118*c2 - t120*s2;
-  const Scalar t122 = t47*c2 - t49*s2;
-  const Scalar t123 = t59*c2 + (t43 - t60*s2);
-  const Scalar t124 = t72*c2 - t73*s2;
-  const Scalar t125 = t80*c2 - t81*s2;
-  const Scalar t126 = t7 - t11;
-  const Scalar t127 = t111 - t113;
-  const Scalar t128 = t40 - t42;
-  C[0] = t116*Scalar(0.924226165) - t121*Scalar(0.0016704);
-  C[1] = t44*Scalar(0.924226165) - t122*Scalar(0.001243584);
-  C[2] = -t123*Scalar(5.8464e-05);
-  C[3] = t124*Scalar(0.00020216) + t71*Scalar(0.00070128);
-  C[4] = t125*Scalar(0.001247328) + t77*Scalar(0.00070128);
+  const Scalar t41 = (s2*s2);
+  const Scalar t42 = t40*Scalar(0.22705165731809812) + (t10 - t41*Scalar(0.027505605189180073));
+  const Scalar t43 = t39*Scalar(0.22705165731809812) + (t9 - t10*Scalar(0.027505605189180073));
+  const Scalar t44 = t42*s2 + t43*c2;
+  const Scalar t45 = t37*c3 - t36*s3;
+  const Scalar t46 = t39*Scalar(0.08709086157499123)
+      + (Scalar(1) - t10*Scalar(0.0018073498276257956) - t41*Scalar(0.2530889893168086) - t33*Scalar(0.0013455407854634802))
+      - t45*Scalar(6.325724396690284e-05);
+  const Scalar t47 = t36*c3 + t37*s3;
+  const Scalar t48 = Scalar(0.027505605189180073) - t10*Scalar(0.2530889893168086)
+      - t9*Scalar(0.0018073498276257956) - t40*Scalar(0.08709086157499123)
+      - t47*Scalar(6.325724396690284e-05);
+  // Link 4, outward
+  const Scalar t49 = c4*Scalar(0.75)*s4;
+  // Link 5, outward
+  const Scalar t50 = c3*c4 - c4*Scalar(0.04701250578971746);
+  const Scalar t51 = t6*t7;
+  const Scalar t52 = (t6*t6) + (c4*c4);
+  const Scalar t53 = t7*c4;
+  const Scalar t54 = c3*s4 - s4*Scalar(0.04701250578971746);
+  const Scalar t55 = t6*c4;
+  const Scalar t56 = t50*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.00060216) + t54*Scalar(0.001243584);
+  const Scalar t58 = t6*Scalar(0.00020216)*t7;
+  const Scalar t59 = t58 - t56*Scalar(0.001243584);
+  const Scalar t60 = t51*c5 - t52*s5;
+  const Scalar t61 = t52*c5 + t51*s5;
+  const Scalar t62 = t55*(s5*Scalar(0.0004));
+  const Scalar t63 = t57*c5 - t62;
+  const Scalar t64 = t55*c5;
+  const Scalar t65 = t49 - t64;
+  const Scalar t66 = t65*Scalar(0.0004);
+  // Link 4, inward
+  const Scalar t67 = t57*s5 - t66;
+  const Scalar t68 = t60*c4 - t53*s4;
+  const Scalar t69 = t60*s4 + t53*c4;
+  const Scalar t70 = t67*Scalar(4946.576968737633) - t69*Scalar(0.28919667590027703);
+  // Link 3, inward
+  const Scalar t71 = t68*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
+  const Scalar t72 = t61*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t73 = t59*s4 + t63*c4;
+  const Scalar t74 = t69*Scalar(6.170003957261575) + Scalar(23.26869806094183)
+      + t73*Scalar(4946.576968737633);
+  const Scalar t75 = t61*Scalar(5.8464e-05) - t68*Scalar(0.001247328);
+  const Scalar t76 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t59*c4 + t63*s4 + t75;
+  const Scalar t77 = t71*c3 - t72*s3;
+  const Scalar t78 = t71*s3 + t72*c3;
+  const Scalar t79 = t78*Scalar(0.372123081);
+  // Link 2, inward
+  const Scalar t80 = t77*(c2*Scalar(33.962364532019706));
+  const Scalar t81 = t79*(s2*Scalar(91.2664821562619));
+  const Scalar t82 = t80 - t81;
+  const Scalar t83 = c2 - s2*Scalar(0.027505605189180073) - t82*Scalar(0.006685390150147935);
+  const Scalar t84 = t77*Scalar(64.72554568087078) + t69;
+  const Scalar t85 = Scalar(1157.0610704392561) - t70*c3 - t74*s3 - t84*Scalar(6.151483973090621);
+  const Scalar t86 = Scalar(8.262762168579343) - t70*s3 + t74*c3 - t79*Scalar(1069.9636148218967);
+  // Link 5, outward
+  const Scalar t87 = c4*c5 + s5*Scalar(21.334975369458128);
+  // Link 5, inward
+  const Scalar t88 = t53*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t89 = t58 + t87*Scalar(5.8464e-05);
+  const Scalar t90 = t88*c5 - t62;
+  // Link 4, inward
+  const Scalar t91 = t88*s5 - t66;
+  const Scalar t92 = t69*Scalar(0.012428571428571428) - t91*Scalar(212.58503401360545);
+  const Scalar t93 = t89*c4 - t90*s4 - t75;
+  // Link 3, inward
+  const Scalar t94 = t90*c4 + t89*s4;
+  const Scalar t95 = t69*Scalar(0.26516326530612244) + Scalar(1) + t94*Scalar(212.58503401360545);
+  // Link 2, inward
+  const Scalar t96 = t92*c3 - t95*s3 - t84*Scalar(0.2643673469387755);
+  const Scalar t97 = t95*c3 + t92*s3 - t79*Scalar(45.98296011317913);
+  // Link 5, outward
+  const Scalar t98 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t99 = t98*(s4*Scalar(17104.54296661193)) + t7*Scalar(21.334975369458128);
+  const Scalar t100 = t98*c4 + t8*Scalar(0.001247328);
+  const Scalar t101 = t8*c3;
+  const Scalar t102 = t8*s3;
+  // Link 2, inward
+  const Scalar t103 = t7*c3;
+  const Scalar t104 = t7*Scalar(21.27093596059113) - t103;
+  const Scalar t105 = -(t99*s3 + (t101*Scalar(4.600985221674877) + t104));
+  const Scalar t106 = t7*s3;
+  const Scalar t107 = t99*c3 + (t106 - t102*Scalar(4.600985221674877));
+  // Link 4, inward
+  const Scalar t108 = t8*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t109 = t101 + c5*s3;
+  const Scalar t110 = c3*c5 - t102;
+  // Link 2, inward
+  const Scalar t111 = -(t104*Scalar(0.21734475374732334) + (t106*Scalar(4.637044967880086) + t109));
+  const Scalar t112 = t106*Scalar(0.04687139228815516) + t103 + t110*Scalar(0.2156545832371277);
+  const Scalar t113 = t46*c2 - t48*s2;
+  const Scalar t114 = t85*c2 - t86*s2;
+  const Scalar t115 = t9 - t41;
+  const Scalar t116 = t105*Scalar(0.08336755646817248) + t101;
+  const Scalar t117 = t107*Scalar(0.08336755646817248) + t102;
+  const Scalar t118 = t111*Scalar(0.3835728952772074) + t109;
+  const Scalar t119 = t110 - t112*Scalar(1.7786447638603695);
+  const Scalar t120 = t96*c2 - t97*s2;
+  const Scalar t121 = t116*c2 - t117*s2;
+  const Scalar t122 = t118*c2 + t119*s2;
+  const Scalar t123 = t44 - t113;
+  C[0] = t123*Scalar(0.924226165);
+  C[1] = t83*Scalar(0.924226165) - t114*Scalar(0.00020216);
+  C[2] = -(t120*Scalar(0.004704) + t82*Scalar(0.0061788125));
+  C[3] = t121*Scalar(0.00070128);
+  C[4] = t122*Scalar(0.00070128);
   C[5] = Scalar(0);
-  C[6] = t127*Scalar(0.010956925) + (t126*Scalar(0.0070992) + t8*Scalar(1.601861202));
-  C[7] = -t128*Scalar(0.372123081);
-  C[8] = t42*Scalar(0.372123081) + t57;
-  C[9] = t70*Scalar(0.001243584) - t68;
-  C[10] = t76*Scalar(0.001243584) - t74;
+  C[6] = t38*Scalar(0.0106736385)
+      + (t40*Scalar(0.372123081) + (t115*Scalar(0.0070992) + t10*Scalar(1.601861202)));
+  C[7] = t79 - t76;
+  C[8] = t79 + t93;
+  C[9] = -(t100 + t102*Scalar(0.001243584));
+  C[10] = t110*Scalar(0.001243584) - t108;
   C[11] = Scalar(0);
-  C[12] = t111*Scalar(0.010956925);
-  C[13] = -t40*Scalar(0.372123081);
-  C[14] = t57;
-  C[15] = -t68;
-  C[16] = -t74;
+  C[12] = t38*Scalar(0.0106736385);
+  C[13] = -t76;
+  C[14] = t93;
+  C[15] = -t100;
+  C[16] = -t108;
   C[17] = Scalar(0);
-  C[18] = -t101*Scalar(0.0004);
-  C[19] = t30*Scalar(0.0004);
-  C[20] = t54*Scalar(0.0004);
+  C[18] = -t31*Scalar(0.00060216);
+  C[19] = t67;
+  C[20] = t91;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t95*Scalar(0.00020216);
-  C[25] = t23*Scalar(0.00064216);
-  C[26] = t52*Scalar(5.8464e-05);
-  C[27] = -t61*Scalar(0.00020216);
+  C[24] = -t26*Scalar(0.00020216);
+  C[25] = t59;
+  C[26] = t89;
+  C[27] = -t98;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2507,7 +2531,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 268 mul, 156 add, 0 div, 8 sin/cos, 0 sqrt.
+// 243 mul, 148 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2518,13 +2542,11 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
-  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   craig_centrifugal(x, C);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 446 mul, 266 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 424 mul, 257 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2555,7 +2577,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t11 = t7 + qd[4];
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
-  const Scalar t13 = t10*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
+  const Scalar t13 = t10 + qd[5];
   // Link 3, outward
   const Scalar t14 = c2*c3 - s2*s3;
   const Scalar t15 = c2*s3 + c3*s2;
@@ -2563,283 +2585,269 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t16 = c5*s4;
   const Scalar t17 = c4*Scalar(1.0030106530801297) + c4*s3;
   const Scalar t18 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t19 = t18*Scalar(5.1353815659068385) + t16;
+  const Scalar t19 = t18*Scalar(31.0896) + t16*Scalar(6.054);
   const Scalar t20 = t17*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
   const Scalar t21 = t20*Scalar(1.936564096175408) + c4;
   // Link 6, outward
   const Scalar t22 = s4*s5;
   // Link 5, inward
-  const Scalar t23 = c4*s5;
+  const Scalar t23 = c4*Scalar(0.00018672315519054105)*s5;
   // Link 4, inward
-  const Scalar t24 = c4*c5;
-  const Scalar t25 = t16*s4 + t24*c4;
-  const Scalar t26 = s5*Scalar(0.13333333333333333)*t22;
-  const Scalar t27 = t26 + s4;
-  const Scalar t28 = t19*c5 + t27*Scalar(1.2388503468780971);
+  const Scalar t24 = t22*s5;
+  const Scalar t25 = t24 + s4*Scalar(7.5);
+  const Scalar t26 = t19*c5 + t25;
   // Link 3, inward
-  const Scalar t29 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t30 = t21*(c4*Scalar(0.05860768418146515))
-      + (Scalar(28.57601462089044) - t23*Scalar(0.005335803612783696) - t29 + t25*Scalar(0.11383923865500585))
-      + t28*(s4*Scalar(0.022101091318960382));
-  const Scalar t31 = t25*s3 + t23*c3;
-  const Scalar t32 = t29 - t31*Scalar(0.11349753694581281);
+  const Scalar t27 = c3*Scalar(0.034994382991005046) - s3*Scalar(1.1884919917136234);
+  const Scalar t28 = t21*(c4*Scalar(0.0020509397464620596))
+      + (c5*Scalar(0.003983733916897701) + Scalar(1) - t23 - t27)
+      + t26*(s4*Scalar(0.0001277525692327183));
+  const Scalar t29 = t27 - c5*Scalar(0.003971776276417519)*s3 - t23*(c3*Scalar(21.27093596059113));
   // Link 5, outward
-  const Scalar t33 = t16*Scalar(0.19414300007696453) + s4;
-  const Scalar t34 = t24 - s5*Scalar(0.04687139228815516);
-  const Scalar t35 = t34*Scalar(1.942394418836427) + c4;
+  const Scalar t30 = t16*Scalar(0.19414300007696453) + s4;
+  const Scalar t31 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t32 = t31*Scalar(1.942394418836427) + c4;
   // Link 4, inward
-  const Scalar t36 = t27*Scalar(0.24051412298930194) + t33*c5;
-  // Link 4, outward
-  const Scalar t37 = c4*s23;
-  const Scalar t38 = s23*s4;
-  const Scalar t39 = c2 - c23*Scalar(0.04701250578971746) + s23*Scalar(1.0030106530801297);
+  const Scalar t33 = t25*Scalar(0.032068549731906926) + t30*c5;
+  const Scalar t34 = c4*s23;
+  const Scalar t35 = s23*s4;
   // Link 5, outward
-  const Scalar t40 = t37*c5 + c23*s5;
-  const Scalar t41 = t14*c4 - t39*(s4*Scalar(2.876748834110593));
-  const Scalar t42 = t39*c4 + t14*(s4*Scalar(0.3476146364057434));
-  const Scalar t43 = t42*Scalar(31.0896) + t40*Scalar(6.054);
-  const Scalar t44 = t41*c5 - t15*s5;
-  const Scalar t45 = t38 - t44*Scalar(0.6731780241684315);
+  const Scalar t36 = t34*c5 + c23*s5;
+  const Scalar t37 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t38 = t35*Scalar(2.8854097268487675) - t14*c4 + t37*s4;
+  const Scalar t39 = t14*s4 + t34*Scalar(2.8854097268487675) + t37*c4;
+  const Scalar t40 = t39*Scalar(10.8072) + t36*Scalar(6.054);
+  const Scalar t41 = t38*c5 + t15*s5;
+  const Scalar t42 = t41*Scalar(0.6731780241684315) + t35;
   // Link 6, outward
-  const Scalar t46 = c23*c5 - t37*s5;
+  const Scalar t43 = c23*c5 - t34*s5;
   // Link 5, inward
-  const Scalar t47 = t38*c5;
-  const Scalar t48 = t38*s5;
+  const Scalar t44 = t35*c5;
+  const Scalar t45 = t35*s5;
   // Link 4, inward
-  const Scalar t49 = t43*c5 - t46*s5;
-  const Scalar t50 = t49*Scalar(0.062289772019434406) + t37*Scalar(0.4671732901457581);
-  const Scalar t51 = t43*s5 + t46*c5;
-  const Scalar t52 = t51*Scalar(0.025) + c23;
-  const Scalar t53 = t47*c4 - t40*s4;
-  const Scalar t54 = t40*c4 + t47*s4;
+  const Scalar t46 = t40*c5 + (t34*Scalar(7.5) - t43*s5);
+  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
+  const Scalar t48 = t44*c4 - t36*s4;
+  const Scalar t49 = t36*c4 + t44*s4;
   // Link 3, inward
-  const Scalar t55 = t50*c4 + t45*s4;
-  const Scalar t56 = t55*Scalar(2.387282893171544)
-      + (t54*Scalar(4.637044967880086) + (c2*Scalar(1383.3983203961457) - c23*Scalar(39.680133609921484) + s23*Scalar(1113.6949202950273)));
-  const Scalar t57 = t54*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t52*Scalar(0.14602637145001907);
-  const Scalar t58 = t45*c4 - t50*s4;
-  const Scalar t59 = t14*Scalar(27.49902838010204) + c23
-      + (t15*Scalar(0.8096912202380953) + t48*Scalar(0.012428571428571428))
-      - t53*Scalar(0.26516326530612244) - t58*Scalar(0.13651360544217686);
-  const Scalar t60 = t53*c3 - t48*s3;
-  const Scalar t61 = t53*s3 + t48*c3;
-  const Scalar t62 = c23 - s23*Scalar(33.962364532019706) - t54*Scalar(0.11349753694581281);
+  const Scalar t50 = t42*(s4*Scalar(0.0017256656004092366))
+      + (t49*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
+      + t46*(c4*Scalar(0.00010749131683127175));
+  const Scalar t51 = t49*Scalar(0.00823529411764706)
+      + (c2*Scalar(1.5434027777777777) + s23*Scalar(1.5034987745098038))
+      - t47*Scalar(0.005634437683119224);
+  const Scalar t52 = t14*Scalar(27.49902838010204) + c23
+      + (t15*Scalar(0.8096912202380953) + t45*Scalar(0.012428571428571428))
+      - t48*Scalar(0.26516326530612244) - t42*(c4*Scalar(0.13651360544217686))
+      + t46*(s4*Scalar(0.008503401360544218));
+  const Scalar t53 = t48*c3 - t45*s3;
+  const Scalar t54 = t48*s3 + t45*c3;
   // Link 2, inward
-  const Scalar t63 = t60*c2 - t61*s2;
-  const Scalar t64 = t56*s3 + t60;
-  const Scalar t65 = t57*c3 + t62;
-  const Scalar t66 = t65*Scalar(1.5434027777777777) + s2 - t64*Scalar(0.03789046653144016);
-  const Scalar t67 = t56*c3 - t61;
-  const Scalar t68 = s2*Scalar(225.6396779918864) + c2 - t57*(s3*Scalar(1.5434027777777777))
-      - t67*Scalar(0.03789046653144016);
+  const Scalar t55 = t50*s3 + s23;
+  const Scalar t56 = t51*c3
+      + (c23*Scalar(1.5434027777777777) + s2 - t49*Scalar(0.17517241379310344) - t53*Scalar(0.03789046653144016))
+      - t55*Scalar(52.41760775862069);
+  const Scalar t57 = t54*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t51*s3
+      - t50*(c3*Scalar(52.41760775862069));
   // Link 1, inward
-  const Scalar t69 = t66*c2 + t68*s2;
-  const Scalar t70 = Scalar(1) - t63*Scalar(0.00022238273155469925)
-      - t69*Scalar(0.0022512255986954157);
-  const Scalar t71 = t1*qd[1];
-  const Scalar t72 = t0*qd[1];
-  // Link 2, outward
-  const Scalar t73 = Scalar(2722.2405662140277)*qd[1] - t0*Scalar(364.25729724679206)
-      - t1*Scalar(2.601220879531581);
-  const Scalar t74 = t0*Scalar(225.6396779918864) + (t1 + Scalar(32.948989463601535)*qd[1]);
+  const Scalar t58 = t56*Scalar(10.123203285420944) + t53;
+  const Scalar t59 = t54 - t57*Scalar(10.123203285420944);
+  const Scalar t60 = t58*c2 - t59*s2;
+  const Scalar t61 = Scalar(1) - t60*Scalar(0.00022238273155469925);
+  const Scalar t62 = t1*(Scalar(87.55555555555556)*qd[1]);
+  const Scalar t63 = t0*qd[1];
   // Link 3, outward
-  const Scalar t75 = (t1*t1);
-  const Scalar t76 = (t0*t0);
-  const Scalar t77 = t75 + t76;
-  const Scalar t78 = t72*Scalar(2) + t2*Scalar(0.563918480778138) - t77*Scalar(0.21630384437239464);
-  const Scalar t79 = t5*t3;
-  const Scalar t80 = t4*t3;
+  const Scalar t64 = -(t63*Scalar(2) + t2*Scalar(0.3476146364057434));
+  const Scalar t65 = t5*t3;
+  const Scalar t66 = t4*t3;
   // Link 4, outward
-  const Scalar t81 = t79*c4 - t7*qd[3];
-  const Scalar t82 = t6*qd[3] + t79*s4;
+  const Scalar t67 = t65*c4 - t7*qd[3];
+  const Scalar t68 = t6*qd[3] + t65*s4;
   // Link 5, outward
-  const Scalar t83 = t10*qd[4] - t80*s5 + t81*c5;
-  const Scalar t84 = t10*t9;
-  const Scalar t85 = t84 - t82;
-  const Scalar t86 = t10*t11;
-  const Scalar t87 = t83 + t86;
+  const Scalar t69 = t10*qd[4] - t66*s5 + t67*c5;
+  const Scalar t70 = t10*t9;
+  const Scalar t71 = t70 - t68;
+  const Scalar t72 = t10*t11;
+  const Scalar t73 = t69 + t72;
   // Link 6, outward
-  const Scalar t88 = t81*s5 + t80*c5 + t9*qd[4];
+  const Scalar t74 = t67*s5 + t66*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t89 = t88*Scalar(0.1) + t9*t11;
-  const Scalar t90 = t12*s5 + t85*c5;
-  const Scalar t91 = t12*c5 - t85*s5;
+  const Scalar t75 = t74*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t76 = t12*s5 + t71*c5;
+  const Scalar t77 = t12*c5 - t71*s5;
   // Link 4, inward
-  const Scalar t92 = t87*s4 + t90*c4;
-  const Scalar t93 = t87*c4 - t90*s4;
+  const Scalar t78 = t73*s4 + t76*c4;
+  const Scalar t79 = t73*c4 - t76*s4;
   // Link 3, inward
-  const Scalar t94 = t4*t5;
-  const Scalar t95 = (t5*t5);
-  const Scalar t96 = (t3*t3);
-  const Scalar t97 = t95 + t96;
-  const Scalar t98 = t97*Scalar(0.029444357416787054) - t94 - t92*Scalar(0.003341862043757506);
-  const Scalar t99 = (t4*t4);
-  const Scalar t100 = t99 + t96;
-  const Scalar t101 = t91*Scalar(0.003341862043757506) + (t100 - t94*Scalar(0.029444357416787054));
-  const Scalar t102 = t98*(c3*Scalar(125.3451678709356)) - t101*(s3*Scalar(125.3451678709356));
-  const Scalar t103 = t98*s3 + t101*c3;
-  // Link 2, inward
-  const Scalar t104 = t0*t1;
-  const Scalar t105 = (qd[1]*qd[1]);
-  const Scalar t106 = t76 + t105;
-  const Scalar t107 = t106*Scalar(0.027505605189180073) - t104 - t103*Scalar(0.22705165731809812);
-  const Scalar t108 = t75 + t105;
-  const Scalar t109 = t108 - t104*Scalar(0.027505605189180073) - t102*Scalar(0.0018114113306057944);
+  const Scalar t80 = t4*t5;
+  const Scalar t81 = (t5*t5);
+  const Scalar t82 = (t3*t3);
+  const Scalar t83 = t81 + t82;
+  const Scalar t84 = t83*Scalar(0.029444357416787054) - t80 - t78*Scalar(0.003341862043757506);
+  const Scalar t85 = (t4*t4);
+  const Scalar t86 = t85 + t82;
+  const Scalar t87 = t77*Scalar(0.003341862043757506) + (t86 - t80*Scalar(0.029444357416787054));
+  const Scalar t88 = t84*s3 + t87*c3;
+  const Scalar t89 = t0*t1;
+  const Scalar t90 = (qd[1]*qd[1]);
+  const Scalar t91 = (t0*t0);
+  const Scalar t92 = (t1*t1);
+  const Scalar t93 = t92 + t90;
   // Link 3, outward
-  const Scalar t110 = c2*Scalar(22.71885132005558) - t104;
-  const Scalar t111 = Scalar(0);
-  const Scalar t112 = t108 + (s2*Scalar(22.71885132005558) + Scalar(0.9192913385826772)*t111);
-  const Scalar t113 = t112*c3 + t110*s3;
-  const Scalar t114 = t110*(c3*Scalar(187.41319444444446)) - t112*(s3*Scalar(187.41319444444446));
+  const Scalar t94 = Scalar(0);
+  const Scalar t95 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t94 - t89;
+  const Scalar t96 = t93 + s2*Scalar(22.71885132005558);
+  const Scalar t97 = t96*c3 + t95*s3;
+  const Scalar t98 = t95*c3 - t96*s3;
   // Link 4, outward
-  const Scalar t115 = t97 - t94*Scalar(21.334975369458128) - t113*Scalar(21.27093596059113);
-  const Scalar t116 = t79*Scalar(42.669950738916256) + t80*Scalar(2)
-      - t78*Scalar(21.27093596059113);
+  const Scalar t99 = t83 - t80*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
+  const Scalar t100 = t66*Scalar(2);
+  const Scalar t101 = t64*Scalar(21.27093596059113) + (t100 + t65*Scalar(42.669950738916256));
   // Link 5, outward
-  const Scalar t117 = t100*Scalar(21.334975369458128) - t94 - t114*Scalar(0.11349753694581281);
-  const Scalar t118 = t115*c4 + t116*s4;
-  const Scalar t119 = t116*c4 - t115*s4;
-  const Scalar t120 = t118*c5 + t117*s5;
+  const Scalar t102 = t86*Scalar(21.334975369458128) - t80 - t98*Scalar(21.27093596059113);
+  const Scalar t103 = t99*c4 + t101*s4;
+  const Scalar t104 = t101*c4 - t99*s4;
+  const Scalar t105 = t103*c5 + t102*s5;
   // Link 5, inward
-  const Scalar t121 = t13*t11 - t119;
-  const Scalar t122 = t83*Scalar(0.3771022798056559) + t86 - t121*Scalar(0.09104273078360534);
-  const Scalar t123 = t120 + t13*t9;
-  const Scalar t124 = t84*Scalar(0.3771022798056559) - t82 - t123*Scalar(0.09104273078360534);
+  const Scalar t106 = t104*Scalar(0.09104273078360534)
+      + (t69*Scalar(0.3771022798056559) + (t72 - t13*(t11*Scalar(0.062289772019434406))));
+  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t105*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t125 = t122*c5
-      + (t89*(s5*Scalar(0.6228977201943441)) + (t81*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763))));
-  const Scalar t126 = t6*(t8*Scalar(2.0244175906316184)) - t124;
-  const Scalar t127 = t89*c5 + (t80*Scalar(4) - t6*Scalar(0.75)*t7) - t122*(s5*Scalar(1.6054));
+  const Scalar t108 = t75*s5 + t67;
+  const Scalar t109 = t106*(c5*Scalar(0.0017256656004092366)) - t7*(t8*Scalar(0.00429965267325087))
+      + t108*Scalar(0.0008061848762345381);
+  const Scalar t110 = t6*(t8*Scalar(0.2763605442176871)) - t107*Scalar(0.051479591836734694);
+  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t6*t7)
+      - t106*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t128 = t95 - t96;
-  const Scalar t129 = t125*c4
-      + (t93*Scalar(1.942394418836427) + (t79*Scalar(954.0928631493708) + t80*Scalar(33.242925439142894) - t128*Scalar(7.325277189485487) - t78*Scalar(579.486546966488)))
-      + t126*s4;
-  const Scalar t130 = t127*Scalar(0.02956344037146463)
-      + (t93*Scalar(0.00432099244469327) + (t79*Scalar(1.5777473767065957) + t80 - t94*Scalar(0.34766605876842405) - t78*Scalar(0.8098109972302752)));
-  const Scalar t131 = t91 - t114;
-  const Scalar t132 = t126*c4 - t125*s4;
-  const Scalar t133 = t95 - t99;
-  const Scalar t134 = t132*Scalar(0.0017256656004092366)
-      + (t133*Scalar(0.028683086443649003) - t94*Scalar(0.805042845487996) - t113 - t131*Scalar(0.0001571093086805868) - t92*Scalar(0.0033519232310129134));
-  const Scalar t135 = t93*Scalar(0.11349753694581281)
-      + (t79*Scalar(67.92472906403941) + t80*Scalar(2));
+  const Scalar t112 = t109*c4 + t64;
+  const Scalar t113 = t110*s4 + (t82 - t81);
+  const Scalar t114 = t112*Scalar(222.77483297413792)
+      + (t79*Scalar(0.7467241379310345) + (t100*Scalar(6.3898697916666665) + t65*Scalar(366.786561901341)))
+      + t113*Scalar(2.8160919540229883);
+  const Scalar t115 = t111*Scalar(0.17959770114942528)
+      + (t79*Scalar(0.035) + (t64*Scalar(6.559461805555555) + (t65*Scalar(12.779739583333333) + t66*Scalar(8.099991020114942) - t80*Scalar(2.8160919540229883))));
+  const Scalar t116 = t81 - t85;
+  const Scalar t117 = t110*(c4*Scalar(0.012640978859357558))
+      + (t116*Scalar(0.028683086443649003) - t80*Scalar(0.805042845487996) - t97 + t98*Scalar(0.029444357416787054) - t77*Scalar(0.0001571093086805868) - t78*Scalar(0.0033519232310129134) - t109*s4);
+  const Scalar t118 = t79*Scalar(0.11349753694581281) + (t100 + t65*Scalar(67.92472906403941));
   // Link 2, inward
-  const Scalar t136 = t109*c2 - t107*s2;
-  const Scalar t137 = t129*s3 + (t102 - t73*t0);
-  const Scalar t138 = t74*qd[1] + t71;
-  const Scalar t139 = t130*c3
-      + (t138*Scalar(0.5246919397127542) + t2*Scalar(68.30826279681233) - t135*Scalar(0.8098109972302752))
-      - t137*Scalar(0.04746114717234932);
-  const Scalar t140 = t129*c3 + t73*t1;
-  const Scalar t141 = t140*Scalar(0.04746114717234932)
-      + (t130*s3 + (t105*Scalar(0.12345692699123628) + t2*Scalar(1.8788601076478773) - t71*Scalar(118.39132032172414) + t72*Scalar(1.0493838794255084) - t103*Scalar(5.949025459665305)));
+  const Scalar t119 = t90 - t91;
   // LDL^T factorisation of M
-  const Scalar t142 = Scalar(1)/t70;
-  const Scalar t143 = t61*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t59*Scalar(0.19805481874447392);
-  const Scalar t144 = t142*(t143*Scalar(0.013586642503192992));
-  const Scalar t145 = t142*(t59*Scalar(0.01502370214176767));
-  const Scalar t146 = t142*t52;
-  const Scalar t147 = t142*t45;
-  const Scalar t148 = t142*t46;
-  const Scalar t149 = t144*(t70*Scalar(0.5543440092884112));
-  const Scalar t150 = t30 - t32;
-  const Scalar t151 = t150*Scalar(0.006267854949656767) + Scalar(1) - t149*t144;
-  const Scalar t152 = Scalar(1)/t151;
-  const Scalar t153 = t149*t145 + t30*Scalar(0.034994382991005046);
-  const Scalar t154 = t152*t153;
-  const Scalar t155 = t22*c5;
-  const Scalar t156 = t155 - t19*(s5*Scalar(6.054)) - t146*Scalar(40)*t149;
-  const Scalar t157 = t152*(t156*Scalar(0.1791103146830123));
-  const Scalar t158 = t21 - t149*t147;
-  const Scalar t159 = t152*(t158*Scalar(0.1791103146830123));
-  const Scalar t160 = t22 - t149*t148;
-  const Scalar t161 = t152*(t160*Scalar(0.1791103146830123));
-  const Scalar t162 = t145*(t70*Scalar(0.09928872994629002));
-  const Scalar t163 = t154*t151;
-  const Scalar t164 = t36*s4 + t25;
-  const Scalar t165 = t164*Scalar(0.003983733916897701)
-      + (t35*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23*Scalar(0.00018672315519054105)))
-      - t162*t145 - t154*Scalar(0.1791103146830123)*t163;
+  const Scalar t120 = Scalar(1)/t61;
+  const Scalar t121 = t54*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t52*Scalar(0.19805481874447392);
+  const Scalar t122 = t120*(t121*Scalar(0.013586642503192992));
+  const Scalar t123 = t120*(t52*Scalar(0.01502370214176767));
+  const Scalar t124 = t120*t47;
+  const Scalar t125 = t120*t42;
+  const Scalar t126 = t120*t43;
+  const Scalar t127 = t122*(t61*Scalar(0.5543440092884112));
+  const Scalar t128 = t28 - t29;
+  const Scalar t129 = t128*Scalar(0.1791103146830123) + Scalar(1) - t127*t122;
+  const Scalar t130 = Scalar(1)/t129;
+  const Scalar t131 = t127*t123 + t28;
+  const Scalar t132 = t130*t131;
+  const Scalar t133 = t22*c5;
+  const Scalar t134 = t133 - t19*s5 - t127*t124;
+  const Scalar t135 = t130*t134;
+  const Scalar t136 = t21 - t127*t125;
+  const Scalar t137 = t130*t136;
+  const Scalar t138 = t22 - t127*t126;
+  const Scalar t139 = t130*t138;
+  const Scalar t140 = t123*(t61*Scalar(0.09928872994629002));
+  const Scalar t141 = t132*(t129*Scalar(0.1791103146830123));
+  const Scalar t142 = t33*s4 + c5;
+  const Scalar t143 = t142*Scalar(0.003983733916897701)
+      + (t32*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23)) - t140*t123 - t141*t132;
+  const Scalar t144 = Scalar(1)/t143;
+  const Scalar t145 = t140*t124 + (t133 - t30*(s5*Scalar(31.1832))) - t141*t135;
+  const Scalar t146 = t144*(t145*Scalar(0.25179091336472614));
+  const Scalar t147 = t140*t125 + t32 - t141*t137;
+  const Scalar t148 = t144*t147;
+  const Scalar t149 = t140*t126 + t22 - t141*t139;
+  const Scalar t150 = t144*t149;
+  const Scalar t151 = t124*(t61*Scalar(0.025));
+  const Scalar t152 = t135*t129;
+  const Scalar t153 = t146*t143;
+  const Scalar t154 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t124*Scalar(1.23750149721874e-05)*t151 - t135*Scalar(5.580927530935485e-07)*t152
+      - t146*Scalar(4.914798078619243e-05)*t153;
+  const Scalar t155 = Scalar(1)/t154;
+  const Scalar t156 = t153*t148 + (t137*Scalar(0.045098349727079184)*t152 + t151*t125);
+  const Scalar t157 = t155*(t156*Scalar(0.975609756097561));
+  const Scalar t158 = t153*t150 + t151*t126;
+  const Scalar t159 = c5 - t139*Scalar(2.288180287683549e-05)*t152
+      - t158*Scalar(0.0005073756138596835);
+  const Scalar t160 = t155*t159;
+  const Scalar t161 = t125*t61;
+  const Scalar t162 = t137*t129;
+  const Scalar t163 = t148*t143;
+  const Scalar t164 = t157*t154;
+  const Scalar t165 = Scalar(1) - t125*Scalar(0.00020363520262258397)*t161
+      - t137*Scalar(0.00036734446338471696)*t162 - t148*Scalar(0.0020509397464620596)*t163
+      - t157*Scalar(1.0590252433242642e-07)*t164;
   const Scalar t166 = Scalar(1)/t165;
-  const Scalar t167 = t146*Scalar(40)*t162 + (t155 - t33*(s5*Scalar(31.1832))) - t163*t157;
+  const Scalar t167 = t150*Scalar(10.071636534589045)*t163
+      + (t139*Scalar(1.8039339890831674)*t162 + t161*t126) - t164*t160;
   const Scalar t168 = t166*t167;
-  const Scalar t169 = t162*t147 + t35 - t163*t159;
-  const Scalar t170 = t166*t169;
-  const Scalar t171 = t162*t148 + t22 - t163*t161;
-  const Scalar t172 = t166*t171;
-  const Scalar t173 = t146*t70;
-  const Scalar t174 = t157*(t151*Scalar(5.583151376679731));
-  const Scalar t175 = t168*t165;
-  const Scalar t176 = t175*t168 + t174*t157;
-  const Scalar t177 = (c5*c5)*Scalar(0.025) + Scalar(1) + (s5*s5)*Scalar(0.15135)
-      - t146*Scalar(0.0005073756138596835)*t173 - t176*Scalar(3.1938142308179572e-06);
-  const Scalar t178 = Scalar(1)/t177;
-  const Scalar t179 = t175*t170 + t174*t159;
-  const Scalar t180 = t179*Scalar(0.25179091336472614) + t173*t147;
-  const Scalar t181 = t178*t180;
-  const Scalar t182 = t175*t172 + t174*t161;
-  const Scalar t183 = c5 - t148*Scalar(0.0005073756138596835)*t173
-      - t182*Scalar(0.0001277525692327183);
-  const Scalar t184 = t178*t183;
-  const Scalar t185 = t147*t70;
-  const Scalar t186 = t159*(t151*Scalar(5.583151376679731));
-  const Scalar t187 = t170*t165;
-  const Scalar t188 = t181*t177;
-  const Scalar t189 = t187*t170 + t186*t159;
-  const Scalar t190 = Scalar(1) - t147*Scalar(0.00020363520262258397)*t185
-      - t189*Scalar(0.0020509397464620596) - t181*Scalar(1.0331953593407456e-07)*t188;
-  const Scalar t191 = Scalar(1)/t190;
-  const Scalar t192 = t187*t172 + t186*t161;
-  const Scalar t193 = t192*Scalar(10.071636534589045) + t185*t148 - t188*t184;
-  const Scalar t194 = t191*t193;
-  const Scalar t195 = Scalar(1) - (t148*t148)*(t70*Scalar(1.2684390346492086e-05))
-      - (t161*t161)*(t151*Scalar(0.0007132619327860237))
-      - (t172*t172)*(t165*Scalar(0.0001277525692327183)) - (t184*t184)*(t177*Scalar(0.025))
-      - (t194*t194)*(t190*Scalar(2.582988398351864e-09));
-  const Scalar t196 = Scalar(1)/t195;
+  const Scalar t169 = Scalar(1) - (t126*t126)*(t61*Scalar(1.2684390346492086e-05))
+      - (t139*t139)*(t129*Scalar(2.288180287683549e-05))
+      - (t150*t150)*(t143*Scalar(0.0001277525692327183))
+      - (t160*t160)*(t154*Scalar(0.024390243902439025))
+      - (t168*t168)*(t165*Scalar(2.582988398351864e-09));
+  const Scalar t170 = Scalar(1)/t169;
   // Solve L D L^T qdd = tau - h
-  const Scalar t197 = t139*c2 - t136*Scalar(68.30826279681233) - t141*s2;
-  const Scalar t198 = t197*Scalar(0.013530225) + tau[0];
-  const Scalar t199 = t74*t1 - t76;
-  const Scalar t200 = t134 + t103;
-  const Scalar t201 = t71*Scalar(0.00628207634033057)
-      + (c2 - Scalar(0.00019066066797800664)*t111 - s2*Scalar(0.027505605189180073))
-      - t199*Scalar(0.00019066066797800664) - t200*Scalar(0.009993976109067763);
-  const Scalar t202 = t201*Scalar(37.2347379) + tau[1] - t144*(t198*Scalar(0.5543440092884112));
-  const Scalar t203 = t145*(t198*Scalar(0.09928872994629002)) + (tau[2] - t134*Scalar(0.372123081))
-      - t154*(t202*Scalar(0.1791103146830123));
-  const Scalar t204 = t168*t203 + t157*t202;
-  const Scalar t205 = t127*Scalar(0.0004) + tau[3] - t146*(t198*Scalar(0.0005073756138596835))
-      - t204*Scalar(0.0001277525692327183);
-  const Scalar t206 = t147*t198 - t181*t205;
-  const Scalar t207 = t170*t203 + t159*t202;
-  const Scalar t208 = t124*Scalar(0.00064216) + tau[4] - t207*Scalar(0.0020509397464620596)
-      - t206*Scalar(0.00020363520262258397);
-  const Scalar t209 = t148*t198 - t194*t208;
-  const Scalar t210 = t172*t203 + t161*t202;
-  const Scalar t211 = t88*Scalar(4e-05) + tau[5] - t210*Scalar(0.0001277525692327183)
-      - t184*(t205*Scalar(0.025)) - t209*Scalar(1.2684390346492086e-05);
-  const Scalar t212 = t196*t211;
-  const Scalar t213 = t212*(t194*Scalar(0.00020363520262258397)) + t191*t208;
-  const Scalar t214 = t213*(t181*Scalar(0.0005073756138596835)) + (t178*t205 - t212*t184);
-  const Scalar t215 = t166*t203 - t212*t172 - t213*t170 - t214*(t168*Scalar(0.025));
-  const Scalar t216 = t213*t159 + t212*t161;
-  const Scalar t217 = t152*t202 - t214*(t157*Scalar(0.13957878441699328))
-      - t216*Scalar(5.583151376679731) - t215*t154;
-  const Scalar t218 = t215*t145 + (t142*t198 - t212*t148 - t213*t147 - t214*t146) - t217*t144;
-  qdd[0] = t218*Scalar(0.3171097586623022);
-  qdd[1] = t217*Scalar(0.5720450719208873);
-  qdd[2] = t215*Scalar(3.1938142308179573);
-  qdd[3] = t214*Scalar(625);
-  qdd[4] = t213*Scalar(1557.2443004858603);
-  qdd[5] = t212*Scalar(25000);
+  const Scalar t171 = t115*Scalar(0.012913257730708552) + t84;
+  const Scalar t172 = t114*Scalar(0.012913257730708552) + t87;
+  const Scalar t173 = t171*c3 - t172*s3;
+  const Scalar t174 = t2 - t93;
+  const Scalar t175 = t118*Scalar(0.4310118640200776)
+      - (t119*Scalar(9.201360507289134) + t89*Scalar(0.9342915811088296) + (t62*Scalar(0.006379053356820479) + t63*Scalar(131.77776220035088)) + t174*Scalar(36.356226053639844))
+      - t173*Scalar(5.088446328683707);
+  const Scalar t176 = t115*s3 - t92;
+  const Scalar t177 = t114*c3 + (t176 + t62);
+  const Scalar t178 = t91 + (t90*Scalar(0.9342915811088296) - t2)
+      - (t63*Scalar(0.5585215605749486) + t89*Scalar(27.154865546350713))
+      - t88*Scalar(5.088446328683707) - t177*Scalar(0.06570841889117043);
+  const Scalar t179 = t175*c2 - t178*s2;
+  const Scalar t180 = tau[0] - t179*Scalar(0.0254214);
+  const Scalar t181 = t92 - t91;
+  const Scalar t182 = t117 + t88;
+  const Scalar t183 = c2*Scalar(67.16900927241319)
+      + (Scalar(0.0030132913353645226)*t94 + Scalar(1.8039339890831674)*tau[1])
+      - s2*Scalar(1.847524249995373) - t89*Scalar(2.889651868081417)
+      - t181*Scalar(0.012806488175299221) - t182*Scalar(0.6712854739382486) - t122*t180;
+  const Scalar t184 = t123*t180 - t132*t183;
+  const Scalar t185 = t184*Scalar(0.09928872994629002) + (tau[2] - t117*Scalar(0.372123081));
+  const Scalar t186 = t135*t183 + t124*t180;
+  const Scalar t187 = t111*Scalar(0.0003) + tau[3] - t186*Scalar(1.2684390346492086e-05)
+      - t146*(t185*Scalar(0.0005073756138596835));
+  const Scalar t188 = t137*t183 + t125*t180 - t157*t187;
+  const Scalar t189 = t107*Scalar(0.00024216) + tau[4] - t148*(t185*Scalar(0.0020509397464620596))
+      - t188*Scalar(0.00020363520262258397);
+  const Scalar t190 = t126*t180 - t168*t189;
+  const Scalar t191 = t190 + t139*t183;
+  const Scalar t192 = t74*Scalar(4e-05) + tau[5] - t150*(t185*Scalar(0.0001277525692327183))
+      - t160*(t187*Scalar(0.024390243902439025)) - t191*Scalar(1.2684390346492086e-05);
+  const Scalar t193 = t170*t192;
+  const Scalar t194 = t193*(t168*Scalar(0.00020363520262258397)) + t166*t189;
+  const Scalar t195 = t194*(t157*Scalar(0.0005200600042061756)) + (t155*t187 - t193*t160);
+  const Scalar t196 = t144*t185 - t193*t150 - t194*t148 - t195*(t146*Scalar(0.09686705360613661));
+  const Scalar t197 = t130*(t183*Scalar(0.5543440092884112)) - t193*t139 - t194*t137
+      - t195*(t135*Scalar(0.024390243902439025)) - t196*t132;
+  const Scalar t198 = t196*t123 + (t120*t180 - t193*t126 - t194*t125);
+  const Scalar t199 = t197*t122 - t198;
+  qdd[0] = -(t199*Scalar(0.3171097586623022) + t195*(t124*Scalar(0.0077343843576171255)));
+  qdd[1] = t197*Scalar(0.5720450719208873);
+  qdd[2] = t196*Scalar(3.1938142308179573);
+  qdd[3] = t195*Scalar(609.7560975609756);
+  qdd[4] = t194*Scalar(1557.2443004858603);
+  qdd[5] = t193*Scalar(25000);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 450 mul, 268 add, 6 div, 8 sin/cos, 0 sqrt.
+// 428 mul, 259 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

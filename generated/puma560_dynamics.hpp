@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      170 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      166 mul, 145 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           116 mul, 76 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  151 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       1087 mul, 790 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        856 mul, 643 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     246 mul, 139 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  147 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       948 mul, 785 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        756 mul, 644 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     220 mul, 131 add, 0 div, 8 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      444 mul, 262 add, 6 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      418 mul, 257 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -176,7 +176,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// From a precomputed State (see make_state): 166 mul, 144 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 162 mul, 143 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -208,112 +208,113 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t14 = t0*t1;
   const Scalar t15 = t14 + qdd[1];
   const Scalar t16 = t15*Scalar(0.04401630988786952) + c2 - t13*Scalar(0.015295616717635066);
-  const Scalar t17 = t12*(c3*Scalar(22.71885132005558)) - t16*(s3*Scalar(22.71885132005558));
-  const Scalar t18 = t12*s3 + t16*c3;
-  const Scalar t19 = (t0*t0);
-  const Scalar t20 = t19 + t9;
-  const Scalar t21 = t5 - t4;
-  const Scalar t22 = -(t20*Scalar(0.34749884205650766) + t21);
-  const Scalar t23 = s23*qd[0];
-  const Scalar t24 = c23*qd[0];
-  const Scalar t25 = t24*t6;
-  const Scalar t26 = t25 + s23*qdd[0];
-  const Scalar t27 = t23*t6;
-  const Scalar t28 = c23*qdd[0] - t27;
+  const Scalar t17 = t12*c3 - t16*s3;
+  const Scalar t18 = t17*Scalar(22.71885132005558);
+  const Scalar t19 = t12*s3 + t16*c3;
+  const Scalar t20 = t5 - t4;
+  const Scalar t21 = t20 + (qd[0]*qd[0])*Scalar(0.34749884205650766);
+  const Scalar t22 = s23*qd[0];
+  const Scalar t23 = c23*qd[0];
+  const Scalar t24 = t23*t6;
+  const Scalar t25 = t24 + s23*qdd[0];
+  const Scalar t26 = t22*t6;
+  const Scalar t27 = c23*qdd[0] - t26;
   // Link 4, outward
-  const Scalar t29 = t23*c4 - s4*t6;
-  const Scalar t30 = t23*s4 + c4*t6;
-  const Scalar t31 = t24 + qd[3];
-  const Scalar t32 = t26*c4 - s4*t7 - t30*qd[3];
-  const Scalar t33 = t28 + qdd[3];
-  const Scalar t34 = t26 + t25;
-  const Scalar t35 = t22 + t34;
-  const Scalar t36 = t28 - t27;
-  const Scalar t37 = t35*Scalar(21.27093596059113) - t36;
-  const Scalar t38 = t23*t24;
-  const Scalar t39 = t7 - t38;
-  const Scalar t40 = t17 + t39;
-  const Scalar t41 = (t24*t24);
-  const Scalar t42 = (t6*t6);
-  const Scalar t43 = t41 + t42;
-  const Scalar t44 = t40*Scalar(21.27093596059113) + t43;
+  const Scalar t28 = t22*c4 - s4*t6;
+  const Scalar t29 = t22*s4 + c4*t6;
+  const Scalar t30 = t23 + qd[3];
+  const Scalar t31 = t25*c4 - s4*t7 - t29*qd[3];
+  const Scalar t32 = t27 + qdd[3];
+  const Scalar t33 = t25 + t24;
+  const Scalar t34 = t21 - t33;
+  const Scalar t35 = t27 - t26;
+  const Scalar t36 = -(t34*Scalar(21.27093596059113) + t35);
+  const Scalar t37 = t22*t23;
+  const Scalar t38 = t7 - t37;
+  const Scalar t39 = t18 + t38;
+  const Scalar t40 = (t23*t23);
+  const Scalar t41 = (t6*t6);
+  const Scalar t42 = t40 + t41;
+  const Scalar t43 = t39*Scalar(21.27093596059113) + t42;
   // Link 5, outward
-  const Scalar t45 = t29*c5 + t31*s5;
-  const Scalar t46 = t31*c5 - t29*s5;
-  const Scalar t47 = t30 + qd[4];
-  const Scalar t48 = t32*c5 + (t46*qd[4] + t33*s5);
-  const Scalar t49 = t26*s4 + c4*t7 + t29*qd[3];
-  const Scalar t50 = t49 + qdd[4];
-  const Scalar t51 = t44*c4 + t37*s4;
-  const Scalar t52 = (t23*t23);
-  const Scalar t53 = t52 + t42;
-  const Scalar t54 = t38 + t7;
-  const Scalar t55 = t53*Scalar(21.27093596059113) - t54 - t18*Scalar(483.2512315270936);
-  const Scalar t56 = t45*t46;
-  const Scalar t57 = t56 - t50;
-  const Scalar t58 = (t45*t45) + (t47*t47);
-  const Scalar t59 = t46*t47;
-  const Scalar t60 = t48 + t59;
-  const Scalar t61 = t37*c4 - t44*s4;
-  const Scalar t62 = t51*c5 + t55*s5;
+  const Scalar t44 = t28*c5 + t30*s5;
+  const Scalar t45 = t30*c5 - t28*s5;
+  const Scalar t46 = t29 + qd[4];
+  const Scalar t47 = t31*c5 + (t45*qd[4] + t32*s5);
+  const Scalar t48 = t25*s4 + c4*t7 + t28*qd[3];
+  const Scalar t49 = t48 + qdd[4];
+  const Scalar t50 = t43*c4 + t36*s4;
+  const Scalar t51 = (t22*t22);
+  const Scalar t52 = t51 + t41;
+  const Scalar t53 = t37 + t7;
+  const Scalar t54 = t52*Scalar(21.27093596059113) - t53 - t19*Scalar(483.2512315270936);
+  const Scalar t55 = t44*t45;
+  const Scalar t56 = t55 - t49;
+  const Scalar t57 = (t44*t44) + (t46*t46);
+  const Scalar t58 = t45*t46;
+  const Scalar t59 = t47 + t58;
+  const Scalar t60 = t36*c4 - t43*s4;
+  const Scalar t61 = t50*c5 + t54*s5;
   // Link 6, outward
-  const Scalar t63 = t46*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
-  const Scalar t64 = t33*c5 + qdd[5] - t45*qd[4] - t32*s5;
+  const Scalar t62 = t45 + qd[5];
+  const Scalar t63 = t62*Scalar(0.6841817186644773);
+  const Scalar t64 = t32*c5 + qdd[5] - t44*qd[4] - t31*s5;
   // Link 5, inward
-  const Scalar t65 = t63*t47 - t61;
-  const Scalar t66 = t48*Scalar(0.3771022798056559) + t59 - t65*Scalar(0.09104273078360534);
-  const Scalar t67 = t45*(t47*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
-  const Scalar t68 = t62 + t63*t45;
-  const Scalar t69 = t56*Scalar(0.3771022798056559) - t50 - t68*Scalar(0.09104273078360534);
-  const Scalar t70 = t57*c5 + t58*s5;
-  const Scalar t71 = t58*c5 - t57*s5;
+  const Scalar t65 = t63*t46 - t60;
+  const Scalar t66 = t47*Scalar(0.3771022798056559) + t58 - t65*Scalar(0.09104273078360534);
+  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
+  const Scalar t68 = t61 + t63*t44;
+  const Scalar t69 = t55*Scalar(0.3771022798056559) - t49 - t68*Scalar(0.09104273078360534);
+  const Scalar t70 = t56*c5 + t57*s5;
+  const Scalar t71 = t57*c5 - t56*s5;
   // Link 4, inward
-  const Scalar t72 = t67*s5 + t32;
+  const Scalar t72 = t67*s5 + t31;
   const Scalar t73 = t66*c5
-      + (t72*Scalar(0.4671732901457581) - t30*(t31*Scalar(2.4915908807773763)));
-  const Scalar t74 = t29*(t31*Scalar(2.0244175906316184)) - t69;
-  const Scalar t75 = t67*c5 - t29*t30;
-  const Scalar t76 = t75*Scalar(0.4671732901457581) - t33*Scalar(2.4915908807773763) - t66*s5;
-  const Scalar t77 = t70*(c4*Scalar(0.0032311265187977517))
-      + t60*(s4*Scalar(0.0032311265187977517));
-  const Scalar t78 = t60*(c4*Scalar(0.0032311265187977517))
-      - t70*(s4*Scalar(0.0032311265187977517));
+      + (t72*Scalar(0.4671732901457581) - t29*(t30*Scalar(2.4915908807773763)));
+  const Scalar t74 = t28*(t30*Scalar(2.0244175906316184)) - t69;
+  const Scalar t75 = t67*c5 - t28*t29;
+  const Scalar t76 = t75*Scalar(0.4671732901457581) - t32*Scalar(2.4915908807773763) - t66*s5;
+  const Scalar t77 = t70*c4 + t59*s4;
+  const Scalar t78 = t77*Scalar(0.0032311265187977517);
+  const Scalar t79 = t59*c4 - t70*s4;
+  const Scalar t80 = t79*Scalar(0.0032311265187977517);
   // Link 3, inward
-  const Scalar t79 = t43*Scalar(0.028468692852254496) + t39 - t77;
-  const Scalar t80 = t71*Scalar(0.0032311265187977517) + (t53 - t54*Scalar(0.028468692852254496));
-  const Scalar t81 = t41 - t42;
-  const Scalar t82 = t78 + t22;
-  const Scalar t83 = t73*c4
-      + (t82*Scalar(599.3464152236203) + (t26*Scalar(506.29102637971846) + t25*Scalar(558.505778154977) - t81*Scalar(7.377600597981812) - t36*Scalar(17.5551248909929)))
+  const Scalar t81 = t42*Scalar(0.028468692852254496) + t38 - t78;
+  const Scalar t82 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
+  const Scalar t83 = t40 - t41;
+  const Scalar t84 = t21 - t80;
+  const Scalar t85 = t73*c4
+      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t83*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t84*Scalar(599.3464152236203))
       + t74*s4;
-  const Scalar t84 = t76
-      + (t78*Scalar(28.176776815746855) + (t22*Scalar(17.062609007101035) + (t34*Scalar(17.5551248909929) + (t39*Scalar(7.377600597981812) + t27*Scalar(52.214751775258506)))));
-  const Scalar t85 = t74*c4 - t73*s4;
-  const Scalar t86 = t28 + t27;
-  const Scalar t87 = t41 - t52;
-  const Scalar t88 = t85*Scalar(0.0016684841597440657)
-      + (t17 + (t7*Scalar(0.9318580439771122) - t38*Scalar(0.8447385577351252) + t87*Scalar(0.02929044780295042) - t86*Scalar(0.012309409734651)) + t18*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t77);
-  const Scalar t89 = t79*s3 + t80*c3;
-  const Scalar t90 = t78 + t34;
-  const Scalar t91 = t90*Scalar(35.12630541871921) - t36;
-  const Scalar t92 = t79*(c3*Scalar(208.27218528092686)) - t80*(s3*Scalar(208.27218528092686));
+  const Scalar t86 = t76
+      + (t80*Scalar(28.176776815746855) + (t33*Scalar(17.5551248909929) + (t38*Scalar(7.377600597981812) + t26*Scalar(52.214751775258506)) - t21*Scalar(17.062609007101035)));
+  const Scalar t87 = t74*c4 - t73*s4;
+  const Scalar t88 = t27 + t26;
+  const Scalar t89 = t40 - t51;
+  const Scalar t90 = t87*Scalar(0.0016684841597440657)
+      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t89*Scalar(0.02929044780295042) - t88*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t78);
+  const Scalar t91 = t81*s3 + t82*c3;
+  const Scalar t92 = t80 + t33;
+  const Scalar t93 = t92*Scalar(35.12630541871921) - t35;
+  const Scalar t94 = t81*c3 - t82*s3;
   // Link 2, inward
-  const Scalar t93 = t3 + t2;
-  const Scalar t94 = qdd[1] - t14;
-  const Scalar t95 = t19 - t10;
-  const Scalar t96 = t84*c3
-      + (t91*Scalar(17.062609007101035) + (t92 + (t93*Scalar(11.05518873800922) - t95*Scalar(1075.1079847701508) + (t94*Scalar(36.986109380839665) + t4*Scalar(5216.7297931979565)))))
-      - t83*s3;
-  const Scalar t97 = t9 - t10;
-  const Scalar t98 = t83*c3
-      + (t84*s3 + (t89*Scalar(208.27218528092686) + (t2*Scalar(2722.2405662140277) - t15*Scalar(1075.1079847701508) - t21*Scalar(11.05518873800922) - (t3*Scalar(2494.4892269839293) + t97*Scalar(36.986109380839665)))));
-  const Scalar t99 = t96*c2 - t98*s2;
-  const Scalar t100 = t9 - t19;
-  const Scalar t101 = t88 - t89;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - t99*Scalar(0.00064216);
-  tau[1] = t101*Scalar(0.384876294)
-      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t100*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
-  tau[2] = t88*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
+  const Scalar t95 = t3 + t2;
+  const Scalar t96 = qdd[1] - t14;
+  const Scalar t97 = (t0*t0);
+  const Scalar t98 = t97 - t10;
+  const Scalar t99 = t86*c3
+      + (t93*Scalar(17.062609007101035) + (t95*Scalar(11.05518873800922) - t98*Scalar(1075.1079847701508) + (t96*Scalar(36.986109380839665) + t4*Scalar(5216.7297931979565))) + t94*Scalar(208.27218528092686))
+      - t85*s3;
+  const Scalar t100 = t9 - t10;
+  const Scalar t101 = t85*c3
+      + (t86*s3 + (t91*Scalar(208.27218528092686) + (t2*Scalar(2722.2405662140277) - t100*Scalar(36.986109380839665) - (t15*Scalar(1075.1079847701508) + t3*Scalar(2494.4892269839293)) - t20*Scalar(11.05518873800922))));
+  const Scalar t102 = t99*c2 - t101*s2;
+  const Scalar t103 = t9 - t97;
+  const Scalar t104 = t90 - t91;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t102*Scalar(0.00064216);
+  tau[1] = t104*Scalar(0.384876294)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t103*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
+  tau[2] = t90*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
   tau[3] = Scalar(0.19079062612368)*qdd[3] - t76*Scalar(0.00064216);
   tau[4] = Scalar(0.170706291657)*qdd[4] - t69*Scalar(0.00064216);
   tau[5] = t64*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
@@ -329,7 +330,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 170 mul, 146 add, 0 div, 8 sin/cos, 0 sqrt.
+// 166 mul, 145 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -346,7 +347,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// From a precomputed State (see make_state): 125 mul, 78 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 116 mul, 76 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -363,98 +364,98 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   // Link 4, outward
   const Scalar t2 = t0*c4;
   const Scalar t3 = t0*s4;
-  const Scalar t4 = c2 - t0 + t1*Scalar(0.04701250578971746);
+  const Scalar t4 = c2 - t0;
+  const Scalar t5 = t4*Scalar(2.8777074308563813) + t1*Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t5 = t2*c5 + t1*s5;
-  const Scalar t6 = t4*(s4*Scalar(2.8777074308563813)) + t1*c4;
-  const Scalar t7 = t4*c4 - t1*(s4*Scalar(0.34749884205650766));
-  const Scalar t8 = t5*Scalar(6.054) - t7*Scalar(31.0896);
-  const Scalar t9 = t6*c5 - t0*s5;
-  const Scalar t10 = t3 - t9*Scalar(0.6729537809891616);
+  const Scalar t6 = t2*c5 + t1*s5;
+  const Scalar t7 = t5*s4 + t1*c4;
+  const Scalar t8 = t5*c4 - t1*s4;
+  const Scalar t9 = t6*Scalar(6.054) - t8*Scalar(10.8036);
+  const Scalar t10 = t7*c5 - t0*s5;
+  const Scalar t11 = t3 - t10*Scalar(0.6729537809891616);
   // Link 6, outward
-  const Scalar t11 = t1*c5 - t2*s5;
+  const Scalar t12 = t1*c5 - t2*s5;
   // Link 5, inward
-  const Scalar t12 = t3*c5;
-  const Scalar t13 = t3*s5;
+  const Scalar t13 = t3*c5;
+  const Scalar t14 = t3*s5;
   // Link 4, inward
-  const Scalar t14 = t8*c5 - t11*s5;
-  const Scalar t15 = t14*Scalar(0.062289772019434406) + t2*Scalar(0.4671732901457581);
-  const Scalar t16 = t8*s5 + (t11*c5 + t1*Scalar(40));
-  const Scalar t17 = t12*c4 - t5*s4;
-  const Scalar t18 = t5*(c4*Scalar(0.0032311265187977517)) + t12*(s4*Scalar(0.0032311265187977517));
+  const Scalar t15 = t9*c5 - t12*s5;
+  const Scalar t16 = t15*Scalar(0.062289772019434406) + t2*Scalar(0.4671732901457581);
+  const Scalar t17 = t9*s5 + (t12*c5 + t1*Scalar(40));
+  const Scalar t18 = t13*c4 - t6*s4;
+  const Scalar t19 = t6*c4 + t13*s4;
+  const Scalar t20 = t19*Scalar(0.0032311265187977517);
   // Link 3, inward
-  const Scalar t19 = t15*c4 + t10*s4;
-  const Scalar t20 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042) - t18
-      - t19*Scalar(0.0016684841597440657);
-  const Scalar t21 = t16*Scalar(0.09256173867969936)
-      + (c2*Scalar(25.354800714576623) - t0*Scalar(26.086672498056203) - t18*Scalar(41.87030017771854));
-  const Scalar t22 = t10*c4 - t15*s4;
-  const Scalar t23 = t22*Scalar(0.5163784673974576)
-      + (t17 - (t13*Scalar(0.04701250578971746) + (t0*Scalar(3.061730249022181) + t1*Scalar(111.35690592674078))));
-  const Scalar t24 = t17*s3 + t13*c3;
-  const Scalar t25 = t18 + (t0 - t1*Scalar(0.028468692852254496));
+  const Scalar t21 = t16*c4 + t11*s4;
+  const Scalar t22 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042) - t20
+      - t21*Scalar(0.0016684841597440657);
+  const Scalar t23 = t17*Scalar(0.09256173867969936)
+      + (c2*Scalar(25.354800714576623) - t0*Scalar(26.086672498056203) - t20*Scalar(41.87030017771854));
+  const Scalar t24 = t11*c4 - t16*s4;
+  const Scalar t25 = t24*Scalar(0.5163784673974576)
+      + (t18 - (t14*Scalar(0.04701250578971746) + (t0*Scalar(3.061730249022181) + t1*Scalar(111.35690592674078))));
+  const Scalar t26 = t18*s3 + t14*c3;
+  const Scalar t27 = t20 + (t0 - t1*Scalar(0.028468692852254496));
   // Link 2, inward
-  const Scalar t26 = t17 - t21;
-  const Scalar t27 = t13*s3 - t26*c3;
-  const Scalar t28 = t20*s3 + t25;
-  const Scalar t29 = t27*Scalar(0.060872210953346856) - s2 - t28*Scalar(54.21403735632184);
-  const Scalar t30 = t21*s3 - t24;
-  const Scalar t31 = t20*(c3*Scalar(54.21403735632184))
-      + (t30*Scalar(0.060872210953346856) + (s2*Scalar(225.6396779918864) + c2));
+  const Scalar t28 = t18 - t23;
+  const Scalar t29 = t14*s3 - t28*c3;
+  const Scalar t30 = t22*s3 + t27;
+  const Scalar t31 = t29*Scalar(0.060872210953346856) - s2 - t30*Scalar(54.21403735632184);
+  const Scalar t32 = t23*s3 - t26;
+  const Scalar t33 = t22*(c3*Scalar(54.21403735632184))
+      + (t32*Scalar(0.060872210953346856) + (s2*Scalar(225.6396779918864) + c2));
   // Link 5, outward
-  const Scalar t32 = c5*s4;
-  const Scalar t33 = c4 - c4*s3;
-  const Scalar t34 = s3*s4 - s4;
-  const Scalar t35 = t32 - t34*Scalar(5.1353815659068385);
-  const Scalar t36 = c3*s5 + s5*Scalar(0.04701250578971746) - t33*c5;
-  const Scalar t37 = c4*Scalar(0.5163784673974576) - t36;
+  const Scalar t34 = c5*Scalar(0.19472749729813185)*s4;
+  const Scalar t35 = c4 - c4*s3;
+  const Scalar t36 = s3*s4 - s4;
+  const Scalar t37 = t34 - t36;
+  const Scalar t38 = c3*s5 + s5*Scalar(0.04701250578971746) - t35*c5;
+  const Scalar t39 = c4*Scalar(0.5163784673974576) - t38;
   // Link 6, outward
-  const Scalar t38 = s4*Scalar(4e-05)*s5;
+  const Scalar t40 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t39 = c4*s5;
+  const Scalar t41 = c4*s5;
   // Link 4, inward
-  const Scalar t40 = c4*c5;
-  const Scalar t41 = t32*s4 + t40*c4;
-  const Scalar t42 = t38*(s5*Scalar(3333.3333333333335));
-  const Scalar t43 = t42 + s4;
-  const Scalar t44 = t35*c5 + t43*Scalar(1.2388503468780971);
+  const Scalar t42 = t40*(s5*Scalar(804.1274252483146));
+  const Scalar t43 = t42 + s4*Scalar(0.24123822757449437);
+  const Scalar t44 = t37*c5 + t43;
   // Link 3, inward
-  const Scalar t45 = t37*c4 + t41;
-  const Scalar t46 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t47 = t44*(s4*Scalar(0.022101091318960382))
-      + (Scalar(32.73273025963032) - t39*Scalar(0.005335803612783696) + t46)
-      + t45*Scalar(0.11349753694581281);
-  const Scalar t48 = t41*s3 + t39*c3;
-  const Scalar t49 = t46 - t48*Scalar(0.11349753694581281);
+  const Scalar t45 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t46 = t39*c4 + c5;
+  const Scalar t47 = t46 + t44*s4;
+  const Scalar t48 = t47*Scalar(0.11349753694581281)
+      + (Scalar(32.73273025963032) - t41*Scalar(0.005335803612783696) + t45);
+  const Scalar t49 = t41*c3 + c5*s3;
+  const Scalar t50 = t45 - t49*Scalar(0.11349753694581281);
   // Link 5, outward
-  const Scalar t50 = t32*Scalar(0.19472749729813185) + s4;
-  const Scalar t51 = t40 - s5*Scalar(0.04701250578971746);
-  const Scalar t52 = t51 + c4*Scalar(0.5163784673974576);
+  const Scalar t51 = t34 + s4;
+  const Scalar t52 = c4*c5 - s5*Scalar(0.04701250578971746);
+  const Scalar t53 = t52 + c4*Scalar(0.5163784673974576);
   // Link 4, inward
-  const Scalar t53 = t43*Scalar(0.24123822757449437) + t50*c5;
-  const Scalar t54 = t38*c5;
-  const Scalar t55 = t29*c2 - t31*s2;
-  const Scalar t56 = t23 - t24;
-  const Scalar t57 = t47 + t49;
-  const Scalar t58 = t53*s4 + (t52*c4 + t41);
-  M[0] = t55*Scalar(0.0070992) + Scalar(3.937572254267);
-  M[6] = t56*Scalar(0.001243584) - (c2*Scalar(0.023751) + s2*Scalar(0.6903913435));
-  M[7] = t57*Scalar(0.010956925) + Scalar(4.072928847);
-  M[12] = t23*Scalar(0.001243584);
-  M[13] = t47*Scalar(0.010956925);
-  M[14] = t58*Scalar(0.001243584) + (Scalar(0.935523402438) - t39*Scalar(5.8464e-05));
-  M[18] = t16*Scalar(4e-05);
-  M[19] = t54 - t35*(s5*Scalar(0.00024216));
-  M[20] = t54 - t50*(s5*Scalar(0.001243584));
-  M[21] = (c5*c5)*Scalar(4e-05) + Scalar(0.19239062612368) + (s5*s5)*Scalar(0.00024216);
-  M[24] = t10*Scalar(0.00064216);
-  M[25] = t37*Scalar(0.001243584);
-  M[26] = t52*Scalar(0.001243584);
+  const Scalar t54 = t43 + t51*c5;
+  const Scalar t55 = t40*c5;
+  const Scalar t56 = t31*c2 - t33*s2;
+  const Scalar t57 = t25 - t26;
+  const Scalar t58 = t48 + t50;
+  const Scalar t59 = t54*s4 + (t53*c4 + c5);
+  M[0] = t56*Scalar(0.0070992) + Scalar(3.937572254267);
+  M[6] = t57*Scalar(0.001243584) - (c2*Scalar(0.023751) + s2*Scalar(0.6903913435));
+  M[7] = t58*Scalar(0.010956925) + Scalar(4.072928847);
+  M[12] = t25*Scalar(0.001243584);
+  M[13] = t48*Scalar(0.010956925);
+  M[14] = t59*Scalar(0.001243584) + (Scalar(0.935523402438) - t41*Scalar(5.8464e-05));
+  M[18] = t17*Scalar(4e-05);
+  M[19] = t55 - t37*(s5*Scalar(0.001243584));
+  M[20] = t55 - t51*(s5*Scalar(0.001243584));
+  M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
+  M[24] = t11*Scalar(0.00064216);
+  M[25] = t39*Scalar(0.001243584);
+  M[26] = t53*Scalar(0.001243584);
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = t11*Scalar(4e-05);
-  M[31] = t38;
-  M[32] = t38;
+  M[30] = t12*Scalar(4e-05);
+  M[31] = t40;
+  M[32] = t40;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
@@ -476,7 +477,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// 125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt.
+// 116 mul, 76 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -544,7 +545,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 147 mul, 99 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 143 mul, 98 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -574,103 +575,108 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t10 = t6 + qd[4];
   const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
-  const Scalar t12 = t9*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
-  const Scalar t13 = t1*qd[1];
-  const Scalar t14 = t0*qd[1];
-  const Scalar t15 = (t1*t1);
-  const Scalar t16 = (qd[1]*qd[1]);
+  const Scalar t12 = t9 + qd[5];
+  const Scalar t13 = t12*Scalar(0.6841817186644773);
+  const Scalar t14 = t1*qd[1];
+  const Scalar t15 = t0*qd[1];
   // Link 3, outward
-  const Scalar t17 = t15 + t16;
-  const Scalar t18 = t0*t1;
-  const Scalar t19 = t17*c3 - t18*s3;
-  const Scalar t20 = t17*(s3*Scalar(2.8777074308563813)) + t18*(c3*Scalar(2.8777074308563813));
-  const Scalar t21 = (t0*t0);
-  const Scalar t22 = t15 + t21;
-  const Scalar t23 = t14*Scalar(2) - t22*Scalar(0.34749884205650766);
-  const Scalar t24 = t4*t2;
-  const Scalar t25 = t3*t2;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t18*Scalar(2.8777074308563813);
+  const Scalar t20 = t0*t1;
+  const Scalar t21 = t20*Scalar(2.8777074308563813);
+  const Scalar t22 = t19*c3 - t21*s3;
+  const Scalar t23 = t22*Scalar(0.34749884205650766);
+  const Scalar t24 = t19*s3 + t21*c3;
+  const Scalar t25 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t15*Scalar(2);
+  const Scalar t26 = t4*t2;
+  const Scalar t27 = t3*t2;
   // Link 4, outward
-  const Scalar t26 = t24*c4 - t6*qd[3];
-  const Scalar t27 = t5*qd[3] + t24*s4;
-  const Scalar t28 = t23 + t24*Scalar(2);
-  const Scalar t29 = t28*Scalar(21.27093596059113) + t25*Scalar(2);
-  const Scalar t30 = t3*t4;
-  const Scalar t31 = t19 - t30;
-  const Scalar t32 = (t4*t4);
-  const Scalar t33 = (t2*t2);
-  const Scalar t34 = t32 + t33;
-  const Scalar t35 = t31*Scalar(21.27093596059113) + t34;
+  const Scalar t28 = t26*c4 - t6*qd[3];
+  const Scalar t29 = t5*qd[3] + t26*s4;
+  const Scalar t30 = t26*Scalar(2);
+  const Scalar t31 = t25 - t30;
+  const Scalar t32 = t27*Scalar(2);
+  const Scalar t33 = t32 - t31*Scalar(21.27093596059113);
+  const Scalar t34 = t3*t4;
+  const Scalar t35 = t23 - t34;
+  const Scalar t36 = (t4*t4);
+  const Scalar t37 = (t2*t2);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = t35*Scalar(21.27093596059113) + t38;
   // Link 5, outward
-  const Scalar t36 = t26*c5 - t25*s5 + t9*qd[4];
-  const Scalar t37 = t29*s4 + t35*c4;
-  const Scalar t38 = (t3*t3);
-  const Scalar t39 = t38 + t33;
-  const Scalar t40 = t39*Scalar(21.27093596059113) - t30 - t20*Scalar(7.391625615763547);
-  const Scalar t41 = t8*t9;
-  const Scalar t42 = t41 - t27;
-  const Scalar t43 = t9*t10;
-  const Scalar t44 = t36 + t43;
-  const Scalar t45 = t29*c4 - t35*s4;
-  const Scalar t46 = t37*c5 + t40*s5;
+  const Scalar t40 = t28*c5 - t27*s5 + t9*qd[4];
+  const Scalar t41 = t39*c4 + t33*s4;
+  const Scalar t42 = (t3*t3);
+  const Scalar t43 = t42 + t37;
+  const Scalar t44 = t43*Scalar(21.27093596059113) - t34 - t24*Scalar(7.391625615763547);
+  const Scalar t45 = t8*t9;
+  const Scalar t46 = t45 - t29;
+  const Scalar t47 = t9*t10;
+  const Scalar t48 = t40 + t47;
+  const Scalar t49 = t33*c4 - t39*s4;
+  const Scalar t50 = t41*c5 + t44*s5;
   // Link 6, outward
-  const Scalar t47 = t26*s5 + t25*c5 + t8*qd[4];
+  const Scalar t51 = t28*s5 + t27*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t48 = t12*t10 - t45;
-  const Scalar t49 = t36*Scalar(0.3771022798056559) + t43 - t48*Scalar(0.09104273078360534);
-  const Scalar t50 = t47*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t51 = t46 + t12*t8;
-  const Scalar t52 = t41*Scalar(0.3771022798056559) - t27 - t51*Scalar(0.09104273078360534);
-  const Scalar t53 = t11*s5 + t42*c5;
-  const Scalar t54 = t11*c5 - t42*s5;
+  const Scalar t52 = t13*t10 - t49;
+  const Scalar t53 = t40*Scalar(0.3771022798056559) + t47 - t52*Scalar(0.09104273078360534);
+  const Scalar t54 = t51*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t55 = t50 + t13*t8;
+  const Scalar t56 = t45*Scalar(0.3771022798056559) - t29 - t55*Scalar(0.09104273078360534);
+  const Scalar t57 = t11*s5 + t46*c5;
+  const Scalar t58 = t11*c5 - t46*s5;
   // Link 4, inward
-  const Scalar t55 = t50*s5 + t26;
-  const Scalar t56 = t49*c5 + (t55*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763)));
-  const Scalar t57 = t5*(t7*Scalar(2.0244175906316184)) - t52;
-  const Scalar t58 = t50*c5 - t5*t6;
-  const Scalar t59 = t58*Scalar(0.4671732901457581) + t25*Scalar(2.4915908807773763) - t49*s5;
-  const Scalar t60 = t44*(s4*Scalar(0.0032311265187977517))
-      + t53*(c4*Scalar(0.0032311265187977517));
-  const Scalar t61 = t44*(c4*Scalar(0.0032311265187977517))
-      - t53*(s4*Scalar(0.0032311265187977517));
+  const Scalar t59 = t54*s5 + t28;
+  const Scalar t60 = t53*c5 + (t59*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763)));
+  const Scalar t61 = t5*(t7*Scalar(2.0244175906316184)) - t56;
+  const Scalar t62 = t54*c5 - t5*t6;
+  const Scalar t63 = t62*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t53*s5;
+  const Scalar t64 = t48*s4 + t57*c4;
+  const Scalar t65 = t64*Scalar(0.0032311265187977517);
+  const Scalar t66 = t48*c4 - t57*s4;
+  const Scalar t67 = t66*Scalar(0.0032311265187977517);
   // Link 3, inward
-  const Scalar t62 = t34*Scalar(0.028468692852254496) - t30 - t60;
-  const Scalar t63 = t54*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
-  const Scalar t64 = t32 - t33;
-  const Scalar t65 = t61 + t23;
-  const Scalar t66 = t56*c4
-      + (t65*Scalar(599.3464152236203) + (t24*Scalar(1064.7968045346954) + t25*Scalar(35.1102497819858) - t64*Scalar(7.377600597981812)))
-      + t57*s4;
-  const Scalar t67 = t59
-      + (t61*Scalar(28.176776815746855) + (t23*Scalar(17.062609007101035) + (t24*Scalar(35.1102497819858) + t25*Scalar(52.214751775258506) - t30*Scalar(7.377600597981812))));
-  const Scalar t68 = t57*c4 - t56*s4;
-  const Scalar t69 = t32 - t38;
-  const Scalar t70 = t68*Scalar(0.0016684841597440657)
-      + (t19 + (t69*Scalar(0.02929044780295042) - t30*Scalar(0.8447385577351252)) + t20*Scalar(0.009892837801020814) - t54*Scalar(0.00015190335417228893) - t60);
-  const Scalar t71 = t62*s3 + t63*c3;
-  const Scalar t72 = t61 + t24*Scalar(2);
-  const Scalar t73 = t72*Scalar(35.12630541871921) + t25*Scalar(2);
-  const Scalar t74 = t62*(c3*Scalar(208.27218528092686)) - t63*(s3*Scalar(208.27218528092686));
+  const Scalar t68 = t38*Scalar(0.028468692852254496) - t34 - t65;
+  const Scalar t69 = t58*Scalar(0.0032311265187977517) + (t43 - t34*Scalar(0.028468692852254496));
+  const Scalar t70 = t36 - t37;
+  const Scalar t71 = t25 - t67;
+  const Scalar t72 = t60*c4
+      + (t32*Scalar(17.5551248909929) + t26*Scalar(1064.7968045346954) - t70*Scalar(7.377600597981812) - t71*Scalar(599.3464152236203))
+      + t61*s4;
+  const Scalar t73 = t63
+      + (t67*Scalar(28.176776815746855) + (t27*Scalar(52.214751775258506) - t34*Scalar(7.377600597981812) + t30*Scalar(17.5551248909929) - t25*Scalar(17.062609007101035)));
+  const Scalar t74 = t61*c4 - t60*s4;
+  const Scalar t75 = t36 - t42;
+  const Scalar t76 = t74*Scalar(0.0016684841597440657)
+      + (t23 + (t75*Scalar(0.02929044780295042) - t34*Scalar(0.8447385577351252)) + t24*Scalar(0.009892837801020814) - t58*Scalar(0.00015190335417228893) - t65);
+  const Scalar t77 = t68*s3 + t69*c3;
+  const Scalar t78 = t67 + t30;
+  const Scalar t79 = t78*Scalar(35.12630541871921) + t32;
+  const Scalar t80 = t68*c3 - t69*s3;
   // Link 2, inward
-  const Scalar t75 = t21 - t16;
-  const Scalar t76 = t67*c3
-      + (t73*Scalar(17.062609007101035) + (t74 + (t13*Scalar(22.11037747601844) + t14*Scalar(5216.7297931979565) - t18*Scalar(36.986109380839665) - t75*Scalar(1075.1079847701508))))
-      - t66*s3;
-  const Scalar t77 = t15 - t16;
-  const Scalar t78 = t66*c3
-      + (t67*s3 + (t71*Scalar(208.27218528092686) + (t13*Scalar(227.7513392300984) + t14*Scalar(22.11037747601844) - t18*Scalar(1075.1079847701508) - t77*Scalar(36.986109380839665))));
-  const Scalar t79 = t76*c2 - t78*s2;
-  const Scalar t80 = t15 - t21;
-  const Scalar t81 = t70 - t71;
-  v[0] = -t79*Scalar(0.00064216);
-  v[1] = t81*Scalar(0.384876294) + (t80*Scalar(0.0070992) + t18*Scalar(1.601861202));
-  v[2] = t70*Scalar(0.384876294);
-  v[3] = -t59*Scalar(0.00064216);
-  v[4] = -t52*Scalar(0.00064216);
-  v[5] = -t47*Scalar(4e-05);
+  const Scalar t81 = (t0*t0);
+  const Scalar t82 = t81 - t17;
+  const Scalar t83 = t73*c3
+      + (t79*Scalar(17.062609007101035) + (t14*Scalar(22.11037747601844) + t15*Scalar(5216.7297931979565) - t20*Scalar(36.986109380839665) - t82*Scalar(1075.1079847701508)) + t80*Scalar(208.27218528092686))
+      - t72*s3;
+  const Scalar t84 = t16 - t17;
+  const Scalar t85 = t72*c3
+      + (t73*s3 + (t77*Scalar(208.27218528092686) + (t14*Scalar(227.7513392300984) + t15*Scalar(22.11037747601844) - t20*Scalar(1075.1079847701508) - t84*Scalar(36.986109380839665))));
+  const Scalar t86 = t83*c2 - t85*s2;
+  const Scalar t87 = t16 - t81;
+  const Scalar t88 = t76 - t77;
+  v[0] = -t86*Scalar(0.00064216);
+  v[1] = t88*Scalar(0.384876294) + (t87*Scalar(0.0070992) + t20*Scalar(1.601861202));
+  v[2] = t76*Scalar(0.384876294);
+  v[3] = -t63*Scalar(0.00064216);
+  v[4] = -t56*Scalar(0.00064216);
+  v[5] = -t51*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 151 mul, 101 add, 0 div, 8 sin/cos, 0 sqrt.
+// 147 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -688,7 +694,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1083 mul, 788 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 944 mul, 783 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -704,7 +710,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t0 = c5*s4;
   const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t2 = c4*s5;
+  const Scalar t2 = c4*Scalar(31.0896)*s5;
   const Scalar t3 = c4*s23;
   const Scalar t4 = s23*s4;
   // Link 5, outward
@@ -717,753 +723,757 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = t11*Scalar(17259.7835875) + t12*Scalar(593.775);
+  const Scalar t13 = t11*Scalar(181.3231631492294) + t12*Scalar(6.237920693102299);
   const Scalar t14 = (s2*s2);
-  const Scalar t15 = t11*Scalar(5.013297872340425) + t14*Scalar(145.7259674729821);
+  const Scalar t15 = t11*Scalar(6.237920693102299) + t14*Scalar(181.3231631492294);
   const Scalar t16 = t14 - t12 - t11*Scalar(225.6396779918864);
   // Link 3, outward
   const Scalar t17 = t11*s3;
   const Scalar t18 = t12*c3 - t17;
   const Scalar t19 = t11*c3;
   const Scalar t20 = t12*s3 + t19;
-  const Scalar t21 = t12 + t14;
-  const Scalar t22 = c3*Scalar(9621.90735) + s3*Scalar(273.923125);
+  const Scalar t21 = c3*Scalar(9621.90735) + s3*Scalar(273.923125);
   // Link 4, outward
-  const Scalar t23 = c3*s4;
-  const Scalar t24 = t23*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
-  const Scalar t25 = c4*s4;
+  const Scalar t22 = c3*s4;
+  const Scalar t23 = t22*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
+  const Scalar t24 = c4*Scalar(0.75)*s4;
   // Link 5, outward
-  const Scalar t26 = c3*c4;
-  const Scalar t27 = c4*Scalar(0.04701250578971746) + t26;
-  const Scalar t28 = s3*s5;
-  const Scalar t29 = t27*c5 + (s5 - t28);
-  const Scalar t30 = t0*t1;
-  const Scalar t31 = (t0*t0);
-  const Scalar t32 = (c4*c4);
-  const Scalar t33 = t31 + t32;
-  const Scalar t34 = t1*c4;
-  const Scalar t35 = t34 - t24;
-  const Scalar t36 = t0*c4;
-  const Scalar t37 = t29*Scalar(5.1353815659068385) + t30;
+  const Scalar t25 = c3*c4;
+  const Scalar t26 = c4*Scalar(0.04701250578971746) + t25;
+  const Scalar t27 = s3*s5;
+  const Scalar t28 = t26*c5 + (s5 - t27);
+  const Scalar t29 = t0*t1;
+  const Scalar t30 = (t0*t0);
+  const Scalar t31 = (c4*c4);
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = t1*c4;
+  const Scalar t34 = t33 - t23;
+  const Scalar t35 = t0*c4;
+  const Scalar t36 = t28*Scalar(31.0896) + t29*Scalar(6.054);
   // Link 5, inward
-  const Scalar t38 = t34 - t35*Scalar(16.054);
-  const Scalar t39 = t30 - t37*Scalar(6.054);
-  const Scalar t40 = t30*c5;
-  const Scalar t41 = t40 - t33*s5;
-  const Scalar t42 = t30*s5;
-  const Scalar t43 = t33*c5 + t42;
-  const Scalar t44 = t36*(s5*Scalar(10));
-  const Scalar t45 = t38*c5 + t44;
+  const Scalar t37 = t33 - t34*Scalar(16.054);
+  const Scalar t38 = t29 - t36;
+  const Scalar t39 = t29*c5;
+  const Scalar t40 = t39 - t32*s5;
+  const Scalar t41 = t29*s5;
+  const Scalar t42 = t32*c5 + t41;
+  const Scalar t43 = t35*(s5*Scalar(10));
+  const Scalar t44 = t37*c5 + t43;
   // Link 4, inward
-  const Scalar t46 = t36*c5;
-  const Scalar t47 = t25*Scalar(0.75) - t46;
-  const Scalar t48 = -(t38*(s5*Scalar(0.1)) + t47);
-  const Scalar t49 = t41*c4 - t34*s4;
-  const Scalar t50 = t41*s4 + t34*c4;
-  const Scalar t51 = t48*Scalar(6.841817186644773) - t50;
+  const Scalar t45 = t35*c5;
+  const Scalar t46 = t24 - t45;
+  const Scalar t47 = -(t37*(s5*Scalar(0.1)) + t46);
+  const Scalar t48 = t40*c4 - t33*s4;
+  const Scalar t49 = t40*s4 + t33*c4;
+  const Scalar t50 = t49*Scalar(21.27093596059113);
+  const Scalar t51 = t47*Scalar(6.841817186644773) - t49;
   // Link 3, inward
-  const Scalar t52 = t49*Scalar(7.391625615763547) + Scalar(65.12586805555556);
-  const Scalar t53 = t43*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
-  const Scalar t54 = t39*s4;
-  const Scalar t55 = t50*Scalar(31.0896) + Scalar(118.44) - t45*c4 - t54;
-  const Scalar t56 = t43*Scalar(1.4616) - t49*Scalar(31.0896);
-  const Scalar t57 = t39*c4;
-  const Scalar t58 = t22 - t57;
-  const Scalar t59 = t56 - t45*s4 - t58;
-  const Scalar t60 = t52*c3 - t53*s3;
-  const Scalar t61 = t52*s3 + t53*c3;
-  const Scalar t62 = t61*Scalar(4.206057180939687) + t59;
+  const Scalar t52 = t48*Scalar(7.391625615763547) + Scalar(65.12586805555556);
+  const Scalar t53 = t42*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
+  const Scalar t54 = t38*s4;
+  const Scalar t55 = t44*c4 + t54;
+  const Scalar t56 = t50 + Scalar(81.03448275862068) - t55*Scalar(0.6841817186644773);
+  const Scalar t57 = t42*Scalar(1.4616) - t48*Scalar(31.0896);
+  const Scalar t58 = t38*c4;
+  const Scalar t59 = t21 - t58;
+  const Scalar t60 = t57 - t44*s4 - t59;
+  const Scalar t61 = t52*c3 - t53*s3;
+  const Scalar t62 = t52*s3 + t53*c3;
+  const Scalar t63 = t62*Scalar(4.206057180939687) + t60;
   // Link 2, inward
-  const Scalar t63 = t60 + t50*Scalar(21.27093596059113);
-  const Scalar t64 = Scalar(11808.828398672687) - t51*c3 - t55*(s3*Scalar(0.6841817186644773))
-      + t63;
-  const Scalar t65 = Scalar(593.775) - t51*(s3*Scalar(1.4616)) + t55*c3 + t61*Scalar(1.4616);
-  const Scalar t66 = t64*(c2*Scalar(1.4616)) - t65*s2;
+  const Scalar t64 = t61 + t50;
+  const Scalar t65 = Scalar(11808.828398672687) - t51*c3 + t64 - t56*s3;
+  const Scalar t66 = Scalar(406.25) - t51*s3 + t62 + t56*c3;
+  const Scalar t67 = t65*c2 - t66*s2;
   // Link 5, outward
-  const Scalar t67 = c4*c5;
-  const Scalar t68 = s5*Scalar(21.27093596059113) + t67;
-  const Scalar t69 = t34 - s4*Scalar(0.09104273078360534);
-  const Scalar t70 = t68*Scalar(0.24142715559960357) + t30;
+  const Scalar t68 = c4*c5;
+  const Scalar t69 = t68*Scalar(1.4616) + s5*Scalar(31.0896);
+  const Scalar t70 = t33 - s4*Scalar(0.09104273078360534);
+  const Scalar t71 = t29*Scalar(6.054) + t69;
   // Link 5, inward
-  const Scalar t71 = t34 - t69*Scalar(16.054);
-  const Scalar t72 = t30 - t70*Scalar(6.054);
-  const Scalar t73 = t71*c5 + t44;
+  const Scalar t72 = t33 - t70*Scalar(16.054);
+  const Scalar t73 = t29 - t71;
+  const Scalar t74 = t72*c5 + t43;
   // Link 4, inward
-  const Scalar t74 = -(t71*(s5*Scalar(0.1)) + t47);
-  const Scalar t75 = t50 - t74*Scalar(6.841817186644773);
-  const Scalar t76 = t72*c4;
-  const Scalar t77 = t56 + (t76 - t73*s4);
+  const Scalar t75 = -(t72*(s5*Scalar(0.1)) + t46);
+  const Scalar t76 = t49 - t75*Scalar(6.841817186644773);
+  const Scalar t77 = t73*c4;
+  const Scalar t78 = t57 + (t77 - t74*s4);
   // Link 3, inward
-  const Scalar t78 = t72*s4;
-  const Scalar t79 = t73*c4 + t78;
-  const Scalar t80 = t50*Scalar(21.27093596059113) + Scalar(81.03448275862068)
-      - t79*Scalar(0.6841817186644773);
-  const Scalar t81 = t61*Scalar(0.00043713341107360455) + t77*Scalar(0.00010392949792849543);
+  const Scalar t79 = t73*s4;
+  const Scalar t80 = t74*c4 + t79;
+  const Scalar t81 = t50 + Scalar(81.03448275862068) - t80*Scalar(0.6841817186644773);
+  const Scalar t82 = t62*Scalar(4.206057180939687) + t78;
   // Link 2, inward
-  const Scalar t82 = t63 + t75*c3 - t80*s3;
-  const Scalar t83 = t61 + t75*s3 + t80*c3;
-  const Scalar t84 = t82*c2 - t83*s2;
-  const Scalar t85 = c5*s5;
-  const Scalar t86 = (s5*s5);
+  const Scalar t83 = t64 + t76*c3 - t81*s3;
+  const Scalar t84 = t62 + t76*s3 + t81*c3;
+  const Scalar t85 = t83*c2 - t84*s2;
+  const Scalar t86 = c5*s5;
+  const Scalar t87 = (s5*s5);
   // Link 5, inward
-  const Scalar t87 = t85*c5;
-  const Scalar t88 = t86*s5 + t87;
-  const Scalar t89 = t85*s5;
-  const Scalar t90 = t86*c5 - t89;
+  const Scalar t88 = -t86*Scalar(5.054);
   // Link 4, inward
+  const Scalar t89 = t88*s4;
+  const Scalar t90 = t89*Scalar(0.6841817186644773) - t1*Scalar(21.27093596059113);
   const Scalar t91 = t88*c4;
-  const Scalar t92 = t88*s4;
-  const Scalar t93 = -s4*Scalar(5.054)*t85;
-  const Scalar t94 = t93*Scalar(0.6841817186644773) - t92*Scalar(21.27093596059113);
-  const Scalar t95 = -c4*Scalar(5.054)*t85;
-  const Scalar t96 = t90*Scalar(0.04701250578971746) + t91;
-  const Scalar t97 = t95 - t96*Scalar(31.0896);
+  const Scalar t92 = t91 - t2;
+  const Scalar t93 = t2*(c3*Scalar(0.23775235499213715));
+  const Scalar t94 = t2*s3;
   // Link 3, inward
-  const Scalar t98 = t91*c3 + t90*s3;
-  const Scalar t99 = t90*c3 - t91*s3;
-  const Scalar t100 = t97 - t99*Scalar(31.0896);
+  const Scalar t95 = t92 + t94;
   // Link 2, inward
-  const Scalar t101 = t92*c3;
-  const Scalar t102 = t98*Scalar(7.391625615763547) + t92*Scalar(21.27093596059113);
-  const Scalar t103 = t102 + t101;
-  const Scalar t104 = t103 + t94*s3;
-  const Scalar t105 = t99*Scalar(7.391625615763547) - t92*s3;
-  const Scalar t106 = t105 + t94*c3;
-  const Scalar t107 = t104*c2 + t106*s2;
+  const Scalar t96 = t1*c3;
+  const Scalar t97 = t1*Scalar(21.27093596059113) + t96 + t93;
+  const Scalar t98 = t90*s3 + t97;
+  const Scalar t99 = t1*s3;
+  const Scalar t100 = t94*Scalar(0.23775235499213715) + t99;
+  const Scalar t101 = t90*c3 - t100;
+  const Scalar t102 = t101*s2 + t98*c2;
   // Link 4, inward
-  const Scalar t108 = t2*Scalar(31.0896) + c5*Scalar(1.4616);
+  const Scalar t103 = t2 + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t109 = t2*c3 + c5*s3;
-  const Scalar t110 = c3*c5 - t2*s3;
-  const Scalar t111 = t110*Scalar(31.0896) + t108;
+  const Scalar t104 = t93 + c5*Scalar(7.391625615763547)*s3;
+  const Scalar t105 = c3*Scalar(31.0896)*c5 - t94;
+  const Scalar t106 = t105 + t103;
   // Link 2, inward
-  const Scalar t112 = t1*c3;
-  const Scalar t113 = t1*s3;
-  const Scalar t114 = t1 - t113;
-  const Scalar t115 = t109*Scalar(7.391625615763547) + t112 + t114*Scalar(21.27093596059113);
-  const Scalar t116 = t112*Scalar(21.27093596059113) + t113 - t110*Scalar(7.391625615763547);
-  const Scalar t117 = t115*c2 - t116*s2;
+  const Scalar t107 = t1 - t99;
+  const Scalar t108 = t104 + t96 + t107*Scalar(21.27093596059113);
+  const Scalar t109 = t96*Scalar(21.27093596059113) + t99 - t105*Scalar(0.23775235499213715);
+  const Scalar t110 = t108*c2 - t109*s2;
   // Link 3, outward
-  const Scalar t118 = t12 + Scalar(1);
-  const Scalar t119 = t17 - t118*c3;
-  const Scalar t120 = t118*s3 + t19;
-  const Scalar t121 = t21*Scalar(0.17374942102825383) - s2;
+  const Scalar t111 = t12 + Scalar(1);
+  const Scalar t112 = t17 - t111*c3;
+  const Scalar t113 = t111*s3 + t19;
+  const Scalar t114 = Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t122 = c4*Scalar(0.18805002315886984) + t26;
-  const Scalar t123 = s4*Scalar(0.18805002315886984) + t23;
-  const Scalar t124 = t122*c5 + (s5*Scalar(4) - t28);
+  const Scalar t115 = c4*Scalar(0.18805002315886984) + t25;
+  const Scalar t116 = s4*Scalar(0.18805002315886984) + t22;
+  const Scalar t117 = t115*c5 + (s5*Scalar(4) - t27);
   // Link 5, inward
-  const Scalar t125 = t34 - t123*Scalar(0.5163013152650459);
-  const Scalar t126 = t124*Scalar(31.0896) + t30*Scalar(20.216);
-  const Scalar t127 = t125*c5 - t44*Scalar(0.06642752756742394);
+  const Scalar t118 = t33*Scalar(60.216) - t116*Scalar(31.0896);
+  const Scalar t119 = t117*Scalar(31.0896) + t29*Scalar(20.216);
+  const Scalar t120 = t118*c5 - t43*Scalar(4);
   // Link 4, inward
-  const Scalar t128 = t25 - t46*Scalar(1.3333333333333333) - t125*(s5*Scalar(2.0072));
-  const Scalar t129 = t128*Scalar(5.1313628899835795) + t50;
+  const Scalar t121 = t24 - t45 - t118*(s5*Scalar(0.025));
+  const Scalar t122 = t121*Scalar(6.841817186644773) + t49;
   // Link 3, inward
-  const Scalar t130 = t126*(s4*Scalar(0.17104542966611933)) + Scalar(81.03448275862068)
-      + t127*(c4*Scalar(10.299671592775042)) + t50*Scalar(21.27093596059113);
-  const Scalar t131 = t126*c4 + t22 - t127*(s4*Scalar(60.216)) - t56*Scalar(4);
+  const Scalar t123 = t119*s4 + t120*c4;
+  const Scalar t124 = t123*Scalar(0.17104542966611933) + (t50 + Scalar(81.03448275862068));
+  const Scalar t125 = t119*c4 + t21 - t120*s4 - t57*Scalar(4);
   // Link 2, inward
-  const Scalar t132 = t129*c3 + Scalar(2952.207099668172) - t130*s3 + t63;
-  const Scalar t133 = t130*c3 + (t129*s3 + Scalar(101.5625)) + t61;
+  const Scalar t126 = t122*c3 - t124*s3 + t64;
+  const Scalar t127 = t126*Scalar(4) + Scalar(11808.828398672687);
+  const Scalar t128 = t124*c3 + (t122*s3 + Scalar(101.5625)) + t62;
   // Link 1, inward
-  const Scalar t134 = t132*c2 - t133*s2 - t66*Scalar(0.17104542966611933) - t84*Scalar(0.25);
-  const Scalar t135 = t131 + t77;
-  const Scalar t136 = t61*Scalar(12.618171542819061) - t135 - t62;
-  const Scalar t137 = t135 + t59;
-  const Scalar t138 = t128*Scalar(3) + t74 + t48;
-  const Scalar t139 = t39 + (t126 + t72);
+  const Scalar t129 = t127*c2 - t128*(s2*Scalar(4)) - (t67 + t85);
+  const Scalar t130 = t62*Scalar(16.824228723758747) - t125 - t63 - t82;
+  const Scalar t131 = t125 + t78 + t60;
+  const Scalar t132 = t121*Scalar(4) + t75 + t47;
+  const Scalar t133 = t119 + t73 + t38;
   // Link 5, outward
-  const Scalar t140 = t0 - s5;
-  const Scalar t141 = t1 + c5;
-  const Scalar t142 = t140*t141;
-  const Scalar t143 = s4 - t142;
-  const Scalar t144 = (t140*t140) + t32;
-  const Scalar t145 = t141*c4;
-  const Scalar t146 = t145 - t67;
+  const Scalar t134 = t0 - s5;
+  const Scalar t135 = t1 + c5;
+  const Scalar t136 = t134*t135;
+  const Scalar t137 = s4 - t136;
+  const Scalar t138 = (t134*t134) + t31;
+  const Scalar t139 = t135*c4;
+  const Scalar t140 = t139 - t68;
   // Link 5, inward
-  const Scalar t147 = t145*Scalar(0.9377102279805656) - t67*Scalar(0.3771022798056559);
-  const Scalar t148 = t147 - t24;
-  const Scalar t149 = t140*c4 + t2*Scalar(0.1);
-  const Scalar t150 = s4 - t142*Scalar(0.3148125077862215);
-  const Scalar t151 = t150 - t29*Scalar(1.936564096175408);
-  const Scalar t152 = t143*c5 + t144*s5;
-  const Scalar t153 = t144*c5 - t143*s5;
+  const Scalar t141 = t139*Scalar(0.9377102279805656) - t68*Scalar(0.3771022798056559);
+  const Scalar t142 = t141 - t23;
+  const Scalar t143 = t134*c4 + t2*Scalar(0.003216509700993258);
+  const Scalar t144 = s4*Scalar(16.054) - t136*Scalar(5.054);
+  const Scalar t145 = t144 - t28*Scalar(31.0896);
+  const Scalar t146 = t137*c5 + t138*s5;
+  const Scalar t147 = t138*c5 - t137*s5;
   // Link 4, inward
-  const Scalar t154 = t149*(s5*Scalar(0.21052631578947367));
-  const Scalar t155 = t154 + c4;
-  const Scalar t156 = t155 - t148*(c5*Scalar(0.33797894736842105));
-  const Scalar t157 = t151*Scalar(0.49396923076923077) + s4;
-  const Scalar t158 = t149*c5;
-  const Scalar t159 = t25*Scalar(0.75) - t158;
-  const Scalar t160 = t148*(s5*Scalar(1.6054)) - t159;
-  const Scalar t161 = t152*c4 + t146*s4;
-  const Scalar t162 = t146*c4 - t152*s4;
-  const Scalar t163 = t160 - t162*Scalar(0.14616);
+  const Scalar t148 = t143*(s5*Scalar(10));
+  const Scalar t149 = t148 + c4*Scalar(47.5);
+  const Scalar t150 = t149 - t142*(c5*Scalar(16.054));
+  const Scalar t151 = t145 + s4*Scalar(32.5);
+  const Scalar t152 = t143*c5;
+  const Scalar t153 = t24 - t152;
+  const Scalar t154 = t142*(s5*Scalar(1.6054)) - t153;
+  const Scalar t155 = t146*c4 + t140*s4;
+  const Scalar t156 = t140*c4 - t146*s4;
+  const Scalar t157 = t154*Scalar(0.3216509700993258) - t156*Scalar(0.04701250578971746);
   // Link 3, inward
-  const Scalar t164 = Scalar(1) - t161*Scalar(0.11349753694581281);
-  const Scalar t165 = t153*Scalar(0.0032311265187977517) + Scalar(1);
-  const Scalar t166 = t162 + Scalar(3.809634089856415)
-      - (t156*(c4*Scalar(1.5278421079717976)) + t157*(s4*Scalar(1.045365652822809)));
-  const Scalar t167 = t161*Scalar(21.27093596059113) + t153;
-  const Scalar t168 = t157*(c4*Scalar(32.5)) - (t156*(s4*Scalar(47.5)) + t22) + t167*Scalar(1.4616);
-  const Scalar t169 = t164*c3 - t165*(s3*Scalar(35.12630541871921));
-  const Scalar t170 = t164*(s3*Scalar(0.028468692852254496)) + t165*c3;
+  const Scalar t158 = Scalar(3.061730249022181) - t155*Scalar(0.34749884205650766);
+  const Scalar t159 = t147*Scalar(0.34749884205650766) + Scalar(107.54727183688436);
+  const Scalar t160 = t150*c4 + t151*s4;
+  const Scalar t161 = t156 + Scalar(3.809634089856415) - t160*Scalar(0.03216509700993258);
+  const Scalar t162 = t155*Scalar(31.0896) + t147*Scalar(1.4616);
+  const Scalar t163 = t151*c4 - t21 - t150*s4 + t162;
+  const Scalar t164 = t158*c3 - t159*s3;
+  const Scalar t165 = t158*s3 + t159*c3;
   // Link 2, inward
-  const Scalar t171 = t169*Scalar(3.061730249022181) + t162;
-  const Scalar t172 = t171
-      + (Scalar(555.1626134623797) - t163*(c3*Scalar(0.3216509700993258)) - t166*s3);
-  const Scalar t173 = Scalar(59.3775) - t163*s3 + t166*(c3*Scalar(3.10896))
-      + t170*Scalar(334.36016625);
+  const Scalar t166 = t164 + t156;
+  const Scalar t167 = Scalar(555.1626134623797) - t157*c3 - t161*s3 + t166;
+  const Scalar t168 = Scalar(19.09883047707272) - t157*s3 + t165 + t161*c3;
   // Link 1, inward
-  const Scalar t174 = t107*Scalar(2.9232e-05) - t173*(s2*Scalar(0.0002))
-      + t172*(c2*Scalar(0.000621792)) - t66*Scalar(2e-05);
-  const Scalar t175 = t170*Scalar(9621.90735) + t100;
-  const Scalar t176 = t62 - t168 - t175;
-  const Scalar t177 = t59 - t97 - t168;
-  const Scalar t178 = t48 - t160;
-  const Scalar t179 = t39 + (t85*Scalar(5.054) - t151*Scalar(16.054));
+  const Scalar t169 = t67 - t102;
+  const Scalar t170 = t167*c2 - t168*s2;
+  const Scalar t171 = t170*Scalar(0.000621792) - t169*Scalar(2.9232e-05);
+  const Scalar t172 = t165*Scalar(89.46677294235255) + t95;
+  const Scalar t173 = t63 - t163 - t172;
+  const Scalar t174 = t60 - (t163 + t92);
+  const Scalar t175 = t47 - t154;
+  const Scalar t176 = t38 - (t145 + t88);
   // Link 5, outward
-  const Scalar t180 = c4 + Scalar(1);
-  const Scalar t181 = (t180*t180) + t31;
-  const Scalar t182 = t1*t180;
-  const Scalar t183 = t182 + t1;
+  const Scalar t177 = c4 + Scalar(1);
+  const Scalar t178 = (t177*t177) + t30;
+  const Scalar t179 = t1*t177;
+  const Scalar t180 = t179 + t1;
   // Link 5, inward
-  const Scalar t184 = t24 - t182;
-  const Scalar t185 = t1*Scalar(6.054) - t182 - t184*Scalar(16.054);
-  const Scalar t186 = t0*Scalar(10)*t180 + t0;
-  const Scalar t187 = t40 - t181*s5;
-  const Scalar t188 = t181*c5 + t42;
-  const Scalar t189 = t186*s5;
-  const Scalar t190 = t185*c5 - t189;
+  const Scalar t181 = t23 - t179;
+  const Scalar t182 = t1*Scalar(6.054) - t179 - t181*Scalar(16.054);
+  const Scalar t183 = t0*Scalar(10)*t177 + t0;
+  const Scalar t184 = t39 - t178*s5;
+  const Scalar t185 = t178*c5 + t41;
+  const Scalar t186 = t183*s5;
+  const Scalar t187 = t182*c5 - t186;
   // Link 4, inward
-  const Scalar t191 = t186*c5;
-  const Scalar t192 = t25*Scalar(7.5) - t191;
-  const Scalar t193 = t185*s5 - t192;
-  const Scalar t194 = t187*c4 - t183*s4;
-  const Scalar t195 = t187*s4 + t183*c4;
-  const Scalar t196 = t193 - t195*Scalar(1.4616);
+  const Scalar t188 = t183*c5;
+  const Scalar t189 = t24*Scalar(10) - t188;
+  const Scalar t190 = t182*s5 - t189;
+  const Scalar t191 = t184*c4 - t180*s4;
+  const Scalar t192 = t184*s4 + t180*c4;
+  const Scalar t193 = t192*Scalar(31.0896);
+  const Scalar t194 = t190 - t193*Scalar(0.04701250578971746);
   // Link 3, inward
-  const Scalar t197 = t194*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t198 = t188*Scalar(0.0032311265187977517) + Scalar(1);
-  const Scalar t199 = t190*c4 + (t195*Scalar(31.0896) + Scalar(118.44)) - t54;
-  const Scalar t200 = t188*Scalar(1.4616) - t194*Scalar(31.0896);
-  const Scalar t201 = t190*s4 + t200 - t58;
-  const Scalar t202 = t197*c3 - t198*(s3*Scalar(35.12630541871921));
-  const Scalar t203 = t197*(s3*Scalar(0.028468692852254496)) + t198*c3;
+  const Scalar t195 = t191*Scalar(10.8036) + Scalar(95.18796875);
+  const Scalar t196 = t185*Scalar(10.8036) + Scalar(3343.6016625);
+  const Scalar t197 = t187*c4 - t54 + (t193 + Scalar(118.44));
+  const Scalar t198 = t185*Scalar(1.4616) - t191*Scalar(31.0896);
+  const Scalar t199 = t187*s4 + t198 - t59;
+  const Scalar t200 = t195*c3 - t196*s3;
+  const Scalar t201 = t195*s3 + t196*c3;
   // Link 2, inward
-  const Scalar t204 = t202*Scalar(3.061730249022181) + t195;
-  const Scalar t205 = t204*Scalar(31.0896) + (Scalar(17259.7835875) - t196*c3 - t199*s3);
-  const Scalar t206 = t199*c3 + (Scalar(593.775) - t196*s3) + t203*Scalar(3343.6016625);
+  const Scalar t202 = t200 + t193;
+  const Scalar t203 = Scalar(17259.7835875) - t194*c3 - t197*s3 + t202;
+  const Scalar t204 = Scalar(593.775) - t194*s3 + t201 + t197*c3;
   // Link 1, inward
-  const Scalar t207 = t117*Scalar(1.4616) - t206*s2 + t205*c2 - t66;
-  const Scalar t208 = t111 - t201 - t203*Scalar(9621.90735) + t62;
-  const Scalar t209 = t108 - t201 + t59;
-  const Scalar t210 = t48*Scalar(0.0002) - t193*Scalar(2e-05);
+  const Scalar t205 = t203*c2 - t204*s2;
+  const Scalar t206 = t110 - t67 + t205*Scalar(0.6841817186644773);
+  const Scalar t207 = t106 - t199 - t201*Scalar(2.8777074308563813) + t63;
+  const Scalar t208 = t103 - t199 + t60;
+  const Scalar t209 = t47*Scalar(0.0002) - t190*Scalar(2e-05);
   // Link 6, outward
-  const Scalar t211 = t1 + Scalar(1);
-  const Scalar t212 = t211*(c4*Scalar(0.062289772019434406));
-  const Scalar t213 = t0*Scalar(0.16518004625041294)*t211;
+  const Scalar t210 = t1 + Scalar(1);
+  const Scalar t211 = t210*(c4*Scalar(0.062289772019434406));
+  const Scalar t212 = t210*t0;
   // Link 5, inward
-  const Scalar t214 = t35 - t212;
-  const Scalar t215 = t37 - t213;
-  const Scalar t216 = t214*(c5*Scalar(16.054)) - t44;
+  const Scalar t213 = t34 - t211;
+  const Scalar t214 = t36 - t212;
+  const Scalar t215 = t213*(c5*Scalar(16.054)) - t43;
   // Link 4, inward
-  const Scalar t217 = t214*(s5*Scalar(1.6054)) - t47;
-  const Scalar t218 = t50 - t217*Scalar(6.841817186644773);
+  const Scalar t216 = t213*(s5*Scalar(1.6054)) - t46;
+  const Scalar t217 = t49 - t216*Scalar(6.841817186644773);
   // Link 3, inward
-  const Scalar t219 = t215*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
-      + (t216*(c4*Scalar(0.6841817186644773)) + t50*Scalar(21.27093596059113));
-  const Scalar t220 = t215*(c4*Scalar(6.054)) + t22 - t216*s4 - t56;
+  const Scalar t218 = t214*s4 + t215*c4;
+  const Scalar t219 = t218*Scalar(0.6841817186644773) + (t50 + Scalar(81.03448275862068));
+  const Scalar t220 = t214*c4 + t21 - t215*s4 - t57;
   // Link 2, inward
-  const Scalar t221 = t218*c3 + Scalar(11808.828398672687) - t219*s3 + t63;
-  const Scalar t222 = t218*s3 + Scalar(406.25) + t219*c3 + t61;
+  const Scalar t221 = t217*c3 + Scalar(11808.828398672687) - t219*s3 + t64;
+  const Scalar t222 = t217*s3 + Scalar(406.25) + t62 + t219*c3;
   // Link 1, inward
-  const Scalar t223 = t221*c2 - t222*s2 - t66*Scalar(0.6841817186644773);
-  const Scalar t224 = t220 + t59;
-  const Scalar t225 = t48 - t217;
-  const Scalar t226 = t39*Scalar(2e-05) + t215*Scalar(0.00012108);
+  const Scalar t223 = t221*c2 - t222*s2 - t67;
+  const Scalar t224 = t220 + t60;
+  const Scalar t225 = t47 - t216;
+  const Scalar t226 = t214 + t38;
+  const Scalar t227 = t226*Scalar(2e-05);
   // Link 5, inward
-  const Scalar t227 = t147 - s4*Scalar(0.09104273078360534);
-  const Scalar t228 = t150 - t68*Scalar(0.09104273078360534);
+  const Scalar t228 = t141 - s4*Scalar(0.09104273078360534);
+  const Scalar t229 = t144 - t69;
   // Link 4, inward
-  const Scalar t229 = t155 - t227*(c5*Scalar(0.33797894736842105));
-  const Scalar t230 = t228*Scalar(0.49396923076923077) + s4;
-  const Scalar t231 = t227*(s5*Scalar(1.6054)) - t159;
-  const Scalar t232 = t162 - t231*Scalar(6.841817186644773);
-  const Scalar t233 = t167*Scalar(0.04497230769230769)
-      + (t230*c4 - t229*(s4*Scalar(1.4615384615384615)));
+  const Scalar t230 = t149 - t228*(c5*Scalar(16.054));
+  const Scalar t231 = t229 + s4*Scalar(32.5);
+  const Scalar t232 = t228*(s5*Scalar(1.6054)) - t153;
+  const Scalar t233 = t156 - t232*Scalar(6.841817186644773);
+  const Scalar t234 = t162 + (t231*c4 - t230*s4);
   // Link 3, inward
-  const Scalar t234 = t162*Scalar(21.27093596059113) + Scalar(81.03448275862068)
-      - (t229*(c4*Scalar(32.49863163656267)) + t230*(s4*Scalar(22.23590585659551)));
+  const Scalar t235 = t230*c4 + t231*s4;
+  const Scalar t236 = t156*Scalar(21.27093596059113) + Scalar(81.03448275862068)
+      - t235*Scalar(0.6841817186644773);
   // Link 2, inward
-  const Scalar t235 = t171*Scalar(21.27093596059113) + (t232*c3 - t234*s3);
-  const Scalar t236 = t170*Scalar(2287.6311319786537) + (t234*c3 + t232*s3);
+  const Scalar t237 = t166*Scalar(21.27093596059113) + (t233*c3 - t236*s3);
+  const Scalar t238 = t165*Scalar(21.27093596059113) + t233*s3 + t236*c3;
   // Link 1, inward
-  const Scalar t237 = t107 - t236*s2 - t84 + t235*c2;
-  const Scalar t238 = t81 - t233*Scalar(0.0033777086826761015)
-      - t175*Scalar(0.00010392949792849543);
-  const Scalar t239 = t77 - t97 - t233*Scalar(32.5);
-  const Scalar t240 = t74 - t231;
-  const Scalar t241 = t72 + t85*Scalar(5.054) - t228*Scalar(16.054);
+  const Scalar t239 = t237*c2 + t102 - (t238*s2 + t85);
+  const Scalar t240 = t82 - t234 - t172;
+  const Scalar t241 = t78 - t92 - t234;
+  const Scalar t242 = t75 - t232;
+  const Scalar t243 = t73 - t88 - t229;
   // Link 5, inward
-  const Scalar t242 = s4 - t1*Scalar(4.142036124794745) - t182*Scalar(10.299671592775042);
-  const Scalar t243 = t189 + t242*(c5*Scalar(1.4616));
+  const Scalar t244 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t179*Scalar(15.054);
+  const Scalar t245 = t186 + t244*c5;
   // Link 4, inward
-  const Scalar t244 = -(t192*Scalar(0.6841817186644773) + t242*s5);
-  const Scalar t245 = t195 - t244;
-  const Scalar t246 = t200 + (t76 - t243*s4);
+  const Scalar t246 = -(t189 + t244*s5);
+  const Scalar t247 = t193*Scalar(0.04701250578971746) - t246;
+  const Scalar t248 = t198 + (t77 - t245*s4);
   // Link 3, inward
-  const Scalar t247 = Scalar(118.44) - t243*c4 - t78 + t195*Scalar(31.0896);
+  const Scalar t249 = Scalar(118.44) - t79 - t245*c4 + t193;
   // Link 2, inward
-  const Scalar t248 = t204*Scalar(21.27093596059113)
-      + (t245*c3 - t247*(s3*Scalar(0.6841817186644773)));
-  const Scalar t249 = t203*Scalar(2287.6311319786537)
-      + (t247*(c3*Scalar(0.6841817186644773)) + t245*s3);
+  const Scalar t250 = t202 + (t247*c3 - t249*s3);
+  const Scalar t251 = t201 + t249*c3 + t247*s3;
   // Link 1, inward
-  const Scalar t250 = t248*c2 + (t117 - t249*s2) - t84;
-  const Scalar t251 = t111 - t246;
-  const Scalar t252 = t251*Scalar(0.00010392949792849543) - t203 + t81;
-  const Scalar t253 = t108 - t246 + t77;
-  const Scalar t254 = t74*Scalar(0.0002) - t244*Scalar(2.9232e-05);
+  const Scalar t252 = t250*(c2*Scalar(0.6841817186644773)) + t110
+      - t251*(s2*Scalar(0.6841817186644773)) - t85;
+  const Scalar t253 = t106 - t248 - t201*Scalar(2.8777074308563813) + t82;
+  const Scalar t254 = t103 - t248 + t78;
+  const Scalar t255 = t75*Scalar(0.0002) - t246*Scalar(2e-05);
   // Link 5, inward
-  const Scalar t255 = t69 - t212;
-  const Scalar t256 = t70 - t213;
-  const Scalar t257 = t255*(c5*Scalar(16.054)) - t44;
+  const Scalar t256 = t70 - t211;
+  const Scalar t257 = t71 - t212;
+  const Scalar t258 = t256*(c5*Scalar(16.054)) - t43;
   // Link 4, inward
-  const Scalar t258 = t255*(s5*Scalar(1.6054)) - t47;
-  const Scalar t259 = t50 - t258*Scalar(6.841817186644773);
-  const Scalar t260 = t256*(c4*Scalar(6.054)) - t257*s4 - t56;
+  const Scalar t259 = t256*(s5*Scalar(1.6054)) - t46;
+  const Scalar t260 = t49 - t259*Scalar(6.841817186644773);
+  const Scalar t261 = t257*c4 - t258*s4 - t57;
   // Link 3, inward
-  const Scalar t261 = t256*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
-      + t257*(c4*Scalar(0.6841817186644773)) + t50*Scalar(21.27093596059113);
+  const Scalar t262 = t258*c4 + t257*s4;
+  const Scalar t263 = t262*Scalar(0.6841817186644773) + (t50 + Scalar(81.03448275862068));
   // Link 2, inward
-  const Scalar t262 = t63 + (t259*c3 - t261*s3);
-  const Scalar t263 = t261*c3 + t259*s3 + t61;
+  const Scalar t264 = t260*c3 - t263*s3 + t64;
+  const Scalar t265 = t263*c3 + t260*s3 + t62;
   // Link 1, inward
-  const Scalar t264 = t262*c2 - t263*s2 - t84;
-  const Scalar t265 = t260*Scalar(2e-05) + t77*Scalar(2e-05);
-  const Scalar t266 = t74 - t258;
-  const Scalar t267 = t72*Scalar(2e-05) + t256*Scalar(0.00012108);
+  const Scalar t266 = t264*c2 - t265*s2 - t85;
+  const Scalar t267 = t261 + t78;
+  const Scalar t268 = -t267*Scalar(2e-05);
+  const Scalar t269 = t267*Scalar(2e-05);
+  const Scalar t270 = t75 - t259;
+  const Scalar t271 = t257 + t73;
+  const Scalar t272 = t271*Scalar(2e-05);
   // Link 5, outward
-  const Scalar t268 = t86 + Scalar(1);
+  const Scalar t273 = t87 + Scalar(1);
   // Link 5, inward
-  const Scalar t269 = t268*s5 + t87;
-  const Scalar t270 = t268*c5 - t89;
-  const Scalar t271 = t86*Scalar(0.5211294296001516) + (c5*c5);
+  const Scalar t274 = t273*s5 + t86*c5;
+  const Scalar t275 = t273*c5 - t86*s5;
+  const Scalar t276 = t87*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t272 = t269*c4 + t0*Scalar(2);
-  const Scalar t273 = t67*Scalar(6.151483973090621) - t269*(s4*Scalar(3.0757419865453106));
-  const Scalar t274 = t273
-      + (t271*(c4*Scalar(2.0882469331222793)) + t93*Scalar(0.09893153937475267));
-  const Scalar t275 = t85 - t273*Scalar(0.04701250578971746);
-  const Scalar t276 = t95 - t271*(s4*Scalar(21.108)) - t270*Scalar(1.4616) - t272*Scalar(31.0896);
+  const Scalar t277 = t274*c4 + t0*Scalar(2);
+  const Scalar t278 = t68*Scalar(5.7554148617127625) - t274*(s4*Scalar(2.8777074308563813));
+  const Scalar t279 = t278
+      + (t276*(c4*Scalar(1.9537931800510941)) + t89*Scalar(0.09256173867969936));
+  const Scalar t280 = t86*Scalar(0.9356140545744012) - t278*Scalar(0.04701250578971746);
+  const Scalar t281 = t91 - t276*(s4*Scalar(21.108)) - t275*Scalar(1.4616) - t277*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t277 = t270*c3 - t272*s3;
-  const Scalar t278 = t272*c3 + t270*s3;
+  const Scalar t282 = t275*c3 - t277*s3;
   // Link 2, inward
-  const Scalar t279 = t274*s3 - t273 + t275*c3 + t278*Scalar(1.0688167787890779);
-  const Scalar t280 = t274*c3 - t275*s3 + t277*Scalar(1.0688167787890779);
+  const Scalar t283 = t280 + t277;
+  const Scalar t284 = t279 + t275;
+  const Scalar t285 = t283*c3 + t284*s3;
+  const Scalar t286 = t278 - t285;
+  const Scalar t287 = t279*c3 + t282 - t280*s3;
   // Link 1, inward
-  const Scalar t281 = t107 + t117;
-  const Scalar t282 = t279*c2 + t280*s2 - t281*Scalar(0.14459833795013852);
-  const Scalar t283 = t100 - t111 - t276 + t277*Scalar(31.0896);
-  const Scalar t284 = t97 - t108 - t276;
+  const Scalar t288 = t102 + t110;
+  const Scalar t289 = t287*(s2*Scalar(7.391625615763547)) - t288
+      - t286*(c2*Scalar(7.391625615763547));
+  const Scalar t290 = t282*Scalar(31.0896) + (t95 - t106 - t281);
+  const Scalar t291 = t92 - t103 - t281;
   // Link 5, inward
-  const Scalar t285 = t85 + s5;
-  const Scalar t286 = t85*Scalar(0.00012108) - t285*Scalar(2e-05);
+  const Scalar t292 = t86 + s5;
+  const Scalar t293 = t86*Scalar(6.054) - t292;
   // Link 4, inward
-  const Scalar t287 = t286*(s4*Scalar(34209.08593322386)) + t92*Scalar(21.27093596059113);
+  const Scalar t294 = t293*(s4*Scalar(0.6841817186644773)) + t1*Scalar(21.27093596059113);
+  const Scalar t295 = t293*c4 + t2;
   // Link 2, inward
-  const Scalar t288 = t103 - t287*s3;
-  const Scalar t289 = t287*c3 - t105;
+  const Scalar t296 = t97 - t294*s3;
+  const Scalar t297 = t294*c3 + t100;
   // Link 1, inward
-  const Scalar t290 = t288*c2 - t289*s2 - t107;
-  const Scalar t291 = t97*Scalar(2e-05) + (t96*Scalar(0.000621792) + t286*c4);
-  const Scalar t292 = t286 - t85*Scalar(0.00010108);
+  const Scalar t298 = t296*c2 - t297*s2 - t102;
+  const Scalar t299 = t295 + t92;
+  const Scalar t300 = t293 + t88;
+  const Scalar t301 = t300*Scalar(2e-05);
   // Link 4, inward
-  const Scalar t293 = t1*Scalar(31.0896) + t67;
-  const Scalar t294 = s5 - t1*Scalar(1.4616);
+  const Scalar t302 = t1*Scalar(31.0896) + t68;
+  const Scalar t303 = s5 - t1*Scalar(1.4616);
   // Link 2, inward
-  const Scalar t295 = t293*s3 + t294*c3 - (t109*Scalar(10.8036) + t1*Scalar(31.0896));
-  const Scalar t296 = t293*c3 - t110*Scalar(10.8036) - t294*s3;
+  const Scalar t304 = t302*s3 + t303*c3;
+  const Scalar t305 = t304*Scalar(0.6841817186644773) - (t104 + t1*Scalar(21.27093596059113));
+  const Scalar t306 = t302*c3 - t303*s3 - t105*Scalar(0.34749884205650766);
   // Link 1, inward
-  const Scalar t297 = t117*Scalar(1.4616) + (t295*c2 + t296*s2);
+  const Scalar t307 = t110 + t306*(s2*Scalar(0.6841817186644773)) + t305*c2;
   // Link 3, outward
-  const Scalar t298 = c23*s23;
-  const Scalar t299 = (c23*c23);
-  const Scalar t300 = t299 - t298*Scalar(35.12630541871921);
-  const Scalar t301 = (s23*s23);
-  const Scalar t302 = t298 - t301*Scalar(35.12630541871921);
-  const Scalar t303 = t21*Scalar(28.230341628672747) + t299;
-  const Scalar t304 = t21*Scalar(0.8036809249408984) + t298;
-  const Scalar t305 = t299 - t301;
-  const Scalar t306 = t20*Scalar(0.028468692852254496) + t18;
-  const Scalar t307 = t298 - t305*Scalar(0.03467397993703832);
-  const Scalar t308 = t306 - t307*Scalar(0.8447385577351252);
+  const Scalar t308 = c23*s23;
+  const Scalar t309 = (c23*c23);
+  const Scalar t310 = t309 - t308*Scalar(35.12630541871921);
+  const Scalar t311 = (s23*s23);
+  const Scalar t312 = t308 - t311*Scalar(35.12630541871921);
+  const Scalar t313 = t309*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t314 = t308*Scalar(1.244274896873456) + Scalar(1);
+  const Scalar t315 = t309 - t311;
+  const Scalar t316 = t18*Scalar(9621.90735) + t20*Scalar(273.923125);
+  const Scalar t317 = t308*Scalar(8127.9961375) - t315*Scalar(281.829975);
+  const Scalar t318 = t316 - t317;
   // Link 4, outward
-  const Scalar t309 = t18 - t298;
-  const Scalar t310 = t309*Scalar(21.27093596059113) + t299;
-  const Scalar t311 = t21*c4;
-  const Scalar t312 = t310*(s4*Scalar(0.13528823725424857)) + t311;
-  const Scalar t313 = c23*Scalar(40)*t4;
-  const Scalar t314 = t3*c23;
-  const Scalar t315 = t3*Scalar(0.75)*t4;
+  const Scalar t319 = t18 - t308;
+  const Scalar t320 = t319*Scalar(21.27093596059113) + t309;
+  const Scalar t321 = t320*(s4*Scalar(0.14616)) + c4*Scalar(1.08036);
+  const Scalar t322 = c23*Scalar(40)*t4;
+  const Scalar t323 = c23*Scalar(32.5)*t3;
+  const Scalar t324 = t3*Scalar(0.75)*t4;
   // Link 5, outward
-  const Scalar t316 = t21*s4;
-  const Scalar t317 = t310*c4 - t316*Scalar(7.391625615763547);
-  const Scalar t318 = t20 - t301;
-  const Scalar t319 = t318*Scalar(21.27093596059113) + t298;
-  const Scalar t320 = t317*c5 - t319*s5;
-  const Scalar t321 = t10*t7;
-  const Scalar t322 = (t7*t7);
-  const Scalar t323 = (t4*t4);
-  const Scalar t324 = t322 + t323;
-  const Scalar t325 = t10*t4;
-  const Scalar t326 = t325*Scalar(16.054) - t312*Scalar(10.8036);
-  const Scalar t327 = t7*t4;
-  const Scalar t328 = t321*Scalar(6.054) - t320*Scalar(1.4616);
+  const Scalar t325 = t320*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t326 = t20 - t311;
+  const Scalar t327 = t326*Scalar(21.27093596059113) + t308;
+  const Scalar t328 = t325*c5 - t327*s5;
+  const Scalar t329 = t10*t7;
+  const Scalar t330 = (t7*t7);
+  const Scalar t331 = (t4*t4);
+  const Scalar t332 = t330 + t331;
+  const Scalar t333 = t10*t4;
+  const Scalar t334 = t333*Scalar(16.054) - t321*Scalar(10);
+  const Scalar t335 = t7*t4;
+  const Scalar t336 = t329*Scalar(6.054) - t328*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t329 = t325 - t326;
-  const Scalar t330 = t321 - t328;
-  const Scalar t331 = t321*c5;
-  const Scalar t332 = t324*s5 + t331;
-  const Scalar t333 = t321*s5;
-  const Scalar t334 = t324*c5 - t333;
+  const Scalar t337 = t333 - t334;
+  const Scalar t338 = t329 - t336;
+  const Scalar t339 = t329*c5;
+  const Scalar t340 = t332*s5 + t339;
+  const Scalar t341 = t329*s5;
+  const Scalar t342 = t332*c5 - t341;
   // Link 4, inward
-  const Scalar t335 = t327*(s5*Scalar(10));
-  const Scalar t336 = t313 - t335;
-  const Scalar t337 = t329*c5 + t336;
-  const Scalar t338 = t330*Scalar(0.03076923076923077) + t314;
-  const Scalar t339 = t327*c5;
-  const Scalar t340 = t315 - t339;
-  const Scalar t341 = t329*(s5*Scalar(0.1)) - t340;
-  const Scalar t342 = t332*c4 + t325*s4;
-  const Scalar t343 = t325*c4 - t332*s4;
+  const Scalar t343 = t335*(s5*Scalar(10));
+  const Scalar t344 = t322 - t343;
+  const Scalar t345 = t337*c5 + t344;
+  const Scalar t346 = t338 + t323;
+  const Scalar t347 = t335*c5;
+  const Scalar t348 = t324 - t347;
+  const Scalar t349 = t337*(s5*Scalar(0.1)) - t348;
+  const Scalar t350 = t340*c4 + t333*s4;
+  const Scalar t351 = t333*c4 - t340*s4;
   // Link 3, inward
-  const Scalar t344 = t300 - t342*Scalar(0.11349753694581281);
-  const Scalar t345 = t302 - t334*Scalar(0.11349753694581281);
-  const Scalar t346 = t338*s4;
-  const Scalar t347 = t303 - t346*Scalar(0.27440054035798717);
-  const Scalar t348 = t347*Scalar(118.44) + (t337*c4 - t343*Scalar(31.0896));
-  const Scalar t349 = t304 - t343*Scalar(0.012340425531914894);
-  const Scalar t350 = t349 - t341*Scalar(0.08443093549476528);
-  const Scalar t351 = t338*c4;
-  const Scalar t352 = t351 + t308*Scalar(296.05868769230767);
-  const Scalar t353 = t342*Scalar(21.27093596059113) + t334;
-  const Scalar t354 = t352*Scalar(32.5) + (t337*s4 - t353*Scalar(1.4616));
-  const Scalar t355 = t344*c3 + t345*s3;
-  const Scalar t356 = t345*c3 - t344*s3;
+  const Scalar t352 = t310 - t350*Scalar(0.11349753694581281);
+  const Scalar t353 = t312 - t342*Scalar(0.11349753694581281);
+  const Scalar t354 = t346*s4;
+  const Scalar t355 = t313 - t354*Scalar(0.03216509700993258);
+  const Scalar t356 = t355 + (t345*(c4*Scalar(0.03216509700993258)) - t351);
+  const Scalar t357 = t314 - t351*Scalar(0.015354881706097967);
+  const Scalar t358 = t357 - t349*Scalar(0.10505529355567848);
+  const Scalar t359 = t346*c4;
+  const Scalar t360 = t359 + t318;
+  const Scalar t361 = t350*Scalar(31.0896) + t342*Scalar(1.4616);
+  const Scalar t362 = t360 + (t345*s4 - t361);
+  const Scalar t363 = t352*c3 + t353*s3;
+  const Scalar t364 = t353*c3 - t352*s3;
   // Link 2, inward
-  const Scalar t357 = t354*Scalar(0.005634437683119224) + (t356*Scalar(1.5434027777777777) - t16);
-  const Scalar t358 = t15 - t343*Scalar(0.26249240121580547);
-  const Scalar t359 = t355*Scalar(0.8036809249408984) - t358;
-  const Scalar t360 = t350*c3 - t359 - t348*(s3*Scalar(0.008443093549476529));
-  const Scalar t361 = t356*Scalar(95.18796875) + t13;
-  const Scalar t362 = t348*c3 + (t350*(s3*Scalar(118.44)) + t361);
-  const Scalar t363 = t360*c2 - t362*(s2*Scalar(0.008443093549476529));
+  const Scalar t365 = t362 + t364*Scalar(273.923125);
+  const Scalar t366 = t365*Scalar(0.005634437683119224) - t16;
+  const Scalar t367 = t15 - t351*Scalar(0.3266127054528622);
+  const Scalar t368 = t363 - t367;
+  const Scalar t369 = t358*c3 - t368 - t356*(s3*Scalar(0.3266127054528622));
+  const Scalar t370 = t364 + t13;
+  const Scalar t371 = t356*(c3*Scalar(0.3266127054528622)) + (t358*s3 + t370);
+  const Scalar t372 = t369*c2 - t371*s2;
   // Link 4, outward
-  const Scalar t364 = t3 - s4;
-  const Scalar t365 = t4 + c4;
-  const Scalar t366 = c23*c4;
-  const Scalar t367 = c23*s4;
-  const Scalar t368 = Scalar(0.04701250578971746) - t298 + t299*Scalar(0.04701250578971746) - t119;
-  const Scalar t369 = t365*(c23*Scalar(2.4915908807773763)) - t366*Scalar(0.4671732901457581);
-  const Scalar t370 = t364*c23;
-  const Scalar t371 = s23*Scalar(4) - t364*Scalar(0.75)*t365;
+  const Scalar t373 = t3 - s4;
+  const Scalar t374 = t4 + c4;
+  const Scalar t375 = c23*c4;
+  const Scalar t376 = c23*s4;
+  const Scalar t377 = Scalar(0.04701250578971746) - t308 + t309*Scalar(0.04701250578971746) - t112;
+  const Scalar t378 = t374*(c23*Scalar(2.4915908807773763)) - t375*Scalar(0.4671732901457581);
+  const Scalar t379 = t373*(c23*Scalar(2.0244175906316184));
+  const Scalar t380 = s23*Scalar(4) - t373*Scalar(0.75)*t374;
   // Link 5, outward
-  const Scalar t372 = t364*c5 + t5;
-  const Scalar t373 = t8 - t364*s5;
-  const Scalar t374 = t366*c5 - s23*s5;
-  const Scalar t375 = t4*Scalar(0.04701250578971746) + t367;
-  const Scalar t376 = t368*(c4*Scalar(0.5)) + (t375 - t121*s4);
-  const Scalar t377 = t301 + Scalar(1) - t298*Scalar(0.04701250578971746) - t120;
-  const Scalar t378 = t372*t373;
-  const Scalar t379 = t367 - t378;
-  const Scalar t380 = (t372*t372) + (t365*t365);
-  const Scalar t381 = t373*t365;
-  const Scalar t382 = t381 + t374;
-  const Scalar t383 = t3*Scalar(0.04701250578971746) + t366;
-  const Scalar t384 = t383 - t121*c4 - t368*(s4*Scalar(0.5));
-  const Scalar t385 = t376*c5 + t377*(s5*Scalar(0.5));
+  const Scalar t381 = t373*c5 + t5;
+  const Scalar t382 = t8 - t373*s5;
+  const Scalar t383 = t375*c5 - s23*s5;
+  const Scalar t384 = t376*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t385 = t377*c4 + (t384 - s4*Scalar(2)*t114);
+  const Scalar t386 = t311 + Scalar(1) - t308*Scalar(0.04701250578971746) - t113;
+  const Scalar t387 = t381*t382;
+  const Scalar t388 = t376 - t387;
+  const Scalar t389 = (t381*t381) + (t374*t374);
+  const Scalar t390 = t382*t374;
+  const Scalar t391 = t390 + t383;
+  const Scalar t392 = t3*Scalar(0.04701250578971746) + t375;
+  const Scalar t393 = t392 - t114*c4 - t377*(s4*Scalar(0.5));
+  const Scalar t394 = t385*c5 + t386*s5;
   // Link 6, outward
-  const Scalar t386 = t366*s5 + c5*s23;
+  const Scalar t395 = t375*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t387 = t381*Scalar(0.9377102279805656) + t374*Scalar(0.3771022798056559);
-  const Scalar t388 = t384*Scalar(3.873128192350816) + t387;
-  const Scalar t389 = t372*t365 + t386*Scalar(0.1);
-  const Scalar t390 = t367 - t378*Scalar(0.3148125077862215);
-  const Scalar t391 = t385*Scalar(3.873128192350816) + t390;
-  const Scalar t392 = t379*c5 - t380*s5;
-  const Scalar t393 = t379*s5 + t380*c5;
+  const Scalar t396 = t390*Scalar(0.9377102279805656) + t383*Scalar(0.3771022798056559);
+  const Scalar t397 = t393*Scalar(3.873128192350816) + t396;
+  const Scalar t398 = t381*t374 + t395*Scalar(0.1);
+  const Scalar t399 = t376 - t387*Scalar(0.3148125077862215);
+  const Scalar t400 = t394*Scalar(1.936564096175408) + t399;
+  const Scalar t401 = t388*c5 - t389*s5;
+  const Scalar t402 = t388*s5 + t389*c5;
   // Link 4, inward
-  const Scalar t394 = t389*(s5*Scalar(0.6228977201943441));
-  const Scalar t395 = t369 - t394;
-  const Scalar t396 = t388*c5 - t395;
-  const Scalar t397 = t391*Scalar(0.49396923076923077) + t370;
-  const Scalar t398 = t389*c5;
-  const Scalar t399 = t398 + t371;
-  const Scalar t400 = t399 - t388*(s5*Scalar(1.6054));
-  const Scalar t401 = t392*c4 - t382*s4;
-  const Scalar t402 = t392*s4 + t382*c4;
+  const Scalar t403 = t398*(s5*Scalar(0.6228977201943441));
+  const Scalar t404 = t378 - t403;
+  const Scalar t405 = t397*c5 - t404;
+  const Scalar t406 = t400 + t379;
+  const Scalar t407 = t398*c5;
+  const Scalar t408 = t407 + t380;
+  const Scalar t409 = t408 - t397*(s5*Scalar(1.6054));
+  const Scalar t410 = t401*c4 - t391*s4;
+  const Scalar t411 = t401*s4 + t391*c4;
   // Link 3, inward
-  const Scalar t403 = t401*Scalar(0.11349753694581281) + (t300 + Scalar(1));
-  const Scalar t404 = t393*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t302);
-  const Scalar t405 = t402*Scalar(0.0016155632593988758) + (s23*Scalar(0.028468692852254496) + c23);
-  const Scalar t406 = s23*Scalar(0.03297366185967152) + c23;
-  const Scalar t407 = t402 + t406*Scalar(549.8381420153363);
-  const Scalar t408 = t396*(c4*Scalar(0.0009301391247817695))
-      + (Scalar(0.006862194963196262) - t299*Scalar(0.006862194963196262) - t121*Scalar(1.1149511001943784))
-      + t407*Scalar(0.0018012740335003926) + t397*(s4*Scalar(0.001882990005942912));
-  const Scalar t409 = s23*Scalar(1.4871654886957997) + c23;
-  const Scalar t410 = t402*Scalar(0.0025930527794284478) + t409;
-  const Scalar t411 = t400*Scalar(0.0005793815402901268)
-      - (t121*Scalar(0.031741200416716985) + t298*Scalar(0.006862194963196262))
-      + t410*Scalar(0.03265741700308558);
-  const Scalar t412 = t393*Scalar(1.4616) - t401*Scalar(31.0896);
-  const Scalar t413 = t120*Scalar(273.923125) - t119*Scalar(9621.90735) - t307*Scalar(8127.9961375)
-      - t396*(s4*Scalar(16.054)) - t412 + t397*(c4*Scalar(32.5));
-  const Scalar t414 = t403*c3 - t404*s3;
-  const Scalar t415 = t403*(s3*Scalar(1.5434027777777777)) + t404*(c3*Scalar(1.5434027777777777));
+  const Scalar t412 = t410*Scalar(0.11349753694581281) + (t310 + Scalar(1));
+  const Scalar t413 = t402*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t312);
+  const Scalar t414 = t411*Scalar(0.0016155632593988758) + (s23*Scalar(0.028468692852254496) + c23);
+  const Scalar t415 = s23*Scalar(0.03297366185967152) + c23;
+  const Scalar t416 = t411*Scalar(0.3266127054528622) + t415*Scalar(179.58412312480405);
+  const Scalar t417 = t406*s4 + t405*c4;
+  const Scalar t418 = t417*Scalar(0.16865576827428624)
+      + (t416 + (t311*Scalar(1.244274896873456) - t114*Scalar(202.16646024395808)));
+  const Scalar t419 = t411 - t308*Scalar(81.03448275862068);
+  const Scalar t420 = s23*Scalar(1.4871654886957997) + c23;
+  const Scalar t421 = t419 + t420*Scalar(385.6458333333333);
+  const Scalar t422 = t409*Scalar(0.028172188415596124) - t114*Scalar(1.5434027777777777)
+      + t421*Scalar(0.00411764705882353);
+  const Scalar t423 = t402*Scalar(1.4616) - t410*Scalar(31.0896);
+  const Scalar t424 = t406*c4 - t405*s4;
+  const Scalar t425 = t424*Scalar(16.054)
+      + (t113*Scalar(273.923125) - (t112*Scalar(9621.90735) + t317) - t423);
+  const Scalar t426 = t412*c3 - t413*s3;
+  const Scalar t427 = t412*s3 + t413*c3;
   // Link 2, inward
-  const Scalar t416 = t414*Scalar(0.004946418900510407) + t405;
-  const Scalar t417 = t15 - t416*Scalar(162.4773277608916);
-  const Scalar t418 = t411*c3
-      + (c2*Scalar(0.02056572715413834) + Scalar(1) + s2*Scalar(4.852284484068129)) - t408*s3
-      - t417*Scalar(0.006862194963196262);
-  const Scalar t419 = t13 - t415*Scalar(61.67409448818898);
-  const Scalar t420 = t408*c3
-      + (t411*s3 + (c2*Scalar(0.21184043133935962) + Scalar(0.034402227408577) + s2*Scalar(0.02056572715413834)))
-      - t419*Scalar(5.7938154029012675e-05);
+  const Scalar t428 = t422*c3 + c2;
+  const Scalar t429 = t426 + t414*Scalar(202.16646024395808);
+  const Scalar t430 = t418*s3 - t429;
+  const Scalar t431 = t428*Scalar(242.85714285714286)
+      + (s2*Scalar(57299.794813902576) - t11*Scalar(406.25) + t12*Scalar(11808.828398672687))
+      - t430*Scalar(65.12586805555556);
+  const Scalar t432 = t422*s3 + s2;
+  const Scalar t433 = t418*c3
+      + (t427 + (c2*Scalar(38.411577093349834) - t11*Scalar(181.3231631492294) + t14*Scalar(6.237920693102299)))
+      + t432*Scalar(3.7290427000523634);
   // Link 1, inward
-  const Scalar t421 = t363*Scalar(0.006862194963196262)
-      + (t418*c2 - (t420*s2 + t66*Scalar(5.7938154029012675e-05)));
-  const Scalar t422 = t413*Scalar(0.005634437683119224)
-      + (t62*Scalar(0.005634437683119224) - (t415 + t16)) - t357;
-  const Scalar t423 = t413 + t59 - t354;
-  const Scalar t424 = t400 + t48 - t341;
-  const Scalar t425 = t391*Scalar(16.054) + t39 - t330;
+  const Scalar t434 = t433*s2 - t372;
+  const Scalar t435 = t431*c2 - t67 - t434*Scalar(65.12586805555556);
+  const Scalar t436 = t366 + t16;
+  const Scalar t437 = t425 + (t63 - t427*Scalar(273.923125)) - t436*Scalar(177.48);
+  const Scalar t438 = t425 + t60 - t362;
+  const Scalar t439 = t409 + t47 - t349;
+  const Scalar t440 = t400*Scalar(16.054) + t38 - t338;
   // Link 4, outward
-  const Scalar t426 = t310*Scalar(0.02350625289485873) + Scalar(0.02350625289485873);
+  const Scalar t441 = t320*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t427 = t426*c4 + (t375 - t316*Scalar(0.17374942102825383));
-  const Scalar t428 = Scalar(21.27093596059113) - t319;
-  const Scalar t429 = t427*c5 + t428*(s5*Scalar(0.02350625289485873));
+  const Scalar t442 = t441*c4 + (t384*Scalar(2.8777074308563813) - s4);
+  const Scalar t443 = Scalar(21.27093596059113) - t327;
+  const Scalar t444 = t441*s4 + c4;
+  const Scalar t445 = t442*(c5*Scalar(7.391625615763547)) + t443*s5;
   // Link 5, inward
-  const Scalar t430 = t387 + (t383*Scalar(3.873128192350816) - t311*Scalar(0.6729537809891616))
-      - t426*(s4*Scalar(3.873128192350816));
-  const Scalar t431 = t429*Scalar(3.873128192350816) + t390;
+  const Scalar t446 = t396 + t392*Scalar(3.873128192350816) - t444*Scalar(0.6729537809891616);
+  const Scalar t447 = t445*Scalar(0.09104273078360534) + t399;
   // Link 4, inward
-  const Scalar t432 = t430*c5 - t395;
-  const Scalar t433 = t431*Scalar(0.49396923076923077) + t370;
-  const Scalar t434 = t399 - t430*(s5*Scalar(1.6054));
+  const Scalar t448 = t446*c5 - t404;
+  const Scalar t449 = t447 + t379;
+  const Scalar t450 = t408 - t446*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t435 = t433*(s4*Scalar(0.0576588774845543))
-      + (t407*Scalar(0.05515665961365536) + (Scalar(0.21012669074678803) - t303*Scalar(0.21012669074678803)) + t432*(c4*Scalar(0.028481711358062604)));
-  const Scalar t436 = t410 - t304*Scalar(0.21012669074678803) + t434*Scalar(0.017741193072170553);
-  const Scalar t437 = t433*(c4*Scalar(32.5))
-      + (t308*Scalar(9621.90735) - t412 - t432*(s4*Scalar(16.054)));
+  const Scalar t451 = t449*s4 + t448*c4;
+  const Scalar t452 = t309*Scalar(1.244274896873456) + Scalar(33.882030521845756) - t416
+      - t451*Scalar(0.16865576827428624);
+  const Scalar t453 = Scalar(1) - t421*Scalar(0.015354881706097967)
+      - t450*Scalar(0.10505529355567848);
+  const Scalar t454 = t449*c4 - t448*s4;
+  const Scalar t455 = t454*Scalar(16.054) + (t318 - t423);
   // Link 2, inward
-  const Scalar t438 = t436*c3 - t417*Scalar(0.21012669074678803) - t435*s3;
-  const Scalar t439 = t435*c3 + (t436*s3 - t419*Scalar(0.0017741193072170552));
+  const Scalar t456 = t453*c3 + (t15 - t429) - t452*s3;
+  const Scalar t457 = t452*c3 + (t453*s3 + (t13 - t427));
   // Link 1, inward
-  const Scalar t440 = t363*Scalar(0.21012669074678803)
-      + (t438*c2 - (t439*s2 + t84*Scalar(0.0025930527794284478)));
-  const Scalar t441 = -(t357 + t16);
-  const Scalar t442 = t441
-      + (t437*Scalar(0.005634437683119224) + (t81*Scalar(54.21403735632184) - t415));
-  const Scalar t443 = t437 + t77 - t354;
-  const Scalar t444 = t434 + t74 - t341;
-  const Scalar t445 = t431*Scalar(16.054) + (t72 - t330);
+  const Scalar t458 = t456*c2 - t372 - t457*s2;
+  const Scalar t459 = t458*Scalar(65.12586805555556) + t85;
+  const Scalar t460 = t455 + (t82 - t427*Scalar(273.923125) - t365);
+  const Scalar t461 = t455 + (t78 - t362);
+  const Scalar t462 = t450 + (t75 - t349);
+  const Scalar t463 = t447*Scalar(16.054) + (t73 - t338);
   // Link 4, outward
-  const Scalar t446 = c23 + Scalar(1);
+  const Scalar t464 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t447 = t446*s5 + t6;
-  const Scalar t448 = t446*c5 - t9;
-  const Scalar t449 = t4*c5;
-  const Scalar t450 = t447*t448;
-  const Scalar t451 = t3 - t450;
-  const Scalar t452 = (t447*t447) + t323;
-  const Scalar t453 = t448*t4;
-  const Scalar t454 = t453 - t449;
+  const Scalar t465 = t464*s5 + t6;
+  const Scalar t466 = t464*c5 - t9;
+  const Scalar t467 = t4*c5;
+  const Scalar t468 = t465*t466;
+  const Scalar t469 = t3 - t468;
+  const Scalar t470 = (t465*t465) + t331;
+  const Scalar t471 = t466*t4;
+  const Scalar t472 = t471 - t467;
   // Link 6, outward
-  const Scalar t455 = s5*Scalar(2e-05)*t4;
+  const Scalar t473 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t456 = t453 - t449*Scalar(0.40215225189318454) - t312*Scalar(0.7176564368274213);
-  const Scalar t457 = t447*t4 - t455*Scalar(5000);
-  const Scalar t458 = t320*Scalar(0.09104273078360534) + (t3 - t450*Scalar(0.3148125077862215));
-  const Scalar t459 = t451*c5 - t452*s5;
-  const Scalar t460 = t451*s5 + t452*c5;
+  const Scalar t474 = t471*Scalar(1.5054) - t467*Scalar(0.6054) - t321;
+  const Scalar t475 = t465*t4 - t473*Scalar(5000);
+  const Scalar t476 = t328*Scalar(0.09104273078360534) + (t3 - t468*Scalar(0.3148125077862215));
+  const Scalar t477 = t469*c5 - t470*s5;
+  const Scalar t478 = t469*s5 + t470*c5;
   // Link 4, inward
-  const Scalar t461 = t456*c5
-      + (t457*(s5*Scalar(0.6642752756742394)) - (t4*Scalar(2.6571011026969575)*t446 + t4*Scalar(0.49820645675567954)));
-  const Scalar t462 = t458*Scalar(0.49396923076923077) + t3*t446;
-  const Scalar t463 = t457*c5 - t315 - t456*(s5*Scalar(1.5054));
-  const Scalar t464 = t459*c4 - t454*s4;
-  const Scalar t465 = t459*s4 + t454*c4;
+  const Scalar t479 = t474*c5 + (t475*s5 - (t4*Scalar(4)*t464 + t4*Scalar(0.75)));
+  const Scalar t480 = t476*Scalar(0.49396923076923077) + t3*t464;
+  const Scalar t481 = t475*c5 - t324 - t474*s5;
+  const Scalar t482 = t477*c4 - t472*s4;
+  const Scalar t483 = t477*s4 + t472*c4;
   // Link 3, inward
-  const Scalar t466 = t464*Scalar(0.11349753694581281) + t300;
-  const Scalar t467 = t302 - t460*Scalar(0.11349753694581281);
-  const Scalar t468 = t462*(s4*Scalar(0.27440054035798717))
-      + (t461*(c4*Scalar(0.12710233029381965)) + (t465*Scalar(0.26249240121580547) - t303));
-  const Scalar t469 = t304 - t465*Scalar(0.012340425531914894) - t463*Scalar(0.08443093549476528);
-  const Scalar t470 = t462*c4
-      + (t464*Scalar(0.9566030769230769) + (t308*Scalar(296.05868769230767) - t460*Scalar(0.04497230769230769)) - t461*(s4*Scalar(0.4632)));
-  const Scalar t471 = t467*c3 - t466*s3;
-  const Scalar t472 = t466*c3 + t467*s3;
+  const Scalar t484 = t482*Scalar(0.11349753694581281) + t310;
+  const Scalar t485 = t312 - t478*Scalar(0.11349753694581281);
+  const Scalar t486 = t313 - t483;
+  const Scalar t487 = t480*(s4*Scalar(0.3414297040559551))
+      + (t479*(c4*Scalar(0.10505529355567848)) - t486*Scalar(0.3266127054528622));
+  const Scalar t488 = t314 - t483*Scalar(0.015354881706097967) - t481*Scalar(0.10505529355567848);
+  const Scalar t489 = t480*(c4*Scalar(32.5))
+      + (t482*Scalar(31.0896) + (t318 - t478*Scalar(1.4616)) - t479*(s4*Scalar(10)));
+  const Scalar t490 = t485*c3 - t484*s3;
   // Link 2, inward
-  const Scalar t473 = t468*s3
-      + (t15 - t465*Scalar(0.26249240121580547) - t472*Scalar(0.8036809249408984) + t469*c3);
-  const Scalar t474 = t468*c3
-      - (t469*s3 + (t471*Scalar(0.8036809249408984) + t13*Scalar(0.008443093549476529)));
+  const Scalar t491 = t484 - t488;
+  const Scalar t492 = t485 - t487;
+  const Scalar t493 = t15 - t483*Scalar(0.3266127054528622) - t491*c3 - t492*s3;
+  const Scalar t494 = t487*c3 - (t488*s3 + (t490 + t13));
   // Link 1, inward
-  const Scalar t475 = t473*c2 - t107*Scalar(0.012340425531914894) + t474*s2 - t363;
-  const Scalar t476 = t441
-      + (t470*Scalar(0.18311922470137482) + (t471*Scalar(1.5434027777777777) - t100*Scalar(0.005634437683119224)));
-  const Scalar t477 = t354 + (t97 - t470*Scalar(32.5));
-  const Scalar t478 = t341 - t463;
-  const Scalar t479 = t330 - t85*Scalar(5.054) - t458*Scalar(16.054);
+  const Scalar t495 = t493*c2 + t494*s2 - t372;
+  const Scalar t496 = t495*Scalar(65.12586805555556) - t102;
+  const Scalar t497 = t489 + (t490*Scalar(273.923125) - t95) - t365;
+  const Scalar t498 = t362 + (t92 - t489);
+  const Scalar t499 = t349 - t481;
+  const Scalar t500 = t338 + t88 - t476*Scalar(16.054);
   // Link 5, outward
-  const Scalar t480 = t4 + Scalar(1);
-  const Scalar t481 = t322 + (t480*t480);
-  const Scalar t482 = t10*t480;
-  const Scalar t483 = t482 + t10;
+  const Scalar t501 = t4 + Scalar(1);
+  const Scalar t502 = t330 + (t501*t501);
+  const Scalar t503 = t10*t501;
+  const Scalar t504 = t503 + t10;
   // Link 5, inward
-  const Scalar t484 = t482*Scalar(2.4866204162537167) + t10 - t312*Scalar(1.7845391476709613);
-  const Scalar t485 = t7*Scalar(0.1) + t7*t480;
-  const Scalar t486 = t481*s5 + t331;
-  const Scalar t487 = t481*c5 - t333;
+  const Scalar t505 = t503*Scalar(1.5054) + t10*Scalar(0.6054) - t321;
+  const Scalar t506 = t7*Scalar(0.1) + t7*t501;
+  const Scalar t507 = t502*s5 + t339;
+  const Scalar t508 = t502*c5 - t341;
   // Link 4, inward
-  const Scalar t488 = t484*c5
-      + (t485*(s5*Scalar(1.6518004625041296)) - t313*Scalar(0.16518004625041294));
-  const Scalar t489 = t485*c5 - t315 - t484*(s5*Scalar(0.6054));
-  const Scalar t490 = t486*c4 + t483*s4;
-  const Scalar t491 = t483*c4 - t486*s4;
+  const Scalar t509 = t505*c5 + t506*s5;
+  const Scalar t510 = t509*Scalar(10) - t322;
+  const Scalar t511 = t506*c5 - t324 - t505*s5;
+  const Scalar t512 = t507*c4 + t504*s4;
+  const Scalar t513 = t504*c4 - t507*s4;
   // Link 3, inward
-  const Scalar t492 = t300 - t490*Scalar(0.11349753694581281);
-  const Scalar t493 = t302 - t487*Scalar(0.11349753694581281);
-  const Scalar t494 = t488*(c4*Scalar(0.051114488348530905)) + t491*Scalar(0.26249240121580547)
-      - t347;
-  const Scalar t495 = t304 - t491*Scalar(0.012340425531914894) - t489*Scalar(0.08443093549476528);
-  const Scalar t496 = t352
-      - (t488*(s4*Scalar(0.1862769230769231)) + (t490*Scalar(0.9566030769230769) + t487*Scalar(0.04497230769230769)));
-  const Scalar t497 = t493*c3 - t492*s3;
-  const Scalar t498 = t492*c3 + t493*s3;
+  const Scalar t514 = t310 - t512*Scalar(0.11349753694581281);
+  const Scalar t515 = t312 - t508*Scalar(0.11349753694581281);
+  const Scalar t516 = t513 - t355;
+  const Scalar t517 = t516*Scalar(0.3266127054528622) + t510*(c4*Scalar(0.010505529355567849));
+  const Scalar t518 = t314 - t513*Scalar(0.015354881706097967) - t511*Scalar(0.10505529355567848);
+  const Scalar t519 = t360 - (t510*s4 + (t512*Scalar(31.0896) + t508*Scalar(1.4616)));
+  const Scalar t520 = t515*c3 - t514*s3;
   // Link 2, inward
-  const Scalar t499 = t494*s3
-      + (t15 - t491*Scalar(0.26249240121580547) - t498*Scalar(0.8036809249408984) + t495*c3);
-  const Scalar t500 = t494*c3
-      - (t495*s3 + (t497*Scalar(0.8036809249408984) + t13*Scalar(0.008443093549476529)));
+  const Scalar t521 = t514 - t518;
+  const Scalar t522 = t515 - t517;
+  const Scalar t523 = t15 - t513*Scalar(0.3266127054528622) - t521*c3 - t522*s3;
+  const Scalar t524 = t517*c3 - (t518*s3 + (t520 + t13));
   // Link 1, inward
-  const Scalar t501 = t499*c2 - t117*Scalar(0.012340425531914894) + t500*s2 - t363;
-  const Scalar t502 = t441
-      + (t496*Scalar(0.18311922470137482) + (t497*Scalar(1.5434027777777777) + t111*Scalar(0.005634437683119224)));
-  const Scalar t503 = t108 - t354;
-  const Scalar t504 = t503*Scalar(2e-05) + t496*Scalar(0.00065);
-  const Scalar t505 = t341 - t489;
+  const Scalar t525 = t523*c2 + (t524*s2 - t372);
+  const Scalar t526 = t525*Scalar(65.12586805555556) - t110;
+  const Scalar t527 = t519 + (t520*Scalar(273.923125) + t106) - t365;
+  const Scalar t528 = t103 - t362;
+  const Scalar t529 = t528 + t519;
+  const Scalar t530 = t529*Scalar(2e-05);
+  const Scalar t531 = t349 - t511;
   // Link 6, outward
-  const Scalar t506 = t10 + Scalar(1);
+  const Scalar t532 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t507 = t506*t4 - t326;
-  const Scalar t508 = t506*t7 - t328;
+  const Scalar t533 = t532*t4 - t334;
+  const Scalar t534 = t532*t7 - t336;
   // Link 4, inward
-  const Scalar t509 = t507*c5 + t336;
-  const Scalar t510 = t508*Scalar(0.03076923076923077) + t314;
-  const Scalar t511 = t507*(s5*Scalar(0.1)) - t340;
+  const Scalar t535 = t533*c5 + t344;
+  const Scalar t536 = t534 + t323;
+  const Scalar t537 = t533*(s5*Scalar(0.1)) - t348;
   // Link 3, inward
-  const Scalar t512 = t509*c4 + (t303*Scalar(118.44) - t343*Scalar(31.0896))
-      - t510*(s4*Scalar(32.5));
-  const Scalar t513 = t349 - t511*Scalar(0.08443093549476528);
-  const Scalar t514 = t510*c4
-      + (t509*(s4*Scalar(0.03076923076923077)) + (t308*Scalar(296.05868769230767) - t353*Scalar(0.04497230769230769)));
+  const Scalar t538 = t313 - t351;
+  const Scalar t539 = t535*c4 + t538*Scalar(31.0896) - t536*s4;
+  const Scalar t540 = t357 - t537*Scalar(0.10505529355567848);
+  const Scalar t541 = t536*c4 + t535*s4;
+  const Scalar t542 = t541 + (t318 - t361);
   // Link 2, inward
-  const Scalar t515 = t513*c3 - t359 - t512*(s3*Scalar(0.008443093549476529));
-  const Scalar t516 = t512*c3 + (t513*(s3*Scalar(118.44)) + t361);
+  const Scalar t543 = t540*c3 - t368 - t539*(s3*Scalar(0.010505529355567849));
+  const Scalar t544 = t539*(c3*Scalar(0.010505529355567849)) + (t540*s3 + t370);
   // Link 1, inward
-  const Scalar t517 = t515*c2 - t516*(s2*Scalar(0.008443093549476529)) - t363;
-  const Scalar t518 = t354*Scalar(2e-05) - t514*Scalar(0.00065);
-  const Scalar t519 = t341 - t511;
-  const Scalar t520 = t330 - t508;
-  const Scalar t521 = t386*qd[0] - (t0*qd[4] + t2*qd[3]);
-  const Scalar t522 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t523 = Scalar(2e-05)*qd[1] + Scalar(2e-05)*qd[2];
-  const Scalar t524 = t475*qd[3] + t501*qd[4] + t517*qd[5];
-  const Scalar t525 = t237*qd[3] + t264*qd[5] + t250*qd[4];
-  const Scalar t526 = t237*qd[2] - t290*qd[5];
-  const Scalar t527 = t207*qd[1] + t297*qd[5];
-  const Scalar t528 = t223*qd[1] + (t264*qd[2] - t290*qd[3]);
-  const Scalar t529 = t422*qd[1] - t518*(Scalar(281.7218841559612)*qd[5]) + t442*qd[2]
-      + (t476*qd[3] + t502*qd[4]);
-  const Scalar t530 = t136*qd[2] - t224*qd[5] - t208*qd[4] - t176*qd[3];
-  const Scalar t531 = t238*qd[3] + t252*qd[4];
-  const Scalar t532 = t176*qd[1] - t283*qd[4];
-  const Scalar t533 = t208*qd[1] - t283*qd[3];
-  const Scalar t534 = t423*qd[1] + t443*qd[2] - t477*qd[3];
-  const Scalar t535 = t423*qd[0] + (t137*qd[2] + t224*qd[5] + (t177*qd[3] + t209*qd[4]));
-  const Scalar t536 = t443*qd[0] + (t137*qd[1] + t253*qd[4] + t239*qd[3]);
-  const Scalar t537 = t477*qd[0] + (t284*qd[4] - t177*qd[1] - t239*qd[2]);
-  const Scalar t538 = t209*qd[1] + (t253*qd[2] - t284*qd[3]);
-  const Scalar t539 = t424*qd[1] + t444*qd[2] - t519*qd[5] - (t478*qd[3] + t505*qd[4]);
-  const Scalar t540 = t424*qd[0] + (t138*qd[2] + t178*qd[3] + t225*qd[5]);
-  const Scalar t541 = t444*qd[0] + (t138*qd[1] + t266*qd[5] + t240*qd[3]);
-  const Scalar t542 = t478*qd[0] - (t178*qd[1] + t240*qd[2]);
-  const Scalar t543 = t519*qd[0] - (t225*qd[1] + t266*qd[2]);
-  const Scalar t544 = t425*qd[1] - t520*qd[5] - t479*qd[3] + t445*qd[2];
-  const Scalar t545 = t425*qd[0] + (t139*qd[2] + t179*qd[3]);
-  const Scalar t546 = t445*qd[0] + (t139*qd[1] + t241*qd[3]);
-  const Scalar t547 = t479*qd[0] - (t179*qd[1] + t241*qd[2]);
-  const Scalar t548 = t7*qd[0] + s5*qd[3];
-  C[0] = t363*(Scalar(0.0047376)*qd[0]) - t421*(Scalar(0.34519567175)*qd[1])
-      - t440*(Scalar(0.011273199)*qd[2]) + t524*Scalar(0.0023688);
-  C[1] = -(t421*(Scalar(0.34519567175)*qd[0]) + (t134*(Scalar(0.000116928)*qd[2]) + (t174*qd[3] + t66*(Scalar(4e-05)*qd[1])) + (t207*(Scalar(2e-05)*qd[4]) + t223*(Scalar(2.9232e-05)*qd[5]))));
-  C[2] = -(t440*(Scalar(0.011273199)*qd[0]) + (t525*Scalar(2.9232e-05) + (t134*(Scalar(0.000116928)*qd[1]) + t84*(Scalar(5.8464e-05)*qd[2]))));
-  C[3] = t475*(Scalar(0.0023688)*qd[0])
-      + (t282*(Scalar(0.00020216)*qd[4]) + t107*(Scalar(5.8464e-05)*qd[3]) - t174*qd[1] - t526*Scalar(2.9232e-05));
-  C[4] = t501*(Scalar(0.0023688)*qd[0])
-      + (t282*(Scalar(0.00020216)*qd[3]) + t117*(Scalar(5.8464e-05)*qd[4]) - t250*(Scalar(2.9232e-05)*qd[2]) - t527*Scalar(2e-05));
-  C[5] = t517*(Scalar(0.0023688)*qd[0]) - (t528*Scalar(2.9232e-05) + t297*(Scalar(2e-05)*qd[4]));
-  C[6] = t529*Scalar(0.0035496) + t357*(Scalar(0.0070992)*qd[0]);
-  C[7] = t422*(Scalar(0.0035496)*qd[0]) - (t530*Scalar(2e-05) + t62*(Scalar(4e-05)*qd[1]));
-  C[8] = t442*(Scalar(0.0035496)*qd[0])
-      + (t531*Scalar(0.192438147) + (t265*qd[5] - t81*(Scalar(0.384876294)*qd[2]) - t136*(Scalar(2e-05)*qd[1])));
-  C[9] = t476*(Scalar(0.0035496)*qd[0])
-      + (t238*(Scalar(0.192438147)*qd[2]) + (t100*(Scalar(4e-05)*qd[3]) - t291*qd[5]) + t532*Scalar(2e-05));
-  C[10] = t502*(Scalar(0.0035496)*qd[0])
-      + (t533*Scalar(2e-05) + (t252*(Scalar(0.192438147)*qd[2]) + (t0*(Scalar(2e-05)*qd[5]) - t111*(Scalar(4e-05)*qd[4]))));
-  C[11] = t224*(Scalar(2e-05)*qd[1]) + (t0*(Scalar(2e-05)*qd[4]) - t291*qd[3]) + t265*qd[2]
-      - t518*qd[0];
-  C[12] = t354*(Scalar(4e-05)*qd[0]) - t518*qd[5] + t504*qd[4] + t534*Scalar(2e-05);
-  C[13] = t535*Scalar(2e-05) - t59*(Scalar(4e-05)*qd[1]);
-  C[14] = t536*Scalar(2e-05) + (t265*qd[5] - t77*(Scalar(4e-05)*qd[2]));
-  C[15] = t97*(Scalar(4e-05)*qd[3]) - t291*qd[5] - t537*Scalar(2e-05);
-  C[16] = t504*qd[0]
-      + (t538*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t108*(Scalar(4e-05)*qd[4])));
-  C[17] = t224*(Scalar(2e-05)*qd[1]) + (t0*(Scalar(2e-05)*qd[4]) - t291*qd[3]) + t265*qd[2]
-      - t518*qd[0];
-  C[18] = -(t539*Scalar(0.0002) + t341*(Scalar(0.0004)*qd[0]));
-  C[19] = t48*(Scalar(0.0004)*qd[1]) - t210*qd[4] - t540*Scalar(0.0002);
-  C[20] = t74*(Scalar(0.0004)*qd[2]) - t254*qd[4] - t541*Scalar(0.0002);
-  C[21] = t542*Scalar(0.0002) + t85*(Scalar(0.00020216)*qd[4]);
-  C[22] = t505*(Scalar(0.0002)*qd[0])
-      + (t85*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t210*qd[1] - t254*qd[2]);
-  C[23] = t543*Scalar(0.0002) - t522;
-  C[24] = t544*Scalar(2e-05) + t330*(Scalar(4e-05)*qd[0]);
-  C[25] = t545*Scalar(2e-05) + (t226*qd[5] - t39*(Scalar(4e-05)*qd[1]));
-  C[26] = t546*Scalar(2e-05) + (t267*qd[5] - t72*(Scalar(4e-05)*qd[2]));
-  C[27] = -(t547*Scalar(2e-05) + (t292*qd[5] + t85*(Scalar(0.00020216)*qd[3])));
+  const Scalar t545 = t543*c2 - t544*s2 - t372;
+  const Scalar t546 = t545*Scalar(65.12586805555556);
+  const Scalar t547 = t362 - t542;
+  const Scalar t548 = t349 - t537;
+  const Scalar t549 = t338 - t534;
+  const Scalar t550 = t395*qd[0] - (t2*(Scalar(0.03216509700993258)*qd[3]) + t0*qd[4]);
+  const Scalar t551 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t552 = qd[1] + qd[2];
+  const Scalar t553 = t552*Scalar(2e-05);
+  const Scalar t554 = t459*qd[2] + (t496*qd[3] + t546*qd[5]) + t526*qd[4];
+  const Scalar t555 = t239*qd[3] + (t252*qd[4] + t266*qd[5]);
+  const Scalar t556 = t239*qd[2] - t298*qd[5];
+  const Scalar t557 = t206*qd[1] + t307*qd[5];
+  const Scalar t558 = t223*qd[1] - t298*qd[3] + t266*qd[2];
+  const Scalar t559 = t437*qd[1] + (t460*qd[2] + t527*qd[4] + (t497*qd[3] - t547*qd[5]));
+  const Scalar t560 = t240*qd[3] + t253*qd[4];
+  const Scalar t561 = t173*qd[1] - t290*qd[4];
+  const Scalar t562 = t207*qd[1] - t290*qd[3];
+  const Scalar t563 = t461*qd[2] + (t438*qd[1] - t498*qd[3]);
+  const Scalar t564 = t438*qd[0] + (t131*qd[2] + t224*qd[5] + (t174*qd[3] + t208*qd[4]));
+  const Scalar t565 = t461*qd[0] + (t131*qd[1] + (t241*qd[3] + t254*qd[4]));
+  const Scalar t566 = t498*qd[0] + (t291*qd[4] - t241*qd[2] - t174*qd[1]);
+  const Scalar t567 = t208*qd[1] + (t254*qd[2] - t291*qd[3]);
+  const Scalar t568 = t439*qd[1] - t499*qd[3] + t462*qd[2] - (t531*qd[4] + t548*qd[5]);
+  const Scalar t569 = t439*qd[0] + (t132*qd[2] + t175*qd[3] + t225*qd[5]);
+  const Scalar t570 = t462*qd[0] + (t132*qd[1] + t270*qd[5] + t242*qd[3]);
+  const Scalar t571 = t499*qd[0] - (t175*qd[1] + t242*qd[2]);
+  const Scalar t572 = t548*qd[0] - (t225*qd[1] + t270*qd[2]);
+  const Scalar t573 = t440*qd[1] - t549*qd[5] - t500*qd[3] + t463*qd[2];
+  const Scalar t574 = t440*qd[0] + (t133*qd[2] + t176*qd[3]);
+  const Scalar t575 = t463*qd[0] + (t133*qd[1] + t243*qd[3]);
+  const Scalar t576 = t500*qd[0] - (t176*qd[1] + t243*qd[2]);
+  const Scalar t577 = t7*qd[0] + s5*qd[3];
+  const Scalar t578 = t129*qd[2] + t223*qd[5] + t206*qd[4];
+  const Scalar t579 = t459*qd[0] - (t555 + t129*qd[1]);
+  const Scalar t580 = t496*qd[0] + (t289*qd[4] - t556);
+  const Scalar t581 = t526*qd[0] + (t289*qd[3] - t252*qd[2] - t557);
+  const Scalar t582 = t546*qd[0] - (t558 + t307*qd[4]);
+  const Scalar t583 = t437*qd[0] + (t173*qd[3] - t130*qd[2] + (t207*qd[4] + t224*qd[5]));
+  const Scalar t584 = t460*qd[0] + (t560 - t130*qd[1]);
+  const Scalar t585 = t497*qd[0] + (t240*qd[2] - t299*qd[5] + t561);
+  const Scalar t586 = t527*qd[0] + (t253*qd[2] + t0*qd[5] + t562);
+  const Scalar t587 = t224*qd[1] + (t0*qd[4] - t299*qd[3]) - t547*qd[0];
+  const Scalar t588 = t435*qd[1] - t554;
+  const Scalar t589 = t435*qd[0] + t578;
+  const Scalar t590 = t547*qd[5] - t563;
+  const Scalar t591 = t547*qd[0] - t224*qd[1];
+  C[0] = t372*(Scalar(0.00380751875)*qd[0]) - t588*Scalar(2.9232e-05);
+  C[1] = -(t589*Scalar(2.9232e-05) + (t171*qd[3] + t67*(Scalar(5.8464e-05)*qd[1])));
+  C[2] = t579*Scalar(2.9232e-05) - t85*(Scalar(5.8464e-05)*qd[2]);
+  C[3] = t580*Scalar(2.9232e-05) + (t102*(Scalar(5.8464e-05)*qd[3]) - t171*qd[1]);
+  C[4] = t581*Scalar(2.9232e-05) + t110*(Scalar(5.8464e-05)*qd[4]);
+  C[5] = t582*Scalar(2.9232e-05);
+  C[6] = t559*Scalar(2e-05) + t366*(Scalar(0.0070992)*qd[0]);
+  C[7] = t583*Scalar(2e-05) - t63*(Scalar(4e-05)*qd[1]);
+  C[8] = t584*Scalar(2e-05) - (t82*(Scalar(4e-05)*qd[2]) + t268*qd[5]);
+  C[9] = t585*Scalar(2e-05) + t95*(Scalar(4e-05)*qd[3]);
+  C[10] = t586*Scalar(2e-05) - t106*(Scalar(4e-05)*qd[4]);
+  C[11] = t587*Scalar(2e-05) - t268*qd[2];
+  C[12] = t530*qd[4] + t362*(Scalar(4e-05)*qd[0]) - t590*Scalar(2e-05);
+  C[13] = t564*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
+  C[14] = t565*Scalar(2e-05) + (t269*qd[5] - t78*(Scalar(4e-05)*qd[2]));
+  C[15] = t92*(Scalar(4e-05)*qd[3]) - t299*(Scalar(2e-05)*qd[5]) - t566*Scalar(2e-05);
+  C[16] = t530*qd[0]
+      + (t567*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t103*(Scalar(4e-05)*qd[4])));
+  C[17] = t269*qd[2] + (t0*(Scalar(2e-05)*qd[4]) - t299*(Scalar(2e-05)*qd[3])) - t591*Scalar(2e-05);
+  C[18] = -(t568*Scalar(0.0002) + t349*(Scalar(0.0004)*qd[0]));
+  C[19] = t47*(Scalar(0.0004)*qd[1]) - t209*qd[4] - t569*Scalar(0.0002);
+  C[20] = t75*(Scalar(0.0004)*qd[2]) - t255*qd[4] - t570*Scalar(0.0002);
+  C[21] = t571*Scalar(0.0002) + t86*(Scalar(0.00020216)*qd[4]);
+  C[22] = t531*(Scalar(0.0002)*qd[0])
+      + (t86*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t255*qd[2] - t209*qd[1]);
+  C[23] = t572*Scalar(0.0002) - t551;
+  C[24] = t573*Scalar(2e-05) + t338*(Scalar(4e-05)*qd[0]);
+  C[25] = t574*Scalar(2e-05) + (t227*qd[5] - t38*(Scalar(4e-05)*qd[1]));
+  C[26] = t575*Scalar(2e-05) + (t272*qd[5] - t73*(Scalar(4e-05)*qd[2]));
+  C[27] = t88*(Scalar(4e-05)*qd[3]) - t301*qd[5] - t576*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t226*qd[1] + (t267*qd[2] - t292*qd[3]) - t520*(Scalar(2e-05)*qd[0]);
-  C[30] = t455*qd[3] - t386*t523 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t521*Scalar(2e-05);
-  C[32] = -t521*Scalar(2e-05);
-  C[33] = t2*t523 - t522 + t455*qd[0];
-  C[34] = t0*t523 - t548*Scalar(2e-05);
+  C[29] = t227*qd[1] + (t272*qd[2] - t301*qd[3]) - t549*(Scalar(2e-05)*qd[0]);
+  C[30] = t473*qd[3] - t395*t553 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t550*Scalar(2e-05);
+  C[32] = -t550*Scalar(2e-05);
+  C[33] = t2*(t553*Scalar(0.03216509700993258)) - t551 + t473*qd[0];
+  C[34] = t0*t553 - t577*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1087 mul, 790 add, 0 div, 8 sin/cos, 0 sqrt.
+// 948 mul, 785 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1481,7 +1491,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 852 mul, 641 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 752 mul, 642 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1497,7 +1507,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t0 = c5*s4;
   const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t2 = c4*s5;
+  const Scalar t2 = c4*Scalar(0.001243584)*s5;
   const Scalar t3 = c4*s23;
   const Scalar t4 = s23*s4;
   // Link 5, outward
@@ -1510,683 +1520,704 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = t11*Scalar(17259.7835875) + t12*Scalar(593.775);
-  const Scalar t14 = (s2*s2);
-  const Scalar t15 = t11*Scalar(5.013297872340425) + t14*Scalar(145.7259674729821);
+  const Scalar t13 = t11*Scalar(181.3231631492294) + t12*Scalar(6.237920693102299);
+  const Scalar t14 = (s2*s2)*Scalar(0.0070992);
+  const Scalar t15 = t14*Scalar(25541.35158175983) + t11*Scalar(6.237920693102299);
+  const Scalar t16 = t12*Scalar(0.004431844651169721) + t11;
+  const Scalar t17 = t14 - t16*Scalar(1.601861202);
   // Link 3, outward
-  const Scalar t16 = t11*s3;
-  const Scalar t17 = t12*c3 - t16;
-  const Scalar t18 = t11*c3;
-  const Scalar t19 = t12*s3 + t18;
-  const Scalar t20 = t12 + t14;
-  const Scalar t21 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925);
+  const Scalar t18 = t11*s3;
+  const Scalar t19 = t12*c3 - t18;
+  const Scalar t20 = t11*c3;
+  const Scalar t21 = t12*s3 + t20;
+  const Scalar t22 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925);
   // Link 4, outward
-  const Scalar t22 = c3*s4;
-  const Scalar t23 = t22*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
-  const Scalar t24 = c4*s4;
+  const Scalar t23 = c3*s4;
+  const Scalar t24 = t23*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
+  const Scalar t25 = c4*Scalar(0.0003)*s4;
   // Link 5, outward
-  const Scalar t25 = c3*c4;
-  const Scalar t26 = c4*Scalar(0.04701250578971746) + t25;
-  const Scalar t27 = s3*s5;
-  const Scalar t28 = t26*c5 + (s5 - t27);
-  const Scalar t29 = t0*t1;
-  const Scalar t30 = (t0*t0);
-  const Scalar t31 = (c4*c4);
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = t1*c4;
-  const Scalar t34 = t33 - t23;
-  const Scalar t35 = t0*c4;
-  const Scalar t36 = t28*Scalar(5.1353815659068385) + t29;
+  const Scalar t26 = c3*c4;
+  const Scalar t27 = c4*Scalar(0.04701250578971746) + t26;
+  const Scalar t28 = s3*s5;
+  const Scalar t29 = t27*c5 + (s5 - t28);
+  const Scalar t30 = t0*t1;
+  const Scalar t31 = (t0*t0);
+  const Scalar t32 = (c4*c4);
+  const Scalar t33 = t31 + t32;
+  const Scalar t34 = t1*c4;
+  const Scalar t35 = t34 - t24;
+  const Scalar t36 = c4*Scalar(0.0004)*t0;
+  const Scalar t37 = t29*Scalar(0.001243584) + t30*Scalar(0.00024216);
   // Link 5, inward
-  const Scalar t37 = t33 - t34*Scalar(16.054);
-  const Scalar t38 = t29*Scalar(4e-05) - t36*Scalar(0.00024216);
-  const Scalar t39 = t29*c5;
-  const Scalar t40 = t39 - t32*s5;
-  const Scalar t41 = t29*s5;
-  const Scalar t42 = t32*c5 + t41;
-  const Scalar t43 = t35*(s5*Scalar(10));
-  const Scalar t44 = t37*c5 + t43;
+  const Scalar t38 = t34*Scalar(4e-05) - t35*Scalar(0.00064216);
+  const Scalar t39 = t30*Scalar(4e-05) - t37;
+  const Scalar t40 = t30*c5;
+  const Scalar t41 = t40 - t33*s5;
+  const Scalar t42 = t30*s5;
+  const Scalar t43 = t33*c5 + t42;
+  const Scalar t44 = t36*s5;
+  const Scalar t45 = t38*c5 + t44;
   // Link 4, inward
-  const Scalar t45 = t35*c5;
-  const Scalar t46 = t24*Scalar(0.75) - t45;
-  const Scalar t47 = -(t37*(s5*Scalar(4e-05)) + t46*Scalar(0.0004));
-  const Scalar t48 = t40*c4 - t33*s4;
-  const Scalar t49 = t40*s4 + t33*c4;
-  const Scalar t50 = t47*Scalar(17104.54296661193) - t49;
+  const Scalar t46 = t36*c5;
+  const Scalar t47 = t25 - t46;
+  const Scalar t48 = -(t38*s5 + t47);
+  const Scalar t49 = t41*c4 - t34*s4;
+  const Scalar t50 = t41*s4 + t34*c4;
+  const Scalar t51 = t48*Scalar(17104.54296661193) - t50;
   // Link 3, inward
-  const Scalar t51 = t48*Scalar(7.391625615763547) + Scalar(65.12586805555556);
-  const Scalar t52 = t42*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
-  const Scalar t53 = t38*(s4*Scalar(25000));
-  const Scalar t54 = t44*c4 + t53;
-  const Scalar t55 = t49*Scalar(21.27093596059113) + Scalar(81.03448275862068)
-      - t54*Scalar(0.6841817186644773);
-  const Scalar t56 = t42*Scalar(5.8464e-05) - t48*Scalar(0.001243584);
-  const Scalar t57 = t38*c4;
-  const Scalar t58 = t21 - t57;
-  const Scalar t59 = t56 - t44*(s4*Scalar(4e-05)) - t58;
-  const Scalar t60 = t51*c3 - t52*s3;
-  const Scalar t61 = t51*s3 + t52*c3;
+  const Scalar t52 = t49*Scalar(7.391625615763547) + Scalar(65.12586805555556);
+  const Scalar t53 = t43*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
+  const Scalar t54 = t39*(s4*Scalar(25000));
+  const Scalar t55 = t50*Scalar(21.27093596059113) + Scalar(81.03448275862068)
+      - t45*(c4*Scalar(17104.54296661193)) - t54*Scalar(0.6841817186644773);
+  const Scalar t56 = t43*Scalar(5.8464e-05) - t49*Scalar(0.001243584);
+  const Scalar t57 = t39*c4;
+  const Scalar t58 = t22 - t57;
+  const Scalar t59 = t56 - t45*s4 - t58;
+  const Scalar t60 = t52*c3 - t53*s3;
+  const Scalar t61 = t52*s3 + t53*c3;
   const Scalar t62 = t61*Scalar(0.00016824228723758748) + t59;
   // Link 2, inward
-  const Scalar t63 = t60 + t49*Scalar(21.27093596059113);
-  const Scalar t64 = Scalar(11808.828398672687) - t50*c3 + t63 - t55*s3;
-  const Scalar t65 = Scalar(406.25) - t50*s3 + t61 + t55*c3;
-  const Scalar t66 = t64*(c2*Scalar(5.8464e-05)) - t65*(s2*Scalar(5.8464e-05));
+  const Scalar t63 = t60 + t50*Scalar(21.27093596059113);
+  const Scalar t64 = Scalar(11808.828398672687) - t51*c3 - t55*s3 + t63;
+  const Scalar t65 = Scalar(406.25) - t51*s3 + t61 + t55*c3;
+  const Scalar t66 = t64*c2 - t65*s2;
+  const Scalar t67 = t66*Scalar(5.8464e-05);
   // Link 5, outward
-  const Scalar t67 = c4*c5;
-  const Scalar t68 = s5*Scalar(21.27093596059113) + t67;
-  const Scalar t69 = t33 - s4*Scalar(0.09104273078360534);
-  const Scalar t70 = t68*Scalar(0.24142715559960357) + t29;
+  const Scalar t68 = c4*c5;
+  const Scalar t69 = s5*Scalar(21.27093596059113) + t68;
+  const Scalar t70 = t34 - s4*Scalar(0.09104273078360534);
+  const Scalar t71 = t30*Scalar(0.00024216) + t69*Scalar(5.8464e-05);
   // Link 5, inward
-  const Scalar t71 = t33 - t69*Scalar(16.054);
-  const Scalar t72 = t29*Scalar(4e-05) - t70*Scalar(0.00024216);
-  const Scalar t73 = t71*c5 + t43;
+  const Scalar t72 = t34*Scalar(4e-05) - t70*Scalar(0.00064216);
+  const Scalar t73 = t30*Scalar(4e-05) - t71;
+  const Scalar t74 = t72*c5 + t44;
   // Link 4, inward
-  const Scalar t74 = -(t71*(s5*Scalar(4e-05)) + t46*Scalar(0.0004));
-  const Scalar t75 = t49 - t74*Scalar(17104.54296661193);
-  const Scalar t76 = t72*c4;
-  const Scalar t77 = t56 + (t76 - t73*(s4*Scalar(4e-05)));
+  const Scalar t75 = -(t72*s5 + t47);
+  const Scalar t76 = t50 - t75*Scalar(17104.54296661193);
+  const Scalar t77 = t73*c4;
+  const Scalar t78 = t56 + (t77 - t74*s4);
   // Link 3, inward
-  const Scalar t78 = t72*(s4*Scalar(25000));
-  const Scalar t79 = t73*c4 + t78;
-  const Scalar t80 = t49*Scalar(21.27093596059113) + Scalar(81.03448275862068)
-      - t79*Scalar(0.6841817186644773);
-  const Scalar t81 = t61*Scalar(0.00016824228723758748) + t77;
+  const Scalar t79 = t73*s4;
+  const Scalar t80 = t74*c4 + t79;
+  const Scalar t81 = t50*Scalar(21.27093596059113) + Scalar(81.03448275862068)
+      - t80*Scalar(17104.54296661193);
+  const Scalar t82 = t61*Scalar(0.00016824228723758748) + t78;
   // Link 2, inward
-  const Scalar t82 = t63 + t75*c3 - t80*s3;
-  const Scalar t83 = t61 + t75*s3 + t80*c3;
-  const Scalar t84 = t82*(c2*Scalar(5.8464e-05)) - t83*(s2*Scalar(5.8464e-05));
-  const Scalar t85 = c5*s5;
-  const Scalar t86 = (s5*s5);
+  const Scalar t83 = t63 + t76*c3 - t81*s3;
+  const Scalar t84 = t61 + t76*s3 + t81*c3;
+  const Scalar t85 = t83*c2 - t84*s2;
+  const Scalar t86 = t85*Scalar(5.8464e-05);
+  const Scalar t87 = c5*s5;
+  const Scalar t88 = (s5*s5);
   // Link 5, inward
-  const Scalar t87 = t85*c5;
-  const Scalar t88 = t86*s5 + t87;
-  const Scalar t89 = t85*s5;
-  const Scalar t90 = t86*c5 - t89;
+  const Scalar t89 = -t87*Scalar(0.00020216);
   // Link 4, inward
-  const Scalar t91 = t88*c4;
-  const Scalar t92 = t88*s4;
-  const Scalar t93 = -s4*Scalar(3.4578544061302683)*t85;
-  const Scalar t94 = t93 - t92*Scalar(21.27093596059113);
-  const Scalar t95 = -c4*Scalar(0.00020216)*t85;
-  const Scalar t96 = t91*Scalar(0.001243584) + t90*Scalar(5.8464e-05);
-  const Scalar t97 = t95 - t96;
+  const Scalar t90 = t89*(s4*Scalar(17104.54296661193));
+  const Scalar t91 = t90 - t1*Scalar(21.27093596059113);
+  const Scalar t92 = t89*c4;
+  const Scalar t93 = t92 - t2;
+  const Scalar t94 = t2*(c3*Scalar(279.4333491396702));
+  const Scalar t95 = t2*s3;
   // Link 3, inward
-  const Scalar t98 = t91*c3 + t90*s3;
-  const Scalar t99 = t90*c3 - t91*s3;
-  const Scalar t100 = t97 - t99*Scalar(0.001243584);
+  const Scalar t96 = t93 + t95;
   // Link 2, inward
-  const Scalar t101 = t92*c3;
-  const Scalar t102 = t98*Scalar(0.34749884205650766) + t92;
-  const Scalar t103 = t102*Scalar(21.27093596059113) + t101;
-  const Scalar t104 = t103 + t94*s3;
-  const Scalar t105 = t92*s3;
-  const Scalar t106 = t99*Scalar(7.391625615763547) - t105;
-  const Scalar t107 = t106 + t94*c3;
-  const Scalar t108 = t104*(c2*Scalar(5.8464e-05)) + t107*(s2*Scalar(5.8464e-05));
+  const Scalar t97 = t1*c3;
+  const Scalar t98 = t1*Scalar(21.27093596059113) + t97;
+  const Scalar t99 = t94*Scalar(21.27093596059113) + t98;
+  const Scalar t100 = t91*s3 + t99;
+  const Scalar t101 = t1*s3;
+  const Scalar t102 = t95*Scalar(5943.808874803429) + t101;
+  const Scalar t103 = t91*c3 - t102;
+  const Scalar t104 = t100*c2 + t103*s2;
+  const Scalar t105 = t104*Scalar(5.8464e-05);
   // Link 4, inward
-  const Scalar t109 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  const Scalar t106 = t2 + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t110 = t2*c3 + c5*s3;
-  const Scalar t111 = c3*c5 - t2*s3;
-  const Scalar t112 = t111*Scalar(0.001243584) + t109;
+  const Scalar t107 = t94 + c5*Scalar(0.34749884205650766)*s3;
+  const Scalar t108 = c3*Scalar(0.001243584)*c5 - t95;
+  const Scalar t109 = t108 + t106;
   // Link 2, inward
-  const Scalar t113 = t1*c3;
-  const Scalar t114 = t1*s3;
-  const Scalar t115 = t110*Scalar(0.34749884205650766) + t1;
-  const Scalar t116 = t115 + (t113*Scalar(0.04701250578971746) - t114);
-  const Scalar t117 = t113*Scalar(21.27093596059113) + t114 - t111*Scalar(7.391625615763547);
-  const Scalar t118 = t116*(c2*Scalar(0.001243584)) - t117*(s2*Scalar(5.8464e-05));
+  const Scalar t110 = t107 - t101;
+  const Scalar t111 = t110*Scalar(21.27093596059113) + t98;
+  const Scalar t112 = t97*Scalar(21.27093596059113) + t101 - t108*Scalar(5943.808874803429);
+  const Scalar t113 = t111*c2 - t112*s2;
+  const Scalar t114 = t113*Scalar(5.8464e-05);
   // Link 3, outward
-  const Scalar t119 = t12 + Scalar(1);
-  const Scalar t120 = t16 - t119*c3;
-  const Scalar t121 = t119*s3 + t18;
-  const Scalar t122 = t20*Scalar(0.17374942102825383) - s2;
+  const Scalar t115 = t12 + Scalar(1);
+  const Scalar t116 = t18 - t115*c3;
+  const Scalar t117 = t115*s3 + t20;
+  const Scalar t118 = Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t123 = c4*Scalar(0.18805002315886984) + t25;
-  const Scalar t124 = s4*Scalar(0.18805002315886984) + t22;
-  const Scalar t125 = t123*c5 + (s5*Scalar(4) - t27);
+  const Scalar t119 = c4*Scalar(0.18805002315886984) + t26;
+  const Scalar t120 = s4*Scalar(0.18805002315886984) + t23;
+  const Scalar t121 = t119*c5 + (s5*Scalar(4) - t28);
   // Link 5, inward
-  const Scalar t126 = t33 - t124*Scalar(0.5163013152650459);
-  const Scalar t127 = t125*Scalar(0.001243584) + t29*Scalar(0.00080864);
-  const Scalar t128 = t126*c5 - t43*Scalar(0.06642752756742394);
+  const Scalar t122 = t34*Scalar(0.00060216) - t120*Scalar(0.000310896);
+  const Scalar t123 = t121*Scalar(0.001243584) + t30*Scalar(0.00080864);
+  const Scalar t124 = t122*c5 - t44;
   // Link 4, inward
-  const Scalar t129 = t24 - t45*Scalar(1.3333333333333333) - t126*(s5*Scalar(2.0072));
-  const Scalar t130 = t129*Scalar(5.1313628899835795) + t49;
+  const Scalar t125 = t25 - t46 - t122*s5;
+  const Scalar t126 = t125*Scalar(17104.54296661193) + t50;
   // Link 3, inward
-  const Scalar t131 = t127*(s4*Scalar(4276.135741652983)) + Scalar(81.03448275862068)
-      + t128*(c4*Scalar(10.299671592775042)) + t49*Scalar(21.27093596059113);
-  const Scalar t132 = t127*c4 + t21 - t128*(s4*Scalar(0.00240864)) - t56*Scalar(4);
+  const Scalar t127 = t123*s4 + t124*(c4*Scalar(4));
+  const Scalar t128 = t127*Scalar(4276.135741652983)
+      + (t50*Scalar(21.27093596059113) + Scalar(81.03448275862068));
+  const Scalar t129 = t56 + t124*s4;
+  const Scalar t130 = t123*c4 + t22 - t129*Scalar(4);
   // Link 2, inward
-  const Scalar t133 = t130*c3 + Scalar(2952.207099668172) - t131*s3 + t63;
-  const Scalar t134 = t131*c3 + (t130*s3 + Scalar(101.5625)) + t61;
+  const Scalar t131 = t126*c3 + Scalar(2952.207099668172) - t128*s3 + t63;
+  const Scalar t132 = t128*c3 + (t126*s3 + Scalar(101.5625)) + t61;
   // Link 5, outward
-  const Scalar t135 = t0 - s5;
-  const Scalar t136 = t1 + c5;
-  const Scalar t137 = t135*t136;
-  const Scalar t138 = s4 - t137;
-  const Scalar t139 = (t135*t135) + t31;
-  const Scalar t140 = t136*c4;
-  const Scalar t141 = t140 - t67;
+  const Scalar t133 = t0 - s5;
+  const Scalar t134 = t1 + c5;
+  const Scalar t135 = t133*t134;
+  const Scalar t136 = s4 - t135;
+  const Scalar t137 = (t133*t133) + t32;
+  const Scalar t138 = t134*c4;
+  const Scalar t139 = t138 - t68;
   // Link 5, inward
-  const Scalar t142 = t140*Scalar(0.9377102279805656) - t67*Scalar(0.3771022798056559);
-  const Scalar t143 = t142 - t23;
-  const Scalar t144 = t135*c4 + t2*Scalar(0.1);
-  const Scalar t145 = s4 - t137*Scalar(0.3148125077862215);
-  const Scalar t146 = t145 - t28*Scalar(1.936564096175408);
-  const Scalar t147 = t138*c5 + t139*s5;
-  const Scalar t148 = t139*c5 - t138*s5;
+  const Scalar t140 = t138*Scalar(0.9377102279805656) - t68*Scalar(0.3771022798056559);
+  const Scalar t141 = t140 - t24;
+  const Scalar t142 = t133*(c4*Scalar(0.3216509700993258)) + t2*Scalar(25.86483664145935);
+  const Scalar t143 = s4 - t135*Scalar(0.3148125077862215);
+  const Scalar t144 = t143 - t29*Scalar(1.936564096175408);
+  const Scalar t145 = t136*c5 + t137*s5;
+  const Scalar t146 = t137*c5 - t136*s5;
   // Link 4, inward
-  const Scalar t149 = t144*(s5*Scalar(0.21052631578947367));
-  const Scalar t150 = t149 + c4;
-  const Scalar t151 = t150 - t143*(c5*Scalar(0.33797894736842105));
-  const Scalar t152 = t146*Scalar(0.49396923076923077) + s4;
-  const Scalar t153 = t144*c5;
-  const Scalar t154 = t24*Scalar(0.75) - t153;
-  const Scalar t155 = t143*(s5*Scalar(1.6054)) - t154;
-  const Scalar t156 = t147*c4 + t141*s4;
-  const Scalar t157 = t141*c4 - t147*s4;
-  const Scalar t158 = t155 - t157*Scalar(0.14616);
+  const Scalar t147 = t142*s5 + c4*Scalar(1.5278421079717976);
+  const Scalar t148 = t147 - t141*(c5*Scalar(0.5163784673974576));
+  const Scalar t149 = t144*Scalar(0.49396923076923077) + s4;
+  const Scalar t150 = t142*(c5*Scalar(0.001243584));
+  const Scalar t151 = t25 - t150;
+  const Scalar t152 = t141*(s5*Scalar(0.00064216)) - t151;
+  const Scalar t153 = t145*c4 + t139*s4;
+  const Scalar t154 = t139*c4 - t145*s4;
+  const Scalar t155 = t152*Scalar(804.1274252483146) - t154*Scalar(0.04701250578971746);
   // Link 3, inward
-  const Scalar t159 = Scalar(1) - t156*Scalar(0.11349753694581281);
-  const Scalar t160 = t148 + Scalar(309.4895833333333);
-  const Scalar t161 = t157 + Scalar(3.809634089856415)
-      - (t151*(c4*Scalar(1.5278421079717976)) + t152*(s4*Scalar(1.045365652822809)));
-  const Scalar t162 = t156*Scalar(0.001243584) + t148*Scalar(5.8464e-05);
-  const Scalar t163 = t152*(c4*Scalar(0.0013)) - (t151*(s4*Scalar(0.0019)) + t21) + t162;
-  const Scalar t164 = t159*c3 - t160*(s3*Scalar(0.11349753694581281));
-  const Scalar t165 = t159*(s3*Scalar(0.010956925)) + t160*(c3*Scalar(0.001243584));
+  const Scalar t156 = Scalar(1) - t153*Scalar(0.11349753694581281);
+  const Scalar t157 = t146*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t158 = t154 + Scalar(3.809634089856415)
+      - (t148*c4 + t149*(s4*Scalar(1.045365652822809)));
+  const Scalar t159 = t153*Scalar(0.001243584) + t146*Scalar(5.8464e-05);
+  const Scalar t160 = t149*(c4*Scalar(0.0013)) - (t148*(s4*Scalar(0.001243584)) + t22) + t159;
+  const Scalar t161 = t156*c3 - t157*s3;
+  const Scalar t162 = t156*s3 + t157*c3;
   // Link 2, inward
-  const Scalar t166 = t164*Scalar(3.061730249022181) + t157;
-  const Scalar t167 = t166
-      + (Scalar(555.1626134623797) - t158*(c3*Scalar(0.3216509700993258)) - t161*s3);
-  const Scalar t168 = Scalar(59.3775) - t158*s3 + t161*(c3*Scalar(3.10896))
-      + t165*Scalar(868.7471051412691);
+  const Scalar t163 = t161*Scalar(3.061730249022181) + t154;
+  const Scalar t164 = t163 + (Scalar(555.1626134623797) - t155*c3 - t158*s3);
+  const Scalar t165 = Scalar(19.09883047707272) - t155*s3 + t158*c3
+      + t162*Scalar(3.061730249022181);
   // Link 5, outward
-  const Scalar t169 = c4 + Scalar(1);
-  const Scalar t170 = (t169*t169) + t30;
-  const Scalar t171 = t1*t169;
-  const Scalar t172 = t171 + t1;
+  const Scalar t166 = c4 + Scalar(1);
+  const Scalar t167 = (t166*t166) + t31;
+  const Scalar t168 = t1*t166;
+  const Scalar t169 = t168 + t1;
   // Link 5, inward
-  const Scalar t173 = t23 - t171;
-  const Scalar t174 = t1*Scalar(6.054) - t171 - t173*Scalar(16.054);
-  const Scalar t175 = t0*Scalar(10)*t169 + t0;
-  const Scalar t176 = t39 - t170*s5;
-  const Scalar t177 = t170*c5 + t41;
-  const Scalar t178 = t175*s5;
-  const Scalar t179 = t174*c5 - t178;
+  const Scalar t170 = t24 - t168;
+  const Scalar t171 = t1*Scalar(6.054) - t168 - t170*Scalar(16.054);
+  const Scalar t172 = t0*Scalar(10)*t166 + t0;
+  const Scalar t173 = t40 - t167*s5;
+  const Scalar t174 = t167*c5 + t42;
+  const Scalar t175 = t172*s5;
+  const Scalar t176 = t171*c5 - t175;
   // Link 4, inward
-  const Scalar t180 = t175*c5;
-  const Scalar t181 = t24*Scalar(7.5) - t180;
-  const Scalar t182 = t174*s5 - t181;
-  const Scalar t183 = t176*c4 - t172*s4;
-  const Scalar t184 = t176*s4 + t172*c4;
-  const Scalar t185 = t182 - t184*Scalar(1.4616);
+  const Scalar t177 = t172*c5;
+  const Scalar t178 = t25*Scalar(25000) - t177;
+  const Scalar t179 = t171*s5 - t178;
+  const Scalar t180 = t173*c4 - t169*s4;
+  const Scalar t181 = t173*s4 + t169*c4;
+  const Scalar t182 = t181*Scalar(31.0896);
+  const Scalar t183 = t179 - t182*Scalar(0.04701250578971746);
   // Link 3, inward
-  const Scalar t186 = t183*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t187 = t177 + Scalar(309.4895833333333);
-  const Scalar t188 = t179*c4 + (t184*Scalar(31.0896) + Scalar(118.44)) - t53;
-  const Scalar t189 = t177*Scalar(5.8464e-05) - t183*Scalar(0.001243584);
-  const Scalar t190 = t179*(s4*Scalar(4e-05)) + t189 - t58;
-  const Scalar t191 = t186*c3 - t187*(s3*Scalar(0.11349753694581281));
-  const Scalar t192 = t186*(s3*Scalar(95.18796875)) + t187*(c3*Scalar(10.8036));
+  const Scalar t184 = t180*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t185 = t174*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t186 = t176*c4 - t54 + (t182 + Scalar(118.44));
+  const Scalar t187 = t174*Scalar(5.8464e-05) - t180*Scalar(0.001243584);
+  const Scalar t188 = t176*(s4*Scalar(4e-05)) + t187 - t58;
+  const Scalar t189 = t184*c3 - t185*s3;
+  const Scalar t190 = t184*s3 + t185*c3;
+  const Scalar t191 = t190*Scalar(95.18796875);
   // Link 2, inward
-  const Scalar t193 = t191*Scalar(3.061730249022181) + t184;
-  const Scalar t194 = t193*Scalar(31.0896) + (Scalar(17259.7835875) - t185*c3 - t188*s3);
-  const Scalar t195 = Scalar(593.775) - t185*s3 + t192 + t188*c3;
+  const Scalar t192 = t189*Scalar(95.18796875) + t182;
+  const Scalar t193 = Scalar(17259.7835875) - t183*c3 - t186*s3 + t192;
+  const Scalar t194 = Scalar(593.775) - t183*s3 + t186*c3 + t191;
   // Link 6, outward
-  const Scalar t196 = t1 + Scalar(1);
-  const Scalar t197 = t196*(c4*Scalar(0.062289772019434406));
-  const Scalar t198 = t0*Scalar(0.16518004625041294)*t196;
+  const Scalar t195 = t1 + Scalar(1);
+  const Scalar t196 = t195*(c4*Scalar(0.062289772019434406));
+  const Scalar t197 = t0*Scalar(4e-05)*t195;
   // Link 5, inward
-  const Scalar t199 = t34 - t197;
-  const Scalar t200 = t36 - t198;
-  const Scalar t201 = t199*c5 - t43*Scalar(0.062289772019434406);
+  const Scalar t198 = t35 - t196;
+  const Scalar t199 = t198*Scalar(0.00064216);
+  const Scalar t200 = t37 - t197;
+  const Scalar t201 = t199*c5 - t44;
   // Link 4, inward
-  const Scalar t202 = t199*(s5*Scalar(1.6054)) - t46;
-  const Scalar t203 = t49 - t202*Scalar(6.841817186644773);
+  const Scalar t202 = t199*s5 - t47;
+  const Scalar t203 = t50 - t202*Scalar(17104.54296661193);
   // Link 3, inward
-  const Scalar t204 = t200*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
-      + (t201*(c4*Scalar(10.983853311439518)) + t49*Scalar(21.27093596059113));
-  const Scalar t205 = t200*(c4*Scalar(0.00024216)) + t21 - t201*(s4*Scalar(0.00064216)) - t56;
+  const Scalar t204 = t201*c4 + t200*s4;
+  const Scalar t205 = t204*Scalar(17104.54296661193)
+      + (t50*Scalar(21.27093596059113) + Scalar(81.03448275862068));
+  const Scalar t206 = t200*c4 + t22 - t201*s4 - t56;
   // Link 2, inward
-  const Scalar t206 = t203*c3 + Scalar(11808.828398672687) - t204*s3 + t63;
-  const Scalar t207 = t203*s3 + Scalar(406.25) + t204*c3 + t61;
+  const Scalar t207 = t203*c3 + Scalar(11808.828398672687) + t63 - t205*s3;
+  const Scalar t208 = t203*s3 + Scalar(406.25) + t61 + t205*c3;
   // Link 5, inward
-  const Scalar t208 = t142 - s4*Scalar(0.09104273078360534);
-  const Scalar t209 = t145 - t68*Scalar(0.09104273078360534);
+  const Scalar t209 = t140 - s4*Scalar(0.09104273078360534);
+  const Scalar t210 = t143 - t69*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t210 = t150 - t208*(c5*Scalar(0.33797894736842105));
-  const Scalar t211 = t209*Scalar(0.49396923076923077) + s4;
-  const Scalar t212 = t208*(s5*Scalar(1.6054)) - t154;
-  const Scalar t213 = t157 - t212*Scalar(6.841817186644773);
-  const Scalar t214 = t162 + (t211*(c4*Scalar(0.0013)) - t210*(s4*Scalar(0.0019)));
+  const Scalar t211 = t147 - t209*(c5*Scalar(0.5163784673974576));
+  const Scalar t212 = t210*Scalar(0.49396923076923077) + s4;
+  const Scalar t213 = t209*(s5*Scalar(0.00064216)) - t151;
+  const Scalar t214 = t154*Scalar(0.012340425531914894) - t213*Scalar(211.0773387369132);
+  const Scalar t215 = t159 + (t212*(c4*Scalar(0.0013)) - t211*(s4*Scalar(0.001243584)));
   // Link 3, inward
-  const Scalar t215 = t157*Scalar(0.26249240121580547) + Scalar(1)
-      - (t210*(c4*Scalar(0.4010469436001351)) + t211*(s4*Scalar(0.27440054035798717)));
+  const Scalar t216 = t211*c4 - t154;
+  const Scalar t217 = Scalar(1) - t212*(s4*Scalar(0.27440054035798717))
+      - t216*Scalar(0.26249240121580547);
   // Link 2, inward
-  const Scalar t216 = t166*Scalar(21.27093596059113)
-      + (t213*c3 - t215*(s3*Scalar(81.03448275862068)));
-  const Scalar t217 = t165*Scalar(73.34913079544657)
-      + (t215*c3 + t213*(s3*Scalar(0.012340425531914894)));
+  const Scalar t218 = t163*Scalar(0.26249240121580547) + (t214*c3 - t217*s3);
+  const Scalar t219 = t162*Scalar(0.8036809249408984) + t214*s3 + t217*c3;
   // Link 5, inward
-  const Scalar t218 = s4 - t1*Scalar(4.142036124794745) - t171*Scalar(10.299671592775042);
-  const Scalar t219 = t178 + t218*(c5*Scalar(1.4616));
+  const Scalar t220 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t168*Scalar(15.054);
+  const Scalar t221 = t175 + t220*c5;
   // Link 4, inward
-  const Scalar t220 = -(t181*Scalar(0.6841817186644773) + t218*s5);
-  const Scalar t221 = t184 - t220;
-  const Scalar t222 = t189 + (t76 - t219*(s4*Scalar(4e-05)));
+  const Scalar t222 = -(t178 + t220*s5);
+  const Scalar t223 = t182*Scalar(0.04701250578971746) - t222;
+  const Scalar t224 = t187 + (t77 - t221*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t223 = Scalar(118.44) - t219*c4 - t78 + t184*Scalar(31.0896);
+  const Scalar t225 = Scalar(118.44) - t221*c4 - t79*Scalar(25000) + t182;
   // Link 2, inward
-  const Scalar t224 = t193*Scalar(21.27093596059113)
-      + (t221*c3 - t223*(s3*Scalar(0.6841817186644773)));
-  const Scalar t225 = t192 + t221*(s3*Scalar(1.4616)) + t223*c3;
+  const Scalar t226 = t192 + (t223*c3 - t225*s3);
+  const Scalar t227 = t191 + (t223*s3 + t225*c3);
   // Link 5, inward
-  const Scalar t226 = t69 - t197;
-  const Scalar t227 = t70 - t198;
-  const Scalar t228 = t226*c5 - t43*Scalar(0.062289772019434406);
+  const Scalar t228 = t70 - t196;
+  const Scalar t229 = t228*Scalar(0.00064216);
+  const Scalar t230 = t71 - t197;
+  const Scalar t231 = t229*c5 - t44;
   // Link 4, inward
-  const Scalar t229 = t226*(s5*Scalar(1.6054)) - t46;
-  const Scalar t230 = t49 - t229*Scalar(6.841817186644773);
-  const Scalar t231 = t227*(c4*Scalar(0.00024216)) - t228*(s4*Scalar(0.00064216)) - t56;
+  const Scalar t232 = t229*s5 - t47;
+  const Scalar t233 = t50 - t232*Scalar(17104.54296661193);
+  const Scalar t234 = t230*c4 - t231*s4 - t56;
   // Link 3, inward
-  const Scalar t232 = t227*(s4*Scalar(4.142036124794745)) + Scalar(81.03448275862068)
-      + t228*(c4*Scalar(10.983853311439518)) + t49*Scalar(21.27093596059113);
+  const Scalar t235 = t231*c4 + t230*s4;
+  const Scalar t236 = t235*Scalar(17104.54296661193)
+      + (t50*Scalar(21.27093596059113) + Scalar(81.03448275862068));
   // Link 2, inward
-  const Scalar t233 = t63 + (t230*c3 - t232*s3);
-  const Scalar t234 = t232*c3 + t230*s3 + t61;
+  const Scalar t237 = t233*c3 - t236*s3 + t63;
+  const Scalar t238 = t236*c3 + (t61 + t233*s3);
   // Link 5, outward
-  const Scalar t235 = t86 + Scalar(1);
+  const Scalar t239 = t88 + Scalar(1);
   // Link 5, inward
-  const Scalar t236 = t235*s5 + t87;
-  const Scalar t237 = t235*c5 - t89;
-  const Scalar t238 = t86*Scalar(0.5211294296001516) + (c5*c5);
+  const Scalar t240 = t239*s5 + t87*c5;
+  const Scalar t241 = t239*c5 - t87*s5;
+  const Scalar t242 = t88*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t239 = t236*c4 + t0*Scalar(2);
-  const Scalar t240 = t67 - t236*(s4*Scalar(0.5));
-  const Scalar t241 = t240*Scalar(2.9457646389994316) + (t238*c4 + t93*Scalar(0.06924388857305287));
-  const Scalar t242 = t85 - t240*Scalar(0.28919667590027703);
-  const Scalar t243 = t95 - t238*(s4*Scalar(0.00084432)) - t237*Scalar(5.8464e-05)
-      - t239*Scalar(0.001243584);
+  const Scalar t243 = t240*c4 + t0*Scalar(2);
+  const Scalar t244 = t68*Scalar(6.151483973090621) - t240*(s4*Scalar(3.0757419865453106));
+  const Scalar t245 = t244
+      + (t242*(c4*Scalar(2.0882469331222793)) + t90*Scalar(0.14459833795013852));
+  const Scalar t246 = t87 - t244*Scalar(0.04701250578971746);
+  const Scalar t247 = t92 - t242*(s4*Scalar(0.00084432)) - t241*Scalar(5.8464e-05)
+      - t243*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t244 = t237*c3 - t239*s3;
-  const Scalar t245 = t239*c3 + t237*s3;
+  const Scalar t248 = t241*c3 - t243*s3;
+  const Scalar t249 = t243*c3 + t241*s3;
   // Link 2, inward
-  const Scalar t246 = t241*(s3*Scalar(2.0882469331222793)) - t240*Scalar(6.151483973090621)
-      + (t242*c3 + t245*Scalar(1.0688167787890779));
-  const Scalar t247 = t241*c3 - t242*(s3*Scalar(0.47887057039984837))
-      + t244*Scalar(0.5118249005116543);
+  const Scalar t250 = t245*s3 - t244 + t246*c3 + t249*Scalar(1.0688167787890779);
+  const Scalar t251 = t245*c3 - t246*s3 + t248*Scalar(1.0688167787890779);
   // Link 5, inward
-  const Scalar t248 = t85 + s5;
-  const Scalar t249 = t85 - t248*Scalar(0.16518004625041294);
+  const Scalar t252 = t87 + s5;
+  const Scalar t253 = t87*Scalar(0.00024216) - t252*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t250 = t249*s4 + t92*Scalar(5.1353815659068385);
-  const Scalar t251 = t96 + t249*(c4*Scalar(0.00024216));
+  const Scalar t254 = t253*(s4*Scalar(17104.54296661193)) + t1*Scalar(21.27093596059113);
+  const Scalar t255 = t253*c4 + t2;
   // Link 2, inward
-  const Scalar t252 = t103 - t250*(s3*Scalar(4.142036124794745));
-  const Scalar t253 = t250*c3 - t106*Scalar(0.24142715559960357);
+  const Scalar t256 = t99 - t254*s3;
+  const Scalar t257 = t254*c3 + t102;
   // Link 4, inward
-  const Scalar t254 = t1*Scalar(31.0896) + t67;
-  const Scalar t255 = s5 - t1*Scalar(1.4616);
+  const Scalar t258 = t1*Scalar(31.0896) + t68;
+  const Scalar t259 = s5 - t1*Scalar(1.4616);
   // Link 2, inward
-  const Scalar t256 = t254*s3 + t255*c3 - t115*Scalar(31.0896);
-  const Scalar t257 = t254*c3 - t111*Scalar(10.8036) - t255*s3;
+  const Scalar t260 = t107 + t1;
+  const Scalar t261 = t258*s3 + t259*c3 - t260*Scalar(31.0896);
+  const Scalar t262 = t258*c3 - t259*s3 - t108*Scalar(8687.471051412691);
   // Link 3, outward
-  const Scalar t258 = c23*s23;
-  const Scalar t259 = (c23*c23);
-  const Scalar t260 = t259 - t258*Scalar(35.12630541871921);
-  const Scalar t261 = (s23*s23);
-  const Scalar t262 = t258 - t261*Scalar(35.12630541871921);
-  const Scalar t263 = t20*Scalar(3343.6016625) + t259*Scalar(118.44);
-  const Scalar t264 = t20*Scalar(0.8036809249408984) + t258;
-  const Scalar t265 = t259 - t261;
-  const Scalar t266 = t19*Scalar(0.028468692852254496) + t17;
-  const Scalar t267 = t258 - t265*Scalar(0.03467397993703832);
-  const Scalar t268 = t266 - t267*Scalar(0.8447385577351252);
+  const Scalar t263 = c23*s23;
+  const Scalar t264 = (c23*c23);
+  const Scalar t265 = t264 - t263*Scalar(35.12630541871921);
+  const Scalar t266 = (s23*s23);
+  const Scalar t267 = t263 - t266*Scalar(35.12630541871921);
+  const Scalar t268 = t264*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t269 = t263*Scalar(1.244274896873456) + Scalar(1);
+  const Scalar t270 = t19*Scalar(35.12630541871921) + t21;
+  const Scalar t271 = t264 - t266;
+  const Scalar t272 = t263*Scalar(29.672544577972378) - t271*Scalar(1.0288652153774895);
+  const Scalar t273 = t270 - t272;
+  const Scalar t274 = t273*Scalar(8.428403846153847);
   // Link 4, outward
-  const Scalar t269 = t17 - t258;
-  const Scalar t270 = t269*Scalar(21.27093596059113) + t259;
-  const Scalar t271 = t20*c4;
-  const Scalar t272 = t270*(s4*Scalar(0.13528823725424857)) + t271;
-  const Scalar t273 = c23*Scalar(40)*t4;
-  const Scalar t274 = t3*c23;
-  const Scalar t275 = t3*Scalar(0.75)*t4;
+  const Scalar t275 = t19 - t263;
+  const Scalar t276 = t275*Scalar(21.27093596059113) + t264;
+  const Scalar t277 = t276*(s4*Scalar(1.4616)) + c4*Scalar(10.8036);
+  const Scalar t278 = c23*Scalar(40)*t4;
+  const Scalar t279 = t3*c23;
+  const Scalar t280 = t3*Scalar(0.75)*t4;
   // Link 5, outward
-  const Scalar t276 = t20*s4;
-  const Scalar t277 = t270*c4 - t276*Scalar(7.391625615763547);
-  const Scalar t278 = t19 - t261;
-  const Scalar t279 = t278*Scalar(21.27093596059113) + t258;
-  const Scalar t280 = t277*c5 - t279*s5;
-  const Scalar t281 = t10*t7;
-  const Scalar t282 = (t7*t7);
-  const Scalar t283 = (t4*t4);
-  const Scalar t284 = t282 + t283;
-  const Scalar t285 = t10*t4;
-  const Scalar t286 = t285*Scalar(16.054) - t272*Scalar(10.8036);
-  const Scalar t287 = t7*t4;
-  const Scalar t288 = t281*Scalar(6.054) - t280*Scalar(1.4616);
+  const Scalar t281 = t276*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t282 = t21 - t266;
+  const Scalar t283 = t282*Scalar(21.27093596059113) + t263;
+  const Scalar t284 = t281*c5 - t283*s5;
+  const Scalar t285 = t10*t7;
+  const Scalar t286 = (t7*t7);
+  const Scalar t287 = (t4*t4);
+  const Scalar t288 = t286 + t287;
+  const Scalar t289 = t10*t4;
+  const Scalar t290 = t289*Scalar(16.054) - t277;
+  const Scalar t291 = t7*t4;
+  const Scalar t292 = t285*Scalar(6.054) - t284*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t289 = t285 - t286;
-  const Scalar t290 = t281*Scalar(4e-05) - t288*Scalar(4e-05);
-  const Scalar t291 = t281*c5;
-  const Scalar t292 = t284*s5 + t291;
-  const Scalar t293 = t281*s5;
-  const Scalar t294 = t284*c5 - t293;
+  const Scalar t293 = t289 - t290;
+  const Scalar t294 = t292 - t285;
+  const Scalar t295 = -t294*Scalar(4e-05);
+  const Scalar t296 = t285*c5;
+  const Scalar t297 = t288*s5 + t296;
+  const Scalar t298 = t285*s5;
+  const Scalar t299 = t288*c5 - t298;
   // Link 4, inward
-  const Scalar t295 = t287*(s5*Scalar(10));
-  const Scalar t296 = t273 - t295;
-  const Scalar t297 = t289*c5 + t296;
-  const Scalar t298 = t290*Scalar(769.2307692307693) + t274;
-  const Scalar t299 = t287*c5;
-  const Scalar t300 = t275 - t299;
-  const Scalar t301 = t289*(s5*Scalar(4e-05)) - t300*Scalar(0.0004);
-  const Scalar t302 = t292*c4 + t285*s4;
-  const Scalar t303 = t285*c4 - t292*s4;
+  const Scalar t300 = t278 - t291*(s5*Scalar(10));
+  const Scalar t301 = t293*c5 + t300;
+  const Scalar t302 = t301*Scalar(0.03216509700993258);
+  const Scalar t303 = t295*Scalar(769.2307692307693) + t279;
+  const Scalar t304 = t291*c5;
+  const Scalar t305 = t280 - t304;
+  const Scalar t306 = t305*Scalar(10);
+  const Scalar t307 = t293*s5 - t306;
+  const Scalar t308 = t307*Scalar(4e-05);
+  const Scalar t309 = t297*c4 + t289*s4;
+  const Scalar t310 = t289*c4 - t297*s4;
   // Link 3, inward
-  const Scalar t304 = t260 - t302*Scalar(0.11349753694581281);
-  const Scalar t305 = t262 - t294*Scalar(0.11349753694581281);
-  const Scalar t306 = t298*s4;
-  const Scalar t307 = t263 - t306*Scalar(32.5);
-  const Scalar t308 = t307 + (t297*c4 - t303*Scalar(31.0896));
-  const Scalar t309 = t264 - t303*Scalar(0.012340425531914894);
-  const Scalar t310 = t309 - t301*Scalar(211.0773387369132);
-  const Scalar t311 = t298*c4;
-  const Scalar t312 = t311 + t268*Scalar(296.05868769230767);
-  const Scalar t313 = t302*Scalar(21.27093596059113) + t294;
-  const Scalar t314 = t312*Scalar(0.0013) + (t297*(s4*Scalar(4e-05)) - t313*Scalar(5.8464e-05));
-  const Scalar t315 = t304*c3 + t305*s3;
-  const Scalar t316 = t305*c3 - t304*s3;
+  const Scalar t311 = t265 - t309*Scalar(0.11349753694581281);
+  const Scalar t312 = t267 - t299*Scalar(0.11349753694581281);
+  const Scalar t313 = t303*s4;
+  const Scalar t314 = t268 - t310;
+  const Scalar t315 = t302*c4 + t314 - t313*Scalar(1.045365652822809);
+  const Scalar t316 = t269 - t310*Scalar(0.015354881706097967);
+  const Scalar t317 = t316 - t308*Scalar(262.6382338891962);
+  const Scalar t318 = t303*c4;
+  const Scalar t319 = t318 + t274;
+  const Scalar t320 = t319*Scalar(0.0013);
+  const Scalar t321 = t309 + t299*Scalar(0.04701250578971746);
+  const Scalar t322 = t302*s4 - t321;
+  const Scalar t323 = t320 + t322*Scalar(0.001243584);
+  const Scalar t324 = t311*c3 + t312*s3;
+  const Scalar t325 = t312*c3 - t311*s3;
   // Link 2, inward
-  const Scalar t317 = t15 - t303*Scalar(0.26249240121580547);
-  const Scalar t318 = t315*Scalar(0.8036809249408984) - t317;
-  const Scalar t319 = t310*c3 - t318 - t308*(s3*Scalar(0.008443093549476529));
-  const Scalar t320 = t316*Scalar(95.18796875) + t13;
-  const Scalar t321 = t308*c3 + (t310*(s3*Scalar(118.44)) + t320);
-  const Scalar t322 = t319*(c2*Scalar(0.0047376)) - t321*(s2*Scalar(4e-05));
+  const Scalar t326 = t323 + (t325*Scalar(0.010956925) - t17);
+  const Scalar t327 = t15 - t310*Scalar(0.3266127054528622);
+  const Scalar t328 = t324 - t327;
+  const Scalar t329 = t317*c3 - t328 - t315*(s3*Scalar(0.3266127054528622));
+  const Scalar t330 = t325 + t13;
+  const Scalar t331 = t315*(c3*Scalar(0.3266127054528622)) + (t317*s3 + t330);
+  const Scalar t332 = t329*c2 - t331*s2;
+  const Scalar t333 = t332*Scalar(0.00380751875);
   // Link 4, outward
-  const Scalar t323 = t3 - s4;
-  const Scalar t324 = t4 + c4;
-  const Scalar t325 = c23*c4;
-  const Scalar t326 = c23*s4;
-  const Scalar t327 = Scalar(0.04701250578971746) - t258 + t259*Scalar(0.04701250578971746) - t120;
-  const Scalar t328 = t324*(c23*Scalar(2.4915908807773763)) - t325*Scalar(0.4671732901457581);
-  const Scalar t329 = t323*c23;
-  const Scalar t330 = s23*Scalar(4) - t323*Scalar(0.75)*t324;
+  const Scalar t334 = t3 - s4;
+  const Scalar t335 = t4 + c4;
+  const Scalar t336 = c23*c4;
+  const Scalar t337 = c23*s4;
+  const Scalar t338 = Scalar(0.04701250578971746) - t263 + t264*Scalar(0.04701250578971746) - t116;
+  const Scalar t339 = t335*(c23*Scalar(2.4915908807773763)) - t336*Scalar(0.4671732901457581);
+  const Scalar t340 = t334*(c23*Scalar(2.0244175906316184));
+  const Scalar t341 = s23*Scalar(2.4915908807773763) - t334*Scalar(0.4671732901457581)*t335;
   // Link 5, outward
-  const Scalar t331 = t323*c5 + t5;
-  const Scalar t332 = t9 - t323*s5;
-  const Scalar t333 = t325*c5 - s23*s5;
-  const Scalar t334 = t4*Scalar(0.04701250578971746) + t326;
-  const Scalar t335 = t327*(c4*Scalar(0.5)) + (t334 - t122*s4);
-  const Scalar t336 = t261 + Scalar(1) - t258*Scalar(0.04701250578971746) - t121;
-  const Scalar t337 = t331*t332;
-  const Scalar t338 = t326 - t337;
-  const Scalar t339 = (t331*t331) + (t324*t324);
-  const Scalar t340 = t332*t324;
-  const Scalar t341 = t340 + t333;
-  const Scalar t342 = t3*Scalar(0.04701250578971746) + t325;
-  const Scalar t343 = t342 - t122*c4 - t327*(s4*Scalar(0.5));
-  const Scalar t344 = t335*c5 + t336*(s5*Scalar(0.5));
+  const Scalar t342 = t334*c5 + t5;
+  const Scalar t343 = t9 - t334*s5;
+  const Scalar t344 = t336*c5 - s23*s5;
+  const Scalar t345 = t337*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t346 = t338*c4 + (t345 - s4*Scalar(2)*t118);
+  const Scalar t347 = t266 + Scalar(1) - t263*Scalar(0.04701250578971746) - t117;
+  const Scalar t348 = t342*t343;
+  const Scalar t349 = t337 - t348;
+  const Scalar t350 = (t342*t342) + (t335*t335);
+  const Scalar t351 = t343*t335;
+  const Scalar t352 = t351 + t344;
+  const Scalar t353 = t3*Scalar(0.04701250578971746) + t336;
+  const Scalar t354 = t353 - t118*c4 - t338*(s4*Scalar(0.5));
+  const Scalar t355 = t346*c5 + t347*s5;
   // Link 6, outward
-  const Scalar t345 = t325*s5 + c5*s23;
+  const Scalar t356 = t336*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t346 = t340*Scalar(0.9377102279805656) + t333*Scalar(0.3771022798056559);
-  const Scalar t347 = t343*Scalar(3.873128192350816) + t346;
-  const Scalar t348 = t331*t324 + t345*Scalar(0.1);
-  const Scalar t349 = t326 - t337*Scalar(0.3148125077862215);
-  const Scalar t350 = t344*Scalar(3.873128192350816) + t349;
-  const Scalar t351 = t338*c5 - t339*s5;
-  const Scalar t352 = t338*s5 + t339*c5;
+  const Scalar t357 = t351*Scalar(0.9377102279805656) + t344*Scalar(0.3771022798056559);
+  const Scalar t358 = t354*Scalar(3.873128192350816) + t357;
+  const Scalar t359 = t342*(t335*Scalar(0.6228977201943441)) + t356*Scalar(0.062289772019434406);
+  const Scalar t360 = t337 - t348*Scalar(0.3148125077862215);
+  const Scalar t361 = t355*Scalar(1.936564096175408) + t360;
+  const Scalar t362 = t349*c5 - t350*s5;
+  const Scalar t363 = t349*s5 + t350*c5;
   // Link 4, inward
-  const Scalar t353 = t348*(s5*Scalar(0.6228977201943441));
-  const Scalar t354 = t328 - t353;
-  const Scalar t355 = t347*c5 - t354;
-  const Scalar t356 = t350*Scalar(0.49396923076923077) + t329;
-  const Scalar t357 = t348*c5;
-  const Scalar t358 = t357 + t330;
-  const Scalar t359 = t358 - t347*(s5*Scalar(1.6054));
-  const Scalar t360 = t351*c4 - t341*s4;
-  const Scalar t361 = t351*s4 + t341*c4;
+  const Scalar t364 = t359*s5;
+  const Scalar t365 = t339 - t364;
+  const Scalar t366 = t358*c5 - t365;
+  const Scalar t367 = t361 + t340;
+  const Scalar t368 = t359*c5;
+  const Scalar t369 = t368 + t341;
+  const Scalar t370 = t369 - t358*s5;
+  const Scalar t371 = t362*c4 - t352*s4;
+  const Scalar t372 = t371*Scalar(0.11349753694581281);
+  const Scalar t373 = t362*s4 + t352*c4;
+  const Scalar t374 = t373*Scalar(0.3266127054528622);
   // Link 3, inward
-  const Scalar t362 = t360*Scalar(0.11349753694581281) + (t260 + Scalar(1));
-  const Scalar t363 = t352*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t262);
-  const Scalar t364 = t361*Scalar(0.0016155632593988758) + (s23*Scalar(0.028468692852254496) + c23);
-  const Scalar t365 = s23*Scalar(0.03297366185967152) + c23;
-  const Scalar t366 = t361*Scalar(0.26249240121580547) + t365*Scalar(144.3283341776427);
-  const Scalar t367 = t355*(c4*Scalar(0.13554542384329618))
-      + (Scalar(1) - t259 - t122*Scalar(162.4773277608916)) + t366
-      + t356*(s4*Scalar(0.27440054035798717));
-  const Scalar t368 = s23*Scalar(1.4871654886957997) + c23;
-  const Scalar t369 = t361 + t368*Scalar(385.6458333333333);
-  const Scalar t370 = t359*Scalar(6.841817186644773)
-      + (t369 - (t122*Scalar(374.8263888888889) + t258*Scalar(81.03448275862068)));
-  const Scalar t371 = t352*Scalar(5.8464e-05) - t360*Scalar(0.001243584);
-  const Scalar t372 = t121*Scalar(0.010956925) - t120*Scalar(0.384876294)
-      - t267*Scalar(0.3251198455) - t355*(s4*Scalar(0.00064216)) - t371 + t356*(c4*Scalar(0.0013));
-  const Scalar t373 = t362*c3 - t363*s3;
-  const Scalar t374 = t362*s3 + t363*c3;
+  const Scalar t375 = t372 + (t265 + Scalar(1));
+  const Scalar t376 = t363*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t267);
+  const Scalar t377 = t374 + (c23*Scalar(202.16646024395808) + s23*Scalar(5.7554148617127625));
+  const Scalar t378 = s23*Scalar(0.03297366185967152) + c23;
+  const Scalar t379 = t374 + t378*Scalar(179.58412312480405);
+  const Scalar t380 = t367*s4 + t366*c4;
+  const Scalar t381 = t380*Scalar(0.028481711358062604)
+      + (t379*Scalar(0.1688748131741487) + (t266*Scalar(0.21012669074678803) - t118*Scalar(34.14082320377739)));
+  const Scalar t382 = t374 - t263*Scalar(26.466891648766417);
+  const Scalar t383 = s23*Scalar(1.4871654886957997) + c23;
+  const Scalar t384 = t382*Scalar(0.00793922813208712) + t383;
+  const Scalar t385 = t384 + (t370*Scalar(0.028481711358062604) - t118*Scalar(0.9719446095114617));
+  const Scalar t386 = t363*Scalar(0.005335803612783696) - t372;
+  const Scalar t387 = t367*c4 - t366*s4;
+  const Scalar t388 = t387*Scalar(0.05860768418146515)
+      + (t117 - t272 - t116*Scalar(35.12630541871921) - t386);
+  const Scalar t389 = t375*c3 - t376*s3;
+  const Scalar t390 = t375*s3 + t376*c3;
   // Link 2, inward
-  const Scalar t375 = t373*Scalar(0.004946418900510407) + t364;
-  const Scalar t376 = t15 - t375*Scalar(162.4773277608916);
-  const Scalar t377 = t376 + t367*s3;
-  const Scalar t378 = t370*c3
-      + (c2*Scalar(242.85714285714286) + Scalar(11808.828398672687) + s2*Scalar(57299.794813902576))
-      - t377*Scalar(81.03448275862068);
-  const Scalar t379 = t13 - t374*Scalar(95.18796875);
-  const Scalar t380 = t367*(c3*Scalar(118.44))
-      + (t370*(s3*Scalar(1.4616)) + (c2*Scalar(3656.32) + Scalar(593.775) + s2*Scalar(354.96)))
-      - t379;
+  const Scalar t391 = t389 + t377;
+  const Scalar t392 = t385*c3 - t381*s3;
+  const Scalar t393 = t392*Scalar(1.587953431372549)
+      + (t391*Scalar(0.26816533905228757) + (s2*Scalar(235.94033158665766) + c2 - t11*Scalar(1.6727941176470589) + t12*Scalar(48.62458752394636)));
+  const Scalar t394 = t381*c3 + t385*s3;
+  const Scalar t395 = t394*Scalar(0.15416045368020304)
+      + (t390*Scalar(0.026033817814086296) + (s2*Scalar(0.09708121827411167) + c2 - t11*Scalar(4.720534194900884) + t14*Scalar(22.875379037489317)));
   // Link 4, outward
-  const Scalar t381 = t270*Scalar(0.02350625289485873) + Scalar(0.02350625289485873);
+  const Scalar t396 = t276*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t382 = t381*c4 + (t334 - t276*Scalar(0.17374942102825383));
-  const Scalar t383 = Scalar(21.27093596059113) - t279;
-  const Scalar t384 = t382*c5 + t383*(s5*Scalar(0.02350625289485873));
+  const Scalar t397 = t396*c4 + (t345*Scalar(2.8777074308563813) - s4);
+  const Scalar t398 = Scalar(21.27093596059113) - t283;
+  const Scalar t399 = t396*s4 + c4;
+  const Scalar t400 = t397*(c5*Scalar(7.391625615763547)) + t398*s5;
   // Link 5, inward
-  const Scalar t385 = t346 + (t342*Scalar(3.873128192350816) - t271*Scalar(0.6729537809891616))
-      - t381*(s4*Scalar(3.873128192350816));
-  const Scalar t386 = t384*Scalar(3.873128192350816) + t349;
+  const Scalar t401 = t357 + t353*Scalar(3.873128192350816) - t399*Scalar(0.6729537809891616);
+  const Scalar t402 = t400*Scalar(0.09104273078360534) + t360;
   // Link 4, inward
-  const Scalar t387 = t385*c5 - t354;
-  const Scalar t388 = t386*Scalar(0.49396923076923077) + t329;
-  const Scalar t389 = t358 - t385*(s5*Scalar(1.6054));
+  const Scalar t403 = t401*c5 - t365;
+  const Scalar t404 = t402 + t340;
+  const Scalar t405 = t369 - t401*s5;
   // Link 3, inward
-  const Scalar t390 = t388*(s4*Scalar(0.27440054035798717))
-      + (t366 + (Scalar(1) - t263*Scalar(0.008443093549476529)) + t387*(c4*Scalar(0.13554542384329618)));
-  const Scalar t391 = t369*Scalar(0.012340425531914894) - t264 + t389*Scalar(0.08443093549476528);
-  const Scalar t392 = t388*(c4*Scalar(0.0013))
-      + (t268*Scalar(0.384876294) - t371 - t387*(s4*Scalar(0.00064216)));
+  const Scalar t406 = t404*s4 + t403*c4;
+  const Scalar t407 = t264*Scalar(1.244274896873456) + Scalar(33.882030521845756) - t379
+      - t406*Scalar(0.16865576827428624);
+  const Scalar t408 = Scalar(1) - t384*Scalar(5.9215461512829055)
+      - t405*Scalar(0.16865576827428624);
+  const Scalar t409 = t404*c4 - t403*s4;
+  const Scalar t410 = t409*Scalar(0.05860768418146515) + (t273 - t386);
   // Link 2, inward
-  const Scalar t393 = t391*c3 - t376 - t390*s3;
-  const Scalar t394 = t390*c3 + (t391*s3 - t379*Scalar(0.008443093549476529));
+  const Scalar t411 = t408*c3 + (t15 - t391) - t407*s3;
+  const Scalar t412 = t407*c3 + (t408*s3 + (t13 - t390));
   // Link 4, outward
-  const Scalar t395 = c23 + Scalar(1);
+  const Scalar t413 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t396 = t395*s5 + t6;
-  const Scalar t397 = t395*c5 - t8;
-  const Scalar t398 = t4*c5;
-  const Scalar t399 = t396*t397;
-  const Scalar t400 = t3 - t399;
-  const Scalar t401 = (t396*t396) + t283;
-  const Scalar t402 = t397*t4;
-  const Scalar t403 = t402 - t398;
+  const Scalar t414 = t413*s5 + t6;
+  const Scalar t415 = t413*c5 - t8;
+  const Scalar t416 = t4*c5;
+  const Scalar t417 = t414*t415;
+  const Scalar t418 = t3 - t417;
+  const Scalar t419 = (t414*t414) + t287;
+  const Scalar t420 = t415*t4;
+  const Scalar t421 = t420 - t416;
   // Link 6, outward
-  const Scalar t404 = t4*s5;
+  const Scalar t422 = t4*s5;
   // Link 5, inward
-  const Scalar t405 = t402 - t398*Scalar(0.40215225189318454) - t272*Scalar(0.7176564368274213);
-  const Scalar t406 = t396*t4 - t404*Scalar(0.1);
-  const Scalar t407 = t280*Scalar(0.09104273078360534) + (t3 - t399*Scalar(0.3148125077862215));
-  const Scalar t408 = t400*c5 - t401*s5;
-  const Scalar t409 = t400*s5 + t401*c5;
+  const Scalar t423 = t420*Scalar(1.5054) - t416*Scalar(0.6054) - t277*Scalar(0.1);
+  const Scalar t424 = t414*t4 - t422*Scalar(0.1);
+  const Scalar t425 = t284*Scalar(0.09104273078360534) + (t3 - t417*Scalar(0.3148125077862215));
+  const Scalar t426 = t418*c5 - t419*s5;
+  const Scalar t427 = t418*s5 + t419*c5;
   // Link 4, inward
-  const Scalar t410 = t405*c5
-      + (t406*(s5*Scalar(0.6642752756742394)) - (t395*Scalar(2.6571011026969575)*t4 + t4*Scalar(0.49820645675567954)));
-  const Scalar t411 = t407*Scalar(0.49396923076923077) + t3*t395;
-  const Scalar t412 = t406*c5 - t275 - t405*(s5*Scalar(1.5054));
-  const Scalar t413 = t408*c4 - t403*s4;
-  const Scalar t414 = t408*s4 + t403*c4;
+  const Scalar t428 = t423*c5 + (t424*s5 - (t4*Scalar(4)*t413 + t4*Scalar(0.75)));
+  const Scalar t429 = t425*Scalar(0.49396923076923077) + t3*t413;
+  const Scalar t430 = t424*c5 - t280 - t423*s5;
+  const Scalar t431 = t426*c4 - t421*s4;
+  const Scalar t432 = t426*s4 + t421*c4;
   // Link 3, inward
-  const Scalar t415 = t413*Scalar(0.11349753694581281) + t260;
-  const Scalar t416 = t262 - t409*Scalar(0.11349753694581281);
-  const Scalar t417 = t411*(s4*Scalar(2.158894645941278))
-      + (t410*c4 + (t414*Scalar(2.0652052610601834) - t263*Scalar(0.06642752756742394)));
-  const Scalar t418 = t264 - t414*Scalar(0.012340425531914894) - t412*Scalar(0.08443093549476528);
-  const Scalar t419 = t411*c4
-      + (t413*Scalar(0.9566030769230769) + (t268*Scalar(296.05868769230767) - t409*Scalar(0.04497230769230769)) - t410*(s4*Scalar(0.4632)));
-  const Scalar t420 = t416*c3 - t415*s3;
-  const Scalar t421 = t415*c3 + t416*s3;
+  const Scalar t433 = t431*Scalar(0.11349753694581281) + t265;
+  const Scalar t434 = t267 - t427*Scalar(0.11349753694581281);
+  const Scalar t435 = t268 - t432;
+  const Scalar t436 = t429*(s4*Scalar(0.3414297040559551))
+      + (t428*(c4*Scalar(0.10505529355567848)) - t435*Scalar(0.3266127054528622));
+  const Scalar t437 = t269 - t432*Scalar(0.015354881706097967) - t430*Scalar(0.10505529355567848);
+  const Scalar t438 = t429*c4 + t274;
+  const Scalar t439 = t438*Scalar(0.0013)
+      + (t431*Scalar(0.001243584) - t427*Scalar(5.8464e-05) - t428*(s4*Scalar(0.0004)));
+  const Scalar t440 = t434*c3 - t433*s3;
   // Link 2, inward
-  const Scalar t422 = t417*(s3*Scalar(0.12710233029381965))
-      + (t15 - t414*Scalar(0.26249240121580547) - t421*Scalar(0.8036809249408984) + t418*c3);
-  const Scalar t423 = t417*c3
-      - (t418*(s3*Scalar(7.867676365085692)) + (t420*Scalar(6.323101418227713) + t13*Scalar(0.06642752756742394)));
+  const Scalar t441 = t433 - t437;
+  const Scalar t442 = t434 - t436;
+  const Scalar t443 = t15 - t432*Scalar(0.3266127054528622) - t441*c3 - t442*s3;
+  const Scalar t444 = t436*c3 - (t437*s3 + (t440 + t13));
   // Link 5, outward
-  const Scalar t424 = t4 + Scalar(1);
-  const Scalar t425 = t282 + (t424*t424);
-  const Scalar t426 = t10*t424;
-  const Scalar t427 = t426 + t10;
+  const Scalar t445 = t4 + Scalar(1);
+  const Scalar t446 = t286 + (t445*t445);
+  const Scalar t447 = t10*t445;
+  const Scalar t448 = t447 + t10;
   // Link 5, inward
-  const Scalar t428 = t426*Scalar(2.4866204162537167) + t10 - t272*Scalar(1.7845391476709613);
-  const Scalar t429 = t424*Scalar(10)*t7 + t7;
-  const Scalar t430 = t425*s5 + t291;
-  const Scalar t431 = t425*c5 - t293;
+  const Scalar t449 = t447*Scalar(15.054) + t10*Scalar(6.054) - t277;
+  const Scalar t450 = t445*Scalar(10)*t7 + t7;
+  const Scalar t451 = t446*s5 + t296;
+  const Scalar t452 = t446*c5 - t298;
   // Link 4, inward
-  const Scalar t432 = t429*s5 - t273;
-  const Scalar t433 = t428*c5 + t432*Scalar(0.16518004625041294);
-  const Scalar t434 = t429*c5 - t275*Scalar(10) - t428*(s5*Scalar(6.054));
-  const Scalar t435 = t430*c4 + t427*s4;
-  const Scalar t436 = t427*c4 - t430*s4;
+  const Scalar t453 = t449*c5 + (t450*s5 - t278);
+  const Scalar t454 = t453*Scalar(0.03216509700993258);
+  const Scalar t455 = t450*c5 - t280*Scalar(10) - t449*s5;
+  const Scalar t456 = t451*c4 + t448*s4;
+  const Scalar t457 = t448*c4 - t451*s4;
   // Link 3, inward
-  const Scalar t437 = t260 - t435*Scalar(0.11349753694581281);
-  const Scalar t438 = t262 - t431*Scalar(0.11349753694581281);
-  const Scalar t439 = t433*c4 + t436*Scalar(5.1353815659068385) - t307*Scalar(0.16518004625041294);
-  const Scalar t440 = t264 - t436*Scalar(0.012340425531914894) - t434*Scalar(0.008443093549476529);
-  const Scalar t441 = t312*Scalar(0.0013)
-      - (t433*(s4*Scalar(0.00024216)) + (t435*Scalar(0.001243584) + t431*Scalar(5.8464e-05)));
-  const Scalar t442 = t438*c3 - t437*s3;
-  const Scalar t443 = t437*c3 + t438*s3;
+  const Scalar t458 = t265 - t456*Scalar(0.11349753694581281);
+  const Scalar t459 = t267 - t452*Scalar(0.11349753694581281);
+  const Scalar t460 = t454*c4 - t268;
+  const Scalar t461 = t460 + t457;
+  const Scalar t462 = t313*Scalar(0.3414297040559551) + t461*Scalar(0.3266127054528622);
+  const Scalar t463 = t269 - t457*Scalar(0.015354881706097967) - t455*Scalar(0.010505529355567849);
+  const Scalar t464 = t454*s4 + t456;
+  const Scalar t465 = t320 - (t464*Scalar(0.001243584) + t452*Scalar(5.8464e-05));
+  const Scalar t466 = t459*c3 - t458*s3;
   // Link 2, inward
-  const Scalar t444 = t439*(s3*Scalar(0.051114488348530905))
-      + (t15 - t436*Scalar(0.26249240121580547) - t443*Scalar(0.8036809249408984) + t440*c3);
-  const Scalar t445 = t439*c3
-      - (t440*(s3*Scalar(19.56392467789891)) + (t442*Scalar(15.723153080607863) + t13*Scalar(0.16518004625041294)));
+  const Scalar t467 = t458 - t463;
+  const Scalar t468 = t459 - t462;
+  const Scalar t469 = t15 - t457*Scalar(0.3266127054528622) - t467*c3 - t468*s3;
+  const Scalar t470 = t462*c3 - (t463*s3 + (t466 + t13));
   // Link 6, outward
-  const Scalar t446 = t10 + Scalar(1);
+  const Scalar t471 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t447 = t446*t4 - t286;
-  const Scalar t448 = t446*t7 - t288;
+  const Scalar t472 = t471*t4 - t290;
+  const Scalar t473 = t471*t7 - t292;
   // Link 4, inward
-  const Scalar t449 = t447*c5 + t296;
-  const Scalar t450 = t448*Scalar(0.03076923076923077) + t274;
-  const Scalar t451 = t447*(s5*Scalar(0.1)) - t300;
+  const Scalar t474 = t472*c5 + t300;
+  const Scalar t475 = t474*Scalar(0.03216509700993258);
+  const Scalar t476 = t473*Scalar(0.03076923076923077) + t279;
+  const Scalar t477 = t472*s5 - t306;
   // Link 3, inward
-  const Scalar t452 = t449*c4 + (t263 - t303*Scalar(31.0896)) - t450*(s4*Scalar(32.5));
-  const Scalar t453 = t309 - t451*Scalar(0.08443093549476528);
-  const Scalar t454 = t450*c4
-      + (t449*(s4*Scalar(0.03076923076923077)) + (t268*Scalar(296.05868769230767) - t313*Scalar(0.04497230769230769)));
+  const Scalar t478 = t475*c4 + t314 - t476*(s4*Scalar(1.045365652822809));
+  const Scalar t479 = t316 - t477*Scalar(0.010505529355567849);
+  const Scalar t480 = t475*s4 - t321;
+  const Scalar t481 = t476*c4 + t274;
+  const Scalar t482 = t481*Scalar(0.0013) + t480*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t455 = t453*c3 - t318 - t452*(s3*Scalar(0.008443093549476529));
-  const Scalar t456 = t452*c3 + (t453*(s3*Scalar(118.44)) + t320);
-  const Scalar t457 = t393*c2 - t394*s2;
-  const Scalar t458 = t133*c2 - t134*s2;
-  const Scalar t459 = t194*c2 - t195*s2;
-  const Scalar t460 = t206*c2 - t207*s2;
-  const Scalar t461 = t233*c2 - t234*s2;
-  const Scalar t462 = t256*c2 + t257*s2;
-  const Scalar t463 = -(t314 + t316*Scalar(0.010956925));
-  const Scalar t464 = t205 + t59;
-  const Scalar t465 = t231 + t77;
-  const Scalar t466 = t251 + t97;
-  const Scalar t467 = t165 + t100;
-  const Scalar t468 = t112 - t192*Scalar(0.00011510829723425524);
-  const Scalar t469 = t314 - t454*Scalar(0.0013);
-  const Scalar t470 = t374*Scalar(0.010956925) - t463;
-  B[0] = t380*(s2*Scalar(4e-05)) + t66 - t378*(c2*Scalar(5.8464e-05)) - t322;
-  B[1] = t84 - t457*Scalar(0.0047376) - t322;
-  B[2] = t422*(c2*Scalar(0.0047376)) - t108 + t423*(s2*Scalar(0.00060216)) - t322;
-  B[3] = t444*(c2*Scalar(0.0047376)) + t445*(s2*Scalar(0.00024216)) - (t322 + t118);
-  B[4] = t455*(c2*Scalar(0.0047376)) - t456*(s2*Scalar(4e-05)) - t322;
-  B[5] = t66 - t458*Scalar(0.000233856) + t84;
-  B[6] = t168*(s2*Scalar(0.0004)) - t108 - t167*(c2*Scalar(0.001243584)) + t66;
-  B[7] = t66 - t118 - t459*Scalar(4e-05);
-  B[8] = t66 - t460*Scalar(5.8464e-05);
-  B[9] = t217*(s2*Scalar(0.0047376)) - t108 + t84 - t216*(c2*Scalar(5.8464e-05));
-  B[10] = t225*(s2*Scalar(4e-05)) - t118 - t224*(c2*Scalar(5.8464e-05)) + t84;
-  B[11] = t84 - t461*Scalar(5.8464e-05);
-  B[12] = t247*(s2*Scalar(0.00084432)) - t108 + (t246*(c2*Scalar(0.00040432)) - t118);
-  B[13] = t252*(c2*Scalar(5.8464e-05)) - t253*(s2*Scalar(0.00024216)) - t108;
-  B[14] = -(t462*Scalar(4e-05) + t118);
-  B[15] = t372 + t62 - t470;
-  B[16] = t392 + t81 - t470;
-  B[17] = t463 + (t419*Scalar(0.0013) + (t420*Scalar(0.010956925) - t100));
-  B[18] = t441 + (t442*Scalar(0.010956925) + t112) + t463;
-  B[19] = -t469;
-  B[20] = t132 - t61*Scalar(0.0006729691489503499) + t62 + t81;
-  B[21] = t62 - (t467 + t163);
-  B[22] = t468 - t190 + t62;
-  B[23] = t464;
-  B[24] = t81 - (t467 + t214);
-  B[25] = t468 - t222 + t81;
-  B[26] = t465;
-  B[27] = t112 - t100 + t243 - t244*Scalar(0.001243584);
-  B[28] = -t466;
-  B[29] = t0*Scalar(4e-05);
-  B[30] = t372 + t59 - t314;
-  B[31] = t392 + t77 - t314;
-  B[32] = t419*Scalar(0.0013) - t97 - t314;
-  B[33] = t109 - t314 + t441;
-  B[34] = -t469;
-  B[35] = t132 + t77 + t59;
-  B[36] = t59 - t97 - t163;
-  B[37] = t109 - t190 + t59;
-  B[38] = t464;
-  B[39] = t77 - t97 - t214;
-  B[40] = t109 - t222 + t77;
-  B[41] = t465;
-  B[42] = t109 - t97 + t243;
-  B[43] = -t466;
-  B[44] = t0*Scalar(4e-05);
-  B[45] = t301 - (t359*Scalar(0.0004) + t47);
-  B[46] = t301 - t74 - t389*Scalar(0.0004);
-  B[47] = t301 - t412*Scalar(0.0004);
-  B[48] = t301 - t434*Scalar(4e-05);
-  B[49] = t301 - t451*Scalar(0.0004);
-  B[50] = -(t129*Scalar(0.0012) + t74 + t47);
-  B[51] = t155*Scalar(0.0004) - t47;
-  B[52] = t182*Scalar(4e-05) - t47;
-  B[53] = t202*Scalar(0.0004) - t47;
-  B[54] = t212*Scalar(0.0004) - t74;
-  B[55] = t220*Scalar(5.8464e-05) - t74;
-  B[56] = t229*Scalar(0.0004) - t74;
-  B[57] = t85*Scalar(0.00040432);
+  const Scalar t483 = t479*c3 - t328 - t478*(s3*Scalar(0.3266127054528622));
+  const Scalar t484 = t478*(c3*Scalar(0.3266127054528622)) + (t479*s3 + t330);
+  const Scalar t485 = t411*c2 - t412*s2;
+  const Scalar t486 = t443*c2 + t444*s2;
+  const Scalar t487 = t469*c2 + t470*s2;
+  const Scalar t488 = t483*c2 - t484*s2;
+  const Scalar t489 = t131*c2 - t132*s2;
+  const Scalar t490 = t193*c2 - t194*s2;
+  const Scalar t491 = t207*c2 - t208*s2;
+  const Scalar t492 = t237*c2 - t238*s2;
+  const Scalar t493 = t261*c2 + t262*s2;
+  const Scalar t494 = -(t326 + t17);
+  const Scalar t495 = t206 + t59;
+  const Scalar t496 = t234 + t78;
+  const Scalar t497 = t255 + t93;
+  const Scalar t498 = t162*Scalar(0.010956925) + t96;
+  const Scalar t499 = t0*Scalar(4e-05);
+  const Scalar t500 = t109 - t191*Scalar(0.00011510829723425524);
+  const Scalar t501 = t323 - t482;
+  const Scalar t502 = t164*c2 - t165*s2;
+  const Scalar t503 = t218*c2 - t219*s2;
+  const Scalar t504 = t250*c2 + t251*s2;
+  const Scalar t505 = t256*c2 - t257*s2;
+  const Scalar t506 = t388 - t390;
+  const Scalar t507 = t390 - t410;
+  const Scalar t508 = t226*c2 - t227*s2;
+  B[0] = t67 - t393*(c2*Scalar(0.0141984)) + t395*(s2*Scalar(0.1462528)) - t333;
+  B[1] = t86 - t333 + t485*Scalar(0.00380751875);
+  B[2] = t486*Scalar(0.00380751875) - t105 - t333;
+  B[3] = t487*Scalar(0.00380751875) - (t333 + t114);
+  B[4] = t488*Scalar(0.00380751875) - t333;
+  B[5] = t67 - t489*Scalar(0.000233856) + t86;
+  B[6] = t67 - t105 - t502*Scalar(0.001243584);
+  B[7] = t67 - (t490*Scalar(4e-05) + t114);
+  B[8] = t67 - t491*Scalar(5.8464e-05);
+  B[9] = t86 - t105 - t503*Scalar(0.0047376);
+  B[10] = t86 - (t508*Scalar(4e-05) + t114);
+  B[11] = t86 - t492*Scalar(5.8464e-05);
+  B[12] = t504*Scalar(0.00040432) - (t114 + t105);
+  B[13] = t505*Scalar(5.8464e-05) - t105;
+  B[14] = -(t114 + t493*Scalar(4e-05));
+  B[15] = t506*Scalar(0.010956925) + (t62 - t17) - t326;
+  B[16] = t494 + (t82 - t507*Scalar(0.010956925));
+  B[17] = t494 + (t439 + (t440*Scalar(0.010956925) - t96));
+  B[18] = t494 + (t465 + (t466*Scalar(0.010956925) + t109));
+  B[19] = -t501;
+  B[20] = t130 - t61*Scalar(0.0006729691489503499) + t62 + t82;
+  B[21] = t62 - t160 - t498;
+  B[22] = t500 + (t62 - t188);
+  B[23] = t495;
+  B[24] = t82 - t215 - t498;
+  B[25] = t500 + (t82 - t224);
+  B[26] = t496;
+  B[27] = t247 + (t109 - t96) - t248*Scalar(0.001243584);
+  B[28] = -t497;
+  B[29] = t499;
+  B[30] = t388*Scalar(0.010956925) + t59 - t323;
+  B[31] = t78 - t323 + t410*Scalar(0.010956925);
+  B[32] = t439 - t93 - t323;
+  B[33] = t106 - t323 + t465;
+  B[34] = -t501;
+  B[35] = t130 + (t59 + t78);
+  B[36] = t59 - t93 - t160;
+  B[37] = t106 - t188 + t59;
+  B[38] = t495;
+  B[39] = t78 - t93 - t215;
+  B[40] = t106 - t224 + t78;
+  B[41] = t496;
+  B[42] = t247 + (t106 - t93);
+  B[43] = -t497;
+  B[44] = t499;
+  B[45] = t308 - (t370*Scalar(0.00064216) + t48);
+  B[46] = t308 - t75 - t405*Scalar(0.00064216);
+  B[47] = t308 - t430*Scalar(0.0004);
+  B[48] = t308 - t455*Scalar(4e-05);
+  B[49] = t308 - t477*Scalar(4e-05);
+  B[50] = -(t125*Scalar(4) + t75 + t48);
+  B[51] = t152 - t48;
+  B[52] = t179*Scalar(4e-05) - t48;
+  B[53] = t202 - t48;
+  B[54] = t213 - t75;
+  B[55] = t222*Scalar(4e-05) - t75;
+  B[56] = t232 - t75;
+  B[57] = t87*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t350*Scalar(0.00064216) + t38 - t290;
-  B[61] = t386*Scalar(0.00064216) + (t72 - t290);
-  B[62] = t407*Scalar(0.00064216) + t85*Scalar(0.00020216) - t290;
+  B[60] = t361*Scalar(0.00064216) + t39 - t295;
+  B[61] = t402*Scalar(0.00064216) + (t73 - t295);
+  B[62] = t425*Scalar(0.00064216) - t89 - t295;
   B[63] = Scalar(0);
-  B[64] = t448*Scalar(4e-05) - t290;
-  B[65] = t38 + (t127 + t72);
-  B[66] = t38 + (t85*Scalar(0.00020216) - t146*Scalar(0.00064216));
+  B[64] = t473*Scalar(4e-05) - t295;
+  B[65] = t123 + t73 + t39;
+  B[66] = t39 - (t144*Scalar(0.00064216) + t89);
   B[67] = Scalar(0);
-  B[68] = t200*Scalar(0.00024216) + t38;
-  B[69] = t72 + t85*Scalar(0.00020216) - t209*Scalar(0.00064216);
+  B[68] = t200 + t39;
+  B[69] = t73 - t89 - t210*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t227*Scalar(0.00024216) + t72;
+  B[71] = t230 + t73;
   B[72] = Scalar(0);
-  B[73] = t85*Scalar(0.00020216) - t249*Scalar(0.00024216);
+  B[73] = -(t253 + t89);
   B[74] = Scalar(0);
-  B[75] = -t345*Scalar(4e-05);
-  B[76] = -t345*Scalar(4e-05);
-  B[77] = t404*Scalar(4e-05);
+  B[75] = -t356*Scalar(4e-05);
+  B[76] = -t356*Scalar(4e-05);
+  B[77] = t422*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = t2*Scalar(4e-05);
+  B[81] = t2*Scalar(0.03216509700993258);
   B[82] = t0*Scalar(4e-05);
   B[83] = Scalar(0);
-  B[84] = t2*Scalar(4e-05);
+  B[84] = t2*Scalar(0.03216509700993258);
   B[85] = t0*Scalar(4e-05);
   B[86] = Scalar(0);
   B[87] = -s5*Scalar(4e-05);
@@ -2196,7 +2227,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 856 mul, 643 add, 0 div, 8 sin/cos, 0 sqrt.
+// 756 mul, 644 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2213,7 +2244,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 242 mul, 137 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 220 mul, 131 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2224,196 +2255,190 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  // Link 5, outward
-  const Scalar t0 = c5*s4;
-  const Scalar t1 = s4*s5;
-  // Link 4, inward
-  const Scalar t2 = c4*s5;
-  // Link 4, outward
-  const Scalar t3 = c4*s23;
-  const Scalar t4 = s23*s4;
-  // Link 5, outward
-  const Scalar t5 = t3*c5 + c23*s5;
-  const Scalar t6 = c23*c5 - t3*s5;
   // Link 3, outward
-  const Scalar t7 = (c2*c2);
-  const Scalar t8 = c2*s2;
-  const Scalar t9 = t7*c3 - t8*s3;
-  const Scalar t10 = t7*s3 + t8*c3;
-  const Scalar t11 = (s2*s2);
-  const Scalar t12 = t11 + t7;
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
   // Link 4, outward
-  const Scalar t13 = c4*Scalar(0.75)*s4;
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
   // Link 5, outward
-  const Scalar t14 = c3*c4 + c4*Scalar(0.04701250578971746);
-  const Scalar t15 = t0*t1;
-  const Scalar t16 = (t0*t0) + (c4*c4);
-  const Scalar t17 = t1*c4;
-  const Scalar t18 = c3*s4 + s4*Scalar(0.04701250578971746);
-  const Scalar t19 = t0*c4;
-  const Scalar t20 = t14*c5 + (s5 - s3*s5);
-  // Link 5, inward
-  const Scalar t21 = t17*Scalar(0.9377102279805656) - t18*Scalar(1.936564096175408);
-  const Scalar t22 = t20 + t15*Scalar(0.16256240028819927);
-  const Scalar t23 = t15*c5 - t16*s5;
-  const Scalar t24 = t16*(c5*Scalar(0.09104273078360534)) + t15*(s5*Scalar(0.09104273078360534));
-  const Scalar t25 = t19*(s5*Scalar(0.6228977201943441));
-  const Scalar t26 = t21*c5 - t25;
+  const Scalar t4 = t2*c5 + t1*s5;
+  const Scalar t5 = t1*c5 - t2*s5;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
   // Link 4, inward
-  const Scalar t27 = t19*c5;
-  const Scalar t28 = t13 - t27;
-  const Scalar t29 = t21*(s5*Scalar(1.6054)) - t28;
-  const Scalar t30 = t23*c4 - t17*s4;
-  const Scalar t31 = t23*(s4*Scalar(0.26249240121580547)) + t17*(c4*Scalar(0.26249240121580547));
-  const Scalar t32 = t29*Scalar(0.08443093549476528) - t31*Scalar(0.04701250578971746);
-  // Link 3, inward
-  const Scalar t33 = t30*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
-  const Scalar t34 = t24*Scalar(0.03549021971317673) + Scalar(1);
-  const Scalar t35 = t22*(s4*Scalar(0.26249240121580547)) + Scalar(1)
-      + t26*(c4*Scalar(0.13554542384329618)) + t31;
-  const Scalar t36 = t26*s4 + t24;
-  const Scalar t37 = t30 + t22*c4;
-  const Scalar t38 = s3*Scalar(0.028468692852254496) + c3 - t36*Scalar(0.0016684841597440657)
-      + t37*Scalar(0.0032311265187977517);
-  const Scalar t39 = t33*(c3*Scalar(28.230341628672747)) - t34*(s3*Scalar(28.230341628672747));
-  const Scalar t40 = t33*s3 + t34*c3;
-  // Link 2, inward
-  const Scalar t41 = t39 + t31;
-  const Scalar t42 = Scalar(145.7259674729821) - t32*c3 - t35*s3 + t41;
-  const Scalar t43 = Scalar(5.013297872340425) - t32*s3 + t35*c3 + t40*Scalar(28.230341628672747);
-  // Link 5, outward
-  const Scalar t44 = c4*c5 + s5*Scalar(21.27093596059113);
-  // Link 5, inward
-  const Scalar t45 = t17*Scalar(0.9377102279805656) - s4*Scalar(0.09104273078360534);
-  const Scalar t46 = t15*Scalar(0.3148125077862215) + t44*Scalar(0.09104273078360534);
-  const Scalar t47 = t45*c5 - t25;
-  // Link 4, inward
-  const Scalar t48 = t45*(s5*Scalar(1.6054)) - t28;
-  const Scalar t49 = t31*Scalar(0.04701250578971746) - t48*Scalar(0.08443093549476528);
-  const Scalar t50 = t46*c4 - t24 - t47*s4;
-  const Scalar t51 = t50*Scalar(0.00064216) + t30*Scalar(0.001243584);
-  // Link 3, inward
-  const Scalar t52 = t47*c4 + t46*s4;
-  const Scalar t53 = t52*Scalar(0.13554542384329618) + (t31 + Scalar(1));
-  // Link 2, inward
-  const Scalar t54 = t41 + (t49*c3 - t53*s3);
-  const Scalar t55 = t40*Scalar(28.230341628672747) + (t53*c3 + t49*s3);
-  // Link 5, outward
-  const Scalar t56 = c5*s5;
-  const Scalar t57 = (s5*s5);
-  // Link 5, inward
-  const Scalar t58 = t56*c5 + t57*s5;
-  const Scalar t59 = t57*c5 - t56*s5;
-  // Link 4, inward
-  const Scalar t60 = t58*c4;
-  const Scalar t61 = t58*(s4*Scalar(0.13528823725424857));
-  const Scalar t62 = t61*Scalar(45.469466510455554) + t56*s4;
-  const Scalar t63 = t59*Scalar(0.04701250578971746) + c4*Scalar(0.16256240028819927)*t56 + t60;
-  // Link 3, inward
-  const Scalar t64 = t59*c3 - t60*s3;
-  const Scalar t65 = t60*c3 + t59*s3;
-  // Link 2, inward
-  const Scalar t66 = t61*(c3*Scalar(2.1376335575781558)) + t61*Scalar(45.469466510455554) - t62*s3
-      + t65*Scalar(2.1376335575781558);
-  const Scalar t67 = t62*c3 + t61*(s3*Scalar(2.1376335575781558)) - t64*Scalar(2.1376335575781558);
-  // Link 4, inward
-  const Scalar t68 = c5*Scalar(0.04701250578971746) + t2;
-  // Link 3, inward
-  const Scalar t69 = c3*c5 - t2*s3;
-  const Scalar t70 = t2*c3 + c5*s3;
-  // Link 2, inward
-  const Scalar t71 = t1*c3;
-  const Scalar t72 = t1*s3;
-  const Scalar t73 = t1 - t72 + t71*Scalar(0.04701250578971746) + t70*Scalar(0.34749884205650766);
-  const Scalar t74 = t72*Scalar(0.04701250578971746) + t71 - t69*Scalar(0.34749884205650766);
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = t9*c3 - t10*s3;
+  const Scalar t12 = t10*c3 + t9*s3;
   // Link 4, outward
-  const Scalar t75 = (c23*c23);
-  const Scalar t76 = c23*s23;
-  const Scalar t77 = t9 - t76;
-  const Scalar t78 = t77*Scalar(21.27093596059113) + t75;
+  const Scalar t13 = t0*t1;
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = t13 - t11 - t14*Scalar(0.04701250578971746);
   // Link 5, outward
-  const Scalar t79 = t78*c4 - t12*(s4*Scalar(7.391625615763547));
-  const Scalar t80 = (s23*s23);
-  const Scalar t81 = t10 - t80;
-  const Scalar t82 = t81*Scalar(21.27093596059113) + t76;
-  const Scalar t83 = t5*t6;
-  const Scalar t84 = (t5*t5) + (t4*t4);
-  const Scalar t85 = t6*t4;
-  const Scalar t86 = t78*(s4*Scalar(0.13528823725424857)) + t12*c4;
-  const Scalar t87 = t5*t4;
-  const Scalar t88 = t79*c5 - t82*s5;
+  const Scalar t16 = t15*c4 + s4*Scalar(0.34749884205650766);
+  const Scalar t17 = (t0*t0);
+  const Scalar t18 = t17 - t12 - t13*Scalar(0.04701250578971746);
+  const Scalar t19 = t4*t5;
+  const Scalar t20 = (t4*t4) + (t3*t3);
+  const Scalar t21 = t5*t3;
+  const Scalar t22 = c4 - t15*(s4*Scalar(2.8777074308563813));
+  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
+  const Scalar t24 = t16*c5 - t18*s5;
   // Link 5, inward
-  const Scalar t89 = t85*Scalar(1.5054) - t86*Scalar(1.08036);
-  const Scalar t90 = t83 - t88*Scalar(0.28919667590027703);
-  const Scalar t91 = t84*s5 + t83*c5;
-  const Scalar t92 = t84*c5 - t83*s5;
+  const Scalar t25 = t21 - t22*Scalar(0.7176564368274213);
+  const Scalar t26 = t24*Scalar(6.151483973090621) + t19;
+  const Scalar t27 = t20*s5 + t19*c5;
+  const Scalar t28 = t20*c5 - t19*s5;
   // Link 4, inward
-  const Scalar t93 = t89*c5 + t87*s5;
-  const Scalar t94 = c23*Scalar(1.2866038803973032)*t4 - t93*Scalar(0.3216509700993258);
-  const Scalar t95 = c23*Scalar(1.045365652822809)*t3 - t90*Scalar(0.16256240028819927);
-  const Scalar t96 = t87*c5 - t3*Scalar(0.75)*t4 - t89*s5;
-  const Scalar t97 = t91*c4 + t85*s4;
-  const Scalar t98 = t85*c4 - t91*s4;
+  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
+  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
+  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
+  const Scalar t32 = t27*c4 + t21*s4;
+  const Scalar t33 = t21*c4 - t27*s4;
   // Link 3, inward
-  const Scalar t99 = t75 - t76*Scalar(35.12630541871921) - t97*Scalar(0.11349753694581281);
-  const Scalar t100 = t76 - t80*Scalar(35.12630541871921) - t92*Scalar(0.11349753694581281);
-  const Scalar t101 = t94*c4 - t98 - t95*s4;
-  const Scalar t102 = t101*Scalar(0.26249240121580547) + (t12*Scalar(28.230341628672747) + t75);
-  const Scalar t103 = t12*Scalar(0.8036809249408984) + t76 - t98*Scalar(0.012340425531914894)
-      - t96*Scalar(0.08443093549476528);
-  const Scalar t104 = t94*s4 - t97 + t95*c4;
-  const Scalar t105 = t75 - t80;
-  const Scalar t106 = t104*Scalar(0.11349753694581281)
-      + (t10 - t76*Scalar(29.672544577972378) + t105*Scalar(1.0288652153774895) + t9*Scalar(35.12630541871921) - t92*Scalar(0.005335803612783696));
-  const Scalar t107 = t100*c3 - t99*s3;
-  const Scalar t108 = t99*c3 + t100*s3;
+  const Scalar t34 = t32*Scalar(0.0032311265187977517) + (t13 - t14*Scalar(0.028468692852254496));
+  const Scalar t35 = t28*Scalar(0.0032311265187977517) + (t17 - t13*Scalar(0.028468692852254496));
+  const Scalar t36 = t14*Scalar(0.19946949602122016) + Scalar(5.631092017178224)
+      - t29*(c4*Scalar(0.02535303776683087)) - t33*Scalar(0.052359226979916636)
+      - t30*(s4*Scalar(0.05473453749315818));
+  const Scalar t37 = t13*Scalar(0.19946949602122016) + Scalar(0.16030982905982907)
+      - t31*Scalar(0.02535303776683087) - t33*Scalar(0.0024615384615384616);
+  const Scalar t38 = t11*Scalar(34.14082320377739) + t12*Scalar(0.9719446095114617)
+      + (t14 - t17 - t13*Scalar(28.8400697530488)) - t28*Scalar(0.0051861055588568955)
+      - t29*(s4*Scalar(0.0534151841016911)) - t32*Scalar(0.11031331922731072)
+      + t30*(c4*Scalar(0.1153177549691086));
+  const Scalar t39 = t35*c3 - t34*s3;
+  const Scalar t40 = t34*c3 + t35*s3;
   // Link 2, inward
-  const Scalar t109 = t103*c3 - t102*s3;
-  const Scalar t110 = t109*Scalar(0.19946949602122016)
-      + (t11*Scalar(29.06788528904046) + t8 - t98*Scalar(0.052359226979916636) - t108*Scalar(0.16030982905982907));
-  const Scalar t111 = t102*c3 + t103*s3;
-  const Scalar t112 = t111*Scalar(0.19946949602122016)
-      + (t107*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7));
-  const Scalar t113 = t110*c2 - t112*s2;
-  const Scalar t114 = t42*c2 - t43*s2;
-  const Scalar t115 = t54*c2 - t55*s2;
-  const Scalar t116 = t66*c2 - t67*s2;
-  const Scalar t117 = t73*c2 - t74*s2;
-  const Scalar t118 = t7 - t11;
-  const Scalar t119 = t106 + t107;
-  const Scalar t120 = t38 - t40;
-  const Scalar t121 = t63 + t64;
-  const Scalar t122 = t69 + t68;
-  C[0] = t113*Scalar(0.023751);
-  C[1] = -t114*Scalar(0.0047376);
-  C[2] = -t115*Scalar(0.0047376);
-  C[3] = t116*Scalar(0.00020216);
-  C[4] = t117*Scalar(0.001243584);
+  const Scalar t41 = (s2*s2);
+  const Scalar t42 = t37*c3
+      + (t41*Scalar(29.06788528904046) + t10 - t33*Scalar(0.052359226979916636)) - t36*s3
+      + t40*Scalar(5.631092017178224);
+  const Scalar t43 = t36*c3 + (t37*s3 + (t10*Scalar(29.06788528904046) + t9))
+      - t39*Scalar(5.631092017178224);
+  // Link 4, outward
+  const Scalar t44 = c4*Scalar(5.1313628899835795)*s4;
+  // Link 5, outward
+  const Scalar t45 = c3*c4 + c4*Scalar(0.04701250578971746);
+  const Scalar t46 = t6*t7;
+  const Scalar t47 = (t6*t6) + (c4*c4);
+  const Scalar t48 = t7*c4;
+  const Scalar t49 = c3*s4 + s4*Scalar(0.04701250578971746);
+  const Scalar t50 = t6*c4;
+  const Scalar t51 = t45*c5 + (s5 - s3*s5);
+  // Link 5, inward
+  const Scalar t52 = t48*Scalar(0.4842133703875251) - t49;
+  const Scalar t53 = t6*t7;
+  const Scalar t54 = t51 + t53*Scalar(0.16256240028819927);
+  const Scalar t55 = t46*c5 - t47*s5;
+  const Scalar t56 = t47*c5 + t46*s5;
+  const Scalar t57 = t50*(s5*Scalar(0.3216509700993258));
+  const Scalar t58 = t52*c5 - t57;
+  // Link 4, inward
+  const Scalar t59 = t50*(c5*Scalar(6.841817186644773));
+  const Scalar t60 = t44 - t59;
+  const Scalar t61 = t52*(s5*Scalar(21.27093596059113)) - t60;
+  const Scalar t62 = t55*c4 - t48*s4;
+  const Scalar t63 = t55*s4 + t48*c4;
+  const Scalar t64 = t61 - t63;
+  const Scalar t65 = t64*Scalar(0.28919667590027703);
+  // Link 3, inward
+  const Scalar t66 = t62*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t67 = t56*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t68 = t54*s4 + Scalar(3.809634089856415) + t58*c4 + t63;
+  const Scalar t69 = t56*Scalar(5.8464e-05) - t62*Scalar(0.001243584);
+  const Scalar t70 = t54*c4 - t58*s4;
+  const Scalar t71 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t69
+      + t70*Scalar(0.001243584);
+  const Scalar t72 = t66*c3 - t67*s3;
+  const Scalar t73 = t66*s3 + t67*c3;
+  const Scalar t74 = t73*Scalar(0.010956925);
+  // Link 2, inward
+  const Scalar t75 = t72*Scalar(3.061730249022181) + t63;
+  const Scalar t76 = t68*s3 - t75;
+  const Scalar t77 = Scalar(3415.073919172932) - t65*c3 - t76*Scalar(6.151483973090621);
+  const Scalar t78 = t74*Scalar(1718.9297687797173)
+      + (Scalar(117.48614958448753) - t65*s3 + t68*(c3*Scalar(6.151483973090621)));
+  // Link 5, outward
+  const Scalar t79 = c4*c5 + s5*Scalar(21.27093596059113);
+  // Link 5, inward
+  const Scalar t80 = t48*Scalar(10.299671592775042) - s4;
+  const Scalar t81 = t53*Scalar(0.00020216) + t79*Scalar(5.8464e-05);
+  const Scalar t82 = t80*(c5*Scalar(0.04701250578971746)) - t57;
+  // Link 4, inward
+  const Scalar t83 = t80*s5 - t60;
+  const Scalar t84 = t63 - t83;
+  const Scalar t85 = t84*Scalar(0.012340425531914894);
+  const Scalar t86 = t81*c4 - t82*(s4*Scalar(0.001243584)) - t69;
+  // Link 3, inward
+  const Scalar t87 = t63 + t82*c4;
+  const Scalar t88 = t87*Scalar(0.26249240121580547)
+      + (t81*(s4*Scalar(211.0773387369132)) + Scalar(1));
+  // Link 2, inward
+  const Scalar t89 = t75*Scalar(0.26249240121580547) + (t85*c3 - t88*s3);
+  const Scalar t90 = t74*Scalar(73.34913079544657) + (t88*c3 + t85*s3);
+  // Link 5, outward
+  const Scalar t91 = c5*Scalar(0.16256240028819927)*s5;
+  // Link 4, inward
+  const Scalar t92 = t91*s4 + t7;
+  const Scalar t93 = t91*c4 + t8;
+  const Scalar t94 = t93*Scalar(0.001243584);
+  const Scalar t95 = t8*s3;
+  // Link 2, inward
+  const Scalar t96 = t8*c3;
+  const Scalar t97 = t7*c3;
+  const Scalar t98 = t97*Scalar(0.04701250578971746) + t7;
+  const Scalar t99 = t92*s3 - t98;
+  const Scalar t100 = t96*Scalar(0.34749884205650766) - t99;
+  const Scalar t101 = t7*s3;
+  const Scalar t102 = t95*Scalar(7.391625615763547) + t101;
+  const Scalar t103 = t102*Scalar(0.04701250578971746) + t92*c3;
+  // Link 4, inward
+  const Scalar t104 = t8*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t105 = c3*c5 - t95;
+  const Scalar t106 = t96 + c5*s3;
+  // Link 2, inward
+  const Scalar t107 = t106*Scalar(0.34749884205650766) - t101 + t98;
+  const Scalar t108 = t101*Scalar(0.04701250578971746) + t97 - t105*Scalar(0.34749884205650766);
+  const Scalar t109 = t42*c2 - t43*s2;
+  const Scalar t110 = t77*c2 - t78*s2;
+  const Scalar t111 = t107*c2 - t108*s2;
+  const Scalar t112 = t9 - t41;
+  const Scalar t113 = t89*c2 - t90*s2;
+  const Scalar t114 = t100*c2 - t103*s2;
+  C[0] = t109*Scalar(0.023751);
+  C[1] = -t110*Scalar(0.00020216);
+  C[2] = -t113*Scalar(0.0047376);
+  C[3] = t114*Scalar(0.001243584);
+  C[4] = t111*Scalar(0.001243584);
   C[5] = Scalar(0);
-  C[6] = t119*Scalar(0.010956925) + (t118*Scalar(0.0070992) + t8*Scalar(1.601861202));
-  C[7] = t120*Scalar(0.384876294);
-  C[8] = t51 - t40*Scalar(0.384876294);
-  C[9] = -t121*Scalar(0.001243584);
-  C[10] = -t122*Scalar(0.001243584);
+  C[6] = t38*Scalar(0.011273199) + (t112*Scalar(0.0070992) + t10*Scalar(1.601861202))
+      - t39*Scalar(0.384876294);
+  C[7] = t71 - t74;
+  C[8] = t86 - t74;
+  C[9] = t95*Scalar(0.001243584) - t94;
+  C[10] = -(t105*Scalar(0.001243584) + t104);
   C[11] = Scalar(0);
-  C[12] = t106*Scalar(0.010956925);
-  C[13] = t38*Scalar(0.384876294);
-  C[14] = t51;
-  C[15] = -t63*Scalar(0.001243584);
-  C[16] = -t68*Scalar(0.001243584);
+  C[12] = t38*Scalar(0.011273199);
+  C[13] = t71;
+  C[14] = t86;
+  C[15] = -t94;
+  C[16] = -t104;
   C[17] = Scalar(0);
-  C[18] = -t96*Scalar(0.0004);
-  C[19] = t29*Scalar(0.0004);
-  C[20] = t48*Scalar(0.0004);
+  C[18] = -t31*Scalar(0.00060216);
+  C[19] = t61*Scalar(5.8464e-05);
+  C[20] = t83*Scalar(5.8464e-05);
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t90*Scalar(0.00020216);
-  C[25] = t22*Scalar(0.001243584);
-  C[26] = t46*Scalar(0.00064216);
-  C[27] = -t56*Scalar(0.00020216);
+  C[24] = -t26*Scalar(0.00020216);
+  C[25] = t54*Scalar(0.001243584);
+  C[26] = t81;
+  C[27] = -t91*Scalar(0.001243584);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2425,7 +2450,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 246 mul, 139 add, 0 div, 8 sin/cos, 0 sqrt.
+// 220 mul, 131 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2436,8 +2461,6 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
-  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   craig_centrifugal(x, C);
 }
 
@@ -2467,7 +2490,7 @@ void friction(const Scalar* qd, Scalar* f) {
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// From a precomputed State (see make_state): 440 mul, 260 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 414 mul, 255 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
@@ -2506,7 +2529,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t10 = t6 + qd[4];
   const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
-  const Scalar t12 = t9*Scalar(0.6841817186644773) + Scalar(0.6841817186644773)*qd[5];
+  const Scalar t12 = t9 + qd[5];
   // Link 3, outward
   const Scalar t13 = c2*c3 - s2*s3;
   const Scalar t14 = c2*s3 + c3*s2;
@@ -2514,7 +2537,7 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t15 = c5*s4;
   const Scalar t16 = c4 - c4*s3;
   const Scalar t17 = s3*s4 - s4;
-  const Scalar t18 = t15 - t17*Scalar(5.1353815659068385);
+  const Scalar t18 = t15*Scalar(6.054) - t17*Scalar(31.0896);
   const Scalar t19 = c3*s5 + s5*Scalar(0.04701250578971746) - t16*c5;
   const Scalar t20 = c4 - t19*Scalar(1.936564096175408);
   // Link 6, outward
@@ -2522,282 +2545,257 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   // Link 5, inward
   const Scalar t22 = c4*s5;
   // Link 4, inward
-  const Scalar t23 = c4*c5;
-  const Scalar t24 = t15*s4 + t23*c4;
-  const Scalar t25 = s5*Scalar(0.13333333333333333)*t21;
-  const Scalar t26 = t25 + s4;
-  const Scalar t27 = t18*c5 + t26*Scalar(1.2388503468780971);
+  const Scalar t23 = t21*s5;
+  const Scalar t24 = t23 + s4*Scalar(7.5);
+  const Scalar t25 = t18*c5 + t24;
   // Link 3, inward
-  const Scalar t28 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t29 = t20*(c4*Scalar(0.05860768418146515))
-      + (Scalar(32.73273025963032) - t22*Scalar(0.005335803612783696) + t28 + t24*Scalar(0.11349753694581281))
-      + t27*(s4*Scalar(0.022101091318960382));
-  const Scalar t30 = t24*s3 + t22*c3;
-  const Scalar t31 = t28 - t30*Scalar(0.11349753694581281);
+  const Scalar t26 = c3*Scalar(8.81076388888889) - s3*Scalar(309.4895833333333);
+  const Scalar t27 = t20*(c4*Scalar(0.5163784673974576))
+      + (c5 + Scalar(288.4003577562915) - t22*Scalar(0.04701250578971746) + t26)
+      + t25*(s4*Scalar(0.03216509700993258));
+  const Scalar t28 = t26 - (t22*c3 + c5*s3);
   // Link 5, outward
-  const Scalar t32 = t15*Scalar(0.19472749729813185) + s4;
-  const Scalar t33 = t23 - s5*Scalar(0.04701250578971746);
-  const Scalar t34 = t33*Scalar(1.936564096175408) + c4;
+  const Scalar t29 = t15*Scalar(0.19472749729813185) + s4;
+  const Scalar t30 = c4*c5 - s5*Scalar(0.04701250578971746);
+  const Scalar t31 = t30*Scalar(1.936564096175408) + c4;
   // Link 4, inward
-  const Scalar t35 = t26*Scalar(0.24123822757449437) + t32*c5;
+  const Scalar t32 = t24*Scalar(0.03216509700993258) + t29*c5;
   // Link 4, outward
-  const Scalar t36 = c4*s23;
-  const Scalar t37 = s23*s4;
-  const Scalar t38 = c2 - s23 + c23*Scalar(0.04701250578971746);
+  const Scalar t33 = c4*s23;
+  const Scalar t34 = s23*s4;
+  const Scalar t35 = c2 - s23;
+  const Scalar t36 = t35*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t39 = t36*c5 + c23*s5;
-  const Scalar t40 = t13*c4 + t38*(s4*Scalar(2.8777074308563813));
-  const Scalar t41 = t38*c4 - t13*(s4*Scalar(0.34749884205650766));
-  const Scalar t42 = t39*Scalar(6.054) - t41*Scalar(31.0896);
-  const Scalar t43 = t40*c5 - t14*s5;
-  const Scalar t44 = t37 - t43*Scalar(0.6729537809891616);
+  const Scalar t37 = t33*c5 + c23*s5;
+  const Scalar t38 = t36*s4 + t13*c4;
+  const Scalar t39 = t36*c4 - t13*s4;
+  const Scalar t40 = t37*Scalar(6.054) - t39*Scalar(10.8036);
+  const Scalar t41 = t38*c5 - t14*s5;
+  const Scalar t42 = t34 - t41*Scalar(0.6729537809891616);
   // Link 6, outward
-  const Scalar t45 = c23*c5 - t36*s5;
+  const Scalar t43 = c23*c5 - t33*s5;
   // Link 5, inward
-  const Scalar t46 = t37*c5;
-  const Scalar t47 = t37*s5;
+  const Scalar t44 = t34*c5;
+  const Scalar t45 = t34*s5;
   // Link 4, inward
-  const Scalar t48 = t42*c5 - t45*s5;
-  const Scalar t49 = t48*Scalar(0.062289772019434406) + t36*Scalar(0.4671732901457581);
-  const Scalar t50 = t42*s5 + t45*c5;
-  const Scalar t51 = t50*Scalar(0.025) + c23;
-  const Scalar t52 = t46*c4 - t39*s4;
-  const Scalar t53 = t39*(c4*Scalar(0.0032311265187977517))
-      + t46*(s4*Scalar(0.0032311265187977517));
+  const Scalar t46 = t40*c5 + (t33*Scalar(7.5) - t43*s5);
+  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
+  const Scalar t48 = t44*c4 - t37*s4;
+  const Scalar t49 = t37*c4 + t44*s4;
   // Link 3, inward
-  const Scalar t54 = t49*c4 + t44*s4;
-  const Scalar t55 = c2 - t53;
-  const Scalar t56 = t55*Scalar(890.6204737309786)
-      + (c23*Scalar(26.086672498056203) - s23*Scalar(752.3414544688808))
-      - t54*Scalar(1.4859861527638936);
-  const Scalar t57 = t51*Scalar(0.14602637145001907)
-      + (c2 - s23*Scalar(1.0288652153774895) - t53*Scalar(1.6513756368689207));
-  const Scalar t58 = t44*c4 - t49*s4;
-  const Scalar t59 = t13*Scalar(28.230341628672747) + c23
-      + (t14*Scalar(0.8036809249408984) + t47*Scalar(0.012340425531914894))
-      - t52*Scalar(0.26249240121580547) - t58*Scalar(0.13554542384329618);
-  const Scalar t60 = t52*s3 + t47*c3;
-  const Scalar t61 = t53 + s23;
-  const Scalar t62 = c23 - t61*Scalar(35.12630541871921);
+  const Scalar t50 = c2*Scalar(54.21403735632184) + c23*Scalar(1.587953431372549)
+      - s23*Scalar(45.79668772537751) - t49*Scalar(0.17517241379310344)
+      - t42*(s4*Scalar(0.09045526256479604)) - t46*(c4*Scalar(0.005634437683119224));
+  const Scalar t51 = t47*Scalar(0.005634437683119224)
+      + (c2*Scalar(1.5434027777777777) - s23*Scalar(1.587953431372549) - t49*Scalar(0.00823529411764706));
+  const Scalar t52 = t13*Scalar(28.230341628672747) + c23
+      + (t14*Scalar(0.8036809249408984) + t45*Scalar(0.012340425531914894))
+      - t48*Scalar(0.26249240121580547) - t42*(c4*Scalar(0.13554542384329618))
+      + t46*(s4*Scalar(0.008443093549476529));
+  const Scalar t53 = t48*s3 + t45*c3;
+  const Scalar t54 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
+  const Scalar t55 = t48*c3 - t45*s3;
   // Link 2, inward
-  const Scalar t63 = t47 - t56;
-  const Scalar t64 = t52*c3 - t63*s3;
-  const Scalar t65 = t57*c3 + t62;
-  const Scalar t66 = t65*Scalar(1.5434027777777777) - s2 - t64*Scalar(0.060872210953346856);
-  const Scalar t67 = t56*c3 - t60;
-  const Scalar t68 = t67*Scalar(0.060872210953346856)
-      + (t57*(s3*Scalar(1.5434027777777777)) + (s2*Scalar(225.6396779918864) + c2));
+  const Scalar t56 = t51*c3
+      + (t54*Scalar(1.5434027777777777) - s2 - t55*Scalar(0.060872210953346856)) - t50*s3;
+  const Scalar t57 = t50*c3
+      + (t51*s3 + (s2*Scalar(225.6396779918864) + c2 - t53*Scalar(0.060872210953346856)));
   // Link 1, inward
-  const Scalar t69 = t66*c2 - t68*s2;
-  const Scalar t70 = t69*Scalar(0.0018029383441299045) + Scalar(1);
-  const Scalar t71 = t1*qd[1];
-  const Scalar t72 = t0*qd[1];
+  const Scalar t58 = t56*c2 - t57*s2;
+  const Scalar t59 = t58*Scalar(0.0018029383441299045) + Scalar(1);
+  const Scalar t60 = t1*qd[1];
+  const Scalar t61 = t0*qd[1];
   // Link 2, outward
-  const Scalar t73 = Scalar(2722.2405662140277)*qd[1] - t0*Scalar(1075.1079847701508)
-      - t1*Scalar(36.986109380839665);
-  const Scalar t74 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
+  const Scalar t62 = Scalar(246.2409851814289)*qd[1] - t0*Scalar(97.24917504789272)
+      - t1*Scalar(3.3455882352941178);
+  const Scalar t63 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
   // Link 3, outward
-  const Scalar t75 = (t1*t1);
-  const Scalar t76 = (t0*t0);
-  const Scalar t77 = t75 + t76;
-  const Scalar t78 = t72*Scalar(2) - t77*Scalar(0.34749884205650766);
-  const Scalar t79 = t4*t2;
-  const Scalar t80 = t3*t2;
+  const Scalar t64 = t61*Scalar(2);
+  const Scalar t65 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t64;
+  const Scalar t66 = t4*t2;
+  const Scalar t67 = t3*t2;
   // Link 4, outward
-  const Scalar t81 = t79*c4 - t6*qd[3];
-  const Scalar t82 = t5*qd[3] + t79*s4;
+  const Scalar t68 = t66*c4 - t6*qd[3];
+  const Scalar t69 = t5*qd[3] + t66*s4;
   // Link 5, outward
-  const Scalar t83 = t81*c5 - t80*s5 + t9*qd[4];
-  const Scalar t84 = t8*t9;
-  const Scalar t85 = t84 - t82;
-  const Scalar t86 = t9*t10;
-  const Scalar t87 = t83 + t86;
+  const Scalar t70 = t68*c5 - t67*s5 + t9*qd[4];
+  const Scalar t71 = t8*t9;
+  const Scalar t72 = t71 - t69;
+  const Scalar t73 = t9*t10;
+  const Scalar t74 = t70 + t73;
   // Link 6, outward
-  const Scalar t88 = t8*qd[4] + t80*c5 + t81*s5;
+  const Scalar t75 = t68*s5 + t67*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t89 = t88*Scalar(0.1) + t8*t10;
-  const Scalar t90 = t11*s5 + t85*c5;
-  const Scalar t91 = t11*c5 - t85*s5;
+  const Scalar t76 = t75*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t77 = t11*s5 + t72*c5;
+  const Scalar t78 = t11*c5 - t72*s5;
   // Link 4, inward
-  const Scalar t92 = t87*(s4*Scalar(0.0032311265187977517))
-      + t90*(c4*Scalar(0.0032311265187977517));
-  const Scalar t93 = t87*(c4*Scalar(0.0032311265187977517))
-      - t90*(s4*Scalar(0.0032311265187977517));
+  const Scalar t79 = t74*s4 + t77*c4;
+  const Scalar t80 = t74*c4 - t77*s4;
   // Link 3, inward
-  const Scalar t94 = t3*t4;
-  const Scalar t95 = (t4*t4);
-  const Scalar t96 = (t2*t2);
-  const Scalar t97 = t95 + t96;
-  const Scalar t98 = t97*Scalar(0.028468692852254496) - t94 - t92;
-  const Scalar t99 = (t3*t3);
-  const Scalar t100 = t99 + t96;
-  const Scalar t101 = t91*Scalar(0.0032311265187977517) + (t100 - t94*Scalar(0.028468692852254496));
-  const Scalar t102 = t98*s3 + t101*c3;
+  const Scalar t81 = t3*t4;
+  const Scalar t82 = (t4*t4);
+  const Scalar t83 = (t2*t2);
+  const Scalar t84 = t82 + t83;
+  const Scalar t85 = t84*Scalar(0.028468692852254496) - t81 - t79*Scalar(0.0032311265187977517);
+  const Scalar t86 = (t3*t3);
+  const Scalar t87 = t86 + t83;
+  const Scalar t88 = t78*Scalar(0.0032311265187977517) + (t87 - t81*Scalar(0.028468692852254496));
+  const Scalar t89 = t85*s3 + t88*c3;
   // Link 3, outward
-  const Scalar t103 = Scalar(0);
-  const Scalar t104 = (qd[1]*qd[1]);
-  const Scalar t105 = t75 + t104;
-  const Scalar t106 = t105*Scalar(0.04401630988786952) + (Scalar(0.004571876645271141)*t103 - s2);
-  const Scalar t107 = t0*Scalar(0.04401630988786952)*t1 + c2;
-  const Scalar t108 = t106*(c3*Scalar(22.71885132005558)) - t107*(s3*Scalar(22.71885132005558));
-  const Scalar t109 = t106*s3 + t107*c3;
+  const Scalar t90 = (qd[1]*qd[1]);
+  const Scalar t91 = (t1*t1) + (t90 - s2*Scalar(22.71885132005558));
+  const Scalar t92 = t0*t1 + c2*Scalar(22.71885132005558);
+  const Scalar t93 = t91*c3 - t92*s3;
+  const Scalar t94 = t91*s3 + t92*c3;
   // Link 4, outward
-  const Scalar t110 = t78 + t79*Scalar(2);
-  const Scalar t111 = t110*Scalar(21.27093596059113) + t80*Scalar(2);
-  const Scalar t112 = t108 - t94;
-  const Scalar t113 = t112*Scalar(21.27093596059113) + t97;
+  const Scalar t95 = t65 - t66*Scalar(2);
+  const Scalar t96 = t67*Scalar(2);
+  const Scalar t97 = t96 - t95*Scalar(21.27093596059113);
+  const Scalar t98 = t93 - t81;
+  const Scalar t99 = t98*Scalar(21.27093596059113) + t84;
   // Link 5, outward
-  const Scalar t114 = t113*c4 + t111*s4;
-  const Scalar t115 = t100*Scalar(21.27093596059113) - t94 - t109*Scalar(483.2512315270936);
-  const Scalar t116 = t111*c4 - t113*s4;
-  const Scalar t117 = t114*c5 + t115*s5;
+  const Scalar t100 = t99*c4 + t97*s4;
+  const Scalar t101 = t87 - t81*Scalar(0.04701250578971746) - t94;
+  const Scalar t102 = t97*c4 - t99*s4;
+  const Scalar t103 = t100*c5 + t101*(s5*Scalar(21.27093596059113));
   // Link 5, inward
-  const Scalar t118 = t12*t10 - t116;
-  const Scalar t119 = t83*Scalar(0.3771022798056559) + t86 - t118*Scalar(0.09104273078360534);
-  const Scalar t120 = t117 + t12*t8;
-  const Scalar t121 = t84*Scalar(0.3771022798056559) - t82 - t120*Scalar(0.09104273078360534);
+  const Scalar t104 = t102*Scalar(0.09104273078360534)
+      + (t70*Scalar(0.3771022798056559) + (t73 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t105 = t71 - t69*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t103*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t122 = t119*c5
-      + (t89*(s5*Scalar(0.6228977201943441)) + (t81*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763))));
-  const Scalar t123 = t5*(t7*Scalar(2.0244175906316184)) - t121;
-  const Scalar t124 = t89*c5 + (t80*Scalar(4) - t5*Scalar(0.75)*t6) - t119*(s5*Scalar(1.6054));
+  const Scalar t106 = t76*s5 + t68;
+  const Scalar t107 = t104*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t106*Scalar(0.0007794712344637158);
+  const Scalar t108 = t5*(t7*Scalar(0.27440054035798717)) - t105*Scalar(0.051114488348530905);
+  const Scalar t109 = t76*c5 + (t67*Scalar(5.333333333333333) - t5*t6)
+      - t104*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t125 = t95 - t96;
-  const Scalar t126 = t93 + t78;
-  const Scalar t127 = t122*c4
-      + (t126*Scalar(599.3464152236203) + (t79*Scalar(1064.7968045346954) + t80*Scalar(35.1102497819858) - t125*Scalar(7.377600597981812)))
-      + t123*s4;
-  const Scalar t128 = t124*Scalar(0.011929535217851953)
-      + (t93*Scalar(0.539632495755695) + (t78*Scalar(0.3267775566671563) + (t79*Scalar(0.6724201224417671) + t80 - t94*Scalar(0.14129341512023852))));
-  const Scalar t129 = t123*c4 - t122*s4;
-  const Scalar t130 = t95 - t99;
-  const Scalar t131 = t129*Scalar(0.0016684841597440657)
-      + (t108 + (t130*Scalar(0.02929044780295042) - t94*Scalar(0.8447385577351252)) + t109*Scalar(0.6467760001866989) - t91*Scalar(0.00015190335417228893) - t92);
-  const Scalar t132 = t93 + t79*Scalar(2);
-  const Scalar t133 = t132*Scalar(35.12630541871921) + t80*Scalar(2);
-  const Scalar t134 = t98*(c3*Scalar(208.27218528092686)) - t101*(s3*Scalar(208.27218528092686));
+  const Scalar t110 = t107*c4 - t65;
+  const Scalar t111 = t108*s4
+      + (t80*Scalar(0.26249240121580547) + (t66*Scalar(144.3283341776427) + (t83 - t82) + t96*Scalar(2.379516843971631)))
+      + t110*Scalar(81.2386638804458);
+  const Scalar t112 = t109*Scalar(0.06332320162107397)
+      + (t80*Scalar(0.012340425531914894) + (t66*Scalar(4.759033687943262) - t81 + t67*Scalar(7.077470660249916) - t65*Scalar(2.3127585697399526)));
+  const Scalar t113 = t82 - t86;
+  const Scalar t114 = t108*(c4*Scalar(0.012309409734651))
+      + (t113*Scalar(0.02929044780295042) - t81*Scalar(0.8447385577351252) + t93 + t94*Scalar(0.028468692852254496) - t78*Scalar(0.00015190335417228893) - t79*Scalar(0.0032311265187977517) - t107*s4);
   // Link 2, inward
-  const Scalar t135 = t127*s3 - (t134 + t73*t0);
-  const Scalar t136 = t74*qd[1] + t71;
-  const Scalar t137 = t128*c3 + (t133*Scalar(0.3267775566671563) + t136*Scalar(0.21172539104643645))
-      - t135*Scalar(0.019151675838739526);
-  const Scalar t138 = t127*c3 + t73*t1;
-  const Scalar t139 = t138*Scalar(0.019151675838739526)
-      + (t128*s3 + (t102*Scalar(3.988761378726209) + (t104*Scalar(0.7083459773980043) - t71*Scalar(47.773649058424155) + t72*Scalar(0.4234507820928729))));
+  const Scalar t115 = t112*Scalar(0.03542287986286106) + t85;
+  const Scalar t116 = t111*Scalar(0.03542287986286106) + t88;
+  const Scalar t117 = t115*c3 - t116*s3;
+  const Scalar t118 = t117*Scalar(18.839315204530088)
+      + (t80*Scalar(0.17517241379310344) + (t62*t0 + t96*Scalar(1.5434027777777777) + (t63*qd[1] + (t66*Scalar(108.42807471264368) + t60))));
+  const Scalar t119 = t111*c3 + t112*s3;
+  const Scalar t120 = t119*Scalar(0.6673427991886409)
+      + (t89*Scalar(18.839315204530088) + (t62*t1 + (t90*Scalar(3.3455882352941178) - t60*Scalar(225.6396779918864) + t64)));
   // LDL^T factorisation of M
-  const Scalar t140 = Scalar(1)/t70;
-  const Scalar t141 = t59*Scalar(0.19946949602122016)
-      + (t60*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
-  const Scalar t142 = t140*t141;
-  const Scalar t143 = t140*t59;
-  const Scalar t144 = t140*t51;
-  const Scalar t145 = t140*t44;
-  const Scalar t146 = t140*t45;
-  const Scalar t147 = t142*(t70*Scalar(0.006031889313081666));
-  const Scalar t148 = t29 + t31;
-  const Scalar t149 = t148*Scalar(0.0026901832591724626) + Scalar(1)
-      - t142*Scalar(0.005831430131045449)*t147;
-  const Scalar t150 = Scalar(1)/t149;
-  const Scalar t151 = t29*Scalar(0.03055046102381848) - t143*Scalar(0.013209533162492435)*t147;
-  const Scalar t152 = t150*t151;
-  const Scalar t153 = t21*c5;
-  const Scalar t154 = t144*Scalar(40)*t147 + (t153 - t18*(s5*Scalar(6.054)));
-  const Scalar t155 = t150*t154;
-  const Scalar t156 = t147*t145 + t20;
-  const Scalar t157 = t150*(t156*Scalar(0.22969303849417333));
-  const Scalar t158 = t147*t146 + t21;
-  const Scalar t159 = t150*(t158*Scalar(0.22969303849417333));
-  const Scalar t160 = t143*(t70*Scalar(0.003138438258599776));
-  const Scalar t161 = t152*t149;
-  const Scalar t162 = t35*s4 + t24;
-  const Scalar t163 = t162*Scalar(0.0013292922408559588)
-      + (t34*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
-      - t143*Scalar(0.001941422231983722)*t160 - t152*Scalar(0.033758283958942016)*t161;
-  const Scalar t164 = Scalar(1)/t163;
-  const Scalar t165 = t144*Scalar(15.334734313020837)*t160 + (t153 - t32*(s5*Scalar(31.0896)))
-      - t155*Scalar(0.0880570429714654)*t161;
-  const Scalar t166 = t164*t165;
-  const Scalar t167 = t160*t145 - t161*t157;
-  const Scalar t168 = t167*Scalar(0.3833683578255209) + t34;
-  const Scalar t169 = t164*t168;
-  const Scalar t170 = t160*t146 - t161*t159;
-  const Scalar t171 = t170*Scalar(0.3833683578255209) + t21;
-  const Scalar t172 = t164*t171;
-  const Scalar t173 = t144*t70;
-  const Scalar t174 = t155*t149;
-  const Scalar t175 = t166*t163;
-  const Scalar t176 = (c5*c5)*Scalar(0.00020791033745212539) + Scalar(1)
-      + (s5*s5)*Scalar(0.0012586891829351671) - t144*Scalar(3.3793060133732214e-06)*t173
-      - t155*Scalar(2.0418754686104183e-09)*t174 - t166*Scalar(8.889583602518345e-09)*t175;
-  const Scalar t177 = Scalar(1)/t176;
-  const Scalar t178 = t175*t169 + t174*t157;
-  const Scalar t179 = t178*Scalar(0.10522377751335715) + t173*t145;
-  const Scalar t180 = t177*t179;
-  const Scalar t181 = t175*t172 + t174*t159;
-  const Scalar t182 = c5 - t146*Scalar(0.00040634174986024443)*t173
-      - t181*Scalar(4.2756813881682584e-05);
-  const Scalar t183 = t177*(t182*Scalar(0.008316413498085016));
-  const Scalar t184 = t145*t70;
-  const Scalar t185 = t157*(t149*Scalar(4.353636516612876));
-  const Scalar t186 = t169*t163;
-  const Scalar t187 = t180*t176;
-  const Scalar t188 = t186*t169 + t185*t157;
-  const Scalar t189 = Scalar(1) - t145*Scalar(6.11192166534207e-07)*t184
-      - t188*Scalar(2.5724779419720854e-06) - t180*Scalar(2.065405363695653e-12)*t187;
-  const Scalar t190 = Scalar(1)/t189;
-  const Scalar t191 = t186*t172 + t185*t159;
-  const Scalar t192 = t191*Scalar(4.208951100534287) + t184*t146 - t187*t183;
-  const Scalar t193 = t190*t192;
-  const Scalar t194 = Scalar(1) - (t146*t146)*(t70*Scalar(2.0934174014242565e-09))
-      - (t159*t159)*(t149*Scalar(3.836028959939838e-08))
-      - (t172*t172)*(t163*Scalar(8.81109147560225e-09))
-      - (t183*t183)*(t176*Scalar(0.0006194814536297671))
-      - (t193*t193)*(t189*Scalar(1.279480317036901e-15));
-  const Scalar t195 = Scalar(1)/t194;
+  const Scalar t121 = Scalar(1)/t59;
+  const Scalar t122 = t52*Scalar(0.19946949602122016)
+      + (t53*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t123 = t121*(t122*Scalar(0.006031889313081666));
+  const Scalar t124 = t121*(t52*Scalar(0.0012031779213361837));
+  const Scalar t125 = t121*t47;
+  const Scalar t126 = t121*t42;
+  const Scalar t127 = t121*t43;
+  const Scalar t128 = t123*t59;
+  const Scalar t129 = t27 + t28;
+  const Scalar t130 = t129*Scalar(0.0003053291738489337) + Scalar(1)
+      - t123*Scalar(0.966766767155115)*t128;
+  const Scalar t131 = Scalar(1)/t130;
+  const Scalar t132 = t27 - t124*Scalar(3166.3098385529242)*t128;
+  const Scalar t133 = t131*(t132*Scalar(0.0003053291738489337));
+  const Scalar t134 = t21*c5;
+  const Scalar t135 = t128*t125 + (t134 - t18*s5);
+  const Scalar t136 = t131*t135;
+  const Scalar t137 = t128*t126 + t20;
+  const Scalar t138 = t131*t137;
+  const Scalar t139 = t128*t127 + t21;
+  const Scalar t140 = t131*(t139*Scalar(9.820942496813522e-06));
+  const Scalar t141 = t124*t59;
+  const Scalar t142 = t133*t130;
+  const Scalar t143 = t32*s4 + c5;
+  const Scalar t144 = t143*Scalar(0.0013292922408559588)
+      + (t31*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
+      - t124*Scalar(4.208951100534287)*t141 - t133*Scalar(4.353636516612876)*t142;
+  const Scalar t145 = Scalar(1)/t144;
+  const Scalar t146 = t141*t125 + (t134 - t29*(s5*Scalar(31.0896))) - t142*t136;
+  const Scalar t147 = t145*t146;
+  const Scalar t148 = t141*t126 + t31 - t142*t138;
+  const Scalar t149 = t145*t148;
+  const Scalar t150 = t141*t127 + t21 - t140*Scalar(101823.221175)*t142;
+  const Scalar t151 = t145*(t150*Scalar(4.2756813881682584e-05));
+  const Scalar t152 = t125*(t59*Scalar(1.0343756467164047));
+  const Scalar t153 = t136*t130;
+  const Scalar t154 = t147*t144;
+  const Scalar t155 = t153*t136 + t152*t125;
+  const Scalar t156 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
+      - t155*Scalar(2.0414510298379128e-09) - t147*Scalar(8.887735750379298e-09)*t154;
+  const Scalar t157 = Scalar(1)/t156;
+  const Scalar t158 = t149*Scalar(4.353636516612876)*t154 + (t153*t138 + t152*t126);
+  const Scalar t159 = t157*t158;
+  const Scalar t160 = c5 - t127*Scalar(9.820942496813522e-06)*t152 - t153*t140 - t154*t151;
+  const Scalar t161 = t157*t160;
+  const Scalar t162 = t126*t59;
+  const Scalar t163 = t138*t130;
+  const Scalar t164 = t149*t144;
+  const Scalar t165 = t159*t156;
+  const Scalar t166 = Scalar(1) - t126*Scalar(6.11192166534207e-07)*t162
+      - t138*Scalar(5.90880274950806e-07)*t163 - t149*Scalar(2.5724779419720854e-06)*t164
+      - t159*Scalar(1.206253145809232e-15)*t165;
+  const Scalar t167 = Scalar(1)/t166;
+  const Scalar t168 = t164*t151 + t163*t140;
+  const Scalar t169 = t168*Scalar(98439.306356675) + t162*t127
+      - t161*Scalar(0.00020095902333836397)*t165;
+  const Scalar t170 = t167*t169;
+  const Scalar t171 = Scalar(1) - (t127*t127)*(t59*Scalar(2.0934174014242565e-09))
+      - (t140*t140)*(t130*Scalar(20.983175186908923))
+      - (t151*t151)*(t144*Scalar(4.8196892659366535))
+      - (t161*t161)*(t156*Scalar(4.283612459458456e-08))
+      - (t170*t170)*(t166*Scalar(1.279480317036901e-15));
+  const Scalar t172 = Scalar(1)/t171;
   // Solve L D L^T qdd = tau - h
-  const Scalar t196 = t137*c2 - t139*s2;
-  const Scalar t197 = t196*Scalar(8.946916870345136) + Scalar(266.8313997399402)*tau_f[0];
-  const Scalar t198 = t74*t1 - t76;
-  const Scalar t199 = t102 - t131;
-  const Scalar t200 = t198*Scalar(0.00019066066797800664)
-      + (c2 + Scalar(0.00019066066797800664)*t103 - s2*Scalar(0.027505605189180073) - t71*Scalar(0.01854159267494132))
-      - t199*Scalar(0.010336484576140927);
-  const Scalar t201 = t142*(t197*Scalar(2.2605620324146553e-05))
-      + (tau_f[1] - t200*Scalar(37.2347379));
-  const Scalar t202 = t143*(t197*Scalar(4.5091316933045645e-06))
-      + (tau_f[2] - t131*Scalar(0.384876294)) - t152*(t201*Scalar(0.0880570429714654));
-  const Scalar t203 = t124*Scalar(262.6669790458038) + Scalar(656667.4476145096)*tau_f[3]
-      - t144*t197 - t155*(t201*Scalar(6.449093242551404)) - t166*(t202*Scalar(28.077007839813135));
-  const Scalar t204 = t169*t202 + t157*t201;
-  const Scalar t205 = t180*(t203*Scalar(2.065405363695653e-12))
-      + (t121*Scalar(0.00064216) + tau_f[4] - t145*(t197*Scalar(6.11192166534207e-07)) - t204*Scalar(0.0006864178900565322));
-  const Scalar t206 = t183*t203 + t146*t197 - t193*t205;
-  const Scalar t207 = t172*t202 + t159*t201;
-  const Scalar t208 = t88*Scalar(4e-05) + tau_f[5] - t207*Scalar(4.2756813881682584e-05)
-      - t206*Scalar(3.807102071347994e-08);
-  const Scalar t209 = t195*(t208*Scalar(0.054987162471402624));
-  const Scalar t210 = t209*(t193*Scalar(6.11192166534207e-07)) + t190*t205;
-  const Scalar t211 = t210*t180 + t177*t203;
-  const Scalar t212 = t211*Scalar(3.1661435054745884e-10)
-      - t209*(t183*Scalar(9.369212178313929e-05));
-  const Scalar t213 = t210*t169 + t209*t172;
-  const Scalar t214 = t164*t202 - t213*Scalar(0.003747684871325572) - t212*t166;
-  const Scalar t215 = t210*t157 + t209*t159;
-  const Scalar t216 = t150*t201 - t215*Scalar(0.016316057708560636) - t212*t155
-      - t214*(t152*Scalar(0.3833683578255209));
-  const Scalar t217 = t140*t197 - t209*t146 - t210*t145;
-  qdd[0] = t216*(t142*Scalar(0.0014809709522729763))
-      + (t214*(t143*Scalar(0.0012861013612280234)) + (t217*Scalar(0.0009517755178369986) - t212*(t144*Scalar(10.15854374650611))));
-  qdd[1] = t216*Scalar(0.24552356242033804);
-  qdd[2] = t214*Scalar(1.0689203470420645);
-  qdd[3] = t212*Scalar(25000);
-  qdd[4] = t210*Scalar(5.836060905888831);
-  qdd[5] = t209*Scalar(93.6921217831393);
+  const Scalar t173 = t118*c2 - t120*s2;
+  const Scalar t174 = t173*Scalar(0.0070992) + tau_f[0];
+  const Scalar t175 = t63*t1 - t60*Scalar(97.24917504789272);
+  const Scalar t176 = (t0*t0) - t175;
+  const Scalar t177 = t89 - t114;
+  const Scalar t178 = t174*t123
+      + (t177*Scalar(0.384876294) + (t176*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
+  const Scalar t179 = t174*t124 + (tau_f[2] - t114*Scalar(0.384876294)) - t133*t178;
+  const Scalar t180 = t109*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
+      - t174*(t125*Scalar(2.1116272292284617e-09)) - t136*(t178*Scalar(2.0414510298379128e-09))
+      - t147*(t179*Scalar(8.887735750379298e-09));
+  const Scalar t181 = t138*t178 - t159*t180;
+  const Scalar t182 = t105*Scalar(0.00024216) + tau_f[4] - t174*(t126*Scalar(0.0001630852613064091))
+      - t149*(t179*Scalar(0.0006864178900565322)) - t181*Scalar(0.00015766541084384427);
+  const Scalar t183 = tau_f[5] - t140*t178 - t151*t179 - t161*t180;
+  const Scalar t184 = t170*(t182*Scalar(1.9613671811718443e-07))
+      + (t183*Scalar(5.1518639227799214) + (t75*Scalar(0.00020607455691119687) - t174*(t127*Scalar(5.233543503560641e-05))));
+  const Scalar t185 = t172*t184;
+  const Scalar t186 = t185*(t170*Scalar(2.444768666136828e-11))
+      + t167*(t182*Scalar(0.003747684871325572));
+  const Scalar t187 = t186*(t159*Scalar(2.0414510298379128e-09))
+      + (t157*t180 - t185*(t161*Scalar(8.314684789164692e-09)));
+  const Scalar t188 = t145*t179 - t185*(t151*Scalar(0.935523402438)) - t186*t149 - t187*t147;
+  const Scalar t189 = t188*Scalar(1.0689203470420645);
+  const Scalar t190 = t131*t178 - t186*t138 - t187*t136;
+  const Scalar t191 = t190*Scalar(0.24552356242033804) - t185*t140 - t189*t133;
+  const Scalar t192 = t174*t121 - t186*t126;
+  const Scalar t193 = t187*t125 - t192;
+  qdd[0] = t191*t123
+      + (t189*t124 - (t193*Scalar(0.25396359366265275) + t185*(t127*Scalar(1.015854374650611e-05))));
+  qdd[1] = t191;
+  qdd[2] = t189;
+  qdd[3] = t187*Scalar(25000);
+  qdd[4] = t186*Scalar(1557.2443004858603);
+  qdd[5] = t185;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 444 mul, 262 add, 6 div, 8 sin/cos, 0 sqrt.
+// 418 mul, 257 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;

@@ -480,10 +480,16 @@ TEST_CASE("the generator finds the runs of parallel joints and uses c23 where it
   CHECK(planar.sums.label[2] == "123");
   const auto puma = runs(robot("puma560_akb").model);
   CHECK(puma.sums.joints == Runs{{1, 2}});
-  const auto& tau = puma.functions.front();
-  REQUIRE(tau.name == "inverse_dynamics");
-  CHECK(tau.sum_cos == std::vector<int>{2});  // c23 = cos(q_2 + q_3)
-  CHECK(tau.sum_sin == std::vector<int>{2});
+  // Each function keeps the cheaper of its plain and angle-sum forms; for the PUMA some of them
+  // (V and forward dynamics, at this writing) take c23 = cos(q_2 + q_3), and only that sum.
+  int with_sums = 0;
+  for (const auto& f : puma.functions) {
+    if (f.sum_cos.empty() && f.sum_sin.empty()) continue;
+    ++with_sums;
+    CHECK(f.sum_cos == std::vector<int>{2});
+    CHECK(f.sum_sin == std::vector<int>{2});
+  }
+  CHECK(with_sums > 0);
   CHECK(runs(robot("stanford_arm").model).sums.joints.empty());  // no parallel neighbours
 }
 

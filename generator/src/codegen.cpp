@@ -186,7 +186,13 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   f.name = std::move(name);
   f.doc = std::move(doc);
   f.arguments = std::move(args);
-  f.program = optimize(b.finish(outputs));
+  // cos^2 + sin^2 = 1 for every joint angle and every angle sum.
+  std::vector<std::pair<ex, ex>> unit_pairs;
+  for (int i = 0; i < sym.dof(); ++i) {
+    unit_pairs.emplace_back(sym.c(i), sym.s(i));
+    if (sums.top[i] != i) unit_pairs.emplace_back(sums.c[i], sums.s[i]);
+  }
+  f.program = optimize(b.finish(outputs), "t", unit_pairs);
   f.outputs = std::move(out_names);
   std::set<int> cs, ss, sum_c, sum_s;
   for (const auto& a : f.program.body) collect_trig(a.rhs, sym, sums, cs, ss, sum_c, sum_s);

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <cstdlib>
 
 namespace symdyn {
 
@@ -91,11 +92,17 @@ struct Atom {
 
 class Optimizer {
  public:
-  Optimizer(const Program& p, size_t distribute, bool grouped_score)
-      : p_(p), distribute_(distribute), grouped_score_(grouped_score) {}
+  Optimizer(const Program& p, size_t distribute, bool grouped_score,
+            const std::vector<std::pair<ex, ex>>& unit_pairs)
+      : p_(p), distribute_(distribute), grouped_score_(grouped_score), unit_pairs_(unit_pairs) {}
 
   Program run(const std::string& prefix) {
     index_inputs();
+    for (const auto& [c, s] : unit_pairs_) {
+      auto ic = input_of_.find(ex_to<GiNaC::symbol>(c).get_name());
+      auto is = input_of_.find(ex_to<GiNaC::symbol>(s).get_name());
+      if (ic != input_of_.end() && is != input_of_.end()) trig_.emplace_back(ic->second, is->second);
+    }
     normalize_all();
     normalized_atoms_ = atoms_.size();
     common_pairs();
@@ -105,11 +112,16 @@ class Optimizer {
     for (int pass = 0; pass < 3; ++pass) rescale();
     group_coefficients();
     for (int pass = 0; pass < 2; ++pass) rescale();
+    rescale_pairs();
     inline_cancelling();
     common_sums();
     fold_single_use();
     group_coefficients();
     for (int pass = 0; pass < 2; ++pass) rescale();
+    rescale_pairs();
+    group_coefficients();
+    rescale();
+    group_coefficients();
     eliminate_aliases();
     return emit(prefix);
   }
@@ -230,7 +242,88 @@ class Optimizer {
     return out;
   }
 
+  // ---- 2. cos^2 + sin^2 = 1: with x = m c^2, y = m s^2 (c, s a pair of trig_) ----
+  //   k x + k y -> k m;   k x - k m -> -k y;   k1 x + k2 y + k3 m -> (k1 + k3) m + (k2 - k1) y.
+  // A monomial with its single-term atoms (t0 = s2 qd0, named because it is used twice)
+  // replaced by their terms.
+  Mono expand_monomials(const Mono& m, numeric& k) const {
+    Mono r;
+    for (int id : m) {
+      const Atom& at = atoms_[id];
+      if (at.kind == Atom::Kind::Sum && at.poly.size() == 1 && !at.poly.begin()->first.empty()) {
+        k *= at.poly.begin()->second;
+        r = mono_mul(r, expand_monomials(at.poly.begin()->first, k));
+      } else {
+        r = mono_mul(r, Mono{id});
+      }
+    }
+    return r;
+  }
+
+  void reduce_trig(Poly& p) const {
+    Poly q;
+    bool squares = false;
+    for (const auto& [m, k] : p) {
+      numeric kk = k;
+      const Mono e = expand_monomials(m, kk);
+      bool sq = false;
+      for (const auto& [c, s] : trig_)
+        sq = sq || std::count(e.begin(), e.end(), c) >= 2 || std::count(e.begin(), e.end(), s) >= 2;
+      if (sq) add_into(q, e, kk), squares = true;
+      else add_into(q, m, k);
+    }
+    if (!squares) return;
+    reduce_trig_terms(q);
+    if (q.size() < p.size()) p = std::move(q);
+  }
+
+  void reduce_trig_terms(Poly& p) const {
+    for (const auto& [c, s] : trig_)
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& [m, k] : p) {
+          // m = base c^2 (or base s^2); other = base s^2 (c^2)
+          int first = -1;
+          for (int id : {c, s})
+            if (std::count(m.begin(), m.end(), id) >= 2) first = id;
+          if (first < 0) continue;
+          const int second = first == c ? s : c;
+          Mono base = m;
+          base.erase(std::find(base.begin(), base.end(), first));
+          base.erase(std::find(base.begin(), base.end(), first));
+          const Mono other = mono_mul(base, Mono{second, second});
+          auto io = p.find(other), ib = p.find(base);
+          const numeric k1 = k;
+          if (io != p.end() && io->second == k1) {
+            p.erase(m);
+            p.erase(other);
+            add_into(p, base, k1);
+          } else if (io == p.end() && ib != p.end() && ib->second == -k1) {
+            p.erase(m);
+            p.erase(base);
+            add_into(p, other, -k1);
+          } else if (io != p.end() && ib != p.end()) {
+            const numeric k2 = io->second;
+            p.erase(m);
+            add_into(p, base, k1);
+            add_into(p, other, -k1);
+            (void)k2;
+          } else {
+            continue;
+          }
+          changed = true;
+          break;
+        }
+      }
+  }
+
   Poly norm(const ex& e) {
+    Poly r = norm_terms(e);
+    if (!trig_.empty() && !is_a<GiNaC::symbol>(e)) reduce_trig(r);
+    return r;
+  }
+
+  Poly norm_terms(const ex& e) {
     if (is_a<GiNaC::numeric>(e)) return constant(ex_to<numeric>(e));
     if (is_a<GiNaC::symbol>(e)) {
       const std::string name = ex_to<GiNaC::symbol>(e).get_name();
@@ -525,8 +618,13 @@ class Optimizer {
         p->at(m) = p->at(m) * ex_to<numeric>(GiNaC::pow(best, mult));
       }
     }
-    // Rescaling an atom changes what every key that mentions it means: the keys are rebuilt
-    // from the sums as they now are.
+    rebuild_keys();
+  }
+
+  // Rescaling an atom changes what every key that mentions it means: the keys are rebuilt
+  // from the sums as they now are.
+  void rebuild_keys() {
+    const size_t n = atoms_.size();
     sums_.clear();
     for (size_t a = 0; a < n; ++a) {
       if (atoms_[a].kind != Atom::Kind::Sum || atoms_[a].poly.empty()) continue;
@@ -535,6 +633,104 @@ class Optimizer {
       for (const auto& [m, k] : atoms_[a].poly) q.emplace(m, k / lead);
       if (sums_.emplace(q, static_cast<int>(a)).second) atoms_[a].scale = lead;
     }
+  }
+
+  // ---- 4b'. scaling two atoms together: a sum and one of its users (or of the atoms it uses) get
+  // the same lambda, so the coefficient between them stays and those around both change. This
+  // finds what one atom at a time cannot: a unit coefficient that only pays off when its
+  // neighbour moves too. Scored like rescale() with grouped_score_ (equal magnitudes in a sum
+  // count once). ----
+  void rescale_pairs() {
+    const size_t n = atoms_.size();
+    std::vector<std::vector<Poly*>> users(n);  // the polys whose monomials mention the atom
+    std::map<const Poly*, int> owner;
+    for (size_t a = 0; a < n; ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) owner[&atoms_[a].poly] = static_cast<int>(a);
+    for (Poly* p : all_polys())
+      for (const auto& [m, k] : *p) {
+        std::set<int> distinct(m.begin(), m.end());
+        for (int id : distinct)
+          if (users[id].empty() || users[id].back() != p) users[id].push_back(p);
+      }
+    std::vector<bool> fixed(n, true);
+    for (size_t a = 0; a < n; ++a)
+      fixed[a] = atoms_[a].kind != Atom::Kind::Sum || users[a].empty();
+    for (const auto& at : atoms_)
+      if (at.kind == Atom::Kind::Recip) fixed[at.base] = true;
+    auto owner_of = [&](const Poly* p) {
+      auto it = owner.find(p);
+      return it == owner.end() ? -1 : it->second;
+    };
+    // The power of lambda that scaling the set S brings to the term m of p.
+    auto power = [&](const Poly* p, const Mono& m, const std::set<int>& S) {
+      int t = 0;
+      for (int id : m) t += S.count(id) ? 1 : 0;
+      return t - (S.count(owner_of(p)) ? 1 : 0);
+    };
+    // Terms of the affected polys as (|k|, power of lambda), one list per poly; the score is the
+    // count of distinct non-unit magnitudes per poly.
+    using Terms = std::vector<std::pair<double, int>>;
+    auto score = [](const std::vector<Terms>& terms, double l) {
+      int c = 0;
+      std::vector<double> v;
+      for (const Terms& t : terms) {
+        v.clear();
+        for (const auto& [k, power] : t) {
+          double x = k;
+          for (int r = 0; r < power; ++r) x *= l;
+          for (int r = 0; r > power; --r) x /= l;
+          if (std::fabs(x - 1) > 1e-12) v.push_back(x);
+        }
+        std::sort(v.begin(), v.end());
+        for (size_t i = 0; i < v.size(); ++i)
+          if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) ++c;
+      }
+      return c;
+    };
+    for (size_t a = 0; a < n; ++a) {
+      if (fixed[a]) continue;
+      std::set<int> partners;
+      for (const auto& [m, k] : atoms_[a].poly)
+        for (int id : m) partners.insert(id);
+      for (const Poly* p : users[a]) partners.insert(owner_of(p));
+      std::vector<std::set<int>> moves;
+      std::set<int> star{static_cast<int>(a)};
+      for (int b : partners) {
+        if (b < 0 || fixed[b] || b == static_cast<int>(a)) continue;
+        moves.push_back({static_cast<int>(a), b});
+        star.insert(b);
+      }
+      if (star.size() > 2) moves.push_back(star);
+      for (const auto& S : moves) {
+        std::vector<Poly*> polys;
+        for (int s : S) polys.push_back(&atoms_[s].poly);
+        for (int s : S)
+          for (Poly* p : users[s])
+            if (std::find(polys.begin(), polys.end(), p) == polys.end()) polys.push_back(p);
+        std::set<numeric, NumericLess> candidates;
+        std::vector<Terms> terms;
+        for (const Poly* p : polys) {
+          terms.emplace_back();
+          for (const auto& [m, k] : *p) {
+            if (m.empty() || k.is_zero()) continue;
+            const int t = power(p, m, S);
+            const numeric mag = k.is_negative() ? -k : k;
+            terms.back().emplace_back(mag.to_double(), t);
+            if (t == 1 || t == -1) candidates.insert(t == 1 ? 1 / mag : mag);  // makes it a unit
+          }
+        }
+        int best_score = score(terms, 1.0);
+        numeric best = 1;
+        for (const numeric& l : candidates) {
+          const int sc = score(terms, l.to_double());
+          if (sc < best_score) best_score = sc, best = l;
+        }
+        if (best == 1) continue;
+        for (Poly* p : polys)
+          for (auto& [m, k] : *p) k = k * ex_to<numeric>(GiNaC::pow(best, power(p, m, S)));
+      }
+    }
+    rebuild_keys();
   }
 
   // Applies f(poly, section, self) to every named sum (on a copy: f may name new atoms) and to
@@ -581,7 +777,20 @@ class Optimizer {
         for (const Mono& m : *best) q.emplace(m, p.at(m) / best_k);
         section_ = section;
         auto [k, id] = atomize(q);
-        if (id == self) return;  // all of the sum: that is rescale()'s job
+        if (id == self) {
+          // All of the sum: self = k (a + b - c). The unit sum gets a name of its own (and the
+          // key), so that the coefficient costs one multiplication instead of one per term.
+          const numeric lead = q.begin()->second;
+          Atom unit;
+          unit.kind = Atom::Kind::Sum;
+          for (const auto& [m, c] : q) unit.poly.emplace(m, c / lead);
+          unit.section = section;
+          Poly key = unit.poly;
+          const int id2 = new_atom(std::move(unit));
+          sums_[key] = id2;
+          p = Poly{{Mono{id2}, best_k * lead}};
+          return;
+        }
         for (const Mono& m : *best) p.erase(m);
         add_into(p, Mono{id}, k * best_k);
       }
@@ -735,7 +944,25 @@ class Optimizer {
     });
   }
 
-  // ---- 4f. a named sum that is k * another atom (left by the passes above) is replaced by it ----
+  // ---- 4f. a named sum that is k * another atom (left by the passes above) is replaced by it,
+  // unless that costs more multiplications where it is used than the one it costs itself ----
+  bool kept_alias(int a, const numeric& k) {
+    if (k == 1 || k == -1) return false;
+    auto unit = [](const numeric& c) { return c == 1 || c == -1; };
+    int delta = 0;
+    for (Poly* p : all_polys()) {
+      if (p == &atoms_[a].poly) continue;
+      for (const auto& [m, coef] : *p) {
+        const int mult = static_cast<int>(std::count(m.begin(), m.end(), a));
+        if (mult == 0) continue;
+        numeric c = coef;
+        for (int r = 0; r < mult; ++r) c *= k;
+        delta += (unit(c) ? 0 : 1) - (unit(coef) ? 0 : 1);
+      }
+    }
+    return delta > 1;
+  }
+
   void eliminate_aliases() {
     for (bool changed = true; changed;) {
       changed = false;
@@ -745,7 +972,7 @@ class Optimizer {
           continue;
         const int target = at.poly.begin()->first[0];
         const numeric k = at.poly.begin()->second;
-        if (target == static_cast<int>(a)) continue;
+        if (target == static_cast<int>(a) || kept_alias(static_cast<int>(a), k)) continue;
         for (Poly* p : all_polys()) {
           Poly r;
           bool hit = false;
@@ -859,6 +1086,8 @@ class Optimizer {
   // of naming the sum: that can expose shared products, or only multiply the work.
   size_t distribute_;
   bool grouped_score_;  // see rescale()
+  const std::vector<std::pair<ex, ex>>& unit_pairs_;
+  std::vector<std::pair<int, int>> trig_;  // atom ids of unit_pairs_ (cos, sin)
   const CppPrinter printer_{{}};
   std::vector<Atom> atoms_;
   size_t normalized_atoms_ = 0;
@@ -873,14 +1102,15 @@ class Optimizer {
 
 }  // namespace
 
-Program optimize(const Program& p, const std::string& prefix) {
+Program optimize(const Program& p, const std::string& prefix,
+                 const std::vector<std::pair<ex, ex>>& unit_pairs) {
   // Which products are better distributed, and which scales are better, depends on the
   // program: every way, the cheapest kept (the first on a tie).
   Program best;
   int best_cost = -1;
   for (bool grouped : {false, true})
     for (size_t distribute : {2, 3}) {
-      Program candidate = Optimizer(p, distribute, grouped).run(prefix);
+      Program candidate = Optimizer(p, distribute, grouped, unit_pairs).run(prefix);
       const OpCount ops = count_ops(candidate);
       const int c = ops.mul + ops.add + ops.div;
       if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;

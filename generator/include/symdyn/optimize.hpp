@@ -11,7 +11,8 @@
 //  3. common products: the pair of atoms that occurs in the most monomials is named, repeatedly
 //     (common subexpression elimination across every output of the function);
 //  4. factoring: a x + a y + ... becomes a (x + y + ...) where that saves multiplications;
-//  5. dead code goes; the order follows the original statements so "Link i" comments stay.
+//  5. cos^2 + sin^2 = 1 for the given (cos, sin) pairs where a sum gets shorter by it;
+//  6. dead code goes; the order follows the original statements so "Link i" comments stay.
 // All decisions depend only on the program's order and names, never on GiNaC's hash order, so
 // the result is the same on every run.
 
@@ -19,6 +20,8 @@
 
 namespace symdyn {
 
-Program optimize(const Program& p, const std::string& prefix = "t");
+// `unit_pairs`: (c, s) input symbols with c^2 + s^2 = 1 (the cosine and sine of one angle).
+Program optimize(const Program& p, const std::string& prefix = "t",
+                 const std::vector<std::pair<GiNaC::ex, GiNaC::ex>>& unit_pairs = {});
 
 }  // namespace symdyn
