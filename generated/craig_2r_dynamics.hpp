@@ -46,36 +46,41 @@ inline void sin_cos(const Scalar (&x)[n], Scalar (&s)[n], Scalar (&c)[n]) {
   for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-// double, for |x| <= 1e5: one reduction to r in [-pi/4, pi/4] by k * pi/2 (pi/2 in three parts,
-// Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r) (to r^14) whose errors
-// are below 1e-17 there, and the quadrant k mod 4 applied by exact multiplications with 0 and
-// +-1 instead of branches, so that a loop over several angles vectorizes. Results are within
-// 2 ulp of std::sin and std::cos (tested).
-inline void sin_cos_reduced(double x, double& s, double& c) {
-  const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double k = (x * 0.6366197723675814 + round) - round;
-  const double r = ((x - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
-                   k * 2.0222662487959506e-21;
-  const double z = r * r, z2 = z * z;
-  // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
-  const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
-                    z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
-                          z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
-  const double cp = (-0.5 + z * 0.04166666666666664) +
-                    z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
-                          z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
-                                z2 * -1.1368006029792228e-11));
-  const double sr = r + r * z * sp;
-  const double cr = 1.0 + z * cp;
-  // n = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(n pi/2), sin(n pi/2)), all exact.
-  const double m = ((k * 0.25 - 0.375) + round) - round;
-  const double n = k - 4.0 * m;
-  const double h = ((n * 0.5 - 0.25) + round) - round;
-  const double odd = n - 2.0 * h;
-  const double a = (1.0 - odd) * (1.0 - n);
-  const double b = odd * (2.0 - n);
-  s = a * sr + b * cr;
-  c = a * cr - b * sr;
+// double, for |x| <= 1e5, n angles at once: one reduction to r in [-pi/4, pi/4] by k * pi/2
+// (pi/2 in three parts, Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r)
+// (to r^14) whose errors are below 1e-17 there, and the quadrant k mod 4 applied by exact
+// multiplications with 0 and +-1 instead of branches, so that the loop vectorizes. The loop is
+// written here, not as a call per angle: it then vectorizes whether or not the compiler inlines
+// (in a translation unit with several headers it may stop inlining). Results are within 2 ulp
+// of std::sin and std::cos (tested).
+template <int n>
+inline void sin_cos_reduced(const double (&x)[n], double (&s)[n], double (&c)[n]) {
+  for (int i = 0; i < n; ++i) {
+    const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+    const double k = (x[i] * 0.6366197723675814 + round) - round;
+    const double r = ((x[i] - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
+                     k * 2.0222662487959506e-21;
+    const double z = r * r, z2 = z * z;
+    // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
+    const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
+                      z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
+                            z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
+    const double cp = (-0.5 + z * 0.04166666666666664) +
+                      z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
+                            z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
+                                  z2 * -1.1368006029792228e-11));
+    const double sr = r + r * z * sp;
+    const double cr = 1.0 + z * cp;
+    // m = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(m pi/2), sin(m pi/2)), all exact.
+    const double q = ((k * 0.25 - 0.375) + round) - round;
+    const double m = k - 4.0 * q;
+    const double h = ((m * 0.5 - 0.25) + round) - round;
+    const double odd = m - 2.0 * h;
+    const double a = (1.0 - odd) * (1.0 - m);
+    const double b = odd * (2.0 - m);
+    s[i] = a * sr + b * cr;
+    c[i] = a * cr - b * sr;
+  }
 }
 
 inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // false for NaN
@@ -83,7 +88,11 @@ inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // fal
 // double, one angle; outside |x| <= 1e5 (or for NaN) std::sin and std::cos.
 inline void sin_cos(double x, double& s, double& c) {
   if (sin_cos_in_range(x)) {
-    sin_cos_reduced(x, s, c);
+    const double xs[1] = {x};
+    double ss[1], cs[1];
+    sin_cos_reduced(xs, ss, cs);
+    s = ss[0];
+    c = cs[0];
   } else {
     s = std::sin(x);
     c = std::cos(x);
@@ -94,7 +103,7 @@ inline void sin_cos(double x, double& s, double& c) {
 // version for each.
 template <int n>
 inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
-  for (int i = 0; i < n; ++i) sin_cos_reduced(x[i], s[i], c[i]);
+  sin_cos_reduced(x, s, c);
   bool in_range = true;
   for (int i = 0; i < n; ++i) in_range &= sin_cos_in_range(x[i]);
   if (!in_range)  // rare: all of them again, so that the first loop stays branch-free
@@ -221,7 +230,30 @@ void inverse_dynamics(
   detail::sin_cos(angles, sines, cosines);
   x.s[0] = sines[0]; x.c[0] = cosines[0];
   x.s[1] = sines[1]; x.c[1] = cosines[1];
-  inverse_dynamics(p, x, qd, qdd, tau);
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  // Link 1, outward
+  const Scalar t0 = c1*p.g;
+  const Scalar t1 = (p.l1*p.l1);
+  const Scalar t2 = p.m1 + p.m2;
+  const Scalar t3 = t1*t2;
+  const Scalar t4 = t2*p.l1;
+  // Link 2, outward
+  const Scalar t5 = qdd[0] + qdd[1];
+  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
+  const Scalar t7 = t0 + p.l1*qdd[0];
+  const Scalar t8 = qd[0] + qd[1];
+  const Scalar t9 = (t8*t8);
+  const Scalar t10 = t7*c2 - t6*s2;
+  const Scalar t11 = p.l2*p.m2;
+  const Scalar t12 = t11*t5;
+  const Scalar t13 = t10*t11 + t12*p.l2;
+  // Link 2, inward
+  const Scalar t14 = c2*t12 - s2*(t9*t11);
+  tau[0] = t13 + (t0*t4 + t3*qdd[0] + t14*p.l1);
+  tau[1] = t13;
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
@@ -250,7 +282,19 @@ void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
   using std::cos;
   State<Scalar> x;
   x.c[1] = cos(q[1]);
-  mass_matrix(p, x, M);
+  const Scalar c2 = x.c[1];
+  // Link 2, outward
+  const Scalar t0 = p.l2*p.m2;
+  const Scalar t1 = t0*p.l2;
+  const Scalar t2 = c2*p.l1;
+  const Scalar t3 = t2*t0;
+  const Scalar t4 = t3 + t1;
+  const Scalar t5 = (p.l1*p.l1);
+  const Scalar t6 = p.m1 + p.m2;
+  M[0] = t3 + t5*t6 + t4;
+  M[2] = t4;
+  M[3] = t1;
+  M[1] = M[2];
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
@@ -282,7 +326,19 @@ void gravity(const Parameters<Scalar>& p, const Scalar* q, Scalar* g) {
   detail::sin_cos(angles, sines, cosines);
   x.s[0] = sines[0]; x.c[0] = cosines[0];
   x.s[1] = sines[1]; x.c[1] = cosines[1];
-  gravity(p, x, g);
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  // Link 1, outward
+  const Scalar t0 = c1*p.g;
+  const Scalar t1 = p.m1 + p.m2;
+  const Scalar t2 = t1*p.l1;
+  // Link 2, outward
+  const Scalar t3 = t0*c2 - s1*p.g*s2;
+  const Scalar t4 = t3*(p.l2*p.m2);
+  g[0] = t4 + t0*t2;
+  g[1] = t4;
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -310,7 +366,16 @@ void coriolis_centrifugal(
   using std::sin;
   State<Scalar> x;
   x.s[1] = sin(q[1]);
-  coriolis_centrifugal(p, x, qd, v);
+  const Scalar s2 = x.s[1];
+  // Link 2, outward
+  const Scalar t0 = qd[0] + qd[1];
+  const Scalar t1 = (t0*t0);
+  const Scalar t2 = p.l1*p.l2;
+  const Scalar t3 = s2*p.m2;
+  const Scalar t4 = t3*t2;
+  const Scalar t5 = t4*(qd[0]*qd[0]);
+  v[0] = t5 - t4*t1;
+  v[1] = t5;
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
@@ -343,7 +408,20 @@ void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar*
   using std::sin;
   State<Scalar> x;
   x.s[1] = sin(q[1]);
-  coriolis_matrix(p, x, qd, C);
+  const Scalar s2 = x.s[1];
+  // Link 2, inward
+  const Scalar t0 = p.l2*p.m2;
+  const Scalar t1 = s2*t0;
+  const Scalar t2 = s2*p.l1;
+  const Scalar t3 = t2*t0;
+  const Scalar t4 = t1*p.l1;
+  const Scalar t5 = t4 - t3;
+  // Link 1, inward
+  const Scalar t6 = t3*Scalar(2) - t4;
+  C[0] = -(t6*qd[1] + t5*qd[0]);
+  C[1] = -(t6*qd[0] + t4*qd[1]);
+  C[2] = t3*qd[0];
+  C[3] = Scalar(0);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
@@ -372,7 +450,17 @@ void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   using std::sin;
   State<Scalar> x;
   x.s[1] = sin(q[1]);
-  craig_coriolis(p, x, B);
+  const Scalar s2 = x.s[1];
+  // Link 2, inward
+  const Scalar t0 = p.l2*p.m2;
+  const Scalar t1 = s2*t0;
+  const Scalar t2 = s2*p.l1;
+  const Scalar t3 = t2*t0;
+  // Link 1, inward
+  const Scalar t4 = t1*p.l1;
+  const Scalar t5 = t4 - t3;
+  B[0] = t4 - t3*Scalar(3) + t5;
+  B[1] = Scalar(0);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
@@ -398,7 +486,16 @@ void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) 
   using std::sin;
   State<Scalar> x;
   x.s[1] = sin(q[1]);
-  craig_centrifugal(p, x, C);
+  const Scalar s2 = x.s[1];
+  const Scalar t0 = p.l2*p.m2;
+  const Scalar t1 = s2*t0;
+  // Link 2, outward
+  const Scalar t2 = t1*p.l1;
+  const Scalar t3 = t1*p.l1;
+  C[0] = t2 - t3;
+  C[1] = -t3;
+  C[2] = t2;
+  C[3] = Scalar(0);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
@@ -457,7 +554,42 @@ void forward_dynamics(
   detail::sin_cos(angles, sines, cosines);
   x.s[0] = sines[0]; x.c[0] = cosines[0];
   x.s[1] = sines[1]; x.c[1] = cosines[1];
-  forward_dynamics(p, x, qd, tau, qdd);
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  // Link 1, outward
+  const Scalar t0 = c1*p.g;
+  // Link 2, outward
+  const Scalar t1 = qd[0] + qd[1];
+  const Scalar t2 = (t1*t1);
+  const Scalar t3 = p.l2*p.m2;
+  const Scalar t4 = t3*p.l2;
+  const Scalar t5 = c2*p.l1;
+  const Scalar t6 = t5*t3;
+  const Scalar t7 = t6 + t4;
+  // Link 1, inward
+  const Scalar t8 = (p.l1*p.l1);
+  const Scalar t9 = p.m1 + p.m2;
+  const Scalar t10 = t6 + t8*t9 + t7;
+  // Link 1, outward
+  const Scalar t11 = t9*p.l1;
+  // Link 2, outward
+  const Scalar t12 = s1*p.g - (qd[0]*qd[0])*p.l1;
+  const Scalar t13 = t0*c2 - t12*s2;
+  const Scalar t14 = t13*t3;
+  // LDL^T factorisation of M
+  const Scalar t15 = Scalar(1)/t10;
+  const Scalar t16 = t15*t7;
+  const Scalar t17 = t4 - (t16*t16)*t10;
+  const Scalar t18 = Scalar(1)/t17;
+  // Solve L D L^T qdd = tau - h
+  const Scalar t19 = s2*(t2*(t3*p.l1)) - t0*t11 - t14;
+  const Scalar t20 = t19 + tau[0];
+  const Scalar t21 = tau[1] - t14 - t16*t20;
+  const Scalar t22 = t18*t21;
+  qdd[0] = t15*t20 - t22*t16;
+  qdd[1] = t22;
 }
 
 }  // namespace craig_2r

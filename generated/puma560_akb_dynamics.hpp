@@ -7,7 +7,7 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      172 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      176 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  157 mul, 109 add, 0 div, 8 sin/cos, 0 sqrt
@@ -46,36 +46,41 @@ inline void sin_cos(const Scalar (&x)[n], Scalar (&s)[n], Scalar (&c)[n]) {
   for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-// double, for |x| <= 1e5: one reduction to r in [-pi/4, pi/4] by k * pi/2 (pi/2 in three parts,
-// Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r) (to r^14) whose errors
-// are below 1e-17 there, and the quadrant k mod 4 applied by exact multiplications with 0 and
-// +-1 instead of branches, so that a loop over several angles vectorizes. Results are within
-// 2 ulp of std::sin and std::cos (tested).
-inline void sin_cos_reduced(double x, double& s, double& c) {
-  const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double k = (x * 0.6366197723675814 + round) - round;
-  const double r = ((x - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
-                   k * 2.0222662487959506e-21;
-  const double z = r * r, z2 = z * z;
-  // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
-  const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
-                    z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
-                          z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
-  const double cp = (-0.5 + z * 0.04166666666666664) +
-                    z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
-                          z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
-                                z2 * -1.1368006029792228e-11));
-  const double sr = r + r * z * sp;
-  const double cr = 1.0 + z * cp;
-  // n = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(n pi/2), sin(n pi/2)), all exact.
-  const double m = ((k * 0.25 - 0.375) + round) - round;
-  const double n = k - 4.0 * m;
-  const double h = ((n * 0.5 - 0.25) + round) - round;
-  const double odd = n - 2.0 * h;
-  const double a = (1.0 - odd) * (1.0 - n);
-  const double b = odd * (2.0 - n);
-  s = a * sr + b * cr;
-  c = a * cr - b * sr;
+// double, for |x| <= 1e5, n angles at once: one reduction to r in [-pi/4, pi/4] by k * pi/2
+// (pi/2 in three parts, Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r)
+// (to r^14) whose errors are below 1e-17 there, and the quadrant k mod 4 applied by exact
+// multiplications with 0 and +-1 instead of branches, so that the loop vectorizes. The loop is
+// written here, not as a call per angle: it then vectorizes whether or not the compiler inlines
+// (in a translation unit with several headers it may stop inlining). Results are within 2 ulp
+// of std::sin and std::cos (tested).
+template <int n>
+inline void sin_cos_reduced(const double (&x)[n], double (&s)[n], double (&c)[n]) {
+  for (int i = 0; i < n; ++i) {
+    const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+    const double k = (x[i] * 0.6366197723675814 + round) - round;
+    const double r = ((x[i] - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
+                     k * 2.0222662487959506e-21;
+    const double z = r * r, z2 = z * z;
+    // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
+    const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
+                      z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
+                            z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
+    const double cp = (-0.5 + z * 0.04166666666666664) +
+                      z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
+                            z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
+                                  z2 * -1.1368006029792228e-11));
+    const double sr = r + r * z * sp;
+    const double cr = 1.0 + z * cp;
+    // m = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(m pi/2), sin(m pi/2)), all exact.
+    const double q = ((k * 0.25 - 0.375) + round) - round;
+    const double m = k - 4.0 * q;
+    const double h = ((m * 0.5 - 0.25) + round) - round;
+    const double odd = m - 2.0 * h;
+    const double a = (1.0 - odd) * (1.0 - m);
+    const double b = odd * (2.0 - m);
+    s[i] = a * sr + b * cr;
+    c[i] = a * cr - b * sr;
+  }
 }
 
 inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // false for NaN
@@ -83,7 +88,11 @@ inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // fal
 // double, one angle; outside |x| <= 1e5 (or for NaN) std::sin and std::cos.
 inline void sin_cos(double x, double& s, double& c) {
   if (sin_cos_in_range(x)) {
-    sin_cos_reduced(x, s, c);
+    const double xs[1] = {x};
+    double ss[1], cs[1];
+    sin_cos_reduced(xs, ss, cs);
+    s = ss[0];
+    c = cs[0];
   } else {
     s = std::sin(x);
     c = std::cos(x);
@@ -94,7 +103,7 @@ inline void sin_cos(double x, double& s, double& c) {
 // version for each.
 template <int n>
 inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
-  for (int i = 0; i < n; ++i) sin_cos_reduced(x[i], s[i], c[i]);
+  sin_cos_reduced(x, s, c);
   bool in_range = true;
   for (int i = 0; i < n; ++i) in_range &= sin_cos_in_range(x[i]);
   if (!in_range)  // rare: all of them again, so that the first loop stays branch-free
@@ -172,7 +181,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 172 mul, 144 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 172 mul, 142 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -183,6 +192,8 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 2, outward
   const Scalar t0 = s2*qd[0];
   const Scalar t1 = c2*qd[0];
@@ -196,136 +207,129 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t9 = c2 - t2*Scalar(0.024821610601427114);
   const Scalar t10 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t11 = t0*c3 + t1*s3;
-  const Scalar t12 = t1*c3 - t0*s3;
-  const Scalar t13 = qd[1] + qd[2];
-  const Scalar t14 = t12*qd[2] + t4*c3 + t7*s3;
-  const Scalar t15 = t7*c3 - (t11*qd[2] + t4*s3);
-  const Scalar t16 = qdd[1] + qdd[2];
-  const Scalar t17 = t0*t1;
-  const Scalar t18 = t17 + qdd[1];
-  const Scalar t19 = t18 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
-  const Scalar t20 = (t1*t1);
-  const Scalar t21 = (qd[1]*qd[1]);
-  const Scalar t22 = t20 + t21;
-  const Scalar t23 = t22 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
-  const Scalar t24 = t23*c3 - t19*s3;
-  const Scalar t25 = t19*c3 + t23*s3;
-  const Scalar t26 = t25*Scalar(187.41319444444446);
-  const Scalar t27 = t7 - t5;
-  const Scalar t28 = t27*Scalar(298.3361882359732) - t10*Scalar(103.70602560032324);
+  const Scalar t11 = qd[1] + qd[2];
+  const Scalar t12 = qdd[1] + qdd[2];
+  const Scalar t13 = t0*t1;
+  const Scalar t14 = t13 + qdd[1];
+  const Scalar t15 = t14 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t18 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
+  const Scalar t20 = t19*c3 - t15*s3;
+  const Scalar t21 = t15*c3 + t19*s3;
+  const Scalar t22 = t7 - t5;
+  const Scalar t23 = t22*Scalar(579.486546966488) - t10*Scalar(201.43800532577552);
+  const Scalar t24 = s23*qd[0];
+  const Scalar t25 = c23*qd[0];
+  const Scalar t26 = t25*t11;
+  const Scalar t27 = t26 + s23*qdd[0];
+  const Scalar t28 = t24*t11;
+  const Scalar t29 = c23*qdd[0] - t28;
   // Link 4, outward
-  const Scalar t29 = t11*c4 - s4*t13;
-  const Scalar t30 = t11*s4 + c4*t13;
-  const Scalar t31 = t12 + qd[3];
-  const Scalar t32 = t14*c4 - (t30*qd[3] + s4*t16);
-  const Scalar t33 = t15 + qdd[3];
-  const Scalar t34 = t11*t12;
-  const Scalar t35 = t16 - t34;
-  const Scalar t36 = (t13*t13);
-  const Scalar t37 = (t12*t12);
-  const Scalar t38 = t37 + t36;
-  const Scalar t39 = t24*Scalar(21.27093596059113) - (t35*Scalar(21.334975369458128) + t38);
-  const Scalar t40 = t11*t13;
-  const Scalar t41 = t15 - t40;
-  const Scalar t42 = t12*t13;
-  const Scalar t43 = t14 + t42;
-  const Scalar t44 = t43*Scalar(299.234375);
-  const Scalar t45 = t44 + t28;
-  const Scalar t46 = t45*Scalar(0.07129854439169339) - t41;
+  const Scalar t30 = t24*c4 - s4*t11;
+  const Scalar t31 = t24*s4 + c4*t11;
+  const Scalar t32 = t25 + qd[3];
+  const Scalar t33 = t27*c4 - s4*t12 - t31*qd[3];
+  const Scalar t34 = t29 + qdd[3];
+  const Scalar t35 = t24*t25;
+  const Scalar t36 = t12 - t35;
+  const Scalar t37 = (t25*t25);
+  const Scalar t38 = (t11*t11);
+  const Scalar t39 = t37 + t38;
+  const Scalar t40 = t36*Scalar(21.334975369458128) + t39 - t20*Scalar(21.27093596059113);
+  const Scalar t41 = t27 + t26;
+  const Scalar t42 = t29 - t28;
+  const Scalar t43 = t23*Scalar(0.03670652247569992) + (t41*Scalar(21.334975369458128) - t42);
   // Link 5, outward
-  const Scalar t47 = t29*c5 + t31*s5;
-  const Scalar t48 = t31*c5 - t29*s5;
-  const Scalar t49 = t30 + qd[4];
-  const Scalar t50 = t32*c5 + (t33*s5 + t48*qd[4]);
-  const Scalar t51 = t14*s4 + (t29*qd[3] + (c4*t16 + qdd[4]));
-  const Scalar t52 = (t11*t11);
-  const Scalar t53 = t52 + t36;
-  const Scalar t54 = t34 + t16;
-  const Scalar t55 = t54*Scalar(8.81076388888889);
-  const Scalar t56 = t26 - t55;
-  const Scalar t57 = t56*Scalar(0.005319787577926576) + t53;
-  const Scalar t58 = t39*c4 - t46*s4;
-  const Scalar t59 = t47*t48;
-  const Scalar t60 = t59 - t51;
-  const Scalar t61 = (t47*t47) + (t49*t49);
-  const Scalar t62 = t48*t49;
-  const Scalar t63 = t50 + t62;
-  const Scalar t64 = t46*c4 + t39*s4;
-  const Scalar t65 = t58*(c5*Scalar(0.04687139228815516)) - t57*s5;
+  const Scalar t44 = t30*c5 + t32*s5;
+  const Scalar t45 = t32*c5 - t30*s5;
+  const Scalar t46 = t31 + qd[4];
+  const Scalar t47 = t33*c5 + (t45*qd[4] + t34*s5);
+  const Scalar t48 = t27*s4 + (c4*t12 + qdd[4]) + t30*qd[3];
+  const Scalar t49 = (t24*t24);
+  const Scalar t50 = t49 + t38;
+  const Scalar t51 = t35 + t12;
+  const Scalar t52 = t21*Scalar(21.27093596059113) + (t50*Scalar(21.334975369458128) - t51);
+  const Scalar t53 = t40*c4 + t43*s4;
+  const Scalar t54 = t44*t45;
+  const Scalar t55 = t54 - t48;
+  const Scalar t56 = (t44*t44) + (t46*t46);
+  const Scalar t57 = t45*t46;
+  const Scalar t58 = t47 + t57;
+  const Scalar t59 = t43*c4 - t40*s4;
+  const Scalar t60 = t53*c5 + t52*s5;
   // Link 6, outward
-  const Scalar t66 = t48 + qd[5];
-  const Scalar t67 = t66*Scalar(0.16518004625041294);
-  const Scalar t68 = t33*c5 - t47*qd[4] - t32*s5;
-  const Scalar t69 = t68 + qdd[5];
+  const Scalar t61 = t45 + qd[5];
+  const Scalar t62 = t61*Scalar(0.6841817186644773);
+  const Scalar t63 = t34*c5 - t44*qd[4] - t33*s5;
+  const Scalar t64 = t63 + qdd[5];
   // Link 5, inward
-  const Scalar t70 = t67*t49 - t50;
-  const Scalar t71 = t64*Scalar(0.19488) + (t62*Scalar(2.1405333333333334) - t70*Scalar(0.8072));
-  const Scalar t72 = t47*(t49*Scalar(1.3333333333333333)) - t69*Scalar(0.13333333333333333);
-  const Scalar t73 = t67*t47 - t59;
-  const Scalar t74 = t65 - (t73*Scalar(0.19414300007696453) + t51*Scalar(0.5148284973960338));
-  const Scalar t75 = t60*c5 + t61*s5;
-  const Scalar t76 = t61*c5 - t60*s5;
+  const Scalar t65 = t62*t46 - t59;
+  const Scalar t66 = t47*Scalar(0.3771022798056559) + t57 - t65*Scalar(0.09104273078360534);
+  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
+  const Scalar t68 = t60 + t62*t44;
+  const Scalar t69 = t54*Scalar(0.3771022798056559) - t48 - t68*Scalar(0.09104273078360534);
+  const Scalar t70 = t55*c5 + t56*s5;
+  const Scalar t71 = t56*c5 - t55*s5;
   // Link 4, inward
-  const Scalar t77 = t71*c5 + t32;
-  const Scalar t78 = t77 + t72*s5;
-  const Scalar t79 = t78*Scalar(0.24051412298930194) - t30*(t31*Scalar(1.282741989276277));
-  const Scalar t80 = t29*(t31*Scalar(1.042227866286975)) - t74;
-  const Scalar t81 = t71*s5 + t29*t30;
-  const Scalar t82 = t72*c5 - t33*Scalar(5.333333333333333) - t81;
-  const Scalar t83 = t63*s4 + t75*c4;
-  const Scalar t84 = t63*c4 - t75*s4;
+  const Scalar t72 = t67*s5 + t33;
+  const Scalar t73 = t66*c5
+      + (t72*Scalar(0.4671732901457581) - t31*(t32*Scalar(2.4915908807773763)));
+  const Scalar t74 = t30*(t32*Scalar(2.0244175906316184)) - t69;
+  const Scalar t75 = t67*c5 - t30*t31;
+  const Scalar t76 = t75*Scalar(0.4671732901457581) - t34*Scalar(2.4915908807773763) - t66*s5;
+  const Scalar t77 = t58*s4 + t70*c4;
+  const Scalar t78 = t58*c4 - t70*s4;
   // Link 3, inward
-  const Scalar t85 = t83*Scalar(0.003341862043757506) - (t38*Scalar(0.029444357416787054) + t35);
-  const Scalar t86 = t76 - t55;
-  const Scalar t87 = t86*Scalar(0.003341862043757506) + t53;
-  const Scalar t88 = t79*c4 + (t80*s4 + t84);
-  const Scalar t89 = t88 + t28;
-  const Scalar t90 = t89*Scalar(0.26516326530612244)
-      + (t14*Scalar(63.68516666666667) + (t36 - t37 + t42*Scalar(66.5614900085034)) - t41*Scalar(2.2690558035714288));
-  const Scalar t91 = -(t82*Scalar(0.06377551020408163) + (t84*Scalar(0.012428571428571428) + (t44*Scalar(0.007582871465123045) + (t28*Scalar(0.0078075619574758) + (t35 + t40*Scalar(2.8763233418367347))))));
-  const Scalar t92 = t80*c4 - t83 - t79*s4;
-  const Scalar t93 = t76 + t26;
-  const Scalar t94 = t15 + t40;
-  const Scalar t95 = t37 - t52;
-  const Scalar t96 = t92*Scalar(0.0033519232310129134)
-      + (t16*Scalar(0.8414023880448308) - t34*Scalar(0.805042845487996) + t95*Scalar(0.028683086443649003) - t24 - t94*Scalar(0.012640978859357558) - t93*Scalar(0.0001571093086805868));
-  const Scalar t97 = t85*c3 + t87*s3;
-  const Scalar t98 = t87*c3 - t85*s3;
-  const Scalar t99 = t84 + t44;
-  const Scalar t100 = t99*Scalar(0.2643673469387755) - t41*Scalar(2.329278273809524);
+  const Scalar t79 = t39*Scalar(0.029444357416787054) + t36 - t77*Scalar(0.003341862043757506);
+  const Scalar t80 = t71*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
+  const Scalar t81 = t37 - t38;
+  const Scalar t82 = t73*c4
+      + (t78*Scalar(1.942394418836427) + (t23 - t42*Scalar(16.621462719571447) + (t27*Scalar(466.51149869191477) + t26*Scalar(487.58136445745606) - t81*Scalar(7.325277189485487))))
+      + t74*s4;
+  const Scalar t83 = t76
+      + (t78*Scalar(0.09104273078360534) + (t23*Scalar(0.029444357416787054) + (t36*Scalar(7.325277189485487) + t28*Scalar(21.069865765541298) + t41*Scalar(16.621462719571447))));
+  const Scalar t84 = t71 + t21*Scalar(187.41319444444446);
+  const Scalar t85 = t74*c4 - t73*s4;
+  const Scalar t86 = t29 + t28;
+  const Scalar t87 = t37 - t49;
+  const Scalar t88 = t85*Scalar(0.0017256656004092366)
+      + (t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996) + t87*Scalar(0.028683086443649003) - t86*Scalar(0.012640978859357558) - t20 - t84*Scalar(0.0001571093086805868) - t77*Scalar(0.0033519232310129134));
+  const Scalar t89 = t79*c3 - t80*s3;
+  const Scalar t90 = t79*s3 + t80*c3;
+  const Scalar t91 = t78*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
   // Link 2, inward
-  const Scalar t101 = (t0*t0);
-  const Scalar t102 = t101 + t21;
-  const Scalar t103 = t102*Scalar(0.027505605189180073) - t18 - t98*Scalar(0.22705165731809812);
-  const Scalar t104 = qdd[1] - t17;
-  const Scalar t105 = t90*s3 + t91*c3;
-  const Scalar t106 = t4 + t3;
-  const Scalar t107 = t21 - t101;
-  const Scalar t108 = t105
-      + (t100 - (t106*Scalar(1.5091836734693878) + t107*Scalar(49.72607695578231)));
-  const Scalar t109 = t108*Scalar(0.005089663307681838);
-  const Scalar t110 = t90*c3 - t91*s3;
-  const Scalar t111 = t20 - t21;
-  const Scalar t112 = t110*Scalar(0.005089663307681838)
-      + (t3*Scalar(1.8914353090187617) + t10*Scalar(0.027505605189180073) - t4*Scalar(1.7331917907777477) - (t111*Scalar(0.0018073498276257956) + t18*Scalar(0.2530889893168086) + t27*Scalar(0.007681236767409631)) - t98*Scalar(0.08709086157499123));
-  const Scalar t113 = t109
-      + (t97*Scalar(0.13996079574310688) + (t104*Scalar(0.02569825536155428) - t5*Scalar(3.624627099796509) + (t22 - t10)));
-  const Scalar t114 = t113*c2 - t103*s2;
-  const Scalar t115 = t20 - t101;
-  const Scalar t116 = t96 + t98;
-  const Scalar t117 = t114 + t112*s2;
-  tau[0] = t117*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0];
-  tau[1] = t116*Scalar(0.372123081)
-      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t115*Scalar(0.0070992) + (t17*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
-  tau[2] = t96*Scalar(0.372123081);
-  tau[3] = -t82*Scalar(0.0003);
-  tau[4] = -t74*Scalar(0.001247328);
-  tau[5] = t69*Scalar(4e-05);
+  const Scalar t92 = (t0*t0);
+  const Scalar t93 = t92 + t17;
+  const Scalar t94 = t93*Scalar(0.027505605189180073) - t14 - t90*Scalar(0.22705165731809812);
+  const Scalar t95 = qdd[1] - t13;
+  const Scalar t96 = t95*Scalar(0.027505605189180073) + t18 - t89*Scalar(0.22705165731809812);
+  const Scalar t97 = t96*c2 - t94*s2;
+  const Scalar t98 = t4 + t3;
+  const Scalar t99 = t17 - t92;
+  const Scalar t100 = t83*c3 - t89*Scalar(125.3451678709356) - t82*s3;
+  const Scalar t101 = t100*Scalar(0.0006948082886184033)
+      + (t5*Scalar(3.624627099796509) + t10 + t95*Scalar(0.0018073498276257956) + t99*Scalar(0.2530889893168086) + t98*Scalar(0.007681236767409631) - t91*Scalar(0.011855242163588823));
+  const Scalar t102 = t16 - t17;
+  const Scalar t103 = t82*c3 + t83*s3;
+  const Scalar t104 = t103*Scalar(0.0006948082886184033)
+      + (t3*Scalar(1.8914353090187617) + t10*Scalar(0.027505605189180073) - t4*Scalar(1.7331917907777477) - (t102*Scalar(0.0018073498276257956) + t14*Scalar(0.2530889893168086) + t22*Scalar(0.007681236767409631)) - t90*Scalar(0.08709086157499123));
+  const Scalar t105 = t101*c2 - t104*s2;
+  const Scalar t106 = t16 - t92;
+  const Scalar t107 = t88 + t90;
+  const Scalar t108 = t97 - t105;
+  tau[0] = t108*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0];
+  tau[1] = t107*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t106*Scalar(0.0070992) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
+  tau[2] = t88*Scalar(0.372123081);
+  tau[3] = -t76*Scalar(0.00064216);
+  tau[4] = -t69*Scalar(0.00064216);
+  tau[5] = t64*Scalar(4e-05);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 172 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt.
+// 176 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -336,7 +340,150 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  inverse_dynamics(x, qd, qdd, tau);
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = s2*qdd[0];
+  const Scalar t3 = t1*qd[1];
+  const Scalar t4 = t3 + t2;
+  const Scalar t5 = t0*qd[1];
+  const Scalar t6 = c2*qdd[0];
+  const Scalar t7 = t6 - t5;
+  const Scalar t8 = s2*Scalar(40.28747433264887) + t6;
+  const Scalar t9 = c2 - t2*Scalar(0.024821610601427114);
+  const Scalar t10 = (qd[0]*qd[0]);
+  // Link 3, outward
+  const Scalar t11 = qd[1] + qd[2];
+  const Scalar t12 = qdd[1] + qdd[2];
+  const Scalar t13 = t0*t1;
+  const Scalar t14 = t13 + qdd[1];
+  const Scalar t15 = t14 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t18 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
+  const Scalar t20 = t19*c3 - t15*s3;
+  const Scalar t21 = t15*c3 + t19*s3;
+  const Scalar t22 = t7 - t5;
+  const Scalar t23 = t22*Scalar(579.486546966488) - t10*Scalar(201.43800532577552);
+  const Scalar t24 = s23*qd[0];
+  const Scalar t25 = c23*qd[0];
+  const Scalar t26 = t25*t11;
+  const Scalar t27 = t26 + s23*qdd[0];
+  const Scalar t28 = t24*t11;
+  const Scalar t29 = c23*qdd[0] - t28;
+  // Link 4, outward
+  const Scalar t30 = t24*c4 - s4*t11;
+  const Scalar t31 = t24*s4 + c4*t11;
+  const Scalar t32 = t25 + qd[3];
+  const Scalar t33 = t27*c4 - s4*t12 - t31*qd[3];
+  const Scalar t34 = t29 + qdd[3];
+  const Scalar t35 = t24*t25;
+  const Scalar t36 = t12 - t35;
+  const Scalar t37 = (t25*t25);
+  const Scalar t38 = (t11*t11);
+  const Scalar t39 = t37 + t38;
+  const Scalar t40 = t36*Scalar(21.334975369458128) + t39 - t20*Scalar(21.27093596059113);
+  const Scalar t41 = t27 + t26;
+  const Scalar t42 = t29 - t28;
+  const Scalar t43 = t23*Scalar(0.03670652247569992) + (t41*Scalar(21.334975369458128) - t42);
+  // Link 5, outward
+  const Scalar t44 = t30*c5 + t32*s5;
+  const Scalar t45 = t32*c5 - t30*s5;
+  const Scalar t46 = t31 + qd[4];
+  const Scalar t47 = t33*c5 + (t45*qd[4] + t34*s5);
+  const Scalar t48 = t27*s4 + (c4*t12 + qdd[4]) + t30*qd[3];
+  const Scalar t49 = (t24*t24);
+  const Scalar t50 = t49 + t38;
+  const Scalar t51 = t35 + t12;
+  const Scalar t52 = t21*Scalar(21.27093596059113) + (t50*Scalar(21.334975369458128) - t51);
+  const Scalar t53 = t40*c4 + t43*s4;
+  const Scalar t54 = t44*t45;
+  const Scalar t55 = t54 - t48;
+  const Scalar t56 = (t44*t44) + (t46*t46);
+  const Scalar t57 = t45*t46;
+  const Scalar t58 = t47 + t57;
+  const Scalar t59 = t43*c4 - t40*s4;
+  const Scalar t60 = t53*c5 + t52*s5;
+  // Link 6, outward
+  const Scalar t61 = t45 + qd[5];
+  const Scalar t62 = t61*Scalar(0.6841817186644773);
+  const Scalar t63 = t34*c5 - t44*qd[4] - t33*s5;
+  const Scalar t64 = t63 + qdd[5];
+  // Link 5, inward
+  const Scalar t65 = t62*t46 - t59;
+  const Scalar t66 = t47*Scalar(0.3771022798056559) + t57 - t65*Scalar(0.09104273078360534);
+  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
+  const Scalar t68 = t60 + t62*t44;
+  const Scalar t69 = t54*Scalar(0.3771022798056559) - t48 - t68*Scalar(0.09104273078360534);
+  const Scalar t70 = t55*c5 + t56*s5;
+  const Scalar t71 = t56*c5 - t55*s5;
+  // Link 4, inward
+  const Scalar t72 = t67*s5 + t33;
+  const Scalar t73 = t66*c5
+      + (t72*Scalar(0.4671732901457581) - t31*(t32*Scalar(2.4915908807773763)));
+  const Scalar t74 = t30*(t32*Scalar(2.0244175906316184)) - t69;
+  const Scalar t75 = t67*c5 - t30*t31;
+  const Scalar t76 = t75*Scalar(0.4671732901457581) - t34*Scalar(2.4915908807773763) - t66*s5;
+  const Scalar t77 = t58*s4 + t70*c4;
+  const Scalar t78 = t58*c4 - t70*s4;
+  // Link 3, inward
+  const Scalar t79 = t39*Scalar(0.029444357416787054) + t36 - t77*Scalar(0.003341862043757506);
+  const Scalar t80 = t71*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
+  const Scalar t81 = t37 - t38;
+  const Scalar t82 = t73*c4
+      + (t78*Scalar(1.942394418836427) + (t23 - t42*Scalar(16.621462719571447) + (t27*Scalar(466.51149869191477) + t26*Scalar(487.58136445745606) - t81*Scalar(7.325277189485487))))
+      + t74*s4;
+  const Scalar t83 = t76
+      + (t78*Scalar(0.09104273078360534) + (t23*Scalar(0.029444357416787054) + (t36*Scalar(7.325277189485487) + t28*Scalar(21.069865765541298) + t41*Scalar(16.621462719571447))));
+  const Scalar t84 = t71 + t21*Scalar(187.41319444444446);
+  const Scalar t85 = t74*c4 - t73*s4;
+  const Scalar t86 = t29 + t28;
+  const Scalar t87 = t37 - t49;
+  const Scalar t88 = t85*Scalar(0.0017256656004092366)
+      + (t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996) + t87*Scalar(0.028683086443649003) - t86*Scalar(0.012640978859357558) - t20 - t84*Scalar(0.0001571093086805868) - t77*Scalar(0.0033519232310129134));
+  const Scalar t89 = t79*c3 - t80*s3;
+  const Scalar t90 = t79*s3 + t80*c3;
+  const Scalar t91 = t78*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
+  // Link 2, inward
+  const Scalar t92 = (t0*t0);
+  const Scalar t93 = t92 + t17;
+  const Scalar t94 = t93*Scalar(0.027505605189180073) - t14 - t90*Scalar(0.22705165731809812);
+  const Scalar t95 = qdd[1] - t13;
+  const Scalar t96 = t95*Scalar(0.027505605189180073) + t18 - t89*Scalar(0.22705165731809812);
+  const Scalar t97 = t96*c2 - t94*s2;
+  const Scalar t98 = t4 + t3;
+  const Scalar t99 = t17 - t92;
+  const Scalar t100 = t83*c3 - t89*Scalar(125.3451678709356) - t82*s3;
+  const Scalar t101 = t100*Scalar(0.0006948082886184033)
+      + (t5*Scalar(3.624627099796509) + t10 + t95*Scalar(0.0018073498276257956) + t99*Scalar(0.2530889893168086) + t98*Scalar(0.007681236767409631) - t91*Scalar(0.011855242163588823));
+  const Scalar t102 = t16 - t17;
+  const Scalar t103 = t82*c3 + t83*s3;
+  const Scalar t104 = t103*Scalar(0.0006948082886184033)
+      + (t3*Scalar(1.8914353090187617) + t10*Scalar(0.027505605189180073) - t4*Scalar(1.7331917907777477) - (t102*Scalar(0.0018073498276257956) + t14*Scalar(0.2530889893168086) + t22*Scalar(0.007681236767409631)) - t90*Scalar(0.08709086157499123));
+  const Scalar t105 = t101*c2 - t104*s2;
+  const Scalar t106 = t16 - t92;
+  const Scalar t107 = t88 + t90;
+  const Scalar t108 = t97 - t105;
+  tau[0] = t108*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0];
+  tau[1] = t107*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t106*Scalar(0.0070992) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
+  tau[2] = t88*Scalar(0.372123081);
+  tau[3] = -t76*Scalar(0.00064216);
+  tau[4] = -t69*Scalar(0.00064216);
+  tau[5] = t64*Scalar(4e-05);
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
@@ -477,7 +624,126 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  mass_matrix(x, M);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
+  const Scalar t4 = t0*Scalar(2.8854097268487675) + c2*Scalar(2.876748834110593)
+      - t1*Scalar(0.13524317121918722);
+  // Link 5, outward
+  const Scalar t5 = t2*c5 + t1*s5;
+  const Scalar t6 = t1*c4 - t4*s4;
+  const Scalar t7 = t4*c4 + t1*s4;
+  const Scalar t8 = t7*Scalar(10.8072) + t5*Scalar(6.054);
+  const Scalar t9 = t6*c5 - t0*s5;
+  const Scalar t10 = t3*Scalar(0.00064216) - t9*Scalar(0.000432288);
+  // Link 6, outward
+  const Scalar t11 = t1*c5 - t2*s5;
+  // Link 5, inward
+  const Scalar t12 = t3*c5;
+  const Scalar t13 = t3*s5;
+  // Link 4, inward
+  const Scalar t14 = t8*c5 + (t2*Scalar(7.5) - t11*s5);
+  const Scalar t15 = t8*s5 + (t11*c5 + t1*Scalar(40));
+  const Scalar t16 = t12*c4 - t5*s4;
+  const Scalar t17 = t5*c4 + t12*s4;
+  // Link 3, inward
+  const Scalar t18 = t10*(s4*Scalar(140.8609420779806))
+      + (t17*Scalar(0.17569979716024342) + (t0*Scalar(42.198420103673655) + c2*Scalar(52.41760775862069) - t1*Scalar(1.5034987745098038)))
+      + t14*(c4*Scalar(0.005634437683119224));
+  const Scalar t19 = t17*Scalar(0.00823529411764706)
+      + (t0*Scalar(1.5034987745098038) + c2*Scalar(1.5434027777777777))
+      - t15*Scalar(0.005634437683119224);
+  const Scalar t20 = t10*c4
+      + (t16*Scalar(0.001247328) - (t13*Scalar(5.8464e-05) + (t0*Scalar(0.0038087875) + t1*Scalar(0.1340594295))))
+      - t14*(s4*Scalar(4e-05));
+  const Scalar t21 = t16*c3 - t13*s3;
+  const Scalar t22 = t16*s3 + t13*c3;
+  const Scalar t23 = t17*Scalar(0.11349753694581281) + (t0*Scalar(33.962364532019706) - t1);
+  // Link 2, inward
+  const Scalar t24 = t19*c3
+      + (s2 - t21*Scalar(0.03789046653144016) - t23*Scalar(1.5434027777777777)) - t18*s3;
+  const Scalar t25 = t22*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t19*s3
+      - t18*c3;
+  // Link 5, outward
+  const Scalar t26 = c5*s4;
+  const Scalar t27 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t28 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t29 = t28*Scalar(5.1353815659068385) + t26;
+  const Scalar t30 = t27*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t31 = t30*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  // Link 6, outward
+  const Scalar t32 = s4*Scalar(4e-05)*s5;
+  // Link 5, inward
+  const Scalar t33 = c4*s5;
+  // Link 4, inward
+  const Scalar t34 = t32*(s5*Scalar(3333.3333333333335));
+  const Scalar t35 = t34 + s4;
+  const Scalar t36 = t35*Scalar(0.24051412298930194);
+  const Scalar t37 = t29*(c5*Scalar(0.19414300007696453)) + t36;
+  // Link 3, inward
+  const Scalar t38 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t39 = t37*s4 + c5;
+  const Scalar t40 = t39*Scalar(0.001247328)
+      + (t31*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05) - t38*Scalar(0.010956925)));
+  const Scalar t41 = t38*Scalar(8.81076388888889) - (t33*c3 + c5*s3);
+  // Link 5, outward
+  const Scalar t42 = t26*Scalar(0.19414300007696453) + s4;
+  const Scalar t43 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t44 = t43*Scalar(0.001247328) + c4*Scalar(0.00064216);
+  // Link 4, inward
+  const Scalar t45 = t36 + t42*c5;
+  const Scalar t46 = t32*c5;
+  const Scalar t47 = t45*s4 + c5;
+  const Scalar t48 = t24*Scalar(10.123203285420944) + t21;
+  const Scalar t49 = t22 - t25*Scalar(10.123203285420944);
+  const Scalar t50 = t48*c2 - t49*s2;
+  M[0] = Scalar(3.153482265) - t50*Scalar(0.00070128);
+  M[6] = t20 + (t22*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)));
+  M[7] = t40 + (Scalar(1.748114002) - t41*Scalar(0.001243584));
+  M[12] = t20;
+  M[13] = t40;
+  M[14] = t47*Scalar(0.001247328) + (t44*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05)));
+  M[18] = t15*Scalar(4e-05);
+  M[19] = t46 - t29*(s5*Scalar(0.00024216));
+  M[20] = t46 - t42*(s5*Scalar(0.001247328));
+  M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.00164);
+  M[24] = t10;
+  M[25] = t31;
+  M[26] = t44;
+  M[27] = Scalar(0);
+  M[28] = Scalar(0.00064216);
+  M[30] = t11*Scalar(4e-05);
+  M[31] = t32;
+  M[32] = t32;
+  M[33] = c5*Scalar(4e-05);
+  M[34] = Scalar(0);
+  M[35] = Scalar(4e-05);
+  M[1] = M[6];
+  M[2] = M[12];
+  M[3] = M[18];
+  M[4] = M[24];
+  M[5] = M[30];
+  M[8] = M[13];
+  M[9] = M[19];
+  M[10] = M[25];
+  M[11] = M[31];
+  M[15] = M[20];
+  M[16] = M[26];
+  M[17] = M[32];
+  M[22] = M[27];
+  M[23] = M[33];
+  M[29] = M[34];
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
@@ -530,7 +796,38 @@ void gravity(const Scalar* q, Scalar* g) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  gravity(x, g);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 5, outward
+  const Scalar t2 = t0*s4;
+  const Scalar t3 = t0*(c4*c5) + t1*s5;
+  // Link 5, inward
+  const Scalar t4 = t2*c5;
+  const Scalar t5 = t2*s5;
+  // Link 4, inward
+  const Scalar t6 = t4*c4 - t3*s4;
+  // Link 3, inward
+  const Scalar t7 = t3*c4 + t4*s4;
+  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.45420895) - t1*Scalar(0.24892875));
+  // Link 2, inward
+  const Scalar t9 = t6*s3 + t5*c3;
+  const Scalar t10 = t6*c3 - t5*s3;
+  const Scalar t11 = t10*s2 + t9*c2;
+  g[0] = t11*Scalar(0.0282528);
+  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t8;
+  g[2] = -t8;
+  g[3] = t5*Scalar(0.0282528);
+  g[4] = -t3*Scalar(0.0282528);
+  g[5] = Scalar(0);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -677,7 +974,130 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
   x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
-  coriolis_centrifugal(x, qd, v);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = (qd[0]*qd[0]);
+  // Link 3, outward
+  const Scalar t3 = qd[1] + qd[2];
+  const Scalar t4 = s23*qd[0];
+  const Scalar t5 = c23*qd[0];
+  // Link 4, outward
+  const Scalar t6 = t4*c4 - s4*t3;
+  const Scalar t7 = t4*s4 + c4*t3;
+  const Scalar t8 = t5 + qd[3];
+  // Link 5, outward
+  const Scalar t9 = t6*c5 + t8*s5;
+  const Scalar t10 = t8*c5 - t6*s5;
+  const Scalar t11 = t7 + qd[4];
+  const Scalar t12 = (t9*t9) + (t11*t11);
+  // Link 6, outward
+  const Scalar t13 = t10 + qd[5];
+  const Scalar t14 = t13*Scalar(0.6841817186644773);
+  const Scalar t15 = t1*qd[1];
+  const Scalar t16 = t0*qd[1];
+  // Link 3, outward
+  const Scalar t17 = (t1*t1);
+  const Scalar t18 = (qd[1]*qd[1]);
+  const Scalar t19 = t17 + t18;
+  const Scalar t20 = t19*Scalar(4.623126338329764);
+  const Scalar t21 = t0*t1;
+  const Scalar t22 = t21*Scalar(4.623126338329764);
+  const Scalar t23 = t20*c3 - t22*s3;
+  const Scalar t24 = t20*s3 + t22*c3;
+  const Scalar t25 = -(t16*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
+  const Scalar t26 = t5*t3;
+  const Scalar t27 = t4*t3;
+  // Link 4, outward
+  const Scalar t28 = t26*c4 - t7*qd[3];
+  const Scalar t29 = t6*qd[3] + t26*s4;
+  const Scalar t30 = t4*t5;
+  const Scalar t31 = (t5*t5);
+  const Scalar t32 = (t3*t3);
+  const Scalar t33 = t31 + t32;
+  const Scalar t34 = t33 - t30*Scalar(21.334975369458128) - t23*Scalar(4.600985221674877);
+  const Scalar t35 = t27*Scalar(2);
+  const Scalar t36 = t25*Scalar(0.03670652247569992) + (t26*Scalar(42.669950738916256) + t35);
+  // Link 5, outward
+  const Scalar t37 = t10*qd[4] - t27*s5 + t28*c5;
+  const Scalar t38 = (t4*t4);
+  const Scalar t39 = t38 + t32;
+  const Scalar t40 = t24*Scalar(4.600985221674877) + (t39*Scalar(21.334975369458128) - t30);
+  const Scalar t41 = t34*c4 + t36*s4;
+  const Scalar t42 = t10*t9;
+  const Scalar t43 = t42 - t29;
+  const Scalar t44 = t10*t11;
+  const Scalar t45 = t37 + t44;
+  const Scalar t46 = t36*c4 - t34*s4;
+  const Scalar t47 = t41*c5 + t40*s5;
+  // Link 6, outward
+  const Scalar t48 = t28*s5 + t27*c5 + t9*qd[4];
+  // Link 5, inward
+  const Scalar t49 = t14*t11 - t46;
+  const Scalar t50 = t37*Scalar(0.3771022798056559) + t44 - t49*Scalar(0.09104273078360534);
+  const Scalar t51 = t48*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t52 = t47 + t14*t9;
+  const Scalar t53 = t42*Scalar(0.3771022798056559) - t29 - t52*Scalar(0.09104273078360534);
+  const Scalar t54 = t12*s5 + t43*c5;
+  const Scalar t55 = t12*c5 - t43*s5;
+  // Link 4, inward
+  const Scalar t56 = t51*s5 + t28;
+  const Scalar t57 = t50*c5 + (t56*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
+  const Scalar t58 = t6*(t8*Scalar(2.0244175906316184)) - t53;
+  const Scalar t59 = t51*c5 - t6*t7;
+  const Scalar t60 = t59*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t50*s5;
+  const Scalar t61 = t45*s4 + t54*c4;
+  const Scalar t62 = t45*c4 - t54*s4;
+  // Link 3, inward
+  const Scalar t63 = t33*Scalar(0.029444357416787054) - t30 - t61*Scalar(0.003341862043757506);
+  const Scalar t64 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
+  const Scalar t65 = t31 - t32;
+  const Scalar t66 = t57*c4
+      + (t62*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t65*Scalar(7.325277189485487))))
+      + t58*s4;
+  const Scalar t67 = t60
+      + (t62*Scalar(0.09104273078360534) + (t25*Scalar(0.029444357416787054) + (t26*Scalar(33.242925439142894) + t27*Scalar(21.069865765541298) - t30*Scalar(7.325277189485487))));
+  const Scalar t68 = t55 + t23*Scalar(1376.7729371921182);
+  const Scalar t69 = t58*c4 - t57*s4;
+  const Scalar t70 = t31 - t38;
+  const Scalar t71 = t69*Scalar(0.00064216)
+      + (t70*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t68*Scalar(5.8464e-05) - t61*Scalar(0.001247328));
+  const Scalar t72 = t63*c3 - t64*s3;
+  const Scalar t73 = t63*s3 + t64*c3;
+  const Scalar t74 = t62*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
+  // Link 2, inward
+  const Scalar t75 = (t0*t0);
+  const Scalar t76 = t75 + t18;
+  const Scalar t77 = t76*Scalar(0.027505605189180073) - t21 - t73*Scalar(0.22705165731809812);
+  const Scalar t78 = t19 - t21*Scalar(0.027505605189180073) - t72*Scalar(0.22705165731809812);
+  const Scalar t79 = t78*c2 - t77*s2;
+  const Scalar t80 = t18 - t75;
+  const Scalar t81 = t67*c3 - t72*Scalar(125.3451678709356) - t66*s3;
+  const Scalar t82 = t81*Scalar(0.0006948082886184033)
+      + (t15*Scalar(0.015362473534819262) + t2 + (t16*Scalar(3.624627099796509) - t21*Scalar(0.0018073498276257956)) + t80*Scalar(0.2530889893168086) - t74*Scalar(0.011855242163588823));
+  const Scalar t83 = t17 - t18;
+  const Scalar t84 = t66*c3 + t67*s3;
+  const Scalar t85 = t84*Scalar(0.0006948082886184033)
+      + (t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073) + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086)) - t83*Scalar(0.0018073498276257956) - t73*Scalar(0.08709086157499123));
+  const Scalar t86 = t82*c2 - t85*s2;
+  const Scalar t87 = t17 - t75;
+  const Scalar t88 = t79 - t86;
+  v[0] = t88*Scalar(0.924226165);
+  v[1] = t71 + (t73*Scalar(0.372123081) + (t87*Scalar(0.0070992) + t21*Scalar(1.601861202)));
+  v[2] = t71;
+  v[3] = -t60*Scalar(0.00064216);
+  v[4] = -t53*Scalar(0.00064216);
+  v[5] = -t48*Scalar(4e-05);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
@@ -2542,7 +2962,212 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  craig_centrifugal(x, C);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
+  // Link 5, outward
+  const Scalar t4 = t2*c5 + t1*s5;
+  const Scalar t5 = t1*c5 - t2*s5;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
+  // Link 4, inward
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = t9*c3 - t10*s3;
+  const Scalar t12 = t10*c3 + t9*s3;
+  // Link 4, outward
+  const Scalar t13 = t0*t1;
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = t11*Scalar(0.9969983837450935) + t13 - t14*Scalar(0.04687139228815516);
+  // Link 5, outward
+  const Scalar t16 = (t0*t0);
+  const Scalar t17 = t12*Scalar(0.9969983837450935) + t16 - t13*Scalar(0.04687139228815516);
+  const Scalar t18 = t15*c4 + s4*Scalar(0.3465712306626645);
+  const Scalar t19 = t4*t5;
+  const Scalar t20 = (t4*t4) + (t3*t3);
+  const Scalar t21 = t5*t3;
+  const Scalar t22 = c4 - t15*(s4*Scalar(2.8854097268487675));
+  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
+  const Scalar t24 = t18*c5 - t17*s5;
+  // Link 5, inward
+  const Scalar t25 = t21 - t22*Scalar(0.717895575926664);
+  const Scalar t26 = t24*Scalar(6.170003957261575) + t19;
+  const Scalar t27 = t20*s5 + t19*c5;
+  const Scalar t28 = t20*c5 - t19*s5;
+  // Link 4, inward
+  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
+  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
+  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
+  const Scalar t32 = t27*c4 + t21*s4;
+  const Scalar t33 = t21*c4 - t27*s4;
+  // Link 3, inward
+  const Scalar t34 = t32*Scalar(0.003341862043757506) + (t13 - t14*Scalar(0.029444357416787054));
+  const Scalar t35 = t28*Scalar(0.003341862043757506) + (t16 - t13*Scalar(0.029444357416787054));
+  const Scalar t36 = t14*Scalar(80.45977011494253) + Scalar(2212.5655018472908)
+      - t33*Scalar(21.334975369458128) - t29*(c4*Scalar(10.299671592775042))
+      - t30*(s4*Scalar(22.23590585659551));
+  const Scalar t37 = t13*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t33
+      - t31*Scalar(10.299671592775042);
+  const Scalar t38 = t30*(c4*Scalar(0.1217953933890491))
+      + (t14 - t16 - t13*Scalar(28.066813767395253) - (t11*Scalar(34.863751568876914) + t12*Scalar(1.0265407620840823)) - t28*Scalar(0.005477419906997975) - t32*Scalar(0.11686061880398142) - t29*(s4*Scalar(0.056415626217807546)));
+  const Scalar t39 = t34*c3 + t35*s3;
+  const Scalar t40 = t35*c3 - t34*s3;
+  // Link 2, inward
+  const Scalar t41 = (s2*s2);
+  const Scalar t42 = t40*Scalar(0.22705165731809812) + (t10 - t41*Scalar(0.027505605189180073));
+  const Scalar t43 = t39*Scalar(0.22705165731809812) + (t9 - t10*Scalar(0.027505605189180073));
+  const Scalar t44 = t42*s2 + t43*c2;
+  const Scalar t45 = t37*c3 - t36*s3;
+  const Scalar t46 = t39*Scalar(0.08709086157499123)
+      + (Scalar(1) - t10*Scalar(0.0018073498276257956) - t41*Scalar(0.2530889893168086) - t33*Scalar(0.0013455407854634802))
+      - t45*Scalar(6.325724396690284e-05);
+  const Scalar t47 = t36*c3 + t37*s3;
+  const Scalar t48 = Scalar(0.027505605189180073) - t10*Scalar(0.2530889893168086)
+      - t9*Scalar(0.0018073498276257956) - t40*Scalar(0.08709086157499123)
+      - t47*Scalar(6.325724396690284e-05);
+  // Link 4, outward
+  const Scalar t49 = c4*Scalar(0.75)*s4;
+  // Link 5, outward
+  const Scalar t50 = c3*c4 - c4*Scalar(0.04701250578971746);
+  const Scalar t51 = t6*t7;
+  const Scalar t52 = (t6*t6) + (c4*c4);
+  const Scalar t53 = t7*c4;
+  const Scalar t54 = c3*s4 - s4*Scalar(0.04701250578971746);
+  const Scalar t55 = t6*c4;
+  const Scalar t56 = t50*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.00060216) + t54*Scalar(0.001243584);
+  const Scalar t58 = t6*Scalar(0.00020216)*t7;
+  const Scalar t59 = t58 - t56*Scalar(0.001243584);
+  const Scalar t60 = t51*c5 - t52*s5;
+  const Scalar t61 = t52*c5 + t51*s5;
+  const Scalar t62 = t55*(s5*Scalar(0.0004));
+  const Scalar t63 = t57*c5 - t62;
+  const Scalar t64 = t55*c5;
+  const Scalar t65 = t49 - t64;
+  const Scalar t66 = t65*Scalar(0.0004);
+  // Link 4, inward
+  const Scalar t67 = t57*s5 - t66;
+  const Scalar t68 = t60*c4 - t53*s4;
+  const Scalar t69 = t60*s4 + t53*c4;
+  const Scalar t70 = t67*Scalar(4946.576968737633) - t69*Scalar(0.28919667590027703);
+  // Link 3, inward
+  const Scalar t71 = t68*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
+  const Scalar t72 = t61*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t73 = t59*s4 + t63*c4;
+  const Scalar t74 = t69*Scalar(6.170003957261575) + Scalar(23.26869806094183)
+      + t73*Scalar(4946.576968737633);
+  const Scalar t75 = t61*Scalar(5.8464e-05) - t68*Scalar(0.001247328);
+  const Scalar t76 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t59*c4 + t63*s4 + t75;
+  const Scalar t77 = t71*c3 - t72*s3;
+  const Scalar t78 = t71*s3 + t72*c3;
+  const Scalar t79 = t78*Scalar(0.372123081);
+  // Link 2, inward
+  const Scalar t80 = t77*(c2*Scalar(33.962364532019706));
+  const Scalar t81 = t79*(s2*Scalar(91.2664821562619));
+  const Scalar t82 = t80 - t81;
+  const Scalar t83 = c2 - s2*Scalar(0.027505605189180073) - t82*Scalar(0.006685390150147935);
+  const Scalar t84 = t77*Scalar(64.72554568087078) + t69;
+  const Scalar t85 = Scalar(1157.0610704392561) - t70*c3 - t74*s3 - t84*Scalar(6.151483973090621);
+  const Scalar t86 = Scalar(8.262762168579343) - t70*s3 + t74*c3 - t79*Scalar(1069.9636148218967);
+  // Link 5, outward
+  const Scalar t87 = c4*c5 + s5*Scalar(21.334975369458128);
+  // Link 5, inward
+  const Scalar t88 = t53*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t89 = t58 + t87*Scalar(5.8464e-05);
+  const Scalar t90 = t88*c5 - t62;
+  // Link 4, inward
+  const Scalar t91 = t88*s5 - t66;
+  const Scalar t92 = t69*Scalar(0.012428571428571428) - t91*Scalar(212.58503401360545);
+  const Scalar t93 = t89*c4 - t90*s4 - t75;
+  // Link 3, inward
+  const Scalar t94 = t90*c4 + t89*s4;
+  const Scalar t95 = t69*Scalar(0.26516326530612244) + Scalar(1) + t94*Scalar(212.58503401360545);
+  // Link 2, inward
+  const Scalar t96 = t92*c3 - t95*s3 - t84*Scalar(0.2643673469387755);
+  const Scalar t97 = t95*c3 + t92*s3 - t79*Scalar(45.98296011317913);
+  // Link 5, outward
+  const Scalar t98 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t99 = t98*(s4*Scalar(17104.54296661193)) + t7*Scalar(21.334975369458128);
+  const Scalar t100 = t98*c4 + t8*Scalar(0.001247328);
+  const Scalar t101 = t8*c3;
+  const Scalar t102 = t8*s3;
+  // Link 2, inward
+  const Scalar t103 = t7*c3;
+  const Scalar t104 = t7*Scalar(21.27093596059113) - t103;
+  const Scalar t105 = -(t99*s3 + (t101*Scalar(4.600985221674877) + t104));
+  const Scalar t106 = t7*s3;
+  const Scalar t107 = t99*c3 + (t106 - t102*Scalar(4.600985221674877));
+  // Link 4, inward
+  const Scalar t108 = t8*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t109 = t101 + c5*s3;
+  const Scalar t110 = c3*c5 - t102;
+  // Link 2, inward
+  const Scalar t111 = -(t104*Scalar(0.21734475374732334) + (t106*Scalar(4.637044967880086) + t109));
+  const Scalar t112 = t106*Scalar(0.04687139228815516) + t103 + t110*Scalar(0.2156545832371277);
+  const Scalar t113 = t46*c2 - t48*s2;
+  const Scalar t114 = t85*c2 - t86*s2;
+  const Scalar t115 = t9 - t41;
+  const Scalar t116 = t105*Scalar(0.08336755646817248) + t101;
+  const Scalar t117 = t107*Scalar(0.08336755646817248) + t102;
+  const Scalar t118 = t111*Scalar(0.3835728952772074) + t109;
+  const Scalar t119 = t110 - t112*Scalar(1.7786447638603695);
+  const Scalar t120 = t96*c2 - t97*s2;
+  const Scalar t121 = t116*c2 - t117*s2;
+  const Scalar t122 = t118*c2 + t119*s2;
+  const Scalar t123 = t44 - t113;
+  C[0] = t123*Scalar(0.924226165);
+  C[1] = t83*Scalar(0.924226165) - t114*Scalar(0.00020216);
+  C[2] = -(t120*Scalar(0.004704) + t82*Scalar(0.0061788125));
+  C[3] = t121*Scalar(0.00070128);
+  C[4] = t122*Scalar(0.00070128);
+  C[5] = Scalar(0);
+  C[6] = t38*Scalar(0.0106736385)
+      + (t40*Scalar(0.372123081) + (t115*Scalar(0.0070992) + t10*Scalar(1.601861202)));
+  C[7] = t79 - t76;
+  C[8] = t79 + t93;
+  C[9] = -(t100 + t102*Scalar(0.001243584));
+  C[10] = t110*Scalar(0.001243584) - t108;
+  C[11] = Scalar(0);
+  C[12] = t38*Scalar(0.0106736385);
+  C[13] = -t76;
+  C[14] = t93;
+  C[15] = -t100;
+  C[16] = -t108;
+  C[17] = Scalar(0);
+  C[18] = -t31*Scalar(0.00060216);
+  C[19] = t67;
+  C[20] = t91;
+  C[21] = Scalar(0);
+  C[22] = Scalar(0);
+  C[23] = Scalar(0);
+  C[24] = -t26*Scalar(0.00020216);
+  C[25] = t59;
+  C[26] = t89;
+  C[27] = -t98;
+  C[28] = Scalar(0);
+  C[29] = Scalar(0);
+  C[30] = Scalar(0);
+  C[31] = Scalar(0);
+  C[32] = Scalar(0);
+  C[33] = Scalar(0);
+  C[34] = Scalar(0);
+  C[35] = Scalar(0);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
@@ -2860,7 +3485,301 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
   x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
-  forward_dynamics(x, qd, tau, qdd);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = (qd[0]*qd[0]);
+  // Link 3, outward
+  const Scalar t3 = qd[1] + qd[2];
+  const Scalar t4 = s23*qd[0];
+  const Scalar t5 = c23*qd[0];
+  // Link 4, outward
+  const Scalar t6 = t4*c4 - s4*t3;
+  const Scalar t7 = t4*s4 + c4*t3;
+  const Scalar t8 = t5 + qd[3];
+  // Link 5, outward
+  const Scalar t9 = t6*c5 + t8*s5;
+  const Scalar t10 = t8*c5 - t6*s5;
+  const Scalar t11 = t7 + qd[4];
+  const Scalar t12 = (t9*t9) + (t11*t11);
+  // Link 6, outward
+  const Scalar t13 = t10 + qd[5];
+  // Link 3, outward
+  const Scalar t14 = c2*c3 - s2*s3;
+  const Scalar t15 = c2*s3 + c3*s2;
+  // Link 5, outward
+  const Scalar t16 = c5*s4;
+  const Scalar t17 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t18 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t19 = t18*Scalar(31.0896) + t16*Scalar(6.054);
+  const Scalar t20 = t17*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t21 = t20*Scalar(1.936564096175408) + c4;
+  // Link 6, outward
+  const Scalar t22 = s4*s5;
+  // Link 5, inward
+  const Scalar t23 = c4*Scalar(0.00018672315519054105)*s5;
+  // Link 4, inward
+  const Scalar t24 = t22*s5;
+  const Scalar t25 = t24 + s4*Scalar(7.5);
+  const Scalar t26 = t19*c5 + t25;
+  // Link 3, inward
+  const Scalar t27 = c3*Scalar(0.034994382991005046) - s3*Scalar(1.1884919917136234);
+  const Scalar t28 = t21*(c4*Scalar(0.0020509397464620596))
+      + (c5*Scalar(0.003983733916897701) + Scalar(1) - t23 - t27)
+      + t26*(s4*Scalar(0.0001277525692327183));
+  const Scalar t29 = t27 - c5*Scalar(0.003971776276417519)*s3 - t23*(c3*Scalar(21.27093596059113));
+  // Link 5, outward
+  const Scalar t30 = t16*Scalar(0.19414300007696453) + s4;
+  const Scalar t31 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t32 = t31*Scalar(1.942394418836427) + c4;
+  // Link 4, inward
+  const Scalar t33 = t25*Scalar(0.032068549731906926) + t30*c5;
+  const Scalar t34 = c4*s23;
+  const Scalar t35 = s23*s4;
+  // Link 5, outward
+  const Scalar t36 = t34*c5 + c23*s5;
+  const Scalar t37 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t38 = t35*Scalar(2.8854097268487675) - t14*c4 + t37*s4;
+  const Scalar t39 = t14*s4 + t34*Scalar(2.8854097268487675) + t37*c4;
+  const Scalar t40 = t39*Scalar(10.8072) + t36*Scalar(6.054);
+  const Scalar t41 = t38*c5 + t15*s5;
+  const Scalar t42 = t41*Scalar(0.6731780241684315) + t35;
+  // Link 6, outward
+  const Scalar t43 = c23*c5 - t34*s5;
+  // Link 5, inward
+  const Scalar t44 = t35*c5;
+  const Scalar t45 = t35*s5;
+  // Link 4, inward
+  const Scalar t46 = t40*c5 + (t34*Scalar(7.5) - t43*s5);
+  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
+  const Scalar t48 = t44*c4 - t36*s4;
+  const Scalar t49 = t36*c4 + t44*s4;
+  // Link 3, inward
+  const Scalar t50 = t42*(s4*Scalar(0.0017256656004092366))
+      + (t49*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
+      + t46*(c4*Scalar(0.00010749131683127175));
+  const Scalar t51 = t49*Scalar(0.00823529411764706)
+      + (c2*Scalar(1.5434027777777777) + s23*Scalar(1.5034987745098038))
+      - t47*Scalar(0.005634437683119224);
+  const Scalar t52 = t14*Scalar(27.49902838010204) + c23
+      + (t15*Scalar(0.8096912202380953) + t45*Scalar(0.012428571428571428))
+      - t48*Scalar(0.26516326530612244) - t42*(c4*Scalar(0.13651360544217686))
+      + t46*(s4*Scalar(0.008503401360544218));
+  const Scalar t53 = t48*c3 - t45*s3;
+  const Scalar t54 = t48*s3 + t45*c3;
+  // Link 2, inward
+  const Scalar t55 = t50*s3 + s23;
+  const Scalar t56 = t51*c3
+      + (c23*Scalar(1.5434027777777777) + s2 - t49*Scalar(0.17517241379310344) - t53*Scalar(0.03789046653144016))
+      - t55*Scalar(52.41760775862069);
+  const Scalar t57 = t54*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t51*s3
+      - t50*(c3*Scalar(52.41760775862069));
+  // Link 1, inward
+  const Scalar t58 = t56*Scalar(10.123203285420944) + t53;
+  const Scalar t59 = t54 - t57*Scalar(10.123203285420944);
+  const Scalar t60 = t58*c2 - t59*s2;
+  const Scalar t61 = Scalar(1) - t60*Scalar(0.00022238273155469925);
+  const Scalar t62 = t1*(Scalar(87.55555555555556)*qd[1]);
+  const Scalar t63 = t0*qd[1];
+  // Link 3, outward
+  const Scalar t64 = -(t63*Scalar(2) + t2*Scalar(0.3476146364057434));
+  const Scalar t65 = t5*t3;
+  const Scalar t66 = t4*t3;
+  // Link 4, outward
+  const Scalar t67 = t65*c4 - t7*qd[3];
+  const Scalar t68 = t6*qd[3] + t65*s4;
+  // Link 5, outward
+  const Scalar t69 = t10*qd[4] - t66*s5 + t67*c5;
+  const Scalar t70 = t10*t9;
+  const Scalar t71 = t70 - t68;
+  const Scalar t72 = t10*t11;
+  const Scalar t73 = t69 + t72;
+  // Link 6, outward
+  const Scalar t74 = t67*s5 + t66*c5 + t9*qd[4];
+  // Link 5, inward
+  const Scalar t75 = t74*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t76 = t12*s5 + t71*c5;
+  const Scalar t77 = t12*c5 - t71*s5;
+  // Link 4, inward
+  const Scalar t78 = t73*s4 + t76*c4;
+  const Scalar t79 = t73*c4 - t76*s4;
+  // Link 3, inward
+  const Scalar t80 = t4*t5;
+  const Scalar t81 = (t5*t5);
+  const Scalar t82 = (t3*t3);
+  const Scalar t83 = t81 + t82;
+  const Scalar t84 = t83*Scalar(0.029444357416787054) - t80 - t78*Scalar(0.003341862043757506);
+  const Scalar t85 = (t4*t4);
+  const Scalar t86 = t85 + t82;
+  const Scalar t87 = t77*Scalar(0.003341862043757506) + (t86 - t80*Scalar(0.029444357416787054));
+  const Scalar t88 = t84*s3 + t87*c3;
+  const Scalar t89 = t0*t1;
+  const Scalar t90 = (qd[1]*qd[1]);
+  const Scalar t91 = (t0*t0);
+  const Scalar t92 = (t1*t1);
+  const Scalar t93 = t92 + t90;
+  // Link 3, outward
+  const Scalar t94 = Scalar(0);
+  const Scalar t95 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t94 - t89;
+  const Scalar t96 = t93 + s2*Scalar(22.71885132005558);
+  const Scalar t97 = t96*c3 + t95*s3;
+  const Scalar t98 = t95*c3 - t96*s3;
+  // Link 4, outward
+  const Scalar t99 = t83 - t80*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
+  const Scalar t100 = t66*Scalar(2);
+  const Scalar t101 = t64*Scalar(21.27093596059113) + (t100 + t65*Scalar(42.669950738916256));
+  // Link 5, outward
+  const Scalar t102 = t86*Scalar(21.334975369458128) - t80 - t98*Scalar(21.27093596059113);
+  const Scalar t103 = t99*c4 + t101*s4;
+  const Scalar t104 = t101*c4 - t99*s4;
+  const Scalar t105 = t103*c5 + t102*s5;
+  // Link 5, inward
+  const Scalar t106 = t104*Scalar(0.09104273078360534)
+      + (t69*Scalar(0.3771022798056559) + (t72 - t13*(t11*Scalar(0.062289772019434406))));
+  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t105*Scalar(0.24142715559960357);
+  // Link 4, inward
+  const Scalar t108 = t75*s5 + t67;
+  const Scalar t109 = t106*(c5*Scalar(0.0017256656004092366)) - t7*(t8*Scalar(0.00429965267325087))
+      + t108*Scalar(0.0008061848762345381);
+  const Scalar t110 = t6*(t8*Scalar(0.2763605442176871)) - t107*Scalar(0.051479591836734694);
+  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t6*t7)
+      - t106*(s5*Scalar(2.1405333333333334));
+  // Link 3, inward
+  const Scalar t112 = t109*c4 + t64;
+  const Scalar t113 = t110*s4 + (t82 - t81);
+  const Scalar t114 = t112*Scalar(222.77483297413792)
+      + (t79*Scalar(0.7467241379310345) + (t100*Scalar(6.3898697916666665) + t65*Scalar(366.786561901341)))
+      + t113*Scalar(2.8160919540229883);
+  const Scalar t115 = t111*Scalar(0.17959770114942528)
+      + (t79*Scalar(0.035) + (t64*Scalar(6.559461805555555) + (t65*Scalar(12.779739583333333) + t66*Scalar(8.099991020114942) - t80*Scalar(2.8160919540229883))));
+  const Scalar t116 = t81 - t85;
+  const Scalar t117 = t110*(c4*Scalar(0.012640978859357558))
+      + (t116*Scalar(0.028683086443649003) - t80*Scalar(0.805042845487996) - t97 + t98*Scalar(0.029444357416787054) - t77*Scalar(0.0001571093086805868) - t78*Scalar(0.0033519232310129134) - t109*s4);
+  const Scalar t118 = t79*Scalar(0.11349753694581281) + (t100 + t65*Scalar(67.92472906403941));
+  // Link 2, inward
+  const Scalar t119 = t90 - t91;
+  // LDL^T factorisation of M
+  const Scalar t120 = Scalar(1)/t61;
+  const Scalar t121 = t54*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t52*Scalar(0.19805481874447392);
+  const Scalar t122 = t120*(t121*Scalar(0.013586642503192992));
+  const Scalar t123 = t120*(t52*Scalar(0.01502370214176767));
+  const Scalar t124 = t120*t47;
+  const Scalar t125 = t120*t42;
+  const Scalar t126 = t120*t43;
+  const Scalar t127 = t122*(t61*Scalar(0.5543440092884112));
+  const Scalar t128 = t28 - t29;
+  const Scalar t129 = t128*Scalar(0.1791103146830123) + Scalar(1) - t127*t122;
+  const Scalar t130 = Scalar(1)/t129;
+  const Scalar t131 = t127*t123 + t28;
+  const Scalar t132 = t130*t131;
+  const Scalar t133 = t22*c5;
+  const Scalar t134 = t133 - t19*s5 - t127*t124;
+  const Scalar t135 = t130*t134;
+  const Scalar t136 = t21 - t127*t125;
+  const Scalar t137 = t130*t136;
+  const Scalar t138 = t22 - t127*t126;
+  const Scalar t139 = t130*t138;
+  const Scalar t140 = t123*(t61*Scalar(0.09928872994629002));
+  const Scalar t141 = t132*(t129*Scalar(0.1791103146830123));
+  const Scalar t142 = t33*s4 + c5;
+  const Scalar t143 = t142*Scalar(0.003983733916897701)
+      + (t32*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23)) - t140*t123 - t141*t132;
+  const Scalar t144 = Scalar(1)/t143;
+  const Scalar t145 = t140*t124 + (t133 - t30*(s5*Scalar(31.1832))) - t141*t135;
+  const Scalar t146 = t144*(t145*Scalar(0.25179091336472614));
+  const Scalar t147 = t140*t125 + t32 - t141*t137;
+  const Scalar t148 = t144*t147;
+  const Scalar t149 = t140*t126 + t22 - t141*t139;
+  const Scalar t150 = t144*t149;
+  const Scalar t151 = t124*(t61*Scalar(0.025));
+  const Scalar t152 = t135*t129;
+  const Scalar t153 = t146*t143;
+  const Scalar t154 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t124*Scalar(1.23750149721874e-05)*t151 - t135*Scalar(5.580927530935485e-07)*t152
+      - t146*Scalar(4.914798078619243e-05)*t153;
+  const Scalar t155 = Scalar(1)/t154;
+  const Scalar t156 = t153*t148 + (t137*Scalar(0.045098349727079184)*t152 + t151*t125);
+  const Scalar t157 = t155*(t156*Scalar(0.975609756097561));
+  const Scalar t158 = t153*t150 + t151*t126;
+  const Scalar t159 = c5 - t139*Scalar(2.288180287683549e-05)*t152
+      - t158*Scalar(0.0005073756138596835);
+  const Scalar t160 = t155*t159;
+  const Scalar t161 = t125*t61;
+  const Scalar t162 = t137*t129;
+  const Scalar t163 = t148*t143;
+  const Scalar t164 = t157*t154;
+  const Scalar t165 = Scalar(1) - t125*Scalar(0.00020363520262258397)*t161
+      - t137*Scalar(0.00036734446338471696)*t162 - t148*Scalar(0.0020509397464620596)*t163
+      - t157*Scalar(1.0590252433242642e-07)*t164;
+  const Scalar t166 = Scalar(1)/t165;
+  const Scalar t167 = t150*Scalar(10.071636534589045)*t163
+      + (t139*Scalar(1.8039339890831674)*t162 + t161*t126) - t164*t160;
+  const Scalar t168 = t166*t167;
+  const Scalar t169 = Scalar(1) - (t126*t126)*(t61*Scalar(1.2684390346492086e-05))
+      - (t139*t139)*(t129*Scalar(2.288180287683549e-05))
+      - (t150*t150)*(t143*Scalar(0.0001277525692327183))
+      - (t160*t160)*(t154*Scalar(0.024390243902439025))
+      - (t168*t168)*(t165*Scalar(2.582988398351864e-09));
+  const Scalar t170 = Scalar(1)/t169;
+  // Solve L D L^T qdd = tau - h
+  const Scalar t171 = t115*Scalar(0.012913257730708552) + t84;
+  const Scalar t172 = t114*Scalar(0.012913257730708552) + t87;
+  const Scalar t173 = t171*c3 - t172*s3;
+  const Scalar t174 = t2 - t93;
+  const Scalar t175 = t118*Scalar(0.4310118640200776)
+      - (t119*Scalar(9.201360507289134) + t89*Scalar(0.9342915811088296) + (t62*Scalar(0.006379053356820479) + t63*Scalar(131.77776220035088)) + t174*Scalar(36.356226053639844))
+      - t173*Scalar(5.088446328683707);
+  const Scalar t176 = t115*s3 - t92;
+  const Scalar t177 = t114*c3 + (t176 + t62);
+  const Scalar t178 = t91 + (t90*Scalar(0.9342915811088296) - t2)
+      - (t63*Scalar(0.5585215605749486) + t89*Scalar(27.154865546350713))
+      - t88*Scalar(5.088446328683707) - t177*Scalar(0.06570841889117043);
+  const Scalar t179 = t175*c2 - t178*s2;
+  const Scalar t180 = tau[0] - t179*Scalar(0.0254214);
+  const Scalar t181 = t92 - t91;
+  const Scalar t182 = t117 + t88;
+  const Scalar t183 = c2*Scalar(67.16900927241319)
+      + (Scalar(0.0030132913353645226)*t94 + Scalar(1.8039339890831674)*tau[1])
+      - s2*Scalar(1.847524249995373) - t89*Scalar(2.889651868081417)
+      - t181*Scalar(0.012806488175299221) - t182*Scalar(0.6712854739382486) - t122*t180;
+  const Scalar t184 = t123*t180 - t132*t183;
+  const Scalar t185 = t184*Scalar(0.09928872994629002) + (tau[2] - t117*Scalar(0.372123081));
+  const Scalar t186 = t135*t183 + t124*t180;
+  const Scalar t187 = t111*Scalar(0.0003) + tau[3] - t186*Scalar(1.2684390346492086e-05)
+      - t146*(t185*Scalar(0.0005073756138596835));
+  const Scalar t188 = t137*t183 + t125*t180 - t157*t187;
+  const Scalar t189 = t107*Scalar(0.00024216) + tau[4] - t148*(t185*Scalar(0.0020509397464620596))
+      - t188*Scalar(0.00020363520262258397);
+  const Scalar t190 = t126*t180 - t168*t189;
+  const Scalar t191 = t190 + t139*t183;
+  const Scalar t192 = t74*Scalar(4e-05) + tau[5] - t150*(t185*Scalar(0.0001277525692327183))
+      - t160*(t187*Scalar(0.024390243902439025)) - t191*Scalar(1.2684390346492086e-05);
+  const Scalar t193 = t170*t192;
+  const Scalar t194 = t193*(t168*Scalar(0.00020363520262258397)) + t166*t189;
+  const Scalar t195 = t194*(t157*Scalar(0.0005200600042061756)) + (t155*t187 - t193*t160);
+  const Scalar t196 = t144*t185 - t193*t150 - t194*t148 - t195*(t146*Scalar(0.09686705360613661));
+  const Scalar t197 = t130*(t183*Scalar(0.5543440092884112)) - t193*t139 - t194*t137
+      - t195*(t135*Scalar(0.024390243902439025)) - t196*t132;
+  const Scalar t198 = t196*t123 + (t120*t180 - t193*t126 - t194*t125);
+  const Scalar t199 = t197*t122 - t198;
+  qdd[0] = -(t199*Scalar(0.3171097586623022) + t195*(t124*Scalar(0.0077343843576171255)));
+  qdd[1] = t197*Scalar(0.5720450719208873);
+  qdd[2] = t196*Scalar(3.1938142308179573);
+  qdd[3] = t195*Scalar(609.7560975609756);
+  qdd[4] = t194*Scalar(1557.2443004858603);
+  qdd[5] = t193*Scalar(25000);
 }
 
 }  // namespace puma560_akb

@@ -47,36 +47,41 @@ inline void sin_cos(const Scalar (&x)[n], Scalar (&s)[n], Scalar (&c)[n]) {
   for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-// double, for |x| <= 1e5: one reduction to r in [-pi/4, pi/4] by k * pi/2 (pi/2 in three parts,
-// Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r) (to r^14) whose errors
-// are below 1e-17 there, and the quadrant k mod 4 applied by exact multiplications with 0 and
-// +-1 instead of branches, so that a loop over several angles vectorizes. Results are within
-// 2 ulp of std::sin and std::cos (tested).
-inline void sin_cos_reduced(double x, double& s, double& c) {
-  const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double k = (x * 0.6366197723675814 + round) - round;
-  const double r = ((x - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
-                   k * 2.0222662487959506e-21;
-  const double z = r * r, z2 = z * z;
-  // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
-  const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
-                    z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
-                          z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
-  const double cp = (-0.5 + z * 0.04166666666666664) +
-                    z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
-                          z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
-                                z2 * -1.1368006029792228e-11));
-  const double sr = r + r * z * sp;
-  const double cr = 1.0 + z * cp;
-  // n = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(n pi/2), sin(n pi/2)), all exact.
-  const double m = ((k * 0.25 - 0.375) + round) - round;
-  const double n = k - 4.0 * m;
-  const double h = ((n * 0.5 - 0.25) + round) - round;
-  const double odd = n - 2.0 * h;
-  const double a = (1.0 - odd) * (1.0 - n);
-  const double b = odd * (2.0 - n);
-  s = a * sr + b * cr;
-  c = a * cr - b * sr;
+// double, for |x| <= 1e5, n angles at once: one reduction to r in [-pi/4, pi/4] by k * pi/2
+// (pi/2 in three parts, Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r)
+// (to r^14) whose errors are below 1e-17 there, and the quadrant k mod 4 applied by exact
+// multiplications with 0 and +-1 instead of branches, so that the loop vectorizes. The loop is
+// written here, not as a call per angle: it then vectorizes whether or not the compiler inlines
+// (in a translation unit with several headers it may stop inlining). Results are within 2 ulp
+// of std::sin and std::cos (tested).
+template <int n>
+inline void sin_cos_reduced(const double (&x)[n], double (&s)[n], double (&c)[n]) {
+  for (int i = 0; i < n; ++i) {
+    const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+    const double k = (x[i] * 0.6366197723675814 + round) - round;
+    const double r = ((x[i] - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
+                     k * 2.0222662487959506e-21;
+    const double z = r * r, z2 = z * z;
+    // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
+    const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
+                      z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
+                            z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
+    const double cp = (-0.5 + z * 0.04166666666666664) +
+                      z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
+                            z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
+                                  z2 * -1.1368006029792228e-11));
+    const double sr = r + r * z * sp;
+    const double cr = 1.0 + z * cp;
+    // m = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(m pi/2), sin(m pi/2)), all exact.
+    const double q = ((k * 0.25 - 0.375) + round) - round;
+    const double m = k - 4.0 * q;
+    const double h = ((m * 0.5 - 0.25) + round) - round;
+    const double odd = m - 2.0 * h;
+    const double a = (1.0 - odd) * (1.0 - m);
+    const double b = odd * (2.0 - m);
+    s[i] = a * sr + b * cr;
+    c[i] = a * cr - b * sr;
+  }
 }
 
 inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // false for NaN
@@ -84,7 +89,11 @@ inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // fal
 // double, one angle; outside |x| <= 1e5 (or for NaN) std::sin and std::cos.
 inline void sin_cos(double x, double& s, double& c) {
   if (sin_cos_in_range(x)) {
-    sin_cos_reduced(x, s, c);
+    const double xs[1] = {x};
+    double ss[1], cs[1];
+    sin_cos_reduced(xs, ss, cs);
+    s = ss[0];
+    c = cs[0];
   } else {
     s = std::sin(x);
     c = std::cos(x);
@@ -95,7 +104,7 @@ inline void sin_cos(double x, double& s, double& c) {
 // version for each.
 template <int n>
 inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
-  for (int i = 0; i < n; ++i) sin_cos_reduced(x[i], s[i], c[i]);
+  sin_cos_reduced(x, s, c);
   bool in_range = true;
   for (int i = 0; i < n; ++i) in_range &= sin_cos_in_range(x[i]);
   if (!in_range)  // rare: all of them again, so that the first loop stays branch-free
@@ -343,7 +352,153 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
   x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
-  inverse_dynamics(x, qd, qdd, tau);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = t2 + s2*qdd[0];
+  const Scalar t4 = t0*qd[1];
+  const Scalar t5 = c2*qdd[0] - t4;
+  // Link 3, outward
+  const Scalar t6 = qd[1] + qd[2];
+  const Scalar t7 = qdd[1] + qdd[2];
+  const Scalar t8 = t5 + t4;
+  const Scalar t9 = (t1*t1);
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = t9 + t10;
+  const Scalar t12 = t11*Scalar(0.04401630988786952) - s2 - t8*Scalar(0.015295616717635066);
+  const Scalar t13 = t3 - t2;
+  const Scalar t14 = t0*t1;
+  const Scalar t15 = t14 + qdd[1];
+  const Scalar t16 = t15*Scalar(0.04401630988786952) + c2 - t13*Scalar(0.015295616717635066);
+  const Scalar t17 = t12*c3 - t16*s3;
+  const Scalar t18 = t17*Scalar(22.71885132005558);
+  const Scalar t19 = t12*s3 + t16*c3;
+  const Scalar t20 = t5 - t4;
+  const Scalar t21 = t20 + (qd[0]*qd[0])*Scalar(0.34749884205650766);
+  const Scalar t22 = s23*qd[0];
+  const Scalar t23 = c23*qd[0];
+  const Scalar t24 = t23*t6;
+  const Scalar t25 = t24 + s23*qdd[0];
+  const Scalar t26 = t22*t6;
+  const Scalar t27 = c23*qdd[0] - t26;
+  // Link 4, outward
+  const Scalar t28 = t22*c4 - s4*t6;
+  const Scalar t29 = t22*s4 + c4*t6;
+  const Scalar t30 = t23 + qd[3];
+  const Scalar t31 = t25*c4 - s4*t7 - t29*qd[3];
+  const Scalar t32 = t27 + qdd[3];
+  const Scalar t33 = t25 + t24;
+  const Scalar t34 = t21 - t33;
+  const Scalar t35 = t27 - t26;
+  const Scalar t36 = -(t34*Scalar(21.27093596059113) + t35);
+  const Scalar t37 = t22*t23;
+  const Scalar t38 = t7 - t37;
+  const Scalar t39 = t18 + t38;
+  const Scalar t40 = (t23*t23);
+  const Scalar t41 = (t6*t6);
+  const Scalar t42 = t40 + t41;
+  const Scalar t43 = t39*Scalar(21.27093596059113) + t42;
+  // Link 5, outward
+  const Scalar t44 = t28*c5 + t30*s5;
+  const Scalar t45 = t30*c5 - t28*s5;
+  const Scalar t46 = t29 + qd[4];
+  const Scalar t47 = t31*c5 + (t45*qd[4] + t32*s5);
+  const Scalar t48 = t25*s4 + c4*t7 + t28*qd[3];
+  const Scalar t49 = t48 + qdd[4];
+  const Scalar t50 = t43*c4 + t36*s4;
+  const Scalar t51 = (t22*t22);
+  const Scalar t52 = t51 + t41;
+  const Scalar t53 = t37 + t7;
+  const Scalar t54 = t52*Scalar(21.27093596059113) - t53 - t19*Scalar(483.2512315270936);
+  const Scalar t55 = t44*t45;
+  const Scalar t56 = t55 - t49;
+  const Scalar t57 = (t44*t44) + (t46*t46);
+  const Scalar t58 = t45*t46;
+  const Scalar t59 = t47 + t58;
+  const Scalar t60 = t36*c4 - t43*s4;
+  const Scalar t61 = t50*c5 + t54*s5;
+  // Link 6, outward
+  const Scalar t62 = t45 + qd[5];
+  const Scalar t63 = t62*Scalar(0.6841817186644773);
+  const Scalar t64 = t32*c5 + qdd[5] - t44*qd[4] - t31*s5;
+  // Link 5, inward
+  const Scalar t65 = t63*t46 - t60;
+  const Scalar t66 = t47*Scalar(0.3771022798056559) + t58 - t65*Scalar(0.09104273078360534);
+  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
+  const Scalar t68 = t61 + t63*t44;
+  const Scalar t69 = t55*Scalar(0.3771022798056559) - t49 - t68*Scalar(0.09104273078360534);
+  const Scalar t70 = t56*c5 + t57*s5;
+  const Scalar t71 = t57*c5 - t56*s5;
+  // Link 4, inward
+  const Scalar t72 = t67*s5 + t31;
+  const Scalar t73 = t66*c5
+      + (t72*Scalar(0.4671732901457581) - t29*(t30*Scalar(2.4915908807773763)));
+  const Scalar t74 = t28*(t30*Scalar(2.0244175906316184)) - t69;
+  const Scalar t75 = t67*c5 - t28*t29;
+  const Scalar t76 = t75*Scalar(0.4671732901457581) - t32*Scalar(2.4915908807773763) - t66*s5;
+  const Scalar t77 = t70*c4 + t59*s4;
+  const Scalar t78 = t77*Scalar(0.0032311265187977517);
+  const Scalar t79 = t59*c4 - t70*s4;
+  const Scalar t80 = t79*Scalar(0.0032311265187977517);
+  // Link 3, inward
+  const Scalar t81 = t42*Scalar(0.028468692852254496) + t38 - t78;
+  const Scalar t82 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
+  const Scalar t83 = t40 - t41;
+  const Scalar t84 = t21 - t80;
+  const Scalar t85 = t73*c4
+      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t83*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t84*Scalar(599.3464152236203))
+      + t74*s4;
+  const Scalar t86 = t76
+      + (t80*Scalar(28.176776815746855) + (t33*Scalar(17.5551248909929) + (t38*Scalar(7.377600597981812) + t26*Scalar(52.214751775258506)) - t21*Scalar(17.062609007101035)));
+  const Scalar t87 = t74*c4 - t73*s4;
+  const Scalar t88 = t27 + t26;
+  const Scalar t89 = t40 - t51;
+  const Scalar t90 = t87*Scalar(0.0016684841597440657)
+      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t89*Scalar(0.02929044780295042) - t88*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t78);
+  const Scalar t91 = t81*s3 + t82*c3;
+  const Scalar t92 = t80 + t33;
+  const Scalar t93 = t92*Scalar(35.12630541871921) - t35;
+  const Scalar t94 = t81*c3 - t82*s3;
+  // Link 2, inward
+  const Scalar t95 = t3 + t2;
+  const Scalar t96 = qdd[1] - t14;
+  const Scalar t97 = (t0*t0);
+  const Scalar t98 = t97 - t10;
+  const Scalar t99 = t86*c3
+      + (t93*Scalar(17.062609007101035) + (t95*Scalar(11.05518873800922) - t98*Scalar(1075.1079847701508) + (t96*Scalar(36.986109380839665) + t4*Scalar(5216.7297931979565))) + t94*Scalar(208.27218528092686))
+      - t85*s3;
+  const Scalar t100 = t9 - t10;
+  const Scalar t101 = t85*c3
+      + (t86*s3 + (t91*Scalar(208.27218528092686) + (t2*Scalar(2722.2405662140277) - t100*Scalar(36.986109380839665) - (t15*Scalar(1075.1079847701508) + t3*Scalar(2494.4892269839293)) - t20*Scalar(11.05518873800922))));
+  const Scalar t102 = t99*c2 - t101*s2;
+  const Scalar t103 = t9 - t97;
+  const Scalar t104 = t90 - t91;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t102*Scalar(0.00064216);
+  tau[1] = t104*Scalar(0.384876294)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t103*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
+  tau[2] = t90*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - t76*Scalar(0.00064216);
+  tau[4] = Scalar(0.170706291657)*qdd[4] - t69*Scalar(0.00064216);
+  tau[5] = t64*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
+  Scalar f[dof];
+  friction(qd, f);
+  tau[0] += f[0];
+  tau[1] += f[1];
+  tau[2] += f[2];
+  tau[3] += f[3];
+  tau[4] += f[4];
+  tau[5] += f[5];
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
@@ -488,7 +643,130 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  mass_matrix(x, M);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
+  const Scalar t4 = c2 - t0;
+  const Scalar t5 = t4*Scalar(2.8777074308563813) + t1*Scalar(0.13528823725424857);
+  // Link 5, outward
+  const Scalar t6 = t2*c5 + t1*s5;
+  const Scalar t7 = t5*s4 + t1*c4;
+  const Scalar t8 = t5*c4 - t1*s4;
+  const Scalar t9 = t6*Scalar(6.054) - t8*Scalar(10.8036);
+  const Scalar t10 = t7*c5 - t0*s5;
+  const Scalar t11 = t3 - t10*Scalar(0.6729537809891616);
+  // Link 6, outward
+  const Scalar t12 = t1*c5 - t2*s5;
+  // Link 5, inward
+  const Scalar t13 = t3*c5;
+  const Scalar t14 = t3*s5;
+  // Link 4, inward
+  const Scalar t15 = t9*c5 - t12*s5;
+  const Scalar t16 = t15*Scalar(0.062289772019434406) + t2*Scalar(0.4671732901457581);
+  const Scalar t17 = t9*s5 + (t12*c5 + t1*Scalar(40));
+  const Scalar t18 = t13*c4 - t6*s4;
+  const Scalar t19 = t6*c4 + t13*s4;
+  const Scalar t20 = t19*Scalar(0.0032311265187977517);
+  // Link 3, inward
+  const Scalar t21 = t16*c4 + t11*s4;
+  const Scalar t22 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042) - t20
+      - t21*Scalar(0.0016684841597440657);
+  const Scalar t23 = t17*Scalar(0.09256173867969936)
+      + (c2*Scalar(25.354800714576623) - t0*Scalar(26.086672498056203) - t20*Scalar(41.87030017771854));
+  const Scalar t24 = t11*c4 - t16*s4;
+  const Scalar t25 = t24*Scalar(0.5163784673974576)
+      + (t18 - (t14*Scalar(0.04701250578971746) + (t0*Scalar(3.061730249022181) + t1*Scalar(111.35690592674078))));
+  const Scalar t26 = t18*s3 + t14*c3;
+  const Scalar t27 = t20 + (t0 - t1*Scalar(0.028468692852254496));
+  // Link 2, inward
+  const Scalar t28 = t18 - t23;
+  const Scalar t29 = t14*s3 - t28*c3;
+  const Scalar t30 = t22*s3 + t27;
+  const Scalar t31 = t29*Scalar(0.060872210953346856) - s2 - t30*Scalar(54.21403735632184);
+  const Scalar t32 = t23*s3 - t26;
+  const Scalar t33 = t22*(c3*Scalar(54.21403735632184))
+      + (t32*Scalar(0.060872210953346856) + (s2*Scalar(225.6396779918864) + c2));
+  // Link 5, outward
+  const Scalar t34 = c5*Scalar(0.19472749729813185)*s4;
+  const Scalar t35 = c4 - c4*s3;
+  const Scalar t36 = s3*s4 - s4;
+  const Scalar t37 = t34 - t36;
+  const Scalar t38 = c3*s5 + s5*Scalar(0.04701250578971746) - t35*c5;
+  const Scalar t39 = c4*Scalar(0.5163784673974576) - t38;
+  // Link 6, outward
+  const Scalar t40 = s4*Scalar(4e-05)*s5;
+  // Link 5, inward
+  const Scalar t41 = c4*s5;
+  // Link 4, inward
+  const Scalar t42 = t40*(s5*Scalar(804.1274252483146));
+  const Scalar t43 = t42 + s4*Scalar(0.24123822757449437);
+  const Scalar t44 = t37*c5 + t43;
+  // Link 3, inward
+  const Scalar t45 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t46 = t39*c4 + c5;
+  const Scalar t47 = t46 + t44*s4;
+  const Scalar t48 = t47*Scalar(0.11349753694581281)
+      + (Scalar(32.73273025963032) - t41*Scalar(0.005335803612783696) + t45);
+  const Scalar t49 = t41*c3 + c5*s3;
+  const Scalar t50 = t45 - t49*Scalar(0.11349753694581281);
+  // Link 5, outward
+  const Scalar t51 = t34 + s4;
+  const Scalar t52 = c4*c5 - s5*Scalar(0.04701250578971746);
+  const Scalar t53 = t52 + c4*Scalar(0.5163784673974576);
+  // Link 4, inward
+  const Scalar t54 = t43 + t51*c5;
+  const Scalar t55 = t40*c5;
+  const Scalar t56 = t31*c2 - t33*s2;
+  const Scalar t57 = t25 - t26;
+  const Scalar t58 = t48 + t50;
+  const Scalar t59 = t54*s4 + (t53*c4 + c5);
+  M[0] = t56*Scalar(0.0070992) + Scalar(3.937572254267);
+  M[6] = t57*Scalar(0.001243584) - (c2*Scalar(0.023751) + s2*Scalar(0.6903913435));
+  M[7] = t58*Scalar(0.010956925) + Scalar(4.072928847);
+  M[12] = t25*Scalar(0.001243584);
+  M[13] = t48*Scalar(0.010956925);
+  M[14] = t59*Scalar(0.001243584) + (Scalar(0.935523402438) - t41*Scalar(5.8464e-05));
+  M[18] = t17*Scalar(4e-05);
+  M[19] = t55 - t37*(s5*Scalar(0.001243584));
+  M[20] = t55 - t51*(s5*Scalar(0.001243584));
+  M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
+  M[24] = t11*Scalar(0.00064216);
+  M[25] = t39*Scalar(0.001243584);
+  M[26] = t53*Scalar(0.001243584);
+  M[27] = Scalar(0);
+  M[28] = Scalar(0.171348451657);
+  M[30] = t12*Scalar(4e-05);
+  M[31] = t40;
+  M[32] = t40;
+  M[33] = c5*Scalar(4e-05);
+  M[34] = Scalar(0);
+  M[35] = Scalar(0.194104505668);
+  M[1] = M[6];
+  M[2] = M[12];
+  M[3] = M[18];
+  M[4] = M[24];
+  M[5] = M[30];
+  M[8] = M[13];
+  M[9] = M[19];
+  M[10] = M[25];
+  M[11] = M[31];
+  M[15] = M[20];
+  M[16] = M[26];
+  M[17] = M[32];
+  M[22] = M[27];
+  M[23] = M[33];
+  M[29] = M[34];
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
@@ -541,7 +819,38 @@ void gravity(const Scalar* q, Scalar* g) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  gravity(x, g);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 5, outward
+  const Scalar t2 = t0*s4;
+  const Scalar t3 = t0*(c4*c5) + t1*s5;
+  // Link 5, inward
+  const Scalar t4 = t2*c5;
+  const Scalar t5 = t2*s5;
+  // Link 4, inward
+  const Scalar t6 = t4*c4 - t3*s4;
+  // Link 3, inward
+  const Scalar t7 = t3*c4 + t4*s4;
+  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.7439473) - t1*Scalar(0.24892875));
+  // Link 2, inward
+  const Scalar t9 = t6*s3 + t5*c3;
+  const Scalar t10 = t6*c3 - t5*s3;
+  const Scalar t11 = t10*s2 + t9*c2;
+  g[0] = t11*Scalar(0.0282528);
+  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t8;
+  g[2] = -t8;
+  g[3] = t5*Scalar(0.0282528);
+  g[4] = -t3*Scalar(0.0282528);
+  g[5] = Scalar(0);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -689,7 +998,131 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
   x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
-  coriolis_centrifugal(x, qd, v);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  // Link 3, outward
+  const Scalar t2 = qd[1] + qd[2];
+  const Scalar t3 = s23*qd[0];
+  const Scalar t4 = c23*qd[0];
+  // Link 4, outward
+  const Scalar t5 = t3*c4 - s4*t2;
+  const Scalar t6 = t3*s4 + c4*t2;
+  const Scalar t7 = t4 + qd[3];
+  // Link 5, outward
+  const Scalar t8 = t5*c5 + t7*s5;
+  const Scalar t9 = t7*c5 - t5*s5;
+  const Scalar t10 = t6 + qd[4];
+  const Scalar t11 = (t8*t8) + (t10*t10);
+  // Link 6, outward
+  const Scalar t12 = t9 + qd[5];
+  const Scalar t13 = t12*Scalar(0.6841817186644773);
+  const Scalar t14 = t1*qd[1];
+  const Scalar t15 = t0*qd[1];
+  // Link 3, outward
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t18*Scalar(2.8777074308563813);
+  const Scalar t20 = t0*t1;
+  const Scalar t21 = t20*Scalar(2.8777074308563813);
+  const Scalar t22 = t19*c3 - t21*s3;
+  const Scalar t23 = t22*Scalar(0.34749884205650766);
+  const Scalar t24 = t19*s3 + t21*c3;
+  const Scalar t25 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t15*Scalar(2);
+  const Scalar t26 = t4*t2;
+  const Scalar t27 = t3*t2;
+  // Link 4, outward
+  const Scalar t28 = t26*c4 - t6*qd[3];
+  const Scalar t29 = t5*qd[3] + t26*s4;
+  const Scalar t30 = t26*Scalar(2);
+  const Scalar t31 = t25 - t30;
+  const Scalar t32 = t27*Scalar(2);
+  const Scalar t33 = t32 - t31*Scalar(21.27093596059113);
+  const Scalar t34 = t3*t4;
+  const Scalar t35 = t23 - t34;
+  const Scalar t36 = (t4*t4);
+  const Scalar t37 = (t2*t2);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = t35*Scalar(21.27093596059113) + t38;
+  // Link 5, outward
+  const Scalar t40 = t28*c5 - t27*s5 + t9*qd[4];
+  const Scalar t41 = t39*c4 + t33*s4;
+  const Scalar t42 = (t3*t3);
+  const Scalar t43 = t42 + t37;
+  const Scalar t44 = t43*Scalar(21.27093596059113) - t34 - t24*Scalar(7.391625615763547);
+  const Scalar t45 = t8*t9;
+  const Scalar t46 = t45 - t29;
+  const Scalar t47 = t9*t10;
+  const Scalar t48 = t40 + t47;
+  const Scalar t49 = t33*c4 - t39*s4;
+  const Scalar t50 = t41*c5 + t44*s5;
+  // Link 6, outward
+  const Scalar t51 = t28*s5 + t27*c5 + t8*qd[4];
+  // Link 5, inward
+  const Scalar t52 = t13*t10 - t49;
+  const Scalar t53 = t40*Scalar(0.3771022798056559) + t47 - t52*Scalar(0.09104273078360534);
+  const Scalar t54 = t51*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t55 = t50 + t13*t8;
+  const Scalar t56 = t45*Scalar(0.3771022798056559) - t29 - t55*Scalar(0.09104273078360534);
+  const Scalar t57 = t11*s5 + t46*c5;
+  const Scalar t58 = t11*c5 - t46*s5;
+  // Link 4, inward
+  const Scalar t59 = t54*s5 + t28;
+  const Scalar t60 = t53*c5 + (t59*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763)));
+  const Scalar t61 = t5*(t7*Scalar(2.0244175906316184)) - t56;
+  const Scalar t62 = t54*c5 - t5*t6;
+  const Scalar t63 = t62*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t53*s5;
+  const Scalar t64 = t48*s4 + t57*c4;
+  const Scalar t65 = t64*Scalar(0.0032311265187977517);
+  const Scalar t66 = t48*c4 - t57*s4;
+  const Scalar t67 = t66*Scalar(0.0032311265187977517);
+  // Link 3, inward
+  const Scalar t68 = t38*Scalar(0.028468692852254496) - t34 - t65;
+  const Scalar t69 = t58*Scalar(0.0032311265187977517) + (t43 - t34*Scalar(0.028468692852254496));
+  const Scalar t70 = t36 - t37;
+  const Scalar t71 = t25 - t67;
+  const Scalar t72 = t60*c4
+      + (t32*Scalar(17.5551248909929) + t26*Scalar(1064.7968045346954) - t70*Scalar(7.377600597981812) - t71*Scalar(599.3464152236203))
+      + t61*s4;
+  const Scalar t73 = t63
+      + (t67*Scalar(28.176776815746855) + (t27*Scalar(52.214751775258506) - t34*Scalar(7.377600597981812) + t30*Scalar(17.5551248909929) - t25*Scalar(17.062609007101035)));
+  const Scalar t74 = t61*c4 - t60*s4;
+  const Scalar t75 = t36 - t42;
+  const Scalar t76 = t74*Scalar(0.0016684841597440657)
+      + (t23 + (t75*Scalar(0.02929044780295042) - t34*Scalar(0.8447385577351252)) + t24*Scalar(0.009892837801020814) - t58*Scalar(0.00015190335417228893) - t65);
+  const Scalar t77 = t68*s3 + t69*c3;
+  const Scalar t78 = t67 + t30;
+  const Scalar t79 = t78*Scalar(35.12630541871921) + t32;
+  const Scalar t80 = t68*c3 - t69*s3;
+  // Link 2, inward
+  const Scalar t81 = (t0*t0);
+  const Scalar t82 = t81 - t17;
+  const Scalar t83 = t73*c3
+      + (t79*Scalar(17.062609007101035) + (t14*Scalar(22.11037747601844) + t15*Scalar(5216.7297931979565) - t20*Scalar(36.986109380839665) - t82*Scalar(1075.1079847701508)) + t80*Scalar(208.27218528092686))
+      - t72*s3;
+  const Scalar t84 = t16 - t17;
+  const Scalar t85 = t72*c3
+      + (t73*s3 + (t77*Scalar(208.27218528092686) + (t14*Scalar(227.7513392300984) + t15*Scalar(22.11037747601844) - t20*Scalar(1075.1079847701508) - t84*Scalar(36.986109380839665))));
+  const Scalar t86 = t83*c2 - t85*s2;
+  const Scalar t87 = t16 - t81;
+  const Scalar t88 = t76 - t77;
+  v[0] = -t86*Scalar(0.00064216);
+  v[1] = t88*Scalar(0.384876294) + (t87*Scalar(0.0070992) + t20*Scalar(1.601861202));
+  v[2] = t76*Scalar(0.384876294);
+  v[3] = -t63*Scalar(0.00064216);
+  v[4] = -t56*Scalar(0.00064216);
+  v[5] = -t51*Scalar(4e-05);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
@@ -2461,7 +2894,206 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  craig_centrifugal(x, C);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = c2*s3 + c3*s2;
+  const Scalar t1 = c2*c3 - s2*s3;
+  // Link 4, outward
+  const Scalar t2 = t0*c4;
+  const Scalar t3 = t0*s4;
+  // Link 5, outward
+  const Scalar t4 = t2*c5 + t1*s5;
+  const Scalar t5 = t1*c5 - t2*s5;
+  const Scalar t6 = c5*s4;
+  const Scalar t7 = s4*s5;
+  // Link 4, inward
+  const Scalar t8 = c4*s5;
+  // Link 3, outward
+  const Scalar t9 = (c2*c2);
+  const Scalar t10 = c2*s2;
+  const Scalar t11 = t9*c3 - t10*s3;
+  const Scalar t12 = t10*c3 + t9*s3;
+  // Link 4, outward
+  const Scalar t13 = t0*t1;
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = t13 - t11 - t14*Scalar(0.04701250578971746);
+  // Link 5, outward
+  const Scalar t16 = t15*c4 + s4*Scalar(0.34749884205650766);
+  const Scalar t17 = (t0*t0);
+  const Scalar t18 = t17 - t12 - t13*Scalar(0.04701250578971746);
+  const Scalar t19 = t4*t5;
+  const Scalar t20 = (t4*t4) + (t3*t3);
+  const Scalar t21 = t5*t3;
+  const Scalar t22 = c4 - t15*(s4*Scalar(2.8777074308563813));
+  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
+  const Scalar t24 = t16*c5 - t18*s5;
+  // Link 5, inward
+  const Scalar t25 = t21 - t22*Scalar(0.7176564368274213);
+  const Scalar t26 = t24*Scalar(6.151483973090621) + t19;
+  const Scalar t27 = t20*s5 + t19*c5;
+  const Scalar t28 = t20*c5 - t19*s5;
+  // Link 4, inward
+  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
+  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
+  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
+  const Scalar t32 = t27*c4 + t21*s4;
+  const Scalar t33 = t21*c4 - t27*s4;
+  // Link 3, inward
+  const Scalar t34 = t32*Scalar(0.0032311265187977517) + (t13 - t14*Scalar(0.028468692852254496));
+  const Scalar t35 = t28*Scalar(0.0032311265187977517) + (t17 - t13*Scalar(0.028468692852254496));
+  const Scalar t36 = t14*Scalar(0.19946949602122016) + Scalar(5.631092017178224)
+      - t29*(c4*Scalar(0.02535303776683087)) - t33*Scalar(0.052359226979916636)
+      - t30*(s4*Scalar(0.05473453749315818));
+  const Scalar t37 = t13*Scalar(0.19946949602122016) + Scalar(0.16030982905982907)
+      - t31*Scalar(0.02535303776683087) - t33*Scalar(0.0024615384615384616);
+  const Scalar t38 = t11*Scalar(34.14082320377739) + t12*Scalar(0.9719446095114617)
+      + (t14 - t17 - t13*Scalar(28.8400697530488)) - t28*Scalar(0.0051861055588568955)
+      - t29*(s4*Scalar(0.0534151841016911)) - t32*Scalar(0.11031331922731072)
+      + t30*(c4*Scalar(0.1153177549691086));
+  const Scalar t39 = t35*c3 - t34*s3;
+  const Scalar t40 = t34*c3 + t35*s3;
+  // Link 2, inward
+  const Scalar t41 = (s2*s2);
+  const Scalar t42 = t37*c3
+      + (t41*Scalar(29.06788528904046) + t10 - t33*Scalar(0.052359226979916636)) - t36*s3
+      + t40*Scalar(5.631092017178224);
+  const Scalar t43 = t36*c3 + (t37*s3 + (t10*Scalar(29.06788528904046) + t9))
+      - t39*Scalar(5.631092017178224);
+  // Link 4, outward
+  const Scalar t44 = c4*Scalar(5.1313628899835795)*s4;
+  // Link 5, outward
+  const Scalar t45 = c3*c4 + c4*Scalar(0.04701250578971746);
+  const Scalar t46 = t6*t7;
+  const Scalar t47 = (t6*t6) + (c4*c4);
+  const Scalar t48 = t7*c4;
+  const Scalar t49 = c3*s4 + s4*Scalar(0.04701250578971746);
+  const Scalar t50 = t6*c4;
+  const Scalar t51 = t45*c5 + (s5 - s3*s5);
+  // Link 5, inward
+  const Scalar t52 = t48*Scalar(0.4842133703875251) - t49;
+  const Scalar t53 = t6*t7;
+  const Scalar t54 = t51 + t53*Scalar(0.16256240028819927);
+  const Scalar t55 = t46*c5 - t47*s5;
+  const Scalar t56 = t47*c5 + t46*s5;
+  const Scalar t57 = t50*(s5*Scalar(0.3216509700993258));
+  const Scalar t58 = t52*c5 - t57;
+  // Link 4, inward
+  const Scalar t59 = t50*(c5*Scalar(6.841817186644773));
+  const Scalar t60 = t44 - t59;
+  const Scalar t61 = t52*(s5*Scalar(21.27093596059113)) - t60;
+  const Scalar t62 = t55*c4 - t48*s4;
+  const Scalar t63 = t55*s4 + t48*c4;
+  const Scalar t64 = t61 - t63;
+  const Scalar t65 = t64*Scalar(0.28919667590027703);
+  // Link 3, inward
+  const Scalar t66 = t62*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t67 = t56*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t68 = t54*s4 + Scalar(3.809634089856415) + t58*c4 + t63;
+  const Scalar t69 = t56*Scalar(5.8464e-05) - t62*Scalar(0.001243584);
+  const Scalar t70 = t54*c4 - t58*s4;
+  const Scalar t71 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t69
+      + t70*Scalar(0.001243584);
+  const Scalar t72 = t66*c3 - t67*s3;
+  const Scalar t73 = t66*s3 + t67*c3;
+  const Scalar t74 = t73*Scalar(0.010956925);
+  // Link 2, inward
+  const Scalar t75 = t72*Scalar(3.061730249022181) + t63;
+  const Scalar t76 = t68*s3 - t75;
+  const Scalar t77 = Scalar(3415.073919172932) - t65*c3 - t76*Scalar(6.151483973090621);
+  const Scalar t78 = t74*Scalar(1718.9297687797173)
+      + (Scalar(117.48614958448753) - t65*s3 + t68*(c3*Scalar(6.151483973090621)));
+  // Link 5, outward
+  const Scalar t79 = c4*c5 + s5*Scalar(21.27093596059113);
+  // Link 5, inward
+  const Scalar t80 = t48*Scalar(10.299671592775042) - s4;
+  const Scalar t81 = t53*Scalar(0.00020216) + t79*Scalar(5.8464e-05);
+  const Scalar t82 = t80*(c5*Scalar(0.04701250578971746)) - t57;
+  // Link 4, inward
+  const Scalar t83 = t80*s5 - t60;
+  const Scalar t84 = t63 - t83;
+  const Scalar t85 = t84*Scalar(0.012340425531914894);
+  const Scalar t86 = t81*c4 - t82*(s4*Scalar(0.001243584)) - t69;
+  // Link 3, inward
+  const Scalar t87 = t63 + t82*c4;
+  const Scalar t88 = t87*Scalar(0.26249240121580547)
+      + (t81*(s4*Scalar(211.0773387369132)) + Scalar(1));
+  // Link 2, inward
+  const Scalar t89 = t75*Scalar(0.26249240121580547) + (t85*c3 - t88*s3);
+  const Scalar t90 = t74*Scalar(73.34913079544657) + (t88*c3 + t85*s3);
+  // Link 5, outward
+  const Scalar t91 = c5*Scalar(0.16256240028819927)*s5;
+  // Link 4, inward
+  const Scalar t92 = t91*s4 + t7;
+  const Scalar t93 = t91*c4 + t8;
+  const Scalar t94 = t93*Scalar(0.001243584);
+  const Scalar t95 = t8*s3;
+  // Link 2, inward
+  const Scalar t96 = t8*c3;
+  const Scalar t97 = t7*c3;
+  const Scalar t98 = t97*Scalar(0.04701250578971746) + t7;
+  const Scalar t99 = t92*s3 - t98;
+  const Scalar t100 = t96*Scalar(0.34749884205650766) - t99;
+  const Scalar t101 = t7*s3;
+  const Scalar t102 = t95*Scalar(7.391625615763547) + t101;
+  const Scalar t103 = t102*Scalar(0.04701250578971746) + t92*c3;
+  // Link 4, inward
+  const Scalar t104 = t8*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t105 = c3*c5 - t95;
+  const Scalar t106 = t96 + c5*s3;
+  // Link 2, inward
+  const Scalar t107 = t106*Scalar(0.34749884205650766) - t101 + t98;
+  const Scalar t108 = t101*Scalar(0.04701250578971746) + t97 - t105*Scalar(0.34749884205650766);
+  const Scalar t109 = t42*c2 - t43*s2;
+  const Scalar t110 = t77*c2 - t78*s2;
+  const Scalar t111 = t107*c2 - t108*s2;
+  const Scalar t112 = t9 - t41;
+  const Scalar t113 = t89*c2 - t90*s2;
+  const Scalar t114 = t100*c2 - t103*s2;
+  C[0] = t109*Scalar(0.023751);
+  C[1] = -t110*Scalar(0.00020216);
+  C[2] = -t113*Scalar(0.0047376);
+  C[3] = t114*Scalar(0.001243584);
+  C[4] = t111*Scalar(0.001243584);
+  C[5] = Scalar(0);
+  C[6] = t38*Scalar(0.011273199) + (t112*Scalar(0.0070992) + t10*Scalar(1.601861202))
+      - t39*Scalar(0.384876294);
+  C[7] = t71 - t74;
+  C[8] = t86 - t74;
+  C[9] = t95*Scalar(0.001243584) - t94;
+  C[10] = -(t105*Scalar(0.001243584) + t104);
+  C[11] = Scalar(0);
+  C[12] = t38*Scalar(0.011273199);
+  C[13] = t71;
+  C[14] = t86;
+  C[15] = -t94;
+  C[16] = -t104;
+  C[17] = Scalar(0);
+  C[18] = -t31*Scalar(0.00060216);
+  C[19] = t61*Scalar(5.8464e-05);
+  C[20] = t83*Scalar(5.8464e-05);
+  C[21] = Scalar(0);
+  C[22] = Scalar(0);
+  C[23] = Scalar(0);
+  C[24] = -t26*Scalar(0.00020216);
+  C[25] = t54*Scalar(0.001243584);
+  C[26] = t81;
+  C[27] = -t91*Scalar(0.001243584);
+  C[28] = Scalar(0);
+  C[29] = Scalar(0);
+  C[30] = Scalar(0);
+  C[31] = Scalar(0);
+  C[32] = Scalar(0);
+  C[33] = Scalar(0);
+  C[34] = Scalar(0);
+  C[35] = Scalar(0);
 }
 
 // F(qd), joint friction: viscous qd + Coulomb (the qd > 0 value, the qd < 0 value, 0 at rest).
@@ -2808,7 +3440,304 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
   x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
-  forward_dynamics(x, qd, tau, qdd);
+  Scalar f[dof];
+  friction(qd, f);
+  Scalar tau_f[dof];
+  tau_f[0] = tau[0] - f[0];
+  tau_f[1] = tau[1] - f[1];
+  tau_f[2] = tau[2] - f[2];
+  tau_f[3] = tau[3] - f[3];
+  tau_f[4] = tau[4] - f[4];
+  tau_f[5] = tau[5] - f[5];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  // Link 3, outward
+  const Scalar t2 = qd[1] + qd[2];
+  const Scalar t3 = s23*qd[0];
+  const Scalar t4 = c23*qd[0];
+  // Link 4, outward
+  const Scalar t5 = t3*c4 - s4*t2;
+  const Scalar t6 = t3*s4 + c4*t2;
+  const Scalar t7 = t4 + qd[3];
+  // Link 5, outward
+  const Scalar t8 = t5*c5 + t7*s5;
+  const Scalar t9 = t7*c5 - t5*s5;
+  const Scalar t10 = t6 + qd[4];
+  const Scalar t11 = (t8*t8) + (t10*t10);
+  // Link 6, outward
+  const Scalar t12 = t9 + qd[5];
+  // Link 3, outward
+  const Scalar t13 = c2*c3 - s2*s3;
+  const Scalar t14 = c2*s3 + c3*s2;
+  // Link 5, outward
+  const Scalar t15 = c5*s4;
+  const Scalar t16 = c4 - c4*s3;
+  const Scalar t17 = s3*s4 - s4;
+  const Scalar t18 = t15*Scalar(6.054) - t17*Scalar(31.0896);
+  const Scalar t19 = c3*s5 + s5*Scalar(0.04701250578971746) - t16*c5;
+  const Scalar t20 = c4 - t19*Scalar(1.936564096175408);
+  // Link 6, outward
+  const Scalar t21 = s4*s5;
+  // Link 5, inward
+  const Scalar t22 = c4*s5;
+  // Link 4, inward
+  const Scalar t23 = t21*s5;
+  const Scalar t24 = t23 + s4*Scalar(7.5);
+  const Scalar t25 = t18*c5 + t24;
+  // Link 3, inward
+  const Scalar t26 = c3*Scalar(8.81076388888889) - s3*Scalar(309.4895833333333);
+  const Scalar t27 = t20*(c4*Scalar(0.5163784673974576))
+      + (c5 + Scalar(288.4003577562915) - t22*Scalar(0.04701250578971746) + t26)
+      + t25*(s4*Scalar(0.03216509700993258));
+  const Scalar t28 = t26 - (t22*c3 + c5*s3);
+  // Link 5, outward
+  const Scalar t29 = t15*Scalar(0.19472749729813185) + s4;
+  const Scalar t30 = c4*c5 - s5*Scalar(0.04701250578971746);
+  const Scalar t31 = t30*Scalar(1.936564096175408) + c4;
+  // Link 4, inward
+  const Scalar t32 = t24*Scalar(0.03216509700993258) + t29*c5;
+  // Link 4, outward
+  const Scalar t33 = c4*s23;
+  const Scalar t34 = s23*s4;
+  const Scalar t35 = c2 - s23;
+  const Scalar t36 = t35*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
+  // Link 5, outward
+  const Scalar t37 = t33*c5 + c23*s5;
+  const Scalar t38 = t36*s4 + t13*c4;
+  const Scalar t39 = t36*c4 - t13*s4;
+  const Scalar t40 = t37*Scalar(6.054) - t39*Scalar(10.8036);
+  const Scalar t41 = t38*c5 - t14*s5;
+  const Scalar t42 = t34 - t41*Scalar(0.6729537809891616);
+  // Link 6, outward
+  const Scalar t43 = c23*c5 - t33*s5;
+  // Link 5, inward
+  const Scalar t44 = t34*c5;
+  const Scalar t45 = t34*s5;
+  // Link 4, inward
+  const Scalar t46 = t40*c5 + (t33*Scalar(7.5) - t43*s5);
+  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
+  const Scalar t48 = t44*c4 - t37*s4;
+  const Scalar t49 = t37*c4 + t44*s4;
+  // Link 3, inward
+  const Scalar t50 = c2*Scalar(54.21403735632184) + c23*Scalar(1.587953431372549)
+      - s23*Scalar(45.79668772537751) - t49*Scalar(0.17517241379310344)
+      - t42*(s4*Scalar(0.09045526256479604)) - t46*(c4*Scalar(0.005634437683119224));
+  const Scalar t51 = t47*Scalar(0.005634437683119224)
+      + (c2*Scalar(1.5434027777777777) - s23*Scalar(1.587953431372549) - t49*Scalar(0.00823529411764706));
+  const Scalar t52 = t13*Scalar(28.230341628672747) + c23
+      + (t14*Scalar(0.8036809249408984) + t45*Scalar(0.012340425531914894))
+      - t48*Scalar(0.26249240121580547) - t42*(c4*Scalar(0.13554542384329618))
+      + t46*(s4*Scalar(0.008443093549476529));
+  const Scalar t53 = t48*s3 + t45*c3;
+  const Scalar t54 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
+  const Scalar t55 = t48*c3 - t45*s3;
+  // Link 2, inward
+  const Scalar t56 = t51*c3
+      + (t54*Scalar(1.5434027777777777) - s2 - t55*Scalar(0.060872210953346856)) - t50*s3;
+  const Scalar t57 = t50*c3
+      + (t51*s3 + (s2*Scalar(225.6396779918864) + c2 - t53*Scalar(0.060872210953346856)));
+  // Link 1, inward
+  const Scalar t58 = t56*c2 - t57*s2;
+  const Scalar t59 = t58*Scalar(0.0018029383441299045) + Scalar(1);
+  const Scalar t60 = t1*qd[1];
+  const Scalar t61 = t0*qd[1];
+  // Link 2, outward
+  const Scalar t62 = Scalar(246.2409851814289)*qd[1] - t0*Scalar(97.24917504789272)
+      - t1*Scalar(3.3455882352941178);
+  const Scalar t63 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
+  // Link 3, outward
+  const Scalar t64 = t61*Scalar(2);
+  const Scalar t65 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t64;
+  const Scalar t66 = t4*t2;
+  const Scalar t67 = t3*t2;
+  // Link 4, outward
+  const Scalar t68 = t66*c4 - t6*qd[3];
+  const Scalar t69 = t5*qd[3] + t66*s4;
+  // Link 5, outward
+  const Scalar t70 = t68*c5 - t67*s5 + t9*qd[4];
+  const Scalar t71 = t8*t9;
+  const Scalar t72 = t71 - t69;
+  const Scalar t73 = t9*t10;
+  const Scalar t74 = t70 + t73;
+  // Link 6, outward
+  const Scalar t75 = t68*s5 + t67*c5 + t8*qd[4];
+  // Link 5, inward
+  const Scalar t76 = t75*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t77 = t11*s5 + t72*c5;
+  const Scalar t78 = t11*c5 - t72*s5;
+  // Link 4, inward
+  const Scalar t79 = t74*s4 + t77*c4;
+  const Scalar t80 = t74*c4 - t77*s4;
+  // Link 3, inward
+  const Scalar t81 = t3*t4;
+  const Scalar t82 = (t4*t4);
+  const Scalar t83 = (t2*t2);
+  const Scalar t84 = t82 + t83;
+  const Scalar t85 = t84*Scalar(0.028468692852254496) - t81 - t79*Scalar(0.0032311265187977517);
+  const Scalar t86 = (t3*t3);
+  const Scalar t87 = t86 + t83;
+  const Scalar t88 = t78*Scalar(0.0032311265187977517) + (t87 - t81*Scalar(0.028468692852254496));
+  const Scalar t89 = t85*s3 + t88*c3;
+  // Link 3, outward
+  const Scalar t90 = (qd[1]*qd[1]);
+  const Scalar t91 = (t1*t1) + (t90 - s2*Scalar(22.71885132005558));
+  const Scalar t92 = t0*t1 + c2*Scalar(22.71885132005558);
+  const Scalar t93 = t91*c3 - t92*s3;
+  const Scalar t94 = t91*s3 + t92*c3;
+  // Link 4, outward
+  const Scalar t95 = t65 - t66*Scalar(2);
+  const Scalar t96 = t67*Scalar(2);
+  const Scalar t97 = t96 - t95*Scalar(21.27093596059113);
+  const Scalar t98 = t93 - t81;
+  const Scalar t99 = t98*Scalar(21.27093596059113) + t84;
+  // Link 5, outward
+  const Scalar t100 = t99*c4 + t97*s4;
+  const Scalar t101 = t87 - t81*Scalar(0.04701250578971746) - t94;
+  const Scalar t102 = t97*c4 - t99*s4;
+  const Scalar t103 = t100*c5 + t101*(s5*Scalar(21.27093596059113));
+  // Link 5, inward
+  const Scalar t104 = t102*Scalar(0.09104273078360534)
+      + (t70*Scalar(0.3771022798056559) + (t73 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t105 = t71 - t69*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t103*Scalar(0.24142715559960357);
+  // Link 4, inward
+  const Scalar t106 = t76*s5 + t68;
+  const Scalar t107 = t104*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t106*Scalar(0.0007794712344637158);
+  const Scalar t108 = t5*(t7*Scalar(0.27440054035798717)) - t105*Scalar(0.051114488348530905);
+  const Scalar t109 = t76*c5 + (t67*Scalar(5.333333333333333) - t5*t6)
+      - t104*(s5*Scalar(2.1405333333333334));
+  // Link 3, inward
+  const Scalar t110 = t107*c4 - t65;
+  const Scalar t111 = t108*s4
+      + (t80*Scalar(0.26249240121580547) + (t66*Scalar(144.3283341776427) + (t83 - t82) + t96*Scalar(2.379516843971631)))
+      + t110*Scalar(81.2386638804458);
+  const Scalar t112 = t109*Scalar(0.06332320162107397)
+      + (t80*Scalar(0.012340425531914894) + (t66*Scalar(4.759033687943262) - t81 + t67*Scalar(7.077470660249916) - t65*Scalar(2.3127585697399526)));
+  const Scalar t113 = t82 - t86;
+  const Scalar t114 = t108*(c4*Scalar(0.012309409734651))
+      + (t113*Scalar(0.02929044780295042) - t81*Scalar(0.8447385577351252) + t93 + t94*Scalar(0.028468692852254496) - t78*Scalar(0.00015190335417228893) - t79*Scalar(0.0032311265187977517) - t107*s4);
+  // Link 2, inward
+  const Scalar t115 = t112*Scalar(0.03542287986286106) + t85;
+  const Scalar t116 = t111*Scalar(0.03542287986286106) + t88;
+  const Scalar t117 = t115*c3 - t116*s3;
+  const Scalar t118 = t117*Scalar(18.839315204530088)
+      + (t80*Scalar(0.17517241379310344) + (t62*t0 + t96*Scalar(1.5434027777777777) + (t63*qd[1] + (t66*Scalar(108.42807471264368) + t60))));
+  const Scalar t119 = t111*c3 + t112*s3;
+  const Scalar t120 = t119*Scalar(0.6673427991886409)
+      + (t89*Scalar(18.839315204530088) + (t62*t1 + (t90*Scalar(3.3455882352941178) - t60*Scalar(225.6396779918864) + t64)));
+  // LDL^T factorisation of M
+  const Scalar t121 = Scalar(1)/t59;
+  const Scalar t122 = t52*Scalar(0.19946949602122016)
+      + (t53*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t123 = t121*(t122*Scalar(0.006031889313081666));
+  const Scalar t124 = t121*(t52*Scalar(0.0012031779213361837));
+  const Scalar t125 = t121*t47;
+  const Scalar t126 = t121*t42;
+  const Scalar t127 = t121*t43;
+  const Scalar t128 = t123*t59;
+  const Scalar t129 = t27 + t28;
+  const Scalar t130 = t129*Scalar(0.0003053291738489337) + Scalar(1)
+      - t123*Scalar(0.966766767155115)*t128;
+  const Scalar t131 = Scalar(1)/t130;
+  const Scalar t132 = t27 - t124*Scalar(3166.3098385529242)*t128;
+  const Scalar t133 = t131*(t132*Scalar(0.0003053291738489337));
+  const Scalar t134 = t21*c5;
+  const Scalar t135 = t128*t125 + (t134 - t18*s5);
+  const Scalar t136 = t131*t135;
+  const Scalar t137 = t128*t126 + t20;
+  const Scalar t138 = t131*t137;
+  const Scalar t139 = t128*t127 + t21;
+  const Scalar t140 = t131*(t139*Scalar(9.820942496813522e-06));
+  const Scalar t141 = t124*t59;
+  const Scalar t142 = t133*t130;
+  const Scalar t143 = t32*s4 + c5;
+  const Scalar t144 = t143*Scalar(0.0013292922408559588)
+      + (t31*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
+      - t124*Scalar(4.208951100534287)*t141 - t133*Scalar(4.353636516612876)*t142;
+  const Scalar t145 = Scalar(1)/t144;
+  const Scalar t146 = t141*t125 + (t134 - t29*(s5*Scalar(31.0896))) - t142*t136;
+  const Scalar t147 = t145*t146;
+  const Scalar t148 = t141*t126 + t31 - t142*t138;
+  const Scalar t149 = t145*t148;
+  const Scalar t150 = t141*t127 + t21 - t140*Scalar(101823.221175)*t142;
+  const Scalar t151 = t145*(t150*Scalar(4.2756813881682584e-05));
+  const Scalar t152 = t125*(t59*Scalar(1.0343756467164047));
+  const Scalar t153 = t136*t130;
+  const Scalar t154 = t147*t144;
+  const Scalar t155 = t153*t136 + t152*t125;
+  const Scalar t156 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
+      - t155*Scalar(2.0414510298379128e-09) - t147*Scalar(8.887735750379298e-09)*t154;
+  const Scalar t157 = Scalar(1)/t156;
+  const Scalar t158 = t149*Scalar(4.353636516612876)*t154 + (t153*t138 + t152*t126);
+  const Scalar t159 = t157*t158;
+  const Scalar t160 = c5 - t127*Scalar(9.820942496813522e-06)*t152 - t153*t140 - t154*t151;
+  const Scalar t161 = t157*t160;
+  const Scalar t162 = t126*t59;
+  const Scalar t163 = t138*t130;
+  const Scalar t164 = t149*t144;
+  const Scalar t165 = t159*t156;
+  const Scalar t166 = Scalar(1) - t126*Scalar(6.11192166534207e-07)*t162
+      - t138*Scalar(5.90880274950806e-07)*t163 - t149*Scalar(2.5724779419720854e-06)*t164
+      - t159*Scalar(1.206253145809232e-15)*t165;
+  const Scalar t167 = Scalar(1)/t166;
+  const Scalar t168 = t164*t151 + t163*t140;
+  const Scalar t169 = t168*Scalar(98439.306356675) + t162*t127
+      - t161*Scalar(0.00020095902333836397)*t165;
+  const Scalar t170 = t167*t169;
+  const Scalar t171 = Scalar(1) - (t127*t127)*(t59*Scalar(2.0934174014242565e-09))
+      - (t140*t140)*(t130*Scalar(20.983175186908923))
+      - (t151*t151)*(t144*Scalar(4.8196892659366535))
+      - (t161*t161)*(t156*Scalar(4.283612459458456e-08))
+      - (t170*t170)*(t166*Scalar(1.279480317036901e-15));
+  const Scalar t172 = Scalar(1)/t171;
+  // Solve L D L^T qdd = tau - h
+  const Scalar t173 = t118*c2 - t120*s2;
+  const Scalar t174 = t173*Scalar(0.0070992) + tau_f[0];
+  const Scalar t175 = t63*t1 - t60*Scalar(97.24917504789272);
+  const Scalar t176 = (t0*t0) - t175;
+  const Scalar t177 = t89 - t114;
+  const Scalar t178 = t174*t123
+      + (t177*Scalar(0.384876294) + (t176*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
+  const Scalar t179 = t174*t124 + (tau_f[2] - t114*Scalar(0.384876294)) - t133*t178;
+  const Scalar t180 = t109*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
+      - t174*(t125*Scalar(2.1116272292284617e-09)) - t136*(t178*Scalar(2.0414510298379128e-09))
+      - t147*(t179*Scalar(8.887735750379298e-09));
+  const Scalar t181 = t138*t178 - t159*t180;
+  const Scalar t182 = t105*Scalar(0.00024216) + tau_f[4] - t174*(t126*Scalar(0.0001630852613064091))
+      - t149*(t179*Scalar(0.0006864178900565322)) - t181*Scalar(0.00015766541084384427);
+  const Scalar t183 = tau_f[5] - t140*t178 - t151*t179 - t161*t180;
+  const Scalar t184 = t170*(t182*Scalar(1.9613671811718443e-07))
+      + (t183*Scalar(5.1518639227799214) + (t75*Scalar(0.00020607455691119687) - t174*(t127*Scalar(5.233543503560641e-05))));
+  const Scalar t185 = t172*t184;
+  const Scalar t186 = t185*(t170*Scalar(2.444768666136828e-11))
+      + t167*(t182*Scalar(0.003747684871325572));
+  const Scalar t187 = t186*(t159*Scalar(2.0414510298379128e-09))
+      + (t157*t180 - t185*(t161*Scalar(8.314684789164692e-09)));
+  const Scalar t188 = t145*t179 - t185*(t151*Scalar(0.935523402438)) - t186*t149 - t187*t147;
+  const Scalar t189 = t188*Scalar(1.0689203470420645);
+  const Scalar t190 = t131*t178 - t186*t138 - t187*t136;
+  const Scalar t191 = t190*Scalar(0.24552356242033804) - t185*t140 - t189*t133;
+  const Scalar t192 = t174*t121 - t186*t126;
+  const Scalar t193 = t187*t125 - t192;
+  qdd[0] = t191*t123
+      + (t189*t124 - (t193*Scalar(0.25396359366265275) + t185*(t127*Scalar(1.015854374650611e-05))));
+  qdd[1] = t191;
+  qdd[2] = t189;
+  qdd[3] = t187*Scalar(25000);
+  qdd[4] = t186*Scalar(1557.2443004858603);
+  qdd[5] = t185;
 }
 
 }  // namespace puma560

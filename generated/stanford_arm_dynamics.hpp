@@ -46,36 +46,41 @@ inline void sin_cos(const Scalar (&x)[n], Scalar (&s)[n], Scalar (&c)[n]) {
   for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-// double, for |x| <= 1e5: one reduction to r in [-pi/4, pi/4] by k * pi/2 (pi/2 in three parts,
-// Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r) (to r^14) whose errors
-// are below 1e-17 there, and the quadrant k mod 4 applied by exact multiplications with 0 and
-// +-1 instead of branches, so that a loop over several angles vectorizes. Results are within
-// 2 ulp of std::sin and std::cos (tested).
-inline void sin_cos_reduced(double x, double& s, double& c) {
-  const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  const double k = (x * 0.6366197723675814 + round) - round;
-  const double r = ((x - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
-                   k * 2.0222662487959506e-21;
-  const double z = r * r, z2 = z * z;
-  // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
-  const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
-                    z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
-                          z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
-  const double cp = (-0.5 + z * 0.04166666666666664) +
-                    z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
-                          z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
-                                z2 * -1.1368006029792228e-11));
-  const double sr = r + r * z * sp;
-  const double cr = 1.0 + z * cp;
-  // n = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(n pi/2), sin(n pi/2)), all exact.
-  const double m = ((k * 0.25 - 0.375) + round) - round;
-  const double n = k - 4.0 * m;
-  const double h = ((n * 0.5 - 0.25) + round) - round;
-  const double odd = n - 2.0 * h;
-  const double a = (1.0 - odd) * (1.0 - n);
-  const double b = odd * (2.0 - n);
-  s = a * sr + b * cr;
-  c = a * cr - b * sr;
+// double, for |x| <= 1e5, n angles at once: one reduction to r in [-pi/4, pi/4] by k * pi/2
+// (pi/2 in three parts, Cody and Waite), minimax polynomials for sin(r) (to r^13) and cos(r)
+// (to r^14) whose errors are below 1e-17 there, and the quadrant k mod 4 applied by exact
+// multiplications with 0 and +-1 instead of branches, so that the loop vectorizes. The loop is
+// written here, not as a call per angle: it then vectorizes whether or not the compiler inlines
+// (in a translation unit with several headers it may stop inlining). Results are within 2 ulp
+// of std::sin and std::cos (tested).
+template <int n>
+inline void sin_cos_reduced(const double (&x)[n], double (&s)[n], double (&c)[n]) {
+  for (int i = 0; i < n; ++i) {
+    const double round = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+    const double k = (x[i] * 0.6366197723675814 + round) - round;
+    const double r = ((x[i] - k * 1.5707963267341256) - k * 6.077100506303966e-11) -
+                     k * 2.0222662487959506e-21;
+    const double z = r * r, z2 = z * z;
+    // Estrin's scheme: independent halves, so that the two polynomials overlap in the pipeline.
+    const double sp = (-0.16666666666666666 + z * 0.00833333333333095) +
+                      z2 * ((-0.00019841269836761008 + z * 2.7557316103657487e-06) +
+                            z2 * (-2.505113204972727e-08 + z * 1.5918142569704652e-10));
+    const double cp = (-0.5 + z * 0.04166666666666664) +
+                      z2 * ((-0.001388888888888078 + z * 2.480158729369649e-05) +
+                            z2 * ((-2.755731556728916e-07 + z * 2.0875886874543603e-09) +
+                                  z2 * -1.1368006029792228e-11));
+    const double sr = r + r * z * sp;
+    const double cr = 1.0 + z * cp;
+    // m = k mod 4 in {0, 1, 2, 3}, then (a, b) = (cos(m pi/2), sin(m pi/2)), all exact.
+    const double q = ((k * 0.25 - 0.375) + round) - round;
+    const double m = k - 4.0 * q;
+    const double h = ((m * 0.5 - 0.25) + round) - round;
+    const double odd = m - 2.0 * h;
+    const double a = (1.0 - odd) * (1.0 - m);
+    const double b = odd * (2.0 - m);
+    s[i] = a * sr + b * cr;
+    c[i] = a * cr - b * sr;
+  }
 }
 
 inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // false for NaN
@@ -83,7 +88,11 @@ inline bool sin_cos_in_range(double x) { return x >= -1e5 && x <= 1e5; }  // fal
 // double, one angle; outside |x| <= 1e5 (or for NaN) std::sin and std::cos.
 inline void sin_cos(double x, double& s, double& c) {
   if (sin_cos_in_range(x)) {
-    sin_cos_reduced(x, s, c);
+    const double xs[1] = {x};
+    double ss[1], cs[1];
+    sin_cos_reduced(xs, ss, cs);
+    s = ss[0];
+    c = cs[0];
   } else {
     s = std::sin(x);
     c = std::cos(x);
@@ -94,7 +103,7 @@ inline void sin_cos(double x, double& s, double& c) {
 // version for each.
 template <int n>
 inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
-  for (int i = 0; i < n; ++i) sin_cos_reduced(x[i], s[i], c[i]);
+  sin_cos_reduced(x, s, c);
   bool in_range = true;
   for (int i = 0; i < n; ++i) in_range &= sin_cos_in_range(x[i]);
   if (!in_range)  // rare: all of them again, so that the first loop stays branch-free
@@ -286,7 +295,109 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  inverse_dynamics(x, qd, qdd, tau);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t4 = t2 + t3;
+  const Scalar t5 = c2*qdd[0];
+  const Scalar t6 = t0*qd[1];
+  const Scalar t7 = t5 - t6;
+  // Link 3, outward
+  const Scalar t8 = t4 + t2;
+  const Scalar t9 = t8*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t10 = t0*x.q[2];
+  const Scalar t11 = s2*Scalar(9.81) - (Scalar(2)*qd[1]*qd[2] + qdd[1]*x.q[2]) + t5*Scalar(0.154)
+      + t10*t1;
+  const Scalar t12 = c2 - t3*Scalar(0.015698267074413862);
+  const Scalar t13 = (qd[1]*qd[1]);
+  const Scalar t14 = t10*t0 + (t13*x.q[2] - qdd[2]) - t12*Scalar(9.81);
+  // Link 4, outward
+  const Scalar t15 = t0*s4 + c4*qd[1];
+  const Scalar t16 = t0*c4 - s4*qd[1];
+  const Scalar t17 = t1 + qd[3];
+  const Scalar t18 = t16*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t19 = t4*c4 - (t15*qd[3] + s4*qdd[1]);
+  const Scalar t20 = t7 + qdd[3];
+  const Scalar t21 = t9*c4 + t11*s4;
+  // Link 5, outward
+  const Scalar t22 = t15*c5 + t17*s5;
+  const Scalar t23 = t17*c5 - t15*s5;
+  const Scalar t24 = qd[4] - t16;
+  const Scalar t25 = t18*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t18*s5;
+  const Scalar t27 = qdd[4] - t19;
+  const Scalar t28 = t22*t23;
+  const Scalar t29 = t28 - t27;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t11*c4 - t9*s4;
+  const Scalar t33 = t21*c5 - t14*s5;
+  // Link 6, outward
+  const Scalar t34 = t23 + qd[5];
+  const Scalar t35 = t26 + qdd[5];
+  // Link 5, inward
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 + t34*(t24*Scalar(2.8044197655505076))
+      - t36*Scalar(984.2161235440387) - t25*Scalar(980.4768971899714)
+      + t32*Scalar(2012.3955353637332);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t33*Scalar(2012.3955353637332)
+      + (t26 + t28*Scalar(980.4768971899714) + (t38 - t22*Scalar(2.8044197655505076)*t34 - t27*Scalar(984.2161235440387)));
+  // Link 4, inward
+  const Scalar t41 = t29*c5 + t31*s5;
+  const Scalar t42 = t15*t16;
+  const Scalar t43 = t20 - t42;
+  const Scalar t44 = t41*Scalar(9.499338099020386) - t43;
+  const Scalar t45 = (t17*t17);
+  const Scalar t46 = t25 + t36;
+  const Scalar t47 = t46*Scalar(9.499338099020386) + ((t15*t15) + t45);
+  const Scalar t48 = (t16*t16) - t45;
+  const Scalar t49 = t16*t17;
+  const Scalar t50 = t18 + t49;
+  const Scalar t51 = t37*c5 + t39*s5;
+  const Scalar t52 = t51*Scalar(0.019937600644122384)
+      + (t14*Scalar(4.2236983360171765) - t48 - t50*Scalar(1.2240417934037098));
+  const Scalar t53 = -(t40*Scalar(0.019937600644122384) + t43);
+  const Scalar t54 = t19 + t15*t17;
+  const Scalar t55 = t54*Scalar(50.15648662291772) + t43*Scalar(61.393635836745375)
+      - t21*Scalar(211.84586908968535) - t37*s5 + t39*c5;
+  // Link 3, inward
+  const Scalar t56 = t0*t1;
+  const Scalar t57 = qdd[1] - t56;
+  const Scalar t58 = t47*c4 - (t11*Scalar(285.49995587326805) + t57*Scalar(125.2905745300503))
+      - t44*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t60 = (t0*t0) + t13;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t14*Scalar(285.49995587326805) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t44*c4 + t47*s4;
+  const Scalar t63 = t62*Scalar(0.007981446359799037) + (t9*Scalar(2.278702583527481) - t8);
+  // Link 2, inward
+  const Scalar t64 = t6 - t7*Scalar(0.6) - t55*Scalar(0.0106974);
+  const Scalar t65 = t52*s4 + t53*c4;
+  const Scalar t66 = t65*Scalar(0.0018896819149554385)
+      + (t9 - (t4*Scalar(1.5125383241146255) + t2*Scalar(1.5139471046917676)) - t63*x.q[2]);
+  const Scalar t67 = t64*Scalar(2.8653722061188303) + t58;
+  const Scalar t68 = t61 - t66*Scalar(813.575159286041);
+  const Scalar t69 = t67*c2 - t68*s2;
+  const Scalar t70 = t52*c4 - t53*s4;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - t69*Scalar(0.003489948);
+  tau[1] = t58*(Scalar(0.022662)*x.q[2])
+      + (t11*Scalar(2.839335) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025)))
+      - t70*Scalar(0.00536544);
+  tau[2] = -t61*Scalar(0.022662);
+  tau[3] = t55*Scalar(0.000106974);
+  tau[4] = -t40*Scalar(0.000106974);
+  tau[5] = t35*Scalar(0.0003);
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
@@ -402,7 +513,101 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  mass_matrix(x, M);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 3, outward
+  const Scalar t0 = s2*(Scalar(6.4935064935064934)*x.q[2]);
+  // Link 4, outward
+  const Scalar t1 = s2*s4;
+  const Scalar t2 = c4*s2;
+  const Scalar t3 = t0*c4 + c2*s4;
+  // Link 5, outward
+  const Scalar t4 = t1*c5 + c2*s5;
+  const Scalar t5 = c2*c5 - t1*s5;
+  const Scalar t6 = c2*c4 - t0*s4;
+  const Scalar t7 = t4*Scalar(19.54835681696189) - t6*Scalar(6.178840132402934);
+  const Scalar t8 = t3*c5 - s2*s5;
+  const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
+  // Link 5, inward
+  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
+  // Link 4, inward
+  const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
+  const Scalar t12 = t1*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452)
+      - t10*(s5*Scalar(0.019937600644122384)) + t7*c5;
+  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
+  const Scalar t14 = t7*s5 + t2;
+  const Scalar t15 = t14*Scalar(0.8169655688138608)
+      + (t10*(c5*Scalar(0.016288333251009042)) + (c2 - t3*Scalar(0.5313948814916942)));
+  // Link 3, inward
+  const Scalar t16 = t11*s4 + t4*c4;
+  const Scalar t17 = c2 - t16*Scalar(0.21605612316586043);
+  const Scalar t18 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
+  const Scalar t19 = t11*c4 + (s2*Scalar(13.189400484963349) - t0*Scalar(4.628427027880747))
+      - t4*s4;
+  const Scalar t20 = t12*c4 - t13*s4;
+  const Scalar t21 = t20*Scalar(0.012270661785424925) + c2;
+  // Link 2, inward
+  const Scalar t22 = t12*s4
+      + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t19*(Scalar(40.122338522096975)*x.q[2]))
+      + t13*c4;
+  // Link 4, outward
+  const Scalar t23 = s4*x.q[2];
+  // Link 5, outward
+  const Scalar t24 = c4*c5;
+  const Scalar t25 = c4*Scalar(0.0004969202040190641)*s5;
+  const Scalar t26 = t24*Scalar(0.4872187797876195) + c4*x.q[2];
+  const Scalar t27 = t23*c5 + s4*Scalar(0.4890768769103561) + t25;
+  // Link 5, inward
+  const Scalar t28 = t25*Scalar(2.8044197655505076) + s4*Scalar(0.0004969202040190641);
+  // Link 4, inward
+  const Scalar t29 = t26*c5 + c4*Scalar(0.030507738045467636) + t28*s5;
+  const Scalar t30 = t15*Scalar(1.0945871333333332) + c2;
+  const Scalar t31 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t32 = t30*Scalar(0.03910259033806275) + t17;
+  const Scalar t33 = t22*Scalar(0.03496710038390923) + t18;
+  const Scalar t34 = t32*c2 + t33*s2;
+  const Scalar t35 = t29*c4 + (t27*s4 + t31*x.q[2]);
+  const Scalar t36 = t28*c5 - t26*s5;
+  M[0] = t34*Scalar(0.15344252) + Scalar(0.4802666421);
+  M[6] = t21*Scalar(0.43725759) - t17*(Scalar(0.99638)*x.q[2]);
+  M[7] = t35*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]);
+  M[12] = -t18*Scalar(0.99638);
+  M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
+  M[14] = Scalar(6.47);
+  M[18] = t15*Scalar(0.0065675228);
+  M[19] = t23*Scalar(0.022662) - s4*Scalar(0.00536544) - t36*Scalar(0.215274);
+  M[20] = Scalar(0);
+  M[21] = (s5*s5)*Scalar(0.1045855356) + Scalar(0.0068675228);
+  M[24] = -t9*Scalar(0.1052855356);
+  M[25] = t27*Scalar(0.215274);
+  M[26] = -s5*Scalar(0.215274);
+  M[27] = -c5*Scalar(0.000106974);
+  M[28] = Scalar(0.1052855356);
+  M[30] = t5*Scalar(0.0003);
+  M[31] = -t25*Scalar(0.6037186606091199);
+  M[32] = Scalar(0);
+  M[33] = c5*Scalar(0.0003);
+  M[34] = Scalar(0);
+  M[35] = Scalar(0.0003);
+  M[1] = M[6];
+  M[2] = M[12];
+  M[3] = M[18];
+  M[4] = M[24];
+  M[5] = M[30];
+  M[8] = M[13];
+  M[9] = M[19];
+  M[10] = M[25];
+  M[11] = M[31];
+  M[15] = M[20];
+  M[16] = M[26];
+  M[17] = M[32];
+  M[22] = M[27];
+  M[23] = M[33];
+  M[29] = M[34];
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
@@ -449,7 +654,32 @@ void gravity(const Scalar* q, Scalar* g) {
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  gravity(x, g);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 4, outward
+  const Scalar t0 = s2*s4;
+  // Link 5, outward
+  const Scalar t1 = c4*s2;
+  const Scalar t2 = t0*c5 + c2*s5;
+  // Link 4, inward
+  const Scalar t3 = c2*Scalar(0.10527049248864238) - t1*c5;
+  const Scalar t4 = t0*Scalar(0.10527049248864238) + t1*s5;
+  // Link 3, inward
+  const Scalar t5 = t3*c4 - t2*s4;
+  const Scalar t6 = t5*Scalar(2.11183794) + s2*Scalar(27.85387635);
+  // Link 2, inward
+  const Scalar t7 = t2*c4 + t3*s4;
+  const Scalar t8 = t4*c2 - t7*s2;
+  g[0] = -t8*Scalar(2.11183794);
+  g[1] = t6 - s2*(Scalar(63.4707)*x.q[2]);
+  g[2] = c2*Scalar(63.4707);
+  g[3] = -t4*Scalar(2.11183794);
+  g[4] = -t2*Scalar(2.11183794);
+  g[5] = Scalar(0);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -565,7 +795,101 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  coriolis_centrifugal(x, qd, v);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  // Link 4, outward
+  const Scalar t2 = t0*s4 + c4*qd[1];
+  const Scalar t3 = t0*c4 - s4*qd[1];
+  const Scalar t4 = t1 + qd[3];
+  // Link 5, outward
+  const Scalar t5 = t2*c5 + t4*s5;
+  const Scalar t6 = t4*c5 - t2*s5;
+  const Scalar t7 = qd[4] - t3;
+  const Scalar t8 = (t7*t7);
+  const Scalar t9 = (t5*t5) + t8;
+  // Link 6, outward
+  const Scalar t10 = t6 + qd[5];
+  const Scalar t11 = t10*Scalar(2.8044197655505076);
+  const Scalar t12 = t1*qd[1];
+  const Scalar t13 = t0*qd[1];
+  // Link 3, outward
+  const Scalar t14 = t12*Scalar(2);
+  const Scalar t15 = t14*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t16 = t0*x.q[2];
+  const Scalar t17 = t16*t1 - Scalar(2)*qd[1]*qd[2];
+  const Scalar t18 = (qd[1]*qd[1]);
+  const Scalar t19 = t16*t0 + t18*x.q[2];
+  // Link 4, outward
+  const Scalar t20 = t3*qd[3] + t12*s4;
+  const Scalar t21 = t12*c4 - t2*qd[3];
+  const Scalar t22 = t15*c4 + t17*s4;
+  // Link 5, outward
+  const Scalar t23 = t20*c5 - t13*s5 + t6*qd[4];
+  const Scalar t24 = t20*s5 + t13*c5 + t5*qd[4];
+  const Scalar t25 = t5*t6;
+  const Scalar t26 = t25 + t21;
+  const Scalar t27 = t17*c4 - t15*s4;
+  const Scalar t28 = t22*c5 - t19*s5;
+  // Link 5, inward
+  const Scalar t29 = t6*t7;
+  const Scalar t30 = (t6*t6) - t8 - t29*Scalar(984.2161235440387) + t11*t7
+      + t27*Scalar(2012.3955353637332) - t23*Scalar(980.4768971899714);
+  const Scalar t31 = t5*t7;
+  const Scalar t32 = t26 - t31*Scalar(3.7392263540673434) - t24*Scalar(2.8044197655505076);
+  const Scalar t33 = t11*t5 - t31 + t24;
+  const Scalar t34 = t28*Scalar(2.052466040894203) + (t21*Scalar(1.0038136812451002) + t25)
+      - t33*Scalar(0.0010199118437833482);
+  // Link 4, inward
+  const Scalar t35 = t26*c5 + t9*s5;
+  const Scalar t36 = t2*t3;
+  const Scalar t37 = t36 + t13;
+  const Scalar t38 = t35*Scalar(9.499338099020386) + t37;
+  const Scalar t39 = (t4*t4);
+  const Scalar t40 = t23 + t29;
+  const Scalar t41 = t40*Scalar(9.499338099020386) + ((t2*t2) + t39);
+  const Scalar t42 = t30*c5 + t32*s5;
+  const Scalar t43 = t3*t4;
+  const Scalar t44 = t20 + t43;
+  const Scalar t45 = t42*Scalar(0.019937600644122384)
+      + (t19*Scalar(4.2236983360171765) + (t39 - (t3*t3)) - t44*Scalar(1.2240417934037098));
+  const Scalar t46 = t37 - t34*Scalar(19.54835681696189);
+  const Scalar t47 = t21 + t2*t4;
+  const Scalar t48 = t32*c5
+      + (t47*Scalar(50.15648662291772) - t37*Scalar(61.393635836745375) - t22*Scalar(211.84586908968535))
+      - t30*s5;
+  // Link 3, inward
+  const Scalar t49 = t0*t1;
+  const Scalar t50 = t49*Scalar(125.2905745300503) - t17*Scalar(285.49995587326805) - t38*s4
+      + t41*c4;
+  const Scalar t51 = t9*c5 - t26*s5;
+  const Scalar t52 = (t0*t0) + t18;
+  const Scalar t53 = t51*Scalar(9.499338099020386)
+      + (t19*Scalar(285.49995587326805) - t52*Scalar(125.2905745300503) - t44);
+  const Scalar t54 = t38*c4 + t41*s4;
+  const Scalar t55 = t54*Scalar(0.007981446359799037) + (t15*Scalar(2.278702583527481) - t14);
+  // Link 2, inward
+  const Scalar t56 = t13*Scalar(149.56905416269373) - t48;
+  const Scalar t57 = t55*x.q[2] - t15;
+  const Scalar t58 = t45*s4 + (t46*c4 - t12*Scalar(1601.584586725413))
+      - t57*Scalar(529.1895911612095);
+  const Scalar t59 = t56*Scalar(0.030652032637735575) + t50;
+  const Scalar t60 = t53 - t58*Scalar(1.5373982649598217);
+  const Scalar t61 = t59*c2 - t60*s2;
+  const Scalar t62 = t45*c4 - t46*s4;
+  v[0] = -t61*Scalar(0.003489948);
+  v[1] = t50*(Scalar(0.022662)*x.q[2]) + (t17*Scalar(2.839335) - t49*Scalar(4.2886030025))
+      - t62*Scalar(0.00536544);
+  v[2] = -t53*Scalar(0.022662);
+  v[3] = t48*Scalar(0.000106974);
+  v[4] = -t34*Scalar(0.1048855356);
+  v[5] = -t24*Scalar(0.0003);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
@@ -1967,7 +2291,152 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  craig_centrifugal(x, C);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 4, outward
+  const Scalar t0 = s2*s4;
+  const Scalar t1 = c4*s2;
+  // Link 5, outward
+  const Scalar t2 = c2*s5;
+  const Scalar t3 = t0*c5 + t2;
+  const Scalar t4 = c2*c5 - t0*s5;
+  const Scalar t5 = c4*c5;
+  const Scalar t6 = c4*s5;
+  // Link 3, outward
+  const Scalar t7 = c2*s2;
+  const Scalar t8 = t7*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t9 = (s2*s2);
+  const Scalar t10 = t9*x.q[2];
+  // Link 4, outward
+  const Scalar t11 = c4 - t8*s4;
+  // Link 5, outward
+  const Scalar t12 = t3*t4;
+  const Scalar t13 = t12*Scalar(9.499338099020386);
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = (t3*t3) + t14;
+  const Scalar t16 = t15*Scalar(9.499338099020386);
+  const Scalar t17 = t8*c4 + s4;
+  const Scalar t18 = t3*t1;
+  const Scalar t19 = t12*Scalar(0.019937600644122384) + t18*Scalar(0.07455120176537246);
+  const Scalar t20 = t11*c5 + t10*(s5*Scalar(6.4935064935064934));
+  // Link 5, inward
+  const Scalar t21 = t4*t1;
+  const Scalar t22 = t14 - (t4*t4) - t17*Scalar(309.90891244601494) - t21*Scalar(981.4117037784882);
+  const Scalar t23 = t20*Scalar(309.90891244601494) + (t18 - t12*Scalar(977.6724774244209));
+  // Link 4, inward
+  const Scalar t24 = t0*t1;
+  const Scalar t25 = t13*c5 + t24 + t16*s5;
+  const Scalar t26 = (c2*c2);
+  const Scalar t27 = (t0*t0) + t26 - t21*Scalar(9.499338099020386);
+  const Scalar t28 = t1*c2;
+  const Scalar t29 = t19*s5
+      + (t10*Scalar(4.2236983360171765) + (t26 - t14) - t28*Scalar(1.2240417934037098))
+      - t22*(c5*Scalar(0.019937600644122384));
+  const Scalar t30 = t23*Scalar(0.019937600644122384) + t24;
+  const Scalar t31 = t19*c5 + t0*c2;
+  const Scalar t32 = t22*(s5*Scalar(0.030652032637735575)) + (t11 - t24*Scalar(1.8818397294171718))
+      + t31*Scalar(1.5373982649598217);
+  // Link 3, inward
+  const Scalar t33 = t27*c4 + (t7*Scalar(125.2905745300503) - t8*Scalar(43.96699320448327))
+      - t25*s4;
+  const Scalar t34 = t13*s5 + (t28 + t9*Scalar(125.2905745300503) - t10*Scalar(285.49995587326805))
+      - t16*c5;
+  const Scalar t35 = Scalar(43.96699320448327) - t27*s4 - t25*c4;
+  // Link 2, inward
+  const Scalar t36 = t33*c2 + t34*s2;
+  const Scalar t37 = t30*c4 + t29*s4;
+  const Scalar t38 = Scalar(125.2905745300503) - t35*(Scalar(6.4935064935064934)*x.q[2])
+      - t37*Scalar(1.5373982649598217);
+  const Scalar t39 = t5*t6;
+  // Link 5, outward
+  const Scalar t40 = (s4*s4);
+  const Scalar t41 = (t5*t5) + t40;
+  const Scalar t42 = t5*s4;
+  const Scalar t43 = t42*Scalar(3.7392263540673434) + t39;
+  // Link 5, inward
+  const Scalar t44 = t6*s4;
+  const Scalar t45 = t40 - (t6*t6) - t44*Scalar(981.4117037784882);
+  const Scalar t46 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t47 = t46 - t42;
+  const Scalar t48 = t39*Scalar(977.6724774244209) + t47;
+  // Link 4, inward
+  const Scalar t49 = c4*s4;
+  const Scalar t50 = t39*c5 - t41*s5;
+  const Scalar t51 = t50*Scalar(9.499338099020386) + t49;
+  const Scalar t52 = (c4*c4) - t44*Scalar(9.499338099020386);
+  const Scalar t53 = t43*s5 + t45*c5;
+  const Scalar t54 = t53*Scalar(0.019937600644122384) + (t40 - Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t55 = t49 - t48*Scalar(0.019937600644122384);
+  const Scalar t56 = t43*c5 - t45*s5;
+  const Scalar t57 = t49*Scalar(0.0065675228) - t56*Scalar(0.000106974);
+  const Scalar t58 = t51*s4 + t52*c4;
+  // Link 3, inward
+  const Scalar t59 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - t39*s5
+      - t41*c5;
+  const Scalar t60 = t51*c4 - t52*s4;
+  const Scalar t61 = t54*c4 - t55*s4;
+  // Link 2, inward
+  const Scalar t62 = t54*s4 + t55*c4 - t60*(Scalar(4.2236983360171765)*x.q[2]);
+  // Link 5, outward
+  const Scalar t63 = c5*Scalar(0.1045855356)*s5;
+  // Link 4, inward
+  const Scalar t64 = c5*Scalar(0.000106974) + Scalar(0.00536544);
+  const Scalar t65 = s4*s5;
+  const Scalar t66 = c4 - t65*Scalar(9.499338099020386);
+  // Link 3, inward
+  const Scalar t67 = s4*Scalar(0.10527049248864238) + t6;
+  const Scalar t68 = t63*s4 + t64*c4;
+  // Link 2, inward
+  const Scalar t69 = t63*c4 - t64*s4 + t67*(Scalar(0.215274)*x.q[2]);
+  const Scalar t70 = t65*c2 + c5*s2;
+  const Scalar t71 = t46*c4 + c5*s4;
+  const Scalar t72 = t38*s2 + t32*c2;
+  const Scalar t73 = t57 - t58*Scalar(0.003489948);
+  const Scalar t74 = t59 - t62*Scalar(0.16184267250350476);
+  const Scalar t75 = t71*s2 + t2;
+  const Scalar t76 = t29*c4 - t30*s4;
+  const Scalar t77 = t36 - t72;
+  C[0] = -t77*Scalar(0.003489948);
+  C[1] = t73*c2 - t74*(s2*Scalar(0.033152196));
+  C[2] = Scalar(0);
+  C[3] = t69*s2 - t66*(c2*Scalar(0.003489948));
+  C[4] = t75*Scalar(0.000106974) + t70*Scalar(0.033152196);
+  C[5] = Scalar(0);
+  C[6] = t33*(Scalar(0.022662)*x.q[2]) + (t8*Scalar(0.43725759) - t7*Scalar(4.2886030025))
+      - t76*Scalar(0.00536544);
+  C[7] = t61*Scalar(0.00536544) + t58*(Scalar(0.022662)*x.q[2]);
+  C[8] = Scalar(0);
+  C[9] = t66*(Scalar(0.022662)*x.q[2]) - t68;
+  C[10] = t5*Scalar(0.000106974) - t65*(Scalar(0.215274)*x.q[2]);
+  C[11] = Scalar(0);
+  C[12] = t34*Scalar(0.022662);
+  C[13] = t59*Scalar(0.215274);
+  C[14] = Scalar(0);
+  C[15] = Scalar(0);
+  C[16] = -c5*Scalar(0.215274);
+  C[17] = Scalar(0);
+  C[18] = t32*Scalar(0.003489948);
+  C[19] = t57;
+  C[20] = Scalar(0);
+  C[21] = Scalar(0);
+  C[22] = s5*Scalar(0.000106974);
+  C[23] = Scalar(0);
+  C[24] = t23*Scalar(0.000106974);
+  C[25] = t48*Scalar(0.000106974);
+  C[26] = Scalar(0);
+  C[27] = -t63;
+  C[28] = Scalar(0);
+  C[29] = Scalar(0);
+  C[30] = Scalar(0);
+  C[31] = Scalar(0);
+  C[32] = Scalar(0);
+  C[33] = Scalar(0);
+  C[34] = Scalar(0);
+  C[35] = Scalar(0);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
@@ -2235,7 +2704,253 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  forward_dynamics(x, qd, tau, qdd);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  // Link 4, outward
+  const Scalar t2 = t0*s4 + c4*qd[1];
+  const Scalar t3 = t0*c4 - s4*qd[1];
+  const Scalar t4 = t1 + qd[3];
+  // Link 5, outward
+  const Scalar t5 = t2*c5 + t4*s5;
+  const Scalar t6 = t4*c5 - t2*s5;
+  const Scalar t7 = qd[4] - t3;
+  const Scalar t8 = (t7*t7);
+  const Scalar t9 = (t5*t5) + t8;
+  // Link 6, outward
+  const Scalar t10 = t6 + qd[5];
+  // Link 3, outward
+  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
+  // Link 4, outward
+  const Scalar t12 = s2*s4;
+  const Scalar t13 = c4*s2;
+  const Scalar t14 = t11*c4 + c2*s4;
+  // Link 5, outward
+  const Scalar t15 = t12*c5 + c2*s5;
+  const Scalar t16 = c2*c5 - t12*s5;
+  const Scalar t17 = c2*c4 - t11*s4;
+  const Scalar t18 = t15*Scalar(19.54835681696189) - t17*Scalar(6.178840132402934);
+  const Scalar t19 = t14*c5 - s2*s5;
+  const Scalar t20 = t16*Scalar(0.003226754571552364) + t13*Scalar(3.1758238760412736) + t19;
+  // Link 5, inward
+  const Scalar t21 = t16*Scalar(2.8044197655505076) + t13;
+  // Link 4, inward
+  const Scalar t22 = c2*Scalar(0.10527049248864238) - t13*c5;
+  const Scalar t23 = t18*c5 + (t12*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452))
+      - t21*(s5*Scalar(0.019937600644122384));
+  const Scalar t24 = t20*Scalar(6.178840132402934) + c2;
+  const Scalar t25 = t18*s5 + t13;
+  const Scalar t26 = t25*Scalar(0.8169655688138608)
+      + (t21*(c5*Scalar(0.016288333251009042)) + (c2 - t14*Scalar(0.5313948814916942)));
+  // Link 3, inward
+  const Scalar t27 = t15*c4 + t22*s4;
+  const Scalar t28 = c2 - t27*Scalar(0.21605612316586043);
+  const Scalar t29 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
+  const Scalar t30 = s2*Scalar(13.189400484963349) - t11*Scalar(4.628427027880747) - t15*s4
+      + t22*c4;
+  const Scalar t31 = t23*c4 - t24*s4;
+  const Scalar t32 = t31*Scalar(0.012270661785424925) + c2;
+  // Link 2, inward
+  const Scalar t33 = t23*s4
+      + (s2*Scalar(800.4195373538796) - t11*Scalar(81.49519703882626) - t30*(Scalar(40.122338522096975)*x.q[2]))
+      + t24*c4;
+  // Link 1, inward
+  const Scalar t34 = t26*Scalar(1.0945871333333332) + c2;
+  const Scalar t35 = t34*Scalar(0.03910259033806275) + t28;
+  const Scalar t36 = t33*Scalar(0.03496710038390923) + t29;
+  const Scalar t37 = t35*c2 + t36*s2;
+  const Scalar t38 = t37*Scalar(0.31949443610961964) + Scalar(1);
+  // Link 4, outward
+  const Scalar t39 = s4*x.q[2];
+  // Link 5, outward
+  const Scalar t40 = c4*c5;
+  const Scalar t41 = c4*s5;
+  const Scalar t42 = t40*Scalar(0.4872187797876195) + c4*x.q[2];
+  const Scalar t43 = t39*c5 + s4*Scalar(0.4890768769103561) + t41*Scalar(0.0004969202040190641);
+  // Link 5, inward
+  const Scalar t44 = t41*Scalar(0.001393572842052454) + s4*Scalar(0.0004969202040190641);
+  // Link 4, inward
+  const Scalar t45 = t42*c5 + c4*Scalar(0.030507738045467636) + t44*s5;
+  const Scalar t46 = t1*qd[1];
+  const Scalar t47 = t0*qd[1];
+  // Link 3, outward
+  const Scalar t48 = t46*Scalar(2);
+  const Scalar t49 = t48*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  // Link 4, outward
+  const Scalar t50 = t3*qd[3] + t46*s4;
+  const Scalar t51 = t46*c4 - t2*qd[3];
+  // Link 5, outward
+  const Scalar t52 = t50*c5 - t47*s5 + t6*qd[4];
+  const Scalar t53 = t5*qd[4] + t47*c5 + t50*s5;
+  const Scalar t54 = t5*t6;
+  const Scalar t55 = t54 + t51;
+  // Link 5, inward
+  const Scalar t56 = t5*t7;
+  const Scalar t57 = t55 - t56*Scalar(3.7392263540673434) - t53*Scalar(2.8044197655505076);
+  // Link 4, inward
+  const Scalar t58 = t55*c5 + t9*s5;
+  const Scalar t59 = t2*t3;
+  const Scalar t60 = t59 + t47;
+  const Scalar t61 = t58*Scalar(9.499338099020386) + t60;
+  const Scalar t62 = (t4*t4);
+  const Scalar t63 = t6*t7;
+  const Scalar t64 = t52 + t63;
+  const Scalar t65 = t64*Scalar(9.499338099020386) + ((t2*t2) + t62);
+  // Link 3, outward
+  const Scalar t66 = t0*x.q[2];
+  const Scalar t67 = t66*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
+  const Scalar t68 = (qd[1]*qd[1]);
+  const Scalar t69 = c2*Scalar(9.81) - t68*x.q[2] - t66*t0;
+  // Link 4, outward
+  const Scalar t70 = t49*c4 + t67*s4;
+  // Link 5, outward
+  const Scalar t71 = t67*c4 - t49*s4;
+  const Scalar t72 = t70*c5 + t69*s5;
+  // Link 5, inward
+  const Scalar t73 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
+      - t63*Scalar(984.2161235440387) + t71*Scalar(2012.3955353637332)
+      - t52*Scalar(980.4768971899714);
+  const Scalar t74 = t51*Scalar(984.2161235440387) + t56 - t10*(t5*Scalar(2.8044197655505076))
+      + t54*Scalar(980.4768971899714) - t53 + t72*Scalar(2012.3955353637332);
+  // Link 4, inward
+  const Scalar t75 = (t3*t3) - t62;
+  const Scalar t76 = t3*t4;
+  const Scalar t77 = t50 + t76;
+  const Scalar t78 = t73*c5 + t57*s5;
+  const Scalar t79 = t78*Scalar(0.019937600644122384)
+      - (t77*Scalar(1.2240417934037098) + (t69*Scalar(4.2236983360171765) + t75));
+  const Scalar t80 = t60 - t74*Scalar(0.019937600644122384);
+  const Scalar t81 = t51 + t2*t4;
+  const Scalar t82 = t57*c5
+      + (t81*Scalar(50.15648662291772) - t60*Scalar(61.393635836745375) - t70*Scalar(211.84586908968535))
+      - t73*s5;
+  // Link 3, inward
+  const Scalar t83 = t0*t1;
+  const Scalar t84 = t83*Scalar(125.2905745300503) - t67*Scalar(285.49995587326805) - t61*s4
+      + t65*c4;
+  const Scalar t85 = t9*c5 - t55*s5;
+  const Scalar t86 = (t0*t0) + t68;
+  const Scalar t87 = t85*Scalar(9.499338099020386)
+      - (t69*Scalar(285.49995587326805) + t86*Scalar(125.2905745300503) + t77);
+  const Scalar t88 = t61*c4 + t65*s4;
+  const Scalar t89 = t88*Scalar(0.007981446359799037) + (t49*Scalar(2.278702583527481) - t48);
+  // Link 2, inward
+  const Scalar t90 = t84*c2 - t87*s2;
+  const Scalar t91 = t47*Scalar(149.56905416269373) - t82;
+  const Scalar t92 = t79*s4 + t80*c4;
+  const Scalar t93 = t92*Scalar(0.0018896819149554385)
+      + (t49 - t46*Scalar(3.026485428806393) - t89*x.q[2]);
+  // LDL^T factorisation of M
+  const Scalar t94 = Scalar(1)/t38;
+  const Scalar t95 = t28*x.q[2] - t32*Scalar(0.4388462132921175);
+  const Scalar t96 = t94*t95;
+  const Scalar t97 = t94*t29;
+  const Scalar t98 = t94*t26;
+  const Scalar t99 = t94*t20;
+  const Scalar t100 = t94*(t16*Scalar(2.0746391955170105));
+  const Scalar t101 = t96*t38;
+  const Scalar t102 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t103 = t45*c4 + (t43*s4 + t102*x.q[2]);
+  const Scalar t104 = t103*Scalar(11.959666666666667)
+      + (Scalar(239.14461125) - Scalar(315.4816666666667)*x.q[2])
+      - t101*(t96*Scalar(114.84050009051327));
+  const Scalar t105 = Scalar(1)/t104;
+  const Scalar t106 = c4 - s4*Scalar(9.499338099020386)*s5 - t101*(t97*Scalar(91.21564741105105));
+  const Scalar t107 = t105*(t106*Scalar(1.259));
+  const Scalar t108 = s4*Scalar(0.02492377156553973) - t39*Scalar(0.10527049248864238) - t42*s5
+      + t44*c5 - t101*(t98*Scalar(0.06329254911569267));
+  const Scalar t109 = t105*(t108*Scalar(11.959666666666667));
+  const Scalar t110 = t43 - t101*(t99*Scalar(0.31949443610961964));
+  const Scalar t111 = t105*t110;
+  const Scalar t112 = t41 - t101*t100;
+  const Scalar t113 = t105*t112;
+  const Scalar t114 = t97*t38;
+  const Scalar t115 = t107*t104;
+  const Scalar t116 = Scalar(1) - t114*(t97*Scalar(0.31949443610961964))
+      - t107*Scalar(0.0027820710973724882)*t115;
+  const Scalar t117 = Scalar(1)/t116;
+  const Scalar t118 = t109*Scalar(1.3210776259036154)*t115 + t114*t98;
+  const Scalar t119 = t117*t118;
+  const Scalar t120 = t115*t111 + (t114*(t99*Scalar(0.31949443610961964)) + s5);
+  const Scalar t121 = t117*t120;
+  const Scalar t122 = t115*t113 + t114*t100;
+  const Scalar t123 = t117*(t122*Scalar(0.0027820710973724882));
+  const Scalar t124 = t98*t38;
+  const Scalar t125 = t109*t104;
+  const Scalar t126 = t119*t116;
+  const Scalar t127 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
+      - t124*(t98*Scalar(0.013077377047690597)) - t109*Scalar(2.621032433994977)*t125
+      - t119*Scalar(0.004178149205644789)*t126;
+  const Scalar t128 = Scalar(1)/t127;
+  const Scalar t129 = t126*t121 + t124*t99;
+  const Scalar t130 = c5 - t111*Scalar(2012.3955353637332)*t125 - t129*Scalar(4.23792466516676);
+  const Scalar t131 = t128*t130;
+  const Scalar t132 = c5 - t100*Scalar(0.006591383608663361)*t124 - t125*t113
+      - t123*Scalar(0.7569577899073124)*t126;
+  const Scalar t133 = t128*t132;
+  const Scalar t134 = t99*(t38*Scalar(2.136038983265633));
+  const Scalar t135 = t111*t104;
+  const Scalar t136 = t121*t116;
+  const Scalar t137 = t131*t127;
+  const Scalar t138 = Scalar(1) - t134*(t99*Scalar(0.010175699999664473))
+      - t111*Scalar(24.45355164247272)*t135 - t121*Scalar(0.06803151925262889)*t136
+      - t131*Scalar(1.582660086805128e-05)*t137;
+  const Scalar t139 = Scalar(1)/t138;
+  const Scalar t140 = t136*t123 + t135*t113;
+  const Scalar t141 = t137*t133 + (t140*Scalar(767.7873456515914) + t134*t100);
+  const Scalar t142 = t139*t141;
+  const Scalar t143 = Scalar(1) - (t100*t100)*(t38*Scalar(0.0001451288234858833))
+      - (t113*t113)*(t104*Scalar(0.016666666666666666))
+      - (t123*t123)*(t116*Scalar(5.9907407407407405))
+      - (t133*t133)*(t127*Scalar(0.043683873899916285))
+      - (t142*t142)*(t138*Scalar(6.913672365842577e-07));
+  const Scalar t144 = Scalar(1)/t143;
+  // Solve L D L^T qdd = tau - h
+  const Scalar t145 = t93*(s2*Scalar(26542.2906500645)) + (t90*Scalar(32.62426383981154) + t91*c2);
+  const Scalar t146 = t145*Scalar(0.00022193245330123668) + Scalar(2.0746391955170105)*tau[0];
+  const Scalar t147 = t79*c4 - t80*s4;
+  const Scalar t148 = t84*x.q[2] + (t67*Scalar(125.2905745300503) - t83*Scalar(189.2420352351955))
+      - t147*Scalar(0.23675933280381256);
+  const Scalar t149 = t96*t146 + (tau[1] - t148*Scalar(0.022662));
+  const Scalar t150 = t97*t146 + (t87*Scalar(0.022662) + tau[2]) - t107*t149;
+  const Scalar t151 = t109*t149 + tau[3];
+  const Scalar t152 = t151*Scalar(145.61291299972095)
+      - (t98*(t146*Scalar(0.9597905679560848)) + t82*Scalar(0.015576795755232149))
+      - t119*(t150*Scalar(0.30664774629246083));
+  const Scalar t153 = t131*t152 + t74;
+  const Scalar t154 = t121*t150 + t99*t146;
+  const Scalar t155 = t153*Scalar(0.000106974)
+      + (t154*Scalar(0.0332726429675425) + (tau[4] - t111*(t149*Scalar(11.959666666666667))));
+  const Scalar t156 = t53 - t133*t152;
+  const Scalar t157 = t113*t149 - t123*t150;
+  const Scalar t158 = t156*Scalar(0.0003)
+      + (t157*Scalar(0.016666666666666666) + (tau[5] - t100*(t146*Scalar(0.0001451288234858833))))
+      - t142*(t155*Scalar(4.438443229584183e-05));
+  const Scalar t159 = t144*t158;
+  const Scalar t160 = t139*(t155*Scalar(2.04466832764063))
+      - t159*(t142*Scalar(0.031849380926850177));
+  const Scalar t161 = t160*(t131*Scalar(0.07235799843563157))
+      + (t128*t152 - t159*(t133*Scalar(145.61291299972095)));
+  const Scalar t162 = t160*t121 + t117*t150;
+  const Scalar t163 = t162*Scalar(0.1545595054095827)
+      - (t161*(t119*Scalar(0.0021059103892320905)) + t159*(t123*Scalar(55.55555555555556)));
+  const Scalar t164 = t159*t113 + t105*t149 - t160*t111;
+  const Scalar t165 = t161*t109 + t164*Scalar(55.55555555555556) - t163*t107;
+  const Scalar t166 = t94*t146 - t159*t100;
+  const Scalar t167 = t165*t96 + t163*t97;
+  qdd[0] = t167*Scalar(2.0746391955170105)
+      + (t160*(t99*Scalar(0.3206552079624437)) + t166*Scalar(1.0036331520102773) - t161*(t98*Scalar(0.013674742787221366)));
+  qdd[1] = t165;
+  qdd[2] = t163;
+  qdd[3] = t161;
+  qdd[4] = t160*Scalar(4.645242806841513);
+  qdd[5] = t159*Scalar(3333.3333333333335);
 }
 
 }  // namespace stanford_arm

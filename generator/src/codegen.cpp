@@ -178,6 +178,35 @@ AngleSumSymbols angle_sum_symbols(const SymTree& tree) {
   return s;
 }
 
+// The longest chain of dependent operations of f's q overload, as emitted (balanced sums and
+// products): sines and cosines are ready after kSinCosDepth, an angle sum two steps per joint
+// after them (the addition formulas).
+int critical_path(const GeneratedFunction& f, const SymbolTable& sym, const AngleSumSymbols& sums) {
+  CppPrinter pr({});
+  for (int j = 0; j < sym.dof(); ++j) {
+    pr.set_depth(sym.c(j).get_name(), kSinCosDepth);
+    pr.set_depth(sym.s(j).get_name(), kSinCosDepth);
+  }
+  for (const auto& run : sums.joints) {
+    const int last = run.back();
+    const int depth = kSinCosDepth + 2 * (static_cast<int>(run.size()) - 1);
+    pr.set_depth(GiNaC::ex_to<GiNaC::symbol>(sums.c[last]).get_name(), depth);
+    pr.set_depth(GiNaC::ex_to<GiNaC::symbol>(sums.s[last]).get_name(), depth);
+  }
+  int longest = 0;
+  for (const auto& a : f.program.body) {
+    int depth = 0;
+    pr.print_scheduled(a.rhs, depth);
+    pr.set_depth(a.lhs.get_name(), depth);
+  }
+  for (const auto& o : f.program.outputs) {
+    int depth = 0;
+    pr.print_scheduled(o, depth);
+    longest = std::max(longest, depth);
+  }
+  return longest;
+}
+
 GeneratedFunction finish(std::string name, std::string doc, std::string args,
                          const ProgramBuilder& b, const std::vector<ex>& outputs,
                          std::vector<std::string> out_names, const SymbolTable& sym,
@@ -283,9 +312,13 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
 
   // Each function is built without and, where the robot has parallel joints, with angle sums;
   // the cheaper q overload is kept (the plain one on a tie). A sine or cosine is costed as 12
-  // operations: detail::sin_cos takes about 50 for both, on two-wide vectors at -O3.
-  auto cost = [](const GeneratedFunction& f) {
-    return f.ops.mul + f.ops.add + f.ops.div + f.sum_ops.mul + f.sum_ops.add + 12 * f.ops.trig;
+  // operations: detail::sin_cos takes about 50 for both, on two-wide vectors at -O3. Each step
+  // of the longest chain of dependent operations costs 2 more: τ from q waits for its sines and
+  // cosines, then mostly for that chain (with the PUMA 560's c23 its chain is 28 instead of 35
+  // long, and the function 3% faster, for 4 more operations).
+  auto cost = [&](const GeneratedFunction& f) {
+    return f.ops.mul + f.ops.add + f.ops.div + f.sum_ops.mul + f.sum_ops.add + 12 * f.ops.trig +
+           2 * critical_path(f, sym, g.sums);
   };
   auto cheaper = [&](const std::function<GeneratedFunction(bool)>& build) {
     GeneratedFunction plain = build(false);

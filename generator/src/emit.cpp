@@ -22,6 +22,9 @@ extern const char* const kDynamicsTemplate;  // templates/dynamics.hpp.mustache,
 namespace {
 
 constexpr size_t kColumns = 100;
+// Functions of at most this many operations repeat their State overload's body in the q overload
+// instead of calling it (see function_lines).
+constexpr int kInlineBody = 1000;
 
 // Breaks a statement longer than the column limit at top-level " + " / " - ", continuing
 // with four more spaces of indentation (the clang-format style of the project).
@@ -145,14 +148,83 @@ std::vector<std::string> sum_formulas(const GeneratedModel& g, const std::vector
 
 bool takes_q(const GeneratedFunction& f) { return f.arguments.rfind("const Scalar* q,", 0) == 0; }
 
-std::vector<std::string> function_lines(const GeneratedModel& g, const GeneratedFunction& f,
-                                        const std::map<std::string, std::string>& base_names,
-                                        Variant variant) {
+// The statements of a function's body (FromState or FromQ), without its declarations of
+// unused arguments.
+std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunction& f,
+                                    CppPrinter& pr, Variant variant) {
+  std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
+  joints.insert(f.sin_joints.begin(), f.sin_joints.end());
+  auto has = [](const std::vector<int>& v, int j) { return std::count(v.begin(), v.end(), j) > 0; };
+  auto angle = [&](int j) { return joint_angle(g, j); };
+    std::vector<std::string> body;
+    for (int j : joints) {
+      if (variant == Variant::FromState) {
+        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = x.c[{}];", j + 1, j));
+        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = x.s[{}];", j + 1, j));
+      } else if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
+        body.push_back(fmt::format("Scalar s{0}, c{0};", j + 1));
+        body.push_back(fmt::format("detail::sin_cos(Scalar({}), s{}, c{});", angle(j), j + 1, j + 1));
+      } else {
+        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, angle(j)));
+        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, angle(j)));
+      }
+    }
+    if (variant == Variant::FromState) {
+      for (int i = 0; i < g.dof; ++i) {
+        if (has(f.sum_cos, i))
+          body.push_back(fmt::format("const Scalar c{} = x.c_sum[{}];", g.sums.label[i], i));
+        if (has(f.sum_sin, i))
+          body.push_back(fmt::format("const Scalar s{} = x.s_sum[{}];", g.sums.label[i], i));
+      }
+    } else if (!f.sum_cos.empty() || !f.sum_sin.empty()) {
+      throw std::logic_error("emit: angle sums in a function without a State overload");
+    }
+    // Sums and products as balanced trees (CppPrinter::print_scheduled). The sines and cosines
+    // count as ready after kSinCosDepth operations, about the chain of detail::sin_cos.
+    for (int j = 0; j < g.dof; ++j) {
+      pr.set_depth("c" + std::to_string(j + 1), kSinCosDepth);
+      pr.set_depth("s" + std::to_string(j + 1), kSinCosDepth);
+      if (g.sums.top[j] != j) {
+        pr.set_depth("c" + g.sums.label[j], kSinCosDepth);
+        pr.set_depth("s" + g.sums.label[j], kSinCosDepth);
+      }
+    }
+    for (const auto& a : f.program.body) {
+      if (!a.comment.empty()) body.push_back("// " + a.comment);
+      int depth = 0;
+      const std::string rhs = pr.print_scheduled(a.rhs, depth);
+      body.push_back("const Scalar " + a.lhs.get_name() + " = " + rhs + ";");
+      pr.set_depth(a.lhs.get_name(), depth);
+    }
+    for (size_t k = 0; k < f.program.outputs.size(); ++k) {
+      int depth = 0;
+      body.push_back(f.outputs[k] + " = " + pr.print_scheduled(f.program.outputs[k], depth) + ";");
+    }
+  std::vector<std::string> all = f.prologue;
+  all.insert(all.end(), body.begin(), body.end());
+  all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());
+  return all;
+}
+
+CppPrinter printer(const GeneratedModel& g, const GeneratedFunction& f,
+                   const std::map<std::string, std::string>& base_names, Variant variant) {
   std::map<std::string, std::string> names = base_names;
   for (const auto& [k, v] : f.names) names[k] = v;
   if (variant == Variant::FromState)
     for (int i = 0; i < g.dof; ++i) names["q" + std::to_string(i + 1)] = fmt::format("x.q[{}]", i);
-  CppPrinter pr(names);
+  return CppPrinter(names);
+}
+
+std::vector<std::string> state_body(const GeneratedModel& g, const GeneratedFunction& f,
+                                    const std::map<std::string, std::string>& base_names) {
+  CppPrinter pr = printer(g, f, base_names, Variant::FromState);
+  return body_lines(g, f, pr, Variant::FromState);
+}
+
+std::vector<std::string> function_lines(const GeneratedModel& g, const GeneratedFunction& f,
+                                        const std::map<std::string, std::string>& base_names,
+                                        Variant variant) {
+  CppPrinter pr = printer(g, f, base_names, variant);
   std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
   joints.insert(f.sin_joints.begin(), f.sin_joints.end());
   auto has = [](const std::vector<int>& v, int j) { return std::count(v.begin(), v.end(), j) > 0; };
@@ -180,62 +252,24 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     all.insert(all.end(), batch.begin(), batch.end());
     const auto formulas = sum_formulas(g, f.formula_sums);
     all.insert(all.end(), formulas.begin(), formulas.end());
-    std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
-    const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
-    static const std::regex arg_name("\\*\\s*([A-Za-z_][A-Za-z0-9_]*)");
-    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), arg_name);
-         it != std::sregex_iterator(); ++it)
-      call += ", " + (*it)[1].str();
-    all.push_back(call + ");");
+    if (f.ops.mul + f.ops.add + f.ops.div <= kInlineBody) {
+      // The State overload's statements follow here instead of a call to it: the sines and
+      // cosines stay in registers and the compiler can start the first links while the last
+      // angles are still being computed (in a translation unit with several headers it may
+      // not inline the call).
+      const auto from_state = state_body(g, f, base_names);
+      all.insert(all.end(), from_state.begin(), from_state.end());
+    } else {
+      std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
+      const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
+      static const std::regex arg_name("\\*\\s*([A-Za-z_][A-Za-z0-9_]*)");
+      for (auto it = std::sregex_iterator(rest.begin(), rest.end(), arg_name);
+           it != std::sregex_iterator(); ++it)
+        call += ", " + (*it)[1].str();
+      all.push_back(call + ");");
+    }
   } else {
-    std::vector<std::string> body;
-    for (int j : joints) {
-      if (variant == Variant::FromState) {
-        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = x.c[{}];", j + 1, j));
-        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = x.s[{}];", j + 1, j));
-      } else if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
-        body.push_back(fmt::format("Scalar s{0}, c{0};", j + 1));
-        body.push_back(fmt::format("detail::sin_cos(Scalar({}), s{}, c{});", angle(j), j + 1, j + 1));
-      } else {
-        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, angle(j)));
-        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, angle(j)));
-      }
-    }
-    if (variant == Variant::FromState) {
-      for (int i = 0; i < g.dof; ++i) {
-        if (has(f.sum_cos, i))
-          body.push_back(fmt::format("const Scalar c{} = x.c_sum[{}];", g.sums.label[i], i));
-        if (has(f.sum_sin, i))
-          body.push_back(fmt::format("const Scalar s{} = x.s_sum[{}];", g.sums.label[i], i));
-      }
-    } else if (!f.sum_cos.empty() || !f.sum_sin.empty()) {
-      throw std::logic_error("emit: angle sums in a function without a State overload");
-    }
-    // Sums and products as balanced trees (CppPrinter::print_scheduled). The sines and cosines
-    // count as ready after kTrigDepth operations, about the chain of detail::sin_cos.
-    constexpr int kTrigDepth = 12;
-    for (int j = 0; j < g.dof; ++j) {
-      pr.set_depth("c" + std::to_string(j + 1), kTrigDepth);
-      pr.set_depth("s" + std::to_string(j + 1), kTrigDepth);
-      if (g.sums.top[j] != j) {
-        pr.set_depth("c" + g.sums.label[j], kTrigDepth);
-        pr.set_depth("s" + g.sums.label[j], kTrigDepth);
-      }
-    }
-    for (const auto& a : f.program.body) {
-      if (!a.comment.empty()) body.push_back("// " + a.comment);
-      int depth = 0;
-      const std::string rhs = pr.print_scheduled(a.rhs, depth);
-      body.push_back("const Scalar " + a.lhs.get_name() + " = " + rhs + ";");
-      pr.set_depth(a.lhs.get_name(), depth);
-    }
-    for (size_t k = 0; k < f.program.outputs.size(); ++k) {
-      int depth = 0;
-      body.push_back(f.outputs[k] + " = " + pr.print_scheduled(f.program.outputs[k], depth) + ";");
-    }
-    all = f.prologue;
-    all.insert(all.end(), body.begin(), body.end());
-    all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());
+    all = body_lines(g, f, pr, variant);
   }
   // Arguments the body does not read are marked, so that -Wextra stays quiet.
   const std::string args = variant == Variant::FromState

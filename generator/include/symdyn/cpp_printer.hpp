@@ -22,6 +22,9 @@
 
 namespace symdyn {
 
+// The depth a sine or cosine of detail::sin_cos counts as: about the length of its chain.
+constexpr int kSinCosDepth = 12;
+
 class CppPrinter {
  public:
   // `names`: symbol name -> C++ text (e.g. "qd1" -> "qd[0]", "l1" -> "p.l1").
