@@ -156,50 +156,50 @@ std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunc
   joints.insert(f.sin_joints.begin(), f.sin_joints.end());
   auto has = [](const std::vector<int>& v, int j) { return std::count(v.begin(), v.end(), j) > 0; };
   auto angle = [&](int j) { return joint_angle(g, j); };
-    std::vector<std::string> body;
-    for (int j : joints) {
-      if (variant == Variant::FromState) {
-        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = x.c[{}];", j + 1, j));
-        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = x.s[{}];", j + 1, j));
-      } else if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
-        body.push_back(fmt::format("Scalar s{0}, c{0};", j + 1));
-        body.push_back(fmt::format("detail::sin_cos(Scalar({}), s{}, c{});", angle(j), j + 1, j + 1));
-      } else {
-        if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, angle(j)));
-        if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, angle(j)));
-      }
-    }
+  std::vector<std::string> body;
+  for (int j : joints) {
     if (variant == Variant::FromState) {
-      for (int i = 0; i < g.dof; ++i) {
-        if (has(f.sum_cos, i))
-          body.push_back(fmt::format("const Scalar c{} = x.c_sum[{}];", g.sums.label[i], i));
-        if (has(f.sum_sin, i))
-          body.push_back(fmt::format("const Scalar s{} = x.s_sum[{}];", g.sums.label[i], i));
-      }
-    } else if (!f.sum_cos.empty() || !f.sum_sin.empty()) {
-      throw std::logic_error("emit: angle sums in a function without a State overload");
+      if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = x.c[{}];", j + 1, j));
+      if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = x.s[{}];", j + 1, j));
+    } else if (has(f.cos_joints, j) && has(f.sin_joints, j)) {
+      body.push_back(fmt::format("Scalar s{0}, c{0};", j + 1));
+      body.push_back(fmt::format("detail::sin_cos(Scalar({}), s{}, c{});", angle(j), j + 1, j + 1));
+    } else {
+      if (has(f.cos_joints, j)) body.push_back(fmt::format("const Scalar c{} = cos({});", j + 1, angle(j)));
+      if (has(f.sin_joints, j)) body.push_back(fmt::format("const Scalar s{} = sin({});", j + 1, angle(j)));
     }
-    // Sums and products as balanced trees (CppPrinter::print_scheduled). The sines and cosines
-    // count as ready after kSinCosDepth operations, about the chain of detail::sin_cos.
-    for (int j = 0; j < g.dof; ++j) {
-      pr.set_depth("c" + std::to_string(j + 1), kSinCosDepth);
-      pr.set_depth("s" + std::to_string(j + 1), kSinCosDepth);
-      if (g.sums.top[j] != j) {
-        pr.set_depth("c" + g.sums.label[j], kSinCosDepth);
-        pr.set_depth("s" + g.sums.label[j], kSinCosDepth);
-      }
+  }
+  if (variant == Variant::FromState) {
+    for (int i = 0; i < g.dof; ++i) {
+      if (has(f.sum_cos, i))
+        body.push_back(fmt::format("const Scalar c{} = x.c_sum[{}];", g.sums.label[i], i));
+      if (has(f.sum_sin, i))
+        body.push_back(fmt::format("const Scalar s{} = x.s_sum[{}];", g.sums.label[i], i));
     }
-    for (const auto& a : f.program.body) {
-      if (!a.comment.empty()) body.push_back("// " + a.comment);
-      int depth = 0;
-      const std::string rhs = pr.print_scheduled(a.rhs, depth);
-      body.push_back("const Scalar " + a.lhs.get_name() + " = " + rhs + ";");
-      pr.set_depth(a.lhs.get_name(), depth);
+  } else if (!f.sum_cos.empty() || !f.sum_sin.empty()) {
+    throw std::logic_error("emit: angle sums in a function without a State overload");
+  }
+  // Sums and products as balanced trees (CppPrinter::print_scheduled). The sines and cosines
+  // count as ready after kSinCosDepth operations, about the chain of detail::sin_cos.
+  for (int j = 0; j < g.dof; ++j) {
+    pr.set_depth("c" + std::to_string(j + 1), kSinCosDepth);
+    pr.set_depth("s" + std::to_string(j + 1), kSinCosDepth);
+    if (g.sums.top[j] != j) {
+      pr.set_depth("c" + g.sums.label[j], kSinCosDepth);
+      pr.set_depth("s" + g.sums.label[j], kSinCosDepth);
     }
-    for (size_t k = 0; k < f.program.outputs.size(); ++k) {
-      int depth = 0;
-      body.push_back(f.outputs[k] + " = " + pr.print_scheduled(f.program.outputs[k], depth) + ";");
-    }
+  }
+  for (const auto& a : f.program.body) {
+    if (!a.comment.empty()) body.push_back("// " + a.comment);
+    int depth = 0;
+    const std::string rhs = pr.print_scheduled(a.rhs, depth);
+    body.push_back("const Scalar " + a.lhs.get_name() + " = " + rhs + ";");
+    pr.set_depth(a.lhs.get_name(), depth);
+  }
+  for (size_t k = 0; k < f.program.outputs.size(); ++k) {
+    int depth = 0;
+    body.push_back(f.outputs[k] + " = " + pr.print_scheduled(f.program.outputs[k], depth) + ";");
+  }
   std::vector<std::string> all = f.prologue;
   all.insert(all.end(), body.begin(), body.end());
   all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());
@@ -232,8 +232,8 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
 
   std::vector<std::string> lines, all;
   if (variant == Variant::Wrapper) {
-    // Only the sin/cos this function reads, then the State overload.
-    // The entries the State overload does not read are left unset.
+    // Only the sin/cos this function reads, then the State overload's statements (or a call to
+    // it). The entries the State overload does not read are left unset.
     all.push_back("State<Scalar> x;");
     for (int j = 0; j < g.dof; ++j)
       if (!g.revolute[j]) all.push_back(fmt::format("x.q[{0}] = q[{0}];", j));
@@ -254,9 +254,8 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     all.insert(all.end(), formulas.begin(), formulas.end());
     if (f.ops.mul + f.ops.add + f.ops.div <= kInlineBody) {
       // The State overload's statements follow here instead of a call to it: the sines and
-      // cosines stay in registers and the compiler can start the first links while the last
-      // angles are still being computed (in a translation unit with several headers it may
-      // not inline the call).
+      // cosines stay in registers, whether or not the compiler would have inlined the call (in
+      // a translation unit with several headers GCC stops inlining).
       const auto from_state = state_body(g, f, base_names);
       all.insert(all.end(), from_state.begin(), from_state.end());
     } else {

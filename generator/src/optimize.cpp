@@ -8,7 +8,6 @@
 #include <map>
 #include <set>
 #include <stdexcept>
-#include <cstdlib>
 
 namespace symdyn {
 
@@ -279,7 +278,7 @@ class Optimizer {
 
   void reduce_trig_terms(Poly& p) const {
     for (const auto& [c, s] : trig_)
-      for (bool changed = true; changed;) {
+      for (bool changed = true; changed;) {  // every rewrite removes a term
         changed = false;
         for (const auto& [m, k] : p) {
           // m = base c^2 (or base s^2); other = base s^2 (c^2)
@@ -302,12 +301,10 @@ class Optimizer {
             p.erase(m);
             p.erase(base);
             add_into(p, other, -k1);
-          } else if (io != p.end() && ib != p.end()) {
-            const numeric k2 = io->second;
+          } else if (io != p.end() && ib != p.end()) {  // k1 x = k1 m - k1 y
             p.erase(m);
             add_into(p, base, k1);
             add_into(p, other, -k1);
-            (void)k2;
           } else {
             continue;
           }

@@ -11,8 +11,16 @@
 //  3. common products: the pair of atoms that occurs in the most monomials is named, repeatedly
 //     (common subexpression elimination across every output of the function);
 //  4. factoring: a x + a y + ... becomes a (x + y + ...) where that saves multiplications;
-//  5. cos^2 + sin^2 = 1 for the given (cos, sin) pairs where a sum gets shorter by it;
-//  6. dead code goes; the order follows the original statements so "Link i" comments stay.
+//  5. cos^2 + sin^2 = 1 for the given (cos, sin) pairs where a sum gets shorter by it (while
+//     normalizing, 1.);
+//  6. scales: a named sum is kept as lambda times a sum whose coefficients, and those of its
+//     uses, are mostly +-1 or equal (one sum at a time, then with its neighbours); equal
+//     coefficients share one multiplication, k (a + b - c);
+//  7. cancellations behind a name are undone, pairs of terms recurring in several sums named,
+//     single-use sums folded back where their user then factors better;
+//  8. dead code goes; the order follows the original statements so "Link i" comments stay.
+// It is run four ways (products with 2- or 3-term sums distributed, two scores for the scales)
+// and the cheapest program is kept.
 // All decisions depend only on the program's order and names, never on GiNaC's hash order, so
 // the result is the same on every run.
 
