@@ -26,10 +26,15 @@ set(bench_programs bench_dynamics)
 if(SYMDYN_HAVE_MARCH_NATIVE)
   list(APPEND bench_programs bench_dynamics_native)
 endif()
+# The KDL side, with the build type's flags in both programs (see kdl_solvers.hpp).
+add_library(bench_kdl STATIC kdl_chain.cpp kdl_solvers.cpp)
+target_link_libraries(bench_kdl PUBLIC symdyn_runtime PRIVATE PkgConfig::KDL)
+target_compile_options(bench_kdl PRIVATE ${SYMDYN_WARNINGS})
+
 foreach(program IN LISTS bench_programs)
-  add_executable(${program} bench_dynamics.cpp kdl_chain.cpp)
+  add_executable(${program} bench_dynamics.cpp)
   target_link_libraries(${program} PRIVATE bench_puma560_akb bench_ur5 bench_panda bench_iiwa14
-                                           symdyn_lib PkgConfig::KDL benchmark::benchmark)
+                                           bench_kdl symdyn_lib benchmark::benchmark)
   target_compile_options(${program} PRIVATE ${SYMDYN_WARNINGS})
   set(flags "${base_flags}")
   if(program STREQUAL "bench_dynamics_native")

@@ -5,7 +5,8 @@
 //   runtime RNEA  symdyn::rt::rnea on symdyn::numeric_tree(model); M takes one RNEA call per
 //                 column, forward dynamics M and the bias by RNEA, then Eigen's LLT;
 //   KDL 1.5.1     ChainIdSolver_RNE (tau), ChainDynParam::JntToMass / JntToGravity (M, G) and
-//                 ChainFdSolver_RNE (forward dynamics), on the chain of kdl_chain.hpp.
+//                 ChainFdSolver_RNE (forward dynamics), on the chain of kdl_chain.hpp, called
+//                 through kdl_solvers.hpp (compiled without -march=native, like the library).
 // Every benchmark iteration makes one call per state; the counter ns_per_call is the CPU time of
 // one call. After the usual console output, a Markdown table of that time (the median when
 // --benchmark_repetitions gives several) and the speed-up over KDL is printed.
@@ -21,11 +22,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <kdl/chaindynparam.hpp>
-#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
-#include <kdl/jntarray.hpp>
-#include <kdl/jntspaceinertiamatrix.hpp>
 #include <map>
 #include <memory>
 #include <ostream>
@@ -36,7 +32,7 @@
 #include <vector>
 
 #include "iiwa14_dynamics.hpp"
-#include "kdl_chain.hpp"
+#include "kdl_solvers.hpp"
 #include "panda_dynamics.hpp"
 #include "puma560_akb_dynamics.hpp"
 #include "symdyn/kinematics.hpp"
@@ -174,20 +170,6 @@ using Vec = std::array<double, n>;
 template <int n>
 using Mat = std::array<double, n * n>;  // row-major
 
-template <int n>
-KDL::JntArray to_jnt(const Vec<n>& v) {
-  KDL::JntArray a(n);
-  for (int i = 0; i < n; ++i) a(i) = v[i];
-  return a;
-}
-
-template <int n>
-Vec<n> from_jnt(const KDL::JntArray& a) {
-  Vec<n> v;
-  for (int i = 0; i < n; ++i) v[i] = a(i);
-  return v;
-}
-
 // The runtime side: tau, G and the bias by RNEA calls, M one column per call, forward dynamics
 // by Eigen's LLT of that M.
 template <int n>
@@ -226,18 +208,6 @@ struct Runtime {
   }
 };
 
-// KDL's solvers; they keep references to the chain, which therefore lives here too.
-struct Kdl {
-  KDL::Chain chain;
-  KDL::ChainIdSolver_RNE id;
-  KDL::ChainDynParam dyn;
-  KDL::ChainFdSolver_RNE fd;
-  KDL::Wrenches f_ext;
-
-  Kdl(const KDL::Chain& c, const KDL::Vector& g)
-      : chain(c), id(chain, g), dyn(chain, g), fd(chain, g), f_ext(chain.getNrOfSegments()) {}
-};
-
 // One robot's random states, in the layout each implementation takes, its runtime and KDL
 // solvers, and the outputs the timed calls write to.
 template <class Robot>
@@ -245,17 +215,14 @@ struct Bench {
   static constexpr int n = Robot::dof;
   std::vector<Vec<n>> q, qd, qdd, tau;  // tau = ID(q, qd, qdd): a torque the arm really needs
   std::vector<typename Robot::State> states;  // make_state(q[k]), for "tau from a State"
-  std::vector<KDL::JntArray> kq, kqd, kqdd, ktau;
   Runtime<n> runtime;
-  Kdl kdl;
+  symdyn::bench::KdlSolvers kdl;
   Vec<n> v{}, w{};
   Mat<n> m{};
-  KDL::JntArray kv{n}, kv2{n};
-  KDL::JntSpaceInertiaMatrix H{n};
 
   explicit Bench(rt::Tree<double> tree)
       : runtime{std::move(tree)},
-        kdl(symdyn::bench::kdl_chain(runtime.tree), symdyn::bench::kdl_gravity(runtime.tree)) {
+        kdl(runtime.tree) {
     if (runtime.tree.dof() != n)
       throw std::runtime_error(std::string(Robot::key) + ": dof mismatch");
     std::mt19937_64 rng(kSeed);
@@ -272,13 +239,21 @@ struct Bench {
       qd.push_back(b);
       qdd.push_back(c);
       tau.push_back(t);
-      kq.push_back(to_jnt<n>(a));
-      kqd.push_back(to_jnt<n>(b));
-      kqdd.push_back(to_jnt<n>(c));
-      ktau.push_back(to_jnt<n>(t));
       states.emplace_back();
       Robot::make_state(a.data(), states.back());
     }
+    auto flat = [](const std::vector<Vec<n>>& v) {
+      std::vector<double> f;
+      for (const auto& x : v) f.insert(f.end(), x.begin(), x.end());
+      return f;
+    };
+    kdl.set_states(flat(q), flat(qd), flat(qdd), flat(tau));
+  }
+
+  static Vec<n> vec(const double* p) {
+    Vec<n> v;
+    std::copy(p, p + n, v.begin());
+    return v;
   }
 
   // Largest |a - b| / max(1, |b|) over the entries.
@@ -293,32 +268,30 @@ struct Bench {
   // Checks the three implementations against each other on every state; false on a disagreement.
   bool agree() {
     double worst[4] = {0, 0, 0, 0};
-    KDL::JntArray kout(n);
     for (int k = 0; k < kStates; ++k) {
       Vec<n> g, r;
       Mat<n> gm, rm, km;
       Robot::tau(q[k].data(), qd[k].data(), qdd[k].data(), g.data());
       runtime.tau(q[k], qd[k], qdd[k], r);
-      kdl.id.CartToJnt(kq[k], kqd[k], kqdd[k], kdl.f_ext, kout);
-      worst[0] = std::max({worst[0], deviation(g, r), deviation(g, from_jnt<n>(kout))});
+      kdl.tau(k);
+      worst[0] = std::max({worst[0], deviation(g, r), deviation(g, vec(kdl.out()))});
 
       Robot::M(q[k].data(), gm.data());
       runtime.M(q[k], rm);
-      kdl.dyn.JntToMass(kq[k], H);
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) km[i * n + j] = H(i, j);
+      kdl.mass(k);
+      std::copy(kdl.mass(), kdl.mass() + n * n, km.begin());
       worst[1] = std::max({worst[1], deviation(gm, rm), deviation(gm, km)});
 
       Robot::G(q[k].data(), g.data());
       runtime.G(q[k], r);
-      kdl.dyn.JntToGravity(kq[k], kout);
-      worst[2] = std::max({worst[2], deviation(g, r), deviation(g, from_jnt<n>(kout))});
+      kdl.gravity(k);
+      worst[2] = std::max({worst[2], deviation(g, r), deviation(g, vec(kdl.out2()))});
 
       Robot::fd(q[k].data(), qd[k].data(), tau[k].data(), g.data());
       runtime.fd(q[k], qd[k], tau[k], r);
-      kdl.fd.CartToJnt(kq[k], kqd[k], ktau[k], kdl.f_ext, kout);
+      kdl.fd(k);
       worst[3] = std::max(
-          {worst[3], deviation(g, r), deviation(g, from_jnt<n>(kout)), deviation(g, qdd[k])});
+          {worst[3], deviation(g, r), deviation(g, vec(kdl.out())), deviation(g, qdd[k])});
     }
     const char* names[4] = {"tau", "M", "G", "forward dynamics"};
     bool ok = true;
@@ -357,8 +330,7 @@ struct Bench {
       benchmark::DoNotOptimize(v);
     });
     add("tau/kdl", [this](int k) {
-      kdl.id.CartToJnt(kq[k], kqd[k], kqdd[k], kdl.f_ext, kv);
-      benchmark::DoNotOptimize(kv.data.data());
+      kdl.tau(k);
       benchmark::ClobberMemory();
     });
 
@@ -371,8 +343,7 @@ struct Bench {
       benchmark::DoNotOptimize(m);
     });
     add("M/kdl", [this](int k) {
-      kdl.dyn.JntToMass(kq[k], H);
-      benchmark::DoNotOptimize(H.data.data());
+      kdl.mass(k);
       benchmark::ClobberMemory();
     });
 
@@ -385,8 +356,7 @@ struct Bench {
       benchmark::DoNotOptimize(v);
     });
     add("G/kdl", [this](int k) {
-      kdl.dyn.JntToGravity(kq[k], kv);
-      benchmark::DoNotOptimize(kv.data.data());
+      kdl.gravity(k);
       benchmark::ClobberMemory();
     });
 
@@ -423,12 +393,9 @@ struct Bench {
       benchmark::DoNotOptimize(w);
     });
     add("tMG/kdl", [this](int k) {
-      kdl.id.CartToJnt(kq[k], kqd[k], kqdd[k], kdl.f_ext, kv);
-      kdl.dyn.JntToMass(kq[k], H);
-      kdl.dyn.JntToGravity(kq[k], kv2);
-      benchmark::DoNotOptimize(kv.data.data());
-      benchmark::DoNotOptimize(H.data.data());
-      benchmark::DoNotOptimize(kv2.data.data());
+      kdl.tau(k);
+      kdl.mass(k);
+      kdl.gravity(k);
       benchmark::ClobberMemory();
     });
 
@@ -441,8 +408,7 @@ struct Bench {
       benchmark::DoNotOptimize(v);
     });
     add("FD/kdl", [this](int k) {
-      kdl.fd.CartToJnt(kq[k], kqd[k], ktau[k], kdl.f_ext, kv);
-      benchmark::DoNotOptimize(kv.data.data());
+      kdl.fd(k);
       benchmark::ClobberMemory();
     });
   }
