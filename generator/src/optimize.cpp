@@ -658,11 +658,13 @@ class Optimizer {
       auto it = owner.find(p);
       return it == owner.end() ? -1 : it->second;
     };
-    // The power of lambda that scaling the set S brings to the term m of p.
-    auto power = [&](const Poly* p, const Mono& m, const std::set<int>& S) {
+    // The power of lambda that scaling the set S (in_set) brings to a term m of a poly that S
+    // owns (owned) or not.
+    std::vector<char> in_set(n, 0);
+    auto power = [&](bool owned, const Mono& m) {
       int t = 0;
-      for (int id : m) t += S.count(id) ? 1 : 0;
-      return t - (S.count(owner_of(p)) ? 1 : 0);
+      for (int id : m) t += in_set[id];
+      return t - (owned ? 1 : 0);
     };
     // Terms of the affected polys as (|k|, power of lambda), one list per poly; the score is the
     // count of distinct non-unit magnitudes per poly.
@@ -699,18 +701,24 @@ class Optimizer {
       }
       if (star.size() > 2) moves.push_back(star);
       for (const auto& S : moves) {
+        for (int id : S) in_set[id] = 1;
         std::vector<Poly*> polys;
         for (int s : S) polys.push_back(&atoms_[s].poly);
         for (int s : S)
           for (Poly* p : users[s])
             if (std::find(polys.begin(), polys.end(), p) == polys.end()) polys.push_back(p);
+        std::vector<bool> owned;
+        for (const Poly* p : polys) {
+          const int o = owner_of(p);
+          owned.push_back(o >= 0 && in_set[o]);
+        }
         std::set<numeric, NumericLess> candidates;
         std::vector<Terms> terms;
-        for (const Poly* p : polys) {
+        for (size_t i = 0; i < polys.size(); ++i) {
           terms.emplace_back();
-          for (const auto& [m, k] : *p) {
+          for (const auto& [m, k] : *polys[i]) {
             if (m.empty() || k.is_zero()) continue;
-            const int t = power(p, m, S);
+            const int t = power(owned[i], m);
             const numeric mag = k.is_negative() ? -k : k;
             terms.back().emplace_back(mag.to_double(), t);
             if (t == 1 || t == -1) candidates.insert(t == 1 ? 1 / mag : mag);  // makes it a unit
@@ -722,9 +730,11 @@ class Optimizer {
           const int sc = score(terms, l.to_double());
           if (sc < best_score) best_score = sc, best = l;
         }
-        if (best == 1) continue;
-        for (Poly* p : polys)
-          for (auto& [m, k] : *p) k = k * ex_to<numeric>(GiNaC::pow(best, power(p, m, S)));
+        if (best != 1)
+          for (size_t i = 0; i < polys.size(); ++i)
+            for (auto& [m, k] : *polys[i])
+              k = k * ex_to<numeric>(GiNaC::pow(best, power(owned[i], m)));
+        for (int id : S) in_set[id] = 0;
       }
     }
     rebuild_keys();
