@@ -7,7 +7,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 ./scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSYMDYN_BUILD_TESTS=OFF >/dev/null
+# A new build tree skips configuring the tests (only the CLI is built here); an existing one keeps
+# its settings, so that a developer's test build is not switched off behind their back.
+if [[ -f build/CMakeCache.txt ]]; then
+  cmake -S . -B build >/dev/null
+else
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSYMDYN_BUILD_TESTS=OFF >/dev/null
+fi
 cmake --build build --target symdyn
 
 model=robots/lecture_2link.yaml
