@@ -481,7 +481,7 @@ TEST_CASE("the generator finds the runs of parallel joints and uses c23 where it
   const auto puma = runs(robot("puma560_akb").model);
   CHECK(puma.sums.joints == Runs{{1, 2}});
   // Each function keeps the cheaper of its plain and angle-sum forms; for the PUMA some of them
-  // (V and forward dynamics, at this writing) take c23 = cos(q_2 + q_3), and only that sum.
+  // (tau, V and forward dynamics, at this writing) take c23 = cos(q_2 + q_3), and only that sum.
   int with_sums = 0;
   for (const auto& f : puma.functions) {
     if (f.sum_cos.empty() && f.sum_sin.empty()) continue;

@@ -313,7 +313,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   // Each function is built without and, where the robot has parallel joints, with angle sums;
   // the cheaper q overload is kept (the plain one on a tie). A sine or cosine is costed as 12
   // operations: detail::sin_cos takes about 50 for both, on two-wide vectors at -O3. Each step
-  // of the longest chain of dependent operations costs 2 more: τ from q waits for its sines and
+  // of the longest chain of dependent operations costs 2 more: tau from q waits for its sines and
   // cosines, then mostly for that chain (with the PUMA 560's c23 its chain is 28 instead of 35
   // long, and the function 3% faster, for 4 more operations).
   auto cost = [&](const GeneratedFunction& f) {
