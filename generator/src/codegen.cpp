@@ -183,16 +183,7 @@ AngleSumSymbols angle_sum_symbols(const SymTree& tree) {
 // after them (the addition formulas).
 int critical_path(const GeneratedFunction& f, const SymbolTable& sym, const AngleSumSymbols& sums) {
   CppPrinter pr({});
-  for (int j = 0; j < sym.dof(); ++j) {
-    pr.set_depth(sym.c(j).get_name(), kSinCosDepth);
-    pr.set_depth(sym.s(j).get_name(), kSinCosDepth);
-  }
-  for (const auto& run : sums.joints) {
-    const int last = run.back();
-    const int depth = kSinCosDepth + 2 * (static_cast<int>(run.size()) - 1);
-    pr.set_depth(GiNaC::ex_to<GiNaC::symbol>(sums.c[last]).get_name(), depth);
-    pr.set_depth(GiNaC::ex_to<GiNaC::symbol>(sums.s[last]).get_name(), depth);
-  }
+  set_sin_cos_depths(pr, sym.dof(), sums, 2);
   int longest = 0;
   for (const auto& a : f.program.body) {
     int depth = 0;
@@ -257,6 +248,18 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
 std::string idx(int i) { return std::to_string(i); }
 
 }  // namespace
+
+void set_sin_cos_depths(CppPrinter& pr, int dof, const AngleSumSymbols& sums, int per_joint) {
+  for (int j = 0; j < dof; ++j) {
+    pr.set_depth("c" + std::to_string(j + 1), kSinCosDepth);
+    pr.set_depth("s" + std::to_string(j + 1), kSinCosDepth);
+  }
+  for (const auto& run : sums.joints) {
+    const int depth = kSinCosDepth + per_joint * (static_cast<int>(run.size()) - 1);
+    pr.set_depth("c" + sums.label[run.back()], depth);
+    pr.set_depth("s" + sums.label[run.back()], depth);
+  }
+}
 
 std::map<std::string, std::string> cpp_names(const SymbolTable& sym, bool parameters_struct) {
   std::map<std::string, std::string> names;

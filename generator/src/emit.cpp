@@ -180,15 +180,9 @@ std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunc
     throw std::logic_error("emit: angle sums in a function without a State overload");
   }
   // Sums and products as balanced trees (CppPrinter::print_scheduled). The sines and cosines
-  // count as ready after kSinCosDepth operations, about the chain of detail::sin_cos.
-  for (int j = 0; j < g.dof; ++j) {
-    pr.set_depth("c" + std::to_string(j + 1), kSinCosDepth);
-    pr.set_depth("s" + std::to_string(j + 1), kSinCosDepth);
-    if (g.sums.top[j] != j) {
-      pr.set_depth("c" + g.sums.label[j], kSinCosDepth);
-      pr.set_depth("s" + g.sums.label[j], kSinCosDepth);
-    }
-  }
+  // (and the angle sums) count as ready after kSinCosDepth operations, about the chain of
+  // detail::sin_cos.
+  set_sin_cos_depths(pr, g.dof, g.sums, 0);
   for (const auto& a : f.program.body) {
     if (!a.comment.empty()) body.push_back("// " + a.comment);
     int depth = 0;

@@ -78,6 +78,26 @@ int cost(const Poly& p) {
   return c;
 }
 
+// The terms of a sum as (|coefficient|, power of lambda in it): how many distinct magnitudes other
+// than 1 the sum has once it is scaled by lambda. Equal magnitudes count once, since
+// group_coefficients() makes them share one multiplication. In doubles: only the choice of
+// lambda depends on it, the rescaling itself stays exact.
+using ScaledTerms = std::vector<std::pair<double, int>>;
+int distinct_magnitudes(const ScaledTerms& terms, double lambda) {
+  std::vector<double> v;
+  for (const auto& [k, power] : terms) {
+    double x = k;
+    for (int r = 0; r < power; ++r) x *= lambda;
+    for (int r = 0; r > power; --r) x /= lambda;
+    if (std::fabs(x - 1) > 1e-12) v.push_back(x);
+  }
+  std::sort(v.begin(), v.end());
+  int count = 0;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) ++count;
+  return count;
+}
+
 struct Atom {
   enum class Kind { Input, Sum, Recip };
   Kind kind = Kind::Input;
@@ -554,8 +574,8 @@ class Optimizer {
       // magnitudes in one sum count once, as group_coefficients() will make them.
       std::set<const Poly*> users;
       for (const auto& [p, m] : occ[a]) users.insert(p);
-      std::vector<std::pair<double, int>> own_terms;
-      std::vector<std::vector<std::pair<double, int>>> user_terms;
+      ScaledTerms own_terms;
+      std::vector<ScaledTerms> user_terms;
       if (grouped_score_) {
         for (const auto& [m, k] : own)
           if (!m.empty()) own_terms.emplace_back(std::fabs(k.to_double()), -1);
@@ -581,22 +601,8 @@ class Optimizer {
           }
           return c;
         }
-        // In doubles (only the choice depends on it): |coefficient| and the power of lambda.
-        auto distinct = [&](const std::vector<std::pair<double, int>>& terms) {
-          const double l = lambda.to_double();
-          std::vector<double> v;
-          for (const auto& [k, power] : terms) {
-            const double x = k * std::pow(l, power);
-            if (std::fabs(x - 1) > 1e-12) v.push_back(x);
-          }
-          std::sort(v.begin(), v.end());
-          int count = 0;
-          for (size_t i = 0; i < v.size(); ++i)
-            if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) ++count;
-          return count;
-        };
-        int c = distinct(own_terms);
-        for (const auto& t : user_terms) c += distinct(t);
+        int c = distinct_magnitudes(own_terms, lambda.to_double());
+        for (const auto& t : user_terms) c += distinct_magnitudes(t, lambda.to_double());
         return c;
       };
       numeric best = 1;
@@ -666,24 +672,11 @@ class Optimizer {
       for (int id : m) t += in_set[id];
       return t - (owned ? 1 : 0);
     };
-    // Terms of the affected polys as (|k|, power of lambda), one list per poly; the score is the
-    // count of distinct non-unit magnitudes per poly.
-    using Terms = std::vector<std::pair<double, int>>;
-    auto score = [](const std::vector<Terms>& terms, double l) {
+    // The affected polys' terms, one list per poly; the score is the sum of their
+    // distinct_magnitudes().
+    auto score = [](const std::vector<ScaledTerms>& terms, double l) {
       int c = 0;
-      std::vector<double> v;
-      for (const Terms& t : terms) {
-        v.clear();
-        for (const auto& [k, power] : t) {
-          double x = k;
-          for (int r = 0; r < power; ++r) x *= l;
-          for (int r = 0; r > power; --r) x /= l;
-          if (std::fabs(x - 1) > 1e-12) v.push_back(x);
-        }
-        std::sort(v.begin(), v.end());
-        for (size_t i = 0; i < v.size(); ++i)
-          if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) ++c;
-      }
+      for (const ScaledTerms& t : terms) c += distinct_magnitudes(t, l);
       return c;
     };
     for (size_t a = 0; a < n; ++a) {
@@ -713,7 +706,7 @@ class Optimizer {
           owned.push_back(o >= 0 && in_set[o]);
         }
         std::set<numeric, NumericLess> candidates;
-        std::vector<Terms> terms;
+        std::vector<ScaledTerms> terms;
         for (size_t i = 0; i < polys.size(); ++i) {
           terms.emplace_back();
           for (const auto& [m, k] : *polys[i]) {

@@ -39,6 +39,12 @@ struct AngleSumSymbols {
   std::vector<std::vector<int>> joints;  // one entry per i with top[i] != i
 };
 
+class CppPrinter;
+// Where CppPrinter::print_scheduled starts the chains of a function's sines and cosines: every
+// joint's c<j>, s<j> after kSinCosDepth steps, and each angle sum `per_joint` steps per further
+// joint of its run after that (2 where the q overload makes it by the addition formulas).
+void set_sin_cos_depths(CppPrinter& pr, int dof, const AngleSumSymbols& sums, int per_joint);
+
 struct GeneratedFunction {
   std::string name;
   std::string doc;         // what the function computes, with its role in tau = M qdd + ...
