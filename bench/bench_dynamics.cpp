@@ -318,8 +318,8 @@ struct Bench {
     })->Unit(benchmark::kMicrosecond);
   }
 
-  // DoNotOptimize makes every call's result observable; KDL's outputs live on the heap, hence
-  // ClobberMemory.
+  // DoNotOptimize makes every call's result observable. The KDL calls go out of line into
+  // kdl_solvers.cpp, which keeps their outputs; ClobberMemory marks those as read.
   void register_all() {
     add("tau/generated", [this](int k) {
       Robot::tau(q[k].data(), qd[k].data(), qdd[k].data(), v.data());
