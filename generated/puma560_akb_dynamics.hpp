@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      176 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt
-//   gravity:               28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  157 mul, 109 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       1012 mul, 829 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        821 mul, 688 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     243 mul, 148 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      428 mul, 259 add, 6 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      174 mul, 141 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           127 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt
+//   gravity:               26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  155 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       934 mul, 748 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        737 mul, 608 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     209 mul, 130 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      421 mul, 261 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -181,7 +181,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 172 mul, 142 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 170 mul, 139 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -219,7 +219,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t20 = t19*c3 - t15*s3;
   const Scalar t21 = t15*c3 + t19*s3;
   const Scalar t22 = t7 - t5;
-  const Scalar t23 = t22*Scalar(579.486546966488) - t10*Scalar(201.43800532577552);
+  const Scalar t23 = t22 - t10*Scalar(0.3476146364057434);
   const Scalar t24 = s23*qd[0];
   const Scalar t25 = c23*qd[0];
   const Scalar t26 = t25*t11;
@@ -240,7 +240,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t40 = t36*Scalar(21.334975369458128) + t39 - t20*Scalar(21.27093596059113);
   const Scalar t41 = t27 + t26;
   const Scalar t42 = t29 - t28;
-  const Scalar t43 = t23*Scalar(0.03670652247569992) + (t41*Scalar(21.334975369458128) - t42);
+  const Scalar t43 = t23*Scalar(21.27093596059113) + (t41*Scalar(21.334975369458128) - t42);
   // Link 5, outward
   const Scalar t44 = t30*c5 + t32*s5;
   const Scalar t45 = t32*c5 - t30*s5;
@@ -261,75 +261,73 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t60 = t53*c5 + t52*s5;
   // Link 6, outward
   const Scalar t61 = t45 + qd[5];
-  const Scalar t62 = t61*Scalar(0.6841817186644773);
-  const Scalar t63 = t34*c5 - t44*qd[4] - t33*s5;
-  const Scalar t64 = t63 + qdd[5];
+  const Scalar t62 = t34*c5 - t44*qd[4] - t33*s5;
+  const Scalar t63 = t62 + qdd[5];
   // Link 5, inward
-  const Scalar t65 = t62*t46 - t59;
-  const Scalar t66 = t47*Scalar(0.3771022798056559) + t57 - t65*Scalar(0.09104273078360534);
-  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
-  const Scalar t68 = t60 + t62*t44;
-  const Scalar t69 = t54*Scalar(0.3771022798056559) - t48 - t68*Scalar(0.09104273078360534);
-  const Scalar t70 = t55*c5 + t56*s5;
-  const Scalar t71 = t56*c5 - t55*s5;
+  const Scalar t64 = t59*Scalar(0.09104273078360534)
+      + (t47*Scalar(0.3771022798056559) + (t57 - t61*(t46*Scalar(0.062289772019434406))));
+  const Scalar t65 = t44*(t46*Scalar(1.3333333333333333)) - t63*Scalar(0.13333333333333333);
+  const Scalar t66 = t54 - t44*Scalar(0.16518004625041294)*t61 - t48*Scalar(2.6518004625041294)
+      - t60*Scalar(0.24142715559960357);
+  const Scalar t67 = t55*c5 + t56*s5;
+  const Scalar t68 = t56*c5 - t55*s5;
   // Link 4, inward
-  const Scalar t72 = t67*s5 + t33;
-  const Scalar t73 = t66*c5
-      + (t72*Scalar(0.4671732901457581) - t31*(t32*Scalar(2.4915908807773763)));
-  const Scalar t74 = t30*(t32*Scalar(2.0244175906316184)) - t69;
-  const Scalar t75 = t67*c5 - t30*t31;
-  const Scalar t76 = t75*Scalar(0.4671732901457581) - t34*Scalar(2.4915908807773763) - t66*s5;
-  const Scalar t77 = t58*s4 + t70*c4;
-  const Scalar t78 = t58*c4 - t70*s4;
+  const Scalar t69 = t65*s5 + t33;
+  const Scalar t70 = t64*(c5*Scalar(0.0017256656004092366)) - t31*(t32*Scalar(0.00429965267325087))
+      + t69*Scalar(0.0008061848762345381);
+  const Scalar t71 = t30*(t32*Scalar(0.2763605442176871)) - t66*Scalar(0.051479591836734694);
+  const Scalar t72 = t65*c5 - (t34*Scalar(5.333333333333333) + t30*t31)
+      - t64*(s5*Scalar(2.1405333333333334));
+  const Scalar t73 = t58*s4 + t67*c4;
+  const Scalar t74 = t58*c4 - t67*s4;
   // Link 3, inward
-  const Scalar t79 = t39*Scalar(0.029444357416787054) + t36 - t77*Scalar(0.003341862043757506);
-  const Scalar t80 = t71*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
-  const Scalar t81 = t37 - t38;
-  const Scalar t82 = t73*c4
-      + (t78*Scalar(1.942394418836427) + (t23 - t42*Scalar(16.621462719571447) + (t27*Scalar(466.51149869191477) + t26*Scalar(487.58136445745606) - t81*Scalar(7.325277189485487))))
-      + t74*s4;
-  const Scalar t83 = t76
-      + (t78*Scalar(0.09104273078360534) + (t23*Scalar(0.029444357416787054) + (t36*Scalar(7.325277189485487) + t28*Scalar(21.069865765541298) + t41*Scalar(16.621462719571447))));
-  const Scalar t84 = t71 + t21*Scalar(187.41319444444446);
-  const Scalar t85 = t74*c4 - t73*s4;
-  const Scalar t86 = t29 + t28;
-  const Scalar t87 = t37 - t49;
-  const Scalar t88 = t85*Scalar(0.0017256656004092366)
-      + (t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996) + t87*Scalar(0.028683086443649003) - t86*Scalar(0.012640978859357558) - t20 - t84*Scalar(0.0001571093086805868) - t77*Scalar(0.0033519232310129134));
-  const Scalar t89 = t79*c3 - t80*s3;
-  const Scalar t90 = t79*s3 + t80*c3;
-  const Scalar t91 = t78*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
+  const Scalar t75 = t39*Scalar(0.029444357416787054) + t36 - t73*Scalar(0.003341862043757506);
+  const Scalar t76 = t68*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
+  const Scalar t77 = t37 - t49;
+  const Scalar t78 = c23*qdd[0] - t71*c4;
+  const Scalar t79 = t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996)
+      + t77*Scalar(0.028683086443649003) - t20 - t21*Scalar(0.029444357416787054)
+      - t68*Scalar(0.0001571093086805868) - t73*Scalar(0.0033519232310129134) - t70*s4
+      - t78*Scalar(0.012640978859357558);
+  const Scalar t80 = t75*c3 - t76*s3;
+  const Scalar t81 = t75*s3 + t76*c3;
+  const Scalar t82 = t74*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
+  const Scalar t83 = t72*Scalar(0.06377551020408163)
+      + (t74*Scalar(0.012428571428571428) + (t23*Scalar(2.329278273809524) + (t41*Scalar(2.2690558035714288) + (t28*Scalar(2.8763233418367347) + t36))));
+  const Scalar t84 = t70*c4 + t23;
+  const Scalar t85 = t71*s4
+      + (t74*Scalar(0.26516326530612244) + (t26*Scalar(66.5614900085034) + (t38 - t37) + t27*Scalar(63.68516666666667) - t42*Scalar(2.2690558035714288)))
+      + t84*Scalar(79.10779783163265);
   // Link 2, inward
-  const Scalar t92 = (t0*t0);
-  const Scalar t93 = t92 + t17;
-  const Scalar t94 = t93*Scalar(0.027505605189180073) - t14 - t90*Scalar(0.22705165731809812);
-  const Scalar t95 = qdd[1] - t13;
-  const Scalar t96 = t95*Scalar(0.027505605189180073) + t18 - t89*Scalar(0.22705165731809812);
-  const Scalar t97 = t96*c2 - t94*s2;
-  const Scalar t98 = t4 + t3;
-  const Scalar t99 = t17 - t92;
-  const Scalar t100 = t83*c3 - t89*Scalar(125.3451678709356) - t82*s3;
-  const Scalar t101 = t100*Scalar(0.0006948082886184033)
-      + (t5*Scalar(3.624627099796509) + t10 + t95*Scalar(0.0018073498276257956) + t99*Scalar(0.2530889893168086) + t98*Scalar(0.007681236767409631) - t91*Scalar(0.011855242163588823));
-  const Scalar t102 = t16 - t17;
-  const Scalar t103 = t82*c3 + t83*s3;
-  const Scalar t104 = t103*Scalar(0.0006948082886184033)
-      + (t3*Scalar(1.8914353090187617) + t10*Scalar(0.027505605189180073) - t4*Scalar(1.7331917907777477) - (t102*Scalar(0.0018073498276257956) + t14*Scalar(0.2530889893168086) + t22*Scalar(0.007681236767409631)) - t90*Scalar(0.08709086157499123));
-  const Scalar t105 = t101*c2 - t104*s2;
-  const Scalar t106 = t16 - t92;
-  const Scalar t107 = t88 + t90;
-  const Scalar t108 = t97 - t105;
-  tau[0] = t108*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0];
-  tau[1] = t107*Scalar(0.372123081)
-      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t106*Scalar(0.0070992) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
-  tau[2] = t88*Scalar(0.372123081);
-  tau[3] = -t76*Scalar(0.00064216);
-  tau[4] = -t69*Scalar(0.00064216);
-  tau[5] = t64*Scalar(4e-05);
+  const Scalar t86 = (t0*t0);
+  const Scalar t87 = t86 + t17;
+  const Scalar t88 = t87*Scalar(0.027505605189180073) - t14 - t81*Scalar(0.22705165731809812);
+  const Scalar t89 = qdd[1] - t13;
+  const Scalar t90 = t89*Scalar(0.027505605189180073) + t18 - t80*Scalar(0.22705165731809812);
+  const Scalar t91 = t4 + t3;
+  const Scalar t92 = t10*Scalar(3.951179396225066) + t17 - t86 + t5*Scalar(14.321551915714982)
+      + t89*Scalar(0.007141163400685967) + t91*Scalar(0.03034994445291536)
+      - t82*Scalar(0.04684218857403082) - t80*Scalar(0.3441116178545946);
+  const Scalar t93 = t10*Scalar(15.21875) + t17 - t16 + t3*Scalar(1046.5241870210727)
+      - t14*Scalar(140.0332052203065) - t4*Scalar(958.9686314655172) - t22*Scalar(4.25)
+      - t81*Scalar(48.187052801724136);
+  const Scalar t94 = t83*c23 - t85*s23;
+  const Scalar t95 = t16 - t86;
+  const Scalar t96 = t90 - t92*Scalar(0.2530889893168086);
+  const Scalar t97 = t88 - t93*Scalar(0.0018073498276257956);
+  const Scalar t98 = t96*c2 - t97*s2;
+  const Scalar t99 = t79 + t81;
+  tau[0] = t98*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t94*Scalar(0.004704);
+  tau[1] = t99*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214)) + (t95*Scalar(0.0070992) - t9*Scalar(37.2347379)));
+  tau[2] = t79*Scalar(0.372123081);
+  tau[3] = -t72*Scalar(0.0003);
+  tau[4] = -t66*Scalar(0.00024216);
+  tau[5] = t63*Scalar(4e-05);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 176 mul, 144 add, 0 div, 8 sin/cos, 0 sqrt.
+// 174 mul, 141 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -377,7 +375,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t20 = t19*c3 - t15*s3;
   const Scalar t21 = t15*c3 + t19*s3;
   const Scalar t22 = t7 - t5;
-  const Scalar t23 = t22*Scalar(579.486546966488) - t10*Scalar(201.43800532577552);
+  const Scalar t23 = t22 - t10*Scalar(0.3476146364057434);
   const Scalar t24 = s23*qd[0];
   const Scalar t25 = c23*qd[0];
   const Scalar t26 = t25*t11;
@@ -398,7 +396,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t40 = t36*Scalar(21.334975369458128) + t39 - t20*Scalar(21.27093596059113);
   const Scalar t41 = t27 + t26;
   const Scalar t42 = t29 - t28;
-  const Scalar t43 = t23*Scalar(0.03670652247569992) + (t41*Scalar(21.334975369458128) - t42);
+  const Scalar t43 = t23*Scalar(21.27093596059113) + (t41*Scalar(21.334975369458128) - t42);
   // Link 5, outward
   const Scalar t44 = t30*c5 + t32*s5;
   const Scalar t45 = t32*c5 - t30*s5;
@@ -419,75 +417,73 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t60 = t53*c5 + t52*s5;
   // Link 6, outward
   const Scalar t61 = t45 + qd[5];
-  const Scalar t62 = t61*Scalar(0.6841817186644773);
-  const Scalar t63 = t34*c5 - t44*qd[4] - t33*s5;
-  const Scalar t64 = t63 + qdd[5];
+  const Scalar t62 = t34*c5 - t44*qd[4] - t33*s5;
+  const Scalar t63 = t62 + qdd[5];
   // Link 5, inward
-  const Scalar t65 = t62*t46 - t59;
-  const Scalar t66 = t47*Scalar(0.3771022798056559) + t57 - t65*Scalar(0.09104273078360534);
-  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
-  const Scalar t68 = t60 + t62*t44;
-  const Scalar t69 = t54*Scalar(0.3771022798056559) - t48 - t68*Scalar(0.09104273078360534);
-  const Scalar t70 = t55*c5 + t56*s5;
-  const Scalar t71 = t56*c5 - t55*s5;
+  const Scalar t64 = t59*Scalar(0.09104273078360534)
+      + (t47*Scalar(0.3771022798056559) + (t57 - t61*(t46*Scalar(0.062289772019434406))));
+  const Scalar t65 = t44*(t46*Scalar(1.3333333333333333)) - t63*Scalar(0.13333333333333333);
+  const Scalar t66 = t54 - t44*Scalar(0.16518004625041294)*t61 - t48*Scalar(2.6518004625041294)
+      - t60*Scalar(0.24142715559960357);
+  const Scalar t67 = t55*c5 + t56*s5;
+  const Scalar t68 = t56*c5 - t55*s5;
   // Link 4, inward
-  const Scalar t72 = t67*s5 + t33;
-  const Scalar t73 = t66*c5
-      + (t72*Scalar(0.4671732901457581) - t31*(t32*Scalar(2.4915908807773763)));
-  const Scalar t74 = t30*(t32*Scalar(2.0244175906316184)) - t69;
-  const Scalar t75 = t67*c5 - t30*t31;
-  const Scalar t76 = t75*Scalar(0.4671732901457581) - t34*Scalar(2.4915908807773763) - t66*s5;
-  const Scalar t77 = t58*s4 + t70*c4;
-  const Scalar t78 = t58*c4 - t70*s4;
+  const Scalar t69 = t65*s5 + t33;
+  const Scalar t70 = t64*(c5*Scalar(0.0017256656004092366)) - t31*(t32*Scalar(0.00429965267325087))
+      + t69*Scalar(0.0008061848762345381);
+  const Scalar t71 = t30*(t32*Scalar(0.2763605442176871)) - t66*Scalar(0.051479591836734694);
+  const Scalar t72 = t65*c5 - (t34*Scalar(5.333333333333333) + t30*t31)
+      - t64*(s5*Scalar(2.1405333333333334));
+  const Scalar t73 = t58*s4 + t67*c4;
+  const Scalar t74 = t58*c4 - t67*s4;
   // Link 3, inward
-  const Scalar t79 = t39*Scalar(0.029444357416787054) + t36 - t77*Scalar(0.003341862043757506);
-  const Scalar t80 = t71*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
-  const Scalar t81 = t37 - t38;
-  const Scalar t82 = t73*c4
-      + (t78*Scalar(1.942394418836427) + (t23 - t42*Scalar(16.621462719571447) + (t27*Scalar(466.51149869191477) + t26*Scalar(487.58136445745606) - t81*Scalar(7.325277189485487))))
-      + t74*s4;
-  const Scalar t83 = t76
-      + (t78*Scalar(0.09104273078360534) + (t23*Scalar(0.029444357416787054) + (t36*Scalar(7.325277189485487) + t28*Scalar(21.069865765541298) + t41*Scalar(16.621462719571447))));
-  const Scalar t84 = t71 + t21*Scalar(187.41319444444446);
-  const Scalar t85 = t74*c4 - t73*s4;
-  const Scalar t86 = t29 + t28;
-  const Scalar t87 = t37 - t49;
-  const Scalar t88 = t85*Scalar(0.0017256656004092366)
-      + (t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996) + t87*Scalar(0.028683086443649003) - t86*Scalar(0.012640978859357558) - t20 - t84*Scalar(0.0001571093086805868) - t77*Scalar(0.0033519232310129134));
-  const Scalar t89 = t79*c3 - t80*s3;
-  const Scalar t90 = t79*s3 + t80*c3;
-  const Scalar t91 = t78*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
+  const Scalar t75 = t39*Scalar(0.029444357416787054) + t36 - t73*Scalar(0.003341862043757506);
+  const Scalar t76 = t68*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
+  const Scalar t77 = t37 - t49;
+  const Scalar t78 = c23*qdd[0] - t71*c4;
+  const Scalar t79 = t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996)
+      + t77*Scalar(0.028683086443649003) - t20 - t21*Scalar(0.029444357416787054)
+      - t68*Scalar(0.0001571093086805868) - t73*Scalar(0.0033519232310129134) - t70*s4
+      - t78*Scalar(0.012640978859357558);
+  const Scalar t80 = t75*c3 - t76*s3;
+  const Scalar t81 = t75*s3 + t76*c3;
+  const Scalar t82 = t74*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
+  const Scalar t83 = t72*Scalar(0.06377551020408163)
+      + (t74*Scalar(0.012428571428571428) + (t23*Scalar(2.329278273809524) + (t41*Scalar(2.2690558035714288) + (t28*Scalar(2.8763233418367347) + t36))));
+  const Scalar t84 = t70*c4 + t23;
+  const Scalar t85 = t71*s4
+      + (t74*Scalar(0.26516326530612244) + (t26*Scalar(66.5614900085034) + (t38 - t37) + t27*Scalar(63.68516666666667) - t42*Scalar(2.2690558035714288)))
+      + t84*Scalar(79.10779783163265);
   // Link 2, inward
-  const Scalar t92 = (t0*t0);
-  const Scalar t93 = t92 + t17;
-  const Scalar t94 = t93*Scalar(0.027505605189180073) - t14 - t90*Scalar(0.22705165731809812);
-  const Scalar t95 = qdd[1] - t13;
-  const Scalar t96 = t95*Scalar(0.027505605189180073) + t18 - t89*Scalar(0.22705165731809812);
-  const Scalar t97 = t96*c2 - t94*s2;
-  const Scalar t98 = t4 + t3;
-  const Scalar t99 = t17 - t92;
-  const Scalar t100 = t83*c3 - t89*Scalar(125.3451678709356) - t82*s3;
-  const Scalar t101 = t100*Scalar(0.0006948082886184033)
-      + (t5*Scalar(3.624627099796509) + t10 + t95*Scalar(0.0018073498276257956) + t99*Scalar(0.2530889893168086) + t98*Scalar(0.007681236767409631) - t91*Scalar(0.011855242163588823));
-  const Scalar t102 = t16 - t17;
-  const Scalar t103 = t82*c3 + t83*s3;
-  const Scalar t104 = t103*Scalar(0.0006948082886184033)
-      + (t3*Scalar(1.8914353090187617) + t10*Scalar(0.027505605189180073) - t4*Scalar(1.7331917907777477) - (t102*Scalar(0.0018073498276257956) + t14*Scalar(0.2530889893168086) + t22*Scalar(0.007681236767409631)) - t90*Scalar(0.08709086157499123));
-  const Scalar t105 = t101*c2 - t104*s2;
-  const Scalar t106 = t16 - t92;
-  const Scalar t107 = t88 + t90;
-  const Scalar t108 = t97 - t105;
-  tau[0] = t108*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0];
-  tau[1] = t107*Scalar(0.372123081)
-      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + t106*Scalar(0.0070992) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214) - t9*Scalar(37.2347379)));
-  tau[2] = t88*Scalar(0.372123081);
-  tau[3] = -t76*Scalar(0.00064216);
-  tau[4] = -t69*Scalar(0.00064216);
-  tau[5] = t64*Scalar(4e-05);
+  const Scalar t86 = (t0*t0);
+  const Scalar t87 = t86 + t17;
+  const Scalar t88 = t87*Scalar(0.027505605189180073) - t14 - t81*Scalar(0.22705165731809812);
+  const Scalar t89 = qdd[1] - t13;
+  const Scalar t90 = t89*Scalar(0.027505605189180073) + t18 - t80*Scalar(0.22705165731809812);
+  const Scalar t91 = t4 + t3;
+  const Scalar t92 = t10*Scalar(3.951179396225066) + t17 - t86 + t5*Scalar(14.321551915714982)
+      + t89*Scalar(0.007141163400685967) + t91*Scalar(0.03034994445291536)
+      - t82*Scalar(0.04684218857403082) - t80*Scalar(0.3441116178545946);
+  const Scalar t93 = t10*Scalar(15.21875) + t17 - t16 + t3*Scalar(1046.5241870210727)
+      - t14*Scalar(140.0332052203065) - t4*Scalar(958.9686314655172) - t22*Scalar(4.25)
+      - t81*Scalar(48.187052801724136);
+  const Scalar t94 = t83*c23 - t85*s23;
+  const Scalar t95 = t16 - t86;
+  const Scalar t96 = t90 - t92*Scalar(0.2530889893168086);
+  const Scalar t97 = t88 - t93*Scalar(0.0018073498276257956);
+  const Scalar t98 = t96*c2 - t97*s2;
+  const Scalar t99 = t79 + t81;
+  tau[0] = t98*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t94*Scalar(0.004704);
+  tau[1] = t99*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214)) + (t95*Scalar(0.0070992) - t9*Scalar(37.2347379)));
+  tau[2] = t79*Scalar(0.372123081);
+  tau[3] = -t72*Scalar(0.0003);
+  tau[4] = -t66*Scalar(0.00024216);
+  tau[5] = t63*Scalar(4e-05);
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 125 mul, 78 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 123 mul, 77 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -498,100 +494,97 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
-  const Scalar t4 = t0*Scalar(2.8854097268487675) + c2*Scalar(2.876748834110593)
-      - t1*Scalar(0.13524317121918722);
+  const Scalar t0 = c2*c3 - s2*s3;
+  const Scalar t1 = c2*s3 + c3*s2;
   // Link 5, outward
-  const Scalar t5 = t2*c5 + t1*s5;
-  const Scalar t6 = t1*c4 - t4*s4;
-  const Scalar t7 = t4*c4 + t1*s4;
-  const Scalar t8 = t7*Scalar(10.8072) + t5*Scalar(6.054);
-  const Scalar t9 = t6*c5 - t0*s5;
-  const Scalar t10 = t3*Scalar(0.00064216) - t9*Scalar(0.000432288);
+  const Scalar t2 = c5*s4;
+  const Scalar t3 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t4 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t5 = t4*Scalar(5.1353815659068385) + t2;
+  const Scalar t6 = t3*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t7 = t6*Scalar(0.001243584) + c4*Scalar(0.00064216);
   // Link 6, outward
-  const Scalar t11 = t1*c5 - t2*s5;
+  const Scalar t8 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t12 = t3*c5;
-  const Scalar t13 = t3*s5;
+  const Scalar t9 = c4*s5;
   // Link 4, inward
-  const Scalar t14 = t8*c5 + (t2*Scalar(7.5) - t11*s5);
-  const Scalar t15 = t8*s5 + (t11*c5 + t1*Scalar(40));
-  const Scalar t16 = t12*c4 - t5*s4;
-  const Scalar t17 = t5*c4 + t12*s4;
+  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
+  const Scalar t11 = t10 + s4;
+  const Scalar t12 = t11*Scalar(0.24051412298930194);
+  const Scalar t13 = t12 + t5*(c5*Scalar(0.19414300007696453));
   // Link 3, inward
-  const Scalar t18 = t10*(s4*Scalar(140.8609420779806))
-      + (t17*Scalar(0.17569979716024342) + (t0*Scalar(42.198420103673655) + c2*Scalar(52.41760775862069) - t1*Scalar(1.5034987745098038)))
-      + t14*(c4*Scalar(0.005634437683119224));
-  const Scalar t19 = t17*Scalar(0.00823529411764706)
-      + (t0*Scalar(1.5034987745098038) + c2*Scalar(1.5434027777777777))
-      - t15*Scalar(0.005634437683119224);
-  const Scalar t20 = t10*c4
-      + (t16*Scalar(0.001247328) - (t13*Scalar(5.8464e-05) + (t0*Scalar(0.0038087875) + t1*Scalar(0.1340594295))))
-      - t14*(s4*Scalar(4e-05));
-  const Scalar t21 = t16*c3 - t13*s3;
-  const Scalar t22 = t16*s3 + t13*c3;
-  const Scalar t23 = t17*Scalar(0.11349753694581281) + (t0*Scalar(33.962364532019706) - t1);
+  const Scalar t14 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t15 = t13*s4 + c5;
+  const Scalar t16 = t15*Scalar(0.001247328)
+      + (t7*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05) - t14*Scalar(0.010956925)));
+  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  // Link 5, outward
+  const Scalar t18 = t2*Scalar(0.19414300007696453) + s4;
+  const Scalar t19 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t20 = t19*Scalar(0.001247328) + c4*Scalar(0.00064216);
+  // Link 4, inward
+  const Scalar t21 = t12 + t18*c5;
+  const Scalar t22 = c4*s23;
+  const Scalar t23 = s23*s4;
+  // Link 5, outward
+  const Scalar t24 = t22*c5 + c23*s5;
+  const Scalar t25 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t26 = t23*Scalar(2.8854097268487675) - t0*c4 + t25*s4;
+  const Scalar t27 = t0*s4 + t22*Scalar(2.8854097268487675) + t25*c4;
+  const Scalar t28 = t27*Scalar(1.785133795837463) + t24;
+  const Scalar t29 = t26*c5 + t1*s5;
+  const Scalar t30 = t29*Scalar(0.000432288) + t23*Scalar(0.00064216);
+  // Link 6, outward
+  const Scalar t31 = c23*c5 - t22*s5;
+  // Link 5, inward
+  const Scalar t32 = t23*c5;
+  const Scalar t33 = t23*s5;
+  // Link 4, inward
+  const Scalar t34 = t28*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t31*(s5*Scalar(4e-05)));
+  const Scalar t35 = t28*(s5*Scalar(0.15135)) + (t31*(c5*Scalar(0.025)) + c23);
+  const Scalar t36 = t32*c4 - t24*s4;
+  const Scalar t37 = t24*c4 + t32*s4;
+  // Link 3, inward
+  const Scalar t38 = t0*Scalar(0.1293554295) + c23*Scalar(0.004704)
+      + (t1*Scalar(0.0038087875) + t33*Scalar(5.8464e-05)) - t36*Scalar(0.001247328) - t30*c4
+      + t34*s4;
+  const Scalar t39 = t36*c3 - t33*s3;
+  const Scalar t40 = t36*s3 + t33*c3;
+  const Scalar t41 = t37*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t35*Scalar(0.14602637145001907);
+  const Scalar t42 = t30*s4
+      + (t37*Scalar(0.001247328) + (c2*Scalar(0.372123081) - c23*Scalar(0.0106736385) + s23*Scalar(0.299575024)))
+      + t34*c4;
   // Link 2, inward
-  const Scalar t24 = t19*c3
-      + (s2 - t21*Scalar(0.03789046653144016) - t23*Scalar(1.5434027777777777)) - t18*s3;
-  const Scalar t25 = t22*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t19*s3
-      - t18*c3;
-  // Link 5, outward
-  const Scalar t26 = c5*s4;
-  const Scalar t27 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t28 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t29 = t28*Scalar(5.1353815659068385) + t26;
-  const Scalar t30 = t27*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t31 = t30*Scalar(0.001243584) + c4*Scalar(0.00064216);
-  // Link 6, outward
-  const Scalar t32 = s4*Scalar(4e-05)*s5;
-  // Link 5, inward
-  const Scalar t33 = c4*s5;
-  // Link 4, inward
-  const Scalar t34 = t32*(s5*Scalar(3333.3333333333335));
-  const Scalar t35 = t34 + s4;
-  const Scalar t36 = t35*Scalar(0.24051412298930194);
-  const Scalar t37 = t29*(c5*Scalar(0.19414300007696453)) + t36;
-  // Link 3, inward
-  const Scalar t38 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t39 = t37*s4 + c5;
-  const Scalar t40 = t39*Scalar(0.001247328)
-      + (t31*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05) - t38*Scalar(0.010956925)));
-  const Scalar t41 = t38*Scalar(8.81076388888889) - (t33*c3 + c5*s3);
-  // Link 5, outward
-  const Scalar t42 = t26*Scalar(0.19414300007696453) + s4;
-  const Scalar t43 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t44 = t43*Scalar(0.001247328) + c4*Scalar(0.00064216);
-  // Link 4, inward
-  const Scalar t45 = t36 + t42*c5;
-  const Scalar t46 = t32*c5;
-  const Scalar t47 = t45*s4 + c5;
-  const Scalar t48 = t24*Scalar(10.123203285420944) + t21;
-  const Scalar t49 = t22 - t25*Scalar(10.123203285420944);
-  const Scalar t50 = t48*c2 - t49*s2;
-  M[0] = Scalar(3.153482265) - t50*Scalar(0.00070128);
-  M[6] = t20 + (t22*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)));
-  M[7] = t40 + (Scalar(1.748114002) - t41*Scalar(0.001243584));
-  M[12] = t20;
-  M[13] = t40;
-  M[14] = t47*Scalar(0.001247328) + (t44*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05)));
-  M[18] = t15*Scalar(4e-05);
-  M[19] = t46 - t29*(s5*Scalar(0.00024216));
-  M[20] = t46 - t42*(s5*Scalar(0.001247328));
+  const Scalar t43 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
+      - t37*Scalar(0.17517241379310344) - t39*Scalar(0.03789046653144016);
+  const Scalar t44 = t8*c5;
+  const Scalar t45 = t43 + s2;
+  const Scalar t46 = t21*s4 + c5;
+  const Scalar t47 = t45*Scalar(10.123203285420944) + t39;
+  const Scalar t48 = s2 - t40*Scalar(0.000269866077947495);
+  M[0] = Scalar(3.153482265) - t48*(s2*Scalar(1.601861202)) - t41*(c23*Scalar(0.010956925))
+      + t42*s23 - t47*(c2*Scalar(0.00070128));
+  M[6] = t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)) - t38;
+  M[7] = t16 + (Scalar(1.748114002) - t17*Scalar(0.001243584));
+  M[12] = -t38;
+  M[13] = t16;
+  M[14] = t46*Scalar(0.001247328) + (t20*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05)));
+  M[18] = t35*Scalar(0.0016);
+  M[19] = t44 - t5*(s5*Scalar(0.00024216));
+  M[20] = t44 - t18*(s5*Scalar(0.001247328));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.00164);
-  M[24] = t10;
-  M[25] = t31;
-  M[26] = t44;
+  M[24] = t30;
+  M[25] = t7;
+  M[26] = t20;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
-  M[30] = t11*Scalar(4e-05);
-  M[31] = t32;
-  M[32] = t32;
+  M[30] = t31*Scalar(4e-05);
+  M[31] = t8;
+  M[32] = t8;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(4e-05);
@@ -613,7 +606,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 125 mul, 78 add, 0 div, 8 sin/cos, 0 sqrt.
+// 127 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -624,6 +617,8 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -632,100 +627,97 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
-  const Scalar t4 = t0*Scalar(2.8854097268487675) + c2*Scalar(2.876748834110593)
-      - t1*Scalar(0.13524317121918722);
+  const Scalar t0 = c2*c3 - s2*s3;
+  const Scalar t1 = c2*s3 + c3*s2;
   // Link 5, outward
-  const Scalar t5 = t2*c5 + t1*s5;
-  const Scalar t6 = t1*c4 - t4*s4;
-  const Scalar t7 = t4*c4 + t1*s4;
-  const Scalar t8 = t7*Scalar(10.8072) + t5*Scalar(6.054);
-  const Scalar t9 = t6*c5 - t0*s5;
-  const Scalar t10 = t3*Scalar(0.00064216) - t9*Scalar(0.000432288);
+  const Scalar t2 = c5*s4;
+  const Scalar t3 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t4 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t5 = t4*Scalar(5.1353815659068385) + t2;
+  const Scalar t6 = t3*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t7 = t6*Scalar(0.001243584) + c4*Scalar(0.00064216);
   // Link 6, outward
-  const Scalar t11 = t1*c5 - t2*s5;
+  const Scalar t8 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t12 = t3*c5;
-  const Scalar t13 = t3*s5;
+  const Scalar t9 = c4*s5;
   // Link 4, inward
-  const Scalar t14 = t8*c5 + (t2*Scalar(7.5) - t11*s5);
-  const Scalar t15 = t8*s5 + (t11*c5 + t1*Scalar(40));
-  const Scalar t16 = t12*c4 - t5*s4;
-  const Scalar t17 = t5*c4 + t12*s4;
+  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
+  const Scalar t11 = t10 + s4;
+  const Scalar t12 = t11*Scalar(0.24051412298930194);
+  const Scalar t13 = t12 + t5*(c5*Scalar(0.19414300007696453));
   // Link 3, inward
-  const Scalar t18 = t10*(s4*Scalar(140.8609420779806))
-      + (t17*Scalar(0.17569979716024342) + (t0*Scalar(42.198420103673655) + c2*Scalar(52.41760775862069) - t1*Scalar(1.5034987745098038)))
-      + t14*(c4*Scalar(0.005634437683119224));
-  const Scalar t19 = t17*Scalar(0.00823529411764706)
-      + (t0*Scalar(1.5034987745098038) + c2*Scalar(1.5434027777777777))
-      - t15*Scalar(0.005634437683119224);
-  const Scalar t20 = t10*c4
-      + (t16*Scalar(0.001247328) - (t13*Scalar(5.8464e-05) + (t0*Scalar(0.0038087875) + t1*Scalar(0.1340594295))))
-      - t14*(s4*Scalar(4e-05));
-  const Scalar t21 = t16*c3 - t13*s3;
-  const Scalar t22 = t16*s3 + t13*c3;
-  const Scalar t23 = t17*Scalar(0.11349753694581281) + (t0*Scalar(33.962364532019706) - t1);
+  const Scalar t14 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t15 = t13*s4 + c5;
+  const Scalar t16 = t15*Scalar(0.001247328)
+      + (t7*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05) - t14*Scalar(0.010956925)));
+  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  // Link 5, outward
+  const Scalar t18 = t2*Scalar(0.19414300007696453) + s4;
+  const Scalar t19 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t20 = t19*Scalar(0.001247328) + c4*Scalar(0.00064216);
+  // Link 4, inward
+  const Scalar t21 = t12 + t18*c5;
+  const Scalar t22 = c4*s23;
+  const Scalar t23 = s23*s4;
+  // Link 5, outward
+  const Scalar t24 = t22*c5 + c23*s5;
+  const Scalar t25 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t26 = t23*Scalar(2.8854097268487675) - t0*c4 + t25*s4;
+  const Scalar t27 = t0*s4 + t22*Scalar(2.8854097268487675) + t25*c4;
+  const Scalar t28 = t27*Scalar(1.785133795837463) + t24;
+  const Scalar t29 = t26*c5 + t1*s5;
+  const Scalar t30 = t29*Scalar(0.000432288) + t23*Scalar(0.00064216);
+  // Link 6, outward
+  const Scalar t31 = c23*c5 - t22*s5;
+  // Link 5, inward
+  const Scalar t32 = t23*c5;
+  const Scalar t33 = t23*s5;
+  // Link 4, inward
+  const Scalar t34 = t28*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t31*(s5*Scalar(4e-05)));
+  const Scalar t35 = t28*(s5*Scalar(0.15135)) + (t31*(c5*Scalar(0.025)) + c23);
+  const Scalar t36 = t32*c4 - t24*s4;
+  const Scalar t37 = t24*c4 + t32*s4;
+  // Link 3, inward
+  const Scalar t38 = t0*Scalar(0.1293554295) + c23*Scalar(0.004704)
+      + (t1*Scalar(0.0038087875) + t33*Scalar(5.8464e-05)) - t36*Scalar(0.001247328) - t30*c4
+      + t34*s4;
+  const Scalar t39 = t36*c3 - t33*s3;
+  const Scalar t40 = t36*s3 + t33*c3;
+  const Scalar t41 = t37*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t35*Scalar(0.14602637145001907);
+  const Scalar t42 = t30*s4
+      + (t37*Scalar(0.001247328) + (c2*Scalar(0.372123081) - c23*Scalar(0.0106736385) + s23*Scalar(0.299575024)))
+      + t34*c4;
   // Link 2, inward
-  const Scalar t24 = t19*c3
-      + (s2 - t21*Scalar(0.03789046653144016) - t23*Scalar(1.5434027777777777)) - t18*s3;
-  const Scalar t25 = t22*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t19*s3
-      - t18*c3;
-  // Link 5, outward
-  const Scalar t26 = c5*s4;
-  const Scalar t27 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t28 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t29 = t28*Scalar(5.1353815659068385) + t26;
-  const Scalar t30 = t27*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t31 = t30*Scalar(0.001243584) + c4*Scalar(0.00064216);
-  // Link 6, outward
-  const Scalar t32 = s4*Scalar(4e-05)*s5;
-  // Link 5, inward
-  const Scalar t33 = c4*s5;
-  // Link 4, inward
-  const Scalar t34 = t32*(s5*Scalar(3333.3333333333335));
-  const Scalar t35 = t34 + s4;
-  const Scalar t36 = t35*Scalar(0.24051412298930194);
-  const Scalar t37 = t29*(c5*Scalar(0.19414300007696453)) + t36;
-  // Link 3, inward
-  const Scalar t38 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t39 = t37*s4 + c5;
-  const Scalar t40 = t39*Scalar(0.001247328)
-      + (t31*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05) - t38*Scalar(0.010956925)));
-  const Scalar t41 = t38*Scalar(8.81076388888889) - (t33*c3 + c5*s3);
-  // Link 5, outward
-  const Scalar t42 = t26*Scalar(0.19414300007696453) + s4;
-  const Scalar t43 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t44 = t43*Scalar(0.001247328) + c4*Scalar(0.00064216);
-  // Link 4, inward
-  const Scalar t45 = t36 + t42*c5;
-  const Scalar t46 = t32*c5;
-  const Scalar t47 = t45*s4 + c5;
-  const Scalar t48 = t24*Scalar(10.123203285420944) + t21;
-  const Scalar t49 = t22 - t25*Scalar(10.123203285420944);
-  const Scalar t50 = t48*c2 - t49*s2;
-  M[0] = Scalar(3.153482265) - t50*Scalar(0.00070128);
-  M[6] = t20 + (t22*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)));
-  M[7] = t40 + (Scalar(1.748114002) - t41*Scalar(0.001243584));
-  M[12] = t20;
-  M[13] = t40;
-  M[14] = t47*Scalar(0.001247328) + (t44*c4 + (Scalar(0.313105249) - t33*Scalar(5.8464e-05)));
-  M[18] = t15*Scalar(4e-05);
-  M[19] = t46 - t29*(s5*Scalar(0.00024216));
-  M[20] = t46 - t42*(s5*Scalar(0.001247328));
+  const Scalar t43 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
+      - t37*Scalar(0.17517241379310344) - t39*Scalar(0.03789046653144016);
+  const Scalar t44 = t8*c5;
+  const Scalar t45 = t43 + s2;
+  const Scalar t46 = t21*s4 + c5;
+  const Scalar t47 = t45*Scalar(10.123203285420944) + t39;
+  const Scalar t48 = s2 - t40*Scalar(0.000269866077947495);
+  M[0] = Scalar(3.153482265) - t48*(s2*Scalar(1.601861202)) - t41*(c23*Scalar(0.010956925))
+      + t42*s23 - t47*(c2*Scalar(0.00070128));
+  M[6] = t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)) - t38;
+  M[7] = t16 + (Scalar(1.748114002) - t17*Scalar(0.001243584));
+  M[12] = -t38;
+  M[13] = t16;
+  M[14] = t46*Scalar(0.001247328) + (t20*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05)));
+  M[18] = t35*Scalar(0.0016);
+  M[19] = t44 - t5*(s5*Scalar(0.00024216));
+  M[20] = t44 - t18*(s5*Scalar(0.001247328));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.00164);
-  M[24] = t10;
-  M[25] = t31;
-  M[26] = t44;
+  M[24] = t30;
+  M[25] = t7;
+  M[26] = t20;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
-  M[30] = t11*Scalar(4e-05);
-  M[31] = t32;
-  M[32] = t32;
+  M[30] = t31*Scalar(4e-05);
+  M[31] = t8;
+  M[32] = t8;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(4e-05);
@@ -747,7 +739,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 28 mul, 12 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 22 mul, 10 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -758,34 +750,31 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 5, outward
-  const Scalar t2 = t0*s4;
+  const Scalar t2 = t0*(s4*Scalar(0.0282528));
   const Scalar t3 = t0*(c4*c5) + t1*s5;
+  const Scalar t4 = t3*Scalar(0.0282528);
   // Link 5, inward
-  const Scalar t4 = t2*c5;
-  const Scalar t5 = t2*s5;
-  // Link 4, inward
-  const Scalar t6 = t4*c4 - t3*s4;
+  const Scalar t5 = t2*c5;
+  const Scalar t6 = t2*s5;
   // Link 3, inward
-  const Scalar t7 = t3*c4 + t4*s4;
-  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.45420895) - t1*Scalar(0.24892875));
-  // Link 2, inward
-  const Scalar t9 = t6*s3 + t5*c3;
-  const Scalar t10 = t6*c3 - t5*s3;
-  const Scalar t11 = t10*s2 + t9*c2;
-  g[0] = t11*Scalar(0.0282528);
-  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t8;
-  g[2] = -t8;
-  g[3] = t5*Scalar(0.0282528);
-  g[4] = -t3*Scalar(0.0282528);
+  const Scalar t7 = t4*c4 + (t5*s4 + (t0*Scalar(8.45420895) - t1*Scalar(0.24892875)));
+  const Scalar t8 = t5*c4 - t4*s4;
+  g[0] = t8*s23 + t6*c23;
+  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t7;
+  g[2] = -t7;
+  g[3] = t6;
+  g[4] = -t4;
   g[5] = Scalar(0);
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// 26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -796,6 +785,8 @@ void gravity(const Scalar* q, Scalar* g) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -804,34 +795,31 @@ void gravity(const Scalar* q, Scalar* g) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 5, outward
-  const Scalar t2 = t0*s4;
+  const Scalar t2 = t0*(s4*Scalar(0.0282528));
   const Scalar t3 = t0*(c4*c5) + t1*s5;
+  const Scalar t4 = t3*Scalar(0.0282528);
   // Link 5, inward
-  const Scalar t4 = t2*c5;
-  const Scalar t5 = t2*s5;
-  // Link 4, inward
-  const Scalar t6 = t4*c4 - t3*s4;
+  const Scalar t5 = t2*c5;
+  const Scalar t6 = t2*s5;
   // Link 3, inward
-  const Scalar t7 = t3*c4 + t4*s4;
-  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.45420895) - t1*Scalar(0.24892875));
-  // Link 2, inward
-  const Scalar t9 = t6*s3 + t5*c3;
-  const Scalar t10 = t6*c3 - t5*s3;
-  const Scalar t11 = t10*s2 + t9*c2;
-  g[0] = t11*Scalar(0.0282528);
-  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t8;
-  g[2] = -t8;
-  g[3] = t5*Scalar(0.0282528);
-  g[4] = -t3*Scalar(0.0282528);
+  const Scalar t7 = t4*c4 + (t5*s4 + (t0*Scalar(8.45420895) - t1*Scalar(0.24892875)));
+  const Scalar t8 = t5*c4 - t4*s4;
+  g[0] = t8*s23 + t6*c23;
+  g[1] = s2*Scalar(1.024164) - c2*Scalar(37.2347379) - t7;
+  g[2] = -t7;
+  g[3] = t6;
+  g[4] = -t4;
   g[5] = Scalar(0);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 153 mul, 107 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 151 mul, 105 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -914,54 +902,55 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t56 = t51*s5 + t28;
   const Scalar t57 = t50*c5 + (t56*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
   const Scalar t58 = t6*(t8*Scalar(2.0244175906316184)) - t53;
-  const Scalar t59 = t51*c5 - t6*t7;
-  const Scalar t60 = t59*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t50*s5;
-  const Scalar t61 = t45*s4 + t54*c4;
-  const Scalar t62 = t45*c4 - t54*s4;
+  const Scalar t59 = t51*c5 + (t27*Scalar(5.333333333333333) - t6*t7)
+      - t50*(s5*Scalar(2.1405333333333334));
+  const Scalar t60 = t45*s4 + t54*c4;
+  const Scalar t61 = t45*c4 - t54*s4;
   // Link 3, inward
-  const Scalar t63 = t33*Scalar(0.029444357416787054) - t30 - t61*Scalar(0.003341862043757506);
-  const Scalar t64 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
-  const Scalar t65 = t31 - t32;
-  const Scalar t66 = t57*c4
-      + (t62*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t65*Scalar(7.325277189485487))))
+  const Scalar t62 = t33*Scalar(0.029444357416787054) - t30 - t60*Scalar(0.003341862043757506);
+  const Scalar t63 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
+  const Scalar t64 = t55 + t23*Scalar(1376.7729371921182);
+  const Scalar t65 = t58*c4 - t57*s4;
+  const Scalar t66 = t31 - t38;
+  const Scalar t67 = t65*Scalar(0.00064216)
+      + (t66*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t64*Scalar(5.8464e-05) - t60*Scalar(0.001247328));
+  const Scalar t68 = t62*c3 - t63*s3;
+  const Scalar t69 = t62*s3 + t63*c3;
+  const Scalar t70 = t61*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
+  const Scalar t71 = t59*Scalar(0.02217258027859847)
+      + (t61*Scalar(0.00432099244469327) + (t25*Scalar(0.0013974629807533855) + (t26*Scalar(1.5777473767065957) + t27 - t30*Scalar(0.34766605876842405))));
+  const Scalar t72 = t31 - t32;
+  const Scalar t73 = t57*c4
+      + (t61*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t72*Scalar(7.325277189485487))))
       + t58*s4;
-  const Scalar t67 = t60
-      + (t62*Scalar(0.09104273078360534) + (t25*Scalar(0.029444357416787054) + (t26*Scalar(33.242925439142894) + t27*Scalar(21.069865765541298) - t30*Scalar(7.325277189485487))));
-  const Scalar t68 = t55 + t23*Scalar(1376.7729371921182);
-  const Scalar t69 = t58*c4 - t57*s4;
-  const Scalar t70 = t31 - t38;
-  const Scalar t71 = t69*Scalar(0.00064216)
-      + (t70*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t68*Scalar(5.8464e-05) - t61*Scalar(0.001247328));
-  const Scalar t72 = t63*c3 - t64*s3;
-  const Scalar t73 = t63*s3 + t64*c3;
-  const Scalar t74 = t62*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
   // Link 2, inward
-  const Scalar t75 = (t0*t0);
-  const Scalar t76 = t75 + t18;
-  const Scalar t77 = t76*Scalar(0.027505605189180073) - t21 - t73*Scalar(0.22705165731809812);
-  const Scalar t78 = t19 - t21*Scalar(0.027505605189180073) - t72*Scalar(0.22705165731809812);
-  const Scalar t79 = t78*c2 - t77*s2;
-  const Scalar t80 = t18 - t75;
-  const Scalar t81 = t67*c3 - t72*Scalar(125.3451678709356) - t66*s3;
-  const Scalar t82 = t81*Scalar(0.0006948082886184033)
-      + (t15*Scalar(0.015362473534819262) + t2 + (t16*Scalar(3.624627099796509) - t21*Scalar(0.0018073498276257956)) + t80*Scalar(0.2530889893168086) - t74*Scalar(0.011855242163588823));
-  const Scalar t83 = t17 - t18;
-  const Scalar t84 = t66*c3 + t67*s3;
-  const Scalar t85 = t84*Scalar(0.0006948082886184033)
-      + (t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073) + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086)) - t83*Scalar(0.0018073498276257956) - t73*Scalar(0.08709086157499123));
-  const Scalar t86 = t82*c2 - t85*s2;
-  const Scalar t87 = t17 - t75;
-  const Scalar t88 = t79 - t86;
-  v[0] = t88*Scalar(0.924226165);
-  v[1] = t71 + (t73*Scalar(0.372123081) + (t87*Scalar(0.0070992) + t21*Scalar(1.601861202)));
-  v[2] = t71;
-  v[3] = -t60*Scalar(0.00064216);
+  const Scalar t74 = (t0*t0);
+  const Scalar t75 = t74 + t18;
+  const Scalar t76 = t75*Scalar(0.027505605189180073) - t21 - t69*Scalar(0.22705165731809812);
+  const Scalar t77 = t19 - t21*Scalar(0.027505605189180073) - t68*Scalar(0.22705165731809812);
+  const Scalar t78 = t77*c2 - t76*s2;
+  const Scalar t79 = t18 - t74;
+  const Scalar t80 = t68*Scalar(48.187052801724136) + t21;
+  const Scalar t81 = t15*Scalar(0.015362473534819262) + t2 + t16*Scalar(3.624627099796509)
+      + t79*Scalar(0.2530889893168086) - t70*Scalar(0.011855242163588823)
+      - t80*Scalar(0.0018073498276257956);
+  const Scalar t82 = t17 - t18;
+  const Scalar t83 = t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073)
+      + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086))
+      - t82*Scalar(0.0018073498276257956) - t69*Scalar(0.08709086157499123);
+  const Scalar t84 = t81*c2 - t83*s2;
+  const Scalar t85 = t17 - t74;
+  const Scalar t86 = t78 - t84;
+  v[0] = t86*Scalar(0.924226165) + (t73*(s23*Scalar(0.00064216)) - t71*(c23*Scalar(0.013530225)));
+  v[1] = t67 + (t69*Scalar(0.372123081) + (t85*Scalar(0.0070992) + t21*Scalar(1.601861202)));
+  v[2] = t67;
+  v[3] = -t59*Scalar(0.0003);
   v[4] = -t53*Scalar(0.00064216);
   v[5] = -t48*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 157 mul, 109 add, 0 div, 8 sin/cos, 0 sqrt.
+// 155 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -1054,55 +1043,56 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t56 = t51*s5 + t28;
   const Scalar t57 = t50*c5 + (t56*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
   const Scalar t58 = t6*(t8*Scalar(2.0244175906316184)) - t53;
-  const Scalar t59 = t51*c5 - t6*t7;
-  const Scalar t60 = t59*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t50*s5;
-  const Scalar t61 = t45*s4 + t54*c4;
-  const Scalar t62 = t45*c4 - t54*s4;
+  const Scalar t59 = t51*c5 + (t27*Scalar(5.333333333333333) - t6*t7)
+      - t50*(s5*Scalar(2.1405333333333334));
+  const Scalar t60 = t45*s4 + t54*c4;
+  const Scalar t61 = t45*c4 - t54*s4;
   // Link 3, inward
-  const Scalar t63 = t33*Scalar(0.029444357416787054) - t30 - t61*Scalar(0.003341862043757506);
-  const Scalar t64 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
-  const Scalar t65 = t31 - t32;
-  const Scalar t66 = t57*c4
-      + (t62*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t65*Scalar(7.325277189485487))))
+  const Scalar t62 = t33*Scalar(0.029444357416787054) - t30 - t60*Scalar(0.003341862043757506);
+  const Scalar t63 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
+  const Scalar t64 = t55 + t23*Scalar(1376.7729371921182);
+  const Scalar t65 = t58*c4 - t57*s4;
+  const Scalar t66 = t31 - t38;
+  const Scalar t67 = t65*Scalar(0.00064216)
+      + (t66*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t64*Scalar(5.8464e-05) - t60*Scalar(0.001247328));
+  const Scalar t68 = t62*c3 - t63*s3;
+  const Scalar t69 = t62*s3 + t63*c3;
+  const Scalar t70 = t61*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
+  const Scalar t71 = t59*Scalar(0.02217258027859847)
+      + (t61*Scalar(0.00432099244469327) + (t25*Scalar(0.0013974629807533855) + (t26*Scalar(1.5777473767065957) + t27 - t30*Scalar(0.34766605876842405))));
+  const Scalar t72 = t31 - t32;
+  const Scalar t73 = t57*c4
+      + (t61*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t72*Scalar(7.325277189485487))))
       + t58*s4;
-  const Scalar t67 = t60
-      + (t62*Scalar(0.09104273078360534) + (t25*Scalar(0.029444357416787054) + (t26*Scalar(33.242925439142894) + t27*Scalar(21.069865765541298) - t30*Scalar(7.325277189485487))));
-  const Scalar t68 = t55 + t23*Scalar(1376.7729371921182);
-  const Scalar t69 = t58*c4 - t57*s4;
-  const Scalar t70 = t31 - t38;
-  const Scalar t71 = t69*Scalar(0.00064216)
-      + (t70*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t68*Scalar(5.8464e-05) - t61*Scalar(0.001247328));
-  const Scalar t72 = t63*c3 - t64*s3;
-  const Scalar t73 = t63*s3 + t64*c3;
-  const Scalar t74 = t62*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
   // Link 2, inward
-  const Scalar t75 = (t0*t0);
-  const Scalar t76 = t75 + t18;
-  const Scalar t77 = t76*Scalar(0.027505605189180073) - t21 - t73*Scalar(0.22705165731809812);
-  const Scalar t78 = t19 - t21*Scalar(0.027505605189180073) - t72*Scalar(0.22705165731809812);
-  const Scalar t79 = t78*c2 - t77*s2;
-  const Scalar t80 = t18 - t75;
-  const Scalar t81 = t67*c3 - t72*Scalar(125.3451678709356) - t66*s3;
-  const Scalar t82 = t81*Scalar(0.0006948082886184033)
-      + (t15*Scalar(0.015362473534819262) + t2 + (t16*Scalar(3.624627099796509) - t21*Scalar(0.0018073498276257956)) + t80*Scalar(0.2530889893168086) - t74*Scalar(0.011855242163588823));
-  const Scalar t83 = t17 - t18;
-  const Scalar t84 = t66*c3 + t67*s3;
-  const Scalar t85 = t84*Scalar(0.0006948082886184033)
-      + (t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073) + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086)) - t83*Scalar(0.0018073498276257956) - t73*Scalar(0.08709086157499123));
-  const Scalar t86 = t82*c2 - t85*s2;
-  const Scalar t87 = t17 - t75;
-  const Scalar t88 = t79 - t86;
-  v[0] = t88*Scalar(0.924226165);
-  v[1] = t71 + (t73*Scalar(0.372123081) + (t87*Scalar(0.0070992) + t21*Scalar(1.601861202)));
-  v[2] = t71;
-  v[3] = -t60*Scalar(0.00064216);
+  const Scalar t74 = (t0*t0);
+  const Scalar t75 = t74 + t18;
+  const Scalar t76 = t75*Scalar(0.027505605189180073) - t21 - t69*Scalar(0.22705165731809812);
+  const Scalar t77 = t19 - t21*Scalar(0.027505605189180073) - t68*Scalar(0.22705165731809812);
+  const Scalar t78 = t77*c2 - t76*s2;
+  const Scalar t79 = t18 - t74;
+  const Scalar t80 = t68*Scalar(48.187052801724136) + t21;
+  const Scalar t81 = t15*Scalar(0.015362473534819262) + t2 + t16*Scalar(3.624627099796509)
+      + t79*Scalar(0.2530889893168086) - t70*Scalar(0.011855242163588823)
+      - t80*Scalar(0.0018073498276257956);
+  const Scalar t82 = t17 - t18;
+  const Scalar t83 = t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073)
+      + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086))
+      - t82*Scalar(0.0018073498276257956) - t69*Scalar(0.08709086157499123);
+  const Scalar t84 = t81*c2 - t83*s2;
+  const Scalar t85 = t17 - t74;
+  const Scalar t86 = t78 - t84;
+  v[0] = t86*Scalar(0.924226165) + (t73*(s23*Scalar(0.00064216)) - t71*(c23*Scalar(0.013530225)));
+  v[1] = t67 + (t69*Scalar(0.372123081) + (t85*Scalar(0.0070992) + t21*Scalar(1.601861202)));
+  v[2] = t67;
+  v[3] = -t59*Scalar(0.0003);
   v[4] = -t53*Scalar(0.00064216);
   v[5] = -t48*Scalar(4e-05);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 1012 mul, 829 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 930 mul, 746 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1113,824 +1103,819 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
-  // Link 5, outward
-  const Scalar t4 = t2*c5;
-  const Scalar t5 = t1*s5;
-  const Scalar t6 = t4 + t5;
-  const Scalar t7 = t2*s5;
-  const Scalar t8 = t1*c5;
-  const Scalar t9 = t8 - t7;
-  const Scalar t10 = c5*s4;
-  const Scalar t11 = s4*s5;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t12 = c4*s5;
+  const Scalar t2 = c4*s5;
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5;
+  const Scalar t6 = c23*s5;
+  const Scalar t7 = t5 + t6;
+  const Scalar t8 = t3*s5;
+  const Scalar t9 = c23*c5;
+  const Scalar t10 = t9 - t8;
   // Link 2, outward
-  const Scalar t13 = c2*s2;
-  const Scalar t14 = (c2*c2);
-  const Scalar t15 = t14 - t13*Scalar(0.027505605189180073);
-  const Scalar t16 = (s2*s2);
-  const Scalar t17 = t13 - t16*Scalar(0.027505605189180073);
-  const Scalar t18 = t14*Scalar(0.007141163400685967) + t13;
-  const Scalar t19 = Scalar(6.674407537831922) - t18*Scalar(61.41362992815955);
-  const Scalar t20 = t16*Scalar(140.0332052203065) + t13;
-  const Scalar t21 = Scalar(242.6562692195351) - t20*Scalar(0.43856476634624536);
-  const Scalar t22 = t16 - t14 - t13*Scalar(225.6396779918864);
+  const Scalar t11 = c2*s2;
+  const Scalar t12 = (c2*c2);
+  const Scalar t13 = t12 - t11*Scalar(0.027505605189180073);
+  const Scalar t14 = (s2*s2);
+  const Scalar t15 = t11 - t14*Scalar(0.027505605189180073);
+  const Scalar t16 = t11*Scalar(140.0332052203065) + t12;
+  const Scalar t17 = Scalar(0.027505605189180073) - t16*Scalar(0.0018073498276257956);
+  const Scalar t18 = t14*Scalar(140.0332052203065) + t11;
+  const Scalar t19 = Scalar(1) - t18*Scalar(0.0018073498276257956);
+  const Scalar t20 = t14 - t12 - t11*Scalar(225.6396779918864);
   // Link 3, outward
-  const Scalar t23 = t13*s3;
-  const Scalar t24 = t14*c3 - t23;
-  const Scalar t25 = t13*c3;
-  const Scalar t26 = t14*s3 + t25;
-  const Scalar t27 = t0*t1;
-  const Scalar t28 = (t1*t1);
-  const Scalar t29 = t27 - t28*Scalar(0.029444357416787054);
-  const Scalar t30 = (t0*t0);
-  const Scalar t31 = t30 - t27*Scalar(0.029444357416787054);
-  const Scalar t32 = t28*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
-  const Scalar t33 = t27*Scalar(1.2350387098256335) + Scalar(1);
-  const Scalar t34 = t28 - t30;
-  const Scalar t35 = t34*Scalar(266.8409625);
-  const Scalar t36 = t26*Scalar(0.029444357416787054) + t24;
-  const Scalar t37 = t35 - t36*Scalar(9303.077025);
-  const Scalar t38 = t27*Scalar(7489.3756) - t37;
+  const Scalar t21 = t11*s3;
+  const Scalar t22 = t12*c3 - t21;
+  const Scalar t23 = t11*c3;
+  const Scalar t24 = t12*s3 + t23;
+  const Scalar t25 = c3*Scalar(9303.077025) + s3*Scalar(273.923125);
   // Link 4, outward
-  const Scalar t39 = t27*Scalar(21.334975369458128) - t28;
-  const Scalar t40 = t39 + t24*Scalar(21.27093596059113);
-  const Scalar t41 = t40*Scalar(0.13524317121918722);
-  const Scalar t42 = c4 - t41*s4;
-  const Scalar t43 = t42*Scalar(1.08072);
-  const Scalar t44 = t1*Scalar(40)*t3;
-  const Scalar t45 = t1*Scalar(32.5)*t2;
-  const Scalar t46 = t2*Scalar(0.75)*t3;
-  const Scalar t47 = t27 - t30*Scalar(21.334975369458128);
-  const Scalar t48 = t26*Scalar(21.27093596059113) - t47;
+  const Scalar t26 = c3*s4;
+  const Scalar t27 = t26*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
+  const Scalar t28 = c4*Scalar(7.5)*s4;
+  const Scalar t29 = t28*Scalar(0.1);
   // Link 5, outward
-  const Scalar t49 = t41*c4 + s4;
-  const Scalar t50 = t49*(c5*Scalar(10.8072)) - t48*(s5*Scalar(1.4616));
-  const Scalar t51 = t6*t9;
-  const Scalar t52 = (t6*t6);
-  const Scalar t53 = (t3*t3);
-  const Scalar t54 = t52 + t53;
-  const Scalar t55 = t9*t3;
-  const Scalar t56 = t55*Scalar(16.054) - t43*Scalar(10);
-  const Scalar t57 = t6*t3;
-  const Scalar t58 = t50 + t51*Scalar(6.054);
+  const Scalar t30 = c3*c4;
+  const Scalar t31 = t30 - c4*Scalar(0.04701250578971746);
+  const Scalar t32 = s3*s5;
+  const Scalar t33 = t31*c5 - (s5*Scalar(1.0030106530801297) + t32);
+  const Scalar t34 = t0*t1;
+  const Scalar t35 = (t0*t0);
+  const Scalar t36 = (c4*c4);
+  const Scalar t37 = t35 + t36;
+  const Scalar t38 = t1*c4;
+  const Scalar t39 = t27 + t38;
+  const Scalar t40 = t0*c4;
+  const Scalar t41 = t34*Scalar(6.054) - t33*Scalar(31.0896);
   // Link 5, inward
-  const Scalar t59 = t55 - t56;
-  const Scalar t60 = t51 - t58;
-  const Scalar t61 = t51*c5;
-  const Scalar t62 = t54*s5 + t61;
-  const Scalar t63 = t51*s5;
-  const Scalar t64 = t54*c5 - t63;
+  const Scalar t42 = t38 - t39*Scalar(16.054);
+  const Scalar t43 = t34 - t41;
+  const Scalar t44 = t34*c5;
+  const Scalar t45 = t44 - t37*s5;
+  const Scalar t46 = t34*s5;
+  const Scalar t47 = t37*c5 + t46;
+  const Scalar t48 = t40*(s5*Scalar(10));
+  const Scalar t49 = t42*c5 + t48;
   // Link 4, inward
-  const Scalar t65 = t57*(s5*Scalar(10));
-  const Scalar t66 = t44 - t65;
-  const Scalar t67 = t59*c5 + t66;
-  const Scalar t68 = t60 + t45;
-  const Scalar t69 = t57*c5;
-  const Scalar t70 = t46 - t69;
-  const Scalar t71 = t59*(s5*Scalar(0.1)) - t70;
-  const Scalar t72 = t62*c4 + t55*s4;
-  const Scalar t73 = t55*c4 - t62*s4;
+  const Scalar t50 = t40*c5;
+  const Scalar t51 = t29 - t50;
+  const Scalar t52 = -(t42*(s5*Scalar(0.1)) + t51);
+  const Scalar t53 = t45*c4 - t38*s4;
+  const Scalar t54 = t45*s4 + t38*c4;
+  const Scalar t55 = t54*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t74 = t72*Scalar(0.003341862043757506) + t29;
-  const Scalar t75 = t64*Scalar(0.003341862043757506) + t31;
-  const Scalar t76 = t68*s4;
-  const Scalar t77 = t32 - t76*Scalar(0.032068549731906926);
-  const Scalar t78 = t67*(c4*Scalar(0.032068549731906926)) - t73 + t77;
-  const Scalar t79 = t33 - t73*Scalar(0.015349766822118588);
-  const Scalar t80 = t79 - t71*Scalar(0.10502029845456066);
-  const Scalar t81 = t68*c4;
-  const Scalar t82 = t64*Scalar(1.4616) + t38;
-  const Scalar t83 = t72*Scalar(31.1832) + t82;
-  const Scalar t84 = t67*s4 + (t81 - t83);
-  const Scalar t85 = t74*c3 + t75*s3;
-  const Scalar t86 = t85*Scalar(21.133143552902336);
-  const Scalar t87 = t75*c3 - t74*s3;
-  const Scalar t88 = t87*Scalar(21.133143552902336);
+  const Scalar t56 = t53*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
+  const Scalar t57 = t47*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t58 = t47*Scalar(1.4616) - t53*Scalar(31.1832);
+  const Scalar t59 = t43*c4;
+  const Scalar t60 = t59 + t25;
+  const Scalar t61 = t58 - t49*s4 + t60;
+  const Scalar t62 = t56*c3 - t57*s3;
+  const Scalar t63 = t56*s3 + t57*c3;
+  const Scalar t64 = t63*Scalar(9303.077025);
+  const Scalar t65 = t61 - t64;
   // Link 2, inward
-  const Scalar t89 = t84 + t88*Scalar(440.21264520877946);
-  const Scalar t90 = t89*Scalar(0.005634437683119224) - t22;
-  const Scalar t91 = t86*c2 + t88*s2;
-  const Scalar t92 = t15*c2;
-  const Scalar t93 = t17*s2;
-  const Scalar t94 = t92 + t93;
-  const Scalar t95 = t91*Scalar(169.8440381126576) + t94*Scalar(15808.466150109469);
-  const Scalar t96 = t21 - t73*Scalar(0.32650390708329097);
-  const Scalar t97 = t86 + t96;
-  const Scalar t98 = t80*c3 - t97 - t78*(s3*Scalar(0.32748689707682566));
-  const Scalar t99 = t19 - t88;
-  const Scalar t100 = t78*(c3*Scalar(0.32748689707682566)) + (t80*s3 - t99);
-  const Scalar t101 = t95*Scalar(0.015349766822118588) - t100*s2 + t98*c2;
+  const Scalar t66 = t64*(s2*Scalar(0.006957434137859433));
+  const Scalar t67 = t62*(c2*Scalar(168.74379414659563));
+  const Scalar t68 = t67 - t66*Scalar(2.607066381156317);
+  const Scalar t69 = c2*Scalar(743.1956064085739) - s2*Scalar(20.442044928207505);
+  const Scalar t70 = t69 - t68;
+  // Link 5, outward
+  const Scalar t71 = c4*c5;
+  const Scalar t72 = t71*Scalar(1.4616) + s5*Scalar(31.1832);
+  const Scalar t73 = t38 - s4*Scalar(0.09104273078360534);
+  const Scalar t74 = t34*Scalar(6.054) + t72;
+  // Link 5, inward
+  const Scalar t75 = t38 - t73*Scalar(16.054);
+  const Scalar t76 = t34 - t74;
+  const Scalar t77 = t75*c5 + t48;
+  // Link 4, inward
+  const Scalar t78 = -(t75*(s5*Scalar(0.1)) + t51);
+  const Scalar t79 = t76*c4;
+  const Scalar t80 = t58 + (t79 - t77*s4);
+  // Link 3, inward
+  const Scalar t81 = t64 - t80;
+  const Scalar t82 = c5*s5;
+  const Scalar t83 = (s5*s5);
+  // Link 5, inward
+  const Scalar t84 = -t82*Scalar(5.054);
+  // Link 4, inward
+  const Scalar t85 = t84*c4;
+  const Scalar t86 = t85 - t2*Scalar(31.1832);
+  const Scalar t87 = t2*c3;
+  const Scalar t88 = t2*s3;
+  // Link 3, inward
+  const Scalar t89 = t86 - t88*Scalar(31.0896);
+  const Scalar t90 = t88*s2;
+  // Link 4, inward
+  const Scalar t91 = t2*Scalar(31.1832) + c5*Scalar(1.4616);
+  // Link 3, inward
+  const Scalar t92 = t87 + c5*s3;
+  const Scalar t93 = c3*c5 - t88;
+  const Scalar t94 = t91 - t93*Scalar(31.0896);
+  const Scalar t95 = t93*s2;
   // Link 3, outward
-  const Scalar t102 = c3*Scalar(9303.077025) + s3*Scalar(273.923125);
-  // Link 4, outward
-  const Scalar t103 = c3*s4;
-  const Scalar t104 = t103*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
-  const Scalar t105 = c4*Scalar(0.75)*s4;
+  const Scalar t96 = t12 + Scalar(1);
+  const Scalar t97 = t21 - t96*c3;
+  const Scalar t98 = t96*s3 + t23;
+  const Scalar t99 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
   // Link 5, outward
-  const Scalar t106 = c3*c4;
-  const Scalar t107 = t106 - c4*Scalar(0.04701250578971746);
-  const Scalar t108 = s3*s5;
-  const Scalar t109 = t107*c5 - (s5*Scalar(1.0030106530801297) + t108);
-  const Scalar t110 = t10*t11;
-  const Scalar t111 = (t10*t10);
-  const Scalar t112 = (c4*c4);
-  const Scalar t113 = t111 + t112;
-  const Scalar t114 = t11*c4;
-  const Scalar t115 = t104 + t114;
-  const Scalar t116 = t10*c4;
-  const Scalar t117 = t110*Scalar(6.054) - t109*Scalar(31.0896);
+  const Scalar t100 = t30 - c4*Scalar(0.18805002315886984);
+  const Scalar t101 = t26 - s4*Scalar(0.18805002315886984);
+  const Scalar t102 = t100*c5 - (s5*Scalar(4.012042612320519) + t32);
   // Link 5, inward
-  const Scalar t118 = t114 - t115*Scalar(16.054);
-  const Scalar t119 = t110 - t117;
-  const Scalar t120 = t110*c5;
-  const Scalar t121 = t120 - t113*s5;
-  const Scalar t122 = t110*s5;
-  const Scalar t123 = t113*c5 + t122;
-  const Scalar t124 = t116*(s5*Scalar(10));
-  const Scalar t125 = t118*c5 + t124;
+  const Scalar t103 = t101*Scalar(7.7724) + t38*Scalar(15.054);
+  const Scalar t104 = t34*Scalar(20.216) - t102*Scalar(31.0896);
+  const Scalar t105 = t103*c5 - t48;
   // Link 4, inward
-  const Scalar t126 = t116*c5;
-  const Scalar t127 = t105 - t126;
-  const Scalar t128 = -(t118*(s5*Scalar(0.1)) + t127);
-  const Scalar t129 = t121*c4 - t114*s4;
-  const Scalar t130 = t121*s4 + t114*c4;
-  const Scalar t131 = t128*Scalar(6.841817186644773) - t130;
+  const Scalar t106 = t28 - t50*Scalar(10) - t103*s5;
   // Link 3, inward
-  const Scalar t132 = t129*Scalar(4.600985221674877) + Scalar(40.53819444444444);
-  const Scalar t133 = t123*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
-  const Scalar t134 = t119*s4;
-  const Scalar t135 = t125*c4 + t134;
-  const Scalar t136 = t130*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      - t135*Scalar(0.6841817186644773);
-  const Scalar t137 = t123*Scalar(1.4616) - t129*Scalar(31.1832);
-  const Scalar t138 = t119*c4;
-  const Scalar t139 = t138 + t102;
-  const Scalar t140 = t137 - t125*s4 + t139;
-  const Scalar t141 = t132*c3 - t133*s3;
-  const Scalar t142 = t132*s3 + t133*c3;
-  const Scalar t143 = t140 - t142*Scalar(6.757161456102784);
-  // Link 2, inward
-  const Scalar t144 = t141*(c2*Scalar(2.607066381156317));
-  const Scalar t145 = t142*(s2*Scalar(2.607066381156317));
-  const Scalar t146 = t144 - t145;
-  const Scalar t147 = c2*Scalar(15808.466150109469) - s2*Scalar(434.82142857142856);
-  const Scalar t148 = t147 - t146;
-  const Scalar t149 = t141 + t130*Scalar(21.27093596059113);
-  const Scalar t150 = t136*s3 + t131*c3;
-  const Scalar t151 = Scalar(4000.948720580186) - t149 - t150;
-  const Scalar t152 = Scalar(28.571428571428573) - t131*s3 - t142 + t136*c3;
-  const Scalar t153 = t151*c2 - (t152*s2 + t148);
+  const Scalar t107 = t58 + t105*s4;
+  const Scalar t108 = t104*c4 - t25 - t107*Scalar(4);
+  // Link 1, inward
+  const Scalar t109 = t64*Scalar(4) + t108 + (t65 - t81);
+  const Scalar t110 = t108 + (t61 + t80);
+  const Scalar t111 = t106*Scalar(0.4) + t78 + t52;
+  const Scalar t112 = t104 + t76 + t43;
   // Link 5, outward
-  const Scalar t154 = c4*c5;
-  const Scalar t155 = t154*Scalar(1.4616) + s5*Scalar(31.1832);
-  const Scalar t156 = t114 - s4*Scalar(0.09104273078360534);
-  const Scalar t157 = t110*Scalar(6.054) + t155;
+  const Scalar t113 = t0 - s5;
+  const Scalar t114 = t1 + c5;
+  const Scalar t115 = t113*t114;
+  const Scalar t116 = s4 - t115;
+  const Scalar t117 = (t113*t113) + t36;
+  const Scalar t118 = t114*c4;
+  const Scalar t119 = t118 - t71;
   // Link 5, inward
-  const Scalar t158 = t114 - t156*Scalar(16.054);
-  const Scalar t159 = t110 - t157;
-  const Scalar t160 = t158*c5 + t124;
+  const Scalar t120 = t118*Scalar(0.9377102279805656) - t71*Scalar(0.3771022798056559);
+  const Scalar t121 = t120 + t27;
+  const Scalar t122 = t113*c4 + t2*Scalar(0.1);
+  const Scalar t123 = s4*Scalar(16.054) - t115*Scalar(5.054);
+  const Scalar t124 = t123 + t33*Scalar(31.0896);
+  const Scalar t125 = t116*c5 + t117*s5;
+  const Scalar t126 = t117*c5 - t116*s5;
   // Link 4, inward
-  const Scalar t161 = -(t158*(s5*Scalar(0.1)) + t127);
-  const Scalar t162 = t130 - t161*Scalar(6.841817186644773);
-  const Scalar t163 = t159*c4;
-  const Scalar t164 = t137 + (t163 - t160*s4);
+  const Scalar t127 = t122*(s5*Scalar(10));
+  const Scalar t128 = t127 + c4*Scalar(47.5);
+  const Scalar t129 = t128 - t121*(c5*Scalar(16.054));
+  const Scalar t130 = t124 + s4*Scalar(32.5);
+  const Scalar t131 = t122*c5;
+  const Scalar t132 = t29 - t131;
+  const Scalar t133 = t121*(s5*Scalar(1.6054)) - t132;
+  const Scalar t134 = t125*c4 + t119*s4;
+  const Scalar t135 = t119*c4 - t125*s4;
   // Link 3, inward
-  const Scalar t165 = t159*s4;
-  const Scalar t166 = t130*Scalar(31.1832) + (Scalar(117.6) - t165) - t160*c4;
-  const Scalar t167 = t142*Scalar(6.757161456102784) - t164;
-  // Link 2, inward
-  const Scalar t168 = t162*c3 - t166*(s3*Scalar(0.6841817186644773)) - t149;
-  const Scalar t169 = t162*s3 - t142 + t166*(c3*Scalar(0.6841817186644773));
-  const Scalar t170 = t168*c2 + t146 - t169*s2;
-  const Scalar t171 = c5*s5;
-  const Scalar t172 = (s5*s5);
+  const Scalar t136 = Scalar(0.029444357416787054) - t134*Scalar(0.003341862043757506);
+  const Scalar t137 = t126*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t138 = t134*Scalar(31.1832) + t126*Scalar(1.4616);
+  const Scalar t139 = t130*c4 + t25 - t129*s4 + t138;
+  const Scalar t140 = t136*c3 - t137*s3;
+  const Scalar t141 = t136*s3 + t137*c3;
+  // Link 1, inward
+  const Scalar t142 = t89 - t141*Scalar(9303.077025);
+  const Scalar t143 = t65 - t139 - t142;
+  const Scalar t144 = t61 - (t139 + t86);
+  const Scalar t145 = t52 - t133;
+  const Scalar t146 = t43 - (t124 + t84);
+  // Link 5, outward
+  const Scalar t147 = c4 + Scalar(1);
+  const Scalar t148 = (t147*t147) + t35;
+  const Scalar t149 = t1*t147;
+  const Scalar t150 = t149 + t1;
   // Link 5, inward
-  const Scalar t173 = -t171*Scalar(5.054);
+  const Scalar t151 = t27 + t149;
+  const Scalar t152 = t151*Scalar(16.054) + (t1*Scalar(6.054) - t149);
+  const Scalar t153 = t0*Scalar(10)*t147 + t0;
+  const Scalar t154 = t44 - t148*s5;
+  const Scalar t155 = t148*c5 + t46;
+  const Scalar t156 = t153*s5;
+  const Scalar t157 = t152*c5 - t156;
   // Link 4, inward
-  const Scalar t174 = t173*s4;
-  const Scalar t175 = t174*Scalar(0.6841817186644773) - t11*Scalar(21.334975369458128);
-  const Scalar t176 = t173*c4;
-  const Scalar t177 = t176 - t12*Scalar(31.1832);
-  const Scalar t178 = t12*c3;
-  const Scalar t179 = t12*s3;
+  const Scalar t158 = t153*c5;
+  const Scalar t159 = t152*s5 + (t158 - t28);
+  const Scalar t160 = t154*c4 - t150*s4;
+  const Scalar t161 = t154*s4 + t150*c4;
   // Link 3, inward
-  const Scalar t180 = t177 - t179*Scalar(31.0896);
-  // Link 2, inward
-  const Scalar t181 = t178*c2 - t179*s2;
-  const Scalar t182 = t11*c3;
-  const Scalar t183 = t11*Scalar(21.27093596059113) - t182;
-  const Scalar t184 = t178*Scalar(4.600985221674877) + t183;
-  const Scalar t185 = t175*s3 - t184;
-  const Scalar t186 = t11*s3;
-  const Scalar t187 = t179*Scalar(4.600985221674877) - t186;
-  const Scalar t188 = t175*c3 + t187;
-  const Scalar t189 = t185*c2 + t181*Scalar(11.995073891625616) + t188*s2;
+  const Scalar t162 = t160*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
+  const Scalar t163 = t155*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t164 = t155*Scalar(1.4616) - t160*Scalar(31.1832);
+  const Scalar t165 = t157*s4 + t164 + t60;
+  const Scalar t166 = t162*c3 - t163*s3;
+  const Scalar t167 = t162*s3 + t163*c3;
+  const Scalar t168 = t167*Scalar(9303.077025);
+  // Link 1, inward
+  const Scalar t169 = t168 + (t94 - t165) + t65;
+  const Scalar t170 = t91 - t165 + t61;
+  const Scalar t171 = t52 - t159*Scalar(0.1);
+  // Link 6, outward
+  const Scalar t172 = t1 + Scalar(1);
+  const Scalar t173 = t172*(c4*Scalar(0.062289772019434406));
+  const Scalar t174 = t172*t0;
+  // Link 5, inward
+  const Scalar t175 = t39 - t173;
+  const Scalar t176 = t41 - t174;
+  const Scalar t177 = t175*(c5*Scalar(16.054)) - t48;
   // Link 4, inward
-  const Scalar t190 = t12*Scalar(31.1832) + c5*Scalar(1.4616);
+  const Scalar t178 = t175*(s5*Scalar(1.6054)) - t51;
   // Link 3, inward
-  const Scalar t191 = t178 + c5*s3;
-  const Scalar t192 = c3*c5 - t179;
-  const Scalar t193 = t190 - t192*Scalar(31.0896);
-  // Link 2, inward
-  const Scalar t194 = t191*c2 + t192*s2;
-  const Scalar t195 = -(t183 + t186*Scalar(21.334975369458128) + t191*Scalar(4.600985221674877));
-  const Scalar t196 = t182*Scalar(21.334975369458128) + t186 + t192*Scalar(4.600985221674877);
-  const Scalar t197 = t194*Scalar(11.995073891625616) + t195*c2 - t196*s2;
+  const Scalar t179 = t176*c4 - t25 - t177*s4 - t58;
+  // Link 1, inward
+  const Scalar t180 = t179 + t61;
+  const Scalar t181 = t52 - t178;
+  const Scalar t182 = t176 + t43;
+  const Scalar t183 = t182*Scalar(2e-05);
+  // Link 5, inward
+  const Scalar t184 = t120 - s4*Scalar(0.09104273078360534);
+  const Scalar t185 = t123 - t72;
+  // Link 4, inward
+  const Scalar t186 = t128 - t184*(c5*Scalar(16.054));
+  const Scalar t187 = t185 + s4*Scalar(32.5);
+  const Scalar t188 = t184*(s5*Scalar(1.6054)) - t132;
+  const Scalar t189 = t138 + (t187*c4 - t186*s4);
+  // Link 1, inward
+  const Scalar t190 = t142 + (t81 + t189);
+  const Scalar t191 = t80 - t86 - t189;
+  const Scalar t192 = t78 - t188;
+  const Scalar t193 = t76 - t84 - t185;
+  // Link 5, inward
+  const Scalar t194 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t149*Scalar(15.054);
+  const Scalar t195 = t156 + t194*c5;
+  // Link 4, inward
+  const Scalar t196 = t194*s5 - t158;
+  const Scalar t197 = -(t196*Scalar(0.1) + t29);
+  const Scalar t198 = t164 + (t79 - t195*s4);
+  // Link 1, inward
+  const Scalar t199 = t94 - t198;
+  const Scalar t200 = t81 - (t168 + t199);
+  const Scalar t201 = t91 - t198 + t80;
+  const Scalar t202 = t78 - t197;
+  // Link 5, inward
+  const Scalar t203 = t73 - t173;
+  const Scalar t204 = t74 - t174;
+  const Scalar t205 = t203*(c5*Scalar(16.054)) - t48;
+  // Link 4, inward
+  const Scalar t206 = t203*(s5*Scalar(1.6054)) - t51;
+  const Scalar t207 = t204*c4 - t205*s4 - t58;
+  // Link 1, inward
+  const Scalar t208 = t207 + t80;
+  const Scalar t209 = t208*Scalar(2e-05);
+  const Scalar t210 = t78 - t206;
+  const Scalar t211 = t204 + t76;
+  const Scalar t212 = t211*Scalar(2e-05);
+  // Link 5, outward
+  const Scalar t213 = t83 + Scalar(1);
+  // Link 5, inward
+  const Scalar t214 = t213*s5 + t82*c5;
+  const Scalar t215 = t213*c5 - t82*s5;
+  const Scalar t216 = (c5*c5)*Scalar(21.108) + t83*Scalar(11);
+  // Link 4, inward
+  const Scalar t217 = t214*c4 + t0*Scalar(2);
+  const Scalar t218 = t71*Scalar(2) - t214*s4;
+  const Scalar t219 = t85 - t216*s4 - t215*Scalar(1.4616) - t217*Scalar(31.1832);
+  // Link 3, inward
+  const Scalar t220 = t217*c3 + t215*s3;
+  const Scalar t221 = t215*c3 - t217*s3;
+  // Link 1, inward
+  const Scalar t222 = t89 - t94 - t219 - t221*Scalar(31.0896);
+  const Scalar t223 = t86 - t91 - t219;
+  // Link 5, inward
+  const Scalar t224 = s5 - t82*Scalar(5.054);
+  // Link 4, inward
+  const Scalar t225 = t224*c4 - t2*Scalar(31.1832);
+  // Link 1, inward
+  const Scalar t226 = t86 - t225;
+  const Scalar t227 = t84 - t224;
   // Link 3, outward
-  const Scalar t198 = t14 + Scalar(1);
-  const Scalar t199 = t23 - t198*c3;
-  const Scalar t200 = t198*s3 + t25;
-  const Scalar t201 = s2*Scalar(42.54187192118226) + Scalar(7.394088669950739);
+  const Scalar t228 = c23*s23;
+  const Scalar t229 = (c23*c23);
+  const Scalar t230 = t229 - t228*Scalar(33.962364532019706);
+  const Scalar t231 = (s23*s23);
+  const Scalar t232 = t228 - t231*Scalar(33.962364532019706);
+  const Scalar t233 = t229*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t234 = t228 + Scalar(0.8096912202380953);
+  const Scalar t235 = t229 - t231;
+  const Scalar t236 = t24*Scalar(0.029444357416787054) + t22;
+  const Scalar t237 = t236*Scalar(9303.077025) + t228*Scalar(7489.3756);
+  const Scalar t238 = t235*Scalar(266.8409625) - t237;
   // Link 4, outward
-  const Scalar t202 = t2 - s4;
-  const Scalar t203 = t3 + c4;
-  const Scalar t204 = t1*c4;
-  const Scalar t205 = t1*s4;
-  const Scalar t206 = t199*Scalar(21.27093596059113) + Scalar(1) - t39;
-  const Scalar t207 = t203*(t1*Scalar(2.4915908807773763)) - t204*Scalar(0.4671732901457581);
-  const Scalar t208 = t202*(t1*Scalar(2.0244175906316184));
-  const Scalar t209 = t0*Scalar(4) - t202*Scalar(0.75)*t203;
+  const Scalar t239 = t228 - t229*Scalar(0.04687139228815516);
+  const Scalar t240 = t239*Scalar(1.0030106530801297) + t22;
+  const Scalar t241 = -t240*Scalar(2.876748834110593);
+  const Scalar t242 = t241*s4 + c4;
+  const Scalar t243 = t242*Scalar(10.8072);
+  const Scalar t244 = c23*Scalar(40)*t4;
+  const Scalar t245 = c23*Scalar(32.5)*t3;
+  const Scalar t246 = t3*Scalar(0.75)*t4;
+  const Scalar t247 = t228*Scalar(0.04701250578971746) - t231*Scalar(1.0030106530801297);
+  const Scalar t248 = t24 - t247;
   // Link 5, outward
-  const Scalar t210 = t202*c5 + t5;
-  const Scalar t211 = t8 - t202*s5;
-  const Scalar t212 = t204*c5 - t0*s5;
-  const Scalar t213 = t200*Scalar(21.27093596059113) + Scalar(21.334975369458128) - t47;
-  const Scalar t214 = t205*Scalar(42.669950738916256) + t3*Scalar(2);
-  const Scalar t215 = t206*c4 + (t214 - t201*s4);
-  const Scalar t216 = t210*t211;
-  const Scalar t217 = t205 - t216;
-  const Scalar t218 = (t210*t210) + (t203*t203);
-  const Scalar t219 = t211*t203;
-  const Scalar t220 = t219 + t212;
-  const Scalar t221 = t2*Scalar(2) + t204*Scalar(42.669950738916256);
-  const Scalar t222 = t221 - t201*c4 - t206*s4;
-  const Scalar t223 = t215*c5 + t213*s5;
-  // Link 6, outward
-  const Scalar t224 = t204*s5 + t0*c5;
+  const Scalar t249 = t241*c4 - s4;
+  const Scalar t250 = t249*(c5*Scalar(10.8072)) + t248*(s5*Scalar(31.0896));
+  const Scalar t251 = t10*t7;
+  const Scalar t252 = (t7*t7);
+  const Scalar t253 = (t4*t4);
+  const Scalar t254 = t252 + t253;
+  const Scalar t255 = t10*t4;
+  const Scalar t256 = t255*Scalar(16.054) - t243;
+  const Scalar t257 = t7*t4;
+  const Scalar t258 = t251*Scalar(6.054) - t250;
   // Link 5, inward
-  const Scalar t225 = t219*Scalar(0.9377102279805656) + t212*Scalar(0.3771022798056559);
-  const Scalar t226 = t222*Scalar(0.09104273078360534) + t225;
-  const Scalar t227 = t210*t203 + t224*Scalar(0.1);
-  const Scalar t228 = t205 - t216*Scalar(0.3148125077862215);
-  const Scalar t229 = t223*Scalar(0.09104273078360534) + t228;
-  const Scalar t230 = t217*c5 - t218*s5;
-  const Scalar t231 = t217*s5 + t218*c5;
+  const Scalar t259 = t255 - t256;
+  const Scalar t260 = t251 - t258;
+  const Scalar t261 = t251*c5;
+  const Scalar t262 = t254*s5 + t261;
+  const Scalar t263 = t251*s5;
+  const Scalar t264 = t254*c5 - t263;
   // Link 4, inward
-  const Scalar t232 = t227*(s5*Scalar(0.6228977201943441));
-  const Scalar t233 = t207 - t232;
-  const Scalar t234 = t226*c5 - t233;
-  const Scalar t235 = t229 + t208;
-  const Scalar t236 = t227*c5;
-  const Scalar t237 = t236 + t209;
-  const Scalar t238 = t237 - t226*(s5*Scalar(1.6054));
-  const Scalar t239 = t230*c4 - t220*s4;
-  const Scalar t240 = t230*s4 + t220*c4;
+  const Scalar t265 = t257*(s5*Scalar(10));
+  const Scalar t266 = t244 - t265;
+  const Scalar t267 = t259*c5 + t266;
+  const Scalar t268 = t260 + t245;
+  const Scalar t269 = t257*c5;
+  const Scalar t270 = t246 - t269;
+  const Scalar t271 = t259*(s5*Scalar(0.1)) - t270;
+  const Scalar t272 = t262*c4 + t255*s4;
+  const Scalar t273 = t255*c4 - t262*s4;
   // Link 3, inward
-  const Scalar t241 = t239*Scalar(0.11349753694581281)
-      + (Scalar(1) - t29*Scalar(33.962364532019706));
-  const Scalar t242 = t231*Scalar(0.11349753694581281)
-      + (t31*Scalar(33.962364532019706) + Scalar(33.962364532019706));
-  const Scalar t243 = t240*Scalar(0.056748768472906407) + (t1*Scalar(33.962364532019706) + t0);
-  const Scalar t244 = t1*Scalar(28.700628796825) + t0;
-  const Scalar t245 = t240 - t28*Scalar(3.7712614484722544);
-  const Scalar t246 = t245*Scalar(0.05843030940199071) + t244;
-  const Scalar t247 = t235*s4 + t234*c4;
-  const Scalar t248 = t246*Scalar(1.2202321897899153) + (Scalar(0.26888545179658097) - t201)
-      + t247*Scalar(0.03670652247569992);
-  const Scalar t249 = t1*Scalar(1.5777473767065957) + t0;
-  const Scalar t250 = t240 - t27*Scalar(80.45977011494253);
-  const Scalar t251 = t250*Scalar(0.14616) + t249*Scalar(33.8255625);
-  const Scalar t252 = t251 + (t238 - t201*Scalar(1.28778125));
-  const Scalar t253 = t231 - t239*Scalar(21.334975369458128);
-  const Scalar t254 = t253*Scalar(1.4616) + t27*Scalar(7489.3756);
-  const Scalar t255 = t235*c4 - t234*s4;
-  const Scalar t256 = t199*Scalar(9303.077025) - t200*Scalar(273.923125) + t35 - t254
-      + t255*Scalar(16.054);
-  const Scalar t257 = t241*c3 - t242*s3;
-  const Scalar t258 = t257*Scalar(0.006685390150147935);
-  const Scalar t259 = t241*s3 + t242*c3;
-  const Scalar t260 = t259*Scalar(0.006685390150147935);
+  const Scalar t274 = t230 - t272*Scalar(0.11349753694581281);
+  const Scalar t275 = t232 - t264*Scalar(0.11349753694581281);
+  const Scalar t276 = t268*c4;
+  const Scalar t277 = t276 + t238;
+  const Scalar t278 = t272*Scalar(31.1832) + t264*Scalar(1.4616);
+  const Scalar t279 = t267*s4 - t278 + t277;
+  const Scalar t280 = t274*c3 + t275*s3;
+  const Scalar t281 = t275*c3 - t274*s3;
+  const Scalar t282 = t233 - t273;
+  const Scalar t283 = t282*Scalar(31.1832);
+  const Scalar t284 = t268*s4;
+  const Scalar t285 = t267*c4 - t284;
+  const Scalar t286 = t285 + t283;
   // Link 2, inward
-  const Scalar t261 = t15 + Scalar(1) - t258;
-  const Scalar t262 = t258*Scalar(16.177353865249604) + t243;
-  const Scalar t263 = t252*(c3*Scalar(0.23946360153256704))
-      + (c2*Scalar(8.5) + Scalar(693.3295204741379) + s2*Scalar(2005.49281848659) - t20)
-      - t248*(s3*Scalar(10.473203125)) - t262*Scalar(13.11892361111111);
-  // Link 1, inward
-  const Scalar t264 = t261 - t263*Scalar(0.0018073498276257956);
-  const Scalar t265 = t18*Scalar(0.2530889893168086)
-      - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t17)
-      - t252*(s3*Scalar(0.00043279449895253724)) - t260*Scalar(0.6164271047227926)
-      - t248*(c3*Scalar(0.018928741862658693));
-  const Scalar t266 = t264*c2 - t265*s2;
-  const Scalar t267 = t101*Scalar(0.00190439375) - t153*Scalar(2.9232e-05)
-      - t266*Scalar(0.4621130825);
-  const Scalar t268 = t90 + (t22 - t260*Scalar(230.86203544061303));
-  const Scalar t269 = t256 + t143 - t268*Scalar(177.48);
-  const Scalar t270 = t84 - t140 - t256;
-  const Scalar t271 = t71 - (t238 + t128);
-  const Scalar t272 = t60 - t119 - t229*Scalar(16.054);
+  const Scalar t287 = t281*Scalar(0.0025643344559499676) + t17;
+  const Scalar t288 = t19 - t273*Scalar(0.0013455407854634802);
+  const Scalar t289 = t288 - t280*Scalar(0.0025643344559499676);
+  const Scalar t290 = t279 - t281*Scalar(273.923125);
+  const Scalar t291 = t290*Scalar(0.005634437683119224) - t20;
+  const Scalar t292 = t280*c2 + t281*s2;
+  const Scalar t293 = t13*c2;
+  const Scalar t294 = t15*s2;
+  const Scalar t295 = t293 + t294;
+  const Scalar t296 = t295 - t292*Scalar(0.006685390150147935);
+  const Scalar t297 = t234*(c23*Scalar(0.005089663307681838));
+  const Scalar t298 = t289*c2;
+  const Scalar t299 = t296 - t298;
+  const Scalar t300 = t287*s2;
+  const Scalar t301 = t273*(c23*Scalar(6.325724396690284e-05));
+  const Scalar t302 = t300 - t301;
+  const Scalar t303 = t299 + t302;
+  const Scalar t304 = t286*(s23*Scalar(4.3279449895253725e-05))
+      + (t271*(c23*Scalar(0.00043279449895253724)) - t297) - t303;
+  // Link 3, inward
+  const Scalar t305 = t62*Scalar(64.72554568087078) + t54;
+  const Scalar t306 = t43*s4;
+  const Scalar t307 = Scalar(117.6) - t306 + t55 - t49*c4;
+  // Link 2, inward
+  const Scalar t308 = Scalar(193.06175588865096) - t64;
+  const Scalar t309 = Scalar(188.09462489063867) - t305;
+  const Scalar t310 = t308*s2;
+  const Scalar t311 = t307*(s23*Scalar(0.1)) + t52*c23;
+  const Scalar t312 = t55*(c23*Scalar(0.0015076228799391167));
+  const Scalar t313 = t309*c2;
+  const Scalar t314 = t313 + t312;
+  const Scalar t315 = t70 - t314;
+  const Scalar t316 = -(t315*Scalar(3.10896) + (t310*Scalar(0.021630384437239462) + t311));
+  // Link 3, inward
+  const Scalar t317 = t76*s4;
+  const Scalar t318 = t55 + (Scalar(117.6) - t317) - t77*c4;
+  // Link 2, inward
+  const Scalar t319 = t66 + t312;
+  const Scalar t320 = t305*c2;
+  const Scalar t321 = t68 - t320;
+  const Scalar t322 = t321 + t319;
+  const Scalar t323 = t318*(s23*Scalar(0.03216509700993258)) + t78*(c23*Scalar(0.3216509700993258))
+      - t322;
+  // Link 3, inward
+  const Scalar t324 = t87*Scalar(0.21630384437239464) + t1;
+  const Scalar t325 = t84*s4;
+  const Scalar t326 = t325 - t1*Scalar(31.1832);
+  // Link 2, inward
+  const Scalar t327 = c23*Scalar(0.04701250578971746)*t1;
+  const Scalar t328 = t324*c2 - t326*(s23*Scalar(0.03216509700993258))
+      + (t90*Scalar(0.3476146364057434) - (t87*(c2*Scalar(0.563918480778138)) + t327));
+  // Link 3, inward
+  const Scalar t329 = t92*Scalar(0.21630384437239464) + t1;
+  // Link 2, inward
+  const Scalar t330 = s23*Scalar(1.0030106530801297)*t1 - t327 - t92*(c2*Scalar(0.563918480778138))
+      - t95*Scalar(0.3476146364057434) + t329*c2;
   // Link 4, outward
-  const Scalar t273 = Scalar(1) - t40;
+  const Scalar t331 = t3 - s4;
+  const Scalar t332 = t4 + c4;
+  const Scalar t333 = c23*c4;
+  const Scalar t334 = c23*s4;
+  const Scalar t335 = Scalar(0.02343569614407758) - t239*Scalar(0.5)
+      + t97*Scalar(0.49849919187254677);
+  const Scalar t336 = t332*(c23*Scalar(2.4915908807773763)) - t333*Scalar(0.4671732901457581);
+  const Scalar t337 = t331*(c23*Scalar(2.0244175906316184));
+  const Scalar t338 = s23*Scalar(4) - t331*Scalar(0.75)*t332;
   // Link 5, outward
-  const Scalar t274 = t48 + Scalar(21.334975369458128);
-  const Scalar t275 = t273*c4 + (t214 - s4*Scalar(7.394088669950739));
-  const Scalar t276 = t273*s4 - t221;
-  const Scalar t277 = t276*Scalar(0.13524317121918722) + c4;
-  const Scalar t278 = t275*c5 + t274*s5;
+  const Scalar t339 = t331*c5 + t6;
+  const Scalar t340 = t9 - t331*s5;
+  const Scalar t341 = t333*c5 - s23*s5;
+  const Scalar t342 = Scalar(1.0030106530801297) - t247 + t98;
+  const Scalar t343 = t4*Scalar(0.04687139228815516) + t334;
+  const Scalar t344 = t335*c4 + (t343 - t99*s4);
+  const Scalar t345 = t339*t340;
+  const Scalar t346 = t334 - t345;
+  const Scalar t347 = (t339*t339) + (t332*t332);
+  const Scalar t348 = t340*t332;
+  const Scalar t349 = t348 + t341;
+  const Scalar t350 = t3*Scalar(0.04687139228815516) + t333;
+  const Scalar t351 = t350 - t99*c4 - t335*s4;
+  const Scalar t352 = t344*c5 + t342*(s5*Scalar(0.49849919187254677));
+  // Link 6, outward
+  const Scalar t353 = t333*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t279 = t225 - t277*Scalar(0.6731780241684315);
-  const Scalar t280 = t278*Scalar(0.09104273078360534) + t228;
+  const Scalar t354 = t348*Scalar(0.9377102279805656) + t341*Scalar(0.3771022798056559);
+  const Scalar t355 = t351*Scalar(3.884788837672854) + t354;
+  const Scalar t356 = t339*t332 + t353*Scalar(0.1);
+  const Scalar t357 = t334 - t345*Scalar(0.3148125077862215);
+  const Scalar t358 = t352*Scalar(3.884788837672854) + t357;
+  const Scalar t359 = t346*c5 - t347*s5;
+  const Scalar t360 = t346*s5 + t347*c5;
   // Link 4, inward
-  const Scalar t281 = t279*c5 - t233;
-  const Scalar t282 = t280 + t208;
-  const Scalar t283 = t237 - t279*(s5*Scalar(1.6054));
+  const Scalar t361 = t356*(s5*Scalar(0.6228977201943441));
+  const Scalar t362 = t336 - t361;
+  const Scalar t363 = t355*c5 - t362;
+  const Scalar t364 = t358 + t337;
+  const Scalar t365 = t356*c5;
+  const Scalar t366 = t365 + t338;
+  const Scalar t367 = t366 - t355*(s5*Scalar(1.6054));
+  const Scalar t368 = t359*c4 - t349*s4;
+  const Scalar t369 = t359*s4 + t349*c4;
+  const Scalar t370 = t369*Scalar(1.942394418836427);
   // Link 3, inward
-  const Scalar t284 = t281*c4 + t282*s4;
-  const Scalar t285 = Scalar(32.72732582219407) - t246*Scalar(5.604743504330447)
-      - t284*Scalar(0.1685995871389517);
-  const Scalar t286 = t251 + t283;
-  const Scalar t287 = Scalar(1) - t286*Scalar(0.10502029845456066);
-  const Scalar t288 = t282*c4 - t281*s4;
-  const Scalar t289 = t288*Scalar(16.054) + (t37 - t254);
-  // Link 2, inward
-  const Scalar t290 = t262*Scalar(5.753497668221186) - t285*s3 + (t287*c3 - t21);
-  const Scalar t291 = t260*Scalar(93.07636774170257) - t19 + t287*s3 + t285*c3;
+  const Scalar t371 = t368*Scalar(0.003341862043757506)
+      + (t230*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
+  const Scalar t372 = t360*Scalar(0.003341862043757506)
+      + (Scalar(1) - t232*Scalar(0.029444357416787054));
+  const Scalar t373 = t360 - t368*Scalar(21.334975369458128);
+  const Scalar t374 = t229 - t373*Scalar(0.005477419906997975);
+  const Scalar t375 = t231 - t374;
+  const Scalar t376 = t364*c4 - t363*s4;
+  const Scalar t377 = t97*Scalar(9303.077025) - t228*Scalar(7489.3756) - t98*Scalar(273.923125)
+      - t375*Scalar(266.8409625) + t376*Scalar(16.054);
+  const Scalar t378 = t371*c3 - t372*s3;
+  const Scalar t379 = t378*Scalar(0.22705165731809812);
+  const Scalar t380 = t371*s3 + t372*c3;
+  const Scalar t381 = t380*Scalar(9303.077025);
+  const Scalar t382 = t379*Scalar(0.3835728952772074)
+      + (t370*Scalar(0.0006927227407652425) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t383 = s23*Scalar(0.6338150294297488) + c23;
+  const Scalar t384 = t370 - t228*Scalar(156.28460841212632);
+  const Scalar t385 = t384*Scalar(0.0752473331794043) + t383*Scalar(53.3681925);
+  const Scalar t386 = t385 + (t367 - t99*Scalar(54.9495625));
+  const Scalar t387 = s23*Scalar(0.03484244220149716) + c23;
+  const Scalar t388 = t370 + t387*Scalar(954.0928631493708);
+  const Scalar t389 = t363*c4 + t388 + t364*s4;
+  const Scalar t390 = t389 + (t231*Scalar(7.325277189485487) - t99*Scalar(1162.462359848013));
   // Link 1, inward
-  const Scalar t292 = t260 - t291*Scalar(0.0041210556941979675);
-  const Scalar t293 = t258 - t290*Scalar(0.0041210556941979675);
-  const Scalar t294 = t293*c2 - t94;
-  const Scalar t295 = t292*s2 - t294;
-  const Scalar t296 = t295*Scalar(15808.466150109469) + (t170 - t101*Scalar(65.14756944444444));
-  const Scalar t297 = t260*Scalar(40973.39405) - t167 - t89 + t289;
-  const Scalar t298 = t84 - t164;
-  const Scalar t299 = t298 - t289;
-  const Scalar t300 = t71 - (t283 + t161);
-  const Scalar t301 = t60 - t159 - t280*Scalar(16.054);
+  const Scalar t391 = t382
+      + (t13 - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509)) + t18*Scalar(0.0018073498276257956) - t379);
+  const Scalar t392 = t16*Scalar(0.0018073498276257956)
+      - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t15)
+      - t381*Scalar(1.5044570239179212e-05);
+  const Scalar t393 = t386*c23 - t316;
+  const Scalar t394 = t392*s2 - t390*(s23*Scalar(0.0006948082886184033)) - t391*c2 - t304
+      + t393*Scalar(0.00043279449895253724);
+  const Scalar t395 = t291 + t20;
+  const Scalar t396 = t377 + (t381 + t65) - t395*Scalar(177.48);
+  const Scalar t397 = t377 + (t61 - t279);
+  const Scalar t398 = t367 + t52 - t271;
+  const Scalar t399 = t358*Scalar(16.054) + (t43 - t260);
   // Link 4, outward
-  const Scalar t302 = t1 + Scalar(1);
+  const Scalar t400 = Scalar(0.02343569614407758) - t240*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t303 = t302*s5 + t4;
-  const Scalar t304 = t302*c5 - t7;
-  const Scalar t305 = t3*c5;
-  const Scalar t306 = t303*t304;
-  const Scalar t307 = t2 - t306;
-  const Scalar t308 = (t303*t303) + t53;
-  const Scalar t309 = t304*t3;
-  const Scalar t310 = t309 - t305;
+  const Scalar t401 = t248 + Scalar(1.0030106530801297);
+  const Scalar t402 = t400*c4 + (t343 - s4*Scalar(0.17328561533133224));
+  const Scalar t403 = t350 - c4*Scalar(0.17328561533133224) - t400*s4;
+  const Scalar t404 = t402*c5 + t401*(s5*Scalar(0.49849919187254677));
+  // Link 5, inward
+  const Scalar t405 = t403*Scalar(3.884788837672854) + t354;
+  const Scalar t406 = t404*Scalar(3.884788837672854) + t357;
+  // Link 4, inward
+  const Scalar t407 = t405*c5 - t362;
+  const Scalar t408 = t406 + t337;
+  const Scalar t409 = t366 - t405*(s5*Scalar(1.6054));
+  // Link 3, inward
+  const Scalar t410 = t408*c4 - t407*s4;
+  const Scalar t411 = t410*Scalar(16.054) - (t375*Scalar(266.8409625) + t237);
+  const Scalar t412 = Scalar(9.52196875) - t409 - t385;
+  const Scalar t413 = t229*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t388 - t407*c4
+      - t408*s4;
+  const Scalar t414 = t381*s2;
+  // Link 1, inward
+  const Scalar t415 = t19*c2;
+  const Scalar t416 = t17*s2;
+  const Scalar t417 = t415 - t416;
+  const Scalar t418 = t379 - t382;
+  const Scalar t419 = t418*c2 - t295 - t304;
+  const Scalar t420 = t419 + t417;
+  const Scalar t421 = t420*Scalar(743.1956064085739)
+      + (t323 - t414*Scalar(0.011181058502063178) + (t413*(s23*Scalar(0.5163784673974576)) - t412*(c23*Scalar(0.3216509700993258))));
+  const Scalar t422 = t381 - t81 - t290 + t411;
+  const Scalar t423 = t411 + (t80 - t279);
+  const Scalar t424 = t78 - t271 + t409;
+  const Scalar t425 = t406*Scalar(16.054) + (t76 - t260);
+  // Link 4, outward
+  const Scalar t426 = c23 + Scalar(1);
+  // Link 5, outward
+  const Scalar t427 = t426*s5 + t5;
+  const Scalar t428 = t426*c5 - t8;
+  const Scalar t429 = t4*c5;
+  const Scalar t430 = t427*t428;
+  const Scalar t431 = t3 - t430;
+  const Scalar t432 = (t427*t427) + t253;
+  const Scalar t433 = t428*t4;
+  const Scalar t434 = t433 - t429;
   // Link 6, outward
-  const Scalar t311 = t3*(s5*Scalar(2e-05));
+  const Scalar t435 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t312 = t309*Scalar(1.5054) - t305*Scalar(0.6054) - t43;
-  const Scalar t313 = t303*t3 - t311*Scalar(5000);
-  const Scalar t314 = t2*Scalar(16.054) - t306*Scalar(5.054) - t50;
-  const Scalar t315 = t307*c5 - t308*s5;
-  const Scalar t316 = t307*s5 + t308*c5;
+  const Scalar t436 = t433*Scalar(1.5054) - t429*Scalar(0.6054) - t243*Scalar(0.1);
+  const Scalar t437 = t427*t4 - t435*Scalar(5000);
+  const Scalar t438 = t250 + (t3*Scalar(16.054) - t430*Scalar(5.054));
+  const Scalar t439 = t431*c5 - t432*s5;
+  const Scalar t440 = t431*s5 + t432*c5;
   // Link 4, inward
-  const Scalar t317 = t312*c5 + (t313*s5 - (t3*Scalar(4)*t302 + t3*Scalar(0.75)));
-  const Scalar t318 = t314 + t2*Scalar(32.5)*t302;
-  const Scalar t319 = t313*c5 - t46 - t312*s5;
-  const Scalar t320 = t315*c4 - t310*s4;
-  const Scalar t321 = t315*s4 + t310*c4;
+  const Scalar t441 = t436*c5 + (t437*s5 - (t4*Scalar(4)*t426 + t4*Scalar(0.75)));
+  const Scalar t442 = t438 + t3*Scalar(32.5)*t426;
+  const Scalar t443 = t437*c5 - t246 - t436*s5;
+  const Scalar t444 = t439*c4 - t434*s4;
+  const Scalar t445 = t439*s4 + t434*c4;
   // Link 3, inward
-  const Scalar t322 = t29 - t320*Scalar(0.003341862043757506);
-  const Scalar t323 = t316*Scalar(0.003341862043757506) + t31;
-  const Scalar t324 = t32 - t321;
-  const Scalar t325 = t317*(c4*Scalar(0.10502029845456066)) - t324*Scalar(0.32748689707682566)
-      + t318*(s4*Scalar(0.010502029845456068));
-  const Scalar t326 = t33 - t321*Scalar(0.015349766822118588) - t319*Scalar(0.10502029845456066);
-  const Scalar t327 = t320*Scalar(31.1832) - (t316*Scalar(1.4616) + t38) - t317*(s4*Scalar(10))
-      + t318*c4;
-  const Scalar t328 = t322*c3 + t323*s3;
-  const Scalar t329 = t323*c3 - t322*s3;
+  const Scalar t446 = t444*Scalar(0.11349753694581281) + t230;
+  const Scalar t447 = t232 - t440*Scalar(0.11349753694581281);
+  const Scalar t448 = t442*c4 + (t444*Scalar(31.1832) + (t238 - t440*Scalar(1.4616)))
+      - t441*(s4*Scalar(10));
+  const Scalar t449 = t446*c3 + t447*s3;
+  const Scalar t450 = t447*c3 - t446*s3;
+  const Scalar t451 = t233 - t445;
+  const Scalar t452 = t441*c4 + (t442*(s4*Scalar(0.1)) - t451*Scalar(3.11832));
+  const Scalar t453 = t449*c2;
+  const Scalar t454 = t450*s2;
   // Link 2, inward
-  const Scalar t330 = t328*c2 + t329*s2;
-  const Scalar t331 = t330*Scalar(0.22705165731809812) + t94;
-  const Scalar t332 = t325*s3 - t328*Scalar(21.133143552902336)
-      + (t326*c3 + (t321*Scalar(0.32650390708329097) - t21));
-  const Scalar t333 = t19 - t326*s3 - t329*Scalar(21.133143552902336) + t325*c3;
+  const Scalar t455 = t453 + t454;
   // Link 1, inward
-  const Scalar t334 = t332*c2 + t333*s2 - t101;
-  const Scalar t335 = t334*Scalar(65.14756944444444) + (t331*Scalar(15808.466150109469) - t189);
-  const Scalar t336 = t327 - t180 + t329*Scalar(9303.077025) - t89;
-  const Scalar t337 = t84 + t177;
-  const Scalar t338 = t337 - t327;
-  const Scalar t339 = t71 - t319;
-  const Scalar t340 = t173 - t314 + t60;
+  const Scalar t456 = t443 + t445*Scalar(0.14616);
+  const Scalar t457 = t456*c23 - t452*s23;
+  const Scalar t458 = t304 + t297;
+  const Scalar t459 = t458 - t417;
+  const Scalar t460 = t459 + t295;
+  const Scalar t461 = t457*Scalar(0.3216509700993258)
+      + (t455*Scalar(3.062750485692965) - (t445*c2 + t328)) - t460*Scalar(743.1956064085739);
+  const Scalar t462 = t448 - (t450*Scalar(273.923125) + t89) - t290;
+  const Scalar t463 = t279 + (t86 - t448);
+  const Scalar t464 = t271 - t443;
+  const Scalar t465 = t260 + (t84 - t438);
   // Link 5, outward
-  const Scalar t341 = t3 + Scalar(1);
-  const Scalar t342 = t52 + (t341*t341);
-  const Scalar t343 = t9*t341;
-  const Scalar t344 = t343 + t9;
+  const Scalar t466 = t4 + Scalar(1);
+  const Scalar t467 = t252 + (t466*t466);
+  const Scalar t468 = t10*t466;
+  const Scalar t469 = t468 + t10;
   // Link 5, inward
-  const Scalar t345 = t343*Scalar(1.5054) + t9*Scalar(0.6054) - t43;
-  const Scalar t346 = t6*Scalar(0.1) + t6*t341;
-  const Scalar t347 = t342*s5 + t61;
-  const Scalar t348 = t342*c5 - t63;
+  const Scalar t470 = t468*Scalar(15.054) + t10*Scalar(6.054) - t243;
+  const Scalar t471 = t466*Scalar(10)*t7 + t7;
+  const Scalar t472 = t467*s5 + t261;
+  const Scalar t473 = t467*c5 - t263;
   // Link 4, inward
-  const Scalar t349 = t345*c5 + t346*s5;
-  const Scalar t350 = t349*Scalar(10) - t44;
-  const Scalar t351 = t346*c5 - t46 - t345*s5;
-  const Scalar t352 = t347*c4 + t344*s4;
-  const Scalar t353 = t344*c4 - t347*s4;
+  const Scalar t474 = t471*s5 - t244;
+  const Scalar t475 = t470*c5 + t474;
+  const Scalar t476 = t471*c5 - t470*s5;
+  const Scalar t477 = t476*Scalar(0.1) - t246;
+  const Scalar t478 = t472*c4 + t469*s4;
+  const Scalar t479 = t469*c4 - t472*s4;
   // Link 3, inward
-  const Scalar t354 = t352*Scalar(0.003341862043757506) + t29;
-  const Scalar t355 = t348*Scalar(0.003341862043757506) + t31;
-  const Scalar t356 = t353 - t77;
-  const Scalar t357 = t356*Scalar(0.32748689707682566) + t350*(c4*Scalar(0.010502029845456068));
-  const Scalar t358 = t33 - t353*Scalar(0.015349766822118588) - t351*Scalar(0.10502029845456066);
-  const Scalar t359 = t38 - t81;
-  const Scalar t360 = -(t350*s4 + (t352*Scalar(31.1832) + t348*Scalar(1.4616)) + t359);
-  const Scalar t361 = t354*c3 + t355*s3;
-  const Scalar t362 = t355*c3 - t354*s3;
+  const Scalar t480 = t230 - t478*Scalar(0.11349753694581281);
+  const Scalar t481 = t232 - t473*Scalar(0.11349753694581281);
+  const Scalar t482 = t277 - (t475*s4 + (t478*Scalar(31.1832) + t473*Scalar(1.4616)));
+  const Scalar t483 = t480*c3 + t481*s3;
+  const Scalar t484 = t481*c3 - t480*s3;
+  const Scalar t485 = t284 + t475*c4;
+  const Scalar t486 = t233 - t479;
+  const Scalar t487 = t485 - t486*Scalar(31.1832);
+  const Scalar t488 = t483*c2;
+  const Scalar t489 = t484*s2;
   // Link 2, inward
-  const Scalar t363 = t361*c2 + t362*s2;
-  const Scalar t364 = t363*Scalar(0.22705165731809812) + t94;
-  const Scalar t365 = t357*s3
-      + (t358*c3 + (t353*Scalar(0.32650390708329097) - t21) - t361*Scalar(21.133143552902336));
-  const Scalar t366 = t357*c3 + (t19 - t358*s3 - t362*Scalar(21.133143552902336));
+  const Scalar t490 = t488 + t489;
   // Link 1, inward
-  const Scalar t367 = t365*c2 - t101 + t366*s2;
-  const Scalar t368 = t367*Scalar(65.14756944444444) + (t364*Scalar(15808.466150109469) - t197);
-  const Scalar t369 = t360 + (t362*Scalar(9303.077025) + t193) - t89;
-  const Scalar t370 = t84 - t190 - t360;
-  const Scalar t371 = t71 - t351;
+  const Scalar t491 = t477 + t479*Scalar(0.14616);
+  const Scalar t492 = t491*(c23*Scalar(0.3216509700993258)) - t487*(s23*Scalar(0.03216509700993258))
+      + (t490*Scalar(3.062750485692965) - (t479*c2 + t330)) - t460*Scalar(743.1956064085739);
+  const Scalar t493 = t482 + (t94 - t484*Scalar(273.923125)) - t290;
+  const Scalar t494 = t91 - t279;
+  const Scalar t495 = t494 + t482;
+  const Scalar t496 = t495*Scalar(2e-05);
+  const Scalar t497 = t271 - t477;
+  const Scalar t498 = t497*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t372 = t9 + Scalar(1);
+  const Scalar t499 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t373 = t372*t3 - t56;
-  const Scalar t374 = t372*t6 - t58;
+  const Scalar t500 = t499*t4 - t256;
+  const Scalar t501 = t499*t7 - t258;
   // Link 4, inward
-  const Scalar t375 = t373*c5 + t66;
-  const Scalar t376 = t374 + t45;
-  const Scalar t377 = t373*(s5*Scalar(0.1)) - t70;
+  const Scalar t502 = t500*c5 + t266;
+  const Scalar t503 = t501 + t245;
+  const Scalar t504 = t500*(s5*Scalar(0.1)) - t270;
   // Link 3, inward
-  const Scalar t378 = t32 - t73;
-  const Scalar t379 = t375*c4 + (t378*Scalar(31.1832) - t376*s4);
-  const Scalar t380 = t79 - t377*Scalar(0.10502029845456066);
-  // Link 2, inward
-  const Scalar t381 = t380*c3 - (t379*(s3*Scalar(0.010502029845456068)) + t97);
-  const Scalar t382 = t379*(c3*Scalar(0.010502029845456068)) - t99 + t380*s3;
+  const Scalar t505 = t502*s4 + t503*c4;
+  const Scalar t506 = t505 + (t238 - t278);
+  const Scalar t507 = t502*c4 + t283 - t503*s4;
   // Link 1, inward
-  const Scalar t383 = t381*c2 - t382*s2 - t101;
-  const Scalar t384 = t383*Scalar(65.14756944444444) + t95;
-  const Scalar t385 = t83 - t376*c4 - t375*s4 + t84;
-  const Scalar t386 = t71 - t377;
-  const Scalar t387 = t60 - t374;
-  // Link 5, outward
-  const Scalar t388 = t106 - c4*Scalar(0.18805002315886984);
-  const Scalar t389 = t103 - s4*Scalar(0.18805002315886984);
-  const Scalar t390 = t388*c5 - (s5*Scalar(4.012042612320519) + t108);
-  // Link 5, inward
-  const Scalar t391 = t114*Scalar(15.054) + t389*Scalar(7.7724);
-  const Scalar t392 = t110*Scalar(20.216) - t390*Scalar(31.0896);
-  const Scalar t393 = t391*c5 - t124;
-  // Link 4, inward
-  const Scalar t394 = t105 - t126 - t391*(s5*Scalar(0.1));
-  const Scalar t395 = t130 + t394*Scalar(6.841817186644773);
+  const Scalar t508 = t507*(s23*Scalar(4.3279449895253725e-05))
+      + t504*(c23*Scalar(0.00043279449895253724)) - t303 - t458;
+  const Scalar t509 = t279 - t506;
+  const Scalar t510 = t271 - t504;
+  const Scalar t511 = t260 - t501;
   // Link 3, inward
-  const Scalar t396 = t130*Scalar(21.334975369458128) + t393*(c4*Scalar(0.6841817186644773))
-      + (t392*(s4*Scalar(0.17104542966611933)) + Scalar(80.45977011494253));
-  const Scalar t397 = t137 + t393*s4;
-  const Scalar t398 = t392*c4 - t102 - t397*Scalar(4);
+  const Scalar t512 = t104*(s4*Scalar(0.25)) + Scalar(117.6) + t105*c4 + t55;
   // Link 2, inward
-  const Scalar t399 = t395*c3 + Scalar(1000.2371801450465) - t396*s3 - t149;
-  const Scalar t400 = t395*s3 + Scalar(7.142857142857143) - t142 + t396*c3;
+  const Scalar t513 = t69 - t68*Scalar(4);
   // Link 1, inward
-  const Scalar t401 = t400*s2 - t146;
-  const Scalar t402 = t399*c2 - t401;
-  const Scalar t403 = t402*Scalar(4) - (t153 + (t170 + t147));
-  const Scalar t404 = t142*Scalar(27.028645824411136) + t398 + t143 - t167;
-  const Scalar t405 = t140 + t164 + t398;
-  const Scalar t406 = t128 + (t161 + t394*Scalar(4));
-  const Scalar t407 = t119 + (t392 + t159);
-  // Link 5, outward
-  const Scalar t408 = t10 - s5;
-  const Scalar t409 = t11 + c5;
-  const Scalar t410 = t408*t409;
-  const Scalar t411 = s4 - t410;
-  const Scalar t412 = (t408*t408) + t112;
-  const Scalar t413 = t409*c4;
-  const Scalar t414 = t413 - t154;
-  // Link 5, inward
-  const Scalar t415 = t413*Scalar(0.9377102279805656) - t154*Scalar(0.3771022798056559);
-  const Scalar t416 = t415 + t104;
-  const Scalar t417 = t408*c4 + t12*Scalar(0.1);
-  const Scalar t418 = s4*Scalar(16.054) - t410*Scalar(5.054);
-  const Scalar t419 = t109*Scalar(31.0896) + t418;
-  const Scalar t420 = t411*c5 + t412*s5;
-  const Scalar t421 = t412*c5 - t411*s5;
-  // Link 4, inward
-  const Scalar t422 = t417*(s5*Scalar(10));
-  const Scalar t423 = t422 + c4*Scalar(47.5);
-  const Scalar t424 = t423 - t416*(c5*Scalar(16.054));
-  const Scalar t425 = t419 + s4*Scalar(32.5);
-  const Scalar t426 = t417*c5;
-  const Scalar t427 = t105 - t426;
-  const Scalar t428 = t416*(s5*Scalar(1.6054)) - t427;
-  const Scalar t429 = t420*c4 + t414*s4;
-  const Scalar t430 = t414*c4 - t420*s4;
-  const Scalar t431 = t428*Scalar(6.841817186644773) - t430;
+  const Scalar t514 = c2 - s2*Scalar(0.007141163400685967);
+  const Scalar t515 = t316*Scalar(0.3216509700993258) - t514*Scalar(188.09462489063867);
+  const Scalar t516 = t106*c23 - t512*s23;
+  const Scalar t517 = t319*Scalar(4)
+      + (t516*Scalar(0.12866038803973032) - t55*(c2*Scalar(0.1282741989276277)) - t67*Scalar(1.5342915811088296))
+      - t513 + t323 - t515;
   // Link 3, inward
-  const Scalar t432 = Scalar(40.53819444444444) - t429*Scalar(4.600985221674877);
-  const Scalar t433 = t421*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
-  const Scalar t434 = t424*c4 + t425*s4;
-  const Scalar t435 = t430*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      - t434*Scalar(0.6841817186644773);
-  const Scalar t436 = t429*Scalar(31.1832) + t421*Scalar(1.4616);
-  const Scalar t437 = t425*c4 + t102 - t424*s4 + t436;
-  const Scalar t438 = t432*c3 - t433*s3;
-  const Scalar t439 = t432*s3 + t433*c3;
-  // Link 2, inward
-  const Scalar t440 = t438 + t430*Scalar(21.27093596059113);
-  const Scalar t441 = Scalar(4000.948720580186) - t431*c3 - t435*s3 - t440;
-  const Scalar t442 = Scalar(28.571428571428573) - t431*s3 - t439 + t435*c3;
+  const Scalar t518 = t140*Scalar(64.72554568087078) + t135;
+  const Scalar t519 = Scalar(117.6) - t130*s4 - t129*c4 + t135*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t443 = t438*(c2*Scalar(2.607066381156317));
-  const Scalar t444 = t439*(s2*Scalar(2.607066381156317));
-  const Scalar t445 = t443 - t444;
-  const Scalar t446 = t441*c2 + (t445 + (t189 - t147) - t442*s2) - t153;
-  const Scalar t447 = t180 - t439*Scalar(6.757161456102784);
-  const Scalar t448 = t143 - t437 - t447;
-  const Scalar t449 = t140 - t177 - t437;
-  const Scalar t450 = t128 - t428;
-  const Scalar t451 = t119 - (t419 + t173);
-  // Link 5, outward
-  const Scalar t452 = c4 + Scalar(1);
-  const Scalar t453 = (t452*t452) + t111;
-  const Scalar t454 = t11*t452;
-  const Scalar t455 = t454 + t11;
-  // Link 5, inward
-  const Scalar t456 = t104 + t454;
-  const Scalar t457 = t456*Scalar(16.054) + (t11*Scalar(6.054) - t454);
-  const Scalar t458 = t10*Scalar(10)*t452 + t10;
-  const Scalar t459 = t120 - t453*s5;
-  const Scalar t460 = t453*c5 + t122;
-  const Scalar t461 = t458*s5;
-  const Scalar t462 = t457*c5 - t461;
-  // Link 4, inward
-  const Scalar t463 = t458*c5;
-  const Scalar t464 = t105*Scalar(10) - t463;
-  const Scalar t465 = t457*s5 - t464;
-  const Scalar t466 = t459*c4 - t455*s4;
-  const Scalar t467 = t459*s4 + t455*c4;
-  const Scalar t468 = t467*Scalar(1.4616);
-  const Scalar t469 = t465 - t468;
+  const Scalar t520 = t141*s2;
+  const Scalar t521 = t140*c2;
+  const Scalar t522 = t520 - t521;
+  const Scalar t523 = -t522*Scalar(168.74379414659563);
+  const Scalar t524 = t518*c2;
+  const Scalar t525 = t524 + t328;
+  const Scalar t526 = t135*c23;
+  const Scalar t527 = t520 + t526*Scalar(0.0007263361829580019);
+  const Scalar t528 = t525 - t527*Scalar(64.72554568087078);
+  const Scalar t529 = t523
+      - (t519*(s23*Scalar(0.03216509700993258)) + (t133*(c23*Scalar(0.3216509700993258)) + t69))
+      - t528 - t515;
   // Link 3, inward
-  const Scalar t470 = t466*Scalar(6.7248) + Scalar(59.250625);
-  const Scalar t471 = t460*Scalar(6.7248) + Scalar(2012.291325);
-  const Scalar t472 = Scalar(117.6) - t134 + t462*c4 + t468*Scalar(21.334975369458128);
-  const Scalar t473 = t460*Scalar(1.4616) - t466*Scalar(31.1832);
-  const Scalar t474 = t139 + t462*s4 + t473;
-  const Scalar t475 = t470*c3 - t471*s3;
-  const Scalar t476 = t470*s3 + t471*c3;
-  // Link 2, inward
-  const Scalar t477 = t475 + t468*Scalar(21.27093596059113);
-  const Scalar t478 = Scalar(5847.78665) - t469*c3 - t472*s3 - t477;
-  const Scalar t479 = Scalar(41.76) - t469*s3 - t476 + t472*c3;
+  const Scalar t530 = t166*Scalar(64.72554568087078) + t161;
+  const Scalar t531 = t157*c4 - t306 + (t161*Scalar(31.1832) + Scalar(117.6));
   // Link 1, inward
-  const Scalar t480 = t475*(c2*Scalar(1.783707157331908));
-  const Scalar t481 = t476*(s2*Scalar(1.783707157331908));
-  const Scalar t482 = t480 - t481;
-  const Scalar t483 = t153 - t197;
-  const Scalar t484 = t478*c2 - t479*s2;
-  const Scalar t485 = t484*Scalar(0.6841817186644773) + (t482 - t147) - t483;
-  const Scalar t486 = t143 + (t193 - t474 + t476*Scalar(4.623126338329764));
-  const Scalar t487 = t140 + t190 - t474;
-  const Scalar t488 = t128*Scalar(0.0002) - t465*Scalar(2e-05);
-  // Link 6, outward
-  const Scalar t489 = t11 + Scalar(1);
-  const Scalar t490 = t489*(c4*Scalar(0.062289772019434406));
-  const Scalar t491 = t489*t10;
-  // Link 5, inward
-  const Scalar t492 = t115 - t490;
-  const Scalar t493 = t117 - t491;
-  const Scalar t494 = t492*(c5*Scalar(16.054)) - t124;
-  // Link 4, inward
-  const Scalar t495 = t492*(s5*Scalar(1.6054)) - t127;
-  const Scalar t496 = t130 - t495*Scalar(6.841817186644773);
+  const Scalar t532 = t168*(s2*Scalar(0.01813849263992261));
+  const Scalar t533 = t166*(c2*Scalar(168.74379414659563));
+  const Scalar t534 = t533 - t532;
+  const Scalar t535 = t530*c2;
+  const Scalar t536 = t535 + t330;
+  const Scalar t537 = t161*c23;
+  const Scalar t538 = t532*Scalar(0.3835728952772074) + t537*Scalar(0.04701250578971746);
+  const Scalar t539 = t536 - t538;
+  const Scalar t540 = t531*s23 + t159*c23;
+  const Scalar t541 = t534 - t69 - t540*Scalar(0.03216509700993258) - t539 - t515;
   // Link 3, inward
-  const Scalar t497 = t493*s4 + t494*c4;
-  const Scalar t498 = t497*Scalar(0.6841817186644773)
-      + (t130*Scalar(21.334975369458128) + Scalar(80.45977011494253));
-  const Scalar t499 = t493*c4 - t102 - (t137 + t494*s4);
-  // Link 2, inward
-  const Scalar t500 = t496*c3 + Scalar(4000.948720580186) - t149 - t498*s3;
-  const Scalar t501 = t496*s3 + Scalar(28.571428571428573) - t142 + t498*c3;
+  const Scalar t542 = t176*s4 + t177*c4 + t55;
+  const Scalar t543 = t542 + Scalar(117.6);
   // Link 1, inward
-  const Scalar t502 = t500*c2 - (t148 + t501*s2) - t153;
-  const Scalar t503 = t140 + t499;
-  const Scalar t504 = t128 - t495;
-  const Scalar t505 = t119 + t493;
-  const Scalar t506 = t505*Scalar(2e-05);
-  // Link 5, inward
-  const Scalar t507 = t415 - s4*Scalar(0.09104273078360534);
-  const Scalar t508 = t418 - t155;
-  // Link 4, inward
-  const Scalar t509 = t423 - t507*(c5*Scalar(16.054));
-  const Scalar t510 = t508 + s4*Scalar(32.5);
-  const Scalar t511 = t507*(s5*Scalar(1.6054)) - t427;
-  const Scalar t512 = t430 - t511*Scalar(6.841817186644773);
-  const Scalar t513 = t436 + (t510*c4 - t509*s4);
+  const Scalar t544 = t178*c23 - t311;
+  const Scalar t545 = -(t544*Scalar(0.3216509700993258) + t543*(s23*Scalar(0.03216509700993258)));
   // Link 3, inward
-  const Scalar t514 = t509*c4 + t510*s4;
-  const Scalar t515 = t430*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      - t514*Scalar(0.6841817186644773);
-  // Link 2, inward
-  const Scalar t516 = t512*c3 - t440 - t515*s3;
-  const Scalar t517 = t512*s3 - t439 + t515*c3;
+  const Scalar t546 = t186*c4 + t187*s4;
+  const Scalar t547 = t135*Scalar(1.0030106530801297) + Scalar(3.7826154083680716)
+      - t546*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t518 = t445 + t189 - t517*s2 - t170 + t516*c2;
-  const Scalar t519 = t167 + t513 + t447;
-  const Scalar t520 = t164 - t177 - t513;
-  const Scalar t521 = t161 - t511;
-  const Scalar t522 = t159 - t173 - t508;
-  // Link 5, inward
-  const Scalar t523 = s4*Scalar(1.4616) - t11*Scalar(6.054) - t454*Scalar(15.054);
-  const Scalar t524 = t461 + t523*c5;
-  // Link 4, inward
-  const Scalar t525 = -(t464 + t523*s5);
-  const Scalar t526 = t468 - t525;
-  const Scalar t527 = t473 + (t163 - t524*s4);
+  const Scalar t548 = t528 + (t547*s23 + t188*(c23*Scalar(0.3216509700993258)) - t523) - t323;
   // Link 3, inward
-  const Scalar t528 = t468*Scalar(21.334975369458128) + (Scalar(117.6) - t165 - t524*c4);
-  // Link 2, inward
-  const Scalar t529 = t526*c3 - t528*s3;
-  const Scalar t530 = t529 - t477;
-  const Scalar t531 = t526*s3 - t476 + t528*c3;
+  const Scalar t549 = Scalar(117.6) - t317 - t195*c4 + t161*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t532 = t482 + t197 + t530*(c2*Scalar(0.6841817186644773))
-      - t531*(s2*Scalar(0.6841817186644773)) - t170;
-  const Scalar t533 = t193 - t527;
-  const Scalar t534 = t167 - (t476*Scalar(4.623126338329764) + t533);
-  const Scalar t535 = t164 + t190 - t527;
-  const Scalar t536 = t161*Scalar(0.0002) - t525*Scalar(2e-05);
-  // Link 5, inward
-  const Scalar t537 = t156 - t490;
-  const Scalar t538 = t157 - t491;
-  const Scalar t539 = t537*(c5*Scalar(16.054)) - t124;
-  // Link 4, inward
-  const Scalar t540 = t537*(s5*Scalar(1.6054)) - t127;
-  const Scalar t541 = t130 - t540*Scalar(6.841817186644773);
-  const Scalar t542 = t538*c4 - t539*s4 - t137;
+  const Scalar t550 = t539
+      + (t549*(s23*Scalar(0.03216509700993258)) + t197*(c23*Scalar(0.3216509700993258)) - t534)
+      - t323;
   // Link 3, inward
-  const Scalar t543 = t539*c4 + t538*s4;
-  const Scalar t544 = t130*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      + t543*Scalar(0.6841817186644773);
-  // Link 2, inward
-  const Scalar t545 = t541*c3 - t544*s3 - t149;
-  const Scalar t546 = t541*s3 - t142 + t544*c3;
+  const Scalar t551 = t205*c4 + t204*s4 + t55;
+  const Scalar t552 = t551 + Scalar(117.6);
   // Link 1, inward
-  const Scalar t547 = t545*c2 + t146 - t546*s2 - t170;
-  const Scalar t548 = t164 + t542;
-  const Scalar t549 = t548*Scalar(2e-05);
-  const Scalar t550 = t161 - t540;
-  const Scalar t551 = t159 + t538;
-  const Scalar t552 = t551*Scalar(2e-05);
-  // Link 5, outward
-  const Scalar t553 = t172 + Scalar(1);
-  // Link 5, inward
-  const Scalar t554 = t553*s5 + t171*c5;
-  const Scalar t555 = t553*c5 - t171*s5;
-  const Scalar t556 = t172*Scalar(0.5211294296001516) + (c5*c5);
-  // Link 4, inward
-  const Scalar t557 = t554*c4 + t10*Scalar(2);
-  const Scalar t558 = t154 - t554*(s4*Scalar(0.5));
-  const Scalar t559 = t558*Scalar(6.170003957261575)
-      + (t174*Scalar(0.09893153937475267) + t556*(c4*Scalar(2.0882469331222793)));
-  const Scalar t560 = t171 - t558*Scalar(0.28919667590027703);
-  const Scalar t561 = t176 - t556*(s4*Scalar(21.108)) - t555*Scalar(1.4616) - t557*Scalar(31.1832);
+  const Scalar t553 = t552*(s23*Scalar(0.03216509700993258)) + t206*(c23*Scalar(0.3216509700993258))
+      - t322 - t323;
   // Link 3, inward
-  const Scalar t562 = t557*c3 + t555*s3;
-  const Scalar t563 = t555*c3 - t557*s3;
+  const Scalar t554 = t218*Scalar(31.1832) + (t216*c4 + t325);
   // Link 2, inward
-  const Scalar t564 = t559*s3 + t558*Scalar(6.151483973090621)
-      + (t560*c3 - t562*Scalar(0.6652948159873368));
-  const Scalar t565 = t559*c3 - t560*s3 - t563*Scalar(0.6652948159873368);
+  const Scalar t555 = t220*c2;
+  const Scalar t556 = t221*s2;
+  const Scalar t557 = t555 + t556;
   // Link 1, inward
-  const Scalar t566 = t564*Scalar(0.5765457449235684) + t562;
-  const Scalar t567 = t565*Scalar(0.5765457449235684) + t563;
-  const Scalar t568 = t566*c2 + t567*s2;
-  const Scalar t569 = t568*Scalar(11.995073891625616) - (t189 + t197);
-  const Scalar t570 = t180 - t193 - t561 - t563*Scalar(31.0896);
-  const Scalar t571 = t177 - t190 - t561;
-  // Link 5, inward
-  const Scalar t572 = s5 - t171*Scalar(5.054);
-  // Link 4, inward
-  const Scalar t573 = t572*(s4*Scalar(0.6841817186644773)) - t11*Scalar(21.334975369458128);
-  const Scalar t574 = t572*c4 - t12*Scalar(31.1832);
-  // Link 2, inward
-  const Scalar t575 = t573*s3 - t184;
-  const Scalar t576 = t573*c3 + t187;
+  const Scalar t558 = t82*Scalar(6.915708812260537) - t218;
+  const Scalar t559 = t328 + t330;
+  const Scalar t560 = t554*(s23*Scalar(0.03216509700993258)) + t559
+      + (t558*(c23*Scalar(0.04701250578971746)) + t218*c2) + t557*Scalar(0.3476146364057434);
+  // Link 3, inward
+  const Scalar t561 = t224*s4 - t1*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t577 = t575*c2 + t181*Scalar(11.995073891625616) + t576*s2 - t189;
-  const Scalar t578 = t177 - t574;
-  const Scalar t579 = t173 - t572;
-  // Link 4, inward
-  const Scalar t580 = t11*Scalar(31.1832) + t154;
-  const Scalar t581 = s5 - t11*Scalar(1.4616);
-  // Link 2, inward
-  const Scalar t582 = t191*Scalar(6.7248) + t11*Scalar(31.0896) + (t580*s3 + t581*c3);
-  const Scalar t583 = t192*Scalar(6.7248) + t580*c3 - t581*s3;
+  const Scalar t562 = t326*s23 - t561*s23;
+  const Scalar t563 = t562*Scalar(0.03216509700993258);
+  // Link 3, inward
+  const Scalar t564 = t1*Scalar(31.1832) + t71;
   // Link 1, inward
-  const Scalar t584 = t582*c2 + t583*s2;
-  const Scalar t585 = t197 - t194*Scalar(11.995073891625616) + t584*Scalar(0.6841817186644773);
-  const Scalar t586 = t224*qd[0] - (t10*qd[4] + t12*qd[3]);
-  const Scalar t587 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t588 = qd[1] + qd[2];
-  const Scalar t589 = t588*Scalar(2e-05);
-  const Scalar t590 = t296*qd[2] + (t335*qd[3] + t384*qd[5] + t368*qd[4]);
-  const Scalar t591 = t403*qd[2] + (t446*qd[3] + t502*qd[5]);
-  const Scalar t592 = t518*qd[3] + (t532*qd[4] + t547*qd[5]);
-  const Scalar t593 = t518*qd[2] - t577*qd[5];
-  const Scalar t594 = t485*qd[1] + t585*qd[5];
-  const Scalar t595 = t547*qd[2] - t577*qd[3];
-  const Scalar t596 = t269*qd[1] + (t297*qd[2] + (t336*qd[3] - t385*qd[5] + t369*qd[4]));
-  const Scalar t597 = t404*qd[2] + t448*qd[3] + (t486*qd[4] + t503*qd[5]);
-  const Scalar t598 = t448*qd[1] - (t570*qd[4] + t578*qd[5]);
-  const Scalar t599 = t486*qd[1] - t570*qd[3];
-  const Scalar t600 = t503*qd[1] - t578*qd[3];
-  const Scalar t601 = t405*qd[2] + t503*qd[5] + (t449*qd[3] + t487*qd[4]);
-  const Scalar t602 = t405*qd[1] + (t520*qd[3] + t535*qd[4]);
-  const Scalar t603 = t449*qd[1] + (t520*qd[2] - (t571*qd[4] + t578*qd[5]));
-  const Scalar t604 = t487*qd[1] + (t535*qd[2] - t571*qd[3]);
-  const Scalar t605 = t503*qd[1] - t578*qd[3];
-  const Scalar t606 = t271*qd[1] + t339*qd[3] + t300*qd[2] + (t371*qd[4] + t386*qd[5]);
-  const Scalar t607 = t271*qd[0] - (t406*qd[2] + t450*qd[3] + t504*qd[5]);
-  const Scalar t608 = t300*qd[0] - (t406*qd[1] + t550*qd[5] + t521*qd[3]);
-  const Scalar t609 = t339*qd[0] - (t450*qd[1] + t521*qd[2]);
-  const Scalar t610 = t386*qd[0] - (t504*qd[1] + t550*qd[2]);
-  const Scalar t611 = t272*qd[1] + t301*qd[2] + (t340*qd[3] + t387*qd[5]);
-  const Scalar t612 = t272*qd[0] - (t407*qd[2] + t451*qd[3]);
-  const Scalar t613 = t301*qd[0] - (t407*qd[1] + t522*qd[3]);
-  const Scalar t614 = t340*qd[0] + (t579*qd[5] - t522*qd[2] - t451*qd[1]);
-  const Scalar t615 = t387*qd[0] + t579*qd[3];
-  const Scalar t616 = t6*qd[0] + s5*qd[3];
-  const Scalar t617 = t299*qd[2] + t338*qd[3];
-  const Scalar t618 = t296*qd[0] - (t403*qd[1] + t592);
-  const Scalar t619 = t335*qd[0] + (t569*qd[4] - t446*qd[1] - t593);
-  const Scalar t620 = t368*qd[0] + (t569*qd[3] - t532*qd[2] - t594);
-  const Scalar t621 = t384*qd[0] - (t502*qd[1] + t585*qd[4] + t595);
-  const Scalar t622 = t269*qd[0] + t597;
-  const Scalar t623 = t297*qd[0] + (t404*qd[1] - t519*qd[3] + (t548*qd[5] - t534*qd[4]));
-  const Scalar t624 = t336*qd[0] + (t598 - t519*qd[2]);
-  const Scalar t625 = t369*qd[0] + (t10*qd[5] - t534*qd[2] + t599);
-  const Scalar t626 = t600 + (t548*qd[2] + t10*qd[4]) - t385*qd[0];
-  const Scalar t627 = t270*qd[0] - t601;
-  const Scalar t628 = t370*qd[0] - t604;
-  const Scalar t629 = t385*qd[0] - t605;
-  const Scalar t630 = t270*qd[1] + t385*qd[5] + t370*qd[4] + t617;
-  const Scalar t631 = t591 + t485*qd[4];
-  const Scalar t632 = t299*qd[0] - t602;
-  const Scalar t633 = t338*qd[0] - t603;
-  C[0] = t590*Scalar(2.9232e-05) + (t101*(Scalar(0.0038087875)*qd[0]) - t267*qd[1]);
-  C[1] = -(t267*qd[0] + (t631*Scalar(2.9232e-05) + t153*(Scalar(5.8464e-05)*qd[1])));
-  C[2] = t618*Scalar(2.9232e-05) - t170*(Scalar(5.8464e-05)*qd[2]);
-  C[3] = t619*Scalar(2.9232e-05) + t189*(Scalar(5.8464e-05)*qd[3]);
-  C[4] = t620*Scalar(2.9232e-05) + t197*(Scalar(5.8464e-05)*qd[4]);
-  C[5] = t621*Scalar(2.9232e-05);
-  C[6] = t596*Scalar(2e-05) + t90*(Scalar(0.0070992)*qd[0]);
-  C[7] = t622*Scalar(2e-05) - t143*(Scalar(4e-05)*qd[1]);
-  C[8] = t623*Scalar(2e-05) + t167*(Scalar(4e-05)*qd[2]);
-  C[9] = t624*Scalar(2e-05) + t180*(Scalar(4e-05)*qd[3]);
-  C[10] = t625*Scalar(2e-05) - t193*(Scalar(4e-05)*qd[4]);
-  C[11] = t626*Scalar(2e-05);
-  C[12] = t84*(Scalar(4e-05)*qd[0]) - t630*Scalar(2e-05);
-  C[13] = -(t627*Scalar(2e-05) + t140*(Scalar(4e-05)*qd[1]));
-  C[14] = t549*qd[5] - t164*(Scalar(4e-05)*qd[2]) - t632*Scalar(2e-05);
-  C[15] = t177*(Scalar(4e-05)*qd[3]) - t633*Scalar(2e-05);
-  C[16] = t10*(Scalar(2e-05)*qd[5]) - t190*(Scalar(4e-05)*qd[4]) - t628*Scalar(2e-05);
-  C[17] = t549*qd[2] + t10*(Scalar(2e-05)*qd[4]) - t629*Scalar(2e-05);
-  C[18] = t606*Scalar(0.0002) - t71*(Scalar(0.0004)*qd[0]);
-  C[19] = t607*Scalar(0.0002) + (t128*(Scalar(0.0004)*qd[1]) - t488*qd[4]);
-  C[20] = t608*Scalar(0.0002) + (t161*(Scalar(0.0004)*qd[2]) - t536*qd[4]);
-  C[21] = t609*Scalar(0.0002) + t171*(Scalar(0.00020216)*qd[4]);
-  C[22] = t371*(Scalar(0.0002)*qd[0])
-      + (t171*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t536*qd[2] - t488*qd[1]);
-  C[23] = t610*Scalar(0.0002) - t587;
-  C[24] = t60*(Scalar(4e-05)*qd[0]) - t611*Scalar(2e-05);
-  C[25] = t506*qd[5] - t119*(Scalar(4e-05)*qd[1]) - t612*Scalar(2e-05);
-  C[26] = t552*qd[5] - t159*(Scalar(4e-05)*qd[2]) - t613*Scalar(2e-05);
-  C[27] = t173*(Scalar(4e-05)*qd[3]) - t614*Scalar(2e-05);
+  const Scalar t565 = t564*s23 + t6;
+  const Scalar t566 = t565*Scalar(0.03216509700993258) - s23*Scalar(1.0030106530801297)*t1;
+  const Scalar t567 = t353*qd[0] - (t0*qd[4] + t2*qd[3]);
+  const Scalar t568 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t569 = qd[1] + qd[2];
+  const Scalar t570 = t569*Scalar(2e-05);
+  const Scalar t571 = t461*qd[3] + t421*qd[2] + t492*qd[4];
+  const Scalar t572 = t571*Scalar(0.0013455407854634802) + (t394*qd[1] + t508*qd[5]);
+  const Scalar t573 = t548*qd[3] + t550*qd[4] + t553*qd[5];
+  const Scalar t574 = t548*qd[2] - t563*qd[5];
+  const Scalar t575 = t550*qd[2] - t566*qd[5];
+  const Scalar t576 = t553*qd[2] - (t563*qd[3] + t566*qd[4]);
+  const Scalar t577 = t396*qd[1] + (t422*qd[2] + t493*qd[4] + (t462*qd[3] - t509*qd[5]));
+  const Scalar t578 = t109*qd[2] + t143*qd[3] + (t169*qd[4] + t180*qd[5]);
+  const Scalar t579 = t143*qd[1] - (t222*qd[4] + t226*qd[5]);
+  const Scalar t580 = t169*qd[1] - t222*qd[3];
+  const Scalar t581 = t180*qd[1] - t226*qd[3];
+  const Scalar t582 = t397*qd[1] - t463*qd[3] + t423*qd[2];
+  const Scalar t583 = t397*qd[0] + (t110*qd[2] + t180*qd[5] + (t144*qd[3] + t170*qd[4]));
+  const Scalar t584 = t423*qd[0] + (t110*qd[1] + (t191*qd[3] + t201*qd[4]));
+  const Scalar t585 = t463*qd[0] + (t223*qd[4] + t226*qd[5] - t191*qd[2] - t144*qd[1]);
+  const Scalar t586 = t170*qd[1] + (t201*qd[2] - t223*qd[3]);
+  const Scalar t587 = t180*qd[1] - t226*qd[3];
+  const Scalar t588 = t398*qd[1] - t464*qd[3] - t510*qd[5] + t424*qd[2];
+  const Scalar t589 = t398*qd[0] + (t111*qd[2] + t145*qd[3] + t181*qd[5] + t171*qd[4]);
+  const Scalar t590 = t424*qd[0] + (t111*qd[1] + t210*qd[5] + (t192*qd[3] + t202*qd[4]));
+  const Scalar t591 = t464*qd[0] - (t145*qd[1] + t192*qd[2]);
+  const Scalar t592 = t171*qd[1] + t202*qd[2];
+  const Scalar t593 = t510*qd[0] - (t181*qd[1] + t210*qd[2]);
+  const Scalar t594 = t399*qd[1] - (t465*qd[3] + t511*qd[5]) + t425*qd[2];
+  const Scalar t595 = t399*qd[0] + (t112*qd[2] + t146*qd[3]);
+  const Scalar t596 = t425*qd[0] + (t112*qd[1] + t193*qd[3]);
+  const Scalar t597 = t465*qd[0] + (t227*qd[5] - t193*qd[2] - t146*qd[1]);
+  const Scalar t598 = t511*qd[0] + t227*qd[3];
+  const Scalar t599 = t7*qd[0] + s5*qd[3];
+  const Scalar t600 = t529*qd[3] + t545*qd[5] + t541*qd[4];
+  const Scalar t601 = t421*qd[0] - t573;
+  const Scalar t602 = t461*qd[0] + (t529*qd[1] - (t574 + t560*qd[4]));
+  const Scalar t603 = t492*qd[0] + (t541*qd[1] - (t575 + t560*qd[3]));
+  const Scalar t604 = t545*qd[1] - t576;
+  const Scalar t605 = t396*qd[0] + t578;
+  const Scalar t606 = t422*qd[0] + (t109*qd[1] - t190*qd[3] + (t208*qd[5] - t200*qd[4]));
+  const Scalar t607 = t462*qd[0] + (t579 - t190*qd[2]);
+  const Scalar t608 = t493*qd[0] + (t0*qd[5] - t200*qd[2] + t580);
+  const Scalar t609 = t581 + (t208*qd[2] + t0*qd[4]) - t509*qd[0];
+  const Scalar t610 = t600 + t517*qd[2];
+  const Scalar t611 = t601 + t517*qd[1];
+  const Scalar t612 = t509*qd[5] - t582;
+  const Scalar t613 = t509*qd[0] - t587;
+  C[0] = -(t572*Scalar(0.4621130825) + t304*(Scalar(0.924226165)*qd[0]));
+  C[1] = -(t610*Scalar(0.000621792) + (t394*(Scalar(0.4621130825)*qd[0]) + t316*(Scalar(0.0004)*qd[1])));
+  C[2] = t323*(Scalar(0.001243584)*qd[2]) - t611*Scalar(0.000621792);
+  C[3] = -(t602*Scalar(0.000621792) + t328*(Scalar(0.001243584)*qd[3]));
+  C[4] = -(t603*Scalar(0.000621792) + t330*(Scalar(0.001243584)*qd[4]));
+  C[5] = -(t508*(Scalar(0.4621130825)*qd[0]) + t604*Scalar(0.000621792));
+  C[6] = t577*Scalar(2e-05) + t291*(Scalar(0.0070992)*qd[0]);
+  C[7] = t605*Scalar(2e-05) - t65*(Scalar(4e-05)*qd[1]);
+  C[8] = t606*Scalar(2e-05) + t81*(Scalar(4e-05)*qd[2]);
+  C[9] = t607*Scalar(2e-05) + t89*(Scalar(4e-05)*qd[3]);
+  C[10] = t608*Scalar(2e-05) - t94*(Scalar(4e-05)*qd[4]);
+  C[11] = t609*Scalar(2e-05);
+  C[12] = t496*qd[4] + t279*(Scalar(4e-05)*qd[0]) - t612*Scalar(2e-05);
+  C[13] = t583*Scalar(2e-05) - t61*(Scalar(4e-05)*qd[1]);
+  C[14] = t584*Scalar(2e-05) + (t209*qd[5] - t80*(Scalar(4e-05)*qd[2]));
+  C[15] = t86*(Scalar(4e-05)*qd[3]) - t585*Scalar(2e-05);
+  C[16] = t496*qd[0]
+      + (t586*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t91*(Scalar(4e-05)*qd[4])));
+  C[17] = t209*qd[2] + t0*(Scalar(2e-05)*qd[4]) - t613*Scalar(2e-05);
+  C[18] = t498*qd[4] - t271*(Scalar(0.0004)*qd[0]) - t588*Scalar(0.0002);
+  C[19] = t52*(Scalar(0.0004)*qd[1]) - t589*Scalar(0.0002);
+  C[20] = t78*(Scalar(0.0004)*qd[2]) - t590*Scalar(0.0002);
+  C[21] = t591*Scalar(0.0002) + t82*(Scalar(0.00020216)*qd[4]);
+  C[22] = t498*qd[0]
+      + (t82*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t592*Scalar(0.0002));
+  C[23] = t593*Scalar(0.0002) - t568;
+  C[24] = t594*Scalar(2e-05) + t260*(Scalar(4e-05)*qd[0]);
+  C[25] = t595*Scalar(2e-05) + (t183*qd[5] - t43*(Scalar(4e-05)*qd[1]));
+  C[26] = t596*Scalar(2e-05) + (t212*qd[5] - t76*(Scalar(4e-05)*qd[2]));
+  C[27] = t84*(Scalar(4e-05)*qd[3]) - t597*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t506*qd[1] + t552*qd[2] - t615*Scalar(2e-05);
-  C[30] = t311*qd[3] - t224*t589 - t6*(Scalar(2e-05)*qd[4]);
-  C[31] = -t586*Scalar(2e-05);
-  C[32] = -t586*Scalar(2e-05);
-  C[33] = t311*qd[0] + (t12*t589 - t587);
-  C[34] = t10*t589 - t616*Scalar(2e-05);
+  C[29] = t183*qd[1] + t212*qd[2] - t598*Scalar(2e-05);
+  C[30] = t435*qd[3] - t353*t570 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t567*Scalar(2e-05);
+  C[32] = -t567*Scalar(2e-05);
+  C[33] = t2*t570 - t568 + t435*qd[0];
+  C[34] = t0*t570 - t599*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 1012 mul, 829 add, 0 div, 8 sin/cos, 0 sqrt.
+// 934 mul, 748 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1941,12 +1926,14 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   coriolis_matrix(x, qd, C);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 821 mul, 688 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 733 mul, 606 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1957,765 +1944,718 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
-  // Link 5, outward
-  const Scalar t4 = t2*c5;
-  const Scalar t5 = t1*s5;
-  const Scalar t6 = t4 + t5;
-  const Scalar t7 = t2*s5;
-  const Scalar t8 = t1*c5;
-  const Scalar t9 = t8 - t7;
-  const Scalar t10 = c5*s4;
-  const Scalar t11 = s4*s5;
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t12 = c4*Scalar(0.001247328)*s5;
+  const Scalar t2 = c4*s5;
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5;
+  const Scalar t6 = c23*s5;
+  const Scalar t7 = t5 + t6;
+  const Scalar t8 = t3*s5;
+  const Scalar t9 = c23*c5;
+  const Scalar t10 = t9 - t8;
   // Link 2, outward
-  const Scalar t13 = c2*s2;
-  const Scalar t14 = (c2*c2);
-  const Scalar t15 = t14 - t13*Scalar(0.027505605189180073);
-  const Scalar t16 = (s2*s2)*Scalar(0.027505605189180073);
-  const Scalar t17 = t13 - t16;
-  const Scalar t18 = t13*Scalar(140.0332052203065) + t14;
-  const Scalar t19 = Scalar(6.674407537831922) - t18*Scalar(0.43856476634624536);
-  const Scalar t20 = t16*Scalar(5091.078864005203) + t13;
-  const Scalar t21 = Scalar(242.6562692195351) - t20*Scalar(0.43856476634624536);
-  const Scalar t22 = t14*Scalar(0.004431844651169721) + t13;
-  const Scalar t23 = t16*Scalar(0.25810012) - t22*Scalar(1.601861202);
+  const Scalar t11 = c2*s2;
+  const Scalar t12 = (c2*c2);
+  const Scalar t13 = t12 - t11*Scalar(0.027505605189180073);
+  const Scalar t14 = (s2*s2)*Scalar(0.027505605189180073);
+  const Scalar t15 = t11 - t14;
+  const Scalar t16 = t11*Scalar(140.0332052203065) + t12;
+  const Scalar t17 = Scalar(0.0254214) - t16*Scalar(0.0016704);
+  const Scalar t18 = t14*Scalar(5091.078864005203) + t11;
+  const Scalar t19 = Scalar(0.924226165) - t18*Scalar(0.0016704);
+  const Scalar t20 = t12*Scalar(0.004431844651169721) + t11;
+  const Scalar t21 = t14*Scalar(0.25810012) - t20*Scalar(1.601861202);
   // Link 3, outward
-  const Scalar t24 = t13*s3;
-  const Scalar t25 = t14*c3 - t24;
-  const Scalar t26 = t13*c3;
-  const Scalar t27 = t14*s3 + t26;
-  const Scalar t28 = t0*t1;
-  const Scalar t29 = (t1*t1);
-  const Scalar t30 = t28 - t29*Scalar(0.029444357416787054);
-  const Scalar t31 = (t0*t0);
-  const Scalar t32 = t31 - t28*Scalar(0.029444357416787054);
-  const Scalar t33 = t29*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
-  const Scalar t34 = t28*Scalar(1.2350387098256335) + Scalar(1);
-  const Scalar t35 = t27*Scalar(0.029444357416787054) + t25;
-  const Scalar t36 = t29 - t31;
-  const Scalar t37 = t28 - t36*Scalar(0.03562926694449668);
-  const Scalar t38 = t37*Scalar(0.805042845487996) + t35;
-  const Scalar t39 = t38*Scalar(9303.077025);
+  const Scalar t22 = t11*s3;
+  const Scalar t23 = t12*c3 - t22;
+  const Scalar t24 = t11*c3;
+  const Scalar t25 = t12*s3 + t24;
+  const Scalar t26 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
   // Link 4, outward
-  const Scalar t40 = t28*Scalar(21.334975369458128) - t29;
-  const Scalar t41 = t40 + t25*Scalar(21.27093596059113);
-  const Scalar t42 = t41*Scalar(0.13524317121918722);
-  const Scalar t43 = c4 - t42*s4;
-  const Scalar t44 = t1*Scalar(40)*t3;
-  const Scalar t45 = t2*t1;
-  const Scalar t46 = t2*Scalar(0.75)*t3;
-  const Scalar t47 = t28 - t31*Scalar(21.334975369458128);
-  const Scalar t48 = t27*Scalar(21.27093596059113) - t47;
+  const Scalar t27 = c3*s4;
+  const Scalar t28 = t27*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
+  const Scalar t29 = c4*s4;
+  const Scalar t30 = t29*Scalar(7.5);
   // Link 5, outward
-  const Scalar t49 = t42*c4 + s4;
-  const Scalar t50 = t49*(c5*Scalar(10.8072)) - t48*(s5*Scalar(1.4616));
-  const Scalar t51 = t6*t9;
-  const Scalar t52 = (t6*t6);
-  const Scalar t53 = (t3*t3);
-  const Scalar t54 = t52 + t53;
-  const Scalar t55 = t9*t3;
-  const Scalar t56 = t55*Scalar(16.054) - t43*Scalar(10.8072);
-  const Scalar t57 = t6*t3;
-  const Scalar t58 = t50 + t51*Scalar(6.054);
+  const Scalar t31 = c3*c4;
+  const Scalar t32 = t31 - c4*Scalar(0.04701250578971746);
+  const Scalar t33 = s3*s5;
+  const Scalar t34 = t32*c5 - (s5*Scalar(1.0030106530801297) + t33);
+  const Scalar t35 = t0*t1;
+  const Scalar t36 = (t0*t0);
+  const Scalar t37 = (c4*c4);
+  const Scalar t38 = t36 + t37;
+  const Scalar t39 = t1*c4;
+  const Scalar t40 = t28 + t39;
+  const Scalar t41 = c4*Scalar(10)*t0;
+  const Scalar t42 = t35*Scalar(0.00024216) - t34*Scalar(0.001243584);
   // Link 5, inward
-  const Scalar t59 = t55 - t56;
-  const Scalar t60 = t58 - t51;
-  const Scalar t61 = -t60*Scalar(4e-05);
-  const Scalar t62 = t51*c5;
-  const Scalar t63 = t54*s5 + t62;
-  const Scalar t64 = t51*s5;
-  const Scalar t65 = t54*c5 - t64;
+  const Scalar t43 = t39 - t40*Scalar(16.054);
+  const Scalar t44 = t35*Scalar(4e-05) - t42;
+  const Scalar t45 = t35*c5;
+  const Scalar t46 = t45 - t38*s5;
+  const Scalar t47 = t35*s5;
+  const Scalar t48 = t38*c5 + t47;
+  const Scalar t49 = t41*s5;
+  const Scalar t50 = t43*c5 + t49;
   // Link 4, inward
-  const Scalar t66 = t57*(s5*Scalar(10));
-  const Scalar t67 = t44 - t66;
-  const Scalar t68 = t59*c5 + t67;
-  const Scalar t69 = t61*Scalar(769.2307692307693) + t45;
-  const Scalar t70 = t57*c5;
-  const Scalar t71 = t46 - t70;
-  const Scalar t72 = t71*Scalar(10);
-  const Scalar t73 = t59*s5 - t72;
-  const Scalar t74 = t73*Scalar(4e-05);
-  const Scalar t75 = t63*c4 + t55*s4;
-  const Scalar t76 = t55*c4 - t63*s4;
+  const Scalar t51 = t41*c5;
+  const Scalar t52 = t30 - t51;
+  const Scalar t53 = t43*s5 + t52;
+  const Scalar t54 = -t53*Scalar(4e-05);
+  const Scalar t55 = t46*c4 - t39*s4;
+  const Scalar t56 = t46*s4 + t39*c4;
+  const Scalar t57 = t56*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t77 = t75*Scalar(0.003341862043757506) + t30;
-  const Scalar t78 = t65*Scalar(0.003341862043757506) + t32;
-  const Scalar t79 = t69*s4;
-  const Scalar t80 = t33 - t79*Scalar(1.042227866286975);
-  const Scalar t81 = t80 + (t68*(c4*Scalar(0.032068549731906926)) - t76);
-  const Scalar t82 = t34 - t76*Scalar(0.015349766822118588);
-  const Scalar t83 = t82 - t74*Scalar(262.5507461364017);
-  const Scalar t84 = t69*c4;
-  const Scalar t85 = t39 - t84*Scalar(32.5);
-  const Scalar t86 = t75*Scalar(31.1832) + t65*Scalar(1.4616);
-  const Scalar t87 = t68*s4 - t86 - t85;
-  const Scalar t88 = t87*Scalar(4e-05);
-  const Scalar t89 = t77*c3 + t78*s3;
-  const Scalar t90 = t89*Scalar(21.133143552902336);
-  const Scalar t91 = t78*c3 - t77*s3;
-  const Scalar t92 = t91*Scalar(21.133143552902336);
+  const Scalar t58 = t55*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t59 = t48*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t60 = t48*Scalar(5.8464e-05) - t55*Scalar(0.001247328);
+  const Scalar t61 = t44*c4;
+  const Scalar t62 = t61 + t26;
+  const Scalar t63 = t60 - t50*(s4*Scalar(4e-05)) + t62;
+  const Scalar t64 = t58*c3 - t59*s3;
+  const Scalar t65 = t58*s3 + t59*c3;
+  const Scalar t66 = t65*Scalar(0.010956925);
+  const Scalar t67 = t63 - t66;
+  const Scalar t68 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
+  // Link 5, outward
+  const Scalar t69 = c4*c5;
+  const Scalar t70 = s5*Scalar(21.334975369458128) + t69;
+  const Scalar t71 = t39 - s4*Scalar(0.09104273078360534);
+  const Scalar t72 = t35*Scalar(0.00024216) + t70*Scalar(5.8464e-05);
+  // Link 5, inward
+  const Scalar t73 = t39 - t71*Scalar(16.054);
+  const Scalar t74 = t35*Scalar(4e-05) - t72;
+  const Scalar t75 = t73*c5 + t49;
+  // Link 4, inward
+  const Scalar t76 = t73*s5 + t52;
+  const Scalar t77 = -t76*Scalar(4e-05);
+  const Scalar t78 = t74*c4;
+  const Scalar t79 = t60 + (t78 - t75*(s4*Scalar(4e-05)));
+  // Link 3, inward
+  const Scalar t80 = t66 - t79;
   // Link 2, inward
-  const Scalar t93 = t88 + (t92*Scalar(0.017608505808351178) - t23);
-  const Scalar t94 = t90*c2 + t92*s2;
-  const Scalar t95 = t15*c2;
-  const Scalar t96 = t17*s2;
-  const Scalar t97 = t95 + t96;
-  const Scalar t98 = t94*Scalar(0.009929761844218416) + t97*Scalar(0.924226165);
-  const Scalar t99 = t21 - t76*Scalar(0.32650390708329097);
-  const Scalar t100 = t90 + t99;
-  const Scalar t101 = t83*c3 - t100 - t81*(s3*Scalar(0.32748689707682566));
-  const Scalar t102 = t19 - t92;
-  const Scalar t103 = t81*(c3*Scalar(0.32748689707682566)) + (t83*s3 - t102);
-  const Scalar t104 = t101*c2 - t103*s2;
-  const Scalar t105 = t104*Scalar(0.0038087875) + t98;
+  const Scalar t81 = t66*(s2*Scalar(0.21630384437239464));
+  const Scalar t82 = t64*(c2*Scalar(0.002370025));
+  const Scalar t83 = t81 - t82;
+  const Scalar t84 = -t83*Scalar(2.607066381156317);
+  const Scalar t85 = c5*s5;
+  const Scalar t86 = (s5*s5);
+  // Link 5, inward
+  const Scalar t87 = -t85*Scalar(0.00020216);
+  // Link 4, inward
+  const Scalar t88 = t87*c4;
+  const Scalar t89 = t88 - t2*Scalar(0.001247328);
+  const Scalar t90 = t2*c3;
+  const Scalar t91 = t2*s3;
+  // Link 3, inward
+  const Scalar t92 = t89 - t91*Scalar(0.001243584);
+  const Scalar t93 = t91*s2;
+  // Link 4, inward
+  const Scalar t94 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t95 = t90 + c5*s3;
+  const Scalar t96 = c3*c5 - t91;
+  const Scalar t97 = t94 - t96*Scalar(0.001243584);
+  const Scalar t98 = t96*s2;
   // Link 3, outward
-  const Scalar t106 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
-  // Link 4, outward
-  const Scalar t107 = c3*s4;
-  const Scalar t108 = t107*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
-  const Scalar t109 = c4*Scalar(0.0003)*s4;
+  const Scalar t99 = t12 + Scalar(1);
+  const Scalar t100 = t22 - t99*c3;
+  const Scalar t101 = t99*s3 + t24;
+  const Scalar t102 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
   // Link 5, outward
-  const Scalar t110 = c3*c4;
-  const Scalar t111 = t110 - c4*Scalar(0.04701250578971746);
-  const Scalar t112 = s3*s5;
-  const Scalar t113 = t111*c5 - (s5*Scalar(1.0030106530801297) + t112);
-  const Scalar t114 = t10*t11;
-  const Scalar t115 = (t10*t10);
-  const Scalar t116 = (c4*c4);
-  const Scalar t117 = t115 + t116;
-  const Scalar t118 = t11*c4;
-  const Scalar t119 = t108 + t118;
-  const Scalar t120 = c4*Scalar(0.0004)*t10;
-  const Scalar t121 = t114*Scalar(0.00024216) - t113*Scalar(0.001243584);
+  const Scalar t103 = t31 - c4*Scalar(0.18805002315886984);
+  const Scalar t104 = t27 - s4*Scalar(0.18805002315886984);
+  const Scalar t105 = t103*c5 - (s5*Scalar(4.012042612320519) + t33);
   // Link 5, inward
-  const Scalar t122 = t118*Scalar(4e-05) - t119*Scalar(0.00064216);
-  const Scalar t123 = t114*Scalar(4e-05) - t121;
-  const Scalar t124 = t114*c5;
-  const Scalar t125 = t124 - t117*s5;
-  const Scalar t126 = t114*s5;
-  const Scalar t127 = t117*c5 + t126;
-  const Scalar t128 = t120*s5;
-  const Scalar t129 = t122*c5 + t128;
+  const Scalar t106 = t104*Scalar(0.001243584) + t39*Scalar(0.00240864);
+  const Scalar t107 = t35*Scalar(0.00080864) - t105*Scalar(0.001243584);
+  const Scalar t108 = t106*c5 - t49*Scalar(0.00016);
   // Link 4, inward
-  const Scalar t130 = t120*c5;
-  const Scalar t131 = t109 - t130;
-  const Scalar t132 = -(t122*s5 + t131);
-  const Scalar t133 = t125*c4 - t118*s4;
-  const Scalar t134 = t125*s4 + t118*c4;
-  const Scalar t135 = t132*Scalar(17104.54296661193) - t134;
+  const Scalar t109 = t29*Scalar(0.0012) - t51*Scalar(0.00016) - t106*s5;
   // Link 3, inward
-  const Scalar t136 = t133*Scalar(4.600985221674877) + Scalar(40.53819444444444);
-  const Scalar t137 = t127*Scalar(4.600985221674877) + Scalar(1376.7729371921182);
-  const Scalar t138 = t123*(s4*Scalar(17104.54296661193));
-  const Scalar t139 = t134*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      - (t129*(c4*Scalar(17104.54296661193)) + t138);
-  const Scalar t140 = t127*Scalar(5.8464e-05) - t133*Scalar(0.001247328);
-  const Scalar t141 = t123*c4;
-  const Scalar t142 = t141 + t106;
-  const Scalar t143 = t140 - t129*s4 + t142;
-  const Scalar t144 = t136*c3 - t137*s3;
-  const Scalar t145 = t136*s3 + t137*c3;
-  const Scalar t146 = t143 - t145*Scalar(0.00027028645824411134);
-  // Link 2, inward
-  const Scalar t147 = t144*(c2*Scalar(0.0001524195289079229));
-  const Scalar t148 = t145*(s2*Scalar(0.0001524195289079229));
-  const Scalar t149 = t147 - t148;
-  const Scalar t150 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
-  const Scalar t151 = t150 - t149;
-  const Scalar t152 = t144 + t134*Scalar(21.27093596059113);
-  const Scalar t153 = Scalar(4000.948720580186) - t135*c3 - t139*s3 - t152;
-  const Scalar t154 = Scalar(28.571428571428573) - t135*s3 - t145 + t139*c3;
-  const Scalar t155 = t153*c2 - t154*s2;
-  const Scalar t156 = t155*Scalar(5.8464e-05) - t151;
+  const Scalar t110 = t107*c4 - t26 - t108*s4 - t60*Scalar(4);
   // Link 5, outward
-  const Scalar t157 = c4*c5;
-  const Scalar t158 = s5*Scalar(21.334975369458128) + t157;
-  const Scalar t159 = t118 - s4*Scalar(0.09104273078360534);
-  const Scalar t160 = t114*Scalar(0.00024216) + t158*Scalar(5.8464e-05);
+  const Scalar t111 = t0 - s5;
+  const Scalar t112 = t1 + c5;
+  const Scalar t113 = t111*t112;
+  const Scalar t114 = s4 - t113;
+  const Scalar t115 = (t111*t111) + t37;
+  const Scalar t116 = t112*c4;
+  const Scalar t117 = t116 - t69;
   // Link 5, inward
-  const Scalar t161 = t118*Scalar(4e-05) - t159*Scalar(0.00064216);
-  const Scalar t162 = t114*Scalar(4e-05) - t160;
-  const Scalar t163 = t161*c5 + t128;
+  const Scalar t118 = t116*Scalar(0.9377102279805656) - t69*Scalar(0.3771022798056559);
+  const Scalar t119 = t118 + t28;
+  const Scalar t120 = t111*(c4*Scalar(0.0004)) + t2*Scalar(4e-05);
+  const Scalar t121 = s4 - t113*Scalar(0.3148125077862215);
+  const Scalar t122 = t121 + t34*Scalar(1.936564096175408);
+  const Scalar t123 = t114*c5 + t115*s5;
+  const Scalar t124 = t115*c5 - t114*s5;
   // Link 4, inward
-  const Scalar t164 = -(t161*s5 + t131);
-  const Scalar t165 = t134 - t164*Scalar(17104.54296661193);
-  const Scalar t166 = t162*c4;
-  const Scalar t167 = t140 + (t166 - t163*s4);
+  const Scalar t125 = t120*(s5*Scalar(801.7137432976731)) + c4*Scalar(1.523256112265579);
+  const Scalar t126 = t125 - t119*(c5*Scalar(0.5148284973960338));
+  const Scalar t127 = t122*Scalar(0.49396923076923077) + s4;
+  const Scalar t128 = t30*Scalar(4e-05) - t120*c5;
+  const Scalar t129 = t119*(s5*Scalar(0.00064216)) - t128;
+  const Scalar t130 = t123*c4 + t117*s4;
+  const Scalar t131 = t117*c4 - t123*s4;
   // Link 3, inward
-  const Scalar t168 = t162*(s4*Scalar(17104.54296661193));
-  const Scalar t169 = t134*Scalar(21.334975369458128) + (Scalar(80.45977011494253) - t168)
-      - t163*(c4*Scalar(17104.54296661193));
-  const Scalar t170 = t145*Scalar(0.00027028645824411134) - t167;
-  // Link 2, inward
-  const Scalar t171 = t165*c3 - t169*s3 - t152;
-  const Scalar t172 = t165*s3 - t145 + t169*c3;
-  const Scalar t173 = t171*c2 - t172*s2;
-  const Scalar t174 = t173*Scalar(5.8464e-05) + t149;
-  const Scalar t175 = c5*s5;
-  const Scalar t176 = (s5*s5);
+  const Scalar t132 = Scalar(1) - t130*Scalar(0.11349753694581281);
+  const Scalar t133 = t124*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t134 = t130*Scalar(0.001247328) + t124*Scalar(5.8464e-05);
+  const Scalar t135 = t134 + t127*(c4*Scalar(0.0013)) + (t26 - t126*(s4*Scalar(0.001247328)));
+  const Scalar t136 = t132*c3 - t133*s3;
+  const Scalar t137 = t132*s3 + t133*c3;
+  // Link 5, outward
+  const Scalar t138 = c4 + Scalar(1);
+  const Scalar t139 = (t138*t138) + t36;
+  const Scalar t140 = t1*t138;
+  const Scalar t141 = t140 + t1;
   // Link 5, inward
-  const Scalar t177 = -t175*Scalar(0.00020216);
+  const Scalar t142 = t28 + t140;
+  const Scalar t143 = t142*Scalar(16.054) + (t1*Scalar(6.054) - t140);
+  const Scalar t144 = t0*Scalar(10)*t138 + t0;
+  const Scalar t145 = t45 - t139*s5;
+  const Scalar t146 = t139*c5 + t47;
+  const Scalar t147 = t144*s5;
+  const Scalar t148 = t143*c5 - t147;
   // Link 4, inward
-  const Scalar t178 = t177*(s4*Scalar(17104.54296661193));
-  const Scalar t179 = t178 - t11*Scalar(21.334975369458128);
-  const Scalar t180 = t177*c4;
-  const Scalar t181 = t180 - t12;
-  const Scalar t182 = t12*(c3*Scalar(801.7137432976731));
-  const Scalar t183 = t12*(s3*Scalar(801.7137432976731));
+  const Scalar t149 = t144*c5;
+  const Scalar t150 = t30 - t149;
+  const Scalar t151 = t143*s5 - t150;
+  const Scalar t152 = t145*c4 - t141*s4;
+  const Scalar t153 = t145*s4 + t141*c4;
+  const Scalar t154 = t153*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t184 = t181 - t183*Scalar(0.001243584);
-  // Link 2, inward
-  const Scalar t185 = t182*c2 - t183*s2;
-  const Scalar t186 = t11*c3;
-  const Scalar t187 = t11*Scalar(21.27093596059113) - t186;
-  const Scalar t188 = t182*Scalar(4.600985221674877) + t187;
-  const Scalar t189 = t179*s3 - t188;
-  const Scalar t190 = t11*s3;
-  const Scalar t191 = t183*Scalar(4.600985221674877) - t190;
-  const Scalar t192 = t179*c3 + t191;
-  const Scalar t193 = t189*c2 + t192*s2;
-  const Scalar t194 = t193*Scalar(5.8464e-05) + t185*Scalar(0.00070128);
+  const Scalar t155 = t152*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t156 = t146*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t157 = t146*Scalar(5.8464e-05) - t152*Scalar(0.001247328);
+  const Scalar t158 = t148*(s4*Scalar(4e-05)) + t157 + t62;
+  const Scalar t159 = t155*c3 - t156*s3;
+  const Scalar t160 = t155*s3 + t156*c3;
+  // Link 6, outward
+  const Scalar t161 = t1 + Scalar(1);
+  const Scalar t162 = t161*(c4*Scalar(0.062289772019434406));
+  const Scalar t163 = t0*Scalar(4e-05)*t161;
+  // Link 5, inward
+  const Scalar t164 = t40 - t162;
+  const Scalar t165 = t164*Scalar(16.054);
+  const Scalar t166 = t42 - t163;
+  const Scalar t167 = t165*c5 - t49;
+  const Scalar t168 = t167*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t195 = t12 + c5*Scalar(5.8464e-05);
+  const Scalar t169 = t165*s5 - t52;
+  const Scalar t170 = t169*Scalar(4e-05);
   // Link 3, inward
-  const Scalar t196 = t182 + c5*s3;
-  const Scalar t197 = c3*c5 - t183;
-  const Scalar t198 = t195 - t197*Scalar(0.001243584);
-  // Link 2, inward
-  const Scalar t199 = t196*c2 + t197*s2;
-  const Scalar t200 = -(t196*Scalar(4.600985221674877) + (t187 + t190*Scalar(21.334975369458128)));
-  const Scalar t201 = t197*Scalar(4.600985221674877) + (t186*Scalar(21.334975369458128) + t190);
-  const Scalar t202 = t200*c2 - t201*s2;
-  const Scalar t203 = t202*Scalar(5.8464e-05) + t199*Scalar(0.00070128);
+  const Scalar t171 = t166*c4 - t26 - t60 - t168*s4;
+  // Link 5, inward
+  const Scalar t172 = t118 - s4*Scalar(0.09104273078360534);
+  const Scalar t173 = t121 - t70*Scalar(0.09104273078360534);
+  // Link 4, inward
+  const Scalar t174 = t125 - t172*(c5*Scalar(0.5148284973960338));
+  const Scalar t175 = t173*Scalar(0.49396923076923077) + s4;
+  const Scalar t176 = t172*(s5*Scalar(0.00064216)) - t128;
+  const Scalar t177 = t134 + (t175*(c4*Scalar(0.0013)) - t174*(s4*Scalar(0.001247328)));
+  // Link 5, inward
+  const Scalar t178 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t140*Scalar(15.054);
+  const Scalar t179 = t147 + t178*c5;
+  // Link 4, inward
+  const Scalar t180 = t150 + t178*s5;
+  const Scalar t181 = -t180*Scalar(4e-05);
+  const Scalar t182 = t157 + (t78 - t179*(s4*Scalar(4e-05)));
+  // Link 5, inward
+  const Scalar t183 = t71 - t162;
+  const Scalar t184 = t183*Scalar(16.054);
+  const Scalar t185 = t72 - t163;
+  const Scalar t186 = t184*c5 - t49;
+  // Link 4, inward
+  const Scalar t187 = t184*s5 - t52;
+  const Scalar t188 = t187*Scalar(4e-05);
+  const Scalar t189 = t185*c4 - t186*(s4*Scalar(4e-05)) - t60;
+  // Link 5, outward
+  const Scalar t190 = t86 + Scalar(1);
+  // Link 5, inward
+  const Scalar t191 = t190*s5 + t85*c5;
+  const Scalar t192 = t190*c5 - t85*s5;
+  const Scalar t193 = (c5*c5)*Scalar(0.00084432) + t86*Scalar(0.00044);
+  // Link 4, inward
+  const Scalar t194 = t191*c4 + t0*Scalar(2);
+  const Scalar t195 = t69 - t191*(s4*Scalar(0.5));
+  const Scalar t196 = t88 - t193*s4 - t192*Scalar(5.8464e-05) - t194*Scalar(0.001247328);
+  // Link 3, inward
+  const Scalar t197 = t194*c3 + t192*s3;
+  const Scalar t198 = t192*c3 - t194*s3;
+  // Link 5, inward
+  const Scalar t199 = s5*Scalar(4e-05) - t85*Scalar(0.00020216);
+  // Link 4, inward
+  const Scalar t200 = t199*c4 - t2*Scalar(0.001247328);
   // Link 3, outward
-  const Scalar t204 = t14 + Scalar(1);
-  const Scalar t205 = t24 - t204*c3;
-  const Scalar t206 = t204*s3 + t26;
-  const Scalar t207 = s2*Scalar(42.54187192118226) + Scalar(7.394088669950739);
+  const Scalar t201 = c23*s23;
+  const Scalar t202 = (c23*c23);
+  const Scalar t203 = t202 - t201*Scalar(33.962364532019706);
+  const Scalar t204 = (s23*s23);
+  const Scalar t205 = t201 - t204*Scalar(33.962364532019706);
+  const Scalar t206 = t202*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t207 = t201 + Scalar(0.8096912202380953);
+  const Scalar t208 = t202 - t204;
+  const Scalar t209 = t25*Scalar(0.029444357416787054) + t23;
+  const Scalar t210 = t209*Scalar(1.2421699113341305) + t201;
+  const Scalar t211 = t208*Scalar(8.210491153846155) - t210*Scalar(230.44232615384615);
   // Link 4, outward
-  const Scalar t208 = t2 - s4;
-  const Scalar t209 = t3 + c4;
-  const Scalar t210 = t1*c4;
-  const Scalar t211 = t1*s4;
-  const Scalar t212 = t205*Scalar(21.27093596059113) + Scalar(1) - t40;
-  const Scalar t213 = t209*(t1*Scalar(2.4915908807773763)) - t210*Scalar(0.4671732901457581);
-  const Scalar t214 = t208*(t1*Scalar(2.0244175906316184));
-  const Scalar t215 = t0*Scalar(2.4915908807773763) - t208*Scalar(0.4671732901457581)*t209;
+  const Scalar t212 = t201 - t202*Scalar(0.04687139228815516);
+  const Scalar t213 = t212*Scalar(1.0030106530801297) + t23;
+  const Scalar t214 = -t213*Scalar(2.876748834110593);
+  const Scalar t215 = t214*s4 + c4;
+  const Scalar t216 = t215*Scalar(10.8072);
+  const Scalar t217 = c23*Scalar(40)*t4;
+  const Scalar t218 = t3*c23;
+  const Scalar t219 = t3*Scalar(7.5)*t4;
+  const Scalar t220 = t201*Scalar(0.04701250578971746) - t204*Scalar(1.0030106530801297);
+  const Scalar t221 = t25 - t220;
   // Link 5, outward
-  const Scalar t216 = t208*c5 + t5;
-  const Scalar t217 = t8 - t208*s5;
-  const Scalar t218 = t210*c5 - t0*s5;
-  const Scalar t219 = t206*Scalar(21.27093596059113) + Scalar(21.334975369458128) - t47;
-  const Scalar t220 = t211*Scalar(42.669950738916256) + t3*Scalar(2);
-  const Scalar t221 = t212*c4 + (t220 - t207*s4);
-  const Scalar t222 = t216*t217;
-  const Scalar t223 = t211 - t222;
-  const Scalar t224 = (t216*t216) + (t209*t209);
-  const Scalar t225 = t217*t209;
-  const Scalar t226 = t225 + t218;
-  const Scalar t227 = t2*Scalar(2) + t210*Scalar(42.669950738916256);
-  const Scalar t228 = t227 - t207*c4 - t212*s4;
-  const Scalar t229 = t221*c5 + t219*s5;
-  // Link 6, outward
-  const Scalar t230 = t210*s5 + t0*c5;
+  const Scalar t222 = t214*c4 - s4;
+  const Scalar t223 = t222*(c5*Scalar(10.8072)) + t221*(s5*Scalar(31.0896));
+  const Scalar t224 = t10*t7;
+  const Scalar t225 = (t7*t7);
+  const Scalar t226 = (t4*t4);
+  const Scalar t227 = t225 + t226;
+  const Scalar t228 = t10*t4;
+  const Scalar t229 = t228*Scalar(16.054) - t216;
+  const Scalar t230 = t7*(t4*Scalar(10));
+  const Scalar t231 = t224*Scalar(6.054) - t223;
   // Link 5, inward
-  const Scalar t231 = t225*Scalar(0.9377102279805656) + t218*Scalar(0.3771022798056559);
-  const Scalar t232 = t228*Scalar(0.09104273078360534) + t231;
-  const Scalar t233 = t216*(t209*Scalar(0.6228977201943441)) + t230*Scalar(0.062289772019434406);
-  const Scalar t234 = t211 - t222*Scalar(0.3148125077862215);
-  const Scalar t235 = t229*Scalar(0.09104273078360534) + t234;
-  const Scalar t236 = t223*c5 - t224*s5;
-  const Scalar t237 = t223*s5 + t224*c5;
+  const Scalar t232 = t228 - t229;
+  const Scalar t233 = t231 - t224;
+  const Scalar t234 = -t233*Scalar(4e-05);
+  const Scalar t235 = t224*c5;
+  const Scalar t236 = t227*s5 + t235;
+  const Scalar t237 = t224*s5;
+  const Scalar t238 = t227*c5 - t237;
   // Link 4, inward
-  const Scalar t238 = t233*s5;
-  const Scalar t239 = t213 - t238;
-  const Scalar t240 = t232*c5 - t239;
-  const Scalar t241 = t235 + t214;
-  const Scalar t242 = t233*c5;
-  const Scalar t243 = t242 + t215;
-  const Scalar t244 = t243 - t232*s5;
-  const Scalar t245 = t236*c4 - t226*s4;
-  const Scalar t246 = t236*s4 + t226*c4;
+  const Scalar t239 = t217 - t230*s5;
+  const Scalar t240 = t232*c5 + t239;
+  const Scalar t241 = t240*Scalar(0.032068549731906926);
+  const Scalar t242 = t234*Scalar(769.2307692307693) + t218;
+  const Scalar t243 = t230*c5;
+  const Scalar t244 = t219 - t243;
+  const Scalar t245 = t232*s5 - t244;
+  const Scalar t246 = t245*Scalar(4e-05);
+  const Scalar t247 = t236*c4 + t228*s4;
+  const Scalar t248 = t228*c4 - t236*s4;
   // Link 3, inward
-  const Scalar t247 = t245*Scalar(0.11349753694581281)
-      + (Scalar(1) - t30*Scalar(33.962364532019706));
-  const Scalar t248 = t237*Scalar(0.11349753694581281)
-      + (t32*Scalar(33.962364532019706) + Scalar(33.962364532019706));
-  const Scalar t249 = t246*Scalar(0.056748768472906407) + (t1*Scalar(33.962364532019706) + t0);
-  const Scalar t250 = t1*Scalar(28.700628796825) + t0;
-  const Scalar t251 = t246 - t29*Scalar(3.7712614484722544);
-  const Scalar t252 = t251*Scalar(0.05843030940199071) + t250;
-  const Scalar t253 = t241*s4 + t240*c4;
-  const Scalar t254 = t252*Scalar(12.779739583333333)
-      + (Scalar(2.8160919540229883) - t207*Scalar(10.473203125)) + t253*Scalar(0.3844348659003831);
-  const Scalar t255 = t1*Scalar(1.5777473767065957) + t0;
-  const Scalar t256 = t246 - t28*Scalar(80.45977011494253);
-  const Scalar t257 = t256*Scalar(0.00432099244469327) + t255;
-  const Scalar t258 = t257*Scalar(8.099991020114942)
-      + (t244*Scalar(0.3844348659003831) - t207*Scalar(0.3083767361111111));
-  const Scalar t259 = t237*Scalar(5.8464e-05) - t245*Scalar(0.001247328);
-  const Scalar t260 = t241*c4 - t240*s4;
-  const Scalar t261 = t260*Scalar(0.00064216)
-      + (t205*Scalar(0.372123081) - t206*Scalar(0.010956925) - t37*Scalar(0.299575024) - t259);
-  const Scalar t262 = t247*c3 - t248*s3;
-  const Scalar t263 = t262*Scalar(0.006685390150147935);
-  const Scalar t264 = t247*s3 + t248*c3;
-  const Scalar t265 = t264*Scalar(0.006685390150147935);
+  const Scalar t249 = t203 - t247*Scalar(0.11349753694581281);
+  const Scalar t250 = t205 - t238*Scalar(0.11349753694581281);
+  const Scalar t251 = t242*c4;
+  const Scalar t252 = t251 + t211;
+  const Scalar t253 = t247 + t238*Scalar(0.04687139228815516);
+  const Scalar t254 = t241*s4 - t253;
+  const Scalar t255 = t252*Scalar(0.0013) + t254*Scalar(0.001247328);
+  const Scalar t256 = t249*c3 + t250*s3;
+  const Scalar t257 = t250*c3 - t249*s3;
+  const Scalar t258 = t242*s4;
+  const Scalar t259 = t206 - t248;
+  const Scalar t260 = t241*c4 + t259 - t258*Scalar(1.042227866286975);
   // Link 2, inward
-  const Scalar t266 = Scalar(0.027505605189180073) - t17 - t265;
-  const Scalar t267 = t15 + Scalar(1) - t263;
-  const Scalar t268 = t267*c2 - t266*s2;
-  const Scalar t269 = t263*Scalar(16.177353865249604) + t249;
-  const Scalar t270 = t258*c3 - t20 - t254*s3;
-  const Scalar t271 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
-      + s2*Scalar(3.624627099796509) - t269*Scalar(0.023710484327177647)
-      + t270*Scalar(0.0018073498276257956);
-  const Scalar t272 = t254*c3 + (t258*s3 - t18);
-  const Scalar t273 = t272*Scalar(0.0018073498276257956)
-      + (c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587) + s2*Scalar(0.015362473534819262) - t265*Scalar(0.3835728952772074));
+  const Scalar t261 = t257*Scalar(0.002370025) + t17;
+  const Scalar t262 = t19 - t248*Scalar(0.001243584) - t256*Scalar(0.002370025);
+  const Scalar t263 = t255 - (t257*Scalar(0.010956925) + t21);
+  const Scalar t264 = t256*c2 + t257*s2;
+  const Scalar t265 = t13*c2;
+  const Scalar t266 = t15*s2;
+  const Scalar t267 = t265 + t266;
+  const Scalar t268 = t267 - t264*Scalar(0.006685390150147935);
+  const Scalar t269 = t207*(c23*Scalar(0.004704));
+  const Scalar t270 = t262*c2;
+  const Scalar t271 = t261*s2;
+  const Scalar t272 = t248*(c23*Scalar(5.8464e-05));
+  const Scalar t273 = t260*(s23*Scalar(0.001247328)) + t246*c23;
+  const Scalar t274 = t273 + (t270 + (t272 - t269) - t271 - t268*Scalar(0.924226165));
+  // Link 3, inward
+  const Scalar t275 = t64*Scalar(0.002370025) + t57*Scalar(3.987993534980374e-05);
+  const Scalar t276 = t44*(s4*Scalar(25000));
+  const Scalar t277 = Scalar(117.6) - t276 + t57 - t50*c4;
+  // Link 2, inward
+  const Scalar t278 = Scalar(0.0016704) - t66*Scalar(0.21630384437239464);
+  const Scalar t279 = Scalar(0.233911466) - t275;
+  const Scalar t280 = t57*(c23*Scalar(1.8748556915262064e-06));
+  const Scalar t281 = t277*(s23*Scalar(4e-05)) + t54*c23;
+  const Scalar t282 = t279*c2 + t84 + (t280 - t68 - t281 - t278*s2);
+  // Link 3, inward
+  const Scalar t283 = t74*(s4*Scalar(25000));
+  const Scalar t284 = t57 + (Scalar(117.6) - t283) - t75*c4;
+  // Link 2, inward
+  const Scalar t285 = t81 + t280;
+  const Scalar t286 = t275*c2;
+  const Scalar t287 = t84 - t286;
+  const Scalar t288 = t287 + t285;
+  const Scalar t289 = t284*(s23*Scalar(4e-05)) + t77*c23 - t288;
+  // Link 3, inward
+  const Scalar t290 = t87*s4;
+  const Scalar t291 = t290 - t1*Scalar(0.001247328);
+  // Link 2, inward
+  const Scalar t292 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t293 = t90 - t1*Scalar(2.876748834110593);
+  const Scalar t294 = t293*c2 - t93;
+  const Scalar t295 = -(t291*s23 + t292 + t294*Scalar(0.000432288));
+  const Scalar t296 = t95 - t1*Scalar(2.876748834110593);
+  const Scalar t297 = t296*c2 + t98;
+  const Scalar t298 = s23*Scalar(0.001247328)*t1 - t292 - t297*Scalar(0.000432288);
   // Link 4, outward
-  const Scalar t274 = Scalar(1) - t41;
+  const Scalar t299 = t3 - s4;
+  const Scalar t300 = t4 + c4;
+  const Scalar t301 = c23*c4;
+  const Scalar t302 = c23*s4;
+  const Scalar t303 = Scalar(0.02343569614407758) - t212*Scalar(0.5)
+      + t100*Scalar(0.49849919187254677);
+  const Scalar t304 = t300*(c23*Scalar(2.4915908807773763)) - t301*Scalar(0.4671732901457581);
+  const Scalar t305 = t299*(c23*Scalar(2.0244175906316184));
+  const Scalar t306 = s23*Scalar(4) - t299*Scalar(0.75)*t300;
   // Link 5, outward
-  const Scalar t275 = t48 + Scalar(21.334975369458128);
-  const Scalar t276 = t274*c4 + (t220 - s4*Scalar(7.394088669950739));
-  const Scalar t277 = t274*s4 - t227;
-  const Scalar t278 = t277*Scalar(0.13524317121918722) + c4;
-  const Scalar t279 = t276*c5 + t275*s5;
+  const Scalar t307 = t299*c5 + t6;
+  const Scalar t308 = t9 - t299*s5;
+  const Scalar t309 = t301*c5 - s23*s5;
+  const Scalar t310 = Scalar(1.0030106530801297) - t220 + t101;
+  const Scalar t311 = t4*Scalar(0.04687139228815516) + t302;
+  const Scalar t312 = t303*c4 + (t311 - t102*s4);
+  const Scalar t313 = t307*t308;
+  const Scalar t314 = t302 - t313;
+  const Scalar t315 = (t307*t307) + (t300*t300);
+  const Scalar t316 = t308*t300;
+  const Scalar t317 = t316 + t309;
+  const Scalar t318 = t3*Scalar(0.04687139228815516) + t301;
+  const Scalar t319 = t318 - t102*c4 - t303*s4;
+  const Scalar t320 = t312*c5 + t310*(s5*Scalar(0.49849919187254677));
+  // Link 6, outward
+  const Scalar t321 = t301*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t280 = t231 - t278*Scalar(0.6731780241684315);
-  const Scalar t281 = t279*Scalar(0.09104273078360534) + t234;
+  const Scalar t322 = t316*Scalar(0.9377102279805656) + t309*Scalar(0.3771022798056559);
+  const Scalar t323 = t319*Scalar(3.884788837672854) + t322;
+  const Scalar t324 = t307*t300 + t321*Scalar(0.1);
+  const Scalar t325 = t302 - t313*Scalar(0.3148125077862215);
+  const Scalar t326 = t320*Scalar(3.884788837672854) + t325;
+  const Scalar t327 = t314*c5 - t315*s5;
+  const Scalar t328 = t314*s5 + t315*c5;
   // Link 4, inward
-  const Scalar t282 = t280*c5 - t239;
-  const Scalar t283 = t281 + t214;
-  const Scalar t284 = t243 - t280*s5;
+  const Scalar t329 = t324*(s5*Scalar(0.6228977201943441));
+  const Scalar t330 = t304 - t329;
+  const Scalar t331 = t323*c5 - t330;
+  const Scalar t332 = t326 + t305;
+  const Scalar t333 = t324*c5;
+  const Scalar t334 = t333 + t306;
+  const Scalar t335 = t334 - t323*(s5*Scalar(1.6054));
+  const Scalar t336 = t327*c4 - t317*s4;
+  const Scalar t337 = t327*s4 + t317*c4;
+  const Scalar t338 = t337*Scalar(1.942394418836427);
   // Link 3, inward
-  const Scalar t285 = t282*c4 + t283*s4;
-  const Scalar t286 = Scalar(32.72732582219407) - t252*Scalar(5.604743504330447)
-      - t285*Scalar(0.1685995871389517);
-  const Scalar t287 = Scalar(1) - t257*Scalar(3.552370669143395) - t284*Scalar(0.1685995871389517);
-  const Scalar t288 = t283*c4 - t282*s4;
-  const Scalar t289 = t288*Scalar(0.00064216) - (t259 + t38*Scalar(0.372123081));
+  const Scalar t339 = t336*Scalar(0.003341862043757506)
+      + (t203*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
+  const Scalar t340 = t328*Scalar(0.003341862043757506)
+      + (Scalar(1) - t205*Scalar(0.029444357416787054));
+  const Scalar t341 = t328 - t336*Scalar(21.334975369458128);
+  const Scalar t342 = t202 - t341*Scalar(0.005477419906997975);
+  const Scalar t343 = t204 - t342;
+  const Scalar t344 = t332*c4 - t331*s4;
+  const Scalar t345 = t100*Scalar(0.372123081) - t201*Scalar(0.299575024) - t101*Scalar(0.010956925)
+      - t343*Scalar(0.0106736385) + t344*Scalar(0.00064216);
+  const Scalar t346 = t339*c3 - t340*s3;
+  const Scalar t347 = t346*Scalar(0.22705165731809812);
+  const Scalar t348 = t339*s3 + t340*c3;
+  const Scalar t349 = t348*Scalar(0.372123081);
+  const Scalar t350 = t347*Scalar(0.3835728952772074)
+      + (t338*Scalar(0.0006927227407652425) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t351 = s23*Scalar(0.6338150294297488) + c23;
+  const Scalar t352 = t338 - t201*Scalar(156.28460841212632);
+  const Scalar t353 = t352*Scalar(0.0752473331794043) + t351*Scalar(53.3681925);
+  const Scalar t354 = t353 + (t335 - t102*Scalar(54.9495625));
+  const Scalar t355 = s23*Scalar(0.03484244220149716) + c23;
+  const Scalar t356 = t338 + t355*Scalar(954.0928631493708);
+  const Scalar t357 = t331*c4 + t356 + t332*s4;
+  const Scalar t358 = t357 + (t204*Scalar(7.325277189485487) - t102*Scalar(1162.462359848013));
   // Link 2, inward
-  const Scalar t290 = t269*Scalar(5.753497668221186) - t286*s3 + (t287*c3 - t21);
-  const Scalar t291 = t265*Scalar(93.07636774170257) - t19 + t287*s3 + t286*c3;
+  const Scalar t359 = Scalar(0.027505605189180073) - t15 - t349*Scalar(0.6101520408461256);
+  const Scalar t360 = t13 + Scalar(1) - t347;
+  const Scalar t361 = t360*c2 - t359*s2;
+  const Scalar t362 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
+      + s2*Scalar(3.624627099796509) - t18*Scalar(0.0018073498276257956) - t350;
+  const Scalar t363 = c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587)
+      + s2*Scalar(0.015362473534819262) - t16*Scalar(0.0018073498276257956)
+      - t349*Scalar(0.2340377848666453);
   // Link 4, outward
-  const Scalar t292 = t1 + Scalar(1);
+  const Scalar t364 = Scalar(0.02343569614407758) - t213*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t293 = t292*s5 + t4;
-  const Scalar t294 = t292*c5 - t7;
-  const Scalar t295 = t3*c5;
-  const Scalar t296 = t293*t294;
-  const Scalar t297 = t2 - t296;
-  const Scalar t298 = (t293*t293) + t53;
-  const Scalar t299 = t294*t3;
-  const Scalar t300 = t299 - t295;
+  const Scalar t365 = t221 + Scalar(1.0030106530801297);
+  const Scalar t366 = t364*c4 + (t311 - s4*Scalar(0.17328561533133224));
+  const Scalar t367 = t318 - c4*Scalar(0.17328561533133224) - t364*s4;
+  const Scalar t368 = t366*c5 + t365*(s5*Scalar(0.49849919187254677));
+  // Link 5, inward
+  const Scalar t369 = t367*Scalar(3.884788837672854) + t322;
+  const Scalar t370 = t368*Scalar(3.884788837672854) + t325;
+  // Link 4, inward
+  const Scalar t371 = t369*c5 - t330;
+  const Scalar t372 = t370 + t305;
+  const Scalar t373 = t334 - t369*(s5*Scalar(1.6054));
+  // Link 3, inward
+  const Scalar t374 = t372*c4 - t371*s4;
+  const Scalar t375 = t374*Scalar(0.00064216)
+      - (t343*Scalar(0.0106736385) + t210*Scalar(0.299575024));
+  const Scalar t376 = Scalar(9.52196875) - t373 - t353;
+  const Scalar t377 = t202*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t356 - t371*c4
+      - t372*s4;
+  const Scalar t378 = t349*s2;
+  // Link 4, outward
+  const Scalar t379 = c23 + Scalar(1);
+  // Link 5, outward
+  const Scalar t380 = t379*s5 + t5;
+  const Scalar t381 = t379*c5 - t8;
+  const Scalar t382 = t4*c5;
+  const Scalar t383 = t380*t381;
+  const Scalar t384 = t3 - t383;
+  const Scalar t385 = (t380*t380) + t226;
+  const Scalar t386 = t381*t4;
+  const Scalar t387 = t386 - t382;
   // Link 6, outward
-  const Scalar t301 = t3*s5;
+  const Scalar t388 = t4*s5;
   // Link 5, inward
-  const Scalar t302 = t299*Scalar(1.5054) - t295*Scalar(0.6054) - t43*Scalar(1.08072);
-  const Scalar t303 = t293*t3 - t301*Scalar(0.1);
-  const Scalar t304 = t2 - t296*Scalar(0.3148125077862215) - t50*Scalar(0.062289772019434406);
-  const Scalar t305 = t297*c5 - t298*s5;
-  const Scalar t306 = t297*s5 + t298*c5;
+  const Scalar t389 = t386*Scalar(1.5054) - t382*Scalar(0.6054) - t216*Scalar(0.1);
+  const Scalar t390 = t380*t4 - t388*Scalar(0.1);
+  const Scalar t391 = t223*Scalar(0.062289772019434406) + (t3 - t383*Scalar(0.3148125077862215));
+  const Scalar t392 = t384*c5 - t385*s5;
+  const Scalar t393 = t384*s5 + t385*c5;
   // Link 4, inward
-  const Scalar t307 = t302*c5 + (t303*s5 - (t292*Scalar(4)*t3 + t3*Scalar(0.75)));
-  const Scalar t308 = t304*Scalar(0.49396923076923077) + t2*t292;
-  const Scalar t309 = t303*c5 - t46 - t302*s5;
-  const Scalar t310 = t305*c4 - t300*s4;
-  const Scalar t311 = t305*s4 + t300*c4;
+  const Scalar t394 = t389*c5 + (t390*s5 - (t379*Scalar(4)*t4 + t4*Scalar(0.75)));
+  const Scalar t395 = t391*Scalar(0.49396923076923077) + t3*t379;
+  const Scalar t396 = t390*c5 - t219*Scalar(0.1) - t389*s5;
+  const Scalar t397 = t392*c4 - t387*s4;
+  const Scalar t398 = t392*s4 + t387*c4;
   // Link 3, inward
-  const Scalar t312 = t30 - t310*Scalar(0.003341862043757506);
-  const Scalar t313 = t306*Scalar(0.003341862043757506) + t32;
-  const Scalar t314 = t33 - t311;
-  const Scalar t315 = t308*(s4*Scalar(0.34131596997732216))
-      + (t307*(c4*Scalar(0.10502029845456066)) - t314*Scalar(0.32748689707682566));
-  const Scalar t316 = t34 - t311*Scalar(0.015349766822118588) - t309*Scalar(0.10502029845456066);
-  const Scalar t317 = t308*(c4*Scalar(0.0013))
-      + (t310*Scalar(0.001247328) - (t306*Scalar(5.8464e-05) + t39*Scalar(4e-05)) - t307*(s4*Scalar(0.0004)));
-  const Scalar t318 = t312*c3 + t313*s3;
-  const Scalar t319 = t313*c3 - t312*s3;
+  const Scalar t399 = t397*Scalar(0.11349753694581281) + t203;
+  const Scalar t400 = t205 - t393*Scalar(0.11349753694581281);
+  const Scalar t401 = t211 - t393*Scalar(0.04497230769230769) + t397*Scalar(0.9594830769230769)
+      - t394*(s4*Scalar(0.3076923076923077)) + t395*c4;
+  const Scalar t402 = t399*c3 + t400*s3;
+  const Scalar t403 = t400*c3 - t399*s3;
+  const Scalar t404 = t206 - t398;
+  const Scalar t405 = t394*c4 - t404*Scalar(3.11832) + t395*(s4*Scalar(3.25));
+  const Scalar t406 = t402*c2;
+  const Scalar t407 = t403*s2;
   // Link 2, inward
-  const Scalar t320 = t318*c2 + t319*s2;
-  const Scalar t321 = t320*Scalar(0.22705165731809812) + t97;
-  const Scalar t322 = t315*s3
-      + (t316*c3 + (t311*Scalar(0.32650390708329097) - t21) - t318*Scalar(21.133143552902336));
-  const Scalar t323 = t19 - t316*s3 - t319*Scalar(21.133143552902336) + t315*c3;
+  const Scalar t408 = t406 + t407;
   // Link 5, outward
-  const Scalar t324 = t3 + Scalar(1);
-  const Scalar t325 = t52 + (t324*t324);
-  const Scalar t326 = t9*t324;
-  const Scalar t327 = t326 + t9;
+  const Scalar t409 = t4 + Scalar(1);
+  const Scalar t410 = t225 + (t409*t409);
+  const Scalar t411 = t10*t409;
+  const Scalar t412 = t411 + t10;
   // Link 5, inward
-  const Scalar t328 = t326*Scalar(15.054) + t9*Scalar(6.054) - t43*Scalar(10.8072);
-  const Scalar t329 = t324*Scalar(10)*t6 + t6;
-  const Scalar t330 = t325*s5 + t62;
-  const Scalar t331 = t325*c5 - t64;
+  const Scalar t413 = t411*Scalar(15.054) + t10*Scalar(6.054) - t216;
+  const Scalar t414 = t409*Scalar(10)*t7 + t7;
+  const Scalar t415 = t410*s5 + t235;
+  const Scalar t416 = t410*c5 - t237;
   // Link 4, inward
-  const Scalar t332 = t329*s5 - t44;
-  const Scalar t333 = t328*c5 + t332;
-  const Scalar t334 = t329*c5 - t46*Scalar(10) - t328*s5;
-  const Scalar t335 = t330*c4 + t327*s4;
-  const Scalar t336 = t327*c4 - t330*s4;
+  const Scalar t417 = t414*s5 - t217;
+  const Scalar t418 = t413*c5 + t417;
+  const Scalar t419 = t414*c5 - t219 - t413*s5;
+  const Scalar t420 = t415*c4 + t412*s4;
+  const Scalar t421 = t412*c4 - t415*s4;
   // Link 3, inward
-  const Scalar t337 = t335*Scalar(0.003341862043757506) + t30;
-  const Scalar t338 = t331*Scalar(0.003341862043757506) + t32;
-  const Scalar t339 = t336 - t80;
-  const Scalar t340 = t339*Scalar(0.32748689707682566) + t333*(c4*Scalar(0.010502029845456068));
-  const Scalar t341 = t34 - t336*Scalar(0.015349766822118588) - t334*Scalar(0.010502029845456068);
-  const Scalar t342 = t85 + t333*s4;
-  const Scalar t343 = -(t342*Scalar(4e-05) + (t335*Scalar(0.001247328) + t331*Scalar(5.8464e-05)));
-  const Scalar t344 = t337*c3 + t338*s3;
-  const Scalar t345 = t338*c3 - t337*s3;
+  const Scalar t422 = t203 - t420*Scalar(0.11349753694581281);
+  const Scalar t423 = t205 - t416*Scalar(0.11349753694581281);
+  const Scalar t424 = t252*Scalar(0.0013)
+      - (t418*(s4*Scalar(4e-05)) + (t420*Scalar(0.001247328) + t416*Scalar(5.8464e-05)));
+  const Scalar t425 = t422*c3 + t423*s3;
+  const Scalar t426 = t423*c3 - t422*s3;
+  const Scalar t427 = t206 - t421;
+  const Scalar t428 = t258*Scalar(32.5) + (t418*c4 - t427*Scalar(31.1832));
+  const Scalar t429 = t425*c2;
+  const Scalar t430 = t426*s2;
   // Link 2, inward
-  const Scalar t346 = t344*c2 + t345*s2;
-  const Scalar t347 = t346*Scalar(0.22705165731809812) + t97;
-  const Scalar t348 = t340*s3
-      + (t341*c3 + (t336*Scalar(0.32650390708329097) - t21) - t344*Scalar(21.133143552902336));
-  const Scalar t349 = t340*c3 + (t19 - t341*s3 - t345*Scalar(21.133143552902336));
+  const Scalar t431 = t429 + t430;
   // Link 6, outward
-  const Scalar t350 = t9 + Scalar(1);
+  const Scalar t432 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t351 = t350*t3 - t56;
-  const Scalar t352 = t350*t6 - t58;
+  const Scalar t433 = t432*t4 - t229;
+  const Scalar t434 = t432*t7 - t231;
   // Link 4, inward
-  const Scalar t353 = t351*c5 + t67;
-  const Scalar t354 = t352 + t45*Scalar(32.5);
-  const Scalar t355 = t351*s5 - t72;
+  const Scalar t435 = t433*c5 + t239;
+  const Scalar t436 = t435*Scalar(0.032068549731906926);
+  const Scalar t437 = t434*Scalar(0.03076923076923077) + t218;
+  const Scalar t438 = t433*s5 - t244;
+  const Scalar t439 = t438*Scalar(4e-05);
   // Link 3, inward
-  const Scalar t356 = t353*c4 - t354*s4;
-  const Scalar t357 = t33 - t76;
-  const Scalar t358 = t356*Scalar(0.010502029845456068) + t357*Scalar(0.32748689707682566);
-  const Scalar t359 = t82 - t355*Scalar(0.010502029845456068);
-  const Scalar t360 = t353*s4 - (t86 + t39) + t354*c4;
+  const Scalar t440 = t436*s4 - t253;
+  const Scalar t441 = t440*Scalar(0.9594830769230769) + (t437*c4 + t211);
+  const Scalar t442 = t436*c4 + t259 - t437*(s4*Scalar(1.042227866286975));
+  const Scalar t443 = t107*s4 + Scalar(0.018816) + t108*c4 + t57*Scalar(0.00016);
   // Link 2, inward
-  const Scalar t361 = t359*c3 - t100 - t358*s3;
-  const Scalar t362 = t358*c3 + (t359*s3 - t102);
-  // Link 5, outward
-  const Scalar t363 = t110 - c4*Scalar(0.18805002315886984);
-  const Scalar t364 = t107 - s4*Scalar(0.18805002315886984);
-  const Scalar t365 = t363*c5 - (s5*Scalar(4.012042612320519) + t112);
-  // Link 5, inward
-  const Scalar t366 = t118*Scalar(0.00060216) + t364*Scalar(0.000310896);
-  const Scalar t367 = t114*Scalar(0.00080864) - t365*Scalar(0.001243584);
-  const Scalar t368 = t366*c5 - t128;
-  // Link 4, inward
-  const Scalar t369 = t109 - t130 - t366*s5;
-  const Scalar t370 = t134 + t369*Scalar(17104.54296661193);
+  const Scalar t444 = t68 - t84*Scalar(4);
   // Link 3, inward
-  const Scalar t371 = t367*s4 + t368*(c4*Scalar(4));
-  const Scalar t372 = t134*Scalar(21.334975369458128) + Scalar(80.45977011494253)
-      + t371*Scalar(4276.135741652983);
-  const Scalar t373 = t140 + t368*s4;
-  const Scalar t374 = t367*c4 - t106 - t373*Scalar(4);
+  const Scalar t445 = t136*Scalar(1.9058021010241366) + t131;
+  const Scalar t446 = t131 + Scalar(3.7712614484722544)
+      - (t126*c4 + t127*(s4*Scalar(1.042227866286975)));
   // Link 2, inward
-  const Scalar t375 = t150 - t149*Scalar(4);
-  const Scalar t376 = t370*c3 + Scalar(1000.2371801450465) - t372*s3 - t152;
-  const Scalar t377 = t370*s3 + Scalar(7.142857142857143) - t145 + t372*c3;
-  // Link 5, outward
-  const Scalar t378 = t10 - s5;
-  const Scalar t379 = t11 + c5;
-  const Scalar t380 = t378*t379;
-  const Scalar t381 = s4 - t380;
-  const Scalar t382 = (t378*t378) + t116;
-  const Scalar t383 = t379*c4;
-  const Scalar t384 = t383 - t157;
-  // Link 5, inward
-  const Scalar t385 = t383*Scalar(0.9377102279805656) - t157*Scalar(0.3771022798056559);
-  const Scalar t386 = t385 + t108;
-  const Scalar t387 = t12*Scalar(80.17137432976732) + t378*c4;
-  const Scalar t388 = s4 - t380*Scalar(0.3148125077862215);
-  const Scalar t389 = t113*Scalar(1.936564096175408) + t388;
-  const Scalar t390 = t381*c5 + t382*s5;
-  const Scalar t391 = t382*c5 - t381*s5;
-  // Link 4, inward
-  const Scalar t392 = t387*s5;
-  const Scalar t393 = t392 + c4*Scalar(4.75);
-  const Scalar t394 = t393 - t386*(c5*Scalar(1.6054));
-  const Scalar t395 = t389*Scalar(0.49396923076923077) + s4;
-  const Scalar t396 = t387*(c5*Scalar(0.0004));
-  const Scalar t397 = t109 - t396;
-  const Scalar t398 = t386*(s5*Scalar(0.00064216)) - t397;
-  const Scalar t399 = t390*c4 + t384*s4;
-  const Scalar t400 = t384*c4 - t390*s4;
-  const Scalar t401 = t400*Scalar(3.11832);
-  const Scalar t402 = t398*Scalar(2500) - t401*Scalar(0.04687139228815516);
+  const Scalar t447 = t137*(s2*Scalar(0.002370025));
+  const Scalar t448 = t136*(c2*Scalar(0.002370025));
+  const Scalar t449 = t448 - t447;
+  const Scalar t450 = t68 - t449*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t403 = Scalar(0.029444357416787054) - t399*Scalar(0.003341862043757506);
-  const Scalar t404 = t391*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t405 = Scalar(11.76) - t394*c4 + (t401 - t395*(s4*Scalar(3.25)));
-  const Scalar t406 = t399*Scalar(0.001247328) + t391*Scalar(5.8464e-05);
-  const Scalar t407 = t106 - t394*(s4*Scalar(0.0004)) + t395*(c4*Scalar(0.0013)) + t406;
-  const Scalar t408 = t403*c3 - t404*s3;
-  const Scalar t409 = t403*s3 + t404*c3;
-  const Scalar t410 = t409*Scalar(201.2291325);
+  const Scalar t451 = t159*Scalar(59.42900807665586) + t154;
+  const Scalar t452 = t148*c4 - t276 + (t154 + Scalar(117.6));
   // Link 2, inward
-  const Scalar t411 = t408*(c2*Scalar(0.2098470825));
-  const Scalar t412 = t410*s2;
-  const Scalar t413 = t411 - t412*Scalar(0.0010428265524625269);
-  const Scalar t414 = t150 - t413;
-  const Scalar t415 = t408*Scalar(201.83496360757294) + t401;
-  const Scalar t416 = Scalar(584.778665) - t402*c3 - t405*s3 - t415*Scalar(0.9969983837450935);
-  const Scalar t417 = Scalar(4.176) - t402*s3 + t405*c3 - t410;
-  // Link 5, outward
-  const Scalar t418 = c4 + Scalar(1);
-  const Scalar t419 = (t418*t418) + t115;
-  const Scalar t420 = t11*t418;
-  const Scalar t421 = t420 + t11;
-  // Link 5, inward
-  const Scalar t422 = t108 + t420;
-  const Scalar t423 = t422*Scalar(16.054) + (t11*Scalar(6.054) - t420);
-  const Scalar t424 = t10*Scalar(10)*t418 + t10;
-  const Scalar t425 = t124 - t419*s5;
-  const Scalar t426 = t419*c5 + t126;
-  const Scalar t427 = t424*s5;
-  const Scalar t428 = t423*c5 - t427;
-  // Link 4, inward
-  const Scalar t429 = t424*c5;
-  const Scalar t430 = t109*Scalar(25000) - t429;
-  const Scalar t431 = t423*s5 - t430;
-  const Scalar t432 = t425*c4 - t421*s4;
-  const Scalar t433 = t425*s4 + t421*c4;
-  const Scalar t434 = t433*Scalar(1.4616);
-  const Scalar t435 = t431 - t434;
+  const Scalar t453 = t160*(s2*Scalar(0.002370025));
+  const Scalar t454 = t159*(c2*Scalar(0.002370025));
+  const Scalar t455 = t454 - t453;
+  const Scalar t456 = t68 - t455*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t436 = t432*Scalar(6.7248) + Scalar(59.250625);
-  const Scalar t437 = t426*Scalar(6.7248) + Scalar(2012.291325);
-  const Scalar t438 = Scalar(117.6) - t138*Scalar(1.4616)
-      + (t428*c4 + t434*Scalar(21.334975369458128));
-  const Scalar t439 = t426*Scalar(5.8464e-05) - t432*Scalar(0.001247328);
-  const Scalar t440 = t142 + t428*(s4*Scalar(4e-05)) + t439;
-  const Scalar t441 = t436*c3 - t437*s3;
-  const Scalar t442 = t436*s3 + t437*c3;
+  const Scalar t457 = t166*s4 + Scalar(0.004704) + t57*Scalar(4e-05) + t168*c4;
+  const Scalar t458 = t131 + Scalar(3.7712614484722544) - t174*c4
+      - t175*(s4*Scalar(1.042227866286975));
+  const Scalar t459 = Scalar(117.6) - t283 - t179*c4 + t154;
+  const Scalar t460 = t186*c4 + t57;
+  const Scalar t461 = t460*Scalar(4e-05) + (t185*s4 + Scalar(0.004704));
+  const Scalar t462 = t195*Scalar(0.002494656) + (t193*c4 + t290);
   // Link 2, inward
-  const Scalar t443 = t441 + t434*Scalar(21.27093596059113);
-  const Scalar t444 = Scalar(5847.78665) - t435*c3 - t438*s3 - t443;
-  const Scalar t445 = Scalar(41.76) - t435*s3 - t442 + t438*c3;
-  // Link 6, outward
-  const Scalar t446 = t11 + Scalar(1);
-  const Scalar t447 = t446*(c4*Scalar(0.062289772019434406));
-  const Scalar t448 = t10*Scalar(4e-05)*t446;
-  // Link 5, inward
-  const Scalar t449 = t119 - t447;
-  const Scalar t450 = t449*Scalar(0.00064216);
-  const Scalar t451 = t121 - t448;
-  const Scalar t452 = t450*c5 - t128;
-  // Link 4, inward
-  const Scalar t453 = t450*s5 - t131;
-  const Scalar t454 = t134 - t453*Scalar(17104.54296661193);
+  const Scalar t463 = t197*c2;
+  const Scalar t464 = t198*s2;
+  const Scalar t465 = t463 + t464;
   // Link 3, inward
-  const Scalar t455 = t452*c4 + t451*s4;
-  const Scalar t456 = t455*Scalar(17104.54296661193)
-      + (t134*Scalar(21.334975369458128) + Scalar(80.45977011494253));
-  const Scalar t457 = t451*c4 - t106 - t140 - t452*s4;
-  // Link 2, inward
-  const Scalar t458 = t454*c3 + Scalar(4000.948720580186) - t152 - t456*s3;
-  const Scalar t459 = Scalar(28.571428571428573) - t145 + t454*s3 + t456*c3;
-  // Link 5, inward
-  const Scalar t460 = t385 - s4*Scalar(0.09104273078360534);
-  const Scalar t461 = t388 - t158*Scalar(0.09104273078360534);
-  // Link 4, inward
-  const Scalar t462 = t393 - t460*(c5*Scalar(1.6054));
-  const Scalar t463 = t461*Scalar(0.49396923076923077) + s4;
-  const Scalar t464 = t460*(s5*Scalar(0.00064216)) - t397;
-  const Scalar t465 = t401*Scalar(0.003985662609537003) - t464*Scalar(212.58503401360545);
-  const Scalar t466 = t406 + (t463*(c4*Scalar(0.0013)) - t462*(s4*Scalar(0.0004)));
-  // Link 3, inward
-  const Scalar t467 = t462*c4 - t401;
-  const Scalar t468 = Scalar(1) - t463*(s4*Scalar(0.2763605442176871))
-      - t467*Scalar(0.08503401360544217);
-  // Link 2, inward
-  const Scalar t469 = t465*c3 - t468*s3 - t415*Scalar(0.08477877412798414);
-  const Scalar t470 = t468*c3 + t465*s3 - t410*Scalar(0.08503401360544217);
-  // Link 5, inward
-  const Scalar t471 = s4*Scalar(1.4616) - t11*Scalar(6.054) - t420*Scalar(15.054);
-  const Scalar t472 = t427 + t471*c5;
-  // Link 4, inward
-  const Scalar t473 = -(t430 + t471*s5);
-  const Scalar t474 = t434 - t473;
-  const Scalar t475 = t439 + (t166 - t472*(s4*Scalar(4e-05)));
-  // Link 3, inward
-  const Scalar t476 = Scalar(117.6) - t168*Scalar(1.4616) - t472*c4
-      + t434*Scalar(21.334975369458128);
-  // Link 2, inward
-  const Scalar t477 = t441*c2;
-  const Scalar t478 = t442*s2;
-  const Scalar t479 = t477 - t478;
-  const Scalar t480 = t479*Scalar(0.00010428265524625267);
-  const Scalar t481 = t474*c3 - t476*s3;
-  const Scalar t482 = t481 - t443;
-  const Scalar t483 = t474*s3 - t442 + t476*c3;
-  // Link 5, inward
-  const Scalar t484 = t159 - t447;
-  const Scalar t485 = t484*Scalar(0.00064216);
-  const Scalar t486 = t160 - t448;
-  const Scalar t487 = t485*c5 - t128;
-  // Link 4, inward
-  const Scalar t488 = t485*s5 - t131;
-  const Scalar t489 = t134 - t488*Scalar(17104.54296661193);
-  const Scalar t490 = t486*c4 - t487*s4 - t140;
-  // Link 3, inward
-  const Scalar t491 = t487*c4 + t486*s4;
-  const Scalar t492 = t491*Scalar(17104.54296661193)
-      + (t134*Scalar(21.334975369458128) + Scalar(80.45977011494253));
-  // Link 2, inward
-  const Scalar t493 = t489*c3 - t152 - t492*s3;
-  const Scalar t494 = t489*s3 - t145 + t492*c3;
-  // Link 5, outward
-  const Scalar t495 = t176 + Scalar(1);
-  // Link 5, inward
-  const Scalar t496 = t495*s5 + t175*c5;
-  const Scalar t497 = t495*c5 - t175*s5;
-  const Scalar t498 = t176*Scalar(0.5211294296001516) + (c5*c5);
-  // Link 4, inward
-  const Scalar t499 = t496*c4 + t10*Scalar(2);
-  const Scalar t500 = t157 - t496*(s4*Scalar(0.5));
-  const Scalar t501 = t500*Scalar(6.170003957261575)
-      + (t178*Scalar(0.14459833795013852) + t498*(c4*Scalar(2.0882469331222793)));
-  const Scalar t502 = t175 - t500*Scalar(0.28919667590027703);
-  const Scalar t503 = t180 - t498*(s4*Scalar(0.00084432)) - t497*Scalar(5.8464e-05)
-      - t499*Scalar(0.001247328);
-  // Link 3, inward
-  const Scalar t504 = t499*c3 + t497*s3;
-  const Scalar t505 = t497*c3 - t499*s3;
-  // Link 2, inward
-  const Scalar t506 = t501*s3 + t500*Scalar(6.151483973090621)
-      + (t502*c3 - t504*Scalar(0.6652948159873368));
-  const Scalar t507 = t501*c3 - t502*s3 - t505*Scalar(0.6652948159873368);
-  // Link 5, inward
-  const Scalar t508 = s5*Scalar(4e-05) - t175*Scalar(0.00020216);
-  // Link 4, inward
-  const Scalar t509 = t508*(s4*Scalar(17104.54296661193)) - t11*Scalar(21.334975369458128);
-  const Scalar t510 = t508*c4 - t12;
-  // Link 2, inward
-  const Scalar t511 = t509*s3 - t188;
-  const Scalar t512 = t509*c3 + t191;
-  // Link 4, inward
-  const Scalar t513 = t11*Scalar(31.1832) + t157;
-  const Scalar t514 = s5 - t11*Scalar(1.4616);
-  // Link 2, inward
-  const Scalar t515 = t196*Scalar(6.7248) + t514*c3 + (t513*s3 + t11*Scalar(31.0896));
-  const Scalar t516 = t197*Scalar(6.7248) + (t513*c3 - t514*s3);
-  const Scalar t517 = t271*c2 - t273*s2;
-  const Scalar t518 = t376*c2 - t377*s2;
-  const Scalar t519 = t416*c2 - t417*s2;
-  const Scalar t520 = t444*c2 - t445*s2;
-  const Scalar t521 = t458*c2 - t459*s2;
-  const Scalar t522 = t493*c2 - t494*s2;
-  const Scalar t523 = t515*c2 + t516*s2;
-  const Scalar t524 = -(t93 + t23);
-  const Scalar t525 = t88 - t360*Scalar(4e-05);
-  const Scalar t526 = t143 + t457;
-  const Scalar t527 = t167 + t490;
-  const Scalar t528 = t181 - t510;
-  const Scalar t529 = t184 - t410*Scalar(0.0018492505353319057);
-  const Scalar t530 = t10*Scalar(4e-05);
-  const Scalar t531 = t442*Scalar(0.00018492505353319058) + t198;
-  const Scalar t532 = t263 - t290*Scalar(0.0041210556941979675);
-  const Scalar t533 = t265 - t291*Scalar(0.0041210556941979675);
-  const Scalar t534 = t506*Scalar(0.5765457449235684) + t504;
-  const Scalar t535 = t507*Scalar(0.5765457449235684) + t505;
-  const Scalar t536 = t532*c2 - t97;
-  const Scalar t537 = t322*c2 + t323*s2;
-  const Scalar t538 = t348*c2 + t349*s2;
-  const Scalar t539 = t361*c2 - t362*s2;
-  const Scalar t540 = t469*c2 - t470*s2;
-  const Scalar t541 = t534*c2 + t535*s2;
-  const Scalar t542 = t511*c2 - t193 + t512*s2;
-  const Scalar t543 = t268 - t517;
-  const Scalar t544 = t533*s2 - t536;
-  const Scalar t545 = t482*c2 - t483*s2;
-  B[0] = t156 - t105 + t543*Scalar(0.924226165);
-  B[1] = t544*Scalar(0.924226165) + (t174 - t105);
-  B[2] = t537*Scalar(0.0038087875) + (t321*Scalar(0.924226165) - t194) - t105;
-  B[3] = t347*Scalar(0.924226165) - t203 - t105 + t538*Scalar(0.0038087875);
-  B[4] = t539*Scalar(0.0038087875) + t98 - t105;
-  B[5] = t156 + (t174 + (t375 - t518*Scalar(0.000233856)));
-  B[6] = t156 + (t414 - t194) - t519*Scalar(0.0004);
-  B[7] = t150 - t203 - t480 - t520*Scalar(4e-05) + t156;
-  B[8] = t151 - t521*Scalar(5.8464e-05) + t156;
-  B[9] = t174 - (t413 + t194) - t540*Scalar(0.004704);
-  B[10] = t174 - (t545*Scalar(4e-05) + (t480 + t203));
-  B[11] = t174 - t149 - t522*Scalar(5.8464e-05);
-  B[12] = t541*Scalar(0.00070128) - (t194 + t203);
-  B[13] = t542*Scalar(5.8464e-05);
-  B[14] = -(t523*Scalar(4e-05) + t202*Scalar(5.8464e-05));
-  B[15] = t261 + (t146 - t23) + t265*Scalar(1.638935762) - t93;
-  B[16] = t524 + (t265*Scalar(1.638935762) - t170 + t289);
-  B[17] = t524 + (t317 + (t319*Scalar(0.372123081) - t184));
-  B[18] = t343 + (t345*Scalar(0.372123081) + t198) + t524;
-  B[19] = -t525;
-  B[20] = t145*Scalar(0.0010811458329764454) + t374 + t146 - t170;
-  B[21] = t146 - t407 - t529;
-  B[22] = t146 - t440 + t531;
-  B[23] = t526;
-  B[24] = -(t529 + (t170 + t466));
-  B[25] = t531 - (t170 + t475);
-  B[26] = t527;
-  B[27] = t503 + (t198 - t184) + t505*Scalar(0.001243584);
-  B[28] = -t528;
-  B[29] = t530;
-  B[30] = t261 + t143 - t88;
-  B[31] = t289 + t167 - t88;
-  B[32] = t317 - t181 - t88;
-  B[33] = t195 - t88 + t343;
-  B[34] = -t525;
-  B[35] = t143 + t167 + t374;
-  B[36] = t143 - t181 - t407;
-  B[37] = t143 + t195 - t440;
-  B[38] = t526;
-  B[39] = t167 - t181 - t466;
-  B[40] = t167 + t195 - t475;
-  B[41] = t527;
-  B[42] = t503 + (t195 - t181);
-  B[43] = -t528;
-  B[44] = t530;
-  B[45] = t74 - (t244*Scalar(0.00064216) + t132);
-  B[46] = t74 - t164 - t284*Scalar(0.00064216);
-  B[47] = t74 - t309*Scalar(0.0004);
-  B[48] = t74 - t334*Scalar(4e-05);
-  B[49] = t74 - t355*Scalar(4e-05);
-  B[50] = -(t132 + (t164 + t369*Scalar(4)));
-  B[51] = t398 - t132;
-  B[52] = t431*Scalar(4e-05) - t132;
-  B[53] = t453 - t132;
-  B[54] = t464 - t164;
-  B[55] = t473*Scalar(4e-05) - t164;
-  B[56] = t488 - t164;
-  B[57] = t175*Scalar(0.00040432);
+  const Scalar t466 = t199*s4 - t1*Scalar(0.001247328);
+  const Scalar t467 = t69*Scalar(0.032068549731906926) + t1;
+  const Scalar t468 = t19*c2;
+  const Scalar t469 = t17*s2;
+  const Scalar t470 = t131*(c23*Scalar(5.8464e-05));
+  const Scalar t471 = t154*(c23*Scalar(1.8748556915262064e-06));
+  const Scalar t472 = t445*(c2*Scalar(0.001243584));
+  const Scalar t473 = t451*(c2*Scalar(3.987993534980374e-05));
+  const Scalar t474 = t396 + t398*Scalar(0.14616);
+  const Scalar t475 = t419 + t421*Scalar(1.4616);
+  const Scalar t476 = t85 - t195*Scalar(0.28919667590027703);
+  const Scalar t477 = t362*c2 - t363*s2;
+  const Scalar t478 = t467*s23 + t6*Scalar(0.032068549731906926);
+  const Scalar t479 = -(t263 + t21);
+  const Scalar t480 = t274 - t468;
+  const Scalar t481 = t171 + t63;
+  const Scalar t482 = t189 + t79;
+  const Scalar t483 = t89 - t200;
+  const Scalar t484 = t92 - t137*Scalar(0.010956925);
+  const Scalar t485 = t0*Scalar(4e-05);
+  const Scalar t486 = t160*Scalar(0.010956925) + t97;
+  const Scalar t487 = t255 - t441*Scalar(0.0013);
+  const Scalar t488 = t295 - t447;
+  const Scalar t489 = t298 - t453;
+  const Scalar t490 = t469 + t269;
+  const Scalar t491 = t470 - t472;
+  const Scalar t492 = t471 - t473;
+  const Scalar t493 = c2 - s2*Scalar(0.007141163400685967);
+  const Scalar t494 = t480 + t490;
+  const Scalar t495 = t488 - t491;
+  const Scalar t496 = t489 - t492;
+  const Scalar t497 = t282 - t493*Scalar(0.233911466);
+  const Scalar t498 = t347 - t350;
+  const Scalar t499 = t498*c2 - t267;
+  const Scalar t500 = t474*c23 - t405*s23;
+  const Scalar t501 = t475*c23 - t428*s23;
+  const Scalar t502 = t82 - t285;
+  const Scalar t503 = t452*s23 + t151*c23;
+  const Scalar t504 = t361 - t477;
+  const Scalar t505 = t1*s23 - t478;
+  B[0] = t274 + (t282 - t354*(c23*Scalar(0.0004)) + t358*(s23*Scalar(0.00064216)))
+      + t504*Scalar(0.924226165);
+  B[1] = t378*Scalar(0.3476146364057434) - t289
+      + (t376*(c23*Scalar(0.0004)) + t469 - t377*(s23*Scalar(0.00064216)))
+      - t499*Scalar(0.924226165) + t480;
+  B[2] = t494
+      + (t398*(c2*Scalar(0.001243584)) + (t295 + t267*Scalar(0.924226165)) - t408*Scalar(0.0038087875) - t500*Scalar(0.0004));
+  B[3] = t494
+      + (t421*(c2*Scalar(0.001243584)) + (t298 + t267*Scalar(0.924226165)) - t431*Scalar(0.0038087875) - t501*Scalar(4e-05));
+  B[4] = t273 - (t442*(s23*Scalar(0.001247328)) + t439*c23);
+  B[5] = t444 + (t502*Scalar(4) + (t443*s23 + (t57*(c2*Scalar(0.00015951974139921497)) - t109*c23)))
+      - t289 + t497;
+  B[6] = t450 + (t446*(s23*Scalar(0.001247328)) + t129*c23) + t495 + t497;
+  B[7] = t497 + (t456 + t503*Scalar(4e-05) + t496);
+  B[8] = t457*s23 + t170*c23 - t281;
+  B[9] = t495 + (t458*(s23*Scalar(0.001247328)) + t176*c23 - t449*Scalar(2.607066381156317)) - t289;
+  B[10] = t496 + (t459*(s23*Scalar(4e-05)) + t181*c23 - t455*Scalar(2.607066381156317)) - t289;
+  B[11] = t461*s23 + t188*c23 - t288 - t289;
+  B[12] = t195*(c2*Scalar(0.002487168)) + t295 + t298 + t462*s23 + t476*(c23*Scalar(0.00040432))
+      + t465*Scalar(0.000432288);
+  B[13] = t466*s23 - t291*s23;
+  B[14] = t505*Scalar(0.001247328);
+  B[15] = t345 + (t349 + (t67 - t21)) - t263;
+  B[16] = t479 + (t375 + (t349 - t80));
+  B[17] = t479 + (t401*Scalar(0.0013) - (t403*Scalar(0.010956925) + t92));
+  B[18] = t479 + (t424 + (t97 - t426*Scalar(0.010956925)));
+  B[19] = -t487;
+  B[20] = t66*Scalar(4) + t110 + (t67 - t80);
+  B[21] = t67 - t135 - t484;
+  B[22] = t486 - t158 + t67;
+  B[23] = t481;
+  B[24] = -(t484 + (t80 + t177));
+  B[25] = t486 - t182 - t80;
+  B[26] = t482;
+  B[27] = t196 + (t97 - t92) + t198*Scalar(0.001243584);
+  B[28] = -t483;
+  B[29] = t485;
+  B[30] = t345 + t63 - t255;
+  B[31] = t375 + t79 - t255;
+  B[32] = t401*Scalar(0.0013) - t89 - t255;
+  B[33] = t94 - t255 + t424;
+  B[34] = -t487;
+  B[35] = t110 + t79 + t63;
+  B[36] = t63 - t89 - t135;
+  B[37] = t94 - t158 + t63;
+  B[38] = t481;
+  B[39] = t79 - t89 - t177;
+  B[40] = t94 - t182 + t79;
+  B[41] = t482;
+  B[42] = t196 + (t94 - t89);
+  B[43] = -t483;
+  B[44] = t485;
+  B[45] = t246 - (t335*Scalar(0.0004) + t54);
+  B[46] = t246 - t77 - t373*Scalar(0.0004);
+  B[47] = t246 - t396*Scalar(0.0004);
+  B[48] = t246 - t419*Scalar(4e-05);
+  B[49] = t246 - t439;
+  B[50] = -(t54 + (t77 + t109));
+  B[51] = t129 - t54;
+  B[52] = t151*Scalar(4e-05) - t54;
+  B[53] = t170 - t54;
+  B[54] = t176 - t77;
+  B[55] = t181 - t77;
+  B[56] = t188 - t77;
+  B[57] = t85*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t235*Scalar(0.00064216) + t123 - t61;
-  B[61] = t281*Scalar(0.00064216) + t162 - t61;
-  B[62] = t304*Scalar(0.00064216) - t177 - t61;
+  B[60] = t44 - t234 + t326*Scalar(0.00064216);
+  B[61] = t370*Scalar(0.00064216) + (t74 - t234);
+  B[62] = t391*Scalar(0.00064216) - (t234 + t87);
   B[63] = Scalar(0);
-  B[64] = t352*Scalar(4e-05) - t61;
-  B[65] = t123 + (t367 + t162);
-  B[66] = t123 - t177 - t389*Scalar(0.00064216);
+  B[64] = t434*Scalar(4e-05) - t234;
+  B[65] = t107 + t74 + t44;
+  B[66] = t44 - (t122*Scalar(0.00064216) + t87);
   B[67] = Scalar(0);
-  B[68] = t123 + t451;
-  B[69] = t162 - t177 - t461*Scalar(0.00064216);
+  B[68] = t166 + t44;
+  B[69] = t74 - t87 - t173*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t162 + t486;
+  B[71] = t185 + t74;
   B[72] = Scalar(0);
-  B[73] = t508 - t177;
+  B[73] = t199 - t87;
   B[74] = Scalar(0);
-  B[75] = -t230*Scalar(4e-05);
-  B[76] = -t230*Scalar(4e-05);
-  B[77] = t301*Scalar(4e-05);
-  B[78] = -t6*Scalar(4e-05);
+  B[75] = -t321*Scalar(4e-05);
+  B[76] = -t321*Scalar(4e-05);
+  B[77] = t388*Scalar(4e-05);
+  B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = t12*Scalar(0.032068549731906926);
-  B[82] = t10*Scalar(4e-05);
+  B[81] = t2*Scalar(4e-05);
+  B[82] = t0*Scalar(4e-05);
   B[83] = Scalar(0);
-  B[84] = t12*Scalar(0.032068549731906926);
-  B[85] = t10*Scalar(4e-05);
+  B[84] = t2*Scalar(4e-05);
+  B[85] = t0*Scalar(4e-05);
   B[86] = Scalar(0);
   B[87] = -s5*Scalar(4e-05);
   B[88] = Scalar(0);
@@ -2724,7 +2664,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 821 mul, 688 add, 0 div, 8 sin/cos, 0 sqrt.
+// 737 mul, 608 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2735,11 +2675,13 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   craig_coriolis(x, B);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 243 mul, 148 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 205 mul, 128 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2750,196 +2692,175 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
+  // Link 4, inward
+  const Scalar t2 = c4*s5;
+  // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5 + c23*s5;
+  const Scalar t6 = c23*c5 - t3*s5;
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = t7*c3 - t8*s3;
+  const Scalar t10 = t7*s3 + t8*c3;
   // Link 5, outward
-  const Scalar t4 = t2*c5 + t1*s5;
-  const Scalar t5 = t1*c5 - t2*s5;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
-  // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = t9*c3 - t10*s3;
-  const Scalar t12 = t10*c3 + t9*s3;
-  // Link 4, outward
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = t11*Scalar(0.9969983837450935) + t13 - t14*Scalar(0.04687139228815516);
-  // Link 5, outward
-  const Scalar t16 = (t0*t0);
-  const Scalar t17 = t12*Scalar(0.9969983837450935) + t16 - t13*Scalar(0.04687139228815516);
-  const Scalar t18 = t15*c4 + s4*Scalar(0.3465712306626645);
-  const Scalar t19 = t4*t5;
-  const Scalar t20 = (t4*t4) + (t3*t3);
-  const Scalar t21 = t5*t3;
-  const Scalar t22 = c4 - t15*(s4*Scalar(2.8854097268487675));
-  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
-  const Scalar t24 = t18*c5 - t17*s5;
+  const Scalar t11 = c3*c4 - c4*Scalar(0.04701250578971746);
+  const Scalar t12 = t0*t1;
+  const Scalar t13 = (t0*t0) + (c4*c4);
+  const Scalar t14 = t1*c4;
+  const Scalar t15 = c3*s4 - s4*Scalar(0.04701250578971746);
+  const Scalar t16 = c4*Scalar(0.0004)*t0;
+  const Scalar t17 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
   // Link 5, inward
-  const Scalar t25 = t21 - t22*Scalar(0.717895575926664);
-  const Scalar t26 = t24*Scalar(6.170003957261575) + t19;
-  const Scalar t27 = t20*s5 + t19*c5;
-  const Scalar t28 = t20*c5 - t19*s5;
+  const Scalar t18 = t14*Scalar(0.00060216) + t15*Scalar(0.001243584);
+  const Scalar t19 = t0*Scalar(0.00020216)*t1;
+  const Scalar t20 = t19 - t17*Scalar(0.001243584);
+  const Scalar t21 = t12*c5 - t13*s5;
+  const Scalar t22 = t13*c5 + t12*s5;
+  const Scalar t23 = t16*s5;
+  const Scalar t24 = t18*c5 - t23;
   // Link 4, inward
-  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
-  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
-  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
-  const Scalar t32 = t27*c4 + t21*s4;
-  const Scalar t33 = t21*c4 - t27*s4;
+  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*c5;
+  const Scalar t26 = t18*s5 - t25;
+  const Scalar t27 = t21*c4 - t14*s4;
+  const Scalar t28 = t21*s4 + t14*c4;
+  const Scalar t29 = t28*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t34 = t32*Scalar(0.003341862043757506) + (t13 - t14*Scalar(0.029444357416787054));
-  const Scalar t35 = t28*Scalar(0.003341862043757506) + (t16 - t13*Scalar(0.029444357416787054));
-  const Scalar t36 = t14*Scalar(80.45977011494253) + Scalar(2212.5655018472908)
-      - t33*Scalar(21.334975369458128) - t29*(c4*Scalar(10.299671592775042))
-      - t30*(s4*Scalar(22.23590585659551));
-  const Scalar t37 = t13*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t33
-      - t31*Scalar(10.299671592775042);
-  const Scalar t38 = t30*(c4*Scalar(0.1217953933890491))
-      + (t14 - t16 - t13*Scalar(28.066813767395253) - (t11*Scalar(34.863751568876914) + t12*Scalar(1.0265407620840823)) - t28*Scalar(0.005477419906997975) - t32*Scalar(0.11686061880398142) - t29*(s4*Scalar(0.056415626217807546)));
-  const Scalar t39 = t34*c3 + t35*s3;
-  const Scalar t40 = t35*c3 - t34*s3;
-  // Link 2, inward
-  const Scalar t41 = (s2*s2);
-  const Scalar t42 = t40*Scalar(0.22705165731809812) + (t10 - t41*Scalar(0.027505605189180073));
-  const Scalar t43 = t39*Scalar(0.22705165731809812) + (t9 - t10*Scalar(0.027505605189180073));
-  const Scalar t44 = t42*s2 + t43*c2;
-  const Scalar t45 = t37*c3 - t36*s3;
-  const Scalar t46 = t39*Scalar(0.08709086157499123)
-      + (Scalar(1) - t10*Scalar(0.0018073498276257956) - t41*Scalar(0.2530889893168086) - t33*Scalar(0.0013455407854634802))
-      - t45*Scalar(6.325724396690284e-05);
-  const Scalar t47 = t36*c3 + t37*s3;
-  const Scalar t48 = Scalar(0.027505605189180073) - t10*Scalar(0.2530889893168086)
-      - t9*Scalar(0.0018073498276257956) - t40*Scalar(0.08709086157499123)
-      - t47*Scalar(6.325724396690284e-05);
+  const Scalar t30 = t27*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t31 = t22*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t32 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001247328);
+  const Scalar t33 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t20*c4 + t24*s4 + t32;
+  const Scalar t34 = t30*c3 - t31*s3;
+  const Scalar t35 = t30*s3 + t31*c3;
+  const Scalar t36 = t35*Scalar(0.010956925);
+  // Link 5, outward
+  const Scalar t37 = c4*c5 + s5*Scalar(21.334975369458128);
+  // Link 5, inward
+  const Scalar t38 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t39 = t19 + t37*Scalar(5.8464e-05);
+  const Scalar t40 = t38*c5 - t23;
+  // Link 4, inward
+  const Scalar t41 = t38*s5 - t25;
+  const Scalar t42 = t39*c4 - t40*s4 - t32;
+  // Link 5, outward
+  const Scalar t43 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t44 = t43*c4 + t2*Scalar(0.001247328);
+  const Scalar t45 = t2*c3;
+  const Scalar t46 = t2*s3;
+  const Scalar t47 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t48 = t45 + c5*s3;
+  const Scalar t49 = c3*c5 - t46;
   // Link 4, outward
-  const Scalar t49 = c4*Scalar(0.75)*s4;
+  const Scalar t50 = c23*s23;
+  const Scalar t51 = (c23*c23);
+  const Scalar t52 = t51 - t50*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t50 = c3*c4 - c4*Scalar(0.04701250578971746);
-  const Scalar t51 = t6*t7;
-  const Scalar t52 = (t6*t6) + (c4*c4);
-  const Scalar t53 = t7*c4;
-  const Scalar t54 = c3*s4 - s4*Scalar(0.04701250578971746);
-  const Scalar t55 = t6*c4;
-  const Scalar t56 = t50*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  const Scalar t53 = (s23*s23);
+  const Scalar t54 = t50 - t53*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
+  const Scalar t55 = t52*c4 - s4*Scalar(7.394088669950739);
+  const Scalar t56 = t5*t6;
+  const Scalar t57 = (t5*t5) + (t4*t4);
+  const Scalar t58 = t6*t4;
+  const Scalar t59 = t52*(s4*Scalar(0.13524317121918722)) + c4;
+  const Scalar t60 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t61 = t55*c5 - t54*s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.00060216) + t54*Scalar(0.001243584);
-  const Scalar t58 = t6*Scalar(0.00020216)*t7;
-  const Scalar t59 = t58 - t56*Scalar(0.001243584);
-  const Scalar t60 = t51*c5 - t52*s5;
-  const Scalar t61 = t52*c5 + t51*s5;
-  const Scalar t62 = t55*(s5*Scalar(0.0004));
-  const Scalar t63 = t57*c5 - t62;
-  const Scalar t64 = t55*c5;
-  const Scalar t65 = t49 - t64;
-  const Scalar t66 = t65*Scalar(0.0004);
+  const Scalar t62 = t58 - t59*Scalar(0.717895575926664);
+  const Scalar t63 = t56 - t61*Scalar(0.28919667590027703);
+  const Scalar t64 = t57*s5 + t56*c5;
+  const Scalar t65 = t57*c5 - t56*s5;
   // Link 4, inward
-  const Scalar t67 = t57*s5 - t66;
-  const Scalar t68 = t60*c4 - t53*s4;
-  const Scalar t69 = t60*s4 + t53*c4;
-  const Scalar t70 = t67*Scalar(4946.576968737633) - t69*Scalar(0.28919667590027703);
+  const Scalar t66 = t62*c5 + t60*s5;
+  const Scalar t67 = t4*c23 - t66*Scalar(0.37635);
+  const Scalar t68 = t3*c23 - t63*Scalar(0.15550769230769232);
+  const Scalar t69 = t60*c5 - t3*Scalar(0.49820645675567954)*t4 - t62*s5;
+  const Scalar t70 = t64*c4 + t58*s4;
+  const Scalar t71 = t58*c4 - t64*s4;
   // Link 3, inward
-  const Scalar t71 = t68*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
-  const Scalar t72 = t61*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t73 = t59*s4 + t63*c4;
-  const Scalar t74 = t69*Scalar(6.170003957261575) + Scalar(23.26869806094183)
-      + t73*Scalar(4946.576968737633);
-  const Scalar t75 = t61*Scalar(5.8464e-05) - t68*Scalar(0.001247328);
-  const Scalar t76 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t59*c4 + t63*s4 + t75;
-  const Scalar t77 = t71*c3 - t72*s3;
-  const Scalar t78 = t71*s3 + t72*c3;
-  const Scalar t79 = t78*Scalar(0.372123081);
+  const Scalar t72 = t51 - t50*Scalar(33.962364532019706) - t70*Scalar(0.11349753694581281);
+  const Scalar t73 = t50 - t53*Scalar(33.962364532019706) - t65*Scalar(0.11349753694581281);
+  const Scalar t74 = t67*(s4*Scalar(0.14990202263267582))
+      + (t51 - t53 - t50*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t65*Scalar(0.005477419906997975) - t70*Scalar(0.11686061880398142))
+      + t68*(c4*Scalar(0.1217953933890491));
+  const Scalar t75 = t72*c3 + t73*s3;
+  const Scalar t76 = t73*c3 - t72*s3;
+  const Scalar t77 = t50*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t71
+      - t69*Scalar(10.299671592775042);
+  const Scalar t78 = t67*(c4*Scalar(1.282741989276277))
+      + (t51*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t71)
+      - t68*(s4*Scalar(1.042227866286975));
   // Link 2, inward
-  const Scalar t80 = t77*(c2*Scalar(33.962364532019706));
-  const Scalar t81 = t79*(s2*Scalar(91.2664821562619));
-  const Scalar t82 = t80 - t81;
-  const Scalar t83 = c2 - s2*Scalar(0.027505605189180073) - t82*Scalar(0.006685390150147935);
-  const Scalar t84 = t77*Scalar(64.72554568087078) + t69;
-  const Scalar t85 = Scalar(1157.0610704392561) - t70*c3 - t74*s3 - t84*Scalar(6.151483973090621);
-  const Scalar t86 = Scalar(8.262762168579343) - t70*s3 + t74*c3 - t79*Scalar(1069.9636148218967);
-  // Link 5, outward
-  const Scalar t87 = c4*c5 + s5*Scalar(21.334975369458128);
-  // Link 5, inward
-  const Scalar t88 = t53*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
-  const Scalar t89 = t58 + t87*Scalar(5.8464e-05);
-  const Scalar t90 = t88*c5 - t62;
-  // Link 4, inward
-  const Scalar t91 = t88*s5 - t66;
-  const Scalar t92 = t69*Scalar(0.012428571428571428) - t91*Scalar(212.58503401360545);
-  const Scalar t93 = t89*c4 - t90*s4 - t75;
+  const Scalar t79 = (s2*s2);
+  const Scalar t80 = t8 - t79*Scalar(0.027505605189180073) - t76*Scalar(0.006685390150147935);
+  const Scalar t81 = t7 - t8*Scalar(0.027505605189180073) - t75*Scalar(0.006685390150147935);
+  const Scalar t82 = Scalar(743.1956064085739) - t79*Scalar(188.09462489063867)
+      - t8*Scalar(1.3432144511347845) - t71 - t75*Scalar(1.9058021010241366);
+  const Scalar t83 = t76*Scalar(1.4188368055555556)
+      + (Scalar(15.21875) - t7 - t8*Scalar(140.0332052203065));
   // Link 3, inward
-  const Scalar t94 = t90*c4 + t89*s4;
-  const Scalar t95 = t69*Scalar(0.26516326530612244) + Scalar(1) + t94*Scalar(212.58503401360545);
+  const Scalar t84 = t34*Scalar(0.0023771603230662345) + t29;
+  const Scalar t85 = t20*s4 + Scalar(0.004704) + t24*c4 + t29;
+  const Scalar t86 = t29 + (t40*c4 + (t39*s4 + Scalar(0.004704)));
   // Link 2, inward
-  const Scalar t96 = t92*c3 - t95*s3 - t84*Scalar(0.2643673469387755);
-  const Scalar t97 = t95*c3 + t92*s3 - t79*Scalar(45.98296011317913);
-  // Link 5, outward
-  const Scalar t98 = c5*Scalar(0.00020216)*s5;
-  // Link 4, inward
-  const Scalar t99 = t98*(s4*Scalar(17104.54296661193)) + t7*Scalar(21.334975369458128);
-  const Scalar t100 = t98*c4 + t8*Scalar(0.001247328);
-  const Scalar t101 = t8*c3;
-  const Scalar t102 = t8*s3;
-  // Link 2, inward
-  const Scalar t103 = t7*c3;
-  const Scalar t104 = t7*Scalar(21.27093596059113) - t103;
-  const Scalar t105 = -(t99*s3 + (t101*Scalar(4.600985221674877) + t104));
-  const Scalar t106 = t7*s3;
-  const Scalar t107 = t99*c3 + (t106 - t102*Scalar(4.600985221674877));
-  // Link 4, inward
-  const Scalar t108 = t8*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  const Scalar t87 = t36*(s2*Scalar(0.21630384437239464));
+  const Scalar t88 = t34*(c2*Scalar(0.0061788125));
+  const Scalar t89 = t88 - t87*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t109 = t101 + c5*s3;
-  const Scalar t110 = c3*c5 - t102;
+  const Scalar t90 = t43*s4 + t1*Scalar(0.001247328);
   // Link 2, inward
-  const Scalar t111 = -(t104*Scalar(0.21734475374732334) + (t106*Scalar(4.637044967880086) + t109));
-  const Scalar t112 = t106*Scalar(0.04687139228815516) + t103 + t110*Scalar(0.2156545832371277);
-  const Scalar t113 = t46*c2 - t48*s2;
-  const Scalar t114 = t85*c2 - t86*s2;
-  const Scalar t115 = t9 - t41;
-  const Scalar t116 = t105*Scalar(0.08336755646817248) + t101;
-  const Scalar t117 = t107*Scalar(0.08336755646817248) + t102;
-  const Scalar t118 = t111*Scalar(0.3835728952772074) + t109;
-  const Scalar t119 = t110 - t112*Scalar(1.7786447638603695);
-  const Scalar t120 = t96*c2 - t97*s2;
-  const Scalar t121 = t116*c2 - t117*s2;
-  const Scalar t122 = t118*c2 + t119*s2;
-  const Scalar t123 = t44 - t113;
-  C[0] = t123*Scalar(0.924226165);
-  C[1] = t83*Scalar(0.924226165) - t114*Scalar(0.00020216);
-  C[2] = -(t120*Scalar(0.004704) + t82*Scalar(0.0061788125));
-  C[3] = t121*Scalar(0.00070128);
-  C[4] = t122*Scalar(0.00070128);
+  const Scalar t91 = t46*s2;
+  const Scalar t92 = t45*c2;
+  const Scalar t93 = t92 - t91;
+  const Scalar t94 = t49*s2;
+  const Scalar t95 = t48*c2;
+  const Scalar t96 = t94 + t95;
+  const Scalar t97 = t29*(c23*Scalar(0.04687139228815516));
+  const Scalar t98 = t84*(c2*Scalar(0.9969983837450935));
+  const Scalar t99 = t7 - t79;
+  const Scalar t100 = t87 + t97;
+  const Scalar t101 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t102 = t1*Scalar(0.001243584)*t101;
+  const Scalar t103 = t98 - t100;
+  const Scalar t104 = t81 - t82*Scalar(0.0013455407854634802);
+  const Scalar t105 = t83*Scalar(0.0018073498276257956) + t80;
+  const Scalar t106 = t104*c2 + t105*s2;
+  C[0] = t106*Scalar(0.924226165) + (t77*(c23*Scalar(5.8464e-05)) - t78*(s23*Scalar(0.001247328)));
+  C[1] = t103 + (t85*s23 + (t26*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751)))) - t89;
+  C[2] = t103 + (t86*s23 + t41*c23) - t89;
+  C[3] = t93*Scalar(0.000432288) - (t90*s23 + t102);
+  C[4] = t96*Scalar(0.000432288) - (t102 + s23*Scalar(0.001247328)*t1);
   C[5] = Scalar(0);
-  C[6] = t38*Scalar(0.0106736385)
-      + (t40*Scalar(0.372123081) + (t115*Scalar(0.0070992) + t10*Scalar(1.601861202)));
-  C[7] = t79 - t76;
-  C[8] = t79 + t93;
-  C[9] = -(t100 + t102*Scalar(0.001243584));
-  C[10] = t110*Scalar(0.001243584) - t108;
+  C[6] = t74*Scalar(0.0106736385)
+      + (t99*Scalar(0.0070992) + t8*Scalar(1.601861202) - t76*Scalar(0.010956925));
+  C[7] = t36 - t33;
+  C[8] = t36 + t42;
+  C[9] = -(t44 + t46*Scalar(0.001243584));
+  C[10] = t49*Scalar(0.001243584) - t47;
   C[11] = Scalar(0);
-  C[12] = t38*Scalar(0.0106736385);
-  C[13] = -t76;
-  C[14] = t93;
-  C[15] = -t100;
-  C[16] = -t108;
+  C[12] = t74*Scalar(0.0106736385);
+  C[13] = -t33;
+  C[14] = t42;
+  C[15] = -t44;
+  C[16] = -t47;
   C[17] = Scalar(0);
-  C[18] = -t31*Scalar(0.00060216);
-  C[19] = t67;
-  C[20] = t91;
+  C[18] = -t69*Scalar(0.00060216);
+  C[19] = t26;
+  C[20] = t41;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t26*Scalar(0.00020216);
-  C[25] = t59;
-  C[26] = t89;
-  C[27] = -t98;
+  C[24] = -t63*Scalar(0.00020216);
+  C[25] = t20;
+  C[26] = t39;
+  C[27] = -t43;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2951,7 +2872,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 243 mul, 148 add, 0 div, 8 sin/cos, 0 sqrt.
+// 209 mul, 130 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2962,6 +2883,8 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -2970,196 +2893,175 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
+  // Link 4, inward
+  const Scalar t2 = c4*s5;
+  // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5 + c23*s5;
+  const Scalar t6 = c23*c5 - t3*s5;
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = t7*c3 - t8*s3;
+  const Scalar t10 = t7*s3 + t8*c3;
   // Link 5, outward
-  const Scalar t4 = t2*c5 + t1*s5;
-  const Scalar t5 = t1*c5 - t2*s5;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
-  // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = t9*c3 - t10*s3;
-  const Scalar t12 = t10*c3 + t9*s3;
-  // Link 4, outward
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = t11*Scalar(0.9969983837450935) + t13 - t14*Scalar(0.04687139228815516);
-  // Link 5, outward
-  const Scalar t16 = (t0*t0);
-  const Scalar t17 = t12*Scalar(0.9969983837450935) + t16 - t13*Scalar(0.04687139228815516);
-  const Scalar t18 = t15*c4 + s4*Scalar(0.3465712306626645);
-  const Scalar t19 = t4*t5;
-  const Scalar t20 = (t4*t4) + (t3*t3);
-  const Scalar t21 = t5*t3;
-  const Scalar t22 = c4 - t15*(s4*Scalar(2.8854097268487675));
-  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
-  const Scalar t24 = t18*c5 - t17*s5;
+  const Scalar t11 = c3*c4 - c4*Scalar(0.04701250578971746);
+  const Scalar t12 = t0*t1;
+  const Scalar t13 = (t0*t0) + (c4*c4);
+  const Scalar t14 = t1*c4;
+  const Scalar t15 = c3*s4 - s4*Scalar(0.04701250578971746);
+  const Scalar t16 = c4*Scalar(0.0004)*t0;
+  const Scalar t17 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
   // Link 5, inward
-  const Scalar t25 = t21 - t22*Scalar(0.717895575926664);
-  const Scalar t26 = t24*Scalar(6.170003957261575) + t19;
-  const Scalar t27 = t20*s5 + t19*c5;
-  const Scalar t28 = t20*c5 - t19*s5;
+  const Scalar t18 = t14*Scalar(0.00060216) + t15*Scalar(0.001243584);
+  const Scalar t19 = t0*Scalar(0.00020216)*t1;
+  const Scalar t20 = t19 - t17*Scalar(0.001243584);
+  const Scalar t21 = t12*c5 - t13*s5;
+  const Scalar t22 = t13*c5 + t12*s5;
+  const Scalar t23 = t16*s5;
+  const Scalar t24 = t18*c5 - t23;
   // Link 4, inward
-  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
-  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
-  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
-  const Scalar t32 = t27*c4 + t21*s4;
-  const Scalar t33 = t21*c4 - t27*s4;
+  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*c5;
+  const Scalar t26 = t18*s5 - t25;
+  const Scalar t27 = t21*c4 - t14*s4;
+  const Scalar t28 = t21*s4 + t14*c4;
+  const Scalar t29 = t28*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t34 = t32*Scalar(0.003341862043757506) + (t13 - t14*Scalar(0.029444357416787054));
-  const Scalar t35 = t28*Scalar(0.003341862043757506) + (t16 - t13*Scalar(0.029444357416787054));
-  const Scalar t36 = t14*Scalar(80.45977011494253) + Scalar(2212.5655018472908)
-      - t33*Scalar(21.334975369458128) - t29*(c4*Scalar(10.299671592775042))
-      - t30*(s4*Scalar(22.23590585659551));
-  const Scalar t37 = t13*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t33
-      - t31*Scalar(10.299671592775042);
-  const Scalar t38 = t30*(c4*Scalar(0.1217953933890491))
-      + (t14 - t16 - t13*Scalar(28.066813767395253) - (t11*Scalar(34.863751568876914) + t12*Scalar(1.0265407620840823)) - t28*Scalar(0.005477419906997975) - t32*Scalar(0.11686061880398142) - t29*(s4*Scalar(0.056415626217807546)));
-  const Scalar t39 = t34*c3 + t35*s3;
-  const Scalar t40 = t35*c3 - t34*s3;
-  // Link 2, inward
-  const Scalar t41 = (s2*s2);
-  const Scalar t42 = t40*Scalar(0.22705165731809812) + (t10 - t41*Scalar(0.027505605189180073));
-  const Scalar t43 = t39*Scalar(0.22705165731809812) + (t9 - t10*Scalar(0.027505605189180073));
-  const Scalar t44 = t42*s2 + t43*c2;
-  const Scalar t45 = t37*c3 - t36*s3;
-  const Scalar t46 = t39*Scalar(0.08709086157499123)
-      + (Scalar(1) - t10*Scalar(0.0018073498276257956) - t41*Scalar(0.2530889893168086) - t33*Scalar(0.0013455407854634802))
-      - t45*Scalar(6.325724396690284e-05);
-  const Scalar t47 = t36*c3 + t37*s3;
-  const Scalar t48 = Scalar(0.027505605189180073) - t10*Scalar(0.2530889893168086)
-      - t9*Scalar(0.0018073498276257956) - t40*Scalar(0.08709086157499123)
-      - t47*Scalar(6.325724396690284e-05);
+  const Scalar t30 = t27*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t31 = t22*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t32 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001247328);
+  const Scalar t33 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t20*c4 + t24*s4 + t32;
+  const Scalar t34 = t30*c3 - t31*s3;
+  const Scalar t35 = t30*s3 + t31*c3;
+  const Scalar t36 = t35*Scalar(0.010956925);
+  // Link 5, outward
+  const Scalar t37 = c4*c5 + s5*Scalar(21.334975369458128);
+  // Link 5, inward
+  const Scalar t38 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t39 = t19 + t37*Scalar(5.8464e-05);
+  const Scalar t40 = t38*c5 - t23;
+  // Link 4, inward
+  const Scalar t41 = t38*s5 - t25;
+  const Scalar t42 = t39*c4 - t40*s4 - t32;
+  // Link 5, outward
+  const Scalar t43 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t44 = t43*c4 + t2*Scalar(0.001247328);
+  const Scalar t45 = t2*c3;
+  const Scalar t46 = t2*s3;
+  const Scalar t47 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t48 = t45 + c5*s3;
+  const Scalar t49 = c3*c5 - t46;
   // Link 4, outward
-  const Scalar t49 = c4*Scalar(0.75)*s4;
+  const Scalar t50 = c23*s23;
+  const Scalar t51 = (c23*c23);
+  const Scalar t52 = t51 - t50*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t50 = c3*c4 - c4*Scalar(0.04701250578971746);
-  const Scalar t51 = t6*t7;
-  const Scalar t52 = (t6*t6) + (c4*c4);
-  const Scalar t53 = t7*c4;
-  const Scalar t54 = c3*s4 - s4*Scalar(0.04701250578971746);
-  const Scalar t55 = t6*c4;
-  const Scalar t56 = t50*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  const Scalar t53 = (s23*s23);
+  const Scalar t54 = t50 - t53*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
+  const Scalar t55 = t52*c4 - s4*Scalar(7.394088669950739);
+  const Scalar t56 = t5*t6;
+  const Scalar t57 = (t5*t5) + (t4*t4);
+  const Scalar t58 = t6*t4;
+  const Scalar t59 = t52*(s4*Scalar(0.13524317121918722)) + c4;
+  const Scalar t60 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t61 = t55*c5 - t54*s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.00060216) + t54*Scalar(0.001243584);
-  const Scalar t58 = t6*Scalar(0.00020216)*t7;
-  const Scalar t59 = t58 - t56*Scalar(0.001243584);
-  const Scalar t60 = t51*c5 - t52*s5;
-  const Scalar t61 = t52*c5 + t51*s5;
-  const Scalar t62 = t55*(s5*Scalar(0.0004));
-  const Scalar t63 = t57*c5 - t62;
-  const Scalar t64 = t55*c5;
-  const Scalar t65 = t49 - t64;
-  const Scalar t66 = t65*Scalar(0.0004);
+  const Scalar t62 = t58 - t59*Scalar(0.717895575926664);
+  const Scalar t63 = t56 - t61*Scalar(0.28919667590027703);
+  const Scalar t64 = t57*s5 + t56*c5;
+  const Scalar t65 = t57*c5 - t56*s5;
   // Link 4, inward
-  const Scalar t67 = t57*s5 - t66;
-  const Scalar t68 = t60*c4 - t53*s4;
-  const Scalar t69 = t60*s4 + t53*c4;
-  const Scalar t70 = t67*Scalar(4946.576968737633) - t69*Scalar(0.28919667590027703);
+  const Scalar t66 = t62*c5 + t60*s5;
+  const Scalar t67 = t4*c23 - t66*Scalar(0.37635);
+  const Scalar t68 = t3*c23 - t63*Scalar(0.15550769230769232);
+  const Scalar t69 = t60*c5 - t3*Scalar(0.49820645675567954)*t4 - t62*s5;
+  const Scalar t70 = t64*c4 + t58*s4;
+  const Scalar t71 = t58*c4 - t64*s4;
   // Link 3, inward
-  const Scalar t71 = t68*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
-  const Scalar t72 = t61*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t73 = t59*s4 + t63*c4;
-  const Scalar t74 = t69*Scalar(6.170003957261575) + Scalar(23.26869806094183)
-      + t73*Scalar(4946.576968737633);
-  const Scalar t75 = t61*Scalar(5.8464e-05) - t68*Scalar(0.001247328);
-  const Scalar t76 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t59*c4 + t63*s4 + t75;
-  const Scalar t77 = t71*c3 - t72*s3;
-  const Scalar t78 = t71*s3 + t72*c3;
-  const Scalar t79 = t78*Scalar(0.372123081);
+  const Scalar t72 = t51 - t50*Scalar(33.962364532019706) - t70*Scalar(0.11349753694581281);
+  const Scalar t73 = t50 - t53*Scalar(33.962364532019706) - t65*Scalar(0.11349753694581281);
+  const Scalar t74 = t67*(s4*Scalar(0.14990202263267582))
+      + (t51 - t53 - t50*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t65*Scalar(0.005477419906997975) - t70*Scalar(0.11686061880398142))
+      + t68*(c4*Scalar(0.1217953933890491));
+  const Scalar t75 = t72*c3 + t73*s3;
+  const Scalar t76 = t73*c3 - t72*s3;
+  const Scalar t77 = t50*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t71
+      - t69*Scalar(10.299671592775042);
+  const Scalar t78 = t67*(c4*Scalar(1.282741989276277))
+      + (t51*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t71)
+      - t68*(s4*Scalar(1.042227866286975));
   // Link 2, inward
-  const Scalar t80 = t77*(c2*Scalar(33.962364532019706));
-  const Scalar t81 = t79*(s2*Scalar(91.2664821562619));
-  const Scalar t82 = t80 - t81;
-  const Scalar t83 = c2 - s2*Scalar(0.027505605189180073) - t82*Scalar(0.006685390150147935);
-  const Scalar t84 = t77*Scalar(64.72554568087078) + t69;
-  const Scalar t85 = Scalar(1157.0610704392561) - t70*c3 - t74*s3 - t84*Scalar(6.151483973090621);
-  const Scalar t86 = Scalar(8.262762168579343) - t70*s3 + t74*c3 - t79*Scalar(1069.9636148218967);
-  // Link 5, outward
-  const Scalar t87 = c4*c5 + s5*Scalar(21.334975369458128);
-  // Link 5, inward
-  const Scalar t88 = t53*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
-  const Scalar t89 = t58 + t87*Scalar(5.8464e-05);
-  const Scalar t90 = t88*c5 - t62;
-  // Link 4, inward
-  const Scalar t91 = t88*s5 - t66;
-  const Scalar t92 = t69*Scalar(0.012428571428571428) - t91*Scalar(212.58503401360545);
-  const Scalar t93 = t89*c4 - t90*s4 - t75;
+  const Scalar t79 = (s2*s2);
+  const Scalar t80 = t8 - t79*Scalar(0.027505605189180073) - t76*Scalar(0.006685390150147935);
+  const Scalar t81 = t7 - t8*Scalar(0.027505605189180073) - t75*Scalar(0.006685390150147935);
+  const Scalar t82 = Scalar(743.1956064085739) - t79*Scalar(188.09462489063867)
+      - t8*Scalar(1.3432144511347845) - t71 - t75*Scalar(1.9058021010241366);
+  const Scalar t83 = t76*Scalar(1.4188368055555556)
+      + (Scalar(15.21875) - t7 - t8*Scalar(140.0332052203065));
   // Link 3, inward
-  const Scalar t94 = t90*c4 + t89*s4;
-  const Scalar t95 = t69*Scalar(0.26516326530612244) + Scalar(1) + t94*Scalar(212.58503401360545);
+  const Scalar t84 = t34*Scalar(0.0023771603230662345) + t29;
+  const Scalar t85 = t20*s4 + Scalar(0.004704) + t24*c4 + t29;
+  const Scalar t86 = t29 + (t40*c4 + (t39*s4 + Scalar(0.004704)));
   // Link 2, inward
-  const Scalar t96 = t92*c3 - t95*s3 - t84*Scalar(0.2643673469387755);
-  const Scalar t97 = t95*c3 + t92*s3 - t79*Scalar(45.98296011317913);
-  // Link 5, outward
-  const Scalar t98 = c5*Scalar(0.00020216)*s5;
-  // Link 4, inward
-  const Scalar t99 = t98*(s4*Scalar(17104.54296661193)) + t7*Scalar(21.334975369458128);
-  const Scalar t100 = t98*c4 + t8*Scalar(0.001247328);
-  const Scalar t101 = t8*c3;
-  const Scalar t102 = t8*s3;
-  // Link 2, inward
-  const Scalar t103 = t7*c3;
-  const Scalar t104 = t7*Scalar(21.27093596059113) - t103;
-  const Scalar t105 = -(t99*s3 + (t101*Scalar(4.600985221674877) + t104));
-  const Scalar t106 = t7*s3;
-  const Scalar t107 = t99*c3 + (t106 - t102*Scalar(4.600985221674877));
-  // Link 4, inward
-  const Scalar t108 = t8*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  const Scalar t87 = t36*(s2*Scalar(0.21630384437239464));
+  const Scalar t88 = t34*(c2*Scalar(0.0061788125));
+  const Scalar t89 = t88 - t87*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t109 = t101 + c5*s3;
-  const Scalar t110 = c3*c5 - t102;
+  const Scalar t90 = t43*s4 + t1*Scalar(0.001247328);
   // Link 2, inward
-  const Scalar t111 = -(t104*Scalar(0.21734475374732334) + (t106*Scalar(4.637044967880086) + t109));
-  const Scalar t112 = t106*Scalar(0.04687139228815516) + t103 + t110*Scalar(0.2156545832371277);
-  const Scalar t113 = t46*c2 - t48*s2;
-  const Scalar t114 = t85*c2 - t86*s2;
-  const Scalar t115 = t9 - t41;
-  const Scalar t116 = t105*Scalar(0.08336755646817248) + t101;
-  const Scalar t117 = t107*Scalar(0.08336755646817248) + t102;
-  const Scalar t118 = t111*Scalar(0.3835728952772074) + t109;
-  const Scalar t119 = t110 - t112*Scalar(1.7786447638603695);
-  const Scalar t120 = t96*c2 - t97*s2;
-  const Scalar t121 = t116*c2 - t117*s2;
-  const Scalar t122 = t118*c2 + t119*s2;
-  const Scalar t123 = t44 - t113;
-  C[0] = t123*Scalar(0.924226165);
-  C[1] = t83*Scalar(0.924226165) - t114*Scalar(0.00020216);
-  C[2] = -(t120*Scalar(0.004704) + t82*Scalar(0.0061788125));
-  C[3] = t121*Scalar(0.00070128);
-  C[4] = t122*Scalar(0.00070128);
+  const Scalar t91 = t46*s2;
+  const Scalar t92 = t45*c2;
+  const Scalar t93 = t92 - t91;
+  const Scalar t94 = t49*s2;
+  const Scalar t95 = t48*c2;
+  const Scalar t96 = t94 + t95;
+  const Scalar t97 = t29*(c23*Scalar(0.04687139228815516));
+  const Scalar t98 = t84*(c2*Scalar(0.9969983837450935));
+  const Scalar t99 = t7 - t79;
+  const Scalar t100 = t87 + t97;
+  const Scalar t101 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t102 = t1*Scalar(0.001243584)*t101;
+  const Scalar t103 = t98 - t100;
+  const Scalar t104 = t81 - t82*Scalar(0.0013455407854634802);
+  const Scalar t105 = t83*Scalar(0.0018073498276257956) + t80;
+  const Scalar t106 = t104*c2 + t105*s2;
+  C[0] = t106*Scalar(0.924226165) + (t77*(c23*Scalar(5.8464e-05)) - t78*(s23*Scalar(0.001247328)));
+  C[1] = t103 + (t85*s23 + (t26*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751)))) - t89;
+  C[2] = t103 + (t86*s23 + t41*c23) - t89;
+  C[3] = t93*Scalar(0.000432288) - (t90*s23 + t102);
+  C[4] = t96*Scalar(0.000432288) - (t102 + s23*Scalar(0.001247328)*t1);
   C[5] = Scalar(0);
-  C[6] = t38*Scalar(0.0106736385)
-      + (t40*Scalar(0.372123081) + (t115*Scalar(0.0070992) + t10*Scalar(1.601861202)));
-  C[7] = t79 - t76;
-  C[8] = t79 + t93;
-  C[9] = -(t100 + t102*Scalar(0.001243584));
-  C[10] = t110*Scalar(0.001243584) - t108;
+  C[6] = t74*Scalar(0.0106736385)
+      + (t99*Scalar(0.0070992) + t8*Scalar(1.601861202) - t76*Scalar(0.010956925));
+  C[7] = t36 - t33;
+  C[8] = t36 + t42;
+  C[9] = -(t44 + t46*Scalar(0.001243584));
+  C[10] = t49*Scalar(0.001243584) - t47;
   C[11] = Scalar(0);
-  C[12] = t38*Scalar(0.0106736385);
-  C[13] = -t76;
-  C[14] = t93;
-  C[15] = -t100;
-  C[16] = -t108;
+  C[12] = t74*Scalar(0.0106736385);
+  C[13] = -t33;
+  C[14] = t42;
+  C[15] = -t44;
+  C[16] = -t47;
   C[17] = Scalar(0);
-  C[18] = -t31*Scalar(0.00060216);
-  C[19] = t67;
-  C[20] = t91;
+  C[18] = -t69*Scalar(0.00060216);
+  C[19] = t26;
+  C[20] = t41;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t26*Scalar(0.00020216);
-  C[25] = t59;
-  C[26] = t89;
-  C[27] = -t98;
+  C[24] = -t63*Scalar(0.00020216);
+  C[25] = t20;
+  C[26] = t39;
+  C[27] = -t43;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -3171,7 +3073,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 424 mul, 257 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 417 mul, 259 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -3203,276 +3105,281 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
   const Scalar t13 = t10 + qd[5];
+  const Scalar t14 = t13*Scalar(0.6841817186644773);
   // Link 3, outward
-  const Scalar t14 = c2*c3 - s2*s3;
-  const Scalar t15 = c2*s3 + c3*s2;
+  const Scalar t15 = c2*c3 - s2*s3;
+  const Scalar t16 = t15*Scalar(0.3476146364057434);
+  const Scalar t17 = c2*s3 + c3*s2;
   // Link 5, outward
-  const Scalar t16 = c5*s4;
-  const Scalar t17 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t18 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t19 = t18*Scalar(31.0896) + t16*Scalar(6.054);
-  const Scalar t20 = t17*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t21 = t20*Scalar(1.936564096175408) + c4;
+  const Scalar t18 = c5*s4;
+  const Scalar t19 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t20 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t21 = t20*Scalar(5.1353815659068385) + t18;
+  const Scalar t22 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t23 = t22*Scalar(1.936564096175408) + c4;
   // Link 6, outward
-  const Scalar t22 = s4*s5;
+  const Scalar t24 = s4*s5;
   // Link 5, inward
-  const Scalar t23 = c4*Scalar(0.00018672315519054105)*s5;
+  const Scalar t25 = c4*s5;
   // Link 4, inward
-  const Scalar t24 = t22*s5;
-  const Scalar t25 = t24 + s4*Scalar(7.5);
-  const Scalar t26 = t19*c5 + t25;
+  const Scalar t26 = s5*Scalar(0.13333333333333333)*t24;
+  const Scalar t27 = t26 + s4;
+  const Scalar t28 = t21*c5 + t27*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t27 = c3*Scalar(0.034994382991005046) - s3*Scalar(1.1884919917136234);
-  const Scalar t28 = t21*(c4*Scalar(0.0020509397464620596))
-      + (c5*Scalar(0.003983733916897701) + Scalar(1) - t23 - t27)
-      + t26*(s4*Scalar(0.0001277525692327183));
-  const Scalar t29 = t27 - c5*Scalar(0.003971776276417519)*s3 - t23*(c3*Scalar(21.27093596059113));
+  const Scalar t29 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t30 = t23*(c4*Scalar(0.05860768418146515))
+      + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t25*Scalar(0.005335803612783696) - t29)
+      + t28*(s4*Scalar(0.022101091318960382));
+  const Scalar t31 = t25*c3 + c5*s3;
+  const Scalar t32 = t29 - t31*Scalar(0.11349753694581281);
   // Link 5, outward
-  const Scalar t30 = t16*Scalar(0.19414300007696453) + s4;
-  const Scalar t31 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t32 = t31*Scalar(1.942394418836427) + c4;
+  const Scalar t33 = t18*Scalar(0.19414300007696453) + s4;
+  const Scalar t34 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t35 = t34*Scalar(1.942394418836427) + c4;
   // Link 4, inward
-  const Scalar t33 = t25*Scalar(0.032068549731906926) + t30*c5;
-  const Scalar t34 = c4*s23;
-  const Scalar t35 = s23*s4;
+  const Scalar t36 = t27*Scalar(0.24051412298930194) + t33*c5;
+  const Scalar t37 = c4*s23;
+  const Scalar t38 = s23*s4;
   // Link 5, outward
-  const Scalar t36 = t34*c5 + c23*s5;
-  const Scalar t37 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
-  const Scalar t38 = t35*Scalar(2.8854097268487675) - t14*c4 + t37*s4;
-  const Scalar t39 = t14*s4 + t34*Scalar(2.8854097268487675) + t37*c4;
-  const Scalar t40 = t39*Scalar(10.8072) + t36*Scalar(6.054);
-  const Scalar t41 = t38*c5 + t15*s5;
-  const Scalar t42 = t41*Scalar(0.6731780241684315) + t35;
+  const Scalar t39 = t37*c5 + c23*s5;
+  const Scalar t40 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t41 = t40*s4 + t38*Scalar(1.0030106530801297) - t16*c4;
+  const Scalar t42 = t16*s4 + (t40*c4 + t37*Scalar(1.0030106530801297));
+  const Scalar t43 = t42*Scalar(31.0896) + t39*Scalar(6.054);
+  const Scalar t44 = t41*c5 + t17*(s5*Scalar(0.3476146364057434));
+  const Scalar t45 = t44*Scalar(1.936564096175408) + t38;
   // Link 6, outward
-  const Scalar t43 = c23*c5 - t34*s5;
+  const Scalar t46 = c23*c5 - t37*s5;
   // Link 5, inward
-  const Scalar t44 = t35*c5;
-  const Scalar t45 = t35*s5;
+  const Scalar t47 = t38*c5;
+  const Scalar t48 = t38*s5;
   // Link 4, inward
-  const Scalar t46 = t40*c5 + (t34*Scalar(7.5) - t43*s5);
-  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
-  const Scalar t48 = t44*c4 - t36*s4;
-  const Scalar t49 = t36*c4 + t44*s4;
+  const Scalar t49 = t43*c5 - t46*s5;
+  const Scalar t50 = t49*Scalar(0.062289772019434406) + t37*Scalar(0.4671732901457581);
+  const Scalar t51 = t43*s5 + (t46*c5 + c23*Scalar(40));
+  const Scalar t52 = t47*c4 - t39*s4;
+  const Scalar t53 = t39*c4 + t47*s4;
   // Link 3, inward
-  const Scalar t50 = t42*(s4*Scalar(0.0017256656004092366))
-      + (t49*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
-      + t46*(c4*Scalar(0.00010749131683127175));
-  const Scalar t51 = t49*Scalar(0.00823529411764706)
-      + (c2*Scalar(1.5434027777777777) + s23*Scalar(1.5034987745098038))
-      - t47*Scalar(0.005634437683119224);
-  const Scalar t52 = t14*Scalar(27.49902838010204) + c23
-      + (t15*Scalar(0.8096912202380953) + t45*Scalar(0.012428571428571428))
-      - t48*Scalar(0.26516326530612244) - t42*(c4*Scalar(0.13651360544217686))
-      + t46*(s4*Scalar(0.008503401360544218));
-  const Scalar t53 = t48*c3 - t45*s3;
-  const Scalar t54 = t48*s3 + t45*c3;
+  const Scalar t54 = t45*c4 - t50*s4;
+  const Scalar t55 = t16*Scalar(79.10779783163265) + t48*Scalar(0.012428571428571428)
+      + (t17*Scalar(0.8096912202380953) + c23) - t52*Scalar(0.26516326530612244)
+      - t54*Scalar(0.13651360544217686);
+  const Scalar t56 = t52*c3 - t48*s3;
+  const Scalar t57 = t52*s3 + t48*c3;
+  const Scalar t58 = t53*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t51*Scalar(0.003650659286250476);
+  const Scalar t59 = t50*c4 + t45*s4;
+  const Scalar t60 = t59*Scalar(0.0017256656004092366)
+      + (t53*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
   // Link 2, inward
-  const Scalar t55 = t50*s3 + s23;
-  const Scalar t56 = t51*c3
-      + (c23*Scalar(1.5434027777777777) + s2 - t49*Scalar(0.17517241379310344) - t53*Scalar(0.03789046653144016))
-      - t55*Scalar(52.41760775862069);
-  const Scalar t57 = t54*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t51*s3
-      - t50*(c3*Scalar(52.41760775862069));
+  const Scalar t61 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
+      - t53*Scalar(0.17517241379310344) - t56*Scalar(0.03789046653144016);
   // Link 1, inward
-  const Scalar t58 = t56*Scalar(10.123203285420944) + t53;
-  const Scalar t59 = t54 - t57*Scalar(10.123203285420944);
-  const Scalar t60 = t58*c2 - t59*s2;
-  const Scalar t61 = Scalar(1) - t60*Scalar(0.00022238273155469925);
-  const Scalar t62 = t1*(Scalar(87.55555555555556)*qd[1]);
-  const Scalar t63 = t0*qd[1];
+  const Scalar t62 = t61 + s2;
+  const Scalar t63 = t62*Scalar(10.123203285420944) + t56;
+  const Scalar t64 = s2 - t57*Scalar(0.000269866077947495);
+  const Scalar t65 = t60*(s23*Scalar(0.11800386040858232))
+      + (Scalar(1) - t64*(s2*Scalar(0.5079658191767252)) - t58*(c23*Scalar(0.003474547842430945)) - t63*(c2*Scalar(0.00022238273155469925)));
+  const Scalar t66 = t1*qd[1];
+  const Scalar t67 = t0*qd[1];
   // Link 3, outward
-  const Scalar t64 = -(t63*Scalar(2) + t2*Scalar(0.3476146364057434));
-  const Scalar t65 = t5*t3;
-  const Scalar t66 = t4*t3;
+  const Scalar t68 = -(t67*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
+  const Scalar t69 = t5*t3;
+  const Scalar t70 = t4*t3;
   // Link 4, outward
-  const Scalar t67 = t65*c4 - t7*qd[3];
-  const Scalar t68 = t6*qd[3] + t65*s4;
+  const Scalar t71 = t69*c4 - t7*qd[3];
+  const Scalar t72 = t6*qd[3] + t69*s4;
   // Link 5, outward
-  const Scalar t69 = t10*qd[4] - t66*s5 + t67*c5;
-  const Scalar t70 = t10*t9;
-  const Scalar t71 = t70 - t68;
-  const Scalar t72 = t10*t11;
-  const Scalar t73 = t69 + t72;
+  const Scalar t73 = t10*qd[4] - t70*s5 + t71*c5;
+  const Scalar t74 = t10*t9;
+  const Scalar t75 = t74 - t72;
+  const Scalar t76 = t10*t11;
+  const Scalar t77 = t73 + t76;
   // Link 6, outward
-  const Scalar t74 = t67*s5 + t66*c5 + t9*qd[4];
+  const Scalar t78 = t71*s5 + t70*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t75 = t74*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t76 = t12*s5 + t71*c5;
-  const Scalar t77 = t12*c5 - t71*s5;
+  const Scalar t79 = t78*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t80 = t12*s5 + t75*c5;
+  const Scalar t81 = t12*c5 - t75*s5;
   // Link 4, inward
-  const Scalar t78 = t73*s4 + t76*c4;
-  const Scalar t79 = t73*c4 - t76*s4;
+  const Scalar t82 = t77*s4 + t80*c4;
+  const Scalar t83 = t77*c4 - t80*s4;
   // Link 3, inward
-  const Scalar t80 = t4*t5;
-  const Scalar t81 = (t5*t5);
-  const Scalar t82 = (t3*t3);
-  const Scalar t83 = t81 + t82;
-  const Scalar t84 = t83*Scalar(0.029444357416787054) - t80 - t78*Scalar(0.003341862043757506);
-  const Scalar t85 = (t4*t4);
-  const Scalar t86 = t85 + t82;
-  const Scalar t87 = t77*Scalar(0.003341862043757506) + (t86 - t80*Scalar(0.029444357416787054));
-  const Scalar t88 = t84*s3 + t87*c3;
-  const Scalar t89 = t0*t1;
-  const Scalar t90 = (qd[1]*qd[1]);
-  const Scalar t91 = (t0*t0);
-  const Scalar t92 = (t1*t1);
-  const Scalar t93 = t92 + t90;
-  // Link 3, outward
-  const Scalar t94 = Scalar(0);
-  const Scalar t95 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t94 - t89;
-  const Scalar t96 = t93 + s2*Scalar(22.71885132005558);
-  const Scalar t97 = t96*c3 + t95*s3;
-  const Scalar t98 = t95*c3 - t96*s3;
-  // Link 4, outward
-  const Scalar t99 = t83 - t80*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
-  const Scalar t100 = t66*Scalar(2);
-  const Scalar t101 = t64*Scalar(21.27093596059113) + (t100 + t65*Scalar(42.669950738916256));
-  // Link 5, outward
-  const Scalar t102 = t86*Scalar(21.334975369458128) - t80 - t98*Scalar(21.27093596059113);
-  const Scalar t103 = t99*c4 + t101*s4;
-  const Scalar t104 = t101*c4 - t99*s4;
-  const Scalar t105 = t103*c5 + t102*s5;
-  // Link 5, inward
-  const Scalar t106 = t104*Scalar(0.09104273078360534)
-      + (t69*Scalar(0.3771022798056559) + (t72 - t13*(t11*Scalar(0.062289772019434406))));
-  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
-      - t105*Scalar(0.24142715559960357);
-  // Link 4, inward
-  const Scalar t108 = t75*s5 + t67;
-  const Scalar t109 = t106*(c5*Scalar(0.0017256656004092366)) - t7*(t8*Scalar(0.00429965267325087))
-      + t108*Scalar(0.0008061848762345381);
-  const Scalar t110 = t6*(t8*Scalar(0.2763605442176871)) - t107*Scalar(0.051479591836734694);
-  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t6*t7)
-      - t106*(s5*Scalar(2.1405333333333334));
-  // Link 3, inward
-  const Scalar t112 = t109*c4 + t64;
-  const Scalar t113 = t110*s4 + (t82 - t81);
-  const Scalar t114 = t112*Scalar(222.77483297413792)
-      + (t79*Scalar(0.7467241379310345) + (t100*Scalar(6.3898697916666665) + t65*Scalar(366.786561901341)))
-      + t113*Scalar(2.8160919540229883);
-  const Scalar t115 = t111*Scalar(0.17959770114942528)
-      + (t79*Scalar(0.035) + (t64*Scalar(6.559461805555555) + (t65*Scalar(12.779739583333333) + t66*Scalar(8.099991020114942) - t80*Scalar(2.8160919540229883))));
-  const Scalar t116 = t81 - t85;
-  const Scalar t117 = t110*(c4*Scalar(0.012640978859357558))
-      + (t116*Scalar(0.028683086443649003) - t80*Scalar(0.805042845487996) - t97 + t98*Scalar(0.029444357416787054) - t77*Scalar(0.0001571093086805868) - t78*Scalar(0.0033519232310129134) - t109*s4);
-  const Scalar t118 = t79*Scalar(0.11349753694581281) + (t100 + t65*Scalar(67.92472906403941));
+  const Scalar t84 = t4*t5;
+  const Scalar t85 = (t5*t5);
+  const Scalar t86 = (t3*t3);
+  const Scalar t87 = t85 + t86;
+  const Scalar t88 = t87*Scalar(0.029444357416787054) - t84 - t82*Scalar(0.003341862043757506);
+  const Scalar t89 = (t4*t4);
+  const Scalar t90 = t89 + t86;
+  const Scalar t91 = t81*Scalar(0.003341862043757506) + (t90 - t84*Scalar(0.029444357416787054));
+  const Scalar t92 = t88*c3 - t91*s3;
+  const Scalar t93 = t88*s3 + t91*c3;
+  const Scalar t94 = t70*Scalar(2);
+  const Scalar t95 = t83*Scalar(0.11349753694581281) + (t69*Scalar(67.92472906403941) + t94);
   // Link 2, inward
-  const Scalar t119 = t90 - t91;
+  const Scalar t96 = t0*t1;
+  const Scalar t97 = (qd[1]*qd[1]);
+  const Scalar t98 = (t0*t0);
+  const Scalar t99 = t98 + t97;
+  const Scalar t100 = t99*Scalar(0.027505605189180073) - t96 - t93*Scalar(0.22705165731809812);
+  const Scalar t101 = (t1*t1);
+  const Scalar t102 = t101 + t97;
+  const Scalar t103 = t102 - t96*Scalar(0.027505605189180073) - t92*Scalar(0.22705165731809812);
+  // Link 3, outward
+  const Scalar t104 = Scalar(0);
+  const Scalar t105 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t104 - t96;
+  const Scalar t106 = Scalar(0);
+  const Scalar t107 = t102 + (s2*Scalar(22.71885132005558) + Scalar(0.21630384437239464)*t106);
+  const Scalar t108 = t107*c3 + t105*s3;
+  const Scalar t109 = t105*c3 - t107*s3;
+  // Link 4, outward
+  const Scalar t110 = t87 - t84*Scalar(21.334975369458128) - t108*Scalar(21.27093596059113);
+  const Scalar t111 = t68*Scalar(0.03670652247569992) + (t69*Scalar(42.669950738916256) + t94);
+  // Link 5, outward
+  const Scalar t112 = t90*Scalar(21.334975369458128) - t84 - t109*Scalar(21.27093596059113);
+  const Scalar t113 = t110*c4 + t111*s4;
+  const Scalar t114 = t111*c4 - t110*s4;
+  const Scalar t115 = t113*c5 + t112*s5;
+  // Link 5, inward
+  const Scalar t116 = t14*t11 - t114;
+  const Scalar t117 = t73*Scalar(0.3771022798056559) + t76 - t116*Scalar(0.09104273078360534);
+  const Scalar t118 = t115 + t14*t9;
+  const Scalar t119 = t74*Scalar(0.3771022798056559) - t72 - t118*Scalar(0.09104273078360534);
+  // Link 4, inward
+  const Scalar t120 = t79*s5 + t71;
+  const Scalar t121 = t117*c5
+      + (t120*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
+  const Scalar t122 = t6*(t8*Scalar(2.0244175906316184)) - t119;
+  const Scalar t123 = t79*c5 + (t70*Scalar(5.333333333333333) - t6*t7)
+      - t117*(s5*Scalar(2.1405333333333334));
+  // Link 3, inward
+  const Scalar t124 = t81 - t109*Scalar(187.41319444444446);
+  const Scalar t125 = t122*c4 - t121*s4;
+  const Scalar t126 = t85 - t89;
+  const Scalar t127 = t125*Scalar(0.0017256656004092366)
+      + (t126*Scalar(0.028683086443649003) - t84*Scalar(0.805042845487996) - t108 - t124*Scalar(0.0001571093086805868) - t82*Scalar(0.0033519232310129134));
+  const Scalar t128 = t123*Scalar(0.02217258027859847)
+      + (t83*Scalar(0.00432099244469327) + (t68*Scalar(0.0013974629807533855) + (t69*Scalar(1.5777473767065957) + t70 - t84*Scalar(0.34766605876842405))));
+  const Scalar t129 = t85 - t86;
+  const Scalar t130 = t121*c4
+      + (t83*Scalar(1.942394418836427) + (t68 + t94*Scalar(16.621462719571447) + (t69*Scalar(954.0928631493708) - t129*Scalar(7.325277189485487))))
+      + t122*s4;
+  // Link 2, inward
+  const Scalar t131 = t103*c2 - t100*s2;
+  const Scalar t132 = t92*Scalar(48.187052801724136) + t96;
+  const Scalar t133 = t2*Scalar(3.951179396225066) + t97 - t98 + t66*Scalar(0.06069988890583072)
+      + t67*Scalar(14.321551915714982) - t95*Scalar(0.04684218857403082)
+      - t132*Scalar(0.007141163400685967);
+  const Scalar t134 = t101 - t97;
+  const Scalar t135 = t67*Scalar(0.06069988890583072) - t134*Scalar(0.007141163400685967)
+      + (t2*Scalar(0.10867958050418956) - t96 + t66*Scalar(0.6252485288600602))
+      - t93*Scalar(0.3441116178545946);
   // LDL^T factorisation of M
-  const Scalar t120 = Scalar(1)/t61;
-  const Scalar t121 = t54*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t52*Scalar(0.19805481874447392);
-  const Scalar t122 = t120*(t121*Scalar(0.013586642503192992));
-  const Scalar t123 = t120*(t52*Scalar(0.01502370214176767));
-  const Scalar t124 = t120*t47;
-  const Scalar t125 = t120*t42;
-  const Scalar t126 = t120*t43;
-  const Scalar t127 = t122*(t61*Scalar(0.5543440092884112));
-  const Scalar t128 = t28 - t29;
-  const Scalar t129 = t128*Scalar(0.1791103146830123) + Scalar(1) - t127*t122;
-  const Scalar t130 = Scalar(1)/t129;
-  const Scalar t131 = t127*t123 + t28;
-  const Scalar t132 = t130*t131;
-  const Scalar t133 = t22*c5;
-  const Scalar t134 = t133 - t19*s5 - t127*t124;
-  const Scalar t135 = t130*t134;
-  const Scalar t136 = t21 - t127*t125;
-  const Scalar t137 = t130*t136;
-  const Scalar t138 = t22 - t127*t126;
-  const Scalar t139 = t130*t138;
-  const Scalar t140 = t123*(t61*Scalar(0.09928872994629002));
-  const Scalar t141 = t132*(t129*Scalar(0.1791103146830123));
-  const Scalar t142 = t33*s4 + c5;
-  const Scalar t143 = t142*Scalar(0.003983733916897701)
-      + (t32*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23)) - t140*t123 - t141*t132;
-  const Scalar t144 = Scalar(1)/t143;
-  const Scalar t145 = t140*t124 + (t133 - t30*(s5*Scalar(31.1832))) - t141*t135;
-  const Scalar t146 = t144*(t145*Scalar(0.25179091336472614));
-  const Scalar t147 = t140*t125 + t32 - t141*t137;
-  const Scalar t148 = t144*t147;
-  const Scalar t149 = t140*t126 + t22 - t141*t139;
-  const Scalar t150 = t144*t149;
-  const Scalar t151 = t124*(t61*Scalar(0.025));
-  const Scalar t152 = t135*t129;
-  const Scalar t153 = t146*t143;
-  const Scalar t154 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
-      - t124*Scalar(1.23750149721874e-05)*t151 - t135*Scalar(5.580927530935485e-07)*t152
-      - t146*Scalar(4.914798078619243e-05)*t153;
-  const Scalar t155 = Scalar(1)/t154;
-  const Scalar t156 = t153*t148 + (t137*Scalar(0.045098349727079184)*t152 + t151*t125);
-  const Scalar t157 = t155*(t156*Scalar(0.975609756097561));
-  const Scalar t158 = t153*t150 + t151*t126;
-  const Scalar t159 = c5 - t139*Scalar(2.288180287683549e-05)*t152
-      - t158*Scalar(0.0005073756138596835);
-  const Scalar t160 = t155*t159;
-  const Scalar t161 = t125*t61;
-  const Scalar t162 = t137*t129;
-  const Scalar t163 = t148*t143;
-  const Scalar t164 = t157*t154;
-  const Scalar t165 = Scalar(1) - t125*Scalar(0.00020363520262258397)*t161
-      - t137*Scalar(0.00036734446338471696)*t162 - t148*Scalar(0.0020509397464620596)*t163
-      - t157*Scalar(1.0590252433242642e-07)*t164;
-  const Scalar t166 = Scalar(1)/t165;
-  const Scalar t167 = t150*Scalar(10.071636534589045)*t163
-      + (t139*Scalar(1.8039339890831674)*t162 + t161*t126) - t164*t160;
-  const Scalar t168 = t166*t167;
-  const Scalar t169 = Scalar(1) - (t126*t126)*(t61*Scalar(1.2684390346492086e-05))
-      - (t139*t139)*(t129*Scalar(2.288180287683549e-05))
-      - (t150*t150)*(t143*Scalar(0.0001277525692327183))
-      - (t160*t160)*(t154*Scalar(0.024390243902439025))
-      - (t168*t168)*(t165*Scalar(2.582988398351864e-09));
-  const Scalar t170 = Scalar(1)/t169;
+  const Scalar t136 = Scalar(1)/t65;
+  const Scalar t137 = t57*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t55*Scalar(0.19805481874447392);
+  const Scalar t138 = t136*(t137*Scalar(0.013586642503192992));
+  const Scalar t139 = t136*(t55*Scalar(0.01502370214176767));
+  const Scalar t140 = t136*t51;
+  const Scalar t141 = t136*t45;
+  const Scalar t142 = t136*t46;
+  const Scalar t143 = t138*(t65*Scalar(0.5543440092884112));
+  const Scalar t144 = t30 - t32;
+  const Scalar t145 = t144*Scalar(0.006267854949656767) + Scalar(1) - t143*t138;
+  const Scalar t146 = Scalar(1)/t145;
+  const Scalar t147 = t143*t139 + t30*Scalar(0.034994382991005046);
+  const Scalar t148 = t146*t147;
+  const Scalar t149 = t24*c5;
+  const Scalar t150 = t149 - t21*(s5*Scalar(6.054)) - t143*t140;
+  const Scalar t151 = t146*(t150*Scalar(0.1791103146830123));
+  const Scalar t152 = t23 - t143*t141;
+  const Scalar t153 = t146*(t152*Scalar(0.1791103146830123));
+  const Scalar t154 = t24 - t143*t142;
+  const Scalar t155 = t146*(t154*Scalar(0.1791103146830123));
+  const Scalar t156 = t139*(t65*Scalar(0.09928872994629002));
+  const Scalar t157 = t148*t145;
+  const Scalar t158 = t36*s4 + c5;
+  const Scalar t159 = t158*Scalar(0.003983733916897701)
+      + (t35*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t25*Scalar(0.00018672315519054105)))
+      - t156*t139 - t148*Scalar(0.1791103146830123)*t157;
+  const Scalar t160 = Scalar(1)/t159;
+  const Scalar t161 = t156*t140 + (t149 - t33*(s5*Scalar(31.1832))) - t157*t151;
+  const Scalar t162 = t160*t161;
+  const Scalar t163 = t156*t141 + t35 - t157*t153;
+  const Scalar t164 = t160*t163;
+  const Scalar t165 = t156*t142 + t24 - t157*t155;
+  const Scalar t166 = t160*t165;
+  const Scalar t167 = t140*(t65*Scalar(0.09928872994629002));
+  const Scalar t168 = t151*(t145*Scalar(5.583151376679731));
+  const Scalar t169 = t162*t159;
+  const Scalar t170 = t169*t162 + (t168*t151 + t167*t140);
+  const Scalar t171 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t170*Scalar(3.1159163227492267e-06);
+  const Scalar t172 = Scalar(1)/t171;
+  const Scalar t173 = t169*t164 + (t168*t153 + t167*t141);
+  const Scalar t174 = t172*(t173*Scalar(0.024390243902439025));
+  const Scalar t175 = t169*t166 + (t168*t155 + t167*t142);
+  const Scalar t176 = c5 - t175*Scalar(0.0001277525692327183);
+  const Scalar t177 = t172*t176;
+  const Scalar t178 = t141*(t65*Scalar(0.09928872994629002));
+  const Scalar t179 = t153*(t145*Scalar(5.583151376679731));
+  const Scalar t180 = t164*t159;
+  const Scalar t181 = t174*t171;
+  const Scalar t182 = t180*t164 + t179*t153;
+  const Scalar t183 = t182 + t178*t141;
+  const Scalar t184 = Scalar(1) - t183*Scalar(0.0020509397464620596)
+      - t174*Scalar(1.0742525700033147e-05)*t181;
+  const Scalar t185 = Scalar(1)/t184;
+  const Scalar t186 = t180*t166 + t179*t155;
+  const Scalar t187 = t186 + t178*t142 - t181*t177;
+  const Scalar t188 = t185*t187;
+  const Scalar t189 = Scalar(1) - (t142*t142)*(t65*Scalar(1.2684390346492086e-05))
+      - (t155*t155)*(t145*Scalar(0.0007132619327860237))
+      - (t166*t166)*(t159*Scalar(0.0001277525692327183))
+      - (t177*t177)*(t171*Scalar(0.024390243902439025))
+      - (t188*t188)*(t184*Scalar(2.6201282195202794e-07));
+  const Scalar t190 = Scalar(1)/t189;
   // Solve L D L^T qdd = tau - h
-  const Scalar t171 = t115*Scalar(0.012913257730708552) + t84;
-  const Scalar t172 = t114*Scalar(0.012913257730708552) + t87;
-  const Scalar t173 = t171*c3 - t172*s3;
-  const Scalar t174 = t2 - t93;
-  const Scalar t175 = t118*Scalar(0.4310118640200776)
-      - (t119*Scalar(9.201360507289134) + t89*Scalar(0.9342915811088296) + (t62*Scalar(0.006379053356820479) + t63*Scalar(131.77776220035088)) + t174*Scalar(36.356226053639844))
-      - t173*Scalar(5.088446328683707);
-  const Scalar t176 = t115*s3 - t92;
-  const Scalar t177 = t114*c3 + (t176 + t62);
-  const Scalar t178 = t91 + (t90*Scalar(0.9342915811088296) - t2)
-      - (t63*Scalar(0.5585215605749486) + t89*Scalar(27.154865546350713))
-      - t88*Scalar(5.088446328683707) - t177*Scalar(0.06570841889117043);
-  const Scalar t179 = t175*c2 - t178*s2;
-  const Scalar t180 = tau[0] - t179*Scalar(0.0254214);
-  const Scalar t181 = t92 - t91;
-  const Scalar t182 = t117 + t88;
-  const Scalar t183 = c2*Scalar(67.16900927241319)
-      + (Scalar(0.0030132913353645226)*t94 + Scalar(1.8039339890831674)*tau[1])
-      - s2*Scalar(1.847524249995373) - t89*Scalar(2.889651868081417)
-      - t181*Scalar(0.012806488175299221) - t182*Scalar(0.6712854739382486) - t122*t180;
-  const Scalar t184 = t123*t180 - t132*t183;
-  const Scalar t185 = t184*Scalar(0.09928872994629002) + (tau[2] - t117*Scalar(0.372123081));
-  const Scalar t186 = t135*t183 + t124*t180;
-  const Scalar t187 = t111*Scalar(0.0003) + tau[3] - t186*Scalar(1.2684390346492086e-05)
-      - t146*(t185*Scalar(0.0005073756138596835));
-  const Scalar t188 = t137*t183 + t125*t180 - t157*t187;
-  const Scalar t189 = t107*Scalar(0.00024216) + tau[4] - t148*(t185*Scalar(0.0020509397464620596))
-      - t188*Scalar(0.00020363520262258397);
-  const Scalar t190 = t126*t180 - t168*t189;
-  const Scalar t191 = t190 + t139*t183;
-  const Scalar t192 = t74*Scalar(4e-05) + tau[5] - t150*(t185*Scalar(0.0001277525692327183))
-      - t160*(t187*Scalar(0.024390243902439025)) - t191*Scalar(1.2684390346492086e-05);
-  const Scalar t193 = t170*t192;
-  const Scalar t194 = t193*(t168*Scalar(0.00020363520262258397)) + t166*t189;
-  const Scalar t195 = t194*(t157*Scalar(0.0005200600042061756)) + (t155*t187 - t193*t160);
-  const Scalar t196 = t144*t185 - t193*t150 - t194*t148 - t195*(t146*Scalar(0.09686705360613661));
-  const Scalar t197 = t130*(t183*Scalar(0.5543440092884112)) - t193*t139 - t194*t137
-      - t195*(t135*Scalar(0.024390243902439025)) - t196*t132;
-  const Scalar t198 = t196*t123 + (t120*t180 - t193*t126 - t194*t125);
-  const Scalar t199 = t197*t122 - t198;
-  qdd[0] = -(t199*Scalar(0.3171097586623022) + t195*(t124*Scalar(0.0077343843576171255)));
-  qdd[1] = t197*Scalar(0.5720450719208873);
-  qdd[2] = t196*Scalar(3.1938142308179573);
-  qdd[3] = t195*Scalar(609.7560975609756);
-  qdd[4] = t194*Scalar(1557.2443004858603);
-  qdd[5] = t193*Scalar(25000);
+  const Scalar t191 = t128*(c23*Scalar(0.05784335941872982)) - t135*s2
+      - t130*(s23*Scalar(0.0027453121943154337)) - t131*Scalar(3.951179396225066) + t133*c2;
+  const Scalar t192 = t191*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
+  const Scalar t193 = t101 - t98;
+  const Scalar t194 = t127 + t93;
+  const Scalar t195 = t104 - t106;
+  const Scalar t196 = c2 + t195*Scalar(4.486133364188391e-05) - s2*Scalar(0.027505605189180073)
+      - t96*Scalar(0.043020611728275385) - t193*Scalar(0.00019066066797800664)
+      - t194*Scalar(0.009993976109067763);
+  const Scalar t197 = t196*Scalar(37.2347379) + tau[1] - t138*(t192*Scalar(5.583151376679731));
+  const Scalar t198 = t139*t192 + (tau[2] - t127*Scalar(0.372123081))
+      - t148*(t197*Scalar(0.1791103146830123));
+  const Scalar t199 = t162*t198 + (t151*t197 + t140*t192);
+  const Scalar t200 = t123*Scalar(0.0003) + tau[3] - t199*Scalar(0.0001277525692327183);
+  const Scalar t201 = t164*t198 + (t153*t197 + t141*t192);
+  const Scalar t202 = t174*t200 - t201;
+  const Scalar t203 = t202*Scalar(0.0020509397464620596) + (t119*Scalar(0.00064216) + tau[4]);
+  const Scalar t204 = t166*t198 + (t155*t197 + t142*t192);
+  const Scalar t205 = t188*t203 - t204;
+  const Scalar t206 = t205*Scalar(0.0001277525692327183)
+      + (t78*Scalar(4e-05) + tau[5] - t177*(t200*Scalar(0.024390243902439025)));
+  const Scalar t207 = t190*t206;
+  const Scalar t208 = t207*(t188*Scalar(0.0020509397464620596)) + t185*t203;
+  const Scalar t209 = t172*t200 - t207*t177;
+  const Scalar t210 = t208*(t174*Scalar(0.0001277525692327183)) + t209*Scalar(0.024390243902439025);
+  const Scalar t211 = t160*t198 - t207*t166 - t208*t164 - t210*t162;
+  const Scalar t212 = t210*t151 + (t208*t153 + t207*t155);
+  const Scalar t213 = t146*t197 - t211*t148 - t212*Scalar(5.583151376679731);
+  const Scalar t214 = t213*t138 + (t210*t140 + (t208*t141 + t207*t142) - t211*t139);
+  qdd[0] = t136*(t192*Scalar(3.1938142308179573)) - t214*Scalar(0.3171097586623022);
+  qdd[1] = t213*Scalar(0.5720450719208873);
+  qdd[2] = t211*Scalar(3.1938142308179573);
+  qdd[3] = t210*Scalar(25000);
+  qdd[4] = t208*Scalar(1557.2443004858603);
+  qdd[5] = t207*Scalar(25000);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 428 mul, 259 add, 6 div, 8 sin/cos, 0 sqrt.
+// 421 mul, 261 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -3514,272 +3421,277 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
   const Scalar t13 = t10 + qd[5];
+  const Scalar t14 = t13*Scalar(0.6841817186644773);
   // Link 3, outward
-  const Scalar t14 = c2*c3 - s2*s3;
-  const Scalar t15 = c2*s3 + c3*s2;
+  const Scalar t15 = c2*c3 - s2*s3;
+  const Scalar t16 = t15*Scalar(0.3476146364057434);
+  const Scalar t17 = c2*s3 + c3*s2;
   // Link 5, outward
-  const Scalar t16 = c5*s4;
-  const Scalar t17 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t18 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t19 = t18*Scalar(31.0896) + t16*Scalar(6.054);
-  const Scalar t20 = t17*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t21 = t20*Scalar(1.936564096175408) + c4;
+  const Scalar t18 = c5*s4;
+  const Scalar t19 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t20 = s3*s4 + s4*Scalar(1.0030106530801297);
+  const Scalar t21 = t20*Scalar(5.1353815659068385) + t18;
+  const Scalar t22 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t23 = t22*Scalar(1.936564096175408) + c4;
   // Link 6, outward
-  const Scalar t22 = s4*s5;
+  const Scalar t24 = s4*s5;
   // Link 5, inward
-  const Scalar t23 = c4*Scalar(0.00018672315519054105)*s5;
+  const Scalar t25 = c4*s5;
   // Link 4, inward
-  const Scalar t24 = t22*s5;
-  const Scalar t25 = t24 + s4*Scalar(7.5);
-  const Scalar t26 = t19*c5 + t25;
+  const Scalar t26 = s5*Scalar(0.13333333333333333)*t24;
+  const Scalar t27 = t26 + s4;
+  const Scalar t28 = t21*c5 + t27*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t27 = c3*Scalar(0.034994382991005046) - s3*Scalar(1.1884919917136234);
-  const Scalar t28 = t21*(c4*Scalar(0.0020509397464620596))
-      + (c5*Scalar(0.003983733916897701) + Scalar(1) - t23 - t27)
-      + t26*(s4*Scalar(0.0001277525692327183));
-  const Scalar t29 = t27 - c5*Scalar(0.003971776276417519)*s3 - t23*(c3*Scalar(21.27093596059113));
+  const Scalar t29 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t30 = t23*(c4*Scalar(0.05860768418146515))
+      + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t25*Scalar(0.005335803612783696) - t29)
+      + t28*(s4*Scalar(0.022101091318960382));
+  const Scalar t31 = t25*c3 + c5*s3;
+  const Scalar t32 = t29 - t31*Scalar(0.11349753694581281);
   // Link 5, outward
-  const Scalar t30 = t16*Scalar(0.19414300007696453) + s4;
-  const Scalar t31 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t32 = t31*Scalar(1.942394418836427) + c4;
+  const Scalar t33 = t18*Scalar(0.19414300007696453) + s4;
+  const Scalar t34 = c4*c5 - s5*Scalar(0.04687139228815516);
+  const Scalar t35 = t34*Scalar(1.942394418836427) + c4;
   // Link 4, inward
-  const Scalar t33 = t25*Scalar(0.032068549731906926) + t30*c5;
-  const Scalar t34 = c4*s23;
-  const Scalar t35 = s23*s4;
+  const Scalar t36 = t27*Scalar(0.24051412298930194) + t33*c5;
+  const Scalar t37 = c4*s23;
+  const Scalar t38 = s23*s4;
   // Link 5, outward
-  const Scalar t36 = t34*c5 + c23*s5;
-  const Scalar t37 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
-  const Scalar t38 = t35*Scalar(2.8854097268487675) - t14*c4 + t37*s4;
-  const Scalar t39 = t14*s4 + t34*Scalar(2.8854097268487675) + t37*c4;
-  const Scalar t40 = t39*Scalar(10.8072) + t36*Scalar(6.054);
-  const Scalar t41 = t38*c5 + t15*s5;
-  const Scalar t42 = t41*Scalar(0.6731780241684315) + t35;
+  const Scalar t39 = t37*c5 + c23*s5;
+  const Scalar t40 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t41 = t40*s4 + t38*Scalar(1.0030106530801297) - t16*c4;
+  const Scalar t42 = t16*s4 + (t40*c4 + t37*Scalar(1.0030106530801297));
+  const Scalar t43 = t42*Scalar(31.0896) + t39*Scalar(6.054);
+  const Scalar t44 = t41*c5 + t17*(s5*Scalar(0.3476146364057434));
+  const Scalar t45 = t44*Scalar(1.936564096175408) + t38;
   // Link 6, outward
-  const Scalar t43 = c23*c5 - t34*s5;
+  const Scalar t46 = c23*c5 - t37*s5;
   // Link 5, inward
-  const Scalar t44 = t35*c5;
-  const Scalar t45 = t35*s5;
+  const Scalar t47 = t38*c5;
+  const Scalar t48 = t38*s5;
   // Link 4, inward
-  const Scalar t46 = t40*c5 + (t34*Scalar(7.5) - t43*s5);
-  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
-  const Scalar t48 = t44*c4 - t36*s4;
-  const Scalar t49 = t36*c4 + t44*s4;
+  const Scalar t49 = t43*c5 - t46*s5;
+  const Scalar t50 = t49*Scalar(0.062289772019434406) + t37*Scalar(0.4671732901457581);
+  const Scalar t51 = t43*s5 + (t46*c5 + c23*Scalar(40));
+  const Scalar t52 = t47*c4 - t39*s4;
+  const Scalar t53 = t39*c4 + t47*s4;
   // Link 3, inward
-  const Scalar t50 = t42*(s4*Scalar(0.0017256656004092366))
-      + (t49*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
-      + t46*(c4*Scalar(0.00010749131683127175));
-  const Scalar t51 = t49*Scalar(0.00823529411764706)
-      + (c2*Scalar(1.5434027777777777) + s23*Scalar(1.5034987745098038))
-      - t47*Scalar(0.005634437683119224);
-  const Scalar t52 = t14*Scalar(27.49902838010204) + c23
-      + (t15*Scalar(0.8096912202380953) + t45*Scalar(0.012428571428571428))
-      - t48*Scalar(0.26516326530612244) - t42*(c4*Scalar(0.13651360544217686))
-      + t46*(s4*Scalar(0.008503401360544218));
-  const Scalar t53 = t48*c3 - t45*s3;
-  const Scalar t54 = t48*s3 + t45*c3;
+  const Scalar t54 = t45*c4 - t50*s4;
+  const Scalar t55 = t16*Scalar(79.10779783163265) + t48*Scalar(0.012428571428571428)
+      + (t17*Scalar(0.8096912202380953) + c23) - t52*Scalar(0.26516326530612244)
+      - t54*Scalar(0.13651360544217686);
+  const Scalar t56 = t52*c3 - t48*s3;
+  const Scalar t57 = t52*s3 + t48*c3;
+  const Scalar t58 = t53*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t51*Scalar(0.003650659286250476);
+  const Scalar t59 = t50*c4 + t45*s4;
+  const Scalar t60 = t59*Scalar(0.0017256656004092366)
+      + (t53*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
   // Link 2, inward
-  const Scalar t55 = t50*s3 + s23;
-  const Scalar t56 = t51*c3
-      + (c23*Scalar(1.5434027777777777) + s2 - t49*Scalar(0.17517241379310344) - t53*Scalar(0.03789046653144016))
-      - t55*Scalar(52.41760775862069);
-  const Scalar t57 = t54*Scalar(0.03789046653144016) + (s2*Scalar(225.6396779918864) + c2) - t51*s3
-      - t50*(c3*Scalar(52.41760775862069));
+  const Scalar t61 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
+      - t53*Scalar(0.17517241379310344) - t56*Scalar(0.03789046653144016);
   // Link 1, inward
-  const Scalar t58 = t56*Scalar(10.123203285420944) + t53;
-  const Scalar t59 = t54 - t57*Scalar(10.123203285420944);
-  const Scalar t60 = t58*c2 - t59*s2;
-  const Scalar t61 = Scalar(1) - t60*Scalar(0.00022238273155469925);
-  const Scalar t62 = t1*(Scalar(87.55555555555556)*qd[1]);
-  const Scalar t63 = t0*qd[1];
+  const Scalar t62 = t61 + s2;
+  const Scalar t63 = t62*Scalar(10.123203285420944) + t56;
+  const Scalar t64 = s2 - t57*Scalar(0.000269866077947495);
+  const Scalar t65 = t60*(s23*Scalar(0.11800386040858232))
+      + (Scalar(1) - t64*(s2*Scalar(0.5079658191767252)) - t58*(c23*Scalar(0.003474547842430945)) - t63*(c2*Scalar(0.00022238273155469925)));
+  const Scalar t66 = t1*qd[1];
+  const Scalar t67 = t0*qd[1];
   // Link 3, outward
-  const Scalar t64 = -(t63*Scalar(2) + t2*Scalar(0.3476146364057434));
-  const Scalar t65 = t5*t3;
-  const Scalar t66 = t4*t3;
+  const Scalar t68 = -(t67*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
+  const Scalar t69 = t5*t3;
+  const Scalar t70 = t4*t3;
   // Link 4, outward
-  const Scalar t67 = t65*c4 - t7*qd[3];
-  const Scalar t68 = t6*qd[3] + t65*s4;
+  const Scalar t71 = t69*c4 - t7*qd[3];
+  const Scalar t72 = t6*qd[3] + t69*s4;
   // Link 5, outward
-  const Scalar t69 = t10*qd[4] - t66*s5 + t67*c5;
-  const Scalar t70 = t10*t9;
-  const Scalar t71 = t70 - t68;
-  const Scalar t72 = t10*t11;
-  const Scalar t73 = t69 + t72;
+  const Scalar t73 = t10*qd[4] - t70*s5 + t71*c5;
+  const Scalar t74 = t10*t9;
+  const Scalar t75 = t74 - t72;
+  const Scalar t76 = t10*t11;
+  const Scalar t77 = t73 + t76;
   // Link 6, outward
-  const Scalar t74 = t67*s5 + t66*c5 + t9*qd[4];
+  const Scalar t78 = t71*s5 + t70*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t75 = t74*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t76 = t12*s5 + t71*c5;
-  const Scalar t77 = t12*c5 - t71*s5;
+  const Scalar t79 = t78*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t80 = t12*s5 + t75*c5;
+  const Scalar t81 = t12*c5 - t75*s5;
   // Link 4, inward
-  const Scalar t78 = t73*s4 + t76*c4;
-  const Scalar t79 = t73*c4 - t76*s4;
+  const Scalar t82 = t77*s4 + t80*c4;
+  const Scalar t83 = t77*c4 - t80*s4;
   // Link 3, inward
-  const Scalar t80 = t4*t5;
-  const Scalar t81 = (t5*t5);
-  const Scalar t82 = (t3*t3);
-  const Scalar t83 = t81 + t82;
-  const Scalar t84 = t83*Scalar(0.029444357416787054) - t80 - t78*Scalar(0.003341862043757506);
-  const Scalar t85 = (t4*t4);
-  const Scalar t86 = t85 + t82;
-  const Scalar t87 = t77*Scalar(0.003341862043757506) + (t86 - t80*Scalar(0.029444357416787054));
-  const Scalar t88 = t84*s3 + t87*c3;
-  const Scalar t89 = t0*t1;
-  const Scalar t90 = (qd[1]*qd[1]);
-  const Scalar t91 = (t0*t0);
-  const Scalar t92 = (t1*t1);
-  const Scalar t93 = t92 + t90;
-  // Link 3, outward
-  const Scalar t94 = Scalar(0);
-  const Scalar t95 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t94 - t89;
-  const Scalar t96 = t93 + s2*Scalar(22.71885132005558);
-  const Scalar t97 = t96*c3 + t95*s3;
-  const Scalar t98 = t95*c3 - t96*s3;
-  // Link 4, outward
-  const Scalar t99 = t83 - t80*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
-  const Scalar t100 = t66*Scalar(2);
-  const Scalar t101 = t64*Scalar(21.27093596059113) + (t100 + t65*Scalar(42.669950738916256));
-  // Link 5, outward
-  const Scalar t102 = t86*Scalar(21.334975369458128) - t80 - t98*Scalar(21.27093596059113);
-  const Scalar t103 = t99*c4 + t101*s4;
-  const Scalar t104 = t101*c4 - t99*s4;
-  const Scalar t105 = t103*c5 + t102*s5;
-  // Link 5, inward
-  const Scalar t106 = t104*Scalar(0.09104273078360534)
-      + (t69*Scalar(0.3771022798056559) + (t72 - t13*(t11*Scalar(0.062289772019434406))));
-  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
-      - t105*Scalar(0.24142715559960357);
-  // Link 4, inward
-  const Scalar t108 = t75*s5 + t67;
-  const Scalar t109 = t106*(c5*Scalar(0.0017256656004092366)) - t7*(t8*Scalar(0.00429965267325087))
-      + t108*Scalar(0.0008061848762345381);
-  const Scalar t110 = t6*(t8*Scalar(0.2763605442176871)) - t107*Scalar(0.051479591836734694);
-  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t6*t7)
-      - t106*(s5*Scalar(2.1405333333333334));
-  // Link 3, inward
-  const Scalar t112 = t109*c4 + t64;
-  const Scalar t113 = t110*s4 + (t82 - t81);
-  const Scalar t114 = t112*Scalar(222.77483297413792)
-      + (t79*Scalar(0.7467241379310345) + (t100*Scalar(6.3898697916666665) + t65*Scalar(366.786561901341)))
-      + t113*Scalar(2.8160919540229883);
-  const Scalar t115 = t111*Scalar(0.17959770114942528)
-      + (t79*Scalar(0.035) + (t64*Scalar(6.559461805555555) + (t65*Scalar(12.779739583333333) + t66*Scalar(8.099991020114942) - t80*Scalar(2.8160919540229883))));
-  const Scalar t116 = t81 - t85;
-  const Scalar t117 = t110*(c4*Scalar(0.012640978859357558))
-      + (t116*Scalar(0.028683086443649003) - t80*Scalar(0.805042845487996) - t97 + t98*Scalar(0.029444357416787054) - t77*Scalar(0.0001571093086805868) - t78*Scalar(0.0033519232310129134) - t109*s4);
-  const Scalar t118 = t79*Scalar(0.11349753694581281) + (t100 + t65*Scalar(67.92472906403941));
+  const Scalar t84 = t4*t5;
+  const Scalar t85 = (t5*t5);
+  const Scalar t86 = (t3*t3);
+  const Scalar t87 = t85 + t86;
+  const Scalar t88 = t87*Scalar(0.029444357416787054) - t84 - t82*Scalar(0.003341862043757506);
+  const Scalar t89 = (t4*t4);
+  const Scalar t90 = t89 + t86;
+  const Scalar t91 = t81*Scalar(0.003341862043757506) + (t90 - t84*Scalar(0.029444357416787054));
+  const Scalar t92 = t88*c3 - t91*s3;
+  const Scalar t93 = t88*s3 + t91*c3;
+  const Scalar t94 = t70*Scalar(2);
+  const Scalar t95 = t83*Scalar(0.11349753694581281) + (t69*Scalar(67.92472906403941) + t94);
   // Link 2, inward
-  const Scalar t119 = t90 - t91;
+  const Scalar t96 = t0*t1;
+  const Scalar t97 = (qd[1]*qd[1]);
+  const Scalar t98 = (t0*t0);
+  const Scalar t99 = t98 + t97;
+  const Scalar t100 = t99*Scalar(0.027505605189180073) - t96 - t93*Scalar(0.22705165731809812);
+  const Scalar t101 = (t1*t1);
+  const Scalar t102 = t101 + t97;
+  const Scalar t103 = t102 - t96*Scalar(0.027505605189180073) - t92*Scalar(0.22705165731809812);
+  // Link 3, outward
+  const Scalar t104 = Scalar(0);
+  const Scalar t105 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t104 - t96;
+  const Scalar t106 = Scalar(0);
+  const Scalar t107 = t102 + (s2*Scalar(22.71885132005558) + Scalar(0.21630384437239464)*t106);
+  const Scalar t108 = t107*c3 + t105*s3;
+  const Scalar t109 = t105*c3 - t107*s3;
+  // Link 4, outward
+  const Scalar t110 = t87 - t84*Scalar(21.334975369458128) - t108*Scalar(21.27093596059113);
+  const Scalar t111 = t68*Scalar(0.03670652247569992) + (t69*Scalar(42.669950738916256) + t94);
+  // Link 5, outward
+  const Scalar t112 = t90*Scalar(21.334975369458128) - t84 - t109*Scalar(21.27093596059113);
+  const Scalar t113 = t110*c4 + t111*s4;
+  const Scalar t114 = t111*c4 - t110*s4;
+  const Scalar t115 = t113*c5 + t112*s5;
+  // Link 5, inward
+  const Scalar t116 = t14*t11 - t114;
+  const Scalar t117 = t73*Scalar(0.3771022798056559) + t76 - t116*Scalar(0.09104273078360534);
+  const Scalar t118 = t115 + t14*t9;
+  const Scalar t119 = t74*Scalar(0.3771022798056559) - t72 - t118*Scalar(0.09104273078360534);
+  // Link 4, inward
+  const Scalar t120 = t79*s5 + t71;
+  const Scalar t121 = t117*c5
+      + (t120*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
+  const Scalar t122 = t6*(t8*Scalar(2.0244175906316184)) - t119;
+  const Scalar t123 = t79*c5 + (t70*Scalar(5.333333333333333) - t6*t7)
+      - t117*(s5*Scalar(2.1405333333333334));
+  // Link 3, inward
+  const Scalar t124 = t81 - t109*Scalar(187.41319444444446);
+  const Scalar t125 = t122*c4 - t121*s4;
+  const Scalar t126 = t85 - t89;
+  const Scalar t127 = t125*Scalar(0.0017256656004092366)
+      + (t126*Scalar(0.028683086443649003) - t84*Scalar(0.805042845487996) - t108 - t124*Scalar(0.0001571093086805868) - t82*Scalar(0.0033519232310129134));
+  const Scalar t128 = t123*Scalar(0.02217258027859847)
+      + (t83*Scalar(0.00432099244469327) + (t68*Scalar(0.0013974629807533855) + (t69*Scalar(1.5777473767065957) + t70 - t84*Scalar(0.34766605876842405))));
+  const Scalar t129 = t85 - t86;
+  const Scalar t130 = t121*c4
+      + (t83*Scalar(1.942394418836427) + (t68 + t94*Scalar(16.621462719571447) + (t69*Scalar(954.0928631493708) - t129*Scalar(7.325277189485487))))
+      + t122*s4;
+  // Link 2, inward
+  const Scalar t131 = t103*c2 - t100*s2;
+  const Scalar t132 = t92*Scalar(48.187052801724136) + t96;
+  const Scalar t133 = t2*Scalar(3.951179396225066) + t97 - t98 + t66*Scalar(0.06069988890583072)
+      + t67*Scalar(14.321551915714982) - t95*Scalar(0.04684218857403082)
+      - t132*Scalar(0.007141163400685967);
+  const Scalar t134 = t101 - t97;
+  const Scalar t135 = t67*Scalar(0.06069988890583072) - t134*Scalar(0.007141163400685967)
+      + (t2*Scalar(0.10867958050418956) - t96 + t66*Scalar(0.6252485288600602))
+      - t93*Scalar(0.3441116178545946);
   // LDL^T factorisation of M
-  const Scalar t120 = Scalar(1)/t61;
-  const Scalar t121 = t54*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t52*Scalar(0.19805481874447392);
-  const Scalar t122 = t120*(t121*Scalar(0.013586642503192992));
-  const Scalar t123 = t120*(t52*Scalar(0.01502370214176767));
-  const Scalar t124 = t120*t47;
-  const Scalar t125 = t120*t42;
-  const Scalar t126 = t120*t43;
-  const Scalar t127 = t122*(t61*Scalar(0.5543440092884112));
-  const Scalar t128 = t28 - t29;
-  const Scalar t129 = t128*Scalar(0.1791103146830123) + Scalar(1) - t127*t122;
-  const Scalar t130 = Scalar(1)/t129;
-  const Scalar t131 = t127*t123 + t28;
-  const Scalar t132 = t130*t131;
-  const Scalar t133 = t22*c5;
-  const Scalar t134 = t133 - t19*s5 - t127*t124;
-  const Scalar t135 = t130*t134;
-  const Scalar t136 = t21 - t127*t125;
-  const Scalar t137 = t130*t136;
-  const Scalar t138 = t22 - t127*t126;
-  const Scalar t139 = t130*t138;
-  const Scalar t140 = t123*(t61*Scalar(0.09928872994629002));
-  const Scalar t141 = t132*(t129*Scalar(0.1791103146830123));
-  const Scalar t142 = t33*s4 + c5;
-  const Scalar t143 = t142*Scalar(0.003983733916897701)
-      + (t32*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t23)) - t140*t123 - t141*t132;
-  const Scalar t144 = Scalar(1)/t143;
-  const Scalar t145 = t140*t124 + (t133 - t30*(s5*Scalar(31.1832))) - t141*t135;
-  const Scalar t146 = t144*(t145*Scalar(0.25179091336472614));
-  const Scalar t147 = t140*t125 + t32 - t141*t137;
-  const Scalar t148 = t144*t147;
-  const Scalar t149 = t140*t126 + t22 - t141*t139;
-  const Scalar t150 = t144*t149;
-  const Scalar t151 = t124*(t61*Scalar(0.025));
-  const Scalar t152 = t135*t129;
-  const Scalar t153 = t146*t143;
-  const Scalar t154 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
-      - t124*Scalar(1.23750149721874e-05)*t151 - t135*Scalar(5.580927530935485e-07)*t152
-      - t146*Scalar(4.914798078619243e-05)*t153;
-  const Scalar t155 = Scalar(1)/t154;
-  const Scalar t156 = t153*t148 + (t137*Scalar(0.045098349727079184)*t152 + t151*t125);
-  const Scalar t157 = t155*(t156*Scalar(0.975609756097561));
-  const Scalar t158 = t153*t150 + t151*t126;
-  const Scalar t159 = c5 - t139*Scalar(2.288180287683549e-05)*t152
-      - t158*Scalar(0.0005073756138596835);
-  const Scalar t160 = t155*t159;
-  const Scalar t161 = t125*t61;
-  const Scalar t162 = t137*t129;
-  const Scalar t163 = t148*t143;
-  const Scalar t164 = t157*t154;
-  const Scalar t165 = Scalar(1) - t125*Scalar(0.00020363520262258397)*t161
-      - t137*Scalar(0.00036734446338471696)*t162 - t148*Scalar(0.0020509397464620596)*t163
-      - t157*Scalar(1.0590252433242642e-07)*t164;
-  const Scalar t166 = Scalar(1)/t165;
-  const Scalar t167 = t150*Scalar(10.071636534589045)*t163
-      + (t139*Scalar(1.8039339890831674)*t162 + t161*t126) - t164*t160;
-  const Scalar t168 = t166*t167;
-  const Scalar t169 = Scalar(1) - (t126*t126)*(t61*Scalar(1.2684390346492086e-05))
-      - (t139*t139)*(t129*Scalar(2.288180287683549e-05))
-      - (t150*t150)*(t143*Scalar(0.0001277525692327183))
-      - (t160*t160)*(t154*Scalar(0.024390243902439025))
-      - (t168*t168)*(t165*Scalar(2.582988398351864e-09));
-  const Scalar t170 = Scalar(1)/t169;
+  const Scalar t136 = Scalar(1)/t65;
+  const Scalar t137 = t57*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t55*Scalar(0.19805481874447392);
+  const Scalar t138 = t136*(t137*Scalar(0.013586642503192992));
+  const Scalar t139 = t136*(t55*Scalar(0.01502370214176767));
+  const Scalar t140 = t136*t51;
+  const Scalar t141 = t136*t45;
+  const Scalar t142 = t136*t46;
+  const Scalar t143 = t138*(t65*Scalar(0.5543440092884112));
+  const Scalar t144 = t30 - t32;
+  const Scalar t145 = t144*Scalar(0.006267854949656767) + Scalar(1) - t143*t138;
+  const Scalar t146 = Scalar(1)/t145;
+  const Scalar t147 = t143*t139 + t30*Scalar(0.034994382991005046);
+  const Scalar t148 = t146*t147;
+  const Scalar t149 = t24*c5;
+  const Scalar t150 = t149 - t21*(s5*Scalar(6.054)) - t143*t140;
+  const Scalar t151 = t146*(t150*Scalar(0.1791103146830123));
+  const Scalar t152 = t23 - t143*t141;
+  const Scalar t153 = t146*(t152*Scalar(0.1791103146830123));
+  const Scalar t154 = t24 - t143*t142;
+  const Scalar t155 = t146*(t154*Scalar(0.1791103146830123));
+  const Scalar t156 = t139*(t65*Scalar(0.09928872994629002));
+  const Scalar t157 = t148*t145;
+  const Scalar t158 = t36*s4 + c5;
+  const Scalar t159 = t158*Scalar(0.003983733916897701)
+      + (t35*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t25*Scalar(0.00018672315519054105)))
+      - t156*t139 - t148*Scalar(0.1791103146830123)*t157;
+  const Scalar t160 = Scalar(1)/t159;
+  const Scalar t161 = t156*t140 + (t149 - t33*(s5*Scalar(31.1832))) - t157*t151;
+  const Scalar t162 = t160*t161;
+  const Scalar t163 = t156*t141 + t35 - t157*t153;
+  const Scalar t164 = t160*t163;
+  const Scalar t165 = t156*t142 + t24 - t157*t155;
+  const Scalar t166 = t160*t165;
+  const Scalar t167 = t140*(t65*Scalar(0.09928872994629002));
+  const Scalar t168 = t151*(t145*Scalar(5.583151376679731));
+  const Scalar t169 = t162*t159;
+  const Scalar t170 = t169*t162 + (t168*t151 + t167*t140);
+  const Scalar t171 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t170*Scalar(3.1159163227492267e-06);
+  const Scalar t172 = Scalar(1)/t171;
+  const Scalar t173 = t169*t164 + (t168*t153 + t167*t141);
+  const Scalar t174 = t172*(t173*Scalar(0.024390243902439025));
+  const Scalar t175 = t169*t166 + (t168*t155 + t167*t142);
+  const Scalar t176 = c5 - t175*Scalar(0.0001277525692327183);
+  const Scalar t177 = t172*t176;
+  const Scalar t178 = t141*(t65*Scalar(0.09928872994629002));
+  const Scalar t179 = t153*(t145*Scalar(5.583151376679731));
+  const Scalar t180 = t164*t159;
+  const Scalar t181 = t174*t171;
+  const Scalar t182 = t180*t164 + t179*t153;
+  const Scalar t183 = t182 + t178*t141;
+  const Scalar t184 = Scalar(1) - t183*Scalar(0.0020509397464620596)
+      - t174*Scalar(1.0742525700033147e-05)*t181;
+  const Scalar t185 = Scalar(1)/t184;
+  const Scalar t186 = t180*t166 + t179*t155;
+  const Scalar t187 = t186 + t178*t142 - t181*t177;
+  const Scalar t188 = t185*t187;
+  const Scalar t189 = Scalar(1) - (t142*t142)*(t65*Scalar(1.2684390346492086e-05))
+      - (t155*t155)*(t145*Scalar(0.0007132619327860237))
+      - (t166*t166)*(t159*Scalar(0.0001277525692327183))
+      - (t177*t177)*(t171*Scalar(0.024390243902439025))
+      - (t188*t188)*(t184*Scalar(2.6201282195202794e-07));
+  const Scalar t190 = Scalar(1)/t189;
   // Solve L D L^T qdd = tau - h
-  const Scalar t171 = t115*Scalar(0.012913257730708552) + t84;
-  const Scalar t172 = t114*Scalar(0.012913257730708552) + t87;
-  const Scalar t173 = t171*c3 - t172*s3;
-  const Scalar t174 = t2 - t93;
-  const Scalar t175 = t118*Scalar(0.4310118640200776)
-      - (t119*Scalar(9.201360507289134) + t89*Scalar(0.9342915811088296) + (t62*Scalar(0.006379053356820479) + t63*Scalar(131.77776220035088)) + t174*Scalar(36.356226053639844))
-      - t173*Scalar(5.088446328683707);
-  const Scalar t176 = t115*s3 - t92;
-  const Scalar t177 = t114*c3 + (t176 + t62);
-  const Scalar t178 = t91 + (t90*Scalar(0.9342915811088296) - t2)
-      - (t63*Scalar(0.5585215605749486) + t89*Scalar(27.154865546350713))
-      - t88*Scalar(5.088446328683707) - t177*Scalar(0.06570841889117043);
-  const Scalar t179 = t175*c2 - t178*s2;
-  const Scalar t180 = tau[0] - t179*Scalar(0.0254214);
-  const Scalar t181 = t92 - t91;
-  const Scalar t182 = t117 + t88;
-  const Scalar t183 = c2*Scalar(67.16900927241319)
-      + (Scalar(0.0030132913353645226)*t94 + Scalar(1.8039339890831674)*tau[1])
-      - s2*Scalar(1.847524249995373) - t89*Scalar(2.889651868081417)
-      - t181*Scalar(0.012806488175299221) - t182*Scalar(0.6712854739382486) - t122*t180;
-  const Scalar t184 = t123*t180 - t132*t183;
-  const Scalar t185 = t184*Scalar(0.09928872994629002) + (tau[2] - t117*Scalar(0.372123081));
-  const Scalar t186 = t135*t183 + t124*t180;
-  const Scalar t187 = t111*Scalar(0.0003) + tau[3] - t186*Scalar(1.2684390346492086e-05)
-      - t146*(t185*Scalar(0.0005073756138596835));
-  const Scalar t188 = t137*t183 + t125*t180 - t157*t187;
-  const Scalar t189 = t107*Scalar(0.00024216) + tau[4] - t148*(t185*Scalar(0.0020509397464620596))
-      - t188*Scalar(0.00020363520262258397);
-  const Scalar t190 = t126*t180 - t168*t189;
-  const Scalar t191 = t190 + t139*t183;
-  const Scalar t192 = t74*Scalar(4e-05) + tau[5] - t150*(t185*Scalar(0.0001277525692327183))
-      - t160*(t187*Scalar(0.024390243902439025)) - t191*Scalar(1.2684390346492086e-05);
-  const Scalar t193 = t170*t192;
-  const Scalar t194 = t193*(t168*Scalar(0.00020363520262258397)) + t166*t189;
-  const Scalar t195 = t194*(t157*Scalar(0.0005200600042061756)) + (t155*t187 - t193*t160);
-  const Scalar t196 = t144*t185 - t193*t150 - t194*t148 - t195*(t146*Scalar(0.09686705360613661));
-  const Scalar t197 = t130*(t183*Scalar(0.5543440092884112)) - t193*t139 - t194*t137
-      - t195*(t135*Scalar(0.024390243902439025)) - t196*t132;
-  const Scalar t198 = t196*t123 + (t120*t180 - t193*t126 - t194*t125);
-  const Scalar t199 = t197*t122 - t198;
-  qdd[0] = -(t199*Scalar(0.3171097586623022) + t195*(t124*Scalar(0.0077343843576171255)));
-  qdd[1] = t197*Scalar(0.5720450719208873);
-  qdd[2] = t196*Scalar(3.1938142308179573);
-  qdd[3] = t195*Scalar(609.7560975609756);
-  qdd[4] = t194*Scalar(1557.2443004858603);
-  qdd[5] = t193*Scalar(25000);
+  const Scalar t191 = t128*(c23*Scalar(0.05784335941872982)) - t135*s2
+      - t130*(s23*Scalar(0.0027453121943154337)) - t131*Scalar(3.951179396225066) + t133*c2;
+  const Scalar t192 = t191*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
+  const Scalar t193 = t101 - t98;
+  const Scalar t194 = t127 + t93;
+  const Scalar t195 = t104 - t106;
+  const Scalar t196 = c2 + t195*Scalar(4.486133364188391e-05) - s2*Scalar(0.027505605189180073)
+      - t96*Scalar(0.043020611728275385) - t193*Scalar(0.00019066066797800664)
+      - t194*Scalar(0.009993976109067763);
+  const Scalar t197 = t196*Scalar(37.2347379) + tau[1] - t138*(t192*Scalar(5.583151376679731));
+  const Scalar t198 = t139*t192 + (tau[2] - t127*Scalar(0.372123081))
+      - t148*(t197*Scalar(0.1791103146830123));
+  const Scalar t199 = t162*t198 + (t151*t197 + t140*t192);
+  const Scalar t200 = t123*Scalar(0.0003) + tau[3] - t199*Scalar(0.0001277525692327183);
+  const Scalar t201 = t164*t198 + (t153*t197 + t141*t192);
+  const Scalar t202 = t174*t200 - t201;
+  const Scalar t203 = t202*Scalar(0.0020509397464620596) + (t119*Scalar(0.00064216) + tau[4]);
+  const Scalar t204 = t166*t198 + (t155*t197 + t142*t192);
+  const Scalar t205 = t188*t203 - t204;
+  const Scalar t206 = t205*Scalar(0.0001277525692327183)
+      + (t78*Scalar(4e-05) + tau[5] - t177*(t200*Scalar(0.024390243902439025)));
+  const Scalar t207 = t190*t206;
+  const Scalar t208 = t207*(t188*Scalar(0.0020509397464620596)) + t185*t203;
+  const Scalar t209 = t172*t200 - t207*t177;
+  const Scalar t210 = t208*(t174*Scalar(0.0001277525692327183)) + t209*Scalar(0.024390243902439025);
+  const Scalar t211 = t160*t198 - t207*t166 - t208*t164 - t210*t162;
+  const Scalar t212 = t210*t151 + (t208*t153 + t207*t155);
+  const Scalar t213 = t146*t197 - t211*t148 - t212*Scalar(5.583151376679731);
+  const Scalar t214 = t213*t138 + (t210*t140 + (t208*t141 + t207*t142) - t211*t139);
+  qdd[0] = t136*(t192*Scalar(3.1938142308179573)) - t214*Scalar(0.3171097586623022);
+  qdd[1] = t213*Scalar(0.5720450719208873);
+  qdd[2] = t211*Scalar(3.1938142308179573);
+  qdd[3] = t210*Scalar(25000);
+  qdd[4] = t208*Scalar(1557.2443004858603);
+  qdd[5] = t207*Scalar(25000);
 }
 
 }  // namespace puma560_akb

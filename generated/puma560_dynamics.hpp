@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      166 mul, 145 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           116 mul, 76 add, 0 div, 8 sin/cos, 0 sqrt
-//   gravity:               28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  147 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       948 mul, 785 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        756 mul, 644 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     220 mul, 131 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      164 mul, 143 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           120 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt
+//   gravity:               26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  145 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       906 mul, 719 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        681 mul, 577 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     204 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      418 mul, 257 add, 6 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      414 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -185,7 +185,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// From a precomputed State (see make_state): 162 mul, 143 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 160 mul, 141 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -281,50 +281,48 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t73 = t66*c5
       + (t72*Scalar(0.4671732901457581) - t29*(t30*Scalar(2.4915908807773763)));
   const Scalar t74 = t28*(t30*Scalar(2.0244175906316184)) - t69;
-  const Scalar t75 = t67*c5 - t28*t29;
-  const Scalar t76 = t75*Scalar(0.4671732901457581) - t32*Scalar(2.4915908807773763) - t66*s5;
-  const Scalar t77 = t70*c4 + t59*s4;
-  const Scalar t78 = t77*Scalar(0.0032311265187977517);
-  const Scalar t79 = t59*c4 - t70*s4;
-  const Scalar t80 = t79*Scalar(0.0032311265187977517);
+  const Scalar t75 = t67*c5 - (t32*Scalar(5.333333333333333) + t28*t29)
+      - t66*(s5*Scalar(2.1405333333333334));
+  const Scalar t76 = t70*c4 + t59*s4;
+  const Scalar t77 = t76*Scalar(0.0032311265187977517);
+  const Scalar t78 = t59*c4 - t70*s4;
+  const Scalar t79 = t78*Scalar(0.0032311265187977517);
   // Link 3, inward
-  const Scalar t81 = t42*Scalar(0.028468692852254496) + t38 - t78;
-  const Scalar t82 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
-  const Scalar t83 = t40 - t41;
-  const Scalar t84 = t21 - t80;
-  const Scalar t85 = t73*c4
-      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t83*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t84*Scalar(599.3464152236203))
+  const Scalar t80 = t42*Scalar(0.028468692852254496) + t38 - t77;
+  const Scalar t81 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
+  const Scalar t82 = t74*c4 - t73*s4;
+  const Scalar t83 = t27 + t26;
+  const Scalar t84 = t40 - t51;
+  const Scalar t85 = t82*Scalar(0.0016684841597440657)
+      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t84*Scalar(0.02929044780295042) - t83*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t77);
+  const Scalar t86 = t80*s3 + t81*c3;
+  const Scalar t87 = t79 + t33;
+  const Scalar t88 = t87*Scalar(35.12630541871921) - t35;
+  const Scalar t89 = t80*c3 - t81*s3;
+  const Scalar t90 = t75*Scalar(0.008947151413388964)
+      + (t79*Scalar(0.539632495755695) + (t33*Scalar(0.33621006122088354) + (t38*Scalar(0.14129341512023852) + t26) - t21*Scalar(0.3267775566671563)));
+  const Scalar t91 = t40 - t41;
+  const Scalar t92 = t21 - t79;
+  const Scalar t93 = t73*c4
+      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t91*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t92*Scalar(599.3464152236203))
       + t74*s4;
-  const Scalar t86 = t76
-      + (t80*Scalar(28.176776815746855) + (t33*Scalar(17.5551248909929) + (t38*Scalar(7.377600597981812) + t26*Scalar(52.214751775258506)) - t21*Scalar(17.062609007101035)));
-  const Scalar t87 = t74*c4 - t73*s4;
-  const Scalar t88 = t27 + t26;
-  const Scalar t89 = t40 - t51;
-  const Scalar t90 = t87*Scalar(0.0016684841597440657)
-      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t89*Scalar(0.02929044780295042) - t88*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t78);
-  const Scalar t91 = t81*s3 + t82*c3;
-  const Scalar t92 = t80 + t33;
-  const Scalar t93 = t92*Scalar(35.12630541871921) - t35;
-  const Scalar t94 = t81*c3 - t82*s3;
   // Link 2, inward
-  const Scalar t95 = t3 + t2;
-  const Scalar t96 = qdd[1] - t14;
-  const Scalar t97 = (t0*t0);
-  const Scalar t98 = t97 - t10;
-  const Scalar t99 = t86*c3
-      + (t93*Scalar(17.062609007101035) + (t95*Scalar(11.05518873800922) - t98*Scalar(1075.1079847701508) + (t96*Scalar(36.986109380839665) + t4*Scalar(5216.7297931979565))) + t94*Scalar(208.27218528092686))
-      - t85*s3;
-  const Scalar t100 = t9 - t10;
-  const Scalar t101 = t85*c3
-      + (t86*s3 + (t91*Scalar(208.27218528092686) + (t2*Scalar(2722.2405662140277) - t100*Scalar(36.986109380839665) - (t15*Scalar(1075.1079847701508) + t3*Scalar(2494.4892269839293)) - t20*Scalar(11.05518873800922))));
-  const Scalar t102 = t99*c2 - t101*s2;
-  const Scalar t103 = t9 - t97;
-  const Scalar t104 = t90 - t91;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - t102*Scalar(0.00064216);
-  tau[1] = t104*Scalar(0.384876294)
-      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t103*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
-  tau[2] = t90*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - t76*Scalar(0.00064216);
+  const Scalar t94 = t89*Scalar(18.839315204530088) + (t3 + t2);
+  const Scalar t95 = (t0*t0);
+  const Scalar t96 = t95 - t10;
+  const Scalar t97 = t94*Scalar(0.2989010989010989)
+      + (t88*Scalar(0.46132478632478635) + (qdd[1] - t14 + t4*Scalar(141.04564877268325) - t96*Scalar(29.06788528904046)));
+  const Scalar t98 = t86*Scalar(5.631092017178224)
+      + (t10 - t9 + t2*Scalar(73.60170106521831) - t15*Scalar(29.06788528904046) - t3*Scalar(67.44394770746494) - t20*Scalar(0.2989010989010989));
+  const Scalar t99 = t97*c2 - t98*s2;
+  const Scalar t100 = t9 - t95;
+  const Scalar t101 = t85 - t86;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t90*(c23*Scalar(0.033530225))
+      + t93*(s23*Scalar(0.00064216)) - t99*Scalar(0.023751);
+  tau[1] = t101*Scalar(0.384876294)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t100*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
+  tau[2] = t85*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - t75*Scalar(0.0003);
   tau[4] = Scalar(0.170706291657)*qdd[4] - t69*Scalar(0.00064216);
   tau[5] = t64*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
   Scalar f[dof];
@@ -339,7 +337,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 166 mul, 145 add, 0 div, 8 sin/cos, 0 sqrt.
+// 164 mul, 143 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -445,50 +443,48 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t73 = t66*c5
       + (t72*Scalar(0.4671732901457581) - t29*(t30*Scalar(2.4915908807773763)));
   const Scalar t74 = t28*(t30*Scalar(2.0244175906316184)) - t69;
-  const Scalar t75 = t67*c5 - t28*t29;
-  const Scalar t76 = t75*Scalar(0.4671732901457581) - t32*Scalar(2.4915908807773763) - t66*s5;
-  const Scalar t77 = t70*c4 + t59*s4;
-  const Scalar t78 = t77*Scalar(0.0032311265187977517);
-  const Scalar t79 = t59*c4 - t70*s4;
-  const Scalar t80 = t79*Scalar(0.0032311265187977517);
+  const Scalar t75 = t67*c5 - (t32*Scalar(5.333333333333333) + t28*t29)
+      - t66*(s5*Scalar(2.1405333333333334));
+  const Scalar t76 = t70*c4 + t59*s4;
+  const Scalar t77 = t76*Scalar(0.0032311265187977517);
+  const Scalar t78 = t59*c4 - t70*s4;
+  const Scalar t79 = t78*Scalar(0.0032311265187977517);
   // Link 3, inward
-  const Scalar t81 = t42*Scalar(0.028468692852254496) + t38 - t78;
-  const Scalar t82 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
-  const Scalar t83 = t40 - t41;
-  const Scalar t84 = t21 - t80;
-  const Scalar t85 = t73*c4
-      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t83*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t84*Scalar(599.3464152236203))
+  const Scalar t80 = t42*Scalar(0.028468692852254496) + t38 - t77;
+  const Scalar t81 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
+  const Scalar t82 = t74*c4 - t73*s4;
+  const Scalar t83 = t27 + t26;
+  const Scalar t84 = t40 - t51;
+  const Scalar t85 = t82*Scalar(0.0016684841597440657)
+      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t84*Scalar(0.02929044780295042) - t83*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t77);
+  const Scalar t86 = t80*s3 + t81*c3;
+  const Scalar t87 = t79 + t33;
+  const Scalar t88 = t87*Scalar(35.12630541871921) - t35;
+  const Scalar t89 = t80*c3 - t81*s3;
+  const Scalar t90 = t75*Scalar(0.008947151413388964)
+      + (t79*Scalar(0.539632495755695) + (t33*Scalar(0.33621006122088354) + (t38*Scalar(0.14129341512023852) + t26) - t21*Scalar(0.3267775566671563)));
+  const Scalar t91 = t40 - t41;
+  const Scalar t92 = t21 - t79;
+  const Scalar t93 = t73*c4
+      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t91*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t92*Scalar(599.3464152236203))
       + t74*s4;
-  const Scalar t86 = t76
-      + (t80*Scalar(28.176776815746855) + (t33*Scalar(17.5551248909929) + (t38*Scalar(7.377600597981812) + t26*Scalar(52.214751775258506)) - t21*Scalar(17.062609007101035)));
-  const Scalar t87 = t74*c4 - t73*s4;
-  const Scalar t88 = t27 + t26;
-  const Scalar t89 = t40 - t51;
-  const Scalar t90 = t87*Scalar(0.0016684841597440657)
-      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t89*Scalar(0.02929044780295042) - t88*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t78);
-  const Scalar t91 = t81*s3 + t82*c3;
-  const Scalar t92 = t80 + t33;
-  const Scalar t93 = t92*Scalar(35.12630541871921) - t35;
-  const Scalar t94 = t81*c3 - t82*s3;
   // Link 2, inward
-  const Scalar t95 = t3 + t2;
-  const Scalar t96 = qdd[1] - t14;
-  const Scalar t97 = (t0*t0);
-  const Scalar t98 = t97 - t10;
-  const Scalar t99 = t86*c3
-      + (t93*Scalar(17.062609007101035) + (t95*Scalar(11.05518873800922) - t98*Scalar(1075.1079847701508) + (t96*Scalar(36.986109380839665) + t4*Scalar(5216.7297931979565))) + t94*Scalar(208.27218528092686))
-      - t85*s3;
-  const Scalar t100 = t9 - t10;
-  const Scalar t101 = t85*c3
-      + (t86*s3 + (t91*Scalar(208.27218528092686) + (t2*Scalar(2722.2405662140277) - t100*Scalar(36.986109380839665) - (t15*Scalar(1075.1079847701508) + t3*Scalar(2494.4892269839293)) - t20*Scalar(11.05518873800922))));
-  const Scalar t102 = t99*c2 - t101*s2;
-  const Scalar t103 = t9 - t97;
-  const Scalar t104 = t90 - t91;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - t102*Scalar(0.00064216);
-  tau[1] = t104*Scalar(0.384876294)
-      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t103*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
-  tau[2] = t90*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - t76*Scalar(0.00064216);
+  const Scalar t94 = t89*Scalar(18.839315204530088) + (t3 + t2);
+  const Scalar t95 = (t0*t0);
+  const Scalar t96 = t95 - t10;
+  const Scalar t97 = t94*Scalar(0.2989010989010989)
+      + (t88*Scalar(0.46132478632478635) + (qdd[1] - t14 + t4*Scalar(141.04564877268325) - t96*Scalar(29.06788528904046)));
+  const Scalar t98 = t86*Scalar(5.631092017178224)
+      + (t10 - t9 + t2*Scalar(73.60170106521831) - t15*Scalar(29.06788528904046) - t3*Scalar(67.44394770746494) - t20*Scalar(0.2989010989010989));
+  const Scalar t99 = t97*c2 - t98*s2;
+  const Scalar t100 = t9 - t95;
+  const Scalar t101 = t85 - t86;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t90*(c23*Scalar(0.033530225))
+      + t93*(s23*Scalar(0.00064216)) - t99*Scalar(0.023751);
+  tau[1] = t101*Scalar(0.384876294)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t100*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
+  tau[2] = t85*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - t75*Scalar(0.0003);
   tau[4] = Scalar(0.170706291657)*qdd[4] - t69*Scalar(0.00064216);
   tau[5] = t64*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
   Scalar f[dof];
@@ -502,7 +498,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// From a precomputed State (see make_state): 116 mul, 76 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 116 mul, 75 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -513,104 +509,96 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
+  const Scalar t0 = c2*c3 - s2*s3;
+  const Scalar t1 = c2*s3 + c3*s2;
+  // Link 5, outward
+  const Scalar t2 = c5*Scalar(0.19472749729813185)*s4;
+  const Scalar t3 = c4 - c4*s3;
+  const Scalar t4 = s3*s4 - s4;
+  const Scalar t5 = t2 - t4;
+  const Scalar t6 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
+  const Scalar t7 = c4*Scalar(0.00064216) - t6*Scalar(0.001243584);
+  // Link 6, outward
+  const Scalar t8 = s4*Scalar(4e-05)*s5;
+  // Link 5, inward
+  const Scalar t9 = c4*s5;
+  // Link 4, inward
+  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
+  const Scalar t11 = t10 + s4;
+  const Scalar t12 = t11*Scalar(0.24123822757449437);
+  const Scalar t13 = t12 + t5*c5;
+  // Link 3, inward
+  const Scalar t14 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t15 = t13*s4 + c5;
+  const Scalar t16 = t15*Scalar(0.001243584)
+      + (t7*c4 + (Scalar(0.3586500705) - t9*Scalar(5.8464e-05) + t14*Scalar(0.010956925)));
+  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  // Link 5, outward
+  const Scalar t18 = t2 + s4;
+  const Scalar t19 = c4*c5 - s5*Scalar(0.04701250578971746);
+  const Scalar t20 = t19*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  // Link 4, inward
+  const Scalar t21 = t12 + t18*c5;
   // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
-  const Scalar t4 = c2 - t0;
-  const Scalar t5 = t4*Scalar(2.8777074308563813) + t1*Scalar(0.13528823725424857);
+  const Scalar t22 = c4*s23;
+  const Scalar t23 = s23*s4;
+  const Scalar t24 = c2 - s23;
+  const Scalar t25 = t24*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t6 = t2*c5 + t1*s5;
-  const Scalar t7 = t5*s4 + t1*c4;
-  const Scalar t8 = t5*c4 - t1*s4;
-  const Scalar t9 = t6*Scalar(6.054) - t8*Scalar(10.8036);
-  const Scalar t10 = t7*c5 - t0*s5;
-  const Scalar t11 = t3 - t10*Scalar(0.6729537809891616);
+  const Scalar t26 = t22*c5 + c23*s5;
+  const Scalar t27 = t25*s4 + t0*c4;
+  const Scalar t28 = t25*c4 - t0*s4;
+  const Scalar t29 = t26 - t28*Scalar(1.7845391476709613);
+  const Scalar t30 = t27*c5 - t1*s5;
+  const Scalar t31 = t23*Scalar(0.00064216) - t30*Scalar(0.000432144);
   // Link 6, outward
-  const Scalar t12 = t1*c5 - t2*s5;
+  const Scalar t32 = c23*c5 - t22*s5;
   // Link 5, inward
-  const Scalar t13 = t3*c5;
-  const Scalar t14 = t3*s5;
+  const Scalar t33 = t23*c5;
+  const Scalar t34 = t23*s5;
   // Link 4, inward
-  const Scalar t15 = t9*c5 - t12*s5;
-  const Scalar t16 = t15*Scalar(0.062289772019434406) + t2*Scalar(0.4671732901457581);
-  const Scalar t17 = t9*s5 + (t12*c5 + t1*Scalar(40));
-  const Scalar t18 = t13*c4 - t6*s4;
-  const Scalar t19 = t6*c4 + t13*s4;
-  const Scalar t20 = t19*Scalar(0.0032311265187977517);
+  const Scalar t35 = t29*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t32*(s5*Scalar(4e-05)));
+  const Scalar t36 = t29*(s5*Scalar(0.15135)) + (t32*(c5*Scalar(0.025)) + c23);
+  const Scalar t37 = t33*c4 - t26*s4;
+  const Scalar t38 = t26*c4 + t33*s4;
   // Link 3, inward
-  const Scalar t21 = t16*c4 + t11*s4;
-  const Scalar t22 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042) - t20
-      - t21*Scalar(0.0016684841597440657);
-  const Scalar t23 = t17*Scalar(0.09256173867969936)
-      + (c2*Scalar(25.354800714576623) - t0*Scalar(26.086672498056203) - t20*Scalar(41.87030017771854));
-  const Scalar t24 = t11*c4 - t16*s4;
-  const Scalar t25 = t24*Scalar(0.5163784673974576)
-      + (t18 - (t14*Scalar(0.04701250578971746) + (t0*Scalar(3.061730249022181) + t1*Scalar(111.35690592674078))));
-  const Scalar t26 = t18*s3 + t14*c3;
-  const Scalar t27 = t20 + (t0 - t1*Scalar(0.028468692852254496));
+  const Scalar t39 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
+      + (t1*Scalar(0.00380751875) + t34*Scalar(5.8464e-05)) - t37*Scalar(0.001243584) - t31*c4
+      + t35*s4;
+  const Scalar t40 = t37*s3 + t34*c3;
+  const Scalar t41 = c23 - s23*Scalar(35.12630541871921) - t38*Scalar(0.11349753694581281);
+  const Scalar t42 = t37*c3 - t34*s3;
+  const Scalar t43 = t36*Scalar(0.14602637145001907)
+      + (c2 - s23*Scalar(1.0288652153774895) - t38*Scalar(0.005335803612783696));
+  const Scalar t44 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
+      - t38*Scalar(0.001243584) - t31*s4 - t35*c4;
   // Link 2, inward
-  const Scalar t28 = t18 - t23;
-  const Scalar t29 = t14*s3 - t28*c3;
-  const Scalar t30 = t22*s3 + t27;
-  const Scalar t31 = t29*Scalar(0.060872210953346856) - s2 - t30*Scalar(54.21403735632184);
-  const Scalar t32 = t23*s3 - t26;
-  const Scalar t33 = t22*(c3*Scalar(54.21403735632184))
-      + (t32*Scalar(0.060872210953346856) + (s2*Scalar(225.6396779918864) + c2));
-  // Link 5, outward
-  const Scalar t34 = c5*Scalar(0.19472749729813185)*s4;
-  const Scalar t35 = c4 - c4*s3;
-  const Scalar t36 = s3*s4 - s4;
-  const Scalar t37 = t34 - t36;
-  const Scalar t38 = c3*s5 + s5*Scalar(0.04701250578971746) - t35*c5;
-  const Scalar t39 = c4*Scalar(0.5163784673974576) - t38;
-  // Link 6, outward
-  const Scalar t40 = s4*Scalar(4e-05)*s5;
-  // Link 5, inward
-  const Scalar t41 = c4*s5;
-  // Link 4, inward
-  const Scalar t42 = t40*(s5*Scalar(804.1274252483146));
-  const Scalar t43 = t42 + s4*Scalar(0.24123822757449437);
-  const Scalar t44 = t37*c5 + t43;
-  // Link 3, inward
-  const Scalar t45 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t46 = t39*c4 + c5;
-  const Scalar t47 = t46 + t44*s4;
-  const Scalar t48 = t47*Scalar(0.11349753694581281)
-      + (Scalar(32.73273025963032) - t41*Scalar(0.005335803612783696) + t45);
-  const Scalar t49 = t41*c3 + c5*s3;
-  const Scalar t50 = t45 - t49*Scalar(0.11349753694581281);
-  // Link 5, outward
-  const Scalar t51 = t34 + s4;
-  const Scalar t52 = c4*c5 - s5*Scalar(0.04701250578971746);
-  const Scalar t53 = t52 + c4*Scalar(0.5163784673974576);
-  // Link 4, inward
-  const Scalar t54 = t43 + t51*c5;
-  const Scalar t55 = t40*c5;
-  const Scalar t56 = t31*c2 - t33*s2;
-  const Scalar t57 = t25 - t26;
-  const Scalar t58 = t48 + t50;
-  const Scalar t59 = t54*s4 + (t53*c4 + c5);
-  M[0] = t56*Scalar(0.0070992) + Scalar(3.937572254267);
-  M[6] = t57*Scalar(0.001243584) - (c2*Scalar(0.023751) + s2*Scalar(0.6903913435));
-  M[7] = t58*Scalar(0.010956925) + Scalar(4.072928847);
-  M[12] = t25*Scalar(0.001243584);
-  M[13] = t48*Scalar(0.010956925);
-  M[14] = t59*Scalar(0.001243584) + (Scalar(0.935523402438) - t41*Scalar(5.8464e-05));
-  M[18] = t17*Scalar(4e-05);
-  M[19] = t55 - t37*(s5*Scalar(0.001243584));
-  M[20] = t55 - t51*(s5*Scalar(0.001243584));
+  const Scalar t45 = s2 - t41*Scalar(1.5434027777777777) + t42*Scalar(0.060872210953346856);
+  const Scalar t46 = s2*Scalar(225.6396779918864) + c2 - t40*Scalar(0.060872210953346856);
+  const Scalar t47 = t8*c5;
+  const Scalar t48 = t45*c2 + t46*s2;
+  const Scalar t49 = t21*s4 + c5;
+  M[0] = t43*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t44*s23 - t48*Scalar(0.0070992);
+  M[6] = -(t39 + (t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
+  M[7] = t16 + (t17*Scalar(0.001243584) + Scalar(4.072928847));
+  M[12] = -t39;
+  M[13] = t16;
+  M[14] = t49*Scalar(0.001243584) + (t20*c4 + (Scalar(0.935523402438) - t9*Scalar(5.8464e-05)));
+  M[18] = t36*Scalar(0.0016);
+  M[19] = t47 - t5*(s5*Scalar(0.001243584));
+  M[20] = t47 - t18*(s5*Scalar(0.001243584));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
-  M[24] = t11*Scalar(0.00064216);
-  M[25] = t39*Scalar(0.001243584);
-  M[26] = t53*Scalar(0.001243584);
+  M[24] = t31;
+  M[25] = t7;
+  M[26] = t20;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = t12*Scalar(4e-05);
-  M[31] = t40;
-  M[32] = t40;
+  M[30] = t32*Scalar(4e-05);
+  M[31] = t8;
+  M[32] = t8;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
@@ -632,7 +620,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// 116 mul, 76 add, 0 div, 8 sin/cos, 0 sqrt.
+// 120 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -643,6 +631,8 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -651,104 +641,96 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
+  const Scalar t0 = c2*c3 - s2*s3;
+  const Scalar t1 = c2*s3 + c3*s2;
+  // Link 5, outward
+  const Scalar t2 = c5*Scalar(0.19472749729813185)*s4;
+  const Scalar t3 = c4 - c4*s3;
+  const Scalar t4 = s3*s4 - s4;
+  const Scalar t5 = t2 - t4;
+  const Scalar t6 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
+  const Scalar t7 = c4*Scalar(0.00064216) - t6*Scalar(0.001243584);
+  // Link 6, outward
+  const Scalar t8 = s4*Scalar(4e-05)*s5;
+  // Link 5, inward
+  const Scalar t9 = c4*s5;
+  // Link 4, inward
+  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
+  const Scalar t11 = t10 + s4;
+  const Scalar t12 = t11*Scalar(0.24123822757449437);
+  const Scalar t13 = t12 + t5*c5;
+  // Link 3, inward
+  const Scalar t14 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t15 = t13*s4 + c5;
+  const Scalar t16 = t15*Scalar(0.001243584)
+      + (t7*c4 + (Scalar(0.3586500705) - t9*Scalar(5.8464e-05) + t14*Scalar(0.010956925)));
+  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  // Link 5, outward
+  const Scalar t18 = t2 + s4;
+  const Scalar t19 = c4*c5 - s5*Scalar(0.04701250578971746);
+  const Scalar t20 = t19*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  // Link 4, inward
+  const Scalar t21 = t12 + t18*c5;
   // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
-  const Scalar t4 = c2 - t0;
-  const Scalar t5 = t4*Scalar(2.8777074308563813) + t1*Scalar(0.13528823725424857);
+  const Scalar t22 = c4*s23;
+  const Scalar t23 = s23*s4;
+  const Scalar t24 = c2 - s23;
+  const Scalar t25 = t24*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t6 = t2*c5 + t1*s5;
-  const Scalar t7 = t5*s4 + t1*c4;
-  const Scalar t8 = t5*c4 - t1*s4;
-  const Scalar t9 = t6*Scalar(6.054) - t8*Scalar(10.8036);
-  const Scalar t10 = t7*c5 - t0*s5;
-  const Scalar t11 = t3 - t10*Scalar(0.6729537809891616);
+  const Scalar t26 = t22*c5 + c23*s5;
+  const Scalar t27 = t25*s4 + t0*c4;
+  const Scalar t28 = t25*c4 - t0*s4;
+  const Scalar t29 = t26 - t28*Scalar(1.7845391476709613);
+  const Scalar t30 = t27*c5 - t1*s5;
+  const Scalar t31 = t23*Scalar(0.00064216) - t30*Scalar(0.000432144);
   // Link 6, outward
-  const Scalar t12 = t1*c5 - t2*s5;
+  const Scalar t32 = c23*c5 - t22*s5;
   // Link 5, inward
-  const Scalar t13 = t3*c5;
-  const Scalar t14 = t3*s5;
+  const Scalar t33 = t23*c5;
+  const Scalar t34 = t23*s5;
   // Link 4, inward
-  const Scalar t15 = t9*c5 - t12*s5;
-  const Scalar t16 = t15*Scalar(0.062289772019434406) + t2*Scalar(0.4671732901457581);
-  const Scalar t17 = t9*s5 + (t12*c5 + t1*Scalar(40));
-  const Scalar t18 = t13*c4 - t6*s4;
-  const Scalar t19 = t6*c4 + t13*s4;
-  const Scalar t20 = t19*Scalar(0.0032311265187977517);
+  const Scalar t35 = t29*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t32*(s5*Scalar(4e-05)));
+  const Scalar t36 = t29*(s5*Scalar(0.15135)) + (t32*(c5*Scalar(0.025)) + c23);
+  const Scalar t37 = t33*c4 - t26*s4;
+  const Scalar t38 = t26*c4 + t33*s4;
   // Link 3, inward
-  const Scalar t21 = t16*c4 + t11*s4;
-  const Scalar t22 = c2 - t0*Scalar(0.8447385577351252) + t1*Scalar(0.02929044780295042) - t20
-      - t21*Scalar(0.0016684841597440657);
-  const Scalar t23 = t17*Scalar(0.09256173867969936)
-      + (c2*Scalar(25.354800714576623) - t0*Scalar(26.086672498056203) - t20*Scalar(41.87030017771854));
-  const Scalar t24 = t11*c4 - t16*s4;
-  const Scalar t25 = t24*Scalar(0.5163784673974576)
-      + (t18 - (t14*Scalar(0.04701250578971746) + (t0*Scalar(3.061730249022181) + t1*Scalar(111.35690592674078))));
-  const Scalar t26 = t18*s3 + t14*c3;
-  const Scalar t27 = t20 + (t0 - t1*Scalar(0.028468692852254496));
+  const Scalar t39 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
+      + (t1*Scalar(0.00380751875) + t34*Scalar(5.8464e-05)) - t37*Scalar(0.001243584) - t31*c4
+      + t35*s4;
+  const Scalar t40 = t37*s3 + t34*c3;
+  const Scalar t41 = c23 - s23*Scalar(35.12630541871921) - t38*Scalar(0.11349753694581281);
+  const Scalar t42 = t37*c3 - t34*s3;
+  const Scalar t43 = t36*Scalar(0.14602637145001907)
+      + (c2 - s23*Scalar(1.0288652153774895) - t38*Scalar(0.005335803612783696));
+  const Scalar t44 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
+      - t38*Scalar(0.001243584) - t31*s4 - t35*c4;
   // Link 2, inward
-  const Scalar t28 = t18 - t23;
-  const Scalar t29 = t14*s3 - t28*c3;
-  const Scalar t30 = t22*s3 + t27;
-  const Scalar t31 = t29*Scalar(0.060872210953346856) - s2 - t30*Scalar(54.21403735632184);
-  const Scalar t32 = t23*s3 - t26;
-  const Scalar t33 = t22*(c3*Scalar(54.21403735632184))
-      + (t32*Scalar(0.060872210953346856) + (s2*Scalar(225.6396779918864) + c2));
-  // Link 5, outward
-  const Scalar t34 = c5*Scalar(0.19472749729813185)*s4;
-  const Scalar t35 = c4 - c4*s3;
-  const Scalar t36 = s3*s4 - s4;
-  const Scalar t37 = t34 - t36;
-  const Scalar t38 = c3*s5 + s5*Scalar(0.04701250578971746) - t35*c5;
-  const Scalar t39 = c4*Scalar(0.5163784673974576) - t38;
-  // Link 6, outward
-  const Scalar t40 = s4*Scalar(4e-05)*s5;
-  // Link 5, inward
-  const Scalar t41 = c4*s5;
-  // Link 4, inward
-  const Scalar t42 = t40*(s5*Scalar(804.1274252483146));
-  const Scalar t43 = t42 + s4*Scalar(0.24123822757449437);
-  const Scalar t44 = t37*c5 + t43;
-  // Link 3, inward
-  const Scalar t45 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t46 = t39*c4 + c5;
-  const Scalar t47 = t46 + t44*s4;
-  const Scalar t48 = t47*Scalar(0.11349753694581281)
-      + (Scalar(32.73273025963032) - t41*Scalar(0.005335803612783696) + t45);
-  const Scalar t49 = t41*c3 + c5*s3;
-  const Scalar t50 = t45 - t49*Scalar(0.11349753694581281);
-  // Link 5, outward
-  const Scalar t51 = t34 + s4;
-  const Scalar t52 = c4*c5 - s5*Scalar(0.04701250578971746);
-  const Scalar t53 = t52 + c4*Scalar(0.5163784673974576);
-  // Link 4, inward
-  const Scalar t54 = t43 + t51*c5;
-  const Scalar t55 = t40*c5;
-  const Scalar t56 = t31*c2 - t33*s2;
-  const Scalar t57 = t25 - t26;
-  const Scalar t58 = t48 + t50;
-  const Scalar t59 = t54*s4 + (t53*c4 + c5);
-  M[0] = t56*Scalar(0.0070992) + Scalar(3.937572254267);
-  M[6] = t57*Scalar(0.001243584) - (c2*Scalar(0.023751) + s2*Scalar(0.6903913435));
-  M[7] = t58*Scalar(0.010956925) + Scalar(4.072928847);
-  M[12] = t25*Scalar(0.001243584);
-  M[13] = t48*Scalar(0.010956925);
-  M[14] = t59*Scalar(0.001243584) + (Scalar(0.935523402438) - t41*Scalar(5.8464e-05));
-  M[18] = t17*Scalar(4e-05);
-  M[19] = t55 - t37*(s5*Scalar(0.001243584));
-  M[20] = t55 - t51*(s5*Scalar(0.001243584));
+  const Scalar t45 = s2 - t41*Scalar(1.5434027777777777) + t42*Scalar(0.060872210953346856);
+  const Scalar t46 = s2*Scalar(225.6396779918864) + c2 - t40*Scalar(0.060872210953346856);
+  const Scalar t47 = t8*c5;
+  const Scalar t48 = t45*c2 + t46*s2;
+  const Scalar t49 = t21*s4 + c5;
+  M[0] = t43*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t44*s23 - t48*Scalar(0.0070992);
+  M[6] = -(t39 + (t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
+  M[7] = t16 + (t17*Scalar(0.001243584) + Scalar(4.072928847));
+  M[12] = -t39;
+  M[13] = t16;
+  M[14] = t49*Scalar(0.001243584) + (t20*c4 + (Scalar(0.935523402438) - t9*Scalar(5.8464e-05)));
+  M[18] = t36*Scalar(0.0016);
+  M[19] = t47 - t5*(s5*Scalar(0.001243584));
+  M[20] = t47 - t18*(s5*Scalar(0.001243584));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
-  M[24] = t11*Scalar(0.00064216);
-  M[25] = t39*Scalar(0.001243584);
-  M[26] = t53*Scalar(0.001243584);
+  M[24] = t31;
+  M[25] = t7;
+  M[26] = t20;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = t12*Scalar(4e-05);
-  M[31] = t40;
-  M[32] = t40;
+  M[30] = t32*Scalar(4e-05);
+  M[31] = t8;
+  M[32] = t8;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
@@ -770,7 +752,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// From a precomputed State (see make_state): 28 mul, 12 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 22 mul, 10 add, 0 div, 0 sqrt.
 template <class Scalar>
 void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar c2 = x.c[1];
@@ -781,34 +763,31 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 5, outward
-  const Scalar t2 = t0*s4;
+  const Scalar t2 = t0*(s4*Scalar(0.0282528));
   const Scalar t3 = t0*(c4*c5) + t1*s5;
+  const Scalar t4 = t3*Scalar(0.0282528);
   // Link 5, inward
-  const Scalar t4 = t2*c5;
-  const Scalar t5 = t2*s5;
-  // Link 4, inward
-  const Scalar t6 = t4*c4 - t3*s4;
+  const Scalar t5 = t2*c5;
+  const Scalar t6 = t2*s5;
   // Link 3, inward
-  const Scalar t7 = t3*c4 + t4*s4;
-  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.7439473) - t1*Scalar(0.24892875));
-  // Link 2, inward
-  const Scalar t9 = t6*s3 + t5*c3;
-  const Scalar t10 = t6*c3 - t5*s3;
-  const Scalar t11 = t10*s2 + t9*c2;
-  g[0] = t11*Scalar(0.0282528);
-  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t8;
-  g[2] = -t8;
-  g[3] = t5*Scalar(0.0282528);
-  g[4] = -t3*Scalar(0.0282528);
+  const Scalar t7 = t4*c4 + (t5*s4 + (t0*Scalar(8.7439473) - t1*Scalar(0.24892875)));
+  const Scalar t8 = t5*c4 - t4*s4;
+  g[0] = t8*s23 + t6*c23;
+  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t7;
+  g[2] = -t7;
+  g[3] = t6;
+  g[4] = -t4;
   g[5] = Scalar(0);
 }
 
 // G(q), the gravity torques: tau at qd = qdd = 0.
-// 28 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
+// 26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void gravity(const Scalar* q, Scalar* g) {
   State<Scalar> x;
@@ -819,6 +798,8 @@ void gravity(const Scalar* q, Scalar* g) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -827,34 +808,31 @@ void gravity(const Scalar* q, Scalar* g) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
   // Link 3, outward
   const Scalar t0 = c2*s3 + c3*s2;
   const Scalar t1 = c2*c3 - s2*s3;
   // Link 5, outward
-  const Scalar t2 = t0*s4;
+  const Scalar t2 = t0*(s4*Scalar(0.0282528));
   const Scalar t3 = t0*(c4*c5) + t1*s5;
+  const Scalar t4 = t3*Scalar(0.0282528);
   // Link 5, inward
-  const Scalar t4 = t2*c5;
-  const Scalar t5 = t2*s5;
-  // Link 4, inward
-  const Scalar t6 = t4*c4 - t3*s4;
+  const Scalar t5 = t2*c5;
+  const Scalar t6 = t2*s5;
   // Link 3, inward
-  const Scalar t7 = t3*c4 + t4*s4;
-  const Scalar t8 = t7*Scalar(0.0282528) + (t0*Scalar(8.7439473) - t1*Scalar(0.24892875));
-  // Link 2, inward
-  const Scalar t9 = t6*s3 + t5*c3;
-  const Scalar t10 = t6*c3 - t5*s3;
-  const Scalar t11 = t10*s2 + t9*c2;
-  g[0] = t11*Scalar(0.0282528);
-  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t8;
-  g[2] = -t8;
-  g[3] = t5*Scalar(0.0282528);
-  g[4] = -t3*Scalar(0.0282528);
+  const Scalar t7 = t4*c4 + (t5*s4 + (t0*Scalar(8.7439473) - t1*Scalar(0.24892875)));
+  const Scalar t8 = t5*c4 - t4*s4;
+  g[0] = t8*s23 + t6*c23;
+  g[1] = c2*Scalar(37.2347379) - s2*Scalar(1.024164) - t7;
+  g[2] = -t7;
+  g[3] = t6;
+  g[4] = -t4;
   g[5] = Scalar(0);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 143 mul, 98 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 141 mul, 96 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -885,107 +863,98 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
   const Scalar t12 = t9 + qd[5];
-  const Scalar t13 = t12*Scalar(0.6841817186644773);
-  const Scalar t14 = t1*qd[1];
-  const Scalar t15 = t0*qd[1];
+  const Scalar t13 = t1*qd[1];
+  const Scalar t14 = t0*qd[1];
   // Link 3, outward
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t18*Scalar(2.8777074308563813);
-  const Scalar t20 = t0*t1;
-  const Scalar t21 = t20*Scalar(2.8777074308563813);
-  const Scalar t22 = t19*c3 - t21*s3;
-  const Scalar t23 = t22*Scalar(0.34749884205650766);
-  const Scalar t24 = t19*s3 + t21*c3;
-  const Scalar t25 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t15*Scalar(2);
-  const Scalar t26 = t4*t2;
-  const Scalar t27 = t3*t2;
+  const Scalar t15 = (t1*t1);
+  const Scalar t16 = (qd[1]*qd[1]);
+  const Scalar t17 = t15 + t16;
+  const Scalar t18 = t0*t1;
+  const Scalar t19 = t17*c3 - t18*s3;
+  const Scalar t20 = t17*s3 + t18*c3;
+  const Scalar t21 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t14*Scalar(2);
+  const Scalar t22 = t4*t2;
+  const Scalar t23 = t3*t2;
   // Link 4, outward
-  const Scalar t28 = t26*c4 - t6*qd[3];
-  const Scalar t29 = t5*qd[3] + t26*s4;
-  const Scalar t30 = t26*Scalar(2);
-  const Scalar t31 = t25 - t30;
-  const Scalar t32 = t27*Scalar(2);
-  const Scalar t33 = t32 - t31*Scalar(21.27093596059113);
-  const Scalar t34 = t3*t4;
-  const Scalar t35 = t23 - t34;
-  const Scalar t36 = (t4*t4);
-  const Scalar t37 = (t2*t2);
-  const Scalar t38 = t36 + t37;
-  const Scalar t39 = t35*Scalar(21.27093596059113) + t38;
+  const Scalar t24 = t22*c4 - t6*qd[3];
+  const Scalar t25 = t5*qd[3] + t22*s4;
+  const Scalar t26 = t22*Scalar(2);
+  const Scalar t27 = t21 - t26;
+  const Scalar t28 = t23*Scalar(2);
+  const Scalar t29 = t28 - t27*Scalar(21.27093596059113);
+  const Scalar t30 = t3*t4;
+  const Scalar t31 = t19 - t30;
+  const Scalar t32 = (t4*t4);
+  const Scalar t33 = (t2*t2);
+  const Scalar t34 = t32 + t33;
+  const Scalar t35 = t31*Scalar(21.27093596059113) + t34;
   // Link 5, outward
-  const Scalar t40 = t28*c5 - t27*s5 + t9*qd[4];
-  const Scalar t41 = t39*c4 + t33*s4;
-  const Scalar t42 = (t3*t3);
-  const Scalar t43 = t42 + t37;
-  const Scalar t44 = t43*Scalar(21.27093596059113) - t34 - t24*Scalar(7.391625615763547);
-  const Scalar t45 = t8*t9;
-  const Scalar t46 = t45 - t29;
-  const Scalar t47 = t9*t10;
-  const Scalar t48 = t40 + t47;
-  const Scalar t49 = t33*c4 - t39*s4;
-  const Scalar t50 = t41*c5 + t44*s5;
+  const Scalar t36 = t24*c5 - t23*s5 + t9*qd[4];
+  const Scalar t37 = t35*c4 + t29*s4;
+  const Scalar t38 = (t3*t3);
+  const Scalar t39 = t38 + t33;
+  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t20;
+  const Scalar t41 = t8*t9;
+  const Scalar t42 = t41 - t25;
+  const Scalar t43 = t9*t10;
+  const Scalar t44 = t36 + t43;
+  const Scalar t45 = t29*c4 - t35*s4;
+  const Scalar t46 = t37*c5 + t40*(s5*Scalar(21.27093596059113));
   // Link 6, outward
-  const Scalar t51 = t28*s5 + t27*c5 + t8*qd[4];
+  const Scalar t47 = t24*s5 + t23*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t52 = t13*t10 - t49;
-  const Scalar t53 = t40*Scalar(0.3771022798056559) + t47 - t52*Scalar(0.09104273078360534);
-  const Scalar t54 = t51*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t55 = t50 + t13*t8;
-  const Scalar t56 = t45*Scalar(0.3771022798056559) - t29 - t55*Scalar(0.09104273078360534);
-  const Scalar t57 = t11*s5 + t46*c5;
-  const Scalar t58 = t11*c5 - t46*s5;
+  const Scalar t48 = t45*Scalar(0.09104273078360534)
+      + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t49 = t47*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t50 = t41 - t25*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t46*Scalar(0.24142715559960357);
+  const Scalar t51 = t11*s5 + t42*c5;
+  const Scalar t52 = t11*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t59 = t54*s5 + t28;
-  const Scalar t60 = t53*c5 + (t59*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763)));
-  const Scalar t61 = t5*(t7*Scalar(2.0244175906316184)) - t56;
-  const Scalar t62 = t54*c5 - t5*t6;
-  const Scalar t63 = t62*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t53*s5;
-  const Scalar t64 = t48*s4 + t57*c4;
-  const Scalar t65 = t64*Scalar(0.0032311265187977517);
-  const Scalar t66 = t48*c4 - t57*s4;
-  const Scalar t67 = t66*Scalar(0.0032311265187977517);
+  const Scalar t53 = t49*s5 + t24;
+  const Scalar t54 = t48*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t53*Scalar(0.0007794712344637158);
+  const Scalar t55 = t5*(t7*Scalar(0.1153177549691086)) - t50*Scalar(0.021481036571784105);
+  const Scalar t56 = t49*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
+      - t48*(s5*Scalar(2.1405333333333334));
+  const Scalar t57 = t44*s4 + t51*c4;
+  const Scalar t58 = t44*c4 - t51*s4;
   // Link 3, inward
-  const Scalar t68 = t38*Scalar(0.028468692852254496) - t34 - t65;
-  const Scalar t69 = t58*Scalar(0.0032311265187977517) + (t43 - t34*Scalar(0.028468692852254496));
-  const Scalar t70 = t36 - t37;
-  const Scalar t71 = t25 - t67;
-  const Scalar t72 = t60*c4
-      + (t32*Scalar(17.5551248909929) + t26*Scalar(1064.7968045346954) - t70*Scalar(7.377600597981812) - t71*Scalar(599.3464152236203))
-      + t61*s4;
-  const Scalar t73 = t63
-      + (t67*Scalar(28.176776815746855) + (t27*Scalar(52.214751775258506) - t34*Scalar(7.377600597981812) + t30*Scalar(17.5551248909929) - t25*Scalar(17.062609007101035)));
-  const Scalar t74 = t61*c4 - t60*s4;
-  const Scalar t75 = t36 - t42;
-  const Scalar t76 = t74*Scalar(0.0016684841597440657)
-      + (t23 + (t75*Scalar(0.02929044780295042) - t34*Scalar(0.8447385577351252)) + t24*Scalar(0.009892837801020814) - t58*Scalar(0.00015190335417228893) - t65);
-  const Scalar t77 = t68*s3 + t69*c3;
-  const Scalar t78 = t67 + t30;
-  const Scalar t79 = t78*Scalar(35.12630541871921) + t32;
-  const Scalar t80 = t68*c3 - t69*s3;
+  const Scalar t59 = t34*Scalar(0.028468692852254496) - t30 - t57*Scalar(0.0032311265187977517);
+  const Scalar t60 = t52*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
+  const Scalar t61 = t32 - t38;
+  const Scalar t62 = t55*c4 + t61;
+  const Scalar t63 = t62*Scalar(0.02929044780295042)
+      + (t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496) - t52*Scalar(0.00015190335417228893) - t57*Scalar(0.0032311265187977517) - t54*s4);
+  const Scalar t64 = t59*s3 + t60*c3;
+  const Scalar t65 = t58*Scalar(0.11349753694581281) + (t26*Scalar(35.12630541871921) + t28);
+  const Scalar t66 = t59*c3 - t60*s3;
+  const Scalar t67 = t56*Scalar(0.026611789608255828)
+      + (t58*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
+  const Scalar t68 = t32 - t33;
+  const Scalar t69 = t54*c4 - t21;
+  const Scalar t70 = t55*s4
+      + (t58*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t68*Scalar(0.42025338149357605)))
+      + t69*Scalar(34.14082320377739);
   // Link 2, inward
-  const Scalar t81 = (t0*t0);
-  const Scalar t82 = t81 - t17;
-  const Scalar t83 = t73*c3
-      + (t79*Scalar(17.062609007101035) + (t14*Scalar(22.11037747601844) + t15*Scalar(5216.7297931979565) - t20*Scalar(36.986109380839665) - t82*Scalar(1075.1079847701508)) + t80*Scalar(208.27218528092686))
-      - t72*s3;
-  const Scalar t84 = t16 - t17;
-  const Scalar t85 = t72*c3
-      + (t73*s3 + (t77*Scalar(208.27218528092686) + (t14*Scalar(227.7513392300984) + t15*Scalar(22.11037747601844) - t20*Scalar(1075.1079847701508) - t84*Scalar(36.986109380839665))));
-  const Scalar t86 = t83*c2 - t85*s2;
-  const Scalar t87 = t16 - t81;
-  const Scalar t88 = t76 - t77;
-  v[0] = -t86*Scalar(0.00064216);
-  v[1] = t88*Scalar(0.384876294) + (t87*Scalar(0.0070992) + t20*Scalar(1.601861202));
-  v[2] = t76*Scalar(0.384876294);
-  v[3] = -t63*Scalar(0.00064216);
-  v[4] = -t56*Scalar(0.00064216);
-  v[5] = -t51*Scalar(4e-05);
+  const Scalar t71 = (t0*t0);
+  const Scalar t72 = t66*Scalar(0.19372210813358787)
+      + (t65*Scalar(0.015870600208358492) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t71 - t18*Scalar(0.034402227408577))));
+  const Scalar t73 = t64*Scalar(5.631092017178224)
+      + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t16 - t15 - t18*Scalar(29.06788528904046)));
+  const Scalar t74 = t15 - t71;
+  const Scalar t75 = t67*c23 - t70*s23;
+  const Scalar t76 = t63 - t64;
+  v[0] = t73*(s2*Scalar(0.023751)) - t72*(c2*Scalar(0.6903913435)) - t75*Scalar(0.011273199);
+  v[1] = t76*Scalar(0.384876294) + (t74*Scalar(0.0070992) + t18*Scalar(1.601861202));
+  v[2] = t63*Scalar(0.384876294);
+  v[3] = -t56*Scalar(0.0003);
+  v[4] = -t50*Scalar(0.00024216);
+  v[5] = -t47*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 147 mul, 100 add, 0 div, 8 sin/cos, 0 sqrt.
+// 145 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -1026,108 +995,99 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t11 = (t8*t8) + (t10*t10);
   // Link 6, outward
   const Scalar t12 = t9 + qd[5];
-  const Scalar t13 = t12*Scalar(0.6841817186644773);
-  const Scalar t14 = t1*qd[1];
-  const Scalar t15 = t0*qd[1];
+  const Scalar t13 = t1*qd[1];
+  const Scalar t14 = t0*qd[1];
   // Link 3, outward
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t18*Scalar(2.8777074308563813);
-  const Scalar t20 = t0*t1;
-  const Scalar t21 = t20*Scalar(2.8777074308563813);
-  const Scalar t22 = t19*c3 - t21*s3;
-  const Scalar t23 = t22*Scalar(0.34749884205650766);
-  const Scalar t24 = t19*s3 + t21*c3;
-  const Scalar t25 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t15*Scalar(2);
-  const Scalar t26 = t4*t2;
-  const Scalar t27 = t3*t2;
+  const Scalar t15 = (t1*t1);
+  const Scalar t16 = (qd[1]*qd[1]);
+  const Scalar t17 = t15 + t16;
+  const Scalar t18 = t0*t1;
+  const Scalar t19 = t17*c3 - t18*s3;
+  const Scalar t20 = t17*s3 + t18*c3;
+  const Scalar t21 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t14*Scalar(2);
+  const Scalar t22 = t4*t2;
+  const Scalar t23 = t3*t2;
   // Link 4, outward
-  const Scalar t28 = t26*c4 - t6*qd[3];
-  const Scalar t29 = t5*qd[3] + t26*s4;
-  const Scalar t30 = t26*Scalar(2);
-  const Scalar t31 = t25 - t30;
-  const Scalar t32 = t27*Scalar(2);
-  const Scalar t33 = t32 - t31*Scalar(21.27093596059113);
-  const Scalar t34 = t3*t4;
-  const Scalar t35 = t23 - t34;
-  const Scalar t36 = (t4*t4);
-  const Scalar t37 = (t2*t2);
-  const Scalar t38 = t36 + t37;
-  const Scalar t39 = t35*Scalar(21.27093596059113) + t38;
+  const Scalar t24 = t22*c4 - t6*qd[3];
+  const Scalar t25 = t5*qd[3] + t22*s4;
+  const Scalar t26 = t22*Scalar(2);
+  const Scalar t27 = t21 - t26;
+  const Scalar t28 = t23*Scalar(2);
+  const Scalar t29 = t28 - t27*Scalar(21.27093596059113);
+  const Scalar t30 = t3*t4;
+  const Scalar t31 = t19 - t30;
+  const Scalar t32 = (t4*t4);
+  const Scalar t33 = (t2*t2);
+  const Scalar t34 = t32 + t33;
+  const Scalar t35 = t31*Scalar(21.27093596059113) + t34;
   // Link 5, outward
-  const Scalar t40 = t28*c5 - t27*s5 + t9*qd[4];
-  const Scalar t41 = t39*c4 + t33*s4;
-  const Scalar t42 = (t3*t3);
-  const Scalar t43 = t42 + t37;
-  const Scalar t44 = t43*Scalar(21.27093596059113) - t34 - t24*Scalar(7.391625615763547);
-  const Scalar t45 = t8*t9;
-  const Scalar t46 = t45 - t29;
-  const Scalar t47 = t9*t10;
-  const Scalar t48 = t40 + t47;
-  const Scalar t49 = t33*c4 - t39*s4;
-  const Scalar t50 = t41*c5 + t44*s5;
+  const Scalar t36 = t24*c5 - t23*s5 + t9*qd[4];
+  const Scalar t37 = t35*c4 + t29*s4;
+  const Scalar t38 = (t3*t3);
+  const Scalar t39 = t38 + t33;
+  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t20;
+  const Scalar t41 = t8*t9;
+  const Scalar t42 = t41 - t25;
+  const Scalar t43 = t9*t10;
+  const Scalar t44 = t36 + t43;
+  const Scalar t45 = t29*c4 - t35*s4;
+  const Scalar t46 = t37*c5 + t40*(s5*Scalar(21.27093596059113));
   // Link 6, outward
-  const Scalar t51 = t28*s5 + t27*c5 + t8*qd[4];
+  const Scalar t47 = t24*s5 + t23*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t52 = t13*t10 - t49;
-  const Scalar t53 = t40*Scalar(0.3771022798056559) + t47 - t52*Scalar(0.09104273078360534);
-  const Scalar t54 = t51*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t55 = t50 + t13*t8;
-  const Scalar t56 = t45*Scalar(0.3771022798056559) - t29 - t55*Scalar(0.09104273078360534);
-  const Scalar t57 = t11*s5 + t46*c5;
-  const Scalar t58 = t11*c5 - t46*s5;
+  const Scalar t48 = t45*Scalar(0.09104273078360534)
+      + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t49 = t47*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t50 = t41 - t25*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t46*Scalar(0.24142715559960357);
+  const Scalar t51 = t11*s5 + t42*c5;
+  const Scalar t52 = t11*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t59 = t54*s5 + t28;
-  const Scalar t60 = t53*c5 + (t59*Scalar(0.4671732901457581) - t6*(t7*Scalar(2.4915908807773763)));
-  const Scalar t61 = t5*(t7*Scalar(2.0244175906316184)) - t56;
-  const Scalar t62 = t54*c5 - t5*t6;
-  const Scalar t63 = t62*Scalar(0.4671732901457581) + t27*Scalar(2.4915908807773763) - t53*s5;
-  const Scalar t64 = t48*s4 + t57*c4;
-  const Scalar t65 = t64*Scalar(0.0032311265187977517);
-  const Scalar t66 = t48*c4 - t57*s4;
-  const Scalar t67 = t66*Scalar(0.0032311265187977517);
+  const Scalar t53 = t49*s5 + t24;
+  const Scalar t54 = t48*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t53*Scalar(0.0007794712344637158);
+  const Scalar t55 = t5*(t7*Scalar(0.1153177549691086)) - t50*Scalar(0.021481036571784105);
+  const Scalar t56 = t49*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
+      - t48*(s5*Scalar(2.1405333333333334));
+  const Scalar t57 = t44*s4 + t51*c4;
+  const Scalar t58 = t44*c4 - t51*s4;
   // Link 3, inward
-  const Scalar t68 = t38*Scalar(0.028468692852254496) - t34 - t65;
-  const Scalar t69 = t58*Scalar(0.0032311265187977517) + (t43 - t34*Scalar(0.028468692852254496));
-  const Scalar t70 = t36 - t37;
-  const Scalar t71 = t25 - t67;
-  const Scalar t72 = t60*c4
-      + (t32*Scalar(17.5551248909929) + t26*Scalar(1064.7968045346954) - t70*Scalar(7.377600597981812) - t71*Scalar(599.3464152236203))
-      + t61*s4;
-  const Scalar t73 = t63
-      + (t67*Scalar(28.176776815746855) + (t27*Scalar(52.214751775258506) - t34*Scalar(7.377600597981812) + t30*Scalar(17.5551248909929) - t25*Scalar(17.062609007101035)));
-  const Scalar t74 = t61*c4 - t60*s4;
-  const Scalar t75 = t36 - t42;
-  const Scalar t76 = t74*Scalar(0.0016684841597440657)
-      + (t23 + (t75*Scalar(0.02929044780295042) - t34*Scalar(0.8447385577351252)) + t24*Scalar(0.009892837801020814) - t58*Scalar(0.00015190335417228893) - t65);
-  const Scalar t77 = t68*s3 + t69*c3;
-  const Scalar t78 = t67 + t30;
-  const Scalar t79 = t78*Scalar(35.12630541871921) + t32;
-  const Scalar t80 = t68*c3 - t69*s3;
+  const Scalar t59 = t34*Scalar(0.028468692852254496) - t30 - t57*Scalar(0.0032311265187977517);
+  const Scalar t60 = t52*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
+  const Scalar t61 = t32 - t38;
+  const Scalar t62 = t55*c4 + t61;
+  const Scalar t63 = t62*Scalar(0.02929044780295042)
+      + (t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496) - t52*Scalar(0.00015190335417228893) - t57*Scalar(0.0032311265187977517) - t54*s4);
+  const Scalar t64 = t59*s3 + t60*c3;
+  const Scalar t65 = t58*Scalar(0.11349753694581281) + (t26*Scalar(35.12630541871921) + t28);
+  const Scalar t66 = t59*c3 - t60*s3;
+  const Scalar t67 = t56*Scalar(0.026611789608255828)
+      + (t58*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
+  const Scalar t68 = t32 - t33;
+  const Scalar t69 = t54*c4 - t21;
+  const Scalar t70 = t55*s4
+      + (t58*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t68*Scalar(0.42025338149357605)))
+      + t69*Scalar(34.14082320377739);
   // Link 2, inward
-  const Scalar t81 = (t0*t0);
-  const Scalar t82 = t81 - t17;
-  const Scalar t83 = t73*c3
-      + (t79*Scalar(17.062609007101035) + (t14*Scalar(22.11037747601844) + t15*Scalar(5216.7297931979565) - t20*Scalar(36.986109380839665) - t82*Scalar(1075.1079847701508)) + t80*Scalar(208.27218528092686))
-      - t72*s3;
-  const Scalar t84 = t16 - t17;
-  const Scalar t85 = t72*c3
-      + (t73*s3 + (t77*Scalar(208.27218528092686) + (t14*Scalar(227.7513392300984) + t15*Scalar(22.11037747601844) - t20*Scalar(1075.1079847701508) - t84*Scalar(36.986109380839665))));
-  const Scalar t86 = t83*c2 - t85*s2;
-  const Scalar t87 = t16 - t81;
-  const Scalar t88 = t76 - t77;
-  v[0] = -t86*Scalar(0.00064216);
-  v[1] = t88*Scalar(0.384876294) + (t87*Scalar(0.0070992) + t20*Scalar(1.601861202));
-  v[2] = t76*Scalar(0.384876294);
-  v[3] = -t63*Scalar(0.00064216);
-  v[4] = -t56*Scalar(0.00064216);
-  v[5] = -t51*Scalar(4e-05);
+  const Scalar t71 = (t0*t0);
+  const Scalar t72 = t66*Scalar(0.19372210813358787)
+      + (t65*Scalar(0.015870600208358492) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t71 - t18*Scalar(0.034402227408577))));
+  const Scalar t73 = t64*Scalar(5.631092017178224)
+      + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t16 - t15 - t18*Scalar(29.06788528904046)));
+  const Scalar t74 = t15 - t71;
+  const Scalar t75 = t67*c23 - t70*s23;
+  const Scalar t76 = t63 - t64;
+  v[0] = t73*(s2*Scalar(0.023751)) - t72*(c2*Scalar(0.6903913435)) - t75*Scalar(0.011273199);
+  v[1] = t76*Scalar(0.384876294) + (t74*Scalar(0.0070992) + t18*Scalar(1.601861202));
+  v[2] = t63*Scalar(0.384876294);
+  v[3] = -t56*Scalar(0.0003);
+  v[4] = -t50*Scalar(0.00024216);
+  v[5] = -t47*Scalar(4e-05);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 944 mul, 783 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 902 mul, 717 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1143,22 +1103,22 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t0 = c5*s4;
   const Scalar t1 = s4*s5;
   // Link 4, inward
-  const Scalar t2 = c4*Scalar(31.0896)*s5;
+  const Scalar t2 = c4*s5;
   const Scalar t3 = c4*s23;
   const Scalar t4 = s23*s4;
   // Link 5, outward
-  const Scalar t5 = c23*s5;
-  const Scalar t6 = t3*c5;
-  const Scalar t7 = t6 + t5;
-  const Scalar t8 = c23*c5;
-  const Scalar t9 = t3*s5;
-  const Scalar t10 = t8 - t9;
+  const Scalar t5 = t3*c5;
+  const Scalar t6 = c23*s5;
+  const Scalar t7 = t5 + t6;
+  const Scalar t8 = t3*s5;
+  const Scalar t9 = c23*c5;
+  const Scalar t10 = t9 - t8;
   // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = t11*Scalar(181.3231631492294) + t12*Scalar(6.237920693102299);
+  const Scalar t13 = t11*Scalar(29.06788528904046) + t12;
   const Scalar t14 = (s2*s2);
-  const Scalar t15 = t11*Scalar(6.237920693102299) + t14*Scalar(181.3231631492294);
+  const Scalar t15 = t14*Scalar(29.06788528904046) + t11;
   const Scalar t16 = t14 - t12 - t11*Scalar(225.6396779918864);
   // Link 3, outward
   const Scalar t17 = t11*s3;
@@ -1169,744 +1129,741 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 4, outward
   const Scalar t22 = c3*s4;
   const Scalar t23 = t22*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
-  const Scalar t24 = c4*Scalar(0.75)*s4;
+  const Scalar t24 = c4*Scalar(7.5)*s4;
+  const Scalar t25 = t24*Scalar(0.1);
   // Link 5, outward
-  const Scalar t25 = c3*c4;
-  const Scalar t26 = c4*Scalar(0.04701250578971746) + t25;
-  const Scalar t27 = s3*s5;
-  const Scalar t28 = t26*c5 + (s5 - t27);
-  const Scalar t29 = t0*t1;
-  const Scalar t30 = (t0*t0);
-  const Scalar t31 = (c4*c4);
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = t1*c4;
-  const Scalar t34 = t33 - t23;
-  const Scalar t35 = t0*c4;
-  const Scalar t36 = t28*Scalar(31.0896) + t29*Scalar(6.054);
+  const Scalar t26 = c3*c4;
+  const Scalar t27 = c4*Scalar(0.04701250578971746) + t26;
+  const Scalar t28 = s3*s5;
+  const Scalar t29 = t27*c5 + (s5 - t28);
+  const Scalar t30 = t0*t1;
+  const Scalar t31 = (t0*t0);
+  const Scalar t32 = (c4*c4);
+  const Scalar t33 = t31 + t32;
+  const Scalar t34 = t1*c4;
+  const Scalar t35 = t34 - t23;
+  const Scalar t36 = t0*c4;
+  const Scalar t37 = t29*Scalar(31.0896) + t30*Scalar(6.054);
   // Link 5, inward
-  const Scalar t37 = t33 - t34*Scalar(16.054);
-  const Scalar t38 = t29 - t36;
-  const Scalar t39 = t29*c5;
-  const Scalar t40 = t39 - t32*s5;
-  const Scalar t41 = t29*s5;
-  const Scalar t42 = t32*c5 + t41;
-  const Scalar t43 = t35*(s5*Scalar(10));
-  const Scalar t44 = t37*c5 + t43;
+  const Scalar t38 = t34 - t35*Scalar(16.054);
+  const Scalar t39 = t30 - t37;
+  const Scalar t40 = t30*c5;
+  const Scalar t41 = t40 - t33*s5;
+  const Scalar t42 = t30*s5;
+  const Scalar t43 = t33*c5 + t42;
+  const Scalar t44 = t36*(s5*Scalar(10));
+  const Scalar t45 = t38*c5 + t44;
   // Link 4, inward
-  const Scalar t45 = t35*c5;
-  const Scalar t46 = t24 - t45;
-  const Scalar t47 = -(t37*(s5*Scalar(0.1)) + t46);
-  const Scalar t48 = t40*c4 - t33*s4;
-  const Scalar t49 = t40*s4 + t33*c4;
-  const Scalar t50 = t49*Scalar(21.27093596059113);
-  const Scalar t51 = t47*Scalar(6.841817186644773) - t49;
+  const Scalar t46 = t36*c5;
+  const Scalar t47 = t25 - t46;
+  const Scalar t48 = -(t38*(s5*Scalar(0.1)) + t47);
+  const Scalar t49 = t41*c4 - t34*s4;
+  const Scalar t50 = t41*s4 + t34*c4;
+  const Scalar t51 = t50*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t52 = t48*Scalar(7.391625615763547) + Scalar(65.12586805555556);
-  const Scalar t53 = t42*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
-  const Scalar t54 = t38*s4;
-  const Scalar t55 = t44*c4 + t54;
-  const Scalar t56 = t50 + Scalar(81.03448275862068) - t55*Scalar(0.6841817186644773);
-  const Scalar t57 = t42*Scalar(1.4616) - t48*Scalar(31.0896);
-  const Scalar t58 = t38*c4;
-  const Scalar t59 = t21 - t58;
-  const Scalar t60 = t57 - t44*s4 - t59;
-  const Scalar t61 = t52*c3 - t53*s3;
-  const Scalar t62 = t52*s3 + t53*c3;
-  const Scalar t63 = t62*Scalar(4.206057180939687) + t60;
-  // Link 2, inward
-  const Scalar t64 = t61 + t50;
-  const Scalar t65 = Scalar(11808.828398672687) - t51*c3 + t64 - t56*s3;
-  const Scalar t66 = Scalar(406.25) - t51*s3 + t62 + t56*c3;
-  const Scalar t67 = t65*c2 - t66*s2;
+  const Scalar t52 = t49*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
+  const Scalar t53 = t43*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t54 = t43*Scalar(1.4616) - t49*Scalar(31.0896);
+  const Scalar t55 = t39*c4;
+  const Scalar t56 = t21 - t55;
+  const Scalar t57 = t54 - t45*s4 - t56;
+  const Scalar t58 = t52*s3 + t53*c3;
+  const Scalar t59 = t58*Scalar(9621.90735);
+  const Scalar t60 = t59 + t57;
   // Link 5, outward
-  const Scalar t68 = c4*c5;
-  const Scalar t69 = t68*Scalar(1.4616) + s5*Scalar(31.0896);
-  const Scalar t70 = t33 - s4*Scalar(0.09104273078360534);
-  const Scalar t71 = t29*Scalar(6.054) + t69;
+  const Scalar t61 = c4*c5;
+  const Scalar t62 = t61*Scalar(1.4616) + s5*Scalar(31.0896);
+  const Scalar t63 = t34 - s4*Scalar(0.09104273078360534);
+  const Scalar t64 = t30*Scalar(6.054) + t62;
   // Link 5, inward
-  const Scalar t72 = t33 - t70*Scalar(16.054);
-  const Scalar t73 = t29 - t71;
-  const Scalar t74 = t72*c5 + t43;
+  const Scalar t65 = t34 - t63*Scalar(16.054);
+  const Scalar t66 = t30 - t64;
+  const Scalar t67 = t65*c5 + t44;
   // Link 4, inward
-  const Scalar t75 = -(t72*(s5*Scalar(0.1)) + t46);
-  const Scalar t76 = t49 - t75*Scalar(6.841817186644773);
-  const Scalar t77 = t73*c4;
-  const Scalar t78 = t57 + (t77 - t74*s4);
+  const Scalar t68 = -(t65*(s5*Scalar(0.1)) + t47);
+  const Scalar t69 = t66*c4;
+  const Scalar t70 = t54 + (t69 - t67*s4);
   // Link 3, inward
-  const Scalar t79 = t73*s4;
-  const Scalar t80 = t74*c4 + t79;
-  const Scalar t81 = t50 + Scalar(81.03448275862068) - t80*Scalar(0.6841817186644773);
-  const Scalar t82 = t62*Scalar(4.206057180939687) + t78;
-  // Link 2, inward
-  const Scalar t83 = t64 + t76*c3 - t81*s3;
-  const Scalar t84 = t62 + t76*s3 + t81*c3;
-  const Scalar t85 = t83*c2 - t84*s2;
-  const Scalar t86 = c5*s5;
-  const Scalar t87 = (s5*s5);
+  const Scalar t71 = t59 + t70;
+  const Scalar t72 = c5*s5;
+  const Scalar t73 = (s5*s5);
   // Link 5, inward
-  const Scalar t88 = -t86*Scalar(5.054);
+  const Scalar t74 = -t72*Scalar(5.054);
   // Link 4, inward
-  const Scalar t89 = t88*s4;
-  const Scalar t90 = t89*Scalar(0.6841817186644773) - t1*Scalar(21.27093596059113);
-  const Scalar t91 = t88*c4;
-  const Scalar t92 = t91 - t2;
-  const Scalar t93 = t2*(c3*Scalar(0.23775235499213715));
-  const Scalar t94 = t2*s3;
+  const Scalar t75 = t74*c4;
+  const Scalar t76 = t75 - t2*Scalar(31.0896);
+  const Scalar t77 = t2*s3;
   // Link 3, inward
-  const Scalar t95 = t92 + t94;
-  // Link 2, inward
-  const Scalar t96 = t1*c3;
-  const Scalar t97 = t1*Scalar(21.27093596059113) + t96 + t93;
-  const Scalar t98 = t90*s3 + t97;
-  const Scalar t99 = t1*s3;
-  const Scalar t100 = t94*Scalar(0.23775235499213715) + t99;
-  const Scalar t101 = t90*c3 - t100;
-  const Scalar t102 = t101*s2 + t98*c2;
+  const Scalar t78 = t76 + t77*Scalar(31.0896);
   // Link 4, inward
-  const Scalar t103 = t2 + c5*Scalar(1.4616);
+  const Scalar t79 = t2*Scalar(31.0896) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t104 = t93 + c5*Scalar(7.391625615763547)*s3;
-  const Scalar t105 = c3*Scalar(31.0896)*c5 - t94;
-  const Scalar t106 = t105 + t103;
-  // Link 2, inward
-  const Scalar t107 = t1 - t99;
-  const Scalar t108 = t104 + t96 + t107*Scalar(21.27093596059113);
-  const Scalar t109 = t96*Scalar(21.27093596059113) + t99 - t105*Scalar(0.23775235499213715);
-  const Scalar t110 = t108*c2 - t109*s2;
+  const Scalar t80 = c3*c5 - t77;
+  const Scalar t81 = t80*Scalar(31.0896) + t79;
   // Link 3, outward
-  const Scalar t111 = t12 + Scalar(1);
-  const Scalar t112 = t17 - t111*c3;
-  const Scalar t113 = t111*s3 + t19;
-  const Scalar t114 = Scalar(0.17374942102825383) - s2;
+  const Scalar t82 = t12 + Scalar(1);
+  const Scalar t83 = t17 - t82*c3;
+  const Scalar t84 = t82*s3 + t19;
+  const Scalar t85 = Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t115 = c4*Scalar(0.18805002315886984) + t25;
-  const Scalar t116 = s4*Scalar(0.18805002315886984) + t22;
-  const Scalar t117 = t115*c5 + (s5*Scalar(4) - t27);
+  const Scalar t86 = c4*Scalar(0.18805002315886984) + t26;
+  const Scalar t87 = s4*Scalar(0.18805002315886984) + t22;
+  const Scalar t88 = t86*c5 + (s5*Scalar(4) - t28);
   // Link 5, inward
-  const Scalar t118 = t33*Scalar(60.216) - t116*Scalar(31.0896);
-  const Scalar t119 = t117*Scalar(31.0896) + t29*Scalar(20.216);
-  const Scalar t120 = t118*c5 - t43*Scalar(4);
+  const Scalar t89 = t34*Scalar(15.054) - t87*Scalar(7.7724);
+  const Scalar t90 = t88*Scalar(31.0896) + t30*Scalar(20.216);
+  const Scalar t91 = t89*c5 - t44;
   // Link 4, inward
-  const Scalar t121 = t24 - t45 - t118*(s5*Scalar(0.025));
-  const Scalar t122 = t121*Scalar(6.841817186644773) + t49;
+  const Scalar t92 = t24 - t46*Scalar(10) - t89*s5;
   // Link 3, inward
-  const Scalar t123 = t119*s4 + t120*c4;
-  const Scalar t124 = t123*Scalar(0.17104542966611933) + (t50 + Scalar(81.03448275862068));
-  const Scalar t125 = t119*c4 + t21 - t120*s4 - t57*Scalar(4);
-  // Link 2, inward
-  const Scalar t126 = t122*c3 - t124*s3 + t64;
-  const Scalar t127 = t126*Scalar(4) + Scalar(11808.828398672687);
-  const Scalar t128 = t124*c3 + (t122*s3 + Scalar(101.5625)) + t62;
+  const Scalar t93 = t54 + t91*s4;
+  const Scalar t94 = t90*c4 + t21 - t93*Scalar(4);
   // Link 1, inward
-  const Scalar t129 = t127*c2 - t128*(s2*Scalar(4)) - (t67 + t85);
-  const Scalar t130 = t62*Scalar(16.824228723758747) - t125 - t63 - t82;
-  const Scalar t131 = t125 + t78 + t60;
-  const Scalar t132 = t121*Scalar(4) + t75 + t47;
-  const Scalar t133 = t119 + t73 + t38;
+  const Scalar t95 = t59*Scalar(4) - t94 - (t60 + t71);
+  const Scalar t96 = t57 + t70 + t94;
+  const Scalar t97 = t48 + (t68 + t92*Scalar(0.4));
+  const Scalar t98 = t39 + (t90 + t66);
   // Link 5, outward
-  const Scalar t134 = t0 - s5;
-  const Scalar t135 = t1 + c5;
-  const Scalar t136 = t134*t135;
-  const Scalar t137 = s4 - t136;
-  const Scalar t138 = (t134*t134) + t31;
-  const Scalar t139 = t135*c4;
-  const Scalar t140 = t139 - t68;
+  const Scalar t99 = t0 - s5;
+  const Scalar t100 = t1 + c5;
+  const Scalar t101 = t100*t99;
+  const Scalar t102 = s4 - t101;
+  const Scalar t103 = (t99*t99) + t32;
+  const Scalar t104 = t100*c4;
+  const Scalar t105 = t104 - t61;
   // Link 5, inward
-  const Scalar t141 = t139*Scalar(0.9377102279805656) - t68*Scalar(0.3771022798056559);
-  const Scalar t142 = t141 - t23;
-  const Scalar t143 = t134*c4 + t2*Scalar(0.003216509700993258);
-  const Scalar t144 = s4*Scalar(16.054) - t136*Scalar(5.054);
-  const Scalar t145 = t144 - t28*Scalar(31.0896);
-  const Scalar t146 = t137*c5 + t138*s5;
-  const Scalar t147 = t138*c5 - t137*s5;
+  const Scalar t106 = t104*Scalar(0.9377102279805656) - t61*Scalar(0.3771022798056559);
+  const Scalar t107 = t106 - t23;
+  const Scalar t108 = t99*c4 + t2*Scalar(0.1);
+  const Scalar t109 = s4*Scalar(16.054) - t101*Scalar(5.054);
+  const Scalar t110 = t109 - t29*Scalar(31.0896);
+  const Scalar t111 = t102*c5 + t103*s5;
+  const Scalar t112 = t103*c5 - t102*s5;
   // Link 4, inward
-  const Scalar t148 = t143*(s5*Scalar(10));
-  const Scalar t149 = t148 + c4*Scalar(47.5);
-  const Scalar t150 = t149 - t142*(c5*Scalar(16.054));
-  const Scalar t151 = t145 + s4*Scalar(32.5);
-  const Scalar t152 = t143*c5;
-  const Scalar t153 = t24 - t152;
-  const Scalar t154 = t142*(s5*Scalar(1.6054)) - t153;
-  const Scalar t155 = t146*c4 + t140*s4;
-  const Scalar t156 = t140*c4 - t146*s4;
-  const Scalar t157 = t154*Scalar(0.3216509700993258) - t156*Scalar(0.04701250578971746);
+  const Scalar t113 = t108*(s5*Scalar(10));
+  const Scalar t114 = t113 + c4*Scalar(47.5);
+  const Scalar t115 = t114 - t107*(c5*Scalar(16.054));
+  const Scalar t116 = t110 + s4*Scalar(32.5);
+  const Scalar t117 = t108*c5;
+  const Scalar t118 = t25 - t117;
+  const Scalar t119 = t107*(s5*Scalar(1.6054)) - t118;
+  const Scalar t120 = t111*c4 + t105*s4;
+  const Scalar t121 = t105*c4 - t111*s4;
   // Link 3, inward
-  const Scalar t158 = Scalar(3.061730249022181) - t155*Scalar(0.34749884205650766);
-  const Scalar t159 = t147*Scalar(0.34749884205650766) + Scalar(107.54727183688436);
-  const Scalar t160 = t150*c4 + t151*s4;
-  const Scalar t161 = t156 + Scalar(3.809634089856415) - t160*Scalar(0.03216509700993258);
-  const Scalar t162 = t155*Scalar(31.0896) + t147*Scalar(1.4616);
-  const Scalar t163 = t151*c4 - t21 - t150*s4 + t162;
-  const Scalar t164 = t158*c3 - t159*s3;
-  const Scalar t165 = t158*s3 + t159*c3;
-  // Link 2, inward
-  const Scalar t166 = t164 + t156;
-  const Scalar t167 = Scalar(555.1626134623797) - t157*c3 - t161*s3 + t166;
-  const Scalar t168 = Scalar(19.09883047707272) - t157*s3 + t165 + t161*c3;
+  const Scalar t122 = Scalar(0.028468692852254496) - t120*Scalar(0.0032311265187977517);
+  const Scalar t123 = t112*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t124 = t120*Scalar(31.0896) + t112*Scalar(1.4616);
+  const Scalar t125 = t116*c4 - t21 - t115*s4 + t124;
+  const Scalar t126 = t122*s3 + t123*c3;
+  const Scalar t127 = t126*Scalar(9621.90735);
   // Link 1, inward
-  const Scalar t169 = t67 - t102;
-  const Scalar t170 = t167*c2 - t168*s2;
-  const Scalar t171 = t170*Scalar(0.000621792) - t169*Scalar(2.9232e-05);
-  const Scalar t172 = t165*Scalar(89.46677294235255) + t95;
-  const Scalar t173 = t63 - t163 - t172;
-  const Scalar t174 = t60 - (t163 + t92);
-  const Scalar t175 = t47 - t154;
-  const Scalar t176 = t38 - (t145 + t88);
+  const Scalar t128 = t127 + t78;
+  const Scalar t129 = t60 - t125 - t128;
+  const Scalar t130 = t57 - (t125 + t76);
+  const Scalar t131 = t48 - t119;
+  const Scalar t132 = t39 - (t110 + t74);
   // Link 5, outward
-  const Scalar t177 = c4 + Scalar(1);
-  const Scalar t178 = (t177*t177) + t30;
-  const Scalar t179 = t1*t177;
-  const Scalar t180 = t179 + t1;
+  const Scalar t133 = c4 + Scalar(1);
+  const Scalar t134 = (t133*t133) + t31;
+  const Scalar t135 = t1*t133;
+  const Scalar t136 = t135 + t1;
   // Link 5, inward
-  const Scalar t181 = t23 - t179;
-  const Scalar t182 = t1*Scalar(6.054) - t179 - t181*Scalar(16.054);
-  const Scalar t183 = t0*Scalar(10)*t177 + t0;
-  const Scalar t184 = t39 - t178*s5;
-  const Scalar t185 = t178*c5 + t41;
-  const Scalar t186 = t183*s5;
-  const Scalar t187 = t182*c5 - t186;
+  const Scalar t137 = t23 - t135;
+  const Scalar t138 = t1*Scalar(6.054) - t135 - t137*Scalar(16.054);
+  const Scalar t139 = t0*Scalar(10)*t133 + t0;
+  const Scalar t140 = t40 - t134*s5;
+  const Scalar t141 = t134*c5 + t42;
+  const Scalar t142 = t139*s5;
+  const Scalar t143 = t138*c5 - t142;
   // Link 4, inward
-  const Scalar t188 = t183*c5;
-  const Scalar t189 = t24*Scalar(10) - t188;
-  const Scalar t190 = t182*s5 - t189;
-  const Scalar t191 = t184*c4 - t180*s4;
-  const Scalar t192 = t184*s4 + t180*c4;
-  const Scalar t193 = t192*Scalar(31.0896);
-  const Scalar t194 = t190 - t193*Scalar(0.04701250578971746);
+  const Scalar t144 = t139*c5;
+  const Scalar t145 = t138*s5 + (t144 - t24);
+  const Scalar t146 = t140*c4 - t136*s4;
+  const Scalar t147 = t140*s4 + t136*c4;
   // Link 3, inward
-  const Scalar t195 = t191*Scalar(10.8036) + Scalar(95.18796875);
-  const Scalar t196 = t185*Scalar(10.8036) + Scalar(3343.6016625);
-  const Scalar t197 = t187*c4 - t54 + (t193 + Scalar(118.44));
-  const Scalar t198 = t185*Scalar(1.4616) - t191*Scalar(31.0896);
-  const Scalar t199 = t187*s4 + t198 - t59;
-  const Scalar t200 = t195*c3 - t196*s3;
-  const Scalar t201 = t195*s3 + t196*c3;
-  // Link 2, inward
-  const Scalar t202 = t200 + t193;
-  const Scalar t203 = Scalar(17259.7835875) - t194*c3 - t197*s3 + t202;
-  const Scalar t204 = Scalar(593.775) - t194*s3 + t201 + t197*c3;
+  const Scalar t148 = t146*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
+  const Scalar t149 = t141*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t150 = t141*Scalar(1.4616) - t146*Scalar(31.0896);
+  const Scalar t151 = t143*s4 + t150 - t56;
+  const Scalar t152 = t148*s3 + t149*c3;
+  const Scalar t153 = t152*Scalar(9621.90735);
   // Link 1, inward
-  const Scalar t205 = t203*c2 - t204*s2;
-  const Scalar t206 = t110 - t67 + t205*Scalar(0.6841817186644773);
-  const Scalar t207 = t106 - t199 - t201*Scalar(2.8777074308563813) + t63;
-  const Scalar t208 = t103 - t199 + t60;
-  const Scalar t209 = t47*Scalar(0.0002) - t190*Scalar(2e-05);
+  const Scalar t154 = t60 + (t81 - t151 - t153);
+  const Scalar t155 = t79 - t151 + t57;
+  const Scalar t156 = t48 - t145*Scalar(0.1);
   // Link 6, outward
-  const Scalar t210 = t1 + Scalar(1);
-  const Scalar t211 = t210*(c4*Scalar(0.062289772019434406));
-  const Scalar t212 = t210*t0;
+  const Scalar t157 = t1 + Scalar(1);
+  const Scalar t158 = t157*(c4*Scalar(0.062289772019434406));
+  const Scalar t159 = t157*t0;
   // Link 5, inward
-  const Scalar t213 = t34 - t211;
-  const Scalar t214 = t36 - t212;
-  const Scalar t215 = t213*(c5*Scalar(16.054)) - t43;
+  const Scalar t160 = t35 - t158;
+  const Scalar t161 = t37 - t159;
+  const Scalar t162 = t160*(c5*Scalar(16.054)) - t44;
   // Link 4, inward
-  const Scalar t216 = t213*(s5*Scalar(1.6054)) - t46;
-  const Scalar t217 = t49 - t216*Scalar(6.841817186644773);
+  const Scalar t163 = t160*(s5*Scalar(1.6054)) - t47;
   // Link 3, inward
-  const Scalar t218 = t214*s4 + t215*c4;
-  const Scalar t219 = t218*Scalar(0.6841817186644773) + (t50 + Scalar(81.03448275862068));
-  const Scalar t220 = t214*c4 + t21 - t215*s4 - t57;
-  // Link 2, inward
-  const Scalar t221 = t217*c3 + Scalar(11808.828398672687) - t219*s3 + t64;
-  const Scalar t222 = t217*s3 + Scalar(406.25) + t62 + t219*c3;
+  const Scalar t164 = t161*c4 + t21 - t162*s4 - t54;
   // Link 1, inward
-  const Scalar t223 = t221*c2 - t222*s2 - t67;
-  const Scalar t224 = t220 + t60;
-  const Scalar t225 = t47 - t216;
-  const Scalar t226 = t214 + t38;
-  const Scalar t227 = t226*Scalar(2e-05);
+  const Scalar t165 = t164 + t57;
+  const Scalar t166 = t48 - t163;
+  const Scalar t167 = t161 + t39;
+  const Scalar t168 = t167*Scalar(2e-05);
   // Link 5, inward
-  const Scalar t228 = t141 - s4*Scalar(0.09104273078360534);
-  const Scalar t229 = t144 - t69;
+  const Scalar t169 = t106 - s4*Scalar(0.09104273078360534);
+  const Scalar t170 = t109 - t62;
   // Link 4, inward
-  const Scalar t230 = t149 - t228*(c5*Scalar(16.054));
-  const Scalar t231 = t229 + s4*Scalar(32.5);
-  const Scalar t232 = t228*(s5*Scalar(1.6054)) - t153;
-  const Scalar t233 = t156 - t232*Scalar(6.841817186644773);
-  const Scalar t234 = t162 + (t231*c4 - t230*s4);
-  // Link 3, inward
-  const Scalar t235 = t230*c4 + t231*s4;
-  const Scalar t236 = t156*Scalar(21.27093596059113) + Scalar(81.03448275862068)
-      - t235*Scalar(0.6841817186644773);
-  // Link 2, inward
-  const Scalar t237 = t166*Scalar(21.27093596059113) + (t233*c3 - t236*s3);
-  const Scalar t238 = t165*Scalar(21.27093596059113) + t233*s3 + t236*c3;
+  const Scalar t171 = t114 - t169*(c5*Scalar(16.054));
+  const Scalar t172 = t170 + s4*Scalar(32.5);
+  const Scalar t173 = t169*(s5*Scalar(1.6054)) - t118;
+  const Scalar t174 = t124 + (t172*c4 - t171*s4);
   // Link 1, inward
-  const Scalar t239 = t237*c2 + t102 - (t238*s2 + t85);
-  const Scalar t240 = t82 - t234 - t172;
-  const Scalar t241 = t78 - t92 - t234;
-  const Scalar t242 = t75 - t232;
-  const Scalar t243 = t73 - t88 - t229;
+  const Scalar t175 = t71 - t174 - t128;
+  const Scalar t176 = t70 - t76 - t174;
+  const Scalar t177 = t68 - t173;
+  const Scalar t178 = t66 - t74 - t170;
   // Link 5, inward
-  const Scalar t244 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t179*Scalar(15.054);
-  const Scalar t245 = t186 + t244*c5;
+  const Scalar t179 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t135*Scalar(15.054);
+  const Scalar t180 = t142 + t179*c5;
   // Link 4, inward
-  const Scalar t246 = -(t189 + t244*s5);
-  const Scalar t247 = t193*Scalar(0.04701250578971746) - t246;
-  const Scalar t248 = t198 + (t77 - t245*s4);
-  // Link 3, inward
-  const Scalar t249 = Scalar(118.44) - t79 - t245*c4 + t193;
-  // Link 2, inward
-  const Scalar t250 = t202 + (t247*c3 - t249*s3);
-  const Scalar t251 = t201 + t249*c3 + t247*s3;
+  const Scalar t181 = t179*s5 - t144;
+  const Scalar t182 = -(t181*Scalar(0.1) + t25);
+  const Scalar t183 = t150 + (t69 - t180*s4);
   // Link 1, inward
-  const Scalar t252 = t250*(c2*Scalar(0.6841817186644773)) + t110
-      - t251*(s2*Scalar(0.6841817186644773)) - t85;
-  const Scalar t253 = t106 - t248 - t201*Scalar(2.8777074308563813) + t82;
-  const Scalar t254 = t103 - t248 + t78;
-  const Scalar t255 = t75*Scalar(0.0002) - t246*Scalar(2e-05);
+  const Scalar t184 = t81 - t183;
+  const Scalar t185 = t184 - t153 + t71;
+  const Scalar t186 = t79 - t183 + t70;
+  const Scalar t187 = t68 - t182;
   // Link 5, inward
-  const Scalar t256 = t70 - t211;
-  const Scalar t257 = t71 - t212;
-  const Scalar t258 = t256*(c5*Scalar(16.054)) - t43;
+  const Scalar t188 = t63 - t158;
+  const Scalar t189 = t64 - t159;
+  const Scalar t190 = t188*(c5*Scalar(16.054)) - t44;
   // Link 4, inward
-  const Scalar t259 = t256*(s5*Scalar(1.6054)) - t46;
-  const Scalar t260 = t49 - t259*Scalar(6.841817186644773);
-  const Scalar t261 = t257*c4 - t258*s4 - t57;
-  // Link 3, inward
-  const Scalar t262 = t258*c4 + t257*s4;
-  const Scalar t263 = t262*Scalar(0.6841817186644773) + (t50 + Scalar(81.03448275862068));
-  // Link 2, inward
-  const Scalar t264 = t260*c3 - t263*s3 + t64;
-  const Scalar t265 = t263*c3 + t260*s3 + t62;
+  const Scalar t191 = t188*(s5*Scalar(1.6054)) - t47;
+  const Scalar t192 = t189*c4 - t190*s4 - t54;
   // Link 1, inward
-  const Scalar t266 = t264*c2 - t265*s2 - t85;
-  const Scalar t267 = t261 + t78;
-  const Scalar t268 = -t267*Scalar(2e-05);
-  const Scalar t269 = t267*Scalar(2e-05);
-  const Scalar t270 = t75 - t259;
-  const Scalar t271 = t257 + t73;
-  const Scalar t272 = t271*Scalar(2e-05);
+  const Scalar t193 = t192 + t70;
+  const Scalar t194 = t193*Scalar(2e-05);
+  const Scalar t195 = t68 - t191;
+  const Scalar t196 = t189 + t66;
+  const Scalar t197 = t196*Scalar(2e-05);
   // Link 5, outward
-  const Scalar t273 = t87 + Scalar(1);
+  const Scalar t198 = t73 + Scalar(1);
   // Link 5, inward
-  const Scalar t274 = t273*s5 + t86*c5;
-  const Scalar t275 = t273*c5 - t86*s5;
-  const Scalar t276 = t87*Scalar(0.5211294296001516) + (c5*c5);
+  const Scalar t199 = t198*s5 + t72*c5;
+  const Scalar t200 = t198*c5 - t72*s5;
+  const Scalar t201 = t73*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t277 = t274*c4 + t0*Scalar(2);
-  const Scalar t278 = t68*Scalar(5.7554148617127625) - t274*(s4*Scalar(2.8777074308563813));
-  const Scalar t279 = t278
-      + (t276*(c4*Scalar(1.9537931800510941)) + t89*Scalar(0.09256173867969936));
-  const Scalar t280 = t86*Scalar(0.9356140545744012) - t278*Scalar(0.04701250578971746);
-  const Scalar t281 = t91 - t276*(s4*Scalar(21.108)) - t275*Scalar(1.4616) - t277*Scalar(31.0896);
+  const Scalar t202 = t199*c4 + t0*Scalar(2);
+  const Scalar t203 = t61 - t199*(s4*Scalar(0.5));
+  const Scalar t204 = t75 - t201*(s4*Scalar(21.108)) - t200*Scalar(1.4616) - t202*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t282 = t275*c3 - t277*s3;
-  // Link 2, inward
-  const Scalar t283 = t280 + t277;
-  const Scalar t284 = t279 + t275;
-  const Scalar t285 = t283*c3 + t284*s3;
-  const Scalar t286 = t278 - t285;
-  const Scalar t287 = t279*c3 + t282 - t280*s3;
+  const Scalar t205 = t200*c3 - t202*s3;
   // Link 1, inward
-  const Scalar t288 = t102 + t110;
-  const Scalar t289 = t287*(s2*Scalar(7.391625615763547)) - t288
-      - t286*(c2*Scalar(7.391625615763547));
-  const Scalar t290 = t282*Scalar(31.0896) + (t95 - t106 - t281);
-  const Scalar t291 = t92 - t103 - t281;
+  const Scalar t206 = t205*Scalar(31.0896) + (t78 - t81 - t204);
+  const Scalar t207 = t76 - t79 - t204;
   // Link 5, inward
-  const Scalar t292 = t86 + s5;
-  const Scalar t293 = t86*Scalar(6.054) - t292;
+  const Scalar t208 = t72 + s5;
+  const Scalar t209 = t72*Scalar(6.054) - t208;
   // Link 4, inward
-  const Scalar t294 = t293*(s4*Scalar(0.6841817186644773)) + t1*Scalar(21.27093596059113);
-  const Scalar t295 = t293*c4 + t2;
-  // Link 2, inward
-  const Scalar t296 = t97 - t294*s3;
-  const Scalar t297 = t294*c3 + t100;
+  const Scalar t210 = t209*c4 + t2*Scalar(31.0896);
   // Link 1, inward
-  const Scalar t298 = t296*c2 - t297*s2 - t102;
-  const Scalar t299 = t295 + t92;
-  const Scalar t300 = t293 + t88;
-  const Scalar t301 = t300*Scalar(2e-05);
-  // Link 4, inward
-  const Scalar t302 = t1*Scalar(31.0896) + t68;
-  const Scalar t303 = s5 - t1*Scalar(1.4616);
-  // Link 2, inward
-  const Scalar t304 = t302*s3 + t303*c3;
-  const Scalar t305 = t304*Scalar(0.6841817186644773) - (t104 + t1*Scalar(21.27093596059113));
-  const Scalar t306 = t302*c3 - t303*s3 - t105*Scalar(0.34749884205650766);
-  // Link 1, inward
-  const Scalar t307 = t110 + t306*(s2*Scalar(0.6841817186644773)) + t305*c2;
+  const Scalar t211 = t210 + t76;
+  const Scalar t212 = t209 + t74;
+  const Scalar t213 = t212*Scalar(2e-05);
   // Link 3, outward
-  const Scalar t308 = c23*s23;
-  const Scalar t309 = (c23*c23);
-  const Scalar t310 = t309 - t308*Scalar(35.12630541871921);
-  const Scalar t311 = (s23*s23);
-  const Scalar t312 = t308 - t311*Scalar(35.12630541871921);
-  const Scalar t313 = t309*Scalar(3.809634089856415) + Scalar(107.54727183688436);
-  const Scalar t314 = t308*Scalar(1.244274896873456) + Scalar(1);
-  const Scalar t315 = t309 - t311;
-  const Scalar t316 = t18*Scalar(9621.90735) + t20*Scalar(273.923125);
-  const Scalar t317 = t308*Scalar(8127.9961375) - t315*Scalar(281.829975);
-  const Scalar t318 = t316 - t317;
+  const Scalar t214 = c23*s23;
+  const Scalar t215 = (c23*c23);
+  const Scalar t216 = t215 - t214*Scalar(35.12630541871921);
+  const Scalar t217 = (s23*s23);
+  const Scalar t218 = t214 - t217*Scalar(35.12630541871921);
+  const Scalar t219 = t215*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t220 = t214 + Scalar(0.8036809249408984);
+  const Scalar t221 = t215 - t217;
+  const Scalar t222 = t18*Scalar(9621.90735) + t20*Scalar(273.923125);
+  const Scalar t223 = t214*Scalar(8127.9961375) - t221*Scalar(281.829975);
+  const Scalar t224 = t222 - t223;
   // Link 4, outward
-  const Scalar t319 = t18 - t308;
-  const Scalar t320 = t319*Scalar(21.27093596059113) + t309;
-  const Scalar t321 = t320*(s4*Scalar(0.14616)) + c4*Scalar(1.08036);
-  const Scalar t322 = c23*Scalar(40)*t4;
-  const Scalar t323 = c23*Scalar(32.5)*t3;
-  const Scalar t324 = t3*Scalar(0.75)*t4;
+  const Scalar t225 = t18 - t214;
+  const Scalar t226 = t225*Scalar(21.27093596059113) + t215;
+  const Scalar t227 = t226*(s4*Scalar(1.4616)) + c4*Scalar(10.8036);
+  const Scalar t228 = c23*Scalar(40)*t4;
+  const Scalar t229 = c23*Scalar(32.5)*t3;
+  const Scalar t230 = t3*Scalar(0.75)*t4;
   // Link 5, outward
-  const Scalar t325 = t320*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t326 = t20 - t311;
-  const Scalar t327 = t326*Scalar(21.27093596059113) + t308;
-  const Scalar t328 = t325*c5 - t327*s5;
-  const Scalar t329 = t10*t7;
-  const Scalar t330 = (t7*t7);
-  const Scalar t331 = (t4*t4);
-  const Scalar t332 = t330 + t331;
-  const Scalar t333 = t10*t4;
-  const Scalar t334 = t333*Scalar(16.054) - t321*Scalar(10);
-  const Scalar t335 = t7*t4;
-  const Scalar t336 = t329*Scalar(6.054) - t328*Scalar(1.4616);
+  const Scalar t231 = t226*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t232 = t20 - t217;
+  const Scalar t233 = t232*Scalar(21.27093596059113) + t214;
+  const Scalar t234 = t231*c5 - t233*s5;
+  const Scalar t235 = t10*t7;
+  const Scalar t236 = (t7*t7);
+  const Scalar t237 = (t4*t4);
+  const Scalar t238 = t236 + t237;
+  const Scalar t239 = t10*t4;
+  const Scalar t240 = t239*Scalar(16.054) - t227;
+  const Scalar t241 = t7*t4;
+  const Scalar t242 = t235*Scalar(6.054) - t234*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t337 = t333 - t334;
-  const Scalar t338 = t329 - t336;
-  const Scalar t339 = t329*c5;
-  const Scalar t340 = t332*s5 + t339;
-  const Scalar t341 = t329*s5;
-  const Scalar t342 = t332*c5 - t341;
+  const Scalar t243 = t239 - t240;
+  const Scalar t244 = t235 - t242;
+  const Scalar t245 = t235*c5;
+  const Scalar t246 = t238*s5 + t245;
+  const Scalar t247 = t235*s5;
+  const Scalar t248 = t238*c5 - t247;
   // Link 4, inward
-  const Scalar t343 = t335*(s5*Scalar(10));
-  const Scalar t344 = t322 - t343;
-  const Scalar t345 = t337*c5 + t344;
-  const Scalar t346 = t338 + t323;
-  const Scalar t347 = t335*c5;
-  const Scalar t348 = t324 - t347;
-  const Scalar t349 = t337*(s5*Scalar(0.1)) - t348;
-  const Scalar t350 = t340*c4 + t333*s4;
-  const Scalar t351 = t333*c4 - t340*s4;
+  const Scalar t249 = t241*(s5*Scalar(10));
+  const Scalar t250 = t228 - t249;
+  const Scalar t251 = t243*c5 + t250;
+  const Scalar t252 = t244 + t229;
+  const Scalar t253 = t241*c5;
+  const Scalar t254 = t230 - t253;
+  const Scalar t255 = t243*(s5*Scalar(0.1)) - t254;
+  const Scalar t256 = t246*c4 + t239*s4;
+  const Scalar t257 = t239*c4 - t246*s4;
   // Link 3, inward
-  const Scalar t352 = t310 - t350*Scalar(0.11349753694581281);
-  const Scalar t353 = t312 - t342*Scalar(0.11349753694581281);
-  const Scalar t354 = t346*s4;
-  const Scalar t355 = t313 - t354*Scalar(0.03216509700993258);
-  const Scalar t356 = t355 + (t345*(c4*Scalar(0.03216509700993258)) - t351);
-  const Scalar t357 = t314 - t351*Scalar(0.015354881706097967);
-  const Scalar t358 = t357 - t349*Scalar(0.10505529355567848);
-  const Scalar t359 = t346*c4;
-  const Scalar t360 = t359 + t318;
-  const Scalar t361 = t350*Scalar(31.0896) + t342*Scalar(1.4616);
-  const Scalar t362 = t360 + (t345*s4 - t361);
-  const Scalar t363 = t352*c3 + t353*s3;
-  const Scalar t364 = t353*c3 - t352*s3;
+  const Scalar t258 = t216 - t256*Scalar(0.11349753694581281);
+  const Scalar t259 = t218 - t248*Scalar(0.11349753694581281);
+  const Scalar t260 = t252*c4;
+  const Scalar t261 = t260 + t224;
+  const Scalar t262 = t256*Scalar(31.0896) + t248*Scalar(1.4616);
+  const Scalar t263 = t261 + (t251*s4 - t262);
+  const Scalar t264 = t259*c3 - t258*s3;
+  const Scalar t265 = t258*c3 + t259*s3;
+  const Scalar t266 = t219 - t257;
+  const Scalar t267 = t266*Scalar(31.0896);
+  const Scalar t268 = t252*s4;
+  const Scalar t269 = t251*c4 - t268;
+  const Scalar t270 = t269 + t267;
   // Link 2, inward
-  const Scalar t365 = t362 + t364*Scalar(273.923125);
-  const Scalar t366 = t365*Scalar(0.005634437683119224) - t16;
-  const Scalar t367 = t15 - t351*Scalar(0.3266127054528622);
-  const Scalar t368 = t363 - t367;
-  const Scalar t369 = t358*c3 - t368 - t356*(s3*Scalar(0.3266127054528622));
-  const Scalar t370 = t364 + t13;
-  const Scalar t371 = t356*(c3*Scalar(0.3266127054528622)) + (t358*s3 + t370);
-  const Scalar t372 = t369*c2 - t371*s2;
+  const Scalar t271 = t264*Scalar(0.16030982905982907) + t13;
+  const Scalar t272 = t15 - t257*Scalar(0.052359226979916636) - t265*Scalar(0.16030982905982907);
+  const Scalar t273 = t263 + t264*Scalar(273.923125);
+  const Scalar t274 = t273*Scalar(0.005634437683119224) - t16;
+  const Scalar t275 = t272*c2;
+  const Scalar t276 = t271*s2;
+  const Scalar t277 = t275 - t276;
+  const Scalar t278 = t220*(c23*Scalar(0.19946949602122016));
+  const Scalar t279 = t257*(c23*Scalar(0.0024615384615384616));
+  const Scalar t280 = t278 - t279;
+  const Scalar t281 = t277 + t280;
+  const Scalar t282 = t281
+      - (t270*(s23*Scalar(0.001684139615174098)) + t255*(c23*Scalar(0.01684139615174098)));
+  // Link 3, inward
+  const Scalar t283 = t52*c3 - t53*s3;
+  const Scalar t284 = t283*Scalar(107.54727183688436) + t50;
+  const Scalar t285 = t39*s4;
+  const Scalar t286 = Scalar(118.44) - t285 + t51 - t45*c4;
+  // Link 2, inward
+  const Scalar t287 = t59 + Scalar(1708.7107297567477);
+  const Scalar t288 = t284 + Scalar(555.1626134623797);
+  const Scalar t289 = t51*(c23*Scalar(0.0015121618094062793));
+  const Scalar t290 = t288*c2;
+  const Scalar t291 = t287*(s2*Scalar(0.011177333965586808));
+  const Scalar t292 = t290 - t291;
+  const Scalar t293 = t292 + t289;
+  const Scalar t294 = t293
+      - (t286*(s23*Scalar(0.03216509700993258)) + t48*(c23*Scalar(0.3216509700993258)));
+  // Link 3, inward
+  const Scalar t295 = t66*s4;
+  const Scalar t296 = t51 + (Scalar(118.44) - t295) - t67*c4;
+  // Link 2, inward
+  const Scalar t297 = t284*c2;
+  const Scalar t298 = t59*(s2*Scalar(0.011177333965586808));
+  const Scalar t299 = t289 - t298;
+  const Scalar t300 = t297 + t299;
+  const Scalar t301 = t300
+      - (t296*(s23*Scalar(0.03216509700993258)) + t68*(c23*Scalar(0.3216509700993258)));
+  // Link 3, inward
+  const Scalar t302 = t2*c3;
+  const Scalar t303 = t1*Scalar(2.8777074308563813) + t302;
+  const Scalar t304 = t74*(s4*Scalar(0.03216509700993258));
+  const Scalar t305 = t304 - t1;
+  // Link 2, inward
+  const Scalar t306 = c23*Scalar(0.13528823725424857)*t1;
+  const Scalar t307 = t303*c2 + t306;
+  const Scalar t308 = t77*s2 - t307;
+  const Scalar t309 = t305*s23 - t308*Scalar(0.34749884205650766);
+  // Link 3, inward
+  const Scalar t310 = t302 + c5*s3;
+  const Scalar t311 = t310*Scalar(0.34749884205650766) + t1;
+  // Link 2, inward
+  const Scalar t312 = t80*(s2*Scalar(0.34749884205650766));
+  const Scalar t313 = t311*c2;
+  const Scalar t314 = t313 + (t306*Scalar(0.34749884205650766) - t1*s23 + t312);
   // Link 4, outward
-  const Scalar t373 = t3 - s4;
-  const Scalar t374 = t4 + c4;
-  const Scalar t375 = c23*c4;
-  const Scalar t376 = c23*s4;
-  const Scalar t377 = Scalar(0.04701250578971746) - t308 + t309*Scalar(0.04701250578971746) - t112;
-  const Scalar t378 = t374*(c23*Scalar(2.4915908807773763)) - t375*Scalar(0.4671732901457581);
-  const Scalar t379 = t373*(c23*Scalar(2.0244175906316184));
-  const Scalar t380 = s23*Scalar(4) - t373*Scalar(0.75)*t374;
+  const Scalar t315 = t3 - s4;
+  const Scalar t316 = t4 + c4;
+  const Scalar t317 = c23*c4;
+  const Scalar t318 = c23*s4;
+  const Scalar t319 = Scalar(0.04701250578971746) - t214 + t215*Scalar(0.04701250578971746) - t83;
+  const Scalar t320 = t316*(c23*Scalar(2.4915908807773763)) - t317*Scalar(0.4671732901457581);
+  const Scalar t321 = t315*(c23*Scalar(2.0244175906316184));
+  const Scalar t322 = s23*Scalar(4) - t315*Scalar(0.75)*t316;
   // Link 5, outward
-  const Scalar t381 = t373*c5 + t5;
-  const Scalar t382 = t8 - t373*s5;
-  const Scalar t383 = t375*c5 - s23*s5;
-  const Scalar t384 = t376*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t385 = t377*c4 + (t384 - s4*Scalar(2)*t114);
-  const Scalar t386 = t311 + Scalar(1) - t308*Scalar(0.04701250578971746) - t113;
-  const Scalar t387 = t381*t382;
-  const Scalar t388 = t376 - t387;
-  const Scalar t389 = (t381*t381) + (t374*t374);
-  const Scalar t390 = t382*t374;
-  const Scalar t391 = t390 + t383;
-  const Scalar t392 = t3*Scalar(0.04701250578971746) + t375;
-  const Scalar t393 = t392 - t114*c4 - t377*(s4*Scalar(0.5));
-  const Scalar t394 = t385*c5 + t386*s5;
+  const Scalar t323 = t315*c5 + t6;
+  const Scalar t324 = t9 - t315*s5;
+  const Scalar t325 = t317*c5 - s23*s5;
+  const Scalar t326 = t318*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t327 = t319*c4 + (t326 - s4*Scalar(2)*t85);
+  const Scalar t328 = t217 + Scalar(1) - t214*Scalar(0.04701250578971746) - t84;
+  const Scalar t329 = t323*t324;
+  const Scalar t330 = t318 - t329;
+  const Scalar t331 = (t323*t323) + (t316*t316);
+  const Scalar t332 = t324*t316;
+  const Scalar t333 = t332 + t325;
+  const Scalar t334 = t3*Scalar(0.04701250578971746) + t317;
+  const Scalar t335 = t334 - t85*c4 - t319*(s4*Scalar(0.5));
+  const Scalar t336 = t327*c5 + t328*s5;
   // Link 6, outward
-  const Scalar t395 = t375*s5 + c5*s23;
+  const Scalar t337 = t317*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t396 = t390*Scalar(0.9377102279805656) + t383*Scalar(0.3771022798056559);
-  const Scalar t397 = t393*Scalar(3.873128192350816) + t396;
-  const Scalar t398 = t381*t374 + t395*Scalar(0.1);
-  const Scalar t399 = t376 - t387*Scalar(0.3148125077862215);
-  const Scalar t400 = t394*Scalar(1.936564096175408) + t399;
-  const Scalar t401 = t388*c5 - t389*s5;
-  const Scalar t402 = t388*s5 + t389*c5;
+  const Scalar t338 = t332*Scalar(0.9377102279805656) + t325*Scalar(0.3771022798056559);
+  const Scalar t339 = t335*Scalar(3.873128192350816) + t338;
+  const Scalar t340 = t323*t316 + t337*Scalar(0.1);
+  const Scalar t341 = t318 - t329*Scalar(0.3148125077862215);
+  const Scalar t342 = t336*Scalar(1.936564096175408) + t341;
+  const Scalar t343 = t330*c5 - t331*s5;
+  const Scalar t344 = t330*s5 + t331*c5;
   // Link 4, inward
-  const Scalar t403 = t398*(s5*Scalar(0.6228977201943441));
-  const Scalar t404 = t378 - t403;
-  const Scalar t405 = t397*c5 - t404;
-  const Scalar t406 = t400 + t379;
-  const Scalar t407 = t398*c5;
-  const Scalar t408 = t407 + t380;
-  const Scalar t409 = t408 - t397*(s5*Scalar(1.6054));
-  const Scalar t410 = t401*c4 - t391*s4;
-  const Scalar t411 = t401*s4 + t391*c4;
+  const Scalar t345 = t340*(s5*Scalar(0.6228977201943441));
+  const Scalar t346 = t320 - t345;
+  const Scalar t347 = t339*c5 - t346;
+  const Scalar t348 = t342 + t321;
+  const Scalar t349 = t340*c5;
+  const Scalar t350 = t349 + t322;
+  const Scalar t351 = t350 - t339*(s5*Scalar(1.6054));
+  const Scalar t352 = t343*c4 - t333*s4;
+  const Scalar t353 = t343*s4 + t333*c4;
+  const Scalar t354 = t353*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t412 = t410*Scalar(0.11349753694581281) + (t310 + Scalar(1));
-  const Scalar t413 = t402*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t312);
-  const Scalar t414 = t411*Scalar(0.0016155632593988758) + (s23*Scalar(0.028468692852254496) + c23);
-  const Scalar t415 = s23*Scalar(0.03297366185967152) + c23;
-  const Scalar t416 = t411*Scalar(0.3266127054528622) + t415*Scalar(179.58412312480405);
-  const Scalar t417 = t406*s4 + t405*c4;
-  const Scalar t418 = t417*Scalar(0.16865576827428624)
-      + (t416 + (t311*Scalar(1.244274896873456) - t114*Scalar(202.16646024395808)));
-  const Scalar t419 = t411 - t308*Scalar(81.03448275862068);
-  const Scalar t420 = s23*Scalar(1.4871654886957997) + c23;
-  const Scalar t421 = t419 + t420*Scalar(385.6458333333333);
-  const Scalar t422 = t409*Scalar(0.028172188415596124) - t114*Scalar(1.5434027777777777)
-      + t421*Scalar(0.00411764705882353);
-  const Scalar t423 = t402*Scalar(1.4616) - t410*Scalar(31.0896);
-  const Scalar t424 = t406*c4 - t405*s4;
-  const Scalar t425 = t424*Scalar(16.054)
-      + (t113*Scalar(273.923125) - (t112*Scalar(9621.90735) + t317) - t423);
-  const Scalar t426 = t412*c3 - t413*s3;
-  const Scalar t427 = t412*s3 + t413*c3;
+  const Scalar t355 = t352*Scalar(0.11349753694581281) + (t216 + Scalar(1));
+  const Scalar t356 = t344*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t218);
+  const Scalar t357 = t344*Scalar(1.4616) - t352*Scalar(31.0896);
+  const Scalar t358 = t348*c4 - t347*s4;
+  const Scalar t359 = t358*Scalar(16.054)
+      + (t84*Scalar(273.923125) - (t83*Scalar(9621.90735) + t223) - t357);
+  const Scalar t360 = t355*s3 + t356*c3;
+  const Scalar t361 = t360*Scalar(0.16030982905982907);
+  const Scalar t362 = t355*c3 - t356*s3;
+  const Scalar t363 = t362*Scalar(0.16030982905982907)
+      + (t354*Scalar(0.02703717738200497) + (c23*Scalar(32.40927068333965) + s23*Scalar(0.9226495726495727)));
+  const Scalar t364 = t354 - t214*Scalar(156.92846986248995);
+  const Scalar t365 = s23*Scalar(1.4871654886957997) + c23;
+  const Scalar t366 = t364 + t365*Scalar(746.8278746729787);
+  const Scalar t367 = t351*Scalar(13.249617516252107) - t85*Scalar(725.8753270213031) + t366;
+  const Scalar t368 = s23*Scalar(0.03297366185967152) + c23;
+  const Scalar t369 = t354 + t368*Scalar(1064.7968045346954);
+  const Scalar t370 = t347*c4 + t369 + t348*s4;
+  const Scalar t371 = t370 + (t217*Scalar(7.377600597981812) - t85*Scalar(1198.6928304472406));
   // Link 2, inward
-  const Scalar t428 = t422*c3 + c2;
-  const Scalar t429 = t426 + t414*Scalar(202.16646024395808);
-  const Scalar t430 = t418*s3 - t429;
-  const Scalar t431 = t428*Scalar(242.85714285714286)
-      + (s2*Scalar(57299.794813902576) - t11*Scalar(406.25) + t12*Scalar(11808.828398672687))
-      - t430*Scalar(65.12586805555556);
-  const Scalar t432 = t422*s3 + s2;
-  const Scalar t433 = t418*c3
-      + (t427 + (c2*Scalar(38.411577093349834) - t11*Scalar(181.3231631492294) + t14*Scalar(6.237920693102299)))
-      + t432*Scalar(3.7290427000523634);
+  const Scalar t372 = t363
+      + (c2*Scalar(0.5978021978021978) + s2*Scalar(141.04564877268325) - t11 + t12*Scalar(29.06788528904046));
+  const Scalar t373 = t361
+      + (c2*Scalar(6.157753357753358) + s2*Scalar(0.5978021978021978) + t14 - t11*Scalar(29.06788528904046));
   // Link 1, inward
-  const Scalar t434 = t433*s2 - t372;
-  const Scalar t435 = t431*c2 - t67 - t434*Scalar(65.12586805555556);
-  const Scalar t436 = t366 + t16;
-  const Scalar t437 = t425 + (t63 - t427*Scalar(273.923125)) - t436*Scalar(177.48);
-  const Scalar t438 = t425 + t60 - t362;
-  const Scalar t439 = t409 + t47 - t349;
-  const Scalar t440 = t400*Scalar(16.054) + t38 - t338;
+  const Scalar t374 = t282
+      + (t367*(c23*Scalar(0.0012710854582091266)) - t371*(s23*Scalar(0.02703717738200497)) - t373*s2 + t372*c2 - t294*Scalar(0.052359226979916636));
+  const Scalar t375 = t274 + (t361*Scalar(9.62762412529157) + t16);
+  const Scalar t376 = t359 + t60 - t375*Scalar(177.48);
+  const Scalar t377 = t359 + t57 - t263;
+  const Scalar t378 = t351 + t48 - t255;
+  const Scalar t379 = t342*Scalar(16.054) + t39 - t244;
   // Link 4, outward
-  const Scalar t441 = t320*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
+  const Scalar t380 = t226*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t442 = t441*c4 + (t384*Scalar(2.8777074308563813) - s4);
-  const Scalar t443 = Scalar(21.27093596059113) - t327;
-  const Scalar t444 = t441*s4 + c4;
-  const Scalar t445 = t442*(c5*Scalar(7.391625615763547)) + t443*s5;
+  const Scalar t381 = t380*c4 + (t326*Scalar(2.8777074308563813) - s4);
+  const Scalar t382 = Scalar(21.27093596059113) - t233;
+  const Scalar t383 = t380*s4 + c4;
+  const Scalar t384 = t381*(c5*Scalar(7.391625615763547)) + t382*s5;
   // Link 5, inward
-  const Scalar t446 = t396 + t392*Scalar(3.873128192350816) - t444*Scalar(0.6729537809891616);
-  const Scalar t447 = t445*Scalar(0.09104273078360534) + t399;
+  const Scalar t385 = t338 + t334*Scalar(3.873128192350816) - t383*Scalar(0.6729537809891616);
+  const Scalar t386 = t384*Scalar(0.09104273078360534) + t341;
   // Link 4, inward
-  const Scalar t448 = t446*c5 - t404;
-  const Scalar t449 = t447 + t379;
-  const Scalar t450 = t408 - t446*(s5*Scalar(1.6054));
+  const Scalar t387 = t385*c5 - t346;
+  const Scalar t388 = t386 + t321;
+  const Scalar t389 = t350 - t385*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t451 = t449*s4 + t448*c4;
-  const Scalar t452 = t309*Scalar(1.244274896873456) + Scalar(33.882030521845756) - t416
-      - t451*Scalar(0.16865576827428624);
-  const Scalar t453 = Scalar(1) - t421*Scalar(0.015354881706097967)
-      - t450*Scalar(0.10505529355567848);
-  const Scalar t454 = t449*c4 - t448*s4;
-  const Scalar t455 = t454*Scalar(16.054) + (t318 - t423);
-  // Link 2, inward
-  const Scalar t456 = t453*c3 + (t15 - t429) - t452*s3;
-  const Scalar t457 = t452*c3 + (t453*s3 + (t13 - t427));
+  const Scalar t390 = t388*c4 - t387*s4;
+  const Scalar t391 = t390*Scalar(16.054) + (t224 - t357);
+  const Scalar t392 = Scalar(126.12041780864583) - t366 - t389*Scalar(13.249617516252107);
+  const Scalar t393 = t215*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t369 - t387*c4
+      - t388*s4;
   // Link 1, inward
-  const Scalar t458 = t456*c2 - t372 - t457*s2;
-  const Scalar t459 = t458*Scalar(65.12586805555556) + t85;
-  const Scalar t460 = t455 + (t82 - t427*Scalar(273.923125) - t365);
-  const Scalar t461 = t455 + (t78 - t362);
-  const Scalar t462 = t450 + (t75 - t349);
-  const Scalar t463 = t447*Scalar(16.054) + (t73 - t338);
+  const Scalar t394 = t13*s2;
+  const Scalar t395 = t15*c2;
+  const Scalar t396 = t282 - t395;
+  const Scalar t397 = t301*Scalar(0.052359226979916636) + (t361*s2 - t394)
+      + (t392*(c23*Scalar(0.0012710854582091266)) - t363*c2)
+      - t393*(s23*Scalar(0.02703717738200497)) - t396;
+  const Scalar t398 = t391 + (t71 - t361*Scalar(1708.7107297567477) - t273);
+  const Scalar t399 = t391 + (t70 - t263);
+  const Scalar t400 = t389 + (t68 - t255);
+  const Scalar t401 = t386*Scalar(16.054) + (t66 - t244);
   // Link 4, outward
-  const Scalar t464 = c23 + Scalar(1);
+  const Scalar t402 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t465 = t464*s5 + t6;
-  const Scalar t466 = t464*c5 - t9;
-  const Scalar t467 = t4*c5;
-  const Scalar t468 = t465*t466;
-  const Scalar t469 = t3 - t468;
-  const Scalar t470 = (t465*t465) + t331;
-  const Scalar t471 = t466*t4;
-  const Scalar t472 = t471 - t467;
+  const Scalar t403 = t402*s5 + t5;
+  const Scalar t404 = t402*c5 - t8;
+  const Scalar t405 = t4*c5;
+  const Scalar t406 = t403*t404;
+  const Scalar t407 = t3 - t406;
+  const Scalar t408 = (t403*t403) + t237;
+  const Scalar t409 = t404*t4;
+  const Scalar t410 = t409 - t405;
   // Link 6, outward
-  const Scalar t473 = s5*Scalar(2e-05)*t4;
+  const Scalar t411 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t474 = t471*Scalar(1.5054) - t467*Scalar(0.6054) - t321;
-  const Scalar t475 = t465*t4 - t473*Scalar(5000);
-  const Scalar t476 = t328*Scalar(0.09104273078360534) + (t3 - t468*Scalar(0.3148125077862215));
-  const Scalar t477 = t469*c5 - t470*s5;
-  const Scalar t478 = t469*s5 + t470*c5;
+  const Scalar t412 = t409 - t405*Scalar(0.40215225189318454) - t227*Scalar(0.06642752756742394);
+  const Scalar t413 = t403*t4 - t411*Scalar(5000);
+  const Scalar t414 = t234*Scalar(0.09104273078360534) + (t3 - t406*Scalar(0.3148125077862215));
+  const Scalar t415 = t407*c5 - t408*s5;
+  const Scalar t416 = t407*s5 + t408*c5;
   // Link 4, inward
-  const Scalar t479 = t474*c5 + (t475*s5 - (t4*Scalar(4)*t464 + t4*Scalar(0.75)));
-  const Scalar t480 = t476*Scalar(0.49396923076923077) + t3*t464;
-  const Scalar t481 = t475*c5 - t324 - t474*s5;
-  const Scalar t482 = t477*c4 - t472*s4;
-  const Scalar t483 = t477*s4 + t472*c4;
+  const Scalar t417 = t412*(c5*Scalar(0.4842133703875251))
+      + (t413*(s5*Scalar(0.3216509700993258)) - (t4*Scalar(1.2866038803973032)*t402 + t4*Scalar(0.24123822757449437)));
+  const Scalar t418 = t414*Scalar(0.49396923076923077) + t3*t402;
+  const Scalar t419 = t413*c5 - t230 - t412*(s5*Scalar(1.5054));
+  const Scalar t420 = t415*c4 - t410*s4;
+  const Scalar t421 = t415*s4 + t410*c4;
   // Link 3, inward
-  const Scalar t484 = t482*Scalar(0.11349753694581281) + t310;
-  const Scalar t485 = t312 - t478*Scalar(0.11349753694581281);
-  const Scalar t486 = t313 - t483;
-  const Scalar t487 = t480*(s4*Scalar(0.3414297040559551))
-      + (t479*(c4*Scalar(0.10505529355567848)) - t486*Scalar(0.3266127054528622));
-  const Scalar t488 = t314 - t483*Scalar(0.015354881706097967) - t481*Scalar(0.10505529355567848);
-  const Scalar t489 = t480*(c4*Scalar(32.5))
-      + (t482*Scalar(31.0896) + (t318 - t478*Scalar(1.4616)) - t479*(s4*Scalar(10)));
-  const Scalar t490 = t485*c3 - t484*s3;
-  // Link 2, inward
-  const Scalar t491 = t484 - t488;
-  const Scalar t492 = t485 - t487;
-  const Scalar t493 = t15 - t483*Scalar(0.3266127054528622) - t491*c3 - t492*s3;
-  const Scalar t494 = t487*c3 - (t488*s3 + (t490 + t13));
+  const Scalar t422 = t420*Scalar(0.11349753694581281) + t216;
+  const Scalar t423 = t218 - t416*Scalar(0.11349753694581281);
+  const Scalar t424 = t417*s4 - t420;
+  const Scalar t425 = t418*(c4*Scalar(32.5)) + (t224 - t416*Scalar(1.4616)) - t424*Scalar(31.0896);
+  const Scalar t426 = t423*c3 - t422*s3;
+  const Scalar t427 = t422*c3 + t423*s3;
+  const Scalar t428 = t418*(s4*Scalar(1.045365652822809)) + (t417*c4 + (t421 - t219));
   // Link 1, inward
-  const Scalar t495 = t493*c2 + t494*s2 - t372;
-  const Scalar t496 = t495*Scalar(65.12586805555556) - t102;
-  const Scalar t497 = t489 + (t490*Scalar(273.923125) - t95) - t365;
-  const Scalar t498 = t362 + (t92 - t489);
-  const Scalar t499 = t349 - t481;
-  const Scalar t500 = t338 + t88 - t476*Scalar(16.054);
+  const Scalar t429 = t419 + t421*Scalar(0.14616);
+  const Scalar t430 = t394 - t278;
+  const Scalar t431 = t396 + t430;
+  const Scalar t432 = t427*Scalar(3.061730249022181) + t421;
+  const Scalar t433 = t432*c2 + t309 - t428*s23;
+  const Scalar t434 = -(t431 + (t433*Scalar(0.052359226979916636) + (t426*(s2*Scalar(0.16030982905982907)) + t429*(c23*Scalar(0.01684139615174098)))));
+  const Scalar t435 = t425 + (t426*Scalar(273.923125) - t78) - t273;
+  const Scalar t436 = t263 + t76 - t425;
+  const Scalar t437 = t255 - t419;
+  const Scalar t438 = t244 + t74 - t414*Scalar(16.054);
   // Link 5, outward
-  const Scalar t501 = t4 + Scalar(1);
-  const Scalar t502 = t330 + (t501*t501);
-  const Scalar t503 = t10*t501;
-  const Scalar t504 = t503 + t10;
+  const Scalar t439 = t4 + Scalar(1);
+  const Scalar t440 = t236 + (t439*t439);
+  const Scalar t441 = t10*t439;
+  const Scalar t442 = t441 + t10;
   // Link 5, inward
-  const Scalar t505 = t503*Scalar(1.5054) + t10*Scalar(0.6054) - t321;
-  const Scalar t506 = t7*Scalar(0.1) + t7*t501;
-  const Scalar t507 = t502*s5 + t339;
-  const Scalar t508 = t502*c5 - t341;
+  const Scalar t443 = t441*Scalar(15.054) + t10*Scalar(6.054) - t227;
+  const Scalar t444 = t439*Scalar(10)*t7 + t7;
+  const Scalar t445 = t440*s5 + t245;
+  const Scalar t446 = t440*c5 - t247;
   // Link 4, inward
-  const Scalar t509 = t505*c5 + t506*s5;
-  const Scalar t510 = t509*Scalar(10) - t322;
-  const Scalar t511 = t506*c5 - t324 - t505*s5;
-  const Scalar t512 = t507*c4 + t504*s4;
-  const Scalar t513 = t504*c4 - t507*s4;
+  const Scalar t447 = t444*s5 - t228;
+  const Scalar t448 = t443*c5 + t447;
+  const Scalar t449 = t444*c5 - t443*s5;
+  const Scalar t450 = t449*Scalar(0.1) - t230;
+  const Scalar t451 = t445*c4 + t442*s4;
+  const Scalar t452 = t442*c4 - t445*s4;
   // Link 3, inward
-  const Scalar t514 = t310 - t512*Scalar(0.11349753694581281);
-  const Scalar t515 = t312 - t508*Scalar(0.11349753694581281);
-  const Scalar t516 = t513 - t355;
-  const Scalar t517 = t516*Scalar(0.3266127054528622) + t510*(c4*Scalar(0.010505529355567849));
-  const Scalar t518 = t314 - t513*Scalar(0.015354881706097967) - t511*Scalar(0.10505529355567848);
-  const Scalar t519 = t360 - (t510*s4 + (t512*Scalar(31.0896) + t508*Scalar(1.4616)));
-  const Scalar t520 = t515*c3 - t514*s3;
-  // Link 2, inward
-  const Scalar t521 = t514 - t518;
-  const Scalar t522 = t515 - t517;
-  const Scalar t523 = t15 - t513*Scalar(0.3266127054528622) - t521*c3 - t522*s3;
-  const Scalar t524 = t517*c3 - (t518*s3 + (t520 + t13));
+  const Scalar t453 = t216 - t451*Scalar(0.11349753694581281);
+  const Scalar t454 = t218 - t446*Scalar(0.11349753694581281);
+  const Scalar t455 = t261 - (t448*s4 + (t451*Scalar(31.0896) + t446*Scalar(1.4616)));
+  const Scalar t456 = t454*c3 - t453*s3;
+  const Scalar t457 = t453*c3 + t454*s3;
+  const Scalar t458 = t219 - t452;
+  const Scalar t459 = t268 + t448*c4;
+  const Scalar t460 = t459*Scalar(0.03216509700993258) - t458;
   // Link 1, inward
-  const Scalar t525 = t523*c2 + (t524*s2 - t372);
-  const Scalar t526 = t525*Scalar(65.12586805555556) - t110;
-  const Scalar t527 = t519 + (t520*Scalar(273.923125) + t106) - t365;
-  const Scalar t528 = t103 - t362;
-  const Scalar t529 = t528 + t519;
-  const Scalar t530 = t529*Scalar(2e-05);
-  const Scalar t531 = t349 - t511;
+  const Scalar t461 = t450 + t452*Scalar(0.14616);
+  const Scalar t462 = t457*Scalar(3.061730249022181) + t452;
+  const Scalar t463 = t462*c2 + t314;
+  const Scalar t464 = t460*s23 - t463;
+  const Scalar t465 = t464*Scalar(0.052359226979916636)
+      - (t461*(c23*Scalar(0.01684139615174098)) + t456*(s2*Scalar(0.16030982905982907))) - t431;
+  const Scalar t466 = t455 + (t456*Scalar(273.923125) + t81) - t273;
+  const Scalar t467 = t79 - t263;
+  const Scalar t468 = t467 + t455;
+  const Scalar t469 = t468*Scalar(2e-05);
+  const Scalar t470 = t255 - t450;
+  const Scalar t471 = t470*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t532 = t10 + Scalar(1);
+  const Scalar t472 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t533 = t532*t4 - t334;
-  const Scalar t534 = t532*t7 - t336;
+  const Scalar t473 = t472*t4 - t240;
+  const Scalar t474 = t472*t7 - t242;
   // Link 4, inward
-  const Scalar t535 = t533*c5 + t344;
-  const Scalar t536 = t534 + t323;
-  const Scalar t537 = t533*(s5*Scalar(0.1)) - t348;
+  const Scalar t475 = t473*c5 + t250;
+  const Scalar t476 = t474 + t229;
+  const Scalar t477 = t473*(s5*Scalar(0.1)) - t254;
   // Link 3, inward
-  const Scalar t538 = t313 - t351;
-  const Scalar t539 = t535*c4 + t538*Scalar(31.0896) - t536*s4;
-  const Scalar t540 = t357 - t537*Scalar(0.10505529355567848);
-  const Scalar t541 = t536*c4 + t535*s4;
-  const Scalar t542 = t541 + (t318 - t361);
-  // Link 2, inward
-  const Scalar t543 = t540*c3 - t368 - t539*(s3*Scalar(0.010505529355567849));
-  const Scalar t544 = t539*(c3*Scalar(0.010505529355567849)) + (t540*s3 + t370);
+  const Scalar t478 = t476*c4 + t475*s4;
+  const Scalar t479 = t478 + (t224 - t262);
+  const Scalar t480 = t475*c4 + t267 - t476*s4;
   // Link 1, inward
-  const Scalar t545 = t543*c2 - t544*s2 - t372;
-  const Scalar t546 = t545*Scalar(65.12586805555556);
-  const Scalar t547 = t362 - t542;
-  const Scalar t548 = t349 - t537;
-  const Scalar t549 = t338 - t534;
-  const Scalar t550 = t395*qd[0] - (t2*(Scalar(0.03216509700993258)*qd[3]) + t0*qd[4]);
-  const Scalar t551 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t552 = qd[1] + qd[2];
-  const Scalar t553 = t552*Scalar(2e-05);
-  const Scalar t554 = t459*qd[2] + (t496*qd[3] + t546*qd[5]) + t526*qd[4];
-  const Scalar t555 = t239*qd[3] + (t252*qd[4] + t266*qd[5]);
-  const Scalar t556 = t239*qd[2] - t298*qd[5];
-  const Scalar t557 = t206*qd[1] + t307*qd[5];
-  const Scalar t558 = t223*qd[1] - t298*qd[3] + t266*qd[2];
-  const Scalar t559 = t437*qd[1] + (t460*qd[2] + t527*qd[4] + (t497*qd[3] - t547*qd[5]));
-  const Scalar t560 = t240*qd[3] + t253*qd[4];
-  const Scalar t561 = t173*qd[1] - t290*qd[4];
-  const Scalar t562 = t207*qd[1] - t290*qd[3];
-  const Scalar t563 = t461*qd[2] + (t438*qd[1] - t498*qd[3]);
-  const Scalar t564 = t438*qd[0] + (t131*qd[2] + t224*qd[5] + (t174*qd[3] + t208*qd[4]));
-  const Scalar t565 = t461*qd[0] + (t131*qd[1] + (t241*qd[3] + t254*qd[4]));
-  const Scalar t566 = t498*qd[0] + (t291*qd[4] - t241*qd[2] - t174*qd[1]);
-  const Scalar t567 = t208*qd[1] + (t254*qd[2] - t291*qd[3]);
-  const Scalar t568 = t439*qd[1] - t499*qd[3] + t462*qd[2] - (t531*qd[4] + t548*qd[5]);
-  const Scalar t569 = t439*qd[0] + (t132*qd[2] + t175*qd[3] + t225*qd[5]);
-  const Scalar t570 = t462*qd[0] + (t132*qd[1] + t270*qd[5] + t242*qd[3]);
-  const Scalar t571 = t499*qd[0] - (t175*qd[1] + t242*qd[2]);
-  const Scalar t572 = t548*qd[0] - (t225*qd[1] + t270*qd[2]);
-  const Scalar t573 = t440*qd[1] - t549*qd[5] - t500*qd[3] + t463*qd[2];
-  const Scalar t574 = t440*qd[0] + (t133*qd[2] + t176*qd[3]);
-  const Scalar t575 = t463*qd[0] + (t133*qd[1] + t243*qd[3]);
-  const Scalar t576 = t500*qd[0] - (t176*qd[1] + t243*qd[2]);
-  const Scalar t577 = t7*qd[0] + s5*qd[3];
-  const Scalar t578 = t129*qd[2] + t223*qd[5] + t206*qd[4];
-  const Scalar t579 = t459*qd[0] - (t555 + t129*qd[1]);
-  const Scalar t580 = t496*qd[0] + (t289*qd[4] - t556);
-  const Scalar t581 = t526*qd[0] + (t289*qd[3] - t252*qd[2] - t557);
-  const Scalar t582 = t546*qd[0] - (t558 + t307*qd[4]);
-  const Scalar t583 = t437*qd[0] + (t173*qd[3] - t130*qd[2] + (t207*qd[4] + t224*qd[5]));
-  const Scalar t584 = t460*qd[0] + (t560 - t130*qd[1]);
-  const Scalar t585 = t497*qd[0] + (t240*qd[2] - t299*qd[5] + t561);
-  const Scalar t586 = t527*qd[0] + (t253*qd[2] + t0*qd[5] + t562);
-  const Scalar t587 = t224*qd[1] + (t0*qd[4] - t299*qd[3]) - t547*qd[0];
-  const Scalar t588 = t435*qd[1] - t554;
-  const Scalar t589 = t435*qd[0] + t578;
-  const Scalar t590 = t547*qd[5] - t563;
-  const Scalar t591 = t547*qd[0] - t224*qd[1];
-  C[0] = t372*(Scalar(0.00380751875)*qd[0]) - t588*Scalar(2.9232e-05);
-  C[1] = -(t589*Scalar(2.9232e-05) + (t171*qd[3] + t67*(Scalar(5.8464e-05)*qd[1])));
-  C[2] = t579*Scalar(2.9232e-05) - t85*(Scalar(5.8464e-05)*qd[2]);
-  C[3] = t580*Scalar(2.9232e-05) + (t102*(Scalar(5.8464e-05)*qd[3]) - t171*qd[1]);
-  C[4] = t581*Scalar(2.9232e-05) + t110*(Scalar(5.8464e-05)*qd[4]);
-  C[5] = t582*Scalar(2.9232e-05);
-  C[6] = t559*Scalar(2e-05) + t366*(Scalar(0.0070992)*qd[0]);
-  C[7] = t583*Scalar(2e-05) - t63*(Scalar(4e-05)*qd[1]);
-  C[8] = t584*Scalar(2e-05) - (t82*(Scalar(4e-05)*qd[2]) + t268*qd[5]);
-  C[9] = t585*Scalar(2e-05) + t95*(Scalar(4e-05)*qd[3]);
-  C[10] = t586*Scalar(2e-05) - t106*(Scalar(4e-05)*qd[4]);
-  C[11] = t587*Scalar(2e-05) - t268*qd[2];
-  C[12] = t530*qd[4] + t362*(Scalar(4e-05)*qd[0]) - t590*Scalar(2e-05);
-  C[13] = t564*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
-  C[14] = t565*Scalar(2e-05) + (t269*qd[5] - t78*(Scalar(4e-05)*qd[2]));
-  C[15] = t92*(Scalar(4e-05)*qd[3]) - t299*(Scalar(2e-05)*qd[5]) - t566*Scalar(2e-05);
-  C[16] = t530*qd[0]
-      + (t567*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t103*(Scalar(4e-05)*qd[4])));
-  C[17] = t269*qd[2] + (t0*(Scalar(2e-05)*qd[4]) - t299*(Scalar(2e-05)*qd[3])) - t591*Scalar(2e-05);
-  C[18] = -(t568*Scalar(0.0002) + t349*(Scalar(0.0004)*qd[0]));
-  C[19] = t47*(Scalar(0.0004)*qd[1]) - t209*qd[4] - t569*Scalar(0.0002);
-  C[20] = t75*(Scalar(0.0004)*qd[2]) - t255*qd[4] - t570*Scalar(0.0002);
-  C[21] = t571*Scalar(0.0002) + t86*(Scalar(0.00020216)*qd[4]);
-  C[22] = t531*(Scalar(0.0002)*qd[0])
-      + (t86*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t255*qd[2] - t209*qd[1]);
-  C[23] = t572*Scalar(0.0002) - t551;
-  C[24] = t573*Scalar(2e-05) + t338*(Scalar(4e-05)*qd[0]);
-  C[25] = t574*Scalar(2e-05) + (t227*qd[5] - t38*(Scalar(4e-05)*qd[1]));
-  C[26] = t575*Scalar(2e-05) + (t272*qd[5] - t73*(Scalar(4e-05)*qd[2]));
-  C[27] = t88*(Scalar(4e-05)*qd[3]) - t301*qd[5] - t576*Scalar(2e-05);
+  const Scalar t481 = t281
+      - (t480*(s23*Scalar(0.001684139615174098)) + t477*(c23*Scalar(0.01684139615174098))) - t282;
+  const Scalar t482 = t263 - t479;
+  const Scalar t483 = t255 - t477;
+  const Scalar t484 = t244 - t474;
+  // Link 3, inward
+  const Scalar t485 = t51 + t91*c4 + (t90*(s4*Scalar(0.25)) + Scalar(118.44));
+  // Link 1, inward
+  const Scalar t486 = t294*Scalar(0.052359226979916636) + (s2 - c2*Scalar(29.06788528904046));
+  const Scalar t487 = t92*c23 - t485*s23;
+  const Scalar t488 = t284*c2 + t299;
+  const Scalar t489 = t488*Scalar(0.20943690791966654) + t487*Scalar(0.006736558460696392)
+      - t301*Scalar(0.052359226979916636) - t486;
+  // Link 3, inward
+  const Scalar t490 = t122*c3 - t123*s3;
+  const Scalar t491 = t490*Scalar(107.54727183688436) + t121;
+  const Scalar t492 = t115*c4 + t116*s4;
+  const Scalar t493 = t121 + Scalar(3.809634089856415) - t492*Scalar(0.03216509700993258);
+  // Link 1, inward
+  const Scalar t494 = t491*c2;
+  const Scalar t495 = t493*s23 - t494;
+  const Scalar t496 = t121*c23;
+  const Scalar t497 = t127*s2;
+  const Scalar t498 = t309 - t497*Scalar(0.011177333965586808);
+  const Scalar t499 = t498 + t496*Scalar(0.04701250578971746);
+  const Scalar t500 = t495 - t499;
+  const Scalar t501 = -(t486 + (t500*Scalar(0.052359226979916636) + t119*(c23*Scalar(0.01684139615174098))));
+  // Link 3, inward
+  const Scalar t502 = t148*c3 - t149*s3;
+  const Scalar t503 = t502*Scalar(107.54727183688436) + t147;
+  const Scalar t504 = t143*c4 - t285 + (t147*Scalar(31.0896) + Scalar(118.44));
+  // Link 1, inward
+  const Scalar t505 = t503*c2;
+  const Scalar t506 = t505 + t314;
+  const Scalar t507 = t153*s2;
+  const Scalar t508 = t147*c23;
+  const Scalar t509 = t507 - t508*Scalar(4.206057180939687);
+  const Scalar t510 = t506 - t509*Scalar(0.011177333965586808);
+  const Scalar t511 = t504*s23 + t145*c23;
+  const Scalar t512 = t510*Scalar(0.052359226979916636) - t511*Scalar(0.001684139615174098) - t486;
+  // Link 3, inward
+  const Scalar t513 = t161*s4 + t162*c4 + t51;
+  const Scalar t514 = t513 + Scalar(118.44);
+  // Link 1, inward
+  const Scalar t515 = t293
+      - (t514*(s23*Scalar(0.03216509700993258)) + t163*(c23*Scalar(0.3216509700993258))) - t294;
+  // Link 3, inward
+  const Scalar t516 = t171*c4 + t172*s4;
+  const Scalar t517 = t121 + Scalar(3.809634089856415) - t516*Scalar(0.03216509700993258);
+  // Link 1, inward
+  const Scalar t518 = t494 - (t517*s23 + t173*(c23*Scalar(0.3216509700993258))) - t301 + t499;
+  // Link 3, inward
+  const Scalar t519 = Scalar(118.44) - t295 - t180*c4 + t147*Scalar(31.0896);
+  // Link 1, inward
+  const Scalar t520 = t510
+      - (t301 + (t519*(s23*Scalar(0.03216509700993258)) + t182*(c23*Scalar(0.3216509700993258))));
+  // Link 3, inward
+  const Scalar t521 = t190*c4 + t189*s4 + t51;
+  const Scalar t522 = t521 + Scalar(118.44);
+  // Link 1, inward
+  const Scalar t523 = t300
+      - (t522*(s23*Scalar(0.03216509700993258)) + t191*(c23*Scalar(0.3216509700993258))) - t301;
+  // Link 3, inward
+  const Scalar t524 = t202*c3 + t200*s3;
+  const Scalar t525 = t203 + (t201*(c4*Scalar(0.3394704338428285)) + t304*Scalar(0.5));
+  // Link 1, inward
+  const Scalar t526 = t203 - t524*Scalar(0.17374942102825383);
+  const Scalar t527 = t72 - t203*Scalar(0.28919667590027703);
+  const Scalar t528 = t205*(s2*Scalar(0.34749884205650766)) - t309;
+  const Scalar t529 = t314 - t528;
+  const Scalar t530 = t526*c2 - (t527*(c23*Scalar(0.16256240028819927)) + t525*s23)
+      + t529*Scalar(0.5);
+  // Link 3, inward
+  const Scalar t531 = t209*(s4*Scalar(0.03216509700993258)) + t1;
+  // Link 1, inward
+  const Scalar t532 = -(t531*s23 + t305*s23);
+  // Link 3, inward
+  const Scalar t533 = t61*Scalar(0.03216509700993258) + t1;
+  // Link 1, inward
+  const Scalar t534 = t1*s23 - t6*Scalar(0.03216509700993258) - t533*s23;
+  const Scalar t535 = t337*qd[0] - (t0*qd[4] + t2*qd[3]);
+  const Scalar t536 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t537 = qd[1] + qd[2];
+  const Scalar t538 = t537*Scalar(2e-05);
+  const Scalar t539 = t397*qd[2] + t481*qd[5] + t434*qd[3] + t465*qd[4];
+  const Scalar t540 = t501*qd[3] + t515*(Scalar(0.052359226979916636)*qd[5]) + t512*qd[4];
+  const Scalar t541 = t518*qd[3] + t523*qd[5] + t520*qd[4];
+  const Scalar t542 = t520*qd[2] - t534*qd[5];
+  const Scalar t543 = t530*qd[3] - t314*qd[4];
+  const Scalar t544 = t523*qd[2] - t534*qd[4];
+  const Scalar t545 = t376*qd[1] + (t398*qd[2] + t466*qd[4] + (t435*qd[3] - t482*qd[5]));
+  const Scalar t546 = t95*qd[2] - (t129*qd[3] + (t154*qd[4] + t165*qd[5]));
+  const Scalar t547 = t129*qd[1] - t206*qd[4];
+  const Scalar t548 = t154*qd[1] - t206*qd[3];
+  const Scalar t549 = t377*qd[1] - t436*qd[3] + t399*qd[2];
+  const Scalar t550 = t377*qd[0] + (t130*qd[3] + t165*qd[5] + (t155*qd[4] + t96*qd[2]));
+  const Scalar t551 = t399*qd[0] + (t176*qd[3] + t186*qd[4] + t96*qd[1]);
+  const Scalar t552 = t436*qd[0] + (t207*qd[4] - t176*qd[2] - t130*qd[1]);
+  const Scalar t553 = t155*qd[1] + (t186*qd[2] - t207*qd[3]);
+  const Scalar t554 = t378*qd[1] - t437*qd[3] - t483*qd[5] + t400*qd[2];
+  const Scalar t555 = t378*qd[0] + (t131*qd[3] + t166*qd[5] + t97*qd[2] + t156*qd[4]);
+  const Scalar t556 = t400*qd[0] + (t177*qd[3] + t195*qd[5] + (t187*qd[4] + t97*qd[1]));
+  const Scalar t557 = t437*qd[0] - (t131*qd[1] + t177*qd[2]);
+  const Scalar t558 = t156*qd[1] + t187*qd[2];
+  const Scalar t559 = t483*qd[0] - (t166*qd[1] + t195*qd[2]);
+  const Scalar t560 = t379*qd[1] - t484*qd[5] - t438*qd[3] + t401*qd[2];
+  const Scalar t561 = t379*qd[0] + (t132*qd[3] + t98*qd[2]);
+  const Scalar t562 = t401*qd[0] + (t98*qd[1] + t178*qd[3]);
+  const Scalar t563 = t438*qd[0] - (t132*qd[1] + t178*qd[2]);
+  const Scalar t564 = t7*qd[0] + s5*qd[3];
+  const Scalar t565 = t374*qd[1] - t539;
+  const Scalar t566 = t540 + (t374*qd[0] + t489*qd[2]);
+  const Scalar t567 = t397*qd[0] - t489*qd[1];
+  const Scalar t568 = t518*qd[2] - t532*qd[5];
+  const Scalar t569 = t309*qd[3] - t530*qd[4];
+  const Scalar t570 = t434*qd[0] - t501*qd[1];
+  const Scalar t571 = t465*qd[0] - t512*qd[1];
+  const Scalar t572 = t515*qd[1] + (t544 - t532*qd[3]);
+  const Scalar t573 = t376*qd[0] - t546;
+  const Scalar t574 = t398*qd[0] + (t175*qd[3] + (t185*qd[4] + t193*qd[5]) - t95*qd[1]);
+  const Scalar t575 = t435*qd[0] + (t175*qd[2] - t211*qd[5] + t547);
+  const Scalar t576 = t466*qd[0] + (t185*qd[2] + t0*qd[5] + t548);
+  const Scalar t577 = t165*qd[1] + (t193*qd[2] + (t0*qd[4] - t211*qd[3])) - t482*qd[0];
+  const Scalar t578 = t482*qd[5] - t549;
+  const Scalar t579 = t482*qd[0] - t165*qd[1];
+  C[0] = t282*(Scalar(0.023751)*qd[0]) - t565*Scalar(0.0118755);
+  C[1] = -(t566*Scalar(0.0118755) + t294*(Scalar(0.001243584)*qd[1]));
+  C[2] = t567*Scalar(0.0118755) - (t541*Scalar(0.000621792) + t301*(Scalar(0.001243584)*qd[2]));
+  C[3] = t570*Scalar(0.0118755) + (t569*Scalar(0.001243584) - t568*Scalar(0.000621792));
+  C[4] = t571*Scalar(0.0118755) - (t542*Scalar(0.000621792) + t543*Scalar(0.001243584));
+  C[5] = t481*(Scalar(0.0118755)*qd[0]) - t572*Scalar(0.000621792);
+  C[6] = t545*Scalar(2e-05) + t274*(Scalar(0.0070992)*qd[0]);
+  C[7] = t573*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
+  C[8] = t574*Scalar(2e-05) - t71*(Scalar(4e-05)*qd[2]);
+  C[9] = t575*Scalar(2e-05) + t78*(Scalar(4e-05)*qd[3]);
+  C[10] = t576*Scalar(2e-05) - t81*(Scalar(4e-05)*qd[4]);
+  C[11] = t577*Scalar(2e-05);
+  C[12] = t469*qd[4] + t263*(Scalar(4e-05)*qd[0]) - t578*Scalar(2e-05);
+  C[13] = t550*Scalar(2e-05) - t57*(Scalar(4e-05)*qd[1]);
+  C[14] = t551*Scalar(2e-05) + (t194*qd[5] - t70*(Scalar(4e-05)*qd[2]));
+  C[15] = t76*(Scalar(4e-05)*qd[3]) - t211*(Scalar(2e-05)*qd[5]) - t552*Scalar(2e-05);
+  C[16] = t469*qd[0]
+      + (t553*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t79*(Scalar(4e-05)*qd[4])));
+  C[17] = t194*qd[2] + (t0*(Scalar(2e-05)*qd[4]) - t211*(Scalar(2e-05)*qd[3])) - t579*Scalar(2e-05);
+  C[18] = t471*qd[4] - t255*(Scalar(0.0004)*qd[0]) - t554*Scalar(0.0002);
+  C[19] = t48*(Scalar(0.0004)*qd[1]) - t555*Scalar(0.0002);
+  C[20] = t68*(Scalar(0.0004)*qd[2]) - t556*Scalar(0.0002);
+  C[21] = t557*Scalar(0.0002) + t72*(Scalar(0.00020216)*qd[4]);
+  C[22] = t471*qd[0]
+      + (t72*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t558*Scalar(0.0002));
+  C[23] = t559*Scalar(0.0002) - t536;
+  C[24] = t560*Scalar(2e-05) + t244*(Scalar(4e-05)*qd[0]);
+  C[25] = t561*Scalar(2e-05) + (t168*qd[5] - t39*(Scalar(4e-05)*qd[1]));
+  C[26] = t562*Scalar(2e-05) + (t197*qd[5] - t66*(Scalar(4e-05)*qd[2]));
+  C[27] = t74*(Scalar(4e-05)*qd[3]) - t213*qd[5] - t563*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t227*qd[1] + (t272*qd[2] - t301*qd[3]) - t549*(Scalar(2e-05)*qd[0]);
-  C[30] = t473*qd[3] - t395*t553 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t550*Scalar(2e-05);
-  C[32] = -t550*Scalar(2e-05);
-  C[33] = t2*(t553*Scalar(0.03216509700993258)) - t551 + t473*qd[0];
-  C[34] = t0*t553 - t577*Scalar(2e-05);
+  C[29] = t168*qd[1] + (t197*qd[2] - t213*qd[3]) - t484*(Scalar(2e-05)*qd[0]);
+  C[30] = t411*qd[3] - t337*t538 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t535*Scalar(2e-05);
+  C[32] = -t535*Scalar(2e-05);
+  C[33] = t2*t538 - t536 + t411*qd[0];
+  C[34] = t0*t538 - t564*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 948 mul, 785 add, 0 div, 8 sin/cos, 0 sqrt.
+// 906 mul, 719 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1924,7 +1881,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 752 mul, 642 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 677 mul, 575 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1944,18 +1901,18 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t3 = c4*s23;
   const Scalar t4 = s23*s4;
   // Link 5, outward
-  const Scalar t5 = c23*s5;
-  const Scalar t6 = t3*c5;
-  const Scalar t7 = t6 + t5;
+  const Scalar t5 = t3*c5;
+  const Scalar t6 = c23*s5;
+  const Scalar t7 = t5 + t6;
   const Scalar t8 = t3*s5;
   const Scalar t9 = c23*c5;
   const Scalar t10 = t9 - t8;
   // Link 2, outward
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
-  const Scalar t13 = t11*Scalar(181.3231631492294) + t12*Scalar(6.237920693102299);
+  const Scalar t13 = t11*Scalar(0.6903913435) + t12*Scalar(0.023751);
   const Scalar t14 = (s2*s2)*Scalar(0.0070992);
-  const Scalar t15 = t14*Scalar(25541.35158175983) + t11*Scalar(6.237920693102299);
+  const Scalar t15 = t14*Scalar(97.24917504789272) + t11*Scalar(0.023751);
   const Scalar t16 = t12*Scalar(0.004431844651169721) + t11;
   const Scalar t17 = t14 - t16*Scalar(1.601861202);
   // Link 3, outward
@@ -1967,683 +1924,628 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 4, outward
   const Scalar t23 = c3*s4;
   const Scalar t24 = t23*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
-  const Scalar t25 = c4*Scalar(0.0003)*s4;
+  const Scalar t25 = c4*s4;
+  const Scalar t26 = t25*Scalar(7.5);
   // Link 5, outward
-  const Scalar t26 = c3*c4;
-  const Scalar t27 = c4*Scalar(0.04701250578971746) + t26;
-  const Scalar t28 = s3*s5;
-  const Scalar t29 = t27*c5 + (s5 - t28);
-  const Scalar t30 = t0*t1;
-  const Scalar t31 = (t0*t0);
-  const Scalar t32 = (c4*c4);
-  const Scalar t33 = t31 + t32;
-  const Scalar t34 = t1*c4;
-  const Scalar t35 = t34 - t24;
-  const Scalar t36 = c4*Scalar(0.0004)*t0;
-  const Scalar t37 = t29*Scalar(0.001243584) + t30*Scalar(0.00024216);
+  const Scalar t27 = c3*c4;
+  const Scalar t28 = c4*Scalar(0.04701250578971746) + t27;
+  const Scalar t29 = s3*s5;
+  const Scalar t30 = t28*c5 + (s5 - t29);
+  const Scalar t31 = t0*t1;
+  const Scalar t32 = (t0*t0);
+  const Scalar t33 = (c4*c4);
+  const Scalar t34 = t32 + t33;
+  const Scalar t35 = t1*c4;
+  const Scalar t36 = t35 - t24;
+  const Scalar t37 = c4*Scalar(10)*t0;
+  const Scalar t38 = t30*Scalar(0.001243584) + t31*Scalar(0.00024216);
   // Link 5, inward
-  const Scalar t38 = t34*Scalar(4e-05) - t35*Scalar(0.00064216);
-  const Scalar t39 = t30*Scalar(4e-05) - t37;
-  const Scalar t40 = t30*c5;
-  const Scalar t41 = t40 - t33*s5;
-  const Scalar t42 = t30*s5;
-  const Scalar t43 = t33*c5 + t42;
-  const Scalar t44 = t36*s5;
-  const Scalar t45 = t38*c5 + t44;
+  const Scalar t39 = t35 - t36*Scalar(16.054);
+  const Scalar t40 = t31*Scalar(4e-05) - t38;
+  const Scalar t41 = t31*c5;
+  const Scalar t42 = t41 - t34*s5;
+  const Scalar t43 = t31*s5;
+  const Scalar t44 = t34*c5 + t43;
+  const Scalar t45 = t37*s5;
+  const Scalar t46 = t39*c5 + t45;
   // Link 4, inward
-  const Scalar t46 = t36*c5;
-  const Scalar t47 = t25 - t46;
-  const Scalar t48 = -(t38*s5 + t47);
-  const Scalar t49 = t41*c4 - t34*s4;
-  const Scalar t50 = t41*s4 + t34*c4;
-  const Scalar t51 = t48*Scalar(17104.54296661193) - t50;
+  const Scalar t47 = t37*c5;
+  const Scalar t48 = t26 - t47;
+  const Scalar t49 = t39*s5 + t48;
+  const Scalar t50 = -t49*Scalar(4e-05);
+  const Scalar t51 = t42*c4 - t35*s4;
+  const Scalar t52 = t51*Scalar(0.001243584);
+  const Scalar t53 = t42*s4 + t35*c4;
+  const Scalar t54 = t53*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t52 = t49*Scalar(7.391625615763547) + Scalar(65.12586805555556);
-  const Scalar t53 = t43*Scalar(7.391625615763547) + Scalar(2287.6311319786537);
-  const Scalar t54 = t39*(s4*Scalar(25000));
-  const Scalar t55 = t50*Scalar(21.27093596059113) + Scalar(81.03448275862068)
-      - t45*(c4*Scalar(17104.54296661193)) - t54*Scalar(0.6841817186644773);
-  const Scalar t56 = t43*Scalar(5.8464e-05) - t49*Scalar(0.001243584);
-  const Scalar t57 = t39*c4;
-  const Scalar t58 = t22 - t57;
-  const Scalar t59 = t56 - t45*s4 - t58;
-  const Scalar t60 = t52*c3 - t53*s3;
-  const Scalar t61 = t52*s3 + t53*c3;
-  const Scalar t62 = t61*Scalar(0.00016824228723758748) + t59;
-  // Link 2, inward
-  const Scalar t63 = t60 + t50*Scalar(21.27093596059113);
-  const Scalar t64 = Scalar(11808.828398672687) - t51*c3 - t55*s3 + t63;
-  const Scalar t65 = Scalar(406.25) - t51*s3 + t61 + t55*c3;
-  const Scalar t66 = t64*c2 - t65*s2;
-  const Scalar t67 = t66*Scalar(5.8464e-05);
+  const Scalar t55 = t52 + Scalar(0.010956925);
+  const Scalar t56 = t44*Scalar(0.001243584) + Scalar(0.384876294);
+  const Scalar t57 = t44*Scalar(5.8464e-05) - t52;
+  const Scalar t58 = t40*c4;
+  const Scalar t59 = t22 - t58;
+  const Scalar t60 = t57 - t46*(s4*Scalar(4e-05)) - t59;
+  const Scalar t61 = t55*s3 + t56*c3;
+  const Scalar t62 = t60 + t61;
   // Link 5, outward
-  const Scalar t68 = c4*c5;
-  const Scalar t69 = s5*Scalar(21.27093596059113) + t68;
-  const Scalar t70 = t34 - s4*Scalar(0.09104273078360534);
-  const Scalar t71 = t30*Scalar(0.00024216) + t69*Scalar(5.8464e-05);
+  const Scalar t63 = c4*c5;
+  const Scalar t64 = s5*Scalar(21.27093596059113) + t63;
+  const Scalar t65 = t35 - s4*Scalar(0.09104273078360534);
+  const Scalar t66 = t31*Scalar(0.00024216) + t64*Scalar(5.8464e-05);
   // Link 5, inward
-  const Scalar t72 = t34*Scalar(4e-05) - t70*Scalar(0.00064216);
-  const Scalar t73 = t30*Scalar(4e-05) - t71;
-  const Scalar t74 = t72*c5 + t44;
+  const Scalar t67 = t35 - t65*Scalar(16.054);
+  const Scalar t68 = t31*Scalar(4e-05) - t66;
+  const Scalar t69 = t67*c5 + t45;
+  const Scalar t70 = t69*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t75 = -(t72*s5 + t47);
-  const Scalar t76 = t50 - t75*Scalar(17104.54296661193);
-  const Scalar t77 = t73*c4;
-  const Scalar t78 = t56 + (t77 - t74*s4);
+  const Scalar t71 = t67*s5 + t48;
+  const Scalar t72 = -t71*Scalar(4e-05);
+  const Scalar t73 = t68*c4;
+  const Scalar t74 = t57 + t73 - t70*s4;
   // Link 3, inward
-  const Scalar t79 = t73*s4;
-  const Scalar t80 = t74*c4 + t79;
-  const Scalar t81 = t50*Scalar(21.27093596059113) + Scalar(81.03448275862068)
-      - t80*Scalar(17104.54296661193);
-  const Scalar t82 = t61*Scalar(0.00016824228723758748) + t78;
-  // Link 2, inward
-  const Scalar t83 = t63 + t76*c3 - t81*s3;
-  const Scalar t84 = t61 + t76*s3 + t81*c3;
-  const Scalar t85 = t83*c2 - t84*s2;
-  const Scalar t86 = t85*Scalar(5.8464e-05);
-  const Scalar t87 = c5*s5;
-  const Scalar t88 = (s5*s5);
+  const Scalar t75 = t61 + t74;
+  const Scalar t76 = c5*s5;
+  const Scalar t77 = (s5*s5);
   // Link 5, inward
-  const Scalar t89 = -t87*Scalar(0.00020216);
+  const Scalar t78 = -t76*Scalar(0.00020216);
   // Link 4, inward
-  const Scalar t90 = t89*(s4*Scalar(17104.54296661193));
-  const Scalar t91 = t90 - t1*Scalar(21.27093596059113);
-  const Scalar t92 = t89*c4;
-  const Scalar t93 = t92 - t2;
-  const Scalar t94 = t2*(c3*Scalar(279.4333491396702));
-  const Scalar t95 = t2*s3;
+  const Scalar t79 = t78*c4;
+  const Scalar t80 = t79 - t2;
+  const Scalar t81 = t2*s3;
   // Link 3, inward
-  const Scalar t96 = t93 + t95;
-  // Link 2, inward
-  const Scalar t97 = t1*c3;
-  const Scalar t98 = t1*Scalar(21.27093596059113) + t97;
-  const Scalar t99 = t94*Scalar(21.27093596059113) + t98;
-  const Scalar t100 = t91*s3 + t99;
-  const Scalar t101 = t1*s3;
-  const Scalar t102 = t95*Scalar(5943.808874803429) + t101;
-  const Scalar t103 = t91*c3 - t102;
-  const Scalar t104 = t100*c2 + t103*s2;
-  const Scalar t105 = t104*Scalar(5.8464e-05);
+  const Scalar t82 = t80 + t81;
   // Link 4, inward
-  const Scalar t106 = t2 + c5*Scalar(5.8464e-05);
+  const Scalar t83 = t2 + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t107 = t94 + c5*Scalar(0.34749884205650766)*s3;
-  const Scalar t108 = c3*Scalar(0.001243584)*c5 - t95;
-  const Scalar t109 = t108 + t106;
-  // Link 2, inward
-  const Scalar t110 = t107 - t101;
-  const Scalar t111 = t110*Scalar(21.27093596059113) + t98;
-  const Scalar t112 = t97*Scalar(21.27093596059113) + t101 - t108*Scalar(5943.808874803429);
-  const Scalar t113 = t111*c2 - t112*s2;
-  const Scalar t114 = t113*Scalar(5.8464e-05);
+  const Scalar t84 = c3*Scalar(0.001243584)*c5 - t81;
+  const Scalar t85 = t84 + t83;
   // Link 3, outward
-  const Scalar t115 = t12 + Scalar(1);
-  const Scalar t116 = t18 - t115*c3;
-  const Scalar t117 = t115*s3 + t20;
-  const Scalar t118 = Scalar(0.17374942102825383) - s2;
+  const Scalar t86 = t12 + Scalar(1);
+  const Scalar t87 = t18 - t86*c3;
+  const Scalar t88 = t86*s3 + t20;
+  const Scalar t89 = Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t119 = c4*Scalar(0.18805002315886984) + t26;
-  const Scalar t120 = s4*Scalar(0.18805002315886984) + t23;
-  const Scalar t121 = t119*c5 + (s5*Scalar(4) - t28);
+  const Scalar t90 = c4*Scalar(0.18805002315886984) + t27;
+  const Scalar t91 = s4*Scalar(0.18805002315886984) + t23;
+  const Scalar t92 = t90*c5 + (s5*Scalar(4) - t29);
   // Link 5, inward
-  const Scalar t122 = t34*Scalar(0.00060216) - t120*Scalar(0.000310896);
-  const Scalar t123 = t121*Scalar(0.001243584) + t30*Scalar(0.00080864);
-  const Scalar t124 = t122*c5 - t44;
+  const Scalar t93 = t35*Scalar(0.00240864) - t91*Scalar(0.001243584);
+  const Scalar t94 = t92*Scalar(0.001243584) + t31*Scalar(0.00080864);
+  const Scalar t95 = t93*c5 - t45*Scalar(0.00016);
   // Link 4, inward
-  const Scalar t125 = t25 - t46 - t122*s5;
-  const Scalar t126 = t125*Scalar(17104.54296661193) + t50;
+  const Scalar t96 = t25*Scalar(0.0012) - t47*Scalar(0.00016) - t93*s5;
   // Link 3, inward
-  const Scalar t127 = t123*s4 + t124*(c4*Scalar(4));
-  const Scalar t128 = t127*Scalar(4276.135741652983)
-      + (t50*Scalar(21.27093596059113) + Scalar(81.03448275862068));
-  const Scalar t129 = t56 + t124*s4;
-  const Scalar t130 = t123*c4 + t22 - t129*Scalar(4);
-  // Link 2, inward
-  const Scalar t131 = t126*c3 + Scalar(2952.207099668172) - t128*s3 + t63;
-  const Scalar t132 = t128*c3 + (t126*s3 + Scalar(101.5625)) + t61;
+  const Scalar t97 = t94*c4 + t22 - t95*s4 - t57*Scalar(4);
   // Link 5, outward
-  const Scalar t133 = t0 - s5;
-  const Scalar t134 = t1 + c5;
-  const Scalar t135 = t133*t134;
-  const Scalar t136 = s4 - t135;
-  const Scalar t137 = (t133*t133) + t32;
-  const Scalar t138 = t134*c4;
-  const Scalar t139 = t138 - t68;
+  const Scalar t98 = t0 - s5;
+  const Scalar t99 = t1 + c5;
+  const Scalar t100 = t98*t99;
+  const Scalar t101 = s4 - t100;
+  const Scalar t102 = (t98*t98) + t33;
+  const Scalar t103 = t99*c4;
+  const Scalar t104 = t103 - t63;
   // Link 5, inward
-  const Scalar t140 = t138*Scalar(0.9377102279805656) - t68*Scalar(0.3771022798056559);
-  const Scalar t141 = t140 - t24;
-  const Scalar t142 = t133*(c4*Scalar(0.3216509700993258)) + t2*Scalar(25.86483664145935);
-  const Scalar t143 = s4 - t135*Scalar(0.3148125077862215);
-  const Scalar t144 = t143 - t29*Scalar(1.936564096175408);
-  const Scalar t145 = t136*c5 + t137*s5;
-  const Scalar t146 = t137*c5 - t136*s5;
+  const Scalar t105 = t103*Scalar(0.00060216) - t63*Scalar(0.00024216);
+  const Scalar t106 = t105 - t24*Scalar(0.00064216);
+  const Scalar t107 = t2*Scalar(0.03216509700993258) + t98*(c4*Scalar(0.0004));
+  const Scalar t108 = s4 - t100*Scalar(0.3148125077862215);
+  const Scalar t109 = t108 - t30*Scalar(1.936564096175408);
+  const Scalar t110 = t101*c5 + t102*s5;
+  const Scalar t111 = t102*c5 - t101*s5;
   // Link 4, inward
-  const Scalar t147 = t142*s5 + c4*Scalar(1.5278421079717976);
-  const Scalar t148 = t147 - t141*(c5*Scalar(0.5163784673974576));
-  const Scalar t149 = t144*Scalar(0.49396923076923077) + s4;
-  const Scalar t150 = t142*(c5*Scalar(0.001243584));
-  const Scalar t151 = t25 - t150;
-  const Scalar t152 = t141*(s5*Scalar(0.00064216)) - t151;
-  const Scalar t153 = t145*c4 + t139*s4;
-  const Scalar t154 = t139*c4 - t145*s4;
-  const Scalar t155 = t152*Scalar(804.1274252483146) - t154*Scalar(0.04701250578971746);
+  const Scalar t112 = t107*s5 + c4*Scalar(0.0019);
+  const Scalar t113 = t112 - t106*c5;
+  const Scalar t114 = t109*Scalar(0.49396923076923077) + s4;
+  const Scalar t115 = t26*Scalar(4e-05) - t107*c5;
+  const Scalar t116 = t106*s5 - t115;
+  const Scalar t117 = t110*c4 + t104*s4;
+  const Scalar t118 = t104*c4 - t110*s4;
   // Link 3, inward
-  const Scalar t156 = Scalar(1) - t153*Scalar(0.11349753694581281);
-  const Scalar t157 = t146*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t158 = t154 + Scalar(3.809634089856415)
-      - (t148*c4 + t149*(s4*Scalar(1.045365652822809)));
-  const Scalar t159 = t153*Scalar(0.001243584) + t146*Scalar(5.8464e-05);
-  const Scalar t160 = t149*(c4*Scalar(0.0013)) - (t148*(s4*Scalar(0.001243584)) + t22) + t159;
-  const Scalar t161 = t156*c3 - t157*s3;
-  const Scalar t162 = t156*s3 + t157*c3;
-  // Link 2, inward
-  const Scalar t163 = t161*Scalar(3.061730249022181) + t154;
-  const Scalar t164 = t163 + (Scalar(555.1626134623797) - t155*c3 - t158*s3);
-  const Scalar t165 = Scalar(19.09883047707272) - t155*s3 + t158*c3
-      + t162*Scalar(3.061730249022181);
+  const Scalar t119 = Scalar(1) - t117*Scalar(0.11349753694581281);
+  const Scalar t120 = t111*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t121 = t117*Scalar(0.001243584) + t111*Scalar(5.8464e-05);
+  const Scalar t122 = t114*(c4*Scalar(0.0013)) - (t113*s4 + t22) + t121;
+  const Scalar t123 = t119*s3 + t120*c3;
   // Link 5, outward
-  const Scalar t166 = c4 + Scalar(1);
-  const Scalar t167 = (t166*t166) + t31;
-  const Scalar t168 = t1*t166;
-  const Scalar t169 = t168 + t1;
+  const Scalar t124 = c4 + Scalar(1);
+  const Scalar t125 = (t124*t124) + t32;
+  const Scalar t126 = t1*t124;
+  const Scalar t127 = t126 + t1;
   // Link 5, inward
-  const Scalar t170 = t24 - t168;
-  const Scalar t171 = t1*Scalar(6.054) - t168 - t170*Scalar(16.054);
-  const Scalar t172 = t0*Scalar(10)*t166 + t0;
-  const Scalar t173 = t40 - t167*s5;
-  const Scalar t174 = t167*c5 + t42;
-  const Scalar t175 = t172*s5;
-  const Scalar t176 = t171*c5 - t175;
+  const Scalar t128 = t24 - t126;
+  const Scalar t129 = t1*Scalar(6.054) - t126 - t128*Scalar(16.054);
+  const Scalar t130 = t0*Scalar(10)*t124 + t0;
+  const Scalar t131 = t41 - t125*s5;
+  const Scalar t132 = t125*c5 + t43;
+  const Scalar t133 = t130*s5;
+  const Scalar t134 = t129*c5 - t133;
   // Link 4, inward
-  const Scalar t177 = t172*c5;
-  const Scalar t178 = t25*Scalar(25000) - t177;
-  const Scalar t179 = t171*s5 - t178;
-  const Scalar t180 = t173*c4 - t169*s4;
-  const Scalar t181 = t173*s4 + t169*c4;
-  const Scalar t182 = t181*Scalar(31.0896);
-  const Scalar t183 = t179 - t182*Scalar(0.04701250578971746);
+  const Scalar t135 = t130*c5;
+  const Scalar t136 = t26 - t135;
+  const Scalar t137 = t129*s5 - t136;
+  const Scalar t138 = t131*c4 - t127*s4;
+  const Scalar t139 = t131*s4 + t127*c4;
+  const Scalar t140 = t139*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t184 = t180*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t185 = t174*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t186 = t176*c4 - t54 + (t182 + Scalar(118.44));
-  const Scalar t187 = t174*Scalar(5.8464e-05) - t180*Scalar(0.001243584);
-  const Scalar t188 = t176*(s4*Scalar(4e-05)) + t187 - t58;
-  const Scalar t189 = t184*c3 - t185*s3;
-  const Scalar t190 = t184*s3 + t185*c3;
-  const Scalar t191 = t190*Scalar(95.18796875);
-  // Link 2, inward
-  const Scalar t192 = t189*Scalar(95.18796875) + t182;
-  const Scalar t193 = Scalar(17259.7835875) - t183*c3 - t186*s3 + t192;
-  const Scalar t194 = Scalar(593.775) - t183*s3 + t186*c3 + t191;
+  const Scalar t141 = t138*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t142 = t132*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t143 = t132*Scalar(5.8464e-05) - t138*Scalar(0.001243584);
+  const Scalar t144 = t134*(s4*Scalar(4e-05)) + t143 - t59;
+  const Scalar t145 = t141*s3 + t142*c3;
   // Link 6, outward
-  const Scalar t195 = t1 + Scalar(1);
-  const Scalar t196 = t195*(c4*Scalar(0.062289772019434406));
-  const Scalar t197 = t0*Scalar(4e-05)*t195;
+  const Scalar t146 = t1 + Scalar(1);
+  const Scalar t147 = t146*(c4*Scalar(0.062289772019434406));
+  const Scalar t148 = t0*Scalar(4e-05)*t146;
   // Link 5, inward
-  const Scalar t198 = t35 - t196;
-  const Scalar t199 = t198*Scalar(0.00064216);
-  const Scalar t200 = t37 - t197;
-  const Scalar t201 = t199*c5 - t44;
+  const Scalar t149 = t36 - t147;
+  const Scalar t150 = t149*Scalar(16.054);
+  const Scalar t151 = t38 - t148;
+  const Scalar t152 = t150*c5 - t45;
+  const Scalar t153 = t152*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t202 = t199*s5 - t47;
-  const Scalar t203 = t50 - t202*Scalar(17104.54296661193);
+  const Scalar t154 = t150*s5 - t48;
+  const Scalar t155 = t154*Scalar(4e-05);
   // Link 3, inward
-  const Scalar t204 = t201*c4 + t200*s4;
-  const Scalar t205 = t204*Scalar(17104.54296661193)
-      + (t50*Scalar(21.27093596059113) + Scalar(81.03448275862068));
-  const Scalar t206 = t200*c4 + t22 - t201*s4 - t56;
-  // Link 2, inward
-  const Scalar t207 = t203*c3 + Scalar(11808.828398672687) + t63 - t205*s3;
-  const Scalar t208 = t203*s3 + Scalar(406.25) + t61 + t205*c3;
+  const Scalar t156 = t151*c4 + t22 - t57 - t153*s4;
   // Link 5, inward
-  const Scalar t209 = t140 - s4*Scalar(0.09104273078360534);
-  const Scalar t210 = t143 - t69*Scalar(0.09104273078360534);
+  const Scalar t157 = t105 - s4*Scalar(5.8464e-05);
+  const Scalar t158 = t108 - t64*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t211 = t147 - t209*(c5*Scalar(0.5163784673974576));
-  const Scalar t212 = t210*Scalar(0.49396923076923077) + s4;
-  const Scalar t213 = t209*(s5*Scalar(0.00064216)) - t151;
-  const Scalar t214 = t154*Scalar(0.012340425531914894) - t213*Scalar(211.0773387369132);
-  const Scalar t215 = t159 + (t212*(c4*Scalar(0.0013)) - t211*(s4*Scalar(0.001243584)));
-  // Link 3, inward
-  const Scalar t216 = t211*c4 - t154;
-  const Scalar t217 = Scalar(1) - t212*(s4*Scalar(0.27440054035798717))
-      - t216*Scalar(0.26249240121580547);
-  // Link 2, inward
-  const Scalar t218 = t163*Scalar(0.26249240121580547) + (t214*c3 - t217*s3);
-  const Scalar t219 = t162*Scalar(0.8036809249408984) + t214*s3 + t217*c3;
+  const Scalar t159 = t112 - t157*c5;
+  const Scalar t160 = t158*Scalar(0.49396923076923077) + s4;
+  const Scalar t161 = t157*s5 - t115;
+  const Scalar t162 = t121 + (t160*(c4*Scalar(0.0013)) - t159*s4);
   // Link 5, inward
-  const Scalar t220 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t168*Scalar(15.054);
-  const Scalar t221 = t175 + t220*c5;
+  const Scalar t163 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t126*Scalar(15.054);
+  const Scalar t164 = t133 + t163*c5;
   // Link 4, inward
-  const Scalar t222 = -(t178 + t220*s5);
-  const Scalar t223 = t182*Scalar(0.04701250578971746) - t222;
-  const Scalar t224 = t187 + (t77 - t221*(s4*Scalar(4e-05)));
-  // Link 3, inward
-  const Scalar t225 = Scalar(118.44) - t221*c4 - t79*Scalar(25000) + t182;
-  // Link 2, inward
-  const Scalar t226 = t192 + (t223*c3 - t225*s3);
-  const Scalar t227 = t191 + (t223*s3 + t225*c3);
+  const Scalar t165 = t136 + t163*s5;
+  const Scalar t166 = -t165*Scalar(4e-05);
+  const Scalar t167 = t143 + (t73 - t164*(s4*Scalar(4e-05)));
   // Link 5, inward
-  const Scalar t228 = t70 - t196;
-  const Scalar t229 = t228*Scalar(0.00064216);
-  const Scalar t230 = t71 - t197;
-  const Scalar t231 = t229*c5 - t44;
+  const Scalar t168 = t65 - t147;
+  const Scalar t169 = t168*Scalar(16.054);
+  const Scalar t170 = t66 - t148;
+  const Scalar t171 = t169*c5 - t45;
+  const Scalar t172 = t171*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t232 = t229*s5 - t47;
-  const Scalar t233 = t50 - t232*Scalar(17104.54296661193);
-  const Scalar t234 = t230*c4 - t231*s4 - t56;
-  // Link 3, inward
-  const Scalar t235 = t231*c4 + t230*s4;
-  const Scalar t236 = t235*Scalar(17104.54296661193)
-      + (t50*Scalar(21.27093596059113) + Scalar(81.03448275862068));
-  // Link 2, inward
-  const Scalar t237 = t233*c3 - t236*s3 + t63;
-  const Scalar t238 = t236*c3 + (t61 + t233*s3);
+  const Scalar t173 = t169*s5 - t48;
+  const Scalar t174 = t173*Scalar(4e-05);
+  const Scalar t175 = t170*c4 - t172*s4 - t57;
   // Link 5, outward
-  const Scalar t239 = t88 + Scalar(1);
+  const Scalar t176 = t77 + Scalar(1);
   // Link 5, inward
-  const Scalar t240 = t239*s5 + t87*c5;
-  const Scalar t241 = t239*c5 - t87*s5;
-  const Scalar t242 = t88*Scalar(0.5211294296001516) + (c5*c5);
+  const Scalar t177 = t176*s5 + t76*c5;
+  const Scalar t178 = t176*c5 - t76*s5;
+  const Scalar t179 = (c5*c5)*Scalar(0.00084432) + t77*Scalar(0.00044);
   // Link 4, inward
-  const Scalar t243 = t240*c4 + t0*Scalar(2);
-  const Scalar t244 = t68*Scalar(6.151483973090621) - t240*(s4*Scalar(3.0757419865453106));
-  const Scalar t245 = t244
-      + (t242*(c4*Scalar(2.0882469331222793)) + t90*Scalar(0.14459833795013852));
-  const Scalar t246 = t87 - t244*Scalar(0.04701250578971746);
-  const Scalar t247 = t92 - t242*(s4*Scalar(0.00084432)) - t241*Scalar(5.8464e-05)
-      - t243*Scalar(0.001243584);
+  const Scalar t180 = t177*c4 + t0*Scalar(2);
+  const Scalar t181 = t63*Scalar(5.7554148617127625) - t177*(s4*Scalar(2.8777074308563813));
+  const Scalar t182 = t79 - t179*s4 - t178*Scalar(5.8464e-05) - t180*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t248 = t241*c3 - t243*s3;
-  const Scalar t249 = t243*c3 + t241*s3;
-  // Link 2, inward
-  const Scalar t250 = t245*s3 - t244 + t246*c3 + t249*Scalar(1.0688167787890779);
-  const Scalar t251 = t245*c3 - t246*s3 + t248*Scalar(1.0688167787890779);
+  const Scalar t183 = t178*c3 - t180*s3;
   // Link 5, inward
-  const Scalar t252 = t87 + s5;
-  const Scalar t253 = t87*Scalar(0.00024216) - t252*Scalar(4e-05);
+  const Scalar t184 = t76 + s5;
+  const Scalar t185 = t76*Scalar(0.00024216) - t184*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t254 = t253*(s4*Scalar(17104.54296661193)) + t1*Scalar(21.27093596059113);
-  const Scalar t255 = t253*c4 + t2;
-  // Link 2, inward
-  const Scalar t256 = t99 - t254*s3;
-  const Scalar t257 = t254*c3 + t102;
-  // Link 4, inward
-  const Scalar t258 = t1*Scalar(31.0896) + t68;
-  const Scalar t259 = s5 - t1*Scalar(1.4616);
-  // Link 2, inward
-  const Scalar t260 = t107 + t1;
-  const Scalar t261 = t258*s3 + t259*c3 - t260*Scalar(31.0896);
-  const Scalar t262 = t258*c3 - t259*s3 - t108*Scalar(8687.471051412691);
+  const Scalar t186 = t185*c4 + t2;
   // Link 3, outward
-  const Scalar t263 = c23*s23;
-  const Scalar t264 = (c23*c23);
-  const Scalar t265 = t264 - t263*Scalar(35.12630541871921);
-  const Scalar t266 = (s23*s23);
-  const Scalar t267 = t263 - t266*Scalar(35.12630541871921);
-  const Scalar t268 = t264*Scalar(3.809634089856415) + Scalar(107.54727183688436);
-  const Scalar t269 = t263*Scalar(1.244274896873456) + Scalar(1);
-  const Scalar t270 = t19*Scalar(35.12630541871921) + t21;
-  const Scalar t271 = t264 - t266;
-  const Scalar t272 = t263*Scalar(29.672544577972378) - t271*Scalar(1.0288652153774895);
-  const Scalar t273 = t270 - t272;
-  const Scalar t274 = t273*Scalar(8.428403846153847);
+  const Scalar t187 = c23*s23;
+  const Scalar t188 = (c23*c23);
+  const Scalar t189 = t188 - t187*Scalar(35.12630541871921);
+  const Scalar t190 = (s23*s23);
+  const Scalar t191 = t187 - t190*Scalar(35.12630541871921);
+  const Scalar t192 = t188*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t193 = t187 + Scalar(0.8036809249408984);
+  const Scalar t194 = t188 - t190;
+  const Scalar t195 = t19*Scalar(35.12630541871921) + t21;
+  const Scalar t196 = t187*Scalar(0.3251198455) - t194*Scalar(0.011273199);
+  const Scalar t197 = t195*Scalar(0.010956925) - t196;
   // Link 4, outward
-  const Scalar t275 = t19 - t263;
-  const Scalar t276 = t275*Scalar(21.27093596059113) + t264;
-  const Scalar t277 = t276*(s4*Scalar(1.4616)) + c4*Scalar(10.8036);
-  const Scalar t278 = c23*Scalar(40)*t4;
-  const Scalar t279 = t3*c23;
-  const Scalar t280 = t3*Scalar(0.75)*t4;
+  const Scalar t198 = t19 - t187;
+  const Scalar t199 = t198*Scalar(21.27093596059113) + t188;
+  const Scalar t200 = t199*(s4*Scalar(0.13528823725424857)) + c4;
+  const Scalar t201 = c23*Scalar(40)*t4;
+  const Scalar t202 = c23*Scalar(1.045365652822809)*t3;
+  const Scalar t203 = t3*Scalar(0.0003)*t4;
   // Link 5, outward
-  const Scalar t281 = t276*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t282 = t21 - t266;
-  const Scalar t283 = t282*Scalar(21.27093596059113) + t263;
-  const Scalar t284 = t281*c5 - t283*s5;
-  const Scalar t285 = t10*t7;
-  const Scalar t286 = (t7*t7);
-  const Scalar t287 = (t4*t4);
-  const Scalar t288 = t286 + t287;
-  const Scalar t289 = t10*t4;
-  const Scalar t290 = t289*Scalar(16.054) - t277;
-  const Scalar t291 = t7*t4;
-  const Scalar t292 = t285*Scalar(6.054) - t284*Scalar(1.4616);
+  const Scalar t204 = t199*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t205 = t21 - t190;
+  const Scalar t206 = t205*Scalar(21.27093596059113) + t187;
+  const Scalar t207 = t204*c5 - t206*s5;
+  const Scalar t208 = t10*t7;
+  const Scalar t209 = (t7*t7);
+  const Scalar t210 = (t4*t4);
+  const Scalar t211 = t209 + t210;
+  const Scalar t212 = t10*t4;
+  const Scalar t213 = t212*Scalar(16.054) - t200*Scalar(10.8036);
+  const Scalar t214 = t7*t4;
+  const Scalar t215 = t208*Scalar(6.054) - t207*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t293 = t289 - t290;
-  const Scalar t294 = t292 - t285;
-  const Scalar t295 = -t294*Scalar(4e-05);
-  const Scalar t296 = t285*c5;
-  const Scalar t297 = t288*s5 + t296;
-  const Scalar t298 = t285*s5;
-  const Scalar t299 = t288*c5 - t298;
+  const Scalar t216 = t212 - t213;
+  const Scalar t217 = t215 - t208;
+  const Scalar t218 = -t217*Scalar(4e-05);
+  const Scalar t219 = t208*c5;
+  const Scalar t220 = t211*s5 + t219;
+  const Scalar t221 = t208*s5;
+  const Scalar t222 = t211*c5 - t221;
   // Link 4, inward
-  const Scalar t300 = t278 - t291*(s5*Scalar(10));
-  const Scalar t301 = t293*c5 + t300;
-  const Scalar t302 = t301*Scalar(0.03216509700993258);
-  const Scalar t303 = t295*Scalar(769.2307692307693) + t279;
-  const Scalar t304 = t291*c5;
-  const Scalar t305 = t280 - t304;
-  const Scalar t306 = t305*Scalar(10);
-  const Scalar t307 = t293*s5 - t306;
-  const Scalar t308 = t307*Scalar(4e-05);
-  const Scalar t309 = t297*c4 + t289*s4;
-  const Scalar t310 = t289*c4 - t297*s4;
+  const Scalar t223 = t201 - t214*(s5*Scalar(10));
+  const Scalar t224 = t216*c5 + t223;
+  const Scalar t225 = t224*Scalar(0.03216509700993258);
+  const Scalar t226 = t218 + t202*Scalar(0.001243584);
+  const Scalar t227 = t214*(c5*Scalar(0.0004));
+  const Scalar t228 = t203 - t227;
+  const Scalar t229 = t216*(s5*Scalar(4e-05)) - t228;
+  const Scalar t230 = t220*c4 + t212*s4;
+  const Scalar t231 = t212*c4 - t220*s4;
   // Link 3, inward
-  const Scalar t311 = t265 - t309*Scalar(0.11349753694581281);
-  const Scalar t312 = t267 - t299*Scalar(0.11349753694581281);
-  const Scalar t313 = t303*s4;
-  const Scalar t314 = t268 - t310;
-  const Scalar t315 = t302*c4 + t314 - t313*Scalar(1.045365652822809);
-  const Scalar t316 = t269 - t310*Scalar(0.015354881706097967);
-  const Scalar t317 = t316 - t308*Scalar(262.6382338891962);
-  const Scalar t318 = t303*c4;
-  const Scalar t319 = t318 + t274;
-  const Scalar t320 = t319*Scalar(0.0013);
-  const Scalar t321 = t309 + t299*Scalar(0.04701250578971746);
-  const Scalar t322 = t302*s4 - t321;
-  const Scalar t323 = t320 + t322*Scalar(0.001243584);
-  const Scalar t324 = t311*c3 + t312*s3;
-  const Scalar t325 = t312*c3 - t311*s3;
+  const Scalar t232 = t189 - t230*Scalar(0.11349753694581281);
+  const Scalar t233 = t191 - t222*Scalar(0.11349753694581281);
+  const Scalar t234 = t226*c4;
+  const Scalar t235 = t234 + t197;
+  const Scalar t236 = t230 + t222*Scalar(0.04701250578971746);
+  const Scalar t237 = t225*s4 - t236;
+  const Scalar t238 = t235 + t237*Scalar(0.001243584);
+  const Scalar t239 = t233*c3 - t232*s3;
+  const Scalar t240 = t232*c3 + t233*s3;
+  const Scalar t241 = t226*(s4*Scalar(804.1274252483146));
+  const Scalar t242 = t192 - t231;
+  const Scalar t243 = t225*c4 + t242 - t241;
   // Link 2, inward
-  const Scalar t326 = t323 + (t325*Scalar(0.010956925) - t17);
-  const Scalar t327 = t15 - t310*Scalar(0.3266127054528622);
-  const Scalar t328 = t324 - t327;
-  const Scalar t329 = t317*c3 - t328 - t315*(s3*Scalar(0.3266127054528622));
-  const Scalar t330 = t325 + t13;
-  const Scalar t331 = t315*(c3*Scalar(0.3266127054528622)) + (t317*s3 + t330);
-  const Scalar t332 = t329*c2 - t331*s2;
-  const Scalar t333 = t332*Scalar(0.00380751875);
+  const Scalar t244 = t239*Scalar(0.00380751875) + t13;
+  const Scalar t245 = t15 - t231*Scalar(0.001243584) - t240*Scalar(0.00380751875);
+  const Scalar t246 = t238 + (t239*Scalar(0.010956925) - t17);
+  const Scalar t247 = t245*c2;
+  const Scalar t248 = t244*s2;
+  const Scalar t249 = t247 - t248;
+  const Scalar t250 = t193*(c23*Scalar(0.0047376));
+  const Scalar t251 = t231*(c23*Scalar(5.8464e-05));
+  const Scalar t252 = t250 - t251;
+  const Scalar t253 = t249 + t252;
+  const Scalar t254 = t253 - (t243*(s23*Scalar(0.001243584)) + t229*c23);
+  // Link 3, inward
+  const Scalar t255 = t55*c3 - t56*s3;
+  const Scalar t256 = t255*Scalar(0.34749884205650766) + t54;
+  const Scalar t257 = t40*(s4*Scalar(25000));
+  const Scalar t258 = t46*c4 + t257;
+  const Scalar t259 = t54 + Scalar(0.0047376) - t258*Scalar(4e-05);
+  // Link 2, inward
+  const Scalar t260 = t61 + Scalar(0.06834842919026991);
+  const Scalar t261 = t256 + Scalar(0.6903913435);
+  const Scalar t262 = t54*(c23*Scalar(0.04701250578971746));
+  const Scalar t263 = t261*c2;
+  const Scalar t264 = t260*(s2*Scalar(0.34749884205650766));
+  const Scalar t265 = t263 - t264;
+  const Scalar t266 = t265 + t262;
+  const Scalar t267 = t266 - (t259*s23 + t50*c23);
+  // Link 3, inward
+  const Scalar t268 = t68*s4;
+  const Scalar t269 = t54 + (Scalar(0.0047376) - t268) - t70*c4;
+  // Link 2, inward
+  const Scalar t270 = t256*c2;
+  const Scalar t271 = t61*(s2*Scalar(0.34749884205650766));
+  const Scalar t272 = t262 - t271;
+  const Scalar t273 = t270 + t272;
+  const Scalar t274 = t273 - (t269*s23 + t72*c23);
+  // Link 3, inward
+  const Scalar t275 = t2*(c3*Scalar(804.1274252483146));
+  const Scalar t276 = t275 + t1*Scalar(2.8777074308563813);
+  const Scalar t277 = t78*s4;
+  const Scalar t278 = t277 - t1*Scalar(0.001243584);
+  // Link 2, inward
+  const Scalar t279 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t280 = t81*(s2*Scalar(0.34749884205650766));
+  const Scalar t281 = t276*(c2*Scalar(0.000432144));
+  const Scalar t282 = t278*s23 + (t279 - t280) + t281;
+  // Link 3, inward
+  const Scalar t283 = t275 + c5*s3;
+  const Scalar t284 = t283*Scalar(0.34749884205650766) + t1;
+  // Link 2, inward
+  const Scalar t285 = t84*(s2*Scalar(0.34749884205650766));
+  const Scalar t286 = t284*(c2*Scalar(0.001243584));
+  const Scalar t287 = t286 + (t285 + (t279 - s23*Scalar(0.001243584)*t1));
   // Link 4, outward
-  const Scalar t334 = t3 - s4;
-  const Scalar t335 = t4 + c4;
-  const Scalar t336 = c23*c4;
-  const Scalar t337 = c23*s4;
-  const Scalar t338 = Scalar(0.04701250578971746) - t263 + t264*Scalar(0.04701250578971746) - t116;
-  const Scalar t339 = t335*(c23*Scalar(2.4915908807773763)) - t336*Scalar(0.4671732901457581);
-  const Scalar t340 = t334*(c23*Scalar(2.0244175906316184));
-  const Scalar t341 = s23*Scalar(2.4915908807773763) - t334*Scalar(0.4671732901457581)*t335;
+  const Scalar t288 = t3 - s4;
+  const Scalar t289 = t4 + c4;
+  const Scalar t290 = c23*c4;
+  const Scalar t291 = c23*s4;
+  const Scalar t292 = Scalar(0.04701250578971746) - t187 + t188*Scalar(0.04701250578971746) - t87;
+  const Scalar t293 = t289*(c23*Scalar(2.4915908807773763)) - t290*Scalar(0.4671732901457581);
+  const Scalar t294 = t288*(c23*Scalar(2.0244175906316184));
+  const Scalar t295 = s23*Scalar(52.998470065008426) - t288*Scalar(9.937213137189081)*t289;
   // Link 5, outward
-  const Scalar t342 = t334*c5 + t5;
-  const Scalar t343 = t9 - t334*s5;
-  const Scalar t344 = t336*c5 - s23*s5;
-  const Scalar t345 = t337*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t346 = t338*c4 + (t345 - s4*Scalar(2)*t118);
-  const Scalar t347 = t266 + Scalar(1) - t263*Scalar(0.04701250578971746) - t117;
-  const Scalar t348 = t342*t343;
-  const Scalar t349 = t337 - t348;
-  const Scalar t350 = (t342*t342) + (t335*t335);
-  const Scalar t351 = t343*t335;
-  const Scalar t352 = t351 + t344;
-  const Scalar t353 = t3*Scalar(0.04701250578971746) + t336;
-  const Scalar t354 = t353 - t118*c4 - t338*(s4*Scalar(0.5));
-  const Scalar t355 = t346*c5 + t347*s5;
+  const Scalar t296 = t288*c5 + t6;
+  const Scalar t297 = t9 - t288*s5;
+  const Scalar t298 = t290*c5 - s23*s5;
+  const Scalar t299 = t291*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t300 = t292*c4 + (t299 - s4*Scalar(2)*t89);
+  const Scalar t301 = t190 + Scalar(1) - t187*Scalar(0.04701250578971746) - t88;
+  const Scalar t302 = t296*t297;
+  const Scalar t303 = t291 - t302;
+  const Scalar t304 = (t296*t296) + (t289*t289);
+  const Scalar t305 = t297*t289;
+  const Scalar t306 = t305 + t298;
+  const Scalar t307 = t3*Scalar(0.04701250578971746) + t290;
+  const Scalar t308 = t307 - t89*c4 - t292*(s4*Scalar(0.5));
+  const Scalar t309 = t300*c5 + t301*s5;
   // Link 6, outward
-  const Scalar t356 = t336*s5 + c5*s23;
+  const Scalar t310 = t290*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t357 = t351*Scalar(0.9377102279805656) + t344*Scalar(0.3771022798056559);
-  const Scalar t358 = t354*Scalar(3.873128192350816) + t357;
-  const Scalar t359 = t342*(t335*Scalar(0.6228977201943441)) + t356*Scalar(0.062289772019434406);
-  const Scalar t360 = t337 - t348*Scalar(0.3148125077862215);
-  const Scalar t361 = t355*Scalar(1.936564096175408) + t360;
-  const Scalar t362 = t349*c5 - t350*s5;
-  const Scalar t363 = t349*s5 + t350*c5;
+  const Scalar t311 = t305*Scalar(0.9377102279805656) + t298*Scalar(0.3771022798056559);
+  const Scalar t312 = t308*Scalar(3.873128192350816) + t311;
+  const Scalar t313 = t296*t289 + t310*Scalar(0.1);
+  const Scalar t314 = t291 - t302*Scalar(0.3148125077862215);
+  const Scalar t315 = t309*Scalar(1.936564096175408) + t314;
+  const Scalar t316 = t303*c5 - t304*s5;
+  const Scalar t317 = t303*s5 + t304*c5;
   // Link 4, inward
-  const Scalar t364 = t359*s5;
-  const Scalar t365 = t339 - t364;
-  const Scalar t366 = t358*c5 - t365;
-  const Scalar t367 = t361 + t340;
-  const Scalar t368 = t359*c5;
-  const Scalar t369 = t368 + t341;
-  const Scalar t370 = t369 - t358*s5;
-  const Scalar t371 = t362*c4 - t352*s4;
-  const Scalar t372 = t371*Scalar(0.11349753694581281);
-  const Scalar t373 = t362*s4 + t352*c4;
-  const Scalar t374 = t373*Scalar(0.3266127054528622);
+  const Scalar t318 = t313*(s5*Scalar(0.6228977201943441));
+  const Scalar t319 = t293 - t318;
+  const Scalar t320 = t312*c5 - t319;
+  const Scalar t321 = t315 + t294;
+  const Scalar t322 = t313*(c5*Scalar(13.249617516252107));
+  const Scalar t323 = t322 + t295;
+  const Scalar t324 = t323 - t312*(s5*Scalar(21.27093596059113));
+  const Scalar t325 = t316*c4 - t306*s4;
+  const Scalar t326 = t316*s4 + t306*c4;
+  const Scalar t327 = t326*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t375 = t372 + (t265 + Scalar(1));
-  const Scalar t376 = t363*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t267);
-  const Scalar t377 = t374 + (c23*Scalar(202.16646024395808) + s23*Scalar(5.7554148617127625));
-  const Scalar t378 = s23*Scalar(0.03297366185967152) + c23;
-  const Scalar t379 = t374 + t378*Scalar(179.58412312480405);
-  const Scalar t380 = t367*s4 + t366*c4;
-  const Scalar t381 = t380*Scalar(0.028481711358062604)
-      + (t379*Scalar(0.1688748131741487) + (t266*Scalar(0.21012669074678803) - t118*Scalar(34.14082320377739)));
-  const Scalar t382 = t374 - t263*Scalar(26.466891648766417);
-  const Scalar t383 = s23*Scalar(1.4871654886957997) + c23;
-  const Scalar t384 = t382*Scalar(0.00793922813208712) + t383;
-  const Scalar t385 = t384 + (t370*Scalar(0.028481711358062604) - t118*Scalar(0.9719446095114617));
-  const Scalar t386 = t363*Scalar(0.005335803612783696) - t372;
-  const Scalar t387 = t367*c4 - t366*s4;
-  const Scalar t388 = t387*Scalar(0.05860768418146515)
-      + (t117 - t272 - t116*Scalar(35.12630541871921) - t386);
-  const Scalar t389 = t375*c3 - t376*s3;
-  const Scalar t390 = t375*s3 + t376*c3;
+  const Scalar t328 = t325*Scalar(0.11349753694581281) + (t189 + Scalar(1));
+  const Scalar t329 = t317*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t191);
+  const Scalar t330 = t317*Scalar(5.8464e-05) - t325*Scalar(0.001243584);
+  const Scalar t331 = t321*c4 - t320*s4;
+  const Scalar t332 = t331*Scalar(0.00064216)
+      + (t88*Scalar(0.010956925) - (t87*Scalar(0.384876294) + t196) - t330);
+  const Scalar t333 = t328*s3 + t329*c3;
+  const Scalar t334 = t333*Scalar(0.010956925);
+  const Scalar t335 = t328*c3 - t329*s3;
+  const Scalar t336 = t335*Scalar(0.004946418900510407)
+      + (t327*Scalar(0.0008342420798720328) + (s23*Scalar(0.028468692852254496) + c23));
+  const Scalar t337 = t327 - t187*Scalar(156.92846986248995);
+  const Scalar t338 = s23*Scalar(1.4871654886957997) + c23;
+  const Scalar t339 = t337 + t338*Scalar(746.8278746729787);
+  const Scalar t340 = t339 + (t324 - t89*Scalar(725.8753270213031));
+  const Scalar t341 = s23*Scalar(0.03297366185967152) + c23;
+  const Scalar t342 = t327 + t341*Scalar(1064.7968045346954);
+  const Scalar t343 = t320*c4 + t342 + t321*s4;
+  const Scalar t344 = t343 + (t190*Scalar(7.377600597981812) - t89*Scalar(1198.6928304472406));
   // Link 2, inward
-  const Scalar t391 = t389 + t377;
-  const Scalar t392 = t385*c3 - t381*s3;
-  const Scalar t393 = t392*Scalar(1.587953431372549)
-      + (t391*Scalar(0.26816533905228757) + (s2*Scalar(235.94033158665766) + c2 - t11*Scalar(1.6727941176470589) + t12*Scalar(48.62458752394636)));
-  const Scalar t394 = t381*c3 + t385*s3;
-  const Scalar t395 = t394*Scalar(0.15416045368020304)
-      + (t390*Scalar(0.026033817814086296) + (s2*Scalar(0.09708121827411167) + c2 - t11*Scalar(4.720534194900884) + t14*Scalar(22.875379037489317)));
+  const Scalar t345 = t336*Scalar(54.21403735632184)
+      + (s2*Scalar(235.94033158665766) + c2 - t11*Scalar(1.6727941176470589) + t12*Scalar(48.62458752394636));
+  const Scalar t346 = t334*Scalar(2.37601496898868)
+      + (s2*Scalar(0.09708121827411167) + c2 - t11*Scalar(4.720534194900884) + t14*Scalar(22.875379037489317));
   // Link 4, outward
-  const Scalar t396 = t276*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
+  const Scalar t347 = t199*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t397 = t396*c4 + (t345*Scalar(2.8777074308563813) - s4);
-  const Scalar t398 = Scalar(21.27093596059113) - t283;
-  const Scalar t399 = t396*s4 + c4;
-  const Scalar t400 = t397*(c5*Scalar(7.391625615763547)) + t398*s5;
+  const Scalar t348 = t347*c4 + (t299*Scalar(2.8777074308563813) - s4);
+  const Scalar t349 = Scalar(21.27093596059113) - t206;
+  const Scalar t350 = t347*s4 + c4;
+  const Scalar t351 = t348*(c5*Scalar(7.391625615763547)) + t349*s5;
   // Link 5, inward
-  const Scalar t401 = t357 + t353*Scalar(3.873128192350816) - t399*Scalar(0.6729537809891616);
-  const Scalar t402 = t400*Scalar(0.09104273078360534) + t360;
+  const Scalar t352 = t311 + t307*Scalar(3.873128192350816) - t350*Scalar(0.6729537809891616);
+  const Scalar t353 = t351*Scalar(0.09104273078360534) + t314;
   // Link 4, inward
-  const Scalar t403 = t401*c5 - t365;
-  const Scalar t404 = t402 + t340;
-  const Scalar t405 = t369 - t401*s5;
+  const Scalar t354 = t352*c5 - t319;
+  const Scalar t355 = t353 + t294;
+  const Scalar t356 = t323 - t352*(s5*Scalar(21.27093596059113));
   // Link 3, inward
-  const Scalar t406 = t404*s4 + t403*c4;
-  const Scalar t407 = t264*Scalar(1.244274896873456) + Scalar(33.882030521845756) - t379
-      - t406*Scalar(0.16865576827428624);
-  const Scalar t408 = Scalar(1) - t384*Scalar(5.9215461512829055)
-      - t405*Scalar(0.16865576827428624);
-  const Scalar t409 = t404*c4 - t403*s4;
-  const Scalar t410 = t409*Scalar(0.05860768418146515) + (t273 - t386);
-  // Link 2, inward
-  const Scalar t411 = t408*c3 + (t15 - t391) - t407*s3;
-  const Scalar t412 = t407*c3 + (t408*s3 + (t13 - t390));
+  const Scalar t357 = t355*c4 - t354*s4;
+  const Scalar t358 = t357*Scalar(0.00064216) + (t197 - t330);
+  const Scalar t359 = Scalar(126.12041780864583) - t339 - t356;
+  const Scalar t360 = t188*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t342 - t354*c4
+      - t355*s4;
   // Link 4, outward
-  const Scalar t413 = c23 + Scalar(1);
+  const Scalar t361 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t414 = t413*s5 + t6;
-  const Scalar t415 = t413*c5 - t8;
-  const Scalar t416 = t4*c5;
-  const Scalar t417 = t414*t415;
-  const Scalar t418 = t3 - t417;
-  const Scalar t419 = (t414*t414) + t287;
-  const Scalar t420 = t415*t4;
-  const Scalar t421 = t420 - t416;
+  const Scalar t362 = t361*s5 + t5;
+  const Scalar t363 = t361*c5 - t8;
+  const Scalar t364 = t4*c5;
+  const Scalar t365 = t362*t363;
+  const Scalar t366 = t3 - t365;
+  const Scalar t367 = (t362*t362) + t210;
+  const Scalar t368 = t363*t4;
+  const Scalar t369 = t368 - t364;
   // Link 6, outward
-  const Scalar t422 = t4*s5;
+  const Scalar t370 = t4*s5;
   // Link 5, inward
-  const Scalar t423 = t420*Scalar(1.5054) - t416*Scalar(0.6054) - t277*Scalar(0.1);
-  const Scalar t424 = t414*t4 - t422*Scalar(0.1);
-  const Scalar t425 = t284*Scalar(0.09104273078360534) + (t3 - t417*Scalar(0.3148125077862215));
-  const Scalar t426 = t418*c5 - t419*s5;
-  const Scalar t427 = t418*s5 + t419*c5;
+  const Scalar t371 = t368 - t364*Scalar(0.40215225189318454) - t200*Scalar(0.7176564368274213);
+  const Scalar t372 = t362*t4 - t370*Scalar(0.1);
+  const Scalar t373 = t207*Scalar(0.09104273078360534) + (t3 - t365*Scalar(0.3148125077862215));
+  const Scalar t374 = t366*c5 - t367*s5;
+  const Scalar t375 = t366*s5 + t367*c5;
   // Link 4, inward
-  const Scalar t428 = t423*c5 + (t424*s5 - (t4*Scalar(4)*t413 + t4*Scalar(0.75)));
-  const Scalar t429 = t425*Scalar(0.49396923076923077) + t3*t413;
-  const Scalar t430 = t424*c5 - t280 - t423*s5;
-  const Scalar t431 = t426*c4 - t421*s4;
-  const Scalar t432 = t426*s4 + t421*c4;
+  const Scalar t376 = t371*(c5*Scalar(0.4842133703875251))
+      + (t372*(s5*Scalar(0.3216509700993258)) - (t361*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
+  const Scalar t377 = t373*Scalar(0.49396923076923077) + t3*t361;
+  const Scalar t378 = t372*(c5*Scalar(0.0004)) - t203 - t371*(s5*Scalar(0.00060216));
+  const Scalar t379 = t374*c4 - t369*s4;
+  const Scalar t380 = t374*s4 + t369*c4;
   // Link 3, inward
-  const Scalar t433 = t431*Scalar(0.11349753694581281) + t265;
-  const Scalar t434 = t267 - t427*Scalar(0.11349753694581281);
-  const Scalar t435 = t268 - t432;
-  const Scalar t436 = t429*(s4*Scalar(0.3414297040559551))
-      + (t428*(c4*Scalar(0.10505529355567848)) - t435*Scalar(0.3266127054528622));
-  const Scalar t437 = t269 - t432*Scalar(0.015354881706097967) - t430*Scalar(0.10505529355567848);
-  const Scalar t438 = t429*c4 + t274;
-  const Scalar t439 = t438*Scalar(0.0013)
-      + (t431*Scalar(0.001243584) - t427*Scalar(5.8464e-05) - t428*(s4*Scalar(0.0004)));
-  const Scalar t440 = t434*c3 - t433*s3;
-  // Link 2, inward
-  const Scalar t441 = t433 - t437;
-  const Scalar t442 = t434 - t436;
-  const Scalar t443 = t15 - t432*Scalar(0.3266127054528622) - t441*c3 - t442*s3;
-  const Scalar t444 = t436*c3 - (t437*s3 + (t440 + t13));
+  const Scalar t381 = t379*Scalar(0.11349753694581281) + t189;
+  const Scalar t382 = t191 - t375*Scalar(0.11349753694581281);
+  const Scalar t383 = t376*s4 - t379;
+  const Scalar t384 = t377*(c4*Scalar(0.0013)) + (t197 - t375*Scalar(5.8464e-05))
+      - t383*Scalar(0.001243584);
+  const Scalar t385 = t382*c3 - t381*s3;
+  const Scalar t386 = t381*c3 + t382*s3;
+  const Scalar t387 = t377*(s4*Scalar(1.045365652822809)) + (t376*c4 + (t380 - t192));
   // Link 5, outward
-  const Scalar t445 = t4 + Scalar(1);
-  const Scalar t446 = t286 + (t445*t445);
-  const Scalar t447 = t10*t445;
-  const Scalar t448 = t447 + t10;
+  const Scalar t388 = t4 + Scalar(1);
+  const Scalar t389 = t209 + (t388*t388);
+  const Scalar t390 = t10*t388;
+  const Scalar t391 = t390 + t10;
   // Link 5, inward
-  const Scalar t449 = t447*Scalar(15.054) + t10*Scalar(6.054) - t277;
-  const Scalar t450 = t445*Scalar(10)*t7 + t7;
-  const Scalar t451 = t446*s5 + t296;
-  const Scalar t452 = t446*c5 - t298;
+  const Scalar t392 = t390*Scalar(2.4866204162537167) + t10 - t200*Scalar(1.7845391476709613);
+  const Scalar t393 = t388*Scalar(10)*t7 + t7;
+  const Scalar t394 = t389*s5 + t219;
+  const Scalar t395 = t389*c5 - t221;
   // Link 4, inward
-  const Scalar t453 = t449*c5 + (t450*s5 - t278);
-  const Scalar t454 = t453*Scalar(0.03216509700993258);
-  const Scalar t455 = t450*c5 - t280*Scalar(10) - t449*s5;
-  const Scalar t456 = t451*c4 + t448*s4;
-  const Scalar t457 = t448*c4 - t451*s4;
+  const Scalar t396 = t393*s5 - t201;
+  const Scalar t397 = t392*(c5*Scalar(0.19472749729813185)) + t396*Scalar(0.03216509700993258);
+  const Scalar t398 = t393*(c5*Scalar(4e-05)) - t203 - t392*(s5*Scalar(0.00024216));
+  const Scalar t399 = t394*c4 + t391*s4;
+  const Scalar t400 = t391*c4 - t394*s4;
   // Link 3, inward
-  const Scalar t458 = t265 - t456*Scalar(0.11349753694581281);
-  const Scalar t459 = t267 - t452*Scalar(0.11349753694581281);
-  const Scalar t460 = t454*c4 - t268;
-  const Scalar t461 = t460 + t457;
-  const Scalar t462 = t313*Scalar(0.3414297040559551) + t461*Scalar(0.3266127054528622);
-  const Scalar t463 = t269 - t457*Scalar(0.015354881706097967) - t455*Scalar(0.010505529355567849);
-  const Scalar t464 = t454*s4 + t456;
-  const Scalar t465 = t320 - (t464*Scalar(0.001243584) + t452*Scalar(5.8464e-05));
-  const Scalar t466 = t459*c3 - t458*s3;
-  // Link 2, inward
-  const Scalar t467 = t458 - t463;
-  const Scalar t468 = t459 - t462;
-  const Scalar t469 = t15 - t457*Scalar(0.3266127054528622) - t467*c3 - t468*s3;
-  const Scalar t470 = t462*c3 - (t463*s3 + (t466 + t13));
+  const Scalar t401 = t189 - t399*Scalar(0.11349753694581281);
+  const Scalar t402 = t191 - t395*Scalar(0.11349753694581281);
+  const Scalar t403 = t397*s4 + t399;
+  const Scalar t404 = t235 - (t403*Scalar(0.001243584) + t395*Scalar(5.8464e-05));
+  const Scalar t405 = t402*c3 - t401*s3;
+  const Scalar t406 = t401*c3 + t402*s3;
+  const Scalar t407 = t241 + (t397*c4 + (t400 - t192));
   // Link 6, outward
-  const Scalar t471 = t10 + Scalar(1);
+  const Scalar t408 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t472 = t471*t4 - t290;
-  const Scalar t473 = t471*t7 - t292;
+  const Scalar t409 = t408*t4 - t213;
+  const Scalar t410 = t408*t7 - t215;
   // Link 4, inward
-  const Scalar t474 = t472*c5 + t300;
-  const Scalar t475 = t474*Scalar(0.03216509700993258);
-  const Scalar t476 = t473*Scalar(0.03076923076923077) + t279;
-  const Scalar t477 = t472*s5 - t306;
+  const Scalar t411 = t409*c5 + t223;
+  const Scalar t412 = t411*Scalar(0.03216509700993258);
+  const Scalar t413 = t410*Scalar(0.03216509700993258) + t202;
+  const Scalar t414 = t409*(s5*Scalar(4e-05)) - t228;
   // Link 3, inward
-  const Scalar t478 = t475*c4 + t314 - t476*(s4*Scalar(1.045365652822809));
-  const Scalar t479 = t316 - t477*Scalar(0.010505529355567849);
-  const Scalar t480 = t475*s4 - t321;
-  const Scalar t481 = t476*c4 + t274;
-  const Scalar t482 = t481*Scalar(0.0013) + t480*Scalar(0.001243584);
-  // Link 2, inward
-  const Scalar t483 = t479*c3 - t328 - t478*(s3*Scalar(0.3266127054528622));
-  const Scalar t484 = t478*(c3*Scalar(0.3266127054528622)) + (t479*s3 + t330);
-  const Scalar t485 = t411*c2 - t412*s2;
-  const Scalar t486 = t443*c2 + t444*s2;
-  const Scalar t487 = t469*c2 + t470*s2;
-  const Scalar t488 = t483*c2 - t484*s2;
-  const Scalar t489 = t131*c2 - t132*s2;
-  const Scalar t490 = t193*c2 - t194*s2;
-  const Scalar t491 = t207*c2 - t208*s2;
-  const Scalar t492 = t237*c2 - t238*s2;
-  const Scalar t493 = t261*c2 + t262*s2;
-  const Scalar t494 = -(t326 + t17);
-  const Scalar t495 = t206 + t59;
-  const Scalar t496 = t234 + t78;
-  const Scalar t497 = t255 + t93;
-  const Scalar t498 = t162*Scalar(0.010956925) + t96;
-  const Scalar t499 = t0*Scalar(4e-05);
-  const Scalar t500 = t109 - t191*Scalar(0.00011510829723425524);
-  const Scalar t501 = t323 - t482;
-  const Scalar t502 = t164*c2 - t165*s2;
-  const Scalar t503 = t218*c2 - t219*s2;
-  const Scalar t504 = t250*c2 + t251*s2;
-  const Scalar t505 = t256*c2 - t257*s2;
-  const Scalar t506 = t388 - t390;
-  const Scalar t507 = t390 - t410;
-  const Scalar t508 = t226*c2 - t227*s2;
-  B[0] = t67 - t393*(c2*Scalar(0.0141984)) + t395*(s2*Scalar(0.1462528)) - t333;
-  B[1] = t86 - t333 + t485*Scalar(0.00380751875);
-  B[2] = t486*Scalar(0.00380751875) - t105 - t333;
-  B[3] = t487*Scalar(0.00380751875) - (t333 + t114);
-  B[4] = t488*Scalar(0.00380751875) - t333;
-  B[5] = t67 - t489*Scalar(0.000233856) + t86;
-  B[6] = t67 - t105 - t502*Scalar(0.001243584);
-  B[7] = t67 - (t490*Scalar(4e-05) + t114);
-  B[8] = t67 - t491*Scalar(5.8464e-05);
-  B[9] = t86 - t105 - t503*Scalar(0.0047376);
-  B[10] = t86 - (t508*Scalar(4e-05) + t114);
-  B[11] = t86 - t492*Scalar(5.8464e-05);
-  B[12] = t504*Scalar(0.00040432) - (t114 + t105);
-  B[13] = t505*Scalar(5.8464e-05) - t105;
-  B[14] = -(t114 + t493*Scalar(4e-05));
-  B[15] = t506*Scalar(0.010956925) + (t62 - t17) - t326;
-  B[16] = t494 + (t82 - t507*Scalar(0.010956925));
-  B[17] = t494 + (t439 + (t440*Scalar(0.010956925) - t96));
-  B[18] = t494 + (t465 + (t466*Scalar(0.010956925) + t109));
-  B[19] = -t501;
-  B[20] = t130 - t61*Scalar(0.0006729691489503499) + t62 + t82;
-  B[21] = t62 - t160 - t498;
-  B[22] = t500 + (t62 - t188);
-  B[23] = t495;
-  B[24] = t82 - t215 - t498;
-  B[25] = t500 + (t82 - t224);
-  B[26] = t496;
-  B[27] = t247 + (t109 - t96) - t248*Scalar(0.001243584);
-  B[28] = -t497;
-  B[29] = t499;
-  B[30] = t388*Scalar(0.010956925) + t59 - t323;
-  B[31] = t78 - t323 + t410*Scalar(0.010956925);
-  B[32] = t439 - t93 - t323;
-  B[33] = t106 - t323 + t465;
-  B[34] = -t501;
-  B[35] = t130 + (t59 + t78);
-  B[36] = t59 - t93 - t160;
-  B[37] = t106 - t188 + t59;
-  B[38] = t495;
-  B[39] = t78 - t93 - t215;
-  B[40] = t106 - t224 + t78;
-  B[41] = t496;
-  B[42] = t247 + (t106 - t93);
-  B[43] = -t497;
-  B[44] = t499;
-  B[45] = t308 - (t370*Scalar(0.00064216) + t48);
-  B[46] = t308 - t75 - t405*Scalar(0.00064216);
-  B[47] = t308 - t430*Scalar(0.0004);
-  B[48] = t308 - t455*Scalar(4e-05);
-  B[49] = t308 - t477*Scalar(4e-05);
-  B[50] = -(t125*Scalar(4) + t75 + t48);
-  B[51] = t152 - t48;
-  B[52] = t179*Scalar(4e-05) - t48;
-  B[53] = t202 - t48;
-  B[54] = t213 - t75;
-  B[55] = t222*Scalar(4e-05) - t75;
-  B[56] = t232 - t75;
-  B[57] = t87*Scalar(0.00040432);
+  const Scalar t415 = t412*s4 - t236 + t413*c4;
+  const Scalar t416 = t415*Scalar(0.001243584) + t197;
+  const Scalar t417 = t412*c4 + t242 - t413*s4;
+  const Scalar t418 = t54*Scalar(4) + (t94*s4 + Scalar(0.0189504) + t95*c4);
+  const Scalar t419 = t119*c3 - t120*s3;
+  const Scalar t420 = t419*Scalar(3.061730249022181) + t118;
+  const Scalar t421 = Scalar(0.0047376) - t113*c4
+      + (t118*Scalar(0.001243584) - t114*(s4*Scalar(0.0013)));
+  const Scalar t422 = t141*c3 - t142*s3;
+  const Scalar t423 = t422*Scalar(95.18796875) + t140;
+  const Scalar t424 = t134*c4 - t257 + (t140 + Scalar(118.44));
+  const Scalar t425 = t151*s4 + Scalar(0.0047376) + t54 + t153*c4;
+  const Scalar t426 = t118*Scalar(0.001243584) + Scalar(0.0047376)
+      - (t159*c4 + t160*(s4*Scalar(0.0013)));
+  const Scalar t427 = t164*c4 - t140;
+  const Scalar t428 = Scalar(0.0047376) - t268 - t427*Scalar(4e-05);
+  const Scalar t429 = t172*c4 + (t54 + (t170*s4 + Scalar(0.0047376)));
+  const Scalar t430 = t180*c3 + t178*s3;
+  const Scalar t431 = t181*Scalar(0.000432144) + (t179*c4 + t277);
+  const Scalar t432 = t185*s4 + t1*Scalar(0.001243584);
+  const Scalar t433 = t63*Scalar(0.03216509700993258) + t1;
+  const Scalar t434 = t15*c2;
+  const Scalar t435 = t13*s2;
+  const Scalar t436 = t123*(s2*Scalar(0.00380751875));
+  const Scalar t437 = t145*(s2*Scalar(0.00380751875));
+  const Scalar t438 = t420*(c2*Scalar(0.001243584));
+  const Scalar t439 = t423*(c2*Scalar(4e-05));
+  const Scalar t440 = t118*(c23*Scalar(5.8464e-05));
+  const Scalar t441 = t140*(c23*Scalar(1.8805002315886984e-06));
+  const Scalar t442 = t386*Scalar(3.061730249022181) + t380;
+  const Scalar t443 = t378 + t380*Scalar(5.8464e-05);
+  const Scalar t444 = t406*Scalar(3.061730249022181) + t400;
+  const Scalar t445 = t398 + t400*Scalar(5.8464e-05);
+  const Scalar t446 = t181 - t430;
+  const Scalar t447 = t76 - t181*Scalar(0.050247755000968695);
+  const Scalar t448 = t433*s23 + t6*Scalar(0.03216509700993258);
+  const Scalar t449 = c2 - s2*Scalar(0.034402227408577);
+  const Scalar t450 = -(t246 + t17);
+  const Scalar t451 = t254 - t434;
+  const Scalar t452 = t156 + t60;
+  const Scalar t453 = t175 + t74;
+  const Scalar t454 = t186 + t80;
+  const Scalar t455 = t123*Scalar(0.010956925) + t82;
+  const Scalar t456 = t0*Scalar(4e-05);
+  const Scalar t457 = t85 - t145*Scalar(0.010956925);
+  const Scalar t458 = t238 - t416;
+  const Scalar t459 = t282 - t436;
+  const Scalar t460 = t287 - t437;
+  const Scalar t461 = t435 - t250;
+  const Scalar t462 = t438 + t440;
+  const Scalar t463 = t439 + t441;
+  const Scalar t464 = t267 - t449*Scalar(0.6903913435);
+  const Scalar t465 = t451 + t461;
+  const Scalar t466 = t462 + t459;
+  const Scalar t467 = t463 + t460;
+  const Scalar t468 = t442*c2 - t387*s23;
+  const Scalar t469 = t444*c2 - t407*s23;
+  const Scalar t470 = t256*c2 + t272;
+  const Scalar t471 = t424*s23 + t137*c23;
+  const Scalar t472 = t446*c2 - t183*s2;
+  const Scalar t473 = t1*s23 - t448;
+  B[0] = t267 + (t344*(s23*Scalar(0.00064216)) - t340*(c23*Scalar(3.0189550717924966e-05)))
+      + t346*(s2*Scalar(0.1462528)) - (t254 + t345*(c2*Scalar(0.0141984)));
+  B[1] = t274 - t435
+      + (t334*(s2*Scalar(0.34749884205650766)) + t359*(c23*Scalar(3.0189550717924966e-05)))
+      - t336*(c2*Scalar(0.769752588)) - t360*(s23*Scalar(0.00064216)) - t451;
+  B[2] = -(t465 + (t468*Scalar(0.001243584) + (t385*(s2*Scalar(0.00380751875)) + t282 + t443*c23)));
+  B[3] = -(t465 + (t469*Scalar(0.001243584) + (t405*(s2*Scalar(0.00380751875)) + t287 + t445*c23)));
+  B[4] = t253 - t414*c23 - t417*(s23*Scalar(0.001243584)) - t254;
+  B[5] = t464 + (t274 + (t418*s23 - t96*c23) - t470*Scalar(4));
+  B[6] = t464 + (t421*s23 + t116*c23 - t466);
+  B[7] = t464 + (t471*Scalar(4e-05) - t467);
+  B[8] = t267 + (t425*s23 + t155*c23 - t266);
+  B[9] = t274 + (t426*s23 + t161*c23) - t466;
+  B[10] = t274 + (t428*s23 + t166*c23) - t467;
+  B[11] = t274 + (t429*s23 + t174*c23 - t273);
+  B[12] = t431*s23 - (t287 + t282) + t447*(c23*Scalar(0.00040432)) - t472*Scalar(0.000432144);
+  B[13] = -(t432*s23 + t278*s23);
+  B[14] = t473*Scalar(0.001243584);
+  B[15] = t332 + (t62 - t17 - t334) - t246;
+  B[16] = t358 + (t75 - t334) + t450;
+  B[17] = t450 + (t384 + (t385*Scalar(0.010956925) - t82));
+  B[18] = t450 + (t404 + (t405*Scalar(0.010956925) + t85));
+  B[19] = -t458;
+  B[20] = t62 + t75 + (t97 - t61*Scalar(4));
+  B[21] = t62 - t122 - t455;
+  B[22] = t457 + (t62 - t144);
+  B[23] = t452;
+  B[24] = t75 - t162 - t455;
+  B[25] = t457 + (t75 - t167);
+  B[26] = t453;
+  B[27] = t182 + (t85 - t82) - t183*Scalar(0.001243584);
+  B[28] = -t454;
+  B[29] = t456;
+  B[30] = t332 + t60 - t238;
+  B[31] = t358 + (t74 - t238);
+  B[32] = t384 - t80 - t238;
+  B[33] = t83 - t238 + t404;
+  B[34] = -t458;
+  B[35] = t60 + t74 + t97;
+  B[36] = t60 - t80 - t122;
+  B[37] = t83 - t144 + t60;
+  B[38] = t452;
+  B[39] = t74 - (t162 + t80);
+  B[40] = t74 + (t83 - t167);
+  B[41] = t453;
+  B[42] = t182 + (t83 - t80);
+  B[43] = -t454;
+  B[44] = t456;
+  B[45] = t229 - (t324*Scalar(3.0189550717924966e-05) + t50);
+  B[46] = t229 - t72 - t356*Scalar(3.0189550717924966e-05);
+  B[47] = t229 - t378;
+  B[48] = t229 - t398;
+  B[49] = t229 - t414;
+  B[50] = -(t50 + (t72 + t96));
+  B[51] = t116 - t50;
+  B[52] = t137*Scalar(4e-05) - t50;
+  B[53] = t155 - t50;
+  B[54] = t161 - t72;
+  B[55] = t166 - t72;
+  B[56] = t174 - t72;
+  B[57] = t76*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t361*Scalar(0.00064216) + t39 - t295;
-  B[61] = t402*Scalar(0.00064216) + (t73 - t295);
-  B[62] = t425*Scalar(0.00064216) - t89 - t295;
+  B[60] = t315*Scalar(0.00064216) + t40 - t218;
+  B[61] = t353*Scalar(0.00064216) + (t68 - t218);
+  B[62] = t373*Scalar(0.00064216) - t78 - t218;
   B[63] = Scalar(0);
-  B[64] = t473*Scalar(4e-05) - t295;
-  B[65] = t123 + t73 + t39;
-  B[66] = t39 - (t144*Scalar(0.00064216) + t89);
+  B[64] = t410*Scalar(4e-05) - t218;
+  B[65] = t40 + (t94 + t68);
+  B[66] = t40 - (t109*Scalar(0.00064216) + t78);
   B[67] = Scalar(0);
-  B[68] = t200 + t39;
-  B[69] = t73 - t89 - t210*Scalar(0.00064216);
+  B[68] = t151 + t40;
+  B[69] = t68 - t78 - t158*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t230 + t73;
+  B[71] = t170 + t68;
   B[72] = Scalar(0);
-  B[73] = -(t253 + t89);
+  B[73] = -(t185 + t78);
   B[74] = Scalar(0);
-  B[75] = -t356*Scalar(4e-05);
-  B[76] = -t356*Scalar(4e-05);
-  B[77] = t422*Scalar(4e-05);
+  B[75] = -t310*Scalar(4e-05);
+  B[76] = -t310*Scalar(4e-05);
+  B[77] = t370*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2660,7 +2562,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 756 mul, 644 add, 0 div, 8 sin/cos, 0 sqrt.
+// 681 mul, 577 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2677,7 +2579,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 220 mul, 131 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 200 mul, 118 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2688,190 +2590,169 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
+  // Link 4, inward
+  const Scalar t2 = c4*s5;
+  // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5 + c23*s5;
+  const Scalar t6 = c23*c5 - t3*s5;
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = t7*c3 - t8*s3;
+  const Scalar t10 = t7*s3 + t8*c3;
   // Link 5, outward
-  const Scalar t4 = t2*c5 + t1*s5;
-  const Scalar t5 = t1*c5 - t2*s5;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
-  // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = t9*c3 - t10*s3;
-  const Scalar t12 = t10*c3 + t9*s3;
-  // Link 4, outward
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = t13 - t11 - t14*Scalar(0.04701250578971746);
-  // Link 5, outward
-  const Scalar t16 = t15*c4 + s4*Scalar(0.34749884205650766);
-  const Scalar t17 = (t0*t0);
-  const Scalar t18 = t17 - t12 - t13*Scalar(0.04701250578971746);
-  const Scalar t19 = t4*t5;
-  const Scalar t20 = (t4*t4) + (t3*t3);
-  const Scalar t21 = t5*t3;
-  const Scalar t22 = c4 - t15*(s4*Scalar(2.8777074308563813));
-  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
-  const Scalar t24 = t16*c5 - t18*s5;
+  const Scalar t11 = c3*c4 + c4*Scalar(0.04701250578971746);
+  const Scalar t12 = t0*t1;
+  const Scalar t13 = (t0*t0) + (c4*c4);
+  const Scalar t14 = t1*c4;
+  const Scalar t15 = c3*s4 + s4*Scalar(0.04701250578971746);
+  const Scalar t16 = c4*Scalar(0.3216509700993258)*t0;
+  const Scalar t17 = t11*c5 + (s5 - s3*s5);
   // Link 5, inward
-  const Scalar t25 = t21 - t22*Scalar(0.7176564368274213);
-  const Scalar t26 = t24*Scalar(6.151483973090621) + t19;
-  const Scalar t27 = t20*s5 + t19*c5;
-  const Scalar t28 = t20*c5 - t19*s5;
+  const Scalar t18 = t14*Scalar(0.4842133703875251) - t15;
+  const Scalar t19 = t0*t1;
+  const Scalar t20 = t17 + t19*Scalar(0.16256240028819927);
+  const Scalar t21 = t12*c5 - t13*s5;
+  const Scalar t22 = t13*c5 + t12*s5;
+  const Scalar t23 = t16*s5;
+  const Scalar t24 = t18*c5 - t23;
   // Link 4, inward
-  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
-  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
-  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
-  const Scalar t32 = t27*c4 + t21*s4;
-  const Scalar t33 = t21*c4 - t27*s4;
+  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*(c5*Scalar(0.001243584));
+  const Scalar t26 = t18*(s5*Scalar(0.001243584)) - t25;
+  const Scalar t27 = t21*c4 - t14*s4;
+  const Scalar t28 = t21*s4 + t14*c4;
   // Link 3, inward
-  const Scalar t34 = t32*Scalar(0.0032311265187977517) + (t13 - t14*Scalar(0.028468692852254496));
-  const Scalar t35 = t28*Scalar(0.0032311265187977517) + (t17 - t13*Scalar(0.028468692852254496));
-  const Scalar t36 = t14*Scalar(0.19946949602122016) + Scalar(5.631092017178224)
-      - t29*(c4*Scalar(0.02535303776683087)) - t33*Scalar(0.052359226979916636)
-      - t30*(s4*Scalar(0.05473453749315818));
-  const Scalar t37 = t13*Scalar(0.19946949602122016) + Scalar(0.16030982905982907)
-      - t31*Scalar(0.02535303776683087) - t33*Scalar(0.0024615384615384616);
-  const Scalar t38 = t11*Scalar(34.14082320377739) + t12*Scalar(0.9719446095114617)
-      + (t14 - t17 - t13*Scalar(28.8400697530488)) - t28*Scalar(0.0051861055588568955)
-      - t29*(s4*Scalar(0.0534151841016911)) - t32*Scalar(0.11031331922731072)
-      + t30*(c4*Scalar(0.1153177549691086));
-  const Scalar t39 = t35*c3 - t34*s3;
-  const Scalar t40 = t34*c3 + t35*s3;
-  // Link 2, inward
-  const Scalar t41 = (s2*s2);
-  const Scalar t42 = t37*c3
-      + (t41*Scalar(29.06788528904046) + t10 - t33*Scalar(0.052359226979916636)) - t36*s3
-      + t40*Scalar(5.631092017178224);
-  const Scalar t43 = t36*c3 + (t37*s3 + (t10*Scalar(29.06788528904046) + t9))
-      - t39*Scalar(5.631092017178224);
+  const Scalar t29 = t27*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t30 = t22*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t31 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001243584);
+  const Scalar t32 = t20*c4 - t24*s4;
+  const Scalar t33 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t31
+      + t32*Scalar(0.001243584);
+  const Scalar t34 = t29*s3 + t30*c3;
+  const Scalar t35 = t34*Scalar(0.010956925);
+  // Link 5, outward
+  const Scalar t36 = c4*c5 + s5*Scalar(21.27093596059113);
+  // Link 5, inward
+  const Scalar t37 = t14*Scalar(10.299671592775042) - s4;
+  const Scalar t38 = t19*Scalar(0.00020216) + t36*Scalar(5.8464e-05);
+  const Scalar t39 = t37*(c5*Scalar(0.04701250578971746)) - t23;
+  // Link 4, inward
+  const Scalar t40 = t37*(s5*Scalar(5.8464e-05)) - t25;
+  const Scalar t41 = t38*c4 - t39*(s4*Scalar(0.001243584)) - t31;
+  // Link 5, outward
+  const Scalar t42 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t43 = t42*c4 + t2*Scalar(0.001243584);
+  const Scalar t44 = t2*s3;
+  const Scalar t45 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t46 = c3*c5 - t44;
   // Link 4, outward
-  const Scalar t44 = c4*Scalar(5.1313628899835795)*s4;
+  const Scalar t47 = (c23*c23);
+  const Scalar t48 = c23*s23;
+  const Scalar t49 = t9 - t48;
+  const Scalar t50 = t49*Scalar(21.27093596059113) + t47;
   // Link 5, outward
-  const Scalar t45 = c3*c4 + c4*Scalar(0.04701250578971746);
-  const Scalar t46 = t6*t7;
-  const Scalar t47 = (t6*t6) + (c4*c4);
-  const Scalar t48 = t7*c4;
-  const Scalar t49 = c3*s4 + s4*Scalar(0.04701250578971746);
-  const Scalar t50 = t6*c4;
-  const Scalar t51 = t45*c5 + (s5 - s3*s5);
+  const Scalar t51 = t50*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t52 = (s23*s23);
+  const Scalar t53 = t10 - t52;
+  const Scalar t54 = t53*Scalar(21.27093596059113) + t48;
+  const Scalar t55 = t5*t6;
+  const Scalar t56 = (t5*t5) + (t4*t4);
+  const Scalar t57 = t6*t4;
+  const Scalar t58 = t50*(s4*Scalar(0.13528823725424857)) + c4;
+  const Scalar t59 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t60 = t51*c5 - t54*s5;
   // Link 5, inward
-  const Scalar t52 = t48*Scalar(0.4842133703875251) - t49;
-  const Scalar t53 = t6*t7;
-  const Scalar t54 = t51 + t53*Scalar(0.16256240028819927);
-  const Scalar t55 = t46*c5 - t47*s5;
-  const Scalar t56 = t47*c5 + t46*s5;
-  const Scalar t57 = t50*(s5*Scalar(0.3216509700993258));
-  const Scalar t58 = t52*c5 - t57;
+  const Scalar t61 = t57 - t58*Scalar(0.7176564368274213);
+  const Scalar t62 = t55 - t60*Scalar(0.28919667590027703);
+  const Scalar t63 = t56*s5 + t55*c5;
+  const Scalar t64 = t56*c5 - t55*s5;
   // Link 4, inward
-  const Scalar t59 = t50*(c5*Scalar(6.841817186644773));
-  const Scalar t60 = t44 - t59;
-  const Scalar t61 = t52*(s5*Scalar(21.27093596059113)) - t60;
-  const Scalar t62 = t55*c4 - t48*s4;
-  const Scalar t63 = t55*s4 + t48*c4;
-  const Scalar t64 = t61 - t63;
-  const Scalar t65 = t64*Scalar(0.28919667590027703);
+  const Scalar t65 = t61*c5 + t59*s5;
+  const Scalar t66 = t4*c23 - t65*Scalar(0.37635);
+  const Scalar t67 = t3*c23 - t62*Scalar(0.15550769230769232);
+  const Scalar t68 = t59*c5 - t3*Scalar(0.49820645675567954)*t4 - t61*s5;
+  const Scalar t69 = t63*c4 + t57*s4;
+  const Scalar t70 = t57*c4 - t63*s4;
   // Link 3, inward
-  const Scalar t66 = t62*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t67 = t56*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t68 = t54*s4 + Scalar(3.809634089856415) + t58*c4 + t63;
-  const Scalar t69 = t56*Scalar(5.8464e-05) - t62*Scalar(0.001243584);
-  const Scalar t70 = t54*c4 - t58*s4;
-  const Scalar t71 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t69
-      + t70*Scalar(0.001243584);
-  const Scalar t72 = t66*c3 - t67*s3;
-  const Scalar t73 = t66*s3 + t67*c3;
-  const Scalar t74 = t73*Scalar(0.010956925);
+  const Scalar t71 = t47 - t48*Scalar(35.12630541871921) - t69*Scalar(0.11349753694581281);
+  const Scalar t72 = t48 - t52*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
+  const Scalar t73 = t66*(s4*Scalar(0.14192954457736442))
+      + (t10*Scalar(0.9719446095114617) + (t47 - t52 - t48*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t64*Scalar(0.0051861055588568955) - t69*Scalar(0.11031331922731072))
+      + t67*(c4*Scalar(0.1153177549691086));
+  const Scalar t74 = t72*c3 - t71*s3;
+  const Scalar t75 = t71*c3 + t72*s3;
+  const Scalar t76 = t48*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t70
+      - t68*Scalar(10.299671592775042);
+  const Scalar t77 = t66*(c4*Scalar(1.2866038803973032))
+      + (t47*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t70)
+      - t67*(s4*Scalar(1.045365652822809));
   // Link 2, inward
-  const Scalar t75 = t72*Scalar(3.061730249022181) + t63;
-  const Scalar t76 = t68*s3 - t75;
-  const Scalar t77 = Scalar(3415.073919172932) - t65*c3 - t76*Scalar(6.151483973090621);
-  const Scalar t78 = t74*Scalar(1718.9297687797173)
-      + (Scalar(117.48614958448753) - t65*s3 + t68*(c3*Scalar(6.151483973090621)));
-  // Link 5, outward
-  const Scalar t79 = c4*c5 + s5*Scalar(21.27093596059113);
-  // Link 5, inward
-  const Scalar t80 = t48*Scalar(10.299671592775042) - s4;
-  const Scalar t81 = t53*Scalar(0.00020216) + t79*Scalar(5.8464e-05);
-  const Scalar t82 = t80*(c5*Scalar(0.04701250578971746)) - t57;
-  // Link 4, inward
-  const Scalar t83 = t80*s5 - t60;
-  const Scalar t84 = t63 - t83;
-  const Scalar t85 = t84*Scalar(0.012340425531914894);
-  const Scalar t86 = t81*c4 - t82*(s4*Scalar(0.001243584)) - t69;
+  const Scalar t78 = (s2*s2);
+  const Scalar t79 = t78*Scalar(29.06788528904046) + t8 - t70*Scalar(0.052359226979916636)
+      - t75*Scalar(0.16030982905982907);
+  const Scalar t80 = t74*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
   // Link 3, inward
-  const Scalar t87 = t63 + t82*c4;
-  const Scalar t88 = t87*Scalar(0.26249240121580547)
-      + (t81*(s4*Scalar(211.0773387369132)) + Scalar(1));
+  const Scalar t81 = t29*c3 - t30*s3;
+  const Scalar t82 = t81*Scalar(3.061730249022181) + t28;
+  const Scalar t83 = t20*s4 + Scalar(3.809634089856415) + t24*c4 + t28;
+  const Scalar t84 = t28 + t39*c4;
+  const Scalar t85 = t84*Scalar(0.001243584) + (t38*s4 + Scalar(0.0047376));
+  const Scalar t86 = t42*s4 + t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t89 = t75*Scalar(0.26249240121580547) + (t85*c3 - t88*s3);
-  const Scalar t90 = t74*Scalar(73.34913079544657) + (t88*c3 + t85*s3);
-  // Link 5, outward
-  const Scalar t91 = c5*Scalar(0.16256240028819927)*s5;
-  // Link 4, inward
-  const Scalar t92 = t91*s4 + t7;
-  const Scalar t93 = t91*c4 + t8;
-  const Scalar t94 = t93*Scalar(0.001243584);
-  const Scalar t95 = t8*s3;
-  // Link 2, inward
-  const Scalar t96 = t8*c3;
-  const Scalar t97 = t7*c3;
-  const Scalar t98 = t97*Scalar(0.04701250578971746) + t7;
-  const Scalar t99 = t92*s3 - t98;
-  const Scalar t100 = t96*Scalar(0.34749884205650766) - t99;
-  const Scalar t101 = t7*s3;
-  const Scalar t102 = t95*Scalar(7.391625615763547) + t101;
-  const Scalar t103 = t102*Scalar(0.04701250578971746) + t92*c3;
-  // Link 4, inward
-  const Scalar t104 = t8*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  const Scalar t87 = t2*c3;
+  const Scalar t88 = t1*Scalar(2.8777074308563813) + t87;
   // Link 3, inward
-  const Scalar t105 = c3*c5 - t95;
-  const Scalar t106 = t96 + c5*s3;
-  // Link 2, inward
-  const Scalar t107 = t106*Scalar(0.34749884205650766) - t101 + t98;
-  const Scalar t108 = t101*Scalar(0.04701250578971746) + t97 - t105*Scalar(0.34749884205650766);
-  const Scalar t109 = t42*c2 - t43*s2;
-  const Scalar t110 = t77*c2 - t78*s2;
-  const Scalar t111 = t107*c2 - t108*s2;
-  const Scalar t112 = t9 - t41;
-  const Scalar t113 = t89*c2 - t90*s2;
-  const Scalar t114 = t100*c2 - t103*s2;
-  C[0] = t109*Scalar(0.023751);
-  C[1] = -t110*Scalar(0.00020216);
-  C[2] = -t113*Scalar(0.0047376);
-  C[3] = t114*Scalar(0.001243584);
-  C[4] = t111*Scalar(0.001243584);
+  const Scalar t89 = t87 + c5*s3;
+  const Scalar t90 = t82*(c2*Scalar(0.001243584));
+  const Scalar t91 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t92 = t35*(s2*Scalar(0.34749884205650766));
+  const Scalar t93 = t28*(c23*Scalar(5.8464e-05));
+  const Scalar t94 = t89*Scalar(0.34749884205650766) + t1;
+  const Scalar t95 = t79*c2 - t80*s2;
+  const Scalar t96 = t88*c2 - t44*s2;
+  const Scalar t97 = t94*c2 - t1*s23;
+  const Scalar t98 = t7 - t78;
+  const Scalar t99 = t90 - t92;
+  const Scalar t100 = t99 + t93;
+  C[0] = t76*(c23*Scalar(5.8464e-05)) - t77*(s23*Scalar(0.001243584)) + t95*Scalar(0.023751);
+  C[1] = t83*(s23*Scalar(0.001243584)) + (t26*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
+      - t100;
+  C[2] = t85*s23 + t40*c23 - t100;
+  C[3] = t91 - t86*s23 + t96*Scalar(0.000432144);
+  C[4] = t97*Scalar(0.001243584) + (t46*(s2*Scalar(0.000432144)) + t91);
   C[5] = Scalar(0);
-  C[6] = t38*Scalar(0.011273199) + (t112*Scalar(0.0070992) + t10*Scalar(1.601861202))
-      - t39*Scalar(0.384876294);
-  C[7] = t71 - t74;
-  C[8] = t86 - t74;
-  C[9] = t95*Scalar(0.001243584) - t94;
-  C[10] = -(t105*Scalar(0.001243584) + t104);
+  C[6] = t73*Scalar(0.011273199)
+      + (t74*Scalar(0.010956925) + (t98*Scalar(0.0070992) + t8*Scalar(1.601861202)));
+  C[7] = t33 - t35;
+  C[8] = t41 - t35;
+  C[9] = t44*Scalar(0.001243584) - t43;
+  C[10] = -(t46*Scalar(0.001243584) + t45);
   C[11] = Scalar(0);
-  C[12] = t38*Scalar(0.011273199);
-  C[13] = t71;
-  C[14] = t86;
-  C[15] = -t94;
-  C[16] = -t104;
+  C[12] = t73*Scalar(0.011273199);
+  C[13] = t33;
+  C[14] = t41;
+  C[15] = -t43;
+  C[16] = -t45;
   C[17] = Scalar(0);
-  C[18] = -t31*Scalar(0.00060216);
-  C[19] = t61*Scalar(5.8464e-05);
-  C[20] = t83*Scalar(5.8464e-05);
+  C[18] = -t68*Scalar(0.00060216);
+  C[19] = t26;
+  C[20] = t40;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t26*Scalar(0.00020216);
-  C[25] = t54*Scalar(0.001243584);
-  C[26] = t81;
-  C[27] = -t91*Scalar(0.001243584);
+  C[24] = -t62*Scalar(0.00020216);
+  C[25] = t20*Scalar(0.001243584);
+  C[26] = t38;
+  C[27] = -t42;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2883,7 +2764,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 220 mul, 131 add, 0 div, 8 sin/cos, 0 sqrt.
+// 204 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2894,6 +2775,8 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
+  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
+  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -2902,190 +2785,169 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  const Scalar t0 = c5*s4;
+  const Scalar t1 = s4*s5;
+  // Link 4, inward
+  const Scalar t2 = c4*s5;
+  // Link 4, outward
+  const Scalar t3 = c4*s23;
+  const Scalar t4 = s23*s4;
+  // Link 5, outward
+  const Scalar t5 = t3*c5 + c23*s5;
+  const Scalar t6 = c23*c5 - t3*s5;
   // Link 3, outward
-  const Scalar t0 = c2*s3 + c3*s2;
-  const Scalar t1 = c2*c3 - s2*s3;
-  // Link 4, outward
-  const Scalar t2 = t0*c4;
-  const Scalar t3 = t0*s4;
+  const Scalar t7 = (c2*c2);
+  const Scalar t8 = c2*s2;
+  const Scalar t9 = t7*c3 - t8*s3;
+  const Scalar t10 = t7*s3 + t8*c3;
   // Link 5, outward
-  const Scalar t4 = t2*c5 + t1*s5;
-  const Scalar t5 = t1*c5 - t2*s5;
-  const Scalar t6 = c5*s4;
-  const Scalar t7 = s4*s5;
-  // Link 4, inward
-  const Scalar t8 = c4*s5;
-  // Link 3, outward
-  const Scalar t9 = (c2*c2);
-  const Scalar t10 = c2*s2;
-  const Scalar t11 = t9*c3 - t10*s3;
-  const Scalar t12 = t10*c3 + t9*s3;
-  // Link 4, outward
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = t13 - t11 - t14*Scalar(0.04701250578971746);
-  // Link 5, outward
-  const Scalar t16 = t15*c4 + s4*Scalar(0.34749884205650766);
-  const Scalar t17 = (t0*t0);
-  const Scalar t18 = t17 - t12 - t13*Scalar(0.04701250578971746);
-  const Scalar t19 = t4*t5;
-  const Scalar t20 = (t4*t4) + (t3*t3);
-  const Scalar t21 = t5*t3;
-  const Scalar t22 = c4 - t15*(s4*Scalar(2.8777074308563813));
-  const Scalar t23 = t4*(t3*Scalar(0.6642752756742394));
-  const Scalar t24 = t16*c5 - t18*s5;
+  const Scalar t11 = c3*c4 + c4*Scalar(0.04701250578971746);
+  const Scalar t12 = t0*t1;
+  const Scalar t13 = (t0*t0) + (c4*c4);
+  const Scalar t14 = t1*c4;
+  const Scalar t15 = c3*s4 + s4*Scalar(0.04701250578971746);
+  const Scalar t16 = c4*Scalar(0.3216509700993258)*t0;
+  const Scalar t17 = t11*c5 + (s5 - s3*s5);
   // Link 5, inward
-  const Scalar t25 = t21 - t22*Scalar(0.7176564368274213);
-  const Scalar t26 = t24*Scalar(6.151483973090621) + t19;
-  const Scalar t27 = t20*s5 + t19*c5;
-  const Scalar t28 = t20*c5 - t19*s5;
+  const Scalar t18 = t14*Scalar(0.4842133703875251) - t15;
+  const Scalar t19 = t0*t1;
+  const Scalar t20 = t17 + t19*Scalar(0.16256240028819927);
+  const Scalar t21 = t12*c5 - t13*s5;
+  const Scalar t22 = t13*c5 + t12*s5;
+  const Scalar t23 = t16*s5;
+  const Scalar t24 = t18*c5 - t23;
   // Link 4, inward
-  const Scalar t29 = t25*c5 + (t23*s5 - t1*Scalar(2.6571011026969575)*t3);
-  const Scalar t30 = t2*t1 - t26*Scalar(0.15550769230769232);
-  const Scalar t31 = t23*c5 - t2*Scalar(0.49820645675567954)*t3 - t25*s5;
-  const Scalar t32 = t27*c4 + t21*s4;
-  const Scalar t33 = t21*c4 - t27*s4;
+  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*(c5*Scalar(0.001243584));
+  const Scalar t26 = t18*(s5*Scalar(0.001243584)) - t25;
+  const Scalar t27 = t21*c4 - t14*s4;
+  const Scalar t28 = t21*s4 + t14*c4;
   // Link 3, inward
-  const Scalar t34 = t32*Scalar(0.0032311265187977517) + (t13 - t14*Scalar(0.028468692852254496));
-  const Scalar t35 = t28*Scalar(0.0032311265187977517) + (t17 - t13*Scalar(0.028468692852254496));
-  const Scalar t36 = t14*Scalar(0.19946949602122016) + Scalar(5.631092017178224)
-      - t29*(c4*Scalar(0.02535303776683087)) - t33*Scalar(0.052359226979916636)
-      - t30*(s4*Scalar(0.05473453749315818));
-  const Scalar t37 = t13*Scalar(0.19946949602122016) + Scalar(0.16030982905982907)
-      - t31*Scalar(0.02535303776683087) - t33*Scalar(0.0024615384615384616);
-  const Scalar t38 = t11*Scalar(34.14082320377739) + t12*Scalar(0.9719446095114617)
-      + (t14 - t17 - t13*Scalar(28.8400697530488)) - t28*Scalar(0.0051861055588568955)
-      - t29*(s4*Scalar(0.0534151841016911)) - t32*Scalar(0.11031331922731072)
-      + t30*(c4*Scalar(0.1153177549691086));
-  const Scalar t39 = t35*c3 - t34*s3;
-  const Scalar t40 = t34*c3 + t35*s3;
-  // Link 2, inward
-  const Scalar t41 = (s2*s2);
-  const Scalar t42 = t37*c3
-      + (t41*Scalar(29.06788528904046) + t10 - t33*Scalar(0.052359226979916636)) - t36*s3
-      + t40*Scalar(5.631092017178224);
-  const Scalar t43 = t36*c3 + (t37*s3 + (t10*Scalar(29.06788528904046) + t9))
-      - t39*Scalar(5.631092017178224);
+  const Scalar t29 = t27*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t30 = t22*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t31 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001243584);
+  const Scalar t32 = t20*c4 - t24*s4;
+  const Scalar t33 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t31
+      + t32*Scalar(0.001243584);
+  const Scalar t34 = t29*s3 + t30*c3;
+  const Scalar t35 = t34*Scalar(0.010956925);
+  // Link 5, outward
+  const Scalar t36 = c4*c5 + s5*Scalar(21.27093596059113);
+  // Link 5, inward
+  const Scalar t37 = t14*Scalar(10.299671592775042) - s4;
+  const Scalar t38 = t19*Scalar(0.00020216) + t36*Scalar(5.8464e-05);
+  const Scalar t39 = t37*(c5*Scalar(0.04701250578971746)) - t23;
+  // Link 4, inward
+  const Scalar t40 = t37*(s5*Scalar(5.8464e-05)) - t25;
+  const Scalar t41 = t38*c4 - t39*(s4*Scalar(0.001243584)) - t31;
+  // Link 5, outward
+  const Scalar t42 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t43 = t42*c4 + t2*Scalar(0.001243584);
+  const Scalar t44 = t2*s3;
+  const Scalar t45 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t46 = c3*c5 - t44;
   // Link 4, outward
-  const Scalar t44 = c4*Scalar(5.1313628899835795)*s4;
+  const Scalar t47 = (c23*c23);
+  const Scalar t48 = c23*s23;
+  const Scalar t49 = t9 - t48;
+  const Scalar t50 = t49*Scalar(21.27093596059113) + t47;
   // Link 5, outward
-  const Scalar t45 = c3*c4 + c4*Scalar(0.04701250578971746);
-  const Scalar t46 = t6*t7;
-  const Scalar t47 = (t6*t6) + (c4*c4);
-  const Scalar t48 = t7*c4;
-  const Scalar t49 = c3*s4 + s4*Scalar(0.04701250578971746);
-  const Scalar t50 = t6*c4;
-  const Scalar t51 = t45*c5 + (s5 - s3*s5);
+  const Scalar t51 = t50*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t52 = (s23*s23);
+  const Scalar t53 = t10 - t52;
+  const Scalar t54 = t53*Scalar(21.27093596059113) + t48;
+  const Scalar t55 = t5*t6;
+  const Scalar t56 = (t5*t5) + (t4*t4);
+  const Scalar t57 = t6*t4;
+  const Scalar t58 = t50*(s4*Scalar(0.13528823725424857)) + c4;
+  const Scalar t59 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t60 = t51*c5 - t54*s5;
   // Link 5, inward
-  const Scalar t52 = t48*Scalar(0.4842133703875251) - t49;
-  const Scalar t53 = t6*t7;
-  const Scalar t54 = t51 + t53*Scalar(0.16256240028819927);
-  const Scalar t55 = t46*c5 - t47*s5;
-  const Scalar t56 = t47*c5 + t46*s5;
-  const Scalar t57 = t50*(s5*Scalar(0.3216509700993258));
-  const Scalar t58 = t52*c5 - t57;
+  const Scalar t61 = t57 - t58*Scalar(0.7176564368274213);
+  const Scalar t62 = t55 - t60*Scalar(0.28919667590027703);
+  const Scalar t63 = t56*s5 + t55*c5;
+  const Scalar t64 = t56*c5 - t55*s5;
   // Link 4, inward
-  const Scalar t59 = t50*(c5*Scalar(6.841817186644773));
-  const Scalar t60 = t44 - t59;
-  const Scalar t61 = t52*(s5*Scalar(21.27093596059113)) - t60;
-  const Scalar t62 = t55*c4 - t48*s4;
-  const Scalar t63 = t55*s4 + t48*c4;
-  const Scalar t64 = t61 - t63;
-  const Scalar t65 = t64*Scalar(0.28919667590027703);
+  const Scalar t65 = t61*c5 + t59*s5;
+  const Scalar t66 = t4*c23 - t65*Scalar(0.37635);
+  const Scalar t67 = t3*c23 - t62*Scalar(0.15550769230769232);
+  const Scalar t68 = t59*c5 - t3*Scalar(0.49820645675567954)*t4 - t61*s5;
+  const Scalar t69 = t63*c4 + t57*s4;
+  const Scalar t70 = t57*c4 - t63*s4;
   // Link 3, inward
-  const Scalar t66 = t62*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t67 = t56*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t68 = t54*s4 + Scalar(3.809634089856415) + t58*c4 + t63;
-  const Scalar t69 = t56*Scalar(5.8464e-05) - t62*Scalar(0.001243584);
-  const Scalar t70 = t54*c4 - t58*s4;
-  const Scalar t71 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t69
-      + t70*Scalar(0.001243584);
-  const Scalar t72 = t66*c3 - t67*s3;
-  const Scalar t73 = t66*s3 + t67*c3;
-  const Scalar t74 = t73*Scalar(0.010956925);
+  const Scalar t71 = t47 - t48*Scalar(35.12630541871921) - t69*Scalar(0.11349753694581281);
+  const Scalar t72 = t48 - t52*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
+  const Scalar t73 = t66*(s4*Scalar(0.14192954457736442))
+      + (t10*Scalar(0.9719446095114617) + (t47 - t52 - t48*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t64*Scalar(0.0051861055588568955) - t69*Scalar(0.11031331922731072))
+      + t67*(c4*Scalar(0.1153177549691086));
+  const Scalar t74 = t72*c3 - t71*s3;
+  const Scalar t75 = t71*c3 + t72*s3;
+  const Scalar t76 = t48*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t70
+      - t68*Scalar(10.299671592775042);
+  const Scalar t77 = t66*(c4*Scalar(1.2866038803973032))
+      + (t47*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t70)
+      - t67*(s4*Scalar(1.045365652822809));
   // Link 2, inward
-  const Scalar t75 = t72*Scalar(3.061730249022181) + t63;
-  const Scalar t76 = t68*s3 - t75;
-  const Scalar t77 = Scalar(3415.073919172932) - t65*c3 - t76*Scalar(6.151483973090621);
-  const Scalar t78 = t74*Scalar(1718.9297687797173)
-      + (Scalar(117.48614958448753) - t65*s3 + t68*(c3*Scalar(6.151483973090621)));
-  // Link 5, outward
-  const Scalar t79 = c4*c5 + s5*Scalar(21.27093596059113);
-  // Link 5, inward
-  const Scalar t80 = t48*Scalar(10.299671592775042) - s4;
-  const Scalar t81 = t53*Scalar(0.00020216) + t79*Scalar(5.8464e-05);
-  const Scalar t82 = t80*(c5*Scalar(0.04701250578971746)) - t57;
-  // Link 4, inward
-  const Scalar t83 = t80*s5 - t60;
-  const Scalar t84 = t63 - t83;
-  const Scalar t85 = t84*Scalar(0.012340425531914894);
-  const Scalar t86 = t81*c4 - t82*(s4*Scalar(0.001243584)) - t69;
+  const Scalar t78 = (s2*s2);
+  const Scalar t79 = t78*Scalar(29.06788528904046) + t8 - t70*Scalar(0.052359226979916636)
+      - t75*Scalar(0.16030982905982907);
+  const Scalar t80 = t74*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
   // Link 3, inward
-  const Scalar t87 = t63 + t82*c4;
-  const Scalar t88 = t87*Scalar(0.26249240121580547)
-      + (t81*(s4*Scalar(211.0773387369132)) + Scalar(1));
+  const Scalar t81 = t29*c3 - t30*s3;
+  const Scalar t82 = t81*Scalar(3.061730249022181) + t28;
+  const Scalar t83 = t20*s4 + Scalar(3.809634089856415) + t24*c4 + t28;
+  const Scalar t84 = t28 + t39*c4;
+  const Scalar t85 = t84*Scalar(0.001243584) + (t38*s4 + Scalar(0.0047376));
+  const Scalar t86 = t42*s4 + t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t89 = t75*Scalar(0.26249240121580547) + (t85*c3 - t88*s3);
-  const Scalar t90 = t74*Scalar(73.34913079544657) + (t88*c3 + t85*s3);
-  // Link 5, outward
-  const Scalar t91 = c5*Scalar(0.16256240028819927)*s5;
-  // Link 4, inward
-  const Scalar t92 = t91*s4 + t7;
-  const Scalar t93 = t91*c4 + t8;
-  const Scalar t94 = t93*Scalar(0.001243584);
-  const Scalar t95 = t8*s3;
-  // Link 2, inward
-  const Scalar t96 = t8*c3;
-  const Scalar t97 = t7*c3;
-  const Scalar t98 = t97*Scalar(0.04701250578971746) + t7;
-  const Scalar t99 = t92*s3 - t98;
-  const Scalar t100 = t96*Scalar(0.34749884205650766) - t99;
-  const Scalar t101 = t7*s3;
-  const Scalar t102 = t95*Scalar(7.391625615763547) + t101;
-  const Scalar t103 = t102*Scalar(0.04701250578971746) + t92*c3;
-  // Link 4, inward
-  const Scalar t104 = t8*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  const Scalar t87 = t2*c3;
+  const Scalar t88 = t1*Scalar(2.8777074308563813) + t87;
   // Link 3, inward
-  const Scalar t105 = c3*c5 - t95;
-  const Scalar t106 = t96 + c5*s3;
-  // Link 2, inward
-  const Scalar t107 = t106*Scalar(0.34749884205650766) - t101 + t98;
-  const Scalar t108 = t101*Scalar(0.04701250578971746) + t97 - t105*Scalar(0.34749884205650766);
-  const Scalar t109 = t42*c2 - t43*s2;
-  const Scalar t110 = t77*c2 - t78*s2;
-  const Scalar t111 = t107*c2 - t108*s2;
-  const Scalar t112 = t9 - t41;
-  const Scalar t113 = t89*c2 - t90*s2;
-  const Scalar t114 = t100*c2 - t103*s2;
-  C[0] = t109*Scalar(0.023751);
-  C[1] = -t110*Scalar(0.00020216);
-  C[2] = -t113*Scalar(0.0047376);
-  C[3] = t114*Scalar(0.001243584);
-  C[4] = t111*Scalar(0.001243584);
+  const Scalar t89 = t87 + c5*s3;
+  const Scalar t90 = t82*(c2*Scalar(0.001243584));
+  const Scalar t91 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t92 = t35*(s2*Scalar(0.34749884205650766));
+  const Scalar t93 = t28*(c23*Scalar(5.8464e-05));
+  const Scalar t94 = t89*Scalar(0.34749884205650766) + t1;
+  const Scalar t95 = t79*c2 - t80*s2;
+  const Scalar t96 = t88*c2 - t44*s2;
+  const Scalar t97 = t94*c2 - t1*s23;
+  const Scalar t98 = t7 - t78;
+  const Scalar t99 = t90 - t92;
+  const Scalar t100 = t99 + t93;
+  C[0] = t76*(c23*Scalar(5.8464e-05)) - t77*(s23*Scalar(0.001243584)) + t95*Scalar(0.023751);
+  C[1] = t83*(s23*Scalar(0.001243584)) + (t26*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
+      - t100;
+  C[2] = t85*s23 + t40*c23 - t100;
+  C[3] = t91 - t86*s23 + t96*Scalar(0.000432144);
+  C[4] = t97*Scalar(0.001243584) + (t46*(s2*Scalar(0.000432144)) + t91);
   C[5] = Scalar(0);
-  C[6] = t38*Scalar(0.011273199) + (t112*Scalar(0.0070992) + t10*Scalar(1.601861202))
-      - t39*Scalar(0.384876294);
-  C[7] = t71 - t74;
-  C[8] = t86 - t74;
-  C[9] = t95*Scalar(0.001243584) - t94;
-  C[10] = -(t105*Scalar(0.001243584) + t104);
+  C[6] = t73*Scalar(0.011273199)
+      + (t74*Scalar(0.010956925) + (t98*Scalar(0.0070992) + t8*Scalar(1.601861202)));
+  C[7] = t33 - t35;
+  C[8] = t41 - t35;
+  C[9] = t44*Scalar(0.001243584) - t43;
+  C[10] = -(t46*Scalar(0.001243584) + t45);
   C[11] = Scalar(0);
-  C[12] = t38*Scalar(0.011273199);
-  C[13] = t71;
-  C[14] = t86;
-  C[15] = -t94;
-  C[16] = -t104;
+  C[12] = t73*Scalar(0.011273199);
+  C[13] = t33;
+  C[14] = t41;
+  C[15] = -t43;
+  C[16] = -t45;
   C[17] = Scalar(0);
-  C[18] = -t31*Scalar(0.00060216);
-  C[19] = t61*Scalar(5.8464e-05);
-  C[20] = t83*Scalar(5.8464e-05);
+  C[18] = -t68*Scalar(0.00060216);
+  C[19] = t26;
+  C[20] = t40;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t26*Scalar(0.00020216);
-  C[25] = t54*Scalar(0.001243584);
-  C[26] = t81;
-  C[27] = -t91*Scalar(0.001243584);
+  C[24] = -t62*Scalar(0.00020216);
+  C[25] = t20*Scalar(0.001243584);
+  C[26] = t38;
+  C[27] = -t42;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -3122,7 +2984,7 @@ void friction(const Scalar* qd, Scalar* f) {
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// From a precomputed State (see make_state): 414 mul, 255 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 410 mul, 251 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
@@ -3215,219 +3077,219 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t48 = t44*c4 - t37*s4;
   const Scalar t49 = t37*c4 + t44*s4;
   // Link 3, inward
-  const Scalar t50 = c2*Scalar(54.21403735632184) + c23*Scalar(1.587953431372549)
-      - s23*Scalar(45.79668772537751) - t49*Scalar(0.17517241379310344)
-      - t42*(s4*Scalar(0.09045526256479604)) - t46*(c4*Scalar(0.005634437683119224));
-  const Scalar t51 = t47*Scalar(0.005634437683119224)
-      + (c2*Scalar(1.5434027777777777) - s23*Scalar(1.587953431372549) - t49*Scalar(0.00823529411764706));
-  const Scalar t52 = t13*Scalar(28.230341628672747) + c23
+  const Scalar t50 = t13*Scalar(28.230341628672747) + c23
       + (t14*Scalar(0.8036809249408984) + t45*Scalar(0.012340425531914894))
       - t48*Scalar(0.26249240121580547) - t42*(c4*Scalar(0.13554542384329618))
       + t46*(s4*Scalar(0.008443093549476529));
-  const Scalar t53 = t48*s3 + t45*c3;
-  const Scalar t54 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
-  const Scalar t55 = t48*c3 - t45*s3;
+  const Scalar t51 = t48*s3 + t45*c3;
+  const Scalar t52 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
+  const Scalar t53 = t48*c3 - t45*s3;
+  const Scalar t54 = t47*Scalar(0.003650659286250476)
+      + (c2 - s23*Scalar(1.0288652153774895) - t49*Scalar(0.005335803612783696));
+  const Scalar t55 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
+      - t49*Scalar(0.0032311265187977517) - t42*(s4*Scalar(0.0016684841597440657))
+      - t46*(c4*Scalar(0.00010392949792849543));
   // Link 2, inward
-  const Scalar t56 = t51*c3
-      + (t54*Scalar(1.5434027777777777) - s2 - t55*Scalar(0.060872210953346856)) - t50*s3;
-  const Scalar t57 = t50*c3
-      + (t51*s3 + (s2*Scalar(225.6396779918864) + c2 - t53*Scalar(0.060872210953346856)));
+  const Scalar t56 = s2 - t52*Scalar(1.5434027777777777) + t53*Scalar(0.060872210953346856);
+  const Scalar t57 = s2*Scalar(225.6396779918864) + c2 - t51*Scalar(0.060872210953346856);
   // Link 1, inward
-  const Scalar t58 = t56*c2 - t57*s2;
-  const Scalar t59 = t58*Scalar(0.0018029383441299045) + Scalar(1);
+  const Scalar t58 = t56*c2 + t57*s2;
+  const Scalar t59 = t54*(c23*Scalar(0.0027826600484921614)) + Scalar(1)
+      - t55*(s23*Scalar(0.09774456673980368)) - t58*Scalar(0.0018029383441299045);
   const Scalar t60 = t1*qd[1];
   const Scalar t61 = t0*qd[1];
   // Link 2, outward
-  const Scalar t62 = Scalar(246.2409851814289)*qd[1] - t0*Scalar(97.24917504789272)
-      - t1*Scalar(3.3455882352941178);
+  const Scalar t62 = Scalar(2.5320624577037445)*qd[1] - t0 - t1*Scalar(0.034402227408577);
   const Scalar t63 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
   // Link 3, outward
-  const Scalar t64 = t61*Scalar(2);
-  const Scalar t65 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t64;
-  const Scalar t66 = t4*t2;
-  const Scalar t67 = t3*t2;
+  const Scalar t64 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t61*Scalar(2);
+  const Scalar t65 = t4*t2;
+  const Scalar t66 = t3*t2;
   // Link 4, outward
-  const Scalar t68 = t66*c4 - t6*qd[3];
-  const Scalar t69 = t5*qd[3] + t66*s4;
+  const Scalar t67 = t65*c4 - t6*qd[3];
+  const Scalar t68 = t5*qd[3] + t65*s4;
   // Link 5, outward
-  const Scalar t70 = t68*c5 - t67*s5 + t9*qd[4];
-  const Scalar t71 = t8*t9;
-  const Scalar t72 = t71 - t69;
-  const Scalar t73 = t9*t10;
-  const Scalar t74 = t70 + t73;
+  const Scalar t69 = t67*c5 - t66*s5 + t9*qd[4];
+  const Scalar t70 = t8*t9;
+  const Scalar t71 = t70 - t68;
+  const Scalar t72 = t9*t10;
+  const Scalar t73 = t69 + t72;
   // Link 6, outward
-  const Scalar t75 = t68*s5 + t67*c5 + t8*qd[4];
+  const Scalar t74 = t67*s5 + t66*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t76 = t75*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t77 = t11*s5 + t72*c5;
-  const Scalar t78 = t11*c5 - t72*s5;
+  const Scalar t75 = t74*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t76 = t11*s5 + t71*c5;
+  const Scalar t77 = t11*c5 - t71*s5;
   // Link 4, inward
-  const Scalar t79 = t74*s4 + t77*c4;
-  const Scalar t80 = t74*c4 - t77*s4;
+  const Scalar t78 = t73*s4 + t76*c4;
+  const Scalar t79 = t73*c4 - t76*s4;
   // Link 3, inward
-  const Scalar t81 = t3*t4;
-  const Scalar t82 = (t4*t4);
-  const Scalar t83 = (t2*t2);
-  const Scalar t84 = t82 + t83;
-  const Scalar t85 = t84*Scalar(0.028468692852254496) - t81 - t79*Scalar(0.0032311265187977517);
-  const Scalar t86 = (t3*t3);
-  const Scalar t87 = t86 + t83;
-  const Scalar t88 = t78*Scalar(0.0032311265187977517) + (t87 - t81*Scalar(0.028468692852254496));
-  const Scalar t89 = t85*s3 + t88*c3;
+  const Scalar t80 = t3*t4;
+  const Scalar t81 = (t4*t4);
+  const Scalar t82 = (t2*t2);
+  const Scalar t83 = t81 + t82;
+  const Scalar t84 = t83*Scalar(0.028468692852254496) - t80 - t78*Scalar(0.0032311265187977517);
+  const Scalar t85 = (t3*t3);
+  const Scalar t86 = t85 + t82;
+  const Scalar t87 = t77*Scalar(0.0032311265187977517) + (t86 - t80*Scalar(0.028468692852254496));
+  const Scalar t88 = t84*s3 + t87*c3;
+  const Scalar t89 = t65*Scalar(2);
+  const Scalar t90 = t66*Scalar(2);
+  const Scalar t91 = t79*Scalar(0.11349753694581281) + (t89*Scalar(35.12630541871921) + t90);
+  const Scalar t92 = t84*c3 - t87*s3;
   // Link 3, outward
-  const Scalar t90 = (qd[1]*qd[1]);
-  const Scalar t91 = (t1*t1) + (t90 - s2*Scalar(22.71885132005558));
-  const Scalar t92 = t0*t1 + c2*Scalar(22.71885132005558);
-  const Scalar t93 = t91*c3 - t92*s3;
-  const Scalar t94 = t91*s3 + t92*c3;
+  const Scalar t93 = (qd[1]*qd[1]);
+  const Scalar t94 = (t1*t1) + (t93 - s2*Scalar(22.71885132005558));
+  const Scalar t95 = t0*t1 + c2*Scalar(22.71885132005558);
+  const Scalar t96 = t94*c3 - t95*s3;
+  const Scalar t97 = t94*s3 + t95*c3;
   // Link 4, outward
-  const Scalar t95 = t65 - t66*Scalar(2);
-  const Scalar t96 = t67*Scalar(2);
-  const Scalar t97 = t96 - t95*Scalar(21.27093596059113);
-  const Scalar t98 = t93 - t81;
-  const Scalar t99 = t98*Scalar(21.27093596059113) + t84;
+  const Scalar t98 = t64 - t89;
+  const Scalar t99 = t90 - t98*Scalar(21.27093596059113);
+  const Scalar t100 = t96 - t80;
+  const Scalar t101 = t100*Scalar(21.27093596059113) + t83;
   // Link 5, outward
-  const Scalar t100 = t99*c4 + t97*s4;
-  const Scalar t101 = t87 - t81*Scalar(0.04701250578971746) - t94;
-  const Scalar t102 = t97*c4 - t99*s4;
-  const Scalar t103 = t100*c5 + t101*(s5*Scalar(21.27093596059113));
+  const Scalar t102 = t101*c4 + t99*s4;
+  const Scalar t103 = t86 - t80*Scalar(0.04701250578971746) - t97;
+  const Scalar t104 = t99*c4 - t101*s4;
+  const Scalar t105 = t102*c5 + t103*(s5*Scalar(21.27093596059113));
   // Link 5, inward
-  const Scalar t104 = t102*Scalar(0.09104273078360534)
-      + (t70*Scalar(0.3771022798056559) + (t73 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t105 = t71 - t69*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t103*Scalar(0.24142715559960357);
+  const Scalar t106 = t104*Scalar(0.09104273078360534)
+      + (t69*Scalar(0.3771022798056559) + (t72 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t105*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t106 = t76*s5 + t68;
-  const Scalar t107 = t104*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
-      + t106*Scalar(0.0007794712344637158);
-  const Scalar t108 = t5*(t7*Scalar(0.27440054035798717)) - t105*Scalar(0.051114488348530905);
-  const Scalar t109 = t76*c5 + (t67*Scalar(5.333333333333333) - t5*t6)
-      - t104*(s5*Scalar(2.1405333333333334));
+  const Scalar t108 = t75*s5 + t67;
+  const Scalar t109 = t106*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t108*Scalar(0.0007794712344637158);
+  const Scalar t110 = t5*(t7*Scalar(0.1153177549691086)) - t107*Scalar(0.021481036571784105);
+  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t5*t6)
+      - t106*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t110 = t107*c4 - t65;
-  const Scalar t111 = t108*s4
-      + (t80*Scalar(0.26249240121580547) + (t66*Scalar(144.3283341776427) + (t83 - t82) + t96*Scalar(2.379516843971631)))
-      + t110*Scalar(81.2386638804458);
-  const Scalar t112 = t109*Scalar(0.06332320162107397)
-      + (t80*Scalar(0.012340425531914894) + (t66*Scalar(4.759033687943262) - t81 + t67*Scalar(7.077470660249916) - t65*Scalar(2.3127585697399526)));
-  const Scalar t113 = t82 - t86;
-  const Scalar t114 = t108*(c4*Scalar(0.012309409734651))
-      + (t113*Scalar(0.02929044780295042) - t81*Scalar(0.8447385577351252) + t93 + t94*Scalar(0.028468692852254496) - t78*Scalar(0.00015190335417228893) - t79*Scalar(0.0032311265187977517) - t107*s4);
+  const Scalar t112 = t81 - t85;
+  const Scalar t113 = t110*c4 + t112;
+  const Scalar t114 = t113*Scalar(0.02929044780295042)
+      + (t96 - t80*Scalar(0.8447385577351252) + t97*Scalar(0.028468692852254496) - t77*Scalar(0.00015190335417228893) - t78*Scalar(0.0032311265187977517) - t109*s4);
+  const Scalar t115 = t111*Scalar(0.026611789608255828)
+      + (t79*Scalar(0.0051861055588568955) + (t66*Scalar(2.9743309773915994) - t80*Scalar(0.42025338149357605) + t89 - t64*Scalar(0.9719446095114617)));
+  const Scalar t116 = t81 - t82;
+  const Scalar t117 = t109*c4 - t64;
+  const Scalar t118 = t110*s4
+      + (t79*Scalar(0.11031331922731072) + (t65*Scalar(60.654470483489206) + t90 - t116*Scalar(0.42025338149357605)))
+      + t117*Scalar(34.14082320377739);
   // Link 2, inward
-  const Scalar t115 = t112*Scalar(0.03542287986286106) + t85;
-  const Scalar t116 = t111*Scalar(0.03542287986286106) + t88;
-  const Scalar t117 = t115*c3 - t116*s3;
-  const Scalar t118 = t117*Scalar(18.839315204530088)
-      + (t80*Scalar(0.17517241379310344) + (t62*t0 + t96*Scalar(1.5434027777777777) + (t63*qd[1] + (t66*Scalar(108.42807471264368) + t60))));
-  const Scalar t119 = t111*c3 + t112*s3;
-  const Scalar t120 = t119*Scalar(0.6673427991886409)
-      + (t89*Scalar(18.839315204530088) + (t62*t1 + (t90*Scalar(3.3455882352941178) - t60*Scalar(225.6396779918864) + t64)));
+  const Scalar t119 = t63*qd[1] + t60;
+  const Scalar t120 = t92*Scalar(0.19372210813358787)
+      + (t91*Scalar(0.015870600208358492) + (t119*Scalar(0.01028286357706917) + t62*t0));
+  const Scalar t121 = t88*Scalar(0.19372210813358787)
+      + (t62*t1 + t61*Scalar(0.02056572715413834) + (t93*Scalar(0.034402227408577) - t60*Scalar(2.3202220263643847)));
   // LDL^T factorisation of M
-  const Scalar t121 = Scalar(1)/t59;
-  const Scalar t122 = t52*Scalar(0.19946949602122016)
-      + (t53*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
-  const Scalar t123 = t121*(t122*Scalar(0.006031889313081666));
-  const Scalar t124 = t121*(t52*Scalar(0.0012031779213361837));
-  const Scalar t125 = t121*t47;
-  const Scalar t126 = t121*t42;
-  const Scalar t127 = t121*t43;
-  const Scalar t128 = t123*t59;
-  const Scalar t129 = t27 + t28;
-  const Scalar t130 = t129*Scalar(0.0003053291738489337) + Scalar(1)
-      - t123*Scalar(0.966766767155115)*t128;
-  const Scalar t131 = Scalar(1)/t130;
-  const Scalar t132 = t27 - t124*Scalar(3166.3098385529242)*t128;
-  const Scalar t133 = t131*(t132*Scalar(0.0003053291738489337));
-  const Scalar t134 = t21*c5;
-  const Scalar t135 = t128*t125 + (t134 - t18*s5);
-  const Scalar t136 = t131*t135;
-  const Scalar t137 = t128*t126 + t20;
-  const Scalar t138 = t131*t137;
-  const Scalar t139 = t128*t127 + t21;
-  const Scalar t140 = t131*(t139*Scalar(9.820942496813522e-06));
-  const Scalar t141 = t124*t59;
-  const Scalar t142 = t133*t130;
-  const Scalar t143 = t32*s4 + c5;
-  const Scalar t144 = t143*Scalar(0.0013292922408559588)
+  const Scalar t122 = Scalar(1)/t59;
+  const Scalar t123 = t50*Scalar(0.19946949602122016)
+      + (t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t124 = t122*(t123*Scalar(0.006031889313081666));
+  const Scalar t125 = t122*(t50*Scalar(0.0012031779213361837));
+  const Scalar t126 = t122*t47;
+  const Scalar t127 = t122*t42;
+  const Scalar t128 = t122*t43;
+  const Scalar t129 = t124*t59;
+  const Scalar t130 = t27 + t28;
+  const Scalar t131 = t130*Scalar(0.0003053291738489337) + Scalar(1)
+      - t124*Scalar(0.966766767155115)*t129;
+  const Scalar t132 = Scalar(1)/t131;
+  const Scalar t133 = t27 - t125*Scalar(3166.3098385529242)*t129;
+  const Scalar t134 = t132*(t133*Scalar(0.0003053291738489337));
+  const Scalar t135 = t21*c5;
+  const Scalar t136 = t129*t126 + (t135 - t18*s5);
+  const Scalar t137 = t132*t136;
+  const Scalar t138 = t129*t127 + t20;
+  const Scalar t139 = t132*t138;
+  const Scalar t140 = t129*t128 + t21;
+  const Scalar t141 = t132*(t140*Scalar(9.820942496813522e-06));
+  const Scalar t142 = t125*t59;
+  const Scalar t143 = t134*t131;
+  const Scalar t144 = t32*s4 + c5;
+  const Scalar t145 = t144*Scalar(0.0013292922408559588)
       + (t31*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
-      - t124*Scalar(4.208951100534287)*t141 - t133*Scalar(4.353636516612876)*t142;
-  const Scalar t145 = Scalar(1)/t144;
-  const Scalar t146 = t141*t125 + (t134 - t29*(s5*Scalar(31.0896))) - t142*t136;
-  const Scalar t147 = t145*t146;
-  const Scalar t148 = t141*t126 + t31 - t142*t138;
-  const Scalar t149 = t145*t148;
-  const Scalar t150 = t141*t127 + t21 - t140*Scalar(101823.221175)*t142;
-  const Scalar t151 = t145*(t150*Scalar(4.2756813881682584e-05));
-  const Scalar t152 = t125*(t59*Scalar(1.0343756467164047));
-  const Scalar t153 = t136*t130;
-  const Scalar t154 = t147*t144;
-  const Scalar t155 = t153*t136 + t152*t125;
-  const Scalar t156 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
-      - t155*Scalar(2.0414510298379128e-09) - t147*Scalar(8.887735750379298e-09)*t154;
-  const Scalar t157 = Scalar(1)/t156;
-  const Scalar t158 = t149*Scalar(4.353636516612876)*t154 + (t153*t138 + t152*t126);
-  const Scalar t159 = t157*t158;
-  const Scalar t160 = c5 - t127*Scalar(9.820942496813522e-06)*t152 - t153*t140 - t154*t151;
-  const Scalar t161 = t157*t160;
-  const Scalar t162 = t126*t59;
-  const Scalar t163 = t138*t130;
-  const Scalar t164 = t149*t144;
-  const Scalar t165 = t159*t156;
-  const Scalar t166 = Scalar(1) - t126*Scalar(6.11192166534207e-07)*t162
-      - t138*Scalar(5.90880274950806e-07)*t163 - t149*Scalar(2.5724779419720854e-06)*t164
-      - t159*Scalar(1.206253145809232e-15)*t165;
-  const Scalar t167 = Scalar(1)/t166;
-  const Scalar t168 = t164*t151 + t163*t140;
-  const Scalar t169 = t168*Scalar(98439.306356675) + t162*t127
-      - t161*Scalar(0.00020095902333836397)*t165;
-  const Scalar t170 = t167*t169;
-  const Scalar t171 = Scalar(1) - (t127*t127)*(t59*Scalar(2.0934174014242565e-09))
-      - (t140*t140)*(t130*Scalar(20.983175186908923))
-      - (t151*t151)*(t144*Scalar(4.8196892659366535))
-      - (t161*t161)*(t156*Scalar(4.283612459458456e-08))
-      - (t170*t170)*(t166*Scalar(1.279480317036901e-15));
-  const Scalar t172 = Scalar(1)/t171;
+      - t125*Scalar(4.208951100534287)*t142 - t134*Scalar(4.353636516612876)*t143;
+  const Scalar t146 = Scalar(1)/t145;
+  const Scalar t147 = t142*t126 + (t135 - t29*(s5*Scalar(31.0896))) - t143*t137;
+  const Scalar t148 = t146*t147;
+  const Scalar t149 = t142*t127 + t31 - t143*t139;
+  const Scalar t150 = t146*t149;
+  const Scalar t151 = t142*t128 + t21 - t141*Scalar(101823.221175)*t143;
+  const Scalar t152 = t146*(t151*Scalar(4.2756813881682584e-05));
+  const Scalar t153 = t126*(t59*Scalar(1.0343756467164047));
+  const Scalar t154 = t137*t131;
+  const Scalar t155 = t148*t145;
+  const Scalar t156 = t154*t137 + t153*t126;
+  const Scalar t157 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
+      - t156*Scalar(2.0414510298379128e-09) - t148*Scalar(8.887735750379298e-09)*t155;
+  const Scalar t158 = Scalar(1)/t157;
+  const Scalar t159 = t150*Scalar(4.353636516612876)*t155 + (t154*t139 + t153*t127);
+  const Scalar t160 = t158*t159;
+  const Scalar t161 = c5 - t128*Scalar(9.820942496813522e-06)*t153 - t154*t141 - t155*t152;
+  const Scalar t162 = t158*t161;
+  const Scalar t163 = t127*t59;
+  const Scalar t164 = t139*t131;
+  const Scalar t165 = t150*t145;
+  const Scalar t166 = t160*t157;
+  const Scalar t167 = Scalar(1) - t127*Scalar(6.11192166534207e-07)*t163
+      - t139*Scalar(5.90880274950806e-07)*t164 - t150*Scalar(2.5724779419720854e-06)*t165
+      - t160*Scalar(1.206253145809232e-15)*t166;
+  const Scalar t168 = Scalar(1)/t167;
+  const Scalar t169 = t165*t152 + t164*t141;
+  const Scalar t170 = t169*Scalar(98439.306356675) + t163*t128
+      - t162*Scalar(0.00020095902333836397)*t166;
+  const Scalar t171 = t168*t170;
+  const Scalar t172 = Scalar(1) - (t128*t128)*(t59*Scalar(2.0934174014242565e-09))
+      - (t141*t141)*(t131*Scalar(20.983175186908923))
+      - (t152*t152)*(t145*Scalar(4.8196892659366535))
+      - (t162*t162)*(t157*Scalar(4.283612459458456e-08))
+      - (t171*t171)*(t167*Scalar(1.279480317036901e-15));
+  const Scalar t173 = Scalar(1)/t172;
   // Solve L D L^T qdd = tau - h
-  const Scalar t173 = t118*c2 - t120*s2;
-  const Scalar t174 = t173*Scalar(0.0070992) + tau_f[0];
-  const Scalar t175 = t63*t1 - t60*Scalar(97.24917504789272);
-  const Scalar t176 = (t0*t0) - t175;
-  const Scalar t177 = t89 - t114;
-  const Scalar t178 = t174*t123
-      + (t177*Scalar(0.384876294) + (t176*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
-  const Scalar t179 = t174*t124 + (tau_f[2] - t114*Scalar(0.384876294)) - t133*t178;
-  const Scalar t180 = t109*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
-      - t174*(t125*Scalar(2.1116272292284617e-09)) - t136*(t178*Scalar(2.0414510298379128e-09))
-      - t147*(t179*Scalar(8.887735750379298e-09));
-  const Scalar t181 = t138*t178 - t159*t180;
-  const Scalar t182 = t105*Scalar(0.00024216) + tau_f[4] - t174*(t126*Scalar(0.0001630852613064091))
-      - t149*(t179*Scalar(0.0006864178900565322)) - t181*Scalar(0.00015766541084384427);
-  const Scalar t183 = tau_f[5] - t140*t178 - t151*t179 - t161*t180;
-  const Scalar t184 = t170*(t182*Scalar(1.9613671811718443e-07))
-      + (t183*Scalar(5.1518639227799214) + (t75*Scalar(0.00020607455691119687) - t174*(t127*Scalar(5.233543503560641e-05))));
-  const Scalar t185 = t172*t184;
-  const Scalar t186 = t185*(t170*Scalar(2.444768666136828e-11))
-      + t167*(t182*Scalar(0.003747684871325572));
-  const Scalar t187 = t186*(t159*Scalar(2.0414510298379128e-09))
-      + (t157*t180 - t185*(t161*Scalar(8.314684789164692e-09)));
-  const Scalar t188 = t145*t179 - t185*(t151*Scalar(0.935523402438)) - t186*t149 - t187*t147;
-  const Scalar t189 = t188*Scalar(1.0689203470420645);
-  const Scalar t190 = t131*t178 - t186*t138 - t187*t136;
-  const Scalar t191 = t190*Scalar(0.24552356242033804) - t185*t140 - t189*t133;
-  const Scalar t192 = t174*t121 - t186*t126;
-  const Scalar t193 = t187*t125 - t192;
-  qdd[0] = t191*t123
-      + (t189*t124 - (t193*Scalar(0.25396359366265275) + t185*(t127*Scalar(1.015854374650611e-05))));
-  qdd[1] = t191;
-  qdd[2] = t189;
-  qdd[3] = t187*Scalar(25000);
-  qdd[4] = t186*Scalar(1557.2443004858603);
-  qdd[5] = t185;
+  const Scalar t174 = t115*c23 - t118*s23;
+  const Scalar t175 = t174*Scalar(0.01632870850154279) + (t120*c2 - t121*s2);
+  const Scalar t176 = t175*Scalar(0.6903913435) + tau_f[0];
+  const Scalar t177 = t63*t1 - t60*Scalar(97.24917504789272);
+  const Scalar t178 = t88 - t114;
+  const Scalar t179 = (t0*t0) - t177;
+  const Scalar t180 = t176*t124
+      + (t178*Scalar(0.384876294) + (t179*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
+  const Scalar t181 = t176*t125 + (tau_f[2] - t114*Scalar(0.384876294)) - t134*t180;
+  const Scalar t182 = t111*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
+      - t126*Scalar(2.1116272292284617e-09)*t176 - t137*(t180*Scalar(2.0414510298379128e-09))
+      - t148*(t181*Scalar(8.887735750379298e-09));
+  const Scalar t183 = t139*t180 - t160*t182;
+  const Scalar t184 = t107*Scalar(0.00024216) + tau_f[4] - t127*Scalar(0.0001630852613064091)*t176
+      - t150*(t181*Scalar(0.0006864178900565322)) - t183*Scalar(0.00015766541084384427);
+  const Scalar t185 = tau_f[5] - t141*t180 - t152*t181 - t162*t182;
+  const Scalar t186 = t171*(t184*Scalar(1.9613671811718443e-07))
+      + (t185*Scalar(5.1518639227799214) + (t74*Scalar(0.00020607455691119687) - t128*Scalar(5.233543503560641e-05)*t176));
+  const Scalar t187 = t173*t186;
+  const Scalar t188 = t187*(t171*Scalar(2.444768666136828e-11))
+      + t168*(t184*Scalar(0.003747684871325572));
+  const Scalar t189 = t188*(t160*Scalar(2.0414510298379128e-09))
+      + (t158*t182 - t187*(t162*Scalar(8.314684789164692e-09)));
+  const Scalar t190 = t146*t181 - t187*(t152*Scalar(0.935523402438)) - t188*t150 - t189*t148;
+  const Scalar t191 = t190*Scalar(1.0689203470420645);
+  const Scalar t192 = t132*t180 - t188*t139 - t189*t137;
+  const Scalar t193 = t192*Scalar(0.24552356242033804) - t187*t141 - t191*t134;
+  const Scalar t194 = t176*t122 - t188*t127;
+  const Scalar t195 = t189*t126 - t194;
+  qdd[0] = t193*t124
+      + (t191*t125 - (t195*Scalar(0.25396359366265275) + t187*(t128*Scalar(1.015854374650611e-05))));
+  qdd[1] = t193;
+  qdd[2] = t191;
+  qdd[3] = t189*Scalar(25000);
+  qdd[4] = t188*Scalar(1557.2443004858603);
+  qdd[5] = t187;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 418 mul, 257 add, 6 div, 8 sin/cos, 0 sqrt.
+// 414 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -3530,214 +3392,214 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t48 = t44*c4 - t37*s4;
   const Scalar t49 = t37*c4 + t44*s4;
   // Link 3, inward
-  const Scalar t50 = c2*Scalar(54.21403735632184) + c23*Scalar(1.587953431372549)
-      - s23*Scalar(45.79668772537751) - t49*Scalar(0.17517241379310344)
-      - t42*(s4*Scalar(0.09045526256479604)) - t46*(c4*Scalar(0.005634437683119224));
-  const Scalar t51 = t47*Scalar(0.005634437683119224)
-      + (c2*Scalar(1.5434027777777777) - s23*Scalar(1.587953431372549) - t49*Scalar(0.00823529411764706));
-  const Scalar t52 = t13*Scalar(28.230341628672747) + c23
+  const Scalar t50 = t13*Scalar(28.230341628672747) + c23
       + (t14*Scalar(0.8036809249408984) + t45*Scalar(0.012340425531914894))
       - t48*Scalar(0.26249240121580547) - t42*(c4*Scalar(0.13554542384329618))
       + t46*(s4*Scalar(0.008443093549476529));
-  const Scalar t53 = t48*s3 + t45*c3;
-  const Scalar t54 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
-  const Scalar t55 = t48*c3 - t45*s3;
+  const Scalar t51 = t48*s3 + t45*c3;
+  const Scalar t52 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
+  const Scalar t53 = t48*c3 - t45*s3;
+  const Scalar t54 = t47*Scalar(0.003650659286250476)
+      + (c2 - s23*Scalar(1.0288652153774895) - t49*Scalar(0.005335803612783696));
+  const Scalar t55 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
+      - t49*Scalar(0.0032311265187977517) - t42*(s4*Scalar(0.0016684841597440657))
+      - t46*(c4*Scalar(0.00010392949792849543));
   // Link 2, inward
-  const Scalar t56 = t51*c3
-      + (t54*Scalar(1.5434027777777777) - s2 - t55*Scalar(0.060872210953346856)) - t50*s3;
-  const Scalar t57 = t50*c3
-      + (t51*s3 + (s2*Scalar(225.6396779918864) + c2 - t53*Scalar(0.060872210953346856)));
+  const Scalar t56 = s2 - t52*Scalar(1.5434027777777777) + t53*Scalar(0.060872210953346856);
+  const Scalar t57 = s2*Scalar(225.6396779918864) + c2 - t51*Scalar(0.060872210953346856);
   // Link 1, inward
-  const Scalar t58 = t56*c2 - t57*s2;
-  const Scalar t59 = t58*Scalar(0.0018029383441299045) + Scalar(1);
+  const Scalar t58 = t56*c2 + t57*s2;
+  const Scalar t59 = t54*(c23*Scalar(0.0027826600484921614)) + Scalar(1)
+      - t55*(s23*Scalar(0.09774456673980368)) - t58*Scalar(0.0018029383441299045);
   const Scalar t60 = t1*qd[1];
   const Scalar t61 = t0*qd[1];
   // Link 2, outward
-  const Scalar t62 = Scalar(246.2409851814289)*qd[1] - t0*Scalar(97.24917504789272)
-      - t1*Scalar(3.3455882352941178);
+  const Scalar t62 = Scalar(2.5320624577037445)*qd[1] - t0 - t1*Scalar(0.034402227408577);
   const Scalar t63 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
   // Link 3, outward
-  const Scalar t64 = t61*Scalar(2);
-  const Scalar t65 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t64;
-  const Scalar t66 = t4*t2;
-  const Scalar t67 = t3*t2;
+  const Scalar t64 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t61*Scalar(2);
+  const Scalar t65 = t4*t2;
+  const Scalar t66 = t3*t2;
   // Link 4, outward
-  const Scalar t68 = t66*c4 - t6*qd[3];
-  const Scalar t69 = t5*qd[3] + t66*s4;
+  const Scalar t67 = t65*c4 - t6*qd[3];
+  const Scalar t68 = t5*qd[3] + t65*s4;
   // Link 5, outward
-  const Scalar t70 = t68*c5 - t67*s5 + t9*qd[4];
-  const Scalar t71 = t8*t9;
-  const Scalar t72 = t71 - t69;
-  const Scalar t73 = t9*t10;
-  const Scalar t74 = t70 + t73;
+  const Scalar t69 = t67*c5 - t66*s5 + t9*qd[4];
+  const Scalar t70 = t8*t9;
+  const Scalar t71 = t70 - t68;
+  const Scalar t72 = t9*t10;
+  const Scalar t73 = t69 + t72;
   // Link 6, outward
-  const Scalar t75 = t68*s5 + t67*c5 + t8*qd[4];
+  const Scalar t74 = t67*s5 + t66*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t76 = t75*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t77 = t11*s5 + t72*c5;
-  const Scalar t78 = t11*c5 - t72*s5;
+  const Scalar t75 = t74*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t76 = t11*s5 + t71*c5;
+  const Scalar t77 = t11*c5 - t71*s5;
   // Link 4, inward
-  const Scalar t79 = t74*s4 + t77*c4;
-  const Scalar t80 = t74*c4 - t77*s4;
+  const Scalar t78 = t73*s4 + t76*c4;
+  const Scalar t79 = t73*c4 - t76*s4;
   // Link 3, inward
-  const Scalar t81 = t3*t4;
-  const Scalar t82 = (t4*t4);
-  const Scalar t83 = (t2*t2);
-  const Scalar t84 = t82 + t83;
-  const Scalar t85 = t84*Scalar(0.028468692852254496) - t81 - t79*Scalar(0.0032311265187977517);
-  const Scalar t86 = (t3*t3);
-  const Scalar t87 = t86 + t83;
-  const Scalar t88 = t78*Scalar(0.0032311265187977517) + (t87 - t81*Scalar(0.028468692852254496));
-  const Scalar t89 = t85*s3 + t88*c3;
+  const Scalar t80 = t3*t4;
+  const Scalar t81 = (t4*t4);
+  const Scalar t82 = (t2*t2);
+  const Scalar t83 = t81 + t82;
+  const Scalar t84 = t83*Scalar(0.028468692852254496) - t80 - t78*Scalar(0.0032311265187977517);
+  const Scalar t85 = (t3*t3);
+  const Scalar t86 = t85 + t82;
+  const Scalar t87 = t77*Scalar(0.0032311265187977517) + (t86 - t80*Scalar(0.028468692852254496));
+  const Scalar t88 = t84*s3 + t87*c3;
+  const Scalar t89 = t65*Scalar(2);
+  const Scalar t90 = t66*Scalar(2);
+  const Scalar t91 = t79*Scalar(0.11349753694581281) + (t89*Scalar(35.12630541871921) + t90);
+  const Scalar t92 = t84*c3 - t87*s3;
   // Link 3, outward
-  const Scalar t90 = (qd[1]*qd[1]);
-  const Scalar t91 = (t1*t1) + (t90 - s2*Scalar(22.71885132005558));
-  const Scalar t92 = t0*t1 + c2*Scalar(22.71885132005558);
-  const Scalar t93 = t91*c3 - t92*s3;
-  const Scalar t94 = t91*s3 + t92*c3;
+  const Scalar t93 = (qd[1]*qd[1]);
+  const Scalar t94 = (t1*t1) + (t93 - s2*Scalar(22.71885132005558));
+  const Scalar t95 = t0*t1 + c2*Scalar(22.71885132005558);
+  const Scalar t96 = t94*c3 - t95*s3;
+  const Scalar t97 = t94*s3 + t95*c3;
   // Link 4, outward
-  const Scalar t95 = t65 - t66*Scalar(2);
-  const Scalar t96 = t67*Scalar(2);
-  const Scalar t97 = t96 - t95*Scalar(21.27093596059113);
-  const Scalar t98 = t93 - t81;
-  const Scalar t99 = t98*Scalar(21.27093596059113) + t84;
+  const Scalar t98 = t64 - t89;
+  const Scalar t99 = t90 - t98*Scalar(21.27093596059113);
+  const Scalar t100 = t96 - t80;
+  const Scalar t101 = t100*Scalar(21.27093596059113) + t83;
   // Link 5, outward
-  const Scalar t100 = t99*c4 + t97*s4;
-  const Scalar t101 = t87 - t81*Scalar(0.04701250578971746) - t94;
-  const Scalar t102 = t97*c4 - t99*s4;
-  const Scalar t103 = t100*c5 + t101*(s5*Scalar(21.27093596059113));
+  const Scalar t102 = t101*c4 + t99*s4;
+  const Scalar t103 = t86 - t80*Scalar(0.04701250578971746) - t97;
+  const Scalar t104 = t99*c4 - t101*s4;
+  const Scalar t105 = t102*c5 + t103*(s5*Scalar(21.27093596059113));
   // Link 5, inward
-  const Scalar t104 = t102*Scalar(0.09104273078360534)
-      + (t70*Scalar(0.3771022798056559) + (t73 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t105 = t71 - t69*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t103*Scalar(0.24142715559960357);
+  const Scalar t106 = t104*Scalar(0.09104273078360534)
+      + (t69*Scalar(0.3771022798056559) + (t72 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t105*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t106 = t76*s5 + t68;
-  const Scalar t107 = t104*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
-      + t106*Scalar(0.0007794712344637158);
-  const Scalar t108 = t5*(t7*Scalar(0.27440054035798717)) - t105*Scalar(0.051114488348530905);
-  const Scalar t109 = t76*c5 + (t67*Scalar(5.333333333333333) - t5*t6)
-      - t104*(s5*Scalar(2.1405333333333334));
+  const Scalar t108 = t75*s5 + t67;
+  const Scalar t109 = t106*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t108*Scalar(0.0007794712344637158);
+  const Scalar t110 = t5*(t7*Scalar(0.1153177549691086)) - t107*Scalar(0.021481036571784105);
+  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t5*t6)
+      - t106*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t110 = t107*c4 - t65;
-  const Scalar t111 = t108*s4
-      + (t80*Scalar(0.26249240121580547) + (t66*Scalar(144.3283341776427) + (t83 - t82) + t96*Scalar(2.379516843971631)))
-      + t110*Scalar(81.2386638804458);
-  const Scalar t112 = t109*Scalar(0.06332320162107397)
-      + (t80*Scalar(0.012340425531914894) + (t66*Scalar(4.759033687943262) - t81 + t67*Scalar(7.077470660249916) - t65*Scalar(2.3127585697399526)));
-  const Scalar t113 = t82 - t86;
-  const Scalar t114 = t108*(c4*Scalar(0.012309409734651))
-      + (t113*Scalar(0.02929044780295042) - t81*Scalar(0.8447385577351252) + t93 + t94*Scalar(0.028468692852254496) - t78*Scalar(0.00015190335417228893) - t79*Scalar(0.0032311265187977517) - t107*s4);
+  const Scalar t112 = t81 - t85;
+  const Scalar t113 = t110*c4 + t112;
+  const Scalar t114 = t113*Scalar(0.02929044780295042)
+      + (t96 - t80*Scalar(0.8447385577351252) + t97*Scalar(0.028468692852254496) - t77*Scalar(0.00015190335417228893) - t78*Scalar(0.0032311265187977517) - t109*s4);
+  const Scalar t115 = t111*Scalar(0.026611789608255828)
+      + (t79*Scalar(0.0051861055588568955) + (t66*Scalar(2.9743309773915994) - t80*Scalar(0.42025338149357605) + t89 - t64*Scalar(0.9719446095114617)));
+  const Scalar t116 = t81 - t82;
+  const Scalar t117 = t109*c4 - t64;
+  const Scalar t118 = t110*s4
+      + (t79*Scalar(0.11031331922731072) + (t65*Scalar(60.654470483489206) + t90 - t116*Scalar(0.42025338149357605)))
+      + t117*Scalar(34.14082320377739);
   // Link 2, inward
-  const Scalar t115 = t112*Scalar(0.03542287986286106) + t85;
-  const Scalar t116 = t111*Scalar(0.03542287986286106) + t88;
-  const Scalar t117 = t115*c3 - t116*s3;
-  const Scalar t118 = t117*Scalar(18.839315204530088)
-      + (t80*Scalar(0.17517241379310344) + (t62*t0 + t96*Scalar(1.5434027777777777) + (t63*qd[1] + (t66*Scalar(108.42807471264368) + t60))));
-  const Scalar t119 = t111*c3 + t112*s3;
-  const Scalar t120 = t119*Scalar(0.6673427991886409)
-      + (t89*Scalar(18.839315204530088) + (t62*t1 + (t90*Scalar(3.3455882352941178) - t60*Scalar(225.6396779918864) + t64)));
+  const Scalar t119 = t63*qd[1] + t60;
+  const Scalar t120 = t92*Scalar(0.19372210813358787)
+      + (t91*Scalar(0.015870600208358492) + (t119*Scalar(0.01028286357706917) + t62*t0));
+  const Scalar t121 = t88*Scalar(0.19372210813358787)
+      + (t62*t1 + t61*Scalar(0.02056572715413834) + (t93*Scalar(0.034402227408577) - t60*Scalar(2.3202220263643847)));
   // LDL^T factorisation of M
-  const Scalar t121 = Scalar(1)/t59;
-  const Scalar t122 = t52*Scalar(0.19946949602122016)
-      + (t53*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
-  const Scalar t123 = t121*(t122*Scalar(0.006031889313081666));
-  const Scalar t124 = t121*(t52*Scalar(0.0012031779213361837));
-  const Scalar t125 = t121*t47;
-  const Scalar t126 = t121*t42;
-  const Scalar t127 = t121*t43;
-  const Scalar t128 = t123*t59;
-  const Scalar t129 = t27 + t28;
-  const Scalar t130 = t129*Scalar(0.0003053291738489337) + Scalar(1)
-      - t123*Scalar(0.966766767155115)*t128;
-  const Scalar t131 = Scalar(1)/t130;
-  const Scalar t132 = t27 - t124*Scalar(3166.3098385529242)*t128;
-  const Scalar t133 = t131*(t132*Scalar(0.0003053291738489337));
-  const Scalar t134 = t21*c5;
-  const Scalar t135 = t128*t125 + (t134 - t18*s5);
-  const Scalar t136 = t131*t135;
-  const Scalar t137 = t128*t126 + t20;
-  const Scalar t138 = t131*t137;
-  const Scalar t139 = t128*t127 + t21;
-  const Scalar t140 = t131*(t139*Scalar(9.820942496813522e-06));
-  const Scalar t141 = t124*t59;
-  const Scalar t142 = t133*t130;
-  const Scalar t143 = t32*s4 + c5;
-  const Scalar t144 = t143*Scalar(0.0013292922408559588)
+  const Scalar t122 = Scalar(1)/t59;
+  const Scalar t123 = t50*Scalar(0.19946949602122016)
+      + (t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t124 = t122*(t123*Scalar(0.006031889313081666));
+  const Scalar t125 = t122*(t50*Scalar(0.0012031779213361837));
+  const Scalar t126 = t122*t47;
+  const Scalar t127 = t122*t42;
+  const Scalar t128 = t122*t43;
+  const Scalar t129 = t124*t59;
+  const Scalar t130 = t27 + t28;
+  const Scalar t131 = t130*Scalar(0.0003053291738489337) + Scalar(1)
+      - t124*Scalar(0.966766767155115)*t129;
+  const Scalar t132 = Scalar(1)/t131;
+  const Scalar t133 = t27 - t125*Scalar(3166.3098385529242)*t129;
+  const Scalar t134 = t132*(t133*Scalar(0.0003053291738489337));
+  const Scalar t135 = t21*c5;
+  const Scalar t136 = t129*t126 + (t135 - t18*s5);
+  const Scalar t137 = t132*t136;
+  const Scalar t138 = t129*t127 + t20;
+  const Scalar t139 = t132*t138;
+  const Scalar t140 = t129*t128 + t21;
+  const Scalar t141 = t132*(t140*Scalar(9.820942496813522e-06));
+  const Scalar t142 = t125*t59;
+  const Scalar t143 = t134*t131;
+  const Scalar t144 = t32*s4 + c5;
+  const Scalar t145 = t144*Scalar(0.0013292922408559588)
       + (t31*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
-      - t124*Scalar(4.208951100534287)*t141 - t133*Scalar(4.353636516612876)*t142;
-  const Scalar t145 = Scalar(1)/t144;
-  const Scalar t146 = t141*t125 + (t134 - t29*(s5*Scalar(31.0896))) - t142*t136;
-  const Scalar t147 = t145*t146;
-  const Scalar t148 = t141*t126 + t31 - t142*t138;
-  const Scalar t149 = t145*t148;
-  const Scalar t150 = t141*t127 + t21 - t140*Scalar(101823.221175)*t142;
-  const Scalar t151 = t145*(t150*Scalar(4.2756813881682584e-05));
-  const Scalar t152 = t125*(t59*Scalar(1.0343756467164047));
-  const Scalar t153 = t136*t130;
-  const Scalar t154 = t147*t144;
-  const Scalar t155 = t153*t136 + t152*t125;
-  const Scalar t156 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
-      - t155*Scalar(2.0414510298379128e-09) - t147*Scalar(8.887735750379298e-09)*t154;
-  const Scalar t157 = Scalar(1)/t156;
-  const Scalar t158 = t149*Scalar(4.353636516612876)*t154 + (t153*t138 + t152*t126);
-  const Scalar t159 = t157*t158;
-  const Scalar t160 = c5 - t127*Scalar(9.820942496813522e-06)*t152 - t153*t140 - t154*t151;
-  const Scalar t161 = t157*t160;
-  const Scalar t162 = t126*t59;
-  const Scalar t163 = t138*t130;
-  const Scalar t164 = t149*t144;
-  const Scalar t165 = t159*t156;
-  const Scalar t166 = Scalar(1) - t126*Scalar(6.11192166534207e-07)*t162
-      - t138*Scalar(5.90880274950806e-07)*t163 - t149*Scalar(2.5724779419720854e-06)*t164
-      - t159*Scalar(1.206253145809232e-15)*t165;
-  const Scalar t167 = Scalar(1)/t166;
-  const Scalar t168 = t164*t151 + t163*t140;
-  const Scalar t169 = t168*Scalar(98439.306356675) + t162*t127
-      - t161*Scalar(0.00020095902333836397)*t165;
-  const Scalar t170 = t167*t169;
-  const Scalar t171 = Scalar(1) - (t127*t127)*(t59*Scalar(2.0934174014242565e-09))
-      - (t140*t140)*(t130*Scalar(20.983175186908923))
-      - (t151*t151)*(t144*Scalar(4.8196892659366535))
-      - (t161*t161)*(t156*Scalar(4.283612459458456e-08))
-      - (t170*t170)*(t166*Scalar(1.279480317036901e-15));
-  const Scalar t172 = Scalar(1)/t171;
+      - t125*Scalar(4.208951100534287)*t142 - t134*Scalar(4.353636516612876)*t143;
+  const Scalar t146 = Scalar(1)/t145;
+  const Scalar t147 = t142*t126 + (t135 - t29*(s5*Scalar(31.0896))) - t143*t137;
+  const Scalar t148 = t146*t147;
+  const Scalar t149 = t142*t127 + t31 - t143*t139;
+  const Scalar t150 = t146*t149;
+  const Scalar t151 = t142*t128 + t21 - t141*Scalar(101823.221175)*t143;
+  const Scalar t152 = t146*(t151*Scalar(4.2756813881682584e-05));
+  const Scalar t153 = t126*(t59*Scalar(1.0343756467164047));
+  const Scalar t154 = t137*t131;
+  const Scalar t155 = t148*t145;
+  const Scalar t156 = t154*t137 + t153*t126;
+  const Scalar t157 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
+      - t156*Scalar(2.0414510298379128e-09) - t148*Scalar(8.887735750379298e-09)*t155;
+  const Scalar t158 = Scalar(1)/t157;
+  const Scalar t159 = t150*Scalar(4.353636516612876)*t155 + (t154*t139 + t153*t127);
+  const Scalar t160 = t158*t159;
+  const Scalar t161 = c5 - t128*Scalar(9.820942496813522e-06)*t153 - t154*t141 - t155*t152;
+  const Scalar t162 = t158*t161;
+  const Scalar t163 = t127*t59;
+  const Scalar t164 = t139*t131;
+  const Scalar t165 = t150*t145;
+  const Scalar t166 = t160*t157;
+  const Scalar t167 = Scalar(1) - t127*Scalar(6.11192166534207e-07)*t163
+      - t139*Scalar(5.90880274950806e-07)*t164 - t150*Scalar(2.5724779419720854e-06)*t165
+      - t160*Scalar(1.206253145809232e-15)*t166;
+  const Scalar t168 = Scalar(1)/t167;
+  const Scalar t169 = t165*t152 + t164*t141;
+  const Scalar t170 = t169*Scalar(98439.306356675) + t163*t128
+      - t162*Scalar(0.00020095902333836397)*t166;
+  const Scalar t171 = t168*t170;
+  const Scalar t172 = Scalar(1) - (t128*t128)*(t59*Scalar(2.0934174014242565e-09))
+      - (t141*t141)*(t131*Scalar(20.983175186908923))
+      - (t152*t152)*(t145*Scalar(4.8196892659366535))
+      - (t162*t162)*(t157*Scalar(4.283612459458456e-08))
+      - (t171*t171)*(t167*Scalar(1.279480317036901e-15));
+  const Scalar t173 = Scalar(1)/t172;
   // Solve L D L^T qdd = tau - h
-  const Scalar t173 = t118*c2 - t120*s2;
-  const Scalar t174 = t173*Scalar(0.0070992) + tau_f[0];
-  const Scalar t175 = t63*t1 - t60*Scalar(97.24917504789272);
-  const Scalar t176 = (t0*t0) - t175;
-  const Scalar t177 = t89 - t114;
-  const Scalar t178 = t174*t123
-      + (t177*Scalar(0.384876294) + (t176*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
-  const Scalar t179 = t174*t124 + (tau_f[2] - t114*Scalar(0.384876294)) - t133*t178;
-  const Scalar t180 = t109*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
-      - t174*(t125*Scalar(2.1116272292284617e-09)) - t136*(t178*Scalar(2.0414510298379128e-09))
-      - t147*(t179*Scalar(8.887735750379298e-09));
-  const Scalar t181 = t138*t178 - t159*t180;
-  const Scalar t182 = t105*Scalar(0.00024216) + tau_f[4] - t174*(t126*Scalar(0.0001630852613064091))
-      - t149*(t179*Scalar(0.0006864178900565322)) - t181*Scalar(0.00015766541084384427);
-  const Scalar t183 = tau_f[5] - t140*t178 - t151*t179 - t161*t180;
-  const Scalar t184 = t170*(t182*Scalar(1.9613671811718443e-07))
-      + (t183*Scalar(5.1518639227799214) + (t75*Scalar(0.00020607455691119687) - t174*(t127*Scalar(5.233543503560641e-05))));
-  const Scalar t185 = t172*t184;
-  const Scalar t186 = t185*(t170*Scalar(2.444768666136828e-11))
-      + t167*(t182*Scalar(0.003747684871325572));
-  const Scalar t187 = t186*(t159*Scalar(2.0414510298379128e-09))
-      + (t157*t180 - t185*(t161*Scalar(8.314684789164692e-09)));
-  const Scalar t188 = t145*t179 - t185*(t151*Scalar(0.935523402438)) - t186*t149 - t187*t147;
-  const Scalar t189 = t188*Scalar(1.0689203470420645);
-  const Scalar t190 = t131*t178 - t186*t138 - t187*t136;
-  const Scalar t191 = t190*Scalar(0.24552356242033804) - t185*t140 - t189*t133;
-  const Scalar t192 = t174*t121 - t186*t126;
-  const Scalar t193 = t187*t125 - t192;
-  qdd[0] = t191*t123
-      + (t189*t124 - (t193*Scalar(0.25396359366265275) + t185*(t127*Scalar(1.015854374650611e-05))));
-  qdd[1] = t191;
-  qdd[2] = t189;
-  qdd[3] = t187*Scalar(25000);
-  qdd[4] = t186*Scalar(1557.2443004858603);
-  qdd[5] = t185;
+  const Scalar t174 = t115*c23 - t118*s23;
+  const Scalar t175 = t174*Scalar(0.01632870850154279) + (t120*c2 - t121*s2);
+  const Scalar t176 = t175*Scalar(0.6903913435) + tau_f[0];
+  const Scalar t177 = t63*t1 - t60*Scalar(97.24917504789272);
+  const Scalar t178 = t88 - t114;
+  const Scalar t179 = (t0*t0) - t177;
+  const Scalar t180 = t176*t124
+      + (t178*Scalar(0.384876294) + (t179*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
+  const Scalar t181 = t176*t125 + (tau_f[2] - t114*Scalar(0.384876294)) - t134*t180;
+  const Scalar t182 = t111*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
+      - t126*Scalar(2.1116272292284617e-09)*t176 - t137*(t180*Scalar(2.0414510298379128e-09))
+      - t148*(t181*Scalar(8.887735750379298e-09));
+  const Scalar t183 = t139*t180 - t160*t182;
+  const Scalar t184 = t107*Scalar(0.00024216) + tau_f[4] - t127*Scalar(0.0001630852613064091)*t176
+      - t150*(t181*Scalar(0.0006864178900565322)) - t183*Scalar(0.00015766541084384427);
+  const Scalar t185 = tau_f[5] - t141*t180 - t152*t181 - t162*t182;
+  const Scalar t186 = t171*(t184*Scalar(1.9613671811718443e-07))
+      + (t185*Scalar(5.1518639227799214) + (t74*Scalar(0.00020607455691119687) - t128*Scalar(5.233543503560641e-05)*t176));
+  const Scalar t187 = t173*t186;
+  const Scalar t188 = t187*(t171*Scalar(2.444768666136828e-11))
+      + t168*(t184*Scalar(0.003747684871325572));
+  const Scalar t189 = t188*(t160*Scalar(2.0414510298379128e-09))
+      + (t158*t182 - t187*(t162*Scalar(8.314684789164692e-09)));
+  const Scalar t190 = t146*t181 - t187*(t152*Scalar(0.935523402438)) - t188*t150 - t189*t148;
+  const Scalar t191 = t190*Scalar(1.0689203470420645);
+  const Scalar t192 = t132*t180 - t188*t139 - t189*t137;
+  const Scalar t193 = t192*Scalar(0.24552356242033804) - t187*t141 - t191*t134;
+  const Scalar t194 = t176*t122 - t188*t127;
+  const Scalar t195 = t189*t126 - t194;
+  qdd[0] = t193*t124
+      + (t191*t125 - (t195*Scalar(0.25396359366265275) + t187*(t128*Scalar(1.015854374650611e-05))));
+  qdd[1] = t193;
+  qdd[2] = t191;
+  qdd[3] = t189*Scalar(25000);
+  qdd[4] = t188*Scalar(1557.2443004858603);
+  qdd[5] = t187;
 }
 
 }  // namespace puma560

@@ -53,6 +53,12 @@ struct NewtonEulerOptions {
 //   omega_i     = R^T omega_top-1 + (qd_top + ... + qd_i) axis
 //   omega_dot_i = R^T omega_dot_top-1 + (R^T omega_top-1) x (qd_top + ... + qd_i) axis
 //                 + (qdd_top + ... + qdd_i) axis.
+// Inward, the same rotations carry moments: the part of n_i along the common axis is what every
+// joint of the run reads (tau_k = n_k . axis) and no rotation about that axis changes it, so only
+// that part goes to the parent; the part across the axis goes straight to the frame of the run's
+// first joint's parent, rotated by the sum (one rotation instead of one per joint; where that
+// frame needs only some components, as at a root whose torque is n . z, the rotations across the
+// run are gone). li.n of a body inside a run then holds only its own part across the axis.
 // `top[i]` is that first joint (i itself when body i starts no run) and `pos[i]` holds the
 // cosine and sine of the sum, for the i with top[i] != i.
 template <class S>
@@ -114,6 +120,7 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
                   const AngleSums<S>* sums = nullptr) {
   const int n = tree.dof();
   auto bv = [&](const Vec3<S>& v) { return Vec3<S>{bind(v[0]), bind(v[1]), bind(v[2])}; };
+  std::vector<Mat3<S>> R_sum(n);  // ^{parent of top}R_i for a body i inside a run of angle sums
   std::vector<LinkQuantities<S>> local;
   std::vector<LinkQuantities<S>>& L = steps ? *steps : local;
   L.assign(n, LinkQuantities<S>{});
@@ -147,6 +154,7 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
       const Body<S>& bt = tree.bodies[top];
       Mat3<S> Rs = mul(bt.R0, axis_rotation(b.axis, sums->pos[i].c, sums->pos[i].s));
       for (auto& r : Rs) r = bind(r);
+      R_sum[i] = Rs;
       const Vec3<S>& omega_t = bt.parent < 0 ? zero : L[bt.parent].omega;
       const Vec3<S>& omega_dot_t = bt.parent < 0 ? zero : L[bt.parent].omega_dot;
       S qd_sum = qd[top], qdd_sum = qdd[top];
@@ -210,7 +218,16 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
     if (b.parent >= 0) {
       const Vec3<S> Rf = bv(mul(li.R, li.f));
       f_acc[b.parent] = bv(f_acc[b.parent] + Rf);
-      n_acc[b.parent] = bv(n_acc[b.parent] + mul(li.R, li.n) + cross(li.P, Rf));
+      if (sums && sums->top[i] != i) {
+        // Inside a run (R0 = I): the axis part of n_i to the parent, unrotated; the rest to the
+        // parent of the run's first joint, by the rotation of the angle sum.
+        const Vec3<S> along = scale(dot(li.n, b.axis), b.axis);
+        n_acc[b.parent] = bv(n_acc[b.parent] + along + cross(li.P, Rf));
+        const int before = tree.bodies[sums->top[i]].parent;
+        if (before >= 0) n_acc[before] = bv(n_acc[before] + mul(R_sum[i], li.n - along));
+      } else {
+        n_acc[b.parent] = bv(n_acc[b.parent] + mul(li.R, li.n) + cross(li.P, Rf));
+      }
     }
   }
 }
