@@ -379,8 +379,10 @@ TEST_CASE("fixed rows inside the chain are lumped like KDL's fixed segments") {
 // Angle sums (rt::AngleSums, Craig's c23): for a run of parallel revolute joints, omega and
 // omega_dot taken straight from the run's first parent with cos and sin of the angle sum give the
 // same torques as the joint-by-joint iteration. The runs are written down by hand here: joints
-// 2-3 of the modified-DH PUMA (alpha_2 = 0), and joints 1-2-3 of a planar 3R arm followed by a
-// joint that is not parallel; the generator finds the same runs (the test after it).
+// 2-3 of the modified-DH PUMA (alpha_2 = 0), joints 1-2-3 of a planar 3R arm followed by a
+// joint that is not parallel, and joints 3-4-5 of a 6R arm (a run whose first joint's parent is
+// not the root); the generator finds the same runs (the test after it). Inward, moments across
+// the axis go by the sum's rotation too.
 namespace {
 
 const char* const kPlanar3R = R"(
@@ -396,6 +398,29 @@ links:
      com: [0.1, 0.02, 0], inertia: {ixx: 0.004, iyy: 0.005, izz: 0.006}}
   - {name: l4, joint: revolute, alpha: pi/2, a: 0.2, d: 0, mass: 0.3, com: [0, 0, 0.05],
      inertia: {ixx: 0.002, iyy: 0.002, izz: 0.001}}
+)";
+
+// A run in the middle of the chain: joints 3-4-5 are parallel (alpha = 0) and follow joint 2,
+// which is not the root, so the moment across the run's axis reaches joint 2 through the sum's
+// rotation and every component of it is read there (tau_2 and, rotated on, tau_1); joint 6 hangs
+// off the run's end.
+const char* const kMiddleRun = R"(
+name: middle_run
+convention: modified
+gravity: [0, 0, -9.81]
+links:
+  - {name: l1, joint: revolute, alpha: 0, a: 0, d: 0.3, mass: 2.0, com: [0.01, 0.02, -0.05],
+     inertia: {ixx: 0.05, iyy: 0.04, izz: 0.03, ixy: 0.002, ixz: -0.001, iyz: 0.003}}
+  - {name: l2, joint: revolute, alpha: -pi/2, a: 0.05, d: 0.1, mass: 1.5, com: [0.1, 0.03, 0.02],
+     inertia: {ixx: 0.02, iyy: 0.03, izz: 0.025, ixy: -0.001, ixz: 0.002, iyz: 0.001}}
+  - {name: l3, joint: revolute, alpha: pi/2, a: 0.02, d: 0.15, mass: 1.2, com: [0.12, -0.01, 0.03],
+     inertia: {ixx: 0.015, iyy: 0.02, izz: 0.018, ixy: 0.001, ixz: -0.002, iyz: 0.0005}}
+  - {name: l4, joint: revolute, alpha: 0, a: 0.3, d: -0.04, theta: 0.2, mass: 0.8,
+     com: [0.1, 0.02, -0.01], inertia: {ixx: 0.008, iyy: 0.01, izz: 0.012, ixy: 0.0007, iyz: -0.001}}
+  - {name: l5, joint: revolute, alpha: 0, a: 0.25, d: 0.03, mass: 0.6, com: [0.08, -0.02, 0.01],
+     inertia: {ixx: 0.005, iyy: 0.006, izz: 0.007, ixz: 0.0004}}
+  - {name: l6, joint: revolute, alpha: -pi/2, a: 0.05, d: 0.1, mass: 0.3, com: [0.01, 0.02, 0.04],
+     inertia: {ixx: 0.002, iyy: 0.0025, izz: 0.001, ixy: 0.0002}}
 )";
 
 void check_angle_sums(const symdyn::rt::Tree<double>& tree, const std::vector<int>& top) {
@@ -444,6 +469,10 @@ TEST_CASE("angle sums for parallel joints give the same torques (PUMA joints 2-3
     const auto model = symdyn::load_yaml_model_from_string(kPlanar3R, "planar3r.yaml");
     check_angle_sums(symdyn::numeric_tree(model), {0, 0, 0, 3});
   }
+  SECTION("a run after a non-root joint, with a joint after it") {
+    const auto model = symdyn::load_yaml_model_from_string(kMiddleRun, "middle_run.yaml");
+    check_angle_sums(symdyn::numeric_tree(model), {0, 1, 2, 2, 2, 5});
+  }
   SECTION("the check can fail: a wrong run is detected") {
     const auto model = symdyn::load_yaml_model_from_string(kPlanar3R, "planar3r.yaml");
     const auto tree = symdyn::numeric_tree(model);
@@ -491,6 +520,67 @@ TEST_CASE("the generator finds the runs of parallel joints and uses c23 where it
   }
   CHECK(with_sums > 0);
   CHECK(runs(robot("stanford_arm").model).sums.joints.empty());  // no parallel neighbours
+}
+
+// The generator's programs (after the optimizer) evaluated with GiNaC at random states, against
+// the numeric RNEA, for the arm with a run in the middle: its functions that take the angle sums
+// exercise the moments that cross the run by the sum's rotation.
+TEST_CASE("generated programs with a run after a non-root joint equal the RNEA") {
+  namespace rt = symdyn::rt;
+  const auto model = symdyn::load_yaml_model_from_string(kMiddleRun, "middle_run.yaml");
+  const symdyn::SymbolTable sym(model);
+  const auto g = symdyn::generate_model(model, sym, symdyn::build_tree(model, sym), "");
+  CHECK(g.sums.joints == std::vector<std::vector<int>>{{2, 3}, {2, 3, 4}});
+  const auto tree = symdyn::numeric_tree(model);
+  const int n = tree.dof();
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  int with_sums = 0;
+  for (const char* name : {"inverse_dynamics", "gravity", "coriolis_centrifugal"}) {
+    const auto f = std::find_if(g.functions.begin(), g.functions.end(),
+                                [&](const symdyn::GeneratedFunction& x) { return x.name == name; });
+    REQUIRE(f != g.functions.end());
+    if (!f->sum_cos.empty() || !f->sum_sin.empty()) ++with_sums;
+    double worst = 0;
+    for (int k = 0; k < 5; ++k) {
+      std::vector<double> q(n), qd(n), qdd(n), ref(n);
+      for (int i = 0; i < n; ++i) q[i] = u(gen), qd[i] = u(gen), qdd[i] = u(gen);
+      const std::string which = name;
+      if (which != "inverse_dynamics") std::fill(qdd.begin(), qdd.end(), 0.0);
+      if (which == "gravity") std::fill(qd.begin(), qd.end(), 0.0);
+      rt::rnea(tree, q.data(), qd.data(), qdd.data(), ref.data());
+      if (which == "coriolis_centrifugal") {  // V = tau(q, qd, 0) - G(q)
+        std::vector<double> zero(n, 0.0), grav(n);
+        rt::rnea(tree, q.data(), zero.data(), zero.data(), grav.data());
+        for (int i = 0; i < n; ++i) ref[i] -= grav[i];
+      }
+      GiNaC::exmap values;
+      for (int i = 0; i < n; ++i) {
+        const double angle = tree.bodies[i].offset + q[i];
+        values[sym.c(i)] = std::cos(angle);
+        values[sym.s(i)] = std::sin(angle);
+        values[sym.q(i)] = q[i];
+        values[sym.qd(i)] = qd[i];
+        values[sym.qdd(i)] = qdd[i];
+        if (g.sums.top[i] == i) continue;
+        double sum = 0;
+        for (int j = i; j != tree.bodies[g.sums.top[i]].parent; j = tree.bodies[j].parent)
+          sum += tree.bodies[j].offset + q[j];
+        values[g.sums.c[i]] = std::cos(sum);
+        values[g.sums.s[i]] = std::sin(sum);
+      }
+      for (const auto& a : f->program.body) values[a.lhs] = GiNaC::evalf(a.rhs.subs(values));
+      for (int i = 0; i < n; ++i) {
+        const GiNaC::ex v = GiNaC::evalf(f->program.outputs[i].subs(values));
+        REQUIRE(GiNaC::is_a<GiNaC::numeric>(v));
+        const double got = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        worst = std::max(worst, std::fabs(got - ref[i]) / (1 + std::fabs(ref[i])));
+      }
+    }
+    INFO(name);
+    CHECK(worst < 1e-12);
+  }
+  CHECK(with_sums > 0);
 }
 
 TEST_CASE("a last link symmetric about its axis needs no cos and sin of its angle") {
