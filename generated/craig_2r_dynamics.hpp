@@ -12,8 +12,8 @@
 //   gravity:               8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt
 //   coriolis_matrix:       11 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
-//   craig_coriolis:        6 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt
-//   craig_centrifugal:     4 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
+//   craig_coriolis:        7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
+//   craig_centrifugal:     3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //   forward_dynamics:      26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
@@ -426,7 +426,7 @@ void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar*
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 6 mul, 3 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 7 mul, 1 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* B) {
   const Scalar s2 = x.s[1];
@@ -434,17 +434,13 @@ void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar*
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
   const Scalar t2 = s2*p.l1;
-  const Scalar t3 = t2*t0;
-  // Link 1, inward
-  const Scalar t4 = t1*p.l1;
-  const Scalar t5 = t4 - t3;
-  B[0] = t4 - t3*Scalar(3) + t5;
+  B[0] = t1*(Scalar(2)*p.l1) - t2*(t0*Scalar(4));
   B[1] = Scalar(0);
 }
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 6 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt.
+// 7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   using std::sin;
@@ -455,32 +451,26 @@ void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
   const Scalar t2 = s2*p.l1;
-  const Scalar t3 = t2*t0;
-  // Link 1, inward
-  const Scalar t4 = t1*p.l1;
-  const Scalar t5 = t4 - t3;
-  B[0] = t4 - t3*Scalar(3) + t5;
+  B[0] = t1*(Scalar(2)*p.l1) - t2*(t0*Scalar(4));
   B[1] = Scalar(0);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 4 mul, 1 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 3 mul, 0 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* C) {
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  // Link 2, outward
   const Scalar t2 = t1*p.l1;
-  const Scalar t3 = t1*p.l1;
-  C[0] = t2 - t3;
-  C[1] = -t3;
+  C[0] = Scalar(0);
+  C[1] = -t2;
   C[2] = t2;
   C[3] = Scalar(0);
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 4 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt.
+// 3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) {
   using std::sin;
@@ -489,11 +479,9 @@ void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) 
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
-  // Link 2, outward
   const Scalar t2 = t1*p.l1;
-  const Scalar t3 = t1*p.l1;
-  C[0] = t2 - t3;
-  C[1] = -t3;
+  C[0] = Scalar(0);
+  C[1] = -t2;
   C[2] = t2;
   C[3] = Scalar(0);
 }
@@ -534,12 +522,11 @@ void forward_dynamics(
   const Scalar t17 = t4 - (t16*t16)*t10;
   const Scalar t18 = Scalar(1)/t17;
   // Solve L D L^T qdd = tau - h
-  const Scalar t19 = s2*(t2*(t3*p.l1)) - t0*t11 - t14;
-  const Scalar t20 = t19 + tau[0];
-  const Scalar t21 = tau[1] - t14 - t16*t20;
-  const Scalar t22 = t18*t21;
-  qdd[0] = t15*t20 - t22*t16;
-  qdd[1] = t22;
+  const Scalar t19 = s2*(t2*(t3*p.l1)) + tau[0] - t0*t11 - t14;
+  const Scalar t20 = tau[1] - t14 - t16*t19;
+  const Scalar t21 = t18*t20;
+  qdd[0] = t15*t19 - t21*t16;
+  qdd[1] = t21;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
@@ -584,12 +571,11 @@ void forward_dynamics(
   const Scalar t17 = t4 - (t16*t16)*t10;
   const Scalar t18 = Scalar(1)/t17;
   // Solve L D L^T qdd = tau - h
-  const Scalar t19 = s2*(t2*(t3*p.l1)) - t0*t11 - t14;
-  const Scalar t20 = t19 + tau[0];
-  const Scalar t21 = tau[1] - t14 - t16*t20;
-  const Scalar t22 = t18*t21;
-  qdd[0] = t15*t20 - t22*t16;
-  qdd[1] = t22;
+  const Scalar t19 = s2*(t2*(t3*p.l1)) + tau[0] - t0*t11 - t14;
+  const Scalar t20 = tau[1] - t14 - t16*t19;
+  const Scalar t21 = t18*t20;
+  qdd[0] = t15*t19 - t21*t16;
+  qdd[1] = t21;
 }
 
 }  // namespace craig_2r

@@ -7,7 +7,7 @@
 // Joint variables q[0..1] are Craig's q_1..q_2; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      25 mul, 11 add, 0 div, 2 sin/cos, 0 sqrt
+//   inverse_dynamics:      25 mul, 10 add, 0 div, 2 sin/cos, 0 sqrt
 //   mass_matrix:           8 mul, 3 add, 0 div, 1 sin/cos, 0 sqrt
 //   gravity:               3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  13 mul, 2 add, 0 div, 2 sin/cos, 0 sqrt
@@ -187,7 +187,7 @@ void forward_dynamics(
     Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 25 mul, 11 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 25 mul, 10 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
@@ -203,22 +203,21 @@ void inverse_dynamics(
   const Scalar t5 = s2*qd[0];
   // Link 2, outward
   const Scalar t6 = c2*qd[0];
-  const Scalar t7 = t5*qd[1];
-  const Scalar t8 = c2*qdd[0] - t7;
-  const Scalar t9 = t5*(p.l1*qd[0]) + c2*p.g;
+  const Scalar t7 = s2*qdd[0];
+  const Scalar t8 = t5*(p.l1*qd[0]) + c2*p.g;
   // Link 2, inward
-  const Scalar t10 = t8 - t7;
+  const Scalar t9 = t5*(Scalar(2)*qd[1]);
+  const Scalar t10 = c2*qdd[0] - t9;
   const Scalar t11 = -t10*t2;
-  const Scalar t12 = p.l1*qdd[0]*t2 - t7*(t3*Scalar(2));
-  const Scalar t13 = s2*qdd[0];
-  const Scalar t14 = -t13*t3;
-  const Scalar t15 = t5*t6 + qdd[1];
-  tau[0] = t12*c2 + (t14*s2 + t4*qdd[0]) - t11*p.l1;
-  tau[1] = t15*t3 + t9*t2;
+  const Scalar t12 = p.l1*qdd[0]*t2 - t9*t3;
+  const Scalar t13 = -t7*t3;
+  const Scalar t14 = t5*t6 + qdd[1];
+  tau[0] = t13*s2 + t4*qdd[0] - t11*p.l1 + t12*c2;
+  tau[1] = t14*t3 + t8*t2;
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 25 mul, 11 add, 0 div, 2 sin/cos, 0 sqrt.
+// 25 mul, 10 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,
@@ -236,18 +235,17 @@ void inverse_dynamics(
   const Scalar t5 = s2*qd[0];
   // Link 2, outward
   const Scalar t6 = c2*qd[0];
-  const Scalar t7 = t5*qd[1];
-  const Scalar t8 = c2*qdd[0] - t7;
-  const Scalar t9 = t5*(p.l1*qd[0]) + c2*p.g;
+  const Scalar t7 = s2*qdd[0];
+  const Scalar t8 = t5*(p.l1*qd[0]) + c2*p.g;
   // Link 2, inward
-  const Scalar t10 = t8 - t7;
+  const Scalar t9 = t5*(Scalar(2)*qd[1]);
+  const Scalar t10 = c2*qdd[0] - t9;
   const Scalar t11 = -t10*t2;
-  const Scalar t12 = p.l1*qdd[0]*t2 - t7*(t3*Scalar(2));
-  const Scalar t13 = s2*qdd[0];
-  const Scalar t14 = -t13*t3;
-  const Scalar t15 = t5*t6 + qdd[1];
-  tau[0] = t12*c2 + (t14*s2 + t4*qdd[0]) - t11*p.l1;
-  tau[1] = t15*t3 + t9*t2;
+  const Scalar t12 = p.l1*qdd[0]*t2 - t9*t3;
+  const Scalar t13 = -t7*t3;
+  const Scalar t14 = t5*t6 + qdd[1];
+  tau[0] = t13*s2 + t4*qdd[0] - t11*p.l1 + t12*c2;
+  tau[1] = t14*t3 + t8*t2;
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
@@ -473,15 +471,13 @@ void forward_dynamics(
   const Scalar t11 = Scalar(1)/t10;
   const Scalar t12 = t4;
   const Scalar t13 = Scalar(1)/t12;
-  // Solve L D L^T qdd = tau - h
   const Scalar t14 = t0*qd[1];
+  // Solve L D L^T qdd = tau - h
   const Scalar t15 = t5 + t6;
-  const Scalar t16 = t14*t15;
-  const Scalar t17 = t2*t3 + t0*t4*t1;
-  const Scalar t18 = t16*Scalar(2) + tau[0];
-  const Scalar t19 = tau[1] - t17;
-  qdd[0] = t11*t18;
-  qdd[1] = t19*t13;
+  const Scalar t16 = t14*Scalar(2)*t15 + tau[0];
+  const Scalar t17 = tau[1] - t0*t4*t1 - t2*t3;
+  qdd[0] = t11*t16;
+  qdd[1] = t17*t13;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
@@ -510,15 +506,13 @@ void forward_dynamics(
   const Scalar t11 = Scalar(1)/t10;
   const Scalar t12 = t4;
   const Scalar t13 = Scalar(1)/t12;
-  // Solve L D L^T qdd = tau - h
   const Scalar t14 = t0*qd[1];
+  // Solve L D L^T qdd = tau - h
   const Scalar t15 = t5 + t6;
-  const Scalar t16 = t14*t15;
-  const Scalar t17 = t2*t3 + t0*t4*t1;
-  const Scalar t18 = t16*Scalar(2) + tau[0];
-  const Scalar t19 = tau[1] - t17;
-  qdd[0] = t11*t18;
-  qdd[1] = t19*t13;
+  const Scalar t16 = t14*Scalar(2)*t15 + tau[0];
+  const Scalar t17 = tau[1] - t0*t4*t1 - t2*t3;
+  qdd[0] = t11*t16;
+  qdd[1] = t17*t13;
 }
 
 }  // namespace lecture_2link

@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      174 mul, 141 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           127 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      167 mul, 128 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           125 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  155 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       934 mul, 748 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        737 mul, 608 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     209 mul, 130 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      421 mul, 261 add, 6 div, 8 sin/cos, 0 sqrt
+//   coriolis_centrifugal:  149 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       920 mul, 747 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        731 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      416 mul, 254 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -181,7 +181,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 170 mul, 139 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 163 mul, 126 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -197,137 +197,126 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   // Link 2, outward
   const Scalar t0 = s2*qd[0];
   const Scalar t1 = c2*qd[0];
-  const Scalar t2 = s2*qdd[0];
-  const Scalar t3 = t1*qd[1];
-  const Scalar t4 = t3 + t2;
-  const Scalar t5 = t0*qd[1];
-  const Scalar t6 = c2*qdd[0];
-  const Scalar t7 = t6 - t5;
-  const Scalar t8 = s2*Scalar(40.28747433264887) + t6;
-  const Scalar t9 = c2 - t2*Scalar(0.024821610601427114);
-  const Scalar t10 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t11 = qd[1] + qd[2];
-  const Scalar t12 = qdd[1] + qdd[2];
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = t13 + qdd[1];
-  const Scalar t15 = t14 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t18 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
-  const Scalar t20 = t19*c3 - t15*s3;
-  const Scalar t21 = t15*c3 + t19*s3;
-  const Scalar t22 = t7 - t5;
-  const Scalar t23 = t22 - t10*Scalar(0.3476146364057434);
-  const Scalar t24 = s23*qd[0];
-  const Scalar t25 = c23*qd[0];
-  const Scalar t26 = t25*t11;
-  const Scalar t27 = t26 + s23*qdd[0];
-  const Scalar t28 = t24*t11;
-  const Scalar t29 = c23*qdd[0] - t28;
+  const Scalar t2 = qd[1] + qd[2];
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t30 = t24*c4 - s4*t11;
-  const Scalar t31 = t24*s4 + c4*t11;
-  const Scalar t32 = t25 + qd[3];
-  const Scalar t33 = t27*c4 - s4*t12 - t31*qd[3];
-  const Scalar t34 = t29 + qdd[3];
-  const Scalar t35 = t24*t25;
-  const Scalar t36 = t12 - t35;
-  const Scalar t37 = (t25*t25);
-  const Scalar t38 = (t11*t11);
-  const Scalar t39 = t37 + t38;
-  const Scalar t40 = t36*Scalar(21.334975369458128) + t39 - t20*Scalar(21.27093596059113);
-  const Scalar t41 = t27 + t26;
-  const Scalar t42 = t29 - t28;
-  const Scalar t43 = t23*Scalar(21.27093596059113) + (t41*Scalar(21.334975369458128) - t42);
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Scalar t26 = t18 + qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Scalar t30 = t3 - t29;
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
+  const Scalar t33 = t31 + t32;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Scalar t36 = t23 - t21;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t44 = t30*c5 + t32*s5;
-  const Scalar t45 = t32*c5 - t30*s5;
-  const Scalar t46 = t31 + qd[4];
-  const Scalar t47 = t33*c5 + (t45*qd[4] + t34*s5);
-  const Scalar t48 = t27*s4 + (c4*t12 + qdd[4]) + t30*qd[3];
-  const Scalar t49 = (t24*t24);
-  const Scalar t50 = t49 + t38;
-  const Scalar t51 = t35 + t12;
-  const Scalar t52 = t21*Scalar(21.27093596059113) + (t50*Scalar(21.334975369458128) - t51);
-  const Scalar t53 = t40*c4 + t43*s4;
-  const Scalar t54 = t44*t45;
-  const Scalar t55 = t54 - t48;
-  const Scalar t56 = (t44*t44) + (t46*t46);
-  const Scalar t57 = t45*t46;
-  const Scalar t58 = t47 + t57;
-  const Scalar t59 = t43*c4 - t40*s4;
-  const Scalar t60 = t53*c5 + t52*s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
+  const Scalar t44 = t43 + t32;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
+  const Scalar t49 = t48 - t42;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
+  const Scalar t52 = t41 + t51;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
-  const Scalar t61 = t45 + qd[5];
-  const Scalar t62 = t34*c5 - t44*qd[4] - t33*s5;
-  const Scalar t63 = t62 + qdd[5];
+  const Scalar t55 = t39 + qd[5];
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t64 = t59*Scalar(0.09104273078360534)
-      + (t47*Scalar(0.3771022798056559) + (t57 - t61*(t46*Scalar(0.062289772019434406))));
-  const Scalar t65 = t44*(t46*Scalar(1.3333333333333333)) - t63*Scalar(0.13333333333333333);
-  const Scalar t66 = t54 - t44*Scalar(0.16518004625041294)*t61 - t48*Scalar(2.6518004625041294)
-      - t60*Scalar(0.24142715559960357);
-  const Scalar t67 = t55*c5 + t56*s5;
-  const Scalar t68 = t56*c5 - t55*s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t69 = t65*s5 + t33;
-  const Scalar t70 = t64*(c5*Scalar(0.0017256656004092366)) - t31*(t32*Scalar(0.00429965267325087))
-      + t69*Scalar(0.0008061848762345381);
-  const Scalar t71 = t30*(t32*Scalar(0.2763605442176871)) - t66*Scalar(0.051479591836734694);
-  const Scalar t72 = t65*c5 - (t34*Scalar(5.333333333333333) + t30*t31)
-      - t64*(s5*Scalar(2.1405333333333334));
-  const Scalar t73 = t58*s4 + t67*c4;
-  const Scalar t74 = t58*c4 - t67*s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t75 = t39*Scalar(0.029444357416787054) + t36 - t73*Scalar(0.003341862043757506);
-  const Scalar t76 = t68*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
-  const Scalar t77 = t37 - t49;
-  const Scalar t78 = c23*qdd[0] - t71*c4;
-  const Scalar t79 = t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996)
-      + t77*Scalar(0.028683086443649003) - t20 - t21*Scalar(0.029444357416787054)
-      - t68*Scalar(0.0001571093086805868) - t73*Scalar(0.0033519232310129134) - t70*s4
-      - t78*Scalar(0.012640978859357558);
-  const Scalar t80 = t75*c3 - t76*s3;
-  const Scalar t81 = t75*s3 + t76*c3;
-  const Scalar t82 = t74*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
-  const Scalar t83 = t72*Scalar(0.06377551020408163)
-      + (t74*Scalar(0.012428571428571428) + (t23*Scalar(2.329278273809524) + (t41*Scalar(2.2690558035714288) + (t28*Scalar(2.8763233418367347) + t36))));
-  const Scalar t84 = t70*c4 + t23;
-  const Scalar t85 = t71*s4
-      + (t74*Scalar(0.26516326530612244) + (t26*Scalar(66.5614900085034) + (t38 - t37) + t27*Scalar(63.68516666666667) - t42*Scalar(2.2690558035714288)))
-      + t84*Scalar(79.10779783163265);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t70 = t31 - t43;
+  const Scalar t71 = t22 - t64*c4;
+  const Scalar t72 = t3*Scalar(0.8414023880448308) - t29*Scalar(0.805042845487996)
+      + t70*Scalar(0.028683086443649003) - t12 - t13*Scalar(0.029444357416787054)
+      - t61*Scalar(0.0001571093086805868) - t66*Scalar(0.0033519232310129134) - t63*s4
+      - t71*Scalar(0.012640978859357558);
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
-  const Scalar t86 = (t0*t0);
-  const Scalar t87 = t86 + t17;
-  const Scalar t88 = t87*Scalar(0.027505605189180073) - t14 - t81*Scalar(0.22705165731809812);
-  const Scalar t89 = qdd[1] - t13;
-  const Scalar t90 = t89*Scalar(0.027505605189180073) + t18 - t80*Scalar(0.22705165731809812);
-  const Scalar t91 = t4 + t3;
-  const Scalar t92 = t10*Scalar(3.951179396225066) + t17 - t86 + t5*Scalar(14.321551915714982)
-      + t89*Scalar(0.007141163400685967) + t91*Scalar(0.03034994445291536)
-      - t82*Scalar(0.04684218857403082) - t80*Scalar(0.3441116178545946);
-  const Scalar t93 = t10*Scalar(15.21875) + t17 - t16 + t3*Scalar(1046.5241870210727)
-      - t14*Scalar(140.0332052203065) - t4*Scalar(958.9686314655172) - t22*Scalar(4.25)
-      - t81*Scalar(48.187052801724136);
-  const Scalar t94 = t83*c23 - t85*s23;
-  const Scalar t95 = t16 - t86;
-  const Scalar t96 = t90 - t92*Scalar(0.2530889893168086);
-  const Scalar t97 = t88 - t93*Scalar(0.0018073498276257956);
-  const Scalar t98 = t96*c2 - t97*s2;
-  const Scalar t99 = t79 + t81;
-  tau[0] = t98*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t94*Scalar(0.004704);
-  tau[1] = t99*Scalar(0.372123081)
-      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214)) + (t95*Scalar(0.0070992) - t9*Scalar(37.2347379)));
-  tau[2] = t79*Scalar(0.372123081);
-  tau[3] = -t72*Scalar(0.0003);
-  tau[4] = -t66*Scalar(0.00024216);
-  tau[5] = t63*Scalar(4e-05);
+  const Scalar t80 = qdd[1] - t5;
+  const Scalar t81 = t75*c23 - t77*s23;
+  const Scalar t82 = t8 - t79;
+  const Scalar t83 = t10 - t79;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Scalar t87 = t84*c2 - t86*s2;
+  const Scalar t88 = t72 + t74;
+  tau[0] = t87*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t81*Scalar(0.004704);
+  tau[1] = t88*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164) + (t4*Scalar(0.690314699) + t9*Scalar(0.023751)) + t5*Scalar(1.601861202) + t82*Scalar(0.0070992));
+  tau[2] = t72*Scalar(0.372123081);
+  tau[3] = -t65*Scalar(0.0003);
+  tau[4] = -t59*Scalar(0.00024216);
+  tau[5] = t56*Scalar(4e-05);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 174 mul, 141 add, 0 div, 8 sin/cos, 0 sqrt.
+// 167 mul, 128 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -353,137 +342,126 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   // Link 2, outward
   const Scalar t0 = s2*qd[0];
   const Scalar t1 = c2*qd[0];
-  const Scalar t2 = s2*qdd[0];
-  const Scalar t3 = t1*qd[1];
-  const Scalar t4 = t3 + t2;
-  const Scalar t5 = t0*qd[1];
-  const Scalar t6 = c2*qdd[0];
-  const Scalar t7 = t6 - t5;
-  const Scalar t8 = s2*Scalar(40.28747433264887) + t6;
-  const Scalar t9 = c2 - t2*Scalar(0.024821610601427114);
-  const Scalar t10 = (qd[0]*qd[0]);
   // Link 3, outward
-  const Scalar t11 = qd[1] + qd[2];
-  const Scalar t12 = qdd[1] + qdd[2];
-  const Scalar t13 = t0*t1;
-  const Scalar t14 = t13 + qdd[1];
-  const Scalar t15 = t14 - t2*Scalar(0.21630384437239464) - t9*Scalar(22.71885132005558);
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t18 - t6*Scalar(0.21630384437239464) + t8*Scalar(0.563918480778138);
-  const Scalar t20 = t19*c3 - t15*s3;
-  const Scalar t21 = t15*c3 + t19*s3;
-  const Scalar t22 = t7 - t5;
-  const Scalar t23 = t22 - t10*Scalar(0.3476146364057434);
-  const Scalar t24 = s23*qd[0];
-  const Scalar t25 = c23*qd[0];
-  const Scalar t26 = t25*t11;
-  const Scalar t27 = t26 + s23*qdd[0];
-  const Scalar t28 = t24*t11;
-  const Scalar t29 = c23*qdd[0] - t28;
+  const Scalar t2 = qd[1] + qd[2];
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t30 = t24*c4 - s4*t11;
-  const Scalar t31 = t24*s4 + c4*t11;
-  const Scalar t32 = t25 + qd[3];
-  const Scalar t33 = t27*c4 - s4*t12 - t31*qd[3];
-  const Scalar t34 = t29 + qdd[3];
-  const Scalar t35 = t24*t25;
-  const Scalar t36 = t12 - t35;
-  const Scalar t37 = (t25*t25);
-  const Scalar t38 = (t11*t11);
-  const Scalar t39 = t37 + t38;
-  const Scalar t40 = t36*Scalar(21.334975369458128) + t39 - t20*Scalar(21.27093596059113);
-  const Scalar t41 = t27 + t26;
-  const Scalar t42 = t29 - t28;
-  const Scalar t43 = t23*Scalar(21.27093596059113) + (t41*Scalar(21.334975369458128) - t42);
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Scalar t26 = t18 + qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Scalar t30 = t3 - t29;
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
+  const Scalar t33 = t31 + t32;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Scalar t36 = t23 - t21;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t44 = t30*c5 + t32*s5;
-  const Scalar t45 = t32*c5 - t30*s5;
-  const Scalar t46 = t31 + qd[4];
-  const Scalar t47 = t33*c5 + (t45*qd[4] + t34*s5);
-  const Scalar t48 = t27*s4 + (c4*t12 + qdd[4]) + t30*qd[3];
-  const Scalar t49 = (t24*t24);
-  const Scalar t50 = t49 + t38;
-  const Scalar t51 = t35 + t12;
-  const Scalar t52 = t21*Scalar(21.27093596059113) + (t50*Scalar(21.334975369458128) - t51);
-  const Scalar t53 = t40*c4 + t43*s4;
-  const Scalar t54 = t44*t45;
-  const Scalar t55 = t54 - t48;
-  const Scalar t56 = (t44*t44) + (t46*t46);
-  const Scalar t57 = t45*t46;
-  const Scalar t58 = t47 + t57;
-  const Scalar t59 = t43*c4 - t40*s4;
-  const Scalar t60 = t53*c5 + t52*s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
+  const Scalar t44 = t43 + t32;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
+  const Scalar t49 = t48 - t42;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
+  const Scalar t52 = t41 + t51;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
-  const Scalar t61 = t45 + qd[5];
-  const Scalar t62 = t34*c5 - t44*qd[4] - t33*s5;
-  const Scalar t63 = t62 + qdd[5];
+  const Scalar t55 = t39 + qd[5];
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t64 = t59*Scalar(0.09104273078360534)
-      + (t47*Scalar(0.3771022798056559) + (t57 - t61*(t46*Scalar(0.062289772019434406))));
-  const Scalar t65 = t44*(t46*Scalar(1.3333333333333333)) - t63*Scalar(0.13333333333333333);
-  const Scalar t66 = t54 - t44*Scalar(0.16518004625041294)*t61 - t48*Scalar(2.6518004625041294)
-      - t60*Scalar(0.24142715559960357);
-  const Scalar t67 = t55*c5 + t56*s5;
-  const Scalar t68 = t56*c5 - t55*s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t69 = t65*s5 + t33;
-  const Scalar t70 = t64*(c5*Scalar(0.0017256656004092366)) - t31*(t32*Scalar(0.00429965267325087))
-      + t69*Scalar(0.0008061848762345381);
-  const Scalar t71 = t30*(t32*Scalar(0.2763605442176871)) - t66*Scalar(0.051479591836734694);
-  const Scalar t72 = t65*c5 - (t34*Scalar(5.333333333333333) + t30*t31)
-      - t64*(s5*Scalar(2.1405333333333334));
-  const Scalar t73 = t58*s4 + t67*c4;
-  const Scalar t74 = t58*c4 - t67*s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t75 = t39*Scalar(0.029444357416787054) + t36 - t73*Scalar(0.003341862043757506);
-  const Scalar t76 = t68*Scalar(0.003341862043757506) + (t50 - t51*Scalar(0.029444357416787054));
-  const Scalar t77 = t37 - t49;
-  const Scalar t78 = c23*qdd[0] - t71*c4;
-  const Scalar t79 = t12*Scalar(0.8414023880448308) - t35*Scalar(0.805042845487996)
-      + t77*Scalar(0.028683086443649003) - t20 - t21*Scalar(0.029444357416787054)
-      - t68*Scalar(0.0001571093086805868) - t73*Scalar(0.0033519232310129134) - t70*s4
-      - t78*Scalar(0.012640978859357558);
-  const Scalar t80 = t75*c3 - t76*s3;
-  const Scalar t81 = t75*s3 + t76*c3;
-  const Scalar t82 = t74*Scalar(0.11349753694581281) + (t41*Scalar(33.962364532019706) - t42);
-  const Scalar t83 = t72*Scalar(0.06377551020408163)
-      + (t74*Scalar(0.012428571428571428) + (t23*Scalar(2.329278273809524) + (t41*Scalar(2.2690558035714288) + (t28*Scalar(2.8763233418367347) + t36))));
-  const Scalar t84 = t70*c4 + t23;
-  const Scalar t85 = t71*s4
-      + (t74*Scalar(0.26516326530612244) + (t26*Scalar(66.5614900085034) + (t38 - t37) + t27*Scalar(63.68516666666667) - t42*Scalar(2.2690558035714288)))
-      + t84*Scalar(79.10779783163265);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t70 = t31 - t43;
+  const Scalar t71 = t22 - t64*c4;
+  const Scalar t72 = t3*Scalar(0.8414023880448308) - t29*Scalar(0.805042845487996)
+      + t70*Scalar(0.028683086443649003) - t12 - t13*Scalar(0.029444357416787054)
+      - t61*Scalar(0.0001571093086805868) - t66*Scalar(0.0033519232310129134) - t63*s4
+      - t71*Scalar(0.012640978859357558);
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
-  const Scalar t86 = (t0*t0);
-  const Scalar t87 = t86 + t17;
-  const Scalar t88 = t87*Scalar(0.027505605189180073) - t14 - t81*Scalar(0.22705165731809812);
-  const Scalar t89 = qdd[1] - t13;
-  const Scalar t90 = t89*Scalar(0.027505605189180073) + t18 - t80*Scalar(0.22705165731809812);
-  const Scalar t91 = t4 + t3;
-  const Scalar t92 = t10*Scalar(3.951179396225066) + t17 - t86 + t5*Scalar(14.321551915714982)
-      + t89*Scalar(0.007141163400685967) + t91*Scalar(0.03034994445291536)
-      - t82*Scalar(0.04684218857403082) - t80*Scalar(0.3441116178545946);
-  const Scalar t93 = t10*Scalar(15.21875) + t17 - t16 + t3*Scalar(1046.5241870210727)
-      - t14*Scalar(140.0332052203065) - t4*Scalar(958.9686314655172) - t22*Scalar(4.25)
-      - t81*Scalar(48.187052801724136);
-  const Scalar t94 = t83*c23 - t85*s23;
-  const Scalar t95 = t16 - t86;
-  const Scalar t96 = t90 - t92*Scalar(0.2530889893168086);
-  const Scalar t97 = t88 - t93*Scalar(0.0018073498276257956);
-  const Scalar t98 = t96*c2 - t97*s2;
-  const Scalar t99 = t79 + t81;
-  tau[0] = t98*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t94*Scalar(0.004704);
-  tau[1] = t99*Scalar(0.372123081)
-      + (Scalar(1.748114002)*qdd[1] - t2*Scalar(0.233911466) - t6*Scalar(0.0016704) + (t13*Scalar(1.601861202) + t8*Scalar(0.0254214)) + (t95*Scalar(0.0070992) - t9*Scalar(37.2347379)));
-  tau[2] = t79*Scalar(0.372123081);
-  tau[3] = -t72*Scalar(0.0003);
-  tau[4] = -t66*Scalar(0.00024216);
-  tau[5] = t63*Scalar(4e-05);
+  const Scalar t80 = qdd[1] - t5;
+  const Scalar t81 = t75*c23 - t77*s23;
+  const Scalar t82 = t8 - t79;
+  const Scalar t83 = t10 - t79;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Scalar t87 = t84*c2 - t86*s2;
+  const Scalar t88 = t72 + t74;
+  tau[0] = t87*Scalar(0.924226165) + Scalar(3.153482265)*qdd[0] - t81*Scalar(0.004704);
+  tau[1] = t88*Scalar(0.372123081)
+      + (Scalar(1.748114002)*qdd[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164) + (t4*Scalar(0.690314699) + t9*Scalar(0.023751)) + t5*Scalar(1.601861202) + t82*Scalar(0.0070992));
+  tau[2] = t72*Scalar(0.372123081);
+  tau[3] = -t65*Scalar(0.0003);
+  tau[4] = -t59*Scalar(0.00024216);
+  tau[5] = t56*Scalar(4e-05);
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 123 mul, 77 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 121 mul, 75 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -502,89 +480,82 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   // Link 5, outward
   const Scalar t2 = c5*s4;
   const Scalar t3 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t4 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t5 = t4*Scalar(5.1353815659068385) + t2;
-  const Scalar t6 = t3*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t7 = t6*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  const Scalar t4 = s3*Scalar(0.9969983837450935)*s4 + s4 + t2*Scalar(0.19414300007696453);
+  const Scalar t5 = t3*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t6 = t5*Scalar(0.001243584) + c4*Scalar(0.00064216);
   // Link 6, outward
-  const Scalar t8 = s4*Scalar(4e-05)*s5;
+  const Scalar t7 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t9 = c4*s5;
+  const Scalar t8 = c4*s5;
   // Link 4, inward
-  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
-  const Scalar t11 = t10 + s4;
-  const Scalar t12 = t11*Scalar(0.24051412298930194);
-  const Scalar t13 = t12 + t5*(c5*Scalar(0.19414300007696453));
+  const Scalar t9 = t7*(s5*Scalar(801.7137432976731)) + s4*Scalar(0.24051412298930194);
+  const Scalar t10 = t4*c5 + t9;
   // Link 3, inward
-  const Scalar t14 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t15 = t13*s4 + c5;
-  const Scalar t16 = t15*Scalar(0.001247328)
-      + (t7*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05) - t14*Scalar(0.010956925)));
-  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  const Scalar t11 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t12 = t10*s4 + c5;
+  const Scalar t13 = t12*Scalar(0.001247328)
+      + (t6*c4 + (Scalar(0.313105249) - t8*Scalar(5.8464e-05) - t11*Scalar(0.010956925)));
+  const Scalar t14 = t11*Scalar(8.81076388888889) - (t8*c3 + c5*s3);
   // Link 5, outward
-  const Scalar t18 = t2*Scalar(0.19414300007696453) + s4;
-  const Scalar t19 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t20 = t19*Scalar(0.001247328) + c4*Scalar(0.00064216);
+  const Scalar t15 = t2*Scalar(0.19414300007696453) + s4;
+  const Scalar t16 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + c4*Scalar(0.001247328)*c5;
   // Link 4, inward
-  const Scalar t21 = t12 + t18*c5;
-  const Scalar t22 = c4*s23;
-  const Scalar t23 = s23*s4;
+  const Scalar t17 = t15*c5 + t9;
+  const Scalar t18 = c4*s23;
+  const Scalar t19 = s23*s4;
   // Link 5, outward
-  const Scalar t24 = t22*c5 + c23*s5;
-  const Scalar t25 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
-  const Scalar t26 = t23*Scalar(2.8854097268487675) - t0*c4 + t25*s4;
-  const Scalar t27 = t0*s4 + t22*Scalar(2.8854097268487675) + t25*c4;
-  const Scalar t28 = t27*Scalar(1.785133795837463) + t24;
-  const Scalar t29 = t26*c5 + t1*s5;
-  const Scalar t30 = t29*Scalar(0.000432288) + t23*Scalar(0.00064216);
+  const Scalar t20 = t18*c5 + c23*s5;
+  const Scalar t21 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t22 = t19*Scalar(2.8854097268487675) - t0*c4 + t21*s4;
+  const Scalar t23 = t0*s4 + t18*Scalar(2.8854097268487675) + t21*c4;
+  const Scalar t24 = t23*Scalar(1.785133795837463) + t20;
+  const Scalar t25 = t22*c5 + t1*s5;
+  const Scalar t26 = t25*Scalar(0.000432288) + t19*Scalar(0.00064216);
   // Link 6, outward
-  const Scalar t31 = c23*c5 - t22*s5;
+  const Scalar t27 = c23*c5 - t18*s5;
   // Link 5, inward
-  const Scalar t32 = t23*c5;
-  const Scalar t33 = t23*s5;
+  const Scalar t28 = t19*c5;
+  const Scalar t29 = t19*s5;
   // Link 4, inward
-  const Scalar t34 = t28*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t31*(s5*Scalar(4e-05)));
-  const Scalar t35 = t28*(s5*Scalar(0.15135)) + (t31*(c5*Scalar(0.025)) + c23);
-  const Scalar t36 = t32*c4 - t24*s4;
-  const Scalar t37 = t24*c4 + t32*s4;
+  const Scalar t30 = t24*(c5*Scalar(0.00024216)) + (t18*Scalar(0.0003) - t27*(s5*Scalar(4e-05)));
+  const Scalar t31 = t24*(s5*Scalar(0.15135)) + (t27*(c5*Scalar(0.025)) + c23);
+  const Scalar t32 = t28*c4 - t20*s4;
+  const Scalar t33 = t20*c4 + t28*s4;
   // Link 3, inward
-  const Scalar t38 = t0*Scalar(0.1293554295) + c23*Scalar(0.004704)
-      + (t1*Scalar(0.0038087875) + t33*Scalar(5.8464e-05)) - t36*Scalar(0.001247328) - t30*c4
-      + t34*s4;
-  const Scalar t39 = t36*c3 - t33*s3;
-  const Scalar t40 = t36*s3 + t33*c3;
-  const Scalar t41 = t37*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t35*Scalar(0.14602637145001907);
-  const Scalar t42 = t30*s4
-      + (t37*Scalar(0.001247328) + (c2*Scalar(0.372123081) - c23*Scalar(0.0106736385) + s23*Scalar(0.299575024)))
-      + t34*c4;
-  // Link 2, inward
-  const Scalar t43 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
-      - t37*Scalar(0.17517241379310344) - t39*Scalar(0.03789046653144016);
-  const Scalar t44 = t8*c5;
-  const Scalar t45 = t43 + s2;
-  const Scalar t46 = t21*s4 + c5;
-  const Scalar t47 = t45*Scalar(10.123203285420944) + t39;
-  const Scalar t48 = s2 - t40*Scalar(0.000269866077947495);
-  M[0] = Scalar(3.153482265) - t48*(s2*Scalar(1.601861202)) - t41*(c23*Scalar(0.010956925))
-      + t42*s23 - t47*(c2*Scalar(0.00070128));
-  M[6] = t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)) - t38;
-  M[7] = t16 + (Scalar(1.748114002) - t17*Scalar(0.001243584));
-  M[12] = -t38;
-  M[13] = t16;
-  M[14] = t46*Scalar(0.001247328) + (t20*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05)));
-  M[18] = t35*Scalar(0.0016);
-  M[19] = t44 - t5*(s5*Scalar(0.00024216));
-  M[20] = t44 - t18*(s5*Scalar(0.001247328));
+  const Scalar t34 = t0*Scalar(0.1293554295) + c23*Scalar(0.004704)
+      + (t1*Scalar(0.0038087875) + t29*Scalar(5.8464e-05)) - t32*Scalar(0.001247328) - t26*c4
+      + t30*s4;
+  const Scalar t35 = t32*s3 + t29*c3;
+  const Scalar t36 = t33*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t31*Scalar(0.14602637145001907);
+  const Scalar t37 = t26*s4
+      + (t33*Scalar(0.001247328) + (c2*Scalar(0.372123081) - c23*Scalar(0.0106736385) + s23*Scalar(0.299575024)))
+      + t30*c4;
+  const Scalar t38 = t7*c5;
+  const Scalar t39 = t17*s4 + c5;
+  const Scalar t40 = t32*c3
+      + (c23*Scalar(25.346354744984826) + s2*Scalar(32.84477015323118) - s23*Scalar(860.822139407062) - t29*s3)
+      - t33*Scalar(2.876748834110593);
+  const Scalar t41 = s2 - t35*Scalar(0.000269866077947495);
+  M[0] = Scalar(3.153482265) - t40*(c2*Scalar(0.000432288)) - t41*(s2*Scalar(1.601861202))
+      - t36*(c23*Scalar(0.010956925)) + t37*s23;
+  M[6] = t35*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)) - t34;
+  M[7] = t13 + (Scalar(1.748114002) - t14*Scalar(0.001243584));
+  M[12] = -t34;
+  M[13] = t13;
+  M[14] = t39*Scalar(0.001247328) + (t16*c4 + (Scalar(0.313105249) - t8*Scalar(5.8464e-05)));
+  M[18] = t31*Scalar(0.0016);
+  M[19] = t38 - t4*(s5*Scalar(0.001247328));
+  M[20] = t38 - t15*(s5*Scalar(0.001247328));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.00164);
-  M[24] = t30;
-  M[25] = t7;
-  M[26] = t20;
+  M[24] = t26;
+  M[25] = t6;
+  M[26] = t16;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
-  M[30] = t31*Scalar(4e-05);
-  M[31] = t8;
-  M[32] = t8;
+  M[30] = t27*Scalar(4e-05);
+  M[31] = t7;
+  M[32] = t7;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(4e-05);
@@ -606,7 +577,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 127 mul, 79 add, 0 div, 8 sin/cos, 0 sqrt.
+// 125 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -635,89 +606,82 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   // Link 5, outward
   const Scalar t2 = c5*s4;
   const Scalar t3 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t4 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t5 = t4*Scalar(5.1353815659068385) + t2;
-  const Scalar t6 = t3*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t7 = t6*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  const Scalar t4 = s3*Scalar(0.9969983837450935)*s4 + s4 + t2*Scalar(0.19414300007696453);
+  const Scalar t5 = t3*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t6 = t5*Scalar(0.001243584) + c4*Scalar(0.00064216);
   // Link 6, outward
-  const Scalar t8 = s4*Scalar(4e-05)*s5;
+  const Scalar t7 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t9 = c4*s5;
+  const Scalar t8 = c4*s5;
   // Link 4, inward
-  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
-  const Scalar t11 = t10 + s4;
-  const Scalar t12 = t11*Scalar(0.24051412298930194);
-  const Scalar t13 = t12 + t5*(c5*Scalar(0.19414300007696453));
+  const Scalar t9 = t7*(s5*Scalar(801.7137432976731)) + s4*Scalar(0.24051412298930194);
+  const Scalar t10 = t4*c5 + t9;
   // Link 3, inward
-  const Scalar t14 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t15 = t13*s4 + c5;
-  const Scalar t16 = t15*Scalar(0.001247328)
-      + (t7*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05) - t14*Scalar(0.010956925)));
-  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  const Scalar t11 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t12 = t10*s4 + c5;
+  const Scalar t13 = t12*Scalar(0.001247328)
+      + (t6*c4 + (Scalar(0.313105249) - t8*Scalar(5.8464e-05) - t11*Scalar(0.010956925)));
+  const Scalar t14 = t11*Scalar(8.81076388888889) - (t8*c3 + c5*s3);
   // Link 5, outward
-  const Scalar t18 = t2*Scalar(0.19414300007696453) + s4;
-  const Scalar t19 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t20 = t19*Scalar(0.001247328) + c4*Scalar(0.00064216);
+  const Scalar t15 = t2*Scalar(0.19414300007696453) + s4;
+  const Scalar t16 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + c4*Scalar(0.001247328)*c5;
   // Link 4, inward
-  const Scalar t21 = t12 + t18*c5;
-  const Scalar t22 = c4*s23;
-  const Scalar t23 = s23*s4;
+  const Scalar t17 = t15*c5 + t9;
+  const Scalar t18 = c4*s23;
+  const Scalar t19 = s23*s4;
   // Link 5, outward
-  const Scalar t24 = t22*c5 + c23*s5;
-  const Scalar t25 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
-  const Scalar t26 = t23*Scalar(2.8854097268487675) - t0*c4 + t25*s4;
-  const Scalar t27 = t0*s4 + t22*Scalar(2.8854097268487675) + t25*c4;
-  const Scalar t28 = t27*Scalar(1.785133795837463) + t24;
-  const Scalar t29 = t26*c5 + t1*s5;
-  const Scalar t30 = t29*Scalar(0.000432288) + t23*Scalar(0.00064216);
+  const Scalar t20 = t18*c5 + c23*s5;
+  const Scalar t21 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t22 = t19*Scalar(2.8854097268487675) - t0*c4 + t21*s4;
+  const Scalar t23 = t0*s4 + t18*Scalar(2.8854097268487675) + t21*c4;
+  const Scalar t24 = t23*Scalar(1.785133795837463) + t20;
+  const Scalar t25 = t22*c5 + t1*s5;
+  const Scalar t26 = t25*Scalar(0.000432288) + t19*Scalar(0.00064216);
   // Link 6, outward
-  const Scalar t31 = c23*c5 - t22*s5;
+  const Scalar t27 = c23*c5 - t18*s5;
   // Link 5, inward
-  const Scalar t32 = t23*c5;
-  const Scalar t33 = t23*s5;
+  const Scalar t28 = t19*c5;
+  const Scalar t29 = t19*s5;
   // Link 4, inward
-  const Scalar t34 = t28*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t31*(s5*Scalar(4e-05)));
-  const Scalar t35 = t28*(s5*Scalar(0.15135)) + (t31*(c5*Scalar(0.025)) + c23);
-  const Scalar t36 = t32*c4 - t24*s4;
-  const Scalar t37 = t24*c4 + t32*s4;
+  const Scalar t30 = t24*(c5*Scalar(0.00024216)) + (t18*Scalar(0.0003) - t27*(s5*Scalar(4e-05)));
+  const Scalar t31 = t24*(s5*Scalar(0.15135)) + (t27*(c5*Scalar(0.025)) + c23);
+  const Scalar t32 = t28*c4 - t20*s4;
+  const Scalar t33 = t20*c4 + t28*s4;
   // Link 3, inward
-  const Scalar t38 = t0*Scalar(0.1293554295) + c23*Scalar(0.004704)
-      + (t1*Scalar(0.0038087875) + t33*Scalar(5.8464e-05)) - t36*Scalar(0.001247328) - t30*c4
-      + t34*s4;
-  const Scalar t39 = t36*c3 - t33*s3;
-  const Scalar t40 = t36*s3 + t33*c3;
-  const Scalar t41 = t37*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t35*Scalar(0.14602637145001907);
-  const Scalar t42 = t30*s4
-      + (t37*Scalar(0.001247328) + (c2*Scalar(0.372123081) - c23*Scalar(0.0106736385) + s23*Scalar(0.299575024)))
-      + t34*c4;
-  // Link 2, inward
-  const Scalar t43 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
-      - t37*Scalar(0.17517241379310344) - t39*Scalar(0.03789046653144016);
-  const Scalar t44 = t8*c5;
-  const Scalar t45 = t43 + s2;
-  const Scalar t46 = t21*s4 + c5;
-  const Scalar t47 = t45*Scalar(10.123203285420944) + t39;
-  const Scalar t48 = s2 - t40*Scalar(0.000269866077947495);
-  M[0] = Scalar(3.153482265) - t48*(s2*Scalar(1.601861202)) - t41*(c23*Scalar(0.010956925))
-      + t42*s23 - t47*(c2*Scalar(0.00070128));
-  M[6] = t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)) - t38;
-  M[7] = t16 + (Scalar(1.748114002) - t17*Scalar(0.001243584));
-  M[12] = -t38;
-  M[13] = t16;
-  M[14] = t46*Scalar(0.001247328) + (t20*c4 + (Scalar(0.313105249) - t9*Scalar(5.8464e-05)));
-  M[18] = t35*Scalar(0.0016);
-  M[19] = t44 - t5*(s5*Scalar(0.00024216));
-  M[20] = t44 - t18*(s5*Scalar(0.001247328));
+  const Scalar t34 = t0*Scalar(0.1293554295) + c23*Scalar(0.004704)
+      + (t1*Scalar(0.0038087875) + t29*Scalar(5.8464e-05)) - t32*Scalar(0.001247328) - t26*c4
+      + t30*s4;
+  const Scalar t35 = t32*s3 + t29*c3;
+  const Scalar t36 = t33*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t31*Scalar(0.14602637145001907);
+  const Scalar t37 = t26*s4
+      + (t33*Scalar(0.001247328) + (c2*Scalar(0.372123081) - c23*Scalar(0.0106736385) + s23*Scalar(0.299575024)))
+      + t30*c4;
+  const Scalar t38 = t7*c5;
+  const Scalar t39 = t17*s4 + c5;
+  const Scalar t40 = t32*c3
+      + (c23*Scalar(25.346354744984826) + s2*Scalar(32.84477015323118) - s23*Scalar(860.822139407062) - t29*s3)
+      - t33*Scalar(2.876748834110593);
+  const Scalar t41 = s2 - t35*Scalar(0.000269866077947495);
+  M[0] = Scalar(3.153482265) - t40*(c2*Scalar(0.000432288)) - t41*(s2*Scalar(1.601861202))
+      - t36*(c23*Scalar(0.010956925)) + t37*s23;
+  M[6] = t35*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.690314699)) - t34;
+  M[7] = t13 + (Scalar(1.748114002) - t14*Scalar(0.001243584));
+  M[12] = -t34;
+  M[13] = t13;
+  M[14] = t39*Scalar(0.001247328) + (t16*c4 + (Scalar(0.313105249) - t8*Scalar(5.8464e-05)));
+  M[18] = t31*Scalar(0.0016);
+  M[19] = t38 - t4*(s5*Scalar(0.001247328));
+  M[20] = t38 - t15*(s5*Scalar(0.001247328));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.00164);
-  M[24] = t30;
-  M[25] = t7;
-  M[26] = t20;
+  M[24] = t26;
+  M[25] = t6;
+  M[26] = t16;
   M[27] = Scalar(0);
   M[28] = Scalar(0.00064216);
-  M[30] = t31*Scalar(4e-05);
-  M[31] = t8;
-  M[32] = t8;
+  M[30] = t27*Scalar(4e-05);
+  M[31] = t7;
+  M[32] = t7;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(4e-05);
@@ -819,7 +783,7 @@ void gravity(const Scalar* q, Scalar* g) {
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// From a precomputed State (see make_state): 151 mul, 105 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 145 mul, 96 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar c2 = x.c[1];
@@ -851,106 +815,94 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
   const Scalar t13 = t10 + qd[5];
-  const Scalar t14 = t13*Scalar(0.6841817186644773);
-  const Scalar t15 = t1*qd[1];
-  const Scalar t16 = t0*qd[1];
+  const Scalar t14 = t1*qd[1];
+  const Scalar t15 = t0*qd[1];
   // Link 3, outward
-  const Scalar t17 = (t1*t1);
-  const Scalar t18 = (qd[1]*qd[1]);
-  const Scalar t19 = t17 + t18;
-  const Scalar t20 = t19*Scalar(4.623126338329764);
-  const Scalar t21 = t0*t1;
-  const Scalar t22 = t21*Scalar(4.623126338329764);
-  const Scalar t23 = t20*c3 - t22*s3;
-  const Scalar t24 = t20*s3 + t22*c3;
-  const Scalar t25 = -(t16*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
-  const Scalar t26 = t5*t3;
-  const Scalar t27 = t4*t3;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t18*Scalar(4.623126338329764);
+  const Scalar t20 = t0*t1;
+  const Scalar t21 = t20*Scalar(4.623126338329764);
+  const Scalar t22 = t19*c3 - t21*s3;
+  const Scalar t23 = t19*s3 + t21*c3;
+  const Scalar t24 = -(t15*Scalar(69.72750313775383) + t2*Scalar(12.119150325355314));
+  const Scalar t25 = t5*t3;
+  const Scalar t26 = t4*t3;
   // Link 4, outward
-  const Scalar t28 = t26*c4 - t7*qd[3];
-  const Scalar t29 = t6*qd[3] + t26*s4;
-  const Scalar t30 = t4*t5;
-  const Scalar t31 = (t5*t5);
-  const Scalar t32 = (t3*t3);
-  const Scalar t33 = t31 + t32;
-  const Scalar t34 = t33 - t30*Scalar(21.334975369458128) - t23*Scalar(4.600985221674877);
-  const Scalar t35 = t27*Scalar(2);
-  const Scalar t36 = t25*Scalar(0.03670652247569992) + (t26*Scalar(42.669950738916256) + t35);
+  const Scalar t27 = t25*c4 - t7*qd[3];
+  const Scalar t28 = t6*qd[3] + t25*s4;
+  const Scalar t29 = t4*t5;
+  const Scalar t30 = (t5*t5);
+  const Scalar t31 = (t3*t3);
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t22*Scalar(4.600985221674877);
+  const Scalar t34 = t26*Scalar(2);
+  const Scalar t35 = t24*Scalar(0.6101160948949577) + (t25*Scalar(42.669950738916256) + t34);
   // Link 5, outward
-  const Scalar t37 = t10*qd[4] - t27*s5 + t28*c5;
-  const Scalar t38 = (t4*t4);
-  const Scalar t39 = t38 + t32;
-  const Scalar t40 = t24*Scalar(4.600985221674877) + (t39*Scalar(21.334975369458128) - t30);
-  const Scalar t41 = t34*c4 + t36*s4;
-  const Scalar t42 = t10*t9;
-  const Scalar t43 = t42 - t29;
-  const Scalar t44 = t10*t11;
-  const Scalar t45 = t37 + t44;
-  const Scalar t46 = t36*c4 - t34*s4;
-  const Scalar t47 = t41*c5 + t40*s5;
+  const Scalar t36 = t10*qd[4] - t26*s5 + t27*c5;
+  const Scalar t37 = (t4*t4);
+  const Scalar t38 = t37 + t31;
+  const Scalar t39 = t23*Scalar(4.600985221674877) + (t38*Scalar(21.334975369458128) - t29);
+  const Scalar t40 = t33*c4 + t35*s4;
+  const Scalar t41 = t10*t9;
+  const Scalar t42 = t41 - t28;
+  const Scalar t43 = t10*t11;
+  const Scalar t44 = t36 + t43;
+  const Scalar t45 = t35*c4 - t33*s4;
+  const Scalar t46 = t40*c5 + t39*s5;
   // Link 6, outward
-  const Scalar t48 = t28*s5 + t27*c5 + t9*qd[4];
+  const Scalar t47 = t27*s5 + t26*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t49 = t14*t11 - t46;
-  const Scalar t50 = t37*Scalar(0.3771022798056559) + t44 - t49*Scalar(0.09104273078360534);
-  const Scalar t51 = t48*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t52 = t47 + t14*t9;
-  const Scalar t53 = t42*Scalar(0.3771022798056559) - t29 - t52*Scalar(0.09104273078360534);
-  const Scalar t54 = t12*s5 + t43*c5;
-  const Scalar t55 = t12*c5 - t43*s5;
+  const Scalar t48 = t45*Scalar(0.09104273078360534)
+      + (t36*Scalar(0.3771022798056559) + (t43 - t13*(t11*Scalar(0.062289772019434406))));
+  const Scalar t49 = t47*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t50 = t41 - t28*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t46*Scalar(0.24142715559960357);
+  const Scalar t51 = t12*s5 + t42*c5;
+  const Scalar t52 = t12*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t56 = t51*s5 + t28;
-  const Scalar t57 = t50*c5 + (t56*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
-  const Scalar t58 = t6*(t8*Scalar(2.0244175906316184)) - t53;
-  const Scalar t59 = t51*c5 + (t27*Scalar(5.333333333333333) - t6*t7)
-      - t50*(s5*Scalar(2.1405333333333334));
-  const Scalar t60 = t45*s4 + t54*c4;
-  const Scalar t61 = t45*c4 - t54*s4;
+  const Scalar t53 = t49*s5 + t27;
+  const Scalar t54 = t48*(c5*Scalar(0.06016317678362444)) - t7*(t8*Scalar(0.14990202263267582))
+      + t53*Scalar(0.028106629243626717);
+  const Scalar t55 = t6*(t8*Scalar(0.1217953933890491)) - t50*Scalar(0.022687671125455486);
+  const Scalar t56 = t49*c5 + (t26*Scalar(5.333333333333333) - t6*t7)
+      - t48*(s5*Scalar(2.1405333333333334));
+  const Scalar t57 = t44*s4 + t51*c4;
+  const Scalar t58 = t44*c4 - t51*s4;
   // Link 3, inward
-  const Scalar t62 = t33*Scalar(0.029444357416787054) - t30 - t60*Scalar(0.003341862043757506);
-  const Scalar t63 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
-  const Scalar t64 = t55 + t23*Scalar(1376.7729371921182);
-  const Scalar t65 = t58*c4 - t57*s4;
-  const Scalar t66 = t31 - t38;
-  const Scalar t67 = t65*Scalar(0.00064216)
-      + (t66*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t64*Scalar(5.8464e-05) - t60*Scalar(0.001247328));
-  const Scalar t68 = t62*c3 - t63*s3;
-  const Scalar t69 = t62*s3 + t63*c3;
-  const Scalar t70 = t61*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
-  const Scalar t71 = t59*Scalar(0.02217258027859847)
-      + (t61*Scalar(0.00432099244469327) + (t25*Scalar(0.0013974629807533855) + (t26*Scalar(1.5777473767065957) + t27 - t30*Scalar(0.34766605876842405))));
-  const Scalar t72 = t31 - t32;
-  const Scalar t73 = t57*c4
-      + (t61*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t72*Scalar(7.325277189485487))))
-      + t58*s4;
-  // Link 2, inward
-  const Scalar t74 = (t0*t0);
-  const Scalar t75 = t74 + t18;
-  const Scalar t76 = t75*Scalar(0.027505605189180073) - t21 - t69*Scalar(0.22705165731809812);
-  const Scalar t77 = t19 - t21*Scalar(0.027505605189180073) - t68*Scalar(0.22705165731809812);
-  const Scalar t78 = t77*c2 - t76*s2;
-  const Scalar t79 = t18 - t74;
-  const Scalar t80 = t68*Scalar(48.187052801724136) + t21;
-  const Scalar t81 = t15*Scalar(0.015362473534819262) + t2 + t16*Scalar(3.624627099796509)
-      + t79*Scalar(0.2530889893168086) - t70*Scalar(0.011855242163588823)
-      - t80*Scalar(0.0018073498276257956);
-  const Scalar t82 = t17 - t18;
-  const Scalar t83 = t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073)
-      + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086))
-      - t82*Scalar(0.0018073498276257956) - t69*Scalar(0.08709086157499123);
-  const Scalar t84 = t81*c2 - t83*s2;
-  const Scalar t85 = t17 - t74;
-  const Scalar t86 = t78 - t84;
-  v[0] = t86*Scalar(0.924226165) + (t73*(s23*Scalar(0.00064216)) - t71*(c23*Scalar(0.013530225)));
-  v[1] = t67 + (t69*Scalar(0.372123081) + (t85*Scalar(0.0070992) + t21*Scalar(1.601861202)));
-  v[2] = t67;
-  v[3] = -t59*Scalar(0.0003);
-  v[4] = -t53*Scalar(0.00064216);
-  v[5] = -t48*Scalar(4e-05);
+  const Scalar t59 = t32*Scalar(0.029444357416787054) - t29 - t57*Scalar(0.003341862043757506);
+  const Scalar t60 = t52*Scalar(0.003341862043757506) + (t38 - t29*Scalar(0.029444357416787054));
+  const Scalar t61 = t30 - t37 - t54*s4 + t55*c4;
+  const Scalar t62 = t61*Scalar(0.0106736385)
+      - (t57*Scalar(0.001247328) + (t52*Scalar(5.8464e-05) + (t22*Scalar(0.080491653) + t29*Scalar(0.299575024) + t23*Scalar(0.002370025))));
+  const Scalar t63 = t59*c3 - t60*s3;
+  const Scalar t64 = t59*s3 + t60*c3;
+  const Scalar t65 = t56*Scalar(0.028106629243626717)
+      + (t58*Scalar(0.005477419906997975) + (t24*Scalar(0.029444357416787054) + (t25*Scalar(2) + t26*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669))));
+  const Scalar t66 = t30 - t31;
+  const Scalar t67 = t54*c4
+      + (t58*Scalar(0.11686061880398142) + (t24 + (t25*Scalar(57.40125759365) + t34) - t66*Scalar(0.4407119465400669)))
+      + t55*s4;
+  const Scalar t68 = t16 - (t0*t0);
+  const Scalar t69 = t2 - t18;
+  const Scalar t70 = t58*Scalar(0.0489187849607024)
+      + (t25*Scalar(29.276364086950366) - t20*Scalar(0.9342915811088296) - (t14*Scalar(0.5585215605749486) + t15*Scalar(131.77776220035088)) + t34*Scalar(0.4310118640200776) - t69*Scalar(27.154865546350713))
+      - t63*Scalar(5.088446328683707);
+  const Scalar t71 = t16 - t17;
+  const Scalar t72 = -(t64*Scalar(5.088446328683707) + (t14*Scalar(5.753137120693589) + t15*Scalar(0.5585215605749486) + t20*Scalar(27.154865546350713) + t71*Scalar(0.9342915811088296)));
+  const Scalar t73 = t65*c23 - t67*s23;
+  const Scalar t74 = t70*c2 - t72*s2;
+  v[0] = t74*Scalar(0.0254214) - t73*Scalar(0.0106736385);
+  v[1] = t62 + (t64*Scalar(0.372123081) + (t68*Scalar(0.0070992) + t20*Scalar(1.601861202)));
+  v[2] = t62;
+  v[3] = -t56*Scalar(0.0003);
+  v[4] = -t50*Scalar(0.00024216);
+  v[5] = -t47*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
-// 155 mul, 107 add, 0 div, 8 sin/cos, 0 sqrt.
+// 149 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   State<Scalar> x;
@@ -992,107 +944,95 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
   const Scalar t13 = t10 + qd[5];
-  const Scalar t14 = t13*Scalar(0.6841817186644773);
-  const Scalar t15 = t1*qd[1];
-  const Scalar t16 = t0*qd[1];
+  const Scalar t14 = t1*qd[1];
+  const Scalar t15 = t0*qd[1];
   // Link 3, outward
-  const Scalar t17 = (t1*t1);
-  const Scalar t18 = (qd[1]*qd[1]);
-  const Scalar t19 = t17 + t18;
-  const Scalar t20 = t19*Scalar(4.623126338329764);
-  const Scalar t21 = t0*t1;
-  const Scalar t22 = t21*Scalar(4.623126338329764);
-  const Scalar t23 = t20*c3 - t22*s3;
-  const Scalar t24 = t20*s3 + t22*c3;
-  const Scalar t25 = -(t16*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
-  const Scalar t26 = t5*t3;
-  const Scalar t27 = t4*t3;
+  const Scalar t16 = (t1*t1);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t18 = t16 + t17;
+  const Scalar t19 = t18*Scalar(4.623126338329764);
+  const Scalar t20 = t0*t1;
+  const Scalar t21 = t20*Scalar(4.623126338329764);
+  const Scalar t22 = t19*c3 - t21*s3;
+  const Scalar t23 = t19*s3 + t21*c3;
+  const Scalar t24 = -(t15*Scalar(69.72750313775383) + t2*Scalar(12.119150325355314));
+  const Scalar t25 = t5*t3;
+  const Scalar t26 = t4*t3;
   // Link 4, outward
-  const Scalar t28 = t26*c4 - t7*qd[3];
-  const Scalar t29 = t6*qd[3] + t26*s4;
-  const Scalar t30 = t4*t5;
-  const Scalar t31 = (t5*t5);
-  const Scalar t32 = (t3*t3);
-  const Scalar t33 = t31 + t32;
-  const Scalar t34 = t33 - t30*Scalar(21.334975369458128) - t23*Scalar(4.600985221674877);
-  const Scalar t35 = t27*Scalar(2);
-  const Scalar t36 = t25*Scalar(0.03670652247569992) + (t26*Scalar(42.669950738916256) + t35);
+  const Scalar t27 = t25*c4 - t7*qd[3];
+  const Scalar t28 = t6*qd[3] + t25*s4;
+  const Scalar t29 = t4*t5;
+  const Scalar t30 = (t5*t5);
+  const Scalar t31 = (t3*t3);
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t22*Scalar(4.600985221674877);
+  const Scalar t34 = t26*Scalar(2);
+  const Scalar t35 = t24*Scalar(0.6101160948949577) + (t25*Scalar(42.669950738916256) + t34);
   // Link 5, outward
-  const Scalar t37 = t10*qd[4] - t27*s5 + t28*c5;
-  const Scalar t38 = (t4*t4);
-  const Scalar t39 = t38 + t32;
-  const Scalar t40 = t24*Scalar(4.600985221674877) + (t39*Scalar(21.334975369458128) - t30);
-  const Scalar t41 = t34*c4 + t36*s4;
-  const Scalar t42 = t10*t9;
-  const Scalar t43 = t42 - t29;
-  const Scalar t44 = t10*t11;
-  const Scalar t45 = t37 + t44;
-  const Scalar t46 = t36*c4 - t34*s4;
-  const Scalar t47 = t41*c5 + t40*s5;
+  const Scalar t36 = t10*qd[4] - t26*s5 + t27*c5;
+  const Scalar t37 = (t4*t4);
+  const Scalar t38 = t37 + t31;
+  const Scalar t39 = t23*Scalar(4.600985221674877) + (t38*Scalar(21.334975369458128) - t29);
+  const Scalar t40 = t33*c4 + t35*s4;
+  const Scalar t41 = t10*t9;
+  const Scalar t42 = t41 - t28;
+  const Scalar t43 = t10*t11;
+  const Scalar t44 = t36 + t43;
+  const Scalar t45 = t35*c4 - t33*s4;
+  const Scalar t46 = t40*c5 + t39*s5;
   // Link 6, outward
-  const Scalar t48 = t28*s5 + t27*c5 + t9*qd[4];
+  const Scalar t47 = t27*s5 + t26*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t49 = t14*t11 - t46;
-  const Scalar t50 = t37*Scalar(0.3771022798056559) + t44 - t49*Scalar(0.09104273078360534);
-  const Scalar t51 = t48*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t52 = t47 + t14*t9;
-  const Scalar t53 = t42*Scalar(0.3771022798056559) - t29 - t52*Scalar(0.09104273078360534);
-  const Scalar t54 = t12*s5 + t43*c5;
-  const Scalar t55 = t12*c5 - t43*s5;
+  const Scalar t48 = t45*Scalar(0.09104273078360534)
+      + (t36*Scalar(0.3771022798056559) + (t43 - t13*(t11*Scalar(0.062289772019434406))));
+  const Scalar t49 = t47*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t50 = t41 - t28*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t46*Scalar(0.24142715559960357);
+  const Scalar t51 = t12*s5 + t42*c5;
+  const Scalar t52 = t12*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t56 = t51*s5 + t28;
-  const Scalar t57 = t50*c5 + (t56*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
-  const Scalar t58 = t6*(t8*Scalar(2.0244175906316184)) - t53;
-  const Scalar t59 = t51*c5 + (t27*Scalar(5.333333333333333) - t6*t7)
-      - t50*(s5*Scalar(2.1405333333333334));
-  const Scalar t60 = t45*s4 + t54*c4;
-  const Scalar t61 = t45*c4 - t54*s4;
+  const Scalar t53 = t49*s5 + t27;
+  const Scalar t54 = t48*(c5*Scalar(0.06016317678362444)) - t7*(t8*Scalar(0.14990202263267582))
+      + t53*Scalar(0.028106629243626717);
+  const Scalar t55 = t6*(t8*Scalar(0.1217953933890491)) - t50*Scalar(0.022687671125455486);
+  const Scalar t56 = t49*c5 + (t26*Scalar(5.333333333333333) - t6*t7)
+      - t48*(s5*Scalar(2.1405333333333334));
+  const Scalar t57 = t44*s4 + t51*c4;
+  const Scalar t58 = t44*c4 - t51*s4;
   // Link 3, inward
-  const Scalar t62 = t33*Scalar(0.029444357416787054) - t30 - t60*Scalar(0.003341862043757506);
-  const Scalar t63 = t55*Scalar(0.003341862043757506) + (t39 - t30*Scalar(0.029444357416787054));
-  const Scalar t64 = t55 + t23*Scalar(1376.7729371921182);
-  const Scalar t65 = t58*c4 - t57*s4;
-  const Scalar t66 = t31 - t38;
-  const Scalar t67 = t65*Scalar(0.00064216)
-      + (t66*Scalar(0.0106736385) - t30*Scalar(0.299575024) - t24*Scalar(0.002370025) - t64*Scalar(5.8464e-05) - t60*Scalar(0.001247328));
-  const Scalar t68 = t62*c3 - t63*s3;
-  const Scalar t69 = t62*s3 + t63*c3;
-  const Scalar t70 = t61*Scalar(0.11349753694581281) + (t26*Scalar(67.92472906403941) + t35);
-  const Scalar t71 = t59*Scalar(0.02217258027859847)
-      + (t61*Scalar(0.00432099244469327) + (t25*Scalar(0.0013974629807533855) + (t26*Scalar(1.5777473767065957) + t27 - t30*Scalar(0.34766605876842405))));
-  const Scalar t72 = t31 - t32;
-  const Scalar t73 = t57*c4
-      + (t61*Scalar(1.942394418836427) + (t25 + t26*Scalar(954.0928631493708) + (t35*Scalar(16.621462719571447) - t72*Scalar(7.325277189485487))))
-      + t58*s4;
-  // Link 2, inward
-  const Scalar t74 = (t0*t0);
-  const Scalar t75 = t74 + t18;
-  const Scalar t76 = t75*Scalar(0.027505605189180073) - t21 - t69*Scalar(0.22705165731809812);
-  const Scalar t77 = t19 - t21*Scalar(0.027505605189180073) - t68*Scalar(0.22705165731809812);
-  const Scalar t78 = t77*c2 - t76*s2;
-  const Scalar t79 = t18 - t74;
-  const Scalar t80 = t68*Scalar(48.187052801724136) + t21;
-  const Scalar t81 = t15*Scalar(0.015362473534819262) + t2 + t16*Scalar(3.624627099796509)
-      + t79*Scalar(0.2530889893168086) - t70*Scalar(0.011855242163588823)
-      - t80*Scalar(0.0018073498276257956);
-  const Scalar t82 = t17 - t18;
-  const Scalar t83 = t15*Scalar(0.1582435182410141) + t2*Scalar(0.027505605189180073)
-      + (t16*Scalar(0.015362473534819262) - t21*Scalar(0.2530889893168086))
-      - t82*Scalar(0.0018073498276257956) - t69*Scalar(0.08709086157499123);
-  const Scalar t84 = t81*c2 - t83*s2;
-  const Scalar t85 = t17 - t74;
-  const Scalar t86 = t78 - t84;
-  v[0] = t86*Scalar(0.924226165) + (t73*(s23*Scalar(0.00064216)) - t71*(c23*Scalar(0.013530225)));
-  v[1] = t67 + (t69*Scalar(0.372123081) + (t85*Scalar(0.0070992) + t21*Scalar(1.601861202)));
-  v[2] = t67;
-  v[3] = -t59*Scalar(0.0003);
-  v[4] = -t53*Scalar(0.00064216);
-  v[5] = -t48*Scalar(4e-05);
+  const Scalar t59 = t32*Scalar(0.029444357416787054) - t29 - t57*Scalar(0.003341862043757506);
+  const Scalar t60 = t52*Scalar(0.003341862043757506) + (t38 - t29*Scalar(0.029444357416787054));
+  const Scalar t61 = t30 - t37 - t54*s4 + t55*c4;
+  const Scalar t62 = t61*Scalar(0.0106736385)
+      - (t57*Scalar(0.001247328) + (t52*Scalar(5.8464e-05) + (t22*Scalar(0.080491653) + t29*Scalar(0.299575024) + t23*Scalar(0.002370025))));
+  const Scalar t63 = t59*c3 - t60*s3;
+  const Scalar t64 = t59*s3 + t60*c3;
+  const Scalar t65 = t56*Scalar(0.028106629243626717)
+      + (t58*Scalar(0.005477419906997975) + (t24*Scalar(0.029444357416787054) + (t25*Scalar(2) + t26*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669))));
+  const Scalar t66 = t30 - t31;
+  const Scalar t67 = t54*c4
+      + (t58*Scalar(0.11686061880398142) + (t24 + (t25*Scalar(57.40125759365) + t34) - t66*Scalar(0.4407119465400669)))
+      + t55*s4;
+  const Scalar t68 = t16 - (t0*t0);
+  const Scalar t69 = t2 - t18;
+  const Scalar t70 = t58*Scalar(0.0489187849607024)
+      + (t25*Scalar(29.276364086950366) - t20*Scalar(0.9342915811088296) - (t14*Scalar(0.5585215605749486) + t15*Scalar(131.77776220035088)) + t34*Scalar(0.4310118640200776) - t69*Scalar(27.154865546350713))
+      - t63*Scalar(5.088446328683707);
+  const Scalar t71 = t16 - t17;
+  const Scalar t72 = -(t64*Scalar(5.088446328683707) + (t14*Scalar(5.753137120693589) + t15*Scalar(0.5585215605749486) + t20*Scalar(27.154865546350713) + t71*Scalar(0.9342915811088296)));
+  const Scalar t73 = t65*c23 - t67*s23;
+  const Scalar t74 = t70*c2 - t72*s2;
+  v[0] = t74*Scalar(0.0254214) - t73*Scalar(0.0106736385);
+  v[1] = t62 + (t64*Scalar(0.372123081) + (t68*Scalar(0.0070992) + t20*Scalar(1.601861202)));
+  v[2] = t62;
+  v[3] = -t56*Scalar(0.0003);
+  v[4] = -t50*Scalar(0.00024216);
+  v[5] = -t47*Scalar(4e-05);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 930 mul, 746 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 916 mul, 745 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1173,749 +1113,682 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t56 = t53*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
   const Scalar t57 = t47*Scalar(0.003341862043757506) + Scalar(1);
   const Scalar t58 = t47*Scalar(1.4616) - t53*Scalar(31.1832);
-  const Scalar t59 = t43*c4;
-  const Scalar t60 = t59 + t25;
-  const Scalar t61 = t58 - t49*s4 + t60;
-  const Scalar t62 = t56*c3 - t57*s3;
-  const Scalar t63 = t56*s3 + t57*c3;
-  const Scalar t64 = t63*Scalar(9303.077025);
-  const Scalar t65 = t61 - t64;
-  // Link 2, inward
-  const Scalar t66 = t64*(s2*Scalar(0.006957434137859433));
-  const Scalar t67 = t62*(c2*Scalar(168.74379414659563));
-  const Scalar t68 = t67 - t66*Scalar(2.607066381156317);
-  const Scalar t69 = c2*Scalar(743.1956064085739) - s2*Scalar(20.442044928207505);
-  const Scalar t70 = t69 - t68;
+  const Scalar t59 = t43*c4 + t25;
+  const Scalar t60 = t58 - t49*s4 + t59;
+  const Scalar t61 = t56*c3 - t57*s3;
+  const Scalar t62 = t56*s3 + t57*c3;
+  const Scalar t63 = t62*Scalar(9303.077025);
+  const Scalar t64 = t60 - t63;
   // Link 5, outward
-  const Scalar t71 = c4*c5;
-  const Scalar t72 = t71*Scalar(1.4616) + s5*Scalar(31.1832);
-  const Scalar t73 = t38 - s4*Scalar(0.09104273078360534);
-  const Scalar t74 = t34*Scalar(6.054) + t72;
+  const Scalar t65 = c4*c5;
+  const Scalar t66 = t65*Scalar(1.4616) + s5*Scalar(31.1832);
+  const Scalar t67 = t38 - s4*Scalar(0.09104273078360534);
+  const Scalar t68 = t34*Scalar(6.054) + t66;
   // Link 5, inward
-  const Scalar t75 = t38 - t73*Scalar(16.054);
-  const Scalar t76 = t34 - t74;
-  const Scalar t77 = t75*c5 + t48;
+  const Scalar t69 = t38 - t67*Scalar(16.054);
+  const Scalar t70 = t34 - t68;
+  const Scalar t71 = t69*c5 + t48;
   // Link 4, inward
-  const Scalar t78 = -(t75*(s5*Scalar(0.1)) + t51);
-  const Scalar t79 = t76*c4;
-  const Scalar t80 = t58 + (t79 - t77*s4);
+  const Scalar t72 = -(t69*(s5*Scalar(0.1)) + t51);
+  const Scalar t73 = t70*c4;
+  const Scalar t74 = t58 + (t73 - t71*s4);
   // Link 3, inward
-  const Scalar t81 = t64 - t80;
-  const Scalar t82 = c5*s5;
-  const Scalar t83 = (s5*s5);
+  const Scalar t75 = t63 - t74;
+  // Link 2, inward
+  const Scalar t76 = t63*(s2*Scalar(0.006957434137859433));
+  const Scalar t77 = t61*(c2*Scalar(168.74379414659563));
+  const Scalar t78 = t77 - t76*Scalar(2.607066381156317);
+  const Scalar t79 = c5*s5;
+  const Scalar t80 = (s5*s5);
   // Link 5, inward
-  const Scalar t84 = -t82*Scalar(5.054);
+  const Scalar t81 = -t79*Scalar(5.054);
   // Link 4, inward
-  const Scalar t85 = t84*c4;
-  const Scalar t86 = t85 - t2*Scalar(31.1832);
-  const Scalar t87 = t2*c3;
-  const Scalar t88 = t2*s3;
+  const Scalar t82 = t81*c4;
+  const Scalar t83 = t82 - t2*Scalar(31.1832);
+  const Scalar t84 = t2*c3;
+  const Scalar t85 = t2*s3;
   // Link 3, inward
-  const Scalar t89 = t86 - t88*Scalar(31.0896);
-  const Scalar t90 = t88*s2;
+  const Scalar t86 = t83 - t85*Scalar(31.0896);
   // Link 4, inward
-  const Scalar t91 = t2*Scalar(31.1832) + c5*Scalar(1.4616);
+  const Scalar t87 = t2*Scalar(31.1832) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t92 = t87 + c5*s3;
-  const Scalar t93 = c3*c5 - t88;
-  const Scalar t94 = t91 - t93*Scalar(31.0896);
-  const Scalar t95 = t93*s2;
+  const Scalar t88 = t84 + c5*s3;
+  const Scalar t89 = c3*c5 - t85;
+  const Scalar t90 = t87 - t89*Scalar(31.0896);
   // Link 3, outward
-  const Scalar t96 = t12 + Scalar(1);
-  const Scalar t97 = t21 - t96*c3;
-  const Scalar t98 = t96*s3 + t23;
-  const Scalar t99 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
+  const Scalar t91 = t12 + Scalar(1);
+  const Scalar t92 = t21 - t91*c3;
+  const Scalar t93 = t91*s3 + t23;
+  const Scalar t94 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
   // Link 5, outward
-  const Scalar t100 = t30 - c4*Scalar(0.18805002315886984);
-  const Scalar t101 = t26 - s4*Scalar(0.18805002315886984);
-  const Scalar t102 = t100*c5 - (s5*Scalar(4.012042612320519) + t32);
+  const Scalar t95 = t30 - c4*Scalar(0.18805002315886984);
+  const Scalar t96 = t95*c5 - (s5*Scalar(4.012042612320519) + t32);
   // Link 5, inward
-  const Scalar t103 = t101*Scalar(7.7724) + t38*Scalar(15.054);
-  const Scalar t104 = t34*Scalar(20.216) - t102*Scalar(31.0896);
-  const Scalar t105 = t103*c5 - t48;
+  const Scalar t97 = t26*Scalar(7.7724) - s4*Scalar(1.4616) + t38*Scalar(15.054);
+  const Scalar t98 = t34*Scalar(20.216) - t96*Scalar(31.0896);
+  const Scalar t99 = t97*c5 - t48;
   // Link 4, inward
-  const Scalar t106 = t28 - t50*Scalar(10) - t103*s5;
+  const Scalar t100 = t28 - t50*Scalar(10) - t97*s5;
   // Link 3, inward
-  const Scalar t107 = t58 + t105*s4;
-  const Scalar t108 = t104*c4 - t25 - t107*Scalar(4);
+  const Scalar t101 = t58 + t99*s4;
+  const Scalar t102 = t98*c4 - t25 - t101*Scalar(4);
   // Link 1, inward
-  const Scalar t109 = t64*Scalar(4) + t108 + (t65 - t81);
-  const Scalar t110 = t108 + (t61 + t80);
-  const Scalar t111 = t106*Scalar(0.4) + t78 + t52;
-  const Scalar t112 = t104 + t76 + t43;
+  const Scalar t103 = t63*Scalar(4) + t102 + (t64 - t75);
+  const Scalar t104 = t102 + (t60 + t74);
+  const Scalar t105 = t100*Scalar(0.4) + t72 + t52;
+  const Scalar t106 = t43 + (t98 + t70);
   // Link 5, outward
-  const Scalar t113 = t0 - s5;
-  const Scalar t114 = t1 + c5;
-  const Scalar t115 = t113*t114;
-  const Scalar t116 = s4 - t115;
-  const Scalar t117 = (t113*t113) + t36;
-  const Scalar t118 = t114*c4;
-  const Scalar t119 = t118 - t71;
+  const Scalar t107 = t0 - s5;
+  const Scalar t108 = t1 + c5;
+  const Scalar t109 = t107*t108;
+  const Scalar t110 = s4 - t109;
+  const Scalar t111 = (t107*t107) + t36;
+  const Scalar t112 = t108*c4;
+  const Scalar t113 = t112 - t65;
   // Link 5, inward
-  const Scalar t120 = t118*Scalar(0.9377102279805656) - t71*Scalar(0.3771022798056559);
-  const Scalar t121 = t120 + t27;
-  const Scalar t122 = t113*c4 + t2*Scalar(0.1);
-  const Scalar t123 = s4*Scalar(16.054) - t115*Scalar(5.054);
-  const Scalar t124 = t123 + t33*Scalar(31.0896);
-  const Scalar t125 = t116*c5 + t117*s5;
-  const Scalar t126 = t117*c5 - t116*s5;
+  const Scalar t114 = t112*Scalar(0.9377102279805656) - t65*Scalar(0.3771022798056559);
+  const Scalar t115 = t114 + t27;
+  const Scalar t116 = t107*c4 + t2*Scalar(0.1);
+  const Scalar t117 = s4*Scalar(16.054) - t109*Scalar(5.054);
+  const Scalar t118 = t117 + t33*Scalar(31.0896);
+  const Scalar t119 = t110*c5 + t111*s5;
+  const Scalar t120 = t111*c5 - t110*s5;
   // Link 4, inward
-  const Scalar t127 = t122*(s5*Scalar(10));
-  const Scalar t128 = t127 + c4*Scalar(47.5);
-  const Scalar t129 = t128 - t121*(c5*Scalar(16.054));
-  const Scalar t130 = t124 + s4*Scalar(32.5);
-  const Scalar t131 = t122*c5;
-  const Scalar t132 = t29 - t131;
-  const Scalar t133 = t121*(s5*Scalar(1.6054)) - t132;
-  const Scalar t134 = t125*c4 + t119*s4;
-  const Scalar t135 = t119*c4 - t125*s4;
+  const Scalar t121 = t116*(s5*Scalar(10)) + c4*Scalar(47.5);
+  const Scalar t122 = t121 - t115*(c5*Scalar(16.054));
+  const Scalar t123 = t118 + s4*Scalar(32.5);
+  const Scalar t124 = t29 - t116*c5;
+  const Scalar t125 = t115*(s5*Scalar(1.6054)) - t124;
+  const Scalar t126 = t119*c4 + t113*s4;
+  const Scalar t127 = t113*c4 - t119*s4;
   // Link 3, inward
-  const Scalar t136 = Scalar(0.029444357416787054) - t134*Scalar(0.003341862043757506);
-  const Scalar t137 = t126*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t138 = t134*Scalar(31.1832) + t126*Scalar(1.4616);
-  const Scalar t139 = t130*c4 + t25 - t129*s4 + t138;
-  const Scalar t140 = t136*c3 - t137*s3;
-  const Scalar t141 = t136*s3 + t137*c3;
+  const Scalar t128 = Scalar(0.029444357416787054) - t126*Scalar(0.003341862043757506);
+  const Scalar t129 = t120*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t130 = t126*Scalar(31.1832) + t120*Scalar(1.4616);
+  const Scalar t131 = t123*c4 + t25 - t122*s4 + t130;
+  const Scalar t132 = t128*c3 - t129*s3;
+  const Scalar t133 = t128*s3 + t129*c3;
   // Link 1, inward
-  const Scalar t142 = t89 - t141*Scalar(9303.077025);
-  const Scalar t143 = t65 - t139 - t142;
-  const Scalar t144 = t61 - (t139 + t86);
-  const Scalar t145 = t52 - t133;
-  const Scalar t146 = t43 - (t124 + t84);
+  const Scalar t134 = t86 - t133*Scalar(9303.077025);
+  const Scalar t135 = t64 - t131 - t134;
+  const Scalar t136 = t60 - (t131 + t83);
+  const Scalar t137 = t52 - t125;
+  const Scalar t138 = t43 - (t118 + t81);
   // Link 5, outward
-  const Scalar t147 = c4 + Scalar(1);
-  const Scalar t148 = (t147*t147) + t35;
-  const Scalar t149 = t1*t147;
-  const Scalar t150 = t149 + t1;
+  const Scalar t139 = c4 + Scalar(1);
+  const Scalar t140 = (t139*t139) + t35;
+  const Scalar t141 = t1*t139;
+  const Scalar t142 = t141 + t1;
   // Link 5, inward
-  const Scalar t151 = t27 + t149;
-  const Scalar t152 = t151*Scalar(16.054) + (t1*Scalar(6.054) - t149);
-  const Scalar t153 = t0*Scalar(10)*t147 + t0;
-  const Scalar t154 = t44 - t148*s5;
-  const Scalar t155 = t148*c5 + t46;
-  const Scalar t156 = t153*s5;
-  const Scalar t157 = t152*c5 - t156;
+  const Scalar t143 = t141*Scalar(15.054) + t1*Scalar(6.054) + t27*Scalar(16.054);
+  const Scalar t144 = t0*Scalar(10)*t139 + t0;
+  const Scalar t145 = t44 - t140*s5;
+  const Scalar t146 = t140*c5 + t46;
+  const Scalar t147 = t144*s5;
+  const Scalar t148 = t143*c5 - t147;
   // Link 4, inward
-  const Scalar t158 = t153*c5;
-  const Scalar t159 = t152*s5 + (t158 - t28);
-  const Scalar t160 = t154*c4 - t150*s4;
-  const Scalar t161 = t154*s4 + t150*c4;
+  const Scalar t149 = t144*c5;
+  const Scalar t150 = t143*s5 + (t149 - t28);
+  const Scalar t151 = t145*c4 - t142*s4;
+  const Scalar t152 = t145*s4 + t142*c4;
   // Link 3, inward
-  const Scalar t162 = t160*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
-  const Scalar t163 = t155*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t164 = t155*Scalar(1.4616) - t160*Scalar(31.1832);
-  const Scalar t165 = t157*s4 + t164 + t60;
-  const Scalar t166 = t162*c3 - t163*s3;
-  const Scalar t167 = t162*s3 + t163*c3;
-  const Scalar t168 = t167*Scalar(9303.077025);
+  const Scalar t153 = t151*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
+  const Scalar t154 = t146*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t155 = t146*Scalar(1.4616) - t151*Scalar(31.1832);
+  const Scalar t156 = t155 + t148*s4 + t59;
+  const Scalar t157 = t153*c3 - t154*s3;
+  const Scalar t158 = t153*s3 + t154*c3;
+  const Scalar t159 = t158*Scalar(9303.077025);
   // Link 1, inward
-  const Scalar t169 = t168 + (t94 - t165) + t65;
-  const Scalar t170 = t91 - t165 + t61;
-  const Scalar t171 = t52 - t159*Scalar(0.1);
+  const Scalar t160 = t159 + (t90 - t156) + t64;
+  const Scalar t161 = t87 - t156 + t60;
+  const Scalar t162 = t52 - t150*Scalar(0.1);
   // Link 6, outward
-  const Scalar t172 = t1 + Scalar(1);
-  const Scalar t173 = t172*(c4*Scalar(0.062289772019434406));
-  const Scalar t174 = t172*t0;
+  const Scalar t163 = t1 + Scalar(1);
+  const Scalar t164 = t163*(c4*Scalar(0.062289772019434406));
+  const Scalar t165 = t163*t0;
   // Link 5, inward
-  const Scalar t175 = t39 - t173;
-  const Scalar t176 = t41 - t174;
-  const Scalar t177 = t175*(c5*Scalar(16.054)) - t48;
+  const Scalar t166 = t39 - t164;
+  const Scalar t167 = t41 - t165;
+  const Scalar t168 = t166*(c5*Scalar(16.054)) - t48;
   // Link 4, inward
-  const Scalar t178 = t175*(s5*Scalar(1.6054)) - t51;
-  // Link 3, inward
-  const Scalar t179 = t176*c4 - t25 - t177*s4 - t58;
+  const Scalar t169 = t166*(s5*Scalar(1.6054)) - t51;
   // Link 1, inward
-  const Scalar t180 = t179 + t61;
-  const Scalar t181 = t52 - t178;
-  const Scalar t182 = t176 + t43;
-  const Scalar t183 = t182*Scalar(2e-05);
+  const Scalar t170 = t167*c4 - t25 - t168*s4 - t58 + t60;
+  const Scalar t171 = t52 - t169;
+  const Scalar t172 = t167 + t43;
+  const Scalar t173 = t172*Scalar(2e-05);
   // Link 5, inward
-  const Scalar t184 = t120 - s4*Scalar(0.09104273078360534);
-  const Scalar t185 = t123 - t72;
+  const Scalar t174 = t114 - s4*Scalar(0.09104273078360534);
+  const Scalar t175 = t117 - t66;
   // Link 4, inward
-  const Scalar t186 = t128 - t184*(c5*Scalar(16.054));
-  const Scalar t187 = t185 + s4*Scalar(32.5);
-  const Scalar t188 = t184*(s5*Scalar(1.6054)) - t132;
-  const Scalar t189 = t138 + (t187*c4 - t186*s4);
+  const Scalar t176 = t121 - t174*(c5*Scalar(16.054));
+  const Scalar t177 = t175 + s4*Scalar(32.5);
+  const Scalar t178 = t174*(s5*Scalar(1.6054)) - t124;
+  const Scalar t179 = t130 + (t177*c4 - t176*s4);
   // Link 1, inward
-  const Scalar t190 = t142 + (t81 + t189);
-  const Scalar t191 = t80 - t86 - t189;
-  const Scalar t192 = t78 - t188;
-  const Scalar t193 = t76 - t84 - t185;
+  const Scalar t180 = t134 + (t75 + t179);
+  const Scalar t181 = t74 - t83 - t179;
+  const Scalar t182 = t72 - t178;
+  const Scalar t183 = t70 - t81 - t175;
   // Link 5, inward
-  const Scalar t194 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t149*Scalar(15.054);
-  const Scalar t195 = t156 + t194*c5;
+  const Scalar t184 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t141*Scalar(15.054);
+  const Scalar t185 = t147 + t184*c5;
   // Link 4, inward
-  const Scalar t196 = t194*s5 - t158;
-  const Scalar t197 = -(t196*Scalar(0.1) + t29);
-  const Scalar t198 = t164 + (t79 - t195*s4);
+  const Scalar t186 = t184*s5 - t149;
+  const Scalar t187 = -(t186*Scalar(0.1) + t29);
+  const Scalar t188 = t155 + (t73 - t185*s4);
   // Link 1, inward
-  const Scalar t199 = t94 - t198;
-  const Scalar t200 = t81 - (t168 + t199);
-  const Scalar t201 = t91 - t198 + t80;
-  const Scalar t202 = t78 - t197;
+  const Scalar t189 = t188 - t90 - t159 + t75;
+  const Scalar t190 = t87 - t188 + t74;
+  const Scalar t191 = t72 - t187;
   // Link 5, inward
-  const Scalar t203 = t73 - t173;
-  const Scalar t204 = t74 - t174;
-  const Scalar t205 = t203*(c5*Scalar(16.054)) - t48;
+  const Scalar t192 = t67 - t164;
+  const Scalar t193 = t68 - t165;
+  const Scalar t194 = t192*(c5*Scalar(16.054)) - t48;
   // Link 4, inward
-  const Scalar t206 = t203*(s5*Scalar(1.6054)) - t51;
-  const Scalar t207 = t204*c4 - t205*s4 - t58;
+  const Scalar t195 = t192*(s5*Scalar(1.6054)) - t51;
   // Link 1, inward
-  const Scalar t208 = t207 + t80;
-  const Scalar t209 = t208*Scalar(2e-05);
-  const Scalar t210 = t78 - t206;
-  const Scalar t211 = t204 + t76;
-  const Scalar t212 = t211*Scalar(2e-05);
+  const Scalar t196 = t193*c4 - t194*s4 - t58 + t74;
+  const Scalar t197 = t196*Scalar(2e-05);
+  const Scalar t198 = t72 - t195;
+  const Scalar t199 = t193 + t70;
+  const Scalar t200 = t199*Scalar(2e-05);
   // Link 5, outward
-  const Scalar t213 = t83 + Scalar(1);
+  const Scalar t201 = t80 + Scalar(1);
   // Link 5, inward
-  const Scalar t214 = t213*s5 + t82*c5;
-  const Scalar t215 = t213*c5 - t82*s5;
-  const Scalar t216 = (c5*c5)*Scalar(21.108) + t83*Scalar(11);
+  const Scalar t202 = t201*s5 + t79*c5;
+  const Scalar t203 = t201*c5 - t79*s5;
+  const Scalar t204 = (c5*c5)*Scalar(21.108) + t80*Scalar(11);
   // Link 4, inward
-  const Scalar t217 = t214*c4 + t0*Scalar(2);
-  const Scalar t218 = t71*Scalar(2) - t214*s4;
-  const Scalar t219 = t85 - t216*s4 - t215*Scalar(1.4616) - t217*Scalar(31.1832);
+  const Scalar t205 = t202*c4 + t0*Scalar(2);
+  const Scalar t206 = t65*Scalar(2) - t202*s4;
+  const Scalar t207 = t82 - t204*s4 - t203*Scalar(1.4616) - t205*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t220 = t217*c3 + t215*s3;
-  const Scalar t221 = t215*c3 - t217*s3;
+  const Scalar t208 = t205*c3 + t203*s3;
+  const Scalar t209 = t203*c3 - t205*s3;
   // Link 1, inward
-  const Scalar t222 = t89 - t94 - t219 - t221*Scalar(31.0896);
-  const Scalar t223 = t86 - t91 - t219;
+  const Scalar t210 = t86 - t90 - t207 - t209*Scalar(31.0896);
+  const Scalar t211 = t83 - t87 - t207;
   // Link 5, inward
-  const Scalar t224 = s5 - t82*Scalar(5.054);
-  // Link 4, inward
-  const Scalar t225 = t224*c4 - t2*Scalar(31.1832);
+  const Scalar t212 = s5 - t79*Scalar(5.054);
   // Link 1, inward
-  const Scalar t226 = t86 - t225;
-  const Scalar t227 = t84 - t224;
+  const Scalar t213 = t2*Scalar(31.1832) - t212*c4 + t83;
+  const Scalar t214 = t81 - t212;
   // Link 3, outward
-  const Scalar t228 = c23*s23;
-  const Scalar t229 = (c23*c23);
-  const Scalar t230 = t229 - t228*Scalar(33.962364532019706);
-  const Scalar t231 = (s23*s23);
-  const Scalar t232 = t228 - t231*Scalar(33.962364532019706);
-  const Scalar t233 = t229*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
-  const Scalar t234 = t228 + Scalar(0.8096912202380953);
-  const Scalar t235 = t229 - t231;
-  const Scalar t236 = t24*Scalar(0.029444357416787054) + t22;
-  const Scalar t237 = t236*Scalar(9303.077025) + t228*Scalar(7489.3756);
-  const Scalar t238 = t235*Scalar(266.8409625) - t237;
+  const Scalar t215 = c23*s23;
+  const Scalar t216 = (c23*c23);
+  const Scalar t217 = t216 - t215*Scalar(33.962364532019706);
+  const Scalar t218 = (s23*s23);
+  const Scalar t219 = t215 - t218*Scalar(33.962364532019706);
+  const Scalar t220 = t216*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t221 = t215 + Scalar(0.8096912202380953);
+  const Scalar t222 = t216 - t218;
+  const Scalar t223 = t22*Scalar(9303.077025) + t215*Scalar(7489.3756) + t24*Scalar(273.923125);
+  const Scalar t224 = t222*Scalar(266.8409625) - t223;
   // Link 4, outward
-  const Scalar t239 = t228 - t229*Scalar(0.04687139228815516);
-  const Scalar t240 = t239*Scalar(1.0030106530801297) + t22;
-  const Scalar t241 = -t240*Scalar(2.876748834110593);
-  const Scalar t242 = t241*s4 + c4;
-  const Scalar t243 = t242*Scalar(10.8072);
-  const Scalar t244 = c23*Scalar(40)*t4;
-  const Scalar t245 = c23*Scalar(32.5)*t3;
-  const Scalar t246 = t3*Scalar(0.75)*t4;
-  const Scalar t247 = t228*Scalar(0.04701250578971746) - t231*Scalar(1.0030106530801297);
-  const Scalar t248 = t24 - t247;
+  const Scalar t225 = t215 - t216*Scalar(0.04687139228815516);
+  const Scalar t226 = t225*Scalar(1.0030106530801297) + t22;
+  const Scalar t227 = -t226*Scalar(2.876748834110593);
+  const Scalar t228 = t227*s4 + c4;
+  const Scalar t229 = t228*Scalar(10.8072);
+  const Scalar t230 = c23*Scalar(40)*t4;
+  const Scalar t231 = c23*Scalar(32.5)*t3;
+  const Scalar t232 = t3*Scalar(0.75)*t4;
+  const Scalar t233 = t215*Scalar(0.04701250578971746) - t218*Scalar(1.0030106530801297);
+  const Scalar t234 = t24 - t233;
   // Link 5, outward
-  const Scalar t249 = t241*c4 - s4;
-  const Scalar t250 = t249*(c5*Scalar(10.8072)) + t248*(s5*Scalar(31.0896));
-  const Scalar t251 = t10*t7;
-  const Scalar t252 = (t7*t7);
-  const Scalar t253 = (t4*t4);
-  const Scalar t254 = t252 + t253;
-  const Scalar t255 = t10*t4;
-  const Scalar t256 = t255*Scalar(16.054) - t243;
-  const Scalar t257 = t7*t4;
-  const Scalar t258 = t251*Scalar(6.054) - t250;
+  const Scalar t235 = t227*c4 - s4;
+  const Scalar t236 = t235*(c5*Scalar(10.8072)) + t234*(s5*Scalar(31.0896));
+  const Scalar t237 = t10*t7;
+  const Scalar t238 = (t7*t7);
+  const Scalar t239 = (t4*t4);
+  const Scalar t240 = t238 + t239;
+  const Scalar t241 = t10*t4;
+  const Scalar t242 = t241*Scalar(16.054) - t229;
+  const Scalar t243 = t7*t4;
+  const Scalar t244 = t237*Scalar(6.054) - t236;
   // Link 5, inward
-  const Scalar t259 = t255 - t256;
-  const Scalar t260 = t251 - t258;
-  const Scalar t261 = t251*c5;
-  const Scalar t262 = t254*s5 + t261;
-  const Scalar t263 = t251*s5;
-  const Scalar t264 = t254*c5 - t263;
+  const Scalar t245 = t241 - t242;
+  const Scalar t246 = t237 - t244;
+  const Scalar t247 = t237*c5;
+  const Scalar t248 = t240*s5 + t247;
+  const Scalar t249 = t237*s5;
+  const Scalar t250 = t240*c5 - t249;
   // Link 4, inward
-  const Scalar t265 = t257*(s5*Scalar(10));
-  const Scalar t266 = t244 - t265;
-  const Scalar t267 = t259*c5 + t266;
-  const Scalar t268 = t260 + t245;
-  const Scalar t269 = t257*c5;
-  const Scalar t270 = t246 - t269;
-  const Scalar t271 = t259*(s5*Scalar(0.1)) - t270;
-  const Scalar t272 = t262*c4 + t255*s4;
-  const Scalar t273 = t255*c4 - t262*s4;
+  const Scalar t251 = t230 - t243*(s5*Scalar(10));
+  const Scalar t252 = t245*c5 + t251;
+  const Scalar t253 = t246 + t231;
+  const Scalar t254 = t232 - t243*c5;
+  const Scalar t255 = t245*(s5*Scalar(0.1)) - t254;
+  const Scalar t256 = t248*c4 + t241*s4;
+  const Scalar t257 = t241*c4 - t248*s4;
   // Link 3, inward
-  const Scalar t274 = t230 - t272*Scalar(0.11349753694581281);
-  const Scalar t275 = t232 - t264*Scalar(0.11349753694581281);
-  const Scalar t276 = t268*c4;
-  const Scalar t277 = t276 + t238;
-  const Scalar t278 = t272*Scalar(31.1832) + t264*Scalar(1.4616);
-  const Scalar t279 = t267*s4 - t278 + t277;
-  const Scalar t280 = t274*c3 + t275*s3;
-  const Scalar t281 = t275*c3 - t274*s3;
-  const Scalar t282 = t233 - t273;
-  const Scalar t283 = t282*Scalar(31.1832);
-  const Scalar t284 = t268*s4;
-  const Scalar t285 = t267*c4 - t284;
-  const Scalar t286 = t285 + t283;
+  const Scalar t258 = t217 - t256*Scalar(0.11349753694581281);
+  const Scalar t259 = t219 - t250*Scalar(0.11349753694581281);
+  const Scalar t260 = t253*c4 + t224;
+  const Scalar t261 = t256*Scalar(31.1832) + t250*Scalar(1.4616);
+  const Scalar t262 = t252*s4 - t261 + t260;
+  const Scalar t263 = t258*c3 + t259*s3;
+  const Scalar t264 = t259*c3 - t258*s3;
+  const Scalar t265 = t253*s4;
+  const Scalar t266 = t220 - t257;
+  const Scalar t267 = t266*Scalar(31.1832);
+  const Scalar t268 = t252*c4 + t267 - t265;
   // Link 2, inward
-  const Scalar t287 = t281*Scalar(0.0025643344559499676) + t17;
-  const Scalar t288 = t19 - t273*Scalar(0.0013455407854634802);
-  const Scalar t289 = t288 - t280*Scalar(0.0025643344559499676);
-  const Scalar t290 = t279 - t281*Scalar(273.923125);
-  const Scalar t291 = t290*Scalar(0.005634437683119224) - t20;
-  const Scalar t292 = t280*c2 + t281*s2;
-  const Scalar t293 = t13*c2;
-  const Scalar t294 = t15*s2;
-  const Scalar t295 = t293 + t294;
-  const Scalar t296 = t295 - t292*Scalar(0.006685390150147935);
-  const Scalar t297 = t234*(c23*Scalar(0.005089663307681838));
-  const Scalar t298 = t289*c2;
-  const Scalar t299 = t296 - t298;
-  const Scalar t300 = t287*s2;
-  const Scalar t301 = t273*(c23*Scalar(6.325724396690284e-05));
-  const Scalar t302 = t300 - t301;
-  const Scalar t303 = t299 + t302;
-  const Scalar t304 = t286*(s23*Scalar(4.3279449895253725e-05))
-      + (t271*(c23*Scalar(0.00043279449895253724)) - t297) - t303;
+  const Scalar t269 = t264*Scalar(0.0025643344559499676) + t17;
+  const Scalar t270 = t19 - t257*Scalar(0.0013455407854634802) - t263*Scalar(0.0025643344559499676);
+  const Scalar t271 = t262 - t264*Scalar(273.923125);
+  const Scalar t272 = t271*Scalar(0.005634437683119224) - t20;
+  const Scalar t273 = t221*(c23*Scalar(0.005089663307681838));
+  const Scalar t274 = t263*c2 + t264*s2;
+  const Scalar t275 = t13*c2 + t15*s2;
+  const Scalar t276 = t269*s2 + (t275 - t257*(c23*Scalar(6.325724396690284e-05)))
+      - (t270*c2 + t274*Scalar(0.006685390150147935));
+  const Scalar t277 = t268*(s23*Scalar(4.3279449895253725e-05))
+      + (t255*(c23*Scalar(0.00043279449895253724)) - t273) - t276;
   // Link 3, inward
-  const Scalar t305 = t62*Scalar(64.72554568087078) + t54;
-  const Scalar t306 = t43*s4;
-  const Scalar t307 = Scalar(117.6) - t306 + t55 - t49*c4;
+  const Scalar t278 = t61*Scalar(64.72554568087078) + t54;
+  const Scalar t279 = t43*s4;
+  const Scalar t280 = Scalar(117.6) - t279 + t55 - t49*c4;
   // Link 2, inward
-  const Scalar t308 = Scalar(193.06175588865096) - t64;
-  const Scalar t309 = Scalar(188.09462489063867) - t305;
-  const Scalar t310 = t308*s2;
-  const Scalar t311 = t307*(s23*Scalar(0.1)) + t52*c23;
-  const Scalar t312 = t55*(c23*Scalar(0.0015076228799391167));
-  const Scalar t313 = t309*c2;
-  const Scalar t314 = t313 + t312;
-  const Scalar t315 = t70 - t314;
-  const Scalar t316 = -(t315*Scalar(3.10896) + (t310*Scalar(0.021630384437239462) + t311));
+  const Scalar t281 = Scalar(193.06175588865096) - t63;
+  const Scalar t282 = Scalar(188.09462489063867) - t278;
+  const Scalar t283 = t280*(s23*Scalar(0.1)) + t52*c23;
+  const Scalar t284 = t55*(c23*Scalar(0.0015076228799391167));
+  const Scalar t285 = c2*Scalar(743.1956064085739) - s2*Scalar(20.442044928207505);
+  const Scalar t286 = t285 - t284 - t282*c2 - t78;
+  const Scalar t287 = -(t286*Scalar(3.10896) + (t281*(s2*Scalar(0.021630384437239462)) + t283));
   // Link 3, inward
-  const Scalar t317 = t76*s4;
-  const Scalar t318 = t55 + (Scalar(117.6) - t317) - t77*c4;
+  const Scalar t288 = t70*s4;
+  const Scalar t289 = t55 + (Scalar(117.6) - t288) - t71*c4;
   // Link 2, inward
-  const Scalar t319 = t66 + t312;
-  const Scalar t320 = t305*c2;
-  const Scalar t321 = t68 - t320;
-  const Scalar t322 = t321 + t319;
-  const Scalar t323 = t318*(s23*Scalar(0.03216509700993258)) + t78*(c23*Scalar(0.3216509700993258))
-      - t322;
+  const Scalar t290 = t76 + t284;
+  const Scalar t291 = t290 - t278*c2 + t78;
+  const Scalar t292 = t289*(s23*Scalar(0.03216509700993258)) + t72*(c23*Scalar(0.3216509700993258))
+      - t291;
   // Link 3, inward
-  const Scalar t324 = t87*Scalar(0.21630384437239464) + t1;
-  const Scalar t325 = t84*s4;
-  const Scalar t326 = t325 - t1*Scalar(31.1832);
+  const Scalar t293 = t84*Scalar(0.21630384437239464) + t1;
+  const Scalar t294 = t81*s4;
+  const Scalar t295 = t294 - t1*Scalar(31.1832);
   // Link 2, inward
-  const Scalar t327 = c23*Scalar(0.04701250578971746)*t1;
-  const Scalar t328 = t324*c2 - t326*(s23*Scalar(0.03216509700993258))
-      + (t90*Scalar(0.3476146364057434) - (t87*(c2*Scalar(0.563918480778138)) + t327));
+  const Scalar t296 = c23*Scalar(0.04701250578971746)*t1;
+  const Scalar t297 = t295*s23;
+  const Scalar t298 = t293*c2
+      + (t85*(s2*Scalar(0.3476146364057434)) - (t84*(c2*Scalar(0.563918480778138)) + t296))
+      - t297*Scalar(0.03216509700993258);
   // Link 3, inward
-  const Scalar t329 = t92*Scalar(0.21630384437239464) + t1;
+  const Scalar t299 = t88*Scalar(0.21630384437239464) + t1;
   // Link 2, inward
-  const Scalar t330 = s23*Scalar(1.0030106530801297)*t1 - t327 - t92*(c2*Scalar(0.563918480778138))
-      - t95*Scalar(0.3476146364057434) + t329*c2;
+  const Scalar t300 = s23*Scalar(1.0030106530801297)*t1;
+  const Scalar t301 = t299*c2
+      + (t300 - t296 - t88*(c2*Scalar(0.563918480778138)) - t89*(s2*Scalar(0.3476146364057434)));
   // Link 4, outward
-  const Scalar t331 = t3 - s4;
-  const Scalar t332 = t4 + c4;
-  const Scalar t333 = c23*c4;
-  const Scalar t334 = c23*s4;
-  const Scalar t335 = Scalar(0.02343569614407758) - t239*Scalar(0.5)
-      + t97*Scalar(0.49849919187254677);
-  const Scalar t336 = t332*(c23*Scalar(2.4915908807773763)) - t333*Scalar(0.4671732901457581);
-  const Scalar t337 = t331*(c23*Scalar(2.0244175906316184));
-  const Scalar t338 = s23*Scalar(4) - t331*Scalar(0.75)*t332;
+  const Scalar t302 = t3 - s4;
+  const Scalar t303 = t4 + c4;
+  const Scalar t304 = c23*c4;
+  const Scalar t305 = c23*s4;
+  const Scalar t306 = Scalar(0.02343569614407758) - t225*Scalar(0.5)
+      + t92*Scalar(0.49849919187254677);
+  const Scalar t307 = t302*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t339 = t331*c5 + t6;
-  const Scalar t340 = t9 - t331*s5;
-  const Scalar t341 = t333*c5 - s23*s5;
-  const Scalar t342 = Scalar(1.0030106530801297) - t247 + t98;
-  const Scalar t343 = t4*Scalar(0.04687139228815516) + t334;
-  const Scalar t344 = t335*c4 + (t343 - t99*s4);
-  const Scalar t345 = t339*t340;
-  const Scalar t346 = t334 - t345;
-  const Scalar t347 = (t339*t339) + (t332*t332);
-  const Scalar t348 = t340*t332;
-  const Scalar t349 = t348 + t341;
-  const Scalar t350 = t3*Scalar(0.04687139228815516) + t333;
-  const Scalar t351 = t350 - t99*c4 - t335*s4;
-  const Scalar t352 = t344*c5 + t342*(s5*Scalar(0.49849919187254677));
+  const Scalar t308 = t302*c5 + t6;
+  const Scalar t309 = t9 - t302*s5;
+  const Scalar t310 = t304*c5 - s23*s5;
+  const Scalar t311 = Scalar(1.0030106530801297) - t233 + t93;
+  const Scalar t312 = t4*Scalar(0.04687139228815516) + t305;
+  const Scalar t313 = t306*c4 + (t312 - t94*s4);
+  const Scalar t314 = t308*t309;
+  const Scalar t315 = t305 - t314;
+  const Scalar t316 = (t308*t308) + (t303*t303);
+  const Scalar t317 = t309*t303;
+  const Scalar t318 = t317 + t310;
+  const Scalar t319 = t3*Scalar(0.04687139228815516) + t304;
+  const Scalar t320 = t319 - t94*c4 - t306*s4;
   // Link 6, outward
-  const Scalar t353 = t333*s5 + c5*s23;
+  const Scalar t321 = t304*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t354 = t348*Scalar(0.9377102279805656) + t341*Scalar(0.3771022798056559);
-  const Scalar t355 = t351*Scalar(3.884788837672854) + t354;
-  const Scalar t356 = t339*t332 + t353*Scalar(0.1);
-  const Scalar t357 = t334 - t345*Scalar(0.3148125077862215);
-  const Scalar t358 = t352*Scalar(3.884788837672854) + t357;
-  const Scalar t359 = t346*c5 - t347*s5;
-  const Scalar t360 = t346*s5 + t347*c5;
+  const Scalar t322 = t317*Scalar(0.9377102279805656) + t310*Scalar(0.3771022798056559);
+  const Scalar t323 = t320*Scalar(3.884788837672854) + t322;
+  const Scalar t324 = t308*t303 + t321*Scalar(0.1);
+  const Scalar t325 = t305 - t314*Scalar(0.3148125077862215);
+  const Scalar t326 = t313*(c5*Scalar(3.884788837672854))
+      + (t325 + t311*(s5*Scalar(1.936564096175408)));
+  const Scalar t327 = t315*c5 - t316*s5;
+  const Scalar t328 = t315*s5 + t316*c5;
   // Link 4, inward
-  const Scalar t361 = t356*(s5*Scalar(0.6228977201943441));
-  const Scalar t362 = t336 - t361;
-  const Scalar t363 = t355*c5 - t362;
-  const Scalar t364 = t358 + t337;
-  const Scalar t365 = t356*c5;
-  const Scalar t366 = t365 + t338;
-  const Scalar t367 = t366 - t355*(s5*Scalar(1.6054));
-  const Scalar t368 = t359*c4 - t349*s4;
-  const Scalar t369 = t359*s4 + t349*c4;
-  const Scalar t370 = t369*Scalar(1.942394418836427);
+  const Scalar t329 = t303*(c23*Scalar(2.4915908807773763)) - t304*Scalar(0.4671732901457581)
+      - t324*(s5*Scalar(0.6228977201943441));
+  const Scalar t330 = t323*c5 - t329;
+  const Scalar t331 = t326 + t307;
+  const Scalar t332 = t324*c5 + (s23*Scalar(4) - t302*Scalar(0.75)*t303);
+  const Scalar t333 = t332 - t323*(s5*Scalar(1.6054));
+  const Scalar t334 = t327*c4 - t318*s4;
   // Link 3, inward
-  const Scalar t371 = t368*Scalar(0.003341862043757506)
-      + (t230*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
-  const Scalar t372 = t360*Scalar(0.003341862043757506)
-      + (Scalar(1) - t232*Scalar(0.029444357416787054));
-  const Scalar t373 = t360 - t368*Scalar(21.334975369458128);
-  const Scalar t374 = t229 - t373*Scalar(0.005477419906997975);
-  const Scalar t375 = t231 - t374;
-  const Scalar t376 = t364*c4 - t363*s4;
-  const Scalar t377 = t97*Scalar(9303.077025) - t228*Scalar(7489.3756) - t98*Scalar(273.923125)
-      - t375*Scalar(266.8409625) + t376*Scalar(16.054);
-  const Scalar t378 = t371*c3 - t372*s3;
-  const Scalar t379 = t378*Scalar(0.22705165731809812);
-  const Scalar t380 = t371*s3 + t372*c3;
-  const Scalar t381 = t380*Scalar(9303.077025);
-  const Scalar t382 = t379*Scalar(0.3835728952772074)
-      + (t370*Scalar(0.0006927227407652425) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
-  const Scalar t383 = s23*Scalar(0.6338150294297488) + c23;
-  const Scalar t384 = t370 - t228*Scalar(156.28460841212632);
-  const Scalar t385 = t384*Scalar(0.0752473331794043) + t383*Scalar(53.3681925);
-  const Scalar t386 = t385 + (t367 - t99*Scalar(54.9495625));
-  const Scalar t387 = s23*Scalar(0.03484244220149716) + c23;
-  const Scalar t388 = t370 + t387*Scalar(954.0928631493708);
-  const Scalar t389 = t363*c4 + t388 + t364*s4;
-  const Scalar t390 = t389 + (t231*Scalar(7.325277189485487) - t99*Scalar(1162.462359848013));
+  const Scalar t335 = t334*Scalar(0.003341862043757506)
+      + (t217*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
+  const Scalar t336 = t328*Scalar(0.003341862043757506)
+      + (Scalar(1) - t219*Scalar(0.029444357416787054));
+  const Scalar t337 = t328*Scalar(0.005477419906997975) + (t218 - t216)
+      - t334*Scalar(0.11686061880398142);
+  const Scalar t338 = t331*c4 - t330*s4;
+  const Scalar t339 = t338*Scalar(16.054)
+      + (t92*Scalar(9303.077025) - t215*Scalar(7489.3756) - t93*Scalar(273.923125) - t337*Scalar(266.8409625));
+  const Scalar t340 = t335*c3 - t336*s3;
+  const Scalar t341 = t340*Scalar(0.22705165731809812);
+  const Scalar t342 = t335*s3 + t336*c3;
+  const Scalar t343 = t342*Scalar(9303.077025);
+  const Scalar t344 = t327*s4 + t318*c4;
+  const Scalar t345 = t341*Scalar(0.3835728952772074)
+      + (t344*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t346 = t344*Scalar(0.14616)
+      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t215*Scalar(11.76));
+  const Scalar t347 = t333 - t94*Scalar(54.9495625) + t346;
+  const Scalar t348 = t344*Scalar(1.942394418836427)
+      + (c23*Scalar(954.0928631493708) + s23*Scalar(33.242925439142894));
+  const Scalar t349 = t330*c4 + t348
+      + (t331*s4 + (t218*Scalar(7.325277189485487) - t94*Scalar(1162.462359848013)));
   // Link 1, inward
-  const Scalar t391 = t382
-      + (t13 - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509)) + t18*Scalar(0.0018073498276257956) - t379);
-  const Scalar t392 = t16*Scalar(0.0018073498276257956)
+  const Scalar t350 = t345
+      + (t13 - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509)) + t18*Scalar(0.0018073498276257956) - t341);
+  const Scalar t351 = t16*Scalar(0.0018073498276257956)
       - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t15)
-      - t381*Scalar(1.5044570239179212e-05);
-  const Scalar t393 = t386*c23 - t316;
-  const Scalar t394 = t392*s2 - t390*(s23*Scalar(0.0006948082886184033)) - t391*c2 - t304
-      + t393*Scalar(0.00043279449895253724);
-  const Scalar t395 = t291 + t20;
-  const Scalar t396 = t377 + (t381 + t65) - t395*Scalar(177.48);
-  const Scalar t397 = t377 + (t61 - t279);
-  const Scalar t398 = t367 + t52 - t271;
-  const Scalar t399 = t358*Scalar(16.054) + (t43 - t260);
+      - t343*Scalar(1.5044570239179212e-05);
+  const Scalar t352 = t347*c23 - t287;
+  const Scalar t353 = t351*s2 - t349*(s23*Scalar(0.0006948082886184033)) - (t277 + t350*c2)
+      + t352*Scalar(0.00043279449895253724);
+  const Scalar t354 = t272 + t20;
+  const Scalar t355 = t339 + (t343 + t64) - t354*Scalar(177.48);
+  const Scalar t356 = t60 - t262 + t339;
+  const Scalar t357 = t333 + t52 - t255;
+  const Scalar t358 = t326*Scalar(16.054) + t43 - t246;
   // Link 4, outward
-  const Scalar t400 = Scalar(0.02343569614407758) - t240*Scalar(0.49849919187254677);
+  const Scalar t359 = Scalar(0.02343569614407758) - t226*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t401 = t248 + Scalar(1.0030106530801297);
-  const Scalar t402 = t400*c4 + (t343 - s4*Scalar(0.17328561533133224));
-  const Scalar t403 = t350 - c4*Scalar(0.17328561533133224) - t400*s4;
-  const Scalar t404 = t402*c5 + t401*(s5*Scalar(0.49849919187254677));
+  const Scalar t360 = t234 + Scalar(1.0030106530801297);
+  const Scalar t361 = t359*c4 + (t312 - s4*Scalar(0.17328561533133224));
+  const Scalar t362 = t319 - c4*Scalar(0.17328561533133224) - t359*s4;
   // Link 5, inward
-  const Scalar t405 = t403*Scalar(3.884788837672854) + t354;
-  const Scalar t406 = t404*Scalar(3.884788837672854) + t357;
+  const Scalar t363 = t362*Scalar(3.884788837672854) + t322;
+  const Scalar t364 = t361*(c5*Scalar(3.884788837672854))
+      + (t325 + t360*(s5*Scalar(1.936564096175408)));
   // Link 4, inward
-  const Scalar t407 = t405*c5 - t362;
-  const Scalar t408 = t406 + t337;
-  const Scalar t409 = t366 - t405*(s5*Scalar(1.6054));
+  const Scalar t365 = t363*c5 - t329;
+  const Scalar t366 = t364 + t307;
+  const Scalar t367 = t332 - t363*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t410 = t408*c4 - t407*s4;
-  const Scalar t411 = t410*Scalar(16.054) - (t375*Scalar(266.8409625) + t237);
-  const Scalar t412 = Scalar(9.52196875) - t409 - t385;
-  const Scalar t413 = t229*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t388 - t407*c4
-      - t408*s4;
-  const Scalar t414 = t381*s2;
+  const Scalar t368 = t366*c4 - t365*s4;
+  const Scalar t369 = t368*Scalar(16.054) - (t337*Scalar(266.8409625) + t223);
+  const Scalar t370 = Scalar(9.52196875) - t346 - t367;
+  const Scalar t371 = t216*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t348 - t366*s4
+      - t365*c4;
   // Link 1, inward
-  const Scalar t415 = t19*c2;
-  const Scalar t416 = t17*s2;
-  const Scalar t417 = t415 - t416;
-  const Scalar t418 = t379 - t382;
-  const Scalar t419 = t418*c2 - t295 - t304;
-  const Scalar t420 = t419 + t417;
-  const Scalar t421 = t420*Scalar(743.1956064085739)
-      + (t323 - t414*Scalar(0.011181058502063178) + (t413*(s23*Scalar(0.5163784673974576)) - t412*(c23*Scalar(0.3216509700993258))));
-  const Scalar t422 = t381 - t81 - t290 + t411;
-  const Scalar t423 = t411 + (t80 - t279);
-  const Scalar t424 = t78 - t271 + t409;
-  const Scalar t425 = t406*Scalar(16.054) + (t76 - t260);
+  const Scalar t372 = t341 - t345;
+  const Scalar t373 = t19*c2 - t17*s2;
+  const Scalar t374 = t373 - t275 - t277 + t372*c2;
+  const Scalar t375 = t374*Scalar(743.1956064085739)
+      + (t292 + t371*(s23*Scalar(0.5163784673974576)) - (t343*(s2*Scalar(0.011181058502063178)) + t370*(c23*Scalar(0.3216509700993258))));
+  const Scalar t376 = t343 - t75 - t271 + t369;
+  const Scalar t377 = t369 + (t74 - t262);
+  const Scalar t378 = t72 - t255 + t367;
+  const Scalar t379 = t70 - t246 + t364*Scalar(16.054);
   // Link 4, outward
-  const Scalar t426 = c23 + Scalar(1);
+  const Scalar t380 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t427 = t426*s5 + t5;
-  const Scalar t428 = t426*c5 - t8;
-  const Scalar t429 = t4*c5;
-  const Scalar t430 = t427*t428;
-  const Scalar t431 = t3 - t430;
-  const Scalar t432 = (t427*t427) + t253;
-  const Scalar t433 = t428*t4;
-  const Scalar t434 = t433 - t429;
+  const Scalar t381 = t380*s5 + t5;
+  const Scalar t382 = t380*c5 - t8;
+  const Scalar t383 = t4*c5;
+  const Scalar t384 = t381*t382;
+  const Scalar t385 = t3 - t384;
+  const Scalar t386 = (t381*t381) + t239;
+  const Scalar t387 = t382*t4;
+  const Scalar t388 = t387 - t383;
   // Link 6, outward
-  const Scalar t435 = s5*Scalar(2e-05)*t4;
+  const Scalar t389 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t436 = t433*Scalar(1.5054) - t429*Scalar(0.6054) - t243*Scalar(0.1);
-  const Scalar t437 = t427*t4 - t435*Scalar(5000);
-  const Scalar t438 = t250 + (t3*Scalar(16.054) - t430*Scalar(5.054));
-  const Scalar t439 = t431*c5 - t432*s5;
-  const Scalar t440 = t431*s5 + t432*c5;
+  const Scalar t390 = t387*Scalar(1.5054) - t383*Scalar(0.6054) - t229*Scalar(0.1);
+  const Scalar t391 = t381*t4 - t389*Scalar(5000);
+  const Scalar t392 = t236 + (t3*Scalar(16.054) - t384*Scalar(5.054));
+  const Scalar t393 = t385*c5 - t386*s5;
+  const Scalar t394 = t385*s5 + t386*c5;
   // Link 4, inward
-  const Scalar t441 = t436*c5 + (t437*s5 - (t4*Scalar(4)*t426 + t4*Scalar(0.75)));
-  const Scalar t442 = t438 + t3*Scalar(32.5)*t426;
-  const Scalar t443 = t437*c5 - t246 - t436*s5;
-  const Scalar t444 = t439*c4 - t434*s4;
-  const Scalar t445 = t439*s4 + t434*c4;
+  const Scalar t395 = t390*c5 + (t391*s5 - (t380*Scalar(4)*t4 + t4*Scalar(0.75)));
+  const Scalar t396 = t392 + t3*Scalar(32.5)*t380;
+  const Scalar t397 = t391*c5 - t232 - t390*s5;
+  const Scalar t398 = t393*c4 - t388*s4;
+  const Scalar t399 = t393*s4 + t388*c4;
   // Link 3, inward
-  const Scalar t446 = t444*Scalar(0.11349753694581281) + t230;
-  const Scalar t447 = t232 - t440*Scalar(0.11349753694581281);
-  const Scalar t448 = t442*c4 + (t444*Scalar(31.1832) + (t238 - t440*Scalar(1.4616)))
-      - t441*(s4*Scalar(10));
-  const Scalar t449 = t446*c3 + t447*s3;
-  const Scalar t450 = t447*c3 - t446*s3;
-  const Scalar t451 = t233 - t445;
-  const Scalar t452 = t441*c4 + (t442*(s4*Scalar(0.1)) - t451*Scalar(3.11832));
-  const Scalar t453 = t449*c2;
-  const Scalar t454 = t450*s2;
+  const Scalar t400 = t398*Scalar(0.11349753694581281) + t217;
+  const Scalar t401 = t219 - t394*Scalar(0.11349753694581281);
+  const Scalar t402 = t396*c4 + (t398*Scalar(31.1832) + (t224 - t394*Scalar(1.4616)))
+      - t395*(s4*Scalar(10));
+  const Scalar t403 = t400*c3 + t401*s3;
+  const Scalar t404 = t401*c3 - t400*s3;
+  const Scalar t405 = t220 - t399;
+  const Scalar t406 = t395*c4 + (t396*(s4*Scalar(0.1)) - t405*Scalar(3.11832));
   // Link 2, inward
-  const Scalar t455 = t453 + t454;
+  const Scalar t407 = t403*c2 + t404*s2;
   // Link 1, inward
-  const Scalar t456 = t443 + t445*Scalar(0.14616);
-  const Scalar t457 = t456*c23 - t452*s23;
-  const Scalar t458 = t304 + t297;
-  const Scalar t459 = t458 - t417;
-  const Scalar t460 = t459 + t295;
-  const Scalar t461 = t457*Scalar(0.3216509700993258)
-      + (t455*Scalar(3.062750485692965) - (t445*c2 + t328)) - t460*Scalar(743.1956064085739);
-  const Scalar t462 = t448 - (t450*Scalar(273.923125) + t89) - t290;
-  const Scalar t463 = t279 + (t86 - t448);
-  const Scalar t464 = t271 - t443;
-  const Scalar t465 = t260 + (t84 - t438);
+  const Scalar t408 = t397 + t399*Scalar(0.14616);
+  const Scalar t409 = t408*c23 - t406*s23;
+  const Scalar t410 = t277 + t273;
+  const Scalar t411 = t410 + (t275 - t373);
+  const Scalar t412 = t409*Scalar(0.3216509700993258)
+      + (t407*Scalar(3.062750485692965) - (t399*c2 + t298)) - t411*Scalar(743.1956064085739);
+  const Scalar t413 = t402 - (t404*Scalar(273.923125) + t86) - t271;
+  const Scalar t414 = t262 + (t83 - t402);
+  const Scalar t415 = t255 - t397;
+  const Scalar t416 = t246 + (t81 - t392);
   // Link 5, outward
-  const Scalar t466 = t4 + Scalar(1);
-  const Scalar t467 = t252 + (t466*t466);
-  const Scalar t468 = t10*t466;
-  const Scalar t469 = t468 + t10;
+  const Scalar t417 = t4 + Scalar(1);
+  const Scalar t418 = t238 + (t417*t417);
+  const Scalar t419 = t10*t417;
+  const Scalar t420 = t419 + t10;
   // Link 5, inward
-  const Scalar t470 = t468*Scalar(15.054) + t10*Scalar(6.054) - t243;
-  const Scalar t471 = t466*Scalar(10)*t7 + t7;
-  const Scalar t472 = t467*s5 + t261;
-  const Scalar t473 = t467*c5 - t263;
+  const Scalar t421 = t419*Scalar(15.054) + t10*Scalar(6.054) - t229;
+  const Scalar t422 = t417*Scalar(10)*t7 + t7;
+  const Scalar t423 = t418*s5 + t247;
+  const Scalar t424 = t418*c5 - t249;
   // Link 4, inward
-  const Scalar t474 = t471*s5 - t244;
-  const Scalar t475 = t470*c5 + t474;
-  const Scalar t476 = t471*c5 - t470*s5;
-  const Scalar t477 = t476*Scalar(0.1) - t246;
-  const Scalar t478 = t472*c4 + t469*s4;
-  const Scalar t479 = t469*c4 - t472*s4;
+  const Scalar t425 = t421*c5 + (t422*s5 - t230);
+  const Scalar t426 = t422*c5 - t421*s5;
+  const Scalar t427 = t426*Scalar(0.1) - t232;
+  const Scalar t428 = t423*c4 + t420*s4;
+  const Scalar t429 = t420*c4 - t423*s4;
   // Link 3, inward
-  const Scalar t480 = t230 - t478*Scalar(0.11349753694581281);
-  const Scalar t481 = t232 - t473*Scalar(0.11349753694581281);
-  const Scalar t482 = t277 - (t475*s4 + (t478*Scalar(31.1832) + t473*Scalar(1.4616)));
-  const Scalar t483 = t480*c3 + t481*s3;
-  const Scalar t484 = t481*c3 - t480*s3;
-  const Scalar t485 = t284 + t475*c4;
-  const Scalar t486 = t233 - t479;
-  const Scalar t487 = t485 - t486*Scalar(31.1832);
-  const Scalar t488 = t483*c2;
-  const Scalar t489 = t484*s2;
+  const Scalar t430 = t217 - t428*Scalar(0.11349753694581281);
+  const Scalar t431 = t219 - t424*Scalar(0.11349753694581281);
+  const Scalar t432 = t260 - (t425*s4 + (t428*Scalar(31.1832) + t424*Scalar(1.4616)));
+  const Scalar t433 = t430*c3 + t431*s3;
+  const Scalar t434 = t431*c3 - t430*s3;
+  const Scalar t435 = t220 - t429;
+  const Scalar t436 = t265 + (t425*c4 - t435*Scalar(31.1832));
   // Link 2, inward
-  const Scalar t490 = t488 + t489;
+  const Scalar t437 = t433*c2 + t434*s2;
   // Link 1, inward
-  const Scalar t491 = t477 + t479*Scalar(0.14616);
-  const Scalar t492 = t491*(c23*Scalar(0.3216509700993258)) - t487*(s23*Scalar(0.03216509700993258))
-      + (t490*Scalar(3.062750485692965) - (t479*c2 + t330)) - t460*Scalar(743.1956064085739);
-  const Scalar t493 = t482 + (t94 - t484*Scalar(273.923125)) - t290;
-  const Scalar t494 = t91 - t279;
-  const Scalar t495 = t494 + t482;
-  const Scalar t496 = t495*Scalar(2e-05);
-  const Scalar t497 = t271 - t477;
-  const Scalar t498 = t497*Scalar(0.0002);
+  const Scalar t438 = t427 + t429*Scalar(0.14616);
+  const Scalar t439 = t437*Scalar(3.062750485692965) + t438*(c23*Scalar(0.3216509700993258))
+      - (t436*(s23*Scalar(0.03216509700993258)) + (t429*c2 + t301))
+      - t411*Scalar(743.1956064085739);
+  const Scalar t440 = t432 + (t90 - t434*Scalar(273.923125)) - t271;
+  const Scalar t441 = t87 - t262 + t432;
+  const Scalar t442 = t441*Scalar(2e-05);
+  const Scalar t443 = t255 - t427;
+  const Scalar t444 = t443*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t499 = t10 + Scalar(1);
+  const Scalar t445 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t500 = t499*t4 - t256;
-  const Scalar t501 = t499*t7 - t258;
+  const Scalar t446 = t445*t4 - t242;
+  const Scalar t447 = t445*t7 - t244;
   // Link 4, inward
-  const Scalar t502 = t500*c5 + t266;
-  const Scalar t503 = t501 + t245;
-  const Scalar t504 = t500*(s5*Scalar(0.1)) - t270;
+  const Scalar t448 = t446*c5 + t251;
+  const Scalar t449 = t447 + t231;
+  const Scalar t450 = t446*(s5*Scalar(0.1)) - t254;
   // Link 3, inward
-  const Scalar t505 = t502*s4 + t503*c4;
-  const Scalar t506 = t505 + (t238 - t278);
-  const Scalar t507 = t502*c4 + t283 - t503*s4;
+  const Scalar t451 = t448*c4 + t267 - t449*s4;
   // Link 1, inward
-  const Scalar t508 = t507*(s23*Scalar(4.3279449895253725e-05))
-      + t504*(c23*Scalar(0.00043279449895253724)) - t303 - t458;
-  const Scalar t509 = t279 - t506;
-  const Scalar t510 = t271 - t504;
-  const Scalar t511 = t260 - t501;
+  const Scalar t452 = t451*(s23*Scalar(4.3279449895253725e-05))
+      + t450*(c23*Scalar(0.00043279449895253724)) - t276 - t410;
+  const Scalar t453 = t261 - t224 - t448*s4 - t449*c4 + t262;
+  const Scalar t454 = t255 - t450;
+  const Scalar t455 = t246 - t447;
   // Link 3, inward
-  const Scalar t512 = t104*(s4*Scalar(0.25)) + Scalar(117.6) + t105*c4 + t55;
+  const Scalar t456 = t55 + t99*c4 + (t98*(s4*Scalar(0.25)) + Scalar(117.6));
+  // Link 1, inward
+  const Scalar t457 = t287*Scalar(0.3216509700993258)
+      + (s2*Scalar(1.3432144511347845) - c2*Scalar(188.09462489063867));
+  const Scalar t458 = t100*c23 - t456*s23;
+  const Scalar t459 = t78 + t290;
+  const Scalar t460 = t292
+      + (t458*Scalar(0.12866038803973032) - (t55*(c2*Scalar(0.1282741989276277)) + t285) - t77*Scalar(1.5342915811088296))
+      + t459*Scalar(4) - t457;
+  // Link 3, inward
+  const Scalar t461 = t132*Scalar(64.72554568087078) + t127;
+  const Scalar t462 = Scalar(117.6) - t123*s4 - t122*c4 + t127*Scalar(31.1832);
+  // Link 1, inward
+  const Scalar t463 = t133*s2;
+  const Scalar t464 = t463 - t132*c2;
+  const Scalar t465 = -t464*Scalar(168.74379414659563);
+  const Scalar t466 = t298 - t127*(c23*Scalar(0.04701250578971746)) - t463*Scalar(64.72554568087078)
+      + t461*c2;
+  const Scalar t467 = t465
+      - (t462*(s23*Scalar(0.03216509700993258)) + (t125*(c23*Scalar(0.3216509700993258)) + t285))
+      - t466 - t457;
+  // Link 3, inward
+  const Scalar t468 = t157*Scalar(64.72554568087078) + t152;
+  const Scalar t469 = t148*c4 + Scalar(117.6) + (t152*Scalar(31.1832) - t279);
+  // Link 1, inward
+  const Scalar t470 = t159*(s2*Scalar(0.01813849263992261));
+  const Scalar t471 = t157*(c2*Scalar(168.74379414659563)) - t470;
+  const Scalar t472 = t468*c2 + (t301 - t152*(c23*Scalar(0.04701250578971746)))
+      - t470*Scalar(0.3835728952772074);
+  const Scalar t473 = t469*s23 + t150*c23;
+  const Scalar t474 = t471 - (t473*Scalar(0.03216509700993258) + t285) - t472 - t457;
+  // Link 3, inward
+  const Scalar t475 = t167*s4 + Scalar(117.6) + (t168*c4 + t55);
+  // Link 1, inward
+  const Scalar t476 = t169*c23 - t283;
+  const Scalar t477 = -(t476*Scalar(0.3216509700993258) + t475*(s23*Scalar(0.03216509700993258)));
+  // Link 3, inward
+  const Scalar t478 = t176*c4 + t177*s4;
+  const Scalar t479 = t127*Scalar(1.0030106530801297) + Scalar(3.7826154083680716)
+      - t478*Scalar(0.03216509700993258);
+  // Link 1, inward
+  const Scalar t480 = t466 + (t479*s23 + t178*(c23*Scalar(0.3216509700993258)) - t465) - t292;
+  // Link 3, inward
+  const Scalar t481 = Scalar(117.6) - t288 - t185*c4 + t152*Scalar(31.1832);
+  // Link 1, inward
+  const Scalar t482 = t472
+      + (t481*(s23*Scalar(0.03216509700993258)) + t187*(c23*Scalar(0.3216509700993258)) - t471)
+      - t292;
+  // Link 3, inward
+  const Scalar t483 = t193*s4 + Scalar(117.6) + t194*c4 + t55;
+  // Link 1, inward
+  const Scalar t484 = t483*(s23*Scalar(0.03216509700993258)) + t195*(c23*Scalar(0.3216509700993258))
+      - t291 - t292;
+  // Link 3, inward
+  const Scalar t485 = t206*Scalar(31.1832) + (t204*c4 + t294);
   // Link 2, inward
-  const Scalar t513 = t69 - t68*Scalar(4);
+  const Scalar t486 = t208*c2 + t209*s2;
   // Link 1, inward
-  const Scalar t514 = c2 - s2*Scalar(0.007141163400685967);
-  const Scalar t515 = t316*Scalar(0.3216509700993258) - t514*Scalar(188.09462489063867);
-  const Scalar t516 = t106*c23 - t512*s23;
-  const Scalar t517 = t319*Scalar(4)
-      + (t516*Scalar(0.12866038803973032) - t55*(c2*Scalar(0.1282741989276277)) - t67*Scalar(1.5342915811088296))
-      - t513 + t323 - t515;
+  const Scalar t487 = t79*Scalar(6.915708812260537) - t206;
+  const Scalar t488 = t206*c2 + t298 + t301 + t487*(c23*Scalar(0.04701250578971746))
+      + t485*(s23*Scalar(0.03216509700993258)) + t486*Scalar(0.3476146364057434);
   // Link 3, inward
-  const Scalar t518 = t140*Scalar(64.72554568087078) + t135;
-  const Scalar t519 = Scalar(117.6) - t130*s4 - t129*c4 + t135*Scalar(31.1832);
+  const Scalar t489 = t212*s4 - t1*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t520 = t141*s2;
-  const Scalar t521 = t140*c2;
-  const Scalar t522 = t520 - t521;
-  const Scalar t523 = -t522*Scalar(168.74379414659563);
-  const Scalar t524 = t518*c2;
-  const Scalar t525 = t524 + t328;
-  const Scalar t526 = t135*c23;
-  const Scalar t527 = t520 + t526*Scalar(0.0007263361829580019);
-  const Scalar t528 = t525 - t527*Scalar(64.72554568087078);
-  const Scalar t529 = t523
-      - (t519*(s23*Scalar(0.03216509700993258)) + (t133*(c23*Scalar(0.3216509700993258)) + t69))
-      - t528 - t515;
+  const Scalar t490 = t297 - t489*s23;
+  const Scalar t491 = t490*Scalar(0.03216509700993258);
   // Link 3, inward
-  const Scalar t530 = t166*Scalar(64.72554568087078) + t161;
-  const Scalar t531 = t157*c4 - t306 + (t161*Scalar(31.1832) + Scalar(117.6));
+  const Scalar t492 = t1*Scalar(31.1832) + t65;
   // Link 1, inward
-  const Scalar t532 = t168*(s2*Scalar(0.01813849263992261));
-  const Scalar t533 = t166*(c2*Scalar(168.74379414659563));
-  const Scalar t534 = t533 - t532;
-  const Scalar t535 = t530*c2;
-  const Scalar t536 = t535 + t330;
-  const Scalar t537 = t161*c23;
-  const Scalar t538 = t532*Scalar(0.3835728952772074) + t537*Scalar(0.04701250578971746);
-  const Scalar t539 = t536 - t538;
-  const Scalar t540 = t531*s23 + t159*c23;
-  const Scalar t541 = t534 - t69 - t540*Scalar(0.03216509700993258) - t539 - t515;
-  // Link 3, inward
-  const Scalar t542 = t176*s4 + t177*c4 + t55;
-  const Scalar t543 = t542 + Scalar(117.6);
-  // Link 1, inward
-  const Scalar t544 = t178*c23 - t311;
-  const Scalar t545 = -(t544*Scalar(0.3216509700993258) + t543*(s23*Scalar(0.03216509700993258)));
-  // Link 3, inward
-  const Scalar t546 = t186*c4 + t187*s4;
-  const Scalar t547 = t135*Scalar(1.0030106530801297) + Scalar(3.7826154083680716)
-      - t546*Scalar(0.03216509700993258);
-  // Link 1, inward
-  const Scalar t548 = t528 + (t547*s23 + t188*(c23*Scalar(0.3216509700993258)) - t523) - t323;
-  // Link 3, inward
-  const Scalar t549 = Scalar(117.6) - t317 - t195*c4 + t161*Scalar(31.1832);
-  // Link 1, inward
-  const Scalar t550 = t539
-      + (t549*(s23*Scalar(0.03216509700993258)) + t197*(c23*Scalar(0.3216509700993258)) - t534)
-      - t323;
-  // Link 3, inward
-  const Scalar t551 = t205*c4 + t204*s4 + t55;
-  const Scalar t552 = t551 + Scalar(117.6);
-  // Link 1, inward
-  const Scalar t553 = t552*(s23*Scalar(0.03216509700993258)) + t206*(c23*Scalar(0.3216509700993258))
-      - t322 - t323;
-  // Link 3, inward
-  const Scalar t554 = t218*Scalar(31.1832) + (t216*c4 + t325);
-  // Link 2, inward
-  const Scalar t555 = t220*c2;
-  const Scalar t556 = t221*s2;
-  const Scalar t557 = t555 + t556;
-  // Link 1, inward
-  const Scalar t558 = t82*Scalar(6.915708812260537) - t218;
-  const Scalar t559 = t328 + t330;
-  const Scalar t560 = t554*(s23*Scalar(0.03216509700993258)) + t559
-      + (t558*(c23*Scalar(0.04701250578971746)) + t218*c2) + t557*Scalar(0.3476146364057434);
-  // Link 3, inward
-  const Scalar t561 = t224*s4 - t1*Scalar(31.1832);
-  // Link 1, inward
-  const Scalar t562 = t326*s23 - t561*s23;
-  const Scalar t563 = t562*Scalar(0.03216509700993258);
-  // Link 3, inward
-  const Scalar t564 = t1*Scalar(31.1832) + t71;
-  // Link 1, inward
-  const Scalar t565 = t564*s23 + t6;
-  const Scalar t566 = t565*Scalar(0.03216509700993258) - s23*Scalar(1.0030106530801297)*t1;
-  const Scalar t567 = t353*qd[0] - (t0*qd[4] + t2*qd[3]);
-  const Scalar t568 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t569 = qd[1] + qd[2];
-  const Scalar t570 = t569*Scalar(2e-05);
-  const Scalar t571 = t461*qd[3] + t421*qd[2] + t492*qd[4];
-  const Scalar t572 = t571*Scalar(0.0013455407854634802) + (t394*qd[1] + t508*qd[5]);
-  const Scalar t573 = t548*qd[3] + t550*qd[4] + t553*qd[5];
-  const Scalar t574 = t548*qd[2] - t563*qd[5];
-  const Scalar t575 = t550*qd[2] - t566*qd[5];
-  const Scalar t576 = t553*qd[2] - (t563*qd[3] + t566*qd[4]);
-  const Scalar t577 = t396*qd[1] + (t422*qd[2] + t493*qd[4] + (t462*qd[3] - t509*qd[5]));
-  const Scalar t578 = t109*qd[2] + t143*qd[3] + (t169*qd[4] + t180*qd[5]);
-  const Scalar t579 = t143*qd[1] - (t222*qd[4] + t226*qd[5]);
-  const Scalar t580 = t169*qd[1] - t222*qd[3];
-  const Scalar t581 = t180*qd[1] - t226*qd[3];
-  const Scalar t582 = t397*qd[1] - t463*qd[3] + t423*qd[2];
-  const Scalar t583 = t397*qd[0] + (t110*qd[2] + t180*qd[5] + (t144*qd[3] + t170*qd[4]));
-  const Scalar t584 = t423*qd[0] + (t110*qd[1] + (t191*qd[3] + t201*qd[4]));
-  const Scalar t585 = t463*qd[0] + (t223*qd[4] + t226*qd[5] - t191*qd[2] - t144*qd[1]);
-  const Scalar t586 = t170*qd[1] + (t201*qd[2] - t223*qd[3]);
-  const Scalar t587 = t180*qd[1] - t226*qd[3];
-  const Scalar t588 = t398*qd[1] - t464*qd[3] - t510*qd[5] + t424*qd[2];
-  const Scalar t589 = t398*qd[0] + (t111*qd[2] + t145*qd[3] + t181*qd[5] + t171*qd[4]);
-  const Scalar t590 = t424*qd[0] + (t111*qd[1] + t210*qd[5] + (t192*qd[3] + t202*qd[4]));
-  const Scalar t591 = t464*qd[0] - (t145*qd[1] + t192*qd[2]);
-  const Scalar t592 = t171*qd[1] + t202*qd[2];
-  const Scalar t593 = t510*qd[0] - (t181*qd[1] + t210*qd[2]);
-  const Scalar t594 = t399*qd[1] - (t465*qd[3] + t511*qd[5]) + t425*qd[2];
-  const Scalar t595 = t399*qd[0] + (t112*qd[2] + t146*qd[3]);
-  const Scalar t596 = t425*qd[0] + (t112*qd[1] + t193*qd[3]);
-  const Scalar t597 = t465*qd[0] + (t227*qd[5] - t193*qd[2] - t146*qd[1]);
-  const Scalar t598 = t511*qd[0] + t227*qd[3];
-  const Scalar t599 = t7*qd[0] + s5*qd[3];
-  const Scalar t600 = t529*qd[3] + t545*qd[5] + t541*qd[4];
-  const Scalar t601 = t421*qd[0] - t573;
-  const Scalar t602 = t461*qd[0] + (t529*qd[1] - (t574 + t560*qd[4]));
-  const Scalar t603 = t492*qd[0] + (t541*qd[1] - (t575 + t560*qd[3]));
-  const Scalar t604 = t545*qd[1] - t576;
-  const Scalar t605 = t396*qd[0] + t578;
-  const Scalar t606 = t422*qd[0] + (t109*qd[1] - t190*qd[3] + (t208*qd[5] - t200*qd[4]));
-  const Scalar t607 = t462*qd[0] + (t579 - t190*qd[2]);
-  const Scalar t608 = t493*qd[0] + (t0*qd[5] - t200*qd[2] + t580);
-  const Scalar t609 = t581 + (t208*qd[2] + t0*qd[4]) - t509*qd[0];
-  const Scalar t610 = t600 + t517*qd[2];
-  const Scalar t611 = t601 + t517*qd[1];
-  const Scalar t612 = t509*qd[5] - t582;
-  const Scalar t613 = t509*qd[0] - t587;
-  C[0] = -(t572*Scalar(0.4621130825) + t304*(Scalar(0.924226165)*qd[0]));
-  C[1] = -(t610*Scalar(0.000621792) + (t394*(Scalar(0.4621130825)*qd[0]) + t316*(Scalar(0.0004)*qd[1])));
-  C[2] = t323*(Scalar(0.001243584)*qd[2]) - t611*Scalar(0.000621792);
-  C[3] = -(t602*Scalar(0.000621792) + t328*(Scalar(0.001243584)*qd[3]));
-  C[4] = -(t603*Scalar(0.000621792) + t330*(Scalar(0.001243584)*qd[4]));
-  C[5] = -(t508*(Scalar(0.4621130825)*qd[0]) + t604*Scalar(0.000621792));
-  C[6] = t577*Scalar(2e-05) + t291*(Scalar(0.0070992)*qd[0]);
-  C[7] = t605*Scalar(2e-05) - t65*(Scalar(4e-05)*qd[1]);
-  C[8] = t606*Scalar(2e-05) + t81*(Scalar(4e-05)*qd[2]);
-  C[9] = t607*Scalar(2e-05) + t89*(Scalar(4e-05)*qd[3]);
-  C[10] = t608*Scalar(2e-05) - t94*(Scalar(4e-05)*qd[4]);
-  C[11] = t609*Scalar(2e-05);
-  C[12] = t496*qd[4] + t279*(Scalar(4e-05)*qd[0]) - t612*Scalar(2e-05);
-  C[13] = t583*Scalar(2e-05) - t61*(Scalar(4e-05)*qd[1]);
-  C[14] = t584*Scalar(2e-05) + (t209*qd[5] - t80*(Scalar(4e-05)*qd[2]));
-  C[15] = t86*(Scalar(4e-05)*qd[3]) - t585*Scalar(2e-05);
-  C[16] = t496*qd[0]
-      + (t586*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t91*(Scalar(4e-05)*qd[4])));
-  C[17] = t209*qd[2] + t0*(Scalar(2e-05)*qd[4]) - t613*Scalar(2e-05);
-  C[18] = t498*qd[4] - t271*(Scalar(0.0004)*qd[0]) - t588*Scalar(0.0002);
-  C[19] = t52*(Scalar(0.0004)*qd[1]) - t589*Scalar(0.0002);
-  C[20] = t78*(Scalar(0.0004)*qd[2]) - t590*Scalar(0.0002);
-  C[21] = t591*Scalar(0.0002) + t82*(Scalar(0.00020216)*qd[4]);
-  C[22] = t498*qd[0]
-      + (t82*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t592*Scalar(0.0002));
-  C[23] = t593*Scalar(0.0002) - t568;
-  C[24] = t594*Scalar(2e-05) + t260*(Scalar(4e-05)*qd[0]);
-  C[25] = t595*Scalar(2e-05) + (t183*qd[5] - t43*(Scalar(4e-05)*qd[1]));
-  C[26] = t596*Scalar(2e-05) + (t212*qd[5] - t76*(Scalar(4e-05)*qd[2]));
-  C[27] = t84*(Scalar(4e-05)*qd[3]) - t597*Scalar(2e-05);
+  const Scalar t493 = t492*s23 + t6;
+  const Scalar t494 = t493*Scalar(0.03216509700993258) - t300;
+  const Scalar t495 = t0*qd[4];
+  const Scalar t496 = t321*qd[0] - (t2*qd[3] + t495);
+  const Scalar t497 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t498 = qd[1] + qd[2];
+  const Scalar t499 = t498*Scalar(2e-05);
+  const Scalar t500 = t375*qd[2] + t412*qd[3] + t439*qd[4];
+  const Scalar t501 = t500*Scalar(0.0013455407854634802) + (t353*qd[1] + t452*qd[5]);
+  const Scalar t502 = t453*qd[5];
+  const Scalar t503 = t355*qd[1] + (t376*qd[2] + t440*qd[4] + (t413*qd[3] - t502));
+  const Scalar t504 = t170*qd[5];
+  const Scalar t505 = t356*qd[0] + (t104*qd[2] + t504 + (t136*qd[3] + t161*qd[4]));
+  const Scalar t506 = t377*qd[0] + (t104*qd[1] + (t181*qd[3] + t190*qd[4]));
+  const Scalar t507 = t213*qd[5];
+  const Scalar t508 = t414*qd[0] + (t211*qd[4] + t507 - t181*qd[2] - t136*qd[1]);
+  const Scalar t509 = t357*qd[1] - t415*qd[3] - t454*qd[5] + t378*qd[2];
+  const Scalar t510 = t357*qd[0] + (t105*qd[2] + t137*qd[3] + (t162*qd[4] + t171*qd[5]));
+  const Scalar t511 = t378*qd[0] + (t105*qd[1] + t198*qd[5] + (t182*qd[3] + t191*qd[4]));
+  const Scalar t512 = t415*qd[0] - (t137*qd[1] + t182*qd[2]);
+  const Scalar t513 = t162*qd[1] + t191*qd[2];
+  const Scalar t514 = t454*qd[0] - (t171*qd[1] + t198*qd[2]);
+  const Scalar t515 = t358*qd[1] - t416*qd[3] - t455*qd[5] + t379*qd[2];
+  const Scalar t516 = t358*qd[0] + (t106*qd[2] + t138*qd[3]);
+  const Scalar t517 = t379*qd[0] + (t106*qd[1] + t183*qd[3]);
+  const Scalar t518 = t416*qd[0] + (t214*qd[5] - t183*qd[2] - t138*qd[1]);
+  const Scalar t519 = t455*qd[0] + t214*qd[3];
+  const Scalar t520 = t7*qd[0] + s5*qd[3];
+  const Scalar t521 = t412*qd[0] + (t467*qd[1] + (t491*qd[5] - t488*qd[4] - t480*qd[2]));
+  const Scalar t522 = t439*qd[0] + (t474*qd[1] + (t494*qd[5] - t488*qd[3] - t482*qd[2]));
+  const Scalar t523 = t477*qd[1] + (t491*qd[3] + t494*qd[4]) - t484*qd[2];
+  const Scalar t524 = t355*qd[0] + (t103*qd[2] + t135*qd[3] + (t160*qd[4] + t504));
+  const Scalar t525 = t376*qd[0] + (t103*qd[1] - t180*qd[3] + (t196*qd[5] - t189*qd[4]));
+  const Scalar t526 = t413*qd[0] + (t135*qd[1] - (t210*qd[4] + t507) - t180*qd[2]);
+  const Scalar t527 = t0*qd[5];
+  const Scalar t528 = t440*qd[0] + (t160*qd[1] + (t527 - t210*qd[3]) - t189*qd[2]);
+  const Scalar t529 = t453*qd[0];
+  const Scalar t530 = t170*qd[1];
+  const Scalar t531 = t213*qd[3];
+  const Scalar t532 = t196*qd[2] + (t495 - t531) + t530 - t529;
+  const Scalar t533 = t460*qd[2] + t477*qd[5] + (t467*qd[3] + t474*qd[4]);
+  const Scalar t534 = t375*qd[0] + (t460*qd[1] - (t480*qd[3] + t482*qd[4] + t484*qd[5]));
+  const Scalar t535 = t414*qd[3] + t502 - (t356*qd[1] + t377*qd[2]);
+  const Scalar t536 = t161*qd[1] + (t190*qd[2] + (t527 - t211*qd[3]));
+  const Scalar t537 = t529 + (t531 - t495 - t530);
+  C[0] = -(t501*Scalar(0.4621130825) + t277*(Scalar(0.924226165)*qd[0]));
+  C[1] = -(t533*Scalar(0.000621792) + (t353*(Scalar(0.4621130825)*qd[0]) + t287*(Scalar(0.0004)*qd[1])));
+  C[2] = t292*(Scalar(0.001243584)*qd[2]) - t534*Scalar(0.000621792);
+  C[3] = -(t521*Scalar(0.000621792) + t298*(Scalar(0.001243584)*qd[3]));
+  C[4] = -(t522*Scalar(0.000621792) + t301*(Scalar(0.001243584)*qd[4]));
+  C[5] = -(t452*(Scalar(0.4621130825)*qd[0]) + t523*Scalar(0.000621792));
+  C[6] = t503*Scalar(2e-05) + t272*(Scalar(0.0070992)*qd[0]);
+  C[7] = t524*Scalar(2e-05) - t64*(Scalar(4e-05)*qd[1]);
+  C[8] = t525*Scalar(2e-05) + t75*(Scalar(4e-05)*qd[2]);
+  C[9] = t526*Scalar(2e-05) + t86*(Scalar(4e-05)*qd[3]);
+  C[10] = t528*Scalar(2e-05) - t90*(Scalar(4e-05)*qd[4]);
+  C[11] = t532*Scalar(2e-05);
+  C[12] = t442*qd[4] + t262*(Scalar(4e-05)*qd[0]) - t535*Scalar(2e-05);
+  C[13] = t505*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
+  C[14] = t506*Scalar(2e-05) + (t197*qd[5] - t74*(Scalar(4e-05)*qd[2]));
+  C[15] = t83*(Scalar(4e-05)*qd[3]) - t508*Scalar(2e-05);
+  C[16] = t442*qd[0] + (t536*Scalar(2e-05) - t87*(Scalar(4e-05)*qd[4]));
+  C[17] = t197*qd[2] - t537*Scalar(2e-05);
+  C[18] = t444*qd[4] - t255*(Scalar(0.0004)*qd[0]) - t509*Scalar(0.0002);
+  C[19] = t52*(Scalar(0.0004)*qd[1]) - t510*Scalar(0.0002);
+  C[20] = t72*(Scalar(0.0004)*qd[2]) - t511*Scalar(0.0002);
+  C[21] = t512*Scalar(0.0002) + t79*(Scalar(0.00020216)*qd[4]);
+  C[22] = t444*qd[0]
+      + (t79*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t513*Scalar(0.0002));
+  C[23] = t514*Scalar(0.0002) - t497;
+  C[24] = t515*Scalar(2e-05) + t246*(Scalar(4e-05)*qd[0]);
+  C[25] = t516*Scalar(2e-05) + (t173*qd[5] - t43*(Scalar(4e-05)*qd[1]));
+  C[26] = t517*Scalar(2e-05) + (t200*qd[5] - t70*(Scalar(4e-05)*qd[2]));
+  C[27] = t81*(Scalar(4e-05)*qd[3]) - t518*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t183*qd[1] + t212*qd[2] - t598*Scalar(2e-05);
-  C[30] = t435*qd[3] - t353*t570 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t567*Scalar(2e-05);
-  C[32] = -t567*Scalar(2e-05);
-  C[33] = t2*t570 - t568 + t435*qd[0];
-  C[34] = t0*t570 - t599*Scalar(2e-05);
+  C[29] = t173*qd[1] + t200*qd[2] - t519*Scalar(2e-05);
+  C[30] = t389*qd[3] - t321*t499 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t496*Scalar(2e-05);
+  C[32] = -t496*Scalar(2e-05);
+  C[33] = t2*t499 - t497 + t389*qd[0];
+  C[34] = t0*t499 - t520*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 934 mul, 748 add, 0 div, 8 sin/cos, 0 sqrt.
+// 920 mul, 747 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1933,7 +1806,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 733 mul, 606 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 727 mul, 601 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1969,685 +1842,627 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t17 = Scalar(0.0254214) - t16*Scalar(0.0016704);
   const Scalar t18 = t14*Scalar(5091.078864005203) + t11;
   const Scalar t19 = Scalar(0.924226165) - t18*Scalar(0.0016704);
-  const Scalar t20 = t12*Scalar(0.004431844651169721) + t11;
-  const Scalar t21 = t14*Scalar(0.25810012) - t20*Scalar(1.601861202);
   // Link 3, outward
-  const Scalar t22 = t11*s3;
-  const Scalar t23 = t12*c3 - t22;
-  const Scalar t24 = t11*c3;
-  const Scalar t25 = t12*s3 + t24;
-  const Scalar t26 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
+  const Scalar t20 = t11*s3;
+  const Scalar t21 = t12*c3 - t20;
+  const Scalar t22 = t11*c3;
+  const Scalar t23 = t12*s3 + t22;
+  const Scalar t24 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
   // Link 4, outward
-  const Scalar t27 = c3*s4;
-  const Scalar t28 = t27*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
-  const Scalar t29 = c4*s4;
-  const Scalar t30 = t29*Scalar(7.5);
+  const Scalar t25 = c3*s4;
+  const Scalar t26 = t25*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
+  const Scalar t27 = c4*s4;
+  const Scalar t28 = t27*Scalar(7.5);
   // Link 5, outward
-  const Scalar t31 = c3*c4;
-  const Scalar t32 = t31 - c4*Scalar(0.04701250578971746);
-  const Scalar t33 = s3*s5;
-  const Scalar t34 = t32*c5 - (s5*Scalar(1.0030106530801297) + t33);
-  const Scalar t35 = t0*t1;
-  const Scalar t36 = (t0*t0);
-  const Scalar t37 = (c4*c4);
-  const Scalar t38 = t36 + t37;
-  const Scalar t39 = t1*c4;
-  const Scalar t40 = t28 + t39;
-  const Scalar t41 = c4*Scalar(10)*t0;
-  const Scalar t42 = t35*Scalar(0.00024216) - t34*Scalar(0.001243584);
+  const Scalar t29 = c3*c4;
+  const Scalar t30 = t29 - c4*Scalar(0.04701250578971746);
+  const Scalar t31 = s3*s5;
+  const Scalar t32 = t30*c5 - (s5*Scalar(1.0030106530801297) + t31);
+  const Scalar t33 = t0*t1;
+  const Scalar t34 = (t0*t0);
+  const Scalar t35 = (c4*c4);
+  const Scalar t36 = t34 + t35;
+  const Scalar t37 = t1*c4;
+  const Scalar t38 = t26 + t37;
+  const Scalar t39 = c4*Scalar(10)*t0;
+  const Scalar t40 = t33*Scalar(0.00024216) - t32*Scalar(0.001243584);
   // Link 5, inward
-  const Scalar t43 = t39 - t40*Scalar(16.054);
-  const Scalar t44 = t35*Scalar(4e-05) - t42;
-  const Scalar t45 = t35*c5;
-  const Scalar t46 = t45 - t38*s5;
-  const Scalar t47 = t35*s5;
-  const Scalar t48 = t38*c5 + t47;
-  const Scalar t49 = t41*s5;
-  const Scalar t50 = t43*c5 + t49;
+  const Scalar t41 = t37 - t38*Scalar(16.054);
+  const Scalar t42 = t33*Scalar(4e-05) - t40;
+  const Scalar t43 = t33*c5;
+  const Scalar t44 = t43 - t36*s5;
+  const Scalar t45 = t33*s5;
+  const Scalar t46 = t36*c5 + t45;
+  const Scalar t47 = t39*s5;
+  const Scalar t48 = t41*c5 + t47;
   // Link 4, inward
-  const Scalar t51 = t41*c5;
-  const Scalar t52 = t30 - t51;
-  const Scalar t53 = t43*s5 + t52;
-  const Scalar t54 = -t53*Scalar(4e-05);
-  const Scalar t55 = t46*c4 - t39*s4;
-  const Scalar t56 = t46*s4 + t39*c4;
-  const Scalar t57 = t56*Scalar(31.1832);
+  const Scalar t49 = t39*c5;
+  const Scalar t50 = t28 - t49;
+  const Scalar t51 = t41*s5 + t50;
+  const Scalar t52 = -t51*Scalar(4e-05);
+  const Scalar t53 = t44*c4 - t37*s4;
+  const Scalar t54 = t44*s4 + t37*c4;
+  const Scalar t55 = t54*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t58 = t55*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t59 = t48*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t60 = t48*Scalar(5.8464e-05) - t55*Scalar(0.001247328);
-  const Scalar t61 = t44*c4;
-  const Scalar t62 = t61 + t26;
-  const Scalar t63 = t60 - t50*(s4*Scalar(4e-05)) + t62;
-  const Scalar t64 = t58*c3 - t59*s3;
-  const Scalar t65 = t58*s3 + t59*c3;
-  const Scalar t66 = t65*Scalar(0.010956925);
-  const Scalar t67 = t63 - t66;
-  const Scalar t68 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
+  const Scalar t56 = t53*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t57 = t46*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t58 = t46*Scalar(5.8464e-05) - t53*Scalar(0.001247328);
+  const Scalar t59 = t42*c4 + t24;
+  const Scalar t60 = t58 - t48*(s4*Scalar(4e-05)) + t59;
+  const Scalar t61 = t56*c3 - t57*s3;
+  const Scalar t62 = t56*s3 + t57*c3;
+  const Scalar t63 = t62*Scalar(0.010956925);
+  const Scalar t64 = t60 - t63;
+  const Scalar t65 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
   // Link 5, outward
-  const Scalar t69 = c4*c5;
-  const Scalar t70 = s5*Scalar(21.334975369458128) + t69;
-  const Scalar t71 = t39 - s4*Scalar(0.09104273078360534);
-  const Scalar t72 = t35*Scalar(0.00024216) + t70*Scalar(5.8464e-05);
+  const Scalar t66 = c4*c5;
+  const Scalar t67 = s5*Scalar(21.334975369458128) + t66;
+  const Scalar t68 = t37 - s4*Scalar(0.09104273078360534);
+  const Scalar t69 = t33*Scalar(0.00024216) + t67*Scalar(5.8464e-05);
   // Link 5, inward
-  const Scalar t73 = t39 - t71*Scalar(16.054);
-  const Scalar t74 = t35*Scalar(4e-05) - t72;
-  const Scalar t75 = t73*c5 + t49;
+  const Scalar t70 = t37 - t68*Scalar(16.054);
+  const Scalar t71 = t33*Scalar(4e-05) - t69;
+  const Scalar t72 = t70*c5 + t47;
   // Link 4, inward
-  const Scalar t76 = t73*s5 + t52;
-  const Scalar t77 = -t76*Scalar(4e-05);
-  const Scalar t78 = t74*c4;
-  const Scalar t79 = t60 + (t78 - t75*(s4*Scalar(4e-05)));
+  const Scalar t73 = t70*s5 + t50;
+  const Scalar t74 = -t73*Scalar(4e-05);
+  const Scalar t75 = t71*c4;
+  const Scalar t76 = t58 + (t75 - t72*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t80 = t66 - t79;
+  const Scalar t77 = t63 - t76;
   // Link 2, inward
-  const Scalar t81 = t66*(s2*Scalar(0.21630384437239464));
-  const Scalar t82 = t64*(c2*Scalar(0.002370025));
-  const Scalar t83 = t81 - t82;
-  const Scalar t84 = -t83*Scalar(2.607066381156317);
-  const Scalar t85 = c5*s5;
-  const Scalar t86 = (s5*s5);
+  const Scalar t78 = t63*(s2*Scalar(0.21630384437239464));
+  const Scalar t79 = t61*(c2*Scalar(0.002370025));
+  const Scalar t80 = t78 - t79;
+  const Scalar t81 = -t80*Scalar(2.607066381156317);
+  const Scalar t82 = c5*s5;
+  const Scalar t83 = (s5*s5);
   // Link 5, inward
-  const Scalar t87 = -t85*Scalar(0.00020216);
+  const Scalar t84 = -t82*Scalar(0.00020216);
   // Link 4, inward
-  const Scalar t88 = t87*c4;
-  const Scalar t89 = t88 - t2*Scalar(0.001247328);
-  const Scalar t90 = t2*c3;
-  const Scalar t91 = t2*s3;
+  const Scalar t85 = t84*c4;
+  const Scalar t86 = t85 - t2*Scalar(0.001247328);
+  const Scalar t87 = t2*c3;
+  const Scalar t88 = t2*s3;
   // Link 3, inward
-  const Scalar t92 = t89 - t91*Scalar(0.001243584);
-  const Scalar t93 = t91*s2;
+  const Scalar t89 = t86 - t88*Scalar(0.001243584);
   // Link 4, inward
-  const Scalar t94 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  const Scalar t90 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t95 = t90 + c5*s3;
-  const Scalar t96 = c3*c5 - t91;
-  const Scalar t97 = t94 - t96*Scalar(0.001243584);
-  const Scalar t98 = t96*s2;
+  const Scalar t91 = c3*c5 - t88;
+  const Scalar t92 = t90 - t91*Scalar(0.001243584);
   // Link 3, outward
-  const Scalar t99 = t12 + Scalar(1);
-  const Scalar t100 = t22 - t99*c3;
-  const Scalar t101 = t99*s3 + t24;
-  const Scalar t102 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
+  const Scalar t93 = t12 + Scalar(1);
+  const Scalar t94 = t20 - t93*c3;
+  const Scalar t95 = t93*s3 + t22;
+  const Scalar t96 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
   // Link 5, outward
-  const Scalar t103 = t31 - c4*Scalar(0.18805002315886984);
-  const Scalar t104 = t27 - s4*Scalar(0.18805002315886984);
-  const Scalar t105 = t103*c5 - (s5*Scalar(4.012042612320519) + t33);
+  const Scalar t97 = t29 - c4*Scalar(0.18805002315886984);
+  const Scalar t98 = t97*c5 - (s5*Scalar(4.012042612320519) + t31);
   // Link 5, inward
-  const Scalar t106 = t104*Scalar(0.001243584) + t39*Scalar(0.00240864);
-  const Scalar t107 = t35*Scalar(0.00080864) - t105*Scalar(0.001243584);
-  const Scalar t108 = t106*c5 - t49*Scalar(0.00016);
+  const Scalar t99 = t25*Scalar(0.001243584) - s4*Scalar(0.000233856) + t37*Scalar(0.00240864);
+  const Scalar t100 = t33*Scalar(0.00080864) - t98*Scalar(0.001243584);
+  const Scalar t101 = t99*c5 - t47*Scalar(0.00016);
   // Link 4, inward
-  const Scalar t109 = t29*Scalar(0.0012) - t51*Scalar(0.00016) - t106*s5;
+  const Scalar t102 = t27*Scalar(0.0012) - t49*Scalar(0.00016) - t99*s5;
   // Link 3, inward
-  const Scalar t110 = t107*c4 - t26 - t108*s4 - t60*Scalar(4);
+  const Scalar t103 = t100*c4 - t24 - t101*s4 - t58*Scalar(4);
   // Link 5, outward
-  const Scalar t111 = t0 - s5;
-  const Scalar t112 = t1 + c5;
-  const Scalar t113 = t111*t112;
-  const Scalar t114 = s4 - t113;
-  const Scalar t115 = (t111*t111) + t37;
-  const Scalar t116 = t112*c4;
-  const Scalar t117 = t116 - t69;
+  const Scalar t104 = t0 - s5;
+  const Scalar t105 = t1 + c5;
+  const Scalar t106 = t104*t105;
+  const Scalar t107 = s4 - t106;
+  const Scalar t108 = (t104*t104) + t35;
+  const Scalar t109 = t105*c4;
+  const Scalar t110 = t109 - t66;
   // Link 5, inward
-  const Scalar t118 = t116*Scalar(0.9377102279805656) - t69*Scalar(0.3771022798056559);
-  const Scalar t119 = t118 + t28;
-  const Scalar t120 = t111*(c4*Scalar(0.0004)) + t2*Scalar(4e-05);
-  const Scalar t121 = s4 - t113*Scalar(0.3148125077862215);
-  const Scalar t122 = t121 + t34*Scalar(1.936564096175408);
-  const Scalar t123 = t114*c5 + t115*s5;
-  const Scalar t124 = t115*c5 - t114*s5;
+  const Scalar t111 = t109*Scalar(0.9377102279805656) - t66*Scalar(0.3771022798056559);
+  const Scalar t112 = t111 + t26;
+  const Scalar t113 = t104*(c4*Scalar(0.0004)) + t2*Scalar(4e-05);
+  const Scalar t114 = s4 - t106*Scalar(0.3148125077862215);
+  const Scalar t115 = t114 + t32*Scalar(1.936564096175408);
+  const Scalar t116 = t107*c5 + t108*s5;
+  const Scalar t117 = t108*c5 - t107*s5;
   // Link 4, inward
-  const Scalar t125 = t120*(s5*Scalar(801.7137432976731)) + c4*Scalar(1.523256112265579);
-  const Scalar t126 = t125 - t119*(c5*Scalar(0.5148284973960338));
-  const Scalar t127 = t122*Scalar(0.49396923076923077) + s4;
-  const Scalar t128 = t30*Scalar(4e-05) - t120*c5;
-  const Scalar t129 = t119*(s5*Scalar(0.00064216)) - t128;
-  const Scalar t130 = t123*c4 + t117*s4;
-  const Scalar t131 = t117*c4 - t123*s4;
+  const Scalar t118 = t113*(s5*Scalar(801.7137432976731)) + c4*Scalar(1.523256112265579);
+  const Scalar t119 = t118 - t112*(c5*Scalar(0.5148284973960338));
+  const Scalar t120 = t115*Scalar(0.49396923076923077) + s4;
+  const Scalar t121 = t28*Scalar(4e-05) - t113*c5;
+  const Scalar t122 = t112*(s5*Scalar(0.00064216)) - t121;
+  const Scalar t123 = t116*c4 + t110*s4;
+  const Scalar t124 = t110*c4 - t116*s4;
   // Link 3, inward
-  const Scalar t132 = Scalar(1) - t130*Scalar(0.11349753694581281);
-  const Scalar t133 = t124*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t134 = t130*Scalar(0.001247328) + t124*Scalar(5.8464e-05);
-  const Scalar t135 = t134 + t127*(c4*Scalar(0.0013)) + (t26 - t126*(s4*Scalar(0.001247328)));
-  const Scalar t136 = t132*c3 - t133*s3;
-  const Scalar t137 = t132*s3 + t133*c3;
+  const Scalar t125 = Scalar(1) - t123*Scalar(0.11349753694581281);
+  const Scalar t126 = t117*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t127 = t123*Scalar(0.001247328) + t117*Scalar(5.8464e-05);
+  const Scalar t128 = t127 + t120*(c4*Scalar(0.0013)) + (t24 - t119*(s4*Scalar(0.001247328)));
+  const Scalar t129 = t125*c3 - t126*s3;
+  const Scalar t130 = t125*s3 + t126*c3;
   // Link 5, outward
-  const Scalar t138 = c4 + Scalar(1);
-  const Scalar t139 = (t138*t138) + t36;
-  const Scalar t140 = t1*t138;
-  const Scalar t141 = t140 + t1;
+  const Scalar t131 = c4 + Scalar(1);
+  const Scalar t132 = (t131*t131) + t34;
+  const Scalar t133 = t1*t131;
+  const Scalar t134 = t133 + t1;
   // Link 5, inward
-  const Scalar t142 = t28 + t140;
-  const Scalar t143 = t142*Scalar(16.054) + (t1*Scalar(6.054) - t140);
-  const Scalar t144 = t0*Scalar(10)*t138 + t0;
-  const Scalar t145 = t45 - t139*s5;
-  const Scalar t146 = t139*c5 + t47;
-  const Scalar t147 = t144*s5;
-  const Scalar t148 = t143*c5 - t147;
+  const Scalar t135 = t133*Scalar(15.054) + t1*Scalar(6.054) + t26*Scalar(16.054);
+  const Scalar t136 = t0*Scalar(10)*t131 + t0;
+  const Scalar t137 = t43 - t132*s5;
+  const Scalar t138 = t132*c5 + t45;
+  const Scalar t139 = t136*s5;
+  const Scalar t140 = t135*c5 - t139;
   // Link 4, inward
-  const Scalar t149 = t144*c5;
-  const Scalar t150 = t30 - t149;
-  const Scalar t151 = t143*s5 - t150;
-  const Scalar t152 = t145*c4 - t141*s4;
-  const Scalar t153 = t145*s4 + t141*c4;
-  const Scalar t154 = t153*Scalar(31.1832);
+  const Scalar t141 = t28 - t136*c5;
+  const Scalar t142 = t135*s5 - t141;
+  const Scalar t143 = t137*c4 - t134*s4;
+  const Scalar t144 = t137*s4 + t134*c4;
+  const Scalar t145 = t144*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t155 = t152*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t156 = t146*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t157 = t146*Scalar(5.8464e-05) - t152*Scalar(0.001247328);
-  const Scalar t158 = t148*(s4*Scalar(4e-05)) + t157 + t62;
-  const Scalar t159 = t155*c3 - t156*s3;
-  const Scalar t160 = t155*s3 + t156*c3;
+  const Scalar t146 = t143*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t147 = t138*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t148 = t138*Scalar(5.8464e-05) - t143*Scalar(0.001247328);
+  const Scalar t149 = t148 + t140*(s4*Scalar(4e-05)) + t59;
+  const Scalar t150 = t146*c3 - t147*s3;
+  const Scalar t151 = t146*s3 + t147*c3;
   // Link 6, outward
-  const Scalar t161 = t1 + Scalar(1);
-  const Scalar t162 = t161*(c4*Scalar(0.062289772019434406));
-  const Scalar t163 = t0*Scalar(4e-05)*t161;
+  const Scalar t152 = t1 + Scalar(1);
+  const Scalar t153 = t152*(c4*Scalar(0.062289772019434406));
+  const Scalar t154 = t0*Scalar(4e-05)*t152;
   // Link 5, inward
-  const Scalar t164 = t40 - t162;
-  const Scalar t165 = t164*Scalar(16.054);
-  const Scalar t166 = t42 - t163;
-  const Scalar t167 = t165*c5 - t49;
-  const Scalar t168 = t167*Scalar(4e-05);
+  const Scalar t155 = t38 - t153;
+  const Scalar t156 = t155*Scalar(16.054);
+  const Scalar t157 = t40 - t154;
+  const Scalar t158 = t156*c5 - t47;
+  const Scalar t159 = t158*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t169 = t165*s5 - t52;
-  const Scalar t170 = t169*Scalar(4e-05);
-  // Link 3, inward
-  const Scalar t171 = t166*c4 - t26 - t60 - t168*s4;
+  const Scalar t160 = t156*s5 - t50;
+  const Scalar t161 = t160*Scalar(4e-05);
   // Link 5, inward
-  const Scalar t172 = t118 - s4*Scalar(0.09104273078360534);
-  const Scalar t173 = t121 - t70*Scalar(0.09104273078360534);
+  const Scalar t162 = t111 - s4*Scalar(0.09104273078360534);
+  const Scalar t163 = t114 - t67*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t174 = t125 - t172*(c5*Scalar(0.5148284973960338));
-  const Scalar t175 = t173*Scalar(0.49396923076923077) + s4;
-  const Scalar t176 = t172*(s5*Scalar(0.00064216)) - t128;
-  const Scalar t177 = t134 + (t175*(c4*Scalar(0.0013)) - t174*(s4*Scalar(0.001247328)));
+  const Scalar t164 = t118 - t162*(c5*Scalar(0.5148284973960338));
+  const Scalar t165 = t163*Scalar(0.49396923076923077) + s4;
+  const Scalar t166 = t162*(s5*Scalar(0.00064216)) - t121;
+  const Scalar t167 = t127 + (t165*(c4*Scalar(0.0013)) - t164*(s4*Scalar(0.001247328)));
   // Link 5, inward
-  const Scalar t178 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t140*Scalar(15.054);
-  const Scalar t179 = t147 + t178*c5;
+  const Scalar t168 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t133*Scalar(15.054);
+  const Scalar t169 = t139 + t168*c5;
   // Link 4, inward
-  const Scalar t180 = t150 + t178*s5;
-  const Scalar t181 = -t180*Scalar(4e-05);
-  const Scalar t182 = t157 + (t78 - t179*(s4*Scalar(4e-05)));
+  const Scalar t170 = t141 + t168*s5;
+  const Scalar t171 = -t170*Scalar(4e-05);
+  const Scalar t172 = t148 + (t75 - t169*(s4*Scalar(4e-05)));
   // Link 5, inward
-  const Scalar t183 = t71 - t162;
-  const Scalar t184 = t183*Scalar(16.054);
-  const Scalar t185 = t72 - t163;
-  const Scalar t186 = t184*c5 - t49;
+  const Scalar t173 = t68 - t153;
+  const Scalar t174 = t173*Scalar(16.054);
+  const Scalar t175 = t69 - t154;
+  const Scalar t176 = t174*c5 - t47;
   // Link 4, inward
-  const Scalar t187 = t184*s5 - t52;
-  const Scalar t188 = t187*Scalar(4e-05);
-  const Scalar t189 = t185*c4 - t186*(s4*Scalar(4e-05)) - t60;
+  const Scalar t177 = t174*s5 - t50;
+  const Scalar t178 = t177*Scalar(4e-05);
   // Link 5, outward
-  const Scalar t190 = t86 + Scalar(1);
+  const Scalar t179 = t83 + Scalar(1);
   // Link 5, inward
-  const Scalar t191 = t190*s5 + t85*c5;
-  const Scalar t192 = t190*c5 - t85*s5;
-  const Scalar t193 = (c5*c5)*Scalar(0.00084432) + t86*Scalar(0.00044);
+  const Scalar t180 = t179*s5 + t82*c5;
+  const Scalar t181 = t179*c5 - t82*s5;
+  const Scalar t182 = (c5*c5)*Scalar(0.00084432) + t83*Scalar(0.00044);
   // Link 4, inward
-  const Scalar t194 = t191*c4 + t0*Scalar(2);
-  const Scalar t195 = t69 - t191*(s4*Scalar(0.5));
-  const Scalar t196 = t88 - t193*s4 - t192*Scalar(5.8464e-05) - t194*Scalar(0.001247328);
+  const Scalar t183 = t180*c4 + t0*Scalar(2);
+  const Scalar t184 = t66 - t180*(s4*Scalar(0.5));
+  const Scalar t185 = t85 - t182*s4 - t181*Scalar(5.8464e-05) - t183*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t197 = t194*c3 + t192*s3;
-  const Scalar t198 = t192*c3 - t194*s3;
+  const Scalar t186 = t183*c3 + t181*s3;
+  const Scalar t187 = t181*c3 - t183*s3;
   // Link 5, inward
-  const Scalar t199 = s5*Scalar(4e-05) - t85*Scalar(0.00020216);
-  // Link 4, inward
-  const Scalar t200 = t199*c4 - t2*Scalar(0.001247328);
+  const Scalar t188 = s5*Scalar(4e-05) - t82*Scalar(0.00020216);
   // Link 3, outward
-  const Scalar t201 = c23*s23;
-  const Scalar t202 = (c23*c23);
-  const Scalar t203 = t202 - t201*Scalar(33.962364532019706);
-  const Scalar t204 = (s23*s23);
-  const Scalar t205 = t201 - t204*Scalar(33.962364532019706);
-  const Scalar t206 = t202*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
-  const Scalar t207 = t201 + Scalar(0.8096912202380953);
-  const Scalar t208 = t202 - t204;
-  const Scalar t209 = t25*Scalar(0.029444357416787054) + t23;
-  const Scalar t210 = t209*Scalar(1.2421699113341305) + t201;
-  const Scalar t211 = t208*Scalar(8.210491153846155) - t210*Scalar(230.44232615384615);
+  const Scalar t189 = c23*s23;
+  const Scalar t190 = (c23*c23);
+  const Scalar t191 = t190 - t189*Scalar(33.962364532019706);
+  const Scalar t192 = (s23*s23);
+  const Scalar t193 = t189 - t192*Scalar(33.962364532019706);
+  const Scalar t194 = t190*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t195 = t189 + Scalar(0.8096912202380953);
+  const Scalar t196 = t190 - t192;
+  const Scalar t197 = t21*Scalar(1.2421699113341305) + t189 + t23*Scalar(0.036574894841700824);
+  const Scalar t198 = t196*Scalar(8.210491153846155) - t197*Scalar(230.44232615384615);
   // Link 4, outward
-  const Scalar t212 = t201 - t202*Scalar(0.04687139228815516);
-  const Scalar t213 = t212*Scalar(1.0030106530801297) + t23;
-  const Scalar t214 = -t213*Scalar(2.876748834110593);
-  const Scalar t215 = t214*s4 + c4;
-  const Scalar t216 = t215*Scalar(10.8072);
-  const Scalar t217 = c23*Scalar(40)*t4;
-  const Scalar t218 = t3*c23;
-  const Scalar t219 = t3*Scalar(7.5)*t4;
-  const Scalar t220 = t201*Scalar(0.04701250578971746) - t204*Scalar(1.0030106530801297);
-  const Scalar t221 = t25 - t220;
+  const Scalar t199 = t189 - t190*Scalar(0.04687139228815516);
+  const Scalar t200 = t199*Scalar(1.0030106530801297) + t21;
+  const Scalar t201 = -t200*Scalar(2.876748834110593);
+  const Scalar t202 = t201*s4 + c4;
+  const Scalar t203 = t202*Scalar(10.8072);
+  const Scalar t204 = c23*Scalar(40)*t4;
+  const Scalar t205 = t3*c23;
+  const Scalar t206 = t3*Scalar(7.5)*t4;
+  const Scalar t207 = t189*Scalar(0.04701250578971746) - t192*Scalar(1.0030106530801297);
+  const Scalar t208 = t23 - t207;
   // Link 5, outward
-  const Scalar t222 = t214*c4 - s4;
-  const Scalar t223 = t222*(c5*Scalar(10.8072)) + t221*(s5*Scalar(31.0896));
-  const Scalar t224 = t10*t7;
-  const Scalar t225 = (t7*t7);
-  const Scalar t226 = (t4*t4);
-  const Scalar t227 = t225 + t226;
-  const Scalar t228 = t10*t4;
-  const Scalar t229 = t228*Scalar(16.054) - t216;
-  const Scalar t230 = t7*(t4*Scalar(10));
-  const Scalar t231 = t224*Scalar(6.054) - t223;
+  const Scalar t209 = t201*c4 - s4;
+  const Scalar t210 = t209*(c5*Scalar(10.8072)) + t208*(s5*Scalar(31.0896));
+  const Scalar t211 = t10*t7;
+  const Scalar t212 = (t7*t7);
+  const Scalar t213 = (t4*t4);
+  const Scalar t214 = t212 + t213;
+  const Scalar t215 = t10*t4;
+  const Scalar t216 = t215*Scalar(16.054) - t203;
+  const Scalar t217 = t7*(t4*Scalar(10));
+  const Scalar t218 = t211*Scalar(6.054) - t210;
   // Link 5, inward
-  const Scalar t232 = t228 - t229;
-  const Scalar t233 = t231 - t224;
-  const Scalar t234 = -t233*Scalar(4e-05);
-  const Scalar t235 = t224*c5;
-  const Scalar t236 = t227*s5 + t235;
-  const Scalar t237 = t224*s5;
-  const Scalar t238 = t227*c5 - t237;
+  const Scalar t219 = t215 - t216;
+  const Scalar t220 = t218 - t211;
+  const Scalar t221 = -t220*Scalar(4e-05);
+  const Scalar t222 = t211*c5;
+  const Scalar t223 = t214*s5 + t222;
+  const Scalar t224 = t211*s5;
+  const Scalar t225 = t214*c5 - t224;
   // Link 4, inward
-  const Scalar t239 = t217 - t230*s5;
-  const Scalar t240 = t232*c5 + t239;
-  const Scalar t241 = t240*Scalar(0.032068549731906926);
-  const Scalar t242 = t234*Scalar(769.2307692307693) + t218;
-  const Scalar t243 = t230*c5;
-  const Scalar t244 = t219 - t243;
-  const Scalar t245 = t232*s5 - t244;
-  const Scalar t246 = t245*Scalar(4e-05);
-  const Scalar t247 = t236*c4 + t228*s4;
-  const Scalar t248 = t228*c4 - t236*s4;
+  const Scalar t226 = t204 - t217*s5;
+  const Scalar t227 = t219*c5 + t226;
+  const Scalar t228 = t227*Scalar(0.032068549731906926);
+  const Scalar t229 = t221*Scalar(769.2307692307693) + t205;
+  const Scalar t230 = t206 - t217*c5;
+  const Scalar t231 = t219*s5 - t230;
+  const Scalar t232 = t231*Scalar(4e-05);
+  const Scalar t233 = t223*c4 + t215*s4;
+  const Scalar t234 = t215*c4 - t223*s4;
   // Link 3, inward
-  const Scalar t249 = t203 - t247*Scalar(0.11349753694581281);
-  const Scalar t250 = t205 - t238*Scalar(0.11349753694581281);
-  const Scalar t251 = t242*c4;
-  const Scalar t252 = t251 + t211;
-  const Scalar t253 = t247 + t238*Scalar(0.04687139228815516);
-  const Scalar t254 = t241*s4 - t253;
-  const Scalar t255 = t252*Scalar(0.0013) + t254*Scalar(0.001247328);
-  const Scalar t256 = t249*c3 + t250*s3;
-  const Scalar t257 = t250*c3 - t249*s3;
-  const Scalar t258 = t242*s4;
-  const Scalar t259 = t206 - t248;
-  const Scalar t260 = t241*c4 + t259 - t258*Scalar(1.042227866286975);
+  const Scalar t235 = t191 - t233*Scalar(0.11349753694581281);
+  const Scalar t236 = t193 - t225*Scalar(0.11349753694581281);
+  const Scalar t237 = t229*c4 + t198;
+  const Scalar t238 = t233 + t225*Scalar(0.04687139228815516);
+  const Scalar t239 = t228*s4 - t238;
+  const Scalar t240 = t237*Scalar(0.0013) + t239*Scalar(0.001247328);
+  const Scalar t241 = t235*c3 + t236*s3;
+  const Scalar t242 = t236*c3 - t235*s3;
+  const Scalar t243 = t229*s4;
+  const Scalar t244 = t194 - t234;
+  const Scalar t245 = t228*c4 + t244 - t243*Scalar(1.042227866286975);
   // Link 2, inward
-  const Scalar t261 = t257*Scalar(0.002370025) + t17;
-  const Scalar t262 = t19 - t248*Scalar(0.001243584) - t256*Scalar(0.002370025);
-  const Scalar t263 = t255 - (t257*Scalar(0.010956925) + t21);
-  const Scalar t264 = t256*c2 + t257*s2;
-  const Scalar t265 = t13*c2;
-  const Scalar t266 = t15*s2;
-  const Scalar t267 = t265 + t266;
-  const Scalar t268 = t267 - t264*Scalar(0.006685390150147935);
-  const Scalar t269 = t207*(c23*Scalar(0.004704));
-  const Scalar t270 = t262*c2;
-  const Scalar t271 = t261*s2;
-  const Scalar t272 = t248*(c23*Scalar(5.8464e-05));
-  const Scalar t273 = t260*(s23*Scalar(0.001247328)) + t246*c23;
-  const Scalar t274 = t273 + (t270 + (t272 - t269) - t271 - t268*Scalar(0.924226165));
+  const Scalar t246 = t242*Scalar(0.002370025) + t17;
+  const Scalar t247 = t19 - t234*Scalar(0.001243584) - t241*Scalar(0.002370025);
+  const Scalar t248 = t195*(c23*Scalar(0.004704));
+  const Scalar t249 = t241*c2 + t242*s2;
+  const Scalar t250 = t13*c2 + t15*s2;
+  const Scalar t251 = t245*(s23*Scalar(0.001247328)) + t232*c23;
+  const Scalar t252 = t251
+      + (t234*(c23*Scalar(5.8464e-05)) - (t250*Scalar(0.924226165) + t248) - t246*s2 + (t247*c2 + t249*Scalar(0.0061788125)));
   // Link 3, inward
-  const Scalar t275 = t64*Scalar(0.002370025) + t57*Scalar(3.987993534980374e-05);
-  const Scalar t276 = t44*(s4*Scalar(25000));
-  const Scalar t277 = Scalar(117.6) - t276 + t57 - t50*c4;
+  const Scalar t253 = t61*Scalar(0.002370025) + t55*Scalar(3.987993534980374e-05);
+  const Scalar t254 = t42*(s4*Scalar(25000));
+  const Scalar t255 = Scalar(117.6) - t254 + t55 - t48*c4;
   // Link 2, inward
-  const Scalar t278 = Scalar(0.0016704) - t66*Scalar(0.21630384437239464);
-  const Scalar t279 = Scalar(0.233911466) - t275;
-  const Scalar t280 = t57*(c23*Scalar(1.8748556915262064e-06));
-  const Scalar t281 = t277*(s23*Scalar(4e-05)) + t54*c23;
-  const Scalar t282 = t279*c2 + t84 + (t280 - t68 - t281 - t278*s2);
+  const Scalar t256 = Scalar(0.0016704) - t63*Scalar(0.21630384437239464);
+  const Scalar t257 = Scalar(0.233911466) - t253;
+  const Scalar t258 = t55*(c23*Scalar(1.8748556915262064e-06));
+  const Scalar t259 = t255*(s23*Scalar(4e-05)) + t52*c23;
+  const Scalar t260 = t257*c2 + t81 + (t258 - t65 - t259 - t256*s2);
   // Link 3, inward
-  const Scalar t283 = t74*(s4*Scalar(25000));
-  const Scalar t284 = t57 + (Scalar(117.6) - t283) - t75*c4;
+  const Scalar t261 = t71*(s4*Scalar(25000));
+  const Scalar t262 = t55 + (Scalar(117.6) - t261) - t72*c4;
   // Link 2, inward
-  const Scalar t285 = t81 + t280;
-  const Scalar t286 = t275*c2;
-  const Scalar t287 = t84 - t286;
-  const Scalar t288 = t287 + t285;
-  const Scalar t289 = t284*(s23*Scalar(4e-05)) + t77*c23 - t288;
+  const Scalar t263 = t78 + t258;
+  const Scalar t264 = t263 - t253*c2 + t81;
+  const Scalar t265 = t262*(s23*Scalar(4e-05)) + t74*c23 - t264;
   // Link 3, inward
-  const Scalar t290 = t87*s4;
-  const Scalar t291 = t290 - t1*Scalar(0.001247328);
+  const Scalar t266 = t84*s4;
+  const Scalar t267 = t266 - t1*Scalar(0.001247328);
   // Link 2, inward
-  const Scalar t292 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t293 = t90 - t1*Scalar(2.876748834110593);
-  const Scalar t294 = t293*c2 - t93;
-  const Scalar t295 = -(t291*s23 + t292 + t294*Scalar(0.000432288));
-  const Scalar t296 = t95 - t1*Scalar(2.876748834110593);
-  const Scalar t297 = t296*c2 + t98;
-  const Scalar t298 = s23*Scalar(0.001247328)*t1 - t292 - t297*Scalar(0.000432288);
+  const Scalar t268 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t269 = t87 - t1*Scalar(2.876748834110593);
+  const Scalar t270 = t269*c2 - t88*s2;
+  const Scalar t271 = t267*s23;
+  const Scalar t272 = -(t270*Scalar(0.000432288) + (t271 + t268));
+  const Scalar t273 = c5*s3 - t1*Scalar(2.876748834110593) + t87;
+  const Scalar t274 = t273*c2 + t91*s2;
+  const Scalar t275 = t1*s23;
+  const Scalar t276 = t275*Scalar(0.001247328) - t268 - t274*Scalar(0.000432288);
   // Link 4, outward
-  const Scalar t299 = t3 - s4;
-  const Scalar t300 = t4 + c4;
-  const Scalar t301 = c23*c4;
-  const Scalar t302 = c23*s4;
-  const Scalar t303 = Scalar(0.02343569614407758) - t212*Scalar(0.5)
-      + t100*Scalar(0.49849919187254677);
-  const Scalar t304 = t300*(c23*Scalar(2.4915908807773763)) - t301*Scalar(0.4671732901457581);
-  const Scalar t305 = t299*(c23*Scalar(2.0244175906316184));
-  const Scalar t306 = s23*Scalar(4) - t299*Scalar(0.75)*t300;
+  const Scalar t277 = t3 - s4;
+  const Scalar t278 = t4 + c4;
+  const Scalar t279 = c23*c4;
+  const Scalar t280 = c23*s4;
+  const Scalar t281 = Scalar(0.02343569614407758) - t199*Scalar(0.5)
+      + t94*Scalar(0.49849919187254677);
+  const Scalar t282 = t277*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t307 = t299*c5 + t6;
-  const Scalar t308 = t9 - t299*s5;
-  const Scalar t309 = t301*c5 - s23*s5;
-  const Scalar t310 = Scalar(1.0030106530801297) - t220 + t101;
-  const Scalar t311 = t4*Scalar(0.04687139228815516) + t302;
-  const Scalar t312 = t303*c4 + (t311 - t102*s4);
-  const Scalar t313 = t307*t308;
-  const Scalar t314 = t302 - t313;
-  const Scalar t315 = (t307*t307) + (t300*t300);
-  const Scalar t316 = t308*t300;
-  const Scalar t317 = t316 + t309;
-  const Scalar t318 = t3*Scalar(0.04687139228815516) + t301;
-  const Scalar t319 = t318 - t102*c4 - t303*s4;
-  const Scalar t320 = t312*c5 + t310*(s5*Scalar(0.49849919187254677));
+  const Scalar t283 = t277*c5 + t6;
+  const Scalar t284 = t9 - t277*s5;
+  const Scalar t285 = t279*c5 - s23*s5;
+  const Scalar t286 = Scalar(1.0030106530801297) - t207 + t95;
+  const Scalar t287 = t4*Scalar(0.04687139228815516) + t280;
+  const Scalar t288 = t281*c4 + (t287 - t96*s4);
+  const Scalar t289 = t283*t284;
+  const Scalar t290 = t280 - t289;
+  const Scalar t291 = (t283*t283) + (t278*t278);
+  const Scalar t292 = t284*t278;
+  const Scalar t293 = t292 + t285;
+  const Scalar t294 = t3*Scalar(0.04687139228815516) + t279;
+  const Scalar t295 = t294 - t96*c4 - t281*s4;
   // Link 6, outward
-  const Scalar t321 = t301*s5 + c5*s23;
+  const Scalar t296 = t279*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t322 = t316*Scalar(0.9377102279805656) + t309*Scalar(0.3771022798056559);
-  const Scalar t323 = t319*Scalar(3.884788837672854) + t322;
-  const Scalar t324 = t307*t300 + t321*Scalar(0.1);
-  const Scalar t325 = t302 - t313*Scalar(0.3148125077862215);
-  const Scalar t326 = t320*Scalar(3.884788837672854) + t325;
-  const Scalar t327 = t314*c5 - t315*s5;
-  const Scalar t328 = t314*s5 + t315*c5;
+  const Scalar t297 = t292*Scalar(0.9377102279805656) + t285*Scalar(0.3771022798056559);
+  const Scalar t298 = t295*Scalar(3.884788837672854) + t297;
+  const Scalar t299 = t283*t278 + t296*Scalar(0.1);
+  const Scalar t300 = t280 - t289*Scalar(0.3148125077862215);
+  const Scalar t301 = t288*(c5*Scalar(3.884788837672854))
+      + (t300 + t286*(s5*Scalar(1.936564096175408)));
+  const Scalar t302 = t290*c5 - t291*s5;
+  const Scalar t303 = t290*s5 + t291*c5;
   // Link 4, inward
-  const Scalar t329 = t324*(s5*Scalar(0.6228977201943441));
-  const Scalar t330 = t304 - t329;
-  const Scalar t331 = t323*c5 - t330;
-  const Scalar t332 = t326 + t305;
-  const Scalar t333 = t324*c5;
-  const Scalar t334 = t333 + t306;
-  const Scalar t335 = t334 - t323*(s5*Scalar(1.6054));
-  const Scalar t336 = t327*c4 - t317*s4;
-  const Scalar t337 = t327*s4 + t317*c4;
-  const Scalar t338 = t337*Scalar(1.942394418836427);
+  const Scalar t304 = t278*(c23*Scalar(2.4915908807773763)) - t279*Scalar(0.4671732901457581)
+      - t299*(s5*Scalar(0.6228977201943441));
+  const Scalar t305 = t298*c5 - t304;
+  const Scalar t306 = t301 + t282;
+  const Scalar t307 = t299*c5 + (s23*Scalar(4) - t277*Scalar(0.75)*t278);
+  const Scalar t308 = t307 - t298*(s5*Scalar(1.6054));
+  const Scalar t309 = t302*c4 - t293*s4;
   // Link 3, inward
-  const Scalar t339 = t336*Scalar(0.003341862043757506)
-      + (t203*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
-  const Scalar t340 = t328*Scalar(0.003341862043757506)
-      + (Scalar(1) - t205*Scalar(0.029444357416787054));
-  const Scalar t341 = t328 - t336*Scalar(21.334975369458128);
-  const Scalar t342 = t202 - t341*Scalar(0.005477419906997975);
-  const Scalar t343 = t204 - t342;
-  const Scalar t344 = t332*c4 - t331*s4;
-  const Scalar t345 = t100*Scalar(0.372123081) - t201*Scalar(0.299575024) - t101*Scalar(0.010956925)
-      - t343*Scalar(0.0106736385) + t344*Scalar(0.00064216);
-  const Scalar t346 = t339*c3 - t340*s3;
-  const Scalar t347 = t346*Scalar(0.22705165731809812);
-  const Scalar t348 = t339*s3 + t340*c3;
-  const Scalar t349 = t348*Scalar(0.372123081);
-  const Scalar t350 = t347*Scalar(0.3835728952772074)
-      + (t338*Scalar(0.0006927227407652425) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
-  const Scalar t351 = s23*Scalar(0.6338150294297488) + c23;
-  const Scalar t352 = t338 - t201*Scalar(156.28460841212632);
-  const Scalar t353 = t352*Scalar(0.0752473331794043) + t351*Scalar(53.3681925);
-  const Scalar t354 = t353 + (t335 - t102*Scalar(54.9495625));
-  const Scalar t355 = s23*Scalar(0.03484244220149716) + c23;
-  const Scalar t356 = t338 + t355*Scalar(954.0928631493708);
-  const Scalar t357 = t331*c4 + t356 + t332*s4;
-  const Scalar t358 = t357 + (t204*Scalar(7.325277189485487) - t102*Scalar(1162.462359848013));
+  const Scalar t310 = t309*Scalar(0.003341862043757506)
+      + (t191*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
+  const Scalar t311 = t303*Scalar(0.003341862043757506)
+      + (Scalar(1) - t193*Scalar(0.029444357416787054));
+  const Scalar t312 = t303*Scalar(0.005477419906997975) + (t192 - t190)
+      - t309*Scalar(0.11686061880398142);
+  const Scalar t313 = t306*c4 - t305*s4;
+  const Scalar t314 = t313*Scalar(0.00064216)
+      + (t94*Scalar(0.372123081) - t189*Scalar(0.299575024) - t95*Scalar(0.010956925) - t312*Scalar(0.0106736385));
+  const Scalar t315 = t310*c3 - t311*s3;
+  const Scalar t316 = t315*Scalar(0.22705165731809812);
+  const Scalar t317 = t310*s3 + t311*c3;
+  const Scalar t318 = t317*Scalar(0.372123081);
+  const Scalar t319 = t302*s4 + t293*c4;
+  const Scalar t320 = t316*Scalar(0.3835728952772074)
+      + (t319*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t321 = t319*Scalar(0.14616)
+      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t189*Scalar(11.76));
+  const Scalar t322 = t308 - t96*Scalar(54.9495625) + t321;
+  const Scalar t323 = t319*Scalar(1.942394418836427)
+      + (c23*Scalar(954.0928631493708) + s23*Scalar(33.242925439142894));
+  const Scalar t324 = t305*c4 + t323
+      + (t306*s4 + (t192*Scalar(7.325277189485487) - t96*Scalar(1162.462359848013)));
   // Link 2, inward
-  const Scalar t359 = Scalar(0.027505605189180073) - t15 - t349*Scalar(0.6101520408461256);
-  const Scalar t360 = t13 + Scalar(1) - t347;
-  const Scalar t361 = t360*c2 - t359*s2;
-  const Scalar t362 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
-      + s2*Scalar(3.624627099796509) - t18*Scalar(0.0018073498276257956) - t350;
-  const Scalar t363 = c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587)
+  const Scalar t325 = Scalar(0.027505605189180073) - t15 - t318*Scalar(0.6101520408461256);
+  const Scalar t326 = t13 + Scalar(1) - t316;
+  const Scalar t327 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
+      + s2*Scalar(3.624627099796509) - t18*Scalar(0.0018073498276257956) - t320;
+  const Scalar t328 = c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587)
       + s2*Scalar(0.015362473534819262) - t16*Scalar(0.0018073498276257956)
-      - t349*Scalar(0.2340377848666453);
+      - t318*Scalar(0.2340377848666453);
   // Link 4, outward
-  const Scalar t364 = Scalar(0.02343569614407758) - t213*Scalar(0.49849919187254677);
+  const Scalar t329 = Scalar(0.02343569614407758) - t200*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t365 = t221 + Scalar(1.0030106530801297);
-  const Scalar t366 = t364*c4 + (t311 - s4*Scalar(0.17328561533133224));
-  const Scalar t367 = t318 - c4*Scalar(0.17328561533133224) - t364*s4;
-  const Scalar t368 = t366*c5 + t365*(s5*Scalar(0.49849919187254677));
+  const Scalar t330 = t208 + Scalar(1.0030106530801297);
+  const Scalar t331 = t329*c4 + (t287 - s4*Scalar(0.17328561533133224));
+  const Scalar t332 = t294 - c4*Scalar(0.17328561533133224) - t329*s4;
   // Link 5, inward
-  const Scalar t369 = t367*Scalar(3.884788837672854) + t322;
-  const Scalar t370 = t368*Scalar(3.884788837672854) + t325;
+  const Scalar t333 = t332*Scalar(3.884788837672854) + t297;
+  const Scalar t334 = t331*(c5*Scalar(3.884788837672854))
+      + (t300 + t330*(s5*Scalar(1.936564096175408)));
   // Link 4, inward
-  const Scalar t371 = t369*c5 - t330;
-  const Scalar t372 = t370 + t305;
-  const Scalar t373 = t334 - t369*(s5*Scalar(1.6054));
+  const Scalar t335 = t333*c5 - t304;
+  const Scalar t336 = t334 + t282;
+  const Scalar t337 = t307 - t333*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t374 = t372*c4 - t371*s4;
-  const Scalar t375 = t374*Scalar(0.00064216)
-      - (t343*Scalar(0.0106736385) + t210*Scalar(0.299575024));
-  const Scalar t376 = Scalar(9.52196875) - t373 - t353;
-  const Scalar t377 = t202*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t356 - t371*c4
-      - t372*s4;
-  const Scalar t378 = t349*s2;
+  const Scalar t338 = t336*c4 - t335*s4;
+  const Scalar t339 = t338*Scalar(0.00064216)
+      - (t312*Scalar(0.0106736385) + t197*Scalar(0.299575024));
+  const Scalar t340 = Scalar(9.52196875) - t321 - t337;
+  const Scalar t341 = t190*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t323 - t336*s4
+      - t335*c4;
   // Link 4, outward
-  const Scalar t379 = c23 + Scalar(1);
+  const Scalar t342 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t380 = t379*s5 + t5;
-  const Scalar t381 = t379*c5 - t8;
-  const Scalar t382 = t4*c5;
-  const Scalar t383 = t380*t381;
-  const Scalar t384 = t3 - t383;
-  const Scalar t385 = (t380*t380) + t226;
-  const Scalar t386 = t381*t4;
-  const Scalar t387 = t386 - t382;
+  const Scalar t343 = t342*s5 + t5;
+  const Scalar t344 = t342*c5 - t8;
+  const Scalar t345 = t4*c5;
+  const Scalar t346 = t343*t344;
+  const Scalar t347 = t3 - t346;
+  const Scalar t348 = (t343*t343) + t213;
+  const Scalar t349 = t344*t4;
+  const Scalar t350 = t349 - t345;
   // Link 6, outward
-  const Scalar t388 = t4*s5;
+  const Scalar t351 = t4*s5;
   // Link 5, inward
-  const Scalar t389 = t386*Scalar(1.5054) - t382*Scalar(0.6054) - t216*Scalar(0.1);
-  const Scalar t390 = t380*t4 - t388*Scalar(0.1);
-  const Scalar t391 = t223*Scalar(0.062289772019434406) + (t3 - t383*Scalar(0.3148125077862215));
-  const Scalar t392 = t384*c5 - t385*s5;
-  const Scalar t393 = t384*s5 + t385*c5;
+  const Scalar t352 = t349*Scalar(1.5054) - t345*Scalar(0.6054) - t203*Scalar(0.1);
+  const Scalar t353 = t343*t4 - t351*Scalar(0.1);
+  const Scalar t354 = t210*Scalar(0.062289772019434406) + (t3 - t346*Scalar(0.3148125077862215));
+  const Scalar t355 = t347*c5 - t348*s5;
+  const Scalar t356 = t347*s5 + t348*c5;
   // Link 4, inward
-  const Scalar t394 = t389*c5 + (t390*s5 - (t379*Scalar(4)*t4 + t4*Scalar(0.75)));
-  const Scalar t395 = t391*Scalar(0.49396923076923077) + t3*t379;
-  const Scalar t396 = t390*c5 - t219*Scalar(0.1) - t389*s5;
-  const Scalar t397 = t392*c4 - t387*s4;
-  const Scalar t398 = t392*s4 + t387*c4;
+  const Scalar t357 = t352*c5 + (t353*s5 - (t342*Scalar(4)*t4 + t4*Scalar(0.75)));
+  const Scalar t358 = t354*Scalar(0.49396923076923077) + t3*t342;
+  const Scalar t359 = t353*c5 - t206*Scalar(0.1) - t352*s5;
+  const Scalar t360 = t355*c4 - t350*s4;
+  const Scalar t361 = t355*s4 + t350*c4;
   // Link 3, inward
-  const Scalar t399 = t397*Scalar(0.11349753694581281) + t203;
-  const Scalar t400 = t205 - t393*Scalar(0.11349753694581281);
-  const Scalar t401 = t211 - t393*Scalar(0.04497230769230769) + t397*Scalar(0.9594830769230769)
-      - t394*(s4*Scalar(0.3076923076923077)) + t395*c4;
-  const Scalar t402 = t399*c3 + t400*s3;
-  const Scalar t403 = t400*c3 - t399*s3;
-  const Scalar t404 = t206 - t398;
-  const Scalar t405 = t394*c4 - t404*Scalar(3.11832) + t395*(s4*Scalar(3.25));
-  const Scalar t406 = t402*c2;
-  const Scalar t407 = t403*s2;
+  const Scalar t362 = t360*Scalar(0.11349753694581281) + t191;
+  const Scalar t363 = t193 - t356*Scalar(0.11349753694581281);
+  const Scalar t364 = t358*c4
+      + (t360*Scalar(0.9594830769230769) + (t198 - t356*Scalar(0.04497230769230769)) - t357*(s4*Scalar(0.3076923076923077)));
+  const Scalar t365 = t362*c3 + t363*s3;
+  const Scalar t366 = t363*c3 - t362*s3;
+  const Scalar t367 = t194 - t361;
+  const Scalar t368 = t357*c4 - t367*Scalar(3.11832) + t358*(s4*Scalar(3.25));
   // Link 2, inward
-  const Scalar t408 = t406 + t407;
+  const Scalar t369 = t365*c2 + t366*s2;
   // Link 5, outward
-  const Scalar t409 = t4 + Scalar(1);
-  const Scalar t410 = t225 + (t409*t409);
-  const Scalar t411 = t10*t409;
-  const Scalar t412 = t411 + t10;
+  const Scalar t370 = t4 + Scalar(1);
+  const Scalar t371 = t212 + (t370*t370);
+  const Scalar t372 = t10*t370;
+  const Scalar t373 = t372 + t10;
   // Link 5, inward
-  const Scalar t413 = t411*Scalar(15.054) + t10*Scalar(6.054) - t216;
-  const Scalar t414 = t409*Scalar(10)*t7 + t7;
-  const Scalar t415 = t410*s5 + t235;
-  const Scalar t416 = t410*c5 - t237;
+  const Scalar t374 = t372*Scalar(15.054) + t10*Scalar(6.054) - t203;
+  const Scalar t375 = t370*Scalar(10)*t7 + t7;
+  const Scalar t376 = t371*s5 + t222;
+  const Scalar t377 = t371*c5 - t224;
   // Link 4, inward
-  const Scalar t417 = t414*s5 - t217;
-  const Scalar t418 = t413*c5 + t417;
-  const Scalar t419 = t414*c5 - t219 - t413*s5;
-  const Scalar t420 = t415*c4 + t412*s4;
-  const Scalar t421 = t412*c4 - t415*s4;
+  const Scalar t378 = t374*c5 + (t375*s5 - t204);
+  const Scalar t379 = t375*c5 - t206 - t374*s5;
+  const Scalar t380 = t376*c4 + t373*s4;
+  const Scalar t381 = t373*c4 - t376*s4;
   // Link 3, inward
-  const Scalar t422 = t203 - t420*Scalar(0.11349753694581281);
-  const Scalar t423 = t205 - t416*Scalar(0.11349753694581281);
-  const Scalar t424 = t252*Scalar(0.0013)
-      - (t418*(s4*Scalar(4e-05)) + (t420*Scalar(0.001247328) + t416*Scalar(5.8464e-05)));
-  const Scalar t425 = t422*c3 + t423*s3;
-  const Scalar t426 = t423*c3 - t422*s3;
-  const Scalar t427 = t206 - t421;
-  const Scalar t428 = t258*Scalar(32.5) + (t418*c4 - t427*Scalar(31.1832));
-  const Scalar t429 = t425*c2;
-  const Scalar t430 = t426*s2;
+  const Scalar t382 = t191 - t380*Scalar(0.11349753694581281);
+  const Scalar t383 = t193 - t377*Scalar(0.11349753694581281);
+  const Scalar t384 = t237*Scalar(0.0013)
+      - (t378*(s4*Scalar(4e-05)) + (t380*Scalar(0.001247328) + t377*Scalar(5.8464e-05)));
+  const Scalar t385 = t382*c3 + t383*s3;
+  const Scalar t386 = t383*c3 - t382*s3;
+  const Scalar t387 = t194 - t381;
+  const Scalar t388 = t243*Scalar(32.5) + (t378*c4 - t387*Scalar(31.1832));
   // Link 2, inward
-  const Scalar t431 = t429 + t430;
+  const Scalar t389 = t385*c2 + t386*s2;
   // Link 6, outward
-  const Scalar t432 = t10 + Scalar(1);
+  const Scalar t390 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t433 = t432*t4 - t229;
-  const Scalar t434 = t432*t7 - t231;
+  const Scalar t391 = t390*t4 - t216;
+  const Scalar t392 = t390*t7 - t218;
   // Link 4, inward
-  const Scalar t435 = t433*c5 + t239;
-  const Scalar t436 = t435*Scalar(0.032068549731906926);
-  const Scalar t437 = t434*Scalar(0.03076923076923077) + t218;
-  const Scalar t438 = t433*s5 - t244;
-  const Scalar t439 = t438*Scalar(4e-05);
+  const Scalar t393 = t391*c5 + t226;
+  const Scalar t394 = t393*Scalar(0.032068549731906926);
+  const Scalar t395 = t392*Scalar(0.03076923076923077) + t205;
+  const Scalar t396 = t391*s5 - t230;
+  const Scalar t397 = t396*Scalar(4e-05);
   // Link 3, inward
-  const Scalar t440 = t436*s4 - t253;
-  const Scalar t441 = t440*Scalar(0.9594830769230769) + (t437*c4 + t211);
-  const Scalar t442 = t436*c4 + t259 - t437*(s4*Scalar(1.042227866286975));
-  const Scalar t443 = t107*s4 + Scalar(0.018816) + t108*c4 + t57*Scalar(0.00016);
+  const Scalar t398 = t394*s4 - t238;
+  const Scalar t399 = t398*Scalar(0.9594830769230769) + (t395*c4 + t198);
+  const Scalar t400 = t394*c4 + t244 - t395*(s4*Scalar(1.042227866286975));
+  const Scalar t401 = t100*s4 + Scalar(0.018816) + t101*c4 + t55*Scalar(0.00016);
+  const Scalar t402 = t129*Scalar(1.9058021010241366) + t124;
+  const Scalar t403 = t124 + Scalar(3.7712614484722544)
+      - (t119*c4 + t120*(s4*Scalar(1.042227866286975)));
+  const Scalar t404 = t150*Scalar(59.42900807665586) + t145;
+  const Scalar t405 = t140*c4 + Scalar(117.6) + (t145 - t254);
+  const Scalar t406 = t157*s4 + Scalar(0.004704) + t55*Scalar(4e-05) + t159*c4;
+  const Scalar t407 = t124 + Scalar(3.7712614484722544) - t164*c4
+      - t165*(s4*Scalar(1.042227866286975));
   // Link 2, inward
-  const Scalar t444 = t68 - t84*Scalar(4);
+  const Scalar t408 = t130*(s2*Scalar(0.002370025));
+  const Scalar t409 = t129*(c2*Scalar(0.0061788125)) - t408*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t445 = t136*Scalar(1.9058021010241366) + t131;
-  const Scalar t446 = t131 + Scalar(3.7712614484722544)
-      - (t126*c4 + t127*(s4*Scalar(1.042227866286975)));
+  const Scalar t410 = Scalar(117.6) - t261 - t169*c4 + t145;
   // Link 2, inward
-  const Scalar t447 = t137*(s2*Scalar(0.002370025));
-  const Scalar t448 = t136*(c2*Scalar(0.002370025));
-  const Scalar t449 = t448 - t447;
-  const Scalar t450 = t68 - t449*Scalar(2.607066381156317);
+  const Scalar t411 = t151*(s2*Scalar(0.002370025));
+  const Scalar t412 = t150*(c2*Scalar(0.0061788125)) - t411*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t451 = t159*Scalar(59.42900807665586) + t154;
-  const Scalar t452 = t148*c4 - t276 + (t154 + Scalar(117.6));
+  const Scalar t413 = t176*c4 + t55;
+  const Scalar t414 = t413*Scalar(4e-05) + (t175*s4 + Scalar(0.004704));
+  const Scalar t415 = t184*Scalar(0.002494656) + (t182*c4 + t266);
   // Link 2, inward
-  const Scalar t453 = t160*(s2*Scalar(0.002370025));
-  const Scalar t454 = t159*(c2*Scalar(0.002370025));
-  const Scalar t455 = t454 - t453;
-  const Scalar t456 = t68 - t455*Scalar(2.607066381156317);
+  const Scalar t416 = t186*c2 + t187*s2;
   // Link 3, inward
-  const Scalar t457 = t166*s4 + Scalar(0.004704) + t57*Scalar(4e-05) + t168*c4;
-  const Scalar t458 = t131 + Scalar(3.7712614484722544) - t174*c4
-      - t175*(s4*Scalar(1.042227866286975));
-  const Scalar t459 = Scalar(117.6) - t283 - t179*c4 + t154;
-  const Scalar t460 = t186*c4 + t57;
-  const Scalar t461 = t460*Scalar(4e-05) + (t185*s4 + Scalar(0.004704));
-  const Scalar t462 = t195*Scalar(0.002494656) + (t193*c4 + t290);
-  // Link 2, inward
-  const Scalar t463 = t197*c2;
-  const Scalar t464 = t198*s2;
-  const Scalar t465 = t463 + t464;
-  // Link 3, inward
-  const Scalar t466 = t199*s4 - t1*Scalar(0.001247328);
-  const Scalar t467 = t69*Scalar(0.032068549731906926) + t1;
-  const Scalar t468 = t19*c2;
-  const Scalar t469 = t17*s2;
-  const Scalar t470 = t131*(c23*Scalar(5.8464e-05));
-  const Scalar t471 = t154*(c23*Scalar(1.8748556915262064e-06));
-  const Scalar t472 = t445*(c2*Scalar(0.001243584));
-  const Scalar t473 = t451*(c2*Scalar(3.987993534980374e-05));
-  const Scalar t474 = t396 + t398*Scalar(0.14616);
-  const Scalar t475 = t419 + t421*Scalar(1.4616);
-  const Scalar t476 = t85 - t195*Scalar(0.28919667590027703);
-  const Scalar t477 = t362*c2 - t363*s2;
-  const Scalar t478 = t467*s23 + t6*Scalar(0.032068549731906926);
-  const Scalar t479 = -(t263 + t21);
-  const Scalar t480 = t274 - t468;
-  const Scalar t481 = t171 + t63;
-  const Scalar t482 = t189 + t79;
-  const Scalar t483 = t89 - t200;
-  const Scalar t484 = t92 - t137*Scalar(0.010956925);
-  const Scalar t485 = t0*Scalar(4e-05);
-  const Scalar t486 = t160*Scalar(0.010956925) + t97;
-  const Scalar t487 = t255 - t441*Scalar(0.0013);
-  const Scalar t488 = t295 - t447;
-  const Scalar t489 = t298 - t453;
-  const Scalar t490 = t469 + t269;
-  const Scalar t491 = t470 - t472;
-  const Scalar t492 = t471 - t473;
-  const Scalar t493 = c2 - s2*Scalar(0.007141163400685967);
-  const Scalar t494 = t480 + t490;
-  const Scalar t495 = t488 - t491;
-  const Scalar t496 = t489 - t492;
-  const Scalar t497 = t282 - t493*Scalar(0.233911466);
-  const Scalar t498 = t347 - t350;
-  const Scalar t499 = t498*c2 - t267;
-  const Scalar t500 = t474*c23 - t405*s23;
-  const Scalar t501 = t475*c23 - t428*s23;
-  const Scalar t502 = t82 - t285;
-  const Scalar t503 = t452*s23 + t151*c23;
-  const Scalar t504 = t361 - t477;
-  const Scalar t505 = t1*s23 - t478;
-  B[0] = t274 + (t282 - t354*(c23*Scalar(0.0004)) + t358*(s23*Scalar(0.00064216)))
-      + t504*Scalar(0.924226165);
-  B[1] = t378*Scalar(0.3476146364057434) - t289
-      + (t376*(c23*Scalar(0.0004)) + t469 - t377*(s23*Scalar(0.00064216)))
-      - t499*Scalar(0.924226165) + t480;
-  B[2] = t494
-      + (t398*(c2*Scalar(0.001243584)) + (t295 + t267*Scalar(0.924226165)) - t408*Scalar(0.0038087875) - t500*Scalar(0.0004));
-  B[3] = t494
-      + (t421*(c2*Scalar(0.001243584)) + (t298 + t267*Scalar(0.924226165)) - t431*Scalar(0.0038087875) - t501*Scalar(4e-05));
-  B[4] = t273 - (t442*(s23*Scalar(0.001247328)) + t439*c23);
-  B[5] = t444 + (t502*Scalar(4) + (t443*s23 + (t57*(c2*Scalar(0.00015951974139921497)) - t109*c23)))
-      - t289 + t497;
-  B[6] = t450 + (t446*(s23*Scalar(0.001247328)) + t129*c23) + t495 + t497;
-  B[7] = t497 + (t456 + t503*Scalar(4e-05) + t496);
-  B[8] = t457*s23 + t170*c23 - t281;
-  B[9] = t495 + (t458*(s23*Scalar(0.001247328)) + t176*c23 - t449*Scalar(2.607066381156317)) - t289;
-  B[10] = t496 + (t459*(s23*Scalar(4e-05)) + t181*c23 - t455*Scalar(2.607066381156317)) - t289;
-  B[11] = t461*s23 + t188*c23 - t288 - t289;
-  B[12] = t195*(c2*Scalar(0.002487168)) + t295 + t298 + t462*s23 + t476*(c23*Scalar(0.00040432))
-      + t465*Scalar(0.000432288);
-  B[13] = t466*s23 - t291*s23;
-  B[14] = t505*Scalar(0.001247328);
-  B[15] = t345 + (t349 + (t67 - t21)) - t263;
-  B[16] = t479 + (t375 + (t349 - t80));
-  B[17] = t479 + (t401*Scalar(0.0013) - (t403*Scalar(0.010956925) + t92));
-  B[18] = t479 + (t424 + (t97 - t426*Scalar(0.010956925)));
-  B[19] = -t487;
-  B[20] = t66*Scalar(4) + t110 + (t67 - t80);
-  B[21] = t67 - t135 - t484;
-  B[22] = t486 - t158 + t67;
-  B[23] = t481;
-  B[24] = -(t484 + (t80 + t177));
-  B[25] = t486 - t182 - t80;
-  B[26] = t482;
-  B[27] = t196 + (t97 - t92) + t198*Scalar(0.001243584);
-  B[28] = -t483;
-  B[29] = t485;
-  B[30] = t345 + t63 - t255;
-  B[31] = t375 + t79 - t255;
-  B[32] = t401*Scalar(0.0013) - t89 - t255;
-  B[33] = t94 - t255 + t424;
-  B[34] = -t487;
-  B[35] = t110 + t79 + t63;
-  B[36] = t63 - t89 - t135;
-  B[37] = t94 - t158 + t63;
-  B[38] = t481;
-  B[39] = t79 - t89 - t177;
-  B[40] = t94 - t182 + t79;
-  B[41] = t482;
-  B[42] = t196 + (t94 - t89);
-  B[43] = -t483;
-  B[44] = t485;
-  B[45] = t246 - (t335*Scalar(0.0004) + t54);
-  B[46] = t246 - t77 - t373*Scalar(0.0004);
-  B[47] = t246 - t396*Scalar(0.0004);
-  B[48] = t246 - t419*Scalar(4e-05);
-  B[49] = t246 - t439;
-  B[50] = -(t54 + (t77 + t109));
-  B[51] = t129 - t54;
-  B[52] = t151*Scalar(4e-05) - t54;
-  B[53] = t170 - t54;
-  B[54] = t176 - t77;
-  B[55] = t181 - t77;
-  B[56] = t188 - t77;
-  B[57] = t85*Scalar(0.00040432);
+  const Scalar t417 = t188*s4 - t1*Scalar(0.001247328);
+  const Scalar t418 = t66*Scalar(0.032068549731906926) + t1;
+  const Scalar t419 = t17*s2;
+  const Scalar t420 = t359 + t361*Scalar(0.14616);
+  const Scalar t421 = t379 + t381*Scalar(1.4616);
+  const Scalar t422 = t82 - t184*Scalar(0.28919667590027703);
+  const Scalar t423 = t242*Scalar(0.010956925) - t240;
+  const Scalar t424 = t252 - t19*c2;
+  const Scalar t425 = t157*c4 - t24 - t58 - t159*s4 + t60;
+  const Scalar t426 = t175*c4 - t176*(s4*Scalar(4e-05)) - t58 + t76;
+  const Scalar t427 = t2*Scalar(0.001247328) - t188*c4 + t86;
+  const Scalar t428 = t89 - t130*Scalar(0.010956925);
+  const Scalar t429 = t0*Scalar(4e-05);
+  const Scalar t430 = t151*Scalar(0.010956925) + t92;
+  const Scalar t431 = t240 - t399*Scalar(0.0013);
+  const Scalar t432 = t424 + (t419 + t248);
+  const Scalar t433 = t402*(c2*Scalar(0.001243584)) + (t272 - t124*(c23*Scalar(5.8464e-05)) - t408);
+  const Scalar t434 = t404*(c2*Scalar(3.987993534980374e-05))
+      + (t276 - t145*(c23*Scalar(1.8748556915262064e-06)) - t411);
+  const Scalar t435 = t260 + (s2*Scalar(0.0016704) - c2*Scalar(0.233911466));
+  const Scalar t436 = t316 - t320;
+  const Scalar t437 = t436*c2 - t250;
+  const Scalar t438 = t420*c23 - t368*s23;
+  const Scalar t439 = t421*c23 - t388*s23;
+  const Scalar t440 = t405*s23 + t142*c23;
+  const Scalar t441 = t326*c2 - t325*s2 + t328*s2 - t327*c2;
+  const Scalar t442 = t275 - t6*Scalar(0.032068549731906926) - t418*s23;
+  const Scalar t443 = t263 - t79 + t81;
+  B[0] = t252 + (t260 + (t324*(s23*Scalar(0.00064216)) - t322*(c23*Scalar(0.0004))))
+      + t441*Scalar(0.924226165);
+  B[1] = t318*(s2*Scalar(0.3476146364057434)) + (t340*(c23*Scalar(0.0004)) + t419)
+      - (t265 + t341*(s23*Scalar(0.00064216))) - t437*Scalar(0.924226165) + t424;
+  B[2] = t432
+      + (t361*(c2*Scalar(0.001243584)) + (t272 + t250*Scalar(0.924226165)) - t369*Scalar(0.0038087875) - t438*Scalar(0.0004));
+  B[3] = t432
+      + (t381*(c2*Scalar(0.001243584)) + (t276 + t250*Scalar(0.924226165)) - t389*Scalar(0.0038087875) - t439*Scalar(4e-05));
+  B[4] = t251 - (t400*(s23*Scalar(0.001247328)) + t397*c23);
+  B[5] = t401*s23 + (t55*(c2*Scalar(0.00015951974139921497)) + (t65 - t102*c23)) - t265
+      - t443*Scalar(4) + t435;
+  B[6] = t435 + (t403*(s23*Scalar(0.001247328)) + (t122*c23 + t65) - t409 + t433);
+  B[7] = t435 + (t434 + (t440*Scalar(4e-05) + t65 - t412));
+  B[8] = t406*s23 + t161*c23 - t259;
+  B[9] = t407*(s23*Scalar(0.001247328)) + t166*c23 - t409 + t433 - t265;
+  B[10] = t410*(s23*Scalar(4e-05)) + t171*c23 - t412 + t434 - t265;
+  B[11] = t414*s23 + t178*c23 - t264 - t265;
+  B[12] = t184*(c2*Scalar(0.002487168)) + t272 + t276 + t415*s23 + t422*(c23*Scalar(0.00040432))
+      + t416*Scalar(0.000432288);
+  B[13] = t417*s23 - t271;
+  B[14] = t442*Scalar(0.001247328);
+  B[15] = t242*Scalar(0.010956925) + t64 + t318 + t314 - t240;
+  B[16] = t423 + (t339 + (t318 - t77));
+  B[17] = t423 + (t364*Scalar(0.0013) - (t366*Scalar(0.010956925) + t89));
+  B[18] = t384 + (t92 - t386*Scalar(0.010956925)) + t423;
+  B[19] = -t431;
+  B[20] = t63*Scalar(4) + t103 + (t64 - t77);
+  B[21] = t64 - t128 - t428;
+  B[22] = t430 - t149 + t64;
+  B[23] = t425;
+  B[24] = -(t428 + (t77 + t167));
+  B[25] = t430 - t172 - t77;
+  B[26] = t426;
+  B[27] = t185 + (t92 - t89) + t187*Scalar(0.001243584);
+  B[28] = -t427;
+  B[29] = t429;
+  B[30] = t314 + t60 - t240;
+  B[31] = t339 + t76 - t240;
+  B[32] = t364*Scalar(0.0013) - t86 - t240;
+  B[33] = t90 - t240 + t384;
+  B[34] = -t431;
+  B[35] = t103 + t76 + t60;
+  B[36] = t60 - t86 - t128;
+  B[37] = t90 - t149 + t60;
+  B[38] = t425;
+  B[39] = t76 - t86 - t167;
+  B[40] = t90 - t172 + t76;
+  B[41] = t426;
+  B[42] = t185 + (t90 - t86);
+  B[43] = -t427;
+  B[44] = t429;
+  B[45] = t232 - (t308*Scalar(0.0004) + t52);
+  B[46] = t232 - t74 - t337*Scalar(0.0004);
+  B[47] = t232 - t359*Scalar(0.0004);
+  B[48] = t232 - t379*Scalar(4e-05);
+  B[49] = t232 - t397;
+  B[50] = -(t52 + (t74 + t102));
+  B[51] = t122 - t52;
+  B[52] = t142*Scalar(4e-05) - t52;
+  B[53] = t161 - t52;
+  B[54] = t166 - t74;
+  B[55] = t171 - t74;
+  B[56] = t178 - t74;
+  B[57] = t82*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t44 - t234 + t326*Scalar(0.00064216);
-  B[61] = t370*Scalar(0.00064216) + (t74 - t234);
-  B[62] = t391*Scalar(0.00064216) - (t234 + t87);
+  B[60] = t301*Scalar(0.00064216) + t42 - t221;
+  B[61] = t334*Scalar(0.00064216) + t71 - t221;
+  B[62] = t354*Scalar(0.00064216) - (t221 + t84);
   B[63] = Scalar(0);
-  B[64] = t434*Scalar(4e-05) - t234;
-  B[65] = t107 + t74 + t44;
-  B[66] = t44 - (t122*Scalar(0.00064216) + t87);
+  B[64] = t392*Scalar(4e-05) - t221;
+  B[65] = t100 + t71 + t42;
+  B[66] = t42 - (t115*Scalar(0.00064216) + t84);
   B[67] = Scalar(0);
-  B[68] = t166 + t44;
-  B[69] = t74 - t87 - t173*Scalar(0.00064216);
+  B[68] = t157 + t42;
+  B[69] = t71 - t84 - t163*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t185 + t74;
+  B[71] = t175 + t71;
   B[72] = Scalar(0);
-  B[73] = t199 - t87;
+  B[73] = t188 - t84;
   B[74] = Scalar(0);
-  B[75] = -t321*Scalar(4e-05);
-  B[76] = -t321*Scalar(4e-05);
-  B[77] = t388*Scalar(4e-05);
+  B[75] = -t296*Scalar(4e-05);
+  B[76] = -t296*Scalar(4e-05);
+  B[77] = t351*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2664,7 +2479,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 737 mul, 608 add, 0 div, 8 sin/cos, 0 sqrt.
+// 731 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2681,7 +2496,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 205 mul, 128 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 201 mul, 124 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2714,153 +2529,137 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t12 = t0*t1;
   const Scalar t13 = (t0*t0) + (c4*c4);
   const Scalar t14 = t1*c4;
-  const Scalar t15 = c3*s4 - s4*Scalar(0.04701250578971746);
-  const Scalar t16 = c4*Scalar(0.0004)*t0;
-  const Scalar t17 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  const Scalar t15 = c4*Scalar(0.0004)*t0;
+  const Scalar t16 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
   // Link 5, inward
-  const Scalar t18 = t14*Scalar(0.00060216) + t15*Scalar(0.001243584);
-  const Scalar t19 = t0*Scalar(0.00020216)*t1;
-  const Scalar t20 = t19 - t17*Scalar(0.001243584);
-  const Scalar t21 = t12*c5 - t13*s5;
-  const Scalar t22 = t13*c5 + t12*s5;
-  const Scalar t23 = t16*s5;
-  const Scalar t24 = t18*c5 - t23;
+  const Scalar t17 = c3*Scalar(0.001243584)*s4 - s4*Scalar(5.8464e-05) + t14*Scalar(0.00060216);
+  const Scalar t18 = t12*Scalar(0.00020216);
+  const Scalar t19 = t18 - t16*Scalar(0.001243584);
+  const Scalar t20 = t12*c5 - t13*s5;
+  const Scalar t21 = t13*c5 + t12*s5;
+  const Scalar t22 = t15*s5;
+  const Scalar t23 = t17*c5 - t22;
   // Link 4, inward
-  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*c5;
-  const Scalar t26 = t18*s5 - t25;
-  const Scalar t27 = t21*c4 - t14*s4;
-  const Scalar t28 = t21*s4 + t14*c4;
-  const Scalar t29 = t28*Scalar(0.001247328);
+  const Scalar t24 = c4*Scalar(0.0003)*s4 - t15*c5;
+  const Scalar t25 = t17*s5 - t24;
+  const Scalar t26 = t20*c4 - t14*s4;
+  const Scalar t27 = t20*s4 + t14*c4;
+  const Scalar t28 = t27*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t30 = t27*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t31 = t22*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t32 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001247328);
-  const Scalar t33 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t20*c4 + t24*s4 + t32;
-  const Scalar t34 = t30*c3 - t31*s3;
-  const Scalar t35 = t30*s3 + t31*c3;
-  const Scalar t36 = t35*Scalar(0.010956925);
-  // Link 5, outward
-  const Scalar t37 = c4*c5 + s5*Scalar(21.334975369458128);
+  const Scalar t29 = t26*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t30 = t21*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t31 = t21*Scalar(5.8464e-05) - t26*Scalar(0.001247328);
+  const Scalar t32 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t19*c4 + t23*s4 + t31;
+  const Scalar t33 = t29*c3 - t30*s3;
+  const Scalar t34 = t29*s3 + t30*c3;
+  const Scalar t35 = t34*Scalar(0.010956925);
   // Link 5, inward
-  const Scalar t38 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
-  const Scalar t39 = t19 + t37*Scalar(5.8464e-05);
-  const Scalar t40 = t38*c5 - t23;
+  const Scalar t36 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t37 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001247328) + t18;
+  const Scalar t38 = t36*c5 - t22;
   // Link 4, inward
-  const Scalar t41 = t38*s5 - t25;
-  const Scalar t42 = t39*c4 - t40*s4 - t32;
+  const Scalar t39 = t36*s5 - t24;
+  const Scalar t40 = t37*c4 - t38*s4 - t31;
   // Link 5, outward
-  const Scalar t43 = c5*Scalar(0.00020216)*s5;
+  const Scalar t41 = c5*Scalar(0.00020216)*s5;
   // Link 4, inward
-  const Scalar t44 = t43*c4 + t2*Scalar(0.001247328);
-  const Scalar t45 = t2*c3;
-  const Scalar t46 = t2*s3;
-  const Scalar t47 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  const Scalar t42 = t41*c4 + t2*Scalar(0.001247328);
+  const Scalar t43 = t2*c3;
+  const Scalar t44 = t2*s3;
+  const Scalar t45 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t48 = t45 + c5*s3;
-  const Scalar t49 = c3*c5 - t46;
+  const Scalar t46 = t43 + c5*s3;
+  const Scalar t47 = c3*c5 - t44;
   // Link 4, outward
-  const Scalar t50 = c23*s23;
-  const Scalar t51 = (c23*c23);
-  const Scalar t52 = t51 - t50*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
+  const Scalar t48 = c23*s23;
+  const Scalar t49 = (c23*c23);
+  const Scalar t50 = t49 - t48*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t53 = (s23*s23);
-  const Scalar t54 = t50 - t53*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
-  const Scalar t55 = t52*c4 - s4*Scalar(7.394088669950739);
-  const Scalar t56 = t5*t6;
-  const Scalar t57 = (t5*t5) + (t4*t4);
-  const Scalar t58 = t6*t4;
-  const Scalar t59 = t52*(s4*Scalar(0.13524317121918722)) + c4;
-  const Scalar t60 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t61 = t55*c5 - t54*s5;
+  const Scalar t51 = (s23*s23);
+  const Scalar t52 = t48 - t51*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
+  const Scalar t53 = t50*c4 - s4*Scalar(7.394088669950739);
+  const Scalar t54 = t5*t6;
+  const Scalar t55 = (t5*t5) + (t4*t4);
+  const Scalar t56 = t6*t4;
+  const Scalar t57 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t58 = t53*c5 - t52*s5;
   // Link 5, inward
-  const Scalar t62 = t58 - t59*Scalar(0.717895575926664);
-  const Scalar t63 = t56 - t61*Scalar(0.28919667590027703);
-  const Scalar t64 = t57*s5 + t56*c5;
-  const Scalar t65 = t57*c5 - t56*s5;
+  const Scalar t59 = t56 - c4*Scalar(0.717895575926664) - t50*(s4*Scalar(0.09709047429254683));
+  const Scalar t60 = t54 - t58*Scalar(0.28919667590027703);
+  const Scalar t61 = t55*s5 + t54*c5;
+  const Scalar t62 = t55*c5 - t54*s5;
   // Link 4, inward
-  const Scalar t66 = t62*c5 + t60*s5;
-  const Scalar t67 = t4*c23 - t66*Scalar(0.37635);
-  const Scalar t68 = t3*c23 - t63*Scalar(0.15550769230769232);
-  const Scalar t69 = t60*c5 - t3*Scalar(0.49820645675567954)*t4 - t62*s5;
-  const Scalar t70 = t64*c4 + t58*s4;
-  const Scalar t71 = t58*c4 - t64*s4;
+  const Scalar t63 = t59*c5 + t57*s5;
+  const Scalar t64 = t4*c23 - t63*Scalar(0.37635);
+  const Scalar t65 = t3*c23 - t60*Scalar(0.15550769230769232);
+  const Scalar t66 = t57*c5 - t3*Scalar(0.49820645675567954)*t4 - t59*s5;
+  const Scalar t67 = t61*c4 + t56*s4;
+  const Scalar t68 = t56*c4 - t61*s4;
   // Link 3, inward
-  const Scalar t72 = t51 - t50*Scalar(33.962364532019706) - t70*Scalar(0.11349753694581281);
-  const Scalar t73 = t50 - t53*Scalar(33.962364532019706) - t65*Scalar(0.11349753694581281);
-  const Scalar t74 = t67*(s4*Scalar(0.14990202263267582))
-      + (t51 - t53 - t50*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t65*Scalar(0.005477419906997975) - t70*Scalar(0.11686061880398142))
-      + t68*(c4*Scalar(0.1217953933890491));
-  const Scalar t75 = t72*c3 + t73*s3;
-  const Scalar t76 = t73*c3 - t72*s3;
-  const Scalar t77 = t50*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t71
-      - t69*Scalar(10.299671592775042);
-  const Scalar t78 = t67*(c4*Scalar(1.282741989276277))
-      + (t51*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t71)
-      - t68*(s4*Scalar(1.042227866286975));
+  const Scalar t69 = t49 - t48*Scalar(33.962364532019706) - t67*Scalar(0.11349753694581281);
+  const Scalar t70 = t48 - t51*Scalar(33.962364532019706) - t62*Scalar(0.11349753694581281);
+  const Scalar t71 = t65*(c4*Scalar(0.1217953933890491))
+      + (t64*(s4*Scalar(0.14990202263267582)) + (t49 - t51 - t48*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t62*Scalar(0.005477419906997975) - t67*Scalar(0.11686061880398142)));
+  const Scalar t72 = t69*c3 + t70*s3;
+  const Scalar t73 = t70*c3 - t69*s3;
+  const Scalar t74 = t48*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t68
+      - t66*Scalar(10.299671592775042);
+  const Scalar t75 = t64*(c4*Scalar(1.282741989276277))
+      + (t49*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t68)
+      - t65*(s4*Scalar(1.042227866286975));
+  const Scalar t76 = t33*Scalar(0.0023771603230662345) + t28;
+  const Scalar t77 = t19*s4 + Scalar(0.004704) + t23*c4 + t28;
+  const Scalar t78 = t28 + (t38*c4 + (t37*s4 + Scalar(0.004704)));
   // Link 2, inward
-  const Scalar t79 = (s2*s2);
-  const Scalar t80 = t8 - t79*Scalar(0.027505605189180073) - t76*Scalar(0.006685390150147935);
-  const Scalar t81 = t7 - t8*Scalar(0.027505605189180073) - t75*Scalar(0.006685390150147935);
-  const Scalar t82 = Scalar(743.1956064085739) - t79*Scalar(188.09462489063867)
-      - t8*Scalar(1.3432144511347845) - t71 - t75*Scalar(1.9058021010241366);
-  const Scalar t83 = t76*Scalar(1.4188368055555556)
-      + (Scalar(15.21875) - t7 - t8*Scalar(140.0332052203065));
+  const Scalar t79 = t35*(s2*Scalar(0.21630384437239464));
+  const Scalar t80 = t33*(c2*Scalar(0.0061788125)) - t79*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t84 = t34*Scalar(0.0023771603230662345) + t29;
-  const Scalar t85 = t20*s4 + Scalar(0.004704) + t24*c4 + t29;
-  const Scalar t86 = t29 + (t40*c4 + (t39*s4 + Scalar(0.004704)));
+  const Scalar t81 = t41*s4 + t1*Scalar(0.001247328);
   // Link 2, inward
-  const Scalar t87 = t36*(s2*Scalar(0.21630384437239464));
-  const Scalar t88 = t34*(c2*Scalar(0.0061788125));
-  const Scalar t89 = t88 - t87*Scalar(2.607066381156317);
-  // Link 3, inward
-  const Scalar t90 = t43*s4 + t1*Scalar(0.001247328);
-  // Link 2, inward
-  const Scalar t91 = t46*s2;
-  const Scalar t92 = t45*c2;
-  const Scalar t93 = t92 - t91;
-  const Scalar t94 = t49*s2;
-  const Scalar t95 = t48*c2;
-  const Scalar t96 = t94 + t95;
-  const Scalar t97 = t29*(c23*Scalar(0.04687139228815516));
-  const Scalar t98 = t84*(c2*Scalar(0.9969983837450935));
-  const Scalar t99 = t7 - t79;
-  const Scalar t100 = t87 + t97;
-  const Scalar t101 = c2 - c23*Scalar(0.04701250578971746);
-  const Scalar t102 = t1*Scalar(0.001243584)*t101;
-  const Scalar t103 = t98 - t100;
-  const Scalar t104 = t81 - t82*Scalar(0.0013455407854634802);
-  const Scalar t105 = t83*Scalar(0.0018073498276257956) + t80;
-  const Scalar t106 = t104*c2 + t105*s2;
-  C[0] = t106*Scalar(0.924226165) + (t77*(c23*Scalar(5.8464e-05)) - t78*(s23*Scalar(0.001247328)));
-  C[1] = t103 + (t85*s23 + (t26*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751)))) - t89;
-  C[2] = t103 + (t86*s23 + t41*c23) - t89;
-  C[3] = t93*Scalar(0.000432288) - (t90*s23 + t102);
-  C[4] = t96*Scalar(0.000432288) - (t102 + s23*Scalar(0.001247328)*t1);
+  const Scalar t82 = t43*c2 - t44*s2;
+  const Scalar t83 = t46*c2 + t47*s2;
+  const Scalar t84 = (s2*s2);
+  const Scalar t85 = t7 - t84;
+  const Scalar t86 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t87 = t1*Scalar(0.001243584)*t86;
+  const Scalar t88 = t76*(c2*Scalar(0.9969983837450935))
+      - (t79 + t28*(c23*Scalar(0.04687139228815516)));
+  const Scalar t89 = t68*Scalar(0.0013455407854634802)
+      + (t7 - Scalar(1) - t8*Scalar(0.02569825536155428) + t84*Scalar(0.2530889893168086))
+      - t72*Scalar(0.0041210556941979675);
+  const Scalar t90 = Scalar(0.027505605189180073) - t7*Scalar(0.0018073498276257956)
+      + (t8*Scalar(0.7469110106831914) - t84*Scalar(0.027505605189180073))
+      - t73*Scalar(0.0041210556941979675);
+  const Scalar t91 = t89*c2 + t90*s2;
+  C[0] = t91*Scalar(0.924226165) + (t74*(c23*Scalar(5.8464e-05)) - t75*(s23*Scalar(0.001247328)));
+  C[1] = t77*s23 + (t25*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751))) - t80 + t88;
+  C[2] = t78*s23 + t39*c23 - t80 + t88;
+  C[3] = t82*Scalar(0.000432288) - (t81*s23 + t87);
+  C[4] = t83*Scalar(0.000432288) - (t87 + s23*Scalar(0.001247328)*t1);
   C[5] = Scalar(0);
-  C[6] = t74*Scalar(0.0106736385)
-      + (t99*Scalar(0.0070992) + t8*Scalar(1.601861202) - t76*Scalar(0.010956925));
-  C[7] = t36 - t33;
-  C[8] = t36 + t42;
-  C[9] = -(t44 + t46*Scalar(0.001243584));
-  C[10] = t49*Scalar(0.001243584) - t47;
+  C[6] = t71*Scalar(0.0106736385)
+      + (t85*Scalar(0.0070992) + t8*Scalar(1.601861202) - t73*Scalar(0.010956925));
+  C[7] = t35 - t32;
+  C[8] = t35 + t40;
+  C[9] = -(t42 + t44*Scalar(0.001243584));
+  C[10] = t47*Scalar(0.001243584) - t45;
   C[11] = Scalar(0);
-  C[12] = t74*Scalar(0.0106736385);
-  C[13] = -t33;
-  C[14] = t42;
-  C[15] = -t44;
-  C[16] = -t47;
+  C[12] = t71*Scalar(0.0106736385);
+  C[13] = -t32;
+  C[14] = t40;
+  C[15] = -t42;
+  C[16] = -t45;
   C[17] = Scalar(0);
-  C[18] = -t69*Scalar(0.00060216);
-  C[19] = t26;
-  C[20] = t41;
+  C[18] = -t66*Scalar(0.00060216);
+  C[19] = t25;
+  C[20] = t39;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t63*Scalar(0.00020216);
-  C[25] = t20;
-  C[26] = t39;
-  C[27] = -t43;
+  C[24] = -t60*Scalar(0.00020216);
+  C[25] = t19;
+  C[26] = t37;
+  C[27] = -t41;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2872,7 +2671,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 209 mul, 130 add, 0 div, 8 sin/cos, 0 sqrt.
+// 205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2915,153 +2714,137 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t12 = t0*t1;
   const Scalar t13 = (t0*t0) + (c4*c4);
   const Scalar t14 = t1*c4;
-  const Scalar t15 = c3*s4 - s4*Scalar(0.04701250578971746);
-  const Scalar t16 = c4*Scalar(0.0004)*t0;
-  const Scalar t17 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  const Scalar t15 = c4*Scalar(0.0004)*t0;
+  const Scalar t16 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
   // Link 5, inward
-  const Scalar t18 = t14*Scalar(0.00060216) + t15*Scalar(0.001243584);
-  const Scalar t19 = t0*Scalar(0.00020216)*t1;
-  const Scalar t20 = t19 - t17*Scalar(0.001243584);
-  const Scalar t21 = t12*c5 - t13*s5;
-  const Scalar t22 = t13*c5 + t12*s5;
-  const Scalar t23 = t16*s5;
-  const Scalar t24 = t18*c5 - t23;
+  const Scalar t17 = c3*Scalar(0.001243584)*s4 - s4*Scalar(5.8464e-05) + t14*Scalar(0.00060216);
+  const Scalar t18 = t12*Scalar(0.00020216);
+  const Scalar t19 = t18 - t16*Scalar(0.001243584);
+  const Scalar t20 = t12*c5 - t13*s5;
+  const Scalar t21 = t13*c5 + t12*s5;
+  const Scalar t22 = t15*s5;
+  const Scalar t23 = t17*c5 - t22;
   // Link 4, inward
-  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*c5;
-  const Scalar t26 = t18*s5 - t25;
-  const Scalar t27 = t21*c4 - t14*s4;
-  const Scalar t28 = t21*s4 + t14*c4;
-  const Scalar t29 = t28*Scalar(0.001247328);
+  const Scalar t24 = c4*Scalar(0.0003)*s4 - t15*c5;
+  const Scalar t25 = t17*s5 - t24;
+  const Scalar t26 = t20*c4 - t14*s4;
+  const Scalar t27 = t20*s4 + t14*c4;
+  const Scalar t28 = t27*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t30 = t27*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t31 = t22*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t32 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001247328);
-  const Scalar t33 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t20*c4 + t24*s4 + t32;
-  const Scalar t34 = t30*c3 - t31*s3;
-  const Scalar t35 = t30*s3 + t31*c3;
-  const Scalar t36 = t35*Scalar(0.010956925);
-  // Link 5, outward
-  const Scalar t37 = c4*c5 + s5*Scalar(21.334975369458128);
+  const Scalar t29 = t26*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t30 = t21*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t31 = t21*Scalar(5.8464e-05) - t26*Scalar(0.001247328);
+  const Scalar t32 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t19*c4 + t23*s4 + t31;
+  const Scalar t33 = t29*c3 - t30*s3;
+  const Scalar t34 = t29*s3 + t30*c3;
+  const Scalar t35 = t34*Scalar(0.010956925);
   // Link 5, inward
-  const Scalar t38 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
-  const Scalar t39 = t19 + t37*Scalar(5.8464e-05);
-  const Scalar t40 = t38*c5 - t23;
+  const Scalar t36 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t37 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001247328) + t18;
+  const Scalar t38 = t36*c5 - t22;
   // Link 4, inward
-  const Scalar t41 = t38*s5 - t25;
-  const Scalar t42 = t39*c4 - t40*s4 - t32;
+  const Scalar t39 = t36*s5 - t24;
+  const Scalar t40 = t37*c4 - t38*s4 - t31;
   // Link 5, outward
-  const Scalar t43 = c5*Scalar(0.00020216)*s5;
+  const Scalar t41 = c5*Scalar(0.00020216)*s5;
   // Link 4, inward
-  const Scalar t44 = t43*c4 + t2*Scalar(0.001247328);
-  const Scalar t45 = t2*c3;
-  const Scalar t46 = t2*s3;
-  const Scalar t47 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  const Scalar t42 = t41*c4 + t2*Scalar(0.001247328);
+  const Scalar t43 = t2*c3;
+  const Scalar t44 = t2*s3;
+  const Scalar t45 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t48 = t45 + c5*s3;
-  const Scalar t49 = c3*c5 - t46;
+  const Scalar t46 = t43 + c5*s3;
+  const Scalar t47 = c3*c5 - t44;
   // Link 4, outward
-  const Scalar t50 = c23*s23;
-  const Scalar t51 = (c23*c23);
-  const Scalar t52 = t51 - t50*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
+  const Scalar t48 = c23*s23;
+  const Scalar t49 = (c23*c23);
+  const Scalar t50 = t49 - t48*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t53 = (s23*s23);
-  const Scalar t54 = t50 - t53*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
-  const Scalar t55 = t52*c4 - s4*Scalar(7.394088669950739);
-  const Scalar t56 = t5*t6;
-  const Scalar t57 = (t5*t5) + (t4*t4);
-  const Scalar t58 = t6*t4;
-  const Scalar t59 = t52*(s4*Scalar(0.13524317121918722)) + c4;
-  const Scalar t60 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t61 = t55*c5 - t54*s5;
+  const Scalar t51 = (s23*s23);
+  const Scalar t52 = t48 - t51*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
+  const Scalar t53 = t50*c4 - s4*Scalar(7.394088669950739);
+  const Scalar t54 = t5*t6;
+  const Scalar t55 = (t5*t5) + (t4*t4);
+  const Scalar t56 = t6*t4;
+  const Scalar t57 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t58 = t53*c5 - t52*s5;
   // Link 5, inward
-  const Scalar t62 = t58 - t59*Scalar(0.717895575926664);
-  const Scalar t63 = t56 - t61*Scalar(0.28919667590027703);
-  const Scalar t64 = t57*s5 + t56*c5;
-  const Scalar t65 = t57*c5 - t56*s5;
+  const Scalar t59 = t56 - c4*Scalar(0.717895575926664) - t50*(s4*Scalar(0.09709047429254683));
+  const Scalar t60 = t54 - t58*Scalar(0.28919667590027703);
+  const Scalar t61 = t55*s5 + t54*c5;
+  const Scalar t62 = t55*c5 - t54*s5;
   // Link 4, inward
-  const Scalar t66 = t62*c5 + t60*s5;
-  const Scalar t67 = t4*c23 - t66*Scalar(0.37635);
-  const Scalar t68 = t3*c23 - t63*Scalar(0.15550769230769232);
-  const Scalar t69 = t60*c5 - t3*Scalar(0.49820645675567954)*t4 - t62*s5;
-  const Scalar t70 = t64*c4 + t58*s4;
-  const Scalar t71 = t58*c4 - t64*s4;
+  const Scalar t63 = t59*c5 + t57*s5;
+  const Scalar t64 = t4*c23 - t63*Scalar(0.37635);
+  const Scalar t65 = t3*c23 - t60*Scalar(0.15550769230769232);
+  const Scalar t66 = t57*c5 - t3*Scalar(0.49820645675567954)*t4 - t59*s5;
+  const Scalar t67 = t61*c4 + t56*s4;
+  const Scalar t68 = t56*c4 - t61*s4;
   // Link 3, inward
-  const Scalar t72 = t51 - t50*Scalar(33.962364532019706) - t70*Scalar(0.11349753694581281);
-  const Scalar t73 = t50 - t53*Scalar(33.962364532019706) - t65*Scalar(0.11349753694581281);
-  const Scalar t74 = t67*(s4*Scalar(0.14990202263267582))
-      + (t51 - t53 - t50*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t65*Scalar(0.005477419906997975) - t70*Scalar(0.11686061880398142))
-      + t68*(c4*Scalar(0.1217953933890491));
-  const Scalar t75 = t72*c3 + t73*s3;
-  const Scalar t76 = t73*c3 - t72*s3;
-  const Scalar t77 = t50*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t71
-      - t69*Scalar(10.299671592775042);
-  const Scalar t78 = t67*(c4*Scalar(1.282741989276277))
-      + (t51*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t71)
-      - t68*(s4*Scalar(1.042227866286975));
+  const Scalar t69 = t49 - t48*Scalar(33.962364532019706) - t67*Scalar(0.11349753694581281);
+  const Scalar t70 = t48 - t51*Scalar(33.962364532019706) - t62*Scalar(0.11349753694581281);
+  const Scalar t71 = t65*(c4*Scalar(0.1217953933890491))
+      + (t64*(s4*Scalar(0.14990202263267582)) + (t49 - t51 - t48*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t62*Scalar(0.005477419906997975) - t67*Scalar(0.11686061880398142)));
+  const Scalar t72 = t69*c3 + t70*s3;
+  const Scalar t73 = t70*c3 - t69*s3;
+  const Scalar t74 = t48*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t68
+      - t66*Scalar(10.299671592775042);
+  const Scalar t75 = t64*(c4*Scalar(1.282741989276277))
+      + (t49*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t68)
+      - t65*(s4*Scalar(1.042227866286975));
+  const Scalar t76 = t33*Scalar(0.0023771603230662345) + t28;
+  const Scalar t77 = t19*s4 + Scalar(0.004704) + t23*c4 + t28;
+  const Scalar t78 = t28 + (t38*c4 + (t37*s4 + Scalar(0.004704)));
   // Link 2, inward
-  const Scalar t79 = (s2*s2);
-  const Scalar t80 = t8 - t79*Scalar(0.027505605189180073) - t76*Scalar(0.006685390150147935);
-  const Scalar t81 = t7 - t8*Scalar(0.027505605189180073) - t75*Scalar(0.006685390150147935);
-  const Scalar t82 = Scalar(743.1956064085739) - t79*Scalar(188.09462489063867)
-      - t8*Scalar(1.3432144511347845) - t71 - t75*Scalar(1.9058021010241366);
-  const Scalar t83 = t76*Scalar(1.4188368055555556)
-      + (Scalar(15.21875) - t7 - t8*Scalar(140.0332052203065));
+  const Scalar t79 = t35*(s2*Scalar(0.21630384437239464));
+  const Scalar t80 = t33*(c2*Scalar(0.0061788125)) - t79*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t84 = t34*Scalar(0.0023771603230662345) + t29;
-  const Scalar t85 = t20*s4 + Scalar(0.004704) + t24*c4 + t29;
-  const Scalar t86 = t29 + (t40*c4 + (t39*s4 + Scalar(0.004704)));
+  const Scalar t81 = t41*s4 + t1*Scalar(0.001247328);
   // Link 2, inward
-  const Scalar t87 = t36*(s2*Scalar(0.21630384437239464));
-  const Scalar t88 = t34*(c2*Scalar(0.0061788125));
-  const Scalar t89 = t88 - t87*Scalar(2.607066381156317);
-  // Link 3, inward
-  const Scalar t90 = t43*s4 + t1*Scalar(0.001247328);
-  // Link 2, inward
-  const Scalar t91 = t46*s2;
-  const Scalar t92 = t45*c2;
-  const Scalar t93 = t92 - t91;
-  const Scalar t94 = t49*s2;
-  const Scalar t95 = t48*c2;
-  const Scalar t96 = t94 + t95;
-  const Scalar t97 = t29*(c23*Scalar(0.04687139228815516));
-  const Scalar t98 = t84*(c2*Scalar(0.9969983837450935));
-  const Scalar t99 = t7 - t79;
-  const Scalar t100 = t87 + t97;
-  const Scalar t101 = c2 - c23*Scalar(0.04701250578971746);
-  const Scalar t102 = t1*Scalar(0.001243584)*t101;
-  const Scalar t103 = t98 - t100;
-  const Scalar t104 = t81 - t82*Scalar(0.0013455407854634802);
-  const Scalar t105 = t83*Scalar(0.0018073498276257956) + t80;
-  const Scalar t106 = t104*c2 + t105*s2;
-  C[0] = t106*Scalar(0.924226165) + (t77*(c23*Scalar(5.8464e-05)) - t78*(s23*Scalar(0.001247328)));
-  C[1] = t103 + (t85*s23 + (t26*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751)))) - t89;
-  C[2] = t103 + (t86*s23 + t41*c23) - t89;
-  C[3] = t93*Scalar(0.000432288) - (t90*s23 + t102);
-  C[4] = t96*Scalar(0.000432288) - (t102 + s23*Scalar(0.001247328)*t1);
+  const Scalar t82 = t43*c2 - t44*s2;
+  const Scalar t83 = t46*c2 + t47*s2;
+  const Scalar t84 = (s2*s2);
+  const Scalar t85 = t7 - t84;
+  const Scalar t86 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t87 = t1*Scalar(0.001243584)*t86;
+  const Scalar t88 = t76*(c2*Scalar(0.9969983837450935))
+      - (t79 + t28*(c23*Scalar(0.04687139228815516)));
+  const Scalar t89 = t68*Scalar(0.0013455407854634802)
+      + (t7 - Scalar(1) - t8*Scalar(0.02569825536155428) + t84*Scalar(0.2530889893168086))
+      - t72*Scalar(0.0041210556941979675);
+  const Scalar t90 = Scalar(0.027505605189180073) - t7*Scalar(0.0018073498276257956)
+      + (t8*Scalar(0.7469110106831914) - t84*Scalar(0.027505605189180073))
+      - t73*Scalar(0.0041210556941979675);
+  const Scalar t91 = t89*c2 + t90*s2;
+  C[0] = t91*Scalar(0.924226165) + (t74*(c23*Scalar(5.8464e-05)) - t75*(s23*Scalar(0.001247328)));
+  C[1] = t77*s23 + (t25*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751))) - t80 + t88;
+  C[2] = t78*s23 + t39*c23 - t80 + t88;
+  C[3] = t82*Scalar(0.000432288) - (t81*s23 + t87);
+  C[4] = t83*Scalar(0.000432288) - (t87 + s23*Scalar(0.001247328)*t1);
   C[5] = Scalar(0);
-  C[6] = t74*Scalar(0.0106736385)
-      + (t99*Scalar(0.0070992) + t8*Scalar(1.601861202) - t76*Scalar(0.010956925));
-  C[7] = t36 - t33;
-  C[8] = t36 + t42;
-  C[9] = -(t44 + t46*Scalar(0.001243584));
-  C[10] = t49*Scalar(0.001243584) - t47;
+  C[6] = t71*Scalar(0.0106736385)
+      + (t85*Scalar(0.0070992) + t8*Scalar(1.601861202) - t73*Scalar(0.010956925));
+  C[7] = t35 - t32;
+  C[8] = t35 + t40;
+  C[9] = -(t42 + t44*Scalar(0.001243584));
+  C[10] = t47*Scalar(0.001243584) - t45;
   C[11] = Scalar(0);
-  C[12] = t74*Scalar(0.0106736385);
-  C[13] = -t33;
-  C[14] = t42;
-  C[15] = -t44;
-  C[16] = -t47;
+  C[12] = t71*Scalar(0.0106736385);
+  C[13] = -t32;
+  C[14] = t40;
+  C[15] = -t42;
+  C[16] = -t45;
   C[17] = Scalar(0);
-  C[18] = -t69*Scalar(0.00060216);
-  C[19] = t26;
-  C[20] = t41;
+  C[18] = -t66*Scalar(0.00060216);
+  C[19] = t25;
+  C[20] = t39;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t63*Scalar(0.00020216);
-  C[25] = t20;
-  C[26] = t39;
-  C[27] = -t43;
+  C[24] = -t60*Scalar(0.00020216);
+  C[25] = t19;
+  C[26] = t37;
+  C[27] = -t41;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -3073,7 +2856,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 417 mul, 259 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 412 mul, 252 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -3113,273 +2896,252 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   // Link 5, outward
   const Scalar t18 = c5*s4;
   const Scalar t19 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t20 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t21 = t20*Scalar(5.1353815659068385) + t18;
-  const Scalar t22 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t23 = t22*Scalar(1.936564096175408) + c4;
+  const Scalar t20 = s3*Scalar(5.1353815659068385)*s4 + (s4*Scalar(5.150842418235877) + t18);
+  const Scalar t21 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t22 = t21*Scalar(1.936564096175408) + c4;
   // Link 6, outward
-  const Scalar t24 = s4*s5;
+  const Scalar t23 = s4*s5;
   // Link 5, inward
-  const Scalar t25 = c4*s5;
+  const Scalar t24 = c4*s5;
   // Link 4, inward
-  const Scalar t26 = s5*Scalar(0.13333333333333333)*t24;
-  const Scalar t27 = t26 + s4;
-  const Scalar t28 = t21*c5 + t27*Scalar(1.2388503468780971);
+  const Scalar t25 = s5*Scalar(0.13333333333333333)*t23 + s4;
+  const Scalar t26 = t20*c5 + t25*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t29 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t30 = t23*(c4*Scalar(0.05860768418146515))
-      + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t25*Scalar(0.005335803612783696) - t29)
-      + t28*(s4*Scalar(0.022101091318960382));
-  const Scalar t31 = t25*c3 + c5*s3;
-  const Scalar t32 = t29 - t31*Scalar(0.11349753694581281);
+  const Scalar t27 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t28 = t22*(c4*Scalar(0.05860768418146515))
+      + (t26*(s4*Scalar(0.022101091318960382)) + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t24*Scalar(0.005335803612783696) - t27));
   // Link 5, outward
-  const Scalar t33 = t18*Scalar(0.19414300007696453) + s4;
-  const Scalar t34 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t35 = t34*Scalar(1.942394418836427) + c4;
+  const Scalar t29 = t18*Scalar(0.19414300007696453) + s4;
+  const Scalar t30 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.942394418836427)*c5;
   // Link 4, inward
-  const Scalar t36 = t27*Scalar(0.24051412298930194) + t33*c5;
-  const Scalar t37 = c4*s23;
-  const Scalar t38 = s23*s4;
+  const Scalar t31 = t25*Scalar(0.24051412298930194) + t29*c5;
+  const Scalar t32 = c4*s23;
+  const Scalar t33 = s23*s4;
   // Link 5, outward
-  const Scalar t39 = t37*c5 + c23*s5;
-  const Scalar t40 = c2 - c23*Scalar(0.04701250578971746);
-  const Scalar t41 = t40*s4 + t38*Scalar(1.0030106530801297) - t16*c4;
-  const Scalar t42 = t16*s4 + (t40*c4 + t37*Scalar(1.0030106530801297));
-  const Scalar t43 = t42*Scalar(31.0896) + t39*Scalar(6.054);
-  const Scalar t44 = t41*c5 + t17*(s5*Scalar(0.3476146364057434));
-  const Scalar t45 = t44*Scalar(1.936564096175408) + t38;
+  const Scalar t34 = t32*c5 + c23*s5;
+  const Scalar t35 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t36 = t35*s4 + t33*Scalar(1.0030106530801297) - t16*c4;
+  const Scalar t37 = t16*s4 + (t35*c4 + t32*Scalar(1.0030106530801297));
+  const Scalar t38 = t37*Scalar(31.0896) + t34*Scalar(6.054);
+  const Scalar t39 = t36*(c5*Scalar(1.936564096175408))
+      + (t17*(s5*Scalar(0.6731780241684315)) + t33);
   // Link 6, outward
-  const Scalar t46 = c23*c5 - t37*s5;
+  const Scalar t40 = c23*c5 - t32*s5;
   // Link 5, inward
-  const Scalar t47 = t38*c5;
-  const Scalar t48 = t38*s5;
+  const Scalar t41 = t33*c5;
+  const Scalar t42 = t33*s5;
   // Link 4, inward
-  const Scalar t49 = t43*c5 - t46*s5;
-  const Scalar t50 = t49*Scalar(0.062289772019434406) + t37*Scalar(0.4671732901457581);
-  const Scalar t51 = t43*s5 + (t46*c5 + c23*Scalar(40));
-  const Scalar t52 = t47*c4 - t39*s4;
-  const Scalar t53 = t39*c4 + t47*s4;
+  const Scalar t43 = t38*c5 - t40*s5;
+  const Scalar t44 = t43*Scalar(0.062289772019434406) + t32*Scalar(0.4671732901457581);
+  const Scalar t45 = t38*s5 + (t40*c5 + c23*Scalar(40));
+  const Scalar t46 = t41*c4 - t34*s4;
+  const Scalar t47 = t34*c4 + t41*s4;
   // Link 3, inward
-  const Scalar t54 = t45*c4 - t50*s4;
-  const Scalar t55 = t16*Scalar(79.10779783163265) + t48*Scalar(0.012428571428571428)
-      + (t17*Scalar(0.8096912202380953) + c23) - t52*Scalar(0.26516326530612244)
-      - t54*Scalar(0.13651360544217686);
-  const Scalar t56 = t52*c3 - t48*s3;
-  const Scalar t57 = t52*s3 + t48*c3;
-  const Scalar t58 = t53*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t51*Scalar(0.003650659286250476);
-  const Scalar t59 = t50*c4 + t45*s4;
-  const Scalar t60 = t59*Scalar(0.0017256656004092366)
-      + (t53*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
-  // Link 2, inward
-  const Scalar t61 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
-      - t53*Scalar(0.17517241379310344) - t56*Scalar(0.03789046653144016);
+  const Scalar t48 = t39*c4 - t44*s4;
+  const Scalar t49 = t16*Scalar(79.10779783163265) + t42*Scalar(0.012428571428571428)
+      + (t17*Scalar(0.8096912202380953) + c23) - t46*Scalar(0.26516326530612244)
+      - t48*Scalar(0.13651360544217686);
+  const Scalar t50 = t46*c3 - t42*s3;
+  const Scalar t51 = t46*s3 + t42*c3;
+  const Scalar t52 = t47*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t45*Scalar(0.003650659286250476);
+  const Scalar t53 = t44*c4 + t39*s4;
+  const Scalar t54 = t53*Scalar(0.0017256656004092366)
+      + (t47*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
   // Link 1, inward
-  const Scalar t62 = t61 + s2;
-  const Scalar t63 = t62*Scalar(10.123203285420944) + t56;
-  const Scalar t64 = s2 - t57*Scalar(0.000269866077947495);
-  const Scalar t65 = t60*(s23*Scalar(0.11800386040858232))
-      + (Scalar(1) - t64*(s2*Scalar(0.5079658191767252)) - t58*(c23*Scalar(0.003474547842430945)) - t63*(c2*Scalar(0.00022238273155469925)));
-  const Scalar t66 = t1*qd[1];
-  const Scalar t67 = t0*qd[1];
+  const Scalar t55 = s2 - t51*Scalar(0.000269866077947495);
+  const Scalar t56 = t50*Scalar(0.03945340503836615)
+      + (s2*Scalar(1.295838020247469) + c23 - s23*Scalar(33.962364532019706) - t47*Scalar(0.11349753694581281));
+  const Scalar t57 = t52*c23 + t56*c2;
+  const Scalar t58 = t54*(s23*Scalar(0.11800386040858232))
+      + (Scalar(1) - t55*(s2*Scalar(0.5079658191767252)) - t57*Scalar(0.003474547842430945));
+  const Scalar t59 = t1*qd[1];
+  const Scalar t60 = t0*qd[1];
   // Link 3, outward
-  const Scalar t68 = -(t67*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
-  const Scalar t69 = t5*t3;
-  const Scalar t70 = t4*t3;
+  const Scalar t61 = -(t60*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
+  const Scalar t62 = t5*t3;
+  const Scalar t63 = t4*t3;
   // Link 4, outward
-  const Scalar t71 = t69*c4 - t7*qd[3];
-  const Scalar t72 = t6*qd[3] + t69*s4;
+  const Scalar t64 = t62*c4 - t7*qd[3];
+  const Scalar t65 = t6*qd[3] + t62*s4;
   // Link 5, outward
-  const Scalar t73 = t10*qd[4] - t70*s5 + t71*c5;
-  const Scalar t74 = t10*t9;
-  const Scalar t75 = t74 - t72;
-  const Scalar t76 = t10*t11;
-  const Scalar t77 = t73 + t76;
+  const Scalar t66 = t10*qd[4] - t63*s5 + t64*c5;
+  const Scalar t67 = t10*t9;
+  const Scalar t68 = t67 - t65;
+  const Scalar t69 = t10*t11;
+  const Scalar t70 = t66 + t69;
   // Link 6, outward
-  const Scalar t78 = t71*s5 + t70*c5 + t9*qd[4];
+  const Scalar t71 = t64*s5 + t63*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t79 = t78*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t80 = t12*s5 + t75*c5;
-  const Scalar t81 = t12*c5 - t75*s5;
+  const Scalar t72 = t71*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t73 = t12*s5 + t68*c5;
+  const Scalar t74 = t12*c5 - t68*s5;
   // Link 4, inward
-  const Scalar t82 = t77*s4 + t80*c4;
-  const Scalar t83 = t77*c4 - t80*s4;
+  const Scalar t75 = t70*s4 + t73*c4;
+  const Scalar t76 = t70*c4 - t73*s4;
   // Link 3, inward
-  const Scalar t84 = t4*t5;
-  const Scalar t85 = (t5*t5);
-  const Scalar t86 = (t3*t3);
-  const Scalar t87 = t85 + t86;
-  const Scalar t88 = t87*Scalar(0.029444357416787054) - t84 - t82*Scalar(0.003341862043757506);
-  const Scalar t89 = (t4*t4);
-  const Scalar t90 = t89 + t86;
-  const Scalar t91 = t81*Scalar(0.003341862043757506) + (t90 - t84*Scalar(0.029444357416787054));
-  const Scalar t92 = t88*c3 - t91*s3;
-  const Scalar t93 = t88*s3 + t91*c3;
-  const Scalar t94 = t70*Scalar(2);
-  const Scalar t95 = t83*Scalar(0.11349753694581281) + (t69*Scalar(67.92472906403941) + t94);
+  const Scalar t77 = t4*t5;
+  const Scalar t78 = (t5*t5);
+  const Scalar t79 = (t3*t3);
+  const Scalar t80 = t78 + t79;
+  const Scalar t81 = t80*Scalar(0.029444357416787054) - t77 - t75*Scalar(0.003341862043757506);
+  const Scalar t82 = (t4*t4);
+  const Scalar t83 = t82 + t79;
+  const Scalar t84 = t74*Scalar(0.003341862043757506) + (t83 - t77*Scalar(0.029444357416787054));
+  const Scalar t85 = t81*s3 + t84*c3;
   // Link 2, inward
-  const Scalar t96 = t0*t1;
-  const Scalar t97 = (qd[1]*qd[1]);
-  const Scalar t98 = (t0*t0);
-  const Scalar t99 = t98 + t97;
-  const Scalar t100 = t99*Scalar(0.027505605189180073) - t96 - t93*Scalar(0.22705165731809812);
-  const Scalar t101 = (t1*t1);
-  const Scalar t102 = t101 + t97;
-  const Scalar t103 = t102 - t96*Scalar(0.027505605189180073) - t92*Scalar(0.22705165731809812);
+  const Scalar t86 = t0*t1;
+  const Scalar t87 = (qd[1]*qd[1]);
+  const Scalar t88 = (t0*t0);
+  const Scalar t89 = t88 + t87;
+  const Scalar t90 = t89*Scalar(0.027505605189180073) - t86 - t85*Scalar(0.22705165731809812);
+  const Scalar t91 = (t1*t1);
+  const Scalar t92 = t91 + t87;
+  const Scalar t93 = t81*c3 - t84*s3;
+  const Scalar t94 = t92 - t86*Scalar(0.027505605189180073) - t93*Scalar(0.22705165731809812);
   // Link 3, outward
-  const Scalar t104 = Scalar(0);
-  const Scalar t105 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t104 - t96;
-  const Scalar t106 = Scalar(0);
-  const Scalar t107 = t102 + (s2*Scalar(22.71885132005558) + Scalar(0.21630384437239464)*t106);
-  const Scalar t108 = t107*c3 + t105*s3;
-  const Scalar t109 = t105*c3 - t107*s3;
+  const Scalar t95 = c2*Scalar(22.71885132005558) - t86;
+  const Scalar t96 = t92 + s2*Scalar(22.71885132005558);
+  const Scalar t97 = t96*c3 + t95*s3;
   // Link 4, outward
-  const Scalar t110 = t87 - t84*Scalar(21.334975369458128) - t108*Scalar(21.27093596059113);
-  const Scalar t111 = t68*Scalar(0.03670652247569992) + (t69*Scalar(42.669950738916256) + t94);
+  const Scalar t98 = t80 - t77*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
+  const Scalar t99 = t61*Scalar(0.03670652247569992)
+      + (t62*Scalar(42.669950738916256) + t63*Scalar(2));
   // Link 5, outward
-  const Scalar t112 = t90*Scalar(21.334975369458128) - t84 - t109*Scalar(21.27093596059113);
-  const Scalar t113 = t110*c4 + t111*s4;
-  const Scalar t114 = t111*c4 - t110*s4;
-  const Scalar t115 = t113*c5 + t112*s5;
+  const Scalar t100 = t95*c3 - t96*s3;
+  const Scalar t101 = t83*Scalar(21.334975369458128) - t77 - t100*Scalar(21.27093596059113);
+  const Scalar t102 = t98*c4 + t99*s4;
   // Link 5, inward
-  const Scalar t116 = t14*t11 - t114;
-  const Scalar t117 = t73*Scalar(0.3771022798056559) + t76 - t116*Scalar(0.09104273078360534);
-  const Scalar t118 = t115 + t14*t9;
-  const Scalar t119 = t74*Scalar(0.3771022798056559) - t72 - t118*Scalar(0.09104273078360534);
+  const Scalar t103 = t14*t11 - t99*c4 + t98*s4;
+  const Scalar t104 = t66*Scalar(0.3771022798056559) + t69 - t103*Scalar(0.09104273078360534);
+  const Scalar t105 = t102*c5 + (t101*s5 + t14*t9);
+  const Scalar t106 = t67*Scalar(0.3771022798056559) - t65 - t105*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t120 = t79*s5 + t71;
-  const Scalar t121 = t117*c5
-      + (t120*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
-  const Scalar t122 = t6*(t8*Scalar(2.0244175906316184)) - t119;
-  const Scalar t123 = t79*c5 + (t70*Scalar(5.333333333333333) - t6*t7)
-      - t117*(s5*Scalar(2.1405333333333334));
+  const Scalar t107 = t72*s5 + t64;
+  const Scalar t108 = t104*c5 - t7*(t8*Scalar(2.4915908807773763))
+      + t107*Scalar(0.4671732901457581);
+  const Scalar t109 = t6*(t8*Scalar(2.0244175906316184)) - t106;
+  const Scalar t110 = t72*c5 + (t63*Scalar(5.333333333333333) - t6*t7)
+      - t104*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t124 = t81 - t109*Scalar(187.41319444444446);
-  const Scalar t125 = t122*c4 - t121*s4;
-  const Scalar t126 = t85 - t89;
-  const Scalar t127 = t125*Scalar(0.0017256656004092366)
-      + (t126*Scalar(0.028683086443649003) - t84*Scalar(0.805042845487996) - t108 - t124*Scalar(0.0001571093086805868) - t82*Scalar(0.0033519232310129134));
-  const Scalar t128 = t123*Scalar(0.02217258027859847)
-      + (t83*Scalar(0.00432099244469327) + (t68*Scalar(0.0013974629807533855) + (t69*Scalar(1.5777473767065957) + t70 - t84*Scalar(0.34766605876842405))));
-  const Scalar t129 = t85 - t86;
-  const Scalar t130 = t121*c4
-      + (t83*Scalar(1.942394418836427) + (t68 + t94*Scalar(16.621462719571447) + (t69*Scalar(954.0928631493708) - t129*Scalar(7.325277189485487))))
-      + t122*s4;
+  const Scalar t111 = t109*c4 - t108*s4;
+  const Scalar t112 = t78 - t82;
+  const Scalar t113 = t111*Scalar(0.0017256656004092366)
+      + (t100*Scalar(0.029444357416787054) + (t112*Scalar(0.028683086443649003) - t77*Scalar(0.805042845487996) - t97) - t74*Scalar(0.0001571093086805868) - t75*Scalar(0.0033519232310129134));
+  const Scalar t114 = t110*Scalar(0.02217258027859847)
+      + (t76*Scalar(0.00432099244469327) + (t61*Scalar(0.0013974629807533855) + (t62*Scalar(1.5777473767065957) + t63 - t77*Scalar(0.34766605876842405))));
+  const Scalar t115 = t78 - t79;
+  const Scalar t116 = t108*c4
+      + (t76*Scalar(1.942394418836427) + (t61 - t115*Scalar(7.325277189485487) + (t62*Scalar(954.0928631493708) + t63*Scalar(33.242925439142894))))
+      + t109*s4;
   // Link 2, inward
-  const Scalar t131 = t103*c2 - t100*s2;
-  const Scalar t132 = t92*Scalar(48.187052801724136) + t96;
-  const Scalar t133 = t2*Scalar(3.951179396225066) + t97 - t98 + t66*Scalar(0.06069988890583072)
-      + t67*Scalar(14.321551915714982) - t95*Scalar(0.04684218857403082)
-      - t132*Scalar(0.007141163400685967);
-  const Scalar t134 = t101 - t97;
-  const Scalar t135 = t67*Scalar(0.06069988890583072) - t134*Scalar(0.007141163400685967)
-      + (t2*Scalar(0.10867958050418956) - t96 + t66*Scalar(0.6252485288600602))
-      - t93*Scalar(0.3441116178545946);
+  const Scalar t117 = t94*c2 - t90*s2;
+  const Scalar t118 = t59*Scalar(0.06069988890583072) + t2*Scalar(2.951179396225066) + t92
+      + (t60*Scalar(14.321551915714982) - t62*Scalar(3.1817429676576863) - (t63*Scalar(0.09368437714806165) + t86*Scalar(0.007141163400685967)))
+      - t76*Scalar(0.005316473028303795) - t93*Scalar(0.3441116178545946);
+  const Scalar t119 = t91 - t87;
+  const Scalar t120 = t60*Scalar(0.06069988890583072) - t119*Scalar(0.007141163400685967)
+      + (t2*Scalar(0.10867958050418956) - t86 + t59*Scalar(0.6252485288600602))
+      - t85*Scalar(0.3441116178545946);
   // LDL^T factorisation of M
-  const Scalar t136 = Scalar(1)/t65;
-  const Scalar t137 = t57*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t55*Scalar(0.19805481874447392);
-  const Scalar t138 = t136*(t137*Scalar(0.013586642503192992));
-  const Scalar t139 = t136*(t55*Scalar(0.01502370214176767));
-  const Scalar t140 = t136*t51;
-  const Scalar t141 = t136*t45;
-  const Scalar t142 = t136*t46;
-  const Scalar t143 = t138*(t65*Scalar(0.5543440092884112));
-  const Scalar t144 = t30 - t32;
-  const Scalar t145 = t144*Scalar(0.006267854949656767) + Scalar(1) - t143*t138;
+  const Scalar t121 = Scalar(1)/t58;
+  const Scalar t122 = t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t49*Scalar(0.19805481874447392);
+  const Scalar t123 = t121*(t122*Scalar(0.013586642503192992));
+  const Scalar t124 = t121*(t49*Scalar(0.01502370214176767));
+  const Scalar t125 = t121*t45;
+  const Scalar t126 = t121*t39;
+  const Scalar t127 = t121*t40;
+  const Scalar t128 = t123*(t58*Scalar(0.5543440092884112));
+  const Scalar t129 = t24*c3 + c5*s3;
+  const Scalar t130 = t28 + (t129*Scalar(0.11349753694581281) - t27);
+  const Scalar t131 = t130*Scalar(0.006267854949656767) + Scalar(1) - t128*t123;
+  const Scalar t132 = Scalar(1)/t131;
+  const Scalar t133 = t128*t124 + t28*Scalar(0.034994382991005046);
+  const Scalar t134 = t132*t133;
+  const Scalar t135 = t23*c5;
+  const Scalar t136 = t135 - t20*(s5*Scalar(6.054)) - t128*t125;
+  const Scalar t137 = t132*(t136*Scalar(0.1791103146830123));
+  const Scalar t138 = t22 - t128*t126;
+  const Scalar t139 = t132*(t138*Scalar(0.1791103146830123));
+  const Scalar t140 = t23 - t128*t127;
+  const Scalar t141 = t132*(t140*Scalar(0.1791103146830123));
+  const Scalar t142 = t124*(t58*Scalar(0.09928872994629002));
+  const Scalar t143 = t134*t131;
+  const Scalar t144 = t31*s4 + c5;
+  const Scalar t145 = t144*Scalar(0.003983733916897701)
+      + (t30*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t24*Scalar(0.00018672315519054105)))
+      - t142*t124 - t134*Scalar(0.1791103146830123)*t143;
   const Scalar t146 = Scalar(1)/t145;
-  const Scalar t147 = t143*t139 + t30*Scalar(0.034994382991005046);
+  const Scalar t147 = t142*t125 + (t135 - t29*(s5*Scalar(31.1832))) - t143*t137;
   const Scalar t148 = t146*t147;
-  const Scalar t149 = t24*c5;
-  const Scalar t150 = t149 - t21*(s5*Scalar(6.054)) - t143*t140;
-  const Scalar t151 = t146*(t150*Scalar(0.1791103146830123));
-  const Scalar t152 = t23 - t143*t141;
-  const Scalar t153 = t146*(t152*Scalar(0.1791103146830123));
-  const Scalar t154 = t24 - t143*t142;
-  const Scalar t155 = t146*(t154*Scalar(0.1791103146830123));
-  const Scalar t156 = t139*(t65*Scalar(0.09928872994629002));
-  const Scalar t157 = t148*t145;
-  const Scalar t158 = t36*s4 + c5;
-  const Scalar t159 = t158*Scalar(0.003983733916897701)
-      + (t35*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t25*Scalar(0.00018672315519054105)))
-      - t156*t139 - t148*Scalar(0.1791103146830123)*t157;
-  const Scalar t160 = Scalar(1)/t159;
-  const Scalar t161 = t156*t140 + (t149 - t33*(s5*Scalar(31.1832))) - t157*t151;
-  const Scalar t162 = t160*t161;
-  const Scalar t163 = t156*t141 + t35 - t157*t153;
-  const Scalar t164 = t160*t163;
-  const Scalar t165 = t156*t142 + t24 - t157*t155;
-  const Scalar t166 = t160*t165;
-  const Scalar t167 = t140*(t65*Scalar(0.09928872994629002));
-  const Scalar t168 = t151*(t145*Scalar(5.583151376679731));
-  const Scalar t169 = t162*t159;
-  const Scalar t170 = t169*t162 + (t168*t151 + t167*t140);
-  const Scalar t171 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
-      - t170*Scalar(3.1159163227492267e-06);
-  const Scalar t172 = Scalar(1)/t171;
-  const Scalar t173 = t169*t164 + (t168*t153 + t167*t141);
-  const Scalar t174 = t172*(t173*Scalar(0.024390243902439025));
-  const Scalar t175 = t169*t166 + (t168*t155 + t167*t142);
-  const Scalar t176 = c5 - t175*Scalar(0.0001277525692327183);
-  const Scalar t177 = t172*t176;
-  const Scalar t178 = t141*(t65*Scalar(0.09928872994629002));
-  const Scalar t179 = t153*(t145*Scalar(5.583151376679731));
-  const Scalar t180 = t164*t159;
-  const Scalar t181 = t174*t171;
-  const Scalar t182 = t180*t164 + t179*t153;
-  const Scalar t183 = t182 + t178*t141;
-  const Scalar t184 = Scalar(1) - t183*Scalar(0.0020509397464620596)
-      - t174*Scalar(1.0742525700033147e-05)*t181;
-  const Scalar t185 = Scalar(1)/t184;
-  const Scalar t186 = t180*t166 + t179*t155;
-  const Scalar t187 = t186 + t178*t142 - t181*t177;
-  const Scalar t188 = t185*t187;
-  const Scalar t189 = Scalar(1) - (t142*t142)*(t65*Scalar(1.2684390346492086e-05))
-      - (t155*t155)*(t145*Scalar(0.0007132619327860237))
-      - (t166*t166)*(t159*Scalar(0.0001277525692327183))
-      - (t177*t177)*(t171*Scalar(0.024390243902439025))
-      - (t188*t188)*(t184*Scalar(2.6201282195202794e-07));
-  const Scalar t190 = Scalar(1)/t189;
+  const Scalar t149 = t142*t126 + t30 - t143*t139;
+  const Scalar t150 = t146*t149;
+  const Scalar t151 = t142*t127 + t23 - t143*t141;
+  const Scalar t152 = t146*t151;
+  const Scalar t153 = t125*(t58*Scalar(0.09928872994629002));
+  const Scalar t154 = t137*(t131*Scalar(5.583151376679731));
+  const Scalar t155 = t148*t145;
+  const Scalar t156 = t155*t148 + (t154*t137 + t153*t125);
+  const Scalar t157 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t156*Scalar(3.1159163227492267e-06);
+  const Scalar t158 = Scalar(1)/t157;
+  const Scalar t159 = t155*t150 + (t154*t139 + t153*t126);
+  const Scalar t160 = t158*(t159*Scalar(0.024390243902439025));
+  const Scalar t161 = t155*t152 + (t154*t141 + t153*t127);
+  const Scalar t162 = c5 - t161*Scalar(0.0001277525692327183);
+  const Scalar t163 = t158*t162;
+  const Scalar t164 = t126*(t58*Scalar(0.09928872994629002));
+  const Scalar t165 = t139*(t131*Scalar(5.583151376679731));
+  const Scalar t166 = t150*t145;
+  const Scalar t167 = t160*t157;
+  const Scalar t168 = t166*t150 + (t165*t139 + t164*t126);
+  const Scalar t169 = Scalar(1) - t168*Scalar(0.0020509397464620596)
+      - t160*Scalar(1.0742525700033147e-05)*t167;
+  const Scalar t170 = Scalar(1)/t169;
+  const Scalar t171 = t166*t152 + (t165*t141 + t164*t127) - t167*t163;
+  const Scalar t172 = t170*t171;
+  const Scalar t173 = Scalar(1) - (t127*t127)*(t58*Scalar(1.2684390346492086e-05))
+      - (t141*t141)*(t131*Scalar(0.0007132619327860237))
+      - (t152*t152)*(t145*Scalar(0.0001277525692327183))
+      - (t163*t163)*(t157*Scalar(0.024390243902439025))
+      - (t172*t172)*(t169*Scalar(2.6201282195202794e-07));
+  const Scalar t174 = Scalar(1)/t173;
   // Solve L D L^T qdd = tau - h
-  const Scalar t191 = t128*(c23*Scalar(0.05784335941872982)) - t135*s2
-      - t130*(s23*Scalar(0.0027453121943154337)) - t131*Scalar(3.951179396225066) + t133*c2;
-  const Scalar t192 = t191*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
-  const Scalar t193 = t101 - t98;
-  const Scalar t194 = t127 + t93;
-  const Scalar t195 = t104 - t106;
-  const Scalar t196 = c2 + t195*Scalar(4.486133364188391e-05) - s2*Scalar(0.027505605189180073)
-      - t96*Scalar(0.043020611728275385) - t193*Scalar(0.00019066066797800664)
-      - t194*Scalar(0.009993976109067763);
-  const Scalar t197 = t196*Scalar(37.2347379) + tau[1] - t138*(t192*Scalar(5.583151376679731));
-  const Scalar t198 = t139*t192 + (tau[2] - t127*Scalar(0.372123081))
-      - t148*(t197*Scalar(0.1791103146830123));
-  const Scalar t199 = t162*t198 + (t151*t197 + t140*t192);
-  const Scalar t200 = t123*Scalar(0.0003) + tau[3] - t199*Scalar(0.0001277525692327183);
-  const Scalar t201 = t164*t198 + (t153*t197 + t141*t192);
-  const Scalar t202 = t174*t200 - t201;
-  const Scalar t203 = t202*Scalar(0.0020509397464620596) + (t119*Scalar(0.00064216) + tau[4]);
-  const Scalar t204 = t166*t198 + (t155*t197 + t142*t192);
-  const Scalar t205 = t188*t203 - t204;
-  const Scalar t206 = t205*Scalar(0.0001277525692327183)
-      + (t78*Scalar(4e-05) + tau[5] - t177*(t200*Scalar(0.024390243902439025)));
-  const Scalar t207 = t190*t206;
-  const Scalar t208 = t207*(t188*Scalar(0.0020509397464620596)) + t185*t203;
-  const Scalar t209 = t172*t200 - t207*t177;
-  const Scalar t210 = t208*(t174*Scalar(0.0001277525692327183)) + t209*Scalar(0.024390243902439025);
-  const Scalar t211 = t160*t198 - t207*t166 - t208*t164 - t210*t162;
-  const Scalar t212 = t210*t151 + (t208*t153 + t207*t155);
-  const Scalar t213 = t146*t197 - t211*t148 - t212*Scalar(5.583151376679731);
-  const Scalar t214 = t213*t138 + (t210*t140 + (t208*t141 + t207*t142) - t211*t139);
-  qdd[0] = t136*(t192*Scalar(3.1938142308179573)) - t214*Scalar(0.3171097586623022);
-  qdd[1] = t213*Scalar(0.5720450719208873);
-  qdd[2] = t211*Scalar(3.1938142308179573);
-  qdd[3] = t210*Scalar(25000);
-  qdd[4] = t208*Scalar(1557.2443004858603);
-  qdd[5] = t207*Scalar(25000);
+  const Scalar t175 = t118*c2 + t114*(c23*Scalar(0.05784335941872982))
+      - (t116*(s23*Scalar(0.0027453121943154337)) + t120*s2) - t117*Scalar(3.951179396225066);
+  const Scalar t176 = t175*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
+  const Scalar t177 = t91 - t88;
+  const Scalar t178 = t113 + t85;
+  const Scalar t179 = c2*Scalar(37.2347379) + tau[1] - s2*Scalar(1.024164) - t86*Scalar(1.601861202)
+      - t177*Scalar(0.0070992) - t178*Scalar(0.372123081) - t123*(t176*Scalar(5.583151376679731));
+  const Scalar t180 = t124*t176 + (tau[2] - t113*Scalar(0.372123081))
+      - t134*(t179*Scalar(0.1791103146830123));
+  const Scalar t181 = t148*t180 + (t137*t179 + t125*t176);
+  const Scalar t182 = t110*Scalar(0.0003) + tau[3] - t181*Scalar(0.0001277525692327183);
+  const Scalar t183 = t160*t182 - (t150*t180 + (t139*t179 + t126*t176));
+  const Scalar t184 = t183*Scalar(0.0020509397464620596) + (t106*Scalar(0.00064216) + tau[4]);
+  const Scalar t185 = t172*t184 - (t152*t180 + (t141*t179 + t127*t176));
+  const Scalar t186 = t185*Scalar(0.0001277525692327183)
+      + (t71*Scalar(4e-05) + tau[5] - t163*(t182*Scalar(0.024390243902439025)));
+  const Scalar t187 = t174*t186;
+  const Scalar t188 = t187*(t172*Scalar(0.0020509397464620596)) + t170*t184;
+  const Scalar t189 = t158*t182 - t187*t163;
+  const Scalar t190 = t188*(t160*Scalar(0.0001277525692327183)) + t189*Scalar(0.024390243902439025);
+  const Scalar t191 = t146*t180 - t187*t152 - t188*t150 - t190*t148;
+  const Scalar t192 = t190*t137 + (t188*t139 + t187*t141);
+  const Scalar t193 = t132*t179 - t191*t134 - t192*Scalar(5.583151376679731);
+  const Scalar t194 = t193*t123 + (t190*t125 + (t188*t126 + t187*t127) - t191*t124);
+  qdd[0] = t121*(t176*Scalar(3.1938142308179573)) - t194*Scalar(0.3171097586623022);
+  qdd[1] = t193*Scalar(0.5720450719208873);
+  qdd[2] = t191*Scalar(3.1938142308179573);
+  qdd[3] = t190*Scalar(25000);
+  qdd[4] = t188*Scalar(1557.2443004858603);
+  qdd[5] = t187*Scalar(25000);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 421 mul, 261 add, 6 div, 8 sin/cos, 0 sqrt.
+// 416 mul, 254 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -3429,269 +3191,248 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   // Link 5, outward
   const Scalar t18 = c5*s4;
   const Scalar t19 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t20 = s3*s4 + s4*Scalar(1.0030106530801297);
-  const Scalar t21 = t20*Scalar(5.1353815659068385) + t18;
-  const Scalar t22 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t23 = t22*Scalar(1.936564096175408) + c4;
+  const Scalar t20 = s3*Scalar(5.1353815659068385)*s4 + (s4*Scalar(5.150842418235877) + t18);
+  const Scalar t21 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t22 = t21*Scalar(1.936564096175408) + c4;
   // Link 6, outward
-  const Scalar t24 = s4*s5;
+  const Scalar t23 = s4*s5;
   // Link 5, inward
-  const Scalar t25 = c4*s5;
+  const Scalar t24 = c4*s5;
   // Link 4, inward
-  const Scalar t26 = s5*Scalar(0.13333333333333333)*t24;
-  const Scalar t27 = t26 + s4;
-  const Scalar t28 = t21*c5 + t27*Scalar(1.2388503468780971);
+  const Scalar t25 = s5*Scalar(0.13333333333333333)*t23 + s4;
+  const Scalar t26 = t20*c5 + t25*Scalar(1.2388503468780971);
   // Link 3, inward
-  const Scalar t29 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t30 = t23*(c4*Scalar(0.05860768418146515))
-      + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t25*Scalar(0.005335803612783696) - t29)
-      + t28*(s4*Scalar(0.022101091318960382));
-  const Scalar t31 = t25*c3 + c5*s3;
-  const Scalar t32 = t29 - t31*Scalar(0.11349753694581281);
+  const Scalar t27 = c3 - s3*Scalar(33.962364532019706);
+  const Scalar t28 = t22*(c4*Scalar(0.05860768418146515))
+      + (t26*(s4*Scalar(0.022101091318960382)) + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t24*Scalar(0.005335803612783696) - t27));
   // Link 5, outward
-  const Scalar t33 = t18*Scalar(0.19414300007696453) + s4;
-  const Scalar t34 = c4*c5 - s5*Scalar(0.04687139228815516);
-  const Scalar t35 = t34*Scalar(1.942394418836427) + c4;
+  const Scalar t29 = t18*Scalar(0.19414300007696453) + s4;
+  const Scalar t30 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.942394418836427)*c5;
   // Link 4, inward
-  const Scalar t36 = t27*Scalar(0.24051412298930194) + t33*c5;
-  const Scalar t37 = c4*s23;
-  const Scalar t38 = s23*s4;
+  const Scalar t31 = t25*Scalar(0.24051412298930194) + t29*c5;
+  const Scalar t32 = c4*s23;
+  const Scalar t33 = s23*s4;
   // Link 5, outward
-  const Scalar t39 = t37*c5 + c23*s5;
-  const Scalar t40 = c2 - c23*Scalar(0.04701250578971746);
-  const Scalar t41 = t40*s4 + t38*Scalar(1.0030106530801297) - t16*c4;
-  const Scalar t42 = t16*s4 + (t40*c4 + t37*Scalar(1.0030106530801297));
-  const Scalar t43 = t42*Scalar(31.0896) + t39*Scalar(6.054);
-  const Scalar t44 = t41*c5 + t17*(s5*Scalar(0.3476146364057434));
-  const Scalar t45 = t44*Scalar(1.936564096175408) + t38;
+  const Scalar t34 = t32*c5 + c23*s5;
+  const Scalar t35 = c2 - c23*Scalar(0.04701250578971746);
+  const Scalar t36 = t35*s4 + t33*Scalar(1.0030106530801297) - t16*c4;
+  const Scalar t37 = t16*s4 + (t35*c4 + t32*Scalar(1.0030106530801297));
+  const Scalar t38 = t37*Scalar(31.0896) + t34*Scalar(6.054);
+  const Scalar t39 = t36*(c5*Scalar(1.936564096175408))
+      + (t17*(s5*Scalar(0.6731780241684315)) + t33);
   // Link 6, outward
-  const Scalar t46 = c23*c5 - t37*s5;
+  const Scalar t40 = c23*c5 - t32*s5;
   // Link 5, inward
-  const Scalar t47 = t38*c5;
-  const Scalar t48 = t38*s5;
+  const Scalar t41 = t33*c5;
+  const Scalar t42 = t33*s5;
   // Link 4, inward
-  const Scalar t49 = t43*c5 - t46*s5;
-  const Scalar t50 = t49*Scalar(0.062289772019434406) + t37*Scalar(0.4671732901457581);
-  const Scalar t51 = t43*s5 + (t46*c5 + c23*Scalar(40));
-  const Scalar t52 = t47*c4 - t39*s4;
-  const Scalar t53 = t39*c4 + t47*s4;
+  const Scalar t43 = t38*c5 - t40*s5;
+  const Scalar t44 = t43*Scalar(0.062289772019434406) + t32*Scalar(0.4671732901457581);
+  const Scalar t45 = t38*s5 + (t40*c5 + c23*Scalar(40));
+  const Scalar t46 = t41*c4 - t34*s4;
+  const Scalar t47 = t34*c4 + t41*s4;
   // Link 3, inward
-  const Scalar t54 = t45*c4 - t50*s4;
-  const Scalar t55 = t16*Scalar(79.10779783163265) + t48*Scalar(0.012428571428571428)
-      + (t17*Scalar(0.8096912202380953) + c23) - t52*Scalar(0.26516326530612244)
-      - t54*Scalar(0.13651360544217686);
-  const Scalar t56 = t52*c3 - t48*s3;
-  const Scalar t57 = t52*s3 + t48*c3;
-  const Scalar t58 = t53*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t51*Scalar(0.003650659286250476);
-  const Scalar t59 = t50*c4 + t45*s4;
-  const Scalar t60 = t59*Scalar(0.0017256656004092366)
-      + (t53*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
-  // Link 2, inward
-  const Scalar t61 = c23*Scalar(1.5434027777777777) + s2 - s23*Scalar(52.41760775862069)
-      - t53*Scalar(0.17517241379310344) - t56*Scalar(0.03789046653144016);
+  const Scalar t48 = t39*c4 - t44*s4;
+  const Scalar t49 = t16*Scalar(79.10779783163265) + t42*Scalar(0.012428571428571428)
+      + (t17*Scalar(0.8096912202380953) + c23) - t46*Scalar(0.26516326530612244)
+      - t48*Scalar(0.13651360544217686);
+  const Scalar t50 = t46*c3 - t42*s3;
+  const Scalar t51 = t46*s3 + t42*c3;
+  const Scalar t52 = t47*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t45*Scalar(0.003650659286250476);
+  const Scalar t53 = t44*c4 + t39*s4;
+  const Scalar t54 = t53*Scalar(0.0017256656004092366)
+      + (t47*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
   // Link 1, inward
-  const Scalar t62 = t61 + s2;
-  const Scalar t63 = t62*Scalar(10.123203285420944) + t56;
-  const Scalar t64 = s2 - t57*Scalar(0.000269866077947495);
-  const Scalar t65 = t60*(s23*Scalar(0.11800386040858232))
-      + (Scalar(1) - t64*(s2*Scalar(0.5079658191767252)) - t58*(c23*Scalar(0.003474547842430945)) - t63*(c2*Scalar(0.00022238273155469925)));
-  const Scalar t66 = t1*qd[1];
-  const Scalar t67 = t0*qd[1];
+  const Scalar t55 = s2 - t51*Scalar(0.000269866077947495);
+  const Scalar t56 = t50*Scalar(0.03945340503836615)
+      + (s2*Scalar(1.295838020247469) + c23 - s23*Scalar(33.962364532019706) - t47*Scalar(0.11349753694581281));
+  const Scalar t57 = t52*c23 + t56*c2;
+  const Scalar t58 = t54*(s23*Scalar(0.11800386040858232))
+      + (Scalar(1) - t55*(s2*Scalar(0.5079658191767252)) - t57*Scalar(0.003474547842430945));
+  const Scalar t59 = t1*qd[1];
+  const Scalar t60 = t0*qd[1];
   // Link 3, outward
-  const Scalar t68 = -(t67*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
-  const Scalar t69 = t5*t3;
-  const Scalar t70 = t4*t3;
+  const Scalar t61 = -(t60*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
+  const Scalar t62 = t5*t3;
+  const Scalar t63 = t4*t3;
   // Link 4, outward
-  const Scalar t71 = t69*c4 - t7*qd[3];
-  const Scalar t72 = t6*qd[3] + t69*s4;
+  const Scalar t64 = t62*c4 - t7*qd[3];
+  const Scalar t65 = t6*qd[3] + t62*s4;
   // Link 5, outward
-  const Scalar t73 = t10*qd[4] - t70*s5 + t71*c5;
-  const Scalar t74 = t10*t9;
-  const Scalar t75 = t74 - t72;
-  const Scalar t76 = t10*t11;
-  const Scalar t77 = t73 + t76;
+  const Scalar t66 = t10*qd[4] - t63*s5 + t64*c5;
+  const Scalar t67 = t10*t9;
+  const Scalar t68 = t67 - t65;
+  const Scalar t69 = t10*t11;
+  const Scalar t70 = t66 + t69;
   // Link 6, outward
-  const Scalar t78 = t71*s5 + t70*c5 + t9*qd[4];
+  const Scalar t71 = t64*s5 + t63*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t79 = t78*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t80 = t12*s5 + t75*c5;
-  const Scalar t81 = t12*c5 - t75*s5;
+  const Scalar t72 = t71*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t73 = t12*s5 + t68*c5;
+  const Scalar t74 = t12*c5 - t68*s5;
   // Link 4, inward
-  const Scalar t82 = t77*s4 + t80*c4;
-  const Scalar t83 = t77*c4 - t80*s4;
+  const Scalar t75 = t70*s4 + t73*c4;
+  const Scalar t76 = t70*c4 - t73*s4;
   // Link 3, inward
-  const Scalar t84 = t4*t5;
-  const Scalar t85 = (t5*t5);
-  const Scalar t86 = (t3*t3);
-  const Scalar t87 = t85 + t86;
-  const Scalar t88 = t87*Scalar(0.029444357416787054) - t84 - t82*Scalar(0.003341862043757506);
-  const Scalar t89 = (t4*t4);
-  const Scalar t90 = t89 + t86;
-  const Scalar t91 = t81*Scalar(0.003341862043757506) + (t90 - t84*Scalar(0.029444357416787054));
-  const Scalar t92 = t88*c3 - t91*s3;
-  const Scalar t93 = t88*s3 + t91*c3;
-  const Scalar t94 = t70*Scalar(2);
-  const Scalar t95 = t83*Scalar(0.11349753694581281) + (t69*Scalar(67.92472906403941) + t94);
+  const Scalar t77 = t4*t5;
+  const Scalar t78 = (t5*t5);
+  const Scalar t79 = (t3*t3);
+  const Scalar t80 = t78 + t79;
+  const Scalar t81 = t80*Scalar(0.029444357416787054) - t77 - t75*Scalar(0.003341862043757506);
+  const Scalar t82 = (t4*t4);
+  const Scalar t83 = t82 + t79;
+  const Scalar t84 = t74*Scalar(0.003341862043757506) + (t83 - t77*Scalar(0.029444357416787054));
+  const Scalar t85 = t81*s3 + t84*c3;
   // Link 2, inward
-  const Scalar t96 = t0*t1;
-  const Scalar t97 = (qd[1]*qd[1]);
-  const Scalar t98 = (t0*t0);
-  const Scalar t99 = t98 + t97;
-  const Scalar t100 = t99*Scalar(0.027505605189180073) - t96 - t93*Scalar(0.22705165731809812);
-  const Scalar t101 = (t1*t1);
-  const Scalar t102 = t101 + t97;
-  const Scalar t103 = t102 - t96*Scalar(0.027505605189180073) - t92*Scalar(0.22705165731809812);
+  const Scalar t86 = t0*t1;
+  const Scalar t87 = (qd[1]*qd[1]);
+  const Scalar t88 = (t0*t0);
+  const Scalar t89 = t88 + t87;
+  const Scalar t90 = t89*Scalar(0.027505605189180073) - t86 - t85*Scalar(0.22705165731809812);
+  const Scalar t91 = (t1*t1);
+  const Scalar t92 = t91 + t87;
+  const Scalar t93 = t81*c3 - t84*s3;
+  const Scalar t94 = t92 - t86*Scalar(0.027505605189180073) - t93*Scalar(0.22705165731809812);
   // Link 3, outward
-  const Scalar t104 = Scalar(0);
-  const Scalar t105 = c2*Scalar(22.71885132005558) + Scalar(0.0015446610968598178)*t104 - t96;
-  const Scalar t106 = Scalar(0);
-  const Scalar t107 = t102 + (s2*Scalar(22.71885132005558) + Scalar(0.21630384437239464)*t106);
-  const Scalar t108 = t107*c3 + t105*s3;
-  const Scalar t109 = t105*c3 - t107*s3;
+  const Scalar t95 = c2*Scalar(22.71885132005558) - t86;
+  const Scalar t96 = t92 + s2*Scalar(22.71885132005558);
+  const Scalar t97 = t96*c3 + t95*s3;
   // Link 4, outward
-  const Scalar t110 = t87 - t84*Scalar(21.334975369458128) - t108*Scalar(21.27093596059113);
-  const Scalar t111 = t68*Scalar(0.03670652247569992) + (t69*Scalar(42.669950738916256) + t94);
+  const Scalar t98 = t80 - t77*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
+  const Scalar t99 = t61*Scalar(0.03670652247569992)
+      + (t62*Scalar(42.669950738916256) + t63*Scalar(2));
   // Link 5, outward
-  const Scalar t112 = t90*Scalar(21.334975369458128) - t84 - t109*Scalar(21.27093596059113);
-  const Scalar t113 = t110*c4 + t111*s4;
-  const Scalar t114 = t111*c4 - t110*s4;
-  const Scalar t115 = t113*c5 + t112*s5;
+  const Scalar t100 = t95*c3 - t96*s3;
+  const Scalar t101 = t83*Scalar(21.334975369458128) - t77 - t100*Scalar(21.27093596059113);
+  const Scalar t102 = t98*c4 + t99*s4;
   // Link 5, inward
-  const Scalar t116 = t14*t11 - t114;
-  const Scalar t117 = t73*Scalar(0.3771022798056559) + t76 - t116*Scalar(0.09104273078360534);
-  const Scalar t118 = t115 + t14*t9;
-  const Scalar t119 = t74*Scalar(0.3771022798056559) - t72 - t118*Scalar(0.09104273078360534);
+  const Scalar t103 = t14*t11 - t99*c4 + t98*s4;
+  const Scalar t104 = t66*Scalar(0.3771022798056559) + t69 - t103*Scalar(0.09104273078360534);
+  const Scalar t105 = t102*c5 + (t101*s5 + t14*t9);
+  const Scalar t106 = t67*Scalar(0.3771022798056559) - t65 - t105*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t120 = t79*s5 + t71;
-  const Scalar t121 = t117*c5
-      + (t120*Scalar(0.4671732901457581) - t7*(t8*Scalar(2.4915908807773763)));
-  const Scalar t122 = t6*(t8*Scalar(2.0244175906316184)) - t119;
-  const Scalar t123 = t79*c5 + (t70*Scalar(5.333333333333333) - t6*t7)
-      - t117*(s5*Scalar(2.1405333333333334));
+  const Scalar t107 = t72*s5 + t64;
+  const Scalar t108 = t104*c5 - t7*(t8*Scalar(2.4915908807773763))
+      + t107*Scalar(0.4671732901457581);
+  const Scalar t109 = t6*(t8*Scalar(2.0244175906316184)) - t106;
+  const Scalar t110 = t72*c5 + (t63*Scalar(5.333333333333333) - t6*t7)
+      - t104*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t124 = t81 - t109*Scalar(187.41319444444446);
-  const Scalar t125 = t122*c4 - t121*s4;
-  const Scalar t126 = t85 - t89;
-  const Scalar t127 = t125*Scalar(0.0017256656004092366)
-      + (t126*Scalar(0.028683086443649003) - t84*Scalar(0.805042845487996) - t108 - t124*Scalar(0.0001571093086805868) - t82*Scalar(0.0033519232310129134));
-  const Scalar t128 = t123*Scalar(0.02217258027859847)
-      + (t83*Scalar(0.00432099244469327) + (t68*Scalar(0.0013974629807533855) + (t69*Scalar(1.5777473767065957) + t70 - t84*Scalar(0.34766605876842405))));
-  const Scalar t129 = t85 - t86;
-  const Scalar t130 = t121*c4
-      + (t83*Scalar(1.942394418836427) + (t68 + t94*Scalar(16.621462719571447) + (t69*Scalar(954.0928631493708) - t129*Scalar(7.325277189485487))))
-      + t122*s4;
+  const Scalar t111 = t109*c4 - t108*s4;
+  const Scalar t112 = t78 - t82;
+  const Scalar t113 = t111*Scalar(0.0017256656004092366)
+      + (t100*Scalar(0.029444357416787054) + (t112*Scalar(0.028683086443649003) - t77*Scalar(0.805042845487996) - t97) - t74*Scalar(0.0001571093086805868) - t75*Scalar(0.0033519232310129134));
+  const Scalar t114 = t110*Scalar(0.02217258027859847)
+      + (t76*Scalar(0.00432099244469327) + (t61*Scalar(0.0013974629807533855) + (t62*Scalar(1.5777473767065957) + t63 - t77*Scalar(0.34766605876842405))));
+  const Scalar t115 = t78 - t79;
+  const Scalar t116 = t108*c4
+      + (t76*Scalar(1.942394418836427) + (t61 - t115*Scalar(7.325277189485487) + (t62*Scalar(954.0928631493708) + t63*Scalar(33.242925439142894))))
+      + t109*s4;
   // Link 2, inward
-  const Scalar t131 = t103*c2 - t100*s2;
-  const Scalar t132 = t92*Scalar(48.187052801724136) + t96;
-  const Scalar t133 = t2*Scalar(3.951179396225066) + t97 - t98 + t66*Scalar(0.06069988890583072)
-      + t67*Scalar(14.321551915714982) - t95*Scalar(0.04684218857403082)
-      - t132*Scalar(0.007141163400685967);
-  const Scalar t134 = t101 - t97;
-  const Scalar t135 = t67*Scalar(0.06069988890583072) - t134*Scalar(0.007141163400685967)
-      + (t2*Scalar(0.10867958050418956) - t96 + t66*Scalar(0.6252485288600602))
-      - t93*Scalar(0.3441116178545946);
+  const Scalar t117 = t94*c2 - t90*s2;
+  const Scalar t118 = t59*Scalar(0.06069988890583072) + t2*Scalar(2.951179396225066) + t92
+      + (t60*Scalar(14.321551915714982) - t62*Scalar(3.1817429676576863) - (t63*Scalar(0.09368437714806165) + t86*Scalar(0.007141163400685967)))
+      - t76*Scalar(0.005316473028303795) - t93*Scalar(0.3441116178545946);
+  const Scalar t119 = t91 - t87;
+  const Scalar t120 = t60*Scalar(0.06069988890583072) - t119*Scalar(0.007141163400685967)
+      + (t2*Scalar(0.10867958050418956) - t86 + t59*Scalar(0.6252485288600602))
+      - t85*Scalar(0.3441116178545946);
   // LDL^T factorisation of M
-  const Scalar t136 = Scalar(1)/t65;
-  const Scalar t137 = t57*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t55*Scalar(0.19805481874447392);
-  const Scalar t138 = t136*(t137*Scalar(0.013586642503192992));
-  const Scalar t139 = t136*(t55*Scalar(0.01502370214176767));
-  const Scalar t140 = t136*t51;
-  const Scalar t141 = t136*t45;
-  const Scalar t142 = t136*t46;
-  const Scalar t143 = t138*(t65*Scalar(0.5543440092884112));
-  const Scalar t144 = t30 - t32;
-  const Scalar t145 = t144*Scalar(0.006267854949656767) + Scalar(1) - t143*t138;
+  const Scalar t121 = Scalar(1)/t58;
+  const Scalar t122 = t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t49*Scalar(0.19805481874447392);
+  const Scalar t123 = t121*(t122*Scalar(0.013586642503192992));
+  const Scalar t124 = t121*(t49*Scalar(0.01502370214176767));
+  const Scalar t125 = t121*t45;
+  const Scalar t126 = t121*t39;
+  const Scalar t127 = t121*t40;
+  const Scalar t128 = t123*(t58*Scalar(0.5543440092884112));
+  const Scalar t129 = t24*c3 + c5*s3;
+  const Scalar t130 = t28 + (t129*Scalar(0.11349753694581281) - t27);
+  const Scalar t131 = t130*Scalar(0.006267854949656767) + Scalar(1) - t128*t123;
+  const Scalar t132 = Scalar(1)/t131;
+  const Scalar t133 = t128*t124 + t28*Scalar(0.034994382991005046);
+  const Scalar t134 = t132*t133;
+  const Scalar t135 = t23*c5;
+  const Scalar t136 = t135 - t20*(s5*Scalar(6.054)) - t128*t125;
+  const Scalar t137 = t132*(t136*Scalar(0.1791103146830123));
+  const Scalar t138 = t22 - t128*t126;
+  const Scalar t139 = t132*(t138*Scalar(0.1791103146830123));
+  const Scalar t140 = t23 - t128*t127;
+  const Scalar t141 = t132*(t140*Scalar(0.1791103146830123));
+  const Scalar t142 = t124*(t58*Scalar(0.09928872994629002));
+  const Scalar t143 = t134*t131;
+  const Scalar t144 = t31*s4 + c5;
+  const Scalar t145 = t144*Scalar(0.003983733916897701)
+      + (t30*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t24*Scalar(0.00018672315519054105)))
+      - t142*t124 - t134*Scalar(0.1791103146830123)*t143;
   const Scalar t146 = Scalar(1)/t145;
-  const Scalar t147 = t143*t139 + t30*Scalar(0.034994382991005046);
+  const Scalar t147 = t142*t125 + (t135 - t29*(s5*Scalar(31.1832))) - t143*t137;
   const Scalar t148 = t146*t147;
-  const Scalar t149 = t24*c5;
-  const Scalar t150 = t149 - t21*(s5*Scalar(6.054)) - t143*t140;
-  const Scalar t151 = t146*(t150*Scalar(0.1791103146830123));
-  const Scalar t152 = t23 - t143*t141;
-  const Scalar t153 = t146*(t152*Scalar(0.1791103146830123));
-  const Scalar t154 = t24 - t143*t142;
-  const Scalar t155 = t146*(t154*Scalar(0.1791103146830123));
-  const Scalar t156 = t139*(t65*Scalar(0.09928872994629002));
-  const Scalar t157 = t148*t145;
-  const Scalar t158 = t36*s4 + c5;
-  const Scalar t159 = t158*Scalar(0.003983733916897701)
-      + (t35*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t25*Scalar(0.00018672315519054105)))
-      - t156*t139 - t148*Scalar(0.1791103146830123)*t157;
-  const Scalar t160 = Scalar(1)/t159;
-  const Scalar t161 = t156*t140 + (t149 - t33*(s5*Scalar(31.1832))) - t157*t151;
-  const Scalar t162 = t160*t161;
-  const Scalar t163 = t156*t141 + t35 - t157*t153;
-  const Scalar t164 = t160*t163;
-  const Scalar t165 = t156*t142 + t24 - t157*t155;
-  const Scalar t166 = t160*t165;
-  const Scalar t167 = t140*(t65*Scalar(0.09928872994629002));
-  const Scalar t168 = t151*(t145*Scalar(5.583151376679731));
-  const Scalar t169 = t162*t159;
-  const Scalar t170 = t169*t162 + (t168*t151 + t167*t140);
-  const Scalar t171 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
-      - t170*Scalar(3.1159163227492267e-06);
-  const Scalar t172 = Scalar(1)/t171;
-  const Scalar t173 = t169*t164 + (t168*t153 + t167*t141);
-  const Scalar t174 = t172*(t173*Scalar(0.024390243902439025));
-  const Scalar t175 = t169*t166 + (t168*t155 + t167*t142);
-  const Scalar t176 = c5 - t175*Scalar(0.0001277525692327183);
-  const Scalar t177 = t172*t176;
-  const Scalar t178 = t141*(t65*Scalar(0.09928872994629002));
-  const Scalar t179 = t153*(t145*Scalar(5.583151376679731));
-  const Scalar t180 = t164*t159;
-  const Scalar t181 = t174*t171;
-  const Scalar t182 = t180*t164 + t179*t153;
-  const Scalar t183 = t182 + t178*t141;
-  const Scalar t184 = Scalar(1) - t183*Scalar(0.0020509397464620596)
-      - t174*Scalar(1.0742525700033147e-05)*t181;
-  const Scalar t185 = Scalar(1)/t184;
-  const Scalar t186 = t180*t166 + t179*t155;
-  const Scalar t187 = t186 + t178*t142 - t181*t177;
-  const Scalar t188 = t185*t187;
-  const Scalar t189 = Scalar(1) - (t142*t142)*(t65*Scalar(1.2684390346492086e-05))
-      - (t155*t155)*(t145*Scalar(0.0007132619327860237))
-      - (t166*t166)*(t159*Scalar(0.0001277525692327183))
-      - (t177*t177)*(t171*Scalar(0.024390243902439025))
-      - (t188*t188)*(t184*Scalar(2.6201282195202794e-07));
-  const Scalar t190 = Scalar(1)/t189;
+  const Scalar t149 = t142*t126 + t30 - t143*t139;
+  const Scalar t150 = t146*t149;
+  const Scalar t151 = t142*t127 + t23 - t143*t141;
+  const Scalar t152 = t146*t151;
+  const Scalar t153 = t125*(t58*Scalar(0.09928872994629002));
+  const Scalar t154 = t137*(t131*Scalar(5.583151376679731));
+  const Scalar t155 = t148*t145;
+  const Scalar t156 = t155*t148 + (t154*t137 + t153*t125);
+  const Scalar t157 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t156*Scalar(3.1159163227492267e-06);
+  const Scalar t158 = Scalar(1)/t157;
+  const Scalar t159 = t155*t150 + (t154*t139 + t153*t126);
+  const Scalar t160 = t158*(t159*Scalar(0.024390243902439025));
+  const Scalar t161 = t155*t152 + (t154*t141 + t153*t127);
+  const Scalar t162 = c5 - t161*Scalar(0.0001277525692327183);
+  const Scalar t163 = t158*t162;
+  const Scalar t164 = t126*(t58*Scalar(0.09928872994629002));
+  const Scalar t165 = t139*(t131*Scalar(5.583151376679731));
+  const Scalar t166 = t150*t145;
+  const Scalar t167 = t160*t157;
+  const Scalar t168 = t166*t150 + (t165*t139 + t164*t126);
+  const Scalar t169 = Scalar(1) - t168*Scalar(0.0020509397464620596)
+      - t160*Scalar(1.0742525700033147e-05)*t167;
+  const Scalar t170 = Scalar(1)/t169;
+  const Scalar t171 = t166*t152 + (t165*t141 + t164*t127) - t167*t163;
+  const Scalar t172 = t170*t171;
+  const Scalar t173 = Scalar(1) - (t127*t127)*(t58*Scalar(1.2684390346492086e-05))
+      - (t141*t141)*(t131*Scalar(0.0007132619327860237))
+      - (t152*t152)*(t145*Scalar(0.0001277525692327183))
+      - (t163*t163)*(t157*Scalar(0.024390243902439025))
+      - (t172*t172)*(t169*Scalar(2.6201282195202794e-07));
+  const Scalar t174 = Scalar(1)/t173;
   // Solve L D L^T qdd = tau - h
-  const Scalar t191 = t128*(c23*Scalar(0.05784335941872982)) - t135*s2
-      - t130*(s23*Scalar(0.0027453121943154337)) - t131*Scalar(3.951179396225066) + t133*c2;
-  const Scalar t192 = t191*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
-  const Scalar t193 = t101 - t98;
-  const Scalar t194 = t127 + t93;
-  const Scalar t195 = t104 - t106;
-  const Scalar t196 = c2 + t195*Scalar(4.486133364188391e-05) - s2*Scalar(0.027505605189180073)
-      - t96*Scalar(0.043020611728275385) - t193*Scalar(0.00019066066797800664)
-      - t194*Scalar(0.009993976109067763);
-  const Scalar t197 = t196*Scalar(37.2347379) + tau[1] - t138*(t192*Scalar(5.583151376679731));
-  const Scalar t198 = t139*t192 + (tau[2] - t127*Scalar(0.372123081))
-      - t148*(t197*Scalar(0.1791103146830123));
-  const Scalar t199 = t162*t198 + (t151*t197 + t140*t192);
-  const Scalar t200 = t123*Scalar(0.0003) + tau[3] - t199*Scalar(0.0001277525692327183);
-  const Scalar t201 = t164*t198 + (t153*t197 + t141*t192);
-  const Scalar t202 = t174*t200 - t201;
-  const Scalar t203 = t202*Scalar(0.0020509397464620596) + (t119*Scalar(0.00064216) + tau[4]);
-  const Scalar t204 = t166*t198 + (t155*t197 + t142*t192);
-  const Scalar t205 = t188*t203 - t204;
-  const Scalar t206 = t205*Scalar(0.0001277525692327183)
-      + (t78*Scalar(4e-05) + tau[5] - t177*(t200*Scalar(0.024390243902439025)));
-  const Scalar t207 = t190*t206;
-  const Scalar t208 = t207*(t188*Scalar(0.0020509397464620596)) + t185*t203;
-  const Scalar t209 = t172*t200 - t207*t177;
-  const Scalar t210 = t208*(t174*Scalar(0.0001277525692327183)) + t209*Scalar(0.024390243902439025);
-  const Scalar t211 = t160*t198 - t207*t166 - t208*t164 - t210*t162;
-  const Scalar t212 = t210*t151 + (t208*t153 + t207*t155);
-  const Scalar t213 = t146*t197 - t211*t148 - t212*Scalar(5.583151376679731);
-  const Scalar t214 = t213*t138 + (t210*t140 + (t208*t141 + t207*t142) - t211*t139);
-  qdd[0] = t136*(t192*Scalar(3.1938142308179573)) - t214*Scalar(0.3171097586623022);
-  qdd[1] = t213*Scalar(0.5720450719208873);
-  qdd[2] = t211*Scalar(3.1938142308179573);
-  qdd[3] = t210*Scalar(25000);
-  qdd[4] = t208*Scalar(1557.2443004858603);
-  qdd[5] = t207*Scalar(25000);
+  const Scalar t175 = t118*c2 + t114*(c23*Scalar(0.05784335941872982))
+      - (t116*(s23*Scalar(0.0027453121943154337)) + t120*s2) - t117*Scalar(3.951179396225066);
+  const Scalar t176 = t175*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
+  const Scalar t177 = t91 - t88;
+  const Scalar t178 = t113 + t85;
+  const Scalar t179 = c2*Scalar(37.2347379) + tau[1] - s2*Scalar(1.024164) - t86*Scalar(1.601861202)
+      - t177*Scalar(0.0070992) - t178*Scalar(0.372123081) - t123*(t176*Scalar(5.583151376679731));
+  const Scalar t180 = t124*t176 + (tau[2] - t113*Scalar(0.372123081))
+      - t134*(t179*Scalar(0.1791103146830123));
+  const Scalar t181 = t148*t180 + (t137*t179 + t125*t176);
+  const Scalar t182 = t110*Scalar(0.0003) + tau[3] - t181*Scalar(0.0001277525692327183);
+  const Scalar t183 = t160*t182 - (t150*t180 + (t139*t179 + t126*t176));
+  const Scalar t184 = t183*Scalar(0.0020509397464620596) + (t106*Scalar(0.00064216) + tau[4]);
+  const Scalar t185 = t172*t184 - (t152*t180 + (t141*t179 + t127*t176));
+  const Scalar t186 = t185*Scalar(0.0001277525692327183)
+      + (t71*Scalar(4e-05) + tau[5] - t163*(t182*Scalar(0.024390243902439025)));
+  const Scalar t187 = t174*t186;
+  const Scalar t188 = t187*(t172*Scalar(0.0020509397464620596)) + t170*t184;
+  const Scalar t189 = t158*t182 - t187*t163;
+  const Scalar t190 = t188*(t160*Scalar(0.0001277525692327183)) + t189*Scalar(0.024390243902439025);
+  const Scalar t191 = t146*t180 - t187*t152 - t188*t150 - t190*t148;
+  const Scalar t192 = t190*t137 + (t188*t139 + t187*t141);
+  const Scalar t193 = t132*t179 - t191*t134 - t192*Scalar(5.583151376679731);
+  const Scalar t194 = t193*t123 + (t190*t125 + (t188*t126 + t187*t127) - t191*t124);
+  qdd[0] = t121*(t176*Scalar(3.1938142308179573)) - t194*Scalar(0.3171097586623022);
+  qdd[1] = t193*Scalar(0.5720450719208873);
+  qdd[2] = t191*Scalar(3.1938142308179573);
+  qdd[3] = t190*Scalar(25000);
+  qdd[4] = t188*Scalar(1557.2443004858603);
+  qdd[5] = t187*Scalar(25000);
 }
 
 }  // namespace puma560_akb

@@ -7,15 +7,15 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      164 mul, 143 add, 0 div, 8 sin/cos, 0 sqrt
+//   inverse_dynamics:      165 mul, 141 add, 0 div, 8 sin/cos, 0 sqrt
 //   mass_matrix:           120 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  145 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:       906 mul, 719 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:        681 mul, 577 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_centrifugal:     204 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:       890 mul, 717 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:        674 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_centrifugal:     203 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt
 //   friction:              6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
-//   forward_dynamics:      414 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      408 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -185,7 +185,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// From a precomputed State (see make_state): 160 mul, 141 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 161 mul, 139 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -203,128 +203,123 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t1 = c2*qd[0];
   const Scalar t2 = t1*qd[1];
   const Scalar t3 = t2 + s2*qdd[0];
-  const Scalar t4 = t0*qd[1];
-  const Scalar t5 = c2*qdd[0] - t4;
   // Link 3, outward
-  const Scalar t6 = qd[1] + qd[2];
-  const Scalar t7 = qdd[1] + qdd[2];
-  const Scalar t8 = t5 + t4;
-  const Scalar t9 = (t1*t1);
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t11 = t9 + t10;
-  const Scalar t12 = t11*Scalar(0.04401630988786952) - s2 - t8*Scalar(0.015295616717635066);
-  const Scalar t13 = t3 - t2;
-  const Scalar t14 = t0*t1;
-  const Scalar t15 = t14 + qdd[1];
-  const Scalar t16 = t15*Scalar(0.04401630988786952) + c2 - t13*Scalar(0.015295616717635066);
-  const Scalar t17 = t12*c3 - t16*s3;
-  const Scalar t18 = t17*Scalar(22.71885132005558);
-  const Scalar t19 = t12*s3 + t16*c3;
-  const Scalar t20 = t5 - t4;
-  const Scalar t21 = t20 + (qd[0]*qd[0])*Scalar(0.34749884205650766);
-  const Scalar t22 = s23*qd[0];
-  const Scalar t23 = c23*qd[0];
-  const Scalar t24 = t23*t6;
-  const Scalar t25 = t24 + s23*qdd[0];
-  const Scalar t26 = t22*t6;
-  const Scalar t27 = c23*qdd[0] - t26;
+  const Scalar t4 = qd[1] + qd[2];
+  const Scalar t5 = qdd[1] + qdd[2];
+  const Scalar t6 = (t1*t1);
+  const Scalar t7 = (qd[1]*qd[1]);
+  const Scalar t8 = t6 + t7;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = t8*Scalar(0.04401630988786952) - (t9*Scalar(0.015295616717635066) + s2);
+  const Scalar t11 = t3 - t2;
+  const Scalar t12 = t0*t1;
+  const Scalar t13 = t12 + qdd[1];
+  const Scalar t14 = t13*Scalar(0.04401630988786952) + c2 - t11*Scalar(0.015295616717635066);
+  const Scalar t15 = t10*c3 - t14*s3;
+  const Scalar t16 = t15*Scalar(22.71885132005558);
+  const Scalar t17 = t14*c3 + t10*s3;
+  const Scalar t18 = t0*qd[1];
+  const Scalar t19 = t9 - t18*Scalar(2);
+  const Scalar t20 = t19 + (qd[0]*qd[0])*Scalar(0.34749884205650766);
+  const Scalar t21 = s23*qd[0];
+  const Scalar t22 = c23*qd[0];
+  const Scalar t23 = t22*t4;
+  const Scalar t24 = t23 + s23*qdd[0];
+  const Scalar t25 = t21*t4;
+  const Scalar t26 = c23*qdd[0] - t25;
   // Link 4, outward
-  const Scalar t28 = t22*c4 - s4*t6;
-  const Scalar t29 = t22*s4 + c4*t6;
-  const Scalar t30 = t23 + qd[3];
-  const Scalar t31 = t25*c4 - s4*t7 - t29*qd[3];
-  const Scalar t32 = t27 + qdd[3];
-  const Scalar t33 = t25 + t24;
-  const Scalar t34 = t21 - t33;
-  const Scalar t35 = t27 - t26;
-  const Scalar t36 = -(t34*Scalar(21.27093596059113) + t35);
-  const Scalar t37 = t22*t23;
-  const Scalar t38 = t7 - t37;
-  const Scalar t39 = t18 + t38;
-  const Scalar t40 = (t23*t23);
-  const Scalar t41 = (t6*t6);
-  const Scalar t42 = t40 + t41;
-  const Scalar t43 = t39*Scalar(21.27093596059113) + t42;
+  const Scalar t27 = t21*c4 - s4*t4;
+  const Scalar t28 = t21*s4 + c4*t4;
+  const Scalar t29 = t22 + qd[3];
+  const Scalar t30 = t24*c4 - s4*t5 - t28*qd[3];
+  const Scalar t31 = t26 + qdd[3];
+  const Scalar t32 = t24 + t23;
+  const Scalar t33 = t20 - t32;
+  const Scalar t34 = t26 - t25;
+  const Scalar t35 = -(t33*Scalar(21.27093596059113) + t34);
+  const Scalar t36 = t21*t22;
+  const Scalar t37 = t5 - t36;
+  const Scalar t38 = t16 + t37;
+  const Scalar t39 = (t22*t22);
+  const Scalar t40 = (t4*t4);
+  const Scalar t41 = t39 + t40;
+  const Scalar t42 = t38*Scalar(21.27093596059113) + t41;
   // Link 5, outward
-  const Scalar t44 = t28*c5 + t30*s5;
-  const Scalar t45 = t30*c5 - t28*s5;
-  const Scalar t46 = t29 + qd[4];
-  const Scalar t47 = t31*c5 + (t45*qd[4] + t32*s5);
-  const Scalar t48 = t25*s4 + c4*t7 + t28*qd[3];
-  const Scalar t49 = t48 + qdd[4];
-  const Scalar t50 = t43*c4 + t36*s4;
-  const Scalar t51 = (t22*t22);
-  const Scalar t52 = t51 + t41;
-  const Scalar t53 = t37 + t7;
-  const Scalar t54 = t52*Scalar(21.27093596059113) - t53 - t19*Scalar(483.2512315270936);
-  const Scalar t55 = t44*t45;
-  const Scalar t56 = t55 - t49;
-  const Scalar t57 = (t44*t44) + (t46*t46);
-  const Scalar t58 = t45*t46;
-  const Scalar t59 = t47 + t58;
-  const Scalar t60 = t36*c4 - t43*s4;
-  const Scalar t61 = t50*c5 + t54*s5;
+  const Scalar t43 = t27*c5 + t29*s5;
+  const Scalar t44 = t29*c5 - t27*s5;
+  const Scalar t45 = t28 + qd[4];
+  const Scalar t46 = t30*c5 + (t44*qd[4] + t31*s5);
+  const Scalar t47 = t24*s4 + (c4*t5 + qdd[4]) + t27*qd[3];
+  const Scalar t48 = t42*c4 + t35*s4;
+  const Scalar t49 = (t21*t21);
+  const Scalar t50 = t49 + t40;
+  const Scalar t51 = t36 + t5;
+  const Scalar t52 = t50*Scalar(21.27093596059113) - t51 - t17*Scalar(483.2512315270936);
+  const Scalar t53 = t43*t44;
+  const Scalar t54 = t53 - t47;
+  const Scalar t55 = (t43*t43) + (t45*t45);
+  const Scalar t56 = t44*t45;
+  const Scalar t57 = t46 + t56;
   // Link 6, outward
-  const Scalar t62 = t45 + qd[5];
-  const Scalar t63 = t62*Scalar(0.6841817186644773);
-  const Scalar t64 = t32*c5 + qdd[5] - t44*qd[4] - t31*s5;
+  const Scalar t58 = t44 + qd[5];
+  const Scalar t59 = t58*Scalar(0.6841817186644773);
+  const Scalar t60 = t31*c5 + qdd[5] - t43*qd[4] - t30*s5;
   // Link 5, inward
-  const Scalar t65 = t63*t46 - t60;
-  const Scalar t66 = t47*Scalar(0.3771022798056559) + t58 - t65*Scalar(0.09104273078360534);
-  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
-  const Scalar t68 = t61 + t63*t44;
-  const Scalar t69 = t55*Scalar(0.3771022798056559) - t49 - t68*Scalar(0.09104273078360534);
-  const Scalar t70 = t56*c5 + t57*s5;
-  const Scalar t71 = t57*c5 - t56*s5;
+  const Scalar t61 = t42*s4 + (t59*t45 - t35*c4);
+  const Scalar t62 = t46*Scalar(0.3771022798056559) + t56 - t61*Scalar(0.09104273078360534);
+  const Scalar t63 = t43*(t45*Scalar(1.3333333333333333)) - t60*Scalar(0.13333333333333333);
+  const Scalar t64 = t48*c5 + (t52*s5 + t59*t43);
+  const Scalar t65 = t53*Scalar(0.3771022798056559) - t47 - t64*Scalar(0.09104273078360534);
+  const Scalar t66 = t54*c5 + t55*s5;
+  const Scalar t67 = t55*c5 - t54*s5;
   // Link 4, inward
-  const Scalar t72 = t67*s5 + t31;
-  const Scalar t73 = t66*c5
-      + (t72*Scalar(0.4671732901457581) - t29*(t30*Scalar(2.4915908807773763)));
-  const Scalar t74 = t28*(t30*Scalar(2.0244175906316184)) - t69;
-  const Scalar t75 = t67*c5 - (t32*Scalar(5.333333333333333) + t28*t29)
-      - t66*(s5*Scalar(2.1405333333333334));
-  const Scalar t76 = t70*c4 + t59*s4;
-  const Scalar t77 = t76*Scalar(0.0032311265187977517);
-  const Scalar t78 = t59*c4 - t70*s4;
-  const Scalar t79 = t78*Scalar(0.0032311265187977517);
+  const Scalar t68 = t63*s5 + t30;
+  const Scalar t69 = t62*c5
+      + (t68*Scalar(0.4671732901457581) - t28*(t29*Scalar(2.4915908807773763)));
+  const Scalar t70 = t27*(t29*Scalar(2.0244175906316184)) - t65;
+  const Scalar t71 = t63*c5 - (t31*Scalar(5.333333333333333) + t27*t28)
+      - t62*(s5*Scalar(2.1405333333333334));
+  const Scalar t72 = t57*s4 + t66*c4;
+  const Scalar t73 = t72*Scalar(0.0032311265187977517);
+  const Scalar t74 = t57*c4 - t66*s4;
+  const Scalar t75 = t74*Scalar(0.0032311265187977517);
   // Link 3, inward
-  const Scalar t80 = t42*Scalar(0.028468692852254496) + t38 - t77;
-  const Scalar t81 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
-  const Scalar t82 = t74*c4 - t73*s4;
-  const Scalar t83 = t27 + t26;
-  const Scalar t84 = t40 - t51;
-  const Scalar t85 = t82*Scalar(0.0016684841597440657)
-      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t84*Scalar(0.02929044780295042) - t83*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t77);
-  const Scalar t86 = t80*s3 + t81*c3;
-  const Scalar t87 = t79 + t33;
-  const Scalar t88 = t87*Scalar(35.12630541871921) - t35;
-  const Scalar t89 = t80*c3 - t81*s3;
-  const Scalar t90 = t75*Scalar(0.008947151413388964)
-      + (t79*Scalar(0.539632495755695) + (t33*Scalar(0.33621006122088354) + (t38*Scalar(0.14129341512023852) + t26) - t21*Scalar(0.3267775566671563)));
-  const Scalar t91 = t40 - t41;
-  const Scalar t92 = t21 - t79;
-  const Scalar t93 = t73*c4
-      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t91*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t92*Scalar(599.3464152236203))
-      + t74*s4;
+  const Scalar t76 = t41*Scalar(0.028468692852254496) + t37 - t73;
+  const Scalar t77 = t67*Scalar(0.0032311265187977517) + (t50 - t51*Scalar(0.028468692852254496));
+  const Scalar t78 = t70*c4 - t69*s4;
+  const Scalar t79 = t26 + t25;
+  const Scalar t80 = t39 - t49;
+  const Scalar t81 = t78*Scalar(0.0016684841597440657)
+      + (t16 + (t5*Scalar(0.9318580439771122) - t36*Scalar(0.8447385577351252) + t80*Scalar(0.02929044780295042) - t79*Scalar(0.012309409734651)) + t17*Scalar(0.6467760001866989) - t67*Scalar(0.00015190335417228893) - t73);
+  const Scalar t82 = t76*s3 + t77*c3;
+  const Scalar t83 = t71*Scalar(0.008947151413388964)
+      + (t75*Scalar(0.539632495755695) + (t32*Scalar(0.33621006122088354) + (t37*Scalar(0.14129341512023852) + t25) - t20*Scalar(0.3267775566671563)));
+  const Scalar t84 = t39 - t40;
+  const Scalar t85 = t20 - t75;
+  const Scalar t86 = t69*c4
+      + (t24*Scalar(506.29102637971846) + t23*Scalar(558.505778154977) - t84*Scalar(7.377600597981812) - t34*Scalar(17.5551248909929) - t85*Scalar(599.3464152236203))
+      + t70*s4;
   // Link 2, inward
-  const Scalar t94 = t89*Scalar(18.839315204530088) + (t3 + t2);
-  const Scalar t95 = (t0*t0);
-  const Scalar t96 = t95 - t10;
-  const Scalar t97 = t94*Scalar(0.2989010989010989)
-      + (t88*Scalar(0.46132478632478635) + (qdd[1] - t14 + t4*Scalar(141.04564877268325) - t96*Scalar(29.06788528904046)));
-  const Scalar t98 = t86*Scalar(5.631092017178224)
-      + (t10 - t9 + t2*Scalar(73.60170106521831) - t15*Scalar(29.06788528904046) - t3*Scalar(67.44394770746494) - t20*Scalar(0.2989010989010989));
-  const Scalar t99 = t97*c2 - t98*s2;
-  const Scalar t100 = t9 - t95;
-  const Scalar t101 = t85 - t86;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - t90*(c23*Scalar(0.033530225))
-      + t93*(s23*Scalar(0.00064216)) - t99*Scalar(0.023751);
-  tau[1] = t101*Scalar(0.384876294)
-      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t100*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
-  tau[2] = t85*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - t75*Scalar(0.0003);
-  tau[4] = Scalar(0.170706291657)*qdd[4] - t69*Scalar(0.00064216);
-  tau[5] = t64*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
+  const Scalar t87 = t75 + t32;
+  const Scalar t88 = t76*c3 - t77*s3;
+  const Scalar t89 = t88*Scalar(18.839315204530088) + (t3 + t2);
+  const Scalar t90 = (t0*t0);
+  const Scalar t91 = t90 - t7;
+  const Scalar t92 = t89*Scalar(0.2989010989010989)
+      + (t87*Scalar(16.204635341669825) + (qdd[1] - t12 + t18*Scalar(141.04564877268325) - t91*Scalar(29.06788528904046) - t34*Scalar(0.46132478632478635)));
+  const Scalar t93 = t82*Scalar(5.631092017178224)
+      + (t2*Scalar(73.60170106521831) + (t7 - t6) - t13*Scalar(29.06788528904046) - (t19*Scalar(0.2989010989010989) + t3*Scalar(67.44394770746494)));
+  const Scalar t94 = t92*c2 - t93*s2;
+  const Scalar t95 = t6 - t90;
+  const Scalar t96 = t81 - t82;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t83*(c23*Scalar(0.033530225))
+      + t86*(s23*Scalar(0.00064216)) - t94*Scalar(0.023751);
+  tau[1] = t96*Scalar(0.384876294)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) - t9*Scalar(0.023751) + t12*Scalar(1.601861202) + t95*Scalar(0.0070992) - t11*Scalar(0.6903913435));
+  tau[2] = t81*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - t71*Scalar(0.0003);
+  tau[4] = Scalar(0.170706291657)*qdd[4] - t65*Scalar(0.00064216);
+  tau[5] = t60*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
   Scalar f[dof];
   friction(qd, f);
   tau[0] += f[0];
@@ -337,7 +332,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 
 // tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics (Newton-Euler), armature and friction
 // included.
-// 164 mul, 143 add, 0 div, 8 sin/cos, 0 sqrt.
+// 165 mul, 141 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -365,128 +360,123 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t1 = c2*qd[0];
   const Scalar t2 = t1*qd[1];
   const Scalar t3 = t2 + s2*qdd[0];
-  const Scalar t4 = t0*qd[1];
-  const Scalar t5 = c2*qdd[0] - t4;
   // Link 3, outward
-  const Scalar t6 = qd[1] + qd[2];
-  const Scalar t7 = qdd[1] + qdd[2];
-  const Scalar t8 = t5 + t4;
-  const Scalar t9 = (t1*t1);
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t11 = t9 + t10;
-  const Scalar t12 = t11*Scalar(0.04401630988786952) - s2 - t8*Scalar(0.015295616717635066);
-  const Scalar t13 = t3 - t2;
-  const Scalar t14 = t0*t1;
-  const Scalar t15 = t14 + qdd[1];
-  const Scalar t16 = t15*Scalar(0.04401630988786952) + c2 - t13*Scalar(0.015295616717635066);
-  const Scalar t17 = t12*c3 - t16*s3;
-  const Scalar t18 = t17*Scalar(22.71885132005558);
-  const Scalar t19 = t12*s3 + t16*c3;
-  const Scalar t20 = t5 - t4;
-  const Scalar t21 = t20 + (qd[0]*qd[0])*Scalar(0.34749884205650766);
-  const Scalar t22 = s23*qd[0];
-  const Scalar t23 = c23*qd[0];
-  const Scalar t24 = t23*t6;
-  const Scalar t25 = t24 + s23*qdd[0];
-  const Scalar t26 = t22*t6;
-  const Scalar t27 = c23*qdd[0] - t26;
+  const Scalar t4 = qd[1] + qd[2];
+  const Scalar t5 = qdd[1] + qdd[2];
+  const Scalar t6 = (t1*t1);
+  const Scalar t7 = (qd[1]*qd[1]);
+  const Scalar t8 = t6 + t7;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = t8*Scalar(0.04401630988786952) - (t9*Scalar(0.015295616717635066) + s2);
+  const Scalar t11 = t3 - t2;
+  const Scalar t12 = t0*t1;
+  const Scalar t13 = t12 + qdd[1];
+  const Scalar t14 = t13*Scalar(0.04401630988786952) + c2 - t11*Scalar(0.015295616717635066);
+  const Scalar t15 = t10*c3 - t14*s3;
+  const Scalar t16 = t15*Scalar(22.71885132005558);
+  const Scalar t17 = t14*c3 + t10*s3;
+  const Scalar t18 = t0*qd[1];
+  const Scalar t19 = t9 - t18*Scalar(2);
+  const Scalar t20 = t19 + (qd[0]*qd[0])*Scalar(0.34749884205650766);
+  const Scalar t21 = s23*qd[0];
+  const Scalar t22 = c23*qd[0];
+  const Scalar t23 = t22*t4;
+  const Scalar t24 = t23 + s23*qdd[0];
+  const Scalar t25 = t21*t4;
+  const Scalar t26 = c23*qdd[0] - t25;
   // Link 4, outward
-  const Scalar t28 = t22*c4 - s4*t6;
-  const Scalar t29 = t22*s4 + c4*t6;
-  const Scalar t30 = t23 + qd[3];
-  const Scalar t31 = t25*c4 - s4*t7 - t29*qd[3];
-  const Scalar t32 = t27 + qdd[3];
-  const Scalar t33 = t25 + t24;
-  const Scalar t34 = t21 - t33;
-  const Scalar t35 = t27 - t26;
-  const Scalar t36 = -(t34*Scalar(21.27093596059113) + t35);
-  const Scalar t37 = t22*t23;
-  const Scalar t38 = t7 - t37;
-  const Scalar t39 = t18 + t38;
-  const Scalar t40 = (t23*t23);
-  const Scalar t41 = (t6*t6);
-  const Scalar t42 = t40 + t41;
-  const Scalar t43 = t39*Scalar(21.27093596059113) + t42;
+  const Scalar t27 = t21*c4 - s4*t4;
+  const Scalar t28 = t21*s4 + c4*t4;
+  const Scalar t29 = t22 + qd[3];
+  const Scalar t30 = t24*c4 - s4*t5 - t28*qd[3];
+  const Scalar t31 = t26 + qdd[3];
+  const Scalar t32 = t24 + t23;
+  const Scalar t33 = t20 - t32;
+  const Scalar t34 = t26 - t25;
+  const Scalar t35 = -(t33*Scalar(21.27093596059113) + t34);
+  const Scalar t36 = t21*t22;
+  const Scalar t37 = t5 - t36;
+  const Scalar t38 = t16 + t37;
+  const Scalar t39 = (t22*t22);
+  const Scalar t40 = (t4*t4);
+  const Scalar t41 = t39 + t40;
+  const Scalar t42 = t38*Scalar(21.27093596059113) + t41;
   // Link 5, outward
-  const Scalar t44 = t28*c5 + t30*s5;
-  const Scalar t45 = t30*c5 - t28*s5;
-  const Scalar t46 = t29 + qd[4];
-  const Scalar t47 = t31*c5 + (t45*qd[4] + t32*s5);
-  const Scalar t48 = t25*s4 + c4*t7 + t28*qd[3];
-  const Scalar t49 = t48 + qdd[4];
-  const Scalar t50 = t43*c4 + t36*s4;
-  const Scalar t51 = (t22*t22);
-  const Scalar t52 = t51 + t41;
-  const Scalar t53 = t37 + t7;
-  const Scalar t54 = t52*Scalar(21.27093596059113) - t53 - t19*Scalar(483.2512315270936);
-  const Scalar t55 = t44*t45;
-  const Scalar t56 = t55 - t49;
-  const Scalar t57 = (t44*t44) + (t46*t46);
-  const Scalar t58 = t45*t46;
-  const Scalar t59 = t47 + t58;
-  const Scalar t60 = t36*c4 - t43*s4;
-  const Scalar t61 = t50*c5 + t54*s5;
+  const Scalar t43 = t27*c5 + t29*s5;
+  const Scalar t44 = t29*c5 - t27*s5;
+  const Scalar t45 = t28 + qd[4];
+  const Scalar t46 = t30*c5 + (t44*qd[4] + t31*s5);
+  const Scalar t47 = t24*s4 + (c4*t5 + qdd[4]) + t27*qd[3];
+  const Scalar t48 = t42*c4 + t35*s4;
+  const Scalar t49 = (t21*t21);
+  const Scalar t50 = t49 + t40;
+  const Scalar t51 = t36 + t5;
+  const Scalar t52 = t50*Scalar(21.27093596059113) - t51 - t17*Scalar(483.2512315270936);
+  const Scalar t53 = t43*t44;
+  const Scalar t54 = t53 - t47;
+  const Scalar t55 = (t43*t43) + (t45*t45);
+  const Scalar t56 = t44*t45;
+  const Scalar t57 = t46 + t56;
   // Link 6, outward
-  const Scalar t62 = t45 + qd[5];
-  const Scalar t63 = t62*Scalar(0.6841817186644773);
-  const Scalar t64 = t32*c5 + qdd[5] - t44*qd[4] - t31*s5;
+  const Scalar t58 = t44 + qd[5];
+  const Scalar t59 = t58*Scalar(0.6841817186644773);
+  const Scalar t60 = t31*c5 + qdd[5] - t43*qd[4] - t30*s5;
   // Link 5, inward
-  const Scalar t65 = t63*t46 - t60;
-  const Scalar t66 = t47*Scalar(0.3771022798056559) + t58 - t65*Scalar(0.09104273078360534);
-  const Scalar t67 = t44*(t46*Scalar(1.3333333333333333)) - t64*Scalar(0.13333333333333333);
-  const Scalar t68 = t61 + t63*t44;
-  const Scalar t69 = t55*Scalar(0.3771022798056559) - t49 - t68*Scalar(0.09104273078360534);
-  const Scalar t70 = t56*c5 + t57*s5;
-  const Scalar t71 = t57*c5 - t56*s5;
+  const Scalar t61 = t42*s4 + (t59*t45 - t35*c4);
+  const Scalar t62 = t46*Scalar(0.3771022798056559) + t56 - t61*Scalar(0.09104273078360534);
+  const Scalar t63 = t43*(t45*Scalar(1.3333333333333333)) - t60*Scalar(0.13333333333333333);
+  const Scalar t64 = t48*c5 + (t52*s5 + t59*t43);
+  const Scalar t65 = t53*Scalar(0.3771022798056559) - t47 - t64*Scalar(0.09104273078360534);
+  const Scalar t66 = t54*c5 + t55*s5;
+  const Scalar t67 = t55*c5 - t54*s5;
   // Link 4, inward
-  const Scalar t72 = t67*s5 + t31;
-  const Scalar t73 = t66*c5
-      + (t72*Scalar(0.4671732901457581) - t29*(t30*Scalar(2.4915908807773763)));
-  const Scalar t74 = t28*(t30*Scalar(2.0244175906316184)) - t69;
-  const Scalar t75 = t67*c5 - (t32*Scalar(5.333333333333333) + t28*t29)
-      - t66*(s5*Scalar(2.1405333333333334));
-  const Scalar t76 = t70*c4 + t59*s4;
-  const Scalar t77 = t76*Scalar(0.0032311265187977517);
-  const Scalar t78 = t59*c4 - t70*s4;
-  const Scalar t79 = t78*Scalar(0.0032311265187977517);
+  const Scalar t68 = t63*s5 + t30;
+  const Scalar t69 = t62*c5
+      + (t68*Scalar(0.4671732901457581) - t28*(t29*Scalar(2.4915908807773763)));
+  const Scalar t70 = t27*(t29*Scalar(2.0244175906316184)) - t65;
+  const Scalar t71 = t63*c5 - (t31*Scalar(5.333333333333333) + t27*t28)
+      - t62*(s5*Scalar(2.1405333333333334));
+  const Scalar t72 = t57*s4 + t66*c4;
+  const Scalar t73 = t72*Scalar(0.0032311265187977517);
+  const Scalar t74 = t57*c4 - t66*s4;
+  const Scalar t75 = t74*Scalar(0.0032311265187977517);
   // Link 3, inward
-  const Scalar t80 = t42*Scalar(0.028468692852254496) + t38 - t77;
-  const Scalar t81 = t71*Scalar(0.0032311265187977517) + (t52 - t53*Scalar(0.028468692852254496));
-  const Scalar t82 = t74*c4 - t73*s4;
-  const Scalar t83 = t27 + t26;
-  const Scalar t84 = t40 - t51;
-  const Scalar t85 = t82*Scalar(0.0016684841597440657)
-      + (t18 + (t7*Scalar(0.9318580439771122) - t37*Scalar(0.8447385577351252) + t84*Scalar(0.02929044780295042) - t83*Scalar(0.012309409734651)) + t19*Scalar(0.6467760001866989) - t71*Scalar(0.00015190335417228893) - t77);
-  const Scalar t86 = t80*s3 + t81*c3;
-  const Scalar t87 = t79 + t33;
-  const Scalar t88 = t87*Scalar(35.12630541871921) - t35;
-  const Scalar t89 = t80*c3 - t81*s3;
-  const Scalar t90 = t75*Scalar(0.008947151413388964)
-      + (t79*Scalar(0.539632495755695) + (t33*Scalar(0.33621006122088354) + (t38*Scalar(0.14129341512023852) + t26) - t21*Scalar(0.3267775566671563)));
-  const Scalar t91 = t40 - t41;
-  const Scalar t92 = t21 - t79;
-  const Scalar t93 = t73*c4
-      + (t25*Scalar(506.29102637971846) + t24*Scalar(558.505778154977) - t91*Scalar(7.377600597981812) - t35*Scalar(17.5551248909929) - t92*Scalar(599.3464152236203))
-      + t74*s4;
+  const Scalar t76 = t41*Scalar(0.028468692852254496) + t37 - t73;
+  const Scalar t77 = t67*Scalar(0.0032311265187977517) + (t50 - t51*Scalar(0.028468692852254496));
+  const Scalar t78 = t70*c4 - t69*s4;
+  const Scalar t79 = t26 + t25;
+  const Scalar t80 = t39 - t49;
+  const Scalar t81 = t78*Scalar(0.0016684841597440657)
+      + (t16 + (t5*Scalar(0.9318580439771122) - t36*Scalar(0.8447385577351252) + t80*Scalar(0.02929044780295042) - t79*Scalar(0.012309409734651)) + t17*Scalar(0.6467760001866989) - t67*Scalar(0.00015190335417228893) - t73);
+  const Scalar t82 = t76*s3 + t77*c3;
+  const Scalar t83 = t71*Scalar(0.008947151413388964)
+      + (t75*Scalar(0.539632495755695) + (t32*Scalar(0.33621006122088354) + (t37*Scalar(0.14129341512023852) + t25) - t20*Scalar(0.3267775566671563)));
+  const Scalar t84 = t39 - t40;
+  const Scalar t85 = t20 - t75;
+  const Scalar t86 = t69*c4
+      + (t24*Scalar(506.29102637971846) + t23*Scalar(558.505778154977) - t84*Scalar(7.377600597981812) - t34*Scalar(17.5551248909929) - t85*Scalar(599.3464152236203))
+      + t70*s4;
   // Link 2, inward
-  const Scalar t94 = t89*Scalar(18.839315204530088) + (t3 + t2);
-  const Scalar t95 = (t0*t0);
-  const Scalar t96 = t95 - t10;
-  const Scalar t97 = t94*Scalar(0.2989010989010989)
-      + (t88*Scalar(0.46132478632478635) + (qdd[1] - t14 + t4*Scalar(141.04564877268325) - t96*Scalar(29.06788528904046)));
-  const Scalar t98 = t86*Scalar(5.631092017178224)
-      + (t10 - t9 + t2*Scalar(73.60170106521831) - t15*Scalar(29.06788528904046) - t3*Scalar(67.44394770746494) - t20*Scalar(0.2989010989010989));
-  const Scalar t99 = t97*c2 - t98*s2;
-  const Scalar t100 = t9 - t95;
-  const Scalar t101 = t85 - t86;
-  tau[0] = Scalar(3.937572254267)*qdd[0] - t90*(c23*Scalar(0.033530225))
-      + t93*(s23*Scalar(0.00064216)) - t99*Scalar(0.023751);
-  tau[1] = t101*Scalar(0.384876294)
-      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) + t14*Scalar(1.601861202) + t100*Scalar(0.0070992) - t13*Scalar(0.6903913435) - t8*Scalar(0.023751));
-  tau[2] = t85*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
-  tau[3] = Scalar(0.19079062612368)*qdd[3] - t75*Scalar(0.0003);
-  tau[4] = Scalar(0.170706291657)*qdd[4] - t69*Scalar(0.00064216);
-  tau[5] = t64*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
+  const Scalar t87 = t75 + t32;
+  const Scalar t88 = t76*c3 - t77*s3;
+  const Scalar t89 = t88*Scalar(18.839315204530088) + (t3 + t2);
+  const Scalar t90 = (t0*t0);
+  const Scalar t91 = t90 - t7;
+  const Scalar t92 = t89*Scalar(0.2989010989010989)
+      + (t87*Scalar(16.204635341669825) + (qdd[1] - t12 + t18*Scalar(141.04564877268325) - t91*Scalar(29.06788528904046) - t34*Scalar(0.46132478632478635)));
+  const Scalar t93 = t82*Scalar(5.631092017178224)
+      + (t2*Scalar(73.60170106521831) + (t7 - t6) - t13*Scalar(29.06788528904046) - (t19*Scalar(0.2989010989010989) + t3*Scalar(67.44394770746494)));
+  const Scalar t94 = t92*c2 - t93*s2;
+  const Scalar t95 = t6 - t90;
+  const Scalar t96 = t81 - t82;
+  tau[0] = Scalar(3.937572254267)*qdd[0] - t83*(c23*Scalar(0.033530225))
+      + t86*(s23*Scalar(0.00064216)) - t94*Scalar(0.023751);
+  tau[1] = t96*Scalar(0.384876294)
+      + (c2*Scalar(37.2347379) + Scalar(4.072928847)*qdd[1] - s2*Scalar(1.024164) - t9*Scalar(0.023751) + t12*Scalar(1.601861202) + t95*Scalar(0.0070992) - t11*Scalar(0.6903913435));
+  tau[2] = t81*Scalar(0.384876294) + Scalar(0.576873331938)*qdd[2];
+  tau[3] = Scalar(0.19079062612368)*qdd[3] - t71*Scalar(0.0003);
+  tau[4] = Scalar(0.170706291657)*qdd[4] - t65*Scalar(0.00064216);
+  tau[5] = t60*Scalar(4e-05) + Scalar(0.194064505668)*qdd[5];
   Scalar f[dof];
   friction(qd, f);
   tau[0] += f[0];
@@ -517,88 +507,84 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   // Link 5, outward
   const Scalar t2 = c5*Scalar(0.19472749729813185)*s4;
   const Scalar t3 = c4 - c4*s3;
-  const Scalar t4 = s3*s4 - s4;
-  const Scalar t5 = t2 - t4;
-  const Scalar t6 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
-  const Scalar t7 = c4*Scalar(0.00064216) - t6*Scalar(0.001243584);
+  const Scalar t4 = s4 - s3*s4 + t2;
+  const Scalar t5 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
+  const Scalar t6 = c4*Scalar(0.00064216) - t5*Scalar(0.001243584);
   // Link 6, outward
-  const Scalar t8 = s4*Scalar(4e-05)*s5;
+  const Scalar t7 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t9 = c4*s5;
+  const Scalar t8 = c4*s5;
   // Link 4, inward
-  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
-  const Scalar t11 = t10 + s4;
-  const Scalar t12 = t11*Scalar(0.24123822757449437);
-  const Scalar t13 = t12 + t5*c5;
+  const Scalar t9 = t7*(s5*Scalar(804.1274252483146)) + s4*Scalar(0.24123822757449437);
+  const Scalar t10 = t4*c5 + t9;
   // Link 3, inward
-  const Scalar t14 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t15 = t13*s4 + c5;
-  const Scalar t16 = t15*Scalar(0.001243584)
-      + (t7*c4 + (Scalar(0.3586500705) - t9*Scalar(5.8464e-05) + t14*Scalar(0.010956925)));
-  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  const Scalar t11 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t12 = t10*s4 + c5;
+  const Scalar t13 = t12*Scalar(0.001243584)
+      + (t6*c4 + (Scalar(0.3586500705) - t8*Scalar(5.8464e-05) + t11*Scalar(0.010956925)));
+  const Scalar t14 = t11*Scalar(8.81076388888889) - (t8*c3 + c5*s3);
   // Link 5, outward
-  const Scalar t18 = t2 + s4;
-  const Scalar t19 = c4*c5 - s5*Scalar(0.04701250578971746);
-  const Scalar t20 = t19*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  const Scalar t15 = t2 + s4;
+  const Scalar t16 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + c4*Scalar(0.001243584)*c5;
   // Link 4, inward
-  const Scalar t21 = t12 + t18*c5;
+  const Scalar t17 = t15*c5 + t9;
   // Link 4, outward
-  const Scalar t22 = c4*s23;
-  const Scalar t23 = s23*s4;
-  const Scalar t24 = c2 - s23;
-  const Scalar t25 = t24*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
+  const Scalar t18 = c4*s23;
+  const Scalar t19 = s23*s4;
+  const Scalar t20 = c2 - s23;
+  const Scalar t21 = t20*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t26 = t22*c5 + c23*s5;
-  const Scalar t27 = t25*s4 + t0*c4;
-  const Scalar t28 = t25*c4 - t0*s4;
-  const Scalar t29 = t26 - t28*Scalar(1.7845391476709613);
-  const Scalar t30 = t27*c5 - t1*s5;
-  const Scalar t31 = t23*Scalar(0.00064216) - t30*Scalar(0.000432144);
+  const Scalar t22 = t18*c5 + c23*s5;
+  const Scalar t23 = t21*s4 + t0*c4;
+  const Scalar t24 = t21*c4 - t0*s4;
+  const Scalar t25 = t22 - t24*Scalar(1.7845391476709613);
+  const Scalar t26 = t23*c5 - t1*s5;
+  const Scalar t27 = t19*Scalar(0.00064216) - t26*Scalar(0.000432144);
   // Link 6, outward
-  const Scalar t32 = c23*c5 - t22*s5;
+  const Scalar t28 = c23*c5 - t18*s5;
   // Link 5, inward
-  const Scalar t33 = t23*c5;
-  const Scalar t34 = t23*s5;
+  const Scalar t29 = t19*c5;
+  const Scalar t30 = t19*s5;
   // Link 4, inward
-  const Scalar t35 = t29*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t32*(s5*Scalar(4e-05)));
-  const Scalar t36 = t29*(s5*Scalar(0.15135)) + (t32*(c5*Scalar(0.025)) + c23);
-  const Scalar t37 = t33*c4 - t26*s4;
-  const Scalar t38 = t26*c4 + t33*s4;
+  const Scalar t31 = t25*(c5*Scalar(0.00024216)) + (t18*Scalar(0.0003) - t28*(s5*Scalar(4e-05)));
+  const Scalar t32 = t25*(s5*Scalar(0.15135)) + (t28*(c5*Scalar(0.025)) + c23);
+  const Scalar t33 = t29*c4 - t22*s4;
+  const Scalar t34 = t22*c4 + t29*s4;
   // Link 3, inward
-  const Scalar t39 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
-      + (t1*Scalar(0.00380751875) + t34*Scalar(5.8464e-05)) - t37*Scalar(0.001243584) - t31*c4
-      + t35*s4;
-  const Scalar t40 = t37*s3 + t34*c3;
-  const Scalar t41 = c23 - s23*Scalar(35.12630541871921) - t38*Scalar(0.11349753694581281);
-  const Scalar t42 = t37*c3 - t34*s3;
-  const Scalar t43 = t36*Scalar(0.14602637145001907)
-      + (c2 - s23*Scalar(1.0288652153774895) - t38*Scalar(0.005335803612783696));
-  const Scalar t44 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
-      - t38*Scalar(0.001243584) - t31*s4 - t35*c4;
+  const Scalar t35 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
+      + (t1*Scalar(0.00380751875) + t30*Scalar(5.8464e-05)) - t33*Scalar(0.001243584) - t27*c4
+      + t31*s4;
+  const Scalar t36 = t33*s3 + t30*c3;
+  const Scalar t37 = t33*c3 - t30*s3;
+  const Scalar t38 = t32*Scalar(0.14602637145001907)
+      + (c2 - s23*Scalar(1.0288652153774895) - t34*Scalar(0.005335803612783696));
+  const Scalar t39 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
+      - t34*Scalar(0.001243584) - t27*s4 - t31*c4;
   // Link 2, inward
-  const Scalar t45 = s2 - t41*Scalar(1.5434027777777777) + t42*Scalar(0.060872210953346856);
-  const Scalar t46 = s2*Scalar(225.6396779918864) + c2 - t40*Scalar(0.060872210953346856);
-  const Scalar t47 = t8*c5;
-  const Scalar t48 = t45*c2 + t46*s2;
-  const Scalar t49 = t21*s4 + c5;
-  M[0] = t43*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t44*s23 - t48*Scalar(0.0070992);
-  M[6] = -(t39 + (t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
-  M[7] = t16 + (t17*Scalar(0.001243584) + Scalar(4.072928847));
-  M[12] = -t39;
-  M[13] = t16;
-  M[14] = t49*Scalar(0.001243584) + (t20*c4 + (Scalar(0.935523402438) - t9*Scalar(5.8464e-05)));
-  M[18] = t36*Scalar(0.0016);
-  M[19] = t47 - t5*(s5*Scalar(0.001243584));
-  M[20] = t47 - t18*(s5*Scalar(0.001243584));
+  const Scalar t40 = t37*Scalar(0.060872210953346856)
+      + (t34*Scalar(0.17517241379310344) + (s2 - c23*Scalar(1.5434027777777777) + s23*Scalar(54.21403735632184)));
+  const Scalar t41 = s2*Scalar(225.6396779918864) + c2 - t36*Scalar(0.060872210953346856);
+  const Scalar t42 = t7*c5;
+  const Scalar t43 = t40*c2 + t41*s2;
+  const Scalar t44 = t17*s4 + c5;
+  M[0] = t38*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t43*Scalar(0.0070992) - t39*s23;
+  M[6] = -(t35 + (t36*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
+  M[7] = t13 + (t14*Scalar(0.001243584) + Scalar(4.072928847));
+  M[12] = -t35;
+  M[13] = t13;
+  M[14] = t44*Scalar(0.001243584) + (t16*c4 + (Scalar(0.935523402438) - t8*Scalar(5.8464e-05)));
+  M[18] = t32*Scalar(0.0016);
+  M[19] = t42 - t4*(s5*Scalar(0.001243584));
+  M[20] = t42 - t15*(s5*Scalar(0.001243584));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
-  M[24] = t31;
-  M[25] = t7;
-  M[26] = t20;
+  M[24] = t27;
+  M[25] = t6;
+  M[26] = t16;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = t32*Scalar(4e-05);
-  M[31] = t8;
-  M[32] = t8;
+  M[30] = t28*Scalar(4e-05);
+  M[31] = t7;
+  M[32] = t7;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
@@ -649,88 +635,84 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   // Link 5, outward
   const Scalar t2 = c5*Scalar(0.19472749729813185)*s4;
   const Scalar t3 = c4 - c4*s3;
-  const Scalar t4 = s3*s4 - s4;
-  const Scalar t5 = t2 - t4;
-  const Scalar t6 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
-  const Scalar t7 = c4*Scalar(0.00064216) - t6*Scalar(0.001243584);
+  const Scalar t4 = s4 - s3*s4 + t2;
+  const Scalar t5 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
+  const Scalar t6 = c4*Scalar(0.00064216) - t5*Scalar(0.001243584);
   // Link 6, outward
-  const Scalar t8 = s4*Scalar(4e-05)*s5;
+  const Scalar t7 = s4*Scalar(4e-05)*s5;
   // Link 5, inward
-  const Scalar t9 = c4*s5;
+  const Scalar t8 = c4*s5;
   // Link 4, inward
-  const Scalar t10 = t8*(s5*Scalar(3333.3333333333335));
-  const Scalar t11 = t10 + s4;
-  const Scalar t12 = t11*Scalar(0.24123822757449437);
-  const Scalar t13 = t12 + t5*c5;
+  const Scalar t9 = t7*(s5*Scalar(804.1274252483146)) + s4*Scalar(0.24123822757449437);
+  const Scalar t10 = t4*c5 + t9;
   // Link 3, inward
-  const Scalar t14 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t15 = t13*s4 + c5;
-  const Scalar t16 = t15*Scalar(0.001243584)
-      + (t7*c4 + (Scalar(0.3586500705) - t9*Scalar(5.8464e-05) + t14*Scalar(0.010956925)));
-  const Scalar t17 = t14*Scalar(8.81076388888889) - (t9*c3 + c5*s3);
+  const Scalar t11 = c3 - s3*Scalar(35.12630541871921);
+  const Scalar t12 = t10*s4 + c5;
+  const Scalar t13 = t12*Scalar(0.001243584)
+      + (t6*c4 + (Scalar(0.3586500705) - t8*Scalar(5.8464e-05) + t11*Scalar(0.010956925)));
+  const Scalar t14 = t11*Scalar(8.81076388888889) - (t8*c3 + c5*s3);
   // Link 5, outward
-  const Scalar t18 = t2 + s4;
-  const Scalar t19 = c4*c5 - s5*Scalar(0.04701250578971746);
-  const Scalar t20 = t19*Scalar(0.001243584) + c4*Scalar(0.00064216);
+  const Scalar t15 = t2 + s4;
+  const Scalar t16 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + c4*Scalar(0.001243584)*c5;
   // Link 4, inward
-  const Scalar t21 = t12 + t18*c5;
+  const Scalar t17 = t15*c5 + t9;
   // Link 4, outward
-  const Scalar t22 = c4*s23;
-  const Scalar t23 = s23*s4;
-  const Scalar t24 = c2 - s23;
-  const Scalar t25 = t24*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
+  const Scalar t18 = c4*s23;
+  const Scalar t19 = s23*s4;
+  const Scalar t20 = c2 - s23;
+  const Scalar t21 = t20*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t26 = t22*c5 + c23*s5;
-  const Scalar t27 = t25*s4 + t0*c4;
-  const Scalar t28 = t25*c4 - t0*s4;
-  const Scalar t29 = t26 - t28*Scalar(1.7845391476709613);
-  const Scalar t30 = t27*c5 - t1*s5;
-  const Scalar t31 = t23*Scalar(0.00064216) - t30*Scalar(0.000432144);
+  const Scalar t22 = t18*c5 + c23*s5;
+  const Scalar t23 = t21*s4 + t0*c4;
+  const Scalar t24 = t21*c4 - t0*s4;
+  const Scalar t25 = t22 - t24*Scalar(1.7845391476709613);
+  const Scalar t26 = t23*c5 - t1*s5;
+  const Scalar t27 = t19*Scalar(0.00064216) - t26*Scalar(0.000432144);
   // Link 6, outward
-  const Scalar t32 = c23*c5 - t22*s5;
+  const Scalar t28 = c23*c5 - t18*s5;
   // Link 5, inward
-  const Scalar t33 = t23*c5;
-  const Scalar t34 = t23*s5;
+  const Scalar t29 = t19*c5;
+  const Scalar t30 = t19*s5;
   // Link 4, inward
-  const Scalar t35 = t29*(c5*Scalar(0.00024216)) + (t22*Scalar(0.0003) - t32*(s5*Scalar(4e-05)));
-  const Scalar t36 = t29*(s5*Scalar(0.15135)) + (t32*(c5*Scalar(0.025)) + c23);
-  const Scalar t37 = t33*c4 - t26*s4;
-  const Scalar t38 = t26*c4 + t33*s4;
+  const Scalar t31 = t25*(c5*Scalar(0.00024216)) + (t18*Scalar(0.0003) - t28*(s5*Scalar(4e-05)));
+  const Scalar t32 = t25*(s5*Scalar(0.15135)) + (t28*(c5*Scalar(0.025)) + c23);
+  const Scalar t33 = t29*c4 - t22*s4;
+  const Scalar t34 = t22*c4 + t29*s4;
   // Link 3, inward
-  const Scalar t39 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
-      + (t1*Scalar(0.00380751875) + t34*Scalar(5.8464e-05)) - t37*Scalar(0.001243584) - t31*c4
-      + t35*s4;
-  const Scalar t40 = t37*s3 + t34*c3;
-  const Scalar t41 = c23 - s23*Scalar(35.12630541871921) - t38*Scalar(0.11349753694581281);
-  const Scalar t42 = t37*c3 - t34*s3;
-  const Scalar t43 = t36*Scalar(0.14602637145001907)
-      + (c2 - s23*Scalar(1.0288652153774895) - t38*Scalar(0.005335803612783696));
-  const Scalar t44 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
-      - t38*Scalar(0.001243584) - t31*s4 - t35*c4;
+  const Scalar t35 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
+      + (t1*Scalar(0.00380751875) + t30*Scalar(5.8464e-05)) - t33*Scalar(0.001243584) - t27*c4
+      + t31*s4;
+  const Scalar t36 = t33*s3 + t30*c3;
+  const Scalar t37 = t33*c3 - t30*s3;
+  const Scalar t38 = t32*Scalar(0.14602637145001907)
+      + (c2 - s23*Scalar(1.0288652153774895) - t34*Scalar(0.005335803612783696));
+  const Scalar t39 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
+      - t34*Scalar(0.001243584) - t27*s4 - t31*c4;
   // Link 2, inward
-  const Scalar t45 = s2 - t41*Scalar(1.5434027777777777) + t42*Scalar(0.060872210953346856);
-  const Scalar t46 = s2*Scalar(225.6396779918864) + c2 - t40*Scalar(0.060872210953346856);
-  const Scalar t47 = t8*c5;
-  const Scalar t48 = t45*c2 + t46*s2;
-  const Scalar t49 = t21*s4 + c5;
-  M[0] = t43*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t44*s23 - t48*Scalar(0.0070992);
-  M[6] = -(t39 + (t40*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
-  M[7] = t16 + (t17*Scalar(0.001243584) + Scalar(4.072928847));
-  M[12] = -t39;
-  M[13] = t16;
-  M[14] = t49*Scalar(0.001243584) + (t20*c4 + (Scalar(0.935523402438) - t9*Scalar(5.8464e-05)));
-  M[18] = t36*Scalar(0.0016);
-  M[19] = t47 - t5*(s5*Scalar(0.001243584));
-  M[20] = t47 - t18*(s5*Scalar(0.001243584));
+  const Scalar t40 = t37*Scalar(0.060872210953346856)
+      + (t34*Scalar(0.17517241379310344) + (s2 - c23*Scalar(1.5434027777777777) + s23*Scalar(54.21403735632184)));
+  const Scalar t41 = s2*Scalar(225.6396779918864) + c2 - t36*Scalar(0.060872210953346856);
+  const Scalar t42 = t7*c5;
+  const Scalar t43 = t40*c2 + t41*s2;
+  const Scalar t44 = t17*s4 + c5;
+  M[0] = t38*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t43*Scalar(0.0070992) - t39*s23;
+  M[6] = -(t35 + (t36*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
+  M[7] = t13 + (t14*Scalar(0.001243584) + Scalar(4.072928847));
+  M[12] = -t35;
+  M[13] = t13;
+  M[14] = t44*Scalar(0.001243584) + (t16*c4 + (Scalar(0.935523402438) - t8*Scalar(5.8464e-05)));
+  M[18] = t32*Scalar(0.0016);
+  M[19] = t42 - t4*(s5*Scalar(0.001243584));
+  M[20] = t42 - t15*(s5*Scalar(0.001243584));
   M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
-  M[24] = t31;
-  M[25] = t7;
-  M[26] = t20;
+  M[24] = t27;
+  M[25] = t6;
+  M[26] = t16;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = t32*Scalar(4e-05);
-  M[31] = t8;
-  M[32] = t8;
+  M[30] = t28*Scalar(4e-05);
+  M[31] = t7;
+  M[32] = t7;
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
@@ -899,58 +881,56 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t43 = t9*t10;
   const Scalar t44 = t36 + t43;
   const Scalar t45 = t29*c4 - t35*s4;
-  const Scalar t46 = t37*c5 + t40*(s5*Scalar(21.27093596059113));
   // Link 6, outward
-  const Scalar t47 = t24*s5 + t23*c5 + t8*qd[4];
+  const Scalar t46 = t24*s5 + t23*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t48 = t45*Scalar(0.09104273078360534)
+  const Scalar t47 = t45*Scalar(0.09104273078360534)
       + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t49 = t47*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t50 = t41 - t25*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t46*Scalar(0.24142715559960357);
-  const Scalar t51 = t11*s5 + t42*c5;
-  const Scalar t52 = t11*c5 - t42*s5;
+  const Scalar t48 = t46*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t49 = t41 - t25*Scalar(2.6518004625041294)
+      - (t12*(t8*Scalar(0.16518004625041294)) + t40*(s5*Scalar(5.1353815659068385)))
+      - t37*(c5*Scalar(0.24142715559960357));
+  const Scalar t50 = t11*s5 + t42*c5;
+  const Scalar t51 = t11*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t53 = t49*s5 + t24;
-  const Scalar t54 = t48*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
-      + t53*Scalar(0.0007794712344637158);
-  const Scalar t55 = t5*(t7*Scalar(0.1153177549691086)) - t50*Scalar(0.021481036571784105);
-  const Scalar t56 = t49*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
-      - t48*(s5*Scalar(2.1405333333333334));
-  const Scalar t57 = t44*s4 + t51*c4;
-  const Scalar t58 = t44*c4 - t51*s4;
+  const Scalar t52 = t48*s5 + t24;
+  const Scalar t53 = t47*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t52*Scalar(0.0007794712344637158);
+  const Scalar t54 = t5*(t7*Scalar(0.1153177549691086)) - t49*Scalar(0.021481036571784105);
+  const Scalar t55 = t48*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
+      - t47*(s5*Scalar(2.1405333333333334));
+  const Scalar t56 = t44*s4 + t50*c4;
+  const Scalar t57 = t44*c4 - t50*s4;
   // Link 3, inward
-  const Scalar t59 = t34*Scalar(0.028468692852254496) - t30 - t57*Scalar(0.0032311265187977517);
-  const Scalar t60 = t52*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
-  const Scalar t61 = t32 - t38;
-  const Scalar t62 = t55*c4 + t61;
-  const Scalar t63 = t62*Scalar(0.02929044780295042)
-      + (t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496) - t52*Scalar(0.00015190335417228893) - t57*Scalar(0.0032311265187977517) - t54*s4);
-  const Scalar t64 = t59*s3 + t60*c3;
-  const Scalar t65 = t58*Scalar(0.11349753694581281) + (t26*Scalar(35.12630541871921) + t28);
-  const Scalar t66 = t59*c3 - t60*s3;
-  const Scalar t67 = t56*Scalar(0.026611789608255828)
-      + (t58*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
-  const Scalar t68 = t32 - t33;
-  const Scalar t69 = t54*c4 - t21;
-  const Scalar t70 = t55*s4
-      + (t58*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t68*Scalar(0.42025338149357605)))
-      + t69*Scalar(34.14082320377739);
+  const Scalar t58 = t34*Scalar(0.028468692852254496) - t30 - t56*Scalar(0.0032311265187977517);
+  const Scalar t59 = t51*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
+  const Scalar t60 = t54*c4 + (t32 - t38);
+  const Scalar t61 = t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496)
+      - t51*Scalar(0.00015190335417228893) - t56*Scalar(0.0032311265187977517) - t53*s4
+      + t60*Scalar(0.02929044780295042);
+  const Scalar t62 = t58*s3 + t59*c3;
+  const Scalar t63 = t58*c3 - t59*s3;
+  const Scalar t64 = t55*Scalar(0.026611789608255828)
+      + (t57*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
+  const Scalar t65 = t32 - t33;
+  const Scalar t66 = t53*c4 - t21;
+  const Scalar t67 = t66*Scalar(34.14082320377739)
+      + (t54*s4 + (t57*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t65*Scalar(0.42025338149357605))));
   // Link 2, inward
-  const Scalar t71 = (t0*t0);
-  const Scalar t72 = t66*Scalar(0.19372210813358787)
-      + (t65*Scalar(0.015870600208358492) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t71 - t18*Scalar(0.034402227408577))));
-  const Scalar t73 = t64*Scalar(5.631092017178224)
+  const Scalar t68 = (t0*t0);
+  const Scalar t69 = t63*Scalar(0.19372210813358787)
+      + (t57*Scalar(0.0018012740335003926) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t68 - t18*Scalar(0.034402227408577)) + (t26*Scalar(0.5574755500971892) + t28*Scalar(0.015870600208358492))));
+  const Scalar t70 = t62*Scalar(5.631092017178224)
       + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t16 - t15 - t18*Scalar(29.06788528904046)));
-  const Scalar t74 = t15 - t71;
-  const Scalar t75 = t67*c23 - t70*s23;
-  const Scalar t76 = t63 - t64;
-  v[0] = t73*(s2*Scalar(0.023751)) - t72*(c2*Scalar(0.6903913435)) - t75*Scalar(0.011273199);
-  v[1] = t76*Scalar(0.384876294) + (t74*Scalar(0.0070992) + t18*Scalar(1.601861202));
-  v[2] = t63*Scalar(0.384876294);
-  v[3] = -t56*Scalar(0.0003);
-  v[4] = -t50*Scalar(0.00024216);
-  v[5] = -t47*Scalar(4e-05);
+  const Scalar t71 = t15 - t68;
+  const Scalar t72 = t64*c23 - t67*s23;
+  const Scalar t73 = t61 - t62;
+  v[0] = t70*(s2*Scalar(0.023751)) - t69*(c2*Scalar(0.6903913435)) - t72*Scalar(0.011273199);
+  v[1] = t73*Scalar(0.384876294) + (t71*Scalar(0.0070992) + t18*Scalar(1.601861202));
+  v[2] = t61*Scalar(0.384876294);
+  v[3] = -t55*Scalar(0.0003);
+  v[4] = -t49*Scalar(0.00024216);
+  v[5] = -t46*Scalar(4e-05);
 }
 
 // V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.
@@ -1031,63 +1011,61 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t43 = t9*t10;
   const Scalar t44 = t36 + t43;
   const Scalar t45 = t29*c4 - t35*s4;
-  const Scalar t46 = t37*c5 + t40*(s5*Scalar(21.27093596059113));
   // Link 6, outward
-  const Scalar t47 = t24*s5 + t23*c5 + t8*qd[4];
+  const Scalar t46 = t24*s5 + t23*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t48 = t45*Scalar(0.09104273078360534)
+  const Scalar t47 = t45*Scalar(0.09104273078360534)
       + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t49 = t47*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t50 = t41 - t25*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t46*Scalar(0.24142715559960357);
-  const Scalar t51 = t11*s5 + t42*c5;
-  const Scalar t52 = t11*c5 - t42*s5;
+  const Scalar t48 = t46*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t49 = t41 - t25*Scalar(2.6518004625041294)
+      - (t12*(t8*Scalar(0.16518004625041294)) + t40*(s5*Scalar(5.1353815659068385)))
+      - t37*(c5*Scalar(0.24142715559960357));
+  const Scalar t50 = t11*s5 + t42*c5;
+  const Scalar t51 = t11*c5 - t42*s5;
   // Link 4, inward
-  const Scalar t53 = t49*s5 + t24;
-  const Scalar t54 = t48*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
-      + t53*Scalar(0.0007794712344637158);
-  const Scalar t55 = t5*(t7*Scalar(0.1153177549691086)) - t50*Scalar(0.021481036571784105);
-  const Scalar t56 = t49*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
-      - t48*(s5*Scalar(2.1405333333333334));
-  const Scalar t57 = t44*s4 + t51*c4;
-  const Scalar t58 = t44*c4 - t51*s4;
+  const Scalar t52 = t48*s5 + t24;
+  const Scalar t53 = t47*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t52*Scalar(0.0007794712344637158);
+  const Scalar t54 = t5*(t7*Scalar(0.1153177549691086)) - t49*Scalar(0.021481036571784105);
+  const Scalar t55 = t48*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
+      - t47*(s5*Scalar(2.1405333333333334));
+  const Scalar t56 = t44*s4 + t50*c4;
+  const Scalar t57 = t44*c4 - t50*s4;
   // Link 3, inward
-  const Scalar t59 = t34*Scalar(0.028468692852254496) - t30 - t57*Scalar(0.0032311265187977517);
-  const Scalar t60 = t52*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
-  const Scalar t61 = t32 - t38;
-  const Scalar t62 = t55*c4 + t61;
-  const Scalar t63 = t62*Scalar(0.02929044780295042)
-      + (t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496) - t52*Scalar(0.00015190335417228893) - t57*Scalar(0.0032311265187977517) - t54*s4);
-  const Scalar t64 = t59*s3 + t60*c3;
-  const Scalar t65 = t58*Scalar(0.11349753694581281) + (t26*Scalar(35.12630541871921) + t28);
-  const Scalar t66 = t59*c3 - t60*s3;
-  const Scalar t67 = t56*Scalar(0.026611789608255828)
-      + (t58*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
-  const Scalar t68 = t32 - t33;
-  const Scalar t69 = t54*c4 - t21;
-  const Scalar t70 = t55*s4
-      + (t58*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t68*Scalar(0.42025338149357605)))
-      + t69*Scalar(34.14082320377739);
+  const Scalar t58 = t34*Scalar(0.028468692852254496) - t30 - t56*Scalar(0.0032311265187977517);
+  const Scalar t59 = t51*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
+  const Scalar t60 = t54*c4 + (t32 - t38);
+  const Scalar t61 = t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496)
+      - t51*Scalar(0.00015190335417228893) - t56*Scalar(0.0032311265187977517) - t53*s4
+      + t60*Scalar(0.02929044780295042);
+  const Scalar t62 = t58*s3 + t59*c3;
+  const Scalar t63 = t58*c3 - t59*s3;
+  const Scalar t64 = t55*Scalar(0.026611789608255828)
+      + (t57*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
+  const Scalar t65 = t32 - t33;
+  const Scalar t66 = t53*c4 - t21;
+  const Scalar t67 = t66*Scalar(34.14082320377739)
+      + (t54*s4 + (t57*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t65*Scalar(0.42025338149357605))));
   // Link 2, inward
-  const Scalar t71 = (t0*t0);
-  const Scalar t72 = t66*Scalar(0.19372210813358787)
-      + (t65*Scalar(0.015870600208358492) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t71 - t18*Scalar(0.034402227408577))));
-  const Scalar t73 = t64*Scalar(5.631092017178224)
+  const Scalar t68 = (t0*t0);
+  const Scalar t69 = t63*Scalar(0.19372210813358787)
+      + (t57*Scalar(0.0018012740335003926) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t68 - t18*Scalar(0.034402227408577)) + (t26*Scalar(0.5574755500971892) + t28*Scalar(0.015870600208358492))));
+  const Scalar t70 = t62*Scalar(5.631092017178224)
       + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t16 - t15 - t18*Scalar(29.06788528904046)));
-  const Scalar t74 = t15 - t71;
-  const Scalar t75 = t67*c23 - t70*s23;
-  const Scalar t76 = t63 - t64;
-  v[0] = t73*(s2*Scalar(0.023751)) - t72*(c2*Scalar(0.6903913435)) - t75*Scalar(0.011273199);
-  v[1] = t76*Scalar(0.384876294) + (t74*Scalar(0.0070992) + t18*Scalar(1.601861202));
-  v[2] = t63*Scalar(0.384876294);
-  v[3] = -t56*Scalar(0.0003);
-  v[4] = -t50*Scalar(0.00024216);
-  v[5] = -t47*Scalar(4e-05);
+  const Scalar t71 = t15 - t68;
+  const Scalar t72 = t64*c23 - t67*s23;
+  const Scalar t73 = t61 - t62;
+  v[0] = t70*(s2*Scalar(0.023751)) - t69*(c2*Scalar(0.6903913435)) - t72*Scalar(0.011273199);
+  v[1] = t73*Scalar(0.384876294) + (t71*Scalar(0.0070992) + t18*Scalar(1.601861202));
+  v[2] = t61*Scalar(0.384876294);
+  v[3] = -t55*Scalar(0.0003);
+  v[4] = -t49*Scalar(0.00024216);
+  v[5] = -t46*Scalar(4e-05);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 902 mul, 717 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 886 mul, 715 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1164,706 +1142,657 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t52 = t49*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
   const Scalar t53 = t43*Scalar(0.0032311265187977517) + Scalar(1);
   const Scalar t54 = t43*Scalar(1.4616) - t49*Scalar(31.0896);
-  const Scalar t55 = t39*c4;
-  const Scalar t56 = t21 - t55;
-  const Scalar t57 = t54 - t45*s4 - t56;
-  const Scalar t58 = t52*s3 + t53*c3;
-  const Scalar t59 = t58*Scalar(9621.90735);
-  const Scalar t60 = t59 + t57;
+  const Scalar t55 = t21 - t39*c4;
+  const Scalar t56 = t54 - t45*s4 - t55;
+  const Scalar t57 = t52*s3 + t53*c3;
+  const Scalar t58 = t57*Scalar(9621.90735);
+  const Scalar t59 = t58 + t56;
   // Link 5, outward
-  const Scalar t61 = c4*c5;
-  const Scalar t62 = t61*Scalar(1.4616) + s5*Scalar(31.0896);
-  const Scalar t63 = t34 - s4*Scalar(0.09104273078360534);
-  const Scalar t64 = t30*Scalar(6.054) + t62;
+  const Scalar t60 = c4*c5;
+  const Scalar t61 = t60*Scalar(1.4616) + s5*Scalar(31.0896);
+  const Scalar t62 = t34 - s4*Scalar(0.09104273078360534);
+  const Scalar t63 = t30*Scalar(6.054) + t61;
   // Link 5, inward
-  const Scalar t65 = t34 - t63*Scalar(16.054);
-  const Scalar t66 = t30 - t64;
-  const Scalar t67 = t65*c5 + t44;
+  const Scalar t64 = t34 - t62*Scalar(16.054);
+  const Scalar t65 = t30 - t63;
+  const Scalar t66 = t64*c5 + t44;
   // Link 4, inward
-  const Scalar t68 = -(t65*(s5*Scalar(0.1)) + t47);
-  const Scalar t69 = t66*c4;
-  const Scalar t70 = t54 + (t69 - t67*s4);
+  const Scalar t67 = -(t64*(s5*Scalar(0.1)) + t47);
+  const Scalar t68 = t65*c4;
+  const Scalar t69 = t54 + (t68 - t66*s4);
   // Link 3, inward
-  const Scalar t71 = t59 + t70;
-  const Scalar t72 = c5*s5;
-  const Scalar t73 = (s5*s5);
+  const Scalar t70 = t58 + t69;
+  const Scalar t71 = c5*s5;
+  const Scalar t72 = (s5*s5);
   // Link 5, inward
-  const Scalar t74 = -t72*Scalar(5.054);
+  const Scalar t73 = -t71*Scalar(5.054);
   // Link 4, inward
-  const Scalar t75 = t74*c4;
-  const Scalar t76 = t75 - t2*Scalar(31.0896);
-  const Scalar t77 = t2*s3;
+  const Scalar t74 = t73*c4;
+  const Scalar t75 = t74 - t2*Scalar(31.0896);
+  const Scalar t76 = t2*s3;
   // Link 3, inward
-  const Scalar t78 = t76 + t77*Scalar(31.0896);
+  const Scalar t77 = t75 + t76*Scalar(31.0896);
   // Link 4, inward
-  const Scalar t79 = t2*Scalar(31.0896) + c5*Scalar(1.4616);
+  const Scalar t78 = t2*Scalar(31.0896) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t80 = c3*c5 - t77;
-  const Scalar t81 = t80*Scalar(31.0896) + t79;
+  const Scalar t79 = c3*c5 - t76;
+  const Scalar t80 = t79*Scalar(31.0896) + t78;
   // Link 3, outward
-  const Scalar t82 = t12 + Scalar(1);
-  const Scalar t83 = t17 - t82*c3;
-  const Scalar t84 = t82*s3 + t19;
-  const Scalar t85 = Scalar(0.17374942102825383) - s2;
+  const Scalar t81 = t12 + Scalar(1);
+  const Scalar t82 = t17 - t81*c3;
+  const Scalar t83 = t81*s3 + t19;
+  const Scalar t84 = Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t86 = c4*Scalar(0.18805002315886984) + t26;
-  const Scalar t87 = s4*Scalar(0.18805002315886984) + t22;
-  const Scalar t88 = t86*c5 + (s5*Scalar(4) - t28);
+  const Scalar t85 = c4*Scalar(0.18805002315886984) + t26;
+  const Scalar t86 = t85*c5 + (s5*Scalar(4) - t28);
   // Link 5, inward
-  const Scalar t89 = t34*Scalar(15.054) - t87*Scalar(7.7724);
-  const Scalar t90 = t88*Scalar(31.0896) + t30*Scalar(20.216);
-  const Scalar t91 = t89*c5 - t44;
+  const Scalar t87 = t34*Scalar(15.054) - (t22*Scalar(7.7724) + s4*Scalar(1.4616));
+  const Scalar t88 = t86*Scalar(31.0896) + t30*Scalar(20.216);
+  const Scalar t89 = t87*c5 - t44;
   // Link 4, inward
-  const Scalar t92 = t24 - t46*Scalar(10) - t89*s5;
+  const Scalar t90 = t24 - t46*Scalar(10) - t87*s5;
   // Link 3, inward
-  const Scalar t93 = t54 + t91*s4;
-  const Scalar t94 = t90*c4 + t21 - t93*Scalar(4);
+  const Scalar t91 = t54 + t89*s4;
+  const Scalar t92 = t88*c4 + t21 - t91*Scalar(4);
   // Link 1, inward
-  const Scalar t95 = t59*Scalar(4) - t94 - (t60 + t71);
-  const Scalar t96 = t57 + t70 + t94;
-  const Scalar t97 = t48 + (t68 + t92*Scalar(0.4));
-  const Scalar t98 = t39 + (t90 + t66);
+  const Scalar t93 = t58*Scalar(4) - t92 - (t59 + t70);
+  const Scalar t94 = t56 + t69 + t92;
+  const Scalar t95 = t48 + (t67 + t90*Scalar(0.4));
+  const Scalar t96 = t39 + (t88 + t65);
   // Link 5, outward
-  const Scalar t99 = t0 - s5;
-  const Scalar t100 = t1 + c5;
-  const Scalar t101 = t100*t99;
-  const Scalar t102 = s4 - t101;
-  const Scalar t103 = (t99*t99) + t32;
-  const Scalar t104 = t100*c4;
-  const Scalar t105 = t104 - t61;
+  const Scalar t97 = t0 - s5;
+  const Scalar t98 = t1 + c5;
+  const Scalar t99 = t97*t98;
+  const Scalar t100 = s4 - t99;
+  const Scalar t101 = (t97*t97) + t32;
+  const Scalar t102 = t98*c4;
+  const Scalar t103 = t102 - t60;
   // Link 5, inward
-  const Scalar t106 = t104*Scalar(0.9377102279805656) - t61*Scalar(0.3771022798056559);
-  const Scalar t107 = t106 - t23;
-  const Scalar t108 = t99*c4 + t2*Scalar(0.1);
-  const Scalar t109 = s4*Scalar(16.054) - t101*Scalar(5.054);
-  const Scalar t110 = t109 - t29*Scalar(31.0896);
-  const Scalar t111 = t102*c5 + t103*s5;
-  const Scalar t112 = t103*c5 - t102*s5;
+  const Scalar t104 = t102*Scalar(0.9377102279805656) - t60*Scalar(0.3771022798056559);
+  const Scalar t105 = t104 - t23;
+  const Scalar t106 = t97*c4 + t2*Scalar(0.1);
+  const Scalar t107 = s4*Scalar(16.054) - t99*Scalar(5.054);
+  const Scalar t108 = t107 - t29*Scalar(31.0896);
+  const Scalar t109 = t100*c5 + t101*s5;
+  const Scalar t110 = t101*c5 - t100*s5;
   // Link 4, inward
-  const Scalar t113 = t108*(s5*Scalar(10));
-  const Scalar t114 = t113 + c4*Scalar(47.5);
-  const Scalar t115 = t114 - t107*(c5*Scalar(16.054));
-  const Scalar t116 = t110 + s4*Scalar(32.5);
-  const Scalar t117 = t108*c5;
-  const Scalar t118 = t25 - t117;
-  const Scalar t119 = t107*(s5*Scalar(1.6054)) - t118;
-  const Scalar t120 = t111*c4 + t105*s4;
-  const Scalar t121 = t105*c4 - t111*s4;
+  const Scalar t111 = t106*(s5*Scalar(10)) + c4*Scalar(47.5);
+  const Scalar t112 = t111 - t105*(c5*Scalar(16.054));
+  const Scalar t113 = t108 + s4*Scalar(32.5);
+  const Scalar t114 = t25 - t106*c5;
+  const Scalar t115 = t105*(s5*Scalar(1.6054)) - t114;
+  const Scalar t116 = t109*c4 + t103*s4;
+  const Scalar t117 = t103*c4 - t109*s4;
   // Link 3, inward
-  const Scalar t122 = Scalar(0.028468692852254496) - t120*Scalar(0.0032311265187977517);
-  const Scalar t123 = t112*Scalar(0.0032311265187977517) + Scalar(1);
-  const Scalar t124 = t120*Scalar(31.0896) + t112*Scalar(1.4616);
-  const Scalar t125 = t116*c4 - t21 - t115*s4 + t124;
-  const Scalar t126 = t122*s3 + t123*c3;
-  const Scalar t127 = t126*Scalar(9621.90735);
+  const Scalar t118 = Scalar(0.028468692852254496) - t116*Scalar(0.0032311265187977517);
+  const Scalar t119 = t110*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t120 = t116*Scalar(31.0896) + t110*Scalar(1.4616);
+  const Scalar t121 = t113*c4 - t21 - t112*s4 + t120;
+  const Scalar t122 = t118*s3 + t119*c3;
   // Link 1, inward
-  const Scalar t128 = t127 + t78;
-  const Scalar t129 = t60 - t125 - t128;
-  const Scalar t130 = t57 - (t125 + t76);
-  const Scalar t131 = t48 - t119;
-  const Scalar t132 = t39 - (t110 + t74);
+  const Scalar t123 = t122*Scalar(9621.90735) + t77;
+  const Scalar t124 = t59 - t121 - t123;
+  const Scalar t125 = t56 - (t121 + t75);
+  const Scalar t126 = t48 - t115;
+  const Scalar t127 = t39 - (t108 + t73);
   // Link 5, outward
-  const Scalar t133 = c4 + Scalar(1);
-  const Scalar t134 = (t133*t133) + t31;
-  const Scalar t135 = t1*t133;
-  const Scalar t136 = t135 + t1;
+  const Scalar t128 = c4 + Scalar(1);
+  const Scalar t129 = (t128*t128) + t31;
+  const Scalar t130 = t1*t128;
+  const Scalar t131 = t130 + t1;
   // Link 5, inward
-  const Scalar t137 = t23 - t135;
-  const Scalar t138 = t1*Scalar(6.054) - t135 - t137*Scalar(16.054);
-  const Scalar t139 = t0*Scalar(10)*t133 + t0;
-  const Scalar t140 = t40 - t134*s5;
-  const Scalar t141 = t134*c5 + t42;
-  const Scalar t142 = t139*s5;
-  const Scalar t143 = t138*c5 - t142;
+  const Scalar t132 = t130*Scalar(15.054) + t1*Scalar(6.054) - t23*Scalar(16.054);
+  const Scalar t133 = t0*Scalar(10)*t128 + t0;
+  const Scalar t134 = t40 - t129*s5;
+  const Scalar t135 = t129*c5 + t42;
+  const Scalar t136 = t133*s5;
+  const Scalar t137 = t132*c5 - t136;
   // Link 4, inward
-  const Scalar t144 = t139*c5;
-  const Scalar t145 = t138*s5 + (t144 - t24);
-  const Scalar t146 = t140*c4 - t136*s4;
-  const Scalar t147 = t140*s4 + t136*c4;
+  const Scalar t138 = t133*c5;
+  const Scalar t139 = t132*s5 + (t138 - t24);
+  const Scalar t140 = t134*c4 - t131*s4;
+  const Scalar t141 = t134*s4 + t131*c4;
   // Link 3, inward
-  const Scalar t148 = t146*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
-  const Scalar t149 = t141*Scalar(0.0032311265187977517) + Scalar(1);
-  const Scalar t150 = t141*Scalar(1.4616) - t146*Scalar(31.0896);
-  const Scalar t151 = t143*s4 + t150 - t56;
-  const Scalar t152 = t148*s3 + t149*c3;
-  const Scalar t153 = t152*Scalar(9621.90735);
+  const Scalar t142 = t140*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
+  const Scalar t143 = t135*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t144 = t135*Scalar(1.4616) - t140*Scalar(31.0896);
+  const Scalar t145 = t144 + t137*s4 - t55;
+  const Scalar t146 = t142*s3 + t143*c3;
+  const Scalar t147 = t146*Scalar(9621.90735);
   // Link 1, inward
-  const Scalar t154 = t60 + (t81 - t151 - t153);
-  const Scalar t155 = t79 - t151 + t57;
-  const Scalar t156 = t48 - t145*Scalar(0.1);
+  const Scalar t148 = t59 + (t80 - t145 - t147);
+  const Scalar t149 = t78 - t145 + t56;
+  const Scalar t150 = t48 - t139*Scalar(0.1);
   // Link 6, outward
-  const Scalar t157 = t1 + Scalar(1);
-  const Scalar t158 = t157*(c4*Scalar(0.062289772019434406));
-  const Scalar t159 = t157*t0;
+  const Scalar t151 = t1 + Scalar(1);
+  const Scalar t152 = t151*(c4*Scalar(0.062289772019434406));
+  const Scalar t153 = t151*t0;
   // Link 5, inward
-  const Scalar t160 = t35 - t158;
-  const Scalar t161 = t37 - t159;
-  const Scalar t162 = t160*(c5*Scalar(16.054)) - t44;
+  const Scalar t154 = t35 - t152;
+  const Scalar t155 = t37 - t153;
+  const Scalar t156 = t154*(c5*Scalar(16.054)) - t44;
   // Link 4, inward
-  const Scalar t163 = t160*(s5*Scalar(1.6054)) - t47;
-  // Link 3, inward
-  const Scalar t164 = t161*c4 + t21 - t162*s4 - t54;
+  const Scalar t157 = t154*(s5*Scalar(1.6054)) - t47;
   // Link 1, inward
-  const Scalar t165 = t164 + t57;
-  const Scalar t166 = t48 - t163;
-  const Scalar t167 = t161 + t39;
-  const Scalar t168 = t167*Scalar(2e-05);
+  const Scalar t158 = t155*c4 + t21 - t156*s4 - t54 + t56;
+  const Scalar t159 = t48 - t157;
+  const Scalar t160 = t155 + t39;
+  const Scalar t161 = t160*Scalar(2e-05);
   // Link 5, inward
-  const Scalar t169 = t106 - s4*Scalar(0.09104273078360534);
-  const Scalar t170 = t109 - t62;
+  const Scalar t162 = t104 - s4*Scalar(0.09104273078360534);
+  const Scalar t163 = t107 - t61;
   // Link 4, inward
-  const Scalar t171 = t114 - t169*(c5*Scalar(16.054));
-  const Scalar t172 = t170 + s4*Scalar(32.5);
-  const Scalar t173 = t169*(s5*Scalar(1.6054)) - t118;
-  const Scalar t174 = t124 + (t172*c4 - t171*s4);
+  const Scalar t164 = t111 - t162*(c5*Scalar(16.054));
+  const Scalar t165 = t163 + s4*Scalar(32.5);
+  const Scalar t166 = t162*(s5*Scalar(1.6054)) - t114;
+  const Scalar t167 = t120 + (t165*c4 - t164*s4);
   // Link 1, inward
-  const Scalar t175 = t71 - t174 - t128;
-  const Scalar t176 = t70 - t76 - t174;
-  const Scalar t177 = t68 - t173;
-  const Scalar t178 = t66 - t74 - t170;
+  const Scalar t168 = t70 - t167 - t123;
+  const Scalar t169 = t69 - t75 - t167;
+  const Scalar t170 = t67 - t166;
+  const Scalar t171 = t65 - t73 - t163;
   // Link 5, inward
-  const Scalar t179 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t135*Scalar(15.054);
-  const Scalar t180 = t142 + t179*c5;
+  const Scalar t172 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t130*Scalar(15.054);
+  const Scalar t173 = t136 + t172*c5;
   // Link 4, inward
-  const Scalar t181 = t179*s5 - t144;
-  const Scalar t182 = -(t181*Scalar(0.1) + t25);
-  const Scalar t183 = t150 + (t69 - t180*s4);
+  const Scalar t174 = t172*s5 - t138;
+  const Scalar t175 = -(t174*Scalar(0.1) + t25);
+  const Scalar t176 = t144 + (t68 - t173*s4);
   // Link 1, inward
-  const Scalar t184 = t81 - t183;
-  const Scalar t185 = t184 - t153 + t71;
-  const Scalar t186 = t79 - t183 + t70;
-  const Scalar t187 = t68 - t182;
+  const Scalar t177 = t70 + (t80 - t176 - t147);
+  const Scalar t178 = t78 - t176 + t69;
+  const Scalar t179 = t67 - t175;
   // Link 5, inward
-  const Scalar t188 = t63 - t158;
-  const Scalar t189 = t64 - t159;
-  const Scalar t190 = t188*(c5*Scalar(16.054)) - t44;
+  const Scalar t180 = t62 - t152;
+  const Scalar t181 = t63 - t153;
+  const Scalar t182 = t180*(c5*Scalar(16.054)) - t44;
   // Link 4, inward
-  const Scalar t191 = t188*(s5*Scalar(1.6054)) - t47;
-  const Scalar t192 = t189*c4 - t190*s4 - t54;
+  const Scalar t183 = t180*(s5*Scalar(1.6054)) - t47;
   // Link 1, inward
-  const Scalar t193 = t192 + t70;
-  const Scalar t194 = t193*Scalar(2e-05);
-  const Scalar t195 = t68 - t191;
-  const Scalar t196 = t189 + t66;
-  const Scalar t197 = t196*Scalar(2e-05);
+  const Scalar t184 = t181*c4 - t182*s4 - t54 + t69;
+  const Scalar t185 = t184*Scalar(2e-05);
+  const Scalar t186 = t67 - t183;
+  const Scalar t187 = t181 + t65;
+  const Scalar t188 = t187*Scalar(2e-05);
   // Link 5, outward
-  const Scalar t198 = t73 + Scalar(1);
+  const Scalar t189 = t72 + Scalar(1);
   // Link 5, inward
-  const Scalar t199 = t198*s5 + t72*c5;
-  const Scalar t200 = t198*c5 - t72*s5;
-  const Scalar t201 = t73*Scalar(0.5211294296001516) + (c5*c5);
+  const Scalar t190 = t189*s5 + t71*c5;
+  const Scalar t191 = t189*c5 - t71*s5;
+  const Scalar t192 = t72*Scalar(0.5211294296001516) + (c5*c5);
   // Link 4, inward
-  const Scalar t202 = t199*c4 + t0*Scalar(2);
-  const Scalar t203 = t61 - t199*(s4*Scalar(0.5));
-  const Scalar t204 = t75 - t201*(s4*Scalar(21.108)) - t200*Scalar(1.4616) - t202*Scalar(31.0896);
+  const Scalar t193 = t190*c4 + t0*Scalar(2);
+  const Scalar t194 = t60 - t190*(s4*Scalar(0.5));
+  const Scalar t195 = t74 - t192*(s4*Scalar(21.108)) - t191*Scalar(1.4616) - t193*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t205 = t200*c3 - t202*s3;
+  const Scalar t196 = t191*c3 - t193*s3;
   // Link 1, inward
-  const Scalar t206 = t205*Scalar(31.0896) + (t78 - t81 - t204);
-  const Scalar t207 = t76 - t79 - t204;
+  const Scalar t197 = t196*Scalar(31.0896) + (t77 - t80 - t195);
+  const Scalar t198 = t75 - t78 - t195;
   // Link 5, inward
-  const Scalar t208 = t72 + s5;
-  const Scalar t209 = t72*Scalar(6.054) - t208;
-  // Link 4, inward
-  const Scalar t210 = t209*c4 + t2*Scalar(31.0896);
+  const Scalar t199 = t71*Scalar(5.054) - s5;
   // Link 1, inward
-  const Scalar t211 = t210 + t76;
-  const Scalar t212 = t209 + t74;
-  const Scalar t213 = t212*Scalar(2e-05);
+  const Scalar t200 = t199*c4 + t2*Scalar(31.0896) + t75;
+  const Scalar t201 = t199 + t73;
+  const Scalar t202 = t201*Scalar(2e-05);
   // Link 3, outward
-  const Scalar t214 = c23*s23;
-  const Scalar t215 = (c23*c23);
-  const Scalar t216 = t215 - t214*Scalar(35.12630541871921);
-  const Scalar t217 = (s23*s23);
-  const Scalar t218 = t214 - t217*Scalar(35.12630541871921);
-  const Scalar t219 = t215*Scalar(3.809634089856415) + Scalar(107.54727183688436);
-  const Scalar t220 = t214 + Scalar(0.8036809249408984);
-  const Scalar t221 = t215 - t217;
-  const Scalar t222 = t18*Scalar(9621.90735) + t20*Scalar(273.923125);
-  const Scalar t223 = t214*Scalar(8127.9961375) - t221*Scalar(281.829975);
-  const Scalar t224 = t222 - t223;
+  const Scalar t203 = c23*s23;
+  const Scalar t204 = (c23*c23);
+  const Scalar t205 = t204 - t203*Scalar(35.12630541871921);
+  const Scalar t206 = (s23*s23);
+  const Scalar t207 = t203 - t206*Scalar(35.12630541871921);
+  const Scalar t208 = t204*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t209 = t203 + Scalar(0.8036809249408984);
+  const Scalar t210 = t204 - t206;
+  const Scalar t211 = t203*Scalar(8127.9961375) - t210*Scalar(281.829975);
+  const Scalar t212 = t18*Scalar(9621.90735) + t20*Scalar(273.923125) - t211;
   // Link 4, outward
-  const Scalar t225 = t18 - t214;
-  const Scalar t226 = t225*Scalar(21.27093596059113) + t215;
-  const Scalar t227 = t226*(s4*Scalar(1.4616)) + c4*Scalar(10.8036);
-  const Scalar t228 = c23*Scalar(40)*t4;
-  const Scalar t229 = c23*Scalar(32.5)*t3;
-  const Scalar t230 = t3*Scalar(0.75)*t4;
+  const Scalar t213 = t18 - t203;
+  const Scalar t214 = t213*Scalar(21.27093596059113) + t204;
+  const Scalar t215 = t214*(s4*Scalar(1.4616)) + c4*Scalar(10.8036);
+  const Scalar t216 = c23*Scalar(40)*t4;
+  const Scalar t217 = c23*Scalar(32.5)*t3;
+  const Scalar t218 = t3*Scalar(0.75)*t4;
   // Link 5, outward
-  const Scalar t231 = t226*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t232 = t20 - t217;
-  const Scalar t233 = t232*Scalar(21.27093596059113) + t214;
-  const Scalar t234 = t231*c5 - t233*s5;
-  const Scalar t235 = t10*t7;
-  const Scalar t236 = (t7*t7);
-  const Scalar t237 = (t4*t4);
-  const Scalar t238 = t236 + t237;
-  const Scalar t239 = t10*t4;
-  const Scalar t240 = t239*Scalar(16.054) - t227;
-  const Scalar t241 = t7*t4;
-  const Scalar t242 = t235*Scalar(6.054) - t234*Scalar(1.4616);
+  const Scalar t219 = t214*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t220 = t20 - t206;
+  const Scalar t221 = t220*Scalar(21.27093596059113) + t203;
+  const Scalar t222 = t219*c5 - t221*s5;
+  const Scalar t223 = t10*t7;
+  const Scalar t224 = (t7*t7);
+  const Scalar t225 = (t4*t4);
+  const Scalar t226 = t224 + t225;
+  const Scalar t227 = t10*t4;
+  const Scalar t228 = t227*Scalar(16.054) - t215;
+  const Scalar t229 = t7*t4;
+  const Scalar t230 = t223*Scalar(6.054) - t222*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t243 = t239 - t240;
-  const Scalar t244 = t235 - t242;
-  const Scalar t245 = t235*c5;
-  const Scalar t246 = t238*s5 + t245;
-  const Scalar t247 = t235*s5;
-  const Scalar t248 = t238*c5 - t247;
+  const Scalar t231 = t227 - t228;
+  const Scalar t232 = t223 - t230;
+  const Scalar t233 = t223*c5;
+  const Scalar t234 = t226*s5 + t233;
+  const Scalar t235 = t223*s5;
+  const Scalar t236 = t226*c5 - t235;
   // Link 4, inward
-  const Scalar t249 = t241*(s5*Scalar(10));
-  const Scalar t250 = t228 - t249;
-  const Scalar t251 = t243*c5 + t250;
-  const Scalar t252 = t244 + t229;
-  const Scalar t253 = t241*c5;
-  const Scalar t254 = t230 - t253;
-  const Scalar t255 = t243*(s5*Scalar(0.1)) - t254;
-  const Scalar t256 = t246*c4 + t239*s4;
-  const Scalar t257 = t239*c4 - t246*s4;
+  const Scalar t237 = t216 - t229*(s5*Scalar(10));
+  const Scalar t238 = t231*c5 + t237;
+  const Scalar t239 = t232 + t217;
+  const Scalar t240 = t218 - t229*c5;
+  const Scalar t241 = t231*(s5*Scalar(0.1)) - t240;
+  const Scalar t242 = t234*c4 + t227*s4;
+  const Scalar t243 = t227*c4 - t234*s4;
   // Link 3, inward
-  const Scalar t258 = t216 - t256*Scalar(0.11349753694581281);
-  const Scalar t259 = t218 - t248*Scalar(0.11349753694581281);
-  const Scalar t260 = t252*c4;
-  const Scalar t261 = t260 + t224;
-  const Scalar t262 = t256*Scalar(31.0896) + t248*Scalar(1.4616);
-  const Scalar t263 = t261 + (t251*s4 - t262);
-  const Scalar t264 = t259*c3 - t258*s3;
-  const Scalar t265 = t258*c3 + t259*s3;
-  const Scalar t266 = t219 - t257;
-  const Scalar t267 = t266*Scalar(31.0896);
-  const Scalar t268 = t252*s4;
-  const Scalar t269 = t251*c4 - t268;
-  const Scalar t270 = t269 + t267;
+  const Scalar t244 = t205 - t242*Scalar(0.11349753694581281);
+  const Scalar t245 = t207 - t236*Scalar(0.11349753694581281);
+  const Scalar t246 = t239*c4 + t212;
+  const Scalar t247 = t242*Scalar(31.0896) + t236*Scalar(1.4616);
+  const Scalar t248 = t246 + (t238*s4 - t247);
+  const Scalar t249 = t245*c3 - t244*s3;
+  const Scalar t250 = t244*c3 + t245*s3;
+  const Scalar t251 = t239*s4;
+  const Scalar t252 = t208 - t243;
+  const Scalar t253 = t252*Scalar(31.0896);
+  const Scalar t254 = t238*c4 + t253 - t251;
   // Link 2, inward
-  const Scalar t271 = t264*Scalar(0.16030982905982907) + t13;
-  const Scalar t272 = t15 - t257*Scalar(0.052359226979916636) - t265*Scalar(0.16030982905982907);
-  const Scalar t273 = t263 + t264*Scalar(273.923125);
-  const Scalar t274 = t273*Scalar(0.005634437683119224) - t16;
-  const Scalar t275 = t272*c2;
-  const Scalar t276 = t271*s2;
-  const Scalar t277 = t275 - t276;
-  const Scalar t278 = t220*(c23*Scalar(0.19946949602122016));
-  const Scalar t279 = t257*(c23*Scalar(0.0024615384615384616));
-  const Scalar t280 = t278 - t279;
-  const Scalar t281 = t277 + t280;
-  const Scalar t282 = t281
-      - (t270*(s23*Scalar(0.001684139615174098)) + t255*(c23*Scalar(0.01684139615174098)));
+  const Scalar t255 = t249*Scalar(0.16030982905982907) + t13;
+  const Scalar t256 = t15 - t243*Scalar(0.052359226979916636) - t250*Scalar(0.16030982905982907);
+  const Scalar t257 = t248 + t249*Scalar(273.923125);
+  const Scalar t258 = t257*Scalar(0.005634437683119224) - t16;
+  const Scalar t259 = t209*(c23*Scalar(0.19946949602122016));
+  const Scalar t260 = t259 - t243*(c23*Scalar(0.0024615384615384616)) - t255*s2 + t256*c2;
+  const Scalar t261 = t260
+      - (t254*(s23*Scalar(0.001684139615174098)) + t241*(c23*Scalar(0.01684139615174098)));
   // Link 3, inward
-  const Scalar t283 = t52*c3 - t53*s3;
-  const Scalar t284 = t283*Scalar(107.54727183688436) + t50;
-  const Scalar t285 = t39*s4;
-  const Scalar t286 = Scalar(118.44) - t285 + t51 - t45*c4;
+  const Scalar t262 = t52*c3 - t53*s3;
+  const Scalar t263 = t262*Scalar(107.54727183688436) + t50;
+  const Scalar t264 = t39*s4;
+  const Scalar t265 = Scalar(118.44) - t264 + t51 - t45*c4;
   // Link 2, inward
-  const Scalar t287 = t59 + Scalar(1708.7107297567477);
-  const Scalar t288 = t284 + Scalar(555.1626134623797);
-  const Scalar t289 = t51*(c23*Scalar(0.0015121618094062793));
-  const Scalar t290 = t288*c2;
-  const Scalar t291 = t287*(s2*Scalar(0.011177333965586808));
-  const Scalar t292 = t290 - t291;
-  const Scalar t293 = t292 + t289;
-  const Scalar t294 = t293
-      - (t286*(s23*Scalar(0.03216509700993258)) + t48*(c23*Scalar(0.3216509700993258)));
+  const Scalar t266 = t58 + Scalar(1708.7107297567477);
+  const Scalar t267 = t263 + Scalar(555.1626134623797);
+  const Scalar t268 = t51*(c23*Scalar(0.0015121618094062793));
+  const Scalar t269 = t267*c2 + (t268 - t266*(s2*Scalar(0.011177333965586808)));
+  const Scalar t270 = t269
+      - (t265*(s23*Scalar(0.03216509700993258)) + t48*(c23*Scalar(0.3216509700993258)));
   // Link 3, inward
-  const Scalar t295 = t66*s4;
-  const Scalar t296 = t51 + (Scalar(118.44) - t295) - t67*c4;
+  const Scalar t271 = t65*s4;
+  const Scalar t272 = t51 + (Scalar(118.44) - t271) - t66*c4;
   // Link 2, inward
-  const Scalar t297 = t284*c2;
-  const Scalar t298 = t59*(s2*Scalar(0.011177333965586808));
-  const Scalar t299 = t289 - t298;
-  const Scalar t300 = t297 + t299;
-  const Scalar t301 = t300
-      - (t296*(s23*Scalar(0.03216509700993258)) + t68*(c23*Scalar(0.3216509700993258)));
+  const Scalar t273 = t268 - t58*(s2*Scalar(0.011177333965586808));
+  const Scalar t274 = t263*c2;
+  const Scalar t275 = t273 + t274;
+  const Scalar t276 = t275
+      - (t272*(s23*Scalar(0.03216509700993258)) + t67*(c23*Scalar(0.3216509700993258)));
   // Link 3, inward
-  const Scalar t302 = t2*c3;
-  const Scalar t303 = t1*Scalar(2.8777074308563813) + t302;
-  const Scalar t304 = t74*(s4*Scalar(0.03216509700993258));
-  const Scalar t305 = t304 - t1;
+  const Scalar t277 = t2*c3;
+  const Scalar t278 = t1*Scalar(2.8777074308563813) + t277;
+  const Scalar t279 = t73*(s4*Scalar(0.03216509700993258));
+  const Scalar t280 = t279 - t1;
   // Link 2, inward
-  const Scalar t306 = c23*Scalar(0.13528823725424857)*t1;
-  const Scalar t307 = t303*c2 + t306;
-  const Scalar t308 = t77*s2 - t307;
-  const Scalar t309 = t305*s23 - t308*Scalar(0.34749884205650766);
+  const Scalar t281 = c23*Scalar(0.13528823725424857)*t1;
+  const Scalar t282 = t76*s2 - t281 - t278*c2;
+  const Scalar t283 = t280*s23;
+  const Scalar t284 = t283 - t282*Scalar(0.34749884205650766);
   // Link 3, inward
-  const Scalar t310 = t302 + c5*s3;
-  const Scalar t311 = t310*Scalar(0.34749884205650766) + t1;
+  const Scalar t285 = t277 + c5*s3;
+  const Scalar t286 = t285*Scalar(0.34749884205650766) + t1;
   // Link 2, inward
-  const Scalar t312 = t80*(s2*Scalar(0.34749884205650766));
-  const Scalar t313 = t311*c2;
-  const Scalar t314 = t313 + (t306*Scalar(0.34749884205650766) - t1*s23 + t312);
+  const Scalar t287 = t1*s23;
+  const Scalar t288 = t79*s2 + t281;
+  const Scalar t289 = t286*c2 - t287 + t288*Scalar(0.34749884205650766);
   // Link 4, outward
-  const Scalar t315 = t3 - s4;
-  const Scalar t316 = t4 + c4;
-  const Scalar t317 = c23*c4;
-  const Scalar t318 = c23*s4;
-  const Scalar t319 = Scalar(0.04701250578971746) - t214 + t215*Scalar(0.04701250578971746) - t83;
-  const Scalar t320 = t316*(c23*Scalar(2.4915908807773763)) - t317*Scalar(0.4671732901457581);
-  const Scalar t321 = t315*(c23*Scalar(2.0244175906316184));
-  const Scalar t322 = s23*Scalar(4) - t315*Scalar(0.75)*t316;
+  const Scalar t290 = t3 - s4;
+  const Scalar t291 = t4 + c4;
+  const Scalar t292 = c23*c4;
+  const Scalar t293 = c23*s4;
+  const Scalar t294 = Scalar(0.04701250578971746) - t203 + t204*Scalar(0.04701250578971746) - t82;
+  const Scalar t295 = t290*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t323 = t315*c5 + t6;
-  const Scalar t324 = t9 - t315*s5;
-  const Scalar t325 = t317*c5 - s23*s5;
-  const Scalar t326 = t318*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t327 = t319*c4 + (t326 - s4*Scalar(2)*t85);
-  const Scalar t328 = t217 + Scalar(1) - t214*Scalar(0.04701250578971746) - t84;
-  const Scalar t329 = t323*t324;
-  const Scalar t330 = t318 - t329;
-  const Scalar t331 = (t323*t323) + (t316*t316);
-  const Scalar t332 = t324*t316;
-  const Scalar t333 = t332 + t325;
-  const Scalar t334 = t3*Scalar(0.04701250578971746) + t317;
-  const Scalar t335 = t334 - t85*c4 - t319*(s4*Scalar(0.5));
-  const Scalar t336 = t327*c5 + t328*s5;
+  const Scalar t296 = t290*c5 + t6;
+  const Scalar t297 = t9 - t290*s5;
+  const Scalar t298 = t292*c5 - s23*s5;
+  const Scalar t299 = t293*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t300 = t294*c4 + (t299 - s4*Scalar(2)*t84);
+  const Scalar t301 = t206 + Scalar(1) - t203*Scalar(0.04701250578971746) - t83;
+  const Scalar t302 = t296*t297;
+  const Scalar t303 = t293 - t302;
+  const Scalar t304 = (t296*t296) + (t291*t291);
+  const Scalar t305 = t297*t291;
+  const Scalar t306 = t305 + t298;
+  const Scalar t307 = t3*Scalar(0.04701250578971746) + t292;
+  const Scalar t308 = t307 - t84*c4 - t294*(s4*Scalar(0.5));
+  const Scalar t309 = t300*c5 + t301*s5;
   // Link 6, outward
-  const Scalar t337 = t317*s5 + c5*s23;
+  const Scalar t310 = t292*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t338 = t332*Scalar(0.9377102279805656) + t325*Scalar(0.3771022798056559);
-  const Scalar t339 = t335*Scalar(3.873128192350816) + t338;
-  const Scalar t340 = t323*t316 + t337*Scalar(0.1);
-  const Scalar t341 = t318 - t329*Scalar(0.3148125077862215);
-  const Scalar t342 = t336*Scalar(1.936564096175408) + t341;
-  const Scalar t343 = t330*c5 - t331*s5;
-  const Scalar t344 = t330*s5 + t331*c5;
+  const Scalar t311 = t305*Scalar(0.9377102279805656) + t298*Scalar(0.3771022798056559);
+  const Scalar t312 = t308*Scalar(3.873128192350816) + t311;
+  const Scalar t313 = t296*t291 + t310*Scalar(0.1);
+  const Scalar t314 = t293 - t302*Scalar(0.3148125077862215);
+  const Scalar t315 = t309*Scalar(1.936564096175408) + t314;
+  const Scalar t316 = t303*c5 - t304*s5;
+  const Scalar t317 = t303*s5 + t304*c5;
   // Link 4, inward
-  const Scalar t345 = t340*(s5*Scalar(0.6228977201943441));
-  const Scalar t346 = t320 - t345;
-  const Scalar t347 = t339*c5 - t346;
-  const Scalar t348 = t342 + t321;
-  const Scalar t349 = t340*c5;
-  const Scalar t350 = t349 + t322;
-  const Scalar t351 = t350 - t339*(s5*Scalar(1.6054));
-  const Scalar t352 = t343*c4 - t333*s4;
-  const Scalar t353 = t343*s4 + t333*c4;
-  const Scalar t354 = t353*Scalar(1.936564096175408);
+  const Scalar t318 = t291*(c23*Scalar(2.4915908807773763)) - t292*Scalar(0.4671732901457581)
+      - t313*(s5*Scalar(0.6228977201943441));
+  const Scalar t319 = t312*c5 - t318;
+  const Scalar t320 = t315 + t295;
+  const Scalar t321 = t313*c5 + (s23*Scalar(4) - t290*Scalar(0.75)*t291);
+  const Scalar t322 = t321 - t312*(s5*Scalar(1.6054));
+  const Scalar t323 = t316*c4 - t306*s4;
+  const Scalar t324 = t316*s4 + t306*c4;
+  const Scalar t325 = t324*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t355 = t352*Scalar(0.11349753694581281) + (t216 + Scalar(1));
-  const Scalar t356 = t344*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t218);
-  const Scalar t357 = t344*Scalar(1.4616) - t352*Scalar(31.0896);
-  const Scalar t358 = t348*c4 - t347*s4;
-  const Scalar t359 = t358*Scalar(16.054)
-      + (t84*Scalar(273.923125) - (t83*Scalar(9621.90735) + t223) - t357);
-  const Scalar t360 = t355*s3 + t356*c3;
-  const Scalar t361 = t360*Scalar(0.16030982905982907);
-  const Scalar t362 = t355*c3 - t356*s3;
-  const Scalar t363 = t362*Scalar(0.16030982905982907)
-      + (t354*Scalar(0.02703717738200497) + (c23*Scalar(32.40927068333965) + s23*Scalar(0.9226495726495727)));
-  const Scalar t364 = t354 - t214*Scalar(156.92846986248995);
-  const Scalar t365 = s23*Scalar(1.4871654886957997) + c23;
-  const Scalar t366 = t364 + t365*Scalar(746.8278746729787);
-  const Scalar t367 = t351*Scalar(13.249617516252107) - t85*Scalar(725.8753270213031) + t366;
-  const Scalar t368 = s23*Scalar(0.03297366185967152) + c23;
-  const Scalar t369 = t354 + t368*Scalar(1064.7968045346954);
-  const Scalar t370 = t347*c4 + t369 + t348*s4;
-  const Scalar t371 = t370 + (t217*Scalar(7.377600597981812) - t85*Scalar(1198.6928304472406));
+  const Scalar t326 = t323*Scalar(0.11349753694581281) + (t205 + Scalar(1));
+  const Scalar t327 = t317*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t207);
+  const Scalar t328 = t317*Scalar(1.4616) - t323*Scalar(31.0896);
+  const Scalar t329 = t320*c4 - t319*s4;
+  const Scalar t330 = t329*Scalar(16.054)
+      + (t83*Scalar(273.923125) - (t82*Scalar(9621.90735) + t211) - t328);
+  const Scalar t331 = t326*s3 + t327*c3;
+  const Scalar t332 = t331*Scalar(0.16030982905982907);
+  const Scalar t333 = t326*c3 - t327*s3;
+  const Scalar t334 = t333*Scalar(0.16030982905982907)
+      + (t325*Scalar(0.02703717738200497) + (c23*Scalar(32.40927068333965) + s23*Scalar(0.9226495726495727)));
+  const Scalar t335 = t325
+      + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t203*Scalar(156.92846986248995));
+  const Scalar t336 = t322*Scalar(13.249617516252107) - t84*Scalar(725.8753270213031) + t335;
+  const Scalar t337 = t325 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
+  const Scalar t338 = t319*c4 + (t206*Scalar(7.377600597981812) - t84*Scalar(1198.6928304472406))
+      + t337 + t320*s4;
   // Link 2, inward
-  const Scalar t372 = t363
+  const Scalar t339 = t334
       + (c2*Scalar(0.5978021978021978) + s2*Scalar(141.04564877268325) - t11 + t12*Scalar(29.06788528904046));
-  const Scalar t373 = t361
+  const Scalar t340 = t332
       + (c2*Scalar(6.157753357753358) + s2*Scalar(0.5978021978021978) + t14 - t11*Scalar(29.06788528904046));
   // Link 1, inward
-  const Scalar t374 = t282
-      + (t367*(c23*Scalar(0.0012710854582091266)) - t371*(s23*Scalar(0.02703717738200497)) - t373*s2 + t372*c2 - t294*Scalar(0.052359226979916636));
-  const Scalar t375 = t274 + (t361*Scalar(9.62762412529157) + t16);
-  const Scalar t376 = t359 + t60 - t375*Scalar(177.48);
-  const Scalar t377 = t359 + t57 - t263;
-  const Scalar t378 = t351 + t48 - t255;
-  const Scalar t379 = t342*Scalar(16.054) + t39 - t244;
+  const Scalar t341 = t261 + t339*c2
+      + (t336*(c23*Scalar(0.0012710854582091266)) - t338*(s23*Scalar(0.02703717738200497)) - t340*s2 - t270*Scalar(0.052359226979916636));
+  const Scalar t342 = t258 + (t332*Scalar(9.62762412529157) + t16);
+  const Scalar t343 = t330 + t59 - t342*Scalar(177.48);
+  const Scalar t344 = t330 + t56 - t248;
+  const Scalar t345 = t322 + t48 - t241;
+  const Scalar t346 = t315*Scalar(16.054) + t39 - t232;
   // Link 4, outward
-  const Scalar t380 = t226*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
+  const Scalar t347 = t214*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t381 = t380*c4 + (t326*Scalar(2.8777074308563813) - s4);
-  const Scalar t382 = Scalar(21.27093596059113) - t233;
-  const Scalar t383 = t380*s4 + c4;
-  const Scalar t384 = t381*(c5*Scalar(7.391625615763547)) + t382*s5;
+  const Scalar t348 = t347*c4 + (t299*Scalar(2.8777074308563813) - s4);
+  const Scalar t349 = Scalar(21.27093596059113) - t221;
+  const Scalar t350 = t347*s4 + c4;
   // Link 5, inward
-  const Scalar t385 = t338 + t334*Scalar(3.873128192350816) - t383*Scalar(0.6729537809891616);
-  const Scalar t386 = t384*Scalar(0.09104273078360534) + t341;
+  const Scalar t351 = t311 + t307*Scalar(3.873128192350816) - t350*Scalar(0.6729537809891616);
+  const Scalar t352 = t348*(c5*Scalar(0.6729537809891616))
+      + (t349*(s5*Scalar(0.09104273078360534)) + t314);
   // Link 4, inward
-  const Scalar t387 = t385*c5 - t346;
-  const Scalar t388 = t386 + t321;
-  const Scalar t389 = t350 - t385*(s5*Scalar(1.6054));
+  const Scalar t353 = t351*c5 - t318;
+  const Scalar t354 = t352 + t295;
+  const Scalar t355 = t321 - t351*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t390 = t388*c4 - t387*s4;
-  const Scalar t391 = t390*Scalar(16.054) + (t224 - t357);
-  const Scalar t392 = Scalar(126.12041780864583) - t366 - t389*Scalar(13.249617516252107);
-  const Scalar t393 = t215*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t369 - t387*c4
-      - t388*s4;
+  const Scalar t356 = t354*c4 - t353*s4;
+  const Scalar t357 = t356*Scalar(16.054) + (t212 - t328);
+  const Scalar t358 = Scalar(126.12041780864583) - t335 - t355*Scalar(13.249617516252107);
+  const Scalar t359 = t204*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t337 - t354*s4
+      - t353*c4;
   // Link 1, inward
-  const Scalar t394 = t13*s2;
-  const Scalar t395 = t15*c2;
-  const Scalar t396 = t282 - t395;
-  const Scalar t397 = t301*Scalar(0.052359226979916636) + (t361*s2 - t394)
-      + (t392*(c23*Scalar(0.0012710854582091266)) - t363*c2)
-      - t393*(s23*Scalar(0.02703717738200497)) - t396;
-  const Scalar t398 = t391 + (t71 - t361*Scalar(1708.7107297567477) - t273);
-  const Scalar t399 = t391 + (t70 - t263);
-  const Scalar t400 = t389 + (t68 - t255);
-  const Scalar t401 = t386*Scalar(16.054) + (t66 - t244);
+  const Scalar t360 = t13*s2;
+  const Scalar t361 = t261 - t15*c2;
+  const Scalar t362 = t276*Scalar(0.052359226979916636) + (t332*s2 - t360)
+      - t359*(s23*Scalar(0.02703717738200497))
+      + (t358*(c23*Scalar(0.0012710854582091266)) - t334*c2) - t361;
+  const Scalar t363 = t70 - t332*Scalar(1708.7107297567477) - t257 + t357;
+  const Scalar t364 = t357 + (t69 - t248);
+  const Scalar t365 = t355 + (t67 - t241);
+  const Scalar t366 = t65 - t232 + t352*Scalar(16.054);
   // Link 4, outward
-  const Scalar t402 = c23 + Scalar(1);
+  const Scalar t367 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t403 = t402*s5 + t5;
-  const Scalar t404 = t402*c5 - t8;
-  const Scalar t405 = t4*c5;
-  const Scalar t406 = t403*t404;
-  const Scalar t407 = t3 - t406;
-  const Scalar t408 = (t403*t403) + t237;
-  const Scalar t409 = t404*t4;
-  const Scalar t410 = t409 - t405;
+  const Scalar t368 = t367*s5 + t5;
+  const Scalar t369 = t367*c5 - t8;
+  const Scalar t370 = t4*c5;
+  const Scalar t371 = t368*t369;
+  const Scalar t372 = t3 - t371;
+  const Scalar t373 = (t368*t368) + t225;
+  const Scalar t374 = t369*t4;
+  const Scalar t375 = t374 - t370;
   // Link 6, outward
-  const Scalar t411 = s5*Scalar(2e-05)*t4;
+  const Scalar t376 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t412 = t409 - t405*Scalar(0.40215225189318454) - t227*Scalar(0.06642752756742394);
-  const Scalar t413 = t403*t4 - t411*Scalar(5000);
-  const Scalar t414 = t234*Scalar(0.09104273078360534) + (t3 - t406*Scalar(0.3148125077862215));
-  const Scalar t415 = t407*c5 - t408*s5;
-  const Scalar t416 = t407*s5 + t408*c5;
+  const Scalar t377 = t374 - t370*Scalar(0.40215225189318454) - t215*Scalar(0.06642752756742394);
+  const Scalar t378 = t368*t4 - t376*Scalar(5000);
+  const Scalar t379 = t222*Scalar(0.09104273078360534) + (t3 - t371*Scalar(0.3148125077862215));
+  const Scalar t380 = t372*c5 - t373*s5;
+  const Scalar t381 = t372*s5 + t373*c5;
   // Link 4, inward
-  const Scalar t417 = t412*(c5*Scalar(0.4842133703875251))
-      + (t413*(s5*Scalar(0.3216509700993258)) - (t4*Scalar(1.2866038803973032)*t402 + t4*Scalar(0.24123822757449437)));
-  const Scalar t418 = t414*Scalar(0.49396923076923077) + t3*t402;
-  const Scalar t419 = t413*c5 - t230 - t412*(s5*Scalar(1.5054));
-  const Scalar t420 = t415*c4 - t410*s4;
-  const Scalar t421 = t415*s4 + t410*c4;
+  const Scalar t382 = t377*(c5*Scalar(0.4842133703875251))
+      + (t378*(s5*Scalar(0.3216509700993258)) - (t367*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
+  const Scalar t383 = t379*Scalar(0.49396923076923077) + t3*t367;
+  const Scalar t384 = t378*c5 - t218 - t377*(s5*Scalar(1.5054));
+  const Scalar t385 = t380*c4 - t375*s4;
+  const Scalar t386 = t380*s4 + t375*c4;
   // Link 3, inward
-  const Scalar t422 = t420*Scalar(0.11349753694581281) + t216;
-  const Scalar t423 = t218 - t416*Scalar(0.11349753694581281);
-  const Scalar t424 = t417*s4 - t420;
-  const Scalar t425 = t418*(c4*Scalar(32.5)) + (t224 - t416*Scalar(1.4616)) - t424*Scalar(31.0896);
-  const Scalar t426 = t423*c3 - t422*s3;
-  const Scalar t427 = t422*c3 + t423*s3;
-  const Scalar t428 = t418*(s4*Scalar(1.045365652822809)) + (t417*c4 + (t421 - t219));
+  const Scalar t387 = t385*Scalar(0.11349753694581281) + t205;
+  const Scalar t388 = t207 - t381*Scalar(0.11349753694581281);
+  const Scalar t389 = t382*s4 - t385;
+  const Scalar t390 = t383*(c4*Scalar(32.5)) + (t212 - t381*Scalar(1.4616)) - t389*Scalar(31.0896);
+  const Scalar t391 = t388*c3 - t387*s3;
+  const Scalar t392 = t387*c3 + t388*s3;
+  const Scalar t393 = t383*(s4*Scalar(1.045365652822809)) + (t382*c4 + (t386 - t208));
   // Link 1, inward
-  const Scalar t429 = t419 + t421*Scalar(0.14616);
-  const Scalar t430 = t394 - t278;
-  const Scalar t431 = t396 + t430;
-  const Scalar t432 = t427*Scalar(3.061730249022181) + t421;
-  const Scalar t433 = t432*c2 + t309 - t428*s23;
-  const Scalar t434 = -(t431 + (t433*Scalar(0.052359226979916636) + (t426*(s2*Scalar(0.16030982905982907)) + t429*(c23*Scalar(0.01684139615174098)))));
-  const Scalar t435 = t425 + (t426*Scalar(273.923125) - t78) - t273;
-  const Scalar t436 = t263 + t76 - t425;
-  const Scalar t437 = t255 - t419;
-  const Scalar t438 = t244 + t74 - t414*Scalar(16.054);
+  const Scalar t394 = t384 + t386*Scalar(0.14616);
+  const Scalar t395 = t361 + (t360 - t259);
+  const Scalar t396 = t392*Scalar(3.061730249022181) + t386;
+  const Scalar t397 = t396*c2 + t284 - t393*s23;
+  const Scalar t398 = -(t395 + (t397*Scalar(0.052359226979916636) + (t391*(s2*Scalar(0.16030982905982907)) + t394*(c23*Scalar(0.01684139615174098)))));
+  const Scalar t399 = t390 + (t391*Scalar(273.923125) - t77) - t257;
+  const Scalar t400 = t248 + t75 - t390;
+  const Scalar t401 = t241 - t384;
+  const Scalar t402 = t232 + t73 - t379*Scalar(16.054);
   // Link 5, outward
-  const Scalar t439 = t4 + Scalar(1);
-  const Scalar t440 = t236 + (t439*t439);
-  const Scalar t441 = t10*t439;
-  const Scalar t442 = t441 + t10;
+  const Scalar t403 = t4 + Scalar(1);
+  const Scalar t404 = t224 + (t403*t403);
+  const Scalar t405 = t10*t403;
+  const Scalar t406 = t405 + t10;
   // Link 5, inward
-  const Scalar t443 = t441*Scalar(15.054) + t10*Scalar(6.054) - t227;
-  const Scalar t444 = t439*Scalar(10)*t7 + t7;
-  const Scalar t445 = t440*s5 + t245;
-  const Scalar t446 = t440*c5 - t247;
+  const Scalar t407 = t405*Scalar(15.054) + t10*Scalar(6.054) - t215;
+  const Scalar t408 = t403*Scalar(10)*t7 + t7;
+  const Scalar t409 = t404*s5 + t233;
+  const Scalar t410 = t404*c5 - t235;
   // Link 4, inward
-  const Scalar t447 = t444*s5 - t228;
-  const Scalar t448 = t443*c5 + t447;
-  const Scalar t449 = t444*c5 - t443*s5;
-  const Scalar t450 = t449*Scalar(0.1) - t230;
-  const Scalar t451 = t445*c4 + t442*s4;
-  const Scalar t452 = t442*c4 - t445*s4;
+  const Scalar t411 = t407*c5 + (t408*s5 - t216);
+  const Scalar t412 = t408*c5 - t407*s5;
+  const Scalar t413 = t412*Scalar(0.1) - t218;
+  const Scalar t414 = t409*c4 + t406*s4;
+  const Scalar t415 = t406*c4 - t409*s4;
   // Link 3, inward
-  const Scalar t453 = t216 - t451*Scalar(0.11349753694581281);
-  const Scalar t454 = t218 - t446*Scalar(0.11349753694581281);
-  const Scalar t455 = t261 - (t448*s4 + (t451*Scalar(31.0896) + t446*Scalar(1.4616)));
-  const Scalar t456 = t454*c3 - t453*s3;
-  const Scalar t457 = t453*c3 + t454*s3;
-  const Scalar t458 = t219 - t452;
-  const Scalar t459 = t268 + t448*c4;
-  const Scalar t460 = t459*Scalar(0.03216509700993258) - t458;
+  const Scalar t416 = t205 - t414*Scalar(0.11349753694581281);
+  const Scalar t417 = t207 - t410*Scalar(0.11349753694581281);
+  const Scalar t418 = t246 - (t411*s4 + (t414*Scalar(31.0896) + t410*Scalar(1.4616)));
+  const Scalar t419 = t417*c3 - t416*s3;
+  const Scalar t420 = t416*c3 + t417*s3;
+  const Scalar t421 = t251 + t411*c4;
+  const Scalar t422 = t421*Scalar(0.03216509700993258) + (t415 - t208);
   // Link 1, inward
-  const Scalar t461 = t450 + t452*Scalar(0.14616);
-  const Scalar t462 = t457*Scalar(3.061730249022181) + t452;
-  const Scalar t463 = t462*c2 + t314;
-  const Scalar t464 = t460*s23 - t463;
-  const Scalar t465 = t464*Scalar(0.052359226979916636)
-      - (t461*(c23*Scalar(0.01684139615174098)) + t456*(s2*Scalar(0.16030982905982907))) - t431;
-  const Scalar t466 = t455 + (t456*Scalar(273.923125) + t81) - t273;
-  const Scalar t467 = t79 - t263;
-  const Scalar t468 = t467 + t455;
-  const Scalar t469 = t468*Scalar(2e-05);
-  const Scalar t470 = t255 - t450;
-  const Scalar t471 = t470*Scalar(0.0002);
+  const Scalar t423 = t413 + t415*Scalar(0.14616);
+  const Scalar t424 = t420*Scalar(3.061730249022181) + t415;
+  const Scalar t425 = t422*s23 - (t424*c2 + t289);
+  const Scalar t426 = t425*Scalar(0.052359226979916636)
+      - (t395 + (t423*(c23*Scalar(0.01684139615174098)) + t419*(s2*Scalar(0.16030982905982907))));
+  const Scalar t427 = t418 + (t419*Scalar(273.923125) + t80) - t257;
+  const Scalar t428 = t78 - t248 + t418;
+  const Scalar t429 = t428*Scalar(2e-05);
+  const Scalar t430 = t241 - t413;
+  const Scalar t431 = t430*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t472 = t10 + Scalar(1);
+  const Scalar t432 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t473 = t472*t4 - t240;
-  const Scalar t474 = t472*t7 - t242;
+  const Scalar t433 = t432*t4 - t228;
+  const Scalar t434 = t432*t7 - t230;
   // Link 4, inward
-  const Scalar t475 = t473*c5 + t250;
-  const Scalar t476 = t474 + t229;
-  const Scalar t477 = t473*(s5*Scalar(0.1)) - t254;
+  const Scalar t435 = t433*c5 + t237;
+  const Scalar t436 = t434 + t217;
+  const Scalar t437 = t433*(s5*Scalar(0.1)) - t240;
   // Link 3, inward
-  const Scalar t478 = t476*c4 + t475*s4;
-  const Scalar t479 = t478 + (t224 - t262);
-  const Scalar t480 = t475*c4 + t267 - t476*s4;
+  const Scalar t438 = t435*c4 + t253 - t436*s4;
   // Link 1, inward
-  const Scalar t481 = t281
-      - (t480*(s23*Scalar(0.001684139615174098)) + t477*(c23*Scalar(0.01684139615174098))) - t282;
-  const Scalar t482 = t263 - t479;
-  const Scalar t483 = t255 - t477;
-  const Scalar t484 = t244 - t474;
+  const Scalar t439 = t260
+      - (t438*(s23*Scalar(0.001684139615174098)) + t437*(c23*Scalar(0.01684139615174098))) - t261;
+  const Scalar t440 = t248 + (t247 - t212 - t435*s4 - t436*c4);
+  const Scalar t441 = t241 - t437;
+  const Scalar t442 = t232 - t434;
   // Link 3, inward
-  const Scalar t485 = t51 + t91*c4 + (t90*(s4*Scalar(0.25)) + Scalar(118.44));
+  const Scalar t443 = t51 + t89*c4 + (t88*(s4*Scalar(0.25)) + Scalar(118.44));
   // Link 1, inward
-  const Scalar t486 = t294*Scalar(0.052359226979916636) + (s2 - c2*Scalar(29.06788528904046));
-  const Scalar t487 = t92*c23 - t485*s23;
-  const Scalar t488 = t284*c2 + t299;
-  const Scalar t489 = t488*Scalar(0.20943690791966654) + t487*Scalar(0.006736558460696392)
-      - t301*Scalar(0.052359226979916636) - t486;
+  const Scalar t444 = t270*Scalar(0.052359226979916636) + (s2 - c2*Scalar(29.06788528904046));
+  const Scalar t445 = t90*c23 - t443*s23;
+  const Scalar t446 = t273 + t274;
+  const Scalar t447 = t446*Scalar(0.20943690791966654) + t445*Scalar(0.006736558460696392)
+      - t276*Scalar(0.052359226979916636) - t444;
   // Link 3, inward
-  const Scalar t490 = t122*c3 - t123*s3;
-  const Scalar t491 = t490*Scalar(107.54727183688436) + t121;
-  const Scalar t492 = t115*c4 + t116*s4;
-  const Scalar t493 = t121 + Scalar(3.809634089856415) - t492*Scalar(0.03216509700993258);
+  const Scalar t448 = t118*c3 - t119*s3;
+  const Scalar t449 = t448*Scalar(107.54727183688436) + t117;
+  const Scalar t450 = t112*c4 + t113*s4;
+  const Scalar t451 = t117 + Scalar(3.809634089856415) - t450*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t494 = t491*c2;
-  const Scalar t495 = t493*s23 - t494;
-  const Scalar t496 = t121*c23;
-  const Scalar t497 = t127*s2;
-  const Scalar t498 = t309 - t497*Scalar(0.011177333965586808);
-  const Scalar t499 = t498 + t496*Scalar(0.04701250578971746);
-  const Scalar t500 = t495 - t499;
-  const Scalar t501 = -(t486 + (t500*Scalar(0.052359226979916636) + t119*(c23*Scalar(0.01684139615174098))));
+  const Scalar t452 = t449*c2;
+  const Scalar t453 = t117*(c23*Scalar(0.04701250578971746)) + t284
+      - t122*(s2*Scalar(107.54727183688436));
+  const Scalar t454 = t451*s23 - t453 - t452;
+  const Scalar t455 = -(t444 + (t454*Scalar(0.052359226979916636) + t115*(c23*Scalar(0.01684139615174098))));
   // Link 3, inward
-  const Scalar t502 = t148*c3 - t149*s3;
-  const Scalar t503 = t502*Scalar(107.54727183688436) + t147;
-  const Scalar t504 = t143*c4 - t285 + (t147*Scalar(31.0896) + Scalar(118.44));
+  const Scalar t456 = t142*c3 - t143*s3;
+  const Scalar t457 = t456*Scalar(107.54727183688436) + t141;
+  const Scalar t458 = t137*c4 + Scalar(118.44) + (t141*Scalar(31.0896) - t264);
   // Link 1, inward
-  const Scalar t505 = t503*c2;
-  const Scalar t506 = t505 + t314;
-  const Scalar t507 = t153*s2;
-  const Scalar t508 = t147*c23;
-  const Scalar t509 = t507 - t508*Scalar(4.206057180939687);
-  const Scalar t510 = t506 - t509*Scalar(0.011177333965586808);
-  const Scalar t511 = t504*s23 + t145*c23;
-  const Scalar t512 = t510*Scalar(0.052359226979916636) - t511*Scalar(0.001684139615174098) - t486;
+  const Scalar t459 = t141*(c23*Scalar(0.04701250578971746)) + t289
+      - t147*(s2*Scalar(0.011177333965586808)) + t457*c2;
+  const Scalar t460 = t458*s23 + t139*c23;
+  const Scalar t461 = t459*Scalar(0.052359226979916636) - t460*Scalar(0.001684139615174098) - t444;
   // Link 3, inward
-  const Scalar t513 = t161*s4 + t162*c4 + t51;
-  const Scalar t514 = t513 + Scalar(118.44);
+  const Scalar t462 = t155*s4 + Scalar(118.44) + (t156*c4 + t51);
   // Link 1, inward
-  const Scalar t515 = t293
-      - (t514*(s23*Scalar(0.03216509700993258)) + t163*(c23*Scalar(0.3216509700993258))) - t294;
+  const Scalar t463 = t269
+      - (t462*(s23*Scalar(0.03216509700993258)) + t157*(c23*Scalar(0.3216509700993258))) - t270;
   // Link 3, inward
-  const Scalar t516 = t171*c4 + t172*s4;
-  const Scalar t517 = t121 + Scalar(3.809634089856415) - t516*Scalar(0.03216509700993258);
+  const Scalar t464 = t164*c4 + t165*s4;
+  const Scalar t465 = t117 + Scalar(3.809634089856415) - t464*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t518 = t494 - (t517*s23 + t173*(c23*Scalar(0.3216509700993258))) - t301 + t499;
+  const Scalar t466 = t452 + (t453 - (t465*s23 + t166*(c23*Scalar(0.3216509700993258)))) - t276;
   // Link 3, inward
-  const Scalar t519 = Scalar(118.44) - t295 - t180*c4 + t147*Scalar(31.0896);
+  const Scalar t467 = Scalar(118.44) - t271 - t173*c4 + t141*Scalar(31.0896);
   // Link 1, inward
-  const Scalar t520 = t510
-      - (t301 + (t519*(s23*Scalar(0.03216509700993258)) + t182*(c23*Scalar(0.3216509700993258))));
+  const Scalar t468 = t459
+      - (t467*(s23*Scalar(0.03216509700993258)) + t175*(c23*Scalar(0.3216509700993258))) - t276;
   // Link 3, inward
-  const Scalar t521 = t190*c4 + t189*s4 + t51;
-  const Scalar t522 = t521 + Scalar(118.44);
+  const Scalar t469 = t181*s4 + Scalar(118.44) + t182*c4 + t51;
   // Link 1, inward
-  const Scalar t523 = t300
-      - (t522*(s23*Scalar(0.03216509700993258)) + t191*(c23*Scalar(0.3216509700993258))) - t301;
+  const Scalar t470 = t275
+      - (t469*(s23*Scalar(0.03216509700993258)) + t183*(c23*Scalar(0.3216509700993258))) - t276;
   // Link 3, inward
-  const Scalar t524 = t202*c3 + t200*s3;
-  const Scalar t525 = t203 + (t201*(c4*Scalar(0.3394704338428285)) + t304*Scalar(0.5));
+  const Scalar t471 = t193*c3 + t191*s3;
+  const Scalar t472 = t194 + (t192*(c4*Scalar(0.3394704338428285)) + t279*Scalar(0.5));
   // Link 1, inward
-  const Scalar t526 = t203 - t524*Scalar(0.17374942102825383);
-  const Scalar t527 = t72 - t203*Scalar(0.28919667590027703);
-  const Scalar t528 = t205*(s2*Scalar(0.34749884205650766)) - t309;
-  const Scalar t529 = t314 - t528;
-  const Scalar t530 = t526*c2 - (t527*(c23*Scalar(0.16256240028819927)) + t525*s23)
-      + t529*Scalar(0.5);
+  const Scalar t473 = t194 - t471*Scalar(0.17374942102825383);
+  const Scalar t474 = t71 - t194*Scalar(0.28919667590027703);
+  const Scalar t475 = t289 + t284 - t196*(s2*Scalar(0.34749884205650766));
+  const Scalar t476 = t473*c2 - (t474*(c23*Scalar(0.16256240028819927)) + t472*s23)
+      + t475*Scalar(0.5);
   // Link 3, inward
-  const Scalar t531 = t209*(s4*Scalar(0.03216509700993258)) + t1;
+  const Scalar t477 = t199*(s4*Scalar(0.03216509700993258)) + t1;
   // Link 1, inward
-  const Scalar t532 = -(t531*s23 + t305*s23);
+  const Scalar t478 = -(t477*s23 + t283);
   // Link 3, inward
-  const Scalar t533 = t61*Scalar(0.03216509700993258) + t1;
+  const Scalar t479 = t60*Scalar(0.03216509700993258) + t1;
   // Link 1, inward
-  const Scalar t534 = t1*s23 - t6*Scalar(0.03216509700993258) - t533*s23;
-  const Scalar t535 = t337*qd[0] - (t0*qd[4] + t2*qd[3]);
-  const Scalar t536 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t537 = qd[1] + qd[2];
-  const Scalar t538 = t537*Scalar(2e-05);
-  const Scalar t539 = t397*qd[2] + t481*qd[5] + t434*qd[3] + t465*qd[4];
-  const Scalar t540 = t501*qd[3] + t515*(Scalar(0.052359226979916636)*qd[5]) + t512*qd[4];
-  const Scalar t541 = t518*qd[3] + t523*qd[5] + t520*qd[4];
-  const Scalar t542 = t520*qd[2] - t534*qd[5];
-  const Scalar t543 = t530*qd[3] - t314*qd[4];
-  const Scalar t544 = t523*qd[2] - t534*qd[4];
-  const Scalar t545 = t376*qd[1] + (t398*qd[2] + t466*qd[4] + (t435*qd[3] - t482*qd[5]));
-  const Scalar t546 = t95*qd[2] - (t129*qd[3] + (t154*qd[4] + t165*qd[5]));
-  const Scalar t547 = t129*qd[1] - t206*qd[4];
-  const Scalar t548 = t154*qd[1] - t206*qd[3];
-  const Scalar t549 = t377*qd[1] - t436*qd[3] + t399*qd[2];
-  const Scalar t550 = t377*qd[0] + (t130*qd[3] + t165*qd[5] + (t155*qd[4] + t96*qd[2]));
-  const Scalar t551 = t399*qd[0] + (t176*qd[3] + t186*qd[4] + t96*qd[1]);
-  const Scalar t552 = t436*qd[0] + (t207*qd[4] - t176*qd[2] - t130*qd[1]);
-  const Scalar t553 = t155*qd[1] + (t186*qd[2] - t207*qd[3]);
-  const Scalar t554 = t378*qd[1] - t437*qd[3] - t483*qd[5] + t400*qd[2];
-  const Scalar t555 = t378*qd[0] + (t131*qd[3] + t166*qd[5] + t97*qd[2] + t156*qd[4]);
-  const Scalar t556 = t400*qd[0] + (t177*qd[3] + t195*qd[5] + (t187*qd[4] + t97*qd[1]));
-  const Scalar t557 = t437*qd[0] - (t131*qd[1] + t177*qd[2]);
-  const Scalar t558 = t156*qd[1] + t187*qd[2];
-  const Scalar t559 = t483*qd[0] - (t166*qd[1] + t195*qd[2]);
-  const Scalar t560 = t379*qd[1] - t484*qd[5] - t438*qd[3] + t401*qd[2];
-  const Scalar t561 = t379*qd[0] + (t132*qd[3] + t98*qd[2]);
-  const Scalar t562 = t401*qd[0] + (t98*qd[1] + t178*qd[3]);
-  const Scalar t563 = t438*qd[0] - (t132*qd[1] + t178*qd[2]);
-  const Scalar t564 = t7*qd[0] + s5*qd[3];
-  const Scalar t565 = t374*qd[1] - t539;
-  const Scalar t566 = t540 + (t374*qd[0] + t489*qd[2]);
-  const Scalar t567 = t397*qd[0] - t489*qd[1];
-  const Scalar t568 = t518*qd[2] - t532*qd[5];
-  const Scalar t569 = t309*qd[3] - t530*qd[4];
-  const Scalar t570 = t434*qd[0] - t501*qd[1];
-  const Scalar t571 = t465*qd[0] - t512*qd[1];
-  const Scalar t572 = t515*qd[1] + (t544 - t532*qd[3]);
-  const Scalar t573 = t376*qd[0] - t546;
-  const Scalar t574 = t398*qd[0] + (t175*qd[3] + (t185*qd[4] + t193*qd[5]) - t95*qd[1]);
-  const Scalar t575 = t435*qd[0] + (t175*qd[2] - t211*qd[5] + t547);
-  const Scalar t576 = t466*qd[0] + (t185*qd[2] + t0*qd[5] + t548);
-  const Scalar t577 = t165*qd[1] + (t193*qd[2] + (t0*qd[4] - t211*qd[3])) - t482*qd[0];
-  const Scalar t578 = t482*qd[5] - t549;
-  const Scalar t579 = t482*qd[0] - t165*qd[1];
-  C[0] = t282*(Scalar(0.023751)*qd[0]) - t565*Scalar(0.0118755);
-  C[1] = -(t566*Scalar(0.0118755) + t294*(Scalar(0.001243584)*qd[1]));
-  C[2] = t567*Scalar(0.0118755) - (t541*Scalar(0.000621792) + t301*(Scalar(0.001243584)*qd[2]));
-  C[3] = t570*Scalar(0.0118755) + (t569*Scalar(0.001243584) - t568*Scalar(0.000621792));
-  C[4] = t571*Scalar(0.0118755) - (t542*Scalar(0.000621792) + t543*Scalar(0.001243584));
-  C[5] = t481*(Scalar(0.0118755)*qd[0]) - t572*Scalar(0.000621792);
-  C[6] = t545*Scalar(2e-05) + t274*(Scalar(0.0070992)*qd[0]);
-  C[7] = t573*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
-  C[8] = t574*Scalar(2e-05) - t71*(Scalar(4e-05)*qd[2]);
-  C[9] = t575*Scalar(2e-05) + t78*(Scalar(4e-05)*qd[3]);
-  C[10] = t576*Scalar(2e-05) - t81*(Scalar(4e-05)*qd[4]);
-  C[11] = t577*Scalar(2e-05);
-  C[12] = t469*qd[4] + t263*(Scalar(4e-05)*qd[0]) - t578*Scalar(2e-05);
-  C[13] = t550*Scalar(2e-05) - t57*(Scalar(4e-05)*qd[1]);
-  C[14] = t551*Scalar(2e-05) + (t194*qd[5] - t70*(Scalar(4e-05)*qd[2]));
-  C[15] = t76*(Scalar(4e-05)*qd[3]) - t211*(Scalar(2e-05)*qd[5]) - t552*Scalar(2e-05);
-  C[16] = t469*qd[0]
-      + (t553*Scalar(2e-05) + (t0*(Scalar(2e-05)*qd[5]) - t79*(Scalar(4e-05)*qd[4])));
-  C[17] = t194*qd[2] + (t0*(Scalar(2e-05)*qd[4]) - t211*(Scalar(2e-05)*qd[3])) - t579*Scalar(2e-05);
-  C[18] = t471*qd[4] - t255*(Scalar(0.0004)*qd[0]) - t554*Scalar(0.0002);
-  C[19] = t48*(Scalar(0.0004)*qd[1]) - t555*Scalar(0.0002);
-  C[20] = t68*(Scalar(0.0004)*qd[2]) - t556*Scalar(0.0002);
-  C[21] = t557*Scalar(0.0002) + t72*(Scalar(0.00020216)*qd[4]);
-  C[22] = t471*qd[0]
-      + (t72*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t558*Scalar(0.0002));
-  C[23] = t559*Scalar(0.0002) - t536;
-  C[24] = t560*Scalar(2e-05) + t244*(Scalar(4e-05)*qd[0]);
-  C[25] = t561*Scalar(2e-05) + (t168*qd[5] - t39*(Scalar(4e-05)*qd[1]));
-  C[26] = t562*Scalar(2e-05) + (t197*qd[5] - t66*(Scalar(4e-05)*qd[2]));
-  C[27] = t74*(Scalar(4e-05)*qd[3]) - t213*qd[5] - t563*Scalar(2e-05);
+  const Scalar t480 = t287 - t6*Scalar(0.03216509700993258) - t479*s23;
+  const Scalar t481 = t0*qd[4];
+  const Scalar t482 = t310*qd[0] - (t2*qd[3] + t481);
+  const Scalar t483 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t484 = qd[1] + qd[2];
+  const Scalar t485 = t484*Scalar(2e-05);
+  const Scalar t486 = t466*qd[3] + t468*qd[4] + t470*qd[5];
+  const Scalar t487 = t468*qd[2] - t480*qd[5];
+  const Scalar t488 = t476*qd[3] - t289*qd[4];
+  const Scalar t489 = t440*qd[5];
+  const Scalar t490 = t343*qd[1] + (t363*qd[2] + t427*qd[4] + (t399*qd[3] - t489));
+  const Scalar t491 = t158*qd[5];
+  const Scalar t492 = t344*qd[0] + (t125*qd[3] + t491 + (t149*qd[4] + t94*qd[2]));
+  const Scalar t493 = t364*qd[0] + (t169*qd[3] + t178*qd[4] + t94*qd[1]);
+  const Scalar t494 = t345*qd[1] - t401*qd[3] - t441*qd[5] + t365*qd[2];
+  const Scalar t495 = t345*qd[0] + (t126*qd[3] + t150*qd[4] + (t159*qd[5] + t95*qd[2]));
+  const Scalar t496 = t365*qd[0] + (t170*qd[3] + t186*qd[5] + (t179*qd[4] + t95*qd[1]));
+  const Scalar t497 = t401*qd[0] - (t126*qd[1] + t170*qd[2]);
+  const Scalar t498 = t150*qd[1] + t179*qd[2];
+  const Scalar t499 = t441*qd[0] - (t159*qd[1] + t186*qd[2]);
+  const Scalar t500 = t346*qd[1] - t442*qd[5] + t366*qd[2] - t402*qd[3];
+  const Scalar t501 = t346*qd[0] + (t127*qd[3] + t96*qd[2]);
+  const Scalar t502 = t366*qd[0] + (t96*qd[1] + t171*qd[3]);
+  const Scalar t503 = t402*qd[0] - (t127*qd[1] + t171*qd[2]);
+  const Scalar t504 = t7*qd[0] + s5*qd[3];
+  const Scalar t505 = t341*qd[1] - t439*qd[5] - t362*qd[2] - t398*qd[3] - t426*qd[4];
+  const Scalar t506 = t341*qd[0] + (t447*qd[2] + t463*(Scalar(0.052359226979916636)*qd[5]))
+      + (t455*qd[3] + t461*qd[4]);
+  const Scalar t507 = t362*qd[0] - t447*qd[1];
+  const Scalar t508 = t466*qd[2] - t478*qd[5];
+  const Scalar t509 = t284*qd[3] - t476*qd[4];
+  const Scalar t510 = t398*qd[0] - t455*qd[1];
+  const Scalar t511 = t426*qd[0] - t461*qd[1];
+  const Scalar t512 = t463*qd[1] + (t470*qd[2] - (t478*qd[3] + t480*qd[4]));
+  const Scalar t513 = t343*qd[0] + (t124*qd[3] + (t148*qd[4] + t491) - t93*qd[2]);
+  const Scalar t514 = t363*qd[0] + (t168*qd[3] + (t177*qd[4] + t184*qd[5]) - t93*qd[1]);
+  const Scalar t515 = t200*qd[5];
+  const Scalar t516 = t399*qd[0] + (t124*qd[1] - (t197*qd[4] + t515) + t168*qd[2]);
+  const Scalar t517 = t0*qd[5];
+  const Scalar t518 = t427*qd[0] + (t148*qd[1] + (t517 - t197*qd[3]) + t177*qd[2]);
+  const Scalar t519 = t440*qd[0];
+  const Scalar t520 = t158*qd[1];
+  const Scalar t521 = t200*qd[3];
+  const Scalar t522 = t184*qd[2] + (t481 - t521) + t520 - t519;
+  const Scalar t523 = t400*qd[3] - t364*qd[2] + (t489 - t344*qd[1]);
+  const Scalar t524 = t400*qd[0] + (t198*qd[4] + t515 - t169*qd[2] - t125*qd[1]);
+  const Scalar t525 = t149*qd[1] + (t178*qd[2] + (t517 - t198*qd[3]));
+  const Scalar t526 = t519 + (t521 - t481 - t520);
+  C[0] = t261*(Scalar(0.023751)*qd[0]) - t505*Scalar(0.0118755);
+  C[1] = -(t506*Scalar(0.0118755) + t270*(Scalar(0.001243584)*qd[1]));
+  C[2] = t507*Scalar(0.0118755) - (t486*Scalar(0.000621792) + t276*(Scalar(0.001243584)*qd[2]));
+  C[3] = t510*Scalar(0.0118755) + (t509*Scalar(0.001243584) - t508*Scalar(0.000621792));
+  C[4] = t511*Scalar(0.0118755) - (t487*Scalar(0.000621792) + t488*Scalar(0.001243584));
+  C[5] = t439*(Scalar(0.0118755)*qd[0]) - t512*Scalar(0.000621792);
+  C[6] = t490*Scalar(2e-05) + t258*(Scalar(0.0070992)*qd[0]);
+  C[7] = t513*Scalar(2e-05) - t59*(Scalar(4e-05)*qd[1]);
+  C[8] = t514*Scalar(2e-05) - t70*(Scalar(4e-05)*qd[2]);
+  C[9] = t516*Scalar(2e-05) + t77*(Scalar(4e-05)*qd[3]);
+  C[10] = t518*Scalar(2e-05) - t80*(Scalar(4e-05)*qd[4]);
+  C[11] = t522*Scalar(2e-05);
+  C[12] = t429*qd[4] + t248*(Scalar(4e-05)*qd[0]) - t523*Scalar(2e-05);
+  C[13] = t492*Scalar(2e-05) - t56*(Scalar(4e-05)*qd[1]);
+  C[14] = t493*Scalar(2e-05) + (t185*qd[5] - t69*(Scalar(4e-05)*qd[2]));
+  C[15] = t75*(Scalar(4e-05)*qd[3]) - t524*Scalar(2e-05);
+  C[16] = t429*qd[0] + (t525*Scalar(2e-05) - t78*(Scalar(4e-05)*qd[4]));
+  C[17] = t185*qd[2] - t526*Scalar(2e-05);
+  C[18] = t431*qd[4] - t241*(Scalar(0.0004)*qd[0]) - t494*Scalar(0.0002);
+  C[19] = t48*(Scalar(0.0004)*qd[1]) - t495*Scalar(0.0002);
+  C[20] = t67*(Scalar(0.0004)*qd[2]) - t496*Scalar(0.0002);
+  C[21] = t497*Scalar(0.0002) + t71*(Scalar(0.00020216)*qd[4]);
+  C[22] = t431*qd[0]
+      + (t71*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t498*Scalar(0.0002));
+  C[23] = t499*Scalar(0.0002) - t483;
+  C[24] = t500*Scalar(2e-05) + t232*(Scalar(4e-05)*qd[0]);
+  C[25] = t501*Scalar(2e-05) + (t161*qd[5] - t39*(Scalar(4e-05)*qd[1]));
+  C[26] = t502*Scalar(2e-05) + (t188*qd[5] - t65*(Scalar(4e-05)*qd[2]));
+  C[27] = t73*(Scalar(4e-05)*qd[3]) - t202*qd[5] - t503*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t168*qd[1] + (t197*qd[2] - t213*qd[3]) - t484*(Scalar(2e-05)*qd[0]);
-  C[30] = t411*qd[3] - t337*t538 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t535*Scalar(2e-05);
-  C[32] = -t535*Scalar(2e-05);
-  C[33] = t2*t538 - t536 + t411*qd[0];
-  C[34] = t0*t538 - t564*Scalar(2e-05);
+  C[29] = t161*qd[1] + (t188*qd[2] - t202*qd[3]) - t442*(Scalar(2e-05)*qd[0]);
+  C[30] = t376*qd[3] - t310*t485 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t482*Scalar(2e-05);
+  C[32] = -t482*Scalar(2e-05);
+  C[33] = t2*t485 - t483 + t376*qd[0];
+  C[34] = t0*t485 - t504*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 906 mul, 719 add, 0 div, 8 sin/cos, 0 sqrt.
+// 890 mul, 717 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1881,7 +1810,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 677 mul, 575 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 670 mul, 569 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1911,641 +1840,596 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t11 = c2*s2;
   const Scalar t12 = (c2*c2);
   const Scalar t13 = t11*Scalar(0.6903913435) + t12*Scalar(0.023751);
-  const Scalar t14 = (s2*s2)*Scalar(0.0070992);
-  const Scalar t15 = t14*Scalar(97.24917504789272) + t11*Scalar(0.023751);
-  const Scalar t16 = t12*Scalar(0.004431844651169721) + t11;
-  const Scalar t17 = t14 - t16*Scalar(1.601861202);
+  const Scalar t14 = (s2*s2);
+  const Scalar t15 = t11*Scalar(0.023751) + t14*Scalar(0.6903913435);
   // Link 3, outward
-  const Scalar t18 = t11*s3;
-  const Scalar t19 = t12*c3 - t18;
-  const Scalar t20 = t11*c3;
-  const Scalar t21 = t12*s3 + t20;
-  const Scalar t22 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925);
+  const Scalar t16 = t11*s3;
+  const Scalar t17 = t12*c3 - t16;
+  const Scalar t18 = t11*c3;
+  const Scalar t19 = t12*s3 + t18;
+  const Scalar t20 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925);
   // Link 4, outward
-  const Scalar t23 = c3*s4;
-  const Scalar t24 = t23*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
-  const Scalar t25 = c4*s4;
-  const Scalar t26 = t25*Scalar(7.5);
+  const Scalar t21 = c3*s4;
+  const Scalar t22 = t21*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
+  const Scalar t23 = c4*s4;
+  const Scalar t24 = t23*Scalar(7.5);
   // Link 5, outward
-  const Scalar t27 = c3*c4;
-  const Scalar t28 = c4*Scalar(0.04701250578971746) + t27;
-  const Scalar t29 = s3*s5;
-  const Scalar t30 = t28*c5 + (s5 - t29);
-  const Scalar t31 = t0*t1;
-  const Scalar t32 = (t0*t0);
-  const Scalar t33 = (c4*c4);
-  const Scalar t34 = t32 + t33;
-  const Scalar t35 = t1*c4;
-  const Scalar t36 = t35 - t24;
-  const Scalar t37 = c4*Scalar(10)*t0;
-  const Scalar t38 = t30*Scalar(0.001243584) + t31*Scalar(0.00024216);
+  const Scalar t25 = c3*c4;
+  const Scalar t26 = c4*Scalar(0.04701250578971746) + t25;
+  const Scalar t27 = s3*s5;
+  const Scalar t28 = t26*c5 + (s5 - t27);
+  const Scalar t29 = t0*t1;
+  const Scalar t30 = (t0*t0);
+  const Scalar t31 = (c4*c4);
+  const Scalar t32 = t30 + t31;
+  const Scalar t33 = t1*c4;
+  const Scalar t34 = t33 - t22;
+  const Scalar t35 = c4*Scalar(10)*t0;
+  const Scalar t36 = t28*Scalar(0.001243584) + t29*Scalar(0.00024216);
   // Link 5, inward
-  const Scalar t39 = t35 - t36*Scalar(16.054);
-  const Scalar t40 = t31*Scalar(4e-05) - t38;
-  const Scalar t41 = t31*c5;
-  const Scalar t42 = t41 - t34*s5;
-  const Scalar t43 = t31*s5;
-  const Scalar t44 = t34*c5 + t43;
-  const Scalar t45 = t37*s5;
-  const Scalar t46 = t39*c5 + t45;
+  const Scalar t37 = t33 - t34*Scalar(16.054);
+  const Scalar t38 = t29*Scalar(4e-05) - t36;
+  const Scalar t39 = t29*c5;
+  const Scalar t40 = t39 - t32*s5;
+  const Scalar t41 = t29*s5;
+  const Scalar t42 = t32*c5 + t41;
+  const Scalar t43 = t35*s5;
+  const Scalar t44 = t37*c5 + t43;
   // Link 4, inward
-  const Scalar t47 = t37*c5;
-  const Scalar t48 = t26 - t47;
-  const Scalar t49 = t39*s5 + t48;
-  const Scalar t50 = -t49*Scalar(4e-05);
-  const Scalar t51 = t42*c4 - t35*s4;
+  const Scalar t45 = t35*c5;
+  const Scalar t46 = t24 - t45;
+  const Scalar t47 = t37*s5 + t46;
+  const Scalar t48 = -t47*Scalar(4e-05);
+  const Scalar t49 = t40*c4 - t33*s4;
+  const Scalar t50 = t49*Scalar(0.001243584);
+  const Scalar t51 = t40*s4 + t33*c4;
   const Scalar t52 = t51*Scalar(0.001243584);
-  const Scalar t53 = t42*s4 + t35*c4;
-  const Scalar t54 = t53*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t55 = t52 + Scalar(0.010956925);
-  const Scalar t56 = t44*Scalar(0.001243584) + Scalar(0.384876294);
-  const Scalar t57 = t44*Scalar(5.8464e-05) - t52;
-  const Scalar t58 = t40*c4;
-  const Scalar t59 = t22 - t58;
-  const Scalar t60 = t57 - t46*(s4*Scalar(4e-05)) - t59;
-  const Scalar t61 = t55*s3 + t56*c3;
-  const Scalar t62 = t60 + t61;
+  const Scalar t53 = t50 + Scalar(0.010956925);
+  const Scalar t54 = t42*Scalar(0.001243584) + Scalar(0.384876294);
+  const Scalar t55 = t42*Scalar(5.8464e-05) - t50;
+  const Scalar t56 = t20 - t38*c4;
+  const Scalar t57 = t55 - t44*(s4*Scalar(4e-05)) - t56;
+  const Scalar t58 = t53*s3 + t54*c3;
+  const Scalar t59 = t57 + t58;
   // Link 5, outward
-  const Scalar t63 = c4*c5;
-  const Scalar t64 = s5*Scalar(21.27093596059113) + t63;
-  const Scalar t65 = t35 - s4*Scalar(0.09104273078360534);
-  const Scalar t66 = t31*Scalar(0.00024216) + t64*Scalar(5.8464e-05);
+  const Scalar t60 = c4*c5;
+  const Scalar t61 = s5*Scalar(21.27093596059113) + t60;
+  const Scalar t62 = t33 - s4*Scalar(0.09104273078360534);
+  const Scalar t63 = t29*Scalar(0.00024216) + t61*Scalar(5.8464e-05);
   // Link 5, inward
-  const Scalar t67 = t35 - t65*Scalar(16.054);
-  const Scalar t68 = t31*Scalar(4e-05) - t66;
-  const Scalar t69 = t67*c5 + t45;
-  const Scalar t70 = t69*Scalar(4e-05);
+  const Scalar t64 = t33 - t62*Scalar(16.054);
+  const Scalar t65 = t29*Scalar(4e-05) - t63;
+  const Scalar t66 = t64*c5 + t43;
+  const Scalar t67 = t66*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t71 = t67*s5 + t48;
-  const Scalar t72 = -t71*Scalar(4e-05);
-  const Scalar t73 = t68*c4;
-  const Scalar t74 = t57 + t73 - t70*s4;
+  const Scalar t68 = t64*s5 + t46;
+  const Scalar t69 = -t68*Scalar(4e-05);
+  const Scalar t70 = t65*c4;
+  const Scalar t71 = t55 + t70 - t67*s4;
   // Link 3, inward
-  const Scalar t75 = t61 + t74;
-  const Scalar t76 = c5*s5;
-  const Scalar t77 = (s5*s5);
+  const Scalar t72 = t58 + t71;
+  const Scalar t73 = c5*s5;
+  const Scalar t74 = (s5*s5);
   // Link 5, inward
-  const Scalar t78 = -t76*Scalar(0.00020216);
+  const Scalar t75 = -t73*Scalar(0.00020216);
   // Link 4, inward
-  const Scalar t79 = t78*c4;
-  const Scalar t80 = t79 - t2;
-  const Scalar t81 = t2*s3;
+  const Scalar t76 = t75*c4;
+  const Scalar t77 = t76 - t2;
+  const Scalar t78 = t2*s3;
   // Link 3, inward
-  const Scalar t82 = t80 + t81;
+  const Scalar t79 = t77 + t78;
   // Link 4, inward
-  const Scalar t83 = t2 + c5*Scalar(5.8464e-05);
+  const Scalar t80 = t2 + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t84 = c3*Scalar(0.001243584)*c5 - t81;
-  const Scalar t85 = t84 + t83;
+  const Scalar t81 = c3*Scalar(0.001243584)*c5 - t78;
+  const Scalar t82 = t81 + t80;
   // Link 3, outward
-  const Scalar t86 = t12 + Scalar(1);
-  const Scalar t87 = t18 - t86*c3;
-  const Scalar t88 = t86*s3 + t20;
-  const Scalar t89 = Scalar(0.17374942102825383) - s2;
+  const Scalar t83 = t12 + Scalar(1);
+  const Scalar t84 = t16 - t83*c3;
+  const Scalar t85 = t83*s3 + t18;
+  const Scalar t86 = Scalar(0.17374942102825383) - s2;
   // Link 5, outward
-  const Scalar t90 = c4*Scalar(0.18805002315886984) + t27;
-  const Scalar t91 = s4*Scalar(0.18805002315886984) + t23;
-  const Scalar t92 = t90*c5 + (s5*Scalar(4) - t29);
+  const Scalar t87 = c4*Scalar(0.18805002315886984) + t25;
+  const Scalar t88 = t87*c5 + (s5*Scalar(4) - t27);
   // Link 5, inward
-  const Scalar t93 = t35*Scalar(0.00240864) - t91*Scalar(0.001243584);
-  const Scalar t94 = t92*Scalar(0.001243584) + t31*Scalar(0.00080864);
-  const Scalar t95 = t93*c5 - t45*Scalar(0.00016);
+  const Scalar t89 = t33*Scalar(0.00240864) - (t21*Scalar(0.001243584) + s4*Scalar(0.000233856));
+  const Scalar t90 = t88*Scalar(0.001243584) + t29*Scalar(0.00080864);
+  const Scalar t91 = t89*c5 - t43*Scalar(0.00016);
   // Link 4, inward
-  const Scalar t96 = t25*Scalar(0.0012) - t47*Scalar(0.00016) - t93*s5;
+  const Scalar t92 = t23*Scalar(0.0012) - t45*Scalar(0.00016) - t89*s5;
   // Link 3, inward
-  const Scalar t97 = t94*c4 + t22 - t95*s4 - t57*Scalar(4);
+  const Scalar t93 = t90*c4 + t20 - t91*s4 - t55*Scalar(4);
   // Link 5, outward
-  const Scalar t98 = t0 - s5;
-  const Scalar t99 = t1 + c5;
-  const Scalar t100 = t98*t99;
-  const Scalar t101 = s4 - t100;
-  const Scalar t102 = (t98*t98) + t33;
-  const Scalar t103 = t99*c4;
-  const Scalar t104 = t103 - t63;
+  const Scalar t94 = t0 - s5;
+  const Scalar t95 = t1 + c5;
+  const Scalar t96 = t94*t95;
+  const Scalar t97 = s4 - t96;
+  const Scalar t98 = (t94*t94) + t31;
+  const Scalar t99 = t95*c4;
+  const Scalar t100 = t99 - t60;
   // Link 5, inward
-  const Scalar t105 = t103*Scalar(0.00060216) - t63*Scalar(0.00024216);
-  const Scalar t106 = t105 - t24*Scalar(0.00064216);
-  const Scalar t107 = t2*Scalar(0.03216509700993258) + t98*(c4*Scalar(0.0004));
-  const Scalar t108 = s4 - t100*Scalar(0.3148125077862215);
-  const Scalar t109 = t108 - t30*Scalar(1.936564096175408);
-  const Scalar t110 = t101*c5 + t102*s5;
-  const Scalar t111 = t102*c5 - t101*s5;
+  const Scalar t101 = t99*Scalar(0.00060216) - t60*Scalar(0.00024216);
+  const Scalar t102 = t101 - t22*Scalar(0.00064216);
+  const Scalar t103 = t2*Scalar(0.03216509700993258) + t94*(c4*Scalar(0.0004));
+  const Scalar t104 = s4 - t96*Scalar(0.3148125077862215);
+  const Scalar t105 = t104 - t28*Scalar(1.936564096175408);
+  const Scalar t106 = t97*c5 + t98*s5;
+  const Scalar t107 = t98*c5 - t97*s5;
   // Link 4, inward
-  const Scalar t112 = t107*s5 + c4*Scalar(0.0019);
-  const Scalar t113 = t112 - t106*c5;
-  const Scalar t114 = t109*Scalar(0.49396923076923077) + s4;
-  const Scalar t115 = t26*Scalar(4e-05) - t107*c5;
-  const Scalar t116 = t106*s5 - t115;
-  const Scalar t117 = t110*c4 + t104*s4;
-  const Scalar t118 = t104*c4 - t110*s4;
+  const Scalar t108 = t103*s5 + c4*Scalar(0.0019);
+  const Scalar t109 = t108 - t102*c5;
+  const Scalar t110 = t105*Scalar(0.00064216) + s4*Scalar(0.0013);
+  const Scalar t111 = t24*Scalar(4e-05) - t103*c5;
+  const Scalar t112 = t102*s5 - t111;
+  const Scalar t113 = t106*c4 + t100*s4;
+  const Scalar t114 = t100*c4 - t106*s4;
   // Link 3, inward
-  const Scalar t119 = Scalar(1) - t117*Scalar(0.11349753694581281);
-  const Scalar t120 = t111*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t121 = t117*Scalar(0.001243584) + t111*Scalar(5.8464e-05);
-  const Scalar t122 = t114*(c4*Scalar(0.0013)) - (t113*s4 + t22) + t121;
-  const Scalar t123 = t119*s3 + t120*c3;
+  const Scalar t115 = Scalar(1) - t113*Scalar(0.11349753694581281);
+  const Scalar t116 = t107*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t117 = t113*Scalar(0.001243584) + t107*Scalar(5.8464e-05);
+  const Scalar t118 = t110*c4 - (t109*s4 + t20) + t117;
+  const Scalar t119 = t115*s3 + t116*c3;
   // Link 5, outward
-  const Scalar t124 = c4 + Scalar(1);
-  const Scalar t125 = (t124*t124) + t32;
-  const Scalar t126 = t1*t124;
-  const Scalar t127 = t126 + t1;
+  const Scalar t120 = c4 + Scalar(1);
+  const Scalar t121 = (t120*t120) + t30;
+  const Scalar t122 = t1*t120;
+  const Scalar t123 = t122 + t1;
   // Link 5, inward
-  const Scalar t128 = t24 - t126;
-  const Scalar t129 = t1*Scalar(6.054) - t126 - t128*Scalar(16.054);
-  const Scalar t130 = t0*Scalar(10)*t124 + t0;
-  const Scalar t131 = t41 - t125*s5;
-  const Scalar t132 = t125*c5 + t43;
-  const Scalar t133 = t130*s5;
-  const Scalar t134 = t129*c5 - t133;
+  const Scalar t124 = t122*Scalar(15.054) + t1*Scalar(6.054) - t22*Scalar(16.054);
+  const Scalar t125 = t0*Scalar(10)*t120 + t0;
+  const Scalar t126 = t39 - t121*s5;
+  const Scalar t127 = t121*c5 + t41;
+  const Scalar t128 = t125*s5;
+  const Scalar t129 = t124*c5 - t128;
   // Link 4, inward
-  const Scalar t135 = t130*c5;
-  const Scalar t136 = t26 - t135;
-  const Scalar t137 = t129*s5 - t136;
-  const Scalar t138 = t131*c4 - t127*s4;
-  const Scalar t139 = t131*s4 + t127*c4;
-  const Scalar t140 = t139*Scalar(31.0896);
+  const Scalar t130 = t24 - t125*c5;
+  const Scalar t131 = t124*s5 - t130;
+  const Scalar t132 = t126*c4 - t123*s4;
+  const Scalar t133 = t126*s4 + t123*c4;
+  const Scalar t134 = t133*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t141 = t138*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t142 = t132*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t143 = t132*Scalar(5.8464e-05) - t138*Scalar(0.001243584);
-  const Scalar t144 = t134*(s4*Scalar(4e-05)) + t143 - t59;
-  const Scalar t145 = t141*s3 + t142*c3;
+  const Scalar t135 = t132*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t136 = t127*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t137 = t127*Scalar(5.8464e-05) - t132*Scalar(0.001243584);
+  const Scalar t138 = t137 + t129*(s4*Scalar(4e-05)) - t56;
+  const Scalar t139 = t135*s3 + t136*c3;
   // Link 6, outward
-  const Scalar t146 = t1 + Scalar(1);
-  const Scalar t147 = t146*(c4*Scalar(0.062289772019434406));
-  const Scalar t148 = t0*Scalar(4e-05)*t146;
+  const Scalar t140 = t1 + Scalar(1);
+  const Scalar t141 = t140*(c4*Scalar(0.062289772019434406));
+  const Scalar t142 = t0*Scalar(4e-05)*t140;
   // Link 5, inward
-  const Scalar t149 = t36 - t147;
-  const Scalar t150 = t149*Scalar(16.054);
-  const Scalar t151 = t38 - t148;
-  const Scalar t152 = t150*c5 - t45;
-  const Scalar t153 = t152*Scalar(4e-05);
+  const Scalar t143 = t34 - t141;
+  const Scalar t144 = t143*Scalar(16.054);
+  const Scalar t145 = t36 - t142;
+  const Scalar t146 = t144*c5 - t43;
+  const Scalar t147 = t146*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t154 = t150*s5 - t48;
-  const Scalar t155 = t154*Scalar(4e-05);
-  // Link 3, inward
-  const Scalar t156 = t151*c4 + t22 - t57 - t153*s4;
+  const Scalar t148 = t144*s5 - t46;
+  const Scalar t149 = t148*Scalar(4e-05);
   // Link 5, inward
-  const Scalar t157 = t105 - s4*Scalar(5.8464e-05);
-  const Scalar t158 = t108 - t64*Scalar(0.09104273078360534);
+  const Scalar t150 = t101 - s4*Scalar(5.8464e-05);
+  const Scalar t151 = t104 - t61*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t159 = t112 - t157*c5;
-  const Scalar t160 = t158*Scalar(0.49396923076923077) + s4;
-  const Scalar t161 = t157*s5 - t115;
-  const Scalar t162 = t121 + (t160*(c4*Scalar(0.0013)) - t159*s4);
+  const Scalar t152 = t108 - t150*c5;
+  const Scalar t153 = t151*Scalar(0.00064216) + s4*Scalar(0.0013);
+  const Scalar t154 = t150*s5 - t111;
+  const Scalar t155 = t117 + (t153*c4 - t152*s4);
   // Link 5, inward
-  const Scalar t163 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t126*Scalar(15.054);
-  const Scalar t164 = t133 + t163*c5;
+  const Scalar t156 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t122*Scalar(15.054);
+  const Scalar t157 = t128 + t156*c5;
   // Link 4, inward
-  const Scalar t165 = t136 + t163*s5;
-  const Scalar t166 = -t165*Scalar(4e-05);
-  const Scalar t167 = t143 + (t73 - t164*(s4*Scalar(4e-05)));
+  const Scalar t158 = t130 + t156*s5;
+  const Scalar t159 = -t158*Scalar(4e-05);
+  const Scalar t160 = t137 + (t70 - t157*(s4*Scalar(4e-05)));
   // Link 5, inward
-  const Scalar t168 = t65 - t147;
-  const Scalar t169 = t168*Scalar(16.054);
-  const Scalar t170 = t66 - t148;
-  const Scalar t171 = t169*c5 - t45;
-  const Scalar t172 = t171*Scalar(4e-05);
+  const Scalar t161 = t62 - t141;
+  const Scalar t162 = t161*Scalar(16.054);
+  const Scalar t163 = t63 - t142;
+  const Scalar t164 = t162*c5 - t43;
+  const Scalar t165 = t164*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t173 = t169*s5 - t48;
-  const Scalar t174 = t173*Scalar(4e-05);
-  const Scalar t175 = t170*c4 - t172*s4 - t57;
+  const Scalar t166 = t162*s5 - t46;
+  const Scalar t167 = t166*Scalar(4e-05);
   // Link 5, outward
-  const Scalar t176 = t77 + Scalar(1);
+  const Scalar t168 = t74 + Scalar(1);
   // Link 5, inward
-  const Scalar t177 = t176*s5 + t76*c5;
-  const Scalar t178 = t176*c5 - t76*s5;
-  const Scalar t179 = (c5*c5)*Scalar(0.00084432) + t77*Scalar(0.00044);
+  const Scalar t169 = t168*s5 + t73*c5;
+  const Scalar t170 = t168*c5 - t73*s5;
+  const Scalar t171 = (c5*c5)*Scalar(0.00084432) + t74*Scalar(0.00044);
   // Link 4, inward
-  const Scalar t180 = t177*c4 + t0*Scalar(2);
-  const Scalar t181 = t63*Scalar(5.7554148617127625) - t177*(s4*Scalar(2.8777074308563813));
-  const Scalar t182 = t79 - t179*s4 - t178*Scalar(5.8464e-05) - t180*Scalar(0.001243584);
+  const Scalar t172 = t169*c4 + t0*Scalar(2);
+  const Scalar t173 = t60*Scalar(5.7554148617127625) - t169*(s4*Scalar(2.8777074308563813));
+  const Scalar t174 = t76 - t171*s4 - t170*Scalar(5.8464e-05) - t172*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t183 = t178*c3 - t180*s3;
+  const Scalar t175 = t170*c3 - t172*s3;
   // Link 5, inward
-  const Scalar t184 = t76 + s5;
-  const Scalar t185 = t76*Scalar(0.00024216) - t184*Scalar(4e-05);
-  // Link 4, inward
-  const Scalar t186 = t185*c4 + t2;
+  const Scalar t176 = t73*Scalar(0.00020216) - s5*Scalar(4e-05);
   // Link 3, outward
-  const Scalar t187 = c23*s23;
-  const Scalar t188 = (c23*c23);
-  const Scalar t189 = t188 - t187*Scalar(35.12630541871921);
-  const Scalar t190 = (s23*s23);
-  const Scalar t191 = t187 - t190*Scalar(35.12630541871921);
-  const Scalar t192 = t188*Scalar(3.809634089856415) + Scalar(107.54727183688436);
-  const Scalar t193 = t187 + Scalar(0.8036809249408984);
-  const Scalar t194 = t188 - t190;
-  const Scalar t195 = t19*Scalar(35.12630541871921) + t21;
-  const Scalar t196 = t187*Scalar(0.3251198455) - t194*Scalar(0.011273199);
-  const Scalar t197 = t195*Scalar(0.010956925) - t196;
+  const Scalar t177 = c23*s23;
+  const Scalar t178 = (c23*c23);
+  const Scalar t179 = t178 - t177*Scalar(35.12630541871921);
+  const Scalar t180 = (s23*s23);
+  const Scalar t181 = t177 - t180*Scalar(35.12630541871921);
+  const Scalar t182 = t178*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t183 = t177 + Scalar(0.8036809249408984);
+  const Scalar t184 = t178 - t180;
+  const Scalar t185 = t177*Scalar(0.3251198455) - t184*Scalar(0.011273199);
+  const Scalar t186 = t17*Scalar(0.384876294) - t185 + t19*Scalar(0.010956925);
   // Link 4, outward
-  const Scalar t198 = t19 - t187;
-  const Scalar t199 = t198*Scalar(21.27093596059113) + t188;
-  const Scalar t200 = t199*(s4*Scalar(0.13528823725424857)) + c4;
-  const Scalar t201 = c23*Scalar(40)*t4;
-  const Scalar t202 = c23*Scalar(1.045365652822809)*t3;
-  const Scalar t203 = t3*Scalar(0.0003)*t4;
+  const Scalar t187 = t17 - t177;
+  const Scalar t188 = t187*Scalar(21.27093596059113) + t178;
+  const Scalar t189 = t188*(s4*Scalar(0.13528823725424857)) + c4;
+  const Scalar t190 = c23*Scalar(40)*t4;
+  const Scalar t191 = c23*Scalar(1.045365652822809)*t3;
+  const Scalar t192 = t3*Scalar(0.0003)*t4;
   // Link 5, outward
-  const Scalar t204 = t199*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t205 = t21 - t190;
-  const Scalar t206 = t205*Scalar(21.27093596059113) + t187;
-  const Scalar t207 = t204*c5 - t206*s5;
-  const Scalar t208 = t10*t7;
-  const Scalar t209 = (t7*t7);
-  const Scalar t210 = (t4*t4);
-  const Scalar t211 = t209 + t210;
-  const Scalar t212 = t10*t4;
-  const Scalar t213 = t212*Scalar(16.054) - t200*Scalar(10.8036);
-  const Scalar t214 = t7*t4;
-  const Scalar t215 = t208*Scalar(6.054) - t207*Scalar(1.4616);
+  const Scalar t193 = t188*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t194 = t19 - t180;
+  const Scalar t195 = t194*Scalar(21.27093596059113) + t177;
+  const Scalar t196 = t193*c5 - t195*s5;
+  const Scalar t197 = t10*t7;
+  const Scalar t198 = (t7*t7);
+  const Scalar t199 = (t4*t4);
+  const Scalar t200 = t198 + t199;
+  const Scalar t201 = t10*t4;
+  const Scalar t202 = t201*Scalar(16.054) - t189*Scalar(10.8036);
+  const Scalar t203 = t7*t4;
+  const Scalar t204 = t197*Scalar(6.054) - t196*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t216 = t212 - t213;
-  const Scalar t217 = t215 - t208;
-  const Scalar t218 = -t217*Scalar(4e-05);
-  const Scalar t219 = t208*c5;
-  const Scalar t220 = t211*s5 + t219;
-  const Scalar t221 = t208*s5;
-  const Scalar t222 = t211*c5 - t221;
+  const Scalar t205 = t201 - t202;
+  const Scalar t206 = t204 - t197;
+  const Scalar t207 = -t206*Scalar(4e-05);
+  const Scalar t208 = t197*c5;
+  const Scalar t209 = t200*s5 + t208;
+  const Scalar t210 = t197*s5;
+  const Scalar t211 = t200*c5 - t210;
   // Link 4, inward
-  const Scalar t223 = t201 - t214*(s5*Scalar(10));
-  const Scalar t224 = t216*c5 + t223;
-  const Scalar t225 = t224*Scalar(0.03216509700993258);
-  const Scalar t226 = t218 + t202*Scalar(0.001243584);
-  const Scalar t227 = t214*(c5*Scalar(0.0004));
-  const Scalar t228 = t203 - t227;
-  const Scalar t229 = t216*(s5*Scalar(4e-05)) - t228;
-  const Scalar t230 = t220*c4 + t212*s4;
-  const Scalar t231 = t212*c4 - t220*s4;
+  const Scalar t212 = t190 - t203*(s5*Scalar(10));
+  const Scalar t213 = t205*c5 + t212;
+  const Scalar t214 = t213*Scalar(0.03216509700993258);
+  const Scalar t215 = t207 + t191*Scalar(0.001243584);
+  const Scalar t216 = t192 - t203*(c5*Scalar(0.0004));
+  const Scalar t217 = t205*(s5*Scalar(4e-05)) - t216;
+  const Scalar t218 = t209*c4 + t201*s4;
+  const Scalar t219 = t201*c4 - t209*s4;
   // Link 3, inward
-  const Scalar t232 = t189 - t230*Scalar(0.11349753694581281);
-  const Scalar t233 = t191 - t222*Scalar(0.11349753694581281);
-  const Scalar t234 = t226*c4;
-  const Scalar t235 = t234 + t197;
-  const Scalar t236 = t230 + t222*Scalar(0.04701250578971746);
-  const Scalar t237 = t225*s4 - t236;
-  const Scalar t238 = t235 + t237*Scalar(0.001243584);
-  const Scalar t239 = t233*c3 - t232*s3;
-  const Scalar t240 = t232*c3 + t233*s3;
-  const Scalar t241 = t226*(s4*Scalar(804.1274252483146));
-  const Scalar t242 = t192 - t231;
-  const Scalar t243 = t225*c4 + t242 - t241;
+  const Scalar t220 = t179 - t218*Scalar(0.11349753694581281);
+  const Scalar t221 = t181 - t211*Scalar(0.11349753694581281);
+  const Scalar t222 = t215*c4 + t186;
+  const Scalar t223 = t218 + t211*Scalar(0.04701250578971746);
+  const Scalar t224 = t214*s4 - t223;
+  const Scalar t225 = t222 + t224*Scalar(0.001243584);
+  const Scalar t226 = t221*c3 - t220*s3;
+  const Scalar t227 = t220*c3 + t221*s3;
+  const Scalar t228 = t215*(s4*Scalar(804.1274252483146));
+  const Scalar t229 = t182 - t219;
+  const Scalar t230 = t214*c4 + t229 - t228;
   // Link 2, inward
-  const Scalar t244 = t239*Scalar(0.00380751875) + t13;
-  const Scalar t245 = t15 - t231*Scalar(0.001243584) - t240*Scalar(0.00380751875);
-  const Scalar t246 = t238 + (t239*Scalar(0.010956925) - t17);
-  const Scalar t247 = t245*c2;
-  const Scalar t248 = t244*s2;
-  const Scalar t249 = t247 - t248;
-  const Scalar t250 = t193*(c23*Scalar(0.0047376));
-  const Scalar t251 = t231*(c23*Scalar(5.8464e-05));
-  const Scalar t252 = t250 - t251;
-  const Scalar t253 = t249 + t252;
-  const Scalar t254 = t253 - (t243*(s23*Scalar(0.001243584)) + t229*c23);
+  const Scalar t231 = t226*Scalar(0.00380751875) + t13;
+  const Scalar t232 = t15 - t219*Scalar(0.001243584) - t227*Scalar(0.00380751875);
+  const Scalar t233 = t183*(c23*Scalar(0.0047376));
+  const Scalar t234 = t233 - t219*(c23*Scalar(5.8464e-05)) - t231*s2 + t232*c2;
+  const Scalar t235 = t234 - (t230*(s23*Scalar(0.001243584)) + t217*c23);
   // Link 3, inward
-  const Scalar t255 = t55*c3 - t56*s3;
-  const Scalar t256 = t255*Scalar(0.34749884205650766) + t54;
-  const Scalar t257 = t40*(s4*Scalar(25000));
-  const Scalar t258 = t46*c4 + t257;
-  const Scalar t259 = t54 + Scalar(0.0047376) - t258*Scalar(4e-05);
+  const Scalar t236 = t53*c3 - t54*s3;
+  const Scalar t237 = t236*Scalar(0.34749884205650766) + t52;
+  const Scalar t238 = t38*(s4*Scalar(25000));
+  const Scalar t239 = t44*c4 + t238;
+  const Scalar t240 = t52 + Scalar(0.0047376) - t239*Scalar(4e-05);
   // Link 2, inward
-  const Scalar t260 = t61 + Scalar(0.06834842919026991);
-  const Scalar t261 = t256 + Scalar(0.6903913435);
-  const Scalar t262 = t54*(c23*Scalar(0.04701250578971746));
-  const Scalar t263 = t261*c2;
-  const Scalar t264 = t260*(s2*Scalar(0.34749884205650766));
-  const Scalar t265 = t263 - t264;
-  const Scalar t266 = t265 + t262;
-  const Scalar t267 = t266 - (t259*s23 + t50*c23);
+  const Scalar t241 = t58 + Scalar(0.06834842919026991);
+  const Scalar t242 = t237 + Scalar(0.6903913435);
+  const Scalar t243 = t52*(c23*Scalar(0.04701250578971746));
+  const Scalar t244 = t242*c2 + (t243 - t241*(s2*Scalar(0.34749884205650766)));
+  const Scalar t245 = t244 - (t240*s23 + t48*c23);
   // Link 3, inward
-  const Scalar t268 = t68*s4;
-  const Scalar t269 = t54 + (Scalar(0.0047376) - t268) - t70*c4;
+  const Scalar t246 = t65*s4;
+  const Scalar t247 = t52 + (Scalar(0.0047376) - t246) - t67*c4;
   // Link 2, inward
-  const Scalar t270 = t256*c2;
-  const Scalar t271 = t61*(s2*Scalar(0.34749884205650766));
-  const Scalar t272 = t262 - t271;
-  const Scalar t273 = t270 + t272;
-  const Scalar t274 = t273 - (t269*s23 + t72*c23);
+  const Scalar t248 = t243 - t58*(s2*Scalar(0.34749884205650766));
+  const Scalar t249 = t237*c2;
+  const Scalar t250 = t249 + t248;
+  const Scalar t251 = t250 - (t247*s23 + t69*c23);
   // Link 3, inward
-  const Scalar t275 = t2*(c3*Scalar(804.1274252483146));
-  const Scalar t276 = t275 + t1*Scalar(2.8777074308563813);
-  const Scalar t277 = t78*s4;
-  const Scalar t278 = t277 - t1*Scalar(0.001243584);
+  const Scalar t252 = t2*(c3*Scalar(804.1274252483146));
+  const Scalar t253 = t252 + t1*Scalar(2.8777074308563813);
+  const Scalar t254 = t75*s4;
+  const Scalar t255 = t254 - t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t279 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t280 = t81*(s2*Scalar(0.34749884205650766));
-  const Scalar t281 = t276*(c2*Scalar(0.000432144));
-  const Scalar t282 = t278*s23 + (t279 - t280) + t281;
+  const Scalar t256 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t257 = t255*s23;
+  const Scalar t258 = t253*(c2*Scalar(0.000432144)) + (t256 - t78*(s2*Scalar(0.34749884205650766)))
+      + t257;
   // Link 3, inward
-  const Scalar t283 = t275 + c5*s3;
-  const Scalar t284 = t283*Scalar(0.34749884205650766) + t1;
+  const Scalar t259 = t252 + c5*s3;
+  const Scalar t260 = t259*Scalar(0.34749884205650766) + t1;
   // Link 2, inward
-  const Scalar t285 = t84*(s2*Scalar(0.34749884205650766));
-  const Scalar t286 = t284*(c2*Scalar(0.001243584));
-  const Scalar t287 = t286 + (t285 + (t279 - s23*Scalar(0.001243584)*t1));
+  const Scalar t261 = t1*s23;
+  const Scalar t262 = t260*c2 - t261;
+  const Scalar t263 = t262*Scalar(0.001243584) + (t81*(s2*Scalar(0.34749884205650766)) + t256);
   // Link 4, outward
-  const Scalar t288 = t3 - s4;
-  const Scalar t289 = t4 + c4;
-  const Scalar t290 = c23*c4;
-  const Scalar t291 = c23*s4;
-  const Scalar t292 = Scalar(0.04701250578971746) - t187 + t188*Scalar(0.04701250578971746) - t87;
-  const Scalar t293 = t289*(c23*Scalar(2.4915908807773763)) - t290*Scalar(0.4671732901457581);
-  const Scalar t294 = t288*(c23*Scalar(2.0244175906316184));
-  const Scalar t295 = s23*Scalar(52.998470065008426) - t288*Scalar(9.937213137189081)*t289;
+  const Scalar t264 = t3 - s4;
+  const Scalar t265 = t4 + c4;
+  const Scalar t266 = c23*c4;
+  const Scalar t267 = c23*s4;
+  const Scalar t268 = Scalar(0.04701250578971746) - t177 + t178*Scalar(0.04701250578971746) - t84;
+  const Scalar t269 = t264*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t296 = t288*c5 + t6;
-  const Scalar t297 = t9 - t288*s5;
-  const Scalar t298 = t290*c5 - s23*s5;
-  const Scalar t299 = t291*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t300 = t292*c4 + (t299 - s4*Scalar(2)*t89);
-  const Scalar t301 = t190 + Scalar(1) - t187*Scalar(0.04701250578971746) - t88;
-  const Scalar t302 = t296*t297;
-  const Scalar t303 = t291 - t302;
-  const Scalar t304 = (t296*t296) + (t289*t289);
-  const Scalar t305 = t297*t289;
-  const Scalar t306 = t305 + t298;
-  const Scalar t307 = t3*Scalar(0.04701250578971746) + t290;
-  const Scalar t308 = t307 - t89*c4 - t292*(s4*Scalar(0.5));
-  const Scalar t309 = t300*c5 + t301*s5;
+  const Scalar t270 = t264*c5 + t6;
+  const Scalar t271 = t9 - t264*s5;
+  const Scalar t272 = t266*c5 - s23*s5;
+  const Scalar t273 = t267*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t274 = t268*c4 + (t273 - s4*Scalar(2)*t86);
+  const Scalar t275 = t180 + Scalar(1) - t177*Scalar(0.04701250578971746) - t85;
+  const Scalar t276 = t270*t271;
+  const Scalar t277 = t267 - t276;
+  const Scalar t278 = (t270*t270) + (t265*t265);
+  const Scalar t279 = t271*t265;
+  const Scalar t280 = t279 + t272;
+  const Scalar t281 = t3*Scalar(0.04701250578971746) + t266;
+  const Scalar t282 = t281 - t86*c4 - t268*(s4*Scalar(0.5));
+  const Scalar t283 = t274*c5 + t275*s5;
   // Link 6, outward
-  const Scalar t310 = t290*s5 + c5*s23;
+  const Scalar t284 = t266*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t311 = t305*Scalar(0.9377102279805656) + t298*Scalar(0.3771022798056559);
-  const Scalar t312 = t308*Scalar(3.873128192350816) + t311;
-  const Scalar t313 = t296*t289 + t310*Scalar(0.1);
-  const Scalar t314 = t291 - t302*Scalar(0.3148125077862215);
-  const Scalar t315 = t309*Scalar(1.936564096175408) + t314;
-  const Scalar t316 = t303*c5 - t304*s5;
-  const Scalar t317 = t303*s5 + t304*c5;
+  const Scalar t285 = t279*Scalar(0.9377102279805656) + t272*Scalar(0.3771022798056559);
+  const Scalar t286 = t282*Scalar(3.873128192350816) + t285;
+  const Scalar t287 = t270*t265 + t284*Scalar(0.1);
+  const Scalar t288 = t267 - t276*Scalar(0.3148125077862215);
+  const Scalar t289 = t283*Scalar(1.936564096175408) + t288;
+  const Scalar t290 = t277*c5 - t278*s5;
+  const Scalar t291 = t277*s5 + t278*c5;
   // Link 4, inward
-  const Scalar t318 = t313*(s5*Scalar(0.6228977201943441));
-  const Scalar t319 = t293 - t318;
-  const Scalar t320 = t312*c5 - t319;
-  const Scalar t321 = t315 + t294;
-  const Scalar t322 = t313*(c5*Scalar(13.249617516252107));
-  const Scalar t323 = t322 + t295;
-  const Scalar t324 = t323 - t312*(s5*Scalar(21.27093596059113));
-  const Scalar t325 = t316*c4 - t306*s4;
-  const Scalar t326 = t316*s4 + t306*c4;
-  const Scalar t327 = t326*Scalar(1.936564096175408);
+  const Scalar t292 = t265*(c23*Scalar(2.4915908807773763)) - t266*Scalar(0.4671732901457581)
+      - t287*(s5*Scalar(0.6228977201943441));
+  const Scalar t293 = t286*c5 - t292;
+  const Scalar t294 = t289 + t269;
+  const Scalar t295 = t287*(c5*Scalar(13.249617516252107))
+      + (s23*Scalar(52.998470065008426) - t264*Scalar(9.937213137189081)*t265);
+  const Scalar t296 = t295 - t286*(s5*Scalar(21.27093596059113));
+  const Scalar t297 = t290*c4 - t280*s4;
+  const Scalar t298 = t290*s4 + t280*c4;
+  const Scalar t299 = t298*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t328 = t325*Scalar(0.11349753694581281) + (t189 + Scalar(1));
-  const Scalar t329 = t317*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t191);
-  const Scalar t330 = t317*Scalar(5.8464e-05) - t325*Scalar(0.001243584);
-  const Scalar t331 = t321*c4 - t320*s4;
-  const Scalar t332 = t331*Scalar(0.00064216)
-      + (t88*Scalar(0.010956925) - (t87*Scalar(0.384876294) + t196) - t330);
-  const Scalar t333 = t328*s3 + t329*c3;
-  const Scalar t334 = t333*Scalar(0.010956925);
-  const Scalar t335 = t328*c3 - t329*s3;
-  const Scalar t336 = t335*Scalar(0.004946418900510407)
-      + (t327*Scalar(0.0008342420798720328) + (s23*Scalar(0.028468692852254496) + c23));
-  const Scalar t337 = t327 - t187*Scalar(156.92846986248995);
-  const Scalar t338 = s23*Scalar(1.4871654886957997) + c23;
-  const Scalar t339 = t337 + t338*Scalar(746.8278746729787);
-  const Scalar t340 = t339 + (t324 - t89*Scalar(725.8753270213031));
-  const Scalar t341 = s23*Scalar(0.03297366185967152) + c23;
-  const Scalar t342 = t327 + t341*Scalar(1064.7968045346954);
-  const Scalar t343 = t320*c4 + t342 + t321*s4;
-  const Scalar t344 = t343 + (t190*Scalar(7.377600597981812) - t89*Scalar(1198.6928304472406));
+  const Scalar t300 = t297*Scalar(0.11349753694581281) + (t179 + Scalar(1));
+  const Scalar t301 = t291*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t181);
+  const Scalar t302 = t291*Scalar(5.8464e-05) - t297*Scalar(0.001243584);
+  const Scalar t303 = t294*c4 - t293*s4;
+  const Scalar t304 = t303*Scalar(0.00064216)
+      + (t85*Scalar(0.010956925) - (t84*Scalar(0.384876294) + t185) - t302);
+  const Scalar t305 = t300*s3 + t301*c3;
+  const Scalar t306 = t305*Scalar(0.010956925);
+  const Scalar t307 = t300*c3 - t301*s3;
+  const Scalar t308 = t307*Scalar(0.004946418900510407)
+      + (t299*Scalar(0.0008342420798720328) + (s23*Scalar(0.028468692852254496) + c23));
+  const Scalar t309 = t299
+      + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t177*Scalar(156.92846986248995));
+  const Scalar t310 = t296 - t86*Scalar(725.8753270213031) + t309;
+  const Scalar t311 = t299 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
+  const Scalar t312 = t293*c4 + (t180*Scalar(7.377600597981812) - t86*Scalar(1198.6928304472406))
+      + t311 + t294*s4;
   // Link 2, inward
-  const Scalar t345 = t336*Scalar(54.21403735632184)
+  const Scalar t313 = t308*Scalar(54.21403735632184)
       + (s2*Scalar(235.94033158665766) + c2 - t11*Scalar(1.6727941176470589) + t12*Scalar(48.62458752394636));
-  const Scalar t346 = t334*Scalar(2.37601496898868)
-      + (s2*Scalar(0.09708121827411167) + c2 - t11*Scalar(4.720534194900884) + t14*Scalar(22.875379037489317));
+  const Scalar t314 = t306*Scalar(2.37601496898868)
+      + (s2*Scalar(0.09708121827411167) + c2 - t11*Scalar(4.720534194900884) + t14*Scalar(0.16239689086294415));
   // Link 4, outward
-  const Scalar t347 = t199*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
+  const Scalar t315 = t188*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t348 = t347*c4 + (t299*Scalar(2.8777074308563813) - s4);
-  const Scalar t349 = Scalar(21.27093596059113) - t206;
-  const Scalar t350 = t347*s4 + c4;
-  const Scalar t351 = t348*(c5*Scalar(7.391625615763547)) + t349*s5;
+  const Scalar t316 = t315*c4 + (t273*Scalar(2.8777074308563813) - s4);
+  const Scalar t317 = Scalar(21.27093596059113) - t195;
+  const Scalar t318 = t315*s4 + c4;
   // Link 5, inward
-  const Scalar t352 = t311 + t307*Scalar(3.873128192350816) - t350*Scalar(0.6729537809891616);
-  const Scalar t353 = t351*Scalar(0.09104273078360534) + t314;
+  const Scalar t319 = t285 + t281*Scalar(3.873128192350816) - t318*Scalar(0.6729537809891616);
+  const Scalar t320 = t316*(c5*Scalar(0.6729537809891616))
+      + (t317*(s5*Scalar(0.09104273078360534)) + t288);
   // Link 4, inward
-  const Scalar t354 = t352*c5 - t319;
-  const Scalar t355 = t353 + t294;
-  const Scalar t356 = t323 - t352*(s5*Scalar(21.27093596059113));
+  const Scalar t321 = t319*c5 - t292;
+  const Scalar t322 = t320 + t269;
+  const Scalar t323 = t295 - t319*(s5*Scalar(21.27093596059113));
   // Link 3, inward
-  const Scalar t357 = t355*c4 - t354*s4;
-  const Scalar t358 = t357*Scalar(0.00064216) + (t197 - t330);
-  const Scalar t359 = Scalar(126.12041780864583) - t339 - t356;
-  const Scalar t360 = t188*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t342 - t354*c4
-      - t355*s4;
+  const Scalar t324 = t322*c4 - t321*s4;
+  const Scalar t325 = t324*Scalar(0.00064216) + (t186 - t302);
+  const Scalar t326 = Scalar(126.12041780864583) - t309 - t323;
+  const Scalar t327 = t178*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t311 - t322*s4
+      - t321*c4;
   // Link 4, outward
-  const Scalar t361 = c23 + Scalar(1);
+  const Scalar t328 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t362 = t361*s5 + t5;
-  const Scalar t363 = t361*c5 - t8;
-  const Scalar t364 = t4*c5;
-  const Scalar t365 = t362*t363;
-  const Scalar t366 = t3 - t365;
-  const Scalar t367 = (t362*t362) + t210;
-  const Scalar t368 = t363*t4;
-  const Scalar t369 = t368 - t364;
+  const Scalar t329 = t328*s5 + t5;
+  const Scalar t330 = t328*c5 - t8;
+  const Scalar t331 = t4*c5;
+  const Scalar t332 = t329*t330;
+  const Scalar t333 = t3 - t332;
+  const Scalar t334 = (t329*t329) + t199;
+  const Scalar t335 = t330*t4;
+  const Scalar t336 = t335 - t331;
   // Link 6, outward
-  const Scalar t370 = t4*s5;
+  const Scalar t337 = t4*s5;
   // Link 5, inward
-  const Scalar t371 = t368 - t364*Scalar(0.40215225189318454) - t200*Scalar(0.7176564368274213);
-  const Scalar t372 = t362*t4 - t370*Scalar(0.1);
-  const Scalar t373 = t207*Scalar(0.09104273078360534) + (t3 - t365*Scalar(0.3148125077862215));
-  const Scalar t374 = t366*c5 - t367*s5;
-  const Scalar t375 = t366*s5 + t367*c5;
+  const Scalar t338 = t335 - t331*Scalar(0.40215225189318454) - t189*Scalar(0.7176564368274213);
+  const Scalar t339 = t329*t4 - t337*Scalar(0.1);
+  const Scalar t340 = t196*Scalar(0.09104273078360534) + (t3 - t332*Scalar(0.3148125077862215));
+  const Scalar t341 = t333*c5 - t334*s5;
+  const Scalar t342 = t333*s5 + t334*c5;
   // Link 4, inward
-  const Scalar t376 = t371*(c5*Scalar(0.4842133703875251))
-      + (t372*(s5*Scalar(0.3216509700993258)) - (t361*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
-  const Scalar t377 = t373*Scalar(0.49396923076923077) + t3*t361;
-  const Scalar t378 = t372*(c5*Scalar(0.0004)) - t203 - t371*(s5*Scalar(0.00060216));
-  const Scalar t379 = t374*c4 - t369*s4;
-  const Scalar t380 = t374*s4 + t369*c4;
+  const Scalar t343 = t338*(c5*Scalar(0.4842133703875251))
+      + (t339*(s5*Scalar(0.3216509700993258)) - (t328*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
+  const Scalar t344 = t340*Scalar(0.49396923076923077) + t3*t328;
+  const Scalar t345 = t339*(c5*Scalar(0.0004)) - t192 - t338*(s5*Scalar(0.00060216));
+  const Scalar t346 = t341*c4 - t336*s4;
+  const Scalar t347 = t341*s4 + t336*c4;
   // Link 3, inward
-  const Scalar t381 = t379*Scalar(0.11349753694581281) + t189;
-  const Scalar t382 = t191 - t375*Scalar(0.11349753694581281);
-  const Scalar t383 = t376*s4 - t379;
-  const Scalar t384 = t377*(c4*Scalar(0.0013)) + (t197 - t375*Scalar(5.8464e-05))
-      - t383*Scalar(0.001243584);
-  const Scalar t385 = t382*c3 - t381*s3;
-  const Scalar t386 = t381*c3 + t382*s3;
-  const Scalar t387 = t377*(s4*Scalar(1.045365652822809)) + (t376*c4 + (t380 - t192));
+  const Scalar t348 = t346*Scalar(0.11349753694581281) + t179;
+  const Scalar t349 = t181 - t342*Scalar(0.11349753694581281);
+  const Scalar t350 = t343*s4 - t346;
+  const Scalar t351 = t344*(c4*Scalar(0.0013)) + (t186 - t342*Scalar(5.8464e-05))
+      - t350*Scalar(0.001243584);
+  const Scalar t352 = t349*c3 - t348*s3;
+  const Scalar t353 = t348*c3 + t349*s3;
+  const Scalar t354 = t344*(s4*Scalar(1.045365652822809)) + (t343*c4 + (t347 - t182));
   // Link 5, outward
-  const Scalar t388 = t4 + Scalar(1);
-  const Scalar t389 = t209 + (t388*t388);
-  const Scalar t390 = t10*t388;
-  const Scalar t391 = t390 + t10;
+  const Scalar t355 = t4 + Scalar(1);
+  const Scalar t356 = t198 + (t355*t355);
+  const Scalar t357 = t10*t355;
+  const Scalar t358 = t357 + t10;
   // Link 5, inward
-  const Scalar t392 = t390*Scalar(2.4866204162537167) + t10 - t200*Scalar(1.7845391476709613);
-  const Scalar t393 = t388*Scalar(10)*t7 + t7;
-  const Scalar t394 = t389*s5 + t219;
-  const Scalar t395 = t389*c5 - t221;
+  const Scalar t359 = t357*Scalar(2.4866204162537167) + t10 - t189*Scalar(1.7845391476709613);
+  const Scalar t360 = t355*Scalar(10)*t7 + t7;
+  const Scalar t361 = t356*s5 + t208;
+  const Scalar t362 = t356*c5 - t210;
   // Link 4, inward
-  const Scalar t396 = t393*s5 - t201;
-  const Scalar t397 = t392*(c5*Scalar(0.19472749729813185)) + t396*Scalar(0.03216509700993258);
-  const Scalar t398 = t393*(c5*Scalar(4e-05)) - t203 - t392*(s5*Scalar(0.00024216));
-  const Scalar t399 = t394*c4 + t391*s4;
-  const Scalar t400 = t391*c4 - t394*s4;
+  const Scalar t363 = t360*s5 - t190;
+  const Scalar t364 = t359*(c5*Scalar(0.19472749729813185)) + t363*Scalar(0.03216509700993258);
+  const Scalar t365 = t360*(c5*Scalar(4e-05)) - t192 - t359*(s5*Scalar(0.00024216));
+  const Scalar t366 = t361*c4 + t358*s4;
+  const Scalar t367 = t358*c4 - t361*s4;
   // Link 3, inward
-  const Scalar t401 = t189 - t399*Scalar(0.11349753694581281);
-  const Scalar t402 = t191 - t395*Scalar(0.11349753694581281);
-  const Scalar t403 = t397*s4 + t399;
-  const Scalar t404 = t235 - (t403*Scalar(0.001243584) + t395*Scalar(5.8464e-05));
-  const Scalar t405 = t402*c3 - t401*s3;
-  const Scalar t406 = t401*c3 + t402*s3;
-  const Scalar t407 = t241 + (t397*c4 + (t400 - t192));
+  const Scalar t368 = t179 - t366*Scalar(0.11349753694581281);
+  const Scalar t369 = t181 - t362*Scalar(0.11349753694581281);
+  const Scalar t370 = t364*s4 + t366;
+  const Scalar t371 = t222 - (t370*Scalar(0.001243584) + t362*Scalar(5.8464e-05));
+  const Scalar t372 = t369*c3 - t368*s3;
+  const Scalar t373 = t368*c3 + t369*s3;
+  const Scalar t374 = t228 + (t364*c4 + (t367 - t182));
   // Link 6, outward
-  const Scalar t408 = t10 + Scalar(1);
+  const Scalar t375 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t409 = t408*t4 - t213;
-  const Scalar t410 = t408*t7 - t215;
+  const Scalar t376 = t375*t4 - t202;
+  const Scalar t377 = t375*t7 - t204;
   // Link 4, inward
-  const Scalar t411 = t409*c5 + t223;
-  const Scalar t412 = t411*Scalar(0.03216509700993258);
-  const Scalar t413 = t410*Scalar(0.03216509700993258) + t202;
-  const Scalar t414 = t409*(s5*Scalar(4e-05)) - t228;
+  const Scalar t378 = t376*c5 + t212;
+  const Scalar t379 = t378*Scalar(0.03216509700993258);
+  const Scalar t380 = t377*Scalar(0.03216509700993258) + t191;
+  const Scalar t381 = t376*(s5*Scalar(4e-05)) - t216;
   // Link 3, inward
-  const Scalar t415 = t412*s4 - t236 + t413*c4;
-  const Scalar t416 = t415*Scalar(0.001243584) + t197;
-  const Scalar t417 = t412*c4 + t242 - t413*s4;
-  const Scalar t418 = t54*Scalar(4) + (t94*s4 + Scalar(0.0189504) + t95*c4);
-  const Scalar t419 = t119*c3 - t120*s3;
-  const Scalar t420 = t419*Scalar(3.061730249022181) + t118;
-  const Scalar t421 = Scalar(0.0047376) - t113*c4
-      + (t118*Scalar(0.001243584) - t114*(s4*Scalar(0.0013)));
-  const Scalar t422 = t141*c3 - t142*s3;
-  const Scalar t423 = t422*Scalar(95.18796875) + t140;
-  const Scalar t424 = t134*c4 - t257 + (t140 + Scalar(118.44));
-  const Scalar t425 = t151*s4 + Scalar(0.0047376) + t54 + t153*c4;
-  const Scalar t426 = t118*Scalar(0.001243584) + Scalar(0.0047376)
-      - (t159*c4 + t160*(s4*Scalar(0.0013)));
-  const Scalar t427 = t164*c4 - t140;
-  const Scalar t428 = Scalar(0.0047376) - t268 - t427*Scalar(4e-05);
-  const Scalar t429 = t172*c4 + (t54 + (t170*s4 + Scalar(0.0047376)));
-  const Scalar t430 = t180*c3 + t178*s3;
-  const Scalar t431 = t181*Scalar(0.000432144) + (t179*c4 + t277);
-  const Scalar t432 = t185*s4 + t1*Scalar(0.001243584);
-  const Scalar t433 = t63*Scalar(0.03216509700993258) + t1;
-  const Scalar t434 = t15*c2;
-  const Scalar t435 = t13*s2;
-  const Scalar t436 = t123*(s2*Scalar(0.00380751875));
-  const Scalar t437 = t145*(s2*Scalar(0.00380751875));
-  const Scalar t438 = t420*(c2*Scalar(0.001243584));
-  const Scalar t439 = t423*(c2*Scalar(4e-05));
-  const Scalar t440 = t118*(c23*Scalar(5.8464e-05));
-  const Scalar t441 = t140*(c23*Scalar(1.8805002315886984e-06));
-  const Scalar t442 = t386*Scalar(3.061730249022181) + t380;
-  const Scalar t443 = t378 + t380*Scalar(5.8464e-05);
-  const Scalar t444 = t406*Scalar(3.061730249022181) + t400;
-  const Scalar t445 = t398 + t400*Scalar(5.8464e-05);
-  const Scalar t446 = t181 - t430;
-  const Scalar t447 = t76 - t181*Scalar(0.050247755000968695);
-  const Scalar t448 = t433*s23 + t6*Scalar(0.03216509700993258);
-  const Scalar t449 = c2 - s2*Scalar(0.034402227408577);
-  const Scalar t450 = -(t246 + t17);
-  const Scalar t451 = t254 - t434;
-  const Scalar t452 = t156 + t60;
-  const Scalar t453 = t175 + t74;
-  const Scalar t454 = t186 + t80;
-  const Scalar t455 = t123*Scalar(0.010956925) + t82;
-  const Scalar t456 = t0*Scalar(4e-05);
-  const Scalar t457 = t85 - t145*Scalar(0.010956925);
-  const Scalar t458 = t238 - t416;
-  const Scalar t459 = t282 - t436;
-  const Scalar t460 = t287 - t437;
-  const Scalar t461 = t435 - t250;
-  const Scalar t462 = t438 + t440;
-  const Scalar t463 = t439 + t441;
-  const Scalar t464 = t267 - t449*Scalar(0.6903913435);
-  const Scalar t465 = t451 + t461;
-  const Scalar t466 = t462 + t459;
-  const Scalar t467 = t463 + t460;
-  const Scalar t468 = t442*c2 - t387*s23;
-  const Scalar t469 = t444*c2 - t407*s23;
-  const Scalar t470 = t256*c2 + t272;
-  const Scalar t471 = t424*s23 + t137*c23;
-  const Scalar t472 = t446*c2 - t183*s2;
-  const Scalar t473 = t1*s23 - t448;
-  B[0] = t267 + (t344*(s23*Scalar(0.00064216)) - t340*(c23*Scalar(3.0189550717924966e-05)))
-      + t346*(s2*Scalar(0.1462528)) - (t254 + t345*(c2*Scalar(0.0141984)));
-  B[1] = t274 - t435
-      + (t334*(s2*Scalar(0.34749884205650766)) + t359*(c23*Scalar(3.0189550717924966e-05)))
-      - t336*(c2*Scalar(0.769752588)) - t360*(s23*Scalar(0.00064216)) - t451;
-  B[2] = -(t465 + (t468*Scalar(0.001243584) + (t385*(s2*Scalar(0.00380751875)) + t282 + t443*c23)));
-  B[3] = -(t465 + (t469*Scalar(0.001243584) + (t405*(s2*Scalar(0.00380751875)) + t287 + t445*c23)));
-  B[4] = t253 - t414*c23 - t417*(s23*Scalar(0.001243584)) - t254;
-  B[5] = t464 + (t274 + (t418*s23 - t96*c23) - t470*Scalar(4));
-  B[6] = t464 + (t421*s23 + t116*c23 - t466);
-  B[7] = t464 + (t471*Scalar(4e-05) - t467);
-  B[8] = t267 + (t425*s23 + t155*c23 - t266);
-  B[9] = t274 + (t426*s23 + t161*c23) - t466;
-  B[10] = t274 + (t428*s23 + t166*c23) - t467;
-  B[11] = t274 + (t429*s23 + t174*c23 - t273);
-  B[12] = t431*s23 - (t287 + t282) + t447*(c23*Scalar(0.00040432)) - t472*Scalar(0.000432144);
-  B[13] = -(t432*s23 + t278*s23);
-  B[14] = t473*Scalar(0.001243584);
-  B[15] = t332 + (t62 - t17 - t334) - t246;
-  B[16] = t358 + (t75 - t334) + t450;
-  B[17] = t450 + (t384 + (t385*Scalar(0.010956925) - t82));
-  B[18] = t450 + (t404 + (t405*Scalar(0.010956925) + t85));
-  B[19] = -t458;
-  B[20] = t62 + t75 + (t97 - t61*Scalar(4));
-  B[21] = t62 - t122 - t455;
-  B[22] = t457 + (t62 - t144);
-  B[23] = t452;
-  B[24] = t75 - t162 - t455;
-  B[25] = t457 + (t75 - t167);
-  B[26] = t453;
-  B[27] = t182 + (t85 - t82) - t183*Scalar(0.001243584);
-  B[28] = -t454;
-  B[29] = t456;
-  B[30] = t332 + t60 - t238;
-  B[31] = t358 + (t74 - t238);
-  B[32] = t384 - t80 - t238;
-  B[33] = t83 - t238 + t404;
-  B[34] = -t458;
-  B[35] = t60 + t74 + t97;
-  B[36] = t60 - t80 - t122;
-  B[37] = t83 - t144 + t60;
-  B[38] = t452;
-  B[39] = t74 - (t162 + t80);
-  B[40] = t74 + (t83 - t167);
-  B[41] = t453;
-  B[42] = t182 + (t83 - t80);
-  B[43] = -t454;
-  B[44] = t456;
-  B[45] = t229 - (t324*Scalar(3.0189550717924966e-05) + t50);
-  B[46] = t229 - t72 - t356*Scalar(3.0189550717924966e-05);
-  B[47] = t229 - t378;
-  B[48] = t229 - t398;
-  B[49] = t229 - t414;
-  B[50] = -(t50 + (t72 + t96));
-  B[51] = t116 - t50;
-  B[52] = t137*Scalar(4e-05) - t50;
-  B[53] = t155 - t50;
-  B[54] = t161 - t72;
-  B[55] = t166 - t72;
-  B[56] = t174 - t72;
-  B[57] = t76*Scalar(0.00040432);
+  const Scalar t382 = t379*c4 + t229 - t380*s4;
+  const Scalar t383 = t52*Scalar(4) + (t90*s4 + Scalar(0.0189504) + t91*c4);
+  const Scalar t384 = t115*c3 - t116*s3;
+  const Scalar t385 = t384*Scalar(3.061730249022181) + t114;
+  const Scalar t386 = Scalar(0.0047376) - t109*c4 + (t114*Scalar(0.001243584) - t110*s4);
+  const Scalar t387 = t135*c3 - t136*s3;
+  const Scalar t388 = t387*Scalar(95.18796875) + t134;
+  const Scalar t389 = t129*c4 + Scalar(118.44) + (t134 - t238);
+  const Scalar t390 = t145*s4 + Scalar(0.0047376) + t52 + t147*c4;
+  const Scalar t391 = t114*Scalar(0.001243584) + Scalar(0.0047376) - (t152*c4 + t153*s4);
+  const Scalar t392 = t157*c4 - t134;
+  const Scalar t393 = Scalar(0.0047376) - t246 - t392*Scalar(4e-05);
+  const Scalar t394 = t165*c4 + (t52 + (t163*s4 + Scalar(0.0047376)));
+  const Scalar t395 = t173*Scalar(0.000432144) + (t171*c4 + t254);
+  const Scalar t396 = t176*s4 + t1*Scalar(0.001243584);
+  const Scalar t397 = t60*Scalar(0.03216509700993258) + t1;
+  const Scalar t398 = t13*s2;
+  const Scalar t399 = t353*Scalar(3.061730249022181) + t347;
+  const Scalar t400 = t345 + t347*Scalar(5.8464e-05);
+  const Scalar t401 = t373*Scalar(3.061730249022181) + t367;
+  const Scalar t402 = t365 + t367*Scalar(5.8464e-05);
+  const Scalar t403 = t173 - t170*s3 - t172*c3;
+  const Scalar t404 = t73 - t173*Scalar(0.050247755000968695);
+  const Scalar t405 = -(t225 + t226*Scalar(0.010956925));
+  const Scalar t406 = t235 - t15*c2;
+  const Scalar t407 = t145*c4 + t20 - t55 - t147*s4 + t57;
+  const Scalar t408 = t163*c4 - t165*s4 - t55 + t71;
+  const Scalar t409 = t176*c4 + t2 + t77;
+  const Scalar t410 = t119*Scalar(0.010956925) + t79;
+  const Scalar t411 = t0*Scalar(4e-05);
+  const Scalar t412 = t82 - t139*Scalar(0.010956925);
+  const Scalar t413 = t379*s4 - t223 + t380*c4;
+  const Scalar t414 = t225 - t186 - t413*Scalar(0.001243584);
+  const Scalar t415 = t245 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435));
+  const Scalar t416 = t406 + (t398 - t233);
+  const Scalar t417 = t385*(c2*Scalar(0.001243584))
+      + (t114*(c23*Scalar(5.8464e-05)) + t258 - t119*(s2*Scalar(0.00380751875)));
+  const Scalar t418 = t388*(c2*Scalar(4e-05))
+      + (t263 + t134*(c23*Scalar(1.8805002315886984e-06)) - t139*(s2*Scalar(0.00380751875)));
+  const Scalar t419 = t399*c2 - t354*s23;
+  const Scalar t420 = t401*c2 - t374*s23;
+  const Scalar t421 = t249 + t248;
+  const Scalar t422 = t389*s23 + t131*c23;
+  const Scalar t423 = t403*c2 - t175*s2;
+  const Scalar t424 = t261 - t6*Scalar(0.03216509700993258) - t397*s23;
+  B[0] = t245 + (t312*(s23*Scalar(0.00064216)) - t310*(c23*Scalar(3.0189550717924966e-05)))
+      + t314*(s2*Scalar(0.1462528)) - t313*(c2*Scalar(0.0141984)) - t235;
+  B[1] = t251 - t398
+      + (t306*(s2*Scalar(0.34749884205650766)) + t326*(c23*Scalar(3.0189550717924966e-05)))
+      - (t308*(c2*Scalar(0.769752588)) + t327*(s23*Scalar(0.00064216))) - t406;
+  B[2] = -(t416 + (t419*Scalar(0.001243584) + (t352*(s2*Scalar(0.00380751875)) + t258 + t400*c23)));
+  B[3] = -(t416 + (t420*Scalar(0.001243584) + (t372*(s2*Scalar(0.00380751875)) + t263 + t402*c23)));
+  B[4] = t234 - t381*c23 - t382*(s23*Scalar(0.001243584)) - t235;
+  B[5] = t251 + (t383*s23 - t92*c23) - t421*Scalar(4) + t415;
+  B[6] = t415 + (t386*s23 + t112*c23 - t417);
+  B[7] = t415 + (t422*Scalar(4e-05) - t418);
+  B[8] = t245 + (t390*s23 + t149*c23 - t244);
+  B[9] = t251 + (t391*s23 + t154*c23) - t417;
+  B[10] = t251 + (t393*s23 + t159*c23 - t418);
+  B[11] = t251 + (t394*s23 + t167*c23 - t250);
+  B[12] = t404*(c23*Scalar(0.00040432)) - t263 + (t395*s23 - t258) - t423*Scalar(0.000432144);
+  B[13] = -(t396*s23 + t257);
+  B[14] = t424*Scalar(0.001243584);
+  B[15] = t304 + (t59 - t226*Scalar(0.010956925) - t306) - t225;
+  B[16] = t325 + (t72 - t306) + t405;
+  B[17] = t405 + (t351 + (t352*Scalar(0.010956925) - t79));
+  B[18] = t371 + (t372*Scalar(0.010956925) + t82) + t405;
+  B[19] = -t414;
+  B[20] = t59 + t72 + (t93 - t58*Scalar(4));
+  B[21] = t59 - t118 - t410;
+  B[22] = t412 + (t59 - t138);
+  B[23] = t407;
+  B[24] = t72 - t155 - t410;
+  B[25] = t412 + (t72 - t160);
+  B[26] = t408;
+  B[27] = t174 + (t82 - t79) - t175*Scalar(0.001243584);
+  B[28] = -t409;
+  B[29] = t411;
+  B[30] = t304 + t57 - t225;
+  B[31] = t71 - t225 + t325;
+  B[32] = t351 - t77 - t225;
+  B[33] = t80 - t225 + t371;
+  B[34] = -t414;
+  B[35] = t57 + t71 + t93;
+  B[36] = t57 - t77 - t118;
+  B[37] = t80 - t138 + t57;
+  B[38] = t407;
+  B[39] = t71 - (t155 + t77);
+  B[40] = t71 + (t80 - t160);
+  B[41] = t408;
+  B[42] = t174 + (t80 - t77);
+  B[43] = -t409;
+  B[44] = t411;
+  B[45] = t217 - (t296*Scalar(3.0189550717924966e-05) + t48);
+  B[46] = t217 - t69 - t323*Scalar(3.0189550717924966e-05);
+  B[47] = t217 - t345;
+  B[48] = t217 - t365;
+  B[49] = t217 - t381;
+  B[50] = -(t48 + (t69 + t92));
+  B[51] = t112 - t48;
+  B[52] = t131*Scalar(4e-05) - t48;
+  B[53] = t149 - t48;
+  B[54] = t154 - t69;
+  B[55] = t159 - t69;
+  B[56] = t167 - t69;
+  B[57] = t73*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t315*Scalar(0.00064216) + t40 - t218;
-  B[61] = t353*Scalar(0.00064216) + (t68 - t218);
-  B[62] = t373*Scalar(0.00064216) - t78 - t218;
+  B[60] = t289*Scalar(0.00064216) + t38 - t207;
+  B[61] = t320*Scalar(0.00064216) + t65 - t207;
+  B[62] = t340*Scalar(0.00064216) - t75 - t207;
   B[63] = Scalar(0);
-  B[64] = t410*Scalar(4e-05) - t218;
-  B[65] = t40 + (t94 + t68);
-  B[66] = t40 - (t109*Scalar(0.00064216) + t78);
+  B[64] = t377*Scalar(4e-05) - t207;
+  B[65] = t38 + (t90 + t65);
+  B[66] = t38 - (t105*Scalar(0.00064216) + t75);
   B[67] = Scalar(0);
-  B[68] = t151 + t40;
-  B[69] = t68 - t78 - t158*Scalar(0.00064216);
+  B[68] = t145 + t38;
+  B[69] = t65 - t75 - t151*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t170 + t68;
+  B[71] = t163 + t65;
   B[72] = Scalar(0);
-  B[73] = -(t185 + t78);
+  B[73] = -(t176 + t75);
   B[74] = Scalar(0);
-  B[75] = -t310*Scalar(4e-05);
-  B[76] = -t310*Scalar(4e-05);
-  B[77] = t370*Scalar(4e-05);
+  B[75] = -t284*Scalar(4e-05);
+  B[76] = -t284*Scalar(4e-05);
+  B[77] = t337*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2562,7 +2446,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 681 mul, 577 add, 0 div, 8 sin/cos, 0 sqrt.
+// 674 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2579,7 +2463,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 200 mul, 118 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 199 mul, 118 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2612,147 +2496,137 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t12 = t0*t1;
   const Scalar t13 = (t0*t0) + (c4*c4);
   const Scalar t14 = t1*c4;
-  const Scalar t15 = c3*s4 + s4*Scalar(0.04701250578971746);
-  const Scalar t16 = c4*Scalar(0.3216509700993258)*t0;
-  const Scalar t17 = t11*c5 + (s5 - s3*s5);
+  const Scalar t15 = c4*Scalar(0.3216509700993258)*t0;
   // Link 5, inward
-  const Scalar t18 = t14*Scalar(0.4842133703875251) - t15;
-  const Scalar t19 = t0*t1;
-  const Scalar t20 = t17 + t19*Scalar(0.16256240028819927);
-  const Scalar t21 = t12*c5 - t13*s5;
-  const Scalar t22 = t13*c5 + t12*s5;
-  const Scalar t23 = t16*s5;
-  const Scalar t24 = t18*c5 - t23;
+  const Scalar t16 = t14*Scalar(0.4842133703875251) - (c3*s4 + s4*Scalar(0.04701250578971746));
+  const Scalar t17 = t11*c5 + (s5 - s3*s5) + t12*Scalar(0.16256240028819927);
+  const Scalar t18 = t12*c5 - t13*s5;
+  const Scalar t19 = t13*c5 + t12*s5;
+  const Scalar t20 = t15*s5;
+  const Scalar t21 = t16*c5 - t20;
   // Link 4, inward
-  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*(c5*Scalar(0.001243584));
-  const Scalar t26 = t18*(s5*Scalar(0.001243584)) - t25;
-  const Scalar t27 = t21*c4 - t14*s4;
-  const Scalar t28 = t21*s4 + t14*c4;
+  const Scalar t22 = c4*Scalar(0.0003)*s4 - t15*(c5*Scalar(0.001243584));
+  const Scalar t23 = t16*(s5*Scalar(0.001243584)) - t22;
+  const Scalar t24 = t18*c4 - t14*s4;
+  const Scalar t25 = t18*s4 + t14*c4;
   // Link 3, inward
-  const Scalar t29 = t27*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t30 = t22*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t31 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001243584);
-  const Scalar t32 = t20*c4 - t24*s4;
-  const Scalar t33 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t31
-      + t32*Scalar(0.001243584);
-  const Scalar t34 = t29*s3 + t30*c3;
-  const Scalar t35 = t34*Scalar(0.010956925);
-  // Link 5, outward
-  const Scalar t36 = c4*c5 + s5*Scalar(21.27093596059113);
+  const Scalar t26 = t24*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t27 = t19*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t28 = t19*Scalar(5.8464e-05) - t24*Scalar(0.001243584);
+  const Scalar t29 = t17*c4 - t21*s4;
+  const Scalar t30 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t28
+      + t29*Scalar(0.001243584);
+  const Scalar t31 = t26*s3 + t27*c3;
+  const Scalar t32 = t31*Scalar(0.010956925);
   // Link 5, inward
-  const Scalar t37 = t14*Scalar(10.299671592775042) - s4;
-  const Scalar t38 = t19*Scalar(0.00020216) + t36*Scalar(5.8464e-05);
-  const Scalar t39 = t37*(c5*Scalar(0.04701250578971746)) - t23;
+  const Scalar t33 = t14*Scalar(10.299671592775042) - s4;
+  const Scalar t34 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001243584) + t12*Scalar(0.00020216);
+  const Scalar t35 = t33*(c5*Scalar(0.04701250578971746)) - t20;
   // Link 4, inward
-  const Scalar t40 = t37*(s5*Scalar(5.8464e-05)) - t25;
-  const Scalar t41 = t38*c4 - t39*(s4*Scalar(0.001243584)) - t31;
+  const Scalar t36 = t33*(s5*Scalar(5.8464e-05)) - t22;
+  const Scalar t37 = t34*c4 - t35*(s4*Scalar(0.001243584)) - t28;
   // Link 5, outward
-  const Scalar t42 = c5*Scalar(0.00020216)*s5;
+  const Scalar t38 = c5*Scalar(0.00020216)*s5;
   // Link 4, inward
-  const Scalar t43 = t42*c4 + t2*Scalar(0.001243584);
-  const Scalar t44 = t2*s3;
-  const Scalar t45 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  const Scalar t39 = t38*c4 + t2*Scalar(0.001243584);
+  const Scalar t40 = t2*s3;
+  const Scalar t41 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t46 = c3*c5 - t44;
+  const Scalar t42 = c3*c5 - t40;
   // Link 4, outward
-  const Scalar t47 = (c23*c23);
-  const Scalar t48 = c23*s23;
-  const Scalar t49 = t9 - t48;
-  const Scalar t50 = t49*Scalar(21.27093596059113) + t47;
+  const Scalar t43 = (c23*c23);
+  const Scalar t44 = c23*s23;
+  const Scalar t45 = t9 - t44;
+  const Scalar t46 = t45*Scalar(21.27093596059113) + t43;
   // Link 5, outward
-  const Scalar t51 = t50*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t52 = (s23*s23);
-  const Scalar t53 = t10 - t52;
-  const Scalar t54 = t53*Scalar(21.27093596059113) + t48;
-  const Scalar t55 = t5*t6;
-  const Scalar t56 = (t5*t5) + (t4*t4);
-  const Scalar t57 = t6*t4;
-  const Scalar t58 = t50*(s4*Scalar(0.13528823725424857)) + c4;
-  const Scalar t59 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t60 = t51*c5 - t54*s5;
+  const Scalar t47 = t46*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t48 = (s23*s23);
+  const Scalar t49 = t10 - t48;
+  const Scalar t50 = t49*Scalar(21.27093596059113) + t44;
+  const Scalar t51 = t5*t6;
+  const Scalar t52 = (t5*t5) + (t4*t4);
+  const Scalar t53 = t6*t4;
+  const Scalar t54 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t55 = t47*c5 - t50*s5;
   // Link 5, inward
-  const Scalar t61 = t57 - t58*Scalar(0.7176564368274213);
-  const Scalar t62 = t55 - t60*Scalar(0.28919667590027703);
-  const Scalar t63 = t56*s5 + t55*c5;
-  const Scalar t64 = t56*c5 - t55*s5;
+  const Scalar t56 = t53 - c4*Scalar(0.7176564368274213) - t46*(s4*Scalar(0.09709047429254683));
+  const Scalar t57 = t51 - t55*Scalar(0.28919667590027703);
+  const Scalar t58 = t52*s5 + t51*c5;
+  const Scalar t59 = t52*c5 - t51*s5;
   // Link 4, inward
-  const Scalar t65 = t61*c5 + t59*s5;
-  const Scalar t66 = t4*c23 - t65*Scalar(0.37635);
-  const Scalar t67 = t3*c23 - t62*Scalar(0.15550769230769232);
-  const Scalar t68 = t59*c5 - t3*Scalar(0.49820645675567954)*t4 - t61*s5;
-  const Scalar t69 = t63*c4 + t57*s4;
-  const Scalar t70 = t57*c4 - t63*s4;
+  const Scalar t60 = t56*c5 + t54*s5;
+  const Scalar t61 = t4*c23 - t60*Scalar(0.37635);
+  const Scalar t62 = t3*c23 - t57*Scalar(0.15550769230769232);
+  const Scalar t63 = t54*c5 - t3*Scalar(0.49820645675567954)*t4 - t56*s5;
+  const Scalar t64 = t58*c4 + t53*s4;
+  const Scalar t65 = t53*c4 - t58*s4;
   // Link 3, inward
-  const Scalar t71 = t47 - t48*Scalar(35.12630541871921) - t69*Scalar(0.11349753694581281);
-  const Scalar t72 = t48 - t52*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
-  const Scalar t73 = t66*(s4*Scalar(0.14192954457736442))
-      + (t10*Scalar(0.9719446095114617) + (t47 - t52 - t48*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t64*Scalar(0.0051861055588568955) - t69*Scalar(0.11031331922731072))
-      + t67*(c4*Scalar(0.1153177549691086));
-  const Scalar t74 = t72*c3 - t71*s3;
-  const Scalar t75 = t71*c3 + t72*s3;
-  const Scalar t76 = t48*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t70
-      - t68*Scalar(10.299671592775042);
-  const Scalar t77 = t66*(c4*Scalar(1.2866038803973032))
-      + (t47*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t70)
-      - t67*(s4*Scalar(1.045365652822809));
+  const Scalar t66 = t43 - t44*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
+  const Scalar t67 = t44 - t48*Scalar(35.12630541871921) - t59*Scalar(0.11349753694581281);
+  const Scalar t68 = t62*(c4*Scalar(0.1153177549691086))
+      + (t61*(s4*Scalar(0.14192954457736442)) + (t10*Scalar(0.9719446095114617) + (t43 - t48 - t44*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t59*Scalar(0.0051861055588568955) - t64*Scalar(0.11031331922731072)));
+  const Scalar t69 = t67*c3 - t66*s3;
+  const Scalar t70 = t66*c3 + t67*s3;
+  const Scalar t71 = t44*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t65
+      - t63*Scalar(10.299671592775042);
+  const Scalar t72 = t61*(c4*Scalar(1.2866038803973032))
+      + (t43*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t65)
+      - t62*(s4*Scalar(1.045365652822809));
   // Link 2, inward
-  const Scalar t78 = (s2*s2);
-  const Scalar t79 = t78*Scalar(29.06788528904046) + t8 - t70*Scalar(0.052359226979916636)
-      - t75*Scalar(0.16030982905982907);
-  const Scalar t80 = t74*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
+  const Scalar t73 = (s2*s2);
+  const Scalar t74 = t73*Scalar(29.06788528904046) + t8 - t65*Scalar(0.052359226979916636)
+      - t70*Scalar(0.16030982905982907);
+  const Scalar t75 = t69*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
   // Link 3, inward
-  const Scalar t81 = t29*c3 - t30*s3;
-  const Scalar t82 = t81*Scalar(3.061730249022181) + t28;
-  const Scalar t83 = t20*s4 + Scalar(3.809634089856415) + t24*c4 + t28;
-  const Scalar t84 = t28 + t39*c4;
-  const Scalar t85 = t84*Scalar(0.001243584) + (t38*s4 + Scalar(0.0047376));
-  const Scalar t86 = t42*s4 + t1*Scalar(0.001243584);
+  const Scalar t76 = t26*c3 - t27*s3;
+  const Scalar t77 = t76*Scalar(3.061730249022181) + t25;
+  const Scalar t78 = t17*s4 + Scalar(3.809634089856415) + t21*c4 + t25;
+  const Scalar t79 = t25 + t35*c4;
+  const Scalar t80 = t79*Scalar(0.001243584) + (t34*s4 + Scalar(0.0047376));
+  const Scalar t81 = t38*s4 + t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t87 = t2*c3;
-  const Scalar t88 = t1*Scalar(2.8777074308563813) + t87;
+  const Scalar t82 = t2*c3;
+  const Scalar t83 = t1*Scalar(2.8777074308563813) + t82;
   // Link 3, inward
-  const Scalar t89 = t87 + c5*s3;
-  const Scalar t90 = t82*(c2*Scalar(0.001243584));
-  const Scalar t91 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t92 = t35*(s2*Scalar(0.34749884205650766));
-  const Scalar t93 = t28*(c23*Scalar(5.8464e-05));
-  const Scalar t94 = t89*Scalar(0.34749884205650766) + t1;
-  const Scalar t95 = t79*c2 - t80*s2;
-  const Scalar t96 = t88*c2 - t44*s2;
-  const Scalar t97 = t94*c2 - t1*s23;
-  const Scalar t98 = t7 - t78;
-  const Scalar t99 = t90 - t92;
-  const Scalar t100 = t99 + t93;
-  C[0] = t76*(c23*Scalar(5.8464e-05)) - t77*(s23*Scalar(0.001243584)) + t95*Scalar(0.023751);
-  C[1] = t83*(s23*Scalar(0.001243584)) + (t26*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
-      - t100;
-  C[2] = t85*s23 + t40*c23 - t100;
-  C[3] = t91 - t86*s23 + t96*Scalar(0.000432144);
-  C[4] = t97*Scalar(0.001243584) + (t46*(s2*Scalar(0.000432144)) + t91);
+  const Scalar t84 = t82 + c5*s3;
+  const Scalar t85 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t86 = t84*Scalar(0.34749884205650766) + t1;
+  const Scalar t87 = t74*c2 - t75*s2;
+  const Scalar t88 = t83*c2 - t40*s2;
+  const Scalar t89 = t86*c2 - t1*s23;
+  const Scalar t90 = t7 - t73;
+  const Scalar t91 = t25*(c23*Scalar(5.8464e-05)) - t32*(s2*Scalar(0.34749884205650766))
+      + t77*(c2*Scalar(0.001243584));
+  C[0] = t71*(c23*Scalar(5.8464e-05)) - t72*(s23*Scalar(0.001243584)) + t87*Scalar(0.023751);
+  C[1] = t78*(s23*Scalar(0.001243584)) + (t23*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
+      - t91;
+  C[2] = t80*s23 + t36*c23 - t91;
+  C[3] = t85 - t81*s23 + t88*Scalar(0.000432144);
+  C[4] = t89*Scalar(0.001243584) + (t42*(s2*Scalar(0.000432144)) + t85);
   C[5] = Scalar(0);
-  C[6] = t73*Scalar(0.011273199)
-      + (t74*Scalar(0.010956925) + (t98*Scalar(0.0070992) + t8*Scalar(1.601861202)));
-  C[7] = t33 - t35;
-  C[8] = t41 - t35;
-  C[9] = t44*Scalar(0.001243584) - t43;
-  C[10] = -(t46*Scalar(0.001243584) + t45);
+  C[6] = t68*Scalar(0.011273199)
+      + (t69*Scalar(0.010956925) + (t90*Scalar(0.0070992) + t8*Scalar(1.601861202)));
+  C[7] = t30 - t32;
+  C[8] = t37 - t32;
+  C[9] = t40*Scalar(0.001243584) - t39;
+  C[10] = -(t42*Scalar(0.001243584) + t41);
   C[11] = Scalar(0);
-  C[12] = t73*Scalar(0.011273199);
-  C[13] = t33;
-  C[14] = t41;
-  C[15] = -t43;
-  C[16] = -t45;
+  C[12] = t68*Scalar(0.011273199);
+  C[13] = t30;
+  C[14] = t37;
+  C[15] = -t39;
+  C[16] = -t41;
   C[17] = Scalar(0);
-  C[18] = -t68*Scalar(0.00060216);
-  C[19] = t26;
-  C[20] = t40;
+  C[18] = -t63*Scalar(0.00060216);
+  C[19] = t23;
+  C[20] = t36;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t62*Scalar(0.00020216);
-  C[25] = t20*Scalar(0.001243584);
-  C[26] = t38;
-  C[27] = -t42;
+  C[24] = -t57*Scalar(0.00020216);
+  C[25] = t17*Scalar(0.001243584);
+  C[26] = t34;
+  C[27] = -t38;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2764,7 +2638,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 204 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt.
+// 203 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2807,147 +2681,137 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t12 = t0*t1;
   const Scalar t13 = (t0*t0) + (c4*c4);
   const Scalar t14 = t1*c4;
-  const Scalar t15 = c3*s4 + s4*Scalar(0.04701250578971746);
-  const Scalar t16 = c4*Scalar(0.3216509700993258)*t0;
-  const Scalar t17 = t11*c5 + (s5 - s3*s5);
+  const Scalar t15 = c4*Scalar(0.3216509700993258)*t0;
   // Link 5, inward
-  const Scalar t18 = t14*Scalar(0.4842133703875251) - t15;
-  const Scalar t19 = t0*t1;
-  const Scalar t20 = t17 + t19*Scalar(0.16256240028819927);
-  const Scalar t21 = t12*c5 - t13*s5;
-  const Scalar t22 = t13*c5 + t12*s5;
-  const Scalar t23 = t16*s5;
-  const Scalar t24 = t18*c5 - t23;
+  const Scalar t16 = t14*Scalar(0.4842133703875251) - (c3*s4 + s4*Scalar(0.04701250578971746));
+  const Scalar t17 = t11*c5 + (s5 - s3*s5) + t12*Scalar(0.16256240028819927);
+  const Scalar t18 = t12*c5 - t13*s5;
+  const Scalar t19 = t13*c5 + t12*s5;
+  const Scalar t20 = t15*s5;
+  const Scalar t21 = t16*c5 - t20;
   // Link 4, inward
-  const Scalar t25 = c4*Scalar(0.0003)*s4 - t16*(c5*Scalar(0.001243584));
-  const Scalar t26 = t18*(s5*Scalar(0.001243584)) - t25;
-  const Scalar t27 = t21*c4 - t14*s4;
-  const Scalar t28 = t21*s4 + t14*c4;
+  const Scalar t22 = c4*Scalar(0.0003)*s4 - t15*(c5*Scalar(0.001243584));
+  const Scalar t23 = t16*(s5*Scalar(0.001243584)) - t22;
+  const Scalar t24 = t18*c4 - t14*s4;
+  const Scalar t25 = t18*s4 + t14*c4;
   // Link 3, inward
-  const Scalar t29 = t27*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t30 = t22*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t31 = t22*Scalar(5.8464e-05) - t27*Scalar(0.001243584);
-  const Scalar t32 = t20*c4 - t24*s4;
-  const Scalar t33 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t31
-      + t32*Scalar(0.001243584);
-  const Scalar t34 = t29*s3 + t30*c3;
-  const Scalar t35 = t34*Scalar(0.010956925);
-  // Link 5, outward
-  const Scalar t36 = c4*c5 + s5*Scalar(21.27093596059113);
+  const Scalar t26 = t24*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t27 = t19*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t28 = t19*Scalar(5.8464e-05) - t24*Scalar(0.001243584);
+  const Scalar t29 = t17*c4 - t21*s4;
+  const Scalar t30 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t28
+      + t29*Scalar(0.001243584);
+  const Scalar t31 = t26*s3 + t27*c3;
+  const Scalar t32 = t31*Scalar(0.010956925);
   // Link 5, inward
-  const Scalar t37 = t14*Scalar(10.299671592775042) - s4;
-  const Scalar t38 = t19*Scalar(0.00020216) + t36*Scalar(5.8464e-05);
-  const Scalar t39 = t37*(c5*Scalar(0.04701250578971746)) - t23;
+  const Scalar t33 = t14*Scalar(10.299671592775042) - s4;
+  const Scalar t34 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001243584) + t12*Scalar(0.00020216);
+  const Scalar t35 = t33*(c5*Scalar(0.04701250578971746)) - t20;
   // Link 4, inward
-  const Scalar t40 = t37*(s5*Scalar(5.8464e-05)) - t25;
-  const Scalar t41 = t38*c4 - t39*(s4*Scalar(0.001243584)) - t31;
+  const Scalar t36 = t33*(s5*Scalar(5.8464e-05)) - t22;
+  const Scalar t37 = t34*c4 - t35*(s4*Scalar(0.001243584)) - t28;
   // Link 5, outward
-  const Scalar t42 = c5*Scalar(0.00020216)*s5;
+  const Scalar t38 = c5*Scalar(0.00020216)*s5;
   // Link 4, inward
-  const Scalar t43 = t42*c4 + t2*Scalar(0.001243584);
-  const Scalar t44 = t2*s3;
-  const Scalar t45 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
+  const Scalar t39 = t38*c4 + t2*Scalar(0.001243584);
+  const Scalar t40 = t2*s3;
+  const Scalar t41 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t46 = c3*c5 - t44;
+  const Scalar t42 = c3*c5 - t40;
   // Link 4, outward
-  const Scalar t47 = (c23*c23);
-  const Scalar t48 = c23*s23;
-  const Scalar t49 = t9 - t48;
-  const Scalar t50 = t49*Scalar(21.27093596059113) + t47;
+  const Scalar t43 = (c23*c23);
+  const Scalar t44 = c23*s23;
+  const Scalar t45 = t9 - t44;
+  const Scalar t46 = t45*Scalar(21.27093596059113) + t43;
   // Link 5, outward
-  const Scalar t51 = t50*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t52 = (s23*s23);
-  const Scalar t53 = t10 - t52;
-  const Scalar t54 = t53*Scalar(21.27093596059113) + t48;
-  const Scalar t55 = t5*t6;
-  const Scalar t56 = (t5*t5) + (t4*t4);
-  const Scalar t57 = t6*t4;
-  const Scalar t58 = t50*(s4*Scalar(0.13528823725424857)) + c4;
-  const Scalar t59 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t60 = t51*c5 - t54*s5;
+  const Scalar t47 = t46*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t48 = (s23*s23);
+  const Scalar t49 = t10 - t48;
+  const Scalar t50 = t49*Scalar(21.27093596059113) + t44;
+  const Scalar t51 = t5*t6;
+  const Scalar t52 = (t5*t5) + (t4*t4);
+  const Scalar t53 = t6*t4;
+  const Scalar t54 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t55 = t47*c5 - t50*s5;
   // Link 5, inward
-  const Scalar t61 = t57 - t58*Scalar(0.7176564368274213);
-  const Scalar t62 = t55 - t60*Scalar(0.28919667590027703);
-  const Scalar t63 = t56*s5 + t55*c5;
-  const Scalar t64 = t56*c5 - t55*s5;
+  const Scalar t56 = t53 - c4*Scalar(0.7176564368274213) - t46*(s4*Scalar(0.09709047429254683));
+  const Scalar t57 = t51 - t55*Scalar(0.28919667590027703);
+  const Scalar t58 = t52*s5 + t51*c5;
+  const Scalar t59 = t52*c5 - t51*s5;
   // Link 4, inward
-  const Scalar t65 = t61*c5 + t59*s5;
-  const Scalar t66 = t4*c23 - t65*Scalar(0.37635);
-  const Scalar t67 = t3*c23 - t62*Scalar(0.15550769230769232);
-  const Scalar t68 = t59*c5 - t3*Scalar(0.49820645675567954)*t4 - t61*s5;
-  const Scalar t69 = t63*c4 + t57*s4;
-  const Scalar t70 = t57*c4 - t63*s4;
+  const Scalar t60 = t56*c5 + t54*s5;
+  const Scalar t61 = t4*c23 - t60*Scalar(0.37635);
+  const Scalar t62 = t3*c23 - t57*Scalar(0.15550769230769232);
+  const Scalar t63 = t54*c5 - t3*Scalar(0.49820645675567954)*t4 - t56*s5;
+  const Scalar t64 = t58*c4 + t53*s4;
+  const Scalar t65 = t53*c4 - t58*s4;
   // Link 3, inward
-  const Scalar t71 = t47 - t48*Scalar(35.12630541871921) - t69*Scalar(0.11349753694581281);
-  const Scalar t72 = t48 - t52*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
-  const Scalar t73 = t66*(s4*Scalar(0.14192954457736442))
-      + (t10*Scalar(0.9719446095114617) + (t47 - t52 - t48*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t64*Scalar(0.0051861055588568955) - t69*Scalar(0.11031331922731072))
-      + t67*(c4*Scalar(0.1153177549691086));
-  const Scalar t74 = t72*c3 - t71*s3;
-  const Scalar t75 = t71*c3 + t72*s3;
-  const Scalar t76 = t48*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t70
-      - t68*Scalar(10.299671592775042);
-  const Scalar t77 = t66*(c4*Scalar(1.2866038803973032))
-      + (t47*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t70)
-      - t67*(s4*Scalar(1.045365652822809));
+  const Scalar t66 = t43 - t44*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
+  const Scalar t67 = t44 - t48*Scalar(35.12630541871921) - t59*Scalar(0.11349753694581281);
+  const Scalar t68 = t62*(c4*Scalar(0.1153177549691086))
+      + (t61*(s4*Scalar(0.14192954457736442)) + (t10*Scalar(0.9719446095114617) + (t43 - t48 - t44*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t59*Scalar(0.0051861055588568955) - t64*Scalar(0.11031331922731072)));
+  const Scalar t69 = t67*c3 - t66*s3;
+  const Scalar t70 = t66*c3 + t67*s3;
+  const Scalar t71 = t44*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t65
+      - t63*Scalar(10.299671592775042);
+  const Scalar t72 = t61*(c4*Scalar(1.2866038803973032))
+      + (t43*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t65)
+      - t62*(s4*Scalar(1.045365652822809));
   // Link 2, inward
-  const Scalar t78 = (s2*s2);
-  const Scalar t79 = t78*Scalar(29.06788528904046) + t8 - t70*Scalar(0.052359226979916636)
-      - t75*Scalar(0.16030982905982907);
-  const Scalar t80 = t74*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
+  const Scalar t73 = (s2*s2);
+  const Scalar t74 = t73*Scalar(29.06788528904046) + t8 - t65*Scalar(0.052359226979916636)
+      - t70*Scalar(0.16030982905982907);
+  const Scalar t75 = t69*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
   // Link 3, inward
-  const Scalar t81 = t29*c3 - t30*s3;
-  const Scalar t82 = t81*Scalar(3.061730249022181) + t28;
-  const Scalar t83 = t20*s4 + Scalar(3.809634089856415) + t24*c4 + t28;
-  const Scalar t84 = t28 + t39*c4;
-  const Scalar t85 = t84*Scalar(0.001243584) + (t38*s4 + Scalar(0.0047376));
-  const Scalar t86 = t42*s4 + t1*Scalar(0.001243584);
+  const Scalar t76 = t26*c3 - t27*s3;
+  const Scalar t77 = t76*Scalar(3.061730249022181) + t25;
+  const Scalar t78 = t17*s4 + Scalar(3.809634089856415) + t21*c4 + t25;
+  const Scalar t79 = t25 + t35*c4;
+  const Scalar t80 = t79*Scalar(0.001243584) + (t34*s4 + Scalar(0.0047376));
+  const Scalar t81 = t38*s4 + t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t87 = t2*c3;
-  const Scalar t88 = t1*Scalar(2.8777074308563813) + t87;
+  const Scalar t82 = t2*c3;
+  const Scalar t83 = t1*Scalar(2.8777074308563813) + t82;
   // Link 3, inward
-  const Scalar t89 = t87 + c5*s3;
-  const Scalar t90 = t82*(c2*Scalar(0.001243584));
-  const Scalar t91 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t92 = t35*(s2*Scalar(0.34749884205650766));
-  const Scalar t93 = t28*(c23*Scalar(5.8464e-05));
-  const Scalar t94 = t89*Scalar(0.34749884205650766) + t1;
-  const Scalar t95 = t79*c2 - t80*s2;
-  const Scalar t96 = t88*c2 - t44*s2;
-  const Scalar t97 = t94*c2 - t1*s23;
-  const Scalar t98 = t7 - t78;
-  const Scalar t99 = t90 - t92;
-  const Scalar t100 = t99 + t93;
-  C[0] = t76*(c23*Scalar(5.8464e-05)) - t77*(s23*Scalar(0.001243584)) + t95*Scalar(0.023751);
-  C[1] = t83*(s23*Scalar(0.001243584)) + (t26*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
-      - t100;
-  C[2] = t85*s23 + t40*c23 - t100;
-  C[3] = t91 - t86*s23 + t96*Scalar(0.000432144);
-  C[4] = t97*Scalar(0.001243584) + (t46*(s2*Scalar(0.000432144)) + t91);
+  const Scalar t84 = t82 + c5*s3;
+  const Scalar t85 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t86 = t84*Scalar(0.34749884205650766) + t1;
+  const Scalar t87 = t74*c2 - t75*s2;
+  const Scalar t88 = t83*c2 - t40*s2;
+  const Scalar t89 = t86*c2 - t1*s23;
+  const Scalar t90 = t7 - t73;
+  const Scalar t91 = t25*(c23*Scalar(5.8464e-05)) - t32*(s2*Scalar(0.34749884205650766))
+      + t77*(c2*Scalar(0.001243584));
+  C[0] = t71*(c23*Scalar(5.8464e-05)) - t72*(s23*Scalar(0.001243584)) + t87*Scalar(0.023751);
+  C[1] = t78*(s23*Scalar(0.001243584)) + (t23*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
+      - t91;
+  C[2] = t80*s23 + t36*c23 - t91;
+  C[3] = t85 - t81*s23 + t88*Scalar(0.000432144);
+  C[4] = t89*Scalar(0.001243584) + (t42*(s2*Scalar(0.000432144)) + t85);
   C[5] = Scalar(0);
-  C[6] = t73*Scalar(0.011273199)
-      + (t74*Scalar(0.010956925) + (t98*Scalar(0.0070992) + t8*Scalar(1.601861202)));
-  C[7] = t33 - t35;
-  C[8] = t41 - t35;
-  C[9] = t44*Scalar(0.001243584) - t43;
-  C[10] = -(t46*Scalar(0.001243584) + t45);
+  C[6] = t68*Scalar(0.011273199)
+      + (t69*Scalar(0.010956925) + (t90*Scalar(0.0070992) + t8*Scalar(1.601861202)));
+  C[7] = t30 - t32;
+  C[8] = t37 - t32;
+  C[9] = t40*Scalar(0.001243584) - t39;
+  C[10] = -(t42*Scalar(0.001243584) + t41);
   C[11] = Scalar(0);
-  C[12] = t73*Scalar(0.011273199);
-  C[13] = t33;
-  C[14] = t41;
-  C[15] = -t43;
-  C[16] = -t45;
+  C[12] = t68*Scalar(0.011273199);
+  C[13] = t30;
+  C[14] = t37;
+  C[15] = -t39;
+  C[16] = -t41;
   C[17] = Scalar(0);
-  C[18] = -t68*Scalar(0.00060216);
-  C[19] = t26;
-  C[20] = t40;
+  C[18] = -t63*Scalar(0.00060216);
+  C[19] = t23;
+  C[20] = t36;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t62*Scalar(0.00020216);
-  C[25] = t20*Scalar(0.001243584);
-  C[26] = t38;
-  C[27] = -t42;
+  C[24] = -t57*Scalar(0.00020216);
+  C[25] = t17*Scalar(0.001243584);
+  C[26] = t34;
+  C[27] = -t38;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2984,7 +2848,7 @@ void friction(const Scalar* qd, Scalar* f) {
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// From a precomputed State (see make_state): 410 mul, 251 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 404 mul, 251 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   Scalar f[dof];
@@ -3039,257 +2903,249 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   // Link 5, inward
   const Scalar t22 = c4*s5;
   // Link 4, inward
-  const Scalar t23 = t21*s5;
-  const Scalar t24 = t23 + s4*Scalar(7.5);
-  const Scalar t25 = t18*c5 + t24;
+  const Scalar t23 = t21*s5 + s4*Scalar(7.5);
+  const Scalar t24 = t18*c5 + t23;
   // Link 3, inward
-  const Scalar t26 = c3*Scalar(8.81076388888889) - s3*Scalar(309.4895833333333);
-  const Scalar t27 = t20*(c4*Scalar(0.5163784673974576))
-      + (c5 + Scalar(288.4003577562915) - t22*Scalar(0.04701250578971746) + t26)
-      + t25*(s4*Scalar(0.03216509700993258));
-  const Scalar t28 = t26 - (t22*c3 + c5*s3);
+  const Scalar t25 = c3*Scalar(8.81076388888889) - s3*Scalar(309.4895833333333);
+  const Scalar t26 = t20*(c4*Scalar(0.5163784673974576))
+      + (c5 + Scalar(288.4003577562915) - t22*Scalar(0.04701250578971746) + t25)
+      + t24*(s4*Scalar(0.03216509700993258));
   // Link 5, outward
-  const Scalar t29 = t15*Scalar(0.19472749729813185) + s4;
-  const Scalar t30 = c4*c5 - s5*Scalar(0.04701250578971746);
-  const Scalar t31 = t30*Scalar(1.936564096175408) + c4;
+  const Scalar t27 = t15*Scalar(0.19472749729813185) + s4;
+  const Scalar t28 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.936564096175408)*c5;
   // Link 4, inward
-  const Scalar t32 = t24*Scalar(0.03216509700993258) + t29*c5;
-  // Link 4, outward
-  const Scalar t33 = c4*s23;
-  const Scalar t34 = s23*s4;
-  const Scalar t35 = c2 - s23;
-  const Scalar t36 = t35*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
+  const Scalar t29 = t23*Scalar(0.03216509700993258) + t27*c5;
+  const Scalar t30 = c4*s23;
+  const Scalar t31 = s23*s4;
   // Link 5, outward
-  const Scalar t37 = t33*c5 + c23*s5;
-  const Scalar t38 = t36*s4 + t13*c4;
-  const Scalar t39 = t36*c4 - t13*s4;
-  const Scalar t40 = t37*Scalar(6.054) - t39*Scalar(10.8036);
-  const Scalar t41 = t38*c5 - t14*s5;
-  const Scalar t42 = t34 - t41*Scalar(0.6729537809891616);
+  const Scalar t32 = t30*c5 + c23*s5;
+  const Scalar t33 = c23*Scalar(0.04701250578971746) + c2;
+  const Scalar t34 = t33*s4 - t31;
+  const Scalar t35 = t34*Scalar(2.8777074308563813) + t13*c4;
+  const Scalar t36 = t13*(s4*Scalar(0.34749884205650766)) + t30 - t33*c4
+      + t32*Scalar(0.19472749729813185);
+  const Scalar t37 = t35*c5 - t14*s5;
+  const Scalar t38 = t31 - t37*Scalar(0.6729537809891616);
   // Link 6, outward
-  const Scalar t43 = c23*c5 - t33*s5;
+  const Scalar t39 = c23*c5 - t30*s5;
   // Link 5, inward
-  const Scalar t44 = t34*c5;
-  const Scalar t45 = t34*s5;
+  const Scalar t40 = t31*c5;
+  const Scalar t41 = t31*s5;
   // Link 4, inward
-  const Scalar t46 = t40*c5 + (t33*Scalar(7.5) - t43*s5);
-  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
-  const Scalar t48 = t44*c4 - t37*s4;
-  const Scalar t49 = t37*c4 + t44*s4;
+  const Scalar t42 = t36*c5
+      + (t30*Scalar(0.24123822757449437) - t39*(s5*Scalar(0.03216509700993258)));
+  const Scalar t43 = t36*(s5*Scalar(31.0896)) + (t39*c5 + c23*Scalar(40));
+  const Scalar t44 = t40*c4 - t32*s4;
+  const Scalar t45 = t32*c4 + t40*s4;
   // Link 3, inward
-  const Scalar t50 = t13*Scalar(28.230341628672747) + c23
-      + (t14*Scalar(0.8036809249408984) + t45*Scalar(0.012340425531914894))
-      - t48*Scalar(0.26249240121580547) - t42*(c4*Scalar(0.13554542384329618))
-      + t46*(s4*Scalar(0.008443093549476529));
-  const Scalar t51 = t48*s3 + t45*c3;
-  const Scalar t52 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
-  const Scalar t53 = t48*c3 - t45*s3;
-  const Scalar t54 = t47*Scalar(0.003650659286250476)
-      + (c2 - s23*Scalar(1.0288652153774895) - t49*Scalar(0.005335803612783696));
-  const Scalar t55 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
-      - t49*Scalar(0.0032311265187977517) - t42*(s4*Scalar(0.0016684841597440657))
-      - t46*(c4*Scalar(0.00010392949792849543));
+  const Scalar t46 = t42*s4 - t44;
+  const Scalar t47 = t13*Scalar(28.230341628672747) + c23
+      + (t14*Scalar(0.8036809249408984) + t41*Scalar(0.012340425531914894))
+      - t38*(c4*Scalar(0.13554542384329618)) + t46*Scalar(0.26249240121580547);
+  const Scalar t48 = t44*s3 + t41*c3;
+  const Scalar t49 = t44*c3 - t41*s3;
+  const Scalar t50 = t43*Scalar(0.003650659286250476)
+      + (c2 - s23*Scalar(1.0288652153774895) - t45*Scalar(0.005335803612783696));
+  const Scalar t51 = t42*c4 + t45;
+  const Scalar t52 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
+      - t38*(s4*Scalar(0.0016684841597440657)) - t51*Scalar(0.0032311265187977517);
   // Link 2, inward
-  const Scalar t56 = s2 - t52*Scalar(1.5434027777777777) + t53*Scalar(0.060872210953346856);
-  const Scalar t57 = s2*Scalar(225.6396779918864) + c2 - t51*Scalar(0.060872210953346856);
+  const Scalar t53 = c23 - s2*Scalar(0.6479190101237345) - s23*Scalar(35.12630541871921)
+      - t45*Scalar(0.11349753694581281) - t49*Scalar(0.039440262664935645);
   // Link 1, inward
-  const Scalar t58 = t56*c2 + t57*s2;
-  const Scalar t59 = t54*(c23*Scalar(0.0027826600484921614)) + Scalar(1)
-      - t55*(s23*Scalar(0.09774456673980368)) - t58*Scalar(0.0018029383441299045);
-  const Scalar t60 = t1*qd[1];
-  const Scalar t61 = t0*qd[1];
-  // Link 2, outward
-  const Scalar t62 = Scalar(2.5320624577037445)*qd[1] - t0 - t1*Scalar(0.034402227408577);
-  const Scalar t63 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
+  const Scalar t54 = s2*Scalar(225.6396779918864) + c2 - t48*Scalar(0.060872210953346856);
+  const Scalar t55 = t50*c23 + t53*c2;
+  const Scalar t56 = t55*Scalar(0.0027826600484921614)
+      + (Scalar(1) - t54*(s2*Scalar(0.0018029383441299045)))
+      - t52*(s23*Scalar(0.09774456673980368));
+  const Scalar t57 = t1*qd[1];
+  const Scalar t58 = t0*qd[1];
   // Link 3, outward
-  const Scalar t64 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t61*Scalar(2);
-  const Scalar t65 = t4*t2;
-  const Scalar t66 = t3*t2;
+  const Scalar t59 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t58*Scalar(2);
+  const Scalar t60 = t4*t2;
+  const Scalar t61 = t3*t2;
   // Link 4, outward
-  const Scalar t67 = t65*c4 - t6*qd[3];
-  const Scalar t68 = t5*qd[3] + t65*s4;
+  const Scalar t62 = t60*c4 - t6*qd[3];
+  const Scalar t63 = t5*qd[3] + t60*s4;
   // Link 5, outward
-  const Scalar t69 = t67*c5 - t66*s5 + t9*qd[4];
-  const Scalar t70 = t8*t9;
-  const Scalar t71 = t70 - t68;
-  const Scalar t72 = t9*t10;
-  const Scalar t73 = t69 + t72;
+  const Scalar t64 = t62*c5 - t61*s5 + t9*qd[4];
+  const Scalar t65 = t8*t9;
+  const Scalar t66 = t65 - t63;
+  const Scalar t67 = t9*t10;
+  const Scalar t68 = t64 + t67;
   // Link 6, outward
-  const Scalar t74 = t67*s5 + t66*c5 + t8*qd[4];
+  const Scalar t69 = t62*s5 + t61*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t75 = t74*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t76 = t11*s5 + t71*c5;
-  const Scalar t77 = t11*c5 - t71*s5;
+  const Scalar t70 = t69*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t71 = t11*s5 + t66*c5;
+  const Scalar t72 = t11*c5 - t66*s5;
   // Link 4, inward
-  const Scalar t78 = t73*s4 + t76*c4;
-  const Scalar t79 = t73*c4 - t76*s4;
+  const Scalar t73 = t68*s4 + t71*c4;
+  const Scalar t74 = t68*c4 - t71*s4;
   // Link 3, inward
-  const Scalar t80 = t3*t4;
-  const Scalar t81 = (t4*t4);
-  const Scalar t82 = (t2*t2);
-  const Scalar t83 = t81 + t82;
-  const Scalar t84 = t83*Scalar(0.028468692852254496) - t80 - t78*Scalar(0.0032311265187977517);
-  const Scalar t85 = (t3*t3);
-  const Scalar t86 = t85 + t82;
-  const Scalar t87 = t77*Scalar(0.0032311265187977517) + (t86 - t80*Scalar(0.028468692852254496));
-  const Scalar t88 = t84*s3 + t87*c3;
-  const Scalar t89 = t65*Scalar(2);
-  const Scalar t90 = t66*Scalar(2);
-  const Scalar t91 = t79*Scalar(0.11349753694581281) + (t89*Scalar(35.12630541871921) + t90);
-  const Scalar t92 = t84*c3 - t87*s3;
+  const Scalar t75 = t3*t4;
+  const Scalar t76 = (t4*t4);
+  const Scalar t77 = (t2*t2);
+  const Scalar t78 = t76 + t77;
+  const Scalar t79 = t78*Scalar(0.028468692852254496) - t75 - t73*Scalar(0.0032311265187977517);
+  const Scalar t80 = (t3*t3);
+  const Scalar t81 = t80 + t77;
+  const Scalar t82 = t72*Scalar(0.0032311265187977517) + (t81 - t75*Scalar(0.028468692852254496));
+  const Scalar t83 = t79*s3 + t82*c3;
+  const Scalar t84 = t79*c3 - t82*s3;
   // Link 3, outward
-  const Scalar t93 = (qd[1]*qd[1]);
-  const Scalar t94 = (t1*t1) + (t93 - s2*Scalar(22.71885132005558));
-  const Scalar t95 = t0*t1 + c2*Scalar(22.71885132005558);
-  const Scalar t96 = t94*c3 - t95*s3;
-  const Scalar t97 = t94*s3 + t95*c3;
+  const Scalar t85 = (t1*t1);
+  const Scalar t86 = (qd[1]*qd[1]);
+  const Scalar t87 = t85 + (t86 - s2*Scalar(22.71885132005558));
+  const Scalar t88 = t0*t1;
+  const Scalar t89 = t88 + c2*Scalar(22.71885132005558);
+  const Scalar t90 = t87*c3 - t89*s3;
+  const Scalar t91 = t87*s3 + t89*c3;
   // Link 4, outward
-  const Scalar t98 = t64 - t89;
-  const Scalar t99 = t90 - t98*Scalar(21.27093596059113);
-  const Scalar t100 = t96 - t80;
-  const Scalar t101 = t100*Scalar(21.27093596059113) + t83;
+  const Scalar t92 = t60*Scalar(2);
+  const Scalar t93 = t59 - t92;
+  const Scalar t94 = t61*Scalar(2);
+  const Scalar t95 = t94 - t93*Scalar(21.27093596059113);
+  const Scalar t96 = t90 - t75;
+  const Scalar t97 = t96*Scalar(21.27093596059113) + t78;
   // Link 5, outward
-  const Scalar t102 = t101*c4 + t99*s4;
-  const Scalar t103 = t86 - t80*Scalar(0.04701250578971746) - t97;
-  const Scalar t104 = t99*c4 - t101*s4;
-  const Scalar t105 = t102*c5 + t103*(s5*Scalar(21.27093596059113));
+  const Scalar t98 = t97*c4 + t95*s4;
+  const Scalar t99 = t81 - t75*Scalar(0.04701250578971746) - t91;
+  const Scalar t100 = t95*c4 - t97*s4;
   // Link 5, inward
-  const Scalar t106 = t104*Scalar(0.09104273078360534)
-      + (t69*Scalar(0.3771022798056559) + (t72 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t105*Scalar(0.24142715559960357);
+  const Scalar t101 = t100*Scalar(0.09104273078360534)
+      + (t64*Scalar(0.3771022798056559) + (t67 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t102 = t65 - t63*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t99*(s5*Scalar(5.1353815659068385)) - t98*(c5*Scalar(0.24142715559960357));
   // Link 4, inward
-  const Scalar t108 = t75*s5 + t67;
-  const Scalar t109 = t106*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
-      + t108*Scalar(0.0007794712344637158);
-  const Scalar t110 = t5*(t7*Scalar(0.1153177549691086)) - t107*Scalar(0.021481036571784105);
-  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t5*t6)
-      - t106*(s5*Scalar(2.1405333333333334));
+  const Scalar t103 = t70*s5 + t62;
+  const Scalar t104 = t101*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t103*Scalar(0.0007794712344637158);
+  const Scalar t105 = t5*(t7*Scalar(0.1153177549691086)) - t102*Scalar(0.021481036571784105);
+  const Scalar t106 = t70*c5 + (t61*Scalar(5.333333333333333) - t5*t6)
+      - t101*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t112 = t81 - t85;
-  const Scalar t113 = t110*c4 + t112;
-  const Scalar t114 = t113*Scalar(0.02929044780295042)
-      + (t96 - t80*Scalar(0.8447385577351252) + t97*Scalar(0.028468692852254496) - t77*Scalar(0.00015190335417228893) - t78*Scalar(0.0032311265187977517) - t109*s4);
-  const Scalar t115 = t111*Scalar(0.026611789608255828)
-      + (t79*Scalar(0.0051861055588568955) + (t66*Scalar(2.9743309773915994) - t80*Scalar(0.42025338149357605) + t89 - t64*Scalar(0.9719446095114617)));
-  const Scalar t116 = t81 - t82;
-  const Scalar t117 = t109*c4 - t64;
-  const Scalar t118 = t110*s4
-      + (t79*Scalar(0.11031331922731072) + (t65*Scalar(60.654470483489206) + t90 - t116*Scalar(0.42025338149357605)))
-      + t117*Scalar(34.14082320377739);
+  const Scalar t107 = t105*c4 + (t76 - t80);
+  const Scalar t108 = t107*Scalar(0.02929044780295042)
+      + (t90 - t75*Scalar(0.8447385577351252) + t91*Scalar(0.028468692852254496) - t72*Scalar(0.00015190335417228893) - t73*Scalar(0.0032311265187977517) - t104*s4);
+  const Scalar t109 = t106*Scalar(0.026611789608255828)
+      + (t74*Scalar(0.0051861055588568955) + (t61*Scalar(2.9743309773915994) - t75*Scalar(0.42025338149357605) + t92 - t59*Scalar(0.9719446095114617)));
+  const Scalar t110 = t76 - t77;
+  const Scalar t111 = t104*c4 - t59;
+  const Scalar t112 = t111*Scalar(34.14082320377739)
+      + (t105*s4 + (t74*Scalar(0.11031331922731072) + (t60*Scalar(60.654470483489206) + t94 - t110*Scalar(0.42025338149357605))));
   // Link 2, inward
-  const Scalar t119 = t63*qd[1] + t60;
-  const Scalar t120 = t92*Scalar(0.19372210813358787)
-      + (t91*Scalar(0.015870600208358492) + (t119*Scalar(0.01028286357706917) + t62*t0));
-  const Scalar t121 = t88*Scalar(0.19372210813358787)
-      + (t62*t1 + t61*Scalar(0.02056572715413834) + (t93*Scalar(0.034402227408577) - t60*Scalar(2.3202220263643847)));
+  const Scalar t113 = (t0*t0);
+  const Scalar t114 = t113 - t86;
+  const Scalar t115 = t84*Scalar(5.631092017178224)
+      + (t74*Scalar(0.052359226979916636) + (t57*Scalar(0.5978021978021978) - t88 + t92*Scalar(16.204635341669825) + t94*Scalar(0.46132478632478635) + (t58*Scalar(141.04564877268325) - t114*Scalar(29.06788528904046))));
+  const Scalar t116 = t83*Scalar(5.631092017178224)
+      + (t57*Scalar(6.157753357753358) + t58*Scalar(0.5978021978021978) + (t86 - t85 - t88*Scalar(29.06788528904046)));
   // LDL^T factorisation of M
-  const Scalar t122 = Scalar(1)/t59;
-  const Scalar t123 = t50*Scalar(0.19946949602122016)
-      + (t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
-  const Scalar t124 = t122*(t123*Scalar(0.006031889313081666));
-  const Scalar t125 = t122*(t50*Scalar(0.0012031779213361837));
-  const Scalar t126 = t122*t47;
-  const Scalar t127 = t122*t42;
-  const Scalar t128 = t122*t43;
-  const Scalar t129 = t124*t59;
-  const Scalar t130 = t27 + t28;
-  const Scalar t131 = t130*Scalar(0.0003053291738489337) + Scalar(1)
-      - t124*Scalar(0.966766767155115)*t129;
-  const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t27 - t125*Scalar(3166.3098385529242)*t129;
-  const Scalar t134 = t132*(t133*Scalar(0.0003053291738489337));
-  const Scalar t135 = t21*c5;
-  const Scalar t136 = t129*t126 + (t135 - t18*s5);
-  const Scalar t137 = t132*t136;
-  const Scalar t138 = t129*t127 + t20;
-  const Scalar t139 = t132*t138;
-  const Scalar t140 = t129*t128 + t21;
-  const Scalar t141 = t132*(t140*Scalar(9.820942496813522e-06));
-  const Scalar t142 = t125*t59;
-  const Scalar t143 = t134*t131;
-  const Scalar t144 = t32*s4 + c5;
-  const Scalar t145 = t144*Scalar(0.0013292922408559588)
-      + (t31*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
-      - t125*Scalar(4.208951100534287)*t142 - t134*Scalar(4.353636516612876)*t143;
-  const Scalar t146 = Scalar(1)/t145;
-  const Scalar t147 = t142*t126 + (t135 - t29*(s5*Scalar(31.0896))) - t143*t137;
-  const Scalar t148 = t146*t147;
-  const Scalar t149 = t142*t127 + t31 - t143*t139;
-  const Scalar t150 = t146*t149;
-  const Scalar t151 = t142*t128 + t21 - t141*Scalar(101823.221175)*t143;
-  const Scalar t152 = t146*(t151*Scalar(4.2756813881682584e-05));
-  const Scalar t153 = t126*(t59*Scalar(1.0343756467164047));
-  const Scalar t154 = t137*t131;
-  const Scalar t155 = t148*t145;
-  const Scalar t156 = t154*t137 + t153*t126;
-  const Scalar t157 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
-      - t156*Scalar(2.0414510298379128e-09) - t148*Scalar(8.887735750379298e-09)*t155;
-  const Scalar t158 = Scalar(1)/t157;
-  const Scalar t159 = t150*Scalar(4.353636516612876)*t155 + (t154*t139 + t153*t127);
-  const Scalar t160 = t158*t159;
-  const Scalar t161 = c5 - t128*Scalar(9.820942496813522e-06)*t153 - t154*t141 - t155*t152;
-  const Scalar t162 = t158*t161;
-  const Scalar t163 = t127*t59;
-  const Scalar t164 = t139*t131;
-  const Scalar t165 = t150*t145;
-  const Scalar t166 = t160*t157;
-  const Scalar t167 = Scalar(1) - t127*Scalar(6.11192166534207e-07)*t163
-      - t139*Scalar(5.90880274950806e-07)*t164 - t150*Scalar(2.5724779419720854e-06)*t165
-      - t160*Scalar(1.206253145809232e-15)*t166;
+  const Scalar t117 = Scalar(1)/t56;
+  const Scalar t118 = t47*Scalar(0.19946949602122016)
+      + (t48*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t119 = t117*(t118*Scalar(0.006031889313081666));
+  const Scalar t120 = t117*(t47*Scalar(0.0012031779213361837));
+  const Scalar t121 = t117*t43;
+  const Scalar t122 = t117*t38;
+  const Scalar t123 = t117*t39;
+  const Scalar t124 = t119*t56;
+  const Scalar t125 = t26 + (t25 - (t22*c3 + c5*s3));
+  const Scalar t126 = t125*Scalar(0.0003053291738489337) + Scalar(1)
+      - t119*Scalar(0.966766767155115)*t124;
+  const Scalar t127 = Scalar(1)/t126;
+  const Scalar t128 = t26 - t120*Scalar(3166.3098385529242)*t124;
+  const Scalar t129 = t127*(t128*Scalar(0.0003053291738489337));
+  const Scalar t130 = t21*c5;
+  const Scalar t131 = t124*t121 + (t130 - t18*s5);
+  const Scalar t132 = t127*t131;
+  const Scalar t133 = t124*t122 + t20;
+  const Scalar t134 = t127*t133;
+  const Scalar t135 = t124*t123 + t21;
+  const Scalar t136 = t127*(t135*Scalar(9.820942496813522e-06));
+  const Scalar t137 = t120*t56;
+  const Scalar t138 = t129*t126;
+  const Scalar t139 = t29*s4 + c5;
+  const Scalar t140 = t139*Scalar(0.0013292922408559588)
+      + (t28*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
+      - t120*Scalar(4.208951100534287)*t137 - t129*Scalar(4.353636516612876)*t138;
+  const Scalar t141 = Scalar(1)/t140;
+  const Scalar t142 = t137*t121 + (t130 - t27*(s5*Scalar(31.0896))) - t138*t132;
+  const Scalar t143 = t141*t142;
+  const Scalar t144 = t137*t122 + t28 - t138*t134;
+  const Scalar t145 = t141*t144;
+  const Scalar t146 = t137*t123 + t21 - t136*Scalar(101823.221175)*t138;
+  const Scalar t147 = t141*(t146*Scalar(4.2756813881682584e-05));
+  const Scalar t148 = t121*(t56*Scalar(1.0343756467164047));
+  const Scalar t149 = t132*t126;
+  const Scalar t150 = t143*t140;
+  const Scalar t151 = t149*t132 + t148*t121;
+  const Scalar t152 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
+      - t151*Scalar(2.0414510298379128e-09) - t143*Scalar(8.887735750379298e-09)*t150;
+  const Scalar t153 = Scalar(1)/t152;
+  const Scalar t154 = t145*Scalar(4.353636516612876)*t150 + (t149*t134 + t148*t122);
+  const Scalar t155 = t153*t154;
+  const Scalar t156 = c5 - t123*Scalar(9.820942496813522e-06)*t148 - t149*t136 - t150*t147;
+  const Scalar t157 = t153*t156;
+  const Scalar t158 = t122*t56;
+  const Scalar t159 = t134*t126;
+  const Scalar t160 = t145*t140;
+  const Scalar t161 = t155*t152;
+  const Scalar t162 = Scalar(1) - t122*Scalar(6.11192166534207e-07)*t158
+      - t134*Scalar(5.90880274950806e-07)*t159 - t145*Scalar(2.5724779419720854e-06)*t160
+      - t155*Scalar(1.206253145809232e-15)*t161;
+  const Scalar t163 = Scalar(1)/t162;
+  const Scalar t164 = t160*t147 + t159*t136;
+  const Scalar t165 = t164*Scalar(98439.306356675) + t158*t123
+      - t157*Scalar(0.00020095902333836397)*t161;
+  const Scalar t166 = t163*t165;
+  const Scalar t167 = Scalar(1) - (t123*t123)*(t56*Scalar(2.0934174014242565e-09))
+      - (t136*t136)*(t126*Scalar(20.983175186908923))
+      - (t147*t147)*(t140*Scalar(4.8196892659366535))
+      - (t157*t157)*(t152*Scalar(4.283612459458456e-08))
+      - (t166*t166)*(t162*Scalar(1.279480317036901e-15));
   const Scalar t168 = Scalar(1)/t167;
-  const Scalar t169 = t165*t152 + t164*t141;
-  const Scalar t170 = t169*Scalar(98439.306356675) + t163*t128
-      - t162*Scalar(0.00020095902333836397)*t166;
-  const Scalar t171 = t168*t170;
-  const Scalar t172 = Scalar(1) - (t128*t128)*(t59*Scalar(2.0934174014242565e-09))
-      - (t141*t141)*(t131*Scalar(20.983175186908923))
-      - (t152*t152)*(t145*Scalar(4.8196892659366535))
-      - (t162*t162)*(t157*Scalar(4.283612459458456e-08))
-      - (t171*t171)*(t167*Scalar(1.279480317036901e-15));
-  const Scalar t173 = Scalar(1)/t172;
   // Solve L D L^T qdd = tau - h
-  const Scalar t174 = t115*c23 - t118*s23;
-  const Scalar t175 = t174*Scalar(0.01632870850154279) + (t120*c2 - t121*s2);
-  const Scalar t176 = t175*Scalar(0.6903913435) + tau_f[0];
-  const Scalar t177 = t63*t1 - t60*Scalar(97.24917504789272);
-  const Scalar t178 = t88 - t114;
-  const Scalar t179 = (t0*t0) - t177;
-  const Scalar t180 = t176*t124
-      + (t178*Scalar(0.384876294) + (t179*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
-  const Scalar t181 = t176*t125 + (tau_f[2] - t114*Scalar(0.384876294)) - t134*t180;
-  const Scalar t182 = t111*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
-      - t126*Scalar(2.1116272292284617e-09)*t176 - t137*(t180*Scalar(2.0414510298379128e-09))
-      - t148*(t181*Scalar(8.887735750379298e-09));
-  const Scalar t183 = t139*t180 - t160*t182;
-  const Scalar t184 = t107*Scalar(0.00024216) + tau_f[4] - t127*Scalar(0.0001630852613064091)*t176
-      - t150*(t181*Scalar(0.0006864178900565322)) - t183*Scalar(0.00015766541084384427);
-  const Scalar t185 = tau_f[5] - t141*t180 - t152*t181 - t162*t182;
-  const Scalar t186 = t171*(t184*Scalar(1.9613671811718443e-07))
-      + (t185*Scalar(5.1518639227799214) + (t74*Scalar(0.00020607455691119687) - t128*Scalar(5.233543503560641e-05)*t176));
-  const Scalar t187 = t173*t186;
-  const Scalar t188 = t187*(t171*Scalar(2.444768666136828e-11))
-      + t168*(t184*Scalar(0.003747684871325572));
-  const Scalar t189 = t188*(t160*Scalar(2.0414510298379128e-09))
-      + (t158*t182 - t187*(t162*Scalar(8.314684789164692e-09)));
-  const Scalar t190 = t146*t181 - t187*(t152*Scalar(0.935523402438)) - t188*t150 - t189*t148;
-  const Scalar t191 = t190*Scalar(1.0689203470420645);
-  const Scalar t192 = t132*t180 - t188*t139 - t189*t137;
-  const Scalar t193 = t192*Scalar(0.24552356242033804) - t187*t141 - t191*t134;
-  const Scalar t194 = t176*t122 - t188*t127;
-  const Scalar t195 = t189*t126 - t194;
-  qdd[0] = t193*t124
-      + (t191*t125 - (t195*Scalar(0.25396359366265275) + t187*(t128*Scalar(1.015854374650611e-05))));
-  qdd[1] = t193;
-  qdd[2] = t191;
-  qdd[3] = t189*Scalar(25000);
-  qdd[4] = t188*Scalar(1557.2443004858603);
-  qdd[5] = t187;
+  const Scalar t169 = t109*c23 - t112*s23;
+  const Scalar t170 = t169*Scalar(0.4746410256410256) + (t115*c2 - t116*s2);
+  const Scalar t171 = t170*Scalar(0.023751) + tau_f[0];
+  const Scalar t172 = t83 - t108;
+  const Scalar t173 = c2*Scalar(5244.920258620689) - s2*Scalar(144.26470588235293) - t113 + t85
+      + t88*Scalar(225.6396779918864) - t172*Scalar(54.21403735632184);
+  const Scalar t174 = t171*t119 + (tau_f[1] - t173*Scalar(0.0070992));
+  const Scalar t175 = t171*t120 + (tau_f[2] - t108*Scalar(0.384876294)) - t129*t174;
+  const Scalar t176 = t106*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
+      - t121*Scalar(2.1116272292284617e-09)*t171 - t132*(t174*Scalar(2.0414510298379128e-09))
+      - t143*(t175*Scalar(8.887735750379298e-09));
+  const Scalar t177 = t134*t174 - t155*t176;
+  const Scalar t178 = t102*Scalar(0.00024216) + tau_f[4] - t122*Scalar(0.0001630852613064091)*t171
+      - t145*(t175*Scalar(0.0006864178900565322)) - t177*Scalar(0.00015766541084384427);
+  const Scalar t179 = tau_f[5] - t136*t174 - t147*t175 - t157*t176;
+  const Scalar t180 = t166*(t178*Scalar(1.9613671811718443e-07))
+      + (t179*Scalar(5.1518639227799214) + (t69*Scalar(0.00020607455691119687) - t123*Scalar(5.233543503560641e-05)*t171));
+  const Scalar t181 = t168*t180;
+  const Scalar t182 = t181*(t166*Scalar(2.444768666136828e-11))
+      + t163*(t178*Scalar(0.003747684871325572));
+  const Scalar t183 = t182*(t155*Scalar(2.0414510298379128e-09))
+      + (t153*t176 - t181*(t157*Scalar(8.314684789164692e-09)));
+  const Scalar t184 = t141*t175 - t181*(t147*Scalar(0.935523402438)) - t182*t145 - t183*t143;
+  const Scalar t185 = t184*Scalar(1.0689203470420645);
+  const Scalar t186 = t127*t174 - t182*t134 - t183*t132;
+  const Scalar t187 = t186*Scalar(0.24552356242033804) - t181*t136 - t185*t129;
+  const Scalar t188 = t183*t121 + (t182*t122 - t171*t117);
+  qdd[0] = t187*t119
+      + (t185*t120 - (t188*Scalar(0.25396359366265275) + t181*(t123*Scalar(1.015854374650611e-05))));
+  qdd[1] = t187;
+  qdd[2] = t185;
+  qdd[3] = t183*Scalar(25000);
+  qdd[4] = t182*Scalar(1557.2443004858603);
+  qdd[5] = t181;
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q) - F(qd)): forward dynamics by an unrolled LDL^T
 // factorisation of M.
-// 414 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt.
+// 408 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -3354,252 +3210,244 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   // Link 5, inward
   const Scalar t22 = c4*s5;
   // Link 4, inward
-  const Scalar t23 = t21*s5;
-  const Scalar t24 = t23 + s4*Scalar(7.5);
-  const Scalar t25 = t18*c5 + t24;
+  const Scalar t23 = t21*s5 + s4*Scalar(7.5);
+  const Scalar t24 = t18*c5 + t23;
   // Link 3, inward
-  const Scalar t26 = c3*Scalar(8.81076388888889) - s3*Scalar(309.4895833333333);
-  const Scalar t27 = t20*(c4*Scalar(0.5163784673974576))
-      + (c5 + Scalar(288.4003577562915) - t22*Scalar(0.04701250578971746) + t26)
-      + t25*(s4*Scalar(0.03216509700993258));
-  const Scalar t28 = t26 - (t22*c3 + c5*s3);
+  const Scalar t25 = c3*Scalar(8.81076388888889) - s3*Scalar(309.4895833333333);
+  const Scalar t26 = t20*(c4*Scalar(0.5163784673974576))
+      + (c5 + Scalar(288.4003577562915) - t22*Scalar(0.04701250578971746) + t25)
+      + t24*(s4*Scalar(0.03216509700993258));
   // Link 5, outward
-  const Scalar t29 = t15*Scalar(0.19472749729813185) + s4;
-  const Scalar t30 = c4*c5 - s5*Scalar(0.04701250578971746);
-  const Scalar t31 = t30*Scalar(1.936564096175408) + c4;
+  const Scalar t27 = t15*Scalar(0.19472749729813185) + s4;
+  const Scalar t28 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.936564096175408)*c5;
   // Link 4, inward
-  const Scalar t32 = t24*Scalar(0.03216509700993258) + t29*c5;
-  // Link 4, outward
-  const Scalar t33 = c4*s23;
-  const Scalar t34 = s23*s4;
-  const Scalar t35 = c2 - s23;
-  const Scalar t36 = t35*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
+  const Scalar t29 = t23*Scalar(0.03216509700993258) + t27*c5;
+  const Scalar t30 = c4*s23;
+  const Scalar t31 = s23*s4;
   // Link 5, outward
-  const Scalar t37 = t33*c5 + c23*s5;
-  const Scalar t38 = t36*s4 + t13*c4;
-  const Scalar t39 = t36*c4 - t13*s4;
-  const Scalar t40 = t37*Scalar(6.054) - t39*Scalar(10.8036);
-  const Scalar t41 = t38*c5 - t14*s5;
-  const Scalar t42 = t34 - t41*Scalar(0.6729537809891616);
+  const Scalar t32 = t30*c5 + c23*s5;
+  const Scalar t33 = c23*Scalar(0.04701250578971746) + c2;
+  const Scalar t34 = t33*s4 - t31;
+  const Scalar t35 = t34*Scalar(2.8777074308563813) + t13*c4;
+  const Scalar t36 = t13*(s4*Scalar(0.34749884205650766)) + t30 - t33*c4
+      + t32*Scalar(0.19472749729813185);
+  const Scalar t37 = t35*c5 - t14*s5;
+  const Scalar t38 = t31 - t37*Scalar(0.6729537809891616);
   // Link 6, outward
-  const Scalar t43 = c23*c5 - t33*s5;
+  const Scalar t39 = c23*c5 - t30*s5;
   // Link 5, inward
-  const Scalar t44 = t34*c5;
-  const Scalar t45 = t34*s5;
+  const Scalar t40 = t31*c5;
+  const Scalar t41 = t31*s5;
   // Link 4, inward
-  const Scalar t46 = t40*c5 + (t33*Scalar(7.5) - t43*s5);
-  const Scalar t47 = t40*s5 + (t43*c5 + c23*Scalar(40));
-  const Scalar t48 = t44*c4 - t37*s4;
-  const Scalar t49 = t37*c4 + t44*s4;
+  const Scalar t42 = t36*c5
+      + (t30*Scalar(0.24123822757449437) - t39*(s5*Scalar(0.03216509700993258)));
+  const Scalar t43 = t36*(s5*Scalar(31.0896)) + (t39*c5 + c23*Scalar(40));
+  const Scalar t44 = t40*c4 - t32*s4;
+  const Scalar t45 = t32*c4 + t40*s4;
   // Link 3, inward
-  const Scalar t50 = t13*Scalar(28.230341628672747) + c23
-      + (t14*Scalar(0.8036809249408984) + t45*Scalar(0.012340425531914894))
-      - t48*Scalar(0.26249240121580547) - t42*(c4*Scalar(0.13554542384329618))
-      + t46*(s4*Scalar(0.008443093549476529));
-  const Scalar t51 = t48*s3 + t45*c3;
-  const Scalar t52 = c23 - s23*Scalar(35.12630541871921) - t49*Scalar(0.11349753694581281);
-  const Scalar t53 = t48*c3 - t45*s3;
-  const Scalar t54 = t47*Scalar(0.003650659286250476)
-      + (c2 - s23*Scalar(1.0288652153774895) - t49*Scalar(0.005335803612783696));
-  const Scalar t55 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
-      - t49*Scalar(0.0032311265187977517) - t42*(s4*Scalar(0.0016684841597440657))
-      - t46*(c4*Scalar(0.00010392949792849543));
+  const Scalar t46 = t42*s4 - t44;
+  const Scalar t47 = t13*Scalar(28.230341628672747) + c23
+      + (t14*Scalar(0.8036809249408984) + t41*Scalar(0.012340425531914894))
+      - t38*(c4*Scalar(0.13554542384329618)) + t46*Scalar(0.26249240121580547);
+  const Scalar t48 = t44*s3 + t41*c3;
+  const Scalar t49 = t44*c3 - t41*s3;
+  const Scalar t50 = t43*Scalar(0.003650659286250476)
+      + (c2 - s23*Scalar(1.0288652153774895) - t45*Scalar(0.005335803612783696));
+  const Scalar t51 = t42*c4 + t45;
+  const Scalar t52 = c23*Scalar(0.02929044780295042) + c2 - s23*Scalar(0.8447385577351252)
+      - t38*(s4*Scalar(0.0016684841597440657)) - t51*Scalar(0.0032311265187977517);
   // Link 2, inward
-  const Scalar t56 = s2 - t52*Scalar(1.5434027777777777) + t53*Scalar(0.060872210953346856);
-  const Scalar t57 = s2*Scalar(225.6396779918864) + c2 - t51*Scalar(0.060872210953346856);
+  const Scalar t53 = c23 - s2*Scalar(0.6479190101237345) - s23*Scalar(35.12630541871921)
+      - t45*Scalar(0.11349753694581281) - t49*Scalar(0.039440262664935645);
   // Link 1, inward
-  const Scalar t58 = t56*c2 + t57*s2;
-  const Scalar t59 = t54*(c23*Scalar(0.0027826600484921614)) + Scalar(1)
-      - t55*(s23*Scalar(0.09774456673980368)) - t58*Scalar(0.0018029383441299045);
-  const Scalar t60 = t1*qd[1];
-  const Scalar t61 = t0*qd[1];
-  // Link 2, outward
-  const Scalar t62 = Scalar(2.5320624577037445)*qd[1] - t0 - t1*Scalar(0.034402227408577);
-  const Scalar t63 = t0*Scalar(225.6396779918864) + (t1 + Scalar(97.24917504789272)*qd[1]);
+  const Scalar t54 = s2*Scalar(225.6396779918864) + c2 - t48*Scalar(0.060872210953346856);
+  const Scalar t55 = t50*c23 + t53*c2;
+  const Scalar t56 = t55*Scalar(0.0027826600484921614)
+      + (Scalar(1) - t54*(s2*Scalar(0.0018029383441299045)))
+      - t52*(s23*Scalar(0.09774456673980368));
+  const Scalar t57 = t1*qd[1];
+  const Scalar t58 = t0*qd[1];
   // Link 3, outward
-  const Scalar t64 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t61*Scalar(2);
-  const Scalar t65 = t4*t2;
-  const Scalar t66 = t3*t2;
+  const Scalar t59 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t58*Scalar(2);
+  const Scalar t60 = t4*t2;
+  const Scalar t61 = t3*t2;
   // Link 4, outward
-  const Scalar t67 = t65*c4 - t6*qd[3];
-  const Scalar t68 = t5*qd[3] + t65*s4;
+  const Scalar t62 = t60*c4 - t6*qd[3];
+  const Scalar t63 = t5*qd[3] + t60*s4;
   // Link 5, outward
-  const Scalar t69 = t67*c5 - t66*s5 + t9*qd[4];
-  const Scalar t70 = t8*t9;
-  const Scalar t71 = t70 - t68;
-  const Scalar t72 = t9*t10;
-  const Scalar t73 = t69 + t72;
+  const Scalar t64 = t62*c5 - t61*s5 + t9*qd[4];
+  const Scalar t65 = t8*t9;
+  const Scalar t66 = t65 - t63;
+  const Scalar t67 = t9*t10;
+  const Scalar t68 = t64 + t67;
   // Link 6, outward
-  const Scalar t74 = t67*s5 + t66*c5 + t8*qd[4];
+  const Scalar t69 = t62*s5 + t61*c5 + t8*qd[4];
   // Link 5, inward
-  const Scalar t75 = t74*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
-  const Scalar t76 = t11*s5 + t71*c5;
-  const Scalar t77 = t11*c5 - t71*s5;
+  const Scalar t70 = t69*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
+  const Scalar t71 = t11*s5 + t66*c5;
+  const Scalar t72 = t11*c5 - t66*s5;
   // Link 4, inward
-  const Scalar t78 = t73*s4 + t76*c4;
-  const Scalar t79 = t73*c4 - t76*s4;
+  const Scalar t73 = t68*s4 + t71*c4;
+  const Scalar t74 = t68*c4 - t71*s4;
   // Link 3, inward
-  const Scalar t80 = t3*t4;
-  const Scalar t81 = (t4*t4);
-  const Scalar t82 = (t2*t2);
-  const Scalar t83 = t81 + t82;
-  const Scalar t84 = t83*Scalar(0.028468692852254496) - t80 - t78*Scalar(0.0032311265187977517);
-  const Scalar t85 = (t3*t3);
-  const Scalar t86 = t85 + t82;
-  const Scalar t87 = t77*Scalar(0.0032311265187977517) + (t86 - t80*Scalar(0.028468692852254496));
-  const Scalar t88 = t84*s3 + t87*c3;
-  const Scalar t89 = t65*Scalar(2);
-  const Scalar t90 = t66*Scalar(2);
-  const Scalar t91 = t79*Scalar(0.11349753694581281) + (t89*Scalar(35.12630541871921) + t90);
-  const Scalar t92 = t84*c3 - t87*s3;
+  const Scalar t75 = t3*t4;
+  const Scalar t76 = (t4*t4);
+  const Scalar t77 = (t2*t2);
+  const Scalar t78 = t76 + t77;
+  const Scalar t79 = t78*Scalar(0.028468692852254496) - t75 - t73*Scalar(0.0032311265187977517);
+  const Scalar t80 = (t3*t3);
+  const Scalar t81 = t80 + t77;
+  const Scalar t82 = t72*Scalar(0.0032311265187977517) + (t81 - t75*Scalar(0.028468692852254496));
+  const Scalar t83 = t79*s3 + t82*c3;
+  const Scalar t84 = t79*c3 - t82*s3;
   // Link 3, outward
-  const Scalar t93 = (qd[1]*qd[1]);
-  const Scalar t94 = (t1*t1) + (t93 - s2*Scalar(22.71885132005558));
-  const Scalar t95 = t0*t1 + c2*Scalar(22.71885132005558);
-  const Scalar t96 = t94*c3 - t95*s3;
-  const Scalar t97 = t94*s3 + t95*c3;
+  const Scalar t85 = (t1*t1);
+  const Scalar t86 = (qd[1]*qd[1]);
+  const Scalar t87 = t85 + (t86 - s2*Scalar(22.71885132005558));
+  const Scalar t88 = t0*t1;
+  const Scalar t89 = t88 + c2*Scalar(22.71885132005558);
+  const Scalar t90 = t87*c3 - t89*s3;
+  const Scalar t91 = t87*s3 + t89*c3;
   // Link 4, outward
-  const Scalar t98 = t64 - t89;
-  const Scalar t99 = t90 - t98*Scalar(21.27093596059113);
-  const Scalar t100 = t96 - t80;
-  const Scalar t101 = t100*Scalar(21.27093596059113) + t83;
+  const Scalar t92 = t60*Scalar(2);
+  const Scalar t93 = t59 - t92;
+  const Scalar t94 = t61*Scalar(2);
+  const Scalar t95 = t94 - t93*Scalar(21.27093596059113);
+  const Scalar t96 = t90 - t75;
+  const Scalar t97 = t96*Scalar(21.27093596059113) + t78;
   // Link 5, outward
-  const Scalar t102 = t101*c4 + t99*s4;
-  const Scalar t103 = t86 - t80*Scalar(0.04701250578971746) - t97;
-  const Scalar t104 = t99*c4 - t101*s4;
-  const Scalar t105 = t102*c5 + t103*(s5*Scalar(21.27093596059113));
+  const Scalar t98 = t97*c4 + t95*s4;
+  const Scalar t99 = t81 - t75*Scalar(0.04701250578971746) - t91;
+  const Scalar t100 = t95*c4 - t97*s4;
   // Link 5, inward
-  const Scalar t106 = t104*Scalar(0.09104273078360534)
-      + (t69*Scalar(0.3771022798056559) + (t72 - t12*(t10*Scalar(0.062289772019434406))));
-  const Scalar t107 = t70 - t68*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
-      - t105*Scalar(0.24142715559960357);
+  const Scalar t101 = t100*Scalar(0.09104273078360534)
+      + (t64*Scalar(0.3771022798056559) + (t67 - t12*(t10*Scalar(0.062289772019434406))));
+  const Scalar t102 = t65 - t63*Scalar(2.6518004625041294) - t12*(t8*Scalar(0.16518004625041294))
+      - t99*(s5*Scalar(5.1353815659068385)) - t98*(c5*Scalar(0.24142715559960357));
   // Link 4, inward
-  const Scalar t108 = t75*s5 + t67;
-  const Scalar t109 = t106*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
-      + t108*Scalar(0.0007794712344637158);
-  const Scalar t110 = t5*(t7*Scalar(0.1153177549691086)) - t107*Scalar(0.021481036571784105);
-  const Scalar t111 = t75*c5 + (t66*Scalar(5.333333333333333) - t5*t6)
-      - t106*(s5*Scalar(2.1405333333333334));
+  const Scalar t103 = t70*s5 + t62;
+  const Scalar t104 = t101*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
+      + t103*Scalar(0.0007794712344637158);
+  const Scalar t105 = t5*(t7*Scalar(0.1153177549691086)) - t102*Scalar(0.021481036571784105);
+  const Scalar t106 = t70*c5 + (t61*Scalar(5.333333333333333) - t5*t6)
+      - t101*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t112 = t81 - t85;
-  const Scalar t113 = t110*c4 + t112;
-  const Scalar t114 = t113*Scalar(0.02929044780295042)
-      + (t96 - t80*Scalar(0.8447385577351252) + t97*Scalar(0.028468692852254496) - t77*Scalar(0.00015190335417228893) - t78*Scalar(0.0032311265187977517) - t109*s4);
-  const Scalar t115 = t111*Scalar(0.026611789608255828)
-      + (t79*Scalar(0.0051861055588568955) + (t66*Scalar(2.9743309773915994) - t80*Scalar(0.42025338149357605) + t89 - t64*Scalar(0.9719446095114617)));
-  const Scalar t116 = t81 - t82;
-  const Scalar t117 = t109*c4 - t64;
-  const Scalar t118 = t110*s4
-      + (t79*Scalar(0.11031331922731072) + (t65*Scalar(60.654470483489206) + t90 - t116*Scalar(0.42025338149357605)))
-      + t117*Scalar(34.14082320377739);
+  const Scalar t107 = t105*c4 + (t76 - t80);
+  const Scalar t108 = t107*Scalar(0.02929044780295042)
+      + (t90 - t75*Scalar(0.8447385577351252) + t91*Scalar(0.028468692852254496) - t72*Scalar(0.00015190335417228893) - t73*Scalar(0.0032311265187977517) - t104*s4);
+  const Scalar t109 = t106*Scalar(0.026611789608255828)
+      + (t74*Scalar(0.0051861055588568955) + (t61*Scalar(2.9743309773915994) - t75*Scalar(0.42025338149357605) + t92 - t59*Scalar(0.9719446095114617)));
+  const Scalar t110 = t76 - t77;
+  const Scalar t111 = t104*c4 - t59;
+  const Scalar t112 = t111*Scalar(34.14082320377739)
+      + (t105*s4 + (t74*Scalar(0.11031331922731072) + (t60*Scalar(60.654470483489206) + t94 - t110*Scalar(0.42025338149357605))));
   // Link 2, inward
-  const Scalar t119 = t63*qd[1] + t60;
-  const Scalar t120 = t92*Scalar(0.19372210813358787)
-      + (t91*Scalar(0.015870600208358492) + (t119*Scalar(0.01028286357706917) + t62*t0));
-  const Scalar t121 = t88*Scalar(0.19372210813358787)
-      + (t62*t1 + t61*Scalar(0.02056572715413834) + (t93*Scalar(0.034402227408577) - t60*Scalar(2.3202220263643847)));
+  const Scalar t113 = (t0*t0);
+  const Scalar t114 = t113 - t86;
+  const Scalar t115 = t84*Scalar(5.631092017178224)
+      + (t74*Scalar(0.052359226979916636) + (t57*Scalar(0.5978021978021978) - t88 + t92*Scalar(16.204635341669825) + t94*Scalar(0.46132478632478635) + (t58*Scalar(141.04564877268325) - t114*Scalar(29.06788528904046))));
+  const Scalar t116 = t83*Scalar(5.631092017178224)
+      + (t57*Scalar(6.157753357753358) + t58*Scalar(0.5978021978021978) + (t86 - t85 - t88*Scalar(29.06788528904046)));
   // LDL^T factorisation of M
-  const Scalar t122 = Scalar(1)/t59;
-  const Scalar t123 = t50*Scalar(0.19946949602122016)
-      + (t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
-  const Scalar t124 = t122*(t123*Scalar(0.006031889313081666));
-  const Scalar t125 = t122*(t50*Scalar(0.0012031779213361837));
-  const Scalar t126 = t122*t47;
-  const Scalar t127 = t122*t42;
-  const Scalar t128 = t122*t43;
-  const Scalar t129 = t124*t59;
-  const Scalar t130 = t27 + t28;
-  const Scalar t131 = t130*Scalar(0.0003053291738489337) + Scalar(1)
-      - t124*Scalar(0.966766767155115)*t129;
-  const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t27 - t125*Scalar(3166.3098385529242)*t129;
-  const Scalar t134 = t132*(t133*Scalar(0.0003053291738489337));
-  const Scalar t135 = t21*c5;
-  const Scalar t136 = t129*t126 + (t135 - t18*s5);
-  const Scalar t137 = t132*t136;
-  const Scalar t138 = t129*t127 + t20;
-  const Scalar t139 = t132*t138;
-  const Scalar t140 = t129*t128 + t21;
-  const Scalar t141 = t132*(t140*Scalar(9.820942496813522e-06));
-  const Scalar t142 = t125*t59;
-  const Scalar t143 = t134*t131;
-  const Scalar t144 = t32*s4 + c5;
-  const Scalar t145 = t144*Scalar(0.0013292922408559588)
-      + (t31*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
-      - t125*Scalar(4.208951100534287)*t142 - t134*Scalar(4.353636516612876)*t143;
-  const Scalar t146 = Scalar(1)/t145;
-  const Scalar t147 = t142*t126 + (t135 - t29*(s5*Scalar(31.0896))) - t143*t137;
-  const Scalar t148 = t146*t147;
-  const Scalar t149 = t142*t127 + t31 - t143*t139;
-  const Scalar t150 = t146*t149;
-  const Scalar t151 = t142*t128 + t21 - t141*Scalar(101823.221175)*t143;
-  const Scalar t152 = t146*(t151*Scalar(4.2756813881682584e-05));
-  const Scalar t153 = t126*(t59*Scalar(1.0343756467164047));
-  const Scalar t154 = t137*t131;
-  const Scalar t155 = t148*t145;
-  const Scalar t156 = t154*t137 + t153*t126;
-  const Scalar t157 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
-      - t156*Scalar(2.0414510298379128e-09) - t148*Scalar(8.887735750379298e-09)*t155;
-  const Scalar t158 = Scalar(1)/t157;
-  const Scalar t159 = t150*Scalar(4.353636516612876)*t155 + (t154*t139 + t153*t127);
-  const Scalar t160 = t158*t159;
-  const Scalar t161 = c5 - t128*Scalar(9.820942496813522e-06)*t153 - t154*t141 - t155*t152;
-  const Scalar t162 = t158*t161;
-  const Scalar t163 = t127*t59;
-  const Scalar t164 = t139*t131;
-  const Scalar t165 = t150*t145;
-  const Scalar t166 = t160*t157;
-  const Scalar t167 = Scalar(1) - t127*Scalar(6.11192166534207e-07)*t163
-      - t139*Scalar(5.90880274950806e-07)*t164 - t150*Scalar(2.5724779419720854e-06)*t165
-      - t160*Scalar(1.206253145809232e-15)*t166;
+  const Scalar t117 = Scalar(1)/t56;
+  const Scalar t118 = t47*Scalar(0.19946949602122016)
+      + (t48*Scalar(0.052359226979916636) + (s2*Scalar(29.06788528904046) + c2));
+  const Scalar t119 = t117*(t118*Scalar(0.006031889313081666));
+  const Scalar t120 = t117*(t47*Scalar(0.0012031779213361837));
+  const Scalar t121 = t117*t43;
+  const Scalar t122 = t117*t38;
+  const Scalar t123 = t117*t39;
+  const Scalar t124 = t119*t56;
+  const Scalar t125 = t26 + (t25 - (t22*c3 + c5*s3));
+  const Scalar t126 = t125*Scalar(0.0003053291738489337) + Scalar(1)
+      - t119*Scalar(0.966766767155115)*t124;
+  const Scalar t127 = Scalar(1)/t126;
+  const Scalar t128 = t26 - t120*Scalar(3166.3098385529242)*t124;
+  const Scalar t129 = t127*(t128*Scalar(0.0003053291738489337));
+  const Scalar t130 = t21*c5;
+  const Scalar t131 = t124*t121 + (t130 - t18*s5);
+  const Scalar t132 = t127*t131;
+  const Scalar t133 = t124*t122 + t20;
+  const Scalar t134 = t127*t133;
+  const Scalar t135 = t124*t123 + t21;
+  const Scalar t136 = t127*(t135*Scalar(9.820942496813522e-06));
+  const Scalar t137 = t120*t56;
+  const Scalar t138 = t129*t126;
+  const Scalar t139 = t29*s4 + c5;
+  const Scalar t140 = t139*Scalar(0.0013292922408559588)
+      + (t28*(c4*Scalar(0.0006864178900565322)) + (Scalar(1) - t22*Scalar(6.249335916946727e-05)))
+      - t120*Scalar(4.208951100534287)*t137 - t129*Scalar(4.353636516612876)*t138;
+  const Scalar t141 = Scalar(1)/t140;
+  const Scalar t142 = t137*t121 + (t130 - t27*(s5*Scalar(31.0896))) - t138*t132;
+  const Scalar t143 = t141*t142;
+  const Scalar t144 = t137*t122 + t28 - t138*t134;
+  const Scalar t145 = t141*t144;
+  const Scalar t146 = t137*t123 + t21 - t136*Scalar(101823.221175)*t138;
+  const Scalar t147 = t141*(t146*Scalar(4.2756813881682584e-05));
+  const Scalar t148 = t121*(t56*Scalar(1.0343756467164047));
+  const Scalar t149 = t132*t126;
+  const Scalar t150 = t143*t140;
+  const Scalar t151 = t149*t132 + t148*t121;
+  const Scalar t152 = (s5*s5)*Scalar(0.0010505604231109589) + Scalar(1)
+      - t151*Scalar(2.0414510298379128e-09) - t143*Scalar(8.887735750379298e-09)*t150;
+  const Scalar t153 = Scalar(1)/t152;
+  const Scalar t154 = t145*Scalar(4.353636516612876)*t150 + (t149*t134 + t148*t122);
+  const Scalar t155 = t153*t154;
+  const Scalar t156 = c5 - t123*Scalar(9.820942496813522e-06)*t148 - t149*t136 - t150*t147;
+  const Scalar t157 = t153*t156;
+  const Scalar t158 = t122*t56;
+  const Scalar t159 = t134*t126;
+  const Scalar t160 = t145*t140;
+  const Scalar t161 = t155*t152;
+  const Scalar t162 = Scalar(1) - t122*Scalar(6.11192166534207e-07)*t158
+      - t134*Scalar(5.90880274950806e-07)*t159 - t145*Scalar(2.5724779419720854e-06)*t160
+      - t155*Scalar(1.206253145809232e-15)*t161;
+  const Scalar t163 = Scalar(1)/t162;
+  const Scalar t164 = t160*t147 + t159*t136;
+  const Scalar t165 = t164*Scalar(98439.306356675) + t158*t123
+      - t157*Scalar(0.00020095902333836397)*t161;
+  const Scalar t166 = t163*t165;
+  const Scalar t167 = Scalar(1) - (t123*t123)*(t56*Scalar(2.0934174014242565e-09))
+      - (t136*t136)*(t126*Scalar(20.983175186908923))
+      - (t147*t147)*(t140*Scalar(4.8196892659366535))
+      - (t157*t157)*(t152*Scalar(4.283612459458456e-08))
+      - (t166*t166)*(t162*Scalar(1.279480317036901e-15));
   const Scalar t168 = Scalar(1)/t167;
-  const Scalar t169 = t165*t152 + t164*t141;
-  const Scalar t170 = t169*Scalar(98439.306356675) + t163*t128
-      - t162*Scalar(0.00020095902333836397)*t166;
-  const Scalar t171 = t168*t170;
-  const Scalar t172 = Scalar(1) - (t128*t128)*(t59*Scalar(2.0934174014242565e-09))
-      - (t141*t141)*(t131*Scalar(20.983175186908923))
-      - (t152*t152)*(t145*Scalar(4.8196892659366535))
-      - (t162*t162)*(t157*Scalar(4.283612459458456e-08))
-      - (t171*t171)*(t167*Scalar(1.279480317036901e-15));
-  const Scalar t173 = Scalar(1)/t172;
   // Solve L D L^T qdd = tau - h
-  const Scalar t174 = t115*c23 - t118*s23;
-  const Scalar t175 = t174*Scalar(0.01632870850154279) + (t120*c2 - t121*s2);
-  const Scalar t176 = t175*Scalar(0.6903913435) + tau_f[0];
-  const Scalar t177 = t63*t1 - t60*Scalar(97.24917504789272);
-  const Scalar t178 = t88 - t114;
-  const Scalar t179 = (t0*t0) - t177;
-  const Scalar t180 = t176*t124
-      + (t178*Scalar(0.384876294) + (t179*Scalar(0.0070992) + (tau_f[1] - c2*Scalar(37.2347379) + s2*Scalar(1.024164))));
-  const Scalar t181 = t176*t125 + (tau_f[2] - t114*Scalar(0.384876294)) - t134*t180;
-  const Scalar t182 = t111*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
-      - t126*Scalar(2.1116272292284617e-09)*t176 - t137*(t180*Scalar(2.0414510298379128e-09))
-      - t148*(t181*Scalar(8.887735750379298e-09));
-  const Scalar t183 = t139*t180 - t160*t182;
-  const Scalar t184 = t107*Scalar(0.00024216) + tau_f[4] - t127*Scalar(0.0001630852613064091)*t176
-      - t150*(t181*Scalar(0.0006864178900565322)) - t183*Scalar(0.00015766541084384427);
-  const Scalar t185 = tau_f[5] - t141*t180 - t152*t181 - t162*t182;
-  const Scalar t186 = t171*(t184*Scalar(1.9613671811718443e-07))
-      + (t185*Scalar(5.1518639227799214) + (t74*Scalar(0.00020607455691119687) - t128*Scalar(5.233543503560641e-05)*t176));
-  const Scalar t187 = t173*t186;
-  const Scalar t188 = t187*(t171*Scalar(2.444768666136828e-11))
-      + t168*(t184*Scalar(0.003747684871325572));
-  const Scalar t189 = t188*(t160*Scalar(2.0414510298379128e-09))
-      + (t158*t182 - t187*(t162*Scalar(8.314684789164692e-09)));
-  const Scalar t190 = t146*t181 - t187*(t152*Scalar(0.935523402438)) - t188*t150 - t189*t148;
-  const Scalar t191 = t190*Scalar(1.0689203470420645);
-  const Scalar t192 = t132*t180 - t188*t139 - t189*t137;
-  const Scalar t193 = t192*Scalar(0.24552356242033804) - t187*t141 - t191*t134;
-  const Scalar t194 = t176*t122 - t188*t127;
-  const Scalar t195 = t189*t126 - t194;
-  qdd[0] = t193*t124
-      + (t191*t125 - (t195*Scalar(0.25396359366265275) + t187*(t128*Scalar(1.015854374650611e-05))));
-  qdd[1] = t193;
-  qdd[2] = t191;
-  qdd[3] = t189*Scalar(25000);
-  qdd[4] = t188*Scalar(1557.2443004858603);
-  qdd[5] = t187;
+  const Scalar t169 = t109*c23 - t112*s23;
+  const Scalar t170 = t169*Scalar(0.4746410256410256) + (t115*c2 - t116*s2);
+  const Scalar t171 = t170*Scalar(0.023751) + tau_f[0];
+  const Scalar t172 = t83 - t108;
+  const Scalar t173 = c2*Scalar(5244.920258620689) - s2*Scalar(144.26470588235293) - t113 + t85
+      + t88*Scalar(225.6396779918864) - t172*Scalar(54.21403735632184);
+  const Scalar t174 = t171*t119 + (tau_f[1] - t173*Scalar(0.0070992));
+  const Scalar t175 = t171*t120 + (tau_f[2] - t108*Scalar(0.384876294)) - t129*t174;
+  const Scalar t176 = t106*Scalar(6.23601359187352e-08) + Scalar(0.0002078671197291173)*tau_f[3]
+      - t121*Scalar(2.1116272292284617e-09)*t171 - t132*(t174*Scalar(2.0414510298379128e-09))
+      - t143*(t175*Scalar(8.887735750379298e-09));
+  const Scalar t177 = t134*t174 - t155*t176;
+  const Scalar t178 = t102*Scalar(0.00024216) + tau_f[4] - t122*Scalar(0.0001630852613064091)*t171
+      - t145*(t175*Scalar(0.0006864178900565322)) - t177*Scalar(0.00015766541084384427);
+  const Scalar t179 = tau_f[5] - t136*t174 - t147*t175 - t157*t176;
+  const Scalar t180 = t166*(t178*Scalar(1.9613671811718443e-07))
+      + (t179*Scalar(5.1518639227799214) + (t69*Scalar(0.00020607455691119687) - t123*Scalar(5.233543503560641e-05)*t171));
+  const Scalar t181 = t168*t180;
+  const Scalar t182 = t181*(t166*Scalar(2.444768666136828e-11))
+      + t163*(t178*Scalar(0.003747684871325572));
+  const Scalar t183 = t182*(t155*Scalar(2.0414510298379128e-09))
+      + (t153*t176 - t181*(t157*Scalar(8.314684789164692e-09)));
+  const Scalar t184 = t141*t175 - t181*(t147*Scalar(0.935523402438)) - t182*t145 - t183*t143;
+  const Scalar t185 = t184*Scalar(1.0689203470420645);
+  const Scalar t186 = t127*t174 - t182*t134 - t183*t132;
+  const Scalar t187 = t186*Scalar(0.24552356242033804) - t181*t136 - t185*t129;
+  const Scalar t188 = t183*t121 + (t182*t122 - t171*t117);
+  qdd[0] = t187*t119
+      + (t185*t120 - (t188*Scalar(0.25396359366265275) + t181*(t123*Scalar(1.015854374650611e-05))));
+  qdd[1] = t187;
+  qdd[2] = t185;
+  qdd[3] = t183*Scalar(25000);
+  qdd[4] = t182*Scalar(1557.2443004858603);
+  qdd[5] = t181;
 }
 
 }  // namespace puma560

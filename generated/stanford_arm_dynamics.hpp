@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      129 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt
-//   mass_matrix:           98 mul, 53 add, 0 div, 6 sin/cos, 0 sqrt
+//   inverse_dynamics:      128 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt
+//   mass_matrix:           97 mul, 53 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               22 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  116 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_matrix:       730 mul, 557 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_coriolis:        568 mul, 456 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_centrifugal:     159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics:      361 mul, 198 add, 6 div, 6 sin/cos, 0 sqrt
+//   coriolis_matrix:       726 mul, 557 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_coriolis:        567 mul, 456 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_centrifugal:     158 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics:      360 mul, 198 add, 6 div, 6 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -175,7 +175,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 129 mul, 94 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 128 mul, 94 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -190,101 +190,101 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t2 = t1*qd[1];
   const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
-  const Scalar t5 = c2*qdd[0];
-  const Scalar t6 = t0*qd[1];
-  const Scalar t7 = t5 - t6;
   // Link 3, outward
-  const Scalar t8 = t4 + t2;
-  const Scalar t9 = t8*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
-  const Scalar t10 = t0*x.q[2];
-  const Scalar t11 = s2*Scalar(9.81) - (Scalar(2)*qd[1]*qd[2] + qdd[1]*x.q[2]) + t5*Scalar(0.154)
-      + t10*t1;
-  const Scalar t12 = c2 - t3*Scalar(0.015698267074413862);
-  const Scalar t13 = (qd[1]*qd[1]);
-  const Scalar t14 = t10*t0 + (t13*x.q[2] - qdd[2]) - t12*Scalar(9.81);
+  const Scalar t5 = t4 + t2;
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t15 = t0*s4 + c4*qd[1];
-  const Scalar t16 = t0*c4 - s4*qd[1];
-  const Scalar t17 = t1 + qd[3];
-  const Scalar t18 = t16*qd[3] + c4*qdd[1] + t4*s4;
-  const Scalar t19 = t4*c4 - (t15*qd[3] + s4*qdd[1]);
-  const Scalar t20 = t7 + qdd[3];
-  const Scalar t21 = t9*c4 + t11*s4;
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Scalar t16 = t1 + qd[3];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t15*c5 + t17*s5;
-  const Scalar t23 = t17*c5 - t15*s5;
-  const Scalar t24 = qd[4] - t16;
-  const Scalar t25 = t18*c5 + (t23*qd[4] + t20*s5);
-  const Scalar t26 = t20*c5 - t22*qd[4] - t18*s5;
-  const Scalar t27 = qdd[4] - t19;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Scalar t24 = qd[4] - t15;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Scalar t27 = qdd[4] - t18;
   const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
   const Scalar t30 = (t24*t24);
   const Scalar t31 = (t22*t22) + t30;
-  const Scalar t32 = t11*c4 - t9*s4;
-  const Scalar t33 = t21*c5 - t14*s5;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
-  const Scalar t34 = t23 + qd[5];
+  const Scalar t33 = t23 + qd[5];
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
   const Scalar t36 = t23*t24;
-  const Scalar t37 = (t23*t23) - t30 + t34*(t24*Scalar(2.8044197655505076))
-      - t36*Scalar(984.2161235440387) - t25*Scalar(980.4768971899714)
-      + t32*Scalar(2012.3955353637332);
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
   const Scalar t38 = t22*t24;
   const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Scalar t40 = t33*Scalar(2012.3955353637332)
-      + (t26 + t28*Scalar(980.4768971899714) + (t38 - t22*Scalar(2.8044197655505076)*t34 - t27*Scalar(984.2161235440387)));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t41 = t29*c5 + t31*s5;
-  const Scalar t42 = t15*t16;
-  const Scalar t43 = t20 - t42;
-  const Scalar t44 = t41*Scalar(9.499338099020386) - t43;
-  const Scalar t45 = (t17*t17);
-  const Scalar t46 = t25 + t36;
-  const Scalar t47 = t46*Scalar(9.499338099020386) + ((t15*t15) + t45);
-  const Scalar t48 = (t16*t16) - t45;
-  const Scalar t49 = t16*t17;
-  const Scalar t50 = t18 + t49;
-  const Scalar t51 = t37*c5 + t39*s5;
-  const Scalar t52 = t51*Scalar(0.019937600644122384)
-      + (t14*Scalar(4.2236983360171765) - t48 - t50*Scalar(1.2240417934037098));
-  const Scalar t53 = -(t40*Scalar(0.019937600644122384) + t43);
-  const Scalar t54 = t19 + t15*t17;
-  const Scalar t55 = t54*Scalar(50.15648662291772) + t43*Scalar(61.393635836745375)
-      - t21*Scalar(211.84586908968535) - t37*s5 + t39*c5;
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
+  const Scalar t47 = t25 + t36;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
   const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 = t47*c4 - (t11*Scalar(285.49995587326805) + t57*Scalar(125.2905745300503))
-      - t44*s4;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
   const Scalar t59 = t31*c5 - t29*s5;
-  const Scalar t60 = (t0*t0) + t13;
+  const Scalar t60 = (t0*t0) + t11;
   const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t14*Scalar(285.49995587326805) - t60*Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t44*c4 + t47*s4;
-  const Scalar t63 = t62*Scalar(0.007981446359799037) + (t9*Scalar(2.278702583527481) - t8);
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t64 = t6 - t7*Scalar(0.6) - t55*Scalar(0.0106974);
-  const Scalar t65 = t52*s4 + t53*c4;
-  const Scalar t66 = t65*Scalar(0.0018896819149554385)
-      + (t9 - (t4*Scalar(1.5125383241146255) + t2*Scalar(1.5139471046917676)) - t63*x.q[2]);
-  const Scalar t67 = t64*Scalar(2.8653722061188303) + t58;
-  const Scalar t68 = t61 - t66*Scalar(813.575159286041);
-  const Scalar t69 = t67*c2 - t68*s2;
-  const Scalar t70 = t52*c4 - t53*s4;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - t69*Scalar(0.003489948);
+  const Scalar t64 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(800.4195373538796) + t2*Scalar(801.1650493715333)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t65 = t58 + (t19*Scalar(4.584595529790128) - t7*Scalar(1.7192233236712982)) - t55;
+  const Scalar t66 = t61 - t64*Scalar(1.5373982649598217);
+  const Scalar t67 = t65*c2 - t66*s2;
+  const Scalar t68 = t51*c4 - t52*s4;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - t67*Scalar(0.003489948);
   tau[1] = t58*(Scalar(0.022662)*x.q[2])
-      + (t11*Scalar(2.839335) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025)))
-      - t70*Scalar(0.00536544);
+      + (t10*Scalar(0.43725759) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025)))
+      - t68*Scalar(0.00536544);
   tau[2] = -t61*Scalar(0.022662);
-  tau[3] = t55*Scalar(0.000106974);
-  tau[4] = -t40*Scalar(0.000106974);
+  tau[3] = t55*Scalar(0.003489948);
+  tau[4] = -t42*Scalar(0.1048855356);
   tau[5] = t35*Scalar(0.0003);
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 129 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt.
+// 128 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -307,101 +307,101 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t2 = t1*qd[1];
   const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
-  const Scalar t5 = c2*qdd[0];
-  const Scalar t6 = t0*qd[1];
-  const Scalar t7 = t5 - t6;
   // Link 3, outward
-  const Scalar t8 = t4 + t2;
-  const Scalar t9 = t8*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
-  const Scalar t10 = t0*x.q[2];
-  const Scalar t11 = s2*Scalar(9.81) - (Scalar(2)*qd[1]*qd[2] + qdd[1]*x.q[2]) + t5*Scalar(0.154)
-      + t10*t1;
-  const Scalar t12 = c2 - t3*Scalar(0.015698267074413862);
-  const Scalar t13 = (qd[1]*qd[1]);
-  const Scalar t14 = t10*t0 + (t13*x.q[2] - qdd[2]) - t12*Scalar(9.81);
+  const Scalar t5 = t4 + t2;
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t15 = t0*s4 + c4*qd[1];
-  const Scalar t16 = t0*c4 - s4*qd[1];
-  const Scalar t17 = t1 + qd[3];
-  const Scalar t18 = t16*qd[3] + c4*qdd[1] + t4*s4;
-  const Scalar t19 = t4*c4 - (t15*qd[3] + s4*qdd[1]);
-  const Scalar t20 = t7 + qdd[3];
-  const Scalar t21 = t9*c4 + t11*s4;
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Scalar t16 = t1 + qd[3];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t15*c5 + t17*s5;
-  const Scalar t23 = t17*c5 - t15*s5;
-  const Scalar t24 = qd[4] - t16;
-  const Scalar t25 = t18*c5 + (t23*qd[4] + t20*s5);
-  const Scalar t26 = t20*c5 - t22*qd[4] - t18*s5;
-  const Scalar t27 = qdd[4] - t19;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Scalar t24 = qd[4] - t15;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Scalar t27 = qdd[4] - t18;
   const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
   const Scalar t30 = (t24*t24);
   const Scalar t31 = (t22*t22) + t30;
-  const Scalar t32 = t11*c4 - t9*s4;
-  const Scalar t33 = t21*c5 - t14*s5;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
-  const Scalar t34 = t23 + qd[5];
+  const Scalar t33 = t23 + qd[5];
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
   const Scalar t36 = t23*t24;
-  const Scalar t37 = (t23*t23) - t30 + t34*(t24*Scalar(2.8044197655505076))
-      - t36*Scalar(984.2161235440387) - t25*Scalar(980.4768971899714)
-      + t32*Scalar(2012.3955353637332);
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
   const Scalar t38 = t22*t24;
   const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Scalar t40 = t33*Scalar(2012.3955353637332)
-      + (t26 + t28*Scalar(980.4768971899714) + (t38 - t22*Scalar(2.8044197655505076)*t34 - t27*Scalar(984.2161235440387)));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t41 = t29*c5 + t31*s5;
-  const Scalar t42 = t15*t16;
-  const Scalar t43 = t20 - t42;
-  const Scalar t44 = t41*Scalar(9.499338099020386) - t43;
-  const Scalar t45 = (t17*t17);
-  const Scalar t46 = t25 + t36;
-  const Scalar t47 = t46*Scalar(9.499338099020386) + ((t15*t15) + t45);
-  const Scalar t48 = (t16*t16) - t45;
-  const Scalar t49 = t16*t17;
-  const Scalar t50 = t18 + t49;
-  const Scalar t51 = t37*c5 + t39*s5;
-  const Scalar t52 = t51*Scalar(0.019937600644122384)
-      + (t14*Scalar(4.2236983360171765) - t48 - t50*Scalar(1.2240417934037098));
-  const Scalar t53 = -(t40*Scalar(0.019937600644122384) + t43);
-  const Scalar t54 = t19 + t15*t17;
-  const Scalar t55 = t54*Scalar(50.15648662291772) + t43*Scalar(61.393635836745375)
-      - t21*Scalar(211.84586908968535) - t37*s5 + t39*c5;
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
+  const Scalar t47 = t25 + t36;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
   const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 = t47*c4 - (t11*Scalar(285.49995587326805) + t57*Scalar(125.2905745300503))
-      - t44*s4;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
   const Scalar t59 = t31*c5 - t29*s5;
-  const Scalar t60 = (t0*t0) + t13;
+  const Scalar t60 = (t0*t0) + t11;
   const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t14*Scalar(285.49995587326805) - t60*Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t44*c4 + t47*s4;
-  const Scalar t63 = t62*Scalar(0.007981446359799037) + (t9*Scalar(2.278702583527481) - t8);
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t64 = t6 - t7*Scalar(0.6) - t55*Scalar(0.0106974);
-  const Scalar t65 = t52*s4 + t53*c4;
-  const Scalar t66 = t65*Scalar(0.0018896819149554385)
-      + (t9 - (t4*Scalar(1.5125383241146255) + t2*Scalar(1.5139471046917676)) - t63*x.q[2]);
-  const Scalar t67 = t64*Scalar(2.8653722061188303) + t58;
-  const Scalar t68 = t61 - t66*Scalar(813.575159286041);
-  const Scalar t69 = t67*c2 - t68*s2;
-  const Scalar t70 = t52*c4 - t53*s4;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - t69*Scalar(0.003489948);
+  const Scalar t64 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(800.4195373538796) + t2*Scalar(801.1650493715333)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t65 = t58 + (t19*Scalar(4.584595529790128) - t7*Scalar(1.7192233236712982)) - t55;
+  const Scalar t66 = t61 - t64*Scalar(1.5373982649598217);
+  const Scalar t67 = t65*c2 - t66*s2;
+  const Scalar t68 = t51*c4 - t52*s4;
+  tau[0] = Scalar(0.4802666421)*qdd[0] - t67*Scalar(0.003489948);
   tau[1] = t58*(Scalar(0.022662)*x.q[2])
-      + (t11*Scalar(2.839335) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025)))
-      - t70*Scalar(0.00536544);
+      + (t10*Scalar(0.43725759) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025)))
+      - t68*Scalar(0.00536544);
   tau[2] = -t61*Scalar(0.022662);
-  tau[3] = t55*Scalar(0.000106974);
-  tau[4] = -t40*Scalar(0.000106974);
+  tau[3] = t55*Scalar(0.003489948);
+  tau[4] = -t42*Scalar(0.1048855356);
   tau[5] = t35*Scalar(0.0003);
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 98 mul, 53 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 97 mul, 53 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -420,57 +420,57 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t4 = t1*c5 + c2*s5;
   const Scalar t5 = c2*c5 - t1*s5;
   const Scalar t6 = c2*c4 - t0*s4;
-  const Scalar t7 = t4*Scalar(19.54835681696189) - t6*Scalar(6.178840132402934);
+  const Scalar t7 = t4*Scalar(30.053609853212713) - t6*Scalar(9.499338099020386);
   const Scalar t8 = t3*c5 - s2*s5;
   const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
   // Link 5, inward
-  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
+  const Scalar t10 = t5*Scalar(0.08596116618356492) + t2*Scalar(0.030652032637735575);
   // Link 4, inward
   const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
-  const Scalar t12 = t1*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452)
-      - t10*(s5*Scalar(0.019937600644122384)) + t7*c5;
-  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
-  const Scalar t14 = t7*s5 + t2;
-  const Scalar t15 = t14*Scalar(0.8169655688138608)
-      + (t10*(c5*Scalar(0.016288333251009042)) + (c2 - t3*Scalar(0.5313948814916942)));
+  const Scalar t12 = t7*c5 - (t10*s5 + s2);
+  const Scalar t13 = t12*Scalar(0.6504495437466452) + t1*Scalar(1.2240417934037098);
+  const Scalar t14 = t9*Scalar(19.622908018727262) + c2;
+  const Scalar t15 = t10*c5 - t3 + t7*s5;
+  const Scalar t16 = t15*Scalar(0.5313948814916942) + (t2*Scalar(0.8169655688138608) + c2);
   // Link 3, inward
-  const Scalar t16 = t11*s4 + t4*c4;
-  const Scalar t17 = c2 - t16*Scalar(0.21605612316586043);
-  const Scalar t18 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
-  const Scalar t19 = t11*c4 + (s2*Scalar(13.189400484963349) - t0*Scalar(4.628427027880747))
-      - t4*s4;
-  const Scalar t20 = t12*c4 - t13*s4;
-  const Scalar t21 = t20*Scalar(0.012270661785424925) + c2;
+  const Scalar t17 = t11*s4 + t4*c4;
+  const Scalar t18 = c2 - t17*Scalar(0.21605612316586043);
+  const Scalar t19 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
+  const Scalar t20 = t11*c4 - t4*s4;
+  const Scalar t21 = t20*Scalar(40.122338522096975)
+      + (s2*Scalar(529.1895911612095) - t0*Scalar(185.70331603745453));
   // Link 2, inward
-  const Scalar t22 = t12*s4
-      + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t19*(Scalar(40.122338522096975)*x.q[2]))
-      + t13*c4;
+  const Scalar t22 = t13*s4
+      + (t14*c4 + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t21*x.q[2]));
   // Link 4, outward
   const Scalar t23 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t24 = c4*c5;
-  const Scalar t25 = c4*Scalar(0.0004969202040190641)*s5;
-  const Scalar t26 = t24*Scalar(0.4872187797876195) + c4*x.q[2];
-  const Scalar t27 = t23*c5 + s4*Scalar(0.4890768769103561) + t25;
+  const Scalar t24 = c4*s5;
+  const Scalar t25 = c5 + Scalar(2.052466040894203)*x.q[2];
+  const Scalar t26 = c4*Scalar(980.4768971899714)*t25;
+  const Scalar t27 = t23*c5 + s4*Scalar(0.4890768769103561) + t24*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t28 = t25*Scalar(2.8044197655505076) + s4*Scalar(0.0004969202040190641);
+  const Scalar t28 = t24*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t29 = t26*c5 + c4*Scalar(0.030507738045467636) + t28*s5;
-  const Scalar t30 = t15*Scalar(1.0945871333333332) + c2;
+  const Scalar t29 = t28*s5 + t26*c5;
+  const Scalar t30 = t29*Scalar(0.016288333251009042) + c4;
   const Scalar t31 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t32 = t30*Scalar(0.03910259033806275) + t17;
-  const Scalar t33 = t22*Scalar(0.03496710038390923) + t18;
-  const Scalar t34 = t32*c2 + t33*s2;
-  const Scalar t35 = t29*c4 + (t27*s4 + t31*x.q[2]);
-  const Scalar t36 = t28*c5 - t26*s5;
-  M[0] = t34*Scalar(0.15344252) + Scalar(0.4802666421);
-  M[6] = t21*Scalar(0.43725759) - t17*(Scalar(0.99638)*x.q[2]);
-  M[7] = t35*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]);
-  M[12] = -t18*Scalar(0.99638);
+  // Link 3, inward
+  const Scalar t32 = t13*c4 - t14*s4;
+  const Scalar t33 = t28*c5 - t26*s5;
+  const Scalar t34 = t16*Scalar(0.0428011922640478) + (t18 + c2*Scalar(0.03910259033806275));
+  const Scalar t35 = t22*Scalar(0.03496710038390923) + t19;
+  const Scalar t36 = t35*s2 + t34*c2;
+  const Scalar t37 = t27*s4 + t31*x.q[2];
+  M[0] = t36*Scalar(0.15344252) + Scalar(0.4802666421);
+  M[6] = t32*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t18*(Scalar(0.99638)*x.q[2]));
+  M[7] = t30*(c4*Scalar(0.0065675228))
+      + (t37*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]));
+  M[12] = -t19*Scalar(0.99638);
   M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
   M[14] = Scalar(6.47);
-  M[18] = t15*Scalar(0.0065675228);
-  M[19] = t23*Scalar(0.022662) - s4*Scalar(0.00536544) - t36*Scalar(0.215274);
+  M[18] = t16*Scalar(0.0065675228);
+  M[19] = t23*Scalar(0.022662) - s4*Scalar(0.00536544) - t33*Scalar(0.000106974);
   M[20] = Scalar(0);
   M[21] = (s5*s5)*Scalar(0.1045855356) + Scalar(0.0068675228);
   M[24] = -t9*Scalar(0.1052855356);
@@ -479,7 +479,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
   M[30] = t5*Scalar(0.0003);
-  M[31] = -t25*Scalar(0.6037186606091199);
+  M[31] = -t24*Scalar(0.0003);
   M[32] = Scalar(0);
   M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
@@ -502,7 +502,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 98 mul, 53 add, 0 div, 6 sin/cos, 0 sqrt.
+// 97 mul, 53 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -529,57 +529,57 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   const Scalar t4 = t1*c5 + c2*s5;
   const Scalar t5 = c2*c5 - t1*s5;
   const Scalar t6 = c2*c4 - t0*s4;
-  const Scalar t7 = t4*Scalar(19.54835681696189) - t6*Scalar(6.178840132402934);
+  const Scalar t7 = t4*Scalar(30.053609853212713) - t6*Scalar(9.499338099020386);
   const Scalar t8 = t3*c5 - s2*s5;
   const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
   // Link 5, inward
-  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
+  const Scalar t10 = t5*Scalar(0.08596116618356492) + t2*Scalar(0.030652032637735575);
   // Link 4, inward
   const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
-  const Scalar t12 = t1*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452)
-      - t10*(s5*Scalar(0.019937600644122384)) + t7*c5;
-  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
-  const Scalar t14 = t7*s5 + t2;
-  const Scalar t15 = t14*Scalar(0.8169655688138608)
-      + (t10*(c5*Scalar(0.016288333251009042)) + (c2 - t3*Scalar(0.5313948814916942)));
+  const Scalar t12 = t7*c5 - (t10*s5 + s2);
+  const Scalar t13 = t12*Scalar(0.6504495437466452) + t1*Scalar(1.2240417934037098);
+  const Scalar t14 = t9*Scalar(19.622908018727262) + c2;
+  const Scalar t15 = t10*c5 - t3 + t7*s5;
+  const Scalar t16 = t15*Scalar(0.5313948814916942) + (t2*Scalar(0.8169655688138608) + c2);
   // Link 3, inward
-  const Scalar t16 = t11*s4 + t4*c4;
-  const Scalar t17 = c2 - t16*Scalar(0.21605612316586043);
-  const Scalar t18 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
-  const Scalar t19 = t11*c4 + (s2*Scalar(13.189400484963349) - t0*Scalar(4.628427027880747))
-      - t4*s4;
-  const Scalar t20 = t12*c4 - t13*s4;
-  const Scalar t21 = t20*Scalar(0.012270661785424925) + c2;
+  const Scalar t17 = t11*s4 + t4*c4;
+  const Scalar t18 = c2 - t17*Scalar(0.21605612316586043);
+  const Scalar t19 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
+  const Scalar t20 = t11*c4 - t4*s4;
+  const Scalar t21 = t20*Scalar(40.122338522096975)
+      + (s2*Scalar(529.1895911612095) - t0*Scalar(185.70331603745453));
   // Link 2, inward
-  const Scalar t22 = t12*s4
-      + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t19*(Scalar(40.122338522096975)*x.q[2]))
-      + t13*c4;
+  const Scalar t22 = t13*s4
+      + (t14*c4 + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t21*x.q[2]));
   // Link 4, outward
   const Scalar t23 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t24 = c4*c5;
-  const Scalar t25 = c4*Scalar(0.0004969202040190641)*s5;
-  const Scalar t26 = t24*Scalar(0.4872187797876195) + c4*x.q[2];
-  const Scalar t27 = t23*c5 + s4*Scalar(0.4890768769103561) + t25;
+  const Scalar t24 = c4*s5;
+  const Scalar t25 = c5 + Scalar(2.052466040894203)*x.q[2];
+  const Scalar t26 = c4*Scalar(980.4768971899714)*t25;
+  const Scalar t27 = t23*c5 + s4*Scalar(0.4890768769103561) + t24*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t28 = t25*Scalar(2.8044197655505076) + s4*Scalar(0.0004969202040190641);
+  const Scalar t28 = t24*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t29 = t26*c5 + c4*Scalar(0.030507738045467636) + t28*s5;
-  const Scalar t30 = t15*Scalar(1.0945871333333332) + c2;
+  const Scalar t29 = t28*s5 + t26*c5;
+  const Scalar t30 = t29*Scalar(0.016288333251009042) + c4;
   const Scalar t31 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t32 = t30*Scalar(0.03910259033806275) + t17;
-  const Scalar t33 = t22*Scalar(0.03496710038390923) + t18;
-  const Scalar t34 = t32*c2 + t33*s2;
-  const Scalar t35 = t29*c4 + (t27*s4 + t31*x.q[2]);
-  const Scalar t36 = t28*c5 - t26*s5;
-  M[0] = t34*Scalar(0.15344252) + Scalar(0.4802666421);
-  M[6] = t21*Scalar(0.43725759) - t17*(Scalar(0.99638)*x.q[2]);
-  M[7] = t35*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]);
-  M[12] = -t18*Scalar(0.99638);
+  // Link 3, inward
+  const Scalar t32 = t13*c4 - t14*s4;
+  const Scalar t33 = t28*c5 - t26*s5;
+  const Scalar t34 = t16*Scalar(0.0428011922640478) + (t18 + c2*Scalar(0.03910259033806275));
+  const Scalar t35 = t22*Scalar(0.03496710038390923) + t19;
+  const Scalar t36 = t35*s2 + t34*c2;
+  const Scalar t37 = t27*s4 + t31*x.q[2];
+  M[0] = t36*Scalar(0.15344252) + Scalar(0.4802666421);
+  M[6] = t32*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t18*(Scalar(0.99638)*x.q[2]));
+  M[7] = t30*(c4*Scalar(0.0065675228))
+      + (t37*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]));
+  M[12] = -t19*Scalar(0.99638);
   M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
   M[14] = Scalar(6.47);
-  M[18] = t15*Scalar(0.0065675228);
-  M[19] = t23*Scalar(0.022662) - s4*Scalar(0.00536544) - t36*Scalar(0.215274);
+  M[18] = t16*Scalar(0.0065675228);
+  M[19] = t23*Scalar(0.022662) - s4*Scalar(0.00536544) - t33*Scalar(0.000106974);
   M[20] = Scalar(0);
   M[21] = (s5*s5)*Scalar(0.1045855356) + Scalar(0.0068675228);
   M[24] = -t9*Scalar(0.1052855356);
@@ -588,7 +588,7 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
   M[30] = t5*Scalar(0.0003);
-  M[31] = -t25*Scalar(0.6037186606091199);
+  M[31] = -t24*Scalar(0.0003);
   M[32] = Scalar(0);
   M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
@@ -628,14 +628,13 @@ void gravity(const State<Scalar>& x, Scalar* g) {
   // Link 4, inward
   const Scalar t3 = c2*Scalar(0.10527049248864238) - t1*c5;
   const Scalar t4 = t0*Scalar(0.10527049248864238) + t1*s5;
-  // Link 3, inward
-  const Scalar t5 = t3*c4 - t2*s4;
-  const Scalar t6 = t5*Scalar(2.11183794) + s2*Scalar(27.85387635);
   // Link 2, inward
-  const Scalar t7 = t2*c4 + t3*s4;
-  const Scalar t8 = t4*c2 - t7*s2;
-  g[0] = -t8*Scalar(2.11183794);
-  g[1] = t6 - s2*(Scalar(63.4707)*x.q[2]);
+  const Scalar t5 = t2*c4 + t3*s4;
+  // Link 3, inward
+  const Scalar t6 = t3*c4 - t2*s4;
+  const Scalar t7 = t4*c2 - t5*s2;
+  g[0] = -t7*Scalar(2.11183794);
+  g[1] = t6*Scalar(2.11183794) + (s2*Scalar(27.85387635) - s2*(Scalar(63.4707)*x.q[2]));
   g[2] = c2*Scalar(63.4707);
   g[3] = -t4*Scalar(2.11183794);
   g[4] = -t2*Scalar(2.11183794);
@@ -668,14 +667,13 @@ void gravity(const Scalar* q, Scalar* g) {
   // Link 4, inward
   const Scalar t3 = c2*Scalar(0.10527049248864238) - t1*c5;
   const Scalar t4 = t0*Scalar(0.10527049248864238) + t1*s5;
-  // Link 3, inward
-  const Scalar t5 = t3*c4 - t2*s4;
-  const Scalar t6 = t5*Scalar(2.11183794) + s2*Scalar(27.85387635);
   // Link 2, inward
-  const Scalar t7 = t2*c4 + t3*s4;
-  const Scalar t8 = t4*c2 - t7*s2;
-  g[0] = -t8*Scalar(2.11183794);
-  g[1] = t6 - s2*(Scalar(63.4707)*x.q[2]);
+  const Scalar t5 = t2*c4 + t3*s4;
+  // Link 3, inward
+  const Scalar t6 = t3*c4 - t2*s4;
+  const Scalar t7 = t4*c2 - t5*s2;
+  g[0] = -t7*Scalar(2.11183794);
+  g[1] = t6*Scalar(2.11183794) + (s2*Scalar(27.85387635) - s2*(Scalar(63.4707)*x.q[2]));
   g[2] = c2*Scalar(63.4707);
   g[3] = -t4*Scalar(2.11183794);
   g[4] = -t2*Scalar(2.11183794);
@@ -739,46 +737,43 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
       - t33*Scalar(0.0010199118437833482);
   // Link 4, inward
   const Scalar t35 = t26*c5 + t9*s5;
-  const Scalar t36 = t2*t3;
-  const Scalar t37 = t36 + t13;
-  const Scalar t38 = t35*Scalar(9.499338099020386) + t37;
-  const Scalar t39 = (t4*t4);
-  const Scalar t40 = t23 + t29;
-  const Scalar t41 = t40*Scalar(9.499338099020386) + ((t2*t2) + t39);
-  const Scalar t42 = t30*c5 + t32*s5;
-  const Scalar t43 = t3*t4;
-  const Scalar t44 = t20 + t43;
-  const Scalar t45 = t42*Scalar(0.019937600644122384)
-      + (t19*Scalar(4.2236983360171765) + (t39 - (t3*t3)) - t44*Scalar(1.2240417934037098));
-  const Scalar t46 = t37 - t34*Scalar(19.54835681696189);
-  const Scalar t47 = t21 + t2*t4;
-  const Scalar t48 = t32*c5
-      + (t47*Scalar(50.15648662291772) - t37*Scalar(61.393635836745375) - t22*Scalar(211.84586908968535))
+  const Scalar t36 = t2*t3 + t13;
+  const Scalar t37 = t35*Scalar(9.499338099020386) + t36;
+  const Scalar t38 = (t4*t4);
+  const Scalar t39 = t23 + t29;
+  const Scalar t40 = t39*Scalar(9.499338099020386) + ((t2*t2) + t38);
+  const Scalar t41 = t30*c5 + t32*s5;
+  const Scalar t42 = t20 + t3*t4;
+  const Scalar t43 = t41*Scalar(0.019937600644122384)
+      + (t19*Scalar(4.2236983360171765) + (t38 - (t3*t3)) - t42*Scalar(1.2240417934037098));
+  const Scalar t44 = t36 - t34*Scalar(19.54835681696189);
+  const Scalar t45 = t21 + t2*t4;
+  const Scalar t46 = t32*c5
+      + (t45*Scalar(50.15648662291772) - t36*Scalar(61.393635836745375) - t22*Scalar(211.84586908968535))
       - t30*s5;
   // Link 3, inward
-  const Scalar t49 = t0*t1;
-  const Scalar t50 = t49*Scalar(125.2905745300503) - t17*Scalar(285.49995587326805) - t38*s4
-      + t41*c4;
-  const Scalar t51 = t9*c5 - t26*s5;
-  const Scalar t52 = (t0*t0) + t18;
-  const Scalar t53 = t51*Scalar(9.499338099020386)
-      + (t19*Scalar(285.49995587326805) - t52*Scalar(125.2905745300503) - t44);
-  const Scalar t54 = t38*c4 + t41*s4;
-  const Scalar t55 = t54*Scalar(0.007981446359799037) + (t15*Scalar(2.278702583527481) - t14);
+  const Scalar t47 = t0*t1;
+  const Scalar t48 = t47*Scalar(125.2905745300503) - t17*Scalar(285.49995587326805) - t37*s4
+      + t40*c4;
+  const Scalar t49 = t9*c5 - t26*s5;
+  const Scalar t50 = (t0*t0) + t18;
+  const Scalar t51 = t49*Scalar(9.499338099020386)
+      + (t19*Scalar(285.49995587326805) - t50*Scalar(125.2905745300503) - t42);
+  const Scalar t52 = t37*c4 + t40*s4;
+  const Scalar t53 = t52*Scalar(0.007981446359799037) + (t15*Scalar(2.278702583527481) - t14);
   // Link 2, inward
-  const Scalar t56 = t13*Scalar(149.56905416269373) - t48;
-  const Scalar t57 = t55*x.q[2] - t15;
-  const Scalar t58 = t45*s4 + (t46*c4 - t12*Scalar(1601.584586725413))
-      - t57*Scalar(529.1895911612095);
-  const Scalar t59 = t56*Scalar(0.030652032637735575) + t50;
-  const Scalar t60 = t53 - t58*Scalar(1.5373982649598217);
-  const Scalar t61 = t59*c2 - t60*s2;
-  const Scalar t62 = t45*c4 - t46*s4;
-  v[0] = -t61*Scalar(0.003489948);
-  v[1] = t50*(Scalar(0.022662)*x.q[2]) + (t17*Scalar(2.839335) - t49*Scalar(4.2886030025))
-      - t62*Scalar(0.00536544);
-  v[2] = -t53*Scalar(0.022662);
-  v[3] = t48*Scalar(0.000106974);
+  const Scalar t54 = t53*x.q[2] - t15;
+  const Scalar t55 = t43*s4 + (t44*c4 - t12*Scalar(1601.584586725413))
+      - t54*Scalar(529.1895911612095);
+  const Scalar t56 = t13*Scalar(4.584595529790128) - t46*Scalar(0.030652032637735575) + t48;
+  const Scalar t57 = t51 - t55*Scalar(1.5373982649598217);
+  const Scalar t58 = t56*c2 - t57*s2;
+  const Scalar t59 = t43*c4 - t44*s4;
+  v[0] = -t58*Scalar(0.003489948);
+  v[1] = t48*(Scalar(0.022662)*x.q[2]) + (t17*Scalar(2.839335) - t47*Scalar(4.2886030025))
+      - t59*Scalar(0.00536544);
+  v[2] = -t51*Scalar(0.022662);
+  v[3] = t46*Scalar(0.000106974);
   v[4] = -t34*Scalar(0.1048855356);
   v[5] = -t24*Scalar(0.0003);
 }
@@ -848,53 +843,50 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
       - t33*Scalar(0.0010199118437833482);
   // Link 4, inward
   const Scalar t35 = t26*c5 + t9*s5;
-  const Scalar t36 = t2*t3;
-  const Scalar t37 = t36 + t13;
-  const Scalar t38 = t35*Scalar(9.499338099020386) + t37;
-  const Scalar t39 = (t4*t4);
-  const Scalar t40 = t23 + t29;
-  const Scalar t41 = t40*Scalar(9.499338099020386) + ((t2*t2) + t39);
-  const Scalar t42 = t30*c5 + t32*s5;
-  const Scalar t43 = t3*t4;
-  const Scalar t44 = t20 + t43;
-  const Scalar t45 = t42*Scalar(0.019937600644122384)
-      + (t19*Scalar(4.2236983360171765) + (t39 - (t3*t3)) - t44*Scalar(1.2240417934037098));
-  const Scalar t46 = t37 - t34*Scalar(19.54835681696189);
-  const Scalar t47 = t21 + t2*t4;
-  const Scalar t48 = t32*c5
-      + (t47*Scalar(50.15648662291772) - t37*Scalar(61.393635836745375) - t22*Scalar(211.84586908968535))
+  const Scalar t36 = t2*t3 + t13;
+  const Scalar t37 = t35*Scalar(9.499338099020386) + t36;
+  const Scalar t38 = (t4*t4);
+  const Scalar t39 = t23 + t29;
+  const Scalar t40 = t39*Scalar(9.499338099020386) + ((t2*t2) + t38);
+  const Scalar t41 = t30*c5 + t32*s5;
+  const Scalar t42 = t20 + t3*t4;
+  const Scalar t43 = t41*Scalar(0.019937600644122384)
+      + (t19*Scalar(4.2236983360171765) + (t38 - (t3*t3)) - t42*Scalar(1.2240417934037098));
+  const Scalar t44 = t36 - t34*Scalar(19.54835681696189);
+  const Scalar t45 = t21 + t2*t4;
+  const Scalar t46 = t32*c5
+      + (t45*Scalar(50.15648662291772) - t36*Scalar(61.393635836745375) - t22*Scalar(211.84586908968535))
       - t30*s5;
   // Link 3, inward
-  const Scalar t49 = t0*t1;
-  const Scalar t50 = t49*Scalar(125.2905745300503) - t17*Scalar(285.49995587326805) - t38*s4
-      + t41*c4;
-  const Scalar t51 = t9*c5 - t26*s5;
-  const Scalar t52 = (t0*t0) + t18;
-  const Scalar t53 = t51*Scalar(9.499338099020386)
-      + (t19*Scalar(285.49995587326805) - t52*Scalar(125.2905745300503) - t44);
-  const Scalar t54 = t38*c4 + t41*s4;
-  const Scalar t55 = t54*Scalar(0.007981446359799037) + (t15*Scalar(2.278702583527481) - t14);
+  const Scalar t47 = t0*t1;
+  const Scalar t48 = t47*Scalar(125.2905745300503) - t17*Scalar(285.49995587326805) - t37*s4
+      + t40*c4;
+  const Scalar t49 = t9*c5 - t26*s5;
+  const Scalar t50 = (t0*t0) + t18;
+  const Scalar t51 = t49*Scalar(9.499338099020386)
+      + (t19*Scalar(285.49995587326805) - t50*Scalar(125.2905745300503) - t42);
+  const Scalar t52 = t37*c4 + t40*s4;
+  const Scalar t53 = t52*Scalar(0.007981446359799037) + (t15*Scalar(2.278702583527481) - t14);
   // Link 2, inward
-  const Scalar t56 = t13*Scalar(149.56905416269373) - t48;
-  const Scalar t57 = t55*x.q[2] - t15;
-  const Scalar t58 = t45*s4 + (t46*c4 - t12*Scalar(1601.584586725413))
-      - t57*Scalar(529.1895911612095);
-  const Scalar t59 = t56*Scalar(0.030652032637735575) + t50;
-  const Scalar t60 = t53 - t58*Scalar(1.5373982649598217);
-  const Scalar t61 = t59*c2 - t60*s2;
-  const Scalar t62 = t45*c4 - t46*s4;
-  v[0] = -t61*Scalar(0.003489948);
-  v[1] = t50*(Scalar(0.022662)*x.q[2]) + (t17*Scalar(2.839335) - t49*Scalar(4.2886030025))
-      - t62*Scalar(0.00536544);
-  v[2] = -t53*Scalar(0.022662);
-  v[3] = t48*Scalar(0.000106974);
+  const Scalar t54 = t53*x.q[2] - t15;
+  const Scalar t55 = t43*s4 + (t44*c4 - t12*Scalar(1601.584586725413))
+      - t54*Scalar(529.1895911612095);
+  const Scalar t56 = t13*Scalar(4.584595529790128) - t46*Scalar(0.030652032637735575) + t48;
+  const Scalar t57 = t51 - t55*Scalar(1.5373982649598217);
+  const Scalar t58 = t56*c2 - t57*s2;
+  const Scalar t59 = t43*c4 - t44*s4;
+  v[0] = -t58*Scalar(0.003489948);
+  v[1] = t48*(Scalar(0.022662)*x.q[2]) + (t17*Scalar(2.839335) - t47*Scalar(4.2886030025))
+      - t59*Scalar(0.00536544);
+  v[2] = -t51*Scalar(0.022662);
+  v[3] = t46*Scalar(0.000106974);
   v[4] = -t34*Scalar(0.1048855356);
   v[5] = -t24*Scalar(0.0003);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 730 mul, 557 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 726 mul, 557 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -938,10 +930,10 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t27 = (t0*t0);
   const Scalar t28 = (c2*c2);
   const Scalar t29 = t27 + t28;
-  const Scalar t30 = t1*c2;
+  const Scalar t30 = c2*Scalar(0.10527049248864238)*t1;
   const Scalar t31 = (t1*t1);
   const Scalar t32 = t31 - t28;
-  const Scalar t33 = t16 - t30*Scalar(61.393635836745375) - t32*Scalar(50.15648662291772);
+  const Scalar t33 = t16 - t30*Scalar(583.1989039413787) - t32*Scalar(50.15648662291772);
   const Scalar t34 = c2*Scalar(50.15648662291772)*t0;
   const Scalar t35 = t21*Scalar(32.62426383981154) - t25*Scalar(61.393635836745375);
   const Scalar t36 = t35 + t34;
@@ -963,563 +955,537 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t50 = t46 + t44*Scalar(2.8044197655505076);
   const Scalar t51 = t49 + t40;
   // Link 4, inward
-  const Scalar t52 = t40*c5;
-  const Scalar t53 = t52 + t26*Scalar(0.005886031294095678);
-  const Scalar t54 = t42*s5 + t53;
-  const Scalar t55 = t44 - t29*Scalar(0.10527049248864238);
-  const Scalar t56 = t48*s5;
-  const Scalar t57 = t56 + t33;
-  const Scalar t58 = t50*c5 - t57;
-  const Scalar t59 = t51 + t26;
-  const Scalar t60 = t59*Scalar(2.8044197655505076);
-  const Scalar t61 = t48*c5;
-  const Scalar t62 = t36 + t61;
-  const Scalar t63 = t50*s5 + t62;
-  const Scalar t64 = t54*c4 - t55*s4;
-  const Scalar t65 = t64*Scalar(2012.3955353637332);
+  const Scalar t52 = t40*c5 + t26*Scalar(0.005886031294095678);
+  const Scalar t53 = t42*s5 + t52;
+  const Scalar t54 = t44 - t29*Scalar(0.10527049248864238);
+  const Scalar t55 = t48*s5 + t33;
+  const Scalar t56 = t50*c5 - t55;
+  const Scalar t57 = t51 + t26;
+  const Scalar t58 = t57*Scalar(2.8044197655505076);
+  const Scalar t59 = t48*c5;
+  const Scalar t60 = t36 + t59;
+  const Scalar t61 = t50*s5 + t60;
+  const Scalar t62 = t53*c4 - t54*s4;
+  const Scalar t63 = t62*Scalar(2012.3955353637332);
   // Link 3, inward
-  const Scalar t66 = Scalar(9314.22588666405) - t65;
-  const Scalar t67 = t54*s4 + (t55*c4 - t17);
-  const Scalar t68 = t40*s5;
-  const Scalar t69 = t18 + t30*Scalar(0.10527049248864238);
-  const Scalar t70 = t69 + t68;
-  const Scalar t71 = t42*c5 - t70;
-  const Scalar t72 = t58*c4 - t19 + t60*s4;
+  const Scalar t64 = Scalar(9314.22588666405) - t63;
+  const Scalar t65 = t53*s4 + (t54*c4 - t17);
+  const Scalar t66 = t18 + t30 + t40*s5;
+  const Scalar t67 = t42*c5 - t66;
+  const Scalar t68 = t56*c4 - t19 + t58*s4;
   // Link 2, inward
-  const Scalar t73 = t67*x.q[2];
-  const Scalar t74 = t73 + t12 - t72*Scalar(0.0004969202040190641);
-  const Scalar t75 = t67*c2 + t71*s2;
-  const Scalar t76 = t75*Scalar(309.90891244601494);
-  const Scalar t77 = t66*x.q[2];
-  const Scalar t78 = t58*s4 + Scalar(4087.5127601099334) - t60*c4 - t77;
-  const Scalar t79 = t78*s2 + (t76 + t63*c2);
-  const Scalar t80 = c4*s4;
+  const Scalar t69 = t65*x.q[2] + t12 - t68*Scalar(0.0004969202040190641);
+  const Scalar t70 = t65*c2 + t67*s2;
+  const Scalar t71 = t70*Scalar(309.90891244601494);
+  const Scalar t72 = t64*x.q[2];
+  const Scalar t73 = t56*s4 + Scalar(4087.5127601099334) - t58*c4 - t72;
+  const Scalar t74 = t73*s2 + (t71 + t61*c2);
+  const Scalar t75 = c4*s4;
   // Link 4, outward
-  const Scalar t81 = (c4*c4);
-  const Scalar t82 = t81*Scalar(0.10527049248864238);
-  const Scalar t83 = (s4*s4);
-  const Scalar t84 = Scalar(4.2236983360171765)*x.q[2] - t83;
+  const Scalar t76 = (c4*c4);
+  const Scalar t77 = t76*Scalar(0.10527049248864238);
+  const Scalar t78 = (s4*s4);
+  const Scalar t79 = Scalar(4.2236983360171765)*x.q[2] - t78;
+  const Scalar t80 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t81 = t10*t9;
   // Link 5, outward
-  const Scalar t85 = s5*x.q[2];
-  const Scalar t86 = t85*Scalar(2012.3955353637332);
-  const Scalar t87 = t10*t9;
-  const Scalar t88 = (t9*t9);
-  const Scalar t89 = t88 + t83;
-  const Scalar t90 = t10*s4;
-  const Scalar t91 = (t10*t10);
-  const Scalar t92 = t83 - t91;
-  const Scalar t93 = t92 - t90*Scalar(984.2161235440387);
-  const Scalar t94 = t9*s4;
-  const Scalar t95 = t94*Scalar(3.7392263540673434) + t87;
-  const Scalar t96 = t86 - t94;
-  const Scalar t97 = -(t96*Scalar(0.35658) + t87*Scalar(349.618452));
+  const Scalar t82 = (t9*t9);
+  const Scalar t83 = t82 + t78;
+  const Scalar t84 = t9*s4;
+  const Scalar t85 = t84*Scalar(3.7392263540673434) + t81;
+  const Scalar t86 = t80 - t84;
+  const Scalar t87 = -(t86*Scalar(0.35658) + t81*Scalar(349.618452));
+  const Scalar t88 = t10*s4;
   // Link 5, inward
-  const Scalar t98 = t93 + t90*Scalar(2.8044197655505076);
-  const Scalar t99 = t97 + t87;
+  const Scalar t89 = (t10*t10);
+  const Scalar t90 = t78 - t89;
+  const Scalar t91 = t90 - t88*Scalar(981.4117037784882);
+  const Scalar t92 = t87 + t81;
   // Link 4, inward
-  const Scalar t100 = t87*c5;
-  const Scalar t101 = t100 + t80*Scalar(0.10527049248864238);
-  const Scalar t102 = t101 - t89*s5;
-  const Scalar t103 = t90 - t82;
-  const Scalar t104 = t95*s5;
-  const Scalar t105 = t84 - t104*Scalar(0.019937600644122384);
-  const Scalar t106 = t98*(c5*Scalar(0.019937600644122384)) - t105;
-  const Scalar t107 = t99*Scalar(0.055913401324029346) + t80;
-  const Scalar t108 = t95*c5;
-  const Scalar t109 = t80*Scalar(61.393635836745375) - t108;
-  const Scalar t110 = -(t109 + t98*s5);
-  const Scalar t111 = t102*c4 + t103*s4;
-  const Scalar t112 = t103*c4 - t102*s4;
+  const Scalar t93 = t81*c5 + t75*Scalar(0.10527049248864238);
+  const Scalar t94 = t93 - t83*s5;
+  const Scalar t95 = t88 - t77;
+  const Scalar t96 = t79 - t85*(s5*Scalar(0.019937600644122384));
+  const Scalar t97 = t91*(c5*Scalar(0.019937600644122384)) - t96;
+  const Scalar t98 = t92*Scalar(0.055913401324029346) + t75;
+  const Scalar t99 = t85*c5;
+  const Scalar t100 = t75*Scalar(61.393635836745375) - t99;
+  const Scalar t101 = -(t100 + t91*s5);
+  const Scalar t102 = t94*c4 + t95*s4;
+  const Scalar t103 = t95*c4 - t94*s4;
   // Link 3, inward
-  const Scalar t113 = t87*s5;
-  const Scalar t114 = t8 - t113;
-  const Scalar t115 = t89*c5 - t114;
-  const Scalar t116 = t106*c4 - t107*s4;
-  const Scalar t117 = t112*x.q[2];
-  const Scalar t118 = t117 - t116*Scalar(0.02492377156553973);
-  const Scalar t119 = t115*s2;
+  const Scalar t104 = t8 - t81*s5;
+  const Scalar t105 = t83*c5 - t104;
+  const Scalar t106 = t97*c4 - t98*s4;
+  const Scalar t107 = t103*x.q[2];
+  const Scalar t108 = t107 - t106*Scalar(0.02492377156553973);
+  const Scalar t109 = t105*s2;
   // Link 2, inward
-  const Scalar t120 = t112*c2 + t119;
-  const Scalar t121 = t111*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t122 = t106*s4 - t121 + t107*c4;
-  const Scalar t123 = t110*(c2*Scalar(0.019937600644122384)) - t120*Scalar(6.178840132402934)
-      - t122*s2;
-  const Scalar t124 = c5*s5;
-  const Scalar t125 = (s5*s5);
+  const Scalar t110 = t103*c2 + t109;
+  const Scalar t111 = t102*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t112 = t97*s4 - t111 + t98*c4;
+  const Scalar t113 = t101*(c2*Scalar(0.019937600644122384)) - t110*Scalar(6.178840132402934)
+      - t112*s2;
+  const Scalar t114 = c5*s5;
+  const Scalar t115 = (s5*s5);
   // Link 5, inward
-  const Scalar t126 = -t124*Scalar(348.618452);
+  const Scalar t116 = -t114*Scalar(348.618452);
   // Link 4, inward
-  const Scalar t127 = c5*Scalar(0.35658) + Scalar(17.8848);
-  const Scalar t128 = s4*Scalar(0.10527049248864238) + t10;
-  const Scalar t129 = s4*s5;
-  const Scalar t130 = c4*Scalar(0.10527049248864238) - t129;
-  const Scalar t131 = t127*c4;
-  const Scalar t132 = t126*s4;
+  const Scalar t117 = c5*Scalar(0.35658) + Scalar(17.8848);
+  const Scalar t118 = s4*Scalar(0.10527049248864238) + t10;
+  const Scalar t119 = s4*s5;
+  const Scalar t120 = c4*Scalar(0.10527049248864238) - t119;
+  const Scalar t121 = t117*c4;
+  const Scalar t122 = t116*s4;
   // Link 3, inward
-  const Scalar t133 = t131 - t132;
-  const Scalar t134 = t130*x.q[2];
-  const Scalar t135 = t134 - t133*Scalar(0.001393572842052454);
+  const Scalar t123 = t121 - t122;
+  const Scalar t124 = t120*x.q[2];
+  const Scalar t125 = t124 - t123*Scalar(0.001393572842052454);
   // Link 2, inward
-  const Scalar t136 = t130*c2;
-  const Scalar t137 = t126*c4;
-  const Scalar t138 = t128*(Scalar(717.58)*x.q[2]);
-  const Scalar t139 = t127*s4;
-  const Scalar t140 = t138 - t139;
-  const Scalar t141 = t137 - t140;
-  const Scalar t142 = t141*(s2*Scalar(2.8044197655505076)) + t136*Scalar(309.90891244601494);
+  const Scalar t126 = t116*c4;
+  const Scalar t127 = t118*(Scalar(717.58)*x.q[2]) - t117*s4;
+  const Scalar t128 = t126 - t127;
+  const Scalar t129 = t128*s2;
+  const Scalar t130 = t129*Scalar(2.8044197655505076) + t120*(c2*Scalar(309.90891244601494));
   // Link 3, inward
-  const Scalar t143 = t129*x.q[2];
-  const Scalar t144 = t9*Scalar(0.0004969202040190641) - t143;
+  const Scalar t131 = t9*Scalar(0.0004969202040190641) - t119*x.q[2];
   // Link 2, inward
-  const Scalar t145 = c5*s2;
-  const Scalar t146 = t129*c2 + t145;
-  const Scalar t147 = c5*s4;
-  const Scalar t148 = t10*x.q[2];
-  const Scalar t149 = t148*Scalar(6.4935064935064934) + t147*Scalar(0.003226754571552364);
-  const Scalar t150 = t149*s2 + (t146 + t2*Scalar(0.003226754571552364));
+  const Scalar t132 = c5*s2;
+  const Scalar t133 = t119*c2 + t132;
+  const Scalar t134 = c5*s4;
+  const Scalar t135 = t10*x.q[2];
+  const Scalar t136 = t135*Scalar(6.4935064935064934) + t134*Scalar(0.003226754571552364);
+  const Scalar t137 = t136*s2 + (t133 + t2*Scalar(0.003226754571552364));
   // Link 3, outward
-  const Scalar t151 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
-  const Scalar t152 = t15 + x.q[2];
+  const Scalar t138 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
+  const Scalar t139 = t15 + x.q[2];
   // Link 4, outward
-  const Scalar t153 = t0 + c4;
-  const Scalar t154 = t1 - s4;
-  const Scalar t155 = c2*s4;
-  const Scalar t156 = c2*c4;
-  const Scalar t157 = t151*c4 - t20;
+  const Scalar t140 = t0 + c4;
+  const Scalar t141 = t1 - s4;
+  const Scalar t142 = c2*s4;
+  const Scalar t143 = c2*c4;
+  const Scalar t144 = t138*c4 - t20;
   // Link 5, outward
-  const Scalar t158 = t153*c5 + t2;
-  const Scalar t159 = t5 - t153*s5;
-  const Scalar t160 = t155*c5 - s2*s5;
-  const Scalar t161 = t155*s5 + t145;
-  const Scalar t162 = t158*t159;
-  const Scalar t163 = t162 + t156;
-  const Scalar t164 = (t154*t154);
-  const Scalar t165 = (t158*t158) + t164;
-  const Scalar t166 = t151*s4 + t22;
-  const Scalar t167 = t157*c5 + t152*(s5*Scalar(6.4935064935064934));
+  const Scalar t145 = t140*c5 + t2;
+  const Scalar t146 = t5 - t140*s5;
+  const Scalar t147 = t142*c5 - s2*s5;
+  const Scalar t148 = t142*s5 + t132;
+  const Scalar t149 = t145*t146;
+  const Scalar t150 = t149 + t143;
+  const Scalar t151 = (t141*t141);
+  const Scalar t152 = (t145*t145) + t151;
+  const Scalar t153 = t138*s4 + t22;
   // Link 5, inward
-  const Scalar t168 = t159*t154;
-  const Scalar t169 = t160*Scalar(980.4768971899714) + t164 - (t159*t159)
-      - t166*Scalar(309.90891244601494) - t168*Scalar(981.4117037784882);
-  const Scalar t170 = t158*t154;
-  const Scalar t171 = t163 - t161*Scalar(2.8044197655505076) + t170*Scalar(3.7392263540673434);
-  const Scalar t172 = t167*Scalar(309.90891244601494)
-      + (t170 + (t161 - t156*Scalar(984.2161235440387)) - t162*Scalar(977.6724774244209));
+  const Scalar t154 = t146*t141;
+  const Scalar t155 = t147*Scalar(980.4768971899714) + t151 - (t146*t146)
+      - t153*Scalar(309.90891244601494) - t154*Scalar(981.4117037784882);
+  const Scalar t156 = t145*t141;
+  const Scalar t157 = t150 - t148*Scalar(2.8044197655505076) + t156*Scalar(3.7392263540673434);
+  const Scalar t158 = t139*(s5*Scalar(2012.3955353637332)) + (t148 - t143*Scalar(984.2161235440387))
+      + t144*(c5*Scalar(309.90891244601494)) + t156 - t149*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t173 = t163*c5 + t165*s5;
-  const Scalar t174 = t153*t154;
-  const Scalar t175 = t174 + s2;
-  const Scalar t176 = t173*Scalar(9.499338099020386) + t175;
-  const Scalar t177 = t160 - t168;
-  const Scalar t178 = t177*Scalar(9.499338099020386) + ((t153*t153) + t28);
-  const Scalar t179 = t169*c5 - t171*s5;
-  const Scalar t180 = t154*c2;
-  const Scalar t181 = t180 + t155;
-  const Scalar t182 = t152*Scalar(4.2236983360171765) + (t28 - t164)
-      - t181*Scalar(1.2240417934037098) - t179*Scalar(0.019937600644122384);
-  const Scalar t183 = t172*Scalar(0.019937600644122384) + t175;
-  const Scalar t184 = t169*s5 + t171*c5;
-  const Scalar t185 = t184*Scalar(0.019937600644122384)
-      + (t157*Scalar(0.6504495437466452) + (t153*c2 + t156) - t175*Scalar(1.2240417934037098));
+  const Scalar t159 = t150*c5 + t152*s5;
+  const Scalar t160 = t140*t141 + s2;
+  const Scalar t161 = t159*Scalar(9.499338099020386) + t160;
+  const Scalar t162 = t147 - t154;
+  const Scalar t163 = t162*Scalar(9.499338099020386) + ((t140*t140) + t28);
+  const Scalar t164 = t155*c5 - t157*s5;
+  const Scalar t165 = t141*c2 + t142;
+  const Scalar t166 = t139*Scalar(4.2236983360171765) + (t28 - t151)
+      - t165*Scalar(1.2240417934037098) - t164*Scalar(0.019937600644122384);
+  const Scalar t167 = t158*Scalar(0.019937600644122384) + t160;
+  const Scalar t168 = t155*s5 + t157*c5;
+  const Scalar t169 = t168*Scalar(0.019937600644122384)
+      + (t144*Scalar(0.6504495437466452) + (t140*c2 + t143) - t160*Scalar(1.2240417934037098));
   // Link 3, inward
-  const Scalar t186 = t178*c4 + t17*Scalar(9.499338099020386) - t176*s4;
-  const Scalar t187 = t165*c5 - t163*s5;
-  const Scalar t188 = t14*Scalar(125.2905745300503) + Scalar(125.2905745300503)
-      - t152*Scalar(285.49995587326805) + t181 - t187*Scalar(9.499338099020386);
-  const Scalar t189 = t151*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t178*s4
-      - t176*c4;
-  const Scalar t190 = t182*c4 + (t19*Scalar(0.019937600644122384) - t183*s4);
+  const Scalar t170 = t163*c4 + t17*Scalar(9.499338099020386) - t161*s4;
+  const Scalar t171 = t152*c5 - t150*s5;
+  const Scalar t172 = t14*Scalar(125.2905745300503) + Scalar(125.2905745300503)
+      - t139*Scalar(285.49995587326805) + t165 - t171*Scalar(9.499338099020386);
+  const Scalar t173 = t138*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t163*s4
+      - t161*c4;
+  const Scalar t174 = t166*c4 + (t19*Scalar(0.019937600644122384) - t167*s4);
   // Link 2, inward
-  const Scalar t191 = t186*c2 + t188*s2;
-  const Scalar t192 = t151*Scalar(81.49519703882626) + c2*Scalar(1601.584586725413) - t183*c4
-      - t182*s4 - t189*(Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t175 = t170*c2 + t172*s2;
+  const Scalar t176 = t138*Scalar(81.49519703882626) + c2*Scalar(1601.584586725413) - t167*c4
+      - t166*s4 - t173*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 1, inward
-  const Scalar t193 = t192*s2 + t185*c2;
-  const Scalar t194 = t193 + t123;
-  const Scalar t195 = t79*Scalar(0.267435) + (t191*Scalar(8.72487) + t11*Scalar(40))
-      - t194*Scalar(13.4136);
-  const Scalar t196 = t12 - t74;
-  const Scalar t197 = t186*(Scalar(0.10527049248864238)*x.q[2]) + t118
-      - t190*Scalar(0.02492377156553973) - t196;
-  const Scalar t198 = t188*Scalar(0.10527049248864238) + (t71 + t115);
-  const Scalar t199 = t63 - t110;
-  const Scalar t200 = t199*Scalar(0.267435) - t185*Scalar(13.4136);
-  const Scalar t201 = t51 - (t172*Scalar(0.35658) + t99);
+  const Scalar t177 = t176*s2 + (t169*c2 + t113);
+  const Scalar t178 = t74*Scalar(0.267435) + (t175*Scalar(8.72487) + t11*Scalar(40))
+      - t177*Scalar(13.4136);
+  const Scalar t179 = t12 - t69;
+  const Scalar t180 = t170*(Scalar(0.10527049248864238)*x.q[2]) + t108
+      - t174*Scalar(0.02492377156553973) - t179;
+  const Scalar t181 = t172*Scalar(0.10527049248864238) + (t67 + t105);
+  const Scalar t182 = t61 - t101;
+  const Scalar t183 = t182*Scalar(0.267435) - t169*Scalar(13.4136);
+  const Scalar t184 = t51 - (t158*Scalar(0.35658) + t92);
   // Link 3, outward
-  const Scalar t202 = Scalar(1) - s2*Scalar(12.987012987012987);
+  const Scalar t185 = Scalar(1) - s2*Scalar(12.987012987012987);
   // Link 4, outward
-  const Scalar t203 = t202*c4 - t20;
+  const Scalar t186 = t185*c4 - t20;
   // Link 5, outward
-  const Scalar t204 = t202*s4 + t22;
-  const Scalar t205 = t203*c5 + t37;
+  const Scalar t187 = t185*s4 + t22;
+  const Scalar t188 = t186*c5 + t37;
   // Link 5, inward
-  const Scalar t206 = t31 - t43 - t204*Scalar(309.90891244601494) - t44*Scalar(981.4117037784882);
-  const Scalar t207 = t205*Scalar(110.50732) + (t47 - t40*Scalar(348.618452));
+  const Scalar t189 = t31 - t43 - t187*Scalar(309.90891244601494) - t44*Scalar(981.4117037784882);
+  const Scalar t190 = t188*Scalar(110.50732) + (t47 - t40*Scalar(348.618452));
   // Link 4, inward
-  const Scalar t208 = t206*c5 - t57;
-  const Scalar t209 = t207 + t26;
-  const Scalar t210 = t209*Scalar(2.8044197655505076);
-  const Scalar t211 = t206*s5
-      + (t61 + (t203*Scalar(32.62426383981154) + (t34 - t25*Scalar(61.393635836745375))));
-  // Link 3, inward
-  const Scalar t212 = t208*c4 - t19 + t210*s4;
+  const Scalar t191 = t189*c5 - t55;
+  const Scalar t192 = t190 + t26;
+  const Scalar t193 = t192*Scalar(2.8044197655505076);
+  const Scalar t194 = t189*s5
+      + (t59 + (t186*Scalar(32.62426383981154) + (t34 - t25*Scalar(61.393635836745375))));
   // Link 2, inward
-  const Scalar t213 = t65 - t202*Scalar(9314.22588666405);
-  const Scalar t214 = t210*c4 - (t208*s4 + t202*Scalar(4087.5127601099334)) - t213*x.q[2];
+  const Scalar t195 = t63 - t185*Scalar(9314.22588666405);
+  const Scalar t196 = t193*c4 - (t191*s4 + t185*Scalar(4087.5127601099334)) - t195*x.q[2];
   // Link 1, inward
-  const Scalar t215 = t76 - t79;
-  const Scalar t216 = t215 + (t211*c2 - t214*s2);
-  const Scalar t217 = t216*Scalar(5.3487e-05);
-  const Scalar t218 = t72 - t212;
-  const Scalar t219 = t63 - t211;
-  const Scalar t220 = t219*Scalar(5.3487e-05);
-  const Scalar t221 = t51 - t207;
+  const Scalar t197 = t71 - t74;
+  const Scalar t198 = t197 + (t194*c2 - t196*s2);
+  const Scalar t199 = t198*Scalar(5.3487e-05);
+  const Scalar t200 = t68 + (t19 - t191*c4 - t193*s4);
+  const Scalar t201 = t61 - t194;
+  const Scalar t202 = t201*Scalar(5.3487e-05);
+  const Scalar t203 = t51 - t190;
   // Link 4, outward
-  const Scalar t222 = c2 + Scalar(1);
+  const Scalar t204 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t223 = t222*s5 + t3;
-  const Scalar t224 = t222*c5 - t6;
-  const Scalar t225 = t1*c5;
-  const Scalar t226 = s5*Scalar(0.00015)*t1;
-  const Scalar t227 = t223*t224;
-  const Scalar t228 = t0 - t227;
-  const Scalar t229 = (t223*t223) + t31;
+  const Scalar t205 = t204*s5 + t3;
+  const Scalar t206 = t204*c5 - t6;
+  const Scalar t207 = t1*c5;
+  const Scalar t208 = s5*Scalar(0.00015)*t1;
+  const Scalar t209 = t205*t206;
+  const Scalar t210 = t0 - t209;
+  const Scalar t211 = (t205*t205) + t31;
   // Link 5, inward
-  const Scalar t230 = t224*t1;
-  const Scalar t231 = t225*Scalar(980.4768971899714) - (t224*t224) - t230*Scalar(981.4117037784882)
+  const Scalar t212 = t206*t1;
+  const Scalar t213 = t207*Scalar(980.4768971899714) - (t206*t206) - t212*Scalar(981.4117037784882)
       - t45;
-  const Scalar t232 = t223*t1;
-  const Scalar t233 = t228 + t226*Scalar(18696.131770336717) - t232*Scalar(3.7392263540673434);
-  const Scalar t234 = t39*Scalar(2.8044197655505076)
-      + (t226*Scalar(6666.666666666667) + t0*Scalar(984.2161235440387) + t232 - t227*Scalar(977.6724774244209));
+  const Scalar t214 = t205*t1;
+  const Scalar t215 = t210 + t208*Scalar(18696.131770336717) - t214*Scalar(3.7392263540673434);
+  const Scalar t216 = t39*Scalar(2.8044197655505076)
+      + (t208*Scalar(6666.666666666667) + t0*Scalar(984.2161235440387) + t214 - t209*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t235 = t228*c5 - t229*s5;
-  const Scalar t236 = t235*Scalar(9.499338099020386) - t25;
-  const Scalar t237 = (t222*t222);
-  const Scalar t238 = t225 - t230;
-  const Scalar t239 = t238*Scalar(9.499338099020386) + (t237 + t27);
-  const Scalar t240 = t31 - t237;
-  const Scalar t241 = t1*t222;
-  const Scalar t242 = t241 + t1;
-  const Scalar t243 = t231*c5
-      + (t240*Scalar(50.15648662291772) - t16 + t242*Scalar(61.393635836745375)) + t233*s5;
-  const Scalar t244 = t234 + t25*Scalar(50.15648662291772);
-  const Scalar t245 = t0 - t0*t222;
-  const Scalar t246 = t245*Scalar(50.15648662291772) - t35 - t231*s5 + t233*c5;
+  const Scalar t217 = t210*c5 - t211*s5;
+  const Scalar t218 = t217*Scalar(9.499338099020386) - t25;
+  const Scalar t219 = (t204*t204);
+  const Scalar t220 = t207 - t212;
+  const Scalar t221 = t220*Scalar(9.499338099020386) + (t219 + t27);
+  const Scalar t222 = t31 - t219;
+  const Scalar t223 = t1*t204 + t1;
+  const Scalar t224 = t213*c5
+      + (t222*Scalar(50.15648662291772) - t16 + t223*Scalar(61.393635836745375)) + t215*s5;
+  const Scalar t225 = t216 + t25*Scalar(50.15648662291772);
+  const Scalar t226 = t0 - t0*t204;
+  const Scalar t227 = t226*Scalar(50.15648662291772) - t35 - t213*s5 + t215*c5;
   // Link 3, inward
-  const Scalar t247 = t236*s4 + t239*c4;
-  const Scalar t248 = t247*Scalar(0.10527049248864238) + t17;
-  const Scalar t249 = t228*s5 - (t18 + t242*Scalar(0.10527049248864238)) + t229*c5;
-  const Scalar t250 = t236*c4 + (Scalar(43.96699320448327) - t239*s4);
-  const Scalar t251 = t243*c4 - t19 + t244*s4;
+  const Scalar t228 = t218*s4 + t221*c4;
+  const Scalar t229 = t228*Scalar(0.10527049248864238) + t17;
+  const Scalar t230 = t210*s5 - (t18 + t223*Scalar(0.10527049248864238)) + t211*c5;
+  const Scalar t231 = t218*c4 + (Scalar(43.96699320448327) - t221*s4);
+  const Scalar t232 = t224*c4 - t19 + t225*s4;
   // Link 2, inward
-  const Scalar t252 = t243*s4 + Scalar(4087.5127601099334) - t244*c4
-      - t250*(Scalar(211.84586908968535)*x.q[2]);
+  const Scalar t233 = t224*s4 + Scalar(4087.5127601099334) - t225*c4
+      - t231*(Scalar(211.84586908968535)*x.q[2]);
   // Link 1, inward
-  const Scalar t253 = t248*Scalar(309.90891244601494) + t246;
-  const Scalar t254 = t253*c2 - (t252*s2 + (t249*(s2*Scalar(309.90891244601494)) + t142)) + t79;
-  const Scalar t255 = t248*x.q[2] - t135 + t251*Scalar(0.0004969202040190641) - t196;
-  const Scalar t256 = t71 - t249;
-  const Scalar t257 = t246 + t63;
-  const Scalar t258 = t257*Scalar(5.3487e-05);
-  const Scalar t259 = t51 + t126 - t234*Scalar(0.35658);
+  const Scalar t234 = t229*Scalar(309.90891244601494) + t227;
+  const Scalar t235 = t234*c2 - (t233*s2 + (t230*(s2*Scalar(309.90891244601494)) + t130)) + t74;
+  const Scalar t236 = t229*x.q[2] - t125 + t232*Scalar(0.0004969202040190641) - t179;
+  const Scalar t237 = t67 - t230;
+  const Scalar t238 = t227 + t61;
+  const Scalar t239 = t238*Scalar(5.3487e-05);
+  const Scalar t240 = t51 + t116 - t216*Scalar(0.35658);
   // Link 5, outward
-  const Scalar t260 = Scalar(1) - t1;
-  const Scalar t261 = (t260*t260);
-  const Scalar t262 = t41 + t261;
+  const Scalar t241 = Scalar(1) - t1;
+  const Scalar t242 = (t241*t241);
+  const Scalar t243 = t41 + t242;
   // Link 5, inward
-  const Scalar t263 = t7*t260;
-  const Scalar t264 = t261 - t43 + t263*Scalar(981.4117037784882)
+  const Scalar t244 = t7*t241;
+  const Scalar t245 = t242 - t43 + t244*Scalar(981.4117037784882)
       + (t7*Scalar(980.4768971899714) - t24);
-  const Scalar t265 = t4*t260;
-  const Scalar t266 = t265*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t40);
-  const Scalar t267 = t4 - t265;
-  const Scalar t268 = t267*Scalar(0.35658) - t40*Scalar(348.618452) + t39;
+  const Scalar t246 = t4*t241;
+  const Scalar t247 = t246*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t40);
+  const Scalar t248 = t4 - t246;
+  const Scalar t249 = t248*Scalar(0.35658) - t40*Scalar(348.618452) + t39;
   // Link 4, inward
-  const Scalar t269 = t262*s5 + t53;
-  const Scalar t270 = t263 + t7 + t29*Scalar(0.10527049248864238);
-  const Scalar t271 = t264*c5 + (t266*s5 - t33);
-  const Scalar t272 = t268 + t26;
-  const Scalar t273 = t266*c5 - t36 - t264*s5;
+  const Scalar t250 = t243*s5 + t52;
+  const Scalar t251 = t244 + t7 + t29*Scalar(0.10527049248864238);
+  const Scalar t252 = t245*c5 + (t247*s5 - t33);
+  const Scalar t253 = t249 + t26;
+  const Scalar t254 = t247*c5 - t36 - t245*s5;
   // Link 3, inward
-  const Scalar t274 = t270*c4 + t17 - t269*s4;
-  const Scalar t275 = t262*c5 - t70;
-  const Scalar t276 = Scalar(4.628427027880747) - t270*s4 - t269*c4;
-  const Scalar t277 = t271*c4 - t19 + t272*(s4*Scalar(2.8044197655505076));
+  const Scalar t255 = t251*c4 + t17 - t250*s4;
+  const Scalar t256 = t243*c5 - t66;
+  const Scalar t257 = Scalar(4.628427027880747) - t251*s4 - t250*c4;
+  const Scalar t258 = t252*c4 - t19 + t253*(s4*Scalar(2.8044197655505076));
   // Link 2, inward
-  const Scalar t278 = t271*s4 + Scalar(4087.5127601099334)
-      - (t272*(c4*Scalar(2.8044197655505076)) + t276*(Scalar(2012.3955353637332)*x.q[2]));
+  const Scalar t259 = t252*s4 + Scalar(4087.5127601099334)
+      - (t253*(c4*Scalar(2.8044197655505076)) + t257*(Scalar(2012.3955353637332)*x.q[2]));
   // Link 1, inward
-  const Scalar t279 = t274*Scalar(309.90891244601494) + t273;
-  const Scalar t280 = t275*s2 - t150;
-  const Scalar t281 = t79 + (t279*c2 - t280*Scalar(309.90891244601494) - t278*s2);
-  const Scalar t282 = t277*Scalar(0.0004969202040190641) + (t274*x.q[2] - t144) - t196;
-  const Scalar t283 = c5 - t275 + t71;
-  const Scalar t284 = t273 + s5 + t63;
-  const Scalar t285 = t284*Scalar(5.3487e-05);
-  const Scalar t286 = t51 - t268;
-  const Scalar t287 = t286*Scalar(0.00015);
+  const Scalar t260 = t255*Scalar(309.90891244601494) + t254;
+  const Scalar t261 = t256*s2 - t137;
+  const Scalar t262 = t74 + (t260*c2 - t261*Scalar(309.90891244601494) - t259*s2);
+  const Scalar t263 = t258*Scalar(0.0004969202040190641) + (t255*x.q[2] - t131) - t179;
+  const Scalar t264 = c5 - t256 + t67;
+  const Scalar t265 = t254 + s5 + t61;
+  const Scalar t266 = t265*Scalar(5.3487e-05);
+  const Scalar t267 = t51 - t249;
+  const Scalar t268 = t267*Scalar(0.00015);
   // Link 6, outward
-  const Scalar t288 = t7 + Scalar(1);
+  const Scalar t269 = t7 + Scalar(1);
   // Link 5, inward
-  const Scalar t289 = t46 + t288*(t1*Scalar(2.8044197655505076));
-  const Scalar t290 = t49 + t288*t4;
+  const Scalar t270 = t46 + t269*(t1*Scalar(2.8044197655505076));
+  const Scalar t271 = t49 + t269*t4;
   // Link 4, inward
-  const Scalar t291 = t289*c5 - t57;
-  const Scalar t292 = t290 + t26;
-  const Scalar t293 = t292*Scalar(2.8044197655505076);
-  const Scalar t294 = t289*s5 + t62;
-  const Scalar t295 = t294*Scalar(0.267435);
+  const Scalar t272 = t270*c5 - t55;
+  const Scalar t273 = t271 + t26;
+  const Scalar t274 = t273*Scalar(2.8044197655505076);
+  const Scalar t275 = t270*s5 + t60;
+  const Scalar t276 = t275*Scalar(0.267435);
   // Link 2, inward
-  const Scalar t296 = t291*s4 + Scalar(4087.5127601099334) - t293*c4 - t77;
+  const Scalar t277 = t272*s4 + Scalar(4087.5127601099334) - t274*c4 - t72;
   // Link 1, inward
-  const Scalar t297 = t215 + t296*s2;
-  const Scalar t298 = t297*Scalar(0.267435) + t295*c2;
-  const Scalar t299 = t291*c4 - t19 + t293*s4 - t72;
-  const Scalar t300 = -t299*Scalar(0.0004969202040190641);
-  const Scalar t301 = t63*Scalar(0.267435) - t295;
-  const Scalar t302 = t51 - t290;
-  // Link 5, outward
-  const Scalar t303 = t85*Scalar(0.5) + t147;
+  const Scalar t278 = t197 + t277*s2;
+  const Scalar t279 = t278*Scalar(0.267435) + t276*c2;
+  const Scalar t280 = t272*c4 - t19 + t274*s4 - t68;
+  const Scalar t281 = -t280*Scalar(0.0004969202040190641);
+  const Scalar t282 = t61*Scalar(0.267435) - t276;
+  const Scalar t283 = t51 - t271;
   // Link 5, inward
-  const Scalar t304 = c4*Scalar(4024.7910707274664) - t90*Scalar(981.4117037784882) + t92;
-  const Scalar t305 = t10*Scalar(977.6724774244209)*t9;
-  const Scalar t306 = t303*Scalar(4024.7910707274664) + (t305 - t94);
+  const Scalar t284 = c4*Scalar(4024.7910707274664) - t88*Scalar(981.4117037784882) + t90;
+  const Scalar t285 = t81*Scalar(977.6724774244209);
+  const Scalar t286 = t134*Scalar(4024.7910707274664) + t80 - t84 + t285;
   // Link 4, inward
-  const Scalar t307 = t304*(c5*Scalar(0.019937600644122384)) - t105;
-  const Scalar t308 = t80 - t306*Scalar(0.019937600644122384);
-  const Scalar t309 = t304*s5 - t108;
-  const Scalar t310 = t309*Scalar(5.3487e-05) + (t80*Scalar(0.0032837614) + s4*Scalar(0.022662));
+  const Scalar t287 = t284*(c5*Scalar(0.019937600644122384)) - t96;
+  const Scalar t288 = t75 - t286*Scalar(0.019937600644122384);
+  const Scalar t289 = t284*s5 - t99;
+  const Scalar t290 = t289*Scalar(5.3487e-05) + (t75*Scalar(0.0032837614) + s4*Scalar(0.022662));
   // Link 3, inward
-  const Scalar t311 = Scalar(60.109441920529186) - t112;
-  const Scalar t312 = t308*s4 + Scalar(1058.379182322419) - t307*c4;
+  const Scalar t291 = Scalar(60.109441920529186) - t103;
+  const Scalar t292 = Scalar(1058.379182322419) - t287*c4 + t288*s4;
   // Link 2, inward
-  const Scalar t313 = t311*c2 - t119;
-  const Scalar t314 = t307*s4 + (t308*c4 - t121);
+  const Scalar t293 = t291*c2 - t109;
+  const Scalar t294 = t287*s4 - t111 + t288*c4;
   // Link 1, inward
-  const Scalar t315 = t123 + t314*s2;
-  const Scalar t316 = t315*Scalar(0.00268272) + (t310*c2 - t313*Scalar(0.016576098));
-  const Scalar t317 = t118 + t311*x.q[2];
-  const Scalar t318 = t317*Scalar(0.107637) - t312*Scalar(0.00268272);
-  const Scalar t319 = t310 + t110*Scalar(5.3487e-05);
-  const Scalar t320 = t99*Scalar(0.00015) + t306*Scalar(5.3487e-05);
+  const Scalar t295 = t113 + t294*s2;
+  const Scalar t296 = t295*Scalar(0.00268272) + (t290*c2 - t293*Scalar(0.016576098));
+  const Scalar t297 = t108 + t291*x.q[2];
+  const Scalar t298 = t297*Scalar(0.107637) - t292*Scalar(0.00268272);
+  const Scalar t299 = t290 + t101*Scalar(5.3487e-05);
+  const Scalar t300 = t92*Scalar(0.00015) + t286*Scalar(5.3487e-05);
   // Link 5, outward
-  const Scalar t321 = t9 + s5;
-  const Scalar t322 = t10 - c5;
-  const Scalar t323 = t321*t322;
-  const Scalar t324 = t323 + c4;
-  const Scalar t325 = (t321*t321) + t83;
+  const Scalar t301 = t9 + s5;
+  const Scalar t302 = t10 - c5;
+  const Scalar t303 = t301*t302;
+  const Scalar t304 = t303 + c4;
+  const Scalar t305 = (t301*t301) + t78;
   // Link 5, inward
-  const Scalar t326 = t322*s4;
-  const Scalar t327 = t83 - t147*Scalar(980.4768971899714) - (t322*t322)
-      - t326*Scalar(981.4117037784882);
-  const Scalar t328 = t321*s4;
-  const Scalar t329 = t324 - t129*Scalar(2.8044197655505076) + t328*Scalar(3.7392263540673434);
-  const Scalar t330 = c4*Scalar(984.2161235440387) - t129 + t86 - t328
-      + t323*Scalar(977.6724774244209);
+  const Scalar t306 = t302*s4;
+  const Scalar t307 = t78 - t134*Scalar(980.4768971899714) - (t302*t302)
+      - t306*Scalar(981.4117037784882);
+  const Scalar t308 = t301*s4;
+  const Scalar t309 = t304 - t119*Scalar(2.8044197655505076) + t308*Scalar(3.7392263540673434);
+  const Scalar t310 = c4*Scalar(984.2161235440387) - t119 + t80 - t308
+      + t303*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t331 = t324*c5 + t80*Scalar(0.10527049248864238) - t325*s5;
-  const Scalar t332 = Scalar(0.10527049248864238) - t147 + t81*Scalar(0.10527049248864238) - t326;
-  const Scalar t333 = t329*s5 + t327*c5;
-  const Scalar t334 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t81
-      - t333*Scalar(0.019937600644122384);
-  const Scalar t335 = t80 - t330*Scalar(0.019937600644122384);
-  const Scalar t336 = t329*c5 - (t327*s5 + t80*Scalar(61.393635836745375));
-  const Scalar t337 = t331*s4 + t332*c4;
+  const Scalar t311 = t304*c5 + t75*Scalar(0.10527049248864238) - t305*s5;
+  const Scalar t312 = Scalar(0.10527049248864238) - t134 + t76*Scalar(0.10527049248864238) - t306;
+  const Scalar t313 = t309*s5 + t307*c5;
+  const Scalar t314 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t76
+      - t313*Scalar(0.019937600644122384);
+  const Scalar t315 = t75 - t310*Scalar(0.019937600644122384);
+  const Scalar t316 = t309*c5 - (t307*s5 + t75*Scalar(61.393635836745375));
+  const Scalar t317 = t311*s4 + t312*c4;
   // Link 3, inward
-  const Scalar t338 = t324*s5 + (s4*Scalar(0.21054098497728477) - t8) + t325*c5;
-  const Scalar t339 = t331*c4 - t332*s4;
-  const Scalar t340 = t334*c4 + t335*s4;
+  const Scalar t318 = t304*s5 + (s4*Scalar(0.21054098497728477) - t8) + t305*c5;
+  const Scalar t319 = t311*c4 - t312*s4;
+  const Scalar t320 = t314*c4 + t315*s4;
   // Link 2, inward
-  const Scalar t341 = t335*c4 - t339*(Scalar(40.122338522096975)*x.q[2]) - t334*s4;
+  const Scalar t321 = t315*c4 - t319*(Scalar(40.122338522096975)*x.q[2]) - t314*s4;
   // Link 1, inward
-  const Scalar t342 = t341*Scalar(0.16184267250350476) + t338;
-  const Scalar t343 = t337*Scalar(309.90891244601494) + t336;
-  const Scalar t344 = t343*c2 - t142;
-  const Scalar t345 = t344*Scalar(5.3487e-05) - t123*Scalar(0.00268272)
-      - t342*(s2*Scalar(0.016576098));
-  const Scalar t346 = t118 + (t337*x.q[2] - t135) - t340*Scalar(0.02492377156553973);
-  const Scalar t347 = t115 - t338;
-  const Scalar t348 = t110 - t336;
-  const Scalar t349 = t348*Scalar(5.3487e-05);
-  const Scalar t350 = t330*Scalar(0.35658) - t126 + t99;
+  const Scalar t322 = t321*Scalar(0.16184267250350476) + t318;
+  const Scalar t323 = t317*Scalar(309.90891244601494) + t316;
+  const Scalar t324 = t323*c2 - t130;
+  const Scalar t325 = t324*Scalar(5.3487e-05) - t113*Scalar(0.00268272)
+      - t322*(s2*Scalar(0.016576098));
+  const Scalar t326 = t108 + (t317*x.q[2] - t125) - t320*Scalar(0.02492377156553973);
+  const Scalar t327 = t105 - t318;
+  const Scalar t328 = t101 - t316;
+  const Scalar t329 = t328*Scalar(5.3487e-05);
+  const Scalar t330 = t310*Scalar(0.35658) - t116 + t92;
   // Link 5, outward
-  const Scalar t351 = s4 + Scalar(1);
-  const Scalar t352 = (t351*t351);
-  const Scalar t353 = t352 + t88;
+  const Scalar t331 = s4 + Scalar(1);
+  const Scalar t332 = (t331*t331);
+  const Scalar t333 = t332 + t82;
   // Link 5, inward
-  const Scalar t354 = t10*t351;
-  const Scalar t355 = t352 - t91;
-  const Scalar t356 = t354*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
-      - t355*Scalar(0.019937600644122384);
-  const Scalar t357 = t351*t9;
-  const Scalar t358 = t357*Scalar(1.3333333333333333) + t9 + t87*Scalar(0.35658);
-  const Scalar t359 = t305 + t86 + (t9 - t357);
+  const Scalar t334 = t10*t331;
+  const Scalar t335 = t332 - t89;
+  const Scalar t336 = t334*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
+      - t335*Scalar(0.019937600644122384);
+  const Scalar t337 = t331*t9;
+  const Scalar t338 = t337*Scalar(1.3333333333333333) + t9 + t81*Scalar(0.35658);
+  const Scalar t339 = t285 + (t80 + t9 - t337);
   // Link 4, inward
-  const Scalar t360 = t101 - t353*s5;
-  const Scalar t361 = t354 + t10 - t82;
-  const Scalar t362 = t356*c5 + t84 - t358*(s5*Scalar(0.055913401324029346));
-  const Scalar t363 = t80 - t359*Scalar(0.019937600644122384);
-  const Scalar t364 = t356*(s5*Scalar(0.00268272)) - t80*Scalar(0.0032837614)
-      + t358*(c5*Scalar(0.00015));
-  const Scalar t365 = t361*c4 - t360*s4;
+  const Scalar t340 = t93 - t333*s5;
+  const Scalar t341 = t334 + t10 - t77;
+  const Scalar t342 = t336*c5 + t79 - t338*(s5*Scalar(0.055913401324029346));
+  const Scalar t343 = t75 - t339*Scalar(0.019937600644122384);
+  const Scalar t344 = t336*(s5*Scalar(0.00268272)) - t75*Scalar(0.0032837614)
+      + t338*(c5*Scalar(0.00015));
+  const Scalar t345 = t341*c4 - t340*s4;
   // Link 3, inward
-  const Scalar t366 = t353*c5 - t114;
-  const Scalar t367 = t360*c4 + t361*s4;
-  const Scalar t368 = t362*c4 + t363*s4;
+  const Scalar t346 = t333*c5 - t104;
+  const Scalar t347 = t340*c4 + t341*s4;
+  const Scalar t348 = t342*c4 + t343*s4;
   // Link 2, inward
-  const Scalar t369 = t363*c4 - t367*(Scalar(40.122338522096975)*x.q[2]) - t362*s4;
+  const Scalar t349 = t343*c4 - t347*(Scalar(40.122338522096975)*x.q[2]) - t342*s4;
   // Link 1, inward
-  const Scalar t370 = t364 - t365*Scalar(0.016576098);
-  const Scalar t371 = t369*Scalar(0.16184267250350476) + t366;
-  const Scalar t372 = t371*s2 - t150;
-  const Scalar t373 = t370*c2 - t123*Scalar(0.00268272) - t372*Scalar(0.016576098);
-  const Scalar t374 = t368*Scalar(0.02492377156553973) + (t365*x.q[2] + t144) - t118;
-  const Scalar t375 = t115 + c5 - t366;
-  const Scalar t376 = s5 - t110;
-  const Scalar t377 = t376*Scalar(5.3487e-05) + t364;
-  const Scalar t378 = t99*Scalar(0.00015) + t359*Scalar(5.3487e-05);
+  const Scalar t350 = t344 - t345*Scalar(0.016576098);
+  const Scalar t351 = t349*Scalar(0.16184267250350476) + t346;
+  const Scalar t352 = t351*s2 - t137;
+  const Scalar t353 = t350*c2 - t113*Scalar(0.00268272) - t352*Scalar(0.016576098);
+  const Scalar t354 = t348*Scalar(0.02492377156553973) + (t345*x.q[2] + t131) - t108;
+  const Scalar t355 = t105 + c5 - t346;
+  const Scalar t356 = s5 - t101;
+  const Scalar t357 = t356*Scalar(5.3487e-05) + t344;
+  const Scalar t358 = t92*Scalar(0.00015) + t339*Scalar(5.3487e-05);
   // Link 6, outward
-  const Scalar t379 = Scalar(1) - t10;
+  const Scalar t359 = Scalar(1) - t10;
   // Link 5, inward
-  const Scalar t380 = t379*(s4*Scalar(2.8044197655505076)) - t93;
-  const Scalar t381 = t379*t9 - t97;
+  const Scalar t360 = t359*(s4*Scalar(2.8044197655505076)) + t88*Scalar(984.2161235440387) - t90;
+  const Scalar t361 = t359*t9 - t87;
   // Link 4, inward
-  const Scalar t382 = t105 + t380*(c5*Scalar(0.019937600644122384));
-  const Scalar t383 = t80 - t381*Scalar(0.055913401324029346);
-  const Scalar t384 = t380*s5 - t109;
+  const Scalar t362 = t360*(c5*Scalar(0.019937600644122384)) + t96;
+  const Scalar t363 = t75 - t361*Scalar(0.055913401324029346);
+  const Scalar t364 = t360*s5 - t100;
   // Link 3, inward
-  const Scalar t385 = t382*c4 + t383*s4;
+  const Scalar t365 = t363*s4 + t362*c4;
   // Link 2, inward
-  const Scalar t386 = t383*c4 - (t382*s4 + t121);
+  const Scalar t366 = t363*c4 - (t111 + t362*s4);
   // Link 1, inward
-  const Scalar t387 = t123 + t386*s2;
-  const Scalar t388 = t384*(c2*Scalar(0.267435)) - t120*Scalar(82.88049) - t387*Scalar(13.4136);
-  const Scalar t389 = t385*Scalar(0.02492377156553973) + t117 - t118;
-  const Scalar t390 = t110 - t384;
-  const Scalar t391 = t390*Scalar(0.267435);
-  const Scalar t392 = t381 + t99;
+  const Scalar t367 = t113 + t366*s2;
+  const Scalar t368 = t364*(c2*Scalar(0.267435)) - t110*Scalar(82.88049) - t367*Scalar(13.4136);
+  const Scalar t369 = t365*Scalar(0.02492377156553973) + t107 - t108;
+  const Scalar t370 = t101 - t364;
+  const Scalar t371 = t370*Scalar(0.267435);
+  const Scalar t372 = t361 + t92;
   // Link 5, outward
-  const Scalar t393 = t125 + Scalar(1);
+  const Scalar t373 = t115 + Scalar(1);
   // Link 5, inward
-  const Scalar t394 = c5*Scalar(1961.8886009684595) + t125;
-  const Scalar t395 = t124 - s5*Scalar(6.5436461196178515);
-  const Scalar t396 = t393*s5 + t124*c5;
-  const Scalar t397 = t396*Scalar(9.499338099020386);
-  const Scalar t398 = t393*c5 - t124*s5;
-  const Scalar t399 = t394*s5 + t395*c5;
+  const Scalar t374 = c5*Scalar(1961.8886009684595) + t115;
+  const Scalar t375 = t114 - s5*Scalar(6.5436461196178515);
+  const Scalar t376 = t373*s5 + t114*c5;
+  const Scalar t377 = t376*Scalar(9.499338099020386);
+  const Scalar t378 = t373*c5 - t114*s5;
+  const Scalar t379 = t374*s5 + t375*c5;
   // Link 4, inward
-  const Scalar t400 = c5*Scalar(18.998676198040773) + Scalar(1);
-  const Scalar t401 = Scalar(50.15648662291772) - t394*c5 + t395*s5;
-  const Scalar t402 = t400*c4 - t397*s4;
+  const Scalar t380 = c5*Scalar(18.998676198040773) + Scalar(1);
+  const Scalar t381 = Scalar(50.15648662291772) - t374*c5 + t375*s5;
+  const Scalar t382 = t380*c4 - t377*s4;
   // Link 3, inward
-  const Scalar t403 = t397*c4 + t400*s4;
-  const Scalar t404 = t401*c4 - t132*Scalar(2.8044197655505076);
+  const Scalar t383 = t377*c4 + t380*s4;
   // Link 2, inward
-  const Scalar t405 = t401*s4 + t137*Scalar(2.8044197655505076)
-      - t403*(Scalar(211.84586908968535)*x.q[2]);
+  const Scalar t384 = t381*s4 + t126*Scalar(2.8044197655505076)
+      - t383*(Scalar(211.84586908968535)*x.q[2]);
   // Link 1, inward
-  const Scalar t406 = t399 - t402*Scalar(32.62426383981154);
-  const Scalar t407 = t398*s2 - t150;
-  const Scalar t408 = t407*Scalar(309.90891244601494) + t142 - t405*s2 + t406*c2;
-  const Scalar t409 = t402*(Scalar(0.10527049248864238)*x.q[2]) - (t135 + t144)
-      - t404*Scalar(0.0004969202040190641);
-  const Scalar t410 = c5 - t398;
-  const Scalar t411 = s5 - t399;
+  const Scalar t385 = t379 - t382*Scalar(32.62426383981154);
+  const Scalar t386 = t378*s2 - t137;
+  const Scalar t387 = t130 + t386*Scalar(309.90891244601494) - t384*s2 + t385*c2;
+  const Scalar t388 = t122*Scalar(0.001393572842052454) - t131 - t125
+      - t381*(c4*Scalar(0.0004969202040190641)) + t382*(Scalar(0.10527049248864238)*x.q[2]);
+  const Scalar t389 = c5 - t378;
+  const Scalar t390 = s5 - t379;
   // Link 5, inward
-  const Scalar t412 = s5 - t124*Scalar(348.618452);
+  const Scalar t391 = s5 - t114*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t413 = t412*s4 - t131;
+  const Scalar t392 = t391*s4 - t121;
   // Link 2, inward
-  const Scalar t414 = t412*c4 - t140;
+  const Scalar t393 = t391*c4 - t127;
   // Link 1, inward
-  const Scalar t415 = t414*(s2*Scalar(0.00015)) - t141*(s2*Scalar(0.00015));
-  const Scalar t416 = t134 - t135 + t413*Scalar(0.001393572842052454);
-  const Scalar t417 = t126 - t412;
+  const Scalar t394 = t393*s2 - t129;
+  const Scalar t395 = t394*Scalar(0.00015);
+  const Scalar t396 = t124 - t125 + t392*Scalar(0.001393572842052454);
+  const Scalar t397 = t116 - t391;
   // Link 2, inward
-  const Scalar t418 = t147 - t148*Scalar(1115.2590842684406);
+  const Scalar t398 = t134 - t135*Scalar(1115.2590842684406);
   // Link 1, inward
-  const Scalar t419 = t146 - t150;
-  const Scalar t420 = t418*s2 + t2 - t419*Scalar(171.74989897733985);
-  const Scalar t421 = t9*Scalar(0.001393572842052454);
-  const Scalar t422 = s5*(Scalar(0.00015)*qd[4]);
-  const Scalar t423 = t195*qd[1] - t298*qd[5];
-  const Scalar t424 = t195*qd[0] + t388*qd[5];
-  const Scalar t425 = t254*qd[0] - t408*qd[4];
-  const Scalar t426 = t298*qd[0] - t388*qd[1];
-  const Scalar t427 = t197*qd[1] - (t300*qd[5] + t218*(Scalar(0.0004969202040190641)*qd[2]))
-      + t282*qd[4];
-  const Scalar t428 = t197*qd[0] - (t374*qd[4] + t389*qd[5]);
-  const Scalar t429 = t282*qd[0] - (t374*qd[1] + t421*qd[5]);
-  const Scalar t430 = t300*qd[0] + (t389*qd[1] + t421*qd[4]);
-  const Scalar t431 = t198*qd[1] + (t283*qd[4] + t256*qd[3]);
-  const Scalar t432 = t198*qd[0] + (t347*qd[3] + t375*qd[4]);
-  const Scalar t433 = t256*qd[0] + (t347*qd[1] + t410*qd[4]);
-  const Scalar t434 = t283*qd[0] + (t375*qd[1] + t410*qd[3]);
-  const Scalar t435 = t200*qd[1] + t301*qd[5];
-  const Scalar t436 = t200*qd[0] - t391*qd[5];
-  const Scalar t437 = t301*qd[0] - t391*qd[1];
-  const Scalar t438 = t201*qd[1] + (t221*qd[2] + t302*qd[5]) + t259*qd[3];
-  const Scalar t439 = t201*qd[0] - (t350*qd[3] + t392*qd[5]);
-  const Scalar t440 = t259*qd[0] + (t417*qd[5] - t350*qd[1]);
-  const Scalar t441 = t302*qd[0] + (t417*qd[3] - t392*qd[1]);
-  const Scalar t442 = t161*qd[1] + t4*qd[4];
-  const Scalar t443 = t161*qd[0] + (t9*qd[4] - t129*qd[3]);
-  const Scalar t444 = t4*qd[0] + (t9*qd[1] + s5*qd[3]);
-  const Scalar t445 = t255*qd[0] + (t346*qd[1] + (t409*qd[4] + t416*qd[5]));
-  const Scalar t446 = t254*qd[3] + t281*qd[4];
-  const Scalar t447 = t281*qd[0] - t408*qd[3];
-  const Scalar t448 = t427 + t255*qd[3];
-  const Scalar t449 = t428 + t346*qd[3];
-  const Scalar t450 = t429 + t409*qd[3];
-  const Scalar t451 = t416*qd[3] - t430;
-  C[0] = t217*qd[2] + t79*(Scalar(0.000106974)*qd[0]) - t446*Scalar(5.3487e-05)
-      - t423*Scalar(0.0002);
-  C[1] = t316*qd[2] - t123*(Scalar(0.00536544)*qd[1]) - (t345*qd[3] + t373*qd[4])
-      - t424*Scalar(0.0002);
-  C[2] = t217*qd[0] + t316*qd[1];
-  C[3] = -(t425*Scalar(5.3487e-05) + (t345*qd[1] + (t142*(Scalar(0.000106974)*qd[3]) + t415*qd[5])));
-  C[4] = t150*(Scalar(0.033152196)*qd[4]) - t420*(Scalar(9.6513e-05)*qd[5]) - t373*qd[1]
-      - t447*Scalar(5.3487e-05);
-  C[5] = t426*Scalar(0.0002) - (t420*(Scalar(9.6513e-05)*qd[4]) + t415*qd[3]);
-  C[6] = t448*Scalar(0.107637) - t74*(Scalar(0.215274)*qd[0]);
-  C[7] = t449*Scalar(0.107637) + (t318*qd[2] - t118*(Scalar(0.215274)*qd[1]));
-  C[8] = t318*qd[1] - t218*(Scalar(5.3487e-05)*qd[0]);
-  C[9] = t445*Scalar(0.107637) + t135*(Scalar(0.215274)*qd[3]);
-  C[10] = t450*Scalar(0.107637) + t144*(Scalar(0.215274)*qd[4]);
-  C[11] = t451*Scalar(0.107637);
-  C[12] = t431*Scalar(0.107637) - t71*(Scalar(0.215274)*qd[0]);
-  C[13] = t432*Scalar(0.107637) - t115*(Scalar(0.215274)*qd[1]);
+  const Scalar t399 = t133 - t137;
+  const Scalar t400 = t398*s2 + t2 - t399*Scalar(171.74989897733985);
+  const Scalar t401 = t9*Scalar(0.001393572842052454);
+  const Scalar t402 = s5*(Scalar(0.00015)*qd[4]);
+  const Scalar t403 = t178*qd[1] - t279*qd[5];
+  const Scalar t404 = t178*qd[0] + t368*qd[5];
+  const Scalar t405 = t235*qd[0] - t387*qd[4];
+  const Scalar t406 = t279*qd[0] - t368*qd[1];
+  const Scalar t407 = t181*qd[1] + (t264*qd[4] + t237*qd[3]);
+  const Scalar t408 = t181*qd[0] + (t327*qd[3] + t355*qd[4]);
+  const Scalar t409 = t237*qd[0] + (t327*qd[1] + t389*qd[4]);
+  const Scalar t410 = t264*qd[0] + (t355*qd[1] + t389*qd[3]);
+  const Scalar t411 = t183*qd[1] + t282*qd[5];
+  const Scalar t412 = t183*qd[0] - t371*qd[5];
+  const Scalar t413 = t282*qd[0] - t371*qd[1];
+  const Scalar t414 = t184*qd[1] + (t203*qd[2] + t283*qd[5]) + t240*qd[3];
+  const Scalar t415 = t184*qd[0] - (t330*qd[3] + t372*qd[5]);
+  const Scalar t416 = t240*qd[0] + (t397*qd[5] - t330*qd[1]);
+  const Scalar t417 = t283*qd[0] + (t397*qd[3] - t372*qd[1]);
+  const Scalar t418 = t148*qd[1] + t4*qd[4];
+  const Scalar t419 = t148*qd[0] + (t9*qd[4] - t119*qd[3]);
+  const Scalar t420 = t4*qd[0] + (t9*qd[1] + s5*qd[3]);
+  const Scalar t421 = t236*qd[0] + (t326*qd[1] + (t388*qd[4] + t396*qd[5]));
+  const Scalar t422 = t235*qd[3] + t262*qd[4];
+  const Scalar t423 = t262*qd[0] - t387*qd[3];
+  const Scalar t424 = t180*qd[1] - (t281*qd[5] + t200*(Scalar(0.0004969202040190641)*qd[2]))
+      + (t236*qd[3] + t263*qd[4]);
+  const Scalar t425 = t180*qd[0] + (t326*qd[3] - (t354*qd[4] + t369*qd[5]));
+  const Scalar t426 = t263*qd[0] + (t388*qd[3] - t401*qd[5] - t354*qd[1]);
+  const Scalar t427 = t396*qd[3] - t401*qd[4] - t369*qd[1] - t281*qd[0];
+  C[0] = t199*qd[2] + t74*(Scalar(0.000106974)*qd[0]) - t422*Scalar(5.3487e-05)
+      - t403*Scalar(0.0002);
+  C[1] = t296*qd[2] - t113*(Scalar(0.00536544)*qd[1]) - t325*qd[3] - t353*qd[4]
+      - t404*Scalar(0.0002);
+  C[2] = t199*qd[0] + t296*qd[1];
+  C[3] = -(t405*Scalar(5.3487e-05) + (t325*qd[1] + (t130*(Scalar(0.000106974)*qd[3]) + t395*qd[5])));
+  C[4] = t137*(Scalar(0.033152196)*qd[4]) - t400*(Scalar(9.6513e-05)*qd[5]) - t353*qd[1]
+      - t423*Scalar(5.3487e-05);
+  C[5] = t406*Scalar(0.0002) - (t400*(Scalar(9.6513e-05)*qd[4]) + t395*qd[3]);
+  C[6] = t424*Scalar(0.107637) - t69*(Scalar(0.215274)*qd[0]);
+  C[7] = t425*Scalar(0.107637) + (t298*qd[2] - t108*(Scalar(0.215274)*qd[1]));
+  C[8] = t298*qd[1] - t200*(Scalar(5.3487e-05)*qd[0]);
+  C[9] = t421*Scalar(0.107637) + t125*(Scalar(0.215274)*qd[3]);
+  C[10] = t426*Scalar(0.107637) + t131*(Scalar(0.215274)*qd[4]);
+  C[11] = t427*Scalar(0.107637);
+  C[12] = t407*Scalar(0.107637) - t67*(Scalar(0.215274)*qd[0]);
+  C[13] = t408*Scalar(0.107637) - t105*(Scalar(0.215274)*qd[1]);
   C[14] = Scalar(0);
-  C[15] = t433*Scalar(0.107637);
-  C[16] = t434*Scalar(0.107637) - c5*(Scalar(0.215274)*qd[4]);
+  C[15] = t409*Scalar(0.107637);
+  C[16] = t410*Scalar(0.107637) - c5*(Scalar(0.215274)*qd[4]);
   C[17] = Scalar(0);
-  C[18] = t63*(Scalar(0.000106974)*qd[0]) - t220*qd[2] - (t258*qd[3] + t285*qd[4])
-      - t435*Scalar(0.0002);
-  C[19] = t319*qd[2] - t110*(Scalar(0.000106974)*qd[1]) + (t349*qd[3] - t377*qd[4])
-      - t436*Scalar(0.0002);
-  C[20] = t319*qd[1] - t220*qd[0];
-  C[21] = t349*qd[1] - t411*(Scalar(5.3487e-05)*qd[4]) - t258*qd[0];
-  C[22] = t422*Scalar(0.71316) - s5*(Scalar(0.00015)*qd[5]) - t411*(Scalar(5.3487e-05)*qd[3])
-      - t377*qd[1] - t285*qd[0];
-  C[23] = -(t437*Scalar(0.0002) + t422);
-  C[24] = t51*(Scalar(0.0003)*qd[0]) - t287*qd[4] - t438*Scalar(0.00015);
-  C[25] = t320*qd[2] - t99*(Scalar(0.0003)*qd[1]) + t378*qd[4] - t439*Scalar(0.00015);
-  C[26] = t320*qd[1] - t221*(Scalar(0.00015)*qd[0]);
-  C[27] = t126*(Scalar(0.0003)*qd[3]) - t440*Scalar(0.00015);
-  C[28] = t378*qd[1] - t287*qd[0];
-  C[29] = -t441*Scalar(0.00015);
-  C[30] = -(t442*Scalar(0.00015) + t226*qd[3]);
-  C[31] = -t443*Scalar(0.00015);
+  C[18] = t61*(Scalar(0.000106974)*qd[0]) - t202*qd[2] - (t239*qd[3] + t266*qd[4])
+      - t411*Scalar(0.0002);
+  C[19] = t299*qd[2] - t101*(Scalar(0.000106974)*qd[1]) + (t329*qd[3] - t357*qd[4])
+      - t412*Scalar(0.0002);
+  C[20] = t299*qd[1] - t202*qd[0];
+  C[21] = t329*qd[1] - t390*(Scalar(5.3487e-05)*qd[4]) - t239*qd[0];
+  C[22] = t402*Scalar(0.71316) - s5*(Scalar(0.00015)*qd[5]) - t390*(Scalar(5.3487e-05)*qd[3])
+      - t357*qd[1] - t266*qd[0];
+  C[23] = -(t413*Scalar(0.0002) + t402);
+  C[24] = t51*(Scalar(0.0003)*qd[0]) - t268*qd[4] - t414*Scalar(0.00015);
+  C[25] = t300*qd[2] - t92*(Scalar(0.0003)*qd[1]) + t358*qd[4] - t415*Scalar(0.00015);
+  C[26] = t300*qd[1] - t203*(Scalar(0.00015)*qd[0]);
+  C[27] = t116*(Scalar(0.0003)*qd[3]) - t416*Scalar(0.00015);
+  C[28] = t358*qd[1] - t268*qd[0];
+  C[29] = -t417*Scalar(0.00015);
+  C[30] = -(t418*Scalar(0.00015) + t208*qd[3]);
+  C[31] = -t419*Scalar(0.00015);
   C[32] = Scalar(0);
-  C[33] = t129*(Scalar(0.00015)*qd[1]) - t422 - t226*qd[0];
-  C[34] = -t444*Scalar(0.00015);
+  C[33] = t119*(Scalar(0.00015)*qd[1]) - t402 - t208*qd[0];
+  C[34] = -t420*Scalar(0.00015);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 730 mul, 557 add, 0 div, 6 sin/cos, 0 sqrt.
+// 726 mul, 557 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1535,7 +1501,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 568 mul, 456 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 567 mul, 456 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1557,14 +1523,14 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t8 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2];
   const Scalar t9 = c4*c5;
   const Scalar t10 = c4*s5;
-  const Scalar t11 = c2*s2;
-  const Scalar t12 = t11*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t11 = c2*Scalar(0.008)*s2;
+  const Scalar t12 = t11*(Scalar(811.6883116883117)*x.q[2]);
   const Scalar t13 = (s2*s2);
   const Scalar t14 = t13*x.q[2];
   const Scalar t15 = t14*Scalar(211.84586908968535);
-  const Scalar t16 = t11*Scalar(13.189400484963349) - t12*Scalar(4.628427027880747);
+  const Scalar t16 = t11*Scalar(1648.6750606204187) - t12*Scalar(4.628427027880747);
   const Scalar t17 = t13*Scalar(13.189400484963349) - t15*Scalar(0.14187069631997815);
-  const Scalar t18 = t11*Scalar(40015.358895619494) - t12*Scalar(4087.5127601099334);
+  const Scalar t18 = t11*Scalar(5001919.861952437) - t12*Scalar(4087.5127601099334);
   // Link 4, outward
   const Scalar t19 = t12*s4;
   const Scalar t20 = c4 - t19;
@@ -1575,10 +1541,10 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t25 = (t0*t0);
   const Scalar t26 = (c2*c2);
   const Scalar t27 = t25 + t26;
-  const Scalar t28 = t1*c2;
+  const Scalar t28 = c2*Scalar(0.10527049248864238)*t1;
   const Scalar t29 = (t1*t1);
   const Scalar t30 = t29 - t26;
-  const Scalar t31 = t15 - t28*Scalar(61.393635836745375) - t30*Scalar(50.15648662291772);
+  const Scalar t31 = t15 - t28*Scalar(583.1989039413787) - t30*Scalar(50.15648662291772);
   const Scalar t32 = c2*Scalar(0.00536544)*t0;
   const Scalar t33 = t20 - t24*Scalar(0.0375193690013629);
   const Scalar t34 = t33*Scalar(0.003489948) + t32;
@@ -1592,7 +1558,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t41 = (t7*t7);
   const Scalar t42 = t7*t1;
   const Scalar t43 = t23 - t29;
-  const Scalar t44 = -(t42*Scalar(984.2161235440387) + t41 + t43);
+  const Scalar t44 = -(t43 + (t42*Scalar(984.2161235440387) + t41));
   const Scalar t45 = t4*t1;
   const Scalar t46 = t45*Scalar(3.7392263540673434) + t38;
   const Scalar t47 = t37 + (t45 - t38*Scalar(980.4768971899714));
@@ -1602,505 +1568,473 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t50 = t48 + t38;
   const Scalar t51 = t50*Scalar(0.0003);
   // Link 4, inward
-  const Scalar t52 = t38*c5;
-  const Scalar t53 = t52 + t24*Scalar(0.0020988410388486367);
-  const Scalar t54 = t40*s5 + t53;
-  const Scalar t55 = t42 - t27*Scalar(0.10527049248864238);
-  const Scalar t56 = t46*s5;
-  const Scalar t57 = t56 + t31;
-  const Scalar t58 = t49*c5 - t57;
-  const Scalar t59 = t51*Scalar(9348.065885168358) + t24;
-  const Scalar t60 = t46*(c5*Scalar(0.000106974));
-  const Scalar t61 = t34 + t60;
-  const Scalar t62 = t49*(s5*Scalar(0.000106974)) + t61;
-  const Scalar t63 = t54*c4 - t55*s4;
-  const Scalar t64 = t63*Scalar(0.21605612316586043);
+  const Scalar t52 = t38*c5 + t24*Scalar(0.0020988410388486367);
+  const Scalar t53 = t40*s5 + t52;
+  const Scalar t54 = t42 - t27*Scalar(0.10527049248864238);
+  const Scalar t55 = t46*s5 + t31;
+  const Scalar t56 = t49*c5 - t55;
+  const Scalar t57 = t51*Scalar(9348.065885168358) + t24;
+  const Scalar t58 = t46*(c5*Scalar(0.000106974));
+  const Scalar t59 = t34 + t58;
+  const Scalar t60 = t49*(s5*Scalar(0.000106974)) + t59;
+  const Scalar t61 = t53*c4 - t54*s4;
+  const Scalar t62 = t61*Scalar(0.21605612316586043);
   // Link 3, inward
-  const Scalar t65 = Scalar(1) - t64;
-  const Scalar t66 = t54*s4 + (t55*c4 - t16);
-  const Scalar t67 = t38*s5;
-  const Scalar t68 = t17 + t28*Scalar(0.10527049248864238);
-  const Scalar t69 = t68 + t67;
-  const Scalar t70 = t40*c5 - t69;
-  const Scalar t71 = t59*s4 + (t58*c4 - t18);
-  const Scalar t72 = t71*Scalar(0.000106974);
-  const Scalar t73 = t66*(Scalar(0.215274)*x.q[2]);
+  const Scalar t63 = Scalar(1) - t62;
+  const Scalar t64 = t53*s4 + (t54*c4 - t16);
+  const Scalar t65 = t17 + t28 + t38*s5;
+  const Scalar t66 = t40*c5 - t65;
+  const Scalar t67 = t57*s4 + (t56*c4 - t18);
+  const Scalar t68 = t67*Scalar(0.000106974);
   // Link 2, inward
-  const Scalar t74 = t66*c2 + t70*s2;
-  const Scalar t75 = t74*Scalar(0.033152196);
-  const Scalar t76 = t65*x.q[2];
-  const Scalar t77 = t58*s4 + Scalar(4087.5127601099334) - t76*Scalar(9314.22588666405) - t59*c4;
-  const Scalar t78 = t77*(s2*Scalar(0.000106974)) + (t75 + t62*c2);
-  const Scalar t79 = c4*s4;
+  const Scalar t69 = t64*c2 + t66*s2;
+  const Scalar t70 = t69*Scalar(0.033152196);
+  const Scalar t71 = t63*x.q[2];
+  const Scalar t72 = t56*s4 + Scalar(4087.5127601099334) - t71*Scalar(9314.22588666405) - t57*c4;
+  const Scalar t73 = t72*(s2*Scalar(0.000106974)) + (t60*c2 + t70);
+  const Scalar t74 = c4*s4;
   // Link 4, outward
-  const Scalar t80 = (c4*c4);
-  const Scalar t81 = t80*Scalar(0.10527049248864238);
-  const Scalar t82 = (s4*s4);
-  const Scalar t83 = Scalar(4.2236983360171765)*x.q[2] - t82;
+  const Scalar t75 = (c4*c4);
+  const Scalar t76 = t75*Scalar(0.10527049248864238);
+  const Scalar t77 = (s4*s4);
+  const Scalar t78 = Scalar(4.2236983360171765)*x.q[2] - t77;
+  const Scalar t79 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t80 = t10*t9;
   // Link 5, outward
-  const Scalar t84 = s5*x.q[2];
-  const Scalar t85 = t84*Scalar(2012.3955353637332);
-  const Scalar t86 = t10*t9;
-  const Scalar t87 = (t9*t9);
-  const Scalar t88 = t87 + t82;
-  const Scalar t89 = t10*s4;
-  const Scalar t90 = (t10*t10);
-  const Scalar t91 = t82 - t90;
-  const Scalar t92 = t91 - t89*Scalar(984.2161235440387);
-  const Scalar t93 = t9*s4;
-  const Scalar t94 = t93*Scalar(3.7392263540673434) + t86;
-  const Scalar t95 = t93 - t85 - t86*Scalar(980.4768971899714);
+  const Scalar t81 = (t9*t9);
+  const Scalar t82 = t81 + t77;
+  const Scalar t83 = t9*s4;
+  const Scalar t84 = t83*Scalar(3.7392263540673434) + t80;
+  const Scalar t85 = t83 - t79 - t80*Scalar(980.4768971899714);
+  const Scalar t86 = t10*s4;
   // Link 5, inward
-  const Scalar t96 = t92 + t89*Scalar(2.8044197655505076);
-  const Scalar t97 = t95*Scalar(0.000106974) + t86*Scalar(0.0003);
+  const Scalar t87 = (t10*t10);
+  const Scalar t88 = t77 - t87;
+  const Scalar t89 = t88 - t86*Scalar(981.4117037784882);
+  const Scalar t90 = t85*Scalar(0.000106974) + t80*Scalar(0.0003);
   // Link 4, inward
-  const Scalar t98 = t86*c5;
-  const Scalar t99 = t98 + t79*Scalar(0.10527049248864238);
-  const Scalar t100 = t99 - t88*s5;
-  const Scalar t101 = t89 - t81;
-  const Scalar t102 = t94*s5;
-  const Scalar t103 = t83 - t102*Scalar(0.019937600644122384);
-  const Scalar t104 = t96*(c5*Scalar(0.019937600644122384)) - t103;
-  const Scalar t105 = t97*Scalar(186.37800441343114) + t79;
-  const Scalar t106 = t94*(c5*Scalar(0.000106974));
-  const Scalar t107 = t79*Scalar(0.0065675228) - t106;
-  const Scalar t108 = -(t107 + t96*(s5*Scalar(0.000106974)));
-  const Scalar t109 = t100*c4 + t101*s4;
-  const Scalar t110 = t101*c4 - t100*s4;
+  const Scalar t91 = t80*c5 + t74*Scalar(0.10527049248864238);
+  const Scalar t92 = t91 - t82*s5;
+  const Scalar t93 = t86 - t76;
+  const Scalar t94 = t78 - t84*(s5*Scalar(0.019937600644122384));
+  const Scalar t95 = t89*(c5*Scalar(0.019937600644122384)) - t94;
+  const Scalar t96 = t90*Scalar(186.37800441343114) + t74;
+  const Scalar t97 = t84*(c5*Scalar(0.000106974));
+  const Scalar t98 = t74*Scalar(0.0065675228) - t97;
+  const Scalar t99 = -(t98 + t89*(s5*Scalar(0.000106974)));
+  const Scalar t100 = t92*c4 + t93*s4;
+  const Scalar t101 = t93*c4 - t92*s4;
   // Link 3, inward
-  const Scalar t111 = t86*s5;
-  const Scalar t112 = t8 - t111;
-  const Scalar t113 = t88*c5 - t112;
-  const Scalar t114 = t104*c4 - t105*s4;
-  const Scalar t115 = t110*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t116 = t115 - t114;
+  const Scalar t102 = t8 - t80*s5;
+  const Scalar t103 = t82*c5 - t102;
+  const Scalar t104 = t101*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t105 = t104 - t95*c4 + t96*s4;
   // Link 2, inward
-  const Scalar t117 = t113*s2;
-  const Scalar t118 = t110*c2 + t117;
-  const Scalar t119 = t109*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t120 = t104*s4 - t119 + t105*c4;
-  const Scalar t121 = t108*c2 - t118*Scalar(0.033152196) - t120*(s2*Scalar(0.00536544));
-  const Scalar t122 = c5*s5;
-  const Scalar t123 = (s5*s5);
+  const Scalar t106 = t103*s2;
+  const Scalar t107 = t101*c2 + t106;
+  const Scalar t108 = t100*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t109 = t95*s4 - t108 + t96*c4;
+  const Scalar t110 = t99*c2 - t107*Scalar(0.033152196) - t109*(s2*Scalar(0.00536544));
+  const Scalar t111 = c5*s5;
+  const Scalar t112 = (s5*s5);
   // Link 5, inward
-  const Scalar t124 = -t122*Scalar(348.618452);
+  const Scalar t113 = -t111*Scalar(348.618452);
   // Link 4, inward
-  const Scalar t125 = c5*Scalar(0.35658) + Scalar(17.8848);
-  const Scalar t126 = s4*Scalar(0.10527049248864238) + t10;
-  const Scalar t127 = s4*s5;
-  const Scalar t128 = c4 - t127*Scalar(9.499338099020386);
-  const Scalar t129 = t125*c4;
-  const Scalar t130 = t124*s4;
+  const Scalar t114 = c5*Scalar(0.35658) + Scalar(17.8848);
+  const Scalar t115 = s4*Scalar(0.10527049248864238) + t10;
+  const Scalar t116 = s4*s5;
+  const Scalar t117 = c4 - t116*Scalar(9.499338099020386);
+  const Scalar t118 = t114*c4;
+  const Scalar t119 = t113*s4;
   // Link 3, inward
-  const Scalar t131 = t129 - t130;
-  const Scalar t132 = t128*(Scalar(0.022662)*x.q[2]);
-  const Scalar t133 = t132 - t131*Scalar(0.0003);
+  const Scalar t120 = t118 - t119;
+  const Scalar t121 = t117*(Scalar(0.022662)*x.q[2]);
+  const Scalar t122 = t121 - t120*Scalar(0.0003);
   // Link 2, inward
-  const Scalar t134 = t128*(c2*Scalar(0.003489948));
-  const Scalar t135 = t124*c4;
-  const Scalar t136 = t126*(Scalar(717.58)*x.q[2]);
-  const Scalar t137 = t125*s4;
-  const Scalar t138 = t136 - t137;
-  const Scalar t139 = t135 - t138;
-  const Scalar t140 = t139*(s2*Scalar(0.0003)) + t134;
+  const Scalar t123 = t117*(c2*Scalar(0.003489948));
+  const Scalar t124 = t113*c4;
+  const Scalar t125 = t115*(Scalar(717.58)*x.q[2]) - t114*s4;
+  const Scalar t126 = t124 - t125;
+  const Scalar t127 = t126*(s2*Scalar(0.0003)) + t123;
   // Link 3, inward
-  const Scalar t141 = t127*x.q[2];
-  const Scalar t142 = t9*Scalar(0.0004969202040190641) - t141;
+  const Scalar t128 = t9*Scalar(0.0004969202040190641) - t116*x.q[2];
   // Link 2, inward
-  const Scalar t143 = c5*s2;
-  const Scalar t144 = t127*c2 + t143;
-  const Scalar t145 = c5*s4;
-  const Scalar t146 = t10*x.q[2];
-  const Scalar t147 = t146*Scalar(2012.3955353637332) + t145;
-  const Scalar t148 = t147*s2 + t2;
-  const Scalar t149 = t148*Scalar(0.000106974) + t144*Scalar(0.033152196);
+  const Scalar t129 = c5*s2;
+  const Scalar t130 = t116*c2 + t129;
+  const Scalar t131 = c5*s4;
+  const Scalar t132 = t10*x.q[2];
+  const Scalar t133 = t132*Scalar(2012.3955353637332) + t131;
+  const Scalar t134 = t133*s2 + t2;
+  const Scalar t135 = t134*Scalar(0.000106974) + t130*Scalar(0.033152196);
   // Link 3, outward
-  const Scalar t150 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
-  const Scalar t151 = t14 + x.q[2];
+  const Scalar t136 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
+  const Scalar t137 = t14 + x.q[2];
   // Link 4, outward
-  const Scalar t152 = t0 + c4;
-  const Scalar t153 = t1 - s4;
-  const Scalar t154 = c2*s4;
-  const Scalar t155 = c2*c4;
-  const Scalar t156 = t150*c4 - t19;
+  const Scalar t138 = t0 + c4;
+  const Scalar t139 = t1 - s4;
+  const Scalar t140 = c2*s4;
+  const Scalar t141 = c2*c4;
+  const Scalar t142 = t136*c4 - t19;
   // Link 5, outward
-  const Scalar t157 = t152*c5 + t2;
-  const Scalar t158 = t5 - t152*s5;
-  const Scalar t159 = t154*c5 - s2*s5;
-  const Scalar t160 = t154*s5 + t143;
-  const Scalar t161 = t157*t158;
-  const Scalar t162 = t161 + t155;
-  const Scalar t163 = (t153*t153);
-  const Scalar t164 = (t157*t157) + t163;
-  const Scalar t165 = t150*s4 + t21;
-  const Scalar t166 = t156*c5 + t151*(s5*Scalar(6.4935064935064934));
+  const Scalar t143 = t138*c5 + t2;
+  const Scalar t144 = t5 - t138*s5;
+  const Scalar t145 = t140*c5 - s2*s5;
+  const Scalar t146 = t140*s5 + t129;
+  const Scalar t147 = t143*t144;
+  const Scalar t148 = t147 + t141;
+  const Scalar t149 = (t139*t139);
+  const Scalar t150 = (t143*t143) + t149;
+  const Scalar t151 = t21 + t136*s4;
   // Link 5, inward
-  const Scalar t167 = t158*t153;
-  const Scalar t168 = t159*Scalar(980.4768971899714) + t163 - (t158*t158)
-      - t165*Scalar(309.90891244601494) - t167*Scalar(981.4117037784882);
-  const Scalar t169 = t157*t153;
-  const Scalar t170 = t162 - t160*Scalar(2.8044197655505076) + t169*Scalar(3.7392263540673434);
-  const Scalar t171 = t166*Scalar(309.90891244601494)
-      + (t169 + (t160 - t155*Scalar(984.2161235440387)) - t161*Scalar(977.6724774244209));
+  const Scalar t152 = t144*t139;
+  const Scalar t153 = t145*Scalar(980.4768971899714) + t149 - (t144*t144)
+      - t151*Scalar(309.90891244601494) - t152*Scalar(981.4117037784882);
+  const Scalar t154 = t143*t139;
+  const Scalar t155 = t148 - t146*Scalar(2.8044197655505076) + t154*Scalar(3.7392263540673434);
+  const Scalar t156 = t137*(s5*Scalar(2012.3955353637332)) + (t146 - t141*Scalar(984.2161235440387))
+      + t154 + t142*(c5*Scalar(309.90891244601494)) - t147*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t172 = t162*c5 + t164*s5;
-  const Scalar t173 = t152*t153;
-  const Scalar t174 = t173 + s2;
-  const Scalar t175 = t172*Scalar(9.499338099020386) + t174;
-  const Scalar t176 = t159 - t167;
-  const Scalar t177 = t176*Scalar(9.499338099020386) + ((t152*t152) + t26);
-  const Scalar t178 = t168*c5 - t170*s5;
-  const Scalar t179 = t153*c2;
-  const Scalar t180 = t179 + t154;
-  const Scalar t181 = t151*Scalar(4.2236983360171765) + (t26 - t163)
-      - t180*Scalar(1.2240417934037098) - t178*Scalar(0.019937600644122384);
-  const Scalar t182 = t171*Scalar(0.019937600644122384) + t174;
-  const Scalar t183 = t168*s5 + t170*c5;
-  const Scalar t184 = t152*c2 + t155;
-  const Scalar t185 = t183*Scalar(0.030652032637735575)
-      + (t156 - t174*Scalar(1.8818397294171718) + t184*Scalar(1.5373982649598217));
+  const Scalar t157 = t148*c5 + t150*s5;
+  const Scalar t158 = t138*t139 + s2;
+  const Scalar t159 = t157*Scalar(9.499338099020386) + t158;
+  const Scalar t160 = t145 - t152;
+  const Scalar t161 = t160*Scalar(9.499338099020386) + ((t138*t138) + t26);
+  const Scalar t162 = t153*c5 - t155*s5;
+  const Scalar t163 = t139*c2 + t140;
+  const Scalar t164 = t137*Scalar(4.2236983360171765) + (t26 - t149)
+      - t163*Scalar(1.2240417934037098) - t162*Scalar(0.019937600644122384);
+  const Scalar t165 = t156*Scalar(0.019937600644122384) + t158;
+  const Scalar t166 = t153*s5 + t155*c5;
+  const Scalar t167 = t138*c2 + t141;
+  const Scalar t168 = t166*Scalar(0.030652032637735575)
+      + (t142 - t158*Scalar(1.8818397294171718) + t167*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t186 = t177*c4 + t16*Scalar(9.499338099020386) - t175*s4;
-  const Scalar t187 = t164*c5 - t162*s5;
-  const Scalar t188 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
-      - t151*Scalar(285.49995587326805) + t180 - t187*Scalar(9.499338099020386);
-  const Scalar t189 = t150*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t177*s4
-      - t175*c4;
-  const Scalar t190 = t181*c4 + (t18*Scalar(0.019937600644122384) - t182*s4);
+  const Scalar t169 = t161*c4 + t16*Scalar(9.499338099020386) - t159*s4;
+  const Scalar t170 = t150*c5 - t148*s5;
+  const Scalar t171 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
+      - t137*Scalar(285.49995587326805) + t163 - t170*Scalar(9.499338099020386);
+  const Scalar t172 = t136*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t161*s4
+      - t159*c4;
   // Link 2, inward
-  const Scalar t191 = t186*c2 + t188*s2;
-  const Scalar t192 = t181*s4 + t182*c4;
-  const Scalar t193 = t150*Scalar(125.2905745300503) + c2*Scalar(2462.2733648180433)
-      - t189*(Scalar(6.4935064935064934)*x.q[2]) - t192*Scalar(1.5373982649598217);
+  const Scalar t173 = t164*s4 + t165*c4;
+  const Scalar t174 = t136*Scalar(125.2905745300503) + c2*Scalar(2462.2733648180433)
+      - t172*(Scalar(6.4935064935064934)*x.q[2]) - t173*Scalar(1.5373982649598217);
   // Link 3, outward
-  const Scalar t194 = Scalar(1) - s2*Scalar(12.987012987012987);
+  const Scalar t175 = Scalar(1) - s2*Scalar(12.987012987012987);
   // Link 4, outward
-  const Scalar t195 = t194*c4 - t19;
+  const Scalar t176 = t175*c4 - t19;
   // Link 5, outward
-  const Scalar t196 = t194*s4 + t21;
-  const Scalar t197 = t195*c5 + t35;
+  const Scalar t177 = t21 + t175*s4;
+  const Scalar t178 = t176*c5 + t35;
   // Link 5, inward
-  const Scalar t198 = t29 - t41 - t196*Scalar(309.90891244601494) - t42*Scalar(981.4117037784882);
-  const Scalar t199 = t197*Scalar(309.90891244601494) + (t45 - t38*Scalar(977.6724774244209));
+  const Scalar t179 = t29 - t41 - t42*Scalar(981.4117037784882) - t177*Scalar(309.90891244601494);
+  const Scalar t180 = t178*Scalar(309.90891244601494) + (t45 - t38*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t200 = t198*c5 - t57;
-  const Scalar t201 = t199 + t24;
-  const Scalar t202 = t198*(s5*Scalar(0.000106974))
-      + (t60 + (t195*Scalar(0.003489948) + (t32 - t24*Scalar(0.00013094064680756843))));
+  const Scalar t181 = t179*c5 - t55;
+  const Scalar t182 = t180 + t24;
+  const Scalar t183 = t176*Scalar(0.003489948) + (t32 - t24*Scalar(0.00013094064680756843)) + t58
+      + t179*(s5*Scalar(0.000106974));
   // Link 3, inward
-  const Scalar t203 = t200*c4 - t18 + t201*s4;
+  const Scalar t184 = t181*c4 - t18 + t182*s4;
   // Link 2, inward
-  const Scalar t204 = t64 - t194;
-  const Scalar t205 = t201*c4 - t200*s4;
-  const Scalar t206 = t205 - t194*Scalar(4087.5127601099334)
-      - t204*(Scalar(9314.22588666405)*x.q[2]);
+  const Scalar t185 = t62 - t175;
+  const Scalar t186 = t182*c4 - (t181*s4 + t175*Scalar(4087.5127601099334))
+      - t185*(Scalar(9314.22588666405)*x.q[2]);
   // Link 4, outward
-  const Scalar t207 = c2 + Scalar(1);
+  const Scalar t187 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t208 = t207*s5 + t3;
-  const Scalar t209 = t207*c5 - t6;
-  const Scalar t210 = t1*c5;
-  const Scalar t211 = t1*s5;
-  const Scalar t212 = t208*t209;
-  const Scalar t213 = t0 - t212;
-  const Scalar t214 = (t208*t208) + t29;
+  const Scalar t188 = t187*s5 + t3;
+  const Scalar t189 = t187*c5 - t6;
+  const Scalar t190 = t1*c5;
+  const Scalar t191 = t1*s5;
+  const Scalar t192 = t188*t189;
+  const Scalar t193 = t0 - t192;
+  const Scalar t194 = (t188*t188) + t29;
   // Link 5, inward
-  const Scalar t215 = t209*t1;
-  const Scalar t216 = t210*Scalar(980.4768971899714) - (t209*t209) - t215*Scalar(981.4117037784882)
+  const Scalar t195 = t189*t1;
+  const Scalar t196 = t190*Scalar(980.4768971899714) - (t189*t189) - t195*Scalar(981.4117037784882)
       - t43;
-  const Scalar t217 = t208*t1;
-  const Scalar t218 = t213 + t211*Scalar(2.8044197655505076) - t217*Scalar(3.7392263540673434);
-  const Scalar t219 = t37
-      + (t217 + (t0*Scalar(984.2161235440387) + t211) - t212*Scalar(977.6724774244209));
+  const Scalar t197 = t188*t1;
+  const Scalar t198 = t193 + t191*Scalar(2.8044197655505076) - t197*Scalar(3.7392263540673434);
+  const Scalar t199 = t37
+      + (t197 + (t0*Scalar(984.2161235440387) + t191) - t192*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t220 = t213*c5 - t214*s5;
-  const Scalar t221 = t220 - t24*Scalar(0.0020988410388486367);
-  const Scalar t222 = t210 - t215;
-  const Scalar t223 = (t207*t207);
-  const Scalar t224 = t223 + t25;
-  const Scalar t225 = t222 + t224*Scalar(0.10527049248864238);
-  const Scalar t226 = t29 - t223;
-  const Scalar t227 = t1*t207;
-  const Scalar t228 = t227 + t1;
-  const Scalar t229 = t216*c5
-      + (t226*Scalar(50.15648662291772) - t15 + t228*Scalar(61.393635836745375)) + t218*s5;
-  const Scalar t230 = t219 + t24;
-  const Scalar t231 = t0 - t0*t207;
-  const Scalar t232 = t231*Scalar(50.15648662291772) - t33*Scalar(32.62426383981154) - t216*s5
-      + t218*c5;
+  const Scalar t200 = t193*c5 - t24*Scalar(0.0020988410388486367) - t194*s5;
+  const Scalar t201 = (t187*t187);
+  const Scalar t202 = t201 + t25;
+  const Scalar t203 = t190 - t195 + t202*Scalar(0.10527049248864238);
+  const Scalar t204 = t29 - t201;
+  const Scalar t205 = t1*t187 + t1;
+  const Scalar t206 = t196*c5
+      + (t198*s5 + (t204*Scalar(50.15648662291772) - t15 + t205*Scalar(61.393635836745375)));
+  const Scalar t207 = t199 + t24;
+  const Scalar t208 = t0 - t0*t187;
+  const Scalar t209 = t198*c5 + (t208*Scalar(50.15648662291772) - t33*Scalar(32.62426383981154))
+      - t196*s5;
   // Link 3, inward
-  const Scalar t233 = t221*s4 + (t225*c4 + t16);
-  const Scalar t234 = t213*s5 - (t17 + t228*Scalar(0.10527049248864238)) + t214*c5;
-  const Scalar t235 = t221*c4 - t225*s4;
-  const Scalar t236 = t235*Scalar(2012.3955353637332) + Scalar(9314.22588666405);
-  const Scalar t237 = t229*c4 + (t230*s4 - t18);
+  const Scalar t210 = t200*s4 + (t203*c4 + t16);
+  const Scalar t211 = t193*s5 - (t17 + t205*Scalar(0.10527049248864238)) + t194*c5;
+  const Scalar t212 = t200*c4 - t203*s4;
+  const Scalar t213 = t212*Scalar(2012.3955353637332) + Scalar(9314.22588666405);
+  const Scalar t214 = t206*c4 - t18 + t207*s4;
   // Link 2, inward
-  const Scalar t238 = t233*c2 - t234*s2;
-  const Scalar t239 = Scalar(4087.5127601099334) - t230*c4 + t229*s4 - t236*x.q[2];
+  const Scalar t215 = t210*c2 - t211*s2;
+  const Scalar t216 = t206*s4 + Scalar(4087.5127601099334) - t207*c4 - t213*x.q[2];
   // Link 5, outward
-  const Scalar t240 = Scalar(1) - t1;
-  const Scalar t241 = (t240*t240);
-  const Scalar t242 = t39 + t241;
+  const Scalar t217 = Scalar(1) - t1;
+  const Scalar t218 = (t217*t217);
+  const Scalar t219 = t39 + t218;
   // Link 5, inward
-  const Scalar t243 = t7*t240;
-  const Scalar t244 = t241 - t41 + t243*Scalar(981.4117037784882)
-      + (t7*Scalar(980.4768971899714) - t23);
-  const Scalar t245 = t4*t240;
-  const Scalar t246 = t245*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t38);
-  const Scalar t247 = t37 + (t4 - t245 - t38*Scalar(977.6724774244209));
+  const Scalar t220 = t7*t217;
+  const Scalar t221 = t218 - t41 + t7*Scalar(980.4768971899714) + t220*Scalar(981.4117037784882)
+      - t23;
+  const Scalar t222 = t4*t217;
+  const Scalar t223 = t222*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t38);
+  const Scalar t224 = t37 + (t4 - t222 - t38*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t248 = t242*s5 + t53;
-  const Scalar t249 = t243 + t7 + t27*Scalar(0.10527049248864238);
-  const Scalar t250 = t244*c5 + (t246*s5 - t31);
-  const Scalar t251 = t247 + t24;
-  const Scalar t252 = t246*c5 - t244*s5;
-  const Scalar t253 = t252*Scalar(0.000106974) - t34;
+  const Scalar t225 = t219*s5 + t52;
+  const Scalar t226 = t220 + t7 + t27*Scalar(0.10527049248864238);
+  const Scalar t227 = t221*c5 + (t223*s5 - t31);
+  const Scalar t228 = t224 + t24;
+  const Scalar t229 = t223*c5 - t221*s5;
+  const Scalar t230 = t229*Scalar(0.000106974) - t34;
   // Link 3, inward
-  const Scalar t254 = t249*c4 + t16 - t248*s4;
-  const Scalar t255 = t242*c5 - t69;
-  const Scalar t256 = t248*c4 + t249*s4;
-  const Scalar t257 = Scalar(9314.22588666405) - t256*Scalar(2012.3955353637332);
-  const Scalar t258 = t250*c4 - t18 + t251*s4;
+  const Scalar t231 = t226*c4 + t16 - t225*s4;
+  const Scalar t232 = t219*c5 - t65;
+  const Scalar t233 = t225*c4 + t226*s4;
+  const Scalar t234 = Scalar(9314.22588666405) - t233*Scalar(2012.3955353637332);
+  const Scalar t235 = t227*c4 - t18 + t228*s4;
   // Link 2, inward
-  const Scalar t259 = t250*s4 + Scalar(4087.5127601099334) - t251*c4 - t257*x.q[2];
+  const Scalar t236 = t227*s4 + Scalar(4087.5127601099334) - t228*c4 - t234*x.q[2];
   // Link 6, outward
-  const Scalar t260 = t7 + Scalar(1);
+  const Scalar t237 = t7 + Scalar(1);
   // Link 5, inward
-  const Scalar t261 = t44*Scalar(0.35658) + t260*t1;
-  const Scalar t262 = t48 + t260*t4;
+  const Scalar t238 = t44*Scalar(0.35658) + t237*t1;
+  const Scalar t239 = t48 + t237*t4;
   // Link 4, inward
-  const Scalar t263 = t261*c5 - t57*Scalar(0.35658);
-  const Scalar t264 = t262 + t24*Scalar(0.35658);
-  const Scalar t265 = t261*(s5*Scalar(0.0003)) + t61;
+  const Scalar t240 = t238*c5 - t55*Scalar(0.35658);
+  const Scalar t241 = t239 + t24*Scalar(0.35658);
+  const Scalar t242 = t238*(s5*Scalar(0.0003)) + t59;
   // Link 3, inward
-  const Scalar t266 = t263*c4 - t18*Scalar(0.35658) + t264*s4;
+  const Scalar t243 = t240*c4 - t18*Scalar(0.35658) + t241*s4;
   // Link 2, inward
-  const Scalar t267 = t263*s4 + Scalar(1457.5253) - t264*c4 - t76*Scalar(3321.266666666667);
+  const Scalar t244 = t240*s4 + Scalar(1457.5253) - (t241*c4 + t71*Scalar(3321.266666666667));
+  // Link 5, inward
+  const Scalar t245 = c4*Scalar(4024.7910707274664) - t86*Scalar(981.4117037784882) + t88;
+  const Scalar t246 = t80*Scalar(977.6724774244209);
+  const Scalar t247 = t131*Scalar(4024.7910707274664) + t79 - t83 + t246;
+  // Link 4, inward
+  const Scalar t248 = t245*(c5*Scalar(0.019937600644122384)) - t94;
+  const Scalar t249 = t74 - t247*Scalar(0.019937600644122384);
+  const Scalar t250 = t245*(s5*Scalar(0.000106974))
+      + (t74*Scalar(0.0065675228) + s4*Scalar(0.045324) - t97);
+  // Link 3, inward
+  const Scalar t251 = Scalar(60.109441920529186) - t101;
+  // Link 2, inward
+  const Scalar t252 = t251*c2 - t106;
+  const Scalar t253 = t248*s4 - t108 + t249*c4;
   // Link 5, outward
-  const Scalar t268 = t84*Scalar(0.5) + t145;
+  const Scalar t254 = t9 + s5;
+  const Scalar t255 = t10 - c5;
+  const Scalar t256 = t254*t255;
+  const Scalar t257 = t256 + c4;
+  const Scalar t258 = (t254*t254) + t77;
   // Link 5, inward
-  const Scalar t269 = c4*Scalar(4024.7910707274664) - t89*Scalar(981.4117037784882) + t91;
-  const Scalar t270 = t10*Scalar(977.6724774244209)*t9;
-  const Scalar t271 = t268*Scalar(4024.7910707274664) + (t270 - t93);
+  const Scalar t259 = t255*s4;
+  const Scalar t260 = t77 - t131*Scalar(980.4768971899714) - (t255*t255)
+      - t259*Scalar(981.4117037784882);
+  const Scalar t261 = t254*s4;
+  const Scalar t262 = t257 - t116*Scalar(2.8044197655505076) + t261*Scalar(3.7392263540673434);
+  const Scalar t263 = c4*Scalar(984.2161235440387) - t116 + t79 - t261
+      + t256*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t272 = t269*(c5*Scalar(0.019937600644122384)) - t103;
-  const Scalar t273 = t79 - t271*Scalar(0.019937600644122384);
-  const Scalar t274 = t269*(s5*Scalar(0.000106974))
-      + (t79*Scalar(0.0065675228) + s4*Scalar(0.045324) - t106);
+  const Scalar t264 = t257*c5 + t74*Scalar(0.10527049248864238) - t258*s5;
+  const Scalar t265 = Scalar(0.10527049248864238) - t131 + t75*Scalar(0.10527049248864238) - t259;
+  const Scalar t266 = t262*s5 + t260*c5;
+  const Scalar t267 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t75
+      - t266*Scalar(0.019937600644122384);
+  const Scalar t268 = t74 - t263*Scalar(0.019937600644122384);
+  const Scalar t269 = t262*c5 - t260*s5;
+  const Scalar t270 = t269*Scalar(0.003226754571552364) - t74*Scalar(0.1981021951004392);
+  const Scalar t271 = t264*s4 + t265*c4;
   // Link 3, inward
-  const Scalar t275 = Scalar(60.109441920529186) - t110;
-  const Scalar t276 = t273*s4 + Scalar(1058.379182322419) - t272*c4;
+  const Scalar t272 = t257*s5 + (s4*Scalar(0.21054098497728477) - t8) + t258*c5;
+  const Scalar t273 = t264*c4 - t265*s4;
   // Link 2, inward
-  const Scalar t277 = t275*c2 - t117;
-  const Scalar t278 = t272*s4 + (t273*c4 - t119);
+  const Scalar t274 = t268*c4 - t273*(Scalar(40.122338522096975)*x.q[2]) - t267*s4;
   // Link 5, outward
-  const Scalar t279 = t9 + s5;
-  const Scalar t280 = t10 - c5;
-  const Scalar t281 = t279*t280;
-  const Scalar t282 = t281 + c4;
-  const Scalar t283 = (t279*t279) + t82;
+  const Scalar t275 = s4 + Scalar(1);
+  const Scalar t276 = (t275*t275);
+  const Scalar t277 = t276 + t81;
   // Link 5, inward
-  const Scalar t284 = t280*s4;
-  const Scalar t285 = t82 - t145*Scalar(980.4768971899714) - (t280*t280)
-      - t284*Scalar(981.4117037784882);
-  const Scalar t286 = t279*s4;
-  const Scalar t287 = t282 - t127*Scalar(2.8044197655505076) + t286*Scalar(3.7392263540673434);
-  const Scalar t288 = c4*Scalar(984.2161235440387) - t127 + t85 - t286
-      + t281*Scalar(977.6724774244209);
+  const Scalar t278 = t10*t275;
+  const Scalar t279 = t276 - t87;
+  const Scalar t280 = t278*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
+      - t279*Scalar(0.019937600644122384);
+  const Scalar t281 = t275*t9;
+  const Scalar t282 = t281*Scalar(1.3333333333333333) + t9 + t80*Scalar(0.35658);
+  const Scalar t283 = t246 + (t79 + t9 - t281);
   // Link 4, inward
-  const Scalar t289 = t282*c5 + t79*Scalar(0.10527049248864238) - t283*s5;
-  const Scalar t290 = Scalar(0.10527049248864238) - t145 + t80*Scalar(0.10527049248864238) - t284;
-  const Scalar t291 = t287*s5 + t285*c5;
-  const Scalar t292 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t80
-      - t291*Scalar(0.019937600644122384);
-  const Scalar t293 = t79 - t288*Scalar(0.019937600644122384);
-  const Scalar t294 = t287*c5 - t285*s5;
-  const Scalar t295 = t294*Scalar(0.003226754571552364) - t79*Scalar(0.1981021951004392);
-  const Scalar t296 = t289*s4 + t290*c4;
+  const Scalar t284 = t91 - t277*s5;
+  const Scalar t285 = t278 + t10 - t76;
+  const Scalar t286 = t280*c5 + t78 - t282*(s5*Scalar(0.055913401324029346));
+  const Scalar t287 = t74 - t283*Scalar(0.019937600644122384);
+  const Scalar t288 = t280*(s5*Scalar(0.00536544)) - t74*Scalar(0.0065675228)
+      + t282*(c5*Scalar(0.0003));
+  const Scalar t289 = t285*c4 - t284*s4;
   // Link 3, inward
-  const Scalar t297 = t282*s5 + (s4*Scalar(0.21054098497728477) - t8) + t283*c5;
-  const Scalar t298 = t289*c4 - t290*s4;
-  const Scalar t299 = t292*c4 + t293*s4;
+  const Scalar t290 = t277*c5 - t102;
+  const Scalar t291 = t284*c4 + t285*s4;
   // Link 2, inward
-  const Scalar t300 = t293*c4 - t298*(Scalar(40.122338522096975)*x.q[2]) - t292*s4;
-  // Link 5, outward
-  const Scalar t301 = s4 + Scalar(1);
-  const Scalar t302 = (t301*t301);
-  const Scalar t303 = t302 + t87;
-  // Link 5, inward
-  const Scalar t304 = t10*t301;
-  const Scalar t305 = t302 - t90;
-  const Scalar t306 = t304*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
-      - t305*Scalar(0.019937600644122384);
-  const Scalar t307 = t301*t9;
-  const Scalar t308 = t307*Scalar(1.3333333333333333) + t9 + t86*Scalar(0.35658);
-  const Scalar t309 = t270 + t85 + (t9 - t307);
-  // Link 4, inward
-  const Scalar t310 = t99 - t303*s5;
-  const Scalar t311 = t304 + t10 - t81;
-  const Scalar t312 = t306*c5 + t83 - t308*(s5*Scalar(0.055913401324029346));
-  const Scalar t313 = t79 - t309*Scalar(0.019937600644122384);
-  const Scalar t314 = t306*(s5*Scalar(0.00536544)) - t79*Scalar(0.0065675228)
-      + t308*(c5*Scalar(0.0003));
-  const Scalar t315 = t311*c4 - t310*s4;
-  // Link 3, inward
-  const Scalar t316 = t303*c5 - t112;
-  const Scalar t317 = t310*c4 + t311*s4;
-  const Scalar t318 = t312*c4 + t313*s4;
-  // Link 2, inward
-  const Scalar t319 = t313*c4 - t317*(Scalar(40.122338522096975)*x.q[2]) - t312*s4;
+  const Scalar t292 = t287*c4 - t291*(Scalar(40.122338522096975)*x.q[2]) - t286*s4;
   // Link 6, outward
-  const Scalar t320 = Scalar(2.8044197655505076) - t10*Scalar(2.8044197655505076);
+  const Scalar t293 = Scalar(2.8044197655505076) - t10*Scalar(2.8044197655505076);
   // Link 5, inward
-  const Scalar t321 = t320*s4 - t92;
-  const Scalar t322 = t320*t9 - t95;
+  const Scalar t294 = t293*s4 + (t86*Scalar(984.2161235440387) - t88);
+  const Scalar t295 = t293*t9 - t85;
   // Link 4, inward
-  const Scalar t323 = t103 + t321*(c5*Scalar(0.019937600644122384));
-  const Scalar t324 = t79 - t322*Scalar(0.019937600644122384);
-  const Scalar t325 = t321*(s5*Scalar(0.000106974)) - t107;
-  // Link 3, inward
-  const Scalar t326 = t323*c4 + t324*s4;
+  const Scalar t296 = t294*(c5*Scalar(0.019937600644122384)) + t94;
+  const Scalar t297 = t74 - t295*Scalar(0.019937600644122384);
+  const Scalar t298 = t294*(s5*Scalar(0.000106974)) - t98;
   // Link 2, inward
-  const Scalar t327 = t324*c4 - t119 - t323*s4;
+  const Scalar t299 = t297*c4 - (t108 + t296*s4);
   // Link 5, outward
-  const Scalar t328 = t123 + Scalar(1);
+  const Scalar t300 = t112 + Scalar(1);
   // Link 5, inward
-  const Scalar t329 = c5*Scalar(1961.8886009684595) + t123;
-  const Scalar t330 = t122 - s5*Scalar(6.5436461196178515);
-  const Scalar t331 = t328*s5 + t122*c5;
-  const Scalar t332 = t328*c5 - t122*s5;
-  const Scalar t333 = t329*s5 + t330*c5;
+  const Scalar t301 = c5*Scalar(1961.8886009684595) + t112;
+  const Scalar t302 = t111 - s5*Scalar(6.5436461196178515);
+  const Scalar t303 = t300*s5 + t111*c5;
+  const Scalar t304 = t300*c5 - t111*s5;
+  const Scalar t305 = t301*s5 + t302*c5;
   // Link 4, inward
-  const Scalar t334 = c5*Scalar(2) + Scalar(0.10527049248864238);
-  const Scalar t335 = t329*c5 - t330*s5;
-  const Scalar t336 = Scalar(17.8848) - t335*Scalar(0.35658);
-  const Scalar t337 = t334*c4 - t331*s4;
+  const Scalar t306 = c5*Scalar(2) + Scalar(0.10527049248864238);
+  const Scalar t307 = t301*c5 - t302*s5;
+  const Scalar t308 = Scalar(17.8848) - t307*Scalar(0.35658);
+  const Scalar t309 = t306*c4 - t303*s4;
   // Link 3, inward
-  const Scalar t338 = t331*c4 + t334*s4;
-  const Scalar t339 = t336*c4 - t130;
+  const Scalar t310 = t303*c4 + t306*s4;
+  const Scalar t311 = t308*c4 - t119;
   // Link 2, inward
-  const Scalar t340 = t336*s4 + t135 - t338*(Scalar(717.58)*x.q[2]);
+  const Scalar t312 = t308*s4 + t124 - t310*(Scalar(717.58)*x.q[2]);
   // Link 5, inward
-  const Scalar t341 = s5 - t122*Scalar(348.618452);
+  const Scalar t313 = s5 - t111*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t342 = t341*s4 - t129;
+  const Scalar t314 = t313*s4 - t118;
   // Link 2, inward
-  const Scalar t343 = t341*c4 - t138;
-  const Scalar t344 = t145 - t146*Scalar(1115.2590842684406);
-  const Scalar t345 = t193*s2 + t185*c2;
-  const Scalar t346 = t232*c2 - t239*s2;
-  const Scalar t347 = t344*s2 + t2;
-  const Scalar t348 = t70 + t113;
-  const Scalar t349 = t70 - t234;
-  const Scalar t350 = c5 - t255 + t70;
-  const Scalar t351 = t113 - t297;
-  const Scalar t352 = t113 + c5 - t316;
-  const Scalar t353 = c5 - t332;
-  const Scalar t354 = s5 - t333;
-  const Scalar t355 = t124 - t341;
-  const Scalar t356 = t72 - t73;
-  const Scalar t357 = t75 - t78;
-  const Scalar t358 = t253 + t254*Scalar(0.033152196);
-  const Scalar t359 = t259*Scalar(0.003226754571552364) + t255;
-  const Scalar t360 = t295 + t296;
-  const Scalar t361 = t300*Scalar(0.16184267250350476) + t297;
-  const Scalar t362 = t314 - t315*Scalar(0.033152196);
-  const Scalar t363 = t319*Scalar(0.16184267250350476) + t316;
-  const Scalar t364 = t333 - t337*Scalar(309.90891244601494);
-  const Scalar t365 = t332 - t340*Scalar(0.00904917429904191);
-  const Scalar t366 = t72 - t203*Scalar(0.000106974);
-  const Scalar t367 = t191 - t345;
-  const Scalar t368 = t360*c2 - t361*s2;
-  const Scalar t369 = t116 - t190;
-  const Scalar t370 = t254*x.q[2] - t142;
-  const Scalar t371 = t116 - t276;
-  const Scalar t372 = t116 - t299;
-  const Scalar t373 = t116 - t318;
-  const Scalar t374 = t315*x.q[2] + t142;
-  const Scalar t375 = t116 - (t326 + t115);
-  const Scalar t376 = t337*x.q[2] - t142;
-  B[0] = t121 - t11*Scalar(0.016) - t78 - t367*Scalar(0.003489948);
-  B[1] = t357 + (t202*c2 - t206*(s2*Scalar(0.000106974)));
-  B[2] = t140 - t238*Scalar(0.033152196) - t346*Scalar(0.000106974) - t78;
-  B[3] = t359*(s2*Scalar(0.033152196)) - (t358*c2 + t149) - t78;
-  B[4] = t357 + (t267*(s2*Scalar(0.0003)) + t265*c2);
-  B[5] = t121 + (t274*c2 - t277*Scalar(0.033152196) + t278*(s2*Scalar(0.00536544)));
-  B[6] = t121 + t140 - t368*Scalar(0.033152196);
-  B[7] = t121 - (t362*c2 + t149) + t363*(s2*Scalar(0.033152196));
-  B[8] = t121 + (t118*Scalar(0.033152196) - t325*c2 + t327*(s2*Scalar(0.00536544)));
+  const Scalar t315 = t313*c4 - t125;
+  const Scalar t316 = t131 - t132*Scalar(1115.2590842684406);
+  const Scalar t317 = t209*c2 - t216*s2;
+  const Scalar t318 = t316*s2 + t2;
+  const Scalar t319 = t66 + t103;
+  const Scalar t320 = t66 - t211;
+  const Scalar t321 = c5 - t232 + t66;
+  const Scalar t322 = t103 - t272;
+  const Scalar t323 = t103 + c5 - t290;
+  const Scalar t324 = c5 - t304;
+  const Scalar t325 = s5 - t305;
+  const Scalar t326 = t113 - t313;
+  const Scalar t327 = t68 - t64*(Scalar(0.215274)*x.q[2]);
+  const Scalar t328 = t70 - t73;
+  const Scalar t329 = t230 + t231*Scalar(0.033152196);
+  const Scalar t330 = t236*Scalar(0.003226754571552364) + t232;
+  const Scalar t331 = t270 + t271;
+  const Scalar t332 = t274*Scalar(0.16184267250350476) + t272;
+  const Scalar t333 = t288 - t289*Scalar(0.033152196);
+  const Scalar t334 = t292*Scalar(0.16184267250350476) + t290;
+  const Scalar t335 = t305 - t309*Scalar(309.90891244601494);
+  const Scalar t336 = t304 - t312*Scalar(0.00904917429904191);
+  const Scalar t337 = t171*s2 - t168*c2 + t169*c2 - t174*s2;
+  const Scalar t338 = t331*c2 - t332*s2;
+  const Scalar t339 = t105 - t18*Scalar(0.019937600644122384) + t165*s4 - t164*c4;
+  const Scalar t340 = t231*x.q[2] - t128;
+  const Scalar t341 = t105 + (t248*c4 - Scalar(1058.379182322419) - t249*s4);
+  const Scalar t342 = t105 - t268*s4 - t267*c4;
+  const Scalar t343 = t105 - (t286*c4 + t287*s4);
+  const Scalar t344 = t289*x.q[2] + t128;
+  const Scalar t345 = t105 - (t104 + t296*c4 + t297*s4);
+  const Scalar t346 = t309*x.q[2] - t128;
+  B[0] = t110 - t11*Scalar(2) - t73 - t337*Scalar(0.003489948);
+  B[1] = t328 + (t183*c2 - t186*(s2*Scalar(0.000106974)));
+  B[2] = t127 - t215*Scalar(0.033152196) - t317*Scalar(0.000106974) - t73;
+  B[3] = t330*(s2*Scalar(0.033152196)) - (t329*c2 + t135) - t73;
+  B[4] = t328 + (t244*(s2*Scalar(0.0003)) + t242*c2);
+  B[5] = t110 + t253*(s2*Scalar(0.00536544)) + (t250*c2 - t252*Scalar(0.033152196));
+  B[6] = t110 + t127 - t338*Scalar(0.033152196);
+  B[7] = t110 - (t333*c2 + t135) + t334*(s2*Scalar(0.033152196));
+  B[8] = t107*Scalar(0.033152196) - t298*c2 + t299*(s2*Scalar(0.00536544)) + t110;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = t365*(s2*Scalar(0.033152196)) + (t140 - t149 + t364*(c2*Scalar(0.000106974)));
-  B[13] = t140 - (t343*(s2*Scalar(0.0003)) + t134);
-  B[14] = -(t148*Scalar(0.000106974) + t347*Scalar(0.000193026));
-  B[15] = t369*Scalar(0.00536544) + t186*(Scalar(0.022662)*x.q[2]) - t356;
-  B[16] = -t366;
-  B[17] = t237*Scalar(0.000106974) + (t233*(Scalar(0.215274)*x.q[2]) - t133) - t356;
-  B[18] = t258*Scalar(0.000106974) + t370*Scalar(0.215274) - t356;
-  B[19] = t266*Scalar(0.0003) - t72;
-  B[20] = t371*Scalar(0.00536544) + t275*(Scalar(0.215274)*x.q[2]);
-  B[21] = t372*Scalar(0.00536544) + (t296*(Scalar(0.215274)*x.q[2]) - t133);
-  B[22] = t373*Scalar(0.00536544) - t374*Scalar(0.215274);
-  B[23] = t375*Scalar(0.00536544);
+  B[12] = t336*(s2*Scalar(0.033152196)) + (t127 - t135 + t335*(c2*Scalar(0.000106974)));
+  B[13] = t127 - (t315*(s2*Scalar(0.0003)) + t123);
+  B[14] = -(t134*Scalar(0.000106974) + t318*Scalar(0.000193026));
+  B[15] = t339*Scalar(0.00536544) + t169*(Scalar(0.022662)*x.q[2]) - t327;
+  B[16] = t184*Scalar(0.000106974) - t68;
+  B[17] = t214*Scalar(0.000106974) + (t210*(Scalar(0.215274)*x.q[2]) - t122) - t327;
+  B[18] = t235*Scalar(0.000106974) + t340*Scalar(0.215274) - t327;
+  B[19] = t243*Scalar(0.0003) - t68;
+  B[20] = t341*Scalar(0.00536544) + t251*(Scalar(0.215274)*x.q[2]);
+  B[21] = t342*Scalar(0.00536544) + (t271*(Scalar(0.215274)*x.q[2]) - t122);
+  B[22] = t343*Scalar(0.00536544) - t344*Scalar(0.215274);
+  B[23] = t345*Scalar(0.00536544);
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = t376*Scalar(0.215274) - (t339*Scalar(0.0003) + t133);
-  B[28] = t132 - t133 + t342*Scalar(0.0003);
+  B[27] = t346*Scalar(0.215274) - (t311*Scalar(0.0003) + t122);
+  B[28] = t121 - t122 + t314*Scalar(0.0003);
   B[29] = -t9*Scalar(0.0003);
-  B[30] = t188*Scalar(0.022662) + t348*Scalar(0.215274);
+  B[30] = t171*Scalar(0.022662) + t319*Scalar(0.215274);
   B[31] = Scalar(0);
-  B[32] = t349*Scalar(0.215274);
-  B[33] = t350*Scalar(0.215274);
+  B[32] = t320*Scalar(0.215274);
+  B[33] = t321*Scalar(0.215274);
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = t351*Scalar(0.215274);
-  B[37] = t352*Scalar(0.215274);
+  B[36] = t322*Scalar(0.215274);
+  B[37] = t323*Scalar(0.215274);
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = t353*Scalar(0.215274);
+  B[42] = t324*Scalar(0.215274);
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = t185*Scalar(0.003489948) + (t108 - t62);
-  B[46] = t202 - t62;
-  B[47] = -(t232*Scalar(0.000106974) + t62);
-  B[48] = -(t253 + (t62 + s5*Scalar(0.000106974)));
-  B[49] = t265 - t62;
-  B[50] = t108 + t274;
-  B[51] = t108 - t295*Scalar(0.033152196);
-  B[52] = t108 - s5*Scalar(0.000106974) - t314;
-  B[53] = t108 - t325;
+  B[45] = t168*Scalar(0.003489948) + (t99 - t60);
+  B[46] = t183 - t60;
+  B[47] = -(t209*Scalar(0.000106974) + t60);
+  B[48] = -(t230 + (t60 + s5*Scalar(0.000106974)));
+  B[49] = t242 - t60;
+  B[50] = t250 + t99;
+  B[51] = t99 - t270*Scalar(0.033152196);
+  B[52] = t99 - s5*Scalar(0.000106974) - t288;
+  B[53] = t99 - t298;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -t354*Scalar(0.000106974);
+  B[57] = -t325*Scalar(0.000106974);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(0.0003);
-  B[60] = t171*Scalar(0.000106974) + t97 - t51;
-  B[61] = t199*Scalar(0.000106974) - t51;
-  B[62] = t219*Scalar(0.000106974) - t124*Scalar(0.0003) - t51;
-  B[63] = t247*Scalar(0.000106974) - t51;
-  B[64] = t262*Scalar(0.0003) - t51;
-  B[65] = t271*Scalar(0.000106974) + t97;
-  B[66] = t288*Scalar(0.000106974) - t124*Scalar(0.0003) + t97;
-  B[67] = t309*Scalar(0.000106974) + t97;
-  B[68] = t322*Scalar(0.000106974) + t97;
+  B[60] = t156*Scalar(0.000106974) + t90 - t51;
+  B[61] = t180*Scalar(0.000106974) - t51;
+  B[62] = t199*Scalar(0.000106974) - t113*Scalar(0.0003) - t51;
+  B[63] = t224*Scalar(0.000106974) - t51;
+  B[64] = t239*Scalar(0.0003) - t51;
+  B[65] = t247*Scalar(0.000106974) + t90;
+  B[66] = t263*Scalar(0.000106974) - t113*Scalar(0.0003) + t90;
+  B[67] = t90 + t283*Scalar(0.000106974);
+  B[68] = t295*Scalar(0.000106974) + t90;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
   B[72] = Scalar(0);
-  B[73] = -t355*Scalar(0.0003);
+  B[73] = -t326*Scalar(0.0003);
   B[74] = Scalar(0);
-  B[75] = -t160*Scalar(0.0003);
+  B[75] = -t146*Scalar(0.0003);
   B[76] = Scalar(0);
-  B[77] = -t211*Scalar(0.0003);
+  B[77] = -t191*Scalar(0.0003);
   B[78] = -t4*Scalar(0.0003);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = t127*Scalar(0.0003);
+  B[81] = t116*Scalar(0.0003);
   B[82] = -t9*Scalar(0.0003);
   B[83] = Scalar(0);
   B[84] = Scalar(0);
@@ -2113,7 +2047,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 568 mul, 456 add, 0 div, 6 sin/cos, 0 sqrt.
+// 567 mul, 456 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2128,7 +2062,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 159 mul, 85 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 158 mul, 85 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2148,127 +2082,127 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t6 = c4*s5;
   // Link 3, outward
   const Scalar t7 = c2*s2;
-  const Scalar t8 = t7*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t8 = t7*x.q[2];
   const Scalar t9 = (s2*s2);
   const Scalar t10 = t9*x.q[2];
   // Link 4, outward
-  const Scalar t11 = c4 - t8*s4;
-  // Link 5, outward
+  const Scalar t11 = c4*Scalar(0.154) - t8*s4;
   const Scalar t12 = t3*t4;
-  const Scalar t13 = t12*Scalar(9.499338099020386);
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = (t3*t3) + t14;
-  const Scalar t16 = t15*Scalar(9.499338099020386);
-  const Scalar t17 = t8*c4 + s4;
-  const Scalar t18 = t3*t1;
-  const Scalar t19 = t12*Scalar(0.019937600644122384) + t18*Scalar(0.07455120176537246);
-  const Scalar t20 = t11*c5 + t10*(s5*Scalar(6.4935064935064934));
-  // Link 5, inward
-  const Scalar t21 = t4*t1;
-  const Scalar t22 = t14 - (t4*t4) - t17*Scalar(309.90891244601494) - t21*Scalar(981.4117037784882);
-  const Scalar t23 = t20*Scalar(309.90891244601494) + (t18 - t12*Scalar(977.6724774244209));
-  // Link 4, inward
-  const Scalar t24 = t0*t1;
-  const Scalar t25 = t13*c5 + t24 + t16*s5;
-  const Scalar t26 = (c2*c2);
-  const Scalar t27 = (t0*t0) + t26 - t21*Scalar(9.499338099020386);
-  const Scalar t28 = t1*c2;
-  const Scalar t29 = t19*s5
-      + (t10*Scalar(4.2236983360171765) + (t26 - t14) - t28*Scalar(1.2240417934037098))
-      - t22*(c5*Scalar(0.019937600644122384));
-  const Scalar t30 = t23*Scalar(0.019937600644122384) + t24;
-  const Scalar t31 = t19*c5 + t0*c2;
-  const Scalar t32 = t22*(s5*Scalar(0.030652032637735575)) + (t11 - t24*Scalar(1.8818397294171718))
-      + t31*Scalar(1.5373982649598217);
-  // Link 3, inward
-  const Scalar t33 = t27*c4 + (t7*Scalar(125.2905745300503) - t8*Scalar(43.96699320448327))
-      - t25*s4;
-  const Scalar t34 = t13*s5 + (t28 + t9*Scalar(125.2905745300503) - t10*Scalar(285.49995587326805))
-      - t16*c5;
-  const Scalar t35 = Scalar(43.96699320448327) - t27*s4 - t25*c4;
-  // Link 2, inward
-  const Scalar t36 = t33*c2 + t34*s2;
-  const Scalar t37 = t30*c4 + t29*s4;
-  const Scalar t38 = Scalar(125.2905745300503) - t35*(Scalar(6.4935064935064934)*x.q[2])
-      - t37*Scalar(1.5373982649598217);
-  const Scalar t39 = t5*t6;
   // Link 5, outward
-  const Scalar t40 = (s4*s4);
-  const Scalar t41 = (t5*t5) + t40;
-  const Scalar t42 = t5*s4;
-  const Scalar t43 = t42*Scalar(3.7392263540673434) + t39;
+  const Scalar t13 = (t1*t1);
+  const Scalar t14 = (t3*t3) + t13;
+  const Scalar t15 = t3*t1;
+  const Scalar t16 = t15*Scalar(3.7392263540673434) + t12;
+  const Scalar t17 = t11*c5 + t10*s5;
   // Link 5, inward
-  const Scalar t44 = t6*s4;
-  const Scalar t45 = t40 - (t6*t6) - t44*Scalar(981.4117037784882);
-  const Scalar t46 = s5*(Scalar(2012.3955353637332)*x.q[2]);
-  const Scalar t47 = t46 - t42;
-  const Scalar t48 = t39*Scalar(977.6724774244209) + t47;
+  const Scalar t18 = t4*t1;
+  const Scalar t19 = t13 - s4*Scalar(309.90891244601494) - t8*(c4*Scalar(2012.3955353637332))
+      - (t4*t4) - t18*Scalar(981.4117037784882);
+  const Scalar t20 = t17*Scalar(2012.3955353637332) + (t15 - t12*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t49 = c4*s4;
-  const Scalar t50 = t39*c5 - t41*s5;
-  const Scalar t51 = t50*Scalar(9.499338099020386) + t49;
-  const Scalar t52 = (c4*c4) - t44*Scalar(9.499338099020386);
-  const Scalar t53 = t43*s5 + t45*c5;
-  const Scalar t54 = t53*Scalar(0.019937600644122384) + (t40 - Scalar(4.2236983360171765)*x.q[2]);
-  const Scalar t55 = t49 - t48*Scalar(0.019937600644122384);
-  const Scalar t56 = t43*c5 - t45*s5;
-  const Scalar t57 = t49*Scalar(0.0065675228) - t56*Scalar(0.000106974);
-  const Scalar t58 = t51*s4 + t52*c4;
+  const Scalar t21 = t0*t1;
+  const Scalar t22 = t14*s5 + t12*c5;
+  const Scalar t23 = t22*Scalar(9.499338099020386) + t21;
+  const Scalar t24 = (c2*c2);
+  const Scalar t25 = (t0*t0) + t24 - t18*Scalar(9.499338099020386);
+  const Scalar t26 = t1*c2;
+  const Scalar t27 = t19*c5 - t16*s5;
+  const Scalar t28 = t10*Scalar(4.2236983360171765) + (t24 - t13) - t26*Scalar(1.2240417934037098)
+      - t27*Scalar(0.019937600644122384);
+  const Scalar t29 = t20*Scalar(0.019937600644122384) + t21;
+  const Scalar t30 = t16*c5 + t19*s5;
+  const Scalar t31 = t30*Scalar(0.000106974)
+      + (t11*Scalar(0.022662) + (c2*Scalar(0.00536544)*t0 - t21*Scalar(0.0065675228)));
   // Link 3, inward
-  const Scalar t59 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - t39*s5
-      - t41*c5;
-  const Scalar t60 = t51*c4 - t52*s4;
-  const Scalar t61 = t54*c4 - t55*s4;
-  // Link 2, inward
-  const Scalar t62 = t54*s4 + t55*c4 - t60*(Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t32 = t25*c4 - t23*s4;
+  const Scalar t33 = t32*Scalar(0.007981446359799037) + (t7 - t8*Scalar(2.278702583527481));
+  const Scalar t34 = t14*c5 - t12*s5;
+  const Scalar t35 = t9 - t10*Scalar(2.278702583527481) + t26*Scalar(0.007981446359799037)
+      - t34*Scalar(0.07581845749092657);
+  const Scalar t36 = t23*c4 + t25*s4;
+  const Scalar t37 = Scalar(185.70331603745453) - t36*Scalar(4.2236983360171765);
+  const Scalar t38 = t5*t6;
   // Link 5, outward
-  const Scalar t63 = c5*Scalar(0.1045855356)*s5;
+  const Scalar t39 = (s4*s4);
+  const Scalar t40 = (t5*t5) + t39;
+  const Scalar t41 = t5*s4;
+  const Scalar t42 = t41*Scalar(3.7392263540673434) + t38;
+  // Link 5, inward
+  const Scalar t43 = t6*s4;
+  const Scalar t44 = t39 - (t6*t6) - t43*Scalar(981.4117037784882);
+  const Scalar t45 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t46 = t38*Scalar(977.6724774244209) + (t45 - t41);
   // Link 4, inward
-  const Scalar t64 = c5*Scalar(0.000106974) + Scalar(0.00536544);
+  const Scalar t47 = c4*s4;
+  const Scalar t48 = t38*c5 - t40*s5;
+  const Scalar t49 = t48*Scalar(9.499338099020386) + t47;
+  const Scalar t50 = (c4*c4) - t43*Scalar(9.499338099020386);
+  const Scalar t51 = t42*s5 + t44*c5;
+  const Scalar t52 = t51*Scalar(0.019937600644122384) + (t39 - Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t53 = t47 - t46*Scalar(0.019937600644122384);
+  const Scalar t54 = t42*c5 - t44*s5;
+  const Scalar t55 = t47*Scalar(0.0065675228) - t54*Scalar(0.000106974);
+  const Scalar t56 = t49*s4 + t50*c4;
+  const Scalar t57 = t56*Scalar(0.022662);
+  // Link 3, inward
+  const Scalar t58 = t40*c5 + t38*s5;
+  const Scalar t59 = Scalar(2.839335) - Scalar(6.47)*x.q[2] - t58*Scalar(0.215274);
+  const Scalar t60 = t49*c4 - t50*s4;
+  const Scalar t61 = t52*c4 - t53*s4;
+  // Link 2, inward
+  const Scalar t62 = t52*s4 + t53*c4 - t60*(Scalar(4.2236983360171765)*x.q[2]);
+  // Link 5, outward
+  const Scalar t63 = c5*s5;
+  // Link 4, inward
+  const Scalar t64 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
   const Scalar t65 = s4*s5;
   const Scalar t66 = c4 - t65*Scalar(9.499338099020386);
   // Link 3, inward
   const Scalar t67 = s4*Scalar(0.10527049248864238) + t6;
-  const Scalar t68 = t63*s4 + t64*c4;
   // Link 2, inward
-  const Scalar t69 = t63*c4 - t64*s4 + t67*(Scalar(0.215274)*x.q[2]);
-  const Scalar t70 = t65*c2 + c5*s2;
-  const Scalar t71 = t46*c4 + c5*s4;
-  const Scalar t72 = t38*s2 + t32*c2;
-  const Scalar t73 = t57 - t58*Scalar(0.003489948);
-  const Scalar t74 = t59 - t62*Scalar(0.16184267250350476);
-  const Scalar t75 = t71*s2 + t2;
-  const Scalar t76 = t29*c4 - t30*s4;
-  const Scalar t77 = t36 - t72;
-  C[0] = -t77*Scalar(0.003489948);
-  C[1] = t73*c2 - t74*(s2*Scalar(0.033152196));
+  const Scalar t68 = t63*c4 - t64*s4 + t67*(Scalar(2.0583534689093277)*x.q[2]);
+  const Scalar t69 = t65*c2 + c5*s2;
+  const Scalar t70 = t45*c4 + c5*s4;
+  // Link 3, inward
+  const Scalar t71 = t28*c4 - t29*s4;
+  // Link 2, inward
+  const Scalar t72 = t37*x.q[2] + (t28*s4 + t29*c4);
+  const Scalar t73 = t72*Scalar(0.012270661785424925) + (t35 - Scalar(1));
+  const Scalar t74 = -(t73*s2 + t33*c2);
+  const Scalar t75 = t70*s2 + t2;
+  const Scalar t76 = t55 - t57*Scalar(0.154);
+  const Scalar t77 = t59 - t62*Scalar(0.03484051948051948);
+  const Scalar t78 = t33*x.q[2] + t8;
+  // Link 3, inward
+  const Scalar t79 = t64*c4 + t63*s4;
+  C[0] = t74*Scalar(0.43725759) + t31*c2;
+  C[1] = t76*c2 - t77*(s2*Scalar(0.154));
   C[2] = Scalar(0);
-  C[3] = t69*s2 - t66*(c2*Scalar(0.003489948));
-  C[4] = t75*Scalar(0.000106974) + t70*Scalar(0.033152196);
+  C[3] = t68*(s2*Scalar(0.1045855356)) - t66*(c2*Scalar(0.003489948));
+  C[4] = t75*Scalar(0.000106974) + t69*Scalar(0.033152196);
   C[5] = Scalar(0);
-  C[6] = t33*(Scalar(0.022662)*x.q[2]) + (t8*Scalar(0.43725759) - t7*Scalar(4.2886030025))
-      - t76*Scalar(0.00536544);
-  C[7] = t61*Scalar(0.00536544) + t58*(Scalar(0.022662)*x.q[2]);
+  C[6] = t78*Scalar(2.839335) - (t71*Scalar(0.00536544) + t7*Scalar(4.2886030025));
+  C[7] = t57*x.q[2] + t61*Scalar(0.00536544);
   C[8] = Scalar(0);
-  C[9] = t66*(Scalar(0.022662)*x.q[2]) - t68;
+  C[9] = t66*(Scalar(0.022662)*x.q[2]) - t79*Scalar(0.1045855356);
   C[10] = t5*Scalar(0.000106974) - t65*(Scalar(0.215274)*x.q[2]);
   C[11] = Scalar(0);
-  C[12] = t34*Scalar(0.022662);
-  C[13] = t59*Scalar(0.215274);
+  C[12] = t35*Scalar(2.839335);
+  C[13] = t59;
   C[14] = Scalar(0);
   C[15] = Scalar(0);
   C[16] = -c5*Scalar(0.215274);
   C[17] = Scalar(0);
-  C[18] = t32*Scalar(0.003489948);
-  C[19] = t57;
+  C[18] = t31;
+  C[19] = t55;
   C[20] = Scalar(0);
   C[21] = Scalar(0);
   C[22] = s5*Scalar(0.000106974);
   C[23] = Scalar(0);
-  C[24] = t23*Scalar(0.000106974);
-  C[25] = t48*Scalar(0.000106974);
+  C[24] = t20*Scalar(0.000106974);
+  C[25] = t46*Scalar(0.000106974);
   C[26] = Scalar(0);
-  C[27] = -t63;
+  C[27] = -t63*Scalar(0.1045855356);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2280,7 +2214,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt.
+// 158 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2308,127 +2242,127 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t6 = c4*s5;
   // Link 3, outward
   const Scalar t7 = c2*s2;
-  const Scalar t8 = t7*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t8 = t7*x.q[2];
   const Scalar t9 = (s2*s2);
   const Scalar t10 = t9*x.q[2];
   // Link 4, outward
-  const Scalar t11 = c4 - t8*s4;
-  // Link 5, outward
+  const Scalar t11 = c4*Scalar(0.154) - t8*s4;
   const Scalar t12 = t3*t4;
-  const Scalar t13 = t12*Scalar(9.499338099020386);
-  const Scalar t14 = (t1*t1);
-  const Scalar t15 = (t3*t3) + t14;
-  const Scalar t16 = t15*Scalar(9.499338099020386);
-  const Scalar t17 = t8*c4 + s4;
-  const Scalar t18 = t3*t1;
-  const Scalar t19 = t12*Scalar(0.019937600644122384) + t18*Scalar(0.07455120176537246);
-  const Scalar t20 = t11*c5 + t10*(s5*Scalar(6.4935064935064934));
-  // Link 5, inward
-  const Scalar t21 = t4*t1;
-  const Scalar t22 = t14 - (t4*t4) - t17*Scalar(309.90891244601494) - t21*Scalar(981.4117037784882);
-  const Scalar t23 = t20*Scalar(309.90891244601494) + (t18 - t12*Scalar(977.6724774244209));
-  // Link 4, inward
-  const Scalar t24 = t0*t1;
-  const Scalar t25 = t13*c5 + t24 + t16*s5;
-  const Scalar t26 = (c2*c2);
-  const Scalar t27 = (t0*t0) + t26 - t21*Scalar(9.499338099020386);
-  const Scalar t28 = t1*c2;
-  const Scalar t29 = t19*s5
-      + (t10*Scalar(4.2236983360171765) + (t26 - t14) - t28*Scalar(1.2240417934037098))
-      - t22*(c5*Scalar(0.019937600644122384));
-  const Scalar t30 = t23*Scalar(0.019937600644122384) + t24;
-  const Scalar t31 = t19*c5 + t0*c2;
-  const Scalar t32 = t22*(s5*Scalar(0.030652032637735575)) + (t11 - t24*Scalar(1.8818397294171718))
-      + t31*Scalar(1.5373982649598217);
-  // Link 3, inward
-  const Scalar t33 = t27*c4 + (t7*Scalar(125.2905745300503) - t8*Scalar(43.96699320448327))
-      - t25*s4;
-  const Scalar t34 = t13*s5 + (t28 + t9*Scalar(125.2905745300503) - t10*Scalar(285.49995587326805))
-      - t16*c5;
-  const Scalar t35 = Scalar(43.96699320448327) - t27*s4 - t25*c4;
-  // Link 2, inward
-  const Scalar t36 = t33*c2 + t34*s2;
-  const Scalar t37 = t30*c4 + t29*s4;
-  const Scalar t38 = Scalar(125.2905745300503) - t35*(Scalar(6.4935064935064934)*x.q[2])
-      - t37*Scalar(1.5373982649598217);
-  const Scalar t39 = t5*t6;
   // Link 5, outward
-  const Scalar t40 = (s4*s4);
-  const Scalar t41 = (t5*t5) + t40;
-  const Scalar t42 = t5*s4;
-  const Scalar t43 = t42*Scalar(3.7392263540673434) + t39;
+  const Scalar t13 = (t1*t1);
+  const Scalar t14 = (t3*t3) + t13;
+  const Scalar t15 = t3*t1;
+  const Scalar t16 = t15*Scalar(3.7392263540673434) + t12;
+  const Scalar t17 = t11*c5 + t10*s5;
   // Link 5, inward
-  const Scalar t44 = t6*s4;
-  const Scalar t45 = t40 - (t6*t6) - t44*Scalar(981.4117037784882);
-  const Scalar t46 = s5*(Scalar(2012.3955353637332)*x.q[2]);
-  const Scalar t47 = t46 - t42;
-  const Scalar t48 = t39*Scalar(977.6724774244209) + t47;
+  const Scalar t18 = t4*t1;
+  const Scalar t19 = t13 - s4*Scalar(309.90891244601494) - t8*(c4*Scalar(2012.3955353637332))
+      - (t4*t4) - t18*Scalar(981.4117037784882);
+  const Scalar t20 = t17*Scalar(2012.3955353637332) + (t15 - t12*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t49 = c4*s4;
-  const Scalar t50 = t39*c5 - t41*s5;
-  const Scalar t51 = t50*Scalar(9.499338099020386) + t49;
-  const Scalar t52 = (c4*c4) - t44*Scalar(9.499338099020386);
-  const Scalar t53 = t43*s5 + t45*c5;
-  const Scalar t54 = t53*Scalar(0.019937600644122384) + (t40 - Scalar(4.2236983360171765)*x.q[2]);
-  const Scalar t55 = t49 - t48*Scalar(0.019937600644122384);
-  const Scalar t56 = t43*c5 - t45*s5;
-  const Scalar t57 = t49*Scalar(0.0065675228) - t56*Scalar(0.000106974);
-  const Scalar t58 = t51*s4 + t52*c4;
+  const Scalar t21 = t0*t1;
+  const Scalar t22 = t14*s5 + t12*c5;
+  const Scalar t23 = t22*Scalar(9.499338099020386) + t21;
+  const Scalar t24 = (c2*c2);
+  const Scalar t25 = (t0*t0) + t24 - t18*Scalar(9.499338099020386);
+  const Scalar t26 = t1*c2;
+  const Scalar t27 = t19*c5 - t16*s5;
+  const Scalar t28 = t10*Scalar(4.2236983360171765) + (t24 - t13) - t26*Scalar(1.2240417934037098)
+      - t27*Scalar(0.019937600644122384);
+  const Scalar t29 = t20*Scalar(0.019937600644122384) + t21;
+  const Scalar t30 = t16*c5 + t19*s5;
+  const Scalar t31 = t30*Scalar(0.000106974)
+      + (t11*Scalar(0.022662) + (c2*Scalar(0.00536544)*t0 - t21*Scalar(0.0065675228)));
   // Link 3, inward
-  const Scalar t59 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - t39*s5
-      - t41*c5;
-  const Scalar t60 = t51*c4 - t52*s4;
-  const Scalar t61 = t54*c4 - t55*s4;
-  // Link 2, inward
-  const Scalar t62 = t54*s4 + t55*c4 - t60*(Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t32 = t25*c4 - t23*s4;
+  const Scalar t33 = t32*Scalar(0.007981446359799037) + (t7 - t8*Scalar(2.278702583527481));
+  const Scalar t34 = t14*c5 - t12*s5;
+  const Scalar t35 = t9 - t10*Scalar(2.278702583527481) + t26*Scalar(0.007981446359799037)
+      - t34*Scalar(0.07581845749092657);
+  const Scalar t36 = t23*c4 + t25*s4;
+  const Scalar t37 = Scalar(185.70331603745453) - t36*Scalar(4.2236983360171765);
+  const Scalar t38 = t5*t6;
   // Link 5, outward
-  const Scalar t63 = c5*Scalar(0.1045855356)*s5;
+  const Scalar t39 = (s4*s4);
+  const Scalar t40 = (t5*t5) + t39;
+  const Scalar t41 = t5*s4;
+  const Scalar t42 = t41*Scalar(3.7392263540673434) + t38;
+  // Link 5, inward
+  const Scalar t43 = t6*s4;
+  const Scalar t44 = t39 - (t6*t6) - t43*Scalar(981.4117037784882);
+  const Scalar t45 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t46 = t38*Scalar(977.6724774244209) + (t45 - t41);
   // Link 4, inward
-  const Scalar t64 = c5*Scalar(0.000106974) + Scalar(0.00536544);
+  const Scalar t47 = c4*s4;
+  const Scalar t48 = t38*c5 - t40*s5;
+  const Scalar t49 = t48*Scalar(9.499338099020386) + t47;
+  const Scalar t50 = (c4*c4) - t43*Scalar(9.499338099020386);
+  const Scalar t51 = t42*s5 + t44*c5;
+  const Scalar t52 = t51*Scalar(0.019937600644122384) + (t39 - Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t53 = t47 - t46*Scalar(0.019937600644122384);
+  const Scalar t54 = t42*c5 - t44*s5;
+  const Scalar t55 = t47*Scalar(0.0065675228) - t54*Scalar(0.000106974);
+  const Scalar t56 = t49*s4 + t50*c4;
+  const Scalar t57 = t56*Scalar(0.022662);
+  // Link 3, inward
+  const Scalar t58 = t40*c5 + t38*s5;
+  const Scalar t59 = Scalar(2.839335) - Scalar(6.47)*x.q[2] - t58*Scalar(0.215274);
+  const Scalar t60 = t49*c4 - t50*s4;
+  const Scalar t61 = t52*c4 - t53*s4;
+  // Link 2, inward
+  const Scalar t62 = t52*s4 + t53*c4 - t60*(Scalar(4.2236983360171765)*x.q[2]);
+  // Link 5, outward
+  const Scalar t63 = c5*s5;
+  // Link 4, inward
+  const Scalar t64 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
   const Scalar t65 = s4*s5;
   const Scalar t66 = c4 - t65*Scalar(9.499338099020386);
   // Link 3, inward
   const Scalar t67 = s4*Scalar(0.10527049248864238) + t6;
-  const Scalar t68 = t63*s4 + t64*c4;
   // Link 2, inward
-  const Scalar t69 = t63*c4 - t64*s4 + t67*(Scalar(0.215274)*x.q[2]);
-  const Scalar t70 = t65*c2 + c5*s2;
-  const Scalar t71 = t46*c4 + c5*s4;
-  const Scalar t72 = t38*s2 + t32*c2;
-  const Scalar t73 = t57 - t58*Scalar(0.003489948);
-  const Scalar t74 = t59 - t62*Scalar(0.16184267250350476);
-  const Scalar t75 = t71*s2 + t2;
-  const Scalar t76 = t29*c4 - t30*s4;
-  const Scalar t77 = t36 - t72;
-  C[0] = -t77*Scalar(0.003489948);
-  C[1] = t73*c2 - t74*(s2*Scalar(0.033152196));
+  const Scalar t68 = t63*c4 - t64*s4 + t67*(Scalar(2.0583534689093277)*x.q[2]);
+  const Scalar t69 = t65*c2 + c5*s2;
+  const Scalar t70 = t45*c4 + c5*s4;
+  // Link 3, inward
+  const Scalar t71 = t28*c4 - t29*s4;
+  // Link 2, inward
+  const Scalar t72 = t37*x.q[2] + (t28*s4 + t29*c4);
+  const Scalar t73 = t72*Scalar(0.012270661785424925) + (t35 - Scalar(1));
+  const Scalar t74 = -(t73*s2 + t33*c2);
+  const Scalar t75 = t70*s2 + t2;
+  const Scalar t76 = t55 - t57*Scalar(0.154);
+  const Scalar t77 = t59 - t62*Scalar(0.03484051948051948);
+  const Scalar t78 = t33*x.q[2] + t8;
+  // Link 3, inward
+  const Scalar t79 = t64*c4 + t63*s4;
+  C[0] = t74*Scalar(0.43725759) + t31*c2;
+  C[1] = t76*c2 - t77*(s2*Scalar(0.154));
   C[2] = Scalar(0);
-  C[3] = t69*s2 - t66*(c2*Scalar(0.003489948));
-  C[4] = t75*Scalar(0.000106974) + t70*Scalar(0.033152196);
+  C[3] = t68*(s2*Scalar(0.1045855356)) - t66*(c2*Scalar(0.003489948));
+  C[4] = t75*Scalar(0.000106974) + t69*Scalar(0.033152196);
   C[5] = Scalar(0);
-  C[6] = t33*(Scalar(0.022662)*x.q[2]) + (t8*Scalar(0.43725759) - t7*Scalar(4.2886030025))
-      - t76*Scalar(0.00536544);
-  C[7] = t61*Scalar(0.00536544) + t58*(Scalar(0.022662)*x.q[2]);
+  C[6] = t78*Scalar(2.839335) - (t71*Scalar(0.00536544) + t7*Scalar(4.2886030025));
+  C[7] = t57*x.q[2] + t61*Scalar(0.00536544);
   C[8] = Scalar(0);
-  C[9] = t66*(Scalar(0.022662)*x.q[2]) - t68;
+  C[9] = t66*(Scalar(0.022662)*x.q[2]) - t79*Scalar(0.1045855356);
   C[10] = t5*Scalar(0.000106974) - t65*(Scalar(0.215274)*x.q[2]);
   C[11] = Scalar(0);
-  C[12] = t34*Scalar(0.022662);
-  C[13] = t59*Scalar(0.215274);
+  C[12] = t35*Scalar(2.839335);
+  C[13] = t59;
   C[14] = Scalar(0);
   C[15] = Scalar(0);
   C[16] = -c5*Scalar(0.215274);
   C[17] = Scalar(0);
-  C[18] = t32*Scalar(0.003489948);
-  C[19] = t57;
+  C[18] = t31;
+  C[19] = t55;
   C[20] = Scalar(0);
   C[21] = Scalar(0);
   C[22] = s5*Scalar(0.000106974);
   C[23] = Scalar(0);
-  C[24] = t23*Scalar(0.000106974);
-  C[25] = t48*Scalar(0.000106974);
+  C[24] = t20*Scalar(0.000106974);
+  C[25] = t46*Scalar(0.000106974);
   C[26] = Scalar(0);
-  C[27] = -t63;
+  C[27] = -t63*Scalar(0.1045855356);
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2440,7 +2374,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 361 mul, 198 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 360 mul, 198 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2464,82 +2398,79 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = t6 + qd[5];
+  const Scalar t11 = t10*Scalar(2.8044197655505076);
   // Link 3, outward
-  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t12 = s2*(Scalar(6.4935064935064934)*x.q[2]);
   // Link 4, outward
-  const Scalar t12 = s2*s4;
-  const Scalar t13 = c4*s2;
-  const Scalar t14 = t11*c4 + c2*s4;
+  const Scalar t13 = s2*s4;
+  const Scalar t14 = c4*s2;
+  const Scalar t15 = t12*c4 + c2*s4;
   // Link 5, outward
-  const Scalar t15 = t12*c5 + c2*s5;
-  const Scalar t16 = c2*c5 - t12*s5;
-  const Scalar t17 = c2*c4 - t11*s4;
-  const Scalar t18 = t15*Scalar(19.54835681696189) - t17*Scalar(6.178840132402934);
-  const Scalar t19 = t14*c5 - s2*s5;
-  const Scalar t20 = t16*Scalar(0.003226754571552364) + t13*Scalar(3.1758238760412736) + t19;
+  const Scalar t16 = t13*c5 + c2*s5;
+  const Scalar t17 = c2*c5 - t13*s5;
+  const Scalar t18 = c2*c4 - t12*s4;
+  const Scalar t19 = t16*Scalar(30.053609853212713) - t18*Scalar(9.499338099020386);
+  const Scalar t20 = t15*c5 - s2*s5;
+  const Scalar t21 = t20*Scalar(0.314878922456657) + (t17*Scalar(0.0010160370025225005) + t14);
   // Link 5, inward
-  const Scalar t21 = t16*Scalar(2.8044197655505076) + t13;
+  const Scalar t22 = t17*Scalar(0.08596116618356492) + t14*Scalar(0.030652032637735575);
   // Link 4, inward
-  const Scalar t22 = c2*Scalar(0.10527049248864238) - t13*c5;
-  const Scalar t23 = t18*c5 + (t12*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452))
-      - t21*(s5*Scalar(0.019937600644122384));
-  const Scalar t24 = t20*Scalar(6.178840132402934) + c2;
-  const Scalar t25 = t18*s5 + t13;
-  const Scalar t26 = t25*Scalar(0.8169655688138608)
-      + (t21*(c5*Scalar(0.016288333251009042)) + (c2 - t14*Scalar(0.5313948814916942)));
+  const Scalar t23 = c2*Scalar(0.10527049248864238) - t14*c5;
+  const Scalar t24 = t19*c5 - s2 - t22*s5;
+  const Scalar t25 = t24*Scalar(0.6504495437466452) + t13*Scalar(1.2240417934037098);
+  const Scalar t26 = t21*Scalar(19.622908018727262) + c2;
+  const Scalar t27 = t19*s5 - t15 + t22*c5;
+  const Scalar t28 = t27*Scalar(0.5313948814916942) + (t14*Scalar(0.8169655688138608) + c2);
   // Link 3, inward
-  const Scalar t27 = t15*c4 + t22*s4;
-  const Scalar t28 = c2 - t27*Scalar(0.21605612316586043);
-  const Scalar t29 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
-  const Scalar t30 = s2*Scalar(13.189400484963349) - t11*Scalar(4.628427027880747) - t15*s4
-      + t22*c4;
-  const Scalar t31 = t23*c4 - t24*s4;
-  const Scalar t32 = t31*Scalar(0.012270661785424925) + c2;
+  const Scalar t29 = t16*c4 + t23*s4;
+  const Scalar t30 = c2 - t29*Scalar(0.21605612316586043);
+  const Scalar t31 = s2 - s5*Scalar(0.21605612316586043)*t14 - t13*Scalar(0.0227443344908569);
+  const Scalar t32 = t23*c4 - t16*s4;
+  const Scalar t33 = t32*Scalar(40.122338522096975)
+      + (s2*Scalar(529.1895911612095) - t12*Scalar(185.70331603745453));
   // Link 2, inward
-  const Scalar t33 = t23*s4
-      + (s2*Scalar(800.4195373538796) - t11*Scalar(81.49519703882626) - t30*(Scalar(40.122338522096975)*x.q[2]))
-      + t24*c4;
+  const Scalar t34 = t25*s4
+      + (t26*c4 + (s2*Scalar(800.4195373538796) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
   // Link 1, inward
-  const Scalar t34 = t26*Scalar(1.0945871333333332) + c2;
-  const Scalar t35 = t34*Scalar(0.03910259033806275) + t28;
-  const Scalar t36 = t33*Scalar(0.03496710038390923) + t29;
-  const Scalar t37 = t35*c2 + t36*s2;
+  const Scalar t35 = t28*Scalar(0.0428011922640478) + (t30 + c2*Scalar(0.03910259033806275));
+  const Scalar t36 = t34*Scalar(0.03496710038390923) + t31;
+  const Scalar t37 = t36*s2 + t35*c2;
   const Scalar t38 = t37*Scalar(0.31949443610961964) + Scalar(1);
   // Link 4, outward
   const Scalar t39 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t40 = c4*c5;
-  const Scalar t41 = c4*s5;
-  const Scalar t42 = t40*Scalar(0.4872187797876195) + c4*x.q[2];
-  const Scalar t43 = t39*c5 + s4*Scalar(0.4890768769103561) + t41*Scalar(0.0004969202040190641);
+  const Scalar t40 = c4*s5;
+  const Scalar t41 = c5 + Scalar(2.052466040894203)*x.q[2];
+  const Scalar t42 = c4*Scalar(980.4768971899714)*t41;
+  const Scalar t43 = t39*c5 + s4*Scalar(0.4890768769103561) + t40*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t44 = t41*Scalar(0.001393572842052454) + s4*Scalar(0.0004969202040190641);
+  const Scalar t44 = t40*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t45 = t42*c5 + c4*Scalar(0.030507738045467636) + t44*s5;
-  const Scalar t46 = t1*qd[1];
-  const Scalar t47 = t0*qd[1];
+  const Scalar t45 = t44*s5 + t42*c5;
+  const Scalar t46 = t45*Scalar(0.016288333251009042) + c4;
+  const Scalar t47 = t1*qd[1];
+  const Scalar t48 = t0*qd[1];
   // Link 3, outward
-  const Scalar t48 = t46*Scalar(2);
-  const Scalar t49 = t48*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t49 = t47*Scalar(2);
+  const Scalar t50 = t49*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
   // Link 4, outward
-  const Scalar t50 = t3*qd[3] + t46*s4;
-  const Scalar t51 = t46*c4 - t2*qd[3];
+  const Scalar t51 = t3*qd[3] + t47*s4;
+  const Scalar t52 = t47*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t52 = t50*c5 - t47*s5 + t6*qd[4];
-  const Scalar t53 = t5*qd[4] + t47*c5 + t50*s5;
-  const Scalar t54 = t5*t6;
-  const Scalar t55 = t54 + t51;
+  const Scalar t53 = t51*c5 - t48*s5 + t6*qd[4];
+  const Scalar t54 = t5*qd[4] + t48*c5 + t51*s5;
+  const Scalar t55 = t5*t6;
+  const Scalar t56 = t55 + t52;
   // Link 5, inward
-  const Scalar t56 = t5*t7;
-  const Scalar t57 = t55 - t56*Scalar(3.7392263540673434) - t53*Scalar(2.8044197655505076);
+  const Scalar t57 = t5*t7;
+  const Scalar t58 = t56 - t57*Scalar(3.7392263540673434) - t54*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t58 = t55*c5 + t9*s5;
-  const Scalar t59 = t2*t3;
-  const Scalar t60 = t59 + t47;
-  const Scalar t61 = t58*Scalar(9.499338099020386) + t60;
+  const Scalar t59 = t56*c5 + t9*s5;
+  const Scalar t60 = t2*t3 + t48;
+  const Scalar t61 = t59*Scalar(9.499338099020386) + t60;
   const Scalar t62 = (t4*t4);
   const Scalar t63 = t6*t7;
-  const Scalar t64 = t52 + t63;
+  const Scalar t64 = t53 + t63;
   const Scalar t65 = t64*Scalar(9.499338099020386) + ((t2*t2) + t62);
   // Link 3, outward
   const Scalar t66 = t0*x.q[2];
@@ -2547,153 +2478,149 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t68 = (qd[1]*qd[1]);
   const Scalar t69 = c2*Scalar(9.81) - t68*x.q[2] - t66*t0;
   // Link 4, outward
-  const Scalar t70 = t49*c4 + t67*s4;
+  const Scalar t70 = t50*c4 + t67*s4;
   // Link 5, outward
-  const Scalar t71 = t67*c4 - t49*s4;
+  const Scalar t71 = t67*c4 - t50*s4;
   const Scalar t72 = t70*c5 + t69*s5;
   // Link 5, inward
-  const Scalar t73 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
-      - t63*Scalar(984.2161235440387) + t71*Scalar(2012.3955353637332)
-      - t52*Scalar(980.4768971899714);
-  const Scalar t74 = t51*Scalar(984.2161235440387) + t56 - t10*(t5*Scalar(2.8044197655505076))
-      + t54*Scalar(980.4768971899714) - t53 + t72*Scalar(2012.3955353637332);
+  const Scalar t73 = (t6*t6) - t8 - t63*Scalar(984.2161235440387) + t11*t7
+      + t71*Scalar(2012.3955353637332) - t53*Scalar(980.4768971899714);
+  const Scalar t74 = t11*t5 - t57 + t54;
+  const Scalar t75 = t72*Scalar(2.052466040894203) + (t52*Scalar(1.0038136812451002) + t55)
+      - t74*Scalar(0.0010199118437833482);
   // Link 4, inward
-  const Scalar t75 = (t3*t3) - t62;
-  const Scalar t76 = t3*t4;
-  const Scalar t77 = t50 + t76;
-  const Scalar t78 = t73*c5 + t57*s5;
-  const Scalar t79 = t78*Scalar(0.019937600644122384)
-      - (t77*Scalar(1.2240417934037098) + (t69*Scalar(4.2236983360171765) + t75));
-  const Scalar t80 = t60 - t74*Scalar(0.019937600644122384);
-  const Scalar t81 = t51 + t2*t4;
-  const Scalar t82 = t57*c5
-      + (t81*Scalar(50.15648662291772) - t60*Scalar(61.393635836745375) - t70*Scalar(211.84586908968535))
+  const Scalar t76 = t73*c5 + t58*s5;
+  const Scalar t77 = t51 + t3*t4;
+  const Scalar t78 = t76*Scalar(0.019937600644122384)
+      + (t62 - (t3*t3) - t69*Scalar(4.2236983360171765) - t77*Scalar(1.2240417934037098));
+  const Scalar t79 = t60 - t75*Scalar(19.54835681696189);
+  const Scalar t80 = t52 + t2*t4;
+  const Scalar t81 = t58*c5
+      + (t80*Scalar(50.15648662291772) - t60*Scalar(61.393635836745375) - t70*Scalar(211.84586908968535))
       - t73*s5;
   // Link 3, inward
-  const Scalar t83 = t0*t1;
-  const Scalar t84 = t83*Scalar(125.2905745300503) - t67*Scalar(285.49995587326805) - t61*s4
+  const Scalar t82 = t0*t1;
+  const Scalar t83 = t82*Scalar(125.2905745300503) - t67*Scalar(285.49995587326805) - t61*s4
       + t65*c4;
-  const Scalar t85 = t9*c5 - t55*s5;
-  const Scalar t86 = (t0*t0) + t68;
-  const Scalar t87 = t85*Scalar(9.499338099020386)
-      - (t69*Scalar(285.49995587326805) + t86*Scalar(125.2905745300503) + t77);
-  const Scalar t88 = t61*c4 + t65*s4;
-  const Scalar t89 = t88*Scalar(0.007981446359799037) + (t49*Scalar(2.278702583527481) - t48);
+  const Scalar t84 = t9*c5 - t56*s5;
+  const Scalar t85 = (t0*t0) + t68;
+  const Scalar t86 = t84*Scalar(9.499338099020386)
+      - (t69*Scalar(285.49995587326805) + t85*Scalar(125.2905745300503) + t77);
+  const Scalar t87 = t61*c4 + t65*s4;
+  const Scalar t88 = t87*Scalar(0.007981446359799037) + (t50*Scalar(2.278702583527481) - t49);
   // Link 2, inward
-  const Scalar t90 = t84*c2 - t87*s2;
-  const Scalar t91 = t47*Scalar(149.56905416269373) - t82;
-  const Scalar t92 = t79*s4 + t80*c4;
-  const Scalar t93 = t92*Scalar(0.0018896819149554385)
-      + (t49 - t46*Scalar(3.026485428806393) - t89*x.q[2]);
+  const Scalar t89 = t83*c2 - t86*s2;
+  const Scalar t90 = t48*Scalar(149.56905416269373) - t81;
+  const Scalar t91 = t88*x.q[2] - t50;
+  const Scalar t92 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
+      - t91*Scalar(529.1895911612095);
   // LDL^T factorisation of M
-  const Scalar t94 = Scalar(1)/t38;
-  const Scalar t95 = t28*x.q[2] - t32*Scalar(0.4388462132921175);
-  const Scalar t96 = t94*t95;
-  const Scalar t97 = t94*t29;
-  const Scalar t98 = t94*t26;
-  const Scalar t99 = t94*t20;
-  const Scalar t100 = t94*(t16*Scalar(2.0746391955170105));
-  const Scalar t101 = t96*t38;
+  const Scalar t93 = Scalar(1)/t38;
+  const Scalar t94 = t25*c4 - t26*s4;
+  const Scalar t95 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t94*Scalar(0.005384933459122021);
+  const Scalar t96 = t93*t95;
+  const Scalar t97 = t93*t31;
+  const Scalar t98 = t93*t28;
+  const Scalar t99 = t93*t21;
+  const Scalar t100 = t93*t17;
+  const Scalar t101 = t96*(t38*Scalar(9.6023161256317));
   const Scalar t102 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t103 = t45*c4 + (t43*s4 + t102*x.q[2]);
+  const Scalar t103 = t43*s4 + t102*x.q[2] - t101*t96;
   const Scalar t104 = t103*Scalar(11.959666666666667)
-      + (Scalar(239.14461125) - Scalar(315.4816666666667)*x.q[2])
-      - t101*(t96*Scalar(114.84050009051327));
+      + (t46*(c4*Scalar(0.3648623777777778)) + (Scalar(239.14461125) - Scalar(315.4816666666667)*x.q[2]));
   const Scalar t105 = Scalar(1)/t104;
-  const Scalar t106 = c4 - s4*Scalar(9.499338099020386)*s5 - t101*(t97*Scalar(91.21564741105105));
-  const Scalar t107 = t105*(t106*Scalar(1.259));
-  const Scalar t108 = s4*Scalar(0.02492377156553973) - t39*Scalar(0.10527049248864238) - t42*s5
-      + t44*c5 - t101*(t98*Scalar(0.06329254911569267));
-  const Scalar t109 = t105*(t108*Scalar(11.959666666666667));
-  const Scalar t110 = t43 - t101*(t99*Scalar(0.31949443610961964));
-  const Scalar t111 = t105*t110;
-  const Scalar t112 = t41 - t101*t100;
-  const Scalar t113 = t105*t112;
-  const Scalar t114 = t97*t38;
-  const Scalar t115 = t107*t104;
-  const Scalar t116 = Scalar(1) - t114*(t97*Scalar(0.31949443610961964))
-      - t107*Scalar(0.0027820710973724882)*t115;
-  const Scalar t117 = Scalar(1)/t116;
-  const Scalar t118 = t109*Scalar(1.3210776259036154)*t115 + t114*t98;
-  const Scalar t119 = t117*t118;
-  const Scalar t120 = t115*t111 + (t114*(t99*Scalar(0.31949443610961964)) + s5);
-  const Scalar t121 = t117*t120;
-  const Scalar t122 = t115*t113 + t114*t100;
-  const Scalar t123 = t117*(t122*Scalar(0.0027820710973724882));
-  const Scalar t124 = t98*t38;
-  const Scalar t125 = t109*t104;
-  const Scalar t126 = t119*t116;
-  const Scalar t127 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t124*(t98*Scalar(0.013077377047690597)) - t109*Scalar(2.621032433994977)*t125
-      - t119*Scalar(0.004178149205644789)*t126;
-  const Scalar t128 = Scalar(1)/t127;
-  const Scalar t129 = t126*t121 + t124*t99;
-  const Scalar t130 = c5 - t111*Scalar(2012.3955353637332)*t125 - t129*Scalar(4.23792466516676);
-  const Scalar t131 = t128*t130;
-  const Scalar t132 = c5 - t100*Scalar(0.006591383608663361)*t124 - t125*t113
-      - t123*Scalar(0.7569577899073124)*t126;
-  const Scalar t133 = t128*t132;
-  const Scalar t134 = t99*(t38*Scalar(2.136038983265633));
-  const Scalar t135 = t111*t104;
-  const Scalar t136 = t121*t116;
-  const Scalar t137 = t131*t127;
-  const Scalar t138 = Scalar(1) - t134*(t99*Scalar(0.010175699999664473))
-      - t111*Scalar(24.45355164247272)*t135 - t121*Scalar(0.06803151925262889)*t136
-      - t131*Scalar(1.582660086805128e-05)*t137;
-  const Scalar t139 = Scalar(1)/t138;
-  const Scalar t140 = t136*t123 + t135*t113;
-  const Scalar t141 = t137*t133 + (t140*Scalar(767.7873456515914) + t134*t100);
-  const Scalar t142 = t139*t141;
-  const Scalar t143 = Scalar(1) - (t100*t100)*(t38*Scalar(0.0001451288234858833))
-      - (t113*t113)*(t104*Scalar(0.016666666666666666))
-      - (t123*t123)*(t116*Scalar(5.9907407407407405))
-      - (t133*t133)*(t127*Scalar(0.043683873899916285))
-      - (t142*t142)*(t138*Scalar(6.913672365842577e-07));
-  const Scalar t144 = Scalar(1)/t143;
+  const Scalar t106 = t101*t97 + s4*s5;
+  const Scalar t107 = c4 - t106*Scalar(9.499338099020386);
+  const Scalar t108 = t105*(t107*Scalar(1.259));
+  const Scalar t109 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
+      + t44*c5 - t101*(t98*Scalar(13.264470945943842));
+  const Scalar t110 = t105*(t109*Scalar(0.007851164330745185));
+  const Scalar t111 = t43 - t101*(t99*Scalar(0.10566805395531825));
+  const Scalar t112 = t105*t111;
+  const Scalar t113 = t40 - t100*Scalar(0.21605612316586043)*t101;
+  const Scalar t114 = t105*t113;
+  const Scalar t115 = t97*t38;
+  const Scalar t116 = t108*t104;
+  const Scalar t117 = Scalar(1) - t115*(t97*Scalar(0.31949443610961964))
+      - t108*Scalar(0.0027820710973724882)*t116;
+  const Scalar t118 = Scalar(1)/t117;
+  const Scalar t119 = t116*t110 + t115*t98;
+  const Scalar t120 = t118*t119;
+  const Scalar t121 = t116*t112 + (t115*(t99*Scalar(1.0146580584592733)) + s5);
+  const Scalar t122 = t118*t121;
+  const Scalar t123 = t114*Scalar(0.4820115238162147)*t116 + t115*t100;
+  const Scalar t124 = t118*(t123*Scalar(0.005771793743323986));
+  const Scalar t125 = t98*t38;
+  const Scalar t126 = t110*t104;
+  const Scalar t127 = t120*t117;
+  const Scalar t128 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
+      - t125*(t98*Scalar(0.013077377047690597)) - t110*Scalar(1.5018125200289882)*t126
+      - t120*Scalar(0.004178149205644789)*t127;
+  const Scalar t129 = Scalar(1)/t128;
+  const Scalar t130 = c5 - t125*(t99*Scalar(13.458902336500817))
+      - t112*Scalar(1523.2984768682743)*t126 - t122*Scalar(4.23792466516676)*t127;
+  const Scalar t131 = t129*(t130*Scalar(0.07105454086746249));
+  const Scalar t132 = t127*t124 + t126*t114;
+  const Scalar t133 = c5 - t100*Scalar(0.013674742787221366)*t125 - t132*Scalar(0.7569577899073124);
+  const Scalar t134 = t129*t133;
+  const Scalar t135 = t99*t38;
+  const Scalar t136 = t112*t104;
+  const Scalar t137 = t122*t117;
+  const Scalar t138 = t131*t128;
+  const Scalar t139 = Scalar(1) - t135*(t99*Scalar(0.2192230864497095))
+      - t112*Scalar(24.45355164247272)*t136 - t122*Scalar(0.06803151925262889)*t137
+      - t131*Scalar(0.0031347576793940134)*t138;
+  const Scalar t140 = Scalar(1)/t139;
+  const Scalar t141 = t137*t124 + t136*t114;
+  const Scalar t142 = t138*t134 + (t141*Scalar(54.55477732912155) + t135*t100);
+  const Scalar t143 = t140*t142;
+  const Scalar t144 = Scalar(1) - (t100*t100)*(t38*Scalar(0.0006246530025242409))
+      - (t114*t114)*(t104*Scalar(0.016666666666666666))
+      - (t124*t124)*(t117*Scalar(5.9907407407407405))
+      - (t134*t134)*(t128*Scalar(0.043683873899916285))
+      - (t143*t143)*(t139*Scalar(0.00013693835917344229));
+  const Scalar t145 = Scalar(1)/t144;
   // Solve L D L^T qdd = tau - h
-  const Scalar t145 = t93*(s2*Scalar(26542.2906500645)) + (t90*Scalar(32.62426383981154) + t91*c2);
-  const Scalar t146 = t145*Scalar(0.00022193245330123668) + Scalar(2.0746391955170105)*tau[0];
-  const Scalar t147 = t79*c4 - t80*s4;
-  const Scalar t148 = t84*x.q[2] + (t67*Scalar(125.2905745300503) - t83*Scalar(189.2420352351955))
-      - t147*Scalar(0.23675933280381256);
-  const Scalar t149 = t96*t146 + (tau[1] - t148*Scalar(0.022662));
-  const Scalar t150 = t97*t146 + (t87*Scalar(0.022662) + tau[2]) - t107*t149;
-  const Scalar t151 = t109*t149 + tau[3];
-  const Scalar t152 = t151*Scalar(145.61291299972095)
-      - (t98*(t146*Scalar(0.9597905679560848)) + t82*Scalar(0.015576795755232149))
-      - t119*(t150*Scalar(0.30664774629246083));
-  const Scalar t153 = t131*t152 + t74;
-  const Scalar t154 = t121*t150 + t99*t146;
-  const Scalar t155 = t153*Scalar(0.000106974)
-      + (t154*Scalar(0.0332726429675425) + (tau[4] - t111*(t149*Scalar(11.959666666666667))));
-  const Scalar t156 = t53 - t133*t152;
-  const Scalar t157 = t113*t149 - t123*t150;
-  const Scalar t158 = t156*Scalar(0.0003)
-      + (t157*Scalar(0.016666666666666666) + (tau[5] - t100*(t146*Scalar(0.0001451288234858833))))
-      - t142*(t155*Scalar(4.438443229584183e-05));
-  const Scalar t159 = t144*t158;
-  const Scalar t160 = t139*(t155*Scalar(2.04466832764063))
-      - t159*(t142*Scalar(0.031849380926850177));
-  const Scalar t161 = t160*(t131*Scalar(0.07235799843563157))
-      + (t128*t152 - t159*(t133*Scalar(145.61291299972095)));
-  const Scalar t162 = t160*t121 + t117*t150;
-  const Scalar t163 = t162*Scalar(0.1545595054095827)
-      - (t161*(t119*Scalar(0.0021059103892320905)) + t159*(t123*Scalar(55.55555555555556)));
-  const Scalar t164 = t159*t113 + t105*t149 - t160*t111;
-  const Scalar t165 = t161*t109 + t164*Scalar(55.55555555555556) - t163*t107;
-  const Scalar t166 = t94*t146 - t159*t100;
+  const Scalar t146 = t92*(s2*Scalar(0.00536544))
+      + (t89*Scalar(0.003489948) + (t90*(c2*Scalar(0.000106974)) + tau[0]));
+  const Scalar t147 = t78*c4 - t79*s4;
+  const Scalar t148 = t96*(t146*Scalar(2.0746391955170105))
+      + (t147*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t67*Scalar(2.839335) - t83*(Scalar(0.022662)*x.q[2])));
+  const Scalar t149 = tau[2] - t108*t148;
+  const Scalar t150 = t149*Scalar(0.0027820710973724882)
+      + (t97*(t146*Scalar(0.005771793743323986)) + t86*Scalar(6.304729520865533e-05));
+  const Scalar t151 = t110*t148 - t120*t150;
+  const Scalar t152 = t151*Scalar(0.7569577899073124)
+      + (tau[3] - t81*Scalar(0.000106974) - t98*(t146*Scalar(0.013674742787221366)));
+  const Scalar t153 = t131*t152 + t99*t146;
+  const Scalar t154 = t112*t148 - t122*t150;
+  const Scalar t155 = t153*Scalar(0.2192230864497095)
+      + (t75*Scalar(0.1048855356) + tau[4] - t154*Scalar(11.959666666666667));
+  const Scalar t156 = t143*t155 + t100*t146;
+  const Scalar t157 = t114*(t148*Scalar(0.016666666666666666)) + (t54*Scalar(0.0003) + tau[5])
+      - t124*(t150*Scalar(5.9907407407407405)) - t134*(t152*Scalar(0.043683873899916285))
+      - t156*Scalar(0.0006246530025242409);
+  const Scalar t158 = t145*t157;
+  const Scalar t159 = t140*t155 - t158*(t143*Scalar(0.2192230864497095));
+  const Scalar t160 = t129*t152 - t158*t134;
+  const Scalar t161 = t159*(t131*Scalar(0.01387518796641198)) + t160*Scalar(0.9703338637820044);
+  const Scalar t162 = t161*t120 - t159*t122;
+  const Scalar t163 = t118*t150 - t158*t124 - t162*Scalar(0.005688412658041938);
+  const Scalar t164 = t161*t110 - t159*t112;
+  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t114 + t105*t148) - t163*t108;
+  const Scalar t166 = t159*t99 + (t93*t146 - t158*t100);
   const Scalar t167 = t165*t96 + t163*t97;
-  qdd[0] = t167*Scalar(2.0746391955170105)
-      + (t160*(t99*Scalar(0.3206552079624437)) + t166*Scalar(1.0036331520102773) - t161*(t98*Scalar(0.013674742787221366)));
-  qdd[1] = t165;
-  qdd[2] = t163;
-  qdd[3] = t161;
-  qdd[4] = t160*Scalar(4.645242806841513);
-  qdd[5] = t159*Scalar(3333.3333333333335);
+  qdd[0] = t167*Scalar(115.25773308427836)
+      + (t166*Scalar(2.082176675080803) - t161*(t98*Scalar(2.0520969184855478)));
+  qdd[1] = t165*Scalar(55.55555555555556);
+  qdd[2] = t163*Scalar(55.55555555555556);
+  qdd[3] = t161*Scalar(150.06475444665548);
+  qdd[4] = t159*Scalar(9.497980841349303);
+  qdd[5] = t158*Scalar(3333.3333333333335);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 361 mul, 198 add, 6 div, 6 sin/cos, 0 sqrt.
+// 360 mul, 198 add, 6 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -2725,82 +2652,79 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = t6 + qd[5];
+  const Scalar t11 = t10*Scalar(2.8044197655505076);
   // Link 3, outward
-  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t12 = s2*(Scalar(6.4935064935064934)*x.q[2]);
   // Link 4, outward
-  const Scalar t12 = s2*s4;
-  const Scalar t13 = c4*s2;
-  const Scalar t14 = t11*c4 + c2*s4;
+  const Scalar t13 = s2*s4;
+  const Scalar t14 = c4*s2;
+  const Scalar t15 = t12*c4 + c2*s4;
   // Link 5, outward
-  const Scalar t15 = t12*c5 + c2*s5;
-  const Scalar t16 = c2*c5 - t12*s5;
-  const Scalar t17 = c2*c4 - t11*s4;
-  const Scalar t18 = t15*Scalar(19.54835681696189) - t17*Scalar(6.178840132402934);
-  const Scalar t19 = t14*c5 - s2*s5;
-  const Scalar t20 = t16*Scalar(0.003226754571552364) + t13*Scalar(3.1758238760412736) + t19;
+  const Scalar t16 = t13*c5 + c2*s5;
+  const Scalar t17 = c2*c5 - t13*s5;
+  const Scalar t18 = c2*c4 - t12*s4;
+  const Scalar t19 = t16*Scalar(30.053609853212713) - t18*Scalar(9.499338099020386);
+  const Scalar t20 = t15*c5 - s2*s5;
+  const Scalar t21 = t20*Scalar(0.314878922456657) + (t17*Scalar(0.0010160370025225005) + t14);
   // Link 5, inward
-  const Scalar t21 = t16*Scalar(2.8044197655505076) + t13;
+  const Scalar t22 = t17*Scalar(0.08596116618356492) + t14*Scalar(0.030652032637735575);
   // Link 4, inward
-  const Scalar t22 = c2*Scalar(0.10527049248864238) - t13*c5;
-  const Scalar t23 = t18*c5 + (t12*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452))
-      - t21*(s5*Scalar(0.019937600644122384));
-  const Scalar t24 = t20*Scalar(6.178840132402934) + c2;
-  const Scalar t25 = t18*s5 + t13;
-  const Scalar t26 = t25*Scalar(0.8169655688138608)
-      + (t21*(c5*Scalar(0.016288333251009042)) + (c2 - t14*Scalar(0.5313948814916942)));
+  const Scalar t23 = c2*Scalar(0.10527049248864238) - t14*c5;
+  const Scalar t24 = t19*c5 - s2 - t22*s5;
+  const Scalar t25 = t24*Scalar(0.6504495437466452) + t13*Scalar(1.2240417934037098);
+  const Scalar t26 = t21*Scalar(19.622908018727262) + c2;
+  const Scalar t27 = t19*s5 - t15 + t22*c5;
+  const Scalar t28 = t27*Scalar(0.5313948814916942) + (t14*Scalar(0.8169655688138608) + c2);
   // Link 3, inward
-  const Scalar t27 = t15*c4 + t22*s4;
-  const Scalar t28 = c2 - t27*Scalar(0.21605612316586043);
-  const Scalar t29 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
-  const Scalar t30 = s2*Scalar(13.189400484963349) - t11*Scalar(4.628427027880747) - t15*s4
-      + t22*c4;
-  const Scalar t31 = t23*c4 - t24*s4;
-  const Scalar t32 = t31*Scalar(0.012270661785424925) + c2;
+  const Scalar t29 = t16*c4 + t23*s4;
+  const Scalar t30 = c2 - t29*Scalar(0.21605612316586043);
+  const Scalar t31 = s2 - s5*Scalar(0.21605612316586043)*t14 - t13*Scalar(0.0227443344908569);
+  const Scalar t32 = t23*c4 - t16*s4;
+  const Scalar t33 = t32*Scalar(40.122338522096975)
+      + (s2*Scalar(529.1895911612095) - t12*Scalar(185.70331603745453));
   // Link 2, inward
-  const Scalar t33 = t23*s4
-      + (s2*Scalar(800.4195373538796) - t11*Scalar(81.49519703882626) - t30*(Scalar(40.122338522096975)*x.q[2]))
-      + t24*c4;
+  const Scalar t34 = t25*s4
+      + (t26*c4 + (s2*Scalar(800.4195373538796) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
   // Link 1, inward
-  const Scalar t34 = t26*Scalar(1.0945871333333332) + c2;
-  const Scalar t35 = t34*Scalar(0.03910259033806275) + t28;
-  const Scalar t36 = t33*Scalar(0.03496710038390923) + t29;
-  const Scalar t37 = t35*c2 + t36*s2;
+  const Scalar t35 = t28*Scalar(0.0428011922640478) + (t30 + c2*Scalar(0.03910259033806275));
+  const Scalar t36 = t34*Scalar(0.03496710038390923) + t31;
+  const Scalar t37 = t36*s2 + t35*c2;
   const Scalar t38 = t37*Scalar(0.31949443610961964) + Scalar(1);
   // Link 4, outward
   const Scalar t39 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t40 = c4*c5;
-  const Scalar t41 = c4*s5;
-  const Scalar t42 = t40*Scalar(0.4872187797876195) + c4*x.q[2];
-  const Scalar t43 = t39*c5 + s4*Scalar(0.4890768769103561) + t41*Scalar(0.0004969202040190641);
+  const Scalar t40 = c4*s5;
+  const Scalar t41 = c5 + Scalar(2.052466040894203)*x.q[2];
+  const Scalar t42 = c4*Scalar(980.4768971899714)*t41;
+  const Scalar t43 = t39*c5 + s4*Scalar(0.4890768769103561) + t40*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t44 = t41*Scalar(0.001393572842052454) + s4*Scalar(0.0004969202040190641);
+  const Scalar t44 = t40*Scalar(2.8044197655505076) + s4;
   // Link 4, inward
-  const Scalar t45 = t42*c5 + c4*Scalar(0.030507738045467636) + t44*s5;
-  const Scalar t46 = t1*qd[1];
-  const Scalar t47 = t0*qd[1];
+  const Scalar t45 = t44*s5 + t42*c5;
+  const Scalar t46 = t45*Scalar(0.016288333251009042) + c4;
+  const Scalar t47 = t1*qd[1];
+  const Scalar t48 = t0*qd[1];
   // Link 3, outward
-  const Scalar t48 = t46*Scalar(2);
-  const Scalar t49 = t48*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t49 = t47*Scalar(2);
+  const Scalar t50 = t49*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
   // Link 4, outward
-  const Scalar t50 = t3*qd[3] + t46*s4;
-  const Scalar t51 = t46*c4 - t2*qd[3];
+  const Scalar t51 = t3*qd[3] + t47*s4;
+  const Scalar t52 = t47*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t52 = t50*c5 - t47*s5 + t6*qd[4];
-  const Scalar t53 = t5*qd[4] + t47*c5 + t50*s5;
-  const Scalar t54 = t5*t6;
-  const Scalar t55 = t54 + t51;
+  const Scalar t53 = t51*c5 - t48*s5 + t6*qd[4];
+  const Scalar t54 = t5*qd[4] + t48*c5 + t51*s5;
+  const Scalar t55 = t5*t6;
+  const Scalar t56 = t55 + t52;
   // Link 5, inward
-  const Scalar t56 = t5*t7;
-  const Scalar t57 = t55 - t56*Scalar(3.7392263540673434) - t53*Scalar(2.8044197655505076);
+  const Scalar t57 = t5*t7;
+  const Scalar t58 = t56 - t57*Scalar(3.7392263540673434) - t54*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t58 = t55*c5 + t9*s5;
-  const Scalar t59 = t2*t3;
-  const Scalar t60 = t59 + t47;
-  const Scalar t61 = t58*Scalar(9.499338099020386) + t60;
+  const Scalar t59 = t56*c5 + t9*s5;
+  const Scalar t60 = t2*t3 + t48;
+  const Scalar t61 = t59*Scalar(9.499338099020386) + t60;
   const Scalar t62 = (t4*t4);
   const Scalar t63 = t6*t7;
-  const Scalar t64 = t52 + t63;
+  const Scalar t64 = t53 + t63;
   const Scalar t65 = t64*Scalar(9.499338099020386) + ((t2*t2) + t62);
   // Link 3, outward
   const Scalar t66 = t0*x.q[2];
@@ -2808,149 +2732,145 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t68 = (qd[1]*qd[1]);
   const Scalar t69 = c2*Scalar(9.81) - t68*x.q[2] - t66*t0;
   // Link 4, outward
-  const Scalar t70 = t49*c4 + t67*s4;
+  const Scalar t70 = t50*c4 + t67*s4;
   // Link 5, outward
-  const Scalar t71 = t67*c4 - t49*s4;
+  const Scalar t71 = t67*c4 - t50*s4;
   const Scalar t72 = t70*c5 + t69*s5;
   // Link 5, inward
-  const Scalar t73 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
-      - t63*Scalar(984.2161235440387) + t71*Scalar(2012.3955353637332)
-      - t52*Scalar(980.4768971899714);
-  const Scalar t74 = t51*Scalar(984.2161235440387) + t56 - t10*(t5*Scalar(2.8044197655505076))
-      + t54*Scalar(980.4768971899714) - t53 + t72*Scalar(2012.3955353637332);
+  const Scalar t73 = (t6*t6) - t8 - t63*Scalar(984.2161235440387) + t11*t7
+      + t71*Scalar(2012.3955353637332) - t53*Scalar(980.4768971899714);
+  const Scalar t74 = t11*t5 - t57 + t54;
+  const Scalar t75 = t72*Scalar(2.052466040894203) + (t52*Scalar(1.0038136812451002) + t55)
+      - t74*Scalar(0.0010199118437833482);
   // Link 4, inward
-  const Scalar t75 = (t3*t3) - t62;
-  const Scalar t76 = t3*t4;
-  const Scalar t77 = t50 + t76;
-  const Scalar t78 = t73*c5 + t57*s5;
-  const Scalar t79 = t78*Scalar(0.019937600644122384)
-      - (t77*Scalar(1.2240417934037098) + (t69*Scalar(4.2236983360171765) + t75));
-  const Scalar t80 = t60 - t74*Scalar(0.019937600644122384);
-  const Scalar t81 = t51 + t2*t4;
-  const Scalar t82 = t57*c5
-      + (t81*Scalar(50.15648662291772) - t60*Scalar(61.393635836745375) - t70*Scalar(211.84586908968535))
+  const Scalar t76 = t73*c5 + t58*s5;
+  const Scalar t77 = t51 + t3*t4;
+  const Scalar t78 = t76*Scalar(0.019937600644122384)
+      + (t62 - (t3*t3) - t69*Scalar(4.2236983360171765) - t77*Scalar(1.2240417934037098));
+  const Scalar t79 = t60 - t75*Scalar(19.54835681696189);
+  const Scalar t80 = t52 + t2*t4;
+  const Scalar t81 = t58*c5
+      + (t80*Scalar(50.15648662291772) - t60*Scalar(61.393635836745375) - t70*Scalar(211.84586908968535))
       - t73*s5;
   // Link 3, inward
-  const Scalar t83 = t0*t1;
-  const Scalar t84 = t83*Scalar(125.2905745300503) - t67*Scalar(285.49995587326805) - t61*s4
+  const Scalar t82 = t0*t1;
+  const Scalar t83 = t82*Scalar(125.2905745300503) - t67*Scalar(285.49995587326805) - t61*s4
       + t65*c4;
-  const Scalar t85 = t9*c5 - t55*s5;
-  const Scalar t86 = (t0*t0) + t68;
-  const Scalar t87 = t85*Scalar(9.499338099020386)
-      - (t69*Scalar(285.49995587326805) + t86*Scalar(125.2905745300503) + t77);
-  const Scalar t88 = t61*c4 + t65*s4;
-  const Scalar t89 = t88*Scalar(0.007981446359799037) + (t49*Scalar(2.278702583527481) - t48);
+  const Scalar t84 = t9*c5 - t56*s5;
+  const Scalar t85 = (t0*t0) + t68;
+  const Scalar t86 = t84*Scalar(9.499338099020386)
+      - (t69*Scalar(285.49995587326805) + t85*Scalar(125.2905745300503) + t77);
+  const Scalar t87 = t61*c4 + t65*s4;
+  const Scalar t88 = t87*Scalar(0.007981446359799037) + (t50*Scalar(2.278702583527481) - t49);
   // Link 2, inward
-  const Scalar t90 = t84*c2 - t87*s2;
-  const Scalar t91 = t47*Scalar(149.56905416269373) - t82;
-  const Scalar t92 = t79*s4 + t80*c4;
-  const Scalar t93 = t92*Scalar(0.0018896819149554385)
-      + (t49 - t46*Scalar(3.026485428806393) - t89*x.q[2]);
+  const Scalar t89 = t83*c2 - t86*s2;
+  const Scalar t90 = t48*Scalar(149.56905416269373) - t81;
+  const Scalar t91 = t88*x.q[2] - t50;
+  const Scalar t92 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
+      - t91*Scalar(529.1895911612095);
   // LDL^T factorisation of M
-  const Scalar t94 = Scalar(1)/t38;
-  const Scalar t95 = t28*x.q[2] - t32*Scalar(0.4388462132921175);
-  const Scalar t96 = t94*t95;
-  const Scalar t97 = t94*t29;
-  const Scalar t98 = t94*t26;
-  const Scalar t99 = t94*t20;
-  const Scalar t100 = t94*(t16*Scalar(2.0746391955170105));
-  const Scalar t101 = t96*t38;
+  const Scalar t93 = Scalar(1)/t38;
+  const Scalar t94 = t25*c4 - t26*s4;
+  const Scalar t95 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t94*Scalar(0.005384933459122021);
+  const Scalar t96 = t93*t95;
+  const Scalar t97 = t93*t31;
+  const Scalar t98 = t93*t28;
+  const Scalar t99 = t93*t21;
+  const Scalar t100 = t93*t17;
+  const Scalar t101 = t96*(t38*Scalar(9.6023161256317));
   const Scalar t102 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t103 = t45*c4 + (t43*s4 + t102*x.q[2]);
+  const Scalar t103 = t43*s4 + t102*x.q[2] - t101*t96;
   const Scalar t104 = t103*Scalar(11.959666666666667)
-      + (Scalar(239.14461125) - Scalar(315.4816666666667)*x.q[2])
-      - t101*(t96*Scalar(114.84050009051327));
+      + (t46*(c4*Scalar(0.3648623777777778)) + (Scalar(239.14461125) - Scalar(315.4816666666667)*x.q[2]));
   const Scalar t105 = Scalar(1)/t104;
-  const Scalar t106 = c4 - s4*Scalar(9.499338099020386)*s5 - t101*(t97*Scalar(91.21564741105105));
-  const Scalar t107 = t105*(t106*Scalar(1.259));
-  const Scalar t108 = s4*Scalar(0.02492377156553973) - t39*Scalar(0.10527049248864238) - t42*s5
-      + t44*c5 - t101*(t98*Scalar(0.06329254911569267));
-  const Scalar t109 = t105*(t108*Scalar(11.959666666666667));
-  const Scalar t110 = t43 - t101*(t99*Scalar(0.31949443610961964));
-  const Scalar t111 = t105*t110;
-  const Scalar t112 = t41 - t101*t100;
-  const Scalar t113 = t105*t112;
-  const Scalar t114 = t97*t38;
-  const Scalar t115 = t107*t104;
-  const Scalar t116 = Scalar(1) - t114*(t97*Scalar(0.31949443610961964))
-      - t107*Scalar(0.0027820710973724882)*t115;
-  const Scalar t117 = Scalar(1)/t116;
-  const Scalar t118 = t109*Scalar(1.3210776259036154)*t115 + t114*t98;
-  const Scalar t119 = t117*t118;
-  const Scalar t120 = t115*t111 + (t114*(t99*Scalar(0.31949443610961964)) + s5);
-  const Scalar t121 = t117*t120;
-  const Scalar t122 = t115*t113 + t114*t100;
-  const Scalar t123 = t117*(t122*Scalar(0.0027820710973724882));
-  const Scalar t124 = t98*t38;
-  const Scalar t125 = t109*t104;
-  const Scalar t126 = t119*t116;
-  const Scalar t127 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t124*(t98*Scalar(0.013077377047690597)) - t109*Scalar(2.621032433994977)*t125
-      - t119*Scalar(0.004178149205644789)*t126;
-  const Scalar t128 = Scalar(1)/t127;
-  const Scalar t129 = t126*t121 + t124*t99;
-  const Scalar t130 = c5 - t111*Scalar(2012.3955353637332)*t125 - t129*Scalar(4.23792466516676);
-  const Scalar t131 = t128*t130;
-  const Scalar t132 = c5 - t100*Scalar(0.006591383608663361)*t124 - t125*t113
-      - t123*Scalar(0.7569577899073124)*t126;
-  const Scalar t133 = t128*t132;
-  const Scalar t134 = t99*(t38*Scalar(2.136038983265633));
-  const Scalar t135 = t111*t104;
-  const Scalar t136 = t121*t116;
-  const Scalar t137 = t131*t127;
-  const Scalar t138 = Scalar(1) - t134*(t99*Scalar(0.010175699999664473))
-      - t111*Scalar(24.45355164247272)*t135 - t121*Scalar(0.06803151925262889)*t136
-      - t131*Scalar(1.582660086805128e-05)*t137;
-  const Scalar t139 = Scalar(1)/t138;
-  const Scalar t140 = t136*t123 + t135*t113;
-  const Scalar t141 = t137*t133 + (t140*Scalar(767.7873456515914) + t134*t100);
-  const Scalar t142 = t139*t141;
-  const Scalar t143 = Scalar(1) - (t100*t100)*(t38*Scalar(0.0001451288234858833))
-      - (t113*t113)*(t104*Scalar(0.016666666666666666))
-      - (t123*t123)*(t116*Scalar(5.9907407407407405))
-      - (t133*t133)*(t127*Scalar(0.043683873899916285))
-      - (t142*t142)*(t138*Scalar(6.913672365842577e-07));
-  const Scalar t144 = Scalar(1)/t143;
+  const Scalar t106 = t101*t97 + s4*s5;
+  const Scalar t107 = c4 - t106*Scalar(9.499338099020386);
+  const Scalar t108 = t105*(t107*Scalar(1.259));
+  const Scalar t109 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
+      + t44*c5 - t101*(t98*Scalar(13.264470945943842));
+  const Scalar t110 = t105*(t109*Scalar(0.007851164330745185));
+  const Scalar t111 = t43 - t101*(t99*Scalar(0.10566805395531825));
+  const Scalar t112 = t105*t111;
+  const Scalar t113 = t40 - t100*Scalar(0.21605612316586043)*t101;
+  const Scalar t114 = t105*t113;
+  const Scalar t115 = t97*t38;
+  const Scalar t116 = t108*t104;
+  const Scalar t117 = Scalar(1) - t115*(t97*Scalar(0.31949443610961964))
+      - t108*Scalar(0.0027820710973724882)*t116;
+  const Scalar t118 = Scalar(1)/t117;
+  const Scalar t119 = t116*t110 + t115*t98;
+  const Scalar t120 = t118*t119;
+  const Scalar t121 = t116*t112 + (t115*(t99*Scalar(1.0146580584592733)) + s5);
+  const Scalar t122 = t118*t121;
+  const Scalar t123 = t114*Scalar(0.4820115238162147)*t116 + t115*t100;
+  const Scalar t124 = t118*(t123*Scalar(0.005771793743323986));
+  const Scalar t125 = t98*t38;
+  const Scalar t126 = t110*t104;
+  const Scalar t127 = t120*t117;
+  const Scalar t128 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
+      - t125*(t98*Scalar(0.013077377047690597)) - t110*Scalar(1.5018125200289882)*t126
+      - t120*Scalar(0.004178149205644789)*t127;
+  const Scalar t129 = Scalar(1)/t128;
+  const Scalar t130 = c5 - t125*(t99*Scalar(13.458902336500817))
+      - t112*Scalar(1523.2984768682743)*t126 - t122*Scalar(4.23792466516676)*t127;
+  const Scalar t131 = t129*(t130*Scalar(0.07105454086746249));
+  const Scalar t132 = t127*t124 + t126*t114;
+  const Scalar t133 = c5 - t100*Scalar(0.013674742787221366)*t125 - t132*Scalar(0.7569577899073124);
+  const Scalar t134 = t129*t133;
+  const Scalar t135 = t99*t38;
+  const Scalar t136 = t112*t104;
+  const Scalar t137 = t122*t117;
+  const Scalar t138 = t131*t128;
+  const Scalar t139 = Scalar(1) - t135*(t99*Scalar(0.2192230864497095))
+      - t112*Scalar(24.45355164247272)*t136 - t122*Scalar(0.06803151925262889)*t137
+      - t131*Scalar(0.0031347576793940134)*t138;
+  const Scalar t140 = Scalar(1)/t139;
+  const Scalar t141 = t137*t124 + t136*t114;
+  const Scalar t142 = t138*t134 + (t141*Scalar(54.55477732912155) + t135*t100);
+  const Scalar t143 = t140*t142;
+  const Scalar t144 = Scalar(1) - (t100*t100)*(t38*Scalar(0.0006246530025242409))
+      - (t114*t114)*(t104*Scalar(0.016666666666666666))
+      - (t124*t124)*(t117*Scalar(5.9907407407407405))
+      - (t134*t134)*(t128*Scalar(0.043683873899916285))
+      - (t143*t143)*(t139*Scalar(0.00013693835917344229));
+  const Scalar t145 = Scalar(1)/t144;
   // Solve L D L^T qdd = tau - h
-  const Scalar t145 = t93*(s2*Scalar(26542.2906500645)) + (t90*Scalar(32.62426383981154) + t91*c2);
-  const Scalar t146 = t145*Scalar(0.00022193245330123668) + Scalar(2.0746391955170105)*tau[0];
-  const Scalar t147 = t79*c4 - t80*s4;
-  const Scalar t148 = t84*x.q[2] + (t67*Scalar(125.2905745300503) - t83*Scalar(189.2420352351955))
-      - t147*Scalar(0.23675933280381256);
-  const Scalar t149 = t96*t146 + (tau[1] - t148*Scalar(0.022662));
-  const Scalar t150 = t97*t146 + (t87*Scalar(0.022662) + tau[2]) - t107*t149;
-  const Scalar t151 = t109*t149 + tau[3];
-  const Scalar t152 = t151*Scalar(145.61291299972095)
-      - (t98*(t146*Scalar(0.9597905679560848)) + t82*Scalar(0.015576795755232149))
-      - t119*(t150*Scalar(0.30664774629246083));
-  const Scalar t153 = t131*t152 + t74;
-  const Scalar t154 = t121*t150 + t99*t146;
-  const Scalar t155 = t153*Scalar(0.000106974)
-      + (t154*Scalar(0.0332726429675425) + (tau[4] - t111*(t149*Scalar(11.959666666666667))));
-  const Scalar t156 = t53 - t133*t152;
-  const Scalar t157 = t113*t149 - t123*t150;
-  const Scalar t158 = t156*Scalar(0.0003)
-      + (t157*Scalar(0.016666666666666666) + (tau[5] - t100*(t146*Scalar(0.0001451288234858833))))
-      - t142*(t155*Scalar(4.438443229584183e-05));
-  const Scalar t159 = t144*t158;
-  const Scalar t160 = t139*(t155*Scalar(2.04466832764063))
-      - t159*(t142*Scalar(0.031849380926850177));
-  const Scalar t161 = t160*(t131*Scalar(0.07235799843563157))
-      + (t128*t152 - t159*(t133*Scalar(145.61291299972095)));
-  const Scalar t162 = t160*t121 + t117*t150;
-  const Scalar t163 = t162*Scalar(0.1545595054095827)
-      - (t161*(t119*Scalar(0.0021059103892320905)) + t159*(t123*Scalar(55.55555555555556)));
-  const Scalar t164 = t159*t113 + t105*t149 - t160*t111;
-  const Scalar t165 = t161*t109 + t164*Scalar(55.55555555555556) - t163*t107;
-  const Scalar t166 = t94*t146 - t159*t100;
+  const Scalar t146 = t92*(s2*Scalar(0.00536544))
+      + (t89*Scalar(0.003489948) + (t90*(c2*Scalar(0.000106974)) + tau[0]));
+  const Scalar t147 = t78*c4 - t79*s4;
+  const Scalar t148 = t96*(t146*Scalar(2.0746391955170105))
+      + (t147*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t67*Scalar(2.839335) - t83*(Scalar(0.022662)*x.q[2])));
+  const Scalar t149 = tau[2] - t108*t148;
+  const Scalar t150 = t149*Scalar(0.0027820710973724882)
+      + (t97*(t146*Scalar(0.005771793743323986)) + t86*Scalar(6.304729520865533e-05));
+  const Scalar t151 = t110*t148 - t120*t150;
+  const Scalar t152 = t151*Scalar(0.7569577899073124)
+      + (tau[3] - t81*Scalar(0.000106974) - t98*(t146*Scalar(0.013674742787221366)));
+  const Scalar t153 = t131*t152 + t99*t146;
+  const Scalar t154 = t112*t148 - t122*t150;
+  const Scalar t155 = t153*Scalar(0.2192230864497095)
+      + (t75*Scalar(0.1048855356) + tau[4] - t154*Scalar(11.959666666666667));
+  const Scalar t156 = t143*t155 + t100*t146;
+  const Scalar t157 = t114*(t148*Scalar(0.016666666666666666)) + (t54*Scalar(0.0003) + tau[5])
+      - t124*(t150*Scalar(5.9907407407407405)) - t134*(t152*Scalar(0.043683873899916285))
+      - t156*Scalar(0.0006246530025242409);
+  const Scalar t158 = t145*t157;
+  const Scalar t159 = t140*t155 - t158*(t143*Scalar(0.2192230864497095));
+  const Scalar t160 = t129*t152 - t158*t134;
+  const Scalar t161 = t159*(t131*Scalar(0.01387518796641198)) + t160*Scalar(0.9703338637820044);
+  const Scalar t162 = t161*t120 - t159*t122;
+  const Scalar t163 = t118*t150 - t158*t124 - t162*Scalar(0.005688412658041938);
+  const Scalar t164 = t161*t110 - t159*t112;
+  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t114 + t105*t148) - t163*t108;
+  const Scalar t166 = t159*t99 + (t93*t146 - t158*t100);
   const Scalar t167 = t165*t96 + t163*t97;
-  qdd[0] = t167*Scalar(2.0746391955170105)
-      + (t160*(t99*Scalar(0.3206552079624437)) + t166*Scalar(1.0036331520102773) - t161*(t98*Scalar(0.013674742787221366)));
-  qdd[1] = t165;
-  qdd[2] = t163;
-  qdd[3] = t161;
-  qdd[4] = t160*Scalar(4.645242806841513);
-  qdd[5] = t159*Scalar(3333.3333333333335);
+  qdd[0] = t167*Scalar(115.25773308427836)
+      + (t166*Scalar(2.082176675080803) - t161*(t98*Scalar(2.0520969184855478)));
+  qdd[1] = t165*Scalar(55.55555555555556);
+  qdd[2] = t163*Scalar(55.55555555555556);
+  qdd[3] = t161*Scalar(150.06475444665548);
+  qdd[4] = t159*Scalar(9.497980841349303);
+  qdd[5] = t158*Scalar(3333.3333333333335);
 }
 
 }  // namespace stanford_arm

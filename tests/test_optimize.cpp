@@ -89,3 +89,36 @@ TEST_CASE("optimize: a sum whose terms all share one coefficient costs one multi
   require_same_values(p, q);
   CHECK(total(q) <= 7);
 }
+
+TEST_CASE("optimize: a named sum goes back into users that absorb its terms") {
+  const GiNaC::symbol t0("t0");
+  // t0 = 40 s + a is used twice, and both users already have an a term (and s merges into one
+  // new term): x - a/5 + t0/2 = x + (3/10) a + 20 s, y + 2 a + 3 t0 = y + 5 a + 120 s. Best: no
+  // t0 and two sums of three terms (2 mul, 2 add each) = 8 operations; with t0 named, 10.
+  const auto p = program({{t0, 40 * s + a}},
+                         {x - a / 5 + t0 / 2, y + 2 * a + 3 * t0, t0 * t0 * b});
+  const auto q = symdyn::optimize(p, "t", {{c, s}});
+  require_same_values(p, q);
+  // The third output needs t0 (a square): it stays named there, so only the first two count.
+  symdyn::Program first_two = p;
+  first_two.outputs.pop_back();
+  const auto q2 = symdyn::optimize(first_two, "t", {{c, s}});
+  require_same_values(first_two, q2);
+  CHECK(total(q2) <= 8);
+  CHECK(total(q) <= total(symdyn::optimize(p)));
+}
+
+TEST_CASE("optimize: cos^2 + sin^2 = 1 between named squares lets a named sum take two terms") {
+  const GiNaC::symbol t0("t0"), t1("t1");
+  // t0 = c x, t1 = s x; (c x)^2, (s x)^2 and x^2 each occur twice, so they are named, and so is
+  // Q = (c x)^2 + y^2 (a factor of two products). 3 x^2 + y^2 - (s x)^2 is 2 x^2 + (c x)^2 +
+  // y^2 = 2 x^2 + Q: 2 operations instead of 4.
+  const auto p = program({{t0, c * x}, {t1, s * x}},
+                         {(t0 * t0 + y * y) * a, (t0 * t0 + y * y) * b,
+                          3 * x * x + y * y - t1 * t1, t1 * t1 * a + x * x * b});
+  const auto q = symdyn::optimize(p, "t", {{c, s}});
+  require_same_values(p, q);
+  const auto out = symdyn::count_ops(q.outputs[2]);
+  CHECK(out.mul + out.add <= 2);
+  CHECK(total(q) <= 14);
+}

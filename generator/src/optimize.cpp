@@ -142,6 +142,18 @@ class Optimizer {
     rescale();
     group_coefficients();
     eliminate_aliases();
+    // Twice: what the second round inlines was only exposed by the first's rewrites.
+    for (int round = 0; round < 2; ++round) {
+      if (round > 0) {
+        group_coefficients();
+        rescale();
+        group_coefficients();
+        eliminate_aliases();
+      }
+      inline_absorbed();
+      common_pairs();
+      trig_relations();
+    }
     return emit(prefix);
   }
 
@@ -815,6 +827,200 @@ class Optimizer {
         }
       }
     });
+  }
+
+  // The atoms the outputs reach (what emit() keeps).
+  std::vector<char> live_atoms() const {
+    std::vector<char> live(atoms_.size(), 0);
+    std::function<void(int)> mark = [&](int a) {
+      if (live[a]) return;
+      live[a] = 1;
+      if (atoms_[a].kind == Atom::Kind::Recip) mark(atoms_[a].base);
+      else if (atoms_[a].kind == Atom::Kind::Sum)
+        for (const auto& [m, k] : atoms_[a].poly)
+          for (int id : m) mark(id);
+    };
+    for (const Poly& o : outputs_)
+      for (const auto& [m, k] : o)
+        for (int id : m) mark(id);
+    return live;
+  }
+
+  // ---- 4d'. a named sum used only as a term k * atom of other sums goes back into all of them
+  // where the users together grow by no more than its own cost: with t8 = 40.3 s2 + t6 used in
+  // t19 = t18 - 0.22 t6 + 0.56 t8 and in an output that also has t6, both users keep their
+  // length once t8's terms merge with theirs, and t8's own two operations go. ----
+  void inline_absorbed() {
+    for (bool changed = true; changed;) {
+      changed = false;
+      const std::vector<char> live = live_atoms();
+      const size_t n = atoms_.size();
+      std::vector<std::vector<Poly*>> users(n);
+      std::vector<char> eligible(n, 1);
+      for (const auto& at : atoms_)
+        if (at.kind == Atom::Kind::Recip) eligible[at.base] = 0;  // 1/a needs a
+      std::vector<Poly*> polys;
+      for (size_t a = 0; a < n; ++a)
+        if (live[a] && atoms_[a].kind == Atom::Kind::Sum) polys.push_back(&atoms_[a].poly);
+      for (auto& o : outputs_) polys.push_back(&o);
+      for (Poly* p : polys)
+        for (const auto& [m, k] : *p) {
+          if (m.size() != 1) {
+            for (int id : m) eligible[id] = 0;  // inside a product: it would distribute
+            continue;
+          }
+          users[m[0]].push_back(p);
+        }
+      auto drop = [](std::vector<Poly*>& v, const Poly* p) {
+        v.erase(std::remove(v.begin(), v.end(), p), v.end());
+      };
+      // One sweep; the user lists follow each inlining, so later atoms see the sums as they are.
+      for (size_t a = 0; a < n; ++a) {
+        if (!live[a] || !eligible[a] || atoms_[a].kind != Atom::Kind::Sum || users[a].empty())
+          continue;
+        const int id = static_cast<int>(a);
+        // An earlier inlining may have cancelled the term in a user.
+        users[a].erase(std::remove_if(users[a].begin(), users[a].end(),
+                                      [&](const Poly* p) { return !p->count(Mono{id}); }),
+                       users[a].end());
+        if (users[a].empty()) continue;
+        int delta = -cost(atoms_[a].poly);
+        for (const Poly* p : users[a]) delta += cost(inlined(*p, id)) - cost(*p);
+        // Equal cost is taken too: the user is then one sum, where a later atom's terms may
+        // merge (t95 = t89 - k t91 with t89 and t91 sharing three terms).
+        if (delta > 0) continue;
+        const Poly own = atoms_[a].poly;
+        for (const auto& [m, k] : own)
+          if (m.size() == 1) drop(users[m[0]], &atoms_[a].poly);
+        for (Poly* p : users[a]) {
+          *p = inlined(*p, id);
+          for (const auto& [m, k] : own)
+            if (m.size() == 1 && std::find(users[m[0]].begin(), users[m[0]].end(), p) ==
+                                     users[m[0]].end())
+              users[m[0]].push_back(p);
+        }
+        users[a].clear();
+        atoms_[a].poly.clear();  // dead now
+        changed = true;
+      }
+    }
+  }
+
+  // ---- 4d''. cos^2 + sin^2 = 1 between named squares: with t14 = (c2 qd0)^2, t84 = (s2 qd0)^2
+  // and t8 = qd0^2, a t84 + b t8 + ... is also (a + b) t8 - a t14 + ...; either form may let a
+  // named two-term sum take two of its terms (t14 + t15 is t16). Each sum takes the form, among
+  // those with one of the three coefficients zero, that is cheapest after that. ----
+  void trig_relations() {
+    if (trig_.empty()) return;
+    const std::vector<char> live = live_atoms();
+    const size_t n = atoms_.size();
+    // Every value a monomial of p can take without new multiplications, by its expansion over
+    // the inputs: a named single-term sum, else a monomial already written somewhere. Also the
+    // named two-term sums, for absorb().
+    std::map<Mono, std::pair<Mono, numeric>> reps;
+    std::vector<int> pairs;
+    for (size_t a = 0; a < n; ++a) {
+      if (!live[a] || atoms_[a].kind != Atom::Kind::Sum) continue;
+      const Poly& q = atoms_[a].poly;
+      if (q.size() == 2 && !q.begin()->first.empty() && !std::next(q.begin())->first.empty())
+        pairs.push_back(static_cast<int>(a));
+      if (q.size() != 1 || q.begin()->first.empty()) continue;
+      numeric k = 1;
+      const Mono e = expand_monomials(Mono{static_cast<int>(a)}, k);
+      reps.emplace(e, std::make_pair(Mono{static_cast<int>(a)}, k));
+    }
+    for (size_t a = 0; a < n; ++a)
+      if (live[a] && atoms_[a].kind == Atom::Kind::Sum)
+        for (const auto& [m, k0] : atoms_[a].poly) {
+          if (m.empty()) continue;
+          numeric k = 1;
+          reps.emplace(expand_monomials(m, k), std::make_pair(m, k));
+        }
+    for (const Poly& o : outputs_)
+      for (const auto& [m, k0] : o) {
+        if (m.empty()) continue;
+        numeric k = 1;
+        reps.emplace(expand_monomials(m, k), std::make_pair(m, k));
+      }
+    auto absorb = [&](Poly p, int self) {
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (int q : pairs) {
+          const Poly& qp = atoms_[q].poly;
+          if (q == self || qp.size() != 2) continue;  // (it may have changed in this sweep)
+          const auto& [x, ax] = *qp.begin();
+          const auto& [y, ay] = *std::next(qp.begin());
+          auto ix = p.find(x), iy = p.find(y);
+          if (ix == p.end() || iy == p.end() || ix->second * ay != iy->second * ax) continue;
+          const numeric k = ix->second / ax;
+          p.erase(x);
+          p.erase(y);
+          add_into(p, Mono{q}, k);
+          changed = true;
+          break;
+        }
+      }
+      return p;
+    };
+    // Values are what stay fixed here (every rewrite keeps each sum's value), so a
+    // representation found above stays valid while the sums change.
+    auto rewrite = [&](Poly& p, const std::string&, int self) {
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& [m, k] : p) {
+          if (m.empty()) continue;
+          numeric unused = 1;
+          const Mono e = expand_monomials(m, unused);
+          for (const auto& [c, s] : trig_) {
+            int first = -1;
+            for (int id : {c, s})
+              if (std::count(e.begin(), e.end(), id) >= 2) first = id;
+            if (first < 0) continue;
+            Mono base = e;
+            base.erase(std::find(base.begin(), base.end(), first));
+            base.erase(std::find(base.begin(), base.end(), first));
+            const int second = first == c ? s : c;
+            // m c^2, m s^2 and m as written, and their coefficients in p (per expanded unit).
+            const Mono forms[3] = {e, mono_mul(base, Mono{second, second}), base};
+            Mono rep[3];
+            numeric scale[3], coef[3];
+            bool all = !base.empty();
+            for (int r = 0; r < 3 && all; ++r) {
+              auto f = reps.find(forms[r]);
+              if (f == reps.end()) {
+                all = false;
+                break;
+              }
+              rep[r] = f->second.first;
+              scale[r] = f->second.second;
+              auto t = p.find(rep[r]);
+              coef[r] = t == p.end() ? numeric(0) : t->second * scale[r];
+            }
+            if (!all) continue;
+            // x c^2 + y s^2 + z: (x - l) c^2 + (y - l) s^2 + (z + l) for any l.
+            Poly best = absorb(p, self);
+            int best_cost = cost(best);
+            const numeric ls[3] = {coef[0], coef[1], -coef[2]};
+            for (const numeric& l : ls) {
+              Poly q = p;
+              for (int r = 0; r < 3; ++r) q.erase(rep[r]);
+              const numeric nc[3] = {coef[0] - l, coef[1] - l, coef[2] + l};
+              for (int r = 0; r < 3; ++r)
+                if (!nc[r].is_zero()) add_into(q, rep[r], nc[r] / scale[r]);
+              q = absorb(q, self);
+              if (cost(q) < best_cost) best_cost = cost(q), best = std::move(q);
+            }
+            if (best_cost < cost(p)) {
+              p = std::move(best);
+              changed = true;
+            }
+            break;
+          }
+          if (changed) break;
+        }
+      }
+    };
+    for_each_sum(rewrite);
   }
 
   // ---- 4e. common partial sums: k a + k r b in several sums -> one named (a + r b) ----

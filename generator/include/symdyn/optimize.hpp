@@ -18,7 +18,12 @@
 //     coefficients share one multiplication, k (a + b - c);
 //  7. cancellations behind a name are undone, pairs of terms recurring in several sums named,
 //     single-use sums folded back where their user then factors better;
-//  8. dead code goes; the order follows the original statements so "Link i" comments stay.
+//  8. at the end, twice: a named sum used only as a term of other sums goes back into all of
+//     them where that costs no more there than its own operations (t8 = 40.3 s2 + t6 into two
+//     sums that have t6 already), products shared again, and cos^2 + sin^2 = 1 applied between
+//     named squares (3 qd0^2 - (s2 qd0)^2 + qd1^2 = 2 qd0^2 + (c2 qd0)^2 + qd1^2) where a named
+//     two-term sum then takes two of the terms;
+//  9. dead code goes; the order follows the original statements so "Link i" comments stay.
 // It is run four ways (products with 2- or 3-term sums distributed, two scores for the scales)
 // and the cheapest program is kept.
 // All decisions depend only on the program's order and names, never on GiNaC's hash order, so
