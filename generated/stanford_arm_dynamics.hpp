@@ -7,14 +7,14 @@
 // Joint variables q[0..5] are Craig's q_1..q_6; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      128 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt
-//   mass_matrix:           97 mul, 53 add, 0 div, 6 sin/cos, 0 sqrt
+//   inverse_dynamics:      127 mul, 93 add, 0 div, 6 sin/cos, 0 sqrt
+//   mass_matrix:           97 mul, 52 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               22 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  116 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_matrix:       726 mul, 557 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_coriolis:        567 mul, 456 add, 0 div, 6 sin/cos, 0 sqrt
+//   coriolis_matrix:       726 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_coriolis:        567 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_centrifugal:     158 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics:      360 mul, 198 add, 6 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics:      359 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -175,7 +175,7 @@ template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// From a precomputed State (see make_state): 128 mul, 94 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 127 mul, 93 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   const Scalar c2 = x.c[1];
@@ -265,18 +265,17 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
   const Scalar t62 = t45*c4 + t48*s4;
   const Scalar t63 = t62*Scalar(4.2236983360171765)
       + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Scalar t64 = t51*c4 - t10*Scalar(81.49519703882626) - t52*s4;
   // Link 2, inward
-  const Scalar t64 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(800.4195373538796) + t2*Scalar(801.1650493715333)))
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
       + t52*c4 - t63*x.q[2];
-  const Scalar t65 = t58 + (t19*Scalar(4.584595529790128) - t7*Scalar(1.7192233236712982)) - t55;
-  const Scalar t66 = t61 - t64*Scalar(1.5373982649598217);
-  const Scalar t67 = t65*c2 - t66*s2;
-  const Scalar t68 = t51*c4 - t52*s4;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - t67*Scalar(0.003489948);
-  tau[1] = t58*(Scalar(0.022662)*x.q[2])
-      + (t10*Scalar(0.43725759) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025)))
-      - t68*Scalar(0.00536544);
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Scalar t68 = t66*c2 - t67*s2;
+  tau[0] = Scalar(0.4862666421)*qdd[0] - t68*Scalar(0.003489948);
+  tau[1] = t58*(Scalar(0.022662)*x.q[2]) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025))
+      - t64*Scalar(0.00536544);
   tau[2] = -t61*Scalar(0.022662);
   tau[3] = t55*Scalar(0.003489948);
   tau[4] = -t42*Scalar(0.1048855356);
@@ -284,7 +283,7 @@ void inverse_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* qd
 }
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
-// 128 mul, 94 add, 0 div, 6 sin/cos, 0 sqrt.
+// 127 mul, 93 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau) {
   State<Scalar> x;
@@ -382,18 +381,17 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   const Scalar t62 = t45*c4 + t48*s4;
   const Scalar t63 = t62*Scalar(4.2236983360171765)
       + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Scalar t64 = t51*c4 - t10*Scalar(81.49519703882626) - t52*s4;
   // Link 2, inward
-  const Scalar t64 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(800.4195373538796) + t2*Scalar(801.1650493715333)))
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
       + t52*c4 - t63*x.q[2];
-  const Scalar t65 = t58 + (t19*Scalar(4.584595529790128) - t7*Scalar(1.7192233236712982)) - t55;
-  const Scalar t66 = t61 - t64*Scalar(1.5373982649598217);
-  const Scalar t67 = t65*c2 - t66*s2;
-  const Scalar t68 = t51*c4 - t52*s4;
-  tau[0] = Scalar(0.4802666421)*qdd[0] - t67*Scalar(0.003489948);
-  tau[1] = t58*(Scalar(0.022662)*x.q[2])
-      + (t10*Scalar(0.43725759) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025)))
-      - t68*Scalar(0.00536544);
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Scalar t68 = t66*c2 - t67*s2;
+  tau[0] = Scalar(0.4862666421)*qdd[0] - t68*Scalar(0.003489948);
+  tau[1] = t58*(Scalar(0.022662)*x.q[2]) + (Scalar(4.3046030025)*qdd[1] - t56*Scalar(4.2886030025))
+      - t64*Scalar(0.00536544);
   tau[2] = -t61*Scalar(0.022662);
   tau[3] = t55*Scalar(0.003489948);
   tau[4] = -t42*Scalar(0.1048855356);
@@ -401,7 +399,7 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 97 mul, 53 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 97 mul, 52 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -420,66 +418,63 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar t4 = t1*c5 + c2*s5;
   const Scalar t5 = c2*c5 - t1*s5;
   const Scalar t6 = c2*c4 - t0*s4;
-  const Scalar t7 = t4*Scalar(30.053609853212713) - t6*Scalar(9.499338099020386);
+  const Scalar t7 = t4*Scalar(19.54835681696189) - t6*Scalar(6.178840132402934);
   const Scalar t8 = t3*c5 - s2*s5;
   const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
   // Link 5, inward
-  const Scalar t10 = t5*Scalar(0.08596116618356492) + t2*Scalar(0.030652032637735575);
+  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
   // Link 4, inward
   const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
-  const Scalar t12 = t7*c5 - (t10*s5 + s2);
-  const Scalar t13 = t12*Scalar(0.6504495437466452) + t1*Scalar(1.2240417934037098);
-  const Scalar t14 = t9*Scalar(19.622908018727262) + c2;
-  const Scalar t15 = t10*c5 - t3 + t7*s5;
-  const Scalar t16 = t15*Scalar(0.5313948814916942) + (t2*Scalar(0.8169655688138608) + c2);
+  const Scalar t12 = t1*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452)
+      - t10*(s5*Scalar(0.019937600644122384)) + t7*c5;
+  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
+  const Scalar t14 = t7*s5 + t2;
+  const Scalar t15 = t14*Scalar(0.00536544)
+      + (t10*(c5*Scalar(0.000106974)) + (c2*Scalar(0.0065675228) - t3*Scalar(0.003489948)));
   // Link 3, inward
-  const Scalar t17 = t11*s4 + t4*c4;
-  const Scalar t18 = c2 - t17*Scalar(0.21605612316586043);
-  const Scalar t19 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
-  const Scalar t20 = t11*c4 - t4*s4;
-  const Scalar t21 = t20*Scalar(40.122338522096975)
-      + (s2*Scalar(529.1895911612095) - t0*Scalar(185.70331603745453));
+  const Scalar t16 = t11*s4 + t4*c4;
+  const Scalar t17 = c2 - t16*Scalar(0.21605612316586043);
+  const Scalar t18 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
+  const Scalar t19 = t11*c4 + (s2*Scalar(13.189400484963349) - t0*Scalar(4.628427027880747))
+      - t4*s4;
   // Link 2, inward
-  const Scalar t22 = t13*s4
-      + (t14*c4 + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t21*x.q[2]));
+  const Scalar t20 = t12*s4
+      + (s2*Scalar(799.301269327399) - t0*Scalar(81.49519703882626) - t19*(Scalar(40.122338522096975)*x.q[2]))
+      + t13*c4;
   // Link 4, outward
-  const Scalar t23 = s4*x.q[2];
+  const Scalar t21 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t24 = c4*s5;
-  const Scalar t25 = c5 + Scalar(2.052466040894203)*x.q[2];
-  const Scalar t26 = c4*Scalar(980.4768971899714)*t25;
-  const Scalar t27 = t23*c5 + s4*Scalar(0.4890768769103561) + t24*Scalar(0.0004969202040190641);
+  const Scalar t22 = c4*Scalar(0.0004969202040190641)*s5;
+  const Scalar t23 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
+  const Scalar t24 = t21*c5 + s4*Scalar(0.4890768769103561) + t22;
   // Link 5, inward
-  const Scalar t28 = t24*Scalar(2.8044197655505076) + s4;
+  const Scalar t25 = t22*Scalar(2.8044197655505076) + s4*Scalar(0.0004969202040190641);
   // Link 4, inward
-  const Scalar t29 = t28*s5 + t26*c5;
-  const Scalar t30 = t29*Scalar(0.016288333251009042) + c4;
-  const Scalar t31 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t26 = t23*c5 + c4*Scalar(0.030507738045467636) + t25*s5;
+  const Scalar t27 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t28 = t15 + t17*Scalar(0.15344252);
+  const Scalar t29 = t20*Scalar(0.03496710038390923) + t18;
   // Link 3, inward
-  const Scalar t32 = t13*c4 - t14*s4;
-  const Scalar t33 = t28*c5 - t26*s5;
-  const Scalar t34 = t16*Scalar(0.0428011922640478) + (t18 + c2*Scalar(0.03910259033806275));
-  const Scalar t35 = t22*Scalar(0.03496710038390923) + t19;
-  const Scalar t36 = t35*s2 + t34*c2;
-  const Scalar t37 = t27*s4 + t31*x.q[2];
-  M[0] = t36*Scalar(0.15344252) + Scalar(0.4802666421);
-  M[6] = t32*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t18*(Scalar(0.99638)*x.q[2]));
-  M[7] = t30*(c4*Scalar(0.0065675228))
-      + (t37*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]));
-  M[12] = -t19*Scalar(0.99638);
+  const Scalar t30 = t12*c4 - t13*s4;
+  const Scalar t31 = t26*c4 + (t24*s4 + t27*x.q[2]);
+  const Scalar t32 = t25*c5 - t23*s5;
+  M[0] = t29*(s2*Scalar(0.15344252)) + (t28*c2 + Scalar(0.4862666421));
+  M[6] = t30*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t17*(Scalar(0.99638)*x.q[2]));
+  M[7] = t31*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]);
+  M[12] = -t18*Scalar(0.99638);
   M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
   M[14] = Scalar(6.47);
-  M[18] = t16*Scalar(0.0065675228);
-  M[19] = t23*Scalar(0.022662) - s4*Scalar(0.00536544) - t33*Scalar(0.000106974);
+  M[18] = t15;
+  M[19] = t21*Scalar(0.022662) - s4*Scalar(0.00536544) - t32*Scalar(0.215274);
   M[20] = Scalar(0);
   M[21] = (s5*s5)*Scalar(0.1045855356) + Scalar(0.0068675228);
   M[24] = -t9*Scalar(0.1052855356);
-  M[25] = t27*Scalar(0.215274);
+  M[25] = t24*Scalar(0.215274);
   M[26] = -s5*Scalar(0.215274);
   M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
   M[30] = t5*Scalar(0.0003);
-  M[31] = -t24*Scalar(0.0003);
+  M[31] = -t22*Scalar(0.6037186606091199);
   M[32] = Scalar(0);
   M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
@@ -502,7 +497,7 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
 }
 
 // M(q), the joint-space mass matrix (row-major, symmetric).
-// 97 mul, 53 add, 0 div, 6 sin/cos, 0 sqrt.
+// 97 mul, 52 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -529,66 +524,63 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   const Scalar t4 = t1*c5 + c2*s5;
   const Scalar t5 = c2*c5 - t1*s5;
   const Scalar t6 = c2*c4 - t0*s4;
-  const Scalar t7 = t4*Scalar(30.053609853212713) - t6*Scalar(9.499338099020386);
+  const Scalar t7 = t4*Scalar(19.54835681696189) - t6*Scalar(6.178840132402934);
   const Scalar t8 = t3*c5 - s2*s5;
   const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
   // Link 5, inward
-  const Scalar t10 = t5*Scalar(0.08596116618356492) + t2*Scalar(0.030652032637735575);
+  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
   // Link 4, inward
   const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
-  const Scalar t12 = t7*c5 - (t10*s5 + s2);
-  const Scalar t13 = t12*Scalar(0.6504495437466452) + t1*Scalar(1.2240417934037098);
-  const Scalar t14 = t9*Scalar(19.622908018727262) + c2;
-  const Scalar t15 = t10*c5 - t3 + t7*s5;
-  const Scalar t16 = t15*Scalar(0.5313948814916942) + (t2*Scalar(0.8169655688138608) + c2);
+  const Scalar t12 = t1*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452)
+      - t10*(s5*Scalar(0.019937600644122384)) + t7*c5;
+  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
+  const Scalar t14 = t7*s5 + t2;
+  const Scalar t15 = t14*Scalar(0.00536544)
+      + (t10*(c5*Scalar(0.000106974)) + (c2*Scalar(0.0065675228) - t3*Scalar(0.003489948)));
   // Link 3, inward
-  const Scalar t17 = t11*s4 + t4*c4;
-  const Scalar t18 = c2 - t17*Scalar(0.21605612316586043);
-  const Scalar t19 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
-  const Scalar t20 = t11*c4 - t4*s4;
-  const Scalar t21 = t20*Scalar(40.122338522096975)
-      + (s2*Scalar(529.1895911612095) - t0*Scalar(185.70331603745453));
+  const Scalar t16 = t11*s4 + t4*c4;
+  const Scalar t17 = c2 - t16*Scalar(0.21605612316586043);
+  const Scalar t18 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
+  const Scalar t19 = t11*c4 + (s2*Scalar(13.189400484963349) - t0*Scalar(4.628427027880747))
+      - t4*s4;
   // Link 2, inward
-  const Scalar t22 = t13*s4
-      + (t14*c4 + (s2*Scalar(800.4195373538796) - t0*Scalar(81.49519703882626) - t21*x.q[2]));
+  const Scalar t20 = t12*s4
+      + (s2*Scalar(799.301269327399) - t0*Scalar(81.49519703882626) - t19*(Scalar(40.122338522096975)*x.q[2]))
+      + t13*c4;
   // Link 4, outward
-  const Scalar t23 = s4*x.q[2];
+  const Scalar t21 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t24 = c4*s5;
-  const Scalar t25 = c5 + Scalar(2.052466040894203)*x.q[2];
-  const Scalar t26 = c4*Scalar(980.4768971899714)*t25;
-  const Scalar t27 = t23*c5 + s4*Scalar(0.4890768769103561) + t24*Scalar(0.0004969202040190641);
+  const Scalar t22 = c4*Scalar(0.0004969202040190641)*s5;
+  const Scalar t23 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
+  const Scalar t24 = t21*c5 + s4*Scalar(0.4890768769103561) + t22;
   // Link 5, inward
-  const Scalar t28 = t24*Scalar(2.8044197655505076) + s4;
+  const Scalar t25 = t22*Scalar(2.8044197655505076) + s4*Scalar(0.0004969202040190641);
   // Link 4, inward
-  const Scalar t29 = t28*s5 + t26*c5;
-  const Scalar t30 = t29*Scalar(0.016288333251009042) + c4;
-  const Scalar t31 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t26 = t23*c5 + c4*Scalar(0.030507738045467636) + t25*s5;
+  const Scalar t27 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t28 = t15 + t17*Scalar(0.15344252);
+  const Scalar t29 = t20*Scalar(0.03496710038390923) + t18;
   // Link 3, inward
-  const Scalar t32 = t13*c4 - t14*s4;
-  const Scalar t33 = t28*c5 - t26*s5;
-  const Scalar t34 = t16*Scalar(0.0428011922640478) + (t18 + c2*Scalar(0.03910259033806275));
-  const Scalar t35 = t22*Scalar(0.03496710038390923) + t19;
-  const Scalar t36 = t35*s2 + t34*c2;
-  const Scalar t37 = t27*s4 + t31*x.q[2];
-  M[0] = t36*Scalar(0.15344252) + Scalar(0.4802666421);
-  M[6] = t32*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t18*(Scalar(0.99638)*x.q[2]));
-  M[7] = t30*(c4*Scalar(0.0065675228))
-      + (t37*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]));
-  M[12] = -t19*Scalar(0.99638);
+  const Scalar t30 = t12*c4 - t13*s4;
+  const Scalar t31 = t26*c4 + (t24*s4 + t27*x.q[2]);
+  const Scalar t32 = t25*c5 - t23*s5;
+  M[0] = t29*(s2*Scalar(0.15344252)) + (t28*c2 + Scalar(0.4862666421));
+  M[6] = t30*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t17*(Scalar(0.99638)*x.q[2]));
+  M[7] = t31*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]);
+  M[12] = -t18*Scalar(0.99638);
   M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
   M[14] = Scalar(6.47);
-  M[18] = t16*Scalar(0.0065675228);
-  M[19] = t23*Scalar(0.022662) - s4*Scalar(0.00536544) - t33*Scalar(0.000106974);
+  M[18] = t15;
+  M[19] = t21*Scalar(0.022662) - s4*Scalar(0.00536544) - t32*Scalar(0.215274);
   M[20] = Scalar(0);
   M[21] = (s5*s5)*Scalar(0.1045855356) + Scalar(0.0068675228);
   M[24] = -t9*Scalar(0.1052855356);
-  M[25] = t27*Scalar(0.215274);
+  M[25] = t24*Scalar(0.215274);
   M[26] = -s5*Scalar(0.215274);
   M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
   M[30] = t5*Scalar(0.0003);
-  M[31] = -t24*Scalar(0.0003);
+  M[31] = -t22*Scalar(0.6037186606091199);
   M[32] = Scalar(0);
   M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
@@ -761,17 +753,16 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
       + (t19*Scalar(285.49995587326805) - t50*Scalar(125.2905745300503) - t42);
   const Scalar t52 = t37*c4 + t40*s4;
   const Scalar t53 = t52*Scalar(0.007981446359799037) + (t15*Scalar(2.278702583527481) - t14);
+  const Scalar t54 = t43*c4 - (t44*s4 + t17*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t54 = t53*x.q[2] - t15;
-  const Scalar t55 = t43*s4 + (t44*c4 - t12*Scalar(1601.584586725413))
-      - t54*Scalar(529.1895911612095);
-  const Scalar t56 = t13*Scalar(4.584595529790128) - t46*Scalar(0.030652032637735575) + t48;
-  const Scalar t57 = t51 - t55*Scalar(1.5373982649598217);
-  const Scalar t58 = t56*c2 - t57*s2;
-  const Scalar t59 = t43*c4 - t44*s4;
-  v[0] = -t58*Scalar(0.003489948);
-  v[1] = t48*(Scalar(0.022662)*x.q[2]) + (t17*Scalar(2.839335) - t47*Scalar(4.2886030025))
-      - t59*Scalar(0.00536544);
+  const Scalar t55 = t53*x.q[2] - t15;
+  const Scalar t56 = t43*s4 + (t44*c4 - t12*Scalar(1601.584586725413))
+      - t55*Scalar(529.1895911612095);
+  const Scalar t57 = t13*Scalar(4.584595529790128) - t46*Scalar(0.030652032637735575) + t48;
+  const Scalar t58 = t51 - t56*Scalar(1.5373982649598217);
+  const Scalar t59 = t57*c2 - t58*s2;
+  v[0] = -t59*Scalar(0.003489948);
+  v[1] = t48*(Scalar(0.022662)*x.q[2]) - t47*Scalar(4.2886030025) - t54*Scalar(0.00536544);
   v[2] = -t51*Scalar(0.022662);
   v[3] = t46*Scalar(0.000106974);
   v[4] = -t34*Scalar(0.1048855356);
@@ -867,17 +858,16 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
       + (t19*Scalar(285.49995587326805) - t50*Scalar(125.2905745300503) - t42);
   const Scalar t52 = t37*c4 + t40*s4;
   const Scalar t53 = t52*Scalar(0.007981446359799037) + (t15*Scalar(2.278702583527481) - t14);
+  const Scalar t54 = t43*c4 - (t44*s4 + t17*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t54 = t53*x.q[2] - t15;
-  const Scalar t55 = t43*s4 + (t44*c4 - t12*Scalar(1601.584586725413))
-      - t54*Scalar(529.1895911612095);
-  const Scalar t56 = t13*Scalar(4.584595529790128) - t46*Scalar(0.030652032637735575) + t48;
-  const Scalar t57 = t51 - t55*Scalar(1.5373982649598217);
-  const Scalar t58 = t56*c2 - t57*s2;
-  const Scalar t59 = t43*c4 - t44*s4;
-  v[0] = -t58*Scalar(0.003489948);
-  v[1] = t48*(Scalar(0.022662)*x.q[2]) + (t17*Scalar(2.839335) - t47*Scalar(4.2886030025))
-      - t59*Scalar(0.00536544);
+  const Scalar t55 = t53*x.q[2] - t15;
+  const Scalar t56 = t43*s4 + (t44*c4 - t12*Scalar(1601.584586725413))
+      - t55*Scalar(529.1895911612095);
+  const Scalar t57 = t13*Scalar(4.584595529790128) - t46*Scalar(0.030652032637735575) + t48;
+  const Scalar t58 = t51 - t56*Scalar(1.5373982649598217);
+  const Scalar t59 = t57*c2 - t58*s2;
+  v[0] = -t59*Scalar(0.003489948);
+  v[1] = t48*(Scalar(0.022662)*x.q[2]) - t47*Scalar(4.2886030025) - t54*Scalar(0.00536544);
   v[2] = -t51*Scalar(0.022662);
   v[3] = t46*Scalar(0.000106974);
   v[4] = -t34*Scalar(0.1048855356);
@@ -886,7 +876,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 726 mul, 557 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 726 mul, 556 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -910,582 +900,581 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t10 = c4*s5;
   // Link 2, outward
   const Scalar t11 = c2*s2;
-  const Scalar t12 = t11*Scalar(0.03716194245473211);
+  const Scalar t12 = t11*Scalar(19.921602248762042);
   // Link 3, outward
-  const Scalar t13 = t11*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t13 = t11*(Scalar(26542.2906500645)*x.q[2]);
   const Scalar t14 = (s2*s2);
   const Scalar t15 = t14*x.q[2];
   const Scalar t16 = t15*Scalar(211.84586908968535);
-  const Scalar t17 = t11*Scalar(13.189400484963349) - t13*Scalar(4.628427027880747);
+  const Scalar t17 = t11*Scalar(13.189400484963349) - t13*Scalar(0.0011323333527052443);
   const Scalar t18 = t14*Scalar(13.189400484963349) - t16*Scalar(0.14187069631997815);
-  const Scalar t19 = t11*Scalar(40015.358895619494) - t13*Scalar(4087.5127601099334);
   // Link 4, outward
-  const Scalar t20 = t13*s4;
-  const Scalar t21 = c4 - t20;
-  const Scalar t22 = t13*c4;
-  const Scalar t23 = t22 + s4;
-  const Scalar t24 = t23*Scalar(309.90891244601494);
-  const Scalar t25 = t0*t1;
-  const Scalar t26 = t25*Scalar(17.8848);
+  const Scalar t19 = t13*(s4*Scalar(0.0002446475543168959));
+  const Scalar t20 = c4 - t19;
+  const Scalar t21 = t13*(c4*Scalar(0.0002446475543168959));
+  const Scalar t22 = t21 + s4;
+  const Scalar t23 = t22*Scalar(309.90891244601494);
+  const Scalar t24 = t0*t1;
+  const Scalar t25 = t24*Scalar(17.8848);
+  const Scalar t26 = (c2*c2);
   const Scalar t27 = (t0*t0);
-  const Scalar t28 = (c2*c2);
-  const Scalar t29 = t27 + t28;
-  const Scalar t30 = c2*Scalar(0.10527049248864238)*t1;
-  const Scalar t31 = (t1*t1);
-  const Scalar t32 = t31 - t28;
-  const Scalar t33 = t16 - t30*Scalar(583.1989039413787) - t32*Scalar(50.15648662291772);
-  const Scalar t34 = c2*Scalar(50.15648662291772)*t0;
-  const Scalar t35 = t21*Scalar(32.62426383981154) - t25*Scalar(61.393635836745375);
-  const Scalar t36 = t35 + t34;
+  const Scalar t28 = t27 + t26;
+  const Scalar t29 = c2*Scalar(0.10527049248864238)*t1;
+  const Scalar t30 = (t1*t1);
+  const Scalar t31 = t30 - t26;
+  const Scalar t32 = t16 - t29*Scalar(583.1989039413787) - t31*Scalar(50.15648662291772);
+  const Scalar t33 = c2*Scalar(50.15648662291772)*t0;
+  const Scalar t34 = t20*Scalar(32.62426383981154) - t24*Scalar(61.393635836745375);
+  const Scalar t35 = t34 + t33;
   // Link 5, outward
-  const Scalar t37 = t16*(s5*Scalar(0.030652032637735575));
-  const Scalar t38 = t21*c5 + t37;
-  const Scalar t39 = t38*Scalar(110.50732);
-  const Scalar t40 = t4*t7;
-  const Scalar t41 = (t4*t4);
-  const Scalar t42 = t41 + t31;
-  const Scalar t43 = (t7*t7);
-  const Scalar t44 = t7*t1;
-  const Scalar t45 = t24 - t31;
-  const Scalar t46 = -(t44*Scalar(984.2161235440387) + t43 + t45);
-  const Scalar t47 = t4*(t1*Scalar(0.35658));
-  const Scalar t48 = t47*Scalar(10.486360295213819) + t40;
-  const Scalar t49 = t39 + (t47 - t40*Scalar(349.618452));
+  const Scalar t36 = t16*(s5*Scalar(0.030652032637735575));
+  const Scalar t37 = t20*c5 + t36;
+  const Scalar t38 = t37*Scalar(110.50732);
+  const Scalar t39 = t4*t7;
+  const Scalar t40 = (t4*t4);
+  const Scalar t41 = t40 + t30;
+  const Scalar t42 = (t7*t7);
+  const Scalar t43 = t7*t1;
+  const Scalar t44 = t23 - t30;
+  const Scalar t45 = -(t43*Scalar(984.2161235440387) + t42 + t44);
+  const Scalar t46 = t4*(t1*Scalar(0.35658));
+  const Scalar t47 = t46*Scalar(10.486360295213819) + t39;
+  const Scalar t48 = t38 + (t46 - t39*Scalar(349.618452));
   // Link 5, inward
-  const Scalar t50 = t46 + t44*Scalar(2.8044197655505076);
-  const Scalar t51 = t49 + t40;
+  const Scalar t49 = t45 + t43*Scalar(2.8044197655505076);
+  const Scalar t50 = t48 + t39;
   // Link 4, inward
-  const Scalar t52 = t40*c5 + t26*Scalar(0.005886031294095678);
-  const Scalar t53 = t42*s5 + t52;
-  const Scalar t54 = t44 - t29*Scalar(0.10527049248864238);
-  const Scalar t55 = t48*s5 + t33;
-  const Scalar t56 = t50*c5 - t55;
-  const Scalar t57 = t51 + t26;
-  const Scalar t58 = t57*Scalar(2.8044197655505076);
-  const Scalar t59 = t48*c5;
-  const Scalar t60 = t36 + t59;
-  const Scalar t61 = t50*s5 + t60;
-  const Scalar t62 = t53*c4 - t54*s4;
-  const Scalar t63 = t62*Scalar(2012.3955353637332);
+  const Scalar t51 = t39*c5 + t25*Scalar(0.005886031294095678);
+  const Scalar t52 = t41*s5 + t51;
+  const Scalar t53 = t43 - t28*Scalar(0.10527049248864238);
+  const Scalar t54 = t47*s5 + t32;
+  const Scalar t55 = t49*c5 - t54;
+  const Scalar t56 = t50 + t25;
+  const Scalar t57 = t56*Scalar(2.8044197655505076);
+  const Scalar t58 = t47*c5;
+  const Scalar t59 = t35 + t58;
+  const Scalar t60 = t49*s5 + t59;
+  const Scalar t61 = t52*c4 - t53*s4;
+  const Scalar t62 = t61*Scalar(2012.3955353637332);
   // Link 3, inward
-  const Scalar t64 = Scalar(9314.22588666405) - t63;
-  const Scalar t65 = t53*s4 + (t54*c4 - t17);
-  const Scalar t66 = t18 + t30 + t40*s5;
-  const Scalar t67 = t42*c5 - t66;
-  const Scalar t68 = t56*c4 - t19 + t58*s4;
+  const Scalar t63 = Scalar(9314.22588666405) - t62;
+  const Scalar t64 = t52*s4 + (t53*c4 - t17);
+  const Scalar t65 = t18 + t29 + t39*s5;
+  const Scalar t66 = t41*c5 - t65;
+  const Scalar t67 = t55*c4 + t13 + t57*s4;
   // Link 2, inward
-  const Scalar t69 = t65*x.q[2] + t12 - t68*Scalar(0.0004969202040190641);
-  const Scalar t70 = t65*c2 + t67*s2;
-  const Scalar t71 = t70*Scalar(309.90891244601494);
-  const Scalar t72 = t64*x.q[2];
-  const Scalar t73 = t56*s4 + Scalar(4087.5127601099334) - t58*c4 - t72;
-  const Scalar t74 = t73*s2 + (t71 + t61*c2);
-  const Scalar t75 = c4*s4;
+  const Scalar t68 = t64*x.q[2] + t12 - t67*Scalar(0.0004969202040190641);
+  const Scalar t69 = t64*c2 + t66*s2;
+  const Scalar t70 = t69*Scalar(309.90891244601494);
+  const Scalar t71 = t63*x.q[2];
+  const Scalar t72 = t55*s4 + Scalar(4087.5127601099334) - t57*c4 - t71;
+  const Scalar t73 = t72*s2 + (t70 + t60*c2);
+  const Scalar t74 = c4*s4;
   // Link 4, outward
-  const Scalar t76 = (c4*c4);
-  const Scalar t77 = t76*Scalar(0.10527049248864238);
-  const Scalar t78 = (s4*s4);
-  const Scalar t79 = Scalar(4.2236983360171765)*x.q[2] - t78;
-  const Scalar t80 = s5*(Scalar(2012.3955353637332)*x.q[2]);
-  const Scalar t81 = t10*t9;
+  const Scalar t75 = (c4*c4);
+  const Scalar t76 = t75*Scalar(0.10527049248864238);
+  const Scalar t77 = (s4*s4);
+  const Scalar t78 = Scalar(4.2236983360171765)*x.q[2] - t77;
+  const Scalar t79 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t80 = t10*t9;
   // Link 5, outward
-  const Scalar t82 = (t9*t9);
-  const Scalar t83 = t82 + t78;
-  const Scalar t84 = t9*s4;
-  const Scalar t85 = t84*Scalar(3.7392263540673434) + t81;
-  const Scalar t86 = t80 - t84;
-  const Scalar t87 = -(t86*Scalar(0.35658) + t81*Scalar(349.618452));
-  const Scalar t88 = t10*s4;
+  const Scalar t81 = (t9*t9);
+  const Scalar t82 = t81 + t77;
+  const Scalar t83 = t9*s4;
+  const Scalar t84 = t83*Scalar(3.7392263540673434) + t80;
+  const Scalar t85 = t79 - t83;
+  const Scalar t86 = -(t85*Scalar(0.35658) + t80*Scalar(349.618452));
+  const Scalar t87 = t10*s4;
   // Link 5, inward
-  const Scalar t89 = (t10*t10);
-  const Scalar t90 = t78 - t89;
-  const Scalar t91 = t90 - t88*Scalar(981.4117037784882);
-  const Scalar t92 = t87 + t81;
+  const Scalar t88 = (t10*t10);
+  const Scalar t89 = t77 - t88;
+  const Scalar t90 = t89 - t87*Scalar(981.4117037784882);
+  const Scalar t91 = t86 + t80;
   // Link 4, inward
-  const Scalar t93 = t81*c5 + t75*Scalar(0.10527049248864238);
-  const Scalar t94 = t93 - t83*s5;
-  const Scalar t95 = t88 - t77;
-  const Scalar t96 = t79 - t85*(s5*Scalar(0.019937600644122384));
-  const Scalar t97 = t91*(c5*Scalar(0.019937600644122384)) - t96;
-  const Scalar t98 = t92*Scalar(0.055913401324029346) + t75;
-  const Scalar t99 = t85*c5;
-  const Scalar t100 = t75*Scalar(61.393635836745375) - t99;
-  const Scalar t101 = -(t100 + t91*s5);
-  const Scalar t102 = t94*c4 + t95*s4;
-  const Scalar t103 = t95*c4 - t94*s4;
+  const Scalar t92 = t80*c5 + t74*Scalar(0.10527049248864238);
+  const Scalar t93 = t92 - t82*s5;
+  const Scalar t94 = t87 - t76;
+  const Scalar t95 = t78 - t84*(s5*Scalar(0.019937600644122384));
+  const Scalar t96 = t90*(c5*Scalar(0.019937600644122384)) - t95;
+  const Scalar t97 = t91*Scalar(0.055913401324029346) + t74;
+  const Scalar t98 = t84*c5;
+  const Scalar t99 = t74*Scalar(61.393635836745375) - t98;
+  const Scalar t100 = -(t99 + t90*s5);
+  const Scalar t101 = t93*c4 + t94*s4;
+  const Scalar t102 = t94*c4 - t93*s4;
   // Link 3, inward
-  const Scalar t104 = t8 - t81*s5;
-  const Scalar t105 = t83*c5 - t104;
-  const Scalar t106 = t97*c4 - t98*s4;
-  const Scalar t107 = t103*x.q[2];
-  const Scalar t108 = t107 - t106*Scalar(0.02492377156553973);
-  const Scalar t109 = t105*s2;
+  const Scalar t103 = t8 - t80*s5;
+  const Scalar t104 = t82*c5 - t103;
+  const Scalar t105 = t96*c4 - t97*s4;
+  const Scalar t106 = t102*x.q[2];
+  const Scalar t107 = t106 - t105*Scalar(0.02492377156553973);
+  const Scalar t108 = t104*s2;
   // Link 2, inward
-  const Scalar t110 = t103*c2 + t109;
-  const Scalar t111 = t102*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t112 = t97*s4 - t111 + t98*c4;
-  const Scalar t113 = t101*(c2*Scalar(0.019937600644122384)) - t110*Scalar(6.178840132402934)
-      - t112*s2;
-  const Scalar t114 = c5*s5;
-  const Scalar t115 = (s5*s5);
+  const Scalar t109 = t102*c2 + t108;
+  const Scalar t110 = t101*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t111 = t96*s4 - t110 + t97*c4;
+  const Scalar t112 = t100*(c2*Scalar(0.019937600644122384)) - t109*Scalar(6.178840132402934)
+      - t111*s2;
+  const Scalar t113 = c5*s5;
+  const Scalar t114 = (s5*s5);
   // Link 5, inward
-  const Scalar t116 = -t114*Scalar(348.618452);
+  const Scalar t115 = -t113*Scalar(348.618452);
   // Link 4, inward
-  const Scalar t117 = c5*Scalar(0.35658) + Scalar(17.8848);
-  const Scalar t118 = s4*Scalar(0.10527049248864238) + t10;
-  const Scalar t119 = s4*s5;
-  const Scalar t120 = c4*Scalar(0.10527049248864238) - t119;
-  const Scalar t121 = t117*c4;
-  const Scalar t122 = t116*s4;
+  const Scalar t116 = c5*Scalar(0.35658) + Scalar(17.8848);
+  const Scalar t117 = s4*Scalar(0.10527049248864238) + t10;
+  const Scalar t118 = s4*s5;
+  const Scalar t119 = c4*Scalar(0.10527049248864238) - t118;
+  const Scalar t120 = t116*c4;
+  const Scalar t121 = t115*s4;
   // Link 3, inward
-  const Scalar t123 = t121 - t122;
-  const Scalar t124 = t120*x.q[2];
-  const Scalar t125 = t124 - t123*Scalar(0.001393572842052454);
+  const Scalar t122 = t120 - t121;
+  const Scalar t123 = t119*x.q[2];
+  const Scalar t124 = t123 - t122*Scalar(0.001393572842052454);
   // Link 2, inward
-  const Scalar t126 = t116*c4;
-  const Scalar t127 = t118*(Scalar(717.58)*x.q[2]) - t117*s4;
-  const Scalar t128 = t126 - t127;
-  const Scalar t129 = t128*s2;
-  const Scalar t130 = t129*Scalar(2.8044197655505076) + t120*(c2*Scalar(309.90891244601494));
+  const Scalar t125 = t115*c4;
+  const Scalar t126 = t117*(Scalar(717.58)*x.q[2]) - t116*s4;
+  const Scalar t127 = t125 - t126;
+  const Scalar t128 = t127*s2;
+  const Scalar t129 = t128*Scalar(2.8044197655505076) + t119*(c2*Scalar(309.90891244601494));
   // Link 3, inward
-  const Scalar t131 = t9*Scalar(0.0004969202040190641) - t119*x.q[2];
+  const Scalar t130 = t9*Scalar(0.0004969202040190641) - t118*x.q[2];
   // Link 2, inward
-  const Scalar t132 = c5*s2;
-  const Scalar t133 = t119*c2 + t132;
-  const Scalar t134 = c5*s4;
-  const Scalar t135 = t10*x.q[2];
-  const Scalar t136 = t135*Scalar(6.4935064935064934) + t134*Scalar(0.003226754571552364);
-  const Scalar t137 = t136*s2 + (t133 + t2*Scalar(0.003226754571552364));
+  const Scalar t131 = c5*s2;
+  const Scalar t132 = t118*c2 + t131;
+  const Scalar t133 = c5*s4;
+  const Scalar t134 = t10*x.q[2];
+  const Scalar t135 = t134*Scalar(6.4935064935064934) + t133*Scalar(0.003226754571552364);
+  const Scalar t136 = t135*s2 + (t132 + t2*Scalar(0.003226754571552364));
   // Link 3, outward
-  const Scalar t138 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
-  const Scalar t139 = t15 + x.q[2];
+  const Scalar t137 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
+  const Scalar t138 = t15 + x.q[2];
   // Link 4, outward
-  const Scalar t140 = t0 + c4;
-  const Scalar t141 = t1 - s4;
-  const Scalar t142 = c2*s4;
-  const Scalar t143 = c2*c4;
-  const Scalar t144 = t138*c4 - t20;
+  const Scalar t139 = t0 + c4;
+  const Scalar t140 = t1 - s4;
+  const Scalar t141 = c2*s4;
+  const Scalar t142 = c2*c4;
+  const Scalar t143 = t137*c4 - t19;
   // Link 5, outward
-  const Scalar t145 = t140*c5 + t2;
-  const Scalar t146 = t5 - t140*s5;
-  const Scalar t147 = t142*c5 - s2*s5;
-  const Scalar t148 = t142*s5 + t132;
-  const Scalar t149 = t145*t146;
-  const Scalar t150 = t149 + t143;
-  const Scalar t151 = (t141*t141);
-  const Scalar t152 = (t145*t145) + t151;
-  const Scalar t153 = t138*s4 + t22;
+  const Scalar t144 = t139*c5 + t2;
+  const Scalar t145 = t5 - t139*s5;
+  const Scalar t146 = t141*c5 - s2*s5;
+  const Scalar t147 = t141*s5 + t131;
+  const Scalar t148 = t144*t145;
+  const Scalar t149 = t148 + t142;
+  const Scalar t150 = (t140*t140);
+  const Scalar t151 = (t144*t144) + t150;
+  const Scalar t152 = t137*s4 + t21;
   // Link 5, inward
-  const Scalar t154 = t146*t141;
-  const Scalar t155 = t147*Scalar(980.4768971899714) + t151 - (t146*t146)
-      - t153*Scalar(309.90891244601494) - t154*Scalar(981.4117037784882);
-  const Scalar t156 = t145*t141;
-  const Scalar t157 = t150 - t148*Scalar(2.8044197655505076) + t156*Scalar(3.7392263540673434);
-  const Scalar t158 = t139*(s5*Scalar(2012.3955353637332)) + (t148 - t143*Scalar(984.2161235440387))
-      + t144*(c5*Scalar(309.90891244601494)) + t156 - t149*Scalar(977.6724774244209);
+  const Scalar t153 = t145*t140;
+  const Scalar t154 = t146*Scalar(980.4768971899714) + t150 - (t145*t145)
+      - t152*Scalar(309.90891244601494) - t153*Scalar(981.4117037784882);
+  const Scalar t155 = t144*t140;
+  const Scalar t156 = t149 - t147*Scalar(2.8044197655505076) + t155*Scalar(3.7392263540673434);
+  const Scalar t157 = t138*(s5*Scalar(2012.3955353637332)) + (t147 - t142*Scalar(984.2161235440387))
+      + t143*(c5*Scalar(309.90891244601494)) + t155 - t148*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t159 = t150*c5 + t152*s5;
-  const Scalar t160 = t140*t141 + s2;
-  const Scalar t161 = t159*Scalar(9.499338099020386) + t160;
-  const Scalar t162 = t147 - t154;
-  const Scalar t163 = t162*Scalar(9.499338099020386) + ((t140*t140) + t28);
-  const Scalar t164 = t155*c5 - t157*s5;
-  const Scalar t165 = t141*c2 + t142;
-  const Scalar t166 = t139*Scalar(4.2236983360171765) + (t28 - t151)
-      - t165*Scalar(1.2240417934037098) - t164*Scalar(0.019937600644122384);
-  const Scalar t167 = t158*Scalar(0.019937600644122384) + t160;
-  const Scalar t168 = t155*s5 + t157*c5;
-  const Scalar t169 = t168*Scalar(0.019937600644122384)
-      + (t144*Scalar(0.6504495437466452) + (t140*c2 + t143) - t160*Scalar(1.2240417934037098));
+  const Scalar t158 = t149*c5 + t151*s5;
+  const Scalar t159 = t139*t140 + s2;
+  const Scalar t160 = t158*Scalar(9.499338099020386) + t159;
+  const Scalar t161 = t146 - t153;
+  const Scalar t162 = t161*Scalar(9.499338099020386) + ((t139*t139) + t26);
+  const Scalar t163 = t154*c5 - t156*s5;
+  const Scalar t164 = t140*c2 + t141;
+  const Scalar t165 = t138*Scalar(4.2236983360171765) + (t26 - t150)
+      - t164*Scalar(1.2240417934037098) - t163*Scalar(0.019937600644122384);
+  const Scalar t166 = t157*Scalar(0.019937600644122384) + t159;
+  const Scalar t167 = t154*s5 + t156*c5;
+  const Scalar t168 = t167*Scalar(0.019937600644122384)
+      + (t143*Scalar(0.6504495437466452) + (t139*c2 + t142) - t159*Scalar(1.2240417934037098));
   // Link 3, inward
-  const Scalar t170 = t163*c4 + t17*Scalar(9.499338099020386) - t161*s4;
-  const Scalar t171 = t152*c5 - t150*s5;
-  const Scalar t172 = t14*Scalar(125.2905745300503) + Scalar(125.2905745300503)
-      - t139*Scalar(285.49995587326805) + t165 - t171*Scalar(9.499338099020386);
-  const Scalar t173 = t138*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t163*s4
-      - t161*c4;
-  const Scalar t174 = t166*c4 + (t19*Scalar(0.019937600644122384) - t167*s4);
+  const Scalar t169 = t162*c4 + t17*Scalar(9.499338099020386) - t160*s4;
+  const Scalar t170 = t151*c5 - t149*s5;
+  const Scalar t171 = t14*Scalar(125.2905745300503) + Scalar(125.2905745300503)
+      - t138*Scalar(285.49995587326805) + t164 - t170*Scalar(9.499338099020386);
+  const Scalar t172 = t137*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t162*s4
+      - t160*c4;
+  const Scalar t173 = t165*c4 - (t166*s4 + t13*Scalar(0.019937600644122384));
   // Link 2, inward
-  const Scalar t175 = t170*c2 + t172*s2;
-  const Scalar t176 = t138*Scalar(81.49519703882626) + c2*Scalar(1601.584586725413) - t167*c4
-      - t166*s4 - t173*(Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t174 = t169*c2 + t171*s2;
+  const Scalar t175 = t137*Scalar(81.49519703882626) + c2*Scalar(1601.584586725413) - t166*c4
+      - t165*s4 - t172*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 1, inward
-  const Scalar t177 = t176*s2 + (t169*c2 + t113);
-  const Scalar t178 = t74*Scalar(0.267435) + (t175*Scalar(8.72487) + t11*Scalar(40))
-      - t177*Scalar(13.4136);
-  const Scalar t179 = t12 - t69;
-  const Scalar t180 = t170*(Scalar(0.10527049248864238)*x.q[2]) + t108
-      - t174*Scalar(0.02492377156553973) - t179;
-  const Scalar t181 = t172*Scalar(0.10527049248864238) + (t67 + t105);
-  const Scalar t182 = t61 - t101;
-  const Scalar t183 = t182*Scalar(0.267435) - t169*Scalar(13.4136);
-  const Scalar t184 = t51 - (t158*Scalar(0.35658) + t92);
+  const Scalar t176 = t175*s2 + (t168*c2 + t112);
+  const Scalar t177 = t73*Scalar(0.267435) + (t174*Scalar(8.72487) + t11*Scalar(40))
+      - t176*Scalar(13.4136);
+  const Scalar t178 = t12 - t68;
+  const Scalar t179 = t169*(Scalar(0.10527049248864238)*x.q[2]) + t107
+      - t173*Scalar(0.02492377156553973) - t178;
+  const Scalar t180 = t171*Scalar(0.10527049248864238) + (t66 + t104);
+  const Scalar t181 = t60 - t100;
+  const Scalar t182 = t181*Scalar(0.267435) - t168*Scalar(13.4136);
+  const Scalar t183 = t50 - (t157*Scalar(0.35658) + t91);
   // Link 3, outward
-  const Scalar t185 = Scalar(1) - s2*Scalar(12.987012987012987);
+  const Scalar t184 = Scalar(1) - s2*Scalar(12.987012987012987);
   // Link 4, outward
-  const Scalar t186 = t185*c4 - t20;
+  const Scalar t185 = t184*c4 - t19;
   // Link 5, outward
-  const Scalar t187 = t185*s4 + t22;
-  const Scalar t188 = t186*c5 + t37;
+  const Scalar t186 = t184*s4 + t21;
+  const Scalar t187 = t185*c5 + t36;
   // Link 5, inward
-  const Scalar t189 = t31 - t43 - t187*Scalar(309.90891244601494) - t44*Scalar(981.4117037784882);
-  const Scalar t190 = t188*Scalar(110.50732) + (t47 - t40*Scalar(348.618452));
+  const Scalar t188 = t30 - t42 - t186*Scalar(309.90891244601494) - t43*Scalar(981.4117037784882);
+  const Scalar t189 = t187*Scalar(110.50732) + (t46 - t39*Scalar(348.618452));
   // Link 4, inward
-  const Scalar t191 = t189*c5 - t55;
-  const Scalar t192 = t190 + t26;
-  const Scalar t193 = t192*Scalar(2.8044197655505076);
-  const Scalar t194 = t189*s5
-      + (t59 + (t186*Scalar(32.62426383981154) + (t34 - t25*Scalar(61.393635836745375))));
+  const Scalar t190 = t188*c5 - t54;
+  const Scalar t191 = t189 + t25;
+  const Scalar t192 = t191*Scalar(2.8044197655505076);
+  const Scalar t193 = t188*s5
+      + (t58 + (t185*Scalar(32.62426383981154) + (t33 - t24*Scalar(61.393635836745375))));
   // Link 2, inward
-  const Scalar t195 = t63 - t185*Scalar(9314.22588666405);
-  const Scalar t196 = t193*c4 - (t191*s4 + t185*Scalar(4087.5127601099334)) - t195*x.q[2];
+  const Scalar t194 = t62 - t184*Scalar(9314.22588666405);
+  const Scalar t195 = t192*c4 - (t190*s4 + t184*Scalar(4087.5127601099334)) - t194*x.q[2];
   // Link 1, inward
-  const Scalar t197 = t71 - t74;
-  const Scalar t198 = t197 + (t194*c2 - t196*s2);
-  const Scalar t199 = t198*Scalar(5.3487e-05);
-  const Scalar t200 = t68 + (t19 - t191*c4 - t193*s4);
-  const Scalar t201 = t61 - t194;
-  const Scalar t202 = t201*Scalar(5.3487e-05);
-  const Scalar t203 = t51 - t190;
+  const Scalar t196 = t70 - t73;
+  const Scalar t197 = t196 + (t193*c2 - t195*s2);
+  const Scalar t198 = t197*Scalar(5.3487e-05);
+  const Scalar t199 = t67 - (t190*c4 + t13 + t192*s4);
+  const Scalar t200 = t60 - t193;
+  const Scalar t201 = t200*Scalar(5.3487e-05);
+  const Scalar t202 = t50 - t189;
   // Link 4, outward
-  const Scalar t204 = c2 + Scalar(1);
+  const Scalar t203 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t205 = t204*s5 + t3;
-  const Scalar t206 = t204*c5 - t6;
-  const Scalar t207 = t1*c5;
-  const Scalar t208 = s5*Scalar(0.00015)*t1;
-  const Scalar t209 = t205*t206;
-  const Scalar t210 = t0 - t209;
-  const Scalar t211 = (t205*t205) + t31;
+  const Scalar t204 = t203*s5 + t3;
+  const Scalar t205 = t203*c5 - t6;
+  const Scalar t206 = t1*c5;
+  const Scalar t207 = s5*Scalar(0.00015)*t1;
+  const Scalar t208 = t204*t205;
+  const Scalar t209 = t0 - t208;
+  const Scalar t210 = (t204*t204) + t30;
   // Link 5, inward
-  const Scalar t212 = t206*t1;
-  const Scalar t213 = t207*Scalar(980.4768971899714) - (t206*t206) - t212*Scalar(981.4117037784882)
-      - t45;
-  const Scalar t214 = t205*t1;
-  const Scalar t215 = t210 + t208*Scalar(18696.131770336717) - t214*Scalar(3.7392263540673434);
-  const Scalar t216 = t39*Scalar(2.8044197655505076)
-      + (t208*Scalar(6666.666666666667) + t0*Scalar(984.2161235440387) + t214 - t209*Scalar(977.6724774244209));
+  const Scalar t211 = t205*t1;
+  const Scalar t212 = t206*Scalar(980.4768971899714) - (t205*t205) - t211*Scalar(981.4117037784882)
+      - t44;
+  const Scalar t213 = t204*t1;
+  const Scalar t214 = t209 + t207*Scalar(18696.131770336717) - t213*Scalar(3.7392263540673434);
+  const Scalar t215 = t38*Scalar(2.8044197655505076)
+      + (t207*Scalar(6666.666666666667) + t0*Scalar(984.2161235440387) + t213 - t208*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t217 = t210*c5 - t211*s5;
-  const Scalar t218 = t217*Scalar(9.499338099020386) - t25;
-  const Scalar t219 = (t204*t204);
-  const Scalar t220 = t207 - t212;
-  const Scalar t221 = t220*Scalar(9.499338099020386) + (t219 + t27);
-  const Scalar t222 = t31 - t219;
-  const Scalar t223 = t1*t204 + t1;
-  const Scalar t224 = t213*c5
-      + (t222*Scalar(50.15648662291772) - t16 + t223*Scalar(61.393635836745375)) + t215*s5;
-  const Scalar t225 = t216 + t25*Scalar(50.15648662291772);
-  const Scalar t226 = t0 - t0*t204;
-  const Scalar t227 = t226*Scalar(50.15648662291772) - t35 - t213*s5 + t215*c5;
+  const Scalar t216 = t209*c5 - t210*s5;
+  const Scalar t217 = t216*Scalar(9.499338099020386) - t24;
+  const Scalar t218 = (t203*t203);
+  const Scalar t219 = t206 - t211;
+  const Scalar t220 = t219*Scalar(9.499338099020386) + (t218 + t27);
+  const Scalar t221 = t30 - t218;
+  const Scalar t222 = t1*t203 + t1;
+  const Scalar t223 = t212*c5
+      + (t221*Scalar(50.15648662291772) - t16 + t222*Scalar(61.393635836745375)) + t214*s5;
+  const Scalar t224 = t215 + t24*Scalar(50.15648662291772);
+  const Scalar t225 = t0 - t0*t203;
+  const Scalar t226 = t225*Scalar(50.15648662291772) - t34 - t212*s5 + t214*c5;
   // Link 3, inward
-  const Scalar t228 = t218*s4 + t221*c4;
-  const Scalar t229 = t228*Scalar(0.10527049248864238) + t17;
-  const Scalar t230 = t210*s5 - (t18 + t223*Scalar(0.10527049248864238)) + t211*c5;
-  const Scalar t231 = t218*c4 + (Scalar(43.96699320448327) - t221*s4);
-  const Scalar t232 = t224*c4 - t19 + t225*s4;
+  const Scalar t227 = t217*s4 + t220*c4;
+  const Scalar t228 = t227*Scalar(0.10527049248864238) + t17;
+  const Scalar t229 = t209*s5 - (t18 + t222*Scalar(0.10527049248864238)) + t210*c5;
+  const Scalar t230 = t217*c4 + (Scalar(43.96699320448327) - t220*s4);
+  const Scalar t231 = t223*c4 + t13 + t224*s4;
   // Link 2, inward
-  const Scalar t233 = t224*s4 + Scalar(4087.5127601099334) - t225*c4
-      - t231*(Scalar(211.84586908968535)*x.q[2]);
+  const Scalar t232 = t223*s4 + Scalar(4087.5127601099334) - t224*c4
+      - t230*(Scalar(211.84586908968535)*x.q[2]);
   // Link 1, inward
-  const Scalar t234 = t229*Scalar(309.90891244601494) + t227;
-  const Scalar t235 = t234*c2 - (t233*s2 + (t230*(s2*Scalar(309.90891244601494)) + t130)) + t74;
-  const Scalar t236 = t229*x.q[2] - t125 + t232*Scalar(0.0004969202040190641) - t179;
-  const Scalar t237 = t67 - t230;
-  const Scalar t238 = t227 + t61;
-  const Scalar t239 = t238*Scalar(5.3487e-05);
-  const Scalar t240 = t51 + t116 - t216*Scalar(0.35658);
+  const Scalar t233 = t228*Scalar(309.90891244601494) + t226;
+  const Scalar t234 = t233*c2 - (t232*s2 + (t229*(s2*Scalar(309.90891244601494)) + t129)) + t73;
+  const Scalar t235 = t228*x.q[2] - t124 + t231*Scalar(0.0004969202040190641) - t178;
+  const Scalar t236 = t66 - t229;
+  const Scalar t237 = t226 + t60;
+  const Scalar t238 = t237*Scalar(5.3487e-05);
+  const Scalar t239 = t50 + t115 - t215*Scalar(0.35658);
   // Link 5, outward
-  const Scalar t241 = Scalar(1) - t1;
-  const Scalar t242 = (t241*t241);
-  const Scalar t243 = t41 + t242;
+  const Scalar t240 = Scalar(1) - t1;
+  const Scalar t241 = (t240*t240);
+  const Scalar t242 = t40 + t241;
   // Link 5, inward
-  const Scalar t244 = t7*t241;
-  const Scalar t245 = t242 - t43 + t244*Scalar(981.4117037784882)
-      + (t7*Scalar(980.4768971899714) - t24);
-  const Scalar t246 = t4*t241;
-  const Scalar t247 = t246*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t40);
-  const Scalar t248 = t4 - t246;
-  const Scalar t249 = t248*Scalar(0.35658) - t40*Scalar(348.618452) + t39;
+  const Scalar t243 = t7*t240;
+  const Scalar t244 = t241 - t42 + t243*Scalar(981.4117037784882)
+      + (t7*Scalar(980.4768971899714) - t23);
+  const Scalar t245 = t4*t240;
+  const Scalar t246 = t245*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t39);
+  const Scalar t247 = t4 - t245;
+  const Scalar t248 = t247*Scalar(0.35658) - t39*Scalar(348.618452) + t38;
   // Link 4, inward
-  const Scalar t250 = t243*s5 + t52;
-  const Scalar t251 = t244 + t7 + t29*Scalar(0.10527049248864238);
-  const Scalar t252 = t245*c5 + (t247*s5 - t33);
-  const Scalar t253 = t249 + t26;
-  const Scalar t254 = t247*c5 - t36 - t245*s5;
+  const Scalar t249 = t242*s5 + t51;
+  const Scalar t250 = t243 + t7 + t28*Scalar(0.10527049248864238);
+  const Scalar t251 = t244*c5 + (t246*s5 - t32);
+  const Scalar t252 = t248 + t25;
+  const Scalar t253 = t246*c5 - t35 - t244*s5;
   // Link 3, inward
-  const Scalar t255 = t251*c4 + t17 - t250*s4;
-  const Scalar t256 = t243*c5 - t66;
-  const Scalar t257 = Scalar(4.628427027880747) - t251*s4 - t250*c4;
-  const Scalar t258 = t252*c4 - t19 + t253*(s4*Scalar(2.8044197655505076));
+  const Scalar t254 = t250*c4 + t17 - t249*s4;
+  const Scalar t255 = t242*c5 - t65;
+  const Scalar t256 = Scalar(4.628427027880747) - t250*s4 - t249*c4;
+  const Scalar t257 = t251*c4 + t13 + t252*(s4*Scalar(2.8044197655505076));
   // Link 2, inward
-  const Scalar t259 = t252*s4 + Scalar(4087.5127601099334)
-      - (t253*(c4*Scalar(2.8044197655505076)) + t257*(Scalar(2012.3955353637332)*x.q[2]));
+  const Scalar t258 = t251*s4 + Scalar(4087.5127601099334)
+      - (t252*(c4*Scalar(2.8044197655505076)) + t256*(Scalar(2012.3955353637332)*x.q[2]));
   // Link 1, inward
-  const Scalar t260 = t255*Scalar(309.90891244601494) + t254;
-  const Scalar t261 = t256*s2 - t137;
-  const Scalar t262 = t74 + (t260*c2 - t261*Scalar(309.90891244601494) - t259*s2);
-  const Scalar t263 = t258*Scalar(0.0004969202040190641) + (t255*x.q[2] - t131) - t179;
-  const Scalar t264 = c5 - t256 + t67;
-  const Scalar t265 = t254 + s5 + t61;
-  const Scalar t266 = t265*Scalar(5.3487e-05);
-  const Scalar t267 = t51 - t249;
-  const Scalar t268 = t267*Scalar(0.00015);
+  const Scalar t259 = t254*Scalar(309.90891244601494) + t253;
+  const Scalar t260 = t255*s2 - t136;
+  const Scalar t261 = t73 + (t259*c2 - t260*Scalar(309.90891244601494) - t258*s2);
+  const Scalar t262 = t257*Scalar(0.0004969202040190641) + (t254*x.q[2] - t130) - t178;
+  const Scalar t263 = c5 - t255 + t66;
+  const Scalar t264 = t253 + s5 + t60;
+  const Scalar t265 = t264*Scalar(5.3487e-05);
+  const Scalar t266 = t50 - t248;
+  const Scalar t267 = t266*Scalar(0.00015);
   // Link 6, outward
-  const Scalar t269 = t7 + Scalar(1);
+  const Scalar t268 = t7 + Scalar(1);
   // Link 5, inward
-  const Scalar t270 = t46 + t269*(t1*Scalar(2.8044197655505076));
-  const Scalar t271 = t49 + t269*t4;
+  const Scalar t269 = t45 + t268*(t1*Scalar(2.8044197655505076));
+  const Scalar t270 = t48 + t268*t4;
   // Link 4, inward
-  const Scalar t272 = t270*c5 - t55;
-  const Scalar t273 = t271 + t26;
-  const Scalar t274 = t273*Scalar(2.8044197655505076);
-  const Scalar t275 = t270*s5 + t60;
-  const Scalar t276 = t275*Scalar(0.267435);
+  const Scalar t271 = t269*c5 - t54;
+  const Scalar t272 = t270 + t25;
+  const Scalar t273 = t272*Scalar(2.8044197655505076);
+  const Scalar t274 = t269*s5 + t59;
+  const Scalar t275 = t274*Scalar(0.267435);
   // Link 2, inward
-  const Scalar t277 = t272*s4 + Scalar(4087.5127601099334) - t274*c4 - t72;
+  const Scalar t276 = t271*s4 + Scalar(4087.5127601099334) - t273*c4 - t71;
   // Link 1, inward
-  const Scalar t278 = t197 + t277*s2;
-  const Scalar t279 = t278*Scalar(0.267435) + t276*c2;
-  const Scalar t280 = t272*c4 - t19 + t274*s4 - t68;
-  const Scalar t281 = -t280*Scalar(0.0004969202040190641);
-  const Scalar t282 = t61*Scalar(0.267435) - t276;
-  const Scalar t283 = t51 - t271;
+  const Scalar t277 = t196 + t276*s2;
+  const Scalar t278 = t277*Scalar(0.267435) + t275*c2;
+  const Scalar t279 = t271*c4 + t13 + t273*s4 - t67;
+  const Scalar t280 = -t279*Scalar(0.0004969202040190641);
+  const Scalar t281 = t60*Scalar(0.267435) - t275;
+  const Scalar t282 = t50 - t270;
   // Link 5, inward
-  const Scalar t284 = c4*Scalar(4024.7910707274664) - t88*Scalar(981.4117037784882) + t90;
-  const Scalar t285 = t81*Scalar(977.6724774244209);
-  const Scalar t286 = t134*Scalar(4024.7910707274664) + t80 - t84 + t285;
+  const Scalar t283 = c4*Scalar(4024.7910707274664) - t87*Scalar(981.4117037784882) + t89;
+  const Scalar t284 = t80*Scalar(977.6724774244209);
+  const Scalar t285 = t133*Scalar(4024.7910707274664) + t79 - t83 + t284;
   // Link 4, inward
-  const Scalar t287 = t284*(c5*Scalar(0.019937600644122384)) - t96;
-  const Scalar t288 = t75 - t286*Scalar(0.019937600644122384);
-  const Scalar t289 = t284*s5 - t99;
-  const Scalar t290 = t289*Scalar(5.3487e-05) + (t75*Scalar(0.0032837614) + s4*Scalar(0.022662));
+  const Scalar t286 = t283*(c5*Scalar(0.019937600644122384)) - t95;
+  const Scalar t287 = t74 - t285*Scalar(0.019937600644122384);
+  const Scalar t288 = t283*s5 - t98;
+  const Scalar t289 = t288*Scalar(5.3487e-05) + (t74*Scalar(0.0032837614) + s4*Scalar(0.022662));
   // Link 3, inward
-  const Scalar t291 = Scalar(60.109441920529186) - t103;
-  const Scalar t292 = Scalar(1058.379182322419) - t287*c4 + t288*s4;
+  const Scalar t290 = Scalar(60.109441920529186) - t102;
+  const Scalar t291 = Scalar(1058.379182322419) - t286*c4 + t287*s4;
   // Link 2, inward
-  const Scalar t293 = t291*c2 - t109;
-  const Scalar t294 = t287*s4 - t111 + t288*c4;
+  const Scalar t292 = t290*c2 - t108;
+  const Scalar t293 = t286*s4 - t110 + t287*c4;
   // Link 1, inward
-  const Scalar t295 = t113 + t294*s2;
-  const Scalar t296 = t295*Scalar(0.00268272) + (t290*c2 - t293*Scalar(0.016576098));
-  const Scalar t297 = t108 + t291*x.q[2];
-  const Scalar t298 = t297*Scalar(0.107637) - t292*Scalar(0.00268272);
-  const Scalar t299 = t290 + t101*Scalar(5.3487e-05);
-  const Scalar t300 = t92*Scalar(0.00015) + t286*Scalar(5.3487e-05);
+  const Scalar t294 = t112 + t293*s2;
+  const Scalar t295 = t294*Scalar(0.00268272) + (t289*c2 - t292*Scalar(0.016576098));
+  const Scalar t296 = t107 + t290*x.q[2];
+  const Scalar t297 = t296*Scalar(0.107637) - t291*Scalar(0.00268272);
+  const Scalar t298 = t289 + t100*Scalar(5.3487e-05);
+  const Scalar t299 = t91*Scalar(0.00015) + t285*Scalar(5.3487e-05);
   // Link 5, outward
-  const Scalar t301 = t9 + s5;
-  const Scalar t302 = t10 - c5;
-  const Scalar t303 = t301*t302;
-  const Scalar t304 = t303 + c4;
-  const Scalar t305 = (t301*t301) + t78;
+  const Scalar t300 = t9 + s5;
+  const Scalar t301 = t10 - c5;
+  const Scalar t302 = t300*t301;
+  const Scalar t303 = t302 + c4;
+  const Scalar t304 = (t300*t300) + t77;
   // Link 5, inward
-  const Scalar t306 = t302*s4;
-  const Scalar t307 = t78 - t134*Scalar(980.4768971899714) - (t302*t302)
-      - t306*Scalar(981.4117037784882);
-  const Scalar t308 = t301*s4;
-  const Scalar t309 = t304 - t119*Scalar(2.8044197655505076) + t308*Scalar(3.7392263540673434);
-  const Scalar t310 = c4*Scalar(984.2161235440387) - t119 + t80 - t308
-      + t303*Scalar(977.6724774244209);
+  const Scalar t305 = t301*s4;
+  const Scalar t306 = t77 - t133*Scalar(980.4768971899714) - (t301*t301)
+      - t305*Scalar(981.4117037784882);
+  const Scalar t307 = t300*s4;
+  const Scalar t308 = t303 - t118*Scalar(2.8044197655505076) + t307*Scalar(3.7392263540673434);
+  const Scalar t309 = c4*Scalar(984.2161235440387) - t118 + t79 - t307
+      + t302*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t311 = t304*c5 + t75*Scalar(0.10527049248864238) - t305*s5;
-  const Scalar t312 = Scalar(0.10527049248864238) - t134 + t76*Scalar(0.10527049248864238) - t306;
-  const Scalar t313 = t309*s5 + t307*c5;
-  const Scalar t314 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t76
-      - t313*Scalar(0.019937600644122384);
-  const Scalar t315 = t75 - t310*Scalar(0.019937600644122384);
-  const Scalar t316 = t309*c5 - (t307*s5 + t75*Scalar(61.393635836745375));
-  const Scalar t317 = t311*s4 + t312*c4;
+  const Scalar t310 = t303*c5 + t74*Scalar(0.10527049248864238) - t304*s5;
+  const Scalar t311 = Scalar(0.10527049248864238) - t133 + t75*Scalar(0.10527049248864238) - t305;
+  const Scalar t312 = t308*s5 + t306*c5;
+  const Scalar t313 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t75
+      - t312*Scalar(0.019937600644122384);
+  const Scalar t314 = t74 - t309*Scalar(0.019937600644122384);
+  const Scalar t315 = t308*c5 - (t306*s5 + t74*Scalar(61.393635836745375));
+  const Scalar t316 = t310*s4 + t311*c4;
   // Link 3, inward
-  const Scalar t318 = t304*s5 + (s4*Scalar(0.21054098497728477) - t8) + t305*c5;
-  const Scalar t319 = t311*c4 - t312*s4;
-  const Scalar t320 = t314*c4 + t315*s4;
+  const Scalar t317 = t303*s5 + (s4*Scalar(0.21054098497728477) - t8) + t304*c5;
+  const Scalar t318 = t310*c4 - t311*s4;
+  const Scalar t319 = t313*c4 + t314*s4;
   // Link 2, inward
-  const Scalar t321 = t315*c4 - t319*(Scalar(40.122338522096975)*x.q[2]) - t314*s4;
+  const Scalar t320 = t314*c4 - t318*(Scalar(40.122338522096975)*x.q[2]) - t313*s4;
   // Link 1, inward
-  const Scalar t322 = t321*Scalar(0.16184267250350476) + t318;
-  const Scalar t323 = t317*Scalar(309.90891244601494) + t316;
-  const Scalar t324 = t323*c2 - t130;
-  const Scalar t325 = t324*Scalar(5.3487e-05) - t113*Scalar(0.00268272)
-      - t322*(s2*Scalar(0.016576098));
-  const Scalar t326 = t108 + (t317*x.q[2] - t125) - t320*Scalar(0.02492377156553973);
-  const Scalar t327 = t105 - t318;
-  const Scalar t328 = t101 - t316;
-  const Scalar t329 = t328*Scalar(5.3487e-05);
-  const Scalar t330 = t310*Scalar(0.35658) - t116 + t92;
+  const Scalar t321 = t320*Scalar(0.16184267250350476) + t317;
+  const Scalar t322 = t316*Scalar(309.90891244601494) + t315;
+  const Scalar t323 = t322*c2 - t129;
+  const Scalar t324 = t323*Scalar(5.3487e-05) - t112*Scalar(0.00268272)
+      - t321*(s2*Scalar(0.016576098));
+  const Scalar t325 = t107 + (t316*x.q[2] - t124) - t319*Scalar(0.02492377156553973);
+  const Scalar t326 = t104 - t317;
+  const Scalar t327 = t100 - t315;
+  const Scalar t328 = t327*Scalar(5.3487e-05);
+  const Scalar t329 = t309*Scalar(0.35658) - t115 + t91;
   // Link 5, outward
-  const Scalar t331 = s4 + Scalar(1);
-  const Scalar t332 = (t331*t331);
-  const Scalar t333 = t332 + t82;
+  const Scalar t330 = s4 + Scalar(1);
+  const Scalar t331 = (t330*t330);
+  const Scalar t332 = t331 + t81;
   // Link 5, inward
-  const Scalar t334 = t10*t331;
-  const Scalar t335 = t332 - t89;
-  const Scalar t336 = t334*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
-      - t335*Scalar(0.019937600644122384);
-  const Scalar t337 = t331*t9;
-  const Scalar t338 = t337*Scalar(1.3333333333333333) + t9 + t81*Scalar(0.35658);
-  const Scalar t339 = t285 + (t80 + t9 - t337);
+  const Scalar t333 = t10*t330;
+  const Scalar t334 = t331 - t88;
+  const Scalar t335 = t333*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
+      - t334*Scalar(0.019937600644122384);
+  const Scalar t336 = t330*t9;
+  const Scalar t337 = t336*Scalar(1.3333333333333333) + t9 + t80*Scalar(0.35658);
+  const Scalar t338 = t284 + (t79 + t9 - t336);
   // Link 4, inward
-  const Scalar t340 = t93 - t333*s5;
-  const Scalar t341 = t334 + t10 - t77;
-  const Scalar t342 = t336*c5 + t79 - t338*(s5*Scalar(0.055913401324029346));
-  const Scalar t343 = t75 - t339*Scalar(0.019937600644122384);
-  const Scalar t344 = t336*(s5*Scalar(0.00268272)) - t75*Scalar(0.0032837614)
-      + t338*(c5*Scalar(0.00015));
-  const Scalar t345 = t341*c4 - t340*s4;
+  const Scalar t339 = t92 - t332*s5;
+  const Scalar t340 = t333 + t10 - t76;
+  const Scalar t341 = t335*c5 + t78 - t337*(s5*Scalar(0.055913401324029346));
+  const Scalar t342 = t74 - t338*Scalar(0.019937600644122384);
+  const Scalar t343 = t335*(s5*Scalar(0.00268272)) - t74*Scalar(0.0032837614)
+      + t337*(c5*Scalar(0.00015));
+  const Scalar t344 = t340*c4 - t339*s4;
   // Link 3, inward
-  const Scalar t346 = t333*c5 - t104;
-  const Scalar t347 = t340*c4 + t341*s4;
-  const Scalar t348 = t342*c4 + t343*s4;
+  const Scalar t345 = t332*c5 - t103;
+  const Scalar t346 = t339*c4 + t340*s4;
+  const Scalar t347 = t341*c4 + t342*s4;
   // Link 2, inward
-  const Scalar t349 = t343*c4 - t347*(Scalar(40.122338522096975)*x.q[2]) - t342*s4;
+  const Scalar t348 = t342*c4 - t346*(Scalar(40.122338522096975)*x.q[2]) - t341*s4;
   // Link 1, inward
-  const Scalar t350 = t344 - t345*Scalar(0.016576098);
-  const Scalar t351 = t349*Scalar(0.16184267250350476) + t346;
-  const Scalar t352 = t351*s2 - t137;
-  const Scalar t353 = t350*c2 - t113*Scalar(0.00268272) - t352*Scalar(0.016576098);
-  const Scalar t354 = t348*Scalar(0.02492377156553973) + (t345*x.q[2] + t131) - t108;
-  const Scalar t355 = t105 + c5 - t346;
-  const Scalar t356 = s5 - t101;
-  const Scalar t357 = t356*Scalar(5.3487e-05) + t344;
-  const Scalar t358 = t92*Scalar(0.00015) + t339*Scalar(5.3487e-05);
+  const Scalar t349 = t343 - t344*Scalar(0.016576098);
+  const Scalar t350 = t348*Scalar(0.16184267250350476) + t345;
+  const Scalar t351 = t350*s2 - t136;
+  const Scalar t352 = t349*c2 - t112*Scalar(0.00268272) - t351*Scalar(0.016576098);
+  const Scalar t353 = t347*Scalar(0.02492377156553973) + (t344*x.q[2] + t130) - t107;
+  const Scalar t354 = t104 + c5 - t345;
+  const Scalar t355 = s5 - t100;
+  const Scalar t356 = t355*Scalar(5.3487e-05) + t343;
+  const Scalar t357 = t91*Scalar(0.00015) + t338*Scalar(5.3487e-05);
   // Link 6, outward
-  const Scalar t359 = Scalar(1) - t10;
+  const Scalar t358 = Scalar(1) - t10;
   // Link 5, inward
-  const Scalar t360 = t359*(s4*Scalar(2.8044197655505076)) + t88*Scalar(984.2161235440387) - t90;
-  const Scalar t361 = t359*t9 - t87;
+  const Scalar t359 = t358*(s4*Scalar(2.8044197655505076)) + t87*Scalar(984.2161235440387) - t89;
+  const Scalar t360 = t358*t9 - t86;
   // Link 4, inward
-  const Scalar t362 = t360*(c5*Scalar(0.019937600644122384)) + t96;
-  const Scalar t363 = t75 - t361*Scalar(0.055913401324029346);
-  const Scalar t364 = t360*s5 - t100;
+  const Scalar t361 = t359*(c5*Scalar(0.019937600644122384)) + t95;
+  const Scalar t362 = t74 - t360*Scalar(0.055913401324029346);
+  const Scalar t363 = t359*s5 - t99;
   // Link 3, inward
-  const Scalar t365 = t363*s4 + t362*c4;
+  const Scalar t364 = t362*s4 + t361*c4;
   // Link 2, inward
-  const Scalar t366 = t363*c4 - (t111 + t362*s4);
+  const Scalar t365 = t362*c4 - (t110 + t361*s4);
   // Link 1, inward
-  const Scalar t367 = t113 + t366*s2;
-  const Scalar t368 = t364*(c2*Scalar(0.267435)) - t110*Scalar(82.88049) - t367*Scalar(13.4136);
-  const Scalar t369 = t365*Scalar(0.02492377156553973) + t107 - t108;
-  const Scalar t370 = t101 - t364;
-  const Scalar t371 = t370*Scalar(0.267435);
-  const Scalar t372 = t361 + t92;
+  const Scalar t366 = t112 + t365*s2;
+  const Scalar t367 = t363*(c2*Scalar(0.267435)) - t109*Scalar(82.88049) - t366*Scalar(13.4136);
+  const Scalar t368 = t364*Scalar(0.02492377156553973) + t106 - t107;
+  const Scalar t369 = t100 - t363;
+  const Scalar t370 = t369*Scalar(0.267435);
+  const Scalar t371 = t360 + t91;
   // Link 5, outward
-  const Scalar t373 = t115 + Scalar(1);
+  const Scalar t372 = t114 + Scalar(1);
   // Link 5, inward
-  const Scalar t374 = c5*Scalar(1961.8886009684595) + t115;
-  const Scalar t375 = t114 - s5*Scalar(6.5436461196178515);
-  const Scalar t376 = t373*s5 + t114*c5;
-  const Scalar t377 = t376*Scalar(9.499338099020386);
-  const Scalar t378 = t373*c5 - t114*s5;
-  const Scalar t379 = t374*s5 + t375*c5;
+  const Scalar t373 = c5*Scalar(1961.8886009684595) + t114;
+  const Scalar t374 = t113 - s5*Scalar(6.5436461196178515);
+  const Scalar t375 = t372*s5 + t113*c5;
+  const Scalar t376 = t375*Scalar(9.499338099020386);
+  const Scalar t377 = t372*c5 - t113*s5;
+  const Scalar t378 = t373*s5 + t374*c5;
   // Link 4, inward
-  const Scalar t380 = c5*Scalar(18.998676198040773) + Scalar(1);
-  const Scalar t381 = Scalar(50.15648662291772) - t374*c5 + t375*s5;
-  const Scalar t382 = t380*c4 - t377*s4;
+  const Scalar t379 = c5*Scalar(18.998676198040773) + Scalar(1);
+  const Scalar t380 = Scalar(50.15648662291772) - t373*c5 + t374*s5;
+  const Scalar t381 = t379*c4 - t376*s4;
   // Link 3, inward
-  const Scalar t383 = t377*c4 + t380*s4;
+  const Scalar t382 = t376*c4 + t379*s4;
   // Link 2, inward
-  const Scalar t384 = t381*s4 + t126*Scalar(2.8044197655505076)
-      - t383*(Scalar(211.84586908968535)*x.q[2]);
+  const Scalar t383 = t380*s4 + t125*Scalar(2.8044197655505076)
+      - t382*(Scalar(211.84586908968535)*x.q[2]);
   // Link 1, inward
-  const Scalar t385 = t379 - t382*Scalar(32.62426383981154);
-  const Scalar t386 = t378*s2 - t137;
-  const Scalar t387 = t130 + t386*Scalar(309.90891244601494) - t384*s2 + t385*c2;
-  const Scalar t388 = t122*Scalar(0.001393572842052454) - t131 - t125
-      - t381*(c4*Scalar(0.0004969202040190641)) + t382*(Scalar(0.10527049248864238)*x.q[2]);
-  const Scalar t389 = c5 - t378;
-  const Scalar t390 = s5 - t379;
+  const Scalar t384 = t378 - t381*Scalar(32.62426383981154);
+  const Scalar t385 = t377*s2 - t136;
+  const Scalar t386 = t129 + t385*Scalar(309.90891244601494) - t383*s2 + t384*c2;
+  const Scalar t387 = t121*Scalar(0.001393572842052454) - t130 - t124
+      - t380*(c4*Scalar(0.0004969202040190641)) + t381*(Scalar(0.10527049248864238)*x.q[2]);
+  const Scalar t388 = c5 - t377;
+  const Scalar t389 = s5 - t378;
   // Link 5, inward
-  const Scalar t391 = s5 - t114*Scalar(348.618452);
+  const Scalar t390 = s5 - t113*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t392 = t391*s4 - t121;
+  const Scalar t391 = t390*s4 - t120;
   // Link 2, inward
-  const Scalar t393 = t391*c4 - t127;
+  const Scalar t392 = t390*c4 - t126;
   // Link 1, inward
-  const Scalar t394 = t393*s2 - t129;
-  const Scalar t395 = t394*Scalar(0.00015);
-  const Scalar t396 = t124 - t125 + t392*Scalar(0.001393572842052454);
-  const Scalar t397 = t116 - t391;
+  const Scalar t393 = t392*s2 - t128;
+  const Scalar t394 = t393*Scalar(0.00015);
+  const Scalar t395 = t123 - t124 + t391*Scalar(0.001393572842052454);
+  const Scalar t396 = t115 - t390;
   // Link 2, inward
-  const Scalar t398 = t134 - t135*Scalar(1115.2590842684406);
+  const Scalar t397 = t133 - t134*Scalar(1115.2590842684406);
   // Link 1, inward
-  const Scalar t399 = t133 - t137;
-  const Scalar t400 = t398*s2 + t2 - t399*Scalar(171.74989897733985);
-  const Scalar t401 = t9*Scalar(0.001393572842052454);
-  const Scalar t402 = s5*(Scalar(0.00015)*qd[4]);
-  const Scalar t403 = t178*qd[1] - t279*qd[5];
-  const Scalar t404 = t178*qd[0] + t368*qd[5];
-  const Scalar t405 = t235*qd[0] - t387*qd[4];
-  const Scalar t406 = t279*qd[0] - t368*qd[1];
-  const Scalar t407 = t181*qd[1] + (t264*qd[4] + t237*qd[3]);
-  const Scalar t408 = t181*qd[0] + (t327*qd[3] + t355*qd[4]);
-  const Scalar t409 = t237*qd[0] + (t327*qd[1] + t389*qd[4]);
-  const Scalar t410 = t264*qd[0] + (t355*qd[1] + t389*qd[3]);
-  const Scalar t411 = t183*qd[1] + t282*qd[5];
-  const Scalar t412 = t183*qd[0] - t371*qd[5];
-  const Scalar t413 = t282*qd[0] - t371*qd[1];
-  const Scalar t414 = t184*qd[1] + (t203*qd[2] + t283*qd[5]) + t240*qd[3];
-  const Scalar t415 = t184*qd[0] - (t330*qd[3] + t372*qd[5]);
-  const Scalar t416 = t240*qd[0] + (t397*qd[5] - t330*qd[1]);
-  const Scalar t417 = t283*qd[0] + (t397*qd[3] - t372*qd[1]);
-  const Scalar t418 = t148*qd[1] + t4*qd[4];
-  const Scalar t419 = t148*qd[0] + (t9*qd[4] - t119*qd[3]);
-  const Scalar t420 = t4*qd[0] + (t9*qd[1] + s5*qd[3]);
-  const Scalar t421 = t236*qd[0] + (t326*qd[1] + (t388*qd[4] + t396*qd[5]));
-  const Scalar t422 = t235*qd[3] + t262*qd[4];
-  const Scalar t423 = t262*qd[0] - t387*qd[3];
-  const Scalar t424 = t180*qd[1] - (t281*qd[5] + t200*(Scalar(0.0004969202040190641)*qd[2]))
-      + (t236*qd[3] + t263*qd[4]);
-  const Scalar t425 = t180*qd[0] + (t326*qd[3] - (t354*qd[4] + t369*qd[5]));
-  const Scalar t426 = t263*qd[0] + (t388*qd[3] - t401*qd[5] - t354*qd[1]);
-  const Scalar t427 = t396*qd[3] - t401*qd[4] - t369*qd[1] - t281*qd[0];
-  C[0] = t199*qd[2] + t74*(Scalar(0.000106974)*qd[0]) - t422*Scalar(5.3487e-05)
+  const Scalar t398 = t132 - t136;
+  const Scalar t399 = t397*s2 + t2 - t398*Scalar(171.74989897733985);
+  const Scalar t400 = t9*Scalar(0.001393572842052454);
+  const Scalar t401 = s5*(Scalar(0.00015)*qd[4]);
+  const Scalar t402 = t177*qd[1] - t278*qd[5];
+  const Scalar t403 = t177*qd[0] + t367*qd[5];
+  const Scalar t404 = t234*qd[0] - t386*qd[4];
+  const Scalar t405 = t278*qd[0] - t367*qd[1];
+  const Scalar t406 = t180*qd[1] + (t263*qd[4] + t236*qd[3]);
+  const Scalar t407 = t180*qd[0] + (t326*qd[3] + t354*qd[4]);
+  const Scalar t408 = t236*qd[0] + (t326*qd[1] + t388*qd[4]);
+  const Scalar t409 = t263*qd[0] + (t354*qd[1] + t388*qd[3]);
+  const Scalar t410 = t182*qd[1] + t281*qd[5];
+  const Scalar t411 = t182*qd[0] - t370*qd[5];
+  const Scalar t412 = t281*qd[0] - t370*qd[1];
+  const Scalar t413 = t183*qd[1] + (t202*qd[2] + t282*qd[5]) + t239*qd[3];
+  const Scalar t414 = t183*qd[0] - (t329*qd[3] + t371*qd[5]);
+  const Scalar t415 = t239*qd[0] + (t396*qd[5] - t329*qd[1]);
+  const Scalar t416 = t282*qd[0] + (t396*qd[3] - t371*qd[1]);
+  const Scalar t417 = t147*qd[1] + t4*qd[4];
+  const Scalar t418 = t147*qd[0] + (t9*qd[4] - t118*qd[3]);
+  const Scalar t419 = t4*qd[0] + (t9*qd[1] + s5*qd[3]);
+  const Scalar t420 = t235*qd[0] + (t325*qd[1] + (t387*qd[4] + t395*qd[5]));
+  const Scalar t421 = t234*qd[3] + t261*qd[4];
+  const Scalar t422 = t261*qd[0] - t386*qd[3];
+  const Scalar t423 = t179*qd[1] - (t280*qd[5] + t199*(Scalar(0.0004969202040190641)*qd[2]))
+      + (t235*qd[3] + t262*qd[4]);
+  const Scalar t424 = t179*qd[0] + (t325*qd[3] - (t353*qd[4] + t368*qd[5]));
+  const Scalar t425 = t262*qd[0] + (t387*qd[3] - t400*qd[5] - t353*qd[1]);
+  const Scalar t426 = t395*qd[3] - t400*qd[4] - t368*qd[1] - t280*qd[0];
+  C[0] = t198*qd[2] + t73*(Scalar(0.000106974)*qd[0]) - t421*Scalar(5.3487e-05)
+      - t402*Scalar(0.0002);
+  C[1] = t295*qd[2] - t112*(Scalar(0.00536544)*qd[1]) - t324*qd[3] - t352*qd[4]
       - t403*Scalar(0.0002);
-  C[1] = t296*qd[2] - t113*(Scalar(0.00536544)*qd[1]) - t325*qd[3] - t353*qd[4]
-      - t404*Scalar(0.0002);
-  C[2] = t199*qd[0] + t296*qd[1];
-  C[3] = -(t405*Scalar(5.3487e-05) + (t325*qd[1] + (t130*(Scalar(0.000106974)*qd[3]) + t395*qd[5])));
-  C[4] = t137*(Scalar(0.033152196)*qd[4]) - t400*(Scalar(9.6513e-05)*qd[5]) - t353*qd[1]
-      - t423*Scalar(5.3487e-05);
-  C[5] = t406*Scalar(0.0002) - (t400*(Scalar(9.6513e-05)*qd[4]) + t395*qd[3]);
-  C[6] = t424*Scalar(0.107637) - t69*(Scalar(0.215274)*qd[0]);
-  C[7] = t425*Scalar(0.107637) + (t298*qd[2] - t108*(Scalar(0.215274)*qd[1]));
-  C[8] = t298*qd[1] - t200*(Scalar(5.3487e-05)*qd[0]);
-  C[9] = t421*Scalar(0.107637) + t125*(Scalar(0.215274)*qd[3]);
-  C[10] = t426*Scalar(0.107637) + t131*(Scalar(0.215274)*qd[4]);
-  C[11] = t427*Scalar(0.107637);
-  C[12] = t407*Scalar(0.107637) - t67*(Scalar(0.215274)*qd[0]);
-  C[13] = t408*Scalar(0.107637) - t105*(Scalar(0.215274)*qd[1]);
+  C[2] = t198*qd[0] + t295*qd[1];
+  C[3] = -(t404*Scalar(5.3487e-05) + (t324*qd[1] + (t129*(Scalar(0.000106974)*qd[3]) + t394*qd[5])));
+  C[4] = t136*(Scalar(0.033152196)*qd[4]) - t399*(Scalar(9.6513e-05)*qd[5]) - t352*qd[1]
+      - t422*Scalar(5.3487e-05);
+  C[5] = t405*Scalar(0.0002) - (t399*(Scalar(9.6513e-05)*qd[4]) + t394*qd[3]);
+  C[6] = t423*Scalar(0.107637) - t68*(Scalar(0.215274)*qd[0]);
+  C[7] = t424*Scalar(0.107637) + (t297*qd[2] - t107*(Scalar(0.215274)*qd[1]));
+  C[8] = t297*qd[1] - t199*(Scalar(5.3487e-05)*qd[0]);
+  C[9] = t420*Scalar(0.107637) + t124*(Scalar(0.215274)*qd[3]);
+  C[10] = t425*Scalar(0.107637) + t130*(Scalar(0.215274)*qd[4]);
+  C[11] = t426*Scalar(0.107637);
+  C[12] = t406*Scalar(0.107637) - t66*(Scalar(0.215274)*qd[0]);
+  C[13] = t407*Scalar(0.107637) - t104*(Scalar(0.215274)*qd[1]);
   C[14] = Scalar(0);
-  C[15] = t409*Scalar(0.107637);
-  C[16] = t410*Scalar(0.107637) - c5*(Scalar(0.215274)*qd[4]);
+  C[15] = t408*Scalar(0.107637);
+  C[16] = t409*Scalar(0.107637) - c5*(Scalar(0.215274)*qd[4]);
   C[17] = Scalar(0);
-  C[18] = t61*(Scalar(0.000106974)*qd[0]) - t202*qd[2] - (t239*qd[3] + t266*qd[4])
+  C[18] = t60*(Scalar(0.000106974)*qd[0]) - t201*qd[2] - (t238*qd[3] + t265*qd[4])
+      - t410*Scalar(0.0002);
+  C[19] = t298*qd[2] - t100*(Scalar(0.000106974)*qd[1]) + (t328*qd[3] - t356*qd[4])
       - t411*Scalar(0.0002);
-  C[19] = t299*qd[2] - t101*(Scalar(0.000106974)*qd[1]) + (t329*qd[3] - t357*qd[4])
-      - t412*Scalar(0.0002);
-  C[20] = t299*qd[1] - t202*qd[0];
-  C[21] = t329*qd[1] - t390*(Scalar(5.3487e-05)*qd[4]) - t239*qd[0];
-  C[22] = t402*Scalar(0.71316) - s5*(Scalar(0.00015)*qd[5]) - t390*(Scalar(5.3487e-05)*qd[3])
-      - t357*qd[1] - t266*qd[0];
-  C[23] = -(t413*Scalar(0.0002) + t402);
-  C[24] = t51*(Scalar(0.0003)*qd[0]) - t268*qd[4] - t414*Scalar(0.00015);
-  C[25] = t300*qd[2] - t92*(Scalar(0.0003)*qd[1]) + t358*qd[4] - t415*Scalar(0.00015);
-  C[26] = t300*qd[1] - t203*(Scalar(0.00015)*qd[0]);
-  C[27] = t116*(Scalar(0.0003)*qd[3]) - t416*Scalar(0.00015);
-  C[28] = t358*qd[1] - t268*qd[0];
-  C[29] = -t417*Scalar(0.00015);
-  C[30] = -(t418*Scalar(0.00015) + t208*qd[3]);
-  C[31] = -t419*Scalar(0.00015);
+  C[20] = t298*qd[1] - t201*qd[0];
+  C[21] = t328*qd[1] - t389*(Scalar(5.3487e-05)*qd[4]) - t238*qd[0];
+  C[22] = t401*Scalar(0.71316) - s5*(Scalar(0.00015)*qd[5]) - t389*(Scalar(5.3487e-05)*qd[3])
+      - t356*qd[1] - t265*qd[0];
+  C[23] = -(t412*Scalar(0.0002) + t401);
+  C[24] = t50*(Scalar(0.0003)*qd[0]) - t267*qd[4] - t413*Scalar(0.00015);
+  C[25] = t299*qd[2] - t91*(Scalar(0.0003)*qd[1]) + t357*qd[4] - t414*Scalar(0.00015);
+  C[26] = t299*qd[1] - t202*(Scalar(0.00015)*qd[0]);
+  C[27] = t115*(Scalar(0.0003)*qd[3]) - t415*Scalar(0.00015);
+  C[28] = t357*qd[1] - t267*qd[0];
+  C[29] = -t416*Scalar(0.00015);
+  C[30] = -(t417*Scalar(0.00015) + t207*qd[3]);
+  C[31] = -t418*Scalar(0.00015);
   C[32] = Scalar(0);
-  C[33] = t119*(Scalar(0.00015)*qd[1]) - t402 - t208*qd[0];
-  C[34] = -t420*Scalar(0.00015);
+  C[33] = t118*(Scalar(0.00015)*qd[1]) - t401 - t207*qd[0];
+  C[34] = -t419*Scalar(0.00015);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 726 mul, 557 add, 0 div, 6 sin/cos, 0 sqrt.
+// 726 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1501,7 +1490,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 567 mul, 456 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 567 mul, 455 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1523,518 +1512,517 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t8 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2];
   const Scalar t9 = c4*c5;
   const Scalar t10 = c4*s5;
-  const Scalar t11 = c2*Scalar(0.008)*s2;
-  const Scalar t12 = t11*(Scalar(811.6883116883117)*x.q[2]);
+  const Scalar t11 = c2*Scalar(4.2886030025)*s2;
+  const Scalar t12 = t11*(Scalar(6189.029535863294)*x.q[2]);
   const Scalar t13 = (s2*s2);
   const Scalar t14 = t13*x.q[2];
   const Scalar t15 = t14*Scalar(211.84586908968535);
-  const Scalar t16 = t11*Scalar(1648.6750606204187) - t12*Scalar(4.628427027880747);
+  const Scalar t16 = t11*Scalar(3.075453819641201) - t12*Scalar(0.0011323333527052443);
   const Scalar t17 = t13*Scalar(13.189400484963349) - t15*Scalar(0.14187069631997815);
-  const Scalar t18 = t11*Scalar(5001919.861952437) - t12*Scalar(4087.5127601099334);
   // Link 4, outward
-  const Scalar t19 = t12*s4;
-  const Scalar t20 = c4 - t19;
-  const Scalar t21 = t12*c4;
-  const Scalar t22 = t21 + s4;
-  const Scalar t23 = t22*Scalar(309.90891244601494);
-  const Scalar t24 = t0*Scalar(50.15648662291772)*t1;
+  const Scalar t18 = t12*(s4*Scalar(0.0002446475543168959));
+  const Scalar t19 = c4 - t18;
+  const Scalar t20 = t12*(c4*Scalar(0.0002446475543168959));
+  const Scalar t21 = t20 + s4;
+  const Scalar t22 = t21*Scalar(309.90891244601494);
+  const Scalar t23 = t0*Scalar(50.15648662291772)*t1;
+  const Scalar t24 = (c2*c2);
   const Scalar t25 = (t0*t0);
-  const Scalar t26 = (c2*c2);
-  const Scalar t27 = t25 + t26;
-  const Scalar t28 = c2*Scalar(0.10527049248864238)*t1;
-  const Scalar t29 = (t1*t1);
-  const Scalar t30 = t29 - t26;
-  const Scalar t31 = t15 - t28*Scalar(583.1989039413787) - t30*Scalar(50.15648662291772);
-  const Scalar t32 = c2*Scalar(0.00536544)*t0;
-  const Scalar t33 = t20 - t24*Scalar(0.0375193690013629);
-  const Scalar t34 = t33*Scalar(0.003489948) + t32;
+  const Scalar t26 = t25 + t24;
+  const Scalar t27 = c2*Scalar(0.10527049248864238)*t1;
+  const Scalar t28 = (t1*t1);
+  const Scalar t29 = t28 - t24;
+  const Scalar t30 = t15 - t27*Scalar(583.1989039413787) - t29*Scalar(50.15648662291772);
+  const Scalar t31 = c2*Scalar(0.00536544)*t0;
+  const Scalar t32 = t19 - t23*Scalar(0.0375193690013629);
+  const Scalar t33 = t32*Scalar(0.003489948) + t31;
   // Link 5, outward
-  const Scalar t35 = t15*(s5*Scalar(0.030652032637735575));
-  const Scalar t36 = t20*c5 + t35;
-  const Scalar t37 = t36*Scalar(309.90891244601494);
-  const Scalar t38 = t4*t7;
-  const Scalar t39 = (t4*t4);
-  const Scalar t40 = t39 + t29;
-  const Scalar t41 = (t7*t7);
-  const Scalar t42 = t7*t1;
-  const Scalar t43 = t23 - t29;
-  const Scalar t44 = -(t43 + (t42*Scalar(984.2161235440387) + t41));
-  const Scalar t45 = t4*t1;
-  const Scalar t46 = t45*Scalar(3.7392263540673434) + t38;
-  const Scalar t47 = t37 + (t45 - t38*Scalar(980.4768971899714));
-  const Scalar t48 = t47*Scalar(0.35658);
+  const Scalar t34 = t15*(s5*Scalar(0.030652032637735575));
+  const Scalar t35 = t19*c5 + t34;
+  const Scalar t36 = t35*Scalar(309.90891244601494);
+  const Scalar t37 = t4*t7;
+  const Scalar t38 = (t4*t4);
+  const Scalar t39 = t38 + t28;
+  const Scalar t40 = (t7*t7);
+  const Scalar t41 = t7*t1;
+  const Scalar t42 = t22 - t28;
+  const Scalar t43 = -(t42 + (t41*Scalar(984.2161235440387) + t40));
+  const Scalar t44 = t4*t1;
+  const Scalar t45 = t44*Scalar(3.7392263540673434) + t37;
+  const Scalar t46 = t36 + (t44 - t37*Scalar(980.4768971899714));
+  const Scalar t47 = t46*Scalar(0.35658);
   // Link 5, inward
-  const Scalar t49 = t44 + t42*Scalar(2.8044197655505076);
-  const Scalar t50 = t48 + t38;
-  const Scalar t51 = t50*Scalar(0.0003);
+  const Scalar t48 = t43 + t41*Scalar(2.8044197655505076);
+  const Scalar t49 = t47 + t37;
+  const Scalar t50 = t49*Scalar(0.0003);
   // Link 4, inward
-  const Scalar t52 = t38*c5 + t24*Scalar(0.0020988410388486367);
-  const Scalar t53 = t40*s5 + t52;
-  const Scalar t54 = t42 - t27*Scalar(0.10527049248864238);
-  const Scalar t55 = t46*s5 + t31;
-  const Scalar t56 = t49*c5 - t55;
-  const Scalar t57 = t51*Scalar(9348.065885168358) + t24;
-  const Scalar t58 = t46*(c5*Scalar(0.000106974));
-  const Scalar t59 = t34 + t58;
-  const Scalar t60 = t49*(s5*Scalar(0.000106974)) + t59;
-  const Scalar t61 = t53*c4 - t54*s4;
-  const Scalar t62 = t61*Scalar(0.21605612316586043);
+  const Scalar t51 = t37*c5 + t23*Scalar(0.0020988410388486367);
+  const Scalar t52 = t39*s5 + t51;
+  const Scalar t53 = t41 - t26*Scalar(0.10527049248864238);
+  const Scalar t54 = t45*s5 + t30;
+  const Scalar t55 = t48*c5 - t54;
+  const Scalar t56 = t50*Scalar(9348.065885168358) + t23;
+  const Scalar t57 = t45*(c5*Scalar(0.000106974));
+  const Scalar t58 = t33 + t57;
+  const Scalar t59 = t48*(s5*Scalar(0.000106974)) + t58;
+  const Scalar t60 = t52*c4 - t53*s4;
+  const Scalar t61 = t60*Scalar(0.21605612316586043);
   // Link 3, inward
-  const Scalar t63 = Scalar(1) - t62;
-  const Scalar t64 = t53*s4 + (t54*c4 - t16);
-  const Scalar t65 = t17 + t28 + t38*s5;
-  const Scalar t66 = t40*c5 - t65;
-  const Scalar t67 = t57*s4 + (t56*c4 - t18);
-  const Scalar t68 = t67*Scalar(0.000106974);
+  const Scalar t62 = Scalar(1) - t61;
+  const Scalar t63 = t52*s4 + (t53*c4 - t16);
+  const Scalar t64 = t17 + t27 + t37*s5;
+  const Scalar t65 = t39*c5 - t64;
+  const Scalar t66 = t56*s4 + (t55*c4 + t12);
+  const Scalar t67 = t66*Scalar(0.000106974);
   // Link 2, inward
-  const Scalar t69 = t64*c2 + t66*s2;
-  const Scalar t70 = t69*Scalar(0.033152196);
-  const Scalar t71 = t63*x.q[2];
-  const Scalar t72 = t56*s4 + Scalar(4087.5127601099334) - t71*Scalar(9314.22588666405) - t57*c4;
-  const Scalar t73 = t72*(s2*Scalar(0.000106974)) + (t60*c2 + t70);
-  const Scalar t74 = c4*s4;
+  const Scalar t68 = t63*c2 + t65*s2;
+  const Scalar t69 = t68*Scalar(0.033152196);
+  const Scalar t70 = t62*x.q[2];
+  const Scalar t71 = t55*s4 + Scalar(4087.5127601099334) - t70*Scalar(9314.22588666405) - t56*c4;
+  const Scalar t72 = t71*(s2*Scalar(0.000106974)) + (t59*c2 + t69);
+  const Scalar t73 = c4*s4;
   // Link 4, outward
-  const Scalar t75 = (c4*c4);
-  const Scalar t76 = t75*Scalar(0.10527049248864238);
-  const Scalar t77 = (s4*s4);
-  const Scalar t78 = Scalar(4.2236983360171765)*x.q[2] - t77;
-  const Scalar t79 = s5*(Scalar(2012.3955353637332)*x.q[2]);
-  const Scalar t80 = t10*t9;
+  const Scalar t74 = (c4*c4);
+  const Scalar t75 = t74*Scalar(0.10527049248864238);
+  const Scalar t76 = (s4*s4);
+  const Scalar t77 = Scalar(4.2236983360171765)*x.q[2] - t76;
+  const Scalar t78 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t79 = t10*t9;
   // Link 5, outward
-  const Scalar t81 = (t9*t9);
-  const Scalar t82 = t81 + t77;
-  const Scalar t83 = t9*s4;
-  const Scalar t84 = t83*Scalar(3.7392263540673434) + t80;
-  const Scalar t85 = t83 - t79 - t80*Scalar(980.4768971899714);
-  const Scalar t86 = t10*s4;
+  const Scalar t80 = (t9*t9);
+  const Scalar t81 = t80 + t76;
+  const Scalar t82 = t9*s4;
+  const Scalar t83 = t82*Scalar(3.7392263540673434) + t79;
+  const Scalar t84 = t82 - t78 - t79*Scalar(980.4768971899714);
+  const Scalar t85 = t10*s4;
   // Link 5, inward
-  const Scalar t87 = (t10*t10);
-  const Scalar t88 = t77 - t87;
-  const Scalar t89 = t88 - t86*Scalar(981.4117037784882);
-  const Scalar t90 = t85*Scalar(0.000106974) + t80*Scalar(0.0003);
+  const Scalar t86 = (t10*t10);
+  const Scalar t87 = t76 - t86;
+  const Scalar t88 = t87 - t85*Scalar(981.4117037784882);
+  const Scalar t89 = t84*Scalar(0.000106974) + t79*Scalar(0.0003);
   // Link 4, inward
-  const Scalar t91 = t80*c5 + t74*Scalar(0.10527049248864238);
-  const Scalar t92 = t91 - t82*s5;
-  const Scalar t93 = t86 - t76;
-  const Scalar t94 = t78 - t84*(s5*Scalar(0.019937600644122384));
-  const Scalar t95 = t89*(c5*Scalar(0.019937600644122384)) - t94;
-  const Scalar t96 = t90*Scalar(186.37800441343114) + t74;
-  const Scalar t97 = t84*(c5*Scalar(0.000106974));
-  const Scalar t98 = t74*Scalar(0.0065675228) - t97;
-  const Scalar t99 = -(t98 + t89*(s5*Scalar(0.000106974)));
-  const Scalar t100 = t92*c4 + t93*s4;
-  const Scalar t101 = t93*c4 - t92*s4;
+  const Scalar t90 = t79*c5 + t73*Scalar(0.10527049248864238);
+  const Scalar t91 = t90 - t81*s5;
+  const Scalar t92 = t85 - t75;
+  const Scalar t93 = t77 - t83*(s5*Scalar(0.019937600644122384));
+  const Scalar t94 = t88*(c5*Scalar(0.019937600644122384)) - t93;
+  const Scalar t95 = t89*Scalar(186.37800441343114) + t73;
+  const Scalar t96 = t83*(c5*Scalar(0.000106974));
+  const Scalar t97 = t73*Scalar(0.0065675228) - t96;
+  const Scalar t98 = -(t97 + t88*(s5*Scalar(0.000106974)));
+  const Scalar t99 = t91*c4 + t92*s4;
+  const Scalar t100 = t92*c4 - t91*s4;
   // Link 3, inward
-  const Scalar t102 = t8 - t80*s5;
-  const Scalar t103 = t82*c5 - t102;
-  const Scalar t104 = t101*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t105 = t104 - t95*c4 + t96*s4;
+  const Scalar t101 = t8 - t79*s5;
+  const Scalar t102 = t81*c5 - t101;
+  const Scalar t103 = t100*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t104 = t103 - t94*c4 + t95*s4;
   // Link 2, inward
-  const Scalar t106 = t103*s2;
-  const Scalar t107 = t101*c2 + t106;
-  const Scalar t108 = t100*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t109 = t95*s4 - t108 + t96*c4;
-  const Scalar t110 = t99*c2 - t107*Scalar(0.033152196) - t109*(s2*Scalar(0.00536544));
-  const Scalar t111 = c5*s5;
-  const Scalar t112 = (s5*s5);
+  const Scalar t105 = t102*s2;
+  const Scalar t106 = t100*c2 + t105;
+  const Scalar t107 = t99*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t108 = t94*s4 - t107 + t95*c4;
+  const Scalar t109 = t98*c2 - t106*Scalar(0.033152196) - t108*(s2*Scalar(0.00536544));
+  const Scalar t110 = c5*s5;
+  const Scalar t111 = (s5*s5);
   // Link 5, inward
-  const Scalar t113 = -t111*Scalar(348.618452);
+  const Scalar t112 = -t110*Scalar(348.618452);
   // Link 4, inward
-  const Scalar t114 = c5*Scalar(0.35658) + Scalar(17.8848);
-  const Scalar t115 = s4*Scalar(0.10527049248864238) + t10;
-  const Scalar t116 = s4*s5;
-  const Scalar t117 = c4 - t116*Scalar(9.499338099020386);
-  const Scalar t118 = t114*c4;
-  const Scalar t119 = t113*s4;
+  const Scalar t113 = c5*Scalar(0.35658) + Scalar(17.8848);
+  const Scalar t114 = s4*Scalar(0.10527049248864238) + t10;
+  const Scalar t115 = s4*s5;
+  const Scalar t116 = c4 - t115*Scalar(9.499338099020386);
+  const Scalar t117 = t113*c4;
+  const Scalar t118 = t112*s4;
   // Link 3, inward
-  const Scalar t120 = t118 - t119;
-  const Scalar t121 = t117*(Scalar(0.022662)*x.q[2]);
-  const Scalar t122 = t121 - t120*Scalar(0.0003);
+  const Scalar t119 = t117 - t118;
+  const Scalar t120 = t116*(Scalar(0.022662)*x.q[2]);
+  const Scalar t121 = t120 - t119*Scalar(0.0003);
   // Link 2, inward
-  const Scalar t123 = t117*(c2*Scalar(0.003489948));
-  const Scalar t124 = t113*c4;
-  const Scalar t125 = t115*(Scalar(717.58)*x.q[2]) - t114*s4;
-  const Scalar t126 = t124 - t125;
-  const Scalar t127 = t126*(s2*Scalar(0.0003)) + t123;
+  const Scalar t122 = t116*(c2*Scalar(0.003489948));
+  const Scalar t123 = t112*c4;
+  const Scalar t124 = t114*(Scalar(717.58)*x.q[2]) - t113*s4;
+  const Scalar t125 = t123 - t124;
+  const Scalar t126 = t125*(s2*Scalar(0.0003)) + t122;
   // Link 3, inward
-  const Scalar t128 = t9*Scalar(0.0004969202040190641) - t116*x.q[2];
+  const Scalar t127 = t9*Scalar(0.0004969202040190641) - t115*x.q[2];
   // Link 2, inward
-  const Scalar t129 = c5*s2;
-  const Scalar t130 = t116*c2 + t129;
-  const Scalar t131 = c5*s4;
-  const Scalar t132 = t10*x.q[2];
-  const Scalar t133 = t132*Scalar(2012.3955353637332) + t131;
-  const Scalar t134 = t133*s2 + t2;
-  const Scalar t135 = t134*Scalar(0.000106974) + t130*Scalar(0.033152196);
+  const Scalar t128 = c5*s2;
+  const Scalar t129 = t115*c2 + t128;
+  const Scalar t130 = c5*s4;
+  const Scalar t131 = t10*x.q[2];
+  const Scalar t132 = t131*Scalar(2012.3955353637332) + t130;
+  const Scalar t133 = t132*s2 + t2;
+  const Scalar t134 = t133*Scalar(0.000106974) + t129*Scalar(0.033152196);
   // Link 3, outward
-  const Scalar t136 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
-  const Scalar t137 = t14 + x.q[2];
+  const Scalar t135 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
+  const Scalar t136 = t14 + x.q[2];
   // Link 4, outward
-  const Scalar t138 = t0 + c4;
-  const Scalar t139 = t1 - s4;
-  const Scalar t140 = c2*s4;
-  const Scalar t141 = c2*c4;
-  const Scalar t142 = t136*c4 - t19;
+  const Scalar t137 = t0 + c4;
+  const Scalar t138 = t1 - s4;
+  const Scalar t139 = c2*s4;
+  const Scalar t140 = c2*c4;
+  const Scalar t141 = t135*c4 - t18;
   // Link 5, outward
-  const Scalar t143 = t138*c5 + t2;
-  const Scalar t144 = t5 - t138*s5;
-  const Scalar t145 = t140*c5 - s2*s5;
-  const Scalar t146 = t140*s5 + t129;
-  const Scalar t147 = t143*t144;
-  const Scalar t148 = t147 + t141;
-  const Scalar t149 = (t139*t139);
-  const Scalar t150 = (t143*t143) + t149;
-  const Scalar t151 = t21 + t136*s4;
+  const Scalar t142 = t137*c5 + t2;
+  const Scalar t143 = t5 - t137*s5;
+  const Scalar t144 = t139*c5 - s2*s5;
+  const Scalar t145 = t139*s5 + t128;
+  const Scalar t146 = t142*t143;
+  const Scalar t147 = t146 + t140;
+  const Scalar t148 = (t138*t138);
+  const Scalar t149 = (t142*t142) + t148;
+  const Scalar t150 = t20 + t135*s4;
   // Link 5, inward
-  const Scalar t152 = t144*t139;
-  const Scalar t153 = t145*Scalar(980.4768971899714) + t149 - (t144*t144)
-      - t151*Scalar(309.90891244601494) - t152*Scalar(981.4117037784882);
-  const Scalar t154 = t143*t139;
-  const Scalar t155 = t148 - t146*Scalar(2.8044197655505076) + t154*Scalar(3.7392263540673434);
-  const Scalar t156 = t137*(s5*Scalar(2012.3955353637332)) + (t146 - t141*Scalar(984.2161235440387))
-      + t154 + t142*(c5*Scalar(309.90891244601494)) - t147*Scalar(977.6724774244209);
+  const Scalar t151 = t143*t138;
+  const Scalar t152 = t144*Scalar(980.4768971899714) + t148 - (t143*t143)
+      - t150*Scalar(309.90891244601494) - t151*Scalar(981.4117037784882);
+  const Scalar t153 = t142*t138;
+  const Scalar t154 = t147 - t145*Scalar(2.8044197655505076) + t153*Scalar(3.7392263540673434);
+  const Scalar t155 = t136*(s5*Scalar(2012.3955353637332)) + (t145 - t140*Scalar(984.2161235440387))
+      + t153 + t141*(c5*Scalar(309.90891244601494)) - t146*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t157 = t148*c5 + t150*s5;
-  const Scalar t158 = t138*t139 + s2;
-  const Scalar t159 = t157*Scalar(9.499338099020386) + t158;
-  const Scalar t160 = t145 - t152;
-  const Scalar t161 = t160*Scalar(9.499338099020386) + ((t138*t138) + t26);
-  const Scalar t162 = t153*c5 - t155*s5;
-  const Scalar t163 = t139*c2 + t140;
-  const Scalar t164 = t137*Scalar(4.2236983360171765) + (t26 - t149)
-      - t163*Scalar(1.2240417934037098) - t162*Scalar(0.019937600644122384);
-  const Scalar t165 = t156*Scalar(0.019937600644122384) + t158;
-  const Scalar t166 = t153*s5 + t155*c5;
-  const Scalar t167 = t138*c2 + t141;
-  const Scalar t168 = t166*Scalar(0.030652032637735575)
-      + (t142 - t158*Scalar(1.8818397294171718) + t167*Scalar(1.5373982649598217));
+  const Scalar t156 = t147*c5 + t149*s5;
+  const Scalar t157 = t137*t138 + s2;
+  const Scalar t158 = t156*Scalar(9.499338099020386) + t157;
+  const Scalar t159 = t144 - t151;
+  const Scalar t160 = t159*Scalar(9.499338099020386) + ((t137*t137) + t24);
+  const Scalar t161 = t152*c5 - t154*s5;
+  const Scalar t162 = t138*c2 + t139;
+  const Scalar t163 = t136*Scalar(4.2236983360171765) + (t24 - t148)
+      - t162*Scalar(1.2240417934037098) - t161*Scalar(0.019937600644122384);
+  const Scalar t164 = t155*Scalar(0.019937600644122384) + t157;
+  const Scalar t165 = t152*s5 + t154*c5;
+  const Scalar t166 = t137*c2 + t140;
+  const Scalar t167 = t165*Scalar(0.030652032637735575)
+      + (t141 - t157*Scalar(1.8818397294171718) + t166*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t169 = t161*c4 + t16*Scalar(9.499338099020386) - t159*s4;
-  const Scalar t170 = t150*c5 - t148*s5;
-  const Scalar t171 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
-      - t137*Scalar(285.49995587326805) + t163 - t170*Scalar(9.499338099020386);
-  const Scalar t172 = t136*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t161*s4
-      - t159*c4;
+  const Scalar t168 = t160*c4 + t16*Scalar(9.499338099020386) - t158*s4;
+  const Scalar t169 = t149*c5 - t147*s5;
+  const Scalar t170 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
+      - t136*Scalar(285.49995587326805) + t162 - t169*Scalar(9.499338099020386);
+  const Scalar t171 = t135*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t160*s4
+      - t158*c4;
   // Link 2, inward
-  const Scalar t173 = t164*s4 + t165*c4;
-  const Scalar t174 = t136*Scalar(125.2905745300503) + c2*Scalar(2462.2733648180433)
-      - t172*(Scalar(6.4935064935064934)*x.q[2]) - t173*Scalar(1.5373982649598217);
+  const Scalar t172 = t163*s4 + t164*c4;
+  const Scalar t173 = t135*Scalar(125.2905745300503) + c2*Scalar(2462.2733648180433)
+      - t171*(Scalar(6.4935064935064934)*x.q[2]) - t172*Scalar(1.5373982649598217);
   // Link 3, outward
-  const Scalar t175 = Scalar(1) - s2*Scalar(12.987012987012987);
+  const Scalar t174 = Scalar(1) - s2*Scalar(12.987012987012987);
   // Link 4, outward
-  const Scalar t176 = t175*c4 - t19;
+  const Scalar t175 = t174*c4 - t18;
   // Link 5, outward
-  const Scalar t177 = t21 + t175*s4;
-  const Scalar t178 = t176*c5 + t35;
+  const Scalar t176 = t20 + t174*s4;
+  const Scalar t177 = t175*c5 + t34;
   // Link 5, inward
-  const Scalar t179 = t29 - t41 - t42*Scalar(981.4117037784882) - t177*Scalar(309.90891244601494);
-  const Scalar t180 = t178*Scalar(309.90891244601494) + (t45 - t38*Scalar(977.6724774244209));
+  const Scalar t178 = t28 - t40 - t41*Scalar(981.4117037784882) - t176*Scalar(309.90891244601494);
+  const Scalar t179 = t177*Scalar(309.90891244601494) + (t44 - t37*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t181 = t179*c5 - t55;
-  const Scalar t182 = t180 + t24;
-  const Scalar t183 = t176*Scalar(0.003489948) + (t32 - t24*Scalar(0.00013094064680756843)) + t58
-      + t179*(s5*Scalar(0.000106974));
+  const Scalar t180 = t178*c5 - t54;
+  const Scalar t181 = t179 + t23;
+  const Scalar t182 = t175*Scalar(0.003489948) + (t31 - t23*Scalar(0.00013094064680756843)) + t57
+      + t178*(s5*Scalar(0.000106974));
   // Link 3, inward
-  const Scalar t184 = t181*c4 - t18 + t182*s4;
+  const Scalar t183 = t180*c4 + t12 + t181*s4;
   // Link 2, inward
-  const Scalar t185 = t62 - t175;
-  const Scalar t186 = t182*c4 - (t181*s4 + t175*Scalar(4087.5127601099334))
-      - t185*(Scalar(9314.22588666405)*x.q[2]);
+  const Scalar t184 = t61 - t174;
+  const Scalar t185 = t181*c4 - (t180*s4 + t174*Scalar(4087.5127601099334))
+      - t184*(Scalar(9314.22588666405)*x.q[2]);
   // Link 4, outward
-  const Scalar t187 = c2 + Scalar(1);
+  const Scalar t186 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t188 = t187*s5 + t3;
-  const Scalar t189 = t187*c5 - t6;
-  const Scalar t190 = t1*c5;
-  const Scalar t191 = t1*s5;
-  const Scalar t192 = t188*t189;
-  const Scalar t193 = t0 - t192;
-  const Scalar t194 = (t188*t188) + t29;
+  const Scalar t187 = t186*s5 + t3;
+  const Scalar t188 = t186*c5 - t6;
+  const Scalar t189 = t1*c5;
+  const Scalar t190 = t1*s5;
+  const Scalar t191 = t187*t188;
+  const Scalar t192 = t0 - t191;
+  const Scalar t193 = (t187*t187) + t28;
   // Link 5, inward
-  const Scalar t195 = t189*t1;
-  const Scalar t196 = t190*Scalar(980.4768971899714) - (t189*t189) - t195*Scalar(981.4117037784882)
-      - t43;
-  const Scalar t197 = t188*t1;
-  const Scalar t198 = t193 + t191*Scalar(2.8044197655505076) - t197*Scalar(3.7392263540673434);
-  const Scalar t199 = t37
-      + (t197 + (t0*Scalar(984.2161235440387) + t191) - t192*Scalar(977.6724774244209));
+  const Scalar t194 = t188*t1;
+  const Scalar t195 = t189*Scalar(980.4768971899714) - (t188*t188) - t194*Scalar(981.4117037784882)
+      - t42;
+  const Scalar t196 = t187*t1;
+  const Scalar t197 = t192 + t190*Scalar(2.8044197655505076) - t196*Scalar(3.7392263540673434);
+  const Scalar t198 = t36
+      + (t196 + (t0*Scalar(984.2161235440387) + t190) - t191*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t200 = t193*c5 - t24*Scalar(0.0020988410388486367) - t194*s5;
-  const Scalar t201 = (t187*t187);
-  const Scalar t202 = t201 + t25;
-  const Scalar t203 = t190 - t195 + t202*Scalar(0.10527049248864238);
-  const Scalar t204 = t29 - t201;
-  const Scalar t205 = t1*t187 + t1;
-  const Scalar t206 = t196*c5
-      + (t198*s5 + (t204*Scalar(50.15648662291772) - t15 + t205*Scalar(61.393635836745375)));
-  const Scalar t207 = t199 + t24;
-  const Scalar t208 = t0 - t0*t187;
-  const Scalar t209 = t198*c5 + (t208*Scalar(50.15648662291772) - t33*Scalar(32.62426383981154))
-      - t196*s5;
+  const Scalar t199 = t192*c5 - t23*Scalar(0.0020988410388486367) - t193*s5;
+  const Scalar t200 = (t186*t186);
+  const Scalar t201 = t200 + t25;
+  const Scalar t202 = t189 - t194 + t201*Scalar(0.10527049248864238);
+  const Scalar t203 = t28 - t200;
+  const Scalar t204 = t1*t186 + t1;
+  const Scalar t205 = t195*c5
+      + (t197*s5 + (t203*Scalar(50.15648662291772) - t15 + t204*Scalar(61.393635836745375)));
+  const Scalar t206 = t198 + t23;
+  const Scalar t207 = t0 - t0*t186;
+  const Scalar t208 = t197*c5 + (t207*Scalar(50.15648662291772) - t32*Scalar(32.62426383981154))
+      - t195*s5;
   // Link 3, inward
-  const Scalar t210 = t200*s4 + (t203*c4 + t16);
-  const Scalar t211 = t193*s5 - (t17 + t205*Scalar(0.10527049248864238)) + t194*c5;
-  const Scalar t212 = t200*c4 - t203*s4;
-  const Scalar t213 = t212*Scalar(2012.3955353637332) + Scalar(9314.22588666405);
-  const Scalar t214 = t206*c4 - t18 + t207*s4;
+  const Scalar t209 = t199*s4 + (t202*c4 + t16);
+  const Scalar t210 = t192*s5 - (t17 + t204*Scalar(0.10527049248864238)) + t193*c5;
+  const Scalar t211 = t199*c4 - t202*s4;
+  const Scalar t212 = t211*Scalar(2012.3955353637332) + Scalar(9314.22588666405);
+  const Scalar t213 = t205*c4 + t12 + t206*s4;
   // Link 2, inward
-  const Scalar t215 = t210*c2 - t211*s2;
-  const Scalar t216 = t206*s4 + Scalar(4087.5127601099334) - t207*c4 - t213*x.q[2];
+  const Scalar t214 = t209*c2 - t210*s2;
+  const Scalar t215 = t205*s4 + Scalar(4087.5127601099334) - t206*c4 - t212*x.q[2];
   // Link 5, outward
-  const Scalar t217 = Scalar(1) - t1;
-  const Scalar t218 = (t217*t217);
-  const Scalar t219 = t39 + t218;
+  const Scalar t216 = Scalar(1) - t1;
+  const Scalar t217 = (t216*t216);
+  const Scalar t218 = t38 + t217;
   // Link 5, inward
-  const Scalar t220 = t7*t217;
-  const Scalar t221 = t218 - t41 + t7*Scalar(980.4768971899714) + t220*Scalar(981.4117037784882)
-      - t23;
-  const Scalar t222 = t4*t217;
-  const Scalar t223 = t222*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t38);
-  const Scalar t224 = t37 + (t4 - t222 - t38*Scalar(977.6724774244209));
+  const Scalar t219 = t7*t216;
+  const Scalar t220 = t217 - t40 + t7*Scalar(980.4768971899714) + t219*Scalar(981.4117037784882)
+      - t22;
+  const Scalar t221 = t4*t216;
+  const Scalar t222 = t221*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t37);
+  const Scalar t223 = t36 + (t4 - t221 - t37*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t225 = t219*s5 + t52;
-  const Scalar t226 = t220 + t7 + t27*Scalar(0.10527049248864238);
-  const Scalar t227 = t221*c5 + (t223*s5 - t31);
-  const Scalar t228 = t224 + t24;
-  const Scalar t229 = t223*c5 - t221*s5;
-  const Scalar t230 = t229*Scalar(0.000106974) - t34;
+  const Scalar t224 = t218*s5 + t51;
+  const Scalar t225 = t219 + t7 + t26*Scalar(0.10527049248864238);
+  const Scalar t226 = t220*c5 + (t222*s5 - t30);
+  const Scalar t227 = t223 + t23;
+  const Scalar t228 = t222*c5 - t220*s5;
+  const Scalar t229 = t228*Scalar(0.000106974) - t33;
   // Link 3, inward
-  const Scalar t231 = t226*c4 + t16 - t225*s4;
-  const Scalar t232 = t219*c5 - t65;
-  const Scalar t233 = t225*c4 + t226*s4;
-  const Scalar t234 = Scalar(9314.22588666405) - t233*Scalar(2012.3955353637332);
-  const Scalar t235 = t227*c4 - t18 + t228*s4;
+  const Scalar t230 = t225*c4 + t16 - t224*s4;
+  const Scalar t231 = t218*c5 - t64;
+  const Scalar t232 = t224*c4 + t225*s4;
+  const Scalar t233 = Scalar(9314.22588666405) - t232*Scalar(2012.3955353637332);
+  const Scalar t234 = t226*c4 + t12 + t227*s4;
   // Link 2, inward
-  const Scalar t236 = t227*s4 + Scalar(4087.5127601099334) - t228*c4 - t234*x.q[2];
+  const Scalar t235 = t226*s4 + Scalar(4087.5127601099334) - t227*c4 - t233*x.q[2];
   // Link 6, outward
-  const Scalar t237 = t7 + Scalar(1);
+  const Scalar t236 = t7 + Scalar(1);
   // Link 5, inward
-  const Scalar t238 = t44*Scalar(0.35658) + t237*t1;
-  const Scalar t239 = t48 + t237*t4;
+  const Scalar t237 = t43*Scalar(0.35658) + t236*t1;
+  const Scalar t238 = t47 + t236*t4;
   // Link 4, inward
-  const Scalar t240 = t238*c5 - t55*Scalar(0.35658);
-  const Scalar t241 = t239 + t24*Scalar(0.35658);
-  const Scalar t242 = t238*(s5*Scalar(0.0003)) + t59;
+  const Scalar t239 = t237*c5 - t54*Scalar(0.35658);
+  const Scalar t240 = t238 + t23*Scalar(0.35658);
+  const Scalar t241 = t237*(s5*Scalar(0.0003)) + t58;
   // Link 3, inward
-  const Scalar t243 = t240*c4 - t18*Scalar(0.35658) + t241*s4;
+  const Scalar t242 = t239*c4 + t12*Scalar(0.35658) + t240*s4;
   // Link 2, inward
-  const Scalar t244 = t240*s4 + Scalar(1457.5253) - (t241*c4 + t71*Scalar(3321.266666666667));
+  const Scalar t243 = t239*s4 + Scalar(1457.5253) - (t240*c4 + t70*Scalar(3321.266666666667));
   // Link 5, inward
-  const Scalar t245 = c4*Scalar(4024.7910707274664) - t86*Scalar(981.4117037784882) + t88;
-  const Scalar t246 = t80*Scalar(977.6724774244209);
-  const Scalar t247 = t131*Scalar(4024.7910707274664) + t79 - t83 + t246;
+  const Scalar t244 = c4*Scalar(4024.7910707274664) - t85*Scalar(981.4117037784882) + t87;
+  const Scalar t245 = t79*Scalar(977.6724774244209);
+  const Scalar t246 = t130*Scalar(4024.7910707274664) + t78 - t82 + t245;
   // Link 4, inward
-  const Scalar t248 = t245*(c5*Scalar(0.019937600644122384)) - t94;
-  const Scalar t249 = t74 - t247*Scalar(0.019937600644122384);
-  const Scalar t250 = t245*(s5*Scalar(0.000106974))
-      + (t74*Scalar(0.0065675228) + s4*Scalar(0.045324) - t97);
+  const Scalar t247 = t244*(c5*Scalar(0.019937600644122384)) - t93;
+  const Scalar t248 = t73 - t246*Scalar(0.019937600644122384);
+  const Scalar t249 = t244*(s5*Scalar(0.000106974))
+      + (t73*Scalar(0.0065675228) + s4*Scalar(0.045324) - t96);
   // Link 3, inward
-  const Scalar t251 = Scalar(60.109441920529186) - t101;
+  const Scalar t250 = Scalar(60.109441920529186) - t100;
   // Link 2, inward
-  const Scalar t252 = t251*c2 - t106;
-  const Scalar t253 = t248*s4 - t108 + t249*c4;
+  const Scalar t251 = t250*c2 - t105;
+  const Scalar t252 = t247*s4 - t107 + t248*c4;
   // Link 5, outward
-  const Scalar t254 = t9 + s5;
-  const Scalar t255 = t10 - c5;
-  const Scalar t256 = t254*t255;
-  const Scalar t257 = t256 + c4;
-  const Scalar t258 = (t254*t254) + t77;
+  const Scalar t253 = t9 + s5;
+  const Scalar t254 = t10 - c5;
+  const Scalar t255 = t253*t254;
+  const Scalar t256 = t255 + c4;
+  const Scalar t257 = (t253*t253) + t76;
   // Link 5, inward
-  const Scalar t259 = t255*s4;
-  const Scalar t260 = t77 - t131*Scalar(980.4768971899714) - (t255*t255)
-      - t259*Scalar(981.4117037784882);
-  const Scalar t261 = t254*s4;
-  const Scalar t262 = t257 - t116*Scalar(2.8044197655505076) + t261*Scalar(3.7392263540673434);
-  const Scalar t263 = c4*Scalar(984.2161235440387) - t116 + t79 - t261
-      + t256*Scalar(977.6724774244209);
+  const Scalar t258 = t254*s4;
+  const Scalar t259 = t76 - t130*Scalar(980.4768971899714) - (t254*t254)
+      - t258*Scalar(981.4117037784882);
+  const Scalar t260 = t253*s4;
+  const Scalar t261 = t256 - t115*Scalar(2.8044197655505076) + t260*Scalar(3.7392263540673434);
+  const Scalar t262 = c4*Scalar(984.2161235440387) - t115 + t78 - t260
+      + t255*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t264 = t257*c5 + t74*Scalar(0.10527049248864238) - t258*s5;
-  const Scalar t265 = Scalar(0.10527049248864238) - t131 + t75*Scalar(0.10527049248864238) - t259;
-  const Scalar t266 = t262*s5 + t260*c5;
-  const Scalar t267 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t75
-      - t266*Scalar(0.019937600644122384);
-  const Scalar t268 = t74 - t263*Scalar(0.019937600644122384);
-  const Scalar t269 = t262*c5 - t260*s5;
-  const Scalar t270 = t269*Scalar(0.003226754571552364) - t74*Scalar(0.1981021951004392);
-  const Scalar t271 = t264*s4 + t265*c4;
+  const Scalar t263 = t256*c5 + t73*Scalar(0.10527049248864238) - t257*s5;
+  const Scalar t264 = Scalar(0.10527049248864238) - t130 + t74*Scalar(0.10527049248864238) - t258;
+  const Scalar t265 = t261*s5 + t259*c5;
+  const Scalar t266 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t74
+      - t265*Scalar(0.019937600644122384);
+  const Scalar t267 = t73 - t262*Scalar(0.019937600644122384);
+  const Scalar t268 = t261*c5 - t259*s5;
+  const Scalar t269 = t268*Scalar(0.003226754571552364) - t73*Scalar(0.1981021951004392);
+  const Scalar t270 = t263*s4 + t264*c4;
   // Link 3, inward
-  const Scalar t272 = t257*s5 + (s4*Scalar(0.21054098497728477) - t8) + t258*c5;
-  const Scalar t273 = t264*c4 - t265*s4;
+  const Scalar t271 = t256*s5 + (s4*Scalar(0.21054098497728477) - t8) + t257*c5;
+  const Scalar t272 = t263*c4 - t264*s4;
   // Link 2, inward
-  const Scalar t274 = t268*c4 - t273*(Scalar(40.122338522096975)*x.q[2]) - t267*s4;
+  const Scalar t273 = t267*c4 - t272*(Scalar(40.122338522096975)*x.q[2]) - t266*s4;
   // Link 5, outward
-  const Scalar t275 = s4 + Scalar(1);
-  const Scalar t276 = (t275*t275);
-  const Scalar t277 = t276 + t81;
+  const Scalar t274 = s4 + Scalar(1);
+  const Scalar t275 = (t274*t274);
+  const Scalar t276 = t275 + t80;
   // Link 5, inward
-  const Scalar t278 = t10*t275;
-  const Scalar t279 = t276 - t87;
-  const Scalar t280 = t278*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
-      - t279*Scalar(0.019937600644122384);
-  const Scalar t281 = t275*t9;
-  const Scalar t282 = t281*Scalar(1.3333333333333333) + t9 + t80*Scalar(0.35658);
-  const Scalar t283 = t246 + (t79 + t9 - t281);
+  const Scalar t277 = t10*t274;
+  const Scalar t278 = t275 - t86;
+  const Scalar t279 = t277*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
+      - t278*Scalar(0.019937600644122384);
+  const Scalar t280 = t274*t9;
+  const Scalar t281 = t280*Scalar(1.3333333333333333) + t9 + t79*Scalar(0.35658);
+  const Scalar t282 = t245 + (t78 + t9 - t280);
   // Link 4, inward
-  const Scalar t284 = t91 - t277*s5;
-  const Scalar t285 = t278 + t10 - t76;
-  const Scalar t286 = t280*c5 + t78 - t282*(s5*Scalar(0.055913401324029346));
-  const Scalar t287 = t74 - t283*Scalar(0.019937600644122384);
-  const Scalar t288 = t280*(s5*Scalar(0.00536544)) - t74*Scalar(0.0065675228)
-      + t282*(c5*Scalar(0.0003));
-  const Scalar t289 = t285*c4 - t284*s4;
+  const Scalar t283 = t90 - t276*s5;
+  const Scalar t284 = t277 + t10 - t75;
+  const Scalar t285 = t279*c5 + t77 - t281*(s5*Scalar(0.055913401324029346));
+  const Scalar t286 = t73 - t282*Scalar(0.019937600644122384);
+  const Scalar t287 = t279*(s5*Scalar(0.00536544)) - t73*Scalar(0.0065675228)
+      + t281*(c5*Scalar(0.0003));
+  const Scalar t288 = t284*c4 - t283*s4;
   // Link 3, inward
-  const Scalar t290 = t277*c5 - t102;
-  const Scalar t291 = t284*c4 + t285*s4;
+  const Scalar t289 = t276*c5 - t101;
+  const Scalar t290 = t283*c4 + t284*s4;
   // Link 2, inward
-  const Scalar t292 = t287*c4 - t291*(Scalar(40.122338522096975)*x.q[2]) - t286*s4;
+  const Scalar t291 = t286*c4 - t290*(Scalar(40.122338522096975)*x.q[2]) - t285*s4;
   // Link 6, outward
-  const Scalar t293 = Scalar(2.8044197655505076) - t10*Scalar(2.8044197655505076);
+  const Scalar t292 = Scalar(2.8044197655505076) - t10*Scalar(2.8044197655505076);
   // Link 5, inward
-  const Scalar t294 = t293*s4 + (t86*Scalar(984.2161235440387) - t88);
-  const Scalar t295 = t293*t9 - t85;
+  const Scalar t293 = t292*s4 + (t85*Scalar(984.2161235440387) - t87);
+  const Scalar t294 = t292*t9 - t84;
   // Link 4, inward
-  const Scalar t296 = t294*(c5*Scalar(0.019937600644122384)) + t94;
-  const Scalar t297 = t74 - t295*Scalar(0.019937600644122384);
-  const Scalar t298 = t294*(s5*Scalar(0.000106974)) - t98;
+  const Scalar t295 = t293*(c5*Scalar(0.019937600644122384)) + t93;
+  const Scalar t296 = t73 - t294*Scalar(0.019937600644122384);
+  const Scalar t297 = t293*(s5*Scalar(0.000106974)) - t97;
   // Link 2, inward
-  const Scalar t299 = t297*c4 - (t108 + t296*s4);
+  const Scalar t298 = t296*c4 - (t107 + t295*s4);
   // Link 5, outward
-  const Scalar t300 = t112 + Scalar(1);
+  const Scalar t299 = t111 + Scalar(1);
   // Link 5, inward
-  const Scalar t301 = c5*Scalar(1961.8886009684595) + t112;
-  const Scalar t302 = t111 - s5*Scalar(6.5436461196178515);
-  const Scalar t303 = t300*s5 + t111*c5;
-  const Scalar t304 = t300*c5 - t111*s5;
-  const Scalar t305 = t301*s5 + t302*c5;
+  const Scalar t300 = c5*Scalar(1961.8886009684595) + t111;
+  const Scalar t301 = t110 - s5*Scalar(6.5436461196178515);
+  const Scalar t302 = t299*s5 + t110*c5;
+  const Scalar t303 = t299*c5 - t110*s5;
+  const Scalar t304 = t300*s5 + t301*c5;
   // Link 4, inward
-  const Scalar t306 = c5*Scalar(2) + Scalar(0.10527049248864238);
-  const Scalar t307 = t301*c5 - t302*s5;
-  const Scalar t308 = Scalar(17.8848) - t307*Scalar(0.35658);
-  const Scalar t309 = t306*c4 - t303*s4;
+  const Scalar t305 = c5*Scalar(2) + Scalar(0.10527049248864238);
+  const Scalar t306 = t300*c5 - t301*s5;
+  const Scalar t307 = Scalar(17.8848) - t306*Scalar(0.35658);
+  const Scalar t308 = t305*c4 - t302*s4;
   // Link 3, inward
-  const Scalar t310 = t303*c4 + t306*s4;
-  const Scalar t311 = t308*c4 - t119;
+  const Scalar t309 = t302*c4 + t305*s4;
+  const Scalar t310 = t307*c4 - t118;
   // Link 2, inward
-  const Scalar t312 = t308*s4 + t124 - t310*(Scalar(717.58)*x.q[2]);
+  const Scalar t311 = t307*s4 + t123 - t309*(Scalar(717.58)*x.q[2]);
   // Link 5, inward
-  const Scalar t313 = s5 - t111*Scalar(348.618452);
+  const Scalar t312 = s5 - t110*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t314 = t313*s4 - t118;
+  const Scalar t313 = t312*s4 - t117;
   // Link 2, inward
-  const Scalar t315 = t313*c4 - t125;
-  const Scalar t316 = t131 - t132*Scalar(1115.2590842684406);
-  const Scalar t317 = t209*c2 - t216*s2;
-  const Scalar t318 = t316*s2 + t2;
-  const Scalar t319 = t66 + t103;
-  const Scalar t320 = t66 - t211;
-  const Scalar t321 = c5 - t232 + t66;
-  const Scalar t322 = t103 - t272;
-  const Scalar t323 = t103 + c5 - t290;
-  const Scalar t324 = c5 - t304;
-  const Scalar t325 = s5 - t305;
-  const Scalar t326 = t113 - t313;
-  const Scalar t327 = t68 - t64*(Scalar(0.215274)*x.q[2]);
-  const Scalar t328 = t70 - t73;
-  const Scalar t329 = t230 + t231*Scalar(0.033152196);
-  const Scalar t330 = t236*Scalar(0.003226754571552364) + t232;
-  const Scalar t331 = t270 + t271;
-  const Scalar t332 = t274*Scalar(0.16184267250350476) + t272;
-  const Scalar t333 = t288 - t289*Scalar(0.033152196);
-  const Scalar t334 = t292*Scalar(0.16184267250350476) + t290;
-  const Scalar t335 = t305 - t309*Scalar(309.90891244601494);
-  const Scalar t336 = t304 - t312*Scalar(0.00904917429904191);
-  const Scalar t337 = t171*s2 - t168*c2 + t169*c2 - t174*s2;
-  const Scalar t338 = t331*c2 - t332*s2;
-  const Scalar t339 = t105 - t18*Scalar(0.019937600644122384) + t165*s4 - t164*c4;
-  const Scalar t340 = t231*x.q[2] - t128;
-  const Scalar t341 = t105 + (t248*c4 - Scalar(1058.379182322419) - t249*s4);
-  const Scalar t342 = t105 - t268*s4 - t267*c4;
-  const Scalar t343 = t105 - (t286*c4 + t287*s4);
-  const Scalar t344 = t289*x.q[2] + t128;
-  const Scalar t345 = t105 - (t104 + t296*c4 + t297*s4);
-  const Scalar t346 = t309*x.q[2] - t128;
-  B[0] = t110 - t11*Scalar(2) - t73 - t337*Scalar(0.003489948);
-  B[1] = t328 + (t183*c2 - t186*(s2*Scalar(0.000106974)));
-  B[2] = t127 - t215*Scalar(0.033152196) - t317*Scalar(0.000106974) - t73;
-  B[3] = t330*(s2*Scalar(0.033152196)) - (t329*c2 + t135) - t73;
-  B[4] = t328 + (t244*(s2*Scalar(0.0003)) + t242*c2);
-  B[5] = t110 + t253*(s2*Scalar(0.00536544)) + (t250*c2 - t252*Scalar(0.033152196));
-  B[6] = t110 + t127 - t338*Scalar(0.033152196);
-  B[7] = t110 - (t333*c2 + t135) + t334*(s2*Scalar(0.033152196));
-  B[8] = t107*Scalar(0.033152196) - t298*c2 + t299*(s2*Scalar(0.00536544)) + t110;
+  const Scalar t314 = t312*c4 - t124;
+  const Scalar t315 = t130 - t131*Scalar(1115.2590842684406);
+  const Scalar t316 = t208*c2 - t215*s2;
+  const Scalar t317 = t315*s2 + t2;
+  const Scalar t318 = t65 + t102;
+  const Scalar t319 = t65 - t210;
+  const Scalar t320 = c5 - t231 + t65;
+  const Scalar t321 = t102 - t271;
+  const Scalar t322 = t102 + c5 - t289;
+  const Scalar t323 = c5 - t303;
+  const Scalar t324 = s5 - t304;
+  const Scalar t325 = t112 - t312;
+  const Scalar t326 = t67 - t63*(Scalar(0.215274)*x.q[2]);
+  const Scalar t327 = t69 - t72;
+  const Scalar t328 = t229 + t230*Scalar(0.033152196);
+  const Scalar t329 = t235*Scalar(0.003226754571552364) + t231;
+  const Scalar t330 = t269 + t270;
+  const Scalar t331 = t273*Scalar(0.16184267250350476) + t271;
+  const Scalar t332 = t287 - t288*Scalar(0.033152196);
+  const Scalar t333 = t291*Scalar(0.16184267250350476) + t289;
+  const Scalar t334 = t304 - t308*Scalar(309.90891244601494);
+  const Scalar t335 = t303 - t311*Scalar(0.00904917429904191);
+  const Scalar t336 = t170*s2 - t167*c2 + t168*c2 - t173*s2;
+  const Scalar t337 = t330*c2 - t331*s2;
+  const Scalar t338 = t104 + t12*Scalar(0.019937600644122384) + t164*s4 - t163*c4;
+  const Scalar t339 = t230*x.q[2] - t127;
+  const Scalar t340 = t104 + (t247*c4 - Scalar(1058.379182322419) - t248*s4);
+  const Scalar t341 = t104 - t267*s4 - t266*c4;
+  const Scalar t342 = t104 - (t285*c4 + t286*s4);
+  const Scalar t343 = t288*x.q[2] + t127;
+  const Scalar t344 = t104 - (t103 + t295*c4 + t296*s4);
+  const Scalar t345 = t308*x.q[2] - t127;
+  B[0] = t109 - t11*Scalar(0.0037308186350363867) - t72 - t336*Scalar(0.003489948);
+  B[1] = t327 + (t182*c2 - t185*(s2*Scalar(0.000106974)));
+  B[2] = t126 - t214*Scalar(0.033152196) - t316*Scalar(0.000106974) - t72;
+  B[3] = t329*(s2*Scalar(0.033152196)) - (t328*c2 + t134) - t72;
+  B[4] = t327 + (t243*(s2*Scalar(0.0003)) + t241*c2);
+  B[5] = t109 + t252*(s2*Scalar(0.00536544)) + (t249*c2 - t251*Scalar(0.033152196));
+  B[6] = t109 + t126 - t337*Scalar(0.033152196);
+  B[7] = t109 - (t332*c2 + t134) + t333*(s2*Scalar(0.033152196));
+  B[8] = t106*Scalar(0.033152196) - t297*c2 + t298*(s2*Scalar(0.00536544)) + t109;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = t336*(s2*Scalar(0.033152196)) + (t127 - t135 + t335*(c2*Scalar(0.000106974)));
-  B[13] = t127 - (t315*(s2*Scalar(0.0003)) + t123);
-  B[14] = -(t134*Scalar(0.000106974) + t318*Scalar(0.000193026));
-  B[15] = t339*Scalar(0.00536544) + t169*(Scalar(0.022662)*x.q[2]) - t327;
-  B[16] = t184*Scalar(0.000106974) - t68;
-  B[17] = t214*Scalar(0.000106974) + (t210*(Scalar(0.215274)*x.q[2]) - t122) - t327;
-  B[18] = t235*Scalar(0.000106974) + t340*Scalar(0.215274) - t327;
-  B[19] = t243*Scalar(0.0003) - t68;
-  B[20] = t341*Scalar(0.00536544) + t251*(Scalar(0.215274)*x.q[2]);
-  B[21] = t342*Scalar(0.00536544) + (t271*(Scalar(0.215274)*x.q[2]) - t122);
-  B[22] = t343*Scalar(0.00536544) - t344*Scalar(0.215274);
-  B[23] = t345*Scalar(0.00536544);
+  B[12] = t335*(s2*Scalar(0.033152196)) + (t126 - t134 + t334*(c2*Scalar(0.000106974)));
+  B[13] = t126 - (t314*(s2*Scalar(0.0003)) + t122);
+  B[14] = -(t133*Scalar(0.000106974) + t317*Scalar(0.000193026));
+  B[15] = t338*Scalar(0.00536544) + t168*(Scalar(0.022662)*x.q[2]) - t326;
+  B[16] = t183*Scalar(0.000106974) - t67;
+  B[17] = t213*Scalar(0.000106974) + (t209*(Scalar(0.215274)*x.q[2]) - t121) - t326;
+  B[18] = t234*Scalar(0.000106974) + t339*Scalar(0.215274) - t326;
+  B[19] = t242*Scalar(0.0003) - t67;
+  B[20] = t340*Scalar(0.00536544) + t250*(Scalar(0.215274)*x.q[2]);
+  B[21] = t341*Scalar(0.00536544) + (t270*(Scalar(0.215274)*x.q[2]) - t121);
+  B[22] = t342*Scalar(0.00536544) - t343*Scalar(0.215274);
+  B[23] = t344*Scalar(0.00536544);
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = t346*Scalar(0.215274) - (t311*Scalar(0.0003) + t122);
-  B[28] = t121 - t122 + t314*Scalar(0.0003);
+  B[27] = t345*Scalar(0.215274) - (t310*Scalar(0.0003) + t121);
+  B[28] = t120 - t121 + t313*Scalar(0.0003);
   B[29] = -t9*Scalar(0.0003);
-  B[30] = t171*Scalar(0.022662) + t319*Scalar(0.215274);
+  B[30] = t170*Scalar(0.022662) + t318*Scalar(0.215274);
   B[31] = Scalar(0);
-  B[32] = t320*Scalar(0.215274);
-  B[33] = t321*Scalar(0.215274);
+  B[32] = t319*Scalar(0.215274);
+  B[33] = t320*Scalar(0.215274);
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = t322*Scalar(0.215274);
-  B[37] = t323*Scalar(0.215274);
+  B[36] = t321*Scalar(0.215274);
+  B[37] = t322*Scalar(0.215274);
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = t324*Scalar(0.215274);
+  B[42] = t323*Scalar(0.215274);
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = t168*Scalar(0.003489948) + (t99 - t60);
-  B[46] = t183 - t60;
-  B[47] = -(t209*Scalar(0.000106974) + t60);
-  B[48] = -(t230 + (t60 + s5*Scalar(0.000106974)));
-  B[49] = t242 - t60;
-  B[50] = t250 + t99;
-  B[51] = t99 - t270*Scalar(0.033152196);
-  B[52] = t99 - s5*Scalar(0.000106974) - t288;
-  B[53] = t99 - t298;
+  B[45] = t167*Scalar(0.003489948) + (t98 - t59);
+  B[46] = t182 - t59;
+  B[47] = -(t208*Scalar(0.000106974) + t59);
+  B[48] = -(t229 + (t59 + s5*Scalar(0.000106974)));
+  B[49] = t241 - t59;
+  B[50] = t249 + t98;
+  B[51] = t98 - t269*Scalar(0.033152196);
+  B[52] = t98 - s5*Scalar(0.000106974) - t287;
+  B[53] = t98 - t297;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -t325*Scalar(0.000106974);
+  B[57] = -t324*Scalar(0.000106974);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(0.0003);
-  B[60] = t156*Scalar(0.000106974) + t90 - t51;
-  B[61] = t180*Scalar(0.000106974) - t51;
-  B[62] = t199*Scalar(0.000106974) - t113*Scalar(0.0003) - t51;
-  B[63] = t224*Scalar(0.000106974) - t51;
-  B[64] = t239*Scalar(0.0003) - t51;
-  B[65] = t247*Scalar(0.000106974) + t90;
-  B[66] = t263*Scalar(0.000106974) - t113*Scalar(0.0003) + t90;
-  B[67] = t90 + t283*Scalar(0.000106974);
-  B[68] = t295*Scalar(0.000106974) + t90;
+  B[60] = t155*Scalar(0.000106974) + t89 - t50;
+  B[61] = t179*Scalar(0.000106974) - t50;
+  B[62] = t198*Scalar(0.000106974) - t112*Scalar(0.0003) - t50;
+  B[63] = t223*Scalar(0.000106974) - t50;
+  B[64] = t238*Scalar(0.0003) - t50;
+  B[65] = t246*Scalar(0.000106974) + t89;
+  B[66] = t262*Scalar(0.000106974) - t112*Scalar(0.0003) + t89;
+  B[67] = t89 + t282*Scalar(0.000106974);
+  B[68] = t294*Scalar(0.000106974) + t89;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
   B[72] = Scalar(0);
-  B[73] = -t326*Scalar(0.0003);
+  B[73] = -t325*Scalar(0.0003);
   B[74] = Scalar(0);
-  B[75] = -t146*Scalar(0.0003);
+  B[75] = -t145*Scalar(0.0003);
   B[76] = Scalar(0);
-  B[77] = -t191*Scalar(0.0003);
+  B[77] = -t190*Scalar(0.0003);
   B[78] = -t4*Scalar(0.0003);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = t116*Scalar(0.0003);
+  B[81] = t115*Scalar(0.0003);
   B[82] = -t9*Scalar(0.0003);
   B[83] = Scalar(0);
   B[84] = Scalar(0);
@@ -2047,7 +2035,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 567 mul, 456 add, 0 div, 6 sin/cos, 0 sqrt.
+// 567 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2170,18 +2158,18 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t73 = t72*Scalar(0.012270661785424925) + (t35 - Scalar(1));
   const Scalar t74 = -(t73*s2 + t33*c2);
   const Scalar t75 = t70*s2 + t2;
-  const Scalar t76 = t55 - t57*Scalar(0.154);
-  const Scalar t77 = t59 - t62*Scalar(0.03484051948051948);
-  const Scalar t78 = t33*x.q[2] + t8;
+  const Scalar t76 = t33*x.q[2] + (t8 - t71*Scalar(0.0018896819149554385));
+  const Scalar t77 = t55 - t57*Scalar(0.154);
+  const Scalar t78 = t59 - t62*Scalar(0.03484051948051948);
   // Link 3, inward
   const Scalar t79 = t64*c4 + t63*s4;
   C[0] = t74*Scalar(0.43725759) + t31*c2;
-  C[1] = t76*c2 - t77*(s2*Scalar(0.154));
+  C[1] = t77*c2 - t78*(s2*Scalar(0.154));
   C[2] = Scalar(0);
   C[3] = t68*(s2*Scalar(0.1045855356)) - t66*(c2*Scalar(0.003489948));
   C[4] = t75*Scalar(0.000106974) + t69*Scalar(0.033152196);
   C[5] = Scalar(0);
-  C[6] = t78*Scalar(2.839335) - (t71*Scalar(0.00536544) + t7*Scalar(4.2886030025));
+  C[6] = t76*Scalar(2.839335) - t7*Scalar(4.2886030025);
   C[7] = t57*x.q[2] + t61*Scalar(0.00536544);
   C[8] = Scalar(0);
   C[9] = t66*(Scalar(0.022662)*x.q[2]) - t79*Scalar(0.1045855356);
@@ -2330,18 +2318,18 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t73 = t72*Scalar(0.012270661785424925) + (t35 - Scalar(1));
   const Scalar t74 = -(t73*s2 + t33*c2);
   const Scalar t75 = t70*s2 + t2;
-  const Scalar t76 = t55 - t57*Scalar(0.154);
-  const Scalar t77 = t59 - t62*Scalar(0.03484051948051948);
-  const Scalar t78 = t33*x.q[2] + t8;
+  const Scalar t76 = t33*x.q[2] + (t8 - t71*Scalar(0.0018896819149554385));
+  const Scalar t77 = t55 - t57*Scalar(0.154);
+  const Scalar t78 = t59 - t62*Scalar(0.03484051948051948);
   // Link 3, inward
   const Scalar t79 = t64*c4 + t63*s4;
   C[0] = t74*Scalar(0.43725759) + t31*c2;
-  C[1] = t76*c2 - t77*(s2*Scalar(0.154));
+  C[1] = t77*c2 - t78*(s2*Scalar(0.154));
   C[2] = Scalar(0);
   C[3] = t68*(s2*Scalar(0.1045855356)) - t66*(c2*Scalar(0.003489948));
   C[4] = t75*Scalar(0.000106974) + t69*Scalar(0.033152196);
   C[5] = Scalar(0);
-  C[6] = t78*Scalar(2.839335) - (t71*Scalar(0.00536544) + t7*Scalar(4.2886030025));
+  C[6] = t76*Scalar(2.839335) - t7*Scalar(4.2886030025);
   C[7] = t57*x.q[2] + t61*Scalar(0.00536544);
   C[8] = Scalar(0);
   C[9] = t66*(Scalar(0.022662)*x.q[2]) - t79*Scalar(0.1045855356);
@@ -2374,7 +2362,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 360 mul, 198 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 359 mul, 197 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2430,12 +2418,12 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       + (s2*Scalar(529.1895911612095) - t12*Scalar(185.70331603745453));
   // Link 2, inward
   const Scalar t34 = t25*s4
-      + (t26*c4 + (s2*Scalar(800.4195373538796) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
+      + (t26*c4 + (s2*Scalar(799.301269327399) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
   // Link 1, inward
-  const Scalar t35 = t28*Scalar(0.0428011922640478) + (t30 + c2*Scalar(0.03910259033806275));
+  const Scalar t35 = t28*Scalar(0.0428011922640478) + t30;
   const Scalar t36 = t34*Scalar(0.03496710038390923) + t31;
   const Scalar t37 = t36*s2 + t35*c2;
-  const Scalar t38 = t37*Scalar(0.31949443610961964) + Scalar(1);
+  const Scalar t38 = t37*Scalar(0.3155522232356724) + Scalar(1);
   // Link 4, outward
   const Scalar t39 = s4*x.q[2];
   // Link 5, outward
@@ -2508,119 +2496,120 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       - (t69*Scalar(285.49995587326805) + t85*Scalar(125.2905745300503) + t77);
   const Scalar t87 = t61*c4 + t65*s4;
   const Scalar t88 = t87*Scalar(0.007981446359799037) + (t50*Scalar(2.278702583527481) - t49);
+  const Scalar t89 = t78*c4 - (t79*s4 + t67*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t89 = t83*c2 - t86*s2;
-  const Scalar t90 = t48*Scalar(149.56905416269373) - t81;
-  const Scalar t91 = t88*x.q[2] - t50;
-  const Scalar t92 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
-      - t91*Scalar(529.1895911612095);
+  const Scalar t90 = t83*c2 - t86*s2;
+  const Scalar t91 = t48 - t81*Scalar(0.006685875);
+  const Scalar t92 = t88*x.q[2] - t50;
+  const Scalar t93 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
+      - t92*Scalar(529.1895911612095);
   // LDL^T factorisation of M
-  const Scalar t93 = Scalar(1)/t38;
-  const Scalar t94 = t25*c4 - t26*s4;
-  const Scalar t95 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t94*Scalar(0.005384933459122021);
-  const Scalar t96 = t93*t95;
-  const Scalar t97 = t93*t31;
-  const Scalar t98 = t93*t28;
-  const Scalar t99 = t93*t21;
-  const Scalar t100 = t93*t17;
-  const Scalar t101 = t96*(t38*Scalar(9.6023161256317));
-  const Scalar t102 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t103 = t43*s4 + t102*x.q[2] - t101*t96;
-  const Scalar t104 = t103*Scalar(11.959666666666667)
-      + (t46*(c4*Scalar(0.3648623777777778)) + (Scalar(239.14461125) - Scalar(315.4816666666667)*x.q[2]));
-  const Scalar t105 = Scalar(1)/t104;
-  const Scalar t106 = t101*t97 + s4*s5;
-  const Scalar t107 = c4 - t106*Scalar(9.499338099020386);
-  const Scalar t108 = t105*(t107*Scalar(1.259));
-  const Scalar t109 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
-      + t44*c5 - t101*(t98*Scalar(13.264470945943842));
-  const Scalar t110 = t105*(t109*Scalar(0.007851164330745185));
-  const Scalar t111 = t43 - t101*(t99*Scalar(0.10566805395531825));
-  const Scalar t112 = t105*t111;
-  const Scalar t113 = t40 - t100*Scalar(0.21605612316586043)*t101;
-  const Scalar t114 = t105*t113;
-  const Scalar t115 = t97*t38;
-  const Scalar t116 = t108*t104;
-  const Scalar t117 = Scalar(1) - t115*(t97*Scalar(0.31949443610961964))
-      - t108*Scalar(0.0027820710973724882)*t116;
-  const Scalar t118 = Scalar(1)/t117;
-  const Scalar t119 = t116*t110 + t115*t98;
-  const Scalar t120 = t118*t119;
-  const Scalar t121 = t116*t112 + (t115*(t99*Scalar(1.0146580584592733)) + s5);
-  const Scalar t122 = t118*t121;
-  const Scalar t123 = t114*Scalar(0.4820115238162147)*t116 + t115*t100;
-  const Scalar t124 = t118*(t123*Scalar(0.005771793743323986));
-  const Scalar t125 = t98*t38;
-  const Scalar t126 = t110*t104;
-  const Scalar t127 = t120*t117;
-  const Scalar t128 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t125*(t98*Scalar(0.013077377047690597)) - t110*Scalar(1.5018125200289882)*t126
-      - t120*Scalar(0.004178149205644789)*t127;
-  const Scalar t129 = Scalar(1)/t128;
-  const Scalar t130 = c5 - t125*(t99*Scalar(13.458902336500817))
-      - t112*Scalar(1523.2984768682743)*t126 - t122*Scalar(4.23792466516676)*t127;
-  const Scalar t131 = t129*(t130*Scalar(0.07105454086746249));
-  const Scalar t132 = t127*t124 + t126*t114;
-  const Scalar t133 = c5 - t100*Scalar(0.013674742787221366)*t125 - t132*Scalar(0.7569577899073124);
-  const Scalar t134 = t129*t133;
-  const Scalar t135 = t99*t38;
-  const Scalar t136 = t112*t104;
-  const Scalar t137 = t122*t117;
-  const Scalar t138 = t131*t128;
-  const Scalar t139 = Scalar(1) - t135*(t99*Scalar(0.2192230864497095))
-      - t112*Scalar(24.45355164247272)*t136 - t122*Scalar(0.06803151925262889)*t137
-      - t131*Scalar(0.0031347576793940134)*t138;
-  const Scalar t140 = Scalar(1)/t139;
-  const Scalar t141 = t137*t124 + t136*t114;
-  const Scalar t142 = t138*t134 + (t141*Scalar(54.55477732912155) + t135*t100);
-  const Scalar t143 = t140*t142;
-  const Scalar t144 = Scalar(1) - (t100*t100)*(t38*Scalar(0.0006246530025242409))
-      - (t114*t114)*(t104*Scalar(0.016666666666666666))
-      - (t124*t124)*(t117*Scalar(5.9907407407407405))
-      - (t134*t134)*(t128*Scalar(0.043683873899916285))
-      - (t143*t143)*(t139*Scalar(0.00013693835917344229));
-  const Scalar t145 = Scalar(1)/t144;
+  const Scalar t94 = Scalar(1)/t38;
+  const Scalar t95 = t25*c4 - t26*s4;
+  const Scalar t96 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t95*Scalar(0.005384933459122021);
+  const Scalar t97 = t94*t96;
+  const Scalar t98 = t94*t31;
+  const Scalar t99 = t94*t28;
+  const Scalar t100 = t94*t21;
+  const Scalar t101 = t94*t17;
+  const Scalar t102 = t97*(t38*Scalar(9.483834017739253));
+  const Scalar t103 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t104 = t43*s4 + t103*x.q[2] - t102*t97;
+  const Scalar t105 = t104*Scalar(0.050010186740792245)
+      + (t46*(c4*Scalar(0.0015256976766930088)) + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]));
+  const Scalar t106 = Scalar(1)/t105;
+  const Scalar t107 = t102*t98 + s4*s5;
+  const Scalar t108 = c4 - t107*Scalar(9.499338099020386);
+  const Scalar t109 = t106*(t108*Scalar(0.0052645969876521734));
+  const Scalar t110 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
+      + t44*c5 - t102*(t99*Scalar(13.264470945943842));
+  const Scalar t111 = t106*(t110*Scalar(0.007949249398195411));
+  const Scalar t112 = t43 - t100*Scalar(0.10566805395531825)*t102;
+  const Scalar t113 = t106*t112;
+  const Scalar t114 = t40 - t101*Scalar(0.21605612316586043)*t102;
+  const Scalar t115 = t106*t114;
+  const Scalar t116 = t98*t38;
+  const Scalar t117 = t109*t105;
+  const Scalar t118 = Scalar(1) - t116*(t98*Scalar(0.3155522232356724))
+      - t109*Scalar(0.6653173110510047)*t117;
+  const Scalar t119 = Scalar(1)/t118;
+  const Scalar t120 = t117*t111 + t116*t99;
+  const Scalar t121 = t119*t120;
+  const Scalar t122 = t117*t113 + (t100*Scalar(1.0021382846897542)*t116 + s5);
+  const Scalar t123 = t119*t122;
+  const Scalar t124 = t115*Scalar(0.4880333227282764)*t117 + t116*t101;
+  const Scalar t125 = t119*(t124*Scalar(1.3632620562293758));
+  const Scalar t126 = t99*t38;
+  const Scalar t127 = t111*t105;
+  const Scalar t128 = t121*t118;
+  const Scalar t129 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
+      - t126*(t99*Scalar(0.012916016478215204)) - t111*Scalar(0.006125915630559832)*t127
+      - t121*Scalar(0.004075677715049387)*t128;
+  const Scalar t130 = Scalar(1)/t129;
+  const Scalar t131 = c5 - t100*Scalar(13.292834161085242)*t126
+      - t113*Scalar(6.291183511256453)*t127 - t123*Scalar(4.185633297037561)*t128;
+  const Scalar t132 = t130*(t131*Scalar(0.07194222951337934));
+  const Scalar t133 = t128*t125 + t127*t115;
+  const Scalar t134 = c5 - t101*Scalar(0.013506011376057746)*t126
+      - t133*Scalar(0.0031262161939349287);
+  const Scalar t135 = t130*t134;
+  const Scalar t136 = t100*t38;
+  const Scalar t137 = t113*t105;
+  const Scalar t138 = t123*t118;
+  const Scalar t139 = t132*t129;
+  const Scalar t140 = Scalar(1) - t100*Scalar(0.21651811266615362)*t136
+      - t113*Scalar(0.10225424488829128)*t137 - t123*Scalar(0.06803151925262889)*t138
+      - t132*Scalar(0.0030578759606586198)*t139;
+  const Scalar t141 = Scalar(1)/t140;
+  const Scalar t142 = t138*t125 + t137*t115;
+  const Scalar t143 = t139*t135 + (t142*Scalar(0.230974610507077) + t136*t101);
+  const Scalar t144 = t141*t143;
+  const Scalar t145 = Scalar(1) - (t101*t101)*(t38*Scalar(0.0006169454657724711))
+      - (t115*t115)*(t105*Scalar(6.96928380679398e-05))
+      - (t125*t125)*(t118*Scalar(0.00010475127718809199))
+      - (t135*t135)*(t129*Scalar(0.043683873899916285))
+      - (t144*t144)*(t140*Scalar(0.00013357986786699652));
+  const Scalar t146 = Scalar(1)/t145;
   // Solve L D L^T qdd = tau - h
-  const Scalar t146 = t92*(s2*Scalar(0.00536544))
-      + (t89*Scalar(0.003489948) + (t90*(c2*Scalar(0.000106974)) + tau[0]));
-  const Scalar t147 = t78*c4 - t79*s4;
-  const Scalar t148 = t96*(t146*Scalar(2.0746391955170105))
-      + (t147*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t67*Scalar(2.839335) - t83*(Scalar(0.022662)*x.q[2])));
-  const Scalar t149 = tau[2] - t108*t148;
-  const Scalar t150 = t149*Scalar(0.0027820710973724882)
-      + (t97*(t146*Scalar(0.005771793743323986)) + t86*Scalar(6.304729520865533e-05));
-  const Scalar t151 = t110*t148 - t120*t150;
-  const Scalar t152 = t151*Scalar(0.7569577899073124)
-      + (tau[3] - t81*Scalar(0.000106974) - t98*(t146*Scalar(0.013674742787221366)));
-  const Scalar t153 = t131*t152 + t99*t146;
-  const Scalar t154 = t112*t148 - t122*t150;
-  const Scalar t155 = t153*Scalar(0.2192230864497095)
-      + (t75*Scalar(0.1048855356) + tau[4] - t154*Scalar(11.959666666666667));
-  const Scalar t156 = t143*t155 + t100*t146;
-  const Scalar t157 = t114*(t148*Scalar(0.016666666666666666)) + (t54*Scalar(0.0003) + tau[5])
-      - t124*(t150*Scalar(5.9907407407407405)) - t134*(t152*Scalar(0.043683873899916285))
-      - t156*Scalar(0.0006246530025242409);
-  const Scalar t158 = t145*t157;
-  const Scalar t159 = t140*t155 - t158*(t143*Scalar(0.2192230864497095));
-  const Scalar t160 = t129*t152 - t158*t134;
-  const Scalar t161 = t159*(t131*Scalar(0.01387518796641198)) + t160*Scalar(0.9703338637820044);
-  const Scalar t162 = t161*t120 - t159*t122;
-  const Scalar t163 = t118*t150 - t158*t124 - t162*Scalar(0.005688412658041938);
-  const Scalar t164 = t161*t110 - t159*t112;
-  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t114 + t105*t148) - t163*t108;
-  const Scalar t166 = t159*t99 + (t93*t146 - t158*t100);
-  const Scalar t167 = t165*t96 + t163*t97;
-  qdd[0] = t167*Scalar(115.25773308427836)
-      + (t166*Scalar(2.082176675080803) - t161*(t98*Scalar(2.0520969184855478)));
-  qdd[1] = t165*Scalar(55.55555555555556);
-  qdd[2] = t163*Scalar(55.55555555555556);
-  qdd[3] = t161*Scalar(150.06475444665548);
+  const Scalar t147 = t93*(s2*Scalar(0.00536544))
+      + (t90*Scalar(0.003489948) + (t91*(c2*Scalar(0.016)) + tau[0]));
+  const Scalar t148 = t97*(t147*Scalar(2.049040410621249))
+      + (t89*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t83*(Scalar(0.022662)*x.q[2])));
+  const Scalar t149 = tau[2] - t109*t148;
+  const Scalar t150 = t149*Scalar(0.6653173110510047)
+      + (t98*(t147*Scalar(1.3632620562293758)) + t86*Scalar(0.015077420903037868));
+  const Scalar t151 = t111*t148 - t121*t150;
+  const Scalar t152 = t151*Scalar(0.0031262161939349287)
+      + (tau[3] - t81*Scalar(0.000106974) - t99*(t147*Scalar(0.013506011376057746)));
+  const Scalar t153 = t113*t148 - t123*t150;
+  const Scalar t154 = t132*t152 + t100*t147;
+  const Scalar t155 = t154*Scalar(0.21651811266615362)
+      + (t75*Scalar(0.1048855356) + tau[4] - t153*Scalar(0.050010186740792245));
+  const Scalar t156 = t144*t155 + t101*t147;
+  const Scalar t157 = t115*(t148*Scalar(6.96928380679398e-05)) + (t54*Scalar(0.0003) + tau[5])
+      - t125*(t150*Scalar(0.00010475127718809199)) - t135*(t152*Scalar(0.043683873899916285))
+      - t156*Scalar(0.0006169454657724711);
+  const Scalar t158 = t146*t157;
+  const Scalar t159 = t141*t155 - t158*(t144*Scalar(0.21651811266615362));
+  const Scalar t160 = t130*t152 - t158*t135;
+  const Scalar t161 = t159*(t132*Scalar(0.013534891073402815)) + t160*Scalar(0.9583610022310886);
+  const Scalar t162 = t161*t121 - t159*t123;
+  const Scalar t163 = t119*t150 - t158*t125 - t162*Scalar(1.3603532337370183);
+  const Scalar t164 = t161*t111 - t159*t113;
+  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t115 + t106*t148) - t163*t109;
+  const Scalar t166 = t159*t100 + (t94*t147 - t158*t101);
+  const Scalar t167 = t165*t97 + t163*t98;
+  qdd[0] = t167*Scalar(0.47601147177363873)
+      + (t166*Scalar(2.0564848859082367) - t161*(t99*Scalar(2.0520969184855478)));
+  qdd[1] = t165*Scalar(0.23230946022646604);
+  qdd[2] = t163*Scalar(0.23230946022646604);
+  qdd[3] = t161*Scalar(151.9395224354188);
   qdd[4] = t159*Scalar(9.497980841349303);
   qdd[5] = t158*Scalar(3333.3333333333335);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 360 mul, 198 add, 6 div, 6 sin/cos, 0 sqrt.
+// 359 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -2684,12 +2673,12 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
       + (s2*Scalar(529.1895911612095) - t12*Scalar(185.70331603745453));
   // Link 2, inward
   const Scalar t34 = t25*s4
-      + (t26*c4 + (s2*Scalar(800.4195373538796) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
+      + (t26*c4 + (s2*Scalar(799.301269327399) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
   // Link 1, inward
-  const Scalar t35 = t28*Scalar(0.0428011922640478) + (t30 + c2*Scalar(0.03910259033806275));
+  const Scalar t35 = t28*Scalar(0.0428011922640478) + t30;
   const Scalar t36 = t34*Scalar(0.03496710038390923) + t31;
   const Scalar t37 = t36*s2 + t35*c2;
-  const Scalar t38 = t37*Scalar(0.31949443610961964) + Scalar(1);
+  const Scalar t38 = t37*Scalar(0.3155522232356724) + Scalar(1);
   // Link 4, outward
   const Scalar t39 = s4*x.q[2];
   // Link 5, outward
@@ -2762,113 +2751,114 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
       - (t69*Scalar(285.49995587326805) + t85*Scalar(125.2905745300503) + t77);
   const Scalar t87 = t61*c4 + t65*s4;
   const Scalar t88 = t87*Scalar(0.007981446359799037) + (t50*Scalar(2.278702583527481) - t49);
+  const Scalar t89 = t78*c4 - (t79*s4 + t67*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t89 = t83*c2 - t86*s2;
-  const Scalar t90 = t48*Scalar(149.56905416269373) - t81;
-  const Scalar t91 = t88*x.q[2] - t50;
-  const Scalar t92 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
-      - t91*Scalar(529.1895911612095);
+  const Scalar t90 = t83*c2 - t86*s2;
+  const Scalar t91 = t48 - t81*Scalar(0.006685875);
+  const Scalar t92 = t88*x.q[2] - t50;
+  const Scalar t93 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
+      - t92*Scalar(529.1895911612095);
   // LDL^T factorisation of M
-  const Scalar t93 = Scalar(1)/t38;
-  const Scalar t94 = t25*c4 - t26*s4;
-  const Scalar t95 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t94*Scalar(0.005384933459122021);
-  const Scalar t96 = t93*t95;
-  const Scalar t97 = t93*t31;
-  const Scalar t98 = t93*t28;
-  const Scalar t99 = t93*t21;
-  const Scalar t100 = t93*t17;
-  const Scalar t101 = t96*(t38*Scalar(9.6023161256317));
-  const Scalar t102 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t103 = t43*s4 + t102*x.q[2] - t101*t96;
-  const Scalar t104 = t103*Scalar(11.959666666666667)
-      + (t46*(c4*Scalar(0.3648623777777778)) + (Scalar(239.14461125) - Scalar(315.4816666666667)*x.q[2]));
-  const Scalar t105 = Scalar(1)/t104;
-  const Scalar t106 = t101*t97 + s4*s5;
-  const Scalar t107 = c4 - t106*Scalar(9.499338099020386);
-  const Scalar t108 = t105*(t107*Scalar(1.259));
-  const Scalar t109 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
-      + t44*c5 - t101*(t98*Scalar(13.264470945943842));
-  const Scalar t110 = t105*(t109*Scalar(0.007851164330745185));
-  const Scalar t111 = t43 - t101*(t99*Scalar(0.10566805395531825));
-  const Scalar t112 = t105*t111;
-  const Scalar t113 = t40 - t100*Scalar(0.21605612316586043)*t101;
-  const Scalar t114 = t105*t113;
-  const Scalar t115 = t97*t38;
-  const Scalar t116 = t108*t104;
-  const Scalar t117 = Scalar(1) - t115*(t97*Scalar(0.31949443610961964))
-      - t108*Scalar(0.0027820710973724882)*t116;
-  const Scalar t118 = Scalar(1)/t117;
-  const Scalar t119 = t116*t110 + t115*t98;
-  const Scalar t120 = t118*t119;
-  const Scalar t121 = t116*t112 + (t115*(t99*Scalar(1.0146580584592733)) + s5);
-  const Scalar t122 = t118*t121;
-  const Scalar t123 = t114*Scalar(0.4820115238162147)*t116 + t115*t100;
-  const Scalar t124 = t118*(t123*Scalar(0.005771793743323986));
-  const Scalar t125 = t98*t38;
-  const Scalar t126 = t110*t104;
-  const Scalar t127 = t120*t117;
-  const Scalar t128 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t125*(t98*Scalar(0.013077377047690597)) - t110*Scalar(1.5018125200289882)*t126
-      - t120*Scalar(0.004178149205644789)*t127;
-  const Scalar t129 = Scalar(1)/t128;
-  const Scalar t130 = c5 - t125*(t99*Scalar(13.458902336500817))
-      - t112*Scalar(1523.2984768682743)*t126 - t122*Scalar(4.23792466516676)*t127;
-  const Scalar t131 = t129*(t130*Scalar(0.07105454086746249));
-  const Scalar t132 = t127*t124 + t126*t114;
-  const Scalar t133 = c5 - t100*Scalar(0.013674742787221366)*t125 - t132*Scalar(0.7569577899073124);
-  const Scalar t134 = t129*t133;
-  const Scalar t135 = t99*t38;
-  const Scalar t136 = t112*t104;
-  const Scalar t137 = t122*t117;
-  const Scalar t138 = t131*t128;
-  const Scalar t139 = Scalar(1) - t135*(t99*Scalar(0.2192230864497095))
-      - t112*Scalar(24.45355164247272)*t136 - t122*Scalar(0.06803151925262889)*t137
-      - t131*Scalar(0.0031347576793940134)*t138;
-  const Scalar t140 = Scalar(1)/t139;
-  const Scalar t141 = t137*t124 + t136*t114;
-  const Scalar t142 = t138*t134 + (t141*Scalar(54.55477732912155) + t135*t100);
-  const Scalar t143 = t140*t142;
-  const Scalar t144 = Scalar(1) - (t100*t100)*(t38*Scalar(0.0006246530025242409))
-      - (t114*t114)*(t104*Scalar(0.016666666666666666))
-      - (t124*t124)*(t117*Scalar(5.9907407407407405))
-      - (t134*t134)*(t128*Scalar(0.043683873899916285))
-      - (t143*t143)*(t139*Scalar(0.00013693835917344229));
-  const Scalar t145 = Scalar(1)/t144;
+  const Scalar t94 = Scalar(1)/t38;
+  const Scalar t95 = t25*c4 - t26*s4;
+  const Scalar t96 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t95*Scalar(0.005384933459122021);
+  const Scalar t97 = t94*t96;
+  const Scalar t98 = t94*t31;
+  const Scalar t99 = t94*t28;
+  const Scalar t100 = t94*t21;
+  const Scalar t101 = t94*t17;
+  const Scalar t102 = t97*(t38*Scalar(9.483834017739253));
+  const Scalar t103 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t104 = t43*s4 + t103*x.q[2] - t102*t97;
+  const Scalar t105 = t104*Scalar(0.050010186740792245)
+      + (t46*(c4*Scalar(0.0015256976766930088)) + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]));
+  const Scalar t106 = Scalar(1)/t105;
+  const Scalar t107 = t102*t98 + s4*s5;
+  const Scalar t108 = c4 - t107*Scalar(9.499338099020386);
+  const Scalar t109 = t106*(t108*Scalar(0.0052645969876521734));
+  const Scalar t110 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
+      + t44*c5 - t102*(t99*Scalar(13.264470945943842));
+  const Scalar t111 = t106*(t110*Scalar(0.007949249398195411));
+  const Scalar t112 = t43 - t100*Scalar(0.10566805395531825)*t102;
+  const Scalar t113 = t106*t112;
+  const Scalar t114 = t40 - t101*Scalar(0.21605612316586043)*t102;
+  const Scalar t115 = t106*t114;
+  const Scalar t116 = t98*t38;
+  const Scalar t117 = t109*t105;
+  const Scalar t118 = Scalar(1) - t116*(t98*Scalar(0.3155522232356724))
+      - t109*Scalar(0.6653173110510047)*t117;
+  const Scalar t119 = Scalar(1)/t118;
+  const Scalar t120 = t117*t111 + t116*t99;
+  const Scalar t121 = t119*t120;
+  const Scalar t122 = t117*t113 + (t100*Scalar(1.0021382846897542)*t116 + s5);
+  const Scalar t123 = t119*t122;
+  const Scalar t124 = t115*Scalar(0.4880333227282764)*t117 + t116*t101;
+  const Scalar t125 = t119*(t124*Scalar(1.3632620562293758));
+  const Scalar t126 = t99*t38;
+  const Scalar t127 = t111*t105;
+  const Scalar t128 = t121*t118;
+  const Scalar t129 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
+      - t126*(t99*Scalar(0.012916016478215204)) - t111*Scalar(0.006125915630559832)*t127
+      - t121*Scalar(0.004075677715049387)*t128;
+  const Scalar t130 = Scalar(1)/t129;
+  const Scalar t131 = c5 - t100*Scalar(13.292834161085242)*t126
+      - t113*Scalar(6.291183511256453)*t127 - t123*Scalar(4.185633297037561)*t128;
+  const Scalar t132 = t130*(t131*Scalar(0.07194222951337934));
+  const Scalar t133 = t128*t125 + t127*t115;
+  const Scalar t134 = c5 - t101*Scalar(0.013506011376057746)*t126
+      - t133*Scalar(0.0031262161939349287);
+  const Scalar t135 = t130*t134;
+  const Scalar t136 = t100*t38;
+  const Scalar t137 = t113*t105;
+  const Scalar t138 = t123*t118;
+  const Scalar t139 = t132*t129;
+  const Scalar t140 = Scalar(1) - t100*Scalar(0.21651811266615362)*t136
+      - t113*Scalar(0.10225424488829128)*t137 - t123*Scalar(0.06803151925262889)*t138
+      - t132*Scalar(0.0030578759606586198)*t139;
+  const Scalar t141 = Scalar(1)/t140;
+  const Scalar t142 = t138*t125 + t137*t115;
+  const Scalar t143 = t139*t135 + (t142*Scalar(0.230974610507077) + t136*t101);
+  const Scalar t144 = t141*t143;
+  const Scalar t145 = Scalar(1) - (t101*t101)*(t38*Scalar(0.0006169454657724711))
+      - (t115*t115)*(t105*Scalar(6.96928380679398e-05))
+      - (t125*t125)*(t118*Scalar(0.00010475127718809199))
+      - (t135*t135)*(t129*Scalar(0.043683873899916285))
+      - (t144*t144)*(t140*Scalar(0.00013357986786699652));
+  const Scalar t146 = Scalar(1)/t145;
   // Solve L D L^T qdd = tau - h
-  const Scalar t146 = t92*(s2*Scalar(0.00536544))
-      + (t89*Scalar(0.003489948) + (t90*(c2*Scalar(0.000106974)) + tau[0]));
-  const Scalar t147 = t78*c4 - t79*s4;
-  const Scalar t148 = t96*(t146*Scalar(2.0746391955170105))
-      + (t147*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t67*Scalar(2.839335) - t83*(Scalar(0.022662)*x.q[2])));
-  const Scalar t149 = tau[2] - t108*t148;
-  const Scalar t150 = t149*Scalar(0.0027820710973724882)
-      + (t97*(t146*Scalar(0.005771793743323986)) + t86*Scalar(6.304729520865533e-05));
-  const Scalar t151 = t110*t148 - t120*t150;
-  const Scalar t152 = t151*Scalar(0.7569577899073124)
-      + (tau[3] - t81*Scalar(0.000106974) - t98*(t146*Scalar(0.013674742787221366)));
-  const Scalar t153 = t131*t152 + t99*t146;
-  const Scalar t154 = t112*t148 - t122*t150;
-  const Scalar t155 = t153*Scalar(0.2192230864497095)
-      + (t75*Scalar(0.1048855356) + tau[4] - t154*Scalar(11.959666666666667));
-  const Scalar t156 = t143*t155 + t100*t146;
-  const Scalar t157 = t114*(t148*Scalar(0.016666666666666666)) + (t54*Scalar(0.0003) + tau[5])
-      - t124*(t150*Scalar(5.9907407407407405)) - t134*(t152*Scalar(0.043683873899916285))
-      - t156*Scalar(0.0006246530025242409);
-  const Scalar t158 = t145*t157;
-  const Scalar t159 = t140*t155 - t158*(t143*Scalar(0.2192230864497095));
-  const Scalar t160 = t129*t152 - t158*t134;
-  const Scalar t161 = t159*(t131*Scalar(0.01387518796641198)) + t160*Scalar(0.9703338637820044);
-  const Scalar t162 = t161*t120 - t159*t122;
-  const Scalar t163 = t118*t150 - t158*t124 - t162*Scalar(0.005688412658041938);
-  const Scalar t164 = t161*t110 - t159*t112;
-  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t114 + t105*t148) - t163*t108;
-  const Scalar t166 = t159*t99 + (t93*t146 - t158*t100);
-  const Scalar t167 = t165*t96 + t163*t97;
-  qdd[0] = t167*Scalar(115.25773308427836)
-      + (t166*Scalar(2.082176675080803) - t161*(t98*Scalar(2.0520969184855478)));
-  qdd[1] = t165*Scalar(55.55555555555556);
-  qdd[2] = t163*Scalar(55.55555555555556);
-  qdd[3] = t161*Scalar(150.06475444665548);
+  const Scalar t147 = t93*(s2*Scalar(0.00536544))
+      + (t90*Scalar(0.003489948) + (t91*(c2*Scalar(0.016)) + tau[0]));
+  const Scalar t148 = t97*(t147*Scalar(2.049040410621249))
+      + (t89*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t83*(Scalar(0.022662)*x.q[2])));
+  const Scalar t149 = tau[2] - t109*t148;
+  const Scalar t150 = t149*Scalar(0.6653173110510047)
+      + (t98*(t147*Scalar(1.3632620562293758)) + t86*Scalar(0.015077420903037868));
+  const Scalar t151 = t111*t148 - t121*t150;
+  const Scalar t152 = t151*Scalar(0.0031262161939349287)
+      + (tau[3] - t81*Scalar(0.000106974) - t99*(t147*Scalar(0.013506011376057746)));
+  const Scalar t153 = t113*t148 - t123*t150;
+  const Scalar t154 = t132*t152 + t100*t147;
+  const Scalar t155 = t154*Scalar(0.21651811266615362)
+      + (t75*Scalar(0.1048855356) + tau[4] - t153*Scalar(0.050010186740792245));
+  const Scalar t156 = t144*t155 + t101*t147;
+  const Scalar t157 = t115*(t148*Scalar(6.96928380679398e-05)) + (t54*Scalar(0.0003) + tau[5])
+      - t125*(t150*Scalar(0.00010475127718809199)) - t135*(t152*Scalar(0.043683873899916285))
+      - t156*Scalar(0.0006169454657724711);
+  const Scalar t158 = t146*t157;
+  const Scalar t159 = t141*t155 - t158*(t144*Scalar(0.21651811266615362));
+  const Scalar t160 = t130*t152 - t158*t135;
+  const Scalar t161 = t159*(t132*Scalar(0.013534891073402815)) + t160*Scalar(0.9583610022310886);
+  const Scalar t162 = t161*t121 - t159*t123;
+  const Scalar t163 = t119*t150 - t158*t125 - t162*Scalar(1.3603532337370183);
+  const Scalar t164 = t161*t111 - t159*t113;
+  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t115 + t106*t148) - t163*t109;
+  const Scalar t166 = t159*t100 + (t94*t147 - t158*t101);
+  const Scalar t167 = t165*t97 + t163*t98;
+  qdd[0] = t167*Scalar(0.47601147177363873)
+      + (t166*Scalar(2.0564848859082367) - t161*(t99*Scalar(2.0520969184855478)));
+  qdd[1] = t165*Scalar(0.23230946022646604);
+  qdd[2] = t163*Scalar(0.23230946022646604);
+  qdd[3] = t161*Scalar(151.9395224354188);
   qdd[4] = t159*Scalar(9.497980841349303);
   qdd[5] = t158*Scalar(3333.3333333333335);
 }

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <kdl/frames.hpp>
 #include <kdl/joint.hpp>
 #include <kdl/rigidbodyinertia.hpp>
@@ -581,6 +582,106 @@ TEST_CASE("generated programs with a run after a non-root joint equal the RNEA")
     CHECK(worst < 1e-12);
   }
   CHECK(with_sums > 0);
+}
+
+// Regrouping is complete when no regrouped parameter could be absorbed by the others: tau is
+// linear in the inertial parameters (mass, first moment and inertia about the link origin, 10
+// per link), so the columns of the regressor (tau of a unit parameter at many random states)
+// that belong to the regrouped model's nonzero parameters must be linearly independent; for a
+// model with generic values their number must also be the rank of the whole regressor (the
+// number of base parameters).
+namespace {
+struct RegressorCheck {
+  int rank_all = 0;       // rank over all 10 n parameter slots
+  int nonzero = 0;        // nonzero parameters of the regrouped model
+  int rank_nonzero = 0;   // rank of their columns
+};
+
+RegressorCheck regressor_check(const symdyn::Model& model) {
+  namespace rt = symdyn::rt;
+  const symdyn::SymbolTable sym(model);
+  const auto regrouped = symdyn::regroup(symdyn::build_tree(model, sym));
+  const auto tree = symdyn::numeric_tree(model);
+  const int n = tree.dof();
+  auto num = [](const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); };
+  std::vector<double> values;  // the regrouped model's 10 n parameters
+  for (const auto& b : regrouped.bodies) {
+    values.push_back(num(b.mass));
+    for (int k = 0; k < 3; ++k) values.push_back(num(b.h[k]));
+    for (const auto& [r, c] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}})
+      values.push_back(num(b.J[3 * r + c]));
+  }
+  // A tree whose only inertial parameter is slot `slot` = 1 (armature off, gravity on).
+  auto unit_tree = [&](int slot) {
+    rt::Tree<double> t = tree;
+    for (auto& b : t.bodies) {
+      b.has_moments = true;
+      b.mass = 0;
+      b.h = {0, 0, 0};
+      b.J = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+      b.armature = 0;
+    }
+    auto& b = t.bodies[slot / 10];
+    const int k = slot % 10;
+    const int rc[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+    if (k == 0) b.mass = 1;
+    else if (k < 4) b.h[k - 1] = 1;
+    else b.J[3 * rc[k - 4][0] + rc[k - 4][1]] = b.J[3 * rc[k - 4][1] + rc[k - 4][0]] = 1;
+    return t;
+  };
+  const int states = 30;
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  std::vector<std::vector<double>> q(states), qd(states), qdd(states);
+  for (int s = 0; s < states; ++s)
+    for (int i = 0; i < n; ++i) q[s].push_back(u(gen)), qd[s].push_back(u(gen)), qdd[s].push_back(u(gen));
+  Eigen::MatrixXd W(states * n, 10 * n);
+  rt::NewtonEulerOptions opt;
+  opt.first_moments = true;
+  opt.armature = false;
+  for (int slot = 0; slot < 10 * n; ++slot) {
+    const auto t = unit_tree(slot);
+    for (int s = 0; s < states; ++s) {
+      std::vector<rt::JointPosition<double>> pos(n);
+      for (int i = 0; i < n; ++i) pos[i] = rt::joint_position(t.bodies[i], q[s][i]);
+      std::vector<double> tau(n);
+      rt::newton_euler(t, pos.data(), qd[s].data(), qdd[s].data(), tau.data(), rt::IdentityBind{}, opt);
+      for (int i = 0; i < n; ++i) W(s * n + i, slot) = tau[i];
+    }
+  }
+  auto rank = [](const Eigen::MatrixXd& m) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
+    qr.setThreshold(1e-10);
+    return static_cast<int>(qr.rank());
+  };
+  RegressorCheck r;
+  r.rank_all = rank(W);
+  std::vector<int> keep;
+  for (int slot = 0; slot < 10 * n; ++slot)
+    if (std::fabs(values[slot]) > 1e-14) keep.push_back(slot);
+  r.nonzero = static_cast<int>(keep.size());
+  Eigen::MatrixXd K(W.rows(), r.nonzero);
+  for (int c = 0; c < r.nonzero; ++c) K.col(c) = W.col(keep[c]);
+  r.rank_nonzero = rank(K);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("regrouping leaves only parameters that no others can absorb") {
+  SECTION("PUMA 560 (AKB values): 20 nonzero, all independent") {
+    const auto r = regressor_check(robot("puma560_akb").model);
+    CHECK(r.rank_nonzero == r.nonzero);
+    CHECK(r.nonzero <= r.rank_all);
+  }
+  SECTION("Stanford arm: the prismatic link's inertia goes to its parent") {
+    const auto r = regressor_check(robot("stanford_arm").model);
+    CHECK(r.rank_nonzero == r.nonzero);
+  }
+  SECTION("a 6R arm with generic values keeps exactly the base parameters") {
+    const auto r = regressor_check(symdyn::load_yaml_model_from_string(kMiddleRun, "middle_run.yaml"));
+    CHECK(r.rank_nonzero == r.nonzero);
+    CHECK(r.nonzero == r.rank_all);
+  }
 }
 
 TEST_CASE("a last link symmetric about its axis needs no cos and sin of its angle") {

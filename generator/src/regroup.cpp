@@ -56,6 +56,18 @@ SymTree regroup(const SymTree& in) {
   }
   for (int j = n - 1; j >= 0; --j) {
     auto& b = t.bodies[j];
+    if (b.kind == rt::JointKind::Prismatic) {
+      // A sliding link turns with its parent (omega_j = R0^T omega_parent), and its inertia only
+      // adds the couple J omega_dot + omega x J omega, the same at every point and no force: that
+      // couple belongs to the parent, rotated by the constant R0 (J_parent += R0 J R0^T). At the
+      // root it reaches no joint (a prismatic joint's torque is f . axis).
+      if (b.parent >= 0) {
+        auto& p = t.bodies[b.parent];
+        p.J = add(p.J, expand(rt::mul(rt::mul(b.R0, b.J), rt::transpose(b.R0))));
+      }
+      for (auto& e : b.J) e = 0;
+      continue;
+    }
     if (b.kind != rt::JointKind::Revolute) continue;
     const V3& a = b.axis;
     // lambda zeroes one diagonal entry perpendicular to an axis-aligned joint axis.
