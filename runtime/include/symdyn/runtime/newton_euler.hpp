@@ -58,7 +58,8 @@ struct NewtonEulerOptions {
 // that part goes to the parent; the part across the axis goes straight to the frame of the run's
 // first joint's parent, rotated by the sum (one rotation instead of one per joint; where that
 // frame needs only some components, as at a root whose torque is n . z, the rotations across the
-// run are gone). li.n of a body inside a run then holds only its own part across the axis.
+// run are gone). li.n of a body inside a run then leaves out what the run's later links send
+// across the axis (it went ahead to that parent); its part along the axis is complete.
 // `top[i]` is that first joint (i itself when body i starts no run) and `pos[i]` holds the
 // cosine and sine of the sum, for the i with top[i] != i.
 template <class S>
