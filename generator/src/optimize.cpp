@@ -1265,19 +1265,7 @@ class Optimizer {
             for (int id : m) lower(id);
       }
     }
-    std::vector<std::set<int>> used_by_output(n);
-    std::vector<bool> live(n, false);
-    std::function<void(int)> mark = [&](int a) {
-      if (live[a]) return;
-      live[a] = true;
-      if (atoms_[a].kind == Atom::Kind::Recip) mark(atoms_[a].base);
-      else if (atoms_[a].kind == Atom::Kind::Sum)
-        for (const auto& [m, k] : atoms_[a].poly)
-          for (int id : m) mark(id);
-    };
-    for (const Poly& o : outputs_)
-      for (const auto& [m, k] : o)
-        for (int id : m) mark(static_cast<int>(id));
+    const std::vector<char> live = live_atoms();
     std::vector<int> order;
     for (size_t a = 0; a < n; ++a)
       if (live[a] && atoms_[a].kind != Atom::Kind::Input) order.push_back(static_cast<int>(a));
