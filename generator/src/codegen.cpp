@@ -317,8 +317,8 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   // the cheaper q overload is kept (the plain one on a tie). A sine or cosine is costed as 12
   // operations: detail::sin_cos takes about 50 for both, on two-wide vectors at -O3. Each step
   // of the longest chain of dependent operations costs 2 more: tau from q waits for its sines and
-  // cosines, then mostly for that chain (with the PUMA 560's c23 its chain is 28 instead of 35
-  // long, and the function 3% faster, for 4 more operations).
+  // cosines, then mostly for that chain (when it was chosen, the PUMA 560's tau with c23 had a
+  // chain of 28 instead of 35 and was 3% faster for 4 more operations; now it has fewer too).
   auto cost = [&](const GeneratedFunction& f) {
     return f.ops.mul + f.ops.add + f.ops.div + f.sum_ops.mul + f.sum_ops.add + 12 * f.ops.trig +
            2 * critical_path(f, sym, g.sums);

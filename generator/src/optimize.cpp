@@ -899,8 +899,12 @@ class Optimizer {
                                      users[m[0]].end())
               users[m[0]].push_back(p);
         }
+        // Dead now: its poly goes, and so does its key, so that a later atomize() of an equal sum
+        // cannot hand back an empty atom.
         users[a].clear();
-        atoms_[a].poly.clear();  // dead now
+        atoms_[a].poly.clear();
+        for (auto it = sums_.begin(); it != sums_.end();)
+          it = it->second == id ? sums_.erase(it) : std::next(it);
         changed = true;
       }
     }
