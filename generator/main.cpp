@@ -60,7 +60,17 @@ int run(int argc, char** argv) {
   bool stats = false;
   generate->add_option("--out", out_dir, "output directory (created if missing)")->required();
   generate->add_option("--namespace", ns, "C++ namespace (default: the model's name)");
-  generate->add_flag("--stats", stats, "print the operation counts of every function");
+  generate->add_flag("--stats", stats,
+                     "print the operation counts of every function, the time each took and, per "
+                     "optimizer pass, its time and the operations it saved");
+  std::string functions, level = "default";
+  generate->add_option("--functions", functions,
+                       "comma-separated functions to generate (default: all), e.g. "
+                       "inverse_dynamics,mass_matrix,gravity,forward_dynamics");
+  generate->add_option("--optimize", level,
+                       "default: every optimizer variant for programs up to 400 statements, the "
+                       "usual winner above; max: every variant for every program (slower)")
+      ->check(CLI::IsMember({"default", "max"}));
 
   CLI::App* exporter = app.add_subcommand("export", "write a DH model as URDF (to stdout or --out)");
   add_model_options(exporter);
@@ -124,7 +134,13 @@ int run(int argc, char** argv) {
     const symdyn::SymbolTable symbols(model);
     const symdyn::SymTree tree = symdyn::build_tree(model, symbols);
     say("generating " + std::to_string(tree.dof()) + "-DOF dynamics");
-    const symdyn::GeneratedModel g = symdyn::generate_model(model, symbols, tree, ns);
+    symdyn::GenerateOptions options;
+    if (!functions.empty()) options.functions = symdyn::parse_function_list(functions, "--functions");
+    options.level = level == "max" ? symdyn::OptimizeLevel::Max : symdyn::OptimizeLevel::Default;
+    symdyn::OptimizeStats optimizer_stats;
+    if (stats) options.stats = &optimizer_stats;
+    options.progress = [&](const std::string& what) { say("  " + what); };
+    const symdyn::GeneratedModel g = symdyn::generate_model(model, symbols, tree, ns, options);
     const std::string text = symdyn::emit_header(g);
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
@@ -138,7 +154,10 @@ int run(int argc, char** argv) {
       throw symdyn::InputError({path, 0, 0}, std::string(e.what()) + "; check the permissions of '" +
                                                  out_dir + "'");
     }
-    if (stats) std::fputs(symdyn::stats_table(g).c_str(), stdout);
+    if (stats) {
+      std::fputs(symdyn::stats_table(g).c_str(), stdout);
+      std::fputs(symdyn::timing_table(g, optimizer_stats).c_str(), stdout);
+    }
     say("wrote " + path);
     return 0;
   }

@@ -2,8 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <functional>
 #include <set>
+
+#include "symdyn/error.hpp"
 
 #include "symdyn/cpp_printer.hpp"
 #include "symdyn/optimize.hpp"
@@ -201,7 +205,7 @@ int critical_path(const GeneratedFunction& f, const SymbolTable& sym, const Angl
 GeneratedFunction finish(std::string name, std::string doc, std::string args,
                          const ProgramBuilder& b, const std::vector<ex>& outputs,
                          std::vector<std::string> out_names, const SymbolTable& sym,
-                         const AngleSumSymbols& sums) {
+                         const AngleSumSymbols& sums, const GenerateOptions& options) {
   GeneratedFunction f;
   f.name = std::move(name);
   f.doc = std::move(doc);
@@ -212,7 +216,11 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
     unit_pairs.emplace_back(sym.c(i), sym.s(i));
     if (sums.top[i] != i) unit_pairs.emplace_back(sums.c[i], sums.s[i]);
   }
-  f.program = optimize(b.finish(outputs), "t", unit_pairs);
+  OptimizeOptions opt;
+  opt.unit_pairs = std::move(unit_pairs);
+  opt.level = options.level;
+  opt.stats = options.stats;
+  f.program = optimize(b.finish(outputs), "t", opt);
   f.outputs = std::move(out_names);
   std::set<int> cs, ss, sum_c, sum_s;
   for (const auto& a : f.program.body) collect_trig(a.rhs, sym, sums, cs, ss, sum_c, sum_s);
@@ -274,8 +282,40 @@ std::map<std::string, std::string> cpp_names(const SymbolTable& sym, bool parame
   return names;
 }
 
+const std::vector<std::string>& function_names() {
+  static const std::vector<std::string> names = {
+      "inverse_dynamics", "mass_matrix",    "gravity",           "coriolis_centrifugal",
+      "coriolis_matrix",  "craig_coriolis", "craig_centrifugal", "friction",
+      "forward_dynamics"};
+  return names;
+}
+
+std::vector<std::string> parse_function_list(const std::string& list, const std::string& where) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= list.size()) {
+    size_t end = list.find(',', start);
+    if (end == std::string::npos) end = list.size();
+    std::string name = list.substr(start, end - start);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    start = end + 1;
+    if (name.empty()) continue;
+    const auto& all = function_names();
+    if (std::find(all.begin(), all.end(), name) == all.end()) {
+      std::string valid;
+      for (const auto& f : all) valid += (valid.empty() ? "" : ", ") + f;
+      throw InputError({where, 0, 0}, "unknown function '" + name + "' in --functions; the functions are: " + valid);
+    }
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  if (out.empty())
+    throw InputError({where, 0, 0}, "--functions names no function; give a comma-separated list, e.g. inverse_dynamics,mass_matrix");
+  return out;
+}
+
 GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const SymTree& tree,
-                              const std::string& ns) {
+                              const std::string& ns, const GenerateOptions& options) {
   GeneratedModel g;
   g.name = model.name;
   g.ns = ns.empty() ? model.name : ns;
@@ -294,6 +334,17 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                                   : "");
   g.sums = angle_sum_symbols(tree);
   const Generator gen(sym, tree, g.sums);
+  // The functions asked for (all by default), and progress as each one is built.
+  auto want = [&](const std::string& name) {
+    return options.functions.empty() || std::find(options.functions.begin(), options.functions.end(),
+                                                  name) != options.functions.end();
+  };
+  int total = 0, done = 0;
+  for (const auto& name : function_names())
+    if (want(name) && (name != "friction" || g.has_friction)) ++total;
+  auto starting = [&](const std::string& name) {
+    if (options.progress) options.progress(fmt::format("{} ({}/{})", name, ++done, total));
+  };
   // One builder for every function: what two functions have in common (the columns of M in
   // mass_matrix and forward_dynamics, the Coriolis runs of three functions) is derived once;
   // each function's program keeps only what its outputs need.
@@ -329,9 +380,16 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     GeneratedFunction summed = build(true);
     return cost(summed) < cost(plain) ? summed : plain;
   };
+  auto add = [&](const std::string& name, const std::function<GeneratedFunction(bool)>& build) {
+    if (!want(name)) return;
+    starting(name);
+    const auto t0 = std::chrono::steady_clock::now();
+    g.functions.push_back(cheaper(build));
+    g.functions.back().seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
 
-  // inverse_dynamics
-  g.functions.push_back(cheaper([&](bool s) {
+  add("inverse_dynamics", [&](bool s) {
     const auto tau = gen.run(b, {gen.qd(), gen.qdd(), true, true, s});
     auto f = finish("inverse_dynamics",
                     g.has_friction ? "tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics "
@@ -340,13 +398,12 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                                      "(Newton-Euler)" +
                                          std::string(tree.has_armature ? ", armature included." : "."),
                     "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* tau", b, tau,
-                    names("tau", n), sym, g.sums);
+                    names("tau", n), sym, g.sums, options);
     f.epilogue = friction_lines("tau", true);
     if (g.has_friction) f.ops.add += n;
     return f;
-  }));
-  // mass_matrix
-  g.functions.push_back(cheaper([&](bool s) {
+  });
+  add("mass_matrix", [&](bool s) {
     const auto M = gen.mass_matrix(b, s);
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -358,31 +415,31 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     auto f = finish("mass_matrix",
                     "M(q), the joint-space mass matrix (row-major, symmetric" +
                         std::string(tree.has_armature ? ", armature on the diagonal" : "") + ").",
-                    "const Scalar* q, Scalar* M", b, out, out_names, sym, g.sums);
+                    "const Scalar* q, Scalar* M", b, out, out_names, sym, g.sums, options);
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
         f.epilogue.push_back(fmt::format("M[{}] = M[{}];", i * n + j, j * n + i));
     return f;
-  }));
-  // gravity
-  g.functions.push_back(cheaper([&](bool s) {
+  });
+  add("gravity", [&](bool s) {
     const auto G = gen.run(b, {gen.zeros(), gen.zeros(), true, false, s});
     return finish("gravity", "G(q), the gravity torques: tau at qd = qdd = 0.",
-                  "const Scalar* q, Scalar* g", b, G, names("g", n), sym, g.sums);
-  }));
-  // coriolis_centrifugal
-  g.functions.push_back(cheaper([&](bool s) {
+                  "const Scalar* q, Scalar* g", b, G, names("g", n), sym, g.sums, options);
+  });
+  add("coriolis_centrifugal", [&](bool s) {
     const auto V = gen.run(b, {gen.qd(), gen.zeros(), false, false, s});
     return finish("coriolis_centrifugal",
                   "V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.",
                   "const Scalar* q, const Scalar* qd, Scalar* v", b, V, names("v", n), sym,
-                  g.sums);
-  }));
+                  g.sums, options);
+  });
   // coriolis_matrix, craig_coriolis, craig_centrifugal
   std::vector<std::vector<ex>> C_plain, B_plain, C_summed, B_summed;
-  gen.craig_terms(b, C_plain, B_plain, false);
-  if (!g.sums.joints.empty()) gen.craig_terms(b, C_summed, B_summed, true);
-  g.functions.push_back(cheaper([&](bool s) {
+  if (want("coriolis_matrix") || want("craig_coriolis") || want("craig_centrifugal")) {
+    gen.craig_terms(b, C_plain, B_plain, false);
+    if (!g.sums.joints.empty()) gen.craig_terms(b, C_summed, B_summed, true);
+  }
+  add("coriolis_matrix", [&](bool s) {
     const auto& C = s ? C_summed : C_plain;
     const auto& B = s ? B_summed : B_plain;
     const auto qd = gen.qd();
@@ -404,9 +461,9 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         "coriolis_matrix",
         "C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, "
         "so that dM/dt - 2 C is skew-symmetric (row-major).",
-        "const Scalar* q, const Scalar* qd, Scalar* C", b, out, out_names, sym, g.sums);
-  }));
-  g.functions.push_back(cheaper([&](bool s) {
+        "const Scalar* q, const Scalar* qd, Scalar* C", b, out, out_names, sym, g.sums, options);
+  });
+  add("craig_coriolis", [&](bool s) {
     const auto& B = s ? B_summed : B_plain;
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -421,11 +478,11 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
           "craig_coriolis",
           "B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the "
           "order (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.",
-          "const Scalar* q, Scalar* B", b, out, out_names, sym, g.sums);
+          "const Scalar* q, Scalar* B", b, out, out_names, sym, g.sums, options);
     return finish("craig_coriolis", "B(q), Craig's Coriolis matrix: empty for one joint.",
-                  "const Scalar* q, Scalar* B", b, {}, {}, sym, g.sums);
-  }));
-  g.functions.push_back(cheaper([&](bool s) {
+                  "const Scalar* q, Scalar* B", b, {}, {}, sym, g.sums, options);
+  });
+  add("craig_centrifugal", [&](bool s) {
     const auto& C = s ? C_summed : C_plain;
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -436,10 +493,11 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
       }
     return finish("craig_centrifugal",
                   "C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.",
-                  "const Scalar* q, Scalar* C", b, out, out_names, sym, g.sums);
-  }));
+                  "const Scalar* q, Scalar* C", b, out, out_names, sym, g.sums, options);
+  });
   // friction
-  if (g.has_friction) {
+  if (g.has_friction) {  // inverse_dynamics and forward_dynamics call it
+    starting("friction");
     GeneratedFunction f;
     f.name = "friction";
     f.doc = "F(qd), joint friction: viscous qd + Coulomb (the qd > 0 value, the qd < 0 value, "
@@ -461,8 +519,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     }
     g.functions.push_back(std::move(f));
   }
-  // forward_dynamics
-  g.functions.push_back(cheaper([&](bool s) {
+  add("forward_dynamics", [&](bool s) {
     const auto M = gen.mass_matrix(b, s);
     b.section("Bias torques h = tau(q, qd, 0) = V + G");
     const auto h = gen.run(b, {gen.qd(), gen.zeros(), true, false, s});
@@ -502,7 +559,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                         std::string(g.has_friction ? " - F(qd)" : "") +
                         "): forward dynamics by an unrolled LDL^T factorisation of M.",
                     "const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd", b, x,
-                    names("qdd", n), sym, g.sums);
+                    names("qdd", n), sym, g.sums, options);
     if (g.has_friction) {
       // tau - F: friction is subtracted from a copy of tau before the program runs.
       f.prologue = {"Scalar f[dof];", g.parameters.empty() ? "friction(qd, f);"
@@ -515,7 +572,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
       f.ops.add += n;
     }
     return f;
-  }));
+  });
   return g;
 }
 

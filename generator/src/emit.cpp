@@ -470,6 +470,20 @@ std::string stats_table(const GeneratedModel& g) {
   return out;
 }
 
+std::string timing_table(const GeneratedModel& g, const OptimizeStats& stats) {
+  std::string out = fmt::format("\n{:<22} {:>9}\n", "function", "seconds");
+  for (const auto& f : g.functions) out += fmt::format("{:<22} {:>9.3f}\n", f.name, f.seconds);
+  out += fmt::format("\noptimizer passes ({} optimizer runs)\n{:<22} {:>6} {:>9} {:>8}\n",
+                     stats.variants, "pass", "runs", "seconds", "saved");
+  double total = 0;
+  for (const auto& p : stats.passes) {
+    out += fmt::format("{:<22} {:>6} {:>9.3f} {:>8}\n", p.name, p.runs, p.seconds, p.saved);
+    total += p.seconds;
+  }
+  out += fmt::format("{:<22} {:>6} {:>9.3f}\n", "total", "", total);
+  return out;
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);

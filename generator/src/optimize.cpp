@@ -7,7 +7,9 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <chrono>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace symdyn {
 
@@ -78,25 +80,126 @@ int cost(const Poly& p) {
   return c;
 }
 
-// The terms of a sum as (|coefficient|, power of lambda in it): how many distinct magnitudes other
-// than 1 the sum has once it is scaled by lambda. Equal magnitudes count once, since
-// group_coefficients() makes them share one multiplication. In doubles: only the choice of
-// lambda depends on it, the rescaling itself stays exact.
-using ScaledTerms = std::vector<std::pair<double, int>>;
-int distinct_magnitudes(const ScaledTerms& terms, double lambda) {
-  std::vector<double> v;
-  for (const auto& [k, power] : terms) {
-    double x = k;
-    for (int r = 0; r < power; ++r) x *= lambda;
-    for (int r = 0; r > power; --r) x /= lambda;
-    if (std::fabs(x - 1) > 1e-12) v.push_back(x);
-  }
+// The terms of one sum under a scaling by lambda, for the scores of rescale() and
+// rescale_pairs(): the magnitudes of the terms that do not move (power 0 of lambda) once, sorted,
+// with values within 1e-12 (relative) of each other merged and those within 1e-12 of 1 left
+// out; and the terms that move, as (|coefficient|, power of lambda). In doubles: only the choice
+// of lambda depends on it, the rescaling itself stays exact.
+struct ScaledSum {
+  std::vector<double> fixed;
+  std::vector<std::pair<double, int>> moving;
+  // Terms that all move with power -1 (a rescaled sum's own terms): sorted, and how many
+  // distinct values they have.
+  std::vector<double> divided;
+  int divided_distinct = 0;
+};
+
+double scaled(double k, int power, double lambda) {
+  for (int r = 0; r < power; ++r) k *= lambda;
+  for (int r = 0; r > power; --r) k /= lambda;
+  return k;
+}
+
+bool is_unit(double x) { return std::fabs(x - 1) <= 1e-12; }
+bool near(double x, double y) { return std::fabs(x - y) <= 1e-12 * std::max(x, y); }
+
+// Sorted values, near-equal ones merged (a run of values each within 1e-12 of the previous
+// counts once).
+void merge_sorted(std::vector<double>& v) {
   std::sort(v.begin(), v.end());
-  int count = 0;
+  size_t out = 0;
   for (size_t i = 0; i < v.size(); ++i)
-    if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) ++count;
+    if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) v[out++] = v[i];
+  v.resize(out);
+}
+
+// ScaledSum::fixed from the magnitudes of the terms that do not move.
+void merge_fixed(std::vector<double>& v) {
+  v.erase(std::remove_if(v.begin(), v.end(), is_unit), v.end());
+  merge_sorted(v);
+}
+
+// ScaledSum::divided from the magnitudes of a rescaled sum's own terms.
+void set_divided(ScaledSum& sum, std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  sum.divided = v;
+  merge_sorted(v);
+  sum.divided_distinct = static_cast<int>(v.size());
+}
+
+// How many values of a sorted vector are within 1e-12 of x.
+int count_near(const std::vector<double>& sorted, double x) {
+  auto it = std::lower_bound(sorted.begin(), sorted.end(), x * (1 - 1e-12));
+  int c = 0;
+  for (; it != sorted.end() && near(*it, x); ++it) ++c;
+  return c;
+}
+
+// How many distinct magnitudes other than 1 the sum has once scaled by lambda. Equal magnitudes
+// count once, since group_coefficients() makes them share one multiplication.
+int distinct_magnitudes(const ScaledSum& sum, double lambda, std::vector<double>& seen) {
+  int count = static_cast<int>(sum.fixed.size());
+  if (!sum.divided.empty())  // k / lambda is 1 for the k near lambda
+    count += sum.divided_distinct - (count_near(sum.divided, lambda) > 0 ? 1 : 0);
+  seen.clear();
+  for (const auto& [k, power] : sum.moving) {
+    const double x = scaled(k, power, lambda);
+    if (is_unit(x) || count_near(sum.fixed, x) > 0) continue;
+    if (std::any_of(seen.begin(), seen.end(), [&](double y) { return near(x, y); })) continue;
+    seen.push_back(x);
+    ++count;
+  }
   return count;
 }
+
+// How many of the moving terms have a coefficient other than +-1 once scaled by lambda.
+int non_unit_terms(const ScaledSum& sum, double lambda) {
+  int count = static_cast<int>(sum.divided.size()) - count_near(sum.divided, lambda);
+  for (const auto& [k, power] : sum.moving) count += is_unit(scaled(k, power, lambda)) ? 0 : 1;
+  return count;
+}
+
+// A candidate scale: its value in doubles, and how to make it exactly from the coefficients
+// it came from (|a|, 1/|a| or |a/b|), which stay in place until one is chosen.
+struct Candidate {
+  double value;
+  const numeric* a;
+  const numeric* b;  // |a/b|; nullptr: |a|, or 1/|a| when `inverse`
+  bool inverse;
+  numeric exact() const {
+    const numeric x = b ? *a / *b : (inverse ? 1 / *a : *a);
+    return x.is_negative() ? -x : x;
+  }
+};
+
+void sort_candidates(std::vector<Candidate>& c) {
+  std::stable_sort(c.begin(), c.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.value < y.value; });
+  c.erase(std::unique(c.begin(), c.end(),
+                      [](const Candidate& x, const Candidate& y) { return x.value == y.value; }),
+          c.end());
+}
+
+// |coefficient| of every term of a sum, in doubles and in the sum's order, made once per sum
+// and dropped when a rescaling changes the sum.
+class Magnitudes {
+ public:
+  template <class PolyT>
+  const std::vector<double>& of(const PolyT& p) {
+    auto it = cache_.find(&p);
+    if (it == cache_.end()) {
+      std::vector<double> v;
+      v.reserve(p.size());
+      for (const auto& [m, k] : p) v.push_back(std::fabs(k.to_double()));
+      it = cache_.emplace(&p, std::move(v)).first;
+    }
+    return it->second;
+  }
+  void drop(const void* p) { cache_.erase(p); }
+
+ private:
+  std::unordered_map<const void*, std::vector<double>> cache_;
+};
 
 struct Atom {
   enum class Kind { Input, Sum, Recip };
@@ -115,46 +218,75 @@ class Optimizer {
             const std::vector<std::pair<ex, ex>>& unit_pairs)
       : p_(p), distribute_(distribute), grouped_score_(grouped_score), unit_pairs_(unit_pairs) {}
 
-  Program run(const std::string& prefix) {
-    index_inputs();
-    for (const auto& [c, s] : unit_pairs_) {
-      auto ic = input_of_.find(ex_to<GiNaC::symbol>(c).get_name());
-      auto is = input_of_.find(ex_to<GiNaC::symbol>(s).get_name());
-      if (ic != input_of_.end() && is != input_of_.end()) trig_.emplace_back(ic->second, is->second);
-    }
-    normalize_all();
-    normalized_atoms_ = atoms_.size();
-    common_pairs();
-    for (size_t a = 0; a < atoms_.size(); ++a)
-      if (atoms_[a].kind == Atom::Kind::Sum) factor(static_cast<int>(a));
-    for (auto& out : outputs_) factor_poly(out, "");
-    for (int pass = 0; pass < 3; ++pass) rescale();
-    group_coefficients();
-    for (int pass = 0; pass < 2; ++pass) rescale();
-    rescale_pairs();
-    inline_cancelling();
-    common_sums();
-    fold_single_use();
-    group_coefficients();
-    for (int pass = 0; pass < 2; ++pass) rescale();
-    rescale_pairs();
-    group_coefficients();
-    rescale();
-    group_coefficients();
-    eliminate_aliases();
-    // Twice: what the second round inlines was only exposed by the first's rewrites.
-    for (int round = 0; round < 2; ++round) {
-      if (round > 0) {
-        group_coefficients();
-        rescale();
-        group_coefficients();
-        eliminate_aliases();
+  // The passes, in the order they run. A pass may run several times: what one exposes the next
+  // takes (scales make coefficients equal, grouping them changes the best scales).
+  using PassFn = void (Optimizer::*)();
+  struct Pass {
+    const char* name;
+    PassFn run;
+  };
+  static const std::vector<Pass>& pipeline() {
+    static const std::vector<Pass> passes = {
+        {"normalize", &Optimizer::normalize},
+        {"common_products", &Optimizer::common_pairs},
+        {"factor", &Optimizer::factor_all},
+        {"rescale", &Optimizer::rescale},
+        {"rescale", &Optimizer::rescale},
+        {"rescale", &Optimizer::rescale},
+        {"group_coefficients", &Optimizer::group_coefficients},
+        {"rescale", &Optimizer::rescale},
+        {"rescale", &Optimizer::rescale},
+        {"rescale_pairs", &Optimizer::rescale_pairs},
+        {"inline_cancelling", &Optimizer::inline_cancelling},
+        {"common_sums", &Optimizer::common_sums},
+        {"fold_single_use", &Optimizer::fold_single_use},
+        {"group_coefficients", &Optimizer::group_coefficients},
+        {"rescale", &Optimizer::rescale},
+        {"rescale", &Optimizer::rescale},
+        {"rescale_pairs", &Optimizer::rescale_pairs},
+        {"group_coefficients", &Optimizer::group_coefficients},
+        {"rescale", &Optimizer::rescale},
+        {"group_coefficients", &Optimizer::group_coefficients},
+        {"eliminate_aliases", &Optimizer::eliminate_aliases},
+        // Twice: what the second round inlines was only exposed by the first's rewrites.
+        {"inline_absorbed", &Optimizer::inline_absorbed},
+        {"common_products", &Optimizer::common_pairs},
+        {"trig_relations", &Optimizer::trig_relations},
+        {"group_coefficients", &Optimizer::group_coefficients},
+        {"rescale", &Optimizer::rescale},
+        {"group_coefficients", &Optimizer::group_coefficients},
+        {"eliminate_aliases", &Optimizer::eliminate_aliases},
+        {"inline_absorbed", &Optimizer::inline_absorbed},
+        {"common_products", &Optimizer::common_pairs},
+        {"trig_relations", &Optimizer::trig_relations},
+    };
+    return passes;
+  }
+
+  Program run(const std::string& prefix, const std::set<std::string>& skip, OptimizeStats* stats) {
+    for (const Pass& pass : pipeline()) {
+      if (skip.count(pass.name) && std::string(pass.name) != "normalize") continue;
+      if (!stats) {
+        (this->*pass.run)();
+        continue;
       }
-      inline_absorbed();
-      common_pairs();
-      trig_relations();
+      const long before = live_cost();
+      const auto t0 = std::chrono::steady_clock::now();
+      (this->*pass.run)();
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      stats->record(pass.name, dt, before - live_cost());
     }
-    return emit(prefix);
+    const auto t0 = std::chrono::steady_clock::now();
+    Program out = emit(prefix);
+    if (stats)
+      stats->record("emit", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0);
+    return out;
+  }
+
+  static std::vector<std::string> pass_names() {
+    std::vector<std::string> names;
+    for (const Pass& p : pipeline()) names.push_back(p.name);
+    return names;
   }
 
  private:
@@ -402,6 +534,31 @@ class Optimizer {
     throw std::logic_error("optimize: cannot handle a non-polynomial expression");
   }
 
+  // The program in normal form: inputs indexed, every statement a sum of products of atoms.
+  void normalize() {
+    index_inputs();
+    for (const auto& [c, s] : unit_pairs_) {
+      auto ic = input_of_.find(ex_to<GiNaC::symbol>(c).get_name());
+      auto is = input_of_.find(ex_to<GiNaC::symbol>(s).get_name());
+      if (ic != input_of_.end() && is != input_of_.end()) trig_.emplace_back(ic->second, is->second);
+    }
+    normalize_all();
+    normalized_atoms_ = atoms_.size();
+  }
+
+  // What the program would cost if emitted now: the live sums, the reciprocals and the outputs.
+  long live_cost() const {
+    const std::vector<char> live = live_atoms();
+    long c = 0;
+    for (size_t a = 0; a < atoms_.size(); ++a) {
+      if (!live[a]) continue;
+      if (atoms_[a].kind == Atom::Kind::Sum) c += cost(atoms_[a].poly);
+      if (atoms_[a].kind == Atom::Kind::Recip) c += 1;
+    }
+    for (const Poly& o : outputs_) c += cost(o);
+    return c;
+  }
+
   void normalize_all() {
     for (const auto& a : p_.body) {
       if (!a.comment.empty()) section_ = a.comment;
@@ -494,6 +651,12 @@ class Optimizer {
   }
 
   // ---- 4. factoring: a x + a y -> a (x + y) ----
+  void factor_all() {
+    for (size_t a = 0; a < atoms_.size(); ++a)
+      if (atoms_[a].kind == Atom::Kind::Sum) factor(static_cast<int>(a));
+    for (auto& out : outputs_) factor_poly(out, "");
+  }
+
   void factor(int atom) {
     Poly p = atoms_[atom].poly;
     section_ = atoms_[atom].section;
@@ -545,93 +708,105 @@ class Optimizer {
   // where it is used, are +-1 (each other coefficient costs a multiplication) ----
   void rescale() {
     const size_t n = atoms_.size();
-    // Occurrences of each atom: (poly, monomial) pairs.
-    std::vector<std::vector<std::pair<Poly*, Mono>>> occ(n);
-    auto polys = all_polys();
-    for (Poly* p : polys)
-      for (const auto& [m, k] : *p) {
-        std::set<int> distinct(m.begin(), m.end());
-        for (int id : distinct) occ[id].emplace_back(p, m);
+    // Occurrences of each atom: (poly, term) pairs, once per term.
+    std::vector<std::vector<std::pair<Poly*, Poly::iterator>>> occ(n);
+    for (Poly* p : all_polys())
+      for (auto it = p->begin(); it != p->end(); ++it) {
+        int prev = -1;
+        for (int id : it->first)
+          if (id != prev) occ[id].emplace_back(p, it), prev = id;
       }
-    std::set<int> reciprocated;  // 1/a is in use: a keeps its scale
+    std::vector<char> reciprocated(n, 0);  // 1/a is in use: a keeps its scale
     for (const auto& at : atoms_)
-      if (at.kind == Atom::Kind::Recip) reciprocated.insert(at.base);
+      if (at.kind == Atom::Kind::Recip) reciprocated[at.base] = 1;
+    Magnitudes mags;
+    const numeric one(1);
+    std::vector<Candidate> candidates;
+    std::vector<ScaledSum> sums;
+    std::vector<double> seen;
+    std::vector<Poly*> users;
     for (size_t a = 0; a < n; ++a) {
-      if (atoms_[a].kind != Atom::Kind::Sum || occ[a].empty() ||
-          reciprocated.count(static_cast<int>(a)))
-        continue;
+      if (atoms_[a].kind != Atom::Kind::Sum || occ[a].empty() || reciprocated[a]) continue;
+      const int id = static_cast<int>(a);
       Poly& own = atoms_[a].poly;
-      auto unit = [](const numeric& k) { return k == 1 || k == -1; };
-      std::set<numeric, NumericLess> unique{numeric(1)};
-      for (const auto& [m, k] : own) unique.insert(k.is_negative() ? -k : k);
-      // A use k a becomes (k lambda) a': lambda = 1/|k| makes it a unit.
-      for (const auto& [p, m] : occ[a]) {
-        const numeric k = p->at(m);
-        if (k.is_zero()) continue;
-        unique.insert(k.is_negative() ? -k : k);
-        unique.insert(k.is_negative() ? -1 / k : 1 / k);
+      users.clear();
+      for (const auto& [p, it] : occ[a])
+        if (std::find(users.begin(), users.end(), p) == users.end()) users.push_back(p);
+      // Candidates: lambda = |k| of an own term makes it a unit; a use k a becomes (k lambda) a',
+      // so lambda = 1/|k| makes it one; with grouped_score_, lambda = |k2/k| makes the use's
+      // coefficient equal to another of its sum (terms for group_coefficients).
+      candidates.clear();
+      candidates.push_back({1.0, &one, nullptr, false});
+      {
+        const auto& m_own = mags.of(own);
+        size_t i = 0;
+        for (const auto& [m, k] : own) candidates.push_back({m_own[i++], &k, nullptr, false});
       }
-      // Or equal to another coefficient of a sum it is used in: more candidates, and scales
-      // that make coefficients equal leave terms for group_coefficients.
-      for (const auto& [p, m] : occ[a]) {
-        const numeric k = p->at(m);
-        if (k.is_zero() || !grouped_score_) continue;
-        for (const auto& [m2, k2] : *p)
-          if (!m2.empty() && std::find(m2.begin(), m2.end(), static_cast<int>(a)) == m2.end())
-            unique.insert(k2 / k > 0 ? k2 / k : -(k2 / k));
+      for (const auto& [p, it] : occ[a]) {
+        const double k = std::fabs(it->second.to_double());
+        candidates.push_back({k, &it->second, nullptr, false});
+        candidates.push_back({1 / k, &it->second, nullptr, true});
+        if (!grouped_score_) continue;
+        const auto& m_p = mags.of(*p);
+        size_t i = 0;
+        for (auto it2 = p->begin(); it2 != p->end(); ++it2, ++i)
+          if (!it2->first.empty() &&
+              std::find(it2->first.begin(), it2->first.end(), id) == it2->first.end())
+            candidates.push_back({m_p[i] / k, &it2->second, &it->second, false});
       }
-      const std::vector<numeric> candidates(unique.begin(), unique.end());
+      sort_candidates(candidates);
       // The cost: the multiplications by coefficients in the atom's own sum and the sums that
       // use it (own terms become k / lambda, uses k lambda^mult); with grouped_score_, equal
       // magnitudes in one sum count once, as group_coefficients() will make them.
-      std::set<const Poly*> users;
-      for (const auto& [p, m] : occ[a]) users.insert(p);
-      ScaledTerms own_terms;
-      std::vector<ScaledTerms> user_terms;
-      if (grouped_score_) {
-        for (const auto& [m, k] : own)
-          if (!m.empty()) own_terms.emplace_back(std::fabs(k.to_double()), -1);
-        for (const Poly* p : users) {
-          user_terms.emplace_back();
-          for (const auto& [m, k] : *p)
-            if (!m.empty())
-              user_terms.back().emplace_back(
-                  std::fabs(k.to_double()),
-                  static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a))));
+      sums.clear();
+      sums.emplace_back();
+      {
+        const auto& m_own = mags.of(own);
+        std::vector<double> divided;
+        size_t i = 0;
+        for (const auto& [m, k] : own) {
+          if (!m.empty()) divided.push_back(m_own[i]);
+          ++i;
         }
+        set_divided(sums.back(), std::move(divided));
       }
-      auto score = [&](const numeric& lambda) {
-        if (!grouped_score_) {  // each non-unit coefficient costs one multiplication
-          int c = 0;
-          for (const auto& [m, k] : own)
-            if (!m.empty() && !unit(k / lambda)) ++c;
-          for (const auto& [p, m] : occ[a]) {
-            const int mult = static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a)));
-            numeric scaled = p->at(m);
-            for (int r = 0; r < mult; ++r) scaled *= lambda;
-            if (!unit(scaled)) ++c;
-          }
-          return c;
+      for (const Poly* p : users) {
+        sums.emplace_back();
+        const auto& m_p = mags.of(*p);
+        size_t i = 0;
+        for (const auto& [m, k] : *p) {
+          const int mult = static_cast<int>(std::count(m.begin(), m.end(), id));
+          if (mult > 0) sums.back().moving.emplace_back(m_p[i], mult);
+          else if (!m.empty() && grouped_score_) sums.back().fixed.push_back(m_p[i]);
+          ++i;
         }
-        int c = distinct_magnitudes(own_terms, lambda.to_double());
-        for (const auto& t : user_terms) c += distinct_magnitudes(t, lambda.to_double());
+        merge_fixed(sums.back().fixed);
+      }
+      auto score = [&](double lambda) {
+        int c = 0;
+        for (const ScaledSum& t : sums)
+          c += grouped_score_ ? distinct_magnitudes(t, lambda, seen) : non_unit_terms(t, lambda);
         return c;
       };
-      numeric best = 1;
-      int best_score = score(best);
+      const Candidate* best = nullptr;
+      int best_score = score(1.0);
       if (best_score == 0) continue;
-      for (const numeric& l : candidates) {
-        if (l.is_zero()) continue;
-        const int sc = score(l);
-        if (sc < best_score) best_score = sc, best = l;
+      for (const Candidate& l : candidates) {
+        if (l.value == 0) continue;
+        const int sc = score(l.value);
+        if (sc < best_score) best_score = sc, best = &l;
       }
-      if (best == 1) continue;
+      if (!best) continue;
+      const numeric lambda = best->exact();
+      if (lambda == 1) continue;
       // own = lambda * own', uses: k a -> (k lambda^mult) a'
-      for (auto& [m, k] : own) k = k / best;
-      for (const auto& [p, m] : occ[a]) {
-        const int mult = static_cast<int>(std::count(m.begin(), m.end(), static_cast<int>(a)));
-        p->at(m) = p->at(m) * ex_to<numeric>(GiNaC::pow(best, mult));
+      for (auto& [m, k] : own) k = k / lambda;
+      for (const auto& [p, it] : occ[a]) {
+        const int mult = static_cast<int>(std::count(it->first.begin(), it->first.end(), id));
+        it->second = it->second * ex_to<numeric>(GiNaC::pow(lambda, mult));
       }
+      mags.drop(&own);
+      for (const Poly* p : users) mags.drop(p);
     }
     rebuild_keys();
   }
@@ -658,14 +833,16 @@ class Optimizer {
   void rescale_pairs() {
     const size_t n = atoms_.size();
     std::vector<std::vector<Poly*>> users(n);  // the polys whose monomials mention the atom
-    std::map<const Poly*, int> owner;
+    std::unordered_map<const Poly*, int> owner;
     for (size_t a = 0; a < n; ++a)
       if (atoms_[a].kind == Atom::Kind::Sum) owner[&atoms_[a].poly] = static_cast<int>(a);
     for (Poly* p : all_polys())
       for (const auto& [m, k] : *p) {
-        std::set<int> distinct(m.begin(), m.end());
-        for (int id : distinct)
-          if (users[id].empty() || users[id].back() != p) users[id].push_back(p);
+        int prev = -1;
+        for (int id : m) {
+          if (id != prev && (users[id].empty() || users[id].back() != p)) users[id].push_back(p);
+          prev = id;
+        }
       }
     std::vector<bool> fixed(n, true);
     for (size_t a = 0; a < n; ++a)
@@ -684,61 +861,79 @@ class Optimizer {
       for (int id : m) t += in_set[id];
       return t - (owned ? 1 : 0);
     };
-    // The affected polys' terms, one list per poly; the score is the sum of their
-    // distinct_magnitudes().
-    auto score = [](const std::vector<ScaledTerms>& terms, double l) {
-      int c = 0;
-      for (const ScaledTerms& t : terms) c += distinct_magnitudes(t, l);
-      return c;
-    };
+    Magnitudes mags;
+    std::vector<double> seen;
+    std::vector<Poly*> polys;
+    std::vector<char> owned;
+    std::vector<ScaledSum> sums;
+    std::vector<Candidate> candidates;
     for (size_t a = 0; a < n; ++a) {
       if (fixed[a]) continue;
       std::set<int> partners;
       for (const auto& [m, k] : atoms_[a].poly)
         for (int id : m) partners.insert(id);
       for (const Poly* p : users[a]) partners.insert(owner_of(p));
-      std::vector<std::set<int>> moves;
-      std::set<int> star{static_cast<int>(a)};
+      std::vector<std::vector<int>> moves;
+      std::vector<int> star{static_cast<int>(a)};
       for (int b : partners) {
         if (b < 0 || fixed[b] || b == static_cast<int>(a)) continue;
-        moves.push_back({static_cast<int>(a), b});
-        star.insert(b);
+        moves.push_back({std::min(static_cast<int>(a), b), std::max(static_cast<int>(a), b)});
+        star.push_back(b);
       }
+      std::sort(star.begin(), star.end());
       if (star.size() > 2) moves.push_back(star);
       for (const auto& S : moves) {
         for (int id : S) in_set[id] = 1;
-        std::vector<Poly*> polys;
+        polys.clear();
         for (int s : S) polys.push_back(&atoms_[s].poly);
         for (int s : S)
           for (Poly* p : users[s])
             if (std::find(polys.begin(), polys.end(), p) == polys.end()) polys.push_back(p);
-        std::vector<bool> owned;
+        owned.clear();
         for (const Poly* p : polys) {
           const int o = owner_of(p);
           owned.push_back(o >= 0 && in_set[o]);
         }
-        std::set<numeric, NumericLess> candidates;
-        std::vector<ScaledTerms> terms;
+        // Candidates: the scales that make a term moving with lambda^(+-1) a unit.
+        candidates.clear();
+        sums.assign(polys.size(), ScaledSum{});
         for (size_t i = 0; i < polys.size(); ++i) {
-          terms.emplace_back();
+          const auto& m_p = mags.of(*polys[i]);
+          size_t j = 0;
           for (const auto& [m, k] : *polys[i]) {
-            if (m.empty() || k.is_zero()) continue;
+            const double mag = m_p[j++];
+            if (m.empty() || mag == 0) continue;
             const int t = power(owned[i], m);
-            const numeric mag = k.is_negative() ? -k : k;
-            terms.back().emplace_back(mag.to_double(), t);
-            if (t == 1 || t == -1) candidates.insert(t == 1 ? 1 / mag : mag);  // makes it a unit
+            if (t == 0) {
+              sums[i].fixed.push_back(mag);
+              continue;
+            }
+            sums[i].moving.emplace_back(mag, t);
+            if (t == 1) candidates.push_back({1 / mag, &k, nullptr, true});
+            if (t == -1) candidates.push_back({mag, &k, nullptr, false});
+          }
+          merge_fixed(sums[i].fixed);
+        }
+        sort_candidates(candidates);
+        auto score = [&](double l) {
+          int c = 0;
+          for (const ScaledSum& t : sums) c += distinct_magnitudes(t, l, seen);
+          return c;
+        };
+        int best_score = score(1.0);
+        const Candidate* best = nullptr;
+        for (const Candidate& l : candidates) {
+          const int sc = score(l.value);
+          if (sc < best_score) best_score = sc, best = &l;
+        }
+        const numeric lambda = best ? best->exact() : numeric(1);
+        if (lambda != 1) {
+          for (size_t i = 0; i < polys.size(); ++i) {
+            for (auto& [m, k] : *polys[i])
+              k = k * ex_to<numeric>(GiNaC::pow(lambda, power(owned[i], m)));
+            mags.drop(polys[i]);
           }
         }
-        int best_score = score(terms, 1.0);
-        numeric best = 1;
-        for (const numeric& l : candidates) {
-          const int sc = score(terms, l.to_double());
-          if (sc < best_score) best_score = sc, best = l;
-        }
-        if (best != 1)
-          for (size_t i = 0; i < polys.size(); ++i)
-            for (auto& [m, k] : *polys[i])
-              k = k * ex_to<numeric>(GiNaC::pow(best, power(owned[i], m)));
         for (int id : S) in_set[id] = 0;
       }
     }
@@ -751,7 +946,9 @@ class Optimizer {
     for (size_t a = 0; a < atoms_.size(); ++a)
       if (atoms_[a].kind == Atom::Kind::Sum) {
         Poly poly = atoms_[a].poly;
-        f(poly, atoms_[a].section, static_cast<int>(a));
+        // A copy: f may name new atoms, and atoms_ may then move.
+        const std::string section = atoms_[a].section;
+        f(poly, section, static_cast<int>(a));
         atoms_[a].poly = std::move(poly);
       }
     for (auto& out : outputs_) f(out, "", -1);
@@ -1300,20 +1497,59 @@ class Optimizer {
 
 }  // namespace
 
-Program optimize(const Program& p, const std::string& prefix,
-                 const std::vector<std::pair<ex, ex>>& unit_pairs) {
+void OptimizeStats::record(const std::string& pass, double seconds, long saved) {
+  auto it = std::find_if(passes.begin(), passes.end(),
+                         [&](const PassStats& p) { return p.name == pass; });
+  if (it == passes.end()) it = passes.insert(passes.end(), PassStats{pass});
+  it->runs += 1;
+  it->seconds += seconds;
+  it->saved += saved;
+}
+
+void OptimizeStats::merge(const OptimizeStats& other) {
+  for (const PassStats& p : other.passes) {
+    auto it = std::find_if(passes.begin(), passes.end(),
+                           [&](const PassStats& q) { return q.name == p.name; });
+    if (it == passes.end()) it = passes.insert(passes.end(), PassStats{p.name});
+    it->runs += p.runs;
+    it->seconds += p.seconds;
+    it->saved += p.saved;
+  }
+  variants += other.variants;
+}
+
+std::vector<std::string> optimizer_passes() { return Optimizer::pass_names(); }
+
+Program optimize(const Program& p, const std::string& prefix, const OptimizeOptions& opt) {
   // Which products are better distributed, and which scales are better, depends on the
-  // program: every way, the cheapest kept (the first on a tie).
+  // program: every way, the cheapest kept (the first on a tie). At the default level a large
+  // program is optimized only the way that wins most often (ungrouped scores, sums of up to 3
+  // terms distributed).
+  struct Way {
+    bool grouped;
+    size_t distribute;
+  };
+  const Way ways[] = {{false, 2}, {false, 3}, {true, 2}, {true, 3}};
+  const bool all_ways = opt.level == OptimizeLevel::Max || p.body.size() <= opt.variant_budget;
   Program best;
   int best_cost = -1;
-  for (bool grouped : {false, true})
-    for (size_t distribute : {2, 3}) {
-      Program candidate = Optimizer(p, distribute, grouped, unit_pairs).run(prefix);
-      const OpCount ops = count_ops(candidate);
-      const int c = ops.mul + ops.add + ops.div;
-      if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;
-    }
+  for (const Way& w : ways) {
+    if (!all_ways && (w.grouped || w.distribute != 3)) continue;
+    Program candidate = Optimizer(p, w.distribute, w.grouped, opt.unit_pairs).run(prefix, opt.skip, opt.stats);
+    if (opt.stats) opt.stats->variants += 1;
+    const OpCount ops = count_ops(candidate);
+    const int c = ops.mul + ops.add + ops.div;
+    if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;
+  }
   return best;
+}
+
+Program optimize(const Program& p, const std::string& prefix,
+                 const std::vector<std::pair<ex, ex>>& unit_pairs) {
+  OptimizeOptions opt;
+  opt.unit_pairs = unit_pairs;
+  opt.level = OptimizeLevel::Max;
+  return optimize(p, prefix, opt);
 }
 
 }  // namespace symdyn

@@ -18,12 +18,14 @@
 // (hash-consing); exact zeros and ones fold; each function keeps what its outputs need and is
 // then optimized (optimize.hpp).
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "symdyn/kinematics.hpp"
 #include "symdyn/model.hpp"
+#include "symdyn/optimize.hpp"
 #include "symdyn/program.hpp"
 #include "symdyn/symbols.hpp"
 
@@ -63,6 +65,7 @@ struct GeneratedFunction {
   // The angle sums' cos and sin, made from the joints' by the addition formulas (4 mul + 2 add
   // each) in make_state and in the q overload: what the q overload costs beyond `ops`.
   OpCount sum_ops;
+  double seconds = 0;  // time to derive and optimize it (both angle-sum variants)
 };
 
 struct GeneratedModel {
@@ -79,9 +82,25 @@ struct GeneratedModel {
   std::map<std::string, std::string> names;  // program symbol name -> C++ text
 };
 
-// Builds every function of the header contract for `model`.
+// The functions of the header contract, in the order the header has them.
+const std::vector<std::string>& function_names();
+
+// "inverse_dynamics,mass_matrix" -> its names, checked against function_names(); InputError
+// (at `where`, e.g. "--functions") for an unknown name or an empty list.
+std::vector<std::string> parse_function_list(const std::string& list, const std::string& where);
+
+struct GenerateOptions {
+  // The functions to generate; empty: all. friction comes with the others when the model
+  // declares friction (inverse_dynamics and forward_dynamics call it).
+  std::vector<std::string> functions;
+  OptimizeLevel level = OptimizeLevel::Default;
+  OptimizeStats* stats = nullptr;                       // per-pass optimizer statistics
+  std::function<void(const std::string&)> progress;     // called as each function starts
+};
+
+// Builds the functions of the header contract for `model` (all, or those in `options`).
 GeneratedModel generate_model(const Model& model, const SymbolTable& symbols, const SymTree& tree,
-                              const std::string& ns);
+                              const std::string& ns, const GenerateOptions& options = {});
 
 // The C++ names of the program symbols: q[i], qd[i], qdd[i], tau[i], c1, s1, p.name.
 std::map<std::string, std::string> cpp_names(const SymbolTable& symbols, bool parameters_struct);

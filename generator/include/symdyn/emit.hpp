@@ -18,6 +18,10 @@ std::string header_file_name(const GeneratedModel& g);
 // The op-count table printed by `symdyn generate --stats`.
 std::string stats_table(const GeneratedModel& g);
 
+// The time each function took and, per optimizer pass, its runs, time and the operations it
+// saved (printed after stats_table by `--stats`).
+std::string timing_table(const GeneratedModel& g, const OptimizeStats& stats);
+
 // Writes `text` to `path` through a temporary file renamed into place, so that a failure never
 // leaves a half-written or truncated file. Throws std::runtime_error on failure.
 void write_file_atomically(const std::string& path, const std::string& text);

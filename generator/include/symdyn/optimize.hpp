@@ -29,11 +29,50 @@
 // All decisions depend only on the program's order and names, never on GiNaC's hash order, so
 // the result is the same on every run.
 
+#include <set>
+#include <string>
+#include <vector>
+
 #include "symdyn/program.hpp"
 
 namespace symdyn {
 
-// `unit_pairs`: (c, s) input symbols with c^2 + s^2 = 1 (the cosine and sine of one angle).
+// What each pass of the pipeline took and saved, summed over its runs (a pass runs several
+// times per program, and once per way the program is optimized).
+struct PassStats {
+  std::string name;
+  int runs = 0;
+  double seconds = 0;
+  long saved = 0;  // operations, as the program would be emitted before and after the pass
+};
+
+struct OptimizeStats {
+  std::vector<PassStats> passes;  // in the order they first ran; "emit" last
+  int variants = 0;               // optimizer runs (ways x programs)
+  void record(const std::string& pass, double seconds, long saved);
+  void merge(const OptimizeStats& other);
+};
+
+enum class OptimizeLevel {
+  Default,  // every way for programs up to `variant_budget` statements, one way above
+  Max,      // every way for every program
+};
+
+struct OptimizeOptions {
+  // (c, s) input symbols with c^2 + s^2 = 1 (the cosine and sine of one angle).
+  std::vector<std::pair<GiNaC::ex, GiNaC::ex>> unit_pairs;
+  OptimizeLevel level = OptimizeLevel::Default;
+  size_t variant_budget = 400;
+  std::set<std::string> skip;       // passes left out (tests: a pass against the pipeline without it)
+  OptimizeStats* stats = nullptr;   // per-pass time and savings, when given
+};
+
+// The names of the pipeline's passes, in the order they run (with repeats).
+std::vector<std::string> optimizer_passes();
+
+Program optimize(const Program& p, const std::string& prefix, const OptimizeOptions& options);
+
+// Every way, every pass (OptimizeLevel::Max). `unit_pairs` as in OptimizeOptions.
 Program optimize(const Program& p, const std::string& prefix = "t",
                  const std::vector<std::pair<GiNaC::ex, GiNaC::ex>>& unit_pairs = {});
 
