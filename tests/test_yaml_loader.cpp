@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "symdyn/codegen.hpp"
+#include "symdyn/emit.hpp"
 #include "symdyn/error.hpp"
+#include "symdyn/kinematics.hpp"
 #include "symdyn/model.hpp"
 #include "symdyn/sha256.hpp"
 #include "symdyn/symbols.hpp"
@@ -391,6 +395,21 @@ const std::vector<BadCase>& bad_cases() {
       {"both_viscous.yaml", 11, 7,
        {"link 'link1'", "both 'viscous' (line 8) and 'motor.viscous'"}},
       {"motor_no_gear.yaml", 8, 12, {"missing required field 'gear_ratio'", "'motor'"}},
+      {"deg_on_length.yaml", 8, 8,
+       {"'a' of link 'link1' = '0.4318deg'", "only for the DH angles alpha and theta",
+        "without 'deg' (e.g. '0.4318')"}},
+      {"deg_in_parameter.yaml", 5, 10,
+       {"parameter 'twist' = '-90deg'", "only for the DH angles", "'twist: -90'",
+        "'alpha: twist deg' or 'angles: degrees'"}},
+      {"angles_unknown.yaml", 3, 9,
+       {"unknown angle unit 'degree' for 'angles'", "'radians' (the default) or 'degrees'",
+        "did you mean 'degrees'?"}},
+      {"degrees_with_pi.yaml", 12, 12,
+       {"'alpha' of link 'link2' = '-pi/2' contains pi", "'angles: degrees' (line 3)",
+        "radians by mistake", "without pi ('-90')", "'angles: radians'"}},
+      {"deg_suffix_with_pi.yaml", 7, 12,
+       {"'theta' of link 'link1' = 'pi/4 deg' contains pi but is marked 'deg'", "('45deg')",
+        "drop 'deg'"}},
   };
   return cases;
 }
@@ -438,4 +457,329 @@ TEST_CASE("a missing file or a directory is reported at the path", "[yaml][error
   const InputError dir = load_error(data("bad"));
   CHECK(dir.loc().line == 0);
   CHECK(std::string(dir.what()).find("directory") != std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------------
+// DH angles as people write them: doubles printed by a toolbox, degrees, near misses.
+
+namespace {
+
+// A 3-joint arm whose DH angles are filled in; `top` goes before `links:` (e.g. "angles: degrees").
+std::string arm3(const std::string& alpha2, const std::string& theta2, const std::string& alpha3,
+                 const std::string& top = "", const std::string& convention = "modified") {
+  return "name: arm3\n"                                  // line 1
+         "convention: " + convention + "\n"              // 2
+         "gravity: [0, 0, -9.81]\n"                      // 3
+         "parameters: {l2: symbolic, th0: symbolic, al: 1.5707963267948966}\n"  // 4
+         + (top.empty() ? "" : top + "\n") +             // 5 if given
+         "links:\n"
+         "  - name: l1\n"
+         "    joint: revolute\n"
+         "    d: 0.3\n"
+         "    mass: 2\n"
+         "    com: [0, 0, -0.1]\n"
+         "    inertia: {ixx: 0.02, iyy: 0.02, izz: 0.01}\n"
+         "  - name: l2\n"
+         "    joint: revolute\n"
+         "    alpha: " + alpha2 + "\n"                    // line 14 (15 with `top`)
+         "    a: 0.05\n"
+         "    theta: " + theta2 + "\n"                    // 16 (17)
+         "    mass: 1.5\n"
+         "    com: [l2, 0, 0]\n"
+         "    inertia: {ixx: 0.005, iyy: 0.03, izz: 0.03}\n"
+         "  - name: l3\n"
+         "    joint: revolute\n"
+         "    alpha: " + alpha3 + "\n"                    // 22 (23)
+         "    a: 0.4\n"
+         "    mass: 1\n"
+         "    com: [0.15, 0, 0]\n"
+         "    inertia: {ixx: 0.003, iyy: 0.01, izz: 0.01}\n";
+}
+
+Model load_text(const std::string& text) { return load_yaml_model_from_string(text, "arm3.yaml"); }
+
+std::string all_notes(const Model& m) {
+  std::string out;
+  for (const auto& n : m.notes) out += n + "\n";
+  return out;
+}
+
+// The DH angles of `a` and `b` are the same exact values and, but for `except`, the same texts;
+// the other DH fields are the same texts.
+void check_same_dh(const Model& a, const Model& b, const std::string& except = "") {
+  REQUIRE(a.links.size() == b.links.size());
+  const SymbolTable ta(a), tb(b);
+  for (size_t i = 0; i < a.links.size(); ++i) {
+    INFO("link " << a.links[i].name);
+    const DhParams& x = *a.links[i].dh;
+    const DhParams& y = *b.links[i].dh;
+    if (x.alpha.text != except) CHECK(x.alpha.text == y.alpha.text);
+    if (x.theta.text != except) CHECK(x.theta.text == y.theta.text);
+    CHECK(ta.parse(x.alpha, "a").is_equal(tb.parse(y.alpha, "b")));
+    CHECK(ta.parse(x.theta, "a").is_equal(tb.parse(y.theta, "b")));
+    CHECK(x.a.text == y.a.text);
+    CHECK(x.d.text == y.d.text);
+  }
+}
+
+std::string angle_text(const std::string& value, const std::string& top = "") {
+  const Model m = load_text(arm3(value, "0", "0", top));
+  return m.links[1].dh->alpha.text;
+}
+
+// The generated header without the lines that name the model file or its hash.
+std::string header_of(const std::string& text) {
+  const Model model = load_yaml_model_from_string(text, "arm3.yaml");
+  const SymbolTable symbols(model);
+  const SymTree tree = build_tree(model, symbols);
+  const std::string header = emit_header(generate_model(model, symbols, tree, ""));
+  std::istringstream in(header);
+  std::string out, line;
+  while (std::getline(in, line))
+    if (line.find("arm3.yaml") == std::string::npos && line.find("sha256") == std::string::npos)
+      out += line + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("DH angles within 1e-12 of a multiple of pi/2 snap to it exactly, with a note",
+          "[yaml][angles]") {
+  SECTION("a PUMA table with the angles as a toolbox prints them is the exact table") {
+    const std::string path = data("equivalent/puma560_decimal.yaml");
+    const Model decimal = load_yaml_model(path);
+    const Model exact = load_yaml_model(std::string(SYMDYN_SOURCE_DIR) + "/robots/puma560.yaml");
+    check_same_dh(decimal, exact, "0.0");  // exact already: kept as written
+    CHECK(exact.notes.empty());
+    const std::vector<std::string> expected = {
+        "line 14: alpha of link 'link1' = 1.5707963267948966 snapped to pi/2",
+        "line 21: theta of link 'link2' = -6.123233995736766e-17 snapped to 0",
+        "line 24: alpha of link 'link2' = 6.123233995736766e-17 snapped to 0",
+        "line 33: alpha of link 'link3' = -1.5707963267948966 snapped to -pi/2",
+        "line 43: alpha of link 'link4' = 1.5707963267948966 snapped to pi/2",
+        "line 52: alpha of link 'link5' = -1.5707963267948966 snapped to -pi/2"};
+    CHECK(decimal.notes == expected);  // in file order; 'alpha: 0.0' of link6 is exact: no note
+  }
+  SECTION("any multiple of pi/2, in both conventions") {
+    for (const std::string conv : {"modified", "standard"}) {
+      INFO(conv);
+      const Model m = load_text(arm3("3.141592653589793", "-1.5707963267948966",
+                                     "4.71238898038469", "", conv));
+      const SymbolTable t(m);
+      CHECK(m.links[1].dh->alpha.text == "pi");
+      CHECK(m.links[1].dh->theta.text == "-pi/2");
+      CHECK(m.links[2].dh->alpha.text == "3*pi/2");
+      CHECK(t.parse(m.links[1].dh->alpha, "x").is_equal(GiNaC::Pi));
+      CHECK(t.parse(m.links[1].dh->theta, "x").is_equal(-GiNaC::Pi / 2));
+      CHECK(t.parse(m.links[2].dh->alpha, "x").is_equal(3 * GiNaC::Pi / 2));
+      CHECK(all_notes(m) ==
+            "line 14: alpha of link 'l2' = 3.141592653589793 snapped to pi\n"
+            "line 16: theta of link 'l2' = -1.5707963267948966 snapped to -pi/2\n"
+            "line 22: alpha of link 'l3' = 4.71238898038469 snapped to 3*pi/2\n");
+    }
+    CHECK(angle_text("-3.141592653589793") == "-pi");
+    CHECK(angle_text("6.283185307179586") == "2*pi");
+    CHECK(angle_text("6.123e-17") == "0");
+    CHECK(angle_text("-1e-13") == "0");
+    CHECK(angle_text("3.14159265358979/2") == "pi/2");  // a numeric expression
+    CHECK(angle_text("1e300") == "1e300");                 // no multiple of pi/2 to speak of
+  }
+  SECTION("a numeric parameter used as an angle snaps too; the parameter is not changed") {
+    const Model m = load_text(arm3("al", "0", "-al"));
+    CHECK(m.links[1].dh->alpha.text == "pi/2");
+    CHECK(m.links[2].dh->alpha.text == "-pi/2");
+    CHECK(m.parameters[2].value->text == "1.5707963267948966");
+    CHECK(all_notes(m) ==
+          "line 14: alpha of link 'l2' = al (= 1.5707963267948966) snapped to pi/2\n"
+          "line 22: alpha of link 'l3' = -al (= -1.5707963267948966) snapped to -pi/2\n");
+  }
+  SECTION("exact values are left alone, without a note") {
+    for (const std::string v : {"0", "0.0", "-0", "pi/2", "-pi/2", "pi", "2*pi/4", "pi/3",
+                                "pi/2 + 1e-15", "0.3", "-2.5", "sqrt(2)"}) {
+      INFO(v);
+      const Model m = load_text(arm3(v, v, "0"));
+      CHECK(m.links[1].dh->alpha.text == v);
+      CHECK(m.links[1].dh->theta.text == v);
+      CHECK(m.notes.empty());
+    }
+  }
+  SECTION("symbolic angles are left alone, without a note") {
+    for (const std::string v : {"th0", "-th0", "th0 + 1.5707963267948966", "2*th0"}) {
+      INFO(v);
+      const Model m = load_text(arm3(v, v, "0"));
+      CHECK(m.links[1].dh->alpha.text == v);
+      CHECK(m.links[1].dh->theta.text == v);
+      CHECK(m.notes.empty());
+    }
+  }
+  SECTION("other fields are not snapped") {
+    const Model m = load_text(arm3("0", "0", "0") + "    d: 1.5707963267948966\n");
+    CHECK(m.links[2].dh->d.text == "1.5707963267948966");
+    CHECK(m.notes.empty());
+  }
+}
+
+TEST_CASE("a DH angle close to a multiple of pi/2 is kept, with a note suggesting it",
+          "[yaml][angles]") {
+  const Model m = load_text(arm3("1.5708", "0.0001", "3.1416"));
+  CHECK(m.links[1].dh->alpha.text == "1.5708");
+  CHECK(m.links[1].dh->theta.text == "0.0001");
+  CHECK(m.links[2].dh->alpha.text == "3.1416");
+  CHECK(all_notes(m) ==
+        "line 14: alpha of link 'l2' = 1.5708 is 3.7e-06 from pi/2; write pi/2 if that is what "
+        "you mean\n"
+        "line 16: theta of link 'l2' = 0.0001 is 0.0001 from 0; write 0 if that is what you mean\n"
+        "line 22: alpha of link 'l3' = 3.1416 is 7.3e-06 from pi; write pi if that is what you "
+        "mean\n");
+  const SymbolTable t(m);
+  CHECK(t.parse(m.links[1].dh->alpha, "x").is_equal(GiNaC::numeric(7854, 5000)));
+
+  SECTION("1.571 is 2e-4 away; 1.6 and 0.01 are far enough not to be a slip") {
+    const Model n = load_text(arm3("1.571", "1.6", "0.01"));
+    CHECK(all_notes(n) ==
+          "line 14: alpha of link 'l2' = 1.571 is 0.0002 from pi/2; write pi/2 if that is what "
+          "you mean\n");
+  }
+  SECTION("in degrees, the distance and the suggestion are in degrees") {
+    const Model d = load_text(arm3("89.99", "-90.01deg", "0", "angles: degrees"));
+    CHECK(d.links[1].dh->alpha.text == "8999*pi/18000");
+    CHECK(d.links[1].dh->theta.text == "-9001*pi/18000");
+    CHECK(all_notes(d) ==
+          "line 15: alpha of link 'l2' = 89.99 (in degrees) is 0.01 degrees from 90 degrees "
+          "(pi/2); write 90 if that is what you mean\n"
+          "line 17: theta of link 'l2' = -90.01deg is 0.01 degrees from -90 degrees (-pi/2); "
+          "write -90deg if that is what you mean\n");
+  }
+}
+
+TEST_CASE("DH angles in degrees: 'angles: degrees' or the suffix 'deg'", "[yaml][angles]") {
+  SECTION("Craig's PUMA in degrees is the PUMA in radians") {
+    const Model deg = load_yaml_model(data("equivalent/puma560_deg.yaml"));
+    const Model rad = load_yaml_model(std::string(SYMDYN_SOURCE_DIR) + "/robots/puma560.yaml");
+    check_same_dh(deg, rad);
+    CHECK(deg.notes.empty());  // an exact conversion is not worth a note
+  }
+  SECTION("angles: degrees converts every alpha and theta exactly") {
+    const Model m = load_text(arm3("-90", "45", "30", "angles: degrees"));
+    const SymbolTable t(m);
+    CHECK(m.links[1].dh->alpha.text == "-pi/2");
+    CHECK(m.links[1].dh->theta.text == "pi/4");
+    CHECK(m.links[2].dh->alpha.text == "pi/6");
+    CHECK(t.parse(m.links[1].dh->alpha, "x").is_equal(-GiNaC::Pi / 2));
+    CHECK(t.parse(m.links[1].dh->theta, "x").is_equal(GiNaC::Pi / 4));
+    CHECK(m.links[0].dh->alpha.text == "0");
+    CHECK(m.links[1].dh->a.text == "0.05");  // lengths are not angles
+    CHECK(m.notes.empty());
+    CHECK(angle_text("180", "angles: degrees") == "pi");
+    CHECK(angle_text("-270", "angles: degrees") == "-3*pi/2");
+    CHECK(angle_text("0", "angles: degrees") == "0");
+    CHECK(angle_text("12.5", "angles: degrees") == "5*pi/72");
+    CHECK(angle_text("al", "angles: degrees") != "al");  // parameters are converted where used
+  }
+  SECTION("angles: radians is the default") {
+    CHECK(angle_text("1", "angles: radians") == "1");
+    CHECK(angle_text("pi/2", "angles: radians") == "pi/2");
+  }
+  SECTION("the suffix deg works in any DH angle field, with or without angles: degrees") {
+    const Model m = load_text(arm3("-90deg", "45 deg", "90deg"));
+    CHECK(m.links[1].dh->alpha.text == "-pi/2");
+    CHECK(m.links[1].dh->theta.text == "pi/4");
+    CHECK(m.links[2].dh->alpha.text == "pi/2");
+    CHECK(m.notes.empty());
+    CHECK(angle_text("-90deg", "angles: degrees") == "-pi/2");
+    CHECK(angle_text("(30 + 15)deg") == "pi/4");
+    CHECK(angle_text("-90deg", "angles: radians") == "-pi/2");
+  }
+  SECTION("decimal degrees at round-off distance snap, with a note") {
+    const Model m = load_text(arm3("89.99999999999999", "-90.00000000000001deg", "0",
+                                   "angles: degrees"));
+    CHECK(m.links[1].dh->alpha.text == "pi/2");
+    CHECK(m.links[1].dh->theta.text == "-pi/2");
+    CHECK(all_notes(m) ==
+          "line 15: alpha of link 'l2' = 89.99999999999999 (in degrees) snapped to 90 degrees "
+          "(pi/2)\n"
+          "line 17: theta of link 'l2' = -90.00000000000001deg snapped to -90 degrees (-pi/2)\n");
+  }
+  SECTION("a symbolic angle in degrees is converted, and the note says its unit") {
+    const Model m = load_text(arm3("0", "th0 deg", "0"));
+    CHECK(m.links[1].dh->theta.text == "(th0)*pi/180");
+    const SymbolTable t(m);
+    const GiNaC::ex th0 = param(t, "th0");
+    CHECK(same(t, m.links[1].dh->theta, th0 * GiNaC::Pi / 180));
+    CHECK(all_notes(m) == "line 16: theta of link 'l2' = th0 deg is converted to (th0)*pi/180 "
+                          "radians; the parameters in it are in degrees\n");
+  }
+  SECTION("a name ending in deg is a name") {
+    const std::string text =
+        "name: arm\ngravity: [0, 0, -9.81]\nparameters: {twist_deg: symbolic}\nlinks:\n"
+        "  - {name: l1, joint: revolute, alpha: twist_deg, mass: 1}\n";
+    const Model m = load_yaml_model_from_string(text, "inline.yaml");
+    CHECK(m.links[0].dh->alpha.text == "twist_deg");
+    CHECK(m.notes.empty());
+  }
+}
+
+TEST_CASE("misused degrees are errors at the value", "[yaml][angles][errors]") {
+  SECTION("deg on fields that are not DH angles") {
+    struct Case {
+      std::string text;
+      int line, col;
+      std::string mentions;
+    };
+    const std::string head = "name: arm\ngravity: [0, 0, -9.81]\nlinks:\n  - name: l1\n"
+                             "    joint: revolute\n";  // lines 1-5
+    const std::vector<Case> cases = {
+        {head + "    mass: 2deg\n", 6, 11, "'mass' of link 'l1' = '2deg'"},
+        {head + "    mass: 1\n    d: 90 deg\n", 7, 8, "'d' of link 'l1' = '90 deg'"},
+        {head + "    mass: 1\n    com: [0, 90deg, 0]\n", 7, 14,
+         "'com' of link 'l1' entry 1 = '90deg'"},
+        {head + "    mass: 1\n    inertia: {ixx: 1, iyy: 1, izz: 1deg}\n", 7, 36,
+         "'inertia.izz' of link 'l1' = '1deg'"},
+        {"name: arm\ngravity: [0, 0, -9.81deg]\nlinks:\n  - {name: l1, joint: revolute, mass: 1}\n",
+         2, 17, "'gravity' entry 2 = '-9.81deg'"},
+    };
+    for (const Case& c : cases) {
+      const InputError err = string_error(c.text);
+      INFO(err.formatted());
+      CHECK(err.loc().line == c.line);
+      CHECK(err.loc().col == c.col);
+      const std::string what = err.what();
+      CHECK(what.find(c.mentions) != std::string::npos);
+      CHECK(what.find("the suffix 'deg' is only for the DH angles alpha and theta") !=
+            std::string::npos);
+    }
+  }
+  SECTION("angles: must be radians or degrees") {
+    const InputError err = string_error(arm3("0", "0", "0", "angles: [degrees]"));
+    CHECK(err.loc().line == 5);
+    CHECK(std::string(err.what()).find("'angles' must be the word 'radians' or 'degrees'") !=
+          std::string::npos);
+    const InputError rad = string_error(arm3("0", "0", "0", "angles: rad"));
+    CHECK(rad.loc().line == 5);
+    CHECK(std::string(rad.what()).find("unknown angle unit 'rad'") != std::string::npos);
+  }
+  SECTION("pi in an angle that is read in degrees, also through a parameter") {
+    const InputError err = string_error(
+        "name: arm\nangles: degrees\ngravity: [0, 0, -9.81]\nparameters: {tw: pi/2}\nlinks:\n"
+        "  - name: l1\n    joint: revolute\n    alpha: tw\n    mass: 1\n");
+    CHECK(err.loc().line == 8);
+    CHECK(err.loc().col == 12);
+    CHECK(std::string(err.what()) ==
+          "'alpha' of link 'l1' = 'tw' contains pi, but 'angles: degrees' (line 2) reads DH "
+          "angles in degrees, so this looks like radians by mistake; write it in degrees without "
+          "pi ('90'), or set 'angles: radians'");
+  }
+}
+
+TEST_CASE("decimal and degree DH angles generate the same header as the exact ones",
+          "[yaml][angles][codegen]") {
+  const std::string exact = header_of(arm3("pi/2", "-pi/2", "pi"));
+  CHECK(exact.find("arm3") != std::string::npos);
+  CHECK(header_of(arm3("1.5707963267948966", "-1.5707963267948966", "3.141592653589793")) ==
+        exact);
+  CHECK(header_of(arm3("90", "-90", "180", "angles: degrees")) == exact);
+  CHECK(header_of(arm3("90deg", "-90 deg", "180.00000000000003deg")) == exact);
+  CHECK(header_of(arm3("al", "-al", "2*al")) == exact);
+  // and a near miss is a different robot
+  CHECK(header_of(arm3("1.5708", "-pi/2", "pi")) != exact);
 }

@@ -4,6 +4,22 @@
 // their exact source text (node.Scalar(), never as<double>) so that 0.4318 stays exact; every
 // scalar is parsed once here with the model's SymbolTable so that later stages only ever see
 // expressions that parse.
+//
+// DH angles (alpha and theta, in both conventions):
+//  * Units. Angles are in radians unless the model says `angles: degrees` (top level; the other
+//    value is `radians`, the default), which reads every alpha and theta in degrees. A single
+//    value may also carry the suffix `deg` (`alpha: -90deg`, `theta: 45 deg`), whatever
+//    `angles:` says. Degrees are converted exactly: the Model holds the text of value*pi/180
+//    (`-90` -> `-pi/2`, `45` -> `pi/4`, `th0 deg` -> `(th0)*pi/180`, so a symbolic parameter in
+//    a degree field is in degrees). Parameters themselves are never converted. Errors: `deg` on
+//    any other field (or in a parameter's value), an `angles:` value other than radians/degrees,
+//    and an angle in degrees that contains pi (radians written by mistake).
+//  * Snapping. A numeric angle (a decimal or an expression without symbolic parameters) that
+//    does not contain pi and lies within kSnapTolerance (1e-12 rad) of k*pi/2 is replaced by the
+//    exact k*pi/2 (`1.5707963267948966` -> `pi/2`, `6.123e-17` -> `0`, `89.99999999999999deg`
+//    -> `pi/2`), with a note in Model::notes. One within kNearMissTolerance (1e-3 rad) but not
+//    within 1e-12 is kept as written, with a note suggesting the exact form. Values that are
+//    already exact (`0`, `pi/2`, `pi/3`, `pi/2 + 0.1`) and symbolic ones are left alone.
 
 #include "symdyn/yaml_loader.hpp"
 
@@ -11,7 +27,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -140,6 +159,94 @@ std::string fmt_double(double v) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// DH angles: units and snapping (see the comment at the top)
+
+constexpr double kSnapTolerance = 1e-12;     // rad: replaced by the exact multiple of pi/2
+constexpr double kNearMissTolerance = 1e-3;  // rad: kept, with a note suggesting the exact form
+
+std::string trim(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const size_t e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+// Shortest decimal text that reads back as the same double.
+std::string number_text(double v) {
+  if (v == 0.0) return "0";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// Two significant digits, for distances in messages ("3.7e-06", "0.0002").
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", v);
+  return buf;
+}
+
+std::string ex_text(const GiNaC::ex& e) {
+  std::ostringstream os;
+  os << e;
+  return os.str();
+}
+
+// The text of r*pi for a rational r: "0", "pi", "-pi/2", "3*pi/4".
+std::string pi_text(const GiNaC::numeric& r) {
+  if (r.is_zero()) return "0";
+  const GiNaC::numeric p = r.numer(), q = r.denom();
+  std::string out = p == 1 ? "pi" : p == -1 ? "-pi" : ex_text(p) + "*pi";
+  if (q != 1) out += "/" + ex_text(q);
+  return out;
+}
+
+// The body of a value with the degree suffix ("-90deg", "90 deg", "(th0 + 5) deg" -> "-90",
+// "90", "(th0 + 5)"), or nullopt. "l1deg" and "deg" are names, not suffixed values.
+std::optional<std::string> strip_deg(const std::string& text) {
+  const std::string t = trim(text);
+  if (t.size() <= 3 || t.compare(t.size() - 3, 3, "deg") != 0) return std::nullopt;
+  const std::string body = t.substr(0, t.size() - 3);
+  // The word that "deg" ends: a number ("90deg", "1.5e1deg") or nothing ("90 deg"), not a name.
+  size_t start = body.size();
+  while (start > 0) {
+    const char ch = body[start - 1];
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.')) break;
+    --start;
+  }
+  if (start < body.size() && !(std::isdigit(static_cast<unsigned char>(body[start])) ||
+                               body[start] == '.'))
+    return std::nullopt;
+  if (trim(body).empty()) return std::nullopt;
+  return trim(body);
+}
+
+// True when `text` names a parameter or function ("al", "2*al", "sqrt(2)"), not only digits.
+bool mentions_names(const std::string& text) {
+  static const std::regex name("(^|[^0-9.A-Za-z_])[A-Za-z_]");
+  return std::regex_search(text, name);
+}
+
+// The multiple k*pi/2 nearest to the numeric angle `rad` (radians) and its distance from it.
+struct NearestRightAngle {
+  long k = 0;
+  double distance = 0;  // rad
+  bool exact = false;   // rad == k*pi/2 exactly
+};
+NearestRightAngle nearest_right_angle(const GiNaC::ex& rad, double approx) {
+  NearestRightAngle n;
+  if (!(std::abs(approx) < 1e9)) {  // not an angle anyone means; nothing to suggest
+    n.distance = HUGE_VAL;
+    return n;
+  }
+  n.k = std::lround(approx / (M_PI / 2));
+  const GiNaC::ex diff = (rad - GiNaC::numeric(n.k, 2) * GiNaC::Pi).expand();
+  n.exact = diff.is_zero();
+  n.distance = n.exact ? 0.0 : std::abs(numeric_value(diff).value_or(0.0));
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------------
 // The loader
 
 struct Entry {
@@ -220,13 +327,18 @@ class Loader {
 
   // `label` names the field in messages ("'mass' of link 'link1'"); `field` is the path given to
   // the expression parser ("links.link1.mass").
-  Expr scalar(const YAML::Node& value, const SourceLoc& loc, const std::string& label,
-              const std::string& field) const {
+  // The text of a scalar field, not parsed yet.
+  Expr raw_scalar(const YAML::Node& value, const SourceLoc& loc, const std::string& label) const {
     if (!value.IsDefined() || value.IsNull())
       throw InputError(loc, label + " is empty; write a number or an expression");
     if (!value.IsScalar())
       throw InputError(loc, label + " must be a number or an expression, not " + kind_of(value));
-    Expr e(value.Scalar(), loc);
+    return Expr(value.Scalar(), loc);
+  }
+  Expr scalar(const YAML::Node& value, const SourceLoc& loc, const std::string& label,
+              const std::string& field) const {
+    Expr e = raw_scalar(value, loc, label);
+    reject_deg(e, label);
     parse(e, field);
     return e;
   }
@@ -266,14 +378,30 @@ class Loader {
     }
   }
 
+  // `deg` is for DH angles only.
+  void reject_deg(const Expr& e, const std::string& label) const {
+    if (auto body = strip_deg(e.text))
+      throw InputError(e.loc, label + " = '" + trim(e.text) +
+                                  "': the suffix 'deg' is only for the DH angles alpha and "
+                                  "theta; write the value without 'deg' (e.g. '" +
+                                  *body + "')");
+  }
+  // alpha or theta of a link: units and snapping (see the top of the file).
+  Expr angle(const MapView& m, const std::string& key, const Expr& fallback,
+             const std::string& label, const std::string& field,
+             std::vector<std::string>& notes) const;
+
+  void read_angles(const MapView& top);
   void read_parameters(const MapView& top, Model& model);
   Link read_link(const YAML::Node& node, size_t index, const std::vector<Link>& previous,
-                 const SourceLoc& links_loc) const;
+                 const SourceLoc& links_loc, std::vector<std::string>& notes) const;
   void check_inertia(const Inertia& I, bool skip_triangle, const SourceLoc& loc,
                      const std::string& link_label, const std::string& field) const;
 
   std::string path_;
   std::optional<SymbolTable> symbols_;
+  bool degrees_ = false;  // `angles: degrees`
+  int angles_line_ = 0;   // where `angles:` is, for messages
 };
 
 Model Loader::load(const std::string& text) {
@@ -296,11 +424,11 @@ Model Loader::load(const std::string& text) {
                      "(see the model format v1)");
   if (!root.IsMap())
     throw InputError(at(root), "the top level of a model file must be a mapping with the fields "
-                               "name, convention, gravity, parameters, links; found " +
+                               "name, convention, angles, gravity, parameters, links; found " +
                                    kind_of(root));
 
   const MapView top(*this, root, "at the top level",
-                    {"name", "convention", "gravity", "parameters", "links"});
+                    {"name", "convention", "angles", "gravity", "parameters", "links"});
   Model model;
   model.source_file = path_;
   model.source_sha256 = sha256_hex(text);
@@ -338,6 +466,8 @@ Model Loader::load(const std::string& text) {
       throw InputError(value_at(*e), "unknown DH convention '" + c + "'; " + valid);
   }
 
+  read_angles(top);
+
   // parameters (before any expression is parsed)
   read_parameters(top, model);
 
@@ -357,9 +487,108 @@ Model Loader::load(const std::string& text) {
       throw InputError(value_at(e), "'links' is empty; a model needs at least one link "
                                     "('- name: link1', 'joint: revolute', 'mass: ...')");
     for (size_t i = 0; i < e.value.size(); ++i)
-      model.links.push_back(read_link(e.value[i], i, model.links, value_at(e)));
+      model.links.push_back(read_link(e.value[i], i, model.links, value_at(e), model.notes));
   }
+  // The notes ("line N: ...") in file order: alpha is read before theta, wherever each is.
+  std::stable_sort(model.notes.begin(), model.notes.end(),
+                   [](const std::string& x, const std::string& y) {
+                     return std::atoi(x.c_str() + 5) < std::atoi(y.c_str() + 5);
+                   });
   return model;
+}
+
+void Loader::read_angles(const MapView& top) {
+  const Entry* e = top.get("angles");
+  if (!e) return;
+  const std::vector<std::string> valid = {"radians", "degrees"};
+  const std::string use = "use 'radians' (the default) or 'degrees'";
+  if (!e->value.IsScalar())
+    throw InputError(value_at(*e), "'angles' must be the word 'radians' or 'degrees', not " +
+                                       kind_of(e->value) + "; " + use);
+  const std::string unit = e->value.Scalar();
+  if (unit == "degrees")
+    degrees_ = true;
+  else if (unit != "radians") {
+    std::string msg = "unknown angle unit '" + unit + "' for 'angles'; " + use;
+    if (auto guess = closest(unit, valid)) msg += " (did you mean '" + *guess + "'?)";
+    throw InputError(value_at(*e), msg);
+  }
+  angles_line_ = at(e->key_node).line;
+}
+
+Expr Loader::angle(const MapView& m, const std::string& key, const Expr& fallback,
+                   const std::string& label, const std::string& field,
+                   std::vector<std::string>& notes) const {
+  const Entry* entry = m.get(key);
+  if (!entry) return fallback;
+  const Expr written = raw_scalar(entry->value, value_at(*entry), "'" + key + "' of " + label);
+  const SourceLoc& loc = written.loc;
+  const std::string text = trim(written.text);
+  const std::optional<std::string> body = strip_deg(text);
+  const bool degrees = body.has_value() || degrees_;
+  const Expr value_text(body ? *body : written.text, loc);
+  const GiNaC::ex v = parse(value_text, field);
+
+  // "line 12: alpha of link 'link2' = 1.5707963267948966"; a parameter's value is shown too.
+  std::string shown = "line " + std::to_string(loc.line) + ": " + key + " of " + label + " = " +
+                      text;
+  if (degrees && !body) shown += " (in degrees)";
+  const std::optional<double> num = numeric_value(v);
+  if (num && mentions_names(value_text.text) && !v.has(GiNaC::Pi))
+    shown += " (= " + number_text(*num) + (degrees ? " degrees)" : ")");
+
+  GiNaC::ex rad = v;  // the value in radians
+  Expr exact = written;
+  if (degrees) {
+    if (v.has(GiNaC::Pi)) {
+      std::string in_deg;
+      const GiNaC::ex ratio = (v / GiNaC::Pi).normal();
+      if (GiNaC::is_a<GiNaC::numeric>(ratio) && GiNaC::ex_to<GiNaC::numeric>(ratio).is_rational())
+        in_deg = ex_text(ratio * 180);
+      const std::string what = "'" + key + "' of " + label + " = '" + text + "' contains pi";
+      if (body)
+        throw InputError(loc, what + " but is marked 'deg'; write the angle in degrees without "
+                                     "pi" + (in_deg.empty() ? "" : " ('" + in_deg + "deg')") +
+                                  ", or drop 'deg' to give it in radians");
+      throw InputError(loc, what + ", but 'angles: degrees' (line " +
+                                std::to_string(angles_line_) +
+                                ") reads DH angles in degrees, so this looks like radians by "
+                                "mistake; write it in degrees without pi" +
+                                (in_deg.empty() ? "" : " ('" + in_deg + "')") +
+                                ", or set 'angles: radians'");
+    }
+    rad = v * GiNaC::Pi / 180;
+    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_rational())
+      exact = Expr(pi_text(GiNaC::ex_to<GiNaC::numeric>(v) / 180), loc);
+    else
+      exact = Expr("(" + value_text.text + ")*pi/180", loc);
+    if (!num) {
+      notes.push_back(shown + " is converted to " + exact.text +
+                      " radians; the parameters in it are in degrees");
+      return exact;
+    }
+  } else if (!num || v.has(GiNaC::Pi) || v.is_zero()) {
+    return written;  // symbolic, or written with pi, or exactly 0: as given
+  }
+
+  const NearestRightAngle n = nearest_right_angle(rad, degrees ? *num * M_PI / 180 : *num);
+  if (n.exact) return exact;
+  const std::string target_rad = pi_text(GiNaC::numeric(n.k, 2));
+  const std::string target_deg = std::to_string(90 * n.k);
+  const std::string target =
+      degrees ? target_deg + " degrees (" + target_rad + ")" : target_rad;
+  if (n.distance <= kSnapTolerance) {
+    notes.push_back(shown + " snapped to " + target);
+    return Expr(target_rad, loc);
+  }
+  if (n.distance <= kNearMissTolerance) {
+    const std::string distance =
+        degrees ? short_number(n.distance * 180 / M_PI) + " degrees" : short_number(n.distance);
+    const std::string suggestion = degrees ? target_deg + (body ? "deg" : "") : target_rad;
+    notes.push_back(shown + " is " + distance + " from " + target + "; write " + suggestion +
+                    " if that is what you mean");
+  }
+  return exact;
 }
 
 void Loader::read_parameters(const MapView& top, Model& model) {
@@ -385,7 +614,16 @@ void Loader::read_parameters(const MapView& top, Model& model) {
       if (!v.IsScalar())
         throw InputError(value_at(entry), label + " must be 'symbolic' or a number or an "
                                           "expression in earlier parameters, not " + kind_of(v));
-      if (v.Scalar() != "symbolic") p.value = Expr(v.Scalar(), at(v));
+      if (v.Scalar() != "symbolic") {
+        p.value = Expr(v.Scalar(), at(v));
+        if (auto body = strip_deg(v.Scalar()))
+          throw InputError(p.value->loc,
+                           label + " = '" + trim(v.Scalar()) +
+                               "': the suffix 'deg' is only for the DH angles alpha and theta; "
+                               "give the parameter without it ('" + p.name + ": " + *body +
+                               "') and write the angle field in degrees ('alpha: " + p.name +
+                               " deg' or 'angles: degrees')");
+      }
       model.parameters.push_back(std::move(p));
     }
   }
@@ -406,7 +644,7 @@ void Loader::read_parameters(const MapView& top, Model& model) {
 }
 
 Link Loader::read_link(const YAML::Node& node, size_t index, const std::vector<Link>& previous,
-                       const SourceLoc& links_loc) const {
+                       const SourceLoc& links_loc, std::vector<std::string>& notes) const {
   const std::string ordinal = "link #" + std::to_string(index + 1);
   if (!node.IsMap())  // an empty entry has no mark of its own: point at the sequence
     throw InputError(node.IsNull() ? links_loc : at(node), ordinal + " in 'links' must be a mapping (name, joint, mass, ...), "
@@ -473,10 +711,10 @@ Link Loader::read_link(const YAML::Node& node, size_t index, const std::vector<L
     return fallback;
   };
   DhParams dh;
-  dh.alpha = optional_scalar(m, "alpha", zero, of("alpha"), path + ".alpha");
+  dh.alpha = angle(m, "alpha", zero, label, path + ".alpha", notes);
   dh.a = optional_scalar(m, "a", zero, of("a"), path + ".a");
   dh.d = optional_scalar(m, "d", zero, of("d"), path + ".d");
-  dh.theta = optional_scalar(m, "theta", zero, of("theta"), path + ".theta");
+  dh.theta = angle(m, "theta", zero, label, path + ".theta", notes);
   link.dh = dh;
 
   // Mass.

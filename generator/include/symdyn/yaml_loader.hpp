@@ -9,7 +9,10 @@ namespace symdyn {
 
 // Reads and validates `path`. Throws InputError (with file, line and column) on any problem:
 // unreadable file, YAML syntax, missing/unknown/mistyped field, unknown joint type, bad or
-// undeclared expression, negative mass, impossible inertia, zero links.
+// undeclared expression, negative mass, impossible inertia, zero links, misused degrees.
+// DH angles may be in degrees (`angles: degrees`, or a value like `-90deg`); numeric angles at
+// round-off distance from a multiple of pi/2 are snapped to it exactly. Both, and near misses,
+// are reported in Model::notes (see the top of yaml_loader.cpp).
 Model load_yaml_model(const std::string& path);
 
 // Same, from text already in memory; `path` is used for messages only.
