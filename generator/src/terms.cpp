@@ -18,15 +18,40 @@ ex canonical(const ex& e, const SymbolTable& symbols) {
   return out;
 }
 
+double expanded_terms_bound(const ex& e) {
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    double sum = 0;
+    for (size_t i = 0; i < e.nops(); ++i) sum += expanded_terms_bound(e.op(i));
+    return sum;
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    double product = 1;
+    for (size_t i = 0; i < e.nops(); ++i) product *= expanded_terms_bound(e.op(i));
+    return product;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
+    const double base = expanded_terms_bound(e.op(0));
+    double p = 1;
+    for (int k = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_int(); k > 0 && p < 1e300; --k) p *= base;
+    return p;
+  }
+  return 1;
+}
+
 ex CanonicalBind::operator()(const ex& e) const {
+  auto too_large = [&] {
+    throw ExpansionTooLarge({source, 0, 0},
+                            "the expanded equations are too large to print (more than " +
+                                std::to_string(max_terms) + " terms in one quantity of link " +
+                                std::to_string(link_ + 1) + (outward_ ? ", outward" : ", inward") +
+                                "); inspect a shorter chain with --tip, or use 'symdyn "
+                                "generate', which does not expand",
+                            max_terms, link_, outward_);
+  };
+  if (expanded_terms_bound(e) > 20.0 * static_cast<double>(max_terms)) too_large();
   ex out = canonical(e, symbols);
-  if (GiNaC::is_a<GiNaC::add>(out) && out.nops() > kMaxInspectTerms)
-    throw InputError({source, 0, 0},
-                     "the expanded equations are too large to print (more than " +
-                         std::to_string(kMaxInspectTerms) + " terms in one quantity of link " +
-                         std::to_string(link_ + 1) + (outward_ ? ", outward" : ", inward") +
-                         "); inspect a shorter chain with --tip, or use 'symdyn generate', "
-                         "which does not expand");
+  if (GiNaC::is_a<GiNaC::add>(out) && out.nops() > max_terms) too_large();
   return out;
 }
 
@@ -35,7 +60,8 @@ int coriolis_column(int n, int j, int k) {
   return j * n - j * (j + 1) / 2 + (k - j - 1);
 }
 
-Terms compute_terms(const SymTree& tree, const SymbolTable& sym, const std::string& source) {
+Terms compute_terms(const SymTree& tree, const SymbolTable& sym, const std::string& source,
+                    size_t max_terms) {
   const int n = tree.dof();
   Terms t;
   t.n = n;
@@ -53,7 +79,7 @@ Terms compute_terms(const SymTree& tree, const SymbolTable& sym, const std::stri
     qdd[i] = sym.qdd(i);
   }
   t.tau.assign(n, 0);
-  rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), t.tau.data(), CanonicalBind{sym, source},
+  rt::newton_euler(tree, pos.data(), qd.data(), qdd.data(), t.tau.data(), CanonicalBind{sym, source, max_terms},
                    rt::NewtonEulerOptions{}, &t.steps);
 
   GiNaC::exmap zero_rates;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "symdyn/error.hpp"
 #include "symdyn/kinematics.hpp"
 #include "symdyn/runtime/newton_euler.hpp"
 #include "symdyn/symbols.hpp"
@@ -31,13 +32,34 @@ GiNaC::ex canonical(const GiNaC::ex& e, const SymbolTable& symbols);
 // The `bind` hook of the symbolic Newton-Euler for inspection: each intermediate is brought to
 // canonical form (no new symbols).
 // Expanded equations grow fast for arms whose joint axes are not aligned (dense rotations);
-// past this many terms in one intermediate, inspection stops with a clear message instead of
-// running for minutes.
+// past a limit of terms in one intermediate, compute_terms stops (ExpansionTooLarge) instead of
+// running for minutes. This is its default limit; `inspect` passes kNamedFormTerms (1000) and
+// prints the named form past it.
 inline constexpr size_t kMaxInspectTerms = 20000;
+
+// What CanonicalBind throws past its limit (an InputError, so that a caller that does not
+// handle it stops with exit code 2); `inspect` catches it and prints the named form instead.
+class ExpansionTooLarge : public InputError {
+ public:
+  ExpansionTooLarge(SourceLoc loc, const std::string& message, size_t limit, int link,
+                    bool outward)
+      : InputError(std::move(loc), message), limit(limit), link(link), outward(outward) {}
+  size_t limit;  // the limit that was passed
+  int link;      // 0-based link whose quantity passed it
+  bool outward;
+};
+
+// Upper bound of the number of terms of e.expand() (sums add, products multiply), computed
+// without expanding.
+double expanded_terms_bound(const GiNaC::ex& e);
 
 struct CanonicalBind {
   const SymbolTable& symbols;
   const std::string& source;  // model file, for the error message
+  size_t max_terms = kMaxInspectTerms;
+  // Throws ExpansionTooLarge when the canonical form of `e` has more than max_terms terms, or
+  // (before expanding, so that one huge product does not take minutes) when the bound of its
+  // expansion passes 20 max_terms.
   GiNaC::ex operator()(const GiNaC::ex& e) const;
   void section(int link, bool outward) { link_ = link, outward_ = outward; }
   int link_ = 0;
@@ -61,7 +83,7 @@ struct Terms {
 // Runs the symbolic Newton-Euler on `tree` and splits tau into Craig's terms. Throws
 // InputError (at `source`) when the expanded equations are too large to print.
 Terms compute_terms(const SymTree& tree, const SymbolTable& symbols,
-                    const std::string& source = "");
+                    const std::string& source = "", size_t max_terms = kMaxInspectTerms);
 
 // Column of B for the pair (j, k), 0-based, j < k.
 int coriolis_column(int n, int j, int k);
