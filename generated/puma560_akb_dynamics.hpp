@@ -14,7 +14,7 @@
 //   coriolis_matrix:       920 mul, 747 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_coriolis:        731 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:     205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics:      416 mul, 254 add, 6 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics:      424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -2856,7 +2856,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 412 mul, 252 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 420 mul, 253 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2888,260 +2888,262 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
   const Scalar t13 = t10 + qd[5];
-  const Scalar t14 = t13*Scalar(0.6841817186644773);
   // Link 3, outward
-  const Scalar t15 = c2*c3 - s2*s3;
-  const Scalar t16 = t15*Scalar(0.3476146364057434);
-  const Scalar t17 = c2*s3 + c3*s2;
+  const Scalar t14 = c2*c3 - s2*s3;
+  const Scalar t15 = c2*s3 + c3*s2;
   // Link 5, outward
-  const Scalar t18 = c5*s4;
-  const Scalar t19 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t20 = s3*Scalar(5.1353815659068385)*s4 + (s4*Scalar(5.150842418235877) + t18);
-  const Scalar t21 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t22 = t21*Scalar(1.936564096175408) + c4;
+  const Scalar t16 = c5*s4;
+  const Scalar t17 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t18 = s3*Scalar(31.0896)*s4 + s4*Scalar(31.1832) + t16*Scalar(6.054);
+  const Scalar t19 = t17*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t20 = t19*Scalar(1.936564096175408) + c4;
   // Link 6, outward
-  const Scalar t23 = s4*s5;
+  const Scalar t21 = s4*s5;
   // Link 5, inward
-  const Scalar t24 = c4*s5;
+  const Scalar t22 = c4*Scalar(0.00018672315519054105)*s5;
   // Link 4, inward
-  const Scalar t25 = s5*Scalar(0.13333333333333333)*t23 + s4;
-  const Scalar t26 = t20*c5 + t25*Scalar(1.2388503468780971);
+  const Scalar t23 = t21*s5 + s4*Scalar(7.5);
+  const Scalar t24 = t18*c5 + t23;
   // Link 3, inward
-  const Scalar t27 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t28 = t22*(c4*Scalar(0.05860768418146515))
-      + (t26*(s4*Scalar(0.022101091318960382)) + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t24*Scalar(0.005335803612783696) - t27));
+  const Scalar t25 = c3*Scalar(0.034994382991005046) - s3*Scalar(1.1884919917136234);
+  const Scalar t26 = t20*(c4*Scalar(0.0020509397464620596))
+      + (c5*Scalar(0.003983733916897701) + Scalar(1) - t22 - t25)
+      + t24*(s4*Scalar(0.0001277525692327183));
   // Link 5, outward
-  const Scalar t29 = t18*Scalar(0.19414300007696453) + s4;
-  const Scalar t30 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.942394418836427)*c5;
+  const Scalar t27 = t16*Scalar(0.19414300007696453) + s4;
+  const Scalar t28 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.942394418836427)*c5;
   // Link 4, inward
-  const Scalar t31 = t25*Scalar(0.24051412298930194) + t29*c5;
-  const Scalar t32 = c4*s23;
-  const Scalar t33 = s23*s4;
+  const Scalar t29 = t23*Scalar(0.032068549731906926) + t27*c5;
+  const Scalar t30 = c4*s23;
+  const Scalar t31 = s23*s4;
   // Link 5, outward
-  const Scalar t34 = t32*c5 + c23*s5;
-  const Scalar t35 = c2 - c23*Scalar(0.04701250578971746);
-  const Scalar t36 = t35*s4 + t33*Scalar(1.0030106530801297) - t16*c4;
-  const Scalar t37 = t16*s4 + (t35*c4 + t32*Scalar(1.0030106530801297));
-  const Scalar t38 = t37*Scalar(31.0896) + t34*Scalar(6.054);
-  const Scalar t39 = t36*(c5*Scalar(1.936564096175408))
-      + (t17*(s5*Scalar(0.6731780241684315)) + t33);
+  const Scalar t32 = t30*c5 + c23*s5;
+  const Scalar t33 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t34 = t31*Scalar(2.8854097268487675) - t14*c4 + t33*s4;
+  const Scalar t35 = t14*s4 + t30*Scalar(2.8854097268487675) + t33*c4;
+  const Scalar t36 = t35*Scalar(10.8072) + t32*Scalar(6.054);
+  const Scalar t37 = t34*c5 + t15*s5;
+  const Scalar t38 = t37*Scalar(0.6731780241684315) + t31;
   // Link 6, outward
-  const Scalar t40 = c23*c5 - t32*s5;
+  const Scalar t39 = c23*c5 - t30*s5;
   // Link 5, inward
-  const Scalar t41 = t33*c5;
-  const Scalar t42 = t33*s5;
+  const Scalar t40 = t31*c5;
+  const Scalar t41 = t31*s5;
   // Link 4, inward
-  const Scalar t43 = t38*c5 - t40*s5;
-  const Scalar t44 = t43*Scalar(0.062289772019434406) + t32*Scalar(0.4671732901457581);
-  const Scalar t45 = t38*s5 + (t40*c5 + c23*Scalar(40));
-  const Scalar t46 = t41*c4 - t34*s4;
-  const Scalar t47 = t34*c4 + t41*s4;
+  const Scalar t42 = t36*c5 + (t30*Scalar(7.5) - t39*s5);
+  const Scalar t43 = t36*s5 + (t39*c5 + c23*Scalar(40));
+  const Scalar t44 = t40*c4 - t32*s4;
+  const Scalar t45 = t32*c4 + t40*s4;
   // Link 3, inward
-  const Scalar t48 = t39*c4 - t44*s4;
-  const Scalar t49 = t16*Scalar(79.10779783163265) + t42*Scalar(0.012428571428571428)
-      + (t17*Scalar(0.8096912202380953) + c23) - t46*Scalar(0.26516326530612244)
-      - t48*Scalar(0.13651360544217686);
-  const Scalar t50 = t46*c3 - t42*s3;
-  const Scalar t51 = t46*s3 + t42*c3;
-  const Scalar t52 = t47*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t45*Scalar(0.003650659286250476);
-  const Scalar t53 = t44*c4 + t39*s4;
-  const Scalar t54 = t53*Scalar(0.0017256656004092366)
-      + (t47*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
+  const Scalar t46 = t14*Scalar(27.49902838010204) + c23
+      + (t15*Scalar(0.8096912202380953) + t41*Scalar(0.012428571428571428))
+      - t44*Scalar(0.26516326530612244) - t38*(c4*Scalar(0.13651360544217686))
+      + t42*(s4*Scalar(0.008503401360544218));
+  const Scalar t47 = t44*s3 + t41*c3;
+  const Scalar t48 = t45*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t43*Scalar(0.003650659286250476);
+  const Scalar t49 = t38*(s4*Scalar(0.0017256656004092366))
+      + (t45*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
+      + t42*(c4*Scalar(0.00010749131683127175));
   // Link 1, inward
-  const Scalar t55 = s2 - t51*Scalar(0.000269866077947495);
-  const Scalar t56 = t50*Scalar(0.03945340503836615)
-      + (s2*Scalar(1.295838020247469) + c23 - s23*Scalar(33.962364532019706) - t47*Scalar(0.11349753694581281));
-  const Scalar t57 = t52*c23 + t56*c2;
-  const Scalar t58 = t54*(s23*Scalar(0.11800386040858232))
-      + (Scalar(1) - t55*(s2*Scalar(0.5079658191767252)) - t57*Scalar(0.003474547842430945));
-  const Scalar t59 = t1*qd[1];
-  const Scalar t60 = t0*qd[1];
+  const Scalar t50 = t44*c3
+      + (c23*Scalar(25.346354744984826) + s2*Scalar(32.84477015323118) - s23*Scalar(860.822139407062) - t41*s3)
+      - t45*Scalar(2.876748834110593);
+  const Scalar t51 = s2 - t47*Scalar(0.000269866077947495);
+  const Scalar t52 = Scalar(1) - t50*(c2*Scalar(0.00013708274335260927))
+      - t51*(s2*Scalar(0.5079658191767252)) - t48*(c23*Scalar(0.003474547842430945))
+      + t49*(s23*Scalar(0.11800386040858232));
+  const Scalar t53 = t1*qd[1];
+  const Scalar t54 = t0*qd[1];
   // Link 3, outward
-  const Scalar t61 = -(t60*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
-  const Scalar t62 = t5*t3;
-  const Scalar t63 = t4*t3;
+  const Scalar t55 = -(t54*Scalar(2) + t2*Scalar(0.3476146364057434));
+  const Scalar t56 = t5*t3;
+  const Scalar t57 = t4*t3;
   // Link 4, outward
-  const Scalar t64 = t62*c4 - t7*qd[3];
-  const Scalar t65 = t6*qd[3] + t62*s4;
+  const Scalar t58 = t56*c4 - t7*qd[3];
+  const Scalar t59 = t6*qd[3] + t56*s4;
   // Link 5, outward
-  const Scalar t66 = t10*qd[4] - t63*s5 + t64*c5;
-  const Scalar t67 = t10*t9;
-  const Scalar t68 = t67 - t65;
-  const Scalar t69 = t10*t11;
-  const Scalar t70 = t66 + t69;
+  const Scalar t60 = t10*qd[4] - t57*s5 + t58*c5;
+  const Scalar t61 = t10*t9;
+  const Scalar t62 = t61 - t59;
+  const Scalar t63 = t10*t11;
+  const Scalar t64 = t60 + t63;
   // Link 6, outward
-  const Scalar t71 = t64*s5 + t63*c5 + t9*qd[4];
+  const Scalar t65 = t58*s5 + t57*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t72 = t71*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t73 = t12*s5 + t68*c5;
-  const Scalar t74 = t12*c5 - t68*s5;
+  const Scalar t66 = t65*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t67 = t12*s5 + t62*c5;
+  const Scalar t68 = t12*c5 - t62*s5;
   // Link 4, inward
-  const Scalar t75 = t70*s4 + t73*c4;
-  const Scalar t76 = t70*c4 - t73*s4;
+  const Scalar t69 = t64*s4 + t67*c4;
+  const Scalar t70 = t64*c4 - t67*s4;
   // Link 3, inward
-  const Scalar t77 = t4*t5;
-  const Scalar t78 = (t5*t5);
-  const Scalar t79 = (t3*t3);
-  const Scalar t80 = t78 + t79;
-  const Scalar t81 = t80*Scalar(0.029444357416787054) - t77 - t75*Scalar(0.003341862043757506);
-  const Scalar t82 = (t4*t4);
-  const Scalar t83 = t82 + t79;
-  const Scalar t84 = t74*Scalar(0.003341862043757506) + (t83 - t77*Scalar(0.029444357416787054));
-  const Scalar t85 = t81*s3 + t84*c3;
+  const Scalar t71 = t4*t5;
+  const Scalar t72 = (t5*t5);
+  const Scalar t73 = (t3*t3);
+  const Scalar t74 = t72 + t73;
+  const Scalar t75 = t74*Scalar(0.029444357416787054) - t71 - t69*Scalar(0.003341862043757506);
+  const Scalar t76 = (t4*t4);
+  const Scalar t77 = t76 + t73;
+  const Scalar t78 = t68*Scalar(0.003341862043757506) + (t77 - t71*Scalar(0.029444357416787054));
+  const Scalar t79 = t75*c3 - t78*s3;
+  const Scalar t80 = t75*s3 + t78*c3;
   // Link 2, inward
-  const Scalar t86 = t0*t1;
-  const Scalar t87 = (qd[1]*qd[1]);
-  const Scalar t88 = (t0*t0);
-  const Scalar t89 = t88 + t87;
-  const Scalar t90 = t89*Scalar(0.027505605189180073) - t86 - t85*Scalar(0.22705165731809812);
-  const Scalar t91 = (t1*t1);
-  const Scalar t92 = t91 + t87;
-  const Scalar t93 = t81*c3 - t84*s3;
-  const Scalar t94 = t92 - t86*Scalar(0.027505605189180073) - t93*Scalar(0.22705165731809812);
+  const Scalar t81 = t0*t1;
+  const Scalar t82 = (qd[1]*qd[1]);
+  const Scalar t83 = (t0*t0);
+  const Scalar t84 = t83 + t82 - t81*Scalar(36.356226053639844) - t80*Scalar(8.254741379310344);
+  const Scalar t85 = (t1*t1);
+  const Scalar t86 = t85 + t82;
+  const Scalar t87 = t86*Scalar(36.356226053639844) - t81 - t79*Scalar(8.254741379310344);
   // Link 3, outward
-  const Scalar t95 = c2*Scalar(22.71885132005558) - t86;
-  const Scalar t96 = t92 + s2*Scalar(22.71885132005558);
-  const Scalar t97 = t96*c3 + t95*s3;
+  const Scalar t88 = c2*Scalar(22.71885132005558) - t81;
+  const Scalar t89 = t86 + s2*Scalar(22.71885132005558);
+  const Scalar t90 = t89*c3 + t88*s3;
+  const Scalar t91 = t88*c3 - t89*s3;
   // Link 4, outward
-  const Scalar t98 = t80 - t77*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
-  const Scalar t99 = t61*Scalar(0.03670652247569992)
-      + (t62*Scalar(42.669950738916256) + t63*Scalar(2));
+  const Scalar t92 = t74 - t71*Scalar(21.334975369458128) - t90*Scalar(21.27093596059113);
+  const Scalar t93 = t57*Scalar(2);
+  const Scalar t94 = t55*Scalar(21.27093596059113) + (t56*Scalar(42.669950738916256) + t93);
   // Link 5, outward
-  const Scalar t100 = t95*c3 - t96*s3;
-  const Scalar t101 = t83*Scalar(21.334975369458128) - t77 - t100*Scalar(21.27093596059113);
-  const Scalar t102 = t98*c4 + t99*s4;
+  const Scalar t95 = t77*Scalar(21.334975369458128) - t71 - t91*Scalar(21.27093596059113);
+  const Scalar t96 = t92*c4 + t94*s4;
+  const Scalar t97 = t94*c4 - t92*s4;
+  const Scalar t98 = t96*c5 + t95*s5;
   // Link 5, inward
-  const Scalar t103 = t14*t11 - t99*c4 + t98*s4;
-  const Scalar t104 = t66*Scalar(0.3771022798056559) + t69 - t103*Scalar(0.09104273078360534);
-  const Scalar t105 = t102*c5 + (t101*s5 + t14*t9);
-  const Scalar t106 = t67*Scalar(0.3771022798056559) - t65 - t105*Scalar(0.09104273078360534);
+  const Scalar t99 = t97*Scalar(0.09104273078360534)
+      + (t60*Scalar(0.3771022798056559) + (t63 - t13*(t11*Scalar(0.062289772019434406))));
+  const Scalar t100 = t61 - t59*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t98*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t107 = t72*s5 + t64;
-  const Scalar t108 = t104*c5 - t7*(t8*Scalar(2.4915908807773763))
-      + t107*Scalar(0.4671732901457581);
-  const Scalar t109 = t6*(t8*Scalar(2.0244175906316184)) - t106;
-  const Scalar t110 = t72*c5 + (t63*Scalar(5.333333333333333) - t6*t7)
-      - t104*(s5*Scalar(2.1405333333333334));
+  const Scalar t101 = t66*s5 + t58;
+  const Scalar t102 = t101*Scalar(0.0008061848762345381) - t7*(t8*Scalar(0.00429965267325087))
+      + t99*(c5*Scalar(0.0017256656004092366));
+  const Scalar t103 = t6*(t8*Scalar(0.1217953933890491)) - t100*Scalar(0.022687671125455486);
+  const Scalar t104 = t66*c5 + (t57*Scalar(5.333333333333333) - t6*t7)
+      - t99*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t111 = t109*c4 - t108*s4;
-  const Scalar t112 = t78 - t82;
-  const Scalar t113 = t111*Scalar(0.0017256656004092366)
-      + (t100*Scalar(0.029444357416787054) + (t112*Scalar(0.028683086443649003) - t77*Scalar(0.805042845487996) - t97) - t74*Scalar(0.0001571093086805868) - t75*Scalar(0.0033519232310129134));
-  const Scalar t114 = t110*Scalar(0.02217258027859847)
-      + (t76*Scalar(0.00432099244469327) + (t61*Scalar(0.0013974629807533855) + (t62*Scalar(1.5777473767065957) + t63 - t77*Scalar(0.34766605876842405))));
-  const Scalar t115 = t78 - t79;
-  const Scalar t116 = t108*c4
-      + (t76*Scalar(1.942394418836427) + (t61 - t115*Scalar(7.325277189485487) + (t62*Scalar(954.0928631493708) + t63*Scalar(33.242925439142894))))
-      + t109*s4;
+  const Scalar t105 = t103*c4 + (t72 - t76);
+  const Scalar t106 = t105*Scalar(0.028683086443649003)
+      + (t91*Scalar(0.029444357416787054) - (t90 + t71*Scalar(0.805042845487996)) - t68*Scalar(0.0001571093086805868) - t69*Scalar(0.0033519232310129134) - t102*s4);
+  const Scalar t107 = t104*Scalar(0.028106629243626717)
+      + (t70*Scalar(0.005477419906997975) + (t55*Scalar(1.0265407620840823) + (t56*Scalar(2) + t57*Scalar(1.2676300588594975) - t71*Scalar(0.4407119465400669))));
+  const Scalar t108 = t72 - t73;
+  const Scalar t109 = t102*c4 + t55;
+  const Scalar t110 = t103*s4
+      + (t70*Scalar(0.11686061880398142) + (t56*Scalar(57.40125759365) + t93 - t108*Scalar(0.4407119465400669)))
+      + t109*Scalar(34.863751568876914);
   // Link 2, inward
-  const Scalar t117 = t94*c2 - t90*s2;
-  const Scalar t118 = t59*Scalar(0.06069988890583072) + t2*Scalar(2.951179396225066) + t92
-      + (t60*Scalar(14.321551915714982) - t62*Scalar(3.1817429676576863) - (t63*Scalar(0.09368437714806165) + t86*Scalar(0.007141163400685967)))
-      - t76*Scalar(0.005316473028303795) - t93*Scalar(0.3441116178545946);
-  const Scalar t119 = t91 - t87;
-  const Scalar t120 = t60*Scalar(0.06069988890583072) - t119*Scalar(0.007141163400685967)
-      + (t2*Scalar(0.10867958050418956) - t86 + t59*Scalar(0.6252485288600602))
-      - t85*Scalar(0.3441116178545946);
+  const Scalar t111 = t87*c2 - t84*s2;
+  const Scalar t112 = t82 - t83;
+  const Scalar t113 = t112*Scalar(140.0332052203065)
+      + (t2*Scalar(553.2963152538314) - t81 + t53*Scalar(8.5))
+      + (t54*Scalar(2005.49281848659) - t56*Scalar(445.54966594827584) - t93*Scalar(6.559461805555555))
+      - t70*Scalar(0.7444827586206897) - t79*Scalar(48.187052801724136);
+  const Scalar t114 = t2*Scalar(15.21875) + t82 - t85 + t53*Scalar(87.55555555555556)
+      + (t54*Scalar(8.5) - t81*Scalar(140.0332052203065)) - t80*Scalar(48.187052801724136);
   // LDL^T factorisation of M
-  const Scalar t121 = Scalar(1)/t58;
-  const Scalar t122 = t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t49*Scalar(0.19805481874447392);
-  const Scalar t123 = t121*(t122*Scalar(0.013586642503192992));
-  const Scalar t124 = t121*(t49*Scalar(0.01502370214176767));
-  const Scalar t125 = t121*t45;
-  const Scalar t126 = t121*t39;
-  const Scalar t127 = t121*t40;
-  const Scalar t128 = t123*(t58*Scalar(0.5543440092884112));
-  const Scalar t129 = t24*c3 + c5*s3;
-  const Scalar t130 = t28 + (t129*Scalar(0.11349753694581281) - t27);
-  const Scalar t131 = t130*Scalar(0.006267854949656767) + Scalar(1) - t128*t123;
-  const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t128*t124 + t28*Scalar(0.034994382991005046);
-  const Scalar t134 = t132*t133;
-  const Scalar t135 = t23*c5;
-  const Scalar t136 = t135 - t20*(s5*Scalar(6.054)) - t128*t125;
-  const Scalar t137 = t132*(t136*Scalar(0.1791103146830123));
-  const Scalar t138 = t22 - t128*t126;
-  const Scalar t139 = t132*(t138*Scalar(0.1791103146830123));
-  const Scalar t140 = t23 - t128*t127;
-  const Scalar t141 = t132*(t140*Scalar(0.1791103146830123));
-  const Scalar t142 = t124*(t58*Scalar(0.09928872994629002));
-  const Scalar t143 = t134*t131;
-  const Scalar t144 = t31*s4 + c5;
-  const Scalar t145 = t144*Scalar(0.003983733916897701)
-      + (t30*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t24*Scalar(0.00018672315519054105)))
-      - t142*t124 - t134*Scalar(0.1791103146830123)*t143;
-  const Scalar t146 = Scalar(1)/t145;
-  const Scalar t147 = t142*t125 + (t135 - t29*(s5*Scalar(31.1832))) - t143*t137;
-  const Scalar t148 = t146*t147;
-  const Scalar t149 = t142*t126 + t30 - t143*t139;
-  const Scalar t150 = t146*t149;
-  const Scalar t151 = t142*t127 + t23 - t143*t141;
-  const Scalar t152 = t146*t151;
-  const Scalar t153 = t125*(t58*Scalar(0.09928872994629002));
-  const Scalar t154 = t137*(t131*Scalar(5.583151376679731));
-  const Scalar t155 = t148*t145;
-  const Scalar t156 = t155*t148 + (t154*t137 + t153*t125);
-  const Scalar t157 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
-      - t156*Scalar(3.1159163227492267e-06);
-  const Scalar t158 = Scalar(1)/t157;
-  const Scalar t159 = t155*t150 + (t154*t139 + t153*t126);
-  const Scalar t160 = t158*(t159*Scalar(0.024390243902439025));
-  const Scalar t161 = t155*t152 + (t154*t141 + t153*t127);
-  const Scalar t162 = c5 - t161*Scalar(0.0001277525692327183);
-  const Scalar t163 = t158*t162;
-  const Scalar t164 = t126*(t58*Scalar(0.09928872994629002));
-  const Scalar t165 = t139*(t131*Scalar(5.583151376679731));
-  const Scalar t166 = t150*t145;
-  const Scalar t167 = t160*t157;
-  const Scalar t168 = t166*t150 + (t165*t139 + t164*t126);
-  const Scalar t169 = Scalar(1) - t168*Scalar(0.0020509397464620596)
-      - t160*Scalar(1.0742525700033147e-05)*t167;
-  const Scalar t170 = Scalar(1)/t169;
-  const Scalar t171 = t166*t152 + (t165*t141 + t164*t127) - t167*t163;
-  const Scalar t172 = t170*t171;
-  const Scalar t173 = Scalar(1) - (t127*t127)*(t58*Scalar(1.2684390346492086e-05))
-      - (t141*t141)*(t131*Scalar(0.0007132619327860237))
-      - (t152*t152)*(t145*Scalar(0.0001277525692327183))
-      - (t163*t163)*(t157*Scalar(0.024390243902439025))
-      - (t172*t172)*(t169*Scalar(2.6201282195202794e-07));
-  const Scalar t174 = Scalar(1)/t173;
+  const Scalar t115 = Scalar(1)/t52;
+  const Scalar t116 = t47*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t46*Scalar(0.19805481874447392);
+  const Scalar t117 = t115*(t116*Scalar(0.013586642503192992));
+  const Scalar t118 = t115*(t46*Scalar(0.01502370214176767));
+  const Scalar t119 = t115*t43;
+  const Scalar t120 = t115*t38;
+  const Scalar t121 = t115*t39;
+  const Scalar t122 = t117*(t52*Scalar(0.5543440092884112));
+  const Scalar t123 = t26
+      + (c5*Scalar(0.003971776276417519)*s3 - t25 + t22*(c3*Scalar(21.27093596059113)));
+  const Scalar t124 = t123*Scalar(0.1791103146830123) + Scalar(1) - t122*t117;
+  const Scalar t125 = Scalar(1)/t124;
+  const Scalar t126 = t122*t118 + t26;
+  const Scalar t127 = t125*t126;
+  const Scalar t128 = t21*c5;
+  const Scalar t129 = t128 - t18*s5 - t122*t119;
+  const Scalar t130 = t125*t129;
+  const Scalar t131 = t20 - t122*t120;
+  const Scalar t132 = t125*t131;
+  const Scalar t133 = t21 - t122*t121;
+  const Scalar t134 = t125*t133;
+  const Scalar t135 = t118*(t52*Scalar(0.09928872994629002));
+  const Scalar t136 = t127*(t124*Scalar(0.1791103146830123));
+  const Scalar t137 = t29*s4 + c5;
+  const Scalar t138 = t137*Scalar(0.003983733916897701)
+      + (t28*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t22)) - t135*t118 - t136*t127;
+  const Scalar t139 = Scalar(1)/t138;
+  const Scalar t140 = t135*t119 + (t128 - t27*(s5*Scalar(31.1832))) - t136*t130;
+  const Scalar t141 = t139*(t140*Scalar(0.25179091336472614));
+  const Scalar t142 = t135*t120 + t28 - t136*t132;
+  const Scalar t143 = t139*t142;
+  const Scalar t144 = t135*t121 + t21 - t136*t134;
+  const Scalar t145 = t139*t144;
+  const Scalar t146 = t119*(t52*Scalar(0.025));
+  const Scalar t147 = t130*t124;
+  const Scalar t148 = t141*t138;
+  const Scalar t149 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t119*Scalar(1.23750149721874e-05)*t146 - t130*Scalar(5.580927530935485e-07)*t147
+      - t141*Scalar(4.914798078619243e-05)*t148;
+  const Scalar t150 = Scalar(1)/t149;
+  const Scalar t151 = t148*t143 + (t132*Scalar(0.045098349727079184)*t147 + t146*t120);
+  const Scalar t152 = t150*(t151*Scalar(0.975609756097561));
+  const Scalar t153 = t148*t145 + t146*t121;
+  const Scalar t154 = c5 - t134*Scalar(2.288180287683549e-05)*t147
+      - t153*Scalar(0.0005073756138596835);
+  const Scalar t155 = t150*t154;
+  const Scalar t156 = t120*t52;
+  const Scalar t157 = t132*t124;
+  const Scalar t158 = t143*t138;
+  const Scalar t159 = t152*t149;
+  const Scalar t160 = Scalar(1) - t120*Scalar(0.00020363520262258397)*t156
+      - t132*Scalar(0.00036734446338471696)*t157 - t143*Scalar(0.0020509397464620596)*t158
+      - t152*Scalar(1.0590252433242642e-07)*t159;
+  const Scalar t161 = Scalar(1)/t160;
+  const Scalar t162 = t145*Scalar(10.071636534589045)*t158
+      + (t134*Scalar(1.8039339890831674)*t157 + t156*t121) - t159*t155;
+  const Scalar t163 = t161*t162;
+  const Scalar t164 = Scalar(1) - (t121*t121)*(t52*Scalar(1.2684390346492086e-05))
+      - (t134*t134)*(t124*Scalar(2.288180287683549e-05))
+      - (t145*t145)*(t138*Scalar(0.0001277525692327183))
+      - (t155*t155)*(t149*Scalar(0.024390243902439025))
+      - (t163*t163)*(t160*Scalar(2.582988398351864e-09));
+  const Scalar t165 = Scalar(1)/t164;
   // Solve L D L^T qdd = tau - h
-  const Scalar t175 = t118*c2 + t114*(c23*Scalar(0.05784335941872982))
-      - (t116*(s23*Scalar(0.0027453121943154337)) + t120*s2) - t117*Scalar(3.951179396225066);
-  const Scalar t176 = t175*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
-  const Scalar t177 = t91 - t88;
-  const Scalar t178 = t113 + t85;
-  const Scalar t179 = c2*Scalar(37.2347379) + tau[1] - s2*Scalar(1.024164) - t86*Scalar(1.601861202)
-      - t177*Scalar(0.0070992) - t178*Scalar(0.372123081) - t123*(t176*Scalar(5.583151376679731));
-  const Scalar t180 = t124*t176 + (tau[2] - t113*Scalar(0.372123081))
-      - t134*(t179*Scalar(0.1791103146830123));
-  const Scalar t181 = t148*t180 + (t137*t179 + t125*t176);
-  const Scalar t182 = t110*Scalar(0.0003) + tau[3] - t181*Scalar(0.0001277525692327183);
-  const Scalar t183 = t160*t182 - (t150*t180 + (t139*t179 + t126*t176));
-  const Scalar t184 = t183*Scalar(0.0020509397464620596) + (t106*Scalar(0.00064216) + tau[4]);
-  const Scalar t185 = t172*t184 - (t152*t180 + (t141*t179 + t127*t176));
-  const Scalar t186 = t185*Scalar(0.0001277525692327183)
-      + (t71*Scalar(4e-05) + tau[5] - t163*(t182*Scalar(0.024390243902439025)));
-  const Scalar t187 = t174*t186;
-  const Scalar t188 = t187*(t172*Scalar(0.0020509397464620596)) + t170*t184;
-  const Scalar t189 = t158*t182 - t187*t163;
-  const Scalar t190 = t188*(t160*Scalar(0.0001277525692327183)) + t189*Scalar(0.024390243902439025);
-  const Scalar t191 = t146*t180 - t187*t152 - t188*t150 - t190*t148;
-  const Scalar t192 = t190*t137 + (t188*t139 + t187*t141);
-  const Scalar t193 = t132*t179 - t191*t134 - t192*Scalar(5.583151376679731);
-  const Scalar t194 = t193*t123 + (t190*t125 + (t188*t126 + t187*t127) - t191*t124);
-  qdd[0] = t121*(t176*Scalar(3.1938142308179573)) - t194*Scalar(0.3171097586623022);
-  qdd[1] = t193*Scalar(0.5720450719208873);
-  qdd[2] = t191*Scalar(3.1938142308179573);
-  qdd[3] = t190*Scalar(25000);
-  qdd[4] = t188*Scalar(1557.2443004858603);
-  qdd[5] = t187*Scalar(25000);
+  const Scalar t166 = t107*c23 - t110*s23;
+  const Scalar t167 = t166*Scalar(6.3898697916666665) + (t113*c2 - t114*s2 - t111*Scalar(15.21875));
+  const Scalar t168 = t167*Scalar(0.0016704) + tau[0];
+  const Scalar t169 = t85 - t83;
+  const Scalar t170 = t106 + t80;
+  const Scalar t171 = c2*Scalar(67.16900927241319) + Scalar(1.8039339890831674)*tau[1]
+      - s2*Scalar(1.847524249995373) - t81*Scalar(2.889651868081417)
+      - t169*Scalar(0.012806488175299221) - t170*Scalar(0.6712854739382486) - t168*t117;
+  const Scalar t172 = t168*t118 - t127*t171;
+  const Scalar t173 = t172*Scalar(0.09928872994629002) + (tau[2] - t106*Scalar(0.372123081));
+  const Scalar t174 = t130*t171 + t168*t119;
+  const Scalar t175 = t104*Scalar(0.0003) + tau[3] - t174*Scalar(1.2684390346492086e-05)
+      - t141*(t173*Scalar(0.0005073756138596835));
+  const Scalar t176 = t132*t171 + t168*t120 - t152*t175;
+  const Scalar t177 = t100*Scalar(0.00024216) + tau[4] - t143*(t173*Scalar(0.0020509397464620596))
+      - t176*Scalar(0.00020363520262258397);
+  const Scalar t178 = t134*t171 + t168*t121 - t163*t177;
+  const Scalar t179 = t65*Scalar(4e-05) + tau[5] - t145*(t173*Scalar(0.0001277525692327183))
+      - t155*(t175*Scalar(0.024390243902439025)) - t178*Scalar(1.2684390346492086e-05);
+  const Scalar t180 = t165*t179;
+  const Scalar t181 = t180*(t163*Scalar(0.00020363520262258397)) + t161*t177;
+  const Scalar t182 = t181*(t152*Scalar(0.0005200600042061756)) + (t150*t175 - t180*t155);
+  const Scalar t183 = t139*t173 - t180*t145 - t181*t143 - t182*(t141*Scalar(0.09686705360613661));
+  const Scalar t184 = t125*(t171*Scalar(0.5543440092884112)) - t180*t134 - t181*t132
+      - t182*(t130*Scalar(0.024390243902439025)) - t183*t127;
+  const Scalar t185 = t184*t117 + (t181*t120 + (t180*t121 - t168*t115) - t183*t118);
+  qdd[0] = -(t185*Scalar(0.3171097586623022) + t182*(t119*Scalar(0.0077343843576171255)));
+  qdd[1] = t184*Scalar(0.5720450719208873);
+  qdd[2] = t183*Scalar(3.1938142308179573);
+  qdd[3] = t182*Scalar(609.7560975609756);
+  qdd[4] = t181*Scalar(1557.2443004858603);
+  qdd[5] = t180*Scalar(25000);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 416 mul, 254 add, 6 div, 8 sin/cos, 0 sqrt.
+// 424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -3183,256 +3185,258 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t12 = (t9*t9) + (t11*t11);
   // Link 6, outward
   const Scalar t13 = t10 + qd[5];
-  const Scalar t14 = t13*Scalar(0.6841817186644773);
   // Link 3, outward
-  const Scalar t15 = c2*c3 - s2*s3;
-  const Scalar t16 = t15*Scalar(0.3476146364057434);
-  const Scalar t17 = c2*s3 + c3*s2;
+  const Scalar t14 = c2*c3 - s2*s3;
+  const Scalar t15 = c2*s3 + c3*s2;
   // Link 5, outward
-  const Scalar t18 = c5*s4;
-  const Scalar t19 = c4*Scalar(1.0030106530801297) + c4*s3;
-  const Scalar t20 = s3*Scalar(5.1353815659068385)*s4 + (s4*Scalar(5.150842418235877) + t18);
-  const Scalar t21 = t19*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
-  const Scalar t22 = t21*Scalar(1.936564096175408) + c4;
+  const Scalar t16 = c5*s4;
+  const Scalar t17 = c4*Scalar(1.0030106530801297) + c4*s3;
+  const Scalar t18 = s3*Scalar(31.0896)*s4 + s4*Scalar(31.1832) + t16*Scalar(6.054);
+  const Scalar t19 = t17*c5 + (c3*s5 - s5*Scalar(0.04701250578971746));
+  const Scalar t20 = t19*Scalar(1.936564096175408) + c4;
   // Link 6, outward
-  const Scalar t23 = s4*s5;
+  const Scalar t21 = s4*s5;
   // Link 5, inward
-  const Scalar t24 = c4*s5;
+  const Scalar t22 = c4*Scalar(0.00018672315519054105)*s5;
   // Link 4, inward
-  const Scalar t25 = s5*Scalar(0.13333333333333333)*t23 + s4;
-  const Scalar t26 = t20*c5 + t25*Scalar(1.2388503468780971);
+  const Scalar t23 = t21*s5 + s4*Scalar(7.5);
+  const Scalar t24 = t18*c5 + t23;
   // Link 3, inward
-  const Scalar t27 = c3 - s3*Scalar(33.962364532019706);
-  const Scalar t28 = t22*(c4*Scalar(0.05860768418146515))
-      + (t26*(s4*Scalar(0.022101091318960382)) + (c5*Scalar(0.11383923865500585) + Scalar(28.57601462089044) - t24*Scalar(0.005335803612783696) - t27));
+  const Scalar t25 = c3*Scalar(0.034994382991005046) - s3*Scalar(1.1884919917136234);
+  const Scalar t26 = t20*(c4*Scalar(0.0020509397464620596))
+      + (c5*Scalar(0.003983733916897701) + Scalar(1) - t22 - t25)
+      + t24*(s4*Scalar(0.0001277525692327183));
   // Link 5, outward
-  const Scalar t29 = t18*Scalar(0.19414300007696453) + s4;
-  const Scalar t30 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.942394418836427)*c5;
+  const Scalar t27 = t16*Scalar(0.19414300007696453) + s4;
+  const Scalar t28 = c4 - s5*Scalar(0.09104273078360534) + c4*Scalar(1.942394418836427)*c5;
   // Link 4, inward
-  const Scalar t31 = t25*Scalar(0.24051412298930194) + t29*c5;
-  const Scalar t32 = c4*s23;
-  const Scalar t33 = s23*s4;
+  const Scalar t29 = t23*Scalar(0.032068549731906926) + t27*c5;
+  const Scalar t30 = c4*s23;
+  const Scalar t31 = s23*s4;
   // Link 5, outward
-  const Scalar t34 = t32*c5 + c23*s5;
-  const Scalar t35 = c2 - c23*Scalar(0.04701250578971746);
-  const Scalar t36 = t35*s4 + t33*Scalar(1.0030106530801297) - t16*c4;
-  const Scalar t37 = t16*s4 + (t35*c4 + t32*Scalar(1.0030106530801297));
-  const Scalar t38 = t37*Scalar(31.0896) + t34*Scalar(6.054);
-  const Scalar t39 = t36*(c5*Scalar(1.936564096175408))
-      + (t17*(s5*Scalar(0.6731780241684315)) + t33);
+  const Scalar t32 = t30*c5 + c23*s5;
+  const Scalar t33 = c2*Scalar(2.876748834110593) - c23*Scalar(0.13524317121918722);
+  const Scalar t34 = t31*Scalar(2.8854097268487675) - t14*c4 + t33*s4;
+  const Scalar t35 = t14*s4 + t30*Scalar(2.8854097268487675) + t33*c4;
+  const Scalar t36 = t35*Scalar(10.8072) + t32*Scalar(6.054);
+  const Scalar t37 = t34*c5 + t15*s5;
+  const Scalar t38 = t37*Scalar(0.6731780241684315) + t31;
   // Link 6, outward
-  const Scalar t40 = c23*c5 - t32*s5;
+  const Scalar t39 = c23*c5 - t30*s5;
   // Link 5, inward
-  const Scalar t41 = t33*c5;
-  const Scalar t42 = t33*s5;
+  const Scalar t40 = t31*c5;
+  const Scalar t41 = t31*s5;
   // Link 4, inward
-  const Scalar t43 = t38*c5 - t40*s5;
-  const Scalar t44 = t43*Scalar(0.062289772019434406) + t32*Scalar(0.4671732901457581);
-  const Scalar t45 = t38*s5 + (t40*c5 + c23*Scalar(40));
-  const Scalar t46 = t41*c4 - t34*s4;
-  const Scalar t47 = t34*c4 + t41*s4;
+  const Scalar t42 = t36*c5 + (t30*Scalar(7.5) - t39*s5);
+  const Scalar t43 = t36*s5 + (t39*c5 + c23*Scalar(40));
+  const Scalar t44 = t40*c4 - t32*s4;
+  const Scalar t45 = t32*c4 + t40*s4;
   // Link 3, inward
-  const Scalar t48 = t39*c4 - t44*s4;
-  const Scalar t49 = t16*Scalar(79.10779783163265) + t42*Scalar(0.012428571428571428)
-      + (t17*Scalar(0.8096912202380953) + c23) - t46*Scalar(0.26516326530612244)
-      - t48*Scalar(0.13651360544217686);
-  const Scalar t50 = t46*c3 - t42*s3;
-  const Scalar t51 = t46*s3 + t42*c3;
-  const Scalar t52 = t47*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
-      - t45*Scalar(0.003650659286250476);
-  const Scalar t53 = t44*c4 + t39*s4;
-  const Scalar t54 = t53*Scalar(0.0017256656004092366)
-      + (t47*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)));
+  const Scalar t46 = t14*Scalar(27.49902838010204) + c23
+      + (t15*Scalar(0.8096912202380953) + t41*Scalar(0.012428571428571428))
+      - t44*Scalar(0.26516326530612244) - t38*(c4*Scalar(0.13651360544217686))
+      + t42*(s4*Scalar(0.008503401360544218));
+  const Scalar t47 = t44*s3 + t41*c3;
+  const Scalar t48 = t45*Scalar(0.005335803612783696) + (s23*Scalar(0.9741454377026401) + c2)
+      - t43*Scalar(0.003650659286250476);
+  const Scalar t49 = t38*(s4*Scalar(0.0017256656004092366))
+      + (t45*Scalar(0.0033519232310129134) + (c2 - c23*Scalar(0.028683086443649003) + s23*Scalar(0.805042845487996)))
+      + t42*(c4*Scalar(0.00010749131683127175));
   // Link 1, inward
-  const Scalar t55 = s2 - t51*Scalar(0.000269866077947495);
-  const Scalar t56 = t50*Scalar(0.03945340503836615)
-      + (s2*Scalar(1.295838020247469) + c23 - s23*Scalar(33.962364532019706) - t47*Scalar(0.11349753694581281));
-  const Scalar t57 = t52*c23 + t56*c2;
-  const Scalar t58 = t54*(s23*Scalar(0.11800386040858232))
-      + (Scalar(1) - t55*(s2*Scalar(0.5079658191767252)) - t57*Scalar(0.003474547842430945));
-  const Scalar t59 = t1*qd[1];
-  const Scalar t60 = t0*qd[1];
+  const Scalar t50 = t44*c3
+      + (c23*Scalar(25.346354744984826) + s2*Scalar(32.84477015323118) - s23*Scalar(860.822139407062) - t41*s3)
+      - t45*Scalar(2.876748834110593);
+  const Scalar t51 = s2 - t47*Scalar(0.000269866077947495);
+  const Scalar t52 = Scalar(1) - t50*(c2*Scalar(0.00013708274335260927))
+      - t51*(s2*Scalar(0.5079658191767252)) - t48*(c23*Scalar(0.003474547842430945))
+      + t49*(s23*Scalar(0.11800386040858232));
+  const Scalar t53 = t1*qd[1];
+  const Scalar t54 = t0*qd[1];
   // Link 3, outward
-  const Scalar t61 = -(t60*Scalar(1158.973093932976) + t2*Scalar(201.43800532577552));
-  const Scalar t62 = t5*t3;
-  const Scalar t63 = t4*t3;
+  const Scalar t55 = -(t54*Scalar(2) + t2*Scalar(0.3476146364057434));
+  const Scalar t56 = t5*t3;
+  const Scalar t57 = t4*t3;
   // Link 4, outward
-  const Scalar t64 = t62*c4 - t7*qd[3];
-  const Scalar t65 = t6*qd[3] + t62*s4;
+  const Scalar t58 = t56*c4 - t7*qd[3];
+  const Scalar t59 = t6*qd[3] + t56*s4;
   // Link 5, outward
-  const Scalar t66 = t10*qd[4] - t63*s5 + t64*c5;
-  const Scalar t67 = t10*t9;
-  const Scalar t68 = t67 - t65;
-  const Scalar t69 = t10*t11;
-  const Scalar t70 = t66 + t69;
+  const Scalar t60 = t10*qd[4] - t57*s5 + t58*c5;
+  const Scalar t61 = t10*t9;
+  const Scalar t62 = t61 - t59;
+  const Scalar t63 = t10*t11;
+  const Scalar t64 = t60 + t63;
   // Link 6, outward
-  const Scalar t71 = t64*s5 + t63*c5 + t9*qd[4];
+  const Scalar t65 = t58*s5 + t57*c5 + t9*qd[4];
   // Link 5, inward
-  const Scalar t72 = t71*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
-  const Scalar t73 = t12*s5 + t68*c5;
-  const Scalar t74 = t12*c5 - t68*s5;
+  const Scalar t66 = t65*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
+  const Scalar t67 = t12*s5 + t62*c5;
+  const Scalar t68 = t12*c5 - t62*s5;
   // Link 4, inward
-  const Scalar t75 = t70*s4 + t73*c4;
-  const Scalar t76 = t70*c4 - t73*s4;
+  const Scalar t69 = t64*s4 + t67*c4;
+  const Scalar t70 = t64*c4 - t67*s4;
   // Link 3, inward
-  const Scalar t77 = t4*t5;
-  const Scalar t78 = (t5*t5);
-  const Scalar t79 = (t3*t3);
-  const Scalar t80 = t78 + t79;
-  const Scalar t81 = t80*Scalar(0.029444357416787054) - t77 - t75*Scalar(0.003341862043757506);
-  const Scalar t82 = (t4*t4);
-  const Scalar t83 = t82 + t79;
-  const Scalar t84 = t74*Scalar(0.003341862043757506) + (t83 - t77*Scalar(0.029444357416787054));
-  const Scalar t85 = t81*s3 + t84*c3;
+  const Scalar t71 = t4*t5;
+  const Scalar t72 = (t5*t5);
+  const Scalar t73 = (t3*t3);
+  const Scalar t74 = t72 + t73;
+  const Scalar t75 = t74*Scalar(0.029444357416787054) - t71 - t69*Scalar(0.003341862043757506);
+  const Scalar t76 = (t4*t4);
+  const Scalar t77 = t76 + t73;
+  const Scalar t78 = t68*Scalar(0.003341862043757506) + (t77 - t71*Scalar(0.029444357416787054));
+  const Scalar t79 = t75*c3 - t78*s3;
+  const Scalar t80 = t75*s3 + t78*c3;
   // Link 2, inward
-  const Scalar t86 = t0*t1;
-  const Scalar t87 = (qd[1]*qd[1]);
-  const Scalar t88 = (t0*t0);
-  const Scalar t89 = t88 + t87;
-  const Scalar t90 = t89*Scalar(0.027505605189180073) - t86 - t85*Scalar(0.22705165731809812);
-  const Scalar t91 = (t1*t1);
-  const Scalar t92 = t91 + t87;
-  const Scalar t93 = t81*c3 - t84*s3;
-  const Scalar t94 = t92 - t86*Scalar(0.027505605189180073) - t93*Scalar(0.22705165731809812);
+  const Scalar t81 = t0*t1;
+  const Scalar t82 = (qd[1]*qd[1]);
+  const Scalar t83 = (t0*t0);
+  const Scalar t84 = t83 + t82 - t81*Scalar(36.356226053639844) - t80*Scalar(8.254741379310344);
+  const Scalar t85 = (t1*t1);
+  const Scalar t86 = t85 + t82;
+  const Scalar t87 = t86*Scalar(36.356226053639844) - t81 - t79*Scalar(8.254741379310344);
   // Link 3, outward
-  const Scalar t95 = c2*Scalar(22.71885132005558) - t86;
-  const Scalar t96 = t92 + s2*Scalar(22.71885132005558);
-  const Scalar t97 = t96*c3 + t95*s3;
+  const Scalar t88 = c2*Scalar(22.71885132005558) - t81;
+  const Scalar t89 = t86 + s2*Scalar(22.71885132005558);
+  const Scalar t90 = t89*c3 + t88*s3;
+  const Scalar t91 = t88*c3 - t89*s3;
   // Link 4, outward
-  const Scalar t98 = t80 - t77*Scalar(21.334975369458128) - t97*Scalar(21.27093596059113);
-  const Scalar t99 = t61*Scalar(0.03670652247569992)
-      + (t62*Scalar(42.669950738916256) + t63*Scalar(2));
+  const Scalar t92 = t74 - t71*Scalar(21.334975369458128) - t90*Scalar(21.27093596059113);
+  const Scalar t93 = t57*Scalar(2);
+  const Scalar t94 = t55*Scalar(21.27093596059113) + (t56*Scalar(42.669950738916256) + t93);
   // Link 5, outward
-  const Scalar t100 = t95*c3 - t96*s3;
-  const Scalar t101 = t83*Scalar(21.334975369458128) - t77 - t100*Scalar(21.27093596059113);
-  const Scalar t102 = t98*c4 + t99*s4;
+  const Scalar t95 = t77*Scalar(21.334975369458128) - t71 - t91*Scalar(21.27093596059113);
+  const Scalar t96 = t92*c4 + t94*s4;
+  const Scalar t97 = t94*c4 - t92*s4;
+  const Scalar t98 = t96*c5 + t95*s5;
   // Link 5, inward
-  const Scalar t103 = t14*t11 - t99*c4 + t98*s4;
-  const Scalar t104 = t66*Scalar(0.3771022798056559) + t69 - t103*Scalar(0.09104273078360534);
-  const Scalar t105 = t102*c5 + (t101*s5 + t14*t9);
-  const Scalar t106 = t67*Scalar(0.3771022798056559) - t65 - t105*Scalar(0.09104273078360534);
+  const Scalar t99 = t97*Scalar(0.09104273078360534)
+      + (t60*Scalar(0.3771022798056559) + (t63 - t13*(t11*Scalar(0.062289772019434406))));
+  const Scalar t100 = t61 - t59*Scalar(2.6518004625041294) - t13*(t9*Scalar(0.16518004625041294))
+      - t98*Scalar(0.24142715559960357);
   // Link 4, inward
-  const Scalar t107 = t72*s5 + t64;
-  const Scalar t108 = t104*c5 - t7*(t8*Scalar(2.4915908807773763))
-      + t107*Scalar(0.4671732901457581);
-  const Scalar t109 = t6*(t8*Scalar(2.0244175906316184)) - t106;
-  const Scalar t110 = t72*c5 + (t63*Scalar(5.333333333333333) - t6*t7)
-      - t104*(s5*Scalar(2.1405333333333334));
+  const Scalar t101 = t66*s5 + t58;
+  const Scalar t102 = t101*Scalar(0.0008061848762345381) - t7*(t8*Scalar(0.00429965267325087))
+      + t99*(c5*Scalar(0.0017256656004092366));
+  const Scalar t103 = t6*(t8*Scalar(0.1217953933890491)) - t100*Scalar(0.022687671125455486);
+  const Scalar t104 = t66*c5 + (t57*Scalar(5.333333333333333) - t6*t7)
+      - t99*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
-  const Scalar t111 = t109*c4 - t108*s4;
-  const Scalar t112 = t78 - t82;
-  const Scalar t113 = t111*Scalar(0.0017256656004092366)
-      + (t100*Scalar(0.029444357416787054) + (t112*Scalar(0.028683086443649003) - t77*Scalar(0.805042845487996) - t97) - t74*Scalar(0.0001571093086805868) - t75*Scalar(0.0033519232310129134));
-  const Scalar t114 = t110*Scalar(0.02217258027859847)
-      + (t76*Scalar(0.00432099244469327) + (t61*Scalar(0.0013974629807533855) + (t62*Scalar(1.5777473767065957) + t63 - t77*Scalar(0.34766605876842405))));
-  const Scalar t115 = t78 - t79;
-  const Scalar t116 = t108*c4
-      + (t76*Scalar(1.942394418836427) + (t61 - t115*Scalar(7.325277189485487) + (t62*Scalar(954.0928631493708) + t63*Scalar(33.242925439142894))))
-      + t109*s4;
+  const Scalar t105 = t103*c4 + (t72 - t76);
+  const Scalar t106 = t105*Scalar(0.028683086443649003)
+      + (t91*Scalar(0.029444357416787054) - (t90 + t71*Scalar(0.805042845487996)) - t68*Scalar(0.0001571093086805868) - t69*Scalar(0.0033519232310129134) - t102*s4);
+  const Scalar t107 = t104*Scalar(0.028106629243626717)
+      + (t70*Scalar(0.005477419906997975) + (t55*Scalar(1.0265407620840823) + (t56*Scalar(2) + t57*Scalar(1.2676300588594975) - t71*Scalar(0.4407119465400669))));
+  const Scalar t108 = t72 - t73;
+  const Scalar t109 = t102*c4 + t55;
+  const Scalar t110 = t103*s4
+      + (t70*Scalar(0.11686061880398142) + (t56*Scalar(57.40125759365) + t93 - t108*Scalar(0.4407119465400669)))
+      + t109*Scalar(34.863751568876914);
   // Link 2, inward
-  const Scalar t117 = t94*c2 - t90*s2;
-  const Scalar t118 = t59*Scalar(0.06069988890583072) + t2*Scalar(2.951179396225066) + t92
-      + (t60*Scalar(14.321551915714982) - t62*Scalar(3.1817429676576863) - (t63*Scalar(0.09368437714806165) + t86*Scalar(0.007141163400685967)))
-      - t76*Scalar(0.005316473028303795) - t93*Scalar(0.3441116178545946);
-  const Scalar t119 = t91 - t87;
-  const Scalar t120 = t60*Scalar(0.06069988890583072) - t119*Scalar(0.007141163400685967)
-      + (t2*Scalar(0.10867958050418956) - t86 + t59*Scalar(0.6252485288600602))
-      - t85*Scalar(0.3441116178545946);
+  const Scalar t111 = t87*c2 - t84*s2;
+  const Scalar t112 = t82 - t83;
+  const Scalar t113 = t112*Scalar(140.0332052203065)
+      + (t2*Scalar(553.2963152538314) - t81 + t53*Scalar(8.5))
+      + (t54*Scalar(2005.49281848659) - t56*Scalar(445.54966594827584) - t93*Scalar(6.559461805555555))
+      - t70*Scalar(0.7444827586206897) - t79*Scalar(48.187052801724136);
+  const Scalar t114 = t2*Scalar(15.21875) + t82 - t85 + t53*Scalar(87.55555555555556)
+      + (t54*Scalar(8.5) - t81*Scalar(140.0332052203065)) - t80*Scalar(48.187052801724136);
   // LDL^T factorisation of M
-  const Scalar t121 = Scalar(1)/t58;
-  const Scalar t122 = t51*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
-      - t49*Scalar(0.19805481874447392);
-  const Scalar t123 = t121*(t122*Scalar(0.013586642503192992));
-  const Scalar t124 = t121*(t49*Scalar(0.01502370214176767));
-  const Scalar t125 = t121*t45;
-  const Scalar t126 = t121*t39;
-  const Scalar t127 = t121*t40;
-  const Scalar t128 = t123*(t58*Scalar(0.5543440092884112));
-  const Scalar t129 = t24*c3 + c5*s3;
-  const Scalar t130 = t28 + (t129*Scalar(0.11349753694581281) - t27);
-  const Scalar t131 = t130*Scalar(0.006267854949656767) + Scalar(1) - t128*t123;
-  const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t128*t124 + t28*Scalar(0.034994382991005046);
-  const Scalar t134 = t132*t133;
-  const Scalar t135 = t23*c5;
-  const Scalar t136 = t135 - t20*(s5*Scalar(6.054)) - t128*t125;
-  const Scalar t137 = t132*(t136*Scalar(0.1791103146830123));
-  const Scalar t138 = t22 - t128*t126;
-  const Scalar t139 = t132*(t138*Scalar(0.1791103146830123));
-  const Scalar t140 = t23 - t128*t127;
-  const Scalar t141 = t132*(t140*Scalar(0.1791103146830123));
-  const Scalar t142 = t124*(t58*Scalar(0.09928872994629002));
-  const Scalar t143 = t134*t131;
-  const Scalar t144 = t31*s4 + c5;
-  const Scalar t145 = t144*Scalar(0.003983733916897701)
-      + (t30*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t24*Scalar(0.00018672315519054105)))
-      - t142*t124 - t134*Scalar(0.1791103146830123)*t143;
-  const Scalar t146 = Scalar(1)/t145;
-  const Scalar t147 = t142*t125 + (t135 - t29*(s5*Scalar(31.1832))) - t143*t137;
-  const Scalar t148 = t146*t147;
-  const Scalar t149 = t142*t126 + t30 - t143*t139;
-  const Scalar t150 = t146*t149;
-  const Scalar t151 = t142*t127 + t23 - t143*t141;
-  const Scalar t152 = t146*t151;
-  const Scalar t153 = t125*(t58*Scalar(0.09928872994629002));
-  const Scalar t154 = t137*(t131*Scalar(5.583151376679731));
-  const Scalar t155 = t148*t145;
-  const Scalar t156 = t155*t148 + (t154*t137 + t153*t125);
-  const Scalar t157 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
-      - t156*Scalar(3.1159163227492267e-06);
-  const Scalar t158 = Scalar(1)/t157;
-  const Scalar t159 = t155*t150 + (t154*t139 + t153*t126);
-  const Scalar t160 = t158*(t159*Scalar(0.024390243902439025));
-  const Scalar t161 = t155*t152 + (t154*t141 + t153*t127);
-  const Scalar t162 = c5 - t161*Scalar(0.0001277525692327183);
-  const Scalar t163 = t158*t162;
-  const Scalar t164 = t126*(t58*Scalar(0.09928872994629002));
-  const Scalar t165 = t139*(t131*Scalar(5.583151376679731));
-  const Scalar t166 = t150*t145;
-  const Scalar t167 = t160*t157;
-  const Scalar t168 = t166*t150 + (t165*t139 + t164*t126);
-  const Scalar t169 = Scalar(1) - t168*Scalar(0.0020509397464620596)
-      - t160*Scalar(1.0742525700033147e-05)*t167;
-  const Scalar t170 = Scalar(1)/t169;
-  const Scalar t171 = t166*t152 + (t165*t141 + t164*t127) - t167*t163;
-  const Scalar t172 = t170*t171;
-  const Scalar t173 = Scalar(1) - (t127*t127)*(t58*Scalar(1.2684390346492086e-05))
-      - (t141*t141)*(t131*Scalar(0.0007132619327860237))
-      - (t152*t152)*(t145*Scalar(0.0001277525692327183))
-      - (t163*t163)*(t157*Scalar(0.024390243902439025))
-      - (t172*t172)*(t169*Scalar(2.6201282195202794e-07));
-  const Scalar t174 = Scalar(1)/t173;
+  const Scalar t115 = Scalar(1)/t52;
+  const Scalar t116 = t47*Scalar(0.052359226979916636) + (s2*Scalar(29.06465828807208) + c2)
+      - t46*Scalar(0.19805481874447392);
+  const Scalar t117 = t115*(t116*Scalar(0.013586642503192992));
+  const Scalar t118 = t115*(t46*Scalar(0.01502370214176767));
+  const Scalar t119 = t115*t43;
+  const Scalar t120 = t115*t38;
+  const Scalar t121 = t115*t39;
+  const Scalar t122 = t117*(t52*Scalar(0.5543440092884112));
+  const Scalar t123 = t26
+      + (c5*Scalar(0.003971776276417519)*s3 - t25 + t22*(c3*Scalar(21.27093596059113)));
+  const Scalar t124 = t123*Scalar(0.1791103146830123) + Scalar(1) - t122*t117;
+  const Scalar t125 = Scalar(1)/t124;
+  const Scalar t126 = t122*t118 + t26;
+  const Scalar t127 = t125*t126;
+  const Scalar t128 = t21*c5;
+  const Scalar t129 = t128 - t18*s5 - t122*t119;
+  const Scalar t130 = t125*t129;
+  const Scalar t131 = t20 - t122*t120;
+  const Scalar t132 = t125*t131;
+  const Scalar t133 = t21 - t122*t121;
+  const Scalar t134 = t125*t133;
+  const Scalar t135 = t118*(t52*Scalar(0.09928872994629002));
+  const Scalar t136 = t127*(t124*Scalar(0.1791103146830123));
+  const Scalar t137 = t29*s4 + c5;
+  const Scalar t138 = t137*Scalar(0.003983733916897701)
+      + (t28*(c4*Scalar(0.0020509397464620596)) + (Scalar(1) - t22)) - t135*t118 - t136*t127;
+  const Scalar t139 = Scalar(1)/t138;
+  const Scalar t140 = t135*t119 + (t128 - t27*(s5*Scalar(31.1832))) - t136*t130;
+  const Scalar t141 = t139*(t140*Scalar(0.25179091336472614));
+  const Scalar t142 = t135*t120 + t28 - t136*t132;
+  const Scalar t143 = t139*t142;
+  const Scalar t144 = t135*t121 + t21 - t136*t134;
+  const Scalar t145 = t139*t144;
+  const Scalar t146 = t119*(t52*Scalar(0.025));
+  const Scalar t147 = t130*t124;
+  const Scalar t148 = t141*t138;
+  const Scalar t149 = (s5*s5)*Scalar(0.12326829268292683) + Scalar(1)
+      - t119*Scalar(1.23750149721874e-05)*t146 - t130*Scalar(5.580927530935485e-07)*t147
+      - t141*Scalar(4.914798078619243e-05)*t148;
+  const Scalar t150 = Scalar(1)/t149;
+  const Scalar t151 = t148*t143 + (t132*Scalar(0.045098349727079184)*t147 + t146*t120);
+  const Scalar t152 = t150*(t151*Scalar(0.975609756097561));
+  const Scalar t153 = t148*t145 + t146*t121;
+  const Scalar t154 = c5 - t134*Scalar(2.288180287683549e-05)*t147
+      - t153*Scalar(0.0005073756138596835);
+  const Scalar t155 = t150*t154;
+  const Scalar t156 = t120*t52;
+  const Scalar t157 = t132*t124;
+  const Scalar t158 = t143*t138;
+  const Scalar t159 = t152*t149;
+  const Scalar t160 = Scalar(1) - t120*Scalar(0.00020363520262258397)*t156
+      - t132*Scalar(0.00036734446338471696)*t157 - t143*Scalar(0.0020509397464620596)*t158
+      - t152*Scalar(1.0590252433242642e-07)*t159;
+  const Scalar t161 = Scalar(1)/t160;
+  const Scalar t162 = t145*Scalar(10.071636534589045)*t158
+      + (t134*Scalar(1.8039339890831674)*t157 + t156*t121) - t159*t155;
+  const Scalar t163 = t161*t162;
+  const Scalar t164 = Scalar(1) - (t121*t121)*(t52*Scalar(1.2684390346492086e-05))
+      - (t134*t134)*(t124*Scalar(2.288180287683549e-05))
+      - (t145*t145)*(t138*Scalar(0.0001277525692327183))
+      - (t155*t155)*(t149*Scalar(0.024390243902439025))
+      - (t163*t163)*(t160*Scalar(2.582988398351864e-09));
+  const Scalar t165 = Scalar(1)/t164;
   // Solve L D L^T qdd = tau - h
-  const Scalar t175 = t118*c2 + t114*(c23*Scalar(0.05784335941872982))
-      - (t116*(s23*Scalar(0.0027453121943154337)) + t120*s2) - t117*Scalar(3.951179396225066);
-  const Scalar t176 = t175*Scalar(0.0232247723790148) + Scalar(0.09928872994629002)*tau[0];
-  const Scalar t177 = t91 - t88;
-  const Scalar t178 = t113 + t85;
-  const Scalar t179 = c2*Scalar(37.2347379) + tau[1] - s2*Scalar(1.024164) - t86*Scalar(1.601861202)
-      - t177*Scalar(0.0070992) - t178*Scalar(0.372123081) - t123*(t176*Scalar(5.583151376679731));
-  const Scalar t180 = t124*t176 + (tau[2] - t113*Scalar(0.372123081))
-      - t134*(t179*Scalar(0.1791103146830123));
-  const Scalar t181 = t148*t180 + (t137*t179 + t125*t176);
-  const Scalar t182 = t110*Scalar(0.0003) + tau[3] - t181*Scalar(0.0001277525692327183);
-  const Scalar t183 = t160*t182 - (t150*t180 + (t139*t179 + t126*t176));
-  const Scalar t184 = t183*Scalar(0.0020509397464620596) + (t106*Scalar(0.00064216) + tau[4]);
-  const Scalar t185 = t172*t184 - (t152*t180 + (t141*t179 + t127*t176));
-  const Scalar t186 = t185*Scalar(0.0001277525692327183)
-      + (t71*Scalar(4e-05) + tau[5] - t163*(t182*Scalar(0.024390243902439025)));
-  const Scalar t187 = t174*t186;
-  const Scalar t188 = t187*(t172*Scalar(0.0020509397464620596)) + t170*t184;
-  const Scalar t189 = t158*t182 - t187*t163;
-  const Scalar t190 = t188*(t160*Scalar(0.0001277525692327183)) + t189*Scalar(0.024390243902439025);
-  const Scalar t191 = t146*t180 - t187*t152 - t188*t150 - t190*t148;
-  const Scalar t192 = t190*t137 + (t188*t139 + t187*t141);
-  const Scalar t193 = t132*t179 - t191*t134 - t192*Scalar(5.583151376679731);
-  const Scalar t194 = t193*t123 + (t190*t125 + (t188*t126 + t187*t127) - t191*t124);
-  qdd[0] = t121*(t176*Scalar(3.1938142308179573)) - t194*Scalar(0.3171097586623022);
-  qdd[1] = t193*Scalar(0.5720450719208873);
-  qdd[2] = t191*Scalar(3.1938142308179573);
-  qdd[3] = t190*Scalar(25000);
-  qdd[4] = t188*Scalar(1557.2443004858603);
-  qdd[5] = t187*Scalar(25000);
+  const Scalar t166 = t107*c23 - t110*s23;
+  const Scalar t167 = t166*Scalar(6.3898697916666665) + (t113*c2 - t114*s2 - t111*Scalar(15.21875));
+  const Scalar t168 = t167*Scalar(0.0016704) + tau[0];
+  const Scalar t169 = t85 - t83;
+  const Scalar t170 = t106 + t80;
+  const Scalar t171 = c2*Scalar(67.16900927241319) + Scalar(1.8039339890831674)*tau[1]
+      - s2*Scalar(1.847524249995373) - t81*Scalar(2.889651868081417)
+      - t169*Scalar(0.012806488175299221) - t170*Scalar(0.6712854739382486) - t168*t117;
+  const Scalar t172 = t168*t118 - t127*t171;
+  const Scalar t173 = t172*Scalar(0.09928872994629002) + (tau[2] - t106*Scalar(0.372123081));
+  const Scalar t174 = t130*t171 + t168*t119;
+  const Scalar t175 = t104*Scalar(0.0003) + tau[3] - t174*Scalar(1.2684390346492086e-05)
+      - t141*(t173*Scalar(0.0005073756138596835));
+  const Scalar t176 = t132*t171 + t168*t120 - t152*t175;
+  const Scalar t177 = t100*Scalar(0.00024216) + tau[4] - t143*(t173*Scalar(0.0020509397464620596))
+      - t176*Scalar(0.00020363520262258397);
+  const Scalar t178 = t134*t171 + t168*t121 - t163*t177;
+  const Scalar t179 = t65*Scalar(4e-05) + tau[5] - t145*(t173*Scalar(0.0001277525692327183))
+      - t155*(t175*Scalar(0.024390243902439025)) - t178*Scalar(1.2684390346492086e-05);
+  const Scalar t180 = t165*t179;
+  const Scalar t181 = t180*(t163*Scalar(0.00020363520262258397)) + t161*t177;
+  const Scalar t182 = t181*(t152*Scalar(0.0005200600042061756)) + (t150*t175 - t180*t155);
+  const Scalar t183 = t139*t173 - t180*t145 - t181*t143 - t182*(t141*Scalar(0.09686705360613661));
+  const Scalar t184 = t125*(t171*Scalar(0.5543440092884112)) - t180*t134 - t181*t132
+      - t182*(t130*Scalar(0.024390243902439025)) - t183*t127;
+  const Scalar t185 = t184*t117 + (t181*t120 + (t180*t121 - t168*t115) - t183*t118);
+  qdd[0] = -(t185*Scalar(0.3171097586623022) + t182*(t119*Scalar(0.0077343843576171255)));
+  qdd[1] = t184*Scalar(0.5720450719208873);
+  qdd[2] = t183*Scalar(3.1938142308179573);
+  qdd[3] = t182*Scalar(609.7560975609756);
+  qdd[4] = t181*Scalar(1557.2443004858603);
+  qdd[5] = t180*Scalar(25000);
 }
 
 }  // namespace puma560_akb

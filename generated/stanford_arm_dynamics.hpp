@@ -13,8 +13,8 @@
 //   coriolis_centrifugal:  116 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_matrix:       726 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_coriolis:        567 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_centrifugal:     158 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics:      359 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt
+//   craig_centrifugal:     159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics:      361 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -2050,7 +2050,7 @@ void craig_coriolis(const Scalar* q, Scalar* B) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// From a precomputed State (see make_state): 158 mul, 85 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 159 mul, 85 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -2070,45 +2070,49 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t6 = c4*s5;
   // Link 3, outward
   const Scalar t7 = c2*s2;
-  const Scalar t8 = t7*x.q[2];
+  const Scalar t8 = t7*(Scalar(6.4935064935064934)*x.q[2]);
   const Scalar t9 = (s2*s2);
   const Scalar t10 = t9*x.q[2];
   // Link 4, outward
-  const Scalar t11 = c4*Scalar(0.154) - t8*s4;
-  const Scalar t12 = t3*t4;
+  const Scalar t11 = c4 - t8*s4;
   // Link 5, outward
-  const Scalar t13 = (t1*t1);
-  const Scalar t14 = (t3*t3) + t13;
-  const Scalar t15 = t3*t1;
-  const Scalar t16 = t15*Scalar(3.7392263540673434) + t12;
-  const Scalar t17 = t11*c5 + t10*s5;
+  const Scalar t12 = t3*t4;
+  const Scalar t13 = t12*Scalar(9.499338099020386);
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = (t3*t3) + t14;
+  const Scalar t16 = t15*Scalar(9.499338099020386);
+  const Scalar t17 = t8*c4 + s4;
+  const Scalar t18 = t3*t1;
+  const Scalar t19 = t12*Scalar(0.019937600644122384) + t18*Scalar(0.07455120176537246);
   // Link 5, inward
-  const Scalar t18 = t4*t1;
-  const Scalar t19 = t13 - s4*Scalar(309.90891244601494) - t8*(c4*Scalar(2012.3955353637332))
-      - (t4*t4) - t18*Scalar(981.4117037784882);
-  const Scalar t20 = t17*Scalar(2012.3955353637332) + (t15 - t12*Scalar(977.6724774244209));
+  const Scalar t20 = t4*t1;
+  const Scalar t21 = t14 - (t4*t4) - t17*Scalar(309.90891244601494) - t20*Scalar(981.4117037784882);
+  const Scalar t22 = t11*(c5*Scalar(309.90891244601494)) - t12*Scalar(977.6724774244209)
+      + (t18 + t10*(s5*Scalar(2012.3955353637332)));
   // Link 4, inward
-  const Scalar t21 = t0*t1;
-  const Scalar t22 = t14*s5 + t12*c5;
-  const Scalar t23 = t22*Scalar(9.499338099020386) + t21;
-  const Scalar t24 = (c2*c2);
-  const Scalar t25 = (t0*t0) + t24 - t18*Scalar(9.499338099020386);
-  const Scalar t26 = t1*c2;
-  const Scalar t27 = t19*c5 - t16*s5;
-  const Scalar t28 = t10*Scalar(4.2236983360171765) + (t24 - t13) - t26*Scalar(1.2240417934037098)
-      - t27*Scalar(0.019937600644122384);
-  const Scalar t29 = t20*Scalar(0.019937600644122384) + t21;
-  const Scalar t30 = t16*c5 + t19*s5;
-  const Scalar t31 = t30*Scalar(0.000106974)
-      + (t11*Scalar(0.022662) + (c2*Scalar(0.00536544)*t0 - t21*Scalar(0.0065675228)));
+  const Scalar t23 = t0*t1;
+  const Scalar t24 = t13*c5 + t23 + t16*s5;
+  const Scalar t25 = (c2*c2);
+  const Scalar t26 = (t0*t0) + t25 - t20*Scalar(9.499338099020386);
+  const Scalar t27 = t1*c2;
+  const Scalar t28 = t19*s5
+      + (t10*Scalar(4.2236983360171765) + (t25 - t14) - t27*Scalar(1.2240417934037098))
+      - t21*(c5*Scalar(0.019937600644122384));
+  const Scalar t29 = t22*Scalar(0.019937600644122384) + t23;
+  const Scalar t30 = t19*c5 + t0*c2;
+  const Scalar t31 = t21*(s5*Scalar(0.030652032637735575)) + (t11 - t23*Scalar(1.8818397294171718))
+      + t30*Scalar(1.5373982649598217);
   // Link 3, inward
-  const Scalar t32 = t25*c4 - t23*s4;
-  const Scalar t33 = t32*Scalar(0.007981446359799037) + (t7 - t8*Scalar(2.278702583527481));
-  const Scalar t34 = t14*c5 - t12*s5;
-  const Scalar t35 = t9 - t10*Scalar(2.278702583527481) + t26*Scalar(0.007981446359799037)
-      - t34*Scalar(0.07581845749092657);
-  const Scalar t36 = t23*c4 + t25*s4;
-  const Scalar t37 = Scalar(185.70331603745453) - t36*Scalar(4.2236983360171765);
+  const Scalar t32 = t26*c4 + (t7*Scalar(125.2905745300503) - t8*Scalar(43.96699320448327))
+      - t24*s4;
+  const Scalar t33 = t13*s5 + (t27 + t9*Scalar(125.2905745300503) - t10*Scalar(285.49995587326805))
+      - t16*c5;
+  const Scalar t34 = Scalar(43.96699320448327) - t26*s4 - t24*c4;
+  const Scalar t35 = t28*c4 - t8*Scalar(81.49519703882626) - t29*s4;
+  // Link 2, inward
+  const Scalar t36 = t28*s4 + t29*c4;
+  const Scalar t37 = Scalar(125.2905745300503) - t34*(Scalar(6.4935064935064934)*x.q[2])
+      - t36*Scalar(1.5373982649598217);
   const Scalar t38 = t5*t6;
   // Link 5, outward
   const Scalar t39 = (s4*s4);
@@ -2131,66 +2135,57 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t54 = t42*c5 - t44*s5;
   const Scalar t55 = t47*Scalar(0.0065675228) - t54*Scalar(0.000106974);
   const Scalar t56 = t49*s4 + t50*c4;
-  const Scalar t57 = t56*Scalar(0.022662);
   // Link 3, inward
-  const Scalar t58 = t40*c5 + t38*s5;
-  const Scalar t59 = Scalar(2.839335) - Scalar(6.47)*x.q[2] - t58*Scalar(0.215274);
-  const Scalar t60 = t49*c4 - t50*s4;
-  const Scalar t61 = t52*c4 - t53*s4;
+  const Scalar t57 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - t38*s5
+      - t40*c5;
+  const Scalar t58 = t49*c4 - t50*s4;
+  const Scalar t59 = t52*c4 - t53*s4;
   // Link 2, inward
-  const Scalar t62 = t52*s4 + t53*c4 - t60*(Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t60 = t52*s4 + t53*c4 - t58*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 5, outward
-  const Scalar t63 = c5*s5;
+  const Scalar t61 = c5*Scalar(0.1045855356)*s5;
   // Link 4, inward
-  const Scalar t64 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
-  const Scalar t65 = s4*s5;
-  const Scalar t66 = c4 - t65*Scalar(9.499338099020386);
+  const Scalar t62 = c5*Scalar(0.000106974) + Scalar(0.00536544);
+  const Scalar t63 = s4*s5;
+  const Scalar t64 = c4 - t63*Scalar(9.499338099020386);
   // Link 3, inward
-  const Scalar t67 = s4*Scalar(0.10527049248864238) + t6;
+  const Scalar t65 = s4*Scalar(0.10527049248864238) + t6;
   // Link 2, inward
-  const Scalar t68 = t63*c4 - t64*s4 + t67*(Scalar(2.0583534689093277)*x.q[2]);
-  const Scalar t69 = t65*c2 + c5*s2;
-  const Scalar t70 = t45*c4 + c5*s4;
-  // Link 3, inward
-  const Scalar t71 = t28*c4 - t29*s4;
-  // Link 2, inward
-  const Scalar t72 = t37*x.q[2] + (t28*s4 + t29*c4);
-  const Scalar t73 = t72*Scalar(0.012270661785424925) + (t35 - Scalar(1));
-  const Scalar t74 = -(t73*s2 + t33*c2);
-  const Scalar t75 = t70*s2 + t2;
-  const Scalar t76 = t33*x.q[2] + (t8 - t71*Scalar(0.0018896819149554385));
-  const Scalar t77 = t55 - t57*Scalar(0.154);
-  const Scalar t78 = t59 - t62*Scalar(0.03484051948051948);
-  // Link 3, inward
-  const Scalar t79 = t64*c4 + t63*s4;
-  C[0] = t74*Scalar(0.43725759) + t31*c2;
-  C[1] = t77*c2 - t78*(s2*Scalar(0.154));
+  const Scalar t66 = t61*c4 - t62*s4 + t65*(Scalar(0.215274)*x.q[2]);
+  const Scalar t67 = t63*c2 + c5*s2;
+  const Scalar t68 = t45*c4 + c5*s4;
+  const Scalar t69 = t55 - t56*Scalar(0.003489948);
+  const Scalar t70 = t57 - t60*Scalar(0.16184267250350476);
+  const Scalar t71 = t68*s2 + t2;
+  const Scalar t72 = t33*s2 - t31*c2 + t32*c2 - t37*s2;
+  C[0] = -t72*Scalar(0.003489948);
+  C[1] = t69*c2 - t70*(s2*Scalar(0.033152196));
   C[2] = Scalar(0);
-  C[3] = t68*(s2*Scalar(0.1045855356)) - t66*(c2*Scalar(0.003489948));
-  C[4] = t75*Scalar(0.000106974) + t69*Scalar(0.033152196);
+  C[3] = t66*s2 - t64*(c2*Scalar(0.003489948));
+  C[4] = t71*Scalar(0.000106974) + t67*Scalar(0.033152196);
   C[5] = Scalar(0);
-  C[6] = t76*Scalar(2.839335) - t7*Scalar(4.2886030025);
-  C[7] = t57*x.q[2] + t61*Scalar(0.00536544);
+  C[6] = t32*(Scalar(0.022662)*x.q[2]) - t7*Scalar(4.2886030025) - t35*Scalar(0.00536544);
+  C[7] = t59*Scalar(0.00536544) + t56*(Scalar(0.022662)*x.q[2]);
   C[8] = Scalar(0);
-  C[9] = t66*(Scalar(0.022662)*x.q[2]) - t79*Scalar(0.1045855356);
-  C[10] = t5*Scalar(0.000106974) - t65*(Scalar(0.215274)*x.q[2]);
+  C[9] = t64*(Scalar(0.022662)*x.q[2]) - (t61*s4 + t62*c4);
+  C[10] = t5*Scalar(0.000106974) - t63*(Scalar(0.215274)*x.q[2]);
   C[11] = Scalar(0);
-  C[12] = t35*Scalar(2.839335);
-  C[13] = t59;
+  C[12] = t33*Scalar(0.022662);
+  C[13] = t57*Scalar(0.215274);
   C[14] = Scalar(0);
   C[15] = Scalar(0);
   C[16] = -c5*Scalar(0.215274);
   C[17] = Scalar(0);
-  C[18] = t31;
+  C[18] = t31*Scalar(0.003489948);
   C[19] = t55;
   C[20] = Scalar(0);
   C[21] = Scalar(0);
   C[22] = s5*Scalar(0.000106974);
   C[23] = Scalar(0);
-  C[24] = t20*Scalar(0.000106974);
+  C[24] = t22*Scalar(0.000106974);
   C[25] = t46*Scalar(0.000106974);
   C[26] = Scalar(0);
-  C[27] = -t63*Scalar(0.1045855356);
+  C[27] = -t61;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2202,7 +2197,7 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
 }
 
 // C(q), Craig's centrifugal matrix, n x n row-major: column j multiplies qd_j^2.
-// 158 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt.
+// 159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Scalar* q, Scalar* C) {
   State<Scalar> x;
@@ -2230,45 +2225,49 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t6 = c4*s5;
   // Link 3, outward
   const Scalar t7 = c2*s2;
-  const Scalar t8 = t7*x.q[2];
+  const Scalar t8 = t7*(Scalar(6.4935064935064934)*x.q[2]);
   const Scalar t9 = (s2*s2);
   const Scalar t10 = t9*x.q[2];
   // Link 4, outward
-  const Scalar t11 = c4*Scalar(0.154) - t8*s4;
-  const Scalar t12 = t3*t4;
+  const Scalar t11 = c4 - t8*s4;
   // Link 5, outward
-  const Scalar t13 = (t1*t1);
-  const Scalar t14 = (t3*t3) + t13;
-  const Scalar t15 = t3*t1;
-  const Scalar t16 = t15*Scalar(3.7392263540673434) + t12;
-  const Scalar t17 = t11*c5 + t10*s5;
+  const Scalar t12 = t3*t4;
+  const Scalar t13 = t12*Scalar(9.499338099020386);
+  const Scalar t14 = (t1*t1);
+  const Scalar t15 = (t3*t3) + t14;
+  const Scalar t16 = t15*Scalar(9.499338099020386);
+  const Scalar t17 = t8*c4 + s4;
+  const Scalar t18 = t3*t1;
+  const Scalar t19 = t12*Scalar(0.019937600644122384) + t18*Scalar(0.07455120176537246);
   // Link 5, inward
-  const Scalar t18 = t4*t1;
-  const Scalar t19 = t13 - s4*Scalar(309.90891244601494) - t8*(c4*Scalar(2012.3955353637332))
-      - (t4*t4) - t18*Scalar(981.4117037784882);
-  const Scalar t20 = t17*Scalar(2012.3955353637332) + (t15 - t12*Scalar(977.6724774244209));
+  const Scalar t20 = t4*t1;
+  const Scalar t21 = t14 - (t4*t4) - t17*Scalar(309.90891244601494) - t20*Scalar(981.4117037784882);
+  const Scalar t22 = t11*(c5*Scalar(309.90891244601494)) - t12*Scalar(977.6724774244209)
+      + (t18 + t10*(s5*Scalar(2012.3955353637332)));
   // Link 4, inward
-  const Scalar t21 = t0*t1;
-  const Scalar t22 = t14*s5 + t12*c5;
-  const Scalar t23 = t22*Scalar(9.499338099020386) + t21;
-  const Scalar t24 = (c2*c2);
-  const Scalar t25 = (t0*t0) + t24 - t18*Scalar(9.499338099020386);
-  const Scalar t26 = t1*c2;
-  const Scalar t27 = t19*c5 - t16*s5;
-  const Scalar t28 = t10*Scalar(4.2236983360171765) + (t24 - t13) - t26*Scalar(1.2240417934037098)
-      - t27*Scalar(0.019937600644122384);
-  const Scalar t29 = t20*Scalar(0.019937600644122384) + t21;
-  const Scalar t30 = t16*c5 + t19*s5;
-  const Scalar t31 = t30*Scalar(0.000106974)
-      + (t11*Scalar(0.022662) + (c2*Scalar(0.00536544)*t0 - t21*Scalar(0.0065675228)));
+  const Scalar t23 = t0*t1;
+  const Scalar t24 = t13*c5 + t23 + t16*s5;
+  const Scalar t25 = (c2*c2);
+  const Scalar t26 = (t0*t0) + t25 - t20*Scalar(9.499338099020386);
+  const Scalar t27 = t1*c2;
+  const Scalar t28 = t19*s5
+      + (t10*Scalar(4.2236983360171765) + (t25 - t14) - t27*Scalar(1.2240417934037098))
+      - t21*(c5*Scalar(0.019937600644122384));
+  const Scalar t29 = t22*Scalar(0.019937600644122384) + t23;
+  const Scalar t30 = t19*c5 + t0*c2;
+  const Scalar t31 = t21*(s5*Scalar(0.030652032637735575)) + (t11 - t23*Scalar(1.8818397294171718))
+      + t30*Scalar(1.5373982649598217);
   // Link 3, inward
-  const Scalar t32 = t25*c4 - t23*s4;
-  const Scalar t33 = t32*Scalar(0.007981446359799037) + (t7 - t8*Scalar(2.278702583527481));
-  const Scalar t34 = t14*c5 - t12*s5;
-  const Scalar t35 = t9 - t10*Scalar(2.278702583527481) + t26*Scalar(0.007981446359799037)
-      - t34*Scalar(0.07581845749092657);
-  const Scalar t36 = t23*c4 + t25*s4;
-  const Scalar t37 = Scalar(185.70331603745453) - t36*Scalar(4.2236983360171765);
+  const Scalar t32 = t26*c4 + (t7*Scalar(125.2905745300503) - t8*Scalar(43.96699320448327))
+      - t24*s4;
+  const Scalar t33 = t13*s5 + (t27 + t9*Scalar(125.2905745300503) - t10*Scalar(285.49995587326805))
+      - t16*c5;
+  const Scalar t34 = Scalar(43.96699320448327) - t26*s4 - t24*c4;
+  const Scalar t35 = t28*c4 - t8*Scalar(81.49519703882626) - t29*s4;
+  // Link 2, inward
+  const Scalar t36 = t28*s4 + t29*c4;
+  const Scalar t37 = Scalar(125.2905745300503) - t34*(Scalar(6.4935064935064934)*x.q[2])
+      - t36*Scalar(1.5373982649598217);
   const Scalar t38 = t5*t6;
   // Link 5, outward
   const Scalar t39 = (s4*s4);
@@ -2291,66 +2290,57 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t54 = t42*c5 - t44*s5;
   const Scalar t55 = t47*Scalar(0.0065675228) - t54*Scalar(0.000106974);
   const Scalar t56 = t49*s4 + t50*c4;
-  const Scalar t57 = t56*Scalar(0.022662);
   // Link 3, inward
-  const Scalar t58 = t40*c5 + t38*s5;
-  const Scalar t59 = Scalar(2.839335) - Scalar(6.47)*x.q[2] - t58*Scalar(0.215274);
-  const Scalar t60 = t49*c4 - t50*s4;
-  const Scalar t61 = t52*c4 - t53*s4;
+  const Scalar t57 = Scalar(13.189400484963349) - Scalar(30.054720960264593)*x.q[2] - t38*s5
+      - t40*c5;
+  const Scalar t58 = t49*c4 - t50*s4;
+  const Scalar t59 = t52*c4 - t53*s4;
   // Link 2, inward
-  const Scalar t62 = t52*s4 + t53*c4 - t60*(Scalar(4.2236983360171765)*x.q[2]);
+  const Scalar t60 = t52*s4 + t53*c4 - t58*(Scalar(4.2236983360171765)*x.q[2]);
   // Link 5, outward
-  const Scalar t63 = c5*s5;
+  const Scalar t61 = c5*Scalar(0.1045855356)*s5;
   // Link 4, inward
-  const Scalar t64 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
-  const Scalar t65 = s4*s5;
-  const Scalar t66 = c4 - t65*Scalar(9.499338099020386);
+  const Scalar t62 = c5*Scalar(0.000106974) + Scalar(0.00536544);
+  const Scalar t63 = s4*s5;
+  const Scalar t64 = c4 - t63*Scalar(9.499338099020386);
   // Link 3, inward
-  const Scalar t67 = s4*Scalar(0.10527049248864238) + t6;
+  const Scalar t65 = s4*Scalar(0.10527049248864238) + t6;
   // Link 2, inward
-  const Scalar t68 = t63*c4 - t64*s4 + t67*(Scalar(2.0583534689093277)*x.q[2]);
-  const Scalar t69 = t65*c2 + c5*s2;
-  const Scalar t70 = t45*c4 + c5*s4;
-  // Link 3, inward
-  const Scalar t71 = t28*c4 - t29*s4;
-  // Link 2, inward
-  const Scalar t72 = t37*x.q[2] + (t28*s4 + t29*c4);
-  const Scalar t73 = t72*Scalar(0.012270661785424925) + (t35 - Scalar(1));
-  const Scalar t74 = -(t73*s2 + t33*c2);
-  const Scalar t75 = t70*s2 + t2;
-  const Scalar t76 = t33*x.q[2] + (t8 - t71*Scalar(0.0018896819149554385));
-  const Scalar t77 = t55 - t57*Scalar(0.154);
-  const Scalar t78 = t59 - t62*Scalar(0.03484051948051948);
-  // Link 3, inward
-  const Scalar t79 = t64*c4 + t63*s4;
-  C[0] = t74*Scalar(0.43725759) + t31*c2;
-  C[1] = t77*c2 - t78*(s2*Scalar(0.154));
+  const Scalar t66 = t61*c4 - t62*s4 + t65*(Scalar(0.215274)*x.q[2]);
+  const Scalar t67 = t63*c2 + c5*s2;
+  const Scalar t68 = t45*c4 + c5*s4;
+  const Scalar t69 = t55 - t56*Scalar(0.003489948);
+  const Scalar t70 = t57 - t60*Scalar(0.16184267250350476);
+  const Scalar t71 = t68*s2 + t2;
+  const Scalar t72 = t33*s2 - t31*c2 + t32*c2 - t37*s2;
+  C[0] = -t72*Scalar(0.003489948);
+  C[1] = t69*c2 - t70*(s2*Scalar(0.033152196));
   C[2] = Scalar(0);
-  C[3] = t68*(s2*Scalar(0.1045855356)) - t66*(c2*Scalar(0.003489948));
-  C[4] = t75*Scalar(0.000106974) + t69*Scalar(0.033152196);
+  C[3] = t66*s2 - t64*(c2*Scalar(0.003489948));
+  C[4] = t71*Scalar(0.000106974) + t67*Scalar(0.033152196);
   C[5] = Scalar(0);
-  C[6] = t76*Scalar(2.839335) - t7*Scalar(4.2886030025);
-  C[7] = t57*x.q[2] + t61*Scalar(0.00536544);
+  C[6] = t32*(Scalar(0.022662)*x.q[2]) - t7*Scalar(4.2886030025) - t35*Scalar(0.00536544);
+  C[7] = t59*Scalar(0.00536544) + t56*(Scalar(0.022662)*x.q[2]);
   C[8] = Scalar(0);
-  C[9] = t66*(Scalar(0.022662)*x.q[2]) - t79*Scalar(0.1045855356);
-  C[10] = t5*Scalar(0.000106974) - t65*(Scalar(0.215274)*x.q[2]);
+  C[9] = t64*(Scalar(0.022662)*x.q[2]) - (t61*s4 + t62*c4);
+  C[10] = t5*Scalar(0.000106974) - t63*(Scalar(0.215274)*x.q[2]);
   C[11] = Scalar(0);
-  C[12] = t35*Scalar(2.839335);
-  C[13] = t59;
+  C[12] = t33*Scalar(0.022662);
+  C[13] = t57*Scalar(0.215274);
   C[14] = Scalar(0);
   C[15] = Scalar(0);
   C[16] = -c5*Scalar(0.215274);
   C[17] = Scalar(0);
-  C[18] = t31;
+  C[18] = t31*Scalar(0.003489948);
   C[19] = t55;
   C[20] = Scalar(0);
   C[21] = Scalar(0);
   C[22] = s5*Scalar(0.000106974);
   C[23] = Scalar(0);
-  C[24] = t20*Scalar(0.000106974);
+  C[24] = t22*Scalar(0.000106974);
   C[25] = t46*Scalar(0.000106974);
   C[26] = Scalar(0);
-  C[27] = -t63*Scalar(0.1045855356);
+  C[27] = -t61;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2362,7 +2352,7 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 359 mul, 197 add, 6 div, 0 sqrt.
+// From a precomputed State (see make_state): 361 mul, 197 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2386,230 +2376,228 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = t6 + qd[5];
-  const Scalar t11 = t10*Scalar(2.8044197655505076);
   // Link 3, outward
-  const Scalar t12 = s2*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
   // Link 4, outward
-  const Scalar t13 = s2*s4;
-  const Scalar t14 = c4*s2;
-  const Scalar t15 = t12*c4 + c2*s4;
+  const Scalar t12 = s2*s4;
+  const Scalar t13 = c4*s2;
+  const Scalar t14 = t11*c4 + c2*s4;
   // Link 5, outward
-  const Scalar t16 = t13*c5 + c2*s5;
-  const Scalar t17 = c2*c5 - t13*s5;
-  const Scalar t18 = c2*c4 - t12*s4;
-  const Scalar t19 = t16*Scalar(30.053609853212713) - t18*Scalar(9.499338099020386);
-  const Scalar t20 = t15*c5 - s2*s5;
-  const Scalar t21 = t20*Scalar(0.314878922456657) + (t17*Scalar(0.0010160370025225005) + t14);
+  const Scalar t15 = t12*c5 + c2*s5;
+  const Scalar t16 = c2*c5 - t12*s5;
+  const Scalar t17 = c2*c4 - t11*s4;
+  const Scalar t18 = t15*Scalar(19.54835681696189) - t17*Scalar(6.178840132402934);
+  const Scalar t19 = t14*c5 + (t13*Scalar(3.1758238760412736) - s2*s5)
+      + t16*Scalar(0.003226754571552364);
   // Link 5, inward
-  const Scalar t22 = t17*Scalar(0.08596116618356492) + t14*Scalar(0.030652032637735575);
+  const Scalar t20 = t16*Scalar(2.8044197655505076) + t13;
   // Link 4, inward
-  const Scalar t23 = c2*Scalar(0.10527049248864238) - t14*c5;
-  const Scalar t24 = t19*c5 - s2 - t22*s5;
-  const Scalar t25 = t24*Scalar(0.6504495437466452) + t13*Scalar(1.2240417934037098);
-  const Scalar t26 = t21*Scalar(19.622908018727262) + c2;
-  const Scalar t27 = t19*s5 - t15 + t22*c5;
-  const Scalar t28 = t27*Scalar(0.5313948814916942) + (t14*Scalar(0.8169655688138608) + c2);
+  const Scalar t21 = c2*Scalar(0.10527049248864238) - t13*c5;
+  const Scalar t22 = t18*c5 + (t12*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452))
+      - t20*(s5*Scalar(0.019937600644122384));
+  const Scalar t23 = t19*Scalar(6.178840132402934) + c2;
+  const Scalar t24 = t18*s5 + t13;
+  const Scalar t25 = t24*Scalar(0.8169655688138608)
+      + (t20*(c5*Scalar(0.016288333251009042)) + (c2 - t14*Scalar(0.5313948814916942)));
   // Link 3, inward
-  const Scalar t29 = t16*c4 + t23*s4;
-  const Scalar t30 = c2 - t29*Scalar(0.21605612316586043);
-  const Scalar t31 = s2 - s5*Scalar(0.21605612316586043)*t14 - t13*Scalar(0.0227443344908569);
-  const Scalar t32 = t23*c4 - t16*s4;
-  const Scalar t33 = t32*Scalar(40.122338522096975)
-      + (s2*Scalar(529.1895911612095) - t12*Scalar(185.70331603745453));
+  const Scalar t26 = t15*c4 + t21*s4;
+  const Scalar t27 = c2 - t26*Scalar(0.21605612316586043);
+  const Scalar t28 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
+  const Scalar t29 = s2*Scalar(13.189400484963349) - t11*Scalar(4.628427027880747) - t15*s4
+      + t21*c4;
   // Link 2, inward
-  const Scalar t34 = t25*s4
-      + (t26*c4 + (s2*Scalar(799.301269327399) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
+  const Scalar t30 = t22*s4
+      + (s2*Scalar(799.301269327399) - t11*Scalar(81.49519703882626) - t29*(Scalar(40.122338522096975)*x.q[2]))
+      + t23*c4;
   // Link 1, inward
-  const Scalar t35 = t28*Scalar(0.0428011922640478) + t30;
-  const Scalar t36 = t34*Scalar(0.03496710038390923) + t31;
-  const Scalar t37 = t36*s2 + t35*c2;
-  const Scalar t38 = t37*Scalar(0.3155522232356724) + Scalar(1);
+  const Scalar t31 = t25 + t27*Scalar(23.363835143442518);
+  const Scalar t32 = t30*Scalar(0.03496710038390923) + t28;
+  const Scalar t33 = t32*(s2*Scalar(0.3155522232356724))
+      + (t31*(c2*Scalar(0.013506011376057746)) + Scalar(1));
   // Link 4, outward
-  const Scalar t39 = s4*x.q[2];
+  const Scalar t34 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t40 = c4*s5;
-  const Scalar t41 = c5 + Scalar(2.052466040894203)*x.q[2];
-  const Scalar t42 = c4*Scalar(980.4768971899714)*t41;
-  const Scalar t43 = t39*c5 + s4*Scalar(0.4890768769103561) + t40*Scalar(0.0004969202040190641);
+  const Scalar t35 = c4*s5;
+  const Scalar t36 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
+  const Scalar t37 = t34*c5 + s4*Scalar(0.4890768769103561) + t35*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t44 = t40*Scalar(2.8044197655505076) + s4;
+  const Scalar t38 = t35*Scalar(0.001393572842052454) + s4*Scalar(0.0004969202040190641);
   // Link 4, inward
-  const Scalar t45 = t44*s5 + t42*c5;
-  const Scalar t46 = t45*Scalar(0.016288333251009042) + c4;
-  const Scalar t47 = t1*qd[1];
-  const Scalar t48 = t0*qd[1];
+  const Scalar t39 = t36*c5 + c4*Scalar(0.030507738045467636) + t38*s5;
+  const Scalar t40 = t1*qd[1];
+  const Scalar t41 = t0*qd[1];
   // Link 3, outward
-  const Scalar t49 = t47*Scalar(2);
-  const Scalar t50 = t49*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t42 = t40*Scalar(2);
+  const Scalar t43 = t42*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
   // Link 4, outward
-  const Scalar t51 = t3*qd[3] + t47*s4;
-  const Scalar t52 = t47*c4 - t2*qd[3];
+  const Scalar t44 = t3*qd[3] + t40*s4;
+  const Scalar t45 = t40*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t53 = t51*c5 - t48*s5 + t6*qd[4];
-  const Scalar t54 = t5*qd[4] + t48*c5 + t51*s5;
-  const Scalar t55 = t5*t6;
-  const Scalar t56 = t55 + t52;
+  const Scalar t46 = t44*c5 - t41*s5 + t6*qd[4];
+  const Scalar t47 = t44*s5 + t41*c5 + t5*qd[4];
+  const Scalar t48 = t5*t6;
+  const Scalar t49 = t48 + t45;
   // Link 5, inward
-  const Scalar t57 = t5*t7;
-  const Scalar t58 = t56 - t57*Scalar(3.7392263540673434) - t54*Scalar(2.8044197655505076);
+  const Scalar t50 = t5*t7;
+  const Scalar t51 = t49 - t50*Scalar(3.7392263540673434) - t47*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t59 = t56*c5 + t9*s5;
-  const Scalar t60 = t2*t3 + t48;
-  const Scalar t61 = t59*Scalar(9.499338099020386) + t60;
-  const Scalar t62 = (t4*t4);
-  const Scalar t63 = t6*t7;
-  const Scalar t64 = t53 + t63;
-  const Scalar t65 = t64*Scalar(9.499338099020386) + ((t2*t2) + t62);
+  const Scalar t52 = t49*c5 + t9*s5;
+  const Scalar t53 = t2*t3 + t41;
+  const Scalar t54 = t52*Scalar(9.499338099020386) + t53;
+  const Scalar t55 = (t4*t4);
+  const Scalar t56 = t6*t7;
+  const Scalar t57 = t46 + t56;
+  const Scalar t58 = t57*Scalar(9.499338099020386) + ((t2*t2) + t55);
   // Link 3, outward
-  const Scalar t66 = t0*x.q[2];
-  const Scalar t67 = t66*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
-  const Scalar t68 = (qd[1]*qd[1]);
-  const Scalar t69 = c2*Scalar(9.81) - t68*x.q[2] - t66*t0;
+  const Scalar t59 = t0*x.q[2];
+  const Scalar t60 = t59*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
+  const Scalar t61 = (qd[1]*qd[1]);
+  const Scalar t62 = c2*Scalar(9.81) - t61*x.q[2] - t59*t0;
   // Link 4, outward
-  const Scalar t70 = t50*c4 + t67*s4;
+  const Scalar t63 = t43*c4 + t60*s4;
   // Link 5, outward
-  const Scalar t71 = t67*c4 - t50*s4;
-  const Scalar t72 = t70*c5 + t69*s5;
+  const Scalar t64 = t60*c4 - t43*s4;
+  const Scalar t65 = t63*c5 + t62*s5;
   // Link 5, inward
-  const Scalar t73 = (t6*t6) - t8 - t63*Scalar(984.2161235440387) + t11*t7
-      + t71*Scalar(2012.3955353637332) - t53*Scalar(980.4768971899714);
-  const Scalar t74 = t11*t5 - t57 + t54;
-  const Scalar t75 = t72*Scalar(2.052466040894203) + (t52*Scalar(1.0038136812451002) + t55)
-      - t74*Scalar(0.0010199118437833482);
+  const Scalar t66 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
+      - t56*Scalar(984.2161235440387) + t64*Scalar(2012.3955353637332)
+      - t46*Scalar(980.4768971899714);
+  const Scalar t67 = t45*Scalar(984.2161235440387) + t50 - t10*(t5*Scalar(2.8044197655505076))
+      + t48*Scalar(980.4768971899714) - t47 + t65*Scalar(2012.3955353637332);
   // Link 4, inward
-  const Scalar t76 = t73*c5 + t58*s5;
-  const Scalar t77 = t51 + t3*t4;
-  const Scalar t78 = t76*Scalar(0.019937600644122384)
-      + (t62 - (t3*t3) - t69*Scalar(4.2236983360171765) - t77*Scalar(1.2240417934037098));
-  const Scalar t79 = t60 - t75*Scalar(19.54835681696189);
-  const Scalar t80 = t52 + t2*t4;
-  const Scalar t81 = t58*c5
-      + (t80*Scalar(50.15648662291772) - t60*Scalar(61.393635836745375) - t70*Scalar(211.84586908968535))
-      - t73*s5;
+  const Scalar t68 = t44 + t3*t4;
+  const Scalar t69 = t66*c5 + t51*s5;
+  const Scalar t70 = t69*Scalar(0.019937600644122384)
+      + (t55 - (t3*t3) - t62*Scalar(4.2236983360171765) - t68*Scalar(1.2240417934037098));
+  const Scalar t71 = t53 - t67*Scalar(0.019937600644122384);
+  const Scalar t72 = t45 + t2*t4;
+  const Scalar t73 = t51*c5
+      + (t72*Scalar(50.15648662291772) - t53*Scalar(61.393635836745375) - t63*Scalar(211.84586908968535))
+      - t66*s5;
   // Link 3, inward
-  const Scalar t82 = t0*t1;
-  const Scalar t83 = t82*Scalar(125.2905745300503) - t67*Scalar(285.49995587326805) - t61*s4
-      + t65*c4;
-  const Scalar t84 = t9*c5 - t56*s5;
-  const Scalar t85 = (t0*t0) + t68;
-  const Scalar t86 = t84*Scalar(9.499338099020386)
-      - (t69*Scalar(285.49995587326805) + t85*Scalar(125.2905745300503) + t77);
-  const Scalar t87 = t61*c4 + t65*s4;
-  const Scalar t88 = t87*Scalar(0.007981446359799037) + (t50*Scalar(2.278702583527481) - t49);
-  const Scalar t89 = t78*c4 - (t79*s4 + t67*Scalar(529.1895911612095));
+  const Scalar t74 = t0*t1;
+  const Scalar t75 = t74*Scalar(125.2905745300503) - t60*Scalar(285.49995587326805) - t54*s4
+      + t58*c4;
+  const Scalar t76 = t9*c5 - t49*s5;
+  const Scalar t77 = (t0*t0) + t61;
+  const Scalar t78 = t76*Scalar(9.499338099020386)
+      - (t62*Scalar(285.49995587326805) + t77*Scalar(125.2905745300503) + t68);
+  const Scalar t79 = t54*c4 + t58*s4;
+  const Scalar t80 = t79*Scalar(0.007981446359799037) + (t43*Scalar(2.278702583527481) - t42);
+  const Scalar t81 = t70*c4 - (t71*s4 + t60*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t90 = t83*c2 - t86*s2;
-  const Scalar t91 = t48 - t81*Scalar(0.006685875);
-  const Scalar t92 = t88*x.q[2] - t50;
-  const Scalar t93 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
-      - t92*Scalar(529.1895911612095);
+  const Scalar t82 = t75*c2 - t78*s2;
+  const Scalar t83 = t41 - t73*Scalar(0.006685875);
+  const Scalar t84 = t70*s4 + t71*c4;
+  const Scalar t85 = t84*Scalar(0.0018896819149554385)
+      + (t43 - t40*Scalar(3.026485428806393) - t80*x.q[2]);
   // LDL^T factorisation of M
-  const Scalar t94 = Scalar(1)/t38;
-  const Scalar t95 = t25*c4 - t26*s4;
-  const Scalar t96 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t95*Scalar(0.005384933459122021);
-  const Scalar t97 = t94*t96;
-  const Scalar t98 = t94*t31;
-  const Scalar t99 = t94*t28;
-  const Scalar t100 = t94*t21;
-  const Scalar t101 = t94*t17;
-  const Scalar t102 = t97*(t38*Scalar(9.483834017739253));
-  const Scalar t103 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t104 = t43*s4 + t103*x.q[2] - t102*t97;
-  const Scalar t105 = t104*Scalar(0.050010186740792245)
-      + (t46*(c4*Scalar(0.0015256976766930088)) + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]));
-  const Scalar t106 = Scalar(1)/t105;
-  const Scalar t107 = t102*t98 + s4*s5;
-  const Scalar t108 = c4 - t107*Scalar(9.499338099020386);
-  const Scalar t109 = t106*(t108*Scalar(0.0052645969876521734));
-  const Scalar t110 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
-      + t44*c5 - t102*(t99*Scalar(13.264470945943842));
-  const Scalar t111 = t106*(t110*Scalar(0.007949249398195411));
-  const Scalar t112 = t43 - t100*Scalar(0.10566805395531825)*t102;
-  const Scalar t113 = t106*t112;
-  const Scalar t114 = t40 - t101*Scalar(0.21605612316586043)*t102;
-  const Scalar t115 = t106*t114;
-  const Scalar t116 = t98*t38;
-  const Scalar t117 = t109*t105;
-  const Scalar t118 = Scalar(1) - t116*(t98*Scalar(0.3155522232356724))
-      - t109*Scalar(0.6653173110510047)*t117;
-  const Scalar t119 = Scalar(1)/t118;
-  const Scalar t120 = t117*t111 + t116*t99;
-  const Scalar t121 = t119*t120;
-  const Scalar t122 = t117*t113 + (t100*Scalar(1.0021382846897542)*t116 + s5);
-  const Scalar t123 = t119*t122;
-  const Scalar t124 = t115*Scalar(0.4880333227282764)*t117 + t116*t101;
-  const Scalar t125 = t119*(t124*Scalar(1.3632620562293758));
-  const Scalar t126 = t99*t38;
-  const Scalar t127 = t111*t105;
-  const Scalar t128 = t121*t118;
-  const Scalar t129 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t126*(t99*Scalar(0.012916016478215204)) - t111*Scalar(0.006125915630559832)*t127
-      - t121*Scalar(0.004075677715049387)*t128;
-  const Scalar t130 = Scalar(1)/t129;
-  const Scalar t131 = c5 - t100*Scalar(13.292834161085242)*t126
-      - t113*Scalar(6.291183511256453)*t127 - t123*Scalar(4.185633297037561)*t128;
-  const Scalar t132 = t130*(t131*Scalar(0.07194222951337934));
-  const Scalar t133 = t128*t125 + t127*t115;
-  const Scalar t134 = c5 - t101*Scalar(0.013506011376057746)*t126
-      - t133*Scalar(0.0031262161939349287);
-  const Scalar t135 = t130*t134;
-  const Scalar t136 = t100*t38;
-  const Scalar t137 = t113*t105;
-  const Scalar t138 = t123*t118;
-  const Scalar t139 = t132*t129;
-  const Scalar t140 = Scalar(1) - t100*Scalar(0.21651811266615362)*t136
-      - t113*Scalar(0.10225424488829128)*t137 - t123*Scalar(0.06803151925262889)*t138
-      - t132*Scalar(0.0030578759606586198)*t139;
-  const Scalar t141 = Scalar(1)/t140;
-  const Scalar t142 = t138*t125 + t137*t115;
-  const Scalar t143 = t139*t135 + (t142*Scalar(0.230974610507077) + t136*t101);
-  const Scalar t144 = t141*t143;
-  const Scalar t145 = Scalar(1) - (t101*t101)*(t38*Scalar(0.0006169454657724711))
-      - (t115*t115)*(t105*Scalar(6.96928380679398e-05))
-      - (t125*t125)*(t118*Scalar(0.00010475127718809199))
-      - (t135*t135)*(t129*Scalar(0.043683873899916285))
-      - (t144*t144)*(t140*Scalar(0.00013357986786699652));
-  const Scalar t146 = Scalar(1)/t145;
+  const Scalar t86 = Scalar(1)/t33;
+  const Scalar t87 = t22*c4 - t23*s4;
+  const Scalar t88 = t27*x.q[2] - c2*Scalar(0.4388462132921175) - t87*Scalar(0.005384933459122021);
+  const Scalar t89 = t86*t88;
+  const Scalar t90 = t86*t28;
+  const Scalar t91 = t86*t25;
+  const Scalar t92 = t86*t19;
+  const Scalar t93 = t86*(t16*Scalar(2.049040410621249));
+  const Scalar t94 = t89*t33;
+  const Scalar t95 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t96 = t39*c4 + (t37*s4 + t95*x.q[2]);
+  const Scalar t97 = t96*Scalar(0.050010186740792245)
+      + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]) - t89*Scalar(0.47428831024581813)*t94;
+  const Scalar t98 = Scalar(1)/t97;
+  const Scalar t99 = c4 - s4*Scalar(9.499338099020386)*s5 - t90*Scalar(90.09014580949608)*t94;
+  const Scalar t100 = t98*(t99*Scalar(0.0052645969876521734));
+  const Scalar t101 = s4*Scalar(0.02492377156553973) - t34*Scalar(0.10527049248864238) - t36*s5
+      + t38*c5 - t91*Scalar(0.06251158809181051)*t94;
+  const Scalar t102 = t98*(t101*Scalar(0.050010186740792245));
+  const Scalar t103 = t37 - t92*Scalar(0.3155522232356724)*t94;
+  const Scalar t104 = t98*t103;
+  const Scalar t105 = t35 - t94*t93;
+  const Scalar t106 = t98*t105;
+  const Scalar t107 = t90*t33;
+  const Scalar t108 = t100*t97;
+  const Scalar t109 = Scalar(1) - t107*(t90*Scalar(0.3155522232356724))
+      - t100*Scalar(0.6653173110510047)*t108;
+  const Scalar t110 = Scalar(1)/t109;
+  const Scalar t111 = t102*Scalar(319.8755101902638)*t108 + t107*t91;
+  const Scalar t112 = t110*t111;
+  const Scalar t113 = t108*t104 + (t107*(t92*Scalar(0.3155522232356724)) + s5);
+  const Scalar t114 = t110*t113;
+  const Scalar t115 = t108*t106 + t107*t93;
+  const Scalar t116 = t110*(t115*Scalar(0.6653173110510047));
+  const Scalar t117 = t91*t33;
+  const Scalar t118 = t102*t97;
+  const Scalar t119 = t112*t109;
+  const Scalar t120 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
+      - t117*(t91*Scalar(0.012916016478215204)) - t102*Scalar(626.8057825013701)*t118
+      - t112*Scalar(0.004075677715049387)*t119;
+  const Scalar t121 = Scalar(1)/t120;
+  const Scalar t122 = t119*t114 + t117*t92;
+  const Scalar t123 = c5 - t104*Scalar(2012.3955353637332)*t118 - t122*Scalar(4.185633297037561);
+  const Scalar t124 = t121*t123;
+  const Scalar t125 = c5 - t117*(t93*Scalar(0.006591383608663361)) - t118*t106
+      - t116*Scalar(0.0031262161939349287)*t119;
+  const Scalar t126 = t121*t125;
+  const Scalar t127 = t92*(t33*Scalar(2.136038983265633));
+  const Scalar t128 = t104*t97;
+  const Scalar t129 = t114*t109;
+  const Scalar t130 = t124*t120;
+  const Scalar t131 = Scalar(1) - t127*(t92*Scalar(0.010050142960147394))
+      - t104*Scalar(0.10225424488829128)*t128 - t114*Scalar(0.06803151925262889)*t129
+      - t124*Scalar(1.582660086805128e-05)*t130;
+  const Scalar t132 = Scalar(1)/t131;
+  const Scalar t133 = t129*t116 + t128*t106;
+  const Scalar t134 = t130*t126 + (t133*Scalar(3.210556749066581) + t127*t93);
+  const Scalar t135 = t132*t134;
+  const Scalar t136 = Scalar(1) - (t93*t93)*(t33*Scalar(0.00014694192659274867))
+      - (t106*t106)*(t97*Scalar(6.96928380679398e-05))
+      - (t116*t116)*(t109*Scalar(0.00010475127718809199))
+      - (t126*t126)*(t120*Scalar(0.043683873899916285))
+      - (t135*t135)*(t131*Scalar(6.913672365842577e-07));
+  const Scalar t137 = Scalar(1)/t136;
   // Solve L D L^T qdd = tau - h
-  const Scalar t147 = t93*(s2*Scalar(0.00536544))
-      + (t90*Scalar(0.003489948) + (t91*(c2*Scalar(0.016)) + tau[0]));
-  const Scalar t148 = t97*(t147*Scalar(2.049040410621249))
-      + (t89*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t83*(Scalar(0.022662)*x.q[2])));
-  const Scalar t149 = tau[2] - t109*t148;
-  const Scalar t150 = t149*Scalar(0.6653173110510047)
-      + (t98*(t147*Scalar(1.3632620562293758)) + t86*Scalar(0.015077420903037868));
-  const Scalar t151 = t111*t148 - t121*t150;
-  const Scalar t152 = t151*Scalar(0.0031262161939349287)
-      + (tau[3] - t81*Scalar(0.000106974) - t99*(t147*Scalar(0.013506011376057746)));
-  const Scalar t153 = t113*t148 - t123*t150;
-  const Scalar t154 = t132*t152 + t100*t147;
-  const Scalar t155 = t154*Scalar(0.21651811266615362)
-      + (t75*Scalar(0.1048855356) + tau[4] - t153*Scalar(0.050010186740792245));
-  const Scalar t156 = t144*t155 + t101*t147;
-  const Scalar t157 = t115*(t148*Scalar(6.96928380679398e-05)) + (t54*Scalar(0.0003) + tau[5])
-      - t125*(t150*Scalar(0.00010475127718809199)) - t135*(t152*Scalar(0.043683873899916285))
-      - t156*Scalar(0.0006169454657724711);
-  const Scalar t158 = t146*t157;
-  const Scalar t159 = t141*t155 - t158*(t144*Scalar(0.21651811266615362));
-  const Scalar t160 = t130*t152 - t158*t135;
-  const Scalar t161 = t159*(t132*Scalar(0.013534891073402815)) + t160*Scalar(0.9583610022310886);
-  const Scalar t162 = t161*t121 - t159*t123;
-  const Scalar t163 = t119*t150 - t158*t125 - t162*Scalar(1.3603532337370183);
-  const Scalar t164 = t161*t111 - t159*t113;
-  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t115 + t106*t148) - t163*t109;
-  const Scalar t166 = t159*t100 + (t94*t147 - t158*t101);
-  const Scalar t167 = t165*t97 + t163*t98;
-  qdd[0] = t167*Scalar(0.47601147177363873)
-      + (t166*Scalar(2.0564848859082367) - t161*(t99*Scalar(2.0520969184855478)));
-  qdd[1] = t165*Scalar(0.23230946022646604);
-  qdd[2] = t163*Scalar(0.23230946022646604);
-  qdd[3] = t161*Scalar(151.9395224354188);
-  qdd[4] = t159*Scalar(9.497980841349303);
-  qdd[5] = t158*Scalar(3333.3333333333335);
+  const Scalar t138 = t85*(s2*Scalar(5.817912154291284))
+      + (t82*Scalar(0.007151044482966807) + (t83*(c2*Scalar(0.032784646569939985)) + Scalar(2.049040410621249)*tau[0]));
+  const Scalar t139 = t89*t138
+      + (t81*Scalar(0.00536544) + (t74*Scalar(4.2886030025) + tau[1] - t75*(Scalar(0.022662)*x.q[2])));
+  const Scalar t140 = t90*t138 + (t78*Scalar(0.022662) + tau[2]) - t100*t139;
+  const Scalar t141 = t102*t139 + tau[3];
+  const Scalar t142 = t141*Scalar(145.61291299972095)
+      - (t91*(t138*Scalar(0.9597905679560848)) + t73*Scalar(0.015576795755232149))
+      - t112*(t140*Scalar(0.30286404755917123));
+  const Scalar t143 = t124*t142 + t67;
+  const Scalar t144 = t114*t140 + t92*t138;
+  const Scalar t145 = t143*Scalar(0.000106974)
+      + (t144*Scalar(0.0332726429675425) + (tau[4] - t104*(t139*Scalar(0.050010186740792245))));
+  const Scalar t146 = t106*t139 - t116*t140;
+  const Scalar t147 = t47 - t126*t142;
+  const Scalar t148 = t147*Scalar(0.0003)
+      + (t146*Scalar(6.96928380679398e-05) + (tau[5] - t93*(t138*Scalar(0.00014694192659274867))))
+      - t135*(t145*Scalar(4.438443229584183e-05));
+  const Scalar t149 = t137*t148;
+  const Scalar t150 = t132*(t145*Scalar(2.04466832764063))
+      - t149*(t135*Scalar(0.031849380926850177));
+  const Scalar t151 = t150*(t124*Scalar(0.07235799843563157))
+      + (t121*t142 - t149*(t126*Scalar(145.61291299972095)));
+  const Scalar t152 = t150*t114 + t110*t140;
+  const Scalar t153 = t152*Scalar(0.1545595054095827)
+      - (t151*(t112*Scalar(0.002079925751912893)) + t149*(t116*Scalar(0.23230946022646604)));
+  const Scalar t154 = t149*t106 + t98*t139 - t150*t104;
+  const Scalar t155 = t151*t102 + t154*Scalar(0.23230946022646604) - t153*t100;
+  const Scalar t156 = t86*t138 - t149*t93;
+  const Scalar t157 = t155*t89 + t153*t90;
+  qdd[0] = t157*Scalar(2.049040410621249)
+      + (t150*(t92*Scalar(0.3166986724298685)) + t156*Scalar(1.0036331520102773) - t151*(t91*Scalar(0.013506011376057746)));
+  qdd[1] = t155;
+  qdd[2] = t153;
+  qdd[3] = t151;
+  qdd[4] = t150*Scalar(4.645242806841513);
+  qdd[5] = t149*Scalar(3333.3333333333335);
 }
 
 // qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 359 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt.
+// 361 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -2641,226 +2629,224 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = t6 + qd[5];
-  const Scalar t11 = t10*Scalar(2.8044197655505076);
   // Link 3, outward
-  const Scalar t12 = s2*(Scalar(6.4935064935064934)*x.q[2]);
+  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
   // Link 4, outward
-  const Scalar t13 = s2*s4;
-  const Scalar t14 = c4*s2;
-  const Scalar t15 = t12*c4 + c2*s4;
+  const Scalar t12 = s2*s4;
+  const Scalar t13 = c4*s2;
+  const Scalar t14 = t11*c4 + c2*s4;
   // Link 5, outward
-  const Scalar t16 = t13*c5 + c2*s5;
-  const Scalar t17 = c2*c5 - t13*s5;
-  const Scalar t18 = c2*c4 - t12*s4;
-  const Scalar t19 = t16*Scalar(30.053609853212713) - t18*Scalar(9.499338099020386);
-  const Scalar t20 = t15*c5 - s2*s5;
-  const Scalar t21 = t20*Scalar(0.314878922456657) + (t17*Scalar(0.0010160370025225005) + t14);
+  const Scalar t15 = t12*c5 + c2*s5;
+  const Scalar t16 = c2*c5 - t12*s5;
+  const Scalar t17 = c2*c4 - t11*s4;
+  const Scalar t18 = t15*Scalar(19.54835681696189) - t17*Scalar(6.178840132402934);
+  const Scalar t19 = t14*c5 + (t13*Scalar(3.1758238760412736) - s2*s5)
+      + t16*Scalar(0.003226754571552364);
   // Link 5, inward
-  const Scalar t22 = t17*Scalar(0.08596116618356492) + t14*Scalar(0.030652032637735575);
+  const Scalar t20 = t16*Scalar(2.8044197655505076) + t13;
   // Link 4, inward
-  const Scalar t23 = c2*Scalar(0.10527049248864238) - t14*c5;
-  const Scalar t24 = t19*c5 - s2 - t22*s5;
-  const Scalar t25 = t24*Scalar(0.6504495437466452) + t13*Scalar(1.2240417934037098);
-  const Scalar t26 = t21*Scalar(19.622908018727262) + c2;
-  const Scalar t27 = t19*s5 - t15 + t22*c5;
-  const Scalar t28 = t27*Scalar(0.5313948814916942) + (t14*Scalar(0.8169655688138608) + c2);
+  const Scalar t21 = c2*Scalar(0.10527049248864238) - t13*c5;
+  const Scalar t22 = t18*c5 + (t12*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452))
+      - t20*(s5*Scalar(0.019937600644122384));
+  const Scalar t23 = t19*Scalar(6.178840132402934) + c2;
+  const Scalar t24 = t18*s5 + t13;
+  const Scalar t25 = t24*Scalar(0.8169655688138608)
+      + (t20*(c5*Scalar(0.016288333251009042)) + (c2 - t14*Scalar(0.5313948814916942)));
   // Link 3, inward
-  const Scalar t29 = t16*c4 + t23*s4;
-  const Scalar t30 = c2 - t29*Scalar(0.21605612316586043);
-  const Scalar t31 = s2 - s5*Scalar(0.21605612316586043)*t14 - t13*Scalar(0.0227443344908569);
-  const Scalar t32 = t23*c4 - t16*s4;
-  const Scalar t33 = t32*Scalar(40.122338522096975)
-      + (s2*Scalar(529.1895911612095) - t12*Scalar(185.70331603745453));
+  const Scalar t26 = t15*c4 + t21*s4;
+  const Scalar t27 = c2 - t26*Scalar(0.21605612316586043);
+  const Scalar t28 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
+  const Scalar t29 = s2*Scalar(13.189400484963349) - t11*Scalar(4.628427027880747) - t15*s4
+      + t21*c4;
   // Link 2, inward
-  const Scalar t34 = t25*s4
-      + (t26*c4 + (s2*Scalar(799.301269327399) - t12*Scalar(81.49519703882626) - t33*x.q[2]));
+  const Scalar t30 = t22*s4
+      + (s2*Scalar(799.301269327399) - t11*Scalar(81.49519703882626) - t29*(Scalar(40.122338522096975)*x.q[2]))
+      + t23*c4;
   // Link 1, inward
-  const Scalar t35 = t28*Scalar(0.0428011922640478) + t30;
-  const Scalar t36 = t34*Scalar(0.03496710038390923) + t31;
-  const Scalar t37 = t36*s2 + t35*c2;
-  const Scalar t38 = t37*Scalar(0.3155522232356724) + Scalar(1);
+  const Scalar t31 = t25 + t27*Scalar(23.363835143442518);
+  const Scalar t32 = t30*Scalar(0.03496710038390923) + t28;
+  const Scalar t33 = t32*(s2*Scalar(0.3155522232356724))
+      + (t31*(c2*Scalar(0.013506011376057746)) + Scalar(1));
   // Link 4, outward
-  const Scalar t39 = s4*x.q[2];
+  const Scalar t34 = s4*x.q[2];
   // Link 5, outward
-  const Scalar t40 = c4*s5;
-  const Scalar t41 = c5 + Scalar(2.052466040894203)*x.q[2];
-  const Scalar t42 = c4*Scalar(980.4768971899714)*t41;
-  const Scalar t43 = t39*c5 + s4*Scalar(0.4890768769103561) + t40*Scalar(0.0004969202040190641);
+  const Scalar t35 = c4*s5;
+  const Scalar t36 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
+  const Scalar t37 = t34*c5 + s4*Scalar(0.4890768769103561) + t35*Scalar(0.0004969202040190641);
   // Link 5, inward
-  const Scalar t44 = t40*Scalar(2.8044197655505076) + s4;
+  const Scalar t38 = t35*Scalar(0.001393572842052454) + s4*Scalar(0.0004969202040190641);
   // Link 4, inward
-  const Scalar t45 = t44*s5 + t42*c5;
-  const Scalar t46 = t45*Scalar(0.016288333251009042) + c4;
-  const Scalar t47 = t1*qd[1];
-  const Scalar t48 = t0*qd[1];
+  const Scalar t39 = t36*c5 + c4*Scalar(0.030507738045467636) + t38*s5;
+  const Scalar t40 = t1*qd[1];
+  const Scalar t41 = t0*qd[1];
   // Link 3, outward
-  const Scalar t49 = t47*Scalar(2);
-  const Scalar t50 = t49*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t42 = t40*Scalar(2);
+  const Scalar t43 = t42*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
   // Link 4, outward
-  const Scalar t51 = t3*qd[3] + t47*s4;
-  const Scalar t52 = t47*c4 - t2*qd[3];
+  const Scalar t44 = t3*qd[3] + t40*s4;
+  const Scalar t45 = t40*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t53 = t51*c5 - t48*s5 + t6*qd[4];
-  const Scalar t54 = t5*qd[4] + t48*c5 + t51*s5;
-  const Scalar t55 = t5*t6;
-  const Scalar t56 = t55 + t52;
+  const Scalar t46 = t44*c5 - t41*s5 + t6*qd[4];
+  const Scalar t47 = t44*s5 + t41*c5 + t5*qd[4];
+  const Scalar t48 = t5*t6;
+  const Scalar t49 = t48 + t45;
   // Link 5, inward
-  const Scalar t57 = t5*t7;
-  const Scalar t58 = t56 - t57*Scalar(3.7392263540673434) - t54*Scalar(2.8044197655505076);
+  const Scalar t50 = t5*t7;
+  const Scalar t51 = t49 - t50*Scalar(3.7392263540673434) - t47*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t59 = t56*c5 + t9*s5;
-  const Scalar t60 = t2*t3 + t48;
-  const Scalar t61 = t59*Scalar(9.499338099020386) + t60;
-  const Scalar t62 = (t4*t4);
-  const Scalar t63 = t6*t7;
-  const Scalar t64 = t53 + t63;
-  const Scalar t65 = t64*Scalar(9.499338099020386) + ((t2*t2) + t62);
+  const Scalar t52 = t49*c5 + t9*s5;
+  const Scalar t53 = t2*t3 + t41;
+  const Scalar t54 = t52*Scalar(9.499338099020386) + t53;
+  const Scalar t55 = (t4*t4);
+  const Scalar t56 = t6*t7;
+  const Scalar t57 = t46 + t56;
+  const Scalar t58 = t57*Scalar(9.499338099020386) + ((t2*t2) + t55);
   // Link 3, outward
-  const Scalar t66 = t0*x.q[2];
-  const Scalar t67 = t66*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
-  const Scalar t68 = (qd[1]*qd[1]);
-  const Scalar t69 = c2*Scalar(9.81) - t68*x.q[2] - t66*t0;
+  const Scalar t59 = t0*x.q[2];
+  const Scalar t60 = t59*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
+  const Scalar t61 = (qd[1]*qd[1]);
+  const Scalar t62 = c2*Scalar(9.81) - t61*x.q[2] - t59*t0;
   // Link 4, outward
-  const Scalar t70 = t50*c4 + t67*s4;
+  const Scalar t63 = t43*c4 + t60*s4;
   // Link 5, outward
-  const Scalar t71 = t67*c4 - t50*s4;
-  const Scalar t72 = t70*c5 + t69*s5;
+  const Scalar t64 = t60*c4 - t43*s4;
+  const Scalar t65 = t63*c5 + t62*s5;
   // Link 5, inward
-  const Scalar t73 = (t6*t6) - t8 - t63*Scalar(984.2161235440387) + t11*t7
-      + t71*Scalar(2012.3955353637332) - t53*Scalar(980.4768971899714);
-  const Scalar t74 = t11*t5 - t57 + t54;
-  const Scalar t75 = t72*Scalar(2.052466040894203) + (t52*Scalar(1.0038136812451002) + t55)
-      - t74*Scalar(0.0010199118437833482);
+  const Scalar t66 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
+      - t56*Scalar(984.2161235440387) + t64*Scalar(2012.3955353637332)
+      - t46*Scalar(980.4768971899714);
+  const Scalar t67 = t45*Scalar(984.2161235440387) + t50 - t10*(t5*Scalar(2.8044197655505076))
+      + t48*Scalar(980.4768971899714) - t47 + t65*Scalar(2012.3955353637332);
   // Link 4, inward
-  const Scalar t76 = t73*c5 + t58*s5;
-  const Scalar t77 = t51 + t3*t4;
-  const Scalar t78 = t76*Scalar(0.019937600644122384)
-      + (t62 - (t3*t3) - t69*Scalar(4.2236983360171765) - t77*Scalar(1.2240417934037098));
-  const Scalar t79 = t60 - t75*Scalar(19.54835681696189);
-  const Scalar t80 = t52 + t2*t4;
-  const Scalar t81 = t58*c5
-      + (t80*Scalar(50.15648662291772) - t60*Scalar(61.393635836745375) - t70*Scalar(211.84586908968535))
-      - t73*s5;
+  const Scalar t68 = t44 + t3*t4;
+  const Scalar t69 = t66*c5 + t51*s5;
+  const Scalar t70 = t69*Scalar(0.019937600644122384)
+      + (t55 - (t3*t3) - t62*Scalar(4.2236983360171765) - t68*Scalar(1.2240417934037098));
+  const Scalar t71 = t53 - t67*Scalar(0.019937600644122384);
+  const Scalar t72 = t45 + t2*t4;
+  const Scalar t73 = t51*c5
+      + (t72*Scalar(50.15648662291772) - t53*Scalar(61.393635836745375) - t63*Scalar(211.84586908968535))
+      - t66*s5;
   // Link 3, inward
-  const Scalar t82 = t0*t1;
-  const Scalar t83 = t82*Scalar(125.2905745300503) - t67*Scalar(285.49995587326805) - t61*s4
-      + t65*c4;
-  const Scalar t84 = t9*c5 - t56*s5;
-  const Scalar t85 = (t0*t0) + t68;
-  const Scalar t86 = t84*Scalar(9.499338099020386)
-      - (t69*Scalar(285.49995587326805) + t85*Scalar(125.2905745300503) + t77);
-  const Scalar t87 = t61*c4 + t65*s4;
-  const Scalar t88 = t87*Scalar(0.007981446359799037) + (t50*Scalar(2.278702583527481) - t49);
-  const Scalar t89 = t78*c4 - (t79*s4 + t67*Scalar(529.1895911612095));
+  const Scalar t74 = t0*t1;
+  const Scalar t75 = t74*Scalar(125.2905745300503) - t60*Scalar(285.49995587326805) - t54*s4
+      + t58*c4;
+  const Scalar t76 = t9*c5 - t49*s5;
+  const Scalar t77 = (t0*t0) + t61;
+  const Scalar t78 = t76*Scalar(9.499338099020386)
+      - (t62*Scalar(285.49995587326805) + t77*Scalar(125.2905745300503) + t68);
+  const Scalar t79 = t54*c4 + t58*s4;
+  const Scalar t80 = t79*Scalar(0.007981446359799037) + (t43*Scalar(2.278702583527481) - t42);
+  const Scalar t81 = t70*c4 - (t71*s4 + t60*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t90 = t83*c2 - t86*s2;
-  const Scalar t91 = t48 - t81*Scalar(0.006685875);
-  const Scalar t92 = t88*x.q[2] - t50;
-  const Scalar t93 = t78*s4 + (t79*c4 - t47*Scalar(1601.584586725413))
-      - t92*Scalar(529.1895911612095);
+  const Scalar t82 = t75*c2 - t78*s2;
+  const Scalar t83 = t41 - t73*Scalar(0.006685875);
+  const Scalar t84 = t70*s4 + t71*c4;
+  const Scalar t85 = t84*Scalar(0.0018896819149554385)
+      + (t43 - t40*Scalar(3.026485428806393) - t80*x.q[2]);
   // LDL^T factorisation of M
-  const Scalar t94 = Scalar(1)/t38;
-  const Scalar t95 = t25*c4 - t26*s4;
-  const Scalar t96 = t30*x.q[2] - c2*Scalar(0.4388462132921175) - t95*Scalar(0.005384933459122021);
-  const Scalar t97 = t94*t96;
-  const Scalar t98 = t94*t31;
-  const Scalar t99 = t94*t28;
-  const Scalar t100 = t94*t21;
-  const Scalar t101 = t94*t17;
-  const Scalar t102 = t97*(t38*Scalar(9.483834017739253));
-  const Scalar t103 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t104 = t43*s4 + t103*x.q[2] - t102*t97;
-  const Scalar t105 = t104*Scalar(0.050010186740792245)
-      + (t46*(c4*Scalar(0.0015256976766930088)) + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]));
-  const Scalar t106 = Scalar(1)/t105;
-  const Scalar t107 = t102*t98 + s4*s5;
-  const Scalar t108 = c4 - t107*Scalar(9.499338099020386);
-  const Scalar t109 = t106*(t108*Scalar(0.0052645969876521734));
-  const Scalar t110 = s4*Scalar(50.15648662291772) - t39*Scalar(211.84586908968535) - t42*s5
-      + t44*c5 - t102*(t99*Scalar(13.264470945943842));
-  const Scalar t111 = t106*(t110*Scalar(0.007949249398195411));
-  const Scalar t112 = t43 - t100*Scalar(0.10566805395531825)*t102;
-  const Scalar t113 = t106*t112;
-  const Scalar t114 = t40 - t101*Scalar(0.21605612316586043)*t102;
-  const Scalar t115 = t106*t114;
-  const Scalar t116 = t98*t38;
-  const Scalar t117 = t109*t105;
-  const Scalar t118 = Scalar(1) - t116*(t98*Scalar(0.3155522232356724))
-      - t109*Scalar(0.6653173110510047)*t117;
-  const Scalar t119 = Scalar(1)/t118;
-  const Scalar t120 = t117*t111 + t116*t99;
-  const Scalar t121 = t119*t120;
-  const Scalar t122 = t117*t113 + (t100*Scalar(1.0021382846897542)*t116 + s5);
-  const Scalar t123 = t119*t122;
-  const Scalar t124 = t115*Scalar(0.4880333227282764)*t117 + t116*t101;
-  const Scalar t125 = t119*(t124*Scalar(1.3632620562293758));
-  const Scalar t126 = t99*t38;
-  const Scalar t127 = t111*t105;
-  const Scalar t128 = t121*t118;
-  const Scalar t129 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t126*(t99*Scalar(0.012916016478215204)) - t111*Scalar(0.006125915630559832)*t127
-      - t121*Scalar(0.004075677715049387)*t128;
-  const Scalar t130 = Scalar(1)/t129;
-  const Scalar t131 = c5 - t100*Scalar(13.292834161085242)*t126
-      - t113*Scalar(6.291183511256453)*t127 - t123*Scalar(4.185633297037561)*t128;
-  const Scalar t132 = t130*(t131*Scalar(0.07194222951337934));
-  const Scalar t133 = t128*t125 + t127*t115;
-  const Scalar t134 = c5 - t101*Scalar(0.013506011376057746)*t126
-      - t133*Scalar(0.0031262161939349287);
-  const Scalar t135 = t130*t134;
-  const Scalar t136 = t100*t38;
-  const Scalar t137 = t113*t105;
-  const Scalar t138 = t123*t118;
-  const Scalar t139 = t132*t129;
-  const Scalar t140 = Scalar(1) - t100*Scalar(0.21651811266615362)*t136
-      - t113*Scalar(0.10225424488829128)*t137 - t123*Scalar(0.06803151925262889)*t138
-      - t132*Scalar(0.0030578759606586198)*t139;
-  const Scalar t141 = Scalar(1)/t140;
-  const Scalar t142 = t138*t125 + t137*t115;
-  const Scalar t143 = t139*t135 + (t142*Scalar(0.230974610507077) + t136*t101);
-  const Scalar t144 = t141*t143;
-  const Scalar t145 = Scalar(1) - (t101*t101)*(t38*Scalar(0.0006169454657724711))
-      - (t115*t115)*(t105*Scalar(6.96928380679398e-05))
-      - (t125*t125)*(t118*Scalar(0.00010475127718809199))
-      - (t135*t135)*(t129*Scalar(0.043683873899916285))
-      - (t144*t144)*(t140*Scalar(0.00013357986786699652));
-  const Scalar t146 = Scalar(1)/t145;
+  const Scalar t86 = Scalar(1)/t33;
+  const Scalar t87 = t22*c4 - t23*s4;
+  const Scalar t88 = t27*x.q[2] - c2*Scalar(0.4388462132921175) - t87*Scalar(0.005384933459122021);
+  const Scalar t89 = t86*t88;
+  const Scalar t90 = t86*t28;
+  const Scalar t91 = t86*t25;
+  const Scalar t92 = t86*t19;
+  const Scalar t93 = t86*(t16*Scalar(2.049040410621249));
+  const Scalar t94 = t89*t33;
+  const Scalar t95 = c5 + Scalar(30.054720960264593)*x.q[2];
+  const Scalar t96 = t39*c4 + (t37*s4 + t95*x.q[2]);
+  const Scalar t97 = t96*Scalar(0.050010186740792245)
+      + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]) - t89*Scalar(0.47428831024581813)*t94;
+  const Scalar t98 = Scalar(1)/t97;
+  const Scalar t99 = c4 - s4*Scalar(9.499338099020386)*s5 - t90*Scalar(90.09014580949608)*t94;
+  const Scalar t100 = t98*(t99*Scalar(0.0052645969876521734));
+  const Scalar t101 = s4*Scalar(0.02492377156553973) - t34*Scalar(0.10527049248864238) - t36*s5
+      + t38*c5 - t91*Scalar(0.06251158809181051)*t94;
+  const Scalar t102 = t98*(t101*Scalar(0.050010186740792245));
+  const Scalar t103 = t37 - t92*Scalar(0.3155522232356724)*t94;
+  const Scalar t104 = t98*t103;
+  const Scalar t105 = t35 - t94*t93;
+  const Scalar t106 = t98*t105;
+  const Scalar t107 = t90*t33;
+  const Scalar t108 = t100*t97;
+  const Scalar t109 = Scalar(1) - t107*(t90*Scalar(0.3155522232356724))
+      - t100*Scalar(0.6653173110510047)*t108;
+  const Scalar t110 = Scalar(1)/t109;
+  const Scalar t111 = t102*Scalar(319.8755101902638)*t108 + t107*t91;
+  const Scalar t112 = t110*t111;
+  const Scalar t113 = t108*t104 + (t107*(t92*Scalar(0.3155522232356724)) + s5);
+  const Scalar t114 = t110*t113;
+  const Scalar t115 = t108*t106 + t107*t93;
+  const Scalar t116 = t110*(t115*Scalar(0.6653173110510047));
+  const Scalar t117 = t91*t33;
+  const Scalar t118 = t102*t97;
+  const Scalar t119 = t112*t109;
+  const Scalar t120 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
+      - t117*(t91*Scalar(0.012916016478215204)) - t102*Scalar(626.8057825013701)*t118
+      - t112*Scalar(0.004075677715049387)*t119;
+  const Scalar t121 = Scalar(1)/t120;
+  const Scalar t122 = t119*t114 + t117*t92;
+  const Scalar t123 = c5 - t104*Scalar(2012.3955353637332)*t118 - t122*Scalar(4.185633297037561);
+  const Scalar t124 = t121*t123;
+  const Scalar t125 = c5 - t117*(t93*Scalar(0.006591383608663361)) - t118*t106
+      - t116*Scalar(0.0031262161939349287)*t119;
+  const Scalar t126 = t121*t125;
+  const Scalar t127 = t92*(t33*Scalar(2.136038983265633));
+  const Scalar t128 = t104*t97;
+  const Scalar t129 = t114*t109;
+  const Scalar t130 = t124*t120;
+  const Scalar t131 = Scalar(1) - t127*(t92*Scalar(0.010050142960147394))
+      - t104*Scalar(0.10225424488829128)*t128 - t114*Scalar(0.06803151925262889)*t129
+      - t124*Scalar(1.582660086805128e-05)*t130;
+  const Scalar t132 = Scalar(1)/t131;
+  const Scalar t133 = t129*t116 + t128*t106;
+  const Scalar t134 = t130*t126 + (t133*Scalar(3.210556749066581) + t127*t93);
+  const Scalar t135 = t132*t134;
+  const Scalar t136 = Scalar(1) - (t93*t93)*(t33*Scalar(0.00014694192659274867))
+      - (t106*t106)*(t97*Scalar(6.96928380679398e-05))
+      - (t116*t116)*(t109*Scalar(0.00010475127718809199))
+      - (t126*t126)*(t120*Scalar(0.043683873899916285))
+      - (t135*t135)*(t131*Scalar(6.913672365842577e-07));
+  const Scalar t137 = Scalar(1)/t136;
   // Solve L D L^T qdd = tau - h
-  const Scalar t147 = t93*(s2*Scalar(0.00536544))
-      + (t90*Scalar(0.003489948) + (t91*(c2*Scalar(0.016)) + tau[0]));
-  const Scalar t148 = t97*(t147*Scalar(2.049040410621249))
-      + (t89*Scalar(0.00536544) + (t82*Scalar(4.2886030025) + tau[1] - t83*(Scalar(0.022662)*x.q[2])));
-  const Scalar t149 = tau[2] - t109*t148;
-  const Scalar t150 = t149*Scalar(0.6653173110510047)
-      + (t98*(t147*Scalar(1.3632620562293758)) + t86*Scalar(0.015077420903037868));
-  const Scalar t151 = t111*t148 - t121*t150;
-  const Scalar t152 = t151*Scalar(0.0031262161939349287)
-      + (tau[3] - t81*Scalar(0.000106974) - t99*(t147*Scalar(0.013506011376057746)));
-  const Scalar t153 = t113*t148 - t123*t150;
-  const Scalar t154 = t132*t152 + t100*t147;
-  const Scalar t155 = t154*Scalar(0.21651811266615362)
-      + (t75*Scalar(0.1048855356) + tau[4] - t153*Scalar(0.050010186740792245));
-  const Scalar t156 = t144*t155 + t101*t147;
-  const Scalar t157 = t115*(t148*Scalar(6.96928380679398e-05)) + (t54*Scalar(0.0003) + tau[5])
-      - t125*(t150*Scalar(0.00010475127718809199)) - t135*(t152*Scalar(0.043683873899916285))
-      - t156*Scalar(0.0006169454657724711);
-  const Scalar t158 = t146*t157;
-  const Scalar t159 = t141*t155 - t158*(t144*Scalar(0.21651811266615362));
-  const Scalar t160 = t130*t152 - t158*t135;
-  const Scalar t161 = t159*(t132*Scalar(0.013534891073402815)) + t160*Scalar(0.9583610022310886);
-  const Scalar t162 = t161*t121 - t159*t123;
-  const Scalar t163 = t119*t150 - t158*t125 - t162*Scalar(1.3603532337370183);
-  const Scalar t164 = t161*t111 - t159*t113;
-  const Scalar t165 = t164*Scalar(2.04466832764063) + (t158*t115 + t106*t148) - t163*t109;
-  const Scalar t166 = t159*t100 + (t94*t147 - t158*t101);
-  const Scalar t167 = t165*t97 + t163*t98;
-  qdd[0] = t167*Scalar(0.47601147177363873)
-      + (t166*Scalar(2.0564848859082367) - t161*(t99*Scalar(2.0520969184855478)));
-  qdd[1] = t165*Scalar(0.23230946022646604);
-  qdd[2] = t163*Scalar(0.23230946022646604);
-  qdd[3] = t161*Scalar(151.9395224354188);
-  qdd[4] = t159*Scalar(9.497980841349303);
-  qdd[5] = t158*Scalar(3333.3333333333335);
+  const Scalar t138 = t85*(s2*Scalar(5.817912154291284))
+      + (t82*Scalar(0.007151044482966807) + (t83*(c2*Scalar(0.032784646569939985)) + Scalar(2.049040410621249)*tau[0]));
+  const Scalar t139 = t89*t138
+      + (t81*Scalar(0.00536544) + (t74*Scalar(4.2886030025) + tau[1] - t75*(Scalar(0.022662)*x.q[2])));
+  const Scalar t140 = t90*t138 + (t78*Scalar(0.022662) + tau[2]) - t100*t139;
+  const Scalar t141 = t102*t139 + tau[3];
+  const Scalar t142 = t141*Scalar(145.61291299972095)
+      - (t91*(t138*Scalar(0.9597905679560848)) + t73*Scalar(0.015576795755232149))
+      - t112*(t140*Scalar(0.30286404755917123));
+  const Scalar t143 = t124*t142 + t67;
+  const Scalar t144 = t114*t140 + t92*t138;
+  const Scalar t145 = t143*Scalar(0.000106974)
+      + (t144*Scalar(0.0332726429675425) + (tau[4] - t104*(t139*Scalar(0.050010186740792245))));
+  const Scalar t146 = t106*t139 - t116*t140;
+  const Scalar t147 = t47 - t126*t142;
+  const Scalar t148 = t147*Scalar(0.0003)
+      + (t146*Scalar(6.96928380679398e-05) + (tau[5] - t93*(t138*Scalar(0.00014694192659274867))))
+      - t135*(t145*Scalar(4.438443229584183e-05));
+  const Scalar t149 = t137*t148;
+  const Scalar t150 = t132*(t145*Scalar(2.04466832764063))
+      - t149*(t135*Scalar(0.031849380926850177));
+  const Scalar t151 = t150*(t124*Scalar(0.07235799843563157))
+      + (t121*t142 - t149*(t126*Scalar(145.61291299972095)));
+  const Scalar t152 = t150*t114 + t110*t140;
+  const Scalar t153 = t152*Scalar(0.1545595054095827)
+      - (t151*(t112*Scalar(0.002079925751912893)) + t149*(t116*Scalar(0.23230946022646604)));
+  const Scalar t154 = t149*t106 + t98*t139 - t150*t104;
+  const Scalar t155 = t151*t102 + t154*Scalar(0.23230946022646604) - t153*t100;
+  const Scalar t156 = t86*t138 - t149*t93;
+  const Scalar t157 = t155*t89 + t153*t90;
+  qdd[0] = t157*Scalar(2.049040410621249)
+      + (t150*(t92*Scalar(0.3166986724298685)) + t156*Scalar(1.0036331520102773) - t151*(t91*Scalar(0.013506011376057746)));
+  qdd[1] = t155;
+  qdd[2] = t153;
+  qdd[3] = t151;
+  qdd[4] = t150*Scalar(4.645242806841513);
+  qdd[5] = t149*Scalar(3333.3333333333335);
 }
 
 }  // namespace stanford_arm

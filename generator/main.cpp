@@ -68,8 +68,8 @@ int run(int argc, char** argv) {
                        "comma-separated functions to generate (default: all), e.g. "
                        "inverse_dynamics,mass_matrix,gravity,forward_dynamics");
   generate->add_option("--optimize", level,
-                       "default: every optimizer variant for programs up to 400 statements, the "
-                       "usual winner above; max: every variant for every program (slower)")
+                       "default: the optimizer tries fewer variants as programs grow (4 up to 120 "
+                       "statements, 2 up to 1000, then 1); max: all 4 for every program")
       ->check(CLI::IsMember({"default", "max"}));
 
   CLI::App* exporter = app.add_subcommand("export", "write a DH model as URDF (to stdout or --out)");

@@ -396,8 +396,13 @@ class Optimizer {
   std::vector<ex> ordered_operands(const ex& e) const {
     std::vector<std::pair<std::string, ex>> keyed;
     // Printed in expanded form: GiNaC may store the same operand as (a - b) c or -(b - a) c.
-    for (size_t i = 0; i < e.nops(); ++i)
-      keyed.emplace_back(printer_.print(e.op(i).expand()), e.op(i));
+    // Operands recur (the same symbols and products in many statements): each is printed once.
+    for (size_t i = 0; i < e.nops(); ++i) {
+      const ex& op = e.op(i);
+      auto it = order_keys_.find(op);
+      if (it == order_keys_.end()) it = order_keys_.emplace(op, printer_.print(op.expand())).first;
+      keyed.emplace_back(it->second, op);
+    }
     std::stable_sort(keyed.begin(), keyed.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<ex> out;
@@ -1353,11 +1358,12 @@ class Optimizer {
 
   // ---- 4f. a named sum that is k * another atom (left by the passes above) is replaced by it,
   // unless that costs more multiplications where it is used than the one it costs itself ----
-  bool kept_alias(int a, const numeric& k) {
+  // `users`: every poly that has `a` (others are skipped as they contribute nothing).
+  bool kept_alias(int a, const numeric& k, const std::vector<Poly*>& users) {
     if (k == 1 || k == -1) return false;
     auto unit = [](const numeric& c) { return c == 1 || c == -1; };
     int delta = 0;
-    for (Poly* p : all_polys()) {
+    for (Poly* p : users) {
       if (p == &atoms_[a].poly) continue;
       for (const auto& [m, coef] : *p) {
         const int mult = static_cast<int>(std::count(m.begin(), m.end(), a));
@@ -1373,22 +1379,36 @@ class Optimizer {
   void eliminate_aliases() {
     for (bool changed = true; changed;) {
       changed = false;
+      // The polys each atom occurs in (a poly may be listed twice; contains() decides).
+      std::vector<std::vector<Poly*>> occ(atoms_.size());
+      for (Poly* p : all_polys())
+        for (const auto& [m, k] : *p)
+          for (int id : m)
+            if (occ[id].empty() || occ[id].back() != p) occ[id].push_back(p);
+      auto contains = [](const Poly& p, int a) {
+        for (const auto& [m, k] : p)
+          if (std::find(m.begin(), m.end(), a) != m.end()) return true;
+        return false;
+      };
       for (size_t a = 0; a < atoms_.size(); ++a) {
         const Atom& at = atoms_[a];
         if (at.kind != Atom::Kind::Sum || at.poly.size() != 1 || at.poly.begin()->first.size() != 1)
           continue;
         const int target = at.poly.begin()->first[0];
         const numeric k = at.poly.begin()->second;
-        if (target == static_cast<int>(a) || kept_alias(static_cast<int>(a), k)) continue;
-        for (Poly* p : all_polys()) {
+        if (target == static_cast<int>(a)) continue;
+        std::vector<Poly*>& users = occ[a];
+        std::sort(users.begin(), users.end());
+        users.erase(std::unique(users.begin(), users.end()), users.end());
+        if (kept_alias(static_cast<int>(a), k, users)) continue;
+        for (Poly* p : users) {
+          if (p == &atoms_[a].poly || !contains(*p, static_cast<int>(a))) continue;
           Poly r;
-          bool hit = false;
           for (const auto& [m, coef] : *p) {
             if (std::find(m.begin(), m.end(), static_cast<int>(a)) == m.end()) {
               add_into(r, m, coef);
               continue;
             }
-            hit = true;
             Mono mm;
             numeric c = coef;
             for (int id : m) {
@@ -1402,8 +1422,11 @@ class Optimizer {
             std::sort(mm.begin(), mm.end());
             add_into(r, mm, c);
           }
-          if (hit && p != &atoms_[a].poly) *p = std::move(r), changed = true;
+          *p = std::move(r);
+          changed = true;
+          occ[target].push_back(p);
         }
+        users.clear();
       }
     }
   }
@@ -1484,6 +1507,8 @@ class Optimizer {
   const std::vector<std::pair<ex, ex>>& unit_pairs_;
   std::vector<std::pair<int, int>> trig_;  // atom ids of unit_pairs_ (cos, sin)
   const CppPrinter printer_{{}};
+  // Lookups only (never iterated): its hash order cannot reach the output.
+  mutable std::unordered_map<ex, std::string, std::hash<ex>, GiNaC::ex_is_equal> order_keys_;
   std::vector<Atom> atoms_;
   size_t normalized_atoms_ = 0;
   std::map<std::string, int> input_of_;
@@ -1522,19 +1547,25 @@ std::vector<std::string> optimizer_passes() { return Optimizer::pass_names(); }
 
 Program optimize(const Program& p, const std::string& prefix, const OptimizeOptions& opt) {
   // Which products are better distributed, and which scales are better, depends on the
-  // program: every way, the cheapest kept (the first on a tie). At the default level a large
-  // program is optimized only the way that wins most often (ungrouped scores, sums of up to 3
-  // terms distributed).
+  // program: every way, the cheapest kept (the first on a tie). At the default level, ways are
+  // left out as programs grow (see OptimizeOptions): the grouped scores first (they win by
+  // more than 2% only on small programs such as G), then distributing 2-term sums only.
   struct Way {
     bool grouped;
     size_t distribute;
   };
   const Way ways[] = {{false, 2}, {false, 3}, {true, 2}, {true, 3}};
-  const bool all_ways = opt.level == OptimizeLevel::Max || p.body.size() <= opt.variant_budget;
+  const size_t size = p.body.size();
+  const bool max = opt.level == OptimizeLevel::Max;
+  auto tried = [&](const Way& w) {
+    if (max || size <= opt.all_ways_up_to) return true;
+    if (w.grouped) return false;
+    return size <= opt.two_ways_up_to || w.distribute == 3;
+  };
   Program best;
   int best_cost = -1;
   for (const Way& w : ways) {
-    if (!all_ways && (w.grouped || w.distribute != 3)) continue;
+    if (!tried(w)) continue;
     Program candidate = Optimizer(p, w.distribute, w.grouped, opt.unit_pairs).run(prefix, opt.skip, opt.stats);
     if (opt.stats) opt.stats->variants += 1;
     const OpCount ops = count_ops(candidate);

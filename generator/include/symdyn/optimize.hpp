@@ -53,16 +53,19 @@ struct OptimizeStats {
   void merge(const OptimizeStats& other);
 };
 
+// The optimizer runs a program four ways (scale scores plain or grouped, sums of up to 2 or 3
+// terms distributed into products) and keeps the cheapest result.
 enum class OptimizeLevel {
-  Default,  // every way for programs up to `variant_budget` statements, one way above
-  Max,      // every way for every program
+  Default,  // four ways up to all_ways_up_to statements, two up to two_ways_up_to, one above
+  Max,      // four ways for every program
 };
 
 struct OptimizeOptions {
   // (c, s) input symbols with c^2 + s^2 = 1 (the cosine and sine of one angle).
   std::vector<std::pair<GiNaC::ex, GiNaC::ex>> unit_pairs;
   OptimizeLevel level = OptimizeLevel::Default;
-  size_t variant_budget = 400;
+  size_t all_ways_up_to = 120;  // G of every arm measured, tau and V of 6-joint arms
+  size_t two_ways_up_to = 1000;  // M and q'' of 7-joint arms; above: C and B of 7-joint arms
   std::set<std::string> skip;       // passes left out (tests: a pass against the pipeline without it)
   OptimizeStats* stats = nullptr;   // per-pass time and savings, when given
 };
