@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <cctype>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -69,9 +70,20 @@ std::vector<std::string> wrap(const std::string& stmt, size_t indent) {
   return lines;
 }
 
-bool mentions(const std::vector<std::string>& lines, const std::regex& re) {
+bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Whether `line` has `needle` where it does not continue an identifier (regex \bneedle for a
+// needle that starts with a word character).
+bool has_token(const std::string& line, const std::string& needle) {
+  for (size_t at = line.find(needle); at != std::string::npos; at = line.find(needle, at + 1))
+    if (at == 0 || !word_char(needle[0]) || !word_char(line[at - 1])) return true;
+  return false;
+}
+
+bool mentions(const std::vector<std::string>& lines, std::initializer_list<std::string> needles) {
   for (const auto& l : lines)
-    if (std::regex_search(l, re)) return true;
+    for (const auto& n : needles)
+      if (has_token(l, n)) return true;
   return false;
 }
 
@@ -269,21 +281,23 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
                                ? "const State<Scalar>& x" + f.arguments.substr(std::string("const Scalar* q").size())
                                : f.arguments;
   for (const char* arg : {"q", "qd", "qdd", "tau"}) {
-    const std::regex use(std::string("\\b") + arg + "\\[|\\b" + arg + ",|\\(" + arg + "\\)|\\b" + arg + "\\)");
-    const std::regex declared(std::string("Scalar\\* ") + arg + "\\b");
-    if (std::regex_search(args, declared) && !mentions(all, use))
+    const std::string a(arg), decl = "Scalar* " + a;
+    bool declared = false;
+    for (size_t at = args.find(decl); at != std::string::npos && !declared; at = args.find(decl, at + 1))
+      declared = at + decl.size() == args.size() || !word_char(args[at + decl.size()]);
+    if (declared && !mentions(all, {a + "[", a + ",", a + ")"}))
       lines.push_back(std::string("(void)") + arg + ";");
   }
-  if (variant == Variant::FromState && !mentions(all, std::regex("\\bx\\.")))
+  if (variant == Variant::FromState && !mentions(all, {"x."}))
     lines.push_back("(void)x;");
-  if (!g.parameters.empty() && !mentions(all, std::regex("\\bp\\.|\\(p,")))
+  if (!g.parameters.empty() && !mentions(all, {"p.", "(p,"}))
     lines.push_back("(void)p;");
   if (variant != Variant::FromState) {
-    if (mentions(all, std::regex("\\bcos\\("))) lines.push_back("using std::cos;");
-    if (mentions(all, std::regex("\\bsin\\("))) lines.push_back("using std::sin;");
+    if (mentions(all, {"cos("})) lines.push_back("using std::cos;");
+    if (mentions(all, {"sin("})) lines.push_back("using std::sin;");
   }
-  if (mentions(all, std::regex("\\bsqrt\\("))) lines.push_back("using std::sqrt;");
-  if (mentions(all, std::regex("\\babs\\("))) lines.push_back("using std::abs;");
+  if (mentions(all, {"sqrt("})) lines.push_back("using std::sqrt;");
+  if (mentions(all, {"abs("})) lines.push_back("using std::abs;");
   for (const auto& l : all)
     for (auto& w : wrap(l, 2)) lines.push_back(w);
   return lines;
