@@ -22,7 +22,20 @@ add_library(symdyn_lib STATIC
   src/inspect.cpp
   src/load.cpp
   src/program.cpp
-  src/optimize.cpp
+  src/optimize/pipeline.cpp
+  src/optimize/optimizer.cpp
+  src/optimize/normalize.cpp
+  src/optimize/common_products.cpp
+  src/optimize/factor.cpp
+  src/optimize/rescale.cpp
+  src/optimize/group_coefficients.cpp
+  src/optimize/inline_cancelling.cpp
+  src/optimize/common_sums.cpp
+  src/optimize/fold_single_use.cpp
+  src/optimize/eliminate_aliases.cpp
+  src/optimize/inline_absorbed.cpp
+  src/optimize/trig_relations.cpp
+  src/optimize/emit.cpp
   src/regroup.cpp
   src/cpp_printer.cpp
   src/codegen.cpp

@@ -2,30 +2,33 @@
 // Operation-count optimisation of a straight-line program, after the customized Newton-Euler.
 //
 // Every value is brought to a sum of products of atoms (inputs and named temporaries) with
-// numeric coefficients. Then:
-//  1. temporaries used once are fused into their user, so numeric factors fold (17.4 * (a + b)
-//     costs nothing extra when a and b already carry coefficients) and linear combinations
-//     distribute into the monomials around them;
-//  2. a sum that is a factor of a product, or is used more than once, is named, with its
-//     leading coefficient pulled out so that proportional sums share one temporary;
-//  3. common products: the pair of atoms that occurs in the most monomials is named, repeatedly
-//     (common subexpression elimination across every output of the function);
-//  4. factoring: a x + a y + ... becomes a (x + y + ...) where that saves multiplications;
-//  5. cos^2 + sin^2 = 1 for the given (cos, sin) pairs where a sum gets shorter by it (while
-//     normalizing, 1.);
-//  6. scales: a named sum is kept as lambda times a sum whose coefficients, and those of its
-//     uses, are mostly +-1 or equal (one sum at a time, then with its neighbours); equal
-//     coefficients share one multiplication, k (a + b - c);
-//  7. cancellations behind a name are undone, pairs of terms recurring in several sums named,
-//     single-use sums folded back where their user then factors better;
-//  8. at the end, twice: a named sum used only as a term of other sums goes back into all of
-//     them where that costs no more there than its own operations (t8 = 40.3 s2 + t6 into two
-//     sums that have t6 already), products shared again, and cos^2 + sin^2 = 1 applied between
-//     named squares (3 qd0^2 - (s2 qd0)^2 + qd1^2 = 2 qd0^2 + (c2 qd0)^2 + qd1^2) where a named
-//     two-term sum then takes two of the terms;
-//  9. dead code goes; the order follows the original statements so "Link i" comments stay.
-// It is run four ways (products with 2- or 3-term sums distributed, two scores for the scales)
-// and the cheapest program is kept.
+// numeric coefficients; then passes rewrite the sums. Each pass is one file in
+// generator/src/optimize/, and pipeline.cpp lists the order they run in (several run more than
+// once); `generate --stats` prints the time and the savings of each.
+//   normalize           the normal form: temporaries used once fuse into their user, so numeric
+//                       factors fold and short linear combinations distribute; a sum that is a
+//                       factor of a product, or is used more than once, is named (leading
+//                       coefficient pulled out, so proportional sums share one temporary);
+//                       cos^2 + sin^2 = 1 where a sum gets shorter by it
+//   common_products     the pair of atoms in the most monomials is named, repeatedly (CSE
+//                       across every output of the function)
+//   factor              a x + a y + ... -> a (x + y + ...) where that saves multiplications
+//   rescale             a named sum is kept as lambda times a sum whose coefficients, and those
+//                       of its uses, are mostly +-1 or equal
+//   rescale_pairs       the same for a sum and its neighbours scaled together
+//   group_coefficients  equal coefficients share one multiplication: k (a + b - c)
+//   inline_cancelling   cancellations behind a name are undone (t5 + (t6 - t5) = t6)
+//   common_sums         a pair of terms recurring in several sums is named
+//   fold_single_use     a sum used once goes back into its user when the user then factors
+//   eliminate_aliases   a sum that is k times another atom is replaced by it
+//   inline_absorbed     a sum used only as a term of other sums goes back into all of them
+//                       where that costs no more (t8 = 40.3 s2 + t6 into sums that have t6)
+//   trig_relations      cos^2 + sin^2 = 1 between named squares, where a named two-term sum
+//                       then takes two terms
+//   emit                dead code goes; the order follows the original statements so the
+//                       "Link i" comments stay
+// A program is optimized up to four ways (products with 2- or 3-term sums distributed, two
+// scores for the scales) and the cheapest result kept (OptimizeLevel).
 // All decisions depend only on the program's order and names, never on GiNaC's hash order, so
 // the result is the same on every run.
 

@@ -1,0 +1,192 @@
+#pragma once
+// The optimizer's working state, shared by its passes (symdyn/optimize.hpp says what they do).
+// Internal to the generator library. Each pass is one file in this folder, a member function of
+// Optimizer; pipeline.cpp lists them in the order they run and times them.
+
+#include <ginac/ginac.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "symdyn/cpp_printer.hpp"
+#include "symdyn/optimize.hpp"
+
+namespace symdyn::opt {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+using Mono = std::vector<int>;          // sorted atom ids, repeated for powers
+using Poly = std::map<Mono, numeric>;   // monomial -> coefficient; {} is the constant term
+
+struct NumericLess {
+  bool operator()(const numeric& a, const numeric& b) const { return a < b; }
+};
+struct PolyLess {
+  bool operator()(const Poly& a, const Poly& b) const {
+    auto ia = a.begin(), ib = b.begin();
+    for (; ia != a.end() && ib != b.end(); ++ia, ++ib) {
+      if (ia->first != ib->first) return ia->first < ib->first;
+      if (ia->second != ib->second) return ia->second < ib->second;
+    }
+    return ia == a.end() && ib != b.end();
+  }
+};
+
+inline void add_into(Poly& p, const Mono& m, const numeric& k) {
+  if (k.is_zero()) return;
+  auto it = p.find(m);
+  if (it == p.end()) {
+    p.emplace(m, k);
+  } else {
+    it->second += k;
+    if (it->second.is_zero()) p.erase(it);
+  }
+}
+
+inline Poly constant(const numeric& k) {
+  Poly p;
+  add_into(p, {}, k);
+  return p;
+}
+
+inline Mono mono_mul(const Mono& a, const Mono& b) {
+  Mono m;
+  m.reserve(a.size() + b.size());
+  std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(m));
+  return m;
+}
+
+inline int degree(const Poly& p) {
+  int d = 0;
+  for (const auto& [m, k] : p) d = std::max(d, static_cast<int>(m.size()));
+  return d;
+}
+
+// Cost of evaluating p as written: additions between terms, multiplications inside monomials
+// and by non-unit coefficients.
+inline int cost(const Poly& p) {
+  if (p.empty()) return 0;
+  int c = static_cast<int>(p.size()) - 1;
+  for (const auto& [m, k] : p) {
+    if (m.empty()) continue;
+    c += static_cast<int>(m.size()) - 1;
+    if (k != 1 && k != -1) ++c;
+  }
+  return c;
+}
+
+struct Atom {
+  enum class Kind { Input, Sum, Recip };
+  Kind kind = Kind::Input;
+  ex symbol;          // inputs: the original symbol
+  Poly poly;          // Sum
+  // Sum: the value is scale * (its key in sums_, a normalized sum).
+  numeric scale = 1;
+  int base = -1;      // Recip: 1 / atom base
+  std::string section;
+};
+
+class Optimizer {
+ public:
+  Optimizer(const Program& p, size_t distribute, bool grouped_score,
+            const std::vector<std::pair<ex, ex>>& unit_pairs)
+      : p_(p), distribute_(distribute), grouped_score_(grouped_score), unit_pairs_(unit_pairs) {}
+
+  // The passes, in the order they run. A pass may run several times: what one exposes the next
+  // takes (scales make coefficients equal, grouping them changes the best scales).
+  using PassFn = void (Optimizer::*)();
+  struct Pass {
+    const char* name;
+    PassFn run;
+  };
+  static const std::vector<Pass>& pipeline();
+
+  Program run(const std::string& prefix, const std::set<std::string>& skip, OptimizeStats* stats);
+
+  static std::vector<std::string> pass_names();
+
+ private:
+  // ---- atoms and walks over the sums (optimizer.cpp) ----
+  int new_atom(Atom a);
+  // Names the sum p (its leading coefficient pulled out): (k, atom) with p = k * atom.
+  std::pair<numeric, int> atomize(const Poly& p);
+  std::vector<Poly*> all_polys();  // every named sum, then every output
+  // Polys by index, stable while new atoms are named: an atom's index, or -1 - the output's.
+  Poly& poly_at(int index) { return index >= 0 ? atoms_[index].poly : outputs_[-1 - index]; }
+  // f(poly, section, self) on every named sum (a copy: f may name atoms) and output (self -1).
+  void for_each_sum(const std::function<void(Poly&, const std::string&, int)>& f);
+  Poly inlined(const Poly& p, int id) const;  // p with its term k * id replaced by id's terms
+  static void tally(const Poly& p, std::vector<int>& uses, int delta);
+  std::vector<char> live_atoms() const;       // what the outputs reach
+  long live_cost() const;                     // operations if emitted now
+  int new_atoms_cost(size_t before) const;    // of the sums named since atom `before`
+
+  // ---- the passes, one file each (pipeline() lists their order) ----
+  void normalize();           // normalize.cpp
+  void common_pairs();        // common_products.cpp
+  void factor_all();          // factor.cpp
+  void rescale();             // rescale.cpp
+  void rescale_pairs();       // rescale.cpp
+  void group_coefficients();  // group_coefficients.cpp
+  void inline_cancelling();   // inline_cancelling.cpp
+  void common_sums();         // common_sums.cpp
+  void fold_single_use();     // fold_single_use.cpp
+  void eliminate_aliases();   // eliminate_aliases.cpp
+  void inline_absorbed();     // inline_absorbed.cpp
+  void trig_relations();      // trig_relations.cpp
+  Program emit(const std::string& prefix);  // emit.cpp: the final straight-line program
+
+  // ---- parts of the passes ----
+  // normalize.cpp
+  void collect_symbols(const ex& e, std::set<std::string>& out);
+  void count_uses(const ex& e);
+  void index_inputs();
+  void normalize_all();
+  Poly norm(const ex& e);
+  Poly norm_terms(const ex& e);
+  Poly multiply(std::vector<Poly> factors);
+  std::vector<ex> ordered_operands(const ex& e) const;
+  Mono expand_monomials(const Mono& m, numeric& k) const;  // also trig_relations
+  void reduce_trig(Poly& p) const;
+  void reduce_trig_terms(Poly& p) const;
+  // common_products.cpp
+  static void replace_pairs(Poly& p, const std::map<int, std::pair<int, int>>& by_first);
+  // factor.cpp (factor_poly also serves fold_single_use)
+  void factor(int atom);
+  void factor_poly(Poly& p, const std::string& section);
+  // rescale.cpp
+  void rebuild_keys();
+  // eliminate_aliases.cpp
+  bool kept_alias(int a, const numeric& k, const std::vector<Poly*>& users);
+
+  const Program& p_;
+  // A product with a sum of at most this many terms (all of degree 1) is distributed instead
+  // of naming the sum: that can expose shared products, or only multiply the work.
+  size_t distribute_;
+  bool grouped_score_;  // see rescale()
+  const std::vector<std::pair<ex, ex>>& unit_pairs_;
+  std::vector<std::pair<int, int>> trig_;  // atom ids of unit_pairs_ (cos, sin)
+  const CppPrinter printer_{{}};
+  // Lookups only (never iterated): its hash order cannot reach the output.
+  mutable std::unordered_map<ex, std::string, std::hash<ex>, GiNaC::ex_is_equal> order_keys_;
+  std::vector<Atom> atoms_;
+  size_t normalized_atoms_ = 0;
+  std::map<std::string, int> input_of_;
+  std::map<std::string, int> uses_;
+  std::map<std::string, Poly> value_;
+  std::map<Poly, int, PolyLess> sums_;
+  std::map<int, int> recips_;
+  std::vector<Poly> outputs_;
+  std::string section_;
+};
+
+}  // namespace symdyn::opt

@@ -1,0 +1,372 @@
+// Passes "rescale" and "rescale_pairs": a named sum kept as lambda times a sum whose
+// coefficients, and those of its uses, are mostly +-1 or equal.
+
+#include <cmath>
+#include <unordered_map>
+
+#include "optimizer.hpp"
+
+namespace symdyn::opt {
+
+namespace {
+
+// The terms of one sum under a scaling by lambda, for the scores of rescale() and
+// rescale_pairs(): the magnitudes of the terms that do not move (power 0 of lambda) once, sorted,
+// with values within 1e-12 (relative) of each other merged and those within 1e-12 of 1 left
+// out; and the terms that move, as (|coefficient|, power of lambda). In doubles: only the choice
+// of lambda depends on it, the rescaling itself stays exact.
+struct ScaledSum {
+  std::vector<double> fixed;
+  std::vector<std::pair<double, int>> moving;
+  // Terms that all move with power -1 (a rescaled sum's own terms): sorted, and how many
+  // distinct values they have.
+  std::vector<double> divided;
+  int divided_distinct = 0;
+};
+
+double scaled(double k, int power, double lambda) {
+  for (int r = 0; r < power; ++r) k *= lambda;
+  for (int r = 0; r > power; --r) k /= lambda;
+  return k;
+}
+
+bool is_unit(double x) { return std::fabs(x - 1) <= 1e-12; }
+bool near(double x, double y) { return std::fabs(x - y) <= 1e-12 * std::max(x, y); }
+
+// Sorted values, near-equal ones merged (a run of values each within 1e-12 of the previous
+// counts once).
+void merge_sorted(std::vector<double>& v) {
+  std::sort(v.begin(), v.end());
+  size_t out = 0;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (i == 0 || v[i] - v[i - 1] > 1e-12 * v[i]) v[out++] = v[i];
+  v.resize(out);
+}
+
+// ScaledSum::fixed from the magnitudes of the terms that do not move.
+void merge_fixed(std::vector<double>& v) {
+  v.erase(std::remove_if(v.begin(), v.end(), is_unit), v.end());
+  merge_sorted(v);
+}
+
+// ScaledSum::divided from the magnitudes of a rescaled sum's own terms.
+void set_divided(ScaledSum& sum, std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  sum.divided = v;
+  merge_sorted(v);
+  sum.divided_distinct = static_cast<int>(v.size());
+}
+
+// How many values of a sorted vector are within 1e-12 of x.
+int count_near(const std::vector<double>& sorted, double x) {
+  auto it = std::lower_bound(sorted.begin(), sorted.end(), x * (1 - 1e-12));
+  int c = 0;
+  for (; it != sorted.end() && near(*it, x); ++it) ++c;
+  return c;
+}
+
+// How many distinct magnitudes other than 1 the sum has once scaled by lambda. Equal magnitudes
+// count once, since group_coefficients() makes them share one multiplication.
+int distinct_magnitudes(const ScaledSum& sum, double lambda, std::vector<double>& seen) {
+  int count = static_cast<int>(sum.fixed.size());
+  if (!sum.divided.empty())  // k / lambda is 1 for the k near lambda
+    count += sum.divided_distinct - (count_near(sum.divided, lambda) > 0 ? 1 : 0);
+  seen.clear();
+  for (const auto& [k, power] : sum.moving) {
+    const double x = scaled(k, power, lambda);
+    if (is_unit(x) || count_near(sum.fixed, x) > 0) continue;
+    if (std::any_of(seen.begin(), seen.end(), [&](double y) { return near(x, y); })) continue;
+    seen.push_back(x);
+    ++count;
+  }
+  return count;
+}
+
+// How many of the moving terms have a coefficient other than +-1 once scaled by lambda.
+int non_unit_terms(const ScaledSum& sum, double lambda) {
+  int count = static_cast<int>(sum.divided.size()) - count_near(sum.divided, lambda);
+  for (const auto& [k, power] : sum.moving) count += is_unit(scaled(k, power, lambda)) ? 0 : 1;
+  return count;
+}
+
+// A candidate scale: its value in doubles, and how to make it exactly from the coefficients
+// it came from (|a|, 1/|a| or |a/b|), which stay in place until one is chosen.
+struct Candidate {
+  double value;
+  const numeric* a;
+  const numeric* b;  // |a/b|; nullptr: |a|, or 1/|a| when `inverse`
+  bool inverse;
+  numeric exact() const {
+    const numeric x = b ? *a / *b : (inverse ? 1 / *a : *a);
+    return x.is_negative() ? -x : x;
+  }
+};
+
+void sort_candidates(std::vector<Candidate>& c) {
+  std::stable_sort(c.begin(), c.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.value < y.value; });
+  c.erase(std::unique(c.begin(), c.end(),
+                      [](const Candidate& x, const Candidate& y) { return x.value == y.value; }),
+          c.end());
+}
+
+// |coefficient| of every term of a sum, in doubles and in the sum's order, made once per sum
+// and dropped when a rescaling changes the sum.
+class Magnitudes {
+ public:
+  template <class PolyT>
+  const std::vector<double>& of(const PolyT& p) {
+    auto it = cache_.find(&p);
+    if (it == cache_.end()) {
+      std::vector<double> v;
+      v.reserve(p.size());
+      for (const auto& [m, k] : p) v.push_back(std::fabs(k.to_double()));
+      it = cache_.emplace(&p, std::move(v)).first;
+    }
+    return it->second;
+  }
+  void drop(const void* p) { cache_.erase(p); }
+
+ private:
+  std::unordered_map<const void*, std::vector<double>> cache_;
+};
+
+}  // namespace
+
+// ---- 4b. scaling: a named sum is stored as lambda * sum so that most coefficients, in it and
+// where it is used, are +-1 (each other coefficient costs a multiplication) ----
+void Optimizer::rescale() {
+  const size_t n = atoms_.size();
+  // Occurrences of each atom: (poly, term) pairs, once per term.
+  std::vector<std::vector<std::pair<Poly*, Poly::iterator>>> occ(n);
+  for (Poly* p : all_polys())
+    for (auto it = p->begin(); it != p->end(); ++it) {
+      int prev = -1;
+      for (int id : it->first)
+        if (id != prev) occ[id].emplace_back(p, it), prev = id;
+    }
+  std::vector<char> reciprocated(n, 0);  // 1/a is in use: a keeps its scale
+  for (const auto& at : atoms_)
+    if (at.kind == Atom::Kind::Recip) reciprocated[at.base] = 1;
+  Magnitudes mags;
+  const numeric one(1);
+  std::vector<Candidate> candidates;
+  std::vector<ScaledSum> sums;
+  std::vector<double> seen;
+  std::vector<Poly*> users;
+  for (size_t a = 0; a < n; ++a) {
+    if (atoms_[a].kind != Atom::Kind::Sum || occ[a].empty() || reciprocated[a]) continue;
+    const int id = static_cast<int>(a);
+    Poly& own = atoms_[a].poly;
+    users.clear();
+    for (const auto& [p, it] : occ[a])
+      if (std::find(users.begin(), users.end(), p) == users.end()) users.push_back(p);
+    // Candidates: lambda = |k| of an own term makes it a unit; a use k a becomes (k lambda) a',
+    // so lambda = 1/|k| makes it one; with grouped_score_, lambda = |k2/k| makes the use's
+    // coefficient equal to another of its sum (terms for group_coefficients).
+    candidates.clear();
+    candidates.push_back({1.0, &one, nullptr, false});
+    {
+      const auto& m_own = mags.of(own);
+      size_t i = 0;
+      for (const auto& [m, k] : own) candidates.push_back({m_own[i++], &k, nullptr, false});
+    }
+    for (const auto& [p, it] : occ[a]) {
+      const double k = std::fabs(it->second.to_double());
+      candidates.push_back({k, &it->second, nullptr, false});
+      candidates.push_back({1 / k, &it->second, nullptr, true});
+      if (!grouped_score_) continue;
+      const auto& m_p = mags.of(*p);
+      size_t i = 0;
+      for (auto it2 = p->begin(); it2 != p->end(); ++it2, ++i)
+        if (!it2->first.empty() &&
+            std::find(it2->first.begin(), it2->first.end(), id) == it2->first.end())
+          candidates.push_back({m_p[i] / k, &it2->second, &it->second, false});
+    }
+    sort_candidates(candidates);
+    // The cost: the multiplications by coefficients in the atom's own sum and the sums that
+    // use it (own terms become k / lambda, uses k lambda^mult); with grouped_score_, equal
+    // magnitudes in one sum count once, as group_coefficients() will make them.
+    sums.clear();
+    sums.emplace_back();
+    {
+      const auto& m_own = mags.of(own);
+      std::vector<double> divided;
+      size_t i = 0;
+      for (const auto& [m, k] : own) {
+        if (!m.empty()) divided.push_back(m_own[i]);
+        ++i;
+      }
+      set_divided(sums.back(), std::move(divided));
+    }
+    for (const Poly* p : users) {
+      sums.emplace_back();
+      const auto& m_p = mags.of(*p);
+      size_t i = 0;
+      for (const auto& [m, k] : *p) {
+        const int mult = static_cast<int>(std::count(m.begin(), m.end(), id));
+        if (mult > 0) sums.back().moving.emplace_back(m_p[i], mult);
+        else if (!m.empty() && grouped_score_) sums.back().fixed.push_back(m_p[i]);
+        ++i;
+      }
+      merge_fixed(sums.back().fixed);
+    }
+    auto score = [&](double lambda) {
+      int c = 0;
+      for (const ScaledSum& t : sums)
+        c += grouped_score_ ? distinct_magnitudes(t, lambda, seen) : non_unit_terms(t, lambda);
+      return c;
+    };
+    const Candidate* best = nullptr;
+    int best_score = score(1.0);
+    if (best_score == 0) continue;
+    for (const Candidate& l : candidates) {
+      if (l.value == 0) continue;
+      const int sc = score(l.value);
+      if (sc < best_score) best_score = sc, best = &l;
+    }
+    if (!best) continue;
+    const numeric lambda = best->exact();
+    if (lambda == 1) continue;
+    // own = lambda * own', uses: k a -> (k lambda^mult) a'
+    for (auto& [m, k] : own) k = k / lambda;
+    for (const auto& [p, it] : occ[a]) {
+      const int mult = static_cast<int>(std::count(it->first.begin(), it->first.end(), id));
+      it->second = it->second * ex_to<numeric>(GiNaC::pow(lambda, mult));
+    }
+    mags.drop(&own);
+    for (const Poly* p : users) mags.drop(p);
+  }
+  rebuild_keys();
+}
+
+// Rescaling an atom changes what every key that mentions it means: the keys are rebuilt
+// from the sums as they now are.
+void Optimizer::rebuild_keys() {
+  const size_t n = atoms_.size();
+  sums_.clear();
+  for (size_t a = 0; a < n; ++a) {
+    if (atoms_[a].kind != Atom::Kind::Sum || atoms_[a].poly.empty()) continue;
+    const numeric lead = atoms_[a].poly.begin()->second;
+    Poly q;
+    for (const auto& [m, k] : atoms_[a].poly) q.emplace(m, k / lead);
+    if (sums_.emplace(q, static_cast<int>(a)).second) atoms_[a].scale = lead;
+  }
+}
+
+// ---- 4b'. scaling two atoms together: a sum and one of its users (or of the atoms it uses) get
+// the same lambda, so the coefficient between them stays and those around both change. This
+// finds what one atom at a time cannot: a unit coefficient that only pays off when its
+// neighbour moves too. Scored like rescale() with grouped_score_ (equal magnitudes in a sum
+// count once). ----
+void Optimizer::rescale_pairs() {
+  const size_t n = atoms_.size();
+  std::vector<std::vector<Poly*>> users(n);  // the polys whose monomials mention the atom
+  std::unordered_map<const Poly*, int> owner;
+  for (size_t a = 0; a < n; ++a)
+    if (atoms_[a].kind == Atom::Kind::Sum) owner[&atoms_[a].poly] = static_cast<int>(a);
+  for (Poly* p : all_polys())
+    for (const auto& [m, k] : *p) {
+      int prev = -1;
+      for (int id : m) {
+        if (id != prev && (users[id].empty() || users[id].back() != p)) users[id].push_back(p);
+        prev = id;
+      }
+    }
+  std::vector<bool> fixed(n, true);
+  for (size_t a = 0; a < n; ++a)
+    fixed[a] = atoms_[a].kind != Atom::Kind::Sum || users[a].empty();
+  for (const auto& at : atoms_)
+    if (at.kind == Atom::Kind::Recip) fixed[at.base] = true;
+  auto owner_of = [&](const Poly* p) {
+    auto it = owner.find(p);
+    return it == owner.end() ? -1 : it->second;
+  };
+  // The power of lambda that scaling the set S (in_set) brings to a term m of a poly that S
+  // owns (owned) or not.
+  std::vector<char> in_set(n, 0);
+  auto power = [&](bool owned, const Mono& m) {
+    int t = 0;
+    for (int id : m) t += in_set[id];
+    return t - (owned ? 1 : 0);
+  };
+  Magnitudes mags;
+  std::vector<double> seen;
+  std::vector<Poly*> polys;
+  std::vector<char> owned;
+  std::vector<ScaledSum> sums;
+  std::vector<Candidate> candidates;
+  for (size_t a = 0; a < n; ++a) {
+    if (fixed[a]) continue;
+    std::set<int> partners;
+    for (const auto& [m, k] : atoms_[a].poly)
+      for (int id : m) partners.insert(id);
+    for (const Poly* p : users[a]) partners.insert(owner_of(p));
+    std::vector<std::vector<int>> moves;
+    std::vector<int> star{static_cast<int>(a)};
+    for (int b : partners) {
+      if (b < 0 || fixed[b] || b == static_cast<int>(a)) continue;
+      moves.push_back({std::min(static_cast<int>(a), b), std::max(static_cast<int>(a), b)});
+      star.push_back(b);
+    }
+    std::sort(star.begin(), star.end());
+    if (star.size() > 2) moves.push_back(star);
+    for (const auto& S : moves) {
+      for (int id : S) in_set[id] = 1;
+      polys.clear();
+      for (int s : S) polys.push_back(&atoms_[s].poly);
+      for (int s : S)
+        for (Poly* p : users[s])
+          if (std::find(polys.begin(), polys.end(), p) == polys.end()) polys.push_back(p);
+      owned.clear();
+      for (const Poly* p : polys) {
+        const int o = owner_of(p);
+        owned.push_back(o >= 0 && in_set[o]);
+      }
+      // Candidates: the scales that make a term moving with lambda^(+-1) a unit.
+      candidates.clear();
+      sums.assign(polys.size(), ScaledSum{});
+      for (size_t i = 0; i < polys.size(); ++i) {
+        const auto& m_p = mags.of(*polys[i]);
+        size_t j = 0;
+        for (const auto& [m, k] : *polys[i]) {
+          const double mag = m_p[j++];
+          if (m.empty() || mag == 0) continue;
+          const int t = power(owned[i], m);
+          if (t == 0) {
+            sums[i].fixed.push_back(mag);
+            continue;
+          }
+          sums[i].moving.emplace_back(mag, t);
+          if (t == 1) candidates.push_back({1 / mag, &k, nullptr, true});
+          if (t == -1) candidates.push_back({mag, &k, nullptr, false});
+        }
+        merge_fixed(sums[i].fixed);
+      }
+      sort_candidates(candidates);
+      auto score = [&](double l) {
+        int c = 0;
+        for (const ScaledSum& t : sums) c += distinct_magnitudes(t, l, seen);
+        return c;
+      };
+      int best_score = score(1.0);
+      const Candidate* best = nullptr;
+      for (const Candidate& l : candidates) {
+        const int sc = score(l.value);
+        if (sc < best_score) best_score = sc, best = &l;
+      }
+      const numeric lambda = best ? best->exact() : numeric(1);
+      if (lambda != 1) {
+        for (size_t i = 0; i < polys.size(); ++i) {
+          for (auto& [m, k] : *polys[i])
+            k = k * ex_to<numeric>(GiNaC::pow(lambda, power(owned[i], m)));
+          mags.drop(polys[i]);
+        }
+      }
+      for (int id : S) in_set[id] = 0;
+    }
+  }
+  rebuild_keys();
+}
+
+}  // namespace symdyn::opt
