@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -71,6 +72,11 @@ int run(int argc, char** argv) {
                        "default: the optimizer tries fewer variants as programs grow (4 up to 120 "
                        "statements, 2 up to 1000, then 1); max: all 4 for every program")
       ->check(CLI::IsMember({"default", "max"}));
+  std::vector<std::string> skip_passes;
+  generate->add_option("--skip-pass", skip_passes,
+                       "leave an optimizer pass out (repeatable; to measure what it saves, see "
+                       "--stats for the names)")
+      ->delimiter(',');
 
   CLI::App* exporter = app.add_subcommand("export", "write a DH model as URDF (to stdout or --out)");
   add_model_options(exporter);
@@ -140,6 +146,15 @@ int run(int argc, char** argv) {
     symdyn::OptimizeStats optimizer_stats;
     if (stats) options.stats = &optimizer_stats;
     options.progress = [&](const std::string& what) { say("  " + what); };
+    for (const auto& pass : skip_passes) {
+      const auto names = symdyn::optimizer_passes();
+      if (pass == "normalize" || pass == "emit" ||
+          std::find(names.begin(), names.end(), pass) == names.end())
+        throw symdyn::InputError({}, "--skip-pass '" + pass +
+                                         "' is not a pass that can be left out; see the passes "
+                                         "listed by --stats (all but normalize and emit)");
+      options.skip_passes.insert(pass);
+    }
     const symdyn::GeneratedModel g = symdyn::generate_model(model, symbols, tree, ns, options);
     const std::string text = symdyn::emit_header(g);
     std::error_code ec;

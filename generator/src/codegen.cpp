@@ -220,6 +220,7 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   opt.unit_pairs = std::move(unit_pairs);
   opt.level = options.level;
   opt.stats = options.stats;
+  opt.skip = options.skip_passes;
   f.program = optimize(b.finish(outputs), "t", opt);
   f.outputs = std::move(out_names);
   std::set<int> cs, ss, sum_c, sum_s;

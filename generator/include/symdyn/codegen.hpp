@@ -20,6 +20,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,7 @@ struct GenerateOptions {
   std::vector<std::string> functions;
   OptimizeLevel level = OptimizeLevel::Default;
   OptimizeStats* stats = nullptr;                       // per-pass optimizer statistics
+  std::set<std::string> skip_passes;                    // optimizer passes left out (experiments)
   std::function<void(const std::string&)> progress;     // called as each function starts
 };
 
