@@ -43,8 +43,7 @@ void Optimizer::factor_poly(Poly& p, const std::string& section) {
       }
     }
     const numeric lead = q.begin()->second;
-    Poly qn;
-    for (const auto& [m, k] : q) qn.emplace(m, k / lead);
+    const Poly qn = normalized(q);
     const bool exists = sums_.count(qn) > 0;
     Poly candidate = rest;
     add_into(candidate, Mono{best, -2}, lead);  // placeholder atom id -2 for the cost

@@ -18,8 +18,7 @@ std::pair<numeric, int> Optimizer::atomize(const Poly& p) {
   if (p.size() == 1 && p.begin()->first.size() == 1)
     return {p.begin()->second, p.begin()->first[0]};
   const numeric lead = p.begin()->second;
-  Poly q;
-  for (const auto& [m, k] : p) q.emplace(m, k / lead);
+  const Poly q = normalized(p);
   auto it = sums_.find(q);
   if (it != sums_.end()) return {lead / atoms_[it->second].scale, it->second};
   Atom a;

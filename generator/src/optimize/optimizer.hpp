@@ -84,6 +84,20 @@ inline int cost(const Poly& p) {
   return c;
 }
 
+// p / its leading coefficient (the key of a named sum). Exact; the common cases (a lead of +-1,
+// a term equal to +-the lead) need no division.
+inline Poly normalized(const Poly& p) {
+  Poly q;
+  if (p.empty()) return q;
+  const numeric lead = p.begin()->second;
+  const bool one = lead == 1, minus_one = lead == -1;
+  for (const auto& [m, k] : p) {
+    numeric v = one ? k : minus_one ? -k : k == lead ? numeric(1) : k == -lead ? numeric(-1) : k / lead;
+    q.emplace_hint(q.end(), m, std::move(v));
+  }
+  return q;
+}
+
 struct Atom {
   enum class Kind { Input, Sum, Recip };
   Kind kind = Kind::Input;

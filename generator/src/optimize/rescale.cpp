@@ -247,10 +247,8 @@ void Optimizer::rebuild_keys() {
   sums_.clear();
   for (size_t a = 0; a < n; ++a) {
     if (atoms_[a].kind != Atom::Kind::Sum || atoms_[a].poly.empty()) continue;
-    const numeric lead = atoms_[a].poly.begin()->second;
-    Poly q;
-    for (const auto& [m, k] : atoms_[a].poly) q.emplace(m, k / lead);
-    if (sums_.emplace(q, static_cast<int>(a)).second) atoms_[a].scale = lead;
+    if (sums_.emplace(normalized(atoms_[a].poly), static_cast<int>(a)).second)
+      atoms_[a].scale = atoms_[a].poly.begin()->second;
   }
 }
 
