@@ -12,9 +12,8 @@ void Optimizer::inline_cancelling() {
       changed = false;
       for (const auto& [m, k] : p) {
         if (m.size() != 1 || m[0] == self || atoms_[m[0]].kind != Atom::Kind::Sum) continue;
-        Poly candidate = inlined(p, m[0]);
-        if (cost(candidate) < cost(p)) {
-          p = std::move(candidate);
+        if (inlined_cost(p, m[0]) < cost(p)) {
+          p = inlined(p, m[0]);
           changed = true;
           break;
         }

@@ -62,6 +62,27 @@ Poly Optimizer::inlined(const Poly& p, int id) const {
   return r;
 }
 
+int Optimizer::inlined_cost(const Poly& p, int id) const {
+  const Mono self{id};
+  const numeric k = p.at(self);
+  long terms = static_cast<long>(p.size()) - 1;
+  int c = cost(p) - (p.empty() ? 0 : static_cast<int>(p.size()) - 1) - term_cost(self, k);
+  for (const auto& [m, k2] : atoms_[id].poly) {
+    const numeric add = k * k2;
+    auto it = m == self ? p.end() : p.find(m);
+    if (it == p.end()) {
+      c += term_cost(m, add);
+      ++terms;
+      continue;
+    }
+    const numeric merged = it->second + add;
+    c -= term_cost(m, it->second);
+    if (merged.is_zero()) --terms;
+    else c += term_cost(m, merged);
+  }
+  return terms > 0 ? c + static_cast<int>(terms) - 1 : 0;
+}
+
 // uses[x] += delta for every atom x in p's monomials.
 void Optimizer::tally(const Poly& p, std::vector<int>& uses, int delta) {
   for (const auto& [m, k] : p)

@@ -73,14 +73,16 @@ inline int degree(const Poly& p) {
 
 // Cost of evaluating p as written: additions between terms, multiplications inside monomials
 // and by non-unit coefficients.
+// What one term costs besides the addition that joins it to the others.
+inline int term_cost(const Mono& m, const numeric& k) {
+  if (m.empty()) return 0;
+  return static_cast<int>(m.size()) - 1 + (k != 1 && k != -1 ? 1 : 0);
+}
+
 inline int cost(const Poly& p) {
   if (p.empty()) return 0;
   int c = static_cast<int>(p.size()) - 1;
-  for (const auto& [m, k] : p) {
-    if (m.empty()) continue;
-    c += static_cast<int>(m.size()) - 1;
-    if (k != 1 && k != -1) ++c;
-  }
+  for (const auto& [m, k] : p) c += term_cost(m, k);
   return c;
 }
 
@@ -139,6 +141,7 @@ class Optimizer {
   // f(poly, section, self) on every named sum (a copy: f may name atoms) and output (self -1).
   void for_each_sum(const std::function<void(Poly&, const std::string&, int)>& f);
   Poly inlined(const Poly& p, int id) const;  // p with its term k * id replaced by id's terms
+  int inlined_cost(const Poly& p, int id) const;  // cost(inlined(p, id)), without making it
   static void tally(const Poly& p, std::vector<int>& uses, int delta);
   std::vector<char> live_atoms() const;       // what the outputs reach
   long live_cost() const;                     // operations if emitted now
