@@ -180,7 +180,9 @@ class Optimizer {
   // factor.cpp (factor_poly also serves fold_single_use)
   void factor(int atom);
   void factor_poly(Poly& p, const std::string& section);
-  // rescale.cpp
+  // rescale.cpp: rescaling changes what the keys of sums_ mean; rebuild_keys() makes them anew.
+  // The rescale passes neither look sums up nor name any, so a run of them rebuilds only once,
+  // before the next other pass (keys_stale_).
   void rebuild_keys();
   // eliminate_aliases.cpp
   bool kept_alias(int a, const numeric& k, const std::vector<Poly*>& users);
@@ -201,6 +203,7 @@ class Optimizer {
   std::map<std::string, int> uses_;
   std::map<std::string, Poly> value_;
   std::map<Poly, int, PolyLess> sums_;
+  bool keys_stale_ = false;
   std::map<int, int> recips_;
   std::vector<Poly> outputs_;
   std::string section_;

@@ -50,6 +50,11 @@ const std::vector<Optimizer::Pass>& Optimizer::pipeline() {
 Program Optimizer::run(const std::string& prefix, const std::set<std::string>& skip, OptimizeStats* stats) {
   for (const Pass& pass : pipeline()) {
     if (skip.count(pass.name) && std::string(pass.name) != "normalize") continue;
+    const bool rescaling = pass.run == &Optimizer::rescale || pass.run == &Optimizer::rescale_pairs;
+    if (keys_stale_ && !rescaling) {
+      rebuild_keys();
+      keys_stale_ = false;
+    }
     if (!stats) {
       (this->*pass.run)();
       continue;

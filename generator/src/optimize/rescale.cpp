@@ -237,7 +237,7 @@ void Optimizer::rescale() {
     mags.drop(&own);
     for (const Poly* p : users) mags.drop(p);
   }
-  rebuild_keys();
+  keys_stale_ = true;  // rebuilt before the next pass that looks sums up (pipeline.cpp)
 }
 
 // Rescaling an atom changes what every key that mentions it means: the keys are rebuilt
@@ -364,7 +364,7 @@ void Optimizer::rescale_pairs() {
       for (int id : S) in_set[id] = 0;
     }
   }
-  rebuild_keys();
+  keys_stale_ = true;  // rebuilt before the next pass that looks sums up (pipeline.cpp)
 }
 
 }  // namespace symdyn::opt
