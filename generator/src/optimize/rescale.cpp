@@ -293,13 +293,16 @@ void Optimizer::rescale_pairs() {
   std::vector<Poly*> polys;
   std::vector<char> owned;
   std::vector<ScaledSum> sums;
+  std::vector<const ScaledSum*> scored;
   std::vector<Candidate> candidates;
   for (size_t a = 0; a < n; ++a) {
     if (fixed[a]) continue;
-    std::set<int> partners;
+    std::vector<int> partners;
     for (const auto& [m, k] : atoms_[a].poly)
-      for (int id : m) partners.insert(id);
-    for (const Poly* p : users[a]) partners.insert(owner_of(p));
+      for (int id : m) partners.push_back(id);
+    for (const Poly* p : users[a]) partners.push_back(owner_of(p));
+    std::sort(partners.begin(), partners.end());
+    partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
     std::vector<std::vector<int>> moves;
     std::vector<int> star{static_cast<int>(a)};
     for (int b : partners) {
@@ -323,7 +326,11 @@ void Optimizer::rescale_pairs() {
       }
       // Candidates: the scales that make a term moving with lambda^(+-1) a unit.
       candidates.clear();
-      sums.assign(polys.size(), ScaledSum{});
+      if (sums.size() < polys.size()) sums.resize(polys.size());
+      for (size_t i = 0; i < polys.size(); ++i) {
+        sums[i].fixed.clear();
+        sums[i].moving.clear();
+      }
       for (size_t i = 0; i < polys.size(); ++i) {
         const auto& m_p = mags.of(*polys[i]);
         size_t j = 0;
@@ -342,9 +349,13 @@ void Optimizer::rescale_pairs() {
         merge_fixed(sums[i].fixed);
       }
       sort_candidates(candidates);
+      // A sum with no moving term adds the same to every score: left out.
+      scored.clear();
+      for (size_t i = 0; i < polys.size(); ++i)
+        if (!sums[i].moving.empty()) scored.push_back(&sums[i]);
       auto score = [&](double l) {
         int c = 0;
-        for (const ScaledSum& t : sums) c += distinct_magnitudes(t, l, seen);
+        for (const ScaledSum* t : scored) c += distinct_magnitudes(*t, l, seen);
         return c;
       };
       int best_score = score(1.0);
