@@ -1,16 +1,23 @@
 # symdyn_add_robot(): generate a robot's dynamics header at build time and wrap it in a target.
 #
-#   symdyn_add_robot(TARGET <target> MODEL <file> [NAMESPACE <ns>] [URDF_ARGS <arg>...])
+#   symdyn_add_robot(TARGET <target> MODEL <file> [NAMESPACE <ns>] [FUNCTIONS <function>...]
+#                    [URDF_ARGS <arg>...])
 #
 #   find_package(symdyn REQUIRED)
 #   symdyn_add_robot(TARGET puma MODEL puma560.yaml NAMESPACE puma)
 #   target_link_libraries(app PRIVATE puma)        # app.cpp: #include "puma560_dynamics.hpp"
 #
 # At build time this runs
-#   symdyn generate <file> --out <dir> [--namespace <ns>] [<URDF_ARGS>...]
+#   symdyn generate <file> --out <dir> [--namespace <ns>] [--functions <f1>,<f2>,...] [<URDF_ARGS>...]
 # with <dir> = ${CMAKE_CURRENT_BINARY_DIR}/symdyn/<target>, and creates the INTERFACE library
 # <target>, whose include directory is <dir> and which links symdyn::runtime. Nothing is written
 # into the source tree. A relative MODEL is taken relative to ${CMAKE_CURRENT_SOURCE_DIR}.
+# FUNCTIONS lists the functions of the header contract to generate (default: all), passed on as
+# --functions joined by commas, e.g. FUNCTIONS inverse_dynamics mass_matrix gravity forward_dynamics
+# for a large arm whose Coriolis matrices are not needed (they are the largest functions and take
+# the longest to generate). The names are those of `symdyn generate --functions` (checked by the
+# generator, which fails the build step for an unknown name); friction comes along when the model
+# declares friction.
 # URDF_ARGS are passed to the generator as they are, e.g. URDF_ARGS --base base_link --tip ee_link.
 #
 # The header is regenerated when the model file or the generator binary changes. The templates
@@ -92,13 +99,14 @@ function(_symdyn_model_name model urdf_args out_var)
 endfunction()
 
 function(symdyn_add_robot)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "TARGET;MODEL;NAMESPACE" "URDF_ARGS")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "TARGET;MODEL;NAMESPACE" "FUNCTIONS;URDF_ARGS")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "symdyn_add_robot: unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
   if(NOT arg_TARGET OR NOT arg_MODEL)
     message(FATAL_ERROR "symdyn_add_robot: TARGET and MODEL are required: "
-                        "symdyn_add_robot(TARGET name MODEL file [NAMESPACE ns] [URDF_ARGS ...])")
+                        "symdyn_add_robot(TARGET name MODEL file [NAMESPACE ns] [FUNCTIONS f ...] "
+                        "[URDF_ARGS ...])")
   endif()
   if(NOT TARGET symdyn::generator OR NOT TARGET symdyn::runtime)
     message(FATAL_ERROR "symdyn_add_robot: the targets symdyn::generator and symdyn::runtime are "
@@ -106,6 +114,10 @@ function(symdyn_add_robot)
   endif()
   if(DEFINED arg_NAMESPACE AND arg_NAMESPACE STREQUAL "")
     message(FATAL_ERROR "symdyn_add_robot: NAMESPACE needs a value")
+  endif()
+  if("FUNCTIONS" IN_LIST arg_KEYWORDS_MISSING_VALUES)
+    message(FATAL_ERROR "symdyn_add_robot: FUNCTIONS needs at least one function name, e.g. "
+                        "FUNCTIONS inverse_dynamics mass_matrix (leave it out for all functions)")
   endif()
 
   cmake_path(ABSOLUTE_PATH arg_MODEL BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
@@ -122,6 +134,10 @@ function(symdyn_add_robot)
   set(options "")
   if(arg_NAMESPACE)
     list(APPEND options --namespace "${arg_NAMESPACE}")
+  endif()
+  if(arg_FUNCTIONS)
+    list(JOIN arg_FUNCTIONS "," functions)
+    list(APPEND options --functions "${functions}")
   endif()
   cmake_path(RELATIVE_PATH model BASE_DIRECTORY "${CMAKE_SOURCE_DIR}" OUTPUT_VARIABLE shown)
   add_custom_command(

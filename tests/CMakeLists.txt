@@ -2,8 +2,10 @@ find_package(Catch2 REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 include(Catch)
 
-# Test support: KDL oracle (an independent numeric implementation) and shared helpers.
+# Test support: KDL oracle (an independent numeric implementation) and shared helpers; chain_urdf
+# writes the general n-joint chains of the scale measurements (scripts/scale_chains.sh).
 add_library(symdyn_test_support STATIC
+  support/chain_urdf.cpp
   support/kdl_oracle.cpp
   support/test_main.cpp
 )

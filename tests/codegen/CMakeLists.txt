@@ -12,6 +12,8 @@
 #                      AutoDiff expression templates over ~5000 operations are very slow to
 #                      optimise)
 #   codegen_runtime    runtime/ helpers: eigen.hpp, integrate.hpp (RK4, LLT), checks.hpp
+#   codegen_chain      a general 25-joint chain generated with --functions (4 of the functions):
+#                      tau, M, G and forward dynamics vs KDL, and the functions left out are absent
 
 set(CODEGEN_ROBOTS craig_2r lecture_2link puma560 puma560_akb stanford_arm)
 set(CODEGEN_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
@@ -76,3 +78,20 @@ codegen_test(codegen_autodiff
 target_compile_options(codegen_autodiff PRIVATE -O0)
 
 codegen_test(codegen_runtime runtime_helpers.cpp)
+
+# A general 25-joint chain with only the four functions a simulation needs (chain.cpp against
+# KDL). The URDF is chain_urdf(25) of tests/support/chain_urdf.hpp, committed; chain.cpp checks
+# that it still is.
+set(chain_urdf ${PROJECT_SOURCE_DIR}/tests/data/urdf_synthetic/chain25.urdf)
+set(chain_header ${CODEGEN_GEN_DIR}/chain25_dynamics.hpp)
+add_custom_command(
+  OUTPUT ${chain_header}
+  COMMAND $<TARGET_FILE:symdyn> generate ${chain_urdf} --out ${CODEGEN_GEN_DIR} --quiet
+          --functions inverse_dynamics,mass_matrix,gravity,forward_dynamics
+  DEPENDS symdyn ${chain_urdf} ${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache
+  COMMENT "Generating chain25_dynamics.hpp (25 joints, 4 functions) for the codegen tests"
+  VERBATIM)
+add_custom_target(codegen_chain_header DEPENDS ${chain_header})
+codegen_test(codegen_chain chain.cpp)
+add_dependencies(codegen_chain codegen_chain_header)
+target_compile_definitions(codegen_chain PRIVATE CHAIN25_HEADER="${chain_header}")
