@@ -1,7 +1,7 @@
 # Benchmark of generated dynamics against the runtime RNEA and KDL (a program, not a test): the
-# PUMA 560 of the README, and the UR5, Panda and iiwa 14 URDFs. `cmake --build build --target
-# bench_report` runs it with 10 repetitions, as built with the build type's flags and built with
-# -march=native, and prints the Markdown tables of the README; the JSON results go to
+# PUMA 560 of the README, and the UR5, Panda, iiwa 14 and Kinova Gen3 URDFs. `cmake --build build
+# --target bench_report` runs it with 10 repetitions, as built with the build type's flags and
+# built with -march=native, and prints the Markdown tables of the README; the JSON results go to
 # bench/bench_dynamics*.json in the build tree.
 find_package(benchmark REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
@@ -13,6 +13,11 @@ symdyn_add_robot(TARGET bench_panda MODEL ${urdf}/panda.urdf
                  URDF_ARGS --base panda_link0 --tip panda_link8)
 symdyn_add_robot(TARGET bench_iiwa14 MODEL ${urdf}/kuka_iiwa14.urdf
                  URDF_ARGS --base base --tip iiwa_link_7)
+# The Gen3's <robot name> is GEN3_URDF_V12; --name gives the header gen3_dynamics.hpp and the
+# namespace gen3. EndEffector_Link (as in tests/) is the massless frame fixed to Bracelet_Link, the
+# link of the 7th joint; either tip gives the same header.
+symdyn_add_robot(TARGET bench_gen3 MODEL ${urdf}/kinova_gen3_7dof.urdf
+                 URDF_ARGS --base base_link --tip EndEffector_Link --name gen3)
 
 # Two builds of the same program: with the build type's flags only (what a user gets from a
 # plain Release build), and with -march=native added (FMA and wider vectors for the generated
@@ -34,7 +39,7 @@ target_compile_options(bench_kdl PRIVATE ${SYMDYN_WARNINGS})
 foreach(program IN LISTS bench_programs)
   add_executable(${program} bench_dynamics.cpp)
   target_link_libraries(${program} PRIVATE bench_puma560_akb bench_ur5 bench_panda bench_iiwa14
-                                           bench_kdl symdyn_lib benchmark::benchmark)
+                                           bench_gen3 bench_kdl symdyn_lib benchmark::benchmark)
   target_compile_options(${program} PRIVATE ${SYMDYN_WARNINGS})
   set(flags "${base_flags}")
   if(program STREQUAL "bench_dynamics_native")

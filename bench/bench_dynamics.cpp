@@ -1,6 +1,6 @@
 // Dynamics of the PUMA 560 (robots/puma560_akb.yaml: numeric parameters, rigid bodies) and of the
-// UR5, Panda and iiwa 14 URDFs, timed three ways on the same 1,000 random states per robot, in
-// one process:
+// UR5, Panda, iiwa 14 and Kinova Gen3 URDFs, timed three ways on the same 1,000 random states per
+// robot, in one process:
 //   generated     the header symdyn generates for the model (at build time, bench/CMakeLists.txt);
 //   runtime RNEA  symdyn::rt::rnea on symdyn::numeric_tree(model); M takes one RNEA call per
 //                 column, forward dynamics M and the bias by RNEA, then Eigen's LLT;
@@ -31,6 +31,7 @@
 #include <utility>
 #include <vector>
 
+#include "gen3_dynamics.hpp"
 #include "iiwa14_dynamics.hpp"
 #include "kdl_solvers.hpp"
 #include "panda_dynamics.hpp"
@@ -162,6 +163,34 @@ struct Iiwa14 {
   template <class... A>
   static void fd(A... a) {
     iiwa14::forward_dynamics(a...);
+  }
+};
+
+// The Kinova Gen3 (7 DOF), generated with --name gen3: its <robot name> is GEN3_URDF_V12.
+struct Gen3 {
+  static constexpr int dof = gen3::dof;
+  using State = gen3::State<double>;
+  static void make_state(const double* q, State& x) { gen3::make_state(q, x); }
+  static constexpr const char* key = "gen3";
+  static constexpr const char* label = "Gen3";
+  static symdyn::LoadOptions model() {
+    return model_file("tests/data/urdf/kinova_gen3_7dof.urdf", "base_link", "EndEffector_Link");
+  }
+  template <class... A>
+  static void tau(A... a) {
+    gen3::inverse_dynamics(a...);
+  }
+  template <class... A>
+  static void M(A... a) {
+    gen3::mass_matrix(a...);
+  }
+  template <class... A>
+  static void G(A... a) {
+    gen3::gravity(a...);
+  }
+  template <class... A>
+  static void fd(A... a) {
+    gen3::forward_dynamics(a...);
   }
 };
 
@@ -528,12 +557,14 @@ int main(int argc, char** argv) {
   const auto ur = make_bench<Ur5>();
   const auto pa = make_bench<Panda>();
   const auto iiwa = make_bench<Iiwa14>();
-  if (!puma || !ur || !pa || !iiwa) return 1;
+  const auto g3 = make_bench<Gen3>();
+  if (!puma || !ur || !pa || !iiwa || !g3) return 1;
 
   MarkdownReporter reporter({{Puma560::key, Puma560::label},
                              {Ur5::key, Ur5::label},
                              {Panda::key, Panda::label},
-                             {Iiwa14::key, Iiwa14::label}});
+                             {Iiwa14::key, Iiwa14::label},
+                             {Gen3::key, Gen3::label}});
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
