@@ -8,7 +8,7 @@
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      165 mul, 141 add, 0 div, 8 sin/cos, 0 sqrt
-//   mass_matrix:           120 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt
+//   mass_matrix:           117 mul, 75 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:               26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  145 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_matrix:       890 mul, 717 add, 0 div, 8 sin/cos, 0 sqrt
@@ -487,8 +487,9 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   tau[5] += f[5];
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// From a precomputed State (see make_state): 116 mul, 75 add, 0 div, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal), by the
+// composite-rigid-body algorithm.
+// From a precomputed State (see make_state): 117 mul, 75 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -499,92 +500,100 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  // Link 3, outward
-  const Scalar t0 = c2*c3 - s2*s3;
-  const Scalar t1 = c2*s3 + c3*s2;
-  // Link 5, outward
-  const Scalar t2 = c5*Scalar(0.19472749729813185)*s4;
-  const Scalar t3 = c4 - c4*s3;
-  const Scalar t4 = s4 - s3*s4 + t2;
-  const Scalar t5 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
-  const Scalar t6 = c4*Scalar(0.00064216) - t5*Scalar(0.001243584);
-  // Link 6, outward
-  const Scalar t7 = s4*Scalar(4e-05)*s5;
-  // Link 5, inward
-  const Scalar t8 = c4*s5;
   // Link 4, inward
-  const Scalar t9 = t7*(s5*Scalar(804.1274252483146)) + s4*Scalar(0.24123822757449437);
-  const Scalar t10 = t4*c5 + t9;
+  const Scalar t0 = s4*s5;
+  const Scalar t1 = c4*s5;
   // Link 3, inward
-  const Scalar t11 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t12 = t10*s4 + c5;
-  const Scalar t13 = t12*Scalar(0.001243584)
-      + (t6*c4 + (Scalar(0.3586500705) - t8*Scalar(5.8464e-05) + t11*Scalar(0.010956925)));
-  const Scalar t14 = t11*Scalar(8.81076388888889) - (t8*c3 + c5*s3);
-  // Link 5, outward
-  const Scalar t15 = t2 + s4;
-  const Scalar t16 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + c4*Scalar(0.001243584)*c5;
+  const Scalar t2 = t0*s3;
   // Link 4, inward
-  const Scalar t17 = t15*c5 + t9;
-  // Link 4, outward
-  const Scalar t18 = c4*s23;
-  const Scalar t19 = s23*s4;
-  const Scalar t20 = c2 - s23;
-  const Scalar t21 = t20*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
-  // Link 5, outward
-  const Scalar t22 = t18*c5 + c23*s5;
-  const Scalar t23 = t21*s4 + t0*c4;
-  const Scalar t24 = t21*c4 - t0*s4;
-  const Scalar t25 = t22 - t24*Scalar(1.7845391476709613);
-  const Scalar t26 = t23*c5 - t1*s5;
-  const Scalar t27 = t19*Scalar(0.00064216) - t26*Scalar(0.000432144);
-  // Link 6, outward
-  const Scalar t28 = c23*c5 - t18*s5;
-  // Link 5, inward
-  const Scalar t29 = t19*c5;
-  const Scalar t30 = t19*s5;
-  // Link 4, inward
-  const Scalar t31 = t25*(c5*Scalar(0.00024216)) + (t18*Scalar(0.0003) - t28*(s5*Scalar(4e-05)));
-  const Scalar t32 = t25*(s5*Scalar(0.15135)) + (t28*(c5*Scalar(0.025)) + c23);
-  const Scalar t33 = t29*c4 - t22*s4;
-  const Scalar t34 = t22*c4 + t29*s4;
+  const Scalar t3 = c4*c5;
+  const Scalar t4 = c5*Scalar(0.13528823725424857)*s4;
+  const Scalar t5 = t4*Scalar(21.27093596059113) + s4*Scalar(1.4859861527638936);
+  const Scalar t6 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + t3*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t35 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
-      + (t1*Scalar(0.00380751875) + t30*Scalar(5.8464e-05)) - t33*Scalar(0.001243584) - t27*c4
-      + t31*s4;
-  const Scalar t36 = t33*s3 + t30*c3;
-  const Scalar t37 = t33*c3 - t30*s3;
-  const Scalar t38 = t32*Scalar(0.14602637145001907)
-      + (c2 - s23*Scalar(1.0288652153774895) - t34*Scalar(0.005335803612783696));
-  const Scalar t39 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
-      - t34*Scalar(0.001243584) - t27*s4 - t31*c4;
+  const Scalar t7 = t3*s3 + c3*s5;
   // Link 2, inward
-  const Scalar t40 = t37*Scalar(0.060872210953346856)
-      + (t34*Scalar(0.17517241379310344) + (s2 - c23*Scalar(1.5434027777777777) + s23*Scalar(54.21403735632184)));
-  const Scalar t41 = s2*Scalar(225.6396779918864) + c2 - t36*Scalar(0.060872210953346856);
-  const Scalar t42 = t7*c5;
-  const Scalar t43 = t40*c2 + t41*s2;
-  const Scalar t44 = t17*s4 + c5;
-  M[0] = t38*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t43*Scalar(0.0070992) - t39*s23;
-  M[6] = -(t35 + (t36*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
-  M[7] = t13 + (t14*Scalar(0.001243584) + Scalar(4.072928847));
-  M[12] = -t35;
-  M[13] = t13;
-  M[14] = t44*Scalar(0.001243584) + (t16*c4 + (Scalar(0.935523402438) - t8*Scalar(5.8464e-05)));
-  M[18] = t32*Scalar(0.0016);
-  M[19] = t42 - t4*(s5*Scalar(0.001243584));
-  M[20] = t42 - t15*(s5*Scalar(0.001243584));
-  M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
-  M[24] = t27;
-  M[25] = t6;
-  M[26] = t16;
+  const Scalar t8 = t4 + t3;
+  const Scalar t9 = t5 + s5;
+  const Scalar t10 = t8*c3 + t4*Scalar(21.27093596059113) - t9*s3;
+  const Scalar t11 = t5*c3 + (t4*s3 + t7);
+  const Scalar t12 = c3*c5 - t1*s3;
+  const Scalar t13 = t1*c3 + c5*s3;
+  // Composite inertia of link 5 in frame {4}
+  const Scalar t14 = (s5*s5);
+  const Scalar t15 = Scalar(0.844275569951414) - t14*Scalar(0.3148125077862215);
+  const Scalar t16 = c5*s5;
+  const Scalar t17 = t14*Scalar(0.4678070272872006) + Scalar(3.795031285867674);
+  // Composite inertia of link 4 in frame {3}
+  const Scalar t18 = Scalar(8.81076388888889) - t1;
+  const Scalar t19 = c5 + Scalar(309.4895833333333);
+  const Scalar t20 = (c4*c4);
+  const Scalar t21 = (s4*s4);
+  const Scalar t22 = t15*t20 + t21;
+  const Scalar t23 = t22*Scalar(0.05696342271612521)
+      + (c5*Scalar(0.22062663845462144) + Scalar(28.8400697530488));
+  const Scalar t24 = c4*Scalar(0.4678070272872006)*t16 + t1*Scalar(2.8777074308563813);
+  const Scalar t25 = c5*Scalar(0.0051861055588568955) + Scalar(1) - t24*Scalar(0.03833375069490036);
+  const Scalar t26 = c4*s4;
+  const Scalar t27 = t26 - t0*Scalar(0.09104273078360534) - t15*t26;
+  const Scalar t28 = t1 - t17*Scalar(3.6958128078817736);
+  const Scalar t29 = s4*Scalar(0.00020216)*t16 + t0*Scalar(0.001243584);
+  const Scalar t30 = t29*Scalar(1557.2443004858603) + Scalar(7.377600597981812);
+  const Scalar t31 = t15*t21 + t20;
+  const Scalar t32 = t31*Scalar(0.00064216)
+      + (c5*Scalar(0.002487168) + Scalar(0.3586500705) - t1*Scalar(0.000116928));
+  // Composite inertia of link 3 in frame {2}
+  const Scalar t33 = t18*c3 - t19*s3;
+  const Scalar t34 = t18*s3 + t19*c3;
+  const Scalar t35 = t25*s3;
+  const Scalar t36 = t23*c3 + t35;
+  const Scalar t37 = t25*c3;
+  const Scalar t38 = t37 - t28*(s3*Scalar(0.010372211117713791));
+  const Scalar t39 = t38*c3 - t36*s3;
+  const Scalar t40 = t39*Scalar(1056.96000638676)
+      + (t34*Scalar(116.59676659504304) + Scalar(665.611462845718));
+  const Scalar t41 = t35*Scalar(96.41145833333333) + t28*c3;
+  const Scalar t42 = t23*s3 - t37;
+  // Composite inertia of link 2 in frame {1}
+  const Scalar t43 = t34*Scalar(0.6729537809891616) - t27*s3 + t30*c3;
+  const Scalar t44 = t43 + Scalar(36.986109380839665);
+  const Scalar t45 = t27*c3 - t33*Scalar(0.6729537809891616) + t30*s3;
+  const Scalar t46 = t0*Scalar(1.936564096175408) + Scalar(1075.1079847701508) - t45;
+  const Scalar t47 = t41*c3 - (t33*Scalar(21.27093596059113) + t0*Scalar(7.391625615763547))
+      - t42*(s3*Scalar(96.41145833333333));
+  const Scalar t48 = t40*s2 + t47*(c2*Scalar(10.963012329223591));
+  const Scalar t49 = t36*c3 + t38*s3;
+  const Scalar t50 = Scalar(1853.3882247584138) - t0 - t49*Scalar(13.043336249028101);
+  const Scalar t51 = t40*c2 + t50*(s2*Scalar(81.03448275862068));
+  // Column 4 of M (composite rigid body)
+  const Scalar t52 = t1*Scalar(0.13528823725424857) - t17;
+  const Scalar t53 = t0 - t52;
+  const Scalar t54 = t53*c3 + (t24*s3 - t1*Scalar(2.8777074308563813));
+  const Scalar t55 = t24*c3 - t2 + t52*s3;
+  const Scalar t56 = t44*c2 + t46*s2;
+  const Scalar t57 = t12*c2 - t13*s2;
+  const Scalar t58 = t48*c2 + t51*s2;
+  const Scalar t59 = t43*c2 - t45*s2;
+  const Scalar t60 = t54*c2 + t55*s2;
+  const Scalar t61 = t10*c2 - t11*s2;
+  M[0] = Scalar(3.937572254267) - t58*Scalar(1.066568170212766e-05);
+  M[6] = -t56*Scalar(0.00064216);
+  M[7] = t32 + (t33*Scalar(0.002487168) + Scalar(4.072928847));
+  M[12] = -t59*Scalar(0.00064216);
+  M[13] = t32 + t33*Scalar(0.001243584);
+  M[14] = t32 + Scalar(0.576873331938);
+  M[18] = t60*Scalar(0.000432144);
+  M[19] = t2*Scalar(0.001243584) - t29;
+  M[20] = -t29;
+  M[21] = t17*Scalar(0.000432144) + Scalar(0.19079062612368);
+  M[24] = -t61*Scalar(0.000432144);
+  M[25] = t6 - t7*Scalar(0.001243584);
+  M[26] = t6;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = t28*Scalar(4e-05);
-  M[31] = t7;
-  M[32] = t7;
+  M[30] = t57*Scalar(4e-05);
+  M[31] = t0*Scalar(4e-05);
+  M[32] = t0*Scalar(4e-05);
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);
@@ -605,8 +614,9 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   M[29] = M[34];
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal).
-// 120 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric, armature on the diagonal), by the
+// composite-rigid-body algorithm.
+// 117 mul, 75 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -617,8 +627,6 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   x.s[2] = sines[1]; x.c[2] = cosines[1];
   x.s[3] = sines[2]; x.c[3] = cosines[2];
   x.s[4] = sines[3]; x.c[4] = cosines[3];
-  x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
-  x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar c3 = x.c[2];
@@ -627,92 +635,100 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  const Scalar c23 = x.c_sum[2];
-  const Scalar s23 = x.s_sum[2];
-  // Link 3, outward
-  const Scalar t0 = c2*c3 - s2*s3;
-  const Scalar t1 = c2*s3 + c3*s2;
-  // Link 5, outward
-  const Scalar t2 = c5*Scalar(0.19472749729813185)*s4;
-  const Scalar t3 = c4 - c4*s3;
-  const Scalar t4 = s4 - s3*s4 + t2;
-  const Scalar t5 = c3*s5 + s5*Scalar(0.04701250578971746) - t3*c5;
-  const Scalar t6 = c4*Scalar(0.00064216) - t5*Scalar(0.001243584);
-  // Link 6, outward
-  const Scalar t7 = s4*Scalar(4e-05)*s5;
-  // Link 5, inward
-  const Scalar t8 = c4*s5;
   // Link 4, inward
-  const Scalar t9 = t7*(s5*Scalar(804.1274252483146)) + s4*Scalar(0.24123822757449437);
-  const Scalar t10 = t4*c5 + t9;
+  const Scalar t0 = s4*s5;
+  const Scalar t1 = c4*s5;
   // Link 3, inward
-  const Scalar t11 = c3 - s3*Scalar(35.12630541871921);
-  const Scalar t12 = t10*s4 + c5;
-  const Scalar t13 = t12*Scalar(0.001243584)
-      + (t6*c4 + (Scalar(0.3586500705) - t8*Scalar(5.8464e-05) + t11*Scalar(0.010956925)));
-  const Scalar t14 = t11*Scalar(8.81076388888889) - (t8*c3 + c5*s3);
-  // Link 5, outward
-  const Scalar t15 = t2 + s4;
-  const Scalar t16 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + c4*Scalar(0.001243584)*c5;
+  const Scalar t2 = t0*s3;
   // Link 4, inward
-  const Scalar t17 = t15*c5 + t9;
-  // Link 4, outward
-  const Scalar t18 = c4*s23;
-  const Scalar t19 = s23*s4;
-  const Scalar t20 = c2 - s23;
-  const Scalar t21 = t20*Scalar(2.8777074308563813) + c23*Scalar(0.13528823725424857);
-  // Link 5, outward
-  const Scalar t22 = t18*c5 + c23*s5;
-  const Scalar t23 = t21*s4 + t0*c4;
-  const Scalar t24 = t21*c4 - t0*s4;
-  const Scalar t25 = t22 - t24*Scalar(1.7845391476709613);
-  const Scalar t26 = t23*c5 - t1*s5;
-  const Scalar t27 = t19*Scalar(0.00064216) - t26*Scalar(0.000432144);
-  // Link 6, outward
-  const Scalar t28 = c23*c5 - t18*s5;
-  // Link 5, inward
-  const Scalar t29 = t19*c5;
-  const Scalar t30 = t19*s5;
-  // Link 4, inward
-  const Scalar t31 = t25*(c5*Scalar(0.00024216)) + (t18*Scalar(0.0003) - t28*(s5*Scalar(4e-05)));
-  const Scalar t32 = t25*(s5*Scalar(0.15135)) + (t28*(c5*Scalar(0.025)) + c23);
-  const Scalar t33 = t29*c4 - t22*s4;
-  const Scalar t34 = t22*c4 + t29*s4;
+  const Scalar t3 = c4*c5;
+  const Scalar t4 = c5*Scalar(0.13528823725424857)*s4;
+  const Scalar t5 = t4*Scalar(21.27093596059113) + s4*Scalar(1.4859861527638936);
+  const Scalar t6 = c4*Scalar(0.00064216) - s5*Scalar(5.8464e-05) + t3*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t35 = t0*Scalar(0.1337440665) + c23*Scalar(0.0047376)
-      + (t1*Scalar(0.00380751875) + t30*Scalar(5.8464e-05)) - t33*Scalar(0.001243584) - t27*c4
-      + t31*s4;
-  const Scalar t36 = t33*s3 + t30*c3;
-  const Scalar t37 = t33*c3 - t30*s3;
-  const Scalar t38 = t32*Scalar(0.14602637145001907)
-      + (c2 - s23*Scalar(1.0288652153774895) - t34*Scalar(0.005335803612783696));
-  const Scalar t39 = c2*Scalar(0.384876294) + c23*Scalar(0.011273199) - s23*Scalar(0.3251198455)
-      - t34*Scalar(0.001243584) - t27*s4 - t31*c4;
+  const Scalar t7 = t3*s3 + c3*s5;
   // Link 2, inward
-  const Scalar t40 = t37*Scalar(0.060872210953346856)
-      + (t34*Scalar(0.17517241379310344) + (s2 - c23*Scalar(1.5434027777777777) + s23*Scalar(54.21403735632184)));
-  const Scalar t41 = s2*Scalar(225.6396779918864) + c2 - t36*Scalar(0.060872210953346856);
-  const Scalar t42 = t7*c5;
-  const Scalar t43 = t40*c2 + t41*s2;
-  const Scalar t44 = t17*s4 + c5;
-  M[0] = t38*(c23*Scalar(0.010956925)) + Scalar(3.937572254267) - t43*Scalar(0.0070992) - t39*s23;
-  M[6] = -(t35 + (t36*Scalar(0.001243584) + (c2*Scalar(0.023751) + s2*Scalar(0.6903913435))));
-  M[7] = t13 + (t14*Scalar(0.001243584) + Scalar(4.072928847));
-  M[12] = -t35;
-  M[13] = t13;
-  M[14] = t44*Scalar(0.001243584) + (t16*c4 + (Scalar(0.935523402438) - t8*Scalar(5.8464e-05)));
-  M[18] = t32*Scalar(0.0016);
-  M[19] = t42 - t4*(s5*Scalar(0.001243584));
-  M[20] = t42 - t15*(s5*Scalar(0.001243584));
-  M[21] = (s5*s5)*Scalar(0.00020216) + Scalar(0.19243062612368);
-  M[24] = t27;
-  M[25] = t6;
-  M[26] = t16;
+  const Scalar t8 = t4 + t3;
+  const Scalar t9 = t5 + s5;
+  const Scalar t10 = t8*c3 + t4*Scalar(21.27093596059113) - t9*s3;
+  const Scalar t11 = t5*c3 + (t4*s3 + t7);
+  const Scalar t12 = c3*c5 - t1*s3;
+  const Scalar t13 = t1*c3 + c5*s3;
+  // Composite inertia of link 5 in frame {4}
+  const Scalar t14 = (s5*s5);
+  const Scalar t15 = Scalar(0.844275569951414) - t14*Scalar(0.3148125077862215);
+  const Scalar t16 = c5*s5;
+  const Scalar t17 = t14*Scalar(0.4678070272872006) + Scalar(3.795031285867674);
+  // Composite inertia of link 4 in frame {3}
+  const Scalar t18 = Scalar(8.81076388888889) - t1;
+  const Scalar t19 = c5 + Scalar(309.4895833333333);
+  const Scalar t20 = (c4*c4);
+  const Scalar t21 = (s4*s4);
+  const Scalar t22 = t15*t20 + t21;
+  const Scalar t23 = t22*Scalar(0.05696342271612521)
+      + (c5*Scalar(0.22062663845462144) + Scalar(28.8400697530488));
+  const Scalar t24 = c4*Scalar(0.4678070272872006)*t16 + t1*Scalar(2.8777074308563813);
+  const Scalar t25 = c5*Scalar(0.0051861055588568955) + Scalar(1) - t24*Scalar(0.03833375069490036);
+  const Scalar t26 = c4*s4;
+  const Scalar t27 = t26 - t0*Scalar(0.09104273078360534) - t15*t26;
+  const Scalar t28 = t1 - t17*Scalar(3.6958128078817736);
+  const Scalar t29 = s4*Scalar(0.00020216)*t16 + t0*Scalar(0.001243584);
+  const Scalar t30 = t29*Scalar(1557.2443004858603) + Scalar(7.377600597981812);
+  const Scalar t31 = t15*t21 + t20;
+  const Scalar t32 = t31*Scalar(0.00064216)
+      + (c5*Scalar(0.002487168) + Scalar(0.3586500705) - t1*Scalar(0.000116928));
+  // Composite inertia of link 3 in frame {2}
+  const Scalar t33 = t18*c3 - t19*s3;
+  const Scalar t34 = t18*s3 + t19*c3;
+  const Scalar t35 = t25*s3;
+  const Scalar t36 = t23*c3 + t35;
+  const Scalar t37 = t25*c3;
+  const Scalar t38 = t37 - t28*(s3*Scalar(0.010372211117713791));
+  const Scalar t39 = t38*c3 - t36*s3;
+  const Scalar t40 = t39*Scalar(1056.96000638676)
+      + (t34*Scalar(116.59676659504304) + Scalar(665.611462845718));
+  const Scalar t41 = t35*Scalar(96.41145833333333) + t28*c3;
+  const Scalar t42 = t23*s3 - t37;
+  // Composite inertia of link 2 in frame {1}
+  const Scalar t43 = t34*Scalar(0.6729537809891616) - t27*s3 + t30*c3;
+  const Scalar t44 = t43 + Scalar(36.986109380839665);
+  const Scalar t45 = t27*c3 - t33*Scalar(0.6729537809891616) + t30*s3;
+  const Scalar t46 = t0*Scalar(1.936564096175408) + Scalar(1075.1079847701508) - t45;
+  const Scalar t47 = t41*c3 - (t33*Scalar(21.27093596059113) + t0*Scalar(7.391625615763547))
+      - t42*(s3*Scalar(96.41145833333333));
+  const Scalar t48 = t40*s2 + t47*(c2*Scalar(10.963012329223591));
+  const Scalar t49 = t36*c3 + t38*s3;
+  const Scalar t50 = Scalar(1853.3882247584138) - t0 - t49*Scalar(13.043336249028101);
+  const Scalar t51 = t40*c2 + t50*(s2*Scalar(81.03448275862068));
+  // Column 4 of M (composite rigid body)
+  const Scalar t52 = t1*Scalar(0.13528823725424857) - t17;
+  const Scalar t53 = t0 - t52;
+  const Scalar t54 = t53*c3 + (t24*s3 - t1*Scalar(2.8777074308563813));
+  const Scalar t55 = t24*c3 - t2 + t52*s3;
+  const Scalar t56 = t44*c2 + t46*s2;
+  const Scalar t57 = t12*c2 - t13*s2;
+  const Scalar t58 = t48*c2 + t51*s2;
+  const Scalar t59 = t43*c2 - t45*s2;
+  const Scalar t60 = t54*c2 + t55*s2;
+  const Scalar t61 = t10*c2 - t11*s2;
+  M[0] = Scalar(3.937572254267) - t58*Scalar(1.066568170212766e-05);
+  M[6] = -t56*Scalar(0.00064216);
+  M[7] = t32 + (t33*Scalar(0.002487168) + Scalar(4.072928847));
+  M[12] = -t59*Scalar(0.00064216);
+  M[13] = t32 + t33*Scalar(0.001243584);
+  M[14] = t32 + Scalar(0.576873331938);
+  M[18] = t60*Scalar(0.000432144);
+  M[19] = t2*Scalar(0.001243584) - t29;
+  M[20] = -t29;
+  M[21] = t17*Scalar(0.000432144) + Scalar(0.19079062612368);
+  M[24] = -t61*Scalar(0.000432144);
+  M[25] = t6 - t7*Scalar(0.001243584);
+  M[26] = t6;
   M[27] = Scalar(0);
   M[28] = Scalar(0.171348451657);
-  M[30] = t28*Scalar(4e-05);
-  M[31] = t7;
-  M[32] = t7;
+  M[30] = t57*Scalar(4e-05);
+  M[31] = t0*Scalar(4e-05);
+  M[32] = t0*Scalar(4e-05);
   M[33] = c5*Scalar(4e-05);
   M[34] = Scalar(0);
   M[35] = Scalar(0.194104505668);

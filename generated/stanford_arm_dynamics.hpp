@@ -8,13 +8,13 @@
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
 //   inverse_dynamics:      127 mul, 93 add, 0 div, 6 sin/cos, 0 sqrt
-//   mass_matrix:           97 mul, 52 add, 0 div, 6 sin/cos, 0 sqrt
+//   mass_matrix:           70 mul, 39 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:               22 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_centrifugal:  116 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_matrix:       726 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_coriolis:        567 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_centrifugal:     159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics:      361 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics:      332 mul, 183 add, 6 div, 6 sin/cos, 0 sqrt
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -398,8 +398,8 @@ void inverse_dynamics(const Scalar* q, const Scalar* qd, const Scalar* qdd, Scal
   tau[5] = t35*Scalar(0.0003);
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric).
-// From a precomputed State (see make_state): 97 mul, 52 add, 0 div, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric), by the composite-rigid-body algorithm.
+// From a precomputed State (see make_state): 70 mul, 39 add, 0 div, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar c2 = x.c[1];
@@ -408,73 +408,64 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  // Link 3, outward
-  const Scalar t0 = s2*(Scalar(6.4935064935064934)*x.q[2]);
-  // Link 4, outward
-  const Scalar t1 = s2*s4;
-  const Scalar t2 = c4*s2;
-  const Scalar t3 = t0*c4 + c2*s4;
-  // Link 5, outward
-  const Scalar t4 = t1*c5 + c2*s5;
-  const Scalar t5 = c2*c5 - t1*s5;
-  const Scalar t6 = c2*c4 - t0*s4;
-  const Scalar t7 = t4*Scalar(19.54835681696189) - t6*Scalar(6.178840132402934);
-  const Scalar t8 = t3*c5 - s2*s5;
-  const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
-  // Link 5, inward
-  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
   // Link 4, inward
-  const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
-  const Scalar t12 = t1*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452)
-      - t10*(s5*Scalar(0.019937600644122384)) + t7*c5;
-  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
-  const Scalar t14 = t7*s5 + t2;
-  const Scalar t15 = t14*Scalar(0.00536544)
-      + (t10*(c5*Scalar(0.000106974)) + (c2*Scalar(0.0065675228) - t3*Scalar(0.003489948)));
+  const Scalar t0 = s4*s5;
+  const Scalar t1 = c4*Scalar(0.022662) - t0*Scalar(0.215274);
+  const Scalar t2 = c4*s5;
+  const Scalar t3 = t2*Scalar(0.215274) + s4*Scalar(0.022662);
+  const Scalar t4 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
+  const Scalar t5 = c5*s4;
   // Link 3, inward
-  const Scalar t16 = t11*s4 + t4*c4;
-  const Scalar t17 = c2 - t16*Scalar(0.21605612316586043);
-  const Scalar t18 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
-  const Scalar t19 = t11*c4 + (s2*Scalar(13.189400484963349) - t0*Scalar(4.628427027880747))
-      - t4*s4;
+  const Scalar t6 = s4*Scalar(984.2161235440387) + t2;
   // Link 2, inward
-  const Scalar t20 = t12*s4
-      + (s2*Scalar(799.301269327399) - t0*Scalar(81.49519703882626) - t19*(Scalar(40.122338522096975)*x.q[2]))
-      + t13*c4;
-  // Link 4, outward
-  const Scalar t21 = s4*x.q[2];
-  // Link 5, outward
-  const Scalar t22 = c4*Scalar(0.0004969202040190641)*s5;
-  const Scalar t23 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
-  const Scalar t24 = t21*c5 + s4*Scalar(0.4890768769103561) + t22;
-  // Link 5, inward
-  const Scalar t25 = t22*Scalar(2.8044197655505076) + s4*Scalar(0.0004969202040190641);
-  // Link 4, inward
-  const Scalar t26 = t23*c5 + c4*Scalar(0.030507738045467636) + t25*s5;
-  const Scalar t27 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t28 = t15 + t17*Scalar(0.15344252);
-  const Scalar t29 = t20*Scalar(0.03496710038390923) + t18;
-  // Link 3, inward
-  const Scalar t30 = t12*c4 - t13*s4;
-  const Scalar t31 = t26*c4 + (t24*s4 + t27*x.q[2]);
-  const Scalar t32 = t25*c5 - t23*s5;
-  M[0] = t29*(s2*Scalar(0.15344252)) + (t28*c2 + Scalar(0.4862666421));
-  M[6] = t30*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t17*(Scalar(0.99638)*x.q[2]));
-  M[7] = t31*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]);
-  M[12] = -t18*Scalar(0.99638);
-  M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
+  const Scalar t7 = t5*c2 - s2*s5;
+  const Scalar t8 = c4*Scalar(984.2161235440387) - t0;
+  const Scalar t9 = c4*(Scalar(2012.3955353637332)*x.q[2])*c5 + t8;
+  // Composite inertia of link 5 in frame {4}
+  const Scalar t10 = (s5*s5);
+  const Scalar t11 = Scalar(1041.8705330267169) - t10*Scalar(977.6724774244209);
+  const Scalar t12 = c5*s5;
+  const Scalar t13 = t10*Scalar(0.1045855356) + Scalar(0.0068675228);
+  // Composite inertia of link 4 in frame {3}
+  const Scalar t14 = Scalar(53084.581300129) - c5*Scalar(4024.7910707274664);
+  const Scalar t15 = t11*c4 + t0;
+  const Scalar t16 = t2 - t11*s4;
+  // Composite inertia of link 3 in frame {2}
+  const Scalar t17 = t4*c4 + t12*s4;
+  const Scalar t18 = t1*x.q[2] - t17*Scalar(0.1045855356);
+  const Scalar t19 = t12*c4 - t4*s4;
+  const Scalar t20 = t19*Scalar(0.1045855356) + t3*x.q[2];
+  // Composite inertia of link 2 in frame {1}
+  const Scalar t21 = t18*s2 - t13*c2;
+  const Scalar t22 = Scalar(60481.98627703928)*x.q[2] - t14;
+  const Scalar t23 = t22*x.q[2];
+  const Scalar t24 = t23 + (t8*c4 + Scalar(40090.14342270084)) - t16*s4;
+  const Scalar t25 = t18*c2 - t24*(s2*Scalar(0.000106974));
+  // Column 2 of M (composite rigid body)
+  const Scalar t26 = t6*c4 - t15*s4;
+  const Scalar t27 = c2*c5;
+  const Scalar t28 = t0*s2 - t27;
+  const Scalar t29 = t20 + (t14*Scalar(8.236998e-06) - Scalar(0.99638)*x.q[2]);
+  const Scalar t30 = t26*Scalar(0.0006946363636363636) + t1;
+  const Scalar t31 = t15*c4 + (t23 + t6*s4);
+  const Scalar t32 = t9*s2 + t27;
+  M[0] = Scalar(0.6397091621) - t3*Scalar(0.308) - t21*c2 - t25*s2;
+  M[6] = t29*c2 - t30*(s2*Scalar(0.154));
+  M[7] = t31*Scalar(0.000106974) + Scalar(4.3046030025);
+  M[12] = t3*s2 - s2*Scalar(0.99638);
+  M[13] = t1;
   M[14] = Scalar(6.47);
-  M[18] = t15;
-  M[19] = t21*Scalar(0.022662) - s4*Scalar(0.00536544) - t32*Scalar(0.215274);
+  M[18] = -(t21 + t3*(c2*Scalar(0.154)));
+  M[19] = t20;
   M[20] = Scalar(0);
-  M[21] = (s5*s5)*Scalar(0.1045855356) + Scalar(0.0068675228);
-  M[24] = -t9*Scalar(0.1052855356);
-  M[25] = t24*Scalar(0.215274);
+  M[21] = t13;
+  M[24] = -(t32*Scalar(0.000106974) + t7*Scalar(0.033152196));
+  M[25] = t6*Scalar(0.000106974) + t5*(Scalar(0.215274)*x.q[2]);
   M[26] = -s5*Scalar(0.215274);
   M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
-  M[30] = t5*Scalar(0.0003);
-  M[31] = -t22*Scalar(0.6037186606091199);
+  M[30] = -t28*Scalar(0.0003);
+  M[31] = -t2*Scalar(0.0003);
   M[32] = Scalar(0);
   M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
@@ -496,8 +487,8 @@ void mass_matrix(const State<Scalar>& x, Scalar* M) {
   M[29] = M[34];
 }
 
-// M(q), the joint-space mass matrix (row-major, symmetric).
-// 97 mul, 52 add, 0 div, 6 sin/cos, 0 sqrt.
+// M(q), the joint-space mass matrix (row-major, symmetric), by the composite-rigid-body algorithm.
+// 70 mul, 39 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Scalar* q, Scalar* M) {
   State<Scalar> x;
@@ -514,73 +505,64 @@ void mass_matrix(const Scalar* q, Scalar* M) {
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  // Link 3, outward
-  const Scalar t0 = s2*(Scalar(6.4935064935064934)*x.q[2]);
-  // Link 4, outward
-  const Scalar t1 = s2*s4;
-  const Scalar t2 = c4*s2;
-  const Scalar t3 = t0*c4 + c2*s4;
-  // Link 5, outward
-  const Scalar t4 = t1*c5 + c2*s5;
-  const Scalar t5 = c2*c5 - t1*s5;
-  const Scalar t6 = c2*c4 - t0*s4;
-  const Scalar t7 = t4*Scalar(19.54835681696189) - t6*Scalar(6.178840132402934);
-  const Scalar t8 = t3*c5 - s2*s5;
-  const Scalar t9 = t8*Scalar(0.314878922456657) + (t5*Scalar(0.0010160370025225005) + t2);
-  // Link 5, inward
-  const Scalar t10 = t5*Scalar(2.8044197655505076) + t2;
   // Link 4, inward
-  const Scalar t11 = c2*Scalar(0.10527049248864238) - t2*c5;
-  const Scalar t12 = t1*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452)
-      - t10*(s5*Scalar(0.019937600644122384)) + t7*c5;
-  const Scalar t13 = t9*Scalar(19.622908018727262) + c2;
-  const Scalar t14 = t7*s5 + t2;
-  const Scalar t15 = t14*Scalar(0.00536544)
-      + (t10*(c5*Scalar(0.000106974)) + (c2*Scalar(0.0065675228) - t3*Scalar(0.003489948)));
+  const Scalar t0 = s4*s5;
+  const Scalar t1 = c4*Scalar(0.022662) - t0*Scalar(0.215274);
+  const Scalar t2 = c4*s5;
+  const Scalar t3 = t2*Scalar(0.215274) + s4*Scalar(0.022662);
+  const Scalar t4 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
+  const Scalar t5 = c5*s4;
   // Link 3, inward
-  const Scalar t16 = t11*s4 + t4*c4;
-  const Scalar t17 = c2 - t16*Scalar(0.21605612316586043);
-  const Scalar t18 = s2 - s5*Scalar(0.21605612316586043)*t2 - t1*Scalar(0.0227443344908569);
-  const Scalar t19 = t11*c4 + (s2*Scalar(13.189400484963349) - t0*Scalar(4.628427027880747))
-      - t4*s4;
+  const Scalar t6 = s4*Scalar(984.2161235440387) + t2;
   // Link 2, inward
-  const Scalar t20 = t12*s4
-      + (s2*Scalar(799.301269327399) - t0*Scalar(81.49519703882626) - t19*(Scalar(40.122338522096975)*x.q[2]))
-      + t13*c4;
-  // Link 4, outward
-  const Scalar t21 = s4*x.q[2];
-  // Link 5, outward
-  const Scalar t22 = c4*Scalar(0.0004969202040190641)*s5;
-  const Scalar t23 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
-  const Scalar t24 = t21*c5 + s4*Scalar(0.4890768769103561) + t22;
-  // Link 5, inward
-  const Scalar t25 = t22*Scalar(2.8044197655505076) + s4*Scalar(0.0004969202040190641);
-  // Link 4, inward
-  const Scalar t26 = t23*c5 + c4*Scalar(0.030507738045467636) + t25*s5;
-  const Scalar t27 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t28 = t15 + t17*Scalar(0.15344252);
-  const Scalar t29 = t20*Scalar(0.03496710038390923) + t18;
-  // Link 3, inward
-  const Scalar t30 = t12*c4 - t13*s4;
-  const Scalar t31 = t26*c4 + (t24*s4 + t27*x.q[2]);
-  const Scalar t32 = t25*c5 - t23*s5;
-  M[0] = t29*(s2*Scalar(0.15344252)) + (t28*c2 + Scalar(0.4862666421));
-  M[6] = t30*Scalar(0.00536544) + (c2*Scalar(0.43725759) - t17*(Scalar(0.99638)*x.q[2]));
-  M[7] = t31*Scalar(0.215274) + (Scalar(4.3046030025) - Scalar(5.67867)*x.q[2]);
-  M[12] = -t18*Scalar(0.99638);
-  M[13] = c4*Scalar(0.022662) - s4*Scalar(0.215274)*s5;
+  const Scalar t7 = t5*c2 - s2*s5;
+  const Scalar t8 = c4*Scalar(984.2161235440387) - t0;
+  const Scalar t9 = c4*(Scalar(2012.3955353637332)*x.q[2])*c5 + t8;
+  // Composite inertia of link 5 in frame {4}
+  const Scalar t10 = (s5*s5);
+  const Scalar t11 = Scalar(1041.8705330267169) - t10*Scalar(977.6724774244209);
+  const Scalar t12 = c5*s5;
+  const Scalar t13 = t10*Scalar(0.1045855356) + Scalar(0.0068675228);
+  // Composite inertia of link 4 in frame {3}
+  const Scalar t14 = Scalar(53084.581300129) - c5*Scalar(4024.7910707274664);
+  const Scalar t15 = t11*c4 + t0;
+  const Scalar t16 = t2 - t11*s4;
+  // Composite inertia of link 3 in frame {2}
+  const Scalar t17 = t4*c4 + t12*s4;
+  const Scalar t18 = t1*x.q[2] - t17*Scalar(0.1045855356);
+  const Scalar t19 = t12*c4 - t4*s4;
+  const Scalar t20 = t19*Scalar(0.1045855356) + t3*x.q[2];
+  // Composite inertia of link 2 in frame {1}
+  const Scalar t21 = t18*s2 - t13*c2;
+  const Scalar t22 = Scalar(60481.98627703928)*x.q[2] - t14;
+  const Scalar t23 = t22*x.q[2];
+  const Scalar t24 = t23 + (t8*c4 + Scalar(40090.14342270084)) - t16*s4;
+  const Scalar t25 = t18*c2 - t24*(s2*Scalar(0.000106974));
+  // Column 2 of M (composite rigid body)
+  const Scalar t26 = t6*c4 - t15*s4;
+  const Scalar t27 = c2*c5;
+  const Scalar t28 = t0*s2 - t27;
+  const Scalar t29 = t20 + (t14*Scalar(8.236998e-06) - Scalar(0.99638)*x.q[2]);
+  const Scalar t30 = t26*Scalar(0.0006946363636363636) + t1;
+  const Scalar t31 = t15*c4 + (t23 + t6*s4);
+  const Scalar t32 = t9*s2 + t27;
+  M[0] = Scalar(0.6397091621) - t3*Scalar(0.308) - t21*c2 - t25*s2;
+  M[6] = t29*c2 - t30*(s2*Scalar(0.154));
+  M[7] = t31*Scalar(0.000106974) + Scalar(4.3046030025);
+  M[12] = t3*s2 - s2*Scalar(0.99638);
+  M[13] = t1;
   M[14] = Scalar(6.47);
-  M[18] = t15;
-  M[19] = t21*Scalar(0.022662) - s4*Scalar(0.00536544) - t32*Scalar(0.215274);
+  M[18] = -(t21 + t3*(c2*Scalar(0.154)));
+  M[19] = t20;
   M[20] = Scalar(0);
-  M[21] = (s5*s5)*Scalar(0.1045855356) + Scalar(0.0068675228);
-  M[24] = -t9*Scalar(0.1052855356);
-  M[25] = t24*Scalar(0.215274);
+  M[21] = t13;
+  M[24] = -(t32*Scalar(0.000106974) + t7*Scalar(0.033152196));
+  M[25] = t6*Scalar(0.000106974) + t5*(Scalar(0.215274)*x.q[2]);
   M[26] = -s5*Scalar(0.215274);
   M[27] = -c5*Scalar(0.000106974);
   M[28] = Scalar(0.1052855356);
-  M[30] = t5*Scalar(0.0003);
-  M[31] = -t22*Scalar(0.6037186606091199);
+  M[30] = -t28*Scalar(0.0003);
+  M[31] = -t2*Scalar(0.0003);
   M[32] = Scalar(0);
   M[33] = c5*Scalar(0.0003);
   M[34] = Scalar(0);
@@ -2351,8 +2333,9 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   C[35] = Scalar(0);
 }
 
-// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// From a precomputed State (see make_state): 361 mul, 197 add, 6 div, 0 sqrt.
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M
+// (M by the composite-rigid-body algorithm).
+// From a precomputed State (see make_state): 332 mul, 183 add, 6 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   const Scalar c2 = x.c[1];
@@ -2376,228 +2359,213 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = t6 + qd[5];
-  // Link 3, outward
-  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
-  // Link 4, outward
-  const Scalar t12 = s2*s4;
-  const Scalar t13 = c4*s2;
-  const Scalar t14 = t11*c4 + c2*s4;
-  // Link 5, outward
-  const Scalar t15 = t12*c5 + c2*s5;
-  const Scalar t16 = c2*c5 - t12*s5;
-  const Scalar t17 = c2*c4 - t11*s4;
-  const Scalar t18 = t15*Scalar(19.54835681696189) - t17*Scalar(6.178840132402934);
-  const Scalar t19 = t14*c5 + (t13*Scalar(3.1758238760412736) - s2*s5)
-      + t16*Scalar(0.003226754571552364);
-  // Link 5, inward
-  const Scalar t20 = t16*Scalar(2.8044197655505076) + t13;
   // Link 4, inward
-  const Scalar t21 = c2*Scalar(0.10527049248864238) - t13*c5;
-  const Scalar t22 = t18*c5 + (t12*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452))
-      - t20*(s5*Scalar(0.019937600644122384));
-  const Scalar t23 = t19*Scalar(6.178840132402934) + c2;
-  const Scalar t24 = t18*s5 + t13;
-  const Scalar t25 = t24*Scalar(0.8169655688138608)
-      + (t20*(c5*Scalar(0.016288333251009042)) + (c2 - t14*Scalar(0.5313948814916942)));
+  const Scalar t11 = s4*s5;
+  const Scalar t12 = c4 - t11*Scalar(9.499338099020386);
+  const Scalar t13 = c4*s5;
+  const Scalar t14 = s4*Scalar(0.10527049248864238) + t13;
+  const Scalar t15 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
+  const Scalar t16 = c5*s4;
   // Link 3, inward
-  const Scalar t26 = t15*c4 + t21*s4;
-  const Scalar t27 = c2 - t26*Scalar(0.21605612316586043);
-  const Scalar t28 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
-  const Scalar t29 = s2*Scalar(13.189400484963349) - t11*Scalar(4.628427027880747) - t15*s4
-      + t21*c4;
+  const Scalar t17 = s4*Scalar(984.2161235440387) + t13;
   // Link 2, inward
-  const Scalar t30 = t22*s4
-      + (s2*Scalar(799.301269327399) - t11*Scalar(81.49519703882626) - t29*(Scalar(40.122338522096975)*x.q[2]))
-      + t23*c4;
-  // Link 1, inward
-  const Scalar t31 = t25 + t27*Scalar(23.363835143442518);
-  const Scalar t32 = t30*Scalar(0.03496710038390923) + t28;
-  const Scalar t33 = t32*(s2*Scalar(0.3155522232356724))
-      + (t31*(c2*Scalar(0.013506011376057746)) + Scalar(1));
-  // Link 4, outward
-  const Scalar t34 = s4*x.q[2];
-  // Link 5, outward
-  const Scalar t35 = c4*s5;
-  const Scalar t36 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
-  const Scalar t37 = t34*c5 + s4*Scalar(0.4890768769103561) + t35*Scalar(0.0004969202040190641);
-  // Link 5, inward
-  const Scalar t38 = t35*Scalar(0.001393572842052454) + s4*Scalar(0.0004969202040190641);
-  // Link 4, inward
-  const Scalar t39 = t36*c5 + c4*Scalar(0.030507738045467636) + t38*s5;
-  const Scalar t40 = t1*qd[1];
-  const Scalar t41 = t0*qd[1];
+  const Scalar t18 = t16*c2 - s2*s5;
+  const Scalar t19 = c4*Scalar(984.2161235440387) - t11;
+  const Scalar t20 = c4*(Scalar(2012.3955353637332)*x.q[2])*c5 + t19;
+  // Composite inertia of link 5 in frame {4}
+  const Scalar t21 = (s5*s5);
+  const Scalar t22 = Scalar(1041.8705330267169) - t21*Scalar(977.6724774244209);
+  const Scalar t23 = c5*s5;
+  const Scalar t24 = t21*Scalar(15.229004496352019) + Scalar(1);
+  // Composite inertia of link 4 in frame {3}
+  const Scalar t25 = Scalar(53084.581300129) - c5*Scalar(4024.7910707274664);
+  const Scalar t26 = t22*c4 + t11;
+  const Scalar t27 = t13 - t22*s4;
+  // Composite inertia of link 3 in frame {2}
+  const Scalar t28 = t15*c4 + t23*s4;
+  const Scalar t29 = t12*x.q[2] - t28*Scalar(4.615017897802489);
+  const Scalar t30 = t14*(Scalar(2.0583534689093277)*x.q[2]) + t23*c4 - t15*s4;
+  // Composite inertia of link 2 in frame {1}
+  const Scalar t31 = t24*(c2*Scalar(0.3030413379225135)) - t29*s2;
+  const Scalar t32 = Scalar(60481.98627703928)*x.q[2] - t25;
+  const Scalar t33 = t32*x.q[2];
+  const Scalar t34 = t19*c4 + Scalar(40090.14342270084) + t33 - t27*s4;
+  const Scalar t35 = t29*c2 - t34*(s2*Scalar(0.0047204130262112785));
+  const Scalar t36 = t31*c2 - t35*s2;
+  const Scalar t37 = t36*Scalar(0.03542547354739536)
+      + (Scalar(1) - t14*Scalar(0.10364771356774038));
+  // Column 2 of M (composite rigid body)
+  const Scalar t38 = t17*c4 - t26*s4;
+  const Scalar t39 = t1*qd[1];
+  const Scalar t40 = t0*qd[1];
   // Link 3, outward
-  const Scalar t42 = t40*Scalar(2);
-  const Scalar t43 = t42*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t41 = t39*Scalar(2);
+  const Scalar t42 = t41*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
   // Link 4, outward
-  const Scalar t44 = t3*qd[3] + t40*s4;
-  const Scalar t45 = t40*c4 - t2*qd[3];
+  const Scalar t43 = t3*qd[3] + t39*s4;
+  const Scalar t44 = t39*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t46 = t44*c5 - t41*s5 + t6*qd[4];
-  const Scalar t47 = t44*s5 + t41*c5 + t5*qd[4];
-  const Scalar t48 = t5*t6;
-  const Scalar t49 = t48 + t45;
+  const Scalar t45 = t43*c5 - t40*s5 + t6*qd[4];
+  const Scalar t46 = t43*s5 + t40*c5 + t5*qd[4];
+  const Scalar t47 = t5*t6;
+  const Scalar t48 = t47 + t44;
   // Link 5, inward
-  const Scalar t50 = t5*t7;
-  const Scalar t51 = t49 - t50*Scalar(3.7392263540673434) - t47*Scalar(2.8044197655505076);
+  const Scalar t49 = t5*t7;
+  const Scalar t50 = t48 - t49*Scalar(3.7392263540673434) - t46*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t52 = t49*c5 + t9*s5;
-  const Scalar t53 = t2*t3 + t41;
-  const Scalar t54 = t52*Scalar(9.499338099020386) + t53;
-  const Scalar t55 = (t4*t4);
-  const Scalar t56 = t6*t7;
-  const Scalar t57 = t46 + t56;
-  const Scalar t58 = t57*Scalar(9.499338099020386) + ((t2*t2) + t55);
+  const Scalar t51 = t48*c5 + t9*s5;
+  const Scalar t52 = t2*t3 + t40;
+  const Scalar t53 = t51*Scalar(9.499338099020386) + t52;
+  const Scalar t54 = (t4*t4);
+  const Scalar t55 = t6*t7;
+  const Scalar t56 = t45 + t55;
+  const Scalar t57 = t56*Scalar(9.499338099020386) + ((t2*t2) + t54);
   // Link 3, outward
-  const Scalar t59 = t0*x.q[2];
-  const Scalar t60 = t59*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
-  const Scalar t61 = (qd[1]*qd[1]);
-  const Scalar t62 = c2*Scalar(9.81) - t61*x.q[2] - t59*t0;
+  const Scalar t58 = t0*t1;
+  const Scalar t59 = t58*x.q[2] + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
+  const Scalar t60 = (t0*t0) + (qd[1]*qd[1]);
+  const Scalar t61 = c2*Scalar(9.81) - t60*x.q[2];
   // Link 4, outward
-  const Scalar t63 = t43*c4 + t60*s4;
+  const Scalar t62 = t42*c4 + t59*s4;
   // Link 5, outward
-  const Scalar t64 = t60*c4 - t43*s4;
-  const Scalar t65 = t63*c5 + t62*s5;
+  const Scalar t63 = t59*c4 - t42*s4;
+  const Scalar t64 = t62*c5 + t61*s5;
   // Link 5, inward
-  const Scalar t66 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
-      - t56*Scalar(984.2161235440387) + t64*Scalar(2012.3955353637332)
-      - t46*Scalar(980.4768971899714);
-  const Scalar t67 = t45*Scalar(984.2161235440387) + t50 - t10*(t5*Scalar(2.8044197655505076))
-      + t48*Scalar(980.4768971899714) - t47 + t65*Scalar(2012.3955353637332);
+  const Scalar t65 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
+      - t55*Scalar(984.2161235440387) + t63*Scalar(2012.3955353637332)
+      - t45*Scalar(980.4768971899714);
+  const Scalar t66 = t44*Scalar(984.2161235440387) + t49 - t10*(t5*Scalar(2.8044197655505076))
+      + t47*Scalar(980.4768971899714) - t46 + t64*Scalar(2012.3955353637332);
   // Link 4, inward
-  const Scalar t68 = t44 + t3*t4;
-  const Scalar t69 = t66*c5 + t51*s5;
-  const Scalar t70 = t69*Scalar(0.019937600644122384)
-      + (t55 - (t3*t3) - t62*Scalar(4.2236983360171765) - t68*Scalar(1.2240417934037098));
-  const Scalar t71 = t53 - t67*Scalar(0.019937600644122384);
-  const Scalar t72 = t45 + t2*t4;
-  const Scalar t73 = t51*c5
-      + (t72*Scalar(50.15648662291772) - t53*Scalar(61.393635836745375) - t63*Scalar(211.84586908968535))
-      - t66*s5;
+  const Scalar t67 = t43 + t3*t4;
+  const Scalar t68 = t65*c5 + t50*s5;
+  const Scalar t69 = t68*Scalar(0.019937600644122384)
+      + (t54 - (t3*t3) - t61*Scalar(4.2236983360171765) - t67*Scalar(1.2240417934037098));
+  const Scalar t70 = t52 - t66*Scalar(0.019937600644122384);
+  const Scalar t71 = t44 + t2*t4;
+  const Scalar t72 = t50*c5
+      + (t71*Scalar(50.15648662291772) - t52*Scalar(61.393635836745375) - t62*Scalar(211.84586908968535))
+      - t65*s5;
   // Link 3, inward
-  const Scalar t74 = t0*t1;
-  const Scalar t75 = t74*Scalar(125.2905745300503) - t60*Scalar(285.49995587326805) - t54*s4
-      + t58*c4;
-  const Scalar t76 = t9*c5 - t49*s5;
-  const Scalar t77 = (t0*t0) + t61;
-  const Scalar t78 = t76*Scalar(9.499338099020386)
-      - (t62*Scalar(285.49995587326805) + t77*Scalar(125.2905745300503) + t68);
-  const Scalar t79 = t54*c4 + t58*s4;
-  const Scalar t80 = t79*Scalar(0.007981446359799037) + (t43*Scalar(2.278702583527481) - t42);
-  const Scalar t81 = t70*c4 - (t71*s4 + t60*Scalar(529.1895911612095));
+  const Scalar t73 = t58*Scalar(125.2905745300503) - t59*Scalar(285.49995587326805) - t53*s4
+      + t57*c4;
+  const Scalar t74 = t9*c5 - t48*s5;
+  const Scalar t75 = t74*Scalar(9.499338099020386)
+      - (t61*Scalar(285.49995587326805) + t60*Scalar(125.2905745300503) + t67);
+  const Scalar t76 = t53*c4 + t57*s4;
+  const Scalar t77 = t76*Scalar(0.007981446359799037) + (t42*Scalar(2.278702583527481) - t41);
+  const Scalar t78 = t69*c4 - (t70*s4 + t59*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t82 = t75*c2 - t78*s2;
-  const Scalar t83 = t41 - t73*Scalar(0.006685875);
-  const Scalar t84 = t70*s4 + t71*c4;
-  const Scalar t85 = t84*Scalar(0.0018896819149554385)
-      + (t43 - t40*Scalar(3.026485428806393) - t80*x.q[2]);
+  const Scalar t79 = t73*c2 - t75*s2;
+  const Scalar t80 = t40 - t72*Scalar(0.006685875);
+  const Scalar t81 = t69*s4 + t70*c4;
+  const Scalar t82 = t81*Scalar(0.0018896819149554385)
+      + (t42 - t39*Scalar(3.026485428806393) - t77*x.q[2]);
   // LDL^T factorisation of M
-  const Scalar t86 = Scalar(1)/t33;
-  const Scalar t87 = t22*c4 - t23*s4;
-  const Scalar t88 = t27*x.q[2] - c2*Scalar(0.4388462132921175) - t87*Scalar(0.005384933459122021);
-  const Scalar t89 = t86*t88;
-  const Scalar t90 = t86*t28;
-  const Scalar t91 = t86*t25;
-  const Scalar t92 = t86*t19;
-  const Scalar t93 = t86*(t16*Scalar(2.049040410621249));
-  const Scalar t94 = t89*t33;
-  const Scalar t95 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t96 = t39*c4 + (t37*s4 + t95*x.q[2]);
-  const Scalar t97 = t96*Scalar(0.050010186740792245)
-      + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]) - t89*Scalar(0.47428831024581813)*t94;
-  const Scalar t98 = Scalar(1)/t97;
-  const Scalar t99 = c4 - s4*Scalar(9.499338099020386)*s5 - t90*Scalar(90.09014580949608)*t94;
-  const Scalar t100 = t98*(t99*Scalar(0.0052645969876521734));
-  const Scalar t101 = s4*Scalar(0.02492377156553973) - t34*Scalar(0.10527049248864238) - t36*s5
-      + t38*c5 - t91*Scalar(0.06251158809181051)*t94;
-  const Scalar t102 = t98*(t101*Scalar(0.050010186740792245));
-  const Scalar t103 = t37 - t92*Scalar(0.3155522232356724)*t94;
-  const Scalar t104 = t98*t103;
-  const Scalar t105 = t35 - t94*t93;
-  const Scalar t106 = t98*t105;
-  const Scalar t107 = t90*t33;
-  const Scalar t108 = t100*t97;
-  const Scalar t109 = Scalar(1) - t107*(t90*Scalar(0.3155522232356724))
-      - t100*Scalar(0.6653173110510047)*t108;
-  const Scalar t110 = Scalar(1)/t109;
-  const Scalar t111 = t102*Scalar(319.8755101902638)*t108 + t107*t91;
-  const Scalar t112 = t110*t111;
-  const Scalar t113 = t108*t104 + (t107*(t92*Scalar(0.3155522232356724)) + s5);
-  const Scalar t114 = t110*t113;
-  const Scalar t115 = t108*t106 + t107*t93;
-  const Scalar t116 = t110*(t115*Scalar(0.6653173110510047));
-  const Scalar t117 = t91*t33;
-  const Scalar t118 = t102*t97;
-  const Scalar t119 = t112*t109;
-  const Scalar t120 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t117*(t91*Scalar(0.012916016478215204)) - t102*Scalar(626.8057825013701)*t118
-      - t112*Scalar(0.004075677715049387)*t119;
-  const Scalar t121 = Scalar(1)/t120;
-  const Scalar t122 = t119*t114 + t117*t92;
-  const Scalar t123 = c5 - t104*Scalar(2012.3955353637332)*t118 - t122*Scalar(4.185633297037561);
-  const Scalar t124 = t121*t123;
-  const Scalar t125 = c5 - t117*(t93*Scalar(0.006591383608663361)) - t118*t106
-      - t116*Scalar(0.0031262161939349287)*t119;
-  const Scalar t126 = t121*t125;
-  const Scalar t127 = t92*(t33*Scalar(2.136038983265633));
-  const Scalar t128 = t104*t97;
-  const Scalar t129 = t114*t109;
-  const Scalar t130 = t124*t120;
-  const Scalar t131 = Scalar(1) - t127*(t92*Scalar(0.010050142960147394))
-      - t104*Scalar(0.10225424488829128)*t128 - t114*Scalar(0.06803151925262889)*t129
-      - t124*Scalar(1.582660086805128e-05)*t130;
-  const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t129*t116 + t128*t106;
-  const Scalar t134 = t130*t126 + (t133*Scalar(3.210556749066581) + t127*t93);
-  const Scalar t135 = t132*t134;
-  const Scalar t136 = Scalar(1) - (t93*t93)*(t33*Scalar(0.00014694192659274867))
-      - (t106*t106)*(t97*Scalar(6.96928380679398e-05))
-      - (t116*t116)*(t109*Scalar(0.00010475127718809199))
-      - (t126*t126)*(t120*Scalar(0.043683873899916285))
-      - (t135*t135)*(t131*Scalar(6.913672365842577e-07));
-  const Scalar t137 = Scalar(1)/t136;
+  const Scalar t83 = Scalar(1)/t37;
+  const Scalar t84 = t30 + (t25*Scalar(7.87584817799604e-05) - Scalar(9.526938828432026)*x.q[2]);
+  const Scalar t85 = t38*Scalar(0.030652032637735575) + t12;
+  const Scalar t86 = t84*c2 - t85*(s2*Scalar(0.03336931804171972));
+  const Scalar t87 = t83*(t86*Scalar(0.1634891944593582));
+  const Scalar t88 = s2 - t14*(s2*Scalar(0.21605612316586043));
+  const Scalar t89 = t83*t88;
+  const Scalar t90 = t14*c2 - t31*Scalar(0.6835746265496259);
+  const Scalar t91 = t83*(t90*Scalar(4.827387831897696));
+  const Scalar t92 = c2*c5;
+  const Scalar t93 = t18*Scalar(309.90891244601494) + t92 + t20*s2;
+  const Scalar t94 = t83*t93;
+  const Scalar t95 = t92 - t11*s2;
+  const Scalar t96 = t83*t95;
+  const Scalar t97 = t87*t37;
+  const Scalar t98 = t26*c4 + (t33 + t17*s4);
+  const Scalar t99 = t98*Scalar(2.4851072198265978e-05) + Scalar(1)
+      - t87*Scalar(0.14861049014937586)*t97;
+  const Scalar t100 = Scalar(1)/t99;
+  const Scalar t101 = t89*Scalar(43.96699320448327)*t97 + t12;
+  const Scalar t102 = t100*(t101*Scalar(0.0052645969876521734));
+  const Scalar t103 = t91*Scalar(0.06566417392808188)*t97 + t30;
+  const Scalar t104 = t100*(t103*Scalar(0.024296209322731847));
+  const Scalar t105 = t97*t94 + t17;
+  const Scalar t106 = t105*Scalar(0.0004969202040190641) + t16*x.q[2];
+  const Scalar t107 = t100*t106;
+  const Scalar t108 = t97*t96 + t13;
+  const Scalar t109 = t100*t108;
+  const Scalar t110 = t89*t37;
+  const Scalar t111 = t102*t99;
+  const Scalar t112 = Scalar(1) - t110*(t89*Scalar(0.23986293942748582))
+      - t102*Scalar(0.6653173110510047)*t111;
+  const Scalar t113 = Scalar(1)/t112;
+  const Scalar t114 = t104*Scalar(402.43019924465193)*t111 + t110*t91;
+  const Scalar t115 = t113*t114;
+  const Scalar t116 = t111*t107 + s5;
+  const Scalar t117 = t116*Scalar(1292.0249922131263) + t110*t94;
+  const Scalar t118 = t113*t117;
+  const Scalar t119 = t109*Scalar(0.6420333227282764)*t111 + t110*t96;
+  const Scalar t120 = t113*t119;
+  const Scalar t121 = t91*(t37*Scalar(0.010735382900341298));
+  const Scalar t122 = t104*t99;
+  const Scalar t123 = t115*(t112*Scalar(0.002575020498355432));
+  const Scalar t124 = t24 - t121*t91 - t104*Scalar(626.8057825013701)*t122 - t123*t115;
+  const Scalar t125 = Scalar(1)/t124;
+  const Scalar t126 = t123*t118 + (t107*Scalar(2012.3955353637332)*t122 + (t121*t94 + c5));
+  const Scalar t127 = t125*t126;
+  const Scalar t128 = t123*t120 + (t122*t109 + (t121*t96 + c5));
+  const Scalar t129 = t125*t128;
+  const Scalar t130 = t94*t37;
+  const Scalar t131 = t107*t99;
+  const Scalar t132 = t118*t112;
+  const Scalar t133 = t127*t124;
+  const Scalar t134 = Scalar(1) - t130*(t94*Scalar(1.6990462032940445e-07))
+      - t107*Scalar(0.10225424488829128)*t131 - t118*Scalar(4.0753821654521914e-08)*t132
+      - t127*Scalar(1.582660086805128e-05)*t133;
+  const Scalar t135 = Scalar(1)/t134;
+  const Scalar t136 = t129*Scalar(93.14991456599168)*t133
+      + (t120*Scalar(0.23986293942748582)*t132 + (t109*Scalar(299.06308688482005)*t131 + t130*t96));
+  const Scalar t137 = t135*t136;
+  const Scalar t138 = Scalar(1) - (t96*t96)*(t37*Scalar(0.00046896311288582686))
+      - (t109*t109)*(t99*Scalar(6.96928380679398e-05))
+      - (t120*t120)*(t112*Scalar(0.00011248687073985827))
+      - (t129*t129)*(t124*Scalar(0.043683873899916285))
+      - (t137*t137)*(t134*Scalar(7.967899964336206e-11));
+  const Scalar t139 = Scalar(1)/t138;
   // Solve L D L^T qdd = tau - h
-  const Scalar t138 = t85*(s2*Scalar(5.817912154291284))
-      + (t82*Scalar(0.007151044482966807) + (t83*(c2*Scalar(0.032784646569939985)) + Scalar(2.049040410621249)*tau[0]));
-  const Scalar t139 = t89*t138
-      + (t81*Scalar(0.00536544) + (t74*Scalar(4.2886030025) + tau[1] - t75*(Scalar(0.022662)*x.q[2])));
-  const Scalar t140 = t90*t138 + (t78*Scalar(0.022662) + tau[2]) - t100*t139;
-  const Scalar t141 = t102*t139 + tau[3];
-  const Scalar t142 = t141*Scalar(145.61291299972095)
-      - (t91*(t138*Scalar(0.9597905679560848)) + t73*Scalar(0.015576795755232149))
-      - t112*(t140*Scalar(0.30286404755917123));
-  const Scalar t143 = t124*t142 + t67;
-  const Scalar t144 = t114*t140 + t92*t138;
-  const Scalar t145 = t143*Scalar(0.000106974)
-      + (t144*Scalar(0.0332726429675425) + (tau[4] - t104*(t139*Scalar(0.050010186740792245))));
-  const Scalar t146 = t106*t139 - t116*t140;
-  const Scalar t147 = t47 - t126*t142;
-  const Scalar t148 = t147*Scalar(0.0003)
-      + (t146*Scalar(6.96928380679398e-05) + (tau[5] - t93*(t138*Scalar(0.00014694192659274867))))
-      - t135*(t145*Scalar(4.438443229584183e-05));
-  const Scalar t149 = t137*t148;
-  const Scalar t150 = t132*(t145*Scalar(2.04466832764063))
-      - t149*(t135*Scalar(0.031849380926850177));
-  const Scalar t151 = t150*(t124*Scalar(0.07235799843563157))
-      + (t121*t142 - t149*(t126*Scalar(145.61291299972095)));
-  const Scalar t152 = t150*t114 + t110*t140;
-  const Scalar t153 = t152*Scalar(0.1545595054095827)
-      - (t151*(t112*Scalar(0.002079925751912893)) + t149*(t116*Scalar(0.23230946022646604)));
-  const Scalar t154 = t149*t106 + t98*t139 - t150*t104;
-  const Scalar t155 = t151*t102 + t154*Scalar(0.23230946022646604) - t153*t100;
-  const Scalar t156 = t86*t138 - t149*t93;
-  const Scalar t157 = t155*t89 + t153*t90;
-  qdd[0] = t157*Scalar(2.049040410621249)
-      + (t150*(t92*Scalar(0.3166986724298685)) + t156*Scalar(1.0036331520102773) - t151*(t91*Scalar(0.013506011376057746)));
-  qdd[1] = t155;
-  qdd[2] = t153;
-  qdd[3] = t151;
-  qdd[4] = t150*Scalar(4.645242806841513);
-  qdd[5] = t149*Scalar(3333.3333333333335);
+  const Scalar t140 = t82*(s2*Scalar(2.839335))
+      + (t79*Scalar(0.003489948) + (t80*(c2*Scalar(0.016)) + tau[0]));
+  const Scalar t141 = t78*Scalar(0.00536544)
+      + (t58*Scalar(4.2886030025) + tau[1] - t73*(Scalar(0.022662)*x.q[2])) - t87*t140;
+  const Scalar t142 = tau[2] - t102*t141;
+  const Scalar t143 = t142*Scalar(0.154)
+      + (t140*Scalar(0.23986293942748582)*t89 + t75*Scalar(0.003489948));
+  const Scalar t144 = tau[3] - t104*t141;
+  const Scalar t145 = t115*t143
+      + (t144*Scalar(93.14991456599168) + (t91*t140 - t72*Scalar(0.009964618960782394)));
+  const Scalar t146 = t127*t145 + (t118*t143 + t94*t140);
+  const Scalar t147 = t146*Scalar(0.00016722286679282813)
+      + (t66*Scalar(0.000106974) + tau[4] - t107*(t141*Scalar(0.050010186740792245)));
+  const Scalar t148 = t129*t145 + (t120*t143 + t96*t140);
+  const Scalar t149 = t109*(t141*Scalar(6.96928380679398e-05)) + (t46*Scalar(0.0003) + tau[5])
+      - t148*Scalar(0.00046896311288582686) - t137*(t147*Scalar(4.7648387551013646e-07));
+  const Scalar t150 = t139*t149;
+  const Scalar t151 = t135*(t147*Scalar(0.0010160370025225005))
+      - t150*(t137*Scalar(1.6990462032940445e-07));
+  const Scalar t152 = t151*t127 + (t125*(t145*Scalar(0.010735382900341298)) - t150*t129);
+  const Scalar t153 = t152*t115 + (t151*t118 - t150*t120);
+  const Scalar t154 = t153*Scalar(0.23986293942748582) + t113*t143;
+  const Scalar t155 = t150*t109 + t100*t141;
+  const Scalar t156 = t155*Scalar(0.23230946022646604) - t151*(t107*Scalar(467.498520582499))
+      - t152*(t104*Scalar(145.61291299972095)) - t154*(t102*Scalar(1.0036331520102773));
+  const Scalar t157 = t154*t89 + (t152*t91 + (t151*t94 + (t140*t83 - t150*t96)));
+  qdd[0] = t157*Scalar(1.5632103762860894) - t156*t87;
+  qdd[1] = t156;
+  qdd[2] = t154*Scalar(1.0036331520102773);
+  qdd[3] = t152*Scalar(145.61291299972095);
+  qdd[4] = t151*Scalar(9348.065885168358);
+  qdd[5] = t150*Scalar(3333.3333333333335);
 }
 
-// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M.
-// 361 mul, 197 add, 6 div, 6 sin/cos, 0 sqrt.
+// qdd = M(q)^-1 (tau - V(q, qd) - G(q)): forward dynamics by an unrolled LDL^T factorisation of M
+// (M by the composite-rigid-body algorithm).
+// 332 mul, 183 add, 6 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd) {
   State<Scalar> x;
@@ -2629,224 +2597,208 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t9 = (t5*t5) + t8;
   // Link 6, outward
   const Scalar t10 = t6 + qd[5];
-  // Link 3, outward
-  const Scalar t11 = s2*(Scalar(6.4935064935064934)*x.q[2]);
-  // Link 4, outward
-  const Scalar t12 = s2*s4;
-  const Scalar t13 = c4*s2;
-  const Scalar t14 = t11*c4 + c2*s4;
-  // Link 5, outward
-  const Scalar t15 = t12*c5 + c2*s5;
-  const Scalar t16 = c2*c5 - t12*s5;
-  const Scalar t17 = c2*c4 - t11*s4;
-  const Scalar t18 = t15*Scalar(19.54835681696189) - t17*Scalar(6.178840132402934);
-  const Scalar t19 = t14*c5 + (t13*Scalar(3.1758238760412736) - s2*s5)
-      + t16*Scalar(0.003226754571552364);
-  // Link 5, inward
-  const Scalar t20 = t16*Scalar(2.8044197655505076) + t13;
   // Link 4, inward
-  const Scalar t21 = c2*Scalar(0.10527049248864238) - t13*c5;
-  const Scalar t22 = t18*c5 + (t12*Scalar(1.2240417934037098) - s2*Scalar(0.6504495437466452))
-      - t20*(s5*Scalar(0.019937600644122384));
-  const Scalar t23 = t19*Scalar(6.178840132402934) + c2;
-  const Scalar t24 = t18*s5 + t13;
-  const Scalar t25 = t24*Scalar(0.8169655688138608)
-      + (t20*(c5*Scalar(0.016288333251009042)) + (c2 - t14*Scalar(0.5313948814916942)));
+  const Scalar t11 = s4*s5;
+  const Scalar t12 = c4 - t11*Scalar(9.499338099020386);
+  const Scalar t13 = c4*s5;
+  const Scalar t14 = s4*Scalar(0.10527049248864238) + t13;
+  const Scalar t15 = c5*Scalar(0.0010228374257137715) + Scalar(0.05130193166023237);
+  const Scalar t16 = c5*s4;
   // Link 3, inward
-  const Scalar t26 = t15*c4 + t21*s4;
-  const Scalar t27 = c2 - t26*Scalar(0.21605612316586043);
-  const Scalar t28 = s2 - s5*Scalar(0.21605612316586043)*t13 - t12*Scalar(0.0227443344908569);
-  const Scalar t29 = s2*Scalar(13.189400484963349) - t11*Scalar(4.628427027880747) - t15*s4
-      + t21*c4;
+  const Scalar t17 = s4*Scalar(984.2161235440387) + t13;
   // Link 2, inward
-  const Scalar t30 = t22*s4
-      + (s2*Scalar(799.301269327399) - t11*Scalar(81.49519703882626) - t29*(Scalar(40.122338522096975)*x.q[2]))
-      + t23*c4;
-  // Link 1, inward
-  const Scalar t31 = t25 + t27*Scalar(23.363835143442518);
-  const Scalar t32 = t30*Scalar(0.03496710038390923) + t28;
-  const Scalar t33 = t32*(s2*Scalar(0.3155522232356724))
-      + (t31*(c2*Scalar(0.013506011376057746)) + Scalar(1));
-  // Link 4, outward
-  const Scalar t34 = s4*x.q[2];
-  // Link 5, outward
-  const Scalar t35 = c4*s5;
-  const Scalar t36 = c4*Scalar(0.4872187797876195)*c5 + c4*x.q[2];
-  const Scalar t37 = t34*c5 + s4*Scalar(0.4890768769103561) + t35*Scalar(0.0004969202040190641);
-  // Link 5, inward
-  const Scalar t38 = t35*Scalar(0.001393572842052454) + s4*Scalar(0.0004969202040190641);
-  // Link 4, inward
-  const Scalar t39 = t36*c5 + c4*Scalar(0.030507738045467636) + t38*s5;
-  const Scalar t40 = t1*qd[1];
-  const Scalar t41 = t0*qd[1];
+  const Scalar t18 = t16*c2 - s2*s5;
+  const Scalar t19 = c4*Scalar(984.2161235440387) - t11;
+  const Scalar t20 = c4*(Scalar(2012.3955353637332)*x.q[2])*c5 + t19;
+  // Composite inertia of link 5 in frame {4}
+  const Scalar t21 = (s5*s5);
+  const Scalar t22 = Scalar(1041.8705330267169) - t21*Scalar(977.6724774244209);
+  const Scalar t23 = c5*s5;
+  const Scalar t24 = t21*Scalar(15.229004496352019) + Scalar(1);
+  // Composite inertia of link 4 in frame {3}
+  const Scalar t25 = Scalar(53084.581300129) - c5*Scalar(4024.7910707274664);
+  const Scalar t26 = t22*c4 + t11;
+  const Scalar t27 = t13 - t22*s4;
+  // Composite inertia of link 3 in frame {2}
+  const Scalar t28 = t15*c4 + t23*s4;
+  const Scalar t29 = t12*x.q[2] - t28*Scalar(4.615017897802489);
+  const Scalar t30 = t14*(Scalar(2.0583534689093277)*x.q[2]) + t23*c4 - t15*s4;
+  // Composite inertia of link 2 in frame {1}
+  const Scalar t31 = t24*(c2*Scalar(0.3030413379225135)) - t29*s2;
+  const Scalar t32 = Scalar(60481.98627703928)*x.q[2] - t25;
+  const Scalar t33 = t32*x.q[2];
+  const Scalar t34 = t19*c4 + Scalar(40090.14342270084) + t33 - t27*s4;
+  const Scalar t35 = t29*c2 - t34*(s2*Scalar(0.0047204130262112785));
+  const Scalar t36 = t31*c2 - t35*s2;
+  const Scalar t37 = t36*Scalar(0.03542547354739536)
+      + (Scalar(1) - t14*Scalar(0.10364771356774038));
+  // Column 2 of M (composite rigid body)
+  const Scalar t38 = t17*c4 - t26*s4;
+  const Scalar t39 = t1*qd[1];
+  const Scalar t40 = t0*qd[1];
   // Link 3, outward
-  const Scalar t42 = t40*Scalar(2);
-  const Scalar t43 = t42*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t41 = t39*Scalar(2);
+  const Scalar t42 = t41*x.q[2] + (t0*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
   // Link 4, outward
-  const Scalar t44 = t3*qd[3] + t40*s4;
-  const Scalar t45 = t40*c4 - t2*qd[3];
+  const Scalar t43 = t3*qd[3] + t39*s4;
+  const Scalar t44 = t39*c4 - t2*qd[3];
   // Link 5, outward
-  const Scalar t46 = t44*c5 - t41*s5 + t6*qd[4];
-  const Scalar t47 = t44*s5 + t41*c5 + t5*qd[4];
-  const Scalar t48 = t5*t6;
-  const Scalar t49 = t48 + t45;
+  const Scalar t45 = t43*c5 - t40*s5 + t6*qd[4];
+  const Scalar t46 = t43*s5 + t40*c5 + t5*qd[4];
+  const Scalar t47 = t5*t6;
+  const Scalar t48 = t47 + t44;
   // Link 5, inward
-  const Scalar t50 = t5*t7;
-  const Scalar t51 = t49 - t50*Scalar(3.7392263540673434) - t47*Scalar(2.8044197655505076);
+  const Scalar t49 = t5*t7;
+  const Scalar t50 = t48 - t49*Scalar(3.7392263540673434) - t46*Scalar(2.8044197655505076);
   // Link 4, inward
-  const Scalar t52 = t49*c5 + t9*s5;
-  const Scalar t53 = t2*t3 + t41;
-  const Scalar t54 = t52*Scalar(9.499338099020386) + t53;
-  const Scalar t55 = (t4*t4);
-  const Scalar t56 = t6*t7;
-  const Scalar t57 = t46 + t56;
-  const Scalar t58 = t57*Scalar(9.499338099020386) + ((t2*t2) + t55);
+  const Scalar t51 = t48*c5 + t9*s5;
+  const Scalar t52 = t2*t3 + t40;
+  const Scalar t53 = t51*Scalar(9.499338099020386) + t52;
+  const Scalar t54 = (t4*t4);
+  const Scalar t55 = t6*t7;
+  const Scalar t56 = t45 + t55;
+  const Scalar t57 = t56*Scalar(9.499338099020386) + ((t2*t2) + t54);
   // Link 3, outward
-  const Scalar t59 = t0*x.q[2];
-  const Scalar t60 = t59*t1 + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
-  const Scalar t61 = (qd[1]*qd[1]);
-  const Scalar t62 = c2*Scalar(9.81) - t61*x.q[2] - t59*t0;
+  const Scalar t58 = t0*t1;
+  const Scalar t59 = t58*x.q[2] + (s2*Scalar(9.81) - Scalar(2)*qd[1]*qd[2]);
+  const Scalar t60 = (t0*t0) + (qd[1]*qd[1]);
+  const Scalar t61 = c2*Scalar(9.81) - t60*x.q[2];
   // Link 4, outward
-  const Scalar t63 = t43*c4 + t60*s4;
+  const Scalar t62 = t42*c4 + t59*s4;
   // Link 5, outward
-  const Scalar t64 = t60*c4 - t43*s4;
-  const Scalar t65 = t63*c5 + t62*s5;
+  const Scalar t63 = t59*c4 - t42*s4;
+  const Scalar t64 = t62*c5 + t61*s5;
   // Link 5, inward
-  const Scalar t66 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
-      - t56*Scalar(984.2161235440387) + t64*Scalar(2012.3955353637332)
-      - t46*Scalar(980.4768971899714);
-  const Scalar t67 = t45*Scalar(984.2161235440387) + t50 - t10*(t5*Scalar(2.8044197655505076))
-      + t48*Scalar(980.4768971899714) - t47 + t65*Scalar(2012.3955353637332);
+  const Scalar t65 = (t6*t6) - t8 + t10*(t7*Scalar(2.8044197655505076))
+      - t55*Scalar(984.2161235440387) + t63*Scalar(2012.3955353637332)
+      - t45*Scalar(980.4768971899714);
+  const Scalar t66 = t44*Scalar(984.2161235440387) + t49 - t10*(t5*Scalar(2.8044197655505076))
+      + t47*Scalar(980.4768971899714) - t46 + t64*Scalar(2012.3955353637332);
   // Link 4, inward
-  const Scalar t68 = t44 + t3*t4;
-  const Scalar t69 = t66*c5 + t51*s5;
-  const Scalar t70 = t69*Scalar(0.019937600644122384)
-      + (t55 - (t3*t3) - t62*Scalar(4.2236983360171765) - t68*Scalar(1.2240417934037098));
-  const Scalar t71 = t53 - t67*Scalar(0.019937600644122384);
-  const Scalar t72 = t45 + t2*t4;
-  const Scalar t73 = t51*c5
-      + (t72*Scalar(50.15648662291772) - t53*Scalar(61.393635836745375) - t63*Scalar(211.84586908968535))
-      - t66*s5;
+  const Scalar t67 = t43 + t3*t4;
+  const Scalar t68 = t65*c5 + t50*s5;
+  const Scalar t69 = t68*Scalar(0.019937600644122384)
+      + (t54 - (t3*t3) - t61*Scalar(4.2236983360171765) - t67*Scalar(1.2240417934037098));
+  const Scalar t70 = t52 - t66*Scalar(0.019937600644122384);
+  const Scalar t71 = t44 + t2*t4;
+  const Scalar t72 = t50*c5
+      + (t71*Scalar(50.15648662291772) - t52*Scalar(61.393635836745375) - t62*Scalar(211.84586908968535))
+      - t65*s5;
   // Link 3, inward
-  const Scalar t74 = t0*t1;
-  const Scalar t75 = t74*Scalar(125.2905745300503) - t60*Scalar(285.49995587326805) - t54*s4
-      + t58*c4;
-  const Scalar t76 = t9*c5 - t49*s5;
-  const Scalar t77 = (t0*t0) + t61;
-  const Scalar t78 = t76*Scalar(9.499338099020386)
-      - (t62*Scalar(285.49995587326805) + t77*Scalar(125.2905745300503) + t68);
-  const Scalar t79 = t54*c4 + t58*s4;
-  const Scalar t80 = t79*Scalar(0.007981446359799037) + (t43*Scalar(2.278702583527481) - t42);
-  const Scalar t81 = t70*c4 - (t71*s4 + t60*Scalar(529.1895911612095));
+  const Scalar t73 = t58*Scalar(125.2905745300503) - t59*Scalar(285.49995587326805) - t53*s4
+      + t57*c4;
+  const Scalar t74 = t9*c5 - t48*s5;
+  const Scalar t75 = t74*Scalar(9.499338099020386)
+      - (t61*Scalar(285.49995587326805) + t60*Scalar(125.2905745300503) + t67);
+  const Scalar t76 = t53*c4 + t57*s4;
+  const Scalar t77 = t76*Scalar(0.007981446359799037) + (t42*Scalar(2.278702583527481) - t41);
+  const Scalar t78 = t69*c4 - (t70*s4 + t59*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t82 = t75*c2 - t78*s2;
-  const Scalar t83 = t41 - t73*Scalar(0.006685875);
-  const Scalar t84 = t70*s4 + t71*c4;
-  const Scalar t85 = t84*Scalar(0.0018896819149554385)
-      + (t43 - t40*Scalar(3.026485428806393) - t80*x.q[2]);
+  const Scalar t79 = t73*c2 - t75*s2;
+  const Scalar t80 = t40 - t72*Scalar(0.006685875);
+  const Scalar t81 = t69*s4 + t70*c4;
+  const Scalar t82 = t81*Scalar(0.0018896819149554385)
+      + (t42 - t39*Scalar(3.026485428806393) - t77*x.q[2]);
   // LDL^T factorisation of M
-  const Scalar t86 = Scalar(1)/t33;
-  const Scalar t87 = t22*c4 - t23*s4;
-  const Scalar t88 = t27*x.q[2] - c2*Scalar(0.4388462132921175) - t87*Scalar(0.005384933459122021);
-  const Scalar t89 = t86*t88;
-  const Scalar t90 = t86*t28;
-  const Scalar t91 = t86*t25;
-  const Scalar t92 = t86*t19;
-  const Scalar t93 = t86*(t16*Scalar(2.049040410621249));
-  const Scalar t94 = t89*t33;
-  const Scalar t95 = c5 + Scalar(30.054720960264593)*x.q[2];
-  const Scalar t96 = t39*c4 + (t37*s4 + t95*x.q[2]);
-  const Scalar t97 = t96*Scalar(0.050010186740792245)
-      + (Scalar(1) - Scalar(1.319208762504226)*x.q[2]) - t89*Scalar(0.47428831024581813)*t94;
-  const Scalar t98 = Scalar(1)/t97;
-  const Scalar t99 = c4 - s4*Scalar(9.499338099020386)*s5 - t90*Scalar(90.09014580949608)*t94;
-  const Scalar t100 = t98*(t99*Scalar(0.0052645969876521734));
-  const Scalar t101 = s4*Scalar(0.02492377156553973) - t34*Scalar(0.10527049248864238) - t36*s5
-      + t38*c5 - t91*Scalar(0.06251158809181051)*t94;
-  const Scalar t102 = t98*(t101*Scalar(0.050010186740792245));
-  const Scalar t103 = t37 - t92*Scalar(0.3155522232356724)*t94;
-  const Scalar t104 = t98*t103;
-  const Scalar t105 = t35 - t94*t93;
-  const Scalar t106 = t98*t105;
-  const Scalar t107 = t90*t33;
-  const Scalar t108 = t100*t97;
-  const Scalar t109 = Scalar(1) - t107*(t90*Scalar(0.3155522232356724))
-      - t100*Scalar(0.6653173110510047)*t108;
-  const Scalar t110 = Scalar(1)/t109;
-  const Scalar t111 = t102*Scalar(319.8755101902638)*t108 + t107*t91;
-  const Scalar t112 = t110*t111;
-  const Scalar t113 = t108*t104 + (t107*(t92*Scalar(0.3155522232356724)) + s5);
-  const Scalar t114 = t110*t113;
-  const Scalar t115 = t108*t106 + t107*t93;
-  const Scalar t116 = t110*(t115*Scalar(0.6653173110510047));
-  const Scalar t117 = t91*t33;
-  const Scalar t118 = t102*t97;
-  const Scalar t119 = t112*t109;
-  const Scalar t120 = (s5*s5)*Scalar(15.229004496352019) + Scalar(1)
-      - t117*(t91*Scalar(0.012916016478215204)) - t102*Scalar(626.8057825013701)*t118
-      - t112*Scalar(0.004075677715049387)*t119;
-  const Scalar t121 = Scalar(1)/t120;
-  const Scalar t122 = t119*t114 + t117*t92;
-  const Scalar t123 = c5 - t104*Scalar(2012.3955353637332)*t118 - t122*Scalar(4.185633297037561);
-  const Scalar t124 = t121*t123;
-  const Scalar t125 = c5 - t117*(t93*Scalar(0.006591383608663361)) - t118*t106
-      - t116*Scalar(0.0031262161939349287)*t119;
-  const Scalar t126 = t121*t125;
-  const Scalar t127 = t92*(t33*Scalar(2.136038983265633));
-  const Scalar t128 = t104*t97;
-  const Scalar t129 = t114*t109;
-  const Scalar t130 = t124*t120;
-  const Scalar t131 = Scalar(1) - t127*(t92*Scalar(0.010050142960147394))
-      - t104*Scalar(0.10225424488829128)*t128 - t114*Scalar(0.06803151925262889)*t129
-      - t124*Scalar(1.582660086805128e-05)*t130;
-  const Scalar t132 = Scalar(1)/t131;
-  const Scalar t133 = t129*t116 + t128*t106;
-  const Scalar t134 = t130*t126 + (t133*Scalar(3.210556749066581) + t127*t93);
-  const Scalar t135 = t132*t134;
-  const Scalar t136 = Scalar(1) - (t93*t93)*(t33*Scalar(0.00014694192659274867))
-      - (t106*t106)*(t97*Scalar(6.96928380679398e-05))
-      - (t116*t116)*(t109*Scalar(0.00010475127718809199))
-      - (t126*t126)*(t120*Scalar(0.043683873899916285))
-      - (t135*t135)*(t131*Scalar(6.913672365842577e-07));
-  const Scalar t137 = Scalar(1)/t136;
+  const Scalar t83 = Scalar(1)/t37;
+  const Scalar t84 = t30 + (t25*Scalar(7.87584817799604e-05) - Scalar(9.526938828432026)*x.q[2]);
+  const Scalar t85 = t38*Scalar(0.030652032637735575) + t12;
+  const Scalar t86 = t84*c2 - t85*(s2*Scalar(0.03336931804171972));
+  const Scalar t87 = t83*(t86*Scalar(0.1634891944593582));
+  const Scalar t88 = s2 - t14*(s2*Scalar(0.21605612316586043));
+  const Scalar t89 = t83*t88;
+  const Scalar t90 = t14*c2 - t31*Scalar(0.6835746265496259);
+  const Scalar t91 = t83*(t90*Scalar(4.827387831897696));
+  const Scalar t92 = c2*c5;
+  const Scalar t93 = t18*Scalar(309.90891244601494) + t92 + t20*s2;
+  const Scalar t94 = t83*t93;
+  const Scalar t95 = t92 - t11*s2;
+  const Scalar t96 = t83*t95;
+  const Scalar t97 = t87*t37;
+  const Scalar t98 = t26*c4 + (t33 + t17*s4);
+  const Scalar t99 = t98*Scalar(2.4851072198265978e-05) + Scalar(1)
+      - t87*Scalar(0.14861049014937586)*t97;
+  const Scalar t100 = Scalar(1)/t99;
+  const Scalar t101 = t89*Scalar(43.96699320448327)*t97 + t12;
+  const Scalar t102 = t100*(t101*Scalar(0.0052645969876521734));
+  const Scalar t103 = t91*Scalar(0.06566417392808188)*t97 + t30;
+  const Scalar t104 = t100*(t103*Scalar(0.024296209322731847));
+  const Scalar t105 = t97*t94 + t17;
+  const Scalar t106 = t105*Scalar(0.0004969202040190641) + t16*x.q[2];
+  const Scalar t107 = t100*t106;
+  const Scalar t108 = t97*t96 + t13;
+  const Scalar t109 = t100*t108;
+  const Scalar t110 = t89*t37;
+  const Scalar t111 = t102*t99;
+  const Scalar t112 = Scalar(1) - t110*(t89*Scalar(0.23986293942748582))
+      - t102*Scalar(0.6653173110510047)*t111;
+  const Scalar t113 = Scalar(1)/t112;
+  const Scalar t114 = t104*Scalar(402.43019924465193)*t111 + t110*t91;
+  const Scalar t115 = t113*t114;
+  const Scalar t116 = t111*t107 + s5;
+  const Scalar t117 = t116*Scalar(1292.0249922131263) + t110*t94;
+  const Scalar t118 = t113*t117;
+  const Scalar t119 = t109*Scalar(0.6420333227282764)*t111 + t110*t96;
+  const Scalar t120 = t113*t119;
+  const Scalar t121 = t91*(t37*Scalar(0.010735382900341298));
+  const Scalar t122 = t104*t99;
+  const Scalar t123 = t115*(t112*Scalar(0.002575020498355432));
+  const Scalar t124 = t24 - t121*t91 - t104*Scalar(626.8057825013701)*t122 - t123*t115;
+  const Scalar t125 = Scalar(1)/t124;
+  const Scalar t126 = t123*t118 + (t107*Scalar(2012.3955353637332)*t122 + (t121*t94 + c5));
+  const Scalar t127 = t125*t126;
+  const Scalar t128 = t123*t120 + (t122*t109 + (t121*t96 + c5));
+  const Scalar t129 = t125*t128;
+  const Scalar t130 = t94*t37;
+  const Scalar t131 = t107*t99;
+  const Scalar t132 = t118*t112;
+  const Scalar t133 = t127*t124;
+  const Scalar t134 = Scalar(1) - t130*(t94*Scalar(1.6990462032940445e-07))
+      - t107*Scalar(0.10225424488829128)*t131 - t118*Scalar(4.0753821654521914e-08)*t132
+      - t127*Scalar(1.582660086805128e-05)*t133;
+  const Scalar t135 = Scalar(1)/t134;
+  const Scalar t136 = t129*Scalar(93.14991456599168)*t133
+      + (t120*Scalar(0.23986293942748582)*t132 + (t109*Scalar(299.06308688482005)*t131 + t130*t96));
+  const Scalar t137 = t135*t136;
+  const Scalar t138 = Scalar(1) - (t96*t96)*(t37*Scalar(0.00046896311288582686))
+      - (t109*t109)*(t99*Scalar(6.96928380679398e-05))
+      - (t120*t120)*(t112*Scalar(0.00011248687073985827))
+      - (t129*t129)*(t124*Scalar(0.043683873899916285))
+      - (t137*t137)*(t134*Scalar(7.967899964336206e-11));
+  const Scalar t139 = Scalar(1)/t138;
   // Solve L D L^T qdd = tau - h
-  const Scalar t138 = t85*(s2*Scalar(5.817912154291284))
-      + (t82*Scalar(0.007151044482966807) + (t83*(c2*Scalar(0.032784646569939985)) + Scalar(2.049040410621249)*tau[0]));
-  const Scalar t139 = t89*t138
-      + (t81*Scalar(0.00536544) + (t74*Scalar(4.2886030025) + tau[1] - t75*(Scalar(0.022662)*x.q[2])));
-  const Scalar t140 = t90*t138 + (t78*Scalar(0.022662) + tau[2]) - t100*t139;
-  const Scalar t141 = t102*t139 + tau[3];
-  const Scalar t142 = t141*Scalar(145.61291299972095)
-      - (t91*(t138*Scalar(0.9597905679560848)) + t73*Scalar(0.015576795755232149))
-      - t112*(t140*Scalar(0.30286404755917123));
-  const Scalar t143 = t124*t142 + t67;
-  const Scalar t144 = t114*t140 + t92*t138;
-  const Scalar t145 = t143*Scalar(0.000106974)
-      + (t144*Scalar(0.0332726429675425) + (tau[4] - t104*(t139*Scalar(0.050010186740792245))));
-  const Scalar t146 = t106*t139 - t116*t140;
-  const Scalar t147 = t47 - t126*t142;
-  const Scalar t148 = t147*Scalar(0.0003)
-      + (t146*Scalar(6.96928380679398e-05) + (tau[5] - t93*(t138*Scalar(0.00014694192659274867))))
-      - t135*(t145*Scalar(4.438443229584183e-05));
-  const Scalar t149 = t137*t148;
-  const Scalar t150 = t132*(t145*Scalar(2.04466832764063))
-      - t149*(t135*Scalar(0.031849380926850177));
-  const Scalar t151 = t150*(t124*Scalar(0.07235799843563157))
-      + (t121*t142 - t149*(t126*Scalar(145.61291299972095)));
-  const Scalar t152 = t150*t114 + t110*t140;
-  const Scalar t153 = t152*Scalar(0.1545595054095827)
-      - (t151*(t112*Scalar(0.002079925751912893)) + t149*(t116*Scalar(0.23230946022646604)));
-  const Scalar t154 = t149*t106 + t98*t139 - t150*t104;
-  const Scalar t155 = t151*t102 + t154*Scalar(0.23230946022646604) - t153*t100;
-  const Scalar t156 = t86*t138 - t149*t93;
-  const Scalar t157 = t155*t89 + t153*t90;
-  qdd[0] = t157*Scalar(2.049040410621249)
-      + (t150*(t92*Scalar(0.3166986724298685)) + t156*Scalar(1.0036331520102773) - t151*(t91*Scalar(0.013506011376057746)));
-  qdd[1] = t155;
-  qdd[2] = t153;
-  qdd[3] = t151;
-  qdd[4] = t150*Scalar(4.645242806841513);
-  qdd[5] = t149*Scalar(3333.3333333333335);
+  const Scalar t140 = t82*(s2*Scalar(2.839335))
+      + (t79*Scalar(0.003489948) + (t80*(c2*Scalar(0.016)) + tau[0]));
+  const Scalar t141 = t78*Scalar(0.00536544)
+      + (t58*Scalar(4.2886030025) + tau[1] - t73*(Scalar(0.022662)*x.q[2])) - t87*t140;
+  const Scalar t142 = tau[2] - t102*t141;
+  const Scalar t143 = t142*Scalar(0.154)
+      + (t140*Scalar(0.23986293942748582)*t89 + t75*Scalar(0.003489948));
+  const Scalar t144 = tau[3] - t104*t141;
+  const Scalar t145 = t115*t143
+      + (t144*Scalar(93.14991456599168) + (t91*t140 - t72*Scalar(0.009964618960782394)));
+  const Scalar t146 = t127*t145 + (t118*t143 + t94*t140);
+  const Scalar t147 = t146*Scalar(0.00016722286679282813)
+      + (t66*Scalar(0.000106974) + tau[4] - t107*(t141*Scalar(0.050010186740792245)));
+  const Scalar t148 = t129*t145 + (t120*t143 + t96*t140);
+  const Scalar t149 = t109*(t141*Scalar(6.96928380679398e-05)) + (t46*Scalar(0.0003) + tau[5])
+      - t148*Scalar(0.00046896311288582686) - t137*(t147*Scalar(4.7648387551013646e-07));
+  const Scalar t150 = t139*t149;
+  const Scalar t151 = t135*(t147*Scalar(0.0010160370025225005))
+      - t150*(t137*Scalar(1.6990462032940445e-07));
+  const Scalar t152 = t151*t127 + (t125*(t145*Scalar(0.010735382900341298)) - t150*t129);
+  const Scalar t153 = t152*t115 + (t151*t118 - t150*t120);
+  const Scalar t154 = t153*Scalar(0.23986293942748582) + t113*t143;
+  const Scalar t155 = t150*t109 + t100*t141;
+  const Scalar t156 = t155*Scalar(0.23230946022646604) - t151*(t107*Scalar(467.498520582499))
+      - t152*(t104*Scalar(145.61291299972095)) - t154*(t102*Scalar(1.0036331520102773));
+  const Scalar t157 = t154*t89 + (t152*t91 + (t151*t94 + (t140*t83 - t150*t96)));
+  qdd[0] = t157*Scalar(1.5632103762860894) - t156*t87;
+  qdd[1] = t156;
+  qdd[2] = t154*Scalar(1.0036331520102773);
+  qdd[3] = t152*Scalar(145.61291299972095);
+  qdd[4] = t151*Scalar(9348.065885168358);
+  qdd[5] = t150*Scalar(3333.3333333333335);
 }
 
 }  // namespace stanford_arm

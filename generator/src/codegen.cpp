@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <set>
 
 #include "symdyn/error.hpp"
@@ -12,6 +13,7 @@
 #include "symdyn/cpp_printer.hpp"
 #include "symdyn/optimize.hpp"
 #include "symdyn/regroup.hpp"
+#include "symdyn/runtime/crba.hpp"
 #include "symdyn/runtime/newton_euler.hpp"
 
 namespace symdyn {
@@ -97,6 +99,16 @@ class Generator {
       const auto col = run(b, {zeros(), unit(j), false, true, sums});
       for (int i = j; i < n_; ++i) M[i][j] = M[j][i] = col[i];
     }
+    return M;
+  }
+
+  // The same lower triangle by the composite-rigid-body algorithm (rt::crba), without angle sums.
+  std::vector<std::vector<ex>> mass_matrix_crba(ProgramBuilder& b) const {
+    std::vector<ex> flat(static_cast<size_t>(n_) * n_);
+    rt::crba(tree_, pos_.data(), flat.data(), b);
+    std::vector<std::vector<ex>> M(n_, std::vector<ex>(n_, ex(0)));
+    for (int i = 0; i < n_; ++i)
+      for (int j = 0; j < n_; ++j) M[i][j] = flat[i * n_ + j];
     return M;
   }
 
@@ -404,8 +416,10 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     if (g.has_friction) f.ops.add += n;
     return f;
   });
-  add("mass_matrix", [&](bool s) {
-    const auto M = gen.mass_matrix(b, s);
+  // M: Newton-Euler columns (plain or with angle sums) or the composite-rigid-body algorithm
+  // (plain; built once), whichever costs less; Newton-Euler on a tie.
+  std::optional<GeneratedFunction> mass_crba;
+  auto mass_function = [&](const std::vector<std::vector<ex>>& M, bool crba) {
     std::vector<ex> out;
     std::vector<std::string> out_names;
     for (int i = 0; i < n; ++i)
@@ -415,12 +429,18 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
       }
     auto f = finish("mass_matrix",
                     "M(q), the joint-space mass matrix (row-major, symmetric" +
-                        std::string(tree.has_armature ? ", armature on the diagonal" : "") + ").",
+                        std::string(tree.has_armature ? ", armature on the diagonal" : "") + ")" +
+                        (crba ? ", by the composite-rigid-body algorithm." : "."),
                     "const Scalar* q, Scalar* M", b, out, out_names, sym, g.sums, options);
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
         f.epilogue.push_back(fmt::format("M[{}] = M[{}];", i * n + j, j * n + i));
     return f;
+  };
+  add("mass_matrix", [&](bool s) {
+    GeneratedFunction ne = mass_function(gen.mass_matrix(b, s), false);
+    if (!mass_crba) mass_crba = mass_function(gen.mass_matrix_crba(b), true);
+    return cost(*mass_crba) < cost(ne) ? *mass_crba : ne;
   });
   add("gravity", [&](bool s) {
     const auto G = gen.run(b, {gen.zeros(), gen.zeros(), true, false, s});
@@ -520,8 +540,10 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     }
     g.functions.push_back(std::move(f));
   }
-  add("forward_dynamics", [&](bool s) {
-    const auto M = gen.mass_matrix(b, s);
+  // M as for mass_matrix: Newton-Euler columns or the composite-rigid-body algorithm, whichever
+  // makes the cheaper function (Newton-Euler on a tie).
+  auto forward = [&](bool s, bool crba) {
+    const auto M = crba ? gen.mass_matrix_crba(b) : gen.mass_matrix(b, s);
     b.section("Bias torques h = tau(q, qd, 0) = V + G");
     const auto h = gen.run(b, {gen.qd(), gen.zeros(), true, false, s});
     std::vector<ex> rhs(n);
@@ -558,7 +580,8 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     auto f = finish("forward_dynamics",
                     "qdd = M(q)^-1 (tau - V(q, qd) - G(q)" +
                         std::string(g.has_friction ? " - F(qd)" : "") +
-                        "): forward dynamics by an unrolled LDL^T factorisation of M.",
+                        "): forward dynamics by an unrolled LDL^T factorisation of M" +
+                        (crba ? " (M by the composite-rigid-body algorithm)." : "."),
                     "const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* qdd", b, x,
                     names("qdd", n), sym, g.sums, options);
     if (g.has_friction) {
@@ -573,6 +596,11 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
       f.ops.add += n;
     }
     return f;
+  };
+  add("forward_dynamics", [&](bool s) {
+    GeneratedFunction ne = forward(s, false);
+    GeneratedFunction crba = forward(s, true);
+    return cost(crba) < cost(ne) ? crba : ne;
   });
   return g;
 }

@@ -4,7 +4,9 @@
 // Every function comes from the same customized Newton-Euler (runtime/newton_euler.hpp) run
 // with a ProgramBuilder as its `bind` hook, on inputs chosen for the term wanted:
 //   inverse_dynamics      tau(q, qd, qdd) + F(qd)
-//   mass_matrix           column j = tau(q, 0, e_j) without gravity (lower triangle, mirrored)
+//   mass_matrix           column j = tau(q, 0, e_j) without gravity (lower triangle, mirrored),
+//                         or the composite-rigid-body algorithm (runtime/crba.hpp, same bind
+//                         hook, no angle sums) where that costs less; Newton-Euler on a tie
 //   gravity               tau(q, 0, 0)
 //   coriolis_centrifugal  tau(q, qd, 0) without gravity
 //   craig_centrifugal     column j = tau(q, e_j, 0) without gravity
@@ -12,7 +14,8 @@
 //   coriolis_matrix       C_ij = sum_k Gamma_ijk qd_k, with the Christoffel symbols of the first
 //                         kind Gamma_ijk = B_i,(jk) / 2 (j != k), Gamma_ijj = C_ij, so that
 //                         Mdot - 2 C is skew-symmetric
-//   forward_dynamics      M qdd = tau - (V + G + F), solved by an unrolled LDL^T of M
+//   forward_dynamics      M qdd = tau - (V + G + F), solved by an unrolled LDL^T of M (M by
+//                         Newton-Euler columns or CRBA, whichever makes it cheaper)
 // The iteration runs on the regrouped inertial parameters (regroup.hpp), about the link origins.
 // One builder serves every function, so intermediates shared by several runs are derived once
 // (hash-consing); exact zeros and ones fold; each function keeps what its outputs need and is
