@@ -490,11 +490,19 @@ std::string timing_table(const GeneratedModel& g, const OptimizeStats& stats) {
   out += fmt::format("\noptimizer passes ({} optimizer runs)\n{:<22} {:>6} {:>9} {:>8}\n",
                      stats.variants, "pass", "runs", "seconds", "saved");
   double total = 0;
+  long start = 0, saved = 0;
   for (const auto& p : stats.passes) {
-    out += fmt::format("{:<22} {:>6} {:>9.3f} {:>8}\n", p.name, p.runs, p.seconds, p.saved);
+    // normalize makes the program the others work on: what it "saves" is minus its size.
+    const bool first = p.name == "normalize";
+    if (first) start = -p.saved;
+    else saved += p.saved;
+    out += fmt::format("{:<22} {:>6} {:>9.3f} {:>8}\n", p.name, p.runs, p.seconds,
+                       first ? std::string("") : std::to_string(p.saved));
     total += p.seconds;
   }
-  out += fmt::format("{:<22} {:>6} {:>9.3f}\n", "total", "", total);
+  out += fmt::format("{:<22} {:>6} {:>9.3f} {:>8}\n", "total", "", total, saved);
+  out += fmt::format("operations, summed over the optimizer runs: {} after normalize, {} at the end\n",
+                     start, start - saved);
   return out;
 }
 
