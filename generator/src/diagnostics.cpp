@@ -1,6 +1,7 @@
 #include "symdyn/diagnostics.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace symdyn {
@@ -62,6 +63,13 @@ std::array<double, 3> symmetric_eigenvalues(std::array<std::array<double, 3>, 3>
   std::array<double, 3> ev = {A[0][0], A[1][1], A[2][2]};
   std::sort(ev.begin(), ev.end());
   return ev;
+}
+
+std::string number_text(double v) {
+  if (v == 0.0) return "0";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace symdyn

@@ -35,6 +35,31 @@ std::string json_escape(const std::string& s) {
 
 std::string idx(int i) { return std::to_string(i + 1); }
 
+// The JSON fields both forms begin with: name, dof, q, qd, qdd, parameters, joint_types.
+std::string json_model_fields(const Model& model, const SymTree& tree, const SymbolTable& sym,
+                              int n) {
+  auto str = [](const std::string& s) { return "\"" + json_escape(s) + "\""; };
+  auto list = [&](int count, auto&& item) {
+    std::string out = "[";
+    for (int k = 0; k < count; ++k) out += (k ? ", " : "") + item(k);
+    return out + "]";
+  };
+  std::string out;
+  out += "  \"name\": " + str(model.name) + ",\n";
+  out += "  \"dof\": " + std::to_string(n) + ",\n";
+  out += "  \"q\": " + list(n, [&](int i) { return str("q" + idx(i)); }) + ",\n";
+  out += "  \"qd\": " + list(n, [&](int i) { return str("qd" + idx(i)); }) + ",\n";
+  out += "  \"qdd\": " + list(n, [&](int i) { return str("qdd" + idx(i)); }) + ",\n";
+  out += "  \"parameters\": " +
+         list(static_cast<int>(sym.parameter_names().size()),
+              [&](int i) { return str(sym.parameter_names()[i]); }) +
+         ",\n";
+  out += "  \"joint_types\": " + list(n, [&](int i) {
+           return str(tree.bodies[i].kind == rt::JointKind::Revolute ? "revolute" : "prismatic");
+         }) + ",\n";
+  return out;
+}
+
 // Shared state of one inspect run: how to present and print an expression.
 class Writer {
  public:
@@ -360,18 +385,7 @@ std::string json_output(const Model& model, const SymTree& tree, const SymbolTab
     });
   };
   std::string out = "{\n";
-  out += "  \"name\": " + str(model.name) + ",\n";
-  out += "  \"dof\": " + std::to_string(n) + ",\n";
-  out += "  \"q\": " + list(n, [&](int i) { return str("q" + idx(i)); }) + ",\n";
-  out += "  \"qd\": " + list(n, [&](int i) { return str("qd" + idx(i)); }) + ",\n";
-  out += "  \"qdd\": " + list(n, [&](int i) { return str("qdd" + idx(i)); }) + ",\n";
-  out += "  \"parameters\": " +
-         list(static_cast<int>(sym.parameter_names().size()),
-              [&](int i) { return str(sym.parameter_names()[i]); }) +
-         ",\n";
-  out += "  \"joint_types\": " + list(n, [&](int i) {
-           return str(tree.bodies[i].kind == rt::JointKind::Revolute ? "revolute" : "prismatic");
-         }) + ",\n";
+  out += json_model_fields(model, tree, sym, n);
   out += "  \"tau\": " + list(n, [&](int i) { return str(w.expr(t.tau[i])); }) + ",\n";
   out += "  \"M\": " + matrix(t.M) + ",\n";
   out += "  \"B\": " + matrix(t.B) + ",\n";
@@ -939,18 +953,7 @@ std::string named_json(const Model& model, const SymTree& tree, const SymbolTabl
     return out + "]";
   };
   std::string out = "{\n";
-  out += "  \"name\": " + str(model.name) + ",\n";
-  out += "  \"dof\": " + std::to_string(n) + ",\n";
-  out += "  \"q\": " + list(n, [&](int i) { return str("q" + idx(i)); }) + ",\n";
-  out += "  \"qd\": " + list(n, [&](int i) { return str("qd" + idx(i)); }) + ",\n";
-  out += "  \"qdd\": " + list(n, [&](int i) { return str("qdd" + idx(i)); }) + ",\n";
-  out += "  \"parameters\": " +
-         list(static_cast<int>(sym.parameter_names().size()),
-              [&](int i) { return str(sym.parameter_names()[i]); }) +
-         ",\n";
-  out += "  \"joint_types\": " + list(n, [&](int i) {
-           return str(tree.bodies[i].kind == rt::JointKind::Revolute ? "revolute" : "prismatic");
-         }) + ",\n";
+  out += json_model_fields(model, tree, sym, n);
   out += "  \"form\": \"named\",\n";
   out += "  \"form_reason\": " + str(reason) + ",\n";
   out += "  \"intermediates\": [";

@@ -60,14 +60,6 @@ constexpr const char* kAllowNonphysical = "symdyn:allow_nonphysical_inertia";
 // ---------------------------------------------------------------------------------------------
 // Numbers and names
 
-// Shortest decimal text that reads back as the same double ("0.333", "1e-05", "-0.5").
-std::string number_text(double v) {
-  if (v == 0.0) return "0";  // also -0
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 // For messages.
 std::string short_number(double v) {
   char buf[32];

@@ -171,14 +171,6 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-// Shortest decimal text that reads back as the same double.
-std::string number_text(double v) {
-  if (v == 0.0) return "0";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 // Two significant digits, for distances in messages ("3.7e-06", "0.0002").
 std::string short_number(double v) {
   char buf[32];

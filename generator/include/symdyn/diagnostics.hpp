@@ -17,6 +17,10 @@ std::optional<std::string> closest_name(const std::string& word,
                                         const std::vector<std::string>& candidates,
                                         size_t max_edits);
 
+// Shortest decimal text that reads back as the same double ("0.333", "1e-05", "-0.5"; "0" for
+// both zeros).
+std::string number_text(double v);
+
 // Eigenvalues of a symmetric 3x3 matrix (cyclic Jacobi rotations), ascending: the principal
 // moments of an inertia tensor.
 std::array<double, 3> symmetric_eigenvalues(std::array<std::array<double, 3>, 3> A);
