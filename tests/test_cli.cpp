@@ -761,6 +761,51 @@ TEST_CASE("usage errors exit 2 and print nothing on stdout", "[cli][usage]") {
   }
 }
 
+TEST_CASE("generate --functions writes only the named functions, and bad lists exit 2",
+          "[cli][generate]") {
+  TempDir dir;
+  const ProcessResult r = run_symdyn({"generate", "robots/puma560.yaml", "--out", dir.path,
+                                      "--functions", "gravity,mass_matrix", "--stats"});
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(dir.path + "/puma560_dynamics.hpp");
+  const std::string header((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(header.find("void gravity(") != std::string::npos);
+  CHECK(header.find("void mass_matrix(") != std::string::npos);
+  CHECK(header.find("void friction(") != std::string::npos);  // the model declares friction
+  for (const char* absent : {"void inverse_dynamics(", "void coriolis_matrix(",
+                             "void craig_coriolis(", "void forward_dynamics("})
+    CHECK(header.find(absent) == std::string::npos);
+  // --stats lists the functions written, with the per-pass table after them.
+  CHECK(r.out.find("gravity ") != std::string::npos);
+  CHECK(r.out.find("inverse_dynamics ") == std::string::npos);
+  CHECK(r.out.find("optimizer passes") != std::string::npos);
+
+  const std::vector<std::vector<std::string>> bad = {
+      {"--functions", "gravity,coriolis"},           // unknown name
+      {"--functions", ","},                          // no name
+      {"--optimize", "fast"},                        // unknown level
+      {"--skip-pass", "normalize"},                  // a pass that cannot be left out
+      {"--skip-pass", "rescal"},                     // not a pass
+  };
+  for (const auto& extra : bad) {
+    std::vector<std::string> args = {"generate", "robots/craig_2r.yaml", "--out", dir.path};
+    args.insert(args.end(), extra.begin(), extra.end());
+    INFO(command_line(args, kSourceDir));
+    const ProcessResult e = run_symdyn(args);
+    CHECK(e.exit_code == 2);
+    CHECK(e.out.empty());
+    CHECK_FALSE(e.err.empty());
+  }
+  // friction for a model that declares none is a located error, and nothing is written.
+  TempDir empty;
+  const ProcessResult f = run_symdyn({"generate", "robots/craig_2r.yaml", "--out", empty.path,
+                                      "--functions", "friction"});
+  check_one_line_error(f, "robots/craig_2r.yaml");
+  CHECK(f.err.find("declares no friction") != std::string::npos);
+  CHECK(fs::is_empty(empty.path));
+}
+
 TEST_CASE("--help exits 0 and --version prints `symdyn VERSION`", "[cli][usage]") {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--help"}, {"-h"}, {"inspect", "--help"}}) {

@@ -352,6 +352,12 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     return options.functions.empty() || std::find(options.functions.begin(), options.functions.end(),
                                                   name) != options.functions.end();
   };
+  if (!g.has_friction && !options.functions.empty() &&
+      std::find(options.functions.begin(), options.functions.end(), "friction") !=
+          options.functions.end())
+    throw InputError({model.source_file, 0, 0},
+                     "--functions asks for friction, but the model declares no friction (viscous, "
+                     "coulomb or motor fields); leave friction out of the list");
   int total = 0, done = 0;
   for (const auto& name : function_names())
     if (want(name) && (name != "friction" || g.has_friction)) ++total;
