@@ -167,6 +167,17 @@ std::string convention_name(const Model& m) {
   return m.convention == Convention::Modified ? "modified DH (Craig)" : "standard DH";
 }
 
+
+// The text form's friction block (both the expanded and the named form end with it).
+std::string friction_text(const Writer& w, int n) {
+  std::string out = "\nF(q̇), joint friction:\n";
+  for (int i = 0; i < n; ++i) {
+    const std::string f = w.friction(i);
+    out += fmt::format("F{} = {}\n", subscript(idx(i)), f.empty() ? "0" : f);
+  }
+  return out;
+}
+
 std::string text_output(const Model& model, const SymTree& tree, const SymbolTable& sym,
                         const Terms& t, bool steps) {
   Writer w(model, tree, sym, t, Style::Text);
@@ -278,13 +289,7 @@ std::string text_output(const Model& model, const SymTree& tree, const SymbolTab
   }
   out += "\nG(q), gravity:\n";
   for (int i = 0; i < n; ++i) out += fmt::format("G{} = {}\n", subscript(idx(i)), w.expr(t.G[i]));
-  if (t.has_friction) {
-    out += "\nF(q̇), joint friction:\n";
-    for (int i = 0; i < n; ++i) {
-      const std::string f = w.friction(i);
-      out += fmt::format("F{} = {}\n", subscript(idx(i)), f.empty() ? "0" : f);
-    }
-  }
+  if (t.has_friction) out += friction_text(w, n);
   return out;
 }
 
@@ -831,13 +836,7 @@ std::string named_text(const Model& model, const SymTree& tree, const SymbolTabl
       out += fmt::format("M{} = {}\n", subscript(idx(i) + idx(j)), expr(nf.output(2 + j, i)));
   }
   out += "\nB(q) and C(q) are not printed in the named form: V(q, q̇) = τ(q, q̇, 0) - G(q).\n";
-  if (tree.has_friction) {
-    out += "\nF(q̇), joint friction:\n";
-    for (int i = 0; i < n; ++i) {
-      const std::string f = fw.friction(i);
-      out += fmt::format("F{} = {}\n", subscript(idx(i)), f.empty() ? "0" : f);
-    }
-  }
+  if (tree.has_friction) out += friction_text(fw, n);
   return out;
 }
 

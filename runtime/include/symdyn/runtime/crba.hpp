@@ -43,23 +43,6 @@ template <class B>
 void label(B&, const std::string&, long) {}
 }  // namespace crba_detail
 
-// Mass m, first moment h and inertia J about the origin of {i}, in {i}.
-template <class S>
-void origin_moments(const Body<S>& b, S& m, Vec3<S>& h, Mat3<S>& J) {
-  m = b.mass;
-  if (b.has_moments) {
-    h = b.h;
-    J = b.J;
-    return;
-  }
-  h = scale(b.mass, b.com);
-  const S cc = dot(b.com, b.com);
-  J = b.inertia;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      J[3 * r + c] = J[3 * r + c] + b.mass * ((r == c ? cc : S(0)) - b.com[r] * b.com[c]);
-}
-
 // M(q), n x n row-major: the lower triangle is computed and mirrored into the upper one.
 template <class S, class Bind>
 void crba(const Tree<S>& tree, const JointPosition<S>* pos, S* M, Bind&& bind,

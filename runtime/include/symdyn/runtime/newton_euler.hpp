@@ -68,6 +68,24 @@ struct AngleSums {
   std::vector<JointPosition<S>> pos;
 };
 
+// Mass m, first moment h = m c and inertia J = I_c + m ((c.c) E - c c^T) about the origin of
+// {i}, in {i} (the first_moments form; the regrouped parameters already are).
+template <class S>
+void origin_moments(const Body<S>& b, S& m, Vec3<S>& h, Mat3<S>& J) {
+  m = b.mass;
+  if (b.has_moments) {
+    h = b.h;
+    J = b.J;
+    return;
+  }
+  h = scale(b.mass, b.com);
+  const S cc = dot(b.com, b.com);
+  J = b.inertia;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      J[3 * r + c] = J[3 * r + c] + b.mass * ((r == c ? cc : S(0)) - b.com[r] * b.com[c]);
+}
+
 struct IdentityBind {
   template <class S>
   const S& operator()(const S& x) const {
@@ -182,17 +200,11 @@ void newton_euler(const Tree<S>& tree, const JointPosition<S>* pos, const S* qd,
                     scale(qdd[i], b.axis));                                         // (6.47')
     }
     if (opt.first_moments) {
-      Vec3<S> h = b.h;
-      Mat3<S> J = b.J;
-      if (!b.has_moments) {
-        h = scale(b.mass, b.com);
-        const S cc = dot(b.com, b.com);
-        J = b.inertia;
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c)
-            J[3 * r + c] = J[3 * r + c] + b.mass * ((r == c ? cc : S(0)) - b.com[r] * b.com[c]);
-      }
-      li.F = bv(scale(b.mass, li.v_dot) + cross(li.omega_dot, h) +
+      S m;
+      Vec3<S> h;
+      Mat3<S> J;
+      origin_moments(b, m, h, J);
+      li.F = bv(scale(m, li.v_dot) + cross(li.omega_dot, h) +
                 cross(li.omega, cross(li.omega, h)));
       li.N = bv(mul(J, li.omega_dot) + cross(li.omega, mul(J, li.omega)) + cross(h, li.v_dot));
       continue;
