@@ -1,0 +1,29 @@
+# bad (issue "Trust"): an exponent beyond the limit of 64 (inspect crashed, generate ran forever).
+name: craig_2r
+convention: modified
+gravity: [0, -g, 0]
+parameters:
+  m1: symbolic
+  m2: symbolic
+  l1: symbolic
+  l2: symbolic
+  g: symbolic
+links:
+  - name: link1
+    joint: revolute
+    alpha: 0
+    a: 0
+    d: 0
+    theta: 0
+    mass: m1
+    com: [l1, 0, 0]
+    inertia: {ixx: 0, iyy: 0, izz: 0}
+  - name: link2
+    joint: revolute
+    alpha: 0
+    a: l1^1000000
+    d: 0
+    theta: 0
+    mass: m2
+    com: [l2, 0, 0]
+    inertia: {ixx: 0, iyy: 0, izz: 0}

@@ -1,0 +1,12 @@
+# bad (issue "Trust"): tan has a pole at pi/2
+name: arm
+gravity: [0, 0, -9.81]
+parameters:
+  l1: symbolic
+  l2: symbolic
+  l3: symbolic
+links:
+  - name: link1
+    joint: revolute
+    a: l1*tan(pi/2)
+    mass: 1
