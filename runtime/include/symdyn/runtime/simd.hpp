@@ -1,0 +1,319 @@
+#pragma once
+// A SIMD scalar for the generated headers, and batches of configurations.
+//
+// symdyn::rt::Simd<W> holds W doubles and behaves as one scalar for the generated templates: the
+// arithmetic operators (lane by lane, also with a double on either side), construction from a
+// double (all lanes), unary minus, and sin, cos, sqrt found by argument-dependent lookup (the
+// headers call them unqualified after `using std::sin;`). So `ns::inverse_dynamics<Simd<W>>`
+// evaluates W states in one call, unchanged.
+//
+//   kSimdWidth  8 with AVX-512 (-march=native on this machine), 4 with AVX, 2 otherwise (SSE2,
+//               or any other target: GCC and Clang split a vector type into what the target has)
+//   sin, cos    the generated headers' own double kernel (detail::sin_cos: one reduction by pi/2,
+//               minimax polynomials, the quadrant applied by exact multiplications), written on
+//               whole vectors, so each lane gives the same bits as the double kernel; lanes with
+//               |x| > 1e5 or NaN take std::sin and std::cos, as the double kernel does.
+//   comparisons give a Mask; select(mask, a, b) picks lane by lane. The generated friction calls
+//               coulomb_friction(v, pos, neg) unqualified; the overload here is a select, so the
+//               lanes need no branch.
+//
+// Batches: rt::batch<W>(count, f, rt::in<N>(q), ..., rt::out<M>(tau)) calls f on blocks of W
+// states, with const Simd<W>* for each input and Simd<W>* for each output. The arrays are
+// STRUCTURE OF ARRAYS: entry i of state k is array[i * count + k] (joint 1 of every state, then
+// joint 2, ...), so a block is one vector load per entry. A last block of fewer than W states
+// (count not a multiple of W) is padded with copies of its first state, computed, and only its
+// real lanes are stored. Example:
+//
+//   auto tau_fn = [](const auto* q, const auto* qd, const auto* qdd, auto* tau) {
+//     puma560::inverse_dynamics(q, qd, qdd, tau);
+//   };
+//   rt::batch(count, tau_fn, rt::in<6>(q), rt::in<6>(qd), rt::in<6>(qdd), rt::out<6>(tau));
+//
+// Without GCC vector extensions (another compiler) Simd<W> is a plain array with loops.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <tuple>
+#include <utility>
+
+namespace symdyn::rt {
+
+#if defined(__AVX512F__)
+inline constexpr int kSimdWidth = 8;
+#elif defined(__AVX__)
+inline constexpr int kSimdWidth = 4;
+#else
+inline constexpr int kSimdWidth = 2;
+#endif
+
+#if defined(__GNUC__)
+#define SYMDYN_SIMD_VECTOR_EXTENSIONS 1
+// Every operation is forced inline: in a generated function of thousands of operations GCC
+// otherwise stops inlining them (its growth limits), and each becomes a call through memory.
+#define SYMDYN_SIMD_INLINE inline __attribute__((always_inline))
+#else
+#define SYMDYN_SIMD_INLINE inline
+#endif
+
+template <int W>
+struct Simd;
+
+namespace simd_detail {
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+template <int W>
+struct Types {
+  typedef double D __attribute__((vector_size(W * sizeof(double))));
+  typedef __INT64_TYPE__ I __attribute__((vector_size(W * 8)));  // what a comparison gives
+};
+#endif
+}  // namespace simd_detail
+
+// Lane-wise truth values of a comparison of two Simd<W>.
+template <int W>
+struct Mask {
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+  typename simd_detail::Types<W>::I m;  // -1 (all bits) where true, 0 where false
+  bool operator[](int i) const { return m[i] != 0; }
+#else
+  bool m[W];
+  bool operator[](int i) const { return m[i]; }
+#endif
+  // Whether any lane / every lane is true.
+  bool any() const {
+    bool r = false;
+    for (int i = 0; i < W; ++i) r = r || (*this)[i];
+    return r;
+  }
+  bool all() const {
+    bool r = true;
+    for (int i = 0; i < W; ++i) r = r && (*this)[i];
+    return r;
+  }
+};
+
+template <int W>
+struct Simd {
+  static_assert(W >= 1 && (W & (W - 1)) == 0, "Simd<W>: W must be a power of two");
+  static constexpr int width = W;
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+  using Vec = typename simd_detail::Types<W>::D;
+  Vec v;
+
+  Simd() = default;
+  SYMDYN_SIMD_INLINE Simd(double x) : v(Vec{} + x) {}  // NOLINT: implicit, as for a scalar type
+  Simd(int x) : Simd(static_cast<double>(x)) {}  // NOLINT
+  SYMDYN_SIMD_INLINE explicit Simd(Vec x) : v(x) {}
+  double operator[](int i) const { return v[i]; }
+  void set(int i, double x) { v[i] = x; }
+
+  friend SYMDYN_SIMD_INLINE Simd operator+(const Simd& a, const Simd& b) { return Simd(a.v + b.v); }
+  friend SYMDYN_SIMD_INLINE Simd operator-(const Simd& a, const Simd& b) { return Simd(a.v - b.v); }
+  friend SYMDYN_SIMD_INLINE Simd operator*(const Simd& a, const Simd& b) { return Simd(a.v * b.v); }
+  friend SYMDYN_SIMD_INLINE Simd operator/(const Simd& a, const Simd& b) { return Simd(a.v / b.v); }
+  friend SYMDYN_SIMD_INLINE Simd operator-(const Simd& a) { return Simd(-a.v); }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator<(const Simd& a, const Simd& b) { return {a.v < b.v}; }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator>(const Simd& a, const Simd& b) { return {a.v > b.v}; }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator<=(const Simd& a, const Simd& b) { return {a.v <= b.v}; }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator>=(const Simd& a, const Simd& b) { return {a.v >= b.v}; }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator==(const Simd& a, const Simd& b) { return {a.v == b.v}; }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator!=(const Simd& a, const Simd& b) { return {a.v != b.v}; }
+  // Lane i of a where mask is true, of b where it is false.
+  friend SYMDYN_SIMD_INLINE Simd select(const Mask<W>& mask, const Simd& a, const Simd& b) { return Simd(mask.m ? a.v : b.v); }
+#else
+  double v[W];
+
+  Simd() = default;
+  Simd(double x) {  // NOLINT
+    for (int i = 0; i < W; ++i) v[i] = x;
+  }
+  Simd(int x) : Simd(static_cast<double>(x)) {}  // NOLINT
+  double operator[](int i) const { return v[i]; }
+  void set(int i, double x) { v[i] = x; }
+
+  template <class Op>
+  static Simd map(const Simd& a, const Simd& b, Op op) {
+    Simd r;
+    for (int i = 0; i < W; ++i) r.v[i] = op(a.v[i], b.v[i]);
+    return r;
+  }
+  template <class Op>
+  static Mask<W> compare(const Simd& a, const Simd& b, Op op) {
+    Mask<W> r;
+    for (int i = 0; i < W; ++i) r.m[i] = op(a.v[i], b.v[i]);
+    return r;
+  }
+  friend SYMDYN_SIMD_INLINE Simd operator+(const Simd& a, const Simd& b) { return map(a, b, [](double x, double y) { return x + y; }); }
+  friend SYMDYN_SIMD_INLINE Simd operator-(const Simd& a, const Simd& b) { return map(a, b, [](double x, double y) { return x - y; }); }
+  friend SYMDYN_SIMD_INLINE Simd operator*(const Simd& a, const Simd& b) { return map(a, b, [](double x, double y) { return x * y; }); }
+  friend SYMDYN_SIMD_INLINE Simd operator/(const Simd& a, const Simd& b) { return map(a, b, [](double x, double y) { return x / y; }); }
+  friend SYMDYN_SIMD_INLINE Simd operator-(const Simd& a) { return map(a, a, [](double x, double) { return -x; }); }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator<(const Simd& a, const Simd& b) { return compare(a, b, [](double x, double y) { return x < y; }); }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator>(const Simd& a, const Simd& b) { return compare(a, b, [](double x, double y) { return x > y; }); }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator<=(const Simd& a, const Simd& b) { return compare(a, b, [](double x, double y) { return x <= y; }); }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator>=(const Simd& a, const Simd& b) { return compare(a, b, [](double x, double y) { return x >= y; }); }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator==(const Simd& a, const Simd& b) { return compare(a, b, [](double x, double y) { return x == y; }); }
+  friend SYMDYN_SIMD_INLINE Mask<W> operator!=(const Simd& a, const Simd& b) { return compare(a, b, [](double x, double y) { return x != y; }); }
+  friend SYMDYN_SIMD_INLINE Simd select(const Mask<W>& mask, const Simd& a, const Simd& b) {
+    Simd r;
+    for (int i = 0; i < W; ++i) r.v[i] = mask.m[i] ? a.v[i] : b.v[i];
+    return r;
+  }
+#endif
+
+  SYMDYN_SIMD_INLINE Simd& operator+=(const Simd& b) { return *this = *this + b; }
+  SYMDYN_SIMD_INLINE Simd& operator-=(const Simd& b) { return *this = *this - b; }
+  SYMDYN_SIMD_INLINE Simd& operator*=(const Simd& b) { return *this = *this * b; }
+  SYMDYN_SIMD_INLINE Simd& operator/=(const Simd& b) { return *this = *this / b; }
+
+  // W consecutive doubles from / to p (any alignment).
+  static Simd load(const double* p) {
+    Simd r;
+    std::memcpy(&r.v, p, sizeof(r.v));
+    return r;
+  }
+  void store(double* p) const { std::memcpy(p, &v, sizeof(v)); }
+
+  // sin and cos of every lane (the kernel of the generated headers' detail::sin_cos).
+  friend SYMDYN_SIMD_INLINE void sin_cos(const Simd& x, Simd& s, Simd& c) {
+    const Simd round(6755399441055744.0);  // 1.5 * 2^52: adding it rounds to an integer
+    const Simd k = (x * Simd(0.6366197723675814) + round) - round;
+    const Simd r = ((x - k * Simd(1.5707963267341256)) - k * Simd(6.077100506303966e-11)) -
+                   k * Simd(2.0222662487959506e-21);
+    const Simd z = r * r, z2 = z * z;
+    const Simd sp = (Simd(-0.16666666666666666) + z * Simd(0.00833333333333095)) +
+                    z2 * ((Simd(-0.00019841269836761008) + z * Simd(2.7557316103657487e-06)) +
+                          z2 * (Simd(-2.505113204972727e-08) + z * Simd(1.5918142569704652e-10)));
+    const Simd cp = (Simd(-0.5) + z * Simd(0.04166666666666664)) +
+                    z2 * ((Simd(-0.001388888888888078) + z * Simd(2.480158729369649e-05)) +
+                          z2 * ((Simd(-2.755731556728916e-07) + z * Simd(2.0875886874543603e-09)) +
+                                z2 * Simd(-1.1368006029792228e-11)));
+    const Simd sr = r + r * z * sp;
+    const Simd cr = Simd(1.0) + z * cp;
+    const Simd q = ((k * Simd(0.25) - Simd(0.375)) + round) - round;
+    const Simd m = k - Simd(4.0) * q;
+    const Simd h = ((m * Simd(0.5) - Simd(0.25)) + round) - round;
+    const Simd odd = m - Simd(2.0) * h;
+    const Simd a = (Simd(1.0) - odd) * (Simd(1.0) - m);
+    const Simd b = odd * (Simd(2.0) - m);
+    s = a * sr + b * cr;
+    c = a * cr - b * sr;
+    // |x| > 1e5 or NaN: libm, lane by lane (rare).
+    const Mask<W> in_range_lo = x >= Simd(-1e5), in_range_hi = x <= Simd(1e5);
+    for (int i = 0; i < W; ++i)
+      if (!(in_range_lo[i] && in_range_hi[i])) {
+        s.set(i, std::sin(x[i]));
+        c.set(i, std::cos(x[i]));
+      }
+  }
+  friend SYMDYN_SIMD_INLINE Simd sin(const Simd& x) {
+    Simd s, c;
+    sin_cos(x, s, c);
+    return s;
+  }
+  friend SYMDYN_SIMD_INLINE Simd cos(const Simd& x) {
+    Simd s, c;
+    sin_cos(x, s, c);
+    return c;
+  }
+  friend SYMDYN_SIMD_INLINE Simd sqrt(const Simd& x) {
+    Simd r;
+    for (int i = 0; i < W; ++i) r.set(i, std::sqrt(x[i]));
+    return r;
+  }
+  friend SYMDYN_SIMD_INLINE Simd abs(const Simd& x) {
+    Simd r;
+    for (int i = 0; i < W; ++i) r.set(i, std::fabs(x[i]));
+    return r;
+  }
+  // The generated friction's Coulomb term: pos where v > 0, neg where v < 0, 0 at rest.
+  friend SYMDYN_SIMD_INLINE Simd coulomb_friction(const Simd& v, const Simd& pos, const Simd& neg) {
+    return select(v > Simd(0.0), pos, select(v < Simd(0.0), neg, Simd(0.0)));
+  }
+};
+
+#undef SYMDYN_SIMD_VECTOR_EXTENSIONS
+#undef SYMDYN_SIMD_INLINE
+
+// ----- batches (structure of arrays) --------------------------------------------------------------
+
+// N entries per state (e.g. dof for q, dof * dof for M), of `count` states: entry i of state k at
+// data[i * count + k].
+template <int N>
+struct In {
+  const double* data;
+};
+template <int N>
+struct Out {
+  double* data;
+};
+template <int N>
+In<N> in(const double* data) {
+  return {data};
+}
+template <int N>
+Out<N> out(double* data) {
+  return {data};
+}
+
+namespace simd_detail {
+
+template <int W, class A>
+struct Slot;
+
+template <int W, int N>
+struct Slot<W, In<N>> {
+  Simd<W> v[N];
+  void load(const In<N>& a, int count, int k, int lanes) {
+    for (int i = 0; i < N; ++i) {
+      const double* p = a.data + static_cast<long>(i) * count + k;
+      if (lanes == W) {
+        v[i] = Simd<W>::load(p);
+      } else {
+        v[i] = Simd<W>(p[0]);  // padding: copies of the block's first state
+        for (int l = 1; l < lanes; ++l) v[i].set(l, p[l]);
+      }
+    }
+  }
+  void store(const In<N>&, int, int, int) const {}
+  const Simd<W>* arg() const { return v; }
+};
+
+template <int W, int N>
+struct Slot<W, Out<N>> {
+  Simd<W> v[N];
+  void load(const Out<N>&, int, int, int) {}
+  void store(const Out<N>& a, int count, int k, int lanes) const {
+    for (int i = 0; i < N; ++i) {
+      double* p = a.data + static_cast<long>(i) * count + k;
+      if (lanes == W) {
+        v[i].store(p);
+      } else {
+        for (int l = 0; l < lanes; ++l) p[l] = v[i][l];
+      }
+    }
+  }
+  Simd<W>* arg() { return v; }
+};
+
+template <int W, class F, class Tuple, class Slots, std::size_t... I>
+void run_blocks(int count, F& f, const Tuple& arrays, Slots& slots, std::index_sequence<I...>) {
+  for (int k = 0; k < count; k += W) {
+    const int lanes = std::min(W, count - k);
+    (std::get<I>(slots).load(std::get<I>(arrays), count, k, lanes), ...);
+    f(std::get<I>(slots).arg()...);
+    (std::get<I>(slots).store(std::get<I>(arrays), count, k, lanes), ...);
+  }
+}
+
+}  // namespace simd_detail
+
+// f(args...) for every block of W of the `count` states, structure of arrays (see the top).
+template <int W = kSimdWidth, class F, class... A>
+void batch(int count, F&& f, const A&... arrays) {
+  std::tuple<simd_detail::Slot<W, A>...> slots;
+  simd_detail::run_blocks<W>(count, f, std::forward_as_tuple(arrays...), slots,
+                             std::index_sequence_for<A...>{});
+}
+
+}  // namespace symdyn::rt

@@ -1,0 +1,215 @@
+// symdyn/runtime/simd.hpp: the generated headers instantiated with rt::Simd<W> and run through
+// rt::batch (structure of arrays) must give the scalar double results within 2 ulp, lane by
+// lane, including the lanes of a last, partial block. The expected values are the double
+// instantiation of the same header, one state at a time. Built twice (tests/codegen/
+// CMakeLists.txt): with the build type's flags (SSE2: kSimdWidth 2) and, where the compiler
+// takes it, with -march=native -ffp-contract=off (AVX-512 here: kSimdWidth 8). Without -ffp-contract=off a compiler may contract a*b + c into an
+// FMA differently in the scalar and the vector code, and the results then differ by rounding
+// (see the README). The build's own width runs for every robot, Simd<2>, <4> and <8> for the
+// PUMA 560.
+#include "derivatives_robots.hpp"  // first: the generated headers compile on their own
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "symdyn/runtime/simd.hpp"
+
+using namespace codegen_test;
+namespace rt = symdyn::rt;
+
+namespace {
+
+// The distance in units in the last place between two doubles (0 for equal, also -0 and +0;
+// NaN against NaN counts as equal; NaN against a number as infinitely far).
+std::uint64_t ulp_distance(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0 : UINT64_MAX;
+  if (a == b) return 0;
+  auto key = [](double x) {
+    std::int64_t i;
+    std::memcpy(&i, &x, sizeof i);
+    return i < 0 ? std::numeric_limits<std::int64_t>::min() - i : i;  // monotone in x
+  };
+  const std::int64_t ka = key(a), kb = key(b);
+  return ka > kb ? static_cast<std::uint64_t>(ka) - static_cast<std::uint64_t>(kb)
+                 : static_cast<std::uint64_t>(kb) - static_cast<std::uint64_t>(ka);
+}
+
+// count states, structure of arrays: entry i of state k at [i * count + k].
+struct Batch {
+  int n, count;
+  std::vector<double> q, qd, qdd;
+};
+
+Batch random_batch(int n, int count, unsigned seed) {
+  Batch b{n, count, std::vector<double>(n * count), std::vector<double>(n * count), std::vector<double>(n * count)};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), rate(-2.0, 2.0), accel(-3.0, 3.0);
+  for (int k = 0; k < count; ++k)
+    for (int i = 0; i < n; ++i) {
+      b.q[i * count + k] = angle(rng);
+      // every 7th velocity exactly 0: the Coulomb friction's select at rest
+      b.qd[i * count + k] = (k + i) % 7 == 0 ? 0.0 : rate(rng);
+      b.qdd[i * count + k] = accel(rng);
+    }
+  return b;
+}
+
+// State k of the batch, one entry array at a time.
+std::vector<double> state(const std::vector<double>& soa, int n, int count, int k) {
+  std::vector<double> v(n);
+  for (int i = 0; i < n; ++i) v[i] = soa[i * count + k];
+  return v;
+}
+
+struct Worst {
+  std::uint64_t ulps = 0;
+  std::string where;
+  void update(const std::vector<double>& batched, const std::vector<double>& scalar, int entries, int count, int k,
+              const char* what) {
+    for (int i = 0; i < entries; ++i) {
+      const std::uint64_t d = ulp_distance(batched[i * count + k], scalar[i]);
+      if (d > ulps || where.empty()) {
+        if (d > ulps) ulps = d;
+        where = std::string(what) + " entry " + std::to_string(i) + " of state " + std::to_string(k);
+      }
+    }
+  }
+};
+
+// tau, M, G, forward dynamics and the three derivative functions of `Robot` through
+// rt::batch<W>, against the double functions state by state.
+template <int W, class Robot>
+void check_batch(const Robot& robot, const std::string& name, int count) {
+  constexpr int n = Robot::dof;
+  const Batch b = random_batch(n, count, 20261216u + static_cast<unsigned>(count));
+  std::vector<double> tau(n * count), M(n * n * count), G(n * count), qdd(n * count), A(n * n * count),
+      B(n * n * count), C(n * n * count), Mi(n * n * count), Gd(n * n * count);
+  rt::batch<W>(
+      count, [&](const auto* q, const auto* qd, const auto* qdd_in, auto* t) { robot.tau(q, qd, qdd_in, t); },
+      rt::in<n>(b.q.data()), rt::in<n>(b.qd.data()), rt::in<n>(b.qdd.data()), rt::out<n>(tau.data()));
+  rt::batch<W>(count, [&](const auto* q, auto* m) { robot.M(q, m); }, rt::in<n>(b.q.data()),
+               rt::out<n * n>(M.data()));
+  rt::batch<W>(count, [&](const auto* q, auto* g) { robot.G(q, g); }, rt::in<n>(b.q.data()), rt::out<n>(G.data()));
+  // forward dynamics at the batched tau
+  rt::batch<W>(
+      count, [&](const auto* q, const auto* qd, const auto* t, auto* a) { robot.fd(q, qd, t, a); },
+      rt::in<n>(b.q.data()), rt::in<n>(b.qd.data()), rt::in<n>(tau.data()), rt::out<n>(qdd.data()));
+  rt::batch<W>(
+      count, [&](const auto* q, const auto* qd, const auto* a, auto* x, auto* y) { robot.id_d(q, qd, a, x, y); },
+      rt::in<n>(b.q.data()), rt::in<n>(b.qd.data()), rt::in<n>(b.qdd.data()), rt::out<n * n>(A.data()),
+      rt::out<n * n>(B.data()));
+  rt::batch<W>(
+      count,
+      [&](const auto* q, const auto* qd, const auto* t, auto* x, auto* y, auto* m) { robot.fd_d(q, qd, t, x, y, m); },
+      rt::in<n>(b.q.data()), rt::in<n>(b.qd.data()), rt::in<n>(tau.data()), rt::out<n * n>(C.data()),
+      rt::out<n * n>(Gd.data()), rt::out<n * n>(Mi.data()));
+  std::vector<double> Gq(n * n * count);
+  rt::batch<W>(count, [&](const auto* q, auto* g) { robot.G_d(q, g); }, rt::in<n>(b.q.data()),
+               rt::out<n * n>(Gq.data()));
+
+  Worst w;
+  for (int k = 0; k < count; ++k) {
+    const auto q = state(b.q, n, count, k), qd = state(b.qd, n, count, k), a = state(b.qdd, n, count, k);
+    std::vector<double> t(n), m(n * n), g(n), f(n), x(n * n), y(n * n), u(n * n), v(n * n), mi(n * n), gq(n * n);
+    robot.tau(q.data(), qd.data(), a.data(), t.data());
+    robot.M(q.data(), m.data());
+    robot.G(q.data(), g.data());
+    const auto tk = state(tau, n, count, k);
+    robot.fd(q.data(), qd.data(), tk.data(), f.data());
+    robot.id_d(q.data(), qd.data(), a.data(), x.data(), y.data());
+    robot.fd_d(q.data(), qd.data(), tk.data(), u.data(), v.data(), mi.data());
+    robot.G_d(q.data(), gq.data());
+    w.update(tau, t, n, count, k, "tau");
+    w.update(M, m, n * n, count, k, "M");
+    w.update(G, g, n, count, k, "G");
+    w.update(qdd, f, n, count, k, "forward dynamics");
+    w.update(A, x, n * n, count, k, "dtau/dq");
+    w.update(B, y, n * n, count, k, "dtau/dqd");
+    w.update(C, u, n * n, count, k, "dqdd/dq");
+    w.update(Gd, v, n * n, count, k, "dqdd/dqd");
+    w.update(Mi, mi, n * n, count, k, "Minv");
+    w.update(Gq, gq, n * n, count, k, "dG/dq");
+  }
+  INFO(name << ", Simd<" << W << ">, " << count << " states (" << count % W << " in the last block): worst "
+            << w.ulps << " ulp at " << w.where);
+  CHECK(w.ulps <= 2);
+}
+
+// Generic forwarding of one header's functions (any scalar).
+#define SYMDYN_TEST_ROBOT(NAME, NS, P)                                                                          \
+  struct NAME {                                                                                                \
+    static constexpr int dof = NS::dof;                                                                        \
+    template <class S> void tau(const S* q, const S* qd, const S* a, S* t) const { NS::inverse_dynamics(P q, qd, a, t); } \
+    template <class S> void M(const S* q, S* m) const { NS::mass_matrix(P q, m); }                               \
+    template <class S> void G(const S* q, S* g) const { NS::gravity(P q, g); }                                   \
+    template <class S> void fd(const S* q, const S* qd, const S* t, S* a) const { NS::forward_dynamics(P q, qd, t, a); } \
+    template <class S> void id_d(const S* q, const S* qd, const S* a, S* x, S* y) const {                       \
+      NS::inverse_dynamics_derivatives(P q, qd, a, x, y);                                                      \
+    }                                                                                                          \
+    template <class S> void fd_d(const S* q, const S* qd, const S* t, S* x, S* y, S* m) const {                 \
+      NS::forward_dynamics_derivatives(P q, qd, t, x, y, m);                                                   \
+    }                                                                                                          \
+    template <class S> void G_d(const S* q, S* g) const { NS::gravity_derivatives(P q, g); }                     \
+  }
+#define SYMDYN_TEST_COMMA2 ,
+template <class S>
+craig_2r::Parameters<S> craig_params() {
+  return Craig2r(kValues).params<S>();
+}
+SYMDYN_TEST_ROBOT(Puma, puma560, );
+SYMDYN_TEST_ROBOT(PumaAkb, puma560_akb, );
+SYMDYN_TEST_ROBOT(Stanford, stanford_arm, );
+SYMDYN_TEST_ROBOT(Panda, panda, );
+SYMDYN_TEST_ROBOT(Craig, craig_2r, craig_params<S>() SYMDYN_TEST_COMMA2);
+#undef SYMDYN_TEST_ROBOT
+#undef SYMDYN_TEST_COMMA2
+
+// The build's own width (kSimdWidth) for every robot; the other widths for the PUMA 560 only
+// (each width instantiates every function again, which costs compile time).
+template <class Robot, int... W>
+void check_widths(const std::string& name) {
+  const Robot r{};
+  for (int count : {1, 5, 8, 13, 64, 203}) (check_batch<W>(r, name, count), ...);
+}
+
+}  // namespace
+
+TEST_CASE("Simd sin_cos equals the header's double kernel bit for bit, libm beyond 1e5", "[codegen][simd]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(-50, 50);
+  for (int t = 0; t < 2000; ++t) {
+    rt::Simd<8> a, s, c;
+    double xs[8];
+    for (int i = 0; i < 8; ++i) xs[i] = x(rng);
+    xs[t % 8] = t % 3 == 0 ? 3e5 : (t % 3 == 1 ? -1e7 : std::numeric_limits<double>::quiet_NaN());
+    for (int i = 0; i < 8; ++i) a.set(i, xs[i]);
+    sin_cos(a, s, c);
+    double ss[8], cs[8];
+    puma560::detail::sin_cos(xs, ss, cs);
+    for (int i = 0; i < 8; ++i) {
+      INFO("x = " << xs[i]);
+      CHECK(ulp_distance(s[i], ss[i]) == 0);
+      CHECK(ulp_distance(c[i], cs[i]) == 0);
+    }
+  }
+  INFO("kSimdWidth = " << rt::kSimdWidth);
+  CHECK(rt::kSimdWidth >= 2);
+}
+
+TEST_CASE("Simd batches: PUMA 560 (friction) within 2 ulp of double, remainders included", "[codegen][simd]") {
+  check_widths<Puma, 2, 4, 8>("puma560");
+}
+TEST_CASE("Simd batches: PUMA 560 AKB within 2 ulp of double", "[codegen][simd]") { check_widths<PumaAkb, rt::kSimdWidth>("puma560_akb"); }
+TEST_CASE("Simd batches: Stanford arm (prismatic) within 2 ulp of double", "[codegen][simd]") {
+  check_widths<Stanford, rt::kSimdWidth>("stanford_arm");
+}
+TEST_CASE("Simd batches: Panda within 2 ulp of double", "[codegen][simd]") { check_widths<Panda, rt::kSimdWidth>("panda"); }
+TEST_CASE("Simd batches: craig_2r (Parameters<Simd>) within 2 ulp of double", "[codegen][simd]") {
+  check_widths<Craig, rt::kSimdWidth>("craig_2r");
+}
