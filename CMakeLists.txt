@@ -22,6 +22,15 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 set(SYMDYN_WARNINGS -Wall -Wextra)
 
+# Sanitizers for every target of this build, tests included (they compile the generated
+# headers): -DSYMDYN_SANITIZE=address,undefined. No recovery, so that any finding fails.
+set(SYMDYN_SANITIZE "" CACHE STRING "Sanitizers for all targets, e.g. address,undefined")
+option(SYMDYN_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
+if(SYMDYN_SANITIZE)
+  add_compile_options(-fsanitize=${SYMDYN_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SYMDYN_SANITIZE})
+endif()
+
 # Header-only runtime (numeric reference RNEA, Eigen views, checks).
 add_library(symdyn_runtime INTERFACE)
 add_library(symdyn::runtime ALIAS symdyn_runtime)
@@ -32,6 +41,11 @@ target_link_libraries(symdyn_runtime INTERFACE Eigen3::Eigen)
 target_compile_features(symdyn_runtime INTERFACE cxx_std_17)
 
 add_subdirectory(generator)
+if(SYMDYN_SANITIZE)
+  # The sanitizers' start-up defaults, in every executable that links the library.
+  add_library(symdyn_sanitizer_defaults OBJECT cmake/sanitizer_defaults.cpp)
+  target_link_libraries(symdyn_lib INTERFACE $<TARGET_OBJECTS:symdyn_sanitizer_defaults>)
+endif()
 # The name users see: find_package(symdyn) exports the CLI as symdyn::generator.
 add_executable(symdyn::generator ALIAS symdyn)
 
@@ -45,6 +59,10 @@ endif()
 
 if(SYMDYN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(SYMDYN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Install and export, so that users can write find_package(symdyn): the header-only runtime as

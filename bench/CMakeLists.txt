@@ -62,3 +62,37 @@ add_custom_target(bench_report
   USES_TERMINAL
   VERBATIM
   COMMENT "Benchmarking generated dynamics against the runtime RNEA and KDL (10 repetitions)")
+
+# The identification regressor against tau (bench_regressor.cpp): headers generated with
+# --regressor and only inverse_dynamics besides, in namespaces breg_<name>.
+symdyn_add_robot(TARGET bench_regressor_puma560_akb MODEL ${PROJECT_SOURCE_DIR}/robots/puma560_akb.yaml
+                 NAMESPACE breg_puma560_akb FUNCTIONS inverse_dynamics REGRESSOR)
+symdyn_add_robot(TARGET bench_regressor_puma560 MODEL ${PROJECT_SOURCE_DIR}/robots/puma560.yaml
+                 NAMESPACE breg_puma560 FUNCTIONS inverse_dynamics REGRESSOR)
+symdyn_add_robot(TARGET bench_regressor_panda MODEL ${urdf}/panda.urdf NAMESPACE breg_panda
+                 FUNCTIONS inverse_dynamics REGRESSOR URDF_ARGS --base panda_link0 --tip panda_link8)
+add_executable(bench_regressor bench_regressor.cpp)
+target_link_libraries(bench_regressor PRIVATE bench_regressor_puma560_akb bench_regressor_puma560
+                                              bench_regressor_panda benchmark::benchmark)
+target_compile_options(bench_regressor PRIVATE ${SYMDYN_WARNINGS})
+
+# Derivatives and batches (issue 13): bench_derivatives.cpp, the PUMA 560 (robots/puma560.yaml)
+# and the Panda, with the build type's flags and with -march=native (AVX-512 on this machine:
+# rt::kSimdWidth 8). `bench_derivatives_native [rounds]` prints the README's table.
+symdyn_add_robot(TARGET bench_puma560 MODEL ${PROJECT_SOURCE_DIR}/robots/puma560.yaml)
+set(derivative_programs bench_derivatives)
+if(SYMDYN_HAVE_MARCH_NATIVE)
+  list(APPEND derivative_programs bench_derivatives_native)
+endif()
+foreach(program IN LISTS derivative_programs)
+  add_executable(${program} bench_derivatives.cpp)
+  target_link_libraries(${program} PRIVATE bench_puma560 bench_panda bench_kdl symdyn_lib)
+  target_compile_options(${program} PRIVATE ${SYMDYN_WARNINGS})
+  set(flags "${base_flags}")
+  if(program STREQUAL "bench_derivatives_native")
+    target_compile_options(${program} PRIVATE -march=native)
+    set(flags "${flags} -march=native")
+  endif()
+  target_compile_definitions(${program} PRIVATE SYMDYN_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                SYMDYN_BENCH_FLAGS="${flags}")
+endforeach()

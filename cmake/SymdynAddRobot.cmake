@@ -1,7 +1,7 @@
 # symdyn_add_robot(): generate a robot's dynamics header at build time and wrap it in a target.
 #
 #   symdyn_add_robot(TARGET <target> MODEL <file> [NAMESPACE <ns>] [FUNCTIONS <function>...]
-#                    [URDF_ARGS <arg>...])
+#                    [REGRESSOR] [IDENTIFY] [URDF_ARGS <arg>...])
 #
 #   find_package(symdyn REQUIRED)
 #   symdyn_add_robot(TARGET puma MODEL puma560.yaml NAMESPACE puma)
@@ -18,6 +18,9 @@
 # the longest to generate). The names are those of `symdyn generate --functions` (checked by the
 # generator, which fails the build step for an unknown name); friction comes along when the model
 # declares friction.
+# REGRESSOR adds --regressor (num_base_parameters, regressor, base_parameters,
+# base_parameters_from_standard, base_parameter_names); IDENTIFY adds --identify (every link's
+# standard parameters XX1 .. M1 become members of Parameters).
 # URDF_ARGS are passed to the generator as they are, e.g. URDF_ARGS --base base_link --tip ee_link.
 #
 # The header is regenerated when the model file or the generator binary changes. The templates
@@ -99,7 +102,8 @@ function(_symdyn_model_name model urdf_args out_var)
 endfunction()
 
 function(symdyn_add_robot)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "TARGET;MODEL;NAMESPACE" "FUNCTIONS;URDF_ARGS")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "REGRESSOR;IDENTIFY" "TARGET;MODEL;NAMESPACE"
+                        "FUNCTIONS;URDF_ARGS")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "symdyn_add_robot: unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -138,6 +142,12 @@ function(symdyn_add_robot)
   if(arg_FUNCTIONS)
     list(JOIN arg_FUNCTIONS "," functions)
     list(APPEND options --functions "${functions}")
+  endif()
+  if(arg_REGRESSOR)
+    list(APPEND options --regressor)
+  endif()
+  if(arg_IDENTIFY)
+    list(APPEND options --identify)
   endif()
   cmake_path(RELATIVE_PATH model BASE_DIRECTORY "${CMAKE_SOURCE_DIR}" OUTPUT_VARIABLE shown)
   add_custom_command(

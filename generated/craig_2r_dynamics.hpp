@@ -7,14 +7,26 @@
 // Joint variables q[0..1] are Craig's q_1..q_2; gravity is built in.
 //
 // Operations per call (multiplications, additions, divisions, sin/cos, sqrt):
-//   inverse_dynamics:      21 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt
-//   mass_matrix:           6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
-//   gravity:               8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
-//   coriolis_centrifugal:  7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt
-//   coriolis_matrix:       11 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
-//   craig_coriolis:        7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
-//   craig_centrifugal:     3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
-//   forward_dynamics:      26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
+//   inverse_dynamics:              21 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt
+//   mass_matrix:                   6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
+//   gravity:                       8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
+//   coriolis_centrifugal:          7 mul, 2 add, 0 div, 1 sin/cos, 0 sqrt
+//   coriolis_matrix:               11 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt
+//   craig_coriolis:                7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
+//   craig_centrifugal:             3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
+//   forward_dynamics:              26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  25 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  78 mul, 47 add, 4 div, 4 sin/cos, 0 sqrt
+//   gravity_derivatives:           8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
+//
+// Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
+// reference Newton-Euler: the values of inverse_dynamics, mass_matrix, gravity,
+// coriolis_centrifugal, coriolis_matrix, craig_coriolis, craig_centrifugal, forward_dynamics,
+// inverse_dynamics_derivatives, gravity_derivatives; M symmetric and positive definite; tau = M qdd
+// + V + G; forward_dynamics(inverse_dynamics(qdd)) = qdd; C qd = V and dM/dt - 2 C skew-symmetric;
+// the derivatives against the reference differentiated by dual numbers; Minv M = I for
+// forward_dynamics_derivatives. Largest relative error <= 1e-18. Note: the symbolic parameters were
+// set to fixed values in [0.5, 1.5].
 //
 // C++17, header-only, no I/O, no macros, no globals. Every function is templated on the scalar
 // and calls math through `using std::sin; using std::cos;`, so double, float, long double and
@@ -110,6 +122,7 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
 }  // namespace detail
 
 // The model's symbolic parameters (SI units).
@@ -185,6 +198,26 @@ template <class Scalar>
 void forward_dynamics(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,
     Scalar* qdd);
+template <class Scalar>
+void inverse_dynamics_derivatives(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
+    Scalar* dtau_dq, Scalar* dtau_dqd);
+template <class Scalar>
+void inverse_dynamics_derivatives(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,
+    Scalar* dtau_dq, Scalar* dtau_dqd);
+template <class Scalar>
+void forward_dynamics_derivatives(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
+    Scalar* dqdd_dq, Scalar* dqdd_dqd, Scalar* Minv);
+template <class Scalar>
+void forward_dynamics_derivatives(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,
+    Scalar* dqdd_dq, Scalar* dqdd_dqd, Scalar* Minv);
+template <class Scalar>
+void gravity_derivatives(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* dG_dq);
+template <class Scalar>
+void gravity_derivatives(const Parameters<Scalar>& p, const Scalar* q, Scalar* dG_dq);
 
 // tau = M(q) qdd + V(q, qd) + G(q): inverse dynamics (Newton-Euler).
 // From a precomputed State (see make_state): 21 mul, 11 add, 0 div, 0 sqrt.
@@ -279,9 +312,8 @@ void mass_matrix(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* M)
 // 6 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void mass_matrix(const Parameters<Scalar>& p, const Scalar* q, Scalar* M) {
-  using std::cos;
   State<Scalar> x;
-  x.c[1] = cos(q[1]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   const Scalar c2 = x.c[1];
   // Link 2, outward
   const Scalar t0 = p.l2*p.m2;
@@ -363,9 +395,8 @@ void coriolis_centrifugal(
 template <class Scalar>
 void coriolis_centrifugal(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* v) {
-  using std::sin;
   State<Scalar> x;
-  x.s[1] = sin(q[1]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   const Scalar s2 = x.s[1];
   // Link 2, outward
   const Scalar t0 = qd[0] + qd[1];
@@ -405,9 +436,8 @@ void coriolis_matrix(
 // 11 mul, 4 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, Scalar* C) {
-  using std::sin;
   State<Scalar> x;
-  x.s[1] = sin(q[1]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   const Scalar s2 = x.s[1];
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
@@ -443,9 +473,8 @@ void craig_coriolis(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar*
 // 7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Parameters<Scalar>& p, const Scalar* q, Scalar* B) {
-  using std::sin;
   State<Scalar> x;
-  x.s[1] = sin(q[1]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   const Scalar s2 = x.s[1];
   // Link 2, inward
   const Scalar t0 = p.l2*p.m2;
@@ -473,9 +502,8 @@ void craig_centrifugal(const Parameters<Scalar>& p, const State<Scalar>& x, Scal
 // 3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_centrifugal(const Parameters<Scalar>& p, const Scalar* q, Scalar* C) {
-  using std::sin;
   State<Scalar> x;
-  x.s[1] = sin(q[1]);
+  detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   const Scalar s2 = x.s[1];
   const Scalar t0 = p.l2*p.m2;
   const Scalar t1 = s2*t0;
@@ -576,6 +604,200 @@ void forward_dynamics(
   const Scalar t21 = t18*t20;
   qdd[0] = t15*t19 - t21*t16;
   qdd[1] = t21;
+}
+
+// d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
+// tau/d qdd is M(q)), by forward-mode differentiation of its program.
+// From a precomputed State (see make_state): 25 mul, 11 add, 0 div, 0 sqrt.
+template <class Scalar>
+void inverse_dynamics_derivatives(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
+    Scalar* dtau_dq, Scalar* dtau_dqd) {
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar t0 = s1*p.g;
+  // Link 1, outward
+  const Scalar t1 = c1*p.g;
+  // Link 2, outward
+  const Scalar t2 = qd[0] + qd[1];
+  const Scalar t3 = p.l1*qd[0];
+  const Scalar t4 = t0 - t3*qd[0];
+  const Scalar t5 = t1 + p.l1*qdd[0];
+  const Scalar t6 = p.l2*p.m2;
+  const Scalar t7 = t0*c2 + t1*s2;
+  const Scalar t8 = t7*t6;
+  const Scalar t9 = t4*c2 + t5*s2;
+  const Scalar t10 = t9*t6;
+  const Scalar t11 = s2*(t6*Scalar(2));
+  const Scalar t12 = t11*t3;
+  // Link 2, inward
+  const Scalar t13 = qdd[0] + qdd[1];
+  const Scalar t14 = t13*t6;
+  const Scalar t15 = t11*t2;
+  const Scalar t16 = p.m1 + p.m2;
+  const Scalar t17 = t16*p.l1;
+  const Scalar t18 = c2*((t2*t2)*t6) + s2*t14;
+  const Scalar t19 = t15*p.l1;
+  dtau_dq[0] = -(t8 + t0*t17);
+  dtau_dq[1] = -(t10 + t18*p.l1);
+  dtau_dq[2] = -t8;
+  dtau_dq[3] = -t10;
+  dtau_dqd[0] = t12 - t19;
+  dtau_dqd[1] = -t19;
+  dtau_dqd[2] = t12;
+  dtau_dqd[3] = Scalar(0);
+}
+
+// d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
+// tau/d qdd is M(q)), by forward-mode differentiation of its program.
+// 25 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt.
+template <class Scalar>
+void inverse_dynamics_derivatives(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,
+    Scalar* dtau_dq, Scalar* dtau_dqd) {
+  State<Scalar> x;
+  const Scalar angles[2] = {Scalar(q[0]), Scalar(q[1])};
+  Scalar sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[0] = sines[0]; x.c[0] = cosines[0];
+  x.s[1] = sines[1]; x.c[1] = cosines[1];
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar t0 = s1*p.g;
+  // Link 1, outward
+  const Scalar t1 = c1*p.g;
+  // Link 2, outward
+  const Scalar t2 = qd[0] + qd[1];
+  const Scalar t3 = p.l1*qd[0];
+  const Scalar t4 = t0 - t3*qd[0];
+  const Scalar t5 = t1 + p.l1*qdd[0];
+  const Scalar t6 = p.l2*p.m2;
+  const Scalar t7 = t0*c2 + t1*s2;
+  const Scalar t8 = t7*t6;
+  const Scalar t9 = t4*c2 + t5*s2;
+  const Scalar t10 = t9*t6;
+  const Scalar t11 = s2*(t6*Scalar(2));
+  const Scalar t12 = t11*t3;
+  // Link 2, inward
+  const Scalar t13 = qdd[0] + qdd[1];
+  const Scalar t14 = t13*t6;
+  const Scalar t15 = t11*t2;
+  const Scalar t16 = p.m1 + p.m2;
+  const Scalar t17 = t16*p.l1;
+  const Scalar t18 = c2*((t2*t2)*t6) + s2*t14;
+  const Scalar t19 = t15*p.l1;
+  dtau_dq[0] = -(t8 + t0*t17);
+  dtau_dq[1] = -(t10 + t18*p.l1);
+  dtau_dq[2] = -t8;
+  dtau_dq[3] = -t10;
+  dtau_dqd[0] = t12 - t19;
+  dtau_dqd[1] = -t19;
+  dtau_dqd[2] = t12;
+  dtau_dqd[3] = Scalar(0);
+}
+
+// d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
+// qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
+// (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
+// From a precomputed State (see make_state): 78 mul, 47 add, 4 div, 0 sqrt.
+template <class Scalar>
+void forward_dynamics_derivatives(
+    const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
+    Scalar* dqdd_dq, Scalar* dqdd_dqd, Scalar* Minv) {
+  Scalar qdd[dof];
+  forward_dynamics(p, x, qd, tau, qdd);
+  Scalar dtau_dq[dof * dof], dtau_dqd[dof * dof];
+  inverse_dynamics_derivatives(p, x, qd, qdd, dtau_dq, dtau_dqd);
+  Scalar M[dof * dof];
+  mass_matrix(p, x, M);
+  // LDL^T factorisation of M
+  const Scalar t0 = Scalar(1)/M[0];
+  const Scalar t1 = t0*M[2];
+  const Scalar t2 = (t1*t1);
+  const Scalar t3 = t2*M[0] - M[3];
+  const Scalar t4 = Scalar(1)/t3;
+  Minv[0] = t0 - t4*t2;
+  Minv[2] = t4*t1;
+  Minv[3] = -t4;
+  Minv[1] = Minv[2];
+  for (int i = 0; i < dof; ++i) {
+    for (int j = 0; j < dof; ++j) {
+      Scalar a = Scalar(0), b = Scalar(0);
+      for (int k = 0; k < dof; ++k) {
+        a += Minv[i * dof + k] * dtau_dq[k * dof + j];
+        b += Minv[i * dof + k] * dtau_dqd[k * dof + j];
+      }
+      dqdd_dq[i * dof + j] = -a;
+      dqdd_dqd[i * dof + j] = -b;
+    }
+  }
+}
+
+// d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
+// qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
+// (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
+// 78 mul, 47 add, 4 div, 4 sin/cos, 0 sqrt.
+template <class Scalar>
+void forward_dynamics_derivatives(
+    const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,
+    Scalar* dqdd_dq, Scalar* dqdd_dqd, Scalar* Minv) {
+  State<Scalar> x;
+  make_state(q, x);
+  forward_dynamics_derivatives(p, x, qd, tau, dqdd_dq, dqdd_dqd, Minv);
+}
+
+// dG/dq of gravity, row-major: dG_dq[i*dof + j] = d G_i / d q_j (symmetric: G is the gradient of
+// the potential energy), by forward-mode differentiation of its program.
+// From a precomputed State (see make_state): 8 mul, 3 add, 0 div, 0 sqrt.
+template <class Scalar>
+void gravity_derivatives(const Parameters<Scalar>& p, const State<Scalar>& x, Scalar* dG_dq) {
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  // Link 1, outward
+  const Scalar t0 = s1*p.g;
+  const Scalar t1 = p.m1 + p.m2;
+  const Scalar t2 = t1*p.l1;
+  // Link 2, outward
+  const Scalar t3 = c1*p.g*s2 + t0*c2;
+  const Scalar t4 = t3*(p.l2*p.m2);
+  dG_dq[0] = -(t4 + t0*t2);
+  dG_dq[1] = -t4;
+  dG_dq[2] = -t4;
+  dG_dq[3] = -t4;
+}
+
+// dG/dq of gravity, row-major: dG_dq[i*dof + j] = d G_i / d q_j (symmetric: G is the gradient of
+// the potential energy), by forward-mode differentiation of its program.
+// 8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt.
+template <class Scalar>
+void gravity_derivatives(const Parameters<Scalar>& p, const Scalar* q, Scalar* dG_dq) {
+  State<Scalar> x;
+  const Scalar angles[2] = {Scalar(q[0]), Scalar(q[1])};
+  Scalar sines[2], cosines[2];
+  detail::sin_cos(angles, sines, cosines);
+  x.s[0] = sines[0]; x.c[0] = cosines[0];
+  x.s[1] = sines[1]; x.c[1] = cosines[1];
+  const Scalar c1 = x.c[0];
+  const Scalar s1 = x.s[0];
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  // Link 1, outward
+  const Scalar t0 = s1*p.g;
+  const Scalar t1 = p.m1 + p.m2;
+  const Scalar t2 = t1*p.l1;
+  // Link 2, outward
+  const Scalar t3 = c1*p.g*s2 + t0*c2;
+  const Scalar t4 = t3*(p.l2*p.m2);
+  dG_dq[0] = -(t4 + t0*t2);
+  dG_dq[1] = -t4;
+  dG_dq[2] = -t4;
+  dG_dq[3] = -t4;
 }
 
 }  // namespace craig_2r

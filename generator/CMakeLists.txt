@@ -21,6 +21,7 @@ add_library(symdyn_lib STATIC
   src/trig.cpp
   src/inspect.cpp
   src/load.cpp
+  src/parse/expression.cpp
   src/program.cpp
   src/optimize/pipeline.cpp
   src/optimize/optimizer.cpp
@@ -39,8 +40,17 @@ add_library(symdyn_lib STATIC
   src/regroup.cpp
   src/cpp_printer.cpp
   src/codegen.cpp
+  src/derivatives/derivatives.cpp
+  src/identify/base_parameters.cpp
+  src/identify/regressor.cpp
+  src/identify/print.cpp
   src/emit.cpp
+  src/verify/verify.cpp
   src/urdf_loader.cpp
+  src/report/report.cpp
+  src/report/latex_html.cpp
+  src/report/svg.cpp
+  src/report/katex.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp
 )
 target_include_directories(symdyn_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

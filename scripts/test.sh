@@ -3,7 +3,27 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-./scripts/install-deps.sh
+./scripts/install-deps.sh --tests
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DSYMDYN_BUILD_TESTS=ON
 cmake --build build -j "$(nproc)"
 ctest --test-dir build -j "$(nproc)" --output-on-failure
+
+# In CI (CI=true), or with SYMDYN_SANITIZE_CHECK=1: the loader, reader, CLI, URDF, Newton-Euler
+# and Craig units and the fuzz regressions again, built with ASan and UBSan (build-asan, no
+# recovery: any report fails); SYMDYN_SANITIZE_CHECK=all builds and runs the whole suite so.
+# Then a short smoke run of each libFuzzer harness (scripts/fuzz.sh, SYMDYN_FUZZ_SECONDS each,
+# default 20). README "Fuzzing and sanitizers" has what runs and how long it takes.
+if [ "${CI:-}" = "true" ] || [ -n "${SYMDYN_SANITIZE_CHECK:-}" ]; then
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DSYMDYN_BUILD_TESTS=ON \
+    -DSYMDYN_SANITIZE=address,undefined
+  if [ "${SYMDYN_SANITIZE_CHECK:-}" = "all" ]; then
+    cmake --build build-asan -j "$(nproc)"
+    ctest --test-dir build-asan -j "$(nproc)" --output-on-failure
+  else
+    units=(test_yaml_loader test_bad_input test_cli test_urdf test_newton_euler test_craig_2r)
+    cmake --build build-asan -j "$(nproc)" --target symdyn "${units[@]}"
+    ctest --test-dir build-asan -j "$(nproc)" --output-on-failure \
+      -R "^($(IFS='|'; echo "${units[*]}")):|^fuzz_regressions\$"
+  fi
+  ./scripts/fuzz.sh --time "${SYMDYN_FUZZ_SECONDS:-20}"
+fi

@@ -40,12 +40,29 @@ symdyn_test(test_optimize test_optimize.cpp)
 symdyn_test(test_optimizer_passes test_optimizer_passes.cpp)
 symdyn_test(test_inspect_named test_inspect_named.cpp)
 symdyn_test(test_crba test_crba.cpp)
+symdyn_test(test_identify test_identify.cpp)
+symdyn_test(test_bad_input test_bad_input.cpp)
+symdyn_test(test_output test_output.cpp)
 target_include_directories(test_sin_cos PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 add_subdirectory(codegen)
 add_subdirectory(package)
+add_subdirectory(report)
+# The identification example (issue 12): PUMA 560 base parameters from noisy simulated torques.
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples/identification ${CMAKE_CURRENT_BINARY_DIR}/identification)
+add_test(NAME example_identification
+         COMMAND puma_identification ${CMAKE_CURRENT_BINARY_DIR}/identification/puma_identification_torques.csv)
+set_tests_properties(example_identification PROPERTIES PASS_REGULAR_EXPRESSION "\nOK\n")
 
 # generated/ must be byte-for-byte what the current generator writes.
 add_test(NAME generated_up_to_date
          COMMAND ${CMAKE_COMMAND} -DSYMDYN=$<TARGET_FILE:symdyn> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check -DMODELS=${SYMDYN_BUNDLED_ROBOTS_CSV}
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_generated.cmake)
+
+# Every input a fuzzer crashed on (tests/data/fuzz_regressions/) ends cleanly: exit 0, or exit 2
+# with an error (issue 14).
+add_test(NAME fuzz_regressions
+         COMMAND ${CMAKE_COMMAND} -DSYMDYN=$<TARGET_FILE:symdyn>
+                 -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fuzz_regressions
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fuzz_regressions.cmake)

@@ -410,6 +410,19 @@ const std::vector<BadCase>& bad_cases() {
       {"deg_suffix_with_pi.yaml", 7, 12,
        {"'theta' of link 'link1' = 'pi/4 deg' contains pi but is marked 'deg'", "('45deg')",
         "drop 'deg'"}},
+      // Issue "Trust": bad numbers and resource limits (test_bad_input.cpp has more).
+      {"exponent_limit.yaml", 24, 8, {"'l1^1000000'", "larger than 64, the limit"}},
+      {"division_by_zero.yaml", 25, 8, {"links.link2.a", "division by zero in '1/0'"}},
+      {"division_by_zero_symbolic.yaml", 11, 8, {"division by zero", "is 0)"}},
+      {"planar_400.yaml", 909, 5,
+       {"link 'link101'", "400 moving joints", "limit of 100", "--max-joints 400"}},
+      {"expression_too_deep.yaml", 11, 8, {"nested more than 100 levels deep"}},
+      {"expansion_limit.yaml", 11, 8, {"1771 terms", "limit of 1000"}},
+      {"number_too_large.yaml", 11, 8, {"out of the range of double"}},
+      {"number_bits_limit.yaml", 11, 8, {"more than 4096 bits"}},
+      {"unknown_function.yaml", 11, 8, {"'gamma' is not a function"}},
+      {"pole.yaml", 11, 8, {"'tan(pi/2)' is undefined"}},
+      {"not_real_function.yaml", 11, 8, {"'asin(2)'", "not real"}},
   };
   return cases;
 }

@@ -10,6 +10,8 @@
 
 #include "symdyn/error.hpp"
 
+#include "derivatives/derivatives.hpp"
+#include "identify/regressor.hpp"
 #include "symdyn/cpp_printer.hpp"
 #include "symdyn/optimize.hpp"
 #include "symdyn/regroup.hpp"
@@ -268,6 +270,29 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
 
 std::string idx(int i) { return std::to_string(i); }
 
+// The first joint that moves nothing: it and every body beyond it have exactly zero mass,
+// inertia and armature. M(q) then has a zero row and column for every q (no forward dynamics).
+// -1 if there is none.
+// Thrown by the forward dynamics' LDL^T when pivot `joint` is exactly 0.
+struct SingularPivot {
+  int joint;
+};
+
+int motionless_joint(const SymTree& tree) {
+  const int n = tree.dof();
+  std::vector<bool> carries(n, false);
+  for (int i = n - 1; i >= 0; --i) {
+    const auto& b = tree.bodies[i];
+    bool any = carries[i] || !b.mass.expand().is_zero() || !b.armature.expand().is_zero();
+    for (const auto& e : b.inertia) any = any || !e.expand().is_zero();
+    carries[i] = any;
+    if (any && b.parent >= 0) carries[b.parent] = true;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!carries[i]) return i;
+  return -1;
+}
+
 }  // namespace
 
 void set_sin_cos_depths(CppPrinter& pr, int dof, const AngleSumSymbols& sums, int per_joint) {
@@ -299,7 +324,9 @@ const std::vector<std::string>& function_names() {
   static const std::vector<std::string> names = {
       "inverse_dynamics", "mass_matrix",    "gravity",           "coriolis_centrifugal",
       "coriolis_matrix",  "craig_coriolis", "craig_centrifugal", "friction",
-      "forward_dynamics"};
+      "forward_dynamics",
+      // derivatives/derivatives.hpp
+      "inverse_dynamics_derivatives", "forward_dynamics_derivatives", "gravity_derivatives"};
   return names;
 }
 
@@ -346,11 +373,41 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                                   ? offsets.print(b.offset)
                                   : "");
   g.sums = angle_sum_symbols(tree);
+  if (options.progress)
+    options.progress(fmt::format("regrouping the inertial parameters of {} links", tree.dof()));
   const Generator gen(sym, tree, g.sums);
   // The functions asked for (all by default), and progress as each one is built.
-  auto want = [&](const std::string& name) {
+  auto listed = [&](const std::string& name) {
     return options.functions.empty() || std::find(options.functions.begin(), options.functions.end(),
                                                   name) != options.functions.end();
+  };
+  // forward_dynamics_derivatives calls forward_dynamics, mass_matrix and
+  // inverse_dynamics_derivatives, so they come with it.
+  // A joint that moves no mass (a massless, inertia-free last link): M(q) is singular for every
+  // q, so there is no forward dynamics; the rest is generated (README "Bad input").
+  int still = motionless_joint(tree);
+  if (still >= 0) {
+    const std::string link = tree.bodies[still].name;
+    SourceLoc at{model.source_file, 0, 0};
+    for (const auto& l : model.links)
+      if (l.name == link && !l.loc.file.empty()) at = l.loc;
+    const std::string why = fmt::format(
+        "joint {} (link '{}') moves no mass: it and every link beyond it have zero mass, inertia "
+        "and armature, so M(q) is singular for every q and forward dynamics does not exist",
+        still + 1, link);
+    if (!options.functions.empty() && (listed("forward_dynamics") || listed("forward_dynamics_derivatives")))
+      throw InputError(at, why + "; give the link a mass, an inertia or armature, or leave "
+                                 "forward_dynamics out of --functions");
+    g.notes.push_back(why + "; forward_dynamics is not generated (give the link a mass, an "
+                            "inertia or armature to get it)");
+  }
+  auto want = [&](const std::string& name) {
+    if (still >= 0 && (name == "forward_dynamics" || name == "forward_dynamics_derivatives"))
+      return false;
+    return listed(name) ||
+           (listed("forward_dynamics_derivatives") &&
+            (name == "forward_dynamics" || name == "mass_matrix" ||
+             name == "inverse_dynamics_derivatives"));
   };
   if (!g.has_friction && !options.functions.empty() &&
       std::find(options.functions.begin(), options.functions.end(), "friction") !=
@@ -362,7 +419,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   for (const auto& name : function_names())
     if (want(name) && (name != "friction" || g.has_friction)) ++total;
   auto starting = [&](const std::string& name) {
-    if (options.progress) options.progress(fmt::format("{} ({}/{})", name, ++done, total));
+    if (options.progress) options.progress(fmt::format("generating {} ({}/{})", name, ++done, total));
   };
   // One builder for every function: what two functions have in common (the columns of M in
   // mass_matrix and forward_dynamics, the Coriolis runs of three functions) is derived once;
@@ -408,7 +465,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
 
-  add("inverse_dynamics", [&](bool s) {
+  const std::function<GeneratedFunction(bool)> build_tau = [&](bool s) {
     const auto tau = gen.run(b, {gen.qd(), gen.qdd(), true, true, s});
     auto f = finish("inverse_dynamics",
                     g.has_friction ? "tau = M(q) qdd + V(q, qd) + G(q) + F(qd): inverse dynamics "
@@ -421,7 +478,8 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     f.epilogue = friction_lines("tau", true);
     if (g.has_friction) f.ops.add += n;
     return f;
-  });
+  };
+  add("inverse_dynamics", build_tau);
   // M: Newton-Euler columns (plain or with angle sums) or the composite-rigid-body algorithm
   // (plain; built once), whichever costs less; Newton-Euler on a tie.
   std::optional<GeneratedFunction> mass_crba;
@@ -448,11 +506,12 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     if (!mass_crba) mass_crba = mass_function(gen.mass_matrix_crba(b), true);
     return cost(*mass_crba) < cost(ne) ? *mass_crba : ne;
   });
-  add("gravity", [&](bool s) {
+  const std::function<GeneratedFunction(bool)> build_gravity = [&](bool s) {
     const auto G = gen.run(b, {gen.zeros(), gen.zeros(), true, false, s});
     return finish("gravity", "G(q), the gravity torques: tau at qd = qdd = 0.",
                   "const Scalar* q, Scalar* g", b, G, names("g", n), sym, g.sums, options);
-  });
+  };
+  add("gravity", build_gravity);
   add("coriolis_centrifugal", [&](bool s) {
     const auto V = gen.run(b, {gen.qd(), gen.zeros(), false, false, s});
     return finish("coriolis_centrifugal",
@@ -538,8 +597,12 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
       f.epilogue.push_back(fmt::format(
           "f[{}] = {};", i, body.viscous.is_zero() ? "Scalar(0)" : pr.print(body.viscous * sym.qd(i))));
       if (coulomb) {
-        f.epilogue.push_back(fmt::format("if ({} > Scalar(0)) f[{}] += {};", q, i, pr.print(body.coulomb_pos)));
-        f.epilogue.push_back(fmt::format("else if ({} < Scalar(0)) f[{}] += {};", q, i, pr.print(body.coulomb_neg)));
+        // detail::coulomb_friction, or a SIMD scalar's own (a select) by argument-dependent lookup.
+        if (std::find(f.epilogue.begin(), f.epilogue.end(), "using detail::coulomb_friction;") ==
+            f.epilogue.end())
+          f.epilogue.insert(f.epilogue.begin(), "using detail::coulomb_friction;");
+        f.epilogue.push_back(fmt::format("f[{}] += coulomb_friction({}, {}, {});", i, q,
+                                         pr.print(body.coulomb_pos), pr.print(body.coulomb_neg)));
       }
       f.ops.mul += body.viscous.is_zero() ? 0 : 1;
       f.ops.add += (!body.viscous.is_zero() && coulomb) ? 1 : 0;
@@ -564,6 +627,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
       ex d = M[j][j];
       for (int k = 0; k < j; ++k) d -= L[j][k] * W[k];
       D[j] = b(d);
+      if (D[j].is_zero()) throw SingularPivot{j};  // singular for every q (see below)
       invD[j] = b(1 / D[j]);
       for (int i = j + 1; i < n; ++i) {
         ex l = M[i][j];
@@ -603,11 +667,56 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     }
     return f;
   };
-  add("forward_dynamics", [&](bool s) {
-    GeneratedFunction ne = forward(s, false);
-    GeneratedFunction crba = forward(s, true);
-    return cost(crba) < cost(ne) ? crba : ne;
-  });
+  try {
+    add("forward_dynamics", [&](bool s) {
+      GeneratedFunction ne = forward(s, false);
+      GeneratedFunction crba = forward(s, true);
+      return cost(crba) < cost(ne) ? crba : ne;
+    });
+  } catch (const SingularPivot& sp) {
+    // Every joint moves some mass, but M(q) is still singular for every q (a point mass on the
+    // axis of its only joint): as for a motionless joint above.
+    const std::string why = fmt::format(
+        "pivot {} of the LDL^T factorisation of M(q) is exactly 0: joint {} moves no inertia "
+        "about its axis, so M(q) is singular for every q and forward dynamics does not exist",
+        sp.joint + 1, sp.joint + 1);
+    if (!options.functions.empty() && (listed("forward_dynamics") || listed("forward_dynamics_derivatives")))
+      throw InputError({model.source_file, 0, 0},
+                       why + "; give the link inertia about the joint axis or armature, or leave "
+                             "forward_dynamics out of --functions");
+    g.notes.push_back(why + "; forward_dynamics is not generated (give the link inertia about "
+                            "the joint axis or armature to get it)");
+    still = sp.joint;
+  }
+  // d tau/dq, d tau/dqd, d qdd/dq, d qdd/dqd, dG/dq (derivatives/derivatives.hpp), from the
+  // programs of tau and G above (built here if they were not asked for).
+  derivatives::add_functions(
+      g, tree, sym, want, starting,
+      [&](const std::string& name) {
+        for (const auto& f : g.functions)
+          if (f.name == name) return f;
+        return cheaper(name == "gravity" ? build_gravity : build_tau);
+      },
+      [&](const std::string& name, bool sums) {  // the customized Newton-Euler, unoptimized
+        ProgramBuilder rb;
+        const bool tau = name != "gravity";
+        return rb.finish(gen.run(rb, {tau ? gen.qd() : gen.zeros(), tau ? gen.qdd() : gen.zeros(),
+                                      true, tau, sums && !g.sums.joints.empty()}));
+      },
+      [&](std::string name, std::string doc, std::string args, const ProgramBuilder& db,
+          const std::vector<ex>& outputs, std::vector<std::string> out_names) {
+        return finish(std::move(name), std::move(doc), std::move(args), db, outputs,
+                      std::move(out_names), sym, g.sums, options);
+      });
+  // generate --regressor: Y, beta and the grouping formulas (identify/regressor.hpp).
+  if (options.regressor)
+    identify::add_functions(g, model, sym, tree, starting,
+                            [&](std::string name, std::string doc, std::string args,
+                                const ProgramBuilder& ib, const std::vector<ex>& outputs,
+                                std::vector<std::string> out_names) {
+                              return finish(std::move(name), std::move(doc), std::move(args), ib,
+                                            outputs, std::move(out_names), sym, g.sums, options);
+                            });
   return g;
 }
 

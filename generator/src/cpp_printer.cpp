@@ -123,7 +123,11 @@ std::string CppPrinter::print(const ex& e) const {
       return "Scalar(1)/" + (std::abs(k) > 1 ? "(" + p + ")" : p);
     }
     if (x == GiNaC::numeric(-1, 2)) return "Scalar(1)/sqrt(" + print(b) + ")";
-    throw std::logic_error("unsupported power in generated code");
+    // Any other power (l1^(1/3), l1^l2): only in functions of the parameters.
+    if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_rational())
+      return "pow(" + print(b) + ", " + number(ex_to<GiNaC::numeric>(x).numer()) + "/" +
+             number(ex_to<GiNaC::numeric>(x).denom()) + ")";
+    return "pow(" + print(b) + ", " + print(x) + ")";
   }
   if (is_a<GiNaC::function>(e)) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();

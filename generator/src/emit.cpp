@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 #include <kainjow/mustache.hpp>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <cctype>
@@ -233,11 +236,22 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
   CppPrinter pr = printer(g, f, base_names, variant);
   std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
   joints.insert(f.sin_joints.begin(), f.sin_joints.end());
-  auto has = [](const std::vector<int>& v, int j) { return std::count(v.begin(), v.end(), j) > 0; };
   auto angle = [&](int j) { return joint_angle(g, j); };
 
   std::vector<std::string> lines, all;
-  if (variant == Variant::Wrapper) {
+  // f(p, x, qd, ...): the call of the State overload from the q overload.
+  auto state_call = [&] {
+    std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
+    const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
+    static const std::regex arg_name("\\*\\s*([A-Za-z_][A-Za-z0-9_]*)");
+    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), arg_name);
+         it != std::sregex_iterator(); ++it)
+      call += ", " + (*it)[1].str();
+    return call + ");";
+  };
+  if (variant == Variant::Wrapper && f.full_state) {
+    all = {"State<Scalar> x;", "make_state(q, x);", state_call()};
+  } else if (variant == Variant::Wrapper) {
     // Only the sin/cos this function reads, then the State overload's statements (or a call to
     // it). The entries the State overload does not read are left unset.
     all.push_back("State<Scalar> x;");
@@ -247,12 +261,10 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     std::set<int> wrapper_joints = joints;
     wrapper_joints.insert(f.formula_joints.begin(), f.formula_joints.end());
     for (int j : wrapper_joints) {
-      if ((has(f.cos_joints, j) && has(f.sin_joints, j)) || has(f.formula_joints, j)) {
-        both.push_back({angle(j), fmt::format("x.s[{}]", j), fmt::format("x.c[{}]", j)});
-        continue;
-      }
-      if (has(f.cos_joints, j)) all.push_back(fmt::format("x.c[{}] = cos({});", j, angle(j)));
-      if (has(f.sin_joints, j)) all.push_back(fmt::format("x.s[{}] = sin({});", j, angle(j)));
+      // A joint whose cos or sin alone is read goes through detail::sin_cos too: the kernel
+      // costs less than one libm call, and the values are then those of make_state (and of a
+      // SIMD scalar's sin_cos, bit for bit; symdyn/runtime/simd.hpp).
+      both.push_back({angle(j), fmt::format("x.s[{}]", j), fmt::format("x.c[{}]", j)});
     }
     const auto batch = sin_cos_batch(both);
     all.insert(all.end(), batch.begin(), batch.end());
@@ -265,14 +277,12 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
       const auto from_state = state_body(g, f, base_names);
       all.insert(all.end(), from_state.begin(), from_state.end());
     } else {
-      std::string call = f.name + "(" + std::string(g.parameters.empty() ? "" : "p, ") + "x";
-      const std::string rest = f.arguments.substr(std::string("const Scalar* q").size());
-      static const std::regex arg_name("\\*\\s*([A-Za-z_][A-Za-z0-9_]*)");
-      for (auto it = std::sregex_iterator(rest.begin(), rest.end(), arg_name);
-           it != std::sregex_iterator(); ++it)
-        call += ", " + (*it)[1].str();
-      all.push_back(call + ");");
+      all.push_back(state_call());
     }
+    // A function that reads no joint variable (M of an arm whose only moving mass is on joint
+    // 1, tests/data/good/massless_link.yaml) needs no State: it would be an unused variable.
+    if (!mentions(std::vector<std::string>(all.begin() + 1, all.end()), {"x.", "x,", "x)"}))
+      all.erase(all.begin());
   } else {
     all = body_lines(g, f, pr, variant);
   }
@@ -288,16 +298,15 @@ std::vector<std::string> function_lines(const GeneratedModel& g, const Generated
     if (declared && !mentions(all, {a + "[", a + ",", a + ")"}))
       lines.push_back(std::string("(void)") + arg + ";");
   }
-  if (variant == Variant::FromState && !mentions(all, {"x."}))
+  if (variant == Variant::FromState && !mentions(all, {"x.", "x,"}))
     lines.push_back("(void)x;");
   if (!g.parameters.empty() && !mentions(all, {"p.", "(p,"}))
     lines.push_back("(void)p;");
-  if (variant != Variant::FromState) {
-    if (mentions(all, {"cos("})) lines.push_back("using std::cos;");
-    if (mentions(all, {"sin("})) lines.push_back("using std::sin;");
-  }
-  if (mentions(all, {"sqrt("})) lines.push_back("using std::sqrt;");
-  if (mentions(all, {"abs("})) lines.push_back("using std::abs;");
+  // cos and sin also in the State overload: a function of the parameters (cos(p.alpha1)) is
+  // computed in the function's body (optimize: "functions of the parameters").
+  for (const char* fn : {"cos", "sin", "tan", "asin", "acos", "atan", "atan2", "sqrt", "exp",
+                         "log", "pow", "abs"})
+    if (mentions(all, {std::string(fn) + "("})) lines.push_back(std::string("using std::") + fn + ";");
   for (const auto& l : all)
     for (auto& w : wrap(l, 2)) lines.push_back(w);
   return lines;
@@ -358,6 +367,38 @@ std::string signature(const std::string& name, const std::string& args) {
   return out + "\n" + line;
 }
 
+// generate --regressor: num_base_parameters, base_parameter_names and the standard parameters
+// names (identify.hpp); empty otherwise, so that the line it stands on stays blank.
+std::string identification_block(const GeneratedModel& g) {
+  if (g.base_parameter_names.empty()) return "";
+  auto names = [](const std::string& decl, const std::vector<std::string>& v) {
+    std::string out = decl + " = {";
+    std::string line;
+    for (size_t k = 0; k < v.size(); ++k) {
+      const std::string item = "\"" + v[k] + "\"" + (k + 1 < v.size() ? "," : "};");
+      if (line.size() + 1 + item.size() > kColumns - 4) {
+        out += "\n   " + line;
+        line.clear();
+      }
+      line += " " + item;
+    }
+    return out + "\n   " + line + "\n";
+  };
+  std::string out = "\n// Identification: tau = Y(q, qd, qdd) beta (see regressor), with beta the base parameters,\n"
+                    "// Khalil and Bennis' regrouping of the standard parameters (base_parameters_from_standard).\n";
+  out += fmt::format("inline constexpr int num_base_parameters = {};\n", g.base_parameter_names.size());
+  out += fmt::format("inline constexpr int num_standard_parameters = {};\n",
+                     g.standard_parameter_names.size());
+  out += names("inline constexpr const char* base_parameter_names[num_base_parameters]",
+               g.base_parameter_names);
+  out += "// Per link, in Khalil's order: XX XY XZ YY YZ ZZ (inertia about the link frame origin), MX MY MZ\n"
+         "// (first moment), M (mass), then Ia (armature), Fv (viscous), Fcp, Fcn (Coulomb for qd > 0,\n"
+         "// qd < 0) where the model has them.\n";
+  out += names("inline constexpr const char* standard_parameter_names[num_standard_parameters]",
+               g.standard_parameter_names);
+  return out;
+}
+
 }  // namespace
 
 std::string header_file_name(const GeneratedModel& g) { return g.name + "_dynamics.hpp"; }
@@ -389,6 +430,7 @@ std::string emit_header(const GeneratedModel& g) {
     block += "};\n\n";
   }
   d.set("parameters_block", block);
+  d.set("identification_block", identification_block(g));
   mu::data funcs{mu::data::type::list}, decls{mu::data::type::list}, counts{mu::data::type::list};
   const std::string params_arg = g.parameters.empty() ? "" : "const Parameters<Scalar>& p, ";
   auto add_function = [&](const GeneratedFunction& f, const std::string& args, Variant v,
@@ -433,6 +475,9 @@ std::string emit_header(const GeneratedModel& g) {
     }
   }
   d.set("counts", counts);
+  d.set("has_verification",
+        g.verification.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
+  d.set("verification", wrap_comment(g.verification));
   mu::data state_lines{mu::data::type::list};
   auto push_state = [&](const std::string& l) {
     mu::data line;
@@ -506,33 +551,78 @@ std::string timing_table(const GeneratedModel& g, const OptimizeStats& stats) {
   return out;
 }
 
+namespace {
+
+// The temporary files of write_file_atomically: ".NAME.tmp-PID-XXXXXX" next to NAME.
+std::string temporary_prefix(const std::string& file) { return "." + file + ".tmp-"; }
+
+// Removes the temporary files that a killed run left next to `file` in `dir`: those whose
+// process no longer exists.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& file) {
+  namespace fs = std::filesystem;
+  const std::string prefix = temporary_prefix(file);
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());  // PID-XXXXXX
+    const size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || dash > 9 || rest.size() != dash + 7 ||
+        rest.find_first_not_of("0123456789") != dash)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(rest.substr(0, dash)));
+    if (::kill(pid, 0) != 0 && errno == ESRCH) stale.push_back(it->path());
+  }
+  for (const auto& p : stale) fs::remove(p, ec);
+}
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  const std::string file = target.filename().string();
+  remove_stale_temporaries(dir, file);
+  std::string tmpl =
+      (dir / (temporary_prefix(file) + std::to_string(::getpid()) + "-XXXXXX")).string();
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
+  // SIGINT, SIGTERM and SIGHUP wait until the temporary file is renamed or removed, so that they
+  // leave either the old file or the new one and no temporary (SIGKILL cannot wait: the next run
+  // removes what it leaves).
+  sigset_t block, previous;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  sigaddset(&block, SIGHUP);
+  sigprocmask(SIG_BLOCK, &block, &previous);
   const int fd = mkstemp(name.data());
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file in '" + dir.string() + "'");
+  if (fd < 0) {
+    const std::string why = std::strerror(errno);
+    sigprocmask(SIG_SETMASK, &previous, nullptr);
+    throw std::runtime_error("cannot create a temporary file in '" + dir.string() + "': " + why);
+  }
   const std::string tmp(name.data());
   size_t done = 0;
-  bool ok = true;
+  int error = 0;
   while (done < text.size()) {
     const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
+    if (w < 0 && errno == EINTR) continue;
     if (w <= 0) {
-      ok = false;
+      error = w < 0 ? errno : ENOSPC;
       break;
     }
     done += static_cast<size_t>(w);
   }
-  ok = (::fsync(fd) == 0) && ok;
-  ok = (::close(fd) == 0) && ok;
-  if (ok) ok = ::chmod(tmp.c_str(), 0644) == 0;
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "'");
-  }
+  if (::fsync(fd) != 0 && !error) error = errno;
+  if (::close(fd) != 0 && !error) error = errno;
+  if (!error && ::chmod(tmp.c_str(), 0644) != 0) error = errno;
+  if (!error && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
+  if (error) std::remove(tmp.c_str());
+  sigprocmask(SIG_SETMASK, &previous, nullptr);
+  if (error) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(error));
 }
 
 bool is_valid_namespace(const std::string& ns) {

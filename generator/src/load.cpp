@@ -16,13 +16,41 @@ bool is_urdf_path(const std::string& path) {
   return ext == "urdf" || ext == "xml";
 }
 
+// The link count limit (symdyn/limits.hpp): the error is at the first moving joint beyond it.
+void check_joint_count(const Model& m, int max_joints) {
+  const int n = m.dof();
+  if (n <= max_joints) return;
+  int seen = 0;
+  SourceLoc at{m.source_file, 0, 0};
+  std::string which;
+  for (const Link& l : m.links) {
+    if (l.joint == JointType::Fixed) continue;
+    if (++seen == max_joints + 1) {
+      if (!l.loc.file.empty()) at = l.loc;
+      which = "link '" + l.name + "' is moving joint " + std::to_string(seen) + " of " +
+              std::to_string(n) + ": ";
+      break;
+    }
+  }
+  throw InputError(at, which + "the model has " + std::to_string(n) +
+                           " moving joints, more than the limit of " +
+                           std::to_string(max_joints) +
+                           " (generation time grows about as n^3: 50 joints take about a minute "
+                           "for tau, M, G and qdd); pass --max-joints " + std::to_string(n) +
+                           " to generate it anyway, or use --functions to generate less");
+}
+
 Model load_model(const LoadOptions& o) {
-  if (is_urdf_path(o.path)) return load_urdf_model(o);
+  if (is_urdf_path(o.path)) {
+    Model m = load_urdf_model(o);
+    check_joint_count(m, o.max_joints);
+    return m;
+  }
   if (!o.base.empty() || !o.tip.empty() || !o.name.empty() || !o.gravity.empty())
     throw InputError({o.path, 0, 0},
                      "--base, --tip, --name and --gravity apply to URDF models only; a YAML "
                      "model declares its own name and gravity");
-  return load_yaml_model(o.path);
+  return load_yaml_model(o.path, o.max_joints);
 }
 
 }  // namespace symdyn

@@ -50,6 +50,7 @@ SymTree regroup(const SymTree& in) {
   SymTree t = in;
   const int n = t.dof();
   for (auto& b : t.bodies) {
+    if (b.has_moments) continue;  // already about the origin (identify::standard_tree)
     b.has_moments = true;
     b.h = expand(rt::scale(b.mass, b.com));
     b.J = shift(b.inertia, b.mass, V3{0, 0, 0}, b.com);

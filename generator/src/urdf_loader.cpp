@@ -1291,7 +1291,10 @@ std::string Exporter::run() {
 }  // namespace
 
 Model load_urdf_model(const LoadOptions& o) {
-  const std::string text = read_file(o.path);
+  return load_urdf_model_from_string(read_file(o.path), o);
+}
+
+Model load_urdf_model_from_string(const std::string& text, const LoadOptions& o) {
   UrdfLoader loader(o, text);
   return loader.load();
 }

@@ -42,6 +42,7 @@
 
 #include "symdyn/diagnostics.hpp"
 #include "symdyn/error.hpp"
+#include "symdyn/load.hpp"
 #include "symdyn/sha256.hpp"
 #include "symdyn/symbols.hpp"
 
@@ -866,12 +867,15 @@ void Loader::check_inertia(const Inertia& I, bool skip_triangle, const SourceLoc
 
 }  // namespace
 
-Model load_yaml_model_from_string(const std::string& text, const std::string& path) {
+Model load_yaml_model_from_string(const std::string& text, const std::string& path,
+                                  int max_joints) {
   Loader loader(path);
-  return loader.load(text);
+  Model m = loader.load(text);
+  check_joint_count(m, max_joints);
+  return m;
 }
 
-Model load_yaml_model(const std::string& path) {
+Model load_yaml_model(const std::string& path, int max_joints) {
   const SourceLoc loc{path, 0, 0};
   std::error_code ec;
   const std::filesystem::path p(path);
@@ -886,7 +890,7 @@ Model load_yaml_model(const std::string& path) {
   bytes << in.rdbuf();
   if (in.bad())
     throw InputError(loc, "cannot read model file '" + path + "'; check its permissions");
-  return load_yaml_model_from_string(bytes.str(), path);
+  return load_yaml_model_from_string(bytes.str(), path, max_joints);
 }
 
 }  // namespace symdyn

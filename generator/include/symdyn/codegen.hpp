@@ -65,6 +65,9 @@ struct GeneratedFunction {
   // joints whose sin and cos they read (every joint of those runs).
   std::vector<int> formula_sums, formula_joints;
   std::map<std::string, std::string> names;  // symbol name -> C++ text, beyond cpp_names()
+  // The prologue calls other functions with the whole State `x`: the q overload fills it with
+  // make_state and calls the State overload (forward_dynamics_derivatives).
+  bool full_state = false;
   OpCount ops;  // of the whole function from a State, trig included
   // The angle sums' cos and sin, made from the joints' by the addition formulas (4 mul + 2 add
   // each) in make_state and in the q overload: what the q overload costs beyond `ops`.
@@ -84,6 +87,13 @@ struct GeneratedModel {
   AngleSumSymbols sums;
   std::vector<GeneratedFunction> functions;
   std::map<std::string, std::string> names;  // program symbol name -> C++ text
+  // The banner's paragraph on the self-verification (verify.hpp; set by `generate`); "": none.
+  std::string verification;
+  // generate --regressor (identify.hpp): the names of beta and of the standard parameters.
+  std::vector<std::string> base_parameter_names, standard_parameter_names;
+  // Remarks for stderr ("FILE: note: ..."), e.g. forward_dynamics left out of a model whose M(q)
+  // is singular for every q (a joint that moves no mass).
+  std::vector<std::string> notes;
 };
 
 // The functions of the header contract, in the order the header has them.
@@ -101,6 +111,8 @@ struct GenerateOptions {
   OptimizeStats* stats = nullptr;                       // per-pass optimizer statistics
   std::set<std::string> skip_passes;                    // optimizer passes left out (experiments)
   std::function<void(const std::string&)> progress;     // called as each function starts
+  // generate --regressor: regressor, base_parameters, base_parameters_from_standard (identify/).
+  bool regressor = false;
 };
 
 // Builds the functions of the header contract for `model` (all, or those in `options`).

@@ -37,4 +37,12 @@ class InputError : public std::runtime_error {
   SourceLoc loc_;
 };
 
+// The one line of an internal error (exit 1): every bad input is an InputError, so anything
+// else is a bug in symdyn. It names the stage and the model, and says how to report it.
+inline std::string internal_error_message(const std::string& stage, const std::string& model,
+                                          const std::string& what) {
+  return "symdyn: internal error while " + stage + (model.empty() ? "" : " of " + model) + ": " +
+         what + "; this is a bug in symdyn: please report it with the model file and this message";
+}
+
 }  // namespace symdyn

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "symdyn/limits.hpp"
 #include "symdyn/model.hpp"
 
 namespace symdyn {
@@ -13,9 +14,12 @@ namespace symdyn {
 // DH angles may be in degrees (`angles: degrees`, or a value like `-90deg`); numeric angles at
 // round-off distance from a multiple of pi/2 are snapped to it exactly. Both, and near misses,
 // are reported in Model::notes (see the top of yaml_loader.cpp).
-Model load_yaml_model(const std::string& path);
+// A model with more than `max_joints` moving joints is refused at the first link beyond the
+// limit (symdyn/limits.hpp).
+Model load_yaml_model(const std::string& path, int max_joints = limits::kJoints);
 
 // Same, from text already in memory; `path` is used for messages only.
-Model load_yaml_model_from_string(const std::string& text, const std::string& path);
+Model load_yaml_model_from_string(const std::string& text, const std::string& path,
+                                  int max_joints = limits::kJoints);
 
 }  // namespace symdyn

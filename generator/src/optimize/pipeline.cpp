@@ -2,6 +2,7 @@
 // ways a program is optimized (symdyn/optimize.hpp).
 
 #include <chrono>
+#include <functional>
 
 #include "optimizer.hpp"
 
@@ -105,7 +106,96 @@ void OptimizeStats::merge(const OptimizeStats& other) {
 
 std::vector<std::string> optimizer_passes() { return Optimizer::pass_names(); }
 
-Program optimize(const Program& p, const std::string& prefix, const OptimizeOptions& opt) {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+// ---- Functions of the parameters ----
+// The normal form is polynomial: sums and products of inputs, integer powers, reciprocals. A
+// model may also have non-polynomial functions of its symbolic parameters (a: l1*cos(sin(l2)),
+// alpha: alpha1 -> cos(alpha1), d: sqrt(l1)). Each one whose symbols are all inputs of the
+// program is named here (prefix + "p0", ...), optimized as an opaque input, and computed at the
+// start of the function: `const Scalar tp0 = cos(sin(p.l2));`.
+struct Opaque {
+  GiNaC::exmap to_symbol;                          // expression -> its name
+  std::vector<std::pair<GiNaC::symbol, ex>> defs;  // in name order
+};
+
+bool polynomial_node(const ex& e) {
+  if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e) || is_a<GiNaC::add>(e) ||
+      is_a<GiNaC::mul>(e))
+    return true;
+  return is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
+         ex_to<numeric>(e.op(1)).is_integer();
+}
+
+bool uses_any(const ex& e, const std::set<std::string>& names) {
+  if (is_a<GiNaC::symbol>(e)) return names.count(ex_to<GiNaC::symbol>(e).get_name()) > 0;
+  for (size_t i = 0; i < e.nops(); ++i)
+    if (uses_any(e.op(i), names)) return true;
+  return false;
+}
+
+void find_opaque(const ex& e, const std::set<std::string>& defined,
+                 std::set<ex, GiNaC::ex_is_less>& found) {
+  if (polynomial_node(e)) {
+    for (size_t i = 0; i < e.nops(); ++i) find_opaque(e.op(i), defined, found);
+    return;
+  }
+  if (found.count(e) || is_a<GiNaC::numeric>(GiNaC::evalf(e))) return;  // sqrt(2), cos(pi/5)
+  if (uses_any(e, defined)) return;  // not of the inputs alone: normalize reports it
+  found.insert(e);
+}
+
+Opaque lift_opaque(Program& p, const std::string& prefix) {
+  Opaque o;
+  std::set<std::string> defined;
+  for (const auto& a : p.body) defined.insert(a.lhs.get_name());
+  std::set<ex, GiNaC::ex_is_less> found;
+  for (const auto& a : p.body) find_opaque(a.rhs, defined, found);
+  for (const auto& e : p.outputs) find_opaque(e, defined, found);
+  if (found.empty()) return o;
+  // Named in the order of their C++ text (GiNaC's own order changes from run to run).
+  const CppPrinter printer({});
+  std::vector<std::pair<std::string, ex>> keyed;
+  for (const ex& e : found) keyed.emplace_back(printer.print(e), e);
+  std::sort(keyed.begin(), keyed.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [text, e] : keyed) {
+    GiNaC::symbol name(prefix + "p" + std::to_string(o.defs.size()));
+    o.to_symbol[e] = name;
+    o.defs.emplace_back(name, e);
+  }
+  for (auto& a : p.body) a.rhs = a.rhs.subs(o.to_symbol, GiNaC::subs_options::no_pattern);
+  for (auto& e : p.outputs) e = e.subs(o.to_symbol, GiNaC::subs_options::no_pattern);
+  return o;
+}
+
+// The definitions of the names `out` uses, first.
+void define_opaque(Program& out, const Opaque& o) {
+  if (o.defs.empty()) return;
+  std::set<std::string> used;
+  std::function<void(const ex&)> collect = [&](const ex& e) {
+    if (is_a<GiNaC::symbol>(e)) used.insert(ex_to<GiNaC::symbol>(e).get_name());
+    for (size_t i = 0; i < e.nops(); ++i) collect(e.op(i));
+  };
+  for (const auto& a : out.body) collect(a.rhs);
+  for (const auto& e : out.outputs) collect(e);
+  std::vector<Assignment> defs;
+  for (const auto& [name, e] : o.defs)
+    if (used.count(name.get_name()))
+      defs.push_back({name, e, defs.empty() ? "Functions of the parameters" : ""});
+  out.body.insert(out.body.begin(), defs.begin(), defs.end());
+}
+
+}  // namespace
+
+Program optimize(const Program& input, const std::string& prefix, const OptimizeOptions& opt) {
+  Program p = input;
+  const Opaque opaque = lift_opaque(p, prefix);
   // Which products are better distributed, and which scales are better, depends on the
   // program: every way, the cheapest kept (the first on a tie). At the default level, ways are
   // left out as programs grow (see OptimizeOptions): the grouped scores first (they win by
@@ -132,6 +222,7 @@ Program optimize(const Program& p, const std::string& prefix, const OptimizeOpti
     const int c = ops.mul + ops.add + ops.div;
     if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;
   }
+  define_opaque(best, opaque);
   return best;
 }
 
