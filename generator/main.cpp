@@ -135,6 +135,10 @@ int run(int argc, char** argv) {
                        "NAME=VALUE: a symbolic parameter's value for the drawing and plots "
                        "(repeatable; default g = 9.81, others 1)")
       ->delimiter(',');
+  bool report_regressor = false;
+  reporter->add_flag("--regressor", report_regressor,
+                     "add the base-parameter formulas of generate --regressor's header (as "
+                     "inspect --base-parameters prints them)");
 
   try {
     app.parse(argc, argv);
@@ -170,6 +174,7 @@ int run(int argc, char** argv) {
   }
   if (*reporter) {
     symdyn::ReportOptions options;
+    options.regressor = report_regressor;
     for (const auto& item : report_set) symdyn::parse_report_value(item, options.values);
     const symdyn::KatexAssets katex = symdyn::load_katex();  // before the work: a missing package fails fast
     const symdyn::Model model = symdyn::load_model(load);

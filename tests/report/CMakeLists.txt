@@ -8,7 +8,7 @@ set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py)
 foreach(robot ${SYMDYN_BUNDLED_ROBOTS})
   set(extra)
   if(robot STREQUAL "puma560" OR robot STREQUAL "craig_2r")
-    set(extra --twice)  # and the same bytes from a second run
+    set(extra --twice --regressor)  # the same bytes from a second run; base parameters
   endif()
   add_test(NAME report_${robot}
            COMMAND Python3::Interpreter ${check} browser --symdyn $<TARGET_FILE:symdyn>

@@ -5,6 +5,7 @@
       * the page fetches nothing (no external URL in a src, href, url() or @import);
       * its appendix is byte for byte `symdyn inspect MODEL --format latex`;
       * with --twice, a second run writes the same bytes;
+      * with --regressor, `report --regressor` shows every formula of `inspect --base-parameters`;
       * every formula of `inspect --format latex` (extracted here, independently of the
         generator) is a formula of the page, in order;
       * in one Chromium run of the page with every <details> opened, driven over the DevTools
@@ -263,7 +264,8 @@ def browser(opts, model_args):
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     t0 = time.time()
-    r = symdyn(opts.symdyn, ["report"] + model_args + ["--out", os.path.join(work, "a"), "--quiet"])
+    report_args = ["--regressor"] if opts.regressor else []
+    r = symdyn(opts.symdyn, ["report"] + model_args + report_args + ["--out", os.path.join(work, "a"), "--quiet"])
     if r.returncode != 0:
         fail("symdyn report exited with %d: %s" % (r.returncode, r.stderr.decode()))
     t_report = time.time() - t0
@@ -292,8 +294,23 @@ def browser(opts, model_args):
     if not m or html.unescape(m.group(1)) != latex:
         fail("the page's LaTeX source differs from `symdyn inspect --format latex`")
 
+    # report --regressor: every grouping formula of `inspect --base-parameters` is on the page.
+    if opts.regressor:
+        r = symdyn(opts.symdyn, ["inspect"] + model_args + ["--base-parameters", "--format", "latex", "--quiet"])
+        if r.returncode != 0:
+            fail("symdyn inspect --base-parameters exited with %d" % r.returncode)
+        rows = [row.strip().rstrip("\\").strip() for row in r.stdout.decode("utf-8").splitlines()
+                if " &= " in row]
+        if not rows:
+            fail("inspect --base-parameters printed no formula")
+        text = html.unescape(page)
+        for row in rows:
+            if row not in text:
+                fail("the page lacks the base-parameter formula %s" % row)
+        print("the %d base-parameter formulas of inspect --base-parameters are on the page" % len(rows))
+
     if opts.twice:
-        r = symdyn(opts.symdyn, ["report"] + model_args + ["--out", os.path.join(work, "b"), "--quiet"])
+        r = symdyn(opts.symdyn, ["report"] + model_args + report_args + ["--out", os.path.join(work, "b"), "--quiet"])
         if r.returncode != 0 or open(os.path.join(work, "b", names[0]), "rb").read() != page.encode():
             fail("a second run wrote different bytes")
         print("second run: the same bytes")
@@ -374,6 +391,7 @@ def main():
     ap.add_argument("--symdyn", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--twice", action="store_true")
+    ap.add_argument("--regressor", action="store_true", help="report --regressor (base parameters)")
     opts, model_args = ap.parse_known_args()
     (browser if opts.mode == "browser" else bad_input)(opts, model_args)
 

@@ -36,9 +36,8 @@ struct ReportOptions {
   std::map<std::string, double> values;
   // Samples per swept joint in the plots.
   int samples = 121;
-  // Hook for the regressor issue (base parameters): when it lands, `report --regressor` adds
-  // the base-parameter formulas to the code summary (see base_parameters_section in
-  // src/report/report.cpp). Not available yet: true is refused with an InputError.
+  // `report --regressor`: the code summary adds the base-parameter formulas of `generate
+  // --regressor`'s header (the same printer as `inspect --base-parameters`).
   bool regressor = false;
 };
 

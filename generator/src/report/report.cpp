@@ -18,6 +18,7 @@
 #include "symdyn/codegen.hpp"
 #include "symdyn/emit.hpp"
 #include "symdyn/error.hpp"
+#include "symdyn/identify.hpp"
 #include "symdyn/inspect.hpp"
 #include "symdyn/kinematics.hpp"
 #include "symdyn/load.hpp"
@@ -286,12 +287,26 @@ std::string derivation_html(const report::Fragment& frag, const rt::Tree<double>
 
 // ---- generated code ----------------------------------------------------------------------
 
-// Hook for the regressor issue: once `generate --regressor` lands, this returns the
-// base-parameter formulas (from the same printer as `inspect --base-parameters`) for the code
-// summary. Empty until then.
-std::string base_parameters_section(const Model&, const GeneratedModel&, Formulas&) { return ""; }
+// report --regressor: the base-parameter formulas of `generate --regressor`'s header, from the
+// same printer as `inspect --base-parameters --format latex`, read back like the equations.
+std::string base_parameters_section(const Model& model, bool regressor, Formulas& f) {
+  if (!regressor) return "";
+  const report::Fragment frag =
+      report::parse_fragment(identify::print_base_parameters(model, identify::Format::Latex));
+  std::string out = "<h3>Base parameters (<code>symdyn generate --regressor</code>)</h3>\n";
+  for (const auto& piece : frag.preamble) out += report::piece_html(piece, f);
+  for (const auto& p : frag.paragraphs) {
+    if (!p.title.empty()) out += "<h4>" + report::text_html(p.title, f) + "</h4>\n";
+    for (const auto& piece : p.pieces) out += report::piece_html(piece, f);
+    for (const auto& sub : p.subs) {
+      out += "<h4>" + report::text_html(sub.title, f) + "</h4>\n";
+      for (const auto& piece : sub.pieces) out += report::piece_html(piece, f);
+    }
+  }
+  return out;
+}
 
-std::string code_html(const Model& model, const GeneratedModel& g, Formulas& f) {
+std::string code_html(const Model& model, const GeneratedModel& g, bool regressor, Formulas& f) {
   std::string out = "<table class=\"ops\">\n<tr><th>function</th><th>mul</th><th>add</th><th>div</th>"
                     "<th>sin/cos</th><th>sqrt</th></tr>\n";
   for (const auto& fn : g.functions)
@@ -310,7 +325,7 @@ std::string code_html(const Model& model, const GeneratedModel& g, Formulas& f) 
          escape_html(std::filesystem::path(model.source_file).filename().string()) + "</code></dd>\n";
   out += "<dt>model sha256</dt><dd><code id=\"sha256\">" + escape_html(g.source_sha256) + "</code></dd>\n";
   out += "</dl>\n";
-  return out + base_parameters_section(model, g, f);
+  return out + base_parameters_section(model, regressor, f);
 }
 
 // ---- plots --------------------------------------------------------------------------------
@@ -521,9 +536,6 @@ std::string report_file_name(const Model& model) {
 }
 
 std::string report_html(const Model& model, const ReportOptions& options, const KatexAssets& katex) {
-  if (options.regressor)
-    throw InputError({}, "the report's base-parameter formulas need `generate --regressor`, which "
-                         "is not available yet");
   // Values of the symbolic parameters for the drawing and the plots.
   std::map<std::string, double> values;
   std::set<std::string> symbolic;
@@ -632,7 +644,7 @@ std::string report_html(const Model& model, const ReportOptions& options, const 
   body += derivation_html(steps, num, f);
 
   // 4. The generated code.
-  body += "<h2 id=\"code\">Generated code</h2>\n" + code_html(model, g, f);
+  body += "<h2 id=\"code\">Generated code</h2>\n" + code_html(model, g, options.regressor, f);
 
   // 5. Plots.
   body += "<h2 id=\"plots\">Plots</h2>\n" + plots_html(model, num, values, std::max(options.samples, 2));
