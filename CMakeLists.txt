@@ -27,7 +27,10 @@ set(SYMDYN_WARNINGS -Wall -Wextra)
 set(SYMDYN_SANITIZE "" CACHE STRING "Sanitizers for all targets, e.g. address,undefined")
 option(SYMDYN_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
 if(SYMDYN_SANITIZE)
-  add_compile_options(-fsanitize=${SYMDYN_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s <regex>
+  # (a known false positive); the normal build keeps the warning for our code.
+  add_compile_options(-fsanitize=${SYMDYN_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${SYMDYN_SANITIZE})
 endif()
 

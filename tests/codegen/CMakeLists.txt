@@ -201,6 +201,9 @@ catch_discover_tests(codegen_regressor TEST_PREFIX "codegen_regressor:")
 # differently).
 codegen_test(codegen_simd simd.cpp)
 add_dependencies(codegen_simd codegen_panda_header)
+# Simd<4> passed by value without AVX: GCC's note that the ABI changed in GCC 4.6 is not about
+# our code (both sides are compiled by the same compiler).
+target_compile_options(codegen_simd PRIVATE -Wno-psabi)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native SYMDYN_TESTS_HAVE_MARCH_NATIVE)
 if(SYMDYN_TESTS_HAVE_MARCH_NATIVE)
