@@ -61,8 +61,14 @@ add_test(NAME generated_up_to_date
 
 # Every input a fuzzer crashed on (tests/data/fuzz_regressions/) ends cleanly: exit 0, or exit 2
 # with an error (issue 14).
+# Each input is listed (add a new one here); the script also refuses a file of the directory
+# that is not listed, so that none is forgotten.
+set(SYMDYN_FUZZ_REGRESSIONS asin_not_real.yaml expanded_denominator.yaml
+    zero_inertia_single_link.yaml zero_power.yaml)
+string(REPLACE ";" "," SYMDYN_FUZZ_REGRESSIONS_CSV "${SYMDYN_FUZZ_REGRESSIONS}")
 add_test(NAME fuzz_regressions
          COMMAND ${CMAKE_COMMAND} -DSYMDYN=$<TARGET_FILE:symdyn>
                  -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz_regressions
+                 -DINPUTS=${SYMDYN_FUZZ_REGRESSIONS_CSV}
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fuzz_regressions
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fuzz_regressions.cmake)

@@ -2,12 +2,25 @@
 # kept in tests/data/fuzz_regressions/, must now end cleanly in the CLI: `inspect` and
 # `generate` each exit 0, or exit 2 with a located `error:` message. Anything else (a crash, an
 # internal error, exit 1) fails the test and names the file.
-#   cmake -DSYMDYN=<symdyn CLI> -DDIR=<tests/data/fuzz_regressions> -DOUT=<scratch dir> -P this
-file(GLOB inputs ${DIR}/*.yaml ${DIR}/*.urdf)
-list(SORT inputs)
-if(NOT inputs)
-  message(FATAL_ERROR "no inputs in ${DIR}")
+#   cmake -DSYMDYN=<symdyn CLI> -DDIR=<tests/data/fuzz_regressions> -DINPUTS=<a.yaml,b.urdf,...>
+#         -DOUT=<scratch dir> -P this
+# INPUTS lists the files (tests/CMakeLists.txt); a file of DIR that is not listed fails the test.
+cmake_minimum_required(VERSION 3.25)
+string(REPLACE "," ";" listed "${INPUTS}")
+if(NOT listed)
+  message(FATAL_ERROR "INPUTS names no file")
 endif()
+execute_process(COMMAND ls -1 ${DIR} OUTPUT_VARIABLE present RESULT_VARIABLE ls_rc)
+string(REPLACE "\n" ";" present "${present}")
+foreach(name IN LISTS present)
+  if(name AND NOT name IN_LIST listed)
+    message(FATAL_ERROR "${DIR}/${name} is not listed in SYMDYN_FUZZ_REGRESSIONS (tests/CMakeLists.txt)")
+  endif()
+endforeach()
+set(inputs "")
+foreach(name IN LISTS listed)
+  list(APPEND inputs ${DIR}/${name})
+endforeach()
 set(failures "")
 foreach(input IN LISTS inputs)
   get_filename_component(name ${input} NAME)
