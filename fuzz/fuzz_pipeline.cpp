@@ -2,8 +2,12 @@
 // Newton-Euler (every function of the header contract), optimize, emit the header text, and
 // the `inspect` text for models of at most two links.
 //
-// Size cap, so that each execution stays fast: inputs above 4 KB and models with more than
-// 3 links are skipped before anything expensive runs.
+// Size cap, so that each execution stays fast under ASan (well inside the 10 s timeout):
+// inputs above 4 KB and models with more than 3 links are skipped before anything expensive
+// runs. Models of one or two links get every function of the contract; three-link models get
+// `--functions inverse_dynamics,mass_matrix,gravity`, since the other functions of a symbolic
+// 3-link arm take 20 s and more under ASan (tests/data/good/parameter_functions.yaml: 22 s with
+// all of them, 9.6 s with forward_dynamics added to these three).
 
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +24,7 @@
 namespace {
 constexpr size_t kMaxInputBytes = 4 * 1024;
 constexpr size_t kMaxLinks = 3;
+constexpr size_t kMaxLinksAllFunctions = 2;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -32,12 +37,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const symdyn::SymTree tree = symdyn::build_tree(model, symbols);
     // The CLI's namespace check comes before generation; an invalid name is an InputError there.
     const std::string ns = symdyn::is_valid_namespace(model.name) ? "" : "fuzz_model";
-    const symdyn::GeneratedModel g = symdyn::generate_model(model, symbols, tree, ns);
+    symdyn::GenerateOptions options;
+    if (model.links.size() > kMaxLinksAllFunctions)
+      options.functions = {"inverse_dynamics", "mass_matrix", "gravity"};
+    const symdyn::GeneratedModel g = symdyn::generate_model(model, symbols, tree, ns, options);
     const std::string header = symdyn::emit_header(g);
     if (header.empty()) __builtin_trap();
     if (model.links.size() <= 2) {
-      symdyn::InspectOptions options;
-      const std::string eqs = symdyn::inspect(model, options);
+      const std::string eqs = symdyn::inspect(model, symdyn::InspectOptions{});
       (void)eqs;
     }
   });

@@ -9,8 +9,11 @@
 # which persists between runs. Crashes, timeouts and leaks are written to
 # $FUZZ_ARTIFACTS/<harness>/ (default build-fuzz/artifacts/) and make the script fail. At the end
 # it prints, per harness, the executions and libFuzzer's final cov: (edges) and ft: (features).
+# A timeout (libFuzzer's -timeout, per input) is 10 s for yaml and urdf and 60 s for pipeline:
+# its slowest seed, tests/data/good/parameter_functions.yaml, takes 7 s under ASan + UBSan.
 # Environment: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_CORPUS, FUZZ_ARTIFACTS, FUZZ_LOGS,
-# FUZZ_NICE (default 19).
+# FUZZ_NICE (default 19), FUZZ_SEED (libFuzzer's -seed; unset: random; CI sets 1 so that its
+# smoke runs repeat).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -21,7 +24,7 @@ while [[ $# -gt 0 ]]; do
   case "$1" in
     --time) time_s="$2"; shift 2 ;;
     --time=*) time_s="${1#--time=}"; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     yaml|urdf|pipeline) harnesses+=("$1"); shift ;;
     *) echo "fuzz.sh: unknown argument '$1' (harnesses: yaml urdf pipeline)" >&2; exit 2 ;;
   esac
@@ -65,8 +68,12 @@ for h in "${harnesses[@]}"; do
   mkdir -p "$corpus/$h" "$artifacts/$h"
   log=$logs/$h.log
   echo "fuzz.sh: running fuzz_$h for $time_s s (log: $log)"
+  timeout_s=10
+  [[ $h == pipeline ]] && timeout_s=60
+  seed=()
+  [[ -n ${FUZZ_SEED:-} ]] && seed=(-seed="$FUZZ_SEED")
   rc=0
-  nice -n "$nice_level" "$build/fuzz/fuzz_$h" -max_total_time="$time_s" -timeout=10 \
+  nice -n "$nice_level" "$build/fuzz/fuzz_$h" -max_total_time="$time_s" -timeout="$timeout_s" "${seed[@]}" \
     -rss_limit_mb=2048 -print_final_stats=1 -dict="$dict" \
     -artifact_prefix="$artifacts/$h/" "$corpus/$h" "$seeds/$h" >"$log" 2>&1 || rc=$?
   execs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' || true)

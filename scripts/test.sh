@@ -12,7 +12,7 @@ ctest --test-dir build -j "$(nproc)" --output-on-failure
 # and Craig units and the fuzz regressions again, built with ASan and UBSan (build-asan, no
 # recovery: any report fails); SYMDYN_SANITIZE_CHECK=all builds and runs the whole suite so.
 # Then a short smoke run of each libFuzzer harness (scripts/fuzz.sh, SYMDYN_FUZZ_SECONDS each,
-# default 20). README "Fuzzing and sanitizers" has what runs and how long it takes.
+# default 20; with a fixed libFuzzer seed, FUZZ_SEED, default 1, so that CI repeats). README "Fuzzing and sanitizers" has what runs and how long it takes.
 if [ "${CI:-}" = "true" ] || [ -n "${SYMDYN_SANITIZE_CHECK:-}" ]; then
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DSYMDYN_BUILD_TESTS=ON \
     -DSYMDYN_SANITIZE=address,undefined
@@ -25,5 +25,5 @@ if [ "${CI:-}" = "true" ] || [ -n "${SYMDYN_SANITIZE_CHECK:-}" ]; then
     ctest --test-dir build-asan -j "$(nproc)" --output-on-failure \
       -R "^($(IFS='|'; echo "${units[*]}")):|^fuzz_regressions\$"
   fi
-  ./scripts/fuzz.sh --time "${SYMDYN_FUZZ_SECONDS:-20}"
+  FUZZ_SEED=${FUZZ_SEED:-1} ./scripts/fuzz.sh --time "${SYMDYN_FUZZ_SECONDS:-20}"
 fi

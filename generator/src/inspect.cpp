@@ -65,7 +65,7 @@ class Writer {
  public:
   Writer(const Model& model, const SymTree& tree, const SymbolTable& sym, const Terms& terms,
          Style style)
-      : model_(model), tree_(tree), sym_(sym), terms_(terms), pres_(tree, sym, inertial_parameters(model, sym)),
+      : sym_(sym), terms_(terms), pres_(tree, sym, inertial_parameters(model, sym)),
         pr_(style, pres_.names()), style_(style) {}
 
   Style style() const { return style_; }
@@ -148,8 +148,6 @@ class Writer {
   }
 
  private:
-  const Model& model_;
-  const SymTree& tree_;
   const SymbolTable& sym_;
   const Terms& terms_;
   Presentation pres_;
@@ -503,7 +501,7 @@ std::string latex_text(const std::string& s) {
 class NamedForm {
  public:
   NamedForm(const Model& model, const SymTree& tree, const SymbolTable& sym)
-      : model_(model), tree_(tree), sym_(sym), n_(tree.dof()),
+      : tree_(tree), sym_(sym), n_(tree.dof()),
         pres_(tree, sym, inertial_parameters(model, sym)) {
     for (const std::string& p : sym.parameter_names()) taken_.insert(p);
     run_all();
@@ -719,7 +717,6 @@ class NamedForm {
     }
   }
 
-  const Model& model_;
   const SymTree& tree_;
   const SymbolTable& sym_;
   int n_;
