@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <kainjow/mustache.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -520,20 +521,33 @@ std::string emit_header(const GeneratedModel& g) {
   return out;
 }
 
+namespace {
+// The width of the name column of the --stats tables: 22, or the longest function name
+// (forward_dynamics_derivatives has 28 characters).
+size_t name_width(const GeneratedModel& g) {
+  size_t w = 22;
+  for (const auto& f : g.functions) w = std::max(w, f.name.size());
+  return w;
+}
+}  // namespace
+
 std::string stats_table(const GeneratedModel& g) {
-  std::string out = fmt::format("{:<22} {:>6} {:>6} {:>6} {:>8} {:>5}\n", "function", "mul",
+  const size_t w = name_width(g);
+  std::string out = fmt::format("{:<{}} {:>6} {:>6} {:>6} {:>8} {:>5}\n", "function", w, "mul",
                                 "add", "div", "sin/cos", "sqrt");
   for (const auto& f : g.functions)
-    out += fmt::format("{:<22} {:>6} {:>6} {:>6} {:>8} {:>5}\n", f.name, f.ops.mul + f.sum_ops.mul,
-                       f.ops.add + f.sum_ops.add, f.ops.div, f.ops.trig, f.ops.sqrt);
+    out += fmt::format("{:<{}} {:>6} {:>6} {:>6} {:>8} {:>5}\n", f.name, w,
+                       f.ops.mul + f.sum_ops.mul, f.ops.add + f.sum_ops.add, f.ops.div,
+                       f.ops.trig, f.ops.sqrt);
   return out;
 }
 
 std::string timing_table(const GeneratedModel& g, const OptimizeStats& stats) {
-  std::string out = fmt::format("\n{:<22} {:>9}\n", "function", "seconds");
-  for (const auto& f : g.functions) out += fmt::format("{:<22} {:>9.3f}\n", f.name, f.seconds);
-  out += fmt::format("\noptimizer passes ({} optimizer runs)\n{:<22} {:>6} {:>9} {:>8}\n",
-                     stats.variants, "pass", "runs", "seconds", "saved");
+  const size_t w = name_width(g);
+  std::string out = fmt::format("\n{:<{}} {:>9}\n", "function", w, "seconds");
+  for (const auto& f : g.functions) out += fmt::format("{:<{}} {:>9.3f}\n", f.name, w, f.seconds);
+  out += fmt::format("\noptimizer passes ({} optimizer runs)\n{:<{}} {:>6} {:>9} {:>8}\n",
+                     stats.variants, "pass", w, "runs", "seconds", "saved");
   double total = 0;
   long start = 0, saved = 0;
   for (const auto& p : stats.passes) {
@@ -541,11 +555,11 @@ std::string timing_table(const GeneratedModel& g, const OptimizeStats& stats) {
     const bool first = p.name == "normalize";
     if (first) start = -p.saved;
     else saved += p.saved;
-    out += fmt::format("{:<22} {:>6} {:>9.3f} {:>8}\n", p.name, p.runs, p.seconds,
+    out += fmt::format("{:<{}} {:>6} {:>9.3f} {:>8}\n", p.name, w, p.runs, p.seconds,
                        first ? std::string("") : std::to_string(p.saved));
     total += p.seconds;
   }
-  out += fmt::format("{:<22} {:>6} {:>9.3f} {:>8}\n", "total", "", total, saved);
+  out += fmt::format("{:<{}} {:>6} {:>9.3f} {:>8}\n", "total", w, "", total, saved);
   out += fmt::format("operations, summed over the optimizer runs: {} after normalize, {} at the end\n",
                      start, start - saved);
   return out;

@@ -74,12 +74,10 @@ int distinct_magnitudes(const ScaledSum& sum, double lambda, std::vector<double>
   seen.clear();
   for (const auto& [k, power] : sum.moving) {
     const double x = scaled(k, power, lambda);
-    if (is_unit(x) || count_near(sum.fixed, x) > 0) continue;
-    if (std::any_of(seen.begin(), seen.end(), [&](double y) { return near(x, y); })) continue;
-    seen.push_back(x);
-    ++count;
+    if (!is_unit(x) && count_near(sum.fixed, x) == 0) seen.push_back(x);
   }
-  return count;
+  if (seen.size() > 1) merge_sorted(seen);
+  return count + static_cast<int>(seen.size());
 }
 
 // How many of the moving terms have a coefficient other than +-1 once scaled by lambda.
