@@ -15,8 +15,8 @@
 //   craig_coriolis:                731 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
 //   forward_dynamics:              424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  800 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  1904 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  801 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  1905 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt
 //   gravity_derivatives:           53 mul, 23 add, 0 div, 8 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -3472,7 +3472,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
 // tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// From a precomputed State (see make_state): 796 mul, 542 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 797 mul, 542 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq,
@@ -3657,72 +3657,72 @@ void inverse_dynamics_derivatives(
   const Scalar t162 = t104 + t155;
   const Scalar t163 = t105 + t156;
   const Scalar t164 = t72*c4 + t81*s4;
-  const Scalar t165 = t64*Scalar(0.0020693170234454637) - t66*Scalar(0.08829765545361876);
-  const Scalar t166 = t27 - t165;
-  const Scalar t167 = t73*c4 + t80*s4;
-  const Scalar t168 = t26 - t165;
-  const Scalar t169 = t74*c4 + t82*s4;
-  const Scalar t170 = t110*Scalar(1.0030106530801297) - t65*Scalar(0.02350625289485873) + t28;
-  const Scalar t171 = t75*c4 - t84*s4;
-  const Scalar t172 = t83*s4 + t48;
+  const Scalar t165 = t73*c4 + t80*s4;
+  const Scalar t166 = t74*c4 + t82*s4;
+  const Scalar t167 = t75*c4 - t84*s4;
+  const Scalar t168 = t83*s4 + t48;
   // Link 6, outward
-  const Scalar t173 = t89 + qd[5];
-  const Scalar t174 = t56*s5 + (t87*qd[4] + t46*c5);
-  const Scalar t175 = t57*s5 + t88*qd[4];
-  const Scalar t176 = t58*s5 + t45*c5 + t90*qd[4];
-  const Scalar t177 = t93 - t91*qd[4] - t59*s5;
-  const Scalar t178 = s5*qd[4] - t95;
+  const Scalar t169 = t89 + qd[5];
+  const Scalar t170 = t56*s5 + (t87*qd[4] + t46*c5);
+  const Scalar t171 = t57*s5 + t88*qd[4];
+  const Scalar t172 = t58*s5 + t45*c5 + t90*qd[4];
+  const Scalar t173 = t93 - t91*qd[4] - t59*s5;
+  const Scalar t174 = s5*qd[4] - t95;
   // Link 5, inward
-  const Scalar t179 = t81*c4 - t72*s4;
-  const Scalar t180 = t145 - t173*t53 + t146*Scalar(16.054) + t99*Scalar(6.054);
-  const Scalar t181 = t179*Scalar(706.32) - t180;
-  const Scalar t182 = t80*c4 - t73*s4;
-  const Scalar t183 = t182*Scalar(31.1832) - t180;
-  const Scalar t184 = t100*Scalar(6.054) + (t173*t52 + t147 - t148*Scalar(16.054))
+  const Scalar t175 = t81*c4 - t72*s4;
+  const Scalar t176 = t145 - t169*t53 + t146*Scalar(16.054) + t99*Scalar(6.054);
+  const Scalar t177 = t175*Scalar(706.32) - t176;
+  const Scalar t178 = t80*c4 - t73*s4;
+  const Scalar t179 = t178*Scalar(31.1832) - t176;
+  const Scalar t180 = t100*Scalar(6.054) + (t169*t52 + t147 - t148*Scalar(16.054))
       - t116*Scalar(706.32);
-  const Scalar t185 = -(t101*Scalar(6.054) + t149*Scalar(15.054));
-  const Scalar t186 = t82*c4 - t74*s4;
-  const Scalar t187 = t150 - t102*Scalar(6.054) + t173*t54 - t151*Scalar(16.054)
-      + t186*Scalar(62.1792);
-  const Scalar t188 = t84*c4 + t75*s4;
-  const Scalar t189 = t173*c4 + t152;
-  const Scalar t190 = t103 - t154*Scalar(2.6518004625041294) + t189*Scalar(0.16518004625041294);
-  const Scalar t191 = t190 + t188*Scalar(10.270763131813677);
-  const Scalar t192 = t190*Scalar(2.0710180623973726) + (t51 - t83*c4);
-  const Scalar t193 = -(t104*Scalar(6.054) + t155*Scalar(15.054));
-  const Scalar t194 = t89*Scalar(2.009818181818182) - t173*Scalar(0.09090909090909091);
-  const Scalar t195 = t115 + (t173*t98 - t156*Scalar(16.054) - t105*Scalar(6.054));
-  const Scalar t196 = t92*t53 + t87*t98;
-  const Scalar t197 = t196*Scalar(10) + t174;
-  const Scalar t198 = t92*t52 - t88*t98;
-  const Scalar t199 = t198*Scalar(10) - t175;
-  const Scalar t200 = t105*Scalar(0.1) + t156;
-  const Scalar t201 = t92*t54 + t98*t90;
-  const Scalar t202 = t201*Scalar(10) + t176;
-  const Scalar t203 = t92*c4;
-  const Scalar t204 = t177*Scalar(0.1) - t98*t91 + t203;
-  const Scalar t205 = t98*s5;
-  const Scalar t206 = t205*Scalar(10) + t178;
-  const Scalar t207 = qdd[5] - t101;
-  const Scalar t208 = t149 - t207*Scalar(0.1);
-  const Scalar t209 = t164*c5 - t166*s5;
-  const Scalar t210 = t106*Scalar(16.054) - t117 + t173*t87 - t118*Scalar(6.054);
-  const Scalar t211 = t210 - t209*Scalar(706.32);
-  const Scalar t212 = t168*(s5*Scalar(706.32)) + t210 - t167*(c5*Scalar(31.1832));
-  const Scalar t213 = t115*c5 + (t173*t88 - t119 - (t120*Scalar(6.054) + t60*Scalar(16.054)));
-  const Scalar t214 = t114*c5 - t116*s5;
-  const Scalar t215 = t173*t89 - t121 - t122*Scalar(6.054) - t214*Scalar(706.32);
-  const Scalar t216 = t169*c5 - t170*s5;
-  const Scalar t217 = t123 + t107*Scalar(16.054) + t173*t90 - t124*Scalar(6.054)
+  const Scalar t181 = -(t101*Scalar(6.054) + t149*Scalar(15.054));
+  const Scalar t182 = t82*c4 - t74*s4;
+  const Scalar t183 = t150 - t102*Scalar(6.054) + t169*t54 - t151*Scalar(16.054)
+      + t182*Scalar(62.1792);
+  const Scalar t184 = t84*c4 + t75*s4;
+  const Scalar t185 = t169*c4 + t152;
+  const Scalar t186 = t103 - t154*Scalar(2.6518004625041294) + t185*Scalar(0.16518004625041294);
+  const Scalar t187 = t186 + t184*Scalar(10.270763131813677);
+  const Scalar t188 = t186*Scalar(2.0710180623973726) + (t51 - t83*c4);
+  const Scalar t189 = -(t104*Scalar(6.054) + t155*Scalar(15.054));
+  const Scalar t190 = t89*Scalar(2.009818181818182) - t169*Scalar(0.09090909090909091);
+  const Scalar t191 = t115 + (t169*t98 - t156*Scalar(16.054) - t105*Scalar(6.054));
+  const Scalar t192 = t92*t53 + t87*t98;
+  const Scalar t193 = t192*Scalar(10) + t170;
+  const Scalar t194 = t92*t52 - t88*t98;
+  const Scalar t195 = t194*Scalar(10) - t171;
+  const Scalar t196 = t105*Scalar(0.1) + t156;
+  const Scalar t197 = t92*t54 + t98*t90;
+  const Scalar t198 = t197*Scalar(10) + t172;
+  const Scalar t199 = t92*c4;
+  const Scalar t200 = t173*Scalar(0.1) - t98*t91 + t199;
+  const Scalar t201 = t98*s5;
+  const Scalar t202 = t201*Scalar(10) + t174;
+  const Scalar t203 = qdd[5] - t101;
+  const Scalar t204 = t149 - t203*Scalar(0.1);
+  const Scalar t205 = t64 - t66*Scalar(42.669950738916256);
+  const Scalar t206 = t205*(s5*Scalar(0.0020693170234454637));
+  const Scalar t207 = t164*c5 + (t206 - t27*s5);
+  const Scalar t208 = t106*Scalar(16.054) - t117 + t169*t87 - t118*Scalar(6.054);
+  const Scalar t209 = t208 - t207*Scalar(706.32);
+  const Scalar t210 = t165*(c5*Scalar(0.04414882772680938)) + (t206 - t26*s5);
+  const Scalar t211 = t208 - t210*Scalar(706.32);
+  const Scalar t212 = t115*c5 + (t169*t88 - t119 - (t120*Scalar(6.054) + t60*Scalar(16.054)));
+  const Scalar t213 = t114*c5 - t116*s5;
+  const Scalar t214 = t169*t89 - t121 - t122*Scalar(6.054) - t213*Scalar(706.32);
+  const Scalar t215 = t110*Scalar(1.0030106530801297) - t65*Scalar(0.02350625289485873) + t28;
+  const Scalar t216 = t166*c5 - t215*s5;
+  const Scalar t217 = t123 + t107*Scalar(16.054) + t169*t90 - t124*Scalar(6.054)
       - t216*Scalar(62.1792);
   const Scalar t218 = s5*(t2*Scalar(21.334975369458128));
-  const Scalar t219 = t173*t91 - t125;
+  const Scalar t219 = t169*t91 - t125;
   const Scalar t220 = t108*Scalar(5.491926655719759) - t126*Scalar(2.0710180623973726)
       + t219*Scalar(0.34209085933223865);
-  const Scalar t221 = t171*c5 + t29*s5;
+  const Scalar t221 = t167*c5 + t29*s5;
   const Scalar t222 = t220 - t218 - t221*Scalar(21.27093596059113);
-  const Scalar t223 = t220 - (t172*c5 + t218);
-  const Scalar t224 = t127 + t52*Scalar(16.054) + t173*s5 - t128*Scalar(6.054);
+  const Scalar t223 = t220 - (t168*c5 + t218);
+  const Scalar t224 = t127 + t52*Scalar(16.054) + t169*s5 - t128*Scalar(6.054);
   const Scalar t225 = t114*s5 + t116*c5;
   const Scalar t226 = t130*c5 - t136*(s5*Scalar(2));
   const Scalar t227 = t131*c5 - t138*s5;
@@ -3740,57 +3740,57 @@ void inverse_dynamics_derivatives(
   const Scalar t239 = t134*s5 + t143*c5;
   // Link 4, inward
   const Scalar t240 = t49*t38 - t53*t55;
-  const Scalar t241 = t197*s5 + (t240*Scalar(40) + t56*Scalar(7.5));
-  const Scalar t242 = t181*c5 - t241;
-  const Scalar t243 = t183*c5 - t241;
+  const Scalar t241 = t193*s5 + (t240*Scalar(40) + t56*Scalar(7.5));
+  const Scalar t242 = t177*c5 - t241;
+  const Scalar t243 = t179*c5 - t241;
   const Scalar t244 = t52*t55;
-  const Scalar t245 = t184*c5 + (t57*Scalar(7.5) + t244*Scalar(40) - t199*s5);
-  const Scalar t246 = t208*c5;
-  const Scalar t247 = t246 + t200*s5;
-  const Scalar t248 = t195*s5;
-  const Scalar t249 = t247*Scalar(10) + (t248 + t185*c5);
-  const Scalar t250 = t187*c5 - (t202*s5 + t58*Scalar(7.5));
+  const Scalar t245 = t180*c5 + (t57*Scalar(7.5) + t244*Scalar(40) - t195*s5);
+  const Scalar t246 = t204*c5;
+  const Scalar t247 = t246 + t196*s5;
+  const Scalar t248 = t191*s5;
+  const Scalar t249 = t247*Scalar(10) + (t248 + t181*c5);
+  const Scalar t250 = t183*c5 - (t198*s5 + t58*Scalar(7.5));
   const Scalar t251 = t49*c23 + t55*t54;
   const Scalar t252 = t250*Scalar(0.03076923076923077) + t251*Scalar(1.2307692307692308);
-  const Scalar t253 = t204*(s5*Scalar(0.3076923076923077))
+  const Scalar t253 = t200*(s5*Scalar(0.3076923076923077))
       - (t59*Scalar(0.23076923076923078) + t55*(c4*Scalar(1.2307692307692308)));
-  const Scalar t254 = t191*(c5*Scalar(0.1862769230769231)) - t253;
-  const Scalar t255 = t192*(c5*Scalar(0.08994461538461539)) - t253;
-  const Scalar t256 = t193*c5 + t49*Scalar(47.5) - t206*s5;
-  const Scalar t257 = t194*c5 + t142;
+  const Scalar t254 = t187*(c5*Scalar(0.1862769230769231)) - t253;
+  const Scalar t255 = t188*(c5*Scalar(0.08994461538461539)) - t253;
+  const Scalar t256 = t189*c5 + t49*Scalar(47.5) - t202*s5;
+  const Scalar t257 = t190*c5 + t142;
   const Scalar t258 = t49*t55;
-  const Scalar t259 = t195*c5;
-  const Scalar t260 = t208*s5;
+  const Scalar t259 = t191*c5;
+  const Scalar t260 = t204*s5;
   const Scalar t261 = t259 + (t258*Scalar(40) - t60*Scalar(7.5)) - t260*Scalar(10);
   const Scalar t262 = t47*t55 - t52*t38;
-  const Scalar t263 = -(t211 + t262*Scalar(32.5));
-  const Scalar t264 = -(t212 + t262*Scalar(32.5));
-  const Scalar t265 = t213*Scalar(0.03076923076923077) + t258;
+  const Scalar t263 = -(t209 + t262*Scalar(32.5));
+  const Scalar t264 = -(t211 + t262*Scalar(32.5));
+  const Scalar t265 = t212*Scalar(0.03076923076923077) + t258;
   const Scalar t266 = t217*Scalar(0.03076923076923077) + (t52*c23 + t55*t50);
   const Scalar t267 = t55*s4;
   const Scalar t268 = t222*Scalar(0.08994461538461539) + t267;
   const Scalar t269 = t223*Scalar(0.08994461538461539) + t267;
   const Scalar t270 = t224 + t52*Scalar(32.5);
-  const Scalar t271 = t109*Scalar(0.49396923076923077) + t173*(t92*Scalar(0.03076923076923077))
+  const Scalar t271 = t109*Scalar(0.49396923076923077) + t169*(t92*Scalar(0.03076923076923077))
       + (t244 - t129*Scalar(0.1862769230769231)) - t225*Scalar(21.732923076923075);
   const Scalar t272 = t49*t47 + t52*t53;
-  const Scalar t273 = t197*c5 + (t46*Scalar(40) - t272*Scalar(7.5));
-  const Scalar t274 = t181*s5 + t273;
-  const Scalar t275 = t183*s5 + t273;
+  const Scalar t273 = t193*c5 + (t46*Scalar(40) - t272*Scalar(7.5));
+  const Scalar t274 = t177*s5 + t273;
+  const Scalar t275 = t179*s5 + t273;
   const Scalar t276 = (t49*t49) - (t52*t52);
-  const Scalar t277 = t184*s5 + t199*c5;
+  const Scalar t277 = t180*s5 + t195*c5;
   const Scalar t278 = t277*Scalar(4e-05) + t276*Scalar(0.0003);
-  const Scalar t279 = t200*c5 - t260;
-  const Scalar t280 = t279*Scalar(10) + (t259 - t185*s5);
-  const Scalar t281 = t187*s5 + t202*c5;
+  const Scalar t279 = t196*c5 - t260;
+  const Scalar t280 = t279*Scalar(10) + (t259 - t181*s5);
+  const Scalar t281 = t183*s5 + t198*c5;
   const Scalar t282 = t281*Scalar(0.13333333333333333)
       + (t45*Scalar(5.333333333333333) - t49*t50 - t52*t54);
-  const Scalar t283 = t204*(c5*Scalar(1.3333333333333333)) + (t49*s4 - t52*c4);
+  const Scalar t283 = t200*(c5*Scalar(1.3333333333333333)) + (t49*s4 - t52*c4);
   const Scalar t284 = t283*Scalar(0.1875) + t38;
-  const Scalar t285 = -(t284*Scalar(6.607201850016518) + t191*s5);
-  const Scalar t286 = -(t192*s5 + t284*Scalar(13.683634373289546));
-  const Scalar t287 = t193*s5 + t206*c5;
-  const Scalar t288 = t127 - t194*s5;
+  const Scalar t285 = -(t284*Scalar(6.607201850016518) + t187*s5);
+  const Scalar t286 = -(t188*s5 + t284*Scalar(13.683634373289546));
+  const Scalar t287 = t189*s5 + t202*c5;
+  const Scalar t288 = t127 - t190*s5;
   const Scalar t289 = t226*c4 - t157*s4;
   const Scalar t290 = t233*s4 + t163*c4;
   const Scalar t291 = t290 - (t227*c4 + t158*s4);
@@ -3798,7 +3798,7 @@ void inverse_dynamics_derivatives(
   const Scalar t293 = t230*c4 - t160*s4;
   const Scalar t294 = t231*c4 - t161*s4;
   const Scalar t295 = t232*c4 - t162*s4;
-  const Scalar t296 = t205*c4 + t89*s4;
+  const Scalar t296 = t201*c4 + t89*s4;
   const Scalar t297 = t226*s4 + t157*c4;
   const Scalar t298 = t233*c4 - t163*s4;
   const Scalar t299 = t158*c4 - t227*s4 - t298;
@@ -3806,7 +3806,7 @@ void inverse_dynamics_derivatives(
   const Scalar t301 = t230*s4 + t160*c4;
   const Scalar t302 = t231*s4 + t161*c4;
   const Scalar t303 = t232*s4 + t162*c4;
-  const Scalar t304 = t153 - t205*s4;
+  const Scalar t304 = t153 - t201*s4;
   // Link 3, inward
   const Scalar t305 = t64 + t66*Scalar(0.05888871483357411) - t289*Scalar(0.003341862043757506);
   const Scalar t306 = t65*Scalar(33.962364532019706) - t68*Scalar(2)
@@ -3824,13 +3824,13 @@ void inverse_dynamics_derivatives(
   const Scalar t314 = t242*s4
       + (t43*Scalar(117.6) - t21*Scalar(211355.22375) - t27*Scalar(6223.21875) - t313) - t263*c4;
   const Scalar t315 = t243*s4
-      + (t43*Scalar(117.6) - t26*Scalar(6223.21875) - t23*Scalar(9331.0853625) - t313 - t264*c4);
+      + (t43*Scalar(117.6) - t26*Scalar(6223.21875) - t23*Scalar(9331.0853625) - t313) - t264*c4;
   const Scalar t316 = t271*s4;
   const Scalar t317 = t316 + t265*c4;
   const Scalar t318 = t261*c4;
   const Scalar t319 = t245*s4 - (t291*Scalar(31.1832) + t235*Scalar(1.4616)) + t318
       - t317*Scalar(32.5);
-  const Scalar t320 = t215*c4 - (t292*Scalar(31.1832) + t236*Scalar(1.4616)) - t249*s4;
+  const Scalar t320 = t214*c4 - (t292*Scalar(31.1832) + t236*Scalar(1.4616)) - t249*s4;
   const Scalar t321 = t252*s4 + t266*c4;
   const Scalar t322 = t321*Scalar(0.06089769669452455)
       + (t293*Scalar(0.05843030940199071) + (t68 - t110 - t65*Scalar(14.033406883697626) - t24*Scalar(34.863751568876914) - t28*Scalar(1.0265407620840823) - t237*Scalar(0.0027387099534989874)));
@@ -3874,11 +3874,11 @@ void inverse_dynamics_derivatives(
       + (t41*Scalar(338.255625) - t64*Scalar(117.6) - t77*Scalar(266.8409625));
   const Scalar t351 = t274 + t350;
   const Scalar t352 = t33 - t351*Scalar(0.003650659286250476);
-  const Scalar t353 = t243*c4 + (t264*s4 - t348);
+  const Scalar t353 = t243*c4 - t348 + t264*s4;
   const Scalar t354 = t275 + t350;
   const Scalar t355 = t271*c4 - (t265*s4 + t299*Scalar(0.9594830769230769))
       - t343*Scalar(0.03076923076923077);
-  const Scalar t356 = t215*s4 + t300*Scalar(31.1832) + t249*c4;
+  const Scalar t356 = t214*s4 + t300*Scalar(31.1832) + t249*c4;
   const Scalar t357 = t266*s4
       + (t301*Scalar(0.9594830769230769) + (t40*Scalar(471.2925176923077) + t45*Scalar(16.42098230769231) - t68*Scalar(7.236923076923077) - t35*Scalar(199.00835307692307)))
       - t252*c4;
@@ -3932,8 +3932,8 @@ void inverse_dynamics_derivatives(
   const Scalar t392 = t391*c23 - t367*s23;
   const Scalar t393 = t296*c3 + t155*s3 + t304*Scalar(2.876748834110593);
   const Scalar t394 = t393*c2 + t341*s2;
-  const Scalar t395 = t368*s23 + t205*c23;
-  const Scalar t396 = t155*s4 + t203;
+  const Scalar t395 = t368*s23 + t201*c23;
+  const Scalar t396 = t155*s4 + t199;
   const Scalar t397 = t17 - t6 + t8;
   const Scalar t398 = t369 + t372 + t371;
   const Scalar t399 = t10*Scalar(0.8618907782248665) + (t30 + t5) - t11*Scalar(0.43094538911243324)
@@ -3954,7 +3954,7 @@ void inverse_dynamics_derivatives(
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = t402 + (t349*(s23*Scalar(4e-05)) + t352*(c23*Scalar(0.010956925)))
       - t408*Scalar(1.601861202);
-  dtau_dq[2] = t402 - t407*Scalar(4e-05) - t379*Scalar(0.1293554295);
+  dtau_dq[2] = t402 - t379*Scalar(0.1293554295) - t407*Scalar(4e-05);
   dtau_dq[3] = t355*(s23*Scalar(0.0013)) - t400*c23 - t381*Scalar(0.000432288);
   dtau_dq[4] = t385*Scalar(0.000432288) - t383*Scalar(4e-05);
   dtau_dq[5] = Scalar(0);
@@ -3979,15 +3979,15 @@ void inverse_dynamics_derivatives(
   dtau_dq[22] = -t280*Scalar(4e-05);
   dtau_dq[23] = Scalar(0);
   dtau_dq[24] = Scalar(0);
-  dtau_dq[25] = t211*Scalar(4e-05);
-  dtau_dq[26] = t212*Scalar(4e-05);
-  dtau_dq[27] = -t213*Scalar(4e-05);
-  dtau_dq[28] = t215*Scalar(4e-05);
+  dtau_dq[25] = t209*Scalar(4e-05);
+  dtau_dq[26] = t211*Scalar(4e-05);
+  dtau_dq[27] = -t212*Scalar(4e-05);
+  dtau_dq[28] = t214*Scalar(4e-05);
   dtau_dq[29] = Scalar(0);
   dtau_dq[30] = Scalar(0);
-  dtau_dq[31] = -t174*Scalar(4e-05);
-  dtau_dq[32] = -t174*Scalar(4e-05);
-  dtau_dq[33] = t175*Scalar(4e-05);
+  dtau_dq[31] = -t170*Scalar(4e-05);
+  dtau_dq[32] = -t170*Scalar(4e-05);
+  dtau_dq[33] = t171*Scalar(4e-05);
   dtau_dq[34] = -t105*Scalar(4e-05);
   dtau_dq[35] = Scalar(0);
   dtau_dqd[0] = t357*(s23*Scalar(0.0013)) + t358*(c23*Scalar(0.007617575))
@@ -4016,24 +4016,24 @@ void inverse_dynamics_derivatives(
   dtau_dqd[20] = t286*Scalar(0.000116928);
   dtau_dqd[21] = -t287*Scalar(4e-05);
   dtau_dqd[22] = -t288*Scalar(0.00044);
-  dtau_dqd[23] = -t205*Scalar(4e-05);
+  dtau_dqd[23] = -t201*Scalar(4e-05);
   dtau_dqd[24] = t217*Scalar(4e-05);
   dtau_dqd[25] = -t222*Scalar(0.000116928);
   dtau_dqd[26] = -t223*Scalar(0.000116928);
   dtau_dqd[27] = t224*Scalar(4e-05);
   dtau_dqd[28] = Scalar(0);
   dtau_dqd[29] = t92*Scalar(4e-05);
-  dtau_dqd[30] = -t176*Scalar(4e-05);
-  dtau_dqd[31] = -t177*Scalar(4e-05);
-  dtau_dqd[32] = -t177*Scalar(4e-05);
-  dtau_dqd[33] = -t178*Scalar(4e-05);
+  dtau_dqd[30] = -t172*Scalar(4e-05);
+  dtau_dqd[31] = -t173*Scalar(4e-05);
+  dtau_dqd[32] = -t173*Scalar(4e-05);
+  dtau_dqd[33] = -t174*Scalar(4e-05);
   dtau_dqd[34] = -t92*Scalar(4e-05);
   dtau_dqd[35] = Scalar(0);
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
 // tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// 800 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt.
+// 801 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, Scalar* dtau_dqd) {
@@ -4053,7 +4053,7 @@ void inverse_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 1904 mul, 1392 add, 12 div, 0 sqrt.
+// From a precomputed State (see make_state): 1905 mul, 1392 add, 12 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq,
@@ -4190,7 +4190,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 1904 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt.
+// 1905 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq, Scalar* dqdd_dqd,

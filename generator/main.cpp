@@ -100,7 +100,7 @@ int run(int argc, char** argv) {
                        "inverse_dynamics,mass_matrix,gravity,forward_dynamics");
   generate->add_option("--optimize", level,
                        "default: the optimizer tries fewer variants as programs grow (4 up to 120 "
-                       "statements, 2 up to 1000, then 1); max: all 4 for every program")
+                       "statements, 2 up to 200, then 1); max: all 4 for every program")
       ->check(CLI::IsMember({"default", "max"}));
   std::vector<std::string> skip_passes;
   generate->add_option("--skip-pass", skip_passes,

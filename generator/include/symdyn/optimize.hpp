@@ -68,7 +68,7 @@ struct OptimizeOptions {
   std::vector<std::pair<GiNaC::ex, GiNaC::ex>> unit_pairs;
   OptimizeLevel level = OptimizeLevel::Default;
   size_t all_ways_up_to = 120;  // G of every arm measured, tau and V of 6-joint arms
-  size_t two_ways_up_to = 1000;  // M and q'' of 7-joint arms; above: C and B of 7-joint arms
+  size_t two_ways_up_to = 200;  // tau of 7-joint arms; above: M, q'', C, B and the derivatives
   std::set<std::string> skip;       // passes left out (tests: a pass against the pipeline without it)
   OptimizeStats* stats = nullptr;   // per-pass time and savings, when given
 };
