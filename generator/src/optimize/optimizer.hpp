@@ -113,9 +113,14 @@ struct Atom {
 
 class Optimizer {
  public:
+  // The printed operands normalize() orders by (see ordered_operands): the same for every way
+  // a program is optimized, so optimize() shares one table between them.
+  using OrderKeys = std::unordered_map<ex, std::string, std::hash<ex>, GiNaC::ex_is_equal>;
+
   Optimizer(const Program& p, size_t distribute, bool grouped_score,
-            const std::vector<std::pair<ex, ex>>& unit_pairs)
-      : p_(p), distribute_(distribute), grouped_score_(grouped_score), unit_pairs_(unit_pairs) {}
+            const std::vector<std::pair<ex, ex>>& unit_pairs, OrderKeys& order_keys)
+      : p_(p), distribute_(distribute), grouped_score_(grouped_score), unit_pairs_(unit_pairs),
+        order_keys_(order_keys) {}
 
   // The passes, in the order they run. A pass may run several times: what one exposes the next
   // takes (scales make coefficients equal, grouping them changes the best scales).
@@ -196,7 +201,7 @@ class Optimizer {
   std::vector<std::pair<int, int>> trig_;  // atom ids of unit_pairs_ (cos, sin)
   const CppPrinter printer_{{}};
   // Lookups only (never iterated): its hash order cannot reach the output.
-  mutable std::unordered_map<ex, std::string, std::hash<ex>, GiNaC::ex_is_equal> order_keys_;
+  OrderKeys& order_keys_;
   std::vector<Atom> atoms_;
   size_t normalized_atoms_ = 0;
   std::map<std::string, int> input_of_;

@@ -214,9 +214,11 @@ Program optimize(const Program& input, const std::string& prefix, const Optimize
   };
   Program best;
   int best_cost = -1;
+  Optimizer::OrderKeys order_keys;
   for (const Way& w : ways) {
     if (!tried(w)) continue;
-    Program candidate = Optimizer(p, w.distribute, w.grouped, opt.unit_pairs).run(prefix, opt.skip, opt.stats);
+    Program candidate = Optimizer(p, w.distribute, w.grouped, opt.unit_pairs, order_keys)
+                            .run(prefix, opt.skip, opt.stats);
     if (opt.stats) opt.stats->variants += 1;
     const OpCount ops = count_ops(candidate);
     const int c = ops.mul + ops.add + ops.div;
