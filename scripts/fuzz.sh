@@ -10,7 +10,9 @@
 # $FUZZ_ARTIFACTS/<harness>/ (default build-fuzz/artifacts/) and make the script fail. At the end
 # it prints, per harness, the executions and libFuzzer's final cov: (edges) and ft: (features).
 # A timeout (libFuzzer's -timeout, per input) is 10 s for yaml and urdf and 60 s for pipeline:
-# its slowest seed, tests/data/good/parameter_functions.yaml, takes 7 s under ASan + UBSan.
+# its slowest seed, tests/data/good/parameter_functions.yaml, takes 7 s of CPU under ASan + UBSan.
+# The timeout is wall-clock: on a loaded machine, at nice 19, 7 s of CPU can take over a minute
+# (FUZZ_TIMEOUT sets it for every harness; FUZZ_NICE=0 gives the fuzzer its share).
 # Environment: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_CORPUS, FUZZ_ARTIFACTS, FUZZ_LOGS,
 # FUZZ_NICE (default 19), FUZZ_SEED (libFuzzer's -seed; unset: random; CI sets 1 so that its
 # smoke runs repeat).
@@ -24,7 +26,7 @@ while [[ $# -gt 0 ]]; do
   case "$1" in
     --time) time_s="$2"; shift 2 ;;
     --time=*) time_s="${1#--time=}"; shift ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     yaml|urdf|pipeline) harnesses+=("$1"); shift ;;
     *) echo "fuzz.sh: unknown argument '$1' (harnesses: yaml urdf pipeline)" >&2; exit 2 ;;
   esac
@@ -70,6 +72,7 @@ for h in "${harnesses[@]}"; do
   echo "fuzz.sh: running fuzz_$h for $time_s s (log: $log)"
   timeout_s=10
   [[ $h == pipeline ]] && timeout_s=60
+  timeout_s=${FUZZ_TIMEOUT:-$timeout_s}
   seed=()
   [[ -n ${FUZZ_SEED:-} ]] && seed=(-seed="$FUZZ_SEED")
   rc=0
