@@ -76,7 +76,14 @@ int distinct_magnitudes(const ScaledSum& sum, double lambda, std::vector<double>
     const double x = scaled(k, power, lambda);
     if (!is_unit(x) && count_near(sum.fixed, x) == 0) seen.push_back(x);
   }
-  if (seen.size() > 1) merge_sorted(seen);
+  if (seen.size() <= 12) {  // most sums: a few moving terms, compared pairwise
+    int distinct = 0;
+    for (size_t i = 0; i < seen.size(); ++i)
+      distinct += std::none_of(seen.begin(), seen.begin() + static_cast<long>(i),
+                               [&](double y) { return near(seen[i], y); });
+    return count + distinct;
+  }
+  merge_sorted(seen);
   return count + static_cast<int>(seen.size());
 }
 
