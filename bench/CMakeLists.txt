@@ -8,15 +8,15 @@ pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 
 set(urdf ${PROJECT_SOURCE_DIR}/tests/data/urdf)
 symdyn_add_robot(TARGET bench_puma560_akb MODEL ${PROJECT_SOURCE_DIR}/robots/puma560_akb.yaml)
-symdyn_add_robot(TARGET bench_ur5 MODEL ${urdf}/ur5.urdf URDF_ARGS --base base_link --tip ee_link)
-symdyn_add_robot(TARGET bench_panda MODEL ${urdf}/panda.urdf
+symdyn_add_robot(TARGET bench_ur5 MODEL ${urdf}/ur5.urdf QUIET URDF_ARGS --base base_link --tip ee_link)
+symdyn_add_robot(TARGET bench_panda MODEL ${urdf}/panda.urdf QUIET
                  URDF_ARGS --base panda_link0 --tip panda_link8)
-symdyn_add_robot(TARGET bench_iiwa14 MODEL ${urdf}/kuka_iiwa14.urdf
+symdyn_add_robot(TARGET bench_iiwa14 MODEL ${urdf}/kuka_iiwa14.urdf QUIET
                  URDF_ARGS --base base --tip iiwa_link_7)
 # The Gen3's <robot name> is GEN3_URDF_V12; --name gives the header gen3_dynamics.hpp and the
 # namespace gen3. EndEffector_Link (as in tests/) is the massless frame fixed to Bracelet_Link, the
 # link of the 7th joint; either tip gives the same header.
-symdyn_add_robot(TARGET bench_gen3 MODEL ${urdf}/kinova_gen3_7dof.urdf
+symdyn_add_robot(TARGET bench_gen3 MODEL ${urdf}/kinova_gen3_7dof.urdf QUIET
                  URDF_ARGS --base base_link --tip EndEffector_Link --name gen3)
 
 # Two builds of the same program: with the build type's flags only (what a user gets from a

@@ -1,7 +1,7 @@
 # symdyn_add_robot(): generate a robot's dynamics header at build time and wrap it in a target.
 #
 #   symdyn_add_robot(TARGET <target> MODEL <file> [NAMESPACE <ns>] [FUNCTIONS <function>...]
-#                    [REGRESSOR] [IDENTIFY] [URDF_ARGS <arg>...])
+#                    [REGRESSOR] [IDENTIFY] [QUIET] [URDF_ARGS <arg>...])
 #
 #   find_package(symdyn REQUIRED)
 #   symdyn_add_robot(TARGET puma MODEL puma560.yaml NAMESPACE puma)
@@ -20,7 +20,9 @@
 # declares friction.
 # REGRESSOR adds --regressor (num_base_parameters, regressor, base_parameters,
 # base_parameters_from_standard, base_parameter_names); IDENTIFY adds --identify (every link's
-# standard parameters XX1 .. M1 become members of Parameters).
+# standard parameters XX1 .. M1 become members of Parameters). QUIET adds --quiet: the
+# generator's notes (snapped round-off rotations, ignored <dynamics> of a URDF) stay out of the
+# build log; errors are always printed.
 # URDF_ARGS are passed to the generator as they are, e.g. URDF_ARGS --base base_link --tip ee_link.
 #
 # The header is regenerated when the model file or the generator binary changes. The templates
@@ -102,7 +104,7 @@ function(_symdyn_model_name model urdf_args out_var)
 endfunction()
 
 function(symdyn_add_robot)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "REGRESSOR;IDENTIFY" "TARGET;MODEL;NAMESPACE"
+  cmake_parse_arguments(PARSE_ARGV 0 arg "REGRESSOR;IDENTIFY;QUIET" "TARGET;MODEL;NAMESPACE"
                         "FUNCTIONS;URDF_ARGS")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "symdyn_add_robot: unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
@@ -110,7 +112,7 @@ function(symdyn_add_robot)
   if(NOT arg_TARGET OR NOT arg_MODEL)
     message(FATAL_ERROR "symdyn_add_robot: TARGET and MODEL are required: "
                         "symdyn_add_robot(TARGET name MODEL file [NAMESPACE ns] [FUNCTIONS f ...] "
-                        "[URDF_ARGS ...])")
+                        "[REGRESSOR] [IDENTIFY] [QUIET] [URDF_ARGS ...])")
   endif()
   if(NOT TARGET symdyn::generator OR NOT TARGET symdyn::runtime)
     message(FATAL_ERROR "symdyn_add_robot: the targets symdyn::generator and symdyn::runtime are "
@@ -148,6 +150,9 @@ function(symdyn_add_robot)
   endif()
   if(arg_IDENTIFY)
     list(APPEND options --identify)
+  endif()
+  if(arg_QUIET)
+    list(APPEND options --quiet)
   endif()
   cmake_path(RELATIVE_PATH model BASE_DIRECTORY "${CMAKE_SOURCE_DIR}" OUTPUT_VARIABLE shown)
   add_custom_command(
