@@ -2,12 +2,12 @@
 // Newton-Euler (every function of the header contract), optimize, emit the header text, and
 // the `inspect` text for models of at most two links.
 //
-// Size cap, so that each execution stays fast under ASan (well inside the 10 s timeout):
+// Size cap, so that each execution stays fast under ASan (scripts/fuzz.sh: a 60 s timeout):
 // inputs above 4 KB and models with more than 3 links are skipped before anything expensive
 // runs. Models of one or two links get every function of the contract; three-link models get
 // `--functions inverse_dynamics,mass_matrix,gravity`, since the other functions of a symbolic
 // 3-link arm take 20 s and more under ASan (tests/data/good/parameter_functions.yaml: 22 s with
-// all of them, 9.6 s with forward_dynamics added to these three).
+// all of them, 9.6 s with forward_dynamics added to these three, 7 s with these three).
 
 #include <cstddef>
 #include <cstdint>
