@@ -245,39 +245,12 @@ int run(int argc, char** argv) {
                                "the model name '" + model.name +
                                    "' is not a valid C++ namespace; pass --namespace NS");
     // --identify, --identify-links: the standard parameters as symbolic parameters (identify.hpp).
-    auto unknown = [&](int link) {
-      return identify || std::find(identify_links.begin(), identify_links.end(), link + 1) !=
-                             identify_links.end();
-    };
-    if (identify || !identify_links.empty()) {
-      const symdyn::SymbolTable plain(model);
-      const int dof = model.dof();
-      for (int l : identify_links)
-        if (l < 1 || l > dof)
-          throw symdyn::InputError({}, "--identify-links " + std::to_string(l) +
-                                           ": the model's links are numbered 1.." +
-                                           std::to_string(dof));
-      for (const auto& s : symdyn::identify::standard_parameters(symdyn::build_tree(model, plain))) {
-        if (!unknown(s.link)) continue;
-        if (plain.table().count(s.name) || symdyn::is_reserved_name(s.name))
-          throw symdyn::InputError({model.source_file, 0, 0},
-                                   "--identify names the standard parameter " + s.name +
-                                       ", but the model already has a parameter of that name; "
-                                       "rename it");
-        model.parameters.push_back({s.name, std::nullopt, {model.source_file, 0, 0}});
-      }
-    }
+    const bool unknowns = identify || !identify_links.empty();
+    const std::vector<int> unknown_links = identify ? std::vector<int>{} : identify_links;
+    if (unknowns) symdyn::identify::declare_unknowns(model, unknown_links);
     const symdyn::SymbolTable symbols(model);
     symdyn::SymTree tree = symdyn::build_tree(model, symbols);
-    if (identify || !identify_links.empty()) {
-      std::vector<symdyn::identify::StandardParameter> standard;
-      for (auto s : symdyn::identify::standard_parameters(tree))
-        if (unknown(s.link)) {
-          s.symbol = symbols.table().at(s.name);
-          standard.push_back(s);
-        }
-      tree = symdyn::identify::standard_tree(tree, standard);
-    }
+    if (unknowns) tree = symdyn::identify::unknown_tree(tree, symbols, unknown_links);
     say("generating " + std::to_string(tree.dof()) + "-DOF dynamics");
     symdyn::GenerateOptions options;
     if (!functions.empty()) options.functions = symdyn::parse_function_list(functions, "--functions");

@@ -78,6 +78,13 @@ SymTree standard_tree(const SymTree& tree, const std::vector<StandardParameter>&
 // The standard parameters of `tree` (symbols named XX1 ..; values from the tree).
 std::vector<StandardParameter> standard_parameters(const SymTree& tree);
 
+// `generate --identify` (links empty: every link) and `--identify-links` (1-based link
+// numbers). declare_unknowns adds the standard parameters of those links to the model's
+// symbolic parameters (InputError for a link number out of range, or a name the model already
+// uses); unknown_tree, on the tree built from that model, makes them its inertial parameters.
+void declare_unknowns(Model& model, const std::vector<int>& links);
+SymTree unknown_tree(const SymTree& tree, const SymbolTable& symbols, const std::vector<int>& links);
+
 enum class Format { Text, Latex, Json };
 // `symdyn inspect MODEL --base-parameters`: the grouping formulas, SYMORO style, and the
 // eliminated parameters.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -103,6 +104,39 @@ std::vector<StandardParameter> standard_parameters(const SymTree& tree) {
     }
   }
   return out;
+}
+
+namespace {
+bool chosen(const std::vector<int>& links, int body) {  // body: 0-based; links: 1-based
+  return links.empty() || std::find(links.begin(), links.end(), body + 1) != links.end();
+}
+}  // namespace
+
+void declare_unknowns(Model& model, const std::vector<int>& links) {
+  const SymbolTable plain(model);
+  const int dof = model.dof();
+  for (int l : links)
+    if (l < 1 || l > dof)
+      throw InputError({}, "--identify-links " + std::to_string(l) +
+                               ": the model's links are numbered 1.." + std::to_string(dof));
+  for (const auto& s : standard_parameters(build_tree(model, plain))) {
+    if (!chosen(links, s.link)) continue;
+    if (plain.table().count(s.name) || is_reserved_name(s.name))
+      throw InputError({model.source_file, 0, 0},
+                       "--identify names the standard parameter " + s.name +
+                           ", but the model already has a parameter of that name; rename it");
+    model.parameters.push_back({s.name, std::nullopt, {model.source_file, 0, 0}});
+  }
+}
+
+SymTree unknown_tree(const SymTree& tree, const SymbolTable& symbols, const std::vector<int>& links) {
+  std::vector<StandardParameter> standard;
+  for (auto s : standard_parameters(tree))
+    if (chosen(links, s.link)) {
+      s.symbol = symbols.table().at(s.name);
+      standard.push_back(s);
+    }
+  return standard_tree(tree, standard);
 }
 
 SymTree standard_tree(const SymTree& tree, const std::vector<StandardParameter>& standard) {
