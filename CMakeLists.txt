@@ -29,8 +29,12 @@ option(SYMDYN_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs -DCMAKE_CXX_CO
 if(SYMDYN_SANITIZE)
   # GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s <regex>
   # (a known false positive); the normal build keeps the warning for our code.
-  add_compile_options(-fsanitize=${SYMDYN_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -Wno-maybe-uninitialized)
+  # -O1, ASan's usual level, after the build type's flags: the sanitized build of the whole
+  # suite compiles about 1.8 times faster than at -O3 (inspect.cpp 17 s against 46 s, a
+  # generated-header test 7.8 s against 12.8 s), which is what lets CI run all of it. Targets
+  # that set their own level (the -O0 AutoDiff tests) keep it.
+  add_compile_options(-O1 -fsanitize=${SYMDYN_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${SYMDYN_SANITIZE})
 endif()
 
