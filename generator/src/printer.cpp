@@ -18,12 +18,13 @@ std::string format_double(double v) {
   char buf[64];
   // The shortest %.*g that reads back as v. No decimal with fewer significant digits than
   // the shortest round-trip one (std::to_chars) reads back, so the search starts there.
-  int start = 1;
+  int start;
   {
     char sci[64];
     const auto r = std::to_chars(sci, sci + sizeof sci, v, std::chars_format::scientific);
     const char* e = std::find(sci, r.ptr, 'e');
-    start = static_cast<int>(std::count_if(static_cast<const char*>(sci), e, [](char c) { return c >= '0' && c <= '9'; }));
+    const char* first = sci;
+    start = static_cast<int>(std::count_if(first, e, [](char c) { return c >= '0' && c <= '9'; }));
   }
   for (int prec = std::max(start, 1); prec <= 17; ++prec) {
     std::snprintf(buf, sizeof buf, "%.*g", prec, v);
