@@ -51,10 +51,17 @@ inline void sin_cos(const Scalar& x, Scalar& s, Scalar& c) {
   c = cos(x);
 }
 
-// sin and cos of n angles, x[i] -> s[i], c[i].
+// sin and cos of n angles, x[i] -> s[i], c[i], one at a time.
+template <int n, class Scalar>
+inline void sin_cos_array(const Scalar (&x)[n], Scalar (&s)[n], Scalar (&c)[n]) {
+  for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
+}
+
+// sin and cos of n angles. Any scalar: sin_cos_array, which a scalar type may overload for arrays
+// of itself (found by ADL; symdyn::rt::Simd does, to check the range of all n at once).
 template <int n, class Scalar>
 inline void sin_cos(const Scalar (&x)[n], Scalar (&s)[n], Scalar (&c)[n]) {
-  for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
+  sin_cos_array(x, s, c);
 }
 
 // double, for |x| <= 1e5, n angles at once: one reduction to r in [-pi/4, pi/4] by k * pi/2

@@ -202,6 +202,54 @@ TEST_CASE("Simd sin_cos equals the header's double kernel bit for bit, libm beyo
   CHECK(rt::kSimdWidth >= 2);
 }
 
+// The same bits, -0 and +0 told apart (ulp_distance counts them equal).
+bool same_bits(double a, double b) {
+  std::uint64_t ia, ib;
+  std::memcpy(&ia, &a, sizeof ia);
+  std::memcpy(&ib, &b, sizeof ib);
+  return ia == ib || (std::isnan(a) && std::isnan(b));
+}
+
+TEST_CASE("Simd sin_cos: quadrant edges, signed zeros and the array overload, bit for bit", "[codegen][simd]") {
+  // Angles where the quadrant changes or the reduced argument is 0: k pi/2 for k in -9..9 (and
+  // the doubles next to them), -0 and +0, odd multiples of pi/4 and their neighbours.
+  const double half_pi = 1.5707963267948966;
+  std::vector<double> xs = {0.0, -0.0, 1e5, -1e5, std::nextafter(1e5, 2e5), 5e-324, -5e-324};
+  for (int k = -9; k <= 9; ++k)
+    for (double x : {k * half_pi, (k + 0.5) * half_pi}) {
+      xs.push_back(x);
+      xs.push_back(std::nextafter(x, 1e9));
+      xs.push_back(std::nextafter(x, -1e9));
+    }
+  while (xs.size() % 8 != 0) xs.push_back(0.25);
+  // Simd<8> one at a time, and arrays of angles through the header's detail::sin_cos (which
+  // finds rt::sin_cos_array by ADL); in the array, one angle out of range in some blocks.
+  constexpr int n = 3;
+  for (std::size_t b = 0; b < xs.size(); b += 8) {
+    rt::Simd<8> a[n], s[n], c[n], s1, c1;
+    double x[n][8];
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < 8; ++i) {
+        x[j][i] = xs[(b + 8 * j + i) % xs.size()];
+        if (b % 24 == 8 && j == 1 && i == 3) x[j][i] = 4e5;  // libm for one lane of one angle
+        a[j].set(i, x[j][i]);
+      }
+    puma560::detail::sin_cos(a, s, c);
+    for (int j = 0; j < n; ++j) {
+      sin_cos(a[j], s1, c1);
+      double ss[8], cs[8];
+      puma560::detail::sin_cos(x[j], ss, cs);
+      for (int i = 0; i < 8; ++i) {
+        INFO("x = " << x[j][i]);
+        CHECK(same_bits(s[j][i], ss[i]));
+        CHECK(same_bits(c[j][i], cs[i]));
+        CHECK(same_bits(s1[i], ss[i]));
+        CHECK(same_bits(c1[i], cs[i]));
+      }
+    }
+  }
+}
+
 TEST_CASE("Simd batches: PUMA 560 (friction) within 2 ulp of double, remainders included", "[codegen][simd]") {
   check_widths<Puma, 2, 4, 8>("puma560");
 }

@@ -12,7 +12,9 @@
 //   sin, cos    the generated headers' own double kernel (detail::sin_cos: one reduction by pi/2,
 //               minimax polynomials, the quadrant applied by exact multiplications), written on
 //               whole vectors, so each lane gives the same bits as the double kernel; lanes with
-//               |x| > 1e5 or NaN take std::sin and std::cos, as the double kernel does.
+//               |x| > 1e5 or NaN take std::sin and std::cos, as the double kernel does. The
+//               headers' sin_cos of an array of angles finds sin_cos_array here, which checks the
+//               range of all of them with one branch.
 //   comparisons give a Mask; select(mask, a, b) picks lane by lane. The generated friction calls
 //               coulomb_friction(v, pos, neg) unqualified; the overload here is a select, so the
 //               lanes need no branch.
@@ -52,8 +54,10 @@ inline constexpr int kSimdWidth = 2;
 // Every operation is forced inline: in a generated function of thousands of operations GCC
 // otherwise stops inlining them (its growth limits), and each becomes a call through memory.
 #define SYMDYN_SIMD_INLINE inline __attribute__((always_inline))
+#define SYMDYN_SIMD_UNLIKELY(x) __builtin_expect(!!(x), 0)
 #else
 #define SYMDYN_SIMD_INLINE inline
+#define SYMDYN_SIMD_UNLIKELY(x) (x)
 #endif
 
 template <int W>
@@ -65,6 +69,7 @@ template <int W>
 struct Types {
   typedef double D __attribute__((vector_size(W * sizeof(double))));
   typedef __INT64_TYPE__ I __attribute__((vector_size(W * 8)));  // what a comparison gives
+  typedef __UINT64_TYPE__ U __attribute__((vector_size(W * 8)));
 };
 #endif
 }  // namespace simd_detail
@@ -79,16 +84,37 @@ struct Mask {
   bool m[W];
   bool operator[](int i) const { return m[i]; }
 #endif
-  // Whether any lane / every lane is true.
+  // Whether any lane / every lane is true (a reduction of the lanes' bits: no branch per lane).
   bool any() const {
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+    __INT64_TYPE__ r = 0;
+    for (int i = 0; i < W; ++i) r |= m[i];
+    return r != 0;
+#else
     bool r = false;
-    for (int i = 0; i < W; ++i) r = r || (*this)[i];
+    for (int i = 0; i < W; ++i) r = r || m[i];
     return r;
+#endif
   }
   bool all() const {
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+    __INT64_TYPE__ r = -1;
+    for (int i = 0; i < W; ++i) r &= m[i];
+    return r != 0;
+#else
     bool r = true;
-    for (int i = 0; i < W; ++i) r = r && (*this)[i];
+    for (int i = 0; i < W; ++i) r = r && m[i];
     return r;
+#endif
+  }
+  friend SYMDYN_SIMD_INLINE Mask operator&(const Mask& a, const Mask& b) {
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+    return {a.m & b.m};
+#else
+    Mask r;
+    for (int i = 0; i < W; ++i) r.m[i] = a.m[i] && b.m[i];
+    return r;
+#endif
   }
 };
 
@@ -174,10 +200,44 @@ struct Simd {
   }
   void store(double* p) const { std::memcpy(p, &v, sizeof(v)); }
 
-  // sin and cos of every lane (the kernel of the generated headers' detail::sin_cos).
+  // sin and cos of every lane: the kernel, then libm for the lanes out of its range.
   friend SYMDYN_SIMD_INLINE void sin_cos(const Simd& x, Simd& s, Simd& c) {
+    sin_cos_kernel(x, s, c);
+    if (SYMDYN_SIMD_UNLIKELY(!in_kernel_range(x).all())) sin_cos_libm(x, s, c);
+  }
+  // n angles (the generated headers' detail::sin_cos of an array calls this by ADL): the kernel on
+  // each, and one range check for all of them. A branch per angle costs more than it seems: every
+  // call to libm on its path makes the compiler keep the live vectors in memory around it.
+  template <int n>
+  friend SYMDYN_SIMD_INLINE void sin_cos_array(const Simd (&x)[n], Simd (&s)[n], Simd (&c)[n]) {
+    Mask<W> ok = in_kernel_range(x[0]);
+    for (int i = 0; i < n; ++i) {
+      sin_cos_kernel(x[i], s[i], c[i]);
+      if (i > 0) ok = ok & in_kernel_range(x[i]);
+    }
+    if (SYMDYN_SIMD_UNLIKELY(!ok.all()))
+      for (int i = 0; i < n; ++i) sin_cos_libm(x[i], s[i], c[i]);
+  }
+  // Lanes where the kernel applies: |x| <= 1e5 (false for NaN), as in the double kernel.
+  friend SYMDYN_SIMD_INLINE Mask<W> in_kernel_range(const Simd& x) {
+    return (x >= Simd(-1e5)) & (x <= Simd(1e5));
+  }
+  // Outside |x| <= 1e5 (or NaN): std::sin and std::cos, lane by lane (rare; out of line).
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+  [[gnu::noinline, gnu::cold]]
+#endif
+  friend void sin_cos_libm(const Simd& x, Simd& s, Simd& c) {
+    for (int i = 0; i < W; ++i)
+      if (!(x[i] >= -1e5 && x[i] <= 1e5)) {
+        s.set(i, std::sin(x[i]));
+        c.set(i, std::cos(x[i]));
+      }
+  }
+  // The generated headers' double kernel (detail::sin_cos_reduced), on whole vectors.
+  friend SYMDYN_SIMD_INLINE void sin_cos_kernel(const Simd& x, Simd& s, Simd& c) {
     const Simd round(6755399441055744.0);  // 1.5 * 2^52: adding it rounds to an integer
-    const Simd k = (x * Simd(0.6366197723675814) + round) - round;
+    const Simd t = x * Simd(0.6366197723675814) + round;
+    const Simd k = t - round;
     const Simd r = ((x - k * Simd(1.5707963267341256)) - k * Simd(6.077100506303966e-11)) -
                    k * Simd(2.0222662487959506e-21);
     const Simd z = r * r, z2 = z * z;
@@ -190,6 +250,22 @@ struct Simd {
                                 z2 * Simd(-1.1368006029792228e-11)));
     const Simd sr = r + r * z * sp;
     const Simd cr = Simd(1.0) + z * cp;
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+    // The quadrant by integer operations on the bits, with the double kernel's results: t is
+    // 1.5 * 2^52 + k, so m = k mod 4 is the two low bits of its mantissa. sin is sr, cr, -sr, -cr
+    // and cos is cr, -sr, -cr, sr for m = 0, 1, 2, 3, and the final + 0 turns a -0 into +0 where
+    // the kernel's a * sr + b * cr does.
+    using U = typename simd_detail::Types<W>::U;
+    const U m = __builtin_bit_cast(U, t.v) & 3;
+    const U odd = -(m & 1);                   // all bits where m is odd: swap sr and cr
+    const U sin_sign = (m & 2) << 62;         // m = 2, 3
+    const U cos_sign = ((m + 1) & 2) << 62;   // m = 1, 2
+    const U sr_bits = __builtin_bit_cast(U, sr.v), cr_bits = __builtin_bit_cast(U, cr.v);
+    const U s_bits = ((odd & cr_bits) | (~odd & sr_bits)) ^ sin_sign;
+    const U c_bits = ((odd & sr_bits) | (~odd & cr_bits)) ^ cos_sign;
+    s = Simd(__builtin_bit_cast(Vec, s_bits)) + Simd(0.0);
+    c = Simd(__builtin_bit_cast(Vec, c_bits)) + Simd(0.0);
+#else
     const Simd q = ((k * Simd(0.25) - Simd(0.375)) + round) - round;
     const Simd m = k - Simd(4.0) * q;
     const Simd h = ((m * Simd(0.5) - Simd(0.25)) + round) - round;
@@ -198,13 +274,7 @@ struct Simd {
     const Simd b = odd * (Simd(2.0) - m);
     s = a * sr + b * cr;
     c = a * cr - b * sr;
-    // |x| > 1e5 or NaN: libm, lane by lane (rare).
-    const Mask<W> in_range_lo = x >= Simd(-1e5), in_range_hi = x <= Simd(1e5);
-    for (int i = 0; i < W; ++i)
-      if (!(in_range_lo[i] && in_range_hi[i])) {
-        s.set(i, std::sin(x[i]));
-        c.set(i, std::cos(x[i]));
-      }
+#endif
   }
   friend SYMDYN_SIMD_INLINE Simd sin(const Simd& x) {
     Simd s, c;
@@ -234,6 +304,7 @@ struct Simd {
 
 #undef SYMDYN_SIMD_VECTOR_EXTENSIONS
 #undef SYMDYN_SIMD_INLINE
+#undef SYMDYN_SIMD_UNLIKELY
 
 // ----- batches (structure of arrays) --------------------------------------------------------------
 
