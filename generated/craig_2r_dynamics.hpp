@@ -625,32 +625,29 @@ void inverse_dynamics_derivatives(
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar t0 = s1*p.g;
-  // Link 1, outward
+  const Scalar t6 = p.l2*p.m2;
   const Scalar t1 = c1*p.g;
-  // Link 2, outward
-  const Scalar t2 = qd[0] + qd[1];
+  const Scalar t7 = t0*c2 + t1*s2;
+  const Scalar t8 = t7*t6;
+  const Scalar t16 = p.m1 + p.m2;
+  const Scalar t17 = t16*p.l1;
+  dtau_dq[0] = -(t8 + t0*t17);
   const Scalar t3 = p.l1*qd[0];
   const Scalar t4 = t0 - t3*qd[0];
   const Scalar t5 = t1 + p.l1*qdd[0];
-  const Scalar t6 = p.l2*p.m2;
-  const Scalar t7 = t0*c2 + t1*s2;
-  const Scalar t8 = t7*t6;
   const Scalar t9 = t4*c2 + t5*s2;
   const Scalar t10 = t9*t6;
-  const Scalar t11 = s2*(t6*Scalar(2));
-  const Scalar t12 = t11*t3;
-  // Link 2, inward
+  const Scalar t2 = qd[0] + qd[1];
   const Scalar t13 = qdd[0] + qdd[1];
   const Scalar t14 = t13*t6;
-  const Scalar t15 = t11*t2;
-  const Scalar t16 = p.m1 + p.m2;
-  const Scalar t17 = t16*p.l1;
   const Scalar t18 = c2*((t2*t2)*t6) + s2*t14;
-  const Scalar t19 = t15*p.l1;
-  dtau_dq[0] = -(t8 + t0*t17);
   dtau_dq[1] = -(t10 + t18*p.l1);
   dtau_dq[2] = -t8;
   dtau_dq[3] = -t10;
+  const Scalar t11 = s2*(t6*Scalar(2));
+  const Scalar t12 = t11*t3;
+  const Scalar t15 = t11*t2;
+  const Scalar t19 = t15*p.l1;
   dtau_dqd[0] = t12 - t19;
   dtau_dqd[1] = -t19;
   dtau_dqd[2] = t12;
@@ -675,32 +672,29 @@ void inverse_dynamics_derivatives(
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
   const Scalar t0 = s1*p.g;
-  // Link 1, outward
+  const Scalar t6 = p.l2*p.m2;
   const Scalar t1 = c1*p.g;
-  // Link 2, outward
-  const Scalar t2 = qd[0] + qd[1];
+  const Scalar t7 = t0*c2 + t1*s2;
+  const Scalar t8 = t7*t6;
+  const Scalar t16 = p.m1 + p.m2;
+  const Scalar t17 = t16*p.l1;
+  dtau_dq[0] = -(t8 + t0*t17);
   const Scalar t3 = p.l1*qd[0];
   const Scalar t4 = t0 - t3*qd[0];
   const Scalar t5 = t1 + p.l1*qdd[0];
-  const Scalar t6 = p.l2*p.m2;
-  const Scalar t7 = t0*c2 + t1*s2;
-  const Scalar t8 = t7*t6;
   const Scalar t9 = t4*c2 + t5*s2;
   const Scalar t10 = t9*t6;
-  const Scalar t11 = s2*(t6*Scalar(2));
-  const Scalar t12 = t11*t3;
-  // Link 2, inward
+  const Scalar t2 = qd[0] + qd[1];
   const Scalar t13 = qdd[0] + qdd[1];
   const Scalar t14 = t13*t6;
-  const Scalar t15 = t11*t2;
-  const Scalar t16 = p.m1 + p.m2;
-  const Scalar t17 = t16*p.l1;
   const Scalar t18 = c2*((t2*t2)*t6) + s2*t14;
-  const Scalar t19 = t15*p.l1;
-  dtau_dq[0] = -(t8 + t0*t17);
   dtau_dq[1] = -(t10 + t18*p.l1);
   dtau_dq[2] = -t8;
   dtau_dq[3] = -t10;
+  const Scalar t11 = s2*(t6*Scalar(2));
+  const Scalar t12 = t11*t3;
+  const Scalar t15 = t11*t2;
+  const Scalar t19 = t15*p.l1;
   dtau_dqd[0] = t12 - t19;
   dtau_dqd[1] = -t19;
   dtau_dqd[2] = t12;

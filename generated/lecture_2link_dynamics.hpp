@@ -562,33 +562,30 @@ void inverse_dynamics_derivatives(
     Scalar* dtau_dq, Scalar* dtau_dqd) {
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  // Link 1, outward
-  const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*p.l2;
+  dtau_dq[0] = Scalar(0);
   const Scalar t2 = c2*qd[0];
-  const Scalar t3 = s2*qd[0];
-  // Link 2, outward
-  const Scalar t4 = p.l1*qd[0];
-  // Link 2, inward
   const Scalar t5 = t2*qd[1];
-  const Scalar t6 = s2*qd[1];
   const Scalar t7 = s2*qdd[0];
   const Scalar t8 = t5*Scalar(2) + t7;
+  const Scalar t0 = p.l2*p.m2;
   const Scalar t9 = t0*p.l1;
+  const Scalar t1 = t0*p.l2;
+  const Scalar t3 = s2*qd[0];
   const Scalar t10 = t9*qdd[0] - t3*(t1*(Scalar(2)*qd[1]));
-  const Scalar t11 = s2*p.g - t2*t4;
-  const Scalar t12 = (t2*t2) - (t3*t3);
-  const Scalar t13 = t3*p.l1 + s2*t4;
-  const Scalar t14 = t2*s2 + t3*c2;
   const Scalar t15 = c2*(t1*Scalar(2));
   const Scalar t16 = t5 + t7;
-  const Scalar t17 = t15 + t9*Scalar(2);
-  dtau_dq[0] = Scalar(0);
   dtau_dq[1] = -(t10*s2 + t16*t15 + t8*t9);
   dtau_dq[2] = Scalar(0);
+  const Scalar t4 = p.l1*qd[0];
+  const Scalar t11 = s2*p.g - t2*t4;
+  const Scalar t12 = (t2*t2) - (t3*t3);
   dtau_dq[3] = t12*t1 - t11*t0;
+  const Scalar t6 = s2*qd[1];
+  const Scalar t17 = t15 + t9*Scalar(2);
   dtau_dqd[0] = -t17*t6;
   dtau_dqd[1] = -t17*t3;
+  const Scalar t13 = t3*p.l1 + s2*t4;
+  const Scalar t14 = t2*s2 + t3*c2;
   dtau_dqd[2] = t13*t0 + t14*t1;
   dtau_dqd[3] = Scalar(0);
 }
@@ -604,33 +601,30 @@ void inverse_dynamics_derivatives(
   detail::sin_cos(Scalar(q[1]), x.s[1], x.c[1]);
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  // Link 1, outward
-  const Scalar t0 = p.l2*p.m2;
-  const Scalar t1 = t0*p.l2;
+  dtau_dq[0] = Scalar(0);
   const Scalar t2 = c2*qd[0];
-  const Scalar t3 = s2*qd[0];
-  // Link 2, outward
-  const Scalar t4 = p.l1*qd[0];
-  // Link 2, inward
   const Scalar t5 = t2*qd[1];
-  const Scalar t6 = s2*qd[1];
   const Scalar t7 = s2*qdd[0];
   const Scalar t8 = t5*Scalar(2) + t7;
+  const Scalar t0 = p.l2*p.m2;
   const Scalar t9 = t0*p.l1;
+  const Scalar t1 = t0*p.l2;
+  const Scalar t3 = s2*qd[0];
   const Scalar t10 = t9*qdd[0] - t3*(t1*(Scalar(2)*qd[1]));
-  const Scalar t11 = s2*p.g - t2*t4;
-  const Scalar t12 = (t2*t2) - (t3*t3);
-  const Scalar t13 = t3*p.l1 + s2*t4;
-  const Scalar t14 = t2*s2 + t3*c2;
   const Scalar t15 = c2*(t1*Scalar(2));
   const Scalar t16 = t5 + t7;
-  const Scalar t17 = t15 + t9*Scalar(2);
-  dtau_dq[0] = Scalar(0);
   dtau_dq[1] = -(t10*s2 + t16*t15 + t8*t9);
   dtau_dq[2] = Scalar(0);
+  const Scalar t4 = p.l1*qd[0];
+  const Scalar t11 = s2*p.g - t2*t4;
+  const Scalar t12 = (t2*t2) - (t3*t3);
   dtau_dq[3] = t12*t1 - t11*t0;
+  const Scalar t6 = s2*qd[1];
+  const Scalar t17 = t15 + t9*Scalar(2);
   dtau_dqd[0] = -t17*t6;
   dtau_dqd[1] = -t17*t3;
+  const Scalar t13 = t3*p.l1 + s2*t4;
+  const Scalar t14 = t2*s2 + t3*c2;
   dtau_dqd[2] = t13*t0 + t14*t1;
   dtau_dqd[3] = Scalar(0);
 }

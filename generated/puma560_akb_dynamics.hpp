@@ -3494,483 +3494,276 @@ void inverse_dynamics_derivatives(
   const Scalar s5 = x.s[4];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
-  // Link 2, outward
-  const Scalar t0 = c2*qd[0];
-  const Scalar t1 = s2*qd[0];
-  // Link 3, outward
-  const Scalar t2 = qd[1] + qd[2];
-  const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = c2*qdd[0];
+  dtau_dq[0] = Scalar(0);
   const Scalar t5 = s2*qdd[0];
+  const Scalar t0 = c2*qd[0];
+  const Scalar t30 = t0*(Scalar(2)*qd[1]);
+  const Scalar t33 = t30 + t5;
   const Scalar t6 = (t0*t0);
+  const Scalar t1 = s2*qd[0];
   const Scalar t7 = (t1*t1);
   const Scalar t8 = t6 - t7;
-  const Scalar t9 = t0*s2 + t1*c2;
-  const Scalar t10 = t0*t1;
-  const Scalar t11 = t10 + qdd[1];
+  const Scalar t4 = c2*qdd[0];
   const Scalar t12 = t4*Scalar(0.01530071355759429) + s2;
   const Scalar t13 = t8*Scalar(0.04401630988786952) + t12;
+  const Scalar t10 = t0*t1;
   const Scalar t14 = c2 - t5*Scalar(0.01530071355759429);
-  const Scalar t15 = t14 - t11*Scalar(0.04401630988786952);
-  const Scalar t16 = t0*c2;
-  const Scalar t17 = (qd[1]*qd[1]);
   const Scalar t18 = t14 - t10*Scalar(0.08803261977573903);
-  const Scalar t19 = t6 + t17;
-  const Scalar t20 = t19*Scalar(0.04401630988786952) + t12;
   const Scalar t21 = t18*c3 - t13*s3;
-  const Scalar t22 = t15*c3 - t20*s3;
-  const Scalar t23 = t22*Scalar(22.650658046640498);
-  const Scalar t24 = t16*c3 - t9*(s3*Scalar(0.5));
-  const Scalar t25 = c3*qd[1];
-  const Scalar t26 = t15*s3 + t20*c3;
-  const Scalar t27 = t13*c3 + t18*s3;
-  const Scalar t28 = t9*(c3*Scalar(0.5)) + t16*s3;
-  const Scalar t29 = s3*qd[1];
-  const Scalar t30 = t0*(Scalar(2)*qd[1]);
-  const Scalar t31 = s2*qd[1];
-  const Scalar t32 = t1*(Scalar(2)*qd[1]);
-  const Scalar t33 = t30 + t5;
-  const Scalar t34 = t4 - t32;
-  const Scalar t35 = t31*Scalar(2.876748834110593) + qd[0];
-  const Scalar t36 = (qd[0]*qd[0]) - t34*Scalar(2.876748834110593);
   const Scalar t37 = c23*qd[0];
-  const Scalar t38 = s23*qd[0];
-  const Scalar t39 = t38*t2;
-  const Scalar t40 = c23*t2;
-  const Scalar t41 = t37*t2;
-  const Scalar t42 = c23*qdd[0] - t39;
-  const Scalar t43 = s23*qdd[0];
-  const Scalar t44 = t41 + t43;
-  const Scalar t45 = s23*t2;
-  const Scalar t46 = t41 + t43;
-  const Scalar t47 = t37*c4;
-  // Link 4, outward
-  const Scalar t48 = c4*t2;
-  const Scalar t49 = t38*s4 + t48;
-  const Scalar t50 = c4*s23;
-  const Scalar t51 = s4*t2;
-  const Scalar t52 = t38*c4 - t51;
-  const Scalar t53 = t37*s4;
-  const Scalar t54 = s23*s4;
-  const Scalar t55 = t37 + qd[3];
-  const Scalar t56 = t42*c4 - t53*qd[3];
-  const Scalar t57 = t44*s4 + c4*t3 + t52*qd[3];
-  const Scalar t58 = t40*c4 - t54*qd[3];
-  const Scalar t59 = c4*qd[3] - t47;
-  const Scalar t60 = t44*c4 - s4*t3 - t49*qd[3];
-  const Scalar t61 = t42 + qdd[3];
   const Scalar t62 = (t37*t37);
+  const Scalar t38 = s23*qd[0];
   const Scalar t63 = (t38*t38);
   const Scalar t64 = t62 - t63;
-  const Scalar t65 = t37*s23 + t38*c23;
   const Scalar t66 = t37*t38;
-  const Scalar t67 = t3 - t66;
-  const Scalar t68 = t37*c23;
-  const Scalar t69 = (t2*t2);
-  const Scalar t70 = t62 + t69;
   const Scalar t71 = t64 + t66*Scalar(0.09374278457631031);
   const Scalar t72 = t21 + t71*Scalar(0.04414882772680938);
-  const Scalar t73 = t23 + t71;
-  const Scalar t74 = t24 + (t65*Scalar(0.5015053265400649) - t68*Scalar(0.04701250578971746));
-  const Scalar t75 = t2*Scalar(0.04701250578971746) - t25;
-  const Scalar t76 = t26 - (t67*Scalar(0.04414882772680938) + t70*Scalar(0.0020693170234454637));
+  const Scalar t2 = qd[1] + qd[2];
+  const Scalar t39 = t38*t2;
+  const Scalar t42 = c23*qdd[0] - t39;
   const Scalar t77 = t39 - t42;
-  const Scalar t78 = t44 + t41;
+  const Scalar t41 = t37*t2;
+  const Scalar t43 = s23*qdd[0];
+  const Scalar t46 = t41 + t43;
   const Scalar t79 = t46 + t41;
   const Scalar t80 = t77 - t79*Scalar(0.04687139228815516);
   const Scalar t81 = t80*Scalar(0.04414882772680938) + t33*Scalar(0.04401630988786952);
-  const Scalar t82 = t35*Scalar(0.3476146364057434)
-      - (t40*Scalar(1.0030106530801297) + t45*Scalar(0.04701250578971746));
-  const Scalar t83 = t37*Scalar(21.334975369458128) + t38;
-  const Scalar t84 = t1 - t83*Scalar(0.04701250578971746);
-  const Scalar t85 = t36 - t77*Scalar(0.13524317121918722) - t78*Scalar(2.8854097268487675);
-  // Link 5, outward
-  const Scalar t86 = t38*s5;
-  const Scalar t87 = t47*c5 - t86;
-  const Scalar t88 = t49*c5;
-  const Scalar t89 = t55*c5 - t52*s5;
-  const Scalar t90 = t50*c5 + c23*s5;
-  const Scalar t91 = c5*s4;
-  const Scalar t92 = t52*c5 + t55*s5;
+  const Scalar t175 = t81*c4 - t72*s4;
+  const Scalar t53 = t37*s4;
+  const Scalar t56 = t42*c4 - t53*qd[3];
+  const Scalar t47 = t37*c4;
   const Scalar t93 = t38*c5;
   const Scalar t94 = t47*s5 + t93;
-  const Scalar t95 = t49*s5;
-  const Scalar t96 = c23*c5 - t50*s5;
-  const Scalar t97 = s4*s5;
-  const Scalar t98 = t49 + qd[4];
   const Scalar t99 = t56*c5 - (t94*qd[4] + t46*s5);
-  const Scalar t100 = t57*c5 - t95*qd[4];
-  const Scalar t101 = t60*s5 + (t92*qd[4] - t61*c5);
-  const Scalar t102 = t58*c5 - t45*s5 + t96*qd[4];
-  const Scalar t103 = t59*c5 + (t86 - t97*qd[4]);
-  const Scalar t104 = c5*qd[4] - t88;
-  const Scalar t105 = t60*c5 + (t89*qd[4] + t61*s5);
-  const Scalar t106 = t42*s4 + t47*qd[3];
-  const Scalar t107 = t40*s4 + t50*qd[3];
-  const Scalar t108 = s4*qd[3] - t53;
-  const Scalar t109 = t57 + qdd[4];
-  const Scalar t110 = t38*s23;
-  const Scalar t111 = t63 + t69;
-  const Scalar t112 = t66 + t3;
-  const Scalar t113 = t23 - t111;
-  const Scalar t114 = t113*Scalar(0.04414882772680938) + t112*Scalar(0.0020693170234454637);
-  const Scalar t115 = t85*(c4*Scalar(10.8072)) - t76*(s4*Scalar(706.32));
-  const Scalar t116 = t76*c4 + t85*(s4*Scalar(0.01530071355759429));
-  const Scalar t117 = t92*t94;
-  const Scalar t118 = t89*t87 - t117;
-  const Scalar t119 = t92*t95;
-  const Scalar t120 = t89*t88 - t119;
-  const Scalar t121 = (t92*t92);
-  const Scalar t122 = (t89*t89) - t121;
-  const Scalar t123 = t92*t96;
-  const Scalar t124 = t123 + t89*t90;
-  const Scalar t125 = t92*t97;
-  const Scalar t126 = t89*t91 - t125;
-  const Scalar t127 = t92*c5;
-  const Scalar t128 = t127 + t89*s5;
-  const Scalar t129 = t89*t92;
-  const Scalar t130 = t106 - t118;
-  const Scalar t131 = t120 + t60;
-  const Scalar t132 = t107 - t124;
-  const Scalar t133 = t108 - t126;
-  const Scalar t134 = t52 - t128;
-  const Scalar t135 = t109 - t129;
-  const Scalar t136 = t92*t87 + t98*t53;
-  const Scalar t137 = t98*t52 - t92*t88;
-  const Scalar t138 = t137*Scalar(2);
-  const Scalar t139 = t92*t90 + t98*t54;
-  const Scalar t140 = t139*Scalar(2);
-  const Scalar t141 = t98*c4 - t92*t91;
-  const Scalar t142 = t92*s5;
-  const Scalar t143 = t142*Scalar(2);
-  const Scalar t144 = t121 + (t98*t98);
+  const Scalar t48 = c4*t2;
+  const Scalar t49 = t38*s4 + t48;
+  const Scalar t98 = t49 + qd[4];
   const Scalar t145 = t94*t98;
+  const Scalar t51 = s4*t2;
+  const Scalar t52 = t38*c4 - t51;
+  const Scalar t55 = t37 + qd[3];
+  const Scalar t89 = t55*c5 - t52*s5;
   const Scalar t146 = t89*t53 - t145;
-  const Scalar t147 = t95*t98;
-  const Scalar t148 = t89*t52 + t147;
-  const Scalar t149 = t92*t98;
-  const Scalar t150 = t98*t96;
-  const Scalar t151 = t89*t54 + t150;
-  const Scalar t152 = t98*t97;
-  const Scalar t153 = t89*c4;
-  const Scalar t154 = t153 + t152;
-  const Scalar t155 = t98*c5;
-  const Scalar t156 = t89*t98;
-  const Scalar t157 = t146 + t99;
-  const Scalar t158 = t100 - t148;
-  const Scalar t159 = -(t101 + t149);
-  const Scalar t160 = t151 + t102;
-  const Scalar t161 = t103 - t154;
-  const Scalar t162 = t104 + t155;
-  const Scalar t163 = t105 + t156;
-  const Scalar t164 = t72*c4 + t81*s4;
-  const Scalar t165 = t73*c4 + t80*s4;
-  const Scalar t166 = t74*c4 + t82*s4;
-  const Scalar t167 = t75*c4 - t84*s4;
-  const Scalar t168 = t83*s4 + t48;
-  // Link 6, outward
   const Scalar t169 = t89 + qd[5];
-  const Scalar t170 = t56*s5 + (t87*qd[4] + t46*c5);
-  const Scalar t171 = t57*s5 + t88*qd[4];
-  const Scalar t172 = t58*s5 + t45*c5 + t90*qd[4];
-  const Scalar t173 = t93 - t91*qd[4] - t59*s5;
-  const Scalar t174 = s5*qd[4] - t95;
-  // Link 5, inward
-  const Scalar t175 = t81*c4 - t72*s4;
   const Scalar t176 = t145 - t169*t53 + t146*Scalar(16.054) + t99*Scalar(6.054);
   const Scalar t177 = t175*Scalar(706.32) - t176;
-  const Scalar t178 = t80*c4 - t73*s4;
-  const Scalar t179 = t178*Scalar(31.1832) - t176;
-  const Scalar t180 = t100*Scalar(6.054) + (t169*t52 + t147 - t148*Scalar(16.054))
-      - t116*Scalar(706.32);
-  const Scalar t181 = -(t101*Scalar(6.054) + t149*Scalar(15.054));
-  const Scalar t182 = t82*c4 - t74*s4;
-  const Scalar t183 = t150 - t102*Scalar(6.054) + t169*t54 - t151*Scalar(16.054)
-      + t182*Scalar(62.1792);
-  const Scalar t184 = t84*c4 + t75*s4;
-  const Scalar t185 = t169*c4 + t152;
-  const Scalar t186 = t103 - t154*Scalar(2.6518004625041294) + t185*Scalar(0.16518004625041294);
-  const Scalar t187 = t186 + t184*Scalar(10.270763131813677);
-  const Scalar t188 = t186*Scalar(2.0710180623973726) + (t51 - t83*c4);
-  const Scalar t189 = -(t104*Scalar(6.054) + t155*Scalar(15.054));
-  const Scalar t190 = t89*Scalar(2.009818181818182) - t169*Scalar(0.09090909090909091);
-  const Scalar t191 = t115 + (t169*t98 - t156*Scalar(16.054) - t105*Scalar(6.054));
+  const Scalar t86 = t38*s5;
+  const Scalar t87 = t47*c5 - t86;
+  const Scalar t170 = t56*s5 + (t87*qd[4] + t46*c5);
+  const Scalar t92 = t52*c5 + t55*s5;
   const Scalar t192 = t92*t53 + t87*t98;
   const Scalar t193 = t192*Scalar(10) + t170;
-  const Scalar t194 = t92*t52 - t88*t98;
-  const Scalar t195 = t194*Scalar(10) - t171;
-  const Scalar t196 = t105*Scalar(0.1) + t156;
-  const Scalar t197 = t92*t54 + t98*t90;
-  const Scalar t198 = t197*Scalar(10) + t172;
-  const Scalar t199 = t92*c4;
-  const Scalar t200 = t173*Scalar(0.1) - t98*t91 + t199;
-  const Scalar t201 = t98*s5;
-  const Scalar t202 = t201*Scalar(10) + t174;
-  const Scalar t203 = qdd[5] - t101;
-  const Scalar t204 = t149 - t203*Scalar(0.1);
-  const Scalar t205 = t64 - t66*Scalar(42.669950738916256);
-  const Scalar t206 = t205*(s5*Scalar(0.0020693170234454637));
-  const Scalar t207 = t164*c5 + (t206 - t27*s5);
-  const Scalar t208 = t106*Scalar(16.054) - t117 + t169*t87 - t118*Scalar(6.054);
-  const Scalar t209 = t208 - t207*Scalar(706.32);
-  const Scalar t210 = t165*(c5*Scalar(0.04414882772680938)) + (t206 - t26*s5);
-  const Scalar t211 = t208 - t210*Scalar(706.32);
-  const Scalar t212 = t115*c5 + (t169*t88 - t119 - (t120*Scalar(6.054) + t60*Scalar(16.054)));
-  const Scalar t213 = t114*c5 - t116*s5;
-  const Scalar t214 = t169*t89 - t121 - t122*Scalar(6.054) - t213*Scalar(706.32);
-  const Scalar t215 = t110*Scalar(1.0030106530801297) - t65*Scalar(0.02350625289485873) + t28;
-  const Scalar t216 = t166*c5 - t215*s5;
-  const Scalar t217 = t123 + t107*Scalar(16.054) + t169*t90 - t124*Scalar(6.054)
-      - t216*Scalar(62.1792);
-  const Scalar t218 = s5*(t2*Scalar(21.334975369458128));
-  const Scalar t219 = t169*t91 - t125;
-  const Scalar t220 = t108*Scalar(5.491926655719759) - t126*Scalar(2.0710180623973726)
-      + t219*Scalar(0.34209085933223865);
-  const Scalar t221 = t167*c5 + t29*s5;
-  const Scalar t222 = t220 - t218 - t221*Scalar(21.27093596059113);
-  const Scalar t223 = t220 - (t168*c5 + t218);
-  const Scalar t224 = t127 + t52*Scalar(16.054) + t169*s5 - t128*Scalar(6.054);
-  const Scalar t225 = t114*s5 + t116*c5;
-  const Scalar t226 = t130*c5 - t136*(s5*Scalar(2));
-  const Scalar t227 = t131*c5 - t138*s5;
-  const Scalar t228 = t135*s5 + t144*c5;
-  const Scalar t229 = t228 + (t122*c5 + t129*(s5*Scalar(2)));
-  const Scalar t230 = t132*c5 - t140*s5;
-  const Scalar t231 = t133*c5 + t141*(s5*Scalar(2));
-  const Scalar t232 = t134*c5 - t143*s5;
-  const Scalar t233 = t135*c5 - t144*s5;
-  const Scalar t234 = t130*(s5*Scalar(1.4616)) + t136*(c5*Scalar(2.9232));
-  const Scalar t235 = t131*s5 + t138*c5;
-  const Scalar t236 = t233 + (t129*(c5*Scalar(2)) - t122*s5);
-  const Scalar t237 = t132*s5 + t140*c5;
-  const Scalar t238 = t141*(c5*Scalar(0.000116928)) - t133*(s5*Scalar(5.8464e-05));
-  const Scalar t239 = t134*s5 + t143*c5;
-  // Link 4, inward
   const Scalar t240 = t49*t38 - t53*t55;
   const Scalar t241 = t193*s5 + (t240*Scalar(40) + t56*Scalar(7.5));
   const Scalar t242 = t177*c5 - t241;
-  const Scalar t243 = t179*c5 - t241;
-  const Scalar t244 = t52*t55;
-  const Scalar t245 = t180*c5 + (t57*Scalar(7.5) + t244*Scalar(40) - t195*s5);
-  const Scalar t246 = t204*c5;
-  const Scalar t247 = t246 + t196*s5;
-  const Scalar t248 = t191*s5;
-  const Scalar t249 = t247*Scalar(10) + (t248 + t181*c5);
-  const Scalar t250 = t183*c5 - (t198*s5 + t58*Scalar(7.5));
-  const Scalar t251 = t49*c23 + t55*t54;
-  const Scalar t252 = t250*Scalar(0.03076923076923077) + t251*Scalar(1.2307692307692308);
-  const Scalar t253 = t200*(s5*Scalar(0.3076923076923077))
-      - (t59*Scalar(0.23076923076923078) + t55*(c4*Scalar(1.2307692307692308)));
-  const Scalar t254 = t187*(c5*Scalar(0.1862769230769231)) - t253;
-  const Scalar t255 = t188*(c5*Scalar(0.08994461538461539)) - t253;
-  const Scalar t256 = t189*c5 + t49*Scalar(47.5) - t202*s5;
-  const Scalar t257 = t190*c5 + t142;
-  const Scalar t258 = t49*t55;
-  const Scalar t259 = t191*c5;
-  const Scalar t260 = t204*s5;
-  const Scalar t261 = t259 + (t258*Scalar(40) - t60*Scalar(7.5)) - t260*Scalar(10);
+  const Scalar t27 = t13*c3 + t18*s3;
+  const Scalar t164 = t72*c4 + t81*s4;
+  const Scalar t205 = t64 - t66*Scalar(42.669950738916256);
+  const Scalar t206 = t205*(s5*Scalar(0.0020693170234454637));
+  const Scalar t207 = t164*c5 + (t206 - t27*s5);
+  const Scalar t106 = t42*s4 + t47*qd[3];
+  const Scalar t117 = t92*t94;
+  const Scalar t118 = t89*t87 - t117;
+  const Scalar t208 = t106*Scalar(16.054) - t117 + t169*t87 - t118*Scalar(6.054);
+  const Scalar t209 = t208 - t207*Scalar(706.32);
   const Scalar t262 = t47*t55 - t52*t38;
   const Scalar t263 = -(t209 + t262*Scalar(32.5));
-  const Scalar t264 = -(t211 + t262*Scalar(32.5));
-  const Scalar t265 = t212*Scalar(0.03076923076923077) + t258;
-  const Scalar t266 = t217*Scalar(0.03076923076923077) + (t52*c23 + t55*t50);
-  const Scalar t267 = t55*s4;
-  const Scalar t268 = t222*Scalar(0.08994461538461539) + t267;
-  const Scalar t269 = t223*Scalar(0.08994461538461539) + t267;
-  const Scalar t270 = t224 + t52*Scalar(32.5);
-  const Scalar t271 = t109*Scalar(0.49396923076923077) + t169*(t92*Scalar(0.03076923076923077))
-      + (t244 - t129*Scalar(0.1862769230769231)) - t225*Scalar(21.732923076923075);
+  const Scalar t157 = t146 + t99;
+  const Scalar t130 = t106 - t118;
+  const Scalar t136 = t92*t87 + t98*t53;
+  const Scalar t226 = t130*c5 - t136*(s5*Scalar(2));
+  const Scalar t297 = t226*s4 + t157*c4;
+  const Scalar t348 = t297*Scalar(31.1832)
+      + (t42*Scalar(7489.3756) + (t66*Scalar(235.2) - t39*Scalar(7827.631225)) + t79*Scalar(266.8409625));
+  const Scalar t349 = t348 - t33*Scalar(9303.077025) - t242*c4 - t263*s4;
   const Scalar t272 = t49*t47 + t52*t53;
   const Scalar t273 = t193*c5 + (t46*Scalar(40) - t272*Scalar(7.5));
   const Scalar t274 = t177*s5 + t273;
-  const Scalar t275 = t179*s5 + t273;
-  const Scalar t276 = (t49*t49) - (t52*t52);
-  const Scalar t277 = t180*s5 + t195*c5;
-  const Scalar t278 = t277*Scalar(4e-05) + t276*Scalar(0.0003);
-  const Scalar t279 = t196*c5 - t260;
-  const Scalar t280 = t279*Scalar(10) + (t259 - t181*s5);
-  const Scalar t281 = t183*s5 + t198*c5;
-  const Scalar t282 = t281*Scalar(0.13333333333333333)
-      + (t45*Scalar(5.333333333333333) - t49*t50 - t52*t54);
-  const Scalar t283 = t200*(c5*Scalar(1.3333333333333333)) + (t49*s4 - t52*c4);
-  const Scalar t284 = t283*Scalar(0.1875) + t38;
-  const Scalar t285 = -(t284*Scalar(6.607201850016518) + t187*s5);
-  const Scalar t286 = -(t188*s5 + t284*Scalar(13.683634373289546));
-  const Scalar t287 = t189*s5 + t202*c5;
-  const Scalar t288 = t127 - t190*s5;
-  const Scalar t289 = t226*c4 - t157*s4;
-  const Scalar t290 = t233*s4 + t163*c4;
-  const Scalar t291 = t290 - (t227*c4 + t158*s4);
-  const Scalar t292 = t229*c4 + t159*s4;
-  const Scalar t293 = t230*c4 - t160*s4;
-  const Scalar t294 = t231*c4 - t161*s4;
-  const Scalar t295 = t232*c4 - t162*s4;
-  const Scalar t296 = t201*c4 + t89*s4;
-  const Scalar t297 = t226*s4 + t157*c4;
-  const Scalar t298 = t233*c4 - t163*s4;
-  const Scalar t299 = t158*c4 - t227*s4 - t298;
-  const Scalar t300 = t159*c4 - t229*s4;
-  const Scalar t301 = t230*s4 + t160*c4;
-  const Scalar t302 = t231*s4 + t161*c4;
-  const Scalar t303 = t232*s4 + t162*c4;
-  const Scalar t304 = t153 - t201*s4;
-  // Link 3, inward
-  const Scalar t305 = t64 + t66*Scalar(0.05888871483357411) - t289*Scalar(0.003341862043757506);
-  const Scalar t306 = t65*Scalar(33.962364532019706) - t68*Scalar(2)
-      - t293*Scalar(0.11349753694581281);
-  const Scalar t307 = t2*Scalar(0.029444357416787054) - t294*Scalar(0.001670931021878753);
-  const Scalar t308 = t298*Scalar(0.003341862043757506) + (t70*Scalar(0.029444357416787054) + t67);
-  const Scalar t309 = t64*Scalar(0.029444357416787054) - t66*Scalar(2)
-      - t234*Scalar(0.0022864409166375933);
-  const Scalar t310 = t65 - t110*Scalar(67.92472906403941) - t237*Scalar(0.11349753694581281);
-  const Scalar t311 = t238*Scalar(28.580511457969916) + t2;
-  const Scalar t312 = t228*Scalar(0.003341862043757506)
-      + (t111 - t112*Scalar(0.029444357416787054));
-  const Scalar t313 = t234 + (t64*Scalar(7489.3756) + t66*Scalar(1067.36385))
-      - t289*Scalar(31.1832);
-  const Scalar t314 = t242*s4
-      + (t43*Scalar(117.6) - t21*Scalar(211355.22375) - t27*Scalar(6223.21875) - t313) - t263*c4;
-  const Scalar t315 = t243*s4
-      + (t43*Scalar(117.6) - t26*Scalar(6223.21875) - t23*Scalar(9331.0853625) - t313) - t264*c4;
-  const Scalar t316 = t271*s4;
-  const Scalar t317 = t316 + t265*c4;
-  const Scalar t318 = t261*c4;
-  const Scalar t319 = t245*s4 - (t291*Scalar(31.1832) + t235*Scalar(1.4616)) + t318
-      - t317*Scalar(32.5);
-  const Scalar t320 = t214*c4 - (t292*Scalar(31.1832) + t236*Scalar(1.4616)) - t249*s4;
-  const Scalar t321 = t252*s4 + t266*c4;
-  const Scalar t322 = t321*Scalar(0.06089769669452455)
-      + (t293*Scalar(0.05843030940199071) + (t68 - t110 - t65*Scalar(14.033406883697626) - t24*Scalar(34.863751568876914) - t28*Scalar(1.0265407620840823) - t237*Scalar(0.0027387099534989874)));
-  const Scalar t323 = t294*Scalar(0.001247328) + t238;
-  const Scalar t324 = t268*c4 - t254*s4;
-  const Scalar t325 = t324*Scalar(0.0013)
-      + (t323 + (t25*Scalar(0.744246162) + t29*Scalar(0.02191385)));
-  const Scalar t326 = t269*c4 - t255*s4;
-  const Scalar t327 = t326*Scalar(0.0013) + t323;
-  const Scalar t328 = t256*s4 + t270*c4;
-  const Scalar t329 = t295*Scalar(0.001247328) - t239*Scalar(5.8464e-05) + t328*Scalar(4e-05);
-  const Scalar t330 = t257*(s4*Scalar(0.00044))
-      + (t296*Scalar(0.002494656) + t155*Scalar(0.000116928));
-  const Scalar t331 = t307*c3 - t311*s3;
-  const Scalar t332 = t305*s3 + t309*c3;
-  const Scalar t333 = t308*c3 - t312*s3;
-  const Scalar t334 = t333 - t332;
-  const Scalar t335 = t235*c3 - t291*s3;
-  const Scalar t336 = t236*c3 - t292*s3;
-  const Scalar t337 = t306*s3 + t310*c3;
-  const Scalar t338 = t307*s3 + t311*c3;
-  const Scalar t339 = t338*Scalar(0.744246162);
-  const Scalar t340 = t295*s3 + t239*c3;
-  const Scalar t341 = t155*c3 - t296*s3;
-  const Scalar t342 = t36 + t49*Scalar(0.07876522384092051)*t52 - t78*Scalar(2.8023717521652234)
-      + (t61*Scalar(0.42008119381824266) - (t67*Scalar(1.2350387098256335) + t39*Scalar(3.552370669143395)))
-      - t246*Scalar(0.10502029845456066)
-      - (t248*Scalar(0.010502029845456068) + t290*Scalar(0.015349766822118588));
-  const Scalar t343 = t245*c4 - t261*s4;
-  const Scalar t344 = t62 - t69;
-  const Scalar t345 = t316
-      + (t290*Scalar(0.9594830769230769) + (t77*Scalar(8.210491153846155) - t36*Scalar(99.50417653846154) + (t41*Scalar(240.85019153846153) - t344*Scalar(3.6184615384615384) + t44*Scalar(230.44232615384615))))
-      - t318*Scalar(0.03076923076923077);
-  const Scalar t346 = c2*qd[1];
-  const Scalar t347 = t1*s2;
-  const Scalar t348 = t297*Scalar(31.1832)
-      + (t42*Scalar(7489.3756) + (t66*Scalar(235.2) - t39*Scalar(7827.631225)) + t79*Scalar(266.8409625));
-  // Link 2, inward
-  const Scalar t349 = t348 - t33*Scalar(9303.077025) - t242*c4 - t263*s4;
   const Scalar t350 = t297*Scalar(1.4616)
       + (t41*Scalar(338.255625) - t64*Scalar(117.6) - t77*Scalar(266.8409625));
   const Scalar t351 = t274 + t350;
   const Scalar t352 = t33 - t351*Scalar(0.003650659286250476);
-  const Scalar t353 = t243*c4 - t348 + t264*s4;
-  const Scalar t354 = t275 + t350;
-  const Scalar t355 = t271*c4 - (t265*s4 + t299*Scalar(0.9594830769230769))
-      - t343*Scalar(0.03076923076923077);
-  const Scalar t356 = t214*s4 + t300*Scalar(31.1832) + t249*c4;
-  const Scalar t357 = t266*s4
-      + (t301*Scalar(0.9594830769230769) + (t40*Scalar(471.2925176923077) + t45*Scalar(16.42098230769231) - t68*Scalar(7.236923076923077) - t35*Scalar(199.00835307692307)))
-      - t252*c4;
-  const Scalar t358 = t35 - (t40*Scalar(2.8023717521652234) + t45*Scalar(1.7761853345716976))
-      + t65*Scalar(0.6175193549128167) - t301*Scalar(0.007674883411059294)
-      - t282*Scalar(0.039382611920460255);
-  const Scalar t359 = t37*Scalar(28.700628796825) + (t38 + t2*Scalar(0.4407119465400669))
-      - t302*Scalar(0.05843030940199071);
-  const Scalar t360 = t254*c4 + t1*Scalar(572.4970476923077) + t268*s4
-      - t359*Scalar(16.42098230769231);
-  const Scalar t361 = t302*Scalar(0.0027387099534989874) - (t38*Scalar(0.6338150294297488) + t37);
-  const Scalar t362 = t285*Scalar(0.011050545659480191) + t1 + t361*Scalar(0.9741454377026401);
-  const Scalar t363 = t255*c4 + t269*s4;
-  const Scalar t364 = t363*Scalar(0.06089769669452455) - t359;
-  const Scalar t365 = -(t286*Scalar(0.005477419906997975) + t361);
-  const Scalar t366 = t256*c4 - t270*s4 - t303*Scalar(31.1832);
-  const Scalar t367 = t257*c4 + t304*Scalar(5.669672727272728);
-  const Scalar t368 = t155*c4 - t92*s4;
+  const Scalar t32 = t1*(Scalar(2)*qd[1]);
+  const Scalar t34 = t4 - t32;
+  const Scalar t36 = (qd[0]*qd[0]) - t34*Scalar(2.876748834110593);
+  const Scalar t61 = t42 + qdd[3];
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t67 = t3 - t66;
+  const Scalar t44 = t41 + t43;
+  const Scalar t78 = t44 + t41;
+  const Scalar t149 = t92*t98;
+  const Scalar t60 = t44*c4 - s4*t3 - t49*qd[3];
+  const Scalar t101 = t60*s5 + (t92*qd[4] - t61*c5);
+  const Scalar t203 = qdd[5] - t101;
+  const Scalar t204 = t149 - t203*Scalar(0.1);
+  const Scalar t246 = t204*c5;
+  const Scalar t105 = t60*c5 + (t89*qd[4] + t61*s5);
+  const Scalar t11 = t10 + qdd[1];
+  const Scalar t15 = t14 - t11*Scalar(0.04401630988786952);
+  const Scalar t17 = (qd[1]*qd[1]);
+  const Scalar t19 = t6 + t17;
+  const Scalar t20 = t19*Scalar(0.04401630988786952) + t12;
+  const Scalar t26 = t15*s3 + t20*c3;
+  const Scalar t69 = (t2*t2);
+  const Scalar t70 = t62 + t69;
+  const Scalar t76 = t26 - (t67*Scalar(0.04414882772680938) + t70*Scalar(0.0020693170234454637));
+  const Scalar t85 = t36 - t77*Scalar(0.13524317121918722) - t78*Scalar(2.8854097268487675);
+  const Scalar t115 = t85*(c4*Scalar(10.8072)) - t76*(s4*Scalar(706.32));
+  const Scalar t156 = t89*t98;
+  const Scalar t191 = t115 + (t169*t98 - t156*Scalar(16.054) - t105*Scalar(6.054));
+  const Scalar t248 = t191*s5;
+  const Scalar t163 = t105 + t156;
+  const Scalar t57 = t44*s4 + c4*t3 + t52*qd[3];
+  const Scalar t109 = t57 + qdd[4];
+  const Scalar t129 = t89*t92;
+  const Scalar t135 = t109 - t129;
+  const Scalar t121 = (t92*t92);
+  const Scalar t144 = t121 + (t98*t98);
+  const Scalar t233 = t135*c5 - t144*s5;
+  const Scalar t290 = t233*s4 + t163*c4;
+  const Scalar t342 = t36 + t49*Scalar(0.07876522384092051)*t52 - t78*Scalar(2.8023717521652234)
+      + (t61*Scalar(0.42008119381824266) - (t67*Scalar(1.2350387098256335) + t39*Scalar(3.552370669143395)))
+      - t246*Scalar(0.10502029845456066)
+      - (t248*Scalar(0.010502029845456068) + t290*Scalar(0.015349766822118588));
+  const Scalar t112 = t66 + t3;
+  const Scalar t22 = t15*c3 - t20*s3;
+  const Scalar t23 = t22*Scalar(22.650658046640498);
+  const Scalar t111 = t63 + t69;
+  const Scalar t113 = t23 - t111;
+  const Scalar t114 = t113*Scalar(0.04414882772680938) + t112*Scalar(0.0020693170234454637);
+  const Scalar t116 = t76*c4 + t85*(s4*Scalar(0.01530071355759429));
+  const Scalar t225 = t114*s5 + t116*c5;
+  const Scalar t244 = t52*t55;
+  const Scalar t271 = t109*Scalar(0.49396923076923077) + t169*(t92*Scalar(0.03076923076923077))
+      + (t244 - t129*Scalar(0.1862769230769231)) - t225*Scalar(21.732923076923075);
+  const Scalar t316 = t271*s4;
+  const Scalar t258 = t49*t55;
+  const Scalar t259 = t191*c5;
+  const Scalar t260 = t204*s5;
+  const Scalar t261 = t259 + (t258*Scalar(40) - t60*Scalar(7.5)) - t260*Scalar(10);
+  const Scalar t318 = t261*c4;
+  const Scalar t344 = t62 - t69;
+  const Scalar t345 = t316
+      + (t290*Scalar(0.9594830769230769) + (t77*Scalar(8.210491153846155) - t36*Scalar(99.50417653846154) + (t41*Scalar(240.85019153846153) - t344*Scalar(3.6184615384615384) + t44*Scalar(230.44232615384615))))
+      - t318*Scalar(0.03076923076923077);
+  const Scalar t402 = t345*(c23*Scalar(0.0013)) - t342*(s23*Scalar(0.0038087875));
+  const Scalar t397 = t17 - t6 + t8;
+  const Scalar t289 = t226*c4 - t157*s4;
+  const Scalar t305 = t64 + t66*Scalar(0.05888871483357411) - t289*Scalar(0.003341862043757506);
+  const Scalar t234 = t130*(s5*Scalar(1.4616)) + t136*(c5*Scalar(2.9232));
+  const Scalar t309 = t64*Scalar(0.029444357416787054) - t66*Scalar(2)
+      - t234*Scalar(0.0022864409166375933);
   const Scalar t369 = t305*c3 - t309*s3;
-  const Scalar t370 = t306*c3 - t310*s3;
+  const Scalar t298 = t233*c4 - t163*s4;
+  const Scalar t308 = t298*Scalar(0.003341862043757506) + (t70*Scalar(0.029444357416787054) + t67);
+  const Scalar t228 = t135*s5 + t144*c5;
+  const Scalar t312 = t228*Scalar(0.003341862043757506)
+      + (t111 - t112*Scalar(0.029444357416787054));
   const Scalar t371 = t308*s3 + t312*c3;
   const Scalar t372 = t297*Scalar(0.009613697738137849)
       + (t79*Scalar(0.08470402086987774) - t77*Scalar(2.876748834110593));
-  const Scalar t373 = -(t369 + t372 + t371);
-  const Scalar t374 = t16*Scalar(0.0688120940620446)
-      + (t31*Scalar(0.020568010532830912) + t346*Scalar(0.2118639516322975)) + t9
-      - t337*Scalar(0.0055174654480303915);
-  const Scalar t375 = t31*Scalar(141.04564877268325) + t346*Scalar(0.5978021978021978)
-      + t347*Scalar(58.12931657614416)
-      + (t9 - (t40*Scalar(31.335361121636982) + t45*Scalar(0.9226495726495727)))
-      - t301*Scalar(0.052359226979916636) - t370*Scalar(0.16036324786324788);
-  const Scalar t376 = qd[1] - t0*Scalar(3.078876678876679) - t1*Scalar(0.2989010989010989)
-      - t339*Scalar(7.317894749815658);
-  const Scalar t377 = t38*Scalar(0.029444357416787054) + t37 - t302*Scalar(0.001670931021878753)
-      - t331*Scalar(0.3476146364057434);
-  const Scalar t378 = t377*Scalar(33.962364532019706)
-      + (Scalar(63.00259415848881)*qd[1] - t0*Scalar(0.6479190101237345) - t1*Scalar(152.87022608989292));
-  const Scalar t379 = t373*c2 - t334*s2;
-  const Scalar t380 = t299*Scalar(2.876748834110593) - (t291*c3 + t235*s3);
-  const Scalar t381 = t380*c2 - t335*s2;
-  const Scalar t382 = t280 + t300*Scalar(1.4616);
-  const Scalar t383 = t382*c23 - t356*s23;
-  const Scalar t384 = t292*c3 + t236*s3 + t300*Scalar(2.876748834110593);
-  const Scalar t385 = t384*c2 + t336*s2;
-  const Scalar t386 = t364*s23 + t365*c23;
-  const Scalar t387 = t303*Scalar(1.4616) + t287;
-  const Scalar t388 = t366*s23 + t387*c23;
-  const Scalar t389 = t239*s3 - t295*c3 + t303*Scalar(2.876748834110593);
-  const Scalar t390 = t389*c2 + t340*s2;
-  const Scalar t391 = t288 + t304*Scalar(0.26574545454545456);
-  const Scalar t392 = t391*c23 - t367*s23;
-  const Scalar t393 = t296*c3 + t155*s3 + t304*Scalar(2.876748834110593);
-  const Scalar t394 = t393*c2 + t341*s2;
-  const Scalar t395 = t368*s23 + t201*c23;
-  const Scalar t396 = t155*s4 + t199;
-  const Scalar t397 = t17 - t6 + t8;
   const Scalar t398 = t369 + t372 + t371;
   const Scalar t399 = t10*Scalar(0.8618907782248665) + (t30 + t5) - t11*Scalar(0.43094538911243324)
       + t34*Scalar(0.008863689302339443) + t397*Scalar(0.01482712732560458)
       - t398*Scalar(0.08075320716831995);
-  const Scalar t400 = t278 - t299*Scalar(5.8464e-05);
-  const Scalar t401 = t16 - t347;
-  const Scalar t402 = t345*(c23*Scalar(0.0013)) - t342*(s23*Scalar(0.0038087875));
+  const Scalar t332 = t305*s3 + t309*c3;
+  const Scalar t333 = t308*c3 - t312*s3;
   const Scalar t403 = t333 - t332;
   const Scalar t404 = t7 - t17 + t8;
   const Scalar t405 = t290*Scalar(0.0007763369251014546)
       + (t11*Scalar(0.01482712732560458) + (t4 - t32) - t33*Scalar(0.008863689302339443) + t78*Scalar(0.23230669457215558) + (t77*Scalar(0.006840121345294934) - t404*Scalar(0.43094538911243324)))
       - t403*Scalar(0.08075320716831995);
-  const Scalar t406 = t362*c23 - t360*(s23*Scalar(0.05932321340157024))
-      - t376*(s2*Scalar(2.1676702176933764)) + t378*c2;
-  const Scalar t407 = t353*s23 + t354*c23;
   const Scalar t408 = t399*c2 + t405*s2;
-  dtau_dq[0] = Scalar(0);
   dtau_dq[1] = t402 + (t349*(s23*Scalar(4e-05)) + t352*(c23*Scalar(0.010956925)))
       - t408*Scalar(1.601861202);
+  const Scalar t334 = t333 - t332;
+  const Scalar t373 = -(t369 + t372 + t371);
+  const Scalar t379 = t373*c2 - t334*s2;
+  const Scalar t73 = t23 + t71;
+  const Scalar t178 = t80*c4 - t73*s4;
+  const Scalar t179 = t178*Scalar(31.1832) - t176;
+  const Scalar t243 = t179*c5 - t241;
+  const Scalar t165 = t73*c4 + t80*s4;
+  const Scalar t210 = t165*(c5*Scalar(0.04414882772680938)) + (t206 - t26*s5);
+  const Scalar t211 = t208 - t210*Scalar(706.32);
+  const Scalar t264 = -(t211 + t262*Scalar(32.5));
+  const Scalar t353 = t243*c4 - t348 + t264*s4;
+  const Scalar t275 = t179*s5 + t273;
+  const Scalar t354 = t275 + t350;
+  const Scalar t407 = t353*s23 + t354*c23;
   dtau_dq[2] = t402 - t379*Scalar(0.1293554295) - t407*Scalar(4e-05);
+  const Scalar t88 = t49*c5;
+  const Scalar t95 = t49*s5;
+  const Scalar t119 = t92*t95;
+  const Scalar t120 = t89*t88 - t119;
+  const Scalar t212 = t115*c5 + (t169*t88 - t119 - (t120*Scalar(6.054) + t60*Scalar(16.054)));
+  const Scalar t265 = t212*Scalar(0.03076923076923077) + t258;
+  const Scalar t100 = t57*c5 - t95*qd[4];
+  const Scalar t147 = t95*t98;
+  const Scalar t148 = t89*t52 + t147;
+  const Scalar t158 = t100 - t148;
+  const Scalar t131 = t120 + t60;
+  const Scalar t137 = t98*t52 - t92*t88;
+  const Scalar t138 = t137*Scalar(2);
+  const Scalar t227 = t131*c5 - t138*s5;
+  const Scalar t299 = t158*c4 - t227*s4 - t298;
+  const Scalar t180 = t100*Scalar(6.054) + (t169*t52 + t147 - t148*Scalar(16.054))
+      - t116*Scalar(706.32);
+  const Scalar t171 = t57*s5 + t88*qd[4];
+  const Scalar t194 = t92*t52 - t88*t98;
+  const Scalar t195 = t194*Scalar(10) - t171;
+  const Scalar t245 = t180*c5 + (t57*Scalar(7.5) + t244*Scalar(40) - t195*s5);
+  const Scalar t343 = t245*c4 - t261*s4;
+  const Scalar t355 = t271*c4 - (t265*s4 + t299*Scalar(0.9594830769230769))
+      - t343*Scalar(0.03076923076923077);
+  const Scalar t235 = t131*s5 + t138*c5;
+  const Scalar t291 = t290 - (t227*c4 + t158*s4);
+  const Scalar t335 = t235*c3 - t291*s3;
+  const Scalar t380 = t299*Scalar(2.876748834110593) - (t291*c3 + t235*s3);
+  const Scalar t381 = t380*c2 - t335*s2;
+  const Scalar t276 = (t49*t49) - (t52*t52);
+  const Scalar t277 = t180*s5 + t195*c5;
+  const Scalar t278 = t277*Scalar(4e-05) + t276*Scalar(0.0003);
+  const Scalar t400 = t278 - t299*Scalar(5.8464e-05);
   dtau_dq[3] = t355*(s23*Scalar(0.0013)) - t400*c23 - t381*Scalar(0.000432288);
+  const Scalar t122 = (t89*t89) - t121;
+  const Scalar t213 = t114*c5 - t116*s5;
+  const Scalar t214 = t169*t89 - t121 - t122*Scalar(6.054) - t213*Scalar(706.32);
+  const Scalar t181 = -(t101*Scalar(6.054) + t149*Scalar(15.054));
+  const Scalar t196 = t105*Scalar(0.1) + t156;
+  const Scalar t247 = t246 + t196*s5;
+  const Scalar t249 = t247*Scalar(10) + (t248 + t181*c5);
+  const Scalar t159 = -(t101 + t149);
+  const Scalar t229 = t228 + (t122*c5 + t129*(s5*Scalar(2)));
+  const Scalar t300 = t159*c4 - t229*s4;
+  const Scalar t356 = t214*s4 + t300*Scalar(31.1832) + t249*c4;
+  const Scalar t279 = t196*c5 - t260;
+  const Scalar t280 = t279*Scalar(10) + (t259 - t181*s5);
+  const Scalar t382 = t280 + t300*Scalar(1.4616);
+  const Scalar t383 = t382*c23 - t356*s23;
+  const Scalar t236 = t233 + (t129*(c5*Scalar(2)) - t122*s5);
+  const Scalar t292 = t229*c4 + t159*s4;
+  const Scalar t336 = t236*c3 - t292*s3;
+  const Scalar t384 = t292*c3 + t236*s3 + t300*Scalar(2.876748834110593);
+  const Scalar t385 = t384*c2 + t336*s2;
   dtau_dq[4] = t385*Scalar(0.000432288) - t383*Scalar(4e-05);
   dtau_dq[5] = Scalar(0);
   dtau_dq[6] = Scalar(0);
+  const Scalar t313 = t234 + (t64*Scalar(7489.3756) + t66*Scalar(1067.36385))
+      - t289*Scalar(31.1832);
+  const Scalar t314 = t242*s4
+      + (t43*Scalar(117.6) - t21*Scalar(211355.22375) - t27*Scalar(6223.21875) - t313) - t263*c4;
   dtau_dq[7] = c2*Scalar(1.024164) + s2*Scalar(37.2347379) + t4*Scalar(0.690314699)
       - t5*Scalar(0.023751) - t10*Scalar(0.0283968) + t8*Scalar(1.601861202)
       - t332*Scalar(0.372123081) + t314*Scalar(4e-05);
+  const Scalar t315 = t243*s4
+      + (t43*Scalar(117.6) - t26*Scalar(6223.21875) - t23*Scalar(9331.0853625) - t313) - t264*c4;
   dtau_dq[8] = t315*Scalar(4e-05) + t334*Scalar(0.372123081);
+  const Scalar t317 = t316 + t265*c4;
+  const Scalar t319 = t245*s4 - (t291*Scalar(31.1832) + t235*Scalar(1.4616)) + t318
+      - t317*Scalar(32.5);
   dtau_dq[9] = t319*Scalar(4e-05) + t335*Scalar(0.001243584);
+  const Scalar t320 = t214*c4 - (t292*Scalar(31.1832) + t236*Scalar(1.4616)) - t249*s4;
   dtau_dq[10] = t320*Scalar(4e-05) + t336*Scalar(0.001243584);
   dtau_dq[11] = Scalar(0);
   dtau_dq[12] = Scalar(0);
@@ -3997,20 +3790,218 @@ void inverse_dynamics_derivatives(
   dtau_dq[33] = t171*Scalar(4e-05);
   dtau_dq[34] = -t105*Scalar(4e-05);
   dtau_dq[35] = Scalar(0);
+  const Scalar t31 = s2*qd[1];
+  const Scalar t35 = t31*Scalar(2.876748834110593) + qd[0];
+  const Scalar t40 = c23*t2;
+  const Scalar t45 = s23*t2;
+  const Scalar t68 = t37*c23;
+  const Scalar t54 = s23*s4;
+  const Scalar t58 = t40*c4 - t54*qd[3];
+  const Scalar t50 = c4*s23;
+  const Scalar t96 = c23*c5 - t50*s5;
+  const Scalar t102 = t58*c5 - t45*s5 + t96*qd[4];
+  const Scalar t150 = t98*t96;
+  const Scalar t151 = t89*t54 + t150;
+  const Scalar t9 = t0*s2 + t1*c2;
+  const Scalar t16 = t0*c2;
+  const Scalar t24 = t16*c3 - t9*(s3*Scalar(0.5));
+  const Scalar t65 = t37*s23 + t38*c23;
+  const Scalar t74 = t24 + (t65*Scalar(0.5015053265400649) - t68*Scalar(0.04701250578971746));
+  const Scalar t82 = t35*Scalar(0.3476146364057434)
+      - (t40*Scalar(1.0030106530801297) + t45*Scalar(0.04701250578971746));
+  const Scalar t182 = t82*c4 - t74*s4;
+  const Scalar t183 = t150 - t102*Scalar(6.054) + t169*t54 - t151*Scalar(16.054)
+      + t182*Scalar(62.1792);
+  const Scalar t90 = t50*c5 + c23*s5;
+  const Scalar t172 = t58*s5 + t45*c5 + t90*qd[4];
+  const Scalar t197 = t92*t54 + t98*t90;
+  const Scalar t198 = t197*Scalar(10) + t172;
+  const Scalar t250 = t183*c5 - (t198*s5 + t58*Scalar(7.5));
+  const Scalar t251 = t49*c23 + t55*t54;
+  const Scalar t252 = t250*Scalar(0.03076923076923077) + t251*Scalar(1.2307692307692308);
+  const Scalar t107 = t40*s4 + t50*qd[3];
+  const Scalar t123 = t92*t96;
+  const Scalar t124 = t123 + t89*t90;
+  const Scalar t166 = t74*c4 + t82*s4;
+  const Scalar t28 = t9*(c3*Scalar(0.5)) + t16*s3;
+  const Scalar t110 = t38*s23;
+  const Scalar t215 = t110*Scalar(1.0030106530801297) - t65*Scalar(0.02350625289485873) + t28;
+  const Scalar t216 = t166*c5 - t215*s5;
+  const Scalar t217 = t123 + t107*Scalar(16.054) + t169*t90 - t124*Scalar(6.054)
+      - t216*Scalar(62.1792);
+  const Scalar t266 = t217*Scalar(0.03076923076923077) + (t52*c23 + t55*t50);
+  const Scalar t160 = t151 + t102;
+  const Scalar t132 = t107 - t124;
+  const Scalar t139 = t92*t90 + t98*t54;
+  const Scalar t140 = t139*Scalar(2);
+  const Scalar t230 = t132*c5 - t140*s5;
+  const Scalar t301 = t230*s4 + t160*c4;
+  const Scalar t357 = t266*s4
+      + (t301*Scalar(0.9594830769230769) + (t40*Scalar(471.2925176923077) + t45*Scalar(16.42098230769231) - t68*Scalar(7.236923076923077) - t35*Scalar(199.00835307692307)))
+      - t252*c4;
+  const Scalar t281 = t183*s5 + t198*c5;
+  const Scalar t282 = t281*Scalar(0.13333333333333333)
+      + (t45*Scalar(5.333333333333333) - t49*t50 - t52*t54);
+  const Scalar t358 = t35 - (t40*Scalar(2.8023717521652234) + t45*Scalar(1.7761853345716976))
+      + t65*Scalar(0.6175193549128167) - t301*Scalar(0.007674883411059294)
+      - t282*Scalar(0.039382611920460255);
+  const Scalar t293 = t230*c4 - t160*s4;
+  const Scalar t306 = t65*Scalar(33.962364532019706) - t68*Scalar(2)
+      - t293*Scalar(0.11349753694581281);
+  const Scalar t237 = t132*s5 + t140*c5;
+  const Scalar t310 = t65 - t110*Scalar(67.92472906403941) - t237*Scalar(0.11349753694581281);
+  const Scalar t337 = t306*s3 + t310*c3;
+  const Scalar t346 = c2*qd[1];
+  const Scalar t374 = t16*Scalar(0.0688120940620446)
+      + (t31*Scalar(0.020568010532830912) + t346*Scalar(0.2118639516322975)) + t9
+      - t337*Scalar(0.0055174654480303915);
+  const Scalar t347 = t1*s2;
+  const Scalar t370 = t306*c3 - t310*s3;
+  const Scalar t375 = t31*Scalar(141.04564877268325) + t346*Scalar(0.5978021978021978)
+      + t347*Scalar(58.12931657614416)
+      + (t9 - (t40*Scalar(31.335361121636982) + t45*Scalar(0.9226495726495727)))
+      - t301*Scalar(0.052359226979916636) - t370*Scalar(0.16036324786324788);
   dtau_dqd[0] = t357*(s23*Scalar(0.0013)) + t358*(c23*Scalar(0.007617575))
       + t374*(s2*Scalar(0.690314699)) - t375*(c2*Scalar(0.023751));
+  const Scalar t25 = c3*qd[1];
+  const Scalar t75 = t2*Scalar(0.04701250578971746) - t25;
+  const Scalar t83 = t37*Scalar(21.334975369458128) + t38;
+  const Scalar t84 = t1 - t83*Scalar(0.04701250578971746);
+  const Scalar t184 = t84*c4 + t75*s4;
+  const Scalar t59 = c4*qd[3] - t47;
+  const Scalar t97 = s4*s5;
+  const Scalar t103 = t59*c5 + (t86 - t97*qd[4]);
+  const Scalar t152 = t98*t97;
+  const Scalar t153 = t89*c4;
+  const Scalar t154 = t153 + t152;
+  const Scalar t185 = t169*c4 + t152;
+  const Scalar t186 = t103 - t154*Scalar(2.6518004625041294) + t185*Scalar(0.16518004625041294);
+  const Scalar t187 = t186 + t184*Scalar(10.270763131813677);
+  const Scalar t91 = c5*s4;
+  const Scalar t173 = t93 - t91*qd[4] - t59*s5;
+  const Scalar t199 = t92*c4;
+  const Scalar t200 = t173*Scalar(0.1) - t98*t91 + t199;
+  const Scalar t253 = t200*(s5*Scalar(0.3076923076923077))
+      - (t59*Scalar(0.23076923076923078) + t55*(c4*Scalar(1.2307692307692308)));
+  const Scalar t254 = t187*(c5*Scalar(0.1862769230769231)) - t253;
+  const Scalar t218 = s5*(t2*Scalar(21.334975369458128));
+  const Scalar t108 = s4*qd[3] - t53;
+  const Scalar t125 = t92*t97;
+  const Scalar t126 = t89*t91 - t125;
+  const Scalar t219 = t169*t91 - t125;
+  const Scalar t220 = t108*Scalar(5.491926655719759) - t126*Scalar(2.0710180623973726)
+      + t219*Scalar(0.34209085933223865);
+  const Scalar t29 = s3*qd[1];
+  const Scalar t167 = t75*c4 - t84*s4;
+  const Scalar t221 = t167*c5 + t29*s5;
+  const Scalar t222 = t220 - t218 - t221*Scalar(21.27093596059113);
+  const Scalar t267 = t55*s4;
+  const Scalar t268 = t222*Scalar(0.08994461538461539) + t267;
+  const Scalar t161 = t103 - t154;
+  const Scalar t133 = t108 - t126;
+  const Scalar t141 = t98*c4 - t92*t91;
+  const Scalar t231 = t133*c5 + t141*(s5*Scalar(2));
+  const Scalar t302 = t231*s4 + t161*c4;
+  const Scalar t359 = t37*Scalar(28.700628796825) + (t38 + t2*Scalar(0.4407119465400669))
+      - t302*Scalar(0.05843030940199071);
+  const Scalar t360 = t254*c4 + t1*Scalar(572.4970476923077) + t268*s4
+      - t359*Scalar(16.42098230769231);
+  const Scalar t283 = t200*(c5*Scalar(1.3333333333333333)) + (t49*s4 - t52*c4);
+  const Scalar t284 = t283*Scalar(0.1875) + t38;
+  const Scalar t285 = -(t284*Scalar(6.607201850016518) + t187*s5);
+  const Scalar t361 = t302*Scalar(0.0027387099534989874) - (t38*Scalar(0.6338150294297488) + t37);
+  const Scalar t362 = t285*Scalar(0.011050545659480191) + t1 + t361*Scalar(0.9741454377026401);
+  const Scalar t294 = t231*c4 - t161*s4;
+  const Scalar t307 = t2*Scalar(0.029444357416787054) - t294*Scalar(0.001670931021878753);
+  const Scalar t238 = t141*(c5*Scalar(0.000116928)) - t133*(s5*Scalar(5.8464e-05));
+  const Scalar t311 = t238*Scalar(28.580511457969916) + t2;
+  const Scalar t338 = t307*s3 + t311*c3;
+  const Scalar t339 = t338*Scalar(0.744246162);
+  const Scalar t376 = qd[1] - t0*Scalar(3.078876678876679) - t1*Scalar(0.2989010989010989)
+      - t339*Scalar(7.317894749815658);
+  const Scalar t331 = t307*c3 - t311*s3;
+  const Scalar t377 = t38*Scalar(0.029444357416787054) + t37 - t302*Scalar(0.001670931021878753)
+      - t331*Scalar(0.3476146364057434);
+  const Scalar t378 = t377*Scalar(33.962364532019706)
+      + (Scalar(63.00259415848881)*qd[1] - t0*Scalar(0.6479190101237345) - t1*Scalar(152.87022608989292));
+  const Scalar t406 = t362*c23 - t360*(s23*Scalar(0.05932321340157024))
+      - t376*(s2*Scalar(2.1676702176933764)) + t378*c2;
   dtau_dqd[1] = t406*Scalar(0.02191385);
+  const Scalar t188 = t186*Scalar(2.0710180623973726) + (t51 - t83*c4);
+  const Scalar t255 = t188*(c5*Scalar(0.08994461538461539)) - t253;
+  const Scalar t168 = t83*s4 + t48;
+  const Scalar t223 = t220 - (t168*c5 + t218);
+  const Scalar t269 = t223*Scalar(0.08994461538461539) + t267;
+  const Scalar t363 = t255*c4 + t269*s4;
+  const Scalar t364 = t363*Scalar(0.06089769669452455) - t359;
+  const Scalar t286 = -(t188*s5 + t284*Scalar(13.683634373289546));
+  const Scalar t365 = -(t286*Scalar(0.005477419906997975) + t361);
+  const Scalar t386 = t364*s23 + t365*c23;
   dtau_dqd[2] = t377*(c2*Scalar(0.744246162)) + t339*(s2*Scalar(0.3476146364057434))
       - t386*Scalar(0.021347277);
+  const Scalar t104 = c5*qd[4] - t88;
+  const Scalar t155 = t98*c5;
+  const Scalar t189 = -(t104*Scalar(6.054) + t155*Scalar(15.054));
+  const Scalar t174 = s5*qd[4] - t95;
+  const Scalar t201 = t98*s5;
+  const Scalar t202 = t201*Scalar(10) + t174;
+  const Scalar t256 = t189*c5 + t49*Scalar(47.5) - t202*s5;
+  const Scalar t127 = t92*c5;
+  const Scalar t128 = t127 + t89*s5;
+  const Scalar t224 = t127 + t52*Scalar(16.054) + t169*s5 - t128*Scalar(6.054);
+  const Scalar t270 = t224 + t52*Scalar(32.5);
+  const Scalar t162 = t104 + t155;
+  const Scalar t134 = t52 - t128;
+  const Scalar t142 = t92*s5;
+  const Scalar t143 = t142*Scalar(2);
+  const Scalar t232 = t134*c5 - t143*s5;
+  const Scalar t303 = t232*s4 + t162*c4;
+  const Scalar t366 = t256*c4 - t270*s4 - t303*Scalar(31.1832);
+  const Scalar t287 = t189*s5 + t202*c5;
+  const Scalar t387 = t303*Scalar(1.4616) + t287;
+  const Scalar t388 = t366*s23 + t387*c23;
+  const Scalar t239 = t134*s5 + t143*c5;
+  const Scalar t295 = t232*c4 - t162*s4;
+  const Scalar t340 = t295*s3 + t239*c3;
+  const Scalar t389 = t239*s3 - t295*c3 + t303*Scalar(2.876748834110593);
+  const Scalar t390 = t389*c2 + t340*s2;
   dtau_dqd[3] = t390*Scalar(0.000432288) - t388*Scalar(4e-05);
+  const Scalar t190 = t89*Scalar(2.009818181818182) - t169*Scalar(0.09090909090909091);
+  const Scalar t257 = t190*c5 + t142;
+  const Scalar t304 = t153 - t201*s4;
+  const Scalar t367 = t257*c4 + t304*Scalar(5.669672727272728);
+  const Scalar t288 = t127 - t190*s5;
+  const Scalar t391 = t288 + t304*Scalar(0.26574545454545456);
+  const Scalar t392 = t391*c23 - t367*s23;
+  const Scalar t296 = t201*c4 + t89*s4;
+  const Scalar t341 = t155*c3 - t296*s3;
+  const Scalar t393 = t296*c3 + t155*s3 + t304*Scalar(2.876748834110593);
+  const Scalar t394 = t393*c2 + t341*s2;
   dtau_dqd[4] = t394*Scalar(0.000864576) - t392*Scalar(0.00044);
+  const Scalar t368 = t155*c4 - t92*s4;
+  const Scalar t395 = t368*s23 + t201*c23;
   dtau_dqd[5] = -t395*Scalar(4e-05);
+  const Scalar t321 = t252*s4 + t266*c4;
+  const Scalar t322 = t321*Scalar(0.06089769669452455)
+      + (t293*Scalar(0.05843030940199071) + (t68 - t110 - t65*Scalar(14.033406883697626) - t24*Scalar(34.863751568876914) - t28*Scalar(1.0265407620840823) - t237*Scalar(0.0027387099534989874)));
+  const Scalar t401 = t16 - t347;
   dtau_dqd[6] = t322*Scalar(0.021347277)
       + (t401*Scalar(0.0141984) + t9*Scalar(1.601861202) - t337*Scalar(0.010956925));
+  const Scalar t323 = t294*Scalar(0.001247328) + t238;
+  const Scalar t324 = t268*c4 - t254*s4;
+  const Scalar t325 = t324*Scalar(0.0013)
+      + (t323 + (t25*Scalar(0.744246162) + t29*Scalar(0.02191385)));
   dtau_dqd[7] = t339 - t325;
+  const Scalar t326 = t269*c4 - t255*s4;
+  const Scalar t327 = t326*Scalar(0.0013) + t323;
   dtau_dqd[8] = t339 - t327;
+  const Scalar t328 = t256*s4 + t270*c4;
+  const Scalar t329 = t295*Scalar(0.001247328) - t239*Scalar(5.8464e-05) + t328*Scalar(4e-05);
   dtau_dqd[9] = t329 + t340*Scalar(0.001243584);
+  const Scalar t330 = t257*(s4*Scalar(0.00044))
+      + (t296*Scalar(0.002494656) + t155*Scalar(0.000116928));
   dtau_dqd[10] = t341*Scalar(0.002487168) - t330;
+  const Scalar t396 = t155*s4 + t199;
   dtau_dqd[11] = t396*Scalar(4e-05);
   dtau_dqd[12] = t322*Scalar(0.021347277);
   dtau_dqd[13] = -t325;

@@ -3535,492 +3535,283 @@ void inverse_dynamics_derivatives(
   const Scalar s5 = x.s[4];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
-  // Link 2, outward
-  const Scalar t0 = c2*qd[0];
+  dtau_dq[0] = Scalar(0);
   const Scalar t1 = s2*qd[0];
   const Scalar t2 = t1*qd[1];
-  const Scalar t3 = c2*qd[1];
+  const Scalar t0 = c2*qd[0];
   const Scalar t4 = t0*qd[1];
-  // Link 3, outward
-  const Scalar t5 = qd[1] + qd[2];
-  const Scalar t6 = qdd[1] + qdd[2];
   const Scalar t7 = t0*t1;
-  const Scalar t8 = t0*c2;
-  const Scalar t9 = (t0*t0);
-  const Scalar t10 = (qd[1]*qd[1]);
   const Scalar t11 = s2*qdd[0];
-  const Scalar t12 = c2*qdd[0];
-  const Scalar t13 = c2 - t11*Scalar(0.015295616717635066) + t7*Scalar(0.08803261977573903);
-  const Scalar t14 = t9 + t10;
-  const Scalar t15 = t12*Scalar(0.015295616717635066) + s2 - t14*Scalar(0.04401630988786952);
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = t9 - t16;
-  const Scalar t18 = t0*s2 + t1*c2;
-  const Scalar t19 = t18*Scalar(0.5);
-  const Scalar t20 = t7 + qdd[1];
-  const Scalar t21 = t12*Scalar(0.015295616717635066) + s2 - t17*Scalar(0.04401630988786952);
-  const Scalar t22 = t20*Scalar(0.04401630988786952) + (c2 - t11*Scalar(0.015295616717635066));
-  const Scalar t23 = t22*c3 - t15*s3;
-  const Scalar t24 = t15*c3 + t22*s3;
-  const Scalar t25 = t24*Scalar(22.71885132005558);
-  const Scalar t26 = t13*c3 - t21*s3;
-  const Scalar t27 = t8*c3 - t19*s3;
-  const Scalar t28 = c3*qd[1];
-  const Scalar t29 = t21*c3 + t13*s3;
-  const Scalar t30 = t19*c3 + t8*s3;
-  const Scalar t31 = s3*qd[1];
-  const Scalar t32 = s2*qd[1];
-  const Scalar t33 = t11*Scalar(0.5) + t4;
-  const Scalar t34 = Scalar(0.34749884205650766)*qd[0] - t32;
-  const Scalar t35 = t12*Scalar(2.8777074308563813) + (qd[0]*qd[0]) - t2*Scalar(5.7554148617127625);
-  const Scalar t36 = c23*qd[0];
+  const Scalar t5 = qd[1] + qd[2];
   const Scalar t37 = s23*qd[0];
   const Scalar t38 = t37*t5;
-  const Scalar t39 = c23*t5;
-  const Scalar t40 = t36*t5;
   const Scalar t41 = c23*qdd[0] - t38;
+  const Scalar t59 = t38 - t41;
+  const Scalar t6 = qdd[1] + qdd[2];
+  const Scalar t36 = c23*qd[0];
+  const Scalar t40 = t36*t5;
   const Scalar t42 = t40 + s23*qdd[0];
-  const Scalar t43 = s23*t5;
-  const Scalar t44 = t36*c4;
-  // Link 4, outward
   const Scalar t45 = c4*t5;
   const Scalar t46 = t37*s4 + t45;
-  const Scalar t47 = c4*s23;
-  const Scalar t48 = s4*t5;
-  const Scalar t49 = t37*c4 - t48;
-  const Scalar t50 = t36*s4;
-  const Scalar t51 = s23*s4;
-  const Scalar t52 = t36 + qd[3];
-  const Scalar t53 = t41*c4 - t50*qd[3];
-  const Scalar t54 = t42*s4 + c4*t6 + t49*qd[3];
-  const Scalar t55 = t39*c4 - t51*qd[3];
-  const Scalar t56 = c4*qd[3] - t44;
   const Scalar t57 = t42*c4 - s4*t6 - t46*qd[3];
   const Scalar t58 = t41 + qdd[3];
-  const Scalar t59 = t38 - t41;
+  const Scalar t48 = s4*t5;
+  const Scalar t49 = t37*c4 - t48;
+  const Scalar t52 = t36 + qd[3];
+  const Scalar t87 = t52*c5 - t49*s5;
+  const Scalar t103 = t57*c5 + (t87*qd[4] + t58*s5);
+  const Scalar t96 = t46 + qd[4];
+  const Scalar t153 = t87*t96;
+  const Scalar t160 = t103 + t153;
+  const Scalar t54 = t42*s4 + c4*t6 + t49*qd[3];
+  const Scalar t107 = t54 + qdd[4];
+  const Scalar t90 = t49*c5 + t52*s5;
+  const Scalar t126 = t87*t90;
+  const Scalar t132 = t107 - t126;
+  const Scalar t118 = (t90*t90);
+  const Scalar t141 = t118 + (t96*t96);
+  const Scalar t237 = t132*c5 - t141*s5;
+  const Scalar t299 = t237*s4 + t160*c4;
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t16 = (t1*t1);
+  const Scalar t361 = t16 - t10;
   const Scalar t60 = t42 + t40;
   const Scalar t61 = t60*Scalar(2.8777074308563813);
-  const Scalar t62 = t59 - t61*Scalar(0.01633679132410168);
-  const Scalar t63 = t33 - t62*Scalar(0.5);
-  const Scalar t64 = t34 - t39 - t43*Scalar(0.04701250578971746);
-  const Scalar t65 = t36*Scalar(21.27093596059113) + t37;
-  const Scalar t66 = t65 + t1*Scalar(21.27093596059113);
-  const Scalar t67 = t35 - t59*Scalar(0.13528823725424857) - t61;
-  const Scalar t68 = (t36*t36);
-  const Scalar t69 = (t37*t37);
-  const Scalar t70 = t68 - t69;
-  const Scalar t71 = t36*s23 + t37*c23;
   const Scalar t72 = t36*t37;
   const Scalar t73 = t6 - t72;
-  const Scalar t74 = t36*c23;
+  const Scalar t68 = (t36*t36);
   const Scalar t75 = (t5*t5);
   const Scalar t76 = t68 + t75;
-  const Scalar t77 = t70 + t72*Scalar(0.09402501157943492);
-  const Scalar t78 = t26 + t77*Scalar(0.04401630988786952);
-  const Scalar t79 = t23*Scalar(22.71885132005558) + t77;
-  const Scalar t80 = t27 + (t74*Scalar(0.04701250578971746) - t71*Scalar(0.5));
-  const Scalar t81 = t28*Scalar(21.27093596059113) + t5;
-  const Scalar t82 = t25 - t73;
-  const Scalar t83 = t82*Scalar(2.8777074308563813) - t76*Scalar(0.13528823725424857);
-  // Link 5, outward
-  const Scalar t84 = t37*s5;
-  const Scalar t85 = t44*c5 - t84;
-  const Scalar t86 = t46*c5;
-  const Scalar t87 = t52*c5 - t49*s5;
-  const Scalar t88 = t47*c5 + c23*s5;
-  const Scalar t89 = c5*s4;
-  const Scalar t90 = t49*c5 + t52*s5;
-  const Scalar t91 = t37*c5;
-  const Scalar t92 = t44*s5 + t91;
-  const Scalar t93 = t46*s5;
-  const Scalar t94 = c23*c5 - t47*s5;
-  const Scalar t95 = s4*s5;
-  const Scalar t96 = t46 + qd[4];
-  const Scalar t97 = t53*c5 - (t92*qd[4] + t42*s5);
-  const Scalar t98 = t54*c5 - t93*qd[4];
-  const Scalar t99 = t57*s5 + (t90*qd[4] - t58*c5);
-  const Scalar t100 = t55*c5 - t43*s5 + t94*qd[4];
-  const Scalar t101 = t56*c5 + (t84 - t95*qd[4]);
-  const Scalar t102 = c5*qd[4] - t86;
-  const Scalar t103 = t57*c5 + (t87*qd[4] + t58*s5);
-  const Scalar t104 = t41*s4 + t44*qd[3];
-  const Scalar t105 = t39*s4 + t47*qd[3];
-  const Scalar t106 = s4*qd[3] - t50;
-  const Scalar t107 = t54 + qdd[4];
-  const Scalar t108 = t83*c4 + t67*s4;
-  const Scalar t109 = t108*Scalar(10.8036);
-  const Scalar t110 = t37*s23;
+  const Scalar t306 = t237*c4 - t160*s4;
+  const Scalar t317 = t306*Scalar(0.0032311265187977517) + (t76*Scalar(0.028468692852254496) + t73);
+  const Scalar t69 = (t37*t37);
   const Scalar t111 = t69 + t75;
   const Scalar t112 = t72 + t6;
-  const Scalar t113 = t23*Scalar(706.32) + (t112*Scalar(1.4616) - t111*Scalar(31.0896));
-  const Scalar t114 = t90*t92;
-  const Scalar t115 = t87*t85 - t114;
-  const Scalar t116 = t90*t93;
-  const Scalar t117 = t87*t86 - t116;
-  const Scalar t118 = (t90*t90);
-  const Scalar t119 = (t87*t87) - t118;
-  const Scalar t120 = t90*t94;
-  const Scalar t121 = t120 + t87*t88;
-  const Scalar t122 = t90*t95;
-  const Scalar t123 = t87*t89 - t122;
-  const Scalar t124 = t90*c5;
-  const Scalar t125 = t124 + t87*s5;
-  const Scalar t126 = t87*t90;
-  const Scalar t127 = t104 - t115;
-  const Scalar t128 = t117 + t57;
-  const Scalar t129 = t105 - t121;
-  const Scalar t130 = t106 - t123;
-  const Scalar t131 = t49 - t125;
-  const Scalar t132 = t107 - t126;
-  const Scalar t133 = t90*t85 + t96*t50;
-  const Scalar t134 = t96*t49 - t90*t86;
-  const Scalar t135 = t134*Scalar(2);
-  const Scalar t136 = t90*t88 + t96*t51;
-  const Scalar t137 = t136*Scalar(2);
-  const Scalar t138 = t96*c4 - t90*t89;
-  const Scalar t139 = t90*s5;
-  const Scalar t140 = t139*Scalar(2);
-  const Scalar t141 = t118 + (t96*t96);
-  const Scalar t142 = t92*t96;
-  const Scalar t143 = t87*t50 - t142;
-  const Scalar t144 = t93*t96;
-  const Scalar t145 = t87*t49 + t144;
-  const Scalar t146 = t90*t96;
-  const Scalar t147 = t96*t94;
-  const Scalar t148 = t87*t51 + t147;
-  const Scalar t149 = t96*t95;
-  const Scalar t150 = t87*c4;
-  const Scalar t151 = t150 + t149;
-  const Scalar t152 = t96*c5;
-  const Scalar t153 = t87*t96;
-  const Scalar t154 = t143 + t97;
-  const Scalar t155 = t98 - t145;
-  const Scalar t156 = -(t99 + t146);
-  const Scalar t157 = t148 + t100;
-  const Scalar t158 = t101 - t151;
-  const Scalar t159 = t102 + t152;
-  const Scalar t160 = t103 + t153;
-  // Link 6, outward
-  const Scalar t161 = t87 + qd[5];
-  const Scalar t162 = t53*s5 + (t85*qd[4] + t42*c5);
-  const Scalar t163 = t54*s5 + t86*qd[4];
-  const Scalar t164 = t55*s5 + t43*c5 + t88*qd[4];
-  const Scalar t165 = t91 - t89*qd[4] - t56*s5;
-  const Scalar t166 = s5*qd[4] - t93;
-  // Link 5, inward
-  const Scalar t167 = t143*Scalar(2.6518004625041294) + t97;
-  const Scalar t168 = t142 - t161*t50;
-  const Scalar t169 = t167 + t168*Scalar(0.16518004625041294) + t78*(s4*Scalar(116.66997026759168))
-      + t63*(c4*Scalar(10.270763131813677));
-  const Scalar t170 = t62*c4 - t79*s4;
-  const Scalar t171 = t167 + t168*Scalar(0.16518004625041294) - t170*Scalar(5.1353815659068385);
-  const Scalar t172 = t109 - (t161*t49 + t144);
-  const Scalar t173 = t98 - t145*Scalar(2.6518004625041294) - t172*Scalar(0.16518004625041294);
-  const Scalar t174 = -(t99 + t146*Scalar(2.4866204162537167));
-  const Scalar t175 = t80*s4 + t64*c4;
-  const Scalar t176 = t175*Scalar(62.1792) + (t161*t51 + t147);
-  const Scalar t177 = t148*Scalar(2.6518004625041294) + t100 - t176*Scalar(0.16518004625041294);
-  const Scalar t178 = t161*c4 + t149;
-  const Scalar t179 = t178*Scalar(0.34209085933223865);
-  const Scalar t180 = t179 + (t81*s4 - t66*c4);
-  const Scalar t181 = t101*Scalar(0.15135) - t151*Scalar(0.40135);
-  const Scalar t182 = t180*Scalar(0.07308) + t181;
-  const Scalar t183 = t65*c4 - t48 - t179;
-  const Scalar t184 = t181 - t183*Scalar(0.07308);
-  const Scalar t185 = -(t102*Scalar(6.054) + t152*Scalar(15.054));
-  const Scalar t186 = t87 - t161*Scalar(0.04523249502442555);
-  const Scalar t187 = t67*c4 - t83*s4;
-  const Scalar t188 = t187*Scalar(10.8036);
-  const Scalar t189 = t188 + t161*t96;
-  const Scalar t190 = t103 + t153*Scalar(2.6518004625041294) - t189*Scalar(0.16518004625041294);
-  const Scalar t191 = t162*Scalar(0.1) + (t90*t50 + t85*t96);
-  const Scalar t192 = t90*t49 - t86*t96;
-  const Scalar t193 = t192*Scalar(1.6518004625041296) - t163*Scalar(0.16518004625041294);
-  const Scalar t194 = t103*Scalar(0.1) + t153;
-  const Scalar t195 = t90*t51 + t96*t88;
-  const Scalar t196 = t195*Scalar(1.3333333333333333) + t164*Scalar(0.13333333333333333);
-  const Scalar t197 = t90*c4;
-  const Scalar t198 = t165*Scalar(0.1) - t96*t89 + t197;
-  const Scalar t199 = t96*s5;
-  const Scalar t200 = t199*Scalar(10) + t166;
-  const Scalar t201 = qdd[5] - t99;
-  const Scalar t202 = t146 - t201*Scalar(0.1);
-  const Scalar t203 = t78*c4 - t63*(s4*Scalar(0.08803261977573903));
-  const Scalar t204 = t79*c4 + t62*s4;
-  const Scalar t205 = t80*c4 - t64*s4;
-  const Scalar t206 = t66*s4 + t81*c4;
-  const Scalar t207 = t65*s4 + t45;
-  const Scalar t208 = t104 - t115*Scalar(0.3771022798056559);
-  const Scalar t209 = t70 - t72*Scalar(42.54187192118226);
-  const Scalar t210 = t161*t85 - (t114 + t209*(s5*Scalar(1.4616)));
-  const Scalar t211 = t203*c5 - t29*s5;
-  const Scalar t212 = t208 + t210*Scalar(0.062289772019434406) - t211*Scalar(43.99651177276691);
-  const Scalar t213 = t204*c5 - (t210*Scalar(0.03216509700993258) + t25*s5);
-  const Scalar t214 = t208 - t213*Scalar(1.936564096175408);
-  const Scalar t215 = t188*c5 + (t161*t86 - t116);
-  const Scalar t216 = t117 + t57*Scalar(2.6518004625041294) - t215*Scalar(0.16518004625041294);
-  const Scalar t217 = t113*c5 + (t118 - t161*t87) - t109*s5;
-  const Scalar t218 = t217*Scalar(0.16518004625041294) + t119;
-  const Scalar t219 = t30 + (t71*Scalar(0.02350625289485873) - t110);
-  const Scalar t220 = t161*t88 + t120;
-  const Scalar t221 = t205*c5 - t219*s5;
-  const Scalar t222 = t221*Scalar(3.873128192350816)
-      + (t105 - t121*Scalar(0.3771022798056559) + t220*Scalar(0.062289772019434406));
-  const Scalar t223 = t106 - t123*Scalar(0.3771022798056559);
-  const Scalar t224 = t122 + s5*(t5*Scalar(62.1792)) - t161*t89;
-  const Scalar t225 = t223
-      + (s5*Scalar(3.873128192350816)*t31 - t206*(c5*Scalar(0.18208546156721067)))
-      - t224*Scalar(0.062289772019434406);
-  const Scalar t226 = t223 - t207*(c5*Scalar(0.18208546156721067))
-      - t224*Scalar(0.062289772019434406);
-  const Scalar t227 = t161*s5 + t124;
-  const Scalar t228 = t227*Scalar(0.062289772019434406) + (t49 - t125*Scalar(0.3771022798056559));
-  const Scalar t229 = t109*c5 + (t113*s5 - t161*t90);
-  const Scalar t230 = t127*c5 - t133*(s5*Scalar(2));
-  const Scalar t231 = t128*c5 - t135*s5;
   const Scalar t232 = t132*s5 + t141*c5;
-  const Scalar t233 = t232 + (t119*c5 + t126*(s5*Scalar(2)));
-  const Scalar t234 = t129*c5 - t137*s5;
-  const Scalar t235 = t130*c5 + t138*(s5*Scalar(2));
-  const Scalar t236 = t131*c5 - t140*s5;
-  const Scalar t237 = t132*c5 - t141*s5;
-  const Scalar t238 = t127*s5 + t133*(c5*Scalar(2));
-  const Scalar t239 = t128*s5 + t135*c5;
-  const Scalar t240 = t237 + (t126*(c5*Scalar(2)) - t119*s5);
-  const Scalar t241 = t129*s5 + t137*c5;
-  const Scalar t242 = t138*(c5*Scalar(0.000116928)) - t130*(s5*Scalar(5.8464e-05));
-  const Scalar t243 = t131*s5 + t140*c5;
-  // Link 4, inward
-  const Scalar t244 = t46*t37 - t50*t52;
-  const Scalar t245 = t191*(s5*Scalar(1.6518004625041296))
-      + (t244*Scalar(6.607201850016518) + t53*Scalar(1.2388503468780971));
-  const Scalar t246 = t169*c5 + t245;
-  const Scalar t247 = t246*Scalar(0.1862769230769231);
-  const Scalar t248 = t171*c5 + t245;
-  const Scalar t249 = t248*Scalar(0.1862769230769231);
-  const Scalar t250 = t49*t52;
-  const Scalar t251 = t173*c5
-      + (t54*Scalar(1.2388503468780971) + t250*Scalar(6.607201850016518) - t193*s5);
-  const Scalar t252 = t202*c5;
-  const Scalar t253 = t252 + t194*s5;
-  const Scalar t254 = t190*s5;
-  const Scalar t255 = t253*Scalar(1.6518004625041296) + t174*c5 - t254;
-  const Scalar t256 = t196*s5 + t55;
-  const Scalar t257 = t46*c23 + t52*t51;
-  const Scalar t258 = t257*Scalar(1.2307692307692308) - t256*Scalar(0.23076923076923078)
-      - t177*(c5*Scalar(0.1862769230769231));
-  const Scalar t259 = t198*(s5*Scalar(0.25)) - (t56*Scalar(0.1875) + t52*c4);
-  const Scalar t260 = t182*c5 - t259;
-  const Scalar t261 = t260*Scalar(1.2307692307692308);
-  const Scalar t262 = t184*c5 - t259;
-  const Scalar t263 = t262*Scalar(1.2307692307692308);
-  const Scalar t264 = t185*c5 - t200*s5;
-  const Scalar t265 = t264*Scalar(0.03216509700993258) + t46*Scalar(1.5278421079717976);
-  const Scalar t266 = t186*(c5*Scalar(0.35555298234779475)) + t139*Scalar(0.1769080335546292);
-  const Scalar t267 = t46*t52;
-  const Scalar t268 = t190*c5;
-  const Scalar t269 = t202*s5;
-  const Scalar t270 = t268
-      + (t269*Scalar(1.6518004625041296) + (t57*Scalar(1.2388503468780971) - t267*Scalar(6.607201850016518)));
-  const Scalar t271 = t44*t52 - t49*t37;
-  const Scalar t272 = -(t212*Scalar(0.49396923076923077) + t271);
-  const Scalar t273 = -(t214*Scalar(0.49396923076923077) + t271);
-  const Scalar t274 = t267*Scalar(5.368351503138421) - t216;
-  const Scalar t275 = t222*Scalar(0.49396923076923077) + (t49*c23 + t52*t47);
-  const Scalar t276 = t52*s4;
-  const Scalar t277 = t225*Scalar(0.49396923076923077) + t276;
-  const Scalar t278 = t226*Scalar(0.49396923076923077) + t276;
-  const Scalar t279 = t228*Scalar(0.5163784673974576) + t49*Scalar(1.045365652822809);
-  const Scalar t280 = t107*Scalar(2.6518004625041294) + (t250*Scalar(5.368351503138421) - t126)
-      - t229*Scalar(0.16518004625041294);
-  const Scalar t281 = t46*t44 + t49*t50;
-  const Scalar t282 = t191*(c5*Scalar(1.6518004625041296))
-      + (t42*Scalar(6.607201850016518) - t281*Scalar(1.2388503468780971));
-  const Scalar t283 = t282 - t169*s5;
-  const Scalar t284 = t282 - t171*s5;
-  const Scalar t285 = (t46*t46) - (t49*t49);
-  const Scalar t286 = t173*s5 + (t193*c5 + t285*Scalar(1.2388503468780971));
-  const Scalar t287 = t194*c5 - t269;
-  const Scalar t288 = t268 + t174*s5;
-  const Scalar t289 = t288*Scalar(0.00024216) - t287*Scalar(0.0004);
-  const Scalar t290 = t196*c5 + (t43*Scalar(5.333333333333333) - t46*t47 - t49*t51)
-      - t177*(s5*Scalar(0.8072));
-  const Scalar t291 = t198*(c5*Scalar(1.3333333333333333)) + (t46*s4 - t49*c4);
-  const Scalar t292 = t291*Scalar(0.1875) + t37;
-  const Scalar t293 = t182*s5 + t292;
-  const Scalar t294 = t184*s5 + t292;
-  const Scalar t295 = t185*s5 + t200*c5;
-  const Scalar t296 = t295*Scalar(4e-05);
-  const Scalar t297 = t124*Scalar(0.00044) - t186*(s5*Scalar(0.00088432));
-  const Scalar t298 = t230*c4 - t154*s4;
-  const Scalar t299 = t237*s4 + t160*c4;
-  const Scalar t300 = t299 - (t231*c4 + t155*s4);
-  const Scalar t301 = t233*c4 + t156*s4;
-  const Scalar t302 = t234*c4 - t157*s4;
-  const Scalar t303 = t235*c4 - t158*s4;
-  const Scalar t304 = t236*c4 - t159*s4;
-  const Scalar t305 = t199*c4 + t87*s4;
-  const Scalar t306 = t237*c4 - t160*s4;
-  const Scalar t307 = t230*s4 + t154*c4;
-  const Scalar t308 = t155*c4 - t231*s4 - t306;
-  const Scalar t309 = t156*c4 - t233*s4;
-  const Scalar t310 = t234*s4 + t157*c4;
-  const Scalar t311 = t235*s4 + t158*c4;
-  const Scalar t312 = t236*s4 + t159*c4;
-  const Scalar t313 = t150 - t199*s4;
-  // Link 3, inward
-  const Scalar t314 = t70 + t72*Scalar(0.05693738570450899) - t298*Scalar(0.0032311265187977517);
-  const Scalar t315 = t71*Scalar(35.12630541871921) - t74*Scalar(2)
-      - t302*Scalar(0.11349753694581281);
-  const Scalar t316 = t5*Scalar(0.028468692852254496) - t303*Scalar(0.0016155632593988758);
-  const Scalar t317 = t306*Scalar(0.0032311265187977517) + (t76*Scalar(0.028468692852254496) + t73);
-  const Scalar t318 = t70*Scalar(0.028468692852254496) - t72*Scalar(2)
-      - t238*Scalar(0.0032311265187977517);
-  const Scalar t319 = t71 - t110*Scalar(70.25261083743843) - t241*Scalar(0.11349753694581281);
-  const Scalar t320 = t242*Scalar(27.63347118566769) + t5;
   const Scalar t321 = t232*Scalar(0.0032311265187977517)
       + (t111 - t112*Scalar(0.028468692852254496));
-  const Scalar t322 = t40 - t42;
-  const Scalar t323 = t272*c4 + t247*s4;
-  const Scalar t324 = t238*Scalar(5.8464e-05)
-      + (t322*Scalar(0.0047376) + (t70*Scalar(0.3251198455) + t72*Scalar(0.045092796)))
-      - t298*Scalar(0.001243584);
-  const Scalar t325 = t323*Scalar(0.0013)
-      + (t324 + (t26*Scalar(8.7439473) + t29*Scalar(0.24892875)));
-  const Scalar t326 = t273*c4 + t249*s4;
-  const Scalar t327 = t326*Scalar(0.0013)
-      + (t324 + (t25*Scalar(0.010956925) + t23*Scalar(8.7439473)));
-  const Scalar t328 = t270*c4 + t280*s4;
-  const Scalar t329 = t274*c4 - t251*s4 + t328;
-  const Scalar t330 = t329*Scalar(0.00024216)
-      + (t300*Scalar(0.001243584) + t239*Scalar(5.8464e-05));
-  const Scalar t331 = t255*s4 + t218*c4;
-  const Scalar t332 = t331*Scalar(0.00024216)
-      + (t301*Scalar(0.001243584) + t240*Scalar(5.8464e-05));
-  const Scalar t333 = t258*s4 + t275*c4;
-  const Scalar t334 = t333*Scalar(0.0576588774845543)
-      + (t302*Scalar(0.05515665961365536) + (t27*Scalar(34.14082320377739) + (t74 - t110 - t71*Scalar(14.4200348765244)) + t30*Scalar(0.9719446095114617) - t241*Scalar(0.0025930527794284478)));
-  const Scalar t335 = t277*c4 - t261*s4;
-  const Scalar t336 = t303*Scalar(0.001243584) + t242;
-  const Scalar t337 = t28*Scalar(0.769752588) + t31*Scalar(0.02191385) - t336 - t335*Scalar(0.0013);
-  const Scalar t338 = t278*c4 - t263*s4;
-  const Scalar t339 = t338*Scalar(0.0013) + t336;
-  const Scalar t340 = t265*s4 + t304 + t279*c4;
-  const Scalar t341 = t243*Scalar(5.8464e-05) - t340*Scalar(0.001243584);
-  const Scalar t342 = t266*s4 + t305;
-  const Scalar t343 = t342*Scalar(0.002487168) + t152*Scalar(0.000116928);
-  const Scalar t344 = t152*s4 + t197;
-  const Scalar t345 = t314*s3 + t318*c3;
   const Scalar t346 = t317*c3 - t321*s3;
-  const Scalar t347 = t346 - t345;
-  const Scalar t348 = t239*c3 - t300*s3;
-  const Scalar t349 = t240*c3 - t301*s3;
-  const Scalar t350 = t315*s3 + t319*c3;
-  const Scalar t351 = t316*s3 + t320*c3;
-  const Scalar t352 = t351*Scalar(0.769752588);
-  const Scalar t353 = t304*s3 + t243*c3;
-  const Scalar t354 = t152*c3 - t305*s3;
-  // Link 2, inward
-  const Scalar t355 = t316*c3 - t320*s3;
-  const Scalar t356 = t314*c3 - t318*s3;
-  const Scalar t357 = t315*c3 - t319*s3;
-  const Scalar t358 = t304*c3 - t243*s3;
-  const Scalar t359 = t305*c3 + t152*s3;
-  const Scalar t360 = t1*s2;
-  const Scalar t361 = t16 - t10;
-  const Scalar t362 = t317*s3 + t321*c3;
   const Scalar t363 = t346 + t61;
   const Scalar t364 = t363*Scalar(5.631092017178224)
       + (t299*Scalar(0.052359226979916636) + (t11*Scalar(0.2989010989010989) + qdd[1] - t7 + (t2*Scalar(141.04564877268325) + t4*Scalar(0.5978021978021978)) - t361*Scalar(29.06788528904046) + t59*Scalar(0.46132478632478635)));
+  const Scalar t12 = c2*qdd[0];
+  const Scalar t9 = (t0*t0);
+  const Scalar t17 = t9 - t16;
+  const Scalar t33 = t11*Scalar(0.5) + t4;
+  const Scalar t70 = t68 - t69;
+  const Scalar t50 = t36*s4;
+  const Scalar t53 = t41*c4 - t50*qd[3];
+  const Scalar t44 = t36*c4;
+  const Scalar t91 = t37*c5;
+  const Scalar t92 = t44*s5 + t91;
+  const Scalar t97 = t53*c5 - (t92*qd[4] + t42*s5);
+  const Scalar t142 = t92*t96;
+  const Scalar t143 = t87*t50 - t142;
+  const Scalar t154 = t143 + t97;
+  const Scalar t104 = t41*s4 + t44*qd[3];
+  const Scalar t84 = t37*s5;
+  const Scalar t85 = t44*c5 - t84;
+  const Scalar t114 = t90*t92;
+  const Scalar t115 = t87*t85 - t114;
+  const Scalar t127 = t104 - t115;
+  const Scalar t133 = t90*t85 + t96*t50;
+  const Scalar t230 = t127*c5 - t133*(s5*Scalar(2));
+  const Scalar t298 = t230*c4 - t154*s4;
+  const Scalar t314 = t70 + t72*Scalar(0.05693738570450899) - t298*Scalar(0.0032311265187977517);
+  const Scalar t238 = t127*s5 + t133*(c5*Scalar(2));
+  const Scalar t318 = t70*Scalar(0.028468692852254496) - t72*Scalar(2)
+      - t238*Scalar(0.0032311265187977517);
+  const Scalar t345 = t314*s3 + t318*c3;
   const Scalar t365 = t345*Scalar(0.07650763413998442)
       + (t17*Scalar(0.39493496574601544) - t7*Scalar(0.027173285006385984) + (t2*Scalar(0.08366319349463114) + t12*Scalar(0.9163368065053689) - t33*Scalar(0.008122124749161526)));
-  const Scalar t366 = t3*Scalar(10.300653594771243) + t32 - t8*Scalar(3.3455882352941178)
-      - t19*Scalar(97.24917504789272) - t350*Scalar(0.26816533905228757);
-  const Scalar t367 = t310*Scalar(0.08758620689655172)
-      + (t32*Scalar(235.94033158665766) + t3 - t360*Scalar(97.24917504789272) + (t39*Scalar(54.21403735632184) + t43*Scalar(1.5434027777777777)) - t19*Scalar(3.3455882352941178))
-      - t357*Scalar(0.26816533905228757);
-  const Scalar t368 = t352*Scalar(7.315457076681143)
-      + (t0*Scalar(3.078876678876679) + qd[1] + t1*Scalar(0.2989010989010989));
-  const Scalar t369 = t355*Scalar(12.206350458728156)
-      + (t36*Scalar(35.12630541871921) + t37 - t311*Scalar(0.056748768472906407));
-  const Scalar t370 = t369
-      + (t0*Scalar(0.6479190101237345) + Scalar(63.009589232380435)*qd[1] + t1*Scalar(152.87022608989292));
-  const Scalar t371 = t254*Scalar(0.06360047471860776)
-      + (t35 - t38*Scalar(8.806319075907375) - t73*Scalar(1.244274896873456) + (t46*Scalar(0.07879147016675886)*t49 + t58*Scalar(0.42022117422271393)) - t61*Scalar(1.0288652153774895) - t252*Scalar(0.10505529355567848) - t299*Scalar(0.015354881706097967));
-  const Scalar t372 = t68 - t75;
-  const Scalar t373 = t328
-      + (t299*Scalar(5.1353815659068385) + (t40*Scalar(1481.0458808225967) - t372*Scalar(19.56392467789891) + t59*Scalar(46.55268830525272) + (t42*Scalar(1342.5827779154279) - t35*Scalar(552.2962772547077))));
+  const Scalar t20 = t7 + qdd[1];
   const Scalar t374 = t10 - t9 + t17;
+  const Scalar t356 = t314*c3 - t318*s3;
+  const Scalar t362 = t317*s3 + t321*c3;
+  const Scalar t307 = t230*s4 + t154*c4;
   const Scalar t375 = t307*Scalar(0.0092982367931814)
       + (t61*Scalar(0.028468692852254496) - t59*Scalar(2.8777074308563813));
   const Scalar t376 = t356 - t375 + t362;
   const Scalar t377 = t376*Scalar(0.07650763413998442)
       + (t2*Scalar(0.016244249498323052) - (t11*Scalar(0.9163368065053689) + t12*Scalar(0.008122124749161526)) - t20*Scalar(0.39493496574601544) + (t7*Scalar(0.7898699314920309) - t4*Scalar(1.8326736130107377)) + t374*Scalar(0.013586642503192992));
   const Scalar t378 = t364*(s2*Scalar(0.013586642503192992)) - t365*s2 + t377*c2;
+  const Scalar t62 = t59 - t61*Scalar(0.01633679132410168);
+  const Scalar t63 = t33 - t62*Scalar(0.5);
+  const Scalar t13 = c2 - t11*Scalar(0.015295616717635066) + t7*Scalar(0.08803261977573903);
+  const Scalar t21 = t12*Scalar(0.015295616717635066) + s2 - t17*Scalar(0.04401630988786952);
+  const Scalar t26 = t13*c3 - t21*s3;
+  const Scalar t77 = t70 + t72*Scalar(0.09402501157943492);
+  const Scalar t78 = t26 + t77*Scalar(0.04401630988786952);
+  const Scalar t167 = t143*Scalar(2.6518004625041294) + t97;
+  const Scalar t161 = t87 + qd[5];
+  const Scalar t168 = t142 - t161*t50;
+  const Scalar t169 = t167 + t168*Scalar(0.16518004625041294) + t78*(s4*Scalar(116.66997026759168))
+      + t63*(c4*Scalar(10.270763131813677));
+  const Scalar t162 = t53*s5 + (t85*qd[4] + t42*c5);
+  const Scalar t191 = t162*Scalar(0.1) + (t90*t50 + t85*t96);
+  const Scalar t281 = t46*t44 + t49*t50;
+  const Scalar t282 = t191*(c5*Scalar(1.6518004625041296))
+      + (t42*Scalar(6.607201850016518) - t281*Scalar(1.2388503468780971));
+  const Scalar t283 = t282 - t169*s5;
   const Scalar t379 = t307*Scalar(0.24142715559960357)
       + (t40*Scalar(138.4631029071688) - t70*Scalar(19.56392467789891) - t59*Scalar(46.55268830525272));
   const Scalar t380 = t283 + t379;
   const Scalar t381 = t380*Scalar(0.011050545659480191) + t33;
+  const Scalar t244 = t46*t37 - t50*t52;
+  const Scalar t245 = t191*(s5*Scalar(1.6518004625041296))
+      + (t244*Scalar(6.607201850016518) + t53*Scalar(1.2388503468780971));
+  const Scalar t246 = t169*c5 + t245;
+  const Scalar t247 = t246*Scalar(0.1862769230769231);
+  const Scalar t208 = t104 - t115*Scalar(0.3771022798056559);
+  const Scalar t209 = t70 - t72*Scalar(42.54187192118226);
+  const Scalar t210 = t161*t85 - (t114 + t209*(s5*Scalar(1.4616)));
+  const Scalar t29 = t21*c3 + t13*s3;
+  const Scalar t203 = t78*c4 - t63*(s4*Scalar(0.08803261977573903));
+  const Scalar t211 = t203*c5 - t29*s5;
+  const Scalar t212 = t208 + t210*Scalar(0.062289772019434406) - t211*Scalar(43.99651177276691);
+  const Scalar t271 = t44*t52 - t49*t37;
+  const Scalar t272 = -(t212*Scalar(0.49396923076923077) + t271);
   const Scalar t382 = t307*Scalar(0.9566030769230769)
       + (t61*Scalar(3.0134027682866) + (t41*Scalar(250.09218884615385) + (t72*Scalar(7.288615384615385) - t38*Scalar(275.8846696153846))));
   const Scalar t383 = t247*c4 + (t382 + t33*Scalar(592.1173753846153)) - t272*s4;
-  const Scalar t384 = t375 - t356 - t362;
-  const Scalar t385 = t384*c2 - t347*s2;
-  const Scalar t386 = t284 + t379;
-  const Scalar t387 = t249*c4 + t382 - t273*s4;
-  const Scalar t388 = t300*c3 + t239*s3 + t308*Scalar(2.8777074308563813);
-  const Scalar t389 = t388*c2 + t348*s2;
-  const Scalar t390 = t251 - t280;
-  const Scalar t391 = t270 + t274;
-  const Scalar t392 = t390*c4 + t308*Scalar(5.1353815659068385) + t391*s4;
-  const Scalar t393 = t309*Scalar(2.8777074308563813) - (t301*c3 + t240*s3);
-  const Scalar t394 = t393*c2 - t349*s2;
-  const Scalar t395 = t255*c4 + (t309*Scalar(5.1353815659068385) - t218*s4);
-  const Scalar t396 = t367*c2 - t366*s2;
-  const Scalar t397 = t34 - t39*Scalar(1.0288652153774895) - t43*Scalar(1.5300928408289736)
-      + t71*Scalar(0.2161920429317532) - t310*Scalar(0.002667901806391848)
-      - t290*Scalar(0.013689972323439286);
-  const Scalar t398 = t258*c4
-      + (t34*Scalar(592.1173753846153) - (t39*Scalar(525.9768584615384) + t43*Scalar(17.343383076923075)) + t74*Scalar(7.288615384615385) - t310*Scalar(0.9566030769230769))
-      - t275*s4;
-  const Scalar t399 = t311*Scalar(0.03654) - (t36*Scalar(14.09149875) + t37*Scalar(20.956390625));
-  const Scalar t400 = t399 - t293;
-  const Scalar t401 = t1 - t400*Scalar(0.07301318572500953);
-  const Scalar t402 = t36*Scalar(525.9768584615384) + t5*Scalar(7.288615384615385)
-      + t37*Scalar(17.343383076923075) - t311*Scalar(0.9566030769230769);
-  const Scalar t403 = t261*c4 + (t277*s4 - t1*Scalar(592.1173753846153) - t402);
-  const Scalar t404 = t294 - t399;
-  const Scalar t405 = t263*c4 + (t278*s4 - t402);
-  const Scalar t406 = t265*c4 - t312 - t279*s4;
-  const Scalar t407 = t266*c4 + t313;
-  const Scalar t408 = t152*c4 - t90*s4;
-  const Scalar t409 = t358*Scalar(0.34749884205650766) + t312;
-  const Scalar t410 = t313 - t359*Scalar(0.34749884205650766);
-  const Scalar t411 = t286 - t308*Scalar(0.24142715559960357);
-  const Scalar t412 = t289 - t309*Scalar(5.8464e-05);
-  const Scalar t413 = t312*Scalar(5.8464e-05) + t296;
-  const Scalar t414 = t297 + t313*Scalar(0.000116928);
-  const Scalar t415 = t408*s23 + t199*c23;
-  const Scalar t416 = t8 - t360;
+  const Scalar t35 = t12*Scalar(2.8777074308563813) + (qd[0]*qd[0]) - t2*Scalar(5.7554148617127625);
+  const Scalar t146 = t90*t96;
+  const Scalar t99 = t57*s5 + (t90*qd[4] - t58*c5);
+  const Scalar t201 = qdd[5] - t99;
+  const Scalar t202 = t146 - t201*Scalar(0.1);
+  const Scalar t252 = t202*c5;
+  const Scalar t67 = t35 - t59*Scalar(0.13528823725424857) - t61;
+  const Scalar t14 = t9 + t10;
+  const Scalar t15 = t12*Scalar(0.015295616717635066) + s2 - t14*Scalar(0.04401630988786952);
+  const Scalar t22 = t20*Scalar(0.04401630988786952) + (c2 - t11*Scalar(0.015295616717635066));
+  const Scalar t24 = t15*c3 + t22*s3;
+  const Scalar t25 = t24*Scalar(22.71885132005558);
+  const Scalar t82 = t25 - t73;
+  const Scalar t83 = t82*Scalar(2.8777074308563813) - t76*Scalar(0.13528823725424857);
+  const Scalar t187 = t67*c4 - t83*s4;
+  const Scalar t188 = t187*Scalar(10.8036);
+  const Scalar t189 = t188 + t161*t96;
+  const Scalar t190 = t103 + t153*Scalar(2.6518004625041294) - t189*Scalar(0.16518004625041294);
+  const Scalar t254 = t190*s5;
+  const Scalar t371 = t254*Scalar(0.06360047471860776)
+      + (t35 - t38*Scalar(8.806319075907375) - t73*Scalar(1.244274896873456) + (t46*Scalar(0.07879147016675886)*t49 + t58*Scalar(0.42022117422271393)) - t61*Scalar(1.0288652153774895) - t252*Scalar(0.10505529355567848) - t299*Scalar(0.015354881706097967));
+  const Scalar t267 = t46*t52;
+  const Scalar t268 = t190*c5;
+  const Scalar t269 = t202*s5;
+  const Scalar t270 = t268
+      + (t269*Scalar(1.6518004625041296) + (t57*Scalar(1.2388503468780971) - t267*Scalar(6.607201850016518)));
+  const Scalar t108 = t83*c4 + t67*s4;
+  const Scalar t109 = t108*Scalar(10.8036);
+  const Scalar t23 = t22*c3 - t15*s3;
+  const Scalar t113 = t23*Scalar(706.32) + (t112*Scalar(1.4616) - t111*Scalar(31.0896));
+  const Scalar t229 = t109*c5 + (t113*s5 - t161*t90);
+  const Scalar t250 = t49*t52;
+  const Scalar t280 = t107*Scalar(2.6518004625041294) + (t250*Scalar(5.368351503138421) - t126)
+      - t229*Scalar(0.16518004625041294);
+  const Scalar t328 = t270*c4 + t280*s4;
+  const Scalar t372 = t68 - t75;
+  const Scalar t373 = t328
+      + (t299*Scalar(5.1353815659068385) + (t40*Scalar(1481.0458808225967) - t372*Scalar(19.56392467789891) + t59*Scalar(46.55268830525272) + (t42*Scalar(1342.5827779154279) - t35*Scalar(552.2962772547077))));
   const Scalar t417 = t373*(c23*Scalar(0.00024216)) - t371*(s23*Scalar(0.00380751875));
-  const Scalar t418 = t392*s23 + t411*c23;
-  const Scalar t419 = t401*c23 - t368*(s2*Scalar(2.1676702176933764)) + t370*c2;
-  const Scalar t420 = t409*c2 + (t406*s23 - t353*(s2*Scalar(0.34749884205650766)));
-  const Scalar t421 = t354*(s2*Scalar(0.34749884205650766)) - t410*c2 + t407*s23;
-  dtau_dq[0] = Scalar(0);
   dtau_dq[1] = t378*Scalar(1.748114002)
       + (t383*(s23*Scalar(0.0013)) - t381*(c23*Scalar(0.02191385))) + t417;
+  const Scalar t347 = t346 - t345;
+  const Scalar t384 = t375 - t356 - t362;
+  const Scalar t385 = t384*c2 - t347*s2;
+  const Scalar t79 = t23*Scalar(22.71885132005558) + t77;
+  const Scalar t170 = t62*c4 - t79*s4;
+  const Scalar t171 = t167 + t168*Scalar(0.16518004625041294) - t170*Scalar(5.1353815659068385);
+  const Scalar t284 = t282 - t171*s5;
+  const Scalar t386 = t284 + t379;
+  const Scalar t248 = t171*c5 + t245;
+  const Scalar t249 = t248*Scalar(0.1862769230769231);
+  const Scalar t204 = t79*c4 + t62*s4;
+  const Scalar t213 = t204*c5 - (t210*Scalar(0.03216509700993258) + t25*s5);
+  const Scalar t214 = t208 - t213*Scalar(1.936564096175408);
+  const Scalar t273 = -(t214*Scalar(0.49396923076923077) + t271);
+  const Scalar t387 = t249*c4 + t382 - t273*s4;
   dtau_dq[2] = t417
       + (t387*(s23*Scalar(0.0013)) - t386*(c23*Scalar(0.00024216)) - t385*Scalar(0.1337440665));
+  const Scalar t86 = t46*c5;
+  const Scalar t93 = t46*s5;
+  const Scalar t116 = t90*t93;
+  const Scalar t117 = t87*t86 - t116;
+  const Scalar t128 = t117 + t57;
+  const Scalar t134 = t96*t49 - t90*t86;
+  const Scalar t135 = t134*Scalar(2);
+  const Scalar t239 = t128*s5 + t135*c5;
+  const Scalar t98 = t54*c5 - t93*qd[4];
+  const Scalar t144 = t93*t96;
+  const Scalar t145 = t87*t49 + t144;
+  const Scalar t155 = t98 - t145;
+  const Scalar t231 = t128*c5 - t135*s5;
+  const Scalar t300 = t299 - (t231*c4 + t155*s4);
+  const Scalar t348 = t239*c3 - t300*s3;
+  const Scalar t308 = t155*c4 - t231*s4 - t306;
+  const Scalar t388 = t300*c3 + t239*s3 + t308*Scalar(2.8777074308563813);
+  const Scalar t389 = t388*c2 + t348*s2;
+  const Scalar t172 = t109 - (t161*t49 + t144);
+  const Scalar t173 = t98 - t145*Scalar(2.6518004625041294) - t172*Scalar(0.16518004625041294);
+  const Scalar t163 = t54*s5 + t86*qd[4];
+  const Scalar t192 = t90*t49 - t86*t96;
+  const Scalar t193 = t192*Scalar(1.6518004625041296) - t163*Scalar(0.16518004625041294);
+  const Scalar t251 = t173*c5
+      + (t54*Scalar(1.2388503468780971) + t250*Scalar(6.607201850016518) - t193*s5);
+  const Scalar t390 = t251 - t280;
+  const Scalar t215 = t188*c5 + (t161*t86 - t116);
+  const Scalar t216 = t117 + t57*Scalar(2.6518004625041294) - t215*Scalar(0.16518004625041294);
+  const Scalar t274 = t267*Scalar(5.368351503138421) - t216;
+  const Scalar t391 = t270 + t274;
+  const Scalar t392 = t390*c4 + t308*Scalar(5.1353815659068385) + t391*s4;
+  const Scalar t285 = (t46*t46) - (t49*t49);
+  const Scalar t286 = t173*s5 + (t193*c5 + t285*Scalar(1.2388503468780971));
+  const Scalar t411 = t286 - t308*Scalar(0.24142715559960357);
+  const Scalar t418 = t392*s23 + t411*c23;
   dtau_dq[3] = t389*Scalar(0.000432144) - t418*Scalar(0.00024216);
+  const Scalar t119 = (t87*t87) - t118;
+  const Scalar t240 = t237 + (t126*(c5*Scalar(2)) - t119*s5);
+  const Scalar t156 = -(t99 + t146);
+  const Scalar t233 = t232 + (t119*c5 + t126*(s5*Scalar(2)));
+  const Scalar t301 = t233*c4 + t156*s4;
+  const Scalar t349 = t240*c3 - t301*s3;
+  const Scalar t309 = t156*c4 - t233*s4;
+  const Scalar t393 = t309*Scalar(2.8777074308563813) - (t301*c3 + t240*s3);
+  const Scalar t394 = t393*c2 - t349*s2;
+  const Scalar t217 = t113*c5 + (t118 - t161*t87) - t109*s5;
+  const Scalar t218 = t217*Scalar(0.16518004625041294) + t119;
+  const Scalar t174 = -(t99 + t146*Scalar(2.4866204162537167));
+  const Scalar t194 = t103*Scalar(0.1) + t153;
+  const Scalar t253 = t252 + t194*s5;
+  const Scalar t255 = t253*Scalar(1.6518004625041296) + t174*c5 - t254;
+  const Scalar t395 = t255*c4 + (t309*Scalar(5.1353815659068385) - t218*s4);
+  const Scalar t287 = t194*c5 - t269;
+  const Scalar t288 = t268 + t174*s5;
+  const Scalar t289 = t288*Scalar(0.00024216) - t287*Scalar(0.0004);
+  const Scalar t412 = t289 - t309*Scalar(5.8464e-05);
   dtau_dq[4] = t395*(s23*Scalar(0.00024216)) - t394*Scalar(0.000432144) + t412*c23;
   dtau_dq[5] = Scalar(0);
   dtau_dq[6] = Scalar(0);
+  const Scalar t323 = t272*c4 + t247*s4;
+  const Scalar t322 = t40 - t42;
+  const Scalar t324 = t238*Scalar(5.8464e-05)
+      + (t322*Scalar(0.0047376) + (t70*Scalar(0.3251198455) + t72*Scalar(0.045092796)))
+      - t298*Scalar(0.001243584);
+  const Scalar t325 = t323*Scalar(0.0013)
+      + (t324 + (t26*Scalar(8.7439473) + t29*Scalar(0.24892875)));
   dtau_dq[7] = t345*Scalar(0.384876294)
       + (t11*Scalar(0.023751) - (c2*Scalar(1.024164) + s2*Scalar(37.2347379)) - t12*Scalar(0.6903913435) - t7*Scalar(0.0283968) + t17*Scalar(1.601861202))
       - t325;
+  const Scalar t326 = t273*c4 + t249*s4;
+  const Scalar t327 = t326*Scalar(0.0013)
+      + (t324 + (t25*Scalar(0.010956925) + t23*Scalar(8.7439473)));
   dtau_dq[8] = -(t327 + t347*Scalar(0.384876294));
+  const Scalar t329 = t274*c4 - t251*s4 + t328;
+  const Scalar t330 = t329*Scalar(0.00024216)
+      + (t300*Scalar(0.001243584) + t239*Scalar(5.8464e-05));
   dtau_dq[9] = -(t330 + t348*Scalar(0.001243584));
+  const Scalar t331 = t255*s4 + t218*c4;
+  const Scalar t332 = t331*Scalar(0.00024216)
+      + (t301*Scalar(0.001243584) + t240*Scalar(5.8464e-05));
   dtau_dq[10] = -(t332 + t349*Scalar(0.001243584));
   dtau_dq[11] = Scalar(0);
   dtau_dq[12] = Scalar(0);
@@ -4047,20 +3838,220 @@ void inverse_dynamics_derivatives(
   dtau_dq[33] = t163*Scalar(4e-05);
   dtau_dq[34] = -t103*Scalar(4e-05);
   dtau_dq[35] = Scalar(0);
+  const Scalar t3 = c2*qd[1];
+  const Scalar t8 = t0*c2;
+  const Scalar t18 = t0*s2 + t1*c2;
+  const Scalar t19 = t18*Scalar(0.5);
+  const Scalar t32 = s2*qd[1];
+  const Scalar t71 = t36*s23 + t37*c23;
+  const Scalar t74 = t36*c23;
+  const Scalar t43 = s23*t5;
+  const Scalar t39 = c23*t5;
+  const Scalar t51 = s23*s4;
+  const Scalar t55 = t39*c4 - t51*qd[3];
+  const Scalar t47 = c4*s23;
+  const Scalar t94 = c23*c5 - t47*s5;
+  const Scalar t100 = t55*c5 - t43*s5 + t94*qd[4];
+  const Scalar t147 = t96*t94;
+  const Scalar t148 = t87*t51 + t147;
+  const Scalar t157 = t148 + t100;
+  const Scalar t105 = t39*s4 + t47*qd[3];
+  const Scalar t88 = t47*c5 + c23*s5;
+  const Scalar t120 = t90*t94;
+  const Scalar t121 = t120 + t87*t88;
+  const Scalar t129 = t105 - t121;
+  const Scalar t136 = t90*t88 + t96*t51;
+  const Scalar t137 = t136*Scalar(2);
+  const Scalar t234 = t129*c5 - t137*s5;
+  const Scalar t302 = t234*c4 - t157*s4;
+  const Scalar t315 = t71*Scalar(35.12630541871921) - t74*Scalar(2)
+      - t302*Scalar(0.11349753694581281);
+  const Scalar t110 = t37*s23;
+  const Scalar t241 = t129*s5 + t137*c5;
+  const Scalar t319 = t71 - t110*Scalar(70.25261083743843) - t241*Scalar(0.11349753694581281);
+  const Scalar t350 = t315*s3 + t319*c3;
+  const Scalar t366 = t3*Scalar(10.300653594771243) + t32 - t8*Scalar(3.3455882352941178)
+      - t19*Scalar(97.24917504789272) - t350*Scalar(0.26816533905228757);
+  const Scalar t310 = t234*s4 + t157*c4;
+  const Scalar t357 = t315*c3 - t319*s3;
+  const Scalar t360 = t1*s2;
+  const Scalar t367 = t310*Scalar(0.08758620689655172)
+      + (t32*Scalar(235.94033158665766) + t3 - t360*Scalar(97.24917504789272) + (t39*Scalar(54.21403735632184) + t43*Scalar(1.5434027777777777)) - t19*Scalar(3.3455882352941178))
+      - t357*Scalar(0.26816533905228757);
+  const Scalar t396 = t367*c2 - t366*s2;
+  const Scalar t34 = Scalar(0.34749884205650766)*qd[0] - t32;
+  const Scalar t64 = t34 - t39 - t43*Scalar(0.04701250578971746);
+  const Scalar t27 = t8*c3 - t19*s3;
+  const Scalar t80 = t27 + (t74*Scalar(0.04701250578971746) - t71*Scalar(0.5));
+  const Scalar t175 = t80*s4 + t64*c4;
+  const Scalar t176 = t175*Scalar(62.1792) + (t161*t51 + t147);
+  const Scalar t177 = t148*Scalar(2.6518004625041294) + t100 - t176*Scalar(0.16518004625041294);
+  const Scalar t164 = t55*s5 + t43*c5 + t88*qd[4];
+  const Scalar t195 = t90*t51 + t96*t88;
+  const Scalar t196 = t195*Scalar(1.3333333333333333) + t164*Scalar(0.13333333333333333);
+  const Scalar t290 = t196*c5 + (t43*Scalar(5.333333333333333) - t46*t47 - t49*t51)
+      - t177*(s5*Scalar(0.8072));
+  const Scalar t397 = t34 - t39*Scalar(1.0288652153774895) - t43*Scalar(1.5300928408289736)
+      + t71*Scalar(0.2161920429317532) - t310*Scalar(0.002667901806391848)
+      - t290*Scalar(0.013689972323439286);
+  const Scalar t256 = t196*s5 + t55;
+  const Scalar t257 = t46*c23 + t52*t51;
+  const Scalar t258 = t257*Scalar(1.2307692307692308) - t256*Scalar(0.23076923076923078)
+      - t177*(c5*Scalar(0.1862769230769231));
+  const Scalar t220 = t161*t88 + t120;
+  const Scalar t205 = t80*c4 - t64*s4;
+  const Scalar t30 = t19*c3 + t8*s3;
+  const Scalar t219 = t30 + (t71*Scalar(0.02350625289485873) - t110);
+  const Scalar t221 = t205*c5 - t219*s5;
+  const Scalar t222 = t221*Scalar(3.873128192350816)
+      + (t105 - t121*Scalar(0.3771022798056559) + t220*Scalar(0.062289772019434406));
+  const Scalar t275 = t222*Scalar(0.49396923076923077) + (t49*c23 + t52*t47);
+  const Scalar t398 = t258*c4
+      + (t34*Scalar(592.1173753846153) - (t39*Scalar(525.9768584615384) + t43*Scalar(17.343383076923075)) + t74*Scalar(7.288615384615385) - t310*Scalar(0.9566030769230769))
+      - t275*s4;
   dtau_dqd[0] = t397*(c23*Scalar(0.02191385)) + Scalar(5.8018217679508) - t398*(s23*Scalar(0.0013))
       - t396*Scalar(0.0141984);
+  const Scalar t65 = t36*Scalar(21.27093596059113) + t37;
+  const Scalar t66 = t65 + t1*Scalar(21.27093596059113);
+  const Scalar t28 = c3*qd[1];
+  const Scalar t81 = t28*Scalar(21.27093596059113) + t5;
+  const Scalar t95 = s4*s5;
+  const Scalar t149 = t96*t95;
+  const Scalar t178 = t161*c4 + t149;
+  const Scalar t179 = t178*Scalar(0.34209085933223865);
+  const Scalar t180 = t179 + (t81*s4 - t66*c4);
+  const Scalar t56 = c4*qd[3] - t44;
+  const Scalar t101 = t56*c5 + (t84 - t95*qd[4]);
+  const Scalar t150 = t87*c4;
+  const Scalar t151 = t150 + t149;
+  const Scalar t181 = t101*Scalar(0.15135) - t151*Scalar(0.40135);
+  const Scalar t182 = t180*Scalar(0.07308) + t181;
+  const Scalar t89 = c5*s4;
+  const Scalar t165 = t91 - t89*qd[4] - t56*s5;
+  const Scalar t197 = t90*c4;
+  const Scalar t198 = t165*Scalar(0.1) - t96*t89 + t197;
+  const Scalar t259 = t198*(s5*Scalar(0.25)) - (t56*Scalar(0.1875) + t52*c4);
+  const Scalar t260 = t182*c5 - t259;
+  const Scalar t261 = t260*Scalar(1.2307692307692308);
+  const Scalar t31 = s3*qd[1];
+  const Scalar t206 = t66*s4 + t81*c4;
+  const Scalar t106 = s4*qd[3] - t50;
+  const Scalar t122 = t90*t95;
+  const Scalar t123 = t87*t89 - t122;
+  const Scalar t223 = t106 - t123*Scalar(0.3771022798056559);
+  const Scalar t224 = t122 + s5*(t5*Scalar(62.1792)) - t161*t89;
+  const Scalar t225 = t223
+      + (s5*Scalar(3.873128192350816)*t31 - t206*(c5*Scalar(0.18208546156721067)))
+      - t224*Scalar(0.062289772019434406);
+  const Scalar t276 = t52*s4;
+  const Scalar t277 = t225*Scalar(0.49396923076923077) + t276;
+  const Scalar t158 = t101 - t151;
+  const Scalar t130 = t106 - t123;
+  const Scalar t138 = t96*c4 - t90*t89;
+  const Scalar t235 = t130*c5 + t138*(s5*Scalar(2));
+  const Scalar t311 = t235*s4 + t158*c4;
+  const Scalar t402 = t36*Scalar(525.9768584615384) + t5*Scalar(7.288615384615385)
+      + t37*Scalar(17.343383076923075) - t311*Scalar(0.9566030769230769);
+  const Scalar t403 = t261*c4 + (t277*s4 - t1*Scalar(592.1173753846153) - t402);
+  const Scalar t303 = t235*c4 - t158*s4;
+  const Scalar t316 = t5*Scalar(0.028468692852254496) - t303*Scalar(0.0016155632593988758);
+  const Scalar t242 = t138*(c5*Scalar(0.000116928)) - t130*(s5*Scalar(5.8464e-05));
+  const Scalar t320 = t242*Scalar(27.63347118566769) + t5;
+  const Scalar t351 = t316*s3 + t320*c3;
+  const Scalar t352 = t351*Scalar(0.769752588);
+  const Scalar t368 = t352*Scalar(7.315457076681143)
+      + (t0*Scalar(3.078876678876679) + qd[1] + t1*Scalar(0.2989010989010989));
+  const Scalar t355 = t316*c3 - t320*s3;
+  const Scalar t369 = t355*Scalar(12.206350458728156)
+      + (t36*Scalar(35.12630541871921) + t37 - t311*Scalar(0.056748768472906407));
+  const Scalar t370 = t369
+      + (t0*Scalar(0.6479190101237345) + Scalar(63.009589232380435)*qd[1] + t1*Scalar(152.87022608989292));
+  const Scalar t291 = t198*(c5*Scalar(1.3333333333333333)) + (t46*s4 - t49*c4);
+  const Scalar t292 = t291*Scalar(0.1875) + t37;
+  const Scalar t293 = t182*s5 + t292;
+  const Scalar t399 = t311*Scalar(0.03654) - (t36*Scalar(14.09149875) + t37*Scalar(20.956390625));
+  const Scalar t400 = t399 - t293;
+  const Scalar t401 = t1 - t400*Scalar(0.07301318572500953);
+  const Scalar t419 = t401*c23 - t368*(s2*Scalar(2.1676702176933764)) + t370*c2;
   dtau_dqd[1] = -(t419*Scalar(0.02191385) + t403*(s23*Scalar(0.0013)));
+  const Scalar t183 = t65*c4 - t48 - t179;
+  const Scalar t184 = t181 - t183*Scalar(0.07308);
+  const Scalar t294 = t184*s5 + t292;
+  const Scalar t404 = t294 - t399;
+  const Scalar t262 = t184*c5 - t259;
+  const Scalar t263 = t262*Scalar(1.2307692307692308);
+  const Scalar t207 = t65*s4 + t45;
+  const Scalar t226 = t223 - t207*(c5*Scalar(0.18208546156721067))
+      - t224*Scalar(0.062289772019434406);
+  const Scalar t278 = t226*Scalar(0.49396923076923077) + t276;
+  const Scalar t405 = t263*c4 + (t278*s4 - t402);
   dtau_dqd[2] = t352*(s2*Scalar(0.34749884205650766)) - t404*(c23*Scalar(0.0016))
       - t405*(s23*Scalar(0.0013)) - t369*(c2*Scalar(0.02191385));
+  const Scalar t102 = c5*qd[4] - t86;
+  const Scalar t152 = t96*c5;
+  const Scalar t185 = -(t102*Scalar(6.054) + t152*Scalar(15.054));
+  const Scalar t166 = s5*qd[4] - t93;
+  const Scalar t199 = t96*s5;
+  const Scalar t200 = t199*Scalar(10) + t166;
+  const Scalar t295 = t185*s5 + t200*c5;
+  const Scalar t296 = t295*Scalar(4e-05);
+  const Scalar t159 = t102 + t152;
+  const Scalar t124 = t90*c5;
+  const Scalar t125 = t124 + t87*s5;
+  const Scalar t131 = t49 - t125;
+  const Scalar t139 = t90*s5;
+  const Scalar t140 = t139*Scalar(2);
+  const Scalar t236 = t131*c5 - t140*s5;
+  const Scalar t312 = t236*s4 + t159*c4;
+  const Scalar t413 = t312*Scalar(5.8464e-05) + t296;
+  const Scalar t243 = t131*s5 + t140*c5;
+  const Scalar t304 = t236*c4 - t159*s4;
+  const Scalar t353 = t304*s3 + t243*c3;
+  const Scalar t264 = t185*c5 - t200*s5;
+  const Scalar t265 = t264*Scalar(0.03216509700993258) + t46*Scalar(1.5278421079717976);
+  const Scalar t227 = t161*s5 + t124;
+  const Scalar t228 = t227*Scalar(0.062289772019434406) + (t49 - t125*Scalar(0.3771022798056559));
+  const Scalar t279 = t228*Scalar(0.5163784673974576) + t49*Scalar(1.045365652822809);
+  const Scalar t406 = t265*c4 - t312 - t279*s4;
+  const Scalar t358 = t304*c3 - t243*s3;
+  const Scalar t409 = t358*Scalar(0.34749884205650766) + t312;
+  const Scalar t420 = t409*c2 + (t406*s23 - t353*(s2*Scalar(0.34749884205650766)));
   dtau_dqd[3] = -(t420*Scalar(0.001243584) + t413*c23);
+  const Scalar t186 = t87 - t161*Scalar(0.04523249502442555);
+  const Scalar t297 = t124*Scalar(0.00044) - t186*(s5*Scalar(0.00088432));
+  const Scalar t313 = t150 - t199*s4;
+  const Scalar t414 = t297 + t313*Scalar(0.000116928);
+  const Scalar t305 = t199*c4 + t87*s4;
+  const Scalar t354 = t152*c3 - t305*s3;
+  const Scalar t266 = t186*(c5*Scalar(0.35555298234779475)) + t139*Scalar(0.1769080335546292);
+  const Scalar t407 = t266*c4 + t313;
+  const Scalar t359 = t305*c3 + t152*s3;
+  const Scalar t410 = t313 - t359*Scalar(0.34749884205650766);
+  const Scalar t421 = t354*(s2*Scalar(0.34749884205650766)) - t410*c2 + t407*s23;
   dtau_dqd[4] = t421*Scalar(0.002487168) - t414*c23;
+  const Scalar t408 = t152*c4 - t90*s4;
+  const Scalar t415 = t408*s23 + t199*c23;
   dtau_dqd[5] = -t415*Scalar(4e-05);
+  const Scalar t333 = t258*s4 + t275*c4;
+  const Scalar t334 = t333*Scalar(0.0576588774845543)
+      + (t302*Scalar(0.05515665961365536) + (t27*Scalar(34.14082320377739) + (t74 - t110 - t71*Scalar(14.4200348765244)) + t30*Scalar(0.9719446095114617) - t241*Scalar(0.0025930527794284478)));
+  const Scalar t416 = t8 - t360;
   dtau_dqd[6] = t334*Scalar(0.022546398)
       + (t350*Scalar(0.010956925) + (t19*Scalar(3.203722404) + t416*Scalar(0.0141984)));
+  const Scalar t335 = t277*c4 - t261*s4;
+  const Scalar t336 = t303*Scalar(0.001243584) + t242;
+  const Scalar t337 = t28*Scalar(0.769752588) + t31*Scalar(0.02191385) - t336 - t335*Scalar(0.0013);
   dtau_dqd[7] = t337 + (Scalar(9.496868641825) - t352);
+  const Scalar t338 = t278*c4 - t263*s4;
+  const Scalar t339 = t338*Scalar(0.0013) + t336;
   dtau_dqd[8] = -(t339 + t352);
+  const Scalar t340 = t265*s4 + t304 + t279*c4;
+  const Scalar t341 = t243*Scalar(5.8464e-05) - t340*Scalar(0.001243584);
   dtau_dqd[9] = -(t341 + t353*Scalar(0.001243584));
+  const Scalar t342 = t266*s4 + t305;
+  const Scalar t343 = t342*Scalar(0.002487168) + t152*Scalar(0.000116928);
   dtau_dqd[10] = -(t343 + t354*Scalar(0.002487168));
+  const Scalar t344 = t152*s4 + t197;
   dtau_dqd[11] = t344*Scalar(4e-05);
   dtau_dqd[12] = t334*Scalar(0.022546398);
   dtau_dqd[13] = t337;

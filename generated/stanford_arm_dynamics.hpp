@@ -2852,395 +2852,235 @@ void inverse_dynamics_derivatives(
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  // Link 2, outward
-  const Scalar t0 = c2*qd[0];
+  dtau_dq[0] = Scalar(0);
+  const Scalar t7 = s2*qdd[0];
+  const Scalar t10 = c2*Scalar(9.81) - t7*Scalar(0.154);
+  const Scalar t12 = qd[1]*x.q[2];
   const Scalar t1 = s2*qd[0];
+  const Scalar t27 = (t1*t1);
+  const Scalar t30 = t12*qd[1] - qdd[2] - t10 + t27*x.q[2];
+  const Scalar t0 = c2*qd[0];
+  const Scalar t6 = t0*qd[1];
+  const Scalar t8 = t6 + t7;
+  const Scalar t34 = t1*s4 + c4*qd[1];
+  const Scalar t39 = t8*c4 - (t34*qd[3] + s4*qdd[1]);
+  const Scalar t83 = qdd[4] - t39;
+  const Scalar t37 = t0 + qd[3];
+  const Scalar t59 = t34*s5;
+  const Scalar t60 = t37*c5 - t59;
+  const Scalar t63 = t34*c5;
+  const Scalar t64 = t63 + t37*s5;
+  const Scalar t103 = t60*t64;
+  const Scalar t104 = t103 - t83;
+  const Scalar t90 = (t64*t64);
+  const Scalar t32 = t1*c4 - s4*qd[1];
+  const Scalar t70 = qd[4] - t32;
+  const Scalar t114 = (t70*t70);
+  const Scalar t115 = t90 + t114;
+  const Scalar t171 = t104*s5 - t115*c5;
+  const Scalar t42 = t32*qd[3] + c4*qdd[1] + t8*s4;
+  const Scalar t228 = t42 + t32*t37;
+  const Scalar t14 = t8 + t6;
+  const Scalar t31 = t0*s4;
   const Scalar t2 = c2*qdd[0];
   const Scalar t3 = t1*qd[1];
   const Scalar t4 = t2 - t3;
-  const Scalar t5 = c2*qd[1];
-  const Scalar t6 = t0*qd[1];
-  const Scalar t7 = s2*qdd[0];
-  const Scalar t8 = t6 + t7;
-  const Scalar t9 = s2*qd[1];
-  const Scalar t10 = c2*Scalar(9.81) - t7*Scalar(0.154);
-  const Scalar t11 = s2*Scalar(63.701298701298704) + t2;
-  const Scalar t12 = qd[1]*x.q[2];
-  // Link 3, outward
+  const Scalar t43 = t4*c4 - t31*qd[3];
   const Scalar t13 = t4*x.q[2] + (t0*(Scalar(2)*qd[2]) - t1*t12);
-  const Scalar t14 = t8 + t6;
-  const Scalar t15 = c2*t12 - Scalar(0.308)*qd[0] + s2*(Scalar(2)*qd[2]) + t5*x.q[2];
   const Scalar t16 = t0*x.q[2];
-  const Scalar t17 = t14*x.q[2];
-  const Scalar t18 = t17 + (t1*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
   const Scalar t19 = t1*x.q[2];
   const Scalar t20 = t10 + t16*t0 - t19*t1;
-  const Scalar t21 = t0*t1;
-  const Scalar t22 = qdd[1] - t21;
-  const Scalar t23 = t16*s2 + t19*c2;
-  const Scalar t24 = t22*x.q[2];
-  const Scalar t25 = Scalar(2)*qd[1]*qd[2] - t11*Scalar(0.154) + t24;
-  const Scalar t26 = t11*Scalar(0.077) + t19*t0;
-  const Scalar t27 = (t1*t1);
-  const Scalar t28 = t27 + (qd[1]*qd[1]);
-  const Scalar t29 = t19*s2;
-  const Scalar t30 = t12*qd[1] - qdd[2] - t10 + t27*x.q[2];
-  const Scalar t31 = t0*s4;
-  // Link 4, outward
-  const Scalar t32 = t1*c4 - s4*qd[1];
-  const Scalar t33 = s2*s4;
-  const Scalar t34 = t1*s4 + c4*qd[1];
-  const Scalar t35 = t0*c4;
-  const Scalar t36 = c4*s2;
-  const Scalar t37 = t0 + qd[3];
-  const Scalar t38 = t4*s4 + t35*qd[3];
-  const Scalar t39 = t8*c4 - (t34*qd[3] + s4*qdd[1]);
-  const Scalar t40 = t36*qd[3] + t5*s4;
-  const Scalar t41 = s4*qd[3] - t31;
-  const Scalar t42 = t32*qd[3] + c4*qdd[1] + t8*s4;
-  const Scalar t43 = t4*c4 - t31*qd[3];
-  const Scalar t44 = t5*c4 - t33*qd[3];
-  const Scalar t45 = c4*qd[3] - t35;
-  const Scalar t46 = t4 + qdd[3];
   const Scalar t47 = t13*c4 + t20*s4;
-  const Scalar t48 = t14*c4 - t22*s4;
-  const Scalar t49 = t18*s4 + t25*c4;
-  const Scalar t50 = t15*c4 + t23*s4;
-  const Scalar t51 = t16*c4 - s4*qd[2];
-  const Scalar t52 = t18*c4 - t25*s4;
-  const Scalar t53 = t32*Scalar(1.6339311376277217) + t37;
-  const Scalar t54 = t32 - t37*Scalar(1.6339311376277217);
   const Scalar t55 = t32*Scalar(1.2240417934037098) - t37;
-  // Link 5, outward
-  const Scalar t56 = t1*s5;
-  const Scalar t57 = t31*c5 - t56;
-  const Scalar t58 = t32*c5;
-  const Scalar t59 = t34*s5;
-  const Scalar t60 = t37*c5 - t59;
-  const Scalar t61 = t33*c5 + c2*s5;
-  const Scalar t62 = c4*c5;
-  const Scalar t63 = t34*c5;
-  const Scalar t64 = t63 + t37*s5;
+  const Scalar t35 = t0*c4;
+  const Scalar t38 = t4*s4 + t35*qd[3];
   const Scalar t65 = t1*c5;
   const Scalar t66 = t31*s5 + t65;
-  const Scalar t67 = t32*s5;
-  const Scalar t68 = c2*c5 - t33*s5;
-  const Scalar t69 = c4*s5;
-  const Scalar t70 = qd[4] - t32;
   const Scalar t71 = t38*c5 - (t66*qd[4] + t8*s5);
-  const Scalar t72 = t39*c5 - t67*qd[4];
-  const Scalar t73 = t46*c5 - t64*qd[4] - t42*s5;
-  const Scalar t74 = t40*c5 - t9*s5 + t68*qd[4];
-  const Scalar t75 = t41*c5 + (t56 + t69*qd[4]);
-  const Scalar t76 = t58 + c5*qd[4];
-  const Scalar t77 = t42*c5 + (t60*qd[4] + t46*s5);
-  const Scalar t78 = t38*s5 + (t57*qd[4] + t8*c5);
-  const Scalar t79 = t39*s5 + t58*qd[4];
-  const Scalar t80 = t40*s5 + t9*c5 + t61*qd[4];
-  const Scalar t81 = t62*qd[4] + t65 - t41*s5;
-  const Scalar t82 = t67 + s5*qd[4];
-  const Scalar t83 = qdd[4] - t39;
-  const Scalar t84 = t64*t66;
-  const Scalar t85 = t43 - t84;
-  const Scalar t86 = t85 + t60*t57;
-  const Scalar t87 = t64*t67;
-  const Scalar t88 = t42 + t87;
-  const Scalar t89 = t88 - t60*t58;
-  const Scalar t90 = (t64*t64);
-  const Scalar t91 = (t60*t60);
-  const Scalar t92 = t91 - t90;
-  const Scalar t93 = t64*t68;
-  const Scalar t94 = t93 + t44;
-  const Scalar t95 = t94 + t60*t61;
-  const Scalar t96 = t64*t69;
-  const Scalar t97 = t96 + t45;
-  const Scalar t98 = t60*t62 - t97;
-  const Scalar t99 = -t98*Scalar(0.5);
-  const Scalar t100 = t64*c5;
-  const Scalar t101 = t34 - t100;
-  const Scalar t102 = t60*s5 - t101;
-  const Scalar t103 = t60*t64;
-  const Scalar t104 = t103 - t83;
-  const Scalar t105 = t70*t35 - t64*t57;
-  const Scalar t106 = t105*Scalar(2);
-  const Scalar t107 = t64*t58 + t70*t34;
-  const Scalar t108 = t103*Scalar(2);
-  const Scalar t109 = t70*t36 - t64*t61;
-  const Scalar t110 = t109*Scalar(2);
-  const Scalar t111 = t64*t62 + t70*s4;
-  const Scalar t112 = t64*s5;
-  const Scalar t113 = t112*Scalar(2);
-  const Scalar t114 = (t70*t70);
-  const Scalar t115 = t90 + t114;
-  const Scalar t116 = t64*t70;
-  const Scalar t117 = t116 - t73;
-  const Scalar t118 = t60*Scalar(0.71316) - t70*Scalar(350.9517853333333);
   const Scalar t119 = t20*c4 - t13*s4;
-  const Scalar t120 = t14*s4 + t22*c4;
-  const Scalar t121 = t23*c4 - t15*s4;
-  const Scalar t122 = t16*s4 + c4*qd[2];
-  const Scalar t123 = t60 - t70*Scalar(3.7392263540673434);
-  const Scalar t124 = t48*c5 - t28*s5;
-  const Scalar t125 = t51*c5 - s5*t12;
-  const Scalar t126 = t52*c5 - t30*s5;
-  // Link 6, outward
-  const Scalar t127 = t60 + qd[5];
-  const Scalar t128 = t70*c5;
-  // Link 5, inward
+  const Scalar t118 = t60*Scalar(0.71316) - t70*Scalar(350.9517853333333);
   const Scalar t129 = t66*t70;
+  const Scalar t127 = t60 + qd[5];
   const Scalar t130 = t70*Scalar(0.71316) - t127 + t60*Scalar(350.9517853333333);
   const Scalar t131 = t130*t35 - (t118*t66 + t129);
   const Scalar t132 = t131*Scalar(0.055913401324029346)
       + (t119*Scalar(40.122338522096975) - t71*Scalar(19.54835681696189));
-  const Scalar t133 = t67*t70;
-  const Scalar t134 = t118*t67 + t133 + t130*t34;
-  const Scalar t135 = t134*Scalar(0.055913401324029346)
-      + (t52*Scalar(40.122338522096975) + t72*Scalar(19.54835681696189));
-  const Scalar t136 = t118*t64 + t116 + t73*Scalar(349.618452);
-  const Scalar t137 = t70*t68;
-  const Scalar t138 = t118*t68 - t74*Scalar(349.618452) + (t121*Scalar(717.58) + t137) + t130*t36;
-  const Scalar t139 = t70*t69;
-  const Scalar t140 = t118*t69 + t139 + t130*s4;
-  const Scalar t141 = t140*Scalar(0.055913401324029346)
-      + (t122*Scalar(80.24467704419395) - t75*Scalar(19.54835681696189));
-  const Scalar t142 = t118*c5 + t128;
-  const Scalar t143 = t142*Scalar(2.8044197655505076) - t76*Scalar(980.4768971899714);
-  const Scalar t144 = t130*Scalar(0.42857142857142855) + t60*Scalar(149.83647942857144);
-  const Scalar t145 = t60*t70;
-  const Scalar t146 = t91 - t114;
-  const Scalar t147 = t145*Scalar(350.9517853333333) - t127*t70 - t146*Scalar(0.35658)
-      + t49*Scalar(717.58) + t77*Scalar(349.618452);
+  const Scalar t56 = t1*s5;
+  const Scalar t57 = t31*c5 - t56;
+  const Scalar t78 = t38*s5 + (t57*qd[4] + t8*c5);
+  const Scalar t84 = t64*t66;
+  const Scalar t85 = t43 - t84;
+  const Scalar t123 = t60 - t70*Scalar(3.7392263540673434);
   const Scalar t148 = t64*t35;
   const Scalar t149 = t123*t57 + t148*Scalar(3.7392263540673434) + t85
       - t78*Scalar(2.8044197655505076);
-  const Scalar t150 = t64*t34;
-  const Scalar t151 = t123*t58 - t88;
-  const Scalar t152 = t150 - t151*Scalar(0.267435) + t79*Scalar(0.75);
-  const Scalar t153 = t123*t60 - t90;
-  const Scalar t154 = t153*Scalar(0.35658) - t77;
-  const Scalar t155 = t64*t36;
-  const Scalar t156 = t123*t61 + t94;
-  const Scalar t157 = t156*Scalar(0.267435) + (t155 - t80*Scalar(0.75));
-  const Scalar t158 = t64*s4;
-  const Scalar t159 = t123*t62 - t97;
-  const Scalar t160 = t158*Scalar(0.07455120176537246) + t81*Scalar(0.055913401324029346)
-      - t159*Scalar(0.019937600644122384);
-  const Scalar t161 = t123*s5 - (t101 + t82*Scalar(2.8044197655505076));
-  const Scalar t162 = qdd[5] - t116*Scalar(1.3333333333333333) + t73 + t104*Scalar(0.35658);
-  const Scalar t163 = t60*Scalar(980.4768971899714) + t70 - t127*Scalar(2.8044197655505076);
-  const Scalar t164 = t148 + t26*(s5*Scalar(4024.7910707274664)) - t43*Scalar(984.2161235440387)
-      - t47*(c5*Scalar(2012.3955353637332)) + (t78 + t84*Scalar(977.6724774244209)) - t163*t57;
-  const Scalar t165 = t42*Scalar(984.2161235440387) - t150 + t87*Scalar(977.6724774244209)
-      + t49*(c5*Scalar(2012.3955353637332)) + (t79 - t163*t58);
-  const Scalar t166 = t163*t60 - t77;
-  const Scalar t167 = t166*Scalar(0.0004969202040190641)
-      - (t52*s5 + (t90*Scalar(0.485825206945567) + t30*c5));
-  const Scalar t168 = t155 + (t29*(s5*Scalar(4024.7910707274664)) - t44*Scalar(984.2161235440387))
-      + t80 - (t50*(c5*Scalar(2012.3955353637332)) + t93*Scalar(977.6724774244209)) - t163*t61;
-  const Scalar t169 = t125*Scalar(4024.7910707274664)
-      + (t158 - (t81 + t45*Scalar(984.2161235440387))) - t96*Scalar(977.6724774244209) + t163*t62;
-  const Scalar t170 = t163*s5
-      + (t100*Scalar(977.6724774244209) - (t82 + t34*Scalar(984.2161235440387)));
-  const Scalar t171 = t104*s5 - t115*c5;
-  const Scalar t172 = t108*s5 + t92*c5 - t171;
-  const Scalar t173 = t102*c5 + t113*s5;
-  const Scalar t174 = t70*s5;
-  const Scalar t175 = t104*c5 + t115*s5;
-  const Scalar t176 = t175 + (t92*s5 - t108*c5);
-  const Scalar t177 = t147*s5 + t162*c5;
-  const Scalar t178 = t136*c5 - t154*s5 - t177;
-  const Scalar t179 = t178*Scalar(0.001393572842052454);
-  const Scalar t180 = t144*c5 + t112;
-  const Scalar t181 = t162*s5 - t147*c5;
-  const Scalar t182 = t136*s5 + t154*c5 - t181;
-  const Scalar t183 = t144*s5 - t100;
-  const Scalar t184 = -t183*Scalar(0.0007);
-  // Link 4, inward
   const Scalar t185 = t34*t35 + t8;
-  const Scalar t186 = t185 + t32*t31;
-  const Scalar t187 = t186*Scalar(0.10527049248864238) - t106*s5 + t86*c5;
-  const Scalar t188 = (t34*t34);
+  const Scalar t236 = t149*(c5*Scalar(0.019937600644122384))
+      + (t43 - t34*t1 - t185*Scalar(1.2240417934037098) - t55*t31 - t47*Scalar(4.2236983360171765))
+      - t132*s5;
+  const Scalar t17 = t14*x.q[2];
+  const Scalar t18 = t17 + (t1*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
+  const Scalar t11 = s2*Scalar(63.701298701298704) + t2;
+  const Scalar t21 = t0*t1;
+  const Scalar t22 = qdd[1] - t21;
+  const Scalar t24 = t22*x.q[2];
+  const Scalar t25 = Scalar(2)*qd[1]*qd[2] - t11*Scalar(0.154) + t24;
+  const Scalar t49 = t18*s4 + t25*c4;
+  const Scalar t46 = t4 + qdd[3];
+  const Scalar t77 = t42*c5 + (t60*qd[4] + t46*s5);
+  const Scalar t145 = t60*t70;
+  const Scalar t91 = (t60*t60);
+  const Scalar t146 = t91 - t114;
+  const Scalar t147 = t145*Scalar(350.9517853333333) - t127*t70 - t146*Scalar(0.35658)
+      + t49*Scalar(717.58) + t77*Scalar(349.618452);
+  const Scalar t73 = t46*c5 - t64*qd[4] - t42*s5;
+  const Scalar t116 = t64*t70;
+  const Scalar t162 = qdd[5] - t116*Scalar(1.3333333333333333) + t73 + t104*Scalar(0.35658);
+  const Scalar t181 = t162*s5 - t147*c5;
   const Scalar t189 = (t32*t32);
-  const Scalar t190 = t188 - t189;
-  const Scalar t191 = t190*Scalar(0.10527049248864238) - t107*(s5*Scalar(2)) + t89*c5;
-  const Scalar t192 = t34*t36 + t9;
-  const Scalar t193 = t192 + t32*t33;
-  const Scalar t194 = t193*Scalar(0.10527049248864238) - t110*s5 + t95*c5;
-  const Scalar t195 = t1 - t34*s4;
-  const Scalar t196 = t195 + t32*c4;
-  const Scalar t197 = t99*c5 - t111*s5;
-  const Scalar t198 = t196*Scalar(0.10527049248864238) - t197*Scalar(2);
-  const Scalar t199 = t32*t34;
-  const Scalar t200 = t46 - t199;
-  const Scalar t201 = t175 - t200*Scalar(0.10527049248864238);
-  const Scalar t202 = t37*t1 - t34*t31;
-  const Scalar t203 = t202*Scalar(0.21054098497728477) + t129 + t60*t35 - t71;
-  const Scalar t204 = t72 + (t199*Scalar(0.21054098497728477) - t133 + t60*t34);
-  const Scalar t205 = t34*t33 + t37*c2;
-  const Scalar t206 = t205*Scalar(0.21054098497728477) + t137 + (t74 - t60*t36);
-  const Scalar t207 = t60*s4;
-  const Scalar t208 = t207 - t75 + (t34*(c4*Scalar(0.21054098497728477)) - t139);
-  const Scalar t209 = t128 + t37*Scalar(0.21054098497728477) + t76;
   const Scalar t210 = (t37*t37);
-  const Scalar t211 = t188 + t210;
-  const Scalar t212 = t77 + (t145 + t211*Scalar(0.10527049248864238));
-  const Scalar t213 = t34*t37;
-  const Scalar t214 = t39 - t213;
-  const Scalar t215 = t107*(c5*Scalar(2)) - t214*Scalar(0.10527049248864238) + t89*s5;
-  const Scalar t216 = t113*c5 - t32*Scalar(0.21054098497728477) - t102*s5;
-  const Scalar t217 = t38 - t54*t1 + t53*t35;
-  const Scalar t218 = t132*c5
-      + (t149*(s5*Scalar(0.019937600644122384)) + (t26*Scalar(8.447396672034353) - t217*Scalar(1.2240417934037098)));
-  const Scalar t219 = t120*c5 - t28*Scalar(0.10527049248864238);
-  const Scalar t220 = t53*t34 - t39;
-  const Scalar t221 = t135*c5
-      + (t152*(s5*Scalar(0.07455120176537246)) - t220*Scalar(1.2240417934037098));
-  const Scalar t222 = t53*t36 + (t54*c2 + t40) - t138*(c5*Scalar(0.04567932371700331));
-  const Scalar t223 = t222*Scalar(0.002313049640144611)
-      - (t157*(s5*Scalar(0.0001408780577142183)) + t29*Scalar(0.015962892719598075));
-  const Scalar t224 = t53*s4 + t41;
-  const Scalar t225 = t141*c5
-      + (t160*s5 - (t224*Scalar(1.2240417934037098) + t12*Scalar(8.447396672034353)));
-  const Scalar t226 = t54 + t32;
-  const Scalar t227 = t143*c5 + (t161*s5 - t226*Scalar(61.393635836745375));
-  const Scalar t228 = t42 + t32*t37;
   const Scalar t229 = t228*Scalar(1.2240417934037098)
       + (t189 - t210 - t30*Scalar(4.2236983360171765)) - t181*Scalar(0.055913401324029346);
-  const Scalar t230 = t164*Scalar(0.019937600644122384) + t186;
-  const Scalar t231 = t165*Scalar(0.019937600644122384) - t190;
-  const Scalar t232 = t168*Scalar(3.767572336480197e-05) + t193*Scalar(0.0018896819149554385);
-  const Scalar t233 = t196 - t169*Scalar(0.019937600644122384);
+  const Scalar t52 = t18*c4 - t25*s4;
+  const Scalar t126 = t52*c5 - t30*s5;
+  const Scalar t199 = t32*t34;
+  const Scalar t200 = t46 - t199;
   const Scalar t234 = t73 + t116;
   const Scalar t235 = t127*(t64*Scalar(0.055913401324029346))
       - (t103*Scalar(19.54835681696189) + t200) + t83*Scalar(19.622908018727262)
       - t234*Scalar(0.019937600644122384) - t126*Scalar(40.122338522096975);
-  const Scalar t236 = t149*(c5*Scalar(0.019937600644122384))
-      + (t43 - t34*t1 - t185*Scalar(1.2240417934037098) - t55*t31 - t47*Scalar(4.2236983360171765))
-      - t132*s5;
-  const Scalar t237 = t120*(s5*Scalar(0.215274)) - t48*Scalar(0.022662);
-  const Scalar t238 = t135*s5 - (t42 + t55*t32);
-  const Scalar t239 = t152*(c5*Scalar(0.0004)) - (t49*Scalar(0.022662) + t188*Scalar(0.0065675228))
-      - t238*Scalar(0.00536544);
-  const Scalar t240 = t55*t33 - (t34*c2 + t44);
-  const Scalar t241 = t157*(c5*Scalar(0.060905764956004416))
-      - (t240*Scalar(0.8169655688138608) + (t50*Scalar(3.4506161135824303) + t192))
-      - t138*(s5*Scalar(0.04567932371700331));
-  const Scalar t242 = t160*c5 + (t55*c4 + t45) - t141*s5;
-  const Scalar t243 = t242*Scalar(0.03484051948051948)
-      + (t195*Scalar(0.042646251948051946) + t51*Scalar(0.2943116883116883));
-  const Scalar t244 = t59*Scalar(0.430548) - t32*Scalar(0.045324);
-  const Scalar t245 = t161*c5 - t143*s5;
-  const Scalar t246 = t245*Scalar(0.000106974);
+  const Scalar t282 = t235*c4 - t229*s4;
+  const Scalar t175 = t104*c5 + t115*s5;
+  const Scalar t201 = t175 - t200*Scalar(0.10527049248864238);
+  const Scalar t188 = (t34*t34);
+  const Scalar t211 = t188 + t210;
+  const Scalar t212 = t77 + (t145 + t211*Scalar(0.10527049248864238));
   const Scalar t247 = t201*c4 + t212*s4;
-  const Scalar t248 = t247 - (t191*s4 + t204*c4);
-  const Scalar t249 = t172*s4 + t117*c4;
-  const Scalar t250 = t209*c4 - t173*s4;
-  const Scalar t251 = t60*c4 - t174*s4;
-  // Link 3, inward
   const Scalar t252 = t247*Scalar(0.07581845749092657) + (t18*Scalar(2.278702583527481) - t14);
+  const Scalar t287 = t252*x.q[2] - t18;
+  const Scalar t300 = t282 - (t236 + t14*Scalar(799.301269327399)) - t287*Scalar(529.1895911612095);
+  const Scalar t28 = t27 + (qd[1]*qd[1]);
   const Scalar t253 = t27 - (t0*t0);
+  const Scalar t86 = t85 + t60*t57;
+  const Scalar t105 = t70*t35 - t64*t57;
+  const Scalar t106 = t105*Scalar(2);
+  const Scalar t186 = t185 + t32*t31;
+  const Scalar t187 = t186*Scalar(0.10527049248864238) - t106*s5 + t86*c5;
+  const Scalar t202 = t37*t1 - t34*t31;
+  const Scalar t203 = t202*Scalar(0.21054098497728477) + t129 + t60*t35 - t71;
   const Scalar t254 = t187*s4 + t203*c4;
   const Scalar t255 = t254*Scalar(0.07581845749092657) + (t20*Scalar(2.278702583527481) + t253);
-  const Scalar t256 = t1*c2;
-  const Scalar t257 = t0*s2 + t256;
-  const Scalar t258 = t206*c4 - t194*s4;
-  const Scalar t259 = t258*Scalar(0.07581845749092657) + (t257 - t23*Scalar(2.278702583527481));
-  const Scalar t260 = t208*c4 - t198*s4;
-  const Scalar t261 = t260*Scalar(0.215274) + Scalar(12.94)*qd[2];
+  const Scalar t304 = t28 - t255;
+  const Scalar t305 = t30*Scalar(30.054720960264593) - t228*Scalar(0.10527049248864238) - t171
+      - t304*Scalar(13.189400484963349) - t300*Scalar(0.16184267250350476);
   const Scalar t262 = t212*c4 - t201*s4;
   const Scalar t263 = t262 + (t25*Scalar(30.054720960264593) - t22*Scalar(13.189400484963349));
+  const Scalar t26 = t11*Scalar(0.077) + t19*t0;
   const Scalar t264 = t32*t1 - t35*t37 - t38;
   const Scalar t265 = t106*c5
       + (t21*Scalar(26.378800969926697) - t26*Scalar(60.109441920529186) - t264*Scalar(0.10527049248864238))
       + t86*s5;
-  const Scalar t266 = t32*c2 + (t37*t36 + t40);
-  const Scalar t267 = t110*c5 + t95*s5;
-  const Scalar t268 = t267*Scalar(0.07581845749092657)
-      + (t266*Scalar(0.007981446359799037) + (s2*Scalar(2)*t1 - t29*Scalar(4.557405167054962)));
-  const Scalar t269 = t37*s4 + t41;
-  const Scalar t270 = t99*s5 + t111*c5;
-  const Scalar t271 = t270*Scalar(0.430548)
-      + (t269*Scalar(0.022662) + (t12*Scalar(12.94) - Scalar(5.67867)*qd[1]));
+  const Scalar t177 = t147*s5 + t162*c5;
+  const Scalar t213 = t34*t37;
+  const Scalar t53 = t32*Scalar(1.6339311376277217) + t37;
+  const Scalar t54 = t32 - t37*Scalar(1.6339311376277217);
+  const Scalar t217 = t38 - t54*t1 + t53*t35;
+  const Scalar t218 = t132*c5
+      + (t149*(s5*Scalar(0.019937600644122384)) + (t26*Scalar(8.447396672034353) - t217*Scalar(1.2240417934037098)));
+  const Scalar t163 = t60*Scalar(980.4768971899714) + t70 - t127*Scalar(2.8044197655505076);
+  const Scalar t164 = t148 + t26*(s5*Scalar(4024.7910707274664)) - t43*Scalar(984.2161235440387)
+      - t47*(c5*Scalar(2012.3955353637332)) + (t78 + t84*Scalar(977.6724774244209)) - t163*t57;
+  const Scalar t230 = t164*Scalar(0.019937600644122384) + t186;
   const Scalar t272 = t187*c4 - t203*s4;
   const Scalar t273 = t272*Scalar(0.07581845749092657)
       + (t13*Scalar(2.278702583527481) + (t3 - t4));
-  const Scalar t274 = t191*c4 - t204*s4 - t262;
-  const Scalar t275 = t172*c4 - t117*s4;
-  const Scalar t276 = t194*c4 + t206*s4;
-  const Scalar t277 = t5*Scalar(2) - t15*Scalar(2.278702583527481)
-      - t276*Scalar(0.07581845749092657);
-  const Scalar t278 = t198*c4
-      + (t208*s4 + (t16*Scalar(60.109441920529186) - t0*Scalar(26.378800969926697)));
-  const Scalar t279 = t173*c4 + t209*s4;
-  const Scalar t280 = t174*c4 + t207;
-  const Scalar t281 = t218*c4 - t230*s4;
-  const Scalar t282 = t235*c4 - t229*s4;
-  const Scalar t283 = t282 + (t221*c4 + t231*s4);
-  const Scalar t284 = t225*c4 + t233*s4;
-  const Scalar t285 = t63*c4 - (t58*s4 + Scalar(13.189400484963349)*qd[1]);
-  const Scalar t286 = t227*c4 + t170*s4;
-  // Link 2, inward
-  const Scalar t287 = t252*x.q[2] - t18;
   const Scalar t288 = t273*x.q[2] - t13;
-  const Scalar t289 = t22*c2 - t28*s2;
-  const Scalar t290 = t124*c4 + t219*s4;
-  const Scalar t291 = t252
-      + (t290*Scalar(0.07581845749092657) + (t17*Scalar(2.278702583527481) - t14));
-  const Scalar t292 = t179*s4 + (t275*x.q[2] + t167*c4);
-  const Scalar t293 = t223*s4 + (t5*Scalar(3.026485428806393) - t15 - t232*c4) - t277*x.q[2];
-  const Scalar t294 = t233*c4 + (t16*Scalar(1058.379182322419) - t0*Scalar(1601.584586725413))
-      - t225*s4 - t278*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t295 = t58*c4 + (t19*Scalar(30.054720960264593) - t1*Scalar(13.189400484963349))
-      + t63*s4;
-  const Scalar t296 = t128*s4 + t64*c4;
-  const Scalar t297 = t128*c4 - t158;
-  const Scalar t298 = t229 - t231;
-  const Scalar t299 = t221 + t235;
-  const Scalar t300 = t282 - (t236 + t14*Scalar(799.301269327399)) - t287*Scalar(529.1895911612095);
   const Scalar t301 = t4 - t3;
   const Scalar t302 = t177*Scalar(0.055913401324029346)
       + (t200*Scalar(1.2240417934037098) + (t213 - t301*Scalar(799.301269327399)) + t39 - t52*Scalar(4.2236983360171765))
       + t230*c4 + t218*s4 - t288*Scalar(529.1895911612095);
-  const Scalar t303 = t296*s2 + t174*c2;
-  const Scalar t304 = t28 - t255;
-  const Scalar t305 = t30*Scalar(30.054720960264593) - t228*Scalar(0.10527049248864238) - t171
-      - t304*Scalar(13.189400484963349) - t300*Scalar(0.16184267250350476);
   const Scalar t306 = t263 - t265 - t302*Scalar(0.16184267250350476);
+  const Scalar t321 = t305*c2 + t306*s2;
+  dtau_dq[1] = t321*Scalar(0.033152196);
+  const Scalar t48 = t14*c4 - t22*s4;
+  const Scalar t120 = t14*s4 + t22*c4;
+  const Scalar t237 = t120*(s5*Scalar(0.215274)) - t48*Scalar(0.022662);
+  const Scalar t289 = t22*c2 - t28*s2;
+  const Scalar t124 = t48*c5 - t28*s5;
+  const Scalar t219 = t120*c5 - t28*Scalar(0.10527049248864238);
+  const Scalar t290 = t124*c4 + t219*s4;
+  const Scalar t291 = t252
+      + (t290*Scalar(0.07581845749092657) + (t17*Scalar(2.278702583527481) - t14));
+  dtau_dq[2] = t291*(s2*Scalar(2.839335)) + (t237*c2 - t289*Scalar(0.99638));
+  const Scalar t58 = t32*c5;
+  const Scalar t79 = t39*s5 + t58*qd[4];
+  const Scalar t150 = t64*t34;
+  const Scalar t67 = t32*s5;
+  const Scalar t87 = t64*t67;
+  const Scalar t88 = t42 + t87;
+  const Scalar t151 = t123*t58 - t88;
+  const Scalar t152 = t150 - t151*Scalar(0.267435) + t79*Scalar(0.75);
+  const Scalar t72 = t39*c5 - t67*qd[4];
+  const Scalar t133 = t67*t70;
+  const Scalar t134 = t118*t67 + t133 + t130*t34;
+  const Scalar t135 = t134*Scalar(0.055913401324029346)
+      + (t52*Scalar(40.122338522096975) + t72*Scalar(19.54835681696189));
+  const Scalar t238 = t135*s5 - (t42 + t55*t32);
+  const Scalar t239 = t152*(c5*Scalar(0.0004)) - (t49*Scalar(0.022662) + t188*Scalar(0.0065675228))
+      - t238*Scalar(0.00536544);
+  const Scalar t89 = t88 - t60*t58;
+  const Scalar t107 = t64*t58 + t70*t34;
+  const Scalar t190 = t188 - t189;
+  const Scalar t191 = t190*Scalar(0.10527049248864238) - t107*(s5*Scalar(2)) + t89*c5;
+  const Scalar t204 = t72 + (t199*Scalar(0.21054098497728477) - t133 + t60*t34);
+  const Scalar t248 = t247 - (t191*s4 + t204*c4);
   const Scalar t307 = t239 - t248*Scalar(0.033152196);
+  const Scalar t214 = t39 - t213;
+  const Scalar t215 = t107*(c5*Scalar(2)) - t214*Scalar(0.10527049248864238) + t89*s5;
+  const Scalar t274 = t191*c4 - t204*s4 - t262;
+  const Scalar t165 = t42*Scalar(984.2161235440387) - t150 + t87*Scalar(977.6724774244209)
+      + t49*(c5*Scalar(2012.3955353637332)) + (t79 - t163*t58);
+  const Scalar t231 = t165*Scalar(0.019937600644122384) - t190;
+  const Scalar t298 = t229 - t231;
+  const Scalar t220 = t53*t34 - t39;
+  const Scalar t221 = t135*c5
+      + (t152*(s5*Scalar(0.07455120176537246)) - t220*Scalar(1.2240417934037098));
+  const Scalar t299 = t221 + t235;
   const Scalar t308 = t298*c4 + t299*s4;
   const Scalar t309 = t308*Scalar(0.16184267250350476)
       + (t215 - t274*(Scalar(6.4935064935064934)*x.q[2]));
-  const Scalar t310 = t182*Scalar(0.00904917429904191) + t249;
-  const Scalar t311 = t176 - t292*Scalar(6.4935064935064934);
-  const Scalar t312 = t259 + (t9*Scalar(0.03659170330239436) - t241*Scalar(0.015019802858081892));
-  const Scalar t313 = t268 - t293*Scalar(6.4935064935064934);
-  const Scalar t314 = t261 + t243;
-  const Scalar t315 = t271 - t294*Scalar(0.03484051948051948);
-  const Scalar t316 = t246 - t250*Scalar(0.033152196);
-  const Scalar t317 = t170*c4 - t227*s4;
-  const Scalar t318 = t317*Scalar(0.003226754571552364)
-      + (t279*(Scalar(6.4935064935064934)*x.q[2]) + t216);
-  const Scalar t319 = t184 + t251*Scalar(0.066304392);
-  const Scalar t320 = t180*(s4*Scalar(0.010557370015548894))
-      + (t280*(Scalar(6.4935064935064934)*x.q[2]) + t128);
-  const Scalar t321 = t305*c2 + t306*s2;
-  const Scalar t322 = t255*x.q[2] - t20;
-  const Scalar t323 = t263 + (t219*c4 - (t124*s4 + t22*Scalar(13.189400484963349)));
-  const Scalar t324 = t249*x.q[2] + t167*s4 - t179*c4;
-  const Scalar t325 = t223*c4 + (t232*s4 + t23) + t259*x.q[2];
-  const Scalar t326 = t310*c2 - t311*s2;
-  const Scalar t327 = t313*s2 + t312*c2;
-  const Scalar t328 = t314*c2 - t315*s2;
-  dtau_dq[0] = Scalar(0);
-  dtau_dq[1] = t321*Scalar(0.033152196);
-  dtau_dq[2] = t291*(s2*Scalar(2.839335)) + (t237*c2 - t289*Scalar(0.99638));
   dtau_dq[3] = t309*(s2*Scalar(0.033152196)) - t307*c2;
+  const Scalar t136 = t118*t64 + t116 + t73*Scalar(349.618452);
+  const Scalar t153 = t123*t60 - t90;
+  const Scalar t154 = t153*Scalar(0.35658) - t77;
+  const Scalar t182 = t136*s5 + t154*c5 - t181;
+  const Scalar t117 = t116 - t73;
+  const Scalar t92 = t91 - t90;
+  const Scalar t108 = t103*Scalar(2);
+  const Scalar t172 = t108*s5 + t92*c5 - t171;
+  const Scalar t249 = t172*s4 + t117*c4;
+  const Scalar t310 = t182*Scalar(0.00904917429904191) + t249;
+  const Scalar t176 = t175 + (t92*s5 - t108*c5);
+  const Scalar t166 = t163*t60 - t77;
+  const Scalar t167 = t166*Scalar(0.0004969202040190641)
+      - (t52*s5 + (t90*Scalar(0.485825206945567) + t30*c5));
+  const Scalar t178 = t136*c5 - t154*s5 - t177;
+  const Scalar t179 = t178*Scalar(0.001393572842052454);
+  const Scalar t275 = t172*c4 - t117*s4;
+  const Scalar t292 = t179*s4 + (t275*x.q[2] + t167*c4);
+  const Scalar t311 = t176 - t292*Scalar(6.4935064935064934);
+  const Scalar t326 = t310*c2 - t311*s2;
   dtau_dq[4] = t326*Scalar(0.033152196);
   dtau_dq[5] = Scalar(0);
   dtau_dq[6] = Scalar(0);
+  const Scalar t281 = t218*c4 - t230*s4;
+  const Scalar t322 = t255*x.q[2] - t20;
   dtau_dq[7] = t253*Scalar(4.2886030025) - t281*Scalar(0.00536544) - t322*Scalar(2.839335);
+  const Scalar t323 = t263 + (t219*c4 - (t124*s4 + t22*Scalar(13.189400484963349)));
   dtau_dq[8] = t323*Scalar(0.215274) + t24*Scalar(6.47);
+  const Scalar t283 = t282 + (t221*c4 + t231*s4);
   dtau_dq[9] = t283*Scalar(0.00536544) - t248*(Scalar(0.215274)*x.q[2]);
+  const Scalar t324 = t249*x.q[2] + t167*s4 - t179*c4;
   dtau_dq[10] = -t324*Scalar(0.215274);
   dtau_dq[11] = Scalar(0);
   dtau_dq[12] = Scalar(0);
@@ -3267,17 +3107,168 @@ void inverse_dynamics_derivatives(
   dtau_dq[33] = -t79*Scalar(0.0003);
   dtau_dq[34] = -t77*Scalar(0.0003);
   dtau_dq[35] = Scalar(0);
+  const Scalar t9 = s2*qd[1];
+  const Scalar t5 = c2*qd[1];
+  const Scalar t15 = c2*t12 - Scalar(0.308)*qd[0] + s2*(Scalar(2)*qd[2]) + t5*x.q[2];
+  const Scalar t23 = t16*s2 + t19*c2;
+  const Scalar t50 = t15*c4 + t23*s4;
+  const Scalar t36 = c4*s2;
+  const Scalar t33 = s2*s4;
+  const Scalar t68 = c2*c5 - t33*s5;
+  const Scalar t40 = t36*qd[3] + t5*s4;
+  const Scalar t74 = t40*c5 - t9*s5 + t68*qd[4];
+  const Scalar t121 = t23*c4 - t15*s4;
+  const Scalar t137 = t70*t68;
+  const Scalar t138 = t118*t68 - t74*Scalar(349.618452) + (t121*Scalar(717.58) + t137) + t130*t36;
+  const Scalar t61 = t33*c5 + c2*s5;
+  const Scalar t80 = t40*s5 + t9*c5 + t61*qd[4];
+  const Scalar t155 = t64*t36;
+  const Scalar t44 = t5*c4 - t33*qd[3];
+  const Scalar t93 = t64*t68;
+  const Scalar t94 = t93 + t44;
+  const Scalar t156 = t123*t61 + t94;
+  const Scalar t157 = t156*Scalar(0.267435) + (t155 - t80*Scalar(0.75));
+  const Scalar t192 = t34*t36 + t9;
+  const Scalar t240 = t55*t33 - (t34*c2 + t44);
+  const Scalar t241 = t157*(c5*Scalar(0.060905764956004416))
+      - (t240*Scalar(0.8169655688138608) + (t50*Scalar(3.4506161135824303) + t192))
+      - t138*(s5*Scalar(0.04567932371700331));
+  const Scalar t256 = t1*c2;
+  const Scalar t257 = t0*s2 + t256;
+  const Scalar t95 = t94 + t60*t61;
+  const Scalar t109 = t70*t36 - t64*t61;
+  const Scalar t110 = t109*Scalar(2);
+  const Scalar t193 = t192 + t32*t33;
+  const Scalar t194 = t193*Scalar(0.10527049248864238) - t110*s5 + t95*c5;
+  const Scalar t205 = t34*t33 + t37*c2;
+  const Scalar t206 = t205*Scalar(0.21054098497728477) + t137 + (t74 - t60*t36);
+  const Scalar t258 = t206*c4 - t194*s4;
+  const Scalar t259 = t258*Scalar(0.07581845749092657) + (t257 - t23*Scalar(2.278702583527481));
+  const Scalar t312 = t259 + (t9*Scalar(0.03659170330239436) - t241*Scalar(0.015019802858081892));
+  const Scalar t29 = t19*s2;
+  const Scalar t266 = t32*c2 + (t37*t36 + t40);
+  const Scalar t267 = t110*c5 + t95*s5;
+  const Scalar t268 = t267*Scalar(0.07581845749092657)
+      + (t266*Scalar(0.007981446359799037) + (s2*Scalar(2)*t1 - t29*Scalar(4.557405167054962)));
+  const Scalar t222 = t53*t36 + (t54*c2 + t40) - t138*(c5*Scalar(0.04567932371700331));
+  const Scalar t223 = t222*Scalar(0.002313049640144611)
+      - (t157*(s5*Scalar(0.0001408780577142183)) + t29*Scalar(0.015962892719598075));
+  const Scalar t168 = t155 + (t29*(s5*Scalar(4024.7910707274664)) - t44*Scalar(984.2161235440387))
+      + t80 - (t50*(c5*Scalar(2012.3955353637332)) + t93*Scalar(977.6724774244209)) - t163*t61;
+  const Scalar t232 = t168*Scalar(3.767572336480197e-05) + t193*Scalar(0.0018896819149554385);
+  const Scalar t276 = t194*c4 + t206*s4;
+  const Scalar t277 = t5*Scalar(2) - t15*Scalar(2.278702583527481)
+      - t276*Scalar(0.07581845749092657);
+  const Scalar t293 = t223*s4 + (t5*Scalar(3.026485428806393) - t15 - t232*c4) - t277*x.q[2];
+  const Scalar t313 = t268 - t293*Scalar(6.4935064935064934);
+  const Scalar t327 = t313*s2 + t312*c2;
   dtau_dqd[0] = -t327*Scalar(0.43725759);
+  const Scalar t51 = t16*c4 - s4*qd[2];
+  const Scalar t195 = t1 - t34*s4;
+  const Scalar t45 = c4*qd[3] - t35;
+  const Scalar t41 = s4*qd[3] - t31;
+  const Scalar t69 = c4*s5;
+  const Scalar t75 = t41*c5 + (t56 + t69*qd[4]);
+  const Scalar t122 = t16*s4 + c4*qd[2];
+  const Scalar t139 = t70*t69;
+  const Scalar t140 = t118*t69 + t139 + t130*s4;
+  const Scalar t141 = t140*Scalar(0.055913401324029346)
+      + (t122*Scalar(80.24467704419395) - t75*Scalar(19.54835681696189));
+  const Scalar t62 = c4*c5;
+  const Scalar t81 = t62*qd[4] + t65 - t41*s5;
+  const Scalar t158 = t64*s4;
+  const Scalar t96 = t64*t69;
+  const Scalar t97 = t96 + t45;
+  const Scalar t159 = t123*t62 - t97;
+  const Scalar t160 = t158*Scalar(0.07455120176537246) + t81*Scalar(0.055913401324029346)
+      - t159*Scalar(0.019937600644122384);
+  const Scalar t242 = t160*c5 + (t55*c4 + t45) - t141*s5;
+  const Scalar t243 = t242*Scalar(0.03484051948051948)
+      + (t195*Scalar(0.042646251948051946) + t51*Scalar(0.2943116883116883));
+  const Scalar t196 = t195 + t32*c4;
+  const Scalar t98 = t60*t62 - t97;
+  const Scalar t99 = -t98*Scalar(0.5);
+  const Scalar t111 = t64*t62 + t70*s4;
+  const Scalar t197 = t99*c5 - t111*s5;
+  const Scalar t198 = t196*Scalar(0.10527049248864238) - t197*Scalar(2);
+  const Scalar t207 = t60*s4;
+  const Scalar t208 = t207 - t75 + (t34*(c4*Scalar(0.21054098497728477)) - t139);
+  const Scalar t260 = t208*c4 - t198*s4;
+  const Scalar t261 = t260*Scalar(0.215274) + Scalar(12.94)*qd[2];
+  const Scalar t314 = t261 + t243;
+  const Scalar t269 = t37*s4 + t41;
+  const Scalar t270 = t99*s5 + t111*c5;
+  const Scalar t271 = t270*Scalar(0.430548)
+      + (t269*Scalar(0.022662) + (t12*Scalar(12.94) - Scalar(5.67867)*qd[1]));
+  const Scalar t224 = t53*s4 + t41;
+  const Scalar t225 = t141*c5
+      + (t160*s5 - (t224*Scalar(1.2240417934037098) + t12*Scalar(8.447396672034353)));
+  const Scalar t125 = t51*c5 - s5*t12;
+  const Scalar t169 = t125*Scalar(4024.7910707274664)
+      + (t158 - (t81 + t45*Scalar(984.2161235440387))) - t96*Scalar(977.6724774244209) + t163*t62;
+  const Scalar t233 = t196 - t169*Scalar(0.019937600644122384);
+  const Scalar t278 = t198*c4
+      + (t208*s4 + (t16*Scalar(60.109441920529186) - t0*Scalar(26.378800969926697)));
+  const Scalar t294 = t233*c4 + (t16*Scalar(1058.379182322419) - t0*Scalar(1601.584586725413))
+      - t225*s4 - t278*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t315 = t271 - t294*Scalar(0.03484051948051948);
+  const Scalar t328 = t314*c2 - t315*s2;
   dtau_dqd[1] = -(t328*Scalar(0.154) + t256*Scalar(0.016));
+  const Scalar t244 = t59*Scalar(0.430548) - t32*Scalar(0.045324);
+  const Scalar t295 = t58*c4 + (t19*Scalar(30.054720960264593) - t1*Scalar(13.189400484963349))
+      + t63*s4;
   dtau_dqd[2] = t244*c2 - t5*Scalar(1.99276) + t295*(s2*Scalar(0.430548));
+  const Scalar t76 = t58 + c5*qd[4];
+  const Scalar t128 = t70*c5;
+  const Scalar t142 = t118*c5 + t128;
+  const Scalar t143 = t142*Scalar(2.8044197655505076) - t76*Scalar(980.4768971899714);
+  const Scalar t82 = t67 + s5*qd[4];
+  const Scalar t100 = t64*c5;
+  const Scalar t101 = t34 - t100;
+  const Scalar t161 = t123*s5 - (t101 + t82*Scalar(2.8044197655505076));
+  const Scalar t245 = t161*c5 - t143*s5;
+  const Scalar t246 = t245*Scalar(0.000106974);
+  const Scalar t102 = t60*s5 - t101;
+  const Scalar t112 = t64*s5;
+  const Scalar t113 = t112*Scalar(2);
+  const Scalar t173 = t102*c5 + t113*s5;
+  const Scalar t209 = t128 + t37*Scalar(0.21054098497728477) + t76;
+  const Scalar t250 = t209*c4 - t173*s4;
+  const Scalar t316 = t246 - t250*Scalar(0.033152196);
+  const Scalar t216 = t113*c5 - t32*Scalar(0.21054098497728477) - t102*s5;
+  const Scalar t279 = t173*c4 + t209*s4;
+  const Scalar t170 = t163*s5
+      + (t100*Scalar(977.6724774244209) - (t82 + t34*Scalar(984.2161235440387)));
+  const Scalar t226 = t54 + t32;
+  const Scalar t227 = t143*c5 + (t161*s5 - t226*Scalar(61.393635836745375));
+  const Scalar t317 = t170*c4 - t227*s4;
+  const Scalar t318 = t317*Scalar(0.003226754571552364)
+      + (t279*(Scalar(6.4935064935064934)*x.q[2]) + t216);
   dtau_dqd[3] = t318*(s2*Scalar(0.033152196)) + t316*c2;
+  const Scalar t144 = t130*Scalar(0.42857142857142855) + t60*Scalar(149.83647942857144);
+  const Scalar t183 = t144*s5 - t100;
+  const Scalar t184 = -t183*Scalar(0.0007);
+  const Scalar t174 = t70*s5;
+  const Scalar t251 = t60*c4 - t174*s4;
+  const Scalar t319 = t184 + t251*Scalar(0.066304392);
+  const Scalar t180 = t144*c5 + t112;
+  const Scalar t280 = t174*c4 + t207;
+  const Scalar t320 = t180*(s4*Scalar(0.010557370015548894))
+      + (t280*(Scalar(6.4935064935064934)*x.q[2]) + t128);
   dtau_dqd[4] = t320*(s2*Scalar(0.066304392)) - t319*c2;
+  const Scalar t296 = t128*s4 + t64*c4;
+  const Scalar t303 = t296*s2 + t174*c2;
   dtau_dqd[5] = -t303*Scalar(0.0003);
+  const Scalar t325 = t223*c4 + (t232*s4 + t23) + t259*x.q[2];
   dtau_dqd[6] = t325*Scalar(2.839335) - t257*Scalar(4.2886030025);
+  const Scalar t284 = t225*c4 + t233*s4;
   dtau_dqd[7] = t261*x.q[2] + (t284*Scalar(0.00536544) - Scalar(5.67867)*qd[2]);
+  const Scalar t285 = t63*c4 - (t58*s4 + Scalar(13.189400484963349)*qd[1]);
   dtau_dqd[8] = t285*Scalar(0.430548) + t12*Scalar(12.94);
+  const Scalar t286 = t227*c4 + t170*s4;
   dtau_dqd[9] = t250*(Scalar(0.215274)*x.q[2]) - t286*Scalar(0.000106974);
   dtau_dqd[10] = t180*(c4*Scalar(0.0007)) + t251*(Scalar(0.430548)*x.q[2]);
+  const Scalar t297 = t128*c4 - t158;
   dtau_dqd[11] = -t297*Scalar(0.0003);
   dtau_dqd[12] = t268*Scalar(2.839335);
   dtau_dqd[13] = -t271;

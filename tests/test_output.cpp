@@ -22,6 +22,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -399,4 +402,91 @@ TEST_CASE("an --out that cannot be written exits 2 with one error line", "[outpu
   CHECK(r.err.rfind(out.path + "/craig_2r_dynamics.hpp: error: cannot write", 0) == 0);
   CHECK(listing(out.path) == std::vector<std::string>{"craig_2r_dynamics.hpp"});
   CHECK(read_file(out.path + "/craig_2r_dynamics.hpp/keep") == "x");
+}
+
+// inverse_dynamics_derivatives prints each statement right before its first reader (emit.cpp,
+// first_use_order): before each output, the lines it needs (directly or not) that no earlier
+// output needed, and nothing else. In the program's own order (every temporary, then every
+// output) that does not hold.
+TEST_CASE("inverse_dynamics_derivatives prints each statement right before its first reader", "[output]") {
+  const std::string header = read_file(kSourceDir + "/generated/puma560_dynamics.hpp");
+  const std::string start = "void inverse_dynamics_derivatives(\n    const State<Scalar>& x";
+  // The definition, not the declaration: the first occurrence followed by "{" before any ";".
+  size_t at = header.find(start);
+  while (at != std::string::npos && header.find(';', at) < header.find('{', at)) at = header.find(start, at + 1);
+  REQUIRE(at != std::string::npos);
+  at = header.find("{\n", at);
+  const std::string body = header.substr(at + 2, header.find("\n}\n", at) - at - 2);
+  // The lines that compute something (temporaries and outputs), what each defines and reads.
+  const std::regex def("^\\s*const Scalar (t[0-9]+) = (.*);$"), out("^\\s*dtau_dq[d]?\\[[0-9]+\\] = (.*);$");
+  const std::regex temp("\\bt[0-9]+\\b");
+  std::vector<std::string> defines;
+  std::vector<std::set<std::string>> reads;
+  // One statement per entry: a long one is wrapped over several lines.
+  std::vector<std::string> statements;
+  std::istringstream in(body);
+  std::string pending;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("//") != std::string::npos && pending.empty()) continue;
+    pending += (pending.empty() ? "" : " ") + line;
+    if (!line.empty() && line.back() == ';') {
+      statements.push_back(pending);
+      pending.clear();
+    }
+  }
+  for (const std::string& line : statements) {
+    std::smatch m;
+    std::string rhs;
+    if (std::regex_match(line, m, def)) {
+      defines.push_back(m[1]);
+      rhs = m[2];
+    } else if (std::regex_match(line, m, out)) {
+      defines.push_back("");
+      rhs = m[1];
+    } else {
+      continue;
+    }
+    std::set<std::string> r;
+    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), temp); it != std::sregex_iterator(); ++it)
+      r.insert(it->str());
+    reads.push_back(r);
+  }
+  REQUIRE(defines.size() > 300);
+  std::map<std::string, size_t> line_of;
+  for (size_t k = 0; k < defines.size(); ++k)
+    if (!defines[k].empty()) line_of[defines[k]] = k;
+  // The lines line k needs, directly or not.
+  auto closure = [&](size_t k) {
+    std::set<size_t> seen;
+    std::vector<size_t> stack = {k};
+    while (!stack.empty()) {
+      const size_t j = stack.back();
+      stack.pop_back();
+      for (const auto& name : reads[j]) {
+        const size_t d = line_of.at(name);
+        if (seen.insert(d).second) stack.push_back(d);
+      }
+    }
+    return seen;
+  };
+  // Output by output: the lines printed since the previous output are exactly the ones this
+  // output needs that were not printed before it.
+  std::set<size_t> printed;
+  size_t since = 0;
+  int outputs = 0;
+  for (size_t k = 0; k < defines.size(); ++k) {
+    if (!defines[k].empty()) continue;
+    std::set<size_t> expected;
+    for (size_t j : closure(k))
+      if (!printed.count(j)) expected.insert(j);
+    std::set<size_t> actual;
+    for (size_t j = since; j < k; ++j) actual.insert(j);
+    INFO("output " << outputs << " at line " << k);
+    REQUIRE(actual == expected);
+    printed.insert(actual.begin(), actual.end());
+    since = k + 1;
+    ++outputs;
+  }
+  CHECK(outputs == 2 * 6 * 6);
+  CHECK(since == defines.size());  // nothing after the last output
 }

@@ -68,6 +68,10 @@ struct GeneratedFunction {
   // The prologue calls other functions with the whole State `x`: the q overload fills it with
   // make_state and calls the State overload (forward_dynamics_derivatives).
   bool full_state = false;
+  // Print each statement right before the first statement or output that reads it, instead of
+  // in the program's order (emit.cpp, first_use_order). Set for the forward-mode derivatives,
+  // whose program computes every directional derivative of a value where the value is made.
+  bool first_use_order = false;
   OpCount ops;  // of the whole function from a State, trig included
   // The angle sums' cos and sin, made from the joints' by the addition formulas (4 mul + 2 add
   // each) in make_state and in the q overload: what the q overload costs beyond `ops`.

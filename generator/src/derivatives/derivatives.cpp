@@ -175,7 +175,7 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
         out.push_back(J[i][n + j] + (i == j ? tree.bodies[i].viscous : GiNaC::ex(0)));
         names.push_back(fmt::format("dtau_dqd[{}]", i * n + j));
       }
-    return finish("inverse_dynamics_derivatives",
+    GeneratedFunction f = finish("inverse_dynamics_derivatives",
                   "d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = "
                   "d tau_i / d q_j (d tau/d qdd is M(q)), by forward-mode differentiation of its "
                   "program." +
@@ -187,6 +187,8 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                   "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, "
                   "Scalar* dtau_dqd",
                   b, out, names);
+    f.first_use_order = true;
+    return f;
   }); });
 
   timed("forward_dynamics_derivatives", [&] {
