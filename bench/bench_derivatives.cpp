@@ -151,8 +151,12 @@ struct Bench {
     kdl.set_states(kq, kqd, kqdd, ktau);
   }
 
+  // One untimed pass, then the timed one: the variant before it in the round (KDL's finite
+  // differences walk megabytes of states) otherwise leaves this one's data and code out of the
+  // caches, which made the PUMA's scalar tau 86 ns instead of 50.
   template <class F>
   static double timed(F&& f) {
+    f();
     const double t0 = now_ns();
     f();
     return (now_ns() - t0) / kStates;

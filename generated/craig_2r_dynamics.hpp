@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 namespace craig_2r {
 

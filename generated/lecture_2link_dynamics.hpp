@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 namespace lecture_2link {
 

@@ -37,6 +37,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 namespace puma560 {
 
@@ -145,6 +146,19 @@ inline Scalar coulomb_friction(const Scalar& v, const typename same_type<Scalar>
   if (v > Scalar(0)) return pos;
   if (v < Scalar(0)) return neg;
   return Scalar(0);
+}
+
+// double: the same values without a branch (the sign of a velocity in a batch of random states
+// is unpredictable, and GCC turns every arithmetic form of this select back into branches).
+inline double coulomb_friction(double v, double pos, double neg) {
+  unsigned long long p, n;
+  std::memcpy(&p, &pos, sizeof p);
+  std::memcpy(&n, &neg, sizeof n);
+  const unsigned long long r = (p & (0ull - static_cast<unsigned long long>(v > 0.0))) |
+                               (n & (0ull - static_cast<unsigned long long>(v < 0.0)));
+  double out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
 }
 
 }  // namespace detail

@@ -34,6 +34,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 namespace stanford_arm {
 
