@@ -59,6 +59,12 @@ int run(int argc, char** argv) {
         ->expected(3);
     cmd->add_flag("--quiet", quiet,
                   "do not print the loader's notes (e.g. snapped rotations) or generate's progress");
+    cmd->add_option("--snap-angles", load.snap_angles,
+                    "rad: replace an angle (DH alpha/theta, URDF rpy) within TOL of a multiple of "
+                    "pi/2 by that multiple, e.g. 1e-4 for rpy=\"1.5708 0 0\" (default 1e-12: "
+                    "round-off only; at most 0.01)")
+        ->type_name("TOL")
+        ->check(CLI::Range(0.0, symdyn::LoadOptions::kMaxSnapAngles));
     cmd->add_option("--max-joints", load.max_joints,
                     "refuse models with more moving joints than this (default " +
                         std::to_string(symdyn::limits::kJoints) + ")")

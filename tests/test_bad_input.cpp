@@ -323,6 +323,24 @@ TEST_CASE("1/0 is a division by zero, not a parse error", "[bad_input][cli]") {
   CHECK_FALSE(contains(r.err, "cannot parse"));
 }
 
+TEST_CASE("a --snap-angles outside 0 to 0.01 rad is a usage error; the library refuses it too",
+          "[bad_input][cli]") {
+  for (const std::string bad : {"0.5", "-1e-5", "abc", "1e-2x"}) {
+    const ProcessResult r = run_symdyn({"inspect", "robots/craig_2r.yaml", "--snap-angles", bad});
+    INFO(bad << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(contains(r.err, "--snap-angles"));
+    CHECK_FALSE(contains(r.err, "internal error"));
+  }
+  CHECK(run_symdyn({"inspect", "robots/craig_2r.yaml", "--snap-angles", "1e-4"}).exit_code == 0);
+  symdyn::LoadOptions opt;
+  CHECK(opt.snap_angles == 1e-12);
+  opt.path = kSourceDir + "/robots/craig_2r.yaml";
+  opt.snap_angles = 0.02;
+  CHECK_THROWS_AS(symdyn::load_model(opt), symdyn::InputError);
+}
+
 TEST_CASE("a 400-link arm is refused at the link beyond the limit, and --max-joints raises it",
           "[bad_input][cli][limits]") {
   TempDir dir;

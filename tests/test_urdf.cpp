@@ -518,7 +518,11 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
     // Rx(1.5708): cos(1.5708) = -3.67e-06 stays a number.
     CHECK(std::abs(std::stod(j2.R[4].text) - std::cos(1.5708)) == 0.0);
     CHECK(j2.R[4].text != "0");
-    for (const auto& n : m.notes) CHECK(!contains(n, "joint 'j2' origin"));
+    // The only note on j2: how to make it exact.
+    for (const auto& n : m.notes)
+      if (contains(n, "joint 'j2' origin"))
+        CHECK(contains(n, "joint 'j2' origin: rpy roll 1.5708 is 3.67e-06 from pi/2; --snap-angles "
+                          "1e-05 makes it exact (sparser, faster code)"));
     // Axes: (0 0 2) -> exactly (0, 0, 1); (0 -1 0) exact.
     CHECK(j1.axis[0].text == "0");
     CHECK(j1.axis[1].text == "0");
@@ -542,7 +546,9 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
     CHECK(std::stod(R[0].text) > 1e-12);
     CHECK(R[4].text == "1");
     CHECK(R[1].text == "0");
-    for (const auto& n : m.notes) CHECK(!contains(n, "shoulder_lift_joint' origin"));
+    for (const auto& n : m.notes)
+      if (contains(n, "shoulder_lift_joint' origin"))
+        CHECK(contains(n, "rpy pitch 1.57079632679 is 4.9e-12 from pi/2; --snap-angles 1e-11"));
     const auto& pan = m.links[0].placement;
     for (int k = 0; k < 9; ++k) CHECK(pan->R[k].text == (k % 4 == 0 ? "1" : "0"));
     CHECK(pan->axis[2].text == "1");
@@ -554,6 +560,47 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
     }));
     const auto& R = m.links[0].placement->R;
     CHECK(std::stod(R[4].text) == std::cos(3.1416));  // Rx(3.1416): not snapped to -1
+  }
+  SECTION("kinova with --snap-angles 1e-5: the model of the same file with exact rpy values") {
+    symdyn::LoadOptions o;
+    o.path = urdf_file("kinova_gen3_7dof.urdf");
+    o.base = "base_link";
+    o.tip = "EndEffector_Link";
+    o.snap_angles = 1e-5;
+    const Model snapped = symdyn::load_urdf_model(o);
+    // The same text with the truncated values written as the doubles nearest pi and pi/2.
+    std::ifstream in(o.path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string exact_text = text.str();
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"rpy=\"3.1416 ", "rpy=\"3.141592653589793 "},
+             {"rpy=\"1.5708 ", "rpy=\"1.5707963267948966 "},
+             {"rpy=\"-1.5708 ", "rpy=\"-1.5707963267948966 "}}) {
+      int replaced = 0;
+      for (size_t at = exact_text.find(from); at != std::string::npos; at = exact_text.find(from, at)) {
+        exact_text.replace(at, from.size(), to);
+        ++replaced;
+      }
+      CHECK(replaced > 0);
+    }
+    o.snap_angles = symdyn::LoadOptions::kDefaultSnapAngles;
+    const Model exact = symdyn::load_urdf_model_from_string(exact_text, o);
+    REQUIRE(snapped.links.size() == exact.links.size());
+    for (size_t i = 0; i < exact.links.size(); ++i) {
+      REQUIRE(bool(snapped.links[i].placement) == bool(exact.links[i].placement));
+      if (!exact.links[i].placement) continue;
+      for (int k = 0; k < 9; ++k) CHECK(snapped.links[i].placement->R[k].text == exact.links[i].placement->R[k].text);
+      for (int k = 0; k < 3; ++k) CHECK(snapped.links[i].placement->p[k].text == exact.links[i].placement->p[k].text);
+    }
+    CHECK(snapped.links[0].placement->R[4].text == "-1");  // Rx(pi)
+    CHECK(std::count_if(snapped.notes.begin(), snapped.notes.end(), [](const std::string& n) {
+            return contains(n, "snapped to pi/2 (--snap-angles 1e-05)") ||
+                   contains(n, "snapped to -pi/2 (--snap-angles 1e-05)");
+          }) == 6);
+    CHECK(std::any_of(snapped.notes.begin(), snapped.notes.end(), [](const std::string& n) {
+      return n == "joint 'Actuator1' origin: rpy roll 3.1416 snapped to pi (--snap-angles 1e-05)";
+    }));
   }
 }
 

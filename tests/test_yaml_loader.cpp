@@ -541,8 +541,8 @@ std::string angle_text(const std::string& value, const std::string& top = "") {
 }
 
 // The generated header without the lines that name the model file or its hash.
-std::string header_of(const std::string& text) {
-  const Model model = load_yaml_model_from_string(text, "arm3.yaml");
+std::string header_of(const std::string& text, double snap_angles = 1e-12) {
+  const Model model = load_yaml_model_from_string(text, "arm3.yaml", limits::kJoints, snap_angles);
   const SymbolTable symbols(model);
   const SymTree tree = build_tree(model, symbols);
   const std::string header = emit_header(generate_model(model, symbols, tree, ""));
@@ -640,10 +640,11 @@ TEST_CASE("a DH angle close to a multiple of pi/2 is kept, with a note suggestin
   CHECK(m.links[2].dh->alpha.text == "3.1416");
   CHECK(all_notes(m) ==
         "line 14: alpha of link 'l2' = 1.5708 is 3.7e-06 from pi/2; write pi/2 if that is what "
-        "you mean\n"
-        "line 16: theta of link 'l2' = 0.0001 is 0.0001 from 0; write 0 if that is what you mean\n"
+        "you mean (or pass --snap-angles 1e-05)\n"
+        "line 16: theta of link 'l2' = 0.0001 is 0.0001 from 0; write 0 if that is what you mean "
+        "(or pass --snap-angles 1e-04)\n"
         "line 22: alpha of link 'l3' = 3.1416 is 7.3e-06 from pi; write pi if that is what you "
-        "mean\n");
+        "mean (or pass --snap-angles 1e-05)\n");
   const SymbolTable t(m);
   CHECK(t.parse(m.links[1].dh->alpha, "x").is_equal(GiNaC::numeric(7854, 5000)));
 
@@ -651,7 +652,7 @@ TEST_CASE("a DH angle close to a multiple of pi/2 is kept, with a note suggestin
     const Model n = load_text(arm3("1.571", "1.6", "0.01"));
     CHECK(all_notes(n) ==
           "line 14: alpha of link 'l2' = 1.571 is 0.0002 from pi/2; write pi/2 if that is what "
-          "you mean\n");
+          "you mean (or pass --snap-angles 1e-03)\n");
   }
   SECTION("in degrees, the distance and the suggestion are in degrees") {
     const Model d = load_text(arm3("89.99", "-90.01deg", "0", "angles: degrees"));
@@ -659,9 +660,9 @@ TEST_CASE("a DH angle close to a multiple of pi/2 is kept, with a note suggestin
     CHECK(d.links[1].dh->theta.text == "-9001*pi/18000");
     CHECK(all_notes(d) ==
           "line 15: alpha of link 'l2' = 89.99 (in degrees) is 0.01 degrees from 90 degrees "
-          "(pi/2); write 90 if that is what you mean\n"
+          "(pi/2); write 90 if that is what you mean (or pass --snap-angles 1e-03)\n"
           "line 17: theta of link 'l2' = -90.01deg is 0.01 degrees from -90 degrees (-pi/2); "
-          "write -90deg if that is what you mean\n");
+          "write -90deg if that is what you mean (or pass --snap-angles 1e-03)\n");
   }
 }
 
@@ -795,4 +796,22 @@ TEST_CASE("decimal and degree DH angles generate the same header as the exact on
   CHECK(header_of(arm3("al", "-al", "2*al")) == exact);
   // and a near miss is a different robot
   CHECK(header_of(arm3("1.5708", "-pi/2", "pi")) != exact);
+}
+
+TEST_CASE("DH angles with --snap-angles: truncated values within the tolerance give the exact header",
+          "[yaml][angles][codegen]") {
+  const std::string exact = header_of(arm3("pi/2", "-pi/2", "pi"));
+  const std::string truncated = arm3("1.5708", "-1.5708", "3.1416");
+  CHECK(header_of(truncated) != exact);  // 3.7e-06 and 7.3e-06 rad: beyond the default 1e-12
+  CHECK(header_of(truncated, 1e-5) == exact);
+  const Model m = load_yaml_model_from_string(truncated, "arm3.yaml", limits::kJoints, 1e-5);
+  CHECK(all_notes(m) ==
+        "line 14: alpha of link 'l2' = 1.5708 snapped to pi/2\n"
+        "line 16: theta of link 'l2' = -1.5708 snapped to -pi/2\n"
+        "line 22: alpha of link 'l3' = 3.1416 snapped to pi\n");
+  // A tolerance below the distance keeps the value, and the note names the one that would do.
+  const Model kept = load_yaml_model_from_string(arm3("1.5708", "0", "0"), "arm3.yaml",
+                                                 limits::kJoints, 1e-6);
+  CHECK(kept.links[1].dh->alpha.text == "1.5708");
+  CHECK(all_notes(kept).find("(or pass --snap-angles 1e-05)") != std::string::npos);
 }

@@ -1,6 +1,8 @@
 #include "symdyn/load.hpp"
 
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 
 #include "symdyn/error.hpp"
 #include "symdyn/urdf_loader.hpp"
@@ -40,7 +42,18 @@ void check_joint_count(const Model& m, int max_joints) {
                            " to generate it anyway, or use --functions to generate less");
 }
 
+std::string snap_angles_hint(double distance) {
+  double p = 1e-12;
+  for (int e = -12; e <= 0 && p < distance; ++e) p = std::pow(10.0, e);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0e", p);
+  return buf;
+}
+
 Model load_model(const LoadOptions& o) {
+  if (!(o.snap_angles >= 0 && o.snap_angles <= LoadOptions::kMaxSnapAngles))
+    throw InputError({o.path, 0, 0}, "--snap-angles must be between 0 and 0.01 rad: a larger "
+                                     "tolerance would change the robot, not mend its numbers");
   if (is_urdf_path(o.path)) {
     Model m = load_urdf_model(o);
     check_joint_count(m, o.max_joints);
@@ -50,7 +63,7 @@ Model load_model(const LoadOptions& o) {
     throw InputError({o.path, 0, 0},
                      "--base, --tip, --name and --gravity apply to URDF models only; a YAML "
                      "model declares its own name and gravity");
-  return load_yaml_model(o.path, o.max_joints);
+  return load_yaml_model(o.path, o.max_joints, o.snap_angles);
 }
 
 }  // namespace symdyn

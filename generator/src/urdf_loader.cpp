@@ -67,6 +67,15 @@ std::string short_number(double v) {
   return buf;
 }
 
+// k*pi/2 as text: "0", "pi/2", "-pi", "3*pi/2".
+std::string right_angle_text(long k) {
+  if (k == 0) return "0";
+  const std::string sign = k < 0 ? "-" : "";
+  const long a = k < 0 ? -k : k;
+  if (a % 2 == 0) return sign + (a == 2 ? "" : std::to_string(a / 2) + "*") + "pi";
+  return sign + (a == 1 ? "" : std::to_string(a) + "*") + "pi/2";
+}
+
 // Snaps a value within kSnapTolerance of 0, 1 or -1 to it exactly.
 double snapped(double v) {
   if (std::abs(v) <= kSnapTolerance) return 0.0;
@@ -751,6 +760,25 @@ std::array<Expr, 9> UrdfLoader::rotation(const std::string& rpy_text, const Sour
       if (!(in >> v))
         throw InputError(
             loc, what + ": rpy=\"" + rpy_text + "\" must be three numbers (roll pitch yaw)");
+    }
+  }
+  // An angle beyond round-off from k*pi/2 but within --snap-angles of it becomes k*pi/2 (the
+  // rotation entries then snap below); one within 1e-3 that does not gets a note saying how to.
+  static const char* const axis[3] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    if (!(std::abs(rpy[i]) < 1e9)) continue;
+    const double k = std::round(rpy[i] / (M_PI / 2));
+    const double distance = std::abs(rpy[i] - k * (M_PI / 2));
+    if (distance <= kSnapTolerance) continue;  // round-off: the entries' snap mends it
+    const std::string target = right_angle_text(static_cast<long>(k));
+    if (distance <= o_.snap_angles) {
+      model.notes.push_back(what + ": rpy " + axis[i] + " " + number_text(rpy[i]) + " snapped to " +
+                            target + " (--snap-angles " + short_number(o_.snap_angles) + ")");
+      rpy[i] = k * (M_PI / 2);
+    } else if (distance <= 1e-3) {
+      model.notes.push_back(what + ": rpy " + axis[i] + " " + number_text(rpy[i]) + " is " +
+                            short_number(distance) + " from " + target + "; --snap-angles " +
+                            snap_angles_hint(distance) + " makes it exact (sparser, faster code)");
     }
   }
   R = rpy_matrix(rpy[0], rpy[1], rpy[2]);

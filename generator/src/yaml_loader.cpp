@@ -15,10 +15,12 @@
 //    any other field (or in a parameter's value), an `angles:` value other than radians/degrees,
 //    and an angle in degrees that contains pi (radians written by mistake).
 //  * Snapping. A numeric angle (a decimal or an expression without symbolic parameters) that
-//    does not contain pi and lies within kSnapTolerance (1e-12 rad) of k*pi/2 is replaced by the
+//    does not contain pi and lies within the snapping tolerance (1e-12 rad by default;
+//    `--snap-angles TOL`, LoadOptions::snap_angles) of k*pi/2 is replaced by the
 //    exact k*pi/2 (`1.5707963267948966` -> `pi/2`, `6.123e-17` -> `0`, `89.99999999999999deg`
 //    -> `pi/2`), with a note in Model::notes. One within kNearMissTolerance (1e-3 rad) but not
-//    within 1e-12 is kept as written, with a note suggesting the exact form. Values that are
+//    within the tolerance is kept as written, with a note suggesting the exact form (or
+//    --snap-angles). Values that are
 //    already exact (`0`, `pi/2`, `pi/3`, `pi/2 + 0.1`) and symbolic ones are left alone.
 
 #include "symdyn/yaml_loader.hpp"
@@ -162,7 +164,6 @@ std::string fmt_double(double v) {
 // ---------------------------------------------------------------------------------------------
 // DH angles: units and snapping (see the comment at the top)
 
-constexpr double kSnapTolerance = 1e-12;     // rad: replaced by the exact multiple of pi/2
 constexpr double kNearMissTolerance = 1e-3;  // rad: kept, with a note suggesting the exact form
 
 std::string trim(const std::string& s) {
@@ -250,7 +251,7 @@ struct Entry {
 
 class Loader {
  public:
-  explicit Loader(std::string path) : path_(std::move(path)) {}
+  Loader(std::string path, double snap_angles) : path_(std::move(path)), snap_angles_(snap_angles) {}
 
   Model load(const std::string& text);
 
@@ -392,6 +393,7 @@ class Loader {
                      const std::string& link_label, const std::string& field) const;
 
   std::string path_;
+  double snap_angles_;  // rad (LoadOptions::snap_angles)
   std::optional<SymbolTable> symbols_;
   bool degrees_ = false;  // `angles: degrees`
   int angles_line_ = 0;   // where `angles:` is, for messages
@@ -570,7 +572,7 @@ Expr Loader::angle(const MapView& m, const std::string& key, const Expr& fallbac
   const std::string target_deg = std::to_string(90 * n.k);
   const std::string target =
       degrees ? target_deg + " degrees (" + target_rad + ")" : target_rad;
-  if (n.distance <= kSnapTolerance) {
+  if (n.distance <= snap_angles_) {
     notes.push_back(shown + " snapped to " + target);
     return Expr(target_rad, loc);
   }
@@ -579,7 +581,8 @@ Expr Loader::angle(const MapView& m, const std::string& key, const Expr& fallbac
         degrees ? short_number(n.distance * 180 / M_PI) + " degrees" : short_number(n.distance);
     const std::string suggestion = degrees ? target_deg + (body ? "deg" : "") : target_rad;
     notes.push_back(shown + " is " + distance + " from " + target + "; write " + suggestion +
-                    " if that is what you mean");
+                    " if that is what you mean (or pass --snap-angles " + snap_angles_hint(n.distance) +
+                    ")");
   }
   return exact;
 }
@@ -868,14 +871,14 @@ void Loader::check_inertia(const Inertia& I, bool skip_triangle, const SourceLoc
 }  // namespace
 
 Model load_yaml_model_from_string(const std::string& text, const std::string& path,
-                                  int max_joints) {
-  Loader loader(path);
+                                  int max_joints, double snap_angles) {
+  Loader loader(path, snap_angles);
   Model m = loader.load(text);
   check_joint_count(m, max_joints);
   return m;
 }
 
-Model load_yaml_model(const std::string& path, int max_joints) {
+Model load_yaml_model(const std::string& path, int max_joints, double snap_angles) {
   const SourceLoc loc{path, 0, 0};
   std::error_code ec;
   const std::filesystem::path p(path);
@@ -890,7 +893,7 @@ Model load_yaml_model(const std::string& path, int max_joints) {
   bytes << in.rdbuf();
   if (in.bad())
     throw InputError(loc, "cannot read model file '" + path + "'; check its permissions");
-  return load_yaml_model_from_string(bytes.str(), path, max_joints);
+  return load_yaml_model_from_string(bytes.str(), path, max_joints, snap_angles);
 }
 
 }  // namespace symdyn

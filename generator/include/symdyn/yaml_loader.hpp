@@ -16,10 +16,12 @@ namespace symdyn {
 // are reported in Model::notes (see the top of yaml_loader.cpp).
 // A model with more than `max_joints` moving joints is refused at the first link beyond the
 // limit (symdyn/limits.hpp).
-Model load_yaml_model(const std::string& path, int max_joints = limits::kJoints);
+// `snap_angles` (rad) is the snapping tolerance (LoadOptions::snap_angles, `--snap-angles`).
+Model load_yaml_model(const std::string& path, int max_joints = limits::kJoints,
+                      double snap_angles = 1e-12);
 
 // Same, from text already in memory; `path` is used for messages only.
 Model load_yaml_model_from_string(const std::string& text, const std::string& path,
-                                  int max_joints = limits::kJoints);
+                                  int max_joints = limits::kJoints, double snap_angles = 1e-12);
 
 }  // namespace symdyn
