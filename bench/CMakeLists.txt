@@ -18,6 +18,11 @@ symdyn_add_robot(TARGET bench_iiwa14 MODEL ${urdf}/kuka_iiwa14.urdf QUIET
 # link of the 7th joint; either tip gives the same header.
 symdyn_add_robot(TARGET bench_gen3 MODEL ${urdf}/kinova_gen3_7dof.urdf QUIET
                  URDF_ARGS --base base_link --tip EndEffector_Link --name gen3)
+# The same file with --snap-angles 1e-5: its truncated rpy values (1.5708, 3.1416) become exact
+# multiples of pi/2 (KDL is then given the same snapped model).
+symdyn_add_robot(TARGET bench_gen3_snapped MODEL ${urdf}/kinova_gen3_7dof.urdf QUIET
+                 URDF_ARGS --base base_link --tip EndEffector_Link --name gen3_snapped
+                           --snap-angles 1e-5)
 
 # Two builds of the same program: with the build type's flags only (what a user gets from a
 # plain Release build), and with -march=native added (FMA and wider vectors for the generated
@@ -39,7 +44,8 @@ target_compile_options(bench_kdl PRIVATE ${SYMDYN_WARNINGS})
 foreach(program IN LISTS bench_programs)
   add_executable(${program} bench_dynamics.cpp)
   target_link_libraries(${program} PRIVATE bench_puma560_akb bench_ur5 bench_panda bench_iiwa14
-                                           bench_gen3 bench_kdl symdyn_lib benchmark::benchmark)
+                                           bench_gen3 bench_gen3_snapped bench_kdl symdyn_lib
+                                           benchmark::benchmark)
   target_compile_options(${program} PRIVATE ${SYMDYN_WARNINGS})
   set(flags "${base_flags}")
   if(program STREQUAL "bench_dynamics_native")

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "gen3_dynamics.hpp"
+#include "gen3_snapped_dynamics.hpp"
 #include "iiwa14_dynamics.hpp"
 #include "kdl_solvers.hpp"
 #include "panda_dynamics.hpp"
@@ -191,6 +192,38 @@ struct Gen3 {
   template <class... A>
   static void fd(A... a) {
     gen3::forward_dynamics(a...);
+  }
+};
+
+// The same Gen3 with --snap-angles 1e-5 (rpy 1.5708 -> pi/2, 3.1416 -> pi); KDL gets the same
+// snapped model.
+struct Gen3Snapped {
+  static constexpr int dof = gen3_snapped::dof;
+  using State = gen3_snapped::State<double>;
+  static void make_state(const double* q, State& x) { gen3_snapped::make_state(q, x); }
+  static constexpr const char* key = "gen3_snapped";
+  static constexpr const char* label = "Gen3, --snap-angles 1e-5";
+  static symdyn::LoadOptions model() {
+    symdyn::LoadOptions o =
+        model_file("tests/data/urdf/kinova_gen3_7dof.urdf", "base_link", "EndEffector_Link");
+    o.snap_angles = 1e-5;
+    return o;
+  }
+  template <class... A>
+  static void tau(A... a) {
+    gen3_snapped::inverse_dynamics(a...);
+  }
+  template <class... A>
+  static void M(A... a) {
+    gen3_snapped::mass_matrix(a...);
+  }
+  template <class... A>
+  static void G(A... a) {
+    gen3_snapped::gravity(a...);
+  }
+  template <class... A>
+  static void fd(A... a) {
+    gen3_snapped::forward_dynamics(a...);
   }
 };
 
@@ -558,13 +591,15 @@ int main(int argc, char** argv) {
   const auto pa = make_bench<Panda>();
   const auto iiwa = make_bench<Iiwa14>();
   const auto g3 = make_bench<Gen3>();
-  if (!puma || !ur || !pa || !iiwa || !g3) return 1;
+  const auto g3s = make_bench<Gen3Snapped>();
+  if (!puma || !ur || !pa || !iiwa || !g3 || !g3s) return 1;
 
   MarkdownReporter reporter({{Puma560::key, Puma560::label},
                              {Ur5::key, Ur5::label},
                              {Panda::key, Panda::label},
                              {Iiwa14::key, Iiwa14::label},
-                             {Gen3::key, Gen3::label}});
+                             {Gen3::key, Gen3::label},
+                             {Gen3Snapped::key, Gen3Snapped::label}});
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
