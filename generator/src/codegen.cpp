@@ -707,7 +707,8 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
           const std::vector<ex>& outputs, std::vector<std::string> out_names) {
         return finish(std::move(name), std::move(doc), std::move(args), db, outputs,
                       std::move(out_names), sym, g.sums, options);
-      });
+      },
+      options.level == OptimizeLevel::Max);
   // generate --regressor: Y, beta and the grouping formulas (identify/regressor.hpp).
   if (options.regressor)
     identify::add_functions(g, model, sym, tree, starting,

@@ -125,7 +125,7 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                    const std::function<void(const std::string&)>& starting,
                    const std::function<GeneratedFunction(const std::string&)>& base,
                    const std::function<Program(const std::string&, bool sums)>& raw,
-                   const Finish& finish) {
+                   const Finish& finish, bool every_program) {
   const int n = g.dof;
   const std::string p = g.parameters.empty() ? "" : "p, ";
   auto timed = [&](const std::string& name, const std::function<GeneratedFunction()>& build) {
@@ -142,10 +142,15 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
     throw std::logic_error("derivatives: " + name + " was not generated");
   };
 
-  // The cheapest of the derivative functions made from each program of `name`.
+  // The cheapest of the derivative functions made from each program of `name` (the optimized
+  // one, and for a small one or with every_program the unoptimized ones, kRawProgramsBelow).
   auto cheapest = [&](const std::string& name, const std::function<GeneratedFunction(const Program&)>& make) {
-    std::vector<Program> programs = {base(name).program, raw(name, false)};
-    if (!g.sums.joints.empty()) programs.push_back(raw(name, true));
+    const GeneratedFunction optimized = base(name);
+    std::vector<Program> programs = {optimized.program};
+    if (every_program || optimized.ops.total_arith() < kRawProgramsBelow) {
+      programs.push_back(raw(name, false));
+      if (!g.sums.joints.empty()) programs.push_back(raw(name, true));
+    }
     GeneratedFunction best;
     int best_cost = -1;
     for (const auto& p : programs) {

@@ -65,6 +65,12 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                    const std::function<void(const std::string&)>& starting,
                    const std::function<GeneratedFunction(const std::string&)>& base,
                    const std::function<Program(const std::string&, bool sums)>& raw,
-                   const Finish& finish);
+                   const Finish& finish, bool every_program = false);
+
+// The unoptimized Newton-Euler programs are differentiated too only where the optimized one has
+// fewer than this many operations (or with every_program, --optimize max): above it the optimized
+// program's derivative was the cheaper on every robot measured, by 6% or more, and the others
+// took about a fifth of the header's generation time (README, "Generated derivatives").
+inline constexpr int kRawProgramsBelow = 250;
 
 }  // namespace symdyn::derivatives
