@@ -70,7 +70,7 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
 // The unoptimized Newton-Euler programs are differentiated too only where the optimized one has
 // fewer than this many operations (or with every_program, --optimize max): above it the optimized
 // program's derivative was the cheaper on every robot measured, by 6% or more, and the others
-// took about a fifth of the header's generation time (README, "Generated derivatives").
+// took about a sixth of the header's generation time (README, "Generated derivatives").
 inline constexpr int kRawProgramsBelow = 250;
 
 }  // namespace symdyn::derivatives
