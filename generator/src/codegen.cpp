@@ -145,20 +145,33 @@ class Generator {
   rt::AngleSums<ex> sums_;
 };
 
-void collect_trig(const ex& e, const SymbolTable& sym, const AngleSumSymbols& sums,
-                  std::set<int>& cs, std::set<int>& ss, std::set<int>& sum_c,
-                  std::set<int>& sum_s) {
-  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+// Which joints' cosines and sines (and angle sums') a program uses.
+class TrigUse {
+ public:
+  TrigUse(const SymbolTable& sym, const AngleSumSymbols& sums) {
     for (int i = 0; i < sym.dof(); ++i) {
-      if (e.is_equal(sym.c(i))) cs.insert(i);
-      if (e.is_equal(sym.s(i))) ss.insert(i);
-      if (sums.top[i] != i && e.is_equal(sums.c[i])) sum_c.insert(i);
-      if (sums.top[i] != i && e.is_equal(sums.s[i])) sum_s.insert(i);
+      which_[sym.c(i)].push_back({0, i});
+      which_[sym.s(i)].push_back({1, i});
+      if (sums.top[i] != i) {
+        which_[sums.c[i]].push_back({2, i});
+        which_[sums.s[i]].push_back({3, i});
+      }
     }
-    return;
   }
-  for (size_t k = 0; k < e.nops(); ++k) collect_trig(e.op(k), sym, sums, cs, ss, sum_c, sum_s);
-}
+  void collect(const ex& e) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      auto it = which_.find(e);
+      if (it != which_.end())
+        for (const auto& [set, i] : it->second) used[set].insert(i);
+      return;
+    }
+    for (size_t k = 0; k < e.nops(); ++k) collect(e.op(k));
+  }
+  std::set<int> used[4];  // cos, sin, cos of a sum, sin of a sum: the joints
+
+ private:
+  std::map<ex, std::vector<std::pair<int, int>>, GiNaC::ex_is_less> which_;
+};
 
 // Runs of parallel revolute joints: body i continues its parent's run when both are revolute,
 // the axes are equal and R0 is exactly the identity (see rt::AngleSums).
@@ -235,13 +248,16 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   opt.level = options.level;
   opt.stats = options.stats;
   opt.skip = options.skip_passes;
+  opt.cache = options.optimize_cache;
   f.program = optimize(b.finish(outputs), "t", opt);
   f.outputs = std::move(out_names);
-  std::set<int> cs, ss, sum_c, sum_s;
-  for (const auto& a : f.program.body) collect_trig(a.rhs, sym, sums, cs, ss, sum_c, sum_s);
-  for (const auto& o : f.program.outputs) collect_trig(o, sym, sums, cs, ss, sum_c, sum_s);
-  f.cos_joints.assign(cs.begin(), cs.end());
-  f.sin_joints.assign(ss.begin(), ss.end());
+  TrigUse trig(sym, sums);
+  for (const auto& a : f.program.body) trig.collect(a.rhs);
+  for (const auto& o : f.program.outputs) trig.collect(o);
+  const std::set<int>& sum_c = trig.used[2];
+  const std::set<int>& sum_s = trig.used[3];
+  f.cos_joints.assign(trig.used[0].begin(), trig.used[0].end());
+  f.sin_joints.assign(trig.used[1].begin(), trig.used[1].end());
   f.sum_cos.assign(sum_c.begin(), sum_c.end());
   f.sum_sin.assign(sum_s.begin(), sum_s.end());
   // cos(a + b) = cos a cos b - sin a sin b and sin(a + b) = sin a cos b + cos a sin b, one joint
@@ -258,7 +274,7 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
     }
   f.formula_sums.assign(need.begin(), need.end());
   f.formula_joints.assign(joints.begin(), joints.end());
-  std::set<int> c_all = cs, s_all = ss;
+  std::set<int> c_all = trig.used[0], s_all = trig.used[1];
   c_all.insert(joints.begin(), joints.end());
   s_all.insert(joints.begin(), joints.end());
   f.ops = count_ops(f.program);
@@ -355,7 +371,9 @@ std::vector<std::string> parse_function_list(const std::string& list, const std:
 }
 
 GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const SymTree& tree,
-                              const std::string& ns, const GenerateOptions& options) {
+                              const std::string& ns, const GenerateOptions& given) {
+  GenerateOptions options = given;
+  if (!options.optimize_cache) options.optimize_cache = make_optimize_cache();
   GeneratedModel g;
   g.name = model.name;
   g.ns = ns.empty() ? model.name : ns;

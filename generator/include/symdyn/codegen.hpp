@@ -117,6 +117,8 @@ struct GenerateOptions {
   std::function<void(const std::string&)> progress;     // called as each function starts
   // generate --regressor: regressor, base_parameters, base_parameters_from_standard (identify/).
   bool regressor = false;
+  // Shared by the optimizer runs of one model (generate_model makes one when it is null).
+  std::shared_ptr<OptimizeCache> optimize_cache;
 };
 
 // Builds the functions of the header contract for `model` (all, or those in `options`).

@@ -32,6 +32,7 @@
 // All decisions depend only on the program's order and names, never on GiNaC's hash order, so
 // the result is the same on every run.
 
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -63,6 +64,13 @@ enum class OptimizeLevel {
   Max,      // four ways for every program
 };
 
+// What the optimizer learns about expressions that every program of one model shares (the
+// printed text that orders the operands of a sum or product): made once per model and given to
+// each optimize() call, it saves printing the same expression again. Results do not depend on
+// it.
+struct OptimizeCache;
+std::shared_ptr<OptimizeCache> make_optimize_cache();
+
 struct OptimizeOptions {
   // (c, s) input symbols with c^2 + s^2 = 1 (the cosine and sine of one angle).
   std::vector<std::pair<GiNaC::ex, GiNaC::ex>> unit_pairs;
@@ -71,6 +79,7 @@ struct OptimizeOptions {
   size_t two_ways_up_to = 200;  // tau of 7-joint arms; above: M, q'', C, B and the derivatives
   std::set<std::string> skip;       // passes left out (tests: a pass against the pipeline without it)
   OptimizeStats* stats = nullptr;   // per-pass time and savings, when given
+  std::shared_ptr<OptimizeCache> cache;  // shared between the programs of a model; or null
 };
 
 // The names of the pipeline's passes, in the order they run (with repeats).

@@ -7,44 +7,28 @@
 namespace symdyn::opt {
 
 // ---- 1. normal form of the original program ----
-void Optimizer::collect_symbols(const ex& e, std::set<std::string>& out) {
+// Every symbol occurrence of e: counted in uses_, and its first expression kept by name.
+void Optimizer::count_uses(const ex& e, std::map<std::string, ex>& by_name) {
   if (is_a<GiNaC::symbol>(e)) {
-    out.insert(ex_to<GiNaC::symbol>(e).get_name());
+    const std::string& name = ex_to<GiNaC::symbol>(e).get_name();
+    ++uses_[name];
+    by_name.emplace(name, e);
     return;
   }
-  for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
-}
-
-void Optimizer::count_uses(const ex& e) {
-  if (is_a<GiNaC::symbol>(e)) {
-    ++uses_[ex_to<GiNaC::symbol>(e).get_name()];
-    return;
-  }
-  for (size_t i = 0; i < e.nops(); ++i) count_uses(e.op(i));
+  for (size_t i = 0; i < e.nops(); ++i) count_uses(e.op(i), by_name);
 }
 
 void Optimizer::index_inputs() {
-  std::set<std::string> defined, used;
-  std::map<std::string, ex> by_name;
+  std::set<std::string> defined;
+  std::map<std::string, ex> by_name;  // every symbol used, sorted by name: deterministic
   for (const auto& a : p_.body) defined.insert(a.lhs.get_name());
-  auto note = [&](const ex& e) {
-    std::set<std::string> s;
-    collect_symbols(e, s);
-    used.insert(s.begin(), s.end());
-    std::function<void(const ex&)> rec = [&](const ex& x) {
-      if (is_a<GiNaC::symbol>(x)) by_name.emplace(ex_to<GiNaC::symbol>(x).get_name(), x);
-      for (size_t i = 0; i < x.nops(); ++i) rec(x.op(i));
-    };
-    rec(e);
-    count_uses(e);
-  };
-  for (const auto& a : p_.body) note(a.rhs);
-  for (const auto& o : p_.outputs) note(o);
-  for (const std::string& name : used) {  // std::set: sorted by name, deterministic
+  for (const auto& a : p_.body) count_uses(a.rhs, by_name);
+  for (const auto& o : p_.outputs) count_uses(o, by_name);
+  for (const auto& [name, symbol] : by_name) {
     if (defined.count(name)) continue;
     Atom a;
     a.kind = Atom::Kind::Input;
-    a.symbol = by_name.at(name);
+    a.symbol = symbol;
     input_of_[name] = new_atom(std::move(a));
   }
 }
@@ -86,19 +70,22 @@ Poly Optimizer::multiply(std::vector<Poly> factors) {
 // (which change from run to run): by their printed, expanded text. Naming happens in this
 // order.
 std::vector<ex> Optimizer::ordered_operands(const ex& e) const {
-  std::vector<std::pair<std::string, ex>> keyed;
+  // (the key, stable in order_keys_: its elements never move)
+  std::vector<std::pair<const std::string*, ex>> keyed;
+  keyed.reserve(e.nops());
   // Printed in expanded form: GiNaC may store the same operand as (a - b) c or -(b - a) c.
   // Operands recur (the same symbols and products in many statements): each is printed once.
   for (size_t i = 0; i < e.nops(); ++i) {
-    const ex& op = e.op(i);
+    ex op = e.op(i);
     auto it = order_keys_.find(op);
     if (it == order_keys_.end()) it = order_keys_.emplace(op, printer_.print(op.expand())).first;
-    keyed.emplace_back(it->second, op);
+    keyed.emplace_back(&it->second, std::move(op));
   }
   std::stable_sort(keyed.begin(), keyed.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+                   [](const auto& a, const auto& b) { return *a.first < *b.first; });
   std::vector<ex> out;
-  for (auto& [k, x] : keyed) out.push_back(x);
+  out.reserve(keyed.size());
+  for (auto& [k, x] : keyed) out.push_back(std::move(x));
   return out;
 }
 

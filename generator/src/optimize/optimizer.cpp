@@ -39,13 +39,14 @@ std::vector<Poly*> Optimizer::all_polys() {
   return v;
 }
 
-// Applies f(poly, section, self) to every named sum (on a copy: f may name new atoms) and to
-// every output (self -1).
+// Applies f(poly, section, self) to every named sum (moved out of atoms_ meanwhile: f may name
+// new atoms) and to every output (self -1).
 void Optimizer::for_each_sum(const std::function<void(Poly&, const std::string&, int)>& f) {
   for (size_t a = 0; a < atoms_.size(); ++a)
     if (atoms_[a].kind == Atom::Kind::Sum) {
-      Poly poly = atoms_[a].poly;
-      // A copy: f may name new atoms, and atoms_ may then move.
+      // Moved out while f works on it: f may name new atoms, and atoms_ may then move. No pass
+      // reads the sum's own entry meanwhile (a sum never uses itself).
+      Poly poly = std::move(atoms_[a].poly);
       const std::string section = atoms_[a].section;
       f(poly, section, static_cast<int>(a));
       atoms_[a].poly = std::move(poly);

@@ -131,7 +131,17 @@ class Optimizer {
   };
   static const std::vector<Pass>& pipeline();
 
-  Program run(const std::string& prefix, const std::set<std::string>& skip, OptimizeStats* stats);
+  // The passes from..to (indices into pipeline()), then the final program.
+  void run_passes(size_t from, size_t to, const std::set<std::string>& skip, OptimizeStats* stats);
+  Program finish(const std::string& prefix, OptimizeStats* stats);
+  Program run(const std::string& prefix, const std::set<std::string>& skip, OptimizeStats* stats) {
+    run_passes(0, pipeline().size(), skip, stats);
+    return finish(prefix, stats);
+  }
+  // The passes before this index do not read the scale score: ways that differ only in it can
+  // share them (an Optimizer copied after them, then set_grouped_score()).
+  static size_t score_free_passes();
+  void set_grouped_score(bool grouped) { grouped_score_ = grouped; }
 
   static std::vector<std::string> pass_names();
 
@@ -143,7 +153,7 @@ class Optimizer {
   std::vector<Poly*> all_polys();  // every named sum, then every output
   // Polys by index, stable while new atoms are named: an atom's index, or -1 - the output's.
   Poly& poly_at(int index) { return index >= 0 ? atoms_[index].poly : outputs_[-1 - index]; }
-  // f(poly, section, self) on every named sum (a copy: f may name atoms) and output (self -1).
+  // f(poly, section, self) on every named sum (taken out of atoms_ meanwhile) and output (self -1).
   void for_each_sum(const std::function<void(Poly&, const std::string&, int)>& f);
   Poly inlined(const Poly& p, int id) const;  // p with its term k * id replaced by id's terms
   int inlined_cost(const Poly& p, int id) const;  // cost(inlined(p, id)), without making it
@@ -169,8 +179,7 @@ class Optimizer {
 
   // ---- parts of the passes ----
   // normalize.cpp
-  void collect_symbols(const ex& e, std::set<std::string>& out);
-  void count_uses(const ex& e);
+  void count_uses(const ex& e, std::map<std::string, ex>& by_name);
   void index_inputs();
   void normalize_all();
   Poly norm(const ex& e);
@@ -209,6 +218,15 @@ class Optimizer {
   std::map<std::string, Poly> value_;
   std::map<Poly, int, PolyLess> sums_;
   bool keys_stale_ = false;
+  // rescale(): when each atom was last tried and each poly last changed, kept between runs of
+  // the pass in a row (run_passes() drops it when another pass runs).
+  struct RescaleMemo {
+    bool valid = false;
+    long clock = 0;
+    std::vector<long> tried;
+    std::unordered_map<const Poly*, long> changed_at;
+  };
+  RescaleMemo rescale_memo_;
   std::map<int, int> recips_;
   std::vector<Poly> outputs_;
   std::string section_;

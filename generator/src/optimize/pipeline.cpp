@@ -3,6 +3,8 @@
 
 #include <chrono>
 #include <functional>
+#include <iterator>
+#include <optional>
 
 #include "optimizer.hpp"
 
@@ -48,9 +50,12 @@ const std::vector<Optimizer::Pass>& Optimizer::pipeline() {
   return passes;
 }
 
-Program Optimizer::run(const std::string& prefix, const std::set<std::string>& skip, OptimizeStats* stats) {
-  for (const Pass& pass : pipeline()) {
+void Optimizer::run_passes(size_t from, size_t to, const std::set<std::string>& skip,
+                           OptimizeStats* stats) {
+  for (size_t i = from; i < to; ++i) {
+    const Pass& pass = pipeline()[i];
     if (skip.count(pass.name) && std::string(pass.name) != "normalize") continue;
+    if (pass.run != &Optimizer::rescale) rescale_memo_.valid = false;
     const bool rescaling = pass.run == &Optimizer::rescale || pass.run == &Optimizer::rescale_pairs;
     if (keys_stale_ && !rescaling) {
       rebuild_keys();
@@ -66,11 +71,21 @@ Program Optimizer::run(const std::string& prefix, const std::set<std::string>& s
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats->record(pass.name, dt, before - live_cost());
   }
+}
+
+Program Optimizer::finish(const std::string& prefix, OptimizeStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   Program out = emit(prefix);
   if (stats)
     stats->record("emit", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0);
   return out;
+}
+
+size_t Optimizer::score_free_passes() {
+  const auto& passes = pipeline();
+  for (size_t i = 0; i < passes.size(); ++i)
+    if (passes[i].run == &Optimizer::rescale) return i;  // the one pass that reads the score
+  return passes.size();
 }
 
 std::vector<std::string> Optimizer::pass_names() {
@@ -105,6 +120,12 @@ void OptimizeStats::merge(const OptimizeStats& other) {
 }
 
 std::vector<std::string> optimizer_passes() { return Optimizer::pass_names(); }
+
+struct OptimizeCache {
+  opt::Optimizer::OrderKeys order_keys;
+};
+
+std::shared_ptr<OptimizeCache> make_optimize_cache() { return std::make_shared<OptimizeCache>(); }
 
 namespace {
 
@@ -214,15 +235,36 @@ Program optimize(const Program& input, const std::string& prefix, const Optimize
   };
   Program best;
   int best_cost = -1;
-  Optimizer::OrderKeys order_keys;
-  for (const Way& w : ways) {
-    if (!tried(w)) continue;
-    Program candidate = Optimizer(p, w.distribute, w.grouped, opt.unit_pairs, order_keys)
-                            .run(prefix, opt.skip, opt.stats);
+  size_t best_way = 0;
+  auto keep = [&](Program candidate, size_t way) {  // the cheapest; on a tie, the first in ways
     if (opt.stats) opt.stats->variants += 1;
     const OpCount ops = count_ops(candidate);
     const int c = ops.mul + ops.add + ops.div;
-    if (best_cost < 0 || c < best_cost) best = std::move(candidate), best_cost = c;
+    if (best_cost < 0 || c < best_cost || (c == best_cost && way < best_way))
+      best = std::move(candidate), best_cost = c, best_way = way;
+  };
+  Optimizer::OrderKeys local_keys;
+  Optimizer::OrderKeys& order_keys = opt.cache ? opt.cache->order_keys : local_keys;
+  // The ways that distribute alike share the passes before the first that reads the score:
+  // those run once, and each way goes on from a copy (the same result as running it alone).
+  const size_t shared = Optimizer::score_free_passes();
+  const size_t all = Optimizer::pipeline().size();
+  for (const size_t distribute : {size_t{2}, size_t{3}}) {
+    std::vector<size_t> these;  // indices into ways
+    for (size_t i = 0; i < std::size(ways); ++i)
+      if (ways[i].distribute == distribute && tried(ways[i])) these.push_back(i);
+    if (these.empty()) continue;
+    Optimizer start(p, distribute, false, opt.unit_pairs, order_keys);
+    start.run_passes(0, shared, opt.skip, opt.stats);
+    for (size_t i = 0; i < these.size(); ++i) {
+      const bool last = i + 1 == these.size();  // goes on from `start` itself, not a copy
+      std::optional<Optimizer> copy;
+      if (!last) copy.emplace(start);
+      Optimizer& way = last ? start : *copy;
+      way.set_grouped_score(ways[these[i]].grouped);
+      way.run_passes(shared, all, opt.skip, opt.stats);
+      keep(way.finish(prefix, opt.stats), these[i]);
+    }
   }
   define_opaque(best, opaque);
   return best;

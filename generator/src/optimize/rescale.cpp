@@ -2,6 +2,7 @@
 // coefficients, and those of its uses, are mostly +-1 or equal.
 
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "optimizer.hpp"
@@ -87,6 +88,12 @@ int distinct_magnitudes(const ScaledSum& sum, double lambda, std::vector<double>
   return count + static_cast<int>(seen.size());
 }
 
+// What distinct_magnitudes() is at least, for any lambda: the terms that do not move, and the
+// sum's own terms but one.
+int least_score(const ScaledSum& sum) {
+  return static_cast<int>(sum.fixed.size()) + std::max(sum.divided_distinct - 1, 0);
+}
+
 // How many of the moving terms have a coefficient other than +-1 once scaled by lambda.
 int non_unit_terms(const ScaledSum& sum, double lambda) {
   int count = static_cast<int>(sum.divided.size()) - count_near(sum.divided, lambda);
@@ -159,6 +166,17 @@ void Optimizer::rescale() {
   std::vector<ScaledSum> sums;
   std::vector<double> seen;
   std::vector<Poly*> users;
+  // Runs of this pass in a row (pipeline.cpp): an atom whose sum and users are as they were
+  // when the last run tried it gets the same answer, no change, and is not tried again.
+  RescaleMemo& memo = rescale_memo_;
+  if (!memo.valid) {
+    memo.tried.assign(n, -1);
+    memo.changed_at.clear();
+  }
+  auto changed_since = [&](const Poly* p, long t) {
+    auto it = memo.changed_at.find(p);
+    return it != memo.changed_at.end() && it->second >= t;
+  };
   for (size_t a = 0; a < n; ++a) {
     if (atoms_[a].kind != Atom::Kind::Sum || occ[a].empty() || reciprocated[a]) continue;
     const int id = static_cast<int>(a);
@@ -166,6 +184,12 @@ void Optimizer::rescale() {
     users.clear();
     for (const auto& [p, it] : occ[a])
       if (std::find(users.begin(), users.end(), p) == users.end()) users.push_back(p);
+    const long now = ++memo.clock;
+    const long before = memo.tried[a];
+    memo.tried[a] = now;
+    if (before >= 0 && !changed_since(&own, before) &&
+        std::none_of(users.begin(), users.end(), [&](const Poly* p) { return changed_since(p, before); }))
+      continue;
     // Candidates: lambda = |k| of an own term makes it a unit; a use k a becomes (k lambda) a',
     // so lambda = 1/|k| makes it one; with grouped_score_, lambda = |k2/k| makes the use's
     // coefficient equal to another of its sum (terms for group_coefficients).
@@ -216,18 +240,30 @@ void Optimizer::rescale() {
       }
       merge_fixed(sums.back().fixed);
     }
-    auto score = [&](double lambda) {
-      int c = 0;
-      for (const ScaledSum& t : sums)
-        c += grouped_score_ ? distinct_magnitudes(t, lambda, seen) : non_unit_terms(t, lambda);
+    // The score at lambda, or `bound` as soon as it cannot be below it (each sum adds at least
+    // its least_score).
+    int least = 0;
+    if (grouped_score_)
+      for (const ScaledSum& t : sums) least += least_score(t);
+    auto score = [&](double lambda, int bound) {
+      int c = 0, rest = least;
+      for (const ScaledSum& t : sums) {
+        if (grouped_score_) {
+          rest -= least_score(t);
+          c += distinct_magnitudes(t, lambda, seen);
+        } else {
+          c += non_unit_terms(t, lambda);
+        }
+        if (c + rest >= bound) return bound;
+      }
       return c;
     };
     const Candidate* best = nullptr;
-    int best_score = score(1.0);
+    int best_score = score(1.0, std::numeric_limits<int>::max());
     if (best_score == 0) continue;
     for (const Candidate& l : candidates) {
       if (l.value == 0) continue;
-      const int sc = score(l.value);
+      const int sc = score(l.value, best_score);
       if (sc < best_score) best_score = sc, best = &l;
     }
     if (!best) continue;
@@ -240,8 +276,13 @@ void Optimizer::rescale() {
       it->second = it->second * ex_to<numeric>(GiNaC::pow(lambda, mult));
     }
     mags.drop(&own);
-    for (const Poly* p : users) mags.drop(p);
+    memo.changed_at[&own] = now;
+    for (const Poly* p : users) {
+      mags.drop(p);
+      memo.changed_at[p] = now;
+    }
   }
+  memo.valid = true;  // until another pass runs
   keys_stale_ = true;  // rebuilt before the next pass that looks sums up (pipeline.cpp)
 }
 
@@ -293,6 +334,24 @@ void Optimizer::rescale_pairs() {
     for (int id : m) t += in_set[id];
     return t - (owned ? 1 : 0);
   };
+  // A pair move is met twice, from each of its atoms. The second time it is skipped unless a
+  // poly it reads has changed since the first (moves are a function of those polys alone, and
+  // few change anything): the time of each move, when each poly last changed, and when each pair
+  // was last tried.
+  long clock = 0;
+  std::unordered_map<const Poly*, long> changed_at;
+  std::unordered_map<long, long> pair_tried;
+  auto unchanged_since = [&](const std::vector<int>& S, long t) {
+    for (int s : S) {
+      auto it = changed_at.find(&atoms_[s].poly);
+      if (it != changed_at.end() && it->second >= t) return false;
+      for (const Poly* p : users[s]) {
+        auto jt = changed_at.find(p);
+        if (jt != changed_at.end() && jt->second >= t) return false;
+      }
+    }
+    return true;
+  };
   Magnitudes mags;
   std::vector<double> seen;
   std::vector<Poly*> polys;
@@ -318,6 +377,16 @@ void Optimizer::rescale_pairs() {
     std::sort(star.begin(), star.end());
     if (star.size() > 2) moves.push_back(star);
     for (const auto& S : moves) {
+      const long now = ++clock;
+      if (S.size() == 2) {
+        const long key = static_cast<long>(S[0]) * static_cast<long>(n) + S[1];
+        auto [it, first] = pair_tried.emplace(key, now);
+        if (!first) {
+          const long before = it->second;
+          it->second = now;
+          if (unchanged_since(S, before)) continue;
+        }
+      }
       for (int id : S) in_set[id] = 1;
       polys.clear();
       for (int s : S) polys.push_back(&atoms_[s].poly);
@@ -358,15 +427,21 @@ void Optimizer::rescale_pairs() {
       scored.clear();
       for (size_t i = 0; i < polys.size(); ++i)
         if (!sums[i].moving.empty()) scored.push_back(&sums[i]);
-      auto score = [&](double l) {
-        int c = 0;
-        for (const ScaledSum* t : scored) c += distinct_magnitudes(*t, l, seen);
+      int least = 0;
+      for (const ScaledSum* t : scored) least += least_score(*t);
+      auto score = [&](double l, int bound) {  // as in rescale()
+        int c = 0, rest = least;
+        for (const ScaledSum* t : scored) {
+          rest -= least_score(*t);
+          c += distinct_magnitudes(*t, l, seen);
+          if (c + rest >= bound) return bound;
+        }
         return c;
       };
-      int best_score = score(1.0);
+      int best_score = score(1.0, std::numeric_limits<int>::max());
       const Candidate* best = nullptr;
       for (const Candidate& l : candidates) {
-        const int sc = score(l.value);
+        const int sc = score(l.value, best_score);
         if (sc < best_score) best_score = sc, best = &l;
       }
       const numeric lambda = best ? best->exact() : numeric(1);
@@ -375,6 +450,7 @@ void Optimizer::rescale_pairs() {
           for (auto& [m, k] : *polys[i])
             k = k * ex_to<numeric>(GiNaC::pow(lambda, power(owned[i], m)));
           mags.drop(polys[i]);
+          changed_at[polys[i]] = now;
         }
       }
       for (int id : S) in_set[id] = 0;

@@ -1,5 +1,7 @@
 // Pass "trig_relations": cos^2 + sin^2 = 1 between named squares.
 
+#include <optional>
+
 #include "optimizer.hpp"
 
 namespace symdyn::opt {
@@ -65,6 +67,7 @@ void Optimizer::trig_relations() {
   auto rewrite = [&](Poly& p, const std::string&, int self) {
     for (bool changed = true; changed;) {
       changed = false;
+      std::optional<Poly> absorbed;  // absorb(p, self), made when first needed (p is unchanged)
       for (const auto& [m, k] : p) {
         if (m.empty()) continue;
         numeric unused = 1;
@@ -96,7 +99,8 @@ void Optimizer::trig_relations() {
           }
           if (!all) continue;
           // x c^2 + y s^2 + z: (x - l) c^2 + (y - l) s^2 + (z + l) for any l.
-          Poly best = absorb(p, self);
+          if (!absorbed) absorbed = absorb(p, self);
+          Poly best = *absorbed;
           int best_cost = cost(best);
           const numeric ls[3] = {coef[0], coef[1], -coef[2]};
           for (const numeric& l : ls) {
