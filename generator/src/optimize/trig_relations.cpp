@@ -42,25 +42,64 @@ void Optimizer::trig_relations() {
       numeric k = 1;
       reps.emplace(expand_monomials(m, k), std::make_pair(m, k));
     }
+  // The named two-term sums by their first monomial (as they are now: a sum's entry moves when
+  // its own rewrite below changes it), each list in the order of `pairs`.
+  std::map<Mono, std::vector<size_t>> by_first;
+  std::vector<std::optional<Mono>> first_of(pairs.size());
+  std::map<int, size_t> pair_index;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    first_of[i] = atoms_[pairs[i]].poly.begin()->first;
+    by_first[*first_of[i]].push_back(i);
+    pair_index.emplace(pairs[i], i);
+  }
+  // p with every pair x + y of a named two-term sum q = ax x + ay y that p has in proportion
+  // replaced by q, the first such q in `pairs` each time.
   auto absorb = [&](Poly p, int self) {
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (int q : pairs) {
-        const Poly& qp = atoms_[q].poly;
-        if (q == self || qp.size() != 2) continue;  // (it may have changed in this sweep)
-        const auto& [x, ax] = *qp.begin();
-        const auto& [y, ay] = *std::next(qp.begin());
-        auto ix = p.find(x), iy = p.find(y);
-        if (ix == p.end() || iy == p.end() || ix->second * ay != iy->second * ax) continue;
-        const numeric k = ix->second / ax;
-        p.erase(x);
-        p.erase(y);
-        add_into(p, Mono{q}, k);
-        changed = true;
-        break;
+    for (;;) {
+      size_t first = pairs.size();
+      for (const auto& [m, km] : p) {
+        auto it = by_first.find(m);
+        if (it == by_first.end()) continue;
+        for (size_t i : it->second) {
+          if (i >= first) break;
+          const int q = pairs[i];
+          const Poly& qp = atoms_[q].poly;
+          if (q == self || qp.size() != 2) continue;
+          const auto& [x, ax] = *qp.begin();
+          const auto& [y, ay] = *std::next(qp.begin());
+          auto iy = p.find(y);
+          if (iy == p.end() || km * ay != iy->second * ax) continue;
+          first = i;
+          break;
+        }
       }
+      if (first == pairs.size()) return p;
+      const int q = pairs[first];
+      const Poly& qp = atoms_[q].poly;
+      const auto& [x, ax] = *qp.begin();
+      const Mono y = std::next(qp.begin())->first;
+      const numeric k = p.at(x) / ax;
+      p.erase(x);
+      p.erase(y);
+      add_into(p, Mono{q}, k);
     }
-    return p;
+  };
+  // After the rewrite of sum `self` (now p): its entry in by_first follows.
+  auto reindex = [&](int self, const Poly& p) {
+    auto at = pair_index.find(self);
+    if (at == pair_index.end()) return;
+    const size_t i = at->second;
+    const bool pair_now = p.size() == 2;
+    if (first_of[i] && pair_now && *first_of[i] == p.begin()->first) return;
+    if (first_of[i]) {
+      auto& v = by_first[*first_of[i]];
+      v.erase(std::find(v.begin(), v.end(), i));
+      first_of[i].reset();
+    }
+    if (!pair_now) return;
+    first_of[i] = p.begin()->first;
+    auto& v = by_first[*first_of[i]];
+    v.insert(std::lower_bound(v.begin(), v.end(), i), i);
   };
   // Values are what stay fixed here (every rewrite keeps each sum's value), so a
   // representation found above stays valid while the sums change.
@@ -121,6 +160,7 @@ void Optimizer::trig_relations() {
         if (changed) break;
       }
     }
+    reindex(self, p);
   };
   for_each_sum(rewrite);
 }
