@@ -11,12 +11,12 @@
 //   mass_matrix:                   125 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:                       26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:          149 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:               920 mul, 747 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:                731 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:               937 mul, 749 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:                733 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
 //   forward_dynamics:              424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  801 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  1905 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  803 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  1907 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt
 //   gravity_derivatives:           53 mul, 23 add, 0 div, 8 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -1071,7 +1071,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 916 mul, 745 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 933 mul, 747 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1103,10 +1103,10 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t13 = t12 - t11*Scalar(0.027505605189180073);
   const Scalar t14 = (s2*s2);
   const Scalar t15 = t11 - t14*Scalar(0.027505605189180073);
-  const Scalar t16 = t11*Scalar(140.0332052203065) + t12;
-  const Scalar t17 = Scalar(0.027505605189180073) - t16*Scalar(0.0018073498276257956);
-  const Scalar t18 = t14*Scalar(140.0332052203065) + t11;
-  const Scalar t19 = Scalar(1) - t18*Scalar(0.0018073498276257956);
+  const Scalar t16 = t11*Scalar(0.2530889893168086) + t12*Scalar(0.0018073498276257956);
+  const Scalar t17 = Scalar(0.027505605189180073) - t16;
+  const Scalar t18 = t11*Scalar(0.0018073498276257956) + t14*Scalar(0.2530889893168086);
+  const Scalar t19 = Scalar(1) - t18;
   const Scalar t20 = t14 - t12 - t11*Scalar(225.6396779918864);
   // Link 3, outward
   const Scalar t21 = t11*s3;
@@ -1363,8 +1363,8 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t220 = t216*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
   const Scalar t221 = t215 + Scalar(0.8096912202380953);
   const Scalar t222 = t216 - t218;
-  const Scalar t223 = t22*Scalar(9303.077025) + t215*Scalar(7489.3756) + t24*Scalar(273.923125);
-  const Scalar t224 = t222*Scalar(266.8409625) - t223;
+  const Scalar t223 = t22*Scalar(1.2421699113341305) + t215 + t24*Scalar(0.036574894841700824);
+  const Scalar t224 = t222*Scalar(266.8409625) - t223*Scalar(7489.3756);
   // Link 4, outward
   const Scalar t225 = t215 - t216*Scalar(0.04687139228815516);
   const Scalar t226 = t225*Scalar(1.0030106530801297) + t22;
@@ -1417,35 +1417,34 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 2, inward
   const Scalar t269 = t264*Scalar(0.0025643344559499676) + t17;
   const Scalar t270 = t19 - t257*Scalar(0.0013455407854634802) - t263*Scalar(0.0025643344559499676);
-  const Scalar t271 = t262 - t264*Scalar(273.923125);
-  const Scalar t272 = t271*Scalar(0.005634437683119224) - t20;
-  const Scalar t273 = t221*(c23*Scalar(0.005089663307681838));
-  const Scalar t274 = t263*c2 + t264*s2;
-  const Scalar t275 = t13*c2 + t15*s2;
-  const Scalar t276 = t269*s2 + (t275 - t257*(c23*Scalar(6.325724396690284e-05)))
-      - (t270*c2 + t274*Scalar(0.006685390150147935));
-  const Scalar t277 = t268*(s23*Scalar(4.3279449895253725e-05))
-      + (t255*(c23*Scalar(0.00043279449895253724)) - t273) - t276;
+  const Scalar t271 = t262*Scalar(0.005634437683119224) - (t264*Scalar(1.5434027777777777) + t20);
+  const Scalar t272 = t221*(c23*Scalar(0.005089663307681838));
+  const Scalar t273 = t263*c2 + t264*s2;
+  const Scalar t274 = t13*c2 + t15*s2;
+  const Scalar t275 = t269*s2 + (t274 - t257*(c23*Scalar(6.325724396690284e-05)))
+      - (t270*c2 + t273*Scalar(0.006685390150147935));
+  const Scalar t276 = t268*(s23*Scalar(4.3279449895253725e-05))
+      + (t255*(c23*Scalar(0.00043279449895253724)) - t272) - t275;
   // Link 3, inward
-  const Scalar t278 = t61*Scalar(64.72554568087078) + t54;
-  const Scalar t279 = t43*s4;
-  const Scalar t280 = Scalar(117.6) - t279 + t55 - t49*c4;
+  const Scalar t277 = t61*Scalar(64.72554568087078) + t54;
+  const Scalar t278 = t43*s4;
+  const Scalar t279 = Scalar(117.6) - t278 + t55 - t49*c4;
   // Link 2, inward
-  const Scalar t281 = Scalar(193.06175588865096) - t63;
-  const Scalar t282 = Scalar(188.09462489063867) - t278;
-  const Scalar t283 = t280*(s23*Scalar(0.1)) + t52*c23;
-  const Scalar t284 = t55*(c23*Scalar(0.0015076228799391167));
-  const Scalar t285 = c2*Scalar(743.1956064085739) - s2*Scalar(20.442044928207505);
-  const Scalar t286 = t285 - t284 - t282*c2 - t78;
-  const Scalar t287 = -(t286*Scalar(3.10896) + (t281*(s2*Scalar(0.021630384437239462)) + t283));
+  const Scalar t280 = Scalar(193.06175588865096) - t63;
+  const Scalar t281 = Scalar(188.09462489063867) - t277;
+  const Scalar t282 = t279*(s23*Scalar(0.1)) + t52*c23;
+  const Scalar t283 = t55*(c23*Scalar(0.0015076228799391167));
+  const Scalar t284 = c2*Scalar(743.1956064085739) - s2*Scalar(20.442044928207505);
+  const Scalar t285 = t284 - t283 - t281*c2 - t78;
+  const Scalar t286 = -(t285*Scalar(3.10896) + (t280*(s2*Scalar(0.021630384437239462)) + t282));
   // Link 3, inward
-  const Scalar t288 = t70*s4;
-  const Scalar t289 = t55 + (Scalar(117.6) - t288) - t71*c4;
+  const Scalar t287 = t70*s4;
+  const Scalar t288 = t55 + (Scalar(117.6) - t287) - t71*c4;
   // Link 2, inward
-  const Scalar t290 = t76 + t284;
-  const Scalar t291 = t290 - t278*c2 + t78;
-  const Scalar t292 = t289*(s23*Scalar(0.03216509700993258)) + t72*(c23*Scalar(0.3216509700993258))
-      - t291;
+  const Scalar t289 = t76 + t283;
+  const Scalar t290 = t289 - t277*c2 + t78;
+  const Scalar t291 = t290*Scalar(3.10896);
+  const Scalar t292 = t288*(s23*Scalar(0.1)) + t72*c23 - t291;
   // Link 3, inward
   const Scalar t293 = t84*Scalar(0.21630384437239464) + t1;
   const Scalar t294 = t81*s4;
@@ -1511,66 +1510,69 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t337 = t328*Scalar(0.005477419906997975) + (t218 - t216)
       - t334*Scalar(0.11686061880398142);
   const Scalar t338 = t331*c4 - t330*s4;
-  const Scalar t339 = t338*Scalar(16.054)
-      + (t92*Scalar(9303.077025) - t215*Scalar(7489.3756) - t93*Scalar(273.923125) - t337*Scalar(266.8409625));
+  const Scalar t339 = t338*Scalar(0.06016317678362444)
+      + (t92*Scalar(34.863751568876914) - t215*Scalar(28.066813767395253) - t93*Scalar(1.0265407620840823) - t337);
   const Scalar t340 = t335*c3 - t336*s3;
   const Scalar t341 = t340*Scalar(0.22705165731809812);
   const Scalar t342 = t335*s3 + t336*c3;
-  const Scalar t343 = t342*Scalar(9303.077025);
-  const Scalar t344 = t327*s4 + t318*c4;
-  const Scalar t345 = t341*Scalar(0.3835728952772074)
-      + (t344*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
-  const Scalar t346 = t344*Scalar(0.14616)
+  const Scalar t343 = t327*s4 + t318*c4;
+  const Scalar t344 = t341*Scalar(0.3835728952772074)
+      + (t343*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t345 = t343*Scalar(0.14616)
       + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t215*Scalar(11.76));
-  const Scalar t347 = t333 - t94*Scalar(54.9495625) + t346;
-  const Scalar t348 = t344*Scalar(1.942394418836427)
+  const Scalar t346 = t333 - t94*Scalar(54.9495625) + t345;
+  const Scalar t347 = t343*Scalar(1.942394418836427)
       + (c23*Scalar(954.0928631493708) + s23*Scalar(33.242925439142894));
-  const Scalar t349 = t330*c4 + t348
+  const Scalar t348 = t330*c4 + t347
       + (t331*s4 + (t218*Scalar(7.325277189485487) - t94*Scalar(1162.462359848013)));
   // Link 1, inward
-  const Scalar t350 = t345
-      + (t13 - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509)) + t18*Scalar(0.0018073498276257956) - t341);
-  const Scalar t351 = t16*Scalar(0.0018073498276257956)
+  const Scalar t349 = t344
+      + (t13 - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509)) + t18 - t341);
+  const Scalar t350 = t16
       - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t15)
-      - t343*Scalar(1.5044570239179212e-05);
-  const Scalar t352 = t347*c23 - t287;
-  const Scalar t353 = t351*s2 - t349*(s23*Scalar(0.0006948082886184033)) - (t277 + t350*c2)
-      + t352*Scalar(0.00043279449895253724);
-  const Scalar t354 = t272 + t20;
-  const Scalar t355 = t339 + (t343 + t64) - t354*Scalar(177.48);
-  const Scalar t356 = t60 - t262 + t339;
-  const Scalar t357 = t333 + t52 - t255;
-  const Scalar t358 = t326*Scalar(16.054) + t43 - t246;
+      - t342*Scalar(0.13996079574310688);
+  const Scalar t351 = t346*c23 - t286;
+  const Scalar t352 = t350*s2 - t348*(s23*Scalar(0.0006948082886184033)) - t276 - t349*c2
+      + t351*Scalar(0.00043279449895253724);
+  const Scalar t353 = t271 + t20;
+  const Scalar t354 = t339*Scalar(0.00533681925) + (t342*Scalar(0.1860615405) + t64*Scalar(2e-05))
+      - t353*Scalar(0.0035496);
+  const Scalar t355 = t339*Scalar(266.8409625) + (t60 - t262);
+  const Scalar t356 = t333 + t52 - t255;
+  const Scalar t357 = t326*Scalar(16.054) + t43 - t246;
   // Link 4, outward
-  const Scalar t359 = Scalar(0.02343569614407758) - t226*Scalar(0.49849919187254677);
+  const Scalar t358 = Scalar(0.02343569614407758) - t226*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t360 = t234 + Scalar(1.0030106530801297);
-  const Scalar t361 = t359*c4 + (t312 - s4*Scalar(0.17328561533133224));
-  const Scalar t362 = t319 - c4*Scalar(0.17328561533133224) - t359*s4;
+  const Scalar t359 = t234 + Scalar(1.0030106530801297);
+  const Scalar t360 = t358*c4 + (t312 - s4*Scalar(0.17328561533133224));
+  const Scalar t361 = t319 - c4*Scalar(0.17328561533133224) - t358*s4;
   // Link 5, inward
-  const Scalar t363 = t362*Scalar(3.884788837672854) + t322;
-  const Scalar t364 = t361*(c5*Scalar(3.884788837672854))
-      + (t325 + t360*(s5*Scalar(1.936564096175408)));
+  const Scalar t362 = t361*Scalar(3.884788837672854) + t322;
+  const Scalar t363 = t360*(c5*Scalar(3.884788837672854))
+      + (t325 + t359*(s5*Scalar(1.936564096175408)));
   // Link 4, inward
-  const Scalar t365 = t363*c5 - t329;
-  const Scalar t366 = t364 + t307;
-  const Scalar t367 = t332 - t363*(s5*Scalar(1.6054));
+  const Scalar t364 = t362*c5 - t329;
+  const Scalar t365 = t363 + t307;
+  const Scalar t366 = t332 - t362*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t368 = t366*c4 - t365*s4;
-  const Scalar t369 = t368*Scalar(16.054) - (t337*Scalar(266.8409625) + t223);
-  const Scalar t370 = Scalar(9.52196875) - t346 - t367;
-  const Scalar t371 = t216*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t348 - t366*s4
-      - t365*c4;
+  const Scalar t367 = t365*c4 - t364*s4;
+  const Scalar t368 = t367*Scalar(0.06016317678362444) - (t337 + t223*Scalar(28.066813767395253));
+  const Scalar t369 = Scalar(9.52196875) - t345 - t366;
+  const Scalar t370 = t216*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t347 - t365*s4
+      - t364*c4;
   // Link 1, inward
-  const Scalar t372 = t341 - t345;
-  const Scalar t373 = t19*c2 - t17*s2;
-  const Scalar t374 = t373 - t275 - t277 + t372*c2;
-  const Scalar t375 = t374*Scalar(743.1956064085739)
-      + (t292 + t371*(s23*Scalar(0.5163784673974576)) - (t343*(s2*Scalar(0.011181058502063178)) + t370*(c23*Scalar(0.3216509700993258))));
-  const Scalar t376 = t343 - t75 - t271 + t369;
-  const Scalar t377 = t369 + (t74 - t262);
-  const Scalar t378 = t72 - t255 + t367;
-  const Scalar t379 = t70 - t246 + t364*Scalar(16.054);
+  const Scalar t371 = t341 - t344;
+  const Scalar t372 = t19*c2 - t17*s2;
+  const Scalar t373 = t369*c23 - t292;
+  const Scalar t374 = t370*(s23*Scalar(0.0006948082886184033))
+      + (t372 - t274 - t342*(s2*Scalar(0.13996079574310688))) - t276 + t371*c2
+      - t373*Scalar(0.00043279449895253724);
+  const Scalar t375 = -(t271 + t20);
+  const Scalar t376 = t368*Scalar(1.5034987745098038)
+      + (t342*Scalar(52.41760775862069) - t75*Scalar(0.005634437683119224)) + t375;
+  const Scalar t377 = t368*Scalar(266.8409625) + (t74 - t262);
+  const Scalar t378 = t72 - t255 + t366;
+  const Scalar t379 = t70 - t246 + t363*Scalar(16.054);
   // Link 4, outward
   const Scalar t380 = c23 + Scalar(1);
   // Link 5, outward
@@ -1608,226 +1610,238 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 2, inward
   const Scalar t407 = t403*c2 + t404*s2;
   // Link 1, inward
-  const Scalar t408 = t397 + t399*Scalar(0.14616);
-  const Scalar t409 = t408*c23 - t406*s23;
-  const Scalar t410 = t277 + t273;
-  const Scalar t411 = t410 + (t275 - t373);
-  const Scalar t412 = t409*Scalar(0.3216509700993258)
-      + (t407*Scalar(3.062750485692965) - (t399*c2 + t298)) - t411*Scalar(743.1956064085739);
-  const Scalar t413 = t402 - (t404*Scalar(273.923125) + t86) - t271;
-  const Scalar t414 = t262 + (t83 - t402);
-  const Scalar t415 = t255 - t397;
-  const Scalar t416 = t246 + (t81 - t392);
+  const Scalar t408 = t399*c2 + t298;
+  const Scalar t409 = t276 + t272;
+  const Scalar t410 = t409 - t372;
+  const Scalar t411 = t397 + t399*Scalar(0.14616);
+  const Scalar t412 = t411*c23 - t406*s23;
+  const Scalar t413 = t412*Scalar(0.00043279449895253724)
+      + (t407*Scalar(0.0041210556941979675) - (t408*Scalar(0.0013455407854634802) + t274)) - t410;
+  const Scalar t414 = t86 - t402;
+  const Scalar t415 = t375 - (t414*Scalar(0.005634437683119224) + t404*Scalar(1.5434027777777777));
+  const Scalar t416 = t262 + (t83 - t402);
+  const Scalar t417 = t255 - t397;
+  const Scalar t418 = t246 + (t81 - t392);
   // Link 5, outward
-  const Scalar t417 = t4 + Scalar(1);
-  const Scalar t418 = t238 + (t417*t417);
-  const Scalar t419 = t10*t417;
-  const Scalar t420 = t419 + t10;
+  const Scalar t419 = t4 + Scalar(1);
+  const Scalar t420 = t238 + (t419*t419);
+  const Scalar t421 = t10*t419;
+  const Scalar t422 = t421 + t10;
   // Link 5, inward
-  const Scalar t421 = t419*Scalar(15.054) + t10*Scalar(6.054) - t229;
-  const Scalar t422 = t417*Scalar(10)*t7 + t7;
-  const Scalar t423 = t418*s5 + t247;
-  const Scalar t424 = t418*c5 - t249;
+  const Scalar t423 = t421*Scalar(15.054) + t10*Scalar(6.054) - t229;
+  const Scalar t424 = t419*Scalar(10)*t7 + t7;
+  const Scalar t425 = t420*s5 + t247;
+  const Scalar t426 = t420*c5 - t249;
   // Link 4, inward
-  const Scalar t425 = t421*c5 + (t422*s5 - t230);
-  const Scalar t426 = t422*c5 - t421*s5;
-  const Scalar t427 = t426*Scalar(0.1) - t232;
-  const Scalar t428 = t423*c4 + t420*s4;
-  const Scalar t429 = t420*c4 - t423*s4;
+  const Scalar t427 = t423*c5 + (t424*s5 - t230);
+  const Scalar t428 = t424*c5 - t423*s5;
+  const Scalar t429 = t428*Scalar(0.1) - t232;
+  const Scalar t430 = t425*c4 + t422*s4;
+  const Scalar t431 = t422*c4 - t425*s4;
   // Link 3, inward
-  const Scalar t430 = t217 - t428*Scalar(0.11349753694581281);
-  const Scalar t431 = t219 - t424*Scalar(0.11349753694581281);
-  const Scalar t432 = t260 - (t425*s4 + (t428*Scalar(31.1832) + t424*Scalar(1.4616)));
-  const Scalar t433 = t430*c3 + t431*s3;
-  const Scalar t434 = t431*c3 - t430*s3;
-  const Scalar t435 = t220 - t429;
-  const Scalar t436 = t265 + (t425*c4 - t435*Scalar(31.1832));
+  const Scalar t432 = t217 - t430*Scalar(0.11349753694581281);
+  const Scalar t433 = t219 - t426*Scalar(0.11349753694581281);
+  const Scalar t434 = t260 - (t427*s4 + (t430*Scalar(31.1832) + t426*Scalar(1.4616)));
+  const Scalar t435 = t432*c3 + t433*s3;
+  const Scalar t436 = t433*c3 - t432*s3;
+  const Scalar t437 = t220 - t431;
+  const Scalar t438 = t265 + (t427*c4 - t437*Scalar(31.1832));
   // Link 2, inward
-  const Scalar t437 = t433*c2 + t434*s2;
+  const Scalar t439 = t435*c2 + t436*s2;
   // Link 1, inward
-  const Scalar t438 = t427 + t429*Scalar(0.14616);
-  const Scalar t439 = t437*Scalar(3.062750485692965) + t438*(c23*Scalar(0.3216509700993258))
-      - (t436*(s23*Scalar(0.03216509700993258)) + (t429*c2 + t301))
-      - t411*Scalar(743.1956064085739);
-  const Scalar t440 = t432 + (t90 - t434*Scalar(273.923125)) - t271;
-  const Scalar t441 = t87 - t262 + t432;
-  const Scalar t442 = t441*Scalar(2e-05);
-  const Scalar t443 = t255 - t427;
-  const Scalar t444 = t443*Scalar(0.0002);
+  const Scalar t440 = t429 + t431*Scalar(0.14616);
+  const Scalar t441 = t431*c2 + t301;
+  const Scalar t442 = t439*Scalar(0.0041210556941979675) + t440*(c23*Scalar(0.00043279449895253724))
+      - (t438*(s23*Scalar(4.3279449895253725e-05)) + (t441*Scalar(0.0013455407854634802) + t274))
+      - t410;
+  const Scalar t443 = t434 + t90;
+  const Scalar t444 = t375 + (t443*Scalar(0.005634437683119224) - t436*Scalar(1.5434027777777777));
+  const Scalar t445 = t87 - t262 + t434;
+  const Scalar t446 = t445*Scalar(2e-05);
+  const Scalar t447 = t255 - t429;
+  const Scalar t448 = t447*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t445 = t10 + Scalar(1);
+  const Scalar t449 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t446 = t445*t4 - t242;
-  const Scalar t447 = t445*t7 - t244;
+  const Scalar t450 = t449*t4 - t242;
+  const Scalar t451 = t449*t7 - t244;
   // Link 4, inward
-  const Scalar t448 = t446*c5 + t251;
-  const Scalar t449 = t447 + t231;
-  const Scalar t450 = t446*(s5*Scalar(0.1)) - t254;
+  const Scalar t452 = t450*c5 + t251;
+  const Scalar t453 = t451 + t231;
+  const Scalar t454 = t450*(s5*Scalar(0.1)) - t254;
   // Link 3, inward
-  const Scalar t451 = t448*c4 + t267 - t449*s4;
+  const Scalar t455 = t452*c4 + t267 - t453*s4;
   // Link 1, inward
-  const Scalar t452 = t451*(s23*Scalar(4.3279449895253725e-05))
-      + t450*(c23*Scalar(0.00043279449895253724)) - t276 - t410;
-  const Scalar t453 = t261 - t224 - t448*s4 - t449*c4 + t262;
-  const Scalar t454 = t255 - t450;
-  const Scalar t455 = t246 - t447;
+  const Scalar t456 = t455*(s23*Scalar(4.3279449895253725e-05))
+      + t454*(c23*Scalar(0.00043279449895253724)) - t275 - t409;
+  const Scalar t457 = t261 - t224 - t452*s4 - t453*c4 + t262;
+  const Scalar t458 = t457*Scalar(2e-05);
+  const Scalar t459 = t255 - t454;
+  const Scalar t460 = t246 - t451;
   // Link 3, inward
-  const Scalar t456 = t55 + t99*c4 + (t98*(s4*Scalar(0.25)) + Scalar(117.6));
+  const Scalar t461 = t55 + t99*c4 + (t98*(s4*Scalar(0.25)) + Scalar(117.6));
   // Link 1, inward
-  const Scalar t457 = t287*Scalar(0.3216509700993258)
-      + (s2*Scalar(1.3432144511347845) - c2*Scalar(188.09462489063867));
-  const Scalar t458 = t100*c23 - t456*s23;
-  const Scalar t459 = t78 + t290;
-  const Scalar t460 = t292
-      + (t458*Scalar(0.12866038803973032) - (t55*(c2*Scalar(0.1282741989276277)) + t285) - t77*Scalar(1.5342915811088296))
-      + t459*Scalar(4) - t457;
+  const Scalar t462 = t286*Scalar(0.001710048707060816) + (s2*Scalar(0.007141163400685967) - c2);
+  const Scalar t463 = t100*c23 - t461*s23;
+  const Scalar t464 = t78 + t289;
+  const Scalar t465 = t292*Scalar(0.00043279449895253724)
+      + (t464*Scalar(0.005382163141853921) + (t463*Scalar(0.0001731177995810149) - (t55*(c2*Scalar(0.00017259816637977887)) + t284*Scalar(0.0013455407854634802)) - t77*Scalar(0.0020644518991751793)))
+      - t462*Scalar(0.2530889893168086);
   // Link 3, inward
-  const Scalar t461 = t132*Scalar(64.72554568087078) + t127;
-  const Scalar t462 = Scalar(117.6) - t123*s4 - t122*c4 + t127*Scalar(31.1832);
+  const Scalar t466 = t132*Scalar(64.72554568087078) + t127;
+  const Scalar t467 = Scalar(117.6) - t123*s4 - t122*c4 + t127*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t463 = t133*s2;
-  const Scalar t464 = t463 - t132*c2;
-  const Scalar t465 = -t464*Scalar(168.74379414659563);
-  const Scalar t466 = t298 - t127*(c23*Scalar(0.04701250578971746)) - t463*Scalar(64.72554568087078)
-      + t461*c2;
-  const Scalar t467 = t465
-      - (t462*(s23*Scalar(0.03216509700993258)) + (t125*(c23*Scalar(0.3216509700993258)) + t285))
-      - t466 - t457;
+  const Scalar t468 = t133*s2;
+  const Scalar t469 = t468 - t132*c2;
+  const Scalar t470 = -t469*Scalar(168.74379414659563);
+  const Scalar t471 = t298 - t127*(c23*Scalar(0.04701250578971746)) - t468*Scalar(64.72554568087078)
+      + t466*c2;
+  const Scalar t472 = t470 - t284 - t471;
+  const Scalar t473 = t472*Scalar(0.005316473028303795)
+      - (t467*(s23*Scalar(0.00017100487070608158)) + t125*(c23*Scalar(0.001710048707060816)))
+      - t462;
   // Link 3, inward
-  const Scalar t468 = t157*Scalar(64.72554568087078) + t152;
-  const Scalar t469 = t148*c4 + Scalar(117.6) + (t152*Scalar(31.1832) - t279);
+  const Scalar t474 = t157*Scalar(64.72554568087078) + t152;
+  const Scalar t475 = t148*c4 + Scalar(117.6) + (t152*Scalar(31.1832) - t278);
   // Link 1, inward
-  const Scalar t470 = t159*(s2*Scalar(0.01813849263992261));
-  const Scalar t471 = t157*(c2*Scalar(168.74379414659563)) - t470;
-  const Scalar t472 = t468*c2 + (t301 - t152*(c23*Scalar(0.04701250578971746)))
-      - t470*Scalar(0.3835728952772074);
-  const Scalar t473 = t469*s23 + t150*c23;
-  const Scalar t474 = t471 - (t473*Scalar(0.03216509700993258) + t285) - t472 - t457;
+  const Scalar t476 = t475*s23 + t150*c23;
+  const Scalar t477 = t159*(s2*Scalar(0.01813849263992261));
+  const Scalar t478 = t157*(c2*Scalar(168.74379414659563)) - t477;
+  const Scalar t479 = t474*c2 + (t301 - t152*(c23*Scalar(0.04701250578971746)))
+      - t477*Scalar(0.3835728952772074);
+  const Scalar t480 = t478 - t284 - t479;
+  const Scalar t481 = t480*Scalar(0.005316473028303795) - t476*Scalar(0.00017100487070608158)
+      - t462;
   // Link 3, inward
-  const Scalar t475 = t167*s4 + Scalar(117.6) + (t168*c4 + t55);
+  const Scalar t482 = t167*s4 + Scalar(117.6) + (t168*c4 + t55);
   // Link 1, inward
-  const Scalar t476 = t169*c23 - t283;
-  const Scalar t477 = -(t476*Scalar(0.3216509700993258) + t475*(s23*Scalar(0.03216509700993258)));
+  const Scalar t483 = t169*c23 - t282;
+  const Scalar t484 = -(t483*Scalar(0.00043279449895253724) + t482*(s23*Scalar(4.3279449895253725e-05)));
   // Link 3, inward
-  const Scalar t478 = t176*c4 + t177*s4;
-  const Scalar t479 = t127*Scalar(1.0030106530801297) + Scalar(3.7826154083680716)
-      - t478*Scalar(0.03216509700993258);
+  const Scalar t485 = t176*c4 + t177*s4;
+  const Scalar t486 = t127*Scalar(1.0030106530801297) + Scalar(3.7826154083680716)
+      - t485*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t480 = t466 + (t479*s23 + t178*(c23*Scalar(0.3216509700993258)) - t465) - t292;
+  const Scalar t487 = t178*c23 - t292;
+  const Scalar t488 = t487*Scalar(0.3216509700993258) + (t471 + (t486*s23 - t470));
   // Link 3, inward
-  const Scalar t481 = Scalar(117.6) - t288 - t185*c4 + t152*Scalar(31.1832);
+  const Scalar t489 = Scalar(117.6) - t287 - t185*c4 + t152*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t482 = t472
-      + (t481*(s23*Scalar(0.03216509700993258)) + t187*(c23*Scalar(0.3216509700993258)) - t471)
-      - t292;
+  const Scalar t490 = t187*c23 - t292;
+  const Scalar t491 = t490*Scalar(0.3216509700993258)
+      + (t479 + (t489*(s23*Scalar(0.03216509700993258)) - t478));
   // Link 3, inward
-  const Scalar t483 = t193*s4 + Scalar(117.6) + t194*c4 + t55;
+  const Scalar t492 = t193*s4 + Scalar(117.6) + t194*c4 + t55;
   // Link 1, inward
-  const Scalar t484 = t483*(s23*Scalar(0.03216509700993258)) + t195*(c23*Scalar(0.3216509700993258))
-      - t291 - t292;
+  const Scalar t493 = t195*c23 - t291 - t292;
+  const Scalar t494 = t493*Scalar(0.3216509700993258) + t492*(s23*Scalar(0.03216509700993258));
   // Link 3, inward
-  const Scalar t485 = t206*Scalar(31.1832) + (t204*c4 + t294);
+  const Scalar t495 = t206*Scalar(31.1832) + (t204*c4 + t294);
   // Link 2, inward
-  const Scalar t486 = t208*c2 + t209*s2;
+  const Scalar t496 = t208*c2 + t209*s2;
   // Link 1, inward
-  const Scalar t487 = t79*Scalar(6.915708812260537) - t206;
-  const Scalar t488 = t206*c2 + t298 + t301 + t487*(c23*Scalar(0.04701250578971746))
-      + t485*(s23*Scalar(0.03216509700993258)) + t486*Scalar(0.3476146364057434);
+  const Scalar t497 = t79*Scalar(6.915708812260537) - t206;
+  const Scalar t498 = t206*c2 + t298 + t301 + t497*(c23*Scalar(0.04701250578971746))
+      + t495*(s23*Scalar(0.03216509700993258)) + t496*Scalar(0.3476146364057434);
   // Link 3, inward
-  const Scalar t489 = t212*s4 - t1*Scalar(31.1832);
+  const Scalar t499 = t212*s4 - t1*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t490 = t297 - t489*s23;
-  const Scalar t491 = t490*Scalar(0.03216509700993258);
+  const Scalar t500 = t297 - t499*s23;
+  const Scalar t501 = t500*Scalar(0.03216509700993258);
   // Link 3, inward
-  const Scalar t492 = t1*Scalar(31.1832) + t65;
+  const Scalar t502 = t1*Scalar(31.1832) + t65;
   // Link 1, inward
-  const Scalar t493 = t492*s23 + t6;
-  const Scalar t494 = t493*Scalar(0.03216509700993258) - t300;
-  const Scalar t495 = t0*qd[4];
-  const Scalar t496 = t321*qd[0] - (t2*qd[3] + t495);
-  const Scalar t497 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t498 = qd[1] + qd[2];
-  const Scalar t499 = t498*Scalar(2e-05);
-  const Scalar t500 = t375*qd[2] + t412*qd[3] + t439*qd[4];
-  const Scalar t501 = t500*Scalar(0.0013455407854634802) + (t353*qd[1] + t452*qd[5]);
-  const Scalar t502 = t453*qd[5];
-  const Scalar t503 = t355*qd[1] + (t376*qd[2] + t440*qd[4] + (t413*qd[3] - t502));
-  const Scalar t504 = t170*qd[5];
-  const Scalar t505 = t356*qd[0] + (t104*qd[2] + t504 + (t136*qd[3] + t161*qd[4]));
-  const Scalar t506 = t377*qd[0] + (t104*qd[1] + (t181*qd[3] + t190*qd[4]));
-  const Scalar t507 = t213*qd[5];
-  const Scalar t508 = t414*qd[0] + (t211*qd[4] + t507 - t181*qd[2] - t136*qd[1]);
-  const Scalar t509 = t357*qd[1] - t415*qd[3] - t454*qd[5] + t378*qd[2];
-  const Scalar t510 = t357*qd[0] + (t105*qd[2] + t137*qd[3] + (t162*qd[4] + t171*qd[5]));
-  const Scalar t511 = t378*qd[0] + (t105*qd[1] + t198*qd[5] + (t182*qd[3] + t191*qd[4]));
-  const Scalar t512 = t415*qd[0] - (t137*qd[1] + t182*qd[2]);
-  const Scalar t513 = t162*qd[1] + t191*qd[2];
-  const Scalar t514 = t454*qd[0] - (t171*qd[1] + t198*qd[2]);
-  const Scalar t515 = t358*qd[1] - t416*qd[3] - t455*qd[5] + t379*qd[2];
-  const Scalar t516 = t358*qd[0] + (t106*qd[2] + t138*qd[3]);
-  const Scalar t517 = t379*qd[0] + (t106*qd[1] + t183*qd[3]);
-  const Scalar t518 = t416*qd[0] + (t214*qd[5] - t183*qd[2] - t138*qd[1]);
-  const Scalar t519 = t455*qd[0] + t214*qd[3];
-  const Scalar t520 = t7*qd[0] + s5*qd[3];
-  const Scalar t521 = t412*qd[0] + (t467*qd[1] + (t491*qd[5] - t488*qd[4] - t480*qd[2]));
-  const Scalar t522 = t439*qd[0] + (t474*qd[1] + (t494*qd[5] - t488*qd[3] - t482*qd[2]));
-  const Scalar t523 = t477*qd[1] + (t491*qd[3] + t494*qd[4]) - t484*qd[2];
-  const Scalar t524 = t355*qd[0] + (t103*qd[2] + t135*qd[3] + (t160*qd[4] + t504));
-  const Scalar t525 = t376*qd[0] + (t103*qd[1] - t180*qd[3] + (t196*qd[5] - t189*qd[4]));
-  const Scalar t526 = t413*qd[0] + (t135*qd[1] - (t210*qd[4] + t507) - t180*qd[2]);
-  const Scalar t527 = t0*qd[5];
-  const Scalar t528 = t440*qd[0] + (t160*qd[1] + (t527 - t210*qd[3]) - t189*qd[2]);
-  const Scalar t529 = t453*qd[0];
-  const Scalar t530 = t170*qd[1];
-  const Scalar t531 = t213*qd[3];
-  const Scalar t532 = t196*qd[2] + (t495 - t531) + t530 - t529;
-  const Scalar t533 = t460*qd[2] + t477*qd[5] + (t467*qd[3] + t474*qd[4]);
-  const Scalar t534 = t375*qd[0] + (t460*qd[1] - (t480*qd[3] + t482*qd[4] + t484*qd[5]));
-  const Scalar t535 = t414*qd[3] + t502 - (t356*qd[1] + t377*qd[2]);
-  const Scalar t536 = t161*qd[1] + (t190*qd[2] + (t527 - t211*qd[3]));
-  const Scalar t537 = t529 + (t531 - t495 - t530);
-  C[0] = -(t501*Scalar(0.4621130825) + t277*(Scalar(0.924226165)*qd[0]));
-  C[1] = -(t533*Scalar(0.000621792) + (t353*(Scalar(0.4621130825)*qd[0]) + t287*(Scalar(0.0004)*qd[1])));
-  C[2] = t292*(Scalar(0.001243584)*qd[2]) - t534*Scalar(0.000621792);
-  C[3] = -(t521*Scalar(0.000621792) + t298*(Scalar(0.001243584)*qd[3]));
-  C[4] = -(t522*Scalar(0.000621792) + t301*(Scalar(0.001243584)*qd[4]));
-  C[5] = -(t452*(Scalar(0.4621130825)*qd[0]) + t523*Scalar(0.000621792));
-  C[6] = t503*Scalar(2e-05) + t272*(Scalar(0.0070992)*qd[0]);
-  C[7] = t524*Scalar(2e-05) - t64*(Scalar(4e-05)*qd[1]);
-  C[8] = t525*Scalar(2e-05) + t75*(Scalar(4e-05)*qd[2]);
-  C[9] = t526*Scalar(2e-05) + t86*(Scalar(4e-05)*qd[3]);
-  C[10] = t528*Scalar(2e-05) - t90*(Scalar(4e-05)*qd[4]);
-  C[11] = t532*Scalar(2e-05);
-  C[12] = t442*qd[4] + t262*(Scalar(4e-05)*qd[0]) - t535*Scalar(2e-05);
-  C[13] = t505*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
-  C[14] = t506*Scalar(2e-05) + (t197*qd[5] - t74*(Scalar(4e-05)*qd[2]));
-  C[15] = t83*(Scalar(4e-05)*qd[3]) - t508*Scalar(2e-05);
-  C[16] = t442*qd[0] + (t536*Scalar(2e-05) - t87*(Scalar(4e-05)*qd[4]));
-  C[17] = t197*qd[2] - t537*Scalar(2e-05);
-  C[18] = t444*qd[4] - t255*(Scalar(0.0004)*qd[0]) - t509*Scalar(0.0002);
-  C[19] = t52*(Scalar(0.0004)*qd[1]) - t510*Scalar(0.0002);
-  C[20] = t72*(Scalar(0.0004)*qd[2]) - t511*Scalar(0.0002);
-  C[21] = t512*Scalar(0.0002) + t79*(Scalar(0.00020216)*qd[4]);
-  C[22] = t444*qd[0]
-      + (t79*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t513*Scalar(0.0002));
-  C[23] = t514*Scalar(0.0002) - t497;
-  C[24] = t515*Scalar(2e-05) + t246*(Scalar(4e-05)*qd[0]);
-  C[25] = t516*Scalar(2e-05) + (t173*qd[5] - t43*(Scalar(4e-05)*qd[1]));
-  C[26] = t517*Scalar(2e-05) + (t200*qd[5] - t70*(Scalar(4e-05)*qd[2]));
-  C[27] = t81*(Scalar(4e-05)*qd[3]) - t518*Scalar(2e-05);
+  const Scalar t503 = t502*s23 + t6;
+  const Scalar t504 = t503*Scalar(0.03216509700993258) - t300;
+  const Scalar t505 = t0*qd[4];
+  const Scalar t506 = t321*qd[0] - (t2*qd[3] + t505);
+  const Scalar t507 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t508 = qd[1] + qd[2];
+  const Scalar t509 = t508*Scalar(2e-05);
+  const Scalar t510 = t352*qd[1] + t456*qd[5] + t442*qd[4] + (t374*qd[2] + t413*qd[3]);
+  const Scalar t511 = t488*qd[3] + t491*qd[4] + t494*qd[5];
+  const Scalar t512 = t494*qd[2] - (t501*qd[3] + t504*qd[4]);
+  const Scalar t513 = t170*qd[5];
+  const Scalar t514 = t103*qd[2] + t135*qd[3] + (t160*qd[4] + t513);
+  const Scalar t515 = t355*qd[1] - t416*qd[3] + t377*qd[2];
+  const Scalar t516 = t355*qd[0] + (t104*qd[2] + t513 + (t136*qd[3] + t161*qd[4]));
+  const Scalar t517 = t377*qd[0] + (t104*qd[1] + (t181*qd[3] + t190*qd[4]));
+  const Scalar t518 = t213*qd[5];
+  const Scalar t519 = t416*qd[0] + (t211*qd[4] + t518 - t181*qd[2] - t136*qd[1]);
+  const Scalar t520 = t356*qd[1] - t417*qd[3] - t459*qd[5] + t378*qd[2];
+  const Scalar t521 = t356*qd[0] + (t105*qd[2] + t137*qd[3] + (t162*qd[4] + t171*qd[5]));
+  const Scalar t522 = t378*qd[0] + (t105*qd[1] + t198*qd[5] + (t182*qd[3] + t191*qd[4]));
+  const Scalar t523 = t417*qd[0] - (t137*qd[1] + t182*qd[2]);
+  const Scalar t524 = t162*qd[1] + t191*qd[2];
+  const Scalar t525 = t459*qd[0] - (t171*qd[1] + t198*qd[2]);
+  const Scalar t526 = t357*qd[1] - t418*qd[3] - t460*qd[5] + t379*qd[2];
+  const Scalar t527 = t357*qd[0] + (t106*qd[2] + t138*qd[3]);
+  const Scalar t528 = t379*qd[0] + (t106*qd[1] + t183*qd[3]);
+  const Scalar t529 = t418*qd[0] + (t214*qd[5] - t183*qd[2] - t138*qd[1]);
+  const Scalar t530 = t460*qd[0] + t214*qd[3];
+  const Scalar t531 = t7*qd[0] + s5*qd[3];
+  const Scalar t532 = t473*qd[3] + t481*qd[4];
+  const Scalar t533 = t352*qd[0] + t484*qd[5] + t465*qd[2] + t532*Scalar(0.2530889893168086);
+  const Scalar t534 = t465*qd[1] + t374*qd[0];
+  const Scalar t535 = t488*qd[2] + (t498*qd[4] - t501*qd[5]);
+  const Scalar t536 = t491*qd[2] + (t498*qd[3] - t504*qd[5]);
+  const Scalar t537 = t103*qd[1] - t180*qd[3] + (t196*qd[5] - t189*qd[4]);
+  const Scalar t538 = t210*qd[4] + t518 - t135*qd[1] + t180*qd[2];
+  const Scalar t539 = t0*qd[5];
+  const Scalar t540 = t210*qd[3] - t539 - t160*qd[1] + t189*qd[2];
+  const Scalar t541 = t170*qd[1];
+  const Scalar t542 = t213*qd[3];
+  const Scalar t543 = t196*qd[2] + (t505 - t542) + t541;
+  const Scalar t544 = t376*qd[2] + t415*qd[3] + t444*qd[4];
+  const Scalar t545 = t456*qd[0] + t484*qd[1];
+  const Scalar t546 = t458*qd[0];
+  const Scalar t547 = t458*qd[5];
+  const Scalar t548 = t161*qd[1] + (t190*qd[2] + (t539 - t211*qd[3]));
+  const Scalar t549 = t541 + (t505 - t542);
+  C[0] = -(t510*Scalar(0.4621130825) + t276*(Scalar(0.924226165)*qd[0]));
+  C[1] = -(t533*Scalar(0.4621130825) + t286*(Scalar(0.0004)*qd[1]));
+  C[2] = t511*Scalar(0.000621792) + t292*(Scalar(0.0004)*qd[2]) - t534*Scalar(0.4621130825);
+  C[3] = t535*Scalar(0.000621792)
+      - (t413*(Scalar(0.4621130825)*qd[0]) + t298*(Scalar(0.001243584)*qd[3]) + t473*(Scalar(0.116955733)*qd[1]));
+  C[4] = t536*Scalar(0.000621792)
+      - (t442*(Scalar(0.4621130825)*qd[0]) + t301*(Scalar(0.001243584)*qd[4]) + t481*(Scalar(0.116955733)*qd[1]));
+  C[5] = t512*Scalar(0.000621792) - t545*Scalar(0.4621130825);
+  C[6] = t544*Scalar(0.0035496) + (t354*qd[1] + (t271*(Scalar(0.0070992)*qd[0]) - t547));
+  C[7] = t354*qd[0] + (t514*Scalar(2e-05) - t64*(Scalar(4e-05)*qd[1]));
+  C[8] = t376*(Scalar(0.0035496)*qd[0]) + (t537*Scalar(2e-05) + t75*(Scalar(4e-05)*qd[2]));
+  C[9] = t415*(Scalar(0.0035496)*qd[0]) + (t86*(Scalar(4e-05)*qd[3]) - t538*Scalar(2e-05));
+  C[10] = t444*(Scalar(0.0035496)*qd[0]) - (t540*Scalar(2e-05) + t90*(Scalar(4e-05)*qd[4]));
+  C[11] = t543*Scalar(2e-05) - t546;
+  C[12] = t515*Scalar(2e-05) + (t262*(Scalar(4e-05)*qd[0]) - t547 + t446*qd[4]);
+  C[13] = t516*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
+  C[14] = t517*Scalar(2e-05) + (t197*qd[5] - t74*(Scalar(4e-05)*qd[2]));
+  C[15] = t83*(Scalar(4e-05)*qd[3]) - t519*Scalar(2e-05);
+  C[16] = t446*qd[0] + (t548*Scalar(2e-05) - t87*(Scalar(4e-05)*qd[4]));
+  C[17] = t549*Scalar(2e-05) + t197*qd[2] - t546;
+  C[18] = t448*qd[4] - t255*(Scalar(0.0004)*qd[0]) - t520*Scalar(0.0002);
+  C[19] = t52*(Scalar(0.0004)*qd[1]) - t521*Scalar(0.0002);
+  C[20] = t72*(Scalar(0.0004)*qd[2]) - t522*Scalar(0.0002);
+  C[21] = t523*Scalar(0.0002) + t79*(Scalar(0.00020216)*qd[4]);
+  C[22] = t448*qd[0]
+      + (t79*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t524*Scalar(0.0002));
+  C[23] = t525*Scalar(0.0002) - t507;
+  C[24] = t526*Scalar(2e-05) + t246*(Scalar(4e-05)*qd[0]);
+  C[25] = t527*Scalar(2e-05) + (t173*qd[5] - t43*(Scalar(4e-05)*qd[1]));
+  C[26] = t528*Scalar(2e-05) + (t200*qd[5] - t70*(Scalar(4e-05)*qd[2]));
+  C[27] = t81*(Scalar(4e-05)*qd[3]) - t529*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t173*qd[1] + t200*qd[2] - t519*Scalar(2e-05);
-  C[30] = t389*qd[3] - t321*t499 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t496*Scalar(2e-05);
-  C[32] = -t496*Scalar(2e-05);
-  C[33] = t2*t499 - t497 + t389*qd[0];
-  C[34] = t0*t499 - t520*Scalar(2e-05);
+  C[29] = t173*qd[1] + t200*qd[2] - t530*Scalar(2e-05);
+  C[30] = t389*qd[3] - t321*t509 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t506*Scalar(2e-05);
+  C[32] = -t506*Scalar(2e-05);
+  C[33] = t2*t509 - t507 + t389*qd[0];
+  C[34] = t0*t509 - t531*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 920 mul, 747 add, 0 div, 8 sin/cos, 0 sqrt.
+// 937 mul, 749 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1845,7 +1859,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 727 mul, 601 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 729 mul, 601 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1932,576 +1946,575 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t62 = t56*s3 + t57*c3;
   const Scalar t63 = t62*Scalar(0.010956925);
   const Scalar t64 = t60 - t63;
-  const Scalar t65 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
-  // Link 5, outward
-  const Scalar t66 = c4*c5;
-  const Scalar t67 = s5*Scalar(21.334975369458128) + t66;
-  const Scalar t68 = t37 - s4*Scalar(0.09104273078360534);
-  const Scalar t69 = t33*Scalar(0.00024216) + t67*Scalar(5.8464e-05);
-  // Link 5, inward
-  const Scalar t70 = t37 - t68*Scalar(16.054);
-  const Scalar t71 = t33*Scalar(4e-05) - t69;
-  const Scalar t72 = t70*c5 + t47;
-  // Link 4, inward
-  const Scalar t73 = t70*s5 + t50;
-  const Scalar t74 = -t73*Scalar(4e-05);
-  const Scalar t75 = t71*c4;
-  const Scalar t76 = t58 + (t75 - t72*(s4*Scalar(4e-05)));
-  // Link 3, inward
-  const Scalar t77 = t63 - t76;
+  const Scalar t65 = t63*(s2*Scalar(0.21630384437239464));
+  const Scalar t66 = t61*(c2*Scalar(0.002370025));
+  const Scalar t67 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
   // Link 2, inward
-  const Scalar t78 = t63*(s2*Scalar(0.21630384437239464));
-  const Scalar t79 = t61*(c2*Scalar(0.002370025));
-  const Scalar t80 = t78 - t79;
-  const Scalar t81 = -t80*Scalar(2.607066381156317);
-  const Scalar t82 = c5*s5;
-  const Scalar t83 = (s5*s5);
+  const Scalar t68 = t65 - t66;
+  // Link 5, outward
+  const Scalar t69 = c4*c5;
+  const Scalar t70 = s5*Scalar(21.334975369458128) + t69;
+  const Scalar t71 = t37 - s4*Scalar(0.09104273078360534);
+  const Scalar t72 = t33*Scalar(0.00024216) + t70*Scalar(5.8464e-05);
   // Link 5, inward
-  const Scalar t84 = -t82*Scalar(0.00020216);
+  const Scalar t73 = t37 - t71*Scalar(16.054);
+  const Scalar t74 = t33*Scalar(4e-05) - t72;
+  const Scalar t75 = t73*c5 + t47;
   // Link 4, inward
-  const Scalar t85 = t84*c4;
-  const Scalar t86 = t85 - t2*Scalar(0.001247328);
-  const Scalar t87 = t2*c3;
-  const Scalar t88 = t2*s3;
+  const Scalar t76 = t73*s5 + t50;
+  const Scalar t77 = -t76*Scalar(4e-05);
+  const Scalar t78 = t74*c4;
+  const Scalar t79 = t58 + (t78 - t75*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t89 = t86 - t88*Scalar(0.001243584);
+  const Scalar t80 = t63 - t79;
+  const Scalar t81 = c5*s5;
+  const Scalar t82 = (s5*s5);
+  // Link 5, inward
+  const Scalar t83 = -t81*Scalar(0.00020216);
   // Link 4, inward
-  const Scalar t90 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  const Scalar t84 = t83*c4;
+  const Scalar t85 = t84 - t2*Scalar(0.001247328);
+  const Scalar t86 = t2*c3;
+  const Scalar t87 = t2*s3;
   // Link 3, inward
-  const Scalar t91 = c3*c5 - t88;
-  const Scalar t92 = t90 - t91*Scalar(0.001243584);
+  const Scalar t88 = t85 - t87*Scalar(0.001243584);
+  // Link 4, inward
+  const Scalar t89 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t90 = c3*c5 - t87;
+  const Scalar t91 = t89 - t90*Scalar(0.001243584);
   // Link 3, outward
-  const Scalar t93 = t12 + Scalar(1);
-  const Scalar t94 = t20 - t93*c3;
-  const Scalar t95 = t93*s3 + t22;
-  const Scalar t96 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
+  const Scalar t92 = t12 + Scalar(1);
+  const Scalar t93 = t20 - t92*c3;
+  const Scalar t94 = t92*s3 + t22;
+  const Scalar t95 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
   // Link 5, outward
-  const Scalar t97 = t29 - c4*Scalar(0.18805002315886984);
-  const Scalar t98 = t97*c5 - (s5*Scalar(4.012042612320519) + t31);
+  const Scalar t96 = t29 - c4*Scalar(0.18805002315886984);
+  const Scalar t97 = t96*c5 - (s5*Scalar(4.012042612320519) + t31);
   // Link 5, inward
-  const Scalar t99 = t25*Scalar(0.001243584) - s4*Scalar(0.000233856) + t37*Scalar(0.00240864);
-  const Scalar t100 = t33*Scalar(0.00080864) - t98*Scalar(0.001243584);
-  const Scalar t101 = t99*c5 - t47*Scalar(0.00016);
+  const Scalar t98 = t25*Scalar(0.001243584) - s4*Scalar(0.000233856) + t37*Scalar(0.00240864);
+  const Scalar t99 = t33*Scalar(0.00080864) - t97*Scalar(0.001243584);
+  const Scalar t100 = t98*c5 - t47*Scalar(0.00016);
   // Link 4, inward
-  const Scalar t102 = t27*Scalar(0.0012) - t49*Scalar(0.00016) - t99*s5;
+  const Scalar t101 = t27*Scalar(0.0012) - t49*Scalar(0.00016) - t98*s5;
   // Link 3, inward
-  const Scalar t103 = t100*c4 - t24 - t101*s4 - t58*Scalar(4);
+  const Scalar t102 = t99*c4 - (t100*s4 + t24) - t58*Scalar(4);
   // Link 5, outward
-  const Scalar t104 = t0 - s5;
-  const Scalar t105 = t1 + c5;
-  const Scalar t106 = t104*t105;
-  const Scalar t107 = s4 - t106;
-  const Scalar t108 = (t104*t104) + t35;
-  const Scalar t109 = t105*c4;
-  const Scalar t110 = t109 - t66;
+  const Scalar t103 = t0 - s5;
+  const Scalar t104 = t1 + c5;
+  const Scalar t105 = t103*t104;
+  const Scalar t106 = s4 - t105;
+  const Scalar t107 = (t103*t103) + t35;
+  const Scalar t108 = t104*c4;
+  const Scalar t109 = t108 - t69;
   // Link 5, inward
-  const Scalar t111 = t109*Scalar(0.9377102279805656) - t66*Scalar(0.3771022798056559);
-  const Scalar t112 = t111 + t26;
-  const Scalar t113 = t104*(c4*Scalar(0.0004)) + t2*Scalar(4e-05);
-  const Scalar t114 = s4 - t106*Scalar(0.3148125077862215);
-  const Scalar t115 = t114 + t32*Scalar(1.936564096175408);
-  const Scalar t116 = t107*c5 + t108*s5;
-  const Scalar t117 = t108*c5 - t107*s5;
+  const Scalar t110 = t108*Scalar(0.9377102279805656) - t69*Scalar(0.3771022798056559);
+  const Scalar t111 = t110 + t26;
+  const Scalar t112 = t103*(c4*Scalar(0.0004)) + t2*Scalar(4e-05);
+  const Scalar t113 = s4 - t105*Scalar(0.3148125077862215);
+  const Scalar t114 = t113 + t32*Scalar(1.936564096175408);
+  const Scalar t115 = t106*c5 + t107*s5;
+  const Scalar t116 = t107*c5 - t106*s5;
   // Link 4, inward
-  const Scalar t118 = t113*(s5*Scalar(801.7137432976731)) + c4*Scalar(1.523256112265579);
-  const Scalar t119 = t118 - t112*(c5*Scalar(0.5148284973960338));
-  const Scalar t120 = t115*Scalar(0.49396923076923077) + s4;
-  const Scalar t121 = t28*Scalar(4e-05) - t113*c5;
-  const Scalar t122 = t112*(s5*Scalar(0.00064216)) - t121;
-  const Scalar t123 = t116*c4 + t110*s4;
-  const Scalar t124 = t110*c4 - t116*s4;
+  const Scalar t117 = t112*(s5*Scalar(801.7137432976731)) + c4*Scalar(1.523256112265579);
+  const Scalar t118 = t117 - t111*(c5*Scalar(0.5148284973960338));
+  const Scalar t119 = t114*Scalar(0.49396923076923077) + s4;
+  const Scalar t120 = t28*Scalar(4e-05) - t112*c5;
+  const Scalar t121 = t111*(s5*Scalar(0.00064216)) - t120;
+  const Scalar t122 = t115*c4 + t109*s4;
+  const Scalar t123 = t109*c4 - t115*s4;
   // Link 3, inward
-  const Scalar t125 = Scalar(1) - t123*Scalar(0.11349753694581281);
-  const Scalar t126 = t117*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t127 = t123*Scalar(0.001247328) + t117*Scalar(5.8464e-05);
-  const Scalar t128 = t127 + t120*(c4*Scalar(0.0013)) + (t24 - t119*(s4*Scalar(0.001247328)));
-  const Scalar t129 = t125*c3 - t126*s3;
-  const Scalar t130 = t125*s3 + t126*c3;
+  const Scalar t124 = Scalar(1) - t122*Scalar(0.11349753694581281);
+  const Scalar t125 = t116*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t126 = t122*Scalar(0.001247328) + t116*Scalar(5.8464e-05);
+  const Scalar t127 = t126 + t119*(c4*Scalar(0.0013)) + (t24 - t118*(s4*Scalar(0.001247328)));
+  const Scalar t128 = t124*c3 - t125*s3;
+  const Scalar t129 = t124*s3 + t125*c3;
   // Link 5, outward
-  const Scalar t131 = c4 + Scalar(1);
-  const Scalar t132 = (t131*t131) + t34;
-  const Scalar t133 = t1*t131;
-  const Scalar t134 = t133 + t1;
+  const Scalar t130 = c4 + Scalar(1);
+  const Scalar t131 = (t130*t130) + t34;
+  const Scalar t132 = t1*t130;
+  const Scalar t133 = t132 + t1;
   // Link 5, inward
-  const Scalar t135 = t133*Scalar(15.054) + t1*Scalar(6.054) + t26*Scalar(16.054);
-  const Scalar t136 = t0*Scalar(10)*t131 + t0;
-  const Scalar t137 = t43 - t132*s5;
-  const Scalar t138 = t132*c5 + t45;
-  const Scalar t139 = t136*s5;
-  const Scalar t140 = t135*c5 - t139;
+  const Scalar t134 = t132*Scalar(15.054) + t1*Scalar(6.054) + t26*Scalar(16.054);
+  const Scalar t135 = t0*Scalar(10)*t130 + t0;
+  const Scalar t136 = t43 - t131*s5;
+  const Scalar t137 = t131*c5 + t45;
+  const Scalar t138 = t135*s5;
+  const Scalar t139 = t134*c5 - t138;
   // Link 4, inward
-  const Scalar t141 = t28 - t136*c5;
-  const Scalar t142 = t135*s5 - t141;
-  const Scalar t143 = t137*c4 - t134*s4;
-  const Scalar t144 = t137*s4 + t134*c4;
-  const Scalar t145 = t144*Scalar(31.1832);
+  const Scalar t140 = t28 - t135*c5;
+  const Scalar t141 = t134*s5 - t140;
+  const Scalar t142 = t136*c4 - t133*s4;
+  const Scalar t143 = t136*s4 + t133*c4;
+  const Scalar t144 = t143*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t146 = t143*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t147 = t138*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t148 = t138*Scalar(5.8464e-05) - t143*Scalar(0.001247328);
-  const Scalar t149 = t148 + t140*(s4*Scalar(4e-05)) + t59;
-  const Scalar t150 = t146*c3 - t147*s3;
-  const Scalar t151 = t146*s3 + t147*c3;
+  const Scalar t145 = t142*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t146 = t137*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t147 = t137*Scalar(5.8464e-05) - t142*Scalar(0.001247328);
+  const Scalar t148 = t147 + t139*(s4*Scalar(4e-05)) + t59;
+  const Scalar t149 = t145*c3 - t146*s3;
+  const Scalar t150 = t145*s3 + t146*c3;
   // Link 6, outward
-  const Scalar t152 = t1 + Scalar(1);
-  const Scalar t153 = t152*(c4*Scalar(0.062289772019434406));
-  const Scalar t154 = t0*Scalar(4e-05)*t152;
+  const Scalar t151 = t1 + Scalar(1);
+  const Scalar t152 = t151*(c4*Scalar(0.062289772019434406));
+  const Scalar t153 = t0*Scalar(4e-05)*t151;
   // Link 5, inward
-  const Scalar t155 = t38 - t153;
-  const Scalar t156 = t155*Scalar(16.054);
-  const Scalar t157 = t40 - t154;
-  const Scalar t158 = t156*c5 - t47;
-  const Scalar t159 = t158*Scalar(4e-05);
+  const Scalar t154 = t38 - t152;
+  const Scalar t155 = t154*Scalar(16.054);
+  const Scalar t156 = t40 - t153;
+  const Scalar t157 = t155*c5 - t47;
+  const Scalar t158 = t157*Scalar(4e-05);
   // Link 4, inward
-  const Scalar t160 = t156*s5 - t50;
-  const Scalar t161 = t160*Scalar(4e-05);
+  const Scalar t159 = t155*s5 - t50;
+  const Scalar t160 = t159*Scalar(4e-05);
   // Link 5, inward
-  const Scalar t162 = t111 - s4*Scalar(0.09104273078360534);
-  const Scalar t163 = t114 - t67*Scalar(0.09104273078360534);
+  const Scalar t161 = t110 - s4*Scalar(0.09104273078360534);
+  const Scalar t162 = t113 - t70*Scalar(0.09104273078360534);
   // Link 4, inward
-  const Scalar t164 = t118 - t162*(c5*Scalar(0.5148284973960338));
-  const Scalar t165 = t163*Scalar(0.49396923076923077) + s4;
-  const Scalar t166 = t162*(s5*Scalar(0.00064216)) - t121;
-  const Scalar t167 = t127 + (t165*(c4*Scalar(0.0013)) - t164*(s4*Scalar(0.001247328)));
+  const Scalar t163 = t117 - t161*(c5*Scalar(0.5148284973960338));
+  const Scalar t164 = t162*Scalar(0.49396923076923077) + s4;
+  const Scalar t165 = t161*(s5*Scalar(0.00064216)) - t120;
+  const Scalar t166 = t126 + (t164*(c4*Scalar(0.0013)) - t163*(s4*Scalar(0.001247328)));
   // Link 5, inward
-  const Scalar t168 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t133*Scalar(15.054);
-  const Scalar t169 = t139 + t168*c5;
+  const Scalar t167 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t132*Scalar(15.054);
+  const Scalar t168 = t138 + t167*c5;
   // Link 4, inward
-  const Scalar t170 = t141 + t168*s5;
-  const Scalar t171 = -t170*Scalar(4e-05);
-  const Scalar t172 = t148 + (t75 - t169*(s4*Scalar(4e-05)));
+  const Scalar t169 = t140 + t167*s5;
+  const Scalar t170 = -t169*Scalar(4e-05);
+  const Scalar t171 = t147 + (t78 - t168*(s4*Scalar(4e-05)));
   // Link 5, inward
-  const Scalar t173 = t68 - t153;
-  const Scalar t174 = t173*Scalar(16.054);
-  const Scalar t175 = t69 - t154;
-  const Scalar t176 = t174*c5 - t47;
+  const Scalar t172 = t71 - t152;
+  const Scalar t173 = t172*Scalar(16.054);
+  const Scalar t174 = t72 - t153;
+  const Scalar t175 = t173*c5 - t47;
   // Link 4, inward
-  const Scalar t177 = t174*s5 - t50;
-  const Scalar t178 = t177*Scalar(4e-05);
+  const Scalar t176 = t173*s5 - t50;
+  const Scalar t177 = t176*Scalar(4e-05);
   // Link 5, outward
-  const Scalar t179 = t83 + Scalar(1);
+  const Scalar t178 = t82 + Scalar(1);
   // Link 5, inward
-  const Scalar t180 = t179*s5 + t82*c5;
-  const Scalar t181 = t179*c5 - t82*s5;
-  const Scalar t182 = (c5*c5)*Scalar(0.00084432) + t83*Scalar(0.00044);
+  const Scalar t179 = t178*s5 + t81*c5;
+  const Scalar t180 = t178*c5 - t81*s5;
+  const Scalar t181 = (c5*c5)*Scalar(0.00084432) + t82*Scalar(0.00044);
   // Link 4, inward
-  const Scalar t183 = t180*c4 + t0*Scalar(2);
-  const Scalar t184 = t66 - t180*(s4*Scalar(0.5));
-  const Scalar t185 = t85 - t182*s4 - t181*Scalar(5.8464e-05) - t183*Scalar(0.001247328);
+  const Scalar t182 = t179*c4 + t0*Scalar(2);
+  const Scalar t183 = t69 - t179*(s4*Scalar(0.5));
+  const Scalar t184 = t84 - t181*s4 - t180*Scalar(5.8464e-05) - t182*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t186 = t183*c3 + t181*s3;
-  const Scalar t187 = t181*c3 - t183*s3;
+  const Scalar t185 = t182*c3 + t180*s3;
+  const Scalar t186 = t180*c3 - t182*s3;
   // Link 5, inward
-  const Scalar t188 = s5*Scalar(4e-05) - t82*Scalar(0.00020216);
+  const Scalar t187 = s5*Scalar(4e-05) - t81*Scalar(0.00020216);
   // Link 3, outward
-  const Scalar t189 = c23*s23;
-  const Scalar t190 = (c23*c23);
-  const Scalar t191 = t190 - t189*Scalar(33.962364532019706);
-  const Scalar t192 = (s23*s23);
-  const Scalar t193 = t189 - t192*Scalar(33.962364532019706);
-  const Scalar t194 = t190*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
-  const Scalar t195 = t189 + Scalar(0.8096912202380953);
-  const Scalar t196 = t190 - t192;
-  const Scalar t197 = t21*Scalar(1.2421699113341305) + t189 + t23*Scalar(0.036574894841700824);
-  const Scalar t198 = t196*Scalar(8.210491153846155) - t197*Scalar(230.44232615384615);
+  const Scalar t188 = c23*s23;
+  const Scalar t189 = (c23*c23);
+  const Scalar t190 = t189 - t188*Scalar(33.962364532019706);
+  const Scalar t191 = (s23*s23);
+  const Scalar t192 = t188 - t191*Scalar(33.962364532019706);
+  const Scalar t193 = t189*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t194 = t188 + Scalar(0.8096912202380953);
+  const Scalar t195 = t189 - t191;
+  const Scalar t196 = t21*Scalar(1.2421699113341305) + t188 + t23*Scalar(0.036574894841700824);
+  const Scalar t197 = t195*Scalar(8.210491153846155) - t196*Scalar(230.44232615384615);
   // Link 4, outward
-  const Scalar t199 = t189 - t190*Scalar(0.04687139228815516);
-  const Scalar t200 = t199*Scalar(1.0030106530801297) + t21;
-  const Scalar t201 = -t200*Scalar(2.876748834110593);
-  const Scalar t202 = t201*s4 + c4;
-  const Scalar t203 = t202*Scalar(10.8072);
-  const Scalar t204 = c23*Scalar(40)*t4;
-  const Scalar t205 = t3*c23;
-  const Scalar t206 = t3*Scalar(7.5)*t4;
-  const Scalar t207 = t189*Scalar(0.04701250578971746) - t192*Scalar(1.0030106530801297);
-  const Scalar t208 = t23 - t207;
+  const Scalar t198 = t188 - t189*Scalar(0.04687139228815516);
+  const Scalar t199 = t198*Scalar(1.0030106530801297) + t21;
+  const Scalar t200 = -t199*Scalar(2.876748834110593);
+  const Scalar t201 = t200*s4 + c4;
+  const Scalar t202 = t201*Scalar(10.8072);
+  const Scalar t203 = c23*Scalar(40)*t4;
+  const Scalar t204 = t3*c23;
+  const Scalar t205 = t3*Scalar(7.5)*t4;
+  const Scalar t206 = t188*Scalar(0.04701250578971746) - t191*Scalar(1.0030106530801297);
+  const Scalar t207 = t23 - t206;
   // Link 5, outward
-  const Scalar t209 = t201*c4 - s4;
-  const Scalar t210 = t209*(c5*Scalar(10.8072)) + t208*(s5*Scalar(31.0896));
-  const Scalar t211 = t10*t7;
-  const Scalar t212 = (t7*t7);
-  const Scalar t213 = (t4*t4);
-  const Scalar t214 = t212 + t213;
-  const Scalar t215 = t10*t4;
-  const Scalar t216 = t215*Scalar(16.054) - t203;
-  const Scalar t217 = t7*(t4*Scalar(10));
-  const Scalar t218 = t211*Scalar(6.054) - t210;
+  const Scalar t208 = t200*c4 - s4;
+  const Scalar t209 = t208*(c5*Scalar(10.8072)) + t207*(s5*Scalar(31.0896));
+  const Scalar t210 = t10*t7;
+  const Scalar t211 = (t7*t7);
+  const Scalar t212 = (t4*t4);
+  const Scalar t213 = t211 + t212;
+  const Scalar t214 = t10*t4;
+  const Scalar t215 = t214*Scalar(16.054) - t202;
+  const Scalar t216 = t7*(t4*Scalar(10));
+  const Scalar t217 = t210*Scalar(6.054) - t209;
   // Link 5, inward
-  const Scalar t219 = t215 - t216;
-  const Scalar t220 = t218 - t211;
-  const Scalar t221 = -t220*Scalar(4e-05);
-  const Scalar t222 = t211*c5;
-  const Scalar t223 = t214*s5 + t222;
-  const Scalar t224 = t211*s5;
-  const Scalar t225 = t214*c5 - t224;
+  const Scalar t218 = t214 - t215;
+  const Scalar t219 = t217 - t210;
+  const Scalar t220 = -t219*Scalar(4e-05);
+  const Scalar t221 = t210*c5;
+  const Scalar t222 = t213*s5 + t221;
+  const Scalar t223 = t210*s5;
+  const Scalar t224 = t213*c5 - t223;
   // Link 4, inward
-  const Scalar t226 = t204 - t217*s5;
-  const Scalar t227 = t219*c5 + t226;
-  const Scalar t228 = t227*Scalar(0.032068549731906926);
-  const Scalar t229 = t221*Scalar(769.2307692307693) + t205;
-  const Scalar t230 = t206 - t217*c5;
-  const Scalar t231 = t219*s5 - t230;
-  const Scalar t232 = t231*Scalar(4e-05);
-  const Scalar t233 = t223*c4 + t215*s4;
-  const Scalar t234 = t215*c4 - t223*s4;
+  const Scalar t225 = t203 - t216*s5;
+  const Scalar t226 = t218*c5 + t225;
+  const Scalar t227 = t226*Scalar(0.032068549731906926);
+  const Scalar t228 = t220*Scalar(769.2307692307693) + t204;
+  const Scalar t229 = t205 - t216*c5;
+  const Scalar t230 = t218*s5 - t229;
+  const Scalar t231 = t230*Scalar(4e-05);
+  const Scalar t232 = t222*c4 + t214*s4;
+  const Scalar t233 = t214*c4 - t222*s4;
   // Link 3, inward
-  const Scalar t235 = t191 - t233*Scalar(0.11349753694581281);
-  const Scalar t236 = t193 - t225*Scalar(0.11349753694581281);
-  const Scalar t237 = t229*c4 + t198;
-  const Scalar t238 = t233 + t225*Scalar(0.04687139228815516);
-  const Scalar t239 = t228*s4 - t238;
-  const Scalar t240 = t237*Scalar(0.0013) + t239*Scalar(0.001247328);
-  const Scalar t241 = t235*c3 + t236*s3;
-  const Scalar t242 = t236*c3 - t235*s3;
-  const Scalar t243 = t229*s4;
-  const Scalar t244 = t194 - t234;
-  const Scalar t245 = t228*c4 + t244 - t243*Scalar(1.042227866286975);
+  const Scalar t234 = t190 - t232*Scalar(0.11349753694581281);
+  const Scalar t235 = t192 - t224*Scalar(0.11349753694581281);
+  const Scalar t236 = t228*c4 + t197;
+  const Scalar t237 = t232 + t224*Scalar(0.04687139228815516);
+  const Scalar t238 = t227*s4 - t237;
+  const Scalar t239 = t236*Scalar(0.0013) + t238*Scalar(0.001247328);
+  const Scalar t240 = t234*c3 + t235*s3;
+  const Scalar t241 = t235*c3 - t234*s3;
+  const Scalar t242 = t228*s4;
+  const Scalar t243 = t193 - t233;
+  const Scalar t244 = t227*c4 + t243 - t242*Scalar(1.042227866286975);
   // Link 2, inward
-  const Scalar t246 = t242*Scalar(0.002370025) + t17;
-  const Scalar t247 = t19 - t234*Scalar(0.001243584) - t241*Scalar(0.002370025);
-  const Scalar t248 = t195*(c23*Scalar(0.004704));
-  const Scalar t249 = t241*c2 + t242*s2;
-  const Scalar t250 = t13*c2 + t15*s2;
-  const Scalar t251 = t245*(s23*Scalar(0.001247328)) + t232*c23;
-  const Scalar t252 = t251
-      + (t234*(c23*Scalar(5.8464e-05)) - (t250*Scalar(0.924226165) + t248) - t246*s2 + (t247*c2 + t249*Scalar(0.0061788125)));
+  const Scalar t245 = t241*Scalar(0.002370025) + t17;
+  const Scalar t246 = t19 - t233*Scalar(0.001243584) - t240*Scalar(0.002370025);
+  const Scalar t247 = t194*(c23*Scalar(0.004704));
+  const Scalar t248 = t240*c2 + t241*s2;
+  const Scalar t249 = t13*c2 + t15*s2;
+  const Scalar t250 = t244*(s23*Scalar(0.001247328)) + t231*c23;
+  const Scalar t251 = t250
+      + (t233*(c23*Scalar(5.8464e-05)) - (t249*Scalar(0.924226165) + t247) - t245*s2 + (t246*c2 + t248*Scalar(0.0061788125)));
   // Link 3, inward
-  const Scalar t253 = t61*Scalar(0.002370025) + t55*Scalar(3.987993534980374e-05);
-  const Scalar t254 = t42*(s4*Scalar(25000));
-  const Scalar t255 = Scalar(117.6) - t254 + t55 - t48*c4;
+  const Scalar t252 = t61*Scalar(0.002370025) + t55*Scalar(3.987993534980374e-05);
+  const Scalar t253 = t42*(s4*Scalar(25000));
+  const Scalar t254 = Scalar(117.6) - t253 + t55 - t48*c4;
   // Link 2, inward
-  const Scalar t256 = Scalar(0.0016704) - t63*Scalar(0.21630384437239464);
-  const Scalar t257 = Scalar(0.233911466) - t253;
-  const Scalar t258 = t55*(c23*Scalar(1.8748556915262064e-06));
-  const Scalar t259 = t255*(s23*Scalar(4e-05)) + t52*c23;
-  const Scalar t260 = t257*c2 + t81 + (t258 - t65 - t259 - t256*s2);
+  const Scalar t255 = Scalar(0.0016704) - t63*Scalar(0.21630384437239464);
+  const Scalar t256 = Scalar(0.233911466) - t252;
+  const Scalar t257 = t55*(c23*Scalar(1.8748556915262064e-06));
+  const Scalar t258 = t254*(s23*Scalar(4e-05)) + t52*c23;
+  const Scalar t259 = t256*c2 - t68*Scalar(2.607066381156317) + (t257 - t67 - t258 - t255*s2);
   // Link 3, inward
-  const Scalar t261 = t71*(s4*Scalar(25000));
-  const Scalar t262 = t55 + (Scalar(117.6) - t261) - t72*c4;
+  const Scalar t260 = t74*(s4*Scalar(25000));
+  const Scalar t261 = t55 + (Scalar(117.6) - t260) - t75*c4;
   // Link 2, inward
-  const Scalar t263 = t78 + t258;
-  const Scalar t264 = t263 - t253*c2 + t81;
-  const Scalar t265 = t262*(s23*Scalar(4e-05)) + t74*c23 - t264;
+  const Scalar t262 = t65 + t257;
+  const Scalar t263 = t262 - t252*c2 - t68*Scalar(2.607066381156317);
+  const Scalar t264 = t261*(s23*Scalar(4e-05)) + t77*c23 - t263;
   // Link 3, inward
-  const Scalar t266 = t84*s4;
-  const Scalar t267 = t266 - t1*Scalar(0.001247328);
+  const Scalar t265 = t83*s4;
+  const Scalar t266 = t265 - t1*Scalar(0.001247328);
   // Link 2, inward
-  const Scalar t268 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t269 = t87 - t1*Scalar(2.876748834110593);
-  const Scalar t270 = t269*c2 - t88*s2;
-  const Scalar t271 = t267*s23;
-  const Scalar t272 = -(t270*Scalar(0.000432288) + (t271 + t268));
-  const Scalar t273 = c5*s3 - t1*Scalar(2.876748834110593) + t87;
-  const Scalar t274 = t273*c2 + t91*s2;
-  const Scalar t275 = t1*s23;
-  const Scalar t276 = t275*Scalar(0.001247328) - t268 - t274*Scalar(0.000432288);
+  const Scalar t267 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t268 = t86 - t1*Scalar(2.876748834110593);
+  const Scalar t269 = t268*c2 - t87*s2;
+  const Scalar t270 = t266*s23;
+  const Scalar t271 = -(t269*Scalar(0.000432288) + (t270 + t267));
+  const Scalar t272 = c5*s3 - t1*Scalar(2.876748834110593) + t86;
+  const Scalar t273 = t272*c2 + t90*s2;
+  const Scalar t274 = t1*s23;
+  const Scalar t275 = t274*Scalar(0.001247328) - t267 - t273*Scalar(0.000432288);
   // Link 4, outward
-  const Scalar t277 = t3 - s4;
-  const Scalar t278 = t4 + c4;
-  const Scalar t279 = c23*c4;
-  const Scalar t280 = c23*s4;
-  const Scalar t281 = Scalar(0.02343569614407758) - t199*Scalar(0.5)
-      + t94*Scalar(0.49849919187254677);
-  const Scalar t282 = t277*(c23*Scalar(2.0244175906316184));
+  const Scalar t276 = t3 - s4;
+  const Scalar t277 = t4 + c4;
+  const Scalar t278 = c23*c4;
+  const Scalar t279 = c23*s4;
+  const Scalar t280 = Scalar(0.02343569614407758) - t198*Scalar(0.5)
+      + t93*Scalar(0.49849919187254677);
+  const Scalar t281 = t276*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t283 = t277*c5 + t6;
-  const Scalar t284 = t9 - t277*s5;
-  const Scalar t285 = t279*c5 - s23*s5;
-  const Scalar t286 = Scalar(1.0030106530801297) - t207 + t95;
-  const Scalar t287 = t4*Scalar(0.04687139228815516) + t280;
-  const Scalar t288 = t281*c4 + (t287 - t96*s4);
-  const Scalar t289 = t283*t284;
-  const Scalar t290 = t280 - t289;
-  const Scalar t291 = (t283*t283) + (t278*t278);
-  const Scalar t292 = t284*t278;
-  const Scalar t293 = t292 + t285;
-  const Scalar t294 = t3*Scalar(0.04687139228815516) + t279;
-  const Scalar t295 = t294 - t96*c4 - t281*s4;
+  const Scalar t282 = t276*c5 + t6;
+  const Scalar t283 = t9 - t276*s5;
+  const Scalar t284 = t278*c5 - s23*s5;
+  const Scalar t285 = Scalar(1.0030106530801297) - t206 + t94;
+  const Scalar t286 = t4*Scalar(0.04687139228815516) + t279;
+  const Scalar t287 = t280*c4 + (t286 - t95*s4);
+  const Scalar t288 = t282*t283;
+  const Scalar t289 = t279 - t288;
+  const Scalar t290 = (t282*t282) + (t277*t277);
+  const Scalar t291 = t283*t277;
+  const Scalar t292 = t291 + t284;
+  const Scalar t293 = t3*Scalar(0.04687139228815516) + t278;
+  const Scalar t294 = t293 - t95*c4 - t280*s4;
   // Link 6, outward
-  const Scalar t296 = t279*s5 + c5*s23;
+  const Scalar t295 = t278*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t297 = t292*Scalar(0.9377102279805656) + t285*Scalar(0.3771022798056559);
-  const Scalar t298 = t295*Scalar(3.884788837672854) + t297;
-  const Scalar t299 = t283*t278 + t296*Scalar(0.1);
-  const Scalar t300 = t280 - t289*Scalar(0.3148125077862215);
-  const Scalar t301 = t288*(c5*Scalar(3.884788837672854))
-      + (t300 + t286*(s5*Scalar(1.936564096175408)));
-  const Scalar t302 = t290*c5 - t291*s5;
-  const Scalar t303 = t290*s5 + t291*c5;
+  const Scalar t296 = t291*Scalar(0.9377102279805656) + t284*Scalar(0.3771022798056559);
+  const Scalar t297 = t294*Scalar(3.884788837672854) + t296;
+  const Scalar t298 = t282*t277 + t295*Scalar(0.1);
+  const Scalar t299 = t279 - t288*Scalar(0.3148125077862215);
+  const Scalar t300 = t287*(c5*Scalar(3.884788837672854))
+      + (t299 + t285*(s5*Scalar(1.936564096175408)));
+  const Scalar t301 = t289*c5 - t290*s5;
+  const Scalar t302 = t289*s5 + t290*c5;
   // Link 4, inward
-  const Scalar t304 = t278*(c23*Scalar(2.4915908807773763)) - t279*Scalar(0.4671732901457581)
-      - t299*(s5*Scalar(0.6228977201943441));
-  const Scalar t305 = t298*c5 - t304;
-  const Scalar t306 = t301 + t282;
-  const Scalar t307 = t299*c5 + (s23*Scalar(4) - t277*Scalar(0.75)*t278);
-  const Scalar t308 = t307 - t298*(s5*Scalar(1.6054));
-  const Scalar t309 = t302*c4 - t293*s4;
+  const Scalar t303 = t277*(c23*Scalar(2.4915908807773763)) - t278*Scalar(0.4671732901457581)
+      - t298*(s5*Scalar(0.6228977201943441));
+  const Scalar t304 = t297*c5 - t303;
+  const Scalar t305 = t300 + t281;
+  const Scalar t306 = t298*c5 + (s23*Scalar(4) - t276*Scalar(0.75)*t277);
+  const Scalar t307 = t306 - t297*(s5*Scalar(1.6054));
+  const Scalar t308 = t301*c4 - t292*s4;
   // Link 3, inward
-  const Scalar t310 = t309*Scalar(0.003341862043757506)
-      + (t191*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
-  const Scalar t311 = t303*Scalar(0.003341862043757506)
-      + (Scalar(1) - t193*Scalar(0.029444357416787054));
-  const Scalar t312 = t303*Scalar(0.005477419906997975) + (t192 - t190)
-      - t309*Scalar(0.11686061880398142);
-  const Scalar t313 = t306*c4 - t305*s4;
-  const Scalar t314 = t313*Scalar(0.00064216)
-      + (t94*Scalar(0.372123081) - t189*Scalar(0.299575024) - t95*Scalar(0.010956925) - t312*Scalar(0.0106736385));
-  const Scalar t315 = t310*c3 - t311*s3;
-  const Scalar t316 = t315*Scalar(0.22705165731809812);
-  const Scalar t317 = t310*s3 + t311*c3;
-  const Scalar t318 = t317*Scalar(0.372123081);
-  const Scalar t319 = t302*s4 + t293*c4;
-  const Scalar t320 = t316*Scalar(0.3835728952772074)
-      + (t319*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
-  const Scalar t321 = t319*Scalar(0.14616)
-      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t189*Scalar(11.76));
-  const Scalar t322 = t308 - t96*Scalar(54.9495625) + t321;
-  const Scalar t323 = t319*Scalar(1.942394418836427)
+  const Scalar t309 = t308*Scalar(0.003341862043757506)
+      + (t190*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
+  const Scalar t310 = t302*Scalar(0.003341862043757506)
+      + (Scalar(1) - t192*Scalar(0.029444357416787054));
+  const Scalar t311 = t302*Scalar(0.005477419906997975) + (t191 - t189)
+      - t308*Scalar(0.11686061880398142);
+  const Scalar t312 = t305*c4 - t304*s4;
+  const Scalar t313 = t312*Scalar(0.00064216)
+      + (t93*Scalar(0.372123081) - t188*Scalar(0.299575024) - t94*Scalar(0.010956925) - t311*Scalar(0.0106736385));
+  const Scalar t314 = t309*c3 - t310*s3;
+  const Scalar t315 = t314*Scalar(0.22705165731809812);
+  const Scalar t316 = t309*s3 + t310*c3;
+  const Scalar t317 = t316*Scalar(0.372123081);
+  const Scalar t318 = t301*s4 + t292*c4;
+  const Scalar t319 = t315*Scalar(0.3835728952772074)
+      + (t318*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t320 = t318*Scalar(0.14616)
+      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t188*Scalar(11.76));
+  const Scalar t321 = t307 - t95*Scalar(54.9495625) + t320;
+  const Scalar t322 = t318*Scalar(1.942394418836427)
       + (c23*Scalar(954.0928631493708) + s23*Scalar(33.242925439142894));
-  const Scalar t324 = t305*c4 + t323
-      + (t306*s4 + (t192*Scalar(7.325277189485487) - t96*Scalar(1162.462359848013)));
+  const Scalar t323 = t304*c4 + t322
+      + (t305*s4 + (t191*Scalar(7.325277189485487) - t95*Scalar(1162.462359848013)));
   // Link 2, inward
-  const Scalar t325 = Scalar(0.027505605189180073) - t15 - t318*Scalar(0.6101520408461256);
-  const Scalar t326 = t13 + Scalar(1) - t316;
-  const Scalar t327 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
-      + s2*Scalar(3.624627099796509) - t18*Scalar(0.0018073498276257956) - t320;
-  const Scalar t328 = c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587)
+  const Scalar t324 = Scalar(0.027505605189180073) - t15 - t317*Scalar(0.6101520408461256);
+  const Scalar t325 = t13 + Scalar(1) - t315;
+  const Scalar t326 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
+      + s2*Scalar(3.624627099796509) - t18*Scalar(0.0018073498276257956) - t319;
+  const Scalar t327 = c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587)
       + s2*Scalar(0.015362473534819262) - t16*Scalar(0.0018073498276257956)
-      - t318*Scalar(0.2340377848666453);
+      - t317*Scalar(0.2340377848666453);
   // Link 4, outward
-  const Scalar t329 = Scalar(0.02343569614407758) - t200*Scalar(0.49849919187254677);
+  const Scalar t328 = Scalar(0.02343569614407758) - t199*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t330 = t208 + Scalar(1.0030106530801297);
-  const Scalar t331 = t329*c4 + (t287 - s4*Scalar(0.17328561533133224));
-  const Scalar t332 = t294 - c4*Scalar(0.17328561533133224) - t329*s4;
+  const Scalar t329 = t207 + Scalar(1.0030106530801297);
+  const Scalar t330 = t328*c4 + (t286 - s4*Scalar(0.17328561533133224));
+  const Scalar t331 = t293 - c4*Scalar(0.17328561533133224) - t328*s4;
   // Link 5, inward
-  const Scalar t333 = t332*Scalar(3.884788837672854) + t297;
-  const Scalar t334 = t331*(c5*Scalar(3.884788837672854))
-      + (t300 + t330*(s5*Scalar(1.936564096175408)));
+  const Scalar t332 = t331*Scalar(3.884788837672854) + t296;
+  const Scalar t333 = t330*(c5*Scalar(3.884788837672854))
+      + (t299 + t329*(s5*Scalar(1.936564096175408)));
   // Link 4, inward
-  const Scalar t335 = t333*c5 - t304;
-  const Scalar t336 = t334 + t282;
-  const Scalar t337 = t307 - t333*(s5*Scalar(1.6054));
+  const Scalar t334 = t332*c5 - t303;
+  const Scalar t335 = t333 + t281;
+  const Scalar t336 = t306 - t332*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t338 = t336*c4 - t335*s4;
-  const Scalar t339 = t338*Scalar(0.00064216)
-      - (t312*Scalar(0.0106736385) + t197*Scalar(0.299575024));
-  const Scalar t340 = Scalar(9.52196875) - t321 - t337;
-  const Scalar t341 = t190*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t323 - t336*s4
-      - t335*c4;
+  const Scalar t337 = t335*c4 - t334*s4;
+  const Scalar t338 = t337*Scalar(0.00064216)
+      - (t311*Scalar(0.0106736385) + t196*Scalar(0.299575024));
+  const Scalar t339 = Scalar(9.52196875) - t320 - t336;
+  const Scalar t340 = t189*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t322 - t335*s4
+      - t334*c4;
   // Link 4, outward
-  const Scalar t342 = c23 + Scalar(1);
+  const Scalar t341 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t343 = t342*s5 + t5;
-  const Scalar t344 = t342*c5 - t8;
-  const Scalar t345 = t4*c5;
-  const Scalar t346 = t343*t344;
-  const Scalar t347 = t3 - t346;
-  const Scalar t348 = (t343*t343) + t213;
-  const Scalar t349 = t344*t4;
-  const Scalar t350 = t349 - t345;
+  const Scalar t342 = t341*s5 + t5;
+  const Scalar t343 = t341*c5 - t8;
+  const Scalar t344 = t4*c5;
+  const Scalar t345 = t342*t343;
+  const Scalar t346 = t3 - t345;
+  const Scalar t347 = (t342*t342) + t212;
+  const Scalar t348 = t343*t4;
+  const Scalar t349 = t348 - t344;
   // Link 6, outward
-  const Scalar t351 = t4*s5;
+  const Scalar t350 = t4*s5;
   // Link 5, inward
-  const Scalar t352 = t349*Scalar(1.5054) - t345*Scalar(0.6054) - t203*Scalar(0.1);
-  const Scalar t353 = t343*t4 - t351*Scalar(0.1);
-  const Scalar t354 = t210*Scalar(0.062289772019434406) + (t3 - t346*Scalar(0.3148125077862215));
-  const Scalar t355 = t347*c5 - t348*s5;
-  const Scalar t356 = t347*s5 + t348*c5;
+  const Scalar t351 = t348*Scalar(1.5054) - t344*Scalar(0.6054) - t202*Scalar(0.1);
+  const Scalar t352 = t342*t4 - t350*Scalar(0.1);
+  const Scalar t353 = t209*Scalar(0.062289772019434406) + (t3 - t345*Scalar(0.3148125077862215));
+  const Scalar t354 = t346*c5 - t347*s5;
+  const Scalar t355 = t346*s5 + t347*c5;
   // Link 4, inward
-  const Scalar t357 = t352*c5 + (t353*s5 - (t342*Scalar(4)*t4 + t4*Scalar(0.75)));
-  const Scalar t358 = t354*Scalar(0.49396923076923077) + t3*t342;
-  const Scalar t359 = t353*c5 - t206*Scalar(0.1) - t352*s5;
-  const Scalar t360 = t355*c4 - t350*s4;
-  const Scalar t361 = t355*s4 + t350*c4;
+  const Scalar t356 = t351*c5 + (t352*s5 - (t341*Scalar(4)*t4 + t4*Scalar(0.75)));
+  const Scalar t357 = t353*Scalar(0.49396923076923077) + t3*t341;
+  const Scalar t358 = t352*c5 - t205*Scalar(0.1) - t351*s5;
+  const Scalar t359 = t354*c4 - t349*s4;
+  const Scalar t360 = t354*s4 + t349*c4;
   // Link 3, inward
-  const Scalar t362 = t360*Scalar(0.11349753694581281) + t191;
-  const Scalar t363 = t193 - t356*Scalar(0.11349753694581281);
-  const Scalar t364 = t358*c4
-      + (t360*Scalar(0.9594830769230769) + (t198 - t356*Scalar(0.04497230769230769)) - t357*(s4*Scalar(0.3076923076923077)));
-  const Scalar t365 = t362*c3 + t363*s3;
-  const Scalar t366 = t363*c3 - t362*s3;
-  const Scalar t367 = t194 - t361;
-  const Scalar t368 = t357*c4 - t367*Scalar(3.11832) + t358*(s4*Scalar(3.25));
+  const Scalar t361 = t359*Scalar(0.11349753694581281) + t190;
+  const Scalar t362 = t192 - t355*Scalar(0.11349753694581281);
+  const Scalar t363 = t357*c4
+      + (t359*Scalar(0.9594830769230769) + (t197 - t355*Scalar(0.04497230769230769)) - t356*(s4*Scalar(0.3076923076923077)));
+  const Scalar t364 = t361*c3 + t362*s3;
+  const Scalar t365 = t362*c3 - t361*s3;
+  const Scalar t366 = t193 - t360;
+  const Scalar t367 = t356*c4 - t366*Scalar(3.11832) + t357*(s4*Scalar(3.25));
   // Link 2, inward
-  const Scalar t369 = t365*c2 + t366*s2;
+  const Scalar t368 = t364*c2 + t365*s2;
   // Link 5, outward
-  const Scalar t370 = t4 + Scalar(1);
-  const Scalar t371 = t212 + (t370*t370);
-  const Scalar t372 = t10*t370;
-  const Scalar t373 = t372 + t10;
+  const Scalar t369 = t4 + Scalar(1);
+  const Scalar t370 = t211 + (t369*t369);
+  const Scalar t371 = t10*t369;
+  const Scalar t372 = t371 + t10;
   // Link 5, inward
-  const Scalar t374 = t372*Scalar(15.054) + t10*Scalar(6.054) - t203;
-  const Scalar t375 = t370*Scalar(10)*t7 + t7;
-  const Scalar t376 = t371*s5 + t222;
-  const Scalar t377 = t371*c5 - t224;
+  const Scalar t373 = t371*Scalar(15.054) + t10*Scalar(6.054) - t202;
+  const Scalar t374 = t369*Scalar(10)*t7 + t7;
+  const Scalar t375 = t370*s5 + t221;
+  const Scalar t376 = t370*c5 - t223;
   // Link 4, inward
-  const Scalar t378 = t374*c5 + (t375*s5 - t204);
-  const Scalar t379 = t375*c5 - t206 - t374*s5;
-  const Scalar t380 = t376*c4 + t373*s4;
-  const Scalar t381 = t373*c4 - t376*s4;
+  const Scalar t377 = t373*c5 + (t374*s5 - t203);
+  const Scalar t378 = t374*c5 - t205 - t373*s5;
+  const Scalar t379 = t375*c4 + t372*s4;
+  const Scalar t380 = t372*c4 - t375*s4;
   // Link 3, inward
-  const Scalar t382 = t191 - t380*Scalar(0.11349753694581281);
-  const Scalar t383 = t193 - t377*Scalar(0.11349753694581281);
-  const Scalar t384 = t237*Scalar(0.0013)
-      - (t378*(s4*Scalar(4e-05)) + (t380*Scalar(0.001247328) + t377*Scalar(5.8464e-05)));
-  const Scalar t385 = t382*c3 + t383*s3;
-  const Scalar t386 = t383*c3 - t382*s3;
-  const Scalar t387 = t194 - t381;
-  const Scalar t388 = t243*Scalar(32.5) + (t378*c4 - t387*Scalar(31.1832));
+  const Scalar t381 = t190 - t379*Scalar(0.11349753694581281);
+  const Scalar t382 = t192 - t376*Scalar(0.11349753694581281);
+  const Scalar t383 = t236*Scalar(0.0013)
+      - (t377*(s4*Scalar(4e-05)) + (t379*Scalar(0.001247328) + t376*Scalar(5.8464e-05)));
+  const Scalar t384 = t381*c3 + t382*s3;
+  const Scalar t385 = t382*c3 - t381*s3;
+  const Scalar t386 = t193 - t380;
+  const Scalar t387 = t242*Scalar(32.5) + (t377*c4 - t386*Scalar(31.1832));
   // Link 2, inward
-  const Scalar t389 = t385*c2 + t386*s2;
+  const Scalar t388 = t384*c2 + t385*s2;
   // Link 6, outward
-  const Scalar t390 = t10 + Scalar(1);
+  const Scalar t389 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t391 = t390*t4 - t216;
-  const Scalar t392 = t390*t7 - t218;
+  const Scalar t390 = t389*t4 - t215;
+  const Scalar t391 = t389*t7 - t217;
   // Link 4, inward
-  const Scalar t393 = t391*c5 + t226;
-  const Scalar t394 = t393*Scalar(0.032068549731906926);
-  const Scalar t395 = t392*Scalar(0.03076923076923077) + t205;
-  const Scalar t396 = t391*s5 - t230;
-  const Scalar t397 = t396*Scalar(4e-05);
+  const Scalar t392 = t390*c5 + t225;
+  const Scalar t393 = t392*Scalar(0.032068549731906926);
+  const Scalar t394 = t391*Scalar(0.03076923076923077) + t204;
+  const Scalar t395 = t390*s5 - t229;
+  const Scalar t396 = t395*Scalar(4e-05);
   // Link 3, inward
-  const Scalar t398 = t394*s4 - t238;
-  const Scalar t399 = t398*Scalar(0.9594830769230769) + (t395*c4 + t198);
-  const Scalar t400 = t394*c4 + t244 - t395*(s4*Scalar(1.042227866286975));
-  const Scalar t401 = t100*s4 + Scalar(0.018816) + t101*c4 + t55*Scalar(0.00016);
-  const Scalar t402 = t129*Scalar(1.9058021010241366) + t124;
-  const Scalar t403 = t124 + Scalar(3.7712614484722544)
-      - (t119*c4 + t120*(s4*Scalar(1.042227866286975)));
-  const Scalar t404 = t150*Scalar(59.42900807665586) + t145;
-  const Scalar t405 = t140*c4 + Scalar(117.6) + (t145 - t254);
-  const Scalar t406 = t157*s4 + Scalar(0.004704) + t55*Scalar(4e-05) + t159*c4;
-  const Scalar t407 = t124 + Scalar(3.7712614484722544) - t164*c4
-      - t165*(s4*Scalar(1.042227866286975));
+  const Scalar t397 = t393*s4 - t237;
+  const Scalar t398 = t397*Scalar(0.9594830769230769) + (t394*c4 + t197);
+  const Scalar t399 = t393*c4 + t243 - t394*(s4*Scalar(1.042227866286975));
+  const Scalar t400 = t100*c4 + Scalar(0.018816) + t99*s4 + t55*Scalar(0.00016);
+  const Scalar t401 = t128*Scalar(1.9058021010241366) + t123;
+  const Scalar t402 = t123 + Scalar(3.7712614484722544)
+      - (t118*c4 + t119*(s4*Scalar(1.042227866286975)));
+  const Scalar t403 = t149*Scalar(59.42900807665586) + t144;
+  const Scalar t404 = t139*c4 + Scalar(117.6) + (t144 - t253);
+  const Scalar t405 = t156*s4 + Scalar(0.004704) + t55*Scalar(4e-05) + t158*c4;
+  const Scalar t406 = t123 + Scalar(3.7712614484722544) - t163*c4
+      - t164*(s4*Scalar(1.042227866286975));
   // Link 2, inward
-  const Scalar t408 = t130*(s2*Scalar(0.002370025));
-  const Scalar t409 = t129*(c2*Scalar(0.0061788125)) - t408*Scalar(2.607066381156317);
+  const Scalar t407 = t129*(s2*Scalar(0.002370025));
+  const Scalar t408 = t128*(c2*Scalar(0.0061788125)) - t407*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t410 = Scalar(117.6) - t261 - t169*c4 + t145;
+  const Scalar t409 = Scalar(117.6) - t260 - t168*c4 + t144;
   // Link 2, inward
-  const Scalar t411 = t151*(s2*Scalar(0.002370025));
-  const Scalar t412 = t150*(c2*Scalar(0.0061788125)) - t411*Scalar(2.607066381156317);
+  const Scalar t410 = t150*(s2*Scalar(0.002370025));
+  const Scalar t411 = t149*(c2*Scalar(0.0061788125)) - t410*Scalar(2.607066381156317);
   // Link 3, inward
-  const Scalar t413 = t176*c4 + t55;
-  const Scalar t414 = t413*Scalar(4e-05) + (t175*s4 + Scalar(0.004704));
-  const Scalar t415 = t184*Scalar(0.002494656) + (t182*c4 + t266);
+  const Scalar t412 = t175*c4 + t55;
+  const Scalar t413 = t412*Scalar(4e-05) + (t174*s4 + Scalar(0.004704));
+  const Scalar t414 = t183*Scalar(0.002494656) + (t181*c4 + t265);
   // Link 2, inward
-  const Scalar t416 = t186*c2 + t187*s2;
+  const Scalar t415 = t185*c2 + t186*s2;
   // Link 3, inward
-  const Scalar t417 = t188*s4 - t1*Scalar(0.001247328);
-  const Scalar t418 = t66*Scalar(0.032068549731906926) + t1;
-  const Scalar t419 = t17*s2;
-  const Scalar t420 = t359 + t361*Scalar(0.14616);
-  const Scalar t421 = t379 + t381*Scalar(1.4616);
-  const Scalar t422 = t82 - t184*Scalar(0.28919667590027703);
-  const Scalar t423 = t242*Scalar(0.010956925) - t240;
-  const Scalar t424 = t252 - t19*c2;
-  const Scalar t425 = t157*c4 - t24 - t58 - t159*s4 + t60;
-  const Scalar t426 = t175*c4 - t176*(s4*Scalar(4e-05)) - t58 + t76;
-  const Scalar t427 = t2*Scalar(0.001247328) - t188*c4 + t86;
-  const Scalar t428 = t89 - t130*Scalar(0.010956925);
-  const Scalar t429 = t0*Scalar(4e-05);
-  const Scalar t430 = t151*Scalar(0.010956925) + t92;
-  const Scalar t431 = t240 - t399*Scalar(0.0013);
-  const Scalar t432 = t424 + (t419 + t248);
-  const Scalar t433 = t402*(c2*Scalar(0.001243584)) + (t272 - t124*(c23*Scalar(5.8464e-05)) - t408);
-  const Scalar t434 = t404*(c2*Scalar(3.987993534980374e-05))
-      + (t276 - t145*(c23*Scalar(1.8748556915262064e-06)) - t411);
-  const Scalar t435 = t260 + (s2*Scalar(0.0016704) - c2*Scalar(0.233911466));
-  const Scalar t436 = t316 - t320;
-  const Scalar t437 = t436*c2 - t250;
-  const Scalar t438 = t420*c23 - t368*s23;
-  const Scalar t439 = t421*c23 - t388*s23;
-  const Scalar t440 = t405*s23 + t142*c23;
-  const Scalar t441 = t326*c2 - t325*s2 + t328*s2 - t327*c2;
-  const Scalar t442 = t275 - t6*Scalar(0.032068549731906926) - t418*s23;
-  const Scalar t443 = t263 - t79 + t81;
-  B[0] = t252 + (t260 + (t324*(s23*Scalar(0.00064216)) - t322*(c23*Scalar(0.0004))))
+  const Scalar t416 = t187*s4 - t1*Scalar(0.001247328);
+  const Scalar t417 = t69*Scalar(0.032068549731906926) + t1;
+  const Scalar t418 = t17*s2;
+  const Scalar t419 = t358 + t360*Scalar(0.14616);
+  const Scalar t420 = t378 + t380*Scalar(1.4616);
+  const Scalar t421 = t81 - t183*Scalar(0.28919667590027703);
+  const Scalar t422 = t241*Scalar(0.010956925) - t239;
+  const Scalar t423 = t251 - t19*c2;
+  const Scalar t424 = t156*c4 - t24 - t58 - t158*s4 + t60;
+  const Scalar t425 = t174*c4 - t175*(s4*Scalar(4e-05)) - t58 + t79;
+  const Scalar t426 = t2*Scalar(0.001247328) - t187*c4 + t85;
+  const Scalar t427 = t88 - t129*Scalar(0.010956925);
+  const Scalar t428 = t0*Scalar(4e-05);
+  const Scalar t429 = t150*Scalar(0.010956925) + t91;
+  const Scalar t430 = t239 - t398*Scalar(0.0013);
+  const Scalar t431 = t423 + (t418 + t247);
+  const Scalar t432 = t401*(c2*Scalar(0.001243584)) + (t271 - t123*(c23*Scalar(5.8464e-05)) - t407);
+  const Scalar t433 = t403*(c2*Scalar(3.987993534980374e-05))
+      + (t275 - t144*(c23*Scalar(1.8748556915262064e-06)) - t410);
+  const Scalar t434 = t259 + (s2*Scalar(0.0016704) - c2*Scalar(0.233911466));
+  const Scalar t435 = t315 - t319;
+  const Scalar t436 = t435*c2 - t249;
+  const Scalar t437 = t419*c23 - t367*s23;
+  const Scalar t438 = t420*c23 - t387*s23;
+  const Scalar t439 = t66 - t262;
+  const Scalar t440 = t404*s23 + t141*c23;
+  const Scalar t441 = t325*c2 - t324*s2 + t327*s2 - t326*c2;
+  const Scalar t442 = t274 - t6*Scalar(0.032068549731906926) - t417*s23;
+  B[0] = t251 + (t259 + (t323*(s23*Scalar(0.00064216)) - t321*(c23*Scalar(0.0004))))
       + t441*Scalar(0.924226165);
-  B[1] = t318*(s2*Scalar(0.3476146364057434)) + (t340*(c23*Scalar(0.0004)) + t419)
-      - (t265 + t341*(s23*Scalar(0.00064216))) - t437*Scalar(0.924226165) + t424;
-  B[2] = t432
-      + (t361*(c2*Scalar(0.001243584)) + (t272 + t250*Scalar(0.924226165)) - t369*Scalar(0.0038087875) - t438*Scalar(0.0004));
-  B[3] = t432
-      + (t381*(c2*Scalar(0.001243584)) + (t276 + t250*Scalar(0.924226165)) - t389*Scalar(0.0038087875) - t439*Scalar(4e-05));
-  B[4] = t251 - (t400*(s23*Scalar(0.001247328)) + t397*c23);
-  B[5] = t401*s23 + (t55*(c2*Scalar(0.00015951974139921497)) + (t65 - t102*c23)) - t265
-      - t443*Scalar(4) + t435;
-  B[6] = t435 + (t403*(s23*Scalar(0.001247328)) + (t122*c23 + t65) - t409 + t433);
-  B[7] = t435 + (t434 + (t440*Scalar(4e-05) + t65 - t412));
-  B[8] = t406*s23 + t161*c23 - t259;
-  B[9] = t407*(s23*Scalar(0.001247328)) + t166*c23 - t409 + t433 - t265;
-  B[10] = t410*(s23*Scalar(4e-05)) + t171*c23 - t412 + t434 - t265;
-  B[11] = t414*s23 + t178*c23 - t264 - t265;
-  B[12] = t184*(c2*Scalar(0.002487168)) + t272 + t276 + t415*s23 + t422*(c23*Scalar(0.00040432))
-      + t416*Scalar(0.000432288);
-  B[13] = t417*s23 - t271;
+  B[1] = t317*(s2*Scalar(0.3476146364057434)) + (t339*(c23*Scalar(0.0004)) + t418)
+      - (t264 + t340*(s23*Scalar(0.00064216))) - t436*Scalar(0.924226165) + t423;
+  B[2] = t431
+      + (t360*(c2*Scalar(0.001243584)) + (t271 + t249*Scalar(0.924226165)) - t368*Scalar(0.0038087875) - t437*Scalar(0.0004));
+  B[3] = t431
+      + (t380*(c2*Scalar(0.001243584)) + (t275 + t249*Scalar(0.924226165)) - t388*Scalar(0.0038087875) - t438*Scalar(4e-05));
+  B[4] = t250 - (t399*(s23*Scalar(0.001247328)) + t396*c23);
+  B[5] = t434
+      + (t439*Scalar(4) + (t68*Scalar(10.428265524625267) + (t400*s23 + (t55*(c2*Scalar(0.00015951974139921497)) + (t67 - t101*c23)))) - t264);
+  B[6] = t434 + (t402*(s23*Scalar(0.001247328)) + (t121*c23 + t67) - t408 + t432);
+  B[7] = t434 + (t433 + (t440*Scalar(4e-05) + t67 - t411));
+  B[8] = t405*s23 + t160*c23 - t258;
+  B[9] = t406*(s23*Scalar(0.001247328)) + t165*c23 - t408 + t432 - t264;
+  B[10] = t409*(s23*Scalar(4e-05)) + t170*c23 - t411 + t433 - t264;
+  B[11] = t413*s23 + t177*c23 - t263 - t264;
+  B[12] = t183*(c2*Scalar(0.002487168)) + t271 + t275 + t414*s23 + t421*(c23*Scalar(0.00040432))
+      + t415*Scalar(0.000432288);
+  B[13] = t416*s23 - t270;
   B[14] = t442*Scalar(0.001247328);
-  B[15] = t242*Scalar(0.010956925) + t64 + t318 + t314 - t240;
-  B[16] = t423 + (t339 + (t318 - t77));
-  B[17] = t423 + (t364*Scalar(0.0013) - (t366*Scalar(0.010956925) + t89));
-  B[18] = t384 + (t92 - t386*Scalar(0.010956925)) + t423;
-  B[19] = -t431;
-  B[20] = t63*Scalar(4) + t103 + (t64 - t77);
-  B[21] = t64 - t128 - t428;
-  B[22] = t430 - t149 + t64;
-  B[23] = t425;
-  B[24] = -(t428 + (t77 + t167));
-  B[25] = t430 - t172 - t77;
-  B[26] = t426;
-  B[27] = t185 + (t92 - t89) + t187*Scalar(0.001243584);
-  B[28] = -t427;
-  B[29] = t429;
-  B[30] = t314 + t60 - t240;
-  B[31] = t339 + t76 - t240;
-  B[32] = t364*Scalar(0.0013) - t86 - t240;
-  B[33] = t90 - t240 + t384;
-  B[34] = -t431;
-  B[35] = t103 + t76 + t60;
-  B[36] = t60 - t86 - t128;
-  B[37] = t90 - t149 + t60;
-  B[38] = t425;
-  B[39] = t76 - t86 - t167;
-  B[40] = t90 - t172 + t76;
-  B[41] = t426;
-  B[42] = t185 + (t90 - t86);
-  B[43] = -t427;
-  B[44] = t429;
-  B[45] = t232 - (t308*Scalar(0.0004) + t52);
-  B[46] = t232 - t74 - t337*Scalar(0.0004);
-  B[47] = t232 - t359*Scalar(0.0004);
-  B[48] = t232 - t379*Scalar(4e-05);
-  B[49] = t232 - t397;
-  B[50] = -(t52 + (t74 + t102));
-  B[51] = t122 - t52;
-  B[52] = t142*Scalar(4e-05) - t52;
-  B[53] = t161 - t52;
-  B[54] = t166 - t74;
-  B[55] = t171 - t74;
-  B[56] = t178 - t74;
-  B[57] = t82*Scalar(0.00040432);
+  B[15] = t241*Scalar(0.010956925) + t64 + t317 + t313 - t239;
+  B[16] = t422 + (t338 + (t317 - t80));
+  B[17] = t422 + (t363*Scalar(0.0013) - (t365*Scalar(0.010956925) + t88));
+  B[18] = t383 + (t91 - t385*Scalar(0.010956925)) + t422;
+  B[19] = -t430;
+  B[20] = t63*Scalar(4) + t102 + (t64 - t80);
+  B[21] = t64 - t127 - t427;
+  B[22] = t429 - t148 + t64;
+  B[23] = t424;
+  B[24] = -(t427 + (t80 + t166));
+  B[25] = t429 - t171 - t80;
+  B[26] = t425;
+  B[27] = t184 + (t91 - t88) + t186*Scalar(0.001243584);
+  B[28] = -t426;
+  B[29] = t428;
+  B[30] = t313 + t60 - t239;
+  B[31] = t338 + t79 - t239;
+  B[32] = t363*Scalar(0.0013) - t85 - t239;
+  B[33] = t89 - t239 + t383;
+  B[34] = -t430;
+  B[35] = t102 + t79 + t60;
+  B[36] = t60 - t85 - t127;
+  B[37] = t89 - t148 + t60;
+  B[38] = t424;
+  B[39] = t79 - t85 - t166;
+  B[40] = t89 - t171 + t79;
+  B[41] = t425;
+  B[42] = t184 + (t89 - t85);
+  B[43] = -t426;
+  B[44] = t428;
+  B[45] = t231 - (t307*Scalar(0.0004) + t52);
+  B[46] = t231 - t77 - t336*Scalar(0.0004);
+  B[47] = t231 - t358*Scalar(0.0004);
+  B[48] = t231 - t378*Scalar(4e-05);
+  B[49] = t231 - t396;
+  B[50] = -(t52 + (t77 + t101));
+  B[51] = t121 - t52;
+  B[52] = t141*Scalar(4e-05) - t52;
+  B[53] = t160 - t52;
+  B[54] = t165 - t77;
+  B[55] = t170 - t77;
+  B[56] = t177 - t77;
+  B[57] = t81*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t301*Scalar(0.00064216) + t42 - t221;
-  B[61] = t334*Scalar(0.00064216) + t71 - t221;
-  B[62] = t354*Scalar(0.00064216) - (t221 + t84);
+  B[60] = t300*Scalar(0.00064216) + t42 - t220;
+  B[61] = t333*Scalar(0.00064216) + t74 - t220;
+  B[62] = t353*Scalar(0.00064216) - (t220 + t83);
   B[63] = Scalar(0);
-  B[64] = t392*Scalar(4e-05) - t221;
-  B[65] = t100 + t71 + t42;
-  B[66] = t42 - (t115*Scalar(0.00064216) + t84);
+  B[64] = t391*Scalar(4e-05) - t220;
+  B[65] = t42 + (t99 + t74);
+  B[66] = t42 - (t114*Scalar(0.00064216) + t83);
   B[67] = Scalar(0);
-  B[68] = t157 + t42;
-  B[69] = t71 - t84 - t163*Scalar(0.00064216);
+  B[68] = t156 + t42;
+  B[69] = t74 - t83 - t162*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t175 + t71;
+  B[71] = t174 + t74;
   B[72] = Scalar(0);
-  B[73] = t188 - t84;
+  B[73] = t187 - t83;
   B[74] = Scalar(0);
-  B[75] = -t296*Scalar(4e-05);
-  B[76] = -t296*Scalar(4e-05);
-  B[77] = t351*Scalar(4e-05);
+  B[75] = -t295*Scalar(4e-05);
+  B[76] = -t295*Scalar(4e-05);
+  B[77] = t350*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2518,7 +2531,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 731 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt.
+// 733 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -3480,7 +3493,7 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
 // tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// From a precomputed State (see make_state): 797 mul, 542 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 799 mul, 542 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq,
@@ -3574,16 +3587,16 @@ void inverse_dynamics_derivatives(
   const Scalar t136 = t92*t87 + t98*t53;
   const Scalar t226 = t130*c5 - t136*(s5*Scalar(2));
   const Scalar t297 = t226*s4 + t157*c4;
-  const Scalar t348 = t297*Scalar(31.1832)
+  const Scalar t346 = t297*Scalar(31.1832)
       + (t42*Scalar(7489.3756) + (t66*Scalar(235.2) - t39*Scalar(7827.631225)) + t79*Scalar(266.8409625));
-  const Scalar t349 = t348 - t33*Scalar(9303.077025) - t242*c4 - t263*s4;
+  const Scalar t347 = t346 - t33*Scalar(9303.077025) - t242*c4 - t263*s4;
   const Scalar t272 = t49*t47 + t52*t53;
   const Scalar t273 = t193*c5 + (t46*Scalar(40) - t272*Scalar(7.5));
   const Scalar t274 = t177*s5 + t273;
-  const Scalar t350 = t297*Scalar(1.4616)
+  const Scalar t348 = t297*Scalar(1.4616)
       + (t41*Scalar(338.255625) - t64*Scalar(117.6) - t77*Scalar(266.8409625));
-  const Scalar t351 = t274 + t350;
-  const Scalar t352 = t33 - t351*Scalar(0.003650659286250476);
+  const Scalar t349 = t274 + t348;
+  const Scalar t350 = t33 - t349*Scalar(0.003650659286250476);
   const Scalar t32 = t1*(Scalar(2)*qd[1]);
   const Scalar t34 = t4 - t32;
   const Scalar t36 = (qd[0]*qd[0]) - t34*Scalar(2.876748834110593);
@@ -3622,7 +3635,7 @@ void inverse_dynamics_derivatives(
   const Scalar t144 = t121 + (t98*t98);
   const Scalar t233 = t135*c5 - t144*s5;
   const Scalar t290 = t233*s4 + t163*c4;
-  const Scalar t342 = t36 + t49*Scalar(0.07876522384092051)*t52 - t78*Scalar(2.8023717521652234)
+  const Scalar t340 = t36 + t49*Scalar(0.07876522384092051)*t52 - t78*Scalar(2.8023717521652234)
       + (t61*Scalar(0.42008119381824266) - (t67*Scalar(1.2350387098256335) + t39*Scalar(3.552370669143395)))
       - t246*Scalar(0.10502029845456066)
       - (t248*Scalar(0.010502029845456068) + t290*Scalar(0.015349766822118588));
@@ -3643,43 +3656,43 @@ void inverse_dynamics_derivatives(
   const Scalar t260 = t204*s5;
   const Scalar t261 = t259 + (t258*Scalar(40) - t60*Scalar(7.5)) - t260*Scalar(10);
   const Scalar t318 = t261*c4;
-  const Scalar t344 = t62 - t69;
-  const Scalar t345 = t316
-      + (t290*Scalar(0.9594830769230769) + (t77*Scalar(8.210491153846155) - t36*Scalar(99.50417653846154) + (t41*Scalar(240.85019153846153) - t344*Scalar(3.6184615384615384) + t44*Scalar(230.44232615384615))))
+  const Scalar t342 = t62 - t69;
+  const Scalar t343 = t316
+      + (t290*Scalar(0.9594830769230769) + (t77*Scalar(8.210491153846155) - t36*Scalar(99.50417653846154) + (t41*Scalar(240.85019153846153) - t342*Scalar(3.6184615384615384) + t44*Scalar(230.44232615384615))))
       - t318*Scalar(0.03076923076923077);
-  const Scalar t402 = t345*(c23*Scalar(0.0013)) - t342*(s23*Scalar(0.0038087875));
-  const Scalar t397 = t17 - t6 + t8;
+  const Scalar t400 = t343*(c23*Scalar(0.0013)) - t340*(s23*Scalar(0.0038087875));
+  const Scalar t395 = t17 - t6 + t8;
   const Scalar t289 = t226*c4 - t157*s4;
   const Scalar t305 = t64 + t66*Scalar(0.05888871483357411) - t289*Scalar(0.003341862043757506);
   const Scalar t234 = t130*(s5*Scalar(1.4616)) + t136*(c5*Scalar(2.9232));
   const Scalar t309 = t64*Scalar(0.029444357416787054) - t66*Scalar(2)
       - t234*Scalar(0.0022864409166375933);
-  const Scalar t369 = t305*c3 - t309*s3;
+  const Scalar t367 = t305*c3 - t309*s3;
   const Scalar t298 = t233*c4 - t163*s4;
   const Scalar t308 = t298*Scalar(0.003341862043757506) + (t70*Scalar(0.029444357416787054) + t67);
   const Scalar t228 = t135*s5 + t144*c5;
   const Scalar t312 = t228*Scalar(0.003341862043757506)
       + (t111 - t112*Scalar(0.029444357416787054));
-  const Scalar t371 = t308*s3 + t312*c3;
-  const Scalar t372 = t297*Scalar(0.009613697738137849)
+  const Scalar t369 = t308*s3 + t312*c3;
+  const Scalar t370 = t297*Scalar(0.009613697738137849)
       + (t79*Scalar(0.08470402086987774) - t77*Scalar(2.876748834110593));
-  const Scalar t398 = t369 + t372 + t371;
-  const Scalar t399 = t10*Scalar(0.8618907782248665) + (t30 + t5) - t11*Scalar(0.43094538911243324)
-      + t34*Scalar(0.008863689302339443) + t397*Scalar(0.01482712732560458)
-      - t398*Scalar(0.08075320716831995);
-  const Scalar t332 = t305*s3 + t309*c3;
-  const Scalar t333 = t308*c3 - t312*s3;
-  const Scalar t403 = t333 - t332;
-  const Scalar t404 = t7 - t17 + t8;
-  const Scalar t405 = t290*Scalar(0.0007763369251014546)
-      + (t11*Scalar(0.01482712732560458) + (t4 - t32) - t33*Scalar(0.008863689302339443) + t78*Scalar(0.23230669457215558) + (t77*Scalar(0.006840121345294934) - t404*Scalar(0.43094538911243324)))
-      - t403*Scalar(0.08075320716831995);
-  const Scalar t408 = t399*c2 + t405*s2;
-  dtau_dq[1] = t402 + (t349*(s23*Scalar(4e-05)) + t352*(c23*Scalar(0.010956925)))
-      - t408*Scalar(1.601861202);
-  const Scalar t334 = t333 - t332;
-  const Scalar t373 = -(t369 + t372 + t371);
-  const Scalar t379 = t373*c2 - t334*s2;
+  const Scalar t396 = t367 + t370 + t369;
+  const Scalar t397 = t10*Scalar(0.8618907782248665) + (t30 + t5) - t11*Scalar(0.43094538911243324)
+      + t34*Scalar(0.008863689302339443) + t395*Scalar(0.01482712732560458)
+      - t396*Scalar(0.08075320716831995);
+  const Scalar t330 = t305*s3 + t309*c3;
+  const Scalar t331 = t308*c3 - t312*s3;
+  const Scalar t401 = t331 - t330;
+  const Scalar t402 = t7 - t17 + t8;
+  const Scalar t403 = t290*Scalar(0.0007763369251014546)
+      + (t11*Scalar(0.01482712732560458) + (t4 - t32) - t33*Scalar(0.008863689302339443) + t78*Scalar(0.23230669457215558) + (t77*Scalar(0.006840121345294934) - t402*Scalar(0.43094538911243324)))
+      - t401*Scalar(0.08075320716831995);
+  const Scalar t406 = t397*c2 + t403*s2;
+  dtau_dq[1] = t400 + (t347*(s23*Scalar(4e-05)) + t350*(c23*Scalar(0.010956925)))
+      - t406*Scalar(1.601861202);
+  const Scalar t332 = t331 - t330;
+  const Scalar t371 = -(t367 + t370 + t369);
+  const Scalar t377 = t371*c2 - t332*s2;
   const Scalar t73 = t23 + t71;
   const Scalar t178 = t80*c4 - t73*s4;
   const Scalar t179 = t178*Scalar(31.1832) - t176;
@@ -3688,11 +3701,11 @@ void inverse_dynamics_derivatives(
   const Scalar t210 = t165*(c5*Scalar(0.04414882772680938)) + (t206 - t26*s5);
   const Scalar t211 = t208 - t210*Scalar(706.32);
   const Scalar t264 = -(t211 + t262*Scalar(32.5));
-  const Scalar t353 = t243*c4 - t348 + t264*s4;
+  const Scalar t351 = t243*c4 - t346 + t264*s4;
   const Scalar t275 = t179*s5 + t273;
-  const Scalar t354 = t275 + t350;
-  const Scalar t407 = t353*s23 + t354*c23;
-  dtau_dq[2] = t402 - t379*Scalar(0.1293554295) - t407*Scalar(4e-05);
+  const Scalar t352 = t275 + t348;
+  const Scalar t405 = t351*s23 + t352*c23;
+  dtau_dq[2] = t400 - t377*Scalar(0.1293554295) - t405*Scalar(4e-05);
   const Scalar t88 = t49*c5;
   const Scalar t95 = t49*s5;
   const Scalar t119 = t92*t95;
@@ -3714,19 +3727,19 @@ void inverse_dynamics_derivatives(
   const Scalar t194 = t92*t52 - t88*t98;
   const Scalar t195 = t194*Scalar(10) - t171;
   const Scalar t245 = t180*c5 + (t57*Scalar(7.5) + t244*Scalar(40) - t195*s5);
-  const Scalar t343 = t245*c4 - t261*s4;
-  const Scalar t355 = t271*c4 - (t265*s4 + t299*Scalar(0.9594830769230769))
-      - t343*Scalar(0.03076923076923077);
+  const Scalar t341 = t245*c4 - t261*s4;
+  const Scalar t353 = t271*c4 - (t265*s4 + t299*Scalar(0.9594830769230769))
+      - t341*Scalar(0.03076923076923077);
   const Scalar t235 = t131*s5 + t138*c5;
   const Scalar t291 = t290 - (t227*c4 + t158*s4);
-  const Scalar t335 = t235*c3 - t291*s3;
-  const Scalar t380 = t299*Scalar(2.876748834110593) - (t291*c3 + t235*s3);
-  const Scalar t381 = t380*c2 - t335*s2;
+  const Scalar t333 = t235*c3 - t291*s3;
+  const Scalar t378 = t299*Scalar(2.876748834110593) - (t291*c3 + t235*s3);
+  const Scalar t379 = t378*c2 - t333*s2;
   const Scalar t276 = (t49*t49) - (t52*t52);
   const Scalar t277 = t180*s5 + t195*c5;
   const Scalar t278 = t277*Scalar(4e-05) + t276*Scalar(0.0003);
-  const Scalar t400 = t278 - t299*Scalar(5.8464e-05);
-  dtau_dq[3] = t355*(s23*Scalar(0.0013)) - t400*c23 - t381*Scalar(0.000432288);
+  const Scalar t398 = t278 - t299*Scalar(5.8464e-05);
+  dtau_dq[3] = t353*(s23*Scalar(0.0013)) - t398*c23 - t379*Scalar(0.000432288);
   const Scalar t122 = (t89*t89) - t121;
   const Scalar t213 = t114*c5 - t116*s5;
   const Scalar t214 = t169*t89 - t121 - t122*Scalar(6.054) - t213*Scalar(706.32);
@@ -3737,17 +3750,17 @@ void inverse_dynamics_derivatives(
   const Scalar t159 = -(t101 + t149);
   const Scalar t229 = t228 + (t122*c5 + t129*(s5*Scalar(2)));
   const Scalar t300 = t159*c4 - t229*s4;
-  const Scalar t356 = t214*s4 + t300*Scalar(31.1832) + t249*c4;
+  const Scalar t354 = t214*s4 + t300*Scalar(31.1832) + t249*c4;
   const Scalar t279 = t196*c5 - t260;
   const Scalar t280 = t279*Scalar(10) + (t259 - t181*s5);
-  const Scalar t382 = t280 + t300*Scalar(1.4616);
-  const Scalar t383 = t382*c23 - t356*s23;
+  const Scalar t380 = t280 + t300*Scalar(1.4616);
+  const Scalar t381 = t380*c23 - t354*s23;
   const Scalar t236 = t233 + (t129*(c5*Scalar(2)) - t122*s5);
   const Scalar t292 = t229*c4 + t159*s4;
-  const Scalar t336 = t236*c3 - t292*s3;
-  const Scalar t384 = t292*c3 + t236*s3 + t300*Scalar(2.876748834110593);
-  const Scalar t385 = t384*c2 + t336*s2;
-  dtau_dq[4] = t385*Scalar(0.000432288) - t383*Scalar(4e-05);
+  const Scalar t334 = t236*c3 - t292*s3;
+  const Scalar t382 = t292*c3 + t236*s3 + t300*Scalar(2.876748834110593);
+  const Scalar t383 = t382*c2 + t334*s2;
+  dtau_dq[4] = t383*Scalar(0.000432288) - t381*Scalar(4e-05);
   dtau_dq[5] = Scalar(0);
   dtau_dq[6] = Scalar(0);
   const Scalar t313 = t234 + (t64*Scalar(7489.3756) + t66*Scalar(1067.36385))
@@ -3756,16 +3769,16 @@ void inverse_dynamics_derivatives(
       + (t43*Scalar(117.6) - t21*Scalar(211355.22375) - t27*Scalar(6223.21875) - t313) - t263*c4;
   dtau_dq[7] = c2*Scalar(1.024164) + s2*Scalar(37.2347379) + t4*Scalar(0.690314699)
       - t5*Scalar(0.023751) - t10*Scalar(0.0283968) + t8*Scalar(1.601861202)
-      - t332*Scalar(0.372123081) + t314*Scalar(4e-05);
+      - t330*Scalar(0.372123081) + t314*Scalar(4e-05);
   const Scalar t315 = t243*s4
       + (t43*Scalar(117.6) - t26*Scalar(6223.21875) - t23*Scalar(9331.0853625) - t313) - t264*c4;
-  dtau_dq[8] = t315*Scalar(4e-05) + t334*Scalar(0.372123081);
+  dtau_dq[8] = t315*Scalar(4e-05) + t332*Scalar(0.372123081);
   const Scalar t317 = t316 + t265*c4;
   const Scalar t319 = t245*s4 - (t291*Scalar(31.1832) + t235*Scalar(1.4616)) + t318
       - t317*Scalar(32.5);
-  dtau_dq[9] = t319*Scalar(4e-05) + t335*Scalar(0.001243584);
+  dtau_dq[9] = t319*Scalar(4e-05) + t333*Scalar(0.001243584);
   const Scalar t320 = t214*c4 - (t292*Scalar(31.1832) + t236*Scalar(1.4616)) - t249*s4;
-  dtau_dq[10] = t320*Scalar(4e-05) + t336*Scalar(0.001243584);
+  dtau_dq[10] = t320*Scalar(4e-05) + t334*Scalar(0.001243584);
   dtau_dq[11] = Scalar(0);
   dtau_dq[12] = Scalar(0);
   dtau_dq[13] = t314*Scalar(4e-05);
@@ -3837,13 +3850,13 @@ void inverse_dynamics_derivatives(
   const Scalar t140 = t139*Scalar(2);
   const Scalar t230 = t132*c5 - t140*s5;
   const Scalar t301 = t230*s4 + t160*c4;
-  const Scalar t357 = t266*s4
+  const Scalar t355 = t266*s4
       + (t301*Scalar(0.9594830769230769) + (t40*Scalar(471.2925176923077) + t45*Scalar(16.42098230769231) - t68*Scalar(7.236923076923077) - t35*Scalar(199.00835307692307)))
       - t252*c4;
   const Scalar t281 = t183*s5 + t198*c5;
   const Scalar t282 = t281*Scalar(0.13333333333333333)
       + (t45*Scalar(5.333333333333333) - t49*t50 - t52*t54);
-  const Scalar t358 = t35 - (t40*Scalar(2.8023717521652234) + t45*Scalar(1.7761853345716976))
+  const Scalar t356 = t35 - (t40*Scalar(2.8023717521652234) + t45*Scalar(1.7761853345716976))
       + t65*Scalar(0.6175193549128167) - t301*Scalar(0.007674883411059294)
       - t282*Scalar(0.039382611920460255);
   const Scalar t293 = t230*c4 - t160*s4;
@@ -3851,19 +3864,19 @@ void inverse_dynamics_derivatives(
       - t293*Scalar(0.11349753694581281);
   const Scalar t237 = t132*s5 + t140*c5;
   const Scalar t310 = t65 - t110*Scalar(67.92472906403941) - t237*Scalar(0.11349753694581281);
-  const Scalar t337 = t306*s3 + t310*c3;
-  const Scalar t346 = c2*qd[1];
-  const Scalar t374 = t16*Scalar(0.0688120940620446)
-      + (t31*Scalar(0.020568010532830912) + t346*Scalar(0.2118639516322975)) + t9
-      - t337*Scalar(0.0055174654480303915);
-  const Scalar t347 = t1*s2;
-  const Scalar t370 = t306*c3 - t310*s3;
-  const Scalar t375 = t31*Scalar(141.04564877268325) + t346*Scalar(0.5978021978021978)
-      + t347*Scalar(58.12931657614416)
+  const Scalar t335 = t306*s3 + t310*c3;
+  const Scalar t344 = c2*qd[1];
+  const Scalar t372 = t16*Scalar(0.0688120940620446)
+      + (t31*Scalar(0.020568010532830912) + t344*Scalar(0.2118639516322975)) + t9
+      - t335*Scalar(0.0055174654480303915);
+  const Scalar t345 = t1*s2;
+  const Scalar t368 = t306*c3 - t310*s3;
+  const Scalar t373 = t31*Scalar(141.04564877268325) + t344*Scalar(0.5978021978021978)
+      + t345*Scalar(58.12931657614416)
       + (t9 - (t40*Scalar(31.335361121636982) + t45*Scalar(0.9226495726495727)))
-      - t301*Scalar(0.052359226979916636) - t370*Scalar(0.16036324786324788);
-  dtau_dqd[0] = t357*(s23*Scalar(0.0013)) + t358*(c23*Scalar(0.007617575))
-      + t374*(s2*Scalar(0.690314699)) - t375*(c2*Scalar(0.023751));
+      - t301*Scalar(0.052359226979916636) - t368*Scalar(0.16036324786324788);
+  dtau_dqd[0] = t355*(s23*Scalar(0.0013)) + t356*(c23*Scalar(0.007617575))
+      + t372*(s2*Scalar(0.690314699)) - t373*(c2*Scalar(0.023751));
   const Scalar t25 = c3*qd[1];
   const Scalar t75 = t2*Scalar(0.04701250578971746) - t25;
   const Scalar t83 = t37*Scalar(21.334975369458128) + t38;
@@ -3903,43 +3916,43 @@ void inverse_dynamics_derivatives(
   const Scalar t141 = t98*c4 - t92*t91;
   const Scalar t231 = t133*c5 + t141*(s5*Scalar(2));
   const Scalar t302 = t231*s4 + t161*c4;
-  const Scalar t359 = t37*Scalar(28.700628796825) + (t38 + t2*Scalar(0.4407119465400669))
+  const Scalar t357 = t37*Scalar(28.700628796825) + (t38 + t2*Scalar(0.4407119465400669))
       - t302*Scalar(0.05843030940199071);
-  const Scalar t360 = t254*c4 + t1*Scalar(572.4970476923077) + t268*s4
-      - t359*Scalar(16.42098230769231);
+  const Scalar t358 = t254*c4 + t1*Scalar(572.4970476923077) + t268*s4
+      - t357*Scalar(16.42098230769231);
   const Scalar t283 = t200*(c5*Scalar(1.3333333333333333)) + (t49*s4 - t52*c4);
   const Scalar t284 = t283*Scalar(0.1875) + t38;
   const Scalar t285 = -(t284*Scalar(6.607201850016518) + t187*s5);
-  const Scalar t361 = t302*Scalar(0.0027387099534989874) - (t38*Scalar(0.6338150294297488) + t37);
-  const Scalar t362 = t285*Scalar(0.011050545659480191) + t1 + t361*Scalar(0.9741454377026401);
+  const Scalar t359 = t302*Scalar(0.0027387099534989874) - (t38*Scalar(0.6338150294297488) + t37);
+  const Scalar t360 = t285*Scalar(0.011050545659480191) + t1 + t359*Scalar(0.9741454377026401);
   const Scalar t294 = t231*c4 - t161*s4;
   const Scalar t307 = t2*Scalar(0.029444357416787054) - t294*Scalar(0.001670931021878753);
-  const Scalar t238 = t141*(c5*Scalar(0.000116928)) - t133*(s5*Scalar(5.8464e-05));
-  const Scalar t311 = t238*Scalar(28.580511457969916) + t2;
-  const Scalar t338 = t307*s3 + t311*c3;
-  const Scalar t339 = t338*Scalar(0.744246162);
-  const Scalar t376 = qd[1] - t0*Scalar(3.078876678876679) - t1*Scalar(0.2989010989010989)
-      - t339*Scalar(7.317894749815658);
-  const Scalar t331 = t307*c3 - t311*s3;
-  const Scalar t377 = t38*Scalar(0.029444357416787054) + t37 - t302*Scalar(0.001670931021878753)
-      - t331*Scalar(0.3476146364057434);
-  const Scalar t378 = t377*Scalar(33.962364532019706)
+  const Scalar t238 = t141*(c5*Scalar(0.08994461538461539)) - t133*(s5*Scalar(0.04497230769230769));
+  const Scalar t311 = t238*Scalar(0.03715466489536089) + t2;
+  const Scalar t336 = t307*s3 + t311*c3;
+  const Scalar t337 = t336*Scalar(0.744246162);
+  const Scalar t374 = qd[1] - t0*Scalar(3.078876678876679) - t1*Scalar(0.2989010989010989)
+      - t337*Scalar(7.317894749815658);
+  const Scalar t329 = t307*c3 - t311*s3;
+  const Scalar t375 = t38*Scalar(0.029444357416787054) + t37 - t302*Scalar(0.001670931021878753)
+      - t329*Scalar(0.3476146364057434);
+  const Scalar t376 = t375*Scalar(33.962364532019706)
       + (Scalar(63.00259415848881)*qd[1] - t0*Scalar(0.6479190101237345) - t1*Scalar(152.87022608989292));
-  const Scalar t406 = t362*c23 - t360*(s23*Scalar(0.05932321340157024))
-      - t376*(s2*Scalar(2.1676702176933764)) + t378*c2;
-  dtau_dqd[1] = t406*Scalar(0.02191385);
+  const Scalar t404 = t360*c23 - t358*(s23*Scalar(0.05932321340157024))
+      - t374*(s2*Scalar(2.1676702176933764)) + t376*c2;
+  dtau_dqd[1] = t404*Scalar(0.02191385);
   const Scalar t188 = t186*Scalar(2.0710180623973726) + (t51 - t83*c4);
   const Scalar t255 = t188*(c5*Scalar(0.08994461538461539)) - t253;
   const Scalar t168 = t83*s4 + t48;
   const Scalar t223 = t220 - (t168*c5 + t218);
   const Scalar t269 = t223*Scalar(0.08994461538461539) + t267;
-  const Scalar t363 = t255*c4 + t269*s4;
-  const Scalar t364 = t363*Scalar(0.06089769669452455) - t359;
+  const Scalar t361 = t255*c4 + t269*s4;
+  const Scalar t362 = t361*Scalar(0.06089769669452455) - t357;
   const Scalar t286 = -(t188*s5 + t284*Scalar(13.683634373289546));
-  const Scalar t365 = -(t286*Scalar(0.005477419906997975) + t361);
-  const Scalar t386 = t364*s23 + t365*c23;
-  dtau_dqd[2] = t377*(c2*Scalar(0.744246162)) + t339*(s2*Scalar(0.3476146364057434))
-      - t386*Scalar(0.021347277);
+  const Scalar t363 = -(t286*Scalar(0.005477419906997975) + t359);
+  const Scalar t384 = t362*s23 + t363*c23;
+  dtau_dqd[2] = t375*(c2*Scalar(0.744246162)) + t337*(s2*Scalar(0.3476146364057434))
+      - t384*Scalar(0.021347277);
   const Scalar t104 = c5*qd[4] - t88;
   const Scalar t155 = t98*c5;
   const Scalar t189 = -(t104*Scalar(6.054) + t155*Scalar(15.054));
@@ -3957,59 +3970,57 @@ void inverse_dynamics_derivatives(
   const Scalar t143 = t142*Scalar(2);
   const Scalar t232 = t134*c5 - t143*s5;
   const Scalar t303 = t232*s4 + t162*c4;
-  const Scalar t366 = t256*c4 - t270*s4 - t303*Scalar(31.1832);
+  const Scalar t364 = t256*c4 - t270*s4 - t303*Scalar(31.1832);
   const Scalar t287 = t189*s5 + t202*c5;
-  const Scalar t387 = t303*Scalar(1.4616) + t287;
-  const Scalar t388 = t366*s23 + t387*c23;
+  const Scalar t385 = t303*Scalar(1.4616) + t287;
+  const Scalar t386 = t364*s23 + t385*c23;
   const Scalar t239 = t134*s5 + t143*c5;
   const Scalar t295 = t232*c4 - t162*s4;
-  const Scalar t340 = t295*s3 + t239*c3;
-  const Scalar t389 = t239*s3 - t295*c3 + t303*Scalar(2.876748834110593);
-  const Scalar t390 = t389*c2 + t340*s2;
-  dtau_dqd[3] = t390*Scalar(0.000432288) - t388*Scalar(4e-05);
+  const Scalar t338 = t295*s3 + t239*c3;
+  const Scalar t387 = t239*s3 - t295*c3 + t303*Scalar(2.876748834110593);
+  const Scalar t388 = t387*c2 + t338*s2;
+  dtau_dqd[3] = t388*Scalar(0.000432288) - t386*Scalar(4e-05);
   const Scalar t190 = t89*Scalar(2.009818181818182) - t169*Scalar(0.09090909090909091);
   const Scalar t257 = t190*c5 + t142;
   const Scalar t304 = t153 - t201*s4;
-  const Scalar t367 = t257*c4 + t304*Scalar(5.669672727272728);
+  const Scalar t365 = t257*c4 + t304*Scalar(5.669672727272728);
   const Scalar t288 = t127 - t190*s5;
-  const Scalar t391 = t288 + t304*Scalar(0.26574545454545456);
-  const Scalar t392 = t391*c23 - t367*s23;
+  const Scalar t389 = t288 + t304*Scalar(0.26574545454545456);
+  const Scalar t390 = t389*c23 - t365*s23;
   const Scalar t296 = t201*c4 + t89*s4;
-  const Scalar t341 = t155*c3 - t296*s3;
-  const Scalar t393 = t296*c3 + t155*s3 + t304*Scalar(2.876748834110593);
-  const Scalar t394 = t393*c2 + t341*s2;
-  dtau_dqd[4] = t394*Scalar(0.000864576) - t392*Scalar(0.00044);
-  const Scalar t368 = t155*c4 - t92*s4;
-  const Scalar t395 = t368*s23 + t201*c23;
-  dtau_dqd[5] = -t395*Scalar(4e-05);
+  const Scalar t339 = t155*c3 - t296*s3;
+  const Scalar t391 = t296*c3 + t155*s3 + t304*Scalar(2.876748834110593);
+  const Scalar t392 = t391*c2 + t339*s2;
+  dtau_dqd[4] = t392*Scalar(0.000864576) - t390*Scalar(0.00044);
+  const Scalar t366 = t155*c4 - t92*s4;
+  const Scalar t393 = t366*s23 + t201*c23;
+  dtau_dqd[5] = -t393*Scalar(4e-05);
   const Scalar t321 = t252*s4 + t266*c4;
   const Scalar t322 = t321*Scalar(0.06089769669452455)
       + (t293*Scalar(0.05843030940199071) + (t68 - t110 - t65*Scalar(14.033406883697626) - t24*Scalar(34.863751568876914) - t28*Scalar(1.0265407620840823) - t237*Scalar(0.0027387099534989874)));
-  const Scalar t401 = t16 - t347;
+  const Scalar t399 = t16 - t345;
   dtau_dqd[6] = t322*Scalar(0.021347277)
-      + (t401*Scalar(0.0141984) + t9*Scalar(1.601861202) - t337*Scalar(0.010956925));
-  const Scalar t323 = t294*Scalar(0.001247328) + t238;
-  const Scalar t324 = t268*c4 - t254*s4;
-  const Scalar t325 = t324*Scalar(0.0013)
-      + (t323 + (t25*Scalar(0.744246162) + t29*Scalar(0.02191385)));
-  dtau_dqd[7] = t339 - t325;
-  const Scalar t326 = t269*c4 - t255*s4;
-  const Scalar t327 = t326*Scalar(0.0013) + t323;
-  dtau_dqd[8] = t339 - t327;
-  const Scalar t328 = t256*s4 + t270*c4;
-  const Scalar t329 = t295*Scalar(0.001247328) - t239*Scalar(5.8464e-05) + t328*Scalar(4e-05);
-  dtau_dqd[9] = t329 + t340*Scalar(0.001243584);
-  const Scalar t330 = t257*(s4*Scalar(0.00044))
+      + (t399*Scalar(0.0141984) + t9*Scalar(1.601861202) - t335*Scalar(0.010956925));
+  const Scalar t323 = t294*Scalar(0.9594830769230769) + t238;
+  const Scalar t324 = t25*Scalar(572.4970476923077) + t29*Scalar(16.856807692307694) - t254*s4
+      + t323 + t268*c4;
+  dtau_dqd[7] = t337 - t324*Scalar(0.0013);
+  const Scalar t325 = t269*c4 + t323 - t255*s4;
+  dtau_dqd[8] = t337 - t325*Scalar(0.0013);
+  const Scalar t326 = t256*s4 + t270*c4;
+  const Scalar t327 = t295*Scalar(0.001247328) - t239*Scalar(5.8464e-05) + t326*Scalar(4e-05);
+  dtau_dqd[9] = t327 + t338*Scalar(0.001243584);
+  const Scalar t328 = t257*(s4*Scalar(0.00044))
       + (t296*Scalar(0.002494656) + t155*Scalar(0.000116928));
-  dtau_dqd[10] = t341*Scalar(0.002487168) - t330;
-  const Scalar t396 = t155*s4 + t199;
-  dtau_dqd[11] = t396*Scalar(4e-05);
+  dtau_dqd[10] = t339*Scalar(0.002487168) - t328;
+  const Scalar t394 = t155*s4 + t199;
+  dtau_dqd[11] = t394*Scalar(4e-05);
   dtau_dqd[12] = t322*Scalar(0.021347277);
-  dtau_dqd[13] = -t325;
-  dtau_dqd[14] = -t327;
-  dtau_dqd[15] = t329;
-  dtau_dqd[16] = -t330;
-  dtau_dqd[17] = t396*Scalar(4e-05);
+  dtau_dqd[13] = -t324*Scalar(0.0013);
+  dtau_dqd[14] = -t325*Scalar(0.0013);
+  dtau_dqd[15] = t327;
+  dtau_dqd[16] = -t328;
+  dtau_dqd[17] = t394*Scalar(4e-05);
   dtau_dqd[18] = -t282*Scalar(0.0003);
   dtau_dqd[19] = t285*Scalar(0.00024216);
   dtau_dqd[20] = t286*Scalar(0.000116928);
@@ -4032,7 +4043,7 @@ void inverse_dynamics_derivatives(
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
 // tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// 801 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt.
+// 803 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, Scalar* dtau_dqd) {
@@ -4052,7 +4063,7 @@ void inverse_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 1905 mul, 1392 add, 12 div, 0 sqrt.
+// From a precomputed State (see make_state): 1907 mul, 1392 add, 12 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq,
@@ -4189,7 +4200,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 1905 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt.
+// 1907 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq, Scalar* dqdd_dqd,

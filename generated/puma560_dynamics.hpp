@@ -11,8 +11,8 @@
 //   mass_matrix:                   117 mul, 75 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:                       26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:          145 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:               890 mul, 717 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:                674 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:               898 mul, 718 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:                680 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             203 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt
 //   friction:                      6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
 //   forward_dynamics:              408 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt
@@ -1150,7 +1150,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 886 mul, 715 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 894 mul, 716 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1481,403 +1481,409 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   // Link 2, inward
   const Scalar t255 = t249*Scalar(0.16030982905982907) + t13;
   const Scalar t256 = t15 - t243*Scalar(0.052359226979916636) - t250*Scalar(0.16030982905982907);
-  const Scalar t257 = t248 + t249*Scalar(273.923125);
-  const Scalar t258 = t257*Scalar(0.005634437683119224) - t16;
-  const Scalar t259 = t209*(c23*Scalar(0.19946949602122016));
-  const Scalar t260 = t259 - t243*(c23*Scalar(0.0024615384615384616)) - t255*s2 + t256*c2;
-  const Scalar t261 = t260
+  const Scalar t257 = t248*Scalar(0.005634437683119224) + (t249*Scalar(1.5434027777777777) - t16);
+  const Scalar t258 = t209*(c23*Scalar(0.19946949602122016));
+  const Scalar t259 = t258 - t243*(c23*Scalar(0.0024615384615384616)) - t255*s2 + t256*c2;
+  const Scalar t260 = t259
       - (t254*(s23*Scalar(0.001684139615174098)) + t241*(c23*Scalar(0.01684139615174098)));
   // Link 3, inward
-  const Scalar t262 = t52*c3 - t53*s3;
-  const Scalar t263 = t262*Scalar(107.54727183688436) + t50;
-  const Scalar t264 = t39*s4;
-  const Scalar t265 = Scalar(118.44) - t264 + t51 - t45*c4;
+  const Scalar t261 = t52*c3 - t53*s3;
+  const Scalar t262 = t261*Scalar(107.54727183688436) + t50;
+  const Scalar t263 = t39*s4;
+  const Scalar t264 = Scalar(118.44) - t263 + t51 - t45*c4;
   // Link 2, inward
-  const Scalar t266 = t58 + Scalar(1708.7107297567477);
-  const Scalar t267 = t263 + Scalar(555.1626134623797);
-  const Scalar t268 = t51*(c23*Scalar(0.0015121618094062793));
-  const Scalar t269 = t267*c2 + (t268 - t266*(s2*Scalar(0.011177333965586808)));
-  const Scalar t270 = t269
-      - (t265*(s23*Scalar(0.03216509700993258)) + t48*(c23*Scalar(0.3216509700993258)));
+  const Scalar t265 = t58 + Scalar(1708.7107297567477);
+  const Scalar t266 = t262 + Scalar(555.1626134623797);
+  const Scalar t267 = t51*(c23*Scalar(0.0015121618094062793));
+  const Scalar t268 = t266*c2 + (t267 - t265*(s2*Scalar(0.011177333965586808)));
+  const Scalar t269 = t268
+      - (t264*(s23*Scalar(0.03216509700993258)) + t48*(c23*Scalar(0.3216509700993258)));
   // Link 3, inward
-  const Scalar t271 = t65*s4;
-  const Scalar t272 = t51 + (Scalar(118.44) - t271) - t66*c4;
+  const Scalar t270 = t65*s4;
+  const Scalar t271 = t51 + (Scalar(118.44) - t270) - t66*c4;
   // Link 2, inward
-  const Scalar t273 = t268 - t58*(s2*Scalar(0.011177333965586808));
-  const Scalar t274 = t263*c2;
-  const Scalar t275 = t273 + t274;
-  const Scalar t276 = t275
-      - (t272*(s23*Scalar(0.03216509700993258)) + t67*(c23*Scalar(0.3216509700993258)));
+  const Scalar t272 = t267 - t58*(s2*Scalar(0.011177333965586808));
+  const Scalar t273 = t262*c2;
+  const Scalar t274 = t272 + t273;
+  const Scalar t275 = t274
+      - (t271*(s23*Scalar(0.03216509700993258)) + t67*(c23*Scalar(0.3216509700993258)));
   // Link 3, inward
-  const Scalar t277 = t2*c3;
-  const Scalar t278 = t1*Scalar(2.8777074308563813) + t277;
-  const Scalar t279 = t73*(s4*Scalar(0.03216509700993258));
-  const Scalar t280 = t279 - t1;
+  const Scalar t276 = t2*c3;
+  const Scalar t277 = t1*Scalar(2.8777074308563813) + t276;
+  const Scalar t278 = t73*(s4*Scalar(0.03216509700993258));
+  const Scalar t279 = t278 - t1;
   // Link 2, inward
-  const Scalar t281 = c23*Scalar(0.13528823725424857)*t1;
-  const Scalar t282 = t76*s2 - t281 - t278*c2;
-  const Scalar t283 = t280*s23;
-  const Scalar t284 = t283 - t282*Scalar(0.34749884205650766);
+  const Scalar t280 = c23*Scalar(0.13528823725424857)*t1;
+  const Scalar t281 = t76*s2 - t280 - t277*c2;
+  const Scalar t282 = t279*s23;
+  const Scalar t283 = t282 - t281*Scalar(0.34749884205650766);
   // Link 3, inward
-  const Scalar t285 = t277 + c5*s3;
-  const Scalar t286 = t285*Scalar(0.34749884205650766) + t1;
+  const Scalar t284 = t276 + c5*s3;
+  const Scalar t285 = t284*Scalar(0.34749884205650766) + t1;
   // Link 2, inward
-  const Scalar t287 = t1*s23;
-  const Scalar t288 = t79*s2 + t281;
-  const Scalar t289 = t286*c2 - t287 + t288*Scalar(0.34749884205650766);
+  const Scalar t286 = t1*s23;
+  const Scalar t287 = t79*s2 + t280;
+  const Scalar t288 = t285*c2 - t286 + t287*Scalar(0.34749884205650766);
   // Link 4, outward
-  const Scalar t290 = t3 - s4;
-  const Scalar t291 = t4 + c4;
-  const Scalar t292 = c23*c4;
-  const Scalar t293 = c23*s4;
-  const Scalar t294 = Scalar(0.04701250578971746) - t203 + t204*Scalar(0.04701250578971746) - t82;
-  const Scalar t295 = t290*(c23*Scalar(2.0244175906316184));
+  const Scalar t289 = t3 - s4;
+  const Scalar t290 = t4 + c4;
+  const Scalar t291 = c23*c4;
+  const Scalar t292 = c23*s4;
+  const Scalar t293 = Scalar(0.04701250578971746) - t203 + t204*Scalar(0.04701250578971746) - t82;
+  const Scalar t294 = t289*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t296 = t290*c5 + t6;
-  const Scalar t297 = t9 - t290*s5;
-  const Scalar t298 = t292*c5 - s23*s5;
-  const Scalar t299 = t293*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t300 = t294*c4 + (t299 - s4*Scalar(2)*t84);
-  const Scalar t301 = t206 + Scalar(1) - t203*Scalar(0.04701250578971746) - t83;
-  const Scalar t302 = t296*t297;
-  const Scalar t303 = t293 - t302;
-  const Scalar t304 = (t296*t296) + (t291*t291);
-  const Scalar t305 = t297*t291;
-  const Scalar t306 = t305 + t298;
-  const Scalar t307 = t3*Scalar(0.04701250578971746) + t292;
-  const Scalar t308 = t307 - t84*c4 - t294*(s4*Scalar(0.5));
-  const Scalar t309 = t300*c5 + t301*s5;
+  const Scalar t295 = t289*c5 + t6;
+  const Scalar t296 = t9 - t289*s5;
+  const Scalar t297 = t291*c5 - s23*s5;
+  const Scalar t298 = t292*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t299 = t293*c4 + (t298 - s4*Scalar(2)*t84);
+  const Scalar t300 = t206 + Scalar(1) - t203*Scalar(0.04701250578971746) - t83;
+  const Scalar t301 = t295*t296;
+  const Scalar t302 = t292 - t301;
+  const Scalar t303 = (t295*t295) + (t290*t290);
+  const Scalar t304 = t296*t290;
+  const Scalar t305 = t304 + t297;
+  const Scalar t306 = t3*Scalar(0.04701250578971746) + t291;
+  const Scalar t307 = t306 - t84*c4 - t293*(s4*Scalar(0.5));
+  const Scalar t308 = t299*c5 + t300*s5;
   // Link 6, outward
-  const Scalar t310 = t292*s5 + c5*s23;
+  const Scalar t309 = t291*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t311 = t305*Scalar(0.9377102279805656) + t298*Scalar(0.3771022798056559);
-  const Scalar t312 = t308*Scalar(3.873128192350816) + t311;
-  const Scalar t313 = t296*t291 + t310*Scalar(0.1);
-  const Scalar t314 = t293 - t302*Scalar(0.3148125077862215);
-  const Scalar t315 = t309*Scalar(1.936564096175408) + t314;
-  const Scalar t316 = t303*c5 - t304*s5;
-  const Scalar t317 = t303*s5 + t304*c5;
+  const Scalar t310 = t304*Scalar(0.9377102279805656) + t297*Scalar(0.3771022798056559);
+  const Scalar t311 = t307*Scalar(3.873128192350816) + t310;
+  const Scalar t312 = t295*t290 + t309*Scalar(0.1);
+  const Scalar t313 = t292 - t301*Scalar(0.3148125077862215);
+  const Scalar t314 = t308*Scalar(1.936564096175408) + t313;
+  const Scalar t315 = t302*c5 - t303*s5;
+  const Scalar t316 = t302*s5 + t303*c5;
   // Link 4, inward
-  const Scalar t318 = t291*(c23*Scalar(2.4915908807773763)) - t292*Scalar(0.4671732901457581)
-      - t313*(s5*Scalar(0.6228977201943441));
-  const Scalar t319 = t312*c5 - t318;
-  const Scalar t320 = t315 + t295;
-  const Scalar t321 = t313*c5 + (s23*Scalar(4) - t290*Scalar(0.75)*t291);
-  const Scalar t322 = t321 - t312*(s5*Scalar(1.6054));
-  const Scalar t323 = t316*c4 - t306*s4;
-  const Scalar t324 = t316*s4 + t306*c4;
-  const Scalar t325 = t324*Scalar(1.936564096175408);
+  const Scalar t317 = t290*(c23*Scalar(2.4915908807773763)) - t291*Scalar(0.4671732901457581)
+      - t312*(s5*Scalar(0.6228977201943441));
+  const Scalar t318 = t311*c5 - t317;
+  const Scalar t319 = t314 + t294;
+  const Scalar t320 = t312*c5 + (s23*Scalar(4) - t289*Scalar(0.75)*t290);
+  const Scalar t321 = t320 - t311*(s5*Scalar(1.6054));
+  const Scalar t322 = t315*c4 - t305*s4;
+  const Scalar t323 = t315*s4 + t305*c4;
+  const Scalar t324 = t323*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t326 = t323*Scalar(0.11349753694581281) + (t205 + Scalar(1));
-  const Scalar t327 = t317*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t207);
-  const Scalar t328 = t317*Scalar(1.4616) - t323*Scalar(31.0896);
-  const Scalar t329 = t320*c4 - t319*s4;
-  const Scalar t330 = t329*Scalar(16.054)
-      + (t83*Scalar(273.923125) - (t82*Scalar(9621.90735) + t211) - t328);
-  const Scalar t331 = t326*s3 + t327*c3;
-  const Scalar t332 = t331*Scalar(0.16030982905982907);
-  const Scalar t333 = t326*c3 - t327*s3;
-  const Scalar t334 = t333*Scalar(0.16030982905982907)
-      + (t325*Scalar(0.02703717738200497) + (c23*Scalar(32.40927068333965) + s23*Scalar(0.9226495726495727)));
-  const Scalar t335 = t325
+  const Scalar t325 = t322*Scalar(0.11349753694581281) + (t205 + Scalar(1));
+  const Scalar t326 = t316*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t207);
+  const Scalar t327 = t316*Scalar(1.4616) - t322*Scalar(31.0896);
+  const Scalar t328 = t319*c4 - t318*s4;
+  const Scalar t329 = t328*Scalar(16.054)
+      + (t83*Scalar(273.923125) - (t82*Scalar(9621.90735) + t211) - t327);
+  const Scalar t330 = t325*s3 + t326*c3;
+  const Scalar t331 = t330*Scalar(1.5434027777777777);
+  const Scalar t332 = t325*c3 - t326*s3;
+  const Scalar t333 = t332*Scalar(0.16030982905982907)
+      + (t324*Scalar(0.02703717738200497) + (c23*Scalar(32.40927068333965) + s23*Scalar(0.9226495726495727)));
+  const Scalar t334 = t324
       + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t203*Scalar(156.92846986248995));
-  const Scalar t336 = t322*Scalar(13.249617516252107) - t84*Scalar(725.8753270213031) + t335;
-  const Scalar t337 = t325 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
-  const Scalar t338 = t319*c4 + (t206*Scalar(7.377600597981812) - t84*Scalar(1198.6928304472406))
-      + t337 + t320*s4;
+  const Scalar t335 = t321*Scalar(13.249617516252107) - t84*Scalar(725.8753270213031) + t334;
+  const Scalar t336 = t324 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
+  const Scalar t337 = t318*c4 + (t206*Scalar(7.377600597981812) - t84*Scalar(1198.6928304472406))
+      + t336 + t319*s4;
   // Link 2, inward
-  const Scalar t339 = t334
+  const Scalar t338 = t333
       + (c2*Scalar(0.5978021978021978) + s2*Scalar(141.04564877268325) - t11 + t12*Scalar(29.06788528904046));
-  const Scalar t340 = t332
+  const Scalar t339 = t331*Scalar(0.10386778575754954)
       + (c2*Scalar(6.157753357753358) + s2*Scalar(0.5978021978021978) + t14 - t11*Scalar(29.06788528904046));
   // Link 1, inward
-  const Scalar t341 = t261 + t339*c2
-      + (t336*(c23*Scalar(0.0012710854582091266)) - t338*(s23*Scalar(0.02703717738200497)) - t340*s2 - t270*Scalar(0.052359226979916636));
-  const Scalar t342 = t258 + (t332*Scalar(9.62762412529157) + t16);
-  const Scalar t343 = t330 + t59 - t342*Scalar(177.48);
-  const Scalar t344 = t330 + t56 - t248;
-  const Scalar t345 = t322 + t48 - t241;
-  const Scalar t346 = t315*Scalar(16.054) + t39 - t232;
+  const Scalar t340 = t260
+      + (t335*(c23*Scalar(0.0012710854582091266)) - t337*(s23*Scalar(0.02703717738200497)) - t269*Scalar(0.052359226979916636))
+      + (t338*c2 - t339*s2);
+  const Scalar t341 = t329 + t59;
+  const Scalar t342 = t257 + (t331 + t16);
+  const Scalar t343 = t341*Scalar(2e-05) - t342*Scalar(0.0035496);
+  const Scalar t344 = t329 + t56 - t248;
+  const Scalar t345 = t321 + t48 - t241;
+  const Scalar t346 = t314*Scalar(16.054) + t39 - t232;
   // Link 4, outward
   const Scalar t347 = t214*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t348 = t347*c4 + (t299*Scalar(2.8777074308563813) - s4);
+  const Scalar t348 = t347*c4 + (t298*Scalar(2.8777074308563813) - s4);
   const Scalar t349 = Scalar(21.27093596059113) - t221;
   const Scalar t350 = t347*s4 + c4;
   // Link 5, inward
-  const Scalar t351 = t311 + t307*Scalar(3.873128192350816) - t350*Scalar(0.6729537809891616);
+  const Scalar t351 = t310 + t306*Scalar(3.873128192350816) - t350*Scalar(0.6729537809891616);
   const Scalar t352 = t348*(c5*Scalar(0.6729537809891616))
-      + (t349*(s5*Scalar(0.09104273078360534)) + t314);
+      + (t349*(s5*Scalar(0.09104273078360534)) + t313);
   // Link 4, inward
-  const Scalar t353 = t351*c5 - t318;
-  const Scalar t354 = t352 + t295;
-  const Scalar t355 = t321 - t351*(s5*Scalar(1.6054));
+  const Scalar t353 = t351*c5 - t317;
+  const Scalar t354 = t352 + t294;
+  const Scalar t355 = t320 - t351*(s5*Scalar(1.6054));
   // Link 3, inward
   const Scalar t356 = t354*c4 - t353*s4;
-  const Scalar t357 = t356*Scalar(16.054) + (t212 - t328);
-  const Scalar t358 = Scalar(126.12041780864583) - t335 - t355*Scalar(13.249617516252107);
-  const Scalar t359 = t204*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t337 - t354*s4
+  const Scalar t357 = t356*Scalar(16.054) + (t212 - t327);
+  const Scalar t358 = Scalar(126.12041780864583) - t334 - t355*Scalar(13.249617516252107);
+  const Scalar t359 = t204*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t336 - t354*s4
       - t353*c4;
   // Link 1, inward
   const Scalar t360 = t13*s2;
-  const Scalar t361 = t261 - t15*c2;
-  const Scalar t362 = t276*Scalar(0.052359226979916636) + (t332*s2 - t360)
-      - t359*(s23*Scalar(0.02703717738200497))
-      + (t358*(c23*Scalar(0.0012710854582091266)) - t334*c2) - t361;
-  const Scalar t363 = t70 - t332*Scalar(1708.7107297567477) - t257 + t357;
-  const Scalar t364 = t357 + (t69 - t248);
-  const Scalar t365 = t355 + (t67 - t241);
-  const Scalar t366 = t65 - t232 + t352*Scalar(16.054);
+  const Scalar t361 = t260 - t15*c2;
+  const Scalar t362 = t275*Scalar(0.052359226979916636)
+      + (t331*(s2*Scalar(0.10386778575754954)) - t360) - t359*(s23*Scalar(0.02703717738200497))
+      + (t358*(c23*Scalar(0.0012710854582091266)) - t333*c2) - t361;
+  const Scalar t363 = -(t257 + t16);
+  const Scalar t364 = t357 + t70;
+  const Scalar t365 = t363 - t331 + t364*Scalar(0.005634437683119224);
+  const Scalar t366 = t357 + (t69 - t248);
+  const Scalar t367 = t355 + (t67 - t241);
+  const Scalar t368 = t65 - t232 + t352*Scalar(16.054);
   // Link 4, outward
-  const Scalar t367 = c23 + Scalar(1);
+  const Scalar t369 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t368 = t367*s5 + t5;
-  const Scalar t369 = t367*c5 - t8;
-  const Scalar t370 = t4*c5;
-  const Scalar t371 = t368*t369;
-  const Scalar t372 = t3 - t371;
-  const Scalar t373 = (t368*t368) + t225;
-  const Scalar t374 = t369*t4;
-  const Scalar t375 = t374 - t370;
+  const Scalar t370 = t369*s5 + t5;
+  const Scalar t371 = t369*c5 - t8;
+  const Scalar t372 = t4*c5;
+  const Scalar t373 = t370*t371;
+  const Scalar t374 = t3 - t373;
+  const Scalar t375 = (t370*t370) + t225;
+  const Scalar t376 = t371*t4;
+  const Scalar t377 = t376 - t372;
   // Link 6, outward
-  const Scalar t376 = s5*Scalar(2e-05)*t4;
+  const Scalar t378 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t377 = t374 - t370*Scalar(0.40215225189318454) - t215*Scalar(0.06642752756742394);
-  const Scalar t378 = t368*t4 - t376*Scalar(5000);
-  const Scalar t379 = t222*Scalar(0.09104273078360534) + (t3 - t371*Scalar(0.3148125077862215));
-  const Scalar t380 = t372*c5 - t373*s5;
-  const Scalar t381 = t372*s5 + t373*c5;
+  const Scalar t379 = t376 - t372*Scalar(0.40215225189318454) - t215*Scalar(0.06642752756742394);
+  const Scalar t380 = t370*t4 - t378*Scalar(5000);
+  const Scalar t381 = t222*Scalar(0.09104273078360534) + (t3 - t373*Scalar(0.3148125077862215));
+  const Scalar t382 = t374*c5 - t375*s5;
+  const Scalar t383 = t374*s5 + t375*c5;
   // Link 4, inward
-  const Scalar t382 = t377*(c5*Scalar(0.4842133703875251))
-      + (t378*(s5*Scalar(0.3216509700993258)) - (t367*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
-  const Scalar t383 = t379*Scalar(0.49396923076923077) + t3*t367;
-  const Scalar t384 = t378*c5 - t218 - t377*(s5*Scalar(1.5054));
-  const Scalar t385 = t380*c4 - t375*s4;
-  const Scalar t386 = t380*s4 + t375*c4;
+  const Scalar t384 = t379*(c5*Scalar(0.4842133703875251))
+      + (t380*(s5*Scalar(0.3216509700993258)) - (t369*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
+  const Scalar t385 = t381*Scalar(0.49396923076923077) + t3*t369;
+  const Scalar t386 = t380*c5 - t218 - t379*(s5*Scalar(1.5054));
+  const Scalar t387 = t382*c4 - t377*s4;
+  const Scalar t388 = t382*s4 + t377*c4;
   // Link 3, inward
-  const Scalar t387 = t385*Scalar(0.11349753694581281) + t205;
-  const Scalar t388 = t207 - t381*Scalar(0.11349753694581281);
-  const Scalar t389 = t382*s4 - t385;
-  const Scalar t390 = t383*(c4*Scalar(32.5)) + (t212 - t381*Scalar(1.4616)) - t389*Scalar(31.0896);
-  const Scalar t391 = t388*c3 - t387*s3;
-  const Scalar t392 = t387*c3 + t388*s3;
-  const Scalar t393 = t383*(s4*Scalar(1.045365652822809)) + (t382*c4 + (t386 - t208));
+  const Scalar t389 = t387*Scalar(0.11349753694581281) + t205;
+  const Scalar t390 = t207 - t383*Scalar(0.11349753694581281);
+  const Scalar t391 = t384*s4 - t387;
+  const Scalar t392 = t385*(c4*Scalar(32.5)) + (t212 - t383*Scalar(1.4616)) - t391*Scalar(31.0896);
+  const Scalar t393 = t390*c3 - t389*s3;
+  const Scalar t394 = t389*c3 + t390*s3;
+  const Scalar t395 = t385*(s4*Scalar(1.045365652822809)) + (t384*c4 + (t388 - t208));
   // Link 1, inward
-  const Scalar t394 = t384 + t386*Scalar(0.14616);
-  const Scalar t395 = t361 + (t360 - t259);
-  const Scalar t396 = t392*Scalar(3.061730249022181) + t386;
-  const Scalar t397 = t396*c2 + t284 - t393*s23;
-  const Scalar t398 = -(t395 + (t397*Scalar(0.052359226979916636) + (t391*(s2*Scalar(0.16030982905982907)) + t394*(c23*Scalar(0.01684139615174098)))));
-  const Scalar t399 = t390 + (t391*Scalar(273.923125) - t77) - t257;
-  const Scalar t400 = t248 + t75 - t390;
-  const Scalar t401 = t241 - t384;
-  const Scalar t402 = t232 + t73 - t379*Scalar(16.054);
+  const Scalar t396 = t386 + t388*Scalar(0.14616);
+  const Scalar t397 = t361 + (t360 - t258);
+  const Scalar t398 = t394*Scalar(3.061730249022181) + t388;
+  const Scalar t399 = t398*c2 + t283 - t395*s23;
+  const Scalar t400 = -(t397 + (t399*Scalar(0.052359226979916636) + (t393*(s2*Scalar(0.16030982905982907)) + t396*(c23*Scalar(0.01684139615174098)))));
+  const Scalar t401 = t77 - t392;
+  const Scalar t402 = t363 + (t393*Scalar(1.5434027777777777) - t401*Scalar(0.005634437683119224));
+  const Scalar t403 = t248 + t75 - t392;
+  const Scalar t404 = t241 - t386;
+  const Scalar t405 = t232 + t73 - t381*Scalar(16.054);
   // Link 5, outward
-  const Scalar t403 = t4 + Scalar(1);
-  const Scalar t404 = t224 + (t403*t403);
-  const Scalar t405 = t10*t403;
-  const Scalar t406 = t405 + t10;
+  const Scalar t406 = t4 + Scalar(1);
+  const Scalar t407 = t224 + (t406*t406);
+  const Scalar t408 = t10*t406;
+  const Scalar t409 = t408 + t10;
   // Link 5, inward
-  const Scalar t407 = t405*Scalar(15.054) + t10*Scalar(6.054) - t215;
-  const Scalar t408 = t403*Scalar(10)*t7 + t7;
-  const Scalar t409 = t404*s5 + t233;
-  const Scalar t410 = t404*c5 - t235;
+  const Scalar t410 = t408*Scalar(15.054) + t10*Scalar(6.054) - t215;
+  const Scalar t411 = t406*Scalar(10)*t7 + t7;
+  const Scalar t412 = t407*s5 + t233;
+  const Scalar t413 = t407*c5 - t235;
   // Link 4, inward
-  const Scalar t411 = t407*c5 + (t408*s5 - t216);
-  const Scalar t412 = t408*c5 - t407*s5;
-  const Scalar t413 = t412*Scalar(0.1) - t218;
-  const Scalar t414 = t409*c4 + t406*s4;
-  const Scalar t415 = t406*c4 - t409*s4;
+  const Scalar t414 = t410*c5 + (t411*s5 - t216);
+  const Scalar t415 = t411*c5 - t410*s5;
+  const Scalar t416 = t415*Scalar(0.1) - t218;
+  const Scalar t417 = t412*c4 + t409*s4;
+  const Scalar t418 = t409*c4 - t412*s4;
   // Link 3, inward
-  const Scalar t416 = t205 - t414*Scalar(0.11349753694581281);
-  const Scalar t417 = t207 - t410*Scalar(0.11349753694581281);
-  const Scalar t418 = t246 - (t411*s4 + (t414*Scalar(31.0896) + t410*Scalar(1.4616)));
-  const Scalar t419 = t417*c3 - t416*s3;
-  const Scalar t420 = t416*c3 + t417*s3;
-  const Scalar t421 = t251 + t411*c4;
-  const Scalar t422 = t421*Scalar(0.03216509700993258) + (t415 - t208);
+  const Scalar t419 = t205 - t417*Scalar(0.11349753694581281);
+  const Scalar t420 = t207 - t413*Scalar(0.11349753694581281);
+  const Scalar t421 = t246 - (t414*s4 + (t417*Scalar(31.0896) + t413*Scalar(1.4616)));
+  const Scalar t422 = t420*c3 - t419*s3;
+  const Scalar t423 = t419*c3 + t420*s3;
+  const Scalar t424 = t251 + t414*c4;
+  const Scalar t425 = t424*Scalar(0.03216509700993258) + (t418 - t208);
   // Link 1, inward
-  const Scalar t423 = t413 + t415*Scalar(0.14616);
-  const Scalar t424 = t420*Scalar(3.061730249022181) + t415;
-  const Scalar t425 = t422*s23 - (t424*c2 + t289);
-  const Scalar t426 = t425*Scalar(0.052359226979916636)
-      - (t395 + (t423*(c23*Scalar(0.01684139615174098)) + t419*(s2*Scalar(0.16030982905982907))));
-  const Scalar t427 = t418 + (t419*Scalar(273.923125) + t80) - t257;
-  const Scalar t428 = t78 - t248 + t418;
-  const Scalar t429 = t428*Scalar(2e-05);
-  const Scalar t430 = t241 - t413;
-  const Scalar t431 = t430*Scalar(0.0002);
+  const Scalar t426 = t416 + t418*Scalar(0.14616);
+  const Scalar t427 = t423*Scalar(3.061730249022181) + t418;
+  const Scalar t428 = t425*s23 - (t427*c2 + t288);
+  const Scalar t429 = t428*Scalar(0.052359226979916636)
+      - (t397 + (t426*(c23*Scalar(0.01684139615174098)) + t422*(s2*Scalar(0.16030982905982907))));
+  const Scalar t430 = t421 + t80;
+  const Scalar t431 = t363 + (t430*Scalar(0.005634437683119224) + t422*Scalar(1.5434027777777777));
+  const Scalar t432 = t78 - t248 + t421;
+  const Scalar t433 = t432*Scalar(2e-05);
+  const Scalar t434 = t241 - t416;
+  const Scalar t435 = t434*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t432 = t10 + Scalar(1);
+  const Scalar t436 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t433 = t432*t4 - t228;
-  const Scalar t434 = t432*t7 - t230;
+  const Scalar t437 = t436*t4 - t228;
+  const Scalar t438 = t436*t7 - t230;
   // Link 4, inward
-  const Scalar t435 = t433*c5 + t237;
-  const Scalar t436 = t434 + t217;
-  const Scalar t437 = t433*(s5*Scalar(0.1)) - t240;
+  const Scalar t439 = t437*c5 + t237;
+  const Scalar t440 = t438 + t217;
+  const Scalar t441 = t437*(s5*Scalar(0.1)) - t240;
   // Link 3, inward
-  const Scalar t438 = t435*c4 + t253 - t436*s4;
+  const Scalar t442 = t439*c4 + t253 - t440*s4;
   // Link 1, inward
-  const Scalar t439 = t260
-      - (t438*(s23*Scalar(0.001684139615174098)) + t437*(c23*Scalar(0.01684139615174098))) - t261;
-  const Scalar t440 = t248 + (t247 - t212 - t435*s4 - t436*c4);
-  const Scalar t441 = t241 - t437;
-  const Scalar t442 = t232 - t434;
+  const Scalar t443 = t259
+      - (t442*(s23*Scalar(0.001684139615174098)) + t441*(c23*Scalar(0.01684139615174098))) - t260;
+  const Scalar t444 = t248 + (t247 - t212 - t439*s4 - t440*c4);
+  const Scalar t445 = t444*Scalar(2e-05);
+  const Scalar t446 = t241 - t441;
+  const Scalar t447 = t232 - t438;
   // Link 3, inward
-  const Scalar t443 = t51 + t89*c4 + (t88*(s4*Scalar(0.25)) + Scalar(118.44));
+  const Scalar t448 = t51 + t89*c4 + (t88*(s4*Scalar(0.25)) + Scalar(118.44));
   // Link 1, inward
-  const Scalar t444 = t270*Scalar(0.052359226979916636) + (s2 - c2*Scalar(29.06788528904046));
-  const Scalar t445 = t90*c23 - t443*s23;
-  const Scalar t446 = t273 + t274;
-  const Scalar t447 = t446*Scalar(0.20943690791966654) + t445*Scalar(0.006736558460696392)
-      - t276*Scalar(0.052359226979916636) - t444;
+  const Scalar t449 = t269*Scalar(0.052359226979916636) + (s2 - c2*Scalar(29.06788528904046));
+  const Scalar t450 = t90*c23 - t448*s23;
+  const Scalar t451 = t272 + t273;
+  const Scalar t452 = t451*Scalar(0.20943690791966654) + t450*Scalar(0.006736558460696392)
+      - t275*Scalar(0.052359226979916636) - t449;
   // Link 3, inward
-  const Scalar t448 = t118*c3 - t119*s3;
-  const Scalar t449 = t448*Scalar(107.54727183688436) + t117;
-  const Scalar t450 = t112*c4 + t113*s4;
-  const Scalar t451 = t117 + Scalar(3.809634089856415) - t450*Scalar(0.03216509700993258);
+  const Scalar t453 = t118*c3 - t119*s3;
+  const Scalar t454 = t453*Scalar(107.54727183688436) + t117;
+  const Scalar t455 = t112*c4 + t113*s4;
+  const Scalar t456 = t117 + Scalar(3.809634089856415) - t455*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t452 = t449*c2;
-  const Scalar t453 = t117*(c23*Scalar(0.04701250578971746)) + t284
+  const Scalar t457 = t454*c2;
+  const Scalar t458 = t117*(c23*Scalar(0.04701250578971746)) + t283
       - t122*(s2*Scalar(107.54727183688436));
-  const Scalar t454 = t451*s23 - t453 - t452;
-  const Scalar t455 = -(t444 + (t454*Scalar(0.052359226979916636) + t115*(c23*Scalar(0.01684139615174098))));
+  const Scalar t459 = t456*s23 - t458 - t457;
+  const Scalar t460 = -(t449 + (t459*Scalar(0.052359226979916636) + t115*(c23*Scalar(0.01684139615174098))));
   // Link 3, inward
-  const Scalar t456 = t142*c3 - t143*s3;
-  const Scalar t457 = t456*Scalar(107.54727183688436) + t141;
-  const Scalar t458 = t137*c4 + Scalar(118.44) + (t141*Scalar(31.0896) - t264);
+  const Scalar t461 = t142*c3 - t143*s3;
+  const Scalar t462 = t461*Scalar(107.54727183688436) + t141;
+  const Scalar t463 = t137*c4 + Scalar(118.44) + (t141*Scalar(31.0896) - t263);
   // Link 1, inward
-  const Scalar t459 = t141*(c23*Scalar(0.04701250578971746)) + t289
-      - t147*(s2*Scalar(0.011177333965586808)) + t457*c2;
-  const Scalar t460 = t458*s23 + t139*c23;
-  const Scalar t461 = t459*Scalar(0.052359226979916636) - t460*Scalar(0.001684139615174098) - t444;
+  const Scalar t464 = t141*(c23*Scalar(0.04701250578971746)) + t288
+      - t147*(s2*Scalar(0.011177333965586808)) + t462*c2;
+  const Scalar t465 = t463*s23 + t139*c23;
+  const Scalar t466 = t464*Scalar(0.052359226979916636) - t465*Scalar(0.001684139615174098) - t449;
   // Link 3, inward
-  const Scalar t462 = t155*s4 + Scalar(118.44) + (t156*c4 + t51);
+  const Scalar t467 = t155*s4 + Scalar(118.44) + (t156*c4 + t51);
   // Link 1, inward
-  const Scalar t463 = t269
-      - (t462*(s23*Scalar(0.03216509700993258)) + t157*(c23*Scalar(0.3216509700993258))) - t270;
+  const Scalar t468 = t268
+      - (t467*(s23*Scalar(0.03216509700993258)) + t157*(c23*Scalar(0.3216509700993258))) - t269;
   // Link 3, inward
-  const Scalar t464 = t164*c4 + t165*s4;
-  const Scalar t465 = t117 + Scalar(3.809634089856415) - t464*Scalar(0.03216509700993258);
+  const Scalar t469 = t164*c4 + t165*s4;
+  const Scalar t470 = t117 + Scalar(3.809634089856415) - t469*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t466 = t452 + (t453 - (t465*s23 + t166*(c23*Scalar(0.3216509700993258)))) - t276;
+  const Scalar t471 = t457 + (t458 - (t470*s23 + t166*(c23*Scalar(0.3216509700993258)))) - t275;
   // Link 3, inward
-  const Scalar t467 = Scalar(118.44) - t271 - t173*c4 + t141*Scalar(31.0896);
+  const Scalar t472 = Scalar(118.44) - t270 - t173*c4 + t141*Scalar(31.0896);
   // Link 1, inward
-  const Scalar t468 = t459
-      - (t467*(s23*Scalar(0.03216509700993258)) + t175*(c23*Scalar(0.3216509700993258))) - t276;
+  const Scalar t473 = t464
+      - (t472*(s23*Scalar(0.03216509700993258)) + t175*(c23*Scalar(0.3216509700993258))) - t275;
   // Link 3, inward
-  const Scalar t469 = t181*s4 + Scalar(118.44) + t182*c4 + t51;
+  const Scalar t474 = t181*s4 + Scalar(118.44) + t182*c4 + t51;
   // Link 1, inward
-  const Scalar t470 = t275
-      - (t469*(s23*Scalar(0.03216509700993258)) + t183*(c23*Scalar(0.3216509700993258))) - t276;
+  const Scalar t475 = t274
+      - (t474*(s23*Scalar(0.03216509700993258)) + t183*(c23*Scalar(0.3216509700993258))) - t275;
   // Link 3, inward
-  const Scalar t471 = t193*c3 + t191*s3;
-  const Scalar t472 = t194 + (t192*(c4*Scalar(0.3394704338428285)) + t279*Scalar(0.5));
+  const Scalar t476 = t193*c3 + t191*s3;
+  const Scalar t477 = t194 + (t192*(c4*Scalar(0.3394704338428285)) + t278*Scalar(0.5));
   // Link 1, inward
-  const Scalar t473 = t194 - t471*Scalar(0.17374942102825383);
-  const Scalar t474 = t71 - t194*Scalar(0.28919667590027703);
-  const Scalar t475 = t289 + t284 - t196*(s2*Scalar(0.34749884205650766));
-  const Scalar t476 = t473*c2 - (t474*(c23*Scalar(0.16256240028819927)) + t472*s23)
-      + t475*Scalar(0.5);
+  const Scalar t478 = t194 - t476*Scalar(0.17374942102825383);
+  const Scalar t479 = t71 - t194*Scalar(0.28919667590027703);
+  const Scalar t480 = t288 + t283 - t196*(s2*Scalar(0.34749884205650766));
+  const Scalar t481 = t478*c2 - (t479*(c23*Scalar(0.16256240028819927)) + t477*s23)
+      + t480*Scalar(0.5);
   // Link 3, inward
-  const Scalar t477 = t199*(s4*Scalar(0.03216509700993258)) + t1;
+  const Scalar t482 = t199*(s4*Scalar(0.03216509700993258)) + t1;
   // Link 1, inward
-  const Scalar t478 = -(t477*s23 + t283);
+  const Scalar t483 = -(t482*s23 + t282);
   // Link 3, inward
-  const Scalar t479 = t60*Scalar(0.03216509700993258) + t1;
+  const Scalar t484 = t60*Scalar(0.03216509700993258) + t1;
   // Link 1, inward
-  const Scalar t480 = t287 - t6*Scalar(0.03216509700993258) - t479*s23;
-  const Scalar t481 = t0*qd[4];
-  const Scalar t482 = t310*qd[0] - (t2*qd[3] + t481);
-  const Scalar t483 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t484 = qd[1] + qd[2];
-  const Scalar t485 = t484*Scalar(2e-05);
-  const Scalar t486 = t466*qd[3] + t468*qd[4] + t470*qd[5];
-  const Scalar t487 = t468*qd[2] - t480*qd[5];
-  const Scalar t488 = t476*qd[3] - t289*qd[4];
-  const Scalar t489 = t440*qd[5];
-  const Scalar t490 = t343*qd[1] + (t363*qd[2] + t427*qd[4] + (t399*qd[3] - t489));
-  const Scalar t491 = t158*qd[5];
-  const Scalar t492 = t344*qd[0] + (t125*qd[3] + t491 + (t149*qd[4] + t94*qd[2]));
-  const Scalar t493 = t364*qd[0] + (t169*qd[3] + t178*qd[4] + t94*qd[1]);
-  const Scalar t494 = t345*qd[1] - t401*qd[3] - t441*qd[5] + t365*qd[2];
-  const Scalar t495 = t345*qd[0] + (t126*qd[3] + t150*qd[4] + (t159*qd[5] + t95*qd[2]));
-  const Scalar t496 = t365*qd[0] + (t170*qd[3] + t186*qd[5] + (t179*qd[4] + t95*qd[1]));
-  const Scalar t497 = t401*qd[0] - (t126*qd[1] + t170*qd[2]);
-  const Scalar t498 = t150*qd[1] + t179*qd[2];
-  const Scalar t499 = t441*qd[0] - (t159*qd[1] + t186*qd[2]);
-  const Scalar t500 = t346*qd[1] - t442*qd[5] + t366*qd[2] - t402*qd[3];
-  const Scalar t501 = t346*qd[0] + (t127*qd[3] + t96*qd[2]);
-  const Scalar t502 = t366*qd[0] + (t96*qd[1] + t171*qd[3]);
-  const Scalar t503 = t402*qd[0] - (t127*qd[1] + t171*qd[2]);
-  const Scalar t504 = t7*qd[0] + s5*qd[3];
-  const Scalar t505 = t341*qd[1] - t439*qd[5] - t362*qd[2] - t398*qd[3] - t426*qd[4];
-  const Scalar t506 = t341*qd[0] + (t447*qd[2] + t463*(Scalar(0.052359226979916636)*qd[5]))
-      + (t455*qd[3] + t461*qd[4]);
-  const Scalar t507 = t362*qd[0] - t447*qd[1];
-  const Scalar t508 = t466*qd[2] - t478*qd[5];
-  const Scalar t509 = t284*qd[3] - t476*qd[4];
-  const Scalar t510 = t398*qd[0] - t455*qd[1];
-  const Scalar t511 = t426*qd[0] - t461*qd[1];
-  const Scalar t512 = t463*qd[1] + (t470*qd[2] - (t478*qd[3] + t480*qd[4]));
-  const Scalar t513 = t343*qd[0] + (t124*qd[3] + (t148*qd[4] + t491) - t93*qd[2]);
-  const Scalar t514 = t363*qd[0] + (t168*qd[3] + (t177*qd[4] + t184*qd[5]) - t93*qd[1]);
-  const Scalar t515 = t200*qd[5];
-  const Scalar t516 = t399*qd[0] + (t124*qd[1] - (t197*qd[4] + t515) + t168*qd[2]);
-  const Scalar t517 = t0*qd[5];
-  const Scalar t518 = t427*qd[0] + (t148*qd[1] + (t517 - t197*qd[3]) + t177*qd[2]);
-  const Scalar t519 = t440*qd[0];
-  const Scalar t520 = t158*qd[1];
-  const Scalar t521 = t200*qd[3];
-  const Scalar t522 = t184*qd[2] + (t481 - t521) + t520 - t519;
-  const Scalar t523 = t400*qd[3] - t364*qd[2] + (t489 - t344*qd[1]);
-  const Scalar t524 = t400*qd[0] + (t198*qd[4] + t515 - t169*qd[2] - t125*qd[1]);
-  const Scalar t525 = t149*qd[1] + (t178*qd[2] + (t517 - t198*qd[3]));
-  const Scalar t526 = t519 + (t521 - t481 - t520);
-  C[0] = t261*(Scalar(0.023751)*qd[0]) - t505*Scalar(0.0118755);
-  C[1] = -(t506*Scalar(0.0118755) + t270*(Scalar(0.001243584)*qd[1]));
-  C[2] = t507*Scalar(0.0118755) - (t486*Scalar(0.000621792) + t276*(Scalar(0.001243584)*qd[2]));
-  C[3] = t510*Scalar(0.0118755) + (t509*Scalar(0.001243584) - t508*Scalar(0.000621792));
-  C[4] = t511*Scalar(0.0118755) - (t487*Scalar(0.000621792) + t488*Scalar(0.001243584));
-  C[5] = t439*(Scalar(0.0118755)*qd[0]) - t512*Scalar(0.000621792);
-  C[6] = t490*Scalar(2e-05) + t258*(Scalar(0.0070992)*qd[0]);
-  C[7] = t513*Scalar(2e-05) - t59*(Scalar(4e-05)*qd[1]);
-  C[8] = t514*Scalar(2e-05) - t70*(Scalar(4e-05)*qd[2]);
-  C[9] = t516*Scalar(2e-05) + t77*(Scalar(4e-05)*qd[3]);
-  C[10] = t518*Scalar(2e-05) - t80*(Scalar(4e-05)*qd[4]);
-  C[11] = t522*Scalar(2e-05);
-  C[12] = t429*qd[4] + t248*(Scalar(4e-05)*qd[0]) - t523*Scalar(2e-05);
-  C[13] = t492*Scalar(2e-05) - t56*(Scalar(4e-05)*qd[1]);
-  C[14] = t493*Scalar(2e-05) + (t185*qd[5] - t69*(Scalar(4e-05)*qd[2]));
-  C[15] = t75*(Scalar(4e-05)*qd[3]) - t524*Scalar(2e-05);
-  C[16] = t429*qd[0] + (t525*Scalar(2e-05) - t78*(Scalar(4e-05)*qd[4]));
-  C[17] = t185*qd[2] - t526*Scalar(2e-05);
-  C[18] = t431*qd[4] - t241*(Scalar(0.0004)*qd[0]) - t494*Scalar(0.0002);
-  C[19] = t48*(Scalar(0.0004)*qd[1]) - t495*Scalar(0.0002);
-  C[20] = t67*(Scalar(0.0004)*qd[2]) - t496*Scalar(0.0002);
-  C[21] = t497*Scalar(0.0002) + t71*(Scalar(0.00020216)*qd[4]);
-  C[22] = t431*qd[0]
-      + (t71*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t498*Scalar(0.0002));
-  C[23] = t499*Scalar(0.0002) - t483;
-  C[24] = t500*Scalar(2e-05) + t232*(Scalar(4e-05)*qd[0]);
-  C[25] = t501*Scalar(2e-05) + (t161*qd[5] - t39*(Scalar(4e-05)*qd[1]));
-  C[26] = t502*Scalar(2e-05) + (t188*qd[5] - t65*(Scalar(4e-05)*qd[2]));
-  C[27] = t73*(Scalar(4e-05)*qd[3]) - t202*qd[5] - t503*Scalar(2e-05);
+  const Scalar t485 = t286 - t6*Scalar(0.03216509700993258) - t484*s23;
+  const Scalar t486 = t0*qd[4];
+  const Scalar t487 = t309*qd[0] - (t2*qd[3] + t486);
+  const Scalar t488 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t489 = qd[1] + qd[2];
+  const Scalar t490 = t489*Scalar(2e-05);
+  const Scalar t491 = t471*qd[3] + t473*qd[4] + t475*qd[5];
+  const Scalar t492 = t473*qd[2] - t485*qd[5];
+  const Scalar t493 = t481*qd[3] - t288*qd[4];
+  const Scalar t494 = t158*qd[5];
+  const Scalar t495 = t93*qd[2] - (t124*qd[3] + (t148*qd[4] + t494));
+  const Scalar t496 = t366*qd[2] + t344*qd[1] - t403*qd[3];
+  const Scalar t497 = t344*qd[0] + (t125*qd[3] + t494 + (t149*qd[4] + t94*qd[2]));
+  const Scalar t498 = t366*qd[0] + (t169*qd[3] + t178*qd[4] + t94*qd[1]);
+  const Scalar t499 = t345*qd[1] - t404*qd[3] - t446*qd[5] + t367*qd[2];
+  const Scalar t500 = t345*qd[0] + (t126*qd[3] + t150*qd[4] + (t159*qd[5] + t95*qd[2]));
+  const Scalar t501 = t367*qd[0] + (t170*qd[3] + t186*qd[5] + (t179*qd[4] + t95*qd[1]));
+  const Scalar t502 = t404*qd[0] - (t126*qd[1] + t170*qd[2]);
+  const Scalar t503 = t150*qd[1] + t179*qd[2];
+  const Scalar t504 = t446*qd[0] - (t159*qd[1] + t186*qd[2]);
+  const Scalar t505 = t346*qd[1] - t447*qd[5] + t368*qd[2] - t405*qd[3];
+  const Scalar t506 = t346*qd[0] + (t127*qd[3] + t96*qd[2]);
+  const Scalar t507 = t368*qd[0] + (t96*qd[1] + t171*qd[3]);
+  const Scalar t508 = t405*qd[0] - (t127*qd[1] + t171*qd[2]);
+  const Scalar t509 = t7*qd[0] + s5*qd[3];
+  const Scalar t510 = t340*qd[1] - t443*qd[5] - t362*qd[2] - t400*qd[3] - t429*qd[4];
+  const Scalar t511 = t340*qd[0] + (t452*qd[2] + t468*(Scalar(0.052359226979916636)*qd[5]))
+      + (t460*qd[3] + t466*qd[4]);
+  const Scalar t512 = t362*qd[0] - t452*qd[1];
+  const Scalar t513 = t471*qd[2] - t483*qd[5];
+  const Scalar t514 = t283*qd[3] - t481*qd[4];
+  const Scalar t515 = t400*qd[0] - t460*qd[1];
+  const Scalar t516 = t429*qd[0] - t466*qd[1];
+  const Scalar t517 = t468*qd[1] + (t475*qd[2] - (t483*qd[3] + t485*qd[4]));
+  const Scalar t518 = t93*qd[1] - (t168*qd[3] + (t177*qd[4] + t184*qd[5]));
+  const Scalar t519 = t200*qd[5];
+  const Scalar t520 = t124*qd[1] - (t197*qd[4] + t519) + t168*qd[2];
+  const Scalar t521 = t0*qd[5];
+  const Scalar t522 = t148*qd[1] + (t521 - t197*qd[3]) + t177*qd[2];
+  const Scalar t523 = t158*qd[1];
+  const Scalar t524 = t200*qd[3];
+  const Scalar t525 = t524 - t486 - t184*qd[2] - t523;
+  const Scalar t526 = t365*qd[2] + (t402*qd[3] + t431*qd[4]);
+  const Scalar t527 = t445*qd[0];
+  const Scalar t528 = t445*qd[5];
+  const Scalar t529 = t403*qd[0] + (t198*qd[4] + t519 - t169*qd[2] - t125*qd[1]);
+  const Scalar t530 = t149*qd[1] + (t178*qd[2] + (t521 - t198*qd[3]));
+  const Scalar t531 = t523 + (t486 - t524);
+  C[0] = t260*(Scalar(0.023751)*qd[0]) - t510*Scalar(0.0118755);
+  C[1] = -(t511*Scalar(0.0118755) + t269*(Scalar(0.001243584)*qd[1]));
+  C[2] = t512*Scalar(0.0118755) - (t491*Scalar(0.000621792) + t275*(Scalar(0.001243584)*qd[2]));
+  C[3] = t515*Scalar(0.0118755) + (t514*Scalar(0.001243584) - t513*Scalar(0.000621792));
+  C[4] = t516*Scalar(0.0118755) - (t492*Scalar(0.000621792) + t493*Scalar(0.001243584));
+  C[5] = t443*(Scalar(0.0118755)*qd[0]) - t517*Scalar(0.000621792);
+  C[6] = t526*Scalar(0.0035496) + (t343*qd[1] + (t257*(Scalar(0.0070992)*qd[0]) - t528));
+  C[7] = t343*qd[0] - (t495*Scalar(2e-05) + t59*(Scalar(4e-05)*qd[1]));
+  C[8] = t365*(Scalar(0.0035496)*qd[0]) - (t518*Scalar(2e-05) + t70*(Scalar(4e-05)*qd[2]));
+  C[9] = t402*(Scalar(0.0035496)*qd[0]) + (t520*Scalar(2e-05) + t77*(Scalar(4e-05)*qd[3]));
+  C[10] = t431*(Scalar(0.0035496)*qd[0]) + (t522*Scalar(2e-05) - t80*(Scalar(4e-05)*qd[4]));
+  C[11] = -(t527 + t525*Scalar(2e-05));
+  C[12] = t496*Scalar(2e-05) + (t248*(Scalar(4e-05)*qd[0]) - t528 + t433*qd[4]);
+  C[13] = t497*Scalar(2e-05) - t56*(Scalar(4e-05)*qd[1]);
+  C[14] = t498*Scalar(2e-05) + (t185*qd[5] - t69*(Scalar(4e-05)*qd[2]));
+  C[15] = t75*(Scalar(4e-05)*qd[3]) - t529*Scalar(2e-05);
+  C[16] = t433*qd[0] + (t530*Scalar(2e-05) - t78*(Scalar(4e-05)*qd[4]));
+  C[17] = t531*Scalar(2e-05) + t185*qd[2] - t527;
+  C[18] = t435*qd[4] - t241*(Scalar(0.0004)*qd[0]) - t499*Scalar(0.0002);
+  C[19] = t48*(Scalar(0.0004)*qd[1]) - t500*Scalar(0.0002);
+  C[20] = t67*(Scalar(0.0004)*qd[2]) - t501*Scalar(0.0002);
+  C[21] = t502*Scalar(0.0002) + t71*(Scalar(0.00020216)*qd[4]);
+  C[22] = t435*qd[0]
+      + (t71*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t503*Scalar(0.0002));
+  C[23] = t504*Scalar(0.0002) - t488;
+  C[24] = t505*Scalar(2e-05) + t232*(Scalar(4e-05)*qd[0]);
+  C[25] = t506*Scalar(2e-05) + (t161*qd[5] - t39*(Scalar(4e-05)*qd[1]));
+  C[26] = t507*Scalar(2e-05) + (t188*qd[5] - t65*(Scalar(4e-05)*qd[2]));
+  C[27] = t73*(Scalar(4e-05)*qd[3]) - t202*qd[5] - t508*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t161*qd[1] + (t188*qd[2] - t202*qd[3]) - t442*(Scalar(2e-05)*qd[0]);
-  C[30] = t376*qd[3] - t310*t485 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t482*Scalar(2e-05);
-  C[32] = -t482*Scalar(2e-05);
-  C[33] = t2*t485 - t483 + t376*qd[0];
-  C[34] = t0*t485 - t504*Scalar(2e-05);
+  C[29] = t161*qd[1] + (t188*qd[2] - t202*qd[3]) - t447*(Scalar(2e-05)*qd[0]);
+  C[30] = t378*qd[3] - t309*t490 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t487*Scalar(2e-05);
+  C[32] = -t487*Scalar(2e-05);
+  C[33] = t2*t490 - t488 + t378*qd[0];
+  C[34] = t0*t490 - t509*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 890 mul, 717 add, 0 div, 8 sin/cos, 0 sqrt.
+// 898 mul, 718 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1895,7 +1901,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 670 mul, 569 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 676 mul, 569 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -2139,354 +2145,354 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t182 = t178*Scalar(3.809634089856415) + Scalar(107.54727183688436);
   const Scalar t183 = t177 + Scalar(0.8036809249408984);
   const Scalar t184 = t178 - t180;
-  const Scalar t185 = t177*Scalar(0.3251198455) - t184*Scalar(0.011273199);
-  const Scalar t186 = t17*Scalar(0.384876294) - t185 + t19*Scalar(0.010956925);
+  const Scalar t185 = t177 - t184*Scalar(0.03467397993703832);
+  const Scalar t186 = t19*Scalar(0.028468692852254496) + t17 - t185*Scalar(0.8447385577351252);
+  const Scalar t187 = t186*Scalar(296.05868769230767);
   // Link 4, outward
-  const Scalar t187 = t17 - t177;
-  const Scalar t188 = t187*Scalar(21.27093596059113) + t178;
-  const Scalar t189 = t188*(s4*Scalar(0.13528823725424857)) + c4;
-  const Scalar t190 = c23*Scalar(40)*t4;
-  const Scalar t191 = c23*Scalar(1.045365652822809)*t3;
-  const Scalar t192 = t3*Scalar(0.0003)*t4;
+  const Scalar t188 = t17 - t177;
+  const Scalar t189 = t188*Scalar(21.27093596059113) + t178;
+  const Scalar t190 = t189*(s4*Scalar(0.13528823725424857)) + c4;
+  const Scalar t191 = c23*Scalar(40)*t4;
+  const Scalar t192 = t3*c23;
+  const Scalar t193 = t3*Scalar(0.0003)*t4;
   // Link 5, outward
-  const Scalar t193 = t188*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t194 = t19 - t180;
-  const Scalar t195 = t194*Scalar(21.27093596059113) + t177;
-  const Scalar t196 = t193*c5 - t195*s5;
-  const Scalar t197 = t10*t7;
-  const Scalar t198 = (t7*t7);
-  const Scalar t199 = (t4*t4);
-  const Scalar t200 = t198 + t199;
-  const Scalar t201 = t10*t4;
-  const Scalar t202 = t201*Scalar(16.054) - t189*Scalar(10.8036);
-  const Scalar t203 = t7*t4;
-  const Scalar t204 = t197*Scalar(6.054) - t196*Scalar(1.4616);
+  const Scalar t194 = t189*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t195 = t19 - t180;
+  const Scalar t196 = t195*Scalar(21.27093596059113) + t177;
+  const Scalar t197 = t194*c5 - t196*s5;
+  const Scalar t198 = t10*t7;
+  const Scalar t199 = (t7*t7);
+  const Scalar t200 = (t4*t4);
+  const Scalar t201 = t199 + t200;
+  const Scalar t202 = t10*t4;
+  const Scalar t203 = t202*Scalar(16.054) - t190*Scalar(10.8036);
+  const Scalar t204 = t7*t4;
+  const Scalar t205 = t198*Scalar(6.054) - t197*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t205 = t201 - t202;
-  const Scalar t206 = t204 - t197;
-  const Scalar t207 = -t206*Scalar(4e-05);
-  const Scalar t208 = t197*c5;
-  const Scalar t209 = t200*s5 + t208;
-  const Scalar t210 = t197*s5;
-  const Scalar t211 = t200*c5 - t210;
+  const Scalar t206 = t202 - t203;
+  const Scalar t207 = t205 - t198;
+  const Scalar t208 = -t207*Scalar(4e-05);
+  const Scalar t209 = t198*c5;
+  const Scalar t210 = t201*s5 + t209;
+  const Scalar t211 = t198*s5;
+  const Scalar t212 = t201*c5 - t211;
   // Link 4, inward
-  const Scalar t212 = t190 - t203*(s5*Scalar(10));
-  const Scalar t213 = t205*c5 + t212;
-  const Scalar t214 = t213*Scalar(0.03216509700993258);
-  const Scalar t215 = t207 + t191*Scalar(0.001243584);
-  const Scalar t216 = t192 - t203*(c5*Scalar(0.0004));
-  const Scalar t217 = t205*(s5*Scalar(4e-05)) - t216;
-  const Scalar t218 = t209*c4 + t201*s4;
-  const Scalar t219 = t201*c4 - t209*s4;
+  const Scalar t213 = t191 - t204*(s5*Scalar(10));
+  const Scalar t214 = t206*c5 + t213;
+  const Scalar t215 = t214*Scalar(0.03216509700993258);
+  const Scalar t216 = t208*Scalar(804.1274252483146) + t192*Scalar(1.045365652822809);
+  const Scalar t217 = t193 - t204*(c5*Scalar(0.0004));
+  const Scalar t218 = t206*(s5*Scalar(4e-05)) - t217;
+  const Scalar t219 = t210*c4 + t202*s4;
+  const Scalar t220 = t202*c4 - t210*s4;
   // Link 3, inward
-  const Scalar t220 = t179 - t218*Scalar(0.11349753694581281);
-  const Scalar t221 = t181 - t211*Scalar(0.11349753694581281);
-  const Scalar t222 = t215*c4 + t186;
-  const Scalar t223 = t218 + t211*Scalar(0.04701250578971746);
-  const Scalar t224 = t214*s4 - t223;
-  const Scalar t225 = t222 + t224*Scalar(0.001243584);
-  const Scalar t226 = t221*c3 - t220*s3;
-  const Scalar t227 = t220*c3 + t221*s3;
-  const Scalar t228 = t215*(s4*Scalar(804.1274252483146));
-  const Scalar t229 = t182 - t219;
-  const Scalar t230 = t214*c4 + t229 - t228;
+  const Scalar t221 = t179 - t219*Scalar(0.11349753694581281);
+  const Scalar t222 = t181 - t212*Scalar(0.11349753694581281);
+  const Scalar t223 = t216*c4 + t187*Scalar(1.045365652822809);
+  const Scalar t224 = t219 + t212*Scalar(0.04701250578971746);
+  const Scalar t225 = t223 + (t215*s4 - t224);
+  const Scalar t226 = t225*Scalar(0.001243584);
+  const Scalar t227 = t222*c3 - t221*s3;
+  const Scalar t228 = t221*c3 + t222*s3;
+  const Scalar t229 = t216*s4;
+  const Scalar t230 = t182 - t220;
+  const Scalar t231 = t215*c4 + t230 - t229;
   // Link 2, inward
-  const Scalar t231 = t226*Scalar(0.00380751875) + t13;
-  const Scalar t232 = t15 - t219*Scalar(0.001243584) - t227*Scalar(0.00380751875);
-  const Scalar t233 = t183*(c23*Scalar(0.0047376));
-  const Scalar t234 = t233 - t219*(c23*Scalar(5.8464e-05)) - t231*s2 + t232*c2;
-  const Scalar t235 = t234 - (t230*(s23*Scalar(0.001243584)) + t217*c23);
+  const Scalar t232 = t227*Scalar(0.00380751875) + t13;
+  const Scalar t233 = t15 - t220*Scalar(0.001243584) - t228*Scalar(0.00380751875);
+  const Scalar t234 = t183*(c23*Scalar(0.0047376));
+  const Scalar t235 = t234 - t220*(c23*Scalar(5.8464e-05)) - t232*s2 + t233*c2;
+  const Scalar t236 = t235 - t218*c23 - t231*(s23*Scalar(0.001243584));
   // Link 3, inward
-  const Scalar t236 = t53*c3 - t54*s3;
-  const Scalar t237 = t236*Scalar(0.34749884205650766) + t52;
-  const Scalar t238 = t38*(s4*Scalar(25000));
-  const Scalar t239 = t44*c4 + t238;
-  const Scalar t240 = t52 + Scalar(0.0047376) - t239*Scalar(4e-05);
+  const Scalar t237 = t53*c3 - t54*s3;
+  const Scalar t238 = t237*Scalar(0.34749884205650766) + t52;
+  const Scalar t239 = t38*(s4*Scalar(25000));
+  const Scalar t240 = t44*c4 + t239;
+  const Scalar t241 = t52 + Scalar(0.0047376) - t240*Scalar(4e-05);
   // Link 2, inward
-  const Scalar t241 = t58 + Scalar(0.06834842919026991);
-  const Scalar t242 = t237 + Scalar(0.6903913435);
-  const Scalar t243 = t52*(c23*Scalar(0.04701250578971746));
-  const Scalar t244 = t242*c2 + (t243 - t241*(s2*Scalar(0.34749884205650766)));
-  const Scalar t245 = t244 - (t240*s23 + t48*c23);
+  const Scalar t242 = t58 + Scalar(0.06834842919026991);
+  const Scalar t243 = t238 + Scalar(0.6903913435);
+  const Scalar t244 = t52*(c23*Scalar(0.04701250578971746));
+  const Scalar t245 = t243*c2 + (t244 - t242*(s2*Scalar(0.34749884205650766)));
+  const Scalar t246 = t245 - (t241*s23 + t48*c23);
   // Link 3, inward
-  const Scalar t246 = t65*s4;
-  const Scalar t247 = t52 + (Scalar(0.0047376) - t246) - t67*c4;
+  const Scalar t247 = t65*s4;
+  const Scalar t248 = t52 + (Scalar(0.0047376) - t247) - t67*c4;
   // Link 2, inward
-  const Scalar t248 = t243 - t58*(s2*Scalar(0.34749884205650766));
-  const Scalar t249 = t237*c2;
-  const Scalar t250 = t249 + t248;
-  const Scalar t251 = t250 - (t247*s23 + t69*c23);
+  const Scalar t249 = t244 - t58*(s2*Scalar(0.34749884205650766));
+  const Scalar t250 = t238*c2;
+  const Scalar t251 = t250 + t249;
+  const Scalar t252 = t251 - (t248*s23 + t69*c23);
   // Link 3, inward
-  const Scalar t252 = t2*(c3*Scalar(804.1274252483146));
-  const Scalar t253 = t252 + t1*Scalar(2.8777074308563813);
-  const Scalar t254 = t75*s4;
-  const Scalar t255 = t254 - t1*Scalar(0.001243584);
+  const Scalar t253 = t2*(c3*Scalar(804.1274252483146));
+  const Scalar t254 = t253 + t1*Scalar(2.8777074308563813);
+  const Scalar t255 = t75*s4;
+  const Scalar t256 = t255 - t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t256 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t257 = t255*s23;
-  const Scalar t258 = t253*(c2*Scalar(0.000432144)) + (t256 - t78*(s2*Scalar(0.34749884205650766)))
-      + t257;
+  const Scalar t257 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t258 = t256*s23;
+  const Scalar t259 = t254*(c2*Scalar(0.000432144)) + (t257 - t78*(s2*Scalar(0.34749884205650766)))
+      + t258;
   // Link 3, inward
-  const Scalar t259 = t252 + c5*s3;
-  const Scalar t260 = t259*Scalar(0.34749884205650766) + t1;
+  const Scalar t260 = t253 + c5*s3;
+  const Scalar t261 = t260*Scalar(0.34749884205650766) + t1;
   // Link 2, inward
-  const Scalar t261 = t1*s23;
-  const Scalar t262 = t260*c2 - t261;
-  const Scalar t263 = t262*Scalar(0.001243584) + (t81*(s2*Scalar(0.34749884205650766)) + t256);
+  const Scalar t262 = t1*s23;
+  const Scalar t263 = t261*c2 - t262;
+  const Scalar t264 = t263*Scalar(0.001243584) + (t81*(s2*Scalar(0.34749884205650766)) + t257);
   // Link 4, outward
-  const Scalar t264 = t3 - s4;
-  const Scalar t265 = t4 + c4;
-  const Scalar t266 = c23*c4;
-  const Scalar t267 = c23*s4;
-  const Scalar t268 = Scalar(0.04701250578971746) - t177 + t178*Scalar(0.04701250578971746) - t84;
-  const Scalar t269 = t264*(c23*Scalar(2.0244175906316184));
+  const Scalar t265 = t3 - s4;
+  const Scalar t266 = t4 + c4;
+  const Scalar t267 = c23*c4;
+  const Scalar t268 = c23*s4;
+  const Scalar t269 = Scalar(0.04701250578971746) - t177 + t178*Scalar(0.04701250578971746) - t84;
+  const Scalar t270 = t265*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t270 = t264*c5 + t6;
-  const Scalar t271 = t9 - t264*s5;
-  const Scalar t272 = t266*c5 - s23*s5;
-  const Scalar t273 = t267*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t274 = t268*c4 + (t273 - s4*Scalar(2)*t86);
-  const Scalar t275 = t180 + Scalar(1) - t177*Scalar(0.04701250578971746) - t85;
-  const Scalar t276 = t270*t271;
-  const Scalar t277 = t267 - t276;
-  const Scalar t278 = (t270*t270) + (t265*t265);
-  const Scalar t279 = t271*t265;
-  const Scalar t280 = t279 + t272;
-  const Scalar t281 = t3*Scalar(0.04701250578971746) + t266;
-  const Scalar t282 = t281 - t86*c4 - t268*(s4*Scalar(0.5));
-  const Scalar t283 = t274*c5 + t275*s5;
+  const Scalar t271 = t265*c5 + t6;
+  const Scalar t272 = t9 - t265*s5;
+  const Scalar t273 = t267*c5 - s23*s5;
+  const Scalar t274 = t268*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t275 = t269*c4 + (t274 - s4*Scalar(2)*t86);
+  const Scalar t276 = t180 + Scalar(1) - t177*Scalar(0.04701250578971746) - t85;
+  const Scalar t277 = t271*t272;
+  const Scalar t278 = t268 - t277;
+  const Scalar t279 = (t271*t271) + (t266*t266);
+  const Scalar t280 = t272*t266;
+  const Scalar t281 = t280 + t273;
+  const Scalar t282 = t3*Scalar(0.04701250578971746) + t267;
+  const Scalar t283 = t282 - t86*c4 - t269*(s4*Scalar(0.5));
+  const Scalar t284 = t275*c5 + t276*s5;
   // Link 6, outward
-  const Scalar t284 = t266*s5 + c5*s23;
+  const Scalar t285 = t267*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t285 = t279*Scalar(0.9377102279805656) + t272*Scalar(0.3771022798056559);
-  const Scalar t286 = t282*Scalar(3.873128192350816) + t285;
-  const Scalar t287 = t270*t265 + t284*Scalar(0.1);
-  const Scalar t288 = t267 - t276*Scalar(0.3148125077862215);
-  const Scalar t289 = t283*Scalar(1.936564096175408) + t288;
-  const Scalar t290 = t277*c5 - t278*s5;
-  const Scalar t291 = t277*s5 + t278*c5;
+  const Scalar t286 = t280*Scalar(0.9377102279805656) + t273*Scalar(0.3771022798056559);
+  const Scalar t287 = t283*Scalar(3.873128192350816) + t286;
+  const Scalar t288 = t271*t266 + t285*Scalar(0.1);
+  const Scalar t289 = t268 - t277*Scalar(0.3148125077862215);
+  const Scalar t290 = t284*Scalar(1.936564096175408) + t289;
+  const Scalar t291 = t278*c5 - t279*s5;
+  const Scalar t292 = t278*s5 + t279*c5;
   // Link 4, inward
-  const Scalar t292 = t265*(c23*Scalar(2.4915908807773763)) - t266*Scalar(0.4671732901457581)
-      - t287*(s5*Scalar(0.6228977201943441));
-  const Scalar t293 = t286*c5 - t292;
-  const Scalar t294 = t289 + t269;
-  const Scalar t295 = t287*(c5*Scalar(13.249617516252107))
-      + (s23*Scalar(52.998470065008426) - t264*Scalar(9.937213137189081)*t265);
-  const Scalar t296 = t295 - t286*(s5*Scalar(21.27093596059113));
-  const Scalar t297 = t290*c4 - t280*s4;
-  const Scalar t298 = t290*s4 + t280*c4;
-  const Scalar t299 = t298*Scalar(1.936564096175408);
+  const Scalar t293 = t266*(c23*Scalar(2.4915908807773763)) - t267*Scalar(0.4671732901457581)
+      - t288*(s5*Scalar(0.6228977201943441));
+  const Scalar t294 = t287*c5 - t293;
+  const Scalar t295 = t290 + t270;
+  const Scalar t296 = t288*c5 + (s23*Scalar(4) - t265*Scalar(0.75)*t266);
+  const Scalar t297 = t296 - t287*(s5*Scalar(1.6054));
+  const Scalar t298 = t291*c4 - t281*s4;
+  const Scalar t299 = t291*s4 + t281*c4;
+  const Scalar t300 = t299*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t300 = t297*Scalar(0.11349753694581281) + (t179 + Scalar(1));
-  const Scalar t301 = t291*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t181);
-  const Scalar t302 = t291*Scalar(5.8464e-05) - t297*Scalar(0.001243584);
-  const Scalar t303 = t294*c4 - t293*s4;
-  const Scalar t304 = t303*Scalar(0.00064216)
-      + (t85*Scalar(0.010956925) - (t84*Scalar(0.384876294) + t185) - t302);
-  const Scalar t305 = t300*s3 + t301*c3;
-  const Scalar t306 = t305*Scalar(0.010956925);
-  const Scalar t307 = t300*c3 - t301*s3;
-  const Scalar t308 = t307*Scalar(0.004946418900510407)
-      + (t299*Scalar(0.0008342420798720328) + (s23*Scalar(0.028468692852254496) + c23));
-  const Scalar t309 = t299
+  const Scalar t301 = t298*Scalar(0.11349753694581281) + (t179 + Scalar(1));
+  const Scalar t302 = t292*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t181);
+  const Scalar t303 = t292*Scalar(5.8464e-05) - t298*Scalar(0.001243584);
+  const Scalar t304 = t295*c4 - t294*s4;
+  const Scalar t305 = t304*Scalar(0.00064216)
+      + (t85*Scalar(0.010956925) - (t185*Scalar(0.3251198455) + t84*Scalar(0.384876294)) - t303);
+  const Scalar t306 = t301*s3 + t302*c3;
+  const Scalar t307 = t306*Scalar(0.010956925);
+  const Scalar t308 = t301*c3 - t302*s3;
+  const Scalar t309 = t308*Scalar(0.004946418900510407)
+      + (t300*Scalar(0.0008342420798720328) + (s23*Scalar(0.028468692852254496) + c23));
+  const Scalar t310 = t300
       + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t177*Scalar(156.92846986248995));
-  const Scalar t310 = t296 - t86*Scalar(725.8753270213031) + t309;
-  const Scalar t311 = t299 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
-  const Scalar t312 = t293*c4 + (t180*Scalar(7.377600597981812) - t86*Scalar(1198.6928304472406))
-      + t311 + t294*s4;
+  const Scalar t311 = t297*Scalar(13.249617516252107) - t86*Scalar(725.8753270213031) + t310;
+  const Scalar t312 = t300 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
+  const Scalar t313 = t294*c4 + (t180*Scalar(7.377600597981812) - t86*Scalar(1198.6928304472406))
+      + t312 + t295*s4;
   // Link 2, inward
-  const Scalar t313 = t308*Scalar(54.21403735632184)
+  const Scalar t314 = t309*Scalar(54.21403735632184)
       + (s2*Scalar(235.94033158665766) + c2 - t11*Scalar(1.6727941176470589) + t12*Scalar(48.62458752394636));
-  const Scalar t314 = t306*Scalar(2.37601496898868)
+  const Scalar t315 = t307*Scalar(2.37601496898868)
       + (s2*Scalar(0.09708121827411167) + c2 - t11*Scalar(4.720534194900884) + t14*Scalar(0.16239689086294415));
   // Link 4, outward
-  const Scalar t315 = t188*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
+  const Scalar t316 = t189*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t316 = t315*c4 + (t273*Scalar(2.8777074308563813) - s4);
-  const Scalar t317 = Scalar(21.27093596059113) - t195;
-  const Scalar t318 = t315*s4 + c4;
+  const Scalar t317 = t316*c4 + (t274*Scalar(2.8777074308563813) - s4);
+  const Scalar t318 = Scalar(21.27093596059113) - t196;
+  const Scalar t319 = t316*s4 + c4;
   // Link 5, inward
-  const Scalar t319 = t285 + t281*Scalar(3.873128192350816) - t318*Scalar(0.6729537809891616);
-  const Scalar t320 = t316*(c5*Scalar(0.6729537809891616))
-      + (t317*(s5*Scalar(0.09104273078360534)) + t288);
+  const Scalar t320 = t286 + t282*Scalar(3.873128192350816) - t319*Scalar(0.6729537809891616);
+  const Scalar t321 = t317*(c5*Scalar(0.6729537809891616))
+      + (t318*(s5*Scalar(0.09104273078360534)) + t289);
   // Link 4, inward
-  const Scalar t321 = t319*c5 - t292;
-  const Scalar t322 = t320 + t269;
-  const Scalar t323 = t295 - t319*(s5*Scalar(21.27093596059113));
+  const Scalar t322 = t320*c5 - t293;
+  const Scalar t323 = t321 + t270;
+  const Scalar t324 = t296 - t320*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t324 = t322*c4 - t321*s4;
-  const Scalar t325 = t324*Scalar(0.00064216) + (t186 - t302);
-  const Scalar t326 = Scalar(126.12041780864583) - t309 - t323;
-  const Scalar t327 = t178*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t311 - t322*s4
-      - t321*c4;
+  const Scalar t325 = t323*c4 - t322*s4;
+  const Scalar t326 = t325*Scalar(0.00064216) + (t186*Scalar(0.384876294) - t303);
+  const Scalar t327 = Scalar(126.12041780864583) - t310 - t324*Scalar(13.249617516252107);
+  const Scalar t328 = t178*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t312 - t323*s4
+      - t322*c4;
   // Link 4, outward
-  const Scalar t328 = c23 + Scalar(1);
+  const Scalar t329 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t329 = t328*s5 + t5;
-  const Scalar t330 = t328*c5 - t8;
-  const Scalar t331 = t4*c5;
-  const Scalar t332 = t329*t330;
-  const Scalar t333 = t3 - t332;
-  const Scalar t334 = (t329*t329) + t199;
-  const Scalar t335 = t330*t4;
-  const Scalar t336 = t335 - t331;
+  const Scalar t330 = t329*s5 + t5;
+  const Scalar t331 = t329*c5 - t8;
+  const Scalar t332 = t4*c5;
+  const Scalar t333 = t330*t331;
+  const Scalar t334 = t3 - t333;
+  const Scalar t335 = (t330*t330) + t200;
+  const Scalar t336 = t331*t4;
+  const Scalar t337 = t336 - t332;
   // Link 6, outward
-  const Scalar t337 = t4*s5;
+  const Scalar t338 = t4*s5;
   // Link 5, inward
-  const Scalar t338 = t335 - t331*Scalar(0.40215225189318454) - t189*Scalar(0.7176564368274213);
-  const Scalar t339 = t329*t4 - t337*Scalar(0.1);
-  const Scalar t340 = t196*Scalar(0.09104273078360534) + (t3 - t332*Scalar(0.3148125077862215));
-  const Scalar t341 = t333*c5 - t334*s5;
-  const Scalar t342 = t333*s5 + t334*c5;
+  const Scalar t339 = t336 - t332*Scalar(0.40215225189318454) - t190*Scalar(0.7176564368274213);
+  const Scalar t340 = t330*t4 - t338*Scalar(0.1);
+  const Scalar t341 = t197*Scalar(0.09104273078360534) + (t3 - t333*Scalar(0.3148125077862215));
+  const Scalar t342 = t334*c5 - t335*s5;
+  const Scalar t343 = t334*s5 + t335*c5;
   // Link 4, inward
-  const Scalar t343 = t338*(c5*Scalar(0.4842133703875251))
-      + (t339*(s5*Scalar(0.3216509700993258)) - (t328*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
-  const Scalar t344 = t340*Scalar(0.49396923076923077) + t3*t328;
-  const Scalar t345 = t339*(c5*Scalar(0.0004)) - t192 - t338*(s5*Scalar(0.00060216));
-  const Scalar t346 = t341*c4 - t336*s4;
-  const Scalar t347 = t341*s4 + t336*c4;
+  const Scalar t344 = t339*(c5*Scalar(0.4842133703875251))
+      + (t340*(s5*Scalar(0.3216509700993258)) - (t329*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
+  const Scalar t345 = t341*Scalar(0.49396923076923077) + t3*t329;
+  const Scalar t346 = t340*(c5*Scalar(0.0004)) - t193 - t339*(s5*Scalar(0.00060216));
+  const Scalar t347 = t342*c4 - t337*s4;
+  const Scalar t348 = t342*s4 + t337*c4;
   // Link 3, inward
-  const Scalar t348 = t346*Scalar(0.11349753694581281) + t179;
-  const Scalar t349 = t181 - t342*Scalar(0.11349753694581281);
-  const Scalar t350 = t343*s4 - t346;
-  const Scalar t351 = t344*(c4*Scalar(0.0013)) + (t186 - t342*Scalar(5.8464e-05))
-      - t350*Scalar(0.001243584);
-  const Scalar t352 = t349*c3 - t348*s3;
-  const Scalar t353 = t348*c3 + t349*s3;
-  const Scalar t354 = t344*(s4*Scalar(1.045365652822809)) + (t343*c4 + (t347 - t182));
+  const Scalar t349 = t347*Scalar(0.11349753694581281) + t179;
+  const Scalar t350 = t181 - t343*Scalar(0.11349753694581281);
+  const Scalar t351 = t344*s4 - t347;
+  const Scalar t352 = t345*c4 + (t187 - t343*Scalar(0.04497230769230769))
+      - t351*Scalar(0.9566030769230769);
+  const Scalar t353 = t350*c3 - t349*s3;
+  const Scalar t354 = t349*c3 + t350*s3;
+  const Scalar t355 = t345*(s4*Scalar(1.045365652822809)) + (t344*c4 + (t348 - t182));
   // Link 5, outward
-  const Scalar t355 = t4 + Scalar(1);
-  const Scalar t356 = t198 + (t355*t355);
-  const Scalar t357 = t10*t355;
-  const Scalar t358 = t357 + t10;
+  const Scalar t356 = t4 + Scalar(1);
+  const Scalar t357 = t199 + (t356*t356);
+  const Scalar t358 = t10*t356;
+  const Scalar t359 = t358 + t10;
   // Link 5, inward
-  const Scalar t359 = t357*Scalar(2.4866204162537167) + t10 - t189*Scalar(1.7845391476709613);
-  const Scalar t360 = t355*Scalar(10)*t7 + t7;
-  const Scalar t361 = t356*s5 + t208;
-  const Scalar t362 = t356*c5 - t210;
+  const Scalar t360 = t358*Scalar(2.4866204162537167) + t10 - t190*Scalar(1.7845391476709613);
+  const Scalar t361 = t356*Scalar(10)*t7 + t7;
+  const Scalar t362 = t357*s5 + t209;
+  const Scalar t363 = t357*c5 - t211;
   // Link 4, inward
-  const Scalar t363 = t360*s5 - t190;
-  const Scalar t364 = t359*(c5*Scalar(0.19472749729813185)) + t363*Scalar(0.03216509700993258);
-  const Scalar t365 = t360*(c5*Scalar(4e-05)) - t192 - t359*(s5*Scalar(0.00024216));
-  const Scalar t366 = t361*c4 + t358*s4;
-  const Scalar t367 = t358*c4 - t361*s4;
+  const Scalar t364 = t361*s5 - t191;
+  const Scalar t365 = t360*(c5*Scalar(0.19472749729813185)) + t364*Scalar(0.03216509700993258);
+  const Scalar t366 = t361*(c5*Scalar(4e-05)) - t193 - t360*(s5*Scalar(0.00024216));
+  const Scalar t367 = t362*c4 + t359*s4;
+  const Scalar t368 = t359*c4 - t362*s4;
   // Link 3, inward
-  const Scalar t368 = t179 - t366*Scalar(0.11349753694581281);
-  const Scalar t369 = t181 - t362*Scalar(0.11349753694581281);
-  const Scalar t370 = t364*s4 + t366;
-  const Scalar t371 = t222 - (t370*Scalar(0.001243584) + t362*Scalar(5.8464e-05));
-  const Scalar t372 = t369*c3 - t368*s3;
-  const Scalar t373 = t368*c3 + t369*s3;
-  const Scalar t374 = t228 + (t364*c4 + (t367 - t182));
+  const Scalar t369 = t179 - t367*Scalar(0.11349753694581281);
+  const Scalar t370 = t181 - t363*Scalar(0.11349753694581281);
+  const Scalar t371 = t223 - (t365*s4 + t367);
+  const Scalar t372 = t371*Scalar(0.001243584) - t363*Scalar(5.8464e-05);
+  const Scalar t373 = t370*c3 - t369*s3;
+  const Scalar t374 = t369*c3 + t370*s3;
+  const Scalar t375 = t229 + (t365*c4 + (t368 - t182));
   // Link 6, outward
-  const Scalar t375 = t10 + Scalar(1);
+  const Scalar t376 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t376 = t375*t4 - t202;
-  const Scalar t377 = t375*t7 - t204;
+  const Scalar t377 = t376*t4 - t203;
+  const Scalar t378 = t376*t7 - t205;
   // Link 4, inward
-  const Scalar t378 = t376*c5 + t212;
-  const Scalar t379 = t378*Scalar(0.03216509700993258);
-  const Scalar t380 = t377*Scalar(0.03216509700993258) + t191;
-  const Scalar t381 = t376*(s5*Scalar(4e-05)) - t216;
+  const Scalar t379 = t377*c5 + t213;
+  const Scalar t380 = t379*Scalar(0.03216509700993258);
+  const Scalar t381 = t378*Scalar(0.03076923076923077) + t192;
+  const Scalar t382 = t377*(s5*Scalar(4e-05)) - t217;
   // Link 3, inward
-  const Scalar t382 = t379*c4 + t229 - t380*s4;
-  const Scalar t383 = t52*Scalar(4) + (t90*s4 + Scalar(0.0189504) + t91*c4);
-  const Scalar t384 = t115*c3 - t116*s3;
-  const Scalar t385 = t384*Scalar(3.061730249022181) + t114;
-  const Scalar t386 = Scalar(0.0047376) - t109*c4 + (t114*Scalar(0.001243584) - t110*s4);
-  const Scalar t387 = t135*c3 - t136*s3;
-  const Scalar t388 = t387*Scalar(95.18796875) + t134;
-  const Scalar t389 = t129*c4 + Scalar(118.44) + (t134 - t238);
-  const Scalar t390 = t145*s4 + Scalar(0.0047376) + t52 + t147*c4;
-  const Scalar t391 = t114*Scalar(0.001243584) + Scalar(0.0047376) - (t152*c4 + t153*s4);
-  const Scalar t392 = t157*c4 - t134;
-  const Scalar t393 = Scalar(0.0047376) - t246 - t392*Scalar(4e-05);
-  const Scalar t394 = t165*c4 + (t52 + (t163*s4 + Scalar(0.0047376)));
-  const Scalar t395 = t173*Scalar(0.000432144) + (t171*c4 + t254);
-  const Scalar t396 = t176*s4 + t1*Scalar(0.001243584);
-  const Scalar t397 = t60*Scalar(0.03216509700993258) + t1;
-  const Scalar t398 = t13*s2;
-  const Scalar t399 = t353*Scalar(3.061730249022181) + t347;
-  const Scalar t400 = t345 + t347*Scalar(5.8464e-05);
-  const Scalar t401 = t373*Scalar(3.061730249022181) + t367;
-  const Scalar t402 = t365 + t367*Scalar(5.8464e-05);
-  const Scalar t403 = t173 - t170*s3 - t172*c3;
-  const Scalar t404 = t73 - t173*Scalar(0.050247755000968695);
-  const Scalar t405 = -(t225 + t226*Scalar(0.010956925));
-  const Scalar t406 = t235 - t15*c2;
-  const Scalar t407 = t145*c4 + t20 - t55 - t147*s4 + t57;
-  const Scalar t408 = t163*c4 - t165*s4 - t55 + t71;
-  const Scalar t409 = t176*c4 + t2 + t77;
-  const Scalar t410 = t119*Scalar(0.010956925) + t79;
-  const Scalar t411 = t0*Scalar(4e-05);
-  const Scalar t412 = t82 - t139*Scalar(0.010956925);
-  const Scalar t413 = t379*s4 - t223 + t380*c4;
-  const Scalar t414 = t225 - t186 - t413*Scalar(0.001243584);
-  const Scalar t415 = t245 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435));
-  const Scalar t416 = t406 + (t398 - t233);
-  const Scalar t417 = t385*(c2*Scalar(0.001243584))
-      + (t114*(c23*Scalar(5.8464e-05)) + t258 - t119*(s2*Scalar(0.00380751875)));
-  const Scalar t418 = t388*(c2*Scalar(4e-05))
-      + (t263 + t134*(c23*Scalar(1.8805002315886984e-06)) - t139*(s2*Scalar(0.00380751875)));
-  const Scalar t419 = t399*c2 - t354*s23;
-  const Scalar t420 = t401*c2 - t374*s23;
-  const Scalar t421 = t249 + t248;
-  const Scalar t422 = t389*s23 + t131*c23;
-  const Scalar t423 = t403*c2 - t175*s2;
-  const Scalar t424 = t261 - t6*Scalar(0.03216509700993258) - t397*s23;
-  B[0] = t245 + (t312*(s23*Scalar(0.00064216)) - t310*(c23*Scalar(3.0189550717924966e-05)))
-      + t314*(s2*Scalar(0.1462528)) - t313*(c2*Scalar(0.0141984)) - t235;
-  B[1] = t251 - t398
-      + (t306*(s2*Scalar(0.34749884205650766)) + t326*(c23*Scalar(3.0189550717924966e-05)))
-      - (t308*(c2*Scalar(0.769752588)) + t327*(s23*Scalar(0.00064216))) - t406;
-  B[2] = -(t416 + (t419*Scalar(0.001243584) + (t352*(s2*Scalar(0.00380751875)) + t258 + t400*c23)));
-  B[3] = -(t416 + (t420*Scalar(0.001243584) + (t372*(s2*Scalar(0.00380751875)) + t263 + t402*c23)));
-  B[4] = t234 - t381*c23 - t382*(s23*Scalar(0.001243584)) - t235;
-  B[5] = t251 + (t383*s23 - t92*c23) - t421*Scalar(4) + t415;
-  B[6] = t415 + (t386*s23 + t112*c23 - t417);
-  B[7] = t415 + (t422*Scalar(4e-05) - t418);
-  B[8] = t245 + (t390*s23 + t149*c23 - t244);
-  B[9] = t251 + (t391*s23 + t154*c23) - t417;
-  B[10] = t251 + (t393*s23 + t159*c23 - t418);
-  B[11] = t251 + (t394*s23 + t167*c23 - t250);
-  B[12] = t404*(c23*Scalar(0.00040432)) - t263 + (t395*s23 - t258) - t423*Scalar(0.000432144);
-  B[13] = -(t396*s23 + t257);
-  B[14] = t424*Scalar(0.001243584);
-  B[15] = t304 + (t59 - t226*Scalar(0.010956925) - t306) - t225;
-  B[16] = t325 + (t72 - t306) + t405;
-  B[17] = t405 + (t351 + (t352*Scalar(0.010956925) - t79));
-  B[18] = t371 + (t372*Scalar(0.010956925) + t82) + t405;
-  B[19] = -t414;
+  const Scalar t383 = t380*s4 - t224;
+  const Scalar t384 = t381*c4 + t187 + t383*Scalar(0.9566030769230769);
+  const Scalar t385 = t380*c4 + t230 - t381*(s4*Scalar(1.045365652822809));
+  const Scalar t386 = t52*Scalar(4) + (t90*s4 + Scalar(0.0189504) + t91*c4);
+  const Scalar t387 = t115*c3 - t116*s3;
+  const Scalar t388 = t387*Scalar(3.061730249022181) + t114;
+  const Scalar t389 = Scalar(0.0047376) - t109*c4 + (t114*Scalar(0.001243584) - t110*s4);
+  const Scalar t390 = t135*c3 - t136*s3;
+  const Scalar t391 = t390*Scalar(95.18796875) + t134;
+  const Scalar t392 = t129*c4 + Scalar(118.44) + (t134 - t239);
+  const Scalar t393 = t145*s4 + Scalar(0.0047376) + t52 + t147*c4;
+  const Scalar t394 = t114*Scalar(0.001243584) + Scalar(0.0047376) - (t152*c4 + t153*s4);
+  const Scalar t395 = t157*c4 - t134;
+  const Scalar t396 = Scalar(0.0047376) - t247 - t395*Scalar(4e-05);
+  const Scalar t397 = t165*c4 + (t52 + (t163*s4 + Scalar(0.0047376)));
+  const Scalar t398 = t173*Scalar(0.000432144) + (t171*c4 + t255);
+  const Scalar t399 = t176*s4 + t1*Scalar(0.001243584);
+  const Scalar t400 = t60*Scalar(0.03216509700993258) + t1;
+  const Scalar t401 = t13*s2;
+  const Scalar t402 = t354*Scalar(3.061730249022181) + t348;
+  const Scalar t403 = t346 + t348*Scalar(5.8464e-05);
+  const Scalar t404 = t374*Scalar(3.061730249022181) + t368;
+  const Scalar t405 = t366 + t368*Scalar(5.8464e-05);
+  const Scalar t406 = t173 - t170*s3 - t172*c3;
+  const Scalar t407 = t73 - t173*Scalar(0.050247755000968695);
+  const Scalar t408 = -(t226 + t227*Scalar(0.010956925));
+  const Scalar t409 = t236 - t15*c2;
+  const Scalar t410 = t145*c4 + t20 - t55 - t147*s4 + t57;
+  const Scalar t411 = t163*c4 - t165*s4 - t55 + t71;
+  const Scalar t412 = t176*c4 + t2 + t77;
+  const Scalar t413 = t119*Scalar(0.010956925) + t79;
+  const Scalar t414 = t0*Scalar(4e-05);
+  const Scalar t415 = t82 - t139*Scalar(0.010956925);
+  const Scalar t416 = t226 - t384*Scalar(0.0013);
+  const Scalar t417 = t246 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435));
+  const Scalar t418 = t409 + (t401 - t234);
+  const Scalar t419 = t388*(c2*Scalar(0.001243584))
+      + (t114*(c23*Scalar(5.8464e-05)) + t259 - t119*(s2*Scalar(0.00380751875)));
+  const Scalar t420 = t391*(c2*Scalar(4e-05))
+      + (t264 + t134*(c23*Scalar(1.8805002315886984e-06)) - t139*(s2*Scalar(0.00380751875)));
+  const Scalar t421 = t402*c2 - t355*s23;
+  const Scalar t422 = t404*c2 - t375*s23;
+  const Scalar t423 = t250 + t249;
+  const Scalar t424 = t392*s23 + t131*c23;
+  const Scalar t425 = t406*c2 - t175*s2;
+  const Scalar t426 = t262 - t6*Scalar(0.03216509700993258) - t400*s23;
+  B[0] = t246 + (t313*(s23*Scalar(0.00064216)) - t311*(c23*Scalar(3.0189550717924966e-05)))
+      + t315*(s2*Scalar(0.1462528)) - t314*(c2*Scalar(0.0141984)) - t236;
+  B[1] = t252 - t401 + t307*(s2*Scalar(0.34749884205650766)) - t328*(s23*Scalar(0.00064216))
+      + (t327*(c23*Scalar(3.0189550717924966e-05)) - t309*(c2*Scalar(0.769752588))) - t409;
+  B[2] = -(t418 + (t421*Scalar(0.001243584) + (t353*(s2*Scalar(0.00380751875)) + t259 + t403*c23)));
+  B[3] = -(t418 + (t422*Scalar(0.001243584) + (t373*(s2*Scalar(0.00380751875)) + t264 + t405*c23)));
+  B[4] = t235 - t382*c23 - t385*(s23*Scalar(0.001243584)) - t236;
+  B[5] = t252 + (t386*s23 - t92*c23) - t423*Scalar(4) + t417;
+  B[6] = t417 + (t389*s23 + t112*c23 - t419);
+  B[7] = t417 + (t424*Scalar(4e-05) - t420);
+  B[8] = t246 + (t393*s23 + t149*c23 - t245);
+  B[9] = t252 + (t394*s23 + t154*c23) - t419;
+  B[10] = t252 + (t396*s23 + t159*c23 - t420);
+  B[11] = t252 + (t397*s23 + t167*c23 - t251);
+  B[12] = t407*(c23*Scalar(0.00040432)) - t264 + (t398*s23 - t259) - t425*Scalar(0.000432144);
+  B[13] = -(t399*s23 + t258);
+  B[14] = t426*Scalar(0.001243584);
+  B[15] = t305 + (t59 - t227*Scalar(0.010956925) - t307) - t226;
+  B[16] = t408 + (t326 + (t72 - t307));
+  B[17] = t408 + (t352*Scalar(0.0013) + (t353*Scalar(0.010956925) - t79));
+  B[18] = t372 + (t373*Scalar(0.010956925) + t82) + t408;
+  B[19] = -t416;
   B[20] = t59 + t72 + (t93 - t58*Scalar(4));
-  B[21] = t59 - t118 - t410;
-  B[22] = t412 + (t59 - t138);
-  B[23] = t407;
-  B[24] = t72 - t155 - t410;
-  B[25] = t412 + (t72 - t160);
-  B[26] = t408;
+  B[21] = t59 - t118 - t413;
+  B[22] = t415 + (t59 - t138);
+  B[23] = t410;
+  B[24] = t72 - t155 - t413;
+  B[25] = t415 + (t72 - t160);
+  B[26] = t411;
   B[27] = t174 + (t82 - t79) - t175*Scalar(0.001243584);
-  B[28] = -t409;
-  B[29] = t411;
-  B[30] = t304 + t57 - t225;
-  B[31] = t71 - t225 + t325;
-  B[32] = t351 - t77 - t225;
-  B[33] = t80 - t225 + t371;
-  B[34] = -t414;
+  B[28] = -t412;
+  B[29] = t414;
+  B[30] = t305 + t57 - t226;
+  B[31] = t326 + t71 - t226;
+  B[32] = t352*Scalar(0.0013) - t77 - t226;
+  B[33] = t372 + (t80 - t226);
+  B[34] = -t416;
   B[35] = t57 + t71 + t93;
   B[36] = t57 - t77 - t118;
   B[37] = t80 - t138 + t57;
-  B[38] = t407;
+  B[38] = t410;
   B[39] = t71 - (t155 + t77);
   B[40] = t71 + (t80 - t160);
-  B[41] = t408;
+  B[41] = t411;
   B[42] = t174 + (t80 - t77);
-  B[43] = -t409;
-  B[44] = t411;
-  B[45] = t217 - (t296*Scalar(3.0189550717924966e-05) + t48);
-  B[46] = t217 - t69 - t323*Scalar(3.0189550717924966e-05);
-  B[47] = t217 - t345;
-  B[48] = t217 - t365;
-  B[49] = t217 - t381;
+  B[43] = -t412;
+  B[44] = t414;
+  B[45] = t218 - (t297*Scalar(0.0004) + t48);
+  B[46] = t218 - t69 - t324*Scalar(0.0004);
+  B[47] = t218 - t346;
+  B[48] = t218 - t366;
+  B[49] = t218 - t382;
   B[50] = -(t48 + (t69 + t92));
   B[51] = t112 - t48;
   B[52] = t131*Scalar(4e-05) - t48;
@@ -2497,11 +2503,11 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   B[57] = t73*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t289*Scalar(0.00064216) + t38 - t207;
-  B[61] = t320*Scalar(0.00064216) + t65 - t207;
-  B[62] = t340*Scalar(0.00064216) - t75 - t207;
+  B[60] = t290*Scalar(0.00064216) + t38 - t208;
+  B[61] = t321*Scalar(0.00064216) + t65 - t208;
+  B[62] = t341*Scalar(0.00064216) - t75 - t208;
   B[63] = Scalar(0);
-  B[64] = t377*Scalar(4e-05) - t207;
+  B[64] = t378*Scalar(4e-05) - t208;
   B[65] = t38 + (t90 + t65);
   B[66] = t38 - (t105*Scalar(0.00064216) + t75);
   B[67] = Scalar(0);
@@ -2512,9 +2518,9 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   B[72] = Scalar(0);
   B[73] = -(t176 + t75);
   B[74] = Scalar(0);
-  B[75] = -t284*Scalar(4e-05);
-  B[76] = -t284*Scalar(4e-05);
-  B[77] = t337*Scalar(4e-05);
+  B[75] = -t285*Scalar(4e-05);
+  B[76] = -t285*Scalar(4e-05);
+  B[77] = t338*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2531,7 +2537,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 674 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt.
+// 680 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;

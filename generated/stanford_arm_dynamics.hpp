@@ -11,8 +11,8 @@
 //   mass_matrix:                   70 mul, 39 add, 0 div, 6 sin/cos, 0 sqrt
 //   gravity:                       22 mul, 8 add, 0 div, 6 sin/cos, 0 sqrt
 //   coriolis_centrifugal:          116 mul, 75 add, 0 div, 6 sin/cos, 0 sqrt
-//   coriolis_matrix:               726 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt
-//   craig_coriolis:                567 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt
+//   coriolis_matrix:               731 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt
+//   craig_coriolis:                569 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_centrifugal:             159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
 //   forward_dynamics:              332 mul, 183 add, 6 div, 6 sin/cos, 0 sqrt
 //   inverse_dynamics_derivatives:  667 mul, 451 add, 0 div, 6 sin/cos, 0 sqrt
@@ -897,7 +897,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 726 mul, 556 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 731 mul, 556 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -927,7 +927,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t14 = (s2*s2);
   const Scalar t15 = t14*x.q[2];
   const Scalar t16 = t15*Scalar(211.84586908968535);
-  const Scalar t17 = t11*Scalar(13.189400484963349) - t13*Scalar(0.0011323333527052443);
+  const Scalar t17 = t11*Scalar(125.2905745300503) - t13*Scalar(0.010756417358144416);
   const Scalar t18 = t14*Scalar(13.189400484963349) - t16*Scalar(0.14187069631997815);
   // Link 4, outward
   const Scalar t19 = t13*(s4*Scalar(0.0002446475543168959));
@@ -979,7 +979,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t62 = t61*Scalar(2012.3955353637332);
   // Link 3, inward
   const Scalar t63 = Scalar(9314.22588666405) - t62;
-  const Scalar t64 = t52*s4 + (t53*c4 - t17);
+  const Scalar t64 = t52*s4 + (t53*c4 - t17*Scalar(0.10527049248864238));
   const Scalar t65 = t18 + t29 + t39*s5;
   const Scalar t66 = t41*c5 - t65;
   const Scalar t67 = t55*c4 + t13 + t57*s4;
@@ -1044,19 +1044,19 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t116 = c5*Scalar(0.35658) + Scalar(17.8848);
   const Scalar t117 = s4*Scalar(0.10527049248864238) + t10;
   const Scalar t118 = s4*s5;
-  const Scalar t119 = c4*Scalar(0.10527049248864238) - t118;
+  const Scalar t119 = c4 - t118*Scalar(9.499338099020386);
   const Scalar t120 = t116*c4;
   const Scalar t121 = t115*s4;
   // Link 3, inward
   const Scalar t122 = t120 - t121;
   const Scalar t123 = t119*x.q[2];
-  const Scalar t124 = t123 - t122*Scalar(0.001393572842052454);
+  const Scalar t124 = t123 - t122*Scalar(0.013238019592268996);
   // Link 2, inward
   const Scalar t125 = t115*c4;
   const Scalar t126 = t117*(Scalar(717.58)*x.q[2]) - t116*s4;
   const Scalar t127 = t125 - t126;
   const Scalar t128 = t127*s2;
-  const Scalar t129 = t128*Scalar(2.8044197655505076) + t119*(c2*Scalar(309.90891244601494));
+  const Scalar t129 = t128*Scalar(2.8044197655505076) + t119*(c2*Scalar(32.62426383981154));
   // Link 3, inward
   const Scalar t130 = t9*Scalar(0.0004969202040190641) - t118*x.q[2];
   // Link 2, inward
@@ -1108,7 +1108,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t168 = t167*Scalar(0.019937600644122384)
       + (t143*Scalar(0.6504495437466452) + (t139*c2 + t142) - t159*Scalar(1.2240417934037098));
   // Link 3, inward
-  const Scalar t169 = t162*c4 + t17*Scalar(9.499338099020386) - t160*s4;
+  const Scalar t169 = t162*c4 + t17 - t160*s4;
   const Scalar t170 = t151*c5 - t149*s5;
   const Scalar t171 = t14*Scalar(125.2905745300503) + Scalar(125.2905745300503)
       - t138*Scalar(285.49995587326805) + t164 - t170*Scalar(9.499338099020386);
@@ -1154,57 +1154,58 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t197 = t196 + (t193*c2 - t195*s2);
   const Scalar t198 = t197*Scalar(5.3487e-05);
   const Scalar t199 = t67 - (t190*c4 + t13 + t192*s4);
-  const Scalar t200 = t60 - t193;
-  const Scalar t201 = t200*Scalar(5.3487e-05);
-  const Scalar t202 = t50 - t189;
+  const Scalar t200 = t199*Scalar(5.3487e-05);
+  const Scalar t201 = t60 - t193;
+  const Scalar t202 = t201*Scalar(5.3487e-05);
+  const Scalar t203 = t50 - t189;
   // Link 4, outward
-  const Scalar t203 = c2 + Scalar(1);
+  const Scalar t204 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t204 = t203*s5 + t3;
-  const Scalar t205 = t203*c5 - t6;
-  const Scalar t206 = t1*c5;
-  const Scalar t207 = s5*Scalar(0.00015)*t1;
-  const Scalar t208 = t204*t205;
-  const Scalar t209 = t0 - t208;
-  const Scalar t210 = (t204*t204) + t30;
+  const Scalar t205 = t204*s5 + t3;
+  const Scalar t206 = t204*c5 - t6;
+  const Scalar t207 = t1*c5;
+  const Scalar t208 = s5*Scalar(0.00015)*t1;
+  const Scalar t209 = t205*t206;
+  const Scalar t210 = t0 - t209;
+  const Scalar t211 = (t205*t205) + t30;
   // Link 5, inward
-  const Scalar t211 = t205*t1;
-  const Scalar t212 = t206*Scalar(980.4768971899714) - (t205*t205) - t211*Scalar(981.4117037784882)
+  const Scalar t212 = t206*t1;
+  const Scalar t213 = t207*Scalar(980.4768971899714) - (t206*t206) - t212*Scalar(981.4117037784882)
       - t44;
-  const Scalar t213 = t204*t1;
-  const Scalar t214 = t209 + t207*Scalar(18696.131770336717) - t213*Scalar(3.7392263540673434);
-  const Scalar t215 = t38*Scalar(2.8044197655505076)
-      + (t207*Scalar(6666.666666666667) + t0*Scalar(984.2161235440387) + t213 - t208*Scalar(977.6724774244209));
+  const Scalar t214 = t205*t1;
+  const Scalar t215 = t210 + t208*Scalar(18696.131770336717) - t214*Scalar(3.7392263540673434);
+  const Scalar t216 = t38*Scalar(2.8044197655505076)
+      + (t208*Scalar(6666.666666666667) + t0*Scalar(984.2161235440387) + t214 - t209*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t216 = t209*c5 - t210*s5;
-  const Scalar t217 = t216*Scalar(9.499338099020386) - t24;
-  const Scalar t218 = (t203*t203);
-  const Scalar t219 = t206 - t211;
-  const Scalar t220 = t219*Scalar(9.499338099020386) + (t218 + t27);
-  const Scalar t221 = t30 - t218;
-  const Scalar t222 = t1*t203 + t1;
-  const Scalar t223 = t212*c5
-      + (t221*Scalar(50.15648662291772) - t16 + t222*Scalar(61.393635836745375)) + t214*s5;
-  const Scalar t224 = t215 + t24*Scalar(50.15648662291772);
-  const Scalar t225 = t0 - t0*t203;
-  const Scalar t226 = t225*Scalar(50.15648662291772) - t34 - t212*s5 + t214*c5;
+  const Scalar t217 = t210*c5 - t211*s5;
+  const Scalar t218 = t217*Scalar(9.499338099020386) - t24;
+  const Scalar t219 = (t204*t204);
+  const Scalar t220 = t207 - t212;
+  const Scalar t221 = t220*Scalar(9.499338099020386) + (t219 + t27);
+  const Scalar t222 = t30 - t219;
+  const Scalar t223 = t1*t204 + t1;
+  const Scalar t224 = t213*c5
+      + (t222*Scalar(50.15648662291772) - t16 + t223*Scalar(61.393635836745375)) + t215*s5;
+  const Scalar t225 = t216 + t24*Scalar(50.15648662291772);
+  const Scalar t226 = t0 - t0*t204;
+  const Scalar t227 = t226*Scalar(50.15648662291772) - t34 - t213*s5 + t215*c5;
   // Link 3, inward
-  const Scalar t227 = t217*s4 + t220*c4;
-  const Scalar t228 = t227*Scalar(0.10527049248864238) + t17;
-  const Scalar t229 = t209*s5 - (t18 + t222*Scalar(0.10527049248864238)) + t210*c5;
-  const Scalar t230 = t217*c4 + (Scalar(43.96699320448327) - t220*s4);
-  const Scalar t231 = t223*c4 + t13 + t224*s4;
+  const Scalar t228 = t218*s4 + (t221*c4 + t17);
+  const Scalar t229 = t210*s5 - (t18 + t223*Scalar(0.10527049248864238)) + t211*c5;
+  const Scalar t230 = t218*c4 + (Scalar(43.96699320448327) - t221*s4);
+  const Scalar t231 = t224*c4 + t13 + t225*s4;
   // Link 2, inward
-  const Scalar t232 = t223*s4 + Scalar(4087.5127601099334) - t224*c4
+  const Scalar t232 = t224*s4 + Scalar(4087.5127601099334) - t225*c4
       - t230*(Scalar(211.84586908968535)*x.q[2]);
   // Link 1, inward
-  const Scalar t233 = t228*Scalar(309.90891244601494) + t226;
-  const Scalar t234 = t233*c2 - (t232*s2 + (t229*(s2*Scalar(309.90891244601494)) + t129)) + t73;
-  const Scalar t235 = t228*x.q[2] - t124 + t231*Scalar(0.0004969202040190641) - t178;
+  const Scalar t233 = t228*Scalar(32.62426383981154) + t227;
+  const Scalar t234 = t233*c2 - (t229*(s2*Scalar(309.90891244601494)) + t129) - t232*s2 + t73;
+  const Scalar t235 = t231*Scalar(0.0047204130262112785) + (t228*x.q[2] - t124)
+      - t178*Scalar(9.499338099020386);
   const Scalar t236 = t66 - t229;
-  const Scalar t237 = t226 + t60;
+  const Scalar t237 = t227 + t60;
   const Scalar t238 = t237*Scalar(5.3487e-05);
-  const Scalar t239 = t50 + t115 - t215*Scalar(0.35658);
+  const Scalar t239 = t50 + t115 - t216*Scalar(0.35658);
   // Link 5, outward
   const Scalar t240 = Scalar(1) - t1;
   const Scalar t241 = (t240*t240);
@@ -1224,7 +1225,7 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t252 = t248 + t25;
   const Scalar t253 = t246*c5 - t35 - t244*s5;
   // Link 3, inward
-  const Scalar t254 = t250*c4 + t17 - t249*s4;
+  const Scalar t254 = t250*c4 + t17*Scalar(0.10527049248864238) - t249*s4;
   const Scalar t255 = t242*c5 - t65;
   const Scalar t256 = Scalar(4.628427027880747) - t250*s4 - t249*c4;
   const Scalar t257 = t251*c4 + t13 + t252*(s4*Scalar(2.8044197655505076));
@@ -1318,184 +1319,186 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t323 = t322*c2 - t129;
   const Scalar t324 = t323*Scalar(5.3487e-05) - t112*Scalar(0.00268272)
       - t321*(s2*Scalar(0.016576098));
-  const Scalar t325 = t107 + (t316*x.q[2] - t124) - t319*Scalar(0.02492377156553973);
-  const Scalar t326 = t104 - t317;
-  const Scalar t327 = t100 - t315;
-  const Scalar t328 = t327*Scalar(5.3487e-05);
-  const Scalar t329 = t309*Scalar(0.35658) - t115 + t91;
+  const Scalar t325 = t107 + t316*x.q[2];
+  const Scalar t326 = t325*Scalar(9.499338099020386) - (t319*Scalar(0.23675933280381256) + t124);
+  const Scalar t327 = t104 - t317;
+  const Scalar t328 = t100 - t315;
+  const Scalar t329 = t328*Scalar(5.3487e-05);
+  const Scalar t330 = t309*Scalar(0.35658) - t115 + t91;
   // Link 5, outward
-  const Scalar t330 = s4 + Scalar(1);
-  const Scalar t331 = (t330*t330);
-  const Scalar t332 = t331 + t81;
+  const Scalar t331 = s4 + Scalar(1);
+  const Scalar t332 = (t331*t331);
+  const Scalar t333 = t332 + t81;
   // Link 5, inward
-  const Scalar t333 = t10*t330;
-  const Scalar t334 = t331 - t88;
-  const Scalar t335 = t333*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
-      - t334*Scalar(0.019937600644122384);
-  const Scalar t336 = t330*t9;
-  const Scalar t337 = t336*Scalar(1.3333333333333333) + t9 + t80*Scalar(0.35658);
-  const Scalar t338 = t284 + (t79 + t9 - t336);
+  const Scalar t334 = t10*t331;
+  const Scalar t335 = t332 - t88;
+  const Scalar t336 = t334*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
+      - t335*Scalar(0.019937600644122384);
+  const Scalar t337 = t331*t9;
+  const Scalar t338 = t337*Scalar(1.3333333333333333) + t9 + t80*Scalar(0.35658);
+  const Scalar t339 = t284 + (t79 + t9 - t337);
   // Link 4, inward
-  const Scalar t339 = t92 - t332*s5;
-  const Scalar t340 = t333 + t10 - t76;
-  const Scalar t341 = t335*c5 + t78 - t337*(s5*Scalar(0.055913401324029346));
-  const Scalar t342 = t74 - t338*Scalar(0.019937600644122384);
-  const Scalar t343 = t335*(s5*Scalar(0.00268272)) - t74*Scalar(0.0032837614)
-      + t337*(c5*Scalar(0.00015));
-  const Scalar t344 = t340*c4 - t339*s4;
+  const Scalar t340 = t92 - t333*s5;
+  const Scalar t341 = t334 + t10 - t76;
+  const Scalar t342 = t336*c5 + t78 - t338*(s5*Scalar(0.055913401324029346));
+  const Scalar t343 = t74 - t339*Scalar(0.019937600644122384);
+  const Scalar t344 = t336*(s5*Scalar(0.00268272)) - t74*Scalar(0.0032837614)
+      + t338*(c5*Scalar(0.00015));
+  const Scalar t345 = t341*c4 - t340*s4;
   // Link 3, inward
-  const Scalar t345 = t332*c5 - t103;
-  const Scalar t346 = t339*c4 + t340*s4;
-  const Scalar t347 = t341*c4 + t342*s4;
+  const Scalar t346 = t333*c5 - t103;
+  const Scalar t347 = t340*c4 + t341*s4;
+  const Scalar t348 = t342*c4 + t343*s4;
   // Link 2, inward
-  const Scalar t348 = t342*c4 - t346*(Scalar(40.122338522096975)*x.q[2]) - t341*s4;
+  const Scalar t349 = t343*c4 - t347*(Scalar(40.122338522096975)*x.q[2]) - t342*s4;
   // Link 1, inward
-  const Scalar t349 = t343 - t344*Scalar(0.016576098);
-  const Scalar t350 = t348*Scalar(0.16184267250350476) + t345;
-  const Scalar t351 = t350*s2 - t136;
-  const Scalar t352 = t349*c2 - t112*Scalar(0.00268272) - t351*Scalar(0.016576098);
-  const Scalar t353 = t347*Scalar(0.02492377156553973) + (t344*x.q[2] + t130) - t107;
-  const Scalar t354 = t104 + c5 - t345;
-  const Scalar t355 = s5 - t100;
-  const Scalar t356 = t355*Scalar(5.3487e-05) + t343;
-  const Scalar t357 = t91*Scalar(0.00015) + t338*Scalar(5.3487e-05);
+  const Scalar t350 = t344 - t345*Scalar(0.016576098);
+  const Scalar t351 = t349*Scalar(0.16184267250350476) + t346;
+  const Scalar t352 = t351*s2 - t136;
+  const Scalar t353 = t350*c2 - t112*Scalar(0.00268272) - t352*Scalar(0.016576098);
+  const Scalar t354 = t348*Scalar(0.02492377156553973) + (t345*x.q[2] + t130) - t107;
+  const Scalar t355 = t104 + c5 - t346;
+  const Scalar t356 = s5 - t100;
+  const Scalar t357 = t356*Scalar(5.3487e-05) + t344;
+  const Scalar t358 = t91*Scalar(0.00015) + t339*Scalar(5.3487e-05);
   // Link 6, outward
-  const Scalar t358 = Scalar(1) - t10;
+  const Scalar t359 = Scalar(1) - t10;
   // Link 5, inward
-  const Scalar t359 = t358*(s4*Scalar(2.8044197655505076)) + t87*Scalar(984.2161235440387) - t89;
-  const Scalar t360 = t358*t9 - t86;
+  const Scalar t360 = t359*(s4*Scalar(2.8044197655505076)) + t87*Scalar(984.2161235440387) - t89;
+  const Scalar t361 = t359*t9 - t86;
   // Link 4, inward
-  const Scalar t361 = t359*(c5*Scalar(0.019937600644122384)) + t95;
-  const Scalar t362 = t74 - t360*Scalar(0.055913401324029346);
-  const Scalar t363 = t359*s5 - t99;
+  const Scalar t362 = t360*(c5*Scalar(0.019937600644122384)) + t95;
+  const Scalar t363 = t74 - t361*Scalar(0.055913401324029346);
+  const Scalar t364 = t360*s5 - t99;
   // Link 3, inward
-  const Scalar t364 = t362*s4 + t361*c4;
+  const Scalar t365 = t363*s4 + t362*c4;
   // Link 2, inward
-  const Scalar t365 = t362*c4 - (t110 + t361*s4);
+  const Scalar t366 = t363*c4 - (t110 + t362*s4);
   // Link 1, inward
-  const Scalar t366 = t112 + t365*s2;
-  const Scalar t367 = t363*(c2*Scalar(0.267435)) - t109*Scalar(82.88049) - t366*Scalar(13.4136);
-  const Scalar t368 = t364*Scalar(0.02492377156553973) + t106 - t107;
-  const Scalar t369 = t100 - t363;
-  const Scalar t370 = t369*Scalar(0.267435);
-  const Scalar t371 = t360 + t91;
+  const Scalar t367 = t112 + t366*s2;
+  const Scalar t368 = t364*(c2*Scalar(0.267435)) - t109*Scalar(82.88049) - t367*Scalar(13.4136);
+  const Scalar t369 = t365*Scalar(0.02492377156553973) + t106 - t107;
+  const Scalar t370 = t100 - t364;
+  const Scalar t371 = t370*Scalar(0.267435);
+  const Scalar t372 = t361 + t91;
   // Link 5, outward
-  const Scalar t372 = t114 + Scalar(1);
+  const Scalar t373 = t114 + Scalar(1);
   // Link 5, inward
-  const Scalar t373 = c5*Scalar(1961.8886009684595) + t114;
-  const Scalar t374 = t113 - s5*Scalar(6.5436461196178515);
-  const Scalar t375 = t372*s5 + t113*c5;
-  const Scalar t376 = t375*Scalar(9.499338099020386);
-  const Scalar t377 = t372*c5 - t113*s5;
-  const Scalar t378 = t373*s5 + t374*c5;
+  const Scalar t374 = c5*Scalar(1961.8886009684595) + t114;
+  const Scalar t375 = t113 - s5*Scalar(6.5436461196178515);
+  const Scalar t376 = t373*s5 + t113*c5;
+  const Scalar t377 = t376*Scalar(9.499338099020386);
+  const Scalar t378 = t373*c5 - t113*s5;
+  const Scalar t379 = t374*s5 + t375*c5;
   // Link 4, inward
-  const Scalar t379 = c5*Scalar(18.998676198040773) + Scalar(1);
-  const Scalar t380 = Scalar(50.15648662291772) - t373*c5 + t374*s5;
-  const Scalar t381 = t379*c4 - t376*s4;
+  const Scalar t380 = c5*Scalar(18.998676198040773) + Scalar(1);
+  const Scalar t381 = Scalar(50.15648662291772) - t374*c5 + t375*s5;
+  const Scalar t382 = t380*c4 - t377*s4;
   // Link 3, inward
-  const Scalar t382 = t376*c4 + t379*s4;
+  const Scalar t383 = t377*c4 + t380*s4;
   // Link 2, inward
-  const Scalar t383 = t380*s4 + t125*Scalar(2.8044197655505076)
-      - t382*(Scalar(211.84586908968535)*x.q[2]);
+  const Scalar t384 = t381*s4 + t125*Scalar(2.8044197655505076)
+      - t383*(Scalar(211.84586908968535)*x.q[2]);
   // Link 1, inward
-  const Scalar t384 = t378 - t381*Scalar(32.62426383981154);
-  const Scalar t385 = t377*s2 - t136;
-  const Scalar t386 = t129 + t385*Scalar(309.90891244601494) - t383*s2 + t384*c2;
-  const Scalar t387 = t121*Scalar(0.001393572842052454) - t130 - t124
-      - t380*(c4*Scalar(0.0004969202040190641)) + t381*(Scalar(0.10527049248864238)*x.q[2]);
-  const Scalar t388 = c5 - t377;
-  const Scalar t389 = s5 - t378;
+  const Scalar t385 = t379 - t382*Scalar(32.62426383981154);
+  const Scalar t386 = t378*s2 - t136;
+  const Scalar t387 = t129 + t386*Scalar(309.90891244601494) - t384*s2 + t385*c2;
+  const Scalar t388 = t121*Scalar(0.013238019592268996) - t130*Scalar(9.499338099020386) - t124
+      - t381*(c4*Scalar(0.0047204130262112785)) + t382*x.q[2];
+  const Scalar t389 = c5 - t378;
+  const Scalar t390 = s5 - t379;
   // Link 5, inward
-  const Scalar t390 = s5 - t113*Scalar(348.618452);
+  const Scalar t391 = s5 - t113*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t391 = t390*s4 - t120;
+  const Scalar t392 = t391*s4 - t120;
   // Link 2, inward
-  const Scalar t392 = t390*c4 - t126;
+  const Scalar t393 = t391*c4 - t126;
   // Link 1, inward
-  const Scalar t393 = t392*s2 - t128;
-  const Scalar t394 = t393*Scalar(0.00015);
-  const Scalar t395 = t123 - t124 + t391*Scalar(0.001393572842052454);
-  const Scalar t396 = t115 - t390;
+  const Scalar t394 = t393*s2 - t128;
+  const Scalar t395 = t394*Scalar(0.00015);
+  const Scalar t396 = t123 - t124 + t392*Scalar(0.013238019592268996);
+  const Scalar t397 = t115 - t391;
   // Link 2, inward
-  const Scalar t397 = t133 - t134*Scalar(1115.2590842684406);
+  const Scalar t398 = t133 - t134*Scalar(1115.2590842684406);
   // Link 1, inward
-  const Scalar t398 = t132 - t136;
-  const Scalar t399 = t397*s2 + t2 - t398*Scalar(171.74989897733985);
-  const Scalar t400 = t9*Scalar(0.001393572842052454);
-  const Scalar t401 = s5*(Scalar(0.00015)*qd[4]);
-  const Scalar t402 = t177*qd[1] - t278*qd[5];
-  const Scalar t403 = t177*qd[0] + t367*qd[5];
-  const Scalar t404 = t234*qd[0] - t386*qd[4];
-  const Scalar t405 = t278*qd[0] - t367*qd[1];
-  const Scalar t406 = t180*qd[1] + (t263*qd[4] + t236*qd[3]);
-  const Scalar t407 = t180*qd[0] + (t326*qd[3] + t354*qd[4]);
-  const Scalar t408 = t236*qd[0] + (t326*qd[1] + t388*qd[4]);
-  const Scalar t409 = t263*qd[0] + (t354*qd[1] + t388*qd[3]);
-  const Scalar t410 = t182*qd[1] + t281*qd[5];
-  const Scalar t411 = t182*qd[0] - t370*qd[5];
-  const Scalar t412 = t281*qd[0] - t370*qd[1];
-  const Scalar t413 = t183*qd[1] + (t202*qd[2] + t282*qd[5]) + t239*qd[3];
-  const Scalar t414 = t183*qd[0] - (t329*qd[3] + t371*qd[5]);
-  const Scalar t415 = t239*qd[0] + (t396*qd[5] - t329*qd[1]);
-  const Scalar t416 = t282*qd[0] + (t396*qd[3] - t371*qd[1]);
-  const Scalar t417 = t147*qd[1] + t4*qd[4];
-  const Scalar t418 = t147*qd[0] + (t9*qd[4] - t118*qd[3]);
-  const Scalar t419 = t4*qd[0] + (t9*qd[1] + s5*qd[3]);
-  const Scalar t420 = t235*qd[0] + (t325*qd[1] + (t387*qd[4] + t395*qd[5]));
-  const Scalar t421 = t234*qd[3] + t261*qd[4];
-  const Scalar t422 = t261*qd[0] - t386*qd[3];
-  const Scalar t423 = t179*qd[1] - (t280*qd[5] + t199*(Scalar(0.0004969202040190641)*qd[2]))
-      + (t235*qd[3] + t262*qd[4]);
-  const Scalar t424 = t179*qd[0] + (t325*qd[3] - (t353*qd[4] + t368*qd[5]));
-  const Scalar t425 = t262*qd[0] + (t387*qd[3] - t400*qd[5] - t353*qd[1]);
-  const Scalar t426 = t395*qd[3] - t400*qd[4] - t368*qd[1] - t280*qd[0];
-  C[0] = t198*qd[2] + t73*(Scalar(0.000106974)*qd[0]) - t421*Scalar(5.3487e-05)
-      - t402*Scalar(0.0002);
-  C[1] = t295*qd[2] - t112*(Scalar(0.00536544)*qd[1]) - t324*qd[3] - t352*qd[4]
+  const Scalar t399 = t132 - t136;
+  const Scalar t400 = t398*s2 + t2 - t399*Scalar(171.74989897733985);
+  const Scalar t401 = t9*Scalar(0.001393572842052454);
+  const Scalar t402 = s5*(Scalar(0.00015)*qd[4]);
+  const Scalar t403 = t177*qd[1] - t278*qd[5];
+  const Scalar t404 = t177*qd[0] + t368*qd[5];
+  const Scalar t405 = t234*qd[0] - t387*qd[4];
+  const Scalar t406 = t278*qd[0] - t368*qd[1];
+  const Scalar t407 = t179*qd[0] - (t354*qd[4] + t369*qd[5]);
+  const Scalar t408 = t235*qd[0] + (t326*qd[1] + (t388*qd[4] + t396*qd[5]));
+  const Scalar t409 = t262*qd[0] - (t354*qd[1] + t401*qd[5]);
+  const Scalar t410 = t280*qd[0] + (t369*qd[1] + t401*qd[4]);
+  const Scalar t411 = t180*qd[1] + (t263*qd[4] + t236*qd[3]);
+  const Scalar t412 = t180*qd[0] + (t327*qd[3] + t355*qd[4]);
+  const Scalar t413 = t236*qd[0] + (t327*qd[1] + t389*qd[4]);
+  const Scalar t414 = t263*qd[0] + (t355*qd[1] + t389*qd[3]);
+  const Scalar t415 = t182*qd[1] + t281*qd[5];
+  const Scalar t416 = t182*qd[0] - t371*qd[5];
+  const Scalar t417 = t281*qd[0] - t371*qd[1];
+  const Scalar t418 = t183*qd[1] + (t203*qd[2] + t282*qd[5]) + t239*qd[3];
+  const Scalar t419 = t183*qd[0] - (t330*qd[3] + t372*qd[5]);
+  const Scalar t420 = t239*qd[0] + (t397*qd[5] - t330*qd[1]);
+  const Scalar t421 = t282*qd[0] + (t397*qd[3] - t372*qd[1]);
+  const Scalar t422 = t147*qd[1] + t4*qd[4];
+  const Scalar t423 = t147*qd[0] + (t9*qd[4] - t118*qd[3]);
+  const Scalar t424 = t4*qd[0] + (t9*qd[1] + s5*qd[3]);
+  const Scalar t425 = t234*qd[3] + t261*qd[4];
+  const Scalar t426 = t261*qd[0] - t387*qd[3];
+  const Scalar t427 = t179*qd[1] - t280*qd[5] + t262*qd[4];
+  C[0] = t198*qd[2] + t73*(Scalar(0.000106974)*qd[0]) - t425*Scalar(5.3487e-05)
       - t403*Scalar(0.0002);
+  C[1] = t295*qd[2] - t112*(Scalar(0.00536544)*qd[1]) - t324*qd[3] - t353*qd[4]
+      - t404*Scalar(0.0002);
   C[2] = t198*qd[0] + t295*qd[1];
-  C[3] = -(t404*Scalar(5.3487e-05) + (t324*qd[1] + (t129*(Scalar(0.000106974)*qd[3]) + t394*qd[5])));
-  C[4] = t136*(Scalar(0.033152196)*qd[4]) - t399*(Scalar(9.6513e-05)*qd[5]) - t352*qd[1]
-      - t422*Scalar(5.3487e-05);
-  C[5] = t405*Scalar(0.0002) - (t399*(Scalar(9.6513e-05)*qd[4]) + t394*qd[3]);
-  C[6] = t423*Scalar(0.107637) - t68*(Scalar(0.215274)*qd[0]);
-  C[7] = t424*Scalar(0.107637) + (t297*qd[2] - t107*(Scalar(0.215274)*qd[1]));
-  C[8] = t297*qd[1] - t199*(Scalar(5.3487e-05)*qd[0]);
-  C[9] = t420*Scalar(0.107637) + t124*(Scalar(0.215274)*qd[3]);
-  C[10] = t425*Scalar(0.107637) + t130*(Scalar(0.215274)*qd[4]);
-  C[11] = t426*Scalar(0.107637);
-  C[12] = t406*Scalar(0.107637) - t66*(Scalar(0.215274)*qd[0]);
-  C[13] = t407*Scalar(0.107637) - t104*(Scalar(0.215274)*qd[1]);
+  C[3] = -(t405*Scalar(5.3487e-05) + (t324*qd[1] + (t129*(Scalar(0.000106974)*qd[3]) + t395*qd[5])));
+  C[4] = t136*(Scalar(0.033152196)*qd[4]) - t400*(Scalar(9.6513e-05)*qd[5]) - t353*qd[1]
+      - t426*Scalar(5.3487e-05);
+  C[5] = t406*Scalar(0.0002) - (t400*(Scalar(9.6513e-05)*qd[4]) + t395*qd[3]);
+  C[6] = t427*Scalar(0.107637)
+      + (t235*(Scalar(0.011331)*qd[3]) - (t200*qd[2] + t68*(Scalar(0.215274)*qd[0])));
+  C[7] = t407*Scalar(0.107637)
+      + (t297*qd[2] - t107*(Scalar(0.215274)*qd[1]) + t326*(Scalar(0.011331)*qd[3]));
+  C[8] = t297*qd[1] - t200*qd[0];
+  C[9] = t408*Scalar(0.011331) + t124*(Scalar(0.022662)*qd[3]);
+  C[10] = t409*Scalar(0.107637) + (t388*(Scalar(0.011331)*qd[3]) + t130*(Scalar(0.215274)*qd[4]));
+  C[11] = t396*(Scalar(0.011331)*qd[3]) - t410*Scalar(0.107637);
+  C[12] = t411*Scalar(0.107637) - t66*(Scalar(0.215274)*qd[0]);
+  C[13] = t412*Scalar(0.107637) - t104*(Scalar(0.215274)*qd[1]);
   C[14] = Scalar(0);
-  C[15] = t408*Scalar(0.107637);
-  C[16] = t409*Scalar(0.107637) - c5*(Scalar(0.215274)*qd[4]);
+  C[15] = t413*Scalar(0.107637);
+  C[16] = t414*Scalar(0.107637) - c5*(Scalar(0.215274)*qd[4]);
   C[17] = Scalar(0);
-  C[18] = t60*(Scalar(0.000106974)*qd[0]) - t201*qd[2] - (t238*qd[3] + t265*qd[4])
-      - t410*Scalar(0.0002);
-  C[19] = t298*qd[2] - t100*(Scalar(0.000106974)*qd[1]) + (t328*qd[3] - t356*qd[4])
-      - t411*Scalar(0.0002);
-  C[20] = t298*qd[1] - t201*qd[0];
-  C[21] = t328*qd[1] - t389*(Scalar(5.3487e-05)*qd[4]) - t238*qd[0];
-  C[22] = t401*Scalar(0.71316) - s5*(Scalar(0.00015)*qd[5]) - t389*(Scalar(5.3487e-05)*qd[3])
-      - t356*qd[1] - t265*qd[0];
-  C[23] = -(t412*Scalar(0.0002) + t401);
-  C[24] = t50*(Scalar(0.0003)*qd[0]) - t267*qd[4] - t413*Scalar(0.00015);
-  C[25] = t299*qd[2] - t91*(Scalar(0.0003)*qd[1]) + t357*qd[4] - t414*Scalar(0.00015);
-  C[26] = t299*qd[1] - t202*(Scalar(0.00015)*qd[0]);
-  C[27] = t115*(Scalar(0.0003)*qd[3]) - t415*Scalar(0.00015);
-  C[28] = t357*qd[1] - t267*qd[0];
-  C[29] = -t416*Scalar(0.00015);
-  C[30] = -(t417*Scalar(0.00015) + t207*qd[3]);
-  C[31] = -t418*Scalar(0.00015);
+  C[18] = t60*(Scalar(0.000106974)*qd[0]) - t202*qd[2] - (t238*qd[3] + t265*qd[4])
+      - t415*Scalar(0.0002);
+  C[19] = t298*qd[2] - t100*(Scalar(0.000106974)*qd[1]) + (t329*qd[3] - t357*qd[4])
+      - t416*Scalar(0.0002);
+  C[20] = t298*qd[1] - t202*qd[0];
+  C[21] = t329*qd[1] - t390*(Scalar(5.3487e-05)*qd[4]) - t238*qd[0];
+  C[22] = t402*Scalar(0.71316) - s5*(Scalar(0.00015)*qd[5]) - t390*(Scalar(5.3487e-05)*qd[3])
+      - t357*qd[1] - t265*qd[0];
+  C[23] = -(t417*Scalar(0.0002) + t402);
+  C[24] = t50*(Scalar(0.0003)*qd[0]) - t267*qd[4] - t418*Scalar(0.00015);
+  C[25] = t299*qd[2] - t91*(Scalar(0.0003)*qd[1]) + t358*qd[4] - t419*Scalar(0.00015);
+  C[26] = t299*qd[1] - t203*(Scalar(0.00015)*qd[0]);
+  C[27] = t115*(Scalar(0.0003)*qd[3]) - t420*Scalar(0.00015);
+  C[28] = t358*qd[1] - t267*qd[0];
+  C[29] = -t421*Scalar(0.00015);
+  C[30] = -(t422*Scalar(0.00015) + t208*qd[3]);
+  C[31] = -t423*Scalar(0.00015);
   C[32] = Scalar(0);
-  C[33] = t118*(Scalar(0.00015)*qd[1]) - t401 - t207*qd[0];
-  C[34] = -t419*Scalar(0.00015);
+  C[33] = t118*(Scalar(0.00015)*qd[1]) - t402 - t208*qd[0];
+  C[34] = -t424*Scalar(0.00015);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 726 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt.
+// 731 mul, 556 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1511,7 +1514,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 567 mul, 455 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 569 mul, 455 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1538,7 +1541,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t13 = (s2*s2);
   const Scalar t14 = t13*x.q[2];
   const Scalar t15 = t14*Scalar(211.84586908968535);
-  const Scalar t16 = t11*Scalar(3.075453819641201) - t12*Scalar(0.0011323333527052443);
+  const Scalar t16 = t11*Scalar(29.214775640695436) - t12*Scalar(0.010756417358144416);
   const Scalar t17 = t13*Scalar(13.189400484963349) - t15*Scalar(0.14187069631997815);
   // Link 4, outward
   const Scalar t18 = t12*(s4*Scalar(0.0002446475543168959));
@@ -1546,270 +1549,271 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t20 = t12*(c4*Scalar(0.0002446475543168959));
   const Scalar t21 = t20 + s4;
   const Scalar t22 = t21*Scalar(309.90891244601494);
-  const Scalar t23 = t0*Scalar(50.15648662291772)*t1;
-  const Scalar t24 = (c2*c2);
-  const Scalar t25 = (t0*t0);
-  const Scalar t26 = t25 + t24;
-  const Scalar t27 = c2*Scalar(0.10527049248864238)*t1;
-  const Scalar t28 = (t1*t1);
-  const Scalar t29 = t28 - t24;
-  const Scalar t30 = t15 - t27*Scalar(583.1989039413787) - t29*Scalar(50.15648662291772);
-  const Scalar t31 = c2*Scalar(0.00536544)*t0;
-  const Scalar t32 = t19 - t23*Scalar(0.0375193690013629);
-  const Scalar t33 = t32*Scalar(0.003489948) + t31;
+  const Scalar t23 = t0*t1;
+  const Scalar t24 = t23*Scalar(50.15648662291772);
+  const Scalar t25 = (c2*c2);
+  const Scalar t26 = (t0*t0);
+  const Scalar t27 = t26 + t25;
+  const Scalar t28 = c2*Scalar(0.10527049248864238)*t1;
+  const Scalar t29 = (t1*t1);
+  const Scalar t30 = t29 - t25;
+  const Scalar t31 = t15 - t28*Scalar(583.1989039413787) - t30*Scalar(50.15648662291772);
+  const Scalar t32 = c2*Scalar(0.00536544)*t0;
+  const Scalar t33 = t19 - t23*Scalar(1.8818397294171718);
+  const Scalar t34 = t33*Scalar(0.003489948) + t32;
   // Link 5, outward
-  const Scalar t34 = t15*(s5*Scalar(0.030652032637735575));
-  const Scalar t35 = t19*c5 + t34;
-  const Scalar t36 = t35*Scalar(309.90891244601494);
-  const Scalar t37 = t4*t7;
-  const Scalar t38 = (t4*t4);
-  const Scalar t39 = t38 + t28;
-  const Scalar t40 = (t7*t7);
-  const Scalar t41 = t7*t1;
-  const Scalar t42 = t22 - t28;
-  const Scalar t43 = -(t42 + (t41*Scalar(984.2161235440387) + t40));
-  const Scalar t44 = t4*t1;
-  const Scalar t45 = t44*Scalar(3.7392263540673434) + t37;
-  const Scalar t46 = t36 + (t44 - t37*Scalar(980.4768971899714));
-  const Scalar t47 = t46*Scalar(0.35658);
+  const Scalar t35 = t15*(s5*Scalar(0.030652032637735575));
+  const Scalar t36 = t19*c5 + t35;
+  const Scalar t37 = t36*Scalar(309.90891244601494);
+  const Scalar t38 = t4*t7;
+  const Scalar t39 = (t4*t4);
+  const Scalar t40 = t39 + t29;
+  const Scalar t41 = (t7*t7);
+  const Scalar t42 = t7*t1;
+  const Scalar t43 = t22 - t29;
+  const Scalar t44 = -(t43 + (t42*Scalar(984.2161235440387) + t41));
+  const Scalar t45 = t4*t1;
+  const Scalar t46 = t45*Scalar(3.7392263540673434) + t38;
+  const Scalar t47 = t37 + (t45 - t38*Scalar(980.4768971899714));
+  const Scalar t48 = t47*Scalar(0.35658);
   // Link 5, inward
-  const Scalar t48 = t43 + t41*Scalar(2.8044197655505076);
-  const Scalar t49 = t47 + t37;
-  const Scalar t50 = t49*Scalar(0.0003);
+  const Scalar t49 = t44 + t42*Scalar(2.8044197655505076);
+  const Scalar t50 = t48 + t38;
+  const Scalar t51 = t50*Scalar(0.0003);
   // Link 4, inward
-  const Scalar t51 = t37*c5 + t23*Scalar(0.0020988410388486367);
-  const Scalar t52 = t39*s5 + t51;
-  const Scalar t53 = t41 - t26*Scalar(0.10527049248864238);
-  const Scalar t54 = t45*s5 + t30;
-  const Scalar t55 = t48*c5 - t54;
-  const Scalar t56 = t50*Scalar(9348.065885168358) + t23;
-  const Scalar t57 = t45*(c5*Scalar(0.000106974));
-  const Scalar t58 = t33 + t57;
-  const Scalar t59 = t48*(s5*Scalar(0.000106974)) + t58;
-  const Scalar t60 = t52*c4 - t53*s4;
-  const Scalar t61 = t60*Scalar(0.21605612316586043);
+  const Scalar t52 = t38*c5 + t24*Scalar(0.0020988410388486367);
+  const Scalar t53 = t40*s5 + t52;
+  const Scalar t54 = t42 - t27*Scalar(0.10527049248864238);
+  const Scalar t55 = t46*s5 + t31;
+  const Scalar t56 = t49*c5 - t55;
+  const Scalar t57 = t51*Scalar(9348.065885168358) + t24;
+  const Scalar t58 = t46*(c5*Scalar(0.000106974));
+  const Scalar t59 = t34 + t58;
+  const Scalar t60 = t49*(s5*Scalar(0.000106974)) + t59;
+  const Scalar t61 = t53*c4 - t54*s4;
+  const Scalar t62 = t61*Scalar(0.21605612316586043);
   // Link 3, inward
-  const Scalar t62 = Scalar(1) - t61;
-  const Scalar t63 = t52*s4 + (t53*c4 - t16);
-  const Scalar t64 = t17 + t27 + t37*s5;
-  const Scalar t65 = t39*c5 - t64;
-  const Scalar t66 = t56*s4 + (t55*c4 + t12);
-  const Scalar t67 = t66*Scalar(0.000106974);
+  const Scalar t63 = Scalar(1) - t62;
+  const Scalar t64 = t53*s4 + (t54*c4 - t16*Scalar(0.10527049248864238));
+  const Scalar t65 = t17 + t28 + t38*s5;
+  const Scalar t66 = t40*c5 - t65;
+  const Scalar t67 = t57*s4 + (t56*c4 + t12);
+  const Scalar t68 = t67*Scalar(0.000106974);
   // Link 2, inward
-  const Scalar t68 = t63*c2 + t65*s2;
-  const Scalar t69 = t68*Scalar(0.033152196);
-  const Scalar t70 = t62*x.q[2];
-  const Scalar t71 = t55*s4 + Scalar(4087.5127601099334) - t70*Scalar(9314.22588666405) - t56*c4;
-  const Scalar t72 = t71*(s2*Scalar(0.000106974)) + (t59*c2 + t69);
-  const Scalar t73 = c4*s4;
+  const Scalar t69 = t64*c2 + t66*s2;
+  const Scalar t70 = t69*Scalar(0.033152196);
+  const Scalar t71 = t63*x.q[2];
+  const Scalar t72 = t56*s4 + Scalar(4087.5127601099334) - t71*Scalar(9314.22588666405) - t57*c4;
+  const Scalar t73 = t72*(s2*Scalar(0.000106974)) + (t60*c2 + t70);
+  const Scalar t74 = c4*s4;
   // Link 4, outward
-  const Scalar t74 = (c4*c4);
-  const Scalar t75 = t74*Scalar(0.10527049248864238);
-  const Scalar t76 = (s4*s4);
-  const Scalar t77 = Scalar(4.2236983360171765)*x.q[2] - t76;
-  const Scalar t78 = s5*(Scalar(2012.3955353637332)*x.q[2]);
-  const Scalar t79 = t10*t9;
+  const Scalar t75 = (c4*c4);
+  const Scalar t76 = t75*Scalar(0.10527049248864238);
+  const Scalar t77 = (s4*s4);
+  const Scalar t78 = Scalar(4.2236983360171765)*x.q[2] - t77;
+  const Scalar t79 = s5*(Scalar(2012.3955353637332)*x.q[2]);
+  const Scalar t80 = t10*t9;
   // Link 5, outward
-  const Scalar t80 = (t9*t9);
-  const Scalar t81 = t80 + t76;
-  const Scalar t82 = t9*s4;
-  const Scalar t83 = t82*Scalar(3.7392263540673434) + t79;
-  const Scalar t84 = t82 - t78 - t79*Scalar(980.4768971899714);
-  const Scalar t85 = t10*s4;
+  const Scalar t81 = (t9*t9);
+  const Scalar t82 = t81 + t77;
+  const Scalar t83 = t9*s4;
+  const Scalar t84 = t83*Scalar(3.7392263540673434) + t80;
+  const Scalar t85 = t83 - t79 - t80*Scalar(980.4768971899714);
+  const Scalar t86 = t10*s4;
   // Link 5, inward
-  const Scalar t86 = (t10*t10);
-  const Scalar t87 = t76 - t86;
-  const Scalar t88 = t87 - t85*Scalar(981.4117037784882);
-  const Scalar t89 = t84*Scalar(0.000106974) + t79*Scalar(0.0003);
+  const Scalar t87 = (t10*t10);
+  const Scalar t88 = t77 - t87;
+  const Scalar t89 = t88 - t86*Scalar(981.4117037784882);
+  const Scalar t90 = t85*Scalar(0.000106974) + t80*Scalar(0.0003);
   // Link 4, inward
-  const Scalar t90 = t79*c5 + t73*Scalar(0.10527049248864238);
-  const Scalar t91 = t90 - t81*s5;
-  const Scalar t92 = t85 - t75;
-  const Scalar t93 = t77 - t83*(s5*Scalar(0.019937600644122384));
-  const Scalar t94 = t88*(c5*Scalar(0.019937600644122384)) - t93;
-  const Scalar t95 = t89*Scalar(186.37800441343114) + t73;
-  const Scalar t96 = t83*(c5*Scalar(0.000106974));
-  const Scalar t97 = t73*Scalar(0.0065675228) - t96;
-  const Scalar t98 = -(t97 + t88*(s5*Scalar(0.000106974)));
-  const Scalar t99 = t91*c4 + t92*s4;
-  const Scalar t100 = t92*c4 - t91*s4;
+  const Scalar t91 = t80*c5 + t74*Scalar(0.10527049248864238);
+  const Scalar t92 = t91 - t82*s5;
+  const Scalar t93 = t86 - t76;
+  const Scalar t94 = t78 - t84*(s5*Scalar(0.019937600644122384));
+  const Scalar t95 = t89*(c5*Scalar(0.019937600644122384)) - t94;
+  const Scalar t96 = t90*Scalar(186.37800441343114) + t74;
+  const Scalar t97 = t84*(c5*Scalar(0.000106974));
+  const Scalar t98 = t74*Scalar(0.0065675228) - t97;
+  const Scalar t99 = -(t98 + t89*(s5*Scalar(0.000106974)));
+  const Scalar t100 = t92*c4 + t93*s4;
+  const Scalar t101 = t93*c4 - t92*s4;
   // Link 3, inward
-  const Scalar t101 = t8 - t79*s5;
-  const Scalar t102 = t81*c5 - t101;
-  const Scalar t103 = t100*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t104 = t103 - t94*c4 + t95*s4;
+  const Scalar t102 = t8 - t80*s5;
+  const Scalar t103 = t82*c5 - t102;
+  const Scalar t104 = t101*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t105 = t104 - t95*c4 + t96*s4;
   // Link 2, inward
-  const Scalar t105 = t102*s2;
-  const Scalar t106 = t100*c2 + t105;
-  const Scalar t107 = t99*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t108 = t94*s4 - t107 + t95*c4;
-  const Scalar t109 = t98*c2 - t106*Scalar(0.033152196) - t108*(s2*Scalar(0.00536544));
-  const Scalar t110 = c5*s5;
-  const Scalar t111 = (s5*s5);
+  const Scalar t106 = t103*s2;
+  const Scalar t107 = t101*c2 + t106;
+  const Scalar t108 = t100*(Scalar(40.122338522096975)*x.q[2]);
+  const Scalar t109 = t95*s4 - t108 + t96*c4;
+  const Scalar t110 = t99*c2 - t107*Scalar(0.033152196) - t109*(s2*Scalar(0.00536544));
+  const Scalar t111 = c5*s5;
+  const Scalar t112 = (s5*s5);
   // Link 5, inward
-  const Scalar t112 = -t110*Scalar(348.618452);
+  const Scalar t113 = -t111*Scalar(348.618452);
   // Link 4, inward
-  const Scalar t113 = c5*Scalar(0.35658) + Scalar(17.8848);
-  const Scalar t114 = s4*Scalar(0.10527049248864238) + t10;
-  const Scalar t115 = s4*s5;
-  const Scalar t116 = c4 - t115*Scalar(9.499338099020386);
-  const Scalar t117 = t113*c4;
-  const Scalar t118 = t112*s4;
+  const Scalar t114 = c5*Scalar(0.35658) + Scalar(17.8848);
+  const Scalar t115 = s4*Scalar(0.10527049248864238) + t10;
+  const Scalar t116 = s4*s5;
+  const Scalar t117 = c4 - t116*Scalar(9.499338099020386);
+  const Scalar t118 = t114*c4;
+  const Scalar t119 = t113*s4;
   // Link 3, inward
-  const Scalar t119 = t117 - t118;
-  const Scalar t120 = t116*(Scalar(0.022662)*x.q[2]);
-  const Scalar t121 = t120 - t119*Scalar(0.0003);
+  const Scalar t120 = t118 - t119;
+  const Scalar t121 = t117*(Scalar(0.022662)*x.q[2]);
+  const Scalar t122 = t121 - t120*Scalar(0.0003);
   // Link 2, inward
-  const Scalar t122 = t116*(c2*Scalar(0.003489948));
-  const Scalar t123 = t112*c4;
-  const Scalar t124 = t114*(Scalar(717.58)*x.q[2]) - t113*s4;
-  const Scalar t125 = t123 - t124;
-  const Scalar t126 = t125*(s2*Scalar(0.0003)) + t122;
+  const Scalar t123 = t117*(c2*Scalar(0.003489948));
+  const Scalar t124 = t113*c4;
+  const Scalar t125 = t115*(Scalar(717.58)*x.q[2]) - t114*s4;
+  const Scalar t126 = t124 - t125;
+  const Scalar t127 = t126*(s2*Scalar(0.0003)) + t123;
   // Link 3, inward
-  const Scalar t127 = t9*Scalar(0.0004969202040190641) - t115*x.q[2];
+  const Scalar t128 = t9*Scalar(0.0004969202040190641) - t116*x.q[2];
   // Link 2, inward
-  const Scalar t128 = c5*s2;
-  const Scalar t129 = t115*c2 + t128;
-  const Scalar t130 = c5*s4;
-  const Scalar t131 = t10*x.q[2];
-  const Scalar t132 = t131*Scalar(2012.3955353637332) + t130;
-  const Scalar t133 = t132*s2 + t2;
-  const Scalar t134 = t133*Scalar(0.000106974) + t129*Scalar(0.033152196);
+  const Scalar t129 = c5*s2;
+  const Scalar t130 = t116*c2 + t129;
+  const Scalar t131 = c5*s4;
+  const Scalar t132 = t10*x.q[2];
+  const Scalar t133 = t132*Scalar(2012.3955353637332) + t131;
+  const Scalar t134 = t133*s2 + t2;
+  const Scalar t135 = t134*Scalar(0.000106974) + t130*Scalar(0.033152196);
   // Link 3, outward
-  const Scalar t135 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
-  const Scalar t136 = t14 + x.q[2];
+  const Scalar t136 = Scalar(1) - c2*(Scalar(12.987012987012987)*x.q[2]);
+  const Scalar t137 = t14 + x.q[2];
   // Link 4, outward
-  const Scalar t137 = t0 + c4;
-  const Scalar t138 = t1 - s4;
-  const Scalar t139 = c2*s4;
-  const Scalar t140 = c2*c4;
-  const Scalar t141 = t135*c4 - t18;
+  const Scalar t138 = t0 + c4;
+  const Scalar t139 = t1 - s4;
+  const Scalar t140 = c2*s4;
+  const Scalar t141 = c2*c4;
+  const Scalar t142 = t136*c4 - t18;
   // Link 5, outward
-  const Scalar t142 = t137*c5 + t2;
-  const Scalar t143 = t5 - t137*s5;
-  const Scalar t144 = t139*c5 - s2*s5;
-  const Scalar t145 = t139*s5 + t128;
-  const Scalar t146 = t142*t143;
-  const Scalar t147 = t146 + t140;
-  const Scalar t148 = (t138*t138);
-  const Scalar t149 = (t142*t142) + t148;
-  const Scalar t150 = t20 + t135*s4;
+  const Scalar t143 = t138*c5 + t2;
+  const Scalar t144 = t5 - t138*s5;
+  const Scalar t145 = t140*c5 - s2*s5;
+  const Scalar t146 = t140*s5 + t129;
+  const Scalar t147 = t143*t144;
+  const Scalar t148 = t147 + t141;
+  const Scalar t149 = (t139*t139);
+  const Scalar t150 = (t143*t143) + t149;
+  const Scalar t151 = t20 + t136*s4;
   // Link 5, inward
-  const Scalar t151 = t143*t138;
-  const Scalar t152 = t144*Scalar(980.4768971899714) + t148 - (t143*t143)
-      - t150*Scalar(309.90891244601494) - t151*Scalar(981.4117037784882);
-  const Scalar t153 = t142*t138;
-  const Scalar t154 = t147 - t145*Scalar(2.8044197655505076) + t153*Scalar(3.7392263540673434);
-  const Scalar t155 = t136*(s5*Scalar(2012.3955353637332)) + (t145 - t140*Scalar(984.2161235440387))
-      + t153 + t141*(c5*Scalar(309.90891244601494)) - t146*Scalar(977.6724774244209);
+  const Scalar t152 = t144*t139;
+  const Scalar t153 = t145*Scalar(980.4768971899714) + t149 - (t144*t144)
+      - t151*Scalar(309.90891244601494) - t152*Scalar(981.4117037784882);
+  const Scalar t154 = t143*t139;
+  const Scalar t155 = t148 - t146*Scalar(2.8044197655505076) + t154*Scalar(3.7392263540673434);
+  const Scalar t156 = t137*(s5*Scalar(2012.3955353637332)) + (t146 - t141*Scalar(984.2161235440387))
+      + t154 + t142*(c5*Scalar(309.90891244601494)) - t147*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t156 = t147*c5 + t149*s5;
-  const Scalar t157 = t137*t138 + s2;
-  const Scalar t158 = t156*Scalar(9.499338099020386) + t157;
-  const Scalar t159 = t144 - t151;
-  const Scalar t160 = t159*Scalar(9.499338099020386) + ((t137*t137) + t24);
-  const Scalar t161 = t152*c5 - t154*s5;
-  const Scalar t162 = t138*c2 + t139;
-  const Scalar t163 = t136*Scalar(4.2236983360171765) + (t24 - t148)
-      - t162*Scalar(1.2240417934037098) - t161*Scalar(0.019937600644122384);
-  const Scalar t164 = t155*Scalar(0.019937600644122384) + t157;
-  const Scalar t165 = t152*s5 + t154*c5;
-  const Scalar t166 = t137*c2 + t140;
-  const Scalar t167 = t165*Scalar(0.030652032637735575)
-      + (t141 - t157*Scalar(1.8818397294171718) + t166*Scalar(1.5373982649598217));
+  const Scalar t157 = t148*c5 + t150*s5;
+  const Scalar t158 = t138*t139 + s2;
+  const Scalar t159 = t157*Scalar(9.499338099020386) + t158;
+  const Scalar t160 = t145 - t152;
+  const Scalar t161 = t160*Scalar(9.499338099020386) + ((t138*t138) + t25);
+  const Scalar t162 = t153*c5 - t155*s5;
+  const Scalar t163 = t139*c2 + t140;
+  const Scalar t164 = t137*Scalar(4.2236983360171765) + (t25 - t149)
+      - t163*Scalar(1.2240417934037098) - t162*Scalar(0.019937600644122384);
+  const Scalar t165 = t156*Scalar(0.019937600644122384) + t158;
+  const Scalar t166 = t153*s5 + t155*c5;
+  const Scalar t167 = t138*c2 + t141;
+  const Scalar t168 = t166*Scalar(0.030652032637735575)
+      + (t142 - t158*Scalar(1.8818397294171718) + t167*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t168 = t160*c4 + t16*Scalar(9.499338099020386) - t158*s4;
-  const Scalar t169 = t149*c5 - t147*s5;
-  const Scalar t170 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
-      - t136*Scalar(285.49995587326805) + t162 - t169*Scalar(9.499338099020386);
-  const Scalar t171 = t135*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t160*s4
-      - t158*c4;
+  const Scalar t169 = t161*c4 + t16 - t159*s4;
+  const Scalar t170 = t150*c5 - t148*s5;
+  const Scalar t171 = t13*Scalar(125.2905745300503) + Scalar(125.2905745300503)
+      - t137*Scalar(285.49995587326805) + t163 - t170*Scalar(9.499338099020386);
+  const Scalar t172 = t136*Scalar(43.96699320448327) + c2*Scalar(250.5811490601006) - t161*s4
+      - t159*c4;
   // Link 2, inward
-  const Scalar t172 = t163*s4 + t164*c4;
-  const Scalar t173 = t135*Scalar(125.2905745300503) + c2*Scalar(2462.2733648180433)
-      - t171*(Scalar(6.4935064935064934)*x.q[2]) - t172*Scalar(1.5373982649598217);
+  const Scalar t173 = t164*s4 + t165*c4;
+  const Scalar t174 = t136*Scalar(125.2905745300503) + c2*Scalar(2462.2733648180433)
+      - t172*(Scalar(6.4935064935064934)*x.q[2]) - t173*Scalar(1.5373982649598217);
   // Link 3, outward
-  const Scalar t174 = Scalar(1) - s2*Scalar(12.987012987012987);
+  const Scalar t175 = Scalar(1) - s2*Scalar(12.987012987012987);
   // Link 4, outward
-  const Scalar t175 = t174*c4 - t18;
+  const Scalar t176 = t175*c4 - t18;
   // Link 5, outward
-  const Scalar t176 = t20 + t174*s4;
-  const Scalar t177 = t175*c5 + t34;
+  const Scalar t177 = t20 + t175*s4;
+  const Scalar t178 = t176*c5 + t35;
   // Link 5, inward
-  const Scalar t178 = t28 - t40 - t41*Scalar(981.4117037784882) - t176*Scalar(309.90891244601494);
-  const Scalar t179 = t177*Scalar(309.90891244601494) + (t44 - t37*Scalar(977.6724774244209));
+  const Scalar t179 = t29 - t41 - t42*Scalar(981.4117037784882) - t177*Scalar(309.90891244601494);
+  const Scalar t180 = t178*Scalar(309.90891244601494) + (t45 - t38*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t180 = t178*c5 - t54;
-  const Scalar t181 = t179 + t23;
-  const Scalar t182 = t175*Scalar(0.003489948) + (t31 - t23*Scalar(0.00013094064680756843)) + t57
-      + t178*(s5*Scalar(0.000106974));
+  const Scalar t181 = t179*c5 - t55;
+  const Scalar t182 = t180 + t24;
+  const Scalar t183 = t176*Scalar(0.003489948) + (t32 - t23*Scalar(0.0065675228)) + t58
+      + t179*(s5*Scalar(0.000106974));
   // Link 3, inward
-  const Scalar t183 = t180*c4 + t12 + t181*s4;
+  const Scalar t184 = t181*c4 + t12 + t182*s4;
   // Link 2, inward
-  const Scalar t184 = t61 - t174;
-  const Scalar t185 = t181*c4 - (t180*s4 + t174*Scalar(4087.5127601099334))
-      - t184*(Scalar(9314.22588666405)*x.q[2]);
+  const Scalar t185 = t62 - t175;
+  const Scalar t186 = t182*c4 - (t181*s4 + t175*Scalar(4087.5127601099334))
+      - t185*(Scalar(9314.22588666405)*x.q[2]);
   // Link 4, outward
-  const Scalar t186 = c2 + Scalar(1);
+  const Scalar t187 = c2 + Scalar(1);
   // Link 5, outward
-  const Scalar t187 = t186*s5 + t3;
-  const Scalar t188 = t186*c5 - t6;
-  const Scalar t189 = t1*c5;
-  const Scalar t190 = t1*s5;
-  const Scalar t191 = t187*t188;
-  const Scalar t192 = t0 - t191;
-  const Scalar t193 = (t187*t187) + t28;
+  const Scalar t188 = t187*s5 + t3;
+  const Scalar t189 = t187*c5 - t6;
+  const Scalar t190 = t1*c5;
+  const Scalar t191 = t1*s5;
+  const Scalar t192 = t188*t189;
+  const Scalar t193 = t0 - t192;
+  const Scalar t194 = (t188*t188) + t29;
   // Link 5, inward
-  const Scalar t194 = t188*t1;
-  const Scalar t195 = t189*Scalar(980.4768971899714) - (t188*t188) - t194*Scalar(981.4117037784882)
-      - t42;
-  const Scalar t196 = t187*t1;
-  const Scalar t197 = t192 + t190*Scalar(2.8044197655505076) - t196*Scalar(3.7392263540673434);
-  const Scalar t198 = t36
-      + (t196 + (t0*Scalar(984.2161235440387) + t190) - t191*Scalar(977.6724774244209));
+  const Scalar t195 = t189*t1;
+  const Scalar t196 = t190*Scalar(980.4768971899714) - (t189*t189) - t195*Scalar(981.4117037784882)
+      - t43;
+  const Scalar t197 = t188*t1;
+  const Scalar t198 = t193 + t191*Scalar(2.8044197655505076) - t197*Scalar(3.7392263540673434);
+  const Scalar t199 = t37
+      + (t197 + (t0*Scalar(984.2161235440387) + t191) - t192*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t199 = t192*c5 - t23*Scalar(0.0020988410388486367) - t193*s5;
-  const Scalar t200 = (t186*t186);
-  const Scalar t201 = t200 + t25;
-  const Scalar t202 = t189 - t194 + t201*Scalar(0.10527049248864238);
-  const Scalar t203 = t28 - t200;
-  const Scalar t204 = t1*t186 + t1;
-  const Scalar t205 = t195*c5
-      + (t197*s5 + (t203*Scalar(50.15648662291772) - t15 + t204*Scalar(61.393635836745375)));
-  const Scalar t206 = t198 + t23;
-  const Scalar t207 = t0 - t0*t186;
-  const Scalar t208 = t197*c5 + (t207*Scalar(50.15648662291772) - t32*Scalar(32.62426383981154))
-      - t195*s5;
+  const Scalar t200 = t193*c5 - t194*s5;
+  const Scalar t201 = t200*Scalar(9.499338099020386) - t23;
+  const Scalar t202 = (t187*t187);
+  const Scalar t203 = t190 - t195;
+  const Scalar t204 = t203*Scalar(9.499338099020386) + (t202 + t26);
+  const Scalar t205 = t29 - t202;
+  const Scalar t206 = t1*t187 + t1;
+  const Scalar t207 = t196*c5
+      + (t198*s5 + (t205*Scalar(50.15648662291772) - t15 + t206*Scalar(61.393635836745375)));
+  const Scalar t208 = t199 + t23*Scalar(50.15648662291772);
+  const Scalar t209 = t0 - t0*t187;
+  const Scalar t210 = t198*c5 + (t209*Scalar(50.15648662291772) - t33*Scalar(32.62426383981154))
+      - t196*s5;
   // Link 3, inward
-  const Scalar t209 = t199*s4 + (t202*c4 + t16);
-  const Scalar t210 = t192*s5 - (t17 + t204*Scalar(0.10527049248864238)) + t193*c5;
-  const Scalar t211 = t199*c4 - t202*s4;
-  const Scalar t212 = t211*Scalar(2012.3955353637332) + Scalar(9314.22588666405);
-  const Scalar t213 = t205*c4 + t12 + t206*s4;
+  const Scalar t211 = t201*s4 + (t204*c4 + t16);
+  const Scalar t212 = t193*s5 - (t17 + t206*Scalar(0.10527049248864238)) + t194*c5;
+  const Scalar t213 = t201*c4 + (Scalar(43.96699320448327) - t204*s4);
+  const Scalar t214 = t207*c4 + t12 + t208*s4;
   // Link 2, inward
-  const Scalar t214 = t209*c2 - t210*s2;
-  const Scalar t215 = t205*s4 + Scalar(4087.5127601099334) - t206*c4 - t212*x.q[2];
+  const Scalar t215 = t207*s4 + Scalar(4087.5127601099334) - t208*c4
+      - t213*(Scalar(211.84586908968535)*x.q[2]);
   // Link 5, outward
   const Scalar t216 = Scalar(1) - t1;
   const Scalar t217 = (t216*t216);
-  const Scalar t218 = t38 + t217;
+  const Scalar t218 = t39 + t217;
   // Link 5, inward
   const Scalar t219 = t7*t216;
-  const Scalar t220 = t217 - t40 + t7*Scalar(980.4768971899714) + t219*Scalar(981.4117037784882)
+  const Scalar t220 = t217 - t41 + t7*Scalar(980.4768971899714) + t219*Scalar(981.4117037784882)
       - t22;
   const Scalar t221 = t4*t216;
-  const Scalar t222 = t221*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t37);
-  const Scalar t223 = t36 + (t4 - t221 - t37*Scalar(977.6724774244209));
+  const Scalar t222 = t221*Scalar(3.7392263540673434) + (t4*Scalar(2.8044197655505076) - t38);
+  const Scalar t223 = t37 + (t4 - t221 - t38*Scalar(977.6724774244209));
   // Link 4, inward
-  const Scalar t224 = t218*s5 + t51;
-  const Scalar t225 = t219 + t7 + t26*Scalar(0.10527049248864238);
-  const Scalar t226 = t220*c5 + (t222*s5 - t30);
-  const Scalar t227 = t223 + t23;
+  const Scalar t224 = t218*s5 + t52;
+  const Scalar t225 = t219 + t7 + t27*Scalar(0.10527049248864238);
+  const Scalar t226 = t220*c5 + (t222*s5 - t31);
+  const Scalar t227 = t223 + t24;
   const Scalar t228 = t222*c5 - t220*s5;
-  const Scalar t229 = t228*Scalar(0.000106974) - t33;
+  const Scalar t229 = t228*Scalar(0.000106974) - t34;
   // Link 3, inward
-  const Scalar t230 = t225*c4 + t16 - t224*s4;
-  const Scalar t231 = t218*c5 - t64;
+  const Scalar t230 = t225*c4 + t16*Scalar(0.10527049248864238) - t224*s4;
+  const Scalar t231 = t218*c5 - t65;
   const Scalar t232 = t224*c4 + t225*s4;
   const Scalar t233 = Scalar(9314.22588666405) - t232*Scalar(2012.3955353637332);
   const Scalar t234 = t226*c4 + t12 + t227*s4;
@@ -1818,53 +1822,53 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 6, outward
   const Scalar t236 = t7 + Scalar(1);
   // Link 5, inward
-  const Scalar t237 = t43*Scalar(0.35658) + t236*t1;
-  const Scalar t238 = t47 + t236*t4;
+  const Scalar t237 = t44*Scalar(0.35658) + t236*t1;
+  const Scalar t238 = t48 + t236*t4;
   // Link 4, inward
-  const Scalar t239 = t237*c5 - t54*Scalar(0.35658);
-  const Scalar t240 = t238 + t23*Scalar(0.35658);
-  const Scalar t241 = t237*(s5*Scalar(0.0003)) + t58;
+  const Scalar t239 = t237*c5 - t55*Scalar(0.35658);
+  const Scalar t240 = t238 + t24*Scalar(0.35658);
+  const Scalar t241 = t237*(s5*Scalar(0.0003)) + t59;
   // Link 3, inward
   const Scalar t242 = t239*c4 + t12*Scalar(0.35658) + t240*s4;
   // Link 2, inward
-  const Scalar t243 = t239*s4 + Scalar(1457.5253) - (t240*c4 + t70*Scalar(3321.266666666667));
+  const Scalar t243 = t239*s4 + Scalar(1457.5253) - (t240*c4 + t71*Scalar(3321.266666666667));
   // Link 5, inward
-  const Scalar t244 = c4*Scalar(4024.7910707274664) - t85*Scalar(981.4117037784882) + t87;
-  const Scalar t245 = t79*Scalar(977.6724774244209);
-  const Scalar t246 = t130*Scalar(4024.7910707274664) + t78 - t82 + t245;
+  const Scalar t244 = c4*Scalar(4024.7910707274664) - t86*Scalar(981.4117037784882) + t88;
+  const Scalar t245 = t80*Scalar(977.6724774244209);
+  const Scalar t246 = t131*Scalar(4024.7910707274664) + t79 - t83 + t245;
   // Link 4, inward
-  const Scalar t247 = t244*(c5*Scalar(0.019937600644122384)) - t93;
-  const Scalar t248 = t73 - t246*Scalar(0.019937600644122384);
+  const Scalar t247 = t244*(c5*Scalar(0.019937600644122384)) - t94;
+  const Scalar t248 = t74 - t246*Scalar(0.019937600644122384);
   const Scalar t249 = t244*(s5*Scalar(0.000106974))
-      + (t73*Scalar(0.0065675228) + s4*Scalar(0.045324) - t96);
+      + (t74*Scalar(0.0065675228) + s4*Scalar(0.045324) - t97);
   // Link 3, inward
-  const Scalar t250 = Scalar(60.109441920529186) - t100;
+  const Scalar t250 = Scalar(60.109441920529186) - t101;
   // Link 2, inward
-  const Scalar t251 = t250*c2 - t105;
-  const Scalar t252 = t247*s4 - t107 + t248*c4;
+  const Scalar t251 = t250*c2 - t106;
+  const Scalar t252 = t247*s4 - t108 + t248*c4;
   // Link 5, outward
   const Scalar t253 = t9 + s5;
   const Scalar t254 = t10 - c5;
   const Scalar t255 = t253*t254;
   const Scalar t256 = t255 + c4;
-  const Scalar t257 = (t253*t253) + t76;
+  const Scalar t257 = (t253*t253) + t77;
   // Link 5, inward
   const Scalar t258 = t254*s4;
-  const Scalar t259 = t76 - t130*Scalar(980.4768971899714) - (t254*t254)
+  const Scalar t259 = t77 - t131*Scalar(980.4768971899714) - (t254*t254)
       - t258*Scalar(981.4117037784882);
   const Scalar t260 = t253*s4;
-  const Scalar t261 = t256 - t115*Scalar(2.8044197655505076) + t260*Scalar(3.7392263540673434);
-  const Scalar t262 = c4*Scalar(984.2161235440387) - t115 + t78 - t260
+  const Scalar t261 = t256 - t116*Scalar(2.8044197655505076) + t260*Scalar(3.7392263540673434);
+  const Scalar t262 = c4*Scalar(984.2161235440387) - t116 + t79 - t260
       + t255*Scalar(977.6724774244209);
   // Link 4, inward
-  const Scalar t263 = t256*c5 + t73*Scalar(0.10527049248864238) - t257*s5;
-  const Scalar t264 = Scalar(0.10527049248864238) - t130 + t74*Scalar(0.10527049248864238) - t258;
+  const Scalar t263 = t256*c5 + t74*Scalar(0.10527049248864238) - t257*s5;
+  const Scalar t264 = Scalar(0.10527049248864238) - t131 + t75*Scalar(0.10527049248864238) - t258;
   const Scalar t265 = t261*s5 + t259*c5;
-  const Scalar t266 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t74
+  const Scalar t266 = s4*Scalar(2.4480835868074196) + Scalar(4.2236983360171765)*x.q[2] + t75
       - t265*Scalar(0.019937600644122384);
-  const Scalar t267 = t73 - t262*Scalar(0.019937600644122384);
+  const Scalar t267 = t74 - t262*Scalar(0.019937600644122384);
   const Scalar t268 = t261*c5 - t259*s5;
-  const Scalar t269 = t268*Scalar(0.003226754571552364) - t73*Scalar(0.1981021951004392);
+  const Scalar t269 = t268*Scalar(0.003226754571552364) - t74*Scalar(0.1981021951004392);
   const Scalar t270 = t263*s4 + t264*c4;
   // Link 3, inward
   const Scalar t271 = t256*s5 + (s4*Scalar(0.21054098497728477) - t8) + t257*c5;
@@ -1874,46 +1878,46 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   // Link 5, outward
   const Scalar t274 = s4 + Scalar(1);
   const Scalar t275 = (t274*t274);
-  const Scalar t276 = t275 + t80;
+  const Scalar t276 = t275 + t81;
   // Link 5, inward
   const Scalar t277 = t10*t274;
-  const Scalar t278 = t275 - t86;
+  const Scalar t278 = t275 - t87;
   const Scalar t279 = t277*Scalar(19.566994617403232) + t10*Scalar(19.54835681696189)
       - t278*Scalar(0.019937600644122384);
   const Scalar t280 = t274*t9;
-  const Scalar t281 = t280*Scalar(1.3333333333333333) + t9 + t79*Scalar(0.35658);
-  const Scalar t282 = t245 + (t78 + t9 - t280);
+  const Scalar t281 = t280*Scalar(1.3333333333333333) + t9 + t80*Scalar(0.35658);
+  const Scalar t282 = t245 + (t79 + t9 - t280);
   // Link 4, inward
-  const Scalar t283 = t90 - t276*s5;
-  const Scalar t284 = t277 + t10 - t75;
-  const Scalar t285 = t279*c5 + t77 - t281*(s5*Scalar(0.055913401324029346));
-  const Scalar t286 = t73 - t282*Scalar(0.019937600644122384);
-  const Scalar t287 = t279*(s5*Scalar(0.00536544)) - t73*Scalar(0.0065675228)
+  const Scalar t283 = t91 - t276*s5;
+  const Scalar t284 = t277 + t10 - t76;
+  const Scalar t285 = t279*c5 + t78 - t281*(s5*Scalar(0.055913401324029346));
+  const Scalar t286 = t74 - t282*Scalar(0.019937600644122384);
+  const Scalar t287 = t279*(s5*Scalar(0.00536544)) - t74*Scalar(0.0065675228)
       + t281*(c5*Scalar(0.0003));
   const Scalar t288 = t284*c4 - t283*s4;
   // Link 3, inward
-  const Scalar t289 = t276*c5 - t101;
+  const Scalar t289 = t276*c5 - t102;
   const Scalar t290 = t283*c4 + t284*s4;
   // Link 2, inward
   const Scalar t291 = t286*c4 - t290*(Scalar(40.122338522096975)*x.q[2]) - t285*s4;
   // Link 6, outward
   const Scalar t292 = Scalar(2.8044197655505076) - t10*Scalar(2.8044197655505076);
   // Link 5, inward
-  const Scalar t293 = t292*s4 + (t85*Scalar(984.2161235440387) - t87);
-  const Scalar t294 = t292*t9 - t84;
+  const Scalar t293 = t292*s4 + (t86*Scalar(984.2161235440387) - t88);
+  const Scalar t294 = t292*t9 - t85;
   // Link 4, inward
-  const Scalar t295 = t293*(c5*Scalar(0.019937600644122384)) + t93;
-  const Scalar t296 = t73 - t294*Scalar(0.019937600644122384);
-  const Scalar t297 = t293*(s5*Scalar(0.000106974)) - t97;
+  const Scalar t295 = t293*(c5*Scalar(0.019937600644122384)) + t94;
+  const Scalar t296 = t74 - t294*Scalar(0.019937600644122384);
+  const Scalar t297 = t293*(s5*Scalar(0.000106974)) - t98;
   // Link 2, inward
-  const Scalar t298 = t296*c4 - (t107 + t295*s4);
+  const Scalar t298 = t296*c4 - (t108 + t295*s4);
   // Link 5, outward
-  const Scalar t299 = t111 + Scalar(1);
+  const Scalar t299 = t112 + Scalar(1);
   // Link 5, inward
-  const Scalar t300 = c5*Scalar(1961.8886009684595) + t111;
-  const Scalar t301 = t110 - s5*Scalar(6.5436461196178515);
-  const Scalar t302 = t299*s5 + t110*c5;
-  const Scalar t303 = t299*c5 - t110*s5;
+  const Scalar t300 = c5*Scalar(1961.8886009684595) + t112;
+  const Scalar t301 = t111 - s5*Scalar(6.5436461196178515);
+  const Scalar t302 = t299*s5 + t111*c5;
+  const Scalar t303 = t299*c5 - t111*s5;
   const Scalar t304 = t300*s5 + t301*c5;
   // Link 4, inward
   const Scalar t305 = c5*Scalar(2) + Scalar(0.10527049248864238);
@@ -1922,128 +1926,129 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t308 = t305*c4 - t302*s4;
   // Link 3, inward
   const Scalar t309 = t302*c4 + t305*s4;
-  const Scalar t310 = t307*c4 - t118;
+  const Scalar t310 = t307*c4 - t119;
   // Link 2, inward
-  const Scalar t311 = t307*s4 + t123 - t309*(Scalar(717.58)*x.q[2]);
+  const Scalar t311 = t307*s4 + t124 - t309*(Scalar(717.58)*x.q[2]);
   // Link 5, inward
-  const Scalar t312 = s5 - t110*Scalar(348.618452);
+  const Scalar t312 = s5 - t111*Scalar(348.618452);
   // Link 3, inward
-  const Scalar t313 = t312*s4 - t117;
+  const Scalar t313 = t312*s4 - t118;
   // Link 2, inward
-  const Scalar t314 = t312*c4 - t124;
-  const Scalar t315 = t130 - t131*Scalar(1115.2590842684406);
-  const Scalar t316 = t208*c2 - t215*s2;
-  const Scalar t317 = t315*s2 + t2;
-  const Scalar t318 = t65 + t102;
-  const Scalar t319 = t65 - t210;
-  const Scalar t320 = c5 - t231 + t65;
-  const Scalar t321 = t102 - t271;
-  const Scalar t322 = t102 + c5 - t289;
-  const Scalar t323 = c5 - t303;
-  const Scalar t324 = s5 - t304;
-  const Scalar t325 = t112 - t312;
-  const Scalar t326 = t67 - t63*(Scalar(0.215274)*x.q[2]);
-  const Scalar t327 = t69 - t72;
-  const Scalar t328 = t229 + t230*Scalar(0.033152196);
-  const Scalar t329 = t235*Scalar(0.003226754571552364) + t231;
-  const Scalar t330 = t269 + t270;
-  const Scalar t331 = t273*Scalar(0.16184267250350476) + t271;
-  const Scalar t332 = t287 - t288*Scalar(0.033152196);
-  const Scalar t333 = t291*Scalar(0.16184267250350476) + t289;
-  const Scalar t334 = t304 - t308*Scalar(309.90891244601494);
-  const Scalar t335 = t303 - t311*Scalar(0.00904917429904191);
-  const Scalar t336 = t170*s2 - t167*c2 + t168*c2 - t173*s2;
-  const Scalar t337 = t330*c2 - t331*s2;
-  const Scalar t338 = t104 + t12*Scalar(0.019937600644122384) + t164*s4 - t163*c4;
-  const Scalar t339 = t230*x.q[2] - t127;
-  const Scalar t340 = t104 + (t247*c4 - Scalar(1058.379182322419) - t248*s4);
-  const Scalar t341 = t104 - t267*s4 - t266*c4;
-  const Scalar t342 = t104 - (t285*c4 + t286*s4);
-  const Scalar t343 = t288*x.q[2] + t127;
-  const Scalar t344 = t104 - (t103 + t295*c4 + t296*s4);
-  const Scalar t345 = t308*x.q[2] - t127;
-  B[0] = t109 - t11*Scalar(0.0037308186350363867) - t72 - t336*Scalar(0.003489948);
-  B[1] = t327 + (t182*c2 - t185*(s2*Scalar(0.000106974)));
-  B[2] = t126 - t214*Scalar(0.033152196) - t316*Scalar(0.000106974) - t72;
-  B[3] = t329*(s2*Scalar(0.033152196)) - (t328*c2 + t134) - t72;
-  B[4] = t327 + (t243*(s2*Scalar(0.0003)) + t241*c2);
-  B[5] = t109 + t252*(s2*Scalar(0.00536544)) + (t249*c2 - t251*Scalar(0.033152196));
-  B[6] = t109 + t126 - t337*Scalar(0.033152196);
-  B[7] = t109 - (t332*c2 + t134) + t333*(s2*Scalar(0.033152196));
-  B[8] = t106*Scalar(0.033152196) - t297*c2 + t298*(s2*Scalar(0.00536544)) + t109;
+  const Scalar t314 = t312*c4 - t125;
+  const Scalar t315 = t131 - t132*Scalar(1115.2590842684406);
+  const Scalar t316 = t315*s2 + t2;
+  const Scalar t317 = t66 + t103;
+  const Scalar t318 = t66 - t212;
+  const Scalar t319 = c5 - t231 + t66;
+  const Scalar t320 = t103 - t271;
+  const Scalar t321 = t103 + c5 - t289;
+  const Scalar t322 = c5 - t303;
+  const Scalar t323 = s5 - t304;
+  const Scalar t324 = t113 - t312;
+  const Scalar t325 = t68 - t64*(Scalar(0.215274)*x.q[2]);
+  const Scalar t326 = t70 - t73;
+  const Scalar t327 = t211*Scalar(32.62426383981154) + t210;
+  const Scalar t328 = t215*Scalar(0.003226754571552364) + t212;
+  const Scalar t329 = t229 + t230*Scalar(0.033152196);
+  const Scalar t330 = t235*Scalar(0.003226754571552364) + t231;
+  const Scalar t331 = t269 + t270;
+  const Scalar t332 = t273*Scalar(0.16184267250350476) + t271;
+  const Scalar t333 = t287 - t288*Scalar(0.033152196);
+  const Scalar t334 = t291*Scalar(0.16184267250350476) + t289;
+  const Scalar t335 = t304 - t308*Scalar(309.90891244601494);
+  const Scalar t336 = t303 - t311*Scalar(0.00904917429904191);
+  const Scalar t337 = t171*s2 - t168*c2 + t169*c2 - t174*s2;
+  const Scalar t338 = t331*c2 - t332*s2;
+  const Scalar t339 = t105 + t12*Scalar(0.019937600644122384) + t165*s4 - t164*c4;
+  const Scalar t340 = t230*x.q[2] - t128;
+  const Scalar t341 = t105 + (t247*c4 - Scalar(1058.379182322419) - t248*s4);
+  const Scalar t342 = t105 - t267*s4 - t266*c4;
+  const Scalar t343 = t105 - (t285*c4 + t286*s4);
+  const Scalar t344 = t288*x.q[2] + t128;
+  const Scalar t345 = t105 - (t104 + t295*c4 + t296*s4);
+  const Scalar t346 = t308*x.q[2] - t128;
+  B[0] = t110 - t11*Scalar(0.0037308186350363867) - t73 - t337*Scalar(0.003489948);
+  B[1] = t326 + (t183*c2 - t186*(s2*Scalar(0.000106974)));
+  B[2] = t328*(s2*Scalar(0.033152196)) + (t127 - t327*(c2*Scalar(0.000106974))) - t73;
+  B[3] = t330*(s2*Scalar(0.033152196)) - (t329*c2 + t135) - t73;
+  B[4] = t326 + (t243*(s2*Scalar(0.0003)) + t241*c2);
+  B[5] = t110 + t252*(s2*Scalar(0.00536544)) + (t249*c2 - t251*Scalar(0.033152196));
+  B[6] = t110 + t127 - t338*Scalar(0.033152196);
+  B[7] = t110 - (t333*c2 + t135) + t334*(s2*Scalar(0.033152196));
+  B[8] = t107*Scalar(0.033152196) - t297*c2 + t298*(s2*Scalar(0.00536544)) + t110;
   B[9] = Scalar(0);
   B[10] = Scalar(0);
   B[11] = Scalar(0);
-  B[12] = t335*(s2*Scalar(0.033152196)) + (t126 - t134 + t334*(c2*Scalar(0.000106974)));
-  B[13] = t126 - (t314*(s2*Scalar(0.0003)) + t122);
-  B[14] = -(t133*Scalar(0.000106974) + t317*Scalar(0.000193026));
-  B[15] = t338*Scalar(0.00536544) + t168*(Scalar(0.022662)*x.q[2]) - t326;
-  B[16] = t183*Scalar(0.000106974) - t67;
-  B[17] = t213*Scalar(0.000106974) + (t209*(Scalar(0.215274)*x.q[2]) - t121) - t326;
-  B[18] = t234*Scalar(0.000106974) + t339*Scalar(0.215274) - t326;
-  B[19] = t242*Scalar(0.0003) - t67;
-  B[20] = t340*Scalar(0.00536544) + t250*(Scalar(0.215274)*x.q[2]);
-  B[21] = t341*Scalar(0.00536544) + (t270*(Scalar(0.215274)*x.q[2]) - t121);
-  B[22] = t342*Scalar(0.00536544) - t343*Scalar(0.215274);
-  B[23] = t344*Scalar(0.00536544);
+  B[12] = t336*(s2*Scalar(0.033152196)) + (t127 - t135 + t335*(c2*Scalar(0.000106974)));
+  B[13] = t127 - (t314*(s2*Scalar(0.0003)) + t123);
+  B[14] = -(t134*Scalar(0.000106974) + t316*Scalar(0.000193026));
+  B[15] = t339*Scalar(0.00536544) + t169*(Scalar(0.022662)*x.q[2]) - t325;
+  B[16] = t184*Scalar(0.000106974) - t68;
+  B[17] = t214*Scalar(0.000106974) + (t211*(Scalar(0.022662)*x.q[2]) - t122) - t325;
+  B[18] = t234*Scalar(0.000106974) + t340*Scalar(0.215274) - t325;
+  B[19] = t242*Scalar(0.0003) - t68;
+  B[20] = t341*Scalar(0.00536544) + t250*(Scalar(0.215274)*x.q[2]);
+  B[21] = t342*Scalar(0.00536544) + (t270*(Scalar(0.215274)*x.q[2]) - t122);
+  B[22] = t343*Scalar(0.00536544) - t344*Scalar(0.215274);
+  B[23] = t345*Scalar(0.00536544);
   B[24] = Scalar(0);
   B[25] = Scalar(0);
   B[26] = Scalar(0);
-  B[27] = t345*Scalar(0.215274) - (t310*Scalar(0.0003) + t121);
-  B[28] = t120 - t121 + t313*Scalar(0.0003);
+  B[27] = t346*Scalar(0.215274) - (t310*Scalar(0.0003) + t122);
+  B[28] = t121 - t122 + t313*Scalar(0.0003);
   B[29] = -t9*Scalar(0.0003);
-  B[30] = t170*Scalar(0.022662) + t318*Scalar(0.215274);
+  B[30] = t171*Scalar(0.022662) + t317*Scalar(0.215274);
   B[31] = Scalar(0);
-  B[32] = t319*Scalar(0.215274);
-  B[33] = t320*Scalar(0.215274);
+  B[32] = t318*Scalar(0.215274);
+  B[33] = t319*Scalar(0.215274);
   B[34] = Scalar(0);
   B[35] = Scalar(0);
-  B[36] = t321*Scalar(0.215274);
-  B[37] = t322*Scalar(0.215274);
+  B[36] = t320*Scalar(0.215274);
+  B[37] = t321*Scalar(0.215274);
   B[38] = Scalar(0);
   B[39] = Scalar(0);
   B[40] = Scalar(0);
   B[41] = Scalar(0);
-  B[42] = t323*Scalar(0.215274);
+  B[42] = t322*Scalar(0.215274);
   B[43] = Scalar(0);
   B[44] = Scalar(0);
-  B[45] = t167*Scalar(0.003489948) + (t98 - t59);
-  B[46] = t182 - t59;
-  B[47] = -(t208*Scalar(0.000106974) + t59);
-  B[48] = -(t229 + (t59 + s5*Scalar(0.000106974)));
-  B[49] = t241 - t59;
-  B[50] = t249 + t98;
-  B[51] = t98 - t269*Scalar(0.033152196);
-  B[52] = t98 - s5*Scalar(0.000106974) - t287;
-  B[53] = t98 - t297;
+  B[45] = t168*Scalar(0.003489948) + (t99 - t60);
+  B[46] = t183 - t60;
+  B[47] = -(t210*Scalar(0.000106974) + t60);
+  B[48] = -(t229 + (t60 + s5*Scalar(0.000106974)));
+  B[49] = t241 - t60;
+  B[50] = t249 + t99;
+  B[51] = t99 - t269*Scalar(0.033152196);
+  B[52] = t99 - s5*Scalar(0.000106974) - t287;
+  B[53] = t99 - t297;
   B[54] = Scalar(0);
   B[55] = Scalar(0);
   B[56] = Scalar(0);
-  B[57] = -t324*Scalar(0.000106974);
+  B[57] = -t323*Scalar(0.000106974);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(0.0003);
-  B[60] = t155*Scalar(0.000106974) + t89 - t50;
-  B[61] = t179*Scalar(0.000106974) - t50;
-  B[62] = t198*Scalar(0.000106974) - t112*Scalar(0.0003) - t50;
-  B[63] = t223*Scalar(0.000106974) - t50;
-  B[64] = t238*Scalar(0.0003) - t50;
-  B[65] = t246*Scalar(0.000106974) + t89;
-  B[66] = t262*Scalar(0.000106974) - t112*Scalar(0.0003) + t89;
-  B[67] = t89 + t282*Scalar(0.000106974);
-  B[68] = t294*Scalar(0.000106974) + t89;
+  B[60] = t156*Scalar(0.000106974) + t90 - t51;
+  B[61] = t180*Scalar(0.000106974) - t51;
+  B[62] = t199*Scalar(0.000106974) - t113*Scalar(0.0003) - t51;
+  B[63] = t223*Scalar(0.000106974) - t51;
+  B[64] = t238*Scalar(0.0003) - t51;
+  B[65] = t246*Scalar(0.000106974) + t90;
+  B[66] = t262*Scalar(0.000106974) - t113*Scalar(0.0003) + t90;
+  B[67] = t90 + t282*Scalar(0.000106974);
+  B[68] = t294*Scalar(0.000106974) + t90;
   B[69] = Scalar(0);
   B[70] = Scalar(0);
   B[71] = Scalar(0);
   B[72] = Scalar(0);
-  B[73] = -t325*Scalar(0.0003);
+  B[73] = -t324*Scalar(0.0003);
   B[74] = Scalar(0);
-  B[75] = -t145*Scalar(0.0003);
+  B[75] = -t146*Scalar(0.0003);
   B[76] = Scalar(0);
-  B[77] = -t190*Scalar(0.0003);
+  B[77] = -t191*Scalar(0.0003);
   B[78] = -t4*Scalar(0.0003);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
-  B[81] = t115*Scalar(0.0003);
+  B[81] = t116*Scalar(0.0003);
   B[82] = -t9*Scalar(0.0003);
   B[83] = Scalar(0);
   B[84] = Scalar(0);
@@ -2056,7 +2061,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 567 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt.
+// 569 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;

@@ -60,7 +60,8 @@ struct OptimizeStats {
 // The optimizer runs a program four ways (scale scores plain or grouped, sums of up to 2 or 3
 // terms distributed into products) and keeps the cheapest result.
 enum class OptimizeLevel {
-  Default,  // four ways up to all_ways_up_to statements, two up to two_ways_up_to, one above
+  Default,  // four ways up to all_ways_up_to statements, two up to two_ways_up_to, one above;
+            // smaller rescale_pairs stars above all_ways_up_to (star_atoms)
   Max,      // four ways for every program
 };
 
@@ -77,6 +78,10 @@ struct OptimizeOptions {
   OptimizeLevel level = OptimizeLevel::Default;
   size_t all_ways_up_to = 120;  // G of every arm measured, tau and V of 6-joint arms
   size_t two_ways_up_to = 200;  // tau of 7-joint arms; above: M, q'', C, B and the derivatives
+  // rescale_pairs also scales each sum together with all its neighbours (a "star"). Above
+  // all_ways_up_to statements, only stars of at most this many sums: the large ones cost the
+  // most and change the fewest operations (no function measured grows by more than 1.2%).
+  size_t star_atoms = 4;
   std::set<std::string> skip;       // passes left out (tests: a pass against the pipeline without it)
   OptimizeStats* stats = nullptr;   // per-pass time and savings, when given
   std::shared_ptr<OptimizeCache> cache;  // shared between the programs of a model; or null

@@ -142,6 +142,8 @@ class Optimizer {
   // share them (an Optimizer copied after them, then set_grouped_score()).
   static size_t score_free_passes();
   void set_grouped_score(bool grouped) { grouped_score_ = grouped; }
+  // rescale_pairs: star moves of at most this many atoms (0: any).
+  void set_star_atoms(size_t limit) { star_atoms_ = limit; }
 
   static std::vector<std::string> pass_names();
 
@@ -206,6 +208,7 @@ class Optimizer {
   // of naming the sum: that can expose shared products, or only multiply the work.
   size_t distribute_;
   bool grouped_score_;  // see rescale()
+  size_t star_atoms_ = 0;  // see set_star_atoms()
   const std::vector<std::pair<ex, ex>>& unit_pairs_;
   std::vector<std::pair<int, int>> trig_;  // atom ids of unit_pairs_ (cos, sin)
   const CppPrinter printer_{{}};

@@ -255,6 +255,7 @@ Program optimize(const Program& input, const std::string& prefix, const Optimize
       if (ways[i].distribute == distribute && tried(ways[i])) these.push_back(i);
     if (these.empty()) continue;
     Optimizer start(p, distribute, false, opt.unit_pairs, order_keys);
+    if (!max && size > opt.all_ways_up_to) start.set_star_atoms(opt.star_atoms);
     start.run_passes(0, shared, opt.skip, opt.stats);
     for (size_t i = 0; i < these.size(); ++i) {
       const bool last = i + 1 == these.size();  // goes on from `start` itself, not a copy

@@ -302,7 +302,8 @@ void Optimizer::rebuild_keys() {
 // the same lambda, so the coefficient between them stays and those around both change. This
 // finds what one atom at a time cannot: a unit coefficient that only pays off when its
 // neighbour moves too. Scored like rescale() with grouped_score_ (equal magnitudes in a sum
-// count once). ----
+// count once). The moves: a with each neighbour, then a with all of them (the star; skipped when
+// it has more than star_atoms_ atoms, if that is set). ----
 void Optimizer::rescale_pairs() {
   const size_t n = atoms_.size();
   std::vector<std::vector<Poly*>> users(n);  // the polys whose monomials mention the atom
@@ -375,7 +376,7 @@ void Optimizer::rescale_pairs() {
       star.push_back(b);
     }
     std::sort(star.begin(), star.end());
-    if (star.size() > 2) moves.push_back(star);
+    if (star.size() > 2 && (star_atoms_ == 0 || star.size() <= star_atoms_)) moves.push_back(star);
     for (const auto& S : moves) {
       const long now = ++clock;
       if (S.size() == 2) {
