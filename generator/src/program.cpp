@@ -80,6 +80,13 @@ Program eliminate_dead_code(const Program& p, const std::string& prefix, bool re
   return out;
 }
 
+namespace {
+bool is_minus_one(const ex& e) {
+  static const GiNaC::numeric minus_one(-1);
+  return is_a<GiNaC::numeric>(e) && ex_to<GiNaC::numeric>(e).is_equal(minus_one);
+}
+}  // namespace
+
 OpCount count_ops(const ex& e) {
   OpCount c;
   if (is_a<GiNaC::add>(e)) {
@@ -93,13 +100,13 @@ OpCount count_ops(const ex& e) {
     for (size_t i = 0; i < e.nops(); ++i) {
       const ex f = e.op(i);
       if (is_a<GiNaC::numeric>(f)) {
-        if (f == -1) {
+        if (is_minus_one(f)) {
           negative = true;
           continue;
         }
         if (ex_to<GiNaC::numeric>(f).is_negative()) negative = true;
       }
-      if (is_a<GiNaC::power>(f) && f.op(1) == -1) {
+      if (is_a<GiNaC::power>(f) && is_minus_one(f.op(1))) {
         ++c.div;  // a / b
         c += count_ops(f.op(0));
         continue;

@@ -40,9 +40,9 @@ Poly Optimizer::multiply(std::vector<Poly> factors) {
     return PolyLess()(a, b);
   });
   Poly acc = constant(1);
-  for (const Poly& f : factors) {
+  for (Poly& f : factors) {
     if (f.empty() || acc.empty()) return {};
-    Poly g = f;
+    Poly g = std::move(f);
     // A sum multiplying something else is named unless both sides are single terms or it
     // is a short linear combination (then it distributes, which can expose shared products).
     const bool acc_single = acc.size() == 1;
@@ -176,6 +176,8 @@ Poly Optimizer::norm_terms(const ex& e) {
     if (in != input_of_.end()) return Poly{{Mono{in->second}, numeric(1)}};
     auto v = value_.find(name);
     if (v == value_.end()) throw std::logic_error("optimize: '" + name + "' used before it is set");
+    // A temporary used once is read once: its value moves into the user.
+    if (uses_[name] == 1) return std::move(v->second);
     return v->second;
   }
   if (is_a<GiNaC::add>(e)) {
