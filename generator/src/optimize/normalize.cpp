@@ -12,7 +12,7 @@ void Optimizer::count_uses(const ex& e, std::map<std::string, ex>& by_name) {
   if (is_a<GiNaC::symbol>(e)) {
     const std::string& name = ex_to<GiNaC::symbol>(e).get_name();
     ++uses_[name];
-    by_name.emplace(name, e);
+    by_name.try_emplace(name, e);
     return;
   }
   for (size_t i = 0; i < e.nops(); ++i) count_uses(e.op(i), by_name);

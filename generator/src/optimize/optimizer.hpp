@@ -27,6 +27,19 @@ using GiNaC::numeric;
 using Mono = std::vector<int>;          // sorted atom ids, repeated for powers
 using Poly = std::map<Mono, numeric>;   // monomial -> coefficient; {} is the constant term
 
+// A hash of a sum, for the table of named sums (looked up, never iterated in an order that
+// matters).
+struct PolyHash {
+  size_t operator()(const Poly& p) const {
+    size_t h = p.size();
+    for (const auto& [m, k] : p) {
+      for (int id : m) h = h * 1000003u + static_cast<size_t>(id);
+      h = (h ^ k.gethash()) * 0x9E3779B97F4A7C15ull;
+    }
+    return h;
+  }
+};
+
 struct NumericLess {
   bool operator()(const numeric& a, const numeric& b) const { return a < b; }
 };
@@ -219,7 +232,7 @@ class Optimizer {
   std::map<std::string, int> input_of_;
   std::map<std::string, int> uses_;
   std::map<std::string, Poly> value_;
-  std::map<Poly, int, PolyLess> sums_;
+  std::unordered_map<Poly, int, PolyHash> sums_;
   bool keys_stale_ = false;
   // rescale(): when each atom was last tried and each poly last changed, kept between runs of
   // the pass in a row (run_passes() drops it when another pass runs).
