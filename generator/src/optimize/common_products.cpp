@@ -1,25 +1,33 @@
 // Pass "common_products": the pair of atoms in the most monomials is named, repeatedly.
 
+#include <unordered_map>
+
 #include "optimizer.hpp"
 
 namespace symdyn::opt {
 
 void Optimizer::common_pairs() {
   for (;;) {
-    std::map<std::pair<int, int>, int> count;
+    // How many monomials have each pair (a, b), a <= b, keyed a * 2^32 + b (the ranking below
+    // orders them fully, so the table's order does not matter).
+    std::unordered_map<unsigned long long, int> count;
+    std::vector<unsigned long long> pairs;
     for (Poly* p : all_polys())
       for (const auto& [m, k] : *p) {
         if (m.size() < 2) continue;
-        std::set<std::pair<int, int>> pairs;
+        pairs.clear();
         for (size_t i = 0; i < m.size(); ++i)
-          for (size_t j = i + 1; j < m.size(); ++j) pairs.emplace(m[i], m[j]);
-        for (const auto& pr : pairs) ++count[pr];
+          for (size_t j = i + 1; j < m.size(); ++j)
+            pairs.push_back(static_cast<unsigned long long>(m[i]) << 32 | static_cast<unsigned>(m[j]));
+        std::sort(pairs.begin(), pairs.end());
+        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+        for (unsigned long long pr : pairs) ++count[pr];
       }
     // The most frequent pairs first; in one round only pairs with no atom in common, so
     // that replacing one does not change the count of another.
     std::vector<std::pair<int, std::pair<int, int>>> ranked;
     for (const auto& [pr, n] : count)
-      if (n >= 2) ranked.emplace_back(-n, pr);
+      if (n >= 2) ranked.emplace_back(-n, std::make_pair(static_cast<int>(pr >> 32), static_cast<int>(pr & 0xffffffffu)));
     if (ranked.empty()) return;
     std::sort(ranked.begin(), ranked.end());
     std::set<int> taken;
@@ -43,29 +51,36 @@ void Optimizer::common_pairs() {
   }
 }
 
+// The pairs of one round have no atom in common, so each atom of a monomial is in at most one
+// of them: a monomial with both atoms of a pair has one of each replaced by the pair's atom.
 void Optimizer::replace_pairs(Poly& p, const std::map<int, std::pair<int, int>>& by_first) {
   Poly r;
   bool changed = false;
+  std::vector<std::map<int, std::pair<int, int>>::const_iterator> hits;
   for (const auto& [m, k] : p) {
-    if (m.size() < 2) {
+    hits.clear();
+    if (m.size() >= 2)
+      for (size_t i = 0; i < m.size(); ++i) {
+        if (i > 0 && m[i] == m[i - 1]) continue;
+        auto it = by_first.find(m[i]);
+        if (it == by_first.end()) continue;
+        const int second = it->second.first;  // (a, a): a^2 needs two
+        const auto need = second == m[i] ? 2 : 1;
+        if (std::count(m.begin(), m.end(), second) >= need) hits.push_back(it);
+      }
+    if (hits.empty()) {
       add_into(r, m, k);
       continue;
     }
     Mono mm = m;
-    for (const auto& [first, v] : by_first) {
-      auto ia = std::find(mm.begin(), mm.end(), first);
-      if (ia == mm.end()) continue;
-      mm.erase(ia);
-      auto ib = std::find(mm.begin(), mm.end(), v.first);
-      if (ib == mm.end()) {
-        mm.insert(std::upper_bound(mm.begin(), mm.end(), first), first);
-        continue;
-      }
-      mm.erase(ib);
-      mm.insert(std::upper_bound(mm.begin(), mm.end(), v.second), v.second);
-      changed = true;
+    for (const auto& it : hits) {  // (first, (second, pair atom))
+      mm.erase(std::find(mm.begin(), mm.end(), it->first));
+      mm.erase(std::find(mm.begin(), mm.end(), it->second.first));
+      mm.push_back(it->second.second);
     }
+    std::sort(mm.begin(), mm.end());
     add_into(r, mm, k);
+    changed = true;
   }
   if (changed) p = std::move(r);
 }
