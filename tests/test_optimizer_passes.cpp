@@ -18,19 +18,22 @@ namespace {
 
 // mul + add + div of `function` of the robot, optimized with `skip` left out.
 int operations(const std::string& robot, const std::string& function,
-               const std::set<std::string>& skip) {
+               const std::set<std::string>& skip,
+               symdyn::OptimizeLevel level = symdyn::OptimizeLevel::Max) {
   symdyn::LoadOptions load;
   load.path = std::string(SYMDYN_SOURCE_DIR) + "/robots/" + robot + ".yaml";
   const symdyn::Model model = symdyn::load_model(load);
   const symdyn::SymbolTable sym(model);
   symdyn::GenerateOptions opt;
   opt.functions = {function};
-  opt.level = symdyn::OptimizeLevel::Max;
+  opt.level = level;
   opt.skip_passes = skip;
   const auto g = symdyn::generate_model(model, sym, symdyn::build_tree(model, sym), "", opt);
-  REQUIRE(g.functions.size() == 1);
-  const auto& ops = g.functions[0].ops;
-  return ops.mul + ops.add + ops.div + g.functions[0].sum_ops.mul + g.functions[0].sum_ops.add;
+  // (friction comes along on a model that declares it)
+  auto f = std::find_if(g.functions.begin(), g.functions.end(),
+                        [&](const auto& fn) { return fn.name == function; });
+  REQUIRE(f != g.functions.end());
+  return f->ops.mul + f->ops.add + f->ops.div + f->sum_ops.mul + f->sum_ops.add;
 }
 
 struct Case {
@@ -103,4 +106,22 @@ TEST_CASE("optimizer: a skipped pass is not run, and the default level tries few
   big_opt.stats = &big_stats;
   symdyn::optimize(big, "t", big_opt);
   CHECK(big_stats.variants == 1);
+}
+
+TEST_CASE("optimizer: the default level stays within 2% of max where its budgets cost the most") {
+  // The default level tries fewer ways and smaller rescale_pairs stars on large programs
+  // (OptimizeOptions). Measured: the PUMA 560 AKB's coriolis_matrix 1686 against 1667 (the star
+  // budget), its forward_dynamics 685 against 676 (the ways), the PUMA 560's
+  // inverse_dynamics_derivatives 1358 against 1342.
+  const Case cases[] = {
+      {"", "puma560_akb", "coriolis_matrix"},
+      {"", "puma560_akb", "forward_dynamics"},
+      {"", "puma560", "inverse_dynamics_derivatives"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.robot << " " << c.function);
+    const int by_default = operations(c.robot, c.function, {}, symdyn::OptimizeLevel::Default);
+    const int max = operations(c.robot, c.function, {}, symdyn::OptimizeLevel::Max);
+    CHECK(by_default * 100 <= max * 102);
+  }
 }
