@@ -27,7 +27,9 @@ void Optimizer::common_pairs() {
     // that replacing one does not change the count of another.
     std::vector<std::pair<int, std::pair<int, int>>> ranked;
     for (const auto& [pr, n] : count)
-      if (n >= 2) ranked.emplace_back(-n, std::make_pair(static_cast<int>(pr >> 32), static_cast<int>(pr & 0xffffffffu)));
+      if (n >= 2)
+        ranked.emplace_back(-n, std::make_pair(static_cast<int>(pr >> 32),
+                                               static_cast<int>(pr & 0xffffffffu)));
     if (ranked.empty()) return;
     std::sort(ranked.begin(), ranked.end());
     std::set<int> taken;

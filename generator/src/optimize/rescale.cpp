@@ -169,7 +169,7 @@ void Optimizer::rescale() {
   // Runs of this pass in a row (pipeline.cpp): an atom whose sum and users are as they were
   // when the last run tried it gets the same answer, no change, and is not tried again.
   RescaleMemo& memo = rescale_memo_;
-  if (!memo.valid) {
+  if (!memo.valid || memo.tried.size() != n) {  // (rescale names no atoms; kept safe anyway)
     memo.tried.assign(n, -1);
     memo.changed_at.clear();
   }

@@ -64,8 +64,8 @@ void Optimizer::trig_relations() {
           if (i >= first) break;
           const int q = pairs[i];
           const Poly& qp = atoms_[q].poly;
-          if (q == self || qp.size() != 2) continue;
-          const auto& [x, ax] = *qp.begin();
+          if (q == self || qp.size() != 2) continue;  // (it may have changed in this sweep)
+          const numeric& ax = qp.begin()->second;  // at x = m
           const auto& [y, ay] = *std::next(qp.begin());
           auto iy = p.find(y);
           if (iy == p.end() || km * ay != iy->second * ax) continue;
