@@ -16,6 +16,7 @@
 
 #include "symdyn/cpp_printer.hpp"
 #include "symdyn/optimize.hpp"
+#include "mono.hpp"
 
 namespace symdyn::opt {
 
@@ -24,7 +25,6 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
 
-using Mono = std::vector<int>;          // sorted atom ids, repeated for powers
 using Poly = std::map<Mono, numeric>;   // monomial -> coefficient; {} is the constant term
 
 // A hash of a sum, for the table of named sums (looked up, never iterated in an order that
