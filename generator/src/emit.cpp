@@ -475,6 +475,20 @@ std::string identification_block(const GeneratedModel& g) {
   return out;
 }
 
+// The lines of a function body, each indented by two spaces and ended by a newline.
+std::string indented_lines(const std::vector<std::string>& lines) {
+  size_t size = 0;
+  for (const auto& l : lines) size += l.size() + 3;
+  std::string out;
+  out.reserve(size);
+  for (const auto& l : lines) {
+    out += "  ";
+    out += l;
+    out += '\n';
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string header_file_name(const GeneratedModel& g) { return g.name + "_dynamics.hpp"; }
@@ -514,14 +528,9 @@ std::string emit_header(const GeneratedModel& g) {
     mu::data item;
     item.set("signature", signature(f.name, params_arg + args));
     item.set("doc", wrap_comment(doc));
-    mu::data lines{mu::data::type::list};
-    for (const auto& l : function_lines(g, f, base_names, v)) {
-      mu::data line;
-      line.set("line", l);
-      lines.push_back(line);
-    }
-    item.set("lines", lines);
-    funcs.push_back(item);
+    // The body as one string (a list of one-line items costs more to copy than to print).
+    item.set("lines", indented_lines(function_lines(g, f, base_names, v)));
+    funcs.push_back(std::move(item));
     mu::data decl;
     decl.set("signature", signature(f.name, params_arg + args));
     decls.push_back(decl);
@@ -554,12 +563,8 @@ std::string emit_header(const GeneratedModel& g) {
   d.set("has_verification",
         g.verification.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
   d.set("verification", wrap_comment(g.verification));
-  mu::data state_lines{mu::data::type::list};
-  auto push_state = [&](const std::string& l) {
-    mu::data line;
-    line.set("line", l);
-    state_lines.push_back(line);
-  };
+  std::vector<std::string> state_lines;
+  auto push_state = [&](const std::string& l) { state_lines.push_back(l); };
   std::vector<int> revolute;
   for (int j = 0; j < g.dof; ++j) {
     push_state(fmt::format("x.q[{0}] = q[{0}];", j));
@@ -588,7 +593,7 @@ std::string emit_header(const GeneratedModel& g) {
   for (const auto& l : sum_formulas(g, {formula_sums.begin(), formula_sums.end()})) push_state(l);
   d.set("has_sums", formula_sums.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
   d.set("sum_entries", which);
-  d.set("state_lines", state_lines);
+  d.set("state_lines", indented_lines(state_lines));
   d.set("declarations", decls);
   d.set("functions", funcs);
   std::string out = tmpl.render(d);
