@@ -159,7 +159,7 @@ class TrigUse {
     }
   }
   void collect(const ex& e) {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    if (isa<GiNaC::symbol>(e)) {
       auto it = which_.find(e);
       if (it != which_.end())
         for (const auto& [set, i] : it->second) used[set].insert(i);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "symdyn/printer.hpp"
+#include "symdyn/program.hpp"
 
 namespace symdyn {
 
@@ -26,7 +27,7 @@ std::string CppPrinter::number(const GiNaC::numeric& n) const {
 }
 
 std::string CppPrinter::factor(const ex& e) const {
-  if (is_a<GiNaC::add>(e)) return "(" + print(e) + ")";
+  if (isa<GiNaC::add>(e)) return "(" + print(e) + ")";
   const std::string s = print(e);
   if (!s.empty() && s[0] == '-') return "(" + s + ")";
   return s;
@@ -39,9 +40,9 @@ void split_product(const ex& e, GiNaC::numeric& k, std::vector<ex>& num, std::ve
   k = 1;
   for (size_t i = 0; i < e.nops(); ++i) {
     const ex f = e.op(i);
-    if (is_a<GiNaC::numeric>(f)) {
+    if (isa<GiNaC::numeric>(f)) {
       k *= ex_to<GiNaC::numeric>(f);
-    } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::numeric>(f.op(1)) &&
+    } else if (isa<GiNaC::power>(f) && isa<GiNaC::numeric>(f.op(1)) &&
                ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
       den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
     } else {
@@ -53,12 +54,12 @@ void split_product(const ex& e, GiNaC::numeric& k, std::vector<ex>& num, std::ve
 }  // namespace
 
 CppPrinter::Term CppPrinter::term(const ex& e) const {
-  if (is_a<GiNaC::numeric>(e)) {
+  if (isa<GiNaC::numeric>(e)) {
     const auto& n = ex_to<GiNaC::numeric>(e);
     if (n.is_negative()) return {number(-n), true};
     return {number(n), false};
   }
-  if (!is_a<GiNaC::mul>(e)) return {print(e), false};
+  if (!isa<GiNaC::mul>(e)) return {print(e), false};
   GiNaC::numeric k;
   std::vector<ex> num_ex, den_ex;
   split_product(e, k, num_ex, den_ex);
@@ -81,17 +82,17 @@ CppPrinter::Term CppPrinter::term(const ex& e) const {
 }
 
 std::string CppPrinter::print(const ex& e) const {
-  if (is_a<GiNaC::symbol>(e)) {
+  if (isa<GiNaC::symbol>(e)) {
     const std::string name = ex_to<GiNaC::symbol>(e).get_name();
     auto it = names_.find(name);
     return it == names_.end() ? name : it->second;
   }
-  if (is_a<GiNaC::numeric>(e)) {
+  if (isa<GiNaC::numeric>(e)) {
     const auto& n = ex_to<GiNaC::numeric>(e);
     return n.is_negative() ? "-" + number(-n) : number(n);
   }
   if (e == GiNaC::Pi) return "Scalar(3.141592653589793)";
-  if (is_a<GiNaC::add>(e)) {
+  if (isa<GiNaC::add>(e)) {
     std::vector<Term> terms;
     for (size_t i = 0; i < e.nops(); ++i) terms.push_back(term(e.op(i)));
     std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) {
@@ -107,14 +108,14 @@ std::string CppPrinter::print(const ex& e) const {
     }
     return out;
   }
-  if (is_a<GiNaC::mul>(e)) {
+  if (isa<GiNaC::mul>(e)) {
     const Term t = term(e);
     return (t.negative ? "-" : "") + t.text;
   }
-  if (is_a<GiNaC::power>(e)) {
+  if (isa<GiNaC::power>(e)) {
     const ex b = e.op(0), x = e.op(1);
     if (x == GiNaC::numeric(1, 2)) return "sqrt(" + print(b) + ")";
-    if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_integer()) {
+    if (isa<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_integer()) {
       const int k = ex_to<GiNaC::numeric>(x).to_int();
       const std::string f = factor(b);
       std::string p;
@@ -124,12 +125,12 @@ std::string CppPrinter::print(const ex& e) const {
     }
     if (x == GiNaC::numeric(-1, 2)) return "Scalar(1)/sqrt(" + print(b) + ")";
     // Any other power (l1^(1/3), l1^l2): only in functions of the parameters.
-    if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_rational())
+    if (isa<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_rational())
       return "pow(" + print(b) + ", " + number(ex_to<GiNaC::numeric>(x).numer()) + "/" +
              number(ex_to<GiNaC::numeric>(x).denom()) + ")";
     return "pow(" + print(b) + ", " + print(x) + ")";
   }
-  if (is_a<GiNaC::function>(e)) {
+  if (isa<GiNaC::function>(e)) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();
     std::string args;
     for (size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + print(e.op(i));
@@ -160,21 +161,21 @@ std::string CppPrinter::signed_text(const Node& n) const {
 }
 
 CppPrinter::Node CppPrinter::schedule(const ex& e) const {
-  if (is_a<GiNaC::symbol>(e)) {
+  if (isa<GiNaC::symbol>(e)) {
     const std::string name = ex_to<GiNaC::symbol>(e).get_name();
     auto d = depth_.find(name);
     return {print(e), d == depth_.end() ? 0 : d->second, false, 0};
   }
-  if (is_a<GiNaC::numeric>(e)) {
+  if (isa<GiNaC::numeric>(e)) {
     const auto& n = ex_to<GiNaC::numeric>(e);
     return {number(n.is_negative() ? -n : n), 0, n.is_negative(), 0};
   }
-  if (is_a<GiNaC::constant>(e)) return {print(e), 0, false, 0};
+  if (isa<GiNaC::constant>(e)) return {print(e), 0, false, 0};
   auto operand = [](const Node& n, bool right, char op) {
     const bool wrap = n.op == '+' ? op != '+' || right : right && n.op != 0 && op != '+';
     return wrap ? "(" + n.text + ")" : n.text;
   };
-  if (is_a<GiNaC::add>(e)) {
+  if (isa<GiNaC::add>(e)) {
     std::vector<Node> terms;
     for (size_t i = 0; i < e.nops(); ++i) terms.push_back(schedule(e.op(i)));
     return huffman(terms, [&](const Node& x, const Node& y) {
@@ -203,7 +204,7 @@ CppPrinter::Node CppPrinter::schedule(const ex& e) const {
                   std::max(a.depth, b.depth) + 1, a.negative != b.negative, '*'};
     });
   };
-  if (is_a<GiNaC::mul>(e)) {
+  if (isa<GiNaC::mul>(e)) {
     GiNaC::numeric k;
     std::vector<ex> num_ex, den_ex;
     split_product(e, k, num_ex, den_ex);
@@ -222,9 +223,9 @@ CppPrinter::Node CppPrinter::schedule(const ex& e) const {
     r.negative = r.negative != negative;
     return r;
   }
-  if (is_a<GiNaC::power>(e)) {
+  if (isa<GiNaC::power>(e)) {
     const ex b = e.op(0), x = e.op(1);
-    if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_pos_integer()) {
+    if (isa<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_pos_integer()) {
       const Node f = schedule(b);
       const int k = ex_to<GiNaC::numeric>(x).to_int();
       std::string p;

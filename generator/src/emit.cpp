@@ -192,7 +192,7 @@ std::vector<int> first_use_order(const Program& p) {
     while (!stack.empty()) {
       const GiNaC::ex x = stack.back();
       stack.pop_back();
-      if (GiNaC::is_a<GiNaC::symbol>(x)) {
+      if (isa<GiNaC::symbol>(x)) {
         const auto it = index.find(GiNaC::ex_to<GiNaC::symbol>(x).get_name());
         if (it != index.end()) out.insert(it->second);
       }

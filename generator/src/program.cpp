@@ -9,11 +9,11 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 
 bool is_trivial(const ex& e) {
-  if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e) || is_a<GiNaC::constant>(e)) return true;
+  if (isa<GiNaC::numeric>(e) || isa<GiNaC::symbol>(e) || isa<GiNaC::constant>(e)) return true;
   // -t costs nothing: it becomes a subtraction where it is used.
-  if (is_a<GiNaC::mul>(e) && e.nops() == 2) {
+  if (isa<GiNaC::mul>(e) && e.nops() == 2) {
     for (int k = 0; k < 2; ++k)
-      if (e.op(k) == -1 && is_a<GiNaC::symbol>(e.op(1 - k))) return true;
+      if (e.op(k) == -1 && isa<GiNaC::symbol>(e.op(1 - k))) return true;
   }
   return false;
 }
@@ -42,7 +42,7 @@ Program ProgramBuilder::finish(const std::vector<ex>& outputs) const {
 
 namespace {
 void collect_symbols(const ex& e, std::set<ex, GiNaC::ex_is_less>& out) {
-  if (is_a<GiNaC::symbol>(e)) {
+  if (isa<GiNaC::symbol>(e)) {
     out.insert(e);
     return;
   }
@@ -83,30 +83,30 @@ Program eliminate_dead_code(const Program& p, const std::string& prefix, bool re
 namespace {
 bool is_minus_one(const ex& e) {
   static const GiNaC::numeric minus_one(-1);
-  return is_a<GiNaC::numeric>(e) && ex_to<GiNaC::numeric>(e).is_equal(minus_one);
+  return isa<GiNaC::numeric>(e) && ex_to<GiNaC::numeric>(e).is_equal(minus_one);
 }
 }  // namespace
 
 OpCount count_ops(const ex& e) {
   OpCount c;
-  if (is_a<GiNaC::add>(e)) {
+  if (isa<GiNaC::add>(e)) {
     c.add += static_cast<int>(e.nops()) - 1;
     for (size_t i = 0; i < e.nops(); ++i) c += count_ops(e.op(i));
     return c;
   }
-  if (is_a<GiNaC::mul>(e)) {
+  if (isa<GiNaC::mul>(e)) {
     int factors = 0;
     bool negative = false;
     for (size_t i = 0; i < e.nops(); ++i) {
       const ex f = e.op(i);
-      if (is_a<GiNaC::numeric>(f)) {
+      if (isa<GiNaC::numeric>(f)) {
         if (is_minus_one(f)) {
           negative = true;
           continue;
         }
         if (ex_to<GiNaC::numeric>(f).is_negative()) negative = true;
       }
-      if (is_a<GiNaC::power>(f) && is_minus_one(f.op(1))) {
+      if (isa<GiNaC::power>(f) && is_minus_one(f.op(1))) {
         ++c.div;  // a / b
         c += count_ops(f.op(0));
         continue;
@@ -118,21 +118,22 @@ OpCount count_ops(const ex& e) {
     c.mul += std::max(0, factors - 1);
     return c;
   }
-  if (is_a<GiNaC::power>(e)) {
+  if (isa<GiNaC::power>(e)) {
     const ex b = e.op(0), x = e.op(1);
     c += count_ops(b);
     if (x == GiNaC::numeric(1, 2)) {
       ++c.sqrt;
     } else if (x == -1) {
       ++c.div;
-    } else if (is_a<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_pos_integer()) {
+    } else if (isa<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_pos_integer()) {
       c.mul += ex_to<GiNaC::numeric>(x).to_int() - 1;  // x*x*x
     } else {
       ++c.mul;  // general pow; not emitted for our expressions
     }
     return c;
   }
-  if (is_a<GiNaC::function>(e)) {
+  if (isa<GiNaC::symbol>(e) || isa<GiNaC::numeric>(e)) return c;
+  if (isa<GiNaC::function>(e)) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();
     if (name == "sin" || name == "cos") ++c.trig;
     for (size_t i = 0; i < e.nops(); ++i) c += count_ops(e.op(i));

@@ -11,9 +11,28 @@
 
 #include <map>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace symdyn {
+
+// GiNaC::is_a<T>(e), without its dynamic_cast (a walk of the class hierarchy and a string
+// comparison per class: the generator's hottest type test). Every GiNaC class has one static
+// registration record, so an exact match is a pointer comparison. Sums, products, powers,
+// numbers and constants have no subclasses in GiNaC, and symbol's (realsymbol, possymbol) share
+// its record;
+// for any other T (function has fderivative), a mismatch falls back to is_a.
+template <class T>
+bool isa(const GiNaC::ex& e) {
+  const GiNaC::basic& b = GiNaC::ex_to<GiNaC::basic>(e);
+  if (&b.get_class_info() == &T::get_class_info_static()) return true;
+  if constexpr (std::is_same_v<T, GiNaC::add> || std::is_same_v<T, GiNaC::mul> ||
+                std::is_same_v<T, GiNaC::power> || std::is_same_v<T, GiNaC::numeric> ||
+                std::is_same_v<T, GiNaC::symbol> || std::is_same_v<T, GiNaC::constant>)
+    return false;
+  else
+    return GiNaC::is_a<T>(e);
+}
 
 struct Assignment {
   GiNaC::symbol lhs;

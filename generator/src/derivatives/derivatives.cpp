@@ -22,7 +22,7 @@ using ExLess = GiNaC::ex_is_less;
 // By name, not by GiNaC's order: ex_is_less compares hashes made from type-info addresses,
 // which differ from run to run, and the order here is the order of the statements bound.
 void symbols_of(const ex& e, std::map<std::string, ex>& out) {
-  if (is_a<GiNaC::symbol>(e)) {
+  if (isa<GiNaC::symbol>(e)) {
     out.emplace(ex_to<GiNaC::symbol>(e).get_name(), e);
     return;
   }

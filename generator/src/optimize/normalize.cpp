@@ -9,7 +9,7 @@ namespace symdyn::opt {
 // ---- 1. normal form of the original program ----
 // Every symbol occurrence of e: counted in uses_, and its first expression kept by name.
 void Optimizer::count_uses(const ex& e, std::map<std::string, ex>& by_name) {
-  if (is_a<GiNaC::symbol>(e)) {
+  if (isa<GiNaC::symbol>(e)) {
     const std::string& name = ex_to<GiNaC::symbol>(e).get_name();
     ++uses_[name];
     by_name.try_emplace(name, e);
@@ -164,13 +164,13 @@ void Optimizer::reduce_trig_terms(Poly& p) const {
 
 Poly Optimizer::norm(const ex& e) {
   Poly r = norm_terms(e);
-  if (!trig_.empty() && !is_a<GiNaC::symbol>(e)) reduce_trig(r);
+  if (!trig_.empty() && !isa<GiNaC::symbol>(e)) reduce_trig(r);
   return r;
 }
 
 Poly Optimizer::norm_terms(const ex& e) {
-  if (is_a<GiNaC::numeric>(e)) return constant(ex_to<numeric>(e));
-  if (is_a<GiNaC::symbol>(e)) {
+  if (isa<GiNaC::numeric>(e)) return constant(ex_to<numeric>(e));
+  if (isa<GiNaC::symbol>(e)) {
     const std::string name = ex_to<GiNaC::symbol>(e).get_name();
     auto in = input_of_.find(name);
     if (in != input_of_.end()) return Poly{{Mono{in->second}, numeric(1)}};
@@ -180,18 +180,18 @@ Poly Optimizer::norm_terms(const ex& e) {
     if (uses_[name] == 1) return std::move(v->second);
     return v->second;
   }
-  if (is_a<GiNaC::add>(e)) {
+  if (isa<GiNaC::add>(e)) {
     Poly r;
     for (const ex& op : ordered_operands(e))
       for (const auto& [m, k] : norm(op)) add_into(r, m, k);
     return r;
   }
-  if (is_a<GiNaC::mul>(e)) {
+  if (isa<GiNaC::mul>(e)) {
     std::vector<Poly> f;
     for (const ex& op : ordered_operands(e)) f.push_back(norm(op));
     return multiply(std::move(f));
   }
-  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
+  if (isa<GiNaC::power>(e) && isa<GiNaC::numeric>(e.op(1)) &&
       ex_to<numeric>(e.op(1)).is_integer()) {
     const int n = ex_to<numeric>(e.op(1)).to_int();
     Poly b = norm(e.op(0));
@@ -216,7 +216,7 @@ Poly Optimizer::norm_terms(const ex& e) {
   }
   // Anything else must be a number in disguise (sqrt(2), cos(pi/5)).
   const ex v = GiNaC::evalf(e);
-  if (is_a<GiNaC::numeric>(v)) return constant(ex_to<numeric>(v));
+  if (isa<GiNaC::numeric>(v)) return constant(ex_to<numeric>(v));
   throw std::logic_error("optimize: cannot handle a non-polynomial expression");
 }
 

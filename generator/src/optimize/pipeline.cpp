@@ -146,15 +146,15 @@ struct Opaque {
 };
 
 bool polynomial_node(const ex& e) {
-  if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e) || is_a<GiNaC::add>(e) ||
-      is_a<GiNaC::mul>(e))
+  if (isa<GiNaC::numeric>(e) || isa<GiNaC::symbol>(e) || isa<GiNaC::add>(e) ||
+      isa<GiNaC::mul>(e))
     return true;
-  return is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) &&
+  return isa<GiNaC::power>(e) && isa<GiNaC::numeric>(e.op(1)) &&
          ex_to<numeric>(e.op(1)).is_integer();
 }
 
 bool uses_any(const ex& e, const std::set<std::string>& names) {
-  if (is_a<GiNaC::symbol>(e)) return names.count(ex_to<GiNaC::symbol>(e).get_name()) > 0;
+  if (isa<GiNaC::symbol>(e)) return names.count(ex_to<GiNaC::symbol>(e).get_name()) > 0;
   for (size_t i = 0; i < e.nops(); ++i)
     if (uses_any(e.op(i), names)) return true;
   return false;
@@ -166,7 +166,7 @@ void find_opaque(const ex& e, const std::set<std::string>& defined,
     for (size_t i = 0; i < e.nops(); ++i) find_opaque(e.op(i), defined, found);
     return;
   }
-  if (found.count(e) || is_a<GiNaC::numeric>(GiNaC::evalf(e))) return;  // sqrt(2), cos(pi/5)
+  if (found.count(e) || isa<GiNaC::numeric>(GiNaC::evalf(e))) return;  // sqrt(2), cos(pi/5)
   if (uses_any(e, defined)) return;  // not of the inputs alone: normalize reports it
   found.insert(e);
 }
@@ -200,7 +200,7 @@ void define_opaque(Program& out, const Opaque& o) {
   if (o.defs.empty()) return;
   std::set<std::string> used;
   std::function<void(const ex&)> collect = [&](const ex& e) {
-    if (is_a<GiNaC::symbol>(e)) used.insert(ex_to<GiNaC::symbol>(e).get_name());
+    if (isa<GiNaC::symbol>(e)) used.insert(ex_to<GiNaC::symbol>(e).get_name());
     for (size_t i = 0; i < e.nops(); ++i) collect(e.op(i));
   };
   for (const auto& a : out.body) collect(a.rhs);

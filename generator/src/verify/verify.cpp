@@ -192,8 +192,8 @@ class Compiler {
 
   Node compile(const ex& e) {
     using GiNaC::is_a;
-    if (is_a<GiNaC::numeric>(e)) return constant(to_ld(GiNaC::ex_to<GiNaC::numeric>(e)));
-    if (is_a<GiNaC::symbol>(e)) {
+    if (isa<GiNaC::numeric>(e)) return constant(to_ld(GiNaC::ex_to<GiNaC::numeric>(e)));
+    if (isa<GiNaC::symbol>(e)) {
       const std::string name = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
       if (auto it = env_.find(name); it != env_.end()) return it->second;
       const auto in = catalog_.find(name);
@@ -203,12 +203,12 @@ class Compiler {
       env_[name] = node;
       return node;
     }
-    if (is_a<GiNaC::add>(e)) return nary(Op::Add, e);
-    if (is_a<GiNaC::mul>(e)) return nary(Op::Mul, e);
-    if (is_a<GiNaC::power>(e)) {
+    if (isa<GiNaC::add>(e)) return nary(Op::Add, e);
+    if (isa<GiNaC::mul>(e)) return nary(Op::Mul, e);
+    if (isa<GiNaC::power>(e)) {
       const Node base = compile(e.op(0));
       const ex x = e.op(1);
-      if (is_a<GiNaC::numeric>(x)) {
+      if (isa<GiNaC::numeric>(x)) {
         const auto& n = GiNaC::ex_to<GiNaC::numeric>(x);
         if (n.is_integer() && n.int_length() < 31)
           return emit(Op::PowInt, {base.reg}, mix(base.hash * 37 + static_cast<uint64_t>(n.to_long())),
@@ -219,13 +219,13 @@ class Compiler {
       const Node exponent = compile(x);
       return emit(Op::Pow, {base.reg, exponent.reg}, mix(mix(base.hash * 43) + exponent.hash));
     }
-    if (is_a<GiNaC::constant>(e)) {
+    if (isa<GiNaC::constant>(e)) {
       if (e.is_equal(GiNaC::Pi)) return constant(kPiL);
       const ex v = GiNaC::evalf(e);
-      if (!is_a<GiNaC::numeric>(v)) throw CannotEvaluate("a constant without a value");
+      if (!isa<GiNaC::numeric>(v)) throw CannotEvaluate("a constant without a value");
       return constant(to_ld(GiNaC::ex_to<GiNaC::numeric>(v)));
     }
-    if (is_a<GiNaC::function>(e)) {
+    if (isa<GiNaC::function>(e)) {
       static const std::map<std::string, Op> functions = {
           {"sin", Op::Sin}, {"cos", Op::Cos}, {"tan", Op::Tan},  {"exp", Op::Exp},
           {"log", Op::Log}, {"abs", Op::Abs}, {"atan2", Op::Atan2}};
@@ -469,7 +469,7 @@ class Verifier {
       only_params.params = params_;
       finite = true;
       auto value_of = [&](const ex& e) -> LD {
-        if (GiNaC::is_a<GiNaC::numeric>(e)) return to_ld(GiNaC::ex_to<GiNaC::numeric>(e));
+        if (isa<GiNaC::numeric>(e)) return to_ld(GiNaC::ex_to<GiNaC::numeric>(e));
         Compiler c(params);
         c.output(e);
         const LD v = run(c.take(), only_params)[0];

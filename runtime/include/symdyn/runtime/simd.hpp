@@ -35,6 +35,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <cstring>
 #include <tuple>
 #include <utility>
@@ -203,20 +206,64 @@ struct Simd {
   // sin and cos of every lane: the kernel, then libm for the lanes out of its range.
   friend SYMDYN_SIMD_INLINE void sin_cos(const Simd& x, Simd& s, Simd& c) {
     sin_cos_kernel(x, s, c);
-    if (SYMDYN_SIMD_UNLIKELY(!in_kernel_range(x).all())) sin_cos_libm(x, s, c);
+    if (SYMDYN_SIMD_UNLIKELY(!in_kernel_range(x).all())) {
+      const Simd xc = x;  // copies: the caller's vectors stay in registers (see sin_cos_array)
+      Simd sc = s, cc = c;
+      sin_cos_libm(xc, sc, cc);
+      s = sc;
+      c = cc;
+    }
   }
   // n angles (the generated headers' detail::sin_cos of an array calls this by ADL): the kernel on
   // each, and one range check for all of them. A branch per angle costs more than it seems: every
-  // call to libm on its path makes the compiler keep the live vectors in memory around it.
+  // call to libm on its path makes the compiler keep the live vectors in memory around it. For
+  // the same reason the rare path works on copies of the arrays, made element by element with
+  // constant indices: were x, s or c themselves passed by address (or indexed in a loop, which a
+  // cold path does not unroll), they would live in memory on the hot path too.
   template <int n>
   friend SYMDYN_SIMD_INLINE void sin_cos_array(const Simd (&x)[n], Simd (&s)[n], Simd (&c)[n]) {
-    Mask<W> ok = in_kernel_range(x[0]);
-    for (int i = 0; i < n; ++i) {
-      sin_cos_kernel(x[i], s[i], c[i]);
-      if (i > 0) ok = ok & in_kernel_range(x[i]);
+    for (int i = 0; i < n; ++i) sin_cos_kernel(x[i], s[i], c[i]);
+    if (SYMDYN_SIMD_UNLIKELY(!all_in_kernel_range(x))) sin_cos_libm_copies(x, s, c, std::make_index_sequence<n>{});
+  }
+  template <int n, std::size_t... I>
+  friend SYMDYN_SIMD_INLINE void sin_cos_libm_copies(const Simd (&x)[n], Simd (&s)[n], Simd (&c)[n],
+                                                     std::index_sequence<I...>) {
+    const Simd xc[n] = {x[I]...};
+    sin_cos_libm_array(xc, s, c);
+  }
+  template <int n>
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+  [[gnu::noinline, gnu::cold]]
+#endif
+  friend void sin_cos_libm_array(const Simd (&x)[n], Simd (&s)[n], Simd (&c)[n]) {
+    for (int i = 0; i < n; ++i) sin_cos_libm(x[i], s[i], c[i]);
+  }
+  // Whether every lane of every angle is in the kernel's range. With vector extensions: |x| as
+  // the bits with the sign cleared, which as unsigned integers are ordered as the values and put
+  // NaN above infinity, so the largest of them over the angles (lane by lane), compared with the
+  // bits of 1e5, decides for all of them at once.
+  template <int n>
+  friend SYMDYN_SIMD_INLINE bool all_in_kernel_range(const Simd (&x)[n]) {
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
+    using U = typename simd_detail::Types<W>::U;
+    const U magnitude = U{} + 0x7fffffffffffffffull;
+    U largest = __builtin_bit_cast(U, x[0].v) & magnitude;
+    for (int i = 1; i < n; ++i) {
+      const U a = __builtin_bit_cast(U, x[i].v) & magnitude;
+      largest = largest > a ? largest : a;
     }
-    if (SYMDYN_SIMD_UNLIKELY(!ok.all()))
-      for (int i = 0; i < n; ++i) sin_cos_libm(x[i], s[i], c[i]);
+    const U limit = U{} + __builtin_bit_cast(__UINT64_TYPE__, 1e5);
+#if defined(__AVX512F__)
+    // One comparison into a mask register and a test of it (Mask::any would reduce the lanes).
+    if constexpr (W == 8)
+      return _mm512_cmpgt_epu64_mask(__builtin_bit_cast(__m512i, largest), __builtin_bit_cast(__m512i, limit)) == 0;
+#endif
+    return !Mask<W>{largest > limit}.any();
+#else
+    Mask<W> ok = in_kernel_range(x[0]);
+    for (int i = 1; i < n; ++i) ok = ok & in_kernel_range(x[i]);
+    return ok.all();
+#endif
   }
   // Lanes where the kernel applies: |x| <= 1e5 (false for NaN), as in the double kernel.
   friend SYMDYN_SIMD_INLINE Mask<W> in_kernel_range(const Simd& x) {
@@ -248,24 +295,32 @@ struct Simd {
                     z2 * ((Simd(-0.001388888888888078) + z * Simd(2.480158729369649e-05)) +
                           z2 * ((Simd(-2.755731556728916e-07) + z * Simd(2.0875886874543603e-09)) +
                                 z2 * Simd(-1.1368006029792228e-11)));
-    const Simd sr = r + r * z * sp;
-    const Simd cr = Simd(1.0) + z * cp;
 #if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
     // The quadrant by integer operations on the bits, with the double kernel's results: t is
-    // 1.5 * 2^52 + k, so m = k mod 4 is the two low bits of its mantissa. sin is sr, cr, -sr, -cr
-    // and cos is cr, -sr, -cr, sr for m = 0, 1, 2, 3, and the final + 0 turns a -0 into +0 where
-    // the kernel's a * sr + b * cr does.
+    // 1.5 * 2^52 + k, so m = k mod 4 is the two low bits of its mantissa. With sr = r + r z sp and
+    // cr = 1 + z cp, sin is sr, cr, -sr, -cr and cos is cr, -sr, -cr, sr for m = 0, 1, 2, 3: each
+    // lane uses each of sr and cr once, sr negated for m = 1, 2 and cr for m = 2, 3. The signs go
+    // into the inputs, (-r) + (-r) z sp and (-1) + (-z) cp, which round to exactly -sr and -cr
+    // (rounding is symmetric; with or without a fused multiply-add), so that the end is only a
+    // swap where m is odd. Where r is +-0 either form of sr gives +0, as the kernel's a sr + b cr
+    // does (cr is never 0). The sign bits come from t, early; r and z take one xor each, off the
+    // critical path.
     using U = typename simd_detail::Types<W>::U;
-    const U m = __builtin_bit_cast(U, t.v) & 3;
-    const U odd = -(m & 1);                   // all bits where m is odd: swap sr and cr
-    const U sin_sign = (m & 2) << 62;         // m = 2, 3
-    const U cos_sign = ((m + 1) & 2) << 62;   // m = 1, 2
-    const U sr_bits = __builtin_bit_cast(U, sr.v), cr_bits = __builtin_bit_cast(U, cr.v);
-    const U s_bits = ((odd & cr_bits) | (~odd & sr_bits)) ^ sin_sign;
-    const U c_bits = ((odd & sr_bits) | (~odd & cr_bits)) ^ cos_sign;
-    s = Simd(__builtin_bit_cast(Vec, s_bits)) + Simd(0.0);
-    c = Simd(__builtin_bit_cast(Vec, c_bits)) + Simd(0.0);
+    const U sign = U{} + 0x8000000000000000ull;
+    const U tb = __builtin_bit_cast(U, t.v);
+    const U sr_sign = ((tb + 1) << 62) & sign;  // m = 1, 2
+    const U cr_sign = (tb << 62) & sign;        // m = 2, 3
+    const Simd rs(__builtin_bit_cast(Vec, __builtin_bit_cast(U, r.v) ^ sr_sign));
+    const Simd zs(__builtin_bit_cast(Vec, __builtin_bit_cast(U, z.v) ^ cr_sign));
+    const Simd one(__builtin_bit_cast(Vec, __builtin_bit_cast(U, Simd(1.0).v) | cr_sign));
+    const Simd sr = rs + rs * z * sp;
+    const Simd cr = one + zs * cp;
+    const auto odd = (tb & 1) != 0;
+    s = Simd(odd ? cr.v : sr.v);
+    c = Simd(odd ? sr.v : cr.v);
 #else
+    const Simd sr = r + r * z * sp;
+    const Simd cr = Simd(1.0) + z * cp;
     const Simd q = ((k * Simd(0.25) - Simd(0.375)) + round) - round;
     const Simd m = k - Simd(4.0) * q;
     const Simd h = ((m * Simd(0.5) - Simd(0.25)) + round) - round;
@@ -306,6 +361,12 @@ struct Simd {
 #undef SYMDYN_SIMD_INLINE
 #undef SYMDYN_SIMD_UNLIKELY
 
+#if defined(__GNUC__)
+#define SYMDYN_BATCH_INLINE inline __attribute__((always_inline))
+#else
+#define SYMDYN_BATCH_INLINE inline
+#endif
+
 // ----- batches (structure of arrays) --------------------------------------------------------------
 
 // N entries per state (e.g. dof for q, dof * dof for M), of `count` states: entry i of state k at
@@ -332,48 +393,83 @@ namespace simd_detail {
 template <int W, class A>
 struct Slot;
 
+// An input: its array, and a block's vectors of it (entry i of the block's W states, from
+// data[i * count + k] on).
 template <int W, int N>
 struct Slot<W, In<N>> {
-  Simd<W> v[N];
-  void load(const In<N>& a, int count, int k, int lanes) {
-    for (int i = 0; i < N; ++i) {
-      const double* p = a.data + static_cast<long>(i) * count + k;
-      if (lanes == W) {
-        v[i] = Simd<W>::load(p);
-      } else {
-        v[i] = Simd<W>(p[0]);  // padding: copies of the block's first state
-        for (int l = 1; l < lanes; ++l) v[i].set(l, p[l]);
-      }
-    }
+  const double* data;
+  struct Block {
+    Simd<W> v[N];
+    const Simd<W>* arg() const { return v; }
+  };
+  SYMDYN_BATCH_INLINE void load(Block& b, long count, long k) const {
+    for (int i = 0; i < N; ++i) b.v[i] = Simd<W>::load(data + i * count + k);
   }
-  void store(const In<N>&, int, int, int) const {}
-  const Simd<W>* arg() const { return v; }
+  SYMDYN_BATCH_INLINE void store(const Block&, long, long) const {}
+  // The last block, `lanes` < W states, into `scratch` (N * W doubles, a block of W states with
+  // count W), padded with copies of its first state; the slot returned reads the scratch.
+  Slot part(double* scratch, long count, long k, int lanes) const {
+    for (int i = 0; i < N; ++i)
+      for (int l = 0; l < W; ++l) scratch[i * W + l] = data[i * count + k + (l < lanes ? l : 0)];
+    return {scratch};
+  }
+  void unpart(const Slot&, long, long, int) const {}
 };
 
 template <int W, int N>
 struct Slot<W, Out<N>> {
-  Simd<W> v[N];
-  void load(const Out<N>&, int, int, int) {}
-  void store(const Out<N>& a, int count, int k, int lanes) const {
-    for (int i = 0; i < N; ++i) {
-      double* p = a.data + static_cast<long>(i) * count + k;
-      if (lanes == W) {
-        v[i].store(p);
-      } else {
-        for (int l = 0; l < lanes; ++l) p[l] = v[i][l];
-      }
-    }
+  double* data;
+  struct Block {
+    Simd<W> v[N];
+    Simd<W>* arg() { return v; }
+  };
+  SYMDYN_BATCH_INLINE void load(Block&, long, long) const {}
+  SYMDYN_BATCH_INLINE void store(const Block& b, long count, long k) const {
+    for (int i = 0; i < N; ++i) b.v[i].store(data + i * count + k);
   }
-  Simd<W>* arg() { return v; }
+  Slot part(double* scratch, long, long, int) const { return {scratch}; }
+  // The real lanes of the last block, from the scratch of part().
+  void unpart(const Slot& s, long count, long k, int lanes) const {
+    for (int i = 0; i < N; ++i)
+      for (int l = 0; l < lanes; ++l) data[i * count + k + l] = s.data[i * W + l];
+  }
 };
 
-template <int W, class F, class Tuple, class Slots, std::size_t... I>
-void run_blocks(int count, F& f, const Tuple& arrays, Slots& slots, std::index_sequence<I...>) {
-  for (int k = 0; k < count; k += W) {
-    const int lanes = std::min(W, count - k);
-    (std::get<I>(slots).load(std::get<I>(arrays), count, k, lanes), ...);
-    f(std::get<I>(slots).arg()...);
-    (std::get<I>(slots).store(std::get<I>(arrays), count, k, lanes), ...);
+template <class... S>
+constexpr std::size_t scratch_size() {
+  return (std::size_t{0} + ... + (sizeof(typename S::Block) / sizeof(double)));
+}
+
+// One block: the loads, f and the stores, with f (and what it calls) inlined here, so that the
+// block's vectors go from the arrays straight into registers and back; one call per block, out
+// of line, so that the constants f broadcasts are not hoisted out of the loop of blocks (they
+// would then stay live in registers across f and crowd out its own values).
+template <int W, class F, class... S, std::size_t... I>
+#if defined(__GNUC__)
+[[gnu::noinline, gnu::noclone, gnu::flatten]]
+#endif
+void run_block(F& f, const std::tuple<S...>& slots, long count, long k, std::index_sequence<I...>) {
+  std::tuple<typename S::Block...> blocks;
+  (std::get<I>(slots).load(std::get<I>(blocks), count, k), ...);
+  f(std::get<I>(blocks).arg()...);
+  (std::get<I>(slots).store(std::get<I>(blocks), count, k), ...);
+}
+
+// The full blocks, then the last, partial one through scratch arrays of one block (the same
+// run_block: one instance of f's code).
+template <int W, class F, class... S, std::size_t... I>
+void run_blocks(int count, F& f, const std::tuple<S...>& slots, std::index_sequence<I...> seq) {
+  const long n = count;
+  long k = 0;
+  for (; k + W <= n; k += W) run_block<W>(f, slots, n, k, seq);
+  if (k < n) {
+    const int lanes = static_cast<int>(n - k);
+    double scratch[scratch_size<S...>()];
+    std::size_t offsets[sizeof...(S) + 1] = {0, (sizeof(typename S::Block) / sizeof(double))...};
+    for (std::size_t i = 1; i <= sizeof...(S); ++i) offsets[i] += offsets[i - 1];
+    const std::tuple<S...> parts{std::get<I>(slots).part(scratch + offsets[I], n, k, lanes)...};
+    run_block<W>(f, parts, W, 0, seq);
+    (std::get<I>(slots).unpart(std::get<I>(parts), n, k, lanes), ...);
   }
 }
 
@@ -382,9 +478,10 @@ void run_blocks(int count, F& f, const Tuple& arrays, Slots& slots, std::index_s
 // f(args...) for every block of W of the `count` states, structure of arrays (see the top).
 template <int W = kSimdWidth, class F, class... A>
 void batch(int count, F&& f, const A&... arrays) {
-  std::tuple<simd_detail::Slot<W, A>...> slots;
-  simd_detail::run_blocks<W>(count, f, std::forward_as_tuple(arrays...), slots,
-                             std::index_sequence_for<A...>{});
+  const std::tuple<simd_detail::Slot<W, A>...> slots{simd_detail::Slot<W, A>{arrays.data}...};
+  simd_detail::run_blocks<W>(count, f, slots, std::index_sequence_for<A...>{});
 }
 
 }  // namespace symdyn::rt
+
+#undef SYMDYN_BATCH_INLINE
