@@ -7,18 +7,32 @@ namespace symdyn::opt {
 // ---- 4c. equal coefficients: k a + k b - k c -> k (a + b - c), one multiplication for the
 // group instead of one per term (the group is a named sum, shared where it recurs) ----
 void Optimizer::group_coefficients() {
+  // The terms with a coefficient other than +-1, by magnitude (stable: in the sum's order within
+  // one magnitude); the largest group of equal magnitudes is taken, the smallest magnitude on a
+  // tie.
+  std::vector<std::pair<numeric, const Mono*>> terms;
+  std::vector<Mono> best;
   auto group = [&](Poly& p, const std::string& section, int self) {
     for (int guard = 0; guard < 16; ++guard) {
-      std::map<numeric, std::vector<Mono>, NumericLess> by_coef;
+      terms.clear();
       for (const auto& [m, k] : p)
-        if (!m.empty() && k != 1 && k != -1) by_coef[k.is_negative() ? -k : k].push_back(m);
-      const std::vector<Mono>* best = nullptr;
-      numeric best_k;
-      for (const auto& [k, ms] : by_coef)
-        if (ms.size() >= 2 && (!best || ms.size() > best->size())) best = &ms, best_k = k;
-      if (!best) return;
+        if (!m.empty() && k != 1 && k != -1) terms.emplace_back(k.is_negative() ? -k : k, &m);
+      if (terms.size() < 2) return;
+      std::stable_sort(terms.begin(), terms.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      size_t best_from = 0, best_size = 0;
+      for (size_t i = 0; i < terms.size();) {
+        size_t j = i + 1;
+        while (j < terms.size() && terms[j].first == terms[i].first) ++j;
+        if (j - i >= 2 && j - i > best_size) best_from = i, best_size = j - i;
+        i = j;
+      }
+      if (best_size == 0) return;
+      const numeric best_k = terms[best_from].first;
+      best.clear();
+      for (size_t i = best_from; i < best_from + best_size; ++i) best.push_back(*terms[i].second);
       Poly q;
-      for (const Mono& m : *best) q.emplace(m, p.at(m) / best_k);
+      for (const Mono& m : best) q.emplace(m, p.at(m) / best_k);
       section_ = section;
       auto [k, id] = atomize(q);
       if (id == self) {
@@ -35,7 +49,7 @@ void Optimizer::group_coefficients() {
         p = Poly{{Mono{id2}, best_k * lead}};
         return;
       }
-      for (const Mono& m : *best) p.erase(m);
+      for (const Mono& m : best) p.erase(m);
       add_into(p, Mono{id}, k * best_k);
     }
   };

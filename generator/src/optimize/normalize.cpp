@@ -1,6 +1,7 @@
 // Pass "normalize": the program in normal form, every statement a sum of products of atoms.
 
 #include <stdexcept>
+#include <unordered_set>
 
 #include "optimizer.hpp"
 
@@ -10,16 +11,16 @@ namespace symdyn::opt {
 // Every symbol occurrence of e: counted in uses_, and its first expression kept by name.
 void Optimizer::count_uses(const ex& e, std::map<std::string, ex>& by_name) {
   if (isa<GiNaC::symbol>(e)) {
-    const std::string& name = ex_to<GiNaC::symbol>(e).get_name();
-    ++uses_[name];
-    by_name.try_emplace(name, e);
+    auto [it, first] = uses_.try_emplace(ex_to<GiNaC::symbol>(e).get_name(), 0);
+    ++it->second;
+    if (first) by_name.emplace(it->first, e);
     return;
   }
   for (size_t i = 0; i < e.nops(); ++i) count_uses(e.op(i), by_name);
 }
 
 void Optimizer::index_inputs() {
-  std::set<std::string> defined;
+  std::unordered_set<std::string> defined;
   std::map<std::string, ex> by_name;  // every symbol used, sorted by name: deterministic
   for (const auto& a : p_.body) defined.insert(a.lhs.get_name());
   for (const auto& a : p_.body) count_uses(a.rhs, by_name);

@@ -45,11 +45,12 @@ void Optimizer::for_each_sum(const std::function<void(Poly&, const std::string&,
   for (size_t a = 0; a < atoms_.size(); ++a)
     if (atoms_[a].kind == Atom::Kind::Sum) {
       // Moved out while f works on it: f may name new atoms, and atoms_ may then move. No pass
-      // reads the sum's own entry meanwhile (a sum never uses itself).
+      // reads the sum's own entry (or its section) meanwhile (a sum never uses itself).
       Poly poly = std::move(atoms_[a].poly);
-      const std::string section = atoms_[a].section;
+      std::string section = std::move(atoms_[a].section);
       f(poly, section, static_cast<int>(a));
       atoms_[a].poly = std::move(poly);
+      atoms_[a].section = std::move(section);
     }
   for (auto& out : outputs_) f(out, "", -1);
 }

@@ -229,9 +229,10 @@ class Optimizer {
   OrderKeys& order_keys_;
   std::vector<Atom> atoms_;
   size_t normalized_atoms_ = 0;
-  std::map<std::string, int> input_of_;
-  std::map<std::string, int> uses_;
-  std::map<std::string, Poly> value_;
+  // By name; lookups only (never iterated).
+  std::unordered_map<std::string, int> input_of_;
+  std::unordered_map<std::string, int> uses_;
+  std::unordered_map<std::string, Poly> value_;
   std::unordered_map<Poly, int, PolyHash> sums_;
   bool keys_stale_ = false;
   // rescale(): when each atom was last tried and each poly last changed, kept between runs of

@@ -130,7 +130,7 @@ struct Simd {
   Vec v;
 
   Simd() = default;
-  SYMDYN_SIMD_INLINE Simd(double x) : v(Vec{} + x) {}  // NOLINT: implicit, as for a scalar type
+  SYMDYN_SIMD_INLINE Simd(double x) : v(x - Vec{}) {}  // NOLINT: implicit, as for a scalar type; x - 0 keeps -0
   Simd(int x) : Simd(static_cast<double>(x)) {}  // NOLINT
   SYMDYN_SIMD_INLINE explicit Simd(Vec x) : v(x) {}
   double operator[](int i) const { return v[i]; }
@@ -207,19 +207,18 @@ struct Simd {
   friend SYMDYN_SIMD_INLINE void sin_cos(const Simd& x, Simd& s, Simd& c) {
     sin_cos_kernel(x, s, c);
     if (SYMDYN_SIMD_UNLIKELY(!in_kernel_range(x).all())) {
-      const Simd xc = x;  // copies: the caller's vectors stay in registers (see sin_cos_array)
-      Simd sc = s, cc = c;
-      sin_cos_libm(xc, sc, cc);
-      s = sc;
-      c = cc;
+      const Simd xc = x;  // a copy, so that x may stay in a register (see sin_cos_array)
+      sin_cos_libm(xc, s, c);
     }
   }
   // n angles (the generated headers' detail::sin_cos of an array calls this by ADL): the kernel on
   // each, and one range check for all of them. A branch per angle costs more than it seems: every
   // call to libm on its path makes the compiler keep the live vectors in memory around it. For
-  // the same reason the rare path works on copies of the arrays, made element by element with
-  // constant indices: were x, s or c themselves passed by address (or indexed in a loop, which a
-  // cold path does not unroll), they would live in memory on the hot path too.
+  // the same reason the rare path gets a copy of the angles, made element by element with
+  // constant indices: the angles passed by address (or indexed in a loop, which a cold path does
+  // not unroll) would be stored to memory on the hot path too. s and c are passed as they are:
+  // they are in memory anyway (the body keeps most of them there until it uses them), and
+  // copies would be one more store each, for the values before and after the rare path.
   template <int n>
   friend SYMDYN_SIMD_INLINE void sin_cos_array(const Simd (&x)[n], Simd (&s)[n], Simd (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos_kernel(x[i], s[i], c[i]);
@@ -238,32 +237,29 @@ struct Simd {
   friend void sin_cos_libm_array(const Simd (&x)[n], Simd (&s)[n], Simd (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos_libm(x[i], s[i], c[i]);
   }
-  // Whether every lane of every angle is in the kernel's range. With vector extensions: |x| as
-  // the bits with the sign cleared, which as unsigned integers are ordered as the values and put
-  // NaN above infinity, so the largest of them over the angles (lane by lane), compared with the
-  // bits of 1e5, decides for all of them at once.
+  // Whether every lane of every angle is in the kernel's range. With AVX-512: |x| as the bits
+  // with the sign cleared, which as unsigned integers are ordered as the values and put NaN above
+  // infinity, so that their largest over the angles (lane by lane), compared once with the bits of
+  // 1e5 into a mask register, decides for all of them (the masks of two comparisons per angle
+  // would be turned into vectors, and their lanes reduced). Elsewhere the comparisons per angle.
   template <int n>
   friend SYMDYN_SIMD_INLINE bool all_in_kernel_range(const Simd (&x)[n]) {
-#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS)
-    using U = typename simd_detail::Types<W>::U;
-    const U magnitude = U{} + 0x7fffffffffffffffull;
-    U largest = __builtin_bit_cast(U, x[0].v) & magnitude;
-    for (int i = 1; i < n; ++i) {
-      const U a = __builtin_bit_cast(U, x[i].v) & magnitude;
-      largest = largest > a ? largest : a;
-    }
-    const U limit = U{} + __builtin_bit_cast(__UINT64_TYPE__, 1e5);
-#if defined(__AVX512F__)
-    // One comparison into a mask register and a test of it (Mask::any would reduce the lanes).
-    if constexpr (W == 8)
+#if defined(SYMDYN_SIMD_VECTOR_EXTENSIONS) && defined(__AVX512F__)
+    if constexpr (W == 8) {
+      using U = typename simd_detail::Types<W>::U;
+      const U magnitude = U{} + 0x7fffffffffffffffull;
+      U largest = __builtin_bit_cast(U, x[0].v) & magnitude;
+      for (int i = 1; i < n; ++i) {
+        const U a = __builtin_bit_cast(U, x[i].v) & magnitude;
+        largest = largest > a ? largest : a;
+      }
+      const U limit = U{} + __builtin_bit_cast(__UINT64_TYPE__, 1e5);
       return _mm512_cmpgt_epu64_mask(__builtin_bit_cast(__m512i, largest), __builtin_bit_cast(__m512i, limit)) == 0;
+    }
 #endif
-    return !Mask<W>{largest > limit}.any();
-#else
     Mask<W> ok = in_kernel_range(x[0]);
     for (int i = 1; i < n; ++i) ok = ok & in_kernel_range(x[i]);
     return ok.all();
-#endif
   }
   // Lanes where the kernel applies: |x| <= 1e5 (false for NaN), as in the double kernel.
   friend SYMDYN_SIMD_INLINE Mask<W> in_kernel_range(const Simd& x) {
@@ -425,7 +421,8 @@ struct Slot<W, Out<N>> {
   };
   SYMDYN_BATCH_INLINE void load(Block&, long, long) const {}
   SYMDYN_BATCH_INLINE void store(const Block& b, long count, long k) const {
-    for (int i = 0; i < N; ++i) b.v[i].store(data + i * count + k);
+    double* const p = data + k;  // a local: read through `this` it would be reloaded after each store
+    for (int i = 0; i < N; ++i) b.v[i].store(p + i * count);
   }
   Slot part(double* scratch, long, long, int) const { return {scratch}; }
   // The real lanes of the last block, from the scratch of part().
@@ -433,6 +430,14 @@ struct Slot<W, Out<N>> {
     for (int i = 0; i < N; ++i)
       for (int l = 0; l < lanes; ++l) data[i * count + k + l] = s.data[i * W + l];
   }
+};
+
+// A block's vectors, left uninitialized (std::tuple<Block...> would value-initialize them: a
+// memset of every output's vectors per block where they stay in memory).
+template <class B>
+struct Uninitialized {
+  B block;
+  Uninitialized() {}  // NOLINT: deliberately leaves `block` uninitialized
 };
 
 template <class... S>
@@ -445,14 +450,16 @@ constexpr std::size_t scratch_size() {
 // of line, so that the constants f broadcasts are not hoisted out of the loop of blocks (they
 // would then stay live in registers across f and crowd out its own values).
 template <int W, class F, class... S, std::size_t... I>
-#if defined(__GNUC__)
-[[gnu::noinline, gnu::noclone, gnu::flatten]]
+#if defined(__clang__)
+[[gnu::noinline, gnu::flatten]]
+#elif defined(__GNUC__)
+[[gnu::noinline, gnu::noclone, gnu::flatten]]  // noclone: the last block's call is the same code
 #endif
 void run_block(F& f, const std::tuple<S...>& slots, long count, long k, std::index_sequence<I...>) {
-  std::tuple<typename S::Block...> blocks;
-  (std::get<I>(slots).load(std::get<I>(blocks), count, k), ...);
-  f(std::get<I>(blocks).arg()...);
-  (std::get<I>(slots).store(std::get<I>(blocks), count, k), ...);
+  std::tuple<Uninitialized<typename S::Block>...> blocks;
+  (std::get<I>(slots).load(std::get<I>(blocks).block, count, k), ...);
+  f(std::get<I>(blocks).block.arg()...);
+  (std::get<I>(slots).store(std::get<I>(blocks).block, count, k), ...);
 }
 
 // The full blocks, then the last, partial one through scratch arrays of one block (the same
