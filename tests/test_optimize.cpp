@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "symdyn/optimize.hpp"
+#include "symdyn/program.hpp"
 
 namespace {
 
@@ -121,4 +122,30 @@ TEST_CASE("optimize: cos^2 + sin^2 = 1 between named squares lets a named sum ta
   const auto out = symdyn::count_ops(q.outputs[2]);
   CHECK(out.mul + out.add <= 2);
   CHECK(total(q) <= 14);
+}
+
+TEST_CASE("to_double: bit for bit GiNaC's numeric::to_double, in the fast range and beyond it") {
+  // The oracle is GiNaC's own conversion (CLN's correctly rounded double_approx).
+  long compared = 0;
+  auto same = [&](const numeric& k) {
+    ++compared;
+    const double fast = symdyn::to_double(k), slow = k.to_double();
+    if (fast != slow) FAIL_CHECK(k << ": " << fast << " vs " << slow);
+  };
+  for (long p = -600; p <= 600; ++p)
+    for (long q = 1; q <= 600; q += 7) same(numeric(p) / numeric(q));
+  // Decimals as the loaders read them (0.0023 -> 23/10000), near 2^53 and beyond.
+  for (const char* text : {"23/10000", "-1/3", "9007199254740991/9007199254740993",
+                           "9007199254740993/3", "1/9007199254740992", "123456789012345678901/7",
+                           "3/123456789012345678901", "5"})
+    same(numeric(text));
+  uint64_t state = 88172645463325252ull;  // xorshift: deterministic
+  for (int i = 0; i < 200000; ++i) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    const long p = static_cast<long>(state >> (11 + state % 45)) * (state & 1 ? 1 : -1);
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    const long q = static_cast<long>(state >> (11 + state % 45)) + 1;
+    same(numeric(p) / numeric(q));
+  }
+  CHECK(compared > 250000);
 }

@@ -17,12 +17,14 @@ using GiNaC::is_a;
 
 std::string CppPrinter::number(const GiNaC::numeric& n) const {
   if (!n.is_real()) throw std::logic_error("complex number in generated code");
-  std::string s = n.is_integer() ? [&] {
-    std::ostringstream os;
-    os << n;
-    return os.str();
-  }()
-                                 : format_double(n.to_double());
+  static const GiNaC::numeric kLong(1000000000000000000L);  // fits a long: std::to_string
+  std::string s = !n.is_integer()          ? format_double(n.to_double())
+                  : GiNaC::abs(n) < kLong ? std::to_string(n.to_long())
+                                          : [&] {
+                                              std::ostringstream os;
+                                              os << n;
+                                              return os.str();
+                                            }();
   return "Scalar(" + s + ")";
 }
 

@@ -2,6 +2,10 @@
 
 #include <set>
 
+#include <cln/integer.h>
+#include <cln/rational.h>
+#include <cln/rational_ring.h>
+
 namespace symdyn {
 
 using GiNaC::ex;
@@ -140,6 +144,17 @@ OpCount count_ops(const ex& e) {
     return c;
   }
   return c;
+}
+
+double to_double(const GiNaC::numeric& k) {
+  const cln::cl_N& z = k.to_cl_N();
+  if (cln::instanceof(z, cln::cl_RA_ring)) {
+    const cln::cl_RA& r = cln::the<cln::cl_RA>(z);
+    const cln::cl_I p = cln::numerator(r), q = cln::denominator(r);
+    if (cln::integer_length(p) <= 53 && cln::integer_length(q) <= 53)
+      return static_cast<double>(cln::cl_I_to_long(p)) / static_cast<double>(cln::cl_I_to_long(q));
+  }
+  return k.to_double();
 }
 
 OpCount count_ops(const Program& p) {

@@ -78,6 +78,11 @@ class ProgramBuilder {
 
 bool is_trivial(const GiNaC::ex& e);
 
+// k.to_double(), bit for bit, about three times faster for the rationals the optimizer meets
+// (numerator and denominator of at most 53 bits: one IEEE division of exact operands, which
+// rounds correctly as CLN does); any other number takes to_double().
+double to_double(const GiNaC::numeric& k);
+
 // Removes the assignments that no output depends on and (if `rename_temps`) renames the
 // temporaries t0, t1, ... in order.
 Program eliminate_dead_code(const Program& p, const std::string& prefix = "t",

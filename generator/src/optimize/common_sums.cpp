@@ -57,7 +57,7 @@ void Optimizer::common_sums() {
           polys_with.emplace_back();
         }
         polys_with[it->second].push_back(index);
-        terms.push_back({it->second, k.to_double(), &k});
+        terms.push_back({it->second, symdyn::to_double(k), &k});
       }
       for (size_t i = 0; i < terms.size(); ++i)
         for (size_t j = i + 1; j < terms.size(); ++j) {

@@ -132,7 +132,7 @@ class Magnitudes {
     if (it == cache_.end()) {
       std::vector<double> v;
       v.reserve(p.size());
-      for (const auto& [m, k] : p) v.push_back(std::fabs(k.to_double()));
+      for (const auto& [m, k] : p) v.push_back(std::fabs(symdyn::to_double(k)));
       it = cache_.emplace(&p, std::move(v)).first;
     }
     return it->second;
@@ -201,7 +201,7 @@ void Optimizer::rescale() {
       for (const auto& [m, k] : own) candidates.push_back({m_own[i++], &k, nullptr, false});
     }
     for (const auto& [p, it] : occ[a]) {
-      const double k = std::fabs(it->second.to_double());
+      const double k = std::fabs(symdyn::to_double(it->second));
       candidates.push_back({k, &it->second, nullptr, false});
       candidates.push_back({1 / k, &it->second, nullptr, true});
       if (!grouped_score_) continue;
