@@ -24,7 +24,11 @@
 // STRUCTURE OF ARRAYS: entry i of state k is array[i * count + k] (joint 1 of every state, then
 // joint 2, ...), so a block is one vector load per entry. A last block of fewer than W states
 // (count not a multiple of W) is padded with copies of its first state, computed, and only its
-// real lanes are stored. Example:
+// real lanes are stored. Each block is one call of a function into which f, and everything f
+// calls, is inlined (GCC's and Clang's flatten; functions marked noinline stay calls): the
+// block's vectors then go from the arrays into registers and back without a copy on the stack
+// in between, and the generated function's constants are loaded once per block, where they are
+// used, instead of being hoisted out of the loop of blocks to stay live across it. Example:
 //
 //   auto tau_fn = [](const auto* q, const auto* qd, const auto* qdd, auto* tau) {
 //     puma560::inverse_dynamics(q, qd, qdd, tau);
