@@ -43,7 +43,7 @@ void Optimizer::inline_absorbed() {
                      users[a].end());
       if (users[a].empty()) continue;
       int delta = -cost(atoms_[a].poly);
-      for (const Poly* p : users[a]) delta += inlined_cost(*p, id) - cost(*p);
+      for (const Poly* p : users[a]) delta += inline_delta(*p, id);
       // Equal cost is taken too: the user is then one sum, where a later atom's terms may
       // merge (t95 = t89 - k t91 with t89 and t91 sharing three terms).
       if (delta > 0) continue;

@@ -12,7 +12,7 @@ void Optimizer::inline_cancelling() {
       changed = false;
       for (const auto& [m, k] : p) {
         if (m.size() != 1 || m[0] == self || atoms_[m[0]].kind != Atom::Kind::Sum) continue;
-        if (inlined_cost(p, m[0]) < cost(p)) {
+        if (inline_delta(p, m[0]) < 0) {
           p = inlined(p, m[0]);
           changed = true;
           break;

@@ -64,25 +64,29 @@ Poly Optimizer::inlined(const Poly& p, int id) const {
   return r;
 }
 
-int Optimizer::inlined_cost(const Poly& p, int id) const {
+// cost(inlined(p, id)) - cost(p), without making it, and without a walk over p: only the
+// terms that the inlining touches (p's term in id and those of id's sum) are looked at.
+int Optimizer::inline_delta(const Poly& p, int id) const {
   const Mono self{id};
   const numeric k = p.at(self);
-  long terms = static_cast<long>(p.size()) - 1;
-  int c = cost(p) - (p.empty() ? 0 : static_cast<int>(p.size()) - 1) - term_cost(self, k);
+  const long size = static_cast<long>(p.size());
+  long terms = size - 1;
+  int delta = -term_cost(self, k);
   for (const auto& [m, k2] : atoms_[id].poly) {
     const numeric add = k * k2;
     auto it = m == self ? p.end() : p.find(m);
     if (it == p.end()) {
-      c += term_cost(m, add);
+      delta += term_cost(m, add);
       ++terms;
       continue;
     }
     const numeric merged = it->second + add;
-    c -= term_cost(m, it->second);
+    delta -= term_cost(m, it->second);
     if (merged.is_zero()) --terms;
-    else c += term_cost(m, merged);
+    else delta += term_cost(m, merged);
   }
-  return terms > 0 ? c + static_cast<int>(terms) - 1 : 0;
+  // The additions: terms - 1 instead of size - 1 (nothing at all when every term cancels).
+  return terms > 0 ? delta + static_cast<int>(terms - size) : -cost(p);
 }
 
 // uses[x] += delta for every atom x in p's monomials.

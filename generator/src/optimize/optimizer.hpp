@@ -171,7 +171,7 @@ class Optimizer {
   // f(poly, section, self) on every named sum (taken out of atoms_ meanwhile) and output (self -1).
   void for_each_sum(const std::function<void(Poly&, const std::string&, int)>& f);
   Poly inlined(const Poly& p, int id) const;  // p with its term k * id replaced by id's terms
-  int inlined_cost(const Poly& p, int id) const;  // cost(inlined(p, id)), without making it
+  int inline_delta(const Poly& p, int id) const;  // cost(inlined(p, id)) - cost(p)
   static void tally(const Poly& p, std::vector<int>& uses, int delta);
   std::vector<char> live_atoms() const;       // what the outputs reach
   long live_cost() const;                     // operations if emitted now
