@@ -1,7 +1,6 @@
 // Pass "common_sums": a pair of terms recurring in several sums is named.
 
 #include <cmath>
-#include <unordered_map>
 
 #include "optimizer.hpp"
 
@@ -10,23 +9,17 @@ namespace symdyn::opt {
 void Optimizer::common_sums() {
   // A pair of monomials (by their index in this round) and the ratio of their coefficients,
   // rounded so that equal exact ratios made from different coefficients meet (the match is
-  // checked exactly before a pair is replaced).
-  struct Key {
+  // checked exactly before a pair is replaced). Every occurrence is listed and the list sorted:
+  // equal pairs are then neighbours, the first occurrence (seq) first, whose coefficients give the
+  // exact ratio kb / ka.
+  struct Occurrence {
     int a, b;
     double ratio;
-    bool operator==(const Key& o) const { return a == o.a && b == o.b && ratio == o.ratio; }
+    unsigned seq;
+    const numeric* ka;
+    const numeric* kb;
   };
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      return std::hash<double>()(k.ratio) ^ (static_cast<size_t>(k.a) * 0x9e3779b97f4a7c15ULL) ^
-             (static_cast<size_t>(k.b) << 32);
-    }
-  };
-  struct Entry {
-    int count = 0;
-    const numeric* ka = nullptr;  // the first pair's coefficients: the exact ratio kb / ka
-    const numeric* kb = nullptr;
-  };
+  std::vector<Occurrence> occurrences;
   auto rounded = [](double r) {
     int e;
     const double f = std::frexp(r, &e);
@@ -36,7 +29,7 @@ void Optimizer::common_sums() {
     std::map<Mono, int> ids;
     std::vector<const Mono*> mono_of;
     std::vector<std::vector<int>> polys_with;  // monomial -> the polys that have it
-    std::unordered_map<Key, Entry, KeyHash> count;
+    occurrences.clear();
     std::vector<int> indices;
     for (size_t a = 0; a < atoms_.size(); ++a)
       if (atoms_[a].kind == Atom::Kind::Sum) indices.push_back(static_cast<int>(a));
@@ -60,11 +53,17 @@ void Optimizer::common_sums() {
         terms.push_back({it->second, symdyn::to_double(k), &k});
       }
       for (size_t i = 0; i < terms.size(); ++i)
-        for (size_t j = i + 1; j < terms.size(); ++j) {
-          Entry& e = count[Key{terms[i].mono, terms[j].mono, rounded(terms[j].k / terms[i].k)}];
-          if (e.count++ == 0) e.ka = terms[i].exact, e.kb = terms[j].exact;
-        }
+        for (size_t j = i + 1; j < terms.size(); ++j)
+          occurrences.push_back({terms[i].mono, terms[j].mono, rounded(terms[j].k / terms[i].k),
+                                 static_cast<unsigned>(occurrences.size()), terms[i].exact,
+                                 terms[j].exact});
     }
+    std::sort(occurrences.begin(), occurrences.end(), [](const Occurrence& x, const Occurrence& y) {
+      if (x.a != y.a) return x.a < y.a;
+      if (x.b != y.b) return x.b < y.b;
+      if (x.ratio != y.ratio) return x.ratio < y.ratio;
+      return x.seq < y.seq;
+    });
     // The most frequent first (ties by monomials, then ratio); in one round only pairs with no
     // monomial in common, so that replacing one does not change the count of another.
     struct Ranked {
@@ -72,8 +71,15 @@ void Optimizer::common_sums() {
       numeric ratio;
     };
     std::vector<Ranked> ranked;
-    for (const auto& [key, e] : count)
-      if (e.count >= 2) ranked.push_back({e.count, key.a, key.b, *e.kb / *e.ka});
+    for (size_t i = 0; i < occurrences.size();) {
+      const Occurrence& first = occurrences[i];
+      size_t j = i + 1;
+      while (j < occurrences.size() && occurrences[j].a == first.a && occurrences[j].b == first.b &&
+             occurrences[j].ratio == first.ratio)
+        ++j;
+      if (j - i >= 2) ranked.push_back({static_cast<int>(j - i), first.a, first.b, *first.kb / *first.ka});
+      i = j;
+    }
     if (ranked.empty()) return;
     std::sort(ranked.begin(), ranked.end(), [&](const Ranked& x, const Ranked& y) {
       if (x.count != y.count) return x.count > y.count;
