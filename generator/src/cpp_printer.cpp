@@ -93,7 +93,7 @@ std::string CppPrinter::print(const ex& e) const {
     const auto& n = ex_to<GiNaC::numeric>(e);
     return n.is_negative() ? "-" + number(-n) : number(n);
   }
-  if (e == GiNaC::Pi) return "Scalar(3.141592653589793)";
+  if (isa<GiNaC::constant>(e) && e.is_equal(GiNaC::Pi)) return "Scalar(3.141592653589793)";
   if (isa<GiNaC::add>(e)) {
     std::vector<Term> terms;
     for (size_t i = 0; i < e.nops(); ++i) terms.push_back(term(e.op(i)));
@@ -180,7 +180,7 @@ CppPrinter::Node CppPrinter::schedule(const ex& e) const {
   if (isa<GiNaC::add>(e)) {
     std::vector<Node> terms;
     for (size_t i = 0; i < e.nops(); ++i) terms.push_back(schedule(e.op(i)));
-    return huffman(terms, [&](const Node& x, const Node& y) {
+    return huffman(std::move(terms), [&](const Node& x, const Node& y) {
       // The later-ready operand on the left, so that a chain reads left to right.
       const Node& a = y.depth > x.depth ? y : x;
       const Node& b = y.depth > x.depth ? x : y;
