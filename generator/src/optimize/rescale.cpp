@@ -151,7 +151,18 @@ void Optimizer::rescale() {
   const size_t n = atoms_.size();
   // Occurrences of each atom: (poly, term) pairs, once per term.
   std::vector<std::vector<std::pair<Poly*, Poly::iterator>>> occ(n);
-  for (Poly* p : all_polys())
+  const std::vector<Poly*> every = all_polys();
+  {
+    std::vector<int> count(n, 0);  // counted first: each list allocated once
+    for (const Poly* p : every)
+      for (const auto& [m, k] : *p) {
+        int prev = -1;
+        for (int id : m)
+          if (id != prev) ++count[id], prev = id;
+      }
+    for (size_t a = 0; a < n; ++a) occ[a].reserve(count[a]);
+  }
+  for (Poly* p : every)
     for (auto it = p->begin(); it != p->end(); ++it) {
       int prev = -1;
       for (int id : it->first)
@@ -216,8 +227,18 @@ void Optimizer::rescale() {
     // The cost: the multiplications by coefficients in the atom's own sum and the sums that
     // use it (own terms become k / lambda, uses k lambda^mult); with grouped_score_, equal
     // magnitudes in one sum count once, as group_coefficients() will make them.
-    sums.clear();
-    sums.emplace_back();
+    // The sums are reused from atom to atom (their vectors keep their storage).
+    size_t used = 0;
+    auto next_sum = [&]() -> ScaledSum& {
+      if (used == sums.size()) sums.emplace_back();
+      ScaledSum& t = sums[used++];
+      t.fixed.clear();
+      t.moving.clear();
+      t.divided.clear();
+      t.divided_distinct = 0;
+      return t;
+    };
+    ScaledSum& own_sum = next_sum();
     {
       const auto& m_own = mags.of(own);
       std::vector<double> divided;
@@ -226,28 +247,30 @@ void Optimizer::rescale() {
         if (!m.empty()) divided.push_back(m_own[i]);
         ++i;
       }
-      set_divided(sums.back(), std::move(divided));
+      set_divided(own_sum, std::move(divided));
     }
     for (const Poly* p : users) {
-      sums.emplace_back();
+      ScaledSum& t = next_sum();
       const auto& m_p = mags.of(*p);
       size_t i = 0;
       for (const auto& [m, k] : *p) {
         const int mult = static_cast<int>(std::count(m.begin(), m.end(), id));
-        if (mult > 0) sums.back().moving.emplace_back(m_p[i], mult);
-        else if (!m.empty() && grouped_score_) sums.back().fixed.push_back(m_p[i]);
+        if (mult > 0) t.moving.emplace_back(m_p[i], mult);
+        else if (!m.empty() && grouped_score_) t.fixed.push_back(m_p[i]);
         ++i;
       }
-      merge_fixed(sums.back().fixed);
+      merge_fixed(t.fixed);
     }
+    const auto scored_end = sums.begin() + static_cast<long>(used);
     // The score at lambda, or `bound` as soon as it cannot be below it (each sum adds at least
     // its least_score).
     int least = 0;
     if (grouped_score_)
-      for (const ScaledSum& t : sums) least += least_score(t);
+      for (auto t = sums.begin(); t != scored_end; ++t) least += least_score(*t);
     auto score = [&](double lambda, int bound) {
       int c = 0, rest = least;
-      for (const ScaledSum& t : sums) {
+      for (auto it = sums.begin(); it != scored_end; ++it) {
+        const ScaledSum& t = *it;
         if (grouped_score_) {
           rest -= least_score(t);
           c += distinct_magnitudes(t, lambda, seen);
