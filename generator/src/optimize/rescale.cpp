@@ -383,24 +383,35 @@ void Optimizer::rescale_pairs() {
   std::vector<ScaledSum> sums;
   std::vector<const ScaledSum*> scored;
   std::vector<Candidate> candidates;
+  // Per atom: its partners, and its moves (each pair, then the star), reused from atom to atom.
+  std::vector<int> partners, star;
+  std::vector<std::vector<int>> moves;
+  size_t move_count = 0;
+  auto add_move = [&](auto first, auto last) {
+    if (move_count == moves.size()) moves.emplace_back();
+    moves[move_count++].assign(first, last);
+  };
   for (size_t a = 0; a < n; ++a) {
     if (fixed[a]) continue;
-    std::vector<int> partners;
+    partners.clear();
     for (const auto& [m, k] : atoms_[a].poly)
       for (int id : m) partners.push_back(id);
     for (const Poly* p : users[a]) partners.push_back(owner_of(p));
     std::sort(partners.begin(), partners.end());
     partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
-    std::vector<std::vector<int>> moves;
-    std::vector<int> star{static_cast<int>(a)};
+    move_count = 0;
+    star.assign(1, static_cast<int>(a));
     for (int b : partners) {
       if (b < 0 || fixed[b] || b == static_cast<int>(a)) continue;
-      moves.push_back({std::min(static_cast<int>(a), b), std::max(static_cast<int>(a), b)});
+      const int pair[2] = {std::min(static_cast<int>(a), b), std::max(static_cast<int>(a), b)};
+      add_move(pair, pair + 2);
       star.push_back(b);
     }
     std::sort(star.begin(), star.end());
-    if (star.size() > 2 && (star_atoms_ == 0 || star.size() <= star_atoms_)) moves.push_back(star);
-    for (const auto& S : moves) {
+    if (star.size() > 2 && (star_atoms_ == 0 || star.size() <= star_atoms_))
+      add_move(star.begin(), star.end());
+    for (size_t mi = 0; mi < move_count; ++mi) {
+      const std::vector<int>& S = moves[mi];
       const long now = ++clock;
       if (S.size() == 2) {
         const long key = static_cast<long>(S[0]) * static_cast<long>(n) + S[1];
