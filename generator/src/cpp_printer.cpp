@@ -1,6 +1,7 @@
 #include "symdyn/cpp_printer.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -15,10 +16,18 @@ using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
 
+const std::string& CppPrinter::decimal(double v) const {
+  uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  auto it = decimals_.find(bits);
+  if (it == decimals_.end()) it = decimals_.emplace(bits, format_double(v)).first;
+  return it->second;
+}
+
 std::string CppPrinter::number(const GiNaC::numeric& n) const {
   if (!n.is_real()) throw std::logic_error("complex number in generated code");
   static const GiNaC::numeric kLong(1000000000000000000L);  // fits a long: std::to_string
-  std::string s = !n.is_integer()          ? format_double(n.to_double())
+  std::string s = !n.is_integer()          ? decimal(symdyn::to_double(n))
                   : GiNaC::abs(n) < kLong ? std::to_string(n.to_long())
                                           : [&] {
                                               std::ostringstream os;

@@ -15,9 +15,11 @@
 
 #include <ginac/ginac.h>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace symdyn {
@@ -52,8 +54,12 @@ class CppPrinter {
   Term term(const GiNaC::ex& e) const;
   std::string factor(const GiNaC::ex& e) const;  // parenthesised when needed
   std::string number(const GiNaC::numeric& n) const;
+  const std::string& decimal(double v) const;  // format_double(v), remembered
   std::map<std::string, std::string> names_;
   std::map<std::string, int> depth_;
+  // The text of each non-integer printed so far, by the bits of its double (which alone decide
+  // it): the search for the shortest round-trip form runs once per value.
+  mutable std::unordered_map<uint64_t, std::string> decimals_;
 };
 
 }  // namespace symdyn
