@@ -340,13 +340,15 @@ TEST_CASE("a failed generate leaves an existing header byte-identical", "[output
 TEST_CASE("a generate killed with SIGKILL leaves an existing header byte-identical",
           "[output][atomic]") {
   TempDir out;
-  write_file(out.path + "/puma560_akb_dynamics.hpp", kOldHeader);
-  // The PUMA 560 AKB takes about 3 s to generate: killed after 0.5 s, in the middle of it.
-  const ProcessResult r = run_symdyn({"generate", "robots/puma560_akb.yaml", "--out", out.path}, 0.5);
+  write_file(out.path + "/GEN3_URDF_V12_dynamics.hpp", kOldHeader);
+  // The Kinova Gen3 takes about 2 s to generate (the PUMA 560 AKB, used before, now finishes in
+  // 0.4 s): killed after 0.5 s, in the middle of it.
+  const ProcessResult r = run_symdyn(
+      {"generate", "tests/data/urdf/kinova_gen3_7dof.urdf", "--out", out.path, "--quiet"}, 0.5);
   REQUIRE(r.timed_out);
   CHECK(r.term_signal == SIGKILL);
-  CHECK(read_file(out.path + "/puma560_akb_dynamics.hpp") == kOldHeader);
-  CHECK(listing(out.path) == std::vector<std::string>{"puma560_akb_dynamics.hpp"});
+  CHECK(read_file(out.path + "/GEN3_URDF_V12_dynamics.hpp") == kOldHeader);
+  CHECK(listing(out.path) == std::vector<std::string>{"GEN3_URDF_V12_dynamics.hpp"});
 }
 
 TEST_CASE("the next run removes a temporary file that a killed run left", "[output][atomic]") {
