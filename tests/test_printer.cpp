@@ -6,6 +6,7 @@
 #include <ginac/ginac.h>
 
 #include <regex>
+#include <vector>
 #include <string>
 
 #include "symdyn/cpp_printer.hpp"
@@ -79,4 +80,30 @@ TEST_CASE("the scheduled printer keeps the value and balances sums and products"
         CHECK((parse_back(p.text) - e).expand().is_zero());
       }
   }
+}
+
+TEST_CASE("CppPrinter::depth is the depth print_scheduled reports, without printing") {
+  // Sums, products with coefficients and denominators, powers, sqrt, functions and symbols
+  // that are ready late, nested.
+  const std::vector<ex> cases = {
+      a + b + c + d,
+      a + b + c + t,
+      3 * a * b * t,
+      -2 * a * b + c * d - t,
+      (a + b) * (c - d) * t + u * u * u,
+      (a + t) / (b * c) + GiNaC::sqrt(a * b + c),
+      GiNaC::pow(a + b, 2) * c - GiNaC::pow(t, -1) + GiNaC::sin(a * b + t) * d,
+      ((a * b + c) * (t * u + d) + a) * ((b - c) * u + 7 * t) / (a + u),
+      5 * (a * (b * (c * (d * (t + u) + 1) + 2) + 3) + 4),
+  };
+  for (int t_depth : {0, 1, 3, 9})
+    for (const ex& e : cases) {
+      symdyn::CppPrinter pr({});
+      pr.set_depth("t", t_depth);
+      pr.set_depth("u", t_depth / 2);
+      int printed = -1;
+      pr.print_scheduled(e, printed);
+      INFO(e << " with t at depth " << t_depth);
+      CHECK(pr.depth(e) == printed);
+    }
 }

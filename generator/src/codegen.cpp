@@ -216,16 +216,8 @@ int critical_path(const GeneratedFunction& f, const SymbolTable& sym, const Angl
   CppPrinter pr({});
   set_sin_cos_depths(pr, sym.dof(), sums, 2);
   int longest = 0;
-  for (const auto& a : f.program.body) {
-    int depth = 0;
-    pr.print_scheduled(a.rhs, depth);
-    pr.set_depth(a.lhs.get_name(), depth);
-  }
-  for (const auto& o : f.program.outputs) {
-    int depth = 0;
-    pr.print_scheduled(o, depth);
-    longest = std::max(longest, depth);
-  }
+  for (const auto& a : f.program.body) pr.set_depth(a.lhs.get_name(), pr.depth(a.rhs));
+  for (const auto& o : f.program.outputs) longest = std::max(longest, pr.depth(o));
   return longest;
 }
 

@@ -251,6 +251,52 @@ CppPrinter::Node CppPrinter::schedule(const ex& e) const {
   return {s, d + 8, false, 0};
 }
 
+// The depth schedule() gives, without the text: the pairing takes the two shallowest operands
+// first, and the depths it makes do not depend on which of equally deep operands it takes.
+int CppPrinter::depth(const ex& e) const {
+  if (isa<GiNaC::symbol>(e)) {
+    auto d = depth_.find(ex_to<GiNaC::symbol>(e).get_name());
+    return d == depth_.end() ? 0 : d->second;
+  }
+  if (isa<GiNaC::numeric>(e) || isa<GiNaC::constant>(e)) return 0;
+  auto paired = [](std::vector<int>& d) {  // huffman() on the depths alone
+    std::make_heap(d.begin(), d.end(), std::greater<>());
+    while (d.size() > 1) {
+      std::pop_heap(d.begin(), d.end(), std::greater<>());
+      d.pop_back();
+      std::pop_heap(d.begin(), d.end(), std::greater<>());
+      d.back() += 1;  // max of the two, the second being the deeper, + 1
+      std::push_heap(d.begin(), d.end(), std::greater<>());
+    }
+    return d.front();
+  };
+  if (isa<GiNaC::add>(e)) {
+    std::vector<int> d;
+    for (size_t i = 0; i < e.nops(); ++i) d.push_back(depth(e.op(i)));
+    return paired(d);
+  }
+  if (isa<GiNaC::mul>(e)) {
+    GiNaC::numeric k;
+    std::vector<ex> num_ex, den_ex;
+    split_product(e, k, num_ex, den_ex);
+    std::vector<int> num, den;
+    for (const ex& f : num_ex) num.push_back(depth(f));
+    for (const ex& f : den_ex) den.push_back(depth(f));
+    if ((k.is_negative() ? -k : k) != 1 || num.empty()) num.push_back(0);
+    int r = paired(num);
+    if (!den.empty()) r = std::max(r, paired(den)) + 4;
+    return r;
+  }
+  if (isa<GiNaC::power>(e)) {
+    const ex x = e.op(1);
+    if (isa<GiNaC::numeric>(x) && ex_to<GiNaC::numeric>(x).is_pos_integer())
+      return depth(e.op(0)) + ex_to<GiNaC::numeric>(x).to_int() - 1;
+  }
+  int d = 0;
+  for (size_t i = 0; i < e.nops(); ++i) d = std::max(d, depth(e.op(i)));
+  return d + 8;
+}
+
 std::string CppPrinter::print_scheduled(const ex& e, int& depth) const {
   const Node n = schedule(e);
   depth = n.depth;

@@ -34,6 +34,7 @@ class CppPrinter {
   std::string print(const GiNaC::ex& e) const;
   // The balanced form (see above); `depth` receives the expression's depth.
   std::string print_scheduled(const GiNaC::ex& e, int& depth) const;
+  int depth(const GiNaC::ex& e) const;  // print_scheduled's depth, without printing
   void set_depth(const std::string& symbol, int depth) { depth_[symbol] = depth; }
 
  private:
