@@ -16,8 +16,9 @@ bool is_trivial(const ex& e) {
   if (isa<GiNaC::numeric>(e) || isa<GiNaC::symbol>(e) || isa<GiNaC::constant>(e)) return true;
   // -t costs nothing: it becomes a subtraction where it is used.
   if (isa<GiNaC::mul>(e) && e.nops() == 2) {
+    static const ex minus_one = -1;
     for (int k = 0; k < 2; ++k)
-      if (e.op(k) == -1 && isa<GiNaC::symbol>(e.op(1 - k))) return true;
+      if (e.op(k).is_equal(minus_one) && isa<GiNaC::symbol>(e.op(1 - k))) return true;
   }
   return false;
 }

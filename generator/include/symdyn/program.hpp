@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 namespace symdyn {
@@ -72,7 +73,8 @@ class ProgramBuilder {
  private:
   std::string prefix_;
   std::vector<Assignment> body_;
-  std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> seen_;  // rhs -> its symbol
+  // rhs -> its symbol; lookups only (never iterated)
+  std::unordered_map<GiNaC::ex, GiNaC::ex, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> seen_;
   std::string pending_comment_;
 };
 
