@@ -17,6 +17,7 @@
 #include "symdyn/cpp_printer.hpp"
 #include "symdyn/optimize.hpp"
 #include "mono.hpp"
+#include "node_pool.hpp"
 
 namespace symdyn::opt {
 
@@ -25,7 +26,8 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
 
-using Poly = std::map<Mono, numeric>;   // monomial -> coefficient; {} is the constant term
+// monomial -> coefficient; {} is the constant term
+using Poly = std::map<Mono, numeric, std::less<Mono>, PoolAllocator<std::pair<const Mono, numeric>>>;
 
 // A hash of a sum, for the table of named sums (looked up, never iterated in an order that
 // matters).
