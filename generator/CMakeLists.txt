@@ -59,7 +59,14 @@ target_link_libraries(symdyn_lib PUBLIC PkgConfig::GINAC symdyn::runtime fmt::fm
 target_compile_options(symdyn_lib PRIVATE ${SYMDYN_WARNINGS})
 target_compile_definitions(symdyn_lib PUBLIC SYMDYN_VERSION="${PROJECT_VERSION}")
 
-add_executable(symdyn main.cpp)
+# small_alloc.cpp: the command's own operator new and delete for small blocks (see the file);
+# -DSYMDYN_SMALL_ALLOC=OFF keeps the C++ library's.
+option(SYMDYN_SMALL_ALLOC "symdyn's size-class allocator in the symdyn command" ON)
+if(SYMDYN_SMALL_ALLOC)
+  add_executable(symdyn main.cpp small_alloc.cpp)
+else()
+  add_executable(symdyn main.cpp)
+endif()
 target_link_libraries(symdyn PRIVATE symdyn_lib CLI11::CLI11)
 target_compile_options(symdyn PRIVATE ${SYMDYN_WARNINGS})
 

@@ -1,6 +1,7 @@
 find_package(Catch2 REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 include(Catch)
+find_package(Threads REQUIRED)
 
 # Test support: KDL oracle (an independent numeric implementation) and shared helpers; chain_urdf
 # writes the general n-joint chains of the scale measurements (scripts/scale_chains.sh).
@@ -43,6 +44,11 @@ symdyn_test(test_crba test_crba.cpp)
 symdyn_test(test_identify test_identify.cpp)
 symdyn_test(test_bad_input test_bad_input.cpp)
 symdyn_test(test_output test_output.cpp)
+# The symdyn command's allocator, linked in as in the command.
+if(SYMDYN_SMALL_ALLOC)
+  symdyn_test(test_small_alloc test_small_alloc.cpp ${PROJECT_SOURCE_DIR}/generator/small_alloc.cpp)
+  target_link_libraries(test_small_alloc PRIVATE Threads::Threads)
+endif()
 target_include_directories(test_sin_cos PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 add_subdirectory(codegen)
 add_subdirectory(package)
