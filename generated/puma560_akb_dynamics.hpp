@@ -856,33 +856,33 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t13 = t10 + qd[5];
   const Scalar t14 = t1*qd[1];
   const Scalar t15 = t0*qd[1];
+  const Scalar t16 = t5*t3;
+  const Scalar t17 = t4*t3;
   // Link 3, outward
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t18*Scalar(4.623126338329764);
-  const Scalar t20 = t0*t1;
+  const Scalar t18 = (t1*t1);
+  const Scalar t19 = (qd[1]*qd[1]);
+  const Scalar t20 = t18 + t19;
   const Scalar t21 = t20*Scalar(4.623126338329764);
-  const Scalar t22 = t19*c3 - t21*s3;
-  const Scalar t23 = t19*s3 + t21*c3;
-  const Scalar t24 = -(t15*Scalar(69.72750313775383) + t2*Scalar(12.119150325355314));
-  const Scalar t25 = t5*t3;
-  const Scalar t26 = t4*t3;
+  const Scalar t22 = t0*t1;
+  const Scalar t23 = t22*Scalar(4.623126338329764);
+  const Scalar t24 = t21*c3 - t23*s3;
+  const Scalar t25 = t21*s3 + t23*c3;
+  const Scalar t26 = -(t15*Scalar(69.72750313775383) + t2*Scalar(12.119150325355314));
   // Link 4, outward
-  const Scalar t27 = t25*c4 - t7*qd[3];
-  const Scalar t28 = t6*qd[3] + t25*s4;
+  const Scalar t27 = t16*c4 - t7*qd[3];
+  const Scalar t28 = t6*qd[3] + t16*s4;
   const Scalar t29 = t4*t5;
   const Scalar t30 = (t5*t5);
   const Scalar t31 = (t3*t3);
   const Scalar t32 = t30 + t31;
-  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t22*Scalar(4.600985221674877);
-  const Scalar t34 = t26*Scalar(2);
-  const Scalar t35 = t24*Scalar(0.6101160948949577) + (t25*Scalar(42.669950738916256) + t34);
+  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t24*Scalar(4.600985221674877);
+  const Scalar t34 = t17*Scalar(2);
+  const Scalar t35 = t26*Scalar(0.6101160948949577) + (t16*Scalar(42.669950738916256) + t34);
   // Link 5, outward
-  const Scalar t36 = t10*qd[4] - t26*s5 + t27*c5;
+  const Scalar t36 = t10*qd[4] - t17*s5 + t27*c5;
   const Scalar t37 = (t4*t4);
   const Scalar t38 = t37 + t31;
-  const Scalar t39 = t23*Scalar(4.600985221674877) + (t38*Scalar(21.334975369458128) - t29);
+  const Scalar t39 = t25*Scalar(4.600985221674877) + (t38*Scalar(21.334975369458128) - t29);
   const Scalar t40 = t33*c4 + t35*s4;
   const Scalar t41 = t10*t9;
   const Scalar t42 = t41 - t28;
@@ -891,7 +891,7 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t45 = t35*c4 - t33*s4;
   const Scalar t46 = t40*c5 + t39*s5;
   // Link 6, outward
-  const Scalar t47 = t27*s5 + t26*c5 + t9*qd[4];
+  const Scalar t47 = t27*s5 + t17*c5 + t9*qd[4];
   // Link 5, inward
   const Scalar t48 = t45*Scalar(0.09104273078360534)
       + (t36*Scalar(0.3771022798056559) + (t43 - t13*(t11*Scalar(0.062289772019434406))));
@@ -905,7 +905,7 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t54 = t48*(c5*Scalar(0.06016317678362444)) - t7*(t8*Scalar(0.14990202263267582))
       + t53*Scalar(0.028106629243626717);
   const Scalar t55 = t6*(t8*Scalar(0.1217953933890491)) - t50*Scalar(0.022687671125455486);
-  const Scalar t56 = t49*c5 + (t26*Scalar(5.333333333333333) - t6*t7)
+  const Scalar t56 = t49*c5 + (t17*Scalar(5.333333333333333) - t6*t7)
       - t48*(s5*Scalar(2.1405333333333334));
   const Scalar t57 = t44*s4 + t51*c4;
   const Scalar t58 = t44*c4 - t51*s4;
@@ -914,26 +914,26 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t60 = t52*Scalar(0.003341862043757506) + (t38 - t29*Scalar(0.029444357416787054));
   const Scalar t61 = t30 - t37 - t54*s4 + t55*c4;
   const Scalar t62 = t61*Scalar(0.0106736385)
-      - (t57*Scalar(0.001247328) + (t52*Scalar(5.8464e-05) + (t22*Scalar(0.080491653) + t29*Scalar(0.299575024) + t23*Scalar(0.002370025))));
+      - (t57*Scalar(0.001247328) + (t52*Scalar(5.8464e-05) + (t24*Scalar(0.080491653) + t29*Scalar(0.299575024) + t25*Scalar(0.002370025))));
   const Scalar t63 = t59*c3 - t60*s3;
   const Scalar t64 = t59*s3 + t60*c3;
   const Scalar t65 = t56*Scalar(0.028106629243626717)
-      + (t58*Scalar(0.005477419906997975) + (t24*Scalar(0.029444357416787054) + (t25*Scalar(2) + t26*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669))));
+      + (t58*Scalar(0.005477419906997975) + (t16*Scalar(2) + t17*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669) + t26*Scalar(0.029444357416787054)));
   const Scalar t66 = t30 - t31;
   const Scalar t67 = t54*c4
-      + (t58*Scalar(0.11686061880398142) + (t24 + (t25*Scalar(57.40125759365) + t34) - t66*Scalar(0.4407119465400669)))
+      + (t58*Scalar(0.11686061880398142) + (t16*Scalar(57.40125759365) + t34 + t26 - t66*Scalar(0.4407119465400669)))
       + t55*s4;
-  const Scalar t68 = t16 - (t0*t0);
-  const Scalar t69 = t2 - t18;
+  const Scalar t68 = t18 - (t0*t0);
+  const Scalar t69 = t2 - t20;
   const Scalar t70 = t58*Scalar(0.0489187849607024)
-      + (t25*Scalar(29.276364086950366) - t20*Scalar(0.9342915811088296) - (t14*Scalar(0.5585215605749486) + t15*Scalar(131.77776220035088)) + t34*Scalar(0.4310118640200776) - t69*Scalar(27.154865546350713))
+      + (t16*Scalar(29.276364086950366) - t22*Scalar(0.9342915811088296) - (t14*Scalar(0.5585215605749486) + t15*Scalar(131.77776220035088)) + t34*Scalar(0.4310118640200776) - t69*Scalar(27.154865546350713))
       - t63*Scalar(5.088446328683707);
-  const Scalar t71 = t16 - t17;
-  const Scalar t72 = -(t64*Scalar(5.088446328683707) + (t14*Scalar(5.753137120693589) + t15*Scalar(0.5585215605749486) + t20*Scalar(27.154865546350713) + t71*Scalar(0.9342915811088296)));
+  const Scalar t71 = t18 - t19;
+  const Scalar t72 = -(t64*Scalar(5.088446328683707) + (t14*Scalar(5.753137120693589) + t15*Scalar(0.5585215605749486) + t22*Scalar(27.154865546350713) + t71*Scalar(0.9342915811088296)));
   const Scalar t73 = t65*c23 - t67*s23;
   const Scalar t74 = t70*c2 - t72*s2;
   v[0] = t74*Scalar(0.0254214) - t73*Scalar(0.0106736385);
-  v[1] = t62 + (t64*Scalar(0.372123081) + (t68*Scalar(0.0070992) + t20*Scalar(1.601861202)));
+  v[1] = t62 + (t64*Scalar(0.372123081) + (t68*Scalar(0.0070992) + t22*Scalar(1.601861202)));
   v[2] = t62;
   v[3] = -t56*Scalar(0.0003);
   v[4] = -t50*Scalar(0.00024216);
@@ -985,33 +985,33 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t13 = t10 + qd[5];
   const Scalar t14 = t1*qd[1];
   const Scalar t15 = t0*qd[1];
+  const Scalar t16 = t5*t3;
+  const Scalar t17 = t4*t3;
   // Link 3, outward
-  const Scalar t16 = (t1*t1);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t18 = t16 + t17;
-  const Scalar t19 = t18*Scalar(4.623126338329764);
-  const Scalar t20 = t0*t1;
+  const Scalar t18 = (t1*t1);
+  const Scalar t19 = (qd[1]*qd[1]);
+  const Scalar t20 = t18 + t19;
   const Scalar t21 = t20*Scalar(4.623126338329764);
-  const Scalar t22 = t19*c3 - t21*s3;
-  const Scalar t23 = t19*s3 + t21*c3;
-  const Scalar t24 = -(t15*Scalar(69.72750313775383) + t2*Scalar(12.119150325355314));
-  const Scalar t25 = t5*t3;
-  const Scalar t26 = t4*t3;
+  const Scalar t22 = t0*t1;
+  const Scalar t23 = t22*Scalar(4.623126338329764);
+  const Scalar t24 = t21*c3 - t23*s3;
+  const Scalar t25 = t21*s3 + t23*c3;
+  const Scalar t26 = -(t15*Scalar(69.72750313775383) + t2*Scalar(12.119150325355314));
   // Link 4, outward
-  const Scalar t27 = t25*c4 - t7*qd[3];
-  const Scalar t28 = t6*qd[3] + t25*s4;
+  const Scalar t27 = t16*c4 - t7*qd[3];
+  const Scalar t28 = t6*qd[3] + t16*s4;
   const Scalar t29 = t4*t5;
   const Scalar t30 = (t5*t5);
   const Scalar t31 = (t3*t3);
   const Scalar t32 = t30 + t31;
-  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t22*Scalar(4.600985221674877);
-  const Scalar t34 = t26*Scalar(2);
-  const Scalar t35 = t24*Scalar(0.6101160948949577) + (t25*Scalar(42.669950738916256) + t34);
+  const Scalar t33 = t32 - t29*Scalar(21.334975369458128) - t24*Scalar(4.600985221674877);
+  const Scalar t34 = t17*Scalar(2);
+  const Scalar t35 = t26*Scalar(0.6101160948949577) + (t16*Scalar(42.669950738916256) + t34);
   // Link 5, outward
-  const Scalar t36 = t10*qd[4] - t26*s5 + t27*c5;
+  const Scalar t36 = t10*qd[4] - t17*s5 + t27*c5;
   const Scalar t37 = (t4*t4);
   const Scalar t38 = t37 + t31;
-  const Scalar t39 = t23*Scalar(4.600985221674877) + (t38*Scalar(21.334975369458128) - t29);
+  const Scalar t39 = t25*Scalar(4.600985221674877) + (t38*Scalar(21.334975369458128) - t29);
   const Scalar t40 = t33*c4 + t35*s4;
   const Scalar t41 = t10*t9;
   const Scalar t42 = t41 - t28;
@@ -1020,7 +1020,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t45 = t35*c4 - t33*s4;
   const Scalar t46 = t40*c5 + t39*s5;
   // Link 6, outward
-  const Scalar t47 = t27*s5 + t26*c5 + t9*qd[4];
+  const Scalar t47 = t27*s5 + t17*c5 + t9*qd[4];
   // Link 5, inward
   const Scalar t48 = t45*Scalar(0.09104273078360534)
       + (t36*Scalar(0.3771022798056559) + (t43 - t13*(t11*Scalar(0.062289772019434406))));
@@ -1034,7 +1034,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t54 = t48*(c5*Scalar(0.06016317678362444)) - t7*(t8*Scalar(0.14990202263267582))
       + t53*Scalar(0.028106629243626717);
   const Scalar t55 = t6*(t8*Scalar(0.1217953933890491)) - t50*Scalar(0.022687671125455486);
-  const Scalar t56 = t49*c5 + (t26*Scalar(5.333333333333333) - t6*t7)
+  const Scalar t56 = t49*c5 + (t17*Scalar(5.333333333333333) - t6*t7)
       - t48*(s5*Scalar(2.1405333333333334));
   const Scalar t57 = t44*s4 + t51*c4;
   const Scalar t58 = t44*c4 - t51*s4;
@@ -1043,26 +1043,26 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t60 = t52*Scalar(0.003341862043757506) + (t38 - t29*Scalar(0.029444357416787054));
   const Scalar t61 = t30 - t37 - t54*s4 + t55*c4;
   const Scalar t62 = t61*Scalar(0.0106736385)
-      - (t57*Scalar(0.001247328) + (t52*Scalar(5.8464e-05) + (t22*Scalar(0.080491653) + t29*Scalar(0.299575024) + t23*Scalar(0.002370025))));
+      - (t57*Scalar(0.001247328) + (t52*Scalar(5.8464e-05) + (t24*Scalar(0.080491653) + t29*Scalar(0.299575024) + t25*Scalar(0.002370025))));
   const Scalar t63 = t59*c3 - t60*s3;
   const Scalar t64 = t59*s3 + t60*c3;
   const Scalar t65 = t56*Scalar(0.028106629243626717)
-      + (t58*Scalar(0.005477419906997975) + (t24*Scalar(0.029444357416787054) + (t25*Scalar(2) + t26*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669))));
+      + (t58*Scalar(0.005477419906997975) + (t16*Scalar(2) + t17*Scalar(1.2676300588594975) - t29*Scalar(0.4407119465400669) + t26*Scalar(0.029444357416787054)));
   const Scalar t66 = t30 - t31;
   const Scalar t67 = t54*c4
-      + (t58*Scalar(0.11686061880398142) + (t24 + (t25*Scalar(57.40125759365) + t34) - t66*Scalar(0.4407119465400669)))
+      + (t58*Scalar(0.11686061880398142) + (t16*Scalar(57.40125759365) + t34 + t26 - t66*Scalar(0.4407119465400669)))
       + t55*s4;
-  const Scalar t68 = t16 - (t0*t0);
-  const Scalar t69 = t2 - t18;
+  const Scalar t68 = t18 - (t0*t0);
+  const Scalar t69 = t2 - t20;
   const Scalar t70 = t58*Scalar(0.0489187849607024)
-      + (t25*Scalar(29.276364086950366) - t20*Scalar(0.9342915811088296) - (t14*Scalar(0.5585215605749486) + t15*Scalar(131.77776220035088)) + t34*Scalar(0.4310118640200776) - t69*Scalar(27.154865546350713))
+      + (t16*Scalar(29.276364086950366) - t22*Scalar(0.9342915811088296) - (t14*Scalar(0.5585215605749486) + t15*Scalar(131.77776220035088)) + t34*Scalar(0.4310118640200776) - t69*Scalar(27.154865546350713))
       - t63*Scalar(5.088446328683707);
-  const Scalar t71 = t16 - t17;
-  const Scalar t72 = -(t64*Scalar(5.088446328683707) + (t14*Scalar(5.753137120693589) + t15*Scalar(0.5585215605749486) + t20*Scalar(27.154865546350713) + t71*Scalar(0.9342915811088296)));
+  const Scalar t71 = t18 - t19;
+  const Scalar t72 = -(t64*Scalar(5.088446328683707) + (t14*Scalar(5.753137120693589) + t15*Scalar(0.5585215605749486) + t22*Scalar(27.154865546350713) + t71*Scalar(0.9342915811088296)));
   const Scalar t73 = t65*c23 - t67*s23;
   const Scalar t74 = t70*c2 - t72*s2;
   v[0] = t74*Scalar(0.0254214) - t73*Scalar(0.0106736385);
-  v[1] = t62 + (t64*Scalar(0.372123081) + (t68*Scalar(0.0070992) + t20*Scalar(1.601861202)));
+  v[1] = t62 + (t64*Scalar(0.372123081) + (t68*Scalar(0.0070992) + t22*Scalar(1.601861202)));
   v[2] = t62;
   v[3] = -t56*Scalar(0.0003);
   v[4] = -t50*Scalar(0.00024216);
@@ -3007,21 +3007,21 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       + t49*(s23*Scalar(0.11800386040858232));
   const Scalar t53 = t1*qd[1];
   const Scalar t54 = t0*qd[1];
+  const Scalar t55 = t5*t3;
+  const Scalar t56 = t4*t3;
   // Link 3, outward
-  const Scalar t55 = -(t54*Scalar(2) + t2*Scalar(0.3476146364057434));
-  const Scalar t56 = t5*t3;
-  const Scalar t57 = t4*t3;
+  const Scalar t57 = -(t54*Scalar(2) + t2*Scalar(0.3476146364057434));
   // Link 4, outward
-  const Scalar t58 = t56*c4 - t7*qd[3];
-  const Scalar t59 = t6*qd[3] + t56*s4;
+  const Scalar t58 = t55*c4 - t7*qd[3];
+  const Scalar t59 = t6*qd[3] + t55*s4;
   // Link 5, outward
-  const Scalar t60 = t10*qd[4] - t57*s5 + t58*c5;
+  const Scalar t60 = t10*qd[4] - t56*s5 + t58*c5;
   const Scalar t61 = t10*t9;
   const Scalar t62 = t61 - t59;
   const Scalar t63 = t10*t11;
   const Scalar t64 = t60 + t63;
   // Link 6, outward
-  const Scalar t65 = t58*s5 + t57*c5 + t9*qd[4];
+  const Scalar t65 = t58*s5 + t56*c5 + t9*qd[4];
   // Link 5, inward
   const Scalar t66 = t65*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
   const Scalar t67 = t12*s5 + t62*c5;
@@ -3055,8 +3055,8 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t91 = t88*c3 - t89*s3;
   // Link 4, outward
   const Scalar t92 = t74 - t71*Scalar(21.334975369458128) - t90*Scalar(21.27093596059113);
-  const Scalar t93 = t57*Scalar(2);
-  const Scalar t94 = t55*Scalar(21.27093596059113) + (t56*Scalar(42.669950738916256) + t93);
+  const Scalar t93 = t56*Scalar(2);
+  const Scalar t94 = t57*Scalar(21.27093596059113) + (t55*Scalar(42.669950738916256) + t93);
   // Link 5, outward
   const Scalar t95 = t77*Scalar(21.334975369458128) - t71 - t91*Scalar(21.27093596059113);
   const Scalar t96 = t92*c4 + t94*s4;
@@ -3072,25 +3072,25 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t102 = t101*Scalar(0.0008061848762345381) - t7*(t8*Scalar(0.00429965267325087))
       + t99*(c5*Scalar(0.0017256656004092366));
   const Scalar t103 = t6*(t8*Scalar(0.1217953933890491)) - t100*Scalar(0.022687671125455486);
-  const Scalar t104 = t66*c5 + (t57*Scalar(5.333333333333333) - t6*t7)
+  const Scalar t104 = t66*c5 + (t56*Scalar(5.333333333333333) - t6*t7)
       - t99*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
   const Scalar t105 = t103*c4 + (t72 - t76);
   const Scalar t106 = t105*Scalar(0.028683086443649003)
       + (t91*Scalar(0.029444357416787054) - (t90 + t71*Scalar(0.805042845487996)) - t68*Scalar(0.0001571093086805868) - t69*Scalar(0.0033519232310129134) - t102*s4);
   const Scalar t107 = t104*Scalar(0.028106629243626717)
-      + (t70*Scalar(0.005477419906997975) + (t55*Scalar(1.0265407620840823) + (t56*Scalar(2) + t57*Scalar(1.2676300588594975) - t71*Scalar(0.4407119465400669))));
+      + (t70*Scalar(0.005477419906997975) + (t55*Scalar(2) + t56*Scalar(1.2676300588594975) - t71*Scalar(0.4407119465400669) + t57*Scalar(1.0265407620840823)));
   const Scalar t108 = t72 - t73;
-  const Scalar t109 = t102*c4 + t55;
+  const Scalar t109 = t102*c4 + t57;
   const Scalar t110 = t103*s4
-      + (t70*Scalar(0.11686061880398142) + (t56*Scalar(57.40125759365) + t93 - t108*Scalar(0.4407119465400669)))
+      + (t70*Scalar(0.11686061880398142) + (t55*Scalar(57.40125759365) + t93 - t108*Scalar(0.4407119465400669)))
       + t109*Scalar(34.863751568876914);
   // Link 2, inward
   const Scalar t111 = t87*c2 - t84*s2;
   const Scalar t112 = t82 - t83;
   const Scalar t113 = t112*Scalar(140.0332052203065)
       + (t2*Scalar(553.2963152538314) - t81 + t53*Scalar(8.5))
-      + (t54*Scalar(2005.49281848659) - t56*Scalar(445.54966594827584) - t93*Scalar(6.559461805555555))
+      + (t54*Scalar(2005.49281848659) - t55*Scalar(445.54966594827584) - t93*Scalar(6.559461805555555))
       - t70*Scalar(0.7444827586206897) - t79*Scalar(48.187052801724136);
   const Scalar t114 = t2*Scalar(15.21875) + t82 - t85 + t53*Scalar(87.55555555555556)
       + (t54*Scalar(8.5) - t81*Scalar(140.0332052203065)) - t80*Scalar(48.187052801724136);
@@ -3304,21 +3304,21 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
       + t49*(s23*Scalar(0.11800386040858232));
   const Scalar t53 = t1*qd[1];
   const Scalar t54 = t0*qd[1];
+  const Scalar t55 = t5*t3;
+  const Scalar t56 = t4*t3;
   // Link 3, outward
-  const Scalar t55 = -(t54*Scalar(2) + t2*Scalar(0.3476146364057434));
-  const Scalar t56 = t5*t3;
-  const Scalar t57 = t4*t3;
+  const Scalar t57 = -(t54*Scalar(2) + t2*Scalar(0.3476146364057434));
   // Link 4, outward
-  const Scalar t58 = t56*c4 - t7*qd[3];
-  const Scalar t59 = t6*qd[3] + t56*s4;
+  const Scalar t58 = t55*c4 - t7*qd[3];
+  const Scalar t59 = t6*qd[3] + t55*s4;
   // Link 5, outward
-  const Scalar t60 = t10*qd[4] - t57*s5 + t58*c5;
+  const Scalar t60 = t10*qd[4] - t56*s5 + t58*c5;
   const Scalar t61 = t10*t9;
   const Scalar t62 = t61 - t59;
   const Scalar t63 = t10*t11;
   const Scalar t64 = t60 + t63;
   // Link 6, outward
-  const Scalar t65 = t58*s5 + t57*c5 + t9*qd[4];
+  const Scalar t65 = t58*s5 + t56*c5 + t9*qd[4];
   // Link 5, inward
   const Scalar t66 = t65*Scalar(0.13333333333333333) + t11*Scalar(1.3333333333333333)*t9;
   const Scalar t67 = t12*s5 + t62*c5;
@@ -3352,8 +3352,8 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t91 = t88*c3 - t89*s3;
   // Link 4, outward
   const Scalar t92 = t74 - t71*Scalar(21.334975369458128) - t90*Scalar(21.27093596059113);
-  const Scalar t93 = t57*Scalar(2);
-  const Scalar t94 = t55*Scalar(21.27093596059113) + (t56*Scalar(42.669950738916256) + t93);
+  const Scalar t93 = t56*Scalar(2);
+  const Scalar t94 = t57*Scalar(21.27093596059113) + (t55*Scalar(42.669950738916256) + t93);
   // Link 5, outward
   const Scalar t95 = t77*Scalar(21.334975369458128) - t71 - t91*Scalar(21.27093596059113);
   const Scalar t96 = t92*c4 + t94*s4;
@@ -3369,25 +3369,25 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t102 = t101*Scalar(0.0008061848762345381) - t7*(t8*Scalar(0.00429965267325087))
       + t99*(c5*Scalar(0.0017256656004092366));
   const Scalar t103 = t6*(t8*Scalar(0.1217953933890491)) - t100*Scalar(0.022687671125455486);
-  const Scalar t104 = t66*c5 + (t57*Scalar(5.333333333333333) - t6*t7)
+  const Scalar t104 = t66*c5 + (t56*Scalar(5.333333333333333) - t6*t7)
       - t99*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
   const Scalar t105 = t103*c4 + (t72 - t76);
   const Scalar t106 = t105*Scalar(0.028683086443649003)
       + (t91*Scalar(0.029444357416787054) - (t90 + t71*Scalar(0.805042845487996)) - t68*Scalar(0.0001571093086805868) - t69*Scalar(0.0033519232310129134) - t102*s4);
   const Scalar t107 = t104*Scalar(0.028106629243626717)
-      + (t70*Scalar(0.005477419906997975) + (t55*Scalar(1.0265407620840823) + (t56*Scalar(2) + t57*Scalar(1.2676300588594975) - t71*Scalar(0.4407119465400669))));
+      + (t70*Scalar(0.005477419906997975) + (t55*Scalar(2) + t56*Scalar(1.2676300588594975) - t71*Scalar(0.4407119465400669) + t57*Scalar(1.0265407620840823)));
   const Scalar t108 = t72 - t73;
-  const Scalar t109 = t102*c4 + t55;
+  const Scalar t109 = t102*c4 + t57;
   const Scalar t110 = t103*s4
-      + (t70*Scalar(0.11686061880398142) + (t56*Scalar(57.40125759365) + t93 - t108*Scalar(0.4407119465400669)))
+      + (t70*Scalar(0.11686061880398142) + (t55*Scalar(57.40125759365) + t93 - t108*Scalar(0.4407119465400669)))
       + t109*Scalar(34.863751568876914);
   // Link 2, inward
   const Scalar t111 = t87*c2 - t84*s2;
   const Scalar t112 = t82 - t83;
   const Scalar t113 = t112*Scalar(140.0332052203065)
       + (t2*Scalar(553.2963152538314) - t81 + t53*Scalar(8.5))
-      + (t54*Scalar(2005.49281848659) - t56*Scalar(445.54966594827584) - t93*Scalar(6.559461805555555))
+      + (t54*Scalar(2005.49281848659) - t55*Scalar(445.54966594827584) - t93*Scalar(6.559461805555555))
       - t70*Scalar(0.7444827586206897) - t79*Scalar(48.187052801724136);
   const Scalar t114 = t2*Scalar(15.21875) + t82 - t85 + t53*Scalar(87.55555555555556)
       + (t54*Scalar(8.5) - t81*Scalar(140.0332052203065)) - t80*Scalar(48.187052801724136);

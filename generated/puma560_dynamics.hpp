@@ -932,42 +932,42 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t12 = t9 + qd[5];
   const Scalar t13 = t1*qd[1];
   const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t4*t2;
+  const Scalar t16 = t3*t2;
   // Link 3, outward
-  const Scalar t15 = (t1*t1);
-  const Scalar t16 = (qd[1]*qd[1]);
-  const Scalar t17 = t15 + t16;
-  const Scalar t18 = t0*t1;
-  const Scalar t19 = t17*c3 - t18*s3;
-  const Scalar t20 = t17*s3 + t18*c3;
-  const Scalar t21 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t14*Scalar(2);
-  const Scalar t22 = t4*t2;
-  const Scalar t23 = t3*t2;
+  const Scalar t17 = (t1*t1);
+  const Scalar t18 = (qd[1]*qd[1]);
+  const Scalar t19 = t17 + t18;
+  const Scalar t20 = t0*t1;
+  const Scalar t21 = t19*c3 - t20*s3;
+  const Scalar t22 = t19*s3 + t20*c3;
+  const Scalar t23 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t14*Scalar(2);
   // Link 4, outward
-  const Scalar t24 = t22*c4 - t6*qd[3];
-  const Scalar t25 = t5*qd[3] + t22*s4;
-  const Scalar t26 = t22*Scalar(2);
-  const Scalar t27 = t21 - t26;
-  const Scalar t28 = t23*Scalar(2);
-  const Scalar t29 = t28 - t27*Scalar(21.27093596059113);
+  const Scalar t24 = t15*c4 - t6*qd[3];
+  const Scalar t25 = t5*qd[3] + t15*s4;
+  const Scalar t26 = t15*Scalar(2);
+  const Scalar t27 = t26 - t23;
+  const Scalar t28 = t16*Scalar(2);
+  const Scalar t29 = t27*Scalar(21.27093596059113) + t28;
   const Scalar t30 = t3*t4;
-  const Scalar t31 = t19 - t30;
+  const Scalar t31 = t21 - t30;
   const Scalar t32 = (t4*t4);
   const Scalar t33 = (t2*t2);
   const Scalar t34 = t32 + t33;
   const Scalar t35 = t31*Scalar(21.27093596059113) + t34;
   // Link 5, outward
-  const Scalar t36 = t24*c5 - t23*s5 + t9*qd[4];
+  const Scalar t36 = t24*c5 - t16*s5 + t9*qd[4];
   const Scalar t37 = t35*c4 + t29*s4;
   const Scalar t38 = (t3*t3);
   const Scalar t39 = t38 + t33;
-  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t20;
+  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t22;
   const Scalar t41 = t8*t9;
   const Scalar t42 = t41 - t25;
   const Scalar t43 = t9*t10;
   const Scalar t44 = t36 + t43;
   const Scalar t45 = t29*c4 - t35*s4;
   // Link 6, outward
-  const Scalar t46 = t24*s5 + t23*c5 + t8*qd[4];
+  const Scalar t46 = t24*s5 + t16*c5 + t8*qd[4];
   // Link 5, inward
   const Scalar t47 = t45*Scalar(0.09104273078360534)
       + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
@@ -982,7 +982,7 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t53 = t47*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
       + t52*Scalar(0.0007794712344637158);
   const Scalar t54 = t5*(t7*Scalar(0.1153177549691086)) - t49*Scalar(0.021481036571784105);
-  const Scalar t55 = t48*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
+  const Scalar t55 = t48*c5 + (t16*Scalar(5.333333333333333) - t5*t6)
       - t47*(s5*Scalar(2.1405333333333334));
   const Scalar t56 = t44*s4 + t50*c4;
   const Scalar t57 = t44*c4 - t50*s4;
@@ -990,28 +990,28 @@ void coriolis_centrifugal(const State<Scalar>& x, const Scalar* qd, Scalar* v) {
   const Scalar t58 = t34*Scalar(0.028468692852254496) - t30 - t56*Scalar(0.0032311265187977517);
   const Scalar t59 = t51*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
   const Scalar t60 = t54*c4 + (t32 - t38);
-  const Scalar t61 = t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496)
+  const Scalar t61 = t21 - t30*Scalar(0.8447385577351252) + t22*Scalar(0.028468692852254496)
       - t51*Scalar(0.00015190335417228893) - t56*Scalar(0.0032311265187977517) - t53*s4
       + t60*Scalar(0.02929044780295042);
   const Scalar t62 = t58*s3 + t59*c3;
   const Scalar t63 = t58*c3 - t59*s3;
   const Scalar t64 = t55*Scalar(0.026611789608255828)
-      + (t57*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
+      + (t57*Scalar(0.0051861055588568955) + (t16*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t23*Scalar(0.9719446095114617)));
   const Scalar t65 = t32 - t33;
-  const Scalar t66 = t53*c4 - t21;
+  const Scalar t66 = t53*c4 - t23;
   const Scalar t67 = t66*Scalar(34.14082320377739)
-      + (t54*s4 + (t57*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t65*Scalar(0.42025338149357605))));
+      + (t54*s4 + (t57*Scalar(0.11031331922731072) + (t15*Scalar(60.654470483489206) + t28 - t65*Scalar(0.42025338149357605))));
   // Link 2, inward
   const Scalar t68 = (t0*t0);
   const Scalar t69 = t63*Scalar(0.19372210813358787)
-      + (t57*Scalar(0.0018012740335003926) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t68 - t18*Scalar(0.034402227408577)) + (t26*Scalar(0.5574755500971892) + t28*Scalar(0.015870600208358492))));
+      + (t57*Scalar(0.0018012740335003926) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t18 - t68 - t20*Scalar(0.034402227408577)) + (t26*Scalar(0.5574755500971892) + t28*Scalar(0.015870600208358492))));
   const Scalar t70 = t62*Scalar(5.631092017178224)
-      + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t16 - t15 - t18*Scalar(29.06788528904046)));
-  const Scalar t71 = t15 - t68;
+      + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t18 - t17 - t20*Scalar(29.06788528904046)));
+  const Scalar t71 = t17 - t68;
   const Scalar t72 = t64*c23 - t67*s23;
   const Scalar t73 = t61 - t62;
   v[0] = t70*(s2*Scalar(0.023751)) - t69*(c2*Scalar(0.6903913435)) - t72*Scalar(0.011273199);
-  v[1] = t73*Scalar(0.384876294) + (t71*Scalar(0.0070992) + t18*Scalar(1.601861202));
+  v[1] = t73*Scalar(0.384876294) + (t71*Scalar(0.0070992) + t20*Scalar(1.601861202));
   v[2] = t61*Scalar(0.384876294);
   v[3] = -t55*Scalar(0.0003);
   v[4] = -t49*Scalar(0.00024216);
@@ -1062,42 +1062,42 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t12 = t9 + qd[5];
   const Scalar t13 = t1*qd[1];
   const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t4*t2;
+  const Scalar t16 = t3*t2;
   // Link 3, outward
-  const Scalar t15 = (t1*t1);
-  const Scalar t16 = (qd[1]*qd[1]);
-  const Scalar t17 = t15 + t16;
-  const Scalar t18 = t0*t1;
-  const Scalar t19 = t17*c3 - t18*s3;
-  const Scalar t20 = t17*s3 + t18*c3;
-  const Scalar t21 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t14*Scalar(2);
-  const Scalar t22 = t4*t2;
-  const Scalar t23 = t3*t2;
+  const Scalar t17 = (t1*t1);
+  const Scalar t18 = (qd[1]*qd[1]);
+  const Scalar t19 = t17 + t18;
+  const Scalar t20 = t0*t1;
+  const Scalar t21 = t19*c3 - t20*s3;
+  const Scalar t22 = t19*s3 + t20*c3;
+  const Scalar t23 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t14*Scalar(2);
   // Link 4, outward
-  const Scalar t24 = t22*c4 - t6*qd[3];
-  const Scalar t25 = t5*qd[3] + t22*s4;
-  const Scalar t26 = t22*Scalar(2);
-  const Scalar t27 = t21 - t26;
-  const Scalar t28 = t23*Scalar(2);
-  const Scalar t29 = t28 - t27*Scalar(21.27093596059113);
+  const Scalar t24 = t15*c4 - t6*qd[3];
+  const Scalar t25 = t5*qd[3] + t15*s4;
+  const Scalar t26 = t15*Scalar(2);
+  const Scalar t27 = t26 - t23;
+  const Scalar t28 = t16*Scalar(2);
+  const Scalar t29 = t27*Scalar(21.27093596059113) + t28;
   const Scalar t30 = t3*t4;
-  const Scalar t31 = t19 - t30;
+  const Scalar t31 = t21 - t30;
   const Scalar t32 = (t4*t4);
   const Scalar t33 = (t2*t2);
   const Scalar t34 = t32 + t33;
   const Scalar t35 = t31*Scalar(21.27093596059113) + t34;
   // Link 5, outward
-  const Scalar t36 = t24*c5 - t23*s5 + t9*qd[4];
+  const Scalar t36 = t24*c5 - t16*s5 + t9*qd[4];
   const Scalar t37 = t35*c4 + t29*s4;
   const Scalar t38 = (t3*t3);
   const Scalar t39 = t38 + t33;
-  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t20;
+  const Scalar t40 = t39 - t30*Scalar(0.04701250578971746) - t22;
   const Scalar t41 = t8*t9;
   const Scalar t42 = t41 - t25;
   const Scalar t43 = t9*t10;
   const Scalar t44 = t36 + t43;
   const Scalar t45 = t29*c4 - t35*s4;
   // Link 6, outward
-  const Scalar t46 = t24*s5 + t23*c5 + t8*qd[4];
+  const Scalar t46 = t24*s5 + t16*c5 + t8*qd[4];
   // Link 5, inward
   const Scalar t47 = t45*Scalar(0.09104273078360534)
       + (t36*Scalar(0.3771022798056559) + (t43 - t12*(t10*Scalar(0.062289772019434406))));
@@ -1112,7 +1112,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t53 = t47*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
       + t52*Scalar(0.0007794712344637158);
   const Scalar t54 = t5*(t7*Scalar(0.1153177549691086)) - t49*Scalar(0.021481036571784105);
-  const Scalar t55 = t48*c5 + (t23*Scalar(5.333333333333333) - t5*t6)
+  const Scalar t55 = t48*c5 + (t16*Scalar(5.333333333333333) - t5*t6)
       - t47*(s5*Scalar(2.1405333333333334));
   const Scalar t56 = t44*s4 + t50*c4;
   const Scalar t57 = t44*c4 - t50*s4;
@@ -1120,28 +1120,28 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
   const Scalar t58 = t34*Scalar(0.028468692852254496) - t30 - t56*Scalar(0.0032311265187977517);
   const Scalar t59 = t51*Scalar(0.0032311265187977517) + (t39 - t30*Scalar(0.028468692852254496));
   const Scalar t60 = t54*c4 + (t32 - t38);
-  const Scalar t61 = t19 - t30*Scalar(0.8447385577351252) + t20*Scalar(0.028468692852254496)
+  const Scalar t61 = t21 - t30*Scalar(0.8447385577351252) + t22*Scalar(0.028468692852254496)
       - t51*Scalar(0.00015190335417228893) - t56*Scalar(0.0032311265187977517) - t53*s4
       + t60*Scalar(0.02929044780295042);
   const Scalar t62 = t58*s3 + t59*c3;
   const Scalar t63 = t58*c3 - t59*s3;
   const Scalar t64 = t55*Scalar(0.026611789608255828)
-      + (t57*Scalar(0.0051861055588568955) + (t23*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t21*Scalar(0.9719446095114617)));
+      + (t57*Scalar(0.0051861055588568955) + (t16*Scalar(2.9743309773915994) + t26 - t30*Scalar(0.42025338149357605) - t23*Scalar(0.9719446095114617)));
   const Scalar t65 = t32 - t33;
-  const Scalar t66 = t53*c4 - t21;
+  const Scalar t66 = t53*c4 - t23;
   const Scalar t67 = t66*Scalar(34.14082320377739)
-      + (t54*s4 + (t57*Scalar(0.11031331922731072) + (t22*Scalar(60.654470483489206) + t28 - t65*Scalar(0.42025338149357605))));
+      + (t54*s4 + (t57*Scalar(0.11031331922731072) + (t15*Scalar(60.654470483489206) + t28 - t65*Scalar(0.42025338149357605))));
   // Link 2, inward
   const Scalar t68 = (t0*t0);
   const Scalar t69 = t63*Scalar(0.19372210813358787)
-      + (t57*Scalar(0.0018012740335003926) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t16 - t68 - t18*Scalar(0.034402227408577)) + (t26*Scalar(0.5574755500971892) + t28*Scalar(0.015870600208358492))));
+      + (t57*Scalar(0.0018012740335003926) + (t13*Scalar(0.02056572715413834) + t14*Scalar(4.852284484068129) + (t18 - t68 - t20*Scalar(0.034402227408577)) + (t26*Scalar(0.5574755500971892) + t28*Scalar(0.015870600208358492))));
   const Scalar t70 = t62*Scalar(5.631092017178224)
-      + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t16 - t15 - t18*Scalar(29.06788528904046)));
-  const Scalar t71 = t15 - t68;
+      + (t13*Scalar(6.157753357753358) + t14*Scalar(0.5978021978021978) + (t18 - t17 - t20*Scalar(29.06788528904046)));
+  const Scalar t71 = t17 - t68;
   const Scalar t72 = t64*c23 - t67*s23;
   const Scalar t73 = t61 - t62;
   v[0] = t70*(s2*Scalar(0.023751)) - t69*(c2*Scalar(0.6903913435)) - t72*Scalar(0.011273199);
-  v[1] = t73*Scalar(0.384876294) + (t71*Scalar(0.0070992) + t18*Scalar(1.601861202));
+  v[1] = t73*Scalar(0.384876294) + (t71*Scalar(0.0070992) + t20*Scalar(1.601861202));
   v[2] = t61*Scalar(0.384876294);
   v[3] = -t55*Scalar(0.0003);
   v[4] = -t49*Scalar(0.00024216);
@@ -3046,21 +3046,21 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
       - t52*(s23*Scalar(0.09774456673980368));
   const Scalar t57 = t1*qd[1];
   const Scalar t58 = t0*qd[1];
+  const Scalar t59 = t4*t2;
+  const Scalar t60 = t3*t2;
   // Link 3, outward
-  const Scalar t59 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t58*Scalar(2);
-  const Scalar t60 = t4*t2;
-  const Scalar t61 = t3*t2;
+  const Scalar t61 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t58*Scalar(2);
   // Link 4, outward
-  const Scalar t62 = t60*c4 - t6*qd[3];
-  const Scalar t63 = t5*qd[3] + t60*s4;
+  const Scalar t62 = t59*c4 - t6*qd[3];
+  const Scalar t63 = t5*qd[3] + t59*s4;
   // Link 5, outward
-  const Scalar t64 = t62*c5 - t61*s5 + t9*qd[4];
+  const Scalar t64 = t62*c5 - t60*s5 + t9*qd[4];
   const Scalar t65 = t8*t9;
   const Scalar t66 = t65 - t63;
   const Scalar t67 = t9*t10;
   const Scalar t68 = t64 + t67;
   // Link 6, outward
-  const Scalar t69 = t62*s5 + t61*c5 + t8*qd[4];
+  const Scalar t69 = t62*s5 + t60*c5 + t8*qd[4];
   // Link 5, inward
   const Scalar t70 = t69*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
   const Scalar t71 = t11*s5 + t66*c5;
@@ -3088,10 +3088,10 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t90 = t87*c3 - t89*s3;
   const Scalar t91 = t87*s3 + t89*c3;
   // Link 4, outward
-  const Scalar t92 = t60*Scalar(2);
-  const Scalar t93 = t59 - t92;
-  const Scalar t94 = t61*Scalar(2);
-  const Scalar t95 = t94 - t93*Scalar(21.27093596059113);
+  const Scalar t92 = t59*Scalar(2);
+  const Scalar t93 = t92 - t61;
+  const Scalar t94 = t60*Scalar(2);
+  const Scalar t95 = t93*Scalar(21.27093596059113) + t94;
   const Scalar t96 = t90 - t75;
   const Scalar t97 = t96*Scalar(21.27093596059113) + t78;
   // Link 5, outward
@@ -3108,18 +3108,18 @@ void forward_dynamics(const State<Scalar>& x, const Scalar* qd, const Scalar* ta
   const Scalar t104 = t101*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
       + t103*Scalar(0.0007794712344637158);
   const Scalar t105 = t5*(t7*Scalar(0.1153177549691086)) - t102*Scalar(0.021481036571784105);
-  const Scalar t106 = t70*c5 + (t61*Scalar(5.333333333333333) - t5*t6)
+  const Scalar t106 = t70*c5 + (t60*Scalar(5.333333333333333) - t5*t6)
       - t101*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
   const Scalar t107 = t105*c4 + (t76 - t80);
   const Scalar t108 = t107*Scalar(0.02929044780295042)
       + (t90 - t75*Scalar(0.8447385577351252) + t91*Scalar(0.028468692852254496) - t72*Scalar(0.00015190335417228893) - t73*Scalar(0.0032311265187977517) - t104*s4);
   const Scalar t109 = t106*Scalar(0.026611789608255828)
-      + (t74*Scalar(0.0051861055588568955) + (t61*Scalar(2.9743309773915994) - t75*Scalar(0.42025338149357605) + t92 - t59*Scalar(0.9719446095114617)));
+      + (t74*Scalar(0.0051861055588568955) + (t60*Scalar(2.9743309773915994) - t75*Scalar(0.42025338149357605) + t92 - t61*Scalar(0.9719446095114617)));
   const Scalar t110 = t76 - t77;
-  const Scalar t111 = t104*c4 - t59;
+  const Scalar t111 = t104*c4 - t61;
   const Scalar t112 = t111*Scalar(34.14082320377739)
-      + (t105*s4 + (t74*Scalar(0.11031331922731072) + (t60*Scalar(60.654470483489206) + t94 - t110*Scalar(0.42025338149357605))));
+      + (t105*s4 + (t74*Scalar(0.11031331922731072) + (t59*Scalar(60.654470483489206) + t94 - t110*Scalar(0.42025338149357605))));
   // Link 2, inward
   const Scalar t113 = (t0*t0);
   const Scalar t114 = t113 - t86;
@@ -3353,21 +3353,21 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
       - t52*(s23*Scalar(0.09774456673980368));
   const Scalar t57 = t1*qd[1];
   const Scalar t58 = t0*qd[1];
+  const Scalar t59 = t4*t2;
+  const Scalar t60 = t3*t2;
   // Link 3, outward
-  const Scalar t59 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t58*Scalar(2);
-  const Scalar t60 = t4*t2;
-  const Scalar t61 = t3*t2;
+  const Scalar t61 = (qd[0]*qd[0])*Scalar(0.34749884205650766) - t58*Scalar(2);
   // Link 4, outward
-  const Scalar t62 = t60*c4 - t6*qd[3];
-  const Scalar t63 = t5*qd[3] + t60*s4;
+  const Scalar t62 = t59*c4 - t6*qd[3];
+  const Scalar t63 = t5*qd[3] + t59*s4;
   // Link 5, outward
-  const Scalar t64 = t62*c5 - t61*s5 + t9*qd[4];
+  const Scalar t64 = t62*c5 - t60*s5 + t9*qd[4];
   const Scalar t65 = t8*t9;
   const Scalar t66 = t65 - t63;
   const Scalar t67 = t9*t10;
   const Scalar t68 = t64 + t67;
   // Link 6, outward
-  const Scalar t69 = t62*s5 + t61*c5 + t8*qd[4];
+  const Scalar t69 = t62*s5 + t60*c5 + t8*qd[4];
   // Link 5, inward
   const Scalar t70 = t69*Scalar(0.13333333333333333) + t10*Scalar(1.3333333333333333)*t8;
   const Scalar t71 = t11*s5 + t66*c5;
@@ -3395,10 +3395,10 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t90 = t87*c3 - t89*s3;
   const Scalar t91 = t87*s3 + t89*c3;
   // Link 4, outward
-  const Scalar t92 = t60*Scalar(2);
-  const Scalar t93 = t59 - t92;
-  const Scalar t94 = t61*Scalar(2);
-  const Scalar t95 = t94 - t93*Scalar(21.27093596059113);
+  const Scalar t92 = t59*Scalar(2);
+  const Scalar t93 = t92 - t61;
+  const Scalar t94 = t60*Scalar(2);
+  const Scalar t95 = t93*Scalar(21.27093596059113) + t94;
   const Scalar t96 = t90 - t75;
   const Scalar t97 = t96*Scalar(21.27093596059113) + t78;
   // Link 5, outward
@@ -3415,18 +3415,18 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
   const Scalar t104 = t101*(c5*Scalar(0.0016684841597440657)) - t6*(t7*Scalar(0.004157179917139818))
       + t103*Scalar(0.0007794712344637158);
   const Scalar t105 = t5*(t7*Scalar(0.1153177549691086)) - t102*Scalar(0.021481036571784105);
-  const Scalar t106 = t70*c5 + (t61*Scalar(5.333333333333333) - t5*t6)
+  const Scalar t106 = t70*c5 + (t60*Scalar(5.333333333333333) - t5*t6)
       - t101*(s5*Scalar(2.1405333333333334));
   // Link 3, inward
   const Scalar t107 = t105*c4 + (t76 - t80);
   const Scalar t108 = t107*Scalar(0.02929044780295042)
       + (t90 - t75*Scalar(0.8447385577351252) + t91*Scalar(0.028468692852254496) - t72*Scalar(0.00015190335417228893) - t73*Scalar(0.0032311265187977517) - t104*s4);
   const Scalar t109 = t106*Scalar(0.026611789608255828)
-      + (t74*Scalar(0.0051861055588568955) + (t61*Scalar(2.9743309773915994) - t75*Scalar(0.42025338149357605) + t92 - t59*Scalar(0.9719446095114617)));
+      + (t74*Scalar(0.0051861055588568955) + (t60*Scalar(2.9743309773915994) - t75*Scalar(0.42025338149357605) + t92 - t61*Scalar(0.9719446095114617)));
   const Scalar t110 = t76 - t77;
-  const Scalar t111 = t104*c4 - t59;
+  const Scalar t111 = t104*c4 - t61;
   const Scalar t112 = t111*Scalar(34.14082320377739)
-      + (t105*s4 + (t74*Scalar(0.11031331922731072) + (t60*Scalar(60.654470483489206) + t94 - t110*Scalar(0.42025338149357605))));
+      + (t105*s4 + (t74*Scalar(0.11031331922731072) + (t59*Scalar(60.654470483489206) + t94 - t110*Scalar(0.42025338149357605))));
   // Link 2, inward
   const Scalar t113 = (t0*t0);
   const Scalar t114 = t113 - t86;

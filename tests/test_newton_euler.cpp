@@ -523,6 +523,43 @@ TEST_CASE("the generator finds the runs of parallel joints and uses c23 where it
   CHECK(runs(robot("stanford_arm").model).sums.joints.empty());  // no parallel neighbours
 }
 
+// At the default level, V, the Coriolis matrices, Craig's C and the forward dynamics take the
+// angle-sum choice of tau when tau's won by more than 2%, and are optimized once instead of twice
+// (codegen.cpp). Built alone (no tau to follow), a function still tries both forms: both ways it
+// takes the same form, and its operations agree within the 2% that the shared builder's
+// statement order can move them.
+TEST_CASE("the functions of the velocity products follow tau's angle-sum choice") {
+  const auto& puma = robot("puma560_akb");
+  auto generate = [&](std::vector<std::string> functions, symdyn::OptimizeStats& stats) {
+    symdyn::GenerateOptions options;
+    options.functions = std::move(functions);
+    options.stats = &stats;
+    const symdyn::SymbolTable sym(puma.model);
+    return symdyn::generate_model(puma.model, sym, symdyn::build_tree(puma.model, sym), "", options);
+  };
+  symdyn::OptimizeStats tau_only;
+  const auto t = generate({"inverse_dynamics"}, tau_only);
+  REQUIRE(!t.functions.front().sum_cos.empty());  // tau takes c23 ...
+  for (const char* name : {"coriolis_matrix", "craig_coriolis", "forward_dynamics"}) {
+    INFO(name);
+    symdyn::OptimizeStats with_tau, by_itself;
+    const auto g = generate({"inverse_dynamics", name}, with_tau);
+    const auto a = generate({name}, by_itself);
+    const auto& followed = g.functions.back();
+    const auto& own = a.functions.back();
+    REQUIRE(followed.name == name);
+    REQUIRE(own.name == name);
+    // ... so does the function, once (one variant: fewer optimizer runs than on its own) ...
+    CHECK(followed.sum_cos == own.sum_cos);
+    CHECK(!followed.sum_cos.empty());
+    CHECK(with_tau.variants - tau_only.variants < by_itself.variants);
+    // ... at the operations of its own choice.
+    const int ops_followed = followed.ops.mul + followed.ops.add + followed.ops.div;
+    const int ops_own = own.ops.mul + own.ops.add + own.ops.div;
+    CHECK(std::abs(ops_followed - ops_own) * 50 <= ops_own);
+  }
+}
+
 // The generator's programs (after the optimizer) evaluated with GiNaC at random states, against
 // the numeric RNEA, for the arm with a run in the middle: its functions that take the angle sums
 // exercise the moments that cross the run by the sum's rotation.

@@ -466,13 +466,36 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     GeneratedFunction summed = build(true);
     return cost(summed) < cost(plain) ? summed : plain;
   };
-  auto add = [&](const std::string& name, const std::function<GeneratedFunction(bool)>& build) {
+  // The functions of the velocity products (V, the two Coriolis matrices, Craig's C) and the
+  // forward dynamics are parts of tau: at the default level they take the variant tau chose when
+  // it won by more than 2% of the other's cost, and are built once instead of twice (on every
+  // bundled robot and UR arm their own choice is the same, by 4 to 11%). Otherwise, and with
+  // --optimize max, both are built. Set when inverse_dynamics is built.
+  std::optional<bool> tau_sums;
+  auto add = [&](const std::string& name, const std::function<GeneratedFunction(bool)>& build,
+                 bool follows_tau = false) {
     if (!want(name)) return;
     starting(name);
     const auto t0 = std::chrono::steady_clock::now();
-    g.functions.push_back(cheaper(build));
+    if (follows_tau && tau_sums) {
+      g.functions.push_back(build(*tau_sums));
+    } else if (name == "inverse_dynamics" && !g.sums.joints.empty()) {
+      GeneratedFunction plain = build(false);
+      GeneratedFunction summed = build(true);
+      const int cp = cost(plain), cs = cost(summed);
+      if (options.level != OptimizeLevel::Max && 50 * std::abs(cp - cs) > std::max(cp, cs))
+        tau_sums = cs < cp;
+      g.functions.push_back(cs < cp ? std::move(summed) : std::move(plain));
+    } else {
+      g.functions.push_back(cheaper(build));
+    }
     g.functions.back().seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+
+  auto add_following_tau = [&](const std::string& name,
+                               const std::function<GeneratedFunction(bool)>& build) {
+    add(name, build, true);
   };
 
   const std::function<GeneratedFunction(bool)> build_tau = [&](bool s) {
@@ -522,7 +545,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
                   "const Scalar* q, Scalar* g", b, G, names("g", n), sym, g.sums, options);
   };
   add("gravity", build_gravity);
-  add("coriolis_centrifugal", [&](bool s) {
+  add_following_tau("coriolis_centrifugal", [&](bool s) {
     const auto V = gen.run(b, {gen.qd(), gen.zeros(), false, false, s});
     return finish("coriolis_centrifugal",
                   "V(q, qd) = B(q)[qd qd] + C(q)[qd^2], the Coriolis and centrifugal torques.",
@@ -535,7 +558,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     gen.craig_terms(b, C_plain, B_plain, false);
     if (!g.sums.joints.empty()) gen.craig_terms(b, C_summed, B_summed, true);
   }
-  add("coriolis_matrix", [&](bool s) {
+  add_following_tau("coriolis_matrix", [&](bool s) {
     const auto& C = s ? C_summed : C_plain;
     const auto& B = s ? B_summed : B_plain;
     const auto qd = gen.qd();
@@ -559,7 +582,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         "so that dM/dt - 2 C is skew-symmetric (row-major).",
         "const Scalar* q, const Scalar* qd, Scalar* C", b, out, out_names, sym, g.sums, options);
   });
-  add("craig_coriolis", [&](bool s) {
+  add_following_tau("craig_coriolis", [&](bool s) {
     const auto& B = s ? B_summed : B_plain;
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -578,7 +601,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     return finish("craig_coriolis", "B(q), Craig's Coriolis matrix: empty for one joint.",
                   "const Scalar* q, Scalar* B", b, {}, {}, sym, g.sums, options);
   });
-  add("craig_centrifugal", [&](bool s) {
+  add_following_tau("craig_centrifugal", [&](bool s) {
     const auto& C = s ? C_summed : C_plain;
     std::vector<ex> out;
     std::vector<std::string> out_names;
@@ -678,7 +701,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
     return f;
   };
   try {
-    add("forward_dynamics", [&](bool s) {
+    add_following_tau("forward_dynamics", [&](bool s) {
       GeneratedFunction ne = forward(s, false);
       GeneratedFunction crba = forward(s, true);
       return cost(crba) < cost(ne) ? crba : ne;
