@@ -26,6 +26,8 @@ struct ScaledSum {
 };
 
 double scaled(double k, int power, double lambda) {
+  if (power == 1) return k * lambda;  // the usual powers first; the same roundings as the loops
+  if (power == -1) return k / lambda;
   for (int r = 0; r < power; ++r) k *= lambda;
   for (int r = 0; r > power; --r) k /= lambda;
   return k;
@@ -66,18 +68,41 @@ int count_near(const std::vector<double>& sorted, double x) {
   return c;
 }
 
+// Whether a sorted vector has a value within 1e-12 of x (count_near(sorted, x) > 0); short
+// vectors, the usual, by a scan.
+bool has_near(const std::vector<double>& sorted, double x) {
+  if (sorted.size() > 8) return count_near(sorted, x) > 0;
+  const double from = x * (1 - 1e-12);
+  for (double v : sorted)
+    if (v >= from) return near(v, x);
+  return false;
+}
+
 // How many distinct magnitudes other than 1 the sum has once scaled by lambda. Equal magnitudes
 // count once, since group_coefficients() makes them share one multiplication.
 int distinct_magnitudes(const ScaledSum& sum, double lambda, std::vector<double>& seen) {
   int count = static_cast<int>(sum.fixed.size());
   if (!sum.divided.empty())  // k / lambda is 1 for the k near lambda
     count += sum.divided_distinct - (count_near(sum.divided, lambda) > 0 ? 1 : 0);
+  if (sum.moving.size() <= 12) {  // most sums: a few moving terms, compared pairwise
+    double few[12];
+    int kept = 0, distinct = 0;
+    for (const auto& [k, power] : sum.moving) {
+      const double x = scaled(k, power, lambda);
+      if (is_unit(x) || has_near(sum.fixed, x)) continue;
+      bool repeated = false;
+      for (int j = 0; j < kept && !repeated; ++j) repeated = near(x, few[j]);
+      distinct += !repeated;
+      few[kept++] = x;
+    }
+    return count + distinct;
+  }
   seen.clear();
   for (const auto& [k, power] : sum.moving) {
     const double x = scaled(k, power, lambda);
-    if (!is_unit(x) && count_near(sum.fixed, x) == 0) seen.push_back(x);
+    if (!is_unit(x) && !has_near(sum.fixed, x)) seen.push_back(x);
   }
-  if (seen.size() <= 12) {  // most sums: a few moving terms, compared pairwise
+  if (seen.size() <= 12) {  // as above
     int distinct = 0;
     for (size_t i = 0; i < seen.size(); ++i)
       distinct += std::none_of(seen.begin(), seen.begin() + static_cast<long>(i),
@@ -115,8 +140,13 @@ struct Candidate {
 };
 
 void sort_candidates(std::vector<Candidate>& c) {
-  std::stable_sort(c.begin(), c.end(),
-                   [](const Candidate& x, const Candidate& y) { return x.value < y.value; });
+  auto less = [](const Candidate& x, const Candidate& y) { return x.value < y.value; };
+  if (c.size() <= 32) {  // insertion sort, stable as stable_sort, without its buffer
+    for (size_t i = 1; i < c.size(); ++i)
+      for (size_t j = i; j > 0 && less(c[j], c[j - 1]); --j) std::swap(c[j], c[j - 1]);
+  } else {
+    std::stable_sort(c.begin(), c.end(), less);
+  }
   c.erase(std::unique(c.begin(), c.end(),
                       [](const Candidate& x, const Candidate& y) { return x.value == y.value; }),
           c.end());
