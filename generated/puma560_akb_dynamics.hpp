@@ -11,7 +11,7 @@
 //   mass_matrix:                   125 mul, 77 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:                       26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:          149 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:               937 mul, 749 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:               941 mul, 749 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_coriolis:                733 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
 //   forward_dynamics:              424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt
@@ -1071,7 +1071,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 933 mul, 747 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 937 mul, 747 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1113,735 +1113,717 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t22 = t12*c3 - t21;
   const Scalar t23 = t11*c3;
   const Scalar t24 = t12*s3 + t23;
-  const Scalar t25 = c3*Scalar(9303.077025) + s3*Scalar(273.923125);
+  const Scalar t25 = c23*s23;
+  const Scalar t26 = (c23*c23);
+  const Scalar t27 = t26 - t25*Scalar(33.962364532019706);
+  const Scalar t28 = (s23*s23);
+  const Scalar t29 = t25 - t28*Scalar(33.962364532019706);
+  const Scalar t30 = t26*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t31 = t25 + Scalar(0.8096912202380953);
+  const Scalar t32 = t26 - t28;
+  const Scalar t33 = t22*Scalar(1.2421699113341305) + t25 + t24*Scalar(0.036574894841700824);
+  const Scalar t34 = t32*Scalar(266.8409625) - t33*Scalar(7489.3756);
   // Link 4, outward
-  const Scalar t26 = c3*s4;
-  const Scalar t27 = t26*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
-  const Scalar t28 = c4*Scalar(7.5)*s4;
-  const Scalar t29 = t28*Scalar(0.1);
+  const Scalar t35 = t25 - t26*Scalar(0.04687139228815516);
+  const Scalar t36 = t35*Scalar(1.0030106530801297) + t22;
+  const Scalar t37 = -t36*Scalar(2.876748834110593);
+  const Scalar t38 = t37*s4 + c4;
+  const Scalar t39 = t38*Scalar(10.8072);
+  const Scalar t40 = c23*Scalar(40)*t4;
+  const Scalar t41 = c23*Scalar(32.5)*t3;
+  const Scalar t42 = t3*Scalar(0.75)*t4;
+  const Scalar t43 = t25*Scalar(0.04701250578971746) - t28*Scalar(1.0030106530801297);
+  const Scalar t44 = t24 - t43;
   // Link 5, outward
-  const Scalar t30 = c3*c4;
-  const Scalar t31 = t30 - c4*Scalar(0.04701250578971746);
-  const Scalar t32 = s3*s5;
-  const Scalar t33 = t31*c5 - (s5*Scalar(1.0030106530801297) + t32);
-  const Scalar t34 = t0*t1;
-  const Scalar t35 = (t0*t0);
-  const Scalar t36 = (c4*c4);
-  const Scalar t37 = t35 + t36;
-  const Scalar t38 = t1*c4;
-  const Scalar t39 = t27 + t38;
-  const Scalar t40 = t0*c4;
-  const Scalar t41 = t34*Scalar(6.054) - t33*Scalar(31.0896);
+  const Scalar t45 = t37*c4 - s4;
+  const Scalar t46 = t45*(c5*Scalar(10.8072)) + t44*(s5*Scalar(31.0896));
+  const Scalar t47 = t10*t7;
+  const Scalar t48 = (t7*t7);
+  const Scalar t49 = (t4*t4);
+  const Scalar t50 = t48 + t49;
+  const Scalar t51 = t10*t4;
+  const Scalar t52 = t51*Scalar(16.054) - t39;
+  const Scalar t53 = t7*t4;
+  const Scalar t54 = t47*Scalar(6.054) - t46;
   // Link 5, inward
-  const Scalar t42 = t38 - t39*Scalar(16.054);
-  const Scalar t43 = t34 - t41;
-  const Scalar t44 = t34*c5;
-  const Scalar t45 = t44 - t37*s5;
-  const Scalar t46 = t34*s5;
-  const Scalar t47 = t37*c5 + t46;
-  const Scalar t48 = t40*(s5*Scalar(10));
-  const Scalar t49 = t42*c5 + t48;
+  const Scalar t55 = t51 - t52;
+  const Scalar t56 = t47 - t54;
+  const Scalar t57 = t47*c5;
+  const Scalar t58 = t50*s5 + t57;
+  const Scalar t59 = t47*s5;
+  const Scalar t60 = t50*c5 - t59;
   // Link 4, inward
-  const Scalar t50 = t40*c5;
-  const Scalar t51 = t29 - t50;
-  const Scalar t52 = -(t42*(s5*Scalar(0.1)) + t51);
-  const Scalar t53 = t45*c4 - t38*s4;
-  const Scalar t54 = t45*s4 + t38*c4;
-  const Scalar t55 = t54*Scalar(31.1832);
+  const Scalar t61 = t40 - t53*(s5*Scalar(10));
+  const Scalar t62 = t55*c5 + t61;
+  const Scalar t63 = t56 + t41;
+  const Scalar t64 = t42 - t53*c5;
+  const Scalar t65 = t55*(s5*Scalar(0.1)) - t64;
+  const Scalar t66 = t58*c4 + t51*s4;
+  const Scalar t67 = t51*c4 - t58*s4;
   // Link 3, inward
-  const Scalar t56 = t53*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
-  const Scalar t57 = t47*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t58 = t47*Scalar(1.4616) - t53*Scalar(31.1832);
-  const Scalar t59 = t43*c4 + t25;
-  const Scalar t60 = t58 - t49*s4 + t59;
-  const Scalar t61 = t56*c3 - t57*s3;
-  const Scalar t62 = t56*s3 + t57*c3;
-  const Scalar t63 = t62*Scalar(9303.077025);
-  const Scalar t64 = t60 - t63;
-  // Link 5, outward
-  const Scalar t65 = c4*c5;
-  const Scalar t66 = t65*Scalar(1.4616) + s5*Scalar(31.1832);
-  const Scalar t67 = t38 - s4*Scalar(0.09104273078360534);
-  const Scalar t68 = t34*Scalar(6.054) + t66;
-  // Link 5, inward
-  const Scalar t69 = t38 - t67*Scalar(16.054);
-  const Scalar t70 = t34 - t68;
-  const Scalar t71 = t69*c5 + t48;
-  // Link 4, inward
-  const Scalar t72 = -(t69*(s5*Scalar(0.1)) + t51);
-  const Scalar t73 = t70*c4;
-  const Scalar t74 = t58 + (t73 - t71*s4);
-  // Link 3, inward
-  const Scalar t75 = t63 - t74;
+  const Scalar t68 = t27 - t66*Scalar(0.11349753694581281);
+  const Scalar t69 = t29 - t60*Scalar(0.11349753694581281);
+  const Scalar t70 = t63*c4;
+  const Scalar t71 = t66*Scalar(31.1832) + (t60*Scalar(1.4616) - t34);
+  const Scalar t72 = t62*s4 - t71 + t70;
+  const Scalar t73 = t68*c3 + t69*s3;
+  const Scalar t74 = t69*c3 - t68*s3;
+  const Scalar t75 = t63*s4;
+  const Scalar t76 = t30 - t67;
+  const Scalar t77 = t76*Scalar(31.1832);
+  const Scalar t78 = t62*c4 + t77 - t75;
   // Link 2, inward
-  const Scalar t76 = t63*(s2*Scalar(0.006957434137859433));
-  const Scalar t77 = t61*(c2*Scalar(168.74379414659563));
-  const Scalar t78 = t77 - t76*Scalar(2.607066381156317);
-  const Scalar t79 = c5*s5;
-  const Scalar t80 = (s5*s5);
-  // Link 5, inward
-  const Scalar t81 = -t79*Scalar(5.054);
-  // Link 4, inward
-  const Scalar t82 = t81*c4;
-  const Scalar t83 = t82 - t2*Scalar(31.1832);
-  const Scalar t84 = t2*c3;
-  const Scalar t85 = t2*s3;
-  // Link 3, inward
-  const Scalar t86 = t83 - t85*Scalar(31.0896);
-  // Link 4, inward
-  const Scalar t87 = t2*Scalar(31.1832) + c5*Scalar(1.4616);
-  // Link 3, inward
-  const Scalar t88 = t84 + c5*s3;
-  const Scalar t89 = c3*c5 - t85;
-  const Scalar t90 = t87 - t89*Scalar(31.0896);
+  const Scalar t79 = t74*Scalar(0.0025643344559499676) + t17;
+  const Scalar t80 = t19 - t67*Scalar(0.0013455407854634802) - t73*Scalar(0.0025643344559499676);
+  const Scalar t81 = t72*Scalar(0.005634437683119224) - (t74*Scalar(1.5434027777777777) + t20);
+  const Scalar t82 = t31*(c23*Scalar(0.005089663307681838));
+  const Scalar t83 = t73*c2 + t74*s2;
+  const Scalar t84 = t13*c2 + t15*s2;
+  const Scalar t85 = t79*s2 + (t84 - t67*(c23*Scalar(6.325724396690284e-05)))
+      - (t80*c2 + t83*Scalar(0.006685390150147935));
+  const Scalar t86 = t78*(s23*Scalar(4.3279449895253725e-05))
+      + (t65*(c23*Scalar(0.00043279449895253724)) - t82) - t85;
   // Link 3, outward
-  const Scalar t91 = t12 + Scalar(1);
-  const Scalar t92 = t21 - t91*c3;
-  const Scalar t93 = t91*s3 + t23;
-  const Scalar t94 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
+  const Scalar t87 = c3*Scalar(9303.077025) + s3*Scalar(273.923125);
+  // Link 4, outward
+  const Scalar t88 = c3*s4;
+  const Scalar t89 = t88*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
+  const Scalar t90 = c4*Scalar(7.5)*s4;
+  const Scalar t91 = t90*Scalar(0.1);
   // Link 5, outward
-  const Scalar t95 = t30 - c4*Scalar(0.18805002315886984);
-  const Scalar t96 = t95*c5 - (s5*Scalar(4.012042612320519) + t32);
+  const Scalar t92 = c3*c4;
+  const Scalar t93 = t92 - c4*Scalar(0.04701250578971746);
+  const Scalar t94 = s3*s5;
+  const Scalar t95 = t93*c5 - (s5*Scalar(1.0030106530801297) + t94);
+  const Scalar t96 = t0*t1;
+  const Scalar t97 = (t0*t0);
+  const Scalar t98 = (c4*c4);
+  const Scalar t99 = t97 + t98;
+  const Scalar t100 = t1*c4;
+  const Scalar t101 = t89 + t100;
+  const Scalar t102 = t0*c4;
+  const Scalar t103 = t96*Scalar(6.054) - t95*Scalar(31.0896);
   // Link 5, inward
-  const Scalar t97 = t26*Scalar(7.7724) - s4*Scalar(1.4616) + t38*Scalar(15.054);
-  const Scalar t98 = t34*Scalar(20.216) - t96*Scalar(31.0896);
-  const Scalar t99 = t97*c5 - t48;
+  const Scalar t104 = t100 - t101*Scalar(16.054);
+  const Scalar t105 = t96 - t103;
+  const Scalar t106 = t96*c5;
+  const Scalar t107 = t106 - t99*s5;
+  const Scalar t108 = t96*s5;
+  const Scalar t109 = t99*c5 + t108;
+  const Scalar t110 = t102*(s5*Scalar(10));
+  const Scalar t111 = t104*c5 + t110;
   // Link 4, inward
-  const Scalar t100 = t28 - t50*Scalar(10) - t97*s5;
+  const Scalar t112 = t102*c5;
+  const Scalar t113 = t91 - t112;
+  const Scalar t114 = -(t104*(s5*Scalar(0.1)) + t113);
+  const Scalar t115 = t107*c4 - t100*s4;
+  const Scalar t116 = t107*s4 + t100*c4;
+  const Scalar t117 = t116*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t101 = t58 + t99*s4;
-  const Scalar t102 = t98*c4 - t25 - t101*Scalar(4);
-  // Link 1, inward
-  const Scalar t103 = t63*Scalar(4) + t102 + (t64 - t75);
-  const Scalar t104 = t102 + (t60 + t74);
-  const Scalar t105 = t100*Scalar(0.4) + t72 + t52;
-  const Scalar t106 = t43 + (t98 + t70);
+  const Scalar t118 = t115*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
+  const Scalar t119 = t109*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t120 = t109*Scalar(1.4616) - t115*Scalar(31.1832);
+  const Scalar t121 = t105*c4 + t87;
+  const Scalar t122 = t120 - t111*s4 + t121;
+  const Scalar t123 = t118*c3 - t119*s3;
+  const Scalar t124 = t118*s3 + t119*c3;
+  const Scalar t125 = t124*Scalar(9303.077025);
+  const Scalar t126 = t123*Scalar(64.72554568087078) + t116;
+  const Scalar t127 = t122 - t125;
+  const Scalar t128 = t105*s4;
+  const Scalar t129 = t117 + Scalar(117.6) - (t111*c4 + t128);
+  // Link 2, inward
+  const Scalar t130 = Scalar(193.06175588865096) - t125;
+  const Scalar t131 = Scalar(188.09462489063867) - t126;
+  const Scalar t132 = t125*(s2*Scalar(0.006957434137859433));
+  const Scalar t133 = t123*(c2*Scalar(64.72554568087078));
+  const Scalar t134 = t133 - t132;
+  const Scalar t135 = c2*Scalar(3.951179396225066) - s2*Scalar(0.10867958050418956);
+  const Scalar t136 = t129*(s23*Scalar(0.1)) + t114*c23;
+  const Scalar t137 = t117*(c23*Scalar(0.0015076228799391167));
+  const Scalar t138 = t131*c2 + t137;
+  const Scalar t139 = t134*Scalar(0.013860398098415138)
+      - (t130*(s2*Scalar(3.698901094012974e-05)) + t135 + t136*Scalar(0.001710048707060816))
+      + t138*Scalar(0.005316473028303795);
   // Link 5, outward
-  const Scalar t107 = t0 - s5;
-  const Scalar t108 = t1 + c5;
-  const Scalar t109 = t107*t108;
-  const Scalar t110 = s4 - t109;
-  const Scalar t111 = (t107*t107) + t36;
-  const Scalar t112 = t108*c4;
-  const Scalar t113 = t112 - t65;
+  const Scalar t140 = c4*c5;
+  const Scalar t141 = t140*Scalar(1.4616) + s5*Scalar(31.1832);
+  const Scalar t142 = t100 - s4*Scalar(0.09104273078360534);
+  const Scalar t143 = t141 + t96*Scalar(6.054);
   // Link 5, inward
-  const Scalar t114 = t112*Scalar(0.9377102279805656) - t65*Scalar(0.3771022798056559);
-  const Scalar t115 = t114 + t27;
-  const Scalar t116 = t107*c4 + t2*Scalar(0.1);
-  const Scalar t117 = s4*Scalar(16.054) - t109*Scalar(5.054);
-  const Scalar t118 = t117 + t33*Scalar(31.0896);
-  const Scalar t119 = t110*c5 + t111*s5;
-  const Scalar t120 = t111*c5 - t110*s5;
+  const Scalar t144 = t100 - t142*Scalar(16.054);
+  const Scalar t145 = t96 - t143;
+  const Scalar t146 = t144*c5 + t110;
   // Link 4, inward
-  const Scalar t121 = t116*(s5*Scalar(10)) + c4*Scalar(47.5);
-  const Scalar t122 = t121 - t115*(c5*Scalar(16.054));
-  const Scalar t123 = t118 + s4*Scalar(32.5);
-  const Scalar t124 = t29 - t116*c5;
-  const Scalar t125 = t115*(s5*Scalar(1.6054)) - t124;
-  const Scalar t126 = t119*c4 + t113*s4;
-  const Scalar t127 = t113*c4 - t119*s4;
+  const Scalar t147 = -(t144*(s5*Scalar(0.1)) + t113);
+  const Scalar t148 = t145*c4;
+  const Scalar t149 = t120 + (t148 - t146*s4);
   // Link 3, inward
-  const Scalar t128 = Scalar(0.029444357416787054) - t126*Scalar(0.003341862043757506);
-  const Scalar t129 = t120*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t130 = t126*Scalar(31.1832) + t120*Scalar(1.4616);
-  const Scalar t131 = t123*c4 + t25 - t122*s4 + t130;
-  const Scalar t132 = t128*c3 - t129*s3;
-  const Scalar t133 = t128*s3 + t129*c3;
-  // Link 1, inward
-  const Scalar t134 = t86 - t133*Scalar(9303.077025);
-  const Scalar t135 = t64 - t131 - t134;
-  const Scalar t136 = t60 - (t131 + t83);
-  const Scalar t137 = t52 - t125;
-  const Scalar t138 = t43 - (t118 + t81);
-  // Link 5, outward
-  const Scalar t139 = c4 + Scalar(1);
-  const Scalar t140 = (t139*t139) + t35;
-  const Scalar t141 = t1*t139;
-  const Scalar t142 = t141 + t1;
+  const Scalar t150 = t125 - t149;
+  const Scalar t151 = t145*s4;
+  const Scalar t152 = t117 + (Scalar(117.6) - t151) - t146*c4;
+  // Link 2, inward
+  const Scalar t153 = t132 + t137;
+  const Scalar t154 = t134*Scalar(2.607066381156317) + (t153 - t126*c2);
+  const Scalar t155 = t154*Scalar(3.10896);
+  const Scalar t156 = t152*(s23*Scalar(0.1)) + t147*c23 - t155;
+  const Scalar t157 = c5*s5;
+  const Scalar t158 = (s5*s5);
   // Link 5, inward
-  const Scalar t143 = t141*Scalar(15.054) + t1*Scalar(6.054) + t27*Scalar(16.054);
-  const Scalar t144 = t0*Scalar(10)*t139 + t0;
-  const Scalar t145 = t44 - t140*s5;
-  const Scalar t146 = t140*c5 + t46;
-  const Scalar t147 = t144*s5;
-  const Scalar t148 = t143*c5 - t147;
+  const Scalar t159 = -t157*Scalar(5.054);
   // Link 4, inward
-  const Scalar t149 = t144*c5;
-  const Scalar t150 = t143*s5 + (t149 - t28);
-  const Scalar t151 = t145*c4 - t142*s4;
-  const Scalar t152 = t145*s4 + t142*c4;
+  const Scalar t160 = t159*c4;
+  const Scalar t161 = t160 - t2*Scalar(31.1832);
+  const Scalar t162 = t2*c3;
+  const Scalar t163 = t2*s3;
   // Link 3, inward
-  const Scalar t153 = t151*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
-  const Scalar t154 = t146*Scalar(0.003341862043757506) + Scalar(1);
-  const Scalar t155 = t146*Scalar(1.4616) - t151*Scalar(31.1832);
-  const Scalar t156 = t155 + t148*s4 + t59;
-  const Scalar t157 = t153*c3 - t154*s3;
-  const Scalar t158 = t153*s3 + t154*c3;
-  const Scalar t159 = t158*Scalar(9303.077025);
-  // Link 1, inward
-  const Scalar t160 = t159 + (t90 - t156) + t64;
-  const Scalar t161 = t87 - t156 + t60;
-  const Scalar t162 = t52 - t150*Scalar(0.1);
-  // Link 6, outward
-  const Scalar t163 = t1 + Scalar(1);
-  const Scalar t164 = t163*(c4*Scalar(0.062289772019434406));
-  const Scalar t165 = t163*t0;
-  // Link 5, inward
-  const Scalar t166 = t39 - t164;
-  const Scalar t167 = t41 - t165;
-  const Scalar t168 = t166*(c5*Scalar(16.054)) - t48;
+  const Scalar t164 = t162*Scalar(0.21630384437239464) + t1;
+  const Scalar t165 = t161 - t163*Scalar(31.0896);
+  const Scalar t166 = t159*s4;
+  const Scalar t167 = t166 - t1*Scalar(31.1832);
+  // Link 2, inward
+  const Scalar t168 = c23*Scalar(0.04701250578971746)*t1;
+  const Scalar t169 = t167*s23;
+  const Scalar t170 = t163*(s2*Scalar(0.3476146364057434))
+      - (t162*(c2*Scalar(0.563918480778138)) + t168) + t164*c2 - t169*Scalar(0.03216509700993258);
   // Link 4, inward
-  const Scalar t169 = t166*(s5*Scalar(1.6054)) - t51;
-  // Link 1, inward
-  const Scalar t170 = t167*c4 - t25 - t168*s4 - t58 + t60;
-  const Scalar t171 = t52 - t169;
-  const Scalar t172 = t167 + t43;
-  const Scalar t173 = t172*Scalar(2e-05);
-  // Link 5, inward
-  const Scalar t174 = t114 - s4*Scalar(0.09104273078360534);
-  const Scalar t175 = t117 - t66;
-  // Link 4, inward
-  const Scalar t176 = t121 - t174*(c5*Scalar(16.054));
-  const Scalar t177 = t175 + s4*Scalar(32.5);
-  const Scalar t178 = t174*(s5*Scalar(1.6054)) - t124;
-  const Scalar t179 = t130 + (t177*c4 - t176*s4);
-  // Link 1, inward
-  const Scalar t180 = t134 + (t75 + t179);
-  const Scalar t181 = t74 - t83 - t179;
-  const Scalar t182 = t72 - t178;
-  const Scalar t183 = t70 - t81 - t175;
-  // Link 5, inward
-  const Scalar t184 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t141*Scalar(15.054);
-  const Scalar t185 = t147 + t184*c5;
-  // Link 4, inward
-  const Scalar t186 = t184*s5 - t149;
-  const Scalar t187 = -(t186*Scalar(0.1) + t29);
-  const Scalar t188 = t155 + (t73 - t185*s4);
-  // Link 1, inward
-  const Scalar t189 = t188 - t90 - t159 + t75;
-  const Scalar t190 = t87 - t188 + t74;
-  const Scalar t191 = t72 - t187;
-  // Link 5, inward
-  const Scalar t192 = t67 - t164;
-  const Scalar t193 = t68 - t165;
-  const Scalar t194 = t192*(c5*Scalar(16.054)) - t48;
-  // Link 4, inward
-  const Scalar t195 = t192*(s5*Scalar(1.6054)) - t51;
-  // Link 1, inward
-  const Scalar t196 = t193*c4 - t194*s4 - t58 + t74;
-  const Scalar t197 = t196*Scalar(2e-05);
-  const Scalar t198 = t72 - t195;
-  const Scalar t199 = t193 + t70;
-  const Scalar t200 = t199*Scalar(2e-05);
-  // Link 5, outward
-  const Scalar t201 = t80 + Scalar(1);
-  // Link 5, inward
-  const Scalar t202 = t201*s5 + t79*c5;
-  const Scalar t203 = t201*c5 - t79*s5;
-  const Scalar t204 = (c5*c5)*Scalar(21.108) + t80*Scalar(11);
-  // Link 4, inward
-  const Scalar t205 = t202*c4 + t0*Scalar(2);
-  const Scalar t206 = t65*Scalar(2) - t202*s4;
-  const Scalar t207 = t82 - t204*s4 - t203*Scalar(1.4616) - t205*Scalar(31.1832);
+  const Scalar t171 = t2*Scalar(31.1832) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t208 = t205*c3 + t203*s3;
-  const Scalar t209 = t203*c3 - t205*s3;
-  // Link 1, inward
-  const Scalar t210 = t86 - t90 - t207 - t209*Scalar(31.0896);
-  const Scalar t211 = t83 - t87 - t207;
-  // Link 5, inward
-  const Scalar t212 = s5 - t79*Scalar(5.054);
-  // Link 1, inward
-  const Scalar t213 = t2*Scalar(31.1832) - t212*c4 + t83;
-  const Scalar t214 = t81 - t212;
+  const Scalar t172 = t162 + c5*s3;
+  const Scalar t173 = c3*c5 - t163;
+  const Scalar t174 = t172*Scalar(0.21630384437239464) + t1;
+  const Scalar t175 = t171 - t173*Scalar(31.0896);
+  // Link 2, inward
+  const Scalar t176 = s23*Scalar(1.0030106530801297)*t1;
+  const Scalar t177 = t174*c2
+      + (t176 - t168 - t172*(c2*Scalar(0.563918480778138)) - t173*(s2*Scalar(0.3476146364057434)));
   // Link 3, outward
-  const Scalar t215 = c23*s23;
-  const Scalar t216 = (c23*c23);
-  const Scalar t217 = t216 - t215*Scalar(33.962364532019706);
-  const Scalar t218 = (s23*s23);
-  const Scalar t219 = t215 - t218*Scalar(33.962364532019706);
-  const Scalar t220 = t216*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
-  const Scalar t221 = t215 + Scalar(0.8096912202380953);
-  const Scalar t222 = t216 - t218;
-  const Scalar t223 = t22*Scalar(1.2421699113341305) + t215 + t24*Scalar(0.036574894841700824);
-  const Scalar t224 = t222*Scalar(266.8409625) - t223*Scalar(7489.3756);
+  const Scalar t178 = t12 + Scalar(1);
+  const Scalar t179 = t21 - t178*c3;
+  const Scalar t180 = t178*s3 + t23;
+  const Scalar t181 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
   // Link 4, outward
-  const Scalar t225 = t215 - t216*Scalar(0.04687139228815516);
-  const Scalar t226 = t225*Scalar(1.0030106530801297) + t22;
-  const Scalar t227 = -t226*Scalar(2.876748834110593);
-  const Scalar t228 = t227*s4 + c4;
-  const Scalar t229 = t228*Scalar(10.8072);
-  const Scalar t230 = c23*Scalar(40)*t4;
-  const Scalar t231 = c23*Scalar(32.5)*t3;
-  const Scalar t232 = t3*Scalar(0.75)*t4;
-  const Scalar t233 = t215*Scalar(0.04701250578971746) - t218*Scalar(1.0030106530801297);
-  const Scalar t234 = t24 - t233;
+  const Scalar t182 = t3 - s4;
+  const Scalar t183 = t4 + c4;
+  const Scalar t184 = c23*c4;
+  const Scalar t185 = c23*s4;
+  const Scalar t186 = Scalar(0.02343569614407758) - t35*Scalar(0.5)
+      + t179*Scalar(0.49849919187254677);
+  const Scalar t187 = t182*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t235 = t227*c4 - s4;
-  const Scalar t236 = t235*(c5*Scalar(10.8072)) + t234*(s5*Scalar(31.0896));
-  const Scalar t237 = t10*t7;
-  const Scalar t238 = (t7*t7);
-  const Scalar t239 = (t4*t4);
-  const Scalar t240 = t238 + t239;
-  const Scalar t241 = t10*t4;
-  const Scalar t242 = t241*Scalar(16.054) - t229;
-  const Scalar t243 = t7*t4;
-  const Scalar t244 = t237*Scalar(6.054) - t236;
-  // Link 5, inward
-  const Scalar t245 = t241 - t242;
-  const Scalar t246 = t237 - t244;
-  const Scalar t247 = t237*c5;
-  const Scalar t248 = t240*s5 + t247;
-  const Scalar t249 = t237*s5;
-  const Scalar t250 = t240*c5 - t249;
-  // Link 4, inward
-  const Scalar t251 = t230 - t243*(s5*Scalar(10));
-  const Scalar t252 = t245*c5 + t251;
-  const Scalar t253 = t246 + t231;
-  const Scalar t254 = t232 - t243*c5;
-  const Scalar t255 = t245*(s5*Scalar(0.1)) - t254;
-  const Scalar t256 = t248*c4 + t241*s4;
-  const Scalar t257 = t241*c4 - t248*s4;
-  // Link 3, inward
-  const Scalar t258 = t217 - t256*Scalar(0.11349753694581281);
-  const Scalar t259 = t219 - t250*Scalar(0.11349753694581281);
-  const Scalar t260 = t253*c4 + t224;
-  const Scalar t261 = t256*Scalar(31.1832) + t250*Scalar(1.4616);
-  const Scalar t262 = t252*s4 - t261 + t260;
-  const Scalar t263 = t258*c3 + t259*s3;
-  const Scalar t264 = t259*c3 - t258*s3;
-  const Scalar t265 = t253*s4;
-  const Scalar t266 = t220 - t257;
-  const Scalar t267 = t266*Scalar(31.1832);
-  const Scalar t268 = t252*c4 + t267 - t265;
-  // Link 2, inward
-  const Scalar t269 = t264*Scalar(0.0025643344559499676) + t17;
-  const Scalar t270 = t19 - t257*Scalar(0.0013455407854634802) - t263*Scalar(0.0025643344559499676);
-  const Scalar t271 = t262*Scalar(0.005634437683119224) - (t264*Scalar(1.5434027777777777) + t20);
-  const Scalar t272 = t221*(c23*Scalar(0.005089663307681838));
-  const Scalar t273 = t263*c2 + t264*s2;
-  const Scalar t274 = t13*c2 + t15*s2;
-  const Scalar t275 = t269*s2 + (t274 - t257*(c23*Scalar(6.325724396690284e-05)))
-      - (t270*c2 + t273*Scalar(0.006685390150147935));
-  const Scalar t276 = t268*(s23*Scalar(4.3279449895253725e-05))
-      + (t255*(c23*Scalar(0.00043279449895253724)) - t272) - t275;
-  // Link 3, inward
-  const Scalar t277 = t61*Scalar(64.72554568087078) + t54;
-  const Scalar t278 = t43*s4;
-  const Scalar t279 = Scalar(117.6) - t278 + t55 - t49*c4;
-  // Link 2, inward
-  const Scalar t280 = Scalar(193.06175588865096) - t63;
-  const Scalar t281 = Scalar(188.09462489063867) - t277;
-  const Scalar t282 = t279*(s23*Scalar(0.1)) + t52*c23;
-  const Scalar t283 = t55*(c23*Scalar(0.0015076228799391167));
-  const Scalar t284 = c2*Scalar(743.1956064085739) - s2*Scalar(20.442044928207505);
-  const Scalar t285 = t284 - t283 - t281*c2 - t78;
-  const Scalar t286 = -(t285*Scalar(3.10896) + (t280*(s2*Scalar(0.021630384437239462)) + t282));
-  // Link 3, inward
-  const Scalar t287 = t70*s4;
-  const Scalar t288 = t55 + (Scalar(117.6) - t287) - t71*c4;
-  // Link 2, inward
-  const Scalar t289 = t76 + t283;
-  const Scalar t290 = t289 - t277*c2 + t78;
-  const Scalar t291 = t290*Scalar(3.10896);
-  const Scalar t292 = t288*(s23*Scalar(0.1)) + t72*c23 - t291;
-  // Link 3, inward
-  const Scalar t293 = t84*Scalar(0.21630384437239464) + t1;
-  const Scalar t294 = t81*s4;
-  const Scalar t295 = t294 - t1*Scalar(31.1832);
-  // Link 2, inward
-  const Scalar t296 = c23*Scalar(0.04701250578971746)*t1;
-  const Scalar t297 = t295*s23;
-  const Scalar t298 = t293*c2
-      + (t85*(s2*Scalar(0.3476146364057434)) - (t84*(c2*Scalar(0.563918480778138)) + t296))
-      - t297*Scalar(0.03216509700993258);
-  // Link 3, inward
-  const Scalar t299 = t88*Scalar(0.21630384437239464) + t1;
-  // Link 2, inward
-  const Scalar t300 = s23*Scalar(1.0030106530801297)*t1;
-  const Scalar t301 = t299*c2
-      + (t300 - t296 - t88*(c2*Scalar(0.563918480778138)) - t89*(s2*Scalar(0.3476146364057434)));
-  // Link 4, outward
-  const Scalar t302 = t3 - s4;
-  const Scalar t303 = t4 + c4;
-  const Scalar t304 = c23*c4;
-  const Scalar t305 = c23*s4;
-  const Scalar t306 = Scalar(0.02343569614407758) - t225*Scalar(0.5)
-      + t92*Scalar(0.49849919187254677);
-  const Scalar t307 = t302*(c23*Scalar(2.0244175906316184));
-  // Link 5, outward
-  const Scalar t308 = t302*c5 + t6;
-  const Scalar t309 = t9 - t302*s5;
-  const Scalar t310 = t304*c5 - s23*s5;
-  const Scalar t311 = Scalar(1.0030106530801297) - t233 + t93;
-  const Scalar t312 = t4*Scalar(0.04687139228815516) + t305;
-  const Scalar t313 = t306*c4 + (t312 - t94*s4);
-  const Scalar t314 = t308*t309;
-  const Scalar t315 = t305 - t314;
-  const Scalar t316 = (t308*t308) + (t303*t303);
-  const Scalar t317 = t309*t303;
-  const Scalar t318 = t317 + t310;
-  const Scalar t319 = t3*Scalar(0.04687139228815516) + t304;
-  const Scalar t320 = t319 - t94*c4 - t306*s4;
+  const Scalar t188 = t182*c5 + t6;
+  const Scalar t189 = t9 - t182*s5;
+  const Scalar t190 = t184*c5 - s23*s5;
+  const Scalar t191 = Scalar(1.0030106530801297) - t43 + t180;
+  const Scalar t192 = t4*Scalar(0.04687139228815516) + t185;
+  const Scalar t193 = t186*c4 + (t192 - t181*s4);
+  const Scalar t194 = t188*t189;
+  const Scalar t195 = t185 - t194;
+  const Scalar t196 = (t188*t188) + (t183*t183);
+  const Scalar t197 = t189*t183;
+  const Scalar t198 = t197 + t190;
+  const Scalar t199 = t3*Scalar(0.04687139228815516) + t184;
+  const Scalar t200 = t199 - t181*c4 - t186*s4;
   // Link 6, outward
-  const Scalar t321 = t304*s5 + c5*s23;
+  const Scalar t201 = t184*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t322 = t317*Scalar(0.9377102279805656) + t310*Scalar(0.3771022798056559);
-  const Scalar t323 = t320*Scalar(3.884788837672854) + t322;
-  const Scalar t324 = t308*t303 + t321*Scalar(0.1);
-  const Scalar t325 = t305 - t314*Scalar(0.3148125077862215);
-  const Scalar t326 = t313*(c5*Scalar(3.884788837672854))
-      + (t325 + t311*(s5*Scalar(1.936564096175408)));
-  const Scalar t327 = t315*c5 - t316*s5;
-  const Scalar t328 = t315*s5 + t316*c5;
+  const Scalar t202 = t197*Scalar(0.9377102279805656) + t190*Scalar(0.3771022798056559);
+  const Scalar t203 = t200*Scalar(3.884788837672854) + t202;
+  const Scalar t204 = t188*t183 + t201*Scalar(0.1);
+  const Scalar t205 = t185 - t194*Scalar(0.3148125077862215);
+  const Scalar t206 = t193*(c5*Scalar(3.884788837672854))
+      + (t205 + t191*(s5*Scalar(1.936564096175408)));
+  const Scalar t207 = t195*c5 - t196*s5;
+  const Scalar t208 = t195*s5 + t196*c5;
   // Link 4, inward
-  const Scalar t329 = t303*(c23*Scalar(2.4915908807773763)) - t304*Scalar(0.4671732901457581)
-      - t324*(s5*Scalar(0.6228977201943441));
-  const Scalar t330 = t323*c5 - t329;
-  const Scalar t331 = t326 + t307;
-  const Scalar t332 = t324*c5 + (s23*Scalar(4) - t302*Scalar(0.75)*t303);
-  const Scalar t333 = t332 - t323*(s5*Scalar(1.6054));
-  const Scalar t334 = t327*c4 - t318*s4;
+  const Scalar t209 = t183*(c23*Scalar(2.4915908807773763)) - t184*Scalar(0.4671732901457581)
+      - t204*(s5*Scalar(0.6228977201943441));
+  const Scalar t210 = t203*c5 - t209;
+  const Scalar t211 = t206 + t187;
+  const Scalar t212 = t204*c5 + (s23*Scalar(4) - t182*Scalar(0.75)*t183);
+  const Scalar t213 = t212 - t203*(s5*Scalar(1.6054));
+  const Scalar t214 = t207*c4 - t198*s4;
   // Link 3, inward
-  const Scalar t335 = t334*Scalar(0.003341862043757506)
-      + (t217*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
-  const Scalar t336 = t328*Scalar(0.003341862043757506)
-      + (Scalar(1) - t219*Scalar(0.029444357416787054));
-  const Scalar t337 = t328*Scalar(0.005477419906997975) + (t218 - t216)
-      - t334*Scalar(0.11686061880398142);
-  const Scalar t338 = t331*c4 - t330*s4;
-  const Scalar t339 = t338*Scalar(0.06016317678362444)
-      + (t92*Scalar(34.863751568876914) - t215*Scalar(28.066813767395253) - t93*Scalar(1.0265407620840823) - t337);
-  const Scalar t340 = t335*c3 - t336*s3;
-  const Scalar t341 = t340*Scalar(0.22705165731809812);
-  const Scalar t342 = t335*s3 + t336*c3;
-  const Scalar t343 = t327*s4 + t318*c4;
-  const Scalar t344 = t341*Scalar(0.3835728952772074)
-      + (t343*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
-  const Scalar t345 = t343*Scalar(0.14616)
-      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t215*Scalar(11.76));
-  const Scalar t346 = t333 - t94*Scalar(54.9495625) + t345;
-  const Scalar t347 = t343*Scalar(1.942394418836427)
+  const Scalar t215 = t214*Scalar(0.003341862043757506)
+      + (t27*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
+  const Scalar t216 = t208*Scalar(0.003341862043757506)
+      + (Scalar(1) - t29*Scalar(0.029444357416787054));
+  const Scalar t217 = t208*Scalar(0.005477419906997975) + (t28 - t26)
+      - t214*Scalar(0.11686061880398142);
+  const Scalar t218 = t211*c4 - t210*s4;
+  const Scalar t219 = t218*Scalar(0.06016317678362444)
+      + (t179*Scalar(34.863751568876914) - t25*Scalar(28.066813767395253) - t180*Scalar(1.0265407620840823) - t217);
+  const Scalar t220 = t215*c3 - t216*s3;
+  const Scalar t221 = t220*Scalar(0.22705165731809812);
+  const Scalar t222 = t215*s3 + t216*c3;
+  const Scalar t223 = t207*s4 + t198*c4;
+  const Scalar t224 = t221*Scalar(0.3835728952772074)
+      + (t223*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t225 = t223*Scalar(0.14616)
+      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t25*Scalar(11.76));
+  const Scalar t226 = t213 - t181*Scalar(54.9495625) + t225;
+  const Scalar t227 = t223*Scalar(1.942394418836427)
       + (c23*Scalar(954.0928631493708) + s23*Scalar(33.242925439142894));
-  const Scalar t348 = t330*c4 + t347
-      + (t331*s4 + (t218*Scalar(7.325277189485487) - t94*Scalar(1162.462359848013)));
+  const Scalar t228 = t210*c4 + t227
+      + (t211*s4 + (t28*Scalar(7.325277189485487) - t181*Scalar(1162.462359848013)));
   // Link 1, inward
-  const Scalar t349 = t344
-      + (t13 - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509)) + t18 - t341);
-  const Scalar t350 = t16
+  const Scalar t229 = t224
+      + (t13 - (c2*Scalar(0.015362473534819262) + Scalar(0.2530889893168086) + s2*Scalar(3.624627099796509)) + t18 - t221);
+  const Scalar t230 = t16
       - (c2*Scalar(0.1582435182410141) + Scalar(0.0018073498276257956) + s2*Scalar(0.015362473534819262) + t15)
-      - t342*Scalar(0.13996079574310688);
-  const Scalar t351 = t346*c23 - t286;
-  const Scalar t352 = t350*s2 - t348*(s23*Scalar(0.0006948082886184033)) - t276 - t349*c2
-      + t351*Scalar(0.00043279449895253724);
-  const Scalar t353 = t271 + t20;
-  const Scalar t354 = t339*Scalar(0.00533681925) + (t342*Scalar(0.1860615405) + t64*Scalar(2e-05))
-      - t353*Scalar(0.0035496);
-  const Scalar t355 = t339*Scalar(266.8409625) + (t60 - t262);
-  const Scalar t356 = t333 + t52 - t255;
-  const Scalar t357 = t326*Scalar(16.054) + t43 - t246;
+      - t222*Scalar(0.13996079574310688);
+  const Scalar t231 = t226*(c23*Scalar(0.00043279449895253724))
+      - t228*(s23*Scalar(0.0006948082886184033)) + t230*s2 - t139*Scalar(0.2530889893168086)
+      - (t229*c2 + t86);
+  const Scalar t232 = t219*Scalar(1.5034987745098038)
+      + (t127*Scalar(0.005634437683119224) - t20 + t222*Scalar(52.41760775862069)) - t81;
+  const Scalar t233 = t72 - t122;
+  const Scalar t234 = t233*Scalar(2e-05) - t219*Scalar(0.00533681925);
+  const Scalar t235 = t65 - (t213 + t114);
+  const Scalar t236 = t56 - (t206*Scalar(16.054) + t105);
   // Link 4, outward
-  const Scalar t358 = Scalar(0.02343569614407758) - t226*Scalar(0.49849919187254677);
+  const Scalar t237 = Scalar(0.02343569614407758) - t36*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t359 = t234 + Scalar(1.0030106530801297);
-  const Scalar t360 = t358*c4 + (t312 - s4*Scalar(0.17328561533133224));
-  const Scalar t361 = t319 - c4*Scalar(0.17328561533133224) - t358*s4;
+  const Scalar t238 = t44 + Scalar(1.0030106530801297);
+  const Scalar t239 = t237*c4 + (t192 - s4*Scalar(0.17328561533133224));
+  const Scalar t240 = t199 - c4*Scalar(0.17328561533133224) - t237*s4;
   // Link 5, inward
-  const Scalar t362 = t361*Scalar(3.884788837672854) + t322;
-  const Scalar t363 = t360*(c5*Scalar(3.884788837672854))
-      + (t325 + t359*(s5*Scalar(1.936564096175408)));
+  const Scalar t241 = t240*Scalar(3.884788837672854) + t202;
+  const Scalar t242 = t239*(c5*Scalar(3.884788837672854))
+      + (t205 + t238*(s5*Scalar(1.936564096175408)));
   // Link 4, inward
-  const Scalar t364 = t362*c5 - t329;
-  const Scalar t365 = t363 + t307;
-  const Scalar t366 = t332 - t362*(s5*Scalar(1.6054));
+  const Scalar t243 = t241*c5 - t209;
+  const Scalar t244 = t242 + t187;
+  const Scalar t245 = t212 - t241*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t367 = t365*c4 - t364*s4;
-  const Scalar t368 = t367*Scalar(0.06016317678362444) - (t337 + t223*Scalar(28.066813767395253));
-  const Scalar t369 = Scalar(9.52196875) - t345 - t366;
-  const Scalar t370 = t216*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t347 - t365*s4
-      - t364*c4;
+  const Scalar t246 = t244*c4 - t243*s4;
+  const Scalar t247 = t246*Scalar(0.06016317678362444) - (t217 + t33*Scalar(28.066813767395253));
+  const Scalar t248 = Scalar(9.52196875) - t225 - t245;
+  const Scalar t249 = t26*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t227 - t244*s4
+      - t243*c4;
   // Link 1, inward
-  const Scalar t371 = t341 - t344;
-  const Scalar t372 = t19*c2 - t17*s2;
-  const Scalar t373 = t369*c23 - t292;
-  const Scalar t374 = t370*(s23*Scalar(0.0006948082886184033))
-      + (t372 - t274 - t342*(s2*Scalar(0.13996079574310688))) - t276 + t371*c2
-      - t373*Scalar(0.00043279449895253724);
-  const Scalar t375 = -(t271 + t20);
-  const Scalar t376 = t368*Scalar(1.5034987745098038)
-      + (t342*Scalar(52.41760775862069) - t75*Scalar(0.005634437683119224)) + t375;
-  const Scalar t377 = t368*Scalar(266.8409625) + (t74 - t262);
-  const Scalar t378 = t72 - t255 + t366;
-  const Scalar t379 = t70 - t246 + t363*Scalar(16.054);
+  const Scalar t250 = t221 - t224;
+  const Scalar t251 = t19*c2 - t17*s2;
+  const Scalar t252 = t248*c23 - t156;
+  const Scalar t253 = t250*c2
+      + (t249*(s23*Scalar(0.0006948082886184033)) + (t251 - t84 - t222*(s2*Scalar(0.13996079574310688))))
+      - t86 - t252*Scalar(0.00043279449895253724);
+  const Scalar t254 = -(t81 + t20);
+  const Scalar t255 = t247*Scalar(1.5034987745098038)
+      + (t222*Scalar(52.41760775862069) - t150*Scalar(0.005634437683119224)) + t254;
+  const Scalar t256 = t72 - t149;
+  const Scalar t257 = t256*Scalar(2e-05) - t247*Scalar(0.00533681925);
+  const Scalar t258 = t65 - (t245 + t147);
+  const Scalar t259 = t56 - (t242*Scalar(16.054) + t145);
   // Link 4, outward
-  const Scalar t380 = c23 + Scalar(1);
+  const Scalar t260 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t381 = t380*s5 + t5;
-  const Scalar t382 = t380*c5 - t8;
-  const Scalar t383 = t4*c5;
-  const Scalar t384 = t381*t382;
-  const Scalar t385 = t3 - t384;
-  const Scalar t386 = (t381*t381) + t239;
-  const Scalar t387 = t382*t4;
-  const Scalar t388 = t387 - t383;
+  const Scalar t261 = t260*s5 + t5;
+  const Scalar t262 = t260*c5 - t8;
+  const Scalar t263 = t4*c5;
+  const Scalar t264 = t261*t262;
+  const Scalar t265 = t3 - t264;
+  const Scalar t266 = (t261*t261) + t49;
+  const Scalar t267 = t262*t4;
+  const Scalar t268 = t267 - t263;
   // Link 6, outward
-  const Scalar t389 = s5*Scalar(2e-05)*t4;
+  const Scalar t269 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t390 = t387*Scalar(1.5054) - t383*Scalar(0.6054) - t229*Scalar(0.1);
-  const Scalar t391 = t381*t4 - t389*Scalar(5000);
-  const Scalar t392 = t236 + (t3*Scalar(16.054) - t384*Scalar(5.054));
-  const Scalar t393 = t385*c5 - t386*s5;
-  const Scalar t394 = t385*s5 + t386*c5;
+  const Scalar t270 = t267*Scalar(1.5054) - t263*Scalar(0.6054) - t39*Scalar(0.1);
+  const Scalar t271 = t261*t4 - t269*Scalar(5000);
+  const Scalar t272 = t46 + (t3*Scalar(16.054) - t264*Scalar(5.054));
+  const Scalar t273 = t265*c5 - t266*s5;
+  const Scalar t274 = t265*s5 + t266*c5;
   // Link 4, inward
-  const Scalar t395 = t390*c5 + (t391*s5 - (t380*Scalar(4)*t4 + t4*Scalar(0.75)));
-  const Scalar t396 = t392 + t3*Scalar(32.5)*t380;
-  const Scalar t397 = t391*c5 - t232 - t390*s5;
-  const Scalar t398 = t393*c4 - t388*s4;
-  const Scalar t399 = t393*s4 + t388*c4;
+  const Scalar t275 = t270*c5 + (t271*s5 - (t260*Scalar(4)*t4 + t4*Scalar(0.75)));
+  const Scalar t276 = t272 + t260*Scalar(32.5)*t3;
+  const Scalar t277 = t271*c5 - t42 - t270*s5;
+  const Scalar t278 = t273*c4 - t268*s4;
+  const Scalar t279 = t273*s4 + t268*c4;
   // Link 3, inward
-  const Scalar t400 = t398*Scalar(0.11349753694581281) + t217;
-  const Scalar t401 = t219 - t394*Scalar(0.11349753694581281);
-  const Scalar t402 = t396*c4 + (t398*Scalar(31.1832) + (t224 - t394*Scalar(1.4616)))
-      - t395*(s4*Scalar(10));
-  const Scalar t403 = t400*c3 + t401*s3;
-  const Scalar t404 = t401*c3 - t400*s3;
-  const Scalar t405 = t220 - t399;
-  const Scalar t406 = t395*c4 + (t396*(s4*Scalar(0.1)) - t405*Scalar(3.11832));
+  const Scalar t280 = t278*Scalar(0.11349753694581281) + t27;
+  const Scalar t281 = t29 - t274*Scalar(0.11349753694581281);
+  const Scalar t282 = t276*c4 + (t278*Scalar(31.1832) + (t34 - t274*Scalar(1.4616)))
+      - t275*(s4*Scalar(10));
+  const Scalar t283 = t280*c3 + t281*s3;
+  const Scalar t284 = t281*c3 - t280*s3;
+  const Scalar t285 = t30 - t279;
+  const Scalar t286 = t275*c4 + (t276*(s4*Scalar(0.1)) - t285*Scalar(3.11832));
   // Link 2, inward
-  const Scalar t407 = t403*c2 + t404*s2;
+  const Scalar t287 = t283*c2 + t284*s2;
   // Link 1, inward
-  const Scalar t408 = t399*c2 + t298;
-  const Scalar t409 = t276 + t272;
-  const Scalar t410 = t409 - t372;
-  const Scalar t411 = t397 + t399*Scalar(0.14616);
-  const Scalar t412 = t411*c23 - t406*s23;
-  const Scalar t413 = t412*Scalar(0.00043279449895253724)
-      + (t407*Scalar(0.0041210556941979675) - (t408*Scalar(0.0013455407854634802) + t274)) - t410;
-  const Scalar t414 = t86 - t402;
-  const Scalar t415 = t375 - (t414*Scalar(0.005634437683119224) + t404*Scalar(1.5434027777777777));
-  const Scalar t416 = t262 + (t83 - t402);
-  const Scalar t417 = t255 - t397;
-  const Scalar t418 = t246 + (t81 - t392);
+  const Scalar t288 = t279*c2 + t170;
+  const Scalar t289 = t86 + t82;
+  const Scalar t290 = t289 - t251;
+  const Scalar t291 = t277 + t279*Scalar(0.14616);
+  const Scalar t292 = t291*c23 - t286*s23;
+  const Scalar t293 = t292*Scalar(0.00043279449895253724)
+      + (t287*Scalar(0.0041210556941979675) - (t288*Scalar(0.0013455407854634802) + t84)) - t290;
+  const Scalar t294 = t165 - t282;
+  const Scalar t295 = t254 - (t294*Scalar(0.005634437683119224) + t284*Scalar(1.5434027777777777));
+  const Scalar t296 = t161 - t282 + t72;
+  const Scalar t297 = t65 - t277;
+  const Scalar t298 = t159 - t272 + t56;
   // Link 5, outward
-  const Scalar t419 = t4 + Scalar(1);
-  const Scalar t420 = t238 + (t419*t419);
-  const Scalar t421 = t10*t419;
-  const Scalar t422 = t421 + t10;
+  const Scalar t299 = t4 + Scalar(1);
+  const Scalar t300 = t48 + (t299*t299);
+  const Scalar t301 = t10*t299;
+  const Scalar t302 = t301 + t10;
   // Link 5, inward
-  const Scalar t423 = t421*Scalar(15.054) + t10*Scalar(6.054) - t229;
-  const Scalar t424 = t419*Scalar(10)*t7 + t7;
-  const Scalar t425 = t420*s5 + t247;
-  const Scalar t426 = t420*c5 - t249;
+  const Scalar t303 = t301*Scalar(15.054) + t10*Scalar(6.054) - t39;
+  const Scalar t304 = t299*Scalar(10)*t7 + t7;
+  const Scalar t305 = t300*s5 + t57;
+  const Scalar t306 = t300*c5 - t59;
   // Link 4, inward
-  const Scalar t427 = t423*c5 + (t424*s5 - t230);
-  const Scalar t428 = t424*c5 - t423*s5;
-  const Scalar t429 = t428*Scalar(0.1) - t232;
-  const Scalar t430 = t425*c4 + t422*s4;
-  const Scalar t431 = t422*c4 - t425*s4;
+  const Scalar t307 = t303*c5 + (t304*s5 - t40);
+  const Scalar t308 = t304*c5 - t303*s5;
+  const Scalar t309 = t308*Scalar(0.1) - t42;
+  const Scalar t310 = t305*c4 + t302*s4;
+  const Scalar t311 = t302*c4 - t305*s4;
   // Link 3, inward
-  const Scalar t432 = t217 - t430*Scalar(0.11349753694581281);
-  const Scalar t433 = t219 - t426*Scalar(0.11349753694581281);
-  const Scalar t434 = t260 - (t427*s4 + (t430*Scalar(31.1832) + t426*Scalar(1.4616)));
-  const Scalar t435 = t432*c3 + t433*s3;
-  const Scalar t436 = t433*c3 - t432*s3;
-  const Scalar t437 = t220 - t431;
-  const Scalar t438 = t265 + (t427*c4 - t437*Scalar(31.1832));
+  const Scalar t312 = t27 - t310*Scalar(0.11349753694581281);
+  const Scalar t313 = t29 - t306*Scalar(0.11349753694581281);
+  const Scalar t314 = t34 - t306*Scalar(1.4616) - t310*Scalar(31.1832) - t307*s4 + t70;
+  const Scalar t315 = t312*c3 + t313*s3;
+  const Scalar t316 = t313*c3 - t312*s3;
+  const Scalar t317 = t30 - t311;
+  const Scalar t318 = t307*c4 - t317*Scalar(31.1832) + t75;
   // Link 2, inward
-  const Scalar t439 = t435*c2 + t436*s2;
+  const Scalar t319 = t315*c2 + t316*s2;
   // Link 1, inward
-  const Scalar t440 = t429 + t431*Scalar(0.14616);
-  const Scalar t441 = t431*c2 + t301;
-  const Scalar t442 = t439*Scalar(0.0041210556941979675) + t440*(c23*Scalar(0.00043279449895253724))
-      - (t438*(s23*Scalar(4.3279449895253725e-05)) + (t441*Scalar(0.0013455407854634802) + t274))
-      - t410;
-  const Scalar t443 = t434 + t90;
-  const Scalar t444 = t375 + (t443*Scalar(0.005634437683119224) - t436*Scalar(1.5434027777777777));
-  const Scalar t445 = t87 - t262 + t434;
-  const Scalar t446 = t445*Scalar(2e-05);
-  const Scalar t447 = t255 - t429;
-  const Scalar t448 = t447*Scalar(0.0002);
+  const Scalar t320 = t309 + t311*Scalar(0.14616);
+  const Scalar t321 = t311*c2 + t177;
+  const Scalar t322 = t319*Scalar(0.0041210556941979675) + t320*(c23*Scalar(0.00043279449895253724))
+      - (t318*(s23*Scalar(4.3279449895253725e-05)) + (t321*Scalar(0.0013455407854634802) + t84))
+      - t290;
+  const Scalar t323 = t314 + t175;
+  const Scalar t324 = t254 + (t323*Scalar(0.005634437683119224) - t316*Scalar(1.5434027777777777));
+  const Scalar t325 = t72 - (t314 + t171);
+  const Scalar t326 = t65 - t309;
+  const Scalar t327 = t326*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t449 = t10 + Scalar(1);
+  const Scalar t328 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t450 = t449*t4 - t242;
-  const Scalar t451 = t449*t7 - t244;
+  const Scalar t329 = t328*t4 - t52;
+  const Scalar t330 = t328*t7 - t54;
   // Link 4, inward
-  const Scalar t452 = t450*c5 + t251;
-  const Scalar t453 = t451 + t231;
-  const Scalar t454 = t450*(s5*Scalar(0.1)) - t254;
+  const Scalar t331 = t329*c5 + t61;
+  const Scalar t332 = t330 + t41;
+  const Scalar t333 = t329*(s5*Scalar(0.1)) - t64;
   // Link 3, inward
-  const Scalar t455 = t452*c4 + t267 - t453*s4;
+  const Scalar t334 = t331*c4 + t77 - t332*s4;
   // Link 1, inward
-  const Scalar t456 = t455*(s23*Scalar(4.3279449895253725e-05))
-      + t454*(c23*Scalar(0.00043279449895253724)) - t275 - t409;
-  const Scalar t457 = t261 - t224 - t452*s4 - t453*c4 + t262;
-  const Scalar t458 = t457*Scalar(2e-05);
-  const Scalar t459 = t255 - t454;
-  const Scalar t460 = t246 - t451;
+  const Scalar t335 = t334*(s23*Scalar(4.3279449895253725e-05))
+      + t333*(c23*Scalar(0.00043279449895253724)) - t85 - t289;
+  const Scalar t336 = t71 - t331*s4 - t332*c4 + t72;
+  const Scalar t337 = t65 - t333;
+  const Scalar t338 = t56 - t330;
+  // Link 5, outward
+  const Scalar t339 = t92 - c4*Scalar(0.18805002315886984);
+  const Scalar t340 = t339*c5 - (s5*Scalar(4.012042612320519) + t94);
+  // Link 5, inward
+  const Scalar t341 = t100*Scalar(15.054) + (t88*Scalar(7.7724) - s4*Scalar(1.4616));
+  const Scalar t342 = t96*Scalar(20.216) - t340*Scalar(31.0896);
+  const Scalar t343 = t341*c5 - t110;
+  // Link 4, inward
+  const Scalar t344 = t90 - t112*Scalar(10) - t341*s5;
   // Link 3, inward
-  const Scalar t461 = t55 + t99*c4 + (t98*(s4*Scalar(0.25)) + Scalar(117.6));
+  const Scalar t345 = t120 + t343*s4;
+  const Scalar t346 = t342*c4 - t87 - t345*Scalar(4);
+  const Scalar t347 = t117 + t343*c4 + (t342*(s4*Scalar(0.25)) + Scalar(117.6));
   // Link 1, inward
-  const Scalar t462 = t286*Scalar(0.001710048707060816) + (s2*Scalar(0.007141163400685967) - c2);
-  const Scalar t463 = t100*c23 - t461*s23;
-  const Scalar t464 = t78 + t289;
-  const Scalar t465 = t292*Scalar(0.00043279449895253724)
-      + (t464*Scalar(0.005382163141853921) + (t463*Scalar(0.0001731177995810149) - (t55*(c2*Scalar(0.00017259816637977887)) + t284*Scalar(0.0013455407854634802)) - t77*Scalar(0.0020644518991751793)))
-      - t462*Scalar(0.2530889893168086);
+  const Scalar t348 = t344*c23 - t347*s23;
+  const Scalar t349 = t133 - t153;
+  const Scalar t350 = t139 + (s2*Scalar(0.007141163400685967) - c2);
+  const Scalar t351 = t350 + t135;
+  const Scalar t352 = t156*Scalar(0.00043279449895253724)
+      + (t134*Scalar(0.014031656585026014) + (t348*Scalar(0.0001731177995810149) - t117*(c2*Scalar(0.00017259816637977887))) - t349*Scalar(0.005382163141853921))
+      - t351*Scalar(0.2530889893168086);
+  const Scalar t353 = t125*Scalar(4) + t346 + (t127 - t150);
+  const Scalar t354 = t122 + t149 + t346;
+  const Scalar t355 = t114 + (t147 + t344*Scalar(0.4));
+  const Scalar t356 = t105 + (t342 + t145);
+  // Link 5, outward
+  const Scalar t357 = t0 - s5;
+  const Scalar t358 = t1 + c5;
+  const Scalar t359 = t357*t358;
+  const Scalar t360 = s4 - t359;
+  const Scalar t361 = (t357*t357) + t98;
+  const Scalar t362 = t358*c4;
+  const Scalar t363 = t362 - t140;
+  // Link 5, inward
+  const Scalar t364 = t362*Scalar(0.9377102279805656) - t140*Scalar(0.3771022798056559);
+  const Scalar t365 = t364 + t89;
+  const Scalar t366 = t357*c4 + t2*Scalar(0.1);
+  const Scalar t367 = s4*Scalar(16.054) - t359*Scalar(5.054);
+  const Scalar t368 = t367 + t95*Scalar(31.0896);
+  const Scalar t369 = t360*c5 + t361*s5;
+  const Scalar t370 = t361*c5 - t360*s5;
+  // Link 4, inward
+  const Scalar t371 = t366*(s5*Scalar(10)) + c4*Scalar(47.5);
+  const Scalar t372 = t371 - t365*(c5*Scalar(16.054));
+  const Scalar t373 = t368 + s4*Scalar(32.5);
+  const Scalar t374 = t91 - t366*c5;
+  const Scalar t375 = t365*(s5*Scalar(1.6054)) - t374;
+  const Scalar t376 = t369*c4 + t363*s4;
+  const Scalar t377 = t363*c4 - t369*s4;
   // Link 3, inward
-  const Scalar t466 = t132*Scalar(64.72554568087078) + t127;
-  const Scalar t467 = Scalar(117.6) - t123*s4 - t122*c4 + t127*Scalar(31.1832);
+  const Scalar t378 = Scalar(0.029444357416787054) - t376*Scalar(0.003341862043757506);
+  const Scalar t379 = t370*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t380 = t376*Scalar(31.1832) + t370*Scalar(1.4616);
+  const Scalar t381 = t373*c4 + t87 - t372*s4 + t380;
+  const Scalar t382 = t378*c3 - t379*s3;
+  const Scalar t383 = t378*s3 + t379*c3;
+  const Scalar t384 = t383*Scalar(9303.077025);
+  const Scalar t385 = t382*Scalar(64.72554568087078) + t377;
+  const Scalar t386 = Scalar(117.6) - t373*s4 - t372*c4 + t377*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t468 = t133*s2;
-  const Scalar t469 = t468 - t132*c2;
-  const Scalar t470 = -t469*Scalar(168.74379414659563);
-  const Scalar t471 = t298 - t127*(c23*Scalar(0.04701250578971746)) - t468*Scalar(64.72554568087078)
-      + t466*c2;
-  const Scalar t472 = t470 - t284 - t471;
-  const Scalar t473 = t472*Scalar(0.005316473028303795)
-      - (t467*(s23*Scalar(0.00017100487070608158)) + t125*(c23*Scalar(0.001710048707060816)))
-      - t462;
+  const Scalar t387 = t384*s2;
+  const Scalar t388 = t382*(c2*Scalar(9303.077025)) - t387;
+  const Scalar t389 = t385*c2 + (t170 - t377*(c23*Scalar(0.04701250578971746)))
+      - t387*Scalar(0.006957434137859433);
+  const Scalar t390 = t388*Scalar(9.643280689423546e-05)
+      - (t386*(s23*Scalar(0.00017100487070608158)) + (t375*(c23*Scalar(0.001710048707060816)) + t135))
+      - t389*Scalar(0.005316473028303795) - t350;
+  const Scalar t391 = t165 - t384;
+  const Scalar t392 = t127 - t381 - t391;
+  const Scalar t393 = t122 - t161 - t381;
+  const Scalar t394 = t114 - t375;
+  const Scalar t395 = t105 - (t368 + t159);
+  // Link 5, outward
+  const Scalar t396 = c4 + Scalar(1);
+  const Scalar t397 = (t396*t396) + t97;
+  const Scalar t398 = t1*t396;
+  const Scalar t399 = t398 + t1;
+  // Link 5, inward
+  const Scalar t400 = t398*Scalar(15.054) + t1*Scalar(6.054) + t89*Scalar(16.054);
+  const Scalar t401 = t0*Scalar(10)*t396 + t0;
+  const Scalar t402 = t106 - t397*s5;
+  const Scalar t403 = t397*c5 + t108;
+  const Scalar t404 = t401*s5;
+  const Scalar t405 = t400*c5 - t404;
+  // Link 4, inward
+  const Scalar t406 = t401*c5;
+  const Scalar t407 = t400*s5 + (t406 - t90);
+  const Scalar t408 = t402*c4 - t399*s4;
+  const Scalar t409 = t402*s4 + t399*c4;
   // Link 3, inward
-  const Scalar t474 = t157*Scalar(64.72554568087078) + t152;
-  const Scalar t475 = t148*c4 + Scalar(117.6) + (t152*Scalar(31.1832) - t278);
+  const Scalar t410 = t408*Scalar(0.003341862043757506) + Scalar(0.029444357416787054);
+  const Scalar t411 = t403*Scalar(0.003341862043757506) + Scalar(1);
+  const Scalar t412 = t403*Scalar(1.4616) - t408*Scalar(31.1832);
+  const Scalar t413 = t121 + t405*s4 + t412;
+  const Scalar t414 = t410*c3 - t411*s3;
+  const Scalar t415 = t410*s3 + t411*c3;
+  const Scalar t416 = t415*Scalar(9303.077025);
+  const Scalar t417 = t414*Scalar(64.72554568087078) + t409;
+  const Scalar t418 = Scalar(117.6) - t128 + (t405*c4 + t409*Scalar(31.1832));
   // Link 1, inward
-  const Scalar t476 = t475*s23 + t150*c23;
-  const Scalar t477 = t159*(s2*Scalar(0.01813849263992261));
-  const Scalar t478 = t157*(c2*Scalar(168.74379414659563)) - t477;
-  const Scalar t479 = t474*c2 + (t301 - t152*(c23*Scalar(0.04701250578971746)))
-      - t477*Scalar(0.3835728952772074);
-  const Scalar t480 = t478 - t284 - t479;
-  const Scalar t481 = t480*Scalar(0.005316473028303795) - t476*Scalar(0.00017100487070608158)
-      - t462;
+  const Scalar t419 = t418*s23 + t407*c23;
+  const Scalar t420 = t416*(s2*Scalar(0.006957434137859433));
+  const Scalar t421 = t414*(c2*Scalar(168.74379414659563)) - t420*Scalar(2.607066381156317);
+  const Scalar t422 = t177 - t409*(c23*Scalar(0.04701250578971746)) - t420 + t417*c2;
+  const Scalar t423 = t421 - t422;
+  const Scalar t424 = t423*Scalar(0.005316473028303795)
+      - (t419*Scalar(0.00017100487070608158) + t135) - t350;
+  const Scalar t425 = t127 + (t175 - t413 + t416);
+  const Scalar t426 = t122 + t171 - t413;
+  const Scalar t427 = t114 - t407*Scalar(0.1);
+  // Link 6, outward
+  const Scalar t428 = t1 + Scalar(1);
+  const Scalar t429 = t428*(c4*Scalar(0.062289772019434406));
+  const Scalar t430 = t428*t0;
+  // Link 5, inward
+  const Scalar t431 = t101 - t429;
+  const Scalar t432 = t103 - t430;
+  const Scalar t433 = t431*(c5*Scalar(16.054)) - t110;
+  // Link 4, inward
+  const Scalar t434 = t431*(s5*Scalar(1.6054)) - t113;
   // Link 3, inward
-  const Scalar t482 = t167*s4 + Scalar(117.6) + (t168*c4 + t55);
+  const Scalar t435 = t117 + Scalar(117.6) + (t432*s4 + t433*c4);
   // Link 1, inward
-  const Scalar t483 = t169*c23 - t282;
-  const Scalar t484 = -(t483*Scalar(0.00043279449895253724) + t482*(s23*Scalar(4.3279449895253725e-05)));
+  const Scalar t436 = t434*c23 - t136;
+  const Scalar t437 = -(t436*Scalar(0.00043279449895253724) + t435*(s23*Scalar(4.3279449895253725e-05)));
+  const Scalar t438 = t122 + (t432*c4 - t87 - (t120 + t433*s4));
+  const Scalar t439 = t114 - t434;
+  const Scalar t440 = t105 + t432;
+  const Scalar t441 = t440*Scalar(2e-05);
+  // Link 5, inward
+  const Scalar t442 = t364 - s4*Scalar(0.09104273078360534);
+  const Scalar t443 = t367 - t141;
+  // Link 4, inward
+  const Scalar t444 = t371 - t442*(c5*Scalar(16.054));
+  const Scalar t445 = t443 + s4*Scalar(32.5);
+  const Scalar t446 = t442*(s5*Scalar(1.6054)) - t374;
+  const Scalar t447 = t380 + (t445*c4 - t444*s4);
   // Link 3, inward
-  const Scalar t485 = t176*c4 + t177*s4;
-  const Scalar t486 = t127*Scalar(1.0030106530801297) + Scalar(3.7826154083680716)
-      - t485*Scalar(0.03216509700993258);
+  const Scalar t448 = t444*c4 + t445*s4;
+  const Scalar t449 = t377*Scalar(1.0030106530801297) + Scalar(3.7826154083680716)
+      - t448*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t487 = t178*c23 - t292;
-  const Scalar t488 = t487*Scalar(0.3216509700993258) + (t471 + (t486*s23 - t470));
+  const Scalar t450 = t446*c23 - t156;
+  const Scalar t451 = t450*Scalar(0.3216509700993258)
+      + (t389 + (t449*s23 - t388*Scalar(0.01813849263992261)));
+  const Scalar t452 = t150 + t447 + t391;
+  const Scalar t453 = t149 - t161 - t447;
+  const Scalar t454 = t147 - t446;
+  const Scalar t455 = t145 - t159 - t443;
+  // Link 5, inward
+  const Scalar t456 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t398*Scalar(15.054);
+  const Scalar t457 = t404 + t456*c5;
+  // Link 4, inward
+  const Scalar t458 = t456*s5 - t406;
+  const Scalar t459 = -(t458*Scalar(0.1) + t91);
+  const Scalar t460 = t412 + (t148 - t457*s4);
   // Link 3, inward
-  const Scalar t489 = Scalar(117.6) - t287 - t185*c4 + t152*Scalar(31.1832);
+  const Scalar t461 = Scalar(117.6) - t151 - t457*c4 + t409*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t490 = t187*c23 - t292;
-  const Scalar t491 = t490*Scalar(0.3216509700993258)
-      + (t479 + (t489*(s23*Scalar(0.03216509700993258)) - t478));
+  const Scalar t462 = t459*c23 - t156;
+  const Scalar t463 = t462*Scalar(0.3216509700993258)
+      + (t461*(s23*Scalar(0.03216509700993258)) - t421 + t422);
+  const Scalar t464 = t150 + (t460 - t175 - t416);
+  const Scalar t465 = t149 + t171 - t460;
+  const Scalar t466 = t147 - t459;
+  // Link 5, inward
+  const Scalar t467 = t142 - t429;
+  const Scalar t468 = t143 - t430;
+  const Scalar t469 = t467*(c5*Scalar(16.054)) - t110;
+  // Link 4, inward
+  const Scalar t470 = t467*(s5*Scalar(1.6054)) - t113;
   // Link 3, inward
-  const Scalar t492 = t193*s4 + Scalar(117.6) + t194*c4 + t55;
+  const Scalar t471 = t117 + (t468*s4 + Scalar(117.6) + t469*c4);
   // Link 1, inward
-  const Scalar t493 = t195*c23 - t291 - t292;
-  const Scalar t494 = t493*Scalar(0.3216509700993258) + t492*(s23*Scalar(0.03216509700993258));
+  const Scalar t472 = t470*c23 - t155 - t156;
+  const Scalar t473 = t472*Scalar(0.3216509700993258) + t471*(s23*Scalar(0.03216509700993258));
+  const Scalar t474 = t149 + (t468*c4 - t469*s4 - t120);
+  const Scalar t475 = t474*Scalar(2e-05);
+  const Scalar t476 = t147 - t470;
+  const Scalar t477 = t145 + t468;
+  const Scalar t478 = t477*Scalar(2e-05);
+  // Link 5, outward
+  const Scalar t479 = t158 + Scalar(1);
+  // Link 5, inward
+  const Scalar t480 = t479*s5 + t157*c5;
+  const Scalar t481 = t479*c5 - t157*s5;
+  const Scalar t482 = (c5*c5)*Scalar(21.108) + t158*Scalar(11);
+  // Link 4, inward
+  const Scalar t483 = t480*c4 + t0*Scalar(2);
+  const Scalar t484 = t140*Scalar(2) - t480*s4;
+  const Scalar t485 = t160 - t482*s4 - t481*Scalar(1.4616) - t483*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t495 = t206*Scalar(31.1832) + (t204*c4 + t294);
+  const Scalar t486 = t483*c3 + t481*s3;
+  const Scalar t487 = t481*c3 - t483*s3;
+  const Scalar t488 = t484*Scalar(31.1832) + (t482*c4 + t166);
   // Link 2, inward
-  const Scalar t496 = t208*c2 + t209*s2;
+  const Scalar t489 = t486*c2 + t487*s2;
   // Link 1, inward
-  const Scalar t497 = t79*Scalar(6.915708812260537) - t206;
-  const Scalar t498 = t206*c2 + t298 + t301 + t497*(c23*Scalar(0.04701250578971746))
-      + t495*(s23*Scalar(0.03216509700993258)) + t496*Scalar(0.3476146364057434);
+  const Scalar t490 = t157*Scalar(6.915708812260537) - t484;
+  const Scalar t491 = t170 + t177 + t484*c2 + t490*(c23*Scalar(0.04701250578971746))
+      + t488*(s23*Scalar(0.03216509700993258)) + t489*Scalar(0.3476146364057434);
+  const Scalar t492 = t165 - t175 - t485 - t487*Scalar(31.0896);
+  const Scalar t493 = t161 - t171 - t485;
+  // Link 5, inward
+  const Scalar t494 = s5 - t157*Scalar(5.054);
   // Link 3, inward
-  const Scalar t499 = t212*s4 - t1*Scalar(31.1832);
+  const Scalar t495 = t494*s4 - t1*Scalar(31.1832);
   // Link 1, inward
-  const Scalar t500 = t297 - t499*s23;
-  const Scalar t501 = t500*Scalar(0.03216509700993258);
+  const Scalar t496 = t169 - t495*s23;
+  const Scalar t497 = t496*Scalar(0.03216509700993258);
+  const Scalar t498 = t161 + t2*Scalar(31.1832) - t494*c4;
+  const Scalar t499 = t159 - t494;
   // Link 3, inward
-  const Scalar t502 = t1*Scalar(31.1832) + t65;
+  const Scalar t500 = t1*Scalar(31.1832) + t140;
   // Link 1, inward
-  const Scalar t503 = t502*s23 + t6;
-  const Scalar t504 = t503*Scalar(0.03216509700993258) - t300;
-  const Scalar t505 = t0*qd[4];
-  const Scalar t506 = t321*qd[0] - (t2*qd[3] + t505);
-  const Scalar t507 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t508 = qd[1] + qd[2];
-  const Scalar t509 = t508*Scalar(2e-05);
-  const Scalar t510 = t352*qd[1] + t456*qd[5] + t442*qd[4] + (t374*qd[2] + t413*qd[3]);
-  const Scalar t511 = t488*qd[3] + t491*qd[4] + t494*qd[5];
-  const Scalar t512 = t494*qd[2] - (t501*qd[3] + t504*qd[4]);
-  const Scalar t513 = t170*qd[5];
-  const Scalar t514 = t103*qd[2] + t135*qd[3] + (t160*qd[4] + t513);
-  const Scalar t515 = t355*qd[1] - t416*qd[3] + t377*qd[2];
-  const Scalar t516 = t355*qd[0] + (t104*qd[2] + t513 + (t136*qd[3] + t161*qd[4]));
-  const Scalar t517 = t377*qd[0] + (t104*qd[1] + (t181*qd[3] + t190*qd[4]));
-  const Scalar t518 = t213*qd[5];
-  const Scalar t519 = t416*qd[0] + (t211*qd[4] + t518 - t181*qd[2] - t136*qd[1]);
-  const Scalar t520 = t356*qd[1] - t417*qd[3] - t459*qd[5] + t378*qd[2];
-  const Scalar t521 = t356*qd[0] + (t105*qd[2] + t137*qd[3] + (t162*qd[4] + t171*qd[5]));
-  const Scalar t522 = t378*qd[0] + (t105*qd[1] + t198*qd[5] + (t182*qd[3] + t191*qd[4]));
-  const Scalar t523 = t417*qd[0] - (t137*qd[1] + t182*qd[2]);
-  const Scalar t524 = t162*qd[1] + t191*qd[2];
-  const Scalar t525 = t459*qd[0] - (t171*qd[1] + t198*qd[2]);
-  const Scalar t526 = t357*qd[1] - t418*qd[3] - t460*qd[5] + t379*qd[2];
-  const Scalar t527 = t357*qd[0] + (t106*qd[2] + t138*qd[3]);
-  const Scalar t528 = t379*qd[0] + (t106*qd[1] + t183*qd[3]);
-  const Scalar t529 = t418*qd[0] + (t214*qd[5] - t183*qd[2] - t138*qd[1]);
-  const Scalar t530 = t460*qd[0] + t214*qd[3];
-  const Scalar t531 = t7*qd[0] + s5*qd[3];
-  const Scalar t532 = t473*qd[3] + t481*qd[4];
-  const Scalar t533 = t352*qd[0] + t484*qd[5] + t465*qd[2] + t532*Scalar(0.2530889893168086);
-  const Scalar t534 = t465*qd[1] + t374*qd[0];
-  const Scalar t535 = t488*qd[2] + (t498*qd[4] - t501*qd[5]);
-  const Scalar t536 = t491*qd[2] + (t498*qd[3] - t504*qd[5]);
-  const Scalar t537 = t103*qd[1] - t180*qd[3] + (t196*qd[5] - t189*qd[4]);
-  const Scalar t538 = t210*qd[4] + t518 - t135*qd[1] + t180*qd[2];
-  const Scalar t539 = t0*qd[5];
-  const Scalar t540 = t210*qd[3] - t539 - t160*qd[1] + t189*qd[2];
-  const Scalar t541 = t170*qd[1];
-  const Scalar t542 = t213*qd[3];
-  const Scalar t543 = t196*qd[2] + (t505 - t542) + t541;
-  const Scalar t544 = t376*qd[2] + t415*qd[3] + t444*qd[4];
-  const Scalar t545 = t456*qd[0] + t484*qd[1];
-  const Scalar t546 = t458*qd[0];
-  const Scalar t547 = t458*qd[5];
-  const Scalar t548 = t161*qd[1] + (t190*qd[2] + (t539 - t211*qd[3]));
-  const Scalar t549 = t541 + (t505 - t542);
-  C[0] = -(t510*Scalar(0.4621130825) + t276*(Scalar(0.924226165)*qd[0]));
-  C[1] = -(t533*Scalar(0.4621130825) + t286*(Scalar(0.0004)*qd[1]));
-  C[2] = t511*Scalar(0.000621792) + t292*(Scalar(0.0004)*qd[2]) - t534*Scalar(0.4621130825);
-  C[3] = t535*Scalar(0.000621792)
-      - (t413*(Scalar(0.4621130825)*qd[0]) + t298*(Scalar(0.001243584)*qd[3]) + t473*(Scalar(0.116955733)*qd[1]));
-  C[4] = t536*Scalar(0.000621792)
-      - (t442*(Scalar(0.4621130825)*qd[0]) + t301*(Scalar(0.001243584)*qd[4]) + t481*(Scalar(0.116955733)*qd[1]));
-  C[5] = t512*Scalar(0.000621792) - t545*Scalar(0.4621130825);
-  C[6] = t544*Scalar(0.0035496) + (t354*qd[1] + (t271*(Scalar(0.0070992)*qd[0]) - t547));
-  C[7] = t354*qd[0] + (t514*Scalar(2e-05) - t64*(Scalar(4e-05)*qd[1]));
-  C[8] = t376*(Scalar(0.0035496)*qd[0]) + (t537*Scalar(2e-05) + t75*(Scalar(4e-05)*qd[2]));
-  C[9] = t415*(Scalar(0.0035496)*qd[0]) + (t86*(Scalar(4e-05)*qd[3]) - t538*Scalar(2e-05));
-  C[10] = t444*(Scalar(0.0035496)*qd[0]) - (t540*Scalar(2e-05) + t90*(Scalar(4e-05)*qd[4]));
-  C[11] = t543*Scalar(2e-05) - t546;
-  C[12] = t515*Scalar(2e-05) + (t262*(Scalar(4e-05)*qd[0]) - t547 + t446*qd[4]);
-  C[13] = t516*Scalar(2e-05) - t60*(Scalar(4e-05)*qd[1]);
-  C[14] = t517*Scalar(2e-05) + (t197*qd[5] - t74*(Scalar(4e-05)*qd[2]));
-  C[15] = t83*(Scalar(4e-05)*qd[3]) - t519*Scalar(2e-05);
-  C[16] = t446*qd[0] + (t548*Scalar(2e-05) - t87*(Scalar(4e-05)*qd[4]));
-  C[17] = t549*Scalar(2e-05) + t197*qd[2] - t546;
-  C[18] = t448*qd[4] - t255*(Scalar(0.0004)*qd[0]) - t520*Scalar(0.0002);
-  C[19] = t52*(Scalar(0.0004)*qd[1]) - t521*Scalar(0.0002);
-  C[20] = t72*(Scalar(0.0004)*qd[2]) - t522*Scalar(0.0002);
-  C[21] = t523*Scalar(0.0002) + t79*(Scalar(0.00020216)*qd[4]);
-  C[22] = t448*qd[0]
-      + (t79*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t524*Scalar(0.0002));
-  C[23] = t525*Scalar(0.0002) - t507;
-  C[24] = t526*Scalar(2e-05) + t246*(Scalar(4e-05)*qd[0]);
-  C[25] = t527*Scalar(2e-05) + (t173*qd[5] - t43*(Scalar(4e-05)*qd[1]));
-  C[26] = t528*Scalar(2e-05) + (t200*qd[5] - t70*(Scalar(4e-05)*qd[2]));
-  C[27] = t81*(Scalar(4e-05)*qd[3]) - t529*Scalar(2e-05);
+  const Scalar t501 = t500*s23 + t6;
+  const Scalar t502 = t501*Scalar(0.03216509700993258) - t176;
+  const Scalar t503 = t0*qd[4];
+  const Scalar t504 = t201*qd[0] - (t2*qd[3] + t503);
+  const Scalar t505 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t506 = qd[1] + qd[2];
+  const Scalar t507 = t506*Scalar(2e-05);
+  const Scalar t508 = t231*qd[1] + t335*qd[5] + t253*qd[2] + (t293*qd[3] + t322*qd[4]);
+  const Scalar t509 = t451*qd[3] + t463*qd[4] + t473*qd[5];
+  const Scalar t510 = t473*qd[2] - (t497*qd[3] + t502*qd[4]);
+  const Scalar t511 = t438*qd[5];
+  const Scalar t512 = t353*qd[2] + t392*qd[3] + (t425*qd[4] + t511);
+  const Scalar t513 = t354*qd[2] + t511 + (t393*qd[3] + t426*qd[4]);
+  const Scalar t514 = t354*qd[1] + (t453*qd[3] + t465*qd[4]);
+  const Scalar t515 = t235*qd[1] + t297*qd[3] + t337*qd[5] + t258*qd[2];
+  const Scalar t516 = t235*qd[0] - (t355*qd[2] + t394*qd[3] + (t427*qd[4] + t439*qd[5]));
+  const Scalar t517 = t258*qd[0] - (t355*qd[1] + t476*qd[5] + (t454*qd[3] + t466*qd[4]));
+  const Scalar t518 = t297*qd[0] - (t394*qd[1] + t454*qd[2]);
+  const Scalar t519 = t427*qd[1] + t466*qd[2];
+  const Scalar t520 = t337*qd[0] - (t439*qd[1] + t476*qd[2]);
+  const Scalar t521 = t236*qd[1] + t298*qd[3] + t338*qd[5] + t259*qd[2];
+  const Scalar t522 = t236*qd[0] - (t356*qd[2] + t395*qd[3]);
+  const Scalar t523 = t259*qd[0] - (t356*qd[1] + t455*qd[3]);
+  const Scalar t524 = t298*qd[0] + (t499*qd[5] - t455*qd[2] - t395*qd[1]);
+  const Scalar t525 = t338*qd[0] + t499*qd[3];
+  const Scalar t526 = t7*qd[0] + s5*qd[3];
+  const Scalar t527 = t336*qd[5];
+  const Scalar t528 = t296*qd[3] + t325*qd[4] + t527;
+  const Scalar t529 = t390*qd[3] + t424*qd[4];
+  const Scalar t530 = t231*qd[0] + t437*qd[5] + t352*qd[2] + t529*Scalar(0.2530889893168086);
+  const Scalar t531 = t253*qd[0] + t352*qd[1];
+  const Scalar t532 = t451*qd[2] + (t491*qd[4] - t497*qd[5]);
+  const Scalar t533 = t463*qd[2] + (t491*qd[3] - t502*qd[5]);
+  const Scalar t534 = t353*qd[1] - t452*qd[3] + (t474*qd[5] - t464*qd[4]);
+  const Scalar t535 = t498*qd[5];
+  const Scalar t536 = t492*qd[4] + t535 - t392*qd[1] + t452*qd[2];
+  const Scalar t537 = t0*qd[5];
+  const Scalar t538 = t492*qd[3] - t537 - t425*qd[1] + t464*qd[2];
+  const Scalar t539 = t296*qd[0] + (t493*qd[4] + t535 - t453*qd[2] - t393*qd[1]);
+  const Scalar t540 = t255*qd[2] + t232*qd[1] + (t295*qd[3] + t324*qd[4]);
+  const Scalar t541 = t335*qd[0] + t437*qd[1];
+  const Scalar t542 = t336*qd[0];
+  const Scalar t543 = t438*qd[1];
+  const Scalar t544 = t498*qd[3];
+  const Scalar t545 = t474*qd[2] + (t503 - t544) + t543 - t542;
+  const Scalar t546 = t325*qd[0] + (t493*qd[3] - t537 - t465*qd[2] - t426*qd[1]);
+  const Scalar t547 = t542 + (t544 - t503 - t543);
+  C[0] = -(t508*Scalar(0.4621130825) + t86*(Scalar(0.924226165)*qd[0]));
+  C[1] = -(t530*Scalar(0.4621130825) + t139*(Scalar(0.233911466)*qd[1]));
+  C[2] = t509*Scalar(0.000621792) + t156*(Scalar(0.0004)*qd[2]) - t531*Scalar(0.4621130825);
+  C[3] = t532*Scalar(0.000621792)
+      - (t293*(Scalar(0.4621130825)*qd[0]) + (t390*(Scalar(0.116955733)*qd[1]) + t170*(Scalar(0.001243584)*qd[3])));
+  C[4] = t533*Scalar(0.000621792)
+      - (t322*(Scalar(0.4621130825)*qd[0]) + (t424*(Scalar(0.116955733)*qd[1]) + t177*(Scalar(0.001243584)*qd[4])));
+  C[5] = t510*Scalar(0.000621792) - t541*Scalar(0.4621130825);
+  C[6] = t540*Scalar(0.0035496) + (t81*(Scalar(0.0070992)*qd[0]) - t527*Scalar(2e-05));
+  C[7] = t232*(Scalar(0.0035496)*qd[0]) + (t512*Scalar(2e-05) - t127*(Scalar(4e-05)*qd[1]));
+  C[8] = t255*(Scalar(0.0035496)*qd[0]) + (t534*Scalar(2e-05) + t150*(Scalar(4e-05)*qd[2]));
+  C[9] = t295*(Scalar(0.0035496)*qd[0]) + (t165*(Scalar(4e-05)*qd[3]) - t536*Scalar(2e-05));
+  C[10] = t324*(Scalar(0.0035496)*qd[0]) - (t538*Scalar(2e-05) + t175*(Scalar(4e-05)*qd[4]));
+  C[11] = t545*Scalar(2e-05);
+  C[12] = t72*(Scalar(4e-05)*qd[0]) - t234*qd[1] - (t528*Scalar(2e-05) + t257*qd[2]);
+  C[13] = t513*Scalar(2e-05) - t122*(Scalar(4e-05)*qd[1]) - t234*qd[0];
+  C[14] = t514*Scalar(2e-05) + (t475*qd[5] - t149*(Scalar(4e-05)*qd[2])) - t257*qd[0];
+  C[15] = t161*(Scalar(4e-05)*qd[3]) - t539*Scalar(2e-05);
+  C[16] = -(t546*Scalar(2e-05) + t171*(Scalar(4e-05)*qd[4]));
+  C[17] = t475*qd[2] - t547*Scalar(2e-05);
+  C[18] = t515*Scalar(0.0002) + (t327*qd[4] - t65*(Scalar(0.0004)*qd[0]));
+  C[19] = t516*Scalar(0.0002) + t114*(Scalar(0.0004)*qd[1]);
+  C[20] = t517*Scalar(0.0002) + t147*(Scalar(0.0004)*qd[2]);
+  C[21] = t518*Scalar(0.0002) + t157*(Scalar(0.00020216)*qd[4]);
+  C[22] = t327*qd[0]
+      + (t157*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t519*Scalar(0.0002));
+  C[23] = t520*Scalar(0.0002) - t505;
+  C[24] = t56*(Scalar(4e-05)*qd[0]) - t521*Scalar(2e-05);
+  C[25] = t441*qd[5] - t105*(Scalar(4e-05)*qd[1]) - t522*Scalar(2e-05);
+  C[26] = t478*qd[5] - t145*(Scalar(4e-05)*qd[2]) - t523*Scalar(2e-05);
+  C[27] = t159*(Scalar(4e-05)*qd[3]) - t524*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t173*qd[1] + t200*qd[2] - t530*Scalar(2e-05);
-  C[30] = t389*qd[3] - t321*t509 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t506*Scalar(2e-05);
-  C[32] = -t506*Scalar(2e-05);
-  C[33] = t2*t509 - t507 + t389*qd[0];
-  C[34] = t0*t509 - t531*Scalar(2e-05);
+  C[29] = t441*qd[1] + t478*qd[2] - t525*Scalar(2e-05);
+  C[30] = t269*qd[3] - t201*t507 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t504*Scalar(2e-05);
+  C[32] = -t504*Scalar(2e-05);
+  C[33] = t2*t507 - t505 + t269*qd[0];
+  C[34] = t0*t507 - t526*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 937 mul, 749 add, 0 div, 8 sin/cos, 0 sqrt.
+// 941 mul, 749 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1900,621 +1882,621 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t21 = t12*c3 - t20;
   const Scalar t22 = t11*c3;
   const Scalar t23 = t12*s3 + t22;
-  const Scalar t24 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
+  const Scalar t24 = c23*s23;
+  const Scalar t25 = (c23*c23);
+  const Scalar t26 = t25 - t24*Scalar(33.962364532019706);
+  const Scalar t27 = (s23*s23);
+  const Scalar t28 = t24 - t27*Scalar(33.962364532019706);
+  const Scalar t29 = t25*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
+  const Scalar t30 = t24 + Scalar(0.8096912202380953);
+  const Scalar t31 = t25 - t27;
+  const Scalar t32 = t21*Scalar(1.2421699113341305) + t24 + t23*Scalar(0.036574894841700824);
+  const Scalar t33 = t31*Scalar(8.210491153846155) - t32*Scalar(230.44232615384615);
   // Link 4, outward
-  const Scalar t25 = c3*s4;
-  const Scalar t26 = t25*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
-  const Scalar t27 = c4*s4;
-  const Scalar t28 = t27*Scalar(7.5);
+  const Scalar t34 = t24 - t25*Scalar(0.04687139228815516);
+  const Scalar t35 = t34*Scalar(1.0030106530801297) + t21;
+  const Scalar t36 = -t35*Scalar(2.876748834110593);
+  const Scalar t37 = t36*s4 + c4;
+  const Scalar t38 = t37*Scalar(10.8072);
+  const Scalar t39 = c23*Scalar(40)*t4;
+  const Scalar t40 = t3*c23;
+  const Scalar t41 = t3*Scalar(7.5)*t4;
+  const Scalar t42 = t24*Scalar(0.04701250578971746) - t27*Scalar(1.0030106530801297);
+  const Scalar t43 = t23 - t42;
   // Link 5, outward
-  const Scalar t29 = c3*c4;
-  const Scalar t30 = t29 - c4*Scalar(0.04701250578971746);
-  const Scalar t31 = s3*s5;
-  const Scalar t32 = t30*c5 - (s5*Scalar(1.0030106530801297) + t31);
-  const Scalar t33 = t0*t1;
-  const Scalar t34 = (t0*t0);
-  const Scalar t35 = (c4*c4);
-  const Scalar t36 = t34 + t35;
-  const Scalar t37 = t1*c4;
-  const Scalar t38 = t26 + t37;
-  const Scalar t39 = c4*Scalar(10)*t0;
-  const Scalar t40 = t33*Scalar(0.00024216) - t32*Scalar(0.001243584);
+  const Scalar t44 = t36*c4 - s4;
+  const Scalar t45 = t44*(c5*Scalar(10.8072)) + t43*(s5*Scalar(31.0896));
+  const Scalar t46 = t10*t7;
+  const Scalar t47 = (t7*t7);
+  const Scalar t48 = (t4*t4);
+  const Scalar t49 = t47 + t48;
+  const Scalar t50 = t10*t4;
+  const Scalar t51 = t50*Scalar(16.054) - t38;
+  const Scalar t52 = t7*(t4*Scalar(10));
+  const Scalar t53 = t46*Scalar(6.054) - t45;
   // Link 5, inward
-  const Scalar t41 = t37 - t38*Scalar(16.054);
-  const Scalar t42 = t33*Scalar(4e-05) - t40;
-  const Scalar t43 = t33*c5;
-  const Scalar t44 = t43 - t36*s5;
-  const Scalar t45 = t33*s5;
-  const Scalar t46 = t36*c5 + t45;
-  const Scalar t47 = t39*s5;
-  const Scalar t48 = t41*c5 + t47;
+  const Scalar t54 = t50 - t51;
+  const Scalar t55 = t53 - t46;
+  const Scalar t56 = -t55*Scalar(4e-05);
+  const Scalar t57 = t46*c5;
+  const Scalar t58 = t49*s5 + t57;
+  const Scalar t59 = t46*s5;
+  const Scalar t60 = t49*c5 - t59;
   // Link 4, inward
-  const Scalar t49 = t39*c5;
-  const Scalar t50 = t28 - t49;
-  const Scalar t51 = t41*s5 + t50;
-  const Scalar t52 = -t51*Scalar(4e-05);
-  const Scalar t53 = t44*c4 - t37*s4;
-  const Scalar t54 = t44*s4 + t37*c4;
-  const Scalar t55 = t54*Scalar(31.1832);
+  const Scalar t61 = t39 - t52*s5;
+  const Scalar t62 = t54*c5 + t61;
+  const Scalar t63 = t62*Scalar(0.032068549731906926);
+  const Scalar t64 = t56*Scalar(769.2307692307693) + t40;
+  const Scalar t65 = t41 - t52*c5;
+  const Scalar t66 = t54*s5 - t65;
+  const Scalar t67 = t66*Scalar(4e-05);
+  const Scalar t68 = t58*c4 + t50*s4;
+  const Scalar t69 = t50*c4 - t58*s4;
   // Link 3, inward
-  const Scalar t56 = t53*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t57 = t46*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t58 = t46*Scalar(5.8464e-05) - t53*Scalar(0.001247328);
-  const Scalar t59 = t42*c4 + t24;
-  const Scalar t60 = t58 - t48*(s4*Scalar(4e-05)) + t59;
-  const Scalar t61 = t56*c3 - t57*s3;
-  const Scalar t62 = t56*s3 + t57*c3;
-  const Scalar t63 = t62*Scalar(0.010956925);
-  const Scalar t64 = t60 - t63;
-  const Scalar t65 = t63*(s2*Scalar(0.21630384437239464));
-  const Scalar t66 = t61*(c2*Scalar(0.002370025));
-  const Scalar t67 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
+  const Scalar t70 = t26 - t68*Scalar(0.11349753694581281);
+  const Scalar t71 = t28 - t60*Scalar(0.11349753694581281);
+  const Scalar t72 = t64*c4 + t33;
+  const Scalar t73 = t68 + t60*Scalar(0.04687139228815516);
+  const Scalar t74 = t63*s4 - t73;
+  const Scalar t75 = t72*Scalar(0.0013) + t74*Scalar(0.001247328);
+  const Scalar t76 = t70*c3 + t71*s3;
+  const Scalar t77 = t71*c3 - t70*s3;
+  const Scalar t78 = t64*s4;
+  const Scalar t79 = t29 - t69;
+  const Scalar t80 = t63*c4 + t79 - t78*Scalar(1.042227866286975);
   // Link 2, inward
-  const Scalar t68 = t65 - t66;
-  // Link 5, outward
-  const Scalar t69 = c4*c5;
-  const Scalar t70 = s5*Scalar(21.334975369458128) + t69;
-  const Scalar t71 = t37 - s4*Scalar(0.09104273078360534);
-  const Scalar t72 = t33*Scalar(0.00024216) + t70*Scalar(5.8464e-05);
-  // Link 5, inward
-  const Scalar t73 = t37 - t71*Scalar(16.054);
-  const Scalar t74 = t33*Scalar(4e-05) - t72;
-  const Scalar t75 = t73*c5 + t47;
-  // Link 4, inward
-  const Scalar t76 = t73*s5 + t50;
-  const Scalar t77 = -t76*Scalar(4e-05);
-  const Scalar t78 = t74*c4;
-  const Scalar t79 = t58 + (t78 - t75*(s4*Scalar(4e-05)));
-  // Link 3, inward
-  const Scalar t80 = t63 - t79;
-  const Scalar t81 = c5*s5;
-  const Scalar t82 = (s5*s5);
-  // Link 5, inward
-  const Scalar t83 = -t81*Scalar(0.00020216);
-  // Link 4, inward
-  const Scalar t84 = t83*c4;
-  const Scalar t85 = t84 - t2*Scalar(0.001247328);
-  const Scalar t86 = t2*c3;
-  const Scalar t87 = t2*s3;
-  // Link 3, inward
-  const Scalar t88 = t85 - t87*Scalar(0.001243584);
-  // Link 4, inward
-  const Scalar t89 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t90 = c3*c5 - t87;
-  const Scalar t91 = t89 - t90*Scalar(0.001243584);
+  const Scalar t81 = t77*Scalar(0.002370025) + t17;
+  const Scalar t82 = t19 - t69*Scalar(0.001243584) - t76*Scalar(0.002370025);
+  const Scalar t83 = t30*(c23*Scalar(0.004704));
+  const Scalar t84 = t76*c2 + t77*s2;
+  const Scalar t85 = t13*c2 + t15*s2;
+  const Scalar t86 = t80*(s23*Scalar(0.001247328)) + t67*c23;
+  const Scalar t87 = t86
+      + (t69*(c23*Scalar(5.8464e-05)) - (t85*Scalar(0.924226165) + t83) - t81*s2 + (t82*c2 + t84*Scalar(0.0061788125)));
   // Link 3, outward
-  const Scalar t92 = t12 + Scalar(1);
-  const Scalar t93 = t20 - t92*c3;
-  const Scalar t94 = t92*s3 + t22;
-  const Scalar t95 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
+  const Scalar t88 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925);
+  // Link 4, outward
+  const Scalar t89 = c3*s4;
+  const Scalar t90 = t89*Scalar(1.936564096175408) - s4*Scalar(0.09104273078360534);
+  const Scalar t91 = c4*s4;
+  const Scalar t92 = t91*Scalar(7.5);
   // Link 5, outward
-  const Scalar t96 = t29 - c4*Scalar(0.18805002315886984);
-  const Scalar t97 = t96*c5 - (s5*Scalar(4.012042612320519) + t31);
+  const Scalar t93 = c3*c4;
+  const Scalar t94 = t93 - c4*Scalar(0.04701250578971746);
+  const Scalar t95 = s3*s5;
+  const Scalar t96 = t94*c5 - (s5*Scalar(1.0030106530801297) + t95);
+  const Scalar t97 = t0*t1;
+  const Scalar t98 = (t0*t0);
+  const Scalar t99 = (c4*c4);
+  const Scalar t100 = t98 + t99;
+  const Scalar t101 = t1*c4;
+  const Scalar t102 = t90 + t101;
+  const Scalar t103 = c4*Scalar(10)*t0;
+  const Scalar t104 = t97*Scalar(0.00024216) - t96*Scalar(0.001243584);
   // Link 5, inward
-  const Scalar t98 = t25*Scalar(0.001243584) - s4*Scalar(0.000233856) + t37*Scalar(0.00240864);
-  const Scalar t99 = t33*Scalar(0.00080864) - t97*Scalar(0.001243584);
-  const Scalar t100 = t98*c5 - t47*Scalar(0.00016);
+  const Scalar t105 = t101 - t102*Scalar(16.054);
+  const Scalar t106 = t97*Scalar(4e-05) - t104;
+  const Scalar t107 = t97*c5;
+  const Scalar t108 = t107 - t100*s5;
+  const Scalar t109 = t97*s5;
+  const Scalar t110 = t100*c5 + t109;
+  const Scalar t111 = t103*s5;
+  const Scalar t112 = t105*c5 + t111;
   // Link 4, inward
-  const Scalar t101 = t27*Scalar(0.0012) - t49*Scalar(0.00016) - t98*s5;
+  const Scalar t113 = t103*c5;
+  const Scalar t114 = t92 - t113;
+  const Scalar t115 = t105*s5 + t114;
+  const Scalar t116 = -t115*Scalar(4e-05);
+  const Scalar t117 = t108*c4 - t101*s4;
+  const Scalar t118 = t108*s4 + t101*c4;
+  const Scalar t119 = t118*Scalar(31.1832);
   // Link 3, inward
-  const Scalar t102 = t99*c4 - (t100*s4 + t24) - t58*Scalar(4);
+  const Scalar t120 = t117*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t121 = t110*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t122 = t110*Scalar(5.8464e-05) - t117*Scalar(0.001247328);
+  const Scalar t123 = t106*c4 + t88;
+  const Scalar t124 = t122 - t112*(s4*Scalar(4e-05)) + t123;
+  const Scalar t125 = t120*c3 - t121*s3;
+  const Scalar t126 = t120*s3 + t121*c3;
+  const Scalar t127 = t126*Scalar(0.010956925);
+  const Scalar t128 = t125*Scalar(0.002370025) + t119*Scalar(3.987993534980374e-05);
+  const Scalar t129 = t124 - t127;
+  const Scalar t130 = t106*(s4*Scalar(25000));
+  const Scalar t131 = t119 + Scalar(117.6) - (t112*c4 + t130);
+  // Link 2, inward
+  const Scalar t132 = Scalar(0.0016704) - t127*Scalar(0.21630384437239464);
+  const Scalar t133 = Scalar(0.233911466) - t128;
+  const Scalar t134 = t127*(s2*Scalar(0.21630384437239464));
+  const Scalar t135 = t125*(c2*Scalar(0.002370025));
+  const Scalar t136 = c2*Scalar(0.924226165) - s2*Scalar(0.0254214);
+  const Scalar t137 = t134 - t135;
+  const Scalar t138 = t119*(c23*Scalar(1.8748556915262064e-06));
+  const Scalar t139 = t131*(s23*Scalar(4e-05)) + t116*c23;
+  const Scalar t140 = t133*c2 - t137*Scalar(2.607066381156317) + (t138 - t136 - t139 - t132*s2);
   // Link 5, outward
-  const Scalar t103 = t0 - s5;
-  const Scalar t104 = t1 + c5;
-  const Scalar t105 = t103*t104;
-  const Scalar t106 = s4 - t105;
-  const Scalar t107 = (t103*t103) + t35;
-  const Scalar t108 = t104*c4;
-  const Scalar t109 = t108 - t69;
+  const Scalar t141 = c4*c5;
+  const Scalar t142 = s5*Scalar(21.334975369458128) + t141;
+  const Scalar t143 = t101 - s4*Scalar(0.09104273078360534);
+  const Scalar t144 = t142*Scalar(5.8464e-05) + t97*Scalar(0.00024216);
   // Link 5, inward
-  const Scalar t110 = t108*Scalar(0.9377102279805656) - t69*Scalar(0.3771022798056559);
-  const Scalar t111 = t110 + t26;
-  const Scalar t112 = t103*(c4*Scalar(0.0004)) + t2*Scalar(4e-05);
-  const Scalar t113 = s4 - t105*Scalar(0.3148125077862215);
-  const Scalar t114 = t113 + t32*Scalar(1.936564096175408);
-  const Scalar t115 = t106*c5 + t107*s5;
-  const Scalar t116 = t107*c5 - t106*s5;
+  const Scalar t145 = t101 - t143*Scalar(16.054);
+  const Scalar t146 = t97*Scalar(4e-05) - t144;
+  const Scalar t147 = t145*c5 + t111;
   // Link 4, inward
-  const Scalar t117 = t112*(s5*Scalar(801.7137432976731)) + c4*Scalar(1.523256112265579);
-  const Scalar t118 = t117 - t111*(c5*Scalar(0.5148284973960338));
-  const Scalar t119 = t114*Scalar(0.49396923076923077) + s4;
-  const Scalar t120 = t28*Scalar(4e-05) - t112*c5;
-  const Scalar t121 = t111*(s5*Scalar(0.00064216)) - t120;
-  const Scalar t122 = t115*c4 + t109*s4;
-  const Scalar t123 = t109*c4 - t115*s4;
+  const Scalar t148 = t145*s5 + t114;
+  const Scalar t149 = -t148*Scalar(4e-05);
+  const Scalar t150 = t146*c4;
+  const Scalar t151 = t122 + (t150 - t147*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t124 = Scalar(1) - t122*Scalar(0.11349753694581281);
-  const Scalar t125 = t116*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t126 = t122*Scalar(0.001247328) + t116*Scalar(5.8464e-05);
-  const Scalar t127 = t126 + t119*(c4*Scalar(0.0013)) + (t24 - t118*(s4*Scalar(0.001247328)));
-  const Scalar t128 = t124*c3 - t125*s3;
-  const Scalar t129 = t124*s3 + t125*c3;
-  // Link 5, outward
-  const Scalar t130 = c4 + Scalar(1);
-  const Scalar t131 = (t130*t130) + t34;
-  const Scalar t132 = t1*t130;
-  const Scalar t133 = t132 + t1;
+  const Scalar t152 = t127 - t151;
+  const Scalar t153 = t146*(s4*Scalar(25000));
+  const Scalar t154 = t119 + (Scalar(117.6) - t153) - t147*c4;
+  // Link 2, inward
+  const Scalar t155 = t134 + t138;
+  const Scalar t156 = t155 - t128*c2 - t137*Scalar(2.607066381156317);
+  const Scalar t157 = t154*(s23*Scalar(4e-05)) + t149*c23 - t156;
+  const Scalar t158 = c5*s5;
+  const Scalar t159 = (s5*s5);
   // Link 5, inward
-  const Scalar t134 = t132*Scalar(15.054) + t1*Scalar(6.054) + t26*Scalar(16.054);
-  const Scalar t135 = t0*Scalar(10)*t130 + t0;
-  const Scalar t136 = t43 - t131*s5;
-  const Scalar t137 = t131*c5 + t45;
-  const Scalar t138 = t135*s5;
-  const Scalar t139 = t134*c5 - t138;
+  const Scalar t160 = -t158*Scalar(0.00020216);
   // Link 4, inward
-  const Scalar t140 = t28 - t135*c5;
-  const Scalar t141 = t134*s5 - t140;
-  const Scalar t142 = t136*c4 - t133*s4;
-  const Scalar t143 = t136*s4 + t133*c4;
-  const Scalar t144 = t143*Scalar(31.1832);
+  const Scalar t161 = t160*c4;
+  const Scalar t162 = t161 - t2*Scalar(0.001247328);
+  const Scalar t163 = t2*c3;
+  const Scalar t164 = t2*s3;
   // Link 3, inward
-  const Scalar t145 = t142*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t146 = t137*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t147 = t137*Scalar(5.8464e-05) - t142*Scalar(0.001247328);
-  const Scalar t148 = t147 + t139*(s4*Scalar(4e-05)) + t59;
-  const Scalar t149 = t145*c3 - t146*s3;
-  const Scalar t150 = t145*s3 + t146*c3;
-  // Link 6, outward
-  const Scalar t151 = t1 + Scalar(1);
-  const Scalar t152 = t151*(c4*Scalar(0.062289772019434406));
-  const Scalar t153 = t0*Scalar(4e-05)*t151;
-  // Link 5, inward
-  const Scalar t154 = t38 - t152;
-  const Scalar t155 = t154*Scalar(16.054);
-  const Scalar t156 = t40 - t153;
-  const Scalar t157 = t155*c5 - t47;
-  const Scalar t158 = t157*Scalar(4e-05);
+  const Scalar t165 = t162 - t164*Scalar(0.001243584);
+  const Scalar t166 = t160*s4;
+  const Scalar t167 = t166 - t1*Scalar(0.001247328);
+  // Link 2, inward
+  const Scalar t168 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t169 = t163 - t1*Scalar(2.876748834110593);
+  const Scalar t170 = t169*c2 - t164*s2;
+  const Scalar t171 = t167*s23;
+  const Scalar t172 = -(t170*Scalar(0.000432288) + (t171 + t168));
   // Link 4, inward
-  const Scalar t159 = t155*s5 - t50;
-  const Scalar t160 = t159*Scalar(4e-05);
-  // Link 5, inward
-  const Scalar t161 = t110 - s4*Scalar(0.09104273078360534);
-  const Scalar t162 = t113 - t70*Scalar(0.09104273078360534);
-  // Link 4, inward
-  const Scalar t163 = t117 - t161*(c5*Scalar(0.5148284973960338));
-  const Scalar t164 = t162*Scalar(0.49396923076923077) + s4;
-  const Scalar t165 = t161*(s5*Scalar(0.00064216)) - t120;
-  const Scalar t166 = t126 + (t164*(c4*Scalar(0.0013)) - t163*(s4*Scalar(0.001247328)));
-  // Link 5, inward
-  const Scalar t167 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t132*Scalar(15.054);
-  const Scalar t168 = t138 + t167*c5;
-  // Link 4, inward
-  const Scalar t169 = t140 + t167*s5;
-  const Scalar t170 = -t169*Scalar(4e-05);
-  const Scalar t171 = t147 + (t78 - t168*(s4*Scalar(4e-05)));
-  // Link 5, inward
-  const Scalar t172 = t71 - t152;
-  const Scalar t173 = t172*Scalar(16.054);
-  const Scalar t174 = t72 - t153;
-  const Scalar t175 = t173*c5 - t47;
-  // Link 4, inward
-  const Scalar t176 = t173*s5 - t50;
-  const Scalar t177 = t176*Scalar(4e-05);
-  // Link 5, outward
-  const Scalar t178 = t82 + Scalar(1);
-  // Link 5, inward
-  const Scalar t179 = t178*s5 + t81*c5;
-  const Scalar t180 = t178*c5 - t81*s5;
-  const Scalar t181 = (c5*c5)*Scalar(0.00084432) + t82*Scalar(0.00044);
-  // Link 4, inward
-  const Scalar t182 = t179*c4 + t0*Scalar(2);
-  const Scalar t183 = t69 - t179*(s4*Scalar(0.5));
-  const Scalar t184 = t84 - t181*s4 - t180*Scalar(5.8464e-05) - t182*Scalar(0.001247328);
+  const Scalar t173 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t185 = t182*c3 + t180*s3;
-  const Scalar t186 = t180*c3 - t182*s3;
-  // Link 5, inward
-  const Scalar t187 = s5*Scalar(4e-05) - t81*Scalar(0.00020216);
+  const Scalar t174 = c3*c5 - t164;
+  const Scalar t175 = t173 - t174*Scalar(0.001243584);
+  // Link 2, inward
+  const Scalar t176 = c5*s3 - t1*Scalar(2.876748834110593) + t163;
+  const Scalar t177 = t176*c2 + t174*s2;
+  const Scalar t178 = t1*s23;
+  const Scalar t179 = t178*Scalar(0.001247328) - t168 - t177*Scalar(0.000432288);
   // Link 3, outward
-  const Scalar t188 = c23*s23;
-  const Scalar t189 = (c23*c23);
-  const Scalar t190 = t189 - t188*Scalar(33.962364532019706);
-  const Scalar t191 = (s23*s23);
-  const Scalar t192 = t188 - t191*Scalar(33.962364532019706);
-  const Scalar t193 = t189*Scalar(3.7712614484722544) + Scalar(103.70602560032324);
-  const Scalar t194 = t188 + Scalar(0.8096912202380953);
-  const Scalar t195 = t189 - t191;
-  const Scalar t196 = t21*Scalar(1.2421699113341305) + t188 + t23*Scalar(0.036574894841700824);
-  const Scalar t197 = t195*Scalar(8.210491153846155) - t196*Scalar(230.44232615384615);
+  const Scalar t180 = t12 + Scalar(1);
+  const Scalar t181 = t20 - t180*c3;
+  const Scalar t182 = t180*s3 + t22;
+  const Scalar t183 = s2*Scalar(0.9969983837450935) + Scalar(0.17328561533133224);
   // Link 4, outward
-  const Scalar t198 = t188 - t189*Scalar(0.04687139228815516);
-  const Scalar t199 = t198*Scalar(1.0030106530801297) + t21;
-  const Scalar t200 = -t199*Scalar(2.876748834110593);
-  const Scalar t201 = t200*s4 + c4;
-  const Scalar t202 = t201*Scalar(10.8072);
-  const Scalar t203 = c23*Scalar(40)*t4;
-  const Scalar t204 = t3*c23;
-  const Scalar t205 = t3*Scalar(7.5)*t4;
-  const Scalar t206 = t188*Scalar(0.04701250578971746) - t191*Scalar(1.0030106530801297);
-  const Scalar t207 = t23 - t206;
+  const Scalar t184 = t3 - s4;
+  const Scalar t185 = t4 + c4;
+  const Scalar t186 = c23*c4;
+  const Scalar t187 = c23*s4;
+  const Scalar t188 = Scalar(0.02343569614407758) - t34*Scalar(0.5)
+      + t181*Scalar(0.49849919187254677);
+  const Scalar t189 = t184*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t208 = t200*c4 - s4;
-  const Scalar t209 = t208*(c5*Scalar(10.8072)) + t207*(s5*Scalar(31.0896));
-  const Scalar t210 = t10*t7;
-  const Scalar t211 = (t7*t7);
-  const Scalar t212 = (t4*t4);
-  const Scalar t213 = t211 + t212;
-  const Scalar t214 = t10*t4;
-  const Scalar t215 = t214*Scalar(16.054) - t202;
-  const Scalar t216 = t7*(t4*Scalar(10));
-  const Scalar t217 = t210*Scalar(6.054) - t209;
-  // Link 5, inward
-  const Scalar t218 = t214 - t215;
-  const Scalar t219 = t217 - t210;
-  const Scalar t220 = -t219*Scalar(4e-05);
-  const Scalar t221 = t210*c5;
-  const Scalar t222 = t213*s5 + t221;
-  const Scalar t223 = t210*s5;
-  const Scalar t224 = t213*c5 - t223;
-  // Link 4, inward
-  const Scalar t225 = t203 - t216*s5;
-  const Scalar t226 = t218*c5 + t225;
-  const Scalar t227 = t226*Scalar(0.032068549731906926);
-  const Scalar t228 = t220*Scalar(769.2307692307693) + t204;
-  const Scalar t229 = t205 - t216*c5;
-  const Scalar t230 = t218*s5 - t229;
-  const Scalar t231 = t230*Scalar(4e-05);
-  const Scalar t232 = t222*c4 + t214*s4;
-  const Scalar t233 = t214*c4 - t222*s4;
-  // Link 3, inward
-  const Scalar t234 = t190 - t232*Scalar(0.11349753694581281);
-  const Scalar t235 = t192 - t224*Scalar(0.11349753694581281);
-  const Scalar t236 = t228*c4 + t197;
-  const Scalar t237 = t232 + t224*Scalar(0.04687139228815516);
-  const Scalar t238 = t227*s4 - t237;
-  const Scalar t239 = t236*Scalar(0.0013) + t238*Scalar(0.001247328);
-  const Scalar t240 = t234*c3 + t235*s3;
-  const Scalar t241 = t235*c3 - t234*s3;
-  const Scalar t242 = t228*s4;
-  const Scalar t243 = t193 - t233;
-  const Scalar t244 = t227*c4 + t243 - t242*Scalar(1.042227866286975);
-  // Link 2, inward
-  const Scalar t245 = t241*Scalar(0.002370025) + t17;
-  const Scalar t246 = t19 - t233*Scalar(0.001243584) - t240*Scalar(0.002370025);
-  const Scalar t247 = t194*(c23*Scalar(0.004704));
-  const Scalar t248 = t240*c2 + t241*s2;
-  const Scalar t249 = t13*c2 + t15*s2;
-  const Scalar t250 = t244*(s23*Scalar(0.001247328)) + t231*c23;
-  const Scalar t251 = t250
-      + (t233*(c23*Scalar(5.8464e-05)) - (t249*Scalar(0.924226165) + t247) - t245*s2 + (t246*c2 + t248*Scalar(0.0061788125)));
-  // Link 3, inward
-  const Scalar t252 = t61*Scalar(0.002370025) + t55*Scalar(3.987993534980374e-05);
-  const Scalar t253 = t42*(s4*Scalar(25000));
-  const Scalar t254 = Scalar(117.6) - t253 + t55 - t48*c4;
-  // Link 2, inward
-  const Scalar t255 = Scalar(0.0016704) - t63*Scalar(0.21630384437239464);
-  const Scalar t256 = Scalar(0.233911466) - t252;
-  const Scalar t257 = t55*(c23*Scalar(1.8748556915262064e-06));
-  const Scalar t258 = t254*(s23*Scalar(4e-05)) + t52*c23;
-  const Scalar t259 = t256*c2 - t68*Scalar(2.607066381156317) + (t257 - t67 - t258 - t255*s2);
-  // Link 3, inward
-  const Scalar t260 = t74*(s4*Scalar(25000));
-  const Scalar t261 = t55 + (Scalar(117.6) - t260) - t75*c4;
-  // Link 2, inward
-  const Scalar t262 = t65 + t257;
-  const Scalar t263 = t262 - t252*c2 - t68*Scalar(2.607066381156317);
-  const Scalar t264 = t261*(s23*Scalar(4e-05)) + t77*c23 - t263;
-  // Link 3, inward
-  const Scalar t265 = t83*s4;
-  const Scalar t266 = t265 - t1*Scalar(0.001247328);
-  // Link 2, inward
-  const Scalar t267 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t268 = t86 - t1*Scalar(2.876748834110593);
-  const Scalar t269 = t268*c2 - t87*s2;
-  const Scalar t270 = t266*s23;
-  const Scalar t271 = -(t269*Scalar(0.000432288) + (t270 + t267));
-  const Scalar t272 = c5*s3 - t1*Scalar(2.876748834110593) + t86;
-  const Scalar t273 = t272*c2 + t90*s2;
-  const Scalar t274 = t1*s23;
-  const Scalar t275 = t274*Scalar(0.001247328) - t267 - t273*Scalar(0.000432288);
-  // Link 4, outward
-  const Scalar t276 = t3 - s4;
-  const Scalar t277 = t4 + c4;
-  const Scalar t278 = c23*c4;
-  const Scalar t279 = c23*s4;
-  const Scalar t280 = Scalar(0.02343569614407758) - t198*Scalar(0.5)
-      + t93*Scalar(0.49849919187254677);
-  const Scalar t281 = t276*(c23*Scalar(2.0244175906316184));
-  // Link 5, outward
-  const Scalar t282 = t276*c5 + t6;
-  const Scalar t283 = t9 - t276*s5;
-  const Scalar t284 = t278*c5 - s23*s5;
-  const Scalar t285 = Scalar(1.0030106530801297) - t206 + t94;
-  const Scalar t286 = t4*Scalar(0.04687139228815516) + t279;
-  const Scalar t287 = t280*c4 + (t286 - t95*s4);
-  const Scalar t288 = t282*t283;
-  const Scalar t289 = t279 - t288;
-  const Scalar t290 = (t282*t282) + (t277*t277);
-  const Scalar t291 = t283*t277;
-  const Scalar t292 = t291 + t284;
-  const Scalar t293 = t3*Scalar(0.04687139228815516) + t278;
-  const Scalar t294 = t293 - t95*c4 - t280*s4;
+  const Scalar t190 = t184*c5 + t6;
+  const Scalar t191 = t9 - t184*s5;
+  const Scalar t192 = t186*c5 - s23*s5;
+  const Scalar t193 = Scalar(1.0030106530801297) - t42 + t182;
+  const Scalar t194 = t4*Scalar(0.04687139228815516) + t187;
+  const Scalar t195 = t188*c4 + (t194 - t183*s4);
+  const Scalar t196 = t190*t191;
+  const Scalar t197 = t187 - t196;
+  const Scalar t198 = (t190*t190) + (t185*t185);
+  const Scalar t199 = t191*t185;
+  const Scalar t200 = t199 + t192;
+  const Scalar t201 = t3*Scalar(0.04687139228815516) + t186;
+  const Scalar t202 = t201 - t183*c4 - t188*s4;
   // Link 6, outward
-  const Scalar t295 = t278*s5 + c5*s23;
+  const Scalar t203 = t186*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t296 = t291*Scalar(0.9377102279805656) + t284*Scalar(0.3771022798056559);
-  const Scalar t297 = t294*Scalar(3.884788837672854) + t296;
-  const Scalar t298 = t282*t277 + t295*Scalar(0.1);
-  const Scalar t299 = t279 - t288*Scalar(0.3148125077862215);
-  const Scalar t300 = t287*(c5*Scalar(3.884788837672854))
-      + (t299 + t285*(s5*Scalar(1.936564096175408)));
-  const Scalar t301 = t289*c5 - t290*s5;
-  const Scalar t302 = t289*s5 + t290*c5;
+  const Scalar t204 = t199*Scalar(0.9377102279805656) + t192*Scalar(0.3771022798056559);
+  const Scalar t205 = t202*Scalar(3.884788837672854) + t204;
+  const Scalar t206 = t190*t185 + t203*Scalar(0.1);
+  const Scalar t207 = t187 - t196*Scalar(0.3148125077862215);
+  const Scalar t208 = t195*(c5*Scalar(3.884788837672854))
+      + (t207 + t193*(s5*Scalar(1.936564096175408)));
+  const Scalar t209 = t197*c5 - t198*s5;
+  const Scalar t210 = t197*s5 + t198*c5;
   // Link 4, inward
-  const Scalar t303 = t277*(c23*Scalar(2.4915908807773763)) - t278*Scalar(0.4671732901457581)
-      - t298*(s5*Scalar(0.6228977201943441));
-  const Scalar t304 = t297*c5 - t303;
-  const Scalar t305 = t300 + t281;
-  const Scalar t306 = t298*c5 + (s23*Scalar(4) - t276*Scalar(0.75)*t277);
-  const Scalar t307 = t306 - t297*(s5*Scalar(1.6054));
-  const Scalar t308 = t301*c4 - t292*s4;
+  const Scalar t211 = t185*(c23*Scalar(2.4915908807773763)) - t186*Scalar(0.4671732901457581)
+      - t206*(s5*Scalar(0.6228977201943441));
+  const Scalar t212 = t205*c5 - t211;
+  const Scalar t213 = t208 + t189;
+  const Scalar t214 = t206*c5 + (s23*Scalar(4) - t184*Scalar(0.75)*t185);
+  const Scalar t215 = t214 - t205*(s5*Scalar(1.6054));
+  const Scalar t216 = t209*c4 - t200*s4;
   // Link 3, inward
-  const Scalar t309 = t308*Scalar(0.003341862043757506)
-      + (t190*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
-  const Scalar t310 = t302*Scalar(0.003341862043757506)
-      + (Scalar(1) - t192*Scalar(0.029444357416787054));
-  const Scalar t311 = t302*Scalar(0.005477419906997975) + (t191 - t189)
-      - t308*Scalar(0.11686061880398142);
-  const Scalar t312 = t305*c4 - t304*s4;
-  const Scalar t313 = t312*Scalar(0.00064216)
-      + (t93*Scalar(0.372123081) - t188*Scalar(0.299575024) - t94*Scalar(0.010956925) - t311*Scalar(0.0106736385));
-  const Scalar t314 = t309*c3 - t310*s3;
-  const Scalar t315 = t314*Scalar(0.22705165731809812);
-  const Scalar t316 = t309*s3 + t310*c3;
-  const Scalar t317 = t316*Scalar(0.372123081);
-  const Scalar t318 = t301*s4 + t292*c4;
-  const Scalar t319 = t315*Scalar(0.3835728952772074)
-      + (t318*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
-  const Scalar t320 = t318*Scalar(0.14616)
-      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t188*Scalar(11.76));
-  const Scalar t321 = t307 - t95*Scalar(54.9495625) + t320;
-  const Scalar t322 = t318*Scalar(1.942394418836427)
+  const Scalar t217 = t216*Scalar(0.003341862043757506)
+      + (t26*Scalar(0.029444357416787054) + Scalar(0.029444357416787054));
+  const Scalar t218 = t210*Scalar(0.003341862043757506)
+      + (Scalar(1) - t28*Scalar(0.029444357416787054));
+  const Scalar t219 = t210*Scalar(0.005477419906997975) + (t27 - t25)
+      - t216*Scalar(0.11686061880398142);
+  const Scalar t220 = t213*c4 - t212*s4;
+  const Scalar t221 = t220*Scalar(0.00064216)
+      + (t181*Scalar(0.372123081) - t24*Scalar(0.299575024) - t182*Scalar(0.010956925) - t219*Scalar(0.0106736385));
+  const Scalar t222 = t217*c3 - t218*s3;
+  const Scalar t223 = t222*Scalar(0.22705165731809812);
+  const Scalar t224 = t217*s3 + t218*c3;
+  const Scalar t225 = t224*Scalar(0.372123081);
+  const Scalar t226 = t209*s4 + t200*c4;
+  const Scalar t227 = t223*Scalar(0.3835728952772074)
+      + (t226*Scalar(0.0013455407854634802) + (c23*Scalar(0.8052641119503471) + s23*Scalar(0.023710484327177647)));
+  const Scalar t228 = t226*Scalar(0.14616)
+      + (c23*Scalar(53.3681925) + s23*Scalar(33.8255625) - t24*Scalar(11.76));
+  const Scalar t229 = t215 - t183*Scalar(54.9495625) + t228;
+  const Scalar t230 = t226*Scalar(1.942394418836427)
       + (c23*Scalar(954.0928631493708) + s23*Scalar(33.242925439142894));
-  const Scalar t323 = t304*c4 + t322
-      + (t305*s4 + (t191*Scalar(7.325277189485487) - t95*Scalar(1162.462359848013)));
+  const Scalar t231 = t212*c4 + t230
+      + (t213*s4 + (t27*Scalar(7.325277189485487) - t183*Scalar(1162.462359848013)));
   // Link 2, inward
-  const Scalar t324 = Scalar(0.027505605189180073) - t15 - t317*Scalar(0.6101520408461256);
-  const Scalar t325 = t13 + Scalar(1) - t315;
-  const Scalar t326 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
-      + s2*Scalar(3.624627099796509) - t18*Scalar(0.0018073498276257956) - t319;
-  const Scalar t327 = c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587)
+  const Scalar t232 = Scalar(0.027505605189180073) - t15 - t225*Scalar(0.6101520408461256);
+  const Scalar t233 = t13 + Scalar(1) - t223;
+  const Scalar t234 = c2*Scalar(0.015362473534819262) + Scalar(1.2530889893168087)
+      + s2*Scalar(3.624627099796509) - t18*Scalar(0.0018073498276257956) - t227;
+  const Scalar t235 = c2*Scalar(0.1582435182410141) + Scalar(0.02931295501680587)
       + s2*Scalar(0.015362473534819262) - t16*Scalar(0.0018073498276257956)
-      - t317*Scalar(0.2340377848666453);
+      - t225*Scalar(0.2340377848666453);
   // Link 4, outward
-  const Scalar t328 = Scalar(0.02343569614407758) - t199*Scalar(0.49849919187254677);
+  const Scalar t236 = Scalar(0.02343569614407758) - t35*Scalar(0.49849919187254677);
   // Link 5, outward
-  const Scalar t329 = t207 + Scalar(1.0030106530801297);
-  const Scalar t330 = t328*c4 + (t286 - s4*Scalar(0.17328561533133224));
-  const Scalar t331 = t293 - c4*Scalar(0.17328561533133224) - t328*s4;
+  const Scalar t237 = t43 + Scalar(1.0030106530801297);
+  const Scalar t238 = t236*c4 + (t194 - s4*Scalar(0.17328561533133224));
+  const Scalar t239 = t201 - c4*Scalar(0.17328561533133224) - t236*s4;
   // Link 5, inward
-  const Scalar t332 = t331*Scalar(3.884788837672854) + t296;
-  const Scalar t333 = t330*(c5*Scalar(3.884788837672854))
-      + (t299 + t329*(s5*Scalar(1.936564096175408)));
+  const Scalar t240 = t239*Scalar(3.884788837672854) + t204;
+  const Scalar t241 = t238*(c5*Scalar(3.884788837672854))
+      + (t207 + t237*(s5*Scalar(1.936564096175408)));
   // Link 4, inward
-  const Scalar t334 = t332*c5 - t303;
-  const Scalar t335 = t333 + t281;
-  const Scalar t336 = t306 - t332*(s5*Scalar(1.6054));
+  const Scalar t242 = t240*c5 - t211;
+  const Scalar t243 = t241 + t189;
+  const Scalar t244 = t214 - t240*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t337 = t335*c4 - t334*s4;
-  const Scalar t338 = t337*Scalar(0.00064216)
-      - (t311*Scalar(0.0106736385) + t196*Scalar(0.299575024));
-  const Scalar t339 = Scalar(9.52196875) - t320 - t336;
-  const Scalar t340 = t189*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t322 - t335*s4
-      - t334*c4;
+  const Scalar t245 = t243*c4 - t242*s4;
+  const Scalar t246 = t245*Scalar(0.00064216)
+      - (t219*Scalar(0.0106736385) + t32*Scalar(0.299575024));
+  const Scalar t247 = Scalar(9.52196875) - t228 - t244;
+  const Scalar t248 = t25*Scalar(7.325277189485487) + Scalar(194.11272813629003) - t230 - t243*s4
+      - t242*c4;
   // Link 4, outward
-  const Scalar t341 = c23 + Scalar(1);
+  const Scalar t249 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t342 = t341*s5 + t5;
-  const Scalar t343 = t341*c5 - t8;
-  const Scalar t344 = t4*c5;
-  const Scalar t345 = t342*t343;
-  const Scalar t346 = t3 - t345;
-  const Scalar t347 = (t342*t342) + t212;
-  const Scalar t348 = t343*t4;
-  const Scalar t349 = t348 - t344;
+  const Scalar t250 = t249*s5 + t5;
+  const Scalar t251 = t249*c5 - t8;
+  const Scalar t252 = t4*c5;
+  const Scalar t253 = t250*t251;
+  const Scalar t254 = t3 - t253;
+  const Scalar t255 = (t250*t250) + t48;
+  const Scalar t256 = t251*t4;
+  const Scalar t257 = t256 - t252;
   // Link 6, outward
-  const Scalar t350 = t4*s5;
+  const Scalar t258 = t4*s5;
   // Link 5, inward
-  const Scalar t351 = t348*Scalar(1.5054) - t344*Scalar(0.6054) - t202*Scalar(0.1);
-  const Scalar t352 = t342*t4 - t350*Scalar(0.1);
-  const Scalar t353 = t209*Scalar(0.062289772019434406) + (t3 - t345*Scalar(0.3148125077862215));
-  const Scalar t354 = t346*c5 - t347*s5;
-  const Scalar t355 = t346*s5 + t347*c5;
+  const Scalar t259 = t256*Scalar(1.5054) - t252*Scalar(0.6054) - t38*Scalar(0.1);
+  const Scalar t260 = t250*t4 - t258*Scalar(0.1);
+  const Scalar t261 = t45*Scalar(0.062289772019434406) + (t3 - t253*Scalar(0.3148125077862215));
+  const Scalar t262 = t254*c5 - t255*s5;
+  const Scalar t263 = t254*s5 + t255*c5;
   // Link 4, inward
-  const Scalar t356 = t351*c5 + (t352*s5 - (t341*Scalar(4)*t4 + t4*Scalar(0.75)));
-  const Scalar t357 = t353*Scalar(0.49396923076923077) + t3*t341;
-  const Scalar t358 = t352*c5 - t205*Scalar(0.1) - t351*s5;
-  const Scalar t359 = t354*c4 - t349*s4;
-  const Scalar t360 = t354*s4 + t349*c4;
+  const Scalar t264 = t259*c5 + (t260*s5 - (t249*Scalar(4)*t4 + t4*Scalar(0.75)));
+  const Scalar t265 = t261*Scalar(0.49396923076923077) + t249*t3;
+  const Scalar t266 = t260*c5 - t41*Scalar(0.1) - t259*s5;
+  const Scalar t267 = t262*c4 - t257*s4;
+  const Scalar t268 = t262*s4 + t257*c4;
   // Link 3, inward
-  const Scalar t361 = t359*Scalar(0.11349753694581281) + t190;
-  const Scalar t362 = t192 - t355*Scalar(0.11349753694581281);
-  const Scalar t363 = t357*c4
-      + (t359*Scalar(0.9594830769230769) + (t197 - t355*Scalar(0.04497230769230769)) - t356*(s4*Scalar(0.3076923076923077)));
-  const Scalar t364 = t361*c3 + t362*s3;
-  const Scalar t365 = t362*c3 - t361*s3;
-  const Scalar t366 = t193 - t360;
-  const Scalar t367 = t356*c4 - t366*Scalar(3.11832) + t357*(s4*Scalar(3.25));
+  const Scalar t269 = t267*Scalar(0.11349753694581281) + t26;
+  const Scalar t270 = t28 - t263*Scalar(0.11349753694581281);
+  const Scalar t271 = t265*c4
+      + (t267*Scalar(0.9594830769230769) + (t33 - t263*Scalar(0.04497230769230769)) - t264*(s4*Scalar(0.3076923076923077)));
+  const Scalar t272 = t269*c3 + t270*s3;
+  const Scalar t273 = t270*c3 - t269*s3;
+  const Scalar t274 = t29 - t268;
+  const Scalar t275 = t264*c4 - t274*Scalar(3.11832) + t265*(s4*Scalar(3.25));
   // Link 2, inward
-  const Scalar t368 = t364*c2 + t365*s2;
+  const Scalar t276 = t272*c2 + t273*s2;
   // Link 5, outward
-  const Scalar t369 = t4 + Scalar(1);
-  const Scalar t370 = t211 + (t369*t369);
-  const Scalar t371 = t10*t369;
-  const Scalar t372 = t371 + t10;
+  const Scalar t277 = t4 + Scalar(1);
+  const Scalar t278 = t47 + (t277*t277);
+  const Scalar t279 = t10*t277;
+  const Scalar t280 = t279 + t10;
   // Link 5, inward
-  const Scalar t373 = t371*Scalar(15.054) + t10*Scalar(6.054) - t202;
-  const Scalar t374 = t369*Scalar(10)*t7 + t7;
-  const Scalar t375 = t370*s5 + t221;
-  const Scalar t376 = t370*c5 - t223;
+  const Scalar t281 = t279*Scalar(15.054) + t10*Scalar(6.054) - t38;
+  const Scalar t282 = t277*Scalar(10)*t7 + t7;
+  const Scalar t283 = t278*s5 + t57;
+  const Scalar t284 = t278*c5 - t59;
   // Link 4, inward
-  const Scalar t377 = t373*c5 + (t374*s5 - t203);
-  const Scalar t378 = t374*c5 - t205 - t373*s5;
-  const Scalar t379 = t375*c4 + t372*s4;
-  const Scalar t380 = t372*c4 - t375*s4;
+  const Scalar t285 = t281*c5 + (t282*s5 - t39);
+  const Scalar t286 = t282*c5 - t41 - t281*s5;
+  const Scalar t287 = t283*c4 + t280*s4;
+  const Scalar t288 = t280*c4 - t283*s4;
   // Link 3, inward
-  const Scalar t381 = t190 - t379*Scalar(0.11349753694581281);
-  const Scalar t382 = t192 - t376*Scalar(0.11349753694581281);
-  const Scalar t383 = t236*Scalar(0.0013)
-      - (t377*(s4*Scalar(4e-05)) + (t379*Scalar(0.001247328) + t376*Scalar(5.8464e-05)));
-  const Scalar t384 = t381*c3 + t382*s3;
-  const Scalar t385 = t382*c3 - t381*s3;
-  const Scalar t386 = t193 - t380;
-  const Scalar t387 = t242*Scalar(32.5) + (t377*c4 - t386*Scalar(31.1832));
+  const Scalar t289 = t26 - t287*Scalar(0.11349753694581281);
+  const Scalar t290 = t28 - t284*Scalar(0.11349753694581281);
+  const Scalar t291 = t72*Scalar(0.0013)
+      - (t285*(s4*Scalar(4e-05)) + (t287*Scalar(0.001247328) + t284*Scalar(5.8464e-05)));
+  const Scalar t292 = t289*c3 + t290*s3;
+  const Scalar t293 = t290*c3 - t289*s3;
+  const Scalar t294 = t29 - t288;
+  const Scalar t295 = t78*Scalar(32.5) + (t285*c4 - t294*Scalar(31.1832));
   // Link 2, inward
-  const Scalar t388 = t384*c2 + t385*s2;
+  const Scalar t296 = t292*c2 + t293*s2;
   // Link 6, outward
-  const Scalar t389 = t10 + Scalar(1);
+  const Scalar t297 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t390 = t389*t4 - t215;
-  const Scalar t391 = t389*t7 - t217;
+  const Scalar t298 = t297*t4 - t51;
+  const Scalar t299 = t297*t7 - t53;
   // Link 4, inward
-  const Scalar t392 = t390*c5 + t225;
-  const Scalar t393 = t392*Scalar(0.032068549731906926);
-  const Scalar t394 = t391*Scalar(0.03076923076923077) + t204;
-  const Scalar t395 = t390*s5 - t229;
-  const Scalar t396 = t395*Scalar(4e-05);
+  const Scalar t300 = t298*c5 + t61;
+  const Scalar t301 = t300*Scalar(0.032068549731906926);
+  const Scalar t302 = t299*Scalar(0.03076923076923077) + t40;
+  const Scalar t303 = t298*s5 - t65;
+  const Scalar t304 = t303*Scalar(4e-05);
   // Link 3, inward
-  const Scalar t397 = t393*s4 - t237;
-  const Scalar t398 = t397*Scalar(0.9594830769230769) + (t394*c4 + t197);
-  const Scalar t399 = t393*c4 + t243 - t394*(s4*Scalar(1.042227866286975));
-  const Scalar t400 = t100*c4 + Scalar(0.018816) + t99*s4 + t55*Scalar(0.00016);
-  const Scalar t401 = t128*Scalar(1.9058021010241366) + t123;
-  const Scalar t402 = t123 + Scalar(3.7712614484722544)
-      - (t118*c4 + t119*(s4*Scalar(1.042227866286975)));
-  const Scalar t403 = t149*Scalar(59.42900807665586) + t144;
-  const Scalar t404 = t139*c4 + Scalar(117.6) + (t144 - t253);
-  const Scalar t405 = t156*s4 + Scalar(0.004704) + t55*Scalar(4e-05) + t158*c4;
-  const Scalar t406 = t123 + Scalar(3.7712614484722544) - t163*c4
-      - t164*(s4*Scalar(1.042227866286975));
+  const Scalar t305 = t301*s4 - t73;
+  const Scalar t306 = t305*Scalar(0.9594830769230769) + (t302*c4 + t33);
+  const Scalar t307 = t301*c4 + t79 - t302*(s4*Scalar(1.042227866286975));
+  // Link 5, outward
+  const Scalar t308 = t93 - c4*Scalar(0.18805002315886984);
+  const Scalar t309 = t308*c5 - (s5*Scalar(4.012042612320519) + t95);
+  // Link 5, inward
+  const Scalar t310 = t101*Scalar(0.00240864) + (t89*Scalar(0.001243584) - s4*Scalar(0.000233856));
+  const Scalar t311 = t97*Scalar(0.00080864) - t309*Scalar(0.001243584);
+  const Scalar t312 = t310*c5 - t111*Scalar(0.00016);
+  // Link 4, inward
+  const Scalar t313 = t91*Scalar(0.0012) - t113*Scalar(0.00016) - t310*s5;
+  // Link 3, inward
+  const Scalar t314 = t311*c4 - t88 - t312*s4 - t122*Scalar(4);
+  const Scalar t315 = t119*Scalar(0.00016) + (t311*s4 + Scalar(0.018816) + t312*c4);
+  // Link 5, outward
+  const Scalar t316 = t0 - s5;
+  const Scalar t317 = t1 + c5;
+  const Scalar t318 = t316*t317;
+  const Scalar t319 = s4 - t318;
+  const Scalar t320 = (t316*t316) + t99;
+  const Scalar t321 = t317*c4;
+  const Scalar t322 = t321 - t141;
+  // Link 5, inward
+  const Scalar t323 = t321*Scalar(0.9377102279805656) - t141*Scalar(0.3771022798056559);
+  const Scalar t324 = t323 + t90;
+  const Scalar t325 = t316*(c4*Scalar(0.0004)) + t2*Scalar(4e-05);
+  const Scalar t326 = s4 - t318*Scalar(0.3148125077862215);
+  const Scalar t327 = t326 + t96*Scalar(1.936564096175408);
+  const Scalar t328 = t319*c5 + t320*s5;
+  const Scalar t329 = t320*c5 - t319*s5;
+  // Link 4, inward
+  const Scalar t330 = t325*(s5*Scalar(801.7137432976731)) + c4*Scalar(1.523256112265579);
+  const Scalar t331 = t330 - t324*(c5*Scalar(0.5148284973960338));
+  const Scalar t332 = t327*Scalar(0.49396923076923077) + s4;
+  const Scalar t333 = t92*Scalar(4e-05) - t325*c5;
+  const Scalar t334 = t324*(s5*Scalar(0.00064216)) - t333;
+  const Scalar t335 = t328*c4 + t322*s4;
+  const Scalar t336 = t322*c4 - t328*s4;
+  // Link 3, inward
+  const Scalar t337 = Scalar(1) - t335*Scalar(0.11349753694581281);
+  const Scalar t338 = t329*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t339 = t335*Scalar(0.001247328) + t329*Scalar(5.8464e-05);
+  const Scalar t340 = t339 + t332*(c4*Scalar(0.0013)) + (t88 - t331*(s4*Scalar(0.001247328)));
+  const Scalar t341 = t337*c3 - t338*s3;
+  const Scalar t342 = t337*s3 + t338*c3;
+  const Scalar t343 = t341*Scalar(1.9058021010241366) + t336;
+  const Scalar t344 = t336 + Scalar(3.7712614484722544)
+      - (t331*c4 + t332*(s4*Scalar(1.042227866286975)));
+  // Link 5, outward
+  const Scalar t345 = c4 + Scalar(1);
+  const Scalar t346 = (t345*t345) + t98;
+  const Scalar t347 = t1*t345;
+  const Scalar t348 = t347 + t1;
+  // Link 5, inward
+  const Scalar t349 = t347*Scalar(15.054) + t1*Scalar(6.054) + t90*Scalar(16.054);
+  const Scalar t350 = t0*Scalar(10)*t345 + t0;
+  const Scalar t351 = t107 - t346*s5;
+  const Scalar t352 = t346*c5 + t109;
+  const Scalar t353 = t350*s5;
+  const Scalar t354 = t349*c5 - t353;
+  // Link 4, inward
+  const Scalar t355 = t92 - t350*c5;
+  const Scalar t356 = t349*s5 - t355;
+  const Scalar t357 = t351*c4 - t348*s4;
+  const Scalar t358 = t351*s4 + t348*c4;
+  const Scalar t359 = t358*Scalar(31.1832);
+  // Link 3, inward
+  const Scalar t360 = t357*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t361 = t352*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t362 = t352*Scalar(5.8464e-05) - t357*Scalar(0.001247328);
+  const Scalar t363 = t123 + t354*(s4*Scalar(4e-05)) + t362;
+  const Scalar t364 = t360*c3 - t361*s3;
+  const Scalar t365 = t360*s3 + t361*c3;
+  const Scalar t366 = t364*Scalar(59.42900807665586) + t359;
+  const Scalar t367 = Scalar(117.6) - t130 + (t354*c4 + t359);
+  // Link 6, outward
+  const Scalar t368 = t1 + Scalar(1);
+  const Scalar t369 = t368*(c4*Scalar(0.062289772019434406));
+  const Scalar t370 = t0*Scalar(4e-05)*t368;
+  // Link 5, inward
+  const Scalar t371 = t102 - t369;
+  const Scalar t372 = t371*Scalar(16.054);
+  const Scalar t373 = t104 - t370;
+  const Scalar t374 = t372*c5 - t111;
+  const Scalar t375 = t374*Scalar(4e-05);
+  // Link 4, inward
+  const Scalar t376 = t372*s5 - t114;
+  const Scalar t377 = t376*Scalar(4e-05);
+  // Link 3, inward
+  const Scalar t378 = t119*Scalar(4e-05) + (t373*s4 + Scalar(0.004704)) + t375*c4;
+  // Link 5, inward
+  const Scalar t379 = t323 - s4*Scalar(0.09104273078360534);
+  const Scalar t380 = t326 - t142*Scalar(0.09104273078360534);
+  // Link 4, inward
+  const Scalar t381 = t330 - t379*(c5*Scalar(0.5148284973960338));
+  const Scalar t382 = t380*Scalar(0.49396923076923077) + s4;
+  const Scalar t383 = t379*(s5*Scalar(0.00064216)) - t333;
+  const Scalar t384 = t339 + (t382*(c4*Scalar(0.0013)) - t381*(s4*Scalar(0.001247328)));
+  // Link 3, inward
+  const Scalar t385 = t336 + Scalar(3.7712614484722544) - t381*c4
+      - t382*(s4*Scalar(1.042227866286975));
   // Link 2, inward
-  const Scalar t407 = t129*(s2*Scalar(0.002370025));
-  const Scalar t408 = t128*(c2*Scalar(0.0061788125)) - t407*Scalar(2.607066381156317);
+  const Scalar t386 = t342*(s2*Scalar(0.002370025));
+  const Scalar t387 = t341*(c2*Scalar(0.0061788125)) - t386*Scalar(2.607066381156317);
+  // Link 5, inward
+  const Scalar t388 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t347*Scalar(15.054);
+  const Scalar t389 = t353 + t388*c5;
+  // Link 4, inward
+  const Scalar t390 = t355 + t388*s5;
+  const Scalar t391 = -t390*Scalar(4e-05);
+  const Scalar t392 = t362 + (t150 - t389*(s4*Scalar(4e-05)));
   // Link 3, inward
-  const Scalar t409 = Scalar(117.6) - t260 - t168*c4 + t144;
+  const Scalar t393 = Scalar(117.6) - t153 - t389*c4 + t359;
   // Link 2, inward
-  const Scalar t410 = t150*(s2*Scalar(0.002370025));
-  const Scalar t411 = t149*(c2*Scalar(0.0061788125)) - t410*Scalar(2.607066381156317);
+  const Scalar t394 = t365*(s2*Scalar(0.002370025));
+  const Scalar t395 = t364*(c2*Scalar(0.0061788125)) - t394*Scalar(2.607066381156317);
+  // Link 5, inward
+  const Scalar t396 = t143 - t369;
+  const Scalar t397 = t396*Scalar(16.054);
+  const Scalar t398 = t144 - t370;
+  const Scalar t399 = t397*c5 - t111;
+  // Link 4, inward
+  const Scalar t400 = t397*s5 - t114;
+  const Scalar t401 = t400*Scalar(4e-05);
   // Link 3, inward
-  const Scalar t412 = t175*c4 + t55;
-  const Scalar t413 = t412*Scalar(4e-05) + (t174*s4 + Scalar(0.004704));
-  const Scalar t414 = t183*Scalar(0.002494656) + (t181*c4 + t265);
+  const Scalar t402 = t119 + t399*c4;
+  const Scalar t403 = t402*Scalar(4e-05) + (t398*s4 + Scalar(0.004704));
+  // Link 5, outward
+  const Scalar t404 = t159 + Scalar(1);
+  // Link 5, inward
+  const Scalar t405 = t404*s5 + t158*c5;
+  const Scalar t406 = t404*c5 - t158*s5;
+  const Scalar t407 = (c5*c5)*Scalar(0.00084432) + t159*Scalar(0.00044);
+  // Link 4, inward
+  const Scalar t408 = t405*c4 + t0*Scalar(2);
+  const Scalar t409 = t141 - t405*(s4*Scalar(0.5));
+  const Scalar t410 = t161 - t407*s4 - t406*Scalar(5.8464e-05) - t408*Scalar(0.001247328);
+  // Link 3, inward
+  const Scalar t411 = t408*c3 + t406*s3;
+  const Scalar t412 = t406*c3 - t408*s3;
+  const Scalar t413 = t409*Scalar(0.002494656) + (t407*c4 + t166);
   // Link 2, inward
-  const Scalar t415 = t185*c2 + t186*s2;
+  const Scalar t414 = t411*c2 + t412*s2;
+  // Link 5, inward
+  const Scalar t415 = s5*Scalar(4e-05) - t158*Scalar(0.00020216);
   // Link 3, inward
-  const Scalar t416 = t187*s4 - t1*Scalar(0.001247328);
-  const Scalar t417 = t69*Scalar(0.032068549731906926) + t1;
+  const Scalar t416 = t415*s4 - t1*Scalar(0.001247328);
+  const Scalar t417 = t141*Scalar(0.032068549731906926) + t1;
   const Scalar t418 = t17*s2;
-  const Scalar t419 = t358 + t360*Scalar(0.14616);
-  const Scalar t420 = t378 + t380*Scalar(1.4616);
-  const Scalar t421 = t81 - t183*Scalar(0.28919667590027703);
-  const Scalar t422 = t241*Scalar(0.010956925) - t239;
-  const Scalar t423 = t251 - t19*c2;
-  const Scalar t424 = t156*c4 - t24 - t58 - t158*s4 + t60;
-  const Scalar t425 = t174*c4 - t175*(s4*Scalar(4e-05)) - t58 + t79;
-  const Scalar t426 = t2*Scalar(0.001247328) - t187*c4 + t85;
-  const Scalar t427 = t88 - t129*Scalar(0.010956925);
-  const Scalar t428 = t0*Scalar(4e-05);
-  const Scalar t429 = t150*Scalar(0.010956925) + t91;
-  const Scalar t430 = t239 - t398*Scalar(0.0013);
-  const Scalar t431 = t423 + (t418 + t247);
-  const Scalar t432 = t401*(c2*Scalar(0.001243584)) + (t271 - t123*(c23*Scalar(5.8464e-05)) - t407);
-  const Scalar t433 = t403*(c2*Scalar(3.987993534980374e-05))
-      + (t275 - t144*(c23*Scalar(1.8748556915262064e-06)) - t410);
-  const Scalar t434 = t259 + (s2*Scalar(0.0016704) - c2*Scalar(0.233911466));
-  const Scalar t435 = t315 - t319;
-  const Scalar t436 = t435*c2 - t249;
-  const Scalar t437 = t419*c23 - t367*s23;
-  const Scalar t438 = t420*c23 - t387*s23;
-  const Scalar t439 = t66 - t262;
-  const Scalar t440 = t404*s23 + t141*c23;
-  const Scalar t441 = t325*c2 - t324*s2 + t327*s2 - t326*c2;
-  const Scalar t442 = t274 - t6*Scalar(0.032068549731906926) - t417*s23;
-  B[0] = t251 + (t259 + (t323*(s23*Scalar(0.00064216)) - t321*(c23*Scalar(0.0004))))
-      + t441*Scalar(0.924226165);
-  B[1] = t317*(s2*Scalar(0.3476146364057434)) + (t339*(c23*Scalar(0.0004)) + t418)
-      - (t264 + t340*(s23*Scalar(0.00064216))) - t436*Scalar(0.924226165) + t423;
+  const Scalar t419 = t266 + t268*Scalar(0.14616);
+  const Scalar t420 = t286 + t288*Scalar(1.4616);
+  const Scalar t421 = t158 - t409*Scalar(0.28919667590027703);
+  const Scalar t422 = t77*Scalar(0.010956925) - t75;
+  const Scalar t423 = t87 - t19*c2;
+  const Scalar t424 = t75 - t306*Scalar(0.0013);
+  const Scalar t425 = t124 + (t373*c4 - t88 - t122 - t375*s4);
+  const Scalar t426 = t151 + (t398*c4 - t399*(s4*Scalar(4e-05)) - t122);
+  const Scalar t427 = t162 + t2*Scalar(0.001247328) - t415*c4;
+  const Scalar t428 = t165 - t342*Scalar(0.010956925);
+  const Scalar t429 = t0*Scalar(4e-05);
+  const Scalar t430 = t365*Scalar(0.010956925) + t175;
+  const Scalar t431 = t423 + (t418 + t83);
+  const Scalar t432 = t343*(c2*Scalar(0.001243584)) + (t172 - t336*(c23*Scalar(5.8464e-05)) - t386);
+  const Scalar t433 = t366*(c2*Scalar(3.987993534980374e-05))
+      + (t179 - t359*(c23*Scalar(1.8748556915262064e-06)) - t394);
+  const Scalar t434 = t140 + (s2*Scalar(0.0016704) - c2*Scalar(0.233911466));
+  const Scalar t435 = t223 - t227;
+  const Scalar t436 = t435*c2 - t85;
+  const Scalar t437 = t419*c23 - t275*s23;
+  const Scalar t438 = t420*c23 - t295*s23;
+  const Scalar t439 = t135 - t155;
+  const Scalar t440 = t367*s23 + t356*c23;
+  const Scalar t441 = t233*c2 - t232*s2 + t235*s2 - t234*c2;
+  const Scalar t442 = t178 - t6*Scalar(0.032068549731906926) - t417*s23;
+  B[0] = t441*Scalar(0.924226165)
+      + (t87 + (t140 + (t231*(s23*Scalar(0.00064216)) - t229*(c23*Scalar(0.0004)))));
+  B[1] = t225*(s2*Scalar(0.3476146364057434)) + (t247*(c23*Scalar(0.0004)) + t418)
+      - (t157 + t248*(s23*Scalar(0.00064216))) - t436*Scalar(0.924226165) + t423;
   B[2] = t431
-      + (t360*(c2*Scalar(0.001243584)) + (t271 + t249*Scalar(0.924226165)) - t368*Scalar(0.0038087875) - t437*Scalar(0.0004));
+      + (t268*(c2*Scalar(0.001243584)) + (t172 + t85*Scalar(0.924226165)) - t276*Scalar(0.0038087875) - t437*Scalar(0.0004));
   B[3] = t431
-      + (t380*(c2*Scalar(0.001243584)) + (t275 + t249*Scalar(0.924226165)) - t388*Scalar(0.0038087875) - t438*Scalar(4e-05));
-  B[4] = t250 - (t399*(s23*Scalar(0.001247328)) + t396*c23);
-  B[5] = t434
-      + (t439*Scalar(4) + (t68*Scalar(10.428265524625267) + (t400*s23 + (t55*(c2*Scalar(0.00015951974139921497)) + (t67 - t101*c23)))) - t264);
-  B[6] = t434 + (t402*(s23*Scalar(0.001247328)) + (t121*c23 + t67) - t408 + t432);
-  B[7] = t434 + (t433 + (t440*Scalar(4e-05) + t67 - t411));
-  B[8] = t405*s23 + t160*c23 - t258;
-  B[9] = t406*(s23*Scalar(0.001247328)) + t165*c23 - t408 + t432 - t264;
-  B[10] = t409*(s23*Scalar(4e-05)) + t170*c23 - t411 + t433 - t264;
-  B[11] = t413*s23 + t177*c23 - t263 - t264;
-  B[12] = t183*(c2*Scalar(0.002487168)) + t271 + t275 + t414*s23 + t421*(c23*Scalar(0.00040432))
-      + t415*Scalar(0.000432288);
-  B[13] = t416*s23 - t270;
+      + (t288*(c2*Scalar(0.001243584)) + (t179 + t85*Scalar(0.924226165)) - t296*Scalar(0.0038087875) - t438*Scalar(4e-05));
+  B[4] = t86 - (t307*(s23*Scalar(0.001247328)) + t304*c23);
+  B[5] = t137*Scalar(10.428265524625267)
+      + (t315*s23 + (t119*(c2*Scalar(0.00015951974139921497)) + (t136 - t313*c23))) + t439*Scalar(4)
+      - t157 + t434;
+  B[6] = t434 + (t344*(s23*Scalar(0.001247328)) + (t334*c23 + t136) - t387 + t432);
+  B[7] = t434 + (t433 + (t440*Scalar(4e-05) + t136 - t395));
+  B[8] = t378*s23 + t377*c23 - t139;
+  B[9] = t385*(s23*Scalar(0.001247328)) + t383*c23 - t387 + t432 - t157;
+  B[10] = t393*(s23*Scalar(4e-05)) + t391*c23 - t395 + t433 - t157;
+  B[11] = t403*s23 + t401*c23 - t156 - t157;
+  B[12] = t172 + t409*(c2*Scalar(0.002487168)) + t179 + t413*s23 + t421*(c23*Scalar(0.00040432))
+      + t414*Scalar(0.000432288);
+  B[13] = t416*s23 - t171;
   B[14] = t442*Scalar(0.001247328);
-  B[15] = t241*Scalar(0.010956925) + t64 + t317 + t313 - t239;
-  B[16] = t422 + (t338 + (t317 - t80));
-  B[17] = t422 + (t363*Scalar(0.0013) - (t365*Scalar(0.010956925) + t88));
-  B[18] = t383 + (t91 - t385*Scalar(0.010956925)) + t422;
-  B[19] = -t430;
-  B[20] = t63*Scalar(4) + t102 + (t64 - t80);
-  B[21] = t64 - t127 - t427;
-  B[22] = t429 - t148 + t64;
-  B[23] = t424;
-  B[24] = -(t427 + (t80 + t166));
-  B[25] = t429 - t171 - t80;
-  B[26] = t425;
-  B[27] = t184 + (t91 - t88) + t186*Scalar(0.001243584);
-  B[28] = -t426;
-  B[29] = t428;
-  B[30] = t313 + t60 - t239;
-  B[31] = t338 + t79 - t239;
-  B[32] = t363*Scalar(0.0013) - t85 - t239;
-  B[33] = t89 - t239 + t383;
-  B[34] = -t430;
-  B[35] = t102 + t79 + t60;
-  B[36] = t60 - t85 - t127;
-  B[37] = t89 - t148 + t60;
-  B[38] = t424;
-  B[39] = t79 - t85 - t166;
-  B[40] = t89 - t171 + t79;
-  B[41] = t425;
-  B[42] = t184 + (t89 - t85);
-  B[43] = -t426;
-  B[44] = t428;
-  B[45] = t231 - (t307*Scalar(0.0004) + t52);
-  B[46] = t231 - t77 - t336*Scalar(0.0004);
-  B[47] = t231 - t358*Scalar(0.0004);
-  B[48] = t231 - t378*Scalar(4e-05);
-  B[49] = t231 - t396;
-  B[50] = -(t52 + (t77 + t101));
-  B[51] = t121 - t52;
-  B[52] = t141*Scalar(4e-05) - t52;
-  B[53] = t160 - t52;
-  B[54] = t165 - t77;
-  B[55] = t170 - t77;
-  B[56] = t177 - t77;
-  B[57] = t81*Scalar(0.00040432);
+  B[15] = t221 + (t225 + (t77*Scalar(0.010956925) + t129)) - t75;
+  B[16] = t422 + (t246 + (t225 - t152));
+  B[17] = t422 + (t271*Scalar(0.0013) - (t273*Scalar(0.010956925) + t165));
+  B[18] = t291 + (t175 - t293*Scalar(0.010956925)) + t422;
+  B[19] = -t424;
+  B[20] = t127*Scalar(4) + t314 + (t129 - t152);
+  B[21] = t129 - t340 - t428;
+  B[22] = t129 - t363 + t430;
+  B[23] = t425;
+  B[24] = -(t152 + t384 + t428);
+  B[25] = t430 - (t152 + t392);
+  B[26] = t426;
+  B[27] = t410 + (t175 - t165) + t412*Scalar(0.001243584);
+  B[28] = -t427;
+  B[29] = t429;
+  B[30] = t221 + t124 - t75;
+  B[31] = t246 + t151 - t75;
+  B[32] = t271*Scalar(0.0013) - t162 - t75;
+  B[33] = t291 + t173 - t75;
+  B[34] = -t424;
+  B[35] = t124 + t151 + t314;
+  B[36] = t124 - t162 - t340;
+  B[37] = t124 + t173 - t363;
+  B[38] = t425;
+  B[39] = t151 - t162 - t384;
+  B[40] = t151 + t173 - t392;
+  B[41] = t426;
+  B[42] = t410 + (t173 - t162);
+  B[43] = -t427;
+  B[44] = t429;
+  B[45] = t67 - (t215*Scalar(0.0004) + t116);
+  B[46] = t67 - (t244*Scalar(0.0004) + t149);
+  B[47] = t67 - t266*Scalar(0.0004);
+  B[48] = t67 - t286*Scalar(4e-05);
+  B[49] = t67 - t304;
+  B[50] = -(t116 + (t149 + t313));
+  B[51] = t334 - t116;
+  B[52] = t356*Scalar(4e-05) - t116;
+  B[53] = t377 - t116;
+  B[54] = t383 - t149;
+  B[55] = t391 - t149;
+  B[56] = t401 - t149;
+  B[57] = t158*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t300*Scalar(0.00064216) + t42 - t220;
-  B[61] = t333*Scalar(0.00064216) + t74 - t220;
-  B[62] = t353*Scalar(0.00064216) - (t220 + t83);
+  B[60] = t208*Scalar(0.00064216) + t106 - t56;
+  B[61] = t241*Scalar(0.00064216) + t146 - t56;
+  B[62] = t261*Scalar(0.00064216) - t160 - t56;
   B[63] = Scalar(0);
-  B[64] = t391*Scalar(4e-05) - t220;
-  B[65] = t42 + (t99 + t74);
-  B[66] = t42 - (t114*Scalar(0.00064216) + t83);
+  B[64] = t299*Scalar(4e-05) - t56;
+  B[65] = t106 + (t311 + t146);
+  B[66] = t106 - t160 - t327*Scalar(0.00064216);
   B[67] = Scalar(0);
-  B[68] = t156 + t42;
-  B[69] = t74 - t83 - t162*Scalar(0.00064216);
+  B[68] = t106 + t373;
+  B[69] = t146 - t160 - t380*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t174 + t74;
+  B[71] = t146 + t398;
   B[72] = Scalar(0);
-  B[73] = t187 - t83;
+  B[73] = t415 - t160;
   B[74] = Scalar(0);
-  B[75] = -t295*Scalar(4e-05);
-  B[76] = -t295*Scalar(4e-05);
-  B[77] = t350*Scalar(4e-05);
+  B[75] = -t203*Scalar(4e-05);
+  B[76] = -t203*Scalar(4e-05);
+  B[77] = t258*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2576,142 +2558,145 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t8 = c2*s2;
   const Scalar t9 = t7*c3 - t8*s3;
   const Scalar t10 = t7*s3 + t8*c3;
-  // Link 5, outward
-  const Scalar t11 = c3*c4 - c4*Scalar(0.04701250578971746);
-  const Scalar t12 = t0*t1;
-  const Scalar t13 = (t0*t0) + (c4*c4);
-  const Scalar t14 = t1*c4;
-  const Scalar t15 = c4*Scalar(0.0004)*t0;
-  const Scalar t16 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
-  // Link 5, inward
-  const Scalar t17 = c3*Scalar(0.001243584)*s4 - s4*Scalar(5.8464e-05) + t14*Scalar(0.00060216);
-  const Scalar t18 = t12*Scalar(0.00020216);
-  const Scalar t19 = t18 - t16*Scalar(0.001243584);
-  const Scalar t20 = t12*c5 - t13*s5;
-  const Scalar t21 = t13*c5 + t12*s5;
-  const Scalar t22 = t15*s5;
-  const Scalar t23 = t17*c5 - t22;
-  // Link 4, inward
-  const Scalar t24 = c4*Scalar(0.0003)*s4 - t15*c5;
-  const Scalar t25 = t17*s5 - t24;
-  const Scalar t26 = t20*c4 - t14*s4;
-  const Scalar t27 = t20*s4 + t14*c4;
-  const Scalar t28 = t27*Scalar(0.001247328);
-  // Link 3, inward
-  const Scalar t29 = t26*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t30 = t21*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t31 = t21*Scalar(5.8464e-05) - t26*Scalar(0.001247328);
-  const Scalar t32 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t19*c4 + t23*s4 + t31;
-  const Scalar t33 = t29*c3 - t30*s3;
-  const Scalar t34 = t29*s3 + t30*c3;
-  const Scalar t35 = t34*Scalar(0.010956925);
-  // Link 5, inward
-  const Scalar t36 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
-  const Scalar t37 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001247328) + t18;
-  const Scalar t38 = t36*c5 - t22;
-  // Link 4, inward
-  const Scalar t39 = t36*s5 - t24;
-  const Scalar t40 = t37*c4 - t38*s4 - t31;
-  // Link 5, outward
-  const Scalar t41 = c5*Scalar(0.00020216)*s5;
-  // Link 4, inward
-  const Scalar t42 = t41*c4 + t2*Scalar(0.001247328);
-  const Scalar t43 = t2*c3;
-  const Scalar t44 = t2*s3;
-  const Scalar t45 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t46 = t43 + c5*s3;
-  const Scalar t47 = c3*c5 - t44;
   // Link 4, outward
-  const Scalar t48 = c23*s23;
-  const Scalar t49 = (c23*c23);
-  const Scalar t50 = t49 - t48*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
+  const Scalar t11 = c23*s23;
+  const Scalar t12 = (c23*c23);
+  const Scalar t13 = t12 - t11*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t51 = (s23*s23);
-  const Scalar t52 = t48 - t51*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
-  const Scalar t53 = t50*c4 - s4*Scalar(7.394088669950739);
-  const Scalar t54 = t5*t6;
-  const Scalar t55 = (t5*t5) + (t4*t4);
-  const Scalar t56 = t6*t4;
-  const Scalar t57 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t58 = t53*c5 - t52*s5;
+  const Scalar t14 = (s23*s23);
+  const Scalar t15 = t11 - t14*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
+  const Scalar t16 = t13*c4 - s4*Scalar(7.394088669950739);
+  const Scalar t17 = t5*t6;
+  const Scalar t18 = (t5*t5) + (t4*t4);
+  const Scalar t19 = t6*t4;
+  const Scalar t20 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t21 = t16*c5 - t15*s5;
   // Link 5, inward
-  const Scalar t59 = t56 - c4*Scalar(0.717895575926664) - t50*(s4*Scalar(0.09709047429254683));
-  const Scalar t60 = t54 - t58*Scalar(0.28919667590027703);
-  const Scalar t61 = t55*s5 + t54*c5;
-  const Scalar t62 = t55*c5 - t54*s5;
+  const Scalar t22 = t19 - c4*Scalar(0.717895575926664) - t13*(s4*Scalar(0.09709047429254683));
+  const Scalar t23 = t17 - t21*Scalar(0.28919667590027703);
+  const Scalar t24 = t18*s5 + t17*c5;
+  const Scalar t25 = t18*c5 - t17*s5;
   // Link 4, inward
-  const Scalar t63 = t59*c5 + t57*s5;
-  const Scalar t64 = t4*c23 - t63*Scalar(0.37635);
-  const Scalar t65 = t3*c23 - t60*Scalar(0.15550769230769232);
-  const Scalar t66 = t57*c5 - t3*Scalar(0.49820645675567954)*t4 - t59*s5;
-  const Scalar t67 = t61*c4 + t56*s4;
-  const Scalar t68 = t56*c4 - t61*s4;
+  const Scalar t26 = t22*c5 + t20*s5;
+  const Scalar t27 = t4*c23 - t26*Scalar(0.37635);
+  const Scalar t28 = t3*c23 - t23*Scalar(0.15550769230769232);
+  const Scalar t29 = t20*c5 - t3*Scalar(0.49820645675567954)*t4 - t22*s5;
+  const Scalar t30 = t24*c4 + t19*s4;
+  const Scalar t31 = t19*c4 - t24*s4;
   // Link 3, inward
-  const Scalar t69 = t49 - t48*Scalar(33.962364532019706) - t67*Scalar(0.11349753694581281);
-  const Scalar t70 = t48 - t51*Scalar(33.962364532019706) - t62*Scalar(0.11349753694581281);
-  const Scalar t71 = t65*(c4*Scalar(0.1217953933890491))
-      + (t64*(s4*Scalar(0.14990202263267582)) + (t49 - t51 - t48*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t62*Scalar(0.005477419906997975) - t67*Scalar(0.11686061880398142)));
-  const Scalar t72 = t69*c3 + t70*s3;
-  const Scalar t73 = t70*c3 - t69*s3;
-  const Scalar t74 = t48*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t68
-      - t66*Scalar(10.299671592775042);
-  const Scalar t75 = t64*(c4*Scalar(1.282741989276277))
-      + (t49*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t68)
-      - t65*(s4*Scalar(1.042227866286975));
-  const Scalar t76 = t33*Scalar(0.0023771603230662345) + t28;
-  const Scalar t77 = t19*s4 + Scalar(0.004704) + t23*c4 + t28;
-  const Scalar t78 = t28 + (t38*c4 + (t37*s4 + Scalar(0.004704)));
-  // Link 2, inward
-  const Scalar t79 = t35*(s2*Scalar(0.21630384437239464));
-  const Scalar t80 = t33*(c2*Scalar(0.0061788125)) - t79*Scalar(2.607066381156317);
+  const Scalar t32 = t12 - t11*Scalar(33.962364532019706) - t30*Scalar(0.11349753694581281);
+  const Scalar t33 = t11 - t14*Scalar(33.962364532019706) - t25*Scalar(0.11349753694581281);
+  const Scalar t34 = t28*(c4*Scalar(0.1217953933890491))
+      + (t27*(s4*Scalar(0.14990202263267582)) + (t12 - t14 - t11*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t25*Scalar(0.005477419906997975) - t30*Scalar(0.11686061880398142)));
+  const Scalar t35 = t32*c3 + t33*s3;
+  const Scalar t36 = t33*c3 - t32*s3;
+  const Scalar t37 = t11*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t31
+      - t29*Scalar(10.299671592775042);
+  const Scalar t38 = t27*(c4*Scalar(1.282741989276277))
+      + (t12*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t31)
+      - t28*(s4*Scalar(1.042227866286975));
+  // Link 5, outward
+  const Scalar t39 = c3*c4 - c4*Scalar(0.04701250578971746);
+  const Scalar t40 = t0*t1;
+  const Scalar t41 = (t0*t0) + (c4*c4);
+  const Scalar t42 = t1*c4;
+  const Scalar t43 = c4*Scalar(0.0004)*t0;
+  const Scalar t44 = t39*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  // Link 5, inward
+  const Scalar t45 = c3*Scalar(0.001243584)*s4 - s4*Scalar(5.8464e-05) + t42*Scalar(0.00060216);
+  const Scalar t46 = t40*Scalar(0.00020216);
+  const Scalar t47 = t46 - t44*Scalar(0.001243584);
+  const Scalar t48 = t40*c5 - t41*s5;
+  const Scalar t49 = t41*c5 + t40*s5;
+  const Scalar t50 = t43*s5;
+  const Scalar t51 = t45*c5 - t50;
+  // Link 4, inward
+  const Scalar t52 = c4*Scalar(0.0003)*s4 - t43*c5;
+  const Scalar t53 = t45*s5 - t52;
+  const Scalar t54 = t48*c4 - t42*s4;
+  const Scalar t55 = t48*s4 + t42*c4;
+  const Scalar t56 = t55*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t81 = t41*s4 + t1*Scalar(0.001247328);
+  const Scalar t57 = t54*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t58 = t49*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t59 = t49*Scalar(5.8464e-05) - t54*Scalar(0.001247328);
+  const Scalar t60 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t47*c4 + t51*s4 + t59;
+  const Scalar t61 = t57*c3 - t58*s3;
+  const Scalar t62 = t57*s3 + t58*c3;
+  const Scalar t63 = t62*Scalar(0.010956925);
+  const Scalar t64 = t61*Scalar(0.0023771603230662345) + t56;
+  const Scalar t65 = t47*s4 + Scalar(0.004704) + t51*c4 + t56;
+  // Link 5, inward
+  const Scalar t66 = t42*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t67 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001247328) + t46;
+  const Scalar t68 = t66*c5 - t50;
+  // Link 4, inward
+  const Scalar t69 = t66*s5 - t52;
+  const Scalar t70 = t67*c4 - t68*s4 - t59;
+  // Link 3, inward
+  const Scalar t71 = t56 + (t68*c4 + (t67*s4 + Scalar(0.004704)));
   // Link 2, inward
-  const Scalar t82 = t43*c2 - t44*s2;
-  const Scalar t83 = t46*c2 + t47*s2;
+  const Scalar t72 = t63*(s2*Scalar(0.21630384437239464));
+  const Scalar t73 = t61*(c2*Scalar(0.0061788125)) - t72*Scalar(2.607066381156317);
+  // Link 5, outward
+  const Scalar t74 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t75 = t74*c4 + t2*Scalar(0.001247328);
+  const Scalar t76 = t2*c3;
+  const Scalar t77 = t2*s3;
+  // Link 3, inward
+  const Scalar t78 = t74*s4 + t1*Scalar(0.001247328);
+  // Link 2, inward
+  const Scalar t79 = t76*c2 - t77*s2;
+  // Link 4, inward
+  const Scalar t80 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t81 = t76 + c5*s3;
+  const Scalar t82 = c3*c5 - t77;
+  // Link 2, inward
+  const Scalar t83 = t81*c2 + t82*s2;
   const Scalar t84 = (s2*s2);
   const Scalar t85 = t7 - t84;
   const Scalar t86 = c2 - c23*Scalar(0.04701250578971746);
   const Scalar t87 = t1*Scalar(0.001243584)*t86;
-  const Scalar t88 = t76*(c2*Scalar(0.9969983837450935))
-      - (t79 + t28*(c23*Scalar(0.04687139228815516)));
-  const Scalar t89 = t68*Scalar(0.0013455407854634802)
+  const Scalar t88 = t64*(c2*Scalar(0.9969983837450935))
+      - (t72 + t56*(c23*Scalar(0.04687139228815516)));
+  const Scalar t89 = t31*Scalar(0.0013455407854634802)
       + (t7 - Scalar(1) - t8*Scalar(0.02569825536155428) + t84*Scalar(0.2530889893168086))
-      - t72*Scalar(0.0041210556941979675);
+      - t35*Scalar(0.0041210556941979675);
   const Scalar t90 = Scalar(0.027505605189180073) - t7*Scalar(0.0018073498276257956)
       + (t8*Scalar(0.7469110106831914) - t84*Scalar(0.027505605189180073))
-      - t73*Scalar(0.0041210556941979675);
+      - t36*Scalar(0.0041210556941979675);
   const Scalar t91 = t89*c2 + t90*s2;
-  C[0] = t91*Scalar(0.924226165) + (t74*(c23*Scalar(5.8464e-05)) - t75*(s23*Scalar(0.001247328)));
-  C[1] = t77*s23 + (t25*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751))) - t80 + t88;
-  C[2] = t78*s23 + t39*c23 - t80 + t88;
-  C[3] = t82*Scalar(0.000432288) - (t81*s23 + t87);
+  C[0] = t91*Scalar(0.924226165) + (t37*(c23*Scalar(5.8464e-05)) - t38*(s23*Scalar(0.001247328)));
+  C[1] = t65*s23 + (t53*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751))) - t73 + t88;
+  C[2] = t71*s23 + t69*c23 - t73 + t88;
+  C[3] = t79*Scalar(0.000432288) - (t78*s23 + t87);
   C[4] = t83*Scalar(0.000432288) - (t87 + s23*Scalar(0.001247328)*t1);
   C[5] = Scalar(0);
-  C[6] = t71*Scalar(0.0106736385)
-      + (t85*Scalar(0.0070992) + t8*Scalar(1.601861202) - t73*Scalar(0.010956925));
-  C[7] = t35 - t32;
-  C[8] = t35 + t40;
-  C[9] = -(t42 + t44*Scalar(0.001243584));
-  C[10] = t47*Scalar(0.001243584) - t45;
+  C[6] = t34*Scalar(0.0106736385)
+      + (t85*Scalar(0.0070992) + t8*Scalar(1.601861202) - t36*Scalar(0.010956925));
+  C[7] = t63 - t60;
+  C[8] = t63 + t70;
+  C[9] = -(t75 + t77*Scalar(0.001243584));
+  C[10] = t82*Scalar(0.001243584) - t80;
   C[11] = Scalar(0);
-  C[12] = t71*Scalar(0.0106736385);
-  C[13] = -t32;
-  C[14] = t40;
-  C[15] = -t42;
-  C[16] = -t45;
+  C[12] = t34*Scalar(0.0106736385);
+  C[13] = -t60;
+  C[14] = t70;
+  C[15] = -t75;
+  C[16] = -t80;
   C[17] = Scalar(0);
-  C[18] = -t66*Scalar(0.00060216);
-  C[19] = t25;
-  C[20] = t39;
+  C[18] = -t29*Scalar(0.00060216);
+  C[19] = t53;
+  C[20] = t69;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t60*Scalar(0.00020216);
-  C[25] = t19;
-  C[26] = t37;
-  C[27] = -t41;
+  C[24] = -t23*Scalar(0.00020216);
+  C[25] = t47;
+  C[26] = t67;
+  C[27] = -t74;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2761,142 +2746,145 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t8 = c2*s2;
   const Scalar t9 = t7*c3 - t8*s3;
   const Scalar t10 = t7*s3 + t8*c3;
-  // Link 5, outward
-  const Scalar t11 = c3*c4 - c4*Scalar(0.04701250578971746);
-  const Scalar t12 = t0*t1;
-  const Scalar t13 = (t0*t0) + (c4*c4);
-  const Scalar t14 = t1*c4;
-  const Scalar t15 = c4*Scalar(0.0004)*t0;
-  const Scalar t16 = t11*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
-  // Link 5, inward
-  const Scalar t17 = c3*Scalar(0.001243584)*s4 - s4*Scalar(5.8464e-05) + t14*Scalar(0.00060216);
-  const Scalar t18 = t12*Scalar(0.00020216);
-  const Scalar t19 = t18 - t16*Scalar(0.001243584);
-  const Scalar t20 = t12*c5 - t13*s5;
-  const Scalar t21 = t13*c5 + t12*s5;
-  const Scalar t22 = t15*s5;
-  const Scalar t23 = t17*c5 - t22;
-  // Link 4, inward
-  const Scalar t24 = c4*Scalar(0.0003)*s4 - t15*c5;
-  const Scalar t25 = t17*s5 - t24;
-  const Scalar t26 = t20*c4 - t14*s4;
-  const Scalar t27 = t20*s4 + t14*c4;
-  const Scalar t28 = t27*Scalar(0.001247328);
-  // Link 3, inward
-  const Scalar t29 = t26*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t30 = t21*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
-  const Scalar t31 = t21*Scalar(5.8464e-05) - t26*Scalar(0.001247328);
-  const Scalar t32 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t19*c4 + t23*s4 + t31;
-  const Scalar t33 = t29*c3 - t30*s3;
-  const Scalar t34 = t29*s3 + t30*c3;
-  const Scalar t35 = t34*Scalar(0.010956925);
-  // Link 5, inward
-  const Scalar t36 = t14*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
-  const Scalar t37 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001247328) + t18;
-  const Scalar t38 = t36*c5 - t22;
-  // Link 4, inward
-  const Scalar t39 = t36*s5 - t24;
-  const Scalar t40 = t37*c4 - t38*s4 - t31;
-  // Link 5, outward
-  const Scalar t41 = c5*Scalar(0.00020216)*s5;
-  // Link 4, inward
-  const Scalar t42 = t41*c4 + t2*Scalar(0.001247328);
-  const Scalar t43 = t2*c3;
-  const Scalar t44 = t2*s3;
-  const Scalar t45 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t46 = t43 + c5*s3;
-  const Scalar t47 = c3*c5 - t44;
   // Link 4, outward
-  const Scalar t48 = c23*s23;
-  const Scalar t49 = (c23*c23);
-  const Scalar t50 = t49 - t48*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
+  const Scalar t11 = c23*s23;
+  const Scalar t12 = (c23*c23);
+  const Scalar t13 = t12 - t11*Scalar(21.334975369458128) - t9*Scalar(21.27093596059113);
   // Link 5, outward
-  const Scalar t51 = (s23*s23);
-  const Scalar t52 = t48 - t51*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
-  const Scalar t53 = t50*c4 - s4*Scalar(7.394088669950739);
-  const Scalar t54 = t5*t6;
-  const Scalar t55 = (t5*t5) + (t4*t4);
-  const Scalar t56 = t6*t4;
-  const Scalar t57 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t58 = t53*c5 - t52*s5;
+  const Scalar t14 = (s23*s23);
+  const Scalar t15 = t11 - t14*Scalar(21.334975369458128) - t10*Scalar(21.27093596059113);
+  const Scalar t16 = t13*c4 - s4*Scalar(7.394088669950739);
+  const Scalar t17 = t5*t6;
+  const Scalar t18 = (t5*t5) + (t4*t4);
+  const Scalar t19 = t6*t4;
+  const Scalar t20 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t21 = t16*c5 - t15*s5;
   // Link 5, inward
-  const Scalar t59 = t56 - c4*Scalar(0.717895575926664) - t50*(s4*Scalar(0.09709047429254683));
-  const Scalar t60 = t54 - t58*Scalar(0.28919667590027703);
-  const Scalar t61 = t55*s5 + t54*c5;
-  const Scalar t62 = t55*c5 - t54*s5;
+  const Scalar t22 = t19 - c4*Scalar(0.717895575926664) - t13*(s4*Scalar(0.09709047429254683));
+  const Scalar t23 = t17 - t21*Scalar(0.28919667590027703);
+  const Scalar t24 = t18*s5 + t17*c5;
+  const Scalar t25 = t18*c5 - t17*s5;
   // Link 4, inward
-  const Scalar t63 = t59*c5 + t57*s5;
-  const Scalar t64 = t4*c23 - t63*Scalar(0.37635);
-  const Scalar t65 = t3*c23 - t60*Scalar(0.15550769230769232);
-  const Scalar t66 = t57*c5 - t3*Scalar(0.49820645675567954)*t4 - t59*s5;
-  const Scalar t67 = t61*c4 + t56*s4;
-  const Scalar t68 = t56*c4 - t61*s4;
+  const Scalar t26 = t22*c5 + t20*s5;
+  const Scalar t27 = t4*c23 - t26*Scalar(0.37635);
+  const Scalar t28 = t3*c23 - t23*Scalar(0.15550769230769232);
+  const Scalar t29 = t20*c5 - t3*Scalar(0.49820645675567954)*t4 - t22*s5;
+  const Scalar t30 = t24*c4 + t19*s4;
+  const Scalar t31 = t19*c4 - t24*s4;
   // Link 3, inward
-  const Scalar t69 = t49 - t48*Scalar(33.962364532019706) - t67*Scalar(0.11349753694581281);
-  const Scalar t70 = t48 - t51*Scalar(33.962364532019706) - t62*Scalar(0.11349753694581281);
-  const Scalar t71 = t65*(c4*Scalar(0.1217953933890491))
-      + (t64*(s4*Scalar(0.14990202263267582)) + (t49 - t51 - t48*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t62*Scalar(0.005477419906997975) - t67*Scalar(0.11686061880398142)));
-  const Scalar t72 = t69*c3 + t70*s3;
-  const Scalar t73 = t70*c3 - t69*s3;
-  const Scalar t74 = t48*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t68
-      - t66*Scalar(10.299671592775042);
-  const Scalar t75 = t64*(c4*Scalar(1.282741989276277))
-      + (t49*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t68)
-      - t65*(s4*Scalar(1.042227866286975));
-  const Scalar t76 = t33*Scalar(0.0023771603230662345) + t28;
-  const Scalar t77 = t19*s4 + Scalar(0.004704) + t23*c4 + t28;
-  const Scalar t78 = t28 + (t38*c4 + (t37*s4 + Scalar(0.004704)));
-  // Link 2, inward
-  const Scalar t79 = t35*(s2*Scalar(0.21630384437239464));
-  const Scalar t80 = t33*(c2*Scalar(0.0061788125)) - t79*Scalar(2.607066381156317);
+  const Scalar t32 = t12 - t11*Scalar(33.962364532019706) - t30*Scalar(0.11349753694581281);
+  const Scalar t33 = t11 - t14*Scalar(33.962364532019706) - t25*Scalar(0.11349753694581281);
+  const Scalar t34 = t28*(c4*Scalar(0.1217953933890491))
+      + (t27*(s4*Scalar(0.14990202263267582)) + (t12 - t14 - t11*Scalar(28.066813767395253) - t10*Scalar(1.0265407620840823) - t9*Scalar(34.863751568876914) - t25*Scalar(0.005477419906997975) - t30*Scalar(0.11686061880398142)));
+  const Scalar t35 = t32*c3 + t33*s3;
+  const Scalar t36 = t33*c3 - t32*s3;
+  const Scalar t37 = t11*Scalar(80.45977011494253) + Scalar(65.14756944444444) - t31
+      - t29*Scalar(10.299671592775042);
+  const Scalar t38 = t27*(c4*Scalar(1.282741989276277))
+      + (t12*Scalar(3.7712614484722544) + Scalar(103.70602560032324) - t31)
+      - t28*(s4*Scalar(1.042227866286975));
+  // Link 5, outward
+  const Scalar t39 = c3*c4 - c4*Scalar(0.04701250578971746);
+  const Scalar t40 = t0*t1;
+  const Scalar t41 = (t0*t0) + (c4*c4);
+  const Scalar t42 = t1*c4;
+  const Scalar t43 = c4*Scalar(0.0004)*t0;
+  const Scalar t44 = t39*c5 - (s3*s5 + s5*Scalar(1.0030106530801297));
+  // Link 5, inward
+  const Scalar t45 = c3*Scalar(0.001243584)*s4 - s4*Scalar(5.8464e-05) + t42*Scalar(0.00060216);
+  const Scalar t46 = t40*Scalar(0.00020216);
+  const Scalar t47 = t46 - t44*Scalar(0.001243584);
+  const Scalar t48 = t40*c5 - t41*s5;
+  const Scalar t49 = t41*c5 + t40*s5;
+  const Scalar t50 = t43*s5;
+  const Scalar t51 = t45*c5 - t50;
+  // Link 4, inward
+  const Scalar t52 = c4*Scalar(0.0003)*s4 - t43*c5;
+  const Scalar t53 = t45*s5 - t52;
+  const Scalar t54 = t48*c4 - t42*s4;
+  const Scalar t55 = t48*s4 + t42*c4;
+  const Scalar t56 = t55*Scalar(0.001247328);
   // Link 3, inward
-  const Scalar t81 = t41*s4 + t1*Scalar(0.001247328);
+  const Scalar t57 = t54*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t58 = t49*Scalar(0.11349753694581281) + Scalar(33.962364532019706);
+  const Scalar t59 = t49*Scalar(5.8464e-05) - t54*Scalar(0.001247328);
+  const Scalar t60 = c3*Scalar(0.372123081) + s3*Scalar(0.010956925) - t47*c4 + t51*s4 + t59;
+  const Scalar t61 = t57*c3 - t58*s3;
+  const Scalar t62 = t57*s3 + t58*c3;
+  const Scalar t63 = t62*Scalar(0.010956925);
+  const Scalar t64 = t61*Scalar(0.0023771603230662345) + t56;
+  const Scalar t65 = t47*s4 + Scalar(0.004704) + t51*c4 + t56;
+  // Link 5, inward
+  const Scalar t66 = t42*Scalar(0.00060216) - s4*Scalar(5.8464e-05);
+  const Scalar t67 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001247328) + t46;
+  const Scalar t68 = t66*c5 - t50;
+  // Link 4, inward
+  const Scalar t69 = t66*s5 - t52;
+  const Scalar t70 = t67*c4 - t68*s4 - t59;
+  // Link 3, inward
+  const Scalar t71 = t56 + (t68*c4 + (t67*s4 + Scalar(0.004704)));
   // Link 2, inward
-  const Scalar t82 = t43*c2 - t44*s2;
-  const Scalar t83 = t46*c2 + t47*s2;
+  const Scalar t72 = t63*(s2*Scalar(0.21630384437239464));
+  const Scalar t73 = t61*(c2*Scalar(0.0061788125)) - t72*Scalar(2.607066381156317);
+  // Link 5, outward
+  const Scalar t74 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t75 = t74*c4 + t2*Scalar(0.001247328);
+  const Scalar t76 = t2*c3;
+  const Scalar t77 = t2*s3;
+  // Link 3, inward
+  const Scalar t78 = t74*s4 + t1*Scalar(0.001247328);
+  // Link 2, inward
+  const Scalar t79 = t76*c2 - t77*s2;
+  // Link 4, inward
+  const Scalar t80 = t2*Scalar(0.001247328) + c5*Scalar(5.8464e-05);
+  // Link 3, inward
+  const Scalar t81 = t76 + c5*s3;
+  const Scalar t82 = c3*c5 - t77;
+  // Link 2, inward
+  const Scalar t83 = t81*c2 + t82*s2;
   const Scalar t84 = (s2*s2);
   const Scalar t85 = t7 - t84;
   const Scalar t86 = c2 - c23*Scalar(0.04701250578971746);
   const Scalar t87 = t1*Scalar(0.001243584)*t86;
-  const Scalar t88 = t76*(c2*Scalar(0.9969983837450935))
-      - (t79 + t28*(c23*Scalar(0.04687139228815516)));
-  const Scalar t89 = t68*Scalar(0.0013455407854634802)
+  const Scalar t88 = t64*(c2*Scalar(0.9969983837450935))
+      - (t72 + t56*(c23*Scalar(0.04687139228815516)));
+  const Scalar t89 = t31*Scalar(0.0013455407854634802)
       + (t7 - Scalar(1) - t8*Scalar(0.02569825536155428) + t84*Scalar(0.2530889893168086))
-      - t72*Scalar(0.0041210556941979675);
+      - t35*Scalar(0.0041210556941979675);
   const Scalar t90 = Scalar(0.027505605189180073) - t7*Scalar(0.0018073498276257956)
       + (t8*Scalar(0.7469110106831914) - t84*Scalar(0.027505605189180073))
-      - t73*Scalar(0.0041210556941979675);
+      - t36*Scalar(0.0041210556941979675);
   const Scalar t91 = t89*c2 + t90*s2;
-  C[0] = t91*Scalar(0.924226165) + (t74*(c23*Scalar(5.8464e-05)) - t75*(s23*Scalar(0.001247328)));
-  C[1] = t77*s23 + (t25*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751))) - t80 + t88;
-  C[2] = t78*s23 + t39*c23 - t80 + t88;
-  C[3] = t82*Scalar(0.000432288) - (t81*s23 + t87);
+  C[0] = t91*Scalar(0.924226165) + (t37*(c23*Scalar(5.8464e-05)) - t38*(s23*Scalar(0.001247328)));
+  C[1] = t65*s23 + (t53*c23 + (c2*Scalar(0.690314699) - s2*Scalar(0.023751))) - t73 + t88;
+  C[2] = t71*s23 + t69*c23 - t73 + t88;
+  C[3] = t79*Scalar(0.000432288) - (t78*s23 + t87);
   C[4] = t83*Scalar(0.000432288) - (t87 + s23*Scalar(0.001247328)*t1);
   C[5] = Scalar(0);
-  C[6] = t71*Scalar(0.0106736385)
-      + (t85*Scalar(0.0070992) + t8*Scalar(1.601861202) - t73*Scalar(0.010956925));
-  C[7] = t35 - t32;
-  C[8] = t35 + t40;
-  C[9] = -(t42 + t44*Scalar(0.001243584));
-  C[10] = t47*Scalar(0.001243584) - t45;
+  C[6] = t34*Scalar(0.0106736385)
+      + (t85*Scalar(0.0070992) + t8*Scalar(1.601861202) - t36*Scalar(0.010956925));
+  C[7] = t63 - t60;
+  C[8] = t63 + t70;
+  C[9] = -(t75 + t77*Scalar(0.001243584));
+  C[10] = t82*Scalar(0.001243584) - t80;
   C[11] = Scalar(0);
-  C[12] = t71*Scalar(0.0106736385);
-  C[13] = -t32;
-  C[14] = t40;
-  C[15] = -t42;
-  C[16] = -t45;
+  C[12] = t34*Scalar(0.0106736385);
+  C[13] = -t60;
+  C[14] = t70;
+  C[15] = -t75;
+  C[16] = -t80;
   C[17] = Scalar(0);
-  C[18] = -t66*Scalar(0.00060216);
-  C[19] = t25;
-  C[20] = t39;
+  C[18] = -t29*Scalar(0.00060216);
+  C[19] = t53;
+  C[20] = t69;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t60*Scalar(0.00020216);
-  C[25] = t19;
-  C[26] = t37;
-  C[27] = -t41;
+  C[24] = -t23*Scalar(0.00020216);
+  C[25] = t47;
+  C[26] = t67;
+  C[27] = -t74;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);

@@ -11,8 +11,8 @@
 //   mass_matrix:                   117 mul, 75 add, 0 div, 8 sin/cos, 0 sqrt
 //   gravity:                       26 mul, 12 add, 0 div, 8 sin/cos, 0 sqrt
 //   coriolis_centrifugal:          145 mul, 98 add, 0 div, 8 sin/cos, 0 sqrt
-//   coriolis_matrix:               898 mul, 718 add, 0 div, 8 sin/cos, 0 sqrt
-//   craig_coriolis:                680 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt
+//   coriolis_matrix:               898 mul, 717 add, 0 div, 8 sin/cos, 0 sqrt
+//   craig_coriolis:                679 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             203 mul, 120 add, 0 div, 8 sin/cos, 0 sqrt
 //   friction:                      6 mul, 6 add, 0 div, 0 sin/cos, 0 sqrt
 //   forward_dynamics:              408 mul, 253 add, 6 div, 8 sin/cos, 0 sqrt
@@ -1150,7 +1150,7 @@ void coriolis_centrifugal(const Scalar* q, const Scalar* qd, Scalar* v) {
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// From a precomputed State (see make_state): 894 mul, 716 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 894 mul, 715 add, 0 div, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar c2 = x.c[1];
@@ -1188,702 +1188,682 @@ void coriolis_matrix(const State<Scalar>& x, const Scalar* qd, Scalar* C) {
   const Scalar t18 = t12*c3 - t17;
   const Scalar t19 = t11*c3;
   const Scalar t20 = t12*s3 + t19;
-  const Scalar t21 = c3*Scalar(9621.90735) + s3*Scalar(273.923125);
+  const Scalar t21 = c23*s23;
+  const Scalar t22 = (c23*c23);
+  const Scalar t23 = t22 - t21*Scalar(35.12630541871921);
+  const Scalar t24 = (s23*s23);
+  const Scalar t25 = t21 - t24*Scalar(35.12630541871921);
+  const Scalar t26 = t22*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t27 = t21 + Scalar(0.8036809249408984);
+  const Scalar t28 = t22 - t24;
+  const Scalar t29 = t21 - t28*Scalar(0.03467397993703832);
+  const Scalar t30 = t18*Scalar(9621.90735) + t20*Scalar(273.923125) - t29*Scalar(8127.9961375);
   // Link 4, outward
-  const Scalar t22 = c3*s4;
-  const Scalar t23 = t22*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
-  const Scalar t24 = c4*Scalar(7.5)*s4;
-  const Scalar t25 = t24*Scalar(0.1);
+  const Scalar t31 = t18 - t21;
+  const Scalar t32 = t31*Scalar(21.27093596059113) + t22;
+  const Scalar t33 = t32*(s4*Scalar(1.4616)) + c4*Scalar(10.8036);
+  const Scalar t34 = c23*Scalar(40)*t4;
+  const Scalar t35 = c23*Scalar(32.5)*t3;
+  const Scalar t36 = t3*Scalar(0.75)*t4;
   // Link 5, outward
-  const Scalar t26 = c3*c4;
-  const Scalar t27 = c4*Scalar(0.04701250578971746) + t26;
-  const Scalar t28 = s3*s5;
-  const Scalar t29 = t27*c5 + (s5 - t28);
-  const Scalar t30 = t0*t1;
-  const Scalar t31 = (t0*t0);
-  const Scalar t32 = (c4*c4);
-  const Scalar t33 = t31 + t32;
-  const Scalar t34 = t1*c4;
-  const Scalar t35 = t34 - t23;
-  const Scalar t36 = t0*c4;
-  const Scalar t37 = t29*Scalar(31.0896) + t30*Scalar(6.054);
+  const Scalar t37 = t32*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t38 = t20 - t24;
+  const Scalar t39 = t38*Scalar(21.27093596059113) + t21;
+  const Scalar t40 = t37*c5 - t39*s5;
+  const Scalar t41 = t10*t7;
+  const Scalar t42 = (t7*t7);
+  const Scalar t43 = (t4*t4);
+  const Scalar t44 = t42 + t43;
+  const Scalar t45 = t10*t4;
+  const Scalar t46 = t45*Scalar(16.054) - t33;
+  const Scalar t47 = t7*t4;
+  const Scalar t48 = t41*Scalar(6.054) - t40*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t38 = t34 - t35*Scalar(16.054);
-  const Scalar t39 = t30 - t37;
-  const Scalar t40 = t30*c5;
-  const Scalar t41 = t40 - t33*s5;
-  const Scalar t42 = t30*s5;
-  const Scalar t43 = t33*c5 + t42;
-  const Scalar t44 = t36*(s5*Scalar(10));
-  const Scalar t45 = t38*c5 + t44;
+  const Scalar t49 = t45 - t46;
+  const Scalar t50 = t41 - t48;
+  const Scalar t51 = t41*c5;
+  const Scalar t52 = t44*s5 + t51;
+  const Scalar t53 = t41*s5;
+  const Scalar t54 = t44*c5 - t53;
   // Link 4, inward
-  const Scalar t46 = t36*c5;
-  const Scalar t47 = t25 - t46;
-  const Scalar t48 = -(t38*(s5*Scalar(0.1)) + t47);
-  const Scalar t49 = t41*c4 - t34*s4;
-  const Scalar t50 = t41*s4 + t34*c4;
-  const Scalar t51 = t50*Scalar(31.0896);
+  const Scalar t55 = t34 - t47*(s5*Scalar(10));
+  const Scalar t56 = t49*c5 + t55;
+  const Scalar t57 = t50 + t35;
+  const Scalar t58 = t36 - t47*c5;
+  const Scalar t59 = t49*(s5*Scalar(0.1)) - t58;
+  const Scalar t60 = t52*c4 + t45*s4;
+  const Scalar t61 = t45*c4 - t52*s4;
   // Link 3, inward
-  const Scalar t52 = t49*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
-  const Scalar t53 = t43*Scalar(0.0032311265187977517) + Scalar(1);
-  const Scalar t54 = t43*Scalar(1.4616) - t49*Scalar(31.0896);
-  const Scalar t55 = t21 - t39*c4;
-  const Scalar t56 = t54 - t45*s4 - t55;
-  const Scalar t57 = t52*s3 + t53*c3;
-  const Scalar t58 = t57*Scalar(9621.90735);
-  const Scalar t59 = t58 + t56;
-  // Link 5, outward
-  const Scalar t60 = c4*c5;
-  const Scalar t61 = t60*Scalar(1.4616) + s5*Scalar(31.0896);
-  const Scalar t62 = t34 - s4*Scalar(0.09104273078360534);
-  const Scalar t63 = t30*Scalar(6.054) + t61;
-  // Link 5, inward
-  const Scalar t64 = t34 - t62*Scalar(16.054);
-  const Scalar t65 = t30 - t63;
-  const Scalar t66 = t64*c5 + t44;
-  // Link 4, inward
-  const Scalar t67 = -(t64*(s5*Scalar(0.1)) + t47);
-  const Scalar t68 = t65*c4;
-  const Scalar t69 = t54 + (t68 - t66*s4);
-  // Link 3, inward
-  const Scalar t70 = t58 + t69;
-  const Scalar t71 = c5*s5;
-  const Scalar t72 = (s5*s5);
-  // Link 5, inward
-  const Scalar t73 = -t71*Scalar(5.054);
-  // Link 4, inward
-  const Scalar t74 = t73*c4;
-  const Scalar t75 = t74 - t2*Scalar(31.0896);
-  const Scalar t76 = t2*s3;
-  // Link 3, inward
-  const Scalar t77 = t75 + t76*Scalar(31.0896);
-  // Link 4, inward
-  const Scalar t78 = t2*Scalar(31.0896) + c5*Scalar(1.4616);
-  // Link 3, inward
-  const Scalar t79 = c3*c5 - t76;
-  const Scalar t80 = t79*Scalar(31.0896) + t78;
+  const Scalar t62 = t23 - t60*Scalar(0.11349753694581281);
+  const Scalar t63 = t25 - t54*Scalar(0.11349753694581281);
+  const Scalar t64 = t57*c4;
+  const Scalar t65 = t60*Scalar(31.0896) + (t54*Scalar(1.4616) - t30);
+  const Scalar t66 = t64 + (t56*s4 - t65);
+  const Scalar t67 = t63*c3 - t62*s3;
+  const Scalar t68 = t62*c3 + t63*s3;
+  const Scalar t69 = t57*s4;
+  const Scalar t70 = t26 - t61;
+  const Scalar t71 = t70*Scalar(31.0896);
+  const Scalar t72 = t56*c4 + t71 - t69;
+  // Link 2, inward
+  const Scalar t73 = t67*Scalar(0.16030982905982907) + t13;
+  const Scalar t74 = t15 - t61*Scalar(0.052359226979916636) - t68*Scalar(0.16030982905982907);
+  const Scalar t75 = t66*Scalar(0.005634437683119224) + (t67*Scalar(1.5434027777777777) - t16);
+  const Scalar t76 = t27*(c23*Scalar(0.19946949602122016));
+  const Scalar t77 = t76 - t61*(c23*Scalar(0.0024615384615384616)) - t73*s2 + t74*c2;
+  const Scalar t78 = t77
+      - (t72*(s23*Scalar(0.001684139615174098)) + t59*(c23*Scalar(0.01684139615174098)));
   // Link 3, outward
-  const Scalar t81 = t12 + Scalar(1);
-  const Scalar t82 = t17 - t81*c3;
-  const Scalar t83 = t81*s3 + t19;
-  const Scalar t84 = Scalar(0.17374942102825383) - s2;
+  const Scalar t79 = c3*Scalar(9621.90735) + s3*Scalar(273.923125);
+  // Link 4, outward
+  const Scalar t80 = c3*s4;
+  const Scalar t81 = t80*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
+  const Scalar t82 = c4*Scalar(7.5)*s4;
   // Link 5, outward
-  const Scalar t85 = c4*Scalar(0.18805002315886984) + t26;
-  const Scalar t86 = t85*c5 + (s5*Scalar(4) - t28);
+  const Scalar t83 = c3*c4;
+  const Scalar t84 = c4*Scalar(0.04701250578971746) + t83;
+  const Scalar t85 = s3*s5;
+  const Scalar t86 = t84*c5 + (s5 - t85);
+  const Scalar t87 = t0*t1;
+  const Scalar t88 = (t0*t0);
+  const Scalar t89 = (c4*c4);
+  const Scalar t90 = t88 + t89;
+  const Scalar t91 = t1*c4;
+  const Scalar t92 = t91 - t81;
+  const Scalar t93 = c4*Scalar(10)*t0;
+  const Scalar t94 = t86*Scalar(31.0896) + t87*Scalar(6.054);
   // Link 5, inward
-  const Scalar t87 = t34*Scalar(15.054) - (t22*Scalar(7.7724) + s4*Scalar(1.4616));
-  const Scalar t88 = t86*Scalar(31.0896) + t30*Scalar(20.216);
-  const Scalar t89 = t87*c5 - t44;
+  const Scalar t95 = t91 - t92*Scalar(16.054);
+  const Scalar t96 = t87 - t94;
+  const Scalar t97 = t87*c5;
+  const Scalar t98 = t97 - t90*s5;
+  const Scalar t99 = t87*s5;
+  const Scalar t100 = t90*c5 + t99;
+  const Scalar t101 = t93*s5;
+  const Scalar t102 = t95*c5 + t101;
   // Link 4, inward
-  const Scalar t90 = t24 - t46*Scalar(10) - t87*s5;
+  const Scalar t103 = t93*c5;
+  const Scalar t104 = t82 - t103;
+  const Scalar t105 = t104*Scalar(0.1);
+  const Scalar t106 = -(t95*(s5*Scalar(0.1)) + t105);
+  const Scalar t107 = t98*c4 - t91*s4;
+  const Scalar t108 = t98*s4 + t91*c4;
+  const Scalar t109 = t108*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t91 = t54 + t89*s4;
-  const Scalar t92 = t88*c4 + t21 - t91*Scalar(4);
-  // Link 1, inward
-  const Scalar t93 = t58*Scalar(4) - t92 - (t59 + t70);
-  const Scalar t94 = t56 + t69 + t92;
-  const Scalar t95 = t48 + (t67 + t90*Scalar(0.4));
-  const Scalar t96 = t39 + (t88 + t65);
+  const Scalar t110 = t107*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
+  const Scalar t111 = t100*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t112 = t100*Scalar(1.4616) - t107*Scalar(31.0896);
+  const Scalar t113 = t79 - t96*c4;
+  const Scalar t114 = t112 - t102*s4 - t113;
+  const Scalar t115 = t110*s3 + t111*c3;
+  const Scalar t116 = t115*Scalar(9621.90735);
+  const Scalar t117 = t110*c3 - t111*s3;
+  const Scalar t118 = t117*Scalar(107.54727183688436) + t108;
+  const Scalar t119 = t116 + t114;
+  const Scalar t120 = t96*s4;
+  const Scalar t121 = t109 + Scalar(118.44) - (t102*c4 + t120);
+  // Link 2, inward
+  const Scalar t122 = t116 + Scalar(1708.7107297567477);
+  const Scalar t123 = t118 + Scalar(555.1626134623797);
+  const Scalar t124 = t109*(c23*Scalar(0.0015121618094062793));
+  const Scalar t125 = t123*c2 + (t124 - t122*(s2*Scalar(0.011177333965586808)));
+  const Scalar t126 = t125
+      - (t121*(s23*Scalar(0.03216509700993258)) + t106*(c23*Scalar(0.3216509700993258)));
   // Link 5, outward
-  const Scalar t97 = t0 - s5;
-  const Scalar t98 = t1 + c5;
-  const Scalar t99 = t97*t98;
-  const Scalar t100 = s4 - t99;
-  const Scalar t101 = (t97*t97) + t32;
-  const Scalar t102 = t98*c4;
-  const Scalar t103 = t102 - t60;
+  const Scalar t127 = c4*c5;
+  const Scalar t128 = t127*Scalar(1.4616) + s5*Scalar(31.0896);
+  const Scalar t129 = t91 - s4*Scalar(0.09104273078360534);
+  const Scalar t130 = t128 + t87*Scalar(6.054);
   // Link 5, inward
-  const Scalar t104 = t102*Scalar(0.9377102279805656) - t60*Scalar(0.3771022798056559);
-  const Scalar t105 = t104 - t23;
-  const Scalar t106 = t97*c4 + t2*Scalar(0.1);
-  const Scalar t107 = s4*Scalar(16.054) - t99*Scalar(5.054);
-  const Scalar t108 = t107 - t29*Scalar(31.0896);
-  const Scalar t109 = t100*c5 + t101*s5;
-  const Scalar t110 = t101*c5 - t100*s5;
+  const Scalar t131 = t91 - t129*Scalar(16.054);
+  const Scalar t132 = t87 - t130;
+  const Scalar t133 = t131*c5 + t101;
   // Link 4, inward
-  const Scalar t111 = t106*(s5*Scalar(10)) + c4*Scalar(47.5);
-  const Scalar t112 = t111 - t105*(c5*Scalar(16.054));
-  const Scalar t113 = t108 + s4*Scalar(32.5);
-  const Scalar t114 = t25 - t106*c5;
-  const Scalar t115 = t105*(s5*Scalar(1.6054)) - t114;
-  const Scalar t116 = t109*c4 + t103*s4;
-  const Scalar t117 = t103*c4 - t109*s4;
+  const Scalar t134 = -(t131*(s5*Scalar(0.1)) + t105);
+  const Scalar t135 = t132*c4;
+  const Scalar t136 = t112 + (t135 - t133*s4);
   // Link 3, inward
-  const Scalar t118 = Scalar(0.028468692852254496) - t116*Scalar(0.0032311265187977517);
-  const Scalar t119 = t110*Scalar(0.0032311265187977517) + Scalar(1);
-  const Scalar t120 = t116*Scalar(31.0896) + t110*Scalar(1.4616);
-  const Scalar t121 = t113*c4 - t21 - t112*s4 + t120;
-  const Scalar t122 = t118*s3 + t119*c3;
-  // Link 1, inward
-  const Scalar t123 = t122*Scalar(9621.90735) + t77;
-  const Scalar t124 = t59 - t121 - t123;
-  const Scalar t125 = t56 - (t121 + t75);
-  const Scalar t126 = t48 - t115;
-  const Scalar t127 = t39 - (t108 + t73);
-  // Link 5, outward
-  const Scalar t128 = c4 + Scalar(1);
-  const Scalar t129 = (t128*t128) + t31;
-  const Scalar t130 = t1*t128;
-  const Scalar t131 = t130 + t1;
+  const Scalar t137 = t116 + t136;
+  const Scalar t138 = t132*s4;
+  const Scalar t139 = t109 + (Scalar(118.44) - t138) - t133*c4;
+  // Link 2, inward
+  const Scalar t140 = t124 - t116*(s2*Scalar(0.011177333965586808));
+  const Scalar t141 = t118*c2;
+  const Scalar t142 = t140 + t141;
+  const Scalar t143 = t142
+      - (t139*(s23*Scalar(0.03216509700993258)) + t134*(c23*Scalar(0.3216509700993258)));
+  const Scalar t144 = c5*s5;
+  const Scalar t145 = (s5*s5);
   // Link 5, inward
-  const Scalar t132 = t130*Scalar(15.054) + t1*Scalar(6.054) - t23*Scalar(16.054);
-  const Scalar t133 = t0*Scalar(10)*t128 + t0;
-  const Scalar t134 = t40 - t129*s5;
-  const Scalar t135 = t129*c5 + t42;
-  const Scalar t136 = t133*s5;
-  const Scalar t137 = t132*c5 - t136;
+  const Scalar t146 = -t144*Scalar(5.054);
   // Link 4, inward
-  const Scalar t138 = t133*c5;
-  const Scalar t139 = t132*s5 + (t138 - t24);
-  const Scalar t140 = t134*c4 - t131*s4;
-  const Scalar t141 = t134*s4 + t131*c4;
+  const Scalar t147 = t146*c4;
+  const Scalar t148 = t147 - t2*Scalar(31.0896);
+  const Scalar t149 = t2*s3;
   // Link 3, inward
-  const Scalar t142 = t140*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
-  const Scalar t143 = t135*Scalar(0.0032311265187977517) + Scalar(1);
-  const Scalar t144 = t135*Scalar(1.4616) - t140*Scalar(31.0896);
-  const Scalar t145 = t144 + t137*s4 - t55;
-  const Scalar t146 = t142*s3 + t143*c3;
-  const Scalar t147 = t146*Scalar(9621.90735);
-  // Link 1, inward
-  const Scalar t148 = t59 + (t80 - t145 - t147);
-  const Scalar t149 = t78 - t145 + t56;
-  const Scalar t150 = t48 - t139*Scalar(0.1);
-  // Link 6, outward
-  const Scalar t151 = t1 + Scalar(1);
-  const Scalar t152 = t151*(c4*Scalar(0.062289772019434406));
-  const Scalar t153 = t151*t0;
-  // Link 5, inward
-  const Scalar t154 = t35 - t152;
-  const Scalar t155 = t37 - t153;
-  const Scalar t156 = t154*(c5*Scalar(16.054)) - t44;
+  const Scalar t150 = t2*c3;
+  const Scalar t151 = t1*Scalar(2.8777074308563813) + t150;
+  const Scalar t152 = t148 + t149*Scalar(31.0896);
+  const Scalar t153 = t146*(s4*Scalar(0.03216509700993258));
+  const Scalar t154 = t153 - t1;
+  // Link 2, inward
+  const Scalar t155 = c23*Scalar(0.13528823725424857)*t1;
+  const Scalar t156 = t149*s2 - t155 - t151*c2;
+  const Scalar t157 = t154*s23;
+  const Scalar t158 = t157 - t156*Scalar(0.34749884205650766);
   // Link 4, inward
-  const Scalar t157 = t154*(s5*Scalar(1.6054)) - t47;
-  // Link 1, inward
-  const Scalar t158 = t155*c4 + t21 - t156*s4 - t54 + t56;
-  const Scalar t159 = t48 - t157;
-  const Scalar t160 = t155 + t39;
-  const Scalar t161 = t160*Scalar(2e-05);
-  // Link 5, inward
-  const Scalar t162 = t104 - s4*Scalar(0.09104273078360534);
-  const Scalar t163 = t107 - t61;
-  // Link 4, inward
-  const Scalar t164 = t111 - t162*(c5*Scalar(16.054));
-  const Scalar t165 = t163 + s4*Scalar(32.5);
-  const Scalar t166 = t162*(s5*Scalar(1.6054)) - t114;
-  const Scalar t167 = t120 + (t165*c4 - t164*s4);
-  // Link 1, inward
-  const Scalar t168 = t70 - t167 - t123;
-  const Scalar t169 = t69 - t75 - t167;
-  const Scalar t170 = t67 - t166;
-  const Scalar t171 = t65 - t73 - t163;
-  // Link 5, inward
-  const Scalar t172 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t130*Scalar(15.054);
-  const Scalar t173 = t136 + t172*c5;
-  // Link 4, inward
-  const Scalar t174 = t172*s5 - t138;
-  const Scalar t175 = -(t174*Scalar(0.1) + t25);
-  const Scalar t176 = t144 + (t68 - t173*s4);
-  // Link 1, inward
-  const Scalar t177 = t70 + (t80 - t176 - t147);
-  const Scalar t178 = t78 - t176 + t69;
-  const Scalar t179 = t67 - t175;
-  // Link 5, inward
-  const Scalar t180 = t62 - t152;
-  const Scalar t181 = t63 - t153;
-  const Scalar t182 = t180*(c5*Scalar(16.054)) - t44;
-  // Link 4, inward
-  const Scalar t183 = t180*(s5*Scalar(1.6054)) - t47;
-  // Link 1, inward
-  const Scalar t184 = t181*c4 - t182*s4 - t54 + t69;
-  const Scalar t185 = t184*Scalar(2e-05);
-  const Scalar t186 = t67 - t183;
-  const Scalar t187 = t181 + t65;
-  const Scalar t188 = t187*Scalar(2e-05);
-  // Link 5, outward
-  const Scalar t189 = t72 + Scalar(1);
-  // Link 5, inward
-  const Scalar t190 = t189*s5 + t71*c5;
-  const Scalar t191 = t189*c5 - t71*s5;
-  const Scalar t192 = t72*Scalar(0.5211294296001516) + (c5*c5);
-  // Link 4, inward
-  const Scalar t193 = t190*c4 + t0*Scalar(2);
-  const Scalar t194 = t60 - t190*(s4*Scalar(0.5));
-  const Scalar t195 = t74 - t192*(s4*Scalar(21.108)) - t191*Scalar(1.4616) - t193*Scalar(31.0896);
+  const Scalar t159 = t2*Scalar(31.0896) + c5*Scalar(1.4616);
   // Link 3, inward
-  const Scalar t196 = t191*c3 - t193*s3;
-  // Link 1, inward
-  const Scalar t197 = t196*Scalar(31.0896) + (t77 - t80 - t195);
-  const Scalar t198 = t75 - t78 - t195;
-  // Link 5, inward
-  const Scalar t199 = t71*Scalar(5.054) - s5;
-  // Link 1, inward
-  const Scalar t200 = t199*c4 + t2*Scalar(31.0896) + t75;
-  const Scalar t201 = t199 + t73;
-  const Scalar t202 = t201*Scalar(2e-05);
+  const Scalar t160 = c3*c5 - t149;
+  const Scalar t161 = t150 + c5*s3;
+  const Scalar t162 = t161*Scalar(0.34749884205650766) + t1;
+  const Scalar t163 = t160*Scalar(31.0896) + t159;
+  // Link 2, inward
+  const Scalar t164 = t1*s23;
+  const Scalar t165 = t160*s2 + t155;
+  const Scalar t166 = t162*c2 - t164 + t165*Scalar(0.34749884205650766);
   // Link 3, outward
-  const Scalar t203 = c23*s23;
-  const Scalar t204 = (c23*c23);
-  const Scalar t205 = t204 - t203*Scalar(35.12630541871921);
-  const Scalar t206 = (s23*s23);
-  const Scalar t207 = t203 - t206*Scalar(35.12630541871921);
-  const Scalar t208 = t204*Scalar(3.809634089856415) + Scalar(107.54727183688436);
-  const Scalar t209 = t203 + Scalar(0.8036809249408984);
-  const Scalar t210 = t204 - t206;
-  const Scalar t211 = t203*Scalar(8127.9961375) - t210*Scalar(281.829975);
-  const Scalar t212 = t18*Scalar(9621.90735) + t20*Scalar(273.923125) - t211;
+  const Scalar t167 = t12 + Scalar(1);
+  const Scalar t168 = t17 - t167*c3;
+  const Scalar t169 = t167*s3 + t19;
+  const Scalar t170 = Scalar(0.17374942102825383) - s2;
   // Link 4, outward
-  const Scalar t213 = t18 - t203;
-  const Scalar t214 = t213*Scalar(21.27093596059113) + t204;
-  const Scalar t215 = t214*(s4*Scalar(1.4616)) + c4*Scalar(10.8036);
-  const Scalar t216 = c23*Scalar(40)*t4;
-  const Scalar t217 = c23*Scalar(32.5)*t3;
-  const Scalar t218 = t3*Scalar(0.75)*t4;
+  const Scalar t171 = t3 - s4;
+  const Scalar t172 = t4 + c4;
+  const Scalar t173 = c23*c4;
+  const Scalar t174 = c23*s4;
+  const Scalar t175 = Scalar(0.04701250578971746) - t21 + t22*Scalar(0.04701250578971746) - t168;
+  const Scalar t176 = t171*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t219 = t214*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t220 = t20 - t206;
-  const Scalar t221 = t220*Scalar(21.27093596059113) + t203;
-  const Scalar t222 = t219*c5 - t221*s5;
-  const Scalar t223 = t10*t7;
-  const Scalar t224 = (t7*t7);
-  const Scalar t225 = (t4*t4);
-  const Scalar t226 = t224 + t225;
-  const Scalar t227 = t10*t4;
-  const Scalar t228 = t227*Scalar(16.054) - t215;
-  const Scalar t229 = t7*t4;
-  const Scalar t230 = t223*Scalar(6.054) - t222*Scalar(1.4616);
-  // Link 5, inward
-  const Scalar t231 = t227 - t228;
-  const Scalar t232 = t223 - t230;
-  const Scalar t233 = t223*c5;
-  const Scalar t234 = t226*s5 + t233;
-  const Scalar t235 = t223*s5;
-  const Scalar t236 = t226*c5 - t235;
-  // Link 4, inward
-  const Scalar t237 = t216 - t229*(s5*Scalar(10));
-  const Scalar t238 = t231*c5 + t237;
-  const Scalar t239 = t232 + t217;
-  const Scalar t240 = t218 - t229*c5;
-  const Scalar t241 = t231*(s5*Scalar(0.1)) - t240;
-  const Scalar t242 = t234*c4 + t227*s4;
-  const Scalar t243 = t227*c4 - t234*s4;
-  // Link 3, inward
-  const Scalar t244 = t205 - t242*Scalar(0.11349753694581281);
-  const Scalar t245 = t207 - t236*Scalar(0.11349753694581281);
-  const Scalar t246 = t239*c4 + t212;
-  const Scalar t247 = t242*Scalar(31.0896) + t236*Scalar(1.4616);
-  const Scalar t248 = t246 + (t238*s4 - t247);
-  const Scalar t249 = t245*c3 - t244*s3;
-  const Scalar t250 = t244*c3 + t245*s3;
-  const Scalar t251 = t239*s4;
-  const Scalar t252 = t208 - t243;
-  const Scalar t253 = t252*Scalar(31.0896);
-  const Scalar t254 = t238*c4 + t253 - t251;
-  // Link 2, inward
-  const Scalar t255 = t249*Scalar(0.16030982905982907) + t13;
-  const Scalar t256 = t15 - t243*Scalar(0.052359226979916636) - t250*Scalar(0.16030982905982907);
-  const Scalar t257 = t248*Scalar(0.005634437683119224) + (t249*Scalar(1.5434027777777777) - t16);
-  const Scalar t258 = t209*(c23*Scalar(0.19946949602122016));
-  const Scalar t259 = t258 - t243*(c23*Scalar(0.0024615384615384616)) - t255*s2 + t256*c2;
-  const Scalar t260 = t259
-      - (t254*(s23*Scalar(0.001684139615174098)) + t241*(c23*Scalar(0.01684139615174098)));
-  // Link 3, inward
-  const Scalar t261 = t52*c3 - t53*s3;
-  const Scalar t262 = t261*Scalar(107.54727183688436) + t50;
-  const Scalar t263 = t39*s4;
-  const Scalar t264 = Scalar(118.44) - t263 + t51 - t45*c4;
-  // Link 2, inward
-  const Scalar t265 = t58 + Scalar(1708.7107297567477);
-  const Scalar t266 = t262 + Scalar(555.1626134623797);
-  const Scalar t267 = t51*(c23*Scalar(0.0015121618094062793));
-  const Scalar t268 = t266*c2 + (t267 - t265*(s2*Scalar(0.011177333965586808)));
-  const Scalar t269 = t268
-      - (t264*(s23*Scalar(0.03216509700993258)) + t48*(c23*Scalar(0.3216509700993258)));
-  // Link 3, inward
-  const Scalar t270 = t65*s4;
-  const Scalar t271 = t51 + (Scalar(118.44) - t270) - t66*c4;
-  // Link 2, inward
-  const Scalar t272 = t267 - t58*(s2*Scalar(0.011177333965586808));
-  const Scalar t273 = t262*c2;
-  const Scalar t274 = t272 + t273;
-  const Scalar t275 = t274
-      - (t271*(s23*Scalar(0.03216509700993258)) + t67*(c23*Scalar(0.3216509700993258)));
-  // Link 3, inward
-  const Scalar t276 = t2*c3;
-  const Scalar t277 = t1*Scalar(2.8777074308563813) + t276;
-  const Scalar t278 = t73*(s4*Scalar(0.03216509700993258));
-  const Scalar t279 = t278 - t1;
-  // Link 2, inward
-  const Scalar t280 = c23*Scalar(0.13528823725424857)*t1;
-  const Scalar t281 = t76*s2 - t280 - t277*c2;
-  const Scalar t282 = t279*s23;
-  const Scalar t283 = t282 - t281*Scalar(0.34749884205650766);
-  // Link 3, inward
-  const Scalar t284 = t276 + c5*s3;
-  const Scalar t285 = t284*Scalar(0.34749884205650766) + t1;
-  // Link 2, inward
-  const Scalar t286 = t1*s23;
-  const Scalar t287 = t79*s2 + t280;
-  const Scalar t288 = t285*c2 - t286 + t287*Scalar(0.34749884205650766);
-  // Link 4, outward
-  const Scalar t289 = t3 - s4;
-  const Scalar t290 = t4 + c4;
-  const Scalar t291 = c23*c4;
-  const Scalar t292 = c23*s4;
-  const Scalar t293 = Scalar(0.04701250578971746) - t203 + t204*Scalar(0.04701250578971746) - t82;
-  const Scalar t294 = t289*(c23*Scalar(2.0244175906316184));
-  // Link 5, outward
-  const Scalar t295 = t289*c5 + t6;
-  const Scalar t296 = t9 - t289*s5;
-  const Scalar t297 = t291*c5 - s23*s5;
-  const Scalar t298 = t292*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t299 = t293*c4 + (t298 - s4*Scalar(2)*t84);
-  const Scalar t300 = t206 + Scalar(1) - t203*Scalar(0.04701250578971746) - t83;
-  const Scalar t301 = t295*t296;
-  const Scalar t302 = t292 - t301;
-  const Scalar t303 = (t295*t295) + (t290*t290);
-  const Scalar t304 = t296*t290;
-  const Scalar t305 = t304 + t297;
-  const Scalar t306 = t3*Scalar(0.04701250578971746) + t291;
-  const Scalar t307 = t306 - t84*c4 - t293*(s4*Scalar(0.5));
-  const Scalar t308 = t299*c5 + t300*s5;
+  const Scalar t177 = t171*c5 + t6;
+  const Scalar t178 = t9 - t171*s5;
+  const Scalar t179 = t173*c5 - s23*s5;
+  const Scalar t180 = t174*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t181 = t175*c4 + (t180 - s4*Scalar(2)*t170);
+  const Scalar t182 = t24 + Scalar(1) - t21*Scalar(0.04701250578971746) - t169;
+  const Scalar t183 = t177*t178;
+  const Scalar t184 = t174 - t183;
+  const Scalar t185 = (t177*t177) + (t172*t172);
+  const Scalar t186 = t178*t172;
+  const Scalar t187 = t186 + t179;
+  const Scalar t188 = t3*Scalar(0.04701250578971746) + t173;
+  const Scalar t189 = t188 - t170*c4 - t175*(s4*Scalar(0.5));
+  const Scalar t190 = t181*c5 + t182*s5;
   // Link 6, outward
-  const Scalar t309 = t291*s5 + c5*s23;
+  const Scalar t191 = t173*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t310 = t304*Scalar(0.9377102279805656) + t297*Scalar(0.3771022798056559);
-  const Scalar t311 = t307*Scalar(3.873128192350816) + t310;
-  const Scalar t312 = t295*t290 + t309*Scalar(0.1);
-  const Scalar t313 = t292 - t301*Scalar(0.3148125077862215);
-  const Scalar t314 = t308*Scalar(1.936564096175408) + t313;
-  const Scalar t315 = t302*c5 - t303*s5;
-  const Scalar t316 = t302*s5 + t303*c5;
+  const Scalar t192 = t186*Scalar(0.9377102279805656) + t179*Scalar(0.3771022798056559);
+  const Scalar t193 = t189*Scalar(3.873128192350816) + t192;
+  const Scalar t194 = t177*t172 + t191*Scalar(0.1);
+  const Scalar t195 = t174 - t183*Scalar(0.3148125077862215);
+  const Scalar t196 = t190*Scalar(1.936564096175408) + t195;
+  const Scalar t197 = t184*c5 - t185*s5;
+  const Scalar t198 = t184*s5 + t185*c5;
   // Link 4, inward
-  const Scalar t317 = t290*(c23*Scalar(2.4915908807773763)) - t291*Scalar(0.4671732901457581)
-      - t312*(s5*Scalar(0.6228977201943441));
-  const Scalar t318 = t311*c5 - t317;
-  const Scalar t319 = t314 + t294;
-  const Scalar t320 = t312*c5 + (s23*Scalar(4) - t289*Scalar(0.75)*t290);
-  const Scalar t321 = t320 - t311*(s5*Scalar(1.6054));
-  const Scalar t322 = t315*c4 - t305*s4;
-  const Scalar t323 = t315*s4 + t305*c4;
-  const Scalar t324 = t323*Scalar(1.936564096175408);
+  const Scalar t199 = t172*(c23*Scalar(2.4915908807773763)) - t173*Scalar(0.4671732901457581)
+      - t194*(s5*Scalar(0.6228977201943441));
+  const Scalar t200 = t193*c5 - t199;
+  const Scalar t201 = t196 + t176;
+  const Scalar t202 = t194*c5 + (s23*Scalar(4) - t171*Scalar(0.75)*t172);
+  const Scalar t203 = t202 - t193*(s5*Scalar(1.6054));
+  const Scalar t204 = t197*c4 - t187*s4;
+  const Scalar t205 = t197*s4 + t187*c4;
+  const Scalar t206 = t205*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t325 = t322*Scalar(0.11349753694581281) + (t205 + Scalar(1));
-  const Scalar t326 = t316*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t207);
-  const Scalar t327 = t316*Scalar(1.4616) - t322*Scalar(31.0896);
-  const Scalar t328 = t319*c4 - t318*s4;
-  const Scalar t329 = t328*Scalar(16.054)
-      + (t83*Scalar(273.923125) - (t82*Scalar(9621.90735) + t211) - t327);
-  const Scalar t330 = t325*s3 + t326*c3;
-  const Scalar t331 = t330*Scalar(1.5434027777777777);
-  const Scalar t332 = t325*c3 - t326*s3;
-  const Scalar t333 = t332*Scalar(0.16030982905982907)
-      + (t324*Scalar(0.02703717738200497) + (c23*Scalar(32.40927068333965) + s23*Scalar(0.9226495726495727)));
-  const Scalar t334 = t324
-      + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t203*Scalar(156.92846986248995));
-  const Scalar t335 = t321*Scalar(13.249617516252107) - t84*Scalar(725.8753270213031) + t334;
-  const Scalar t336 = t324 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
-  const Scalar t337 = t318*c4 + (t206*Scalar(7.377600597981812) - t84*Scalar(1198.6928304472406))
-      + t336 + t319*s4;
+  const Scalar t207 = t204*Scalar(0.11349753694581281) + (t23 + Scalar(1));
+  const Scalar t208 = t198*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t25);
+  const Scalar t209 = t198*Scalar(0.09104273078360534) - t204*Scalar(1.936564096175408);
+  const Scalar t210 = t169*Scalar(17.062609007101035) - t168*Scalar(599.3464152236203)
+      - t29*Scalar(506.29102637971846) - t200*s4 - t209 + t201*c4;
+  const Scalar t211 = t207*s3 + t208*c3;
+  const Scalar t212 = t211*Scalar(1.5434027777777777);
+  const Scalar t213 = t207*c3 - t208*s3;
+  const Scalar t214 = t213*Scalar(0.16030982905982907)
+      + (t206*Scalar(0.02703717738200497) + (c23*Scalar(32.40927068333965) + s23*Scalar(0.9226495726495727)));
+  const Scalar t215 = t206
+      + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t21*Scalar(156.92846986248995));
+  const Scalar t216 = t203*Scalar(13.249617516252107) - t170*Scalar(725.8753270213031) + t215;
+  const Scalar t217 = t206 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
+  const Scalar t218 = t200*c4 + (t24*Scalar(7.377600597981812) - t170*Scalar(1198.6928304472406))
+      + t217 + t201*s4;
   // Link 2, inward
-  const Scalar t338 = t333
+  const Scalar t219 = t214
       + (c2*Scalar(0.5978021978021978) + s2*Scalar(141.04564877268325) - t11 + t12*Scalar(29.06788528904046));
-  const Scalar t339 = t331*Scalar(0.10386778575754954)
+  const Scalar t220 = t212*Scalar(0.10386778575754954)
       + (c2*Scalar(6.157753357753358) + s2*Scalar(0.5978021978021978) + t14 - t11*Scalar(29.06788528904046));
   // Link 1, inward
-  const Scalar t340 = t260
-      + (t335*(c23*Scalar(0.0012710854582091266)) - t337*(s23*Scalar(0.02703717738200497)) - t269*Scalar(0.052359226979916636))
-      + (t338*c2 - t339*s2);
-  const Scalar t341 = t329 + t59;
-  const Scalar t342 = t257 + (t331 + t16);
-  const Scalar t343 = t341*Scalar(2e-05) - t342*Scalar(0.0035496);
-  const Scalar t344 = t329 + t56 - t248;
-  const Scalar t345 = t321 + t48 - t241;
-  const Scalar t346 = t314*Scalar(16.054) + t39 - t232;
+  const Scalar t221 = t216*(c23*Scalar(0.0012710854582091266))
+      - t218*(s23*Scalar(0.02703717738200497)) - t126*Scalar(0.052359226979916636)
+      + (t219*c2 - t220*s2) + t78;
+  const Scalar t222 = t119*Scalar(0.005634437683119224) - t16 - t212
+      + t210*Scalar(0.09045526256479604) - t75;
+  const Scalar t223 = t66 - t114;
+  const Scalar t224 = t223*Scalar(2e-05) - t210*Scalar(0.00032108);
+  const Scalar t225 = t59 - (t203 + t106);
+  const Scalar t226 = t50 - (t196*Scalar(16.054) + t96);
   // Link 4, outward
-  const Scalar t347 = t214*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
+  const Scalar t227 = t32*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t348 = t347*c4 + (t298*Scalar(2.8777074308563813) - s4);
-  const Scalar t349 = Scalar(21.27093596059113) - t221;
-  const Scalar t350 = t347*s4 + c4;
+  const Scalar t228 = t227*c4 + (t180*Scalar(2.8777074308563813) - s4);
+  const Scalar t229 = Scalar(21.27093596059113) - t39;
+  const Scalar t230 = t227*s4 + c4;
   // Link 5, inward
-  const Scalar t351 = t310 + t306*Scalar(3.873128192350816) - t350*Scalar(0.6729537809891616);
-  const Scalar t352 = t348*(c5*Scalar(0.6729537809891616))
-      + (t349*(s5*Scalar(0.09104273078360534)) + t313);
+  const Scalar t231 = t192 + t188*Scalar(3.873128192350816) - t230*Scalar(0.6729537809891616);
+  const Scalar t232 = t228*(c5*Scalar(0.6729537809891616))
+      + (t229*(s5*Scalar(0.09104273078360534)) + t195);
   // Link 4, inward
-  const Scalar t353 = t351*c5 - t317;
-  const Scalar t354 = t352 + t294;
-  const Scalar t355 = t320 - t351*(s5*Scalar(1.6054));
+  const Scalar t233 = t231*c5 - t199;
+  const Scalar t234 = t232 + t176;
+  const Scalar t235 = t202 - t231*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t356 = t354*c4 - t353*s4;
-  const Scalar t357 = t356*Scalar(16.054) + (t212 - t327);
-  const Scalar t358 = Scalar(126.12041780864583) - t334 - t355*Scalar(13.249617516252107);
-  const Scalar t359 = t204*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t336 - t354*s4
-      - t353*c4;
+  const Scalar t236 = t234*c4 - t209 - t233*s4;
+  const Scalar t237 = t236*Scalar(16.054) + t30;
+  const Scalar t238 = Scalar(126.12041780864583) - t215 - t235*Scalar(13.249617516252107);
+  const Scalar t239 = t22*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t217 - t234*s4
+      - t233*c4;
   // Link 1, inward
-  const Scalar t360 = t13*s2;
-  const Scalar t361 = t260 - t15*c2;
-  const Scalar t362 = t275*Scalar(0.052359226979916636)
-      + (t331*(s2*Scalar(0.10386778575754954)) - t360) - t359*(s23*Scalar(0.02703717738200497))
-      + (t358*(c23*Scalar(0.0012710854582091266)) - t333*c2) - t361;
-  const Scalar t363 = -(t257 + t16);
-  const Scalar t364 = t357 + t70;
-  const Scalar t365 = t363 - t331 + t364*Scalar(0.005634437683119224);
-  const Scalar t366 = t357 + (t69 - t248);
-  const Scalar t367 = t355 + (t67 - t241);
-  const Scalar t368 = t65 - t232 + t352*Scalar(16.054);
+  const Scalar t240 = t13*s2;
+  const Scalar t241 = t78 - t15*c2;
+  const Scalar t242 = t143*Scalar(0.052359226979916636)
+      + (t212*(s2*Scalar(0.10386778575754954)) - t240) - t239*(s23*Scalar(0.02703717738200497))
+      + (t238*(c23*Scalar(0.0012710854582091266)) - t214*c2) - t241;
+  const Scalar t243 = -(t75 + t16);
+  const Scalar t244 = t243*Scalar(177.48);
+  const Scalar t245 = t244 + (t237 + t137);
+  const Scalar t246 = t245*Scalar(0.005634437683119224) - t212;
+  const Scalar t247 = t66 - t136 - t237;
+  const Scalar t248 = t59 - t134 - t235;
+  const Scalar t249 = t50 - (t232*Scalar(16.054) + t132);
   // Link 4, outward
-  const Scalar t369 = c23 + Scalar(1);
+  const Scalar t250 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t370 = t369*s5 + t5;
-  const Scalar t371 = t369*c5 - t8;
-  const Scalar t372 = t4*c5;
-  const Scalar t373 = t370*t371;
-  const Scalar t374 = t3 - t373;
-  const Scalar t375 = (t370*t370) + t225;
-  const Scalar t376 = t371*t4;
-  const Scalar t377 = t376 - t372;
+  const Scalar t251 = t250*s5 + t5;
+  const Scalar t252 = t250*c5 - t8;
+  const Scalar t253 = t4*c5;
+  const Scalar t254 = t251*t252;
+  const Scalar t255 = t3 - t254;
+  const Scalar t256 = (t251*t251) + t43;
+  const Scalar t257 = t252*t4;
+  const Scalar t258 = t257 - t253;
   // Link 6, outward
-  const Scalar t378 = s5*Scalar(2e-05)*t4;
+  const Scalar t259 = s5*Scalar(2e-05)*t4;
   // Link 5, inward
-  const Scalar t379 = t376 - t372*Scalar(0.40215225189318454) - t215*Scalar(0.06642752756742394);
-  const Scalar t380 = t370*t4 - t378*Scalar(5000);
-  const Scalar t381 = t222*Scalar(0.09104273078360534) + (t3 - t373*Scalar(0.3148125077862215));
-  const Scalar t382 = t374*c5 - t375*s5;
-  const Scalar t383 = t374*s5 + t375*c5;
+  const Scalar t260 = t257 - t253*Scalar(0.40215225189318454) - t33*Scalar(0.06642752756742394);
+  const Scalar t261 = t251*t4 - t259*Scalar(5000);
+  const Scalar t262 = t40*Scalar(0.09104273078360534) + (t3 - t254*Scalar(0.3148125077862215));
+  const Scalar t263 = t255*c5 - t256*s5;
+  const Scalar t264 = t255*s5 + t256*c5;
   // Link 4, inward
-  const Scalar t384 = t379*(c5*Scalar(0.4842133703875251))
-      + (t380*(s5*Scalar(0.3216509700993258)) - (t369*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
-  const Scalar t385 = t381*Scalar(0.49396923076923077) + t3*t369;
-  const Scalar t386 = t380*c5 - t218 - t379*(s5*Scalar(1.5054));
-  const Scalar t387 = t382*c4 - t377*s4;
-  const Scalar t388 = t382*s4 + t377*c4;
+  const Scalar t265 = t260*(c5*Scalar(0.4842133703875251))
+      + (t261*(s5*Scalar(0.3216509700993258)) - (t250*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
+  const Scalar t266 = t262*Scalar(0.49396923076923077) + t250*t3;
+  const Scalar t267 = t261*c5 - t36 - t260*(s5*Scalar(1.5054));
+  const Scalar t268 = t263*c4 - t258*s4;
+  const Scalar t269 = t263*s4 + t258*c4;
   // Link 3, inward
-  const Scalar t389 = t387*Scalar(0.11349753694581281) + t205;
-  const Scalar t390 = t207 - t383*Scalar(0.11349753694581281);
-  const Scalar t391 = t384*s4 - t387;
-  const Scalar t392 = t385*(c4*Scalar(32.5)) + (t212 - t383*Scalar(1.4616)) - t391*Scalar(31.0896);
-  const Scalar t393 = t390*c3 - t389*s3;
-  const Scalar t394 = t389*c3 + t390*s3;
-  const Scalar t395 = t385*(s4*Scalar(1.045365652822809)) + (t384*c4 + (t388 - t208));
+  const Scalar t270 = t268*Scalar(0.11349753694581281) + t23;
+  const Scalar t271 = t25 - t264*Scalar(0.11349753694581281);
+  const Scalar t272 = t265*s4 - t268;
+  const Scalar t273 = t266*(c4*Scalar(32.5)) + (t30 - t264*Scalar(1.4616)) - t272*Scalar(31.0896);
+  const Scalar t274 = t271*c3 - t270*s3;
+  const Scalar t275 = t270*c3 + t271*s3;
+  const Scalar t276 = t266*(s4*Scalar(1.045365652822809)) + (t265*c4 + (t269 - t26));
   // Link 1, inward
-  const Scalar t396 = t386 + t388*Scalar(0.14616);
-  const Scalar t397 = t361 + (t360 - t258);
-  const Scalar t398 = t394*Scalar(3.061730249022181) + t388;
-  const Scalar t399 = t398*c2 + t283 - t395*s23;
-  const Scalar t400 = -(t397 + (t399*Scalar(0.052359226979916636) + (t393*(s2*Scalar(0.16030982905982907)) + t396*(c23*Scalar(0.01684139615174098)))));
-  const Scalar t401 = t77 - t392;
-  const Scalar t402 = t363 + (t393*Scalar(1.5434027777777777) - t401*Scalar(0.005634437683119224));
-  const Scalar t403 = t248 + t75 - t392;
-  const Scalar t404 = t241 - t386;
-  const Scalar t405 = t232 + t73 - t381*Scalar(16.054);
+  const Scalar t277 = t267 + t269*Scalar(0.14616);
+  const Scalar t278 = t241 + (t240 - t76);
+  const Scalar t279 = t275*Scalar(3.061730249022181) + t269;
+  const Scalar t280 = t279*c2 + t158 - t276*s23;
+  const Scalar t281 = -(t278 + (t280*Scalar(0.052359226979916636) + (t274*(s2*Scalar(0.16030982905982907)) + t277*(c23*Scalar(0.01684139615174098)))));
+  const Scalar t282 = t244 + (t273 + (t274*Scalar(273.923125) - t152));
+  const Scalar t283 = t66 + t148 - t273;
+  const Scalar t284 = t59 - t267;
+  const Scalar t285 = t146 - t262*Scalar(16.054) + t50;
   // Link 5, outward
-  const Scalar t406 = t4 + Scalar(1);
-  const Scalar t407 = t224 + (t406*t406);
-  const Scalar t408 = t10*t406;
-  const Scalar t409 = t408 + t10;
+  const Scalar t286 = t4 + Scalar(1);
+  const Scalar t287 = t42 + (t286*t286);
+  const Scalar t288 = t10*t286;
+  const Scalar t289 = t288 + t10;
   // Link 5, inward
-  const Scalar t410 = t408*Scalar(15.054) + t10*Scalar(6.054) - t215;
-  const Scalar t411 = t406*Scalar(10)*t7 + t7;
-  const Scalar t412 = t407*s5 + t233;
-  const Scalar t413 = t407*c5 - t235;
+  const Scalar t290 = t288*Scalar(15.054) + t10*Scalar(6.054) - t33;
+  const Scalar t291 = t286*Scalar(10)*t7 + t7;
+  const Scalar t292 = t287*s5 + t51;
+  const Scalar t293 = t287*c5 - t53;
   // Link 4, inward
-  const Scalar t414 = t410*c5 + (t411*s5 - t216);
-  const Scalar t415 = t411*c5 - t410*s5;
-  const Scalar t416 = t415*Scalar(0.1) - t218;
-  const Scalar t417 = t412*c4 + t409*s4;
-  const Scalar t418 = t409*c4 - t412*s4;
+  const Scalar t294 = t290*c5 + (t291*s5 - t34);
+  const Scalar t295 = t291*c5 - t290*s5;
+  const Scalar t296 = t295*Scalar(0.1) - t36;
+  const Scalar t297 = t292*c4 + t289*s4;
+  const Scalar t298 = t289*c4 - t292*s4;
   // Link 3, inward
-  const Scalar t419 = t205 - t417*Scalar(0.11349753694581281);
-  const Scalar t420 = t207 - t413*Scalar(0.11349753694581281);
-  const Scalar t421 = t246 - (t414*s4 + (t417*Scalar(31.0896) + t413*Scalar(1.4616)));
-  const Scalar t422 = t420*c3 - t419*s3;
-  const Scalar t423 = t419*c3 + t420*s3;
-  const Scalar t424 = t251 + t414*c4;
-  const Scalar t425 = t424*Scalar(0.03216509700993258) + (t418 - t208);
+  const Scalar t299 = t23 - t297*Scalar(0.11349753694581281);
+  const Scalar t300 = t25 - t293*Scalar(0.11349753694581281);
+  const Scalar t301 = t64 + (t30 - t293*Scalar(1.4616) - t297*Scalar(31.0896) - t294*s4);
+  const Scalar t302 = t300*c3 - t299*s3;
+  const Scalar t303 = t299*c3 + t300*s3;
+  const Scalar t304 = t69 + t294*c4;
+  const Scalar t305 = t304*Scalar(0.03216509700993258) + (t298 - t26);
   // Link 1, inward
-  const Scalar t426 = t416 + t418*Scalar(0.14616);
-  const Scalar t427 = t423*Scalar(3.061730249022181) + t418;
-  const Scalar t428 = t425*s23 - (t427*c2 + t288);
-  const Scalar t429 = t428*Scalar(0.052359226979916636)
-      - (t397 + (t426*(c23*Scalar(0.01684139615174098)) + t422*(s2*Scalar(0.16030982905982907))));
-  const Scalar t430 = t421 + t80;
-  const Scalar t431 = t363 + (t430*Scalar(0.005634437683119224) + t422*Scalar(1.5434027777777777));
-  const Scalar t432 = t78 - t248 + t421;
-  const Scalar t433 = t432*Scalar(2e-05);
-  const Scalar t434 = t241 - t416;
-  const Scalar t435 = t434*Scalar(0.0002);
+  const Scalar t306 = t296 + t298*Scalar(0.14616);
+  const Scalar t307 = t303*Scalar(3.061730249022181) + t298;
+  const Scalar t308 = t305*s23 - (t307*c2 + t166);
+  const Scalar t309 = t308*Scalar(0.052359226979916636)
+      - (t278 + (t306*(c23*Scalar(0.01684139615174098)) + t302*(s2*Scalar(0.16030982905982907))));
+  const Scalar t310 = t244 + (t301 + t163);
+  const Scalar t311 = t310*Scalar(0.005634437683119224) + t302*Scalar(1.5434027777777777);
+  const Scalar t312 = t66 - (t301 + t159);
+  const Scalar t313 = t59 - t296;
+  const Scalar t314 = t313*Scalar(0.0002);
   // Link 6, outward
-  const Scalar t436 = t10 + Scalar(1);
+  const Scalar t315 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t437 = t436*t4 - t228;
-  const Scalar t438 = t436*t7 - t230;
+  const Scalar t316 = t315*t4 - t46;
+  const Scalar t317 = t315*t7 - t48;
   // Link 4, inward
-  const Scalar t439 = t437*c5 + t237;
-  const Scalar t440 = t438 + t217;
-  const Scalar t441 = t437*(s5*Scalar(0.1)) - t240;
+  const Scalar t318 = t316*c5 + t55;
+  const Scalar t319 = t317 + t35;
+  const Scalar t320 = t316*(s5*Scalar(0.1)) - t58;
   // Link 3, inward
-  const Scalar t442 = t439*c4 + t253 - t440*s4;
+  const Scalar t321 = t318*c4 + t71 - t319*s4;
   // Link 1, inward
-  const Scalar t443 = t259
-      - (t442*(s23*Scalar(0.001684139615174098)) + t441*(c23*Scalar(0.01684139615174098))) - t260;
-  const Scalar t444 = t248 + (t247 - t212 - t439*s4 - t440*c4);
-  const Scalar t445 = t444*Scalar(2e-05);
-  const Scalar t446 = t241 - t441;
-  const Scalar t447 = t232 - t438;
+  const Scalar t322 = t77
+      - (t321*(s23*Scalar(0.001684139615174098)) + t320*(c23*Scalar(0.01684139615174098))) - t78;
+  const Scalar t323 = t65 - t318*s4 - t319*c4 + t66;
+  const Scalar t324 = t59 - t320;
+  const Scalar t325 = t50 - t317;
+  // Link 5, outward
+  const Scalar t326 = c4*Scalar(0.18805002315886984) + t83;
+  const Scalar t327 = t326*c5 + (s5*Scalar(4) - t85);
+  // Link 5, inward
+  const Scalar t328 = t91*Scalar(15.054) - (t80*Scalar(7.7724) + s4*Scalar(1.4616));
+  const Scalar t329 = t327*Scalar(31.0896) + t87*Scalar(20.216);
+  const Scalar t330 = t328*c5 - t101;
+  // Link 4, inward
+  const Scalar t331 = t82 - t103 - t328*s5;
   // Link 3, inward
-  const Scalar t448 = t51 + t89*c4 + (t88*(s4*Scalar(0.25)) + Scalar(118.44));
+  const Scalar t332 = t112 + t330*s4;
+  const Scalar t333 = t329*c4 + t79 - t332*Scalar(4);
+  const Scalar t334 = t109 + t330*c4 + (t329*(s4*Scalar(0.25)) + Scalar(118.44));
   // Link 1, inward
-  const Scalar t449 = t269*Scalar(0.052359226979916636) + (s2 - c2*Scalar(29.06788528904046));
-  const Scalar t450 = t90*c23 - t448*s23;
-  const Scalar t451 = t272 + t273;
-  const Scalar t452 = t451*Scalar(0.20943690791966654) + t450*Scalar(0.006736558460696392)
-      - t275*Scalar(0.052359226979916636) - t449;
+  const Scalar t335 = t126*Scalar(0.052359226979916636) + (s2 - c2*Scalar(29.06788528904046));
+  const Scalar t336 = t331*c23 - t334*s23;
+  const Scalar t337 = t140 + t141;
+  const Scalar t338 = t337*Scalar(0.20943690791966654) + t336*Scalar(0.006736558460696392)
+      - t143*Scalar(0.052359226979916636) - t335;
+  const Scalar t339 = t116*Scalar(4) - t333 - (t119 + t137);
+  const Scalar t340 = t114 + t136 + t333;
+  const Scalar t341 = t106 + (t134 + t331*Scalar(0.4));
+  const Scalar t342 = t329 + t132 + t96;
+  // Link 5, outward
+  const Scalar t343 = t0 - s5;
+  const Scalar t344 = t1 + c5;
+  const Scalar t345 = t343*t344;
+  const Scalar t346 = s4 - t345;
+  const Scalar t347 = (t343*t343) + t89;
+  const Scalar t348 = t344*c4;
+  const Scalar t349 = t348 - t127;
+  // Link 5, inward
+  const Scalar t350 = t348*Scalar(0.9377102279805656) - t127*Scalar(0.3771022798056559);
+  const Scalar t351 = t350 - t81;
+  const Scalar t352 = t343*c4 + t2*Scalar(0.1);
+  const Scalar t353 = s4*Scalar(16.054) - t345*Scalar(5.054);
+  const Scalar t354 = t353 - t86*Scalar(31.0896);
+  const Scalar t355 = t346*c5 + t347*s5;
+  const Scalar t356 = t347*c5 - t346*s5;
+  // Link 4, inward
+  const Scalar t357 = t352*(s5*Scalar(10)) + c4*Scalar(47.5);
+  const Scalar t358 = t357 - t351*(c5*Scalar(16.054));
+  const Scalar t359 = t354 + s4*Scalar(32.5);
+  const Scalar t360 = t82*Scalar(0.1) - t352*c5;
+  const Scalar t361 = t351*(s5*Scalar(1.6054)) - t360;
+  const Scalar t362 = t355*c4 + t349*s4;
+  const Scalar t363 = t349*c4 - t355*s4;
   // Link 3, inward
-  const Scalar t453 = t118*c3 - t119*s3;
-  const Scalar t454 = t453*Scalar(107.54727183688436) + t117;
-  const Scalar t455 = t112*c4 + t113*s4;
-  const Scalar t456 = t117 + Scalar(3.809634089856415) - t455*Scalar(0.03216509700993258);
+  const Scalar t364 = Scalar(0.028468692852254496) - t362*Scalar(0.0032311265187977517);
+  const Scalar t365 = t356*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t366 = t362*Scalar(31.0896) + t356*Scalar(1.4616);
+  const Scalar t367 = t359*c4 - t79 - t358*s4 + t366;
+  const Scalar t368 = t364*s3 + t365*c3;
+  const Scalar t369 = t364*c3 - t365*s3;
+  const Scalar t370 = t369*Scalar(107.54727183688436) + t363;
+  const Scalar t371 = t358*c4 + t359*s4;
+  const Scalar t372 = t363 + Scalar(3.809634089856415) - t371*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t457 = t454*c2;
-  const Scalar t458 = t117*(c23*Scalar(0.04701250578971746)) + t283
-      - t122*(s2*Scalar(107.54727183688436));
-  const Scalar t459 = t456*s23 - t458 - t457;
-  const Scalar t460 = -(t449 + (t459*Scalar(0.052359226979916636) + t115*(c23*Scalar(0.01684139615174098))));
+  const Scalar t373 = t370*c2;
+  const Scalar t374 = t363*(c23*Scalar(0.04701250578971746)) + t158
+      - t368*(s2*Scalar(107.54727183688436));
+  const Scalar t375 = t372*s23 - t374 - t373;
+  const Scalar t376 = -(t335 + (t375*Scalar(0.052359226979916636) + t361*(c23*Scalar(0.01684139615174098))));
+  const Scalar t377 = t368*Scalar(9621.90735) + t152;
+  const Scalar t378 = t119 - t367 - t377;
+  const Scalar t379 = t114 - t148 - t367;
+  const Scalar t380 = t106 - t361;
+  const Scalar t381 = t96 - (t354 + t146);
+  // Link 5, outward
+  const Scalar t382 = c4 + Scalar(1);
+  const Scalar t383 = (t382*t382) + t88;
+  const Scalar t384 = t1*t382;
+  const Scalar t385 = t384 + t1;
+  // Link 5, inward
+  const Scalar t386 = t384*Scalar(15.054) + t1*Scalar(6.054) - t81*Scalar(16.054);
+  const Scalar t387 = t0*Scalar(10)*t382 + t0;
+  const Scalar t388 = t97 - t383*s5;
+  const Scalar t389 = t383*c5 + t99;
+  const Scalar t390 = t387*s5;
+  const Scalar t391 = t386*c5 - t390;
+  // Link 4, inward
+  const Scalar t392 = t82 - t387*c5;
+  const Scalar t393 = t386*s5 - t392;
+  const Scalar t394 = t388*c4 - t385*s4;
+  const Scalar t395 = t388*s4 + t385*c4;
   // Link 3, inward
-  const Scalar t461 = t142*c3 - t143*s3;
-  const Scalar t462 = t461*Scalar(107.54727183688436) + t141;
-  const Scalar t463 = t137*c4 + Scalar(118.44) + (t141*Scalar(31.0896) - t263);
+  const Scalar t396 = t394*Scalar(0.0032311265187977517) + Scalar(0.028468692852254496);
+  const Scalar t397 = t389*Scalar(0.0032311265187977517) + Scalar(1);
+  const Scalar t398 = t389*Scalar(1.4616) - t394*Scalar(31.0896);
+  const Scalar t399 = t391*s4 - t113 + t398;
+  const Scalar t400 = t396*s3 + t397*c3;
+  const Scalar t401 = t400*Scalar(9621.90735);
+  const Scalar t402 = t396*c3 - t397*s3;
+  const Scalar t403 = t402*Scalar(107.54727183688436) + t395;
+  const Scalar t404 = Scalar(118.44) - t120 + (t391*c4 + t395*Scalar(31.0896));
   // Link 1, inward
-  const Scalar t464 = t141*(c23*Scalar(0.04701250578971746)) + t288
-      - t147*(s2*Scalar(0.011177333965586808)) + t462*c2;
-  const Scalar t465 = t463*s23 + t139*c23;
-  const Scalar t466 = t464*Scalar(0.052359226979916636) - t465*Scalar(0.001684139615174098) - t449;
+  const Scalar t405 = t166 + t395*(c23*Scalar(0.04701250578971746))
+      - t401*(s2*Scalar(0.011177333965586808)) + t403*c2;
+  const Scalar t406 = t404*s23 + t393*c23;
+  const Scalar t407 = t405*Scalar(0.052359226979916636) - t406*Scalar(0.001684139615174098) - t335;
+  const Scalar t408 = t119 + (t163 - t399 - t401);
+  const Scalar t409 = t114 + t159 - t399;
+  const Scalar t410 = t106 - t393*Scalar(0.1);
+  // Link 6, outward
+  const Scalar t411 = t1 + Scalar(1);
+  const Scalar t412 = t411*(c4*Scalar(0.062289772019434406));
+  const Scalar t413 = t411*t0;
+  // Link 5, inward
+  const Scalar t414 = t92 - t412;
+  const Scalar t415 = t94 - t413;
+  const Scalar t416 = t414*(c5*Scalar(16.054)) - t101;
+  // Link 4, inward
+  const Scalar t417 = t414*(s5*Scalar(1.6054)) - t105;
   // Link 3, inward
-  const Scalar t467 = t155*s4 + Scalar(118.44) + (t156*c4 + t51);
+  const Scalar t418 = t109 + Scalar(118.44) + (t415*s4 + t416*c4);
   // Link 1, inward
-  const Scalar t468 = t268
-      - (t467*(s23*Scalar(0.03216509700993258)) + t157*(c23*Scalar(0.3216509700993258))) - t269;
+  const Scalar t419 = t125
+      - (t418*(s23*Scalar(0.03216509700993258)) + t417*(c23*Scalar(0.3216509700993258))) - t126;
+  const Scalar t420 = t114 + (t415*c4 + t79 - (t112 + t416*s4));
+  const Scalar t421 = t106 - t417;
+  const Scalar t422 = t415 + t96;
+  const Scalar t423 = t422*Scalar(2e-05);
+  // Link 5, inward
+  const Scalar t424 = t350 - s4*Scalar(0.09104273078360534);
+  const Scalar t425 = t353 - t128;
+  // Link 4, inward
+  const Scalar t426 = t357 - t424*(c5*Scalar(16.054));
+  const Scalar t427 = t425 + s4*Scalar(32.5);
+  const Scalar t428 = t424*(s5*Scalar(1.6054)) - t360;
+  const Scalar t429 = t366 + (t427*c4 - t426*s4);
   // Link 3, inward
-  const Scalar t469 = t164*c4 + t165*s4;
-  const Scalar t470 = t117 + Scalar(3.809634089856415) - t469*Scalar(0.03216509700993258);
+  const Scalar t430 = t426*c4 + t427*s4;
+  const Scalar t431 = t363 + Scalar(3.809634089856415) - t430*Scalar(0.03216509700993258);
   // Link 1, inward
-  const Scalar t471 = t457 + (t458 - (t470*s23 + t166*(c23*Scalar(0.3216509700993258)))) - t275;
+  const Scalar t432 = t373 + (t374 - (t431*s23 + t428*(c23*Scalar(0.3216509700993258)))) - t143;
+  const Scalar t433 = t137 - t429 - t377;
+  const Scalar t434 = t136 - t148 - t429;
+  const Scalar t435 = t134 - t428;
+  const Scalar t436 = t132 - t146 - t425;
+  // Link 5, inward
+  const Scalar t437 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t384*Scalar(15.054);
+  const Scalar t438 = t390 + t437*c5;
+  // Link 4, inward
+  const Scalar t439 = t392 + t437*s5;
+  const Scalar t440 = t398 + (t135 - t438*s4);
   // Link 3, inward
-  const Scalar t472 = Scalar(118.44) - t270 - t173*c4 + t141*Scalar(31.0896);
+  const Scalar t441 = Scalar(118.44) - t138 - t438*c4 + t395*Scalar(31.0896);
   // Link 1, inward
-  const Scalar t473 = t464
-      - (t472*(s23*Scalar(0.03216509700993258)) + t175*(c23*Scalar(0.3216509700993258))) - t275;
+  const Scalar t442 = t439*c23 - t441*s23;
+  const Scalar t443 = t405 + t442*Scalar(0.03216509700993258) - t143;
+  const Scalar t444 = t137 + (t163 - t440 - t401);
+  const Scalar t445 = t136 + t159 - t440;
+  const Scalar t446 = t439*Scalar(0.1) + t134;
+  // Link 5, inward
+  const Scalar t447 = t129 - t412;
+  const Scalar t448 = t130 - t413;
+  const Scalar t449 = t447*(c5*Scalar(16.054)) - t101;
+  // Link 4, inward
+  const Scalar t450 = t447*(s5*Scalar(1.6054)) - t105;
   // Link 3, inward
-  const Scalar t474 = t181*s4 + Scalar(118.44) + t182*c4 + t51;
+  const Scalar t451 = t109 + (t448*s4 + Scalar(118.44) + t449*c4);
   // Link 1, inward
-  const Scalar t475 = t274
-      - (t474*(s23*Scalar(0.03216509700993258)) + t183*(c23*Scalar(0.3216509700993258))) - t275;
+  const Scalar t452 = t142
+      - (t451*(s23*Scalar(0.03216509700993258)) + t450*(c23*Scalar(0.3216509700993258))) - t143;
+  const Scalar t453 = t136 + (t448*c4 - t449*s4 - t112);
+  const Scalar t454 = t453*Scalar(2e-05);
+  const Scalar t455 = t134 - t450;
+  const Scalar t456 = t132 + t448;
+  const Scalar t457 = t456*Scalar(2e-05);
+  // Link 5, outward
+  const Scalar t458 = t145 + Scalar(1);
+  // Link 5, inward
+  const Scalar t459 = t458*s5 + t144*c5;
+  const Scalar t460 = t458*c5 - t144*s5;
+  const Scalar t461 = t145*Scalar(0.5211294296001516) + (c5*c5);
+  // Link 4, inward
+  const Scalar t462 = t459*c4 + t0*Scalar(2);
+  const Scalar t463 = t127 - t459*(s4*Scalar(0.5));
+  const Scalar t464 = t147 - t461*(s4*Scalar(21.108)) - t460*Scalar(1.4616) - t462*Scalar(31.0896);
   // Link 3, inward
-  const Scalar t476 = t193*c3 + t191*s3;
-  const Scalar t477 = t194 + (t192*(c4*Scalar(0.3394704338428285)) + t278*Scalar(0.5));
+  const Scalar t465 = t460*c3 - t462*s3;
+  const Scalar t466 = t462*c3 + t460*s3;
+  const Scalar t467 = t463 + (t153*Scalar(0.5) + t461*(c4*Scalar(0.3394704338428285)));
   // Link 1, inward
-  const Scalar t478 = t194 - t476*Scalar(0.17374942102825383);
-  const Scalar t479 = t71 - t194*Scalar(0.28919667590027703);
-  const Scalar t480 = t288 + t283 - t196*(s2*Scalar(0.34749884205650766));
-  const Scalar t481 = t478*c2 - (t479*(c23*Scalar(0.16256240028819927)) + t477*s23)
-      + t480*Scalar(0.5);
+  const Scalar t468 = t463 - t466*Scalar(0.17374942102825383);
+  const Scalar t469 = t144 - t463*Scalar(0.28919667590027703);
+  const Scalar t470 = t166 + t158 - t465*(s2*Scalar(0.34749884205650766));
+  const Scalar t471 = t468*c2 - (t469*(c23*Scalar(0.16256240028819927)) + t467*s23)
+      + t470*Scalar(0.5);
+  const Scalar t472 = t152 - t163 - t464 + t465*Scalar(31.0896);
+  const Scalar t473 = t148 - t159 - t464;
+  // Link 5, inward
+  const Scalar t474 = t144*Scalar(5.054) - s5;
   // Link 3, inward
-  const Scalar t482 = t199*(s4*Scalar(0.03216509700993258)) + t1;
+  const Scalar t475 = t474*(s4*Scalar(0.03216509700993258)) + t1;
   // Link 1, inward
-  const Scalar t483 = -(t482*s23 + t282);
+  const Scalar t476 = -(t475*s23 + t157);
+  const Scalar t477 = t148 + t2*Scalar(31.0896) + t474*c4;
+  const Scalar t478 = t474 + t146;
+  const Scalar t479 = t478*Scalar(2e-05);
   // Link 3, inward
-  const Scalar t484 = t60*Scalar(0.03216509700993258) + t1;
+  const Scalar t480 = t127*Scalar(0.03216509700993258) + t1;
   // Link 1, inward
-  const Scalar t485 = t286 - t6*Scalar(0.03216509700993258) - t484*s23;
-  const Scalar t486 = t0*qd[4];
-  const Scalar t487 = t309*qd[0] - (t2*qd[3] + t486);
-  const Scalar t488 = s5*(Scalar(2e-05)*qd[4]);
-  const Scalar t489 = qd[1] + qd[2];
-  const Scalar t490 = t489*Scalar(2e-05);
-  const Scalar t491 = t471*qd[3] + t473*qd[4] + t475*qd[5];
-  const Scalar t492 = t473*qd[2] - t485*qd[5];
-  const Scalar t493 = t481*qd[3] - t288*qd[4];
-  const Scalar t494 = t158*qd[5];
-  const Scalar t495 = t93*qd[2] - (t124*qd[3] + (t148*qd[4] + t494));
-  const Scalar t496 = t366*qd[2] + t344*qd[1] - t403*qd[3];
-  const Scalar t497 = t344*qd[0] + (t125*qd[3] + t494 + (t149*qd[4] + t94*qd[2]));
-  const Scalar t498 = t366*qd[0] + (t169*qd[3] + t178*qd[4] + t94*qd[1]);
-  const Scalar t499 = t345*qd[1] - t404*qd[3] - t446*qd[5] + t367*qd[2];
-  const Scalar t500 = t345*qd[0] + (t126*qd[3] + t150*qd[4] + (t159*qd[5] + t95*qd[2]));
-  const Scalar t501 = t367*qd[0] + (t170*qd[3] + t186*qd[5] + (t179*qd[4] + t95*qd[1]));
-  const Scalar t502 = t404*qd[0] - (t126*qd[1] + t170*qd[2]);
-  const Scalar t503 = t150*qd[1] + t179*qd[2];
-  const Scalar t504 = t446*qd[0] - (t159*qd[1] + t186*qd[2]);
-  const Scalar t505 = t346*qd[1] - t447*qd[5] + t368*qd[2] - t405*qd[3];
-  const Scalar t506 = t346*qd[0] + (t127*qd[3] + t96*qd[2]);
-  const Scalar t507 = t368*qd[0] + (t96*qd[1] + t171*qd[3]);
-  const Scalar t508 = t405*qd[0] - (t127*qd[1] + t171*qd[2]);
-  const Scalar t509 = t7*qd[0] + s5*qd[3];
-  const Scalar t510 = t340*qd[1] - t443*qd[5] - t362*qd[2] - t400*qd[3] - t429*qd[4];
-  const Scalar t511 = t340*qd[0] + (t452*qd[2] + t468*(Scalar(0.052359226979916636)*qd[5]))
-      + (t460*qd[3] + t466*qd[4]);
-  const Scalar t512 = t362*qd[0] - t452*qd[1];
-  const Scalar t513 = t471*qd[2] - t483*qd[5];
-  const Scalar t514 = t283*qd[3] - t481*qd[4];
-  const Scalar t515 = t400*qd[0] - t460*qd[1];
-  const Scalar t516 = t429*qd[0] - t466*qd[1];
-  const Scalar t517 = t468*qd[1] + (t475*qd[2] - (t483*qd[3] + t485*qd[4]));
-  const Scalar t518 = t93*qd[1] - (t168*qd[3] + (t177*qd[4] + t184*qd[5]));
-  const Scalar t519 = t200*qd[5];
-  const Scalar t520 = t124*qd[1] - (t197*qd[4] + t519) + t168*qd[2];
-  const Scalar t521 = t0*qd[5];
-  const Scalar t522 = t148*qd[1] + (t521 - t197*qd[3]) + t177*qd[2];
-  const Scalar t523 = t158*qd[1];
-  const Scalar t524 = t200*qd[3];
-  const Scalar t525 = t524 - t486 - t184*qd[2] - t523;
-  const Scalar t526 = t365*qd[2] + (t402*qd[3] + t431*qd[4]);
-  const Scalar t527 = t445*qd[0];
-  const Scalar t528 = t445*qd[5];
-  const Scalar t529 = t403*qd[0] + (t198*qd[4] + t519 - t169*qd[2] - t125*qd[1]);
-  const Scalar t530 = t149*qd[1] + (t178*qd[2] + (t521 - t198*qd[3]));
-  const Scalar t531 = t523 + (t486 - t524);
-  C[0] = t260*(Scalar(0.023751)*qd[0]) - t510*Scalar(0.0118755);
-  C[1] = -(t511*Scalar(0.0118755) + t269*(Scalar(0.001243584)*qd[1]));
-  C[2] = t512*Scalar(0.0118755) - (t491*Scalar(0.000621792) + t275*(Scalar(0.001243584)*qd[2]));
-  C[3] = t515*Scalar(0.0118755) + (t514*Scalar(0.001243584) - t513*Scalar(0.000621792));
-  C[4] = t516*Scalar(0.0118755) - (t492*Scalar(0.000621792) + t493*Scalar(0.001243584));
-  C[5] = t443*(Scalar(0.0118755)*qd[0]) - t517*Scalar(0.000621792);
-  C[6] = t526*Scalar(0.0035496) + (t343*qd[1] + (t257*(Scalar(0.0070992)*qd[0]) - t528));
-  C[7] = t343*qd[0] - (t495*Scalar(2e-05) + t59*(Scalar(4e-05)*qd[1]));
-  C[8] = t365*(Scalar(0.0035496)*qd[0]) - (t518*Scalar(2e-05) + t70*(Scalar(4e-05)*qd[2]));
-  C[9] = t402*(Scalar(0.0035496)*qd[0]) + (t520*Scalar(2e-05) + t77*(Scalar(4e-05)*qd[3]));
-  C[10] = t431*(Scalar(0.0035496)*qd[0]) + (t522*Scalar(2e-05) - t80*(Scalar(4e-05)*qd[4]));
-  C[11] = -(t527 + t525*Scalar(2e-05));
-  C[12] = t496*Scalar(2e-05) + (t248*(Scalar(4e-05)*qd[0]) - t528 + t433*qd[4]);
-  C[13] = t497*Scalar(2e-05) - t56*(Scalar(4e-05)*qd[1]);
-  C[14] = t498*Scalar(2e-05) + (t185*qd[5] - t69*(Scalar(4e-05)*qd[2]));
-  C[15] = t75*(Scalar(4e-05)*qd[3]) - t529*Scalar(2e-05);
-  C[16] = t433*qd[0] + (t530*Scalar(2e-05) - t78*(Scalar(4e-05)*qd[4]));
-  C[17] = t531*Scalar(2e-05) + t185*qd[2] - t527;
-  C[18] = t435*qd[4] - t241*(Scalar(0.0004)*qd[0]) - t499*Scalar(0.0002);
-  C[19] = t48*(Scalar(0.0004)*qd[1]) - t500*Scalar(0.0002);
-  C[20] = t67*(Scalar(0.0004)*qd[2]) - t501*Scalar(0.0002);
-  C[21] = t502*Scalar(0.0002) + t71*(Scalar(0.00020216)*qd[4]);
-  C[22] = t435*qd[0]
-      + (t71*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t503*Scalar(0.0002));
-  C[23] = t504*Scalar(0.0002) - t488;
-  C[24] = t505*Scalar(2e-05) + t232*(Scalar(4e-05)*qd[0]);
-  C[25] = t506*Scalar(2e-05) + (t161*qd[5] - t39*(Scalar(4e-05)*qd[1]));
-  C[26] = t507*Scalar(2e-05) + (t188*qd[5] - t65*(Scalar(4e-05)*qd[2]));
-  C[27] = t73*(Scalar(4e-05)*qd[3]) - t202*qd[5] - t508*Scalar(2e-05);
+  const Scalar t481 = t164 - t6*Scalar(0.03216509700993258) - t480*s23;
+  const Scalar t482 = t0*qd[4];
+  const Scalar t483 = t191*qd[0] - (t2*qd[3] + t482);
+  const Scalar t484 = s5*(Scalar(2e-05)*qd[4]);
+  const Scalar t485 = qd[1] + qd[2];
+  const Scalar t486 = t485*Scalar(2e-05);
+  const Scalar t487 = t432*qd[3] + t443*qd[4] + t452*qd[5];
+  const Scalar t488 = t443*qd[2] - t481*qd[5];
+  const Scalar t489 = t471*qd[3] - t166*qd[4];
+  const Scalar t490 = t246*qd[2] + t222*qd[1] + t311*qd[4];
+  const Scalar t491 = t323*qd[5];
+  const Scalar t492 = t490*Scalar(177.48) + (t282*qd[3] - t491);
+  const Scalar t493 = t420*qd[5];
+  const Scalar t494 = t339*qd[2] - t378*qd[3] - (t408*qd[4] + t493);
+  const Scalar t495 = t340*qd[2] + t493 + (t379*qd[3] + t409*qd[4]);
+  const Scalar t496 = t225*qd[1] + t284*qd[3] + t324*qd[5] + t248*qd[2];
+  const Scalar t497 = t225*qd[0] - (t341*qd[2] + t380*qd[3] + (t410*qd[4] + t421*qd[5]));
+  const Scalar t498 = t248*qd[0] - (t341*qd[1] + t455*qd[5] + (t435*qd[3] + t446*qd[4]));
+  const Scalar t499 = t284*qd[0] - (t380*qd[1] + t435*qd[2]);
+  const Scalar t500 = t410*qd[1] + t446*qd[2];
+  const Scalar t501 = t324*qd[0] - (t421*qd[1] + t455*qd[2]);
+  const Scalar t502 = t226*qd[1] + t325*qd[5] + t249*qd[2] + t285*qd[3];
+  const Scalar t503 = t226*qd[0] - (t342*qd[2] + t381*qd[3]);
+  const Scalar t504 = t249*qd[0] - (t342*qd[1] + t436*qd[3]);
+  const Scalar t505 = t285*qd[0] - (t381*qd[1] + t436*qd[2]);
+  const Scalar t506 = t7*qd[0] + s5*qd[3];
+  const Scalar t507 = t221*qd[1] - t322*qd[5] - t242*qd[2] - t281*qd[3] - t309*qd[4];
+  const Scalar t508 = t221*qd[0] + (t338*qd[2] + t419*(Scalar(0.052359226979916636)*qd[5]))
+      + (t376*qd[3] + t407*qd[4]);
+  const Scalar t509 = t242*qd[0] - t338*qd[1];
+  const Scalar t510 = t432*qd[2] - t476*qd[5];
+  const Scalar t511 = t158*qd[3] - t471*qd[4];
+  const Scalar t512 = t281*qd[0] - t376*qd[1];
+  const Scalar t513 = t309*qd[0] - t407*qd[1];
+  const Scalar t514 = t419*qd[1] + (t452*qd[2] - (t476*qd[3] + t481*qd[4]));
+  const Scalar t515 = t339*qd[1] - t433*qd[3] - (t444*qd[4] + t453*qd[5]);
+  const Scalar t516 = t0*qd[5];
+  const Scalar t517 = t408*qd[1] + (t516 - t472*qd[3]) + t444*qd[2];
+  const Scalar t518 = t477*qd[5];
+  const Scalar t519 = t282*qd[0] + (t378*qd[1] - (t472*qd[4] + t518) + t433*qd[2]);
+  const Scalar t520 = t323*qd[0];
+  const Scalar t521 = t420*qd[1];
+  const Scalar t522 = t477*qd[3];
+  const Scalar t523 = t453*qd[2] + (t482 - t522) + t521 - t520;
+  const Scalar t524 = t247*qd[2] + t312*qd[4] + (t283*qd[3] + t491);
+  const Scalar t525 = t247*qd[0] - (t340*qd[1] + (t434*qd[3] + t445*qd[4]));
+  const Scalar t526 = t283*qd[0] + (t473*qd[4] + t518 - t434*qd[2] - t379*qd[1]);
+  const Scalar t527 = t312*qd[0] + (t473*qd[3] - t516 - t445*qd[2] - t409*qd[1]);
+  const Scalar t528 = t520 + (t522 - t482 - t521);
+  C[0] = t78*(Scalar(0.023751)*qd[0]) - t507*Scalar(0.0118755);
+  C[1] = -(t508*Scalar(0.0118755) + t126*(Scalar(0.001243584)*qd[1]));
+  C[2] = t509*Scalar(0.0118755) - (t487*Scalar(0.000621792) + t143*(Scalar(0.001243584)*qd[2]));
+  C[3] = t512*Scalar(0.0118755) + (t511*Scalar(0.001243584) - t510*Scalar(0.000621792));
+  C[4] = t513*Scalar(0.0118755) - (t488*Scalar(0.000621792) + t489*Scalar(0.001243584));
+  C[5] = t322*(Scalar(0.0118755)*qd[0]) - t514*Scalar(0.000621792);
+  C[6] = t492*Scalar(2e-05) + t75*(Scalar(0.0070992)*qd[0]);
+  C[7] = t222*(Scalar(0.0035496)*qd[0]) - (t494*Scalar(2e-05) + t119*(Scalar(4e-05)*qd[1]));
+  C[8] = t246*(Scalar(0.0035496)*qd[0]) - (t515*Scalar(2e-05) + t137*(Scalar(4e-05)*qd[2]));
+  C[9] = t519*Scalar(2e-05) + t152*(Scalar(4e-05)*qd[3]);
+  C[10] = t311*(Scalar(0.0035496)*qd[0]) + (t517*Scalar(2e-05) - t163*(Scalar(4e-05)*qd[4]));
+  C[11] = t523*Scalar(2e-05);
+  C[12] = t66*(Scalar(4e-05)*qd[0]) - t224*qd[1] - t524*Scalar(2e-05);
+  C[13] = t495*Scalar(2e-05) - t114*(Scalar(4e-05)*qd[1]) - t224*qd[0];
+  C[14] = t454*qd[5] - t136*(Scalar(4e-05)*qd[2]) - t525*Scalar(2e-05);
+  C[15] = t148*(Scalar(4e-05)*qd[3]) - t526*Scalar(2e-05);
+  C[16] = -(t527*Scalar(2e-05) + t159*(Scalar(4e-05)*qd[4]));
+  C[17] = t454*qd[2] - t528*Scalar(2e-05);
+  C[18] = t496*Scalar(0.0002) + (t314*qd[4] - t59*(Scalar(0.0004)*qd[0]));
+  C[19] = t497*Scalar(0.0002) + t106*(Scalar(0.0004)*qd[1]);
+  C[20] = t498*Scalar(0.0002) + t134*(Scalar(0.0004)*qd[2]);
+  C[21] = t499*Scalar(0.0002) + t144*(Scalar(0.00020216)*qd[4]);
+  C[22] = t314*qd[0]
+      + (t144*(Scalar(0.00020216)*qd[3]) - s5*(Scalar(2e-05)*qd[5]) - t500*Scalar(0.0002));
+  C[23] = t501*Scalar(0.0002) - t484;
+  C[24] = t50*(Scalar(4e-05)*qd[0]) - t502*Scalar(2e-05);
+  C[25] = t423*qd[5] - t96*(Scalar(4e-05)*qd[1]) - t503*Scalar(2e-05);
+  C[26] = t457*qd[5] - t132*(Scalar(4e-05)*qd[2]) - t504*Scalar(2e-05);
+  C[27] = t146*(Scalar(4e-05)*qd[3]) - t479*qd[5] - t505*Scalar(2e-05);
   C[28] = Scalar(0);
-  C[29] = t161*qd[1] + (t188*qd[2] - t202*qd[3]) - t447*(Scalar(2e-05)*qd[0]);
-  C[30] = t378*qd[3] - t309*t490 - t7*(Scalar(2e-05)*qd[4]);
-  C[31] = -t487*Scalar(2e-05);
-  C[32] = -t487*Scalar(2e-05);
-  C[33] = t2*t490 - t488 + t378*qd[0];
-  C[34] = t0*t490 - t509*Scalar(2e-05);
+  C[29] = t423*qd[1] + (t457*qd[2] - t479*qd[3]) - t325*(Scalar(2e-05)*qd[0]);
+  C[30] = t259*qd[3] - t191*t486 - t7*(Scalar(2e-05)*qd[4]);
+  C[31] = -t483*Scalar(2e-05);
+  C[32] = -t483*Scalar(2e-05);
+  C[33] = t2*t486 - t484 + t259*qd[0];
+  C[34] = t0*t486 - t506*Scalar(2e-05);
   C[35] = Scalar(0);
 }
 
 // C(q, qd) with C(q, qd) qd = V(q, qd), from the Christoffel symbols of the first kind, so that
 // dM/dt - 2 C is skew-symmetric (row-major).
-// 898 mul, 718 add, 0 div, 8 sin/cos, 0 sqrt.
+// 898 mul, 717 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
   State<Scalar> x;
@@ -1901,7 +1881,7 @@ void coriolis_matrix(const Scalar* q, const Scalar* qd, Scalar* C) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// From a precomputed State (see make_state): 676 mul, 569 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 675 mul, 569 add, 0 div, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar c2 = x.c[1];
@@ -1938,589 +1918,584 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
   const Scalar t17 = t12*c3 - t16;
   const Scalar t18 = t11*c3;
   const Scalar t19 = t12*s3 + t18;
-  const Scalar t20 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925);
+  const Scalar t20 = c23*s23;
+  const Scalar t21 = (c23*c23);
+  const Scalar t22 = t21 - t20*Scalar(35.12630541871921);
+  const Scalar t23 = (s23*s23);
+  const Scalar t24 = t20 - t23*Scalar(35.12630541871921);
+  const Scalar t25 = t21*Scalar(3.809634089856415) + Scalar(107.54727183688436);
+  const Scalar t26 = t20 + Scalar(0.8036809249408984);
+  const Scalar t27 = t21 - t23;
+  const Scalar t28 = t20 - t27*Scalar(0.03467397993703832);
+  const Scalar t29 = t19*Scalar(0.028468692852254496) + t17 - t28*Scalar(0.8447385577351252);
+  const Scalar t30 = t29*Scalar(296.05868769230767);
   // Link 4, outward
-  const Scalar t21 = c3*s4;
-  const Scalar t22 = t21*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
-  const Scalar t23 = c4*s4;
-  const Scalar t24 = t23*Scalar(7.5);
+  const Scalar t31 = t17 - t20;
+  const Scalar t32 = t31*Scalar(21.27093596059113) + t21;
+  const Scalar t33 = t32*(s4*Scalar(0.13528823725424857)) + c4;
+  const Scalar t34 = c23*Scalar(40)*t4;
+  const Scalar t35 = t3*c23;
+  const Scalar t36 = t3*Scalar(0.0003)*t4;
   // Link 5, outward
-  const Scalar t25 = c3*c4;
-  const Scalar t26 = c4*Scalar(0.04701250578971746) + t25;
-  const Scalar t27 = s3*s5;
-  const Scalar t28 = t26*c5 + (s5 - t27);
-  const Scalar t29 = t0*t1;
-  const Scalar t30 = (t0*t0);
-  const Scalar t31 = (c4*c4);
-  const Scalar t32 = t30 + t31;
-  const Scalar t33 = t1*c4;
-  const Scalar t34 = t33 - t22;
-  const Scalar t35 = c4*Scalar(10)*t0;
-  const Scalar t36 = t28*Scalar(0.001243584) + t29*Scalar(0.00024216);
+  const Scalar t37 = t32*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t38 = t19 - t23;
+  const Scalar t39 = t38*Scalar(21.27093596059113) + t20;
+  const Scalar t40 = t37*c5 - t39*s5;
+  const Scalar t41 = t10*t7;
+  const Scalar t42 = (t7*t7);
+  const Scalar t43 = (t4*t4);
+  const Scalar t44 = t42 + t43;
+  const Scalar t45 = t10*t4;
+  const Scalar t46 = t45*Scalar(16.054) - t33*Scalar(10.8036);
+  const Scalar t47 = t7*t4;
+  const Scalar t48 = t41*Scalar(6.054) - t40*Scalar(1.4616);
   // Link 5, inward
-  const Scalar t37 = t33 - t34*Scalar(16.054);
-  const Scalar t38 = t29*Scalar(4e-05) - t36;
-  const Scalar t39 = t29*c5;
-  const Scalar t40 = t39 - t32*s5;
-  const Scalar t41 = t29*s5;
-  const Scalar t42 = t32*c5 + t41;
-  const Scalar t43 = t35*s5;
-  const Scalar t44 = t37*c5 + t43;
+  const Scalar t49 = t45 - t46;
+  const Scalar t50 = t48 - t41;
+  const Scalar t51 = -t50*Scalar(4e-05);
+  const Scalar t52 = t41*c5;
+  const Scalar t53 = t44*s5 + t52;
+  const Scalar t54 = t41*s5;
+  const Scalar t55 = t44*c5 - t54;
   // Link 4, inward
-  const Scalar t45 = t35*c5;
-  const Scalar t46 = t24 - t45;
-  const Scalar t47 = t37*s5 + t46;
-  const Scalar t48 = -t47*Scalar(4e-05);
-  const Scalar t49 = t40*c4 - t33*s4;
-  const Scalar t50 = t49*Scalar(0.001243584);
-  const Scalar t51 = t40*s4 + t33*c4;
-  const Scalar t52 = t51*Scalar(0.001243584);
+  const Scalar t56 = t34 - t47*(s5*Scalar(10));
+  const Scalar t57 = t49*c5 + t56;
+  const Scalar t58 = t57*Scalar(0.03216509700993258);
+  const Scalar t59 = t51*Scalar(804.1274252483146) + t35*Scalar(1.045365652822809);
+  const Scalar t60 = t36 - t47*(c5*Scalar(0.0004));
+  const Scalar t61 = t49*(s5*Scalar(4e-05)) - t60;
+  const Scalar t62 = t53*c4 + t45*s4;
+  const Scalar t63 = t45*c4 - t53*s4;
   // Link 3, inward
-  const Scalar t53 = t50 + Scalar(0.010956925);
-  const Scalar t54 = t42*Scalar(0.001243584) + Scalar(0.384876294);
-  const Scalar t55 = t42*Scalar(5.8464e-05) - t50;
-  const Scalar t56 = t20 - t38*c4;
-  const Scalar t57 = t55 - t44*(s4*Scalar(4e-05)) - t56;
-  const Scalar t58 = t53*s3 + t54*c3;
-  const Scalar t59 = t57 + t58;
-  // Link 5, outward
-  const Scalar t60 = c4*c5;
-  const Scalar t61 = s5*Scalar(21.27093596059113) + t60;
-  const Scalar t62 = t33 - s4*Scalar(0.09104273078360534);
-  const Scalar t63 = t29*Scalar(0.00024216) + t61*Scalar(5.8464e-05);
-  // Link 5, inward
-  const Scalar t64 = t33 - t62*Scalar(16.054);
-  const Scalar t65 = t29*Scalar(4e-05) - t63;
-  const Scalar t66 = t64*c5 + t43;
-  const Scalar t67 = t66*Scalar(4e-05);
-  // Link 4, inward
-  const Scalar t68 = t64*s5 + t46;
-  const Scalar t69 = -t68*Scalar(4e-05);
-  const Scalar t70 = t65*c4;
-  const Scalar t71 = t55 + t70 - t67*s4;
-  // Link 3, inward
-  const Scalar t72 = t58 + t71;
-  const Scalar t73 = c5*s5;
-  const Scalar t74 = (s5*s5);
-  // Link 5, inward
-  const Scalar t75 = -t73*Scalar(0.00020216);
-  // Link 4, inward
-  const Scalar t76 = t75*c4;
-  const Scalar t77 = t76 - t2;
-  const Scalar t78 = t2*s3;
-  // Link 3, inward
-  const Scalar t79 = t77 + t78;
-  // Link 4, inward
-  const Scalar t80 = t2 + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t81 = c3*Scalar(0.001243584)*c5 - t78;
-  const Scalar t82 = t81 + t80;
+  const Scalar t64 = t22 - t62*Scalar(0.11349753694581281);
+  const Scalar t65 = t24 - t55*Scalar(0.11349753694581281);
+  const Scalar t66 = t59*c4 + t30*Scalar(1.045365652822809);
+  const Scalar t67 = t62 + t55*Scalar(0.04701250578971746);
+  const Scalar t68 = t66 + (t58*s4 - t67);
+  const Scalar t69 = t68*Scalar(0.001243584);
+  const Scalar t70 = t65*c3 - t64*s3;
+  const Scalar t71 = t64*c3 + t65*s3;
+  const Scalar t72 = t59*s4;
+  const Scalar t73 = t25 - t63;
+  const Scalar t74 = t58*c4 + t73 - t72;
+  // Link 2, inward
+  const Scalar t75 = t70*Scalar(0.00380751875) + t13;
+  const Scalar t76 = t15 - t63*Scalar(0.001243584) - t71*Scalar(0.00380751875);
+  const Scalar t77 = t26*(c23*Scalar(0.0047376));
+  const Scalar t78 = t77 - t63*(c23*Scalar(5.8464e-05)) - t75*s2 + t76*c2;
+  const Scalar t79 = t78 - t61*c23 - t74*(s23*Scalar(0.001243584));
   // Link 3, outward
-  const Scalar t83 = t12 + Scalar(1);
-  const Scalar t84 = t16 - t83*c3;
-  const Scalar t85 = t83*s3 + t18;
-  const Scalar t86 = Scalar(0.17374942102825383) - s2;
+  const Scalar t80 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925);
+  // Link 4, outward
+  const Scalar t81 = c3*s4;
+  const Scalar t82 = t81*Scalar(1.936564096175408) + s4*Scalar(0.09104273078360534);
+  const Scalar t83 = c4*s4;
+  const Scalar t84 = t83*Scalar(0.0003);
   // Link 5, outward
-  const Scalar t87 = c4*Scalar(0.18805002315886984) + t25;
-  const Scalar t88 = t87*c5 + (s5*Scalar(4) - t27);
+  const Scalar t85 = c3*c4;
+  const Scalar t86 = c4*Scalar(0.04701250578971746) + t85;
+  const Scalar t87 = s3*s5;
+  const Scalar t88 = t86*c5 + (s5 - t87);
+  const Scalar t89 = t0*t1;
+  const Scalar t90 = (t0*t0);
+  const Scalar t91 = (c4*c4);
+  const Scalar t92 = t90 + t91;
+  const Scalar t93 = t1*c4;
+  const Scalar t94 = c4*Scalar(0.0004)*t0;
+  const Scalar t95 = t88*Scalar(0.001243584) + t89*Scalar(0.00024216);
   // Link 5, inward
-  const Scalar t89 = t33*Scalar(0.00240864) - (t21*Scalar(0.001243584) + s4*Scalar(0.000233856));
-  const Scalar t90 = t88*Scalar(0.001243584) + t29*Scalar(0.00080864);
-  const Scalar t91 = t89*c5 - t43*Scalar(0.00016);
+  const Scalar t96 = t82*Scalar(0.00064216) - t93*Scalar(0.00060216);
+  const Scalar t97 = t89*Scalar(4e-05) - t95;
+  const Scalar t98 = t89*c5;
+  const Scalar t99 = t98 - t92*s5;
+  const Scalar t100 = t89*s5;
+  const Scalar t101 = t92*c5 + t100;
+  const Scalar t102 = t94*s5;
+  const Scalar t103 = t96*c5 + t102;
   // Link 4, inward
-  const Scalar t92 = t23*Scalar(0.0012) - t45*Scalar(0.00016) - t89*s5;
+  const Scalar t104 = t94*c5;
+  const Scalar t105 = t84 - t104;
+  const Scalar t106 = -(t96*s5 + t105);
+  const Scalar t107 = t99*c4 - t93*s4;
+  const Scalar t108 = t107*Scalar(0.001243584);
+  const Scalar t109 = t99*s4 + t93*c4;
+  const Scalar t110 = t109*Scalar(0.001243584);
   // Link 3, inward
-  const Scalar t93 = t90*c4 + t20 - t91*s4 - t55*Scalar(4);
+  const Scalar t111 = t108 + Scalar(0.010956925);
+  const Scalar t112 = t101*Scalar(0.001243584) + Scalar(0.384876294);
+  const Scalar t113 = t101*Scalar(5.8464e-05) - t108;
+  const Scalar t114 = t80 - t97*c4;
+  const Scalar t115 = t113 - t103*s4 - t114;
+  const Scalar t116 = t111*s3 + t112*c3;
+  const Scalar t117 = t111*c3 - t112*s3;
+  const Scalar t118 = t117*Scalar(0.34749884205650766) + t110;
+  const Scalar t119 = t115 + t116;
+  const Scalar t120 = t97*s4;
+  const Scalar t121 = Scalar(0.0047376) - t103*c4 + (t110 - t120);
+  // Link 2, inward
+  const Scalar t122 = t116 + Scalar(0.06834842919026991);
+  const Scalar t123 = t118 + Scalar(0.6903913435);
+  const Scalar t124 = t110*(c23*Scalar(0.04701250578971746));
+  const Scalar t125 = t123*c2 + (t124 - t122*(s2*Scalar(0.34749884205650766)));
+  const Scalar t126 = t125 - (t121*s23 + t106*c23);
   // Link 5, outward
-  const Scalar t94 = t0 - s5;
-  const Scalar t95 = t1 + c5;
-  const Scalar t96 = t94*t95;
-  const Scalar t97 = s4 - t96;
-  const Scalar t98 = (t94*t94) + t31;
-  const Scalar t99 = t95*c4;
-  const Scalar t100 = t99 - t60;
+  const Scalar t127 = c4*c5;
+  const Scalar t128 = s5*Scalar(21.27093596059113) + t127;
+  const Scalar t129 = t128*Scalar(5.8464e-05) + t89*Scalar(0.00024216);
   // Link 5, inward
-  const Scalar t101 = t99*Scalar(0.00060216) - t60*Scalar(0.00024216);
-  const Scalar t102 = t101 - t22*Scalar(0.00064216);
-  const Scalar t103 = t2*Scalar(0.03216509700993258) + t94*(c4*Scalar(0.0004));
-  const Scalar t104 = s4 - t96*Scalar(0.3148125077862215);
-  const Scalar t105 = t104 - t28*Scalar(1.936564096175408);
-  const Scalar t106 = t97*c5 + t98*s5;
-  const Scalar t107 = t98*c5 - t97*s5;
+  const Scalar t130 = s4*Scalar(5.8464e-05) - t93*Scalar(0.00060216);
+  const Scalar t131 = t89*Scalar(4e-05) - t129;
+  const Scalar t132 = t130*c5 + t102;
   // Link 4, inward
-  const Scalar t108 = t103*s5 + c4*Scalar(0.0019);
-  const Scalar t109 = t108 - t102*c5;
-  const Scalar t110 = t105*Scalar(0.00064216) + s4*Scalar(0.0013);
-  const Scalar t111 = t24*Scalar(4e-05) - t103*c5;
-  const Scalar t112 = t102*s5 - t111;
-  const Scalar t113 = t106*c4 + t100*s4;
-  const Scalar t114 = t100*c4 - t106*s4;
+  const Scalar t133 = -(t130*s5 + t105);
+  const Scalar t134 = t131*c4;
+  const Scalar t135 = t113 + (t134 - t132*s4);
   // Link 3, inward
-  const Scalar t115 = Scalar(1) - t113*Scalar(0.11349753694581281);
-  const Scalar t116 = t107*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t117 = t113*Scalar(0.001243584) + t107*Scalar(5.8464e-05);
-  const Scalar t118 = t110*c4 - (t109*s4 + t20) + t117;
-  const Scalar t119 = t115*s3 + t116*c3;
-  // Link 5, outward
-  const Scalar t120 = c4 + Scalar(1);
-  const Scalar t121 = (t120*t120) + t30;
-  const Scalar t122 = t1*t120;
-  const Scalar t123 = t122 + t1;
+  const Scalar t136 = t116 + t135;
+  const Scalar t137 = t131*s4;
+  const Scalar t138 = Scalar(0.0047376) - t137 - t132*c4 + t110;
+  // Link 2, inward
+  const Scalar t139 = t124 - t116*(s2*Scalar(0.34749884205650766));
+  const Scalar t140 = t118*c2;
+  const Scalar t141 = t140 + t139;
+  const Scalar t142 = t141 - (t138*s23 + t133*c23);
+  const Scalar t143 = c5*s5;
+  const Scalar t144 = (s5*s5);
   // Link 5, inward
-  const Scalar t124 = t122*Scalar(15.054) + t1*Scalar(6.054) - t22*Scalar(16.054);
-  const Scalar t125 = t0*Scalar(10)*t120 + t0;
-  const Scalar t126 = t39 - t121*s5;
-  const Scalar t127 = t121*c5 + t41;
-  const Scalar t128 = t125*s5;
-  const Scalar t129 = t124*c5 - t128;
+  const Scalar t145 = -t143*Scalar(0.00020216);
   // Link 4, inward
-  const Scalar t130 = t24 - t125*c5;
-  const Scalar t131 = t124*s5 - t130;
-  const Scalar t132 = t126*c4 - t123*s4;
-  const Scalar t133 = t126*s4 + t123*c4;
-  const Scalar t134 = t133*Scalar(31.0896);
+  const Scalar t146 = t145*c4;
+  const Scalar t147 = t146 - t2;
+  const Scalar t148 = t2*s3;
   // Link 3, inward
-  const Scalar t135 = t132*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t136 = t127*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t137 = t127*Scalar(5.8464e-05) - t132*Scalar(0.001243584);
-  const Scalar t138 = t137 + t129*(s4*Scalar(4e-05)) - t56;
-  const Scalar t139 = t135*s3 + t136*c3;
-  // Link 6, outward
-  const Scalar t140 = t1 + Scalar(1);
-  const Scalar t141 = t140*(c4*Scalar(0.062289772019434406));
-  const Scalar t142 = t0*Scalar(4e-05)*t140;
-  // Link 5, inward
-  const Scalar t143 = t34 - t141;
-  const Scalar t144 = t143*Scalar(16.054);
-  const Scalar t145 = t36 - t142;
-  const Scalar t146 = t144*c5 - t43;
-  const Scalar t147 = t146*Scalar(4e-05);
+  const Scalar t149 = t2*(c3*Scalar(804.1274252483146));
+  const Scalar t150 = t149 + t1*Scalar(2.8777074308563813);
+  const Scalar t151 = t147 + t148;
+  const Scalar t152 = t145*s4;
+  const Scalar t153 = t152 - t1*Scalar(0.001243584);
+  // Link 2, inward
+  const Scalar t154 = c23*Scalar(5.8464e-05)*t1;
+  const Scalar t155 = t153*s23;
+  const Scalar t156 = t150*(c2*Scalar(0.000432144)) + (t154 - t148*(s2*Scalar(0.34749884205650766)))
+      + t155;
   // Link 4, inward
-  const Scalar t148 = t144*s5 - t46;
-  const Scalar t149 = t148*Scalar(4e-05);
-  // Link 5, inward
-  const Scalar t150 = t101 - s4*Scalar(5.8464e-05);
-  const Scalar t151 = t104 - t61*Scalar(0.09104273078360534);
-  // Link 4, inward
-  const Scalar t152 = t108 - t150*c5;
-  const Scalar t153 = t151*Scalar(0.00064216) + s4*Scalar(0.0013);
-  const Scalar t154 = t150*s5 - t111;
-  const Scalar t155 = t117 + (t153*c4 - t152*s4);
-  // Link 5, inward
-  const Scalar t156 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t122*Scalar(15.054);
-  const Scalar t157 = t128 + t156*c5;
-  // Link 4, inward
-  const Scalar t158 = t130 + t156*s5;
-  const Scalar t159 = -t158*Scalar(4e-05);
-  const Scalar t160 = t137 + (t70 - t157*(s4*Scalar(4e-05)));
-  // Link 5, inward
-  const Scalar t161 = t62 - t141;
-  const Scalar t162 = t161*Scalar(16.054);
-  const Scalar t163 = t63 - t142;
-  const Scalar t164 = t162*c5 - t43;
-  const Scalar t165 = t164*Scalar(4e-05);
-  // Link 4, inward
-  const Scalar t166 = t162*s5 - t46;
-  const Scalar t167 = t166*Scalar(4e-05);
-  // Link 5, outward
-  const Scalar t168 = t74 + Scalar(1);
-  // Link 5, inward
-  const Scalar t169 = t168*s5 + t73*c5;
-  const Scalar t170 = t168*c5 - t73*s5;
-  const Scalar t171 = (c5*c5)*Scalar(0.00084432) + t74*Scalar(0.00044);
-  // Link 4, inward
-  const Scalar t172 = t169*c4 + t0*Scalar(2);
-  const Scalar t173 = t60*Scalar(5.7554148617127625) - t169*(s4*Scalar(2.8777074308563813));
-  const Scalar t174 = t76 - t171*s4 - t170*Scalar(5.8464e-05) - t172*Scalar(0.001243584);
+  const Scalar t157 = t2 + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t175 = t170*c3 - t172*s3;
-  // Link 5, inward
-  const Scalar t176 = t73*Scalar(0.00020216) - s5*Scalar(4e-05);
+  const Scalar t158 = c3*Scalar(0.001243584)*c5 - t148;
+  const Scalar t159 = t149 + c5*s3;
+  const Scalar t160 = t159*Scalar(0.34749884205650766) + t1;
+  const Scalar t161 = t158 + t157;
+  // Link 2, inward
+  const Scalar t162 = t1*s23;
+  const Scalar t163 = t160*c2 - t162;
+  const Scalar t164 = t163*Scalar(0.001243584) + (t158*(s2*Scalar(0.34749884205650766)) + t154);
   // Link 3, outward
-  const Scalar t177 = c23*s23;
-  const Scalar t178 = (c23*c23);
-  const Scalar t179 = t178 - t177*Scalar(35.12630541871921);
-  const Scalar t180 = (s23*s23);
-  const Scalar t181 = t177 - t180*Scalar(35.12630541871921);
-  const Scalar t182 = t178*Scalar(3.809634089856415) + Scalar(107.54727183688436);
-  const Scalar t183 = t177 + Scalar(0.8036809249408984);
-  const Scalar t184 = t178 - t180;
-  const Scalar t185 = t177 - t184*Scalar(0.03467397993703832);
-  const Scalar t186 = t19*Scalar(0.028468692852254496) + t17 - t185*Scalar(0.8447385577351252);
-  const Scalar t187 = t186*Scalar(296.05868769230767);
+  const Scalar t165 = t12 + Scalar(1);
+  const Scalar t166 = t16 - t165*c3;
+  const Scalar t167 = t165*s3 + t18;
+  const Scalar t168 = Scalar(0.17374942102825383) - s2;
   // Link 4, outward
-  const Scalar t188 = t17 - t177;
-  const Scalar t189 = t188*Scalar(21.27093596059113) + t178;
-  const Scalar t190 = t189*(s4*Scalar(0.13528823725424857)) + c4;
-  const Scalar t191 = c23*Scalar(40)*t4;
-  const Scalar t192 = t3*c23;
-  const Scalar t193 = t3*Scalar(0.0003)*t4;
+  const Scalar t169 = t3 - s4;
+  const Scalar t170 = t4 + c4;
+  const Scalar t171 = c23*c4;
+  const Scalar t172 = c23*s4;
+  const Scalar t173 = Scalar(0.04701250578971746) - t20 + t21*Scalar(0.04701250578971746) - t166;
+  const Scalar t174 = t169*(c23*Scalar(2.0244175906316184));
   // Link 5, outward
-  const Scalar t194 = t189*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t195 = t19 - t180;
-  const Scalar t196 = t195*Scalar(21.27093596059113) + t177;
-  const Scalar t197 = t194*c5 - t196*s5;
-  const Scalar t198 = t10*t7;
-  const Scalar t199 = (t7*t7);
-  const Scalar t200 = (t4*t4);
-  const Scalar t201 = t199 + t200;
-  const Scalar t202 = t10*t4;
-  const Scalar t203 = t202*Scalar(16.054) - t190*Scalar(10.8036);
-  const Scalar t204 = t7*t4;
-  const Scalar t205 = t198*Scalar(6.054) - t197*Scalar(1.4616);
-  // Link 5, inward
-  const Scalar t206 = t202 - t203;
-  const Scalar t207 = t205 - t198;
-  const Scalar t208 = -t207*Scalar(4e-05);
-  const Scalar t209 = t198*c5;
-  const Scalar t210 = t201*s5 + t209;
-  const Scalar t211 = t198*s5;
-  const Scalar t212 = t201*c5 - t211;
-  // Link 4, inward
-  const Scalar t213 = t191 - t204*(s5*Scalar(10));
-  const Scalar t214 = t206*c5 + t213;
-  const Scalar t215 = t214*Scalar(0.03216509700993258);
-  const Scalar t216 = t208*Scalar(804.1274252483146) + t192*Scalar(1.045365652822809);
-  const Scalar t217 = t193 - t204*(c5*Scalar(0.0004));
-  const Scalar t218 = t206*(s5*Scalar(4e-05)) - t217;
-  const Scalar t219 = t210*c4 + t202*s4;
-  const Scalar t220 = t202*c4 - t210*s4;
-  // Link 3, inward
-  const Scalar t221 = t179 - t219*Scalar(0.11349753694581281);
-  const Scalar t222 = t181 - t212*Scalar(0.11349753694581281);
-  const Scalar t223 = t216*c4 + t187*Scalar(1.045365652822809);
-  const Scalar t224 = t219 + t212*Scalar(0.04701250578971746);
-  const Scalar t225 = t223 + (t215*s4 - t224);
-  const Scalar t226 = t225*Scalar(0.001243584);
-  const Scalar t227 = t222*c3 - t221*s3;
-  const Scalar t228 = t221*c3 + t222*s3;
-  const Scalar t229 = t216*s4;
-  const Scalar t230 = t182 - t220;
-  const Scalar t231 = t215*c4 + t230 - t229;
-  // Link 2, inward
-  const Scalar t232 = t227*Scalar(0.00380751875) + t13;
-  const Scalar t233 = t15 - t220*Scalar(0.001243584) - t228*Scalar(0.00380751875);
-  const Scalar t234 = t183*(c23*Scalar(0.0047376));
-  const Scalar t235 = t234 - t220*(c23*Scalar(5.8464e-05)) - t232*s2 + t233*c2;
-  const Scalar t236 = t235 - t218*c23 - t231*(s23*Scalar(0.001243584));
-  // Link 3, inward
-  const Scalar t237 = t53*c3 - t54*s3;
-  const Scalar t238 = t237*Scalar(0.34749884205650766) + t52;
-  const Scalar t239 = t38*(s4*Scalar(25000));
-  const Scalar t240 = t44*c4 + t239;
-  const Scalar t241 = t52 + Scalar(0.0047376) - t240*Scalar(4e-05);
-  // Link 2, inward
-  const Scalar t242 = t58 + Scalar(0.06834842919026991);
-  const Scalar t243 = t238 + Scalar(0.6903913435);
-  const Scalar t244 = t52*(c23*Scalar(0.04701250578971746));
-  const Scalar t245 = t243*c2 + (t244 - t242*(s2*Scalar(0.34749884205650766)));
-  const Scalar t246 = t245 - (t241*s23 + t48*c23);
-  // Link 3, inward
-  const Scalar t247 = t65*s4;
-  const Scalar t248 = t52 + (Scalar(0.0047376) - t247) - t67*c4;
-  // Link 2, inward
-  const Scalar t249 = t244 - t58*(s2*Scalar(0.34749884205650766));
-  const Scalar t250 = t238*c2;
-  const Scalar t251 = t250 + t249;
-  const Scalar t252 = t251 - (t248*s23 + t69*c23);
-  // Link 3, inward
-  const Scalar t253 = t2*(c3*Scalar(804.1274252483146));
-  const Scalar t254 = t253 + t1*Scalar(2.8777074308563813);
-  const Scalar t255 = t75*s4;
-  const Scalar t256 = t255 - t1*Scalar(0.001243584);
-  // Link 2, inward
-  const Scalar t257 = c23*Scalar(5.8464e-05)*t1;
-  const Scalar t258 = t256*s23;
-  const Scalar t259 = t254*(c2*Scalar(0.000432144)) + (t257 - t78*(s2*Scalar(0.34749884205650766)))
-      + t258;
-  // Link 3, inward
-  const Scalar t260 = t253 + c5*s3;
-  const Scalar t261 = t260*Scalar(0.34749884205650766) + t1;
-  // Link 2, inward
-  const Scalar t262 = t1*s23;
-  const Scalar t263 = t261*c2 - t262;
-  const Scalar t264 = t263*Scalar(0.001243584) + (t81*(s2*Scalar(0.34749884205650766)) + t257);
-  // Link 4, outward
-  const Scalar t265 = t3 - s4;
-  const Scalar t266 = t4 + c4;
-  const Scalar t267 = c23*c4;
-  const Scalar t268 = c23*s4;
-  const Scalar t269 = Scalar(0.04701250578971746) - t177 + t178*Scalar(0.04701250578971746) - t84;
-  const Scalar t270 = t265*(c23*Scalar(2.0244175906316184));
-  // Link 5, outward
-  const Scalar t271 = t265*c5 + t6;
-  const Scalar t272 = t9 - t265*s5;
-  const Scalar t273 = t267*c5 - s23*s5;
-  const Scalar t274 = t268*Scalar(2) + t4*Scalar(0.09402501157943492);
-  const Scalar t275 = t269*c4 + (t274 - s4*Scalar(2)*t86);
-  const Scalar t276 = t180 + Scalar(1) - t177*Scalar(0.04701250578971746) - t85;
-  const Scalar t277 = t271*t272;
-  const Scalar t278 = t268 - t277;
-  const Scalar t279 = (t271*t271) + (t266*t266);
-  const Scalar t280 = t272*t266;
-  const Scalar t281 = t280 + t273;
-  const Scalar t282 = t3*Scalar(0.04701250578971746) + t267;
-  const Scalar t283 = t282 - t86*c4 - t269*(s4*Scalar(0.5));
-  const Scalar t284 = t275*c5 + t276*s5;
+  const Scalar t175 = t169*c5 + t6;
+  const Scalar t176 = t9 - t169*s5;
+  const Scalar t177 = t171*c5 - s23*s5;
+  const Scalar t178 = t172*Scalar(2) + t4*Scalar(0.09402501157943492);
+  const Scalar t179 = t173*c4 + (t178 - s4*Scalar(2)*t168);
+  const Scalar t180 = t23 + Scalar(1) - t20*Scalar(0.04701250578971746) - t167;
+  const Scalar t181 = t175*t176;
+  const Scalar t182 = t172 - t181;
+  const Scalar t183 = (t175*t175) + (t170*t170);
+  const Scalar t184 = t176*t170;
+  const Scalar t185 = t184 + t177;
+  const Scalar t186 = t3*Scalar(0.04701250578971746) + t171;
+  const Scalar t187 = t186 - t168*c4 - t173*(s4*Scalar(0.5));
+  const Scalar t188 = t179*c5 + t180*s5;
   // Link 6, outward
-  const Scalar t285 = t267*s5 + c5*s23;
+  const Scalar t189 = t171*s5 + c5*s23;
   // Link 5, inward
-  const Scalar t286 = t280*Scalar(0.9377102279805656) + t273*Scalar(0.3771022798056559);
-  const Scalar t287 = t283*Scalar(3.873128192350816) + t286;
-  const Scalar t288 = t271*t266 + t285*Scalar(0.1);
-  const Scalar t289 = t268 - t277*Scalar(0.3148125077862215);
-  const Scalar t290 = t284*Scalar(1.936564096175408) + t289;
-  const Scalar t291 = t278*c5 - t279*s5;
-  const Scalar t292 = t278*s5 + t279*c5;
+  const Scalar t190 = t184*Scalar(0.9377102279805656) + t177*Scalar(0.3771022798056559);
+  const Scalar t191 = t187*Scalar(3.873128192350816) + t190;
+  const Scalar t192 = t175*t170 + t189*Scalar(0.1);
+  const Scalar t193 = t172 - t181*Scalar(0.3148125077862215);
+  const Scalar t194 = t188*Scalar(1.936564096175408) + t193;
+  const Scalar t195 = t182*c5 - t183*s5;
+  const Scalar t196 = t182*s5 + t183*c5;
   // Link 4, inward
-  const Scalar t293 = t266*(c23*Scalar(2.4915908807773763)) - t267*Scalar(0.4671732901457581)
-      - t288*(s5*Scalar(0.6228977201943441));
-  const Scalar t294 = t287*c5 - t293;
-  const Scalar t295 = t290 + t270;
-  const Scalar t296 = t288*c5 + (s23*Scalar(4) - t265*Scalar(0.75)*t266);
-  const Scalar t297 = t296 - t287*(s5*Scalar(1.6054));
-  const Scalar t298 = t291*c4 - t281*s4;
-  const Scalar t299 = t291*s4 + t281*c4;
-  const Scalar t300 = t299*Scalar(1.936564096175408);
+  const Scalar t197 = t170*(c23*Scalar(2.4915908807773763)) - t171*Scalar(0.4671732901457581)
+      - t192*(s5*Scalar(0.6228977201943441));
+  const Scalar t198 = t191*c5 - t197;
+  const Scalar t199 = t194 + t174;
+  const Scalar t200 = t192*c5 + (s23*Scalar(4) - t169*Scalar(0.75)*t170);
+  const Scalar t201 = t200 - t191*(s5*Scalar(1.6054));
+  const Scalar t202 = t195*c4 - t185*s4;
+  const Scalar t203 = t195*s4 + t185*c4;
+  const Scalar t204 = t203*Scalar(1.936564096175408);
   // Link 3, inward
-  const Scalar t301 = t298*Scalar(0.11349753694581281) + (t179 + Scalar(1));
-  const Scalar t302 = t292*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t181);
-  const Scalar t303 = t292*Scalar(5.8464e-05) - t298*Scalar(0.001243584);
-  const Scalar t304 = t295*c4 - t294*s4;
-  const Scalar t305 = t304*Scalar(0.00064216)
-      + (t85*Scalar(0.010956925) - (t185*Scalar(0.3251198455) + t84*Scalar(0.384876294)) - t303);
-  const Scalar t306 = t301*s3 + t302*c3;
-  const Scalar t307 = t306*Scalar(0.010956925);
-  const Scalar t308 = t301*c3 - t302*s3;
-  const Scalar t309 = t308*Scalar(0.004946418900510407)
-      + (t300*Scalar(0.0008342420798720328) + (s23*Scalar(0.028468692852254496) + c23));
-  const Scalar t310 = t300
-      + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t177*Scalar(156.92846986248995));
-  const Scalar t311 = t297*Scalar(13.249617516252107) - t86*Scalar(725.8753270213031) + t310;
-  const Scalar t312 = t300 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
-  const Scalar t313 = t294*c4 + (t180*Scalar(7.377600597981812) - t86*Scalar(1198.6928304472406))
-      + t312 + t295*s4;
+  const Scalar t205 = t202*Scalar(0.11349753694581281) + (t22 + Scalar(1));
+  const Scalar t206 = t196*Scalar(0.11349753694581281) + (Scalar(35.12630541871921) - t24);
+  const Scalar t207 = t196*Scalar(5.8464e-05) - t202*Scalar(0.001243584);
+  const Scalar t208 = t199*c4 - t198*s4;
+  const Scalar t209 = t208*Scalar(0.00064216)
+      + (t167*Scalar(0.010956925) - t166*Scalar(0.384876294) - t28*Scalar(0.3251198455) - t207);
+  const Scalar t210 = t205*s3 + t206*c3;
+  const Scalar t211 = t210*Scalar(0.010956925);
+  const Scalar t212 = t205*c3 - t206*s3;
+  const Scalar t213 = t212*Scalar(0.004946418900510407)
+      + (t204*Scalar(0.0008342420798720328) + (s23*Scalar(0.028468692852254496) + c23));
+  const Scalar t214 = t204
+      + (c23*Scalar(746.8278746729787) + s23*Scalar(1110.6566412096859) - t20*Scalar(156.92846986248995));
+  const Scalar t215 = t201*Scalar(13.249617516252107) - t168*Scalar(725.8753270213031) + t214;
+  const Scalar t216 = t204 + (c23*Scalar(1064.7968045346954) + s23*Scalar(35.1102497819858));
+  const Scalar t217 = t198*c4 + (t23*Scalar(7.377600597981812) - t168*Scalar(1198.6928304472406))
+      + t216 + t199*s4;
   // Link 2, inward
-  const Scalar t314 = t309*Scalar(54.21403735632184)
+  const Scalar t218 = t213*Scalar(54.21403735632184)
       + (s2*Scalar(235.94033158665766) + c2 - t11*Scalar(1.6727941176470589) + t12*Scalar(48.62458752394636));
-  const Scalar t315 = t307*Scalar(2.37601496898868)
+  const Scalar t219 = t211*Scalar(2.37601496898868)
       + (s2*Scalar(0.09708121827411167) + c2 - t11*Scalar(4.720534194900884) + t14*Scalar(0.16239689086294415));
   // Link 4, outward
-  const Scalar t316 = t189*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
+  const Scalar t220 = t32*Scalar(0.13528823725424857) + Scalar(0.13528823725424857);
   // Link 5, outward
-  const Scalar t317 = t316*c4 + (t274*Scalar(2.8777074308563813) - s4);
-  const Scalar t318 = Scalar(21.27093596059113) - t196;
-  const Scalar t319 = t316*s4 + c4;
+  const Scalar t221 = t220*c4 + (t178*Scalar(2.8777074308563813) - s4);
+  const Scalar t222 = Scalar(21.27093596059113) - t39;
+  const Scalar t223 = t220*s4 + c4;
   // Link 5, inward
-  const Scalar t320 = t286 + t282*Scalar(3.873128192350816) - t319*Scalar(0.6729537809891616);
-  const Scalar t321 = t317*(c5*Scalar(0.6729537809891616))
-      + (t318*(s5*Scalar(0.09104273078360534)) + t289);
+  const Scalar t224 = t190 + t186*Scalar(3.873128192350816) - t223*Scalar(0.6729537809891616);
+  const Scalar t225 = t221*(c5*Scalar(0.6729537809891616))
+      + (t222*(s5*Scalar(0.09104273078360534)) + t193);
   // Link 4, inward
-  const Scalar t322 = t320*c5 - t293;
-  const Scalar t323 = t321 + t270;
-  const Scalar t324 = t296 - t320*(s5*Scalar(1.6054));
+  const Scalar t226 = t224*c5 - t197;
+  const Scalar t227 = t225 + t174;
+  const Scalar t228 = t200 - t224*(s5*Scalar(1.6054));
   // Link 3, inward
-  const Scalar t325 = t323*c4 - t322*s4;
-  const Scalar t326 = t325*Scalar(0.00064216) + (t186*Scalar(0.384876294) - t303);
-  const Scalar t327 = Scalar(126.12041780864583) - t310 - t324*Scalar(13.249617516252107);
-  const Scalar t328 = t178*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t312 - t323*s4
-      - t322*c4;
+  const Scalar t229 = t227*c4 - t226*s4;
+  const Scalar t230 = t229*Scalar(0.00064216) + (t29*Scalar(0.384876294) - t207);
+  const Scalar t231 = Scalar(126.12041780864583) - t214 - t228*Scalar(13.249617516252107);
+  const Scalar t232 = t21*Scalar(7.377600597981812) + Scalar(200.89458468294507) - t216 - t227*s4
+      - t226*c4;
   // Link 4, outward
-  const Scalar t329 = c23 + Scalar(1);
+  const Scalar t233 = c23 + Scalar(1);
   // Link 5, outward
-  const Scalar t330 = t329*s5 + t5;
-  const Scalar t331 = t329*c5 - t8;
-  const Scalar t332 = t4*c5;
-  const Scalar t333 = t330*t331;
-  const Scalar t334 = t3 - t333;
-  const Scalar t335 = (t330*t330) + t200;
-  const Scalar t336 = t331*t4;
-  const Scalar t337 = t336 - t332;
+  const Scalar t234 = t233*s5 + t5;
+  const Scalar t235 = t233*c5 - t8;
+  const Scalar t236 = t4*c5;
+  const Scalar t237 = t234*t235;
+  const Scalar t238 = t3 - t237;
+  const Scalar t239 = (t234*t234) + t43;
+  const Scalar t240 = t235*t4;
+  const Scalar t241 = t240 - t236;
   // Link 6, outward
-  const Scalar t338 = t4*s5;
+  const Scalar t242 = t4*s5;
   // Link 5, inward
-  const Scalar t339 = t336 - t332*Scalar(0.40215225189318454) - t190*Scalar(0.7176564368274213);
-  const Scalar t340 = t330*t4 - t338*Scalar(0.1);
-  const Scalar t341 = t197*Scalar(0.09104273078360534) + (t3 - t333*Scalar(0.3148125077862215));
-  const Scalar t342 = t334*c5 - t335*s5;
-  const Scalar t343 = t334*s5 + t335*c5;
+  const Scalar t243 = t240 - t236*Scalar(0.40215225189318454) - t33*Scalar(0.7176564368274213);
+  const Scalar t244 = t234*t4 - t242*Scalar(0.1);
+  const Scalar t245 = t40*Scalar(0.09104273078360534) + (t3 - t237*Scalar(0.3148125077862215));
+  const Scalar t246 = t238*c5 - t239*s5;
+  const Scalar t247 = t238*s5 + t239*c5;
   // Link 4, inward
-  const Scalar t344 = t339*(c5*Scalar(0.4842133703875251))
-      + (t340*(s5*Scalar(0.3216509700993258)) - (t329*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
-  const Scalar t345 = t341*Scalar(0.49396923076923077) + t3*t329;
-  const Scalar t346 = t340*(c5*Scalar(0.0004)) - t193 - t339*(s5*Scalar(0.00060216));
-  const Scalar t347 = t342*c4 - t337*s4;
-  const Scalar t348 = t342*s4 + t337*c4;
+  const Scalar t248 = t243*(c5*Scalar(0.4842133703875251))
+      + (t244*(s5*Scalar(0.3216509700993258)) - (t233*Scalar(1.2866038803973032)*t4 + t4*Scalar(0.24123822757449437)));
+  const Scalar t249 = t245*Scalar(0.49396923076923077) + t233*t3;
+  const Scalar t250 = t244*(c5*Scalar(0.0004)) - t36 - t243*(s5*Scalar(0.00060216));
+  const Scalar t251 = t246*c4 - t241*s4;
+  const Scalar t252 = t246*s4 + t241*c4;
   // Link 3, inward
-  const Scalar t349 = t347*Scalar(0.11349753694581281) + t179;
-  const Scalar t350 = t181 - t343*Scalar(0.11349753694581281);
-  const Scalar t351 = t344*s4 - t347;
-  const Scalar t352 = t345*c4 + (t187 - t343*Scalar(0.04497230769230769))
-      - t351*Scalar(0.9566030769230769);
-  const Scalar t353 = t350*c3 - t349*s3;
-  const Scalar t354 = t349*c3 + t350*s3;
-  const Scalar t355 = t345*(s4*Scalar(1.045365652822809)) + (t344*c4 + (t348 - t182));
+  const Scalar t253 = t251*Scalar(0.11349753694581281) + t22;
+  const Scalar t254 = t24 - t247*Scalar(0.11349753694581281);
+  const Scalar t255 = t248*s4 - t251;
+  const Scalar t256 = t249*c4 + (t30 - t247*Scalar(0.04497230769230769))
+      - t255*Scalar(0.9566030769230769);
+  const Scalar t257 = t254*c3 - t253*s3;
+  const Scalar t258 = t253*c3 + t254*s3;
+  const Scalar t259 = t249*(s4*Scalar(1.045365652822809)) + (t248*c4 + (t252 - t25));
   // Link 5, outward
-  const Scalar t356 = t4 + Scalar(1);
-  const Scalar t357 = t199 + (t356*t356);
-  const Scalar t358 = t10*t356;
-  const Scalar t359 = t358 + t10;
+  const Scalar t260 = t4 + Scalar(1);
+  const Scalar t261 = t42 + (t260*t260);
+  const Scalar t262 = t10*t260;
+  const Scalar t263 = t262 + t10;
   // Link 5, inward
-  const Scalar t360 = t358*Scalar(2.4866204162537167) + t10 - t190*Scalar(1.7845391476709613);
-  const Scalar t361 = t356*Scalar(10)*t7 + t7;
-  const Scalar t362 = t357*s5 + t209;
-  const Scalar t363 = t357*c5 - t211;
+  const Scalar t264 = t262*Scalar(2.4866204162537167) + t10 - t33*Scalar(1.7845391476709613);
+  const Scalar t265 = t260*Scalar(10)*t7 + t7;
+  const Scalar t266 = t261*s5 + t52;
+  const Scalar t267 = t261*c5 - t54;
   // Link 4, inward
-  const Scalar t364 = t361*s5 - t191;
-  const Scalar t365 = t360*(c5*Scalar(0.19472749729813185)) + t364*Scalar(0.03216509700993258);
-  const Scalar t366 = t361*(c5*Scalar(4e-05)) - t193 - t360*(s5*Scalar(0.00024216));
-  const Scalar t367 = t362*c4 + t359*s4;
-  const Scalar t368 = t359*c4 - t362*s4;
+  const Scalar t268 = t265*s5 - t34;
+  const Scalar t269 = t264*(c5*Scalar(0.19472749729813185)) + t268*Scalar(0.03216509700993258);
+  const Scalar t270 = t265*(c5*Scalar(4e-05)) - t36 - t264*(s5*Scalar(0.00024216));
+  const Scalar t271 = t266*c4 + t263*s4;
+  const Scalar t272 = t263*c4 - t266*s4;
   // Link 3, inward
-  const Scalar t369 = t179 - t367*Scalar(0.11349753694581281);
-  const Scalar t370 = t181 - t363*Scalar(0.11349753694581281);
-  const Scalar t371 = t223 - (t365*s4 + t367);
-  const Scalar t372 = t371*Scalar(0.001243584) - t363*Scalar(5.8464e-05);
-  const Scalar t373 = t370*c3 - t369*s3;
-  const Scalar t374 = t369*c3 + t370*s3;
-  const Scalar t375 = t229 + (t365*c4 + (t368 - t182));
+  const Scalar t273 = t22 - t271*Scalar(0.11349753694581281);
+  const Scalar t274 = t24 - t267*Scalar(0.11349753694581281);
+  const Scalar t275 = t66 - (t269*s4 + t271);
+  const Scalar t276 = t275*Scalar(0.001243584) - t267*Scalar(5.8464e-05);
+  const Scalar t277 = t274*c3 - t273*s3;
+  const Scalar t278 = t273*c3 + t274*s3;
+  const Scalar t279 = t72 + (t269*c4 + (t272 - t25));
   // Link 6, outward
-  const Scalar t376 = t10 + Scalar(1);
+  const Scalar t280 = t10 + Scalar(1);
   // Link 5, inward
-  const Scalar t377 = t376*t4 - t203;
-  const Scalar t378 = t376*t7 - t205;
+  const Scalar t281 = t280*t4 - t46;
+  const Scalar t282 = t280*t7 - t48;
   // Link 4, inward
-  const Scalar t379 = t377*c5 + t213;
-  const Scalar t380 = t379*Scalar(0.03216509700993258);
-  const Scalar t381 = t378*Scalar(0.03076923076923077) + t192;
-  const Scalar t382 = t377*(s5*Scalar(4e-05)) - t217;
+  const Scalar t283 = t281*c5 + t56;
+  const Scalar t284 = t283*Scalar(0.03216509700993258);
+  const Scalar t285 = t282*Scalar(0.03076923076923077) + t35;
+  const Scalar t286 = t281*(s5*Scalar(4e-05)) - t60;
   // Link 3, inward
-  const Scalar t383 = t380*s4 - t224;
-  const Scalar t384 = t381*c4 + t187 + t383*Scalar(0.9566030769230769);
-  const Scalar t385 = t380*c4 + t230 - t381*(s4*Scalar(1.045365652822809));
-  const Scalar t386 = t52*Scalar(4) + (t90*s4 + Scalar(0.0189504) + t91*c4);
-  const Scalar t387 = t115*c3 - t116*s3;
-  const Scalar t388 = t387*Scalar(3.061730249022181) + t114;
-  const Scalar t389 = Scalar(0.0047376) - t109*c4 + (t114*Scalar(0.001243584) - t110*s4);
-  const Scalar t390 = t135*c3 - t136*s3;
-  const Scalar t391 = t390*Scalar(95.18796875) + t134;
-  const Scalar t392 = t129*c4 + Scalar(118.44) + (t134 - t239);
-  const Scalar t393 = t145*s4 + Scalar(0.0047376) + t52 + t147*c4;
-  const Scalar t394 = t114*Scalar(0.001243584) + Scalar(0.0047376) - (t152*c4 + t153*s4);
-  const Scalar t395 = t157*c4 - t134;
-  const Scalar t396 = Scalar(0.0047376) - t247 - t395*Scalar(4e-05);
-  const Scalar t397 = t165*c4 + (t52 + (t163*s4 + Scalar(0.0047376)));
-  const Scalar t398 = t173*Scalar(0.000432144) + (t171*c4 + t255);
-  const Scalar t399 = t176*s4 + t1*Scalar(0.001243584);
-  const Scalar t400 = t60*Scalar(0.03216509700993258) + t1;
-  const Scalar t401 = t13*s2;
-  const Scalar t402 = t354*Scalar(3.061730249022181) + t348;
-  const Scalar t403 = t346 + t348*Scalar(5.8464e-05);
-  const Scalar t404 = t374*Scalar(3.061730249022181) + t368;
-  const Scalar t405 = t366 + t368*Scalar(5.8464e-05);
-  const Scalar t406 = t173 - t170*s3 - t172*c3;
-  const Scalar t407 = t73 - t173*Scalar(0.050247755000968695);
-  const Scalar t408 = -(t226 + t227*Scalar(0.010956925));
-  const Scalar t409 = t236 - t15*c2;
-  const Scalar t410 = t145*c4 + t20 - t55 - t147*s4 + t57;
-  const Scalar t411 = t163*c4 - t165*s4 - t55 + t71;
-  const Scalar t412 = t176*c4 + t2 + t77;
-  const Scalar t413 = t119*Scalar(0.010956925) + t79;
-  const Scalar t414 = t0*Scalar(4e-05);
-  const Scalar t415 = t82 - t139*Scalar(0.010956925);
-  const Scalar t416 = t226 - t384*Scalar(0.0013);
-  const Scalar t417 = t246 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435));
-  const Scalar t418 = t409 + (t401 - t234);
-  const Scalar t419 = t388*(c2*Scalar(0.001243584))
-      + (t114*(c23*Scalar(5.8464e-05)) + t259 - t119*(s2*Scalar(0.00380751875)));
-  const Scalar t420 = t391*(c2*Scalar(4e-05))
-      + (t264 + t134*(c23*Scalar(1.8805002315886984e-06)) - t139*(s2*Scalar(0.00380751875)));
-  const Scalar t421 = t402*c2 - t355*s23;
-  const Scalar t422 = t404*c2 - t375*s23;
-  const Scalar t423 = t250 + t249;
-  const Scalar t424 = t392*s23 + t131*c23;
-  const Scalar t425 = t406*c2 - t175*s2;
-  const Scalar t426 = t262 - t6*Scalar(0.03216509700993258) - t400*s23;
-  B[0] = t246 + (t313*(s23*Scalar(0.00064216)) - t311*(c23*Scalar(3.0189550717924966e-05)))
-      + t315*(s2*Scalar(0.1462528)) - t314*(c2*Scalar(0.0141984)) - t236;
-  B[1] = t252 - t401 + t307*(s2*Scalar(0.34749884205650766)) - t328*(s23*Scalar(0.00064216))
-      + (t327*(c23*Scalar(3.0189550717924966e-05)) - t309*(c2*Scalar(0.769752588))) - t409;
-  B[2] = -(t418 + (t421*Scalar(0.001243584) + (t353*(s2*Scalar(0.00380751875)) + t259 + t403*c23)));
-  B[3] = -(t418 + (t422*Scalar(0.001243584) + (t373*(s2*Scalar(0.00380751875)) + t264 + t405*c23)));
-  B[4] = t235 - t382*c23 - t385*(s23*Scalar(0.001243584)) - t236;
-  B[5] = t252 + (t386*s23 - t92*c23) - t423*Scalar(4) + t417;
-  B[6] = t417 + (t389*s23 + t112*c23 - t419);
-  B[7] = t417 + (t424*Scalar(4e-05) - t420);
-  B[8] = t246 + (t393*s23 + t149*c23 - t245);
-  B[9] = t252 + (t394*s23 + t154*c23) - t419;
-  B[10] = t252 + (t396*s23 + t159*c23 - t420);
-  B[11] = t252 + (t397*s23 + t167*c23 - t251);
-  B[12] = t407*(c23*Scalar(0.00040432)) - t264 + (t398*s23 - t259) - t425*Scalar(0.000432144);
-  B[13] = -(t399*s23 + t258);
-  B[14] = t426*Scalar(0.001243584);
-  B[15] = t305 + (t59 - t227*Scalar(0.010956925) - t307) - t226;
-  B[16] = t408 + (t326 + (t72 - t307));
-  B[17] = t408 + (t352*Scalar(0.0013) + (t353*Scalar(0.010956925) - t79));
-  B[18] = t372 + (t373*Scalar(0.010956925) + t82) + t408;
-  B[19] = -t416;
-  B[20] = t59 + t72 + (t93 - t58*Scalar(4));
-  B[21] = t59 - t118 - t413;
-  B[22] = t415 + (t59 - t138);
-  B[23] = t410;
-  B[24] = t72 - t155 - t413;
-  B[25] = t415 + (t72 - t160);
-  B[26] = t411;
-  B[27] = t174 + (t82 - t79) - t175*Scalar(0.001243584);
-  B[28] = -t412;
-  B[29] = t414;
-  B[30] = t305 + t57 - t226;
-  B[31] = t326 + t71 - t226;
-  B[32] = t352*Scalar(0.0013) - t77 - t226;
-  B[33] = t372 + (t80 - t226);
-  B[34] = -t416;
-  B[35] = t57 + t71 + t93;
-  B[36] = t57 - t77 - t118;
-  B[37] = t80 - t138 + t57;
-  B[38] = t410;
-  B[39] = t71 - (t155 + t77);
-  B[40] = t71 + (t80 - t160);
-  B[41] = t411;
-  B[42] = t174 + (t80 - t77);
-  B[43] = -t412;
-  B[44] = t414;
-  B[45] = t218 - (t297*Scalar(0.0004) + t48);
-  B[46] = t218 - t69 - t324*Scalar(0.0004);
-  B[47] = t218 - t346;
-  B[48] = t218 - t366;
-  B[49] = t218 - t382;
-  B[50] = -(t48 + (t69 + t92));
-  B[51] = t112 - t48;
-  B[52] = t131*Scalar(4e-05) - t48;
-  B[53] = t149 - t48;
-  B[54] = t154 - t69;
-  B[55] = t159 - t69;
-  B[56] = t167 - t69;
-  B[57] = t73*Scalar(0.00040432);
+  const Scalar t287 = t284*s4 - t67;
+  const Scalar t288 = t285*c4 + t30 + t287*Scalar(0.9566030769230769);
+  const Scalar t289 = t284*c4 + t73 - t285*(s4*Scalar(1.045365652822809));
+  // Link 5, outward
+  const Scalar t290 = c4*Scalar(0.18805002315886984) + t85;
+  const Scalar t291 = t290*c5 + (s5*Scalar(4) - t87);
+  // Link 5, inward
+  const Scalar t292 = t93*Scalar(0.00060216) - (t81*Scalar(0.000310896) + s4*Scalar(5.8464e-05));
+  const Scalar t293 = t291*Scalar(0.001243584) + t89*Scalar(0.00080864);
+  const Scalar t294 = t292*c5 - t102;
+  // Link 4, inward
+  const Scalar t295 = t292*s5 + t104;
+  const Scalar t296 = t83*Scalar(0.0012) - t295*Scalar(4);
+  // Link 3, inward
+  const Scalar t297 = t113 + t294*s4;
+  const Scalar t298 = t293*c4 + t80 - t297*Scalar(4);
+  const Scalar t299 = t110 + t294*c4;
+  const Scalar t300 = t299*Scalar(4) + (t293*s4 + Scalar(0.0189504));
+  // Link 5, outward
+  const Scalar t301 = t0 - s5;
+  const Scalar t302 = t1 + c5;
+  const Scalar t303 = t301*t302;
+  const Scalar t304 = s4 - t303;
+  const Scalar t305 = (t301*t301) + t91;
+  const Scalar t306 = t302*c4;
+  const Scalar t307 = t306 - t127;
+  // Link 5, inward
+  const Scalar t308 = t306*Scalar(0.9377102279805656) - t127*Scalar(0.3771022798056559);
+  const Scalar t309 = t308 - t82;
+  const Scalar t310 = t2*Scalar(25.86483664145935) + t301*(c4*Scalar(0.3216509700993258));
+  const Scalar t311 = s4 - t303*Scalar(0.3148125077862215);
+  const Scalar t312 = t311 - t88*Scalar(1.936564096175408);
+  const Scalar t313 = t304*c5 + t305*s5;
+  const Scalar t314 = t305*c5 - t304*s5;
+  // Link 4, inward
+  const Scalar t315 = t310*s5 + c4*Scalar(1.5278421079717976);
+  const Scalar t316 = t315 - t309*(c5*Scalar(0.5163784673974576));
+  const Scalar t317 = t312*Scalar(0.49396923076923077) + s4;
+  const Scalar t318 = t84 - t310*(c5*Scalar(0.001243584));
+  const Scalar t319 = t309*(s5*Scalar(0.00064216)) - t318;
+  const Scalar t320 = t313*c4 + t307*s4;
+  const Scalar t321 = t307*c4 - t313*s4;
+  // Link 3, inward
+  const Scalar t322 = Scalar(1) - t320*Scalar(0.11349753694581281);
+  const Scalar t323 = t314*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t324 = t320*Scalar(0.001243584) + t314*Scalar(5.8464e-05);
+  const Scalar t325 = t317*(c4*Scalar(0.0013)) - (t316*(s4*Scalar(0.001243584)) + t80) + t324;
+  const Scalar t326 = t322*s3 + t323*c3;
+  const Scalar t327 = t322*c3 - t323*s3;
+  const Scalar t328 = t327*Scalar(3.061730249022181) + t321;
+  const Scalar t329 = t321 + Scalar(3.809634089856415)
+      - (t316*c4 + t317*(s4*Scalar(1.045365652822809)));
+  // Link 5, outward
+  const Scalar t330 = c4 + Scalar(1);
+  const Scalar t331 = (t330*t330) + t90;
+  const Scalar t332 = t1*t330;
+  const Scalar t333 = t332 + t1;
+  // Link 5, inward
+  const Scalar t334 = t332*Scalar(15.054) + t1*Scalar(6.054) - t82*Scalar(16.054);
+  const Scalar t335 = t0*Scalar(10)*t330 + t0;
+  const Scalar t336 = t98 - t331*s5;
+  const Scalar t337 = t331*c5 + t100;
+  const Scalar t338 = t335*s5;
+  const Scalar t339 = t334*c5 - t338;
+  const Scalar t340 = t339*Scalar(4e-05);
+  // Link 4, inward
+  const Scalar t341 = t84 - t335*(c5*Scalar(4e-05));
+  const Scalar t342 = t334*(s5*Scalar(4e-05)) - t341;
+  const Scalar t343 = t336*c4 - t333*s4;
+  const Scalar t344 = t336*s4 + t333*c4;
+  const Scalar t345 = t344*Scalar(31.0896);
+  // Link 3, inward
+  const Scalar t346 = t343*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t347 = t337*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t348 = t337*Scalar(5.8464e-05) - t343*Scalar(0.001243584);
+  const Scalar t349 = t340*s4 - t114 + t348;
+  const Scalar t350 = t346*s3 + t347*c3;
+  const Scalar t351 = t346*c3 - t347*s3;
+  const Scalar t352 = t351*Scalar(95.18796875) + t345;
+  const Scalar t353 = Scalar(0.0047376) - t120 + t340*c4 + t345*Scalar(4e-05);
+  // Link 6, outward
+  const Scalar t354 = t1 + Scalar(1);
+  const Scalar t355 = t354*(c4*Scalar(0.062289772019434406));
+  const Scalar t356 = t0*Scalar(4e-05)*t354;
+  // Link 5, inward
+  const Scalar t357 = t93 - t355 - t82;
+  const Scalar t358 = t357*Scalar(0.00064216);
+  const Scalar t359 = t95 - t356;
+  const Scalar t360 = t358*c5 - t102;
+  // Link 4, inward
+  const Scalar t361 = t358*s5 - t105;
+  // Link 3, inward
+  const Scalar t362 = t110 + Scalar(0.0047376) + t359*s4 + t360*c4;
+  // Link 5, inward
+  const Scalar t363 = t308 - s4*Scalar(0.09104273078360534);
+  const Scalar t364 = t311 - t128*Scalar(0.09104273078360534);
+  // Link 4, inward
+  const Scalar t365 = t315 - t363*(c5*Scalar(0.5163784673974576));
+  const Scalar t366 = t364*Scalar(0.49396923076923077) + s4;
+  const Scalar t367 = t363*(s5*Scalar(0.00064216)) - t318;
+  const Scalar t368 = t324 + (t366*(c4*Scalar(0.0013)) - t365*(s4*Scalar(0.001243584)));
+  // Link 3, inward
+  const Scalar t369 = t321 + Scalar(3.809634089856415) - t365*c4
+      - t366*(s4*Scalar(1.045365652822809));
+  // Link 5, inward
+  const Scalar t370 = s4*Scalar(1.4616) - t1*Scalar(6.054) - t332*Scalar(15.054);
+  const Scalar t371 = t338 + t370*c5;
+  // Link 4, inward
+  const Scalar t372 = -(t341 + t370*(s5*Scalar(4e-05)));
+  const Scalar t373 = t348 + (t134 - t371*(s4*Scalar(4e-05)));
+  // Link 3, inward
+  const Scalar t374 = t371*c4 - t345;
+  const Scalar t375 = Scalar(0.0047376) - t137 - t374*Scalar(4e-05);
+  // Link 5, inward
+  const Scalar t376 = t93 - s4*Scalar(0.09104273078360534) - t355;
+  const Scalar t377 = t376*Scalar(0.00064216);
+  const Scalar t378 = t129 - t356;
+  const Scalar t379 = t377*c5 - t102;
+  // Link 4, inward
+  const Scalar t380 = t377*s5 - t105;
+  // Link 3, inward
+  const Scalar t381 = t110 + (t378*s4 + Scalar(0.0047376)) + t379*c4;
+  // Link 5, outward
+  const Scalar t382 = t144 + Scalar(1);
+  // Link 5, inward
+  const Scalar t383 = t382*s5 + t143*c5;
+  const Scalar t384 = t382*c5 - t143*s5;
+  const Scalar t385 = (c5*c5)*Scalar(0.00084432) + t144*Scalar(0.00044);
+  // Link 4, inward
+  const Scalar t386 = t383*c4 + t0*Scalar(2);
+  const Scalar t387 = t127*Scalar(5.7554148617127625) - t383*(s4*Scalar(2.8777074308563813));
+  const Scalar t388 = t146 - t385*s4 - t384*Scalar(5.8464e-05) - t386*Scalar(0.001243584);
+  // Link 3, inward
+  const Scalar t389 = t384*c3 - t386*s3;
+  const Scalar t390 = t387*Scalar(0.000432144) + (t385*c4 + t152);
+  // Link 5, inward
+  const Scalar t391 = t143*Scalar(0.00020216) - s5*Scalar(4e-05);
+  // Link 3, inward
+  const Scalar t392 = t391*s4 + t1*Scalar(0.001243584);
+  const Scalar t393 = t127*Scalar(0.03216509700993258) + t1;
+  const Scalar t394 = t13*s2;
+  const Scalar t395 = t258*Scalar(3.061730249022181) + t252;
+  const Scalar t396 = t250 + t252*Scalar(5.8464e-05);
+  const Scalar t397 = t278*Scalar(3.061730249022181) + t272;
+  const Scalar t398 = t270 + t272*Scalar(5.8464e-05);
+  const Scalar t399 = t387 - t384*s3 - t386*c3;
+  const Scalar t400 = t143 - t387*Scalar(0.050247755000968695);
+  const Scalar t401 = -(t69 + t70*Scalar(0.010956925));
+  const Scalar t402 = t79 - t15*c2;
+  const Scalar t403 = t69 - t288*Scalar(0.0013);
+  const Scalar t404 = t115 + (t359*c4 + t80 - t113 - t360*s4);
+  const Scalar t405 = t135 + (t378*c4 - t379*s4 - t113);
+  const Scalar t406 = t147 + t2 + t391*c4;
+  const Scalar t407 = t326*Scalar(0.010956925) + t151;
+  const Scalar t408 = t0*Scalar(4e-05);
+  const Scalar t409 = t161 - t350*Scalar(0.010956925);
+  const Scalar t410 = t126 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435));
+  const Scalar t411 = t402 + (t394 - t77);
+  const Scalar t412 = t328*(c2*Scalar(0.001243584))
+      + (t321*(c23*Scalar(5.8464e-05)) + t156 - t326*(s2*Scalar(0.00380751875)));
+  const Scalar t413 = t352*(c2*Scalar(4e-05))
+      + (t164 + t345*(c23*Scalar(1.8805002315886984e-06)) - t350*(s2*Scalar(0.00380751875)));
+  const Scalar t414 = t395*c2 - t259*s23;
+  const Scalar t415 = t397*c2 - t279*s23;
+  const Scalar t416 = t140 + t139;
+  const Scalar t417 = t399*c2 - t389*s2;
+  const Scalar t418 = t162 - t6*Scalar(0.03216509700993258) - t393*s23;
+  B[0] = t126 + (t217*(s23*Scalar(0.00064216)) - t215*(c23*Scalar(3.0189550717924966e-05)))
+      + t219*(s2*Scalar(0.1462528)) - t218*(c2*Scalar(0.0141984)) - t79;
+  B[1] = t142 - t394 + t211*(s2*Scalar(0.34749884205650766)) - t232*(s23*Scalar(0.00064216))
+      + (t231*(c23*Scalar(3.0189550717924966e-05)) - t213*(c2*Scalar(0.769752588))) - t402;
+  B[2] = -(t411 + (t414*Scalar(0.001243584) + (t257*(s2*Scalar(0.00380751875)) + t156 + t396*c23)));
+  B[3] = -(t411 + (t415*Scalar(0.001243584) + (t277*(s2*Scalar(0.00380751875)) + t164 + t398*c23)));
+  B[4] = t78 - (t289*(s23*Scalar(0.001243584)) + t286*c23) - t79;
+  B[5] = t142 + (t300*s23 - t296*c23) - t416*Scalar(4) + t410;
+  B[6] = t410 + (t329*(s23*Scalar(0.001243584)) + t319*c23 - t412);
+  B[7] = t410 + (t353*s23 + t342*c23 - t413);
+  B[8] = t126 + (t362*s23 + t361*c23 - t125);
+  B[9] = t142 + (t369*(s23*Scalar(0.001243584)) + t367*c23) - t412;
+  B[10] = t142 + (t375*s23 + t372*c23 - t413);
+  B[11] = t142 + (t381*s23 + t380*c23 - t141);
+  B[12] = t400*(c23*Scalar(0.00040432)) - t164 + (t390*s23 - t156) - t417*Scalar(0.000432144);
+  B[13] = -(t392*s23 + t155);
+  B[14] = t418*Scalar(0.001243584);
+  B[15] = t119 - t70*Scalar(0.010956925) - t211 + t209 - t69;
+  B[16] = t401 + (t230 + (t136 - t211));
+  B[17] = t401 + (t256*Scalar(0.0013) + (t257*Scalar(0.010956925) - t151));
+  B[18] = t276 + (t277*Scalar(0.010956925) + t161) + t401;
+  B[19] = -t403;
+  B[20] = t119 - t116*Scalar(4) + (t136 + t298);
+  B[21] = t119 - t325 - t407;
+  B[22] = t119 - t349 + t409;
+  B[23] = t404;
+  B[24] = t136 - t368 - t407;
+  B[25] = t136 - t373 + t409;
+  B[26] = t405;
+  B[27] = t388 + (t161 - t151) - t389*Scalar(0.001243584);
+  B[28] = -t406;
+  B[29] = t408;
+  B[30] = t209 + t115 - t69;
+  B[31] = t230 + t135 - t69;
+  B[32] = t256*Scalar(0.0013) - t147 - t69;
+  B[33] = t157 - t69 + t276;
+  B[34] = -t403;
+  B[35] = t115 + t135 + t298;
+  B[36] = t115 - t147 - t325;
+  B[37] = t115 + t157 - t349;
+  B[38] = t404;
+  B[39] = t135 - t147 - t368;
+  B[40] = t135 + t157 - t373;
+  B[41] = t405;
+  B[42] = t388 + (t157 - t147);
+  B[43] = -t406;
+  B[44] = t408;
+  B[45] = t61 - (t201*Scalar(0.0004) + t106);
+  B[46] = t61 - t133 - t228*Scalar(0.0004);
+  B[47] = t61 - t250;
+  B[48] = t61 - t270;
+  B[49] = t61 - t286;
+  B[50] = -(t106 + t133 + t296);
+  B[51] = t319 - t106;
+  B[52] = t342 - t106;
+  B[53] = t361 - t106;
+  B[54] = t367 - t133;
+  B[55] = t372 - t133;
+  B[56] = t380 - t133;
+  B[57] = t143*Scalar(0.00040432);
   B[58] = Scalar(0);
   B[59] = -s5*Scalar(4e-05);
-  B[60] = t290*Scalar(0.00064216) + t38 - t208;
-  B[61] = t321*Scalar(0.00064216) + t65 - t208;
-  B[62] = t341*Scalar(0.00064216) - t75 - t208;
+  B[60] = t194*Scalar(0.00064216) + t97 - t51;
+  B[61] = t225*Scalar(0.00064216) + t131 - t51;
+  B[62] = t245*Scalar(0.00064216) - t145 - t51;
   B[63] = Scalar(0);
-  B[64] = t378*Scalar(4e-05) - t208;
-  B[65] = t38 + (t90 + t65);
-  B[66] = t38 - (t105*Scalar(0.00064216) + t75);
+  B[64] = t282*Scalar(4e-05) - t51;
+  B[65] = t293 + t131 + t97;
+  B[66] = t97 - (t312*Scalar(0.00064216) + t145);
   B[67] = Scalar(0);
-  B[68] = t145 + t38;
-  B[69] = t65 - t75 - t151*Scalar(0.00064216);
+  B[68] = t359 + t97;
+  B[69] = t131 - t145 - t364*Scalar(0.00064216);
   B[70] = Scalar(0);
-  B[71] = t163 + t65;
+  B[71] = t131 + t378;
   B[72] = Scalar(0);
-  B[73] = -(t176 + t75);
+  B[73] = -(t391 + t145);
   B[74] = Scalar(0);
-  B[75] = -t285*Scalar(4e-05);
-  B[76] = -t285*Scalar(4e-05);
-  B[77] = t338*Scalar(4e-05);
+  B[75] = -t189*Scalar(4e-05);
+  B[76] = -t189*Scalar(4e-05);
+  B[77] = t242*Scalar(4e-05);
   B[78] = -t7*Scalar(4e-05);
   B[79] = Scalar(0);
   B[80] = Scalar(0);
@@ -2537,7 +2512,7 @@ void craig_coriolis(const State<Scalar>& x, Scalar* B) {
 
 // B(q), Craig's Coriolis matrix, n x n(n-1)/2 row-major: column (j,k), j < k, in the order
 // (1,2),(1,3)..(1,n),(2,3).., multiplies qd_j qd_k.
-// 680 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt.
+// 679 mul, 571 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void craig_coriolis(const Scalar* q, Scalar* B) {
   State<Scalar> x;
@@ -2582,142 +2557,143 @@ void craig_centrifugal(const State<Scalar>& x, Scalar* C) {
   const Scalar t8 = c2*s2;
   const Scalar t9 = t7*c3 - t8*s3;
   const Scalar t10 = t7*s3 + t8*c3;
-  // Link 5, outward
-  const Scalar t11 = c3*c4 + c4*Scalar(0.04701250578971746);
-  const Scalar t12 = t0*t1;
-  const Scalar t13 = (t0*t0) + (c4*c4);
-  const Scalar t14 = t1*c4;
-  const Scalar t15 = c4*Scalar(0.3216509700993258)*t0;
-  // Link 5, inward
-  const Scalar t16 = t14*Scalar(0.4842133703875251) - (c3*s4 + s4*Scalar(0.04701250578971746));
-  const Scalar t17 = t11*c5 + (s5 - s3*s5) + t12*Scalar(0.16256240028819927);
-  const Scalar t18 = t12*c5 - t13*s5;
-  const Scalar t19 = t13*c5 + t12*s5;
-  const Scalar t20 = t15*s5;
-  const Scalar t21 = t16*c5 - t20;
-  // Link 4, inward
-  const Scalar t22 = c4*Scalar(0.0003)*s4 - t15*(c5*Scalar(0.001243584));
-  const Scalar t23 = t16*(s5*Scalar(0.001243584)) - t22;
-  const Scalar t24 = t18*c4 - t14*s4;
-  const Scalar t25 = t18*s4 + t14*c4;
-  // Link 3, inward
-  const Scalar t26 = t24*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t27 = t19*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t28 = t19*Scalar(5.8464e-05) - t24*Scalar(0.001243584);
-  const Scalar t29 = t17*c4 - t21*s4;
-  const Scalar t30 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t28
-      + t29*Scalar(0.001243584);
-  const Scalar t31 = t26*s3 + t27*c3;
-  const Scalar t32 = t31*Scalar(0.010956925);
-  // Link 5, inward
-  const Scalar t33 = t14*Scalar(10.299671592775042) - s4;
-  const Scalar t34 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001243584) + t12*Scalar(0.00020216);
-  const Scalar t35 = t33*(c5*Scalar(0.04701250578971746)) - t20;
-  // Link 4, inward
-  const Scalar t36 = t33*(s5*Scalar(5.8464e-05)) - t22;
-  const Scalar t37 = t34*c4 - t35*(s4*Scalar(0.001243584)) - t28;
-  // Link 5, outward
-  const Scalar t38 = c5*Scalar(0.00020216)*s5;
-  // Link 4, inward
-  const Scalar t39 = t38*c4 + t2*Scalar(0.001243584);
-  const Scalar t40 = t2*s3;
-  const Scalar t41 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t42 = c3*c5 - t40;
   // Link 4, outward
-  const Scalar t43 = (c23*c23);
-  const Scalar t44 = c23*s23;
-  const Scalar t45 = t9 - t44;
-  const Scalar t46 = t45*Scalar(21.27093596059113) + t43;
+  const Scalar t11 = (c23*c23);
+  const Scalar t12 = c23*s23;
+  const Scalar t13 = t9 - t12;
+  const Scalar t14 = t13*Scalar(21.27093596059113) + t11;
   // Link 5, outward
-  const Scalar t47 = t46*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t48 = (s23*s23);
-  const Scalar t49 = t10 - t48;
-  const Scalar t50 = t49*Scalar(21.27093596059113) + t44;
-  const Scalar t51 = t5*t6;
-  const Scalar t52 = (t5*t5) + (t4*t4);
-  const Scalar t53 = t6*t4;
-  const Scalar t54 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t55 = t47*c5 - t50*s5;
+  const Scalar t15 = t14*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t16 = (s23*s23);
+  const Scalar t17 = t10 - t16;
+  const Scalar t18 = t17*Scalar(21.27093596059113) + t12;
+  const Scalar t19 = t5*t6;
+  const Scalar t20 = (t5*t5) + (t4*t4);
+  const Scalar t21 = t6*t4;
+  const Scalar t22 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t23 = t15*c5 - t18*s5;
   // Link 5, inward
-  const Scalar t56 = t53 - c4*Scalar(0.7176564368274213) - t46*(s4*Scalar(0.09709047429254683));
-  const Scalar t57 = t51 - t55*Scalar(0.28919667590027703);
-  const Scalar t58 = t52*s5 + t51*c5;
-  const Scalar t59 = t52*c5 - t51*s5;
+  const Scalar t24 = t21 - c4*Scalar(0.7176564368274213) - t14*(s4*Scalar(0.09709047429254683));
+  const Scalar t25 = t19 - t23*Scalar(0.28919667590027703);
+  const Scalar t26 = t20*s5 + t19*c5;
+  const Scalar t27 = t20*c5 - t19*s5;
   // Link 4, inward
-  const Scalar t60 = t56*c5 + t54*s5;
-  const Scalar t61 = t4*c23 - t60*Scalar(0.37635);
-  const Scalar t62 = t3*c23 - t57*Scalar(0.15550769230769232);
-  const Scalar t63 = t54*c5 - t3*Scalar(0.49820645675567954)*t4 - t56*s5;
-  const Scalar t64 = t58*c4 + t53*s4;
-  const Scalar t65 = t53*c4 - t58*s4;
+  const Scalar t28 = t24*c5 + t22*s5;
+  const Scalar t29 = t4*c23 - t28*Scalar(0.37635);
+  const Scalar t30 = t3*c23 - t25*Scalar(0.15550769230769232);
+  const Scalar t31 = t22*c5 - t3*Scalar(0.49820645675567954)*t4 - t24*s5;
+  const Scalar t32 = t26*c4 + t21*s4;
+  const Scalar t33 = t21*c4 - t26*s4;
   // Link 3, inward
-  const Scalar t66 = t43 - t44*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
-  const Scalar t67 = t44 - t48*Scalar(35.12630541871921) - t59*Scalar(0.11349753694581281);
-  const Scalar t68 = t62*(c4*Scalar(0.1153177549691086))
-      + (t61*(s4*Scalar(0.14192954457736442)) + (t10*Scalar(0.9719446095114617) + (t43 - t48 - t44*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t59*Scalar(0.0051861055588568955) - t64*Scalar(0.11031331922731072)));
-  const Scalar t69 = t67*c3 - t66*s3;
-  const Scalar t70 = t66*c3 + t67*s3;
-  const Scalar t71 = t44*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t65
-      - t63*Scalar(10.299671592775042);
-  const Scalar t72 = t61*(c4*Scalar(1.2866038803973032))
-      + (t43*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t65)
-      - t62*(s4*Scalar(1.045365652822809));
+  const Scalar t34 = t11 - t12*Scalar(35.12630541871921) - t32*Scalar(0.11349753694581281);
+  const Scalar t35 = t12 - t16*Scalar(35.12630541871921) - t27*Scalar(0.11349753694581281);
+  const Scalar t36 = t30*(c4*Scalar(0.1153177549691086))
+      + (t29*(s4*Scalar(0.14192954457736442)) + (t10*Scalar(0.9719446095114617) + (t11 - t16 - t12*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t27*Scalar(0.0051861055588568955) - t32*Scalar(0.11031331922731072)));
+  const Scalar t37 = t35*c3 - t34*s3;
+  const Scalar t38 = t34*c3 + t35*s3;
+  const Scalar t39 = t12*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t33
+      - t31*Scalar(10.299671592775042);
+  const Scalar t40 = t29*(c4*Scalar(1.2866038803973032))
+      + (t11*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t33)
+      - t30*(s4*Scalar(1.045365652822809));
   // Link 2, inward
-  const Scalar t73 = (s2*s2);
-  const Scalar t74 = t73*Scalar(29.06788528904046) + t8 - t65*Scalar(0.052359226979916636)
-      - t70*Scalar(0.16030982905982907);
-  const Scalar t75 = t69*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
+  const Scalar t41 = (s2*s2);
+  const Scalar t42 = t41*Scalar(29.06788528904046) + t8 - t33*Scalar(0.052359226979916636)
+      - t38*Scalar(0.16030982905982907);
+  const Scalar t43 = t37*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
+  // Link 5, outward
+  const Scalar t44 = c3*c4 + c4*Scalar(0.04701250578971746);
+  const Scalar t45 = t0*t1;
+  const Scalar t46 = (t0*t0) + (c4*c4);
+  const Scalar t47 = t1*c4;
+  const Scalar t48 = c4*Scalar(0.3216509700993258)*t0;
+  // Link 5, inward
+  const Scalar t49 = t47*Scalar(0.4842133703875251) - (c3*s4 + s4*Scalar(0.04701250578971746));
+  const Scalar t50 = t44*c5 + (s5 - s3*s5) + t45*Scalar(0.16256240028819927);
+  const Scalar t51 = t45*c5 - t46*s5;
+  const Scalar t52 = t46*c5 + t45*s5;
+  const Scalar t53 = t48*s5;
+  const Scalar t54 = t49*c5 - t53;
+  // Link 4, inward
+  const Scalar t55 = c4*Scalar(0.0003)*s4 - t48*(c5*Scalar(0.001243584));
+  const Scalar t56 = t49*(s5*Scalar(0.001243584)) - t55;
+  const Scalar t57 = t51*c4 - t47*s4;
+  const Scalar t58 = t51*s4 + t47*c4;
   // Link 3, inward
-  const Scalar t76 = t26*c3 - t27*s3;
-  const Scalar t77 = t76*Scalar(3.061730249022181) + t25;
-  const Scalar t78 = t17*s4 + Scalar(3.809634089856415) + t21*c4 + t25;
-  const Scalar t79 = t25 + t35*c4;
-  const Scalar t80 = t79*Scalar(0.001243584) + (t34*s4 + Scalar(0.0047376));
-  const Scalar t81 = t38*s4 + t1*Scalar(0.001243584);
+  const Scalar t59 = t57*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t60 = t52*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t61 = t52*Scalar(5.8464e-05) - t57*Scalar(0.001243584);
+  const Scalar t62 = t50*c4 - t54*s4;
+  const Scalar t63 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t61
+      + t62*Scalar(0.001243584);
+  const Scalar t64 = t59*s3 + t60*c3;
+  const Scalar t65 = t64*Scalar(0.010956925);
+  const Scalar t66 = t59*c3 - t60*s3;
+  const Scalar t67 = t66*Scalar(3.061730249022181) + t58;
+  const Scalar t68 = t50*s4 + Scalar(3.809634089856415) + t54*c4 + t58;
+  // Link 5, inward
+  const Scalar t69 = t47*Scalar(10.299671592775042) - s4;
+  const Scalar t70 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001243584) + t45*Scalar(0.00020216);
+  const Scalar t71 = t69*(c5*Scalar(0.04701250578971746)) - t53;
+  // Link 4, inward
+  const Scalar t72 = t69*(s5*Scalar(5.8464e-05)) - t55;
+  const Scalar t73 = t70*c4 - t71*(s4*Scalar(0.001243584)) - t61;
+  // Link 3, inward
+  const Scalar t74 = t58 + t71*c4;
+  const Scalar t75 = t74*Scalar(0.001243584) + (t70*s4 + Scalar(0.0047376));
+  // Link 5, outward
+  const Scalar t76 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t77 = t76*c4 + t2*Scalar(0.001243584);
+  const Scalar t78 = t2*s3;
+  // Link 3, inward
+  const Scalar t79 = t76*s4 + t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t82 = t2*c3;
-  const Scalar t83 = t1*Scalar(2.8777074308563813) + t82;
+  const Scalar t80 = t2*c3;
+  const Scalar t81 = t1*Scalar(2.8777074308563813) + t80;
+  // Link 4, inward
+  const Scalar t82 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t84 = t82 + c5*s3;
+  const Scalar t83 = c3*c5 - t78;
+  const Scalar t84 = t80 + c5*s3;
   const Scalar t85 = c23*Scalar(5.8464e-05)*t1;
   const Scalar t86 = t84*Scalar(0.34749884205650766) + t1;
-  const Scalar t87 = t74*c2 - t75*s2;
-  const Scalar t88 = t83*c2 - t40*s2;
+  const Scalar t87 = t42*c2 - t43*s2;
+  const Scalar t88 = t81*c2 - t78*s2;
   const Scalar t89 = t86*c2 - t1*s23;
-  const Scalar t90 = t7 - t73;
-  const Scalar t91 = t25*(c23*Scalar(5.8464e-05)) - t32*(s2*Scalar(0.34749884205650766))
-      + t77*(c2*Scalar(0.001243584));
-  C[0] = t71*(c23*Scalar(5.8464e-05)) - t72*(s23*Scalar(0.001243584)) + t87*Scalar(0.023751);
-  C[1] = t78*(s23*Scalar(0.001243584)) + (t23*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
+  const Scalar t90 = t7 - t41;
+  const Scalar t91 = t58*(c23*Scalar(5.8464e-05)) - t65*(s2*Scalar(0.34749884205650766))
+      + t67*(c2*Scalar(0.001243584));
+  C[0] = t39*(c23*Scalar(5.8464e-05)) - t40*(s23*Scalar(0.001243584)) + t87*Scalar(0.023751);
+  C[1] = t68*(s23*Scalar(0.001243584)) + (t56*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
       - t91;
-  C[2] = t80*s23 + t36*c23 - t91;
-  C[3] = t85 - t81*s23 + t88*Scalar(0.000432144);
-  C[4] = t89*Scalar(0.001243584) + (t42*(s2*Scalar(0.000432144)) + t85);
+  C[2] = t75*s23 + t72*c23 - t91;
+  C[3] = t85 - t79*s23 + t88*Scalar(0.000432144);
+  C[4] = t89*Scalar(0.001243584) + (t83*(s2*Scalar(0.000432144)) + t85);
   C[5] = Scalar(0);
-  C[6] = t68*Scalar(0.011273199)
-      + (t69*Scalar(0.010956925) + (t90*Scalar(0.0070992) + t8*Scalar(1.601861202)));
-  C[7] = t30 - t32;
-  C[8] = t37 - t32;
-  C[9] = t40*Scalar(0.001243584) - t39;
-  C[10] = -(t42*Scalar(0.001243584) + t41);
+  C[6] = t36*Scalar(0.011273199)
+      + (t37*Scalar(0.010956925) + (t90*Scalar(0.0070992) + t8*Scalar(1.601861202)));
+  C[7] = t63 - t65;
+  C[8] = t73 - t65;
+  C[9] = t78*Scalar(0.001243584) - t77;
+  C[10] = -(t83*Scalar(0.001243584) + t82);
   C[11] = Scalar(0);
-  C[12] = t68*Scalar(0.011273199);
-  C[13] = t30;
-  C[14] = t37;
-  C[15] = -t39;
-  C[16] = -t41;
+  C[12] = t36*Scalar(0.011273199);
+  C[13] = t63;
+  C[14] = t73;
+  C[15] = -t77;
+  C[16] = -t82;
   C[17] = Scalar(0);
-  C[18] = -t63*Scalar(0.00060216);
-  C[19] = t23;
-  C[20] = t36;
+  C[18] = -t31*Scalar(0.00060216);
+  C[19] = t56;
+  C[20] = t72;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t57*Scalar(0.00020216);
-  C[25] = t17*Scalar(0.001243584);
-  C[26] = t34;
-  C[27] = -t38;
+  C[24] = -t25*Scalar(0.00020216);
+  C[25] = t50*Scalar(0.001243584);
+  C[26] = t70;
+  C[27] = -t76;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);
@@ -2767,142 +2743,143 @@ void craig_centrifugal(const Scalar* q, Scalar* C) {
   const Scalar t8 = c2*s2;
   const Scalar t9 = t7*c3 - t8*s3;
   const Scalar t10 = t7*s3 + t8*c3;
-  // Link 5, outward
-  const Scalar t11 = c3*c4 + c4*Scalar(0.04701250578971746);
-  const Scalar t12 = t0*t1;
-  const Scalar t13 = (t0*t0) + (c4*c4);
-  const Scalar t14 = t1*c4;
-  const Scalar t15 = c4*Scalar(0.3216509700993258)*t0;
-  // Link 5, inward
-  const Scalar t16 = t14*Scalar(0.4842133703875251) - (c3*s4 + s4*Scalar(0.04701250578971746));
-  const Scalar t17 = t11*c5 + (s5 - s3*s5) + t12*Scalar(0.16256240028819927);
-  const Scalar t18 = t12*c5 - t13*s5;
-  const Scalar t19 = t13*c5 + t12*s5;
-  const Scalar t20 = t15*s5;
-  const Scalar t21 = t16*c5 - t20;
-  // Link 4, inward
-  const Scalar t22 = c4*Scalar(0.0003)*s4 - t15*(c5*Scalar(0.001243584));
-  const Scalar t23 = t16*(s5*Scalar(0.001243584)) - t22;
-  const Scalar t24 = t18*c4 - t14*s4;
-  const Scalar t25 = t18*s4 + t14*c4;
-  // Link 3, inward
-  const Scalar t26 = t24*Scalar(0.11349753694581281) + Scalar(1);
-  const Scalar t27 = t19*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
-  const Scalar t28 = t19*Scalar(5.8464e-05) - t24*Scalar(0.001243584);
-  const Scalar t29 = t17*c4 - t21*s4;
-  const Scalar t30 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t28
-      + t29*Scalar(0.001243584);
-  const Scalar t31 = t26*s3 + t27*c3;
-  const Scalar t32 = t31*Scalar(0.010956925);
-  // Link 5, inward
-  const Scalar t33 = t14*Scalar(10.299671592775042) - s4;
-  const Scalar t34 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001243584) + t12*Scalar(0.00020216);
-  const Scalar t35 = t33*(c5*Scalar(0.04701250578971746)) - t20;
-  // Link 4, inward
-  const Scalar t36 = t33*(s5*Scalar(5.8464e-05)) - t22;
-  const Scalar t37 = t34*c4 - t35*(s4*Scalar(0.001243584)) - t28;
-  // Link 5, outward
-  const Scalar t38 = c5*Scalar(0.00020216)*s5;
-  // Link 4, inward
-  const Scalar t39 = t38*c4 + t2*Scalar(0.001243584);
-  const Scalar t40 = t2*s3;
-  const Scalar t41 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
-  // Link 3, inward
-  const Scalar t42 = c3*c5 - t40;
   // Link 4, outward
-  const Scalar t43 = (c23*c23);
-  const Scalar t44 = c23*s23;
-  const Scalar t45 = t9 - t44;
-  const Scalar t46 = t45*Scalar(21.27093596059113) + t43;
+  const Scalar t11 = (c23*c23);
+  const Scalar t12 = c23*s23;
+  const Scalar t13 = t9 - t12;
+  const Scalar t14 = t13*Scalar(21.27093596059113) + t11;
   // Link 5, outward
-  const Scalar t47 = t46*c4 - s4*Scalar(7.391625615763547);
-  const Scalar t48 = (s23*s23);
-  const Scalar t49 = t10 - t48;
-  const Scalar t50 = t49*Scalar(21.27093596059113) + t44;
-  const Scalar t51 = t5*t6;
-  const Scalar t52 = (t5*t5) + (t4*t4);
-  const Scalar t53 = t6*t4;
-  const Scalar t54 = t5*(t4*Scalar(0.6642752756742394));
-  const Scalar t55 = t47*c5 - t50*s5;
+  const Scalar t15 = t14*c4 - s4*Scalar(7.391625615763547);
+  const Scalar t16 = (s23*s23);
+  const Scalar t17 = t10 - t16;
+  const Scalar t18 = t17*Scalar(21.27093596059113) + t12;
+  const Scalar t19 = t5*t6;
+  const Scalar t20 = (t5*t5) + (t4*t4);
+  const Scalar t21 = t6*t4;
+  const Scalar t22 = t5*(t4*Scalar(0.6642752756742394));
+  const Scalar t23 = t15*c5 - t18*s5;
   // Link 5, inward
-  const Scalar t56 = t53 - c4*Scalar(0.7176564368274213) - t46*(s4*Scalar(0.09709047429254683));
-  const Scalar t57 = t51 - t55*Scalar(0.28919667590027703);
-  const Scalar t58 = t52*s5 + t51*c5;
-  const Scalar t59 = t52*c5 - t51*s5;
+  const Scalar t24 = t21 - c4*Scalar(0.7176564368274213) - t14*(s4*Scalar(0.09709047429254683));
+  const Scalar t25 = t19 - t23*Scalar(0.28919667590027703);
+  const Scalar t26 = t20*s5 + t19*c5;
+  const Scalar t27 = t20*c5 - t19*s5;
   // Link 4, inward
-  const Scalar t60 = t56*c5 + t54*s5;
-  const Scalar t61 = t4*c23 - t60*Scalar(0.37635);
-  const Scalar t62 = t3*c23 - t57*Scalar(0.15550769230769232);
-  const Scalar t63 = t54*c5 - t3*Scalar(0.49820645675567954)*t4 - t56*s5;
-  const Scalar t64 = t58*c4 + t53*s4;
-  const Scalar t65 = t53*c4 - t58*s4;
+  const Scalar t28 = t24*c5 + t22*s5;
+  const Scalar t29 = t4*c23 - t28*Scalar(0.37635);
+  const Scalar t30 = t3*c23 - t25*Scalar(0.15550769230769232);
+  const Scalar t31 = t22*c5 - t3*Scalar(0.49820645675567954)*t4 - t24*s5;
+  const Scalar t32 = t26*c4 + t21*s4;
+  const Scalar t33 = t21*c4 - t26*s4;
   // Link 3, inward
-  const Scalar t66 = t43 - t44*Scalar(35.12630541871921) - t64*Scalar(0.11349753694581281);
-  const Scalar t67 = t44 - t48*Scalar(35.12630541871921) - t59*Scalar(0.11349753694581281);
-  const Scalar t68 = t62*(c4*Scalar(0.1153177549691086))
-      + (t61*(s4*Scalar(0.14192954457736442)) + (t10*Scalar(0.9719446095114617) + (t43 - t48 - t44*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t59*Scalar(0.0051861055588568955) - t64*Scalar(0.11031331922731072)));
-  const Scalar t69 = t67*c3 - t66*s3;
-  const Scalar t70 = t66*c3 + t67*s3;
-  const Scalar t71 = t44*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t65
-      - t63*Scalar(10.299671592775042);
-  const Scalar t72 = t61*(c4*Scalar(1.2866038803973032))
-      + (t43*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t65)
-      - t62*(s4*Scalar(1.045365652822809));
+  const Scalar t34 = t11 - t12*Scalar(35.12630541871921) - t32*Scalar(0.11349753694581281);
+  const Scalar t35 = t12 - t16*Scalar(35.12630541871921) - t27*Scalar(0.11349753694581281);
+  const Scalar t36 = t30*(c4*Scalar(0.1153177549691086))
+      + (t29*(s4*Scalar(0.14192954457736442)) + (t10*Scalar(0.9719446095114617) + (t11 - t16 - t12*Scalar(28.8400697530488)) + t9*Scalar(34.14082320377739) - t27*Scalar(0.0051861055588568955) - t32*Scalar(0.11031331922731072)));
+  const Scalar t37 = t35*c3 - t34*s3;
+  const Scalar t38 = t34*c3 + t35*s3;
+  const Scalar t39 = t12*Scalar(81.03448275862068) + Scalar(65.12586805555556) - t33
+      - t31*Scalar(10.299671592775042);
+  const Scalar t40 = t29*(c4*Scalar(1.2866038803973032))
+      + (t11*Scalar(3.809634089856415) + Scalar(107.54727183688436) - t33)
+      - t30*(s4*Scalar(1.045365652822809));
   // Link 2, inward
-  const Scalar t73 = (s2*s2);
-  const Scalar t74 = t73*Scalar(29.06788528904046) + t8 - t65*Scalar(0.052359226979916636)
-      - t70*Scalar(0.16030982905982907);
-  const Scalar t75 = t69*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
+  const Scalar t41 = (s2*s2);
+  const Scalar t42 = t41*Scalar(29.06788528904046) + t8 - t33*Scalar(0.052359226979916636)
+      - t38*Scalar(0.16030982905982907);
+  const Scalar t43 = t37*Scalar(0.16030982905982907) + (t8*Scalar(29.06788528904046) + t7);
+  // Link 5, outward
+  const Scalar t44 = c3*c4 + c4*Scalar(0.04701250578971746);
+  const Scalar t45 = t0*t1;
+  const Scalar t46 = (t0*t0) + (c4*c4);
+  const Scalar t47 = t1*c4;
+  const Scalar t48 = c4*Scalar(0.3216509700993258)*t0;
+  // Link 5, inward
+  const Scalar t49 = t47*Scalar(0.4842133703875251) - (c3*s4 + s4*Scalar(0.04701250578971746));
+  const Scalar t50 = t44*c5 + (s5 - s3*s5) + t45*Scalar(0.16256240028819927);
+  const Scalar t51 = t45*c5 - t46*s5;
+  const Scalar t52 = t46*c5 + t45*s5;
+  const Scalar t53 = t48*s5;
+  const Scalar t54 = t49*c5 - t53;
+  // Link 4, inward
+  const Scalar t55 = c4*Scalar(0.0003)*s4 - t48*(c5*Scalar(0.001243584));
+  const Scalar t56 = t49*(s5*Scalar(0.001243584)) - t55;
+  const Scalar t57 = t51*c4 - t47*s4;
+  const Scalar t58 = t51*s4 + t47*c4;
   // Link 3, inward
-  const Scalar t76 = t26*c3 - t27*s3;
-  const Scalar t77 = t76*Scalar(3.061730249022181) + t25;
-  const Scalar t78 = t17*s4 + Scalar(3.809634089856415) + t21*c4 + t25;
-  const Scalar t79 = t25 + t35*c4;
-  const Scalar t80 = t79*Scalar(0.001243584) + (t34*s4 + Scalar(0.0047376));
-  const Scalar t81 = t38*s4 + t1*Scalar(0.001243584);
+  const Scalar t59 = t57*Scalar(0.11349753694581281) + Scalar(1);
+  const Scalar t60 = t52*Scalar(0.11349753694581281) + Scalar(35.12630541871921);
+  const Scalar t61 = t52*Scalar(5.8464e-05) - t57*Scalar(0.001243584);
+  const Scalar t62 = t50*c4 - t54*s4;
+  const Scalar t63 = c3*Scalar(0.384876294) + s3*Scalar(0.010956925) - t61
+      + t62*Scalar(0.001243584);
+  const Scalar t64 = t59*s3 + t60*c3;
+  const Scalar t65 = t64*Scalar(0.010956925);
+  const Scalar t66 = t59*c3 - t60*s3;
+  const Scalar t67 = t66*Scalar(3.061730249022181) + t58;
+  const Scalar t68 = t50*s4 + Scalar(3.809634089856415) + t54*c4 + t58;
+  // Link 5, inward
+  const Scalar t69 = t47*Scalar(10.299671592775042) - s4;
+  const Scalar t70 = c4*Scalar(5.8464e-05)*c5 + s5*Scalar(0.001243584) + t45*Scalar(0.00020216);
+  const Scalar t71 = t69*(c5*Scalar(0.04701250578971746)) - t53;
+  // Link 4, inward
+  const Scalar t72 = t69*(s5*Scalar(5.8464e-05)) - t55;
+  const Scalar t73 = t70*c4 - t71*(s4*Scalar(0.001243584)) - t61;
+  // Link 3, inward
+  const Scalar t74 = t58 + t71*c4;
+  const Scalar t75 = t74*Scalar(0.001243584) + (t70*s4 + Scalar(0.0047376));
+  // Link 5, outward
+  const Scalar t76 = c5*Scalar(0.00020216)*s5;
+  // Link 4, inward
+  const Scalar t77 = t76*c4 + t2*Scalar(0.001243584);
+  const Scalar t78 = t2*s3;
+  // Link 3, inward
+  const Scalar t79 = t76*s4 + t1*Scalar(0.001243584);
   // Link 2, inward
-  const Scalar t82 = t2*c3;
-  const Scalar t83 = t1*Scalar(2.8777074308563813) + t82;
+  const Scalar t80 = t2*c3;
+  const Scalar t81 = t1*Scalar(2.8777074308563813) + t80;
+  // Link 4, inward
+  const Scalar t82 = t2*Scalar(0.001243584) + c5*Scalar(5.8464e-05);
   // Link 3, inward
-  const Scalar t84 = t82 + c5*s3;
+  const Scalar t83 = c3*c5 - t78;
+  const Scalar t84 = t80 + c5*s3;
   const Scalar t85 = c23*Scalar(5.8464e-05)*t1;
   const Scalar t86 = t84*Scalar(0.34749884205650766) + t1;
-  const Scalar t87 = t74*c2 - t75*s2;
-  const Scalar t88 = t83*c2 - t40*s2;
+  const Scalar t87 = t42*c2 - t43*s2;
+  const Scalar t88 = t81*c2 - t78*s2;
   const Scalar t89 = t86*c2 - t1*s23;
-  const Scalar t90 = t7 - t73;
-  const Scalar t91 = t25*(c23*Scalar(5.8464e-05)) - t32*(s2*Scalar(0.34749884205650766))
-      + t77*(c2*Scalar(0.001243584));
-  C[0] = t71*(c23*Scalar(5.8464e-05)) - t72*(s23*Scalar(0.001243584)) + t87*Scalar(0.023751);
-  C[1] = t78*(s23*Scalar(0.001243584)) + (t23*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
+  const Scalar t90 = t7 - t41;
+  const Scalar t91 = t58*(c23*Scalar(5.8464e-05)) - t65*(s2*Scalar(0.34749884205650766))
+      + t67*(c2*Scalar(0.001243584));
+  C[0] = t39*(c23*Scalar(5.8464e-05)) - t40*(s23*Scalar(0.001243584)) + t87*Scalar(0.023751);
+  C[1] = t68*(s23*Scalar(0.001243584)) + (t56*c23 + (s2*Scalar(0.023751) - c2*Scalar(0.6903913435)))
       - t91;
-  C[2] = t80*s23 + t36*c23 - t91;
-  C[3] = t85 - t81*s23 + t88*Scalar(0.000432144);
-  C[4] = t89*Scalar(0.001243584) + (t42*(s2*Scalar(0.000432144)) + t85);
+  C[2] = t75*s23 + t72*c23 - t91;
+  C[3] = t85 - t79*s23 + t88*Scalar(0.000432144);
+  C[4] = t89*Scalar(0.001243584) + (t83*(s2*Scalar(0.000432144)) + t85);
   C[5] = Scalar(0);
-  C[6] = t68*Scalar(0.011273199)
-      + (t69*Scalar(0.010956925) + (t90*Scalar(0.0070992) + t8*Scalar(1.601861202)));
-  C[7] = t30 - t32;
-  C[8] = t37 - t32;
-  C[9] = t40*Scalar(0.001243584) - t39;
-  C[10] = -(t42*Scalar(0.001243584) + t41);
+  C[6] = t36*Scalar(0.011273199)
+      + (t37*Scalar(0.010956925) + (t90*Scalar(0.0070992) + t8*Scalar(1.601861202)));
+  C[7] = t63 - t65;
+  C[8] = t73 - t65;
+  C[9] = t78*Scalar(0.001243584) - t77;
+  C[10] = -(t83*Scalar(0.001243584) + t82);
   C[11] = Scalar(0);
-  C[12] = t68*Scalar(0.011273199);
-  C[13] = t30;
-  C[14] = t37;
-  C[15] = -t39;
-  C[16] = -t41;
+  C[12] = t36*Scalar(0.011273199);
+  C[13] = t63;
+  C[14] = t73;
+  C[15] = -t77;
+  C[16] = -t82;
   C[17] = Scalar(0);
-  C[18] = -t63*Scalar(0.00060216);
-  C[19] = t23;
-  C[20] = t36;
+  C[18] = -t31*Scalar(0.00060216);
+  C[19] = t56;
+  C[20] = t72;
   C[21] = Scalar(0);
   C[22] = Scalar(0);
   C[23] = Scalar(0);
-  C[24] = -t57*Scalar(0.00020216);
-  C[25] = t17*Scalar(0.001243584);
-  C[26] = t34;
-  C[27] = -t38;
+  C[24] = -t25*Scalar(0.00020216);
+  C[25] = t50*Scalar(0.001243584);
+  C[26] = t70;
+  C[27] = -t76;
   C[28] = Scalar(0);
   C[29] = Scalar(0);
   C[30] = Scalar(0);

@@ -555,8 +555,9 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
   // coriolis_matrix, craig_coriolis, craig_centrifugal
   std::vector<std::vector<ex>> C_plain, B_plain, C_summed, B_summed;
   if (want("coriolis_matrix") || want("craig_coriolis") || want("craig_centrifugal")) {
-    gen.craig_terms(b, C_plain, B_plain, false);
-    if (!g.sums.joints.empty()) gen.craig_terms(b, C_summed, B_summed, true);
+    if (!tau_sums || !*tau_sums) gen.craig_terms(b, C_plain, B_plain, false);
+    if (!g.sums.joints.empty() && (!tau_sums || *tau_sums))
+      gen.craig_terms(b, C_summed, B_summed, true);
   }
   add_following_tau("coriolis_matrix", [&](bool s) {
     const auto& C = s ? C_summed : C_plain;
