@@ -29,6 +29,8 @@
 
 #include <sys/mman.h>
 
+#include <cln/malloc.h>
+
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -158,6 +160,16 @@ void* allocate_or_throw(std::size_t n) {
 }
 
 }  // namespace
+
+// CLN, under GiNaC's numbers, allocates through hooks that default to malloc and free: its small
+// numbers come from here too. (What it allocated before main goes back to free: release() tells.)
+static void* cln_allocate(std::size_t n) { return allocate_or_throw(n); }
+static void cln_release(void* p) { release(p); }
+[[maybe_unused]] static const bool cln_hooked = [] {
+  cln::malloc_hook = cln_allocate;
+  cln::free_hook = cln_release;
+  return true;
+}();
 
 // For the allocator's test: the size class (block size) of a block that came from here, or 0.
 extern "C" std::size_t symdyn_small_block_size(const void* p) {

@@ -3,6 +3,7 @@
 // classes go to malloc.
 
 #include <catch2/catch.hpp>
+#include <cln/malloc.h>
 
 #include <cstdint>
 #include <cstring>
@@ -54,6 +55,15 @@ TEST_CASE("small blocks come from their size class, larger ones from malloc") {
   int on_stack = 0;
   CHECK(symdyn_small_block_size(&on_stack) == 0);
   CHECK(symdyn_small_block_size(nullptr) == 0);
+}
+
+TEST_CASE("CLN's numbers are allocated here too") {
+  if (!kOurs) return;
+  void* p = cln::malloc_hook(24);
+  CHECK(symdyn_small_block_size(p) == 32);
+  cln::free_hook(p);
+  CHECK(cln::malloc_hook(24) == p);  // freed into its class, and reused
+  cln::free_hook(p);
 }
 
 TEST_CASE("a freed small block is the next one of its class") {
