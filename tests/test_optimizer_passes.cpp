@@ -106,6 +106,25 @@ TEST_CASE("optimizer: a skipped pass is not run, and the default level tries few
   big_opt.stats = &big_stats;
   symdyn::optimize(big, "t", big_opt);
   CHECK(big_stats.variants == 1);
+  // Above one_rescale_pairs_above statements, rescale_pairs runs once instead of twice.
+  auto pairs_runs = [&](size_t statements, size_t above) {
+    symdyn::Program q;
+    for (size_t i = 0; i < statements; ++i) {
+      const GiNaC::symbol t("t" + std::to_string(i));
+      q.body.push_back({t, i == 0 ? GiNaC::ex(a * x) : GiNaC::ex(q.body.back().lhs * b + a), ""});
+    }
+    q.outputs = {q.body.back().lhs};
+    symdyn::OptimizeStats st;
+    symdyn::OptimizeOptions o;
+    o.stats = &st;
+    o.one_rescale_pairs_above = above;
+    symdyn::optimize(q, "t", o);
+    for (const auto& ps : st.passes)
+      if (ps.name == "rescale_pairs") return ps.runs;
+    return 0;
+  };
+  CHECK(pairs_runs(300, 1000) == 2);
+  CHECK(pairs_runs(300, 299) == 1);
 }
 
 TEST_CASE("optimizer: the default level stays within 2% of max where its budgets cost the most") {

@@ -159,6 +159,8 @@ class Optimizer {
   void set_grouped_score(bool grouped) { grouped_score_ = grouped; }
   // rescale_pairs: star moves of at most this many atoms (0: any).
   void set_star_atoms(size_t limit) { star_atoms_ = limit; }
+  // run_passes leaves out the first run of rescale_pairs.
+  void skip_first_rescale_pairs() { pairs_to_skip_ = 1; }
 
   static std::vector<std::string> pass_names();
 
@@ -224,6 +226,7 @@ class Optimizer {
   size_t distribute_;
   bool grouped_score_;  // see rescale()
   size_t star_atoms_ = 0;  // see set_star_atoms()
+  int pairs_to_skip_ = 0;  // see skip_first_rescale_pairs()
   const std::vector<std::pair<ex, ex>>& unit_pairs_;
   std::vector<std::pair<int, int>> trig_;  // atom ids of unit_pairs_ (cos, sin)
   const CppPrinter printer_{{}};

@@ -55,6 +55,10 @@ void Optimizer::run_passes(size_t from, size_t to, const std::set<std::string>& 
   for (size_t i = from; i < to; ++i) {
     const Pass& pass = pipeline()[i];
     if (skip.count(pass.name) && std::string(pass.name) != "normalize") continue;
+    if (pass.run == &Optimizer::rescale_pairs && pairs_to_skip_ > 0) {
+      --pairs_to_skip_;
+      continue;
+    }
     if (pass.run != &Optimizer::rescale) rescale_memo_.valid = false;
     const bool rescaling = pass.run == &Optimizer::rescale || pass.run == &Optimizer::rescale_pairs;
     if (keys_stale_ && !rescaling) {
@@ -256,6 +260,7 @@ Program optimize(const Program& input, const std::string& prefix, const Optimize
     if (these.empty()) continue;
     Optimizer start(p, distribute, false, opt.unit_pairs, order_keys);
     if (!max && size > opt.all_ways_up_to) start.set_star_atoms(opt.star_atoms);
+    if (!max && size > opt.one_rescale_pairs_above) start.skip_first_rescale_pairs();
     start.run_passes(0, shared, opt.skip, opt.stats);
     for (size_t i = 0; i < these.size(); ++i) {
       const bool last = i + 1 == these.size();  // goes on from `start` itself, not a copy
