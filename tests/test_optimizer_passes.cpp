@@ -94,31 +94,29 @@ TEST_CASE("optimizer: a skipped pass is not run, and the default level tries few
   symdyn::optimize(p, "t", opt);
   for (const auto& s : stats.passes) CHECK(s.name != "factor");
   CHECK(stats.variants == 4);  // a one-line program: every way
-  // Above two_ways_up_to statements, one way only.
-  symdyn::Program big;
-  for (size_t i = 0; i <= opt.two_ways_up_to; ++i) {
-    const GiNaC::symbol t("t" + std::to_string(i));
-    big.body.push_back({t, i == 0 ? GiNaC::ex(a * x) : GiNaC::ex(big.body.back().lhs * b + a), ""});
-  }
-  big.outputs = {big.body.back().lhs};
-  symdyn::OptimizeStats big_stats;
-  symdyn::OptimizeOptions big_opt;
-  big_opt.stats = &big_stats;
-  symdyn::optimize(big, "t", big_opt);
-  CHECK(big_stats.variants == 1);
-  // Above one_rescale_pairs_above statements, rescale_pairs runs once instead of twice.
-  auto pairs_runs = [&](size_t statements, size_t above) {
+  // A chain of statements t_i = t_(i-1) b + a.
+  auto chain = [&](size_t statements) {
     symdyn::Program q;
     for (size_t i = 0; i < statements; ++i) {
       const GiNaC::symbol t("t" + std::to_string(i));
       q.body.push_back({t, i == 0 ? GiNaC::ex(a * x) : GiNaC::ex(q.body.back().lhs * b + a), ""});
     }
     q.outputs = {q.body.back().lhs};
+    return q;
+  };
+  // Above two_ways_up_to statements, one way only.
+  symdyn::OptimizeStats big_stats;
+  symdyn::OptimizeOptions big_opt;
+  big_opt.stats = &big_stats;
+  symdyn::optimize(chain(opt.two_ways_up_to + 1), "t", big_opt);
+  CHECK(big_stats.variants == 1);
+  // Above one_rescale_pairs_above statements, rescale_pairs runs once instead of twice.
+  auto pairs_runs = [&](size_t statements, size_t above) {
     symdyn::OptimizeStats st;
     symdyn::OptimizeOptions o;
     o.stats = &st;
     o.one_rescale_pairs_above = above;
-    symdyn::optimize(q, "t", o);
+    symdyn::optimize(chain(statements), "t", o);
     for (const auto& ps : st.passes)
       if (ps.name == "rescale_pairs") return ps.runs;
     return 0;
