@@ -106,7 +106,8 @@ int run(int argc, char** argv) {
                        "inverse_dynamics,mass_matrix,gravity,forward_dynamics");
   generate->add_option("--optimize", level,
                        "default: the optimizer tries fewer variants as programs grow (4 up to 120 "
-                       "statements, 2 up to 200, then 1; one rescale_pairs run above 1000), "
+                       "statements, 2 up to 200, then 1; one rescale_pairs run above 1000 in the "
+                       "Coriolis matrices and derivatives), "
                        "and V, the Coriolis matrices, Craig's C "
                        "and the forward dynamics take tau's angle-sum form when it won by more "
                        "than 2%; max: all 4 variants for every program, both forms for every "

@@ -82,9 +82,10 @@ struct OptimizeOptions {
   // all_ways_up_to statements, only stars of at most this many sums: the large ones cost the
   // most and change the fewest operations (no function measured grows by more than 1.2%).
   size_t star_atoms = 4;
-  // Above this many statements (the Coriolis matrices and the derivatives of 7-joint arms), the
-  // first of the two rescale_pairs runs is left out: it costs the most time there, and the
-  // second run finds most of what it would (no function measured grows by more than 1.5%).
+  // Above this many statements, the first of the two rescale_pairs runs is left out: it costs
+  // the most time there, and the second run finds most of what it would. The generator sets it
+  // for the Coriolis matrices and the derivatives only (codegen.cpp: no function of the arms
+  // measured grows by more than 1.5%; the M of a 50-joint chain would grow 3.6%).
   size_t one_rescale_pairs_above = 1000;
   std::set<std::string> skip;       // passes left out (tests: a pass against the pipeline without it)
   OptimizeStats* stats = nullptr;   // per-pass time and savings, when given
