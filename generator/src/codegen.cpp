@@ -241,11 +241,15 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   opt.stats = options.stats;
   opt.skip = options.skip_passes;
   opt.cache = options.optimize_cache;
-  // The rescale_pairs budget is for the Coriolis matrices and the derivatives: tau, M, G, V and
-  // q'' keep both runs at any size (the M of a 50-joint chain grew 3.6% without its first).
-  for (const char* core : {"inverse_dynamics", "mass_matrix", "gravity", "coriolis_centrifugal",
-                           "forward_dynamics"})
-    if (f.name == core) opt.one_rescale_pairs_above = std::numeric_limits<size_t>::max();
+  // The rescale_pairs budget is for the Coriolis matrices and the derivatives only: tau, M, G, V,
+  // q'' and the identification functions keep both runs at any size (the M of a 50-joint chain
+  // grew 3.6% without its first).
+  const std::string suffix = "_derivatives";
+  const bool derivative = f.name.size() > suffix.size() &&
+                          f.name.compare(f.name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool budget = derivative || f.name == "coriolis_matrix" || f.name == "craig_coriolis" ||
+                      f.name == "craig_centrifugal";
+  if (!budget) opt.one_rescale_pairs_above = std::numeric_limits<size_t>::max();
   f.program = optimize(b.finish(outputs), "t", opt);
   f.outputs = std::move(out_names);
   TrigUse trig(sym, sums);
