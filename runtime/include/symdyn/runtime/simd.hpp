@@ -28,7 +28,10 @@
 // calls, is inlined (GCC's and Clang's flatten; functions marked noinline stay calls): the
 // block's vectors then go from the arrays into registers and back without a copy on the stack
 // in between, and the generated function's constants are loaded once per block, where they are
-// used, instead of being hoisted out of the loop of blocks to stay live across it. Example:
+// used, instead of being hoisted out of the loop of blocks to stay live across it. Built with
+// AddressSanitizer, the block function is not flattened (f stays a call): ASan's instrumentation
+// of one function holding a whole inlined header made GCC take 11 minutes for one test file (3
+// without flatten); the results are the same. Example:
 //
 //   auto tau_fn = [](const auto* q, const auto* qd, const auto* qdd, auto* tau) {
 //     puma560::inverse_dynamics(q, qd, qdd, tau);
@@ -65,6 +68,18 @@ inline constexpr int kSimdWidth = 2;
 #else
 #define SYMDYN_SIMD_INLINE inline
 #define SYMDYN_SIMD_UNLIKELY(x) (x)
+#endif
+
+// 1 when built with AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, Clang has the feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define SYMDYN_SIMD_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SYMDYN_SIMD_ASAN 1
+#endif
+#endif
+#ifndef SYMDYN_SIMD_ASAN
+#define SYMDYN_SIMD_ASAN 0
 #endif
 
 template <int W>
@@ -454,7 +469,9 @@ constexpr std::size_t scratch_size() {
 // of line, so that the constants f broadcasts are not hoisted out of the loop of blocks (they
 // would then stay live in registers across f and crowd out its own values).
 template <int W, class F, class... S, std::size_t... I>
-#if defined(__clang__)
+#if SYMDYN_SIMD_ASAN
+[[gnu::noinline]]  // not flattened under ASan (see the top of this file)
+#elif defined(__clang__)
 [[gnu::noinline, gnu::flatten]]
 #elif defined(__GNUC__)
 [[gnu::noinline, gnu::noclone, gnu::flatten]]  // noclone: the last block's call is the same code
@@ -496,3 +513,4 @@ void batch(int count, F&& f, const A&... arrays) {
 }  // namespace symdyn::rt
 
 #undef SYMDYN_BATCH_INLINE
+#undef SYMDYN_SIMD_ASAN
