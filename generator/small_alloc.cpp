@@ -181,8 +181,15 @@ extern "C" std::size_t symdyn_small_block_size(const void* p) {
 
 void* operator new(std::size_t n) { return allocate_or_throw(n); }
 void* operator new[](std::size_t n) { return allocate_or_throw(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return allocate(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return allocate(n); }
+// The nothrow forms behave as the others (the new-handler included), with nullptr for bad_alloc.
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return allocate_or_throw(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
 void operator delete(void* p) noexcept { release(p); }
 void operator delete[](void* p) noexcept { release(p); }
 void operator delete(void* p, std::size_t) noexcept { release(p); }

@@ -79,6 +79,27 @@ TEST_CASE("a freed small block is the next one of its class") {
   ::operator delete(a);
   ::operator delete(c);
 }
+
+int handler_calls = 0;
+
+TEST_CASE("nothrow new tries the new-handler, as new does, before it gives nullptr") {
+  if (!kOurs) return;
+  handler_calls = 0;
+  std::set_new_handler([] {
+    ++handler_calls;
+    std::set_new_handler(nullptr);  // the next failure then ends the loop
+  });
+  volatile std::size_t huge = std::size_t{1} << 62;  // more than malloc can give
+  CHECK(::operator new(huge, std::nothrow) == nullptr);
+  CHECK(handler_calls == 1);
+  std::set_new_handler([] {
+    ++handler_calls;
+    std::set_new_handler(nullptr);
+  });
+  CHECK_THROWS_AS(::operator new(huge), std::bad_alloc);
+  CHECK(handler_calls == 2);
+  CHECK(std::get_new_handler() == nullptr);
+}
 #endif
 
 TEST_CASE("blocks of every size stay distinct and keep their contents") {

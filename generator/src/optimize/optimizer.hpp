@@ -42,9 +42,6 @@ struct PolyHash {
   }
 };
 
-struct NumericLess {
-  bool operator()(const numeric& a, const numeric& b) const { return a < b; }
-};
 struct PolyLess {
   bool operator()(const Poly& a, const Poly& b) const {
     auto ia = a.begin(), ib = b.begin();
