@@ -80,7 +80,9 @@ TEST_CASE("a freed small block is the next one of its class") {
   ::operator delete(c);
 }
 
+namespace {
 int handler_calls = 0;
+}  // namespace
 
 TEST_CASE("nothrow new tries the new-handler, as new does, before it gives nullptr") {
   if (!kOurs) return;

@@ -30,8 +30,8 @@
 // in between, and the generated function's constants are loaded once per block, where they are
 // used, instead of being hoisted out of the loop of blocks to stay live across it. Built with
 // AddressSanitizer, the block function is not flattened (f stays a call): ASan's instrumentation
-// of one function holding a whole inlined header made GCC take 11 minutes for one test file (3
-// without flatten); the results are the same. Example:
+// of one function holding a whole inlined header made GCC take about 11 minutes for one test
+// file in CI's sanitizer build (under 5 without flatten); the results are the same. Example:
 //
 //   auto tau_fn = [](const auto* q, const auto* qd, const auto* qdd, auto* tau) {
 //     puma560::inverse_dynamics(q, qd, qdd, tau);
