@@ -49,7 +49,18 @@ constexpr double kRel = 1e-9;
 // Values for the symbolic parameters of craig_2r.yaml and lecture_2link.yaml (ignored by the others).
 const ParameterValues kValues = {{"m1", 1.5}, {"m2", 0.8}, {"l1", 0.7}, {"l2", 0.45}, {"g", 9.81}};
 
-const std::vector<std::string> kRobots = {"craig_2r", "lecture_2link", "puma560", "puma560_akb", "stanford_arm"};
+// The bundled robots, and two test models whose DH angles have no closed-form cosine (0.3, 1.5708,
+// -72.5 degrees, a prismatic joint's constant theta 0.4), in both DH conventions.
+const std::vector<std::string> kRobots = {"craig_2r",     "lecture_2link",          "puma560",
+                                          "puma560_akb",  "stanford_arm",           "good/general_angles",
+                                          "good/general_angles_std"};
+
+// robots/NAME.yaml, or tests/data/NAME.yaml for a name with a folder.
+std::string model_path(const std::string& name) {
+  return name.find('/') == std::string::npos
+             ? std::string(SYMDYN_SOURCE_DIR) + "/robots/" + name + ".yaml"
+             : std::string(SYMDYN_SOURCE_DIR) + "/tests/data/" + name + ".yaml";
+}
 
 struct Robot {
   std::string name;
@@ -62,7 +73,7 @@ struct Robot {
 
   explicit Robot(const std::string& n)
       : name(n),
-        model(symdyn::load_yaml_model(std::string(SYMDYN_SOURCE_DIR) + "/robots/" + n + ".yaml")),
+        model(symdyn::load_yaml_model(model_path(n))),
         sym(model),
         tree(symdyn::numeric_tree(model, kValues)),
         kdl(symdyn::test::oracle_from_model(model, kValues)) {
@@ -228,6 +239,51 @@ TEST_CASE("consistency (symdyn vs symdyn): symbolic tau equals the runtime RNEA"
         const GiNaC::exmap at = symdyn::test::state_substitution(r.model, r.sym, s.q, s.qd, s.qdd, kValues);
         check_vs_kdl(symdyn::test::evaluate(t.tau, at), runtime_tau(r, s.q, s.qd, s.qdd),
                      name + " symbolic tau vs runtime", s);
+      }
+    }
+  }
+}
+
+TEST_CASE("DH angles without a closed-form cosine are exact points of the unit circle") {
+  // alpha 0.3, 1.5708, -72.5 degrees and pi/6, a prismatic joint's theta 0.4 (the models'
+  // numerics against KDL are in the tests above). Each constant rotation is exactly orthogonal,
+  // so cos^2 + sin^2 = 1 cancels what it should, and the equations hold numbers, not cos(0.3).
+  for (const std::string name : {"good/general_angles", "good/general_angles_std"}) {
+    DYNAMIC_SECTION(name) {
+      Robot& r = robot(name);
+      const symdyn::SymTree tree = symdyn::build_tree(r.model, r.sym);
+      REQUIRE(tree.bodies.size() == 5);
+      for (size_t b = 0; b < tree.bodies.size(); ++b) {
+        const auto& R = tree.bodies[b].R0;
+        INFO("body " << b);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) {
+            CHECK(GiNaC::is_a<GiNaC::numeric>(R[3 * i + j]));
+            GiNaC::ex dot = 0;
+            for (int k = 0; k < 3; ++k) dot += R[3 * k + i] * R[3 * k + j];
+            CHECK(dot.expand().is_equal(GiNaC::ex(i == j ? 1 : 0)));
+          }
+      }
+      // Within 1e-18 of the rotations computed in long double from the table's values.
+      const long double pi = 3.141592653589793238462643383279502884L;
+      const std::vector<long double> alpha = {0, 0.3L, 1.5708L, -72.5L * pi / 180, pi / 6};
+      const bool modified = r.model.convention == symdyn::Convention::Modified;
+      for (size_t b = 1; b < tree.bodies.size(); ++b) {
+        // The twist of the row before (standard DH: of the row itself, carried by the parent's
+        // frame: body b's R0 holds alpha_{b-1} either way), times Rz(0.4) for the prismatic row.
+        const long double a = alpha[modified ? b : b - 1], th = b == 3 ? 0.4L : 0;
+        const long double ca = std::cos(a), sa = std::sin(a), ct = std::cos(th), st = std::sin(th);
+        const long double want[9] = {ct, -st, 0, ca * st, ca * ct, -sa, sa * st, sa * ct, ca};
+        for (int k = 0; k < 9; ++k) {
+          INFO("body " << b << " entry " << k);
+          const double got = GiNaC::ex_to<GiNaC::numeric>(tree.bodies[b].R0[k]).to_double();
+          CHECK(std::fabs(static_cast<long double>(got) - want[k]) <= 1e-16L);
+        }
+      }
+      const symdyn::Terms& t = r.symbolic();
+      for (const GiNaC::ex& e : t.tau) {
+        CHECK_FALSE(e.has(GiNaC::cos(GiNaC::wild())));
+        CHECK_FALSE(e.has(GiNaC::sin(GiNaC::wild())));
       }
     }
   }

@@ -1,6 +1,8 @@
 #include "symdyn/kinematics.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "symdyn/error.hpp"
 
@@ -15,12 +17,46 @@ using rt::operator-;
 
 const M3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
 
+// cos(a) and sin(a) of a DH angle. Where GiNaC has no closed form for a constant angle (0.3,
+// 1.5708, 45.5 degrees = 91 pi/360; it has one for pi/6 or pi/4), the pair is the exact rational
+// point of the unit circle c = (1 - t^2) / (1 + t^2), s = 2t / (1 + t^2) at t = tan(a/2) in long
+// double (64 bits; a itself to 30 digits), within about 1e-19 of the true values: c^2 + s^2 = 1
+// holds exactly, so the terms it cancels cancel in the equations and the generated code, as they
+// do for pi/2, and `inspect` prints numbers instead of cos(1.5708). A symbolic angle stays
+// symbolic.
+std::pair<ex, ex> cos_sin(const ex& a) {
+  ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+  if (GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::is_a<GiNaC::numeric>(s)) return {c, s};
+  const ex v = [&] {  // 30 digits, GiNaC's global precision restored however evalf ends
+    struct Digits30 {
+      long saved = GiNaC::Digits;
+      Digits30() { GiNaC::Digits = 30; }
+      ~Digits30() { GiNaC::Digits = saved; }
+    } digits;
+    return GiNaC::evalf(a);
+  }();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return {c, s};
+  const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(v);
+  const double hi = x.to_double();
+  const long double angle = static_cast<long double>(hi) + (x - hi).to_double();
+  const long double t = std::tan(angle / 2);
+  if (!std::isfinite(t) || !std::isfinite(hi)) return {c, s};
+  if (t == 0) return {GiNaC::numeric(1), GiNaC::numeric(0)};
+  int e = 0;
+  const long double m = std::frexp(std::fabs(t), &e);  // |t| = m 2^e, m in [1/2, 1)
+  const auto k = static_cast<unsigned long>(std::ldexp(m, 64));  // exact: 64 bits
+  GiNaC::numeric tr = GiNaC::numeric(k) * GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(2), e - 64));
+  if (t < 0) tr = -tr;
+  const GiNaC::numeric d = 1 + tr * tr;
+  return {(1 - tr * tr) / d, 2 * tr / d};
+}
+
 M3 rot_x(const ex& a) {
-  const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+  const auto [c, s] = cos_sin(a);
   return {1, 0, 0, 0, c, -s, 0, s, c};
 }
 M3 rot_z(const ex& a) {
-  const ex c = GiNaC::cos(a), s = GiNaC::sin(a);
+  const auto [c, s] = cos_sin(a);
   return {c, -s, 0, s, c, 0, 0, 0, 1};
 }
 
