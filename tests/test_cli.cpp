@@ -933,3 +933,38 @@ TEST_CASE("Diagnostics that quote a multi-line scalar stay on one line", "[cli][
     check_one_line_error(r, path);
   }
 }
+
+TEST_CASE("inspect prints a joint's offset as a fraction of pi, with its sign", "[cli][inspect]") {
+  // Expected lines written by hand from the table: 30 degrees = pi/6, -90deg = -pi/2,
+  // 2*pi/3, -12.5 degrees = -5 pi/72; a prismatic joint's d offset and a decimal theta with a
+  // minus sign; a symbolic offset as it is.
+  const TempDir tmp;
+  const std::string path = tmp.path + "/offsets.yaml";
+  write_bytes(path, R"(name: offsets
+parameters: {th0: symbolic}
+gravity: [0, 0, -9.81]
+links:
+  - {name: l1, joint: revolute, alpha: 0, a: 0, d: 0, theta: 30deg, mass: 2, com: [0.1, 0, 0], inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}}
+  - {name: l2, joint: revolute, alpha: pi/2, a: 0.3, d: 0, theta: -90deg, mass: 1, com: [0.1, 0, 0], inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}}
+  - {name: l3, joint: revolute, alpha: 0, a: 0.3, d: 0, theta: 2*pi/3, mass: 1, com: [0.1, 0, 0], inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}}
+  - {name: l4, joint: prismatic, alpha: pi/2, a: 0.3, d: -0.1, theta: 0, mass: 1, com: [0.1, 0, 0], inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}}
+  - {name: l5, joint: revolute, alpha: 0, a: 0.2, d: 0, theta: -0.25, mass: 1, com: [0.1, 0, 0], inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}}
+  - {name: l6, joint: revolute, alpha: 0, a: 0.2, d: 0, theta: -12.5deg, mass: 1, com: [0.1, 0, 0], inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}}
+  - {name: l7, joint: revolute, alpha: pi/2, a: 0.2, d: 0, theta: th0, mass: 1, com: [0.1, 0, 0], inertia: {ixx: 0.01, iyy: 0.01, izz: 0.01}}
+)");
+  const ProcessResult r = run_symdyn({"inspect", path});
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  // The lines right after the header's "symbolic parameters:" line.
+  std::vector<std::string> offsets;
+  bool header_done = false;
+  for (const std::string& line : split_lines(r.out)) {
+    if (header_done && line.find(" = θ") == std::string::npos && line.find(" = q") == std::string::npos)
+      break;
+    if (header_done) offsets.push_back(line);
+    if (line.rfind("symbolic parameters:", 0) == 0) header_done = true;
+  }
+  CHECK(offsets == std::vector<std::string>{"θ₁ = θ₁ + π/6", "θ₂ = θ₂ − π/2", "θ₃ = θ₃ + 2π/3",
+                                            "d₄ = q₄ − 0.1", "θ₅ = θ₅ − 0.25",
+                                            "θ₆ = θ₆ − 5π/72", "θ₇ = θ₇ + th₀"});
+}

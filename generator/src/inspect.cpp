@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -34,6 +35,30 @@ std::string json_escape(const std::string& s) {
 }
 
 std::string idx(int i) { return std::to_string(i + 1); }
+
+// The line "θ₂ = θ₂ − π/2" of a joint with an offset: a rational multiple of π as a fraction of π
+// (π/6, −π/2, 2π/3), anything else by `print`, and a negative offset with a minus sign.
+std::string offset_line(const std::string& name, const std::string& var, const ex& offset,
+                        const std::function<std::string(const ex&)>& print) {
+  const ex ratio = GiNaC::normal(offset / GiNaC::Pi);
+  bool negative = false;
+  std::string magnitude;
+  if (is_a<GiNaC::numeric>(ratio) && ex_to<GiNaC::numeric>(ratio).is_rational()) {
+    GiNaC::numeric r = ex_to<GiNaC::numeric>(ratio);
+    negative = r.is_negative();
+    if (negative) r = -r;
+    const GiNaC::numeric num = r.numer(), den = r.denom(), big(1000000);
+    if (num < big && den < big)
+      magnitude = (num == 1 ? "" : fmt::format("{}", num.to_long())) + "π" +
+                  (den == 1 ? "" : fmt::format("/{}", den.to_long()));
+    else
+      magnitude = print(r * GiNaC::Pi);
+  } else {
+    negative = is_a<GiNaC::numeric>(offset) && ex_to<GiNaC::numeric>(offset).is_negative();
+    magnitude = print(negative ? -offset : offset);
+  }
+  return name + " = " + var + (negative ? " − " : " + ") + magnitude + "\n";
+}
 
 // The JSON fields both forms begin with: name, dof, q, qd, qdd, parameters, joint_types.
 std::string json_model_fields(const Model& model, const SymTree& tree, const SymbolTable& sym,
@@ -198,10 +223,9 @@ std::string text_output(const Model& model, const SymTree& tree, const SymbolTab
   }
   for (int i = 0; i < n; ++i)
     if (!tree.bodies[i].offset.is_zero())
-      out += fmt::format("{} = {} + {}\n",
-                         tree.bodies[i].kind == rt::JointKind::Revolute ? "θ" + subscript(idx(i))
+      out += offset_line(tree.bodies[i].kind == rt::JointKind::Revolute ? "θ" + subscript(idx(i))
                                                                          : "d" + subscript(idx(i)),
-                         w.sym(sym.q(i)), w.expr(tree.bodies[i].offset));
+                         w.sym(sym.q(i)), tree.bodies[i].offset, [&](const ex& e) { return w.expr(e); });
   std::vector<ex> used = all_expressions(t);
   for (const auto& g : t.G) used.push_back(g);
   // Abbreviations as they occur after angle-sum presentation.
@@ -777,10 +801,9 @@ std::string named_text(const Model& model, const SymTree& tree, const SymbolTabl
   }
   for (int i = 0; i < n; ++i)
     if (!tree.bodies[i].offset.is_zero())
-      out += fmt::format("{} = {} + {}\n",
-                         tree.bodies[i].kind == rt::JointKind::Revolute ? "θ" + subscript(idx(i))
+      out += offset_line(tree.bodies[i].kind == rt::JointKind::Revolute ? "θ" + subscript(idx(i))
                                                                          : "d" + subscript(idx(i)),
-                         pr.print(sym.q(i)), expr(tree.bodies[i].offset));
+                         pr.print(sym.q(i)), tree.bodies[i].offset, [&](const ex& e) { return expr(e); });
   std::vector<ex> used;
   for (const Definition& d : nf.definitions())
     if (steps || d.live) used.push_back(d.rhs);
