@@ -285,6 +285,14 @@ TEST_CASE("DH angles without a closed-form cosine are exact points of the unit c
         CHECK_FALSE(e.has(GiNaC::cos(GiNaC::wild())));
         CHECK_FALSE(e.has(GiNaC::sin(GiNaC::wild())));
       }
+      // inspect's JSON keeps GiNaC's exact cos(3/10), sin(3/10) (TreeOptions::unit_circle).
+      symdyn::TreeOptions exact;
+      exact.unit_circle = false;
+      const symdyn::SymTree kept = symdyn::build_tree(r.model, r.sym, exact);
+      const GiNaC::ex alpha2 = GiNaC::numeric(3, 10);
+      const auto& R2 = kept.bodies[modified ? 1 : 2].R0;
+      CHECK(R2[4].is_equal(GiNaC::cos(alpha2)));
+      CHECK(R2[7].is_equal(GiNaC::sin(alpha2)));
     }
   }
 }

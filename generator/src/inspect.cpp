@@ -1033,7 +1033,10 @@ std::string inspect_named(const Model& model, const SymTree& tree, const SymbolT
 
 std::string inspect(const Model& model, const InspectOptions& options) {
   const SymbolTable symbols(model);
-  const SymTree tree = build_tree(model, symbols);
+  // JSON's expressions are exact: cos(3/10) stays as it is there; text and LaTeX print numbers.
+  TreeOptions tree_options;
+  tree_options.unit_circle = options.format != InspectFormat::Json;
+  const SymTree tree = build_tree(model, symbols, tree_options);
   if (options.named_above == 0)
     return inspect_named(model, tree, symbols, options, "requested");
   try {

@@ -23,10 +23,10 @@ const M3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
 // double (64 bits; a itself to 30 digits), within about 1e-19 of the true values: c^2 + s^2 = 1
 // holds exactly, so the terms it cancels cancel in the equations and the generated code, as they
 // do for pi/2, and `inspect` prints numbers instead of cos(1.5708). A symbolic angle stays
-// symbolic.
-std::pair<ex, ex> cos_sin(const ex& a) {
+// symbolic. Without `unit_circle` (TreeOptions), GiNaC's cos(a) and sin(a) as they are.
+std::pair<ex, ex> cos_sin(const ex& a, bool unit_circle) {
   ex c = GiNaC::cos(a), s = GiNaC::sin(a);
-  if (GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::is_a<GiNaC::numeric>(s)) return {c, s};
+  if (!unit_circle || (GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::is_a<GiNaC::numeric>(s))) return {c, s};
   const ex v = [&] {  // 30 digits, GiNaC's global precision restored however evalf ends
     struct Digits30 {
       long saved = GiNaC::Digits;
@@ -51,12 +51,12 @@ std::pair<ex, ex> cos_sin(const ex& a) {
   return {(1 - tr * tr) / d, 2 * tr / d};
 }
 
-M3 rot_x(const ex& a) {
-  const auto [c, s] = cos_sin(a);
+M3 rot_x(const ex& a, bool unit_circle) {
+  const auto [c, s] = cos_sin(a, unit_circle);
   return {1, 0, 0, 0, c, -s, 0, s, c};
 }
-M3 rot_z(const ex& a) {
-  const auto [c, s] = cos_sin(a);
+M3 rot_z(const ex& a, bool unit_circle) {
+  const auto [c, s] = cos_sin(a, unit_circle);
   return {c, -s, 0, s, c, 0, 0, 0, 1};
 }
 
@@ -145,7 +145,7 @@ struct LinkPlacement {
   Frame fixed;  // for fixed joints: the whole constant transform parent -> {i}
 };
 
-LinkPlacement placement_of(const Model& model, const Parsed& P) {
+LinkPlacement placement_of(const Model& model, const Parsed& P, bool unit_circle) {
   const Link& l = P.link;
   LinkPlacement out;
   if (l.dh) {
@@ -153,26 +153,26 @@ LinkPlacement placement_of(const Model& model, const Parsed& P) {
              theta = P(l.dh->theta, "theta");
     if (model.convention == Convention::Modified) {
       // ^{i-1}_iT = Rx(alpha) Dx(a) Rz(theta) Dz(d)
-      const Frame pre{rot_x(alpha), V3{a, 0, 0}};
-      const Frame fixed = compose(pre, Frame{rot_z(theta), V3{0, 0, d}});
+      const Frame pre{rot_x(alpha, unit_circle), V3{a, 0, 0}};
+      const Frame fixed = compose(pre, Frame{rot_z(theta, unit_circle), V3{0, 0, d}});
       out.fixed = fixed;
       if (l.joint == JointType::Revolute) {
         out.joint = compose(pre, Frame{kIdentity, V3{0, 0, d}});
         out.offset = theta;
       } else {
-        out.joint = compose(pre, Frame{rot_z(theta), V3{0, 0, 0}});
+        out.joint = compose(pre, Frame{rot_z(theta, unit_circle), V3{0, 0, 0}});
         out.offset = d;
       }
     } else {
       // ^{i-1}_iT = Rz(theta) Dz(d) Dx(a) Rx(alpha); the parent's joint frame J_{i-1} carries
       // the previous row's Dx(a_{i-1}) Rx(alpha_{i-1}) as its `post`, applied by the caller.
-      out.post = Frame{rot_x(alpha), V3{a, 0, 0}};
-      out.fixed = compose(Frame{rot_z(theta), V3{0, 0, d}}, out.post);
+      out.post = Frame{rot_x(alpha, unit_circle), V3{a, 0, 0}};
+      out.fixed = compose(Frame{rot_z(theta, unit_circle), V3{0, 0, d}}, out.post);
       if (l.joint == JointType::Revolute) {
         out.joint = Frame{kIdentity, V3{0, 0, d}};
         out.offset = theta;
       } else {
-        out.joint = Frame{rot_z(theta), V3{0, 0, 0}};
+        out.joint = Frame{rot_z(theta, unit_circle), V3{0, 0, 0}};
         out.offset = d;
       }
     }
@@ -190,7 +190,7 @@ LinkPlacement placement_of(const Model& model, const Parsed& P) {
 
 }  // namespace
 
-SymTree build_tree(const Model& model, const SymbolTable& sym) {
+SymTree build_tree(const Model& model, const SymbolTable& sym, const TreeOptions& options) {
   SymTree tree;
   const ex g0 = sym.parse(model.gravity[0], "gravity[0]");
   const ex g1 = sym.parse(model.gravity[1], "gravity[1]");
@@ -206,7 +206,7 @@ SymTree build_tree(const Model& model, const SymbolTable& sym) {
   for (size_t li = 0; li < model.links.size(); ++li) {
     const Link& l = model.links[li];
     const Parsed P{sym, l};
-    const LinkPlacement pl = placement_of(model, P);
+    const LinkPlacement pl = placement_of(model, P, options.unit_circle);
     const int parent_body = l.parent < 0 ? -1 : body_of[l.parent];
     const Frame parent_frame = l.parent < 0 ? Frame{} : frame_in_body[l.parent];
     const MassProps own = link_mass(P);

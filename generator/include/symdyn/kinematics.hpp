@@ -24,8 +24,16 @@ namespace symdyn {
 
 using SymTree = rt::Tree<GiNaC::ex>;
 
+struct TreeOptions {
+  // cos and sin of a constant DH angle with no closed form (0.3, 1.5708) as the exact rational
+  // point of the unit circle within about 1e-19 of them (kinematics.cpp), so that
+  // cos^2 + sin^2 = 1 cancels exactly; false keeps GiNaC's cos(3/10), sin(3/10) (inspect's
+  // JSON, whose expressions are exact).
+  bool unit_circle = true;
+};
+
 // Exact symbolic tree. Throws InputError on a field that does not parse.
-SymTree build_tree(const Model& model, const SymbolTable& symbols);
+SymTree build_tree(const Model& model, const SymbolTable& symbols, const TreeOptions& options = {});
 
 // Numeric tree. Symbolic parameters take their values from `values`; a missing value throws
 // InputError naming the parameter.
