@@ -264,20 +264,23 @@ TEST_CASE("DH angles without a closed-form cosine are exact points of the unit c
             CHECK(dot.expand().is_equal(GiNaC::ex(i == j ? 1 : 0)));
           }
       }
-      // Within 1e-18 of the rotations computed in long double from the table's values.
+      // Within 1e-18 of the rotations computed with the long double cos and sin of the table's
+      // values (the exact entries taken to long double as a double and its remainder).
       const long double pi = 3.141592653589793238462643383279502884L;
       const std::vector<long double> alpha = {0, 0.3L, 1.5708L, -72.5L * pi / 180, pi / 6};
       const bool modified = r.model.convention == symdyn::Convention::Modified;
       for (size_t b = 1; b < tree.bodies.size(); ++b) {
-        // The twist of the row before (standard DH: of the row itself, carried by the parent's
-        // frame: body b's R0 holds alpha_{b-1} either way), times Rz(0.4) for the prismatic row.
+        // Body b's R0 is Rx(alpha) of row b in modified DH (Craig's alpha_{i-1}) and of row b - 1
+        // in standard DH (the parent's frame carries it), times Rz(0.4) for the prismatic row 3.
         const long double a = alpha[modified ? b : b - 1], th = b == 3 ? 0.4L : 0;
         const long double ca = std::cos(a), sa = std::sin(a), ct = std::cos(th), st = std::sin(th);
         const long double want[9] = {ct, -st, 0, ca * st, ca * ct, -sa, sa * st, sa * ct, ca};
         for (int k = 0; k < 9; ++k) {
           INFO("body " << b << " entry " << k);
-          const double got = GiNaC::ex_to<GiNaC::numeric>(tree.bodies[b].R0[k]).to_double();
-          CHECK(std::fabs(static_cast<long double>(got) - want[k]) <= 1e-16L);
+          const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(tree.bodies[b].R0[k]);
+          const double hi = x.to_double();
+          const long double got = static_cast<long double>(hi) + (x - hi).to_double();
+          CHECK(std::fabs(got - want[k]) <= 1e-18L);
         }
       }
       const symdyn::Terms& t = r.symbolic();
