@@ -967,4 +967,24 @@ links:
   CHECK(offsets == std::vector<std::string>{"θ₁ = θ₁ + π/6", "θ₂ = θ₂ − π/2", "θ₃ = θ₃ + 2π/3",
                                             "d₄ = q₄ − 0.1", "θ₅ = θ₅ − 0.25",
                                             "θ₆ = θ₆ − 5π/72", "θ₇ = θ₇ + th₀"});
+  // LaTeX says the same after its abbreviations (it said nothing of the offsets before), in the
+  // expanded form and in the named one.
+  const std::string latex_offsets =
+      "\\noindent Joint offsets: $\\theta_{1} = \\theta_{1} + \\frac{\\pi}{6},\\; \\theta_{2} = "
+      "\\theta_{2} - \\frac{\\pi}{2},\\; \\theta_{3} = \\theta_{3} + \\frac{2\\pi}{3},\\; d_{4} = q_{4} "
+      "- 0.1,\\; \\theta_{5} = \\theta_{5} - 0.25,\\; \\theta_{6} = \\theta_{6} - \\frac{5\\pi}{72},\\; "
+      "\\theta_{7} = \\theta_{7} + \\mathrm{th}_{0}$.";
+  const ProcessResult l = run_symdyn({"inspect", path, "--format", "latex"});
+  INFO("stderr: " << l.err);
+  REQUIRE(l.exit_code == 0);
+  auto lines = split_lines(l.out);
+  CHECK(std::count(lines.begin(), lines.end(), latex_offsets) == 1);
+  // The named form (this model's expanded form passes 1,000 terms): theta 0.2, d 0.1.
+  const ProcessResult n = run_symdyn({"inspect", kTestData + "/good/general_angles.yaml", "--format", "latex"});
+  REQUIRE(n.exit_code == 0);
+  lines = split_lines(n.out);
+  REQUIRE(lines.size() > 2);
+  CHECK(lines[1].rfind("% Equations through named intermediates", 0) == 0);
+  CHECK(std::count(lines.begin(), lines.end(),
+                   "\\noindent Joint offsets: $\\theta_{3} = \\theta_{3} + 0.2,\\; d_{4} = q_{4} + 0.1$.") == 1);
 }

@@ -36,28 +36,50 @@ std::string json_escape(const std::string& s) {
 
 std::string idx(int i) { return std::to_string(i + 1); }
 
-// The line "θ₂ = θ₂ − π/2" of a joint with an offset: a rational multiple of π as a fraction of π
-// (π/6, −π/2, 2π/3), anything else by `print`, and a negative offset with a minus sign.
-std::string offset_line(const std::string& name, const std::string& var, const ex& offset,
-                        const std::function<std::string(const ex&)>& print) {
+// A joint's offset as a sign and a magnitude: a rational multiple of π as a fraction of π (π/6,
+// 2π/3; LaTeX \frac{2\pi}{3}), anything else by `print`.
+std::pair<bool, std::string> signed_offset(const ex& offset, const std::function<std::string(const ex&)>& print,
+                                           bool latex) {
   const ex ratio = GiNaC::normal(offset / GiNaC::Pi);
-  bool negative = false;
-  std::string magnitude;
   if (is_a<GiNaC::numeric>(ratio) && ex_to<GiNaC::numeric>(ratio).is_rational()) {
     GiNaC::numeric r = ex_to<GiNaC::numeric>(ratio);
-    negative = r.is_negative();
+    const bool negative = r.is_negative();
     if (negative) r = -r;
     const GiNaC::numeric num = r.numer(), den = r.denom(), big(1000000);
-    if (num < big && den < big)
-      magnitude = (num == 1 ? "" : fmt::format("{}", num.to_long())) + "π" +
-                  (den == 1 ? "" : fmt::format("/{}", den.to_long()));
-    else
-      magnitude = print(r * GiNaC::Pi);
-  } else {
-    negative = is_a<GiNaC::numeric>(offset) && ex_to<GiNaC::numeric>(offset).is_negative();
-    magnitude = print(negative ? -offset : offset);
+    if (num >= big || den >= big) return {negative, print(r * GiNaC::Pi)};
+    const std::string pi = latex ? "\\pi" : "π";
+    const std::string top = (num == 1 ? "" : fmt::format("{}", num.to_long())) + pi;
+    if (den == 1) return {negative, top};
+    return {negative, latex ? fmt::format("\\frac{{{}}}{{{}}}", top, den.to_long())
+                            : fmt::format("{}/{}", top, den.to_long())};
   }
+  const bool negative = is_a<GiNaC::numeric>(offset) && ex_to<GiNaC::numeric>(offset).is_negative();
+  return {negative, print(negative ? -offset : offset)};
+}
+
+// The line "θ₂ = θ₂ − π/2" of a joint with an offset (the DH angle, or d, in terms of the joint
+// variable), with a minus sign for a negative offset.
+std::string offset_line(const std::string& name, const std::string& var, const ex& offset,
+                        const std::function<std::string(const ex&)>& print) {
+  const auto [negative, magnitude] = signed_offset(offset, print, false);
   return name + " = " + var + (negative ? " − " : " + ") + magnitude + "\n";
+}
+
+// The LaTeX line "Joint offsets: $\theta_{2} = \theta_{2} - \frac{\pi}{2},\; d_{4} = q_{4} - 0.1$."
+// for the joints that have one (empty if none): what c_i and s_i abbreviate.
+std::string offsets_latex(const SymTree& tree, const SymbolTable& sym,
+                          const std::function<std::string(const ex&)>& print) {
+  std::string items;
+  for (int i = 0; i < sym.dof(); ++i) {
+    const ex& offset = tree.bodies[i].offset;
+    if (offset.is_zero()) continue;
+    const auto [negative, magnitude] = signed_offset(offset, print, true);
+    const std::string name = (tree.bodies[i].kind == rt::JointKind::Revolute ? "\\theta_{" : "d_{") +
+                             idx(i) + "}";
+    items += (items.empty() ? "" : ",\\; ") + name + " = " + print(sym.q(i)) +
+             (negative ? " - " : " + ") + magnitude;
+  }
+  return items.empty() ? "" : "\\noindent Joint offsets: $" + items + "$.\n";
 }
 
 // The JSON fields both forms begin with: name, dof, q, qd, qdd, parameters, joint_types.
@@ -333,6 +355,7 @@ std::string latex_output(const Model& model, const SymTree& tree, const SymbolTa
     for (size_t k = 0; k < abbr.size(); ++k) out += (k ? ",\\; " : "") + abbr[k];
     out += "$.\n";
   }
+  out += offsets_latex(tree, sym, [&](const ex& e) { return w.expr(e); });
   if (steps) {
     out += "\\paragraph{Outward iteration} (Craig 6.45--6.50), in link frames.\n\\begin{align*}\n";
     for (int i = 0; i < n; ++i) {
@@ -908,6 +931,7 @@ std::string named_latex(const Model& model, const SymTree& tree, const SymbolTab
     for (size_t k = 0; k < abbr.size(); ++k) out += (k ? ",\\; " : "") + abbr[k];
     out += "$.\n";
   }
+  out += offsets_latex(tree, sym, [&](const ex& e) { return pr.print(e); });
   auto block = [&](int r) {
     std::string b;
     std::vector<std::string> rows;
