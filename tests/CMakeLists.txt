@@ -69,7 +69,7 @@ add_test(NAME generated_up_to_date
 # with an error (issue 14).
 # Each input is listed (add a new one here); the script also refuses a file of the directory
 # that is not listed, so that none is forgotten.
-set(SYMDYN_FUZZ_REGRESSIONS asin_not_real.yaml expanded_denominator.yaml
+set(SYMDYN_FUZZ_REGRESSIONS asin_not_real.yaml expanded_denominator.yaml lone_reciprocal.yaml
     zero_inertia_single_link.yaml zero_power.yaml)
 string(REPLACE ";" "," SYMDYN_FUZZ_REGRESSIONS_CSV "${SYMDYN_FUZZ_REGRESSIONS}")
 add_test(NAME fuzz_regressions

@@ -1,6 +1,6 @@
 // The C++ printer's balanced form (CppPrinter::print_scheduled): the same value as the
 // expression, checked by parsing the printed text back into GiNaC, and the shorter chain it
-// promises.
+// promises. And the equation printer (symdyn::Printer, inspect's) on a lone reciprocal.
 #include <catch2/catch.hpp>
 
 #include <ginac/ginac.h>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "symdyn/cpp_printer.hpp"
+#include "symdyn/printer.hpp"
 
 namespace {
 
@@ -106,4 +107,21 @@ TEST_CASE("CppPrinter::depth is the depth print_scheduled reports, without print
       INFO(e << " with t at depth " << t_depth);
       CHECK(pr.depth(e) == printed);
     }
+}
+
+TEST_CASE("the equation printer prints a lone reciprocal as a quotient in every style") {
+  // print() of a power with a negative exponent and term() sent it to each other without end (a
+  // stack overflow: `inspect` of a model with com: [1/(l1 + l2), 0, 0] crashed). Expected texts
+  // written by hand.
+  const GiNaC::symbol l1("l1"), l2("l2");
+  const ex r = GiNaC::pow(l1 + l2, -1), r2 = GiNaC::pow(l1 + l2, -2), s = GiNaC::pow(l1, GiNaC::numeric(-1, 2));
+  const symdyn::Printer json(symdyn::Style::Json, {}), text(symdyn::Style::Text, {}),
+      latex(symdyn::Style::Latex, {});
+  CHECK(json.print(r) == "1/(l1 + l2)");
+  CHECK(json.print(r2) == "1/(l1 + l2)^2");
+  CHECK(json.print(s) == "1/sqrt(l1)");
+  CHECK(json.print(-r) == "-1/(l1 + l2)");
+  CHECK(json.print(0.01 + r2).find("1/(l1 + l2)^2") != std::string::npos);  // in GiNaC's order
+  CHECK(latex.print(r) == "\\frac{1}{\\left(l1 + l2\\right)}");  // no names given: l1 as it is
+  CHECK(text.print(r) == "1/(l1 + l2)");
 }

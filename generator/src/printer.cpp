@@ -166,11 +166,15 @@ Printer::Piece Printer::term(const ex& e) const {
     if (n.is_real() && n.is_negative()) return {number(-n), true};
     return {number(n), false};
   }
-  if (!is_a<GiNaC::mul>(e)) return {print(e), false};
+  // A product, or a lone power with a negative exponent (1/(l1 + l2)), which prints as the
+  // one-factor quotient "1/(l1 + l2)": print() sends such a power here, so it must not go back.
+  const bool quotient = is_a<GiNaC::power>(e) && is_negative_number(e.op(1));
+  if (!is_a<GiNaC::mul>(e) && !quotient) return {print(e), false};
   GiNaC::numeric coeff = 1;
   std::vector<ex> num, den;
-  for (size_t i = 0; i < e.nops(); ++i) {
-    const ex f = e.op(i);
+  const size_t factors = quotient ? 1 : e.nops();
+  for (size_t i = 0; i < factors; ++i) {
+    const ex f = quotient ? e : e.op(i);
     if (is_a<GiNaC::numeric>(f)) {
       coeff *= ex_to<GiNaC::numeric>(f);
     } else if (is_a<GiNaC::power>(f) && is_negative_number(f.op(1))) {
