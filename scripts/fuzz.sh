@@ -13,6 +13,11 @@
 # its slowest seed, tests/data/good/parameter_functions.yaml, takes 7 s of CPU under ASan + UBSan.
 # The timeout is wall-clock: on a loaded machine, at nice 19, 7 s of CPU can take over a minute
 # (FUZZ_TIMEOUT sets it for every harness; FUZZ_NICE=0 gives the fuzzer its share).
+# AddressSanitizer's quarantine of freed memory is 64 MB here instead of its default 256 MB
+# (unless ASAN_OPTIONS is set). With the default, fuzz_pipeline's RSS reached 1.8 GB of the
+# 2048 MB limit after 25,000 inputs (45 minutes), close to a false out-of-memory finding; the
+# Release build's RSS stays flat on the same inputs. With 64 MB: 490 MB instead of 878 MB after
+# the first 512 inputs of that corpus.
 # Environment: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_CORPUS, FUZZ_ARTIFACTS, FUZZ_LOGS,
 # FUZZ_NICE (default 19), FUZZ_SEED (libFuzzer's -seed; unset: random; CI sets 1 so that its
 # smoke runs repeat).
@@ -26,7 +31,7 @@ while [[ $# -gt 0 ]]; do
   case "$1" in
     --time) time_s="$2"; shift 2 ;;
     --time=*) time_s="${1#--time=}"; shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
     yaml|urdf|pipeline) harnesses+=("$1"); shift ;;
     *) echo "fuzz.sh: unknown argument '$1' (harnesses: yaml urdf pipeline)" >&2; exit 2 ;;
   esac
@@ -62,6 +67,7 @@ for f in robots/*.urdf tests/data/*/*.urdf tests/data/fuzz_regressions/*.urdf; d
   [[ -f $f ]] && cp "$f" "$seeds/urdf/$(echo "$f" | tr / _)"
 done
 
+export ASAN_OPTIONS=${ASAN_OPTIONS:-quarantine_size_mb=64}
 status=0
 summary=()
 for h in "${harnesses[@]}"; do
