@@ -15,7 +15,7 @@
 # (FUZZ_TIMEOUT sets it for every harness; FUZZ_NICE=0 gives the fuzzer its share).
 # AddressSanitizer's quarantine of freed memory is 64 MB here instead of its default 256 MB
 # (unless ASAN_OPTIONS is set). With the default, fuzz_pipeline's RSS reached 1.8 GB of the
-# 2048 MB limit after 25,000 inputs (45 minutes), close to a false out-of-memory finding; the
+# 2048 MB limit after 25,000 inputs (41 minutes), close to a false out-of-memory finding; the
 # Release build's RSS stays flat on the same inputs. With 64 MB: 490 MB instead of 878 MB after
 # the first 512 inputs of that corpus.
 # Environment: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_CORPUS, FUZZ_ARTIFACTS, FUZZ_LOGS,
