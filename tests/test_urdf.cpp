@@ -506,9 +506,12 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
     CHECK(j1.R[0].text == "1");
     CHECK(j1.R[4].text == "1");
     CHECK(j1.R[8].text == "1");
-    const bool noted = std::any_of(m.notes.begin(), m.notes.end(), [](const std::string& n) {
-      return contains(n, "joint 'j1' origin: R[2][1] = 1e-17 snapped to 0");
-    });
+    // One note for the origin's entries, grouped by the value they snap to, with the line of
+    // the <origin> element.
+    const std::string origin_note =
+        "line " + std::to_string(line_of(synthetic("snap_test.urdf"), "rpy=\"1e-17 0 0\"")) +
+        ": joint 'j1' origin: R[1][2] = -1e-17, R[2][1] = 1e-17 snapped to 0";
+    const bool noted = std::count(m.notes.begin(), m.notes.end(), origin_note) == 1;
     INFO("notes: " << [&] {
       std::string all;
       for (const auto& n : m.notes) all += n + " | ";
@@ -521,8 +524,9 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
     // The only note on j2: how to make it exact.
     for (const auto& n : m.notes)
       if (contains(n, "joint 'j2' origin"))
-        CHECK(contains(n, "joint 'j2' origin: rpy roll 1.5708 is 3.67e-06 from pi/2; --snap-angles "
-                          "1e-05 makes it exact (sparser, faster code)"));
+        CHECK(n == "line " + std::to_string(line_of(synthetic("snap_test.urdf"), "rpy=\"1.5708 0 0\"")) +
+                       ": joint 'j2' origin: rpy roll 1.5708 is 3.67e-06 from pi/2; --snap-angles "
+                       "1e-05 makes it exact (sparser, faster code)");
     // Axes: (0 0 2) -> exactly (0, 0, 1); (0 -1 0) exact.
     CHECK(j1.axis[0].text == "0");
     CHECK(j1.axis[1].text == "0");
@@ -599,7 +603,8 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
                    contains(n, "snapped to -pi/2 (--snap-angles 1e-05)");
           }) == 6);
     CHECK(std::any_of(snapped.notes.begin(), snapped.notes.end(), [](const std::string& n) {
-      return n == "joint 'Actuator1' origin: rpy roll 3.1416 snapped to pi (--snap-angles 1e-05)";
+      return n == "line " + std::to_string(line_of(urdf_file("kinova_gen3_7dof.urdf"), "rpy=\"3.1416 ")) +
+                      ": joint 'Actuator1' origin: rpy roll 3.1416 snapped to pi (--snap-angles 1e-05)";
     }));
   }
 }

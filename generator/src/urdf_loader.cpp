@@ -84,6 +84,11 @@ double snapped(double v) {
   return v;
 }
 
+// "line N: ", the prefix of a note about the element at loc (as the YAML loader's notes have).
+std::string at_line(const SourceLoc& loc) {
+  return loc.line > 0 ? "line " + std::to_string(loc.line) + ": " : std::string();
+}
+
 bool is_cpp_keyword(const std::string& s) {
   static const std::set<std::string> words = {"alignas",       "alignof",     "and",
                                               "and_eq",        "asm",         "auto",
@@ -772,24 +777,44 @@ std::array<Expr, 9> UrdfLoader::rotation(const std::string& rpy_text, const Sour
     if (distance <= kSnapTolerance) continue;  // round-off: the entries' snap mends it
     const std::string target = right_angle_text(static_cast<long>(k));
     if (distance <= o_.snap_angles) {
-      model.notes.push_back(what + ": rpy " + axis[i] + " " + number_text(rpy[i]) + " snapped to " +
+      model.notes.push_back(at_line(loc) + what + ": rpy " + axis[i] + " " + number_text(rpy[i]) +
+                            " snapped to " +
                             target + " (--snap-angles " + short_number(o_.snap_angles) + ")");
       rpy[i] = k * (M_PI / 2);
     } else if (distance <= 1e-3) {
-      model.notes.push_back(what + ": rpy " + axis[i] + " " + number_text(rpy[i]) + " is " +
+      model.notes.push_back(at_line(loc) + what + ": rpy " + axis[i] + " " + number_text(rpy[i]) +
+                            " is " +
                             short_number(distance) + " from " + target + "; --snap-angles " +
                             snap_angles_hint(distance) + " makes it exact (sparser, faster code)");
     }
   }
   R = rpy_matrix(rpy[0], rpy[1], rpy[2]);
+  // The entries that round-off moved from 0 or +-1 (most rotations written in rpy have some):
+  // one note per origin, "R[0][1] = -2.22e-16, R[2][0] = 6.37e-17 snapped to 0; R[1][1] = ...
+  // snapped to 1", the entries grouped by the value they snap to.
+  std::vector<std::pair<std::string, std::string>> snaps;  // (target, "R[i][j] = v, ...")
   std::array<Expr, 9> out;
   for (int k = 0; k < 9; ++k) {
     const double v = snapped(R[k]);
-    if (v != R[k])
-      model.notes.push_back(what + ": R[" + std::to_string(k / 3) + "][" + std::to_string(k % 3) +
-                            "] = " + short_number(R[k]) + " snapped to " + number_text(v));
+    if (v != R[k]) {
+      const std::string target = number_text(v);
+      const std::string entry = "R[" + std::to_string(k / 3) + "][" + std::to_string(k % 3) +
+                                "] = " + short_number(R[k]);
+      auto it = std::find_if(snaps.begin(), snaps.end(),
+                             [&](const auto& g) { return g.first == target; });
+      if (it == snaps.end())
+        snaps.emplace_back(target, entry);
+      else
+        it->second += ", " + entry;
+    }
     R[k] = v;
     out[k] = Expr(number_text(v), loc);
+  }
+  if (!snaps.empty()) {
+    std::string note = at_line(loc) + what + ": ";
+    for (size_t g = 0; g < snaps.size(); ++g)
+      note += (g ? "; " : "") + snaps[g].second + " snapped to " + snaps[g].first;
+    model.notes.push_back(note);
   }
   return out;
 }
@@ -942,7 +967,8 @@ void UrdfLoader::add_link(int li, const std::map<int, int>& model_index, Model& 
       const double u = a[k] / norm;
       const double v = snapped(u);
       if (v != u)
-        model.notes.push_back(jlabel + " axis[" + std::to_string(k) + "] = " + short_number(u) +
+        model.notes.push_back(at_line(aloc) + jlabel + " axis[" + std::to_string(k) + "] = " +
+                              short_number(u) +
                               " snapped to " + number_text(v));
       pl.axis[k] = Expr(number_text(v), aloc);
     }
@@ -950,7 +976,7 @@ void UrdfLoader::add_link(int li, const std::map<int, int>& model_index, Model& 
   out.placement = pl;
   mass_properties(li, *link, out, model);
   if (joint->dynamics && (joint->dynamics->damping != 0 || joint->dynamics->friction != 0))
-    model.notes.push_back(jlabel + ": <dynamics damping=\"" +
+    model.notes.push_back(at_line(loc_of(sj.element)) + jlabel + ": <dynamics damping=\"" +
                           number_text(joint->dynamics->damping) + "\" friction=\"" +
                           number_text(joint->dynamics->friction) +
                           "\"> ignored (rigid-body dynamics only)");
@@ -1045,7 +1071,8 @@ Model UrdfLoader::load() {
         if (chosen.count(child) || s_.joints[j].type != "fixed") continue;
         const double m = fixed_mass(child);
         if (m > 0)
-          model.notes.push_back("link '" + s_.links[child].name + "' (mass " + short_number(m) +
+          model.notes.push_back(at_line(loc_of(s_.links[child].element)) + "link '" +
+                                s_.links[child].name + "' (mass " + short_number(m) +
                                 ", fixed to '" + s_.links[li].name +
                                 "') is not on the chain and is left out; use --tip " +
                                 s_.links[child].name + " to include it");
