@@ -11,7 +11,8 @@
 # it prints, per harness, the executions and libFuzzer's final cov: (edges) and ft: (features).
 # A timeout (libFuzzer's -timeout, per input) is 10 s for yaml and urdf and 60 s for pipeline:
 # its slowest seed, tests/data/good/parameter_functions.yaml, takes 7 s of CPU under ASan + UBSan.
-# The timeout is wall-clock: on a loaded machine, at nice 19, 7 s of CPU can take over a minute
+# The timeout is wall-clock: on a loaded machine, at nice 19, 7 s of CPU can take over a minute,
+# so at a positive nice level (the default) the timeouts are five times longer: 50 s and 300 s
 # (FUZZ_TIMEOUT sets it for every harness; FUZZ_NICE=0 gives the fuzzer its share).
 # AddressSanitizer's quarantine of freed memory is 64 MB here instead of its default 256 MB
 # (unless ASAN_OPTIONS is set). With the default, fuzz_pipeline's RSS reached 1.8 GB of the
@@ -31,7 +32,7 @@ while [[ $# -gt 0 ]]; do
   case "$1" in
     --time) time_s="$2"; shift 2 ;;
     --time=*) time_s="${1#--time=}"; shift ;;
-    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     yaml|urdf|pipeline) harnesses+=("$1"); shift ;;
     *) echo "fuzz.sh: unknown argument '$1' (harnesses: yaml urdf pipeline)" >&2; exit 2 ;;
   esac
@@ -78,19 +79,24 @@ for h in "${harnesses[@]}"; do
   echo "fuzz.sh: running fuzz_$h for $time_s s (log: $log)"
   timeout_s=10
   [[ $h == pipeline ]] && timeout_s=60
+  # At a positive nice level the fuzzer gets almost no CPU while anything else runs (CFS weight
+  # 15 against 1024 at nice 19), so the wall-clock timeout is five times longer there.
+  [[ $nice_level -gt 0 ]] && timeout_s=$((timeout_s * 5))
   timeout_s=${FUZZ_TIMEOUT:-$timeout_s}
   seed=()
   [[ -n ${FUZZ_SEED:-} ]] && seed=(-seed="$FUZZ_SEED")
   rc=0
+  started=$SECONDS
   nice -n "$nice_level" "$build/fuzz/fuzz_$h" -max_total_time="$time_s" -timeout="$timeout_s" "${seed[@]}" \
     -rss_limit_mb=2048 -print_final_stats=1 -dict="$dict" \
     -artifact_prefix="$artifacts/$h/" "$corpus/$h" "$seeds/$h" >"$log" 2>&1 || rc=$?
+  elapsed=$((SECONDS - started))
   execs=$(grep -Eo 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -Eo '[0-9]+$' || true)
   last=$(grep -E '^#[0-9]+.*cov: ' "$log" | tail -1 || true)
   cov=$(echo "$last" | grep -Eo 'cov: [0-9]+' | grep -Eo '[0-9]+' || true)
   ft=$(echo "$last" | grep -Eo 'ft: [0-9]+' | grep -Eo '[0-9]+' || true)
   corp=$(echo "$last" | grep -Eo 'corp: [0-9]+' | grep -Eo '[0-9]+' || true)
-  line="fuzz_$h: ${execs:-?} executions in ${time_s} s, cov: ${cov:-?} ft: ${ft:-?} corpus: ${corp:-?}"
+  line="fuzz_$h: ${execs:-?} executions in ${elapsed} s, cov: ${cov:-?} ft: ${ft:-?} corpus: ${corp:-?}"
   if [[ $rc -ne 0 ]]; then
     status=1
     line+="  FAILED (exit $rc; see $log and $artifacts/$h/)"
