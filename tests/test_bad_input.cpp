@@ -323,6 +323,57 @@ TEST_CASE("1/0 is a division by zero, not a parse error", "[bad_input][cli]") {
   CHECK_FALSE(contains(r.err, "cannot parse"));
 }
 
+TEST_CASE("a model file whose name does not say URDF or YAML: xacro, renamed URDF, other YAML",
+          "[bad_input][cli]") {
+  TempDir dir;
+  auto copy = [&](const std::string& from, const std::string& name) {
+    const std::string to = dir.path + "/" + name;
+    fs::copy_file(kSourceDir + "/" + from, to);
+    return to;
+  };
+  auto unlocated = [](const ProcessResult& r, const std::string& path) {
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.rfind(path + ": error: ", 0) == 0);
+    CHECK_FALSE(contains(r.err, "internal error"));
+    CHECK_FALSE(contains(r.err, "syntax error"));  // not the YAML reader's complaint about XML
+  };
+  // A xacro file (here the Panda's URDF under a .urdf.xacro name): expand it first.
+  const std::string xacro = copy("tests/data/urdf/panda.urdf", "panda.urdf.xacro");
+  ProcessResult r = run_symdyn({"inspect", xacro});
+  unlocated(r, xacro);
+  CHECK(contains(r.err, "xacro " + xacro + " > robot.urdf"));
+  // A URDF under a name the loader reads as YAML: rename it.
+  const std::string txt = copy("tests/data/urdf/panda.urdf", "panda.txt");
+  r = run_symdyn({"generate", txt, "--out", dir.path + "/out"});
+  unlocated(r, txt);
+  CHECK(contains(r.err, "looks like XML"));
+  CHECK(contains(r.err, "rename it to end in .urdf"));
+  CHECK_FALSE(fs::exists(dir.path + "/out/panda_dynamics.hpp"));
+  // A YAML error in a file not named .yaml says how the file was read; in a .yaml file it does
+  // not.
+  const std::string notes = dir.path + "/notes.md";
+  std::ofstream(notes) << "# notes\nlinks: [a: b: c]\n";
+  r = run_symdyn({"inspect", notes});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind(notes + ":2:", 0) == 0);
+  CHECK(contains(r.err, "(the file was read as a YAML DH table: names not ending in .urdf or .xml are)"));
+  const std::string yaml = dir.path + "/notes.yaml";
+  fs::copy_file(notes, yaml);
+  r = run_symdyn({"inspect", yaml});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind(yaml + ":2:", 0) == 0);
+  CHECK_FALSE(contains(r.err, "was read as"));
+  // A DH table without an extension is still read as YAML.
+  const std::string plain = copy("robots/craig_2r.yaml", "craig_2r");
+  r = run_symdyn({"inspect", plain});
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "Equations of motion:"));
+}
+
 TEST_CASE("a --snap-angles outside 0 to 0.01 rad is a usage error; the library refuses it too",
           "[bad_input][cli]") {
   for (const std::string bad : {"0.5", "-1e-5", "abc", "1e-2x"}) {

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include "symdyn/error.hpp"
 #include "symdyn/urdf_loader.hpp"
@@ -10,11 +11,34 @@
 
 namespace symdyn {
 
-bool is_urdf_path(const std::string& path) {
+namespace {
+
+// The file name's extension, lower case, without the dot ("" if none).
+std::string extension(const std::string& path) {
   const auto dot = path.rfind('.');
-  if (dot == std::string::npos) return false;
+  const auto slash = path.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot + 1);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+// Whether the file's first character other than white space (and a UTF-8 byte-order mark) is
+// '<', as in XML; false if it cannot be read.
+bool starts_like_xml(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char buf[512];
+  in.read(buf, sizeof buf);
+  const std::string head(buf, static_cast<size_t>(in.gcount()));
+  size_t i = head.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+  while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  return i < head.size() && head[i] == '<';
+}
+
+}  // namespace
+
+bool is_urdf_path(const std::string& path) {
+  const std::string ext = extension(path);
   return ext == "urdf" || ext == "xml";
 }
 
@@ -63,7 +87,27 @@ Model load_model(const LoadOptions& o) {
     throw InputError({o.path, 0, 0},
                      "--base, --tip, --name and --gravity apply to URDF models only; a YAML "
                      "model declares its own name and gravity");
-  return load_yaml_model(o.path, o.max_joints, o.snap_angles);
+  // Every other name is read as a YAML DH table. Two mistakes get their own message: a xacro
+  // macro file, and a URDF under another name; and a YAML error in a file whose name does not
+  // say YAML says how the file was read.
+  const std::string ext = extension(o.path);
+  if (ext == "xacro")
+    throw InputError({o.path, 0, 0},
+                     "a .xacro file is a macro that expands to URDF, not a URDF itself; expand "
+                     "it first (with ROS: xacro " + o.path + " > robot.urdf) and give symdyn "
+                     "the .urdf");
+  try {
+    return load_yaml_model(o.path, o.max_joints, o.snap_angles);
+  } catch (const InputError& e) {
+    if (ext == "yaml" || ext == "yml" || e.loc().line == 0) throw;
+    if (starts_like_xml(o.path))
+      throw InputError({o.path, 0, 0},
+                       "this file looks like XML, but only names ending in .urdf or .xml are "
+                       "read as URDF (others as a YAML DH table); rename it to end in .urdf");
+    throw InputError(e.loc(), std::string(e.what()) +
+                                  " (the file was read as a YAML DH table: names not ending in "
+                                  ".urdf or .xml are)");
+  }
 }
 
 }  // namespace symdyn
