@@ -606,6 +606,23 @@ TEST_CASE("DH angles within 1e-12 of a multiple of pi/2 snap to it exactly, with
           "line 14: alpha of link 'l2' = al (= 1.5707963267948966) snapped to pi/2\n"
           "line 22: alpha of link 'l3' = -al (= -1.5707963267948966) snapped to -pi/2\n");
   }
+  SECTION("whole multiples of 15 above 15 in radians: probably degrees, said in a note") {
+    const Model m = load_text(arm3("90", "-180", "45"));
+    CHECK(m.links[1].dh->alpha.text == "90");  // kept: a number of radians is allowed
+    CHECK(m.links[1].dh->theta.text == "-180");
+    CHECK(all_notes(m) ==
+          "line 14: alpha of link 'l2' = 90 is read in radians (90 rad); if the table is in "
+          "degrees, add 'angles: degrees' to the model (or write 90deg)\n"
+          "line 16: theta of link 'l2' = -180 is read in radians (-180 rad); if the table is in "
+          "degrees, add 'angles: degrees' to the model (or write -180deg)\n"
+          "line 22: alpha of link 'l3' = 45 is read in radians (45 rad); if the table is in "
+          "degrees, add 'angles: degrees' to the model (or write 45deg)\n");
+    // In degrees, or below 15, or not a multiple of 15: no such note.
+    CHECK(load_text(arm3("90", "-180", "45", "angles: degrees")).notes.size() == 0);
+    CHECK(load_text(arm3("90deg", "0", "0")).notes.size() == 0);
+    CHECK(load_text(arm3("2", "-3", "10")).notes.size() == 0);
+    CHECK(load_text(arm3("100", "0", "0")).notes.size() == 0);
+  }
   SECTION("exact values are left alone, without a note") {
     for (const std::string v : {"0", "0.0", "-0", "pi/2", "-pi/2", "pi", "2*pi/4", "pi/3",
                                 "pi/2 + 1e-15", "0.3", "-2.5", "sqrt(2)"}) {

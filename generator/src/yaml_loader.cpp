@@ -565,6 +565,12 @@ Expr Loader::angle(const MapView& m, const std::string& key, const Expr& fallbac
   } else if (!num || v.has(GiNaC::Pi) || v.is_zero()) {
     return written;  // symbolic, or written with pi, or exactly 0: as given
   }
+  if (!degrees && std::abs(*num) >= 15 && std::fmod(std::abs(*num), 15.0) == 0)
+    // 90, -90, 180, 45 ... in radians: a table typed in degrees without 'angles: degrees'.
+    // Allowed (it is a number of radians), but said.
+    notes.push_back(shown + " is read in radians (" + number_text(*num) +
+                    " rad); if the table is in degrees, add 'angles: degrees' to the model (or "
+                    "write " + text + "deg)");
 
   const NearestRightAngle n = nearest_right_angle(rad, degrees ? *num * M_PI / 180 : *num);
   if (n.exact) return exact;
