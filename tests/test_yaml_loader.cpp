@@ -479,11 +479,12 @@ namespace {
 
 // A 3-joint arm whose DH angles are filled in; `top` goes before `links:` (e.g. "angles: degrees").
 std::string arm3(const std::string& alpha2, const std::string& theta2, const std::string& alpha3,
-                 const std::string& top = "", const std::string& convention = "modified") {
+                 const std::string& top = "", const std::string& convention = "modified",
+                 const std::string& al = "1.5707963267948966") {
   return "name: arm3\n"                                  // line 1
          "convention: " + convention + "\n"              // 2
          "gravity: [0, 0, -9.81]\n"                      // 3
-         "parameters: {l2: symbolic, th0: symbolic, al: 1.5707963267948966}\n"  // 4
+         "parameters: {l2: symbolic, th0: symbolic, al: " + al + "}\n"  // 4
          + (top.empty() ? "" : top + "\n") +             // 5 if given
          "links:\n"
          "  - name: l1\n"
@@ -622,6 +623,10 @@ TEST_CASE("DH angles within 1e-12 of a multiple of pi/2 snap to it exactly, with
     CHECK(load_text(arm3("90deg", "0", "0")).notes.size() == 0);
     CHECK(load_text(arm3("2", "-3", "10")).notes.size() == 0);
     CHECK(load_text(arm3("100", "0", "0")).notes.size() == 0);
+    // A numeric parameter: its value is shown, and the suffix is written apart from the name.
+    CHECK(all_notes(load_text(arm3("2*al", "0", "0", "", "modified", "90"))) ==
+          "line 14: alpha of link 'l2' = 2*al (= 180) is read in radians (180 rad); if the table "
+          "is in degrees, add 'angles: degrees' to the model (or write 2*al deg)\n");
   }
   SECTION("exact values are left alone, without a note") {
     for (const std::string v : {"0", "0.0", "-0", "pi/2", "-pi/2", "pi", "2*pi/4", "pi/3",
