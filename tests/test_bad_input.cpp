@@ -359,7 +359,8 @@ TEST_CASE("a model file whose name does not say URDF or YAML: xacro, renamed URD
   r = run_symdyn({"inspect", notes});
   CHECK(r.exit_code == 2);
   CHECK(r.err.rfind(notes + ":2:", 0) == 0);
-  CHECK(contains(r.err, "(the file was read as a YAML DH table: names not ending in .urdf or .xml are)"));
+  CHECK(contains(r.err,
+                 "(the file was read as a YAML DH table: names not ending in .urdf or .xml are)"));
   const std::string yaml = dir.path + "/notes.yaml";
   fs::copy_file(notes, yaml);
   r = run_symdyn({"inspect", yaml});

@@ -524,7 +524,8 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
     // The only note on j2: how to make it exact.
     for (const auto& n : m.notes)
       if (contains(n, "joint 'j2' origin"))
-        CHECK(n == "line " + std::to_string(line_of(synthetic("snap_test.urdf"), "rpy=\"1.5708 0 0\"")) +
+        CHECK(n == "line " +
+                       std::to_string(line_of(synthetic("snap_test.urdf"), "rpy=\"1.5708 0 0\"")) +
                        ": joint 'j2' origin: rpy roll 1.5708 is 3.67e-06 from pi/2; --snap-angles "
                        "1e-05 makes it exact (sparser, faster code)");
     // Axes: (0 0 2) -> exactly (0, 0, 1); (0 -1 0) exact.
@@ -603,8 +604,10 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
                    contains(n, "snapped to -pi/2 (--snap-angles 1e-05)");
           }) == 6);
     CHECK(std::any_of(snapped.notes.begin(), snapped.notes.end(), [](const std::string& n) {
-      return n == "line " + std::to_string(line_of(urdf_file("kinova_gen3_7dof.urdf"), "rpy=\"3.1416 ")) +
-                      ": joint 'Actuator1' origin: rpy roll 3.1416 snapped to pi (--snap-angles 1e-05)";
+      return n ==
+             "line " +
+                 std::to_string(line_of(urdf_file("kinova_gen3_7dof.urdf"), "rpy=\"3.1416 ")) +
+                 ": joint 'Actuator1' origin: rpy roll 3.1416 snapped to pi (--snap-angles 1e-05)";
     }));
   }
 }

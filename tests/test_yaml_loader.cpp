@@ -481,11 +481,14 @@ namespace {
 std::string arm3(const std::string& alpha2, const std::string& theta2, const std::string& alpha3,
                  const std::string& top = "", const std::string& convention = "modified",
                  const std::string& al = "1.5707963267948966") {
-  return "name: arm3\n"                                  // line 1
-         "convention: " + convention + "\n"              // 2
-         "gravity: [0, 0, -9.81]\n"                      // 3
-         "parameters: {l2: symbolic, th0: symbolic, al: " + al + "}\n"  // 4
-         + (top.empty() ? "" : top + "\n") +             // 5 if given
+  return "name: arm3\n"  // line 1
+         "convention: " +
+         convention +
+         "\n"                        // 2
+         "gravity: [0, 0, -9.81]\n"  // 3
+         "parameters: {l2: symbolic, th0: symbolic, al: " +
+         al + "}\n"                           // 4
+         + (top.empty() ? "" : top + "\n") +  // 5 if given
          "links:\n"
          "  - name: l1\n"
          "    joint: revolute\n"
@@ -495,15 +498,21 @@ std::string arm3(const std::string& alpha2, const std::string& theta2, const std
          "    inertia: {ixx: 0.02, iyy: 0.02, izz: 0.01}\n"
          "  - name: l2\n"
          "    joint: revolute\n"
-         "    alpha: " + alpha2 + "\n"                    // line 14 (15 with `top`)
+         "    alpha: " +
+         alpha2 +
+         "\n"  // line 14 (15 with `top`)
          "    a: 0.05\n"
-         "    theta: " + theta2 + "\n"                    // 16 (17)
+         "    theta: " +
+         theta2 +
+         "\n"  // 16 (17)
          "    mass: 1.5\n"
          "    com: [l2, 0, 0]\n"
          "    inertia: {ixx: 0.005, iyy: 0.03, izz: 0.03}\n"
          "  - name: l3\n"
          "    joint: revolute\n"
-         "    alpha: " + alpha3 + "\n"                    // 22 (23)
+         "    alpha: " +
+         alpha3 +
+         "\n"  // 22 (23)
          "    a: 0.4\n"
          "    mass: 1\n"
          "    com: [0.15, 0, 0]\n"

@@ -93,9 +93,9 @@ Model load_model(const LoadOptions& o) {
   const std::string ext = extension(o.path);
   if (ext == "xacro")
     throw InputError({o.path, 0, 0},
-                     "a .xacro file is a macro that expands to URDF, not a URDF itself; expand "
-                     "it first (with ROS: xacro " + o.path + " > robot.urdf) and give symdyn "
-                     "the .urdf");
+                     "a .xacro file is a macro that expands to URDF, not a URDF itself; "
+                     "expand it first (with ROS: xacro " + o.path +
+                         " > robot.urdf) and give symdyn the .urdf");
   try {
     return load_yaml_model(o.path, o.max_joints, o.snap_angles);
   } catch (const InputError& e) {

@@ -778,14 +778,14 @@ std::array<Expr, 9> UrdfLoader::rotation(const std::string& rpy_text, const Sour
     const std::string target = right_angle_text(static_cast<long>(k));
     if (distance <= o_.snap_angles) {
       model.notes.push_back(at_line(loc) + what + ": rpy " + axis[i] + " " + number_text(rpy[i]) +
-                            " snapped to " +
-                            target + " (--snap-angles " + short_number(o_.snap_angles) + ")");
+                            " snapped to " + target + " (--snap-angles " +
+                            short_number(o_.snap_angles) + ")");
       rpy[i] = k * (M_PI / 2);
     } else if (distance <= 1e-3) {
       model.notes.push_back(at_line(loc) + what + ": rpy " + axis[i] + " " + number_text(rpy[i]) +
-                            " is " +
-                            short_number(distance) + " from " + target + "; --snap-angles " +
-                            snap_angles_hint(distance) + " makes it exact (sparser, faster code)");
+                            " is " + short_number(distance) + " from " + target +
+                            "; --snap-angles " + snap_angles_hint(distance) +
+                            " makes it exact (sparser, faster code)");
     }
   }
   R = rpy_matrix(rpy[0], rpy[1], rpy[2]);
@@ -798,8 +798,8 @@ std::array<Expr, 9> UrdfLoader::rotation(const std::string& rpy_text, const Sour
     const double v = snapped(R[k]);
     if (v != R[k]) {
       const std::string target = number_text(v);
-      const std::string entry = "R[" + std::to_string(k / 3) + "][" + std::to_string(k % 3) +
-                                "] = " + short_number(R[k]);
+      const std::string entry =
+          "R[" + std::to_string(k / 3) + "][" + std::to_string(k % 3) + "] = " + short_number(R[k]);
       auto it = std::find_if(snaps.begin(), snaps.end(),
                              [&](const auto& g) { return g.first == target; });
       if (it == snaps.end())
@@ -967,9 +967,8 @@ void UrdfLoader::add_link(int li, const std::map<int, int>& model_index, Model& 
       const double u = a[k] / norm;
       const double v = snapped(u);
       if (v != u)
-        model.notes.push_back(at_line(aloc) + jlabel + " axis[" + std::to_string(k) + "] = " +
-                              short_number(u) +
-                              " snapped to " + number_text(v));
+        model.notes.push_back(at_line(aloc) + jlabel + " axis[" + std::to_string(k) +
+                              "] = " + short_number(u) + " snapped to " + number_text(v));
       pl.axis[k] = Expr(number_text(v), aloc);
     }
   }

@@ -570,7 +570,8 @@ Expr Loader::angle(const MapView& m, const std::string& key, const Expr& fallbac
     // Allowed (it is a number of radians), but said.
     notes.push_back(shown + " is read in radians (" + number_text(*num) +
                     " rad); if the table is in degrees, add 'angles: degrees' to the model (or "
-                    "write " + text + (mentions_names(text) ? " deg)" : "deg)"));
+                    "write " +
+                    text + (mentions_names(text) ? " deg)" : "deg)"));
 
   const NearestRightAngle n = nearest_right_angle(rad, degrees ? *num * M_PI / 180 : *num);
   if (n.exact) return exact;
