@@ -57,6 +57,9 @@ int run(int argc, char** argv) {
     cmd->add_option("--gravity", load.gravity, "URDF: gravity vector X,Y,Z (default 0,0,-9.81)")
         ->delimiter(',')
         ->expected(3);
+    cmd->add_flag("--urdf-friction", load.urdf_friction,
+                  "URDF: load each moving joint's <dynamics damping friction> as viscous and "
+                  "Coulomb friction (default: rigid-body dynamics only, with a note)");
     cmd->add_flag("--quiet", quiet,
                   "do not print the loader's notes (e.g. snapped rotations) or generate's progress");
     cmd->add_option("--snap-angles", load.snap_angles,

@@ -613,6 +613,88 @@ TEST_CASE("rotation entries at round-off level are snapped and reported; rounded
 }
 
 // ---------------------------------------------------------------------------------------------
+// Joint friction from <dynamics> (--urdf-friction)
+
+TEST_CASE(
+    "URDF <dynamics damping friction> becomes viscous and Coulomb friction with --urdf-friction",
+    "[urdf][friction]") {
+  // The synthetic chain with <dynamics> on both joints: damping 0.2 and friction 0.7 on j1,
+  // damping 0.05 alone on j2.
+  std::string text = read_text(synthetic("snap_test.urdf"));
+  const std::string axis1 = "<axis xyz=\"0 0 2\"/>", axis2 = "<axis xyz=\"0 -1 0\"/>";
+  REQUIRE(text.find(axis1) != std::string::npos);
+  REQUIRE(text.find(axis2) != std::string::npos);
+  text.replace(text.find(axis1), axis1.size(),
+               axis1 + "<dynamics damping=\"0.2\" friction=\"0.7\"/>");
+  text.replace(text.find(axis2), axis2.size(), axis2 + "<dynamics damping=\"0.05\"/>");
+  symdyn::LoadOptions o;
+  o.path = "friction.urdf";
+  SECTION("by default: rigid-body dynamics, and a note naming the option") {
+    const Model m = symdyn::load_urdf_model_from_string(text, o);
+    for (const auto& l : m.links) CHECK(l.terms.empty());
+    CHECK(std::count_if(m.notes.begin(), m.notes.end(), [](const std::string& n) {
+            return contains(n,
+                            "ignored (rigid-body dynamics; --urdf-friction loads it as joint "
+                            "friction)");
+          }) == 2);
+  }
+  SECTION("with it: B = damping, Coulomb +-friction (symmetric), each with a note") {
+    o.urdf_friction = true;
+    const Model m = symdyn::load_urdf_model_from_string(text, o);
+    REQUIRE(m.links.size() == 2);
+    REQUIRE(m.links[0].terms.viscous);
+    CHECK(m.links[0].terms.viscous->text == "0.2");
+    REQUIRE(m.links[0].terms.coulomb);
+    CHECK((*m.links[0].terms.coulomb)[0].text == "0.7");
+    CHECK((*m.links[0].terms.coulomb)[1].text == "-0.7");
+    CHECK_FALSE(m.links[0].terms.armature);
+    REQUIRE(m.links[1].terms.viscous);
+    CHECK(m.links[1].terms.viscous->text == "0.05");
+    CHECK_FALSE(m.links[1].terms.coulomb);
+    CHECK(std::count(m.notes.begin(), m.notes.end(),
+                     "line 12: joint 'j1': <dynamics damping=\"0.2\" friction=\"0.7\"> loaded as "
+                     "viscous friction 0.2 and Coulomb friction +-0.7 (--urdf-friction)") == 1);
+  }
+  SECTION("with it, a negative damping is a located error") {
+    o.urdf_friction = true;
+    const std::string from = "damping=\"0.05\"";
+    const std::string bad =
+        std::string(text).replace(text.find(from), from.size(), "damping=\"-0.05\"");
+    try {
+      (void)symdyn::load_urdf_model_from_string(bad, o);
+      FAIL("a negative damping loaded");
+    } catch (const InputError& e) {
+      INFO(e.what());
+      CHECK(e.loc().line == 25);  // the <axis> line of j2, where the <dynamics> element is
+      CHECK(contains(e.what(), "joint 'j2'"));
+      CHECK(contains(e.what(), "must be finite and not negative"));
+    }
+  }
+  SECTION("the Panda: 0.003 on each of its seven joints, no Coulomb term") {
+    symdyn::LoadOptions p;
+    p.path = urdf_file("panda.urdf");
+    p.tip = "panda_link8";
+    p.urdf_friction = true;
+    const Model m = symdyn::load_model(p);
+    int moving = 0;
+    for (const auto& l : m.links) {
+      if (l.joint == JointType::Fixed) continue;
+      ++moving;
+      REQUIRE(l.terms.viscous);
+      CHECK(l.terms.viscous->text == "0.003");  // damping="0.003" in the file
+      CHECK_FALSE(l.terms.coulomb);             // friction="0.0"
+    }
+    CHECK(moving == 7);
+  }
+  SECTION("a YAML model refuses the option") {
+    symdyn::LoadOptions y;
+    y.path = symdyn::test::test_data_dir() + "/good/minimal.yaml";
+    y.urdf_friction = true;
+    CHECK(contains(load_error(y).what(), "--urdf-friction apply to URDF models only"));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Options, metadata and dispatch
 
 TEST_CASE("URDF options: defaults, name, gravity, sha256, load_model dispatch", "[urdf][options]") {

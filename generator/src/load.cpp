@@ -83,10 +83,10 @@ Model load_model(const LoadOptions& o) {
     check_joint_count(m, o.max_joints);
     return m;
   }
-  if (!o.base.empty() || !o.tip.empty() || !o.name.empty() || !o.gravity.empty())
+  if (!o.base.empty() || !o.tip.empty() || !o.name.empty() || !o.gravity.empty() || o.urdf_friction)
     throw InputError({o.path, 0, 0},
-                     "--base, --tip, --name and --gravity apply to URDF models only; a YAML "
-                     "model declares its own name and gravity");
+                     "--base, --tip, --name, --gravity and --urdf-friction apply to URDF models "
+                     "only; a YAML model declares its own name, gravity and friction");
   // Every other name is read as a YAML DH table. Two mistakes get their own message: a xacro
   // macro file, and a URDF under another name; and a YAML error in a file whose name does not
   // say YAML says how the file was read.

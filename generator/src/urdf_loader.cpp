@@ -974,11 +974,40 @@ void UrdfLoader::add_link(int li, const std::map<int, int>& model_index, Model& 
   }
   out.placement = pl;
   mass_properties(li, *link, out, model);
-  if (joint->dynamics && (joint->dynamics->damping != 0 || joint->dynamics->friction != 0))
-    model.notes.push_back(at_line(loc_of(sj.element)) + jlabel + ": <dynamics damping=\"" +
-                          number_text(joint->dynamics->damping) + "\" friction=\"" +
-                          number_text(joint->dynamics->friction) +
-                          "\"> ignored (rigid-body dynamics only)");
+  if (joint->dynamics && (joint->dynamics->damping != 0 || joint->dynamics->friction != 0)) {
+    const double damping = joint->dynamics->damping, friction = joint->dynamics->friction;
+    const int de = scan_.child(sj.element, "dynamics");
+    const SourceLoc dloc = loc_of(de >= 0 ? de : sj.element);
+    const std::string written = "<dynamics damping=\"" + number_text(damping) + "\" friction=\"" +
+                                number_text(friction) + "\">";
+    if (!o_.urdf_friction || out.joint == JointType::Fixed) {
+      model.notes.push_back(at_line(dloc) + jlabel + ": " + written + " ignored (" +
+                            (out.joint == JointType::Fixed
+                                 ? "a fixed joint does not move)"
+                                 : "rigid-body dynamics; --urdf-friction loads it as joint "
+                                   "friction)"));
+    } else {
+      if (!(damping >= 0) || !(friction >= 0) || !std::isfinite(damping) ||
+          !std::isfinite(friction))
+        throw InputError(dloc, jlabel + ": " + written +
+                                   " cannot be joint friction: damping (viscous, N m s/rad or "
+                                   "N s/m) and friction (Coulomb, N m or N) must be finite and "
+                                   "not negative");
+      std::string what;
+      if (damping != 0) {
+        out.terms.viscous = Expr(number_text(damping), dloc);
+        what = "viscous friction " + number_text(damping);
+      }
+      if (friction != 0) {
+        out.terms.coulomb = std::array<Expr, 2>{Expr(number_text(friction), dloc),
+                                                Expr(number_text(-friction), dloc)};
+        what += (what.empty() ? "" : " and ") + std::string("Coulomb friction +-") +
+                number_text(friction);
+      }
+      model.notes.push_back(at_line(dloc) + jlabel + ": " + written + " loaded as " + what +
+                            " (--urdf-friction)");
+    }
+  }
   model.links.push_back(std::move(out));
 }
 

@@ -18,6 +18,9 @@ struct LoadOptions {
   std::string tip;                 // tip link; default: the whole tree
   std::string name;                // model name; default: the robot's name
   std::vector<double> gravity;     // physical gravity; default (0, 0, -9.81)
+  // <dynamics damping friction> of moving joints as viscous and (symmetric) Coulomb friction
+  // (`--urdf-friction`); by default they are left out, with a note.
+  bool urdf_friction = false;
   // At most this many moving joints (symdyn/limits.hpp; `--max-joints N` on the command line).
   int max_joints = limits::kJoints;
   // rad: a numeric angle (a DH alpha or theta, a URDF rpy) within this of a multiple of pi/2 is
