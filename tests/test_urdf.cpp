@@ -660,15 +660,13 @@ TEST_CASE(
     const std::string from = "damping=\"0.05\"";
     const std::string bad =
         std::string(text).replace(text.find(from), from.size(), "damping=\"-0.05\"");
-    try {
-      (void)symdyn::load_urdf_model_from_string(bad, o);
-      FAIL("a negative damping loaded");
-    } catch (const InputError& e) {
-      INFO(e.what());
-      CHECK(e.loc().line == 25);  // the <axis> line of j2, where the <dynamics> element is
-      CHECK(contains(e.what(), "joint 'j2'"));
-      CHECK(contains(e.what(), "must be finite and not negative"));
-    }
+    o.path = temp_dir() + "/negative_damping.urdf";
+    std::ofstream(o.path) << bad;
+    const InputError e = load_error(o);
+    INFO(e.formatted());
+    CHECK(e.loc().line == 25);  // the <axis> line of j2, where the <dynamics> element is
+    CHECK(contains(e.what(), "joint 'j2'"));
+    CHECK(contains(e.what(), "must be finite and not negative"));
   }
   SECTION("the Panda: 0.003 on each of its seven joints, no Coulomb term") {
     symdyn::LoadOptions p;
