@@ -15,8 +15,8 @@
 //   craig_coriolis:                7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
 //   craig_centrifugal:             3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //   forward_dynamics:              26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  25 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  78 mul, 47 add, 4 div, 4 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  34 mul, 13 add, 0 div, 4 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  87 mul, 49 add, 4 div, 4 sin/cos, 0 sqrt
 //   gravity_derivatives:           8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -130,6 +130,80 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
+// Lanes<Scalar, W>::type: W values of Scalar, one per direction d/dq_j or d/dqd_j, for the
+// derivative functions' forward mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
+// a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
+// vector of W doubles (SSE2, AVX or AVX-512 instructions, as the target allows); otherwise, and
+// for every other scalar (float, autodiff, a SIMD scalar), an array.
+template <class Scalar, int W>
+struct LaneArray {
+  Scalar v[W];
+  Scalar& operator[](int k) { return v[k]; }
+  const Scalar& operator[](int k) const { return v[k]; }
+};
+
+template <class T>
+struct lane_scalar {
+  using type = T;
+};
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator+(const LaneArray<Scalar, W>& a, const LaneArray<Scalar, W>& b) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] + b.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator-(const LaneArray<Scalar, W>& a, const LaneArray<Scalar, W>& b) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] - b.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator-(const LaneArray<Scalar, W>& a) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = -a.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator*(const typename lane_scalar<Scalar>::type& s,
+                                      const LaneArray<Scalar, W>& a) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = s * a.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator*(const LaneArray<Scalar, W>& a,
+                                      const typename lane_scalar<Scalar>::type& s) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] * s;
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator/(const LaneArray<Scalar, W>& a,
+                                      const typename lane_scalar<Scalar>::type& s) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] / s;
+  return r;
+}
+
+template <class Scalar, int W>
+struct Lanes {
+  using type = LaneArray<Scalar, W>;
+};
+
+#if defined(__GNUC__)
+template <int W>
+struct Lanes<double, W> {
+  typedef double type __attribute__((vector_size(W * sizeof(double))));
+};
+#endif
 
 }  // namespace detail
 
@@ -615,8 +689,11 @@ void forward_dynamics(
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// From a precomputed State (see make_state): 25 mul, 11 add, 0 div, 0 sqrt.
+// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
+// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
+// d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 19 mul, 7 add, 0
+// div on scalars and 15 mul, 6 add on vectors; the counts below are those of the first.
+// From a precomputed State (see make_state): 34 mul, 13 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
@@ -625,39 +702,59 @@ void inverse_dynamics_derivatives(
   const Scalar s1 = x.s[0];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  const Scalar t0 = s1*p.g;
-  const Scalar t6 = p.l2*p.m2;
-  const Scalar t1 = c1*p.g;
-  const Scalar t7 = t0*c2 + t1*s2;
-  const Scalar t8 = t7*t6;
-  const Scalar t16 = p.m1 + p.m2;
-  const Scalar t17 = t16*p.l1;
-  dtau_dq[0] = -(t8 + t0*t17);
-  const Scalar t3 = p.l1*qd[0];
-  const Scalar t4 = t0 - t3*qd[0];
-  const Scalar t5 = t1 + p.l1*qdd[0];
-  const Scalar t9 = t4*c2 + t5*s2;
-  const Scalar t10 = t9*t6;
-  const Scalar t2 = qd[0] + qd[1];
-  const Scalar t13 = qdd[0] + qdd[1];
-  const Scalar t14 = t13*t6;
-  const Scalar t18 = c2*((t2*t2)*t6) + s2*t14;
-  dtau_dq[1] = -(t10 + t18*p.l1);
-  dtau_dq[2] = -t8;
-  dtau_dq[3] = -t10;
-  const Scalar t11 = s2*(t6*Scalar(2));
-  const Scalar t12 = t11*t3;
-  const Scalar t15 = t11*t2;
-  const Scalar t19 = t15*p.l1;
-  dtau_dqd[0] = t12 - t19;
-  dtau_dqd[1] = -t19;
-  dtau_dqd[2] = t12;
-  dtau_dqd[3] = Scalar(0);
+  using Vec = typename detail::Lanes<Scalar, 2>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  // Link 1, outward
+  const Scalar t0 = c1*p.g;
+  const Scalar t15 = -s1*p.g;
+  const Vec r2 = t15*r0;
+  const Scalar t2 = p.m1 + p.m2;
+  const Scalar t4 = t2*p.l1;
+  // Link 2, outward
+  const Scalar t5 = qdd[0] + qdd[1];
+  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
+  const Vec r3 = t0*r0;
+  const Scalar t16 = -Scalar(2)*p.l1*qd[0];
+  const Vec r4 = t16*r0;
+  const Scalar t7 = t0 + p.l1*qdd[0];
+  const Scalar t8 = qd[0] + qd[1];
+  const Vec r5 = r0 + r1;
+  const Scalar t9 = (t8*t8);
+  const Scalar t17 = t8*Scalar(2);
+  const Vec r6 = t17*r5;
+  const Scalar t18 = -(t6*c2 + t7*s2);
+  const Vec r7 = t18*r1 + (r2*c2 - r3*s2);
+  const Vec r8 = -s2*r4;
+  const Scalar t11 = p.l2*p.m2;
+  const Scalar t12 = t11*t5;
+  const Vec r9 = r7*t11;
+  const Vec r10 = r8*t11;
+  // Link 2, inward
+  const Scalar t19 = -s2*t11;
+  const Scalar t20 = -(c2*(t9*t11) + s2*t12);
+  const Vec r11 = t20*r1;
+  const Vec r12 = t19*r6;
+  const Vec r13 = r9 + (r11*p.l1 + r2*t4);
+  const Vec r14 = r12*p.l1 + r10;
+  dtau_dq[0] = r13[0];
+  dtau_dq[1] = r13[1];
+  dtau_dq[2] = r9[0];
+  dtau_dq[3] = r9[1];
+  dtau_dqd[0] = r14[0];
+  dtau_dqd[1] = r14[1];
+  dtau_dqd[2] = r10[0];
+  dtau_dqd[3] = r10[1];
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// 25 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt.
+// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
+// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
+// d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 19 mul, 7 add, 0
+// div on scalars and 15 mul, 6 add on vectors; the counts below are those of the first.
+// 34 mul, 13 add, 0 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,
@@ -672,40 +769,57 @@ void inverse_dynamics_derivatives(
   const Scalar s1 = x.s[0];
   const Scalar c2 = x.c[1];
   const Scalar s2 = x.s[1];
-  const Scalar t0 = s1*p.g;
-  const Scalar t6 = p.l2*p.m2;
-  const Scalar t1 = c1*p.g;
-  const Scalar t7 = t0*c2 + t1*s2;
-  const Scalar t8 = t7*t6;
-  const Scalar t16 = p.m1 + p.m2;
-  const Scalar t17 = t16*p.l1;
-  dtau_dq[0] = -(t8 + t0*t17);
-  const Scalar t3 = p.l1*qd[0];
-  const Scalar t4 = t0 - t3*qd[0];
-  const Scalar t5 = t1 + p.l1*qdd[0];
-  const Scalar t9 = t4*c2 + t5*s2;
-  const Scalar t10 = t9*t6;
-  const Scalar t2 = qd[0] + qd[1];
-  const Scalar t13 = qdd[0] + qdd[1];
-  const Scalar t14 = t13*t6;
-  const Scalar t18 = c2*((t2*t2)*t6) + s2*t14;
-  dtau_dq[1] = -(t10 + t18*p.l1);
-  dtau_dq[2] = -t8;
-  dtau_dq[3] = -t10;
-  const Scalar t11 = s2*(t6*Scalar(2));
-  const Scalar t12 = t11*t3;
-  const Scalar t15 = t11*t2;
-  const Scalar t19 = t15*p.l1;
-  dtau_dqd[0] = t12 - t19;
-  dtau_dqd[1] = -t19;
-  dtau_dqd[2] = t12;
-  dtau_dqd[3] = Scalar(0);
+  using Vec = typename detail::Lanes<Scalar, 2>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  // Link 1, outward
+  const Scalar t0 = c1*p.g;
+  const Scalar t15 = -s1*p.g;
+  const Vec r2 = t15*r0;
+  const Scalar t2 = p.m1 + p.m2;
+  const Scalar t4 = t2*p.l1;
+  // Link 2, outward
+  const Scalar t5 = qdd[0] + qdd[1];
+  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
+  const Vec r3 = t0*r0;
+  const Scalar t16 = -Scalar(2)*p.l1*qd[0];
+  const Vec r4 = t16*r0;
+  const Scalar t7 = t0 + p.l1*qdd[0];
+  const Scalar t8 = qd[0] + qd[1];
+  const Vec r5 = r0 + r1;
+  const Scalar t9 = (t8*t8);
+  const Scalar t17 = t8*Scalar(2);
+  const Vec r6 = t17*r5;
+  const Scalar t18 = -(t6*c2 + t7*s2);
+  const Vec r7 = t18*r1 + (r2*c2 - r3*s2);
+  const Vec r8 = -s2*r4;
+  const Scalar t11 = p.l2*p.m2;
+  const Scalar t12 = t11*t5;
+  const Vec r9 = r7*t11;
+  const Vec r10 = r8*t11;
+  // Link 2, inward
+  const Scalar t19 = -s2*t11;
+  const Scalar t20 = -(c2*(t9*t11) + s2*t12);
+  const Vec r11 = t20*r1;
+  const Vec r12 = t19*r6;
+  const Vec r13 = r9 + (r11*p.l1 + r2*t4);
+  const Vec r14 = r12*p.l1 + r10;
+  dtau_dq[0] = r13[0];
+  dtau_dq[1] = r13[1];
+  dtau_dq[2] = r9[0];
+  dtau_dq[3] = r9[1];
+  dtau_dqd[0] = r14[0];
+  dtau_dqd[1] = r14[1];
+  dtau_dqd[2] = r10[0];
+  dtau_dqd[3] = r10[1];
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 78 mul, 47 add, 4 div, 0 sqrt.
+// From a precomputed State (see make_state): 87 mul, 49 add, 4 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
@@ -742,7 +856,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 78 mul, 47 add, 4 div, 4 sin/cos, 0 sqrt.
+// 87 mul, 49 add, 4 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,

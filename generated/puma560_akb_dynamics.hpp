@@ -15,8 +15,8 @@
 //   craig_coriolis:                733 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
 //   forward_dynamics:              424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  803 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  1907 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  559 mul, 382 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  1663 mul, 1230 add, 12 div, 12 sin/cos, 0 sqrt
 //   gravity_derivatives:           53 mul, 23 add, 0 div, 8 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -129,6 +129,80 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
+// Lanes<Scalar, W>::type: W values of Scalar, one per direction d/dq_j or d/dqd_j, for the
+// derivative functions' forward mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
+// a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
+// vector of W doubles (SSE2, AVX or AVX-512 instructions, as the target allows); otherwise, and
+// for every other scalar (float, autodiff, a SIMD scalar), an array.
+template <class Scalar, int W>
+struct LaneArray {
+  Scalar v[W];
+  Scalar& operator[](int k) { return v[k]; }
+  const Scalar& operator[](int k) const { return v[k]; }
+};
+
+template <class T>
+struct lane_scalar {
+  using type = T;
+};
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator+(const LaneArray<Scalar, W>& a, const LaneArray<Scalar, W>& b) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] + b.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator-(const LaneArray<Scalar, W>& a, const LaneArray<Scalar, W>& b) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] - b.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator-(const LaneArray<Scalar, W>& a) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = -a.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator*(const typename lane_scalar<Scalar>::type& s,
+                                      const LaneArray<Scalar, W>& a) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = s * a.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator*(const LaneArray<Scalar, W>& a,
+                                      const typename lane_scalar<Scalar>::type& s) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] * s;
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator/(const LaneArray<Scalar, W>& a,
+                                      const typename lane_scalar<Scalar>::type& s) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] / s;
+  return r;
+}
+
+template <class Scalar, int W>
+struct Lanes {
+  using type = LaneArray<Scalar, W>;
+};
+
+#if defined(__GNUC__)
+template <int W>
+struct Lanes<double, W> {
+  typedef double type __attribute__((vector_size(W * sizeof(double))));
+};
+#endif
 
 }  // namespace detail
 
@@ -3480,8 +3554,13 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// From a precomputed State (see make_state): 799 mul, 542 add, 0 div, 0 sqrt.
+// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
+// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
+// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 214
+// mul, 123 add, 0 div on scalars and 341 mul, 257 add on vectors; 4 lanes (defined(__AVX__)): 214
+// mul, 123 add, 0 div on scalars and 450 mul, 299 add on vectors; 2 lanes (otherwise): 214 mul, 123
+// add, 0 div on scalars and 668 mul, 437 add on vectors; the counts below are those of the first.
+// From a precomputed State (see make_state): 555 mul, 380 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq,
@@ -3496,542 +3575,1603 @@ void inverse_dynamics_derivatives(
   const Scalar s5 = x.s[4];
   const Scalar c23 = x.c_sum[2];
   const Scalar s23 = x.s_sum[2];
-  dtau_dq[0] = Scalar(0);
-  const Scalar t5 = s2*qdd[0];
-  const Scalar t0 = c2*qd[0];
-  const Scalar t30 = t0*(Scalar(2)*qd[1]);
-  const Scalar t33 = t30 + t5;
-  const Scalar t6 = (t0*t0);
-  const Scalar t1 = s2*qd[0];
-  const Scalar t7 = (t1*t1);
-  const Scalar t8 = t6 - t7;
-  const Scalar t4 = c2*qdd[0];
-  const Scalar t12 = t4*Scalar(0.01530071355759429) + s2;
-  const Scalar t13 = t8*Scalar(0.04401630988786952) + t12;
-  const Scalar t10 = t0*t1;
-  const Scalar t14 = c2 - t5*Scalar(0.01530071355759429);
-  const Scalar t18 = t14 - t10*Scalar(0.08803261977573903);
-  const Scalar t21 = t18*c3 - t13*s3;
-  const Scalar t37 = c23*qd[0];
-  const Scalar t62 = (t37*t37);
-  const Scalar t38 = s23*qd[0];
-  const Scalar t63 = (t38*t38);
-  const Scalar t64 = t62 - t63;
-  const Scalar t66 = t37*t38;
-  const Scalar t71 = t64 + t66*Scalar(0.09374278457631031);
-  const Scalar t72 = t21 + t71*Scalar(0.04414882772680938);
+  #if defined(__AVX512F__)
+  using Vec = typename detail::Lanes<Scalar, 8>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  Vec r4{};
+  r4[4] = Scalar(1);
+  Vec r5{};
+  r5[5] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t89 = c2*qd[0];
+  const Vec r8 = t89*r1;
+  const Vec r9 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t90 = -s2*qd[0];
+  const Vec r10 = t90*r1;
+  const Vec r11 = c2*r0;
+  // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Scalar t39 = t38*t2;
-  const Scalar t42 = c23*qdd[0] - t39;
-  const Scalar t77 = t39 - t42;
-  const Scalar t41 = t37*t2;
-  const Scalar t43 = s23*qdd[0];
-  const Scalar t46 = t41 + t43;
-  const Scalar t79 = t46 + t41;
-  const Scalar t80 = t77 - t79*Scalar(0.04687139228815516);
-  const Scalar t81 = t80*Scalar(0.04414882772680938) + t33*Scalar(0.04401630988786952);
-  const Scalar t175 = t81*c4 - t72*s4;
-  const Scalar t53 = t37*s4;
-  const Scalar t56 = t42*c4 - t53*qd[3];
-  const Scalar t47 = t37*c4;
-  const Scalar t93 = t38*c5;
-  const Scalar t94 = t47*s5 + t93;
-  const Scalar t99 = t56*c5 - (t94*qd[4] + t46*s5);
-  const Scalar t48 = c4*t2;
-  const Scalar t49 = t38*s4 + t48;
-  const Scalar t98 = t49 + qd[4];
-  const Scalar t145 = t94*t98;
-  const Scalar t51 = s4*t2;
-  const Scalar t52 = t38*c4 - t51;
-  const Scalar t55 = t37 + qd[3];
-  const Scalar t89 = t55*c5 - t52*s5;
-  const Scalar t146 = t89*t53 - t145;
-  const Scalar t169 = t89 + qd[5];
-  const Scalar t176 = t145 - t169*t53 + t146*Scalar(16.054) + t99*Scalar(6.054);
-  const Scalar t177 = t175*Scalar(706.32) - t176;
-  const Scalar t86 = t38*s5;
-  const Scalar t87 = t47*c5 - t86;
-  const Scalar t170 = t56*s5 + (t87*qd[4] + t46*c5);
-  const Scalar t92 = t52*c5 + t55*s5;
-  const Scalar t192 = t92*t53 + t87*t98;
-  const Scalar t193 = t192*Scalar(10) + t170;
-  const Scalar t240 = t49*t38 - t53*t55;
-  const Scalar t241 = t193*s5 + (t240*Scalar(40) + t56*Scalar(7.5));
-  const Scalar t242 = t177*c5 - t241;
-  const Scalar t27 = t13*c3 + t18*s3;
-  const Scalar t164 = t72*c4 + t81*s4;
-  const Scalar t205 = t64 - t66*Scalar(42.669950738916256);
-  const Scalar t206 = t205*(s5*Scalar(0.0020693170234454637));
-  const Scalar t207 = t164*c5 + (t206 - t27*s5);
-  const Scalar t106 = t42*s4 + t47*qd[3];
-  const Scalar t117 = t92*t94;
-  const Scalar t118 = t89*t87 - t117;
-  const Scalar t208 = t106*Scalar(16.054) - t117 + t169*t87 - t118*Scalar(6.054);
-  const Scalar t209 = t208 - t207*Scalar(706.32);
-  const Scalar t262 = t47*t55 - t52*t38;
-  const Scalar t263 = -(t209 + t262*Scalar(32.5));
-  const Scalar t157 = t146 + t99;
-  const Scalar t130 = t106 - t118;
-  const Scalar t136 = t92*t87 + t98*t53;
-  const Scalar t226 = t130*c5 - t136*(s5*Scalar(2));
-  const Scalar t297 = t226*s4 + t157*c4;
-  const Scalar t346 = t297*Scalar(31.1832)
-      + (t42*Scalar(7489.3756) + (t66*Scalar(235.2) - t39*Scalar(7827.631225)) + t79*Scalar(266.8409625));
-  const Scalar t347 = t346 - t33*Scalar(9303.077025) - t242*c4 - t263*s4;
-  const Scalar t272 = t49*t47 + t52*t53;
-  const Scalar t273 = t193*c5 + (t46*Scalar(40) - t272*Scalar(7.5));
-  const Scalar t274 = t177*s5 + t273;
-  const Scalar t348 = t297*Scalar(1.4616)
-      + (t41*Scalar(338.255625) - t64*Scalar(117.6) - t77*Scalar(266.8409625));
-  const Scalar t349 = t274 + t348;
-  const Scalar t350 = t33 - t349*Scalar(0.003650659286250476);
-  const Scalar t32 = t1*(Scalar(2)*qd[1]);
-  const Scalar t34 = t4 - t32;
-  const Scalar t36 = (qd[0]*qd[0]) - t34*Scalar(2.876748834110593);
-  const Scalar t61 = t42 + qdd[3];
+  const Vec r12 = r1 + r2;
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t67 = t3 - t66;
-  const Scalar t44 = t41 + t43;
-  const Scalar t78 = t44 + t41;
-  const Scalar t149 = t92*t98;
-  const Scalar t60 = t44*c4 - s4*t3 - t49*qd[3];
-  const Scalar t101 = t60*s5 + (t92*qd[4] - t61*c5);
-  const Scalar t203 = qdd[5] - t101;
-  const Scalar t204 = t149 - t203*Scalar(0.1);
-  const Scalar t246 = t204*c5;
-  const Scalar t105 = t60*c5 + (t89*qd[4] + t61*s5);
-  const Scalar t11 = t10 + qdd[1];
-  const Scalar t15 = t14 - t11*Scalar(0.04401630988786952);
-  const Scalar t17 = (qd[1]*qd[1]);
-  const Scalar t19 = t6 + t17;
-  const Scalar t20 = t19*Scalar(0.04401630988786952) + t12;
-  const Scalar t26 = t15*s3 + t20*c3;
-  const Scalar t69 = (t2*t2);
-  const Scalar t70 = t62 + t69;
-  const Scalar t76 = t26 - (t67*Scalar(0.04414882772680938) + t70*Scalar(0.0020693170234454637));
-  const Scalar t85 = t36 - t77*Scalar(0.13524317121918722) - t78*Scalar(2.8854097268487675);
-  const Scalar t115 = t85*(c4*Scalar(10.8072)) - t76*(s4*Scalar(706.32));
-  const Scalar t156 = t89*t98;
-  const Scalar t191 = t115 + (t169*t98 - t156*Scalar(16.054) - t105*Scalar(6.054));
-  const Scalar t248 = t191*s5;
-  const Scalar t163 = t105 + t156;
-  const Scalar t57 = t44*s4 + c4*t3 + t52*qd[3];
-  const Scalar t109 = t57 + qdd[4];
-  const Scalar t129 = t89*t92;
-  const Scalar t135 = t109 - t129;
-  const Scalar t121 = (t92*t92);
-  const Scalar t144 = t121 + (t98*t98);
-  const Scalar t233 = t135*c5 - t144*s5;
-  const Scalar t290 = t233*s4 + t163*c4;
-  const Scalar t340 = t36 + t49*Scalar(0.07876522384092051)*t52 - t78*Scalar(2.8023717521652234)
-      + (t61*Scalar(0.42008119381824266) - (t67*Scalar(1.2350387098256335) + t39*Scalar(3.552370669143395)))
-      - t246*Scalar(0.10502029845456066)
-      - (t248*Scalar(0.010502029845456068) + t290*Scalar(0.015349766822118588));
-  const Scalar t112 = t66 + t3;
-  const Scalar t22 = t15*c3 - t20*s3;
-  const Scalar t23 = t22*Scalar(22.650658046640498);
-  const Scalar t111 = t63 + t69;
-  const Scalar t113 = t23 - t111;
-  const Scalar t114 = t113*Scalar(0.04414882772680938) + t112*Scalar(0.0020693170234454637);
-  const Scalar t116 = t76*c4 + t85*(s4*Scalar(0.01530071355759429));
-  const Scalar t225 = t114*s5 + t116*c5;
-  const Scalar t244 = t52*t55;
-  const Scalar t271 = t109*Scalar(0.49396923076923077) + t169*(t92*Scalar(0.03076923076923077))
-      + (t244 - t129*Scalar(0.1862769230769231)) - t225*Scalar(21.732923076923075);
-  const Scalar t316 = t271*s4;
-  const Scalar t258 = t49*t55;
-  const Scalar t259 = t191*c5;
-  const Scalar t260 = t204*s5;
-  const Scalar t261 = t259 + (t258*Scalar(40) - t60*Scalar(7.5)) - t260*Scalar(10);
-  const Scalar t318 = t261*c4;
-  const Scalar t342 = t62 - t69;
-  const Scalar t343 = t316
-      + (t290*Scalar(0.9594830769230769) + (t77*Scalar(8.210491153846155) - t36*Scalar(99.50417653846154) + (t41*Scalar(240.85019153846153) - t342*Scalar(3.6184615384615384) + t44*Scalar(230.44232615384615))))
-      - t318*Scalar(0.03076923076923077);
-  const Scalar t400 = t343*(c23*Scalar(0.0013)) - t340*(s23*Scalar(0.0038087875));
-  const Scalar t395 = t17 - t6 + t8;
-  const Scalar t289 = t226*c4 - t157*s4;
-  const Scalar t305 = t64 + t66*Scalar(0.05888871483357411) - t289*Scalar(0.003341862043757506);
-  const Scalar t234 = t130*(s5*Scalar(1.4616)) + t136*(c5*Scalar(2.9232));
-  const Scalar t309 = t64*Scalar(0.029444357416787054) - t66*Scalar(2)
-      - t234*Scalar(0.0022864409166375933);
-  const Scalar t367 = t305*c3 - t309*s3;
-  const Scalar t298 = t233*c4 - t163*s4;
-  const Scalar t308 = t298*Scalar(0.003341862043757506) + (t70*Scalar(0.029444357416787054) + t67);
-  const Scalar t228 = t135*s5 + t144*c5;
-  const Scalar t312 = t228*Scalar(0.003341862043757506)
-      + (t111 - t112*Scalar(0.029444357416787054));
-  const Scalar t369 = t308*s3 + t312*c3;
-  const Scalar t370 = t297*Scalar(0.009613697738137849)
-      + (t79*Scalar(0.08470402086987774) - t77*Scalar(2.876748834110593));
-  const Scalar t396 = t367 + t370 + t369;
-  const Scalar t397 = t10*Scalar(0.8618907782248665) + (t30 + t5) - t11*Scalar(0.43094538911243324)
-      + t34*Scalar(0.008863689302339443) + t395*Scalar(0.01482712732560458)
-      - t396*Scalar(0.08075320716831995);
-  const Scalar t330 = t305*s3 + t309*c3;
-  const Scalar t331 = t308*c3 - t312*s3;
-  const Scalar t401 = t331 - t330;
-  const Scalar t402 = t7 - t17 + t8;
-  const Scalar t403 = t290*Scalar(0.0007763369251014546)
-      + (t11*Scalar(0.01482712732560458) + (t4 - t32) - t33*Scalar(0.008863689302339443) + t78*Scalar(0.23230669457215558) + (t77*Scalar(0.006840121345294934) - t402*Scalar(0.43094538911243324)))
-      - t401*Scalar(0.08075320716831995);
-  const Scalar t406 = t397*c2 + t403*s2;
-  dtau_dq[1] = t400 + (t347*(s23*Scalar(4e-05)) + t350*(c23*Scalar(0.010956925)))
-      - t406*Scalar(1.601861202);
-  const Scalar t332 = t331 - t330;
-  const Scalar t371 = -(t367 + t370 + t369);
-  const Scalar t377 = t371*c2 - t332*s2;
-  const Scalar t73 = t23 + t71;
-  const Scalar t178 = t80*c4 - t73*s4;
-  const Scalar t179 = t178*Scalar(31.1832) - t176;
-  const Scalar t243 = t179*c5 - t241;
-  const Scalar t165 = t73*c4 + t80*s4;
-  const Scalar t210 = t165*(c5*Scalar(0.04414882772680938)) + (t206 - t26*s5);
-  const Scalar t211 = t208 - t210*Scalar(706.32);
-  const Scalar t264 = -(t211 + t262*Scalar(32.5));
-  const Scalar t351 = t243*c4 - t346 + t264*s4;
-  const Scalar t275 = t179*s5 + t273;
-  const Scalar t352 = t275 + t348;
-  const Scalar t405 = t351*s23 + t352*c23;
-  dtau_dq[2] = t400 - t377*Scalar(0.1293554295) - t405*Scalar(4e-05);
-  const Scalar t88 = t49*c5;
-  const Scalar t95 = t49*s5;
-  const Scalar t119 = t92*t95;
-  const Scalar t120 = t89*t88 - t119;
-  const Scalar t212 = t115*c5 + (t169*t88 - t119 - (t120*Scalar(6.054) + t60*Scalar(16.054)));
-  const Scalar t265 = t212*Scalar(0.03076923076923077) + t258;
-  const Scalar t100 = t57*c5 - t95*qd[4];
-  const Scalar t147 = t95*t98;
-  const Scalar t148 = t89*t52 + t147;
-  const Scalar t158 = t100 - t148;
-  const Scalar t131 = t120 + t60;
-  const Scalar t137 = t98*t52 - t92*t88;
-  const Scalar t138 = t137*Scalar(2);
-  const Scalar t227 = t131*c5 - t138*s5;
-  const Scalar t299 = t158*c4 - t227*s4 - t298;
-  const Scalar t180 = t100*Scalar(6.054) + (t169*t52 + t147 - t148*Scalar(16.054))
-      - t116*Scalar(706.32);
-  const Scalar t171 = t57*s5 + t88*qd[4];
-  const Scalar t194 = t92*t52 - t88*t98;
-  const Scalar t195 = t194*Scalar(10) - t171;
-  const Scalar t245 = t180*c5 + (t57*Scalar(7.5) + t244*Scalar(40) - t195*s5);
-  const Scalar t341 = t245*c4 - t261*s4;
-  const Scalar t353 = t271*c4 - (t265*s4 + t299*Scalar(0.9594830769230769))
-      - t341*Scalar(0.03076923076923077);
-  const Scalar t235 = t131*s5 + t138*c5;
-  const Scalar t291 = t290 - (t227*c4 + t158*s4);
-  const Scalar t333 = t235*c3 - t291*s3;
-  const Scalar t378 = t299*Scalar(2.876748834110593) - (t291*c3 + t235*s3);
-  const Scalar t379 = t378*c2 - t333*s2;
-  const Scalar t276 = (t49*t49) - (t52*t52);
-  const Scalar t277 = t180*s5 + t195*c5;
-  const Scalar t278 = t277*Scalar(4e-05) + t276*Scalar(0.0003);
-  const Scalar t398 = t278 - t299*Scalar(5.8464e-05);
-  dtau_dq[3] = t353*(s23*Scalar(0.0013)) - t398*c23 - t379*Scalar(0.000432288);
-  const Scalar t122 = (t89*t89) - t121;
-  const Scalar t213 = t114*c5 - t116*s5;
-  const Scalar t214 = t169*t89 - t121 - t122*Scalar(6.054) - t213*Scalar(706.32);
-  const Scalar t181 = -(t101*Scalar(6.054) + t149*Scalar(15.054));
-  const Scalar t196 = t105*Scalar(0.1) + t156;
-  const Scalar t247 = t246 + t196*s5;
-  const Scalar t249 = t247*Scalar(10) + (t248 + t181*c5);
-  const Scalar t159 = -(t101 + t149);
-  const Scalar t229 = t228 + (t122*c5 + t129*(s5*Scalar(2)));
-  const Scalar t300 = t159*c4 - t229*s4;
-  const Scalar t354 = t214*s4 + t300*Scalar(31.1832) + t249*c4;
-  const Scalar t279 = t196*c5 - t260;
-  const Scalar t280 = t279*Scalar(10) + (t259 - t181*s5);
-  const Scalar t380 = t280 + t300*Scalar(1.4616);
-  const Scalar t381 = t380*c23 - t354*s23;
-  const Scalar t236 = t233 + (t129*(c5*Scalar(2)) - t122*s5);
-  const Scalar t292 = t229*c4 + t159*s4;
-  const Scalar t334 = t236*c3 - t292*s3;
-  const Scalar t382 = t292*c3 + t236*s3 + t300*Scalar(2.876748834110593);
-  const Scalar t383 = t382*c2 + t334*s2;
-  dtau_dq[4] = t383*Scalar(0.000432288) - t381*Scalar(4e-05);
-  dtau_dq[5] = Scalar(0);
-  dtau_dq[6] = Scalar(0);
-  const Scalar t313 = t234 + (t64*Scalar(7489.3756) + t66*Scalar(1067.36385))
-      - t289*Scalar(31.1832);
-  const Scalar t314 = t242*s4
-      + (t43*Scalar(117.6) - t21*Scalar(211355.22375) - t27*Scalar(6223.21875) - t313) - t263*c4;
-  dtau_dq[7] = c2*Scalar(1.024164) + s2*Scalar(37.2347379) + t4*Scalar(0.690314699)
-      - t5*Scalar(0.023751) - t10*Scalar(0.0283968) + t8*Scalar(1.601861202)
-      - t330*Scalar(0.372123081) + t314*Scalar(4e-05);
-  const Scalar t315 = t243*s4
-      + (t43*Scalar(117.6) - t26*Scalar(6223.21875) - t23*Scalar(9331.0853625) - t313) - t264*c4;
-  dtau_dq[8] = t315*Scalar(4e-05) + t332*Scalar(0.372123081);
-  const Scalar t317 = t316 + t265*c4;
-  const Scalar t319 = t245*s4 - (t291*Scalar(31.1832) + t235*Scalar(1.4616)) + t318
-      - t317*Scalar(32.5);
-  dtau_dq[9] = t319*Scalar(4e-05) + t333*Scalar(0.001243584);
-  const Scalar t320 = t214*c4 - (t292*Scalar(31.1832) + t236*Scalar(1.4616)) - t249*s4;
-  dtau_dq[10] = t320*Scalar(4e-05) + t334*Scalar(0.001243584);
-  dtau_dq[11] = Scalar(0);
-  dtau_dq[12] = Scalar(0);
-  dtau_dq[13] = t314*Scalar(4e-05);
-  dtau_dq[14] = t315*Scalar(4e-05);
-  dtau_dq[15] = t319*Scalar(4e-05);
-  dtau_dq[16] = t320*Scalar(4e-05);
-  dtau_dq[17] = Scalar(0);
-  dtau_dq[18] = Scalar(0);
-  dtau_dq[19] = -t274*Scalar(4e-05);
-  dtau_dq[20] = -t275*Scalar(4e-05);
-  dtau_dq[21] = -t278;
-  dtau_dq[22] = -t280*Scalar(4e-05);
-  dtau_dq[23] = Scalar(0);
-  dtau_dq[24] = Scalar(0);
-  dtau_dq[25] = t209*Scalar(4e-05);
-  dtau_dq[26] = t211*Scalar(4e-05);
-  dtau_dq[27] = -t212*Scalar(4e-05);
-  dtau_dq[28] = t214*Scalar(4e-05);
-  dtau_dq[29] = Scalar(0);
-  dtau_dq[30] = Scalar(0);
-  dtau_dq[31] = -t170*Scalar(4e-05);
-  dtau_dq[32] = -t170*Scalar(4e-05);
-  dtau_dq[33] = t171*Scalar(4e-05);
-  dtau_dq[34] = -t105*Scalar(4e-05);
-  dtau_dq[35] = Scalar(0);
-  const Scalar t31 = s2*qd[1];
-  const Scalar t35 = t31*Scalar(2.876748834110593) + qd[0];
-  const Scalar t40 = c23*t2;
-  const Scalar t45 = s23*t2;
-  const Scalar t68 = t37*c23;
-  const Scalar t54 = s23*s4;
-  const Scalar t58 = t40*c4 - t54*qd[3];
-  const Scalar t50 = c4*s23;
-  const Scalar t96 = c23*c5 - t50*s5;
-  const Scalar t102 = t58*c5 - t45*s5 + t96*qd[4];
-  const Scalar t150 = t98*t96;
-  const Scalar t151 = t89*t54 + t150;
-  const Scalar t9 = t0*s2 + t1*c2;
-  const Scalar t16 = t0*c2;
-  const Scalar t24 = t16*c3 - t9*(s3*Scalar(0.5));
-  const Scalar t65 = t37*s23 + t38*c23;
-  const Scalar t74 = t24 + (t65*Scalar(0.5015053265400649) - t68*Scalar(0.04701250578971746));
-  const Scalar t82 = t35*Scalar(0.3476146364057434)
-      - (t40*Scalar(1.0030106530801297) + t45*Scalar(0.04701250578971746));
-  const Scalar t182 = t82*c4 - t74*s4;
-  const Scalar t183 = t150 - t102*Scalar(6.054) + t169*t54 - t151*Scalar(16.054)
-      + t182*Scalar(62.1792);
-  const Scalar t90 = t50*c5 + c23*s5;
-  const Scalar t172 = t58*s5 + t45*c5 + t90*qd[4];
-  const Scalar t197 = t92*t54 + t98*t90;
-  const Scalar t198 = t197*Scalar(10) + t172;
-  const Scalar t250 = t183*c5 - (t198*s5 + t58*Scalar(7.5));
-  const Scalar t251 = t49*c23 + t55*t54;
-  const Scalar t252 = t250*Scalar(0.03076923076923077) + t251*Scalar(1.2307692307692308);
-  const Scalar t107 = t40*s4 + t50*qd[3];
-  const Scalar t123 = t92*t96;
-  const Scalar t124 = t123 + t89*t90;
-  const Scalar t166 = t74*c4 + t82*s4;
-  const Scalar t28 = t9*(c3*Scalar(0.5)) + t16*s3;
-  const Scalar t110 = t38*s23;
-  const Scalar t215 = t110*Scalar(1.0030106530801297) - t65*Scalar(0.02350625289485873) + t28;
-  const Scalar t216 = t166*c5 - t215*s5;
-  const Scalar t217 = t123 + t107*Scalar(16.054) + t169*t90 - t124*Scalar(6.054)
-      - t216*Scalar(62.1792);
-  const Scalar t266 = t217*Scalar(0.03076923076923077) + (t52*c23 + t55*t50);
-  const Scalar t160 = t151 + t102;
-  const Scalar t132 = t107 - t124;
-  const Scalar t139 = t92*t90 + t98*t54;
-  const Scalar t140 = t139*Scalar(2);
-  const Scalar t230 = t132*c5 - t140*s5;
-  const Scalar t301 = t230*s4 + t160*c4;
-  const Scalar t355 = t266*s4
-      + (t301*Scalar(0.9594830769230769) + (t40*Scalar(471.2925176923077) + t45*Scalar(16.42098230769231) - t68*Scalar(7.236923076923077) - t35*Scalar(199.00835307692307)))
-      - t252*c4;
-  const Scalar t281 = t183*s5 + t198*c5;
-  const Scalar t282 = t281*Scalar(0.13333333333333333)
-      + (t45*Scalar(5.333333333333333) - t49*t50 - t52*t54);
-  const Scalar t356 = t35 - (t40*Scalar(2.8023717521652234) + t45*Scalar(1.7761853345716976))
-      + t65*Scalar(0.6175193549128167) - t301*Scalar(0.007674883411059294)
-      - t282*Scalar(0.039382611920460255);
-  const Scalar t293 = t230*c4 - t160*s4;
-  const Scalar t306 = t65*Scalar(33.962364532019706) - t68*Scalar(2)
-      - t293*Scalar(0.11349753694581281);
-  const Scalar t237 = t132*s5 + t140*c5;
-  const Scalar t310 = t65 - t110*Scalar(67.92472906403941) - t237*Scalar(0.11349753694581281);
-  const Scalar t335 = t306*s3 + t310*c3;
-  const Scalar t344 = c2*qd[1];
-  const Scalar t372 = t16*Scalar(0.0688120940620446)
-      + (t31*Scalar(0.020568010532830912) + t344*Scalar(0.2118639516322975)) + t9
-      - t335*Scalar(0.0055174654480303915);
-  const Scalar t345 = t1*s2;
-  const Scalar t368 = t306*c3 - t310*s3;
-  const Scalar t373 = t31*Scalar(141.04564877268325) + t344*Scalar(0.5978021978021978)
-      + t345*Scalar(58.12931657614416)
-      + (t9 - (t40*Scalar(31.335361121636982) + t45*Scalar(0.9226495726495727)))
-      - t301*Scalar(0.052359226979916636) - t368*Scalar(0.16036324786324788);
-  dtau_dqd[0] = t355*(s23*Scalar(0.0013)) + t356*(c23*Scalar(0.007617575))
-      + t372*(s2*Scalar(0.690314699)) - t373*(c2*Scalar(0.023751));
-  const Scalar t25 = c3*qd[1];
-  const Scalar t75 = t2*Scalar(0.04701250578971746) - t25;
-  const Scalar t83 = t37*Scalar(21.334975369458128) + t38;
-  const Scalar t84 = t1 - t83*Scalar(0.04701250578971746);
-  const Scalar t184 = t84*c4 + t75*s4;
-  const Scalar t59 = c4*qd[3] - t47;
-  const Scalar t97 = s4*s5;
-  const Scalar t103 = t59*c5 + (t86 - t97*qd[4]);
-  const Scalar t152 = t98*t97;
-  const Scalar t153 = t89*c4;
-  const Scalar t154 = t153 + t152;
-  const Scalar t185 = t169*c4 + t152;
-  const Scalar t186 = t103 - t154*Scalar(2.6518004625041294) + t185*Scalar(0.16518004625041294);
-  const Scalar t187 = t186 + t184*Scalar(10.270763131813677);
-  const Scalar t91 = c5*s4;
-  const Scalar t173 = t93 - t91*qd[4] - t59*s5;
-  const Scalar t199 = t92*c4;
-  const Scalar t200 = t173*Scalar(0.1) - t98*t91 + t199;
-  const Scalar t253 = t200*(s5*Scalar(0.3076923076923077))
-      - (t59*Scalar(0.23076923076923078) + t55*(c4*Scalar(1.2307692307692308)));
-  const Scalar t254 = t187*(c5*Scalar(0.1862769230769231)) - t253;
-  const Scalar t218 = s5*(t2*Scalar(21.334975369458128));
-  const Scalar t108 = s4*qd[3] - t53;
-  const Scalar t125 = t92*t97;
-  const Scalar t126 = t89*t91 - t125;
-  const Scalar t219 = t169*t91 - t125;
-  const Scalar t220 = t108*Scalar(5.491926655719759) - t126*Scalar(2.0710180623973726)
-      + t219*Scalar(0.34209085933223865);
-  const Scalar t29 = s3*qd[1];
-  const Scalar t167 = t75*c4 - t84*s4;
-  const Scalar t221 = t167*c5 + t29*s5;
-  const Scalar t222 = t220 - t218 - t221*Scalar(21.27093596059113);
-  const Scalar t267 = t55*s4;
-  const Scalar t268 = t222*Scalar(0.08994461538461539) + t267;
-  const Scalar t161 = t103 - t154;
-  const Scalar t133 = t108 - t126;
-  const Scalar t141 = t98*c4 - t92*t91;
-  const Scalar t231 = t133*c5 + t141*(s5*Scalar(2));
-  const Scalar t302 = t231*s4 + t161*c4;
-  const Scalar t357 = t37*Scalar(28.700628796825) + (t38 + t2*Scalar(0.4407119465400669))
-      - t302*Scalar(0.05843030940199071);
-  const Scalar t358 = t254*c4 + t1*Scalar(572.4970476923077) + t268*s4
-      - t357*Scalar(16.42098230769231);
-  const Scalar t283 = t200*(c5*Scalar(1.3333333333333333)) + (t49*s4 - t52*c4);
-  const Scalar t284 = t283*Scalar(0.1875) + t38;
-  const Scalar t285 = -(t284*Scalar(6.607201850016518) + t187*s5);
-  const Scalar t359 = t302*Scalar(0.0027387099534989874) - (t38*Scalar(0.6338150294297488) + t37);
-  const Scalar t360 = t285*Scalar(0.011050545659480191) + t1 + t359*Scalar(0.9741454377026401);
-  const Scalar t294 = t231*c4 - t161*s4;
-  const Scalar t307 = t2*Scalar(0.029444357416787054) - t294*Scalar(0.001670931021878753);
-  const Scalar t238 = t141*(c5*Scalar(0.08994461538461539)) - t133*(s5*Scalar(0.04497230769230769));
-  const Scalar t311 = t238*Scalar(0.03715466489536089) + t2;
-  const Scalar t336 = t307*s3 + t311*c3;
-  const Scalar t337 = t336*Scalar(0.744246162);
-  const Scalar t374 = qd[1] - t0*Scalar(3.078876678876679) - t1*Scalar(0.2989010989010989)
-      - t337*Scalar(7.317894749815658);
-  const Scalar t329 = t307*c3 - t311*s3;
-  const Scalar t375 = t38*Scalar(0.029444357416787054) + t37 - t302*Scalar(0.001670931021878753)
-      - t329*Scalar(0.3476146364057434);
-  const Scalar t376 = t375*Scalar(33.962364532019706)
-      + (Scalar(63.00259415848881)*qd[1] - t0*Scalar(0.6479190101237345) - t1*Scalar(152.87022608989292));
-  const Scalar t404 = t360*c23 - t358*(s23*Scalar(0.05932321340157024))
-      - t374*(s2*Scalar(2.1676702176933764)) + t376*c2;
-  dtau_dqd[1] = t404*Scalar(0.02191385);
-  const Scalar t188 = t186*Scalar(2.0710180623973726) + (t51 - t83*c4);
-  const Scalar t255 = t188*(c5*Scalar(0.08994461538461539)) - t253;
-  const Scalar t168 = t83*s4 + t48;
-  const Scalar t223 = t220 - (t168*c5 + t218);
-  const Scalar t269 = t223*Scalar(0.08994461538461539) + t267;
-  const Scalar t361 = t255*c4 + t269*s4;
-  const Scalar t362 = t361*Scalar(0.06089769669452455) - t357;
-  const Scalar t286 = -(t188*s5 + t284*Scalar(13.683634373289546));
-  const Scalar t363 = -(t286*Scalar(0.005477419906997975) + t359);
-  const Scalar t384 = t362*s23 + t363*c23;
-  dtau_dqd[2] = t375*(c2*Scalar(0.744246162)) + t337*(s2*Scalar(0.3476146364057434))
-      - t384*Scalar(0.021347277);
-  const Scalar t104 = c5*qd[4] - t88;
-  const Scalar t155 = t98*c5;
-  const Scalar t189 = -(t104*Scalar(6.054) + t155*Scalar(15.054));
-  const Scalar t174 = s5*qd[4] - t95;
-  const Scalar t201 = t98*s5;
-  const Scalar t202 = t201*Scalar(10) + t174;
-  const Scalar t256 = t189*c5 + t49*Scalar(47.5) - t202*s5;
-  const Scalar t127 = t92*c5;
-  const Scalar t128 = t127 + t89*s5;
-  const Scalar t224 = t127 + t52*Scalar(16.054) + t169*s5 - t128*Scalar(6.054);
-  const Scalar t270 = t224 + t52*Scalar(32.5);
-  const Scalar t162 = t104 + t155;
-  const Scalar t134 = t52 - t128;
-  const Scalar t142 = t92*s5;
-  const Scalar t143 = t142*Scalar(2);
-  const Scalar t232 = t134*c5 - t143*s5;
-  const Scalar t303 = t232*s4 + t162*c4;
-  const Scalar t364 = t256*c4 - t270*s4 - t303*Scalar(31.1832);
-  const Scalar t287 = t189*s5 + t202*c5;
-  const Scalar t385 = t303*Scalar(1.4616) + t287;
-  const Scalar t386 = t364*s23 + t385*c23;
-  const Scalar t239 = t134*s5 + t143*c5;
-  const Scalar t295 = t232*c4 - t162*s4;
-  const Scalar t338 = t295*s3 + t239*c3;
-  const Scalar t387 = t239*s3 - t295*c3 + t303*Scalar(2.876748834110593);
-  const Scalar t388 = t387*c2 + t338*s2;
-  dtau_dqd[3] = t388*Scalar(0.000432288) - t386*Scalar(4e-05);
-  const Scalar t190 = t89*Scalar(2.009818181818182) - t169*Scalar(0.09090909090909091);
-  const Scalar t257 = t190*c5 + t142;
-  const Scalar t304 = t153 - t201*s4;
-  const Scalar t365 = t257*c4 + t304*Scalar(5.669672727272728);
-  const Scalar t288 = t127 - t190*s5;
-  const Scalar t389 = t288 + t304*Scalar(0.26574545454545456);
-  const Scalar t390 = t389*c23 - t365*s23;
-  const Scalar t296 = t201*c4 + t89*s4;
-  const Scalar t339 = t155*c3 - t296*s3;
-  const Scalar t391 = t296*c3 + t155*s3 + t304*Scalar(2.876748834110593);
-  const Scalar t392 = t391*c2 + t339*s2;
-  dtau_dqd[4] = t392*Scalar(0.000864576) - t390*Scalar(0.00044);
-  const Scalar t366 = t155*c4 - t92*s4;
-  const Scalar t393 = t366*s23 + t201*c23;
-  dtau_dqd[5] = -t393*Scalar(4e-05);
-  const Scalar t321 = t252*s4 + t266*c4;
-  const Scalar t322 = t321*Scalar(0.06089769669452455)
-      + (t293*Scalar(0.05843030940199071) + (t68 - t110 - t65*Scalar(14.033406883697626) - t24*Scalar(34.863751568876914) - t28*Scalar(1.0265407620840823) - t237*Scalar(0.0027387099534989874)));
-  const Scalar t399 = t16 - t345;
-  dtau_dqd[6] = t322*Scalar(0.021347277)
-      + (t399*Scalar(0.0141984) + t9*Scalar(1.601861202) - t335*Scalar(0.010956925));
-  const Scalar t323 = t294*Scalar(0.9594830769230769) + t238;
-  const Scalar t324 = t25*Scalar(572.4970476923077) + t29*Scalar(16.856807692307694) - t254*s4
-      + t323 + t268*c4;
-  dtau_dqd[7] = t337 - t324*Scalar(0.0013);
-  const Scalar t325 = t269*c4 + t323 - t255*s4;
-  dtau_dqd[8] = t337 - t325*Scalar(0.0013);
-  const Scalar t326 = t256*s4 + t270*c4;
-  const Scalar t327 = t295*Scalar(0.001247328) - t239*Scalar(5.8464e-05) + t326*Scalar(4e-05);
-  dtau_dqd[9] = t327 + t338*Scalar(0.001243584);
-  const Scalar t328 = t257*(s4*Scalar(0.00044))
-      + (t296*Scalar(0.002494656) + t155*Scalar(0.000116928));
-  dtau_dqd[10] = t339*Scalar(0.002487168) - t328;
-  const Scalar t394 = t155*s4 + t199;
-  dtau_dqd[11] = t394*Scalar(4e-05);
-  dtau_dqd[12] = t322*Scalar(0.021347277);
-  dtau_dqd[13] = -t324*Scalar(0.0013);
-  dtau_dqd[14] = -t325*Scalar(0.0013);
-  dtau_dqd[15] = t327;
-  dtau_dqd[16] = -t328;
-  dtau_dqd[17] = t394*Scalar(4e-05);
-  dtau_dqd[18] = -t282*Scalar(0.0003);
-  dtau_dqd[19] = t285*Scalar(0.00024216);
-  dtau_dqd[20] = t286*Scalar(0.000116928);
-  dtau_dqd[21] = -t287*Scalar(4e-05);
-  dtau_dqd[22] = -t288*Scalar(0.00044);
-  dtau_dqd[23] = -t201*Scalar(4e-05);
-  dtau_dqd[24] = t217*Scalar(4e-05);
-  dtau_dqd[25] = -t222*Scalar(0.000116928);
-  dtau_dqd[26] = -t223*Scalar(0.000116928);
-  dtau_dqd[27] = t224*Scalar(4e-05);
-  dtau_dqd[28] = Scalar(0);
-  dtau_dqd[29] = t92*Scalar(4e-05);
-  dtau_dqd[30] = -t172*Scalar(4e-05);
-  dtau_dqd[31] = -t173*Scalar(4e-05);
-  dtau_dqd[32] = -t173*Scalar(4e-05);
-  dtau_dqd[33] = -t174*Scalar(4e-05);
-  dtau_dqd[34] = -t92*Scalar(4e-05);
-  dtau_dqd[35] = Scalar(0);
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t91 = c2*qdd[0];
+  const Vec r13 = t91*r1;
+  const Scalar t5 = t0*t1;
+  const Vec r14 = r10*t0 + r8*t1;
+  const Vec r15 = r11*t0 + r9*t1;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t92 = s2*Scalar(22.71885132005558);
+  const Vec r16 = r13*Scalar(0.3476146364057434) + t92*r1 + r14;
+  const Scalar t8 = (t1*t1);
+  const Scalar t93 = t1*Scalar(2);
+  const Vec r17 = r10*t93;
+  const Vec r18 = t93*r11;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t94 = -s2*qdd[0];
+  const Vec r19 = t94*r1;
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t95 = Scalar(2)*qd[1];
+  const Vec r20 = t95*r1;
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t96 = c2*Scalar(22.71885132005558);
+  const Vec r21 = r17 + t96*r1 + r19*Scalar(0.3476146364057434);
+  const Vec r22 = r18 + r20;
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t97 = -(t11*s3 + t7*c3);
+  const Vec r23 = r21*c3 - r16*s3 + t97*r2;
+  const Vec r24 = r22*c3 - r15*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Vec r25 = r16*c3 + r21*s3 + t12*r2;
+  const Vec r26 = r22*s3 + r15*c3;
+  const Scalar t14 = t0*qd[1];
+  const Vec r27 = r8*qd[1];
+  const Vec r28 = r9*qd[1] + t0*r1;
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Vec r29 = r19 - r27*Scalar(2);
+  const Vec r30 = -r28*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r31 = r30 + t98*r0;
+  const Scalar t17 = s23*qd[0];
+  const Scalar t99 = c23*qd[0];
+  const Vec r32 = t99*r1 + t99*r2;
+  const Vec r33 = s23*r0;
+  const Scalar t18 = c23*qd[0];
+  const Scalar t100 = -s23*qd[0];
+  const Vec r34 = t100*r1 + t100*r2;
+  const Vec r35 = c23*r0;
+  const Scalar t19 = t18*t2;
+  const Vec r36 = r34*t2;
+  const Vec r37 = r35*t2 + t18*r12;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t101 = c23*qdd[0];
+  const Vec r38 = r36 + (t101*r1 + t101*r2);
+  const Scalar t21 = t17*t2;
+  const Vec r39 = r32*t2;
+  const Vec r40 = r33*t2 + t17*r12;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t102 = -s23*qdd[0];
+  const Vec r41 = t102*r1 + t102*r2;
+  const Scalar t23 = t22 - t21;
+  const Vec r42 = r41 - r39;
+  const Vec r43 = -r40;
+  // Link 4, outward
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t103 = -(t17*s4 + c4*t2);
+  const Vec r44 = r32*c4 + t103*r3;
+  const Vec r45 = r33*c4 - s4*r12;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Vec r46 = r32*s4 + t24*r3;
+  const Vec r47 = r33*s4 + c4*r12;
+  const Scalar t26 = t18 + qd[3];
+  const Vec r48 = r35 + r3;
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Scalar t104 = -(t20*s4 + c4*t3);
+  const Vec r49 = r38*c4 - r46*qd[3] + t104*r3;
+  const Vec r50 = r37*c4 - r47*qd[3] - t25*r3;
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Vec r51 = r32*t18 + r34*t17;
+  const Vec r52 = r33*t18 + r35*t17;
+  const Scalar t30 = t3 - t29;
+  const Vec r53 = -r51;
+  const Vec r54 = -r52;
+  const Scalar t31 = (t18*t18);
+  const Scalar t105 = t18*Scalar(2);
+  const Vec r55 = r34*t105;
+  const Vec r56 = t105*r35;
+  const Scalar t32 = (t2*t2);
+  const Scalar t106 = t2*Scalar(2);
+  const Vec r57 = t106*r12;
+  const Scalar t33 = t31 + t32;
+  const Vec r58 = r56 + r57;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Vec r59 = r53*Scalar(21.334975369458128) + r55 - r23*Scalar(21.27093596059113);
+  const Vec r60 = r54*Scalar(21.334975369458128) + r58 - r24*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Vec r61 = r38 + r36;
+  const Vec r62 = r37*Scalar(2);
+  const Scalar t36 = t23 - t21;
+  const Vec r63 = r42 - r39;
+  const Vec r64 = r43 - r40;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
+  const Vec r65 = r29*Scalar(21.27093596059113) - r63 + r61*Scalar(21.334975369458128);
+  const Vec r66 = r31*Scalar(21.27093596059113) + (r62*Scalar(21.334975369458128) - r64);
+  // Link 5, outward
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t107 = t26*c5 - t24*s5;
+  const Vec r67 = r44*c5 + r34*s5 + t107*r4;
+  const Vec r68 = r45*c5 + r48*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Scalar t108 = -(t24*c5 + t26*s5);
+  const Vec r69 = r34*c5 - r44*s5 + t108*r4;
+  const Vec r70 = r48*c5 - r45*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Vec r71 = r47 + r4;
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t109 = t28*c5 - t27*s5;
+  const Vec r72 = r49*c5 + r42*s5 + (r69*qd[4] + t109*r4);
+  const Vec r73 = r50*c5 + t39*r4 + (r70*qd[4] + r43*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t110 = t20*c4 - s4*t3;
+  const Vec r74 = r38*s4 + r44*qd[3] + t110*r3;
+  const Vec r75 = r37*s4 + r45*qd[3] + t24*r3;
+  const Scalar t43 = (t17*t17);
+  const Scalar t111 = t17*Scalar(2);
+  const Vec r76 = r32*t111;
+  const Vec r77 = t111*r33;
+  const Scalar t44 = t43 + t32;
+  const Vec r78 = r77 + r57;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Vec r79 = r25*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r51);
+  const Vec r80 = r26*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r52);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t112 = t37*c4 - t34*s4;
+  const Vec r81 = r59*c4 + r65*s4 + t112*r3;
+  const Vec r82 = r60*c4 + r66*s4;
+  const Scalar t48 = t38*t39;
+  const Vec r83 = r67*t39 + r69*t38;
+  const Vec r84 = r68*t39 + r70*t38;
+  const Scalar t49 = t48 - t42;
+  const Vec r85 = r83 - r74;
+  const Vec r86 = r84 - r75;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t113 = t38*Scalar(2);
+  const Scalar t114 = t40*Scalar(2);
+  const Vec r87 = r67*t113 + r46*t114;
+  const Vec r88 = t113*r68 + t114*r71;
+  const Scalar t51 = t39*t40;
+  const Vec r89 = r69*t40 + r46*t39;
+  const Vec r90 = r70*t40 + t39*r71;
+  const Scalar t52 = t41 + t51;
+  const Vec r91 = r72 + r89;
+  const Vec r92 = r73 + r90;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t115 = -(t34*c4 + t37*s4);
+  const Vec r93 = r65*c4 - r59*s4 + t115*r3;
+  const Vec r94 = r66*c4 - r60*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
+  const Scalar t116 = t46*c5 - t47*s5;
+  const Vec r95 = r81*c5 + (t116*r4 + r79*s5);
+  const Vec r96 = r82*c5 + r80*s5;
+  // Link 6, outward
+  const Scalar t55 = t39 + qd[5];
+  const Vec r97 = r70 + r5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
+  const Scalar t117 = -(t27*c5 + t28*s5);
+  const Vec r98 = r42*c5 - r49*s5 + (t117*r4 - r67*qd[4]);
+  const Vec r99 = r43*c5 - r68*qd[4] - t38*r4 - r50*s5;
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t118 = -t55*Scalar(0.062289772019434406);
+  const Scalar t119 = -t40*Scalar(0.062289772019434406);
+  const Vec r100 = r93*Scalar(0.09104273078360534)
+      + (r72*Scalar(0.3771022798056559) + (r69*t119 + t118*r46 + r89));
+  const Vec r101 = r73*Scalar(0.3771022798056559) + (r90 + r97*t119 + t118*r71)
+      + r94*Scalar(0.09104273078360534);
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t120 = t40*Scalar(1.3333333333333333);
+  const Scalar t121 = t38*Scalar(1.3333333333333333);
+  const Vec r102 = r67*t120 + t121*r46 - r98*Scalar(0.13333333333333333);
+  const Vec r103 = t121*r71 + r68*t120 - r99*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t122 = -t55*Scalar(0.16518004625041294);
+  const Scalar t123 = -t38*Scalar(0.16518004625041294);
+  const Vec r104 = r67*t122 + r69*t123 - r74*Scalar(2.6518004625041294) + r83
+      - r95*Scalar(0.24142715559960357);
+  const Vec r105 = r84 - r75*Scalar(2.6518004625041294) + r97*t123 + t122*r68
+      - r96*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t124 = t50*c5 - t49*s5;
+  const Vec r106 = r85*c5 + (r87*s5 + t124*r4);
+  const Vec r107 = r86*c5 + r88*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
+  const Scalar t125 = -(t49*c5 + t50*s5);
+  const Vec r108 = r87*c5 + t125*r4 - r85*s5;
+  const Vec r109 = r88*c5 - r86*s5;
+  // Link 4, inward
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t126 = t58*c5;
+  const Vec r110 = r102*s5 + (t126*r4 + r49);
+  const Vec r111 = r103*s5 + r50;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t127 = -t26*Scalar(0.00429965267325087);
+  const Scalar t128 = -t25*Scalar(0.00429965267325087);
+  const Scalar t129 = c5*Scalar(0.0017256656004092366);
+  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
+  const Vec r112 = r100*t129 + (t130*r4 + (r46*t127 + t128*r34))
+      + r110*Scalar(0.0008061848762345381);
+  const Vec r113 = r101*t129 + (t128*r48 + r47*t127) + r111*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t131 = t26*Scalar(0.2763605442176871);
+  const Scalar t132 = t24*Scalar(0.2763605442176871);
+  const Vec r114 = r44*t131 + t132*r34 - r104*Scalar(0.051479591836734694);
+  const Vec r115 = t132*r48 + r45*t131 - r105*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t133 = -s5*Scalar(2.1405333333333334);
+  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
+  const Vec r116 = r100*t133
+      + (r102*c5 - (r42*Scalar(5.333333333333333) + r44*t25 + r46*t24) + t134*r4);
+  const Vec r117 = r101*t133 + (r103*c5 - (r43*Scalar(5.333333333333333) + r45*t25 + r47*t24));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t135 = t52*c4 - t60*s4;
+  const Vec r118 = r106*c4 + (r91*s4 + t135*r3);
+  const Vec r119 = r107*c4 + r92*s4;
+  const Scalar t67 = t52*c4 - t60*s4;
+  const Scalar t136 = -(t52*s4 + t60*c4);
+  const Vec r120 = r91*c4 + t136*r3 - r106*s4;
+  const Vec r121 = r92*c4 - r107*s4;
+  // Link 3, inward
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Vec r122 = r53 + r55*Scalar(0.029444357416787054) - r118*Scalar(0.003341862043757506);
+  const Vec r123 = r58*Scalar(0.029444357416787054) + r54 - r119*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Vec r124 = r108*Scalar(0.003341862043757506) + (r76 - r51*Scalar(0.029444357416787054));
+  const Vec r125 = r109*Scalar(0.003341862043757506) + (r78 - r52*Scalar(0.029444357416787054));
+  const Vec r126 = r55 - r76;
+  const Vec r127 = r56 - r77;
+  const Scalar t137 = t64*s4;
+  const Vec r128 = t137*r3 + r41 - r114*c4;
+  const Vec r129 = -r115*c4;
+  const Scalar t138 = -t63*c4;
+  const Vec r130 = r126*Scalar(0.028683086443649003) - r51*Scalar(0.805042845487996) - r23
+      - r25*Scalar(0.029444357416787054) - r108*Scalar(0.0001571093086805868)
+      - r118*Scalar(0.0033519232310129134) + t138*r3 - r112*s4 - r128*Scalar(0.012640978859357558);
+  const Vec r131 = r127*Scalar(0.028683086443649003) - r52*Scalar(0.805042845487996) - r24
+      - r26*Scalar(0.029444357416787054) - r109*Scalar(0.0001571093086805868)
+      - r119*Scalar(0.0033519232310129134) - r113*s4 - r129*Scalar(0.012640978859357558);
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t139 = -(t68*s3 + t69*c3);
+  const Vec r132 = r122*c3 + (t139*r2 - r124*s3);
+  const Vec r133 = r123*c3 - r125*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Vec r134 = r122*s3 + (r124*c3 + t73*r2);
+  const Vec r135 = r123*s3 + r125*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Vec r136 = r116*Scalar(0.06377551020408163)
+      + (r120*Scalar(0.012428571428571428) + (r29*Scalar(2.329278273809524) + (r39*Scalar(2.8763233418367347) + r53) + r61*Scalar(2.2690558035714288)));
+  const Vec r137 = r117*Scalar(0.06377551020408163)
+      + (r121*Scalar(0.012428571428571428) + (r31*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54 + r62*Scalar(2.2690558035714288))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t140 = -t63*s4;
+  const Vec r138 = r112*c4 + (t140*r3 + r29);
+  const Vec r139 = r113*c4 + r31;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t141 = t64*c4;
+  const Vec r140 = r114*s4
+      + (t141*r3 + (r120*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r55 + r38*Scalar(63.68516666666667) - r63*Scalar(2.2690558035714288))))
+      + r138*Scalar(79.10779783163265);
+  const Vec r141 = r115*s4
+      + (r121*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r57 - r56) - r64*Scalar(2.2690558035714288)))
+      + r139*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Vec r142 = r10*qd[1];
+  const Vec r143 = r11*qd[1] + t1*r1;
+  const Scalar t79 = (t0*t0);
+  const Scalar t142 = t0*Scalar(2);
+  const Vec r144 = r8*t142;
+  const Vec r145 = t142*r9;
+  // Link 2, inward
+  const Scalar t80 = qdd[1] - t5;
+  const Vec r146 = -r14;
+  const Vec r147 = -r15;
+  const Scalar t143 = -(t77*c23 + t75*s23);
+  const Vec r148 = t143*r2 - r140*s23 + (t143*r1 + r136*c23);
+  const Vec r149 = r137*c23 - r141*s23;
+  const Vec r150 = r17 - r144;
+  const Vec r151 = r18 - r145;
+  const Scalar t83 = t10 - t79;
+  const Vec r152 = -r144;
+  const Vec r153 = r20 - r145;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Vec r154 = r120*Scalar(0.0013455407854634802)
+      + (r146*Scalar(0.02569825536155428) - (r142*Scalar(0.015362473534819262) + r13*Scalar(0.007681236767409631)) + (r152*Scalar(0.7469110106831914) - r27*Scalar(3.624627099796509)) + r61*Scalar(0.40263205597517354) - r63*Scalar(0.011855242163588823))
+      - r132*Scalar(0.13996079574310688);
+  const Vec r155 = r121*Scalar(0.0013455407854634802)
+      + (r147*Scalar(0.02569825536155428) - r143*Scalar(0.015362473534819262) - r28*Scalar(3.624627099796509) - r64*Scalar(0.011855242163588823) + (r153*Scalar(0.7469110106831914) + r62*Scalar(0.40263205597517354)))
+      - r133*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Vec r156 = r18 - r20;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Vec r157 = r13*Scalar(1.7331917907777477) - r142*Scalar(0.1582435182410141)
+      - r17*Scalar(0.02569825536155428) - r14*Scalar(0.7469110106831914)
+      + r29*Scalar(0.007681236767409631) - r134*Scalar(0.13996079574310688);
+  const Vec r158 = r30*Scalar(0.007681236767409631)
+      - (r143*Scalar(0.1582435182410141) + r15*Scalar(0.7469110106831914) + r156*Scalar(0.02569825536155428))
+      - r135*Scalar(0.13996079574310688);
+  const Scalar t144 = -(t84*s2 + t86*c2);
+  const Vec r159 = r154*c2 + t144*r1 - r157*s2;
+  const Vec r160 = r155*c2 - r158*s2;
+  const Vec r161 = r130 + r134;
+  const Vec r162 = r131 + r135;
+  const Vec r163 = r159*Scalar(0.924226165) - r148*Scalar(0.004704);
+  const Vec r164 = r160*Scalar(0.924226165) - r149*Scalar(0.004704);
+  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
+  const Vec r165 = r161*Scalar(0.372123081)
+      + (r13*Scalar(0.690314699) + r19*Scalar(0.023751) + t145*r1 + r14*Scalar(1.601861202) + r150*Scalar(0.0070992));
+  const Vec r166 = r162*Scalar(0.372123081) + (r151*Scalar(0.0070992) + r15*Scalar(1.601861202));
+  const Vec r167 = r130*Scalar(0.372123081);
+  const Vec r168 = r131*Scalar(0.372123081);
+  const Vec r169 = -r116*Scalar(0.0003);
+  const Vec r170 = -r117*Scalar(0.0003);
+  const Vec r171 = -r104*Scalar(0.00024216);
+  const Vec r172 = -r105*Scalar(0.00024216);
+  const Vec r173 = r98*Scalar(4e-05);
+  const Vec r174 = r99*Scalar(4e-05);
+  dtau_dq[0] = r163[0];
+  dtau_dq[1] = r163[1];
+  dtau_dq[2] = r163[2];
+  dtau_dq[3] = r163[3];
+  dtau_dq[4] = r163[4];
+  dtau_dq[5] = r163[5];
+  dtau_dq[6] = r165[0];
+  dtau_dq[7] = r165[1];
+  dtau_dq[8] = r165[2];
+  dtau_dq[9] = r165[3];
+  dtau_dq[10] = r165[4];
+  dtau_dq[11] = r165[5];
+  dtau_dq[12] = r167[0];
+  dtau_dq[13] = r167[1];
+  dtau_dq[14] = r167[2];
+  dtau_dq[15] = r167[3];
+  dtau_dq[16] = r167[4];
+  dtau_dq[17] = r167[5];
+  dtau_dq[18] = r169[0];
+  dtau_dq[19] = r169[1];
+  dtau_dq[20] = r169[2];
+  dtau_dq[21] = r169[3];
+  dtau_dq[22] = r169[4];
+  dtau_dq[23] = r169[5];
+  dtau_dq[24] = r171[0];
+  dtau_dq[25] = r171[1];
+  dtau_dq[26] = r171[2];
+  dtau_dq[27] = r171[3];
+  dtau_dq[28] = r171[4];
+  dtau_dq[29] = r171[5];
+  dtau_dq[30] = r173[0];
+  dtau_dq[31] = r173[1];
+  dtau_dq[32] = r173[2];
+  dtau_dq[33] = r173[3];
+  dtau_dq[34] = r173[4];
+  dtau_dq[35] = r173[5];
+  dtau_dqd[0] = r164[0];
+  dtau_dqd[1] = r164[1];
+  dtau_dqd[2] = r164[2];
+  dtau_dqd[3] = r164[3];
+  dtau_dqd[4] = r164[4];
+  dtau_dqd[5] = r164[5];
+  dtau_dqd[6] = r166[0];
+  dtau_dqd[7] = r166[1];
+  dtau_dqd[8] = r166[2];
+  dtau_dqd[9] = r166[3];
+  dtau_dqd[10] = r166[4];
+  dtau_dqd[11] = r166[5];
+  dtau_dqd[12] = r168[0];
+  dtau_dqd[13] = r168[1];
+  dtau_dqd[14] = r168[2];
+  dtau_dqd[15] = r168[3];
+  dtau_dqd[16] = r168[4];
+  dtau_dqd[17] = r168[5];
+  dtau_dqd[18] = r170[0];
+  dtau_dqd[19] = r170[1];
+  dtau_dqd[20] = r170[2];
+  dtau_dqd[21] = r170[3];
+  dtau_dqd[22] = r170[4];
+  dtau_dqd[23] = r170[5];
+  dtau_dqd[24] = r172[0];
+  dtau_dqd[25] = r172[1];
+  dtau_dqd[26] = r172[2];
+  dtau_dqd[27] = r172[3];
+  dtau_dqd[28] = r172[4];
+  dtau_dqd[29] = r172[5];
+  dtau_dqd[30] = r174[0];
+  dtau_dqd[31] = r174[1];
+  dtau_dqd[32] = r174[2];
+  dtau_dqd[33] = r174[3];
+  dtau_dqd[34] = r174[4];
+  dtau_dqd[35] = r174[5];
+  #elif defined(__AVX__)
+  using Vec = typename detail::Lanes<Scalar, 4>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t89 = c2*qd[0];
+  const Vec r4 = t89*r1;
+  const Vec r5 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t90 = -s2*qd[0];
+  const Vec r6 = t90*r1;
+  const Vec r7 = c2*r0;
+  // Link 3, outward
+  const Scalar t2 = qd[1] + qd[2];
+  const Vec r8 = r1 + r2;
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t91 = c2*qdd[0];
+  const Vec r9 = t91*r1;
+  const Scalar t5 = t0*t1;
+  const Vec r10 = r4*t1 + r6*t0;
+  const Vec r11 = r5*t1 + r7*t0;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t92 = s2*Scalar(22.71885132005558);
+  const Vec r12 = r10 + (r9*Scalar(0.3476146364057434) + t92*r1);
+  const Scalar t8 = (t1*t1);
+  const Scalar t93 = t1*Scalar(2);
+  const Vec r13 = r6*t93;
+  const Vec r14 = t93*r7;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t94 = -s2*qdd[0];
+  const Vec r15 = t94*r1;
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t95 = Scalar(2)*qd[1];
+  const Vec r16 = t95*r1;
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t96 = c2*Scalar(22.71885132005558);
+  const Vec r17 = r13 + t96*r1 + r15*Scalar(0.3476146364057434);
+  const Vec r18 = r14 + r16;
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t97 = -(t11*s3 + t7*c3);
+  const Vec r19 = r17*c3 - r12*s3 + t97*r2;
+  const Vec r20 = r18*c3 - r11*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Vec r21 = r12*c3 + r17*s3 + t12*r2;
+  const Vec r22 = r18*s3 + r11*c3;
+  const Scalar t14 = t0*qd[1];
+  const Vec r23 = r4*qd[1];
+  const Vec r24 = r5*qd[1] + t0*r1;
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Vec r25 = r15 - r23*Scalar(2);
+  const Vec r26 = -r24*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r27 = r26 + t98*r0;
+  const Scalar t17 = s23*qd[0];
+  const Scalar t99 = c23*qd[0];
+  const Vec r28 = t99*r1 + t99*r2;
+  const Vec r29 = s23*r0;
+  const Scalar t18 = c23*qd[0];
+  const Scalar t100 = -s23*qd[0];
+  const Vec r30 = t100*r1 + t100*r2;
+  const Vec r31 = c23*r0;
+  const Scalar t19 = t18*t2;
+  const Vec r32 = r30*t2;
+  const Vec r33 = r31*t2 + t18*r8;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t101 = c23*qdd[0];
+  const Vec r34 = r32 + (t101*r1 + t101*r2);
+  const Scalar t21 = t17*t2;
+  const Vec r35 = r28*t2;
+  const Vec r36 = r29*t2 + t17*r8;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t102 = -s23*qdd[0];
+  const Vec r37 = t102*r1 + t102*r2;
+  const Scalar t23 = t22 - t21;
+  const Vec r38 = r37 - r35;
+  const Vec r39 = -r36;
+  // Link 4, outward
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t103 = -(t17*s4 + c4*t2);
+  const Vec r40 = r28*c4 + t103*r3;
+  const Vec r41 = r29*c4 - s4*r8;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Vec r42 = r28*s4 + t24*r3;
+  const Vec r43 = r29*s4 + c4*r8;
+  const Scalar t26 = t18 + qd[3];
+  const Vec r44 = r31 + r3;
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Scalar t104 = -(t20*s4 + c4*t3);
+  const Vec r45 = r34*c4 - r42*qd[3] + t104*r3;
+  const Vec r46 = r33*c4 - r43*qd[3] - t25*r3;
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Vec r47 = r28*t18 + r30*t17;
+  const Vec r48 = r29*t18 + r31*t17;
+  const Scalar t30 = t3 - t29;
+  const Vec r49 = -r47;
+  const Vec r50 = -r48;
+  const Scalar t31 = (t18*t18);
+  const Scalar t105 = t18*Scalar(2);
+  const Vec r51 = r30*t105;
+  const Vec r52 = t105*r31;
+  const Scalar t32 = (t2*t2);
+  const Scalar t106 = t2*Scalar(2);
+  const Vec r53 = t106*r8;
+  const Scalar t33 = t31 + t32;
+  const Vec r54 = r52 + r53;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Vec r55 = r49*Scalar(21.334975369458128) + r51 - r19*Scalar(21.27093596059113);
+  const Vec r56 = r50*Scalar(21.334975369458128) + r54 - r20*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Vec r57 = r34 + r32;
+  const Vec r58 = r33*Scalar(2);
+  const Scalar t36 = t23 - t21;
+  const Vec r59 = r38 - r35;
+  const Vec r60 = r39 - r36;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
+  const Vec r61 = r25*Scalar(21.27093596059113) - r59 + r57*Scalar(21.334975369458128);
+  const Vec r62 = r27*Scalar(21.27093596059113) + (r58*Scalar(21.334975369458128) - r60);
+  // Link 5, outward
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Vec r63 = r40*c5 + r30*s5;
+  const Scalar t107 = t26*c5 - t24*s5;
+  const Vec r64 = t107*r0;
+  const Vec r65 = r41*c5 + r44*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Vec r66 = r30*c5 - r40*s5;
+  const Scalar t108 = -(t24*c5 + t26*s5);
+  const Vec r67 = t108*r0;
+  const Vec r68 = r44*c5 - r41*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Vec r69 = r0;
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Vec r70 = r45*c5 + (r66*qd[4] + r38*s5);
+  const Scalar t109 = t28*c5 - t27*s5;
+  const Vec r71 = t109*r0 + r67*qd[4];
+  const Vec r72 = r46*c5 + (r68*qd[4] + r39*s5);
+  const Vec r73 = t39*r0;
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t110 = t20*c4 - s4*t3;
+  const Vec r74 = r34*s4 + r40*qd[3] + t110*r3;
+  const Vec r75 = r33*s4 + r41*qd[3] + t24*r3;
+  const Scalar t43 = (t17*t17);
+  const Scalar t111 = t17*Scalar(2);
+  const Vec r76 = r28*t111;
+  const Vec r77 = t111*r29;
+  const Scalar t44 = t43 + t32;
+  const Vec r78 = r77 + r53;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Vec r79 = r21*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r47);
+  const Vec r80 = r22*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r48);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t112 = t37*c4 - t34*s4;
+  const Vec r81 = r55*c4 + r61*s4 + t112*r3;
+  const Vec r82 = r56*c4 + r62*s4;
+  const Scalar t48 = t38*t39;
+  const Vec r83 = r63*t39 + r66*t38;
+  const Vec r84 = r64*t39 + r67*t38;
+  const Vec r85 = r65*t39 + r68*t38;
+  const Scalar t49 = t48 - t42;
+  const Vec r86 = r83 - r74;
+  const Vec r87 = r85 - r75;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t113 = t38*Scalar(2);
+  const Scalar t114 = t40*Scalar(2);
+  const Vec r88 = r63*t113 + r42*t114;
+  const Vec r89 = r64*t113;
+  const Vec r90 = t113*r65 + t114*r43;
+  const Vec r91 = t114*r69;
+  const Scalar t51 = t39*t40;
+  const Vec r92 = r66*t40 + r42*t39;
+  const Vec r93 = r67*t40;
+  const Vec r94 = r68*t40 + t39*r43;
+  const Vec r95 = t39*r69;
+  const Scalar t52 = t41 + t51;
+  const Vec r96 = r70 + r92;
+  const Vec r97 = r71 + r93;
+  const Vec r98 = r72 + r94;
+  const Vec r99 = r73 + r95;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t115 = -(t34*c4 + t37*s4);
+  const Vec r100 = r61*c4 - r55*s4 + t115*r3;
+  const Vec r101 = r62*c4 - r56*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
+  const Vec r102 = r81*c5 + r79*s5;
+  const Scalar t116 = t46*c5 - t47*s5;
+  const Vec r103 = t116*r0;
+  const Vec r104 = r82*c5 + r80*s5;
+  // Link 6, outward
+  const Scalar t55 = t39 + qd[5];
+  const Vec r105 = r1;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
+  const Vec r106 = r38*c5 - r63*qd[4] - r45*s5;
+  const Scalar t117 = -(t27*c5 + t28*s5);
+  const Vec r107 = t117*r0 - r64*qd[4];
+  const Vec r108 = r39*c5 - r65*qd[4] - r46*s5;
+  const Vec r109 = -t38*r0;
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t118 = -t55*Scalar(0.062289772019434406);
+  const Scalar t119 = -t40*Scalar(0.062289772019434406);
+  const Vec r110 = r100*Scalar(0.09104273078360534)
+      + (r70*Scalar(0.3771022798056559) + (r66*t119 + t118*r42 + r92));
+  const Vec r111 = r71*Scalar(0.3771022798056559) + (r67*t119 + r93);
+  const Vec r112 = r101*Scalar(0.09104273078360534)
+      + (r72*Scalar(0.3771022798056559) + (r94 + r68*t119 + t118*r43));
+  const Vec r113 = r73*Scalar(0.3771022798056559) + (r95 + t119*r105) + t118*r69;
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t120 = t40*Scalar(1.3333333333333333);
+  const Scalar t121 = t38*Scalar(1.3333333333333333);
+  const Vec r114 = r63*t120 + t121*r42 - r106*Scalar(0.13333333333333333);
+  const Vec r115 = r64*t120 - r107*Scalar(0.13333333333333333);
+  const Vec r116 = t121*r43 + r65*t120 - r108*Scalar(0.13333333333333333);
+  const Vec r117 = t121*r69 - r109*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t122 = -t55*Scalar(0.16518004625041294);
+  const Scalar t123 = -t38*Scalar(0.16518004625041294);
+  const Vec r118 = r63*t122 + r66*t123 - r74*Scalar(2.6518004625041294) + r83
+      - r102*Scalar(0.24142715559960357);
+  const Vec r119 = r84 + r67*t123 + t122*r64 - r103*Scalar(0.24142715559960357);
+  const Vec r120 = r85 - r75*Scalar(2.6518004625041294) + t123*r68 + t122*r65
+      - r104*Scalar(0.24142715559960357);
+  const Vec r121 = t123*r105;
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Vec r122 = r86*c5 + r88*s5;
+  const Scalar t124 = t50*c5 - t49*s5;
+  const Vec r123 = r84*c5 + r89*s5 + t124*r0;
+  const Vec r124 = r87*c5 + r90*s5;
+  const Vec r125 = r91*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
+  const Vec r126 = r88*c5 - r86*s5;
+  const Scalar t125 = -(t49*c5 + t50*s5);
+  const Vec r127 = r89*c5 - r84*s5 + t125*r0;
+  const Vec r128 = r90*c5 - r87*s5;
+  const Vec r129 = r91*c5;
+  // Link 4, inward
+  const Scalar t62 = t58*s5 + t27;
+  const Vec r130 = r114*s5 + r45;
+  const Scalar t126 = t58*c5;
+  const Vec r131 = r115*s5 + t126*r0;
+  const Vec r132 = r116*s5 + r46;
+  const Vec r133 = r117*s5;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t127 = -t26*Scalar(0.00429965267325087);
+  const Scalar t128 = -t25*Scalar(0.00429965267325087);
+  const Scalar t129 = c5*Scalar(0.0017256656004092366);
+  const Vec r134 = r110*t129 + (r130*Scalar(0.0008061848762345381) + (r42*t127 + t128*r30));
+  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
+  const Vec r135 = r131*Scalar(0.0008061848762345381) + (t130*r0 + r111*t129);
+  const Vec r136 = r112*t129 + (t128*r44 + r43*t127) + r132*Scalar(0.0008061848762345381);
+  const Vec r137 = r113*t129 + r133*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t131 = t26*Scalar(0.2763605442176871);
+  const Scalar t132 = t24*Scalar(0.2763605442176871);
+  const Vec r138 = r40*t131 + t132*r30 - r118*Scalar(0.051479591836734694);
+  const Vec r139 = -r119*Scalar(0.051479591836734694);
+  const Vec r140 = t132*r44 + r41*t131 - r120*Scalar(0.051479591836734694);
+  const Vec r141 = -r121*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t133 = -s5*Scalar(2.1405333333333334);
+  const Vec r142 = r110*t133 + (r114*c5 - (r38*Scalar(5.333333333333333) + r40*t25 + r42*t24));
+  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
+  const Vec r143 = t134*r0 + (r111*t133 + r115*c5);
+  const Vec r144 = r112*t133 + (r116*c5 - (r39*Scalar(5.333333333333333) + r41*t25 + r43*t24));
+  const Vec r145 = r113*t133 + r117*c5;
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t135 = t52*c4 - t60*s4;
+  const Vec r146 = r122*c4 + (r96*s4 + t135*r3);
+  const Vec r147 = r123*c4 + r97*s4;
+  const Vec r148 = r124*c4 + r98*s4;
+  const Vec r149 = r125*c4 + r99*s4;
+  const Scalar t67 = t52*c4 - t60*s4;
+  const Scalar t136 = -(t52*s4 + t60*c4);
+  const Vec r150 = r96*c4 + t136*r3 - r122*s4;
+  const Vec r151 = r97*c4 - r123*s4;
+  const Vec r152 = r98*c4 - r124*s4;
+  const Vec r153 = r99*c4 - r125*s4;
+  // Link 3, inward
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Vec r154 = r49 + r51*Scalar(0.029444357416787054) - r146*Scalar(0.003341862043757506);
+  const Vec r155 = -r147*Scalar(0.003341862043757506);
+  const Vec r156 = r54*Scalar(0.029444357416787054) + r50 - r148*Scalar(0.003341862043757506);
+  const Vec r157 = -r149*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Vec r158 = r126*Scalar(0.003341862043757506) + (r76 - r47*Scalar(0.029444357416787054));
+  const Vec r159 = r127*Scalar(0.003341862043757506);
+  const Vec r160 = r128*Scalar(0.003341862043757506) + (r78 - r48*Scalar(0.029444357416787054));
+  const Vec r161 = r129*Scalar(0.003341862043757506);
+  const Vec r162 = r51 - r76;
+  const Vec r163 = r52 - r77;
+  const Scalar t137 = t64*s4;
+  const Vec r164 = t137*r3 + r37 - r138*c4;
+  const Vec r165 = -r139*c4;
+  const Vec r166 = -r140*c4;
+  const Vec r167 = -r141*c4;
+  const Scalar t138 = -t63*c4;
+  const Vec r168 = t138*r3
+      + (r162*Scalar(0.028683086443649003) - r47*Scalar(0.805042845487996) - r19 - r21*Scalar(0.029444357416787054) - r126*Scalar(0.0001571093086805868) - r146*Scalar(0.0033519232310129134))
+      - r134*s4 - r164*Scalar(0.012640978859357558);
+  const Vec r169 = -(r135*s4 + (r147*Scalar(0.0033519232310129134) + r127*Scalar(0.0001571093086805868)) + r165*Scalar(0.012640978859357558));
+  const Vec r170 = r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20
+      - r22*Scalar(0.029444357416787054) - r128*Scalar(0.0001571093086805868)
+      - r148*Scalar(0.0033519232310129134) - r136*s4 - r166*Scalar(0.012640978859357558);
+  const Vec r171 = -(r137*s4 + (r149*Scalar(0.0033519232310129134) + r129*Scalar(0.0001571093086805868) + r167*Scalar(0.012640978859357558)));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t139 = -(t68*s3 + t69*c3);
+  const Vec r172 = r154*c3 + (t139*r2 - r158*s3);
+  const Vec r173 = r155*c3 - r159*s3;
+  const Vec r174 = r156*c3 - r160*s3;
+  const Vec r175 = r157*c3 - r161*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Vec r176 = r154*s3 + (t73*r2 + r158*c3);
+  const Vec r177 = r155*s3 + r159*c3;
+  const Vec r178 = r156*s3 + r160*c3;
+  const Vec r179 = r157*s3 + r161*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Vec r180 = r142*Scalar(0.06377551020408163)
+      + (r150*Scalar(0.012428571428571428) + (r25*Scalar(2.329278273809524) + (r35*Scalar(2.8763233418367347) + r49) + r57*Scalar(2.2690558035714288)));
+  const Vec r181 = r143*Scalar(0.06377551020408163) + r151*Scalar(0.012428571428571428);
+  const Vec r182 = r144*Scalar(0.06377551020408163)
+      + (r152*Scalar(0.012428571428571428) + (r27*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50 + r58*Scalar(2.2690558035714288))));
+  const Vec r183 = r145*Scalar(0.06377551020408163) + r153*Scalar(0.012428571428571428);
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t140 = -t63*s4;
+  const Vec r184 = r134*c4 + (t140*r3 + r25);
+  const Vec r185 = r135*c4;
+  const Vec r186 = r136*c4 + r27;
+  const Vec r187 = r137*c4;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t141 = t64*c4;
+  const Vec r188 = r138*s4
+      + (t141*r3 + (r150*Scalar(0.26516326530612244) + (r32*Scalar(66.5614900085034) - r51 + r34*Scalar(63.68516666666667) - r59*Scalar(2.2690558035714288))))
+      + r184*Scalar(79.10779783163265);
+  const Vec r189 = r139*s4 + r151*Scalar(0.26516326530612244) + r185*Scalar(79.10779783163265);
+  const Vec r190 = r140*s4
+      + (r152*Scalar(0.26516326530612244) + (r33*Scalar(130.24665667517007) + (r53 - r52) - r60*Scalar(2.2690558035714288)))
+      + r186*Scalar(79.10779783163265);
+  const Vec r191 = r187*Scalar(79.10779783163265) + (r153*Scalar(0.26516326530612244) + r141*s4);
+  const Scalar t78 = t1*qd[1];
+  const Vec r192 = r6*qd[1];
+  const Vec r193 = r7*qd[1] + t1*r1;
+  const Scalar t79 = (t0*t0);
+  const Scalar t142 = t0*Scalar(2);
+  const Vec r194 = r4*t142;
+  const Vec r195 = t142*r5;
+  // Link 2, inward
+  const Scalar t80 = qdd[1] - t5;
+  const Vec r196 = -r10;
+  const Vec r197 = -r11;
+  const Scalar t143 = -(t77*c23 + t75*s23);
+  const Vec r198 = t143*r2 - r188*s23 + (t143*r1 + r180*c23);
+  const Vec r199 = r181*c23 - r189*s23;
+  const Vec r200 = r182*c23 - r190*s23;
+  const Vec r201 = r183*c23 - r191*s23;
+  const Vec r202 = r13 - r194;
+  const Vec r203 = r14 - r195;
+  const Scalar t83 = t10 - t79;
+  const Vec r204 = -r194;
+  const Vec r205 = r16 - r195;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Vec r206 = r150*Scalar(0.0013455407854634802)
+      + (r196*Scalar(0.02569825536155428) - (r192*Scalar(0.015362473534819262) + r9*Scalar(0.007681236767409631)) + (r204*Scalar(0.7469110106831914) - r23*Scalar(3.624627099796509)) + r57*Scalar(0.40263205597517354) - r59*Scalar(0.011855242163588823))
+      - r172*Scalar(0.13996079574310688);
+  const Vec r207 = r151*Scalar(0.0013455407854634802) - r173*Scalar(0.13996079574310688);
+  const Vec r208 = r152*Scalar(0.0013455407854634802)
+      + (r197*Scalar(0.02569825536155428) - r193*Scalar(0.015362473534819262) - r24*Scalar(3.624627099796509) - r60*Scalar(0.011855242163588823) + (r205*Scalar(0.7469110106831914) + r58*Scalar(0.40263205597517354)))
+      - r174*Scalar(0.13996079574310688);
+  const Vec r209 = r153*Scalar(0.0013455407854634802) - r175*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Vec r210 = r14 - r16;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Vec r211 = r9*Scalar(1.7331917907777477) - r13*Scalar(0.02569825536155428)
+      - (r10*Scalar(0.7469110106831914) + r192*Scalar(0.1582435182410141))
+      + r25*Scalar(0.007681236767409631) - r176*Scalar(0.13996079574310688);
+  const Vec r212 = -r177*Scalar(0.13996079574310688);
+  const Vec r213 = r26*Scalar(0.007681236767409631)
+      - (r11*Scalar(0.7469110106831914) + r193*Scalar(0.1582435182410141) + r210*Scalar(0.02569825536155428))
+      - r178*Scalar(0.13996079574310688);
+  const Vec r214 = -r179*Scalar(0.13996079574310688);
+  const Scalar t144 = -(t84*s2 + t86*c2);
+  const Vec r215 = r206*c2 + t144*r1 - r211*s2;
+  const Vec r216 = r207*c2 - r212*s2;
+  const Vec r217 = r208*c2 - r213*s2;
+  const Vec r218 = r209*c2 - r214*s2;
+  const Vec r219 = r168 + r176;
+  const Vec r220 = r169 + r177;
+  const Vec r221 = r170 + r178;
+  const Vec r222 = r171 + r179;
+  const Vec r223 = r215*Scalar(0.924226165) - r198*Scalar(0.004704);
+  const Vec r224 = r216*Scalar(0.924226165) - r199*Scalar(0.004704);
+  const Vec r225 = r217*Scalar(0.924226165) - r200*Scalar(0.004704);
+  const Vec r226 = r218*Scalar(0.924226165) - r201*Scalar(0.004704);
+  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
+  const Vec r227 = r219*Scalar(0.372123081)
+      + (r10*Scalar(1.601861202) + (r15*Scalar(0.023751) + r9*Scalar(0.690314699) + t145*r1) + r202*Scalar(0.0070992));
+  const Vec r228 = r220*Scalar(0.372123081);
+  const Vec r229 = r221*Scalar(0.372123081) + (r203*Scalar(0.0070992) + r11*Scalar(1.601861202));
+  const Vec r230 = r222*Scalar(0.372123081);
+  const Vec r231 = r168*Scalar(0.372123081);
+  const Vec r232 = r169*Scalar(0.372123081);
+  const Vec r233 = r170*Scalar(0.372123081);
+  const Vec r234 = r171*Scalar(0.372123081);
+  const Vec r235 = -r142*Scalar(0.0003);
+  const Vec r236 = -r143*Scalar(0.0003);
+  const Vec r237 = -r144*Scalar(0.0003);
+  const Vec r238 = -r145*Scalar(0.0003);
+  const Vec r239 = -r118*Scalar(0.00024216);
+  const Vec r240 = -r119*Scalar(0.00024216);
+  const Vec r241 = -r120*Scalar(0.00024216);
+  const Vec r242 = -r121*Scalar(0.00024216);
+  const Vec r243 = r106*Scalar(4e-05);
+  const Vec r244 = r107*Scalar(4e-05);
+  const Vec r245 = r108*Scalar(4e-05);
+  const Vec r246 = r109*Scalar(4e-05);
+  dtau_dq[0] = r223[0];
+  dtau_dq[1] = r223[1];
+  dtau_dq[2] = r223[2];
+  dtau_dq[3] = r223[3];
+  dtau_dq[4] = r224[0];
+  dtau_dq[5] = r224[1];
+  dtau_dq[6] = r227[0];
+  dtau_dq[7] = r227[1];
+  dtau_dq[8] = r227[2];
+  dtau_dq[9] = r227[3];
+  dtau_dq[10] = r228[0];
+  dtau_dq[11] = r228[1];
+  dtau_dq[12] = r231[0];
+  dtau_dq[13] = r231[1];
+  dtau_dq[14] = r231[2];
+  dtau_dq[15] = r231[3];
+  dtau_dq[16] = r232[0];
+  dtau_dq[17] = r232[1];
+  dtau_dq[18] = r235[0];
+  dtau_dq[19] = r235[1];
+  dtau_dq[20] = r235[2];
+  dtau_dq[21] = r235[3];
+  dtau_dq[22] = r236[0];
+  dtau_dq[23] = r236[1];
+  dtau_dq[24] = r239[0];
+  dtau_dq[25] = r239[1];
+  dtau_dq[26] = r239[2];
+  dtau_dq[27] = r239[3];
+  dtau_dq[28] = r240[0];
+  dtau_dq[29] = r240[1];
+  dtau_dq[30] = r243[0];
+  dtau_dq[31] = r243[1];
+  dtau_dq[32] = r243[2];
+  dtau_dq[33] = r243[3];
+  dtau_dq[34] = r244[0];
+  dtau_dq[35] = r244[1];
+  dtau_dqd[0] = r225[0];
+  dtau_dqd[1] = r225[1];
+  dtau_dqd[2] = r225[2];
+  dtau_dqd[3] = r225[3];
+  dtau_dqd[4] = r226[0];
+  dtau_dqd[5] = r226[1];
+  dtau_dqd[6] = r229[0];
+  dtau_dqd[7] = r229[1];
+  dtau_dqd[8] = r229[2];
+  dtau_dqd[9] = r229[3];
+  dtau_dqd[10] = r230[0];
+  dtau_dqd[11] = r230[1];
+  dtau_dqd[12] = r233[0];
+  dtau_dqd[13] = r233[1];
+  dtau_dqd[14] = r233[2];
+  dtau_dqd[15] = r233[3];
+  dtau_dqd[16] = r234[0];
+  dtau_dqd[17] = r234[1];
+  dtau_dqd[18] = r237[0];
+  dtau_dqd[19] = r237[1];
+  dtau_dqd[20] = r237[2];
+  dtau_dqd[21] = r237[3];
+  dtau_dqd[22] = r238[0];
+  dtau_dqd[23] = r238[1];
+  dtau_dqd[24] = r241[0];
+  dtau_dqd[25] = r241[1];
+  dtau_dqd[26] = r241[2];
+  dtau_dqd[27] = r241[3];
+  dtau_dqd[28] = r242[0];
+  dtau_dqd[29] = r242[1];
+  dtau_dqd[30] = r245[0];
+  dtau_dqd[31] = r245[1];
+  dtau_dqd[32] = r245[2];
+  dtau_dqd[33] = r245[3];
+  dtau_dqd[34] = r246[0];
+  dtau_dqd[35] = r246[1];
+  #else
+  using Vec = typename detail::Lanes<Scalar, 2>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t89 = c2*qd[0];
+  const Vec r2 = t89*r1;
+  const Vec r3 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t90 = -s2*qd[0];
+  const Vec r4 = t90*r1;
+  const Vec r5 = c2*r0;
+  // Link 3, outward
+  const Scalar t2 = qd[1] + qd[2];
+  const Vec r6 = r1;
+  const Vec r7 = r0;
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t91 = c2*qdd[0];
+  const Vec r8 = t91*r1;
+  const Scalar t5 = t0*t1;
+  const Vec r9 = r2*t1 + r4*t0;
+  const Vec r10 = r3*t1 + r5*t0;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t92 = s2*Scalar(22.71885132005558);
+  const Vec r11 = r8*Scalar(0.3476146364057434) + t92*r1 + r9;
+  const Scalar t8 = (t1*t1);
+  const Scalar t93 = t1*Scalar(2);
+  const Vec r12 = r4*t93;
+  const Vec r13 = t93*r5;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t94 = -s2*qdd[0];
+  const Vec r14 = t94*r1;
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t95 = Scalar(2)*qd[1];
+  const Vec r15 = t95*r1;
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t96 = c2*Scalar(22.71885132005558);
+  const Vec r16 = r12 + t96*r1 + r14*Scalar(0.3476146364057434);
+  const Vec r17 = r13 + r15;
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Vec r18 = r16*c3 - r11*s3;
+  const Scalar t97 = -(t11*s3 + t7*c3);
+  const Vec r19 = t97*r0;
+  const Vec r20 = r17*c3 - r10*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Vec r21 = r11*c3 + r16*s3;
+  const Vec r22 = t12*r0;
+  const Vec r23 = r17*s3 + r10*c3;
+  const Scalar t14 = t0*qd[1];
+  const Vec r24 = r2*qd[1];
+  const Vec r25 = r3*qd[1] + t0*r1;
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Vec r26 = r14 - r24*Scalar(2);
+  const Vec r27 = -r25*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r28 = r27 + t98*r0;
+  const Scalar t17 = s23*qd[0];
+  const Scalar t99 = c23*qd[0];
+  const Vec r29 = t99*r1;
+  const Vec r30 = t99*r0;
+  const Vec r31 = s23*r0;
+  const Scalar t18 = c23*qd[0];
+  const Scalar t100 = -s23*qd[0];
+  const Vec r32 = t100*r1;
+  const Vec r33 = t100*r0;
+  const Vec r34 = c23*r0;
+  const Scalar t19 = t18*t2;
+  const Vec r35 = r32*t2;
+  const Vec r36 = r33*t2;
+  const Vec r37 = r34*t2 + t18*r6;
+  const Vec r38 = t18*r7;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t101 = c23*qdd[0];
+  const Vec r39 = r35 + t101*r1;
+  const Vec r40 = r36 + t101*r0;
+  const Scalar t21 = t17*t2;
+  const Vec r41 = r29*t2;
+  const Vec r42 = r30*t2;
+  const Vec r43 = r31*t2 + t17*r6;
+  const Vec r44 = t17*r7;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t102 = -s23*qdd[0];
+  const Vec r45 = t102*r1;
+  const Vec r46 = t102*r0;
+  const Scalar t23 = t22 - t21;
+  const Vec r47 = r45 - r41;
+  const Vec r48 = r46 - r42;
+  const Vec r49 = -r43;
+  const Vec r50 = -r44;
+  // Link 4, outward
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Vec r51 = r29*c4;
+  const Scalar t103 = -(t17*s4 + c4*t2);
+  const Vec r52 = t103*r1 + r30*c4;
+  const Vec r53 = r31*c4 - s4*r6;
+  const Vec r54 = -s4*r7;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Vec r55 = r29*s4;
+  const Vec r56 = t24*r1 + r30*s4;
+  const Vec r57 = r31*s4 + c4*r6;
+  const Vec r58 = c4*r7;
+  const Scalar t26 = t18 + qd[3];
+  const Vec r59 = r1;
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Vec r60 = r39*c4 - r55*qd[3];
+  const Scalar t104 = -(t20*s4 + c4*t3);
+  const Vec r61 = r40*c4 - r56*qd[3] + t104*r1;
+  const Vec r62 = r37*c4 - r57*qd[3];
+  const Vec r63 = r38*c4 - r58*qd[3] - t25*r1;
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Vec r64 = r29*t18 + r32*t17;
+  const Vec r65 = r30*t18 + r33*t17;
+  const Vec r66 = r31*t18 + r34*t17;
+  const Scalar t30 = t3 - t29;
+  const Vec r67 = -r64;
+  const Vec r68 = -r65;
+  const Vec r69 = -r66;
+  const Scalar t31 = (t18*t18);
+  const Scalar t105 = t18*Scalar(2);
+  const Vec r70 = r32*t105;
+  const Vec r71 = r33*t105;
+  const Vec r72 = t105*r34;
+  const Scalar t32 = (t2*t2);
+  const Scalar t106 = t2*Scalar(2);
+  const Vec r73 = t106*r6;
+  const Vec r74 = t106*r7;
+  const Scalar t33 = t31 + t32;
+  const Vec r75 = r72 + r73;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Vec r76 = r67*Scalar(21.334975369458128) + r70 - r18*Scalar(21.27093596059113);
+  const Vec r77 = r68*Scalar(21.334975369458128) + r71 - r19*Scalar(21.27093596059113);
+  const Vec r78 = r69*Scalar(21.334975369458128) + r75 - r20*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Vec r79 = r39 + r35;
+  const Vec r80 = r40 + r36;
+  const Vec r81 = r37*Scalar(2);
+  const Vec r82 = r38*Scalar(2);
+  const Scalar t36 = t23 - t21;
+  const Vec r83 = r47 - r41;
+  const Vec r84 = r48 - r42;
+  const Vec r85 = r49 - r43;
+  const Vec r86 = r50 - r44;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
+  const Vec r87 = r26*Scalar(21.27093596059113) - r83 + r79*Scalar(21.334975369458128);
+  const Vec r88 = r80*Scalar(21.334975369458128) - r84;
+  const Vec r89 = r28*Scalar(21.27093596059113) + (r81*Scalar(21.334975369458128) - r85);
+  const Vec r90 = r82*Scalar(21.334975369458128) - r86;
+  // Link 5, outward
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Vec r91 = r51*c5 + r32*s5;
+  const Vec r92 = r52*c5 + r33*s5;
+  const Scalar t107 = t26*c5 - t24*s5;
+  const Vec r93 = t107*r0;
+  const Vec r94 = r53*c5 + r34*s5;
+  const Vec r95 = r54*c5 + s5*r59;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Vec r96 = r32*c5 - r51*s5;
+  const Vec r97 = r33*c5 - r52*s5;
+  const Scalar t108 = -(t24*c5 + t26*s5);
+  const Vec r98 = t108*r0;
+  const Vec r99 = r34*c5 - r53*s5;
+  const Vec r100 = c5*r59 - r54*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Vec r101 = r0;
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Vec r102 = r60*c5 + (r96*qd[4] + r47*s5);
+  const Vec r103 = r61*c5 + (r97*qd[4] + r48*s5);
+  const Scalar t109 = t28*c5 - t27*s5;
+  const Vec r104 = t109*r0 + r98*qd[4];
+  const Vec r105 = r62*c5 + r49*s5 + r99*qd[4];
+  const Vec r106 = r63*c5 + (r100*qd[4] + r50*s5);
+  const Vec r107 = t39*r0;
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Vec r108 = r39*s4 + r51*qd[3];
+  const Scalar t110 = t20*c4 - s4*t3;
+  const Vec r109 = r52*qd[3] + r40*s4 + t110*r1;
+  const Vec r110 = r37*s4 + r53*qd[3];
+  const Vec r111 = r38*s4 + r54*qd[3] + t24*r1;
+  const Scalar t43 = (t17*t17);
+  const Scalar t111 = t17*Scalar(2);
+  const Vec r112 = r29*t111;
+  const Vec r113 = r30*t111;
+  const Vec r114 = t111*r31;
+  const Scalar t44 = t43 + t32;
+  const Vec r115 = r114 + r73;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Vec r116 = r21*Scalar(21.27093596059113) + (r112*Scalar(21.334975369458128) - r64);
+  const Vec r117 = r22*Scalar(21.27093596059113) + (r113*Scalar(21.334975369458128) - r65);
+  const Vec r118 = r23*Scalar(21.27093596059113) + (r115*Scalar(21.334975369458128) - r66);
+  const Vec r119 = r74*Scalar(21.334975369458128);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Vec r120 = r76*c4 + r87*s4;
+  const Scalar t112 = t37*c4 - t34*s4;
+  const Vec r121 = r77*c4 + r88*s4 + t112*r1;
+  const Vec r122 = r78*c4 + r89*s4;
+  const Vec r123 = r90*s4 + c4*r74;
+  const Scalar t48 = t38*t39;
+  const Vec r124 = r91*t39 + r96*t38;
+  const Vec r125 = r92*t39 + r97*t38;
+  const Vec r126 = r93*t39 + r98*t38;
+  const Vec r127 = r94*t39 + r99*t38;
+  const Vec r128 = t38*r100 + t39*r95;
+  const Scalar t49 = t48 - t42;
+  const Vec r129 = r124 - r108;
+  const Vec r130 = r125 - r109;
+  const Vec r131 = r127 - r110;
+  const Vec r132 = r128 - r111;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t113 = t38*Scalar(2);
+  const Scalar t114 = t40*Scalar(2);
+  const Vec r133 = t113*r91 + t114*r55;
+  const Vec r134 = r92*t113 + r56*t114;
+  const Vec r135 = r93*t113;
+  const Vec r136 = t113*r94 + t114*r57;
+  const Vec r137 = t113*r95 + t114*r58;
+  const Vec r138 = t114*r101;
+  const Scalar t51 = t39*t40;
+  const Vec r139 = r96*t40 + t39*r55;
+  const Vec r140 = r97*t40 + r56*t39;
+  const Vec r141 = r98*t40;
+  const Vec r142 = r99*t40 + t39*r57;
+  const Vec r143 = t39*r58 + t40*r100;
+  const Vec r144 = t39*r101;
+  const Scalar t52 = t41 + t51;
+  const Vec r145 = r102 + r139;
+  const Vec r146 = r103 + r140;
+  const Vec r147 = r104 + r141;
+  const Vec r148 = r105 + r142;
+  const Vec r149 = r106 + r143;
+  const Vec r150 = r107 + r144;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Vec r151 = r87*c4 - r76*s4;
+  const Scalar t115 = -(t34*c4 + t37*s4);
+  const Vec r152 = r88*c4 - r77*s4 + t115*r1;
+  const Vec r153 = r89*c4 - r78*s4;
+  const Vec r154 = r90*c4 - s4*r74;
+  const Scalar t54 = t47*c5 + t46*s5;
+  const Vec r155 = r120*c5 + r116*s5;
+  const Vec r156 = r121*c5 + r117*s5;
+  const Scalar t116 = t46*c5 - t47*s5;
+  const Vec r157 = t116*r0;
+  const Vec r158 = r122*c5 + r118*s5;
+  const Vec r159 = r123*c5 + s5*r119;
+  // Link 6, outward
+  const Scalar t55 = t39 + qd[5];
+  const Vec r160 = r1;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
+  const Vec r161 = r47*c5 - r91*qd[4] - r60*s5;
+  const Vec r162 = r48*c5 - r92*qd[4] - r61*s5;
+  const Scalar t117 = -(t27*c5 + t28*s5);
+  const Vec r163 = t117*r0 - r93*qd[4];
+  const Vec r164 = r49*c5 - r62*s5 - r94*qd[4];
+  const Vec r165 = r50*c5 - r95*qd[4] - r63*s5;
+  const Vec r166 = -t38*r0;
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t118 = -t55*Scalar(0.062289772019434406);
+  const Scalar t119 = -t40*Scalar(0.062289772019434406);
+  const Vec r167 = r151*Scalar(0.09104273078360534)
+      + (r102*Scalar(0.3771022798056559) + (r139 + r96*t119 + t118*r55));
+  const Vec r168 = r152*Scalar(0.09104273078360534)
+      + (r103*Scalar(0.3771022798056559) + (r140 + (r97*t119 + t118*r56)));
+  const Vec r169 = r104*Scalar(0.3771022798056559) + (r141 + r98*t119);
+  const Vec r170 = r153*Scalar(0.09104273078360534)
+      + (r105*Scalar(0.3771022798056559) + (r142 + r99*t119 + t118*r57));
+  const Vec r171 = r106*Scalar(0.3771022798056559) + (r143 + t119*r100)
+      + (r154*Scalar(0.09104273078360534) + t118*r58);
+  const Vec r172 = r107*Scalar(0.3771022798056559) + (r144 + t119*r160) + t118*r101;
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t120 = t40*Scalar(1.3333333333333333);
+  const Scalar t121 = t38*Scalar(1.3333333333333333);
+  const Vec r173 = t121*r55 + r91*t120 - r161*Scalar(0.13333333333333333);
+  const Vec r174 = r92*t120 + t121*r56 - r162*Scalar(0.13333333333333333);
+  const Vec r175 = r93*t120 - r163*Scalar(0.13333333333333333);
+  const Vec r176 = t121*r57 + r94*t120 - r164*Scalar(0.13333333333333333);
+  const Vec r177 = t121*r58 + t120*r95 - r165*Scalar(0.13333333333333333);
+  const Vec r178 = t121*r101 - r166*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t122 = -t55*Scalar(0.16518004625041294);
+  const Scalar t123 = -t38*Scalar(0.16518004625041294);
+  const Vec r179 = r124 - r108*Scalar(2.6518004625041294) + t123*r96 + t122*r91
+      - r155*Scalar(0.24142715559960357);
+  const Vec r180 = r125 - r109*Scalar(2.6518004625041294) + (r92*t122 + r97*t123)
+      - r156*Scalar(0.24142715559960357);
+  const Vec r181 = r126 + r98*t123 + t122*r93 - r157*Scalar(0.24142715559960357);
+  const Vec r182 = r127 - r110*Scalar(2.6518004625041294) + t123*r99 + t122*r94
+      - r158*Scalar(0.24142715559960357);
+  const Vec r183 = r128 - r111*Scalar(2.6518004625041294) + t123*r100 + t122*r95
+      - r159*Scalar(0.24142715559960357);
+  const Vec r184 = t123*r160;
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Vec r185 = r129*c5 + r133*s5;
+  const Vec r186 = r130*c5 + r134*s5;
+  const Scalar t124 = t50*c5 - t49*s5;
+  const Vec r187 = r126*c5 + r135*s5 + t124*r0;
+  const Vec r188 = r131*c5 + r136*s5;
+  const Vec r189 = r132*c5 + r137*s5;
+  const Vec r190 = r138*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
+  const Vec r191 = r133*c5 - r129*s5;
+  const Vec r192 = r134*c5 - r130*s5;
+  const Scalar t125 = -(t49*c5 + t50*s5);
+  const Vec r193 = r135*c5 - r126*s5 + t125*r0;
+  const Vec r194 = r136*c5 - r131*s5;
+  const Vec r195 = r137*c5 - r132*s5;
+  const Vec r196 = r138*c5;
+  // Link 4, inward
+  const Scalar t62 = t58*s5 + t27;
+  const Vec r197 = r173*s5 + r60;
+  const Vec r198 = r174*s5 + r61;
+  const Scalar t126 = t58*c5;
+  const Vec r199 = r175*s5 + t126*r0;
+  const Vec r200 = r176*s5 + r62;
+  const Vec r201 = r177*s5 + r63;
+  const Vec r202 = r178*s5;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t127 = -t26*Scalar(0.00429965267325087);
+  const Scalar t128 = -t25*Scalar(0.00429965267325087);
+  const Scalar t129 = c5*Scalar(0.0017256656004092366);
+  const Vec r203 = r167*t129 + (r197*Scalar(0.0008061848762345381) + (t128*r32 + r55*t127));
+  const Vec r204 = r168*t129 + (r56*t127 + t128*r33) + r198*Scalar(0.0008061848762345381);
+  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
+  const Vec r205 = r199*Scalar(0.0008061848762345381) + (t130*r0 + r169*t129);
+  const Vec r206 = r170*t129 + (t128*r34 + r57*t127) + r200*Scalar(0.0008061848762345381);
+  const Vec r207 = r171*t129 + (t128*r59 + t127*r58) + r201*Scalar(0.0008061848762345381);
+  const Vec r208 = r172*t129 + r202*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t131 = t26*Scalar(0.2763605442176871);
+  const Scalar t132 = t24*Scalar(0.2763605442176871);
+  const Vec r209 = t132*r32 + r51*t131 - r179*Scalar(0.051479591836734694);
+  const Vec r210 = r52*t131 + t132*r33 - r180*Scalar(0.051479591836734694);
+  const Vec r211 = -r181*Scalar(0.051479591836734694);
+  const Vec r212 = t132*r34 + r53*t131 - r182*Scalar(0.051479591836734694);
+  const Vec r213 = t132*r59 + t131*r54 - r183*Scalar(0.051479591836734694);
+  const Vec r214 = -r184*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t133 = -s5*Scalar(2.1405333333333334);
+  const Vec r215 = r167*t133 + (r173*c5 - (r47*Scalar(5.333333333333333) + (r51*t25 + r55*t24)));
+  const Vec r216 = r168*t133 + (r174*c5 - (r52*t25 + r48*Scalar(5.333333333333333) + r56*t24));
+  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
+  const Vec r217 = t134*r0 + (r169*t133 + r175*c5);
+  const Vec r218 = r170*t133 + (r176*c5 - (r49*Scalar(5.333333333333333) + r53*t25 + r57*t24));
+  const Vec r219 = r171*t133 + (r177*c5 - (t24*r58 + r50*Scalar(5.333333333333333) + t25*r54));
+  const Vec r220 = r172*t133 + r178*c5;
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Vec r221 = r185*c4 + r145*s4;
+  const Scalar t135 = t52*c4 - t60*s4;
+  const Vec r222 = r146*s4 + t135*r1 + r186*c4;
+  const Vec r223 = r147*s4 + r187*c4;
+  const Vec r224 = r188*c4 + r148*s4;
+  const Vec r225 = r189*c4 + r149*s4;
+  const Vec r226 = r150*s4 + r190*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
+  const Vec r227 = r145*c4 - r185*s4;
+  const Scalar t136 = -(t52*s4 + t60*c4);
+  const Vec r228 = r146*c4 + t136*r1 - r186*s4;
+  const Vec r229 = r147*c4 - r187*s4;
+  const Vec r230 = r148*c4 - r188*s4;
+  const Vec r231 = r149*c4 - r189*s4;
+  const Vec r232 = r150*c4 - r190*s4;
+  // Link 3, inward
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Vec r233 = r67 + r70*Scalar(0.029444357416787054) - r221*Scalar(0.003341862043757506);
+  const Vec r234 = r68 + r71*Scalar(0.029444357416787054) - r222*Scalar(0.003341862043757506);
+  const Vec r235 = -r223*Scalar(0.003341862043757506);
+  const Vec r236 = r75*Scalar(0.029444357416787054) + r69 - r224*Scalar(0.003341862043757506);
+  const Vec r237 = r74*Scalar(0.029444357416787054) - r225*Scalar(0.003341862043757506);
+  const Vec r238 = -r226*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Vec r239 = r191*Scalar(0.003341862043757506) + (r112 - r64*Scalar(0.029444357416787054));
+  const Vec r240 = r192*Scalar(0.003341862043757506) + (r113 - r65*Scalar(0.029444357416787054));
+  const Vec r241 = r193*Scalar(0.003341862043757506);
+  const Vec r242 = r194*Scalar(0.003341862043757506) + (r115 - r66*Scalar(0.029444357416787054));
+  const Vec r243 = r195*Scalar(0.003341862043757506) + r74;
+  const Vec r244 = r196*Scalar(0.003341862043757506);
+  const Vec r245 = r70 - r112;
+  const Vec r246 = r71 - r113;
+  const Vec r247 = r72 - r114;
+  const Vec r248 = r45 - r209*c4;
+  const Scalar t137 = t64*s4;
+  const Vec r249 = t137*r1 + r46 - r210*c4;
+  const Vec r250 = -r211*c4;
+  const Vec r251 = -r212*c4;
+  const Vec r252 = -r213*c4;
+  const Vec r253 = -r214*c4;
+  const Vec r254 = r245*Scalar(0.028683086443649003) - r64*Scalar(0.805042845487996) - r18
+      - r21*Scalar(0.029444357416787054) - r191*Scalar(0.0001571093086805868)
+      - r221*Scalar(0.0033519232310129134) - r203*s4 - r248*Scalar(0.012640978859357558);
+  const Scalar t138 = -t63*c4;
+  const Vec r255 = t138*r1
+      + (r246*Scalar(0.028683086443649003) - r65*Scalar(0.805042845487996) - r19 - r22*Scalar(0.029444357416787054) - r192*Scalar(0.0001571093086805868) - r222*Scalar(0.0033519232310129134))
+      - r204*s4 - r249*Scalar(0.012640978859357558);
+  const Vec r256 = -(r205*s4 + (r223*Scalar(0.0033519232310129134) + r193*Scalar(0.0001571093086805868)) + r250*Scalar(0.012640978859357558));
+  const Vec r257 = r247*Scalar(0.028683086443649003) - r66*Scalar(0.805042845487996) - r20
+      - r23*Scalar(0.029444357416787054) - r194*Scalar(0.0001571093086805868)
+      - r224*Scalar(0.0033519232310129134) - r206*s4 - r251*Scalar(0.012640978859357558);
+  const Vec r258 = -(r207*s4 + (r225*Scalar(0.0033519232310129134) + r195*Scalar(0.0001571093086805868)) + r252*Scalar(0.012640978859357558));
+  const Vec r259 = -(r208*s4 + (r226*Scalar(0.0033519232310129134) + r196*Scalar(0.0001571093086805868) + r253*Scalar(0.012640978859357558)));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Vec r260 = r233*c3 - r239*s3;
+  const Scalar t139 = -(t68*s3 + t69*c3);
+  const Vec r261 = r234*c3 + (t139*r0 - r240*s3);
+  const Vec r262 = r235*c3 - r241*s3;
+  const Vec r263 = r236*c3 - r242*s3;
+  const Vec r264 = r237*c3 - r243*s3;
+  const Vec r265 = r238*c3 - r244*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Vec r266 = r233*s3 + r239*c3;
+  const Vec r267 = r234*s3 + (t73*r0 + r240*c3);
+  const Vec r268 = r235*s3 + r241*c3;
+  const Vec r269 = r236*s3 + r242*c3;
+  const Vec r270 = r237*s3 + r243*c3;
+  const Vec r271 = r238*s3 + r244*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Vec r272 = r215*Scalar(0.06377551020408163)
+      + (r227*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r67) + r79*Scalar(2.2690558035714288)));
+  const Vec r273 = r216*Scalar(0.06377551020408163)
+      + (r228*Scalar(0.012428571428571428) + (r80*Scalar(2.2690558035714288) + (r42*Scalar(2.8763233418367347) + r68)));
+  const Vec r274 = r217*Scalar(0.06377551020408163) + r229*Scalar(0.012428571428571428);
+  const Vec r275 = r218*Scalar(0.06377551020408163)
+      + (r230*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r43*Scalar(2.8763233418367347) + r69 + r81*Scalar(2.2690558035714288))));
+  const Vec r276 = r219*Scalar(0.06377551020408163)
+      + (r82*Scalar(2.2690558035714288) + r44*Scalar(2.8763233418367347))
+      + r231*Scalar(0.012428571428571428);
+  const Vec r277 = r220*Scalar(0.06377551020408163) + r232*Scalar(0.012428571428571428);
+  const Scalar t76 = t63*c4 + t16;
+  const Vec r278 = r203*c4 + r26;
+  const Scalar t140 = -t63*s4;
+  const Vec r279 = r204*c4 + t140*r1;
+  const Vec r280 = r205*c4;
+  const Vec r281 = r206*c4 + r28;
+  const Vec r282 = r207*c4;
+  const Vec r283 = r208*c4;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Vec r284 = r209*s4
+      + (r227*Scalar(0.26516326530612244) + (r35*Scalar(66.5614900085034) - r70 + r39*Scalar(63.68516666666667) - r83*Scalar(2.2690558035714288)))
+      + r278*Scalar(79.10779783163265);
+  const Scalar t141 = t64*c4;
+  const Vec r285 = r210*s4
+      + (t141*r1 + (r228*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r71 + r40*Scalar(63.68516666666667) - r84*Scalar(2.2690558035714288))))
+      + r279*Scalar(79.10779783163265);
+  const Vec r286 = r211*s4 + r229*Scalar(0.26516326530612244) + r280*Scalar(79.10779783163265);
+  const Vec r287 = r212*s4
+      + (r230*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r73 - r72) - r85*Scalar(2.2690558035714288)))
+      + r281*Scalar(79.10779783163265);
+  const Vec r288 = r213*s4
+      + (r231*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + r74 - r86*Scalar(2.2690558035714288)))
+      + r282*Scalar(79.10779783163265);
+  const Vec r289 = r283*Scalar(79.10779783163265) + (r232*Scalar(0.26516326530612244) + r214*s4);
+  const Scalar t78 = t1*qd[1];
+  const Vec r290 = r4*qd[1];
+  const Vec r291 = r5*qd[1] + t1*r1;
+  const Scalar t79 = (t0*t0);
+  const Scalar t142 = t0*Scalar(2);
+  const Vec r292 = r2*t142;
+  const Vec r293 = t142*r3;
+  // Link 2, inward
+  const Scalar t80 = qdd[1] - t5;
+  const Vec r294 = -r9;
+  const Vec r295 = -r10;
+  const Scalar t143 = -(t77*c23 + t75*s23);
+  const Vec r296 = r272*c23 - r284*s23 + t143*r1;
+  const Vec r297 = r273*c23 - r285*s23 + t143*r0;
+  const Vec r298 = r274*c23 - r286*s23;
+  const Vec r299 = r275*c23 - r287*s23;
+  const Vec r300 = r276*c23 - r288*s23;
+  const Vec r301 = r277*c23 - r289*s23;
+  const Vec r302 = r12 - r292;
+  const Vec r303 = r13 - r293;
+  const Scalar t83 = t10 - t79;
+  const Vec r304 = -r292;
+  const Vec r305 = r15 - r293;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Vec r306 = r227*Scalar(0.0013455407854634802)
+      + (r294*Scalar(0.02569825536155428) - (r24*Scalar(3.624627099796509) + r8*Scalar(0.007681236767409631)) + (r304*Scalar(0.7469110106831914) - r290*Scalar(0.015362473534819262)) + (r79*Scalar(0.40263205597517354) - r83*Scalar(0.011855242163588823)))
+      - r260*Scalar(0.13996079574310688);
+  const Vec r307 = r228*Scalar(0.0013455407854634802)
+      + (r80*Scalar(0.40263205597517354) - r84*Scalar(0.011855242163588823))
+      - r261*Scalar(0.13996079574310688);
+  const Vec r308 = r229*Scalar(0.0013455407854634802) - r262*Scalar(0.13996079574310688);
+  const Vec r309 = r230*Scalar(0.0013455407854634802)
+      + (r295*Scalar(0.02569825536155428) - (r25*Scalar(3.624627099796509) + r291*Scalar(0.015362473534819262)) - r85*Scalar(0.011855242163588823) + (r305*Scalar(0.7469110106831914) + r81*Scalar(0.40263205597517354)))
+      - r263*Scalar(0.13996079574310688);
+  const Vec r310 = r231*Scalar(0.0013455407854634802)
+      + (r82*Scalar(0.40263205597517354) - r86*Scalar(0.011855242163588823))
+      - r264*Scalar(0.13996079574310688);
+  const Vec r311 = r232*Scalar(0.0013455407854634802) - r265*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Vec r312 = r13 - r15;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Vec r313 = r26*Scalar(0.007681236767409631) - r9*Scalar(0.7469110106831914)
+      + (r8*Scalar(1.7331917907777477) - r12*Scalar(0.02569825536155428) - r290*Scalar(0.1582435182410141))
+      - r266*Scalar(0.13996079574310688);
+  const Vec r314 = -r267*Scalar(0.13996079574310688);
+  const Vec r315 = -r268*Scalar(0.13996079574310688);
+  const Vec r316 = r27*Scalar(0.007681236767409631)
+      - (r10*Scalar(0.7469110106831914) + r291*Scalar(0.1582435182410141))
+      - r312*Scalar(0.02569825536155428) - r269*Scalar(0.13996079574310688);
+  const Vec r317 = -r270*Scalar(0.13996079574310688);
+  const Vec r318 = -r271*Scalar(0.13996079574310688);
+  const Scalar t144 = -(t84*s2 + t86*c2);
+  const Vec r319 = r306*c2 - r313*s2 + t144*r1;
+  const Vec r320 = r307*c2 - r314*s2;
+  const Vec r321 = r308*c2 - r315*s2;
+  const Vec r322 = r309*c2 - r316*s2;
+  const Vec r323 = r310*c2 - r317*s2;
+  const Vec r324 = r311*c2 - r318*s2;
+  const Vec r325 = r254 + r266;
+  const Vec r326 = r255 + r267;
+  const Vec r327 = r256 + r268;
+  const Vec r328 = r257 + r269;
+  const Vec r329 = r258 + r270;
+  const Vec r330 = r259 + r271;
+  const Vec r331 = r319*Scalar(0.924226165) - r296*Scalar(0.004704);
+  const Vec r332 = r320*Scalar(0.924226165) - r297*Scalar(0.004704);
+  const Vec r333 = r321*Scalar(0.924226165) - r298*Scalar(0.004704);
+  const Vec r334 = r322*Scalar(0.924226165) - r299*Scalar(0.004704);
+  const Vec r335 = r323*Scalar(0.924226165) - r300*Scalar(0.004704);
+  const Vec r336 = r324*Scalar(0.924226165) - r301*Scalar(0.004704);
+  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
+  const Vec r337 = r325*Scalar(0.372123081)
+      + (r14*Scalar(0.023751) + r8*Scalar(0.690314699) + t145*r1 + r302*Scalar(0.0070992) + r9*Scalar(1.601861202));
+  const Vec r338 = r326*Scalar(0.372123081);
+  const Vec r339 = r327*Scalar(0.372123081);
+  const Vec r340 = r328*Scalar(0.372123081) + (r303*Scalar(0.0070992) + r10*Scalar(1.601861202));
+  const Vec r341 = r329*Scalar(0.372123081);
+  const Vec r342 = r330*Scalar(0.372123081);
+  const Vec r343 = r254*Scalar(0.372123081);
+  const Vec r344 = r255*Scalar(0.372123081);
+  const Vec r345 = r256*Scalar(0.372123081);
+  const Vec r346 = r257*Scalar(0.372123081);
+  const Vec r347 = r258*Scalar(0.372123081);
+  const Vec r348 = r259*Scalar(0.372123081);
+  const Vec r349 = -r215*Scalar(0.0003);
+  const Vec r350 = -r216*Scalar(0.0003);
+  const Vec r351 = -r217*Scalar(0.0003);
+  const Vec r352 = -r218*Scalar(0.0003);
+  const Vec r353 = -r219*Scalar(0.0003);
+  const Vec r354 = -r220*Scalar(0.0003);
+  const Vec r355 = -r179*Scalar(0.00024216);
+  const Vec r356 = -r180*Scalar(0.00024216);
+  const Vec r357 = -r181*Scalar(0.00024216);
+  const Vec r358 = -r182*Scalar(0.00024216);
+  const Vec r359 = -r183*Scalar(0.00024216);
+  const Vec r360 = -r184*Scalar(0.00024216);
+  const Vec r361 = r161*Scalar(4e-05);
+  const Vec r362 = r162*Scalar(4e-05);
+  const Vec r363 = r163*Scalar(4e-05);
+  const Vec r364 = r164*Scalar(4e-05);
+  const Vec r365 = r165*Scalar(4e-05);
+  const Vec r366 = r166*Scalar(4e-05);
+  dtau_dq[0] = r331[0];
+  dtau_dq[1] = r331[1];
+  dtau_dq[2] = r332[0];
+  dtau_dq[3] = r332[1];
+  dtau_dq[4] = r333[0];
+  dtau_dq[5] = r333[1];
+  dtau_dq[6] = r337[0];
+  dtau_dq[7] = r337[1];
+  dtau_dq[8] = r338[0];
+  dtau_dq[9] = r338[1];
+  dtau_dq[10] = r339[0];
+  dtau_dq[11] = r339[1];
+  dtau_dq[12] = r343[0];
+  dtau_dq[13] = r343[1];
+  dtau_dq[14] = r344[0];
+  dtau_dq[15] = r344[1];
+  dtau_dq[16] = r345[0];
+  dtau_dq[17] = r345[1];
+  dtau_dq[18] = r349[0];
+  dtau_dq[19] = r349[1];
+  dtau_dq[20] = r350[0];
+  dtau_dq[21] = r350[1];
+  dtau_dq[22] = r351[0];
+  dtau_dq[23] = r351[1];
+  dtau_dq[24] = r355[0];
+  dtau_dq[25] = r355[1];
+  dtau_dq[26] = r356[0];
+  dtau_dq[27] = r356[1];
+  dtau_dq[28] = r357[0];
+  dtau_dq[29] = r357[1];
+  dtau_dq[30] = r361[0];
+  dtau_dq[31] = r361[1];
+  dtau_dq[32] = r362[0];
+  dtau_dq[33] = r362[1];
+  dtau_dq[34] = r363[0];
+  dtau_dq[35] = r363[1];
+  dtau_dqd[0] = r334[0];
+  dtau_dqd[1] = r334[1];
+  dtau_dqd[2] = r335[0];
+  dtau_dqd[3] = r335[1];
+  dtau_dqd[4] = r336[0];
+  dtau_dqd[5] = r336[1];
+  dtau_dqd[6] = r340[0];
+  dtau_dqd[7] = r340[1];
+  dtau_dqd[8] = r341[0];
+  dtau_dqd[9] = r341[1];
+  dtau_dqd[10] = r342[0];
+  dtau_dqd[11] = r342[1];
+  dtau_dqd[12] = r346[0];
+  dtau_dqd[13] = r346[1];
+  dtau_dqd[14] = r347[0];
+  dtau_dqd[15] = r347[1];
+  dtau_dqd[16] = r348[0];
+  dtau_dqd[17] = r348[1];
+  dtau_dqd[18] = r352[0];
+  dtau_dqd[19] = r352[1];
+  dtau_dqd[20] = r353[0];
+  dtau_dqd[21] = r353[1];
+  dtau_dqd[22] = r354[0];
+  dtau_dqd[23] = r354[1];
+  dtau_dqd[24] = r358[0];
+  dtau_dqd[25] = r358[1];
+  dtau_dqd[26] = r359[0];
+  dtau_dqd[27] = r359[1];
+  dtau_dqd[28] = r360[0];
+  dtau_dqd[29] = r360[1];
+  dtau_dqd[30] = r364[0];
+  dtau_dqd[31] = r364[1];
+  dtau_dqd[32] = r365[0];
+  dtau_dqd[33] = r365[1];
+  dtau_dqd[34] = r366[0];
+  dtau_dqd[35] = r366[1];
+  #endif
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// 803 mul, 544 add, 0 div, 8 sin/cos, 0 sqrt.
+// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
+// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
+// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 214
+// mul, 123 add, 0 div on scalars and 341 mul, 257 add on vectors; 4 lanes (defined(__AVX__)): 214
+// mul, 123 add, 0 div on scalars and 450 mul, 299 add on vectors; 2 lanes (otherwise): 214 mul, 123
+// add, 0 div on scalars and 668 mul, 437 add on vectors; the counts below are those of the first.
+// 559 mul, 382 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, Scalar* dtau_dqd) {
@@ -4045,13 +5185,1609 @@ void inverse_dynamics_derivatives(
   x.s[4] = sines[3]; x.c[4] = cosines[3];
   x.c_sum[2] = x.c[1]*x.c[2] - x.s[1]*x.s[2];
   x.s_sum[2] = x.s[1]*x.c[2] + x.c[1]*x.s[2];
-  inverse_dynamics_derivatives(x, qd, qdd, dtau_dq, dtau_dqd);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c3 = x.c[2];
+  const Scalar s3 = x.s[2];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  const Scalar c23 = x.c_sum[2];
+  const Scalar s23 = x.s_sum[2];
+  #if defined(__AVX512F__)
+  using Vec = typename detail::Lanes<Scalar, 8>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  Vec r4{};
+  r4[4] = Scalar(1);
+  Vec r5{};
+  r5[5] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t89 = c2*qd[0];
+  const Vec r8 = t89*r1;
+  const Vec r9 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t90 = -s2*qd[0];
+  const Vec r10 = t90*r1;
+  const Vec r11 = c2*r0;
+  // Link 3, outward
+  const Scalar t2 = qd[1] + qd[2];
+  const Vec r12 = r1 + r2;
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t91 = c2*qdd[0];
+  const Vec r13 = t91*r1;
+  const Scalar t5 = t0*t1;
+  const Vec r14 = r10*t0 + r8*t1;
+  const Vec r15 = r11*t0 + r9*t1;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t92 = s2*Scalar(22.71885132005558);
+  const Vec r16 = r13*Scalar(0.3476146364057434) + t92*r1 + r14;
+  const Scalar t8 = (t1*t1);
+  const Scalar t93 = t1*Scalar(2);
+  const Vec r17 = r10*t93;
+  const Vec r18 = t93*r11;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t94 = -s2*qdd[0];
+  const Vec r19 = t94*r1;
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t95 = Scalar(2)*qd[1];
+  const Vec r20 = t95*r1;
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t96 = c2*Scalar(22.71885132005558);
+  const Vec r21 = r17 + t96*r1 + r19*Scalar(0.3476146364057434);
+  const Vec r22 = r18 + r20;
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t97 = -(t11*s3 + t7*c3);
+  const Vec r23 = r21*c3 - r16*s3 + t97*r2;
+  const Vec r24 = r22*c3 - r15*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Vec r25 = r16*c3 + r21*s3 + t12*r2;
+  const Vec r26 = r22*s3 + r15*c3;
+  const Scalar t14 = t0*qd[1];
+  const Vec r27 = r8*qd[1];
+  const Vec r28 = r9*qd[1] + t0*r1;
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Vec r29 = r19 - r27*Scalar(2);
+  const Vec r30 = -r28*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r31 = r30 + t98*r0;
+  const Scalar t17 = s23*qd[0];
+  const Scalar t99 = c23*qd[0];
+  const Vec r32 = t99*r1 + t99*r2;
+  const Vec r33 = s23*r0;
+  const Scalar t18 = c23*qd[0];
+  const Scalar t100 = -s23*qd[0];
+  const Vec r34 = t100*r1 + t100*r2;
+  const Vec r35 = c23*r0;
+  const Scalar t19 = t18*t2;
+  const Vec r36 = r34*t2;
+  const Vec r37 = r35*t2 + t18*r12;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t101 = c23*qdd[0];
+  const Vec r38 = r36 + (t101*r1 + t101*r2);
+  const Scalar t21 = t17*t2;
+  const Vec r39 = r32*t2;
+  const Vec r40 = r33*t2 + t17*r12;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t102 = -s23*qdd[0];
+  const Vec r41 = t102*r1 + t102*r2;
+  const Scalar t23 = t22 - t21;
+  const Vec r42 = r41 - r39;
+  const Vec r43 = -r40;
+  // Link 4, outward
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t103 = -(t17*s4 + c4*t2);
+  const Vec r44 = r32*c4 + t103*r3;
+  const Vec r45 = r33*c4 - s4*r12;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Vec r46 = r32*s4 + t24*r3;
+  const Vec r47 = r33*s4 + c4*r12;
+  const Scalar t26 = t18 + qd[3];
+  const Vec r48 = r35 + r3;
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Scalar t104 = -(t20*s4 + c4*t3);
+  const Vec r49 = r38*c4 - r46*qd[3] + t104*r3;
+  const Vec r50 = r37*c4 - r47*qd[3] - t25*r3;
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Vec r51 = r32*t18 + r34*t17;
+  const Vec r52 = r33*t18 + r35*t17;
+  const Scalar t30 = t3 - t29;
+  const Vec r53 = -r51;
+  const Vec r54 = -r52;
+  const Scalar t31 = (t18*t18);
+  const Scalar t105 = t18*Scalar(2);
+  const Vec r55 = r34*t105;
+  const Vec r56 = t105*r35;
+  const Scalar t32 = (t2*t2);
+  const Scalar t106 = t2*Scalar(2);
+  const Vec r57 = t106*r12;
+  const Scalar t33 = t31 + t32;
+  const Vec r58 = r56 + r57;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Vec r59 = r53*Scalar(21.334975369458128) + r55 - r23*Scalar(21.27093596059113);
+  const Vec r60 = r54*Scalar(21.334975369458128) + r58 - r24*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Vec r61 = r38 + r36;
+  const Vec r62 = r37*Scalar(2);
+  const Scalar t36 = t23 - t21;
+  const Vec r63 = r42 - r39;
+  const Vec r64 = r43 - r40;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
+  const Vec r65 = r29*Scalar(21.27093596059113) - r63 + r61*Scalar(21.334975369458128);
+  const Vec r66 = r31*Scalar(21.27093596059113) + (r62*Scalar(21.334975369458128) - r64);
+  // Link 5, outward
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t107 = t26*c5 - t24*s5;
+  const Vec r67 = r44*c5 + r34*s5 + t107*r4;
+  const Vec r68 = r45*c5 + r48*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Scalar t108 = -(t24*c5 + t26*s5);
+  const Vec r69 = r34*c5 - r44*s5 + t108*r4;
+  const Vec r70 = r48*c5 - r45*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Vec r71 = r47 + r4;
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t109 = t28*c5 - t27*s5;
+  const Vec r72 = r49*c5 + r42*s5 + (r69*qd[4] + t109*r4);
+  const Vec r73 = r50*c5 + t39*r4 + (r70*qd[4] + r43*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t110 = t20*c4 - s4*t3;
+  const Vec r74 = r38*s4 + r44*qd[3] + t110*r3;
+  const Vec r75 = r37*s4 + r45*qd[3] + t24*r3;
+  const Scalar t43 = (t17*t17);
+  const Scalar t111 = t17*Scalar(2);
+  const Vec r76 = r32*t111;
+  const Vec r77 = t111*r33;
+  const Scalar t44 = t43 + t32;
+  const Vec r78 = r77 + r57;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Vec r79 = r25*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r51);
+  const Vec r80 = r26*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r52);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t112 = t37*c4 - t34*s4;
+  const Vec r81 = r59*c4 + r65*s4 + t112*r3;
+  const Vec r82 = r60*c4 + r66*s4;
+  const Scalar t48 = t38*t39;
+  const Vec r83 = r67*t39 + r69*t38;
+  const Vec r84 = r68*t39 + r70*t38;
+  const Scalar t49 = t48 - t42;
+  const Vec r85 = r83 - r74;
+  const Vec r86 = r84 - r75;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t113 = t38*Scalar(2);
+  const Scalar t114 = t40*Scalar(2);
+  const Vec r87 = r67*t113 + r46*t114;
+  const Vec r88 = t113*r68 + t114*r71;
+  const Scalar t51 = t39*t40;
+  const Vec r89 = r69*t40 + r46*t39;
+  const Vec r90 = r70*t40 + t39*r71;
+  const Scalar t52 = t41 + t51;
+  const Vec r91 = r72 + r89;
+  const Vec r92 = r73 + r90;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t115 = -(t34*c4 + t37*s4);
+  const Vec r93 = r65*c4 - r59*s4 + t115*r3;
+  const Vec r94 = r66*c4 - r60*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
+  const Scalar t116 = t46*c5 - t47*s5;
+  const Vec r95 = r81*c5 + (t116*r4 + r79*s5);
+  const Vec r96 = r82*c5 + r80*s5;
+  // Link 6, outward
+  const Scalar t55 = t39 + qd[5];
+  const Vec r97 = r70 + r5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
+  const Scalar t117 = -(t27*c5 + t28*s5);
+  const Vec r98 = r42*c5 - r49*s5 + (t117*r4 - r67*qd[4]);
+  const Vec r99 = r43*c5 - r68*qd[4] - t38*r4 - r50*s5;
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t118 = -t55*Scalar(0.062289772019434406);
+  const Scalar t119 = -t40*Scalar(0.062289772019434406);
+  const Vec r100 = r93*Scalar(0.09104273078360534)
+      + (r72*Scalar(0.3771022798056559) + (r69*t119 + t118*r46 + r89));
+  const Vec r101 = r73*Scalar(0.3771022798056559) + (r90 + r97*t119 + t118*r71)
+      + r94*Scalar(0.09104273078360534);
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t120 = t40*Scalar(1.3333333333333333);
+  const Scalar t121 = t38*Scalar(1.3333333333333333);
+  const Vec r102 = r67*t120 + t121*r46 - r98*Scalar(0.13333333333333333);
+  const Vec r103 = t121*r71 + r68*t120 - r99*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t122 = -t55*Scalar(0.16518004625041294);
+  const Scalar t123 = -t38*Scalar(0.16518004625041294);
+  const Vec r104 = r67*t122 + r69*t123 - r74*Scalar(2.6518004625041294) + r83
+      - r95*Scalar(0.24142715559960357);
+  const Vec r105 = r84 - r75*Scalar(2.6518004625041294) + r97*t123 + t122*r68
+      - r96*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t124 = t50*c5 - t49*s5;
+  const Vec r106 = r85*c5 + (r87*s5 + t124*r4);
+  const Vec r107 = r86*c5 + r88*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
+  const Scalar t125 = -(t49*c5 + t50*s5);
+  const Vec r108 = r87*c5 + t125*r4 - r85*s5;
+  const Vec r109 = r88*c5 - r86*s5;
+  // Link 4, inward
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t126 = t58*c5;
+  const Vec r110 = r102*s5 + (t126*r4 + r49);
+  const Vec r111 = r103*s5 + r50;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t127 = -t26*Scalar(0.00429965267325087);
+  const Scalar t128 = -t25*Scalar(0.00429965267325087);
+  const Scalar t129 = c5*Scalar(0.0017256656004092366);
+  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
+  const Vec r112 = r100*t129 + (t130*r4 + (r46*t127 + t128*r34))
+      + r110*Scalar(0.0008061848762345381);
+  const Vec r113 = r101*t129 + (t128*r48 + r47*t127) + r111*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t131 = t26*Scalar(0.2763605442176871);
+  const Scalar t132 = t24*Scalar(0.2763605442176871);
+  const Vec r114 = r44*t131 + t132*r34 - r104*Scalar(0.051479591836734694);
+  const Vec r115 = t132*r48 + r45*t131 - r105*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t133 = -s5*Scalar(2.1405333333333334);
+  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
+  const Vec r116 = r100*t133
+      + (r102*c5 - (r42*Scalar(5.333333333333333) + r44*t25 + r46*t24) + t134*r4);
+  const Vec r117 = r101*t133 + (r103*c5 - (r43*Scalar(5.333333333333333) + r45*t25 + r47*t24));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t135 = t52*c4 - t60*s4;
+  const Vec r118 = r106*c4 + (r91*s4 + t135*r3);
+  const Vec r119 = r107*c4 + r92*s4;
+  const Scalar t67 = t52*c4 - t60*s4;
+  const Scalar t136 = -(t52*s4 + t60*c4);
+  const Vec r120 = r91*c4 + t136*r3 - r106*s4;
+  const Vec r121 = r92*c4 - r107*s4;
+  // Link 3, inward
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Vec r122 = r53 + r55*Scalar(0.029444357416787054) - r118*Scalar(0.003341862043757506);
+  const Vec r123 = r58*Scalar(0.029444357416787054) + r54 - r119*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Vec r124 = r108*Scalar(0.003341862043757506) + (r76 - r51*Scalar(0.029444357416787054));
+  const Vec r125 = r109*Scalar(0.003341862043757506) + (r78 - r52*Scalar(0.029444357416787054));
+  const Vec r126 = r55 - r76;
+  const Vec r127 = r56 - r77;
+  const Scalar t137 = t64*s4;
+  const Vec r128 = t137*r3 + r41 - r114*c4;
+  const Vec r129 = -r115*c4;
+  const Scalar t138 = -t63*c4;
+  const Vec r130 = r126*Scalar(0.028683086443649003) - r51*Scalar(0.805042845487996) - r23
+      - r25*Scalar(0.029444357416787054) - r108*Scalar(0.0001571093086805868)
+      - r118*Scalar(0.0033519232310129134) + t138*r3 - r112*s4 - r128*Scalar(0.012640978859357558);
+  const Vec r131 = r127*Scalar(0.028683086443649003) - r52*Scalar(0.805042845487996) - r24
+      - r26*Scalar(0.029444357416787054) - r109*Scalar(0.0001571093086805868)
+      - r119*Scalar(0.0033519232310129134) - r113*s4 - r129*Scalar(0.012640978859357558);
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t139 = -(t68*s3 + t69*c3);
+  const Vec r132 = r122*c3 + (t139*r2 - r124*s3);
+  const Vec r133 = r123*c3 - r125*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Vec r134 = r122*s3 + (r124*c3 + t73*r2);
+  const Vec r135 = r123*s3 + r125*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Vec r136 = r116*Scalar(0.06377551020408163)
+      + (r120*Scalar(0.012428571428571428) + (r29*Scalar(2.329278273809524) + (r39*Scalar(2.8763233418367347) + r53) + r61*Scalar(2.2690558035714288)));
+  const Vec r137 = r117*Scalar(0.06377551020408163)
+      + (r121*Scalar(0.012428571428571428) + (r31*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54 + r62*Scalar(2.2690558035714288))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t140 = -t63*s4;
+  const Vec r138 = r112*c4 + (t140*r3 + r29);
+  const Vec r139 = r113*c4 + r31;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t141 = t64*c4;
+  const Vec r140 = r114*s4
+      + (t141*r3 + (r120*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r55 + r38*Scalar(63.68516666666667) - r63*Scalar(2.2690558035714288))))
+      + r138*Scalar(79.10779783163265);
+  const Vec r141 = r115*s4
+      + (r121*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r57 - r56) - r64*Scalar(2.2690558035714288)))
+      + r139*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Vec r142 = r10*qd[1];
+  const Vec r143 = r11*qd[1] + t1*r1;
+  const Scalar t79 = (t0*t0);
+  const Scalar t142 = t0*Scalar(2);
+  const Vec r144 = r8*t142;
+  const Vec r145 = t142*r9;
+  // Link 2, inward
+  const Scalar t80 = qdd[1] - t5;
+  const Vec r146 = -r14;
+  const Vec r147 = -r15;
+  const Scalar t143 = -(t77*c23 + t75*s23);
+  const Vec r148 = t143*r2 - r140*s23 + (t143*r1 + r136*c23);
+  const Vec r149 = r137*c23 - r141*s23;
+  const Vec r150 = r17 - r144;
+  const Vec r151 = r18 - r145;
+  const Scalar t83 = t10 - t79;
+  const Vec r152 = -r144;
+  const Vec r153 = r20 - r145;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Vec r154 = r120*Scalar(0.0013455407854634802)
+      + (r146*Scalar(0.02569825536155428) - (r142*Scalar(0.015362473534819262) + r13*Scalar(0.007681236767409631)) + (r152*Scalar(0.7469110106831914) - r27*Scalar(3.624627099796509)) + r61*Scalar(0.40263205597517354) - r63*Scalar(0.011855242163588823))
+      - r132*Scalar(0.13996079574310688);
+  const Vec r155 = r121*Scalar(0.0013455407854634802)
+      + (r147*Scalar(0.02569825536155428) - r143*Scalar(0.015362473534819262) - r28*Scalar(3.624627099796509) - r64*Scalar(0.011855242163588823) + (r153*Scalar(0.7469110106831914) + r62*Scalar(0.40263205597517354)))
+      - r133*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Vec r156 = r18 - r20;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Vec r157 = r13*Scalar(1.7331917907777477) - r142*Scalar(0.1582435182410141)
+      - r17*Scalar(0.02569825536155428) - r14*Scalar(0.7469110106831914)
+      + r29*Scalar(0.007681236767409631) - r134*Scalar(0.13996079574310688);
+  const Vec r158 = r30*Scalar(0.007681236767409631)
+      - (r143*Scalar(0.1582435182410141) + r15*Scalar(0.7469110106831914) + r156*Scalar(0.02569825536155428))
+      - r135*Scalar(0.13996079574310688);
+  const Scalar t144 = -(t84*s2 + t86*c2);
+  const Vec r159 = r154*c2 + t144*r1 - r157*s2;
+  const Vec r160 = r155*c2 - r158*s2;
+  const Vec r161 = r130 + r134;
+  const Vec r162 = r131 + r135;
+  const Vec r163 = r159*Scalar(0.924226165) - r148*Scalar(0.004704);
+  const Vec r164 = r160*Scalar(0.924226165) - r149*Scalar(0.004704);
+  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
+  const Vec r165 = r161*Scalar(0.372123081)
+      + (r13*Scalar(0.690314699) + r19*Scalar(0.023751) + t145*r1 + r14*Scalar(1.601861202) + r150*Scalar(0.0070992));
+  const Vec r166 = r162*Scalar(0.372123081) + (r151*Scalar(0.0070992) + r15*Scalar(1.601861202));
+  const Vec r167 = r130*Scalar(0.372123081);
+  const Vec r168 = r131*Scalar(0.372123081);
+  const Vec r169 = -r116*Scalar(0.0003);
+  const Vec r170 = -r117*Scalar(0.0003);
+  const Vec r171 = -r104*Scalar(0.00024216);
+  const Vec r172 = -r105*Scalar(0.00024216);
+  const Vec r173 = r98*Scalar(4e-05);
+  const Vec r174 = r99*Scalar(4e-05);
+  dtau_dq[0] = r163[0];
+  dtau_dq[1] = r163[1];
+  dtau_dq[2] = r163[2];
+  dtau_dq[3] = r163[3];
+  dtau_dq[4] = r163[4];
+  dtau_dq[5] = r163[5];
+  dtau_dq[6] = r165[0];
+  dtau_dq[7] = r165[1];
+  dtau_dq[8] = r165[2];
+  dtau_dq[9] = r165[3];
+  dtau_dq[10] = r165[4];
+  dtau_dq[11] = r165[5];
+  dtau_dq[12] = r167[0];
+  dtau_dq[13] = r167[1];
+  dtau_dq[14] = r167[2];
+  dtau_dq[15] = r167[3];
+  dtau_dq[16] = r167[4];
+  dtau_dq[17] = r167[5];
+  dtau_dq[18] = r169[0];
+  dtau_dq[19] = r169[1];
+  dtau_dq[20] = r169[2];
+  dtau_dq[21] = r169[3];
+  dtau_dq[22] = r169[4];
+  dtau_dq[23] = r169[5];
+  dtau_dq[24] = r171[0];
+  dtau_dq[25] = r171[1];
+  dtau_dq[26] = r171[2];
+  dtau_dq[27] = r171[3];
+  dtau_dq[28] = r171[4];
+  dtau_dq[29] = r171[5];
+  dtau_dq[30] = r173[0];
+  dtau_dq[31] = r173[1];
+  dtau_dq[32] = r173[2];
+  dtau_dq[33] = r173[3];
+  dtau_dq[34] = r173[4];
+  dtau_dq[35] = r173[5];
+  dtau_dqd[0] = r164[0];
+  dtau_dqd[1] = r164[1];
+  dtau_dqd[2] = r164[2];
+  dtau_dqd[3] = r164[3];
+  dtau_dqd[4] = r164[4];
+  dtau_dqd[5] = r164[5];
+  dtau_dqd[6] = r166[0];
+  dtau_dqd[7] = r166[1];
+  dtau_dqd[8] = r166[2];
+  dtau_dqd[9] = r166[3];
+  dtau_dqd[10] = r166[4];
+  dtau_dqd[11] = r166[5];
+  dtau_dqd[12] = r168[0];
+  dtau_dqd[13] = r168[1];
+  dtau_dqd[14] = r168[2];
+  dtau_dqd[15] = r168[3];
+  dtau_dqd[16] = r168[4];
+  dtau_dqd[17] = r168[5];
+  dtau_dqd[18] = r170[0];
+  dtau_dqd[19] = r170[1];
+  dtau_dqd[20] = r170[2];
+  dtau_dqd[21] = r170[3];
+  dtau_dqd[22] = r170[4];
+  dtau_dqd[23] = r170[5];
+  dtau_dqd[24] = r172[0];
+  dtau_dqd[25] = r172[1];
+  dtau_dqd[26] = r172[2];
+  dtau_dqd[27] = r172[3];
+  dtau_dqd[28] = r172[4];
+  dtau_dqd[29] = r172[5];
+  dtau_dqd[30] = r174[0];
+  dtau_dqd[31] = r174[1];
+  dtau_dqd[32] = r174[2];
+  dtau_dqd[33] = r174[3];
+  dtau_dqd[34] = r174[4];
+  dtau_dqd[35] = r174[5];
+  #elif defined(__AVX__)
+  using Vec = typename detail::Lanes<Scalar, 4>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t89 = c2*qd[0];
+  const Vec r4 = t89*r1;
+  const Vec r5 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t90 = -s2*qd[0];
+  const Vec r6 = t90*r1;
+  const Vec r7 = c2*r0;
+  // Link 3, outward
+  const Scalar t2 = qd[1] + qd[2];
+  const Vec r8 = r1 + r2;
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t91 = c2*qdd[0];
+  const Vec r9 = t91*r1;
+  const Scalar t5 = t0*t1;
+  const Vec r10 = r4*t1 + r6*t0;
+  const Vec r11 = r5*t1 + r7*t0;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t92 = s2*Scalar(22.71885132005558);
+  const Vec r12 = r10 + (r9*Scalar(0.3476146364057434) + t92*r1);
+  const Scalar t8 = (t1*t1);
+  const Scalar t93 = t1*Scalar(2);
+  const Vec r13 = r6*t93;
+  const Vec r14 = t93*r7;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t94 = -s2*qdd[0];
+  const Vec r15 = t94*r1;
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t95 = Scalar(2)*qd[1];
+  const Vec r16 = t95*r1;
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t96 = c2*Scalar(22.71885132005558);
+  const Vec r17 = r13 + t96*r1 + r15*Scalar(0.3476146364057434);
+  const Vec r18 = r14 + r16;
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t97 = -(t11*s3 + t7*c3);
+  const Vec r19 = r17*c3 - r12*s3 + t97*r2;
+  const Vec r20 = r18*c3 - r11*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Vec r21 = r12*c3 + r17*s3 + t12*r2;
+  const Vec r22 = r18*s3 + r11*c3;
+  const Scalar t14 = t0*qd[1];
+  const Vec r23 = r4*qd[1];
+  const Vec r24 = r5*qd[1] + t0*r1;
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Vec r25 = r15 - r23*Scalar(2);
+  const Vec r26 = -r24*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r27 = r26 + t98*r0;
+  const Scalar t17 = s23*qd[0];
+  const Scalar t99 = c23*qd[0];
+  const Vec r28 = t99*r1 + t99*r2;
+  const Vec r29 = s23*r0;
+  const Scalar t18 = c23*qd[0];
+  const Scalar t100 = -s23*qd[0];
+  const Vec r30 = t100*r1 + t100*r2;
+  const Vec r31 = c23*r0;
+  const Scalar t19 = t18*t2;
+  const Vec r32 = r30*t2;
+  const Vec r33 = r31*t2 + t18*r8;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t101 = c23*qdd[0];
+  const Vec r34 = r32 + (t101*r1 + t101*r2);
+  const Scalar t21 = t17*t2;
+  const Vec r35 = r28*t2;
+  const Vec r36 = r29*t2 + t17*r8;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t102 = -s23*qdd[0];
+  const Vec r37 = t102*r1 + t102*r2;
+  const Scalar t23 = t22 - t21;
+  const Vec r38 = r37 - r35;
+  const Vec r39 = -r36;
+  // Link 4, outward
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t103 = -(t17*s4 + c4*t2);
+  const Vec r40 = r28*c4 + t103*r3;
+  const Vec r41 = r29*c4 - s4*r8;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Vec r42 = r28*s4 + t24*r3;
+  const Vec r43 = r29*s4 + c4*r8;
+  const Scalar t26 = t18 + qd[3];
+  const Vec r44 = r31 + r3;
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Scalar t104 = -(t20*s4 + c4*t3);
+  const Vec r45 = r34*c4 - r42*qd[3] + t104*r3;
+  const Vec r46 = r33*c4 - r43*qd[3] - t25*r3;
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Vec r47 = r28*t18 + r30*t17;
+  const Vec r48 = r29*t18 + r31*t17;
+  const Scalar t30 = t3 - t29;
+  const Vec r49 = -r47;
+  const Vec r50 = -r48;
+  const Scalar t31 = (t18*t18);
+  const Scalar t105 = t18*Scalar(2);
+  const Vec r51 = r30*t105;
+  const Vec r52 = t105*r31;
+  const Scalar t32 = (t2*t2);
+  const Scalar t106 = t2*Scalar(2);
+  const Vec r53 = t106*r8;
+  const Scalar t33 = t31 + t32;
+  const Vec r54 = r52 + r53;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Vec r55 = r49*Scalar(21.334975369458128) + r51 - r19*Scalar(21.27093596059113);
+  const Vec r56 = r50*Scalar(21.334975369458128) + r54 - r20*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Vec r57 = r34 + r32;
+  const Vec r58 = r33*Scalar(2);
+  const Scalar t36 = t23 - t21;
+  const Vec r59 = r38 - r35;
+  const Vec r60 = r39 - r36;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
+  const Vec r61 = r25*Scalar(21.27093596059113) - r59 + r57*Scalar(21.334975369458128);
+  const Vec r62 = r27*Scalar(21.27093596059113) + (r58*Scalar(21.334975369458128) - r60);
+  // Link 5, outward
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Vec r63 = r40*c5 + r30*s5;
+  const Scalar t107 = t26*c5 - t24*s5;
+  const Vec r64 = t107*r0;
+  const Vec r65 = r41*c5 + r44*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Vec r66 = r30*c5 - r40*s5;
+  const Scalar t108 = -(t24*c5 + t26*s5);
+  const Vec r67 = t108*r0;
+  const Vec r68 = r44*c5 - r41*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Vec r69 = r0;
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Vec r70 = r45*c5 + (r66*qd[4] + r38*s5);
+  const Scalar t109 = t28*c5 - t27*s5;
+  const Vec r71 = t109*r0 + r67*qd[4];
+  const Vec r72 = r46*c5 + (r68*qd[4] + r39*s5);
+  const Vec r73 = t39*r0;
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t110 = t20*c4 - s4*t3;
+  const Vec r74 = r34*s4 + r40*qd[3] + t110*r3;
+  const Vec r75 = r33*s4 + r41*qd[3] + t24*r3;
+  const Scalar t43 = (t17*t17);
+  const Scalar t111 = t17*Scalar(2);
+  const Vec r76 = r28*t111;
+  const Vec r77 = t111*r29;
+  const Scalar t44 = t43 + t32;
+  const Vec r78 = r77 + r53;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Vec r79 = r21*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r47);
+  const Vec r80 = r22*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r48);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t112 = t37*c4 - t34*s4;
+  const Vec r81 = r55*c4 + r61*s4 + t112*r3;
+  const Vec r82 = r56*c4 + r62*s4;
+  const Scalar t48 = t38*t39;
+  const Vec r83 = r63*t39 + r66*t38;
+  const Vec r84 = r64*t39 + r67*t38;
+  const Vec r85 = r65*t39 + r68*t38;
+  const Scalar t49 = t48 - t42;
+  const Vec r86 = r83 - r74;
+  const Vec r87 = r85 - r75;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t113 = t38*Scalar(2);
+  const Scalar t114 = t40*Scalar(2);
+  const Vec r88 = r63*t113 + r42*t114;
+  const Vec r89 = r64*t113;
+  const Vec r90 = t113*r65 + t114*r43;
+  const Vec r91 = t114*r69;
+  const Scalar t51 = t39*t40;
+  const Vec r92 = r66*t40 + r42*t39;
+  const Vec r93 = r67*t40;
+  const Vec r94 = r68*t40 + t39*r43;
+  const Vec r95 = t39*r69;
+  const Scalar t52 = t41 + t51;
+  const Vec r96 = r70 + r92;
+  const Vec r97 = r71 + r93;
+  const Vec r98 = r72 + r94;
+  const Vec r99 = r73 + r95;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t115 = -(t34*c4 + t37*s4);
+  const Vec r100 = r61*c4 - r55*s4 + t115*r3;
+  const Vec r101 = r62*c4 - r56*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
+  const Vec r102 = r81*c5 + r79*s5;
+  const Scalar t116 = t46*c5 - t47*s5;
+  const Vec r103 = t116*r0;
+  const Vec r104 = r82*c5 + r80*s5;
+  // Link 6, outward
+  const Scalar t55 = t39 + qd[5];
+  const Vec r105 = r1;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
+  const Vec r106 = r38*c5 - r63*qd[4] - r45*s5;
+  const Scalar t117 = -(t27*c5 + t28*s5);
+  const Vec r107 = t117*r0 - r64*qd[4];
+  const Vec r108 = r39*c5 - r65*qd[4] - r46*s5;
+  const Vec r109 = -t38*r0;
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t118 = -t55*Scalar(0.062289772019434406);
+  const Scalar t119 = -t40*Scalar(0.062289772019434406);
+  const Vec r110 = r100*Scalar(0.09104273078360534)
+      + (r70*Scalar(0.3771022798056559) + (r66*t119 + t118*r42 + r92));
+  const Vec r111 = r71*Scalar(0.3771022798056559) + (r67*t119 + r93);
+  const Vec r112 = r101*Scalar(0.09104273078360534)
+      + (r72*Scalar(0.3771022798056559) + (r94 + r68*t119 + t118*r43));
+  const Vec r113 = r73*Scalar(0.3771022798056559) + (r95 + t119*r105) + t118*r69;
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t120 = t40*Scalar(1.3333333333333333);
+  const Scalar t121 = t38*Scalar(1.3333333333333333);
+  const Vec r114 = r63*t120 + t121*r42 - r106*Scalar(0.13333333333333333);
+  const Vec r115 = r64*t120 - r107*Scalar(0.13333333333333333);
+  const Vec r116 = t121*r43 + r65*t120 - r108*Scalar(0.13333333333333333);
+  const Vec r117 = t121*r69 - r109*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t122 = -t55*Scalar(0.16518004625041294);
+  const Scalar t123 = -t38*Scalar(0.16518004625041294);
+  const Vec r118 = r63*t122 + r66*t123 - r74*Scalar(2.6518004625041294) + r83
+      - r102*Scalar(0.24142715559960357);
+  const Vec r119 = r84 + r67*t123 + t122*r64 - r103*Scalar(0.24142715559960357);
+  const Vec r120 = r85 - r75*Scalar(2.6518004625041294) + t123*r68 + t122*r65
+      - r104*Scalar(0.24142715559960357);
+  const Vec r121 = t123*r105;
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Vec r122 = r86*c5 + r88*s5;
+  const Scalar t124 = t50*c5 - t49*s5;
+  const Vec r123 = r84*c5 + r89*s5 + t124*r0;
+  const Vec r124 = r87*c5 + r90*s5;
+  const Vec r125 = r91*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
+  const Vec r126 = r88*c5 - r86*s5;
+  const Scalar t125 = -(t49*c5 + t50*s5);
+  const Vec r127 = r89*c5 - r84*s5 + t125*r0;
+  const Vec r128 = r90*c5 - r87*s5;
+  const Vec r129 = r91*c5;
+  // Link 4, inward
+  const Scalar t62 = t58*s5 + t27;
+  const Vec r130 = r114*s5 + r45;
+  const Scalar t126 = t58*c5;
+  const Vec r131 = r115*s5 + t126*r0;
+  const Vec r132 = r116*s5 + r46;
+  const Vec r133 = r117*s5;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t127 = -t26*Scalar(0.00429965267325087);
+  const Scalar t128 = -t25*Scalar(0.00429965267325087);
+  const Scalar t129 = c5*Scalar(0.0017256656004092366);
+  const Vec r134 = r110*t129 + (r130*Scalar(0.0008061848762345381) + (r42*t127 + t128*r30));
+  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
+  const Vec r135 = r131*Scalar(0.0008061848762345381) + (t130*r0 + r111*t129);
+  const Vec r136 = r112*t129 + (t128*r44 + r43*t127) + r132*Scalar(0.0008061848762345381);
+  const Vec r137 = r113*t129 + r133*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t131 = t26*Scalar(0.2763605442176871);
+  const Scalar t132 = t24*Scalar(0.2763605442176871);
+  const Vec r138 = r40*t131 + t132*r30 - r118*Scalar(0.051479591836734694);
+  const Vec r139 = -r119*Scalar(0.051479591836734694);
+  const Vec r140 = t132*r44 + r41*t131 - r120*Scalar(0.051479591836734694);
+  const Vec r141 = -r121*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t133 = -s5*Scalar(2.1405333333333334);
+  const Vec r142 = r110*t133 + (r114*c5 - (r38*Scalar(5.333333333333333) + r40*t25 + r42*t24));
+  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
+  const Vec r143 = t134*r0 + (r111*t133 + r115*c5);
+  const Vec r144 = r112*t133 + (r116*c5 - (r39*Scalar(5.333333333333333) + r41*t25 + r43*t24));
+  const Vec r145 = r113*t133 + r117*c5;
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t135 = t52*c4 - t60*s4;
+  const Vec r146 = r122*c4 + (r96*s4 + t135*r3);
+  const Vec r147 = r123*c4 + r97*s4;
+  const Vec r148 = r124*c4 + r98*s4;
+  const Vec r149 = r125*c4 + r99*s4;
+  const Scalar t67 = t52*c4 - t60*s4;
+  const Scalar t136 = -(t52*s4 + t60*c4);
+  const Vec r150 = r96*c4 + t136*r3 - r122*s4;
+  const Vec r151 = r97*c4 - r123*s4;
+  const Vec r152 = r98*c4 - r124*s4;
+  const Vec r153 = r99*c4 - r125*s4;
+  // Link 3, inward
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Vec r154 = r49 + r51*Scalar(0.029444357416787054) - r146*Scalar(0.003341862043757506);
+  const Vec r155 = -r147*Scalar(0.003341862043757506);
+  const Vec r156 = r54*Scalar(0.029444357416787054) + r50 - r148*Scalar(0.003341862043757506);
+  const Vec r157 = -r149*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Vec r158 = r126*Scalar(0.003341862043757506) + (r76 - r47*Scalar(0.029444357416787054));
+  const Vec r159 = r127*Scalar(0.003341862043757506);
+  const Vec r160 = r128*Scalar(0.003341862043757506) + (r78 - r48*Scalar(0.029444357416787054));
+  const Vec r161 = r129*Scalar(0.003341862043757506);
+  const Vec r162 = r51 - r76;
+  const Vec r163 = r52 - r77;
+  const Scalar t137 = t64*s4;
+  const Vec r164 = t137*r3 + r37 - r138*c4;
+  const Vec r165 = -r139*c4;
+  const Vec r166 = -r140*c4;
+  const Vec r167 = -r141*c4;
+  const Scalar t138 = -t63*c4;
+  const Vec r168 = t138*r3
+      + (r162*Scalar(0.028683086443649003) - r47*Scalar(0.805042845487996) - r19 - r21*Scalar(0.029444357416787054) - r126*Scalar(0.0001571093086805868) - r146*Scalar(0.0033519232310129134))
+      - r134*s4 - r164*Scalar(0.012640978859357558);
+  const Vec r169 = -(r135*s4 + (r147*Scalar(0.0033519232310129134) + r127*Scalar(0.0001571093086805868)) + r165*Scalar(0.012640978859357558));
+  const Vec r170 = r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20
+      - r22*Scalar(0.029444357416787054) - r128*Scalar(0.0001571093086805868)
+      - r148*Scalar(0.0033519232310129134) - r136*s4 - r166*Scalar(0.012640978859357558);
+  const Vec r171 = -(r137*s4 + (r149*Scalar(0.0033519232310129134) + r129*Scalar(0.0001571093086805868) + r167*Scalar(0.012640978859357558)));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t139 = -(t68*s3 + t69*c3);
+  const Vec r172 = r154*c3 + (t139*r2 - r158*s3);
+  const Vec r173 = r155*c3 - r159*s3;
+  const Vec r174 = r156*c3 - r160*s3;
+  const Vec r175 = r157*c3 - r161*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Vec r176 = r154*s3 + (t73*r2 + r158*c3);
+  const Vec r177 = r155*s3 + r159*c3;
+  const Vec r178 = r156*s3 + r160*c3;
+  const Vec r179 = r157*s3 + r161*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Vec r180 = r142*Scalar(0.06377551020408163)
+      + (r150*Scalar(0.012428571428571428) + (r25*Scalar(2.329278273809524) + (r35*Scalar(2.8763233418367347) + r49) + r57*Scalar(2.2690558035714288)));
+  const Vec r181 = r143*Scalar(0.06377551020408163) + r151*Scalar(0.012428571428571428);
+  const Vec r182 = r144*Scalar(0.06377551020408163)
+      + (r152*Scalar(0.012428571428571428) + (r27*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50 + r58*Scalar(2.2690558035714288))));
+  const Vec r183 = r145*Scalar(0.06377551020408163) + r153*Scalar(0.012428571428571428);
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t140 = -t63*s4;
+  const Vec r184 = r134*c4 + (t140*r3 + r25);
+  const Vec r185 = r135*c4;
+  const Vec r186 = r136*c4 + r27;
+  const Vec r187 = r137*c4;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t141 = t64*c4;
+  const Vec r188 = r138*s4
+      + (t141*r3 + (r150*Scalar(0.26516326530612244) + (r32*Scalar(66.5614900085034) - r51 + r34*Scalar(63.68516666666667) - r59*Scalar(2.2690558035714288))))
+      + r184*Scalar(79.10779783163265);
+  const Vec r189 = r139*s4 + r151*Scalar(0.26516326530612244) + r185*Scalar(79.10779783163265);
+  const Vec r190 = r140*s4
+      + (r152*Scalar(0.26516326530612244) + (r33*Scalar(130.24665667517007) + (r53 - r52) - r60*Scalar(2.2690558035714288)))
+      + r186*Scalar(79.10779783163265);
+  const Vec r191 = r187*Scalar(79.10779783163265) + (r153*Scalar(0.26516326530612244) + r141*s4);
+  const Scalar t78 = t1*qd[1];
+  const Vec r192 = r6*qd[1];
+  const Vec r193 = r7*qd[1] + t1*r1;
+  const Scalar t79 = (t0*t0);
+  const Scalar t142 = t0*Scalar(2);
+  const Vec r194 = r4*t142;
+  const Vec r195 = t142*r5;
+  // Link 2, inward
+  const Scalar t80 = qdd[1] - t5;
+  const Vec r196 = -r10;
+  const Vec r197 = -r11;
+  const Scalar t143 = -(t77*c23 + t75*s23);
+  const Vec r198 = t143*r2 - r188*s23 + (t143*r1 + r180*c23);
+  const Vec r199 = r181*c23 - r189*s23;
+  const Vec r200 = r182*c23 - r190*s23;
+  const Vec r201 = r183*c23 - r191*s23;
+  const Vec r202 = r13 - r194;
+  const Vec r203 = r14 - r195;
+  const Scalar t83 = t10 - t79;
+  const Vec r204 = -r194;
+  const Vec r205 = r16 - r195;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Vec r206 = r150*Scalar(0.0013455407854634802)
+      + (r196*Scalar(0.02569825536155428) - (r192*Scalar(0.015362473534819262) + r9*Scalar(0.007681236767409631)) + (r204*Scalar(0.7469110106831914) - r23*Scalar(3.624627099796509)) + r57*Scalar(0.40263205597517354) - r59*Scalar(0.011855242163588823))
+      - r172*Scalar(0.13996079574310688);
+  const Vec r207 = r151*Scalar(0.0013455407854634802) - r173*Scalar(0.13996079574310688);
+  const Vec r208 = r152*Scalar(0.0013455407854634802)
+      + (r197*Scalar(0.02569825536155428) - r193*Scalar(0.015362473534819262) - r24*Scalar(3.624627099796509) - r60*Scalar(0.011855242163588823) + (r205*Scalar(0.7469110106831914) + r58*Scalar(0.40263205597517354)))
+      - r174*Scalar(0.13996079574310688);
+  const Vec r209 = r153*Scalar(0.0013455407854634802) - r175*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Vec r210 = r14 - r16;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Vec r211 = r9*Scalar(1.7331917907777477) - r13*Scalar(0.02569825536155428)
+      - (r10*Scalar(0.7469110106831914) + r192*Scalar(0.1582435182410141))
+      + r25*Scalar(0.007681236767409631) - r176*Scalar(0.13996079574310688);
+  const Vec r212 = -r177*Scalar(0.13996079574310688);
+  const Vec r213 = r26*Scalar(0.007681236767409631)
+      - (r11*Scalar(0.7469110106831914) + r193*Scalar(0.1582435182410141) + r210*Scalar(0.02569825536155428))
+      - r178*Scalar(0.13996079574310688);
+  const Vec r214 = -r179*Scalar(0.13996079574310688);
+  const Scalar t144 = -(t84*s2 + t86*c2);
+  const Vec r215 = r206*c2 + t144*r1 - r211*s2;
+  const Vec r216 = r207*c2 - r212*s2;
+  const Vec r217 = r208*c2 - r213*s2;
+  const Vec r218 = r209*c2 - r214*s2;
+  const Vec r219 = r168 + r176;
+  const Vec r220 = r169 + r177;
+  const Vec r221 = r170 + r178;
+  const Vec r222 = r171 + r179;
+  const Vec r223 = r215*Scalar(0.924226165) - r198*Scalar(0.004704);
+  const Vec r224 = r216*Scalar(0.924226165) - r199*Scalar(0.004704);
+  const Vec r225 = r217*Scalar(0.924226165) - r200*Scalar(0.004704);
+  const Vec r226 = r218*Scalar(0.924226165) - r201*Scalar(0.004704);
+  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
+  const Vec r227 = r219*Scalar(0.372123081)
+      + (r10*Scalar(1.601861202) + (r15*Scalar(0.023751) + r9*Scalar(0.690314699) + t145*r1) + r202*Scalar(0.0070992));
+  const Vec r228 = r220*Scalar(0.372123081);
+  const Vec r229 = r221*Scalar(0.372123081) + (r203*Scalar(0.0070992) + r11*Scalar(1.601861202));
+  const Vec r230 = r222*Scalar(0.372123081);
+  const Vec r231 = r168*Scalar(0.372123081);
+  const Vec r232 = r169*Scalar(0.372123081);
+  const Vec r233 = r170*Scalar(0.372123081);
+  const Vec r234 = r171*Scalar(0.372123081);
+  const Vec r235 = -r142*Scalar(0.0003);
+  const Vec r236 = -r143*Scalar(0.0003);
+  const Vec r237 = -r144*Scalar(0.0003);
+  const Vec r238 = -r145*Scalar(0.0003);
+  const Vec r239 = -r118*Scalar(0.00024216);
+  const Vec r240 = -r119*Scalar(0.00024216);
+  const Vec r241 = -r120*Scalar(0.00024216);
+  const Vec r242 = -r121*Scalar(0.00024216);
+  const Vec r243 = r106*Scalar(4e-05);
+  const Vec r244 = r107*Scalar(4e-05);
+  const Vec r245 = r108*Scalar(4e-05);
+  const Vec r246 = r109*Scalar(4e-05);
+  dtau_dq[0] = r223[0];
+  dtau_dq[1] = r223[1];
+  dtau_dq[2] = r223[2];
+  dtau_dq[3] = r223[3];
+  dtau_dq[4] = r224[0];
+  dtau_dq[5] = r224[1];
+  dtau_dq[6] = r227[0];
+  dtau_dq[7] = r227[1];
+  dtau_dq[8] = r227[2];
+  dtau_dq[9] = r227[3];
+  dtau_dq[10] = r228[0];
+  dtau_dq[11] = r228[1];
+  dtau_dq[12] = r231[0];
+  dtau_dq[13] = r231[1];
+  dtau_dq[14] = r231[2];
+  dtau_dq[15] = r231[3];
+  dtau_dq[16] = r232[0];
+  dtau_dq[17] = r232[1];
+  dtau_dq[18] = r235[0];
+  dtau_dq[19] = r235[1];
+  dtau_dq[20] = r235[2];
+  dtau_dq[21] = r235[3];
+  dtau_dq[22] = r236[0];
+  dtau_dq[23] = r236[1];
+  dtau_dq[24] = r239[0];
+  dtau_dq[25] = r239[1];
+  dtau_dq[26] = r239[2];
+  dtau_dq[27] = r239[3];
+  dtau_dq[28] = r240[0];
+  dtau_dq[29] = r240[1];
+  dtau_dq[30] = r243[0];
+  dtau_dq[31] = r243[1];
+  dtau_dq[32] = r243[2];
+  dtau_dq[33] = r243[3];
+  dtau_dq[34] = r244[0];
+  dtau_dq[35] = r244[1];
+  dtau_dqd[0] = r225[0];
+  dtau_dqd[1] = r225[1];
+  dtau_dqd[2] = r225[2];
+  dtau_dqd[3] = r225[3];
+  dtau_dqd[4] = r226[0];
+  dtau_dqd[5] = r226[1];
+  dtau_dqd[6] = r229[0];
+  dtau_dqd[7] = r229[1];
+  dtau_dqd[8] = r229[2];
+  dtau_dqd[9] = r229[3];
+  dtau_dqd[10] = r230[0];
+  dtau_dqd[11] = r230[1];
+  dtau_dqd[12] = r233[0];
+  dtau_dqd[13] = r233[1];
+  dtau_dqd[14] = r233[2];
+  dtau_dqd[15] = r233[3];
+  dtau_dqd[16] = r234[0];
+  dtau_dqd[17] = r234[1];
+  dtau_dqd[18] = r237[0];
+  dtau_dqd[19] = r237[1];
+  dtau_dqd[20] = r237[2];
+  dtau_dqd[21] = r237[3];
+  dtau_dqd[22] = r238[0];
+  dtau_dqd[23] = r238[1];
+  dtau_dqd[24] = r241[0];
+  dtau_dqd[25] = r241[1];
+  dtau_dqd[26] = r241[2];
+  dtau_dqd[27] = r241[3];
+  dtau_dqd[28] = r242[0];
+  dtau_dqd[29] = r242[1];
+  dtau_dqd[30] = r245[0];
+  dtau_dqd[31] = r245[1];
+  dtau_dqd[32] = r245[2];
+  dtau_dqd[33] = r245[3];
+  dtau_dqd[34] = r246[0];
+  dtau_dqd[35] = r246[1];
+  #else
+  using Vec = typename detail::Lanes<Scalar, 2>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t89 = c2*qd[0];
+  const Vec r2 = t89*r1;
+  const Vec r3 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t90 = -s2*qd[0];
+  const Vec r4 = t90*r1;
+  const Vec r5 = c2*r0;
+  // Link 3, outward
+  const Scalar t2 = qd[1] + qd[2];
+  const Vec r6 = r1;
+  const Vec r7 = r0;
+  const Scalar t3 = qdd[1] + qdd[2];
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t91 = c2*qdd[0];
+  const Vec r8 = t91*r1;
+  const Scalar t5 = t0*t1;
+  const Vec r9 = r2*t1 + r4*t0;
+  const Vec r10 = r3*t1 + r5*t0;
+  const Scalar t6 = t5 + qdd[1];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t92 = s2*Scalar(22.71885132005558);
+  const Vec r11 = r8*Scalar(0.3476146364057434) + t92*r1 + r9;
+  const Scalar t8 = (t1*t1);
+  const Scalar t93 = t1*Scalar(2);
+  const Vec r12 = r4*t93;
+  const Vec r13 = t93*r5;
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t94 = -s2*qdd[0];
+  const Vec r14 = t94*r1;
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t95 = Scalar(2)*qd[1];
+  const Vec r15 = t95*r1;
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t96 = c2*Scalar(22.71885132005558);
+  const Vec r16 = r12 + t96*r1 + r14*Scalar(0.3476146364057434);
+  const Vec r17 = r13 + r15;
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Vec r18 = r16*c3 - r11*s3;
+  const Scalar t97 = -(t11*s3 + t7*c3);
+  const Vec r19 = t97*r0;
+  const Vec r20 = r17*c3 - r10*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Vec r21 = r11*c3 + r16*s3;
+  const Vec r22 = t12*r0;
+  const Vec r23 = r17*s3 + r10*c3;
+  const Scalar t14 = t0*qd[1];
+  const Vec r24 = r2*qd[1];
+  const Vec r25 = r3*qd[1] + t0*r1;
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Vec r26 = r14 - r24*Scalar(2);
+  const Vec r27 = -r25*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r28 = r27 + t98*r0;
+  const Scalar t17 = s23*qd[0];
+  const Scalar t99 = c23*qd[0];
+  const Vec r29 = t99*r1;
+  const Vec r30 = t99*r0;
+  const Vec r31 = s23*r0;
+  const Scalar t18 = c23*qd[0];
+  const Scalar t100 = -s23*qd[0];
+  const Vec r32 = t100*r1;
+  const Vec r33 = t100*r0;
+  const Vec r34 = c23*r0;
+  const Scalar t19 = t18*t2;
+  const Vec r35 = r32*t2;
+  const Vec r36 = r33*t2;
+  const Vec r37 = r34*t2 + t18*r6;
+  const Vec r38 = t18*r7;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t101 = c23*qdd[0];
+  const Vec r39 = r35 + t101*r1;
+  const Vec r40 = r36 + t101*r0;
+  const Scalar t21 = t17*t2;
+  const Vec r41 = r29*t2;
+  const Vec r42 = r30*t2;
+  const Vec r43 = r31*t2 + t17*r6;
+  const Vec r44 = t17*r7;
+  const Scalar t22 = c23*qdd[0];
+  const Scalar t102 = -s23*qdd[0];
+  const Vec r45 = t102*r1;
+  const Vec r46 = t102*r0;
+  const Scalar t23 = t22 - t21;
+  const Vec r47 = r45 - r41;
+  const Vec r48 = r46 - r42;
+  const Vec r49 = -r43;
+  const Vec r50 = -r44;
+  // Link 4, outward
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Vec r51 = r29*c4;
+  const Scalar t103 = -(t17*s4 + c4*t2);
+  const Vec r52 = t103*r1 + r30*c4;
+  const Vec r53 = r31*c4 - s4*r6;
+  const Vec r54 = -s4*r7;
+  const Scalar t25 = t17*s4 + c4*t2;
+  const Vec r55 = r29*s4;
+  const Vec r56 = t24*r1 + r30*s4;
+  const Vec r57 = r31*s4 + c4*r6;
+  const Vec r58 = c4*r7;
+  const Scalar t26 = t18 + qd[3];
+  const Vec r59 = r1;
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
+  const Vec r60 = r39*c4 - r55*qd[3];
+  const Scalar t104 = -(t20*s4 + c4*t3);
+  const Vec r61 = r40*c4 - r56*qd[3] + t104*r1;
+  const Vec r62 = r37*c4 - r57*qd[3];
+  const Vec r63 = r38*c4 - r58*qd[3] - t25*r1;
+  const Scalar t28 = t23 + qdd[3];
+  const Scalar t29 = t17*t18;
+  const Vec r64 = r29*t18 + r32*t17;
+  const Vec r65 = r30*t18 + r33*t17;
+  const Vec r66 = r31*t18 + r34*t17;
+  const Scalar t30 = t3 - t29;
+  const Vec r67 = -r64;
+  const Vec r68 = -r65;
+  const Vec r69 = -r66;
+  const Scalar t31 = (t18*t18);
+  const Scalar t105 = t18*Scalar(2);
+  const Vec r70 = r32*t105;
+  const Vec r71 = r33*t105;
+  const Vec r72 = t105*r34;
+  const Scalar t32 = (t2*t2);
+  const Scalar t106 = t2*Scalar(2);
+  const Vec r73 = t106*r6;
+  const Vec r74 = t106*r7;
+  const Scalar t33 = t31 + t32;
+  const Vec r75 = r72 + r73;
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
+  const Vec r76 = r67*Scalar(21.334975369458128) + r70 - r18*Scalar(21.27093596059113);
+  const Vec r77 = r68*Scalar(21.334975369458128) + r71 - r19*Scalar(21.27093596059113);
+  const Vec r78 = r69*Scalar(21.334975369458128) + r75 - r20*Scalar(21.27093596059113);
+  const Scalar t35 = t20 + t19;
+  const Vec r79 = r39 + r35;
+  const Vec r80 = r40 + r36;
+  const Vec r81 = r37*Scalar(2);
+  const Vec r82 = r38*Scalar(2);
+  const Scalar t36 = t23 - t21;
+  const Vec r83 = r47 - r41;
+  const Vec r84 = r48 - r42;
+  const Vec r85 = r49 - r43;
+  const Vec r86 = r50 - r44;
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
+  const Vec r87 = r26*Scalar(21.27093596059113) - r83 + r79*Scalar(21.334975369458128);
+  const Vec r88 = r80*Scalar(21.334975369458128) - r84;
+  const Vec r89 = r28*Scalar(21.27093596059113) + (r81*Scalar(21.334975369458128) - r85);
+  const Vec r90 = r82*Scalar(21.334975369458128) - r86;
+  // Link 5, outward
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Vec r91 = r51*c5 + r32*s5;
+  const Vec r92 = r52*c5 + r33*s5;
+  const Scalar t107 = t26*c5 - t24*s5;
+  const Vec r93 = t107*r0;
+  const Vec r94 = r53*c5 + r34*s5;
+  const Vec r95 = r54*c5 + s5*r59;
+  const Scalar t39 = t26*c5 - t24*s5;
+  const Vec r96 = r32*c5 - r51*s5;
+  const Vec r97 = r33*c5 - r52*s5;
+  const Scalar t108 = -(t24*c5 + t26*s5);
+  const Vec r98 = t108*r0;
+  const Vec r99 = r34*c5 - r53*s5;
+  const Vec r100 = c5*r59 - r54*s5;
+  const Scalar t40 = t25 + qd[4];
+  const Vec r101 = r0;
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Vec r102 = r60*c5 + (r96*qd[4] + r47*s5);
+  const Vec r103 = r61*c5 + (r97*qd[4] + r48*s5);
+  const Scalar t109 = t28*c5 - t27*s5;
+  const Vec r104 = t109*r0 + r98*qd[4];
+  const Vec r105 = r62*c5 + r49*s5 + r99*qd[4];
+  const Vec r106 = r63*c5 + (r100*qd[4] + r50*s5);
+  const Vec r107 = t39*r0;
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Vec r108 = r39*s4 + r51*qd[3];
+  const Scalar t110 = t20*c4 - s4*t3;
+  const Vec r109 = r52*qd[3] + r40*s4 + t110*r1;
+  const Vec r110 = r37*s4 + r53*qd[3];
+  const Vec r111 = r38*s4 + r54*qd[3] + t24*r1;
+  const Scalar t43 = (t17*t17);
+  const Scalar t111 = t17*Scalar(2);
+  const Vec r112 = r29*t111;
+  const Vec r113 = r30*t111;
+  const Vec r114 = t111*r31;
+  const Scalar t44 = t43 + t32;
+  const Vec r115 = r114 + r73;
+  const Scalar t45 = t29 + t3;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Vec r116 = r21*Scalar(21.27093596059113) + (r112*Scalar(21.334975369458128) - r64);
+  const Vec r117 = r22*Scalar(21.27093596059113) + (r113*Scalar(21.334975369458128) - r65);
+  const Vec r118 = r23*Scalar(21.27093596059113) + (r115*Scalar(21.334975369458128) - r66);
+  const Vec r119 = r74*Scalar(21.334975369458128);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Vec r120 = r76*c4 + r87*s4;
+  const Scalar t112 = t37*c4 - t34*s4;
+  const Vec r121 = r77*c4 + r88*s4 + t112*r1;
+  const Vec r122 = r78*c4 + r89*s4;
+  const Vec r123 = r90*s4 + c4*r74;
+  const Scalar t48 = t38*t39;
+  const Vec r124 = r91*t39 + r96*t38;
+  const Vec r125 = r92*t39 + r97*t38;
+  const Vec r126 = r93*t39 + r98*t38;
+  const Vec r127 = r94*t39 + r99*t38;
+  const Vec r128 = t38*r100 + t39*r95;
+  const Scalar t49 = t48 - t42;
+  const Vec r129 = r124 - r108;
+  const Vec r130 = r125 - r109;
+  const Vec r131 = r127 - r110;
+  const Vec r132 = r128 - r111;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t113 = t38*Scalar(2);
+  const Scalar t114 = t40*Scalar(2);
+  const Vec r133 = t113*r91 + t114*r55;
+  const Vec r134 = r92*t113 + r56*t114;
+  const Vec r135 = r93*t113;
+  const Vec r136 = t113*r94 + t114*r57;
+  const Vec r137 = t113*r95 + t114*r58;
+  const Vec r138 = t114*r101;
+  const Scalar t51 = t39*t40;
+  const Vec r139 = r96*t40 + t39*r55;
+  const Vec r140 = r97*t40 + r56*t39;
+  const Vec r141 = r98*t40;
+  const Vec r142 = r99*t40 + t39*r57;
+  const Vec r143 = t39*r58 + t40*r100;
+  const Vec r144 = t39*r101;
+  const Scalar t52 = t41 + t51;
+  const Vec r145 = r102 + r139;
+  const Vec r146 = r103 + r140;
+  const Vec r147 = r104 + r141;
+  const Vec r148 = r105 + r142;
+  const Vec r149 = r106 + r143;
+  const Vec r150 = r107 + r144;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Vec r151 = r87*c4 - r76*s4;
+  const Scalar t115 = -(t34*c4 + t37*s4);
+  const Vec r152 = r88*c4 - r77*s4 + t115*r1;
+  const Vec r153 = r89*c4 - r78*s4;
+  const Vec r154 = r90*c4 - s4*r74;
+  const Scalar t54 = t47*c5 + t46*s5;
+  const Vec r155 = r120*c5 + r116*s5;
+  const Vec r156 = r121*c5 + r117*s5;
+  const Scalar t116 = t46*c5 - t47*s5;
+  const Vec r157 = t116*r0;
+  const Vec r158 = r122*c5 + r118*s5;
+  const Vec r159 = r123*c5 + s5*r119;
+  // Link 6, outward
+  const Scalar t55 = t39 + qd[5];
+  const Vec r160 = r1;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
+  const Vec r161 = r47*c5 - r91*qd[4] - r60*s5;
+  const Vec r162 = r48*c5 - r92*qd[4] - r61*s5;
+  const Scalar t117 = -(t27*c5 + t28*s5);
+  const Vec r163 = t117*r0 - r93*qd[4];
+  const Vec r164 = r49*c5 - r62*s5 - r94*qd[4];
+  const Vec r165 = r50*c5 - r95*qd[4] - r63*s5;
+  const Vec r166 = -t38*r0;
+  // Link 5, inward
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t118 = -t55*Scalar(0.062289772019434406);
+  const Scalar t119 = -t40*Scalar(0.062289772019434406);
+  const Vec r167 = r151*Scalar(0.09104273078360534)
+      + (r102*Scalar(0.3771022798056559) + (r139 + r96*t119 + t118*r55));
+  const Vec r168 = r152*Scalar(0.09104273078360534)
+      + (r103*Scalar(0.3771022798056559) + (r140 + (r97*t119 + t118*r56)));
+  const Vec r169 = r104*Scalar(0.3771022798056559) + (r141 + r98*t119);
+  const Vec r170 = r153*Scalar(0.09104273078360534)
+      + (r105*Scalar(0.3771022798056559) + (r142 + r99*t119 + t118*r57));
+  const Vec r171 = r106*Scalar(0.3771022798056559) + (r143 + t119*r100)
+      + (r154*Scalar(0.09104273078360534) + t118*r58);
+  const Vec r172 = r107*Scalar(0.3771022798056559) + (r144 + t119*r160) + t118*r101;
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t120 = t40*Scalar(1.3333333333333333);
+  const Scalar t121 = t38*Scalar(1.3333333333333333);
+  const Vec r173 = t121*r55 + r91*t120 - r161*Scalar(0.13333333333333333);
+  const Vec r174 = r92*t120 + t121*r56 - r162*Scalar(0.13333333333333333);
+  const Vec r175 = r93*t120 - r163*Scalar(0.13333333333333333);
+  const Vec r176 = t121*r57 + r94*t120 - r164*Scalar(0.13333333333333333);
+  const Vec r177 = t121*r58 + t120*r95 - r165*Scalar(0.13333333333333333);
+  const Vec r178 = t121*r101 - r166*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t122 = -t55*Scalar(0.16518004625041294);
+  const Scalar t123 = -t38*Scalar(0.16518004625041294);
+  const Vec r179 = r124 - r108*Scalar(2.6518004625041294) + t123*r96 + t122*r91
+      - r155*Scalar(0.24142715559960357);
+  const Vec r180 = r125 - r109*Scalar(2.6518004625041294) + (r92*t122 + r97*t123)
+      - r156*Scalar(0.24142715559960357);
+  const Vec r181 = r126 + r98*t123 + t122*r93 - r157*Scalar(0.24142715559960357);
+  const Vec r182 = r127 - r110*Scalar(2.6518004625041294) + t123*r99 + t122*r94
+      - r158*Scalar(0.24142715559960357);
+  const Vec r183 = r128 - r111*Scalar(2.6518004625041294) + t123*r100 + t122*r95
+      - r159*Scalar(0.24142715559960357);
+  const Vec r184 = t123*r160;
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Vec r185 = r129*c5 + r133*s5;
+  const Vec r186 = r130*c5 + r134*s5;
+  const Scalar t124 = t50*c5 - t49*s5;
+  const Vec r187 = r126*c5 + r135*s5 + t124*r0;
+  const Vec r188 = r131*c5 + r136*s5;
+  const Vec r189 = r132*c5 + r137*s5;
+  const Vec r190 = r138*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
+  const Vec r191 = r133*c5 - r129*s5;
+  const Vec r192 = r134*c5 - r130*s5;
+  const Scalar t125 = -(t49*c5 + t50*s5);
+  const Vec r193 = r135*c5 - r126*s5 + t125*r0;
+  const Vec r194 = r136*c5 - r131*s5;
+  const Vec r195 = r137*c5 - r132*s5;
+  const Vec r196 = r138*c5;
+  // Link 4, inward
+  const Scalar t62 = t58*s5 + t27;
+  const Vec r197 = r173*s5 + r60;
+  const Vec r198 = r174*s5 + r61;
+  const Scalar t126 = t58*c5;
+  const Vec r199 = r175*s5 + t126*r0;
+  const Vec r200 = r176*s5 + r62;
+  const Vec r201 = r177*s5 + r63;
+  const Vec r202 = r178*s5;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t127 = -t26*Scalar(0.00429965267325087);
+  const Scalar t128 = -t25*Scalar(0.00429965267325087);
+  const Scalar t129 = c5*Scalar(0.0017256656004092366);
+  const Vec r203 = r167*t129 + (r197*Scalar(0.0008061848762345381) + (t128*r32 + r55*t127));
+  const Vec r204 = r168*t129 + (r56*t127 + t128*r33) + r198*Scalar(0.0008061848762345381);
+  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
+  const Vec r205 = r199*Scalar(0.0008061848762345381) + (t130*r0 + r169*t129);
+  const Vec r206 = r170*t129 + (t128*r34 + r57*t127) + r200*Scalar(0.0008061848762345381);
+  const Vec r207 = r171*t129 + (t128*r59 + t127*r58) + r201*Scalar(0.0008061848762345381);
+  const Vec r208 = r172*t129 + r202*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t131 = t26*Scalar(0.2763605442176871);
+  const Scalar t132 = t24*Scalar(0.2763605442176871);
+  const Vec r209 = t132*r32 + r51*t131 - r179*Scalar(0.051479591836734694);
+  const Vec r210 = r52*t131 + t132*r33 - r180*Scalar(0.051479591836734694);
+  const Vec r211 = -r181*Scalar(0.051479591836734694);
+  const Vec r212 = t132*r34 + r53*t131 - r182*Scalar(0.051479591836734694);
+  const Vec r213 = t132*r59 + t131*r54 - r183*Scalar(0.051479591836734694);
+  const Vec r214 = -r184*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t133 = -s5*Scalar(2.1405333333333334);
+  const Vec r215 = r167*t133 + (r173*c5 - (r47*Scalar(5.333333333333333) + (r51*t25 + r55*t24)));
+  const Vec r216 = r168*t133 + (r174*c5 - (r52*t25 + r48*Scalar(5.333333333333333) + r56*t24));
+  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
+  const Vec r217 = t134*r0 + (r169*t133 + r175*c5);
+  const Vec r218 = r170*t133 + (r176*c5 - (r49*Scalar(5.333333333333333) + r53*t25 + r57*t24));
+  const Vec r219 = r171*t133 + (r177*c5 - (t24*r58 + r50*Scalar(5.333333333333333) + t25*r54));
+  const Vec r220 = r172*t133 + r178*c5;
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Vec r221 = r185*c4 + r145*s4;
+  const Scalar t135 = t52*c4 - t60*s4;
+  const Vec r222 = r146*s4 + t135*r1 + r186*c4;
+  const Vec r223 = r147*s4 + r187*c4;
+  const Vec r224 = r188*c4 + r148*s4;
+  const Vec r225 = r189*c4 + r149*s4;
+  const Vec r226 = r150*s4 + r190*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
+  const Vec r227 = r145*c4 - r185*s4;
+  const Scalar t136 = -(t52*s4 + t60*c4);
+  const Vec r228 = r146*c4 + t136*r1 - r186*s4;
+  const Vec r229 = r147*c4 - r187*s4;
+  const Vec r230 = r148*c4 - r188*s4;
+  const Vec r231 = r149*c4 - r189*s4;
+  const Vec r232 = r150*c4 - r190*s4;
+  // Link 3, inward
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Vec r233 = r67 + r70*Scalar(0.029444357416787054) - r221*Scalar(0.003341862043757506);
+  const Vec r234 = r68 + r71*Scalar(0.029444357416787054) - r222*Scalar(0.003341862043757506);
+  const Vec r235 = -r223*Scalar(0.003341862043757506);
+  const Vec r236 = r75*Scalar(0.029444357416787054) + r69 - r224*Scalar(0.003341862043757506);
+  const Vec r237 = r74*Scalar(0.029444357416787054) - r225*Scalar(0.003341862043757506);
+  const Vec r238 = -r226*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Vec r239 = r191*Scalar(0.003341862043757506) + (r112 - r64*Scalar(0.029444357416787054));
+  const Vec r240 = r192*Scalar(0.003341862043757506) + (r113 - r65*Scalar(0.029444357416787054));
+  const Vec r241 = r193*Scalar(0.003341862043757506);
+  const Vec r242 = r194*Scalar(0.003341862043757506) + (r115 - r66*Scalar(0.029444357416787054));
+  const Vec r243 = r195*Scalar(0.003341862043757506) + r74;
+  const Vec r244 = r196*Scalar(0.003341862043757506);
+  const Vec r245 = r70 - r112;
+  const Vec r246 = r71 - r113;
+  const Vec r247 = r72 - r114;
+  const Vec r248 = r45 - r209*c4;
+  const Scalar t137 = t64*s4;
+  const Vec r249 = t137*r1 + r46 - r210*c4;
+  const Vec r250 = -r211*c4;
+  const Vec r251 = -r212*c4;
+  const Vec r252 = -r213*c4;
+  const Vec r253 = -r214*c4;
+  const Vec r254 = r245*Scalar(0.028683086443649003) - r64*Scalar(0.805042845487996) - r18
+      - r21*Scalar(0.029444357416787054) - r191*Scalar(0.0001571093086805868)
+      - r221*Scalar(0.0033519232310129134) - r203*s4 - r248*Scalar(0.012640978859357558);
+  const Scalar t138 = -t63*c4;
+  const Vec r255 = t138*r1
+      + (r246*Scalar(0.028683086443649003) - r65*Scalar(0.805042845487996) - r19 - r22*Scalar(0.029444357416787054) - r192*Scalar(0.0001571093086805868) - r222*Scalar(0.0033519232310129134))
+      - r204*s4 - r249*Scalar(0.012640978859357558);
+  const Vec r256 = -(r205*s4 + (r223*Scalar(0.0033519232310129134) + r193*Scalar(0.0001571093086805868)) + r250*Scalar(0.012640978859357558));
+  const Vec r257 = r247*Scalar(0.028683086443649003) - r66*Scalar(0.805042845487996) - r20
+      - r23*Scalar(0.029444357416787054) - r194*Scalar(0.0001571093086805868)
+      - r224*Scalar(0.0033519232310129134) - r206*s4 - r251*Scalar(0.012640978859357558);
+  const Vec r258 = -(r207*s4 + (r225*Scalar(0.0033519232310129134) + r195*Scalar(0.0001571093086805868)) + r252*Scalar(0.012640978859357558));
+  const Vec r259 = -(r208*s4 + (r226*Scalar(0.0033519232310129134) + r196*Scalar(0.0001571093086805868) + r253*Scalar(0.012640978859357558)));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Vec r260 = r233*c3 - r239*s3;
+  const Scalar t139 = -(t68*s3 + t69*c3);
+  const Vec r261 = r234*c3 + (t139*r0 - r240*s3);
+  const Vec r262 = r235*c3 - r241*s3;
+  const Vec r263 = r236*c3 - r242*s3;
+  const Vec r264 = r237*c3 - r243*s3;
+  const Vec r265 = r238*c3 - r244*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Vec r266 = r233*s3 + r239*c3;
+  const Vec r267 = r234*s3 + (t73*r0 + r240*c3);
+  const Vec r268 = r235*s3 + r241*c3;
+  const Vec r269 = r236*s3 + r242*c3;
+  const Vec r270 = r237*s3 + r243*c3;
+  const Vec r271 = r238*s3 + r244*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Vec r272 = r215*Scalar(0.06377551020408163)
+      + (r227*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r67) + r79*Scalar(2.2690558035714288)));
+  const Vec r273 = r216*Scalar(0.06377551020408163)
+      + (r228*Scalar(0.012428571428571428) + (r80*Scalar(2.2690558035714288) + (r42*Scalar(2.8763233418367347) + r68)));
+  const Vec r274 = r217*Scalar(0.06377551020408163) + r229*Scalar(0.012428571428571428);
+  const Vec r275 = r218*Scalar(0.06377551020408163)
+      + (r230*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r43*Scalar(2.8763233418367347) + r69 + r81*Scalar(2.2690558035714288))));
+  const Vec r276 = r219*Scalar(0.06377551020408163)
+      + (r82*Scalar(2.2690558035714288) + r44*Scalar(2.8763233418367347))
+      + r231*Scalar(0.012428571428571428);
+  const Vec r277 = r220*Scalar(0.06377551020408163) + r232*Scalar(0.012428571428571428);
+  const Scalar t76 = t63*c4 + t16;
+  const Vec r278 = r203*c4 + r26;
+  const Scalar t140 = -t63*s4;
+  const Vec r279 = r204*c4 + t140*r1;
+  const Vec r280 = r205*c4;
+  const Vec r281 = r206*c4 + r28;
+  const Vec r282 = r207*c4;
+  const Vec r283 = r208*c4;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Vec r284 = r209*s4
+      + (r227*Scalar(0.26516326530612244) + (r35*Scalar(66.5614900085034) - r70 + r39*Scalar(63.68516666666667) - r83*Scalar(2.2690558035714288)))
+      + r278*Scalar(79.10779783163265);
+  const Scalar t141 = t64*c4;
+  const Vec r285 = r210*s4
+      + (t141*r1 + (r228*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r71 + r40*Scalar(63.68516666666667) - r84*Scalar(2.2690558035714288))))
+      + r279*Scalar(79.10779783163265);
+  const Vec r286 = r211*s4 + r229*Scalar(0.26516326530612244) + r280*Scalar(79.10779783163265);
+  const Vec r287 = r212*s4
+      + (r230*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r73 - r72) - r85*Scalar(2.2690558035714288)))
+      + r281*Scalar(79.10779783163265);
+  const Vec r288 = r213*s4
+      + (r231*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + r74 - r86*Scalar(2.2690558035714288)))
+      + r282*Scalar(79.10779783163265);
+  const Vec r289 = r283*Scalar(79.10779783163265) + (r232*Scalar(0.26516326530612244) + r214*s4);
+  const Scalar t78 = t1*qd[1];
+  const Vec r290 = r4*qd[1];
+  const Vec r291 = r5*qd[1] + t1*r1;
+  const Scalar t79 = (t0*t0);
+  const Scalar t142 = t0*Scalar(2);
+  const Vec r292 = r2*t142;
+  const Vec r293 = t142*r3;
+  // Link 2, inward
+  const Scalar t80 = qdd[1] - t5;
+  const Vec r294 = -r9;
+  const Vec r295 = -r10;
+  const Scalar t143 = -(t77*c23 + t75*s23);
+  const Vec r296 = r272*c23 - r284*s23 + t143*r1;
+  const Vec r297 = r273*c23 - r285*s23 + t143*r0;
+  const Vec r298 = r274*c23 - r286*s23;
+  const Vec r299 = r275*c23 - r287*s23;
+  const Vec r300 = r276*c23 - r288*s23;
+  const Vec r301 = r277*c23 - r289*s23;
+  const Vec r302 = r12 - r292;
+  const Vec r303 = r13 - r293;
+  const Scalar t83 = t10 - t79;
+  const Vec r304 = -r292;
+  const Vec r305 = r15 - r293;
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
+  const Vec r306 = r227*Scalar(0.0013455407854634802)
+      + (r294*Scalar(0.02569825536155428) - (r24*Scalar(3.624627099796509) + r8*Scalar(0.007681236767409631)) + (r304*Scalar(0.7469110106831914) - r290*Scalar(0.015362473534819262)) + (r79*Scalar(0.40263205597517354) - r83*Scalar(0.011855242163588823)))
+      - r260*Scalar(0.13996079574310688);
+  const Vec r307 = r228*Scalar(0.0013455407854634802)
+      + (r80*Scalar(0.40263205597517354) - r84*Scalar(0.011855242163588823))
+      - r261*Scalar(0.13996079574310688);
+  const Vec r308 = r229*Scalar(0.0013455407854634802) - r262*Scalar(0.13996079574310688);
+  const Vec r309 = r230*Scalar(0.0013455407854634802)
+      + (r295*Scalar(0.02569825536155428) - (r25*Scalar(3.624627099796509) + r291*Scalar(0.015362473534819262)) - r85*Scalar(0.011855242163588823) + (r305*Scalar(0.7469110106831914) + r81*Scalar(0.40263205597517354)))
+      - r263*Scalar(0.13996079574310688);
+  const Vec r310 = r231*Scalar(0.0013455407854634802)
+      + (r82*Scalar(0.40263205597517354) - r86*Scalar(0.011855242163588823))
+      - r264*Scalar(0.13996079574310688);
+  const Vec r311 = r232*Scalar(0.0013455407854634802) - r265*Scalar(0.13996079574310688);
+  const Scalar t85 = t8 - t10;
+  const Vec r312 = r13 - r15;
+  const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
+      + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
+      - t74*Scalar(0.13996079574310688);
+  const Vec r313 = r26*Scalar(0.007681236767409631) - r9*Scalar(0.7469110106831914)
+      + (r8*Scalar(1.7331917907777477) - r12*Scalar(0.02569825536155428) - r290*Scalar(0.1582435182410141))
+      - r266*Scalar(0.13996079574310688);
+  const Vec r314 = -r267*Scalar(0.13996079574310688);
+  const Vec r315 = -r268*Scalar(0.13996079574310688);
+  const Vec r316 = r27*Scalar(0.007681236767409631)
+      - (r10*Scalar(0.7469110106831914) + r291*Scalar(0.1582435182410141))
+      - r312*Scalar(0.02569825536155428) - r269*Scalar(0.13996079574310688);
+  const Vec r317 = -r270*Scalar(0.13996079574310688);
+  const Vec r318 = -r271*Scalar(0.13996079574310688);
+  const Scalar t144 = -(t84*s2 + t86*c2);
+  const Vec r319 = r306*c2 - r313*s2 + t144*r1;
+  const Vec r320 = r307*c2 - r314*s2;
+  const Vec r321 = r308*c2 - r315*s2;
+  const Vec r322 = r309*c2 - r316*s2;
+  const Vec r323 = r310*c2 - r317*s2;
+  const Vec r324 = r311*c2 - r318*s2;
+  const Vec r325 = r254 + r266;
+  const Vec r326 = r255 + r267;
+  const Vec r327 = r256 + r268;
+  const Vec r328 = r257 + r269;
+  const Vec r329 = r258 + r270;
+  const Vec r330 = r259 + r271;
+  const Vec r331 = r319*Scalar(0.924226165) - r296*Scalar(0.004704);
+  const Vec r332 = r320*Scalar(0.924226165) - r297*Scalar(0.004704);
+  const Vec r333 = r321*Scalar(0.924226165) - r298*Scalar(0.004704);
+  const Vec r334 = r322*Scalar(0.924226165) - r299*Scalar(0.004704);
+  const Vec r335 = r323*Scalar(0.924226165) - r300*Scalar(0.004704);
+  const Vec r336 = r324*Scalar(0.924226165) - r301*Scalar(0.004704);
+  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
+  const Vec r337 = r325*Scalar(0.372123081)
+      + (r14*Scalar(0.023751) + r8*Scalar(0.690314699) + t145*r1 + r302*Scalar(0.0070992) + r9*Scalar(1.601861202));
+  const Vec r338 = r326*Scalar(0.372123081);
+  const Vec r339 = r327*Scalar(0.372123081);
+  const Vec r340 = r328*Scalar(0.372123081) + (r303*Scalar(0.0070992) + r10*Scalar(1.601861202));
+  const Vec r341 = r329*Scalar(0.372123081);
+  const Vec r342 = r330*Scalar(0.372123081);
+  const Vec r343 = r254*Scalar(0.372123081);
+  const Vec r344 = r255*Scalar(0.372123081);
+  const Vec r345 = r256*Scalar(0.372123081);
+  const Vec r346 = r257*Scalar(0.372123081);
+  const Vec r347 = r258*Scalar(0.372123081);
+  const Vec r348 = r259*Scalar(0.372123081);
+  const Vec r349 = -r215*Scalar(0.0003);
+  const Vec r350 = -r216*Scalar(0.0003);
+  const Vec r351 = -r217*Scalar(0.0003);
+  const Vec r352 = -r218*Scalar(0.0003);
+  const Vec r353 = -r219*Scalar(0.0003);
+  const Vec r354 = -r220*Scalar(0.0003);
+  const Vec r355 = -r179*Scalar(0.00024216);
+  const Vec r356 = -r180*Scalar(0.00024216);
+  const Vec r357 = -r181*Scalar(0.00024216);
+  const Vec r358 = -r182*Scalar(0.00024216);
+  const Vec r359 = -r183*Scalar(0.00024216);
+  const Vec r360 = -r184*Scalar(0.00024216);
+  const Vec r361 = r161*Scalar(4e-05);
+  const Vec r362 = r162*Scalar(4e-05);
+  const Vec r363 = r163*Scalar(4e-05);
+  const Vec r364 = r164*Scalar(4e-05);
+  const Vec r365 = r165*Scalar(4e-05);
+  const Vec r366 = r166*Scalar(4e-05);
+  dtau_dq[0] = r331[0];
+  dtau_dq[1] = r331[1];
+  dtau_dq[2] = r332[0];
+  dtau_dq[3] = r332[1];
+  dtau_dq[4] = r333[0];
+  dtau_dq[5] = r333[1];
+  dtau_dq[6] = r337[0];
+  dtau_dq[7] = r337[1];
+  dtau_dq[8] = r338[0];
+  dtau_dq[9] = r338[1];
+  dtau_dq[10] = r339[0];
+  dtau_dq[11] = r339[1];
+  dtau_dq[12] = r343[0];
+  dtau_dq[13] = r343[1];
+  dtau_dq[14] = r344[0];
+  dtau_dq[15] = r344[1];
+  dtau_dq[16] = r345[0];
+  dtau_dq[17] = r345[1];
+  dtau_dq[18] = r349[0];
+  dtau_dq[19] = r349[1];
+  dtau_dq[20] = r350[0];
+  dtau_dq[21] = r350[1];
+  dtau_dq[22] = r351[0];
+  dtau_dq[23] = r351[1];
+  dtau_dq[24] = r355[0];
+  dtau_dq[25] = r355[1];
+  dtau_dq[26] = r356[0];
+  dtau_dq[27] = r356[1];
+  dtau_dq[28] = r357[0];
+  dtau_dq[29] = r357[1];
+  dtau_dq[30] = r361[0];
+  dtau_dq[31] = r361[1];
+  dtau_dq[32] = r362[0];
+  dtau_dq[33] = r362[1];
+  dtau_dq[34] = r363[0];
+  dtau_dq[35] = r363[1];
+  dtau_dqd[0] = r334[0];
+  dtau_dqd[1] = r334[1];
+  dtau_dqd[2] = r335[0];
+  dtau_dqd[3] = r335[1];
+  dtau_dqd[4] = r336[0];
+  dtau_dqd[5] = r336[1];
+  dtau_dqd[6] = r340[0];
+  dtau_dqd[7] = r340[1];
+  dtau_dqd[8] = r341[0];
+  dtau_dqd[9] = r341[1];
+  dtau_dqd[10] = r342[0];
+  dtau_dqd[11] = r342[1];
+  dtau_dqd[12] = r346[0];
+  dtau_dqd[13] = r346[1];
+  dtau_dqd[14] = r347[0];
+  dtau_dqd[15] = r347[1];
+  dtau_dqd[16] = r348[0];
+  dtau_dqd[17] = r348[1];
+  dtau_dqd[18] = r352[0];
+  dtau_dqd[19] = r352[1];
+  dtau_dqd[20] = r353[0];
+  dtau_dqd[21] = r353[1];
+  dtau_dqd[22] = r354[0];
+  dtau_dqd[23] = r354[1];
+  dtau_dqd[24] = r358[0];
+  dtau_dqd[25] = r358[1];
+  dtau_dqd[26] = r359[0];
+  dtau_dqd[27] = r359[1];
+  dtau_dqd[28] = r360[0];
+  dtau_dqd[29] = r360[1];
+  dtau_dqd[30] = r364[0];
+  dtau_dqd[31] = r364[1];
+  dtau_dqd[32] = r365[0];
+  dtau_dqd[33] = r365[1];
+  dtau_dqd[34] = r366[0];
+  dtau_dqd[35] = r366[1];
+  #endif
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 1907 mul, 1392 add, 12 div, 0 sqrt.
+// From a precomputed State (see make_state): 1663 mul, 1230 add, 12 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq,
@@ -4188,7 +6924,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 1907 mul, 1392 add, 12 div, 12 sin/cos, 0 sqrt.
+// 1663 mul, 1230 add, 12 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq, Scalar* dqdd_dqd,

@@ -15,8 +15,8 @@
 //   craig_coriolis:                569 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_centrifugal:             159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
 //   forward_dynamics:              332 mul, 183 add, 6 div, 6 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  667 mul, 451 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  1636 mul, 1195 add, 12 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  456 mul, 311 add, 0 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  1425 mul, 1055 add, 12 div, 10 sin/cos, 0 sqrt
 //   gravity_derivatives:           57 mul, 24 add, 0 div, 6 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -129,6 +129,80 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
+// Lanes<Scalar, W>::type: W values of Scalar, one per direction d/dq_j or d/dqd_j, for the
+// derivative functions' forward mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
+// a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
+// vector of W doubles (SSE2, AVX or AVX-512 instructions, as the target allows); otherwise, and
+// for every other scalar (float, autodiff, a SIMD scalar), an array.
+template <class Scalar, int W>
+struct LaneArray {
+  Scalar v[W];
+  Scalar& operator[](int k) { return v[k]; }
+  const Scalar& operator[](int k) const { return v[k]; }
+};
+
+template <class T>
+struct lane_scalar {
+  using type = T;
+};
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator+(const LaneArray<Scalar, W>& a, const LaneArray<Scalar, W>& b) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] + b.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator-(const LaneArray<Scalar, W>& a, const LaneArray<Scalar, W>& b) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] - b.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator-(const LaneArray<Scalar, W>& a) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = -a.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator*(const typename lane_scalar<Scalar>::type& s,
+                                      const LaneArray<Scalar, W>& a) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = s * a.v[k];
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator*(const LaneArray<Scalar, W>& a,
+                                      const typename lane_scalar<Scalar>::type& s) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] * s;
+  return r;
+}
+
+template <class Scalar, int W>
+inline LaneArray<Scalar, W> operator/(const LaneArray<Scalar, W>& a,
+                                      const typename lane_scalar<Scalar>::type& s) {
+  LaneArray<Scalar, W> r;
+  for (int k = 0; k < W; ++k) r.v[k] = a.v[k] / s;
+  return r;
+}
+
+template <class Scalar, int W>
+struct Lanes {
+  using type = LaneArray<Scalar, W>;
+};
+
+#if defined(__GNUC__)
+template <int W>
+struct Lanes<double, W> {
+  typedef double type __attribute__((vector_size(W * sizeof(double))));
+};
+#endif
 
 }  // namespace detail
 
@@ -2846,8 +2920,13 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// From a precomputed State (see make_state): 667 mul, 451 add, 0 div, 0 sqrt.
+// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
+// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
+// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 174
+// mul, 106 add, 0 div on scalars and 282 mul, 205 add on vectors; 4 lanes (defined(__AVX__)): 174
+// mul, 106 add, 0 div on scalars and 378 mul, 242 add on vectors; 2 lanes (otherwise): 174 mul, 106
+// add, 0 div on scalars and 539 mul, 333 add on vectors; the counts below are those of the first.
+// From a precomputed State (see make_state): 456 mul, 311 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq,
@@ -2858,453 +2937,1398 @@ void inverse_dynamics_derivatives(
   const Scalar s4 = x.s[3];
   const Scalar c5 = x.c[4];
   const Scalar s5 = x.s[4];
-  dtau_dq[0] = Scalar(0);
-  const Scalar t7 = s2*qdd[0];
-  const Scalar t10 = c2*Scalar(9.81) - t7*Scalar(0.154);
-  const Scalar t12 = qd[1]*x.q[2];
-  const Scalar t1 = s2*qd[0];
-  const Scalar t27 = (t1*t1);
-  const Scalar t30 = t12*qd[1] - qdd[2] - t10 + t27*x.q[2];
-  const Scalar t0 = c2*qd[0];
-  const Scalar t6 = t0*qd[1];
-  const Scalar t8 = t6 + t7;
-  const Scalar t34 = t1*s4 + c4*qd[1];
-  const Scalar t39 = t8*c4 - (t34*qd[3] + s4*qdd[1]);
-  const Scalar t83 = qdd[4] - t39;
-  const Scalar t37 = t0 + qd[3];
-  const Scalar t59 = t34*s5;
-  const Scalar t60 = t37*c5 - t59;
-  const Scalar t63 = t34*c5;
-  const Scalar t64 = t63 + t37*s5;
-  const Scalar t103 = t60*t64;
-  const Scalar t104 = t103 - t83;
-  const Scalar t90 = (t64*t64);
-  const Scalar t32 = t1*c4 - s4*qd[1];
-  const Scalar t70 = qd[4] - t32;
-  const Scalar t114 = (t70*t70);
-  const Scalar t115 = t90 + t114;
-  const Scalar t171 = t104*s5 - t115*c5;
-  const Scalar t42 = t32*qd[3] + c4*qdd[1] + t8*s4;
-  const Scalar t228 = t42 + t32*t37;
-  const Scalar t14 = t8 + t6;
-  const Scalar t31 = t0*s4;
-  const Scalar t2 = c2*qdd[0];
-  const Scalar t3 = t1*qd[1];
-  const Scalar t4 = t2 - t3;
-  const Scalar t43 = t4*c4 - t31*qd[3];
-  const Scalar t13 = t4*x.q[2] + (t0*(Scalar(2)*qd[2]) - t1*t12);
-  const Scalar t16 = t0*x.q[2];
-  const Scalar t19 = t1*x.q[2];
-  const Scalar t20 = t10 + t16*t0 - t19*t1;
-  const Scalar t47 = t13*c4 + t20*s4;
-  const Scalar t55 = t32*Scalar(1.2240417934037098) - t37;
-  const Scalar t35 = t0*c4;
-  const Scalar t38 = t4*s4 + t35*qd[3];
-  const Scalar t65 = t1*c5;
-  const Scalar t66 = t31*s5 + t65;
-  const Scalar t71 = t38*c5 - (t66*qd[4] + t8*s5);
-  const Scalar t119 = t20*c4 - t13*s4;
-  const Scalar t118 = t60*Scalar(0.71316) - t70*Scalar(350.9517853333333);
-  const Scalar t129 = t66*t70;
-  const Scalar t127 = t60 + qd[5];
-  const Scalar t130 = t70*Scalar(0.71316) - t127 + t60*Scalar(350.9517853333333);
-  const Scalar t131 = t130*t35 - (t118*t66 + t129);
-  const Scalar t132 = t131*Scalar(0.055913401324029346)
-      + (t119*Scalar(40.122338522096975) - t71*Scalar(19.54835681696189));
-  const Scalar t56 = t1*s5;
-  const Scalar t57 = t31*c5 - t56;
-  const Scalar t78 = t38*s5 + (t57*qd[4] + t8*c5);
-  const Scalar t84 = t64*t66;
-  const Scalar t85 = t43 - t84;
-  const Scalar t123 = t60 - t70*Scalar(3.7392263540673434);
-  const Scalar t148 = t64*t35;
-  const Scalar t149 = t123*t57 + t148*Scalar(3.7392263540673434) + t85
-      - t78*Scalar(2.8044197655505076);
-  const Scalar t185 = t34*t35 + t8;
-  const Scalar t236 = t149*(c5*Scalar(0.019937600644122384))
-      + (t43 - t34*t1 - t185*Scalar(1.2240417934037098) - t55*t31 - t47*Scalar(4.2236983360171765))
-      - t132*s5;
-  const Scalar t17 = t14*x.q[2];
-  const Scalar t18 = t17 + (t1*(Scalar(2)*qd[2]) - (qd[0]*qd[0])*Scalar(0.154));
-  const Scalar t11 = s2*Scalar(63.701298701298704) + t2;
-  const Scalar t21 = t0*t1;
-  const Scalar t22 = qdd[1] - t21;
-  const Scalar t24 = t22*x.q[2];
-  const Scalar t25 = Scalar(2)*qd[1]*qd[2] - t11*Scalar(0.154) + t24;
-  const Scalar t49 = t18*s4 + t25*c4;
-  const Scalar t46 = t4 + qdd[3];
-  const Scalar t77 = t42*c5 + (t60*qd[4] + t46*s5);
-  const Scalar t145 = t60*t70;
-  const Scalar t91 = (t60*t60);
-  const Scalar t146 = t91 - t114;
-  const Scalar t147 = t145*Scalar(350.9517853333333) - t127*t70 - t146*Scalar(0.35658)
-      + t49*Scalar(717.58) + t77*Scalar(349.618452);
-  const Scalar t73 = t46*c5 - t64*qd[4] - t42*s5;
-  const Scalar t116 = t64*t70;
-  const Scalar t162 = qdd[5] - t116*Scalar(1.3333333333333333) + t73 + t104*Scalar(0.35658);
-  const Scalar t181 = t162*s5 - t147*c5;
-  const Scalar t189 = (t32*t32);
-  const Scalar t210 = (t37*t37);
-  const Scalar t229 = t228*Scalar(1.2240417934037098)
-      + (t189 - t210 - t30*Scalar(4.2236983360171765)) - t181*Scalar(0.055913401324029346);
-  const Scalar t52 = t18*c4 - t25*s4;
-  const Scalar t126 = t52*c5 - t30*s5;
-  const Scalar t199 = t32*t34;
-  const Scalar t200 = t46 - t199;
-  const Scalar t234 = t73 + t116;
-  const Scalar t235 = t127*(t64*Scalar(0.055913401324029346))
-      - (t103*Scalar(19.54835681696189) + t200) + t83*Scalar(19.622908018727262)
-      - t234*Scalar(0.019937600644122384) - t126*Scalar(40.122338522096975);
-  const Scalar t282 = t235*c4 - t229*s4;
-  const Scalar t175 = t104*c5 + t115*s5;
-  const Scalar t201 = t175 - t200*Scalar(0.10527049248864238);
-  const Scalar t188 = (t34*t34);
-  const Scalar t211 = t188 + t210;
-  const Scalar t212 = t77 + (t145 + t211*Scalar(0.10527049248864238));
-  const Scalar t247 = t201*c4 + t212*s4;
-  const Scalar t252 = t247*Scalar(0.07581845749092657) + (t18*Scalar(2.278702583527481) - t14);
-  const Scalar t287 = t252*x.q[2] - t18;
-  const Scalar t300 = t282 - (t236 + t14*Scalar(799.301269327399)) - t287*Scalar(529.1895911612095);
-  const Scalar t28 = t27 + (qd[1]*qd[1]);
-  const Scalar t253 = t27 - (t0*t0);
-  const Scalar t86 = t85 + t60*t57;
-  const Scalar t105 = t70*t35 - t64*t57;
-  const Scalar t106 = t105*Scalar(2);
-  const Scalar t186 = t185 + t32*t31;
-  const Scalar t187 = t186*Scalar(0.10527049248864238) - t106*s5 + t86*c5;
-  const Scalar t202 = t37*t1 - t34*t31;
-  const Scalar t203 = t202*Scalar(0.21054098497728477) + t129 + t60*t35 - t71;
-  const Scalar t254 = t187*s4 + t203*c4;
-  const Scalar t255 = t254*Scalar(0.07581845749092657) + (t20*Scalar(2.278702583527481) + t253);
-  const Scalar t304 = t28 - t255;
-  const Scalar t305 = t30*Scalar(30.054720960264593) - t228*Scalar(0.10527049248864238) - t171
-      - t304*Scalar(13.189400484963349) - t300*Scalar(0.16184267250350476);
-  const Scalar t262 = t212*c4 - t201*s4;
-  const Scalar t263 = t262 + (t25*Scalar(30.054720960264593) - t22*Scalar(13.189400484963349));
-  const Scalar t26 = t11*Scalar(0.077) + t19*t0;
-  const Scalar t264 = t32*t1 - t35*t37 - t38;
-  const Scalar t265 = t106*c5
-      + (t21*Scalar(26.378800969926697) - t26*Scalar(60.109441920529186) - t264*Scalar(0.10527049248864238))
-      + t86*s5;
-  const Scalar t177 = t147*s5 + t162*c5;
-  const Scalar t213 = t34*t37;
-  const Scalar t53 = t32*Scalar(1.6339311376277217) + t37;
-  const Scalar t54 = t32 - t37*Scalar(1.6339311376277217);
-  const Scalar t217 = t38 - t54*t1 + t53*t35;
-  const Scalar t218 = t132*c5
-      + (t149*(s5*Scalar(0.019937600644122384)) + (t26*Scalar(8.447396672034353) - t217*Scalar(1.2240417934037098)));
-  const Scalar t163 = t60*Scalar(980.4768971899714) + t70 - t127*Scalar(2.8044197655505076);
-  const Scalar t164 = t148 + t26*(s5*Scalar(4024.7910707274664)) - t43*Scalar(984.2161235440387)
-      - t47*(c5*Scalar(2012.3955353637332)) + (t78 + t84*Scalar(977.6724774244209)) - t163*t57;
-  const Scalar t230 = t164*Scalar(0.019937600644122384) + t186;
-  const Scalar t272 = t187*c4 - t203*s4;
-  const Scalar t273 = t272*Scalar(0.07581845749092657)
-      + (t13*Scalar(2.278702583527481) + (t3 - t4));
-  const Scalar t288 = t273*x.q[2] - t13;
-  const Scalar t301 = t4 - t3;
-  const Scalar t302 = t177*Scalar(0.055913401324029346)
-      + (t200*Scalar(1.2240417934037098) + (t213 - t301*Scalar(799.301269327399)) + t39 - t52*Scalar(4.2236983360171765))
-      + t230*c4 + t218*s4 - t288*Scalar(529.1895911612095);
-  const Scalar t306 = t263 - t265 - t302*Scalar(0.16184267250350476);
-  const Scalar t321 = t305*c2 + t306*s2;
-  dtau_dq[1] = t321*Scalar(0.033152196);
-  const Scalar t48 = t14*c4 - t22*s4;
-  const Scalar t120 = t14*s4 + t22*c4;
-  const Scalar t237 = t120*(s5*Scalar(0.215274)) - t48*Scalar(0.022662);
-  const Scalar t289 = t22*c2 - t28*s2;
-  const Scalar t124 = t48*c5 - t28*s5;
-  const Scalar t219 = t120*c5 - t28*Scalar(0.10527049248864238);
-  const Scalar t290 = t124*c4 + t219*s4;
-  const Scalar t291 = t252
-      + (t290*Scalar(0.07581845749092657) + (t17*Scalar(2.278702583527481) - t14));
-  dtau_dq[2] = t291*(s2*Scalar(2.839335)) + (t237*c2 - t289*Scalar(0.99638));
-  const Scalar t58 = t32*c5;
-  const Scalar t79 = t39*s5 + t58*qd[4];
-  const Scalar t150 = t64*t34;
-  const Scalar t67 = t32*s5;
-  const Scalar t87 = t64*t67;
-  const Scalar t88 = t42 + t87;
-  const Scalar t151 = t123*t58 - t88;
-  const Scalar t152 = t150 - t151*Scalar(0.267435) + t79*Scalar(0.75);
-  const Scalar t72 = t39*c5 - t67*qd[4];
-  const Scalar t133 = t67*t70;
-  const Scalar t134 = t118*t67 + t133 + t130*t34;
-  const Scalar t135 = t134*Scalar(0.055913401324029346)
-      + (t52*Scalar(40.122338522096975) + t72*Scalar(19.54835681696189));
-  const Scalar t238 = t135*s5 - (t42 + t55*t32);
-  const Scalar t239 = t152*(c5*Scalar(0.0004)) - (t49*Scalar(0.022662) + t188*Scalar(0.0065675228))
-      - t238*Scalar(0.00536544);
-  const Scalar t89 = t88 - t60*t58;
-  const Scalar t107 = t64*t58 + t70*t34;
-  const Scalar t190 = t188 - t189;
-  const Scalar t191 = t190*Scalar(0.10527049248864238) - t107*(s5*Scalar(2)) + t89*c5;
-  const Scalar t204 = t72 + (t199*Scalar(0.21054098497728477) - t133 + t60*t34);
-  const Scalar t248 = t247 - (t191*s4 + t204*c4);
-  const Scalar t307 = t239 - t248*Scalar(0.033152196);
-  const Scalar t214 = t39 - t213;
-  const Scalar t215 = t107*(c5*Scalar(2)) - t214*Scalar(0.10527049248864238) + t89*s5;
-  const Scalar t274 = t191*c4 - t204*s4 - t262;
-  const Scalar t165 = t42*Scalar(984.2161235440387) - t150 + t87*Scalar(977.6724774244209)
-      + t49*(c5*Scalar(2012.3955353637332)) + (t79 - t163*t58);
-  const Scalar t231 = t165*Scalar(0.019937600644122384) - t190;
-  const Scalar t298 = t229 - t231;
-  const Scalar t220 = t53*t34 - t39;
-  const Scalar t221 = t135*c5
-      + (t152*(s5*Scalar(0.07455120176537246)) - t220*Scalar(1.2240417934037098));
-  const Scalar t299 = t221 + t235;
-  const Scalar t308 = t298*c4 + t299*s4;
-  const Scalar t309 = t308*Scalar(0.16184267250350476)
-      + (t215 - t274*(Scalar(6.4935064935064934)*x.q[2]));
-  dtau_dq[3] = t309*(s2*Scalar(0.033152196)) - t307*c2;
-  const Scalar t136 = t118*t64 + t116 + t73*Scalar(349.618452);
-  const Scalar t153 = t123*t60 - t90;
-  const Scalar t154 = t153*Scalar(0.35658) - t77;
-  const Scalar t182 = t136*s5 + t154*c5 - t181;
-  const Scalar t117 = t116 - t73;
-  const Scalar t92 = t91 - t90;
-  const Scalar t108 = t103*Scalar(2);
-  const Scalar t172 = t108*s5 + t92*c5 - t171;
-  const Scalar t249 = t172*s4 + t117*c4;
-  const Scalar t310 = t182*Scalar(0.00904917429904191) + t249;
-  const Scalar t176 = t175 + (t92*s5 - t108*c5);
-  const Scalar t166 = t163*t60 - t77;
-  const Scalar t167 = t166*Scalar(0.0004969202040190641)
-      - (t52*s5 + (t90*Scalar(0.485825206945567) + t30*c5));
-  const Scalar t178 = t136*c5 - t154*s5 - t177;
-  const Scalar t179 = t178*Scalar(0.001393572842052454);
-  const Scalar t275 = t172*c4 - t117*s4;
-  const Scalar t292 = t179*s4 + (t275*x.q[2] + t167*c4);
-  const Scalar t311 = t176 - t292*Scalar(6.4935064935064934);
-  const Scalar t326 = t310*c2 - t311*s2;
-  dtau_dq[4] = t326*Scalar(0.033152196);
-  dtau_dq[5] = Scalar(0);
-  dtau_dq[6] = Scalar(0);
-  const Scalar t281 = t218*c4 - t230*s4;
-  const Scalar t322 = t255*x.q[2] - t20;
-  dtau_dq[7] = t253*Scalar(4.2886030025) - t281*Scalar(0.00536544) - t322*Scalar(2.839335);
-  const Scalar t323 = t263 + (t219*c4 - (t124*s4 + t22*Scalar(13.189400484963349)));
-  dtau_dq[8] = t323*Scalar(0.215274) + t24*Scalar(6.47);
-  const Scalar t283 = t282 + (t221*c4 + t231*s4);
-  dtau_dq[9] = t283*Scalar(0.00536544) - t248*(Scalar(0.215274)*x.q[2]);
-  const Scalar t324 = t249*x.q[2] + t167*s4 - t179*c4;
-  dtau_dq[10] = -t324*Scalar(0.215274);
-  dtau_dq[11] = Scalar(0);
-  dtau_dq[12] = Scalar(0);
-  dtau_dq[13] = t265*Scalar(0.215274);
-  dtau_dq[14] = -t28*Scalar(6.47);
-  dtau_dq[15] = -t215*Scalar(0.215274);
-  dtau_dq[16] = t176*Scalar(0.215274);
-  dtau_dq[17] = Scalar(0);
-  dtau_dq[18] = Scalar(0);
-  dtau_dq[19] = t236*Scalar(0.00536544);
-  dtau_dq[20] = t237;
-  dtau_dq[21] = -t239;
-  dtau_dq[22] = t182*Scalar(0.0003);
-  dtau_dq[23] = Scalar(0);
-  dtau_dq[24] = Scalar(0);
-  dtau_dq[25] = t164*Scalar(0.000106974);
-  dtau_dq[26] = -t124*Scalar(0.215274);
-  dtau_dq[27] = t165*Scalar(0.000106974);
-  dtau_dq[28] = -t167*Scalar(0.215274);
-  dtau_dq[29] = Scalar(0);
-  dtau_dq[30] = Scalar(0);
-  dtau_dq[31] = -t78*Scalar(0.0003);
-  dtau_dq[32] = Scalar(0);
-  dtau_dq[33] = -t79*Scalar(0.0003);
-  dtau_dq[34] = -t77*Scalar(0.0003);
-  dtau_dq[35] = Scalar(0);
-  const Scalar t9 = s2*qd[1];
-  const Scalar t5 = c2*qd[1];
-  const Scalar t15 = c2*t12 - Scalar(0.308)*qd[0] + s2*(Scalar(2)*qd[2]) + t5*x.q[2];
-  const Scalar t23 = t16*s2 + t19*c2;
-  const Scalar t50 = t15*c4 + t23*s4;
-  const Scalar t36 = c4*s2;
-  const Scalar t33 = s2*s4;
-  const Scalar t68 = c2*c5 - t33*s5;
-  const Scalar t40 = t36*qd[3] + t5*s4;
-  const Scalar t74 = t40*c5 - t9*s5 + t68*qd[4];
-  const Scalar t121 = t23*c4 - t15*s4;
-  const Scalar t137 = t70*t68;
-  const Scalar t138 = t118*t68 - t74*Scalar(349.618452) + (t121*Scalar(717.58) + t137) + t130*t36;
-  const Scalar t61 = t33*c5 + c2*s5;
-  const Scalar t80 = t40*s5 + t9*c5 + t61*qd[4];
-  const Scalar t155 = t64*t36;
-  const Scalar t44 = t5*c4 - t33*qd[3];
-  const Scalar t93 = t64*t68;
-  const Scalar t94 = t93 + t44;
-  const Scalar t156 = t123*t61 + t94;
-  const Scalar t157 = t156*Scalar(0.267435) + (t155 - t80*Scalar(0.75));
-  const Scalar t192 = t34*t36 + t9;
-  const Scalar t240 = t55*t33 - (t34*c2 + t44);
-  const Scalar t241 = t157*(c5*Scalar(0.060905764956004416))
-      - (t240*Scalar(0.8169655688138608) + (t50*Scalar(3.4506161135824303) + t192))
-      - t138*(s5*Scalar(0.04567932371700331));
-  const Scalar t256 = t1*c2;
-  const Scalar t257 = t0*s2 + t256;
-  const Scalar t95 = t94 + t60*t61;
-  const Scalar t109 = t70*t36 - t64*t61;
-  const Scalar t110 = t109*Scalar(2);
-  const Scalar t193 = t192 + t32*t33;
-  const Scalar t194 = t193*Scalar(0.10527049248864238) - t110*s5 + t95*c5;
-  const Scalar t205 = t34*t33 + t37*c2;
-  const Scalar t206 = t205*Scalar(0.21054098497728477) + t137 + (t74 - t60*t36);
-  const Scalar t258 = t206*c4 - t194*s4;
-  const Scalar t259 = t258*Scalar(0.07581845749092657) + (t257 - t23*Scalar(2.278702583527481));
-  const Scalar t312 = t259 + (t9*Scalar(0.03659170330239436) - t241*Scalar(0.015019802858081892));
-  const Scalar t29 = t19*s2;
-  const Scalar t266 = t32*c2 + (t37*t36 + t40);
-  const Scalar t267 = t110*c5 + t95*s5;
-  const Scalar t268 = t267*Scalar(0.07581845749092657)
-      + (t266*Scalar(0.007981446359799037) + (s2*Scalar(2)*t1 - t29*Scalar(4.557405167054962)));
-  const Scalar t222 = t53*t36 + (t54*c2 + t40) - t138*(c5*Scalar(0.04567932371700331));
-  const Scalar t223 = t222*Scalar(0.002313049640144611)
-      - (t157*(s5*Scalar(0.0001408780577142183)) + t29*Scalar(0.015962892719598075));
-  const Scalar t168 = t155 + (t29*(s5*Scalar(4024.7910707274664)) - t44*Scalar(984.2161235440387))
-      + t80 - (t50*(c5*Scalar(2012.3955353637332)) + t93*Scalar(977.6724774244209)) - t163*t61;
-  const Scalar t232 = t168*Scalar(3.767572336480197e-05) + t193*Scalar(0.0018896819149554385);
-  const Scalar t276 = t194*c4 + t206*s4;
-  const Scalar t277 = t5*Scalar(2) - t15*Scalar(2.278702583527481)
-      - t276*Scalar(0.07581845749092657);
-  const Scalar t293 = t223*s4 + (t5*Scalar(3.026485428806393) - t15 - t232*c4) - t277*x.q[2];
-  const Scalar t313 = t268 - t293*Scalar(6.4935064935064934);
-  const Scalar t327 = t313*s2 + t312*c2;
-  dtau_dqd[0] = -t327*Scalar(0.43725759);
-  const Scalar t51 = t16*c4 - s4*qd[2];
-  const Scalar t195 = t1 - t34*s4;
-  const Scalar t45 = c4*qd[3] - t35;
-  const Scalar t41 = s4*qd[3] - t31;
-  const Scalar t69 = c4*s5;
-  const Scalar t75 = t41*c5 + (t56 + t69*qd[4]);
-  const Scalar t122 = t16*s4 + c4*qd[2];
-  const Scalar t139 = t70*t69;
-  const Scalar t140 = t118*t69 + t139 + t130*s4;
-  const Scalar t141 = t140*Scalar(0.055913401324029346)
-      + (t122*Scalar(80.24467704419395) - t75*Scalar(19.54835681696189));
-  const Scalar t62 = c4*c5;
-  const Scalar t81 = t62*qd[4] + t65 - t41*s5;
-  const Scalar t158 = t64*s4;
-  const Scalar t96 = t64*t69;
-  const Scalar t97 = t96 + t45;
-  const Scalar t159 = t123*t62 - t97;
-  const Scalar t160 = t158*Scalar(0.07455120176537246) + t81*Scalar(0.055913401324029346)
-      - t159*Scalar(0.019937600644122384);
-  const Scalar t242 = t160*c5 + (t55*c4 + t45) - t141*s5;
-  const Scalar t243 = t242*Scalar(0.03484051948051948)
-      + (t195*Scalar(0.042646251948051946) + t51*Scalar(0.2943116883116883));
-  const Scalar t196 = t195 + t32*c4;
-  const Scalar t98 = t60*t62 - t97;
-  const Scalar t99 = -t98*Scalar(0.5);
-  const Scalar t111 = t64*t62 + t70*s4;
-  const Scalar t197 = t99*c5 - t111*s5;
-  const Scalar t198 = t196*Scalar(0.10527049248864238) - t197*Scalar(2);
-  const Scalar t207 = t60*s4;
-  const Scalar t208 = t207 - t75 + (t34*(c4*Scalar(0.21054098497728477)) - t139);
-  const Scalar t260 = t208*c4 - t198*s4;
-  const Scalar t261 = t260*Scalar(0.215274) + Scalar(12.94)*qd[2];
-  const Scalar t314 = t261 + t243;
-  const Scalar t269 = t37*s4 + t41;
-  const Scalar t270 = t99*s5 + t111*c5;
-  const Scalar t271 = t270*Scalar(0.430548)
-      + (t269*Scalar(0.022662) + (t12*Scalar(12.94) - Scalar(5.67867)*qd[1]));
-  const Scalar t224 = t53*s4 + t41;
-  const Scalar t225 = t141*c5
-      + (t160*s5 - (t224*Scalar(1.2240417934037098) + t12*Scalar(8.447396672034353)));
-  const Scalar t125 = t51*c5 - s5*t12;
-  const Scalar t169 = t125*Scalar(4024.7910707274664)
-      + (t158 - (t81 + t45*Scalar(984.2161235440387))) - t96*Scalar(977.6724774244209) + t163*t62;
-  const Scalar t233 = t196 - t169*Scalar(0.019937600644122384);
-  const Scalar t278 = t198*c4
-      + (t208*s4 + (t16*Scalar(60.109441920529186) - t0*Scalar(26.378800969926697)));
-  const Scalar t294 = t233*c4 + (t16*Scalar(1058.379182322419) - t0*Scalar(1601.584586725413))
-      - t225*s4 - t278*(Scalar(40.122338522096975)*x.q[2]);
-  const Scalar t315 = t271 - t294*Scalar(0.03484051948051948);
-  const Scalar t328 = t314*c2 - t315*s2;
-  dtau_dqd[1] = -(t328*Scalar(0.154) + t256*Scalar(0.016));
-  const Scalar t244 = t59*Scalar(0.430548) - t32*Scalar(0.045324);
-  const Scalar t295 = t58*c4 + (t19*Scalar(30.054720960264593) - t1*Scalar(13.189400484963349))
-      + t63*s4;
-  dtau_dqd[2] = t244*c2 - t5*Scalar(1.99276) + t295*(s2*Scalar(0.430548));
-  const Scalar t76 = t58 + c5*qd[4];
-  const Scalar t128 = t70*c5;
-  const Scalar t142 = t118*c5 + t128;
-  const Scalar t143 = t142*Scalar(2.8044197655505076) - t76*Scalar(980.4768971899714);
-  const Scalar t82 = t67 + s5*qd[4];
-  const Scalar t100 = t64*c5;
-  const Scalar t101 = t34 - t100;
-  const Scalar t161 = t123*s5 - (t101 + t82*Scalar(2.8044197655505076));
-  const Scalar t245 = t161*c5 - t143*s5;
-  const Scalar t246 = t245*Scalar(0.000106974);
-  const Scalar t102 = t60*s5 - t101;
-  const Scalar t112 = t64*s5;
-  const Scalar t113 = t112*Scalar(2);
-  const Scalar t173 = t102*c5 + t113*s5;
-  const Scalar t209 = t128 + t37*Scalar(0.21054098497728477) + t76;
-  const Scalar t250 = t209*c4 - t173*s4;
-  const Scalar t316 = t246 - t250*Scalar(0.033152196);
-  const Scalar t216 = t113*c5 - t32*Scalar(0.21054098497728477) - t102*s5;
-  const Scalar t279 = t173*c4 + t209*s4;
-  const Scalar t170 = t163*s5
-      + (t100*Scalar(977.6724774244209) - (t82 + t34*Scalar(984.2161235440387)));
-  const Scalar t226 = t54 + t32;
-  const Scalar t227 = t143*c5 + (t161*s5 - t226*Scalar(61.393635836745375));
-  const Scalar t317 = t170*c4 - t227*s4;
-  const Scalar t318 = t317*Scalar(0.003226754571552364)
-      + (t279*(Scalar(6.4935064935064934)*x.q[2]) + t216);
-  dtau_dqd[3] = t318*(s2*Scalar(0.033152196)) + t316*c2;
-  const Scalar t144 = t130*Scalar(0.42857142857142855) + t60*Scalar(149.83647942857144);
-  const Scalar t183 = t144*s5 - t100;
-  const Scalar t184 = -t183*Scalar(0.0007);
-  const Scalar t174 = t70*s5;
-  const Scalar t251 = t60*c4 - t174*s4;
-  const Scalar t319 = t184 + t251*Scalar(0.066304392);
-  const Scalar t180 = t144*c5 + t112;
-  const Scalar t280 = t174*c4 + t207;
-  const Scalar t320 = t180*(s4*Scalar(0.010557370015548894))
-      + (t280*(Scalar(6.4935064935064934)*x.q[2]) + t128);
-  dtau_dqd[4] = t320*(s2*Scalar(0.066304392)) - t319*c2;
-  const Scalar t296 = t128*s4 + t64*c4;
-  const Scalar t303 = t296*s2 + t174*c2;
-  dtau_dqd[5] = -t303*Scalar(0.0003);
-  const Scalar t325 = t223*c4 + (t232*s4 + t23) + t259*x.q[2];
-  dtau_dqd[6] = t325*Scalar(2.839335) - t257*Scalar(4.2886030025);
-  const Scalar t284 = t225*c4 + t233*s4;
-  dtau_dqd[7] = t261*x.q[2] + (t284*Scalar(0.00536544) - Scalar(5.67867)*qd[2]);
-  const Scalar t285 = t63*c4 - (t58*s4 + Scalar(13.189400484963349)*qd[1]);
-  dtau_dqd[8] = t285*Scalar(0.430548) + t12*Scalar(12.94);
-  const Scalar t286 = t227*c4 + t170*s4;
-  dtau_dqd[9] = t250*(Scalar(0.215274)*x.q[2]) - t286*Scalar(0.000106974);
-  dtau_dqd[10] = t180*(c4*Scalar(0.0007)) + t251*(Scalar(0.430548)*x.q[2]);
-  const Scalar t297 = t128*c4 - t158;
-  dtau_dqd[11] = -t297*Scalar(0.0003);
-  dtau_dqd[12] = t268*Scalar(2.839335);
-  dtau_dqd[13] = -t271;
-  dtau_dqd[14] = Scalar(0);
-  dtau_dqd[15] = -t216*Scalar(0.215274);
-  dtau_dqd[16] = -t128*Scalar(0.430548);
-  dtau_dqd[17] = Scalar(0);
-  dtau_dqd[18] = t241*Scalar(0.0065675228);
-  dtau_dqd[19] = -t243*Scalar(0.154);
-  dtau_dqd[20] = t244;
-  dtau_dqd[21] = t246;
-  dtau_dqd[22] = -t184;
-  dtau_dqd[23] = -t174*Scalar(0.0003);
-  dtau_dqd[24] = t168*Scalar(0.000106974);
-  dtau_dqd[25] = -t169*Scalar(0.000106974);
-  dtau_dqd[26] = -t58*Scalar(0.430548);
-  dtau_dqd[27] = -t170*Scalar(0.000106974);
-  dtau_dqd[28] = Scalar(0);
-  dtau_dqd[29] = t64*Scalar(0.0003);
-  dtau_dqd[30] = -t80*Scalar(0.0003);
-  dtau_dqd[31] = -t81*Scalar(0.0003);
-  dtau_dqd[32] = Scalar(0);
-  dtau_dqd[33] = -t82*Scalar(0.0003);
-  dtau_dqd[34] = -t64*Scalar(0.0003);
-  dtau_dqd[35] = Scalar(0);
+  #if defined(__AVX512F__)
+  using Vec = typename detail::Lanes<Scalar, 8>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  Vec r4{};
+  r4[4] = Scalar(1);
+  Vec r5{};
+  r5[5] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t69 = c2*qd[0];
+  const Vec r8 = t69*r1;
+  const Vec r9 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t70 = -s2*qd[0];
+  const Vec r10 = t70*r1;
+  const Vec r11 = c2*r0;
+  const Scalar t2 = t1*qd[1];
+  const Vec r12 = r10*qd[1];
+  const Vec r13 = r11*qd[1] + t1*r1;
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t71 = c2*qdd[0];
+  const Vec r14 = t71*r1;
+  const Scalar t4 = t2 + t3;
+  const Vec r15 = r12 + r14;
+  // Link 3, outward
+  const Scalar t5 = t4 + t2;
+  const Vec r16 = r15 + r12;
+  const Vec r17 = r13*Scalar(2);
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
+  const Scalar t74 = t5*Scalar(6.4935064935064934);
+  const Vec r18 = r16*t73 + r8*t72 + t74*r2;
+  const Scalar t75 = -Scalar(2)*qd[0];
+  const Scalar t76 = t0*Scalar(12.987012987012987);
+  const Vec r19 = r17*t73 + (r9*t72 + t75*r0 + t76*r2);
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t77 = -s2*qdd[0];
+  const Vec r20 = t77*r1;
+  const Scalar t8 = t0*x.q[2];
+  const Vec r21 = r8*x.q[2] + t0*r2;
+  const Vec r22 = r9*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Vec r23 = qdd[1]*r2 - r10*t8 - r21*t1;
+  const Vec r24 = -(r22*t1 + t8*r11);
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t78 = c2*Scalar(63.701298701298704);
+  const Vec r25 = r20 + t78*r1 - r23*Scalar(6.4935064935064934);
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r26 = t79*r1 + t80*r2 - r24*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t81 = Scalar(2)*qd[1];
+  const Vec r27 = t81*r1;
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Vec r28 = r21*t0 + (r8*t8 + t11*r2);
+  const Vec r29 = r22*t0 + r27*x.q[2] + t8*r9;
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
+  const Scalar t82 = s2*Scalar(63.701298701298704);
+  const Vec r30 = r28*Scalar(6.4935064935064934) + (r14 + t82*r1);
+  const Vec r31 = r29*Scalar(6.4935064935064934);
+  // Link 4, outward
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t83 = t0*c4 - s4*qd[1];
+  const Vec r32 = t83*r3 + r8*s4;
+  const Vec r33 = r9*s4 + c4*r1;
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Scalar t84 = -(t0*s4 + c4*qd[1]);
+  const Vec r34 = t84*r3 + r8*c4;
+  const Vec r35 = r9*c4 - s4*r1;
+  const Scalar t16 = t1 + qd[3];
+  const Vec r36 = r11 + r3;
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t85 = t4*c4 - s4*qdd[1];
+  const Vec r37 = r34*qd[3] + r15*s4 + t85*r3;
+  const Vec r38 = r13*s4 + r35*qd[3] + t15*r3;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
+  const Vec r39 = r15*c4 - r32*qd[3] + t86*r3;
+  const Vec r40 = r13*c4 - r33*qd[3] - t14*r3;
+  const Scalar t19 = t0*qd[1];
+  const Vec r41 = r8*qd[1];
+  const Vec r42 = r9*qd[1] + t0*r1;
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Vec r43 = r20 - r41;
+  const Vec r44 = -r42;
+  const Scalar t21 = t10*s4 + t6*c4;
+  const Scalar t87 = t10*c4 - t6*s4;
+  const Vec r45 = r18*c4 + r25*s4 + t87*r3;
+  const Vec r46 = r19*c4 + r26*s4;
+  // Link 5, outward
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t88 = t16*c5 - t14*s5;
+  const Vec r47 = r32*c5 + r10*s5 + t88*r4;
+  const Vec r48 = r33*c5 + r36*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Scalar t89 = -(t14*c5 + t16*s5);
+  const Vec r49 = r10*c5 - r32*s5 + t89*r4;
+  const Vec r50 = r36*c5 - r33*s5;
+  const Scalar t24 = qd[4] - t15;
+  const Vec r51 = -r34;
+  const Vec r52 = r4 - r35;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t90 = t20*c5 - t17*s5;
+  const Vec r53 = r37*c5 + r43*s5 + (r49*qd[4] + t90*r4);
+  const Vec r54 = r38*c5 + t23*r4 + (r50*qd[4] + r44*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Scalar t91 = -(t17*c5 + t20*s5);
+  const Vec r55 = r43*c5 - r37*s5 + (t91*r4 - r47*qd[4]);
+  const Vec r56 = r44*c5 - r48*qd[4] - (r38*s5 + t22*r4);
+  const Scalar t27 = qdd[4] - t18;
+  const Vec r57 = -r39;
+  const Vec r58 = -r40;
+  const Scalar t28 = t22*t23;
+  const Vec r59 = r47*t23 + r49*t22;
+  const Vec r60 = r48*t23 + r50*t22;
+  const Scalar t29 = t28 - t27;
+  const Vec r61 = r59 - r57;
+  const Vec r62 = r60 - r58;
+  const Scalar t30 = (t24*t24);
+  const Scalar t92 = t24*Scalar(2);
+  const Vec r63 = r51*t92;
+  const Vec r64 = t92*r52;
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t93 = t22*Scalar(2);
+  const Vec r65 = r47*t93 + r63;
+  const Vec r66 = t93*r48 + r64;
+  const Scalar t32 = t10*c4 - t6*s4;
+  const Scalar t94 = -(t10*s4 + t6*c4);
+  const Vec r67 = r25*c4 - r18*s4 + t94*r3;
+  const Vec r68 = r26*c4 - r19*s4;
+  // Link 6, outward
+  const Scalar t33 = t23 + qd[5];
+  const Vec r69 = r50 + r5;
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
+  const Vec r70 = r49*Scalar(2.8044197655505076);
+  const Vec r71 = r69*Scalar(2.8044197655505076);
+  const Scalar t35 = t26 + qdd[5];
+  // Link 5, inward
+  const Scalar t36 = t23*t24;
+  const Vec r72 = r49*t24 + r51*t23;
+  const Vec r73 = r50*t24 + t23*r52;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t95 = t23*Scalar(2);
+  const Vec r74 = r49*t95 + (t34*r51 - r63) + r70*t24 - r72*Scalar(984.2161235440387)
+      - r53*Scalar(980.4768971899714) + r67*Scalar(309.90891244601494);
+  const Vec r75 = t34*r52 + (t95*r50 - r64) - r54*Scalar(980.4768971899714)
+      + (r68*Scalar(309.90891244601494) + (r71*t24 - r73*Scalar(984.2161235440387)));
+  const Scalar t38 = t22*t24;
+  const Vec r76 = r47*t24 + r51*t22;
+  const Vec r77 = r48*t24 + t22*r52;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Vec r78 = r55*Scalar(2.8044197655505076) + (r61 - r76*Scalar(3.7392263540673434));
+  const Vec r79 = r56*Scalar(2.8044197655505076) + (r62 - r77*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Vec r80 = r70*t22 + r47*t34 - (r55 + r76);
+  const Vec r81 = t34*r48 - r56 + (r71*t22 - r77);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t96 = -(t21*s5 + t13*c5);
+  const Vec r82 = r45*c5 + (t96*r4 - r30*s5);
+  const Vec r83 = r46*c5 - r31*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
+  const Vec r84 = r59 - r57*Scalar(1.0038136812451002) - r80*Scalar(0.0010199118437833482)
+      + r82*Scalar(0.3160797702977073);
+  const Vec r85 = r83*Scalar(0.3160797702977073) + (r60 - r58*Scalar(1.0038136812451002))
+      - r81*Scalar(0.0010199118437833482);
+  // Link 4, inward
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t97 = t31*c5 - t29*s5;
+  const Vec r86 = r61*c5 + (r65*s5 + t97*r4);
+  const Vec r87 = r62*c5 + r66*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Vec r88 = r43 - r32*t15 - r34*t14;
+  const Vec r89 = r44 - r33*t15 - r35*t14;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Vec r90 = r86*Scalar(9.499338099020386) - r88;
+  const Vec r91 = r87*Scalar(9.499338099020386) - r89;
+  const Scalar t46 = (t16*t16);
+  const Scalar t98 = t16*Scalar(2);
+  const Vec r92 = t98*r10;
+  const Vec r93 = t98*r36;
+  const Scalar t47 = t25 + t36;
+  const Vec r94 = r53 + r72;
+  const Vec r95 = r54 + r73;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t99 = t14*Scalar(2);
+  const Vec r96 = r94*Scalar(9.499338099020386) + (r32*t99 + r92);
+  const Vec r97 = r95*Scalar(9.499338099020386) + (t99*r33 + r93);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t100 = t39*c5 - t37*s5;
+  const Vec r98 = r74*c5 + (r78*s5 + t100*r4);
+  const Vec r99 = r75*c5 + r79*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Vec r100 = r37 + (r34*t16 + t15*r10);
+  const Vec r101 = r38 + (r35*t16 + t15*r36);
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t101 = -t15*Scalar(2);
+  const Vec r102 = r98*Scalar(0.019937600644122384)
+      + (r30*Scalar(0.6504495437466452) + (r34*t101 + r92) - r100*Scalar(1.2240417934037098));
+  const Vec r103 = r99*Scalar(0.019937600644122384)
+      + (r31*Scalar(0.6504495437466452) + (t101*r35 + r93) - r101*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Vec r104 = -(r84*Scalar(19.54835681696189) + r88);
+  const Vec r105 = -(r85*Scalar(19.54835681696189) + r89);
+  const Scalar t53 = t18 + t14*t16;
+  const Vec r106 = r39 + (r32*t16 + t14*r10);
+  const Vec r107 = r40 + (r33*t16 + t14*r36);
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t102 = -(t37*c5 + t39*s5);
+  const Vec r108 = r78*c5 + t102*r4 - r74*s5;
+  const Vec r109 = r79*c5 - r75*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
+  const Vec r110 = r108*Scalar(0.030652032637735575)
+      + (r106*Scalar(1.5373982649598217) + r88*Scalar(1.8818397294171718) - r45);
+  const Vec r111 = r109*Scalar(0.030652032637735575)
+      + (r107*Scalar(1.5373982649598217) + r89*Scalar(1.8818397294171718) - r46);
+  // Link 3, inward
+  const Scalar t56 = t0*t1;
+  const Vec r112 = r10*t0 + r8*t1;
+  const Vec r113 = r11*t0 + r9*t1;
+  const Scalar t57 = qdd[1] - t56;
+  const Vec r114 = -r112;
+  const Vec r115 = -r113;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t103 = -(t45*c4 + t48*s4);
+  const Vec r116 = t103*r3 - r90*s4
+      + (r96*c4 - (r25*Scalar(43.96699320448327) + r114*Scalar(125.2905745300503)));
+  const Vec r117 = r97*c4
+      - (r91*s4 + (r26*Scalar(43.96699320448327) + r115*Scalar(125.2905745300503)));
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t104 = -(t29*c5 + t31*s5);
+  const Vec r118 = r65*c5 + t104*r4 - r61*s5;
+  const Vec r119 = r66*c5 - r62*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t105 = t0*Scalar(2);
+  const Vec r120 = r8*t105;
+  const Vec r121 = t105*r9 + r27;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Vec r122 = r118*Scalar(9.499338099020386)
+      + (r30*Scalar(43.96699320448327) - (r100 + r120*Scalar(125.2905745300503)));
+  const Vec r123 = r119*Scalar(9.499338099020386)
+      + (r31*Scalar(43.96699320448327) - (r101 + r121*Scalar(125.2905745300503)));
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t106 = t48*c4 - t45*s4;
+  const Vec r124 = r90*c4 + (r96*s4 + t106*r3);
+  const Vec r125 = r91*c4 + r97*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Vec r126 = r124*Scalar(4.2236983360171765)
+      + (r18*Scalar(185.70331603745453) - r16*Scalar(529.1895911612095));
+  const Vec r127 = r125*Scalar(4.2236983360171765)
+      + (r19*Scalar(185.70331603745453) - r17*Scalar(529.1895911612095));
+  const Scalar t107 = -(t51*s4 + t52*c4);
+  const Vec r128 = r102*c4 - r104*s4 + (t107*r3 - r25*Scalar(81.49519703882626));
+  const Vec r129 = r103*c4 - (r105*s4 + r26*Scalar(81.49519703882626));
+  // Link 2, inward
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t108 = t51*c4 - t52*s4;
+  const Vec r130 = r102*s4 + r104*c4
+      + (r18*Scalar(81.49519703882626) - (r15*Scalar(799.301269327399) + r12*Scalar(802.283317398014)) - t63*r2 + t108*r3)
+      - r126*x.q[2];
+  const Vec r131 = r103*s4
+      + (r105*c4 + (r19*Scalar(81.49519703882626) - r13*Scalar(1601.584586725413))) - r127*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Vec r132 = r41*Scalar(4.584595529790128) - r110 + r116;
+  const Vec r133 = r117 + r42*Scalar(4.584595529790128) - r111;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Vec r134 = r122 - r130*Scalar(1.5373982649598217);
+  const Vec r135 = r123 - r131*Scalar(1.5373982649598217);
+  const Scalar t109 = -(t67*c2 + t66*s2);
+  const Vec r136 = t109*r1 + r132*c2 - r134*s2;
+  const Vec r137 = r133*c2 - r135*s2;
+  const Vec r138 = -r136*Scalar(0.003489948);
+  const Vec r139 = -r137*Scalar(0.003489948);
+  const Scalar t110 = Scalar(0.022662)*x.q[2];
+  const Scalar t111 = t58*Scalar(0.022662);
+  const Vec r140 = r116*t110 + (t111*r2 - r112*Scalar(4.2886030025)) - r128*Scalar(0.00536544);
+  const Vec r141 = r117*t110 - r113*Scalar(4.2886030025) - r129*Scalar(0.00536544);
+  const Vec r142 = -r122*Scalar(0.022662);
+  const Vec r143 = -r123*Scalar(0.022662);
+  const Vec r144 = r110*Scalar(0.003489948);
+  const Vec r145 = r111*Scalar(0.003489948);
+  const Vec r146 = -r84*Scalar(0.1048855356);
+  const Vec r147 = -r85*Scalar(0.1048855356);
+  const Vec r148 = r55*Scalar(0.0003);
+  const Vec r149 = r56*Scalar(0.0003);
+  dtau_dq[0] = r138[0];
+  dtau_dq[1] = r138[1];
+  dtau_dq[2] = r138[2];
+  dtau_dq[3] = r138[3];
+  dtau_dq[4] = r138[4];
+  dtau_dq[5] = r138[5];
+  dtau_dq[6] = r140[0];
+  dtau_dq[7] = r140[1];
+  dtau_dq[8] = r140[2];
+  dtau_dq[9] = r140[3];
+  dtau_dq[10] = r140[4];
+  dtau_dq[11] = r140[5];
+  dtau_dq[12] = r142[0];
+  dtau_dq[13] = r142[1];
+  dtau_dq[14] = r142[2];
+  dtau_dq[15] = r142[3];
+  dtau_dq[16] = r142[4];
+  dtau_dq[17] = r142[5];
+  dtau_dq[18] = r144[0];
+  dtau_dq[19] = r144[1];
+  dtau_dq[20] = r144[2];
+  dtau_dq[21] = r144[3];
+  dtau_dq[22] = r144[4];
+  dtau_dq[23] = r144[5];
+  dtau_dq[24] = r146[0];
+  dtau_dq[25] = r146[1];
+  dtau_dq[26] = r146[2];
+  dtau_dq[27] = r146[3];
+  dtau_dq[28] = r146[4];
+  dtau_dq[29] = r146[5];
+  dtau_dq[30] = r148[0];
+  dtau_dq[31] = r148[1];
+  dtau_dq[32] = r148[2];
+  dtau_dq[33] = r148[3];
+  dtau_dq[34] = r148[4];
+  dtau_dq[35] = r148[5];
+  dtau_dqd[0] = r139[0];
+  dtau_dqd[1] = r139[1];
+  dtau_dqd[2] = r139[2];
+  dtau_dqd[3] = r139[3];
+  dtau_dqd[4] = r139[4];
+  dtau_dqd[5] = r139[5];
+  dtau_dqd[6] = r141[0];
+  dtau_dqd[7] = r141[1];
+  dtau_dqd[8] = r141[2];
+  dtau_dqd[9] = r141[3];
+  dtau_dqd[10] = r141[4];
+  dtau_dqd[11] = r141[5];
+  dtau_dqd[12] = r143[0];
+  dtau_dqd[13] = r143[1];
+  dtau_dqd[14] = r143[2];
+  dtau_dqd[15] = r143[3];
+  dtau_dqd[16] = r143[4];
+  dtau_dqd[17] = r143[5];
+  dtau_dqd[18] = r145[0];
+  dtau_dqd[19] = r145[1];
+  dtau_dqd[20] = r145[2];
+  dtau_dqd[21] = r145[3];
+  dtau_dqd[22] = r145[4];
+  dtau_dqd[23] = r145[5];
+  dtau_dqd[24] = r147[0];
+  dtau_dqd[25] = r147[1];
+  dtau_dqd[26] = r147[2];
+  dtau_dqd[27] = r147[3];
+  dtau_dqd[28] = r147[4];
+  dtau_dqd[29] = r147[5];
+  dtau_dqd[30] = r149[0];
+  dtau_dqd[31] = r149[1];
+  dtau_dqd[32] = r149[2];
+  dtau_dqd[33] = r149[3];
+  dtau_dqd[34] = r149[4];
+  dtau_dqd[35] = r149[5];
+  #elif defined(__AVX__)
+  using Vec = typename detail::Lanes<Scalar, 4>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t69 = c2*qd[0];
+  const Vec r4 = t69*r1;
+  const Vec r5 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t70 = -s2*qd[0];
+  const Vec r6 = t70*r1;
+  const Vec r7 = c2*r0;
+  const Scalar t2 = t1*qd[1];
+  const Vec r8 = r6*qd[1];
+  const Vec r9 = r7*qd[1] + t1*r1;
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t71 = c2*qdd[0];
+  const Vec r10 = t71*r1;
+  const Scalar t4 = t2 + t3;
+  const Vec r11 = r8 + r10;
+  // Link 3, outward
+  const Scalar t5 = t4 + t2;
+  const Vec r12 = r11 + r8;
+  const Vec r13 = r9*Scalar(2);
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
+  const Scalar t74 = t5*Scalar(6.4935064935064934);
+  const Vec r14 = r12*t73 + r4*t72 + t74*r2;
+  const Scalar t75 = -Scalar(2)*qd[0];
+  const Scalar t76 = t0*Scalar(12.987012987012987);
+  const Vec r15 = r13*t73 + (r5*t72 + t75*r0 + t76*r2);
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t77 = -s2*qdd[0];
+  const Vec r16 = t77*r1;
+  const Scalar t8 = t0*x.q[2];
+  const Vec r17 = r4*x.q[2] + t0*r2;
+  const Vec r18 = r5*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Vec r19 = qdd[1]*r2 - r6*t8 - r17*t1;
+  const Vec r20 = -(r18*t1 + t8*r7);
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t78 = c2*Scalar(63.701298701298704);
+  const Vec r21 = r16 + t78*r1 - r19*Scalar(6.4935064935064934);
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r22 = t79*r1 + t80*r2 - r20*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t81 = Scalar(2)*qd[1];
+  const Vec r23 = t81*r1;
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Vec r24 = r17*t0 + (r4*t8 + t11*r2);
+  const Vec r25 = r18*t0 + r23*x.q[2] + t8*r5;
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
+  const Scalar t82 = s2*Scalar(63.701298701298704);
+  const Vec r26 = r24*Scalar(6.4935064935064934) + (r10 + t82*r1);
+  const Vec r27 = r25*Scalar(6.4935064935064934);
+  // Link 4, outward
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t83 = t0*c4 - s4*qd[1];
+  const Vec r28 = t83*r3 + r4*s4;
+  const Vec r29 = r5*s4 + c4*r1;
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Scalar t84 = -(t0*s4 + c4*qd[1]);
+  const Vec r30 = t84*r3 + r4*c4;
+  const Vec r31 = r5*c4 - s4*r1;
+  const Scalar t16 = t1 + qd[3];
+  const Vec r32 = r7 + r3;
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t85 = t4*c4 - s4*qdd[1];
+  const Vec r33 = r30*qd[3] + r11*s4 + t85*r3;
+  const Vec r34 = r31*qd[3] + r9*s4 + t15*r3;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
+  const Vec r35 = r11*c4 - r28*qd[3] + t86*r3;
+  const Vec r36 = r9*c4 - r29*qd[3] - t14*r3;
+  const Scalar t19 = t0*qd[1];
+  const Vec r37 = r4*qd[1];
+  const Vec r38 = r5*qd[1] + t0*r1;
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Vec r39 = r16 - r37;
+  const Vec r40 = -r38;
+  const Scalar t21 = t10*s4 + t6*c4;
+  const Scalar t87 = t10*c4 - t6*s4;
+  const Vec r41 = r14*c4 + r21*s4 + t87*r3;
+  const Vec r42 = r15*c4 + r22*s4;
+  // Link 5, outward
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Vec r43 = r28*c5 + r6*s5;
+  const Scalar t88 = t16*c5 - t14*s5;
+  const Vec r44 = t88*r0;
+  const Vec r45 = r29*c5 + r32*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Vec r46 = r6*c5 - r28*s5;
+  const Scalar t89 = -(t14*c5 + t16*s5);
+  const Vec r47 = t89*r0;
+  const Vec r48 = r32*c5 - r29*s5;
+  const Scalar t24 = qd[4] - t15;
+  const Vec r49 = -r30;
+  const Vec r50 = -r31;
+  const Vec r51 = r0;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Vec r52 = r33*c5 + (r46*qd[4] + r39*s5);
+  const Scalar t90 = t20*c5 - t17*s5;
+  const Vec r53 = t90*r0 + r47*qd[4];
+  const Vec r54 = r34*c5 + (r48*qd[4] + r40*s5);
+  const Vec r55 = t23*r0;
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Vec r56 = r39*c5 - r43*qd[4] - r33*s5;
+  const Scalar t91 = -(t17*c5 + t20*s5);
+  const Vec r57 = t91*r0 - r44*qd[4];
+  const Vec r58 = r40*c5 - r45*qd[4] - r34*s5;
+  const Vec r59 = -t22*r0;
+  const Scalar t27 = qdd[4] - t18;
+  const Vec r60 = -r35;
+  const Vec r61 = -r36;
+  const Scalar t28 = t22*t23;
+  const Vec r62 = r43*t23 + r46*t22;
+  const Vec r63 = r44*t23 + r47*t22;
+  const Vec r64 = r45*t23 + r48*t22;
+  const Scalar t29 = t28 - t27;
+  const Vec r65 = r62 - r60;
+  const Vec r66 = r64 - r61;
+  const Scalar t30 = (t24*t24);
+  const Scalar t92 = t24*Scalar(2);
+  const Vec r67 = r49*t92;
+  const Vec r68 = t92*r50;
+  const Vec r69 = t92*r51;
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t93 = t22*Scalar(2);
+  const Vec r70 = r43*t93 + r67;
+  const Vec r71 = r44*t93;
+  const Vec r72 = t93*r45 + r68;
+  const Scalar t32 = t10*c4 - t6*s4;
+  const Scalar t94 = -(t10*s4 + t6*c4);
+  const Vec r73 = r21*c4 - r14*s4 + t94*r3;
+  const Vec r74 = r22*c4 - r15*s4;
+  // Link 6, outward
+  const Scalar t33 = t23 + qd[5];
+  const Vec r75 = r1;
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
+  const Vec r76 = r46*Scalar(2.8044197655505076);
+  const Vec r77 = r47*Scalar(2.8044197655505076);
+  const Vec r78 = r48*Scalar(2.8044197655505076);
+  const Vec r79 = Scalar(2.8044197655505076)*r75;
+  const Scalar t35 = t26 + qdd[5];
+  // Link 5, inward
+  const Scalar t36 = t23*t24;
+  const Vec r80 = r46*t24 + r49*t23;
+  const Vec r81 = r47*t24;
+  const Vec r82 = r48*t24 + t23*r50;
+  const Vec r83 = t23*r51;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t95 = t23*Scalar(2);
+  const Vec r84 = r46*t95 - r67 + t34*r49 + r76*t24 - r80*Scalar(984.2161235440387)
+      - r52*Scalar(980.4768971899714) + r73*Scalar(309.90891244601494);
+  const Vec r85 = r77*t24 + r47*t95 - r81*Scalar(984.2161235440387) - r53*Scalar(980.4768971899714);
+  const Vec r86 = r74*Scalar(309.90891244601494) - r54*Scalar(980.4768971899714)
+      + (r78*t24 - r68 + t95*r48 + (t34*r50 - r82*Scalar(984.2161235440387)));
+  const Vec r87 = t24*r79 - r69 - (r55*Scalar(980.4768971899714) + r83*Scalar(984.2161235440387))
+      + t34*r51;
+  const Scalar t38 = t22*t24;
+  const Vec r88 = r43*t24 + r49*t22;
+  const Vec r89 = r44*t24;
+  const Vec r90 = r45*t24 + t22*r50;
+  const Vec r91 = t22*r51;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Vec r92 = r56*Scalar(2.8044197655505076) + (r65 - r88*Scalar(3.7392263540673434));
+  const Vec r93 = r57*Scalar(2.8044197655505076) + (r63 - r89*Scalar(3.7392263540673434));
+  const Vec r94 = r58*Scalar(2.8044197655505076) + (r66 - r90*Scalar(3.7392263540673434));
+  const Vec r95 = r59*Scalar(2.8044197655505076) - r91*Scalar(3.7392263540673434);
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Vec r96 = r76*t22 + r43*t34 - (r56 + r88);
+  const Vec r97 = r77*t22 - r89 + t34*r44 - r57;
+  const Vec r98 = r78*t22 - r90 - r58 + t34*r45;
+  const Vec r99 = t22*r79 - (r59 + r91);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Vec r100 = r41*c5 - r26*s5;
+  const Scalar t96 = -(t21*s5 + t13*c5);
+  const Vec r101 = t96*r0;
+  const Vec r102 = r42*c5 - r27*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
+  const Vec r103 = r100*Scalar(0.3160797702977073)
+      + (r62 - r60*Scalar(1.0038136812451002) - r96*Scalar(0.0010199118437833482));
+  const Vec r104 = r101*Scalar(0.3160797702977073) + r63 - r97*Scalar(0.0010199118437833482);
+  const Vec r105 = r102*Scalar(0.3160797702977073) + (r64 - r61*Scalar(1.0038136812451002))
+      - r98*Scalar(0.0010199118437833482);
+  const Vec r106 = -r99*Scalar(0.0010199118437833482);
+  // Link 4, inward
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Vec r107 = r65*c5 + r70*s5;
+  const Scalar t97 = t31*c5 - t29*s5;
+  const Vec r108 = t97*r0 + (r63*c5 + r71*s5);
+  const Vec r109 = r66*c5 + r72*s5;
+  const Vec r110 = r69*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Vec r111 = r39 - r28*t15 - r30*t14;
+  const Vec r112 = r40 - r29*t15 - r31*t14;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Vec r113 = r107*Scalar(9.499338099020386) - r111;
+  const Vec r114 = r108*Scalar(9.499338099020386);
+  const Vec r115 = r109*Scalar(9.499338099020386) - r112;
+  const Vec r116 = r110*Scalar(9.499338099020386);
+  const Scalar t46 = (t16*t16);
+  const Scalar t98 = t16*Scalar(2);
+  const Vec r117 = t98*r6;
+  const Vec r118 = t98*r32;
+  const Scalar t47 = t25 + t36;
+  const Vec r119 = r52 + r80;
+  const Vec r120 = r53 + r81;
+  const Vec r121 = r54 + r82;
+  const Vec r122 = r55 + r83;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t99 = t14*Scalar(2);
+  const Vec r123 = r119*Scalar(9.499338099020386) + (r28*t99 + r117);
+  const Vec r124 = r120*Scalar(9.499338099020386);
+  const Vec r125 = r121*Scalar(9.499338099020386) + (t99*r29 + r118);
+  const Vec r126 = r122*Scalar(9.499338099020386);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Vec r127 = r84*c5 + r92*s5;
+  const Scalar t100 = t39*c5 - t37*s5;
+  const Vec r128 = r85*c5 + r93*s5 + t100*r0;
+  const Vec r129 = r86*c5 + r94*s5;
+  const Vec r130 = r87*c5 + r95*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Vec r131 = r33 + (r30*t16 + t15*r6);
+  const Vec r132 = r34 + (r31*t16 + t15*r32);
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t101 = -t15*Scalar(2);
+  const Vec r133 = r127*Scalar(0.019937600644122384)
+      + (r26*Scalar(0.6504495437466452) + (r30*t101 + r117) - r131*Scalar(1.2240417934037098));
+  const Vec r134 = r128*Scalar(0.019937600644122384);
+  const Vec r135 = r129*Scalar(0.019937600644122384)
+      + (r27*Scalar(0.6504495437466452) + (t101*r31 + r118) - r132*Scalar(1.2240417934037098));
+  const Vec r136 = r130*Scalar(0.019937600644122384);
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Vec r137 = -(r103*Scalar(19.54835681696189) + r111);
+  const Vec r138 = -r104*Scalar(19.54835681696189);
+  const Vec r139 = -(r105*Scalar(19.54835681696189) + r112);
+  const Vec r140 = -r106*Scalar(19.54835681696189);
+  const Scalar t53 = t18 + t14*t16;
+  const Vec r141 = r35 + (r28*t16 + t14*r6);
+  const Vec r142 = r36 + (r29*t16 + t14*r32);
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Vec r143 = r92*c5 - r84*s5;
+  const Scalar t102 = -(t37*c5 + t39*s5);
+  const Vec r144 = r93*c5 - r85*s5 + t102*r0;
+  const Vec r145 = r94*c5 - r86*s5;
+  const Vec r146 = r95*c5 - r87*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
+  const Vec r147 = r143*Scalar(0.030652032637735575)
+      + (r141*Scalar(1.5373982649598217) + r111*Scalar(1.8818397294171718) - r41);
+  const Vec r148 = r144*Scalar(0.030652032637735575);
+  const Vec r149 = r145*Scalar(0.030652032637735575)
+      + (r142*Scalar(1.5373982649598217) + r112*Scalar(1.8818397294171718) - r42);
+  const Vec r150 = r146*Scalar(0.030652032637735575);
+  // Link 3, inward
+  const Scalar t56 = t0*t1;
+  const Vec r151 = r4*t1 + r6*t0;
+  const Vec r152 = r5*t1 + r7*t0;
+  const Scalar t57 = qdd[1] - t56;
+  const Vec r153 = -r151;
+  const Vec r154 = -r152;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t103 = -(t45*c4 + t48*s4);
+  const Vec r155 = r123*c4 - (r21*Scalar(43.96699320448327) + r153*Scalar(125.2905745300503))
+      - r113*s4 + t103*r3;
+  const Vec r156 = r124*c4 - r114*s4;
+  const Vec r157 = r125*c4 - (r22*Scalar(43.96699320448327) + r154*Scalar(125.2905745300503))
+      - r115*s4;
+  const Vec r158 = r126*c4 - r116*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Vec r159 = r70*c5 - r65*s5;
+  const Scalar t104 = -(t29*c5 + t31*s5);
+  const Vec r160 = t104*r0 + (r71*c5 - r63*s5);
+  const Vec r161 = r72*c5 - r66*s5;
+  const Vec r162 = r69*c5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t105 = t0*Scalar(2);
+  const Vec r163 = r4*t105;
+  const Vec r164 = t105*r5 + r23;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Vec r165 = r159*Scalar(9.499338099020386)
+      + (r26*Scalar(43.96699320448327) - (r131 + r163*Scalar(125.2905745300503)));
+  const Vec r166 = r160*Scalar(9.499338099020386);
+  const Vec r167 = r161*Scalar(9.499338099020386)
+      + (r27*Scalar(43.96699320448327) - (r132 + r164*Scalar(125.2905745300503)));
+  const Vec r168 = r162*Scalar(9.499338099020386);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t106 = t48*c4 - t45*s4;
+  const Vec r169 = r113*c4 + r123*s4 + t106*r3;
+  const Vec r170 = r114*c4 + r124*s4;
+  const Vec r171 = r115*c4 + r125*s4;
+  const Vec r172 = r116*c4 + r126*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Vec r173 = r169*Scalar(4.2236983360171765)
+      + (r14*Scalar(185.70331603745453) - r12*Scalar(529.1895911612095));
+  const Vec r174 = r170*Scalar(4.2236983360171765);
+  const Vec r175 = r171*Scalar(4.2236983360171765)
+      + (r15*Scalar(185.70331603745453) - r13*Scalar(529.1895911612095));
+  const Vec r176 = r172*Scalar(4.2236983360171765);
+  const Scalar t107 = -(t51*s4 + t52*c4);
+  const Vec r177 = r133*c4 + t107*r3 - (r137*s4 + r21*Scalar(81.49519703882626));
+  const Vec r178 = r134*c4 - r138*s4;
+  const Vec r179 = r135*c4 - r22*Scalar(81.49519703882626) - r139*s4;
+  const Vec r180 = r136*c4 - r140*s4;
+  // Link 2, inward
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t108 = t51*c4 - t52*s4;
+  const Vec r181 = r133*s4 + t108*r3
+      + (r137*c4 + (r14*Scalar(81.49519703882626) - (r11*Scalar(799.301269327399) + r8*Scalar(802.283317398014)) - t63*r2))
+      - r173*x.q[2];
+  const Vec r182 = r134*s4 + r138*c4 - r174*x.q[2];
+  const Vec r183 = r135*s4 + (r15*Scalar(81.49519703882626) - r9*Scalar(1601.584586725413))
+      + r139*c4 - r175*x.q[2];
+  const Vec r184 = r136*s4 + (r140*c4 - r176*x.q[2]);
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Vec r185 = r155 + r37*Scalar(4.584595529790128) - r147;
+  const Vec r186 = r156 - r148;
+  const Vec r187 = r157 + r38*Scalar(4.584595529790128) - r149;
+  const Vec r188 = r158 - r150;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Vec r189 = r165 - r181*Scalar(1.5373982649598217);
+  const Vec r190 = r166 - r182*Scalar(1.5373982649598217);
+  const Vec r191 = r167 - r183*Scalar(1.5373982649598217);
+  const Vec r192 = r168 - r184*Scalar(1.5373982649598217);
+  const Scalar t109 = -(t67*c2 + t66*s2);
+  const Vec r193 = t109*r1 + r185*c2 - r189*s2;
+  const Vec r194 = r186*c2 - r190*s2;
+  const Vec r195 = r187*c2 - r191*s2;
+  const Vec r196 = r188*c2 - r192*s2;
+  const Vec r197 = -r193*Scalar(0.003489948);
+  const Vec r198 = -r194*Scalar(0.003489948);
+  const Vec r199 = -r195*Scalar(0.003489948);
+  const Vec r200 = -r196*Scalar(0.003489948);
+  const Scalar t110 = Scalar(0.022662)*x.q[2];
+  const Scalar t111 = t58*Scalar(0.022662);
+  const Vec r201 = r155*t110 + (t111*r2 - r151*Scalar(4.2886030025)) - r177*Scalar(0.00536544);
+  const Vec r202 = r156*t110 - r178*Scalar(0.00536544);
+  const Vec r203 = r157*t110 - r152*Scalar(4.2886030025) - r179*Scalar(0.00536544);
+  const Vec r204 = r158*t110 - r180*Scalar(0.00536544);
+  const Vec r205 = -r165*Scalar(0.022662);
+  const Vec r206 = -r166*Scalar(0.022662);
+  const Vec r207 = -r167*Scalar(0.022662);
+  const Vec r208 = -r168*Scalar(0.022662);
+  const Vec r209 = r147*Scalar(0.003489948);
+  const Vec r210 = r148*Scalar(0.003489948);
+  const Vec r211 = r149*Scalar(0.003489948);
+  const Vec r212 = r150*Scalar(0.003489948);
+  const Vec r213 = -r103*Scalar(0.1048855356);
+  const Vec r214 = -r104*Scalar(0.1048855356);
+  const Vec r215 = -r105*Scalar(0.1048855356);
+  const Vec r216 = -r106*Scalar(0.1048855356);
+  const Vec r217 = r56*Scalar(0.0003);
+  const Vec r218 = r57*Scalar(0.0003);
+  const Vec r219 = r58*Scalar(0.0003);
+  const Vec r220 = r59*Scalar(0.0003);
+  dtau_dq[0] = r197[0];
+  dtau_dq[1] = r197[1];
+  dtau_dq[2] = r197[2];
+  dtau_dq[3] = r197[3];
+  dtau_dq[4] = r198[0];
+  dtau_dq[5] = r198[1];
+  dtau_dq[6] = r201[0];
+  dtau_dq[7] = r201[1];
+  dtau_dq[8] = r201[2];
+  dtau_dq[9] = r201[3];
+  dtau_dq[10] = r202[0];
+  dtau_dq[11] = r202[1];
+  dtau_dq[12] = r205[0];
+  dtau_dq[13] = r205[1];
+  dtau_dq[14] = r205[2];
+  dtau_dq[15] = r205[3];
+  dtau_dq[16] = r206[0];
+  dtau_dq[17] = r206[1];
+  dtau_dq[18] = r209[0];
+  dtau_dq[19] = r209[1];
+  dtau_dq[20] = r209[2];
+  dtau_dq[21] = r209[3];
+  dtau_dq[22] = r210[0];
+  dtau_dq[23] = r210[1];
+  dtau_dq[24] = r213[0];
+  dtau_dq[25] = r213[1];
+  dtau_dq[26] = r213[2];
+  dtau_dq[27] = r213[3];
+  dtau_dq[28] = r214[0];
+  dtau_dq[29] = r214[1];
+  dtau_dq[30] = r217[0];
+  dtau_dq[31] = r217[1];
+  dtau_dq[32] = r217[2];
+  dtau_dq[33] = r217[3];
+  dtau_dq[34] = r218[0];
+  dtau_dq[35] = r218[1];
+  dtau_dqd[0] = r199[0];
+  dtau_dqd[1] = r199[1];
+  dtau_dqd[2] = r199[2];
+  dtau_dqd[3] = r199[3];
+  dtau_dqd[4] = r200[0];
+  dtau_dqd[5] = r200[1];
+  dtau_dqd[6] = r203[0];
+  dtau_dqd[7] = r203[1];
+  dtau_dqd[8] = r203[2];
+  dtau_dqd[9] = r203[3];
+  dtau_dqd[10] = r204[0];
+  dtau_dqd[11] = r204[1];
+  dtau_dqd[12] = r207[0];
+  dtau_dqd[13] = r207[1];
+  dtau_dqd[14] = r207[2];
+  dtau_dqd[15] = r207[3];
+  dtau_dqd[16] = r208[0];
+  dtau_dqd[17] = r208[1];
+  dtau_dqd[18] = r211[0];
+  dtau_dqd[19] = r211[1];
+  dtau_dqd[20] = r211[2];
+  dtau_dqd[21] = r211[3];
+  dtau_dqd[22] = r212[0];
+  dtau_dqd[23] = r212[1];
+  dtau_dqd[24] = r215[0];
+  dtau_dqd[25] = r215[1];
+  dtau_dqd[26] = r215[2];
+  dtau_dqd[27] = r215[3];
+  dtau_dqd[28] = r216[0];
+  dtau_dqd[29] = r216[1];
+  dtau_dqd[30] = r219[0];
+  dtau_dqd[31] = r219[1];
+  dtau_dqd[32] = r219[2];
+  dtau_dqd[33] = r219[3];
+  dtau_dqd[34] = r220[0];
+  dtau_dqd[35] = r220[1];
+  #else
+  using Vec = typename detail::Lanes<Scalar, 2>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t69 = c2*qd[0];
+  const Vec r2 = t69*r1;
+  const Vec r3 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t70 = -s2*qd[0];
+  const Vec r4 = t70*r1;
+  const Vec r5 = c2*r0;
+  const Scalar t2 = t1*qd[1];
+  const Vec r6 = r4*qd[1];
+  const Vec r7 = r5*qd[1] + t1*r1;
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t71 = c2*qdd[0];
+  const Vec r8 = t71*r1;
+  const Scalar t4 = t2 + t3;
+  const Vec r9 = r6 + r8;
+  // Link 3, outward
+  const Scalar t5 = t4 + t2;
+  const Vec r10 = r9 + r6;
+  const Vec r11 = r7*Scalar(2);
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r12 = r10*t73 + r2*t72;
+  const Scalar t74 = t5*Scalar(6.4935064935064934);
+  const Vec r13 = t74*r0;
+  const Scalar t75 = -Scalar(2)*qd[0];
+  const Vec r14 = r11*t73 + (r3*t72 + t75*r0);
+  const Scalar t76 = t0*Scalar(12.987012987012987);
+  const Vec r15 = t76*r0;
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t77 = -s2*qdd[0];
+  const Vec r16 = t77*r1;
+  const Scalar t8 = t0*x.q[2];
+  const Vec r17 = r2*x.q[2];
+  const Vec r18 = t0*r0;
+  const Vec r19 = r3*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Vec r20 = -(r17*t1 + r4*t8);
+  const Vec r21 = qdd[1]*r0 - r18*t1;
+  const Vec r22 = -(r19*t1 + t8*r5);
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t78 = c2*Scalar(63.701298701298704);
+  const Vec r23 = r16 + t78*r1 - r20*Scalar(6.4935064935064934);
+  const Vec r24 = -r21*Scalar(6.4935064935064934);
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Vec r25 = t79*r1 - r22*Scalar(6.4935064935064934);
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r26 = t80*r0;
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t81 = Scalar(2)*qd[1];
+  const Vec r27 = t81*r1;
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Vec r28 = r17*t0 + r2*t8;
+  const Vec r29 = r18*t0 + t11*r0;
+  const Vec r30 = r19*t0 + r27*x.q[2] + t8*r3;
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
+  const Scalar t82 = s2*Scalar(63.701298701298704);
+  const Vec r31 = r28*Scalar(6.4935064935064934) + (r8 + t82*r1);
+  const Vec r32 = r29*Scalar(6.4935064935064934);
+  const Vec r33 = r30*Scalar(6.4935064935064934);
+  // Link 4, outward
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Vec r34 = r2*s4;
+  const Scalar t83 = t0*c4 - s4*qd[1];
+  const Vec r35 = t83*r1;
+  const Vec r36 = r3*s4 + c4*r1;
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Vec r37 = r2*c4;
+  const Scalar t84 = -(t0*s4 + c4*qd[1]);
+  const Vec r38 = t84*r1;
+  const Vec r39 = r3*c4 - s4*r1;
+  const Scalar t16 = t1 + qd[3];
+  const Vec r40 = r1;
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Vec r41 = r9*s4 + r37*qd[3];
+  const Scalar t85 = t4*c4 - s4*qdd[1];
+  const Vec r42 = t85*r1 + r38*qd[3];
+  const Vec r43 = r39*qd[3] + r7*s4;
+  const Vec r44 = t15*r1;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Vec r45 = r9*c4 - r34*qd[3];
+  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
+  const Vec r46 = t86*r1 - r35*qd[3];
+  const Vec r47 = r7*c4 - r36*qd[3];
+  const Vec r48 = -t14*r1;
+  const Scalar t19 = t0*qd[1];
+  const Vec r49 = r2*qd[1];
+  const Vec r50 = r3*qd[1] + t0*r1;
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Vec r51 = r16 - r49;
+  const Vec r52 = -r50;
+  const Scalar t21 = t10*s4 + t6*c4;
+  const Vec r53 = r12*c4 + r23*s4;
+  const Scalar t87 = t10*c4 - t6*s4;
+  const Vec r54 = t87*r1 + (r13*c4 + r24*s4);
+  const Vec r55 = r14*c4 + r25*s4;
+  const Vec r56 = r15*c4 + s4*r26;
+  // Link 5, outward
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Vec r57 = r34*c5 + r4*s5;
+  const Vec r58 = r35*c5;
+  const Scalar t88 = t16*c5 - t14*s5;
+  const Vec r59 = t88*r0;
+  const Vec r60 = r36*c5 + r5*s5;
+  const Vec r61 = s5*r40;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Vec r62 = r4*c5 - r34*s5;
+  const Vec r63 = -r35*s5;
+  const Scalar t89 = -(t14*c5 + t16*s5);
+  const Vec r64 = t89*r0;
+  const Vec r65 = r5*c5 - r36*s5;
+  const Vec r66 = c5*r40;
+  const Scalar t24 = qd[4] - t15;
+  const Vec r67 = -r37;
+  const Vec r68 = -r38;
+  const Vec r69 = -r39;
+  const Vec r70 = r0;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Vec r71 = r41*c5 + (r62*qd[4] + r51*s5);
+  const Vec r72 = r42*c5 + r63*qd[4];
+  const Scalar t90 = t20*c5 - t17*s5;
+  const Vec r73 = t90*r0 + r64*qd[4];
+  const Vec r74 = r43*c5 + r52*s5 + r65*qd[4];
+  const Vec r75 = r44*c5 + r66*qd[4];
+  const Vec r76 = t23*r0;
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Vec r77 = r51*c5 - r57*qd[4] - r41*s5;
+  const Vec r78 = -(r42*s5 + r58*qd[4]);
+  const Scalar t91 = -(t17*c5 + t20*s5);
+  const Vec r79 = t91*r0 - r59*qd[4];
+  const Vec r80 = r52*c5 - r43*s5 - r60*qd[4];
+  const Vec r81 = -(r44*s5 + r61*qd[4]);
+  const Vec r82 = -t22*r0;
+  const Scalar t27 = qdd[4] - t18;
+  const Vec r83 = -r45;
+  const Vec r84 = -r46;
+  const Vec r85 = -r47;
+  const Vec r86 = -r48;
+  const Scalar t28 = t22*t23;
+  const Vec r87 = r57*t23 + r62*t22;
+  const Vec r88 = r58*t23 + r63*t22;
+  const Vec r89 = r59*t23 + r64*t22;
+  const Vec r90 = r60*t23 + r65*t22;
+  const Vec r91 = t22*r66 + t23*r61;
+  const Scalar t29 = t28 - t27;
+  const Vec r92 = r87 - r83;
+  const Vec r93 = r88 - r84;
+  const Vec r94 = r90 - r85;
+  const Vec r95 = r91 - r86;
+  const Scalar t30 = (t24*t24);
+  const Scalar t92 = t24*Scalar(2);
+  const Vec r96 = t92*r67;
+  const Vec r97 = t92*r68;
+  const Vec r98 = t92*r69;
+  const Vec r99 = t92*r70;
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t93 = t22*Scalar(2);
+  const Vec r100 = t93*r57 + r96;
+  const Vec r101 = t93*r58 + r97;
+  const Vec r102 = r59*t93;
+  const Vec r103 = t93*r60 + r98;
+  const Vec r104 = t93*r61;
+  const Scalar t32 = t10*c4 - t6*s4;
+  const Vec r105 = r23*c4 - r12*s4;
+  const Scalar t94 = -(t10*s4 + t6*c4);
+  const Vec r106 = t94*r1 + (r24*c4 - r13*s4);
+  const Vec r107 = r25*c4 - r14*s4;
+  const Vec r108 = c4*r26 - r15*s4;
+  // Link 6, outward
+  const Scalar t33 = t23 + qd[5];
+  const Vec r109 = r1;
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
+  const Vec r110 = r62*Scalar(2.8044197655505076);
+  const Vec r111 = r63*Scalar(2.8044197655505076);
+  const Vec r112 = r64*Scalar(2.8044197655505076);
+  const Vec r113 = r65*Scalar(2.8044197655505076);
+  const Vec r114 = r66*Scalar(2.8044197655505076);
+  const Vec r115 = Scalar(2.8044197655505076)*r109;
+  const Scalar t35 = t26 + qdd[5];
+  // Link 5, inward
+  const Scalar t36 = t23*t24;
+  const Vec r116 = r62*t24 + t23*r67;
+  const Vec r117 = r63*t24 + t23*r68;
+  const Vec r118 = r64*t24;
+  const Vec r119 = r65*t24 + t23*r69;
+  const Vec r120 = t24*r66;
+  const Vec r121 = t23*r70;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t95 = t23*Scalar(2);
+  const Vec r122 = r105*Scalar(309.90891244601494) + (t34*r67 - r116*Scalar(984.2161235440387))
+      + (r110*t24 - r96 + t95*r62 - r71*Scalar(980.4768971899714));
+  const Vec r123 = r106*Scalar(309.90891244601494)
+      + (r111*t24 - r97 + t95*r63 + (t34*r68 - r117*Scalar(984.2161235440387)) - r72*Scalar(980.4768971899714));
+  const Vec r124 = r112*t24 + r64*t95 - r118*Scalar(984.2161235440387)
+      - r73*Scalar(980.4768971899714);
+  const Vec r125 = r107*Scalar(309.90891244601494) + (r113*t24 - r98 + t95*r65)
+      + (t34*r69 - r119*Scalar(984.2161235440387) - r74*Scalar(980.4768971899714));
+  const Vec r126 = r108*Scalar(309.90891244601494) + t24*r114 - r120*Scalar(984.2161235440387)
+      + (t95*r66 - r75*Scalar(980.4768971899714));
+  const Vec r127 = t24*r115 - r99 - (r121*Scalar(984.2161235440387) + r76*Scalar(980.4768971899714))
+      + t34*r70;
+  const Scalar t38 = t22*t24;
+  const Vec r128 = r57*t24 + t22*r67;
+  const Vec r129 = r58*t24 + t22*r68;
+  const Vec r130 = r59*t24;
+  const Vec r131 = r60*t24 + t22*r69;
+  const Vec r132 = t24*r61;
+  const Vec r133 = t22*r70;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Vec r134 = r77*Scalar(2.8044197655505076) + (r92 - r128*Scalar(3.7392263540673434));
+  const Vec r135 = r78*Scalar(2.8044197655505076) + (r93 - r129*Scalar(3.7392263540673434));
+  const Vec r136 = r79*Scalar(2.8044197655505076) + (r89 - r130*Scalar(3.7392263540673434));
+  const Vec r137 = r80*Scalar(2.8044197655505076) + (r94 - r131*Scalar(3.7392263540673434));
+  const Vec r138 = r81*Scalar(2.8044197655505076) - r132*Scalar(3.7392263540673434) + r95;
+  const Vec r139 = r82*Scalar(2.8044197655505076) - r133*Scalar(3.7392263540673434);
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Vec r140 = r110*t22 - r128 - r77 + t34*r57;
+  const Vec r141 = r111*t22 - r129 + t34*r58 - r78;
+  const Vec r142 = r112*t22 - r130 + t34*r59 - r79;
+  const Vec r143 = r113*t22 - r131 - r80 + t34*r60;
+  const Vec r144 = t22*r114 - (r81 + r132) + t34*r61;
+  const Vec r145 = t22*r115 - (r133 + r82);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Vec r146 = r53*c5 - r31*s5;
+  const Vec r147 = r54*c5 - r32*s5;
+  const Scalar t96 = -(t21*s5 + t13*c5);
+  const Vec r148 = t96*r0;
+  const Vec r149 = r55*c5 - r33*s5;
+  const Vec r150 = r56*c5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
+  const Vec r151 = r146*Scalar(0.3160797702977073)
+      + (r87 - r83*Scalar(1.0038136812451002) - r140*Scalar(0.0010199118437833482));
+  const Vec r152 = r147*Scalar(0.3160797702977073)
+      + (r88 - r84*Scalar(1.0038136812451002) - r141*Scalar(0.0010199118437833482));
+  const Vec r153 = r89 - r142*Scalar(0.0010199118437833482) + r148*Scalar(0.3160797702977073);
+  const Vec r154 = r90 - r85*Scalar(1.0038136812451002) - r143*Scalar(0.0010199118437833482)
+      + r149*Scalar(0.3160797702977073);
+  const Vec r155 = r150*Scalar(0.3160797702977073) - r86*Scalar(1.0038136812451002) + r91
+      - r144*Scalar(0.0010199118437833482);
+  const Vec r156 = -r145*Scalar(0.0010199118437833482);
+  // Link 4, inward
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Vec r157 = r100*s5 + r92*c5;
+  const Vec r158 = r101*s5 + r93*c5;
+  const Scalar t97 = t31*c5 - t29*s5;
+  const Vec r159 = t97*r0 + (r89*c5 + r102*s5);
+  const Vec r160 = r103*s5 + r94*c5;
+  const Vec r161 = r95*c5 + r104*s5;
+  const Vec r162 = r99*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Vec r163 = r51 - (r34*t15 + r37*t14);
+  const Vec r164 = -(r35*t15 + r38*t14);
+  const Vec r165 = r52 - r36*t15 - r39*t14;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Vec r166 = r157*Scalar(9.499338099020386) - r163;
+  const Vec r167 = r158*Scalar(9.499338099020386) - r164;
+  const Vec r168 = r159*Scalar(9.499338099020386);
+  const Vec r169 = r160*Scalar(9.499338099020386) - r165;
+  const Vec r170 = r161*Scalar(9.499338099020386);
+  const Vec r171 = r162*Scalar(9.499338099020386);
+  const Scalar t46 = (t16*t16);
+  const Scalar t98 = t16*Scalar(2);
+  const Vec r172 = t98*r4;
+  const Vec r173 = t98*r5;
+  const Vec r174 = t98*r40;
+  const Scalar t47 = t25 + t36;
+  const Vec r175 = r71 + r116;
+  const Vec r176 = r72 + r117;
+  const Vec r177 = r73 + r118;
+  const Vec r178 = r74 + r119;
+  const Vec r179 = r75 + r120;
+  const Vec r180 = r121 + r76;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t99 = t14*Scalar(2);
+  const Vec r181 = r175*Scalar(9.499338099020386) + (t99*r34 + r172);
+  const Vec r182 = r176*Scalar(9.499338099020386) + r35*t99;
+  const Vec r183 = r177*Scalar(9.499338099020386);
+  const Vec r184 = r178*Scalar(9.499338099020386) + (t99*r36 + r173);
+  const Vec r185 = r179*Scalar(9.499338099020386) + r174;
+  const Vec r186 = r180*Scalar(9.499338099020386);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Vec r187 = r122*c5 + r134*s5;
+  const Vec r188 = r123*c5 + r135*s5;
+  const Scalar t100 = t39*c5 - t37*s5;
+  const Vec r189 = r124*c5 + r136*s5 + t100*r0;
+  const Vec r190 = r125*c5 + r137*s5;
+  const Vec r191 = r126*c5 + r138*s5;
+  const Vec r192 = r127*c5 + r139*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Vec r193 = r41 + (r37*t16 + t15*r4);
+  const Vec r194 = r42 + r38*t16;
+  const Vec r195 = r39*t16 + t15*r5 + r43;
+  const Vec r196 = r44 + t15*r40;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t101 = -t15*Scalar(2);
+  const Vec r197 = r187*Scalar(0.019937600644122384)
+      + (t101*r37 + r172 - r193*Scalar(1.2240417934037098) + r31*Scalar(0.6504495437466452));
+  const Vec r198 = r188*Scalar(0.019937600644122384)
+      + (r32*Scalar(0.6504495437466452) + r38*t101 - r194*Scalar(1.2240417934037098));
+  const Vec r199 = r189*Scalar(0.019937600644122384);
+  const Vec r200 = r190*Scalar(0.019937600644122384)
+      + (t101*r39 + r173 - r195*Scalar(1.2240417934037098) + r33*Scalar(0.6504495437466452));
+  const Vec r201 = r191*Scalar(0.019937600644122384) + (r174 - r196*Scalar(1.2240417934037098));
+  const Vec r202 = r192*Scalar(0.019937600644122384);
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Vec r203 = -(r151*Scalar(19.54835681696189) + r163);
+  const Vec r204 = -(r152*Scalar(19.54835681696189) + r164);
+  const Vec r205 = -r153*Scalar(19.54835681696189);
+  const Vec r206 = -(r154*Scalar(19.54835681696189) + r165);
+  const Vec r207 = -r155*Scalar(19.54835681696189);
+  const Vec r208 = -r156*Scalar(19.54835681696189);
+  const Scalar t53 = t18 + t14*t16;
+  const Vec r209 = r45 + (r34*t16 + t14*r4);
+  const Vec r210 = r46 + r35*t16;
+  const Vec r211 = r36*t16 + t14*r5 + r47;
+  const Vec r212 = r48 + t14*r40;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Vec r213 = r134*c5 - r122*s5;
+  const Vec r214 = r135*c5 - r123*s5;
+  const Scalar t102 = -(t37*c5 + t39*s5);
+  const Vec r215 = r136*c5 - r124*s5 + t102*r0;
+  const Vec r216 = r137*c5 - r125*s5;
+  const Vec r217 = r138*c5 - r126*s5;
+  const Vec r218 = r139*c5 - r127*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
+  const Vec r219 = r213*Scalar(0.030652032637735575)
+      + (r209*Scalar(1.5373982649598217) + r163*Scalar(1.8818397294171718) - r53);
+  const Vec r220 = r214*Scalar(0.030652032637735575)
+      + (r210*Scalar(1.5373982649598217) + r164*Scalar(1.8818397294171718) - r54);
+  const Vec r221 = r215*Scalar(0.030652032637735575);
+  const Vec r222 = r216*Scalar(0.030652032637735575)
+      + (r165*Scalar(1.8818397294171718) + r211*Scalar(1.5373982649598217) - r55);
+  const Vec r223 = r217*Scalar(0.030652032637735575) + (r212*Scalar(1.5373982649598217) - r56);
+  const Vec r224 = r218*Scalar(0.030652032637735575);
+  // Link 3, inward
+  const Scalar t56 = t0*t1;
+  const Vec r225 = r2*t1 + r4*t0;
+  const Vec r226 = r3*t1 + r5*t0;
+  const Scalar t57 = qdd[1] - t56;
+  const Vec r227 = -r225;
+  const Vec r228 = -r226;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Vec r229 = r181*c4 - (r23*Scalar(43.96699320448327) + r227*Scalar(125.2905745300503))
+      - r166*s4;
+  const Scalar t103 = -(t45*c4 + t48*s4);
+  const Vec r230 = r182*c4 - (r167*s4 + r24*Scalar(43.96699320448327)) + t103*r1;
+  const Vec r231 = r183*c4 - r168*s4;
+  const Vec r232 = r184*c4 - (r25*Scalar(43.96699320448327) + r228*Scalar(125.2905745300503))
+      - r169*s4;
+  const Vec r233 = r185*c4 - r26*Scalar(43.96699320448327) - r170*s4;
+  const Vec r234 = r186*c4 - r171*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Vec r235 = r100*c5 - r92*s5;
+  const Vec r236 = r101*c5 - r93*s5;
+  const Scalar t104 = -(t29*c5 + t31*s5);
+  const Vec r237 = t104*r0 + (r102*c5 - r89*s5);
+  const Vec r238 = r103*c5 - r94*s5;
+  const Vec r239 = r104*c5 - r95*s5;
+  const Vec r240 = r99*c5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t105 = t0*Scalar(2);
+  const Vec r241 = r2*t105;
+  const Vec r242 = t105*r3 + r27;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Vec r243 = r235*Scalar(9.499338099020386)
+      + (r31*Scalar(43.96699320448327) - (r193 + r241*Scalar(125.2905745300503)));
+  const Vec r244 = r236*Scalar(9.499338099020386) + (r32*Scalar(43.96699320448327) - r194);
+  const Vec r245 = r237*Scalar(9.499338099020386);
+  const Vec r246 = r238*Scalar(9.499338099020386)
+      + (r33*Scalar(43.96699320448327) - (r195 + r242*Scalar(125.2905745300503)));
+  const Vec r247 = r239*Scalar(9.499338099020386) - r196;
+  const Vec r248 = r240*Scalar(9.499338099020386);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Vec r249 = r166*c4 + r181*s4;
+  const Scalar t106 = t48*c4 - t45*s4;
+  const Vec r250 = t106*r1 + (r167*c4 + r182*s4);
+  const Vec r251 = r168*c4 + r183*s4;
+  const Vec r252 = r169*c4 + r184*s4;
+  const Vec r253 = r170*c4 + r185*s4;
+  const Vec r254 = r171*c4 + r186*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Vec r255 = r249*Scalar(4.2236983360171765)
+      + (r12*Scalar(185.70331603745453) - r10*Scalar(529.1895911612095));
+  const Vec r256 = r250*Scalar(4.2236983360171765) + r13*Scalar(185.70331603745453);
+  const Vec r257 = r251*Scalar(4.2236983360171765);
+  const Vec r258 = r252*Scalar(4.2236983360171765)
+      + (r14*Scalar(185.70331603745453) - r11*Scalar(529.1895911612095));
+  const Vec r259 = r253*Scalar(4.2236983360171765) + r15*Scalar(185.70331603745453);
+  const Vec r260 = r254*Scalar(4.2236983360171765);
+  const Vec r261 = r197*c4 - (r203*s4 + r23*Scalar(81.49519703882626));
+  const Scalar t107 = -(t51*s4 + t52*c4);
+  const Vec r262 = r198*c4 - r24*Scalar(81.49519703882626) - r204*s4 + t107*r1;
+  const Vec r263 = r199*c4 - r205*s4;
+  const Vec r264 = r200*c4 - r25*Scalar(81.49519703882626) - r206*s4;
+  const Vec r265 = r201*c4 - (r207*s4 + r26*Scalar(81.49519703882626));
+  const Vec r266 = r202*c4 - r208*s4;
+  // Link 2, inward
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Vec r267 = r197*s4
+      + (r203*c4 + (r12*Scalar(81.49519703882626) - (r9*Scalar(799.301269327399) + r6*Scalar(802.283317398014))))
+      - r255*x.q[2];
+  const Scalar t108 = t51*c4 - t52*s4;
+  const Vec r268 = r198*s4 + r13*Scalar(81.49519703882626) + (r204*c4 - t63*r0) + t108*r1
+      - r256*x.q[2];
+  const Vec r269 = r199*s4 + r205*c4 - r257*x.q[2];
+  const Vec r270 = r200*s4 + (r14*Scalar(81.49519703882626) - r7*Scalar(1601.584586725413))
+      + r206*c4 - r258*x.q[2];
+  const Vec r271 = r201*s4 + (r207*c4 + r15*Scalar(81.49519703882626)) - r259*x.q[2];
+  const Vec r272 = r202*s4 + (r208*c4 - r260*x.q[2]);
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Vec r273 = r229 + r49*Scalar(4.584595529790128) - r219;
+  const Vec r274 = r230 - r220;
+  const Vec r275 = r231 - r221;
+  const Vec r276 = r232 + r50*Scalar(4.584595529790128) - r222;
+  const Vec r277 = r233 - r223;
+  const Vec r278 = r234 - r224;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Vec r279 = r243 - r267*Scalar(1.5373982649598217);
+  const Vec r280 = r244 - r268*Scalar(1.5373982649598217);
+  const Vec r281 = r245 - r269*Scalar(1.5373982649598217);
+  const Vec r282 = r246 - r270*Scalar(1.5373982649598217);
+  const Vec r283 = r247 - r271*Scalar(1.5373982649598217);
+  const Vec r284 = r248 - r272*Scalar(1.5373982649598217);
+  const Scalar t109 = -(t67*c2 + t66*s2);
+  const Vec r285 = t109*r1 + (r273*c2 - r279*s2);
+  const Vec r286 = r274*c2 - r280*s2;
+  const Vec r287 = r275*c2 - r281*s2;
+  const Vec r288 = r276*c2 - r282*s2;
+  const Vec r289 = r277*c2 - r283*s2;
+  const Vec r290 = r278*c2 - r284*s2;
+  const Vec r291 = -r285*Scalar(0.003489948);
+  const Vec r292 = -r286*Scalar(0.003489948);
+  const Vec r293 = -r287*Scalar(0.003489948);
+  const Vec r294 = -r288*Scalar(0.003489948);
+  const Vec r295 = -r289*Scalar(0.003489948);
+  const Vec r296 = -r290*Scalar(0.003489948);
+  const Scalar t110 = Scalar(0.022662)*x.q[2];
+  const Vec r297 = r229*t110 - r225*Scalar(4.2886030025) - r261*Scalar(0.00536544);
+  const Scalar t111 = t58*Scalar(0.022662);
+  const Vec r298 = r230*t110 + t111*r0 - r262*Scalar(0.00536544);
+  const Vec r299 = r231*t110 - r263*Scalar(0.00536544);
+  const Vec r300 = r232*t110 - r226*Scalar(4.2886030025) - r264*Scalar(0.00536544);
+  const Vec r301 = r233*t110 - r265*Scalar(0.00536544);
+  const Vec r302 = r234*t110 - r266*Scalar(0.00536544);
+  const Vec r303 = -r243*Scalar(0.022662);
+  const Vec r304 = -r244*Scalar(0.022662);
+  const Vec r305 = -r245*Scalar(0.022662);
+  const Vec r306 = -r246*Scalar(0.022662);
+  const Vec r307 = -r247*Scalar(0.022662);
+  const Vec r308 = -r248*Scalar(0.022662);
+  const Vec r309 = r219*Scalar(0.003489948);
+  const Vec r310 = r220*Scalar(0.003489948);
+  const Vec r311 = r221*Scalar(0.003489948);
+  const Vec r312 = r222*Scalar(0.003489948);
+  const Vec r313 = r223*Scalar(0.003489948);
+  const Vec r314 = r224*Scalar(0.003489948);
+  const Vec r315 = -r151*Scalar(0.1048855356);
+  const Vec r316 = -r152*Scalar(0.1048855356);
+  const Vec r317 = -r153*Scalar(0.1048855356);
+  const Vec r318 = -r154*Scalar(0.1048855356);
+  const Vec r319 = -r155*Scalar(0.1048855356);
+  const Vec r320 = -r156*Scalar(0.1048855356);
+  const Vec r321 = r77*Scalar(0.0003);
+  const Vec r322 = r78*Scalar(0.0003);
+  const Vec r323 = r79*Scalar(0.0003);
+  const Vec r324 = r80*Scalar(0.0003);
+  const Vec r325 = r81*Scalar(0.0003);
+  const Vec r326 = r82*Scalar(0.0003);
+  dtau_dq[0] = r291[0];
+  dtau_dq[1] = r291[1];
+  dtau_dq[2] = r292[0];
+  dtau_dq[3] = r292[1];
+  dtau_dq[4] = r293[0];
+  dtau_dq[5] = r293[1];
+  dtau_dq[6] = r297[0];
+  dtau_dq[7] = r297[1];
+  dtau_dq[8] = r298[0];
+  dtau_dq[9] = r298[1];
+  dtau_dq[10] = r299[0];
+  dtau_dq[11] = r299[1];
+  dtau_dq[12] = r303[0];
+  dtau_dq[13] = r303[1];
+  dtau_dq[14] = r304[0];
+  dtau_dq[15] = r304[1];
+  dtau_dq[16] = r305[0];
+  dtau_dq[17] = r305[1];
+  dtau_dq[18] = r309[0];
+  dtau_dq[19] = r309[1];
+  dtau_dq[20] = r310[0];
+  dtau_dq[21] = r310[1];
+  dtau_dq[22] = r311[0];
+  dtau_dq[23] = r311[1];
+  dtau_dq[24] = r315[0];
+  dtau_dq[25] = r315[1];
+  dtau_dq[26] = r316[0];
+  dtau_dq[27] = r316[1];
+  dtau_dq[28] = r317[0];
+  dtau_dq[29] = r317[1];
+  dtau_dq[30] = r321[0];
+  dtau_dq[31] = r321[1];
+  dtau_dq[32] = r322[0];
+  dtau_dq[33] = r322[1];
+  dtau_dq[34] = r323[0];
+  dtau_dq[35] = r323[1];
+  dtau_dqd[0] = r294[0];
+  dtau_dqd[1] = r294[1];
+  dtau_dqd[2] = r295[0];
+  dtau_dqd[3] = r295[1];
+  dtau_dqd[4] = r296[0];
+  dtau_dqd[5] = r296[1];
+  dtau_dqd[6] = r300[0];
+  dtau_dqd[7] = r300[1];
+  dtau_dqd[8] = r301[0];
+  dtau_dqd[9] = r301[1];
+  dtau_dqd[10] = r302[0];
+  dtau_dqd[11] = r302[1];
+  dtau_dqd[12] = r306[0];
+  dtau_dqd[13] = r306[1];
+  dtau_dqd[14] = r307[0];
+  dtau_dqd[15] = r307[1];
+  dtau_dqd[16] = r308[0];
+  dtau_dqd[17] = r308[1];
+  dtau_dqd[18] = r312[0];
+  dtau_dqd[19] = r312[1];
+  dtau_dqd[20] = r313[0];
+  dtau_dqd[21] = r313[1];
+  dtau_dqd[22] = r314[0];
+  dtau_dqd[23] = r314[1];
+  dtau_dqd[24] = r318[0];
+  dtau_dqd[25] = r318[1];
+  dtau_dqd[26] = r319[0];
+  dtau_dqd[27] = r319[1];
+  dtau_dqd[28] = r320[0];
+  dtau_dqd[29] = r320[1];
+  dtau_dqd[30] = r324[0];
+  dtau_dqd[31] = r324[1];
+  dtau_dqd[32] = r325[0];
+  dtau_dqd[33] = r325[1];
+  dtau_dqd[34] = r326[0];
+  dtau_dqd[35] = r326[1];
+  #endif
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program.
-// 667 mul, 451 add, 0 div, 6 sin/cos, 0 sqrt.
+// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
+// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
+// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 174
+// mul, 106 add, 0 div on scalars and 282 mul, 205 add on vectors; 4 lanes (defined(__AVX__)): 174
+// mul, 106 add, 0 div on scalars and 378 mul, 242 add on vectors; 2 lanes (otherwise): 174 mul, 106
+// add, 0 div on scalars and 539 mul, 333 add on vectors; the counts below are those of the first.
+// 456 mul, 311 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, Scalar* dtau_dqd) {
@@ -3316,13 +4340,1400 @@ void inverse_dynamics_derivatives(
   x.s[1] = sines[0]; x.c[1] = cosines[0];
   x.s[3] = sines[1]; x.c[3] = cosines[1];
   x.s[4] = sines[2]; x.c[4] = cosines[2];
-  inverse_dynamics_derivatives(x, qd, qdd, dtau_dq, dtau_dqd);
+  const Scalar c2 = x.c[1];
+  const Scalar s2 = x.s[1];
+  const Scalar c4 = x.c[3];
+  const Scalar s4 = x.s[3];
+  const Scalar c5 = x.c[4];
+  const Scalar s5 = x.s[4];
+  #if defined(__AVX512F__)
+  using Vec = typename detail::Lanes<Scalar, 8>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  Vec r4{};
+  r4[4] = Scalar(1);
+  Vec r5{};
+  r5[5] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t69 = c2*qd[0];
+  const Vec r8 = t69*r1;
+  const Vec r9 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t70 = -s2*qd[0];
+  const Vec r10 = t70*r1;
+  const Vec r11 = c2*r0;
+  const Scalar t2 = t1*qd[1];
+  const Vec r12 = r10*qd[1];
+  const Vec r13 = r11*qd[1] + t1*r1;
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t71 = c2*qdd[0];
+  const Vec r14 = t71*r1;
+  const Scalar t4 = t2 + t3;
+  const Vec r15 = r12 + r14;
+  // Link 3, outward
+  const Scalar t5 = t4 + t2;
+  const Vec r16 = r15 + r12;
+  const Vec r17 = r13*Scalar(2);
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
+  const Scalar t74 = t5*Scalar(6.4935064935064934);
+  const Vec r18 = r16*t73 + r8*t72 + t74*r2;
+  const Scalar t75 = -Scalar(2)*qd[0];
+  const Scalar t76 = t0*Scalar(12.987012987012987);
+  const Vec r19 = r17*t73 + (r9*t72 + t75*r0 + t76*r2);
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t77 = -s2*qdd[0];
+  const Vec r20 = t77*r1;
+  const Scalar t8 = t0*x.q[2];
+  const Vec r21 = r8*x.q[2] + t0*r2;
+  const Vec r22 = r9*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Vec r23 = qdd[1]*r2 - r10*t8 - r21*t1;
+  const Vec r24 = -(r22*t1 + t8*r11);
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t78 = c2*Scalar(63.701298701298704);
+  const Vec r25 = r20 + t78*r1 - r23*Scalar(6.4935064935064934);
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r26 = t79*r1 + t80*r2 - r24*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t81 = Scalar(2)*qd[1];
+  const Vec r27 = t81*r1;
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Vec r28 = r21*t0 + (r8*t8 + t11*r2);
+  const Vec r29 = r22*t0 + r27*x.q[2] + t8*r9;
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
+  const Scalar t82 = s2*Scalar(63.701298701298704);
+  const Vec r30 = r28*Scalar(6.4935064935064934) + (r14 + t82*r1);
+  const Vec r31 = r29*Scalar(6.4935064935064934);
+  // Link 4, outward
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t83 = t0*c4 - s4*qd[1];
+  const Vec r32 = t83*r3 + r8*s4;
+  const Vec r33 = r9*s4 + c4*r1;
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Scalar t84 = -(t0*s4 + c4*qd[1]);
+  const Vec r34 = t84*r3 + r8*c4;
+  const Vec r35 = r9*c4 - s4*r1;
+  const Scalar t16 = t1 + qd[3];
+  const Vec r36 = r11 + r3;
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t85 = t4*c4 - s4*qdd[1];
+  const Vec r37 = r34*qd[3] + r15*s4 + t85*r3;
+  const Vec r38 = r13*s4 + r35*qd[3] + t15*r3;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
+  const Vec r39 = r15*c4 - r32*qd[3] + t86*r3;
+  const Vec r40 = r13*c4 - r33*qd[3] - t14*r3;
+  const Scalar t19 = t0*qd[1];
+  const Vec r41 = r8*qd[1];
+  const Vec r42 = r9*qd[1] + t0*r1;
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Vec r43 = r20 - r41;
+  const Vec r44 = -r42;
+  const Scalar t21 = t10*s4 + t6*c4;
+  const Scalar t87 = t10*c4 - t6*s4;
+  const Vec r45 = r18*c4 + r25*s4 + t87*r3;
+  const Vec r46 = r19*c4 + r26*s4;
+  // Link 5, outward
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t88 = t16*c5 - t14*s5;
+  const Vec r47 = r32*c5 + r10*s5 + t88*r4;
+  const Vec r48 = r33*c5 + r36*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Scalar t89 = -(t14*c5 + t16*s5);
+  const Vec r49 = r10*c5 - r32*s5 + t89*r4;
+  const Vec r50 = r36*c5 - r33*s5;
+  const Scalar t24 = qd[4] - t15;
+  const Vec r51 = -r34;
+  const Vec r52 = r4 - r35;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t90 = t20*c5 - t17*s5;
+  const Vec r53 = r37*c5 + r43*s5 + (r49*qd[4] + t90*r4);
+  const Vec r54 = r38*c5 + t23*r4 + (r50*qd[4] + r44*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Scalar t91 = -(t17*c5 + t20*s5);
+  const Vec r55 = r43*c5 - r37*s5 + (t91*r4 - r47*qd[4]);
+  const Vec r56 = r44*c5 - r48*qd[4] - (r38*s5 + t22*r4);
+  const Scalar t27 = qdd[4] - t18;
+  const Vec r57 = -r39;
+  const Vec r58 = -r40;
+  const Scalar t28 = t22*t23;
+  const Vec r59 = r47*t23 + r49*t22;
+  const Vec r60 = r48*t23 + r50*t22;
+  const Scalar t29 = t28 - t27;
+  const Vec r61 = r59 - r57;
+  const Vec r62 = r60 - r58;
+  const Scalar t30 = (t24*t24);
+  const Scalar t92 = t24*Scalar(2);
+  const Vec r63 = r51*t92;
+  const Vec r64 = t92*r52;
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t93 = t22*Scalar(2);
+  const Vec r65 = r47*t93 + r63;
+  const Vec r66 = t93*r48 + r64;
+  const Scalar t32 = t10*c4 - t6*s4;
+  const Scalar t94 = -(t10*s4 + t6*c4);
+  const Vec r67 = r25*c4 - r18*s4 + t94*r3;
+  const Vec r68 = r26*c4 - r19*s4;
+  // Link 6, outward
+  const Scalar t33 = t23 + qd[5];
+  const Vec r69 = r50 + r5;
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
+  const Vec r70 = r49*Scalar(2.8044197655505076);
+  const Vec r71 = r69*Scalar(2.8044197655505076);
+  const Scalar t35 = t26 + qdd[5];
+  // Link 5, inward
+  const Scalar t36 = t23*t24;
+  const Vec r72 = r49*t24 + r51*t23;
+  const Vec r73 = r50*t24 + t23*r52;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t95 = t23*Scalar(2);
+  const Vec r74 = r49*t95 + (t34*r51 - r63) + r70*t24 - r72*Scalar(984.2161235440387)
+      - r53*Scalar(980.4768971899714) + r67*Scalar(309.90891244601494);
+  const Vec r75 = t34*r52 + (t95*r50 - r64) - r54*Scalar(980.4768971899714)
+      + (r68*Scalar(309.90891244601494) + (r71*t24 - r73*Scalar(984.2161235440387)));
+  const Scalar t38 = t22*t24;
+  const Vec r76 = r47*t24 + r51*t22;
+  const Vec r77 = r48*t24 + t22*r52;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Vec r78 = r55*Scalar(2.8044197655505076) + (r61 - r76*Scalar(3.7392263540673434));
+  const Vec r79 = r56*Scalar(2.8044197655505076) + (r62 - r77*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Vec r80 = r70*t22 + r47*t34 - (r55 + r76);
+  const Vec r81 = t34*r48 - r56 + (r71*t22 - r77);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t96 = -(t21*s5 + t13*c5);
+  const Vec r82 = r45*c5 + (t96*r4 - r30*s5);
+  const Vec r83 = r46*c5 - r31*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
+  const Vec r84 = r59 - r57*Scalar(1.0038136812451002) - r80*Scalar(0.0010199118437833482)
+      + r82*Scalar(0.3160797702977073);
+  const Vec r85 = r83*Scalar(0.3160797702977073) + (r60 - r58*Scalar(1.0038136812451002))
+      - r81*Scalar(0.0010199118437833482);
+  // Link 4, inward
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t97 = t31*c5 - t29*s5;
+  const Vec r86 = r61*c5 + (r65*s5 + t97*r4);
+  const Vec r87 = r62*c5 + r66*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Vec r88 = r43 - r32*t15 - r34*t14;
+  const Vec r89 = r44 - r33*t15 - r35*t14;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Vec r90 = r86*Scalar(9.499338099020386) - r88;
+  const Vec r91 = r87*Scalar(9.499338099020386) - r89;
+  const Scalar t46 = (t16*t16);
+  const Scalar t98 = t16*Scalar(2);
+  const Vec r92 = t98*r10;
+  const Vec r93 = t98*r36;
+  const Scalar t47 = t25 + t36;
+  const Vec r94 = r53 + r72;
+  const Vec r95 = r54 + r73;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t99 = t14*Scalar(2);
+  const Vec r96 = r94*Scalar(9.499338099020386) + (r32*t99 + r92);
+  const Vec r97 = r95*Scalar(9.499338099020386) + (t99*r33 + r93);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t100 = t39*c5 - t37*s5;
+  const Vec r98 = r74*c5 + (r78*s5 + t100*r4);
+  const Vec r99 = r75*c5 + r79*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Vec r100 = r37 + (r34*t16 + t15*r10);
+  const Vec r101 = r38 + (r35*t16 + t15*r36);
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t101 = -t15*Scalar(2);
+  const Vec r102 = r98*Scalar(0.019937600644122384)
+      + (r30*Scalar(0.6504495437466452) + (r34*t101 + r92) - r100*Scalar(1.2240417934037098));
+  const Vec r103 = r99*Scalar(0.019937600644122384)
+      + (r31*Scalar(0.6504495437466452) + (t101*r35 + r93) - r101*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Vec r104 = -(r84*Scalar(19.54835681696189) + r88);
+  const Vec r105 = -(r85*Scalar(19.54835681696189) + r89);
+  const Scalar t53 = t18 + t14*t16;
+  const Vec r106 = r39 + (r32*t16 + t14*r10);
+  const Vec r107 = r40 + (r33*t16 + t14*r36);
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t102 = -(t37*c5 + t39*s5);
+  const Vec r108 = r78*c5 + t102*r4 - r74*s5;
+  const Vec r109 = r79*c5 - r75*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
+  const Vec r110 = r108*Scalar(0.030652032637735575)
+      + (r106*Scalar(1.5373982649598217) + r88*Scalar(1.8818397294171718) - r45);
+  const Vec r111 = r109*Scalar(0.030652032637735575)
+      + (r107*Scalar(1.5373982649598217) + r89*Scalar(1.8818397294171718) - r46);
+  // Link 3, inward
+  const Scalar t56 = t0*t1;
+  const Vec r112 = r10*t0 + r8*t1;
+  const Vec r113 = r11*t0 + r9*t1;
+  const Scalar t57 = qdd[1] - t56;
+  const Vec r114 = -r112;
+  const Vec r115 = -r113;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t103 = -(t45*c4 + t48*s4);
+  const Vec r116 = t103*r3 - r90*s4
+      + (r96*c4 - (r25*Scalar(43.96699320448327) + r114*Scalar(125.2905745300503)));
+  const Vec r117 = r97*c4
+      - (r91*s4 + (r26*Scalar(43.96699320448327) + r115*Scalar(125.2905745300503)));
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t104 = -(t29*c5 + t31*s5);
+  const Vec r118 = r65*c5 + t104*r4 - r61*s5;
+  const Vec r119 = r66*c5 - r62*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t105 = t0*Scalar(2);
+  const Vec r120 = r8*t105;
+  const Vec r121 = t105*r9 + r27;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Vec r122 = r118*Scalar(9.499338099020386)
+      + (r30*Scalar(43.96699320448327) - (r100 + r120*Scalar(125.2905745300503)));
+  const Vec r123 = r119*Scalar(9.499338099020386)
+      + (r31*Scalar(43.96699320448327) - (r101 + r121*Scalar(125.2905745300503)));
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t106 = t48*c4 - t45*s4;
+  const Vec r124 = r90*c4 + (r96*s4 + t106*r3);
+  const Vec r125 = r91*c4 + r97*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Vec r126 = r124*Scalar(4.2236983360171765)
+      + (r18*Scalar(185.70331603745453) - r16*Scalar(529.1895911612095));
+  const Vec r127 = r125*Scalar(4.2236983360171765)
+      + (r19*Scalar(185.70331603745453) - r17*Scalar(529.1895911612095));
+  const Scalar t107 = -(t51*s4 + t52*c4);
+  const Vec r128 = r102*c4 - r104*s4 + (t107*r3 - r25*Scalar(81.49519703882626));
+  const Vec r129 = r103*c4 - (r105*s4 + r26*Scalar(81.49519703882626));
+  // Link 2, inward
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t108 = t51*c4 - t52*s4;
+  const Vec r130 = r102*s4 + r104*c4
+      + (r18*Scalar(81.49519703882626) - (r15*Scalar(799.301269327399) + r12*Scalar(802.283317398014)) - t63*r2 + t108*r3)
+      - r126*x.q[2];
+  const Vec r131 = r103*s4
+      + (r105*c4 + (r19*Scalar(81.49519703882626) - r13*Scalar(1601.584586725413))) - r127*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Vec r132 = r41*Scalar(4.584595529790128) - r110 + r116;
+  const Vec r133 = r117 + r42*Scalar(4.584595529790128) - r111;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Vec r134 = r122 - r130*Scalar(1.5373982649598217);
+  const Vec r135 = r123 - r131*Scalar(1.5373982649598217);
+  const Scalar t109 = -(t67*c2 + t66*s2);
+  const Vec r136 = t109*r1 + r132*c2 - r134*s2;
+  const Vec r137 = r133*c2 - r135*s2;
+  const Vec r138 = -r136*Scalar(0.003489948);
+  const Vec r139 = -r137*Scalar(0.003489948);
+  const Scalar t110 = Scalar(0.022662)*x.q[2];
+  const Scalar t111 = t58*Scalar(0.022662);
+  const Vec r140 = r116*t110 + (t111*r2 - r112*Scalar(4.2886030025)) - r128*Scalar(0.00536544);
+  const Vec r141 = r117*t110 - r113*Scalar(4.2886030025) - r129*Scalar(0.00536544);
+  const Vec r142 = -r122*Scalar(0.022662);
+  const Vec r143 = -r123*Scalar(0.022662);
+  const Vec r144 = r110*Scalar(0.003489948);
+  const Vec r145 = r111*Scalar(0.003489948);
+  const Vec r146 = -r84*Scalar(0.1048855356);
+  const Vec r147 = -r85*Scalar(0.1048855356);
+  const Vec r148 = r55*Scalar(0.0003);
+  const Vec r149 = r56*Scalar(0.0003);
+  dtau_dq[0] = r138[0];
+  dtau_dq[1] = r138[1];
+  dtau_dq[2] = r138[2];
+  dtau_dq[3] = r138[3];
+  dtau_dq[4] = r138[4];
+  dtau_dq[5] = r138[5];
+  dtau_dq[6] = r140[0];
+  dtau_dq[7] = r140[1];
+  dtau_dq[8] = r140[2];
+  dtau_dq[9] = r140[3];
+  dtau_dq[10] = r140[4];
+  dtau_dq[11] = r140[5];
+  dtau_dq[12] = r142[0];
+  dtau_dq[13] = r142[1];
+  dtau_dq[14] = r142[2];
+  dtau_dq[15] = r142[3];
+  dtau_dq[16] = r142[4];
+  dtau_dq[17] = r142[5];
+  dtau_dq[18] = r144[0];
+  dtau_dq[19] = r144[1];
+  dtau_dq[20] = r144[2];
+  dtau_dq[21] = r144[3];
+  dtau_dq[22] = r144[4];
+  dtau_dq[23] = r144[5];
+  dtau_dq[24] = r146[0];
+  dtau_dq[25] = r146[1];
+  dtau_dq[26] = r146[2];
+  dtau_dq[27] = r146[3];
+  dtau_dq[28] = r146[4];
+  dtau_dq[29] = r146[5];
+  dtau_dq[30] = r148[0];
+  dtau_dq[31] = r148[1];
+  dtau_dq[32] = r148[2];
+  dtau_dq[33] = r148[3];
+  dtau_dq[34] = r148[4];
+  dtau_dq[35] = r148[5];
+  dtau_dqd[0] = r139[0];
+  dtau_dqd[1] = r139[1];
+  dtau_dqd[2] = r139[2];
+  dtau_dqd[3] = r139[3];
+  dtau_dqd[4] = r139[4];
+  dtau_dqd[5] = r139[5];
+  dtau_dqd[6] = r141[0];
+  dtau_dqd[7] = r141[1];
+  dtau_dqd[8] = r141[2];
+  dtau_dqd[9] = r141[3];
+  dtau_dqd[10] = r141[4];
+  dtau_dqd[11] = r141[5];
+  dtau_dqd[12] = r143[0];
+  dtau_dqd[13] = r143[1];
+  dtau_dqd[14] = r143[2];
+  dtau_dqd[15] = r143[3];
+  dtau_dqd[16] = r143[4];
+  dtau_dqd[17] = r143[5];
+  dtau_dqd[18] = r145[0];
+  dtau_dqd[19] = r145[1];
+  dtau_dqd[20] = r145[2];
+  dtau_dqd[21] = r145[3];
+  dtau_dqd[22] = r145[4];
+  dtau_dqd[23] = r145[5];
+  dtau_dqd[24] = r147[0];
+  dtau_dqd[25] = r147[1];
+  dtau_dqd[26] = r147[2];
+  dtau_dqd[27] = r147[3];
+  dtau_dqd[28] = r147[4];
+  dtau_dqd[29] = r147[5];
+  dtau_dqd[30] = r149[0];
+  dtau_dqd[31] = r149[1];
+  dtau_dqd[32] = r149[2];
+  dtau_dqd[33] = r149[3];
+  dtau_dqd[34] = r149[4];
+  dtau_dqd[35] = r149[5];
+  #elif defined(__AVX__)
+  using Vec = typename detail::Lanes<Scalar, 4>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[2] = Scalar(1);
+  Vec r3{};
+  r3[3] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t69 = c2*qd[0];
+  const Vec r4 = t69*r1;
+  const Vec r5 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t70 = -s2*qd[0];
+  const Vec r6 = t70*r1;
+  const Vec r7 = c2*r0;
+  const Scalar t2 = t1*qd[1];
+  const Vec r8 = r6*qd[1];
+  const Vec r9 = r7*qd[1] + t1*r1;
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t71 = c2*qdd[0];
+  const Vec r10 = t71*r1;
+  const Scalar t4 = t2 + t3;
+  const Vec r11 = r8 + r10;
+  // Link 3, outward
+  const Scalar t5 = t4 + t2;
+  const Vec r12 = r11 + r8;
+  const Vec r13 = r9*Scalar(2);
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
+  const Scalar t74 = t5*Scalar(6.4935064935064934);
+  const Vec r14 = r12*t73 + r4*t72 + t74*r2;
+  const Scalar t75 = -Scalar(2)*qd[0];
+  const Scalar t76 = t0*Scalar(12.987012987012987);
+  const Vec r15 = r13*t73 + (r5*t72 + t75*r0 + t76*r2);
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t77 = -s2*qdd[0];
+  const Vec r16 = t77*r1;
+  const Scalar t8 = t0*x.q[2];
+  const Vec r17 = r4*x.q[2] + t0*r2;
+  const Vec r18 = r5*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Vec r19 = qdd[1]*r2 - r6*t8 - r17*t1;
+  const Vec r20 = -(r18*t1 + t8*r7);
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t78 = c2*Scalar(63.701298701298704);
+  const Vec r21 = r16 + t78*r1 - r19*Scalar(6.4935064935064934);
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r22 = t79*r1 + t80*r2 - r20*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t81 = Scalar(2)*qd[1];
+  const Vec r23 = t81*r1;
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Vec r24 = r17*t0 + (r4*t8 + t11*r2);
+  const Vec r25 = r18*t0 + r23*x.q[2] + t8*r5;
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
+  const Scalar t82 = s2*Scalar(63.701298701298704);
+  const Vec r26 = r24*Scalar(6.4935064935064934) + (r10 + t82*r1);
+  const Vec r27 = r25*Scalar(6.4935064935064934);
+  // Link 4, outward
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t83 = t0*c4 - s4*qd[1];
+  const Vec r28 = t83*r3 + r4*s4;
+  const Vec r29 = r5*s4 + c4*r1;
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Scalar t84 = -(t0*s4 + c4*qd[1]);
+  const Vec r30 = t84*r3 + r4*c4;
+  const Vec r31 = r5*c4 - s4*r1;
+  const Scalar t16 = t1 + qd[3];
+  const Vec r32 = r7 + r3;
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t85 = t4*c4 - s4*qdd[1];
+  const Vec r33 = r30*qd[3] + r11*s4 + t85*r3;
+  const Vec r34 = r31*qd[3] + r9*s4 + t15*r3;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
+  const Vec r35 = r11*c4 - r28*qd[3] + t86*r3;
+  const Vec r36 = r9*c4 - r29*qd[3] - t14*r3;
+  const Scalar t19 = t0*qd[1];
+  const Vec r37 = r4*qd[1];
+  const Vec r38 = r5*qd[1] + t0*r1;
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Vec r39 = r16 - r37;
+  const Vec r40 = -r38;
+  const Scalar t21 = t10*s4 + t6*c4;
+  const Scalar t87 = t10*c4 - t6*s4;
+  const Vec r41 = r14*c4 + r21*s4 + t87*r3;
+  const Vec r42 = r15*c4 + r22*s4;
+  // Link 5, outward
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Vec r43 = r28*c5 + r6*s5;
+  const Scalar t88 = t16*c5 - t14*s5;
+  const Vec r44 = t88*r0;
+  const Vec r45 = r29*c5 + r32*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Vec r46 = r6*c5 - r28*s5;
+  const Scalar t89 = -(t14*c5 + t16*s5);
+  const Vec r47 = t89*r0;
+  const Vec r48 = r32*c5 - r29*s5;
+  const Scalar t24 = qd[4] - t15;
+  const Vec r49 = -r30;
+  const Vec r50 = -r31;
+  const Vec r51 = r0;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Vec r52 = r33*c5 + (r46*qd[4] + r39*s5);
+  const Scalar t90 = t20*c5 - t17*s5;
+  const Vec r53 = t90*r0 + r47*qd[4];
+  const Vec r54 = r34*c5 + (r48*qd[4] + r40*s5);
+  const Vec r55 = t23*r0;
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Vec r56 = r39*c5 - r43*qd[4] - r33*s5;
+  const Scalar t91 = -(t17*c5 + t20*s5);
+  const Vec r57 = t91*r0 - r44*qd[4];
+  const Vec r58 = r40*c5 - r45*qd[4] - r34*s5;
+  const Vec r59 = -t22*r0;
+  const Scalar t27 = qdd[4] - t18;
+  const Vec r60 = -r35;
+  const Vec r61 = -r36;
+  const Scalar t28 = t22*t23;
+  const Vec r62 = r43*t23 + r46*t22;
+  const Vec r63 = r44*t23 + r47*t22;
+  const Vec r64 = r45*t23 + r48*t22;
+  const Scalar t29 = t28 - t27;
+  const Vec r65 = r62 - r60;
+  const Vec r66 = r64 - r61;
+  const Scalar t30 = (t24*t24);
+  const Scalar t92 = t24*Scalar(2);
+  const Vec r67 = r49*t92;
+  const Vec r68 = t92*r50;
+  const Vec r69 = t92*r51;
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t93 = t22*Scalar(2);
+  const Vec r70 = r43*t93 + r67;
+  const Vec r71 = r44*t93;
+  const Vec r72 = t93*r45 + r68;
+  const Scalar t32 = t10*c4 - t6*s4;
+  const Scalar t94 = -(t10*s4 + t6*c4);
+  const Vec r73 = r21*c4 - r14*s4 + t94*r3;
+  const Vec r74 = r22*c4 - r15*s4;
+  // Link 6, outward
+  const Scalar t33 = t23 + qd[5];
+  const Vec r75 = r1;
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
+  const Vec r76 = r46*Scalar(2.8044197655505076);
+  const Vec r77 = r47*Scalar(2.8044197655505076);
+  const Vec r78 = r48*Scalar(2.8044197655505076);
+  const Vec r79 = Scalar(2.8044197655505076)*r75;
+  const Scalar t35 = t26 + qdd[5];
+  // Link 5, inward
+  const Scalar t36 = t23*t24;
+  const Vec r80 = r46*t24 + r49*t23;
+  const Vec r81 = r47*t24;
+  const Vec r82 = r48*t24 + t23*r50;
+  const Vec r83 = t23*r51;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t95 = t23*Scalar(2);
+  const Vec r84 = r46*t95 - r67 + t34*r49 + r76*t24 - r80*Scalar(984.2161235440387)
+      - r52*Scalar(980.4768971899714) + r73*Scalar(309.90891244601494);
+  const Vec r85 = r77*t24 + r47*t95 - r81*Scalar(984.2161235440387) - r53*Scalar(980.4768971899714);
+  const Vec r86 = r74*Scalar(309.90891244601494) - r54*Scalar(980.4768971899714)
+      + (r78*t24 - r68 + t95*r48 + (t34*r50 - r82*Scalar(984.2161235440387)));
+  const Vec r87 = t24*r79 - r69 - (r55*Scalar(980.4768971899714) + r83*Scalar(984.2161235440387))
+      + t34*r51;
+  const Scalar t38 = t22*t24;
+  const Vec r88 = r43*t24 + r49*t22;
+  const Vec r89 = r44*t24;
+  const Vec r90 = r45*t24 + t22*r50;
+  const Vec r91 = t22*r51;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Vec r92 = r56*Scalar(2.8044197655505076) + (r65 - r88*Scalar(3.7392263540673434));
+  const Vec r93 = r57*Scalar(2.8044197655505076) + (r63 - r89*Scalar(3.7392263540673434));
+  const Vec r94 = r58*Scalar(2.8044197655505076) + (r66 - r90*Scalar(3.7392263540673434));
+  const Vec r95 = r59*Scalar(2.8044197655505076) - r91*Scalar(3.7392263540673434);
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Vec r96 = r76*t22 + r43*t34 - (r56 + r88);
+  const Vec r97 = r77*t22 - r89 + t34*r44 - r57;
+  const Vec r98 = r78*t22 - r90 - r58 + t34*r45;
+  const Vec r99 = t22*r79 - (r59 + r91);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Vec r100 = r41*c5 - r26*s5;
+  const Scalar t96 = -(t21*s5 + t13*c5);
+  const Vec r101 = t96*r0;
+  const Vec r102 = r42*c5 - r27*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
+  const Vec r103 = r100*Scalar(0.3160797702977073)
+      + (r62 - r60*Scalar(1.0038136812451002) - r96*Scalar(0.0010199118437833482));
+  const Vec r104 = r101*Scalar(0.3160797702977073) + r63 - r97*Scalar(0.0010199118437833482);
+  const Vec r105 = r102*Scalar(0.3160797702977073) + (r64 - r61*Scalar(1.0038136812451002))
+      - r98*Scalar(0.0010199118437833482);
+  const Vec r106 = -r99*Scalar(0.0010199118437833482);
+  // Link 4, inward
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Vec r107 = r65*c5 + r70*s5;
+  const Scalar t97 = t31*c5 - t29*s5;
+  const Vec r108 = t97*r0 + (r63*c5 + r71*s5);
+  const Vec r109 = r66*c5 + r72*s5;
+  const Vec r110 = r69*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Vec r111 = r39 - r28*t15 - r30*t14;
+  const Vec r112 = r40 - r29*t15 - r31*t14;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Vec r113 = r107*Scalar(9.499338099020386) - r111;
+  const Vec r114 = r108*Scalar(9.499338099020386);
+  const Vec r115 = r109*Scalar(9.499338099020386) - r112;
+  const Vec r116 = r110*Scalar(9.499338099020386);
+  const Scalar t46 = (t16*t16);
+  const Scalar t98 = t16*Scalar(2);
+  const Vec r117 = t98*r6;
+  const Vec r118 = t98*r32;
+  const Scalar t47 = t25 + t36;
+  const Vec r119 = r52 + r80;
+  const Vec r120 = r53 + r81;
+  const Vec r121 = r54 + r82;
+  const Vec r122 = r55 + r83;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t99 = t14*Scalar(2);
+  const Vec r123 = r119*Scalar(9.499338099020386) + (r28*t99 + r117);
+  const Vec r124 = r120*Scalar(9.499338099020386);
+  const Vec r125 = r121*Scalar(9.499338099020386) + (t99*r29 + r118);
+  const Vec r126 = r122*Scalar(9.499338099020386);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Vec r127 = r84*c5 + r92*s5;
+  const Scalar t100 = t39*c5 - t37*s5;
+  const Vec r128 = r85*c5 + r93*s5 + t100*r0;
+  const Vec r129 = r86*c5 + r94*s5;
+  const Vec r130 = r87*c5 + r95*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Vec r131 = r33 + (r30*t16 + t15*r6);
+  const Vec r132 = r34 + (r31*t16 + t15*r32);
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t101 = -t15*Scalar(2);
+  const Vec r133 = r127*Scalar(0.019937600644122384)
+      + (r26*Scalar(0.6504495437466452) + (r30*t101 + r117) - r131*Scalar(1.2240417934037098));
+  const Vec r134 = r128*Scalar(0.019937600644122384);
+  const Vec r135 = r129*Scalar(0.019937600644122384)
+      + (r27*Scalar(0.6504495437466452) + (t101*r31 + r118) - r132*Scalar(1.2240417934037098));
+  const Vec r136 = r130*Scalar(0.019937600644122384);
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Vec r137 = -(r103*Scalar(19.54835681696189) + r111);
+  const Vec r138 = -r104*Scalar(19.54835681696189);
+  const Vec r139 = -(r105*Scalar(19.54835681696189) + r112);
+  const Vec r140 = -r106*Scalar(19.54835681696189);
+  const Scalar t53 = t18 + t14*t16;
+  const Vec r141 = r35 + (r28*t16 + t14*r6);
+  const Vec r142 = r36 + (r29*t16 + t14*r32);
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Vec r143 = r92*c5 - r84*s5;
+  const Scalar t102 = -(t37*c5 + t39*s5);
+  const Vec r144 = r93*c5 - r85*s5 + t102*r0;
+  const Vec r145 = r94*c5 - r86*s5;
+  const Vec r146 = r95*c5 - r87*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
+  const Vec r147 = r143*Scalar(0.030652032637735575)
+      + (r141*Scalar(1.5373982649598217) + r111*Scalar(1.8818397294171718) - r41);
+  const Vec r148 = r144*Scalar(0.030652032637735575);
+  const Vec r149 = r145*Scalar(0.030652032637735575)
+      + (r142*Scalar(1.5373982649598217) + r112*Scalar(1.8818397294171718) - r42);
+  const Vec r150 = r146*Scalar(0.030652032637735575);
+  // Link 3, inward
+  const Scalar t56 = t0*t1;
+  const Vec r151 = r4*t1 + r6*t0;
+  const Vec r152 = r5*t1 + r7*t0;
+  const Scalar t57 = qdd[1] - t56;
+  const Vec r153 = -r151;
+  const Vec r154 = -r152;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t103 = -(t45*c4 + t48*s4);
+  const Vec r155 = r123*c4 - (r21*Scalar(43.96699320448327) + r153*Scalar(125.2905745300503))
+      - r113*s4 + t103*r3;
+  const Vec r156 = r124*c4 - r114*s4;
+  const Vec r157 = r125*c4 - (r22*Scalar(43.96699320448327) + r154*Scalar(125.2905745300503))
+      - r115*s4;
+  const Vec r158 = r126*c4 - r116*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Vec r159 = r70*c5 - r65*s5;
+  const Scalar t104 = -(t29*c5 + t31*s5);
+  const Vec r160 = t104*r0 + (r71*c5 - r63*s5);
+  const Vec r161 = r72*c5 - r66*s5;
+  const Vec r162 = r69*c5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t105 = t0*Scalar(2);
+  const Vec r163 = r4*t105;
+  const Vec r164 = t105*r5 + r23;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Vec r165 = r159*Scalar(9.499338099020386)
+      + (r26*Scalar(43.96699320448327) - (r131 + r163*Scalar(125.2905745300503)));
+  const Vec r166 = r160*Scalar(9.499338099020386);
+  const Vec r167 = r161*Scalar(9.499338099020386)
+      + (r27*Scalar(43.96699320448327) - (r132 + r164*Scalar(125.2905745300503)));
+  const Vec r168 = r162*Scalar(9.499338099020386);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t106 = t48*c4 - t45*s4;
+  const Vec r169 = r113*c4 + r123*s4 + t106*r3;
+  const Vec r170 = r114*c4 + r124*s4;
+  const Vec r171 = r115*c4 + r125*s4;
+  const Vec r172 = r116*c4 + r126*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Vec r173 = r169*Scalar(4.2236983360171765)
+      + (r14*Scalar(185.70331603745453) - r12*Scalar(529.1895911612095));
+  const Vec r174 = r170*Scalar(4.2236983360171765);
+  const Vec r175 = r171*Scalar(4.2236983360171765)
+      + (r15*Scalar(185.70331603745453) - r13*Scalar(529.1895911612095));
+  const Vec r176 = r172*Scalar(4.2236983360171765);
+  const Scalar t107 = -(t51*s4 + t52*c4);
+  const Vec r177 = r133*c4 + t107*r3 - (r137*s4 + r21*Scalar(81.49519703882626));
+  const Vec r178 = r134*c4 - r138*s4;
+  const Vec r179 = r135*c4 - r22*Scalar(81.49519703882626) - r139*s4;
+  const Vec r180 = r136*c4 - r140*s4;
+  // Link 2, inward
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t108 = t51*c4 - t52*s4;
+  const Vec r181 = r133*s4 + t108*r3
+      + (r137*c4 + (r14*Scalar(81.49519703882626) - (r11*Scalar(799.301269327399) + r8*Scalar(802.283317398014)) - t63*r2))
+      - r173*x.q[2];
+  const Vec r182 = r134*s4 + r138*c4 - r174*x.q[2];
+  const Vec r183 = r135*s4 + (r15*Scalar(81.49519703882626) - r9*Scalar(1601.584586725413))
+      + r139*c4 - r175*x.q[2];
+  const Vec r184 = r136*s4 + (r140*c4 - r176*x.q[2]);
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Vec r185 = r155 + r37*Scalar(4.584595529790128) - r147;
+  const Vec r186 = r156 - r148;
+  const Vec r187 = r157 + r38*Scalar(4.584595529790128) - r149;
+  const Vec r188 = r158 - r150;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Vec r189 = r165 - r181*Scalar(1.5373982649598217);
+  const Vec r190 = r166 - r182*Scalar(1.5373982649598217);
+  const Vec r191 = r167 - r183*Scalar(1.5373982649598217);
+  const Vec r192 = r168 - r184*Scalar(1.5373982649598217);
+  const Scalar t109 = -(t67*c2 + t66*s2);
+  const Vec r193 = t109*r1 + r185*c2 - r189*s2;
+  const Vec r194 = r186*c2 - r190*s2;
+  const Vec r195 = r187*c2 - r191*s2;
+  const Vec r196 = r188*c2 - r192*s2;
+  const Vec r197 = -r193*Scalar(0.003489948);
+  const Vec r198 = -r194*Scalar(0.003489948);
+  const Vec r199 = -r195*Scalar(0.003489948);
+  const Vec r200 = -r196*Scalar(0.003489948);
+  const Scalar t110 = Scalar(0.022662)*x.q[2];
+  const Scalar t111 = t58*Scalar(0.022662);
+  const Vec r201 = r155*t110 + (t111*r2 - r151*Scalar(4.2886030025)) - r177*Scalar(0.00536544);
+  const Vec r202 = r156*t110 - r178*Scalar(0.00536544);
+  const Vec r203 = r157*t110 - r152*Scalar(4.2886030025) - r179*Scalar(0.00536544);
+  const Vec r204 = r158*t110 - r180*Scalar(0.00536544);
+  const Vec r205 = -r165*Scalar(0.022662);
+  const Vec r206 = -r166*Scalar(0.022662);
+  const Vec r207 = -r167*Scalar(0.022662);
+  const Vec r208 = -r168*Scalar(0.022662);
+  const Vec r209 = r147*Scalar(0.003489948);
+  const Vec r210 = r148*Scalar(0.003489948);
+  const Vec r211 = r149*Scalar(0.003489948);
+  const Vec r212 = r150*Scalar(0.003489948);
+  const Vec r213 = -r103*Scalar(0.1048855356);
+  const Vec r214 = -r104*Scalar(0.1048855356);
+  const Vec r215 = -r105*Scalar(0.1048855356);
+  const Vec r216 = -r106*Scalar(0.1048855356);
+  const Vec r217 = r56*Scalar(0.0003);
+  const Vec r218 = r57*Scalar(0.0003);
+  const Vec r219 = r58*Scalar(0.0003);
+  const Vec r220 = r59*Scalar(0.0003);
+  dtau_dq[0] = r197[0];
+  dtau_dq[1] = r197[1];
+  dtau_dq[2] = r197[2];
+  dtau_dq[3] = r197[3];
+  dtau_dq[4] = r198[0];
+  dtau_dq[5] = r198[1];
+  dtau_dq[6] = r201[0];
+  dtau_dq[7] = r201[1];
+  dtau_dq[8] = r201[2];
+  dtau_dq[9] = r201[3];
+  dtau_dq[10] = r202[0];
+  dtau_dq[11] = r202[1];
+  dtau_dq[12] = r205[0];
+  dtau_dq[13] = r205[1];
+  dtau_dq[14] = r205[2];
+  dtau_dq[15] = r205[3];
+  dtau_dq[16] = r206[0];
+  dtau_dq[17] = r206[1];
+  dtau_dq[18] = r209[0];
+  dtau_dq[19] = r209[1];
+  dtau_dq[20] = r209[2];
+  dtau_dq[21] = r209[3];
+  dtau_dq[22] = r210[0];
+  dtau_dq[23] = r210[1];
+  dtau_dq[24] = r213[0];
+  dtau_dq[25] = r213[1];
+  dtau_dq[26] = r213[2];
+  dtau_dq[27] = r213[3];
+  dtau_dq[28] = r214[0];
+  dtau_dq[29] = r214[1];
+  dtau_dq[30] = r217[0];
+  dtau_dq[31] = r217[1];
+  dtau_dq[32] = r217[2];
+  dtau_dq[33] = r217[3];
+  dtau_dq[34] = r218[0];
+  dtau_dq[35] = r218[1];
+  dtau_dqd[0] = r199[0];
+  dtau_dqd[1] = r199[1];
+  dtau_dqd[2] = r199[2];
+  dtau_dqd[3] = r199[3];
+  dtau_dqd[4] = r200[0];
+  dtau_dqd[5] = r200[1];
+  dtau_dqd[6] = r203[0];
+  dtau_dqd[7] = r203[1];
+  dtau_dqd[8] = r203[2];
+  dtau_dqd[9] = r203[3];
+  dtau_dqd[10] = r204[0];
+  dtau_dqd[11] = r204[1];
+  dtau_dqd[12] = r207[0];
+  dtau_dqd[13] = r207[1];
+  dtau_dqd[14] = r207[2];
+  dtau_dqd[15] = r207[3];
+  dtau_dqd[16] = r208[0];
+  dtau_dqd[17] = r208[1];
+  dtau_dqd[18] = r211[0];
+  dtau_dqd[19] = r211[1];
+  dtau_dqd[20] = r211[2];
+  dtau_dqd[21] = r211[3];
+  dtau_dqd[22] = r212[0];
+  dtau_dqd[23] = r212[1];
+  dtau_dqd[24] = r215[0];
+  dtau_dqd[25] = r215[1];
+  dtau_dqd[26] = r215[2];
+  dtau_dqd[27] = r215[3];
+  dtau_dqd[28] = r216[0];
+  dtau_dqd[29] = r216[1];
+  dtau_dqd[30] = r219[0];
+  dtau_dqd[31] = r219[1];
+  dtau_dqd[32] = r219[2];
+  dtau_dqd[33] = r219[3];
+  dtau_dqd[34] = r220[0];
+  dtau_dqd[35] = r220[1];
+  #else
+  using Vec = typename detail::Lanes<Scalar, 2>::type;
+  Vec r0{};
+  r0[0] = Scalar(1);
+  Vec r1{};
+  r1[1] = Scalar(1);
+  // Link 2, outward
+  const Scalar t0 = s2*qd[0];
+  const Scalar t69 = c2*qd[0];
+  const Vec r2 = t69*r1;
+  const Vec r3 = s2*r0;
+  const Scalar t1 = c2*qd[0];
+  const Scalar t70 = -s2*qd[0];
+  const Vec r4 = t70*r1;
+  const Vec r5 = c2*r0;
+  const Scalar t2 = t1*qd[1];
+  const Vec r6 = r4*qd[1];
+  const Vec r7 = r5*qd[1] + t1*r1;
+  const Scalar t3 = s2*qdd[0];
+  const Scalar t71 = c2*qdd[0];
+  const Vec r8 = t71*r1;
+  const Scalar t4 = t2 + t3;
+  const Vec r9 = r6 + r8;
+  // Link 3, outward
+  const Scalar t5 = t4 + t2;
+  const Vec r10 = r9 + r6;
+  const Vec r11 = r7*Scalar(2);
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r12 = r10*t73 + r2*t72;
+  const Scalar t74 = t5*Scalar(6.4935064935064934);
+  const Vec r13 = t74*r0;
+  const Scalar t75 = -Scalar(2)*qd[0];
+  const Vec r14 = r11*t73 + (r3*t72 + t75*r0);
+  const Scalar t76 = t0*Scalar(12.987012987012987);
+  const Vec r15 = t76*r0;
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t77 = -s2*qdd[0];
+  const Vec r16 = t77*r1;
+  const Scalar t8 = t0*x.q[2];
+  const Vec r17 = r2*x.q[2];
+  const Vec r18 = t0*r0;
+  const Vec r19 = r3*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Vec r20 = -(r17*t1 + r4*t8);
+  const Vec r21 = qdd[1]*r0 - r18*t1;
+  const Vec r22 = -(r19*t1 + t8*r5);
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t78 = c2*Scalar(63.701298701298704);
+  const Vec r23 = r16 + t78*r1 - r20*Scalar(6.4935064935064934);
+  const Vec r24 = -r21*Scalar(6.4935064935064934);
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Vec r25 = t79*r1 - r22*Scalar(6.4935064935064934);
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r26 = t80*r0;
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t81 = Scalar(2)*qd[1];
+  const Vec r27 = t81*r1;
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Vec r28 = r17*t0 + r2*t8;
+  const Vec r29 = r18*t0 + t11*r0;
+  const Vec r30 = r19*t0 + r27*x.q[2] + t8*r3;
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
+  const Scalar t82 = s2*Scalar(63.701298701298704);
+  const Vec r31 = r28*Scalar(6.4935064935064934) + (r8 + t82*r1);
+  const Vec r32 = r29*Scalar(6.4935064935064934);
+  const Vec r33 = r30*Scalar(6.4935064935064934);
+  // Link 4, outward
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Vec r34 = r2*s4;
+  const Scalar t83 = t0*c4 - s4*qd[1];
+  const Vec r35 = t83*r1;
+  const Vec r36 = r3*s4 + c4*r1;
+  const Scalar t15 = t0*c4 - s4*qd[1];
+  const Vec r37 = r2*c4;
+  const Scalar t84 = -(t0*s4 + c4*qd[1]);
+  const Vec r38 = t84*r1;
+  const Vec r39 = r3*c4 - s4*r1;
+  const Scalar t16 = t1 + qd[3];
+  const Vec r40 = r1;
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Vec r41 = r9*s4 + r37*qd[3];
+  const Scalar t85 = t4*c4 - s4*qdd[1];
+  const Vec r42 = t85*r1 + r38*qd[3];
+  const Vec r43 = r39*qd[3] + r7*s4;
+  const Vec r44 = t15*r1;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Vec r45 = r9*c4 - r34*qd[3];
+  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
+  const Vec r46 = t86*r1 - r35*qd[3];
+  const Vec r47 = r7*c4 - r36*qd[3];
+  const Vec r48 = -t14*r1;
+  const Scalar t19 = t0*qd[1];
+  const Vec r49 = r2*qd[1];
+  const Vec r50 = r3*qd[1] + t0*r1;
+  const Scalar t20 = t7 + qdd[3] - t19;
+  const Vec r51 = r16 - r49;
+  const Vec r52 = -r50;
+  const Scalar t21 = t10*s4 + t6*c4;
+  const Vec r53 = r12*c4 + r23*s4;
+  const Scalar t87 = t10*c4 - t6*s4;
+  const Vec r54 = t87*r1 + (r13*c4 + r24*s4);
+  const Vec r55 = r14*c4 + r25*s4;
+  const Vec r56 = r15*c4 + s4*r26;
+  // Link 5, outward
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Vec r57 = r34*c5 + r4*s5;
+  const Vec r58 = r35*c5;
+  const Scalar t88 = t16*c5 - t14*s5;
+  const Vec r59 = t88*r0;
+  const Vec r60 = r36*c5 + r5*s5;
+  const Vec r61 = s5*r40;
+  const Scalar t23 = t16*c5 - t14*s5;
+  const Vec r62 = r4*c5 - r34*s5;
+  const Vec r63 = -r35*s5;
+  const Scalar t89 = -(t14*c5 + t16*s5);
+  const Vec r64 = t89*r0;
+  const Vec r65 = r5*c5 - r36*s5;
+  const Vec r66 = c5*r40;
+  const Scalar t24 = qd[4] - t15;
+  const Vec r67 = -r37;
+  const Vec r68 = -r38;
+  const Vec r69 = -r39;
+  const Vec r70 = r0;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Vec r71 = r41*c5 + (r62*qd[4] + r51*s5);
+  const Vec r72 = r42*c5 + r63*qd[4];
+  const Scalar t90 = t20*c5 - t17*s5;
+  const Vec r73 = t90*r0 + r64*qd[4];
+  const Vec r74 = r43*c5 + r52*s5 + r65*qd[4];
+  const Vec r75 = r44*c5 + r66*qd[4];
+  const Vec r76 = t23*r0;
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
+  const Vec r77 = r51*c5 - r57*qd[4] - r41*s5;
+  const Vec r78 = -(r42*s5 + r58*qd[4]);
+  const Scalar t91 = -(t17*c5 + t20*s5);
+  const Vec r79 = t91*r0 - r59*qd[4];
+  const Vec r80 = r52*c5 - r43*s5 - r60*qd[4];
+  const Vec r81 = -(r44*s5 + r61*qd[4]);
+  const Vec r82 = -t22*r0;
+  const Scalar t27 = qdd[4] - t18;
+  const Vec r83 = -r45;
+  const Vec r84 = -r46;
+  const Vec r85 = -r47;
+  const Vec r86 = -r48;
+  const Scalar t28 = t22*t23;
+  const Vec r87 = r57*t23 + r62*t22;
+  const Vec r88 = r58*t23 + r63*t22;
+  const Vec r89 = r59*t23 + r64*t22;
+  const Vec r90 = r60*t23 + r65*t22;
+  const Vec r91 = t22*r66 + t23*r61;
+  const Scalar t29 = t28 - t27;
+  const Vec r92 = r87 - r83;
+  const Vec r93 = r88 - r84;
+  const Vec r94 = r90 - r85;
+  const Vec r95 = r91 - r86;
+  const Scalar t30 = (t24*t24);
+  const Scalar t92 = t24*Scalar(2);
+  const Vec r96 = t92*r67;
+  const Vec r97 = t92*r68;
+  const Vec r98 = t92*r69;
+  const Vec r99 = t92*r70;
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t93 = t22*Scalar(2);
+  const Vec r100 = t93*r57 + r96;
+  const Vec r101 = t93*r58 + r97;
+  const Vec r102 = r59*t93;
+  const Vec r103 = t93*r60 + r98;
+  const Vec r104 = t93*r61;
+  const Scalar t32 = t10*c4 - t6*s4;
+  const Vec r105 = r23*c4 - r12*s4;
+  const Scalar t94 = -(t10*s4 + t6*c4);
+  const Vec r106 = t94*r1 + (r24*c4 - r13*s4);
+  const Vec r107 = r25*c4 - r14*s4;
+  const Vec r108 = c4*r26 - r15*s4;
+  // Link 6, outward
+  const Scalar t33 = t23 + qd[5];
+  const Vec r109 = r1;
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
+  const Vec r110 = r62*Scalar(2.8044197655505076);
+  const Vec r111 = r63*Scalar(2.8044197655505076);
+  const Vec r112 = r64*Scalar(2.8044197655505076);
+  const Vec r113 = r65*Scalar(2.8044197655505076);
+  const Vec r114 = r66*Scalar(2.8044197655505076);
+  const Vec r115 = Scalar(2.8044197655505076)*r109;
+  const Scalar t35 = t26 + qdd[5];
+  // Link 5, inward
+  const Scalar t36 = t23*t24;
+  const Vec r116 = r62*t24 + t23*r67;
+  const Vec r117 = r63*t24 + t23*r68;
+  const Vec r118 = r64*t24;
+  const Vec r119 = r65*t24 + t23*r69;
+  const Vec r120 = t24*r66;
+  const Vec r121 = t23*r70;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t95 = t23*Scalar(2);
+  const Vec r122 = r105*Scalar(309.90891244601494) + (t34*r67 - r116*Scalar(984.2161235440387))
+      + (r110*t24 - r96 + t95*r62 - r71*Scalar(980.4768971899714));
+  const Vec r123 = r106*Scalar(309.90891244601494)
+      + (r111*t24 - r97 + t95*r63 + (t34*r68 - r117*Scalar(984.2161235440387)) - r72*Scalar(980.4768971899714));
+  const Vec r124 = r112*t24 + r64*t95 - r118*Scalar(984.2161235440387)
+      - r73*Scalar(980.4768971899714);
+  const Vec r125 = r107*Scalar(309.90891244601494) + (r113*t24 - r98 + t95*r65)
+      + (t34*r69 - r119*Scalar(984.2161235440387) - r74*Scalar(980.4768971899714));
+  const Vec r126 = r108*Scalar(309.90891244601494) + t24*r114 - r120*Scalar(984.2161235440387)
+      + (t95*r66 - r75*Scalar(980.4768971899714));
+  const Vec r127 = t24*r115 - r99 - (r121*Scalar(984.2161235440387) + r76*Scalar(980.4768971899714))
+      + t34*r70;
+  const Scalar t38 = t22*t24;
+  const Vec r128 = r57*t24 + t22*r67;
+  const Vec r129 = r58*t24 + t22*r68;
+  const Vec r130 = r59*t24;
+  const Vec r131 = r60*t24 + t22*r69;
+  const Vec r132 = t24*r61;
+  const Vec r133 = t22*r70;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Vec r134 = r77*Scalar(2.8044197655505076) + (r92 - r128*Scalar(3.7392263540673434));
+  const Vec r135 = r78*Scalar(2.8044197655505076) + (r93 - r129*Scalar(3.7392263540673434));
+  const Vec r136 = r79*Scalar(2.8044197655505076) + (r89 - r130*Scalar(3.7392263540673434));
+  const Vec r137 = r80*Scalar(2.8044197655505076) + (r94 - r131*Scalar(3.7392263540673434));
+  const Vec r138 = r81*Scalar(2.8044197655505076) - r132*Scalar(3.7392263540673434) + r95;
+  const Vec r139 = r82*Scalar(2.8044197655505076) - r133*Scalar(3.7392263540673434);
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Vec r140 = r110*t22 - r128 - r77 + t34*r57;
+  const Vec r141 = r111*t22 - r129 + t34*r58 - r78;
+  const Vec r142 = r112*t22 - r130 + t34*r59 - r79;
+  const Vec r143 = r113*t22 - r131 - r80 + t34*r60;
+  const Vec r144 = t22*r114 - (r81 + r132) + t34*r61;
+  const Vec r145 = t22*r115 - (r133 + r82);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Vec r146 = r53*c5 - r31*s5;
+  const Vec r147 = r54*c5 - r32*s5;
+  const Scalar t96 = -(t21*s5 + t13*c5);
+  const Vec r148 = t96*r0;
+  const Vec r149 = r55*c5 - r33*s5;
+  const Vec r150 = r56*c5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
+  const Vec r151 = r146*Scalar(0.3160797702977073)
+      + (r87 - r83*Scalar(1.0038136812451002) - r140*Scalar(0.0010199118437833482));
+  const Vec r152 = r147*Scalar(0.3160797702977073)
+      + (r88 - r84*Scalar(1.0038136812451002) - r141*Scalar(0.0010199118437833482));
+  const Vec r153 = r89 - r142*Scalar(0.0010199118437833482) + r148*Scalar(0.3160797702977073);
+  const Vec r154 = r90 - r85*Scalar(1.0038136812451002) - r143*Scalar(0.0010199118437833482)
+      + r149*Scalar(0.3160797702977073);
+  const Vec r155 = r150*Scalar(0.3160797702977073) - r86*Scalar(1.0038136812451002) + r91
+      - r144*Scalar(0.0010199118437833482);
+  const Vec r156 = -r145*Scalar(0.0010199118437833482);
+  // Link 4, inward
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Vec r157 = r100*s5 + r92*c5;
+  const Vec r158 = r101*s5 + r93*c5;
+  const Scalar t97 = t31*c5 - t29*s5;
+  const Vec r159 = t97*r0 + (r89*c5 + r102*s5);
+  const Vec r160 = r103*s5 + r94*c5;
+  const Vec r161 = r95*c5 + r104*s5;
+  const Vec r162 = r99*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Vec r163 = r51 - (r34*t15 + r37*t14);
+  const Vec r164 = -(r35*t15 + r38*t14);
+  const Vec r165 = r52 - r36*t15 - r39*t14;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Vec r166 = r157*Scalar(9.499338099020386) - r163;
+  const Vec r167 = r158*Scalar(9.499338099020386) - r164;
+  const Vec r168 = r159*Scalar(9.499338099020386);
+  const Vec r169 = r160*Scalar(9.499338099020386) - r165;
+  const Vec r170 = r161*Scalar(9.499338099020386);
+  const Vec r171 = r162*Scalar(9.499338099020386);
+  const Scalar t46 = (t16*t16);
+  const Scalar t98 = t16*Scalar(2);
+  const Vec r172 = t98*r4;
+  const Vec r173 = t98*r5;
+  const Vec r174 = t98*r40;
+  const Scalar t47 = t25 + t36;
+  const Vec r175 = r71 + r116;
+  const Vec r176 = r72 + r117;
+  const Vec r177 = r73 + r118;
+  const Vec r178 = r74 + r119;
+  const Vec r179 = r75 + r120;
+  const Vec r180 = r121 + r76;
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t99 = t14*Scalar(2);
+  const Vec r181 = r175*Scalar(9.499338099020386) + (t99*r34 + r172);
+  const Vec r182 = r176*Scalar(9.499338099020386) + r35*t99;
+  const Vec r183 = r177*Scalar(9.499338099020386);
+  const Vec r184 = r178*Scalar(9.499338099020386) + (t99*r36 + r173);
+  const Vec r185 = r179*Scalar(9.499338099020386) + r174;
+  const Vec r186 = r180*Scalar(9.499338099020386);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Vec r187 = r122*c5 + r134*s5;
+  const Vec r188 = r123*c5 + r135*s5;
+  const Scalar t100 = t39*c5 - t37*s5;
+  const Vec r189 = r124*c5 + r136*s5 + t100*r0;
+  const Vec r190 = r125*c5 + r137*s5;
+  const Vec r191 = r126*c5 + r138*s5;
+  const Vec r192 = r127*c5 + r139*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Vec r193 = r41 + (r37*t16 + t15*r4);
+  const Vec r194 = r42 + r38*t16;
+  const Vec r195 = r39*t16 + t15*r5 + r43;
+  const Vec r196 = r44 + t15*r40;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t101 = -t15*Scalar(2);
+  const Vec r197 = r187*Scalar(0.019937600644122384)
+      + (t101*r37 + r172 - r193*Scalar(1.2240417934037098) + r31*Scalar(0.6504495437466452));
+  const Vec r198 = r188*Scalar(0.019937600644122384)
+      + (r32*Scalar(0.6504495437466452) + r38*t101 - r194*Scalar(1.2240417934037098));
+  const Vec r199 = r189*Scalar(0.019937600644122384);
+  const Vec r200 = r190*Scalar(0.019937600644122384)
+      + (t101*r39 + r173 - r195*Scalar(1.2240417934037098) + r33*Scalar(0.6504495437466452));
+  const Vec r201 = r191*Scalar(0.019937600644122384) + (r174 - r196*Scalar(1.2240417934037098));
+  const Vec r202 = r192*Scalar(0.019937600644122384);
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Vec r203 = -(r151*Scalar(19.54835681696189) + r163);
+  const Vec r204 = -(r152*Scalar(19.54835681696189) + r164);
+  const Vec r205 = -r153*Scalar(19.54835681696189);
+  const Vec r206 = -(r154*Scalar(19.54835681696189) + r165);
+  const Vec r207 = -r155*Scalar(19.54835681696189);
+  const Vec r208 = -r156*Scalar(19.54835681696189);
+  const Scalar t53 = t18 + t14*t16;
+  const Vec r209 = r45 + (r34*t16 + t14*r4);
+  const Vec r210 = r46 + r35*t16;
+  const Vec r211 = r36*t16 + t14*r5 + r47;
+  const Vec r212 = r48 + t14*r40;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Vec r213 = r134*c5 - r122*s5;
+  const Vec r214 = r135*c5 - r123*s5;
+  const Scalar t102 = -(t37*c5 + t39*s5);
+  const Vec r215 = r136*c5 - r124*s5 + t102*r0;
+  const Vec r216 = r137*c5 - r125*s5;
+  const Vec r217 = r138*c5 - r126*s5;
+  const Vec r218 = r139*c5 - r127*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
+  const Vec r219 = r213*Scalar(0.030652032637735575)
+      + (r209*Scalar(1.5373982649598217) + r163*Scalar(1.8818397294171718) - r53);
+  const Vec r220 = r214*Scalar(0.030652032637735575)
+      + (r210*Scalar(1.5373982649598217) + r164*Scalar(1.8818397294171718) - r54);
+  const Vec r221 = r215*Scalar(0.030652032637735575);
+  const Vec r222 = r216*Scalar(0.030652032637735575)
+      + (r165*Scalar(1.8818397294171718) + r211*Scalar(1.5373982649598217) - r55);
+  const Vec r223 = r217*Scalar(0.030652032637735575) + (r212*Scalar(1.5373982649598217) - r56);
+  const Vec r224 = r218*Scalar(0.030652032637735575);
+  // Link 3, inward
+  const Scalar t56 = t0*t1;
+  const Vec r225 = r2*t1 + r4*t0;
+  const Vec r226 = r3*t1 + r5*t0;
+  const Scalar t57 = qdd[1] - t56;
+  const Vec r227 = -r225;
+  const Vec r228 = -r226;
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Vec r229 = r181*c4 - (r23*Scalar(43.96699320448327) + r227*Scalar(125.2905745300503))
+      - r166*s4;
+  const Scalar t103 = -(t45*c4 + t48*s4);
+  const Vec r230 = r182*c4 - (r167*s4 + r24*Scalar(43.96699320448327)) + t103*r1;
+  const Vec r231 = r183*c4 - r168*s4;
+  const Vec r232 = r184*c4 - (r25*Scalar(43.96699320448327) + r228*Scalar(125.2905745300503))
+      - r169*s4;
+  const Vec r233 = r185*c4 - r26*Scalar(43.96699320448327) - r170*s4;
+  const Vec r234 = r186*c4 - r171*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Vec r235 = r100*c5 - r92*s5;
+  const Vec r236 = r101*c5 - r93*s5;
+  const Scalar t104 = -(t29*c5 + t31*s5);
+  const Vec r237 = t104*r0 + (r102*c5 - r89*s5);
+  const Vec r238 = r103*c5 - r94*s5;
+  const Vec r239 = r104*c5 - r95*s5;
+  const Vec r240 = r99*c5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t105 = t0*Scalar(2);
+  const Vec r241 = r2*t105;
+  const Vec r242 = t105*r3 + r27;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Vec r243 = r235*Scalar(9.499338099020386)
+      + (r31*Scalar(43.96699320448327) - (r193 + r241*Scalar(125.2905745300503)));
+  const Vec r244 = r236*Scalar(9.499338099020386) + (r32*Scalar(43.96699320448327) - r194);
+  const Vec r245 = r237*Scalar(9.499338099020386);
+  const Vec r246 = r238*Scalar(9.499338099020386)
+      + (r33*Scalar(43.96699320448327) - (r195 + r242*Scalar(125.2905745300503)));
+  const Vec r247 = r239*Scalar(9.499338099020386) - r196;
+  const Vec r248 = r240*Scalar(9.499338099020386);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Vec r249 = r166*c4 + r181*s4;
+  const Scalar t106 = t48*c4 - t45*s4;
+  const Vec r250 = t106*r1 + (r167*c4 + r182*s4);
+  const Vec r251 = r168*c4 + r183*s4;
+  const Vec r252 = r169*c4 + r184*s4;
+  const Vec r253 = r170*c4 + r185*s4;
+  const Vec r254 = r171*c4 + r186*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
+  const Vec r255 = r249*Scalar(4.2236983360171765)
+      + (r12*Scalar(185.70331603745453) - r10*Scalar(529.1895911612095));
+  const Vec r256 = r250*Scalar(4.2236983360171765) + r13*Scalar(185.70331603745453);
+  const Vec r257 = r251*Scalar(4.2236983360171765);
+  const Vec r258 = r252*Scalar(4.2236983360171765)
+      + (r14*Scalar(185.70331603745453) - r11*Scalar(529.1895911612095));
+  const Vec r259 = r253*Scalar(4.2236983360171765) + r15*Scalar(185.70331603745453);
+  const Vec r260 = r254*Scalar(4.2236983360171765);
+  const Vec r261 = r197*c4 - (r203*s4 + r23*Scalar(81.49519703882626));
+  const Scalar t107 = -(t51*s4 + t52*c4);
+  const Vec r262 = r198*c4 - r24*Scalar(81.49519703882626) - r204*s4 + t107*r1;
+  const Vec r263 = r199*c4 - r205*s4;
+  const Vec r264 = r200*c4 - r25*Scalar(81.49519703882626) - r206*s4;
+  const Vec r265 = r201*c4 - (r207*s4 + r26*Scalar(81.49519703882626));
+  const Vec r266 = r202*c4 - r208*s4;
+  // Link 2, inward
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Vec r267 = r197*s4
+      + (r203*c4 + (r12*Scalar(81.49519703882626) - (r9*Scalar(799.301269327399) + r6*Scalar(802.283317398014))))
+      - r255*x.q[2];
+  const Scalar t108 = t51*c4 - t52*s4;
+  const Vec r268 = r198*s4 + r13*Scalar(81.49519703882626) + (r204*c4 - t63*r0) + t108*r1
+      - r256*x.q[2];
+  const Vec r269 = r199*s4 + r205*c4 - r257*x.q[2];
+  const Vec r270 = r200*s4 + (r14*Scalar(81.49519703882626) - r7*Scalar(1601.584586725413))
+      + r206*c4 - r258*x.q[2];
+  const Vec r271 = r201*s4 + (r207*c4 + r15*Scalar(81.49519703882626)) - r259*x.q[2];
+  const Vec r272 = r202*s4 + (r208*c4 - r260*x.q[2]);
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
+  const Vec r273 = r229 + r49*Scalar(4.584595529790128) - r219;
+  const Vec r274 = r230 - r220;
+  const Vec r275 = r231 - r221;
+  const Vec r276 = r232 + r50*Scalar(4.584595529790128) - r222;
+  const Vec r277 = r233 - r223;
+  const Vec r278 = r234 - r224;
+  const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
+  const Vec r279 = r243 - r267*Scalar(1.5373982649598217);
+  const Vec r280 = r244 - r268*Scalar(1.5373982649598217);
+  const Vec r281 = r245 - r269*Scalar(1.5373982649598217);
+  const Vec r282 = r246 - r270*Scalar(1.5373982649598217);
+  const Vec r283 = r247 - r271*Scalar(1.5373982649598217);
+  const Vec r284 = r248 - r272*Scalar(1.5373982649598217);
+  const Scalar t109 = -(t67*c2 + t66*s2);
+  const Vec r285 = t109*r1 + (r273*c2 - r279*s2);
+  const Vec r286 = r274*c2 - r280*s2;
+  const Vec r287 = r275*c2 - r281*s2;
+  const Vec r288 = r276*c2 - r282*s2;
+  const Vec r289 = r277*c2 - r283*s2;
+  const Vec r290 = r278*c2 - r284*s2;
+  const Vec r291 = -r285*Scalar(0.003489948);
+  const Vec r292 = -r286*Scalar(0.003489948);
+  const Vec r293 = -r287*Scalar(0.003489948);
+  const Vec r294 = -r288*Scalar(0.003489948);
+  const Vec r295 = -r289*Scalar(0.003489948);
+  const Vec r296 = -r290*Scalar(0.003489948);
+  const Scalar t110 = Scalar(0.022662)*x.q[2];
+  const Vec r297 = r229*t110 - r225*Scalar(4.2886030025) - r261*Scalar(0.00536544);
+  const Scalar t111 = t58*Scalar(0.022662);
+  const Vec r298 = r230*t110 + t111*r0 - r262*Scalar(0.00536544);
+  const Vec r299 = r231*t110 - r263*Scalar(0.00536544);
+  const Vec r300 = r232*t110 - r226*Scalar(4.2886030025) - r264*Scalar(0.00536544);
+  const Vec r301 = r233*t110 - r265*Scalar(0.00536544);
+  const Vec r302 = r234*t110 - r266*Scalar(0.00536544);
+  const Vec r303 = -r243*Scalar(0.022662);
+  const Vec r304 = -r244*Scalar(0.022662);
+  const Vec r305 = -r245*Scalar(0.022662);
+  const Vec r306 = -r246*Scalar(0.022662);
+  const Vec r307 = -r247*Scalar(0.022662);
+  const Vec r308 = -r248*Scalar(0.022662);
+  const Vec r309 = r219*Scalar(0.003489948);
+  const Vec r310 = r220*Scalar(0.003489948);
+  const Vec r311 = r221*Scalar(0.003489948);
+  const Vec r312 = r222*Scalar(0.003489948);
+  const Vec r313 = r223*Scalar(0.003489948);
+  const Vec r314 = r224*Scalar(0.003489948);
+  const Vec r315 = -r151*Scalar(0.1048855356);
+  const Vec r316 = -r152*Scalar(0.1048855356);
+  const Vec r317 = -r153*Scalar(0.1048855356);
+  const Vec r318 = -r154*Scalar(0.1048855356);
+  const Vec r319 = -r155*Scalar(0.1048855356);
+  const Vec r320 = -r156*Scalar(0.1048855356);
+  const Vec r321 = r77*Scalar(0.0003);
+  const Vec r322 = r78*Scalar(0.0003);
+  const Vec r323 = r79*Scalar(0.0003);
+  const Vec r324 = r80*Scalar(0.0003);
+  const Vec r325 = r81*Scalar(0.0003);
+  const Vec r326 = r82*Scalar(0.0003);
+  dtau_dq[0] = r291[0];
+  dtau_dq[1] = r291[1];
+  dtau_dq[2] = r292[0];
+  dtau_dq[3] = r292[1];
+  dtau_dq[4] = r293[0];
+  dtau_dq[5] = r293[1];
+  dtau_dq[6] = r297[0];
+  dtau_dq[7] = r297[1];
+  dtau_dq[8] = r298[0];
+  dtau_dq[9] = r298[1];
+  dtau_dq[10] = r299[0];
+  dtau_dq[11] = r299[1];
+  dtau_dq[12] = r303[0];
+  dtau_dq[13] = r303[1];
+  dtau_dq[14] = r304[0];
+  dtau_dq[15] = r304[1];
+  dtau_dq[16] = r305[0];
+  dtau_dq[17] = r305[1];
+  dtau_dq[18] = r309[0];
+  dtau_dq[19] = r309[1];
+  dtau_dq[20] = r310[0];
+  dtau_dq[21] = r310[1];
+  dtau_dq[22] = r311[0];
+  dtau_dq[23] = r311[1];
+  dtau_dq[24] = r315[0];
+  dtau_dq[25] = r315[1];
+  dtau_dq[26] = r316[0];
+  dtau_dq[27] = r316[1];
+  dtau_dq[28] = r317[0];
+  dtau_dq[29] = r317[1];
+  dtau_dq[30] = r321[0];
+  dtau_dq[31] = r321[1];
+  dtau_dq[32] = r322[0];
+  dtau_dq[33] = r322[1];
+  dtau_dq[34] = r323[0];
+  dtau_dq[35] = r323[1];
+  dtau_dqd[0] = r294[0];
+  dtau_dqd[1] = r294[1];
+  dtau_dqd[2] = r295[0];
+  dtau_dqd[3] = r295[1];
+  dtau_dqd[4] = r296[0];
+  dtau_dqd[5] = r296[1];
+  dtau_dqd[6] = r300[0];
+  dtau_dqd[7] = r300[1];
+  dtau_dqd[8] = r301[0];
+  dtau_dqd[9] = r301[1];
+  dtau_dqd[10] = r302[0];
+  dtau_dqd[11] = r302[1];
+  dtau_dqd[12] = r306[0];
+  dtau_dqd[13] = r306[1];
+  dtau_dqd[14] = r307[0];
+  dtau_dqd[15] = r307[1];
+  dtau_dqd[16] = r308[0];
+  dtau_dqd[17] = r308[1];
+  dtau_dqd[18] = r312[0];
+  dtau_dqd[19] = r312[1];
+  dtau_dqd[20] = r313[0];
+  dtau_dqd[21] = r313[1];
+  dtau_dqd[22] = r314[0];
+  dtau_dqd[23] = r314[1];
+  dtau_dqd[24] = r318[0];
+  dtau_dqd[25] = r318[1];
+  dtau_dqd[26] = r319[0];
+  dtau_dqd[27] = r319[1];
+  dtau_dqd[28] = r320[0];
+  dtau_dqd[29] = r320[1];
+  dtau_dqd[30] = r324[0];
+  dtau_dqd[31] = r324[1];
+  dtau_dqd[32] = r325[0];
+  dtau_dqd[33] = r325[1];
+  dtau_dqd[34] = r326[0];
+  dtau_dqd[35] = r326[1];
+  #endif
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 1636 mul, 1195 add, 12 div, 0 sqrt.
+// From a precomputed State (see make_state): 1425 mul, 1055 add, 12 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq,
@@ -3459,7 +5870,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 1636 mul, 1195 add, 12 div, 10 sin/cos, 0 sqrt.
+// 1425 mul, 1055 add, 12 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq, Scalar* dqdd_dqd,

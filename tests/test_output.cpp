@@ -406,89 +406,134 @@ TEST_CASE("an --out that cannot be written exits 2 with one error line", "[outpu
   CHECK(read_file(out.path + "/craig_2r_dynamics.hpp/keep") == "x");
 }
 
-// inverse_dynamics_derivatives prints each statement right before its first reader (emit.cpp,
-// first_use_order): before each output, the lines it needs (directly or not) that no earlier
-// output needed, and nothing else. In the program's own order (every temporary, then every
-// output) that does not hold.
-TEST_CASE("inverse_dynamics_derivatives prints each statement right before its first reader", "[output]") {
-  const std::string header = read_file(kSourceDir + "/generated/puma560_dynamics.hpp");
-  const std::string start = "void inverse_dynamics_derivatives(\n    const State<Scalar>& x";
-  // The definition, not the declaration: the first occurrence followed by "{" before any ";".
+namespace {
+
+// The body of the definition of `function`'s overload whose parameters start with `params`.
+std::string definition_body(const std::string& header, const std::string& function,
+                            const std::string& params) {
+  const std::string start = "void " + function + "(";
+  // The definition, not the declaration: an occurrence followed by "{" before any ";", its
+  // parameters (on the same line or the next) starting with `params`.
+  auto matches = [&](size_t at) {
+    size_t p = header.find_first_not_of(" \n", at + start.size());
+    return header.compare(p, params.size(), params) == 0 && header.find('{', at) < header.find(';', at);
+  };
   size_t at = header.find(start);
-  while (at != std::string::npos && header.find(';', at) < header.find('{', at)) at = header.find(start, at + 1);
-  REQUIRE(at != std::string::npos);
+  while (at != std::string::npos && !matches(at)) at = header.find(start, at + 1);
+  if (at == std::string::npos) return "";
   at = header.find("{\n", at);
-  const std::string body = header.substr(at + 2, header.find("\n}\n", at) - at - 2);
-  // The lines that compute something (temporaries and outputs), what each defines and reads.
-  const std::regex def("^\\s*const Scalar (t[0-9]+) = (.*);$"), out("^\\s*dtau_dq[d]?\\[[0-9]+\\] = (.*);$");
-  const std::regex temp("\\bt[0-9]+\\b");
-  std::vector<std::string> defines;
-  std::vector<std::set<std::string>> reads;
-  // One statement per entry: a long one is wrapped over several lines.
-  std::vector<std::string> statements;
+  return header.substr(at + 2, header.find("\n}\n", at) - at - 2);
+}
+
+// Its statements, one per entry (a long one is wrapped over several lines), comments left out.
+std::vector<std::string> statements_of(const std::string& body) {
+  std::vector<std::string> out;
   std::istringstream in(body);
   std::string pending;
   for (std::string line; std::getline(in, line);) {
-    if (line.find("//") != std::string::npos && pending.empty()) continue;
-    pending += (pending.empty() ? "" : " ") + line;
-    if (!line.empty() && line.back() == ';') {
-      statements.push_back(pending);
+    const size_t first = line.find_first_not_of(' ');
+    if (first == std::string::npos || line.compare(first, 2, "//") == 0) continue;
+    if (line[first] == '#') {  // a directive is an entry of its own
+      out.push_back(line.substr(first));
+      continue;
+    }
+    pending += (pending.empty() ? "" : " ") + line.substr(first);
+    if (line.back() == ';') {
+      out.push_back(pending);
       pending.clear();
     }
   }
-  for (const std::string& line : statements) {
+  return out;
+}
+
+}  // namespace
+
+// inverse_dynamics_derivatives computes on vectors of directions (derivatives.hpp,
+// lane_jacobian): one body per vector width, chosen by the instruction set, each of them tau's
+// statements in tau's order, each followed by its vectors; every vector is defined before it is
+// read, and every entry of dtau_dq and dtau_dqd is written once, from a lane the vector has.
+TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's statements in order",
+          "[output]") {
+  const std::string header = read_file(kSourceDir + "/generated/puma560_dynamics.hpp");
+  const auto tau = statements_of(definition_body(header, "inverse_dynamics", "const State<Scalar>& x"));
+  const auto body = statements_of(definition_body(
+      header, "inverse_dynamics_derivatives", "const State<Scalar>& x, const Scalar* qd"));
+  REQUIRE(tau.size() > 100);
+  REQUIRE(!body.empty());
+  // tau's temporaries in its order.
+  const std::regex scalar_def("^const Scalar (t[0-9]+) = (.*);$");
+  std::vector<std::string> tau_temps;
+  for (const auto& st : tau) {
     std::smatch m;
-    std::string rhs;
-    if (std::regex_match(line, m, def)) {
-      defines.push_back(m[1]);
-      rhs = m[2];
-    } else if (std::regex_match(line, m, out)) {
-      defines.push_back("");
-      rhs = m[1];
-    } else {
-      continue;
-    }
-    std::set<std::string> r;
-    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), temp); it != std::sregex_iterator(); ++it)
-      r.insert(it->str());
-    reads.push_back(r);
+    if (std::regex_match(st, m, scalar_def)) tau_temps.push_back(m[1]);
   }
-  REQUIRE(defines.size() > 300);
-  std::map<std::string, size_t> line_of;
-  for (size_t k = 0; k < defines.size(); ++k)
-    if (!defines[k].empty()) line_of[defines[k]] = k;
-  // The lines line k needs, directly or not.
-  auto closure = [&](size_t k) {
-    std::set<size_t> seen;
-    std::vector<size_t> stack = {k};
-    while (!stack.empty()) {
-      const size_t j = stack.back();
-      stack.pop_back();
-      for (const auto& name : reads[j]) {
-        const size_t d = line_of.at(name);
-        if (seen.insert(d).second) stack.push_back(d);
+  const std::regex vec_def("^const Vec (r[0-9]+) = (.*);$"), unit("^Vec (r[0-9]+)\\{\\};$"),
+      lanes("^using Vec = typename detail::Lanes<Scalar, ([0-9]+)>::type;$"),
+      out("^(dtau_dqd?)\\[([0-9]+)\\] = (.*);$"), vec_read("\\b(r[0-9]+)(\\[([0-9]+)\\])?");
+  const std::vector<std::string> directives = {"#if defined(__AVX512F__)", "#elif defined(__AVX__)",
+                                               "#else", "#endif"};
+  const int widths[] = {8, 4, 2};
+  size_t k = 0;
+  while (k < body.size() && body[k] != directives[0]) ++k;  // after the sin and cos
+  for (int v = 0; v < 3; ++v) {
+    INFO("variant " << v);
+    REQUIRE(k < body.size());
+    CHECK(body[k] == directives[static_cast<size_t>(v)]);
+    ++k;
+    std::smatch m;
+    REQUIRE(std::regex_match(body[k], m, lanes));
+    const int width = std::stoi(m[1]);
+    CHECK(width == widths[v]);
+    ++k;
+    std::set<std::string> vectors;
+    std::vector<std::string> temps;
+    std::map<std::string, int> written;
+    for (; k < body.size() && body[k][0] != '#'; ++k) {
+      const std::string& st = body[k];
+      if (std::regex_match(st, m, unit)) {
+        vectors.insert(m[1]);
+        continue;
+      }
+      std::string rhs;
+      if (std::regex_match(st, m, vec_def)) {
+        rhs = m[2];
+        vectors.insert(m[1]);
+      } else if (std::regex_match(st, m, scalar_def)) {
+        rhs = m[2];
+        temps.push_back(m[1]);
+      } else if (std::regex_match(st, m, out)) {
+        rhs = m[3];
+        ++written[m[1].str() + "[" + m[2].str() + "]"];
+      } else {
+        continue;  // "r3[3] = Scalar(1);" of a unit vector
+      }
+      for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), vec_read); it != std::sregex_iterator(); ++it) {
+        INFO(st);
+        const std::string name = (*it)[1];
+        if (name == m[1]) continue;
+        CHECK(vectors.count(name) == 1);
+        if ((*it)[3].matched) CHECK(std::stoi((*it)[3]) < width);
       }
     }
-    return seen;
-  };
-  // Output by output: the lines printed since the previous output are exactly the ones this
-  // output needs that were not printed before it.
-  std::set<size_t> printed;
-  size_t since = 0;
-  int outputs = 0;
-  for (size_t k = 0; k < defines.size(); ++k) {
-    if (!defines[k].empty()) continue;
-    std::set<size_t> expected;
-    for (size_t j : closure(k))
-      if (!printed.count(j)) expected.insert(j);
-    std::set<size_t> actual;
-    for (size_t j = since; j < k; ++j) actual.insert(j);
-    INFO("output " << outputs << " at line " << k);
-    REQUIRE(actual == expected);
-    printed.insert(actual.begin(), actual.end());
-    since = k + 1;
-    ++outputs;
+    // Every entry once.
+    CHECK(written.size() == 2 * 36);
+    for (const auto& [entry, times] : written) CHECK(times == 1);
+    // tau's temporaries that are kept, in tau's order (the others are the derivatives' own).
+    std::vector<std::string> kept;
+    for (const auto& t : temps)
+      if (std::find(tau_temps.begin(), tau_temps.end(), t) != tau_temps.end()) kept.push_back(t);
+    CHECK(kept.size() > tau_temps.size() / 2);
+    CHECK(std::is_sorted(kept.begin(), kept.end(), [&](const std::string& a, const std::string& b) {
+      return std::find(tau_temps.begin(), tau_temps.end(), a) < std::find(tau_temps.begin(), tau_temps.end(), b);
+    }));
   }
-  CHECK(outputs == 2 * 6 * 6);
-  CHECK(since == defines.size());  // nothing after the last output
+  REQUIRE(k < body.size());
+  CHECK(body[k] == directives[3]);
+  // Two joints: the narrowest vector holds each block's directions, so there is one body.
+  const std::string two = read_file(kSourceDir + "/generated/craig_2r_dynamics.hpp");
+  const std::string two_body = definition_body(two, "inverse_dynamics_derivatives",
+                                               "const Parameters<Scalar>& p, const State<Scalar>& x");
+  REQUIRE(!two_body.empty());
+  CHECK(two_body.find('#') == std::string::npos);
+  CHECK(two_body.find("using Vec = typename detail::Lanes<Scalar, 2>::type;") != std::string::npos);
 }

@@ -221,6 +221,8 @@ int critical_path(const GeneratedFunction& f, const SymbolTable& sym, const Angl
   return longest;
 }
 
+void set_trig_use(GeneratedFunction& f, const SymbolTable& sym, const AngleSumSymbols& sums);
+
 GeneratedFunction finish(std::string name, std::string doc, std::string args,
                          const ProgramBuilder& b, const std::vector<ex>& outputs,
                          std::vector<std::string> out_names, const SymbolTable& sym,
@@ -252,6 +254,12 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   if (!budget) opt.one_rescale_pairs_above = std::numeric_limits<size_t>::max();
   f.program = optimize(b.finish(outputs), "t", opt);
   f.outputs = std::move(out_names);
+  set_trig_use(f, sym, sums);
+  return f;
+}
+
+// The sines, cosines and angle sums f.program reads, and its operation count.
+void set_trig_use(GeneratedFunction& f, const SymbolTable& sym, const AngleSumSymbols& sums) {
   TrigUse trig(sym, sums);
   for (const auto& a : f.program.body) trig.collect(a.rhs);
   for (const auto& o : f.program.outputs) trig.collect(o);
@@ -282,7 +290,6 @@ GeneratedFunction finish(std::string name, std::string doc, std::string args,
   f.ops.trig += static_cast<int>(c_all.size() + s_all.size());
   f.sum_ops.mul = 4 * static_cast<int>(need.size());
   f.sum_ops.add = 2 * static_cast<int>(need.size());
-  return f;
 }
 
 std::string idx(int i) { return std::to_string(i); }
@@ -751,6 +758,7 @@ GeneratedModel generate_model(const Model& model, const SymbolTable& sym, const 
         return finish(std::move(name), std::move(doc), std::move(args), db, outputs,
                       std::move(out_names), sym, g.sums, options);
       },
+      [&](GeneratedFunction& f) { set_trig_use(f, sym, g.sums); },
       options.level == OptimizeLevel::Max);
   // generate --regressor: Y, beta and the grouping formulas (identify/regressor.hpp).
   if (options.regressor)

@@ -26,14 +26,11 @@ const std::string& CppPrinter::decimal(double v) const {
 
 std::string CppPrinter::number(const GiNaC::numeric& n) const {
   if (!n.is_real()) throw std::logic_error("complex number in generated code");
-  static const GiNaC::numeric kLong(1000000000000000000L);  // fits a long: std::to_string
-  std::string s = !n.is_integer()          ? decimal(symdyn::to_double(n))
-                  : GiNaC::abs(n) < kLong ? std::to_string(n.to_long())
-                                          : [&] {
-                                              std::ostringstream os;
-                                              os << n;
-                                              return os.str();
-                                            }();
+  // An integer that fits a long is printed exactly; a larger one (no integer literal holds it)
+  // as the nearest double, as every other number.
+  static const GiNaC::numeric kLong(1000000000000000000L);
+  const std::string s = n.is_integer() && GiNaC::abs(n) < kLong ? std::to_string(n.to_long())
+                                                                : decimal(symdyn::to_double(n));
   return "Scalar(" + s + ")";
 }
 

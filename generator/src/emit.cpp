@@ -175,68 +175,6 @@ std::vector<int> program_order(const Program& p) {
   return order;
 }
 
-// The same items with each statement moved to right before its first reader: the outputs in
-// their order, each preceded by the statements it needs that are not printed yet (those in
-// program order, depth first), and the statements no output reads (none after dead-code
-// elimination) at the end. For forward-mode derivatives this shortens the live ranges (the
-// program makes every directional derivative of a value where the value is made, and most are
-// read much later); the Panda's inverse_dynamics_derivatives runs about 25% faster, while
-// inverse_dynamics and the Craig matrices do not gain or lose (measured, see the README).
-std::vector<int> first_use_order(const Program& p) {
-  std::map<std::string, int> index;
-  for (size_t k = 0; k < p.body.size(); ++k) index[p.body[k].lhs.get_name()] = static_cast<int>(k);
-  // The statements each statement or output reads, in program order.
-  auto reads = [&](const GiNaC::ex& e) {
-    std::set<int> out;
-    std::vector<GiNaC::ex> stack = {e};
-    while (!stack.empty()) {
-      const GiNaC::ex x = stack.back();
-      stack.pop_back();
-      if (isa<GiNaC::symbol>(x)) {
-        const auto it = index.find(GiNaC::ex_to<GiNaC::symbol>(x).get_name());
-        if (it != index.end()) out.insert(it->second);
-      }
-      for (size_t k = 0; k < x.nops(); ++k) stack.push_back(x.op(k));
-    }
-    return std::vector<int>(out.begin(), out.end());
-  };
-  std::vector<std::vector<int>> deps(p.body.size());
-  for (size_t k = 0; k < p.body.size(); ++k) deps[k] = reads(p.body[k].rhs);
-  std::vector<char> printed(p.body.size(), 0);
-  std::vector<int> order;
-  // Depth first without recursion (a chain can be thousands of statements long).
-  auto need = [&](const std::vector<int>& first) {
-    std::vector<std::pair<int, size_t>> stack;  // statement, next dependency to look at
-    for (auto it = first.begin(); it != first.end(); ++it) {
-      if (printed[static_cast<size_t>(*it)]) continue;
-      stack.push_back({*it, 0});
-      while (!stack.empty()) {
-        auto& [k, next] = stack.back();
-        const std::vector<int>& d = deps[static_cast<size_t>(k)];
-        while (next < d.size() && printed[static_cast<size_t>(d[next])]) ++next;
-        if (next < d.size()) {
-          const int dep = d[next];
-          printed[static_cast<size_t>(dep)] = 1;  // claimed: pushed once
-          stack.push_back({dep, 0});
-          continue;
-        }
-        printed[static_cast<size_t>(k)] = 1;
-        order.push_back(k);
-        stack.pop_back();
-      }
-    }
-  };
-  for (size_t k = 0; k < p.outputs.size(); ++k) {
-    need(reads(p.outputs[k]));
-    order.push_back(-static_cast<int>(k) - 1);
-  }
-  std::vector<int> rest;
-  for (size_t k = 0; k < p.body.size(); ++k)
-    if (!printed[k]) rest.push_back(static_cast<int>(k));
-  need(rest);
-  return order;
-}
-
 std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunction& f,
                                     CppPrinter& pr, Variant variant) {
   std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
@@ -270,8 +208,41 @@ std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunc
   // (and the angle sums) count as ready after kSinCosDepth operations, about the chain of
   // detail::sin_cos.
   set_sin_cos_depths(pr, g.dof, g.sums, 0);
-  const std::vector<int> order = f.first_use_order ? first_use_order(f.program) : program_order(f.program);
-  for (int item : order) {
+  if (!f.lanes.empty()) {
+    // One body per vector width, chosen by the instruction set (LaneVariant).
+    for (size_t v = 0; v < f.lanes.size(); ++v) {
+      const LaneVariant& l = f.lanes[v];
+      if (f.lanes.size() > 1)
+        body.push_back(v == 0 ? "#if " + l.condition
+                              : (l.condition.empty() ? "#else" : "#elif " + l.condition));
+      body.push_back(fmt::format("using Vec = typename detail::Lanes<Scalar, {}>::type;", l.width));
+      for (int k : l.units) {  // the unit vector of lane k
+        body.push_back(fmt::format("Vec r{}{{}};", k));
+        body.push_back(fmt::format("r{0}[{0}] = Scalar(1);", k));
+      }
+      CppPrinter lp = pr;
+      // In the program's order: each statement followed by its vectors (the first-use order of
+      // the scalar derivatives was 15% slower here, measured on the Panda).
+      for (const Assignment& a : l.program.body) {
+        if (!a.comment.empty()) body.push_back("// " + a.comment);
+        int depth = 0;
+        const std::string rhs = lp.print_scheduled(a.rhs, depth);
+        body.push_back((l.vectors.count(a.lhs.get_name()) ? "const Vec " : "const Scalar ") +
+                       a.lhs.get_name() + " = " + rhs + ";");
+        lp.set_depth(a.lhs.get_name(), depth);
+      }
+      for (size_t k = 0; k < l.program.outputs.size(); ++k) {
+        int depth = 0;
+        body.push_back(f.outputs[k] + " = " + lp.print_scheduled(l.program.outputs[k], depth) + ";");
+      }
+    }
+    if (f.lanes.size() > 1) body.push_back("#endif");
+    std::vector<std::string> all = f.prologue;
+    all.insert(all.end(), body.begin(), body.end());
+    all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());
+    return all;
+  }
+  for (int item : program_order(f.program)) {
     int depth = 0;
     if (item < 0) {  // output -item - 1
       const size_t k = static_cast<size_t>(-item - 1);
@@ -279,8 +250,7 @@ std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunc
       continue;
     }
     const Assignment& a = f.program.body[static_cast<size_t>(item)];
-    // The sections ("Link 2, outward") only mean something in the program's order.
-    if (!a.comment.empty() && !f.first_use_order) body.push_back("// " + a.comment);
+    if (!a.comment.empty()) body.push_back("// " + a.comment);
     const std::string rhs = pr.print_scheduled(a.rhs, depth);
     body.push_back("const Scalar " + a.lhs.get_name() + " = " + rhs + ";");
     pr.set_depth(a.lhs.get_name(), depth);
@@ -560,6 +530,9 @@ std::string emit_header(const GeneratedModel& g) {
     }
   }
   d.set("counts", counts);
+  bool lanes = false;
+  for (const auto& f : g.functions) lanes = lanes || !f.lanes.empty();
+  d.set("has_lanes", lanes ? mu::data::type::bool_true : mu::data::type::bool_false);
   d.set("has_verification",
         g.verification.empty() ? mu::data::type::bool_false : mu::data::type::bool_true);
   d.set("verification", wrap_comment(g.verification));

@@ -211,3 +211,48 @@ if(SYMDYN_TESTS_HAVE_MARCH_NATIVE)
   add_dependencies(codegen_simd_native codegen_panda_header)
   target_compile_options(codegen_simd_native PRIVATE -march=native -ffp-contract=off)
 endif()
+
+# inverse_dynamics_derivatives has one body per vector width (derivatives.hpp, lane_jacobian),
+# chosen by the instruction set; codegen_derivatives above, with the build type's flags, checks
+# the 2-lane one (SSE2) against KDL and the runtime RNEA. codegen_lanes compares with it the
+# 8-lane body (lanes_wide.cpp with -march=native: AVX-512 on a machine that has it) and the
+# 4-lane one (lanes_avx.cpp, -march=native -mno-avx512f: AVX), of the PUMA 560 and the Panda,
+# each from its own copy of the headers (namespaces lanes8_*, lanes4_*: the same template
+# compiled with other flags would be another definition of one function). No Eigen there: its
+# alignment would differ between the translation units.
+if(SYMDYN_TESTS_HAVE_MARCH_NATIVE)
+  check_cxx_compiler_flag("-march=native -mno-avx512f" SYMDYN_TESTS_HAVE_NO_AVX512)
+endif()
+if(SYMDYN_TESTS_HAVE_MARCH_NATIVE AND SYMDYN_TESTS_HAVE_NO_AVX512)
+  set(LANES_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen_lanes)
+  set(lanes_headers)
+  foreach(copy lanes8 lanes4)
+    set(header ${LANES_GEN_DIR}/${copy}/puma560_dynamics.hpp)
+    add_custom_command(
+      OUTPUT ${header}
+      COMMAND $<TARGET_FILE:symdyn> generate ${PROJECT_SOURCE_DIR}/robots/puma560.yaml --quiet
+              --out ${LANES_GEN_DIR}/${copy} --namespace ${copy}_puma560
+              --functions inverse_dynamics,inverse_dynamics_derivatives
+      DEPENDS symdyn ${PROJECT_SOURCE_DIR}/robots/puma560.yaml ${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache
+      COMMENT "Generating ${copy}/puma560_dynamics.hpp"
+      VERBATIM)
+    list(APPEND lanes_headers ${header})
+    set(header ${LANES_GEN_DIR}/${copy}/panda_dynamics.hpp)
+    add_custom_command(
+      OUTPUT ${header}
+      COMMAND $<TARGET_FILE:symdyn> generate ${PROJECT_SOURCE_DIR}/tests/data/urdf/panda.urdf
+              --base panda_link0 --tip panda_link8 --quiet --out ${LANES_GEN_DIR}/${copy}
+              --namespace ${copy}_panda --functions inverse_dynamics,inverse_dynamics_derivatives
+      DEPENDS symdyn ${PROJECT_SOURCE_DIR}/tests/data/urdf/panda.urdf ${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache
+      COMMENT "Generating ${copy}/panda_dynamics.hpp"
+      VERBATIM)
+    list(APPEND lanes_headers ${header})
+  endforeach()
+  add_custom_target(codegen_lanes_headers DEPENDS ${lanes_headers})
+  codegen_test(codegen_lanes lanes.cpp lanes_wide.cpp lanes_avx.cpp)
+  add_dependencies(codegen_lanes codegen_lanes_headers codegen_panda_header)
+  target_include_directories(codegen_lanes PRIVATE ${LANES_GEN_DIR})
+  set_source_files_properties(lanes_wide.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-ffp-contract=off")
+  set_source_files_properties(lanes_avx.cpp PROPERTIES
+                              COMPILE_OPTIONS "-march=native;-mno-avx512f;-ffp-contract=off")
+endif()

@@ -51,6 +51,24 @@ class CppPrinter;
 // joint of its run after that (2 where the q overload makes it by the addition formulas).
 void set_sin_cos_depths(CppPrinter& pr, int dof, const AngleSumSymbols& sums, int per_joint);
 
+// One form of a function that computes on vectors of `width` lanes (the forward-mode tangents
+// of inverse_dynamics_derivatives, derivatives.hpp): its State overload's body is chosen by the
+// preprocessor from the instruction set (`condition`, e.g. "defined(__AVX512F__)"; "" for the
+// last, every other target).
+struct LaneVariant {
+  int width = 0;
+  std::string condition;
+  // Scalar statements and vector statements (those named in `vectors`, of the header's
+  // detail::Lanes<Scalar, width>::type), then the outputs, which read single lanes (symbols
+  // named like "r12[3]").
+  Program program;
+  std::set<std::string> vectors;
+  std::vector<int> units;  // lanes k whose unit vector r<k> (1 in lane k, 0 elsewhere) it reads
+  // The same computation on scalars, one statement per lane (the verifier evaluates it).
+  Program lanes;
+  OpCount scalar_ops, vector_ops;
+};
+
 struct GeneratedFunction {
   std::string name;
   std::string doc;         // what the function computes, with its role in tau = M qdd + ...
@@ -68,10 +86,9 @@ struct GeneratedFunction {
   // The prologue calls other functions with the whole State `x`: the q overload fills it with
   // make_state and calls the State overload (forward_dynamics_derivatives).
   bool full_state = false;
-  // Print each statement right before the first statement or output that reads it, instead of
-  // in the program's order (emit.cpp, first_use_order). Set for the forward-mode derivatives,
-  // whose program computes every directional derivative of a value where the value is made.
-  bool first_use_order = false;
+  // Non-empty: the State overload's body is one of these, by instruction set, instead of
+  // `program` (which is then the first variant's `lanes`, for the verifier).
+  std::vector<LaneVariant> lanes;
   OpCount ops;  // of the whole function from a State, trig included
   // The angle sums' cos and sin, made from the joints' by the addition formulas (4 mul + 2 add
   // each) in make_state and in the q overload: what the q overload costs beyond `ops`.

@@ -110,6 +110,185 @@ std::vector<std::vector<ex>> jacobian(ProgramBuilder& b, const Program& p, const
   return J;
 }
 
+LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width,
+                          const std::vector<ex>& viscous) {
+  LaneVariant v;
+  v.width = width;
+  // (block, chunk): block 0 the directions d/dq, block 1 d/dqd; chunk c their lanes
+  // c*width .. c*width + width - 1.
+  using Key = std::pair<int, int>;
+  // The input atoms: name -> (block, chunk, lane in the chunk, d atom / d direction).
+  struct Seed {
+    Key key;
+    int lane;
+    ex d;
+  };
+  std::map<std::string, std::vector<Seed>> atoms;
+  for (const auto& [atom, list] : rules.atoms)
+    for (const auto& [j, d] : list) {
+      const int block = j / n, lane = j % n;
+      atoms[ex_to<GiNaC::symbol>(atom).get_name()].push_back(
+          {{block, lane / width}, lane % width, d});
+    }
+  // Fresh names: scalar temporaries continue tau's t numbering; vectors are r0, r1, ..., of
+  // which r0 .. r{width-1} are the unit vectors.
+  int next_t = 0;
+  for (const auto& a : p.body) {
+    const std::string& name = a.lhs.get_name();
+    if (name.size() > 1 && name[0] == 't' && name.find_first_not_of("0123456789", 1) == std::string::npos)
+      next_t = std::max(next_t, std::stoi(name.substr(1)) + 1);
+  }
+  int next_r = width;
+  std::set<int> units;
+  std::vector<GiNaC::symbol> unit;
+  for (int k = 0; k < width; ++k) unit.emplace_back("r" + std::to_string(k));
+  // The tangent vectors of each statement, by (block, chunk); absent: zero.
+  std::map<std::string, std::map<Key, GiNaC::symbol>> tangents;
+  // The scalar symbol of lane k of vector r (for `lanes`).
+  std::map<std::string, std::vector<GiNaC::symbol>> lane_of;
+  auto assign = [&](const GiNaC::symbol& lhs, const ex& rhs, const std::string& comment) {
+    v.program.body.push_back({lhs, rhs, comment});
+    v.lanes.body.push_back({lhs, rhs, comment});
+  };
+  // A value named before (a statement of tau or a coefficient) is not named again: the
+  // coefficient of an angle sum's lanes is the same for each of its joints.
+  std::map<ex, ex, ExLess> named;
+  auto scalar_temp = [&](const ex& e) -> ex {
+    if (is_trivial(e)) return e;
+    const auto it = named.find(e);
+    if (it != named.end()) return it->second;
+    const GiNaC::symbol t("t" + std::to_string(next_t++));
+    assign(t, e, "");
+    named.emplace(e, t);
+    return t;
+  };
+  auto tangent = [&](const ex& rhs) {
+    std::map<std::string, ex> syms;
+    symbols_of(rhs, syms);
+    std::map<Key, std::vector<std::pair<ex, GiNaC::symbol>>> terms;
+    std::map<Key, std::map<int, ex>> seeds;
+    for (const auto& [name, u] : syms) {
+      const auto t = tangents.find(name);
+      const auto a = atoms.find(name);
+      if ((t == tangents.end() || t->second.empty()) && a == atoms.end()) continue;
+      ex partial = rhs.diff(ex_to<GiNaC::symbol>(u));
+      if (partial.is_zero()) continue;
+      if (t != tangents.end() && !t->second.empty()) {
+        partial = scalar_temp(partial);
+        for (const auto& [key, r] : t->second) terms[key].push_back({partial, r});
+      } else {
+        for (const Seed& s : a->second) seeds[s.key][s.lane] += partial * s.d;
+      }
+    }
+    std::set<Key> keys;
+    for (const auto& [key, list] : terms) keys.insert(key);
+    for (const auto& [key, list] : seeds) keys.insert(key);
+    std::map<Key, GiNaC::symbol> out;
+    for (const Key& key : keys) {
+      ex vec = 0;
+      std::vector<ex> lane(static_cast<size_t>(width), ex(0));
+      for (const auto& [c, r] : terms[key]) {
+        vec += c * r;
+        for (int k = 0; k < width; ++k) lane[static_cast<size_t>(k)] += c * lane_of.at(r.get_name())[static_cast<size_t>(k)];
+      }
+      for (const auto& [k, c0] : seeds[key]) {
+        if (c0.is_zero()) continue;
+        const ex c = scalar_temp(c0);
+        units.insert(k);
+        vec += c * unit[static_cast<size_t>(k)];
+        lane[static_cast<size_t>(k)] += c;
+      }
+      if (vec.is_zero()) continue;
+      if (isa<GiNaC::symbol>(vec) && lane_of.count(ex_to<GiNaC::symbol>(vec).get_name())) {
+        out.emplace(key, ex_to<GiNaC::symbol>(vec));  // the same vector: no copy
+        continue;
+      }
+      const GiNaC::symbol r("r" + std::to_string(next_r++));
+      v.program.body.push_back({r, vec, ""});
+      v.vectors.insert(r.get_name());
+      std::vector<GiNaC::symbol>& names = lane_of[r.get_name()];
+      for (int k = 0; k < width; ++k) {
+        names.emplace_back(r.get_name() + "_lane" + std::to_string(k));
+        v.lanes.body.push_back({names.back(), lane[static_cast<size_t>(k)], ""});
+      }
+      out.emplace(key, r);
+    }
+    return out;
+  };
+  for (const auto& a : p.body) {
+    assign(a.lhs, a.rhs, a.comment);
+    named.emplace(a.rhs, a.lhs);
+    tangents[a.lhs.get_name()] = tangent(a.rhs);
+  }
+  std::vector<std::map<Key, GiNaC::symbol>> rows;
+  for (const ex& o : p.outputs) rows.push_back(tangent(o));
+  for (int block = 0; block < 2; ++block)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const Key key{block, j / width};
+        const int k = j % width;
+        const auto it = rows[static_cast<size_t>(i)].find(key);
+        ex entry = 0, flat = 0;
+        if (it != rows[static_cast<size_t>(i)].end()) {
+          entry = GiNaC::symbol(fmt::format("{}[{}]", it->second.get_name(), k));
+          flat = lane_of.at(it->second.get_name())[static_cast<size_t>(k)];
+        }
+        if (block == 1 && i == j) {
+          entry += viscous[static_cast<size_t>(i)];
+          flat += viscous[static_cast<size_t>(i)];
+        }
+        v.program.outputs.push_back(entry);
+        v.lanes.outputs.push_back(flat);
+      }
+  // tau's own values that only its outputs read are dead here (the outputs are derivatives):
+  // the statements nothing reads are dropped, in both forms. An output "r12[3]" reads r12.
+  auto prune = [](Program& prog) {
+    std::set<std::string> live;
+    auto read = [&](const ex& e) {
+      std::map<std::string, ex> syms;
+      symbols_of(e, syms);
+      for (const auto& [name, u] : syms) live.insert(name.substr(0, name.find('[')));
+    };
+    for (const ex& o : prog.outputs) read(o);
+    for (auto it = prog.body.rbegin(); it != prog.body.rend(); ++it)
+      if (live.count(it->lhs.get_name())) read(it->rhs);
+    // A section's comment moves to its first statement that is kept.
+    std::vector<Assignment> kept;
+    std::string comment;
+    for (const Assignment& a : prog.body) {
+      if (!a.comment.empty()) comment = a.comment;
+      if (!live.count(a.lhs.get_name())) continue;
+      kept.push_back(a);
+      kept.back().comment = comment;
+      comment.clear();
+    }
+    prog.body = std::move(kept);
+  };
+  prune(v.program);
+  prune(v.lanes);
+  std::set<int> read_units;
+  for (int k : units) {
+    const std::string name = "r" + std::to_string(k);
+    for (const auto& a : v.program.body) {
+      std::map<std::string, ex> syms;
+      symbols_of(a.rhs, syms);
+      if (syms.count(name)) {
+        read_units.insert(k);
+        break;
+      }
+    }
+  }
+  v.units.assign(read_units.begin(), read_units.end());
+  // Operations: the scalar statements, and the vector ones (a product of a scalar and a vector,
+  // a sum of two vectors: one each).
+  Program scalars, vectors;
+  for (const auto& a : v.program.body) (v.vectors.count(a.lhs.get_name()) ? vectors : scalars).body.push_back(a);
+  scalars.outputs = v.program.outputs;
+  v.scalar_ops = count_ops(scalars);
+  v.vector_ops = count_ops(vectors);
+  return v;
+}
+
 namespace {
 
 std::vector<std::string> entries(const std::string& array, int count) {
@@ -125,7 +304,8 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                    const std::function<void(const std::string&)>& starting,
                    const std::function<GeneratedFunction(const std::string&)>& base,
                    const std::function<Program(const std::string&, bool sums)>& raw,
-                   const Finish& finish, bool every_program) {
+                   const Finish& finish,
+                   const std::function<void(GeneratedFunction&)>& trig_use, bool every_program) {
   const int n = g.dof;
   const std::string p = g.parameters.empty() ? "" : "p, ";
   auto timed = [&](const std::string& name, const std::function<GeneratedFunction()>& build) {
@@ -164,37 +344,54 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
     return best;
   };
 
-  timed("inverse_dynamics_derivatives", [&] { return cheapest("inverse_dynamics", [&](const Program& program) {
-    ProgramBuilder b("u");
-    const auto J = jacobian(b, program, joint_rules(sym, g.sums, g.revolute, true));
-    std::vector<GiNaC::ex> out;
-    std::vector<std::string> names;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        out.push_back(J[i][j]);
-        names.push_back(fmt::format("dtau_dq[{}]", i * n + j));
-      }
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        // Viscous friction F_i = Fv_i qd_i; Coulomb friction is constant for qd_i != 0.
-        out.push_back(J[i][n + j] + (i == j ? tree.bodies[i].viscous : GiNaC::ex(0)));
-        names.push_back(fmt::format("dtau_dqd[{}]", i * n + j));
-      }
-    GeneratedFunction f = finish("inverse_dynamics_derivatives",
-                  "d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = "
-                  "d tau_i / d q_j (d tau/d qdd is M(q)), by forward-mode differentiation of its "
-                  "program." +
-                      std::string(g.has_friction
-                                      ? " Friction: the viscous coefficients are on the diagonal "
-                                        "of dtau_dqd; Coulomb friction is constant away from "
-                                        "qd_i = 0 and contributes 0."
-                                      : ""),
-                  "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, "
-                  "Scalar* dtau_dqd",
-                  b, out, names);
-    f.first_use_order = true;
+  timed("inverse_dynamics_derivatives", [&] {
+    // Forward mode on vectors (lane_jacobian): 8 lanes with AVX-512, 4 with AVX, 2 otherwise
+    // (SSE2, or any other target); a width is left out where the next smaller one already holds
+    // all n directions of a block in one vector.
+    const GeneratedFunction tau = base("inverse_dynamics");
+    const Rules rules = joint_rules(sym, g.sums, g.revolute, true);
+    std::vector<GiNaC::ex> viscous;
+    for (int i = 0; i < n; ++i) viscous.push_back(tree.bodies[i].viscous);
+    GeneratedFunction f;
+    f.name = "inverse_dynamics_derivatives";
+    f.arguments = "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, "
+                  "Scalar* dtau_dqd";
+    const std::pair<int, const char*> widths[] = {
+        {8, "defined(__AVX512F__)"}, {4, "defined(__AVX__)"}, {2, ""}};
+    for (const auto& [w, condition] : widths) {
+      if (w > 2 && w / 2 >= n) continue;
+      f.lanes.push_back(lane_jacobian(tau.program, rules, n, w, viscous));
+      f.lanes.back().condition = condition;
+    }
+    f.program = f.lanes.front().lanes;
+    f.outputs = entries("dtau_dq", n * n);
+    const auto by_qd = entries("dtau_dqd", n * n);
+    f.outputs.insert(f.outputs.end(), by_qd.begin(), by_qd.end());
+    trig_use(f);
+    const int trig = f.ops.trig;
+    std::string counts;
+    for (const LaneVariant& l : f.lanes)
+      counts += fmt::format("{}{} lanes{}: {} mul, {} add, {} div on scalars and {} mul, {} add on "
+                            "vectors",
+                            counts.empty() ? "" : "; ", l.width,
+                            l.condition[0] ? std::string(" (") + l.condition + ")" : std::string(" (otherwise)"),
+                            l.scalar_ops.mul, l.scalar_ops.add, l.scalar_ops.div, l.vector_ops.mul,
+                            l.vector_ops.add);
+    f.ops = f.lanes.front().scalar_ops;
+    f.ops += f.lanes.front().vector_ops;
+    f.ops.trig = trig;
+    f.doc = "d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d "
+            "tau_i / d q_j (d tau/d qdd is M(q)), by forward-mode differentiation of its program "
+            "on vectors of directions (detail::Lanes): each statement is followed by its "
+            "derivatives along d/dq_1..d/dq_n and d/dqd_1..d/dqd_n, a few vector operations for "
+            "all of them. " +
+            counts + "; the counts below are those of the first." +
+            std::string(g.has_friction ? " Friction: the viscous coefficients are on the diagonal "
+                                         "of dtau_dqd; Coulomb friction is constant away from "
+                                         "qd_i = 0 and contributes 0."
+                                       : "");
     return f;
-  }); });
+  });
 
   timed("forward_dynamics_derivatives", [&] {
     // The program: Minv from the entries of M (inputs) by LDL^T, L^-1 and L^-T D^-1 L^-1.

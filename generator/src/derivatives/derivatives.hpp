@@ -65,7 +65,23 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                    const std::function<void(const std::string&)>& starting,
                    const std::function<GeneratedFunction(const std::string&)>& base,
                    const std::function<Program(const std::string&, bool sums)>& raw,
-                   const Finish& finish, bool every_program = false);
+                   const Finish& finish,
+                   const std::function<void(GeneratedFunction&)>& trig_use,
+                   bool every_program = false);
+
+// inverse_dynamics_derivatives on vectors of `width` lanes: the statements of `p` (tau's
+// optimized program) in order, each followed by its tangents. The directions are split into
+// blocks of `width` lanes, d/dq_1..d/dq_n and then d/dqd_1..d/dqd_n, ceil(n / width) blocks
+// each; a statement t = f(u_1, ..., u_m) gets one vector per block where it depends on some
+// direction of the block:
+//     dt = sum_k (df/du_k) du_k  +  sum over input atoms a of (df/da) (da/dx_j) e_j
+// with df/du_k a scalar (GiNaC's diff, named as a temporary when it is not a symbol or a
+// number), du_k the vector of u_k (the same block) and e_j the unit vector of lane j. So every
+// statement costs a few vector multiply-adds whatever the number of directions in a block,
+// instead of one scalar derivative per direction. Outputs: dtau_dq[i*n + j] and
+// dtau_dqd[i*n + j] (plus `viscous[i]` on the diagonal of dtau_dqd), reading single lanes.
+LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width,
+                          const std::vector<GiNaC::ex>& viscous);
 
 // The unoptimized Newton-Euler programs are differentiated too only where the optimized one has
 // fewer than this many operations (or with every_program, --optimize max): above it the optimized

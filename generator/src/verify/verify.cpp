@@ -522,6 +522,13 @@ class Verifier {
         for (const auto& a : f.program.body) c.assign(a.lhs.get_name(), a.rhs);
         for (const auto& o : f.program.outputs) c.output(o);
         codes_[f.name] = c.take();
+        // Each form on vectors (f.program is the first's), lane by lane.
+        for (size_t v = 1; v < f.lanes.size(); ++v) {
+          Compiler lc(catalog_);
+          for (const auto& a : f.lanes[v].lanes.body) lc.assign(a.lhs.get_name(), a.rhs);
+          for (const auto& o : f.lanes[v].lanes.outputs) lc.output(o);
+          variants_[f.name].push_back(lc.take());
+        }
       } catch (const CannotEvaluate& e) {
         res.skipped.push_back(f.name + " is not checked: its program has " + e.what() +
                               ", which the verifier cannot evaluate");
@@ -874,6 +881,12 @@ class Verifier {
                    "differentiated by dual numbers",
                    eval("inverse_dynamics_derivatives", s), want, std::max(Ts, max_abs(want)), k))
         return;
+      if (variants_.count("inverse_dynamics_derivatives"))
+        for (const Code& code : variants_.at("inverse_dynamics_derivatives"))
+          if (!compare("inverse_dynamics_derivatives (a narrower vector form) differs from the "
+                       "reference Newton-Euler differentiated by dual numbers",
+                       run(code, inputs<LD>(s, {}, false)), want, std::max(Ts, max_abs(want)), k))
+            return;
     }
     if (has("gravity_derivatives") &&
         !compare("gravity_derivatives differs from the reference Newton-Euler differentiated by "
@@ -947,6 +960,7 @@ class Verifier {
   Catalog catalog_;
   std::vector<std::vector<int>> sum_joints_;
   std::map<std::string, Code> codes_;
+  std::map<std::string, std::vector<Code>> variants_;  // the other LaneVariants' lanes
   bool pd_ = true;
   LD condition_ = 1;  // of the reference M at the current state
   VerifyResult result_;
@@ -992,8 +1006,13 @@ VerifyResult verify_generated(const GeneratedModel& g, const SymbolTable& symbol
 bool inject_fault_for_testing(GeneratedModel& g, const std::string& function) {
   for (auto& f : g.functions) {
     if (f.name != function || f.program.outputs.empty()) continue;
-    ex& o = f.program.outputs.back();
-    o = o * (1 + GiNaC::numeric(1, 1024)) + GiNaC::numeric(1, 1024);
+    auto spoil = [](ex& o) { o = o * (1 + GiNaC::numeric(1, 1024)) + GiNaC::numeric(1, 1024); };
+    spoil(f.program.outputs.back());
+    // A function on vectors prints its variants' programs and is verified on their lanes.
+    for (auto& l : f.lanes) {
+      spoil(l.program.outputs.back());
+      spoil(l.lanes.outputs.back());
+    }
     return true;
   }
   return false;
