@@ -15,8 +15,8 @@
 //   craig_coriolis:                7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
 //   craig_centrifugal:             3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //   forward_dynamics:              26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  34 mul, 13 add, 0 div, 4 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  87 mul, 49 add, 4 div, 4 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  34 mul, 12 add, 0 div, 4 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  87 mul, 48 add, 4 div, 4 sin/cos, 0 sqrt
 //   gravity_derivatives:           8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -692,8 +692,8 @@ void forward_dynamics(
 // tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
 // (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
 // d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 19 mul, 7 add, 0
-// div on scalars and 15 mul, 6 add on vectors; the counts below are those of the first.
-// From a precomputed State (see make_state): 34 mul, 13 add, 0 div, 0 sqrt.
+// div on scalars and 15 mul, 5 add on vectors; the counts below are those of the first.
+// From a precomputed State (see make_state): 34 mul, 12 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
@@ -705,6 +705,9 @@ void inverse_dynamics_derivatives(
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
+  Vec r5{};
+  r5[0] = Scalar(1);
+  r5[1] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 1, outward
@@ -721,40 +724,40 @@ void inverse_dynamics_derivatives(
   const Vec r4 = t16*r0;
   const Scalar t7 = t0 + p.l1*qdd[0];
   const Scalar t8 = qd[0] + qd[1];
-  const Vec r5 = r0 + r1;
+  const Vec r6 = r5;
   const Scalar t9 = (t8*t8);
   const Scalar t17 = t8*Scalar(2);
-  const Vec r6 = t17*r5;
+  const Vec r7 = t17*r6;
   const Scalar t18 = -(t6*c2 + t7*s2);
-  const Vec r7 = t18*r1 + (r2*c2 - r3*s2);
-  const Vec r8 = -s2*r4;
+  const Vec r8 = t18*r1 + (r2*c2 - r3*s2);
+  const Vec r9 = -s2*r4;
   const Scalar t11 = p.l2*p.m2;
   const Scalar t12 = t11*t5;
-  const Vec r9 = r7*t11;
   const Vec r10 = r8*t11;
+  const Vec r11 = r9*t11;
   // Link 2, inward
   const Scalar t19 = -s2*t11;
   const Scalar t20 = -(c2*(t9*t11) + s2*t12);
-  const Vec r11 = t20*r1;
-  const Vec r12 = t19*r6;
-  const Vec r13 = r9 + (r11*p.l1 + r2*t4);
-  const Vec r14 = r12*p.l1 + r10;
-  dtau_dq[0] = r13[0];
-  dtau_dq[1] = r13[1];
-  dtau_dq[2] = r9[0];
-  dtau_dq[3] = r9[1];
-  dtau_dqd[0] = r14[0];
-  dtau_dqd[1] = r14[1];
-  dtau_dqd[2] = r10[0];
-  dtau_dqd[3] = r10[1];
+  const Vec r12 = t20*r1;
+  const Vec r13 = t19*r7;
+  const Vec r14 = r10 + (r12*p.l1 + r2*t4);
+  const Vec r15 = r13*p.l1 + r11;
+  dtau_dq[0] = r14[0];
+  dtau_dq[1] = r14[1];
+  dtau_dq[2] = r10[0];
+  dtau_dq[3] = r10[1];
+  dtau_dqd[0] = r15[0];
+  dtau_dqd[1] = r15[1];
+  dtau_dqd[2] = r11[0];
+  dtau_dqd[3] = r11[1];
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
 // tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
 // (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
 // d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 19 mul, 7 add, 0
-// div on scalars and 15 mul, 6 add on vectors; the counts below are those of the first.
-// 34 mul, 13 add, 0 div, 4 sin/cos, 0 sqrt.
+// div on scalars and 15 mul, 5 add on vectors; the counts below are those of the first.
+// 34 mul, 12 add, 0 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,
@@ -772,6 +775,9 @@ void inverse_dynamics_derivatives(
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
+  Vec r5{};
+  r5[0] = Scalar(1);
+  r5[1] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 1, outward
@@ -788,38 +794,38 @@ void inverse_dynamics_derivatives(
   const Vec r4 = t16*r0;
   const Scalar t7 = t0 + p.l1*qdd[0];
   const Scalar t8 = qd[0] + qd[1];
-  const Vec r5 = r0 + r1;
+  const Vec r6 = r5;
   const Scalar t9 = (t8*t8);
   const Scalar t17 = t8*Scalar(2);
-  const Vec r6 = t17*r5;
+  const Vec r7 = t17*r6;
   const Scalar t18 = -(t6*c2 + t7*s2);
-  const Vec r7 = t18*r1 + (r2*c2 - r3*s2);
-  const Vec r8 = -s2*r4;
+  const Vec r8 = t18*r1 + (r2*c2 - r3*s2);
+  const Vec r9 = -s2*r4;
   const Scalar t11 = p.l2*p.m2;
   const Scalar t12 = t11*t5;
-  const Vec r9 = r7*t11;
   const Vec r10 = r8*t11;
+  const Vec r11 = r9*t11;
   // Link 2, inward
   const Scalar t19 = -s2*t11;
   const Scalar t20 = -(c2*(t9*t11) + s2*t12);
-  const Vec r11 = t20*r1;
-  const Vec r12 = t19*r6;
-  const Vec r13 = r9 + (r11*p.l1 + r2*t4);
-  const Vec r14 = r12*p.l1 + r10;
-  dtau_dq[0] = r13[0];
-  dtau_dq[1] = r13[1];
-  dtau_dq[2] = r9[0];
-  dtau_dq[3] = r9[1];
-  dtau_dqd[0] = r14[0];
-  dtau_dqd[1] = r14[1];
-  dtau_dqd[2] = r10[0];
-  dtau_dqd[3] = r10[1];
+  const Vec r12 = t20*r1;
+  const Vec r13 = t19*r7;
+  const Vec r14 = r10 + (r12*p.l1 + r2*t4);
+  const Vec r15 = r13*p.l1 + r11;
+  dtau_dq[0] = r14[0];
+  dtau_dq[1] = r14[1];
+  dtau_dq[2] = r10[0];
+  dtau_dq[3] = r10[1];
+  dtau_dqd[0] = r15[0];
+  dtau_dqd[1] = r15[1];
+  dtau_dqd[2] = r11[0];
+  dtau_dqd[3] = r11[1];
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 87 mul, 49 add, 4 div, 0 sqrt.
+// From a precomputed State (see make_state): 87 mul, 48 add, 4 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
@@ -856,7 +862,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 87 mul, 49 add, 4 div, 4 sin/cos, 0 sqrt.
+// 87 mul, 48 add, 4 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,

@@ -15,8 +15,8 @@
 //   craig_coriolis:                733 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
 //   forward_dynamics:              424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  559 mul, 382 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  1663 mul, 1230 add, 12 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  554 mul, 376 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  1658 mul, 1224 add, 12 div, 12 sin/cos, 0 sqrt
 //   gravity_derivatives:           53 mul, 23 add, 0 div, 8 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -3557,10 +3557,10 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 // tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
 // (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
 // d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 214
-// mul, 123 add, 0 div on scalars and 341 mul, 257 add on vectors; 4 lanes (defined(__AVX__)): 214
-// mul, 123 add, 0 div on scalars and 450 mul, 299 add on vectors; 2 lanes (otherwise): 214 mul, 123
+// mul, 123 add, 0 div on scalars and 336 mul, 251 add on vectors; 4 lanes (defined(__AVX__)): 214
+// mul, 123 add, 0 div on scalars and 445 mul, 293 add on vectors; 2 lanes (otherwise): 214 mul, 123
 // add, 0 div on scalars and 668 mul, 437 add on vectors; the counts below are those of the first.
-// From a precomputed State (see make_state): 555 mul, 380 add, 0 div, 0 sqrt.
+// From a precomputed State (see make_state): 550 mul, 374 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq,
@@ -3581,6 +3581,9 @@ void inverse_dynamics_derivatives(
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
+  Vec r12{};
+  r12[1] = Scalar(1);
+  r12[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
@@ -3600,424 +3603,427 @@ void inverse_dynamics_derivatives(
   const Vec r11 = c2*r0;
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r12 = r1 + r2;
+  const Vec r13 = r12;
   const Scalar t3 = qdd[1] + qdd[2];
   const Scalar t4 = s2*qdd[0];
   const Scalar t91 = c2*qdd[0];
-  const Vec r13 = t91*r1;
+  const Vec r14 = t91*r1;
   const Scalar t5 = t0*t1;
-  const Vec r14 = r10*t0 + r8*t1;
-  const Vec r15 = r11*t0 + r9*t1;
+  const Vec r15 = r10*t0 + r8*t1;
+  const Vec r16 = r11*t0 + r9*t1;
   const Scalar t6 = t5 + qdd[1];
   const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
   const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r16 = r13*Scalar(0.3476146364057434) + t92*r1 + r14;
+  const Vec r17 = r14*Scalar(0.3476146364057434) + t92*r1 + r15;
   const Scalar t8 = (t1*t1);
   const Scalar t93 = t1*Scalar(2);
-  const Vec r17 = r10*t93;
-  const Vec r18 = t93*r11;
+  const Vec r18 = r10*t93;
+  const Vec r19 = t93*r11;
   const Scalar t9 = c2*qdd[0];
   const Scalar t94 = -s2*qdd[0];
-  const Vec r19 = t94*r1;
+  const Vec r20 = t94*r1;
   const Scalar t10 = (qd[1]*qd[1]);
   const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r20 = t95*r1;
+  const Vec r21 = t95*r1;
   const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
   const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r21 = r17 + t96*r1 + r19*Scalar(0.3476146364057434);
-  const Vec r22 = r18 + r20;
+  const Vec r22 = r18 + t96*r1 + r20*Scalar(0.3476146364057434);
+  const Vec r23 = r19 + r21;
   const Scalar t12 = t11*c3 - t7*s3;
   const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r23 = r21*c3 - r16*s3 + t97*r2;
-  const Vec r24 = r22*c3 - r15*s3;
+  const Vec r24 = r22*c3 - r17*s3 + t97*r2;
+  const Vec r25 = r23*c3 - r16*s3;
   const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r25 = r16*c3 + r21*s3 + t12*r2;
-  const Vec r26 = r22*s3 + r15*c3;
+  const Vec r26 = r17*c3 + r22*s3 + t12*r2;
+  const Vec r27 = r23*s3 + r16*c3;
   const Scalar t14 = t0*qd[1];
-  const Vec r27 = r8*qd[1];
-  const Vec r28 = r9*qd[1] + t0*r1;
+  const Vec r28 = r8*qd[1];
+  const Vec r29 = r9*qd[1] + t0*r1;
   const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r29 = r19 - r27*Scalar(2);
-  const Vec r30 = -r28*Scalar(2);
+  const Vec r30 = r20 - r28*Scalar(2);
+  const Vec r31 = -r29*Scalar(2);
   const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
   const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r31 = r30 + t98*r0;
+  const Vec r32 = r31 + t98*r0;
   const Scalar t17 = s23*qd[0];
   const Scalar t99 = c23*qd[0];
-  const Vec r32 = t99*r1 + t99*r2;
-  const Vec r33 = s23*r0;
+  const Vec r33 = t99*r12;
+  const Vec r34 = s23*r0;
   const Scalar t18 = c23*qd[0];
   const Scalar t100 = -s23*qd[0];
-  const Vec r34 = t100*r1 + t100*r2;
-  const Vec r35 = c23*r0;
+  const Vec r35 = t100*r12;
+  const Vec r36 = c23*r0;
   const Scalar t19 = t18*t2;
-  const Vec r36 = r34*t2;
-  const Vec r37 = r35*t2 + t18*r12;
+  const Vec r37 = r35*t2;
+  const Vec r38 = r36*t2 + t18*r13;
   const Scalar t20 = t19 + s23*qdd[0];
   const Scalar t101 = c23*qdd[0];
-  const Vec r38 = r36 + (t101*r1 + t101*r2);
+  const Vec r39 = r37 + t101*r12;
   const Scalar t21 = t17*t2;
-  const Vec r39 = r32*t2;
-  const Vec r40 = r33*t2 + t17*r12;
+  const Vec r40 = r33*t2;
+  const Vec r41 = r34*t2 + t17*r13;
   const Scalar t22 = c23*qdd[0];
   const Scalar t102 = -s23*qdd[0];
-  const Vec r41 = t102*r1 + t102*r2;
+  const Vec r42 = t102*r12;
   const Scalar t23 = t22 - t21;
-  const Vec r42 = r41 - r39;
-  const Vec r43 = -r40;
+  const Vec r43 = r42 - r40;
+  const Vec r44 = -r41;
   // Link 4, outward
   const Scalar t24 = t17*c4 - s4*t2;
   const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r44 = r32*c4 + t103*r3;
-  const Vec r45 = r33*c4 - s4*r12;
+  const Vec r45 = t103*r3 + r33*c4;
+  const Vec r46 = r34*c4 - s4*r13;
   const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r46 = r32*s4 + t24*r3;
-  const Vec r47 = r33*s4 + c4*r12;
+  const Vec r47 = t24*r3 + r33*s4;
+  const Vec r48 = r34*s4 + c4*r13;
   const Scalar t26 = t18 + qd[3];
-  const Vec r48 = r35 + r3;
+  const Vec r49 = r36 + r3;
   const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r49 = r38*c4 - r46*qd[3] + t104*r3;
-  const Vec r50 = r37*c4 - r47*qd[3] - t25*r3;
+  const Vec r50 = r39*c4 - r47*qd[3] + t104*r3;
+  const Vec r51 = r38*c4 - r48*qd[3] - t25*r3;
   const Scalar t28 = t23 + qdd[3];
   const Scalar t29 = t17*t18;
-  const Vec r51 = r32*t18 + r34*t17;
   const Vec r52 = r33*t18 + r35*t17;
+  const Vec r53 = r34*t18 + r36*t17;
   const Scalar t30 = t3 - t29;
-  const Vec r53 = -r51;
   const Vec r54 = -r52;
+  const Vec r55 = -r53;
   const Scalar t31 = (t18*t18);
   const Scalar t105 = t18*Scalar(2);
-  const Vec r55 = r34*t105;
-  const Vec r56 = t105*r35;
+  const Vec r56 = r35*t105;
+  const Vec r57 = t105*r36;
   const Scalar t32 = (t2*t2);
   const Scalar t106 = t2*Scalar(2);
-  const Vec r57 = t106*r12;
+  const Vec r58 = t106*r13;
   const Scalar t33 = t31 + t32;
-  const Vec r58 = r56 + r57;
+  const Vec r59 = r57 + r58;
   const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r59 = r53*Scalar(21.334975369458128) + r55 - r23*Scalar(21.27093596059113);
-  const Vec r60 = r54*Scalar(21.334975369458128) + r58 - r24*Scalar(21.27093596059113);
+  const Vec r60 = r54*Scalar(21.334975369458128) + r56 - r24*Scalar(21.27093596059113);
+  const Vec r61 = r55*Scalar(21.334975369458128) + r59 - r25*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r61 = r38 + r36;
-  const Vec r62 = r37*Scalar(2);
+  const Vec r62 = r39 + r37;
+  const Vec r63 = r38*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r63 = r42 - r39;
   const Vec r64 = r43 - r40;
+  const Vec r65 = r44 - r41;
   const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r65 = r29*Scalar(21.27093596059113) - r63 + r61*Scalar(21.334975369458128);
-  const Vec r66 = r31*Scalar(21.27093596059113) + (r62*Scalar(21.334975369458128) - r64);
+  const Vec r66 = r30*Scalar(21.27093596059113) - r64 + r62*Scalar(21.334975369458128);
+  const Vec r67 = r32*Scalar(21.27093596059113) + (r63*Scalar(21.334975369458128) - r65);
   // Link 5, outward
   const Scalar t38 = t24*c5 + t26*s5;
   const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r67 = r44*c5 + r34*s5 + t107*r4;
-  const Vec r68 = r45*c5 + r48*s5;
+  const Vec r68 = r45*c5 + r35*s5 + t107*r4;
+  const Vec r69 = r46*c5 + r49*s5;
   const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r69 = r34*c5 - r44*s5 + t108*r4;
-  const Vec r70 = r48*c5 - r45*s5;
+  const Vec r70 = r35*c5 - r45*s5 + t108*r4;
+  const Vec r71 = r49*c5 - r46*s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r71 = r47 + r4;
+  const Vec r72 = r48 + r4;
   const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
   const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r72 = r49*c5 + r42*s5 + (r69*qd[4] + t109*r4);
-  const Vec r73 = r50*c5 + t39*r4 + (r70*qd[4] + r43*s5);
+  const Vec r73 = r50*c5 + r43*s5 + (r70*qd[4] + t109*r4);
+  const Vec r74 = r51*c5 + t39*r4 + (r71*qd[4] + r44*s5);
   const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
   const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r74 = r38*s4 + r44*qd[3] + t110*r3;
-  const Vec r75 = r37*s4 + r45*qd[3] + t24*r3;
+  const Vec r75 = r45*qd[3] + r39*s4 + t110*r3;
+  const Vec r76 = r38*s4 + r46*qd[3] + t24*r3;
   const Scalar t43 = (t17*t17);
   const Scalar t111 = t17*Scalar(2);
-  const Vec r76 = r32*t111;
-  const Vec r77 = t111*r33;
+  const Vec r77 = r33*t111;
+  const Vec r78 = t111*r34;
   const Scalar t44 = t43 + t32;
-  const Vec r78 = r77 + r57;
+  const Vec r79 = r78 + r58;
   const Scalar t45 = t29 + t3;
   const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r79 = r25*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r51);
-  const Vec r80 = r26*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r52);
+  const Vec r80 = r26*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r52);
+  const Vec r81 = r27*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r53);
   const Scalar t47 = t34*c4 + t37*s4;
   const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r81 = r59*c4 + r65*s4 + t112*r3;
-  const Vec r82 = r60*c4 + r66*s4;
+  const Vec r82 = r60*c4 + r66*s4 + t112*r3;
+  const Vec r83 = r61*c4 + r67*s4;
   const Scalar t48 = t38*t39;
-  const Vec r83 = r67*t39 + r69*t38;
   const Vec r84 = r68*t39 + r70*t38;
+  const Vec r85 = r69*t39 + r71*t38;
   const Scalar t49 = t48 - t42;
-  const Vec r85 = r83 - r74;
   const Vec r86 = r84 - r75;
+  const Vec r87 = r85 - r76;
   const Scalar t50 = (t38*t38) + (t40*t40);
   const Scalar t113 = t38*Scalar(2);
   const Scalar t114 = t40*Scalar(2);
-  const Vec r87 = r67*t113 + r46*t114;
-  const Vec r88 = t113*r68 + t114*r71;
+  const Vec r88 = r68*t113 + r47*t114;
+  const Vec r89 = t113*r69 + t114*r72;
   const Scalar t51 = t39*t40;
-  const Vec r89 = r69*t40 + r46*t39;
-  const Vec r90 = r70*t40 + t39*r71;
+  const Vec r90 = r70*t40 + r47*t39;
+  const Vec r91 = r71*t40 + t39*r72;
   const Scalar t52 = t41 + t51;
-  const Vec r91 = r72 + r89;
   const Vec r92 = r73 + r90;
+  const Vec r93 = r74 + r91;
   const Scalar t53 = t37*c4 - t34*s4;
   const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r93 = r65*c4 - r59*s4 + t115*r3;
-  const Vec r94 = r66*c4 - r60*s4;
+  const Vec r94 = r66*c4 - r60*s4 + t115*r3;
+  const Vec r95 = r67*c4 - r61*s4;
   const Scalar t54 = t47*c5 + t46*s5;
   const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r95 = r81*c5 + (t116*r4 + r79*s5);
-  const Vec r96 = r82*c5 + r80*s5;
+  const Vec r96 = r82*c5 + (t116*r4 + r80*s5);
+  const Vec r97 = r83*c5 + r81*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r97 = r70 + r5;
+  const Vec r98 = r71 + r5;
   const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r98 = r42*c5 - r49*s5 + (t117*r4 - r67*qd[4]);
-  const Vec r99 = r43*c5 - r68*qd[4] - t38*r4 - r50*s5;
+  const Vec r99 = r43*c5 - r50*s5 + (t117*r4 - r68*qd[4]);
+  const Vec r100 = r44*c5 - r69*qd[4] - t38*r4 - r51*s5;
   // Link 5, inward
   const Scalar t57 = t53*Scalar(0.09104273078360534)
       + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
   const Scalar t118 = -t55*Scalar(0.062289772019434406);
   const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r100 = r93*Scalar(0.09104273078360534)
-      + (r72*Scalar(0.3771022798056559) + (r69*t119 + t118*r46 + r89));
-  const Vec r101 = r73*Scalar(0.3771022798056559) + (r90 + r97*t119 + t118*r71)
-      + r94*Scalar(0.09104273078360534);
+  const Vec r101 = r94*Scalar(0.09104273078360534)
+      + (r73*Scalar(0.3771022798056559) + (r70*t119 + t118*r47 + r90));
+  const Vec r102 = r74*Scalar(0.3771022798056559) + (r91 + r98*t119 + t118*r72)
+      + r95*Scalar(0.09104273078360534);
   const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
   const Scalar t120 = t40*Scalar(1.3333333333333333);
   const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r102 = r67*t120 + t121*r46 - r98*Scalar(0.13333333333333333);
-  const Vec r103 = t121*r71 + r68*t120 - r99*Scalar(0.13333333333333333);
+  const Vec r103 = r68*t120 + t121*r47 - r99*Scalar(0.13333333333333333);
+  const Vec r104 = t121*r72 + r69*t120 - r100*Scalar(0.13333333333333333);
   const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
       - t54*Scalar(0.24142715559960357);
   const Scalar t122 = -t55*Scalar(0.16518004625041294);
   const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r104 = r67*t122 + r69*t123 - r74*Scalar(2.6518004625041294) + r83
-      - r95*Scalar(0.24142715559960357);
-  const Vec r105 = r84 - r75*Scalar(2.6518004625041294) + r97*t123 + t122*r68
+  const Vec r105 = r68*t122 + r70*t123 - r75*Scalar(2.6518004625041294) + r84
       - r96*Scalar(0.24142715559960357);
+  const Vec r106 = r85 - r76*Scalar(2.6518004625041294) + r98*t123 + t122*r69
+      - r97*Scalar(0.24142715559960357);
   const Scalar t60 = t49*c5 + t50*s5;
   const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r106 = r85*c5 + (r87*s5 + t124*r4);
-  const Vec r107 = r86*c5 + r88*s5;
+  const Vec r107 = r86*c5 + (r88*s5 + t124*r4);
+  const Vec r108 = r87*c5 + r89*s5;
   const Scalar t61 = t50*c5 - t49*s5;
   const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r108 = r87*c5 + t125*r4 - r85*s5;
-  const Vec r109 = r88*c5 - r86*s5;
+  const Vec r109 = r88*c5 + t125*r4 - r86*s5;
+  const Vec r110 = r89*c5 - r87*s5;
   // Link 4, inward
   const Scalar t62 = t58*s5 + t27;
   const Scalar t126 = t58*c5;
-  const Vec r110 = r102*s5 + (t126*r4 + r49);
-  const Vec r111 = r103*s5 + r50;
+  const Vec r111 = r103*s5 + (t126*r4 + r50);
+  const Vec r112 = r104*s5 + r51;
   const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
       + t62*Scalar(0.0008061848762345381);
   const Scalar t127 = -t26*Scalar(0.00429965267325087);
   const Scalar t128 = -t25*Scalar(0.00429965267325087);
   const Scalar t129 = c5*Scalar(0.0017256656004092366);
   const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r112 = r100*t129 + (t130*r4 + (r46*t127 + t128*r34))
-      + r110*Scalar(0.0008061848762345381);
-  const Vec r113 = r101*t129 + (t128*r48 + r47*t127) + r111*Scalar(0.0008061848762345381);
+  const Vec r113 = r101*t129 + (t130*r4 + (r47*t127 + t128*r35))
+      + r111*Scalar(0.0008061848762345381);
+  const Vec r114 = r102*t129 + (t128*r49 + r48*t127) + r112*Scalar(0.0008061848762345381);
   const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
   const Scalar t131 = t26*Scalar(0.2763605442176871);
   const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r114 = r44*t131 + t132*r34 - r104*Scalar(0.051479591836734694);
-  const Vec r115 = t132*r48 + r45*t131 - r105*Scalar(0.051479591836734694);
+  const Vec r115 = r45*t131 + t132*r35 - r105*Scalar(0.051479591836734694);
+  const Vec r116 = t132*r49 + r46*t131 - r106*Scalar(0.051479591836734694);
   const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
       - t57*(s5*Scalar(2.1405333333333334));
   const Scalar t133 = -s5*Scalar(2.1405333333333334);
   const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r116 = r100*t133
-      + (r102*c5 - (r42*Scalar(5.333333333333333) + r44*t25 + r46*t24) + t134*r4);
-  const Vec r117 = r101*t133 + (r103*c5 - (r43*Scalar(5.333333333333333) + r45*t25 + r47*t24));
+  const Vec r117 = r101*t133
+      + (r103*c5 - (r45*t25 + r43*Scalar(5.333333333333333) + r47*t24) + t134*r4);
+  const Vec r118 = r102*t133 + (r104*c5 - (r44*Scalar(5.333333333333333) + r46*t25 + r48*t24));
   const Scalar t66 = t52*s4 + t60*c4;
   const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r118 = r106*c4 + (r91*s4 + t135*r3);
-  const Vec r119 = r107*c4 + r92*s4;
+  const Vec r119 = r107*c4 + (r92*s4 + t135*r3);
+  const Vec r120 = r108*c4 + r93*s4;
   const Scalar t67 = t52*c4 - t60*s4;
   const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r120 = r91*c4 + t136*r3 - r106*s4;
-  const Vec r121 = r92*c4 - r107*s4;
+  const Vec r121 = r92*c4 + t136*r3 - r107*s4;
+  const Vec r122 = r93*c4 - r108*s4;
   // Link 3, inward
   const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r122 = r53 + r55*Scalar(0.029444357416787054) - r118*Scalar(0.003341862043757506);
-  const Vec r123 = r58*Scalar(0.029444357416787054) + r54 - r119*Scalar(0.003341862043757506);
+  const Vec r123 = r54 + r56*Scalar(0.029444357416787054) - r119*Scalar(0.003341862043757506);
+  const Vec r124 = r59*Scalar(0.029444357416787054) + r55 - r120*Scalar(0.003341862043757506);
   const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r124 = r108*Scalar(0.003341862043757506) + (r76 - r51*Scalar(0.029444357416787054));
-  const Vec r125 = r109*Scalar(0.003341862043757506) + (r78 - r52*Scalar(0.029444357416787054));
-  const Vec r126 = r55 - r76;
+  const Vec r125 = r109*Scalar(0.003341862043757506) + (r77 - r52*Scalar(0.029444357416787054));
+  const Vec r126 = r110*Scalar(0.003341862043757506) + (r79 - r53*Scalar(0.029444357416787054));
   const Vec r127 = r56 - r77;
+  const Vec r128 = r57 - r78;
   const Scalar t137 = t64*s4;
-  const Vec r128 = t137*r3 + r41 - r114*c4;
-  const Vec r129 = -r115*c4;
+  const Vec r129 = t137*r3 + r42 - r115*c4;
+  const Vec r130 = -r116*c4;
   const Scalar t138 = -t63*c4;
-  const Vec r130 = r126*Scalar(0.028683086443649003) - r51*Scalar(0.805042845487996) - r23
-      - r25*Scalar(0.029444357416787054) - r108*Scalar(0.0001571093086805868)
-      - r118*Scalar(0.0033519232310129134) + t138*r3 - r112*s4 - r128*Scalar(0.012640978859357558);
   const Vec r131 = r127*Scalar(0.028683086443649003) - r52*Scalar(0.805042845487996) - r24
       - r26*Scalar(0.029444357416787054) - r109*Scalar(0.0001571093086805868)
-      - r119*Scalar(0.0033519232310129134) - r113*s4 - r129*Scalar(0.012640978859357558);
+      - r119*Scalar(0.0033519232310129134) + t138*r3 - r113*s4 - r129*Scalar(0.012640978859357558);
+  const Vec r132 = r128*Scalar(0.028683086443649003) - r53*Scalar(0.805042845487996) - r25
+      - r27*Scalar(0.029444357416787054) - r110*Scalar(0.0001571093086805868)
+      - r120*Scalar(0.0033519232310129134) - r114*s4 - r130*Scalar(0.012640978859357558);
   const Scalar t73 = t68*c3 - t69*s3;
   const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r132 = r122*c3 + (t139*r2 - r124*s3);
-  const Vec r133 = r123*c3 - r125*s3;
+  const Vec r133 = r123*c3 + (t139*r2 - r125*s3);
+  const Vec r134 = r124*c3 - r126*s3;
   const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r134 = r122*s3 + (r124*c3 + t73*r2);
-  const Vec r135 = r123*s3 + r125*c3;
+  const Vec r135 = r123*s3 + (r125*c3 + t73*r2);
+  const Vec r136 = r124*s3 + r126*c3;
   const Scalar t75 = t65*Scalar(0.06377551020408163)
       + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r136 = r116*Scalar(0.06377551020408163)
-      + (r120*Scalar(0.012428571428571428) + (r29*Scalar(2.329278273809524) + (r39*Scalar(2.8763233418367347) + r53) + r61*Scalar(2.2690558035714288)));
   const Vec r137 = r117*Scalar(0.06377551020408163)
-      + (r121*Scalar(0.012428571428571428) + (r31*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54 + r62*Scalar(2.2690558035714288))));
+      + (r121*Scalar(0.012428571428571428) + (r30*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54) + r62*Scalar(2.2690558035714288)));
+  const Vec r138 = r118*Scalar(0.06377551020408163)
+      + (r122*Scalar(0.012428571428571428) + (r32*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r55 + r63*Scalar(2.2690558035714288))));
   const Scalar t76 = t63*c4 + t16;
   const Scalar t140 = -t63*s4;
-  const Vec r138 = r112*c4 + (t140*r3 + r29);
-  const Vec r139 = r113*c4 + r31;
+  const Vec r139 = r113*c4 + (t140*r3 + r30);
+  const Vec r140 = r114*c4 + r32;
   const Scalar t77 = t64*s4
       + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
       + t76*Scalar(79.10779783163265);
   const Scalar t141 = t64*c4;
-  const Vec r140 = r114*s4
-      + (t141*r3 + (r120*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r55 + r38*Scalar(63.68516666666667) - r63*Scalar(2.2690558035714288))))
-      + r138*Scalar(79.10779783163265);
   const Vec r141 = r115*s4
-      + (r121*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r57 - r56) - r64*Scalar(2.2690558035714288)))
+      + (t141*r3 + (r121*Scalar(0.26516326530612244) + (r37*Scalar(66.5614900085034) - r56 + r39*Scalar(63.68516666666667) - r64*Scalar(2.2690558035714288))))
       + r139*Scalar(79.10779783163265);
+  const Vec r142 = r116*s4
+      + (r122*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + (r58 - r57) - r65*Scalar(2.2690558035714288)))
+      + r140*Scalar(79.10779783163265);
   const Scalar t78 = t1*qd[1];
-  const Vec r142 = r10*qd[1];
-  const Vec r143 = r11*qd[1] + t1*r1;
+  const Vec r143 = r10*qd[1];
+  const Vec r144 = r11*qd[1] + t1*r1;
   const Scalar t79 = (t0*t0);
   const Scalar t142 = t0*Scalar(2);
-  const Vec r144 = r8*t142;
-  const Vec r145 = t142*r9;
+  const Vec r145 = r8*t142;
+  const Vec r146 = t142*r9;
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r146 = -r14;
   const Vec r147 = -r15;
+  const Vec r148 = -r16;
   const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r148 = t143*r2 - r140*s23 + (t143*r1 + r136*c23);
-  const Vec r149 = r137*c23 - r141*s23;
-  const Vec r150 = r17 - r144;
+  const Vec r149 = t143*r12 + r137*c23 - r141*s23;
+  const Vec r150 = r138*c23 - r142*s23;
   const Vec r151 = r18 - r145;
+  const Vec r152 = r19 - r146;
   const Scalar t83 = t10 - t79;
-  const Vec r152 = -r144;
-  const Vec r153 = r20 - r145;
+  const Vec r153 = -r145;
+  const Vec r154 = r21 - r146;
   const Scalar t84 = t67*Scalar(0.0013455407854634802)
       + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
       - t73*Scalar(0.13996079574310688);
-  const Vec r154 = r120*Scalar(0.0013455407854634802)
-      + (r146*Scalar(0.02569825536155428) - (r142*Scalar(0.015362473534819262) + r13*Scalar(0.007681236767409631)) + (r152*Scalar(0.7469110106831914) - r27*Scalar(3.624627099796509)) + r61*Scalar(0.40263205597517354) - r63*Scalar(0.011855242163588823))
-      - r132*Scalar(0.13996079574310688);
   const Vec r155 = r121*Scalar(0.0013455407854634802)
-      + (r147*Scalar(0.02569825536155428) - r143*Scalar(0.015362473534819262) - r28*Scalar(3.624627099796509) - r64*Scalar(0.011855242163588823) + (r153*Scalar(0.7469110106831914) + r62*Scalar(0.40263205597517354)))
+      + (r147*Scalar(0.02569825536155428) - (r143*Scalar(0.015362473534819262) + r14*Scalar(0.007681236767409631)) + (r153*Scalar(0.7469110106831914) - r28*Scalar(3.624627099796509)) + (r62*Scalar(0.40263205597517354) - r64*Scalar(0.011855242163588823)))
       - r133*Scalar(0.13996079574310688);
+  const Vec r156 = r122*Scalar(0.0013455407854634802)
+      + (r148*Scalar(0.02569825536155428) - r144*Scalar(0.015362473534819262) - r29*Scalar(3.624627099796509) - r65*Scalar(0.011855242163588823) + (r154*Scalar(0.7469110106831914) + r63*Scalar(0.40263205597517354)))
+      - r134*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r156 = r18 - r20;
+  const Vec r157 = r19 - r21;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r157 = r13*Scalar(1.7331917907777477) - r142*Scalar(0.1582435182410141)
-      - r17*Scalar(0.02569825536155428) - r14*Scalar(0.7469110106831914)
-      + r29*Scalar(0.007681236767409631) - r134*Scalar(0.13996079574310688);
-  const Vec r158 = r30*Scalar(0.007681236767409631)
-      - (r143*Scalar(0.1582435182410141) + r15*Scalar(0.7469110106831914) + r156*Scalar(0.02569825536155428))
-      - r135*Scalar(0.13996079574310688);
+  const Vec r158 = r14*Scalar(1.7331917907777477) - r143*Scalar(0.1582435182410141)
+      - r18*Scalar(0.02569825536155428) - r15*Scalar(0.7469110106831914)
+      + r30*Scalar(0.007681236767409631) - r135*Scalar(0.13996079574310688);
+  const Vec r159 = r31*Scalar(0.007681236767409631)
+      - (r144*Scalar(0.1582435182410141) + r16*Scalar(0.7469110106831914) + r157*Scalar(0.02569825536155428))
+      - r136*Scalar(0.13996079574310688);
   const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r159 = r154*c2 + t144*r1 - r157*s2;
-  const Vec r160 = r155*c2 - r158*s2;
-  const Vec r161 = r130 + r134;
+  const Vec r160 = r155*c2 + t144*r1 - r158*s2;
+  const Vec r161 = r156*c2 - r159*s2;
   const Vec r162 = r131 + r135;
-  const Vec r163 = r159*Scalar(0.924226165) - r148*Scalar(0.004704);
+  const Vec r163 = r132 + r136;
   const Vec r164 = r160*Scalar(0.924226165) - r149*Scalar(0.004704);
+  const Vec r165 = r161*Scalar(0.924226165) - r150*Scalar(0.004704);
   const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r165 = r161*Scalar(0.372123081)
-      + (r13*Scalar(0.690314699) + r19*Scalar(0.023751) + t145*r1 + r14*Scalar(1.601861202) + r150*Scalar(0.0070992));
-  const Vec r166 = r162*Scalar(0.372123081) + (r151*Scalar(0.0070992) + r15*Scalar(1.601861202));
-  const Vec r167 = r130*Scalar(0.372123081);
+  const Vec r166 = r162*Scalar(0.372123081)
+      + (r14*Scalar(0.690314699) + r20*Scalar(0.023751) + t145*r1 + r15*Scalar(1.601861202) + r151*Scalar(0.0070992));
+  const Vec r167 = r163*Scalar(0.372123081) + (r152*Scalar(0.0070992) + r16*Scalar(1.601861202));
   const Vec r168 = r131*Scalar(0.372123081);
-  const Vec r169 = -r116*Scalar(0.0003);
+  const Vec r169 = r132*Scalar(0.372123081);
   const Vec r170 = -r117*Scalar(0.0003);
-  const Vec r171 = -r104*Scalar(0.00024216);
+  const Vec r171 = -r118*Scalar(0.0003);
   const Vec r172 = -r105*Scalar(0.00024216);
-  const Vec r173 = r98*Scalar(4e-05);
+  const Vec r173 = -r106*Scalar(0.00024216);
   const Vec r174 = r99*Scalar(4e-05);
-  dtau_dq[0] = r163[0];
-  dtau_dq[1] = r163[1];
-  dtau_dq[2] = r163[2];
-  dtau_dq[3] = r163[3];
-  dtau_dq[4] = r163[4];
-  dtau_dq[5] = r163[5];
-  dtau_dq[6] = r165[0];
-  dtau_dq[7] = r165[1];
-  dtau_dq[8] = r165[2];
-  dtau_dq[9] = r165[3];
-  dtau_dq[10] = r165[4];
-  dtau_dq[11] = r165[5];
-  dtau_dq[12] = r167[0];
-  dtau_dq[13] = r167[1];
-  dtau_dq[14] = r167[2];
-  dtau_dq[15] = r167[3];
-  dtau_dq[16] = r167[4];
-  dtau_dq[17] = r167[5];
-  dtau_dq[18] = r169[0];
-  dtau_dq[19] = r169[1];
-  dtau_dq[20] = r169[2];
-  dtau_dq[21] = r169[3];
-  dtau_dq[22] = r169[4];
-  dtau_dq[23] = r169[5];
-  dtau_dq[24] = r171[0];
-  dtau_dq[25] = r171[1];
-  dtau_dq[26] = r171[2];
-  dtau_dq[27] = r171[3];
-  dtau_dq[28] = r171[4];
-  dtau_dq[29] = r171[5];
-  dtau_dq[30] = r173[0];
-  dtau_dq[31] = r173[1];
-  dtau_dq[32] = r173[2];
-  dtau_dq[33] = r173[3];
-  dtau_dq[34] = r173[4];
-  dtau_dq[35] = r173[5];
-  dtau_dqd[0] = r164[0];
-  dtau_dqd[1] = r164[1];
-  dtau_dqd[2] = r164[2];
-  dtau_dqd[3] = r164[3];
-  dtau_dqd[4] = r164[4];
-  dtau_dqd[5] = r164[5];
-  dtau_dqd[6] = r166[0];
-  dtau_dqd[7] = r166[1];
-  dtau_dqd[8] = r166[2];
-  dtau_dqd[9] = r166[3];
-  dtau_dqd[10] = r166[4];
-  dtau_dqd[11] = r166[5];
-  dtau_dqd[12] = r168[0];
-  dtau_dqd[13] = r168[1];
-  dtau_dqd[14] = r168[2];
-  dtau_dqd[15] = r168[3];
-  dtau_dqd[16] = r168[4];
-  dtau_dqd[17] = r168[5];
-  dtau_dqd[18] = r170[0];
-  dtau_dqd[19] = r170[1];
-  dtau_dqd[20] = r170[2];
-  dtau_dqd[21] = r170[3];
-  dtau_dqd[22] = r170[4];
-  dtau_dqd[23] = r170[5];
-  dtau_dqd[24] = r172[0];
-  dtau_dqd[25] = r172[1];
-  dtau_dqd[26] = r172[2];
-  dtau_dqd[27] = r172[3];
-  dtau_dqd[28] = r172[4];
-  dtau_dqd[29] = r172[5];
-  dtau_dqd[30] = r174[0];
-  dtau_dqd[31] = r174[1];
-  dtau_dqd[32] = r174[2];
-  dtau_dqd[33] = r174[3];
-  dtau_dqd[34] = r174[4];
-  dtau_dqd[35] = r174[5];
+  const Vec r175 = r100*Scalar(4e-05);
+  dtau_dq[0] = r164[0];
+  dtau_dq[1] = r164[1];
+  dtau_dq[2] = r164[2];
+  dtau_dq[3] = r164[3];
+  dtau_dq[4] = r164[4];
+  dtau_dq[5] = r164[5];
+  dtau_dq[6] = r166[0];
+  dtau_dq[7] = r166[1];
+  dtau_dq[8] = r166[2];
+  dtau_dq[9] = r166[3];
+  dtau_dq[10] = r166[4];
+  dtau_dq[11] = r166[5];
+  dtau_dq[12] = r168[0];
+  dtau_dq[13] = r168[1];
+  dtau_dq[14] = r168[2];
+  dtau_dq[15] = r168[3];
+  dtau_dq[16] = r168[4];
+  dtau_dq[17] = r168[5];
+  dtau_dq[18] = r170[0];
+  dtau_dq[19] = r170[1];
+  dtau_dq[20] = r170[2];
+  dtau_dq[21] = r170[3];
+  dtau_dq[22] = r170[4];
+  dtau_dq[23] = r170[5];
+  dtau_dq[24] = r172[0];
+  dtau_dq[25] = r172[1];
+  dtau_dq[26] = r172[2];
+  dtau_dq[27] = r172[3];
+  dtau_dq[28] = r172[4];
+  dtau_dq[29] = r172[5];
+  dtau_dq[30] = r174[0];
+  dtau_dq[31] = r174[1];
+  dtau_dq[32] = r174[2];
+  dtau_dq[33] = r174[3];
+  dtau_dq[34] = r174[4];
+  dtau_dq[35] = r174[5];
+  dtau_dqd[0] = r165[0];
+  dtau_dqd[1] = r165[1];
+  dtau_dqd[2] = r165[2];
+  dtau_dqd[3] = r165[3];
+  dtau_dqd[4] = r165[4];
+  dtau_dqd[5] = r165[5];
+  dtau_dqd[6] = r167[0];
+  dtau_dqd[7] = r167[1];
+  dtau_dqd[8] = r167[2];
+  dtau_dqd[9] = r167[3];
+  dtau_dqd[10] = r167[4];
+  dtau_dqd[11] = r167[5];
+  dtau_dqd[12] = r169[0];
+  dtau_dqd[13] = r169[1];
+  dtau_dqd[14] = r169[2];
+  dtau_dqd[15] = r169[3];
+  dtau_dqd[16] = r169[4];
+  dtau_dqd[17] = r169[5];
+  dtau_dqd[18] = r171[0];
+  dtau_dqd[19] = r171[1];
+  dtau_dqd[20] = r171[2];
+  dtau_dqd[21] = r171[3];
+  dtau_dqd[22] = r171[4];
+  dtau_dqd[23] = r171[5];
+  dtau_dqd[24] = r173[0];
+  dtau_dqd[25] = r173[1];
+  dtau_dqd[26] = r173[2];
+  dtau_dqd[27] = r173[3];
+  dtau_dqd[28] = r173[4];
+  dtau_dqd[29] = r173[5];
+  dtau_dqd[30] = r175[0];
+  dtau_dqd[31] = r175[1];
+  dtau_dqd[32] = r175[2];
+  dtau_dqd[33] = r175[3];
+  dtau_dqd[34] = r175[4];
+  dtau_dqd[35] = r175[5];
   #elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
+  Vec r8{};
+  r8[1] = Scalar(1);
+  r8[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
@@ -4033,492 +4039,492 @@ void inverse_dynamics_derivatives(
   const Vec r7 = c2*r0;
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r8 = r1 + r2;
+  const Vec r9 = r8;
   const Scalar t3 = qdd[1] + qdd[2];
   const Scalar t4 = s2*qdd[0];
   const Scalar t91 = c2*qdd[0];
-  const Vec r9 = t91*r1;
+  const Vec r10 = t91*r1;
   const Scalar t5 = t0*t1;
-  const Vec r10 = r4*t1 + r6*t0;
-  const Vec r11 = r5*t1 + r7*t0;
+  const Vec r11 = r4*t1 + r6*t0;
+  const Vec r12 = r5*t1 + r7*t0;
   const Scalar t6 = t5 + qdd[1];
   const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
   const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r12 = r10 + (r9*Scalar(0.3476146364057434) + t92*r1);
+  const Vec r13 = r10*Scalar(0.3476146364057434) + t92*r1 + r11;
   const Scalar t8 = (t1*t1);
   const Scalar t93 = t1*Scalar(2);
-  const Vec r13 = r6*t93;
-  const Vec r14 = t93*r7;
+  const Vec r14 = r6*t93;
+  const Vec r15 = t93*r7;
   const Scalar t9 = c2*qdd[0];
   const Scalar t94 = -s2*qdd[0];
-  const Vec r15 = t94*r1;
+  const Vec r16 = t94*r1;
   const Scalar t10 = (qd[1]*qd[1]);
   const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r16 = t95*r1;
+  const Vec r17 = t95*r1;
   const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
   const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r17 = r13 + t96*r1 + r15*Scalar(0.3476146364057434);
-  const Vec r18 = r14 + r16;
+  const Vec r18 = r14 + t96*r1 + r16*Scalar(0.3476146364057434);
+  const Vec r19 = r15 + r17;
   const Scalar t12 = t11*c3 - t7*s3;
   const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r19 = r17*c3 - r12*s3 + t97*r2;
-  const Vec r20 = r18*c3 - r11*s3;
+  const Vec r20 = r18*c3 - r13*s3 + t97*r2;
+  const Vec r21 = r19*c3 - r12*s3;
   const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r21 = r12*c3 + r17*s3 + t12*r2;
-  const Vec r22 = r18*s3 + r11*c3;
+  const Vec r22 = r13*c3 + r18*s3 + t12*r2;
+  const Vec r23 = r19*s3 + r12*c3;
   const Scalar t14 = t0*qd[1];
-  const Vec r23 = r4*qd[1];
-  const Vec r24 = r5*qd[1] + t0*r1;
+  const Vec r24 = r4*qd[1];
+  const Vec r25 = r5*qd[1] + t0*r1;
   const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r25 = r15 - r23*Scalar(2);
-  const Vec r26 = -r24*Scalar(2);
+  const Vec r26 = r16 - r24*Scalar(2);
+  const Vec r27 = -r25*Scalar(2);
   const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
   const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r27 = r26 + t98*r0;
+  const Vec r28 = r27 + t98*r0;
   const Scalar t17 = s23*qd[0];
   const Scalar t99 = c23*qd[0];
-  const Vec r28 = t99*r1 + t99*r2;
-  const Vec r29 = s23*r0;
+  const Vec r29 = t99*r8;
+  const Vec r30 = s23*r0;
   const Scalar t18 = c23*qd[0];
   const Scalar t100 = -s23*qd[0];
-  const Vec r30 = t100*r1 + t100*r2;
-  const Vec r31 = c23*r0;
+  const Vec r31 = t100*r8;
+  const Vec r32 = c23*r0;
   const Scalar t19 = t18*t2;
-  const Vec r32 = r30*t2;
-  const Vec r33 = r31*t2 + t18*r8;
+  const Vec r33 = r31*t2;
+  const Vec r34 = r32*t2 + t18*r9;
   const Scalar t20 = t19 + s23*qdd[0];
   const Scalar t101 = c23*qdd[0];
-  const Vec r34 = r32 + (t101*r1 + t101*r2);
+  const Vec r35 = r33 + t101*r8;
   const Scalar t21 = t17*t2;
-  const Vec r35 = r28*t2;
-  const Vec r36 = r29*t2 + t17*r8;
+  const Vec r36 = r29*t2;
+  const Vec r37 = r30*t2 + t17*r9;
   const Scalar t22 = c23*qdd[0];
   const Scalar t102 = -s23*qdd[0];
-  const Vec r37 = t102*r1 + t102*r2;
+  const Vec r38 = t102*r8;
   const Scalar t23 = t22 - t21;
-  const Vec r38 = r37 - r35;
-  const Vec r39 = -r36;
+  const Vec r39 = r38 - r36;
+  const Vec r40 = -r37;
   // Link 4, outward
   const Scalar t24 = t17*c4 - s4*t2;
   const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r40 = r28*c4 + t103*r3;
-  const Vec r41 = r29*c4 - s4*r8;
+  const Vec r41 = t103*r3 + r29*c4;
+  const Vec r42 = r30*c4 - s4*r9;
   const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r42 = r28*s4 + t24*r3;
-  const Vec r43 = r29*s4 + c4*r8;
+  const Vec r43 = t24*r3 + r29*s4;
+  const Vec r44 = r30*s4 + c4*r9;
   const Scalar t26 = t18 + qd[3];
-  const Vec r44 = r31 + r3;
+  const Vec r45 = r32 + r3;
   const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r45 = r34*c4 - r42*qd[3] + t104*r3;
-  const Vec r46 = r33*c4 - r43*qd[3] - t25*r3;
+  const Vec r46 = r35*c4 - r43*qd[3] + t104*r3;
+  const Vec r47 = r34*c4 - r44*qd[3] - t25*r3;
   const Scalar t28 = t23 + qdd[3];
   const Scalar t29 = t17*t18;
-  const Vec r47 = r28*t18 + r30*t17;
   const Vec r48 = r29*t18 + r31*t17;
+  const Vec r49 = r30*t18 + r32*t17;
   const Scalar t30 = t3 - t29;
-  const Vec r49 = -r47;
   const Vec r50 = -r48;
+  const Vec r51 = -r49;
   const Scalar t31 = (t18*t18);
   const Scalar t105 = t18*Scalar(2);
-  const Vec r51 = r30*t105;
-  const Vec r52 = t105*r31;
+  const Vec r52 = r31*t105;
+  const Vec r53 = t105*r32;
   const Scalar t32 = (t2*t2);
   const Scalar t106 = t2*Scalar(2);
-  const Vec r53 = t106*r8;
+  const Vec r54 = t106*r9;
   const Scalar t33 = t31 + t32;
-  const Vec r54 = r52 + r53;
+  const Vec r55 = r53 + r54;
   const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r55 = r49*Scalar(21.334975369458128) + r51 - r19*Scalar(21.27093596059113);
-  const Vec r56 = r50*Scalar(21.334975369458128) + r54 - r20*Scalar(21.27093596059113);
+  const Vec r56 = r50*Scalar(21.334975369458128) + r52 - r20*Scalar(21.27093596059113);
+  const Vec r57 = r51*Scalar(21.334975369458128) + r55 - r21*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r57 = r34 + r32;
-  const Vec r58 = r33*Scalar(2);
+  const Vec r58 = r35 + r33;
+  const Vec r59 = r34*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r59 = r38 - r35;
   const Vec r60 = r39 - r36;
+  const Vec r61 = r40 - r37;
   const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r61 = r25*Scalar(21.27093596059113) - r59 + r57*Scalar(21.334975369458128);
-  const Vec r62 = r27*Scalar(21.27093596059113) + (r58*Scalar(21.334975369458128) - r60);
+  const Vec r62 = r26*Scalar(21.27093596059113) - r60 + r58*Scalar(21.334975369458128);
+  const Vec r63 = r28*Scalar(21.27093596059113) + (r59*Scalar(21.334975369458128) - r61);
   // Link 5, outward
   const Scalar t38 = t24*c5 + t26*s5;
-  const Vec r63 = r40*c5 + r30*s5;
+  const Vec r64 = r41*c5 + r31*s5;
   const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r64 = t107*r0;
-  const Vec r65 = r41*c5 + r44*s5;
+  const Vec r65 = t107*r0;
+  const Vec r66 = r42*c5 + r45*s5;
   const Scalar t39 = t26*c5 - t24*s5;
-  const Vec r66 = r30*c5 - r40*s5;
+  const Vec r67 = r31*c5 - r41*s5;
   const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r67 = t108*r0;
-  const Vec r68 = r44*c5 - r41*s5;
+  const Vec r68 = t108*r0;
+  const Vec r69 = r45*c5 - r42*s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r69 = r0;
+  const Vec r70 = r0;
   const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Vec r70 = r45*c5 + (r66*qd[4] + r38*s5);
+  const Vec r71 = r46*c5 + (r67*qd[4] + r39*s5);
   const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r71 = t109*r0 + r67*qd[4];
-  const Vec r72 = r46*c5 + (r68*qd[4] + r39*s5);
-  const Vec r73 = t39*r0;
+  const Vec r72 = t109*r0 + r68*qd[4];
+  const Vec r73 = r47*c5 + (r69*qd[4] + r40*s5);
+  const Vec r74 = t39*r0;
   const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
   const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r74 = r34*s4 + r40*qd[3] + t110*r3;
-  const Vec r75 = r33*s4 + r41*qd[3] + t24*r3;
+  const Vec r75 = r41*qd[3] + r35*s4 + t110*r3;
+  const Vec r76 = r34*s4 + r42*qd[3] + t24*r3;
   const Scalar t43 = (t17*t17);
   const Scalar t111 = t17*Scalar(2);
-  const Vec r76 = r28*t111;
-  const Vec r77 = t111*r29;
+  const Vec r77 = r29*t111;
+  const Vec r78 = t111*r30;
   const Scalar t44 = t43 + t32;
-  const Vec r78 = r77 + r53;
+  const Vec r79 = r78 + r54;
   const Scalar t45 = t29 + t3;
   const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r79 = r21*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r47);
-  const Vec r80 = r22*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r48);
+  const Vec r80 = r22*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r48);
+  const Vec r81 = r23*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r49);
   const Scalar t47 = t34*c4 + t37*s4;
   const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r81 = r55*c4 + r61*s4 + t112*r3;
-  const Vec r82 = r56*c4 + r62*s4;
+  const Vec r82 = r56*c4 + r62*s4 + t112*r3;
+  const Vec r83 = r57*c4 + r63*s4;
   const Scalar t48 = t38*t39;
-  const Vec r83 = r63*t39 + r66*t38;
   const Vec r84 = r64*t39 + r67*t38;
   const Vec r85 = r65*t39 + r68*t38;
+  const Vec r86 = r66*t39 + r69*t38;
   const Scalar t49 = t48 - t42;
-  const Vec r86 = r83 - r74;
-  const Vec r87 = r85 - r75;
+  const Vec r87 = r84 - r75;
+  const Vec r88 = r86 - r76;
   const Scalar t50 = (t38*t38) + (t40*t40);
   const Scalar t113 = t38*Scalar(2);
   const Scalar t114 = t40*Scalar(2);
-  const Vec r88 = r63*t113 + r42*t114;
-  const Vec r89 = r64*t113;
-  const Vec r90 = t113*r65 + t114*r43;
-  const Vec r91 = t114*r69;
+  const Vec r89 = r64*t113 + r43*t114;
+  const Vec r90 = r65*t113;
+  const Vec r91 = t113*r66 + t114*r44;
+  const Vec r92 = t114*r70;
   const Scalar t51 = t39*t40;
-  const Vec r92 = r66*t40 + r42*t39;
-  const Vec r93 = r67*t40;
-  const Vec r94 = r68*t40 + t39*r43;
-  const Vec r95 = t39*r69;
+  const Vec r93 = r67*t40 + r43*t39;
+  const Vec r94 = r68*t40;
+  const Vec r95 = r69*t40 + t39*r44;
+  const Vec r96 = t39*r70;
   const Scalar t52 = t41 + t51;
-  const Vec r96 = r70 + r92;
   const Vec r97 = r71 + r93;
   const Vec r98 = r72 + r94;
   const Vec r99 = r73 + r95;
+  const Vec r100 = r74 + r96;
   const Scalar t53 = t37*c4 - t34*s4;
   const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r100 = r61*c4 - r55*s4 + t115*r3;
-  const Vec r101 = r62*c4 - r56*s4;
+  const Vec r101 = r62*c4 - r56*s4 + t115*r3;
+  const Vec r102 = r63*c4 - r57*s4;
   const Scalar t54 = t47*c5 + t46*s5;
-  const Vec r102 = r81*c5 + r79*s5;
+  const Vec r103 = r82*c5 + r80*s5;
   const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r103 = t116*r0;
-  const Vec r104 = r82*c5 + r80*s5;
+  const Vec r104 = t116*r0;
+  const Vec r105 = r83*c5 + r81*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r105 = r1;
+  const Vec r106 = r1;
   const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Vec r106 = r38*c5 - r63*qd[4] - r45*s5;
+  const Vec r107 = r39*c5 - r64*qd[4] - r46*s5;
   const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r107 = t117*r0 - r64*qd[4];
-  const Vec r108 = r39*c5 - r65*qd[4] - r46*s5;
-  const Vec r109 = -t38*r0;
+  const Vec r108 = t117*r0 - r65*qd[4];
+  const Vec r109 = r40*c5 - r66*qd[4] - r47*s5;
+  const Vec r110 = -t38*r0;
   // Link 5, inward
   const Scalar t57 = t53*Scalar(0.09104273078360534)
       + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
   const Scalar t118 = -t55*Scalar(0.062289772019434406);
   const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r110 = r100*Scalar(0.09104273078360534)
-      + (r70*Scalar(0.3771022798056559) + (r66*t119 + t118*r42 + r92));
-  const Vec r111 = r71*Scalar(0.3771022798056559) + (r67*t119 + r93);
-  const Vec r112 = r101*Scalar(0.09104273078360534)
-      + (r72*Scalar(0.3771022798056559) + (r94 + r68*t119 + t118*r43));
-  const Vec r113 = r73*Scalar(0.3771022798056559) + (r95 + t119*r105) + t118*r69;
+  const Vec r111 = r101*Scalar(0.09104273078360534)
+      + (r71*Scalar(0.3771022798056559) + (r67*t119 + t118*r43 + r93));
+  const Vec r112 = r72*Scalar(0.3771022798056559) + (r68*t119 + r94);
+  const Vec r113 = r102*Scalar(0.09104273078360534)
+      + (r73*Scalar(0.3771022798056559) + (r95 + r69*t119 + t118*r44));
+  const Vec r114 = r74*Scalar(0.3771022798056559) + (r96 + t119*r106) + t118*r70;
   const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
   const Scalar t120 = t40*Scalar(1.3333333333333333);
   const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r114 = r63*t120 + t121*r42 - r106*Scalar(0.13333333333333333);
-  const Vec r115 = r64*t120 - r107*Scalar(0.13333333333333333);
-  const Vec r116 = t121*r43 + r65*t120 - r108*Scalar(0.13333333333333333);
-  const Vec r117 = t121*r69 - r109*Scalar(0.13333333333333333);
+  const Vec r115 = r64*t120 + t121*r43 - r107*Scalar(0.13333333333333333);
+  const Vec r116 = r65*t120 - r108*Scalar(0.13333333333333333);
+  const Vec r117 = t121*r44 + r66*t120 - r109*Scalar(0.13333333333333333);
+  const Vec r118 = t121*r70 - r110*Scalar(0.13333333333333333);
   const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
       - t54*Scalar(0.24142715559960357);
   const Scalar t122 = -t55*Scalar(0.16518004625041294);
   const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r118 = r63*t122 + r66*t123 - r74*Scalar(2.6518004625041294) + r83
-      - r102*Scalar(0.24142715559960357);
-  const Vec r119 = r84 + r67*t123 + t122*r64 - r103*Scalar(0.24142715559960357);
-  const Vec r120 = r85 - r75*Scalar(2.6518004625041294) + t123*r68 + t122*r65
-      - r104*Scalar(0.24142715559960357);
-  const Vec r121 = t123*r105;
+  const Vec r119 = r64*t122 + r67*t123 - r75*Scalar(2.6518004625041294) + r84
+      - r103*Scalar(0.24142715559960357);
+  const Vec r120 = r85 + r68*t123 + t122*r65 - r104*Scalar(0.24142715559960357);
+  const Vec r121 = r86 - r76*Scalar(2.6518004625041294) + t123*r69 + t122*r66
+      - r105*Scalar(0.24142715559960357);
+  const Vec r122 = t123*r106;
   const Scalar t60 = t49*c5 + t50*s5;
-  const Vec r122 = r86*c5 + r88*s5;
+  const Vec r123 = r87*c5 + r89*s5;
   const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r123 = r84*c5 + r89*s5 + t124*r0;
-  const Vec r124 = r87*c5 + r90*s5;
-  const Vec r125 = r91*s5;
+  const Vec r124 = r85*c5 + r90*s5 + t124*r0;
+  const Vec r125 = r88*c5 + r91*s5;
+  const Vec r126 = r92*s5;
   const Scalar t61 = t50*c5 - t49*s5;
-  const Vec r126 = r88*c5 - r86*s5;
+  const Vec r127 = r89*c5 - r87*s5;
   const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r127 = r89*c5 - r84*s5 + t125*r0;
-  const Vec r128 = r90*c5 - r87*s5;
-  const Vec r129 = r91*c5;
+  const Vec r128 = r90*c5 - r85*s5 + t125*r0;
+  const Vec r129 = r91*c5 - r88*s5;
+  const Vec r130 = r92*c5;
   // Link 4, inward
   const Scalar t62 = t58*s5 + t27;
-  const Vec r130 = r114*s5 + r45;
+  const Vec r131 = r115*s5 + r46;
   const Scalar t126 = t58*c5;
-  const Vec r131 = r115*s5 + t126*r0;
-  const Vec r132 = r116*s5 + r46;
-  const Vec r133 = r117*s5;
+  const Vec r132 = r116*s5 + t126*r0;
+  const Vec r133 = r117*s5 + r47;
+  const Vec r134 = r118*s5;
   const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
       + t62*Scalar(0.0008061848762345381);
   const Scalar t127 = -t26*Scalar(0.00429965267325087);
   const Scalar t128 = -t25*Scalar(0.00429965267325087);
   const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Vec r134 = r110*t129 + (r130*Scalar(0.0008061848762345381) + (r42*t127 + t128*r30));
+  const Vec r135 = r111*t129 + (r131*Scalar(0.0008061848762345381) + (r43*t127 + t128*r31));
   const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r135 = r131*Scalar(0.0008061848762345381) + (t130*r0 + r111*t129);
-  const Vec r136 = r112*t129 + (t128*r44 + r43*t127) + r132*Scalar(0.0008061848762345381);
-  const Vec r137 = r113*t129 + r133*Scalar(0.0008061848762345381);
+  const Vec r136 = r132*Scalar(0.0008061848762345381) + (t130*r0 + r112*t129);
+  const Vec r137 = r113*t129 + (t128*r45 + r44*t127) + r133*Scalar(0.0008061848762345381);
+  const Vec r138 = r114*t129 + r134*Scalar(0.0008061848762345381);
   const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
   const Scalar t131 = t26*Scalar(0.2763605442176871);
   const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r138 = r40*t131 + t132*r30 - r118*Scalar(0.051479591836734694);
-  const Vec r139 = -r119*Scalar(0.051479591836734694);
-  const Vec r140 = t132*r44 + r41*t131 - r120*Scalar(0.051479591836734694);
-  const Vec r141 = -r121*Scalar(0.051479591836734694);
+  const Vec r139 = r41*t131 + t132*r31 - r119*Scalar(0.051479591836734694);
+  const Vec r140 = -r120*Scalar(0.051479591836734694);
+  const Vec r141 = t132*r45 + r42*t131 - r121*Scalar(0.051479591836734694);
+  const Vec r142 = -r122*Scalar(0.051479591836734694);
   const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
       - t57*(s5*Scalar(2.1405333333333334));
   const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Vec r142 = r110*t133 + (r114*c5 - (r38*Scalar(5.333333333333333) + r40*t25 + r42*t24));
+  const Vec r143 = r111*t133 + (r115*c5 - (r41*t25 + r39*Scalar(5.333333333333333) + r43*t24));
   const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r143 = t134*r0 + (r111*t133 + r115*c5);
-  const Vec r144 = r112*t133 + (r116*c5 - (r39*Scalar(5.333333333333333) + r41*t25 + r43*t24));
-  const Vec r145 = r113*t133 + r117*c5;
+  const Vec r144 = t134*r0 + (r112*t133 + r116*c5);
+  const Vec r145 = r113*t133 + (r117*c5 - (r40*Scalar(5.333333333333333) + r42*t25 + r44*t24));
+  const Vec r146 = r114*t133 + r118*c5;
   const Scalar t66 = t52*s4 + t60*c4;
   const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r146 = r122*c4 + (r96*s4 + t135*r3);
-  const Vec r147 = r123*c4 + r97*s4;
+  const Vec r147 = r123*c4 + (r97*s4 + t135*r3);
   const Vec r148 = r124*c4 + r98*s4;
   const Vec r149 = r125*c4 + r99*s4;
+  const Vec r150 = r100*s4 + r126*c4;
   const Scalar t67 = t52*c4 - t60*s4;
   const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r150 = r96*c4 + t136*r3 - r122*s4;
-  const Vec r151 = r97*c4 - r123*s4;
+  const Vec r151 = r97*c4 + t136*r3 - r123*s4;
   const Vec r152 = r98*c4 - r124*s4;
   const Vec r153 = r99*c4 - r125*s4;
+  const Vec r154 = r100*c4 - r126*s4;
   // Link 3, inward
   const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r154 = r49 + r51*Scalar(0.029444357416787054) - r146*Scalar(0.003341862043757506);
-  const Vec r155 = -r147*Scalar(0.003341862043757506);
-  const Vec r156 = r54*Scalar(0.029444357416787054) + r50 - r148*Scalar(0.003341862043757506);
-  const Vec r157 = -r149*Scalar(0.003341862043757506);
+  const Vec r155 = r50 + r52*Scalar(0.029444357416787054) - r147*Scalar(0.003341862043757506);
+  const Vec r156 = -r148*Scalar(0.003341862043757506);
+  const Vec r157 = r55*Scalar(0.029444357416787054) + r51 - r149*Scalar(0.003341862043757506);
+  const Vec r158 = -r150*Scalar(0.003341862043757506);
   const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r158 = r126*Scalar(0.003341862043757506) + (r76 - r47*Scalar(0.029444357416787054));
-  const Vec r159 = r127*Scalar(0.003341862043757506);
-  const Vec r160 = r128*Scalar(0.003341862043757506) + (r78 - r48*Scalar(0.029444357416787054));
-  const Vec r161 = r129*Scalar(0.003341862043757506);
-  const Vec r162 = r51 - r76;
+  const Vec r159 = r127*Scalar(0.003341862043757506) + (r77 - r48*Scalar(0.029444357416787054));
+  const Vec r160 = r128*Scalar(0.003341862043757506);
+  const Vec r161 = r129*Scalar(0.003341862043757506) + (r79 - r49*Scalar(0.029444357416787054));
+  const Vec r162 = r130*Scalar(0.003341862043757506);
   const Vec r163 = r52 - r77;
+  const Vec r164 = r53 - r78;
   const Scalar t137 = t64*s4;
-  const Vec r164 = t137*r3 + r37 - r138*c4;
-  const Vec r165 = -r139*c4;
+  const Vec r165 = t137*r3 + r38 - r139*c4;
   const Vec r166 = -r140*c4;
   const Vec r167 = -r141*c4;
+  const Vec r168 = -r142*c4;
   const Scalar t138 = -t63*c4;
-  const Vec r168 = t138*r3
-      + (r162*Scalar(0.028683086443649003) - r47*Scalar(0.805042845487996) - r19 - r21*Scalar(0.029444357416787054) - r126*Scalar(0.0001571093086805868) - r146*Scalar(0.0033519232310129134))
-      - r134*s4 - r164*Scalar(0.012640978859357558);
-  const Vec r169 = -(r135*s4 + (r147*Scalar(0.0033519232310129134) + r127*Scalar(0.0001571093086805868)) + r165*Scalar(0.012640978859357558));
-  const Vec r170 = r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20
-      - r22*Scalar(0.029444357416787054) - r128*Scalar(0.0001571093086805868)
-      - r148*Scalar(0.0033519232310129134) - r136*s4 - r166*Scalar(0.012640978859357558);
-  const Vec r171 = -(r137*s4 + (r149*Scalar(0.0033519232310129134) + r129*Scalar(0.0001571093086805868) + r167*Scalar(0.012640978859357558)));
+  const Vec r169 = t138*r3
+      + (r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20 - r22*Scalar(0.029444357416787054) - r127*Scalar(0.0001571093086805868) - r147*Scalar(0.0033519232310129134))
+      - r135*s4 - r165*Scalar(0.012640978859357558);
+  const Vec r170 = -(r136*s4 + (r148*Scalar(0.0033519232310129134) + r128*Scalar(0.0001571093086805868)) + r166*Scalar(0.012640978859357558));
+  const Vec r171 = r164*Scalar(0.028683086443649003) - r49*Scalar(0.805042845487996) - r21
+      - r23*Scalar(0.029444357416787054) - r129*Scalar(0.0001571093086805868)
+      - r149*Scalar(0.0033519232310129134) - r137*s4 - r167*Scalar(0.012640978859357558);
+  const Vec r172 = -(r138*s4 + (r150*Scalar(0.0033519232310129134) + r130*Scalar(0.0001571093086805868) + r168*Scalar(0.012640978859357558)));
   const Scalar t73 = t68*c3 - t69*s3;
   const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r172 = r154*c3 + (t139*r2 - r158*s3);
-  const Vec r173 = r155*c3 - r159*s3;
+  const Vec r173 = r155*c3 + (t139*r2 - r159*s3);
   const Vec r174 = r156*c3 - r160*s3;
   const Vec r175 = r157*c3 - r161*s3;
+  const Vec r176 = r158*c3 - r162*s3;
   const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r176 = r154*s3 + (t73*r2 + r158*c3);
-  const Vec r177 = r155*s3 + r159*c3;
+  const Vec r177 = r155*s3 + (t73*r2 + r159*c3);
   const Vec r178 = r156*s3 + r160*c3;
   const Vec r179 = r157*s3 + r161*c3;
+  const Vec r180 = r158*s3 + r162*c3;
   const Scalar t75 = t65*Scalar(0.06377551020408163)
       + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r180 = r142*Scalar(0.06377551020408163)
-      + (r150*Scalar(0.012428571428571428) + (r25*Scalar(2.329278273809524) + (r35*Scalar(2.8763233418367347) + r49) + r57*Scalar(2.2690558035714288)));
-  const Vec r181 = r143*Scalar(0.06377551020408163) + r151*Scalar(0.012428571428571428);
-  const Vec r182 = r144*Scalar(0.06377551020408163)
-      + (r152*Scalar(0.012428571428571428) + (r27*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50 + r58*Scalar(2.2690558035714288))));
-  const Vec r183 = r145*Scalar(0.06377551020408163) + r153*Scalar(0.012428571428571428);
+  const Vec r181 = r143*Scalar(0.06377551020408163)
+      + (r151*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50) + r58*Scalar(2.2690558035714288)));
+  const Vec r182 = r144*Scalar(0.06377551020408163) + r152*Scalar(0.012428571428571428);
+  const Vec r183 = r145*Scalar(0.06377551020408163)
+      + (r153*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r37*Scalar(2.8763233418367347) + r51 + r59*Scalar(2.2690558035714288))));
+  const Vec r184 = r146*Scalar(0.06377551020408163) + r154*Scalar(0.012428571428571428);
   const Scalar t76 = t63*c4 + t16;
   const Scalar t140 = -t63*s4;
-  const Vec r184 = r134*c4 + (t140*r3 + r25);
-  const Vec r185 = r135*c4;
-  const Vec r186 = r136*c4 + r27;
-  const Vec r187 = r137*c4;
+  const Vec r185 = r135*c4 + (t140*r3 + r26);
+  const Vec r186 = r136*c4;
+  const Vec r187 = r137*c4 + r28;
+  const Vec r188 = r138*c4;
   const Scalar t77 = t64*s4
       + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
       + t76*Scalar(79.10779783163265);
   const Scalar t141 = t64*c4;
-  const Vec r188 = r138*s4
-      + (t141*r3 + (r150*Scalar(0.26516326530612244) + (r32*Scalar(66.5614900085034) - r51 + r34*Scalar(63.68516666666667) - r59*Scalar(2.2690558035714288))))
-      + r184*Scalar(79.10779783163265);
-  const Vec r189 = r139*s4 + r151*Scalar(0.26516326530612244) + r185*Scalar(79.10779783163265);
-  const Vec r190 = r140*s4
-      + (r152*Scalar(0.26516326530612244) + (r33*Scalar(130.24665667517007) + (r53 - r52) - r60*Scalar(2.2690558035714288)))
-      + r186*Scalar(79.10779783163265);
-  const Vec r191 = r187*Scalar(79.10779783163265) + (r153*Scalar(0.26516326530612244) + r141*s4);
+  const Vec r189 = r139*s4
+      + (t141*r3 + (r151*Scalar(0.26516326530612244) + (r33*Scalar(66.5614900085034) - r52 + r35*Scalar(63.68516666666667) - r60*Scalar(2.2690558035714288))))
+      + r185*Scalar(79.10779783163265);
+  const Vec r190 = r140*s4 + r152*Scalar(0.26516326530612244) + r186*Scalar(79.10779783163265);
+  const Vec r191 = r141*s4
+      + (r153*Scalar(0.26516326530612244) + (r34*Scalar(130.24665667517007) + (r54 - r53) - r61*Scalar(2.2690558035714288)))
+      + r187*Scalar(79.10779783163265);
+  const Vec r192 = r188*Scalar(79.10779783163265) + (r154*Scalar(0.26516326530612244) + r142*s4);
   const Scalar t78 = t1*qd[1];
-  const Vec r192 = r6*qd[1];
-  const Vec r193 = r7*qd[1] + t1*r1;
+  const Vec r193 = r6*qd[1];
+  const Vec r194 = r7*qd[1] + t1*r1;
   const Scalar t79 = (t0*t0);
   const Scalar t142 = t0*Scalar(2);
-  const Vec r194 = r4*t142;
-  const Vec r195 = t142*r5;
+  const Vec r195 = r4*t142;
+  const Vec r196 = t142*r5;
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r196 = -r10;
   const Vec r197 = -r11;
+  const Vec r198 = -r12;
   const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r198 = t143*r2 - r188*s23 + (t143*r1 + r180*c23);
-  const Vec r199 = r181*c23 - r189*s23;
+  const Vec r199 = t143*r8 + r181*c23 - r189*s23;
   const Vec r200 = r182*c23 - r190*s23;
   const Vec r201 = r183*c23 - r191*s23;
-  const Vec r202 = r13 - r194;
+  const Vec r202 = r184*c23 - r192*s23;
   const Vec r203 = r14 - r195;
+  const Vec r204 = r15 - r196;
   const Scalar t83 = t10 - t79;
-  const Vec r204 = -r194;
-  const Vec r205 = r16 - r195;
+  const Vec r205 = -r195;
+  const Vec r206 = r17 - r196;
   const Scalar t84 = t67*Scalar(0.0013455407854634802)
       + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
       - t73*Scalar(0.13996079574310688);
-  const Vec r206 = r150*Scalar(0.0013455407854634802)
-      + (r196*Scalar(0.02569825536155428) - (r192*Scalar(0.015362473534819262) + r9*Scalar(0.007681236767409631)) + (r204*Scalar(0.7469110106831914) - r23*Scalar(3.624627099796509)) + r57*Scalar(0.40263205597517354) - r59*Scalar(0.011855242163588823))
-      - r172*Scalar(0.13996079574310688);
-  const Vec r207 = r151*Scalar(0.0013455407854634802) - r173*Scalar(0.13996079574310688);
-  const Vec r208 = r152*Scalar(0.0013455407854634802)
-      + (r197*Scalar(0.02569825536155428) - r193*Scalar(0.015362473534819262) - r24*Scalar(3.624627099796509) - r60*Scalar(0.011855242163588823) + (r205*Scalar(0.7469110106831914) + r58*Scalar(0.40263205597517354)))
-      - r174*Scalar(0.13996079574310688);
-  const Vec r209 = r153*Scalar(0.0013455407854634802) - r175*Scalar(0.13996079574310688);
+  const Vec r207 = r151*Scalar(0.0013455407854634802)
+      + (r197*Scalar(0.02569825536155428) - (r193*Scalar(0.015362473534819262) + r10*Scalar(0.007681236767409631)) + (r205*Scalar(0.7469110106831914) - r24*Scalar(3.624627099796509)) + (r58*Scalar(0.40263205597517354) - r60*Scalar(0.011855242163588823)))
+      - r173*Scalar(0.13996079574310688);
+  const Vec r208 = r152*Scalar(0.0013455407854634802) - r174*Scalar(0.13996079574310688);
+  const Vec r209 = r153*Scalar(0.0013455407854634802)
+      + (r198*Scalar(0.02569825536155428) - r194*Scalar(0.015362473534819262) - r25*Scalar(3.624627099796509) - r61*Scalar(0.011855242163588823) + (r206*Scalar(0.7469110106831914) + r59*Scalar(0.40263205597517354)))
+      - r175*Scalar(0.13996079574310688);
+  const Vec r210 = r154*Scalar(0.0013455407854634802) - r176*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r210 = r14 - r16;
+  const Vec r211 = r15 - r17;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r211 = r9*Scalar(1.7331917907777477) - r13*Scalar(0.02569825536155428)
-      - (r10*Scalar(0.7469110106831914) + r192*Scalar(0.1582435182410141))
-      + r25*Scalar(0.007681236767409631) - r176*Scalar(0.13996079574310688);
-  const Vec r212 = -r177*Scalar(0.13996079574310688);
-  const Vec r213 = r26*Scalar(0.007681236767409631)
-      - (r11*Scalar(0.7469110106831914) + r193*Scalar(0.1582435182410141) + r210*Scalar(0.02569825536155428))
-      - r178*Scalar(0.13996079574310688);
-  const Vec r214 = -r179*Scalar(0.13996079574310688);
+  const Vec r212 = r10*Scalar(1.7331917907777477) - r14*Scalar(0.02569825536155428)
+      - r193*Scalar(0.1582435182410141) - r11*Scalar(0.7469110106831914)
+      + r26*Scalar(0.007681236767409631) - r177*Scalar(0.13996079574310688);
+  const Vec r213 = -r178*Scalar(0.13996079574310688);
+  const Vec r214 = r27*Scalar(0.007681236767409631)
+      - (r12*Scalar(0.7469110106831914) + r194*Scalar(0.1582435182410141) + r211*Scalar(0.02569825536155428))
+      - r179*Scalar(0.13996079574310688);
+  const Vec r215 = -r180*Scalar(0.13996079574310688);
   const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r215 = r206*c2 + t144*r1 - r211*s2;
-  const Vec r216 = r207*c2 - r212*s2;
+  const Vec r216 = r207*c2 + t144*r1 - r212*s2;
   const Vec r217 = r208*c2 - r213*s2;
   const Vec r218 = r209*c2 - r214*s2;
-  const Vec r219 = r168 + r176;
+  const Vec r219 = r210*c2 - r215*s2;
   const Vec r220 = r169 + r177;
   const Vec r221 = r170 + r178;
   const Vec r222 = r171 + r179;
-  const Vec r223 = r215*Scalar(0.924226165) - r198*Scalar(0.004704);
+  const Vec r223 = r172 + r180;
   const Vec r224 = r216*Scalar(0.924226165) - r199*Scalar(0.004704);
   const Vec r225 = r217*Scalar(0.924226165) - r200*Scalar(0.004704);
   const Vec r226 = r218*Scalar(0.924226165) - r201*Scalar(0.004704);
+  const Vec r227 = r219*Scalar(0.924226165) - r202*Scalar(0.004704);
   const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r227 = r219*Scalar(0.372123081)
-      + (r10*Scalar(1.601861202) + (r15*Scalar(0.023751) + r9*Scalar(0.690314699) + t145*r1) + r202*Scalar(0.0070992));
-  const Vec r228 = r220*Scalar(0.372123081);
-  const Vec r229 = r221*Scalar(0.372123081) + (r203*Scalar(0.0070992) + r11*Scalar(1.601861202));
-  const Vec r230 = r222*Scalar(0.372123081);
-  const Vec r231 = r168*Scalar(0.372123081);
+  const Vec r228 = r220*Scalar(0.372123081)
+      + (r10*Scalar(0.690314699) + r16*Scalar(0.023751) + t145*r1 + r11*Scalar(1.601861202) + r203*Scalar(0.0070992));
+  const Vec r229 = r221*Scalar(0.372123081);
+  const Vec r230 = r222*Scalar(0.372123081) + (r204*Scalar(0.0070992) + r12*Scalar(1.601861202));
+  const Vec r231 = r223*Scalar(0.372123081);
   const Vec r232 = r169*Scalar(0.372123081);
   const Vec r233 = r170*Scalar(0.372123081);
   const Vec r234 = r171*Scalar(0.372123081);
-  const Vec r235 = -r142*Scalar(0.0003);
+  const Vec r235 = r172*Scalar(0.372123081);
   const Vec r236 = -r143*Scalar(0.0003);
   const Vec r237 = -r144*Scalar(0.0003);
   const Vec r238 = -r145*Scalar(0.0003);
-  const Vec r239 = -r118*Scalar(0.00024216);
+  const Vec r239 = -r146*Scalar(0.0003);
   const Vec r240 = -r119*Scalar(0.00024216);
   const Vec r241 = -r120*Scalar(0.00024216);
   const Vec r242 = -r121*Scalar(0.00024216);
-  const Vec r243 = r106*Scalar(4e-05);
+  const Vec r243 = -r122*Scalar(0.00024216);
   const Vec r244 = r107*Scalar(4e-05);
   const Vec r245 = r108*Scalar(4e-05);
   const Vec r246 = r109*Scalar(4e-05);
-  dtau_dq[0] = r223[0];
-  dtau_dq[1] = r223[1];
-  dtau_dq[2] = r223[2];
-  dtau_dq[3] = r223[3];
-  dtau_dq[4] = r224[0];
-  dtau_dq[5] = r224[1];
-  dtau_dq[6] = r227[0];
-  dtau_dq[7] = r227[1];
-  dtau_dq[8] = r227[2];
-  dtau_dq[9] = r227[3];
-  dtau_dq[10] = r228[0];
-  dtau_dq[11] = r228[1];
-  dtau_dq[12] = r231[0];
-  dtau_dq[13] = r231[1];
-  dtau_dq[14] = r231[2];
-  dtau_dq[15] = r231[3];
-  dtau_dq[16] = r232[0];
-  dtau_dq[17] = r232[1];
-  dtau_dq[18] = r235[0];
-  dtau_dq[19] = r235[1];
-  dtau_dq[20] = r235[2];
-  dtau_dq[21] = r235[3];
-  dtau_dq[22] = r236[0];
-  dtau_dq[23] = r236[1];
-  dtau_dq[24] = r239[0];
-  dtau_dq[25] = r239[1];
-  dtau_dq[26] = r239[2];
-  dtau_dq[27] = r239[3];
-  dtau_dq[28] = r240[0];
-  dtau_dq[29] = r240[1];
-  dtau_dq[30] = r243[0];
-  dtau_dq[31] = r243[1];
-  dtau_dq[32] = r243[2];
-  dtau_dq[33] = r243[3];
-  dtau_dq[34] = r244[0];
-  dtau_dq[35] = r244[1];
-  dtau_dqd[0] = r225[0];
-  dtau_dqd[1] = r225[1];
-  dtau_dqd[2] = r225[2];
-  dtau_dqd[3] = r225[3];
-  dtau_dqd[4] = r226[0];
-  dtau_dqd[5] = r226[1];
-  dtau_dqd[6] = r229[0];
-  dtau_dqd[7] = r229[1];
-  dtau_dqd[8] = r229[2];
-  dtau_dqd[9] = r229[3];
-  dtau_dqd[10] = r230[0];
-  dtau_dqd[11] = r230[1];
-  dtau_dqd[12] = r233[0];
-  dtau_dqd[13] = r233[1];
-  dtau_dqd[14] = r233[2];
-  dtau_dqd[15] = r233[3];
-  dtau_dqd[16] = r234[0];
-  dtau_dqd[17] = r234[1];
-  dtau_dqd[18] = r237[0];
-  dtau_dqd[19] = r237[1];
-  dtau_dqd[20] = r237[2];
-  dtau_dqd[21] = r237[3];
-  dtau_dqd[22] = r238[0];
-  dtau_dqd[23] = r238[1];
-  dtau_dqd[24] = r241[0];
-  dtau_dqd[25] = r241[1];
-  dtau_dqd[26] = r241[2];
-  dtau_dqd[27] = r241[3];
-  dtau_dqd[28] = r242[0];
-  dtau_dqd[29] = r242[1];
-  dtau_dqd[30] = r245[0];
-  dtau_dqd[31] = r245[1];
-  dtau_dqd[32] = r245[2];
-  dtau_dqd[33] = r245[3];
-  dtau_dqd[34] = r246[0];
-  dtau_dqd[35] = r246[1];
+  const Vec r247 = r110*Scalar(4e-05);
+  dtau_dq[0] = r224[0];
+  dtau_dq[1] = r224[1];
+  dtau_dq[2] = r224[2];
+  dtau_dq[3] = r224[3];
+  dtau_dq[4] = r225[0];
+  dtau_dq[5] = r225[1];
+  dtau_dq[6] = r228[0];
+  dtau_dq[7] = r228[1];
+  dtau_dq[8] = r228[2];
+  dtau_dq[9] = r228[3];
+  dtau_dq[10] = r229[0];
+  dtau_dq[11] = r229[1];
+  dtau_dq[12] = r232[0];
+  dtau_dq[13] = r232[1];
+  dtau_dq[14] = r232[2];
+  dtau_dq[15] = r232[3];
+  dtau_dq[16] = r233[0];
+  dtau_dq[17] = r233[1];
+  dtau_dq[18] = r236[0];
+  dtau_dq[19] = r236[1];
+  dtau_dq[20] = r236[2];
+  dtau_dq[21] = r236[3];
+  dtau_dq[22] = r237[0];
+  dtau_dq[23] = r237[1];
+  dtau_dq[24] = r240[0];
+  dtau_dq[25] = r240[1];
+  dtau_dq[26] = r240[2];
+  dtau_dq[27] = r240[3];
+  dtau_dq[28] = r241[0];
+  dtau_dq[29] = r241[1];
+  dtau_dq[30] = r244[0];
+  dtau_dq[31] = r244[1];
+  dtau_dq[32] = r244[2];
+  dtau_dq[33] = r244[3];
+  dtau_dq[34] = r245[0];
+  dtau_dq[35] = r245[1];
+  dtau_dqd[0] = r226[0];
+  dtau_dqd[1] = r226[1];
+  dtau_dqd[2] = r226[2];
+  dtau_dqd[3] = r226[3];
+  dtau_dqd[4] = r227[0];
+  dtau_dqd[5] = r227[1];
+  dtau_dqd[6] = r230[0];
+  dtau_dqd[7] = r230[1];
+  dtau_dqd[8] = r230[2];
+  dtau_dqd[9] = r230[3];
+  dtau_dqd[10] = r231[0];
+  dtau_dqd[11] = r231[1];
+  dtau_dqd[12] = r234[0];
+  dtau_dqd[13] = r234[1];
+  dtau_dqd[14] = r234[2];
+  dtau_dqd[15] = r234[3];
+  dtau_dqd[16] = r235[0];
+  dtau_dqd[17] = r235[1];
+  dtau_dqd[18] = r238[0];
+  dtau_dqd[19] = r238[1];
+  dtau_dqd[20] = r238[2];
+  dtau_dqd[21] = r238[3];
+  dtau_dqd[22] = r239[0];
+  dtau_dqd[23] = r239[1];
+  dtau_dqd[24] = r242[0];
+  dtau_dqd[25] = r242[1];
+  dtau_dqd[26] = r242[2];
+  dtau_dqd[27] = r242[3];
+  dtau_dqd[28] = r243[0];
+  dtau_dqd[29] = r243[1];
+  dtau_dqd[30] = r246[0];
+  dtau_dqd[31] = r246[1];
+  dtau_dqd[32] = r246[2];
+  dtau_dqd[33] = r246[3];
+  dtau_dqd[34] = r247[0];
+  dtau_dqd[35] = r247[1];
   #else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
@@ -5168,10 +5174,10 @@ void inverse_dynamics_derivatives(
 // tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
 // (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
 // d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 214
-// mul, 123 add, 0 div on scalars and 341 mul, 257 add on vectors; 4 lanes (defined(__AVX__)): 214
-// mul, 123 add, 0 div on scalars and 450 mul, 299 add on vectors; 2 lanes (otherwise): 214 mul, 123
+// mul, 123 add, 0 div on scalars and 336 mul, 251 add on vectors; 4 lanes (defined(__AVX__)): 214
+// mul, 123 add, 0 div on scalars and 445 mul, 293 add on vectors; 2 lanes (otherwise): 214 mul, 123
 // add, 0 div on scalars and 668 mul, 437 add on vectors; the counts below are those of the first.
-// 559 mul, 382 add, 0 div, 8 sin/cos, 0 sqrt.
+// 554 mul, 376 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, Scalar* dtau_dqd) {
@@ -5201,6 +5207,9 @@ void inverse_dynamics_derivatives(
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
+  Vec r12{};
+  r12[1] = Scalar(1);
+  r12[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
@@ -5220,424 +5229,427 @@ void inverse_dynamics_derivatives(
   const Vec r11 = c2*r0;
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r12 = r1 + r2;
+  const Vec r13 = r12;
   const Scalar t3 = qdd[1] + qdd[2];
   const Scalar t4 = s2*qdd[0];
   const Scalar t91 = c2*qdd[0];
-  const Vec r13 = t91*r1;
+  const Vec r14 = t91*r1;
   const Scalar t5 = t0*t1;
-  const Vec r14 = r10*t0 + r8*t1;
-  const Vec r15 = r11*t0 + r9*t1;
+  const Vec r15 = r10*t0 + r8*t1;
+  const Vec r16 = r11*t0 + r9*t1;
   const Scalar t6 = t5 + qdd[1];
   const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
   const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r16 = r13*Scalar(0.3476146364057434) + t92*r1 + r14;
+  const Vec r17 = r14*Scalar(0.3476146364057434) + t92*r1 + r15;
   const Scalar t8 = (t1*t1);
   const Scalar t93 = t1*Scalar(2);
-  const Vec r17 = r10*t93;
-  const Vec r18 = t93*r11;
+  const Vec r18 = r10*t93;
+  const Vec r19 = t93*r11;
   const Scalar t9 = c2*qdd[0];
   const Scalar t94 = -s2*qdd[0];
-  const Vec r19 = t94*r1;
+  const Vec r20 = t94*r1;
   const Scalar t10 = (qd[1]*qd[1]);
   const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r20 = t95*r1;
+  const Vec r21 = t95*r1;
   const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
   const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r21 = r17 + t96*r1 + r19*Scalar(0.3476146364057434);
-  const Vec r22 = r18 + r20;
+  const Vec r22 = r18 + t96*r1 + r20*Scalar(0.3476146364057434);
+  const Vec r23 = r19 + r21;
   const Scalar t12 = t11*c3 - t7*s3;
   const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r23 = r21*c3 - r16*s3 + t97*r2;
-  const Vec r24 = r22*c3 - r15*s3;
+  const Vec r24 = r22*c3 - r17*s3 + t97*r2;
+  const Vec r25 = r23*c3 - r16*s3;
   const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r25 = r16*c3 + r21*s3 + t12*r2;
-  const Vec r26 = r22*s3 + r15*c3;
+  const Vec r26 = r17*c3 + r22*s3 + t12*r2;
+  const Vec r27 = r23*s3 + r16*c3;
   const Scalar t14 = t0*qd[1];
-  const Vec r27 = r8*qd[1];
-  const Vec r28 = r9*qd[1] + t0*r1;
+  const Vec r28 = r8*qd[1];
+  const Vec r29 = r9*qd[1] + t0*r1;
   const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r29 = r19 - r27*Scalar(2);
-  const Vec r30 = -r28*Scalar(2);
+  const Vec r30 = r20 - r28*Scalar(2);
+  const Vec r31 = -r29*Scalar(2);
   const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
   const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r31 = r30 + t98*r0;
+  const Vec r32 = r31 + t98*r0;
   const Scalar t17 = s23*qd[0];
   const Scalar t99 = c23*qd[0];
-  const Vec r32 = t99*r1 + t99*r2;
-  const Vec r33 = s23*r0;
+  const Vec r33 = t99*r12;
+  const Vec r34 = s23*r0;
   const Scalar t18 = c23*qd[0];
   const Scalar t100 = -s23*qd[0];
-  const Vec r34 = t100*r1 + t100*r2;
-  const Vec r35 = c23*r0;
+  const Vec r35 = t100*r12;
+  const Vec r36 = c23*r0;
   const Scalar t19 = t18*t2;
-  const Vec r36 = r34*t2;
-  const Vec r37 = r35*t2 + t18*r12;
+  const Vec r37 = r35*t2;
+  const Vec r38 = r36*t2 + t18*r13;
   const Scalar t20 = t19 + s23*qdd[0];
   const Scalar t101 = c23*qdd[0];
-  const Vec r38 = r36 + (t101*r1 + t101*r2);
+  const Vec r39 = r37 + t101*r12;
   const Scalar t21 = t17*t2;
-  const Vec r39 = r32*t2;
-  const Vec r40 = r33*t2 + t17*r12;
+  const Vec r40 = r33*t2;
+  const Vec r41 = r34*t2 + t17*r13;
   const Scalar t22 = c23*qdd[0];
   const Scalar t102 = -s23*qdd[0];
-  const Vec r41 = t102*r1 + t102*r2;
+  const Vec r42 = t102*r12;
   const Scalar t23 = t22 - t21;
-  const Vec r42 = r41 - r39;
-  const Vec r43 = -r40;
+  const Vec r43 = r42 - r40;
+  const Vec r44 = -r41;
   // Link 4, outward
   const Scalar t24 = t17*c4 - s4*t2;
   const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r44 = r32*c4 + t103*r3;
-  const Vec r45 = r33*c4 - s4*r12;
+  const Vec r45 = t103*r3 + r33*c4;
+  const Vec r46 = r34*c4 - s4*r13;
   const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r46 = r32*s4 + t24*r3;
-  const Vec r47 = r33*s4 + c4*r12;
+  const Vec r47 = t24*r3 + r33*s4;
+  const Vec r48 = r34*s4 + c4*r13;
   const Scalar t26 = t18 + qd[3];
-  const Vec r48 = r35 + r3;
+  const Vec r49 = r36 + r3;
   const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r49 = r38*c4 - r46*qd[3] + t104*r3;
-  const Vec r50 = r37*c4 - r47*qd[3] - t25*r3;
+  const Vec r50 = r39*c4 - r47*qd[3] + t104*r3;
+  const Vec r51 = r38*c4 - r48*qd[3] - t25*r3;
   const Scalar t28 = t23 + qdd[3];
   const Scalar t29 = t17*t18;
-  const Vec r51 = r32*t18 + r34*t17;
   const Vec r52 = r33*t18 + r35*t17;
+  const Vec r53 = r34*t18 + r36*t17;
   const Scalar t30 = t3 - t29;
-  const Vec r53 = -r51;
   const Vec r54 = -r52;
+  const Vec r55 = -r53;
   const Scalar t31 = (t18*t18);
   const Scalar t105 = t18*Scalar(2);
-  const Vec r55 = r34*t105;
-  const Vec r56 = t105*r35;
+  const Vec r56 = r35*t105;
+  const Vec r57 = t105*r36;
   const Scalar t32 = (t2*t2);
   const Scalar t106 = t2*Scalar(2);
-  const Vec r57 = t106*r12;
+  const Vec r58 = t106*r13;
   const Scalar t33 = t31 + t32;
-  const Vec r58 = r56 + r57;
+  const Vec r59 = r57 + r58;
   const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r59 = r53*Scalar(21.334975369458128) + r55 - r23*Scalar(21.27093596059113);
-  const Vec r60 = r54*Scalar(21.334975369458128) + r58 - r24*Scalar(21.27093596059113);
+  const Vec r60 = r54*Scalar(21.334975369458128) + r56 - r24*Scalar(21.27093596059113);
+  const Vec r61 = r55*Scalar(21.334975369458128) + r59 - r25*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r61 = r38 + r36;
-  const Vec r62 = r37*Scalar(2);
+  const Vec r62 = r39 + r37;
+  const Vec r63 = r38*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r63 = r42 - r39;
   const Vec r64 = r43 - r40;
+  const Vec r65 = r44 - r41;
   const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r65 = r29*Scalar(21.27093596059113) - r63 + r61*Scalar(21.334975369458128);
-  const Vec r66 = r31*Scalar(21.27093596059113) + (r62*Scalar(21.334975369458128) - r64);
+  const Vec r66 = r30*Scalar(21.27093596059113) - r64 + r62*Scalar(21.334975369458128);
+  const Vec r67 = r32*Scalar(21.27093596059113) + (r63*Scalar(21.334975369458128) - r65);
   // Link 5, outward
   const Scalar t38 = t24*c5 + t26*s5;
   const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r67 = r44*c5 + r34*s5 + t107*r4;
-  const Vec r68 = r45*c5 + r48*s5;
+  const Vec r68 = r45*c5 + r35*s5 + t107*r4;
+  const Vec r69 = r46*c5 + r49*s5;
   const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r69 = r34*c5 - r44*s5 + t108*r4;
-  const Vec r70 = r48*c5 - r45*s5;
+  const Vec r70 = r35*c5 - r45*s5 + t108*r4;
+  const Vec r71 = r49*c5 - r46*s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r71 = r47 + r4;
+  const Vec r72 = r48 + r4;
   const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
   const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r72 = r49*c5 + r42*s5 + (r69*qd[4] + t109*r4);
-  const Vec r73 = r50*c5 + t39*r4 + (r70*qd[4] + r43*s5);
+  const Vec r73 = r50*c5 + r43*s5 + (r70*qd[4] + t109*r4);
+  const Vec r74 = r51*c5 + t39*r4 + (r71*qd[4] + r44*s5);
   const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
   const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r74 = r38*s4 + r44*qd[3] + t110*r3;
-  const Vec r75 = r37*s4 + r45*qd[3] + t24*r3;
+  const Vec r75 = r45*qd[3] + r39*s4 + t110*r3;
+  const Vec r76 = r38*s4 + r46*qd[3] + t24*r3;
   const Scalar t43 = (t17*t17);
   const Scalar t111 = t17*Scalar(2);
-  const Vec r76 = r32*t111;
-  const Vec r77 = t111*r33;
+  const Vec r77 = r33*t111;
+  const Vec r78 = t111*r34;
   const Scalar t44 = t43 + t32;
-  const Vec r78 = r77 + r57;
+  const Vec r79 = r78 + r58;
   const Scalar t45 = t29 + t3;
   const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r79 = r25*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r51);
-  const Vec r80 = r26*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r52);
+  const Vec r80 = r26*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r52);
+  const Vec r81 = r27*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r53);
   const Scalar t47 = t34*c4 + t37*s4;
   const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r81 = r59*c4 + r65*s4 + t112*r3;
-  const Vec r82 = r60*c4 + r66*s4;
+  const Vec r82 = r60*c4 + r66*s4 + t112*r3;
+  const Vec r83 = r61*c4 + r67*s4;
   const Scalar t48 = t38*t39;
-  const Vec r83 = r67*t39 + r69*t38;
   const Vec r84 = r68*t39 + r70*t38;
+  const Vec r85 = r69*t39 + r71*t38;
   const Scalar t49 = t48 - t42;
-  const Vec r85 = r83 - r74;
   const Vec r86 = r84 - r75;
+  const Vec r87 = r85 - r76;
   const Scalar t50 = (t38*t38) + (t40*t40);
   const Scalar t113 = t38*Scalar(2);
   const Scalar t114 = t40*Scalar(2);
-  const Vec r87 = r67*t113 + r46*t114;
-  const Vec r88 = t113*r68 + t114*r71;
+  const Vec r88 = r68*t113 + r47*t114;
+  const Vec r89 = t113*r69 + t114*r72;
   const Scalar t51 = t39*t40;
-  const Vec r89 = r69*t40 + r46*t39;
-  const Vec r90 = r70*t40 + t39*r71;
+  const Vec r90 = r70*t40 + r47*t39;
+  const Vec r91 = r71*t40 + t39*r72;
   const Scalar t52 = t41 + t51;
-  const Vec r91 = r72 + r89;
   const Vec r92 = r73 + r90;
+  const Vec r93 = r74 + r91;
   const Scalar t53 = t37*c4 - t34*s4;
   const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r93 = r65*c4 - r59*s4 + t115*r3;
-  const Vec r94 = r66*c4 - r60*s4;
+  const Vec r94 = r66*c4 - r60*s4 + t115*r3;
+  const Vec r95 = r67*c4 - r61*s4;
   const Scalar t54 = t47*c5 + t46*s5;
   const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r95 = r81*c5 + (t116*r4 + r79*s5);
-  const Vec r96 = r82*c5 + r80*s5;
+  const Vec r96 = r82*c5 + (t116*r4 + r80*s5);
+  const Vec r97 = r83*c5 + r81*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r97 = r70 + r5;
+  const Vec r98 = r71 + r5;
   const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r98 = r42*c5 - r49*s5 + (t117*r4 - r67*qd[4]);
-  const Vec r99 = r43*c5 - r68*qd[4] - t38*r4 - r50*s5;
+  const Vec r99 = r43*c5 - r50*s5 + (t117*r4 - r68*qd[4]);
+  const Vec r100 = r44*c5 - r69*qd[4] - t38*r4 - r51*s5;
   // Link 5, inward
   const Scalar t57 = t53*Scalar(0.09104273078360534)
       + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
   const Scalar t118 = -t55*Scalar(0.062289772019434406);
   const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r100 = r93*Scalar(0.09104273078360534)
-      + (r72*Scalar(0.3771022798056559) + (r69*t119 + t118*r46 + r89));
-  const Vec r101 = r73*Scalar(0.3771022798056559) + (r90 + r97*t119 + t118*r71)
-      + r94*Scalar(0.09104273078360534);
+  const Vec r101 = r94*Scalar(0.09104273078360534)
+      + (r73*Scalar(0.3771022798056559) + (r70*t119 + t118*r47 + r90));
+  const Vec r102 = r74*Scalar(0.3771022798056559) + (r91 + r98*t119 + t118*r72)
+      + r95*Scalar(0.09104273078360534);
   const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
   const Scalar t120 = t40*Scalar(1.3333333333333333);
   const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r102 = r67*t120 + t121*r46 - r98*Scalar(0.13333333333333333);
-  const Vec r103 = t121*r71 + r68*t120 - r99*Scalar(0.13333333333333333);
+  const Vec r103 = r68*t120 + t121*r47 - r99*Scalar(0.13333333333333333);
+  const Vec r104 = t121*r72 + r69*t120 - r100*Scalar(0.13333333333333333);
   const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
       - t54*Scalar(0.24142715559960357);
   const Scalar t122 = -t55*Scalar(0.16518004625041294);
   const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r104 = r67*t122 + r69*t123 - r74*Scalar(2.6518004625041294) + r83
-      - r95*Scalar(0.24142715559960357);
-  const Vec r105 = r84 - r75*Scalar(2.6518004625041294) + r97*t123 + t122*r68
+  const Vec r105 = r68*t122 + r70*t123 - r75*Scalar(2.6518004625041294) + r84
       - r96*Scalar(0.24142715559960357);
+  const Vec r106 = r85 - r76*Scalar(2.6518004625041294) + r98*t123 + t122*r69
+      - r97*Scalar(0.24142715559960357);
   const Scalar t60 = t49*c5 + t50*s5;
   const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r106 = r85*c5 + (r87*s5 + t124*r4);
-  const Vec r107 = r86*c5 + r88*s5;
+  const Vec r107 = r86*c5 + (r88*s5 + t124*r4);
+  const Vec r108 = r87*c5 + r89*s5;
   const Scalar t61 = t50*c5 - t49*s5;
   const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r108 = r87*c5 + t125*r4 - r85*s5;
-  const Vec r109 = r88*c5 - r86*s5;
+  const Vec r109 = r88*c5 + t125*r4 - r86*s5;
+  const Vec r110 = r89*c5 - r87*s5;
   // Link 4, inward
   const Scalar t62 = t58*s5 + t27;
   const Scalar t126 = t58*c5;
-  const Vec r110 = r102*s5 + (t126*r4 + r49);
-  const Vec r111 = r103*s5 + r50;
+  const Vec r111 = r103*s5 + (t126*r4 + r50);
+  const Vec r112 = r104*s5 + r51;
   const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
       + t62*Scalar(0.0008061848762345381);
   const Scalar t127 = -t26*Scalar(0.00429965267325087);
   const Scalar t128 = -t25*Scalar(0.00429965267325087);
   const Scalar t129 = c5*Scalar(0.0017256656004092366);
   const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r112 = r100*t129 + (t130*r4 + (r46*t127 + t128*r34))
-      + r110*Scalar(0.0008061848762345381);
-  const Vec r113 = r101*t129 + (t128*r48 + r47*t127) + r111*Scalar(0.0008061848762345381);
+  const Vec r113 = r101*t129 + (t130*r4 + (r47*t127 + t128*r35))
+      + r111*Scalar(0.0008061848762345381);
+  const Vec r114 = r102*t129 + (t128*r49 + r48*t127) + r112*Scalar(0.0008061848762345381);
   const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
   const Scalar t131 = t26*Scalar(0.2763605442176871);
   const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r114 = r44*t131 + t132*r34 - r104*Scalar(0.051479591836734694);
-  const Vec r115 = t132*r48 + r45*t131 - r105*Scalar(0.051479591836734694);
+  const Vec r115 = r45*t131 + t132*r35 - r105*Scalar(0.051479591836734694);
+  const Vec r116 = t132*r49 + r46*t131 - r106*Scalar(0.051479591836734694);
   const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
       - t57*(s5*Scalar(2.1405333333333334));
   const Scalar t133 = -s5*Scalar(2.1405333333333334);
   const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r116 = r100*t133
-      + (r102*c5 - (r42*Scalar(5.333333333333333) + r44*t25 + r46*t24) + t134*r4);
-  const Vec r117 = r101*t133 + (r103*c5 - (r43*Scalar(5.333333333333333) + r45*t25 + r47*t24));
+  const Vec r117 = r101*t133
+      + (r103*c5 - (r45*t25 + r43*Scalar(5.333333333333333) + r47*t24) + t134*r4);
+  const Vec r118 = r102*t133 + (r104*c5 - (r44*Scalar(5.333333333333333) + r46*t25 + r48*t24));
   const Scalar t66 = t52*s4 + t60*c4;
   const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r118 = r106*c4 + (r91*s4 + t135*r3);
-  const Vec r119 = r107*c4 + r92*s4;
+  const Vec r119 = r107*c4 + (r92*s4 + t135*r3);
+  const Vec r120 = r108*c4 + r93*s4;
   const Scalar t67 = t52*c4 - t60*s4;
   const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r120 = r91*c4 + t136*r3 - r106*s4;
-  const Vec r121 = r92*c4 - r107*s4;
+  const Vec r121 = r92*c4 + t136*r3 - r107*s4;
+  const Vec r122 = r93*c4 - r108*s4;
   // Link 3, inward
   const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r122 = r53 + r55*Scalar(0.029444357416787054) - r118*Scalar(0.003341862043757506);
-  const Vec r123 = r58*Scalar(0.029444357416787054) + r54 - r119*Scalar(0.003341862043757506);
+  const Vec r123 = r54 + r56*Scalar(0.029444357416787054) - r119*Scalar(0.003341862043757506);
+  const Vec r124 = r59*Scalar(0.029444357416787054) + r55 - r120*Scalar(0.003341862043757506);
   const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r124 = r108*Scalar(0.003341862043757506) + (r76 - r51*Scalar(0.029444357416787054));
-  const Vec r125 = r109*Scalar(0.003341862043757506) + (r78 - r52*Scalar(0.029444357416787054));
-  const Vec r126 = r55 - r76;
+  const Vec r125 = r109*Scalar(0.003341862043757506) + (r77 - r52*Scalar(0.029444357416787054));
+  const Vec r126 = r110*Scalar(0.003341862043757506) + (r79 - r53*Scalar(0.029444357416787054));
   const Vec r127 = r56 - r77;
+  const Vec r128 = r57 - r78;
   const Scalar t137 = t64*s4;
-  const Vec r128 = t137*r3 + r41 - r114*c4;
-  const Vec r129 = -r115*c4;
+  const Vec r129 = t137*r3 + r42 - r115*c4;
+  const Vec r130 = -r116*c4;
   const Scalar t138 = -t63*c4;
-  const Vec r130 = r126*Scalar(0.028683086443649003) - r51*Scalar(0.805042845487996) - r23
-      - r25*Scalar(0.029444357416787054) - r108*Scalar(0.0001571093086805868)
-      - r118*Scalar(0.0033519232310129134) + t138*r3 - r112*s4 - r128*Scalar(0.012640978859357558);
   const Vec r131 = r127*Scalar(0.028683086443649003) - r52*Scalar(0.805042845487996) - r24
       - r26*Scalar(0.029444357416787054) - r109*Scalar(0.0001571093086805868)
-      - r119*Scalar(0.0033519232310129134) - r113*s4 - r129*Scalar(0.012640978859357558);
+      - r119*Scalar(0.0033519232310129134) + t138*r3 - r113*s4 - r129*Scalar(0.012640978859357558);
+  const Vec r132 = r128*Scalar(0.028683086443649003) - r53*Scalar(0.805042845487996) - r25
+      - r27*Scalar(0.029444357416787054) - r110*Scalar(0.0001571093086805868)
+      - r120*Scalar(0.0033519232310129134) - r114*s4 - r130*Scalar(0.012640978859357558);
   const Scalar t73 = t68*c3 - t69*s3;
   const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r132 = r122*c3 + (t139*r2 - r124*s3);
-  const Vec r133 = r123*c3 - r125*s3;
+  const Vec r133 = r123*c3 + (t139*r2 - r125*s3);
+  const Vec r134 = r124*c3 - r126*s3;
   const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r134 = r122*s3 + (r124*c3 + t73*r2);
-  const Vec r135 = r123*s3 + r125*c3;
+  const Vec r135 = r123*s3 + (r125*c3 + t73*r2);
+  const Vec r136 = r124*s3 + r126*c3;
   const Scalar t75 = t65*Scalar(0.06377551020408163)
       + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r136 = r116*Scalar(0.06377551020408163)
-      + (r120*Scalar(0.012428571428571428) + (r29*Scalar(2.329278273809524) + (r39*Scalar(2.8763233418367347) + r53) + r61*Scalar(2.2690558035714288)));
   const Vec r137 = r117*Scalar(0.06377551020408163)
-      + (r121*Scalar(0.012428571428571428) + (r31*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54 + r62*Scalar(2.2690558035714288))));
+      + (r121*Scalar(0.012428571428571428) + (r30*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54) + r62*Scalar(2.2690558035714288)));
+  const Vec r138 = r118*Scalar(0.06377551020408163)
+      + (r122*Scalar(0.012428571428571428) + (r32*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r55 + r63*Scalar(2.2690558035714288))));
   const Scalar t76 = t63*c4 + t16;
   const Scalar t140 = -t63*s4;
-  const Vec r138 = r112*c4 + (t140*r3 + r29);
-  const Vec r139 = r113*c4 + r31;
+  const Vec r139 = r113*c4 + (t140*r3 + r30);
+  const Vec r140 = r114*c4 + r32;
   const Scalar t77 = t64*s4
       + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
       + t76*Scalar(79.10779783163265);
   const Scalar t141 = t64*c4;
-  const Vec r140 = r114*s4
-      + (t141*r3 + (r120*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r55 + r38*Scalar(63.68516666666667) - r63*Scalar(2.2690558035714288))))
-      + r138*Scalar(79.10779783163265);
   const Vec r141 = r115*s4
-      + (r121*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r57 - r56) - r64*Scalar(2.2690558035714288)))
+      + (t141*r3 + (r121*Scalar(0.26516326530612244) + (r37*Scalar(66.5614900085034) - r56 + r39*Scalar(63.68516666666667) - r64*Scalar(2.2690558035714288))))
       + r139*Scalar(79.10779783163265);
+  const Vec r142 = r116*s4
+      + (r122*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + (r58 - r57) - r65*Scalar(2.2690558035714288)))
+      + r140*Scalar(79.10779783163265);
   const Scalar t78 = t1*qd[1];
-  const Vec r142 = r10*qd[1];
-  const Vec r143 = r11*qd[1] + t1*r1;
+  const Vec r143 = r10*qd[1];
+  const Vec r144 = r11*qd[1] + t1*r1;
   const Scalar t79 = (t0*t0);
   const Scalar t142 = t0*Scalar(2);
-  const Vec r144 = r8*t142;
-  const Vec r145 = t142*r9;
+  const Vec r145 = r8*t142;
+  const Vec r146 = t142*r9;
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r146 = -r14;
   const Vec r147 = -r15;
+  const Vec r148 = -r16;
   const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r148 = t143*r2 - r140*s23 + (t143*r1 + r136*c23);
-  const Vec r149 = r137*c23 - r141*s23;
-  const Vec r150 = r17 - r144;
+  const Vec r149 = t143*r12 + r137*c23 - r141*s23;
+  const Vec r150 = r138*c23 - r142*s23;
   const Vec r151 = r18 - r145;
+  const Vec r152 = r19 - r146;
   const Scalar t83 = t10 - t79;
-  const Vec r152 = -r144;
-  const Vec r153 = r20 - r145;
+  const Vec r153 = -r145;
+  const Vec r154 = r21 - r146;
   const Scalar t84 = t67*Scalar(0.0013455407854634802)
       + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
       - t73*Scalar(0.13996079574310688);
-  const Vec r154 = r120*Scalar(0.0013455407854634802)
-      + (r146*Scalar(0.02569825536155428) - (r142*Scalar(0.015362473534819262) + r13*Scalar(0.007681236767409631)) + (r152*Scalar(0.7469110106831914) - r27*Scalar(3.624627099796509)) + r61*Scalar(0.40263205597517354) - r63*Scalar(0.011855242163588823))
-      - r132*Scalar(0.13996079574310688);
   const Vec r155 = r121*Scalar(0.0013455407854634802)
-      + (r147*Scalar(0.02569825536155428) - r143*Scalar(0.015362473534819262) - r28*Scalar(3.624627099796509) - r64*Scalar(0.011855242163588823) + (r153*Scalar(0.7469110106831914) + r62*Scalar(0.40263205597517354)))
+      + (r147*Scalar(0.02569825536155428) - (r143*Scalar(0.015362473534819262) + r14*Scalar(0.007681236767409631)) + (r153*Scalar(0.7469110106831914) - r28*Scalar(3.624627099796509)) + (r62*Scalar(0.40263205597517354) - r64*Scalar(0.011855242163588823)))
       - r133*Scalar(0.13996079574310688);
+  const Vec r156 = r122*Scalar(0.0013455407854634802)
+      + (r148*Scalar(0.02569825536155428) - r144*Scalar(0.015362473534819262) - r29*Scalar(3.624627099796509) - r65*Scalar(0.011855242163588823) + (r154*Scalar(0.7469110106831914) + r63*Scalar(0.40263205597517354)))
+      - r134*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r156 = r18 - r20;
+  const Vec r157 = r19 - r21;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r157 = r13*Scalar(1.7331917907777477) - r142*Scalar(0.1582435182410141)
-      - r17*Scalar(0.02569825536155428) - r14*Scalar(0.7469110106831914)
-      + r29*Scalar(0.007681236767409631) - r134*Scalar(0.13996079574310688);
-  const Vec r158 = r30*Scalar(0.007681236767409631)
-      - (r143*Scalar(0.1582435182410141) + r15*Scalar(0.7469110106831914) + r156*Scalar(0.02569825536155428))
-      - r135*Scalar(0.13996079574310688);
+  const Vec r158 = r14*Scalar(1.7331917907777477) - r143*Scalar(0.1582435182410141)
+      - r18*Scalar(0.02569825536155428) - r15*Scalar(0.7469110106831914)
+      + r30*Scalar(0.007681236767409631) - r135*Scalar(0.13996079574310688);
+  const Vec r159 = r31*Scalar(0.007681236767409631)
+      - (r144*Scalar(0.1582435182410141) + r16*Scalar(0.7469110106831914) + r157*Scalar(0.02569825536155428))
+      - r136*Scalar(0.13996079574310688);
   const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r159 = r154*c2 + t144*r1 - r157*s2;
-  const Vec r160 = r155*c2 - r158*s2;
-  const Vec r161 = r130 + r134;
+  const Vec r160 = r155*c2 + t144*r1 - r158*s2;
+  const Vec r161 = r156*c2 - r159*s2;
   const Vec r162 = r131 + r135;
-  const Vec r163 = r159*Scalar(0.924226165) - r148*Scalar(0.004704);
+  const Vec r163 = r132 + r136;
   const Vec r164 = r160*Scalar(0.924226165) - r149*Scalar(0.004704);
+  const Vec r165 = r161*Scalar(0.924226165) - r150*Scalar(0.004704);
   const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r165 = r161*Scalar(0.372123081)
-      + (r13*Scalar(0.690314699) + r19*Scalar(0.023751) + t145*r1 + r14*Scalar(1.601861202) + r150*Scalar(0.0070992));
-  const Vec r166 = r162*Scalar(0.372123081) + (r151*Scalar(0.0070992) + r15*Scalar(1.601861202));
-  const Vec r167 = r130*Scalar(0.372123081);
+  const Vec r166 = r162*Scalar(0.372123081)
+      + (r14*Scalar(0.690314699) + r20*Scalar(0.023751) + t145*r1 + r15*Scalar(1.601861202) + r151*Scalar(0.0070992));
+  const Vec r167 = r163*Scalar(0.372123081) + (r152*Scalar(0.0070992) + r16*Scalar(1.601861202));
   const Vec r168 = r131*Scalar(0.372123081);
-  const Vec r169 = -r116*Scalar(0.0003);
+  const Vec r169 = r132*Scalar(0.372123081);
   const Vec r170 = -r117*Scalar(0.0003);
-  const Vec r171 = -r104*Scalar(0.00024216);
+  const Vec r171 = -r118*Scalar(0.0003);
   const Vec r172 = -r105*Scalar(0.00024216);
-  const Vec r173 = r98*Scalar(4e-05);
+  const Vec r173 = -r106*Scalar(0.00024216);
   const Vec r174 = r99*Scalar(4e-05);
-  dtau_dq[0] = r163[0];
-  dtau_dq[1] = r163[1];
-  dtau_dq[2] = r163[2];
-  dtau_dq[3] = r163[3];
-  dtau_dq[4] = r163[4];
-  dtau_dq[5] = r163[5];
-  dtau_dq[6] = r165[0];
-  dtau_dq[7] = r165[1];
-  dtau_dq[8] = r165[2];
-  dtau_dq[9] = r165[3];
-  dtau_dq[10] = r165[4];
-  dtau_dq[11] = r165[5];
-  dtau_dq[12] = r167[0];
-  dtau_dq[13] = r167[1];
-  dtau_dq[14] = r167[2];
-  dtau_dq[15] = r167[3];
-  dtau_dq[16] = r167[4];
-  dtau_dq[17] = r167[5];
-  dtau_dq[18] = r169[0];
-  dtau_dq[19] = r169[1];
-  dtau_dq[20] = r169[2];
-  dtau_dq[21] = r169[3];
-  dtau_dq[22] = r169[4];
-  dtau_dq[23] = r169[5];
-  dtau_dq[24] = r171[0];
-  dtau_dq[25] = r171[1];
-  dtau_dq[26] = r171[2];
-  dtau_dq[27] = r171[3];
-  dtau_dq[28] = r171[4];
-  dtau_dq[29] = r171[5];
-  dtau_dq[30] = r173[0];
-  dtau_dq[31] = r173[1];
-  dtau_dq[32] = r173[2];
-  dtau_dq[33] = r173[3];
-  dtau_dq[34] = r173[4];
-  dtau_dq[35] = r173[5];
-  dtau_dqd[0] = r164[0];
-  dtau_dqd[1] = r164[1];
-  dtau_dqd[2] = r164[2];
-  dtau_dqd[3] = r164[3];
-  dtau_dqd[4] = r164[4];
-  dtau_dqd[5] = r164[5];
-  dtau_dqd[6] = r166[0];
-  dtau_dqd[7] = r166[1];
-  dtau_dqd[8] = r166[2];
-  dtau_dqd[9] = r166[3];
-  dtau_dqd[10] = r166[4];
-  dtau_dqd[11] = r166[5];
-  dtau_dqd[12] = r168[0];
-  dtau_dqd[13] = r168[1];
-  dtau_dqd[14] = r168[2];
-  dtau_dqd[15] = r168[3];
-  dtau_dqd[16] = r168[4];
-  dtau_dqd[17] = r168[5];
-  dtau_dqd[18] = r170[0];
-  dtau_dqd[19] = r170[1];
-  dtau_dqd[20] = r170[2];
-  dtau_dqd[21] = r170[3];
-  dtau_dqd[22] = r170[4];
-  dtau_dqd[23] = r170[5];
-  dtau_dqd[24] = r172[0];
-  dtau_dqd[25] = r172[1];
-  dtau_dqd[26] = r172[2];
-  dtau_dqd[27] = r172[3];
-  dtau_dqd[28] = r172[4];
-  dtau_dqd[29] = r172[5];
-  dtau_dqd[30] = r174[0];
-  dtau_dqd[31] = r174[1];
-  dtau_dqd[32] = r174[2];
-  dtau_dqd[33] = r174[3];
-  dtau_dqd[34] = r174[4];
-  dtau_dqd[35] = r174[5];
+  const Vec r175 = r100*Scalar(4e-05);
+  dtau_dq[0] = r164[0];
+  dtau_dq[1] = r164[1];
+  dtau_dq[2] = r164[2];
+  dtau_dq[3] = r164[3];
+  dtau_dq[4] = r164[4];
+  dtau_dq[5] = r164[5];
+  dtau_dq[6] = r166[0];
+  dtau_dq[7] = r166[1];
+  dtau_dq[8] = r166[2];
+  dtau_dq[9] = r166[3];
+  dtau_dq[10] = r166[4];
+  dtau_dq[11] = r166[5];
+  dtau_dq[12] = r168[0];
+  dtau_dq[13] = r168[1];
+  dtau_dq[14] = r168[2];
+  dtau_dq[15] = r168[3];
+  dtau_dq[16] = r168[4];
+  dtau_dq[17] = r168[5];
+  dtau_dq[18] = r170[0];
+  dtau_dq[19] = r170[1];
+  dtau_dq[20] = r170[2];
+  dtau_dq[21] = r170[3];
+  dtau_dq[22] = r170[4];
+  dtau_dq[23] = r170[5];
+  dtau_dq[24] = r172[0];
+  dtau_dq[25] = r172[1];
+  dtau_dq[26] = r172[2];
+  dtau_dq[27] = r172[3];
+  dtau_dq[28] = r172[4];
+  dtau_dq[29] = r172[5];
+  dtau_dq[30] = r174[0];
+  dtau_dq[31] = r174[1];
+  dtau_dq[32] = r174[2];
+  dtau_dq[33] = r174[3];
+  dtau_dq[34] = r174[4];
+  dtau_dq[35] = r174[5];
+  dtau_dqd[0] = r165[0];
+  dtau_dqd[1] = r165[1];
+  dtau_dqd[2] = r165[2];
+  dtau_dqd[3] = r165[3];
+  dtau_dqd[4] = r165[4];
+  dtau_dqd[5] = r165[5];
+  dtau_dqd[6] = r167[0];
+  dtau_dqd[7] = r167[1];
+  dtau_dqd[8] = r167[2];
+  dtau_dqd[9] = r167[3];
+  dtau_dqd[10] = r167[4];
+  dtau_dqd[11] = r167[5];
+  dtau_dqd[12] = r169[0];
+  dtau_dqd[13] = r169[1];
+  dtau_dqd[14] = r169[2];
+  dtau_dqd[15] = r169[3];
+  dtau_dqd[16] = r169[4];
+  dtau_dqd[17] = r169[5];
+  dtau_dqd[18] = r171[0];
+  dtau_dqd[19] = r171[1];
+  dtau_dqd[20] = r171[2];
+  dtau_dqd[21] = r171[3];
+  dtau_dqd[22] = r171[4];
+  dtau_dqd[23] = r171[5];
+  dtau_dqd[24] = r173[0];
+  dtau_dqd[25] = r173[1];
+  dtau_dqd[26] = r173[2];
+  dtau_dqd[27] = r173[3];
+  dtau_dqd[28] = r173[4];
+  dtau_dqd[29] = r173[5];
+  dtau_dqd[30] = r175[0];
+  dtau_dqd[31] = r175[1];
+  dtau_dqd[32] = r175[2];
+  dtau_dqd[33] = r175[3];
+  dtau_dqd[34] = r175[4];
+  dtau_dqd[35] = r175[5];
   #elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
+  Vec r8{};
+  r8[1] = Scalar(1);
+  r8[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
@@ -5653,492 +5665,492 @@ void inverse_dynamics_derivatives(
   const Vec r7 = c2*r0;
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r8 = r1 + r2;
+  const Vec r9 = r8;
   const Scalar t3 = qdd[1] + qdd[2];
   const Scalar t4 = s2*qdd[0];
   const Scalar t91 = c2*qdd[0];
-  const Vec r9 = t91*r1;
+  const Vec r10 = t91*r1;
   const Scalar t5 = t0*t1;
-  const Vec r10 = r4*t1 + r6*t0;
-  const Vec r11 = r5*t1 + r7*t0;
+  const Vec r11 = r4*t1 + r6*t0;
+  const Vec r12 = r5*t1 + r7*t0;
   const Scalar t6 = t5 + qdd[1];
   const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
   const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r12 = r10 + (r9*Scalar(0.3476146364057434) + t92*r1);
+  const Vec r13 = r10*Scalar(0.3476146364057434) + t92*r1 + r11;
   const Scalar t8 = (t1*t1);
   const Scalar t93 = t1*Scalar(2);
-  const Vec r13 = r6*t93;
-  const Vec r14 = t93*r7;
+  const Vec r14 = r6*t93;
+  const Vec r15 = t93*r7;
   const Scalar t9 = c2*qdd[0];
   const Scalar t94 = -s2*qdd[0];
-  const Vec r15 = t94*r1;
+  const Vec r16 = t94*r1;
   const Scalar t10 = (qd[1]*qd[1]);
   const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r16 = t95*r1;
+  const Vec r17 = t95*r1;
   const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
   const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r17 = r13 + t96*r1 + r15*Scalar(0.3476146364057434);
-  const Vec r18 = r14 + r16;
+  const Vec r18 = r14 + t96*r1 + r16*Scalar(0.3476146364057434);
+  const Vec r19 = r15 + r17;
   const Scalar t12 = t11*c3 - t7*s3;
   const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r19 = r17*c3 - r12*s3 + t97*r2;
-  const Vec r20 = r18*c3 - r11*s3;
+  const Vec r20 = r18*c3 - r13*s3 + t97*r2;
+  const Vec r21 = r19*c3 - r12*s3;
   const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r21 = r12*c3 + r17*s3 + t12*r2;
-  const Vec r22 = r18*s3 + r11*c3;
+  const Vec r22 = r13*c3 + r18*s3 + t12*r2;
+  const Vec r23 = r19*s3 + r12*c3;
   const Scalar t14 = t0*qd[1];
-  const Vec r23 = r4*qd[1];
-  const Vec r24 = r5*qd[1] + t0*r1;
+  const Vec r24 = r4*qd[1];
+  const Vec r25 = r5*qd[1] + t0*r1;
   const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r25 = r15 - r23*Scalar(2);
-  const Vec r26 = -r24*Scalar(2);
+  const Vec r26 = r16 - r24*Scalar(2);
+  const Vec r27 = -r25*Scalar(2);
   const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
   const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r27 = r26 + t98*r0;
+  const Vec r28 = r27 + t98*r0;
   const Scalar t17 = s23*qd[0];
   const Scalar t99 = c23*qd[0];
-  const Vec r28 = t99*r1 + t99*r2;
-  const Vec r29 = s23*r0;
+  const Vec r29 = t99*r8;
+  const Vec r30 = s23*r0;
   const Scalar t18 = c23*qd[0];
   const Scalar t100 = -s23*qd[0];
-  const Vec r30 = t100*r1 + t100*r2;
-  const Vec r31 = c23*r0;
+  const Vec r31 = t100*r8;
+  const Vec r32 = c23*r0;
   const Scalar t19 = t18*t2;
-  const Vec r32 = r30*t2;
-  const Vec r33 = r31*t2 + t18*r8;
+  const Vec r33 = r31*t2;
+  const Vec r34 = r32*t2 + t18*r9;
   const Scalar t20 = t19 + s23*qdd[0];
   const Scalar t101 = c23*qdd[0];
-  const Vec r34 = r32 + (t101*r1 + t101*r2);
+  const Vec r35 = r33 + t101*r8;
   const Scalar t21 = t17*t2;
-  const Vec r35 = r28*t2;
-  const Vec r36 = r29*t2 + t17*r8;
+  const Vec r36 = r29*t2;
+  const Vec r37 = r30*t2 + t17*r9;
   const Scalar t22 = c23*qdd[0];
   const Scalar t102 = -s23*qdd[0];
-  const Vec r37 = t102*r1 + t102*r2;
+  const Vec r38 = t102*r8;
   const Scalar t23 = t22 - t21;
-  const Vec r38 = r37 - r35;
-  const Vec r39 = -r36;
+  const Vec r39 = r38 - r36;
+  const Vec r40 = -r37;
   // Link 4, outward
   const Scalar t24 = t17*c4 - s4*t2;
   const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r40 = r28*c4 + t103*r3;
-  const Vec r41 = r29*c4 - s4*r8;
+  const Vec r41 = t103*r3 + r29*c4;
+  const Vec r42 = r30*c4 - s4*r9;
   const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r42 = r28*s4 + t24*r3;
-  const Vec r43 = r29*s4 + c4*r8;
+  const Vec r43 = t24*r3 + r29*s4;
+  const Vec r44 = r30*s4 + c4*r9;
   const Scalar t26 = t18 + qd[3];
-  const Vec r44 = r31 + r3;
+  const Vec r45 = r32 + r3;
   const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r45 = r34*c4 - r42*qd[3] + t104*r3;
-  const Vec r46 = r33*c4 - r43*qd[3] - t25*r3;
+  const Vec r46 = r35*c4 - r43*qd[3] + t104*r3;
+  const Vec r47 = r34*c4 - r44*qd[3] - t25*r3;
   const Scalar t28 = t23 + qdd[3];
   const Scalar t29 = t17*t18;
-  const Vec r47 = r28*t18 + r30*t17;
   const Vec r48 = r29*t18 + r31*t17;
+  const Vec r49 = r30*t18 + r32*t17;
   const Scalar t30 = t3 - t29;
-  const Vec r49 = -r47;
   const Vec r50 = -r48;
+  const Vec r51 = -r49;
   const Scalar t31 = (t18*t18);
   const Scalar t105 = t18*Scalar(2);
-  const Vec r51 = r30*t105;
-  const Vec r52 = t105*r31;
+  const Vec r52 = r31*t105;
+  const Vec r53 = t105*r32;
   const Scalar t32 = (t2*t2);
   const Scalar t106 = t2*Scalar(2);
-  const Vec r53 = t106*r8;
+  const Vec r54 = t106*r9;
   const Scalar t33 = t31 + t32;
-  const Vec r54 = r52 + r53;
+  const Vec r55 = r53 + r54;
   const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r55 = r49*Scalar(21.334975369458128) + r51 - r19*Scalar(21.27093596059113);
-  const Vec r56 = r50*Scalar(21.334975369458128) + r54 - r20*Scalar(21.27093596059113);
+  const Vec r56 = r50*Scalar(21.334975369458128) + r52 - r20*Scalar(21.27093596059113);
+  const Vec r57 = r51*Scalar(21.334975369458128) + r55 - r21*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r57 = r34 + r32;
-  const Vec r58 = r33*Scalar(2);
+  const Vec r58 = r35 + r33;
+  const Vec r59 = r34*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r59 = r38 - r35;
   const Vec r60 = r39 - r36;
+  const Vec r61 = r40 - r37;
   const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r61 = r25*Scalar(21.27093596059113) - r59 + r57*Scalar(21.334975369458128);
-  const Vec r62 = r27*Scalar(21.27093596059113) + (r58*Scalar(21.334975369458128) - r60);
+  const Vec r62 = r26*Scalar(21.27093596059113) - r60 + r58*Scalar(21.334975369458128);
+  const Vec r63 = r28*Scalar(21.27093596059113) + (r59*Scalar(21.334975369458128) - r61);
   // Link 5, outward
   const Scalar t38 = t24*c5 + t26*s5;
-  const Vec r63 = r40*c5 + r30*s5;
+  const Vec r64 = r41*c5 + r31*s5;
   const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r64 = t107*r0;
-  const Vec r65 = r41*c5 + r44*s5;
+  const Vec r65 = t107*r0;
+  const Vec r66 = r42*c5 + r45*s5;
   const Scalar t39 = t26*c5 - t24*s5;
-  const Vec r66 = r30*c5 - r40*s5;
+  const Vec r67 = r31*c5 - r41*s5;
   const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r67 = t108*r0;
-  const Vec r68 = r44*c5 - r41*s5;
+  const Vec r68 = t108*r0;
+  const Vec r69 = r45*c5 - r42*s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r69 = r0;
+  const Vec r70 = r0;
   const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Vec r70 = r45*c5 + (r66*qd[4] + r38*s5);
+  const Vec r71 = r46*c5 + (r67*qd[4] + r39*s5);
   const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r71 = t109*r0 + r67*qd[4];
-  const Vec r72 = r46*c5 + (r68*qd[4] + r39*s5);
-  const Vec r73 = t39*r0;
+  const Vec r72 = t109*r0 + r68*qd[4];
+  const Vec r73 = r47*c5 + (r69*qd[4] + r40*s5);
+  const Vec r74 = t39*r0;
   const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
   const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r74 = r34*s4 + r40*qd[3] + t110*r3;
-  const Vec r75 = r33*s4 + r41*qd[3] + t24*r3;
+  const Vec r75 = r41*qd[3] + r35*s4 + t110*r3;
+  const Vec r76 = r34*s4 + r42*qd[3] + t24*r3;
   const Scalar t43 = (t17*t17);
   const Scalar t111 = t17*Scalar(2);
-  const Vec r76 = r28*t111;
-  const Vec r77 = t111*r29;
+  const Vec r77 = r29*t111;
+  const Vec r78 = t111*r30;
   const Scalar t44 = t43 + t32;
-  const Vec r78 = r77 + r53;
+  const Vec r79 = r78 + r54;
   const Scalar t45 = t29 + t3;
   const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r79 = r21*Scalar(21.27093596059113) + (r76*Scalar(21.334975369458128) - r47);
-  const Vec r80 = r22*Scalar(21.27093596059113) + (r78*Scalar(21.334975369458128) - r48);
+  const Vec r80 = r22*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r48);
+  const Vec r81 = r23*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r49);
   const Scalar t47 = t34*c4 + t37*s4;
   const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r81 = r55*c4 + r61*s4 + t112*r3;
-  const Vec r82 = r56*c4 + r62*s4;
+  const Vec r82 = r56*c4 + r62*s4 + t112*r3;
+  const Vec r83 = r57*c4 + r63*s4;
   const Scalar t48 = t38*t39;
-  const Vec r83 = r63*t39 + r66*t38;
   const Vec r84 = r64*t39 + r67*t38;
   const Vec r85 = r65*t39 + r68*t38;
+  const Vec r86 = r66*t39 + r69*t38;
   const Scalar t49 = t48 - t42;
-  const Vec r86 = r83 - r74;
-  const Vec r87 = r85 - r75;
+  const Vec r87 = r84 - r75;
+  const Vec r88 = r86 - r76;
   const Scalar t50 = (t38*t38) + (t40*t40);
   const Scalar t113 = t38*Scalar(2);
   const Scalar t114 = t40*Scalar(2);
-  const Vec r88 = r63*t113 + r42*t114;
-  const Vec r89 = r64*t113;
-  const Vec r90 = t113*r65 + t114*r43;
-  const Vec r91 = t114*r69;
+  const Vec r89 = r64*t113 + r43*t114;
+  const Vec r90 = r65*t113;
+  const Vec r91 = t113*r66 + t114*r44;
+  const Vec r92 = t114*r70;
   const Scalar t51 = t39*t40;
-  const Vec r92 = r66*t40 + r42*t39;
-  const Vec r93 = r67*t40;
-  const Vec r94 = r68*t40 + t39*r43;
-  const Vec r95 = t39*r69;
+  const Vec r93 = r67*t40 + r43*t39;
+  const Vec r94 = r68*t40;
+  const Vec r95 = r69*t40 + t39*r44;
+  const Vec r96 = t39*r70;
   const Scalar t52 = t41 + t51;
-  const Vec r96 = r70 + r92;
   const Vec r97 = r71 + r93;
   const Vec r98 = r72 + r94;
   const Vec r99 = r73 + r95;
+  const Vec r100 = r74 + r96;
   const Scalar t53 = t37*c4 - t34*s4;
   const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r100 = r61*c4 - r55*s4 + t115*r3;
-  const Vec r101 = r62*c4 - r56*s4;
+  const Vec r101 = r62*c4 - r56*s4 + t115*r3;
+  const Vec r102 = r63*c4 - r57*s4;
   const Scalar t54 = t47*c5 + t46*s5;
-  const Vec r102 = r81*c5 + r79*s5;
+  const Vec r103 = r82*c5 + r80*s5;
   const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r103 = t116*r0;
-  const Vec r104 = r82*c5 + r80*s5;
+  const Vec r104 = t116*r0;
+  const Vec r105 = r83*c5 + r81*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r105 = r1;
+  const Vec r106 = r1;
   const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Vec r106 = r38*c5 - r63*qd[4] - r45*s5;
+  const Vec r107 = r39*c5 - r64*qd[4] - r46*s5;
   const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r107 = t117*r0 - r64*qd[4];
-  const Vec r108 = r39*c5 - r65*qd[4] - r46*s5;
-  const Vec r109 = -t38*r0;
+  const Vec r108 = t117*r0 - r65*qd[4];
+  const Vec r109 = r40*c5 - r66*qd[4] - r47*s5;
+  const Vec r110 = -t38*r0;
   // Link 5, inward
   const Scalar t57 = t53*Scalar(0.09104273078360534)
       + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
   const Scalar t118 = -t55*Scalar(0.062289772019434406);
   const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r110 = r100*Scalar(0.09104273078360534)
-      + (r70*Scalar(0.3771022798056559) + (r66*t119 + t118*r42 + r92));
-  const Vec r111 = r71*Scalar(0.3771022798056559) + (r67*t119 + r93);
-  const Vec r112 = r101*Scalar(0.09104273078360534)
-      + (r72*Scalar(0.3771022798056559) + (r94 + r68*t119 + t118*r43));
-  const Vec r113 = r73*Scalar(0.3771022798056559) + (r95 + t119*r105) + t118*r69;
+  const Vec r111 = r101*Scalar(0.09104273078360534)
+      + (r71*Scalar(0.3771022798056559) + (r67*t119 + t118*r43 + r93));
+  const Vec r112 = r72*Scalar(0.3771022798056559) + (r68*t119 + r94);
+  const Vec r113 = r102*Scalar(0.09104273078360534)
+      + (r73*Scalar(0.3771022798056559) + (r95 + r69*t119 + t118*r44));
+  const Vec r114 = r74*Scalar(0.3771022798056559) + (r96 + t119*r106) + t118*r70;
   const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
   const Scalar t120 = t40*Scalar(1.3333333333333333);
   const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r114 = r63*t120 + t121*r42 - r106*Scalar(0.13333333333333333);
-  const Vec r115 = r64*t120 - r107*Scalar(0.13333333333333333);
-  const Vec r116 = t121*r43 + r65*t120 - r108*Scalar(0.13333333333333333);
-  const Vec r117 = t121*r69 - r109*Scalar(0.13333333333333333);
+  const Vec r115 = r64*t120 + t121*r43 - r107*Scalar(0.13333333333333333);
+  const Vec r116 = r65*t120 - r108*Scalar(0.13333333333333333);
+  const Vec r117 = t121*r44 + r66*t120 - r109*Scalar(0.13333333333333333);
+  const Vec r118 = t121*r70 - r110*Scalar(0.13333333333333333);
   const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
       - t54*Scalar(0.24142715559960357);
   const Scalar t122 = -t55*Scalar(0.16518004625041294);
   const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r118 = r63*t122 + r66*t123 - r74*Scalar(2.6518004625041294) + r83
-      - r102*Scalar(0.24142715559960357);
-  const Vec r119 = r84 + r67*t123 + t122*r64 - r103*Scalar(0.24142715559960357);
-  const Vec r120 = r85 - r75*Scalar(2.6518004625041294) + t123*r68 + t122*r65
-      - r104*Scalar(0.24142715559960357);
-  const Vec r121 = t123*r105;
+  const Vec r119 = r64*t122 + r67*t123 - r75*Scalar(2.6518004625041294) + r84
+      - r103*Scalar(0.24142715559960357);
+  const Vec r120 = r85 + r68*t123 + t122*r65 - r104*Scalar(0.24142715559960357);
+  const Vec r121 = r86 - r76*Scalar(2.6518004625041294) + t123*r69 + t122*r66
+      - r105*Scalar(0.24142715559960357);
+  const Vec r122 = t123*r106;
   const Scalar t60 = t49*c5 + t50*s5;
-  const Vec r122 = r86*c5 + r88*s5;
+  const Vec r123 = r87*c5 + r89*s5;
   const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r123 = r84*c5 + r89*s5 + t124*r0;
-  const Vec r124 = r87*c5 + r90*s5;
-  const Vec r125 = r91*s5;
+  const Vec r124 = r85*c5 + r90*s5 + t124*r0;
+  const Vec r125 = r88*c5 + r91*s5;
+  const Vec r126 = r92*s5;
   const Scalar t61 = t50*c5 - t49*s5;
-  const Vec r126 = r88*c5 - r86*s5;
+  const Vec r127 = r89*c5 - r87*s5;
   const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r127 = r89*c5 - r84*s5 + t125*r0;
-  const Vec r128 = r90*c5 - r87*s5;
-  const Vec r129 = r91*c5;
+  const Vec r128 = r90*c5 - r85*s5 + t125*r0;
+  const Vec r129 = r91*c5 - r88*s5;
+  const Vec r130 = r92*c5;
   // Link 4, inward
   const Scalar t62 = t58*s5 + t27;
-  const Vec r130 = r114*s5 + r45;
+  const Vec r131 = r115*s5 + r46;
   const Scalar t126 = t58*c5;
-  const Vec r131 = r115*s5 + t126*r0;
-  const Vec r132 = r116*s5 + r46;
-  const Vec r133 = r117*s5;
+  const Vec r132 = r116*s5 + t126*r0;
+  const Vec r133 = r117*s5 + r47;
+  const Vec r134 = r118*s5;
   const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
       + t62*Scalar(0.0008061848762345381);
   const Scalar t127 = -t26*Scalar(0.00429965267325087);
   const Scalar t128 = -t25*Scalar(0.00429965267325087);
   const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Vec r134 = r110*t129 + (r130*Scalar(0.0008061848762345381) + (r42*t127 + t128*r30));
+  const Vec r135 = r111*t129 + (r131*Scalar(0.0008061848762345381) + (r43*t127 + t128*r31));
   const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r135 = r131*Scalar(0.0008061848762345381) + (t130*r0 + r111*t129);
-  const Vec r136 = r112*t129 + (t128*r44 + r43*t127) + r132*Scalar(0.0008061848762345381);
-  const Vec r137 = r113*t129 + r133*Scalar(0.0008061848762345381);
+  const Vec r136 = r132*Scalar(0.0008061848762345381) + (t130*r0 + r112*t129);
+  const Vec r137 = r113*t129 + (t128*r45 + r44*t127) + r133*Scalar(0.0008061848762345381);
+  const Vec r138 = r114*t129 + r134*Scalar(0.0008061848762345381);
   const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
   const Scalar t131 = t26*Scalar(0.2763605442176871);
   const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r138 = r40*t131 + t132*r30 - r118*Scalar(0.051479591836734694);
-  const Vec r139 = -r119*Scalar(0.051479591836734694);
-  const Vec r140 = t132*r44 + r41*t131 - r120*Scalar(0.051479591836734694);
-  const Vec r141 = -r121*Scalar(0.051479591836734694);
+  const Vec r139 = r41*t131 + t132*r31 - r119*Scalar(0.051479591836734694);
+  const Vec r140 = -r120*Scalar(0.051479591836734694);
+  const Vec r141 = t132*r45 + r42*t131 - r121*Scalar(0.051479591836734694);
+  const Vec r142 = -r122*Scalar(0.051479591836734694);
   const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
       - t57*(s5*Scalar(2.1405333333333334));
   const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Vec r142 = r110*t133 + (r114*c5 - (r38*Scalar(5.333333333333333) + r40*t25 + r42*t24));
+  const Vec r143 = r111*t133 + (r115*c5 - (r41*t25 + r39*Scalar(5.333333333333333) + r43*t24));
   const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r143 = t134*r0 + (r111*t133 + r115*c5);
-  const Vec r144 = r112*t133 + (r116*c5 - (r39*Scalar(5.333333333333333) + r41*t25 + r43*t24));
-  const Vec r145 = r113*t133 + r117*c5;
+  const Vec r144 = t134*r0 + (r112*t133 + r116*c5);
+  const Vec r145 = r113*t133 + (r117*c5 - (r40*Scalar(5.333333333333333) + r42*t25 + r44*t24));
+  const Vec r146 = r114*t133 + r118*c5;
   const Scalar t66 = t52*s4 + t60*c4;
   const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r146 = r122*c4 + (r96*s4 + t135*r3);
-  const Vec r147 = r123*c4 + r97*s4;
+  const Vec r147 = r123*c4 + (r97*s4 + t135*r3);
   const Vec r148 = r124*c4 + r98*s4;
   const Vec r149 = r125*c4 + r99*s4;
+  const Vec r150 = r100*s4 + r126*c4;
   const Scalar t67 = t52*c4 - t60*s4;
   const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r150 = r96*c4 + t136*r3 - r122*s4;
-  const Vec r151 = r97*c4 - r123*s4;
+  const Vec r151 = r97*c4 + t136*r3 - r123*s4;
   const Vec r152 = r98*c4 - r124*s4;
   const Vec r153 = r99*c4 - r125*s4;
+  const Vec r154 = r100*c4 - r126*s4;
   // Link 3, inward
   const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r154 = r49 + r51*Scalar(0.029444357416787054) - r146*Scalar(0.003341862043757506);
-  const Vec r155 = -r147*Scalar(0.003341862043757506);
-  const Vec r156 = r54*Scalar(0.029444357416787054) + r50 - r148*Scalar(0.003341862043757506);
-  const Vec r157 = -r149*Scalar(0.003341862043757506);
+  const Vec r155 = r50 + r52*Scalar(0.029444357416787054) - r147*Scalar(0.003341862043757506);
+  const Vec r156 = -r148*Scalar(0.003341862043757506);
+  const Vec r157 = r55*Scalar(0.029444357416787054) + r51 - r149*Scalar(0.003341862043757506);
+  const Vec r158 = -r150*Scalar(0.003341862043757506);
   const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r158 = r126*Scalar(0.003341862043757506) + (r76 - r47*Scalar(0.029444357416787054));
-  const Vec r159 = r127*Scalar(0.003341862043757506);
-  const Vec r160 = r128*Scalar(0.003341862043757506) + (r78 - r48*Scalar(0.029444357416787054));
-  const Vec r161 = r129*Scalar(0.003341862043757506);
-  const Vec r162 = r51 - r76;
+  const Vec r159 = r127*Scalar(0.003341862043757506) + (r77 - r48*Scalar(0.029444357416787054));
+  const Vec r160 = r128*Scalar(0.003341862043757506);
+  const Vec r161 = r129*Scalar(0.003341862043757506) + (r79 - r49*Scalar(0.029444357416787054));
+  const Vec r162 = r130*Scalar(0.003341862043757506);
   const Vec r163 = r52 - r77;
+  const Vec r164 = r53 - r78;
   const Scalar t137 = t64*s4;
-  const Vec r164 = t137*r3 + r37 - r138*c4;
-  const Vec r165 = -r139*c4;
+  const Vec r165 = t137*r3 + r38 - r139*c4;
   const Vec r166 = -r140*c4;
   const Vec r167 = -r141*c4;
+  const Vec r168 = -r142*c4;
   const Scalar t138 = -t63*c4;
-  const Vec r168 = t138*r3
-      + (r162*Scalar(0.028683086443649003) - r47*Scalar(0.805042845487996) - r19 - r21*Scalar(0.029444357416787054) - r126*Scalar(0.0001571093086805868) - r146*Scalar(0.0033519232310129134))
-      - r134*s4 - r164*Scalar(0.012640978859357558);
-  const Vec r169 = -(r135*s4 + (r147*Scalar(0.0033519232310129134) + r127*Scalar(0.0001571093086805868)) + r165*Scalar(0.012640978859357558));
-  const Vec r170 = r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20
-      - r22*Scalar(0.029444357416787054) - r128*Scalar(0.0001571093086805868)
-      - r148*Scalar(0.0033519232310129134) - r136*s4 - r166*Scalar(0.012640978859357558);
-  const Vec r171 = -(r137*s4 + (r149*Scalar(0.0033519232310129134) + r129*Scalar(0.0001571093086805868) + r167*Scalar(0.012640978859357558)));
+  const Vec r169 = t138*r3
+      + (r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20 - r22*Scalar(0.029444357416787054) - r127*Scalar(0.0001571093086805868) - r147*Scalar(0.0033519232310129134))
+      - r135*s4 - r165*Scalar(0.012640978859357558);
+  const Vec r170 = -(r136*s4 + (r148*Scalar(0.0033519232310129134) + r128*Scalar(0.0001571093086805868)) + r166*Scalar(0.012640978859357558));
+  const Vec r171 = r164*Scalar(0.028683086443649003) - r49*Scalar(0.805042845487996) - r21
+      - r23*Scalar(0.029444357416787054) - r129*Scalar(0.0001571093086805868)
+      - r149*Scalar(0.0033519232310129134) - r137*s4 - r167*Scalar(0.012640978859357558);
+  const Vec r172 = -(r138*s4 + (r150*Scalar(0.0033519232310129134) + r130*Scalar(0.0001571093086805868) + r168*Scalar(0.012640978859357558)));
   const Scalar t73 = t68*c3 - t69*s3;
   const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r172 = r154*c3 + (t139*r2 - r158*s3);
-  const Vec r173 = r155*c3 - r159*s3;
+  const Vec r173 = r155*c3 + (t139*r2 - r159*s3);
   const Vec r174 = r156*c3 - r160*s3;
   const Vec r175 = r157*c3 - r161*s3;
+  const Vec r176 = r158*c3 - r162*s3;
   const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r176 = r154*s3 + (t73*r2 + r158*c3);
-  const Vec r177 = r155*s3 + r159*c3;
+  const Vec r177 = r155*s3 + (t73*r2 + r159*c3);
   const Vec r178 = r156*s3 + r160*c3;
   const Vec r179 = r157*s3 + r161*c3;
+  const Vec r180 = r158*s3 + r162*c3;
   const Scalar t75 = t65*Scalar(0.06377551020408163)
       + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r180 = r142*Scalar(0.06377551020408163)
-      + (r150*Scalar(0.012428571428571428) + (r25*Scalar(2.329278273809524) + (r35*Scalar(2.8763233418367347) + r49) + r57*Scalar(2.2690558035714288)));
-  const Vec r181 = r143*Scalar(0.06377551020408163) + r151*Scalar(0.012428571428571428);
-  const Vec r182 = r144*Scalar(0.06377551020408163)
-      + (r152*Scalar(0.012428571428571428) + (r27*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50 + r58*Scalar(2.2690558035714288))));
-  const Vec r183 = r145*Scalar(0.06377551020408163) + r153*Scalar(0.012428571428571428);
+  const Vec r181 = r143*Scalar(0.06377551020408163)
+      + (r151*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50) + r58*Scalar(2.2690558035714288)));
+  const Vec r182 = r144*Scalar(0.06377551020408163) + r152*Scalar(0.012428571428571428);
+  const Vec r183 = r145*Scalar(0.06377551020408163)
+      + (r153*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r37*Scalar(2.8763233418367347) + r51 + r59*Scalar(2.2690558035714288))));
+  const Vec r184 = r146*Scalar(0.06377551020408163) + r154*Scalar(0.012428571428571428);
   const Scalar t76 = t63*c4 + t16;
   const Scalar t140 = -t63*s4;
-  const Vec r184 = r134*c4 + (t140*r3 + r25);
-  const Vec r185 = r135*c4;
-  const Vec r186 = r136*c4 + r27;
-  const Vec r187 = r137*c4;
+  const Vec r185 = r135*c4 + (t140*r3 + r26);
+  const Vec r186 = r136*c4;
+  const Vec r187 = r137*c4 + r28;
+  const Vec r188 = r138*c4;
   const Scalar t77 = t64*s4
       + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
       + t76*Scalar(79.10779783163265);
   const Scalar t141 = t64*c4;
-  const Vec r188 = r138*s4
-      + (t141*r3 + (r150*Scalar(0.26516326530612244) + (r32*Scalar(66.5614900085034) - r51 + r34*Scalar(63.68516666666667) - r59*Scalar(2.2690558035714288))))
-      + r184*Scalar(79.10779783163265);
-  const Vec r189 = r139*s4 + r151*Scalar(0.26516326530612244) + r185*Scalar(79.10779783163265);
-  const Vec r190 = r140*s4
-      + (r152*Scalar(0.26516326530612244) + (r33*Scalar(130.24665667517007) + (r53 - r52) - r60*Scalar(2.2690558035714288)))
-      + r186*Scalar(79.10779783163265);
-  const Vec r191 = r187*Scalar(79.10779783163265) + (r153*Scalar(0.26516326530612244) + r141*s4);
+  const Vec r189 = r139*s4
+      + (t141*r3 + (r151*Scalar(0.26516326530612244) + (r33*Scalar(66.5614900085034) - r52 + r35*Scalar(63.68516666666667) - r60*Scalar(2.2690558035714288))))
+      + r185*Scalar(79.10779783163265);
+  const Vec r190 = r140*s4 + r152*Scalar(0.26516326530612244) + r186*Scalar(79.10779783163265);
+  const Vec r191 = r141*s4
+      + (r153*Scalar(0.26516326530612244) + (r34*Scalar(130.24665667517007) + (r54 - r53) - r61*Scalar(2.2690558035714288)))
+      + r187*Scalar(79.10779783163265);
+  const Vec r192 = r188*Scalar(79.10779783163265) + (r154*Scalar(0.26516326530612244) + r142*s4);
   const Scalar t78 = t1*qd[1];
-  const Vec r192 = r6*qd[1];
-  const Vec r193 = r7*qd[1] + t1*r1;
+  const Vec r193 = r6*qd[1];
+  const Vec r194 = r7*qd[1] + t1*r1;
   const Scalar t79 = (t0*t0);
   const Scalar t142 = t0*Scalar(2);
-  const Vec r194 = r4*t142;
-  const Vec r195 = t142*r5;
+  const Vec r195 = r4*t142;
+  const Vec r196 = t142*r5;
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r196 = -r10;
   const Vec r197 = -r11;
+  const Vec r198 = -r12;
   const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r198 = t143*r2 - r188*s23 + (t143*r1 + r180*c23);
-  const Vec r199 = r181*c23 - r189*s23;
+  const Vec r199 = t143*r8 + r181*c23 - r189*s23;
   const Vec r200 = r182*c23 - r190*s23;
   const Vec r201 = r183*c23 - r191*s23;
-  const Vec r202 = r13 - r194;
+  const Vec r202 = r184*c23 - r192*s23;
   const Vec r203 = r14 - r195;
+  const Vec r204 = r15 - r196;
   const Scalar t83 = t10 - t79;
-  const Vec r204 = -r194;
-  const Vec r205 = r16 - r195;
+  const Vec r205 = -r195;
+  const Vec r206 = r17 - r196;
   const Scalar t84 = t67*Scalar(0.0013455407854634802)
       + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
       - t73*Scalar(0.13996079574310688);
-  const Vec r206 = r150*Scalar(0.0013455407854634802)
-      + (r196*Scalar(0.02569825536155428) - (r192*Scalar(0.015362473534819262) + r9*Scalar(0.007681236767409631)) + (r204*Scalar(0.7469110106831914) - r23*Scalar(3.624627099796509)) + r57*Scalar(0.40263205597517354) - r59*Scalar(0.011855242163588823))
-      - r172*Scalar(0.13996079574310688);
-  const Vec r207 = r151*Scalar(0.0013455407854634802) - r173*Scalar(0.13996079574310688);
-  const Vec r208 = r152*Scalar(0.0013455407854634802)
-      + (r197*Scalar(0.02569825536155428) - r193*Scalar(0.015362473534819262) - r24*Scalar(3.624627099796509) - r60*Scalar(0.011855242163588823) + (r205*Scalar(0.7469110106831914) + r58*Scalar(0.40263205597517354)))
-      - r174*Scalar(0.13996079574310688);
-  const Vec r209 = r153*Scalar(0.0013455407854634802) - r175*Scalar(0.13996079574310688);
+  const Vec r207 = r151*Scalar(0.0013455407854634802)
+      + (r197*Scalar(0.02569825536155428) - (r193*Scalar(0.015362473534819262) + r10*Scalar(0.007681236767409631)) + (r205*Scalar(0.7469110106831914) - r24*Scalar(3.624627099796509)) + (r58*Scalar(0.40263205597517354) - r60*Scalar(0.011855242163588823)))
+      - r173*Scalar(0.13996079574310688);
+  const Vec r208 = r152*Scalar(0.0013455407854634802) - r174*Scalar(0.13996079574310688);
+  const Vec r209 = r153*Scalar(0.0013455407854634802)
+      + (r198*Scalar(0.02569825536155428) - r194*Scalar(0.015362473534819262) - r25*Scalar(3.624627099796509) - r61*Scalar(0.011855242163588823) + (r206*Scalar(0.7469110106831914) + r59*Scalar(0.40263205597517354)))
+      - r175*Scalar(0.13996079574310688);
+  const Vec r210 = r154*Scalar(0.0013455407854634802) - r176*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r210 = r14 - r16;
+  const Vec r211 = r15 - r17;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r211 = r9*Scalar(1.7331917907777477) - r13*Scalar(0.02569825536155428)
-      - (r10*Scalar(0.7469110106831914) + r192*Scalar(0.1582435182410141))
-      + r25*Scalar(0.007681236767409631) - r176*Scalar(0.13996079574310688);
-  const Vec r212 = -r177*Scalar(0.13996079574310688);
-  const Vec r213 = r26*Scalar(0.007681236767409631)
-      - (r11*Scalar(0.7469110106831914) + r193*Scalar(0.1582435182410141) + r210*Scalar(0.02569825536155428))
-      - r178*Scalar(0.13996079574310688);
-  const Vec r214 = -r179*Scalar(0.13996079574310688);
+  const Vec r212 = r10*Scalar(1.7331917907777477) - r14*Scalar(0.02569825536155428)
+      - r193*Scalar(0.1582435182410141) - r11*Scalar(0.7469110106831914)
+      + r26*Scalar(0.007681236767409631) - r177*Scalar(0.13996079574310688);
+  const Vec r213 = -r178*Scalar(0.13996079574310688);
+  const Vec r214 = r27*Scalar(0.007681236767409631)
+      - (r12*Scalar(0.7469110106831914) + r194*Scalar(0.1582435182410141) + r211*Scalar(0.02569825536155428))
+      - r179*Scalar(0.13996079574310688);
+  const Vec r215 = -r180*Scalar(0.13996079574310688);
   const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r215 = r206*c2 + t144*r1 - r211*s2;
-  const Vec r216 = r207*c2 - r212*s2;
+  const Vec r216 = r207*c2 + t144*r1 - r212*s2;
   const Vec r217 = r208*c2 - r213*s2;
   const Vec r218 = r209*c2 - r214*s2;
-  const Vec r219 = r168 + r176;
+  const Vec r219 = r210*c2 - r215*s2;
   const Vec r220 = r169 + r177;
   const Vec r221 = r170 + r178;
   const Vec r222 = r171 + r179;
-  const Vec r223 = r215*Scalar(0.924226165) - r198*Scalar(0.004704);
+  const Vec r223 = r172 + r180;
   const Vec r224 = r216*Scalar(0.924226165) - r199*Scalar(0.004704);
   const Vec r225 = r217*Scalar(0.924226165) - r200*Scalar(0.004704);
   const Vec r226 = r218*Scalar(0.924226165) - r201*Scalar(0.004704);
+  const Vec r227 = r219*Scalar(0.924226165) - r202*Scalar(0.004704);
   const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r227 = r219*Scalar(0.372123081)
-      + (r10*Scalar(1.601861202) + (r15*Scalar(0.023751) + r9*Scalar(0.690314699) + t145*r1) + r202*Scalar(0.0070992));
-  const Vec r228 = r220*Scalar(0.372123081);
-  const Vec r229 = r221*Scalar(0.372123081) + (r203*Scalar(0.0070992) + r11*Scalar(1.601861202));
-  const Vec r230 = r222*Scalar(0.372123081);
-  const Vec r231 = r168*Scalar(0.372123081);
+  const Vec r228 = r220*Scalar(0.372123081)
+      + (r10*Scalar(0.690314699) + r16*Scalar(0.023751) + t145*r1 + r11*Scalar(1.601861202) + r203*Scalar(0.0070992));
+  const Vec r229 = r221*Scalar(0.372123081);
+  const Vec r230 = r222*Scalar(0.372123081) + (r204*Scalar(0.0070992) + r12*Scalar(1.601861202));
+  const Vec r231 = r223*Scalar(0.372123081);
   const Vec r232 = r169*Scalar(0.372123081);
   const Vec r233 = r170*Scalar(0.372123081);
   const Vec r234 = r171*Scalar(0.372123081);
-  const Vec r235 = -r142*Scalar(0.0003);
+  const Vec r235 = r172*Scalar(0.372123081);
   const Vec r236 = -r143*Scalar(0.0003);
   const Vec r237 = -r144*Scalar(0.0003);
   const Vec r238 = -r145*Scalar(0.0003);
-  const Vec r239 = -r118*Scalar(0.00024216);
+  const Vec r239 = -r146*Scalar(0.0003);
   const Vec r240 = -r119*Scalar(0.00024216);
   const Vec r241 = -r120*Scalar(0.00024216);
   const Vec r242 = -r121*Scalar(0.00024216);
-  const Vec r243 = r106*Scalar(4e-05);
+  const Vec r243 = -r122*Scalar(0.00024216);
   const Vec r244 = r107*Scalar(4e-05);
   const Vec r245 = r108*Scalar(4e-05);
   const Vec r246 = r109*Scalar(4e-05);
-  dtau_dq[0] = r223[0];
-  dtau_dq[1] = r223[1];
-  dtau_dq[2] = r223[2];
-  dtau_dq[3] = r223[3];
-  dtau_dq[4] = r224[0];
-  dtau_dq[5] = r224[1];
-  dtau_dq[6] = r227[0];
-  dtau_dq[7] = r227[1];
-  dtau_dq[8] = r227[2];
-  dtau_dq[9] = r227[3];
-  dtau_dq[10] = r228[0];
-  dtau_dq[11] = r228[1];
-  dtau_dq[12] = r231[0];
-  dtau_dq[13] = r231[1];
-  dtau_dq[14] = r231[2];
-  dtau_dq[15] = r231[3];
-  dtau_dq[16] = r232[0];
-  dtau_dq[17] = r232[1];
-  dtau_dq[18] = r235[0];
-  dtau_dq[19] = r235[1];
-  dtau_dq[20] = r235[2];
-  dtau_dq[21] = r235[3];
-  dtau_dq[22] = r236[0];
-  dtau_dq[23] = r236[1];
-  dtau_dq[24] = r239[0];
-  dtau_dq[25] = r239[1];
-  dtau_dq[26] = r239[2];
-  dtau_dq[27] = r239[3];
-  dtau_dq[28] = r240[0];
-  dtau_dq[29] = r240[1];
-  dtau_dq[30] = r243[0];
-  dtau_dq[31] = r243[1];
-  dtau_dq[32] = r243[2];
-  dtau_dq[33] = r243[3];
-  dtau_dq[34] = r244[0];
-  dtau_dq[35] = r244[1];
-  dtau_dqd[0] = r225[0];
-  dtau_dqd[1] = r225[1];
-  dtau_dqd[2] = r225[2];
-  dtau_dqd[3] = r225[3];
-  dtau_dqd[4] = r226[0];
-  dtau_dqd[5] = r226[1];
-  dtau_dqd[6] = r229[0];
-  dtau_dqd[7] = r229[1];
-  dtau_dqd[8] = r229[2];
-  dtau_dqd[9] = r229[3];
-  dtau_dqd[10] = r230[0];
-  dtau_dqd[11] = r230[1];
-  dtau_dqd[12] = r233[0];
-  dtau_dqd[13] = r233[1];
-  dtau_dqd[14] = r233[2];
-  dtau_dqd[15] = r233[3];
-  dtau_dqd[16] = r234[0];
-  dtau_dqd[17] = r234[1];
-  dtau_dqd[18] = r237[0];
-  dtau_dqd[19] = r237[1];
-  dtau_dqd[20] = r237[2];
-  dtau_dqd[21] = r237[3];
-  dtau_dqd[22] = r238[0];
-  dtau_dqd[23] = r238[1];
-  dtau_dqd[24] = r241[0];
-  dtau_dqd[25] = r241[1];
-  dtau_dqd[26] = r241[2];
-  dtau_dqd[27] = r241[3];
-  dtau_dqd[28] = r242[0];
-  dtau_dqd[29] = r242[1];
-  dtau_dqd[30] = r245[0];
-  dtau_dqd[31] = r245[1];
-  dtau_dqd[32] = r245[2];
-  dtau_dqd[33] = r245[3];
-  dtau_dqd[34] = r246[0];
-  dtau_dqd[35] = r246[1];
+  const Vec r247 = r110*Scalar(4e-05);
+  dtau_dq[0] = r224[0];
+  dtau_dq[1] = r224[1];
+  dtau_dq[2] = r224[2];
+  dtau_dq[3] = r224[3];
+  dtau_dq[4] = r225[0];
+  dtau_dq[5] = r225[1];
+  dtau_dq[6] = r228[0];
+  dtau_dq[7] = r228[1];
+  dtau_dq[8] = r228[2];
+  dtau_dq[9] = r228[3];
+  dtau_dq[10] = r229[0];
+  dtau_dq[11] = r229[1];
+  dtau_dq[12] = r232[0];
+  dtau_dq[13] = r232[1];
+  dtau_dq[14] = r232[2];
+  dtau_dq[15] = r232[3];
+  dtau_dq[16] = r233[0];
+  dtau_dq[17] = r233[1];
+  dtau_dq[18] = r236[0];
+  dtau_dq[19] = r236[1];
+  dtau_dq[20] = r236[2];
+  dtau_dq[21] = r236[3];
+  dtau_dq[22] = r237[0];
+  dtau_dq[23] = r237[1];
+  dtau_dq[24] = r240[0];
+  dtau_dq[25] = r240[1];
+  dtau_dq[26] = r240[2];
+  dtau_dq[27] = r240[3];
+  dtau_dq[28] = r241[0];
+  dtau_dq[29] = r241[1];
+  dtau_dq[30] = r244[0];
+  dtau_dq[31] = r244[1];
+  dtau_dq[32] = r244[2];
+  dtau_dq[33] = r244[3];
+  dtau_dq[34] = r245[0];
+  dtau_dq[35] = r245[1];
+  dtau_dqd[0] = r226[0];
+  dtau_dqd[1] = r226[1];
+  dtau_dqd[2] = r226[2];
+  dtau_dqd[3] = r226[3];
+  dtau_dqd[4] = r227[0];
+  dtau_dqd[5] = r227[1];
+  dtau_dqd[6] = r230[0];
+  dtau_dqd[7] = r230[1];
+  dtau_dqd[8] = r230[2];
+  dtau_dqd[9] = r230[3];
+  dtau_dqd[10] = r231[0];
+  dtau_dqd[11] = r231[1];
+  dtau_dqd[12] = r234[0];
+  dtau_dqd[13] = r234[1];
+  dtau_dqd[14] = r234[2];
+  dtau_dqd[15] = r234[3];
+  dtau_dqd[16] = r235[0];
+  dtau_dqd[17] = r235[1];
+  dtau_dqd[18] = r238[0];
+  dtau_dqd[19] = r238[1];
+  dtau_dqd[20] = r238[2];
+  dtau_dqd[21] = r238[3];
+  dtau_dqd[22] = r239[0];
+  dtau_dqd[23] = r239[1];
+  dtau_dqd[24] = r242[0];
+  dtau_dqd[25] = r242[1];
+  dtau_dqd[26] = r242[2];
+  dtau_dqd[27] = r242[3];
+  dtau_dqd[28] = r243[0];
+  dtau_dqd[29] = r243[1];
+  dtau_dqd[30] = r246[0];
+  dtau_dqd[31] = r246[1];
+  dtau_dqd[32] = r246[2];
+  dtau_dqd[33] = r246[3];
+  dtau_dqd[34] = r247[0];
+  dtau_dqd[35] = r247[1];
   #else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
@@ -6787,7 +6799,7 @@ void inverse_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 1663 mul, 1230 add, 12 div, 0 sqrt.
+// From a precomputed State (see make_state): 1658 mul, 1224 add, 12 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq,
@@ -6924,7 +6936,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 1663 mul, 1230 add, 12 div, 12 sin/cos, 0 sqrt.
+// 1658 mul, 1224 add, 12 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq, Scalar* dqdd_dqd,

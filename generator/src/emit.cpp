@@ -216,9 +216,9 @@ std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunc
         body.push_back(v == 0 ? "#if " + l.condition
                               : (l.condition.empty() ? "#else" : "#elif " + l.condition));
       body.push_back(fmt::format("using Vec = typename detail::Lanes<Scalar, {}>::type;", l.width));
-      for (int k : l.units) {  // the unit vector of lane k
-        body.push_back(fmt::format("Vec r{}{{}};", k));
-        body.push_back(fmt::format("r{0}[{0}] = Scalar(1);", k));
+      for (const auto& [name, lanes] : l.masks) {  // 1 in these lanes, 0 in the others
+        body.push_back("Vec " + name + "{};");
+        for (int k : lanes) body.push_back(fmt::format("{}[{}] = Scalar(1);", name, k));
       }
       CppPrinter lp = pr;
       // In the program's order: each statement followed by its vectors (the first-use order of

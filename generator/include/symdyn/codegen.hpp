@@ -63,7 +63,8 @@ struct LaneVariant {
   // named like "r12[3]").
   Program program;
   std::set<std::string> vectors;
-  std::vector<int> units;  // lanes k whose unit vector r<k> (1 in lane k, 0 elsewhere) it reads
+  // The constant vectors it reads, by name: 1 in the given lanes, 0 in the others.
+  std::vector<std::pair<std::string, std::vector<int>>> masks;
   // The same computation on scalars, one statement per lane (the verifier evaluates it).
   Program lanes;
   OpCount scalar_ops, vector_ops;

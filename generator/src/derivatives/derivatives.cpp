@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <set>
@@ -139,9 +140,15 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
       next_t = std::max(next_t, std::stoi(name.substr(1)) + 1);
   }
   int next_r = width;
-  std::set<int> units;
-  std::vector<GiNaC::symbol> unit;
-  for (int k = 0; k < width; ++k) unit.emplace_back("r" + std::to_string(k));
+  // The constant vectors: 1 in the given lanes, 0 in the others (r<k> for lane k alone).
+  std::map<std::vector<int>, GiNaC::symbol> masks;
+  auto mask = [&](const std::vector<int>& lanes) {
+    auto it = masks.find(lanes);
+    if (it == masks.end())
+      it = masks.emplace(lanes, GiNaC::symbol("r" + std::to_string(lanes.size() == 1 ? lanes[0] : next_r++)))
+               .first;
+    return it->second;
+  };
   // The tangent vectors of each statement, by (block, chunk); absent: zero.
   std::map<std::string, std::map<Key, GiNaC::symbol>> tangents;
   // The scalar symbol of lane k of vector r (for `lanes`).
@@ -191,12 +198,18 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
         vec += c * r;
         for (int k = 0; k < width; ++k) lane[static_cast<size_t>(k)] += c * lane_of.at(r.get_name())[static_cast<size_t>(k)];
       }
+      // Lanes with the same coefficient (the joints of an angle sum) share one product.
+      std::vector<std::pair<ex, std::vector<int>>> groups;
       for (const auto& [k, c0] : seeds[key]) {
         if (c0.is_zero()) continue;
         const ex c = scalar_temp(c0);
-        units.insert(k);
-        vec += c * unit[static_cast<size_t>(k)];
-        lane[static_cast<size_t>(k)] += c;
+        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first.is_equal(c); });
+        if (g == groups.end()) groups.push_back({c, {k}});
+        else g->second.push_back(k);
+      }
+      for (const auto& [c, lanes] : groups) {
+        vec += c * mask(lanes);
+        for (int k : lanes) lane[static_cast<size_t>(k)] += c;
       }
       if (vec.is_zero()) continue;
       if (isa<GiNaC::symbol>(vec) && lane_of.count(ex_to<GiNaC::symbol>(vec).get_name())) {
@@ -266,19 +279,11 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
   };
   prune(v.program);
   prune(v.lanes);
-  std::set<int> read_units;
-  for (int k : units) {
-    const std::string name = "r" + std::to_string(k);
-    for (const auto& a : v.program.body) {
-      std::map<std::string, ex> syms;
-      symbols_of(a.rhs, syms);
-      if (syms.count(name)) {
-        read_units.insert(k);
-        break;
-      }
-    }
+  for (const auto& [lanes, r] : masks) {
+    bool read = false;
+    for (size_t k = 0; k < v.program.body.size() && !read; ++k) read = v.program.body[k].rhs.has(r);
+    if (read) v.masks.push_back({r.get_name(), lanes});
   }
-  v.units.assign(read_units.begin(), read_units.end());
   // Operations: the scalar statements, and the vector ones (a product of a scalar and a vector,
   // a sum of two vectors: one each).
   Program scalars, vectors;
