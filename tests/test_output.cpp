@@ -416,7 +416,8 @@ std::string definition_body(const std::string& header, const std::string& functi
   // parameters (on the same line or the next) starting with `params`.
   auto matches = [&](size_t at) {
     size_t p = header.find_first_not_of(" \n", at + start.size());
-    return header.compare(p, params.size(), params) == 0 && header.find('{', at) < header.find(';', at);
+    return header.compare(p, params.size(), params) == 0 &&
+           header.find('{', at) < header.find(';', at);
   };
   size_t at = header.find(start);
   while (at != std::string::npos && !matches(at)) at = header.find(start, at + 1);
@@ -455,9 +456,10 @@ std::vector<std::string> statements_of(const std::string& body) {
 TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's statements in order",
           "[output]") {
   const std::string header = read_file(kSourceDir + "/generated/puma560_dynamics.hpp");
-  const auto tau = statements_of(definition_body(header, "inverse_dynamics", "const State<Scalar>& x"));
-  const auto body = statements_of(definition_body(
-      header, "inverse_dynamics_derivatives", "const State<Scalar>& x, const Scalar* qd"));
+  const auto tau =
+      statements_of(definition_body(header, "inverse_dynamics", "const State<Scalar>& x"));
+  const auto body = statements_of(definition_body(header, "inverse_dynamics_derivatives",
+                                                  "const State<Scalar>& x, const Scalar* qd"));
   REQUIRE(tau.size() > 100);
   REQUIRE(!body.empty());
   // tau's temporaries in its order.
@@ -507,7 +509,8 @@ TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's sta
       } else {
         continue;  // "r3[3] = Scalar(1);" of a unit vector
       }
-      for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), vec_read); it != std::sregex_iterator(); ++it) {
+      for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), vec_read);
+           it != std::sregex_iterator(); ++it) {
         INFO(st);
         const std::string name = (*it)[1];
         if (name == m[1]) continue;
@@ -524,15 +527,16 @@ TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's sta
       if (std::find(tau_temps.begin(), tau_temps.end(), t) != tau_temps.end()) kept.push_back(t);
     CHECK(kept.size() > tau_temps.size() / 2);
     CHECK(std::is_sorted(kept.begin(), kept.end(), [&](const std::string& a, const std::string& b) {
-      return std::find(tau_temps.begin(), tau_temps.end(), a) < std::find(tau_temps.begin(), tau_temps.end(), b);
+      return std::find(tau_temps.begin(), tau_temps.end(), a) <
+             std::find(tau_temps.begin(), tau_temps.end(), b);
     }));
   }
   REQUIRE(k < body.size());
   CHECK(body[k] == directives[3]);
   // Two joints: the narrowest vector holds each block's directions, so there is one body.
   const std::string two = read_file(kSourceDir + "/generated/craig_2r_dynamics.hpp");
-  const std::string two_body = definition_body(two, "inverse_dynamics_derivatives",
-                                               "const Parameters<Scalar>& p, const State<Scalar>& x");
+  const std::string two_body = definition_body(
+      two, "inverse_dynamics_derivatives", "const Parameters<Scalar>& p, const State<Scalar>& x");
   REQUIRE(!two_body.empty());
   CHECK(two_body.find('#') == std::string::npos);
   CHECK(two_body.find("using Vec = typename detail::Lanes<Scalar, 2>::type;") != std::string::npos);

@@ -233,7 +233,8 @@ std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunc
       }
       for (size_t k = 0; k < l.program.outputs.size(); ++k) {
         int depth = 0;
-        body.push_back(f.outputs[k] + " = " + lp.print_scheduled(l.program.outputs[k], depth) + ";");
+        body.push_back(f.outputs[k] + " = " + lp.print_scheduled(l.program.outputs[k], depth) +
+                       ";");
       }
     }
     if (f.lanes.size() > 1) body.push_back("#endif");

@@ -3,17 +3,16 @@
 // against KDL and the runtime RNEA) and against central differences of the generated tau, for
 // the PUMA 560 (friction, angle sums) and the Panda. Each build reports the width its flags
 // select, which must be the widest the CPU runs (-march=native).
-#include "puma560_dynamics.hpp"
-#include "panda_dynamics.hpp"
-
-#include <catch2/catch.hpp>
+#include "lanes.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include "lanes.hpp"
+#include "panda_dynamics.hpp"
+#include "puma560_dynamics.hpp"
 
 using lanes_test::Build;
 using lanes_test::Derivatives;
@@ -31,7 +30,8 @@ int cpu_width(bool avx512) {
 // Largest |a - b| / max(1, |b|) over the entries.
 double worst(const std::vector<double>& a, const std::vector<double>& b) {
   double w = 0;
-  for (size_t k = 0; k < a.size(); ++k) w = std::max(w, std::abs(a[k] - b[k]) / std::max(1.0, std::abs(b[k])));
+  for (size_t k = 0; k < a.size(); ++k)
+    w = std::max(w, std::abs(a[k] - b[k]) / std::max(1.0, std::abs(b[k])));
   return w;
 }
 
@@ -59,7 +59,8 @@ void compare(int n, Derivatives wide, Derivatives reference, Tau tau) {
       (j < n ? qm[j] : qdm[j - n]) -= h;
       tau(qp.data(), qdp.data(), qdd.data(), tp.data());
       tau(qm.data(), qdm.data(), qdd.data(), tm.data());
-      for (int i = 0; i < n; ++i) fd[(j < n ? 0 : n * n) + i * n + j % n] = (tp[i] - tm[i]) / (2 * h);
+      for (int i = 0; i < n; ++i)
+        fd[(j < n ? 0 : n * n) + i * n + j % n] = (tp[i] - tm[i]) / (2 * h);
     }
     CHECK(worst(a, fd) <= 1e-6);
   }

@@ -1,7 +1,7 @@
 // -march=native -mno-avx512f: the 4-lane body on a machine with AVX (lanes.hpp).
-#include "lanes4/puma560_dynamics.hpp"
-#include "lanes4/panda_dynamics.hpp"
 #include "lanes.hpp"
+#include "lanes4/panda_dynamics.hpp"
+#include "lanes4/puma560_dynamics.hpp"
 
 namespace lanes_test {
 

@@ -1,7 +1,7 @@
 // -march=native: the 8-lane body on a machine with AVX-512 (lanes.hpp).
-#include "lanes8/puma560_dynamics.hpp"
-#include "lanes8/panda_dynamics.hpp"
 #include "lanes.hpp"
+#include "lanes8/panda_dynamics.hpp"
+#include "lanes8/puma560_dynamics.hpp"
 
 namespace lanes_test {
 

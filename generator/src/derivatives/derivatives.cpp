@@ -132,11 +132,13 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
           {{block, lane / width}, lane % width, d});
     }
   // Fresh names: scalar temporaries continue tau's t numbering; vectors are r0, r1, ..., of
-  // which r0 .. r{width-1} are the unit vectors.
+  // which r0 .. r{width-1} are the unit vectors (a constant of several lanes is numbered as the
+  // other vectors).
   int next_t = 0;
   for (const auto& a : p.body) {
     const std::string& name = a.lhs.get_name();
-    if (name.size() > 1 && name[0] == 't' && name.find_first_not_of("0123456789", 1) == std::string::npos)
+    if (name.size() > 1 && name[0] == 't' &&
+        name.find_first_not_of("0123456789", 1) == std::string::npos)
       next_t = std::max(next_t, std::stoi(name.substr(1)) + 1);
   }
   int next_r = width;
@@ -145,8 +147,11 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
   auto mask = [&](const std::vector<int>& lanes) {
     auto it = masks.find(lanes);
     if (it == masks.end())
-      it = masks.emplace(lanes, GiNaC::symbol("r" + std::to_string(lanes.size() == 1 ? lanes[0] : next_r++)))
-               .first;
+      it =
+          masks
+              .emplace(lanes,
+                       GiNaC::symbol("r" + std::to_string(lanes.size() == 1 ? lanes[0] : next_r++)))
+              .first;
     return it->second;
   };
   // The tangent vectors of each statement, by (block, chunk); absent: zero.
@@ -196,16 +201,20 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
       std::vector<ex> lane(static_cast<size_t>(width), ex(0));
       for (const auto& [c, r] : terms[key]) {
         vec += c * r;
-        for (int k = 0; k < width; ++k) lane[static_cast<size_t>(k)] += c * lane_of.at(r.get_name())[static_cast<size_t>(k)];
+        for (int k = 0; k < width; ++k)
+          lane[static_cast<size_t>(k)] += c * lane_of.at(r.get_name())[static_cast<size_t>(k)];
       }
       // Lanes with the same coefficient (the joints of an angle sum) share one product.
       std::vector<std::pair<ex, std::vector<int>>> groups;
       for (const auto& [k, c0] : seeds[key]) {
         if (c0.is_zero()) continue;
         const ex c = scalar_temp(c0);
-        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first.is_equal(c); });
-        if (g == groups.end()) groups.push_back({c, {k}});
-        else g->second.push_back(k);
+        auto g = std::find_if(groups.begin(), groups.end(),
+                              [&](const auto& x) { return x.first.is_equal(c); });
+        if (g == groups.end())
+          groups.push_back({c, {k}});
+        else
+          g->second.push_back(k);
       }
       for (const auto& [c, lanes] : groups) {
         vec += c * mask(lanes);
@@ -287,7 +296,8 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
   // Operations: the scalar statements, and the vector ones (a product of a scalar and a vector,
   // a sum of two vectors: one each).
   Program scalars, vectors;
-  for (const auto& a : v.program.body) (v.vectors.count(a.lhs.get_name()) ? vectors : scalars).body.push_back(a);
+  for (const auto& a : v.program.body)
+    (v.vectors.count(a.lhs.get_name()) ? vectors : scalars).body.push_back(a);
   scalars.outputs = v.program.outputs;
   v.scalar_ops = count_ops(scalars);
   v.vector_ops = count_ops(vectors);
@@ -309,8 +319,8 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                    const std::function<void(const std::string&)>& starting,
                    const std::function<GeneratedFunction(const std::string&)>& base,
                    const std::function<Program(const std::string&, bool sums)>& raw,
-                   const Finish& finish,
-                   const std::function<void(GeneratedFunction&)>& trig_use, bool every_program) {
+                   const Finish& finish, const std::function<void(GeneratedFunction&)>& trig_use,
+                   bool every_program) {
   const int n = g.dof;
   const std::string p = g.parameters.empty() ? "" : "p, ";
   auto timed = [&](const std::string& name, const std::function<GeneratedFunction()>& build) {
@@ -359,8 +369,9 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
     for (int i = 0; i < n; ++i) viscous.push_back(tree.bodies[i].viscous);
     GeneratedFunction f;
     f.name = "inverse_dynamics_derivatives";
-    f.arguments = "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, "
-                  "Scalar* dtau_dqd";
+    f.arguments =
+        "const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, "
+        "Scalar* dtau_dqd";
     const std::pair<int, const char*> widths[] = {
         {8, "defined(__AVX512F__)"}, {4, "defined(__AVX__)"}, {2, ""}};
     for (const auto& [w, condition] : widths) {
@@ -376,25 +387,26 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
     const int trig = f.ops.trig;
     std::string counts;
     for (const LaneVariant& l : f.lanes)
-      counts += fmt::format("{}{} lanes{}: {} mul, {} add, {} div on scalars and {} mul, {} add on "
-                            "vectors",
-                            counts.empty() ? "" : "; ", l.width,
-                            l.condition[0] ? std::string(" (") + l.condition + ")" : std::string(" (otherwise)"),
-                            l.scalar_ops.mul, l.scalar_ops.add, l.scalar_ops.div, l.vector_ops.mul,
-                            l.vector_ops.add);
+      counts += fmt::format(
+          "{}{} lanes{}: {} mul, {} add, {} div on scalars and {} mul, {} add on "
+          "vectors",
+          counts.empty() ? "" : "; ", l.width,
+          l.condition[0] ? std::string(" (") + l.condition + ")" : std::string(" (otherwise)"),
+          l.scalar_ops.mul, l.scalar_ops.add, l.scalar_ops.div, l.vector_ops.mul, l.vector_ops.add);
     f.ops = f.lanes.front().scalar_ops;
     f.ops += f.lanes.front().vector_ops;
     f.ops.trig = trig;
-    f.doc = "d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d "
-            "tau_i / d q_j (d tau/d qdd is M(q)), by forward-mode differentiation of its program "
-            "on vectors of directions (detail::Lanes): each statement is followed by its "
-            "derivatives along d/dq_1..d/dq_n and d/dqd_1..d/dqd_n, a few vector operations for "
-            "all of them. " +
-            counts + "; the counts below are those of the first." +
-            std::string(g.has_friction ? " Friction: the viscous coefficients are on the diagonal "
-                                         "of dtau_dqd; Coulomb friction is constant away from "
-                                         "qd_i = 0 and contributes 0."
-                                       : "");
+    f.doc =
+        "d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d "
+        "tau_i / d q_j (d tau/d qdd is M(q)), by forward-mode differentiation of its program "
+        "on vectors of directions (detail::Lanes): each statement is followed by its "
+        "derivatives along d/dq_1..d/dq_n and d/dqd_1..d/dqd_n, a few vector operations for "
+        "all of them. " +
+        counts + "; the counts below are those of the first." +
+        std::string(g.has_friction ? " Friction: the viscous coefficients are on the diagonal "
+                                     "of dtau_dqd; Coulomb friction is constant away from "
+                                     "qd_i = 0 and contributes 0."
+                                   : "");
     return f;
   });
 

@@ -45,14 +45,16 @@ std::vector<std::vector<GiNaC::ex>> jacobian(ProgramBuilder& b, const Program& p
 
 // The derivative functions of the header, appended to g.functions where `want` says so:
 //   inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd)   the Jacobian of tau's program
-//       (from `base("inverse_dynamics")`), plus the viscous friction coefficients on the diagonal
-//       of dtau_dqd (Coulomb friction is constant away from qd = 0: derivative 0);
-//   gravity_derivatives(q, dG_dq)                                  of G's program;
+//       (from `base("inverse_dynamics")`) on vectors of 8, 4 and 2 lanes (lane_jacobian, one
+//       LaneVariant each), plus the viscous friction coefficients on the diagonal of dtau_dqd
+//       (Coulomb friction is constant away from qd = 0: derivative 0); `trig_use` sets the
+//       sines and cosines it reads (codegen.cpp);
+//   gravity_derivatives(q, dG_dq)                                  of G's program (jacobian);
 //   forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, Minv)   calls forward_dynamics,
 //       inverse_dynamics_derivatives at that qdd and mass_matrix, then Minv by an unrolled
 //       LDL^T of M and dqdd/dx = -Minv dtau/dx (differentiate M(q) qdd(q) + h(q, qd) = tau).
 // All are row-major dof x dof, [i*dof + j] = d out_i / d x_j. `finish` optimizes a program
-// (codegen.cpp's finish with the model's symbols and options). The Jacobians are taken of two
+// (codegen.cpp's finish with the model's symbols and options). G's Jacobian is taken of two
 // programs, and the cheaper result kept: the optimized program of the function (`base`) and the
 // customized Newton-Euler's own program before optimization (`raw`, with angle sums and without),
 // whose statements are the small recursive steps of the iteration.
@@ -65,8 +67,7 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                    const std::function<void(const std::string&)>& starting,
                    const std::function<GeneratedFunction(const std::string&)>& base,
                    const std::function<Program(const std::string&, bool sums)>& raw,
-                   const Finish& finish,
-                   const std::function<void(GeneratedFunction&)>& trig_use,
+                   const Finish& finish, const std::function<void(GeneratedFunction&)>& trig_use,
                    bool every_program = false);
 
 // inverse_dynamics_derivatives on vectors of `width` lanes: the statements of `p` (tau's
