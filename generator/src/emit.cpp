@@ -164,17 +164,28 @@ std::vector<std::string> sum_formulas(const GeneratedModel& g, const std::vector
 
 bool takes_q(const GeneratedFunction& f) { return f.arguments.rfind("const Scalar* q,", 0) == 0; }
 
-// The statements of a function's body (FromState or FromQ), without its declarations of
-// unused arguments.
-// The statements (k >= 0: body[k]) and outputs (k < 0: output -k - 1) of `p` in its own
-// order: the body, then the outputs.
-std::vector<int> program_order(const Program& p) {
-  std::vector<int> order;
-  for (size_t k = 0; k < p.body.size(); ++k) order.push_back(static_cast<int>(k));
-  for (size_t k = 0; k < p.outputs.size(); ++k) order.push_back(-static_cast<int>(k) - 1);
-  return order;
+// `p`'s statements, then its outputs (assigned to `outputs`), appended to `body` with the
+// balanced printer: "const Vec" for the statements named in `vectors` (a LaneVariant's), "const
+// Scalar" for the others.
+void print_program(const Program& p, const std::vector<std::string>& outputs,
+                   const std::set<std::string>& vectors, CppPrinter& pr,
+                   std::vector<std::string>& body) {
+  for (const Assignment& a : p.body) {
+    if (!a.comment.empty()) body.push_back("// " + a.comment);
+    int depth = 0;
+    const std::string rhs = pr.print_scheduled(a.rhs, depth);
+    body.push_back((vectors.count(a.lhs.get_name()) ? "const Vec " : "const Scalar ") +
+                   a.lhs.get_name() + " = " + rhs + ";");
+    pr.set_depth(a.lhs.get_name(), depth);
+  }
+  for (size_t k = 0; k < p.outputs.size(); ++k) {
+    int depth = 0;
+    body.push_back(outputs[k] + " = " + pr.print_scheduled(p.outputs[k], depth) + ";");
+  }
 }
 
+// The statements of a function's body (FromState or FromQ), without its declarations of
+// unused arguments.
 std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunction& f,
                                     CppPrinter& pr, Variant variant) {
   std::set<int> joints(f.cos_joints.begin(), f.cos_joints.end());
@@ -220,41 +231,14 @@ std::vector<std::string> body_lines(const GeneratedModel& g, const GeneratedFunc
         body.push_back("Vec " + name + "{};");
         for (int k : lanes) body.push_back(fmt::format("{}[{}] = Scalar(1);", name, k));
       }
-      CppPrinter lp = pr;
       // In the program's order: each statement followed by its vectors (the first-use order of
       // the scalar derivatives was 15% slower here, measured on the Panda).
-      for (const Assignment& a : l.program.body) {
-        if (!a.comment.empty()) body.push_back("// " + a.comment);
-        int depth = 0;
-        const std::string rhs = lp.print_scheduled(a.rhs, depth);
-        body.push_back((l.vectors.count(a.lhs.get_name()) ? "const Vec " : "const Scalar ") +
-                       a.lhs.get_name() + " = " + rhs + ";");
-        lp.set_depth(a.lhs.get_name(), depth);
-      }
-      for (size_t k = 0; k < l.program.outputs.size(); ++k) {
-        int depth = 0;
-        body.push_back(f.outputs[k] + " = " + lp.print_scheduled(l.program.outputs[k], depth) +
-                       ";");
-      }
+      CppPrinter lp = pr;
+      print_program(l.program, f.outputs, l.vectors, lp, body);
     }
     if (f.lanes.size() > 1) body.push_back("#endif");
-    std::vector<std::string> all = f.prologue;
-    all.insert(all.end(), body.begin(), body.end());
-    all.insert(all.end(), f.epilogue.begin(), f.epilogue.end());
-    return all;
-  }
-  for (int item : program_order(f.program)) {
-    int depth = 0;
-    if (item < 0) {  // output -item - 1
-      const size_t k = static_cast<size_t>(-item - 1);
-      body.push_back(f.outputs[k] + " = " + pr.print_scheduled(f.program.outputs[k], depth) + ";");
-      continue;
-    }
-    const Assignment& a = f.program.body[static_cast<size_t>(item)];
-    if (!a.comment.empty()) body.push_back("// " + a.comment);
-    const std::string rhs = pr.print_scheduled(a.rhs, depth);
-    body.push_back("const Scalar " + a.lhs.get_name() + " = " + rhs + ";");
-    pr.set_depth(a.lhs.get_name(), depth);
+  } else {
+    print_program(f.program, f.outputs, {}, pr, body);
   }
   std::vector<std::string> all = f.prologue;
   all.insert(all.end(), body.begin(), body.end());
