@@ -15,8 +15,8 @@
 //   craig_coriolis:                7 mul, 1 add, 0 div, 1 sin/cos, 0 sqrt
 //   craig_centrifugal:             3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //   forward_dynamics:              26 mul, 14 add, 2 div, 4 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  34 mul, 12 add, 0 div, 4 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  87 mul, 48 add, 4 div, 4 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  32 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  85 mul, 47 add, 4 div, 4 sin/cos, 0 sqrt
 //   gravity_derivatives:           8 mul, 3 add, 0 div, 4 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -130,9 +130,8 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-
-// Lanes<Scalar, W>::type: W values of Scalar, one per direction d/dq_j or d/dqd_j, for the
-// derivative functions' forward mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
+// Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
+// functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
 // vector of W doubles (SSE2, AVX or AVX-512 instructions, as the target allows); otherwise, and
 // for every other scalar (float, autodiff, a SIMD scalar), an array.
@@ -689,11 +688,13 @@ void forward_dynamics(
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 19 mul, 7 add, 0
-// div on scalars and 15 mul, 5 add on vectors; the counts below are those of the first.
-// From a precomputed State (see make_state): 34 mul, 12 add, 0 div, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 2
+// lanes (otherwise): 14 mul, 5 add, 0 div on scalars and 18 mul, 6 add on vectors; the counts below
+// are those of the first.
+// From a precomputed State (see make_state): 32 mul, 11 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
@@ -705,59 +706,58 @@ void inverse_dynamics_derivatives(
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
-  Vec r5{};
-  r5[0] = Scalar(1);
-  r5[1] = Scalar(1);
-  Vec r1{};
-  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[0] = Scalar(1);
+  r2[1] = Scalar(1);
   // Link 1, outward
-  const Scalar t0 = c1*p.g;
-  const Scalar t15 = -s1*p.g;
-  const Vec r2 = t15*r0;
+  const Scalar t0 = c1 * p.g;
   const Scalar t2 = p.m1 + p.m2;
   const Scalar t4 = t2*p.l1;
   // Link 2, outward
   const Scalar t5 = qdd[0] + qdd[1];
-  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
-  const Vec r3 = t0*r0;
-  const Scalar t16 = -Scalar(2)*p.l1*qd[0];
-  const Vec r4 = t16*r0;
+  const Scalar t6 = s1 * p.g - (qd[0] * qd[0]) * p.l1;
   const Scalar t7 = t0 + p.l1*qdd[0];
   const Scalar t8 = qd[0] + qd[1];
-  const Vec r6 = r5;
-  const Scalar t9 = (t8*t8);
-  const Scalar t17 = t8*Scalar(2);
-  const Vec r7 = t17*r6;
-  const Scalar t18 = -(t6*c2 + t7*s2);
-  const Vec r8 = t18*r1 + (r2*c2 - r3*s2);
-  const Vec r9 = -s2*r4;
+  const Scalar t9 = (t8 * t8);
   const Scalar t11 = p.l2*p.m2;
-  const Scalar t12 = t11*t5;
-  const Vec r10 = r8*t11;
-  const Vec r11 = r9*t11;
+  const Scalar t12 = t11 * t5;
   // Link 2, inward
-  const Scalar t19 = -s2*t11;
-  const Scalar t20 = -(c2*(t9*t11) + s2*t12);
-  const Vec r12 = t20*r1;
-  const Vec r13 = t19*r7;
-  const Vec r14 = r10 + (r12*p.l1 + r2*t4);
-  const Vec r15 = r13*p.l1 + r11;
-  dtau_dq[0] = r14[0];
-  dtau_dq[1] = r14[1];
-  dtau_dq[2] = r10[0];
-  dtau_dq[3] = r10[1];
-  dtau_dqd[0] = r15[0];
-  dtau_dqd[1] = r15[1];
-  dtau_dqd[2] = r11[0];
-  dtau_dqd[3] = r11[1];
+  const Vec r3 = p.l1 * r0;
+  const Scalar t15 = -t9 * t11;
+  const Scalar t16 = -s2 * t11;
+  const Vec r4 = t11 * r2;
+  const Vec r5 = t16 * r3;
+  const Scalar t17 = t8 * Scalar(2);
+  const Vec r6 = r5 * t17;
+  const Vec r7 = c2 * r4;
+  const Vec r8 = -s2 * r4;
+  const Scalar t18 = -Scalar(2) * p.l1 * qd[0];
+  const Vec r9 = r7 + t4 * r0;
+  const Vec r10 = r9 * p.g;
+  const Vec r11 = t7 * r4 + t12 * r3;
+  const Vec r12 = r6 + r8 * t18;
+  const Vec r13 = r8 * p.g;
+  const Vec r14 = t15 * r3 - t6 * r4;
+  const Vec r15 = r13 * c1 - r10 * s1;
+  const Vec r16 = r14 * c2 - r11 * s2;
+  dtau_dq[0] = r15[0];
+  dtau_dq[1] = r16[0];
+  dtau_dq[2] = r15[1];
+  dtau_dq[3] = r16[1];
+  dtau_dqd[0] = r12[0];
+  dtau_dqd[1] = r6[0];
+  dtau_dqd[2] = r12[1];
+  dtau_dqd[3] = r6[1];
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 19 mul, 7 add, 0
-// div on scalars and 15 mul, 5 add on vectors; the counts below are those of the first.
-// 34 mul, 12 add, 0 div, 4 sin/cos, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 2
+// lanes (otherwise): 14 mul, 5 add, 0 div on scalars and 18 mul, 6 add on vectors; the counts below
+// are those of the first.
+// 32 mul, 11 add, 0 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,
@@ -775,57 +775,54 @@ void inverse_dynamics_derivatives(
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
-  Vec r5{};
-  r5[0] = Scalar(1);
-  r5[1] = Scalar(1);
-  Vec r1{};
-  r1[1] = Scalar(1);
+  Vec r2{};
+  r2[0] = Scalar(1);
+  r2[1] = Scalar(1);
   // Link 1, outward
-  const Scalar t0 = c1*p.g;
-  const Scalar t15 = -s1*p.g;
-  const Vec r2 = t15*r0;
+  const Scalar t0 = c1 * p.g;
   const Scalar t2 = p.m1 + p.m2;
   const Scalar t4 = t2*p.l1;
   // Link 2, outward
   const Scalar t5 = qdd[0] + qdd[1];
-  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
-  const Vec r3 = t0*r0;
-  const Scalar t16 = -Scalar(2)*p.l1*qd[0];
-  const Vec r4 = t16*r0;
+  const Scalar t6 = s1 * p.g - (qd[0] * qd[0]) * p.l1;
   const Scalar t7 = t0 + p.l1*qdd[0];
   const Scalar t8 = qd[0] + qd[1];
-  const Vec r6 = r5;
-  const Scalar t9 = (t8*t8);
-  const Scalar t17 = t8*Scalar(2);
-  const Vec r7 = t17*r6;
-  const Scalar t18 = -(t6*c2 + t7*s2);
-  const Vec r8 = t18*r1 + (r2*c2 - r3*s2);
-  const Vec r9 = -s2*r4;
+  const Scalar t9 = (t8 * t8);
   const Scalar t11 = p.l2*p.m2;
-  const Scalar t12 = t11*t5;
-  const Vec r10 = r8*t11;
-  const Vec r11 = r9*t11;
+  const Scalar t12 = t11 * t5;
   // Link 2, inward
-  const Scalar t19 = -s2*t11;
-  const Scalar t20 = -(c2*(t9*t11) + s2*t12);
-  const Vec r12 = t20*r1;
-  const Vec r13 = t19*r7;
-  const Vec r14 = r10 + (r12*p.l1 + r2*t4);
-  const Vec r15 = r13*p.l1 + r11;
-  dtau_dq[0] = r14[0];
-  dtau_dq[1] = r14[1];
-  dtau_dq[2] = r10[0];
-  dtau_dq[3] = r10[1];
-  dtau_dqd[0] = r15[0];
-  dtau_dqd[1] = r15[1];
-  dtau_dqd[2] = r11[0];
-  dtau_dqd[3] = r11[1];
+  const Vec r3 = p.l1 * r0;
+  const Scalar t15 = -t9 * t11;
+  const Scalar t16 = -s2 * t11;
+  const Vec r4 = t11 * r2;
+  const Vec r5 = t16 * r3;
+  const Scalar t17 = t8 * Scalar(2);
+  const Vec r6 = r5 * t17;
+  const Vec r7 = c2 * r4;
+  const Vec r8 = -s2 * r4;
+  const Scalar t18 = -Scalar(2) * p.l1 * qd[0];
+  const Vec r9 = r7 + t4 * r0;
+  const Vec r10 = r9 * p.g;
+  const Vec r11 = t7 * r4 + t12 * r3;
+  const Vec r12 = r6 + r8 * t18;
+  const Vec r13 = r8 * p.g;
+  const Vec r14 = t15 * r3 - t6 * r4;
+  const Vec r15 = r13 * c1 - r10 * s1;
+  const Vec r16 = r14 * c2 - r11 * s2;
+  dtau_dq[0] = r15[0];
+  dtau_dq[1] = r16[0];
+  dtau_dq[2] = r15[1];
+  dtau_dq[3] = r16[1];
+  dtau_dqd[0] = r12[0];
+  dtau_dqd[1] = r6[0];
+  dtau_dqd[2] = r12[1];
+  dtau_dqd[3] = r6[1];
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 87 mul, 48 add, 4 div, 0 sqrt.
+// From a precomputed State (see make_state): 85 mul, 47 add, 4 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
@@ -862,7 +859,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 87 mul, 48 add, 4 div, 4 sin/cos, 0 sqrt.
+// 85 mul, 47 add, 4 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,

@@ -15,8 +15,8 @@
 //   craig_coriolis:                5 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
 //   craig_centrifugal:             4 mul, 1 add, 0 div, 2 sin/cos, 0 sqrt
 //   forward_dynamics:              21 mul, 8 add, 2 div, 2 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  54 mul, 14 add, 0 div, 2 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  104 mul, 43 add, 4 div, 4 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  40 mul, 12 add, 0 div, 2 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  90 mul, 41 add, 4 div, 4 sin/cos, 0 sqrt
 //   gravity_derivatives:           3 mul, 0 add, 0 div, 1 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -130,9 +130,8 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-
-// Lanes<Scalar, W>::type: W values of Scalar, one per direction d/dq_j or d/dqd_j, for the
-// derivative functions' forward mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
+// Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
+// functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
 // vector of W doubles (SSE2, AVX or AVX-512 instructions, as the target allows); otherwise, and
 // for every other scalar (float, autodiff, a SIMD scalar), an array.
@@ -629,11 +628,13 @@ void forward_dynamics(
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 22 mul, 2 add, 0
-// div on scalars and 32 mul, 12 add on vectors; the counts below are those of the first.
-// From a precomputed State (see make_state): 54 mul, 14 add, 0 div, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 2
+// lanes (otherwise): 15 mul, 1 add, 0 div on scalars and 25 mul, 11 add on vectors; the counts
+// below are those of the first.
+// From a precomputed State (see make_state): 40 mul, 12 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* qdd,
@@ -648,62 +649,51 @@ void inverse_dynamics_derivatives(
   // Link 1, outward
   const Scalar t2 = p.l2*p.m2;
   const Scalar t3 = t2*p.l2;
-  const Scalar t5 = s2*qd[0];
-  const Scalar t15 = c2*qd[0];
-  const Vec r2 = t15*r1;
-  const Vec r3 = s2*r0;
+  const Scalar t5 = s2 * qd[0];
   // Link 2, outward
-  const Scalar t6 = c2*qd[0];
-  const Scalar t16 = -s2*qd[0];
-  const Vec r4 = t16*r1;
-  const Vec r5 = c2*r0;
-  const Scalar t7 = s2*qdd[0];
-  const Scalar t17 = c2*qdd[0];
-  const Vec r6 = t17*r1;
-  const Scalar t18 = p.l1*qd[0];
-  const Scalar t19 = -s2*p.g;
-  const Vec r7 = r2*t18 + t19*r1;
-  const Scalar t20 = t5*p.l1;
-  const Vec r8 = t20*r0 + r3*t18;
+  const Scalar t6 = c2 * qd[0];
+  const Scalar t7 = s2 * qdd[0];
   // Link 2, inward
-  const Scalar t9 = t5*(Scalar(2)*qd[1]);
-  const Scalar t21 = Scalar(2)*qd[1];
-  const Vec r9 = r2*t21;
-  const Scalar t22 = t5*Scalar(2);
-  const Vec r10 = t22*r1 + r3*t21;
-  const Scalar t23 = -s2*qdd[0];
-  const Vec r11 = t23*r1 - r9;
-  const Vec r12 = -r10;
-  const Vec r13 = -r11*t2;
-  const Vec r14 = -r12*t2;
-  const Scalar t12 = p.l1*qdd[0]*t2 - t9*t3;
-  const Vec r15 = -r9*t3;
-  const Vec r16 = -r10*t3;
+  const Scalar t9 = t5 * (Scalar(2) * qd[1]);
+  const Scalar t12 = p.l1 * qdd[0] * t2 - t9 * t3;
   const Scalar t13 = -t7*t3;
-  const Vec r17 = -r6*t3;
-  const Vec r18 = r2*t6 + r4*t5;
-  const Vec r19 = r3*t6 + r5*t5;
-  const Scalar t24 = t13*c2 - t12*s2;
-  const Vec r20 = r15*c2 + r17*s2 - r13*p.l1 + t24*r1;
-  const Vec r21 = r16*c2 - r14*p.l1;
-  const Vec r22 = r18*t3 + r7*t2;
-  const Vec r23 = r8*t2 + r19*t3;
-  dtau_dq[0] = r20[0];
-  dtau_dq[1] = r20[1];
-  dtau_dq[2] = r22[0];
-  dtau_dq[3] = r22[1];
-  dtau_dqd[0] = r21[0];
-  dtau_dqd[1] = r21[1];
-  dtau_dqd[2] = r23[0];
-  dtau_dqd[3] = r23[1];
+  const Vec r2 = t3 * r1;
+  const Vec r3 = s2 * r0;
+  const Vec r4 = c2 * r0;
+  const Vec r5 = -p.l1 * r0;
+  const Vec r6 = -r5 * t2;
+  const Vec r7 = -(r4 * t3 + r6);
+  const Scalar t15 = t5 * Scalar(2);
+  const Scalar t16 = Scalar(2) * qd[1];
+  const Vec r8 = t2 * r1;
+  const Scalar t17 = t5 * p.l1;
+  const Scalar t18 = p.l1 * qd[0];
+  const Vec r9 = -r3 * t3;
+  const Vec r10 = t5 * r2;
+  const Vec r11 = r7 * t16 + (t6 * r2 + r8 * t18);
+  const Vec r12 = t12 * r0 + (r10 * qd[0] + (r6 * qdd[0] + r8 * p.g));
+  const Vec r13 = r11 * s2 + (r10 * c2 + t17 * r8);
+  const Vec r14 = r7 * t15;
+  const Vec r15 = r11 * qd[0] + (r9 * qdd[0] + t13 * r0);
+  const Vec r16 = r15 * c2 - r12 * s2;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r16[0];
+  dtau_dq[2] = Scalar(0);
+  dtau_dq[3] = r16[1];
+  dtau_dqd[0] = r13[0];
+  dtau_dqd[1] = r14[0];
+  dtau_dqd[2] = r13[1];
+  dtau_dqd[3] = r14[1];
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 2 lanes (otherwise): 22 mul, 2 add, 0
-// div on scalars and 32 mul, 12 add on vectors; the counts below are those of the first.
-// 54 mul, 14 add, 0 div, 2 sin/cos, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 2
+// lanes (otherwise): 15 mul, 1 add, 0 div on scalars and 25 mul, 11 add on vectors; the counts
+// below are those of the first.
+// 40 mul, 12 add, 0 div, 2 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* qdd,
@@ -720,60 +710,47 @@ void inverse_dynamics_derivatives(
   // Link 1, outward
   const Scalar t2 = p.l2*p.m2;
   const Scalar t3 = t2*p.l2;
-  const Scalar t5 = s2*qd[0];
-  const Scalar t15 = c2*qd[0];
-  const Vec r2 = t15*r1;
-  const Vec r3 = s2*r0;
+  const Scalar t5 = s2 * qd[0];
   // Link 2, outward
-  const Scalar t6 = c2*qd[0];
-  const Scalar t16 = -s2*qd[0];
-  const Vec r4 = t16*r1;
-  const Vec r5 = c2*r0;
-  const Scalar t7 = s2*qdd[0];
-  const Scalar t17 = c2*qdd[0];
-  const Vec r6 = t17*r1;
-  const Scalar t18 = p.l1*qd[0];
-  const Scalar t19 = -s2*p.g;
-  const Vec r7 = r2*t18 + t19*r1;
-  const Scalar t20 = t5*p.l1;
-  const Vec r8 = t20*r0 + r3*t18;
+  const Scalar t6 = c2 * qd[0];
+  const Scalar t7 = s2 * qdd[0];
   // Link 2, inward
-  const Scalar t9 = t5*(Scalar(2)*qd[1]);
-  const Scalar t21 = Scalar(2)*qd[1];
-  const Vec r9 = r2*t21;
-  const Scalar t22 = t5*Scalar(2);
-  const Vec r10 = t22*r1 + r3*t21;
-  const Scalar t23 = -s2*qdd[0];
-  const Vec r11 = t23*r1 - r9;
-  const Vec r12 = -r10;
-  const Vec r13 = -r11*t2;
-  const Vec r14 = -r12*t2;
-  const Scalar t12 = p.l1*qdd[0]*t2 - t9*t3;
-  const Vec r15 = -r9*t3;
-  const Vec r16 = -r10*t3;
+  const Scalar t9 = t5 * (Scalar(2) * qd[1]);
+  const Scalar t12 = p.l1 * qdd[0] * t2 - t9 * t3;
   const Scalar t13 = -t7*t3;
-  const Vec r17 = -r6*t3;
-  const Vec r18 = r2*t6 + r4*t5;
-  const Vec r19 = r3*t6 + r5*t5;
-  const Scalar t24 = t13*c2 - t12*s2;
-  const Vec r20 = r15*c2 + r17*s2 - r13*p.l1 + t24*r1;
-  const Vec r21 = r16*c2 - r14*p.l1;
-  const Vec r22 = r18*t3 + r7*t2;
-  const Vec r23 = r8*t2 + r19*t3;
-  dtau_dq[0] = r20[0];
-  dtau_dq[1] = r20[1];
-  dtau_dq[2] = r22[0];
-  dtau_dq[3] = r22[1];
-  dtau_dqd[0] = r21[0];
-  dtau_dqd[1] = r21[1];
-  dtau_dqd[2] = r23[0];
-  dtau_dqd[3] = r23[1];
+  const Vec r2 = t3 * r1;
+  const Vec r3 = s2 * r0;
+  const Vec r4 = c2 * r0;
+  const Vec r5 = -p.l1 * r0;
+  const Vec r6 = -r5 * t2;
+  const Vec r7 = -(r4 * t3 + r6);
+  const Scalar t15 = t5 * Scalar(2);
+  const Scalar t16 = Scalar(2) * qd[1];
+  const Vec r8 = t2 * r1;
+  const Scalar t17 = t5 * p.l1;
+  const Scalar t18 = p.l1 * qd[0];
+  const Vec r9 = -r3 * t3;
+  const Vec r10 = t5 * r2;
+  const Vec r11 = r7 * t16 + (t6 * r2 + r8 * t18);
+  const Vec r12 = t12 * r0 + (r10 * qd[0] + (r6 * qdd[0] + r8 * p.g));
+  const Vec r13 = r11 * s2 + (r10 * c2 + t17 * r8);
+  const Vec r14 = r7 * t15;
+  const Vec r15 = r11 * qd[0] + (r9 * qdd[0] + t13 * r0);
+  const Vec r16 = r15 * c2 - r12 * s2;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r16[0];
+  dtau_dq[2] = Scalar(0);
+  dtau_dq[3] = r16[1];
+  dtau_dqd[0] = r13[0];
+  dtau_dqd[1] = r14[0];
+  dtau_dqd[2] = r13[1];
+  dtau_dqd[3] = r14[1];
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 104 mul, 43 add, 4 div, 0 sqrt.
+// From a precomputed State (see make_state): 90 mul, 41 add, 4 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const State<Scalar>& x, const Scalar* qd, const Scalar* tau,
@@ -810,7 +787,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 104 mul, 43 add, 4 div, 4 sin/cos, 0 sqrt.
+// 90 mul, 41 add, 4 div, 4 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Parameters<Scalar>& p, const Scalar* q, const Scalar* qd, const Scalar* tau,

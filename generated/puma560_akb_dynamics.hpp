@@ -15,8 +15,8 @@
 //   craig_coriolis:                733 mul, 603 add, 0 div, 8 sin/cos, 0 sqrt
 //   craig_centrifugal:             205 mul, 126 add, 0 div, 8 sin/cos, 0 sqrt
 //   forward_dynamics:              424 mul, 255 add, 6 div, 8 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  554 mul, 376 add, 0 div, 8 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  1658 mul, 1224 add, 12 div, 12 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  394 mul, 287 add, 0 div, 8 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  1498 mul, 1135 add, 12 div, 12 sin/cos, 0 sqrt
 //   gravity_derivatives:           53 mul, 23 add, 0 div, 8 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -129,9 +129,8 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-
-// Lanes<Scalar, W>::type: W values of Scalar, one per direction d/dq_j or d/dqd_j, for the
-// derivative functions' forward mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
+// Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
+// functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
 // vector of W doubles (SSE2, AVX or AVX-512 instructions, as the target allows); otherwise, and
 // for every other scalar (float, autodiff, a SIMD scalar), an array.
@@ -3554,13 +3553,15 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 214
-// mul, 123 add, 0 div on scalars and 336 mul, 251 add on vectors; 4 lanes (defined(__AVX__)): 214
-// mul, 123 add, 0 div on scalars and 445 mul, 293 add on vectors; 2 lanes (otherwise): 214 mul, 123
-// add, 0 div on scalars and 668 mul, 437 add on vectors; the counts below are those of the first.
-// From a precomputed State (see make_state): 550 mul, 374 add, 0 div, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 8
+// lanes (defined(__AVX512F__)): 158 mul, 103 add, 0 div on scalars and 232 mul, 182 add on vectors;
+// 4 lanes (defined(__AVX__)): 158 mul, 103 add, 0 div on scalars and 335 mul, 246 add on vectors; 2
+// lanes (otherwise): 158 mul, 103 add, 0 div on scalars and 498 mul, 363 add on vectors; the counts
+// below are those of the first.
+// From a precomputed State (see make_state): 390 mul, 285 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq,
@@ -3581,9 +3582,6 @@ void inverse_dynamics_derivatives(
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
-  Vec r12{};
-  r12[1] = Scalar(1);
-  r12[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
@@ -3593,1591 +3591,1232 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t89 = c2*qd[0];
-  const Vec r8 = t89*r1;
-  const Vec r9 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t90 = -s2*qd[0];
-  const Vec r10 = t90*r1;
-  const Vec r11 = c2*r0;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r13 = r12;
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2*qdd[0];
-  const Scalar t91 = c2*qdd[0];
-  const Vec r14 = t91*r1;
-  const Scalar t5 = t0*t1;
-  const Vec r15 = r10*t0 + r8*t1;
-  const Vec r16 = r11*t0 + r9*t1;
+  const Scalar t4 = s2 * qdd[0];
+  const Scalar t5 = t0 * t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
-  const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r17 = r14*Scalar(0.3476146364057434) + t92*r1 + r15;
-  const Scalar t8 = (t1*t1);
-  const Scalar t93 = t1*Scalar(2);
-  const Vec r18 = r10*t93;
-  const Vec r19 = t93*r11;
-  const Scalar t9 = c2*qdd[0];
-  const Scalar t94 = -s2*qdd[0];
-  const Vec r20 = t94*r1;
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r21 = t95*r1;
-  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
-  const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r22 = r18 + t96*r1 + r20*Scalar(0.3476146364057434);
-  const Vec r23 = r19 + r21;
-  const Scalar t12 = t11*c3 - t7*s3;
-  const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r24 = r22*c3 - r17*s3 + t97*r2;
-  const Vec r25 = r23*c3 - r16*s3;
-  const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r26 = r17*c3 + r22*s3 + t12*r2;
-  const Vec r27 = r23*s3 + r16*c3;
-  const Scalar t14 = t0*qd[1];
-  const Vec r28 = r8*qd[1];
-  const Vec r29 = r9*qd[1] + t0*r1;
-  const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r30 = r20 - r28*Scalar(2);
-  const Vec r31 = -r29*Scalar(2);
-  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
-  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r32 = r31 + t98*r0;
-  const Scalar t17 = s23*qd[0];
-  const Scalar t99 = c23*qd[0];
-  const Vec r33 = t99*r12;
-  const Vec r34 = s23*r0;
-  const Scalar t18 = c23*qd[0];
-  const Scalar t100 = -s23*qd[0];
-  const Vec r35 = t100*r12;
-  const Vec r36 = c23*r0;
-  const Scalar t19 = t18*t2;
-  const Vec r37 = r35*t2;
-  const Vec r38 = r36*t2 + t18*r13;
-  const Scalar t20 = t19 + s23*qdd[0];
-  const Scalar t101 = c23*qdd[0];
-  const Vec r39 = r37 + t101*r12;
-  const Scalar t21 = t17*t2;
-  const Vec r40 = r33*t2;
-  const Vec r41 = r34*t2 + t17*r13;
-  const Scalar t22 = c23*qdd[0];
-  const Scalar t102 = -s23*qdd[0];
-  const Vec r42 = t102*r12;
+  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1 * t1);
+  const Scalar t9 = c2 * qdd[0];
+  const Scalar t10 = (qd[1] * qd[1]);
+  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
+  const Scalar t12 = t11 * c3 - t7 * s3;
+  const Scalar t13 = t11 * s3 + t7 * c3;
+  const Scalar t14 = t0 * qd[1];
+  const Scalar t15 = t9 - t14 * Scalar(2);
+  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
+  const Scalar t17 = s23 * qd[0];
+  const Scalar t18 = c23 * qd[0];
+  const Scalar t19 = t18 * t2;
+  const Scalar t20 = t19 + s23 * qdd[0];
+  const Scalar t21 = t17 * t2;
+  const Scalar t22 = c23 * qdd[0];
   const Scalar t23 = t22 - t21;
-  const Vec r43 = r42 - r40;
-  const Vec r44 = -r41;
   // Link 4, outward
-  const Scalar t24 = t17*c4 - s4*t2;
-  const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r45 = t103*r3 + r33*c4;
-  const Vec r46 = r34*c4 - s4*r13;
-  const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r47 = t24*r3 + r33*s4;
-  const Vec r48 = r34*s4 + c4*r13;
+  const Scalar t24 = t17 * c4 - s4 * t2;
+  const Scalar t25 = t17 * s4 + c4 * t2;
   const Scalar t26 = t18 + qd[3];
-  const Vec r49 = r36 + r3;
-  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
-  const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r50 = r39*c4 - r47*qd[3] + t104*r3;
-  const Vec r51 = r38*c4 - r48*qd[3] - t25*r3;
+  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17*t18;
-  const Vec r52 = r33*t18 + r35*t17;
-  const Vec r53 = r34*t18 + r36*t17;
+  const Scalar t29 = t17 * t18;
   const Scalar t30 = t3 - t29;
-  const Vec r54 = -r52;
-  const Vec r55 = -r53;
-  const Scalar t31 = (t18*t18);
-  const Scalar t105 = t18*Scalar(2);
-  const Vec r56 = r35*t105;
-  const Vec r57 = t105*r36;
-  const Scalar t32 = (t2*t2);
-  const Scalar t106 = t2*Scalar(2);
-  const Vec r58 = t106*r13;
+  const Scalar t31 = (t18 * t18);
+  const Scalar t32 = (t2 * t2);
   const Scalar t33 = t31 + t32;
-  const Vec r59 = r57 + r58;
-  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r60 = r54*Scalar(21.334975369458128) + r56 - r24*Scalar(21.27093596059113);
-  const Vec r61 = r55*Scalar(21.334975369458128) + r59 - r25*Scalar(21.27093596059113);
+  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r62 = r39 + r37;
-  const Vec r63 = r38*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r64 = r43 - r40;
-  const Vec r65 = r44 - r41;
-  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r66 = r30*Scalar(21.27093596059113) - r64 + r62*Scalar(21.334975369458128);
-  const Vec r67 = r32*Scalar(21.27093596059113) + (r63*Scalar(21.334975369458128) - r65);
+  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24*c5 + t26*s5;
-  const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r68 = r45*c5 + r35*s5 + t107*r4;
-  const Vec r69 = r46*c5 + r49*s5;
-  const Scalar t39 = t26*c5 - t24*s5;
-  const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r70 = r35*c5 - r45*s5 + t108*r4;
-  const Vec r71 = r49*c5 - r46*s5;
+  const Scalar t38 = t24 * c5 + t26 * s5;
+  const Scalar t39 = t26 * c5 - t24 * s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r72 = r48 + r4;
-  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r73 = r50*c5 + r43*s5 + (r70*qd[4] + t109*r4);
-  const Vec r74 = r51*c5 + t39*r4 + (r71*qd[4] + r44*s5);
-  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
-  const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r75 = r45*qd[3] + r39*s4 + t110*r3;
-  const Vec r76 = r38*s4 + r46*qd[3] + t24*r3;
-  const Scalar t43 = (t17*t17);
-  const Scalar t111 = t17*Scalar(2);
-  const Vec r77 = r33*t111;
-  const Vec r78 = t111*r34;
+  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
+  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
+  const Scalar t43 = (t17 * t17);
   const Scalar t44 = t43 + t32;
-  const Vec r79 = r78 + r58;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r80 = r26*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r52);
-  const Vec r81 = r27*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r53);
-  const Scalar t47 = t34*c4 + t37*s4;
-  const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r82 = r60*c4 + r66*s4 + t112*r3;
-  const Vec r83 = r61*c4 + r67*s4;
-  const Scalar t48 = t38*t39;
-  const Vec r84 = r68*t39 + r70*t38;
-  const Vec r85 = r69*t39 + r71*t38;
+  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34 * c4 + t37 * s4;
+  const Scalar t48 = t38 * t39;
   const Scalar t49 = t48 - t42;
-  const Vec r86 = r84 - r75;
-  const Vec r87 = r85 - r76;
-  const Scalar t50 = (t38*t38) + (t40*t40);
-  const Scalar t113 = t38*Scalar(2);
-  const Scalar t114 = t40*Scalar(2);
-  const Vec r88 = r68*t113 + r47*t114;
-  const Vec r89 = t113*r69 + t114*r72;
-  const Scalar t51 = t39*t40;
-  const Vec r90 = r70*t40 + r47*t39;
-  const Vec r91 = r71*t40 + t39*r72;
+  const Scalar t50 = (t38 * t38) + (t40 * t40);
+  const Scalar t51 = t39 * t40;
   const Scalar t52 = t41 + t51;
-  const Vec r92 = r73 + r90;
-  const Vec r93 = r74 + r91;
-  const Scalar t53 = t37*c4 - t34*s4;
-  const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r94 = r66*c4 - r60*s4 + t115*r3;
-  const Vec r95 = r67*c4 - r61*s4;
-  const Scalar t54 = t47*c5 + t46*s5;
-  const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r96 = r82*c5 + (t116*r4 + r80*s5);
-  const Vec r97 = r83*c5 + r81*s5;
+  const Scalar t53 = t37 * c4 - t34 * s4;
+  const Scalar t54 = t47 * c5 + t46 * s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r98 = r71 + r5;
-  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r99 = r43*c5 - r50*s5 + (t117*r4 - r68*qd[4]);
-  const Vec r100 = r44*c5 - r69*qd[4] - t38*r4 - r51*s5;
+  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.09104273078360534)
-      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
-  const Scalar t118 = -t55*Scalar(0.062289772019434406);
-  const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r101 = r94*Scalar(0.09104273078360534)
-      + (r73*Scalar(0.3771022798056559) + (r70*t119 + t118*r47 + r90));
-  const Vec r102 = r74*Scalar(0.3771022798056559) + (r91 + r98*t119 + t118*r72)
-      + r95*Scalar(0.09104273078360534);
-  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
-  const Scalar t120 = t40*Scalar(1.3333333333333333);
-  const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r103 = r68*t120 + t121*r47 - r99*Scalar(0.13333333333333333);
-  const Vec r104 = t121*r72 + r69*t120 - r100*Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
-      - t54*Scalar(0.24142715559960357);
-  const Scalar t122 = -t55*Scalar(0.16518004625041294);
-  const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r105 = r68*t122 + r70*t123 - r75*Scalar(2.6518004625041294) + r84
-      - r96*Scalar(0.24142715559960357);
-  const Vec r106 = r85 - r76*Scalar(2.6518004625041294) + r98*t123 + t122*r69
-      - r97*Scalar(0.24142715559960357);
-  const Scalar t60 = t49*c5 + t50*s5;
-  const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r107 = r86*c5 + (r88*s5 + t124*r4);
-  const Vec r108 = r87*c5 + r89*s5;
-  const Scalar t61 = t50*c5 - t49*s5;
-  const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r109 = r88*c5 + t125*r4 - r86*s5;
-  const Vec r110 = r89*c5 - r87*s5;
+  const Scalar t57 =
+      t53 * Scalar(0.09104273078360534) +
+      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
+  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
+                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
+  const Scalar t60 = t49 * c5 + t50 * s5;
+  const Scalar t61 = t50 * c5 - t49 * s5;
   // Link 4, inward
-  const Scalar t62 = t58*s5 + t27;
-  const Scalar t126 = t58*c5;
-  const Vec r111 = r103*s5 + (t126*r4 + r50);
-  const Vec r112 = r104*s5 + r51;
-  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
-      + t62*Scalar(0.0008061848762345381);
-  const Scalar t127 = -t26*Scalar(0.00429965267325087);
-  const Scalar t128 = -t25*Scalar(0.00429965267325087);
-  const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r113 = r101*t129 + (t130*r4 + (r47*t127 + t128*r35))
-      + r111*Scalar(0.0008061848762345381);
-  const Vec r114 = r102*t129 + (t128*r49 + r48*t127) + r112*Scalar(0.0008061848762345381);
-  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
-  const Scalar t131 = t26*Scalar(0.2763605442176871);
-  const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r115 = r45*t131 + t132*r35 - r105*Scalar(0.051479591836734694);
-  const Vec r116 = t132*r49 + r46*t131 - r106*Scalar(0.051479591836734694);
-  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
-      - t57*(s5*Scalar(2.1405333333333334));
-  const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r117 = r101*t133
-      + (r103*c5 - (r45*t25 + r43*Scalar(5.333333333333333) + r47*t24) + t134*r4);
-  const Vec r118 = r102*t133 + (r104*c5 - (r44*Scalar(5.333333333333333) + r46*t25 + r48*t24));
-  const Scalar t66 = t52*s4 + t60*c4;
-  const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r119 = r107*c4 + (r92*s4 + t135*r3);
-  const Vec r120 = r108*c4 + r93*s4;
-  const Scalar t67 = t52*c4 - t60*s4;
-  const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r121 = r92*c4 + t136*r3 - r107*s4;
-  const Vec r122 = r93*c4 - r108*s4;
+  const Scalar t62 = t58 * s5 + t27;
+  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
+                     t25 * (t26 * Scalar(0.00429965267325087)) +
+                     t62 * Scalar(0.0008061848762345381);
+  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
+  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
+                     t57 * (s5 * Scalar(2.1405333333333334));
+  const Scalar t66 = t52 * s4 + t60 * c4;
+  const Scalar t67 = t52 * c4 - t60 * s4;
   // Link 3, inward
-  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r123 = r54 + r56*Scalar(0.029444357416787054) - r119*Scalar(0.003341862043757506);
-  const Vec r124 = r59*Scalar(0.029444357416787054) + r55 - r120*Scalar(0.003341862043757506);
-  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r125 = r109*Scalar(0.003341862043757506) + (r77 - r52*Scalar(0.029444357416787054));
-  const Vec r126 = r110*Scalar(0.003341862043757506) + (r79 - r53*Scalar(0.029444357416787054));
-  const Vec r127 = r56 - r77;
-  const Vec r128 = r57 - r78;
-  const Scalar t137 = t64*s4;
-  const Vec r129 = t137*r3 + r42 - r115*c4;
-  const Vec r130 = -r116*c4;
-  const Scalar t138 = -t63*c4;
-  const Vec r131 = r127*Scalar(0.028683086443649003) - r52*Scalar(0.805042845487996) - r24
-      - r26*Scalar(0.029444357416787054) - r109*Scalar(0.0001571093086805868)
-      - r119*Scalar(0.0033519232310129134) + t138*r3 - r113*s4 - r129*Scalar(0.012640978859357558);
-  const Vec r132 = r128*Scalar(0.028683086443649003) - r53*Scalar(0.805042845487996) - r25
-      - r27*Scalar(0.029444357416787054) - r110*Scalar(0.0001571093086805868)
-      - r120*Scalar(0.0033519232310129134) - r114*s4 - r130*Scalar(0.012640978859357558);
-  const Scalar t73 = t68*c3 - t69*s3;
-  const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r133 = r123*c3 + (t139*r2 - r125*s3);
-  const Vec r134 = r124*c3 - r126*s3;
-  const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r135 = r123*s3 + (r125*c3 + t73*r2);
-  const Vec r136 = r124*s3 + r126*c3;
-  const Scalar t75 = t65*Scalar(0.06377551020408163)
-      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r137 = r117*Scalar(0.06377551020408163)
-      + (r121*Scalar(0.012428571428571428) + (r30*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54) + r62*Scalar(2.2690558035714288)));
-  const Vec r138 = r118*Scalar(0.06377551020408163)
-      + (r122*Scalar(0.012428571428571428) + (r32*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r55 + r63*Scalar(2.2690558035714288))));
-  const Scalar t76 = t63*c4 + t16;
-  const Scalar t140 = -t63*s4;
-  const Vec r139 = r113*c4 + (t140*r3 + r30);
-  const Vec r140 = r114*c4 + r32;
-  const Scalar t77 = t64*s4
-      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
-      + t76*Scalar(79.10779783163265);
-  const Scalar t141 = t64*c4;
-  const Vec r141 = r115*s4
-      + (t141*r3 + (r121*Scalar(0.26516326530612244) + (r37*Scalar(66.5614900085034) - r56 + r39*Scalar(63.68516666666667) - r64*Scalar(2.2690558035714288))))
-      + r139*Scalar(79.10779783163265);
-  const Vec r142 = r116*s4
-      + (r122*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + (r58 - r57) - r65*Scalar(2.2690558035714288)))
-      + r140*Scalar(79.10779783163265);
-  const Scalar t78 = t1*qd[1];
-  const Vec r143 = r10*qd[1];
-  const Vec r144 = r11*qd[1] + t1*r1;
-  const Scalar t79 = (t0*t0);
-  const Scalar t142 = t0*Scalar(2);
-  const Vec r145 = r8*t142;
-  const Vec r146 = t142*r9;
+  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
+  const Scalar t69 =
+      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
+  const Scalar t73 = t68 * c3 - t69 * s3;
+  const Scalar t74 = t68 * s3 + t69 * c3;
+  const Scalar t75 =
+      t65 * Scalar(0.06377551020408163) +
+      (t67 * Scalar(0.012428571428571428) +
+       (t16 * Scalar(2.329278273809524) +
+        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63 * c4 + t16;
+  const Scalar t77 = t64 * s4 +
+                     (t67 * Scalar(0.26516326530612244) +
+                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
+                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
+                     t76 * Scalar(79.10779783163265);
+  const Scalar t78 = t1 * qd[1];
+  const Scalar t79 = (t0 * t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r147 = -r15;
-  const Vec r148 = -r16;
-  const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r149 = t143*r12 + r137*c23 - r141*s23;
-  const Vec r150 = r138*c23 - r142*s23;
-  const Vec r151 = r18 - r145;
-  const Vec r152 = r19 - r146;
   const Scalar t83 = t10 - t79;
-  const Vec r153 = -r145;
-  const Vec r154 = r21 - r146;
-  const Scalar t84 = t67*Scalar(0.0013455407854634802)
-      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
-      - t73*Scalar(0.13996079574310688);
-  const Vec r155 = r121*Scalar(0.0013455407854634802)
-      + (r147*Scalar(0.02569825536155428) - (r143*Scalar(0.015362473534819262) + r14*Scalar(0.007681236767409631)) + (r153*Scalar(0.7469110106831914) - r28*Scalar(3.624627099796509)) + (r62*Scalar(0.40263205597517354) - r64*Scalar(0.011855242163588823)))
-      - r133*Scalar(0.13996079574310688);
-  const Vec r156 = r122*Scalar(0.0013455407854634802)
-      + (r148*Scalar(0.02569825536155428) - r144*Scalar(0.015362473534819262) - r29*Scalar(3.624627099796509) - r65*Scalar(0.011855242163588823) + (r154*Scalar(0.7469110106831914) + r63*Scalar(0.40263205597517354)))
-      - r134*Scalar(0.13996079574310688);
+  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
+                     (t35 * Scalar(0.40263205597517354) -
+                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
+                       t78 * Scalar(0.015362473534819262)) +
+                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
+                       t36 * Scalar(0.011855242163588823))) -
+                     t73 * Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r157 = r19 - r21;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r158 = r14*Scalar(1.7331917907777477) - r143*Scalar(0.1582435182410141)
-      - r18*Scalar(0.02569825536155428) - r15*Scalar(0.7469110106831914)
-      + r30*Scalar(0.007681236767409631) - r135*Scalar(0.13996079574310688);
-  const Vec r159 = r31*Scalar(0.007681236767409631)
-      - (r144*Scalar(0.1582435182410141) + r16*Scalar(0.7469110106831914) + r157*Scalar(0.02569825536155428))
-      - r136*Scalar(0.13996079574310688);
-  const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r160 = r155*c2 + t144*r1 - r158*s2;
-  const Vec r161 = r156*c2 - r159*s2;
-  const Vec r162 = r131 + r135;
-  const Vec r163 = r132 + r136;
-  const Vec r164 = r160*Scalar(0.924226165) - r149*Scalar(0.004704);
-  const Vec r165 = r161*Scalar(0.924226165) - r150*Scalar(0.004704);
-  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r166 = r162*Scalar(0.372123081)
-      + (r14*Scalar(0.690314699) + r20*Scalar(0.023751) + t145*r1 + r15*Scalar(1.601861202) + r151*Scalar(0.0070992));
-  const Vec r167 = r163*Scalar(0.372123081) + (r152*Scalar(0.0070992) + r16*Scalar(1.601861202));
-  const Vec r168 = r131*Scalar(0.372123081);
-  const Vec r169 = r132*Scalar(0.372123081);
-  const Vec r170 = -r117*Scalar(0.0003);
-  const Vec r171 = -r118*Scalar(0.0003);
-  const Vec r172 = -r105*Scalar(0.00024216);
-  const Vec r173 = -r106*Scalar(0.00024216);
-  const Vec r174 = r99*Scalar(4e-05);
-  const Vec r175 = r100*Scalar(4e-05);
-  dtau_dq[0] = r164[0];
-  dtau_dq[1] = r164[1];
-  dtau_dq[2] = r164[2];
-  dtau_dq[3] = r164[3];
-  dtau_dq[4] = r164[4];
-  dtau_dq[5] = r164[5];
-  dtau_dq[6] = r166[0];
-  dtau_dq[7] = r166[1];
-  dtau_dq[8] = r166[2];
-  dtau_dq[9] = r166[3];
-  dtau_dq[10] = r166[4];
-  dtau_dq[11] = r166[5];
-  dtau_dq[12] = r168[0];
-  dtau_dq[13] = r168[1];
-  dtau_dq[14] = r168[2];
-  dtau_dq[15] = r168[3];
-  dtau_dq[16] = r168[4];
-  dtau_dq[17] = r168[5];
-  dtau_dq[18] = r170[0];
-  dtau_dq[19] = r170[1];
-  dtau_dq[20] = r170[2];
-  dtau_dq[21] = r170[3];
-  dtau_dq[22] = r170[4];
-  dtau_dq[23] = r170[5];
-  dtau_dq[24] = r172[0];
-  dtau_dq[25] = r172[1];
-  dtau_dq[26] = r172[2];
-  dtau_dq[27] = r172[3];
-  dtau_dq[28] = r172[4];
-  dtau_dq[29] = r172[5];
-  dtau_dq[30] = r174[0];
-  dtau_dq[31] = r174[1];
-  dtau_dq[32] = r174[2];
-  dtau_dq[33] = r174[3];
-  dtau_dq[34] = r174[4];
-  dtau_dq[35] = r174[5];
-  dtau_dqd[0] = r165[0];
-  dtau_dqd[1] = r165[1];
-  dtau_dqd[2] = r165[2];
-  dtau_dqd[3] = r165[3];
-  dtau_dqd[4] = r165[4];
-  dtau_dqd[5] = r165[5];
-  dtau_dqd[6] = r167[0];
-  dtau_dqd[7] = r167[1];
-  dtau_dqd[8] = r167[2];
-  dtau_dqd[9] = r167[3];
-  dtau_dqd[10] = r167[4];
-  dtau_dqd[11] = r167[5];
-  dtau_dqd[12] = r169[0];
-  dtau_dqd[13] = r169[1];
-  dtau_dqd[14] = r169[2];
-  dtau_dqd[15] = r169[3];
-  dtau_dqd[16] = r169[4];
-  dtau_dqd[17] = r169[5];
-  dtau_dqd[18] = r171[0];
-  dtau_dqd[19] = r171[1];
-  dtau_dqd[20] = r171[2];
-  dtau_dqd[21] = r171[3];
-  dtau_dqd[22] = r171[4];
-  dtau_dqd[23] = r171[5];
-  dtau_dqd[24] = r173[0];
-  dtau_dqd[25] = r173[1];
-  dtau_dqd[26] = r173[2];
-  dtau_dqd[27] = r173[3];
-  dtau_dqd[28] = r173[4];
-  dtau_dqd[29] = r173[5];
-  dtau_dqd[30] = r175[0];
-  dtau_dqd[31] = r175[1];
-  dtau_dqd[32] = r175[2];
-  dtau_dqd[33] = r175[3];
-  dtau_dqd[34] = r175[4];
-  dtau_dqd[35] = r175[5];
-  #elif defined(__AVX__)
+  const Vec r8 = Scalar(0.372123081) * r1;
+  const Vec r9 = Scalar(0.924226165) * r0;
+  const Vec r10 = -s2 * r9;
+  const Vec r11 = -r10 * Scalar(0.02569825536155428);
+  const Vec r12 = c2 * r9;
+  const Vec r13 = r12 * Scalar(0.7469110106831914);
+  const Vec r14 = Scalar(0.0070992) * r1;
+  const Vec r15 = -Scalar(0.004704) * r0;
+  const Vec r16 = r12 * Scalar(0.02569825536155428);
+  const Vec r17 = -(r13 + r14);
+  const Scalar t89 = t0 * Scalar(2);
+  const Vec r18 = -(r10 * Scalar(0.1582435182410141) + r12 * Scalar(0.015362473534819262));
+  const Vec r19 = -s23 * r15;
+  const Vec r20 = r19 * Scalar(79.10779783163265);
+  const Vec r21 = c23 * r15;
+  const Vec r22 = r8 - r10 * Scalar(0.13996079574310688);
+  const Vec r23 = -r12 * Scalar(0.13996079574310688);
+  const Vec r24 = Scalar(0.372123081) * r2 + r8;
+  const Vec r25 = -r24 * Scalar(0.012640978859357558);
+  const Vec r26 = r24 * Scalar(0.028683086443649003);
+  const Vec r27 = r22 * c3 - r23 * s3;
+  const Vec r28 = r22 * s3 + r23 * c3;
+  const Vec r29 = r12 * Scalar(0.0013455407854634802) + r19 * Scalar(0.26516326530612244) +
+                  r21 * Scalar(0.012428571428571428);
+  const Vec r30 = -(r28 * Scalar(0.003341862043757506) + r24 * Scalar(0.0033519232310129134));
+  const Vec r31 = r21 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
+  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
+  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
+  const Vec r32 = r19 * s4 - c4 * r25;
+  const Scalar t92 = t26 * Scalar(0.2763605442176871);
+  const Scalar t93 = t24 * Scalar(0.2763605442176871);
+  const Vec r33 = r20 * c4 - s4 * r24;
+  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
+  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
+  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
+  const Vec r34 = r33 * Scalar(0.0008061848762345381);
+  const Vec r35 = r27 * Scalar(0.003341862043757506) - r24 * Scalar(0.0001571093086805868);
+  const Vec r36 = r30 * c4 - r29 * s4;
+  const Vec r37 = -(r32 * Scalar(0.051479591836734694) + Scalar(0.00024216) * r4);
+  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
+  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
+  const Vec r38 = r34 * s5 + r31 * c5;
+  const Scalar t100 = t40 * Scalar(1.3333333333333333);
+  const Scalar t101 = t38 * Scalar(1.3333333333333333);
+  const Vec r39 = r33 * t97 + r31 * t91;
+  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
+  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
+  const Vec r40 = Scalar(4e-05) * r5 - r38 * Scalar(0.13333333333333333);
+  const Vec r41 = r39 * t103 + t99 * r37;
+  const Vec r42 = -r37 * Scalar(0.24142715559960357);
+  const Vec r43 = r39 * Scalar(0.09104273078360534);
+  const Vec r44 = r30 * s4 + r29 * c4;
+  const Vec r45 = r44 + r39;
+  const Vec r46 = r36 * s5 + r35 * c5;
+  const Scalar t104 = t38 * Scalar(2);
+  const Scalar t105 = t40 * Scalar(2);
+  const Vec r47 = r36 * c5 - r35 * s5;
+  const Vec r48 = r47 + r37;
+  const Vec r49 = r42 * c5;
+  const Vec r50 = r42 * s5;
+  const Vec r51 = -(r50 + r27 * Scalar(0.029444357416787054));
+  const Vec r52 = r50 * Scalar(21.334975369458128) + r27;
+  const Vec r53 = r52 - r26;
+  const Scalar t106 = t17 * Scalar(2);
+  const Vec r54 = -(r47 + r37 * Scalar(2.6518004625041294));
+  const Vec r55 = r44 + r39 * Scalar(0.3771022798056559);
+  const Vec r56 = r45 * t39 + (r38 * t101 + t102 * r39) + r46 * t105;
+  const Vec r57 = r45 * t40 + r41 + r55 * qd[4] + r48 * t38;
+  const Vec r58 = r46 * t104 + (r38 * t100 + t98 * r37 - r40 * qd[4]) + r48 * t39;
+  const Vec r59 = r43 * c4 + r49 * s4;
+  const Vec r60 = -(r59 + (r12 * Scalar(0.011855242163588823) + r19 * Scalar(2.2690558035714288)));
+  const Vec r61 = r59 * Scalar(21.334975369458128) +
+                  (r12 * Scalar(0.40263205597517354) + r21 * Scalar(2.2690558035714288));
+  const Vec r62 = r49 * c4 - r43 * s4;
+  const Vec r63 = r62 + r28 * Scalar(0.029444357416787054);
+  const Vec r64 = r52 + r19 + r63;
+  const Scalar t107 = t2 * Scalar(2);
+  const Vec r65 = r63 + (r26 - r19);
+  const Scalar t108 = t18 * Scalar(2);
+  const Vec r66 = r62 * Scalar(21.334975369458128) + (r28 + r21);
+  const Vec r67 = r51 - r24 * Scalar(0.805042845487996) - r66;
+  const Vec r68 = r40 * c5 - r31 * Scalar(5.333333333333333) + r55 * s5;
+  const Vec r69 = r34 - r40 * s5 + r55 * c5;
+  const Vec r70 = r57 * c5 + (r33 * t96 + t93 * r32) + r58 * s5;
+  const Vec r71 = r56 + (r33 * t95 - r31 * t24) - r69 * qd[3];
+  const Vec r72 = r54 * qd[3] + (r32 * t92 - r31 * t25) - r57 * s5 + r58 * c5;
+  const Vec r73 = r68 + r60;
+  const Vec r74 = r73 + r25;
+  const Vec r75 = r21 * Scalar(2.8763233418367347) - r60 - r73;
+  const Vec r76 = r54 * s4 + (r61 + r19 * Scalar(63.68516666666667)) + r69 * c4;
+  const Vec r77 = r76 + (r61 + r19 * Scalar(66.5614900085034));
+  const Vec r78 = r70 + (r67 * t17 + r65 * t108) + r77 * t2;
+  const Vec r79 = r72 * c4 + (r71 * s4 + (r75 * t2 + (r67 * t18 + r53 * t106)));
+  const Vec r80 = r59 * Scalar(21.27093596059113) + (r20 + r21 * Scalar(2.329278273809524));
+  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
+  const Vec r81 = r80 + r10 * Scalar(0.007681236767409631);
+  const Vec r82 = -(r81 * Scalar(2) + r12 * Scalar(3.624627099796509));
+  const Vec r83 = r50 * Scalar(21.27093596059113) - r24 * Scalar(0.029444357416787054);
+  const Vec r84 = -(r62 * Scalar(21.27093596059113) + r24);
+  const Vec r85 = r84 * c3 + r83 * s3;
+  const Vec r86 = r85 + (r13 - r11);
+  const Scalar t110 = Scalar(2) * qd[1];
+  const Vec r87 = r85 * Scalar(0.3476146364057434) + (r81 + Scalar(0.023751) * r1);
+  const Vec r88 = r85 + (r11 + r14);
+  const Scalar t111 = t1 * Scalar(2);
+  const Vec r89 = r83 * c3 - r84 * s3;
+  const Vec r90 = r89 - r10 * Scalar(0.7469110106831914);
+  const Vec r91 = r90 + (Scalar(1.601861202) * r1 - r16);
+  const Vec r92 = r89 * Scalar(0.3476146364057434) +
+                  (r10 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
+                   r12 * Scalar(0.007681236767409631));
+  const Vec r93 = r71 * c4 + (r75 * t17 + r64 * t107) + r77 * t18 - r72 * s4;
+  const Vec r94 = r88 * t111 + r18 * qd[1] + r91 * t0;
+  const Vec r95 = r82 * qd[1] + r17 * t89 + r91 * t1;
+  const Vec r96 = r94 * qd[0] +
+                  (r87 * qdd[0] - (r89 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
+                  t84 * r9;
+  const Vec r97 = r78 * qd[0] + (t75 * r15 + r74 * qdd[0]);
+  const Vec r98 = r84 * t11 + r83 * t7 + t69 * r22 + t68 * r23;
+  const Vec r99 = r71 * t2 +
+                  (r54 * t3 + (t34 * r49 + r43 * t37 + t52 * r29 + t60 * r30) + r69 * t20) +
+                  t63 * r20 - t64 * r25 + r72 * t17;
+  const Vec r100 = r36 * t49 + r35 * t50 + r40 * t28 + t58 * r31 + (r55 * t27 + t47 * r42) +
+                   t94 * r33 + r57 * t26 + r58 * t24;
+  const Vec r101 = r78 * c23 + r79 * s23 + (r94 * c2 + r80 * t109 + r95 * s2);
+  const Vec r102 = r93 + (r82 * t0 + r18 * t1 + r86 * t110);
+  const Vec r103 = r70 + (r54 * t24 - r69 * t25);
+  const Vec r104 = r56 + (r55 * t39 - r40 * t38);
+  const Vec r105 = r95 * qd[0] +
+                   (r92 * qdd[0] + (r85 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
+                   t86 * r9;
+  const Vec r106 = r79 * qd[0] + r76 * qdd[0] - t77 * r15;
+  const Vec r107 = r83 * t11 - r84 * t7 - t69 * r23 + t68 * r22;
+  const Vec r108 = r71 * t17 +
+                   (r54 * t20 + (r49 * t37 - t34 * r43 + t52 * r30 - t60 * r29) - r69 * t3) -
+                   t63 * r24 + t64 * r19 - r72 * t2;
+  const Vec r109 =
+      r58 * t26 - r57 * t24 +
+      (t90 * r31 + (r36 * t50 - r40 * t27 + (t46 * r42 - r35 * t49) + (r55 * t28 + t58 * r34)));
+  const Vec r110 = r106 * c23 - r97 * s23;
+  const Vec r111 = r110 + (r105 * c2 - r96 * s2);
+  const Vec r112 = r110 + (r107 * c3 - r98 * s3);
+  const Vec r113 = r108 * c4 - r99 * s4;
+  const Vec r114 = r109 * c5 - r100 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r111[0];
+  dtau_dq[2] = r112[0];
+  dtau_dq[3] = r113[0];
+  dtau_dq[4] = r114[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r111[1];
+  dtau_dq[8] = r112[1];
+  dtau_dq[9] = r113[1];
+  dtau_dq[10] = r114[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r111[2];
+  dtau_dq[14] = r112[2];
+  dtau_dq[15] = r113[2];
+  dtau_dq[16] = r114[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r111[3];
+  dtau_dq[20] = r112[3];
+  dtau_dq[21] = r113[3];
+  dtau_dq[22] = r114[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r111[4];
+  dtau_dq[26] = r112[4];
+  dtau_dq[27] = r113[4];
+  dtau_dq[28] = r114[4];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r111[5];
+  dtau_dq[32] = r112[5];
+  dtau_dq[33] = r113[5];
+  dtau_dq[34] = r114[5];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r101[0];
+  dtau_dqd[1] = r102[0];
+  dtau_dqd[2] = r93[0];
+  dtau_dqd[3] = r103[0];
+  dtau_dqd[4] = r104[0];
+  dtau_dqd[5] = r41[0];
+  dtau_dqd[6] = r101[1];
+  dtau_dqd[7] = r102[1];
+  dtau_dqd[8] = r93[1];
+  dtau_dqd[9] = r103[1];
+  dtau_dqd[10] = r104[1];
+  dtau_dqd[11] = r41[1];
+  dtau_dqd[12] = r101[2];
+  dtau_dqd[13] = r102[2];
+  dtau_dqd[14] = r93[2];
+  dtau_dqd[15] = r103[2];
+  dtau_dqd[16] = r104[2];
+  dtau_dqd[17] = r41[2];
+  dtau_dqd[18] = r101[3];
+  dtau_dqd[19] = r102[3];
+  dtau_dqd[20] = r93[3];
+  dtau_dqd[21] = r103[3];
+  dtau_dqd[22] = r104[3];
+  dtau_dqd[23] = r41[3];
+  dtau_dqd[24] = r101[4];
+  dtau_dqd[25] = r102[4];
+  dtau_dqd[26] = r93[4];
+  dtau_dqd[27] = r103[4];
+  dtau_dqd[28] = r104[4];
+  dtau_dqd[29] = r41[4];
+  dtau_dqd[30] = r101[5];
+  dtau_dqd[31] = r102[5];
+  dtau_dqd[32] = r93[5];
+  dtau_dqd[33] = r103[5];
+  dtau_dqd[34] = r104[5];
+  dtau_dqd[35] = r41[5];
+#elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
-  Vec r8{};
-  r8[1] = Scalar(1);
-  r8[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t89 = c2*qd[0];
-  const Vec r4 = t89*r1;
-  const Vec r5 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t90 = -s2*qd[0];
-  const Vec r6 = t90*r1;
-  const Vec r7 = c2*r0;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r9 = r8;
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2*qdd[0];
-  const Scalar t91 = c2*qdd[0];
-  const Vec r10 = t91*r1;
-  const Scalar t5 = t0*t1;
-  const Vec r11 = r4*t1 + r6*t0;
-  const Vec r12 = r5*t1 + r7*t0;
+  const Scalar t4 = s2 * qdd[0];
+  const Scalar t5 = t0 * t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
-  const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r13 = r10*Scalar(0.3476146364057434) + t92*r1 + r11;
-  const Scalar t8 = (t1*t1);
-  const Scalar t93 = t1*Scalar(2);
-  const Vec r14 = r6*t93;
-  const Vec r15 = t93*r7;
-  const Scalar t9 = c2*qdd[0];
-  const Scalar t94 = -s2*qdd[0];
-  const Vec r16 = t94*r1;
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r17 = t95*r1;
-  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
-  const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r18 = r14 + t96*r1 + r16*Scalar(0.3476146364057434);
-  const Vec r19 = r15 + r17;
-  const Scalar t12 = t11*c3 - t7*s3;
-  const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r20 = r18*c3 - r13*s3 + t97*r2;
-  const Vec r21 = r19*c3 - r12*s3;
-  const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r22 = r13*c3 + r18*s3 + t12*r2;
-  const Vec r23 = r19*s3 + r12*c3;
-  const Scalar t14 = t0*qd[1];
-  const Vec r24 = r4*qd[1];
-  const Vec r25 = r5*qd[1] + t0*r1;
-  const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r26 = r16 - r24*Scalar(2);
-  const Vec r27 = -r25*Scalar(2);
-  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
-  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r28 = r27 + t98*r0;
-  const Scalar t17 = s23*qd[0];
-  const Scalar t99 = c23*qd[0];
-  const Vec r29 = t99*r8;
-  const Vec r30 = s23*r0;
-  const Scalar t18 = c23*qd[0];
-  const Scalar t100 = -s23*qd[0];
-  const Vec r31 = t100*r8;
-  const Vec r32 = c23*r0;
-  const Scalar t19 = t18*t2;
-  const Vec r33 = r31*t2;
-  const Vec r34 = r32*t2 + t18*r9;
-  const Scalar t20 = t19 + s23*qdd[0];
-  const Scalar t101 = c23*qdd[0];
-  const Vec r35 = r33 + t101*r8;
-  const Scalar t21 = t17*t2;
-  const Vec r36 = r29*t2;
-  const Vec r37 = r30*t2 + t17*r9;
-  const Scalar t22 = c23*qdd[0];
-  const Scalar t102 = -s23*qdd[0];
-  const Vec r38 = t102*r8;
+  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1 * t1);
+  const Scalar t9 = c2 * qdd[0];
+  const Scalar t10 = (qd[1] * qd[1]);
+  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
+  const Scalar t12 = t11 * c3 - t7 * s3;
+  const Scalar t13 = t11 * s3 + t7 * c3;
+  const Scalar t14 = t0 * qd[1];
+  const Scalar t15 = t9 - t14 * Scalar(2);
+  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
+  const Scalar t17 = s23 * qd[0];
+  const Scalar t18 = c23 * qd[0];
+  const Scalar t19 = t18 * t2;
+  const Scalar t20 = t19 + s23 * qdd[0];
+  const Scalar t21 = t17 * t2;
+  const Scalar t22 = c23 * qdd[0];
   const Scalar t23 = t22 - t21;
-  const Vec r39 = r38 - r36;
-  const Vec r40 = -r37;
   // Link 4, outward
-  const Scalar t24 = t17*c4 - s4*t2;
-  const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r41 = t103*r3 + r29*c4;
-  const Vec r42 = r30*c4 - s4*r9;
-  const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r43 = t24*r3 + r29*s4;
-  const Vec r44 = r30*s4 + c4*r9;
+  const Scalar t24 = t17 * c4 - s4 * t2;
+  const Scalar t25 = t17 * s4 + c4 * t2;
   const Scalar t26 = t18 + qd[3];
-  const Vec r45 = r32 + r3;
-  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
-  const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r46 = r35*c4 - r43*qd[3] + t104*r3;
-  const Vec r47 = r34*c4 - r44*qd[3] - t25*r3;
+  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17*t18;
-  const Vec r48 = r29*t18 + r31*t17;
-  const Vec r49 = r30*t18 + r32*t17;
+  const Scalar t29 = t17 * t18;
   const Scalar t30 = t3 - t29;
-  const Vec r50 = -r48;
-  const Vec r51 = -r49;
-  const Scalar t31 = (t18*t18);
-  const Scalar t105 = t18*Scalar(2);
-  const Vec r52 = r31*t105;
-  const Vec r53 = t105*r32;
-  const Scalar t32 = (t2*t2);
-  const Scalar t106 = t2*Scalar(2);
-  const Vec r54 = t106*r9;
+  const Scalar t31 = (t18 * t18);
+  const Scalar t32 = (t2 * t2);
   const Scalar t33 = t31 + t32;
-  const Vec r55 = r53 + r54;
-  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r56 = r50*Scalar(21.334975369458128) + r52 - r20*Scalar(21.27093596059113);
-  const Vec r57 = r51*Scalar(21.334975369458128) + r55 - r21*Scalar(21.27093596059113);
+  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r58 = r35 + r33;
-  const Vec r59 = r34*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r60 = r39 - r36;
-  const Vec r61 = r40 - r37;
-  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r62 = r26*Scalar(21.27093596059113) - r60 + r58*Scalar(21.334975369458128);
-  const Vec r63 = r28*Scalar(21.27093596059113) + (r59*Scalar(21.334975369458128) - r61);
+  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24*c5 + t26*s5;
-  const Vec r64 = r41*c5 + r31*s5;
-  const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r65 = t107*r0;
-  const Vec r66 = r42*c5 + r45*s5;
-  const Scalar t39 = t26*c5 - t24*s5;
-  const Vec r67 = r31*c5 - r41*s5;
-  const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r68 = t108*r0;
-  const Vec r69 = r45*c5 - r42*s5;
+  const Scalar t38 = t24 * c5 + t26 * s5;
+  const Scalar t39 = t26 * c5 - t24 * s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r70 = r0;
-  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Vec r71 = r46*c5 + (r67*qd[4] + r39*s5);
-  const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r72 = t109*r0 + r68*qd[4];
-  const Vec r73 = r47*c5 + (r69*qd[4] + r40*s5);
-  const Vec r74 = t39*r0;
-  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
-  const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r75 = r41*qd[3] + r35*s4 + t110*r3;
-  const Vec r76 = r34*s4 + r42*qd[3] + t24*r3;
-  const Scalar t43 = (t17*t17);
-  const Scalar t111 = t17*Scalar(2);
-  const Vec r77 = r29*t111;
-  const Vec r78 = t111*r30;
+  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
+  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
+  const Scalar t43 = (t17 * t17);
   const Scalar t44 = t43 + t32;
-  const Vec r79 = r78 + r54;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r80 = r22*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r48);
-  const Vec r81 = r23*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r49);
-  const Scalar t47 = t34*c4 + t37*s4;
-  const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r82 = r56*c4 + r62*s4 + t112*r3;
-  const Vec r83 = r57*c4 + r63*s4;
-  const Scalar t48 = t38*t39;
-  const Vec r84 = r64*t39 + r67*t38;
-  const Vec r85 = r65*t39 + r68*t38;
-  const Vec r86 = r66*t39 + r69*t38;
+  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34 * c4 + t37 * s4;
+  const Scalar t48 = t38 * t39;
   const Scalar t49 = t48 - t42;
-  const Vec r87 = r84 - r75;
-  const Vec r88 = r86 - r76;
-  const Scalar t50 = (t38*t38) + (t40*t40);
-  const Scalar t113 = t38*Scalar(2);
-  const Scalar t114 = t40*Scalar(2);
-  const Vec r89 = r64*t113 + r43*t114;
-  const Vec r90 = r65*t113;
-  const Vec r91 = t113*r66 + t114*r44;
-  const Vec r92 = t114*r70;
-  const Scalar t51 = t39*t40;
-  const Vec r93 = r67*t40 + r43*t39;
-  const Vec r94 = r68*t40;
-  const Vec r95 = r69*t40 + t39*r44;
-  const Vec r96 = t39*r70;
+  const Scalar t50 = (t38 * t38) + (t40 * t40);
+  const Scalar t51 = t39 * t40;
   const Scalar t52 = t41 + t51;
-  const Vec r97 = r71 + r93;
-  const Vec r98 = r72 + r94;
-  const Vec r99 = r73 + r95;
-  const Vec r100 = r74 + r96;
-  const Scalar t53 = t37*c4 - t34*s4;
-  const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r101 = r62*c4 - r56*s4 + t115*r3;
-  const Vec r102 = r63*c4 - r57*s4;
-  const Scalar t54 = t47*c5 + t46*s5;
-  const Vec r103 = r82*c5 + r80*s5;
-  const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r104 = t116*r0;
-  const Vec r105 = r83*c5 + r81*s5;
+  const Scalar t53 = t37 * c4 - t34 * s4;
+  const Scalar t54 = t47 * c5 + t46 * s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r106 = r1;
-  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Vec r107 = r39*c5 - r64*qd[4] - r46*s5;
-  const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r108 = t117*r0 - r65*qd[4];
-  const Vec r109 = r40*c5 - r66*qd[4] - r47*s5;
-  const Vec r110 = -t38*r0;
+  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.09104273078360534)
-      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
-  const Scalar t118 = -t55*Scalar(0.062289772019434406);
-  const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r111 = r101*Scalar(0.09104273078360534)
-      + (r71*Scalar(0.3771022798056559) + (r67*t119 + t118*r43 + r93));
-  const Vec r112 = r72*Scalar(0.3771022798056559) + (r68*t119 + r94);
-  const Vec r113 = r102*Scalar(0.09104273078360534)
-      + (r73*Scalar(0.3771022798056559) + (r95 + r69*t119 + t118*r44));
-  const Vec r114 = r74*Scalar(0.3771022798056559) + (r96 + t119*r106) + t118*r70;
-  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
-  const Scalar t120 = t40*Scalar(1.3333333333333333);
-  const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r115 = r64*t120 + t121*r43 - r107*Scalar(0.13333333333333333);
-  const Vec r116 = r65*t120 - r108*Scalar(0.13333333333333333);
-  const Vec r117 = t121*r44 + r66*t120 - r109*Scalar(0.13333333333333333);
-  const Vec r118 = t121*r70 - r110*Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
-      - t54*Scalar(0.24142715559960357);
-  const Scalar t122 = -t55*Scalar(0.16518004625041294);
-  const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r119 = r64*t122 + r67*t123 - r75*Scalar(2.6518004625041294) + r84
-      - r103*Scalar(0.24142715559960357);
-  const Vec r120 = r85 + r68*t123 + t122*r65 - r104*Scalar(0.24142715559960357);
-  const Vec r121 = r86 - r76*Scalar(2.6518004625041294) + t123*r69 + t122*r66
-      - r105*Scalar(0.24142715559960357);
-  const Vec r122 = t123*r106;
-  const Scalar t60 = t49*c5 + t50*s5;
-  const Vec r123 = r87*c5 + r89*s5;
-  const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r124 = r85*c5 + r90*s5 + t124*r0;
-  const Vec r125 = r88*c5 + r91*s5;
-  const Vec r126 = r92*s5;
-  const Scalar t61 = t50*c5 - t49*s5;
-  const Vec r127 = r89*c5 - r87*s5;
-  const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r128 = r90*c5 - r85*s5 + t125*r0;
-  const Vec r129 = r91*c5 - r88*s5;
-  const Vec r130 = r92*c5;
+  const Scalar t57 =
+      t53 * Scalar(0.09104273078360534) +
+      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
+  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
+                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
+  const Scalar t60 = t49 * c5 + t50 * s5;
+  const Scalar t61 = t50 * c5 - t49 * s5;
   // Link 4, inward
-  const Scalar t62 = t58*s5 + t27;
-  const Vec r131 = r115*s5 + r46;
-  const Scalar t126 = t58*c5;
-  const Vec r132 = r116*s5 + t126*r0;
-  const Vec r133 = r117*s5 + r47;
-  const Vec r134 = r118*s5;
-  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
-      + t62*Scalar(0.0008061848762345381);
-  const Scalar t127 = -t26*Scalar(0.00429965267325087);
-  const Scalar t128 = -t25*Scalar(0.00429965267325087);
-  const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Vec r135 = r111*t129 + (r131*Scalar(0.0008061848762345381) + (r43*t127 + t128*r31));
-  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r136 = r132*Scalar(0.0008061848762345381) + (t130*r0 + r112*t129);
-  const Vec r137 = r113*t129 + (t128*r45 + r44*t127) + r133*Scalar(0.0008061848762345381);
-  const Vec r138 = r114*t129 + r134*Scalar(0.0008061848762345381);
-  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
-  const Scalar t131 = t26*Scalar(0.2763605442176871);
-  const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r139 = r41*t131 + t132*r31 - r119*Scalar(0.051479591836734694);
-  const Vec r140 = -r120*Scalar(0.051479591836734694);
-  const Vec r141 = t132*r45 + r42*t131 - r121*Scalar(0.051479591836734694);
-  const Vec r142 = -r122*Scalar(0.051479591836734694);
-  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
-      - t57*(s5*Scalar(2.1405333333333334));
-  const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Vec r143 = r111*t133 + (r115*c5 - (r41*t25 + r39*Scalar(5.333333333333333) + r43*t24));
-  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r144 = t134*r0 + (r112*t133 + r116*c5);
-  const Vec r145 = r113*t133 + (r117*c5 - (r40*Scalar(5.333333333333333) + r42*t25 + r44*t24));
-  const Vec r146 = r114*t133 + r118*c5;
-  const Scalar t66 = t52*s4 + t60*c4;
-  const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r147 = r123*c4 + (r97*s4 + t135*r3);
-  const Vec r148 = r124*c4 + r98*s4;
-  const Vec r149 = r125*c4 + r99*s4;
-  const Vec r150 = r100*s4 + r126*c4;
-  const Scalar t67 = t52*c4 - t60*s4;
-  const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r151 = r97*c4 + t136*r3 - r123*s4;
-  const Vec r152 = r98*c4 - r124*s4;
-  const Vec r153 = r99*c4 - r125*s4;
-  const Vec r154 = r100*c4 - r126*s4;
+  const Scalar t62 = t58 * s5 + t27;
+  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
+                     t25 * (t26 * Scalar(0.00429965267325087)) +
+                     t62 * Scalar(0.0008061848762345381);
+  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
+  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
+                     t57 * (s5 * Scalar(2.1405333333333334));
+  const Scalar t66 = t52 * s4 + t60 * c4;
+  const Scalar t67 = t52 * c4 - t60 * s4;
   // Link 3, inward
-  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r155 = r50 + r52*Scalar(0.029444357416787054) - r147*Scalar(0.003341862043757506);
-  const Vec r156 = -r148*Scalar(0.003341862043757506);
-  const Vec r157 = r55*Scalar(0.029444357416787054) + r51 - r149*Scalar(0.003341862043757506);
-  const Vec r158 = -r150*Scalar(0.003341862043757506);
-  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r159 = r127*Scalar(0.003341862043757506) + (r77 - r48*Scalar(0.029444357416787054));
-  const Vec r160 = r128*Scalar(0.003341862043757506);
-  const Vec r161 = r129*Scalar(0.003341862043757506) + (r79 - r49*Scalar(0.029444357416787054));
-  const Vec r162 = r130*Scalar(0.003341862043757506);
-  const Vec r163 = r52 - r77;
-  const Vec r164 = r53 - r78;
-  const Scalar t137 = t64*s4;
-  const Vec r165 = t137*r3 + r38 - r139*c4;
-  const Vec r166 = -r140*c4;
-  const Vec r167 = -r141*c4;
-  const Vec r168 = -r142*c4;
-  const Scalar t138 = -t63*c4;
-  const Vec r169 = t138*r3
-      + (r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20 - r22*Scalar(0.029444357416787054) - r127*Scalar(0.0001571093086805868) - r147*Scalar(0.0033519232310129134))
-      - r135*s4 - r165*Scalar(0.012640978859357558);
-  const Vec r170 = -(r136*s4 + (r148*Scalar(0.0033519232310129134) + r128*Scalar(0.0001571093086805868)) + r166*Scalar(0.012640978859357558));
-  const Vec r171 = r164*Scalar(0.028683086443649003) - r49*Scalar(0.805042845487996) - r21
-      - r23*Scalar(0.029444357416787054) - r129*Scalar(0.0001571093086805868)
-      - r149*Scalar(0.0033519232310129134) - r137*s4 - r167*Scalar(0.012640978859357558);
-  const Vec r172 = -(r138*s4 + (r150*Scalar(0.0033519232310129134) + r130*Scalar(0.0001571093086805868) + r168*Scalar(0.012640978859357558)));
-  const Scalar t73 = t68*c3 - t69*s3;
-  const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r173 = r155*c3 + (t139*r2 - r159*s3);
-  const Vec r174 = r156*c3 - r160*s3;
-  const Vec r175 = r157*c3 - r161*s3;
-  const Vec r176 = r158*c3 - r162*s3;
-  const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r177 = r155*s3 + (t73*r2 + r159*c3);
-  const Vec r178 = r156*s3 + r160*c3;
-  const Vec r179 = r157*s3 + r161*c3;
-  const Vec r180 = r158*s3 + r162*c3;
-  const Scalar t75 = t65*Scalar(0.06377551020408163)
-      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r181 = r143*Scalar(0.06377551020408163)
-      + (r151*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50) + r58*Scalar(2.2690558035714288)));
-  const Vec r182 = r144*Scalar(0.06377551020408163) + r152*Scalar(0.012428571428571428);
-  const Vec r183 = r145*Scalar(0.06377551020408163)
-      + (r153*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r37*Scalar(2.8763233418367347) + r51 + r59*Scalar(2.2690558035714288))));
-  const Vec r184 = r146*Scalar(0.06377551020408163) + r154*Scalar(0.012428571428571428);
-  const Scalar t76 = t63*c4 + t16;
-  const Scalar t140 = -t63*s4;
-  const Vec r185 = r135*c4 + (t140*r3 + r26);
-  const Vec r186 = r136*c4;
-  const Vec r187 = r137*c4 + r28;
-  const Vec r188 = r138*c4;
-  const Scalar t77 = t64*s4
-      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
-      + t76*Scalar(79.10779783163265);
-  const Scalar t141 = t64*c4;
-  const Vec r189 = r139*s4
-      + (t141*r3 + (r151*Scalar(0.26516326530612244) + (r33*Scalar(66.5614900085034) - r52 + r35*Scalar(63.68516666666667) - r60*Scalar(2.2690558035714288))))
-      + r185*Scalar(79.10779783163265);
-  const Vec r190 = r140*s4 + r152*Scalar(0.26516326530612244) + r186*Scalar(79.10779783163265);
-  const Vec r191 = r141*s4
-      + (r153*Scalar(0.26516326530612244) + (r34*Scalar(130.24665667517007) + (r54 - r53) - r61*Scalar(2.2690558035714288)))
-      + r187*Scalar(79.10779783163265);
-  const Vec r192 = r188*Scalar(79.10779783163265) + (r154*Scalar(0.26516326530612244) + r142*s4);
-  const Scalar t78 = t1*qd[1];
-  const Vec r193 = r6*qd[1];
-  const Vec r194 = r7*qd[1] + t1*r1;
-  const Scalar t79 = (t0*t0);
-  const Scalar t142 = t0*Scalar(2);
-  const Vec r195 = r4*t142;
-  const Vec r196 = t142*r5;
+  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
+  const Scalar t69 =
+      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
+  const Scalar t73 = t68 * c3 - t69 * s3;
+  const Scalar t74 = t68 * s3 + t69 * c3;
+  const Scalar t75 =
+      t65 * Scalar(0.06377551020408163) +
+      (t67 * Scalar(0.012428571428571428) +
+       (t16 * Scalar(2.329278273809524) +
+        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63 * c4 + t16;
+  const Scalar t77 = t64 * s4 +
+                     (t67 * Scalar(0.26516326530612244) +
+                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
+                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
+                     t76 * Scalar(79.10779783163265);
+  const Scalar t78 = t1 * qd[1];
+  const Scalar t79 = (t0 * t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r197 = -r11;
-  const Vec r198 = -r12;
-  const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r199 = t143*r8 + r181*c23 - r189*s23;
-  const Vec r200 = r182*c23 - r190*s23;
-  const Vec r201 = r183*c23 - r191*s23;
-  const Vec r202 = r184*c23 - r192*s23;
-  const Vec r203 = r14 - r195;
-  const Vec r204 = r15 - r196;
   const Scalar t83 = t10 - t79;
-  const Vec r205 = -r195;
-  const Vec r206 = r17 - r196;
-  const Scalar t84 = t67*Scalar(0.0013455407854634802)
-      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
-      - t73*Scalar(0.13996079574310688);
-  const Vec r207 = r151*Scalar(0.0013455407854634802)
-      + (r197*Scalar(0.02569825536155428) - (r193*Scalar(0.015362473534819262) + r10*Scalar(0.007681236767409631)) + (r205*Scalar(0.7469110106831914) - r24*Scalar(3.624627099796509)) + (r58*Scalar(0.40263205597517354) - r60*Scalar(0.011855242163588823)))
-      - r173*Scalar(0.13996079574310688);
-  const Vec r208 = r152*Scalar(0.0013455407854634802) - r174*Scalar(0.13996079574310688);
-  const Vec r209 = r153*Scalar(0.0013455407854634802)
-      + (r198*Scalar(0.02569825536155428) - r194*Scalar(0.015362473534819262) - r25*Scalar(3.624627099796509) - r61*Scalar(0.011855242163588823) + (r206*Scalar(0.7469110106831914) + r59*Scalar(0.40263205597517354)))
-      - r175*Scalar(0.13996079574310688);
-  const Vec r210 = r154*Scalar(0.0013455407854634802) - r176*Scalar(0.13996079574310688);
+  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
+                     (t35 * Scalar(0.40263205597517354) -
+                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
+                       t78 * Scalar(0.015362473534819262)) +
+                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
+                       t36 * Scalar(0.011855242163588823))) -
+                     t73 * Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r211 = r15 - r17;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r212 = r10*Scalar(1.7331917907777477) - r14*Scalar(0.02569825536155428)
-      - r193*Scalar(0.1582435182410141) - r11*Scalar(0.7469110106831914)
-      + r26*Scalar(0.007681236767409631) - r177*Scalar(0.13996079574310688);
-  const Vec r213 = -r178*Scalar(0.13996079574310688);
-  const Vec r214 = r27*Scalar(0.007681236767409631)
-      - (r12*Scalar(0.7469110106831914) + r194*Scalar(0.1582435182410141) + r211*Scalar(0.02569825536155428))
-      - r179*Scalar(0.13996079574310688);
-  const Vec r215 = -r180*Scalar(0.13996079574310688);
-  const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r216 = r207*c2 + t144*r1 - r212*s2;
-  const Vec r217 = r208*c2 - r213*s2;
-  const Vec r218 = r209*c2 - r214*s2;
-  const Vec r219 = r210*c2 - r215*s2;
-  const Vec r220 = r169 + r177;
-  const Vec r221 = r170 + r178;
-  const Vec r222 = r171 + r179;
-  const Vec r223 = r172 + r180;
-  const Vec r224 = r216*Scalar(0.924226165) - r199*Scalar(0.004704);
-  const Vec r225 = r217*Scalar(0.924226165) - r200*Scalar(0.004704);
-  const Vec r226 = r218*Scalar(0.924226165) - r201*Scalar(0.004704);
-  const Vec r227 = r219*Scalar(0.924226165) - r202*Scalar(0.004704);
-  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r228 = r220*Scalar(0.372123081)
-      + (r10*Scalar(0.690314699) + r16*Scalar(0.023751) + t145*r1 + r11*Scalar(1.601861202) + r203*Scalar(0.0070992));
-  const Vec r229 = r221*Scalar(0.372123081);
-  const Vec r230 = r222*Scalar(0.372123081) + (r204*Scalar(0.0070992) + r12*Scalar(1.601861202));
-  const Vec r231 = r223*Scalar(0.372123081);
-  const Vec r232 = r169*Scalar(0.372123081);
-  const Vec r233 = r170*Scalar(0.372123081);
-  const Vec r234 = r171*Scalar(0.372123081);
-  const Vec r235 = r172*Scalar(0.372123081);
-  const Vec r236 = -r143*Scalar(0.0003);
-  const Vec r237 = -r144*Scalar(0.0003);
-  const Vec r238 = -r145*Scalar(0.0003);
-  const Vec r239 = -r146*Scalar(0.0003);
-  const Vec r240 = -r119*Scalar(0.00024216);
-  const Vec r241 = -r120*Scalar(0.00024216);
-  const Vec r242 = -r121*Scalar(0.00024216);
-  const Vec r243 = -r122*Scalar(0.00024216);
-  const Vec r244 = r107*Scalar(4e-05);
-  const Vec r245 = r108*Scalar(4e-05);
-  const Vec r246 = r109*Scalar(4e-05);
-  const Vec r247 = r110*Scalar(4e-05);
-  dtau_dq[0] = r224[0];
-  dtau_dq[1] = r224[1];
-  dtau_dq[2] = r224[2];
-  dtau_dq[3] = r224[3];
-  dtau_dq[4] = r225[0];
-  dtau_dq[5] = r225[1];
-  dtau_dq[6] = r228[0];
-  dtau_dq[7] = r228[1];
-  dtau_dq[8] = r228[2];
-  dtau_dq[9] = r228[3];
-  dtau_dq[10] = r229[0];
-  dtau_dq[11] = r229[1];
-  dtau_dq[12] = r232[0];
-  dtau_dq[13] = r232[1];
-  dtau_dq[14] = r232[2];
-  dtau_dq[15] = r232[3];
-  dtau_dq[16] = r233[0];
-  dtau_dq[17] = r233[1];
-  dtau_dq[18] = r236[0];
-  dtau_dq[19] = r236[1];
-  dtau_dq[20] = r236[2];
-  dtau_dq[21] = r236[3];
-  dtau_dq[22] = r237[0];
-  dtau_dq[23] = r237[1];
-  dtau_dq[24] = r240[0];
-  dtau_dq[25] = r240[1];
-  dtau_dq[26] = r240[2];
-  dtau_dq[27] = r240[3];
-  dtau_dq[28] = r241[0];
-  dtau_dq[29] = r241[1];
-  dtau_dq[30] = r244[0];
-  dtau_dq[31] = r244[1];
-  dtau_dq[32] = r244[2];
-  dtau_dq[33] = r244[3];
-  dtau_dq[34] = r245[0];
-  dtau_dq[35] = r245[1];
-  dtau_dqd[0] = r226[0];
-  dtau_dqd[1] = r226[1];
-  dtau_dqd[2] = r226[2];
-  dtau_dqd[3] = r226[3];
-  dtau_dqd[4] = r227[0];
-  dtau_dqd[5] = r227[1];
-  dtau_dqd[6] = r230[0];
-  dtau_dqd[7] = r230[1];
-  dtau_dqd[8] = r230[2];
-  dtau_dqd[9] = r230[3];
-  dtau_dqd[10] = r231[0];
-  dtau_dqd[11] = r231[1];
-  dtau_dqd[12] = r234[0];
-  dtau_dqd[13] = r234[1];
-  dtau_dqd[14] = r234[2];
-  dtau_dqd[15] = r234[3];
-  dtau_dqd[16] = r235[0];
-  dtau_dqd[17] = r235[1];
-  dtau_dqd[18] = r238[0];
-  dtau_dqd[19] = r238[1];
-  dtau_dqd[20] = r238[2];
-  dtau_dqd[21] = r238[3];
-  dtau_dqd[22] = r239[0];
-  dtau_dqd[23] = r239[1];
-  dtau_dqd[24] = r242[0];
-  dtau_dqd[25] = r242[1];
-  dtau_dqd[26] = r242[2];
-  dtau_dqd[27] = r242[3];
-  dtau_dqd[28] = r243[0];
-  dtau_dqd[29] = r243[1];
-  dtau_dqd[30] = r246[0];
-  dtau_dqd[31] = r246[1];
-  dtau_dqd[32] = r246[2];
-  dtau_dqd[33] = r246[3];
-  dtau_dqd[34] = r247[0];
-  dtau_dqd[35] = r247[1];
-  #else
+  const Vec r4 = Scalar(0.372123081) * r1;
+  const Vec r5 = Scalar(0.924226165) * r0;
+  const Vec r6 = -s2 * r5;
+  const Vec r7 = -r6 * Scalar(0.02569825536155428);
+  const Vec r8 = c2 * r5;
+  const Vec r9 = r8 * Scalar(0.7469110106831914);
+  const Vec r10 = Scalar(0.0070992) * r1;
+  const Vec r11 = -Scalar(0.004704) * r0;
+  const Vec r12 = r8 * Scalar(0.02569825536155428);
+  const Vec r13 = -(r9 + r10);
+  const Scalar t89 = t0 * Scalar(2);
+  const Vec r14 = -(r6 * Scalar(0.1582435182410141) + r8 * Scalar(0.015362473534819262));
+  const Vec r15 = -s23 * r11;
+  const Vec r16 = r15 * Scalar(79.10779783163265);
+  const Vec r17 = c23 * r11;
+  const Vec r18 = r4 - r6 * Scalar(0.13996079574310688);
+  const Vec r19 = -r8 * Scalar(0.13996079574310688);
+  const Vec r20 = Scalar(0.372123081) * r2 + r4;
+  const Vec r21 = -r20 * Scalar(0.012640978859357558);
+  const Vec r22 = r20 * Scalar(0.028683086443649003);
+  const Vec r23 = r18 * c3 - r19 * s3;
+  const Vec r24 = r18 * s3 + r19 * c3;
+  const Vec r25 = r15 * Scalar(0.26516326530612244) + r17 * Scalar(0.012428571428571428) +
+                  r8 * Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r20 * Scalar(0.0033519232310129134));
+  const Vec r27 = r17 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
+  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
+  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
+  const Vec r28 = r15 * s4 - c4 * r21;
+  const Scalar t92 = t26 * Scalar(0.2763605442176871);
+  const Scalar t93 = t24 * Scalar(0.2763605442176871);
+  const Vec r29 = r16 * c4 - s4 * r20;
+  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
+  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
+  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
+  const Vec r30 = r29 * Scalar(0.0008061848762345381);
+  const Vec r31 = r23 * Scalar(0.003341862043757506) - r20 * Scalar(0.0001571093086805868);
+  const Vec r32 = r26 * c4 - r25 * s4;
+  const Vec r33 = -r28 * Scalar(0.051479591836734694);
+  const Vec r34 = -Scalar(0.00024216) * r0;
+  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
+  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
+  const Vec r35 = r30 * s5 + r27 * c5;
+  const Scalar t100 = t40 * Scalar(1.3333333333333333);
+  const Scalar t101 = t38 * Scalar(1.3333333333333333);
+  const Vec r36 = r29 * t97 + r27 * t91;
+  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
+  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
+  const Vec r37 = -r35 * Scalar(0.13333333333333333);
+  const Vec r38 = Scalar(4e-05) * r1;
+  const Vec r39 = r36 * t103 + t99 * r33;
+  const Vec r40 = t99 * r34;
+  const Vec r41 = -r33 * Scalar(0.24142715559960357);
+  const Vec r42 = -r34 * Scalar(0.24142715559960357);
+  const Vec r43 = r36 * Scalar(0.09104273078360534);
+  const Vec r44 = r26 * s4 + r25 * c4;
+  const Vec r45 = r44 + r36;
+  const Vec r46 = r32 * s5 + r31 * c5;
+  const Scalar t104 = t38 * Scalar(2);
+  const Scalar t105 = t40 * Scalar(2);
+  const Vec r47 = r32 * c5 - r31 * s5;
+  const Vec r48 = r47 + r33;
+  const Vec r49 = r41 * c5;
+  const Vec r50 = c5 * r42;
+  const Vec r51 = r41 * s5;
+  const Vec r52 = s5 * r42;
+  const Vec r53 = -(r23 * Scalar(0.029444357416787054) + r51);
+  const Vec r54 = -r52;
+  const Vec r55 = r51 * Scalar(21.334975369458128) + r23;
+  const Vec r56 = r52 * Scalar(21.334975369458128);
+  const Vec r57 = r55 - r22;
+  const Scalar t106 = t17 * Scalar(2);
+  const Vec r58 = -(r47 + r33 * Scalar(2.6518004625041294));
+  const Vec r59 = -r34 * Scalar(2.6518004625041294);
+  const Vec r60 = r44 + r36 * Scalar(0.3771022798056559);
+  const Vec r61 = r45 * t39 + (r35 * t101 + t102 * r36) + r46 * t105;
+  const Vec r62 = r45 * t40 + r39 + r60 * qd[4] + r48 * t38;
+  const Vec r63 = r40 + t38 * r34;
+  const Vec r64 = r46 * t104 + (r35 * t100 + t98 * r33 - r37 * qd[4]) + r48 * t39;
+  const Vec r65 = t98 * r34 + (t39 * r34 - r38 * qd[4]);
+  const Vec r66 = r43 * c4 + r49 * s4;
+  const Vec r67 = r50 * s4;
+  const Vec r68 = -(r66 + (r15 * Scalar(2.2690558035714288) + r8 * Scalar(0.011855242163588823)));
+  const Vec r69 = -r67;
+  const Vec r70 = r66 * Scalar(21.334975369458128) +
+                  (r17 * Scalar(2.2690558035714288) + r8 * Scalar(0.40263205597517354));
+  const Vec r71 = r67 * Scalar(21.334975369458128);
+  const Vec r72 = r49 * c4 - r43 * s4;
+  const Vec r73 = r50 * c4;
+  const Vec r74 = r72 + r24 * Scalar(0.029444357416787054);
+  const Vec r75 = r74 + (r55 + r15);
+  const Vec r76 = r56 + r73;
+  const Scalar t107 = t2 * Scalar(2);
+  const Vec r77 = r74 + (r22 - r15);
+  const Scalar t108 = t18 * Scalar(2);
+  const Vec r78 = r72 * Scalar(21.334975369458128) + (r24 + r17);
+  const Vec r79 = r73 * Scalar(21.334975369458128);
+  const Vec r80 = r53 - r20 * Scalar(0.805042845487996) - r78;
+  const Vec r81 = r54 - r79;
+  const Vec r82 = r60 * s5 + (r37 * c5 - r27 * Scalar(5.333333333333333));
+  const Vec r83 = c5 * r38;
+  const Vec r84 = r60 * c5 + (r30 - r37 * s5);
+  const Vec r85 = -s5 * r38;
+  const Vec r86 = r62 * c5 + (r29 * t96 + t93 * r28) + r64 * s5;
+  const Vec r87 = r65 * s5 + r63 * c5;
+  const Vec r88 = r61 + (r29 * t95 - r27 * t24) - r84 * qd[3];
+  const Vec r89 = -r85 * qd[3];
+  const Vec r90 = r58 * qd[3] + (r28 * t92 - r27 * t25) - r62 * s5 + r64 * c5;
+  const Vec r91 = r59 * qd[3] - r63 * s5 + r65 * c5;
+  const Vec r92 = r82 + r68;
+  const Vec r93 = r69 + r83;
+  const Vec r94 = r92 + r21;
+  const Vec r95 = r17 * Scalar(2.8763233418367347) - r68 - r92;
+  const Vec r96 = -(r93 + r69);
+  const Vec r97 = r58 * s4 + (r70 + r15 * Scalar(63.68516666666667)) + r84 * c4;
+  const Vec r98 = r71 + (r85 * c4 + s4 * r59);
+  const Vec r99 = r97 + (r70 + r15 * Scalar(66.5614900085034));
+  const Vec r100 = r98 + r71;
+  const Vec r101 = r86 + (r80 * t17 + r77 * t108) + r99 * t2;
+  const Vec r102 = r87 + (r100 * t2 + (r81 * t17 + r73 * t108));
+  const Vec r103 = r90 * c4 + (r88 * s4 + (r95 * t2 + (r80 * t18 + r57 * t106)));
+  const Vec r104 = r91 * c4 + (r81 * t18 + (r56 * t106 + r89 * s4) + r96 * t2);
+  const Vec r105 = r66 * Scalar(21.27093596059113) + (r16 + r17 * Scalar(2.329278273809524));
+  const Vec r106 = r67 * Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
+  const Vec r107 = r105 + r6 * Scalar(0.007681236767409631);
+  const Vec r108 = -(r107 * Scalar(2) + r8 * Scalar(3.624627099796509));
+  const Vec r109 = -r106 * Scalar(2);
+  const Vec r110 = r51 * Scalar(21.27093596059113) - r20 * Scalar(0.029444357416787054);
+  const Vec r111 = r52 * Scalar(21.27093596059113);
+  const Vec r112 = -(r72 * Scalar(21.27093596059113) + r20);
+  const Vec r113 = -r73 * Scalar(21.27093596059113);
+  const Vec r114 = r112 * c3 + r110 * s3;
+  const Vec r115 = r113 * c3 + r111 * s3;
+  const Vec r116 = r114 + (r9 - r7);
+  const Scalar t110 = Scalar(2) * qd[1];
+  const Vec r117 = r114 * Scalar(0.3476146364057434) + (r107 + Scalar(0.023751) * r1);
+  const Vec r118 = r115 * Scalar(0.3476146364057434) + r106;
+  const Vec r119 = r114 + (r7 + r10);
+  const Scalar t111 = t1 * Scalar(2);
+  const Vec r120 = r110 * c3 - r112 * s3;
+  const Vec r121 = r111 * c3 - r113 * s3;
+  const Vec r122 = r120 - r6 * Scalar(0.7469110106831914);
+  const Vec r123 = r122 + (Scalar(1.601861202) * r1 - r12);
+  const Vec r124 = r120 * Scalar(0.3476146364057434) +
+                   (r6 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
+                    r8 * Scalar(0.007681236767409631));
+  const Vec r125 = r121 * Scalar(0.3476146364057434);
+  const Vec r126 = r88 * c4 + (r95 * t17 + r75 * t107) + r99 * t18 - r90 * s4;
+  const Vec r127 = r100 * t18 + (r76 * t107 + r89 * c4 + r96 * t17) - r91 * s4;
+  const Vec r128 = r119 * t111 + r14 * qd[1] + r123 * t0;
+  const Vec r129 = r115 * t111 + r121 * t0;
+  const Vec r130 = r108 * qd[1] + r13 * t89 + r123 * t1;
+  const Vec r131 = r121 * t1 + r109 * qd[1];
+  const Vec r132 = r128 * qd[0] +
+                   (r117 * qdd[0] - (r120 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
+                   t84 * r5;
+  const Vec r133 = r118 * qdd[0] - r121 * Scalar(22.71885132005558) + r129 * qd[0];
+  const Vec r134 = r101 * qd[0] + (t75 * r11 + r94 * qdd[0]);
+  const Vec r135 = r102 * qd[0] + r93 * qdd[0];
+  const Vec r136 = r112 * t11 + r110 * t7 + t69 * r18 + t68 * r19;
+  const Vec r137 = t11 * r113 + t7 * r111;
+  const Vec r138 = r88 * t2 +
+                   (r58 * t3 + (t34 * r49 + r43 * t37 + t52 * r25 + t60 * r26) + r84 * t20) +
+                   t63 * r16 - t64 * r21 + r90 * t17;
+  const Vec r139 = r91 * t17 + (t34 * r50 + (r89 * t2 + r59 * t3 + t20 * r85));
+  const Vec r140 =
+      r62 * t26 + r64 * t24 +
+      (t94 * r29 + (r32 * t49 + (r37 * t28 + r31 * t50) + r60 * t27 + (t47 * r41 + t58 * r27)));
+  const Vec r141 = r63 * t26 + t28 * r38 + r65 * t24 + t47 * r42;
+  const Vec r142 = r101 * c23 + r103 * s23 + (r128 * c2 + r105 * t109 + r130 * s2);
+  const Vec r143 = r102 * c23 + (r129 * c2 + r106 * t109 + r131 * s2) + r104 * s23;
+  const Vec r144 = r126 + (r108 * t0 + r14 * t1 + r116 * t110);
+  const Vec r145 = r127 + (r115 * t110 + r109 * t0);
+  const Vec r146 = r86 + (r58 * t24 - r84 * t25);
+  const Vec r147 = r87 + (t24 * r59 - t25 * r85);
+  const Vec r148 = r61 + (r60 * t39 - r37 * t38);
+  const Vec r149 = -t38 * r38;
+  const Vec r150 = r130 * qd[0] +
+                   (r124 * qdd[0] + (r114 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
+                   t86 * r5;
+  const Vec r151 = r125 * qdd[0] + r115 * Scalar(22.71885132005558) + r131 * qd[0];
+  const Vec r152 = r103 * qd[0] + r97 * qdd[0] - t77 * r11;
+  const Vec r153 = r104 * qd[0] + r98 * qdd[0];
+  const Vec r154 = r110 * t11 - r112 * t7 - t69 * r19 + t68 * r18;
+  const Vec r155 = t11 * r111 - t7 * r113;
+  const Vec r156 = r88 * t17 +
+                   (r58 * t20 + (t37 * r49 - t34 * r43 + t52 * r26 - t60 * r25) - r84 * t3) -
+                   t63 * r20 + t64 * r15 - r90 * t2;
+  const Vec r157 = t37 * r50 + (r89 * t17 - r85 * t3 + t20 * r59) - r91 * t2;
+  const Vec r158 =
+      r64 * t26 - r62 * t24 +
+      (t90 * r27 + (r32 * t50 + t46 * r41 - (r37 * t27 + r31 * t49) + (r60 * t28 + t58 * r30)));
+  const Vec r159 = t46 * r42 - (r63 * t24 + t27 * r38) + r65 * t26;
+  const Vec r160 = r152 * c23 - r134 * s23;
+  const Vec r161 = r153 * c23 - r135 * s23;
+  const Vec r162 = r160 + (r150 * c2 - r132 * s2);
+  const Vec r163 = r161 + (r151 * c2 - r133 * s2);
+  const Vec r164 = r160 + (r154 * c3 - r136 * s3);
+  const Vec r165 = r161 + (r155 * c3 - r137 * s3);
+  const Vec r166 = r156 * c4 - r138 * s4;
+  const Vec r167 = r157 * c4 - r139 * s4;
+  const Vec r168 = r158 * c5 - r140 * s5;
+  const Vec r169 = r159 * c5 - r141 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r162[0];
+  dtau_dq[2] = r164[0];
+  dtau_dq[3] = r166[0];
+  dtau_dq[4] = r168[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r162[1];
+  dtau_dq[8] = r164[1];
+  dtau_dq[9] = r166[1];
+  dtau_dq[10] = r168[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r162[2];
+  dtau_dq[14] = r164[2];
+  dtau_dq[15] = r166[2];
+  dtau_dq[16] = r168[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r162[3];
+  dtau_dq[20] = r164[3];
+  dtau_dq[21] = r166[3];
+  dtau_dq[22] = r168[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r163[0];
+  dtau_dq[26] = r165[0];
+  dtau_dq[27] = r167[0];
+  dtau_dq[28] = r169[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r163[1];
+  dtau_dq[32] = r165[1];
+  dtau_dq[33] = r167[1];
+  dtau_dq[34] = r169[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r142[0];
+  dtau_dqd[1] = r144[0];
+  dtau_dqd[2] = r126[0];
+  dtau_dqd[3] = r146[0];
+  dtau_dqd[4] = r148[0];
+  dtau_dqd[5] = r39[0];
+  dtau_dqd[6] = r142[1];
+  dtau_dqd[7] = r144[1];
+  dtau_dqd[8] = r126[1];
+  dtau_dqd[9] = r146[1];
+  dtau_dqd[10] = r148[1];
+  dtau_dqd[11] = r39[1];
+  dtau_dqd[12] = r142[2];
+  dtau_dqd[13] = r144[2];
+  dtau_dqd[14] = r126[2];
+  dtau_dqd[15] = r146[2];
+  dtau_dqd[16] = r148[2];
+  dtau_dqd[17] = r39[2];
+  dtau_dqd[18] = r142[3];
+  dtau_dqd[19] = r144[3];
+  dtau_dqd[20] = r126[3];
+  dtau_dqd[21] = r146[3];
+  dtau_dqd[22] = r148[3];
+  dtau_dqd[23] = r39[3];
+  dtau_dqd[24] = r143[0];
+  dtau_dqd[25] = r145[0];
+  dtau_dqd[26] = r127[0];
+  dtau_dqd[27] = r147[0];
+  dtau_dqd[28] = r149[0];
+  dtau_dqd[29] = r40[0];
+  dtau_dqd[30] = r143[1];
+  dtau_dqd[31] = r145[1];
+  dtau_dqd[32] = r127[1];
+  dtau_dqd[33] = r147[1];
+  dtau_dqd[34] = r149[1];
+  dtau_dqd[35] = r40[1];
+#else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t89 = c2*qd[0];
-  const Vec r2 = t89*r1;
-  const Vec r3 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t90 = -s2*qd[0];
-  const Vec r4 = t90*r1;
-  const Vec r5 = c2*r0;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r6 = r1;
-  const Vec r7 = r0;
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2*qdd[0];
-  const Scalar t91 = c2*qdd[0];
-  const Vec r8 = t91*r1;
-  const Scalar t5 = t0*t1;
-  const Vec r9 = r2*t1 + r4*t0;
-  const Vec r10 = r3*t1 + r5*t0;
+  const Scalar t4 = s2 * qdd[0];
+  const Scalar t5 = t0 * t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
-  const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r11 = r8*Scalar(0.3476146364057434) + t92*r1 + r9;
-  const Scalar t8 = (t1*t1);
-  const Scalar t93 = t1*Scalar(2);
-  const Vec r12 = r4*t93;
-  const Vec r13 = t93*r5;
-  const Scalar t9 = c2*qdd[0];
-  const Scalar t94 = -s2*qdd[0];
-  const Vec r14 = t94*r1;
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r15 = t95*r1;
-  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
-  const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r16 = r12 + t96*r1 + r14*Scalar(0.3476146364057434);
-  const Vec r17 = r13 + r15;
-  const Scalar t12 = t11*c3 - t7*s3;
-  const Vec r18 = r16*c3 - r11*s3;
-  const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r19 = t97*r0;
-  const Vec r20 = r17*c3 - r10*s3;
-  const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r21 = r11*c3 + r16*s3;
-  const Vec r22 = t12*r0;
-  const Vec r23 = r17*s3 + r10*c3;
-  const Scalar t14 = t0*qd[1];
-  const Vec r24 = r2*qd[1];
-  const Vec r25 = r3*qd[1] + t0*r1;
-  const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r26 = r14 - r24*Scalar(2);
-  const Vec r27 = -r25*Scalar(2);
-  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
-  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r28 = r27 + t98*r0;
-  const Scalar t17 = s23*qd[0];
-  const Scalar t99 = c23*qd[0];
-  const Vec r29 = t99*r1;
-  const Vec r30 = t99*r0;
-  const Vec r31 = s23*r0;
-  const Scalar t18 = c23*qd[0];
-  const Scalar t100 = -s23*qd[0];
-  const Vec r32 = t100*r1;
-  const Vec r33 = t100*r0;
-  const Vec r34 = c23*r0;
-  const Scalar t19 = t18*t2;
-  const Vec r35 = r32*t2;
-  const Vec r36 = r33*t2;
-  const Vec r37 = r34*t2 + t18*r6;
-  const Vec r38 = t18*r7;
-  const Scalar t20 = t19 + s23*qdd[0];
-  const Scalar t101 = c23*qdd[0];
-  const Vec r39 = r35 + t101*r1;
-  const Vec r40 = r36 + t101*r0;
-  const Scalar t21 = t17*t2;
-  const Vec r41 = r29*t2;
-  const Vec r42 = r30*t2;
-  const Vec r43 = r31*t2 + t17*r6;
-  const Vec r44 = t17*r7;
-  const Scalar t22 = c23*qdd[0];
-  const Scalar t102 = -s23*qdd[0];
-  const Vec r45 = t102*r1;
-  const Vec r46 = t102*r0;
+  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1 * t1);
+  const Scalar t9 = c2 * qdd[0];
+  const Scalar t10 = (qd[1] * qd[1]);
+  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
+  const Scalar t12 = t11 * c3 - t7 * s3;
+  const Scalar t13 = t11 * s3 + t7 * c3;
+  const Scalar t14 = t0 * qd[1];
+  const Scalar t15 = t9 - t14 * Scalar(2);
+  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
+  const Scalar t17 = s23 * qd[0];
+  const Scalar t18 = c23 * qd[0];
+  const Scalar t19 = t18 * t2;
+  const Scalar t20 = t19 + s23 * qdd[0];
+  const Scalar t21 = t17 * t2;
+  const Scalar t22 = c23 * qdd[0];
   const Scalar t23 = t22 - t21;
-  const Vec r47 = r45 - r41;
-  const Vec r48 = r46 - r42;
-  const Vec r49 = -r43;
-  const Vec r50 = -r44;
   // Link 4, outward
-  const Scalar t24 = t17*c4 - s4*t2;
-  const Vec r51 = r29*c4;
-  const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r52 = t103*r1 + r30*c4;
-  const Vec r53 = r31*c4 - s4*r6;
-  const Vec r54 = -s4*r7;
-  const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r55 = r29*s4;
-  const Vec r56 = t24*r1 + r30*s4;
-  const Vec r57 = r31*s4 + c4*r6;
-  const Vec r58 = c4*r7;
+  const Scalar t24 = t17 * c4 - s4 * t2;
+  const Scalar t25 = t17 * s4 + c4 * t2;
   const Scalar t26 = t18 + qd[3];
-  const Vec r59 = r1;
-  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
-  const Vec r60 = r39*c4 - r55*qd[3];
-  const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r61 = r40*c4 - r56*qd[3] + t104*r1;
-  const Vec r62 = r37*c4 - r57*qd[3];
-  const Vec r63 = r38*c4 - r58*qd[3] - t25*r1;
+  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17*t18;
-  const Vec r64 = r29*t18 + r32*t17;
-  const Vec r65 = r30*t18 + r33*t17;
-  const Vec r66 = r31*t18 + r34*t17;
+  const Scalar t29 = t17 * t18;
   const Scalar t30 = t3 - t29;
-  const Vec r67 = -r64;
-  const Vec r68 = -r65;
-  const Vec r69 = -r66;
-  const Scalar t31 = (t18*t18);
-  const Scalar t105 = t18*Scalar(2);
-  const Vec r70 = r32*t105;
-  const Vec r71 = r33*t105;
-  const Vec r72 = t105*r34;
-  const Scalar t32 = (t2*t2);
-  const Scalar t106 = t2*Scalar(2);
-  const Vec r73 = t106*r6;
-  const Vec r74 = t106*r7;
+  const Scalar t31 = (t18 * t18);
+  const Scalar t32 = (t2 * t2);
   const Scalar t33 = t31 + t32;
-  const Vec r75 = r72 + r73;
-  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r76 = r67*Scalar(21.334975369458128) + r70 - r18*Scalar(21.27093596059113);
-  const Vec r77 = r68*Scalar(21.334975369458128) + r71 - r19*Scalar(21.27093596059113);
-  const Vec r78 = r69*Scalar(21.334975369458128) + r75 - r20*Scalar(21.27093596059113);
+  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r79 = r39 + r35;
-  const Vec r80 = r40 + r36;
-  const Vec r81 = r37*Scalar(2);
-  const Vec r82 = r38*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r83 = r47 - r41;
-  const Vec r84 = r48 - r42;
-  const Vec r85 = r49 - r43;
-  const Vec r86 = r50 - r44;
-  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r87 = r26*Scalar(21.27093596059113) - r83 + r79*Scalar(21.334975369458128);
-  const Vec r88 = r80*Scalar(21.334975369458128) - r84;
-  const Vec r89 = r28*Scalar(21.27093596059113) + (r81*Scalar(21.334975369458128) - r85);
-  const Vec r90 = r82*Scalar(21.334975369458128) - r86;
+  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24*c5 + t26*s5;
-  const Vec r91 = r51*c5 + r32*s5;
-  const Vec r92 = r52*c5 + r33*s5;
-  const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r93 = t107*r0;
-  const Vec r94 = r53*c5 + r34*s5;
-  const Vec r95 = r54*c5 + s5*r59;
-  const Scalar t39 = t26*c5 - t24*s5;
-  const Vec r96 = r32*c5 - r51*s5;
-  const Vec r97 = r33*c5 - r52*s5;
-  const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r98 = t108*r0;
-  const Vec r99 = r34*c5 - r53*s5;
-  const Vec r100 = c5*r59 - r54*s5;
+  const Scalar t38 = t24 * c5 + t26 * s5;
+  const Scalar t39 = t26 * c5 - t24 * s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r101 = r0;
-  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Vec r102 = r60*c5 + (r96*qd[4] + r47*s5);
-  const Vec r103 = r61*c5 + (r97*qd[4] + r48*s5);
-  const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r104 = t109*r0 + r98*qd[4];
-  const Vec r105 = r62*c5 + r49*s5 + r99*qd[4];
-  const Vec r106 = r63*c5 + (r100*qd[4] + r50*s5);
-  const Vec r107 = t39*r0;
-  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
-  const Vec r108 = r39*s4 + r51*qd[3];
-  const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r109 = r52*qd[3] + r40*s4 + t110*r1;
-  const Vec r110 = r37*s4 + r53*qd[3];
-  const Vec r111 = r38*s4 + r54*qd[3] + t24*r1;
-  const Scalar t43 = (t17*t17);
-  const Scalar t111 = t17*Scalar(2);
-  const Vec r112 = r29*t111;
-  const Vec r113 = r30*t111;
-  const Vec r114 = t111*r31;
+  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
+  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
+  const Scalar t43 = (t17 * t17);
   const Scalar t44 = t43 + t32;
-  const Vec r115 = r114 + r73;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r116 = r21*Scalar(21.27093596059113) + (r112*Scalar(21.334975369458128) - r64);
-  const Vec r117 = r22*Scalar(21.27093596059113) + (r113*Scalar(21.334975369458128) - r65);
-  const Vec r118 = r23*Scalar(21.27093596059113) + (r115*Scalar(21.334975369458128) - r66);
-  const Vec r119 = r74*Scalar(21.334975369458128);
-  const Scalar t47 = t34*c4 + t37*s4;
-  const Vec r120 = r76*c4 + r87*s4;
-  const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r121 = r77*c4 + r88*s4 + t112*r1;
-  const Vec r122 = r78*c4 + r89*s4;
-  const Vec r123 = r90*s4 + c4*r74;
-  const Scalar t48 = t38*t39;
-  const Vec r124 = r91*t39 + r96*t38;
-  const Vec r125 = r92*t39 + r97*t38;
-  const Vec r126 = r93*t39 + r98*t38;
-  const Vec r127 = r94*t39 + r99*t38;
-  const Vec r128 = t38*r100 + t39*r95;
+  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34 * c4 + t37 * s4;
+  const Scalar t48 = t38 * t39;
   const Scalar t49 = t48 - t42;
-  const Vec r129 = r124 - r108;
-  const Vec r130 = r125 - r109;
-  const Vec r131 = r127 - r110;
-  const Vec r132 = r128 - r111;
-  const Scalar t50 = (t38*t38) + (t40*t40);
-  const Scalar t113 = t38*Scalar(2);
-  const Scalar t114 = t40*Scalar(2);
-  const Vec r133 = t113*r91 + t114*r55;
-  const Vec r134 = r92*t113 + r56*t114;
-  const Vec r135 = r93*t113;
-  const Vec r136 = t113*r94 + t114*r57;
-  const Vec r137 = t113*r95 + t114*r58;
-  const Vec r138 = t114*r101;
-  const Scalar t51 = t39*t40;
-  const Vec r139 = r96*t40 + t39*r55;
-  const Vec r140 = r97*t40 + r56*t39;
-  const Vec r141 = r98*t40;
-  const Vec r142 = r99*t40 + t39*r57;
-  const Vec r143 = t39*r58 + t40*r100;
-  const Vec r144 = t39*r101;
+  const Scalar t50 = (t38 * t38) + (t40 * t40);
+  const Scalar t51 = t39 * t40;
   const Scalar t52 = t41 + t51;
-  const Vec r145 = r102 + r139;
-  const Vec r146 = r103 + r140;
-  const Vec r147 = r104 + r141;
-  const Vec r148 = r105 + r142;
-  const Vec r149 = r106 + r143;
-  const Vec r150 = r107 + r144;
-  const Scalar t53 = t37*c4 - t34*s4;
-  const Vec r151 = r87*c4 - r76*s4;
-  const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r152 = r88*c4 - r77*s4 + t115*r1;
-  const Vec r153 = r89*c4 - r78*s4;
-  const Vec r154 = r90*c4 - s4*r74;
-  const Scalar t54 = t47*c5 + t46*s5;
-  const Vec r155 = r120*c5 + r116*s5;
-  const Vec r156 = r121*c5 + r117*s5;
-  const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r157 = t116*r0;
-  const Vec r158 = r122*c5 + r118*s5;
-  const Vec r159 = r123*c5 + s5*r119;
+  const Scalar t53 = t37 * c4 - t34 * s4;
+  const Scalar t54 = t47 * c5 + t46 * s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r160 = r1;
-  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Vec r161 = r47*c5 - r91*qd[4] - r60*s5;
-  const Vec r162 = r48*c5 - r92*qd[4] - r61*s5;
-  const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r163 = t117*r0 - r93*qd[4];
-  const Vec r164 = r49*c5 - r62*s5 - r94*qd[4];
-  const Vec r165 = r50*c5 - r95*qd[4] - r63*s5;
-  const Vec r166 = -t38*r0;
+  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.09104273078360534)
-      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
-  const Scalar t118 = -t55*Scalar(0.062289772019434406);
-  const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r167 = r151*Scalar(0.09104273078360534)
-      + (r102*Scalar(0.3771022798056559) + (r139 + r96*t119 + t118*r55));
-  const Vec r168 = r152*Scalar(0.09104273078360534)
-      + (r103*Scalar(0.3771022798056559) + (r140 + (r97*t119 + t118*r56)));
-  const Vec r169 = r104*Scalar(0.3771022798056559) + (r141 + r98*t119);
-  const Vec r170 = r153*Scalar(0.09104273078360534)
-      + (r105*Scalar(0.3771022798056559) + (r142 + r99*t119 + t118*r57));
-  const Vec r171 = r106*Scalar(0.3771022798056559) + (r143 + t119*r100)
-      + (r154*Scalar(0.09104273078360534) + t118*r58);
-  const Vec r172 = r107*Scalar(0.3771022798056559) + (r144 + t119*r160) + t118*r101;
-  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
-  const Scalar t120 = t40*Scalar(1.3333333333333333);
-  const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r173 = t121*r55 + r91*t120 - r161*Scalar(0.13333333333333333);
-  const Vec r174 = r92*t120 + t121*r56 - r162*Scalar(0.13333333333333333);
-  const Vec r175 = r93*t120 - r163*Scalar(0.13333333333333333);
-  const Vec r176 = t121*r57 + r94*t120 - r164*Scalar(0.13333333333333333);
-  const Vec r177 = t121*r58 + t120*r95 - r165*Scalar(0.13333333333333333);
-  const Vec r178 = t121*r101 - r166*Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
-      - t54*Scalar(0.24142715559960357);
-  const Scalar t122 = -t55*Scalar(0.16518004625041294);
-  const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r179 = r124 - r108*Scalar(2.6518004625041294) + t123*r96 + t122*r91
-      - r155*Scalar(0.24142715559960357);
-  const Vec r180 = r125 - r109*Scalar(2.6518004625041294) + (r92*t122 + r97*t123)
-      - r156*Scalar(0.24142715559960357);
-  const Vec r181 = r126 + r98*t123 + t122*r93 - r157*Scalar(0.24142715559960357);
-  const Vec r182 = r127 - r110*Scalar(2.6518004625041294) + t123*r99 + t122*r94
-      - r158*Scalar(0.24142715559960357);
-  const Vec r183 = r128 - r111*Scalar(2.6518004625041294) + t123*r100 + t122*r95
-      - r159*Scalar(0.24142715559960357);
-  const Vec r184 = t123*r160;
-  const Scalar t60 = t49*c5 + t50*s5;
-  const Vec r185 = r129*c5 + r133*s5;
-  const Vec r186 = r130*c5 + r134*s5;
-  const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r187 = r126*c5 + r135*s5 + t124*r0;
-  const Vec r188 = r131*c5 + r136*s5;
-  const Vec r189 = r132*c5 + r137*s5;
-  const Vec r190 = r138*s5;
-  const Scalar t61 = t50*c5 - t49*s5;
-  const Vec r191 = r133*c5 - r129*s5;
-  const Vec r192 = r134*c5 - r130*s5;
-  const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r193 = r135*c5 - r126*s5 + t125*r0;
-  const Vec r194 = r136*c5 - r131*s5;
-  const Vec r195 = r137*c5 - r132*s5;
-  const Vec r196 = r138*c5;
+  const Scalar t57 =
+      t53 * Scalar(0.09104273078360534) +
+      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
+  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
+                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
+  const Scalar t60 = t49 * c5 + t50 * s5;
+  const Scalar t61 = t50 * c5 - t49 * s5;
   // Link 4, inward
-  const Scalar t62 = t58*s5 + t27;
-  const Vec r197 = r173*s5 + r60;
-  const Vec r198 = r174*s5 + r61;
-  const Scalar t126 = t58*c5;
-  const Vec r199 = r175*s5 + t126*r0;
-  const Vec r200 = r176*s5 + r62;
-  const Vec r201 = r177*s5 + r63;
-  const Vec r202 = r178*s5;
-  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
-      + t62*Scalar(0.0008061848762345381);
-  const Scalar t127 = -t26*Scalar(0.00429965267325087);
-  const Scalar t128 = -t25*Scalar(0.00429965267325087);
-  const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Vec r203 = r167*t129 + (r197*Scalar(0.0008061848762345381) + (t128*r32 + r55*t127));
-  const Vec r204 = r168*t129 + (r56*t127 + t128*r33) + r198*Scalar(0.0008061848762345381);
-  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r205 = r199*Scalar(0.0008061848762345381) + (t130*r0 + r169*t129);
-  const Vec r206 = r170*t129 + (t128*r34 + r57*t127) + r200*Scalar(0.0008061848762345381);
-  const Vec r207 = r171*t129 + (t128*r59 + t127*r58) + r201*Scalar(0.0008061848762345381);
-  const Vec r208 = r172*t129 + r202*Scalar(0.0008061848762345381);
-  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
-  const Scalar t131 = t26*Scalar(0.2763605442176871);
-  const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r209 = t132*r32 + r51*t131 - r179*Scalar(0.051479591836734694);
-  const Vec r210 = r52*t131 + t132*r33 - r180*Scalar(0.051479591836734694);
-  const Vec r211 = -r181*Scalar(0.051479591836734694);
-  const Vec r212 = t132*r34 + r53*t131 - r182*Scalar(0.051479591836734694);
-  const Vec r213 = t132*r59 + t131*r54 - r183*Scalar(0.051479591836734694);
-  const Vec r214 = -r184*Scalar(0.051479591836734694);
-  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
-      - t57*(s5*Scalar(2.1405333333333334));
-  const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Vec r215 = r167*t133 + (r173*c5 - (r47*Scalar(5.333333333333333) + (r51*t25 + r55*t24)));
-  const Vec r216 = r168*t133 + (r174*c5 - (r52*t25 + r48*Scalar(5.333333333333333) + r56*t24));
-  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r217 = t134*r0 + (r169*t133 + r175*c5);
-  const Vec r218 = r170*t133 + (r176*c5 - (r49*Scalar(5.333333333333333) + r53*t25 + r57*t24));
-  const Vec r219 = r171*t133 + (r177*c5 - (t24*r58 + r50*Scalar(5.333333333333333) + t25*r54));
-  const Vec r220 = r172*t133 + r178*c5;
-  const Scalar t66 = t52*s4 + t60*c4;
-  const Vec r221 = r185*c4 + r145*s4;
-  const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r222 = r146*s4 + t135*r1 + r186*c4;
-  const Vec r223 = r147*s4 + r187*c4;
-  const Vec r224 = r188*c4 + r148*s4;
-  const Vec r225 = r189*c4 + r149*s4;
-  const Vec r226 = r150*s4 + r190*c4;
-  const Scalar t67 = t52*c4 - t60*s4;
-  const Vec r227 = r145*c4 - r185*s4;
-  const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r228 = r146*c4 + t136*r1 - r186*s4;
-  const Vec r229 = r147*c4 - r187*s4;
-  const Vec r230 = r148*c4 - r188*s4;
-  const Vec r231 = r149*c4 - r189*s4;
-  const Vec r232 = r150*c4 - r190*s4;
+  const Scalar t62 = t58 * s5 + t27;
+  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
+                     t25 * (t26 * Scalar(0.00429965267325087)) +
+                     t62 * Scalar(0.0008061848762345381);
+  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
+  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
+                     t57 * (s5 * Scalar(2.1405333333333334));
+  const Scalar t66 = t52 * s4 + t60 * c4;
+  const Scalar t67 = t52 * c4 - t60 * s4;
   // Link 3, inward
-  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r233 = r67 + r70*Scalar(0.029444357416787054) - r221*Scalar(0.003341862043757506);
-  const Vec r234 = r68 + r71*Scalar(0.029444357416787054) - r222*Scalar(0.003341862043757506);
-  const Vec r235 = -r223*Scalar(0.003341862043757506);
-  const Vec r236 = r75*Scalar(0.029444357416787054) + r69 - r224*Scalar(0.003341862043757506);
-  const Vec r237 = r74*Scalar(0.029444357416787054) - r225*Scalar(0.003341862043757506);
-  const Vec r238 = -r226*Scalar(0.003341862043757506);
-  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r239 = r191*Scalar(0.003341862043757506) + (r112 - r64*Scalar(0.029444357416787054));
-  const Vec r240 = r192*Scalar(0.003341862043757506) + (r113 - r65*Scalar(0.029444357416787054));
-  const Vec r241 = r193*Scalar(0.003341862043757506);
-  const Vec r242 = r194*Scalar(0.003341862043757506) + (r115 - r66*Scalar(0.029444357416787054));
-  const Vec r243 = r195*Scalar(0.003341862043757506) + r74;
-  const Vec r244 = r196*Scalar(0.003341862043757506);
-  const Vec r245 = r70 - r112;
-  const Vec r246 = r71 - r113;
-  const Vec r247 = r72 - r114;
-  const Vec r248 = r45 - r209*c4;
-  const Scalar t137 = t64*s4;
-  const Vec r249 = t137*r1 + r46 - r210*c4;
-  const Vec r250 = -r211*c4;
-  const Vec r251 = -r212*c4;
-  const Vec r252 = -r213*c4;
-  const Vec r253 = -r214*c4;
-  const Vec r254 = r245*Scalar(0.028683086443649003) - r64*Scalar(0.805042845487996) - r18
-      - r21*Scalar(0.029444357416787054) - r191*Scalar(0.0001571093086805868)
-      - r221*Scalar(0.0033519232310129134) - r203*s4 - r248*Scalar(0.012640978859357558);
-  const Scalar t138 = -t63*c4;
-  const Vec r255 = t138*r1
-      + (r246*Scalar(0.028683086443649003) - r65*Scalar(0.805042845487996) - r19 - r22*Scalar(0.029444357416787054) - r192*Scalar(0.0001571093086805868) - r222*Scalar(0.0033519232310129134))
-      - r204*s4 - r249*Scalar(0.012640978859357558);
-  const Vec r256 = -(r205*s4 + (r223*Scalar(0.0033519232310129134) + r193*Scalar(0.0001571093086805868)) + r250*Scalar(0.012640978859357558));
-  const Vec r257 = r247*Scalar(0.028683086443649003) - r66*Scalar(0.805042845487996) - r20
-      - r23*Scalar(0.029444357416787054) - r194*Scalar(0.0001571093086805868)
-      - r224*Scalar(0.0033519232310129134) - r206*s4 - r251*Scalar(0.012640978859357558);
-  const Vec r258 = -(r207*s4 + (r225*Scalar(0.0033519232310129134) + r195*Scalar(0.0001571093086805868)) + r252*Scalar(0.012640978859357558));
-  const Vec r259 = -(r208*s4 + (r226*Scalar(0.0033519232310129134) + r196*Scalar(0.0001571093086805868) + r253*Scalar(0.012640978859357558)));
-  const Scalar t73 = t68*c3 - t69*s3;
-  const Vec r260 = r233*c3 - r239*s3;
-  const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r261 = r234*c3 + (t139*r0 - r240*s3);
-  const Vec r262 = r235*c3 - r241*s3;
-  const Vec r263 = r236*c3 - r242*s3;
-  const Vec r264 = r237*c3 - r243*s3;
-  const Vec r265 = r238*c3 - r244*s3;
-  const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r266 = r233*s3 + r239*c3;
-  const Vec r267 = r234*s3 + (t73*r0 + r240*c3);
-  const Vec r268 = r235*s3 + r241*c3;
-  const Vec r269 = r236*s3 + r242*c3;
-  const Vec r270 = r237*s3 + r243*c3;
-  const Vec r271 = r238*s3 + r244*c3;
-  const Scalar t75 = t65*Scalar(0.06377551020408163)
-      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r272 = r215*Scalar(0.06377551020408163)
-      + (r227*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r67) + r79*Scalar(2.2690558035714288)));
-  const Vec r273 = r216*Scalar(0.06377551020408163)
-      + (r228*Scalar(0.012428571428571428) + (r80*Scalar(2.2690558035714288) + (r42*Scalar(2.8763233418367347) + r68)));
-  const Vec r274 = r217*Scalar(0.06377551020408163) + r229*Scalar(0.012428571428571428);
-  const Vec r275 = r218*Scalar(0.06377551020408163)
-      + (r230*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r43*Scalar(2.8763233418367347) + r69 + r81*Scalar(2.2690558035714288))));
-  const Vec r276 = r219*Scalar(0.06377551020408163)
-      + (r82*Scalar(2.2690558035714288) + r44*Scalar(2.8763233418367347))
-      + r231*Scalar(0.012428571428571428);
-  const Vec r277 = r220*Scalar(0.06377551020408163) + r232*Scalar(0.012428571428571428);
-  const Scalar t76 = t63*c4 + t16;
-  const Vec r278 = r203*c4 + r26;
-  const Scalar t140 = -t63*s4;
-  const Vec r279 = r204*c4 + t140*r1;
-  const Vec r280 = r205*c4;
-  const Vec r281 = r206*c4 + r28;
-  const Vec r282 = r207*c4;
-  const Vec r283 = r208*c4;
-  const Scalar t77 = t64*s4
-      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
-      + t76*Scalar(79.10779783163265);
-  const Vec r284 = r209*s4
-      + (r227*Scalar(0.26516326530612244) + (r35*Scalar(66.5614900085034) - r70 + r39*Scalar(63.68516666666667) - r83*Scalar(2.2690558035714288)))
-      + r278*Scalar(79.10779783163265);
-  const Scalar t141 = t64*c4;
-  const Vec r285 = r210*s4
-      + (t141*r1 + (r228*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r71 + r40*Scalar(63.68516666666667) - r84*Scalar(2.2690558035714288))))
-      + r279*Scalar(79.10779783163265);
-  const Vec r286 = r211*s4 + r229*Scalar(0.26516326530612244) + r280*Scalar(79.10779783163265);
-  const Vec r287 = r212*s4
-      + (r230*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r73 - r72) - r85*Scalar(2.2690558035714288)))
-      + r281*Scalar(79.10779783163265);
-  const Vec r288 = r213*s4
-      + (r231*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + r74 - r86*Scalar(2.2690558035714288)))
-      + r282*Scalar(79.10779783163265);
-  const Vec r289 = r283*Scalar(79.10779783163265) + (r232*Scalar(0.26516326530612244) + r214*s4);
-  const Scalar t78 = t1*qd[1];
-  const Vec r290 = r4*qd[1];
-  const Vec r291 = r5*qd[1] + t1*r1;
-  const Scalar t79 = (t0*t0);
-  const Scalar t142 = t0*Scalar(2);
-  const Vec r292 = r2*t142;
-  const Vec r293 = t142*r3;
+  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
+  const Scalar t69 =
+      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
+  const Scalar t73 = t68 * c3 - t69 * s3;
+  const Scalar t74 = t68 * s3 + t69 * c3;
+  const Scalar t75 =
+      t65 * Scalar(0.06377551020408163) +
+      (t67 * Scalar(0.012428571428571428) +
+       (t16 * Scalar(2.329278273809524) +
+        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63 * c4 + t16;
+  const Scalar t77 = t64 * s4 +
+                     (t67 * Scalar(0.26516326530612244) +
+                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
+                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
+                     t76 * Scalar(79.10779783163265);
+  const Scalar t78 = t1 * qd[1];
+  const Scalar t79 = (t0 * t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r294 = -r9;
-  const Vec r295 = -r10;
-  const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r296 = r272*c23 - r284*s23 + t143*r1;
-  const Vec r297 = r273*c23 - r285*s23 + t143*r0;
-  const Vec r298 = r274*c23 - r286*s23;
-  const Vec r299 = r275*c23 - r287*s23;
-  const Vec r300 = r276*c23 - r288*s23;
-  const Vec r301 = r277*c23 - r289*s23;
-  const Vec r302 = r12 - r292;
-  const Vec r303 = r13 - r293;
   const Scalar t83 = t10 - t79;
-  const Vec r304 = -r292;
-  const Vec r305 = r15 - r293;
-  const Scalar t84 = t67*Scalar(0.0013455407854634802)
-      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
-      - t73*Scalar(0.13996079574310688);
-  const Vec r306 = r227*Scalar(0.0013455407854634802)
-      + (r294*Scalar(0.02569825536155428) - (r24*Scalar(3.624627099796509) + r8*Scalar(0.007681236767409631)) + (r304*Scalar(0.7469110106831914) - r290*Scalar(0.015362473534819262)) + (r79*Scalar(0.40263205597517354) - r83*Scalar(0.011855242163588823)))
-      - r260*Scalar(0.13996079574310688);
-  const Vec r307 = r228*Scalar(0.0013455407854634802)
-      + (r80*Scalar(0.40263205597517354) - r84*Scalar(0.011855242163588823))
-      - r261*Scalar(0.13996079574310688);
-  const Vec r308 = r229*Scalar(0.0013455407854634802) - r262*Scalar(0.13996079574310688);
-  const Vec r309 = r230*Scalar(0.0013455407854634802)
-      + (r295*Scalar(0.02569825536155428) - (r25*Scalar(3.624627099796509) + r291*Scalar(0.015362473534819262)) - r85*Scalar(0.011855242163588823) + (r305*Scalar(0.7469110106831914) + r81*Scalar(0.40263205597517354)))
-      - r263*Scalar(0.13996079574310688);
-  const Vec r310 = r231*Scalar(0.0013455407854634802)
-      + (r82*Scalar(0.40263205597517354) - r86*Scalar(0.011855242163588823))
-      - r264*Scalar(0.13996079574310688);
-  const Vec r311 = r232*Scalar(0.0013455407854634802) - r265*Scalar(0.13996079574310688);
+  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
+                     (t35 * Scalar(0.40263205597517354) -
+                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
+                       t78 * Scalar(0.015362473534819262)) +
+                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
+                       t36 * Scalar(0.011855242163588823))) -
+                     t73 * Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r312 = r13 - r15;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r313 = r26*Scalar(0.007681236767409631) - r9*Scalar(0.7469110106831914)
-      + (r8*Scalar(1.7331917907777477) - r12*Scalar(0.02569825536155428) - r290*Scalar(0.1582435182410141))
-      - r266*Scalar(0.13996079574310688);
-  const Vec r314 = -r267*Scalar(0.13996079574310688);
-  const Vec r315 = -r268*Scalar(0.13996079574310688);
-  const Vec r316 = r27*Scalar(0.007681236767409631)
-      - (r10*Scalar(0.7469110106831914) + r291*Scalar(0.1582435182410141))
-      - r312*Scalar(0.02569825536155428) - r269*Scalar(0.13996079574310688);
-  const Vec r317 = -r270*Scalar(0.13996079574310688);
-  const Vec r318 = -r271*Scalar(0.13996079574310688);
-  const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r319 = r306*c2 - r313*s2 + t144*r1;
-  const Vec r320 = r307*c2 - r314*s2;
-  const Vec r321 = r308*c2 - r315*s2;
-  const Vec r322 = r309*c2 - r316*s2;
-  const Vec r323 = r310*c2 - r317*s2;
-  const Vec r324 = r311*c2 - r318*s2;
-  const Vec r325 = r254 + r266;
-  const Vec r326 = r255 + r267;
-  const Vec r327 = r256 + r268;
-  const Vec r328 = r257 + r269;
-  const Vec r329 = r258 + r270;
-  const Vec r330 = r259 + r271;
-  const Vec r331 = r319*Scalar(0.924226165) - r296*Scalar(0.004704);
-  const Vec r332 = r320*Scalar(0.924226165) - r297*Scalar(0.004704);
-  const Vec r333 = r321*Scalar(0.924226165) - r298*Scalar(0.004704);
-  const Vec r334 = r322*Scalar(0.924226165) - r299*Scalar(0.004704);
-  const Vec r335 = r323*Scalar(0.924226165) - r300*Scalar(0.004704);
-  const Vec r336 = r324*Scalar(0.924226165) - r301*Scalar(0.004704);
-  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r337 = r325*Scalar(0.372123081)
-      + (r14*Scalar(0.023751) + r8*Scalar(0.690314699) + t145*r1 + r302*Scalar(0.0070992) + r9*Scalar(1.601861202));
-  const Vec r338 = r326*Scalar(0.372123081);
-  const Vec r339 = r327*Scalar(0.372123081);
-  const Vec r340 = r328*Scalar(0.372123081) + (r303*Scalar(0.0070992) + r10*Scalar(1.601861202));
-  const Vec r341 = r329*Scalar(0.372123081);
-  const Vec r342 = r330*Scalar(0.372123081);
-  const Vec r343 = r254*Scalar(0.372123081);
-  const Vec r344 = r255*Scalar(0.372123081);
-  const Vec r345 = r256*Scalar(0.372123081);
-  const Vec r346 = r257*Scalar(0.372123081);
-  const Vec r347 = r258*Scalar(0.372123081);
-  const Vec r348 = r259*Scalar(0.372123081);
-  const Vec r349 = -r215*Scalar(0.0003);
-  const Vec r350 = -r216*Scalar(0.0003);
-  const Vec r351 = -r217*Scalar(0.0003);
-  const Vec r352 = -r218*Scalar(0.0003);
-  const Vec r353 = -r219*Scalar(0.0003);
-  const Vec r354 = -r220*Scalar(0.0003);
-  const Vec r355 = -r179*Scalar(0.00024216);
-  const Vec r356 = -r180*Scalar(0.00024216);
-  const Vec r357 = -r181*Scalar(0.00024216);
-  const Vec r358 = -r182*Scalar(0.00024216);
-  const Vec r359 = -r183*Scalar(0.00024216);
-  const Vec r360 = -r184*Scalar(0.00024216);
-  const Vec r361 = r161*Scalar(4e-05);
-  const Vec r362 = r162*Scalar(4e-05);
-  const Vec r363 = r163*Scalar(4e-05);
-  const Vec r364 = r164*Scalar(4e-05);
-  const Vec r365 = r165*Scalar(4e-05);
-  const Vec r366 = r166*Scalar(4e-05);
-  dtau_dq[0] = r331[0];
-  dtau_dq[1] = r331[1];
-  dtau_dq[2] = r332[0];
-  dtau_dq[3] = r332[1];
-  dtau_dq[4] = r333[0];
-  dtau_dq[5] = r333[1];
-  dtau_dq[6] = r337[0];
-  dtau_dq[7] = r337[1];
-  dtau_dq[8] = r338[0];
-  dtau_dq[9] = r338[1];
-  dtau_dq[10] = r339[0];
-  dtau_dq[11] = r339[1];
-  dtau_dq[12] = r343[0];
-  dtau_dq[13] = r343[1];
-  dtau_dq[14] = r344[0];
-  dtau_dq[15] = r344[1];
-  dtau_dq[16] = r345[0];
-  dtau_dq[17] = r345[1];
-  dtau_dq[18] = r349[0];
-  dtau_dq[19] = r349[1];
-  dtau_dq[20] = r350[0];
-  dtau_dq[21] = r350[1];
-  dtau_dq[22] = r351[0];
-  dtau_dq[23] = r351[1];
-  dtau_dq[24] = r355[0];
-  dtau_dq[25] = r355[1];
-  dtau_dq[26] = r356[0];
-  dtau_dq[27] = r356[1];
-  dtau_dq[28] = r357[0];
-  dtau_dq[29] = r357[1];
-  dtau_dq[30] = r361[0];
-  dtau_dq[31] = r361[1];
-  dtau_dq[32] = r362[0];
-  dtau_dq[33] = r362[1];
-  dtau_dq[34] = r363[0];
-  dtau_dq[35] = r363[1];
-  dtau_dqd[0] = r334[0];
-  dtau_dqd[1] = r334[1];
-  dtau_dqd[2] = r335[0];
-  dtau_dqd[3] = r335[1];
-  dtau_dqd[4] = r336[0];
-  dtau_dqd[5] = r336[1];
-  dtau_dqd[6] = r340[0];
-  dtau_dqd[7] = r340[1];
-  dtau_dqd[8] = r341[0];
-  dtau_dqd[9] = r341[1];
-  dtau_dqd[10] = r342[0];
-  dtau_dqd[11] = r342[1];
-  dtau_dqd[12] = r346[0];
-  dtau_dqd[13] = r346[1];
-  dtau_dqd[14] = r347[0];
-  dtau_dqd[15] = r347[1];
-  dtau_dqd[16] = r348[0];
-  dtau_dqd[17] = r348[1];
-  dtau_dqd[18] = r352[0];
-  dtau_dqd[19] = r352[1];
-  dtau_dqd[20] = r353[0];
-  dtau_dqd[21] = r353[1];
-  dtau_dqd[22] = r354[0];
-  dtau_dqd[23] = r354[1];
-  dtau_dqd[24] = r358[0];
-  dtau_dqd[25] = r358[1];
-  dtau_dqd[26] = r359[0];
-  dtau_dqd[27] = r359[1];
-  dtau_dqd[28] = r360[0];
-  dtau_dqd[29] = r360[1];
-  dtau_dqd[30] = r364[0];
-  dtau_dqd[31] = r364[1];
-  dtau_dqd[32] = r365[0];
-  dtau_dqd[33] = r365[1];
-  dtau_dqd[34] = r366[0];
-  dtau_dqd[35] = r366[1];
-  #endif
+  const Vec r2 = Scalar(0.372123081) * r1;
+  const Vec r3 = Scalar(0.924226165) * r0;
+  const Vec r4 = -s2 * r3;
+  const Vec r5 = -r4 * Scalar(0.02569825536155428);
+  const Vec r6 = c2 * r3;
+  const Vec r7 = r6 * Scalar(0.7469110106831914);
+  const Vec r8 = Scalar(0.0070992) * r1;
+  const Vec r9 = -Scalar(0.004704) * r0;
+  const Vec r10 = r6 * Scalar(0.02569825536155428);
+  const Vec r11 = -(r7 + r8);
+  const Scalar t89 = t0 * Scalar(2);
+  const Vec r12 = -(r4 * Scalar(0.1582435182410141) + r6 * Scalar(0.015362473534819262));
+  const Vec r13 = -s23 * r9;
+  const Vec r14 = r13 * Scalar(79.10779783163265);
+  const Vec r15 = c23 * r9;
+  const Vec r16 = r2 - r4 * Scalar(0.13996079574310688);
+  const Vec r17 = -r6 * Scalar(0.13996079574310688);
+  const Vec r18 = Scalar(0.372123081) * r0;
+  const Vec r19 = -r2 * Scalar(0.012640978859357558);
+  const Vec r20 = -r18 * Scalar(0.012640978859357558);
+  const Vec r21 = r2 * Scalar(0.028683086443649003);
+  const Vec r22 = r18 * Scalar(0.028683086443649003);
+  const Vec r23 = r16 * c3 - r17 * s3;
+  const Vec r24 = r16 * s3 + r17 * c3;
+  const Vec r25 = r13 * Scalar(0.26516326530612244) + r15 * Scalar(0.012428571428571428) +
+                  r6 * Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r2 * Scalar(0.0033519232310129134));
+  const Vec r27 = -r18 * Scalar(0.0033519232310129134);
+  const Vec r28 = r15 * Scalar(0.06377551020408163);
+  const Vec r29 = -Scalar(0.0003) * r1;
+  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
+  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
+  const Vec r30 = r13 * s4 - c4 * r19;
+  const Vec r31 = -c4 * r20;
+  const Scalar t92 = t26 * Scalar(0.2763605442176871);
+  const Scalar t93 = t24 * Scalar(0.2763605442176871);
+  const Vec r32 = r14 * c4 - s4 * r2;
+  const Vec r33 = -s4 * r18;
+  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
+  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
+  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
+  const Vec r34 = r32 * Scalar(0.0008061848762345381);
+  const Vec r35 = r33 * Scalar(0.0008061848762345381);
+  const Vec r36 = r23 * Scalar(0.003341862043757506) - r2 * Scalar(0.0001571093086805868);
+  const Vec r37 = -r18 * Scalar(0.0001571093086805868);
+  const Vec r38 = r26 * c4 - r25 * s4;
+  const Vec r39 = c4 * r27;
+  const Vec r40 = -r30 * Scalar(0.051479591836734694);
+  const Vec r41 = -r31 * Scalar(0.051479591836734694);
+  const Vec r42 = -Scalar(0.00024216) * r0;
+  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
+  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
+  const Vec r43 = r34 * s5 + r28 * c5;
+  const Vec r44 = r35 * s5 + c5 * r29;
+  const Scalar t100 = t40 * Scalar(1.3333333333333333);
+  const Scalar t101 = t38 * Scalar(1.3333333333333333);
+  const Vec r45 = r32 * t97 + r28 * t91;
+  const Vec r46 = r33 * t97 + t91 * r29;
+  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
+  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
+  const Vec r47 = -r43 * Scalar(0.13333333333333333);
+  const Vec r48 = -r44 * Scalar(0.13333333333333333);
+  const Vec r49 = Scalar(4e-05) * r1;
+  const Vec r50 = r45 * t103 + t99 * r40;
+  const Vec r51 = t99 * r41 + t103 * r46;
+  const Vec r52 = t99 * r42;
+  const Vec r53 = -r40 * Scalar(0.24142715559960357);
+  const Vec r54 = -r41 * Scalar(0.24142715559960357);
+  const Vec r55 = -r42 * Scalar(0.24142715559960357);
+  const Vec r56 = r45 * Scalar(0.09104273078360534);
+  const Vec r57 = r46 * Scalar(0.09104273078360534);
+  const Vec r58 = r26 * s4 + r25 * c4;
+  const Vec r59 = s4 * r27;
+  const Vec r60 = r58 + r45;
+  const Vec r61 = r46 + r59;
+  const Vec r62 = r38 * s5 + r36 * c5;
+  const Vec r63 = r39 * s5 + c5 * r37;
+  const Scalar t104 = t38 * Scalar(2);
+  const Scalar t105 = t40 * Scalar(2);
+  const Vec r64 = r38 * c5 - r36 * s5;
+  const Vec r65 = r39 * c5 - s5 * r37;
+  const Vec r66 = r64 + r40;
+  const Vec r67 = r65 + r41;
+  const Vec r68 = r53 * c5;
+  const Vec r69 = r54 * c5;
+  const Vec r70 = c5 * r55;
+  const Vec r71 = r53 * s5;
+  const Vec r72 = r54 * s5;
+  const Vec r73 = s5 * r55;
+  const Vec r74 = -(r23 * Scalar(0.029444357416787054) + r71);
+  const Vec r75 = -r72;
+  const Vec r76 = -r73;
+  const Vec r77 = r71 * Scalar(21.334975369458128) + r23;
+  const Vec r78 = r72 * Scalar(21.334975369458128);
+  const Vec r79 = r73 * Scalar(21.334975369458128);
+  const Vec r80 = r77 - r21;
+  const Vec r81 = r78 - r22;
+  const Scalar t106 = t17 * Scalar(2);
+  const Vec r82 = -(r64 + r40 * Scalar(2.6518004625041294));
+  const Vec r83 = -(r41 * Scalar(2.6518004625041294) + r65);
+  const Vec r84 = -r42 * Scalar(2.6518004625041294);
+  const Vec r85 = r58 + r45 * Scalar(0.3771022798056559);
+  const Vec r86 = r46 * Scalar(0.3771022798056559) + r59;
+  const Vec r87 = r60 * t39 + (r43 * t101 + t102 * r45) + r62 * t105;
+  const Vec r88 = t101 * r44 + (t105 * r63 + t39 * r61) + t102 * r46;
+  const Vec r89 = r60 * t40 + r50 + r85 * qd[4] + r66 * t38;
+  const Vec r90 = r51 + (r86 * qd[4] + r61 * t40 + t38 * r67);
+  const Vec r91 = r52 + t38 * r42;
+  const Vec r92 = r62 * t104 + (r43 * t100 + t98 * r40 - r47 * qd[4]) + r66 * t39;
+  const Vec r93 = t100 * r44 - r48 * qd[4] + t39 * r67 + t104 * r63 + t98 * r41;
+  const Vec r94 = t98 * r42 + (t39 * r42 - r49 * qd[4]);
+  const Vec r95 = r56 * c4 + r68 * s4;
+  const Vec r96 = r57 * c4 + r69 * s4;
+  const Vec r97 = r70 * s4;
+  const Vec r98 = -(r95 + (r13 * Scalar(2.2690558035714288) + r6 * Scalar(0.011855242163588823)));
+  const Vec r99 = -r96;
+  const Vec r100 = -r97;
+  const Vec r101 = r95 * Scalar(21.334975369458128) +
+                   (r15 * Scalar(2.2690558035714288) + r6 * Scalar(0.40263205597517354));
+  const Vec r102 = r96 * Scalar(21.334975369458128);
+  const Vec r103 = r97 * Scalar(21.334975369458128);
+  const Vec r104 = r68 * c4 - r56 * s4;
+  const Vec r105 = r69 * c4 - r57 * s4;
+  const Vec r106 = r70 * c4;
+  const Vec r107 = r104 + r24 * Scalar(0.029444357416787054);
+  const Vec r108 = r107 + (r77 + r13);
+  const Vec r109 = r105 + r78;
+  const Vec r110 = r106 + r79;
+  const Scalar t107 = t2 * Scalar(2);
+  const Vec r111 = r107 + (r21 - r13);
+  const Vec r112 = r105 + r22;
+  const Scalar t108 = t18 * Scalar(2);
+  const Vec r113 = r104 * Scalar(21.334975369458128) + (r24 + r15);
+  const Vec r114 = r105 * Scalar(21.334975369458128);
+  const Vec r115 = r106 * Scalar(21.334975369458128);
+  const Vec r116 = r74 - r2 * Scalar(0.805042845487996) - r113;
+  const Vec r117 = r75 - r18 * Scalar(0.805042845487996) - r114;
+  const Vec r118 = r76 - r115;
+  const Vec r119 = r85 * s5 + (r47 * c5 - r28 * Scalar(5.333333333333333));
+  const Vec r120 = r48 * c5 - r29 * Scalar(5.333333333333333) + r86 * s5;
+  const Vec r121 = c5 * r49;
+  const Vec r122 = r85 * c5 + (r34 - r47 * s5);
+  const Vec r123 = r35 - r48 * s5 + r86 * c5;
+  const Vec r124 = -s5 * r49;
+  const Vec r125 = r89 * c5 + (r32 * t96 + t93 * r30) + r92 * s5;
+  const Vec r126 = r90 * c5 + (t93 * r31 + t96 * r33) + r93 * s5;
+  const Vec r127 = r94 * s5 + r91 * c5;
+  const Vec r128 = r32 * t95 - t24 * r28 - r122 * qd[3] + r87;
+  const Vec r129 = t95 * r33 - t24 * r29 - r123 * qd[3] + r88;
+  const Vec r130 = -r124 * qd[3];
+  const Vec r131 = r82 * qd[3] + (r30 * t92 - t25 * r28) - r89 * s5 + r92 * c5;
+  const Vec r132 = r83 * qd[3] + (t92 * r31 - t25 * r29) - r90 * s5 + r93 * c5;
+  const Vec r133 = r84 * qd[3] - r91 * s5 + r94 * c5;
+  const Vec r134 = r119 + r98;
+  const Vec r135 = r120 + r99;
+  const Vec r136 = r100 + r121;
+  const Vec r137 = r134 + r19;
+  const Vec r138 = r135 + r20;
+  const Vec r139 = r15 * Scalar(2.8763233418367347) - r98 - r134;
+  const Vec r140 = -(r135 + r99);
+  const Vec r141 = -(r136 + r100);
+  const Vec r142 = r122 * c4 + (r101 + r13 * Scalar(63.68516666666667)) + r82 * s4;
+  const Vec r143 = r123 * c4 + (r102 + r83 * s4);
+  const Vec r144 = r103 + (r124 * c4 + s4 * r84);
+  const Vec r145 = r142 + (r101 + r13 * Scalar(66.5614900085034));
+  const Vec r146 = r143 + r102;
+  const Vec r147 = r144 + r103;
+  const Vec r148 = r125 + (r116 * t17 + r111 * t108) + r145 * t2;
+  const Vec r149 = r126 + (r117 * t17 + r112 * t108) + r146 * t2;
+  const Vec r150 = r127 + (r118 * t17 + r106 * t108 + r147 * t2);
+  const Vec r151 = r131 * c4 + (r128 * s4 + (r139 * t2 + (r116 * t18 + r80 * t106)));
+  const Vec r152 = r129 * s4 + (r140 * t2 + (r117 * t18 + r81 * t106)) + r132 * c4;
+  const Vec r153 = r133 * c4 + (r118 * t18 + (r130 * s4 + r79 * t106) + r141 * t2);
+  const Vec r154 = r95 * Scalar(21.27093596059113) + (r14 + r15 * Scalar(2.329278273809524));
+  const Vec r155 = r96 * Scalar(21.27093596059113);
+  const Vec r156 = r97 * Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
+  const Vec r157 = r154 + r4 * Scalar(0.007681236767409631);
+  const Vec r158 = -(r157 * Scalar(2) + r6 * Scalar(3.624627099796509));
+  const Vec r159 = -r155 * Scalar(2);
+  const Vec r160 = -r156 * Scalar(2);
+  const Vec r161 = r71 * Scalar(21.27093596059113) - r2 * Scalar(0.029444357416787054);
+  const Vec r162 = r72 * Scalar(21.27093596059113) - r18 * Scalar(0.029444357416787054);
+  const Vec r163 = r73 * Scalar(21.27093596059113);
+  const Vec r164 = -(r104 * Scalar(21.27093596059113) + r2);
+  const Vec r165 = -(r105 * Scalar(21.27093596059113) + r18);
+  const Vec r166 = -r106 * Scalar(21.27093596059113);
+  const Vec r167 = r164 * c3 + r161 * s3;
+  const Vec r168 = r165 * c3 + r162 * s3;
+  const Vec r169 = r166 * c3 + r163 * s3;
+  const Vec r170 = r167 + (r7 - r5);
+  const Scalar t110 = Scalar(2) * qd[1];
+  const Vec r171 = r167 * Scalar(0.3476146364057434) + (r157 + Scalar(0.023751) * r1);
+  const Vec r172 = r168 * Scalar(0.3476146364057434) + r155;
+  const Vec r173 = r169 * Scalar(0.3476146364057434) + r156;
+  const Vec r174 = r167 + (r5 + r8);
+  const Scalar t111 = t1 * Scalar(2);
+  const Vec r175 = r161 * c3 - r164 * s3;
+  const Vec r176 = r162 * c3 - r165 * s3;
+  const Vec r177 = r163 * c3 - r166 * s3;
+  const Vec r178 = r175 - r4 * Scalar(0.7469110106831914);
+  const Vec r179 = r178 + (Scalar(1.601861202) * r1 - r10);
+  const Vec r180 = r175 * Scalar(0.3476146364057434) +
+                   (r4 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
+                    r6 * Scalar(0.007681236767409631));
+  const Vec r181 = r176 * Scalar(0.3476146364057434);
+  const Vec r182 = r177 * Scalar(0.3476146364057434);
+  const Vec r183 = r128 * c4 + (r139 * t17 + r108 * t107) + r145 * t18 - r131 * s4;
+  const Vec r184 = r129 * c4 + (r140 * t17 + r109 * t107) + r146 * t18 - r132 * s4;
+  const Vec r185 = r110 * t107 + r130 * c4 + r141 * t17 + r147 * t18 - r133 * s4;
+  const Vec r186 = r174 * t111 + r12 * qd[1] + r179 * t0;
+  const Vec r187 = r168 * t111 + r176 * t0;
+  const Vec r188 = r169 * t111 + r177 * t0;
+  const Vec r189 = r158 * qd[1] + r11 * t89 + r179 * t1;
+  const Vec r190 = r176 * t1 + r159 * qd[1];
+  const Vec r191 = r177 * t1 + r160 * qd[1];
+  const Vec r192 = r186 * qd[0] +
+                   (r171 * qdd[0] - (r175 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
+                   t84 * r3;
+  const Vec r193 = r172 * qdd[0] - r176 * Scalar(22.71885132005558) + r187 * qd[0];
+  const Vec r194 = r173 * qdd[0] - r177 * Scalar(22.71885132005558) + r188 * qd[0];
+  const Vec r195 = r148 * qd[0] + (t75 * r9 + r137 * qdd[0]);
+  const Vec r196 = r149 * qd[0] + r138 * qdd[0];
+  const Vec r197 = r150 * qd[0] + r136 * qdd[0];
+  const Vec r198 = r164 * t11 + r161 * t7 + t69 * r16 + t68 * r17;
+  const Vec r199 = r165 * t11 + r162 * t7;
+  const Vec r200 = t11 * r166 + t7 * r163;
+  const Vec r201 = r128 * t2 +
+                   (r122 * t20 + (t34 * r68 + r56 * t37 + t52 * r25 + t60 * r26) + r82 * t3) +
+                   t63 * r14 - t64 * r19 + r131 * t17;
+  const Vec r202 = r123 * t20 + t34 * r69 + (t37 * r57 + r83 * t3) + t60 * r27 + r129 * t2 +
+                   r132 * t17 - t64 * r20;
+  const Vec r203 = r133 * t17 + (t34 * r70 + (r130 * t2 + r84 * t3 + t20 * r124));
+  const Vec r204 =
+      r89 * t26 + r92 * t24 +
+      (t94 * r32 + (r38 * t49 + (r47 * t28 + r36 * t50) + r85 * t27 + (t47 * r53 + t58 * r28)));
+  const Vec r205 = t94 * r33 + (r90 * t26 + (t27 * r86 + r48 * t28 + t49 * r39 + t50 * r37) +
+                                r93 * t24 + (t47 * r54 + t58 * r29));
+  const Vec r206 = r91 * t26 + t28 * r49 + r94 * t24 + t47 * r55;
+  const Vec r207 = r148 * c23 + r151 * s23 + (r186 * c2 + r154 * t109 + r189 * s2);
+  const Vec r208 = r149 * c23 + r152 * s23 + (r187 * c2 + r155 * t109 + r190 * s2);
+  const Vec r209 = r150 * c23 + (r188 * c2 + r156 * t109 + r191 * s2) + r153 * s23;
+  const Vec r210 = r183 + (r158 * t0 + r12 * t1 + r170 * t110);
+  const Vec r211 = r184 + (r168 * t110 + r159 * t0);
+  const Vec r212 = r185 + (r169 * t110 + r160 * t0);
+  const Vec r213 = r125 + (r82 * t24 - r122 * t25);
+  const Vec r214 = r126 + (r83 * t24 - r123 * t25);
+  const Vec r215 = r127 + (t24 * r84 - t25 * r124);
+  const Vec r216 = r87 + (r85 * t39 - r47 * t38);
+  const Vec r217 = r88 + (r86 * t39 - r48 * t38);
+  const Vec r218 = -t38 * r49;
+  const Vec r219 = r189 * qd[0] +
+                   (r180 * qdd[0] + (r167 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
+                   t86 * r3;
+  const Vec r220 = r181 * qdd[0] + r168 * Scalar(22.71885132005558) + r190 * qd[0];
+  const Vec r221 = r182 * qdd[0] + r169 * Scalar(22.71885132005558) + r191 * qd[0];
+  const Vec r222 = r151 * qd[0] + r142 * qdd[0] - t77 * r9;
+  const Vec r223 = r152 * qd[0] + r143 * qdd[0];
+  const Vec r224 = r153 * qd[0] + r144 * qdd[0];
+  const Vec r225 = r161 * t11 - r164 * t7 - t69 * r17 + t68 * r16;
+  const Vec r226 = r162 * t11 - r165 * t7;
+  const Vec r227 = t11 * r163 - t7 * r166;
+  const Vec r228 = r128 * t17 +
+                   (t37 * r68 - t34 * r56 + t52 * r26 - t60 * r25 - r122 * t3 + r82 * t20) -
+                   t63 * r2 + t64 * r13 - r131 * t2;
+  const Vec r229 = r129 * t17 + (t37 * r69 + r83 * t20 - (r123 * t3 + t34 * r57) + t52 * r27) -
+                   r132 * t2 - t63 * r18;
+  const Vec r230 = t37 * r70 + (r130 * t17 - r124 * t3 + t20 * r84) - r133 * t2;
+  const Vec r231 =
+      r92 * t26 - r89 * t24 +
+      (t90 * r28 + (r38 * t50 + t46 * r53 - (r47 * t27 + r36 * t49) + (r85 * t28 + t58 * r34)));
+  const Vec r232 = t90 * r29 + (r86 * t28 - t27 * r48 - t49 * r37 + t50 * r39 + t46 * r54 -
+                                r90 * t24 + (r93 * t26 + t58 * r35));
+  const Vec r233 = t46 * r55 - (r91 * t24 + t27 * r49) + r94 * t26;
+  const Vec r234 = r222 * c23 - r195 * s23;
+  const Vec r235 = r223 * c23 - r196 * s23;
+  const Vec r236 = r224 * c23 - r197 * s23;
+  const Vec r237 = r234 + (r219 * c2 - r192 * s2);
+  const Vec r238 = r235 + (r220 * c2 - r193 * s2);
+  const Vec r239 = r236 + (r221 * c2 - r194 * s2);
+  const Vec r240 = r234 + (r225 * c3 - r198 * s3);
+  const Vec r241 = r235 + (r226 * c3 - r199 * s3);
+  const Vec r242 = r236 + (r227 * c3 - r200 * s3);
+  const Vec r243 = r228 * c4 - r201 * s4;
+  const Vec r244 = r229 * c4 - r202 * s4;
+  const Vec r245 = r230 * c4 - r203 * s4;
+  const Vec r246 = r231 * c5 - r204 * s5;
+  const Vec r247 = r232 * c5 - r205 * s5;
+  const Vec r248 = r233 * c5 - r206 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r237[0];
+  dtau_dq[2] = r240[0];
+  dtau_dq[3] = r243[0];
+  dtau_dq[4] = r246[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r237[1];
+  dtau_dq[8] = r240[1];
+  dtau_dq[9] = r243[1];
+  dtau_dq[10] = r246[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r238[0];
+  dtau_dq[14] = r241[0];
+  dtau_dq[15] = r244[0];
+  dtau_dq[16] = r247[0];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r238[1];
+  dtau_dq[20] = r241[1];
+  dtau_dq[21] = r244[1];
+  dtau_dq[22] = r247[1];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r239[0];
+  dtau_dq[26] = r242[0];
+  dtau_dq[27] = r245[0];
+  dtau_dq[28] = r248[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r239[1];
+  dtau_dq[32] = r242[1];
+  dtau_dq[33] = r245[1];
+  dtau_dq[34] = r248[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r207[0];
+  dtau_dqd[1] = r210[0];
+  dtau_dqd[2] = r183[0];
+  dtau_dqd[3] = r213[0];
+  dtau_dqd[4] = r216[0];
+  dtau_dqd[5] = r50[0];
+  dtau_dqd[6] = r207[1];
+  dtau_dqd[7] = r210[1];
+  dtau_dqd[8] = r183[1];
+  dtau_dqd[9] = r213[1];
+  dtau_dqd[10] = r216[1];
+  dtau_dqd[11] = r50[1];
+  dtau_dqd[12] = r208[0];
+  dtau_dqd[13] = r211[0];
+  dtau_dqd[14] = r184[0];
+  dtau_dqd[15] = r214[0];
+  dtau_dqd[16] = r217[0];
+  dtau_dqd[17] = r51[0];
+  dtau_dqd[18] = r208[1];
+  dtau_dqd[19] = r211[1];
+  dtau_dqd[20] = r184[1];
+  dtau_dqd[21] = r214[1];
+  dtau_dqd[22] = r217[1];
+  dtau_dqd[23] = r51[1];
+  dtau_dqd[24] = r209[0];
+  dtau_dqd[25] = r212[0];
+  dtau_dqd[26] = r185[0];
+  dtau_dqd[27] = r215[0];
+  dtau_dqd[28] = r218[0];
+  dtau_dqd[29] = r52[0];
+  dtau_dqd[30] = r209[1];
+  dtau_dqd[31] = r212[1];
+  dtau_dqd[32] = r185[1];
+  dtau_dqd[33] = r215[1];
+  dtau_dqd[34] = r218[1];
+  dtau_dqd[35] = r52[1];
+#endif
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 214
-// mul, 123 add, 0 div on scalars and 336 mul, 251 add on vectors; 4 lanes (defined(__AVX__)): 214
-// mul, 123 add, 0 div on scalars and 445 mul, 293 add on vectors; 2 lanes (otherwise): 214 mul, 123
-// add, 0 div on scalars and 668 mul, 437 add on vectors; the counts below are those of the first.
-// 554 mul, 376 add, 0 div, 8 sin/cos, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 8
+// lanes (defined(__AVX512F__)): 158 mul, 103 add, 0 div on scalars and 232 mul, 182 add on vectors;
+// 4 lanes (defined(__AVX__)): 158 mul, 103 add, 0 div on scalars and 335 mul, 246 add on vectors; 2
+// lanes (otherwise): 158 mul, 103 add, 0 div on scalars and 498 mul, 363 add on vectors; the counts
+// below are those of the first.
+// 394 mul, 287 add, 0 div, 8 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, Scalar* dtau_dqd) {
@@ -5207,9 +4846,6 @@ void inverse_dynamics_derivatives(
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
-  Vec r12{};
-  r12[1] = Scalar(1);
-  r12[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
@@ -5219,1587 +4855,1226 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t89 = c2*qd[0];
-  const Vec r8 = t89*r1;
-  const Vec r9 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t90 = -s2*qd[0];
-  const Vec r10 = t90*r1;
-  const Vec r11 = c2*r0;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r13 = r12;
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2*qdd[0];
-  const Scalar t91 = c2*qdd[0];
-  const Vec r14 = t91*r1;
-  const Scalar t5 = t0*t1;
-  const Vec r15 = r10*t0 + r8*t1;
-  const Vec r16 = r11*t0 + r9*t1;
+  const Scalar t4 = s2 * qdd[0];
+  const Scalar t5 = t0 * t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
-  const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r17 = r14*Scalar(0.3476146364057434) + t92*r1 + r15;
-  const Scalar t8 = (t1*t1);
-  const Scalar t93 = t1*Scalar(2);
-  const Vec r18 = r10*t93;
-  const Vec r19 = t93*r11;
-  const Scalar t9 = c2*qdd[0];
-  const Scalar t94 = -s2*qdd[0];
-  const Vec r20 = t94*r1;
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r21 = t95*r1;
-  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
-  const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r22 = r18 + t96*r1 + r20*Scalar(0.3476146364057434);
-  const Vec r23 = r19 + r21;
-  const Scalar t12 = t11*c3 - t7*s3;
-  const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r24 = r22*c3 - r17*s3 + t97*r2;
-  const Vec r25 = r23*c3 - r16*s3;
-  const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r26 = r17*c3 + r22*s3 + t12*r2;
-  const Vec r27 = r23*s3 + r16*c3;
-  const Scalar t14 = t0*qd[1];
-  const Vec r28 = r8*qd[1];
-  const Vec r29 = r9*qd[1] + t0*r1;
-  const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r30 = r20 - r28*Scalar(2);
-  const Vec r31 = -r29*Scalar(2);
-  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
-  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r32 = r31 + t98*r0;
-  const Scalar t17 = s23*qd[0];
-  const Scalar t99 = c23*qd[0];
-  const Vec r33 = t99*r12;
-  const Vec r34 = s23*r0;
-  const Scalar t18 = c23*qd[0];
-  const Scalar t100 = -s23*qd[0];
-  const Vec r35 = t100*r12;
-  const Vec r36 = c23*r0;
-  const Scalar t19 = t18*t2;
-  const Vec r37 = r35*t2;
-  const Vec r38 = r36*t2 + t18*r13;
-  const Scalar t20 = t19 + s23*qdd[0];
-  const Scalar t101 = c23*qdd[0];
-  const Vec r39 = r37 + t101*r12;
-  const Scalar t21 = t17*t2;
-  const Vec r40 = r33*t2;
-  const Vec r41 = r34*t2 + t17*r13;
-  const Scalar t22 = c23*qdd[0];
-  const Scalar t102 = -s23*qdd[0];
-  const Vec r42 = t102*r12;
+  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1 * t1);
+  const Scalar t9 = c2 * qdd[0];
+  const Scalar t10 = (qd[1] * qd[1]);
+  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
+  const Scalar t12 = t11 * c3 - t7 * s3;
+  const Scalar t13 = t11 * s3 + t7 * c3;
+  const Scalar t14 = t0 * qd[1];
+  const Scalar t15 = t9 - t14 * Scalar(2);
+  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
+  const Scalar t17 = s23 * qd[0];
+  const Scalar t18 = c23 * qd[0];
+  const Scalar t19 = t18 * t2;
+  const Scalar t20 = t19 + s23 * qdd[0];
+  const Scalar t21 = t17 * t2;
+  const Scalar t22 = c23 * qdd[0];
   const Scalar t23 = t22 - t21;
-  const Vec r43 = r42 - r40;
-  const Vec r44 = -r41;
   // Link 4, outward
-  const Scalar t24 = t17*c4 - s4*t2;
-  const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r45 = t103*r3 + r33*c4;
-  const Vec r46 = r34*c4 - s4*r13;
-  const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r47 = t24*r3 + r33*s4;
-  const Vec r48 = r34*s4 + c4*r13;
+  const Scalar t24 = t17 * c4 - s4 * t2;
+  const Scalar t25 = t17 * s4 + c4 * t2;
   const Scalar t26 = t18 + qd[3];
-  const Vec r49 = r36 + r3;
-  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
-  const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r50 = r39*c4 - r47*qd[3] + t104*r3;
-  const Vec r51 = r38*c4 - r48*qd[3] - t25*r3;
+  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17*t18;
-  const Vec r52 = r33*t18 + r35*t17;
-  const Vec r53 = r34*t18 + r36*t17;
+  const Scalar t29 = t17 * t18;
   const Scalar t30 = t3 - t29;
-  const Vec r54 = -r52;
-  const Vec r55 = -r53;
-  const Scalar t31 = (t18*t18);
-  const Scalar t105 = t18*Scalar(2);
-  const Vec r56 = r35*t105;
-  const Vec r57 = t105*r36;
-  const Scalar t32 = (t2*t2);
-  const Scalar t106 = t2*Scalar(2);
-  const Vec r58 = t106*r13;
+  const Scalar t31 = (t18 * t18);
+  const Scalar t32 = (t2 * t2);
   const Scalar t33 = t31 + t32;
-  const Vec r59 = r57 + r58;
-  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r60 = r54*Scalar(21.334975369458128) + r56 - r24*Scalar(21.27093596059113);
-  const Vec r61 = r55*Scalar(21.334975369458128) + r59 - r25*Scalar(21.27093596059113);
+  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r62 = r39 + r37;
-  const Vec r63 = r38*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r64 = r43 - r40;
-  const Vec r65 = r44 - r41;
-  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r66 = r30*Scalar(21.27093596059113) - r64 + r62*Scalar(21.334975369458128);
-  const Vec r67 = r32*Scalar(21.27093596059113) + (r63*Scalar(21.334975369458128) - r65);
+  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24*c5 + t26*s5;
-  const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r68 = r45*c5 + r35*s5 + t107*r4;
-  const Vec r69 = r46*c5 + r49*s5;
-  const Scalar t39 = t26*c5 - t24*s5;
-  const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r70 = r35*c5 - r45*s5 + t108*r4;
-  const Vec r71 = r49*c5 - r46*s5;
+  const Scalar t38 = t24 * c5 + t26 * s5;
+  const Scalar t39 = t26 * c5 - t24 * s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r72 = r48 + r4;
-  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r73 = r50*c5 + r43*s5 + (r70*qd[4] + t109*r4);
-  const Vec r74 = r51*c5 + t39*r4 + (r71*qd[4] + r44*s5);
-  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
-  const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r75 = r45*qd[3] + r39*s4 + t110*r3;
-  const Vec r76 = r38*s4 + r46*qd[3] + t24*r3;
-  const Scalar t43 = (t17*t17);
-  const Scalar t111 = t17*Scalar(2);
-  const Vec r77 = r33*t111;
-  const Vec r78 = t111*r34;
+  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
+  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
+  const Scalar t43 = (t17 * t17);
   const Scalar t44 = t43 + t32;
-  const Vec r79 = r78 + r58;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r80 = r26*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r52);
-  const Vec r81 = r27*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r53);
-  const Scalar t47 = t34*c4 + t37*s4;
-  const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r82 = r60*c4 + r66*s4 + t112*r3;
-  const Vec r83 = r61*c4 + r67*s4;
-  const Scalar t48 = t38*t39;
-  const Vec r84 = r68*t39 + r70*t38;
-  const Vec r85 = r69*t39 + r71*t38;
+  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34 * c4 + t37 * s4;
+  const Scalar t48 = t38 * t39;
   const Scalar t49 = t48 - t42;
-  const Vec r86 = r84 - r75;
-  const Vec r87 = r85 - r76;
-  const Scalar t50 = (t38*t38) + (t40*t40);
-  const Scalar t113 = t38*Scalar(2);
-  const Scalar t114 = t40*Scalar(2);
-  const Vec r88 = r68*t113 + r47*t114;
-  const Vec r89 = t113*r69 + t114*r72;
-  const Scalar t51 = t39*t40;
-  const Vec r90 = r70*t40 + r47*t39;
-  const Vec r91 = r71*t40 + t39*r72;
+  const Scalar t50 = (t38 * t38) + (t40 * t40);
+  const Scalar t51 = t39 * t40;
   const Scalar t52 = t41 + t51;
-  const Vec r92 = r73 + r90;
-  const Vec r93 = r74 + r91;
-  const Scalar t53 = t37*c4 - t34*s4;
-  const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r94 = r66*c4 - r60*s4 + t115*r3;
-  const Vec r95 = r67*c4 - r61*s4;
-  const Scalar t54 = t47*c5 + t46*s5;
-  const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r96 = r82*c5 + (t116*r4 + r80*s5);
-  const Vec r97 = r83*c5 + r81*s5;
+  const Scalar t53 = t37 * c4 - t34 * s4;
+  const Scalar t54 = t47 * c5 + t46 * s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r98 = r71 + r5;
-  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r99 = r43*c5 - r50*s5 + (t117*r4 - r68*qd[4]);
-  const Vec r100 = r44*c5 - r69*qd[4] - t38*r4 - r51*s5;
+  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.09104273078360534)
-      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
-  const Scalar t118 = -t55*Scalar(0.062289772019434406);
-  const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r101 = r94*Scalar(0.09104273078360534)
-      + (r73*Scalar(0.3771022798056559) + (r70*t119 + t118*r47 + r90));
-  const Vec r102 = r74*Scalar(0.3771022798056559) + (r91 + r98*t119 + t118*r72)
-      + r95*Scalar(0.09104273078360534);
-  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
-  const Scalar t120 = t40*Scalar(1.3333333333333333);
-  const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r103 = r68*t120 + t121*r47 - r99*Scalar(0.13333333333333333);
-  const Vec r104 = t121*r72 + r69*t120 - r100*Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
-      - t54*Scalar(0.24142715559960357);
-  const Scalar t122 = -t55*Scalar(0.16518004625041294);
-  const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r105 = r68*t122 + r70*t123 - r75*Scalar(2.6518004625041294) + r84
-      - r96*Scalar(0.24142715559960357);
-  const Vec r106 = r85 - r76*Scalar(2.6518004625041294) + r98*t123 + t122*r69
-      - r97*Scalar(0.24142715559960357);
-  const Scalar t60 = t49*c5 + t50*s5;
-  const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r107 = r86*c5 + (r88*s5 + t124*r4);
-  const Vec r108 = r87*c5 + r89*s5;
-  const Scalar t61 = t50*c5 - t49*s5;
-  const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r109 = r88*c5 + t125*r4 - r86*s5;
-  const Vec r110 = r89*c5 - r87*s5;
+  const Scalar t57 =
+      t53 * Scalar(0.09104273078360534) +
+      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
+  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
+                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
+  const Scalar t60 = t49 * c5 + t50 * s5;
+  const Scalar t61 = t50 * c5 - t49 * s5;
   // Link 4, inward
-  const Scalar t62 = t58*s5 + t27;
-  const Scalar t126 = t58*c5;
-  const Vec r111 = r103*s5 + (t126*r4 + r50);
-  const Vec r112 = r104*s5 + r51;
-  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
-      + t62*Scalar(0.0008061848762345381);
-  const Scalar t127 = -t26*Scalar(0.00429965267325087);
-  const Scalar t128 = -t25*Scalar(0.00429965267325087);
-  const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r113 = r101*t129 + (t130*r4 + (r47*t127 + t128*r35))
-      + r111*Scalar(0.0008061848762345381);
-  const Vec r114 = r102*t129 + (t128*r49 + r48*t127) + r112*Scalar(0.0008061848762345381);
-  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
-  const Scalar t131 = t26*Scalar(0.2763605442176871);
-  const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r115 = r45*t131 + t132*r35 - r105*Scalar(0.051479591836734694);
-  const Vec r116 = t132*r49 + r46*t131 - r106*Scalar(0.051479591836734694);
-  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
-      - t57*(s5*Scalar(2.1405333333333334));
-  const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r117 = r101*t133
-      + (r103*c5 - (r45*t25 + r43*Scalar(5.333333333333333) + r47*t24) + t134*r4);
-  const Vec r118 = r102*t133 + (r104*c5 - (r44*Scalar(5.333333333333333) + r46*t25 + r48*t24));
-  const Scalar t66 = t52*s4 + t60*c4;
-  const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r119 = r107*c4 + (r92*s4 + t135*r3);
-  const Vec r120 = r108*c4 + r93*s4;
-  const Scalar t67 = t52*c4 - t60*s4;
-  const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r121 = r92*c4 + t136*r3 - r107*s4;
-  const Vec r122 = r93*c4 - r108*s4;
+  const Scalar t62 = t58 * s5 + t27;
+  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
+                     t25 * (t26 * Scalar(0.00429965267325087)) +
+                     t62 * Scalar(0.0008061848762345381);
+  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
+  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
+                     t57 * (s5 * Scalar(2.1405333333333334));
+  const Scalar t66 = t52 * s4 + t60 * c4;
+  const Scalar t67 = t52 * c4 - t60 * s4;
   // Link 3, inward
-  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r123 = r54 + r56*Scalar(0.029444357416787054) - r119*Scalar(0.003341862043757506);
-  const Vec r124 = r59*Scalar(0.029444357416787054) + r55 - r120*Scalar(0.003341862043757506);
-  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r125 = r109*Scalar(0.003341862043757506) + (r77 - r52*Scalar(0.029444357416787054));
-  const Vec r126 = r110*Scalar(0.003341862043757506) + (r79 - r53*Scalar(0.029444357416787054));
-  const Vec r127 = r56 - r77;
-  const Vec r128 = r57 - r78;
-  const Scalar t137 = t64*s4;
-  const Vec r129 = t137*r3 + r42 - r115*c4;
-  const Vec r130 = -r116*c4;
-  const Scalar t138 = -t63*c4;
-  const Vec r131 = r127*Scalar(0.028683086443649003) - r52*Scalar(0.805042845487996) - r24
-      - r26*Scalar(0.029444357416787054) - r109*Scalar(0.0001571093086805868)
-      - r119*Scalar(0.0033519232310129134) + t138*r3 - r113*s4 - r129*Scalar(0.012640978859357558);
-  const Vec r132 = r128*Scalar(0.028683086443649003) - r53*Scalar(0.805042845487996) - r25
-      - r27*Scalar(0.029444357416787054) - r110*Scalar(0.0001571093086805868)
-      - r120*Scalar(0.0033519232310129134) - r114*s4 - r130*Scalar(0.012640978859357558);
-  const Scalar t73 = t68*c3 - t69*s3;
-  const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r133 = r123*c3 + (t139*r2 - r125*s3);
-  const Vec r134 = r124*c3 - r126*s3;
-  const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r135 = r123*s3 + (r125*c3 + t73*r2);
-  const Vec r136 = r124*s3 + r126*c3;
-  const Scalar t75 = t65*Scalar(0.06377551020408163)
-      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r137 = r117*Scalar(0.06377551020408163)
-      + (r121*Scalar(0.012428571428571428) + (r30*Scalar(2.329278273809524) + (r40*Scalar(2.8763233418367347) + r54) + r62*Scalar(2.2690558035714288)));
-  const Vec r138 = r118*Scalar(0.06377551020408163)
-      + (r122*Scalar(0.012428571428571428) + (r32*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r55 + r63*Scalar(2.2690558035714288))));
-  const Scalar t76 = t63*c4 + t16;
-  const Scalar t140 = -t63*s4;
-  const Vec r139 = r113*c4 + (t140*r3 + r30);
-  const Vec r140 = r114*c4 + r32;
-  const Scalar t77 = t64*s4
-      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
-      + t76*Scalar(79.10779783163265);
-  const Scalar t141 = t64*c4;
-  const Vec r141 = r115*s4
-      + (t141*r3 + (r121*Scalar(0.26516326530612244) + (r37*Scalar(66.5614900085034) - r56 + r39*Scalar(63.68516666666667) - r64*Scalar(2.2690558035714288))))
-      + r139*Scalar(79.10779783163265);
-  const Vec r142 = r116*s4
-      + (r122*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + (r58 - r57) - r65*Scalar(2.2690558035714288)))
-      + r140*Scalar(79.10779783163265);
-  const Scalar t78 = t1*qd[1];
-  const Vec r143 = r10*qd[1];
-  const Vec r144 = r11*qd[1] + t1*r1;
-  const Scalar t79 = (t0*t0);
-  const Scalar t142 = t0*Scalar(2);
-  const Vec r145 = r8*t142;
-  const Vec r146 = t142*r9;
+  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
+  const Scalar t69 =
+      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
+  const Scalar t73 = t68 * c3 - t69 * s3;
+  const Scalar t74 = t68 * s3 + t69 * c3;
+  const Scalar t75 =
+      t65 * Scalar(0.06377551020408163) +
+      (t67 * Scalar(0.012428571428571428) +
+       (t16 * Scalar(2.329278273809524) +
+        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63 * c4 + t16;
+  const Scalar t77 = t64 * s4 +
+                     (t67 * Scalar(0.26516326530612244) +
+                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
+                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
+                     t76 * Scalar(79.10779783163265);
+  const Scalar t78 = t1 * qd[1];
+  const Scalar t79 = (t0 * t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r147 = -r15;
-  const Vec r148 = -r16;
-  const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r149 = t143*r12 + r137*c23 - r141*s23;
-  const Vec r150 = r138*c23 - r142*s23;
-  const Vec r151 = r18 - r145;
-  const Vec r152 = r19 - r146;
   const Scalar t83 = t10 - t79;
-  const Vec r153 = -r145;
-  const Vec r154 = r21 - r146;
-  const Scalar t84 = t67*Scalar(0.0013455407854634802)
-      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
-      - t73*Scalar(0.13996079574310688);
-  const Vec r155 = r121*Scalar(0.0013455407854634802)
-      + (r147*Scalar(0.02569825536155428) - (r143*Scalar(0.015362473534819262) + r14*Scalar(0.007681236767409631)) + (r153*Scalar(0.7469110106831914) - r28*Scalar(3.624627099796509)) + (r62*Scalar(0.40263205597517354) - r64*Scalar(0.011855242163588823)))
-      - r133*Scalar(0.13996079574310688);
-  const Vec r156 = r122*Scalar(0.0013455407854634802)
-      + (r148*Scalar(0.02569825536155428) - r144*Scalar(0.015362473534819262) - r29*Scalar(3.624627099796509) - r65*Scalar(0.011855242163588823) + (r154*Scalar(0.7469110106831914) + r63*Scalar(0.40263205597517354)))
-      - r134*Scalar(0.13996079574310688);
+  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
+                     (t35 * Scalar(0.40263205597517354) -
+                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
+                       t78 * Scalar(0.015362473534819262)) +
+                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
+                       t36 * Scalar(0.011855242163588823))) -
+                     t73 * Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r157 = r19 - r21;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r158 = r14*Scalar(1.7331917907777477) - r143*Scalar(0.1582435182410141)
-      - r18*Scalar(0.02569825536155428) - r15*Scalar(0.7469110106831914)
-      + r30*Scalar(0.007681236767409631) - r135*Scalar(0.13996079574310688);
-  const Vec r159 = r31*Scalar(0.007681236767409631)
-      - (r144*Scalar(0.1582435182410141) + r16*Scalar(0.7469110106831914) + r157*Scalar(0.02569825536155428))
-      - r136*Scalar(0.13996079574310688);
-  const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r160 = r155*c2 + t144*r1 - r158*s2;
-  const Vec r161 = r156*c2 - r159*s2;
-  const Vec r162 = r131 + r135;
-  const Vec r163 = r132 + r136;
-  const Vec r164 = r160*Scalar(0.924226165) - r149*Scalar(0.004704);
-  const Vec r165 = r161*Scalar(0.924226165) - r150*Scalar(0.004704);
-  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r166 = r162*Scalar(0.372123081)
-      + (r14*Scalar(0.690314699) + r20*Scalar(0.023751) + t145*r1 + r15*Scalar(1.601861202) + r151*Scalar(0.0070992));
-  const Vec r167 = r163*Scalar(0.372123081) + (r152*Scalar(0.0070992) + r16*Scalar(1.601861202));
-  const Vec r168 = r131*Scalar(0.372123081);
-  const Vec r169 = r132*Scalar(0.372123081);
-  const Vec r170 = -r117*Scalar(0.0003);
-  const Vec r171 = -r118*Scalar(0.0003);
-  const Vec r172 = -r105*Scalar(0.00024216);
-  const Vec r173 = -r106*Scalar(0.00024216);
-  const Vec r174 = r99*Scalar(4e-05);
-  const Vec r175 = r100*Scalar(4e-05);
-  dtau_dq[0] = r164[0];
-  dtau_dq[1] = r164[1];
-  dtau_dq[2] = r164[2];
-  dtau_dq[3] = r164[3];
-  dtau_dq[4] = r164[4];
-  dtau_dq[5] = r164[5];
-  dtau_dq[6] = r166[0];
-  dtau_dq[7] = r166[1];
-  dtau_dq[8] = r166[2];
-  dtau_dq[9] = r166[3];
-  dtau_dq[10] = r166[4];
-  dtau_dq[11] = r166[5];
-  dtau_dq[12] = r168[0];
-  dtau_dq[13] = r168[1];
-  dtau_dq[14] = r168[2];
-  dtau_dq[15] = r168[3];
-  dtau_dq[16] = r168[4];
-  dtau_dq[17] = r168[5];
-  dtau_dq[18] = r170[0];
-  dtau_dq[19] = r170[1];
-  dtau_dq[20] = r170[2];
-  dtau_dq[21] = r170[3];
-  dtau_dq[22] = r170[4];
-  dtau_dq[23] = r170[5];
-  dtau_dq[24] = r172[0];
-  dtau_dq[25] = r172[1];
-  dtau_dq[26] = r172[2];
-  dtau_dq[27] = r172[3];
-  dtau_dq[28] = r172[4];
-  dtau_dq[29] = r172[5];
-  dtau_dq[30] = r174[0];
-  dtau_dq[31] = r174[1];
-  dtau_dq[32] = r174[2];
-  dtau_dq[33] = r174[3];
-  dtau_dq[34] = r174[4];
-  dtau_dq[35] = r174[5];
-  dtau_dqd[0] = r165[0];
-  dtau_dqd[1] = r165[1];
-  dtau_dqd[2] = r165[2];
-  dtau_dqd[3] = r165[3];
-  dtau_dqd[4] = r165[4];
-  dtau_dqd[5] = r165[5];
-  dtau_dqd[6] = r167[0];
-  dtau_dqd[7] = r167[1];
-  dtau_dqd[8] = r167[2];
-  dtau_dqd[9] = r167[3];
-  dtau_dqd[10] = r167[4];
-  dtau_dqd[11] = r167[5];
-  dtau_dqd[12] = r169[0];
-  dtau_dqd[13] = r169[1];
-  dtau_dqd[14] = r169[2];
-  dtau_dqd[15] = r169[3];
-  dtau_dqd[16] = r169[4];
-  dtau_dqd[17] = r169[5];
-  dtau_dqd[18] = r171[0];
-  dtau_dqd[19] = r171[1];
-  dtau_dqd[20] = r171[2];
-  dtau_dqd[21] = r171[3];
-  dtau_dqd[22] = r171[4];
-  dtau_dqd[23] = r171[5];
-  dtau_dqd[24] = r173[0];
-  dtau_dqd[25] = r173[1];
-  dtau_dqd[26] = r173[2];
-  dtau_dqd[27] = r173[3];
-  dtau_dqd[28] = r173[4];
-  dtau_dqd[29] = r173[5];
-  dtau_dqd[30] = r175[0];
-  dtau_dqd[31] = r175[1];
-  dtau_dqd[32] = r175[2];
-  dtau_dqd[33] = r175[3];
-  dtau_dqd[34] = r175[4];
-  dtau_dqd[35] = r175[5];
-  #elif defined(__AVX__)
+  const Vec r8 = Scalar(0.372123081) * r1;
+  const Vec r9 = Scalar(0.924226165) * r0;
+  const Vec r10 = -s2 * r9;
+  const Vec r11 = -r10 * Scalar(0.02569825536155428);
+  const Vec r12 = c2 * r9;
+  const Vec r13 = r12 * Scalar(0.7469110106831914);
+  const Vec r14 = Scalar(0.0070992) * r1;
+  const Vec r15 = -Scalar(0.004704) * r0;
+  const Vec r16 = r12 * Scalar(0.02569825536155428);
+  const Vec r17 = -(r13 + r14);
+  const Scalar t89 = t0 * Scalar(2);
+  const Vec r18 = -(r10 * Scalar(0.1582435182410141) + r12 * Scalar(0.015362473534819262));
+  const Vec r19 = -s23 * r15;
+  const Vec r20 = r19 * Scalar(79.10779783163265);
+  const Vec r21 = c23 * r15;
+  const Vec r22 = r8 - r10 * Scalar(0.13996079574310688);
+  const Vec r23 = -r12 * Scalar(0.13996079574310688);
+  const Vec r24 = Scalar(0.372123081) * r2 + r8;
+  const Vec r25 = -r24 * Scalar(0.012640978859357558);
+  const Vec r26 = r24 * Scalar(0.028683086443649003);
+  const Vec r27 = r22 * c3 - r23 * s3;
+  const Vec r28 = r22 * s3 + r23 * c3;
+  const Vec r29 = r12 * Scalar(0.0013455407854634802) + r19 * Scalar(0.26516326530612244) +
+                  r21 * Scalar(0.012428571428571428);
+  const Vec r30 = -(r28 * Scalar(0.003341862043757506) + r24 * Scalar(0.0033519232310129134));
+  const Vec r31 = r21 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
+  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
+  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
+  const Vec r32 = r19 * s4 - c4 * r25;
+  const Scalar t92 = t26 * Scalar(0.2763605442176871);
+  const Scalar t93 = t24 * Scalar(0.2763605442176871);
+  const Vec r33 = r20 * c4 - s4 * r24;
+  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
+  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
+  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
+  const Vec r34 = r33 * Scalar(0.0008061848762345381);
+  const Vec r35 = r27 * Scalar(0.003341862043757506) - r24 * Scalar(0.0001571093086805868);
+  const Vec r36 = r30 * c4 - r29 * s4;
+  const Vec r37 = -(r32 * Scalar(0.051479591836734694) + Scalar(0.00024216) * r4);
+  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
+  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
+  const Vec r38 = r34 * s5 + r31 * c5;
+  const Scalar t100 = t40 * Scalar(1.3333333333333333);
+  const Scalar t101 = t38 * Scalar(1.3333333333333333);
+  const Vec r39 = r33 * t97 + r31 * t91;
+  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
+  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
+  const Vec r40 = Scalar(4e-05) * r5 - r38 * Scalar(0.13333333333333333);
+  const Vec r41 = r39 * t103 + t99 * r37;
+  const Vec r42 = -r37 * Scalar(0.24142715559960357);
+  const Vec r43 = r39 * Scalar(0.09104273078360534);
+  const Vec r44 = r30 * s4 + r29 * c4;
+  const Vec r45 = r44 + r39;
+  const Vec r46 = r36 * s5 + r35 * c5;
+  const Scalar t104 = t38 * Scalar(2);
+  const Scalar t105 = t40 * Scalar(2);
+  const Vec r47 = r36 * c5 - r35 * s5;
+  const Vec r48 = r47 + r37;
+  const Vec r49 = r42 * c5;
+  const Vec r50 = r42 * s5;
+  const Vec r51 = -(r50 + r27 * Scalar(0.029444357416787054));
+  const Vec r52 = r50 * Scalar(21.334975369458128) + r27;
+  const Vec r53 = r52 - r26;
+  const Scalar t106 = t17 * Scalar(2);
+  const Vec r54 = -(r47 + r37 * Scalar(2.6518004625041294));
+  const Vec r55 = r44 + r39 * Scalar(0.3771022798056559);
+  const Vec r56 = r45 * t39 + (r38 * t101 + t102 * r39) + r46 * t105;
+  const Vec r57 = r45 * t40 + r41 + r55 * qd[4] + r48 * t38;
+  const Vec r58 = r46 * t104 + (r38 * t100 + t98 * r37 - r40 * qd[4]) + r48 * t39;
+  const Vec r59 = r43 * c4 + r49 * s4;
+  const Vec r60 = -(r59 + (r12 * Scalar(0.011855242163588823) + r19 * Scalar(2.2690558035714288)));
+  const Vec r61 = r59 * Scalar(21.334975369458128) +
+                  (r12 * Scalar(0.40263205597517354) + r21 * Scalar(2.2690558035714288));
+  const Vec r62 = r49 * c4 - r43 * s4;
+  const Vec r63 = r62 + r28 * Scalar(0.029444357416787054);
+  const Vec r64 = r52 + r19 + r63;
+  const Scalar t107 = t2 * Scalar(2);
+  const Vec r65 = r63 + (r26 - r19);
+  const Scalar t108 = t18 * Scalar(2);
+  const Vec r66 = r62 * Scalar(21.334975369458128) + (r28 + r21);
+  const Vec r67 = r51 - r24 * Scalar(0.805042845487996) - r66;
+  const Vec r68 = r40 * c5 - r31 * Scalar(5.333333333333333) + r55 * s5;
+  const Vec r69 = r34 - r40 * s5 + r55 * c5;
+  const Vec r70 = r57 * c5 + (r33 * t96 + t93 * r32) + r58 * s5;
+  const Vec r71 = r56 + (r33 * t95 - r31 * t24) - r69 * qd[3];
+  const Vec r72 = r54 * qd[3] + (r32 * t92 - r31 * t25) - r57 * s5 + r58 * c5;
+  const Vec r73 = r68 + r60;
+  const Vec r74 = r73 + r25;
+  const Vec r75 = r21 * Scalar(2.8763233418367347) - r60 - r73;
+  const Vec r76 = r54 * s4 + (r61 + r19 * Scalar(63.68516666666667)) + r69 * c4;
+  const Vec r77 = r76 + (r61 + r19 * Scalar(66.5614900085034));
+  const Vec r78 = r70 + (r67 * t17 + r65 * t108) + r77 * t2;
+  const Vec r79 = r72 * c4 + (r71 * s4 + (r75 * t2 + (r67 * t18 + r53 * t106)));
+  const Vec r80 = r59 * Scalar(21.27093596059113) + (r20 + r21 * Scalar(2.329278273809524));
+  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
+  const Vec r81 = r80 + r10 * Scalar(0.007681236767409631);
+  const Vec r82 = -(r81 * Scalar(2) + r12 * Scalar(3.624627099796509));
+  const Vec r83 = r50 * Scalar(21.27093596059113) - r24 * Scalar(0.029444357416787054);
+  const Vec r84 = -(r62 * Scalar(21.27093596059113) + r24);
+  const Vec r85 = r84 * c3 + r83 * s3;
+  const Vec r86 = r85 + (r13 - r11);
+  const Scalar t110 = Scalar(2) * qd[1];
+  const Vec r87 = r85 * Scalar(0.3476146364057434) + (r81 + Scalar(0.023751) * r1);
+  const Vec r88 = r85 + (r11 + r14);
+  const Scalar t111 = t1 * Scalar(2);
+  const Vec r89 = r83 * c3 - r84 * s3;
+  const Vec r90 = r89 - r10 * Scalar(0.7469110106831914);
+  const Vec r91 = r90 + (Scalar(1.601861202) * r1 - r16);
+  const Vec r92 = r89 * Scalar(0.3476146364057434) +
+                  (r10 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
+                   r12 * Scalar(0.007681236767409631));
+  const Vec r93 = r71 * c4 + (r75 * t17 + r64 * t107) + r77 * t18 - r72 * s4;
+  const Vec r94 = r88 * t111 + r18 * qd[1] + r91 * t0;
+  const Vec r95 = r82 * qd[1] + r17 * t89 + r91 * t1;
+  const Vec r96 = r94 * qd[0] +
+                  (r87 * qdd[0] - (r89 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
+                  t84 * r9;
+  const Vec r97 = r78 * qd[0] + (t75 * r15 + r74 * qdd[0]);
+  const Vec r98 = r84 * t11 + r83 * t7 + t69 * r22 + t68 * r23;
+  const Vec r99 = r71 * t2 +
+                  (r54 * t3 + (t34 * r49 + r43 * t37 + t52 * r29 + t60 * r30) + r69 * t20) +
+                  t63 * r20 - t64 * r25 + r72 * t17;
+  const Vec r100 = r36 * t49 + r35 * t50 + r40 * t28 + t58 * r31 + (r55 * t27 + t47 * r42) +
+                   t94 * r33 + r57 * t26 + r58 * t24;
+  const Vec r101 = r78 * c23 + r79 * s23 + (r94 * c2 + r80 * t109 + r95 * s2);
+  const Vec r102 = r93 + (r82 * t0 + r18 * t1 + r86 * t110);
+  const Vec r103 = r70 + (r54 * t24 - r69 * t25);
+  const Vec r104 = r56 + (r55 * t39 - r40 * t38);
+  const Vec r105 = r95 * qd[0] +
+                   (r92 * qdd[0] + (r85 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
+                   t86 * r9;
+  const Vec r106 = r79 * qd[0] + r76 * qdd[0] - t77 * r15;
+  const Vec r107 = r83 * t11 - r84 * t7 - t69 * r23 + t68 * r22;
+  const Vec r108 = r71 * t17 +
+                   (r54 * t20 + (r49 * t37 - t34 * r43 + t52 * r30 - t60 * r29) - r69 * t3) -
+                   t63 * r24 + t64 * r19 - r72 * t2;
+  const Vec r109 =
+      r58 * t26 - r57 * t24 +
+      (t90 * r31 + (r36 * t50 - r40 * t27 + (t46 * r42 - r35 * t49) + (r55 * t28 + t58 * r34)));
+  const Vec r110 = r106 * c23 - r97 * s23;
+  const Vec r111 = r110 + (r105 * c2 - r96 * s2);
+  const Vec r112 = r110 + (r107 * c3 - r98 * s3);
+  const Vec r113 = r108 * c4 - r99 * s4;
+  const Vec r114 = r109 * c5 - r100 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r111[0];
+  dtau_dq[2] = r112[0];
+  dtau_dq[3] = r113[0];
+  dtau_dq[4] = r114[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r111[1];
+  dtau_dq[8] = r112[1];
+  dtau_dq[9] = r113[1];
+  dtau_dq[10] = r114[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r111[2];
+  dtau_dq[14] = r112[2];
+  dtau_dq[15] = r113[2];
+  dtau_dq[16] = r114[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r111[3];
+  dtau_dq[20] = r112[3];
+  dtau_dq[21] = r113[3];
+  dtau_dq[22] = r114[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r111[4];
+  dtau_dq[26] = r112[4];
+  dtau_dq[27] = r113[4];
+  dtau_dq[28] = r114[4];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r111[5];
+  dtau_dq[32] = r112[5];
+  dtau_dq[33] = r113[5];
+  dtau_dq[34] = r114[5];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r101[0];
+  dtau_dqd[1] = r102[0];
+  dtau_dqd[2] = r93[0];
+  dtau_dqd[3] = r103[0];
+  dtau_dqd[4] = r104[0];
+  dtau_dqd[5] = r41[0];
+  dtau_dqd[6] = r101[1];
+  dtau_dqd[7] = r102[1];
+  dtau_dqd[8] = r93[1];
+  dtau_dqd[9] = r103[1];
+  dtau_dqd[10] = r104[1];
+  dtau_dqd[11] = r41[1];
+  dtau_dqd[12] = r101[2];
+  dtau_dqd[13] = r102[2];
+  dtau_dqd[14] = r93[2];
+  dtau_dqd[15] = r103[2];
+  dtau_dqd[16] = r104[2];
+  dtau_dqd[17] = r41[2];
+  dtau_dqd[18] = r101[3];
+  dtau_dqd[19] = r102[3];
+  dtau_dqd[20] = r93[3];
+  dtau_dqd[21] = r103[3];
+  dtau_dqd[22] = r104[3];
+  dtau_dqd[23] = r41[3];
+  dtau_dqd[24] = r101[4];
+  dtau_dqd[25] = r102[4];
+  dtau_dqd[26] = r93[4];
+  dtau_dqd[27] = r103[4];
+  dtau_dqd[28] = r104[4];
+  dtau_dqd[29] = r41[4];
+  dtau_dqd[30] = r101[5];
+  dtau_dqd[31] = r102[5];
+  dtau_dqd[32] = r93[5];
+  dtau_dqd[33] = r103[5];
+  dtau_dqd[34] = r104[5];
+  dtau_dqd[35] = r41[5];
+#elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
-  Vec r8{};
-  r8[1] = Scalar(1);
-  r8[2] = Scalar(1);
   Vec r2{};
   r2[2] = Scalar(1);
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t89 = c2*qd[0];
-  const Vec r4 = t89*r1;
-  const Vec r5 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t90 = -s2*qd[0];
-  const Vec r6 = t90*r1;
-  const Vec r7 = c2*r0;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r9 = r8;
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2*qdd[0];
-  const Scalar t91 = c2*qdd[0];
-  const Vec r10 = t91*r1;
-  const Scalar t5 = t0*t1;
-  const Vec r11 = r4*t1 + r6*t0;
-  const Vec r12 = r5*t1 + r7*t0;
+  const Scalar t4 = s2 * qdd[0];
+  const Scalar t5 = t0 * t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
-  const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r13 = r10*Scalar(0.3476146364057434) + t92*r1 + r11;
-  const Scalar t8 = (t1*t1);
-  const Scalar t93 = t1*Scalar(2);
-  const Vec r14 = r6*t93;
-  const Vec r15 = t93*r7;
-  const Scalar t9 = c2*qdd[0];
-  const Scalar t94 = -s2*qdd[0];
-  const Vec r16 = t94*r1;
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r17 = t95*r1;
-  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
-  const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r18 = r14 + t96*r1 + r16*Scalar(0.3476146364057434);
-  const Vec r19 = r15 + r17;
-  const Scalar t12 = t11*c3 - t7*s3;
-  const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r20 = r18*c3 - r13*s3 + t97*r2;
-  const Vec r21 = r19*c3 - r12*s3;
-  const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r22 = r13*c3 + r18*s3 + t12*r2;
-  const Vec r23 = r19*s3 + r12*c3;
-  const Scalar t14 = t0*qd[1];
-  const Vec r24 = r4*qd[1];
-  const Vec r25 = r5*qd[1] + t0*r1;
-  const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r26 = r16 - r24*Scalar(2);
-  const Vec r27 = -r25*Scalar(2);
-  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
-  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r28 = r27 + t98*r0;
-  const Scalar t17 = s23*qd[0];
-  const Scalar t99 = c23*qd[0];
-  const Vec r29 = t99*r8;
-  const Vec r30 = s23*r0;
-  const Scalar t18 = c23*qd[0];
-  const Scalar t100 = -s23*qd[0];
-  const Vec r31 = t100*r8;
-  const Vec r32 = c23*r0;
-  const Scalar t19 = t18*t2;
-  const Vec r33 = r31*t2;
-  const Vec r34 = r32*t2 + t18*r9;
-  const Scalar t20 = t19 + s23*qdd[0];
-  const Scalar t101 = c23*qdd[0];
-  const Vec r35 = r33 + t101*r8;
-  const Scalar t21 = t17*t2;
-  const Vec r36 = r29*t2;
-  const Vec r37 = r30*t2 + t17*r9;
-  const Scalar t22 = c23*qdd[0];
-  const Scalar t102 = -s23*qdd[0];
-  const Vec r38 = t102*r8;
+  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1 * t1);
+  const Scalar t9 = c2 * qdd[0];
+  const Scalar t10 = (qd[1] * qd[1]);
+  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
+  const Scalar t12 = t11 * c3 - t7 * s3;
+  const Scalar t13 = t11 * s3 + t7 * c3;
+  const Scalar t14 = t0 * qd[1];
+  const Scalar t15 = t9 - t14 * Scalar(2);
+  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
+  const Scalar t17 = s23 * qd[0];
+  const Scalar t18 = c23 * qd[0];
+  const Scalar t19 = t18 * t2;
+  const Scalar t20 = t19 + s23 * qdd[0];
+  const Scalar t21 = t17 * t2;
+  const Scalar t22 = c23 * qdd[0];
   const Scalar t23 = t22 - t21;
-  const Vec r39 = r38 - r36;
-  const Vec r40 = -r37;
   // Link 4, outward
-  const Scalar t24 = t17*c4 - s4*t2;
-  const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r41 = t103*r3 + r29*c4;
-  const Vec r42 = r30*c4 - s4*r9;
-  const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r43 = t24*r3 + r29*s4;
-  const Vec r44 = r30*s4 + c4*r9;
+  const Scalar t24 = t17 * c4 - s4 * t2;
+  const Scalar t25 = t17 * s4 + c4 * t2;
   const Scalar t26 = t18 + qd[3];
-  const Vec r45 = r32 + r3;
-  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
-  const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r46 = r35*c4 - r43*qd[3] + t104*r3;
-  const Vec r47 = r34*c4 - r44*qd[3] - t25*r3;
+  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17*t18;
-  const Vec r48 = r29*t18 + r31*t17;
-  const Vec r49 = r30*t18 + r32*t17;
+  const Scalar t29 = t17 * t18;
   const Scalar t30 = t3 - t29;
-  const Vec r50 = -r48;
-  const Vec r51 = -r49;
-  const Scalar t31 = (t18*t18);
-  const Scalar t105 = t18*Scalar(2);
-  const Vec r52 = r31*t105;
-  const Vec r53 = t105*r32;
-  const Scalar t32 = (t2*t2);
-  const Scalar t106 = t2*Scalar(2);
-  const Vec r54 = t106*r9;
+  const Scalar t31 = (t18 * t18);
+  const Scalar t32 = (t2 * t2);
   const Scalar t33 = t31 + t32;
-  const Vec r55 = r53 + r54;
-  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r56 = r50*Scalar(21.334975369458128) + r52 - r20*Scalar(21.27093596059113);
-  const Vec r57 = r51*Scalar(21.334975369458128) + r55 - r21*Scalar(21.27093596059113);
+  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r58 = r35 + r33;
-  const Vec r59 = r34*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r60 = r39 - r36;
-  const Vec r61 = r40 - r37;
-  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r62 = r26*Scalar(21.27093596059113) - r60 + r58*Scalar(21.334975369458128);
-  const Vec r63 = r28*Scalar(21.27093596059113) + (r59*Scalar(21.334975369458128) - r61);
+  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24*c5 + t26*s5;
-  const Vec r64 = r41*c5 + r31*s5;
-  const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r65 = t107*r0;
-  const Vec r66 = r42*c5 + r45*s5;
-  const Scalar t39 = t26*c5 - t24*s5;
-  const Vec r67 = r31*c5 - r41*s5;
-  const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r68 = t108*r0;
-  const Vec r69 = r45*c5 - r42*s5;
+  const Scalar t38 = t24 * c5 + t26 * s5;
+  const Scalar t39 = t26 * c5 - t24 * s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r70 = r0;
-  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Vec r71 = r46*c5 + (r67*qd[4] + r39*s5);
-  const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r72 = t109*r0 + r68*qd[4];
-  const Vec r73 = r47*c5 + (r69*qd[4] + r40*s5);
-  const Vec r74 = t39*r0;
-  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
-  const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r75 = r41*qd[3] + r35*s4 + t110*r3;
-  const Vec r76 = r34*s4 + r42*qd[3] + t24*r3;
-  const Scalar t43 = (t17*t17);
-  const Scalar t111 = t17*Scalar(2);
-  const Vec r77 = r29*t111;
-  const Vec r78 = t111*r30;
+  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
+  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
+  const Scalar t43 = (t17 * t17);
   const Scalar t44 = t43 + t32;
-  const Vec r79 = r78 + r54;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r80 = r22*Scalar(21.27093596059113) + (r77*Scalar(21.334975369458128) - r48);
-  const Vec r81 = r23*Scalar(21.27093596059113) + (r79*Scalar(21.334975369458128) - r49);
-  const Scalar t47 = t34*c4 + t37*s4;
-  const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r82 = r56*c4 + r62*s4 + t112*r3;
-  const Vec r83 = r57*c4 + r63*s4;
-  const Scalar t48 = t38*t39;
-  const Vec r84 = r64*t39 + r67*t38;
-  const Vec r85 = r65*t39 + r68*t38;
-  const Vec r86 = r66*t39 + r69*t38;
+  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34 * c4 + t37 * s4;
+  const Scalar t48 = t38 * t39;
   const Scalar t49 = t48 - t42;
-  const Vec r87 = r84 - r75;
-  const Vec r88 = r86 - r76;
-  const Scalar t50 = (t38*t38) + (t40*t40);
-  const Scalar t113 = t38*Scalar(2);
-  const Scalar t114 = t40*Scalar(2);
-  const Vec r89 = r64*t113 + r43*t114;
-  const Vec r90 = r65*t113;
-  const Vec r91 = t113*r66 + t114*r44;
-  const Vec r92 = t114*r70;
-  const Scalar t51 = t39*t40;
-  const Vec r93 = r67*t40 + r43*t39;
-  const Vec r94 = r68*t40;
-  const Vec r95 = r69*t40 + t39*r44;
-  const Vec r96 = t39*r70;
+  const Scalar t50 = (t38 * t38) + (t40 * t40);
+  const Scalar t51 = t39 * t40;
   const Scalar t52 = t41 + t51;
-  const Vec r97 = r71 + r93;
-  const Vec r98 = r72 + r94;
-  const Vec r99 = r73 + r95;
-  const Vec r100 = r74 + r96;
-  const Scalar t53 = t37*c4 - t34*s4;
-  const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r101 = r62*c4 - r56*s4 + t115*r3;
-  const Vec r102 = r63*c4 - r57*s4;
-  const Scalar t54 = t47*c5 + t46*s5;
-  const Vec r103 = r82*c5 + r80*s5;
-  const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r104 = t116*r0;
-  const Vec r105 = r83*c5 + r81*s5;
+  const Scalar t53 = t37 * c4 - t34 * s4;
+  const Scalar t54 = t47 * c5 + t46 * s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r106 = r1;
-  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Vec r107 = r39*c5 - r64*qd[4] - r46*s5;
-  const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r108 = t117*r0 - r65*qd[4];
-  const Vec r109 = r40*c5 - r66*qd[4] - r47*s5;
-  const Vec r110 = -t38*r0;
+  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.09104273078360534)
-      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
-  const Scalar t118 = -t55*Scalar(0.062289772019434406);
-  const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r111 = r101*Scalar(0.09104273078360534)
-      + (r71*Scalar(0.3771022798056559) + (r67*t119 + t118*r43 + r93));
-  const Vec r112 = r72*Scalar(0.3771022798056559) + (r68*t119 + r94);
-  const Vec r113 = r102*Scalar(0.09104273078360534)
-      + (r73*Scalar(0.3771022798056559) + (r95 + r69*t119 + t118*r44));
-  const Vec r114 = r74*Scalar(0.3771022798056559) + (r96 + t119*r106) + t118*r70;
-  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
-  const Scalar t120 = t40*Scalar(1.3333333333333333);
-  const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r115 = r64*t120 + t121*r43 - r107*Scalar(0.13333333333333333);
-  const Vec r116 = r65*t120 - r108*Scalar(0.13333333333333333);
-  const Vec r117 = t121*r44 + r66*t120 - r109*Scalar(0.13333333333333333);
-  const Vec r118 = t121*r70 - r110*Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
-      - t54*Scalar(0.24142715559960357);
-  const Scalar t122 = -t55*Scalar(0.16518004625041294);
-  const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r119 = r64*t122 + r67*t123 - r75*Scalar(2.6518004625041294) + r84
-      - r103*Scalar(0.24142715559960357);
-  const Vec r120 = r85 + r68*t123 + t122*r65 - r104*Scalar(0.24142715559960357);
-  const Vec r121 = r86 - r76*Scalar(2.6518004625041294) + t123*r69 + t122*r66
-      - r105*Scalar(0.24142715559960357);
-  const Vec r122 = t123*r106;
-  const Scalar t60 = t49*c5 + t50*s5;
-  const Vec r123 = r87*c5 + r89*s5;
-  const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r124 = r85*c5 + r90*s5 + t124*r0;
-  const Vec r125 = r88*c5 + r91*s5;
-  const Vec r126 = r92*s5;
-  const Scalar t61 = t50*c5 - t49*s5;
-  const Vec r127 = r89*c5 - r87*s5;
-  const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r128 = r90*c5 - r85*s5 + t125*r0;
-  const Vec r129 = r91*c5 - r88*s5;
-  const Vec r130 = r92*c5;
+  const Scalar t57 =
+      t53 * Scalar(0.09104273078360534) +
+      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
+  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
+                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
+  const Scalar t60 = t49 * c5 + t50 * s5;
+  const Scalar t61 = t50 * c5 - t49 * s5;
   // Link 4, inward
-  const Scalar t62 = t58*s5 + t27;
-  const Vec r131 = r115*s5 + r46;
-  const Scalar t126 = t58*c5;
-  const Vec r132 = r116*s5 + t126*r0;
-  const Vec r133 = r117*s5 + r47;
-  const Vec r134 = r118*s5;
-  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
-      + t62*Scalar(0.0008061848762345381);
-  const Scalar t127 = -t26*Scalar(0.00429965267325087);
-  const Scalar t128 = -t25*Scalar(0.00429965267325087);
-  const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Vec r135 = r111*t129 + (r131*Scalar(0.0008061848762345381) + (r43*t127 + t128*r31));
-  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r136 = r132*Scalar(0.0008061848762345381) + (t130*r0 + r112*t129);
-  const Vec r137 = r113*t129 + (t128*r45 + r44*t127) + r133*Scalar(0.0008061848762345381);
-  const Vec r138 = r114*t129 + r134*Scalar(0.0008061848762345381);
-  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
-  const Scalar t131 = t26*Scalar(0.2763605442176871);
-  const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r139 = r41*t131 + t132*r31 - r119*Scalar(0.051479591836734694);
-  const Vec r140 = -r120*Scalar(0.051479591836734694);
-  const Vec r141 = t132*r45 + r42*t131 - r121*Scalar(0.051479591836734694);
-  const Vec r142 = -r122*Scalar(0.051479591836734694);
-  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
-      - t57*(s5*Scalar(2.1405333333333334));
-  const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Vec r143 = r111*t133 + (r115*c5 - (r41*t25 + r39*Scalar(5.333333333333333) + r43*t24));
-  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r144 = t134*r0 + (r112*t133 + r116*c5);
-  const Vec r145 = r113*t133 + (r117*c5 - (r40*Scalar(5.333333333333333) + r42*t25 + r44*t24));
-  const Vec r146 = r114*t133 + r118*c5;
-  const Scalar t66 = t52*s4 + t60*c4;
-  const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r147 = r123*c4 + (r97*s4 + t135*r3);
-  const Vec r148 = r124*c4 + r98*s4;
-  const Vec r149 = r125*c4 + r99*s4;
-  const Vec r150 = r100*s4 + r126*c4;
-  const Scalar t67 = t52*c4 - t60*s4;
-  const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r151 = r97*c4 + t136*r3 - r123*s4;
-  const Vec r152 = r98*c4 - r124*s4;
-  const Vec r153 = r99*c4 - r125*s4;
-  const Vec r154 = r100*c4 - r126*s4;
+  const Scalar t62 = t58 * s5 + t27;
+  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
+                     t25 * (t26 * Scalar(0.00429965267325087)) +
+                     t62 * Scalar(0.0008061848762345381);
+  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
+  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
+                     t57 * (s5 * Scalar(2.1405333333333334));
+  const Scalar t66 = t52 * s4 + t60 * c4;
+  const Scalar t67 = t52 * c4 - t60 * s4;
   // Link 3, inward
-  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r155 = r50 + r52*Scalar(0.029444357416787054) - r147*Scalar(0.003341862043757506);
-  const Vec r156 = -r148*Scalar(0.003341862043757506);
-  const Vec r157 = r55*Scalar(0.029444357416787054) + r51 - r149*Scalar(0.003341862043757506);
-  const Vec r158 = -r150*Scalar(0.003341862043757506);
-  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r159 = r127*Scalar(0.003341862043757506) + (r77 - r48*Scalar(0.029444357416787054));
-  const Vec r160 = r128*Scalar(0.003341862043757506);
-  const Vec r161 = r129*Scalar(0.003341862043757506) + (r79 - r49*Scalar(0.029444357416787054));
-  const Vec r162 = r130*Scalar(0.003341862043757506);
-  const Vec r163 = r52 - r77;
-  const Vec r164 = r53 - r78;
-  const Scalar t137 = t64*s4;
-  const Vec r165 = t137*r3 + r38 - r139*c4;
-  const Vec r166 = -r140*c4;
-  const Vec r167 = -r141*c4;
-  const Vec r168 = -r142*c4;
-  const Scalar t138 = -t63*c4;
-  const Vec r169 = t138*r3
-      + (r163*Scalar(0.028683086443649003) - r48*Scalar(0.805042845487996) - r20 - r22*Scalar(0.029444357416787054) - r127*Scalar(0.0001571093086805868) - r147*Scalar(0.0033519232310129134))
-      - r135*s4 - r165*Scalar(0.012640978859357558);
-  const Vec r170 = -(r136*s4 + (r148*Scalar(0.0033519232310129134) + r128*Scalar(0.0001571093086805868)) + r166*Scalar(0.012640978859357558));
-  const Vec r171 = r164*Scalar(0.028683086443649003) - r49*Scalar(0.805042845487996) - r21
-      - r23*Scalar(0.029444357416787054) - r129*Scalar(0.0001571093086805868)
-      - r149*Scalar(0.0033519232310129134) - r137*s4 - r167*Scalar(0.012640978859357558);
-  const Vec r172 = -(r138*s4 + (r150*Scalar(0.0033519232310129134) + r130*Scalar(0.0001571093086805868) + r168*Scalar(0.012640978859357558)));
-  const Scalar t73 = t68*c3 - t69*s3;
-  const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r173 = r155*c3 + (t139*r2 - r159*s3);
-  const Vec r174 = r156*c3 - r160*s3;
-  const Vec r175 = r157*c3 - r161*s3;
-  const Vec r176 = r158*c3 - r162*s3;
-  const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r177 = r155*s3 + (t73*r2 + r159*c3);
-  const Vec r178 = r156*s3 + r160*c3;
-  const Vec r179 = r157*s3 + r161*c3;
-  const Vec r180 = r158*s3 + r162*c3;
-  const Scalar t75 = t65*Scalar(0.06377551020408163)
-      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r181 = r143*Scalar(0.06377551020408163)
-      + (r151*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r36*Scalar(2.8763233418367347) + r50) + r58*Scalar(2.2690558035714288)));
-  const Vec r182 = r144*Scalar(0.06377551020408163) + r152*Scalar(0.012428571428571428);
-  const Vec r183 = r145*Scalar(0.06377551020408163)
-      + (r153*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r37*Scalar(2.8763233418367347) + r51 + r59*Scalar(2.2690558035714288))));
-  const Vec r184 = r146*Scalar(0.06377551020408163) + r154*Scalar(0.012428571428571428);
-  const Scalar t76 = t63*c4 + t16;
-  const Scalar t140 = -t63*s4;
-  const Vec r185 = r135*c4 + (t140*r3 + r26);
-  const Vec r186 = r136*c4;
-  const Vec r187 = r137*c4 + r28;
-  const Vec r188 = r138*c4;
-  const Scalar t77 = t64*s4
-      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
-      + t76*Scalar(79.10779783163265);
-  const Scalar t141 = t64*c4;
-  const Vec r189 = r139*s4
-      + (t141*r3 + (r151*Scalar(0.26516326530612244) + (r33*Scalar(66.5614900085034) - r52 + r35*Scalar(63.68516666666667) - r60*Scalar(2.2690558035714288))))
-      + r185*Scalar(79.10779783163265);
-  const Vec r190 = r140*s4 + r152*Scalar(0.26516326530612244) + r186*Scalar(79.10779783163265);
-  const Vec r191 = r141*s4
-      + (r153*Scalar(0.26516326530612244) + (r34*Scalar(130.24665667517007) + (r54 - r53) - r61*Scalar(2.2690558035714288)))
-      + r187*Scalar(79.10779783163265);
-  const Vec r192 = r188*Scalar(79.10779783163265) + (r154*Scalar(0.26516326530612244) + r142*s4);
-  const Scalar t78 = t1*qd[1];
-  const Vec r193 = r6*qd[1];
-  const Vec r194 = r7*qd[1] + t1*r1;
-  const Scalar t79 = (t0*t0);
-  const Scalar t142 = t0*Scalar(2);
-  const Vec r195 = r4*t142;
-  const Vec r196 = t142*r5;
+  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
+  const Scalar t69 =
+      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
+  const Scalar t73 = t68 * c3 - t69 * s3;
+  const Scalar t74 = t68 * s3 + t69 * c3;
+  const Scalar t75 =
+      t65 * Scalar(0.06377551020408163) +
+      (t67 * Scalar(0.012428571428571428) +
+       (t16 * Scalar(2.329278273809524) +
+        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63 * c4 + t16;
+  const Scalar t77 = t64 * s4 +
+                     (t67 * Scalar(0.26516326530612244) +
+                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
+                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
+                     t76 * Scalar(79.10779783163265);
+  const Scalar t78 = t1 * qd[1];
+  const Scalar t79 = (t0 * t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r197 = -r11;
-  const Vec r198 = -r12;
-  const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r199 = t143*r8 + r181*c23 - r189*s23;
-  const Vec r200 = r182*c23 - r190*s23;
-  const Vec r201 = r183*c23 - r191*s23;
-  const Vec r202 = r184*c23 - r192*s23;
-  const Vec r203 = r14 - r195;
-  const Vec r204 = r15 - r196;
   const Scalar t83 = t10 - t79;
-  const Vec r205 = -r195;
-  const Vec r206 = r17 - r196;
-  const Scalar t84 = t67*Scalar(0.0013455407854634802)
-      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
-      - t73*Scalar(0.13996079574310688);
-  const Vec r207 = r151*Scalar(0.0013455407854634802)
-      + (r197*Scalar(0.02569825536155428) - (r193*Scalar(0.015362473534819262) + r10*Scalar(0.007681236767409631)) + (r205*Scalar(0.7469110106831914) - r24*Scalar(3.624627099796509)) + (r58*Scalar(0.40263205597517354) - r60*Scalar(0.011855242163588823)))
-      - r173*Scalar(0.13996079574310688);
-  const Vec r208 = r152*Scalar(0.0013455407854634802) - r174*Scalar(0.13996079574310688);
-  const Vec r209 = r153*Scalar(0.0013455407854634802)
-      + (r198*Scalar(0.02569825536155428) - r194*Scalar(0.015362473534819262) - r25*Scalar(3.624627099796509) - r61*Scalar(0.011855242163588823) + (r206*Scalar(0.7469110106831914) + r59*Scalar(0.40263205597517354)))
-      - r175*Scalar(0.13996079574310688);
-  const Vec r210 = r154*Scalar(0.0013455407854634802) - r176*Scalar(0.13996079574310688);
+  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
+                     (t35 * Scalar(0.40263205597517354) -
+                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
+                       t78 * Scalar(0.015362473534819262)) +
+                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
+                       t36 * Scalar(0.011855242163588823))) -
+                     t73 * Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r211 = r15 - r17;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r212 = r10*Scalar(1.7331917907777477) - r14*Scalar(0.02569825536155428)
-      - r193*Scalar(0.1582435182410141) - r11*Scalar(0.7469110106831914)
-      + r26*Scalar(0.007681236767409631) - r177*Scalar(0.13996079574310688);
-  const Vec r213 = -r178*Scalar(0.13996079574310688);
-  const Vec r214 = r27*Scalar(0.007681236767409631)
-      - (r12*Scalar(0.7469110106831914) + r194*Scalar(0.1582435182410141) + r211*Scalar(0.02569825536155428))
-      - r179*Scalar(0.13996079574310688);
-  const Vec r215 = -r180*Scalar(0.13996079574310688);
-  const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r216 = r207*c2 + t144*r1 - r212*s2;
-  const Vec r217 = r208*c2 - r213*s2;
-  const Vec r218 = r209*c2 - r214*s2;
-  const Vec r219 = r210*c2 - r215*s2;
-  const Vec r220 = r169 + r177;
-  const Vec r221 = r170 + r178;
-  const Vec r222 = r171 + r179;
-  const Vec r223 = r172 + r180;
-  const Vec r224 = r216*Scalar(0.924226165) - r199*Scalar(0.004704);
-  const Vec r225 = r217*Scalar(0.924226165) - r200*Scalar(0.004704);
-  const Vec r226 = r218*Scalar(0.924226165) - r201*Scalar(0.004704);
-  const Vec r227 = r219*Scalar(0.924226165) - r202*Scalar(0.004704);
-  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r228 = r220*Scalar(0.372123081)
-      + (r10*Scalar(0.690314699) + r16*Scalar(0.023751) + t145*r1 + r11*Scalar(1.601861202) + r203*Scalar(0.0070992));
-  const Vec r229 = r221*Scalar(0.372123081);
-  const Vec r230 = r222*Scalar(0.372123081) + (r204*Scalar(0.0070992) + r12*Scalar(1.601861202));
-  const Vec r231 = r223*Scalar(0.372123081);
-  const Vec r232 = r169*Scalar(0.372123081);
-  const Vec r233 = r170*Scalar(0.372123081);
-  const Vec r234 = r171*Scalar(0.372123081);
-  const Vec r235 = r172*Scalar(0.372123081);
-  const Vec r236 = -r143*Scalar(0.0003);
-  const Vec r237 = -r144*Scalar(0.0003);
-  const Vec r238 = -r145*Scalar(0.0003);
-  const Vec r239 = -r146*Scalar(0.0003);
-  const Vec r240 = -r119*Scalar(0.00024216);
-  const Vec r241 = -r120*Scalar(0.00024216);
-  const Vec r242 = -r121*Scalar(0.00024216);
-  const Vec r243 = -r122*Scalar(0.00024216);
-  const Vec r244 = r107*Scalar(4e-05);
-  const Vec r245 = r108*Scalar(4e-05);
-  const Vec r246 = r109*Scalar(4e-05);
-  const Vec r247 = r110*Scalar(4e-05);
-  dtau_dq[0] = r224[0];
-  dtau_dq[1] = r224[1];
-  dtau_dq[2] = r224[2];
-  dtau_dq[3] = r224[3];
-  dtau_dq[4] = r225[0];
-  dtau_dq[5] = r225[1];
-  dtau_dq[6] = r228[0];
-  dtau_dq[7] = r228[1];
-  dtau_dq[8] = r228[2];
-  dtau_dq[9] = r228[3];
-  dtau_dq[10] = r229[0];
-  dtau_dq[11] = r229[1];
-  dtau_dq[12] = r232[0];
-  dtau_dq[13] = r232[1];
-  dtau_dq[14] = r232[2];
-  dtau_dq[15] = r232[3];
-  dtau_dq[16] = r233[0];
-  dtau_dq[17] = r233[1];
-  dtau_dq[18] = r236[0];
-  dtau_dq[19] = r236[1];
-  dtau_dq[20] = r236[2];
-  dtau_dq[21] = r236[3];
-  dtau_dq[22] = r237[0];
-  dtau_dq[23] = r237[1];
-  dtau_dq[24] = r240[0];
-  dtau_dq[25] = r240[1];
-  dtau_dq[26] = r240[2];
-  dtau_dq[27] = r240[3];
-  dtau_dq[28] = r241[0];
-  dtau_dq[29] = r241[1];
-  dtau_dq[30] = r244[0];
-  dtau_dq[31] = r244[1];
-  dtau_dq[32] = r244[2];
-  dtau_dq[33] = r244[3];
-  dtau_dq[34] = r245[0];
-  dtau_dq[35] = r245[1];
-  dtau_dqd[0] = r226[0];
-  dtau_dqd[1] = r226[1];
-  dtau_dqd[2] = r226[2];
-  dtau_dqd[3] = r226[3];
-  dtau_dqd[4] = r227[0];
-  dtau_dqd[5] = r227[1];
-  dtau_dqd[6] = r230[0];
-  dtau_dqd[7] = r230[1];
-  dtau_dqd[8] = r230[2];
-  dtau_dqd[9] = r230[3];
-  dtau_dqd[10] = r231[0];
-  dtau_dqd[11] = r231[1];
-  dtau_dqd[12] = r234[0];
-  dtau_dqd[13] = r234[1];
-  dtau_dqd[14] = r234[2];
-  dtau_dqd[15] = r234[3];
-  dtau_dqd[16] = r235[0];
-  dtau_dqd[17] = r235[1];
-  dtau_dqd[18] = r238[0];
-  dtau_dqd[19] = r238[1];
-  dtau_dqd[20] = r238[2];
-  dtau_dqd[21] = r238[3];
-  dtau_dqd[22] = r239[0];
-  dtau_dqd[23] = r239[1];
-  dtau_dqd[24] = r242[0];
-  dtau_dqd[25] = r242[1];
-  dtau_dqd[26] = r242[2];
-  dtau_dqd[27] = r242[3];
-  dtau_dqd[28] = r243[0];
-  dtau_dqd[29] = r243[1];
-  dtau_dqd[30] = r246[0];
-  dtau_dqd[31] = r246[1];
-  dtau_dqd[32] = r246[2];
-  dtau_dqd[33] = r246[3];
-  dtau_dqd[34] = r247[0];
-  dtau_dqd[35] = r247[1];
-  #else
+  const Vec r4 = Scalar(0.372123081) * r1;
+  const Vec r5 = Scalar(0.924226165) * r0;
+  const Vec r6 = -s2 * r5;
+  const Vec r7 = -r6 * Scalar(0.02569825536155428);
+  const Vec r8 = c2 * r5;
+  const Vec r9 = r8 * Scalar(0.7469110106831914);
+  const Vec r10 = Scalar(0.0070992) * r1;
+  const Vec r11 = -Scalar(0.004704) * r0;
+  const Vec r12 = r8 * Scalar(0.02569825536155428);
+  const Vec r13 = -(r9 + r10);
+  const Scalar t89 = t0 * Scalar(2);
+  const Vec r14 = -(r6 * Scalar(0.1582435182410141) + r8 * Scalar(0.015362473534819262));
+  const Vec r15 = -s23 * r11;
+  const Vec r16 = r15 * Scalar(79.10779783163265);
+  const Vec r17 = c23 * r11;
+  const Vec r18 = r4 - r6 * Scalar(0.13996079574310688);
+  const Vec r19 = -r8 * Scalar(0.13996079574310688);
+  const Vec r20 = Scalar(0.372123081) * r2 + r4;
+  const Vec r21 = -r20 * Scalar(0.012640978859357558);
+  const Vec r22 = r20 * Scalar(0.028683086443649003);
+  const Vec r23 = r18 * c3 - r19 * s3;
+  const Vec r24 = r18 * s3 + r19 * c3;
+  const Vec r25 = r15 * Scalar(0.26516326530612244) + r17 * Scalar(0.012428571428571428) +
+                  r8 * Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r20 * Scalar(0.0033519232310129134));
+  const Vec r27 = r17 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
+  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
+  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
+  const Vec r28 = r15 * s4 - c4 * r21;
+  const Scalar t92 = t26 * Scalar(0.2763605442176871);
+  const Scalar t93 = t24 * Scalar(0.2763605442176871);
+  const Vec r29 = r16 * c4 - s4 * r20;
+  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
+  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
+  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
+  const Vec r30 = r29 * Scalar(0.0008061848762345381);
+  const Vec r31 = r23 * Scalar(0.003341862043757506) - r20 * Scalar(0.0001571093086805868);
+  const Vec r32 = r26 * c4 - r25 * s4;
+  const Vec r33 = -r28 * Scalar(0.051479591836734694);
+  const Vec r34 = -Scalar(0.00024216) * r0;
+  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
+  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
+  const Vec r35 = r30 * s5 + r27 * c5;
+  const Scalar t100 = t40 * Scalar(1.3333333333333333);
+  const Scalar t101 = t38 * Scalar(1.3333333333333333);
+  const Vec r36 = r29 * t97 + r27 * t91;
+  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
+  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
+  const Vec r37 = -r35 * Scalar(0.13333333333333333);
+  const Vec r38 = Scalar(4e-05) * r1;
+  const Vec r39 = r36 * t103 + t99 * r33;
+  const Vec r40 = t99 * r34;
+  const Vec r41 = -r33 * Scalar(0.24142715559960357);
+  const Vec r42 = -r34 * Scalar(0.24142715559960357);
+  const Vec r43 = r36 * Scalar(0.09104273078360534);
+  const Vec r44 = r26 * s4 + r25 * c4;
+  const Vec r45 = r44 + r36;
+  const Vec r46 = r32 * s5 + r31 * c5;
+  const Scalar t104 = t38 * Scalar(2);
+  const Scalar t105 = t40 * Scalar(2);
+  const Vec r47 = r32 * c5 - r31 * s5;
+  const Vec r48 = r47 + r33;
+  const Vec r49 = r41 * c5;
+  const Vec r50 = c5 * r42;
+  const Vec r51 = r41 * s5;
+  const Vec r52 = s5 * r42;
+  const Vec r53 = -(r23 * Scalar(0.029444357416787054) + r51);
+  const Vec r54 = -r52;
+  const Vec r55 = r51 * Scalar(21.334975369458128) + r23;
+  const Vec r56 = r52 * Scalar(21.334975369458128);
+  const Vec r57 = r55 - r22;
+  const Scalar t106 = t17 * Scalar(2);
+  const Vec r58 = -(r47 + r33 * Scalar(2.6518004625041294));
+  const Vec r59 = -r34 * Scalar(2.6518004625041294);
+  const Vec r60 = r44 + r36 * Scalar(0.3771022798056559);
+  const Vec r61 = r45 * t39 + (r35 * t101 + t102 * r36) + r46 * t105;
+  const Vec r62 = r45 * t40 + r39 + r60 * qd[4] + r48 * t38;
+  const Vec r63 = r40 + t38 * r34;
+  const Vec r64 = r46 * t104 + (r35 * t100 + t98 * r33 - r37 * qd[4]) + r48 * t39;
+  const Vec r65 = t98 * r34 + (t39 * r34 - r38 * qd[4]);
+  const Vec r66 = r43 * c4 + r49 * s4;
+  const Vec r67 = r50 * s4;
+  const Vec r68 = -(r66 + (r15 * Scalar(2.2690558035714288) + r8 * Scalar(0.011855242163588823)));
+  const Vec r69 = -r67;
+  const Vec r70 = r66 * Scalar(21.334975369458128) +
+                  (r17 * Scalar(2.2690558035714288) + r8 * Scalar(0.40263205597517354));
+  const Vec r71 = r67 * Scalar(21.334975369458128);
+  const Vec r72 = r49 * c4 - r43 * s4;
+  const Vec r73 = r50 * c4;
+  const Vec r74 = r72 + r24 * Scalar(0.029444357416787054);
+  const Vec r75 = r74 + (r55 + r15);
+  const Vec r76 = r56 + r73;
+  const Scalar t107 = t2 * Scalar(2);
+  const Vec r77 = r74 + (r22 - r15);
+  const Scalar t108 = t18 * Scalar(2);
+  const Vec r78 = r72 * Scalar(21.334975369458128) + (r24 + r17);
+  const Vec r79 = r73 * Scalar(21.334975369458128);
+  const Vec r80 = r53 - r20 * Scalar(0.805042845487996) - r78;
+  const Vec r81 = r54 - r79;
+  const Vec r82 = r60 * s5 + (r37 * c5 - r27 * Scalar(5.333333333333333));
+  const Vec r83 = c5 * r38;
+  const Vec r84 = r60 * c5 + (r30 - r37 * s5);
+  const Vec r85 = -s5 * r38;
+  const Vec r86 = r62 * c5 + (r29 * t96 + t93 * r28) + r64 * s5;
+  const Vec r87 = r65 * s5 + r63 * c5;
+  const Vec r88 = r61 + (r29 * t95 - r27 * t24) - r84 * qd[3];
+  const Vec r89 = -r85 * qd[3];
+  const Vec r90 = r58 * qd[3] + (r28 * t92 - r27 * t25) - r62 * s5 + r64 * c5;
+  const Vec r91 = r59 * qd[3] - r63 * s5 + r65 * c5;
+  const Vec r92 = r82 + r68;
+  const Vec r93 = r69 + r83;
+  const Vec r94 = r92 + r21;
+  const Vec r95 = r17 * Scalar(2.8763233418367347) - r68 - r92;
+  const Vec r96 = -(r93 + r69);
+  const Vec r97 = r58 * s4 + (r70 + r15 * Scalar(63.68516666666667)) + r84 * c4;
+  const Vec r98 = r71 + (r85 * c4 + s4 * r59);
+  const Vec r99 = r97 + (r70 + r15 * Scalar(66.5614900085034));
+  const Vec r100 = r98 + r71;
+  const Vec r101 = r86 + (r80 * t17 + r77 * t108) + r99 * t2;
+  const Vec r102 = r87 + (r100 * t2 + (r81 * t17 + r73 * t108));
+  const Vec r103 = r90 * c4 + (r88 * s4 + (r95 * t2 + (r80 * t18 + r57 * t106)));
+  const Vec r104 = r91 * c4 + (r81 * t18 + (r56 * t106 + r89 * s4) + r96 * t2);
+  const Vec r105 = r66 * Scalar(21.27093596059113) + (r16 + r17 * Scalar(2.329278273809524));
+  const Vec r106 = r67 * Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
+  const Vec r107 = r105 + r6 * Scalar(0.007681236767409631);
+  const Vec r108 = -(r107 * Scalar(2) + r8 * Scalar(3.624627099796509));
+  const Vec r109 = -r106 * Scalar(2);
+  const Vec r110 = r51 * Scalar(21.27093596059113) - r20 * Scalar(0.029444357416787054);
+  const Vec r111 = r52 * Scalar(21.27093596059113);
+  const Vec r112 = -(r72 * Scalar(21.27093596059113) + r20);
+  const Vec r113 = -r73 * Scalar(21.27093596059113);
+  const Vec r114 = r112 * c3 + r110 * s3;
+  const Vec r115 = r113 * c3 + r111 * s3;
+  const Vec r116 = r114 + (r9 - r7);
+  const Scalar t110 = Scalar(2) * qd[1];
+  const Vec r117 = r114 * Scalar(0.3476146364057434) + (r107 + Scalar(0.023751) * r1);
+  const Vec r118 = r115 * Scalar(0.3476146364057434) + r106;
+  const Vec r119 = r114 + (r7 + r10);
+  const Scalar t111 = t1 * Scalar(2);
+  const Vec r120 = r110 * c3 - r112 * s3;
+  const Vec r121 = r111 * c3 - r113 * s3;
+  const Vec r122 = r120 - r6 * Scalar(0.7469110106831914);
+  const Vec r123 = r122 + (Scalar(1.601861202) * r1 - r12);
+  const Vec r124 = r120 * Scalar(0.3476146364057434) +
+                   (r6 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
+                    r8 * Scalar(0.007681236767409631));
+  const Vec r125 = r121 * Scalar(0.3476146364057434);
+  const Vec r126 = r88 * c4 + (r95 * t17 + r75 * t107) + r99 * t18 - r90 * s4;
+  const Vec r127 = r100 * t18 + (r76 * t107 + r89 * c4 + r96 * t17) - r91 * s4;
+  const Vec r128 = r119 * t111 + r14 * qd[1] + r123 * t0;
+  const Vec r129 = r115 * t111 + r121 * t0;
+  const Vec r130 = r108 * qd[1] + r13 * t89 + r123 * t1;
+  const Vec r131 = r121 * t1 + r109 * qd[1];
+  const Vec r132 = r128 * qd[0] +
+                   (r117 * qdd[0] - (r120 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
+                   t84 * r5;
+  const Vec r133 = r118 * qdd[0] - r121 * Scalar(22.71885132005558) + r129 * qd[0];
+  const Vec r134 = r101 * qd[0] + (t75 * r11 + r94 * qdd[0]);
+  const Vec r135 = r102 * qd[0] + r93 * qdd[0];
+  const Vec r136 = r112 * t11 + r110 * t7 + t69 * r18 + t68 * r19;
+  const Vec r137 = t11 * r113 + t7 * r111;
+  const Vec r138 = r88 * t2 +
+                   (r58 * t3 + (t34 * r49 + r43 * t37 + t52 * r25 + t60 * r26) + r84 * t20) +
+                   t63 * r16 - t64 * r21 + r90 * t17;
+  const Vec r139 = r91 * t17 + (t34 * r50 + (r89 * t2 + r59 * t3 + t20 * r85));
+  const Vec r140 =
+      r62 * t26 + r64 * t24 +
+      (t94 * r29 + (r32 * t49 + (r37 * t28 + r31 * t50) + r60 * t27 + (t47 * r41 + t58 * r27)));
+  const Vec r141 = r63 * t26 + t28 * r38 + r65 * t24 + t47 * r42;
+  const Vec r142 = r101 * c23 + r103 * s23 + (r128 * c2 + r105 * t109 + r130 * s2);
+  const Vec r143 = r102 * c23 + (r129 * c2 + r106 * t109 + r131 * s2) + r104 * s23;
+  const Vec r144 = r126 + (r108 * t0 + r14 * t1 + r116 * t110);
+  const Vec r145 = r127 + (r115 * t110 + r109 * t0);
+  const Vec r146 = r86 + (r58 * t24 - r84 * t25);
+  const Vec r147 = r87 + (t24 * r59 - t25 * r85);
+  const Vec r148 = r61 + (r60 * t39 - r37 * t38);
+  const Vec r149 = -t38 * r38;
+  const Vec r150 = r130 * qd[0] +
+                   (r124 * qdd[0] + (r114 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
+                   t86 * r5;
+  const Vec r151 = r125 * qdd[0] + r115 * Scalar(22.71885132005558) + r131 * qd[0];
+  const Vec r152 = r103 * qd[0] + r97 * qdd[0] - t77 * r11;
+  const Vec r153 = r104 * qd[0] + r98 * qdd[0];
+  const Vec r154 = r110 * t11 - r112 * t7 - t69 * r19 + t68 * r18;
+  const Vec r155 = t11 * r111 - t7 * r113;
+  const Vec r156 = r88 * t17 +
+                   (r58 * t20 + (t37 * r49 - t34 * r43 + t52 * r26 - t60 * r25) - r84 * t3) -
+                   t63 * r20 + t64 * r15 - r90 * t2;
+  const Vec r157 = t37 * r50 + (r89 * t17 - r85 * t3 + t20 * r59) - r91 * t2;
+  const Vec r158 =
+      r64 * t26 - r62 * t24 +
+      (t90 * r27 + (r32 * t50 + t46 * r41 - (r37 * t27 + r31 * t49) + (r60 * t28 + t58 * r30)));
+  const Vec r159 = t46 * r42 - (r63 * t24 + t27 * r38) + r65 * t26;
+  const Vec r160 = r152 * c23 - r134 * s23;
+  const Vec r161 = r153 * c23 - r135 * s23;
+  const Vec r162 = r160 + (r150 * c2 - r132 * s2);
+  const Vec r163 = r161 + (r151 * c2 - r133 * s2);
+  const Vec r164 = r160 + (r154 * c3 - r136 * s3);
+  const Vec r165 = r161 + (r155 * c3 - r137 * s3);
+  const Vec r166 = r156 * c4 - r138 * s4;
+  const Vec r167 = r157 * c4 - r139 * s4;
+  const Vec r168 = r158 * c5 - r140 * s5;
+  const Vec r169 = r159 * c5 - r141 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r162[0];
+  dtau_dq[2] = r164[0];
+  dtau_dq[3] = r166[0];
+  dtau_dq[4] = r168[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r162[1];
+  dtau_dq[8] = r164[1];
+  dtau_dq[9] = r166[1];
+  dtau_dq[10] = r168[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r162[2];
+  dtau_dq[14] = r164[2];
+  dtau_dq[15] = r166[2];
+  dtau_dq[16] = r168[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r162[3];
+  dtau_dq[20] = r164[3];
+  dtau_dq[21] = r166[3];
+  dtau_dq[22] = r168[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r163[0];
+  dtau_dq[26] = r165[0];
+  dtau_dq[27] = r167[0];
+  dtau_dq[28] = r169[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r163[1];
+  dtau_dq[32] = r165[1];
+  dtau_dq[33] = r167[1];
+  dtau_dq[34] = r169[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r142[0];
+  dtau_dqd[1] = r144[0];
+  dtau_dqd[2] = r126[0];
+  dtau_dqd[3] = r146[0];
+  dtau_dqd[4] = r148[0];
+  dtau_dqd[5] = r39[0];
+  dtau_dqd[6] = r142[1];
+  dtau_dqd[7] = r144[1];
+  dtau_dqd[8] = r126[1];
+  dtau_dqd[9] = r146[1];
+  dtau_dqd[10] = r148[1];
+  dtau_dqd[11] = r39[1];
+  dtau_dqd[12] = r142[2];
+  dtau_dqd[13] = r144[2];
+  dtau_dqd[14] = r126[2];
+  dtau_dqd[15] = r146[2];
+  dtau_dqd[16] = r148[2];
+  dtau_dqd[17] = r39[2];
+  dtau_dqd[18] = r142[3];
+  dtau_dqd[19] = r144[3];
+  dtau_dqd[20] = r126[3];
+  dtau_dqd[21] = r146[3];
+  dtau_dqd[22] = r148[3];
+  dtau_dqd[23] = r39[3];
+  dtau_dqd[24] = r143[0];
+  dtau_dqd[25] = r145[0];
+  dtau_dqd[26] = r127[0];
+  dtau_dqd[27] = r147[0];
+  dtau_dqd[28] = r149[0];
+  dtau_dqd[29] = r40[0];
+  dtau_dqd[30] = r143[1];
+  dtau_dqd[31] = r145[1];
+  dtau_dqd[32] = r127[1];
+  dtau_dqd[33] = r147[1];
+  dtau_dqd[34] = r149[1];
+  dtau_dqd[35] = r40[1];
+#else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t89 = c2*qd[0];
-  const Vec r2 = t89*r1;
-  const Vec r3 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t90 = -s2*qd[0];
-  const Vec r4 = t90*r1;
-  const Vec r5 = c2*r0;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
-  const Vec r6 = r1;
-  const Vec r7 = r0;
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2*qdd[0];
-  const Scalar t91 = c2*qdd[0];
-  const Vec r8 = t91*r1;
-  const Scalar t5 = t0*t1;
-  const Vec r9 = r2*t1 + r4*t0;
-  const Vec r10 = r3*t1 + r5*t0;
+  const Scalar t4 = s2 * qdd[0];
+  const Scalar t5 = t0 * t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
-  const Scalar t92 = s2*Scalar(22.71885132005558);
-  const Vec r11 = r8*Scalar(0.3476146364057434) + t92*r1 + r9;
-  const Scalar t8 = (t1*t1);
-  const Scalar t93 = t1*Scalar(2);
-  const Vec r12 = r4*t93;
-  const Vec r13 = t93*r5;
-  const Scalar t9 = c2*qdd[0];
-  const Scalar t94 = -s2*qdd[0];
-  const Vec r14 = t94*r1;
-  const Scalar t10 = (qd[1]*qd[1]);
-  const Scalar t95 = Scalar(2)*qd[1];
-  const Vec r15 = t95*r1;
-  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
-  const Scalar t96 = c2*Scalar(22.71885132005558);
-  const Vec r16 = r12 + t96*r1 + r14*Scalar(0.3476146364057434);
-  const Vec r17 = r13 + r15;
-  const Scalar t12 = t11*c3 - t7*s3;
-  const Vec r18 = r16*c3 - r11*s3;
-  const Scalar t97 = -(t11*s3 + t7*c3);
-  const Vec r19 = t97*r0;
-  const Vec r20 = r17*c3 - r10*s3;
-  const Scalar t13 = t11*s3 + t7*c3;
-  const Vec r21 = r11*c3 + r16*s3;
-  const Vec r22 = t12*r0;
-  const Vec r23 = r17*s3 + r10*c3;
-  const Scalar t14 = t0*qd[1];
-  const Vec r24 = r2*qd[1];
-  const Vec r25 = r3*qd[1] + t0*r1;
-  const Scalar t15 = t9 - t14*Scalar(2);
-  const Vec r26 = r14 - r24*Scalar(2);
-  const Vec r27 = -r25*Scalar(2);
-  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
-  const Scalar t98 = -Scalar(0.6952292728114868)*qd[0];
-  const Vec r28 = r27 + t98*r0;
-  const Scalar t17 = s23*qd[0];
-  const Scalar t99 = c23*qd[0];
-  const Vec r29 = t99*r1;
-  const Vec r30 = t99*r0;
-  const Vec r31 = s23*r0;
-  const Scalar t18 = c23*qd[0];
-  const Scalar t100 = -s23*qd[0];
-  const Vec r32 = t100*r1;
-  const Vec r33 = t100*r0;
-  const Vec r34 = c23*r0;
-  const Scalar t19 = t18*t2;
-  const Vec r35 = r32*t2;
-  const Vec r36 = r33*t2;
-  const Vec r37 = r34*t2 + t18*r6;
-  const Vec r38 = t18*r7;
-  const Scalar t20 = t19 + s23*qdd[0];
-  const Scalar t101 = c23*qdd[0];
-  const Vec r39 = r35 + t101*r1;
-  const Vec r40 = r36 + t101*r0;
-  const Scalar t21 = t17*t2;
-  const Vec r41 = r29*t2;
-  const Vec r42 = r30*t2;
-  const Vec r43 = r31*t2 + t17*r6;
-  const Vec r44 = t17*r7;
-  const Scalar t22 = c23*qdd[0];
-  const Scalar t102 = -s23*qdd[0];
-  const Vec r45 = t102*r1;
-  const Vec r46 = t102*r0;
+  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1 * t1);
+  const Scalar t9 = c2 * qdd[0];
+  const Scalar t10 = (qd[1] * qd[1]);
+  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
+  const Scalar t12 = t11 * c3 - t7 * s3;
+  const Scalar t13 = t11 * s3 + t7 * c3;
+  const Scalar t14 = t0 * qd[1];
+  const Scalar t15 = t9 - t14 * Scalar(2);
+  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
+  const Scalar t17 = s23 * qd[0];
+  const Scalar t18 = c23 * qd[0];
+  const Scalar t19 = t18 * t2;
+  const Scalar t20 = t19 + s23 * qdd[0];
+  const Scalar t21 = t17 * t2;
+  const Scalar t22 = c23 * qdd[0];
   const Scalar t23 = t22 - t21;
-  const Vec r47 = r45 - r41;
-  const Vec r48 = r46 - r42;
-  const Vec r49 = -r43;
-  const Vec r50 = -r44;
   // Link 4, outward
-  const Scalar t24 = t17*c4 - s4*t2;
-  const Vec r51 = r29*c4;
-  const Scalar t103 = -(t17*s4 + c4*t2);
-  const Vec r52 = t103*r1 + r30*c4;
-  const Vec r53 = r31*c4 - s4*r6;
-  const Vec r54 = -s4*r7;
-  const Scalar t25 = t17*s4 + c4*t2;
-  const Vec r55 = r29*s4;
-  const Vec r56 = t24*r1 + r30*s4;
-  const Vec r57 = r31*s4 + c4*r6;
-  const Vec r58 = c4*r7;
+  const Scalar t24 = t17 * c4 - s4 * t2;
+  const Scalar t25 = t17 * s4 + c4 * t2;
   const Scalar t26 = t18 + qd[3];
-  const Vec r59 = r1;
-  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
-  const Vec r60 = r39*c4 - r55*qd[3];
-  const Scalar t104 = -(t20*s4 + c4*t3);
-  const Vec r61 = r40*c4 - r56*qd[3] + t104*r1;
-  const Vec r62 = r37*c4 - r57*qd[3];
-  const Vec r63 = r38*c4 - r58*qd[3] - t25*r1;
+  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17*t18;
-  const Vec r64 = r29*t18 + r32*t17;
-  const Vec r65 = r30*t18 + r33*t17;
-  const Vec r66 = r31*t18 + r34*t17;
+  const Scalar t29 = t17 * t18;
   const Scalar t30 = t3 - t29;
-  const Vec r67 = -r64;
-  const Vec r68 = -r65;
-  const Vec r69 = -r66;
-  const Scalar t31 = (t18*t18);
-  const Scalar t105 = t18*Scalar(2);
-  const Vec r70 = r32*t105;
-  const Vec r71 = r33*t105;
-  const Vec r72 = t105*r34;
-  const Scalar t32 = (t2*t2);
-  const Scalar t106 = t2*Scalar(2);
-  const Vec r73 = t106*r6;
-  const Vec r74 = t106*r7;
+  const Scalar t31 = (t18 * t18);
+  const Scalar t32 = (t2 * t2);
   const Scalar t33 = t31 + t32;
-  const Vec r75 = r72 + r73;
-  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
-  const Vec r76 = r67*Scalar(21.334975369458128) + r70 - r18*Scalar(21.27093596059113);
-  const Vec r77 = r68*Scalar(21.334975369458128) + r71 - r19*Scalar(21.27093596059113);
-  const Vec r78 = r69*Scalar(21.334975369458128) + r75 - r20*Scalar(21.27093596059113);
+  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
-  const Vec r79 = r39 + r35;
-  const Vec r80 = r40 + r36;
-  const Vec r81 = r37*Scalar(2);
-  const Vec r82 = r38*Scalar(2);
   const Scalar t36 = t23 - t21;
-  const Vec r83 = r47 - r41;
-  const Vec r84 = r48 - r42;
-  const Vec r85 = r49 - r43;
-  const Vec r86 = r50 - r44;
-  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
-  const Vec r87 = r26*Scalar(21.27093596059113) - r83 + r79*Scalar(21.334975369458128);
-  const Vec r88 = r80*Scalar(21.334975369458128) - r84;
-  const Vec r89 = r28*Scalar(21.27093596059113) + (r81*Scalar(21.334975369458128) - r85);
-  const Vec r90 = r82*Scalar(21.334975369458128) - r86;
+  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24*c5 + t26*s5;
-  const Vec r91 = r51*c5 + r32*s5;
-  const Vec r92 = r52*c5 + r33*s5;
-  const Scalar t107 = t26*c5 - t24*s5;
-  const Vec r93 = t107*r0;
-  const Vec r94 = r53*c5 + r34*s5;
-  const Vec r95 = r54*c5 + s5*r59;
-  const Scalar t39 = t26*c5 - t24*s5;
-  const Vec r96 = r32*c5 - r51*s5;
-  const Vec r97 = r33*c5 - r52*s5;
-  const Scalar t108 = -(t24*c5 + t26*s5);
-  const Vec r98 = t108*r0;
-  const Vec r99 = r34*c5 - r53*s5;
-  const Vec r100 = c5*r59 - r54*s5;
+  const Scalar t38 = t24 * c5 + t26 * s5;
+  const Scalar t39 = t26 * c5 - t24 * s5;
   const Scalar t40 = t25 + qd[4];
-  const Vec r101 = r0;
-  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
-  const Vec r102 = r60*c5 + (r96*qd[4] + r47*s5);
-  const Vec r103 = r61*c5 + (r97*qd[4] + r48*s5);
-  const Scalar t109 = t28*c5 - t27*s5;
-  const Vec r104 = t109*r0 + r98*qd[4];
-  const Vec r105 = r62*c5 + r49*s5 + r99*qd[4];
-  const Vec r106 = r63*c5 + (r100*qd[4] + r50*s5);
-  const Vec r107 = t39*r0;
-  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
-  const Vec r108 = r39*s4 + r51*qd[3];
-  const Scalar t110 = t20*c4 - s4*t3;
-  const Vec r109 = r52*qd[3] + r40*s4 + t110*r1;
-  const Vec r110 = r37*s4 + r53*qd[3];
-  const Vec r111 = r38*s4 + r54*qd[3] + t24*r1;
-  const Scalar t43 = (t17*t17);
-  const Scalar t111 = t17*Scalar(2);
-  const Vec r112 = r29*t111;
-  const Vec r113 = r30*t111;
-  const Vec r114 = t111*r31;
+  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
+  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
+  const Scalar t43 = (t17 * t17);
   const Scalar t44 = t43 + t32;
-  const Vec r115 = r114 + r73;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
-  const Vec r116 = r21*Scalar(21.27093596059113) + (r112*Scalar(21.334975369458128) - r64);
-  const Vec r117 = r22*Scalar(21.27093596059113) + (r113*Scalar(21.334975369458128) - r65);
-  const Vec r118 = r23*Scalar(21.27093596059113) + (r115*Scalar(21.334975369458128) - r66);
-  const Vec r119 = r74*Scalar(21.334975369458128);
-  const Scalar t47 = t34*c4 + t37*s4;
-  const Vec r120 = r76*c4 + r87*s4;
-  const Scalar t112 = t37*c4 - t34*s4;
-  const Vec r121 = r77*c4 + r88*s4 + t112*r1;
-  const Vec r122 = r78*c4 + r89*s4;
-  const Vec r123 = r90*s4 + c4*r74;
-  const Scalar t48 = t38*t39;
-  const Vec r124 = r91*t39 + r96*t38;
-  const Vec r125 = r92*t39 + r97*t38;
-  const Vec r126 = r93*t39 + r98*t38;
-  const Vec r127 = r94*t39 + r99*t38;
-  const Vec r128 = t38*r100 + t39*r95;
+  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34 * c4 + t37 * s4;
+  const Scalar t48 = t38 * t39;
   const Scalar t49 = t48 - t42;
-  const Vec r129 = r124 - r108;
-  const Vec r130 = r125 - r109;
-  const Vec r131 = r127 - r110;
-  const Vec r132 = r128 - r111;
-  const Scalar t50 = (t38*t38) + (t40*t40);
-  const Scalar t113 = t38*Scalar(2);
-  const Scalar t114 = t40*Scalar(2);
-  const Vec r133 = t113*r91 + t114*r55;
-  const Vec r134 = r92*t113 + r56*t114;
-  const Vec r135 = r93*t113;
-  const Vec r136 = t113*r94 + t114*r57;
-  const Vec r137 = t113*r95 + t114*r58;
-  const Vec r138 = t114*r101;
-  const Scalar t51 = t39*t40;
-  const Vec r139 = r96*t40 + t39*r55;
-  const Vec r140 = r97*t40 + r56*t39;
-  const Vec r141 = r98*t40;
-  const Vec r142 = r99*t40 + t39*r57;
-  const Vec r143 = t39*r58 + t40*r100;
-  const Vec r144 = t39*r101;
+  const Scalar t50 = (t38 * t38) + (t40 * t40);
+  const Scalar t51 = t39 * t40;
   const Scalar t52 = t41 + t51;
-  const Vec r145 = r102 + r139;
-  const Vec r146 = r103 + r140;
-  const Vec r147 = r104 + r141;
-  const Vec r148 = r105 + r142;
-  const Vec r149 = r106 + r143;
-  const Vec r150 = r107 + r144;
-  const Scalar t53 = t37*c4 - t34*s4;
-  const Vec r151 = r87*c4 - r76*s4;
-  const Scalar t115 = -(t34*c4 + t37*s4);
-  const Vec r152 = r88*c4 - r77*s4 + t115*r1;
-  const Vec r153 = r89*c4 - r78*s4;
-  const Vec r154 = r90*c4 - s4*r74;
-  const Scalar t54 = t47*c5 + t46*s5;
-  const Vec r155 = r120*c5 + r116*s5;
-  const Vec r156 = r121*c5 + r117*s5;
-  const Scalar t116 = t46*c5 - t47*s5;
-  const Vec r157 = t116*r0;
-  const Vec r158 = r122*c5 + r118*s5;
-  const Vec r159 = r123*c5 + s5*r119;
+  const Scalar t53 = t37 * c4 - t34 * s4;
+  const Scalar t54 = t47 * c5 + t46 * s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Vec r160 = r1;
-  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
-  const Vec r161 = r47*c5 - r91*qd[4] - r60*s5;
-  const Vec r162 = r48*c5 - r92*qd[4] - r61*s5;
-  const Scalar t117 = -(t27*c5 + t28*s5);
-  const Vec r163 = t117*r0 - r93*qd[4];
-  const Vec r164 = r49*c5 - r62*s5 - r94*qd[4];
-  const Vec r165 = r50*c5 - r95*qd[4] - r63*s5;
-  const Vec r166 = -t38*r0;
+  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
   // Link 5, inward
-  const Scalar t57 = t53*Scalar(0.09104273078360534)
-      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
-  const Scalar t118 = -t55*Scalar(0.062289772019434406);
-  const Scalar t119 = -t40*Scalar(0.062289772019434406);
-  const Vec r167 = r151*Scalar(0.09104273078360534)
-      + (r102*Scalar(0.3771022798056559) + (r139 + r96*t119 + t118*r55));
-  const Vec r168 = r152*Scalar(0.09104273078360534)
-      + (r103*Scalar(0.3771022798056559) + (r140 + (r97*t119 + t118*r56)));
-  const Vec r169 = r104*Scalar(0.3771022798056559) + (r141 + r98*t119);
-  const Vec r170 = r153*Scalar(0.09104273078360534)
-      + (r105*Scalar(0.3771022798056559) + (r142 + r99*t119 + t118*r57));
-  const Vec r171 = r106*Scalar(0.3771022798056559) + (r143 + t119*r100)
-      + (r154*Scalar(0.09104273078360534) + t118*r58);
-  const Vec r172 = r107*Scalar(0.3771022798056559) + (r144 + t119*r160) + t118*r101;
-  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
-  const Scalar t120 = t40*Scalar(1.3333333333333333);
-  const Scalar t121 = t38*Scalar(1.3333333333333333);
-  const Vec r173 = t121*r55 + r91*t120 - r161*Scalar(0.13333333333333333);
-  const Vec r174 = r92*t120 + t121*r56 - r162*Scalar(0.13333333333333333);
-  const Vec r175 = r93*t120 - r163*Scalar(0.13333333333333333);
-  const Vec r176 = t121*r57 + r94*t120 - r164*Scalar(0.13333333333333333);
-  const Vec r177 = t121*r58 + t120*r95 - r165*Scalar(0.13333333333333333);
-  const Vec r178 = t121*r101 - r166*Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
-      - t54*Scalar(0.24142715559960357);
-  const Scalar t122 = -t55*Scalar(0.16518004625041294);
-  const Scalar t123 = -t38*Scalar(0.16518004625041294);
-  const Vec r179 = r124 - r108*Scalar(2.6518004625041294) + t123*r96 + t122*r91
-      - r155*Scalar(0.24142715559960357);
-  const Vec r180 = r125 - r109*Scalar(2.6518004625041294) + (r92*t122 + r97*t123)
-      - r156*Scalar(0.24142715559960357);
-  const Vec r181 = r126 + r98*t123 + t122*r93 - r157*Scalar(0.24142715559960357);
-  const Vec r182 = r127 - r110*Scalar(2.6518004625041294) + t123*r99 + t122*r94
-      - r158*Scalar(0.24142715559960357);
-  const Vec r183 = r128 - r111*Scalar(2.6518004625041294) + t123*r100 + t122*r95
-      - r159*Scalar(0.24142715559960357);
-  const Vec r184 = t123*r160;
-  const Scalar t60 = t49*c5 + t50*s5;
-  const Vec r185 = r129*c5 + r133*s5;
-  const Vec r186 = r130*c5 + r134*s5;
-  const Scalar t124 = t50*c5 - t49*s5;
-  const Vec r187 = r126*c5 + r135*s5 + t124*r0;
-  const Vec r188 = r131*c5 + r136*s5;
-  const Vec r189 = r132*c5 + r137*s5;
-  const Vec r190 = r138*s5;
-  const Scalar t61 = t50*c5 - t49*s5;
-  const Vec r191 = r133*c5 - r129*s5;
-  const Vec r192 = r134*c5 - r130*s5;
-  const Scalar t125 = -(t49*c5 + t50*s5);
-  const Vec r193 = r135*c5 - r126*s5 + t125*r0;
-  const Vec r194 = r136*c5 - r131*s5;
-  const Vec r195 = r137*c5 - r132*s5;
-  const Vec r196 = r138*c5;
+  const Scalar t57 =
+      t53 * Scalar(0.09104273078360534) +
+      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
+  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
+                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
+  const Scalar t60 = t49 * c5 + t50 * s5;
+  const Scalar t61 = t50 * c5 - t49 * s5;
   // Link 4, inward
-  const Scalar t62 = t58*s5 + t27;
-  const Vec r197 = r173*s5 + r60;
-  const Vec r198 = r174*s5 + r61;
-  const Scalar t126 = t58*c5;
-  const Vec r199 = r175*s5 + t126*r0;
-  const Vec r200 = r176*s5 + r62;
-  const Vec r201 = r177*s5 + r63;
-  const Vec r202 = r178*s5;
-  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
-      + t62*Scalar(0.0008061848762345381);
-  const Scalar t127 = -t26*Scalar(0.00429965267325087);
-  const Scalar t128 = -t25*Scalar(0.00429965267325087);
-  const Scalar t129 = c5*Scalar(0.0017256656004092366);
-  const Vec r203 = r167*t129 + (r197*Scalar(0.0008061848762345381) + (t128*r32 + r55*t127));
-  const Vec r204 = r168*t129 + (r56*t127 + t128*r33) + r198*Scalar(0.0008061848762345381);
-  const Scalar t130 = -t57*(s5*Scalar(0.0017256656004092366));
-  const Vec r205 = r199*Scalar(0.0008061848762345381) + (t130*r0 + r169*t129);
-  const Vec r206 = r170*t129 + (t128*r34 + r57*t127) + r200*Scalar(0.0008061848762345381);
-  const Vec r207 = r171*t129 + (t128*r59 + t127*r58) + r201*Scalar(0.0008061848762345381);
-  const Vec r208 = r172*t129 + r202*Scalar(0.0008061848762345381);
-  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
-  const Scalar t131 = t26*Scalar(0.2763605442176871);
-  const Scalar t132 = t24*Scalar(0.2763605442176871);
-  const Vec r209 = t132*r32 + r51*t131 - r179*Scalar(0.051479591836734694);
-  const Vec r210 = r52*t131 + t132*r33 - r180*Scalar(0.051479591836734694);
-  const Vec r211 = -r181*Scalar(0.051479591836734694);
-  const Vec r212 = t132*r34 + r53*t131 - r182*Scalar(0.051479591836734694);
-  const Vec r213 = t132*r59 + t131*r54 - r183*Scalar(0.051479591836734694);
-  const Vec r214 = -r184*Scalar(0.051479591836734694);
-  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
-      - t57*(s5*Scalar(2.1405333333333334));
-  const Scalar t133 = -s5*Scalar(2.1405333333333334);
-  const Vec r215 = r167*t133 + (r173*c5 - (r47*Scalar(5.333333333333333) + (r51*t25 + r55*t24)));
-  const Vec r216 = r168*t133 + (r174*c5 - (r52*t25 + r48*Scalar(5.333333333333333) + r56*t24));
-  const Scalar t134 = -(t57*(c5*Scalar(2.1405333333333334)) + t58*s5);
-  const Vec r217 = t134*r0 + (r169*t133 + r175*c5);
-  const Vec r218 = r170*t133 + (r176*c5 - (r49*Scalar(5.333333333333333) + r53*t25 + r57*t24));
-  const Vec r219 = r171*t133 + (r177*c5 - (t24*r58 + r50*Scalar(5.333333333333333) + t25*r54));
-  const Vec r220 = r172*t133 + r178*c5;
-  const Scalar t66 = t52*s4 + t60*c4;
-  const Vec r221 = r185*c4 + r145*s4;
-  const Scalar t135 = t52*c4 - t60*s4;
-  const Vec r222 = r146*s4 + t135*r1 + r186*c4;
-  const Vec r223 = r147*s4 + r187*c4;
-  const Vec r224 = r188*c4 + r148*s4;
-  const Vec r225 = r189*c4 + r149*s4;
-  const Vec r226 = r150*s4 + r190*c4;
-  const Scalar t67 = t52*c4 - t60*s4;
-  const Vec r227 = r145*c4 - r185*s4;
-  const Scalar t136 = -(t52*s4 + t60*c4);
-  const Vec r228 = r146*c4 + t136*r1 - r186*s4;
-  const Vec r229 = r147*c4 - r187*s4;
-  const Vec r230 = r148*c4 - r188*s4;
-  const Vec r231 = r149*c4 - r189*s4;
-  const Vec r232 = r150*c4 - r190*s4;
+  const Scalar t62 = t58 * s5 + t27;
+  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
+                     t25 * (t26 * Scalar(0.00429965267325087)) +
+                     t62 * Scalar(0.0008061848762345381);
+  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
+  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
+                     t57 * (s5 * Scalar(2.1405333333333334));
+  const Scalar t66 = t52 * s4 + t60 * c4;
+  const Scalar t67 = t52 * c4 - t60 * s4;
   // Link 3, inward
-  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
-  const Vec r233 = r67 + r70*Scalar(0.029444357416787054) - r221*Scalar(0.003341862043757506);
-  const Vec r234 = r68 + r71*Scalar(0.029444357416787054) - r222*Scalar(0.003341862043757506);
-  const Vec r235 = -r223*Scalar(0.003341862043757506);
-  const Vec r236 = r75*Scalar(0.029444357416787054) + r69 - r224*Scalar(0.003341862043757506);
-  const Vec r237 = r74*Scalar(0.029444357416787054) - r225*Scalar(0.003341862043757506);
-  const Vec r238 = -r226*Scalar(0.003341862043757506);
-  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
-  const Vec r239 = r191*Scalar(0.003341862043757506) + (r112 - r64*Scalar(0.029444357416787054));
-  const Vec r240 = r192*Scalar(0.003341862043757506) + (r113 - r65*Scalar(0.029444357416787054));
-  const Vec r241 = r193*Scalar(0.003341862043757506);
-  const Vec r242 = r194*Scalar(0.003341862043757506) + (r115 - r66*Scalar(0.029444357416787054));
-  const Vec r243 = r195*Scalar(0.003341862043757506) + r74;
-  const Vec r244 = r196*Scalar(0.003341862043757506);
-  const Vec r245 = r70 - r112;
-  const Vec r246 = r71 - r113;
-  const Vec r247 = r72 - r114;
-  const Vec r248 = r45 - r209*c4;
-  const Scalar t137 = t64*s4;
-  const Vec r249 = t137*r1 + r46 - r210*c4;
-  const Vec r250 = -r211*c4;
-  const Vec r251 = -r212*c4;
-  const Vec r252 = -r213*c4;
-  const Vec r253 = -r214*c4;
-  const Vec r254 = r245*Scalar(0.028683086443649003) - r64*Scalar(0.805042845487996) - r18
-      - r21*Scalar(0.029444357416787054) - r191*Scalar(0.0001571093086805868)
-      - r221*Scalar(0.0033519232310129134) - r203*s4 - r248*Scalar(0.012640978859357558);
-  const Scalar t138 = -t63*c4;
-  const Vec r255 = t138*r1
-      + (r246*Scalar(0.028683086443649003) - r65*Scalar(0.805042845487996) - r19 - r22*Scalar(0.029444357416787054) - r192*Scalar(0.0001571093086805868) - r222*Scalar(0.0033519232310129134))
-      - r204*s4 - r249*Scalar(0.012640978859357558);
-  const Vec r256 = -(r205*s4 + (r223*Scalar(0.0033519232310129134) + r193*Scalar(0.0001571093086805868)) + r250*Scalar(0.012640978859357558));
-  const Vec r257 = r247*Scalar(0.028683086443649003) - r66*Scalar(0.805042845487996) - r20
-      - r23*Scalar(0.029444357416787054) - r194*Scalar(0.0001571093086805868)
-      - r224*Scalar(0.0033519232310129134) - r206*s4 - r251*Scalar(0.012640978859357558);
-  const Vec r258 = -(r207*s4 + (r225*Scalar(0.0033519232310129134) + r195*Scalar(0.0001571093086805868)) + r252*Scalar(0.012640978859357558));
-  const Vec r259 = -(r208*s4 + (r226*Scalar(0.0033519232310129134) + r196*Scalar(0.0001571093086805868) + r253*Scalar(0.012640978859357558)));
-  const Scalar t73 = t68*c3 - t69*s3;
-  const Vec r260 = r233*c3 - r239*s3;
-  const Scalar t139 = -(t68*s3 + t69*c3);
-  const Vec r261 = r234*c3 + (t139*r0 - r240*s3);
-  const Vec r262 = r235*c3 - r241*s3;
-  const Vec r263 = r236*c3 - r242*s3;
-  const Vec r264 = r237*c3 - r243*s3;
-  const Vec r265 = r238*c3 - r244*s3;
-  const Scalar t74 = t68*s3 + t69*c3;
-  const Vec r266 = r233*s3 + r239*c3;
-  const Vec r267 = r234*s3 + (t73*r0 + r240*c3);
-  const Vec r268 = r235*s3 + r241*c3;
-  const Vec r269 = r236*s3 + r242*c3;
-  const Vec r270 = r237*s3 + r243*c3;
-  const Vec r271 = r238*s3 + r244*c3;
-  const Scalar t75 = t65*Scalar(0.06377551020408163)
-      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
-  const Vec r272 = r215*Scalar(0.06377551020408163)
-      + (r227*Scalar(0.012428571428571428) + (r26*Scalar(2.329278273809524) + (r41*Scalar(2.8763233418367347) + r67) + r79*Scalar(2.2690558035714288)));
-  const Vec r273 = r216*Scalar(0.06377551020408163)
-      + (r228*Scalar(0.012428571428571428) + (r80*Scalar(2.2690558035714288) + (r42*Scalar(2.8763233418367347) + r68)));
-  const Vec r274 = r217*Scalar(0.06377551020408163) + r229*Scalar(0.012428571428571428);
-  const Vec r275 = r218*Scalar(0.06377551020408163)
-      + (r230*Scalar(0.012428571428571428) + (r28*Scalar(2.329278273809524) + (r43*Scalar(2.8763233418367347) + r69 + r81*Scalar(2.2690558035714288))));
-  const Vec r276 = r219*Scalar(0.06377551020408163)
-      + (r82*Scalar(2.2690558035714288) + r44*Scalar(2.8763233418367347))
-      + r231*Scalar(0.012428571428571428);
-  const Vec r277 = r220*Scalar(0.06377551020408163) + r232*Scalar(0.012428571428571428);
-  const Scalar t76 = t63*c4 + t16;
-  const Vec r278 = r203*c4 + r26;
-  const Scalar t140 = -t63*s4;
-  const Vec r279 = r204*c4 + t140*r1;
-  const Vec r280 = r205*c4;
-  const Vec r281 = r206*c4 + r28;
-  const Vec r282 = r207*c4;
-  const Vec r283 = r208*c4;
-  const Scalar t77 = t64*s4
-      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
-      + t76*Scalar(79.10779783163265);
-  const Vec r284 = r209*s4
-      + (r227*Scalar(0.26516326530612244) + (r35*Scalar(66.5614900085034) - r70 + r39*Scalar(63.68516666666667) - r83*Scalar(2.2690558035714288)))
-      + r278*Scalar(79.10779783163265);
-  const Scalar t141 = t64*c4;
-  const Vec r285 = r210*s4
-      + (t141*r1 + (r228*Scalar(0.26516326530612244) + (r36*Scalar(66.5614900085034) - r71 + r40*Scalar(63.68516666666667) - r84*Scalar(2.2690558035714288))))
-      + r279*Scalar(79.10779783163265);
-  const Vec r286 = r211*s4 + r229*Scalar(0.26516326530612244) + r280*Scalar(79.10779783163265);
-  const Vec r287 = r212*s4
-      + (r230*Scalar(0.26516326530612244) + (r37*Scalar(130.24665667517007) + (r73 - r72) - r85*Scalar(2.2690558035714288)))
-      + r281*Scalar(79.10779783163265);
-  const Vec r288 = r213*s4
-      + (r231*Scalar(0.26516326530612244) + (r38*Scalar(130.24665667517007) + r74 - r86*Scalar(2.2690558035714288)))
-      + r282*Scalar(79.10779783163265);
-  const Vec r289 = r283*Scalar(79.10779783163265) + (r232*Scalar(0.26516326530612244) + r214*s4);
-  const Scalar t78 = t1*qd[1];
-  const Vec r290 = r4*qd[1];
-  const Vec r291 = r5*qd[1] + t1*r1;
-  const Scalar t79 = (t0*t0);
-  const Scalar t142 = t0*Scalar(2);
-  const Vec r292 = r2*t142;
-  const Vec r293 = t142*r3;
+  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
+  const Scalar t69 =
+      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
+  const Scalar t73 = t68 * c3 - t69 * s3;
+  const Scalar t74 = t68 * s3 + t69 * c3;
+  const Scalar t75 =
+      t65 * Scalar(0.06377551020408163) +
+      (t67 * Scalar(0.012428571428571428) +
+       (t16 * Scalar(2.329278273809524) +
+        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63 * c4 + t16;
+  const Scalar t77 = t64 * s4 +
+                     (t67 * Scalar(0.26516326530612244) +
+                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
+                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
+                     t76 * Scalar(79.10779783163265);
+  const Scalar t78 = t1 * qd[1];
+  const Scalar t79 = (t0 * t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
-  const Vec r294 = -r9;
-  const Vec r295 = -r10;
-  const Scalar t143 = -(t77*c23 + t75*s23);
-  const Vec r296 = r272*c23 - r284*s23 + t143*r1;
-  const Vec r297 = r273*c23 - r285*s23 + t143*r0;
-  const Vec r298 = r274*c23 - r286*s23;
-  const Vec r299 = r275*c23 - r287*s23;
-  const Vec r300 = r276*c23 - r288*s23;
-  const Vec r301 = r277*c23 - r289*s23;
-  const Vec r302 = r12 - r292;
-  const Vec r303 = r13 - r293;
   const Scalar t83 = t10 - t79;
-  const Vec r304 = -r292;
-  const Vec r305 = r15 - r293;
-  const Scalar t84 = t67*Scalar(0.0013455407854634802)
-      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
-      - t73*Scalar(0.13996079574310688);
-  const Vec r306 = r227*Scalar(0.0013455407854634802)
-      + (r294*Scalar(0.02569825536155428) - (r24*Scalar(3.624627099796509) + r8*Scalar(0.007681236767409631)) + (r304*Scalar(0.7469110106831914) - r290*Scalar(0.015362473534819262)) + (r79*Scalar(0.40263205597517354) - r83*Scalar(0.011855242163588823)))
-      - r260*Scalar(0.13996079574310688);
-  const Vec r307 = r228*Scalar(0.0013455407854634802)
-      + (r80*Scalar(0.40263205597517354) - r84*Scalar(0.011855242163588823))
-      - r261*Scalar(0.13996079574310688);
-  const Vec r308 = r229*Scalar(0.0013455407854634802) - r262*Scalar(0.13996079574310688);
-  const Vec r309 = r230*Scalar(0.0013455407854634802)
-      + (r295*Scalar(0.02569825536155428) - (r25*Scalar(3.624627099796509) + r291*Scalar(0.015362473534819262)) - r85*Scalar(0.011855242163588823) + (r305*Scalar(0.7469110106831914) + r81*Scalar(0.40263205597517354)))
-      - r263*Scalar(0.13996079574310688);
-  const Vec r310 = r231*Scalar(0.0013455407854634802)
-      + (r82*Scalar(0.40263205597517354) - r86*Scalar(0.011855242163588823))
-      - r264*Scalar(0.13996079574310688);
-  const Vec r311 = r232*Scalar(0.0013455407854634802) - r265*Scalar(0.13996079574310688);
+  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
+                     (t35 * Scalar(0.40263205597517354) -
+                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
+                       t78 * Scalar(0.015362473534819262)) +
+                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
+                       t36 * Scalar(0.011855242163588823))) -
+                     t73 * Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
-  const Vec r312 = r13 - r15;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r313 = r26*Scalar(0.007681236767409631) - r9*Scalar(0.7469110106831914)
-      + (r8*Scalar(1.7331917907777477) - r12*Scalar(0.02569825536155428) - r290*Scalar(0.1582435182410141))
-      - r266*Scalar(0.13996079574310688);
-  const Vec r314 = -r267*Scalar(0.13996079574310688);
-  const Vec r315 = -r268*Scalar(0.13996079574310688);
-  const Vec r316 = r27*Scalar(0.007681236767409631)
-      - (r10*Scalar(0.7469110106831914) + r291*Scalar(0.1582435182410141))
-      - r312*Scalar(0.02569825536155428) - r269*Scalar(0.13996079574310688);
-  const Vec r317 = -r270*Scalar(0.13996079574310688);
-  const Vec r318 = -r271*Scalar(0.13996079574310688);
-  const Scalar t144 = -(t84*s2 + t86*c2);
-  const Vec r319 = r306*c2 - r313*s2 + t144*r1;
-  const Vec r320 = r307*c2 - r314*s2;
-  const Vec r321 = r308*c2 - r315*s2;
-  const Vec r322 = r309*c2 - r316*s2;
-  const Vec r323 = r310*c2 - r317*s2;
-  const Vec r324 = r311*c2 - r318*s2;
-  const Vec r325 = r254 + r266;
-  const Vec r326 = r255 + r267;
-  const Vec r327 = r256 + r268;
-  const Vec r328 = r257 + r269;
-  const Vec r329 = r258 + r270;
-  const Vec r330 = r259 + r271;
-  const Vec r331 = r319*Scalar(0.924226165) - r296*Scalar(0.004704);
-  const Vec r332 = r320*Scalar(0.924226165) - r297*Scalar(0.004704);
-  const Vec r333 = r321*Scalar(0.924226165) - r298*Scalar(0.004704);
-  const Vec r334 = r322*Scalar(0.924226165) - r299*Scalar(0.004704);
-  const Vec r335 = r323*Scalar(0.924226165) - r300*Scalar(0.004704);
-  const Vec r336 = r324*Scalar(0.924226165) - r301*Scalar(0.004704);
-  const Scalar t145 = c2*Scalar(1.024164) + s2*Scalar(37.2347379);
-  const Vec r337 = r325*Scalar(0.372123081)
-      + (r14*Scalar(0.023751) + r8*Scalar(0.690314699) + t145*r1 + r302*Scalar(0.0070992) + r9*Scalar(1.601861202));
-  const Vec r338 = r326*Scalar(0.372123081);
-  const Vec r339 = r327*Scalar(0.372123081);
-  const Vec r340 = r328*Scalar(0.372123081) + (r303*Scalar(0.0070992) + r10*Scalar(1.601861202));
-  const Vec r341 = r329*Scalar(0.372123081);
-  const Vec r342 = r330*Scalar(0.372123081);
-  const Vec r343 = r254*Scalar(0.372123081);
-  const Vec r344 = r255*Scalar(0.372123081);
-  const Vec r345 = r256*Scalar(0.372123081);
-  const Vec r346 = r257*Scalar(0.372123081);
-  const Vec r347 = r258*Scalar(0.372123081);
-  const Vec r348 = r259*Scalar(0.372123081);
-  const Vec r349 = -r215*Scalar(0.0003);
-  const Vec r350 = -r216*Scalar(0.0003);
-  const Vec r351 = -r217*Scalar(0.0003);
-  const Vec r352 = -r218*Scalar(0.0003);
-  const Vec r353 = -r219*Scalar(0.0003);
-  const Vec r354 = -r220*Scalar(0.0003);
-  const Vec r355 = -r179*Scalar(0.00024216);
-  const Vec r356 = -r180*Scalar(0.00024216);
-  const Vec r357 = -r181*Scalar(0.00024216);
-  const Vec r358 = -r182*Scalar(0.00024216);
-  const Vec r359 = -r183*Scalar(0.00024216);
-  const Vec r360 = -r184*Scalar(0.00024216);
-  const Vec r361 = r161*Scalar(4e-05);
-  const Vec r362 = r162*Scalar(4e-05);
-  const Vec r363 = r163*Scalar(4e-05);
-  const Vec r364 = r164*Scalar(4e-05);
-  const Vec r365 = r165*Scalar(4e-05);
-  const Vec r366 = r166*Scalar(4e-05);
-  dtau_dq[0] = r331[0];
-  dtau_dq[1] = r331[1];
-  dtau_dq[2] = r332[0];
-  dtau_dq[3] = r332[1];
-  dtau_dq[4] = r333[0];
-  dtau_dq[5] = r333[1];
-  dtau_dq[6] = r337[0];
-  dtau_dq[7] = r337[1];
-  dtau_dq[8] = r338[0];
-  dtau_dq[9] = r338[1];
-  dtau_dq[10] = r339[0];
-  dtau_dq[11] = r339[1];
-  dtau_dq[12] = r343[0];
-  dtau_dq[13] = r343[1];
-  dtau_dq[14] = r344[0];
-  dtau_dq[15] = r344[1];
-  dtau_dq[16] = r345[0];
-  dtau_dq[17] = r345[1];
-  dtau_dq[18] = r349[0];
-  dtau_dq[19] = r349[1];
-  dtau_dq[20] = r350[0];
-  dtau_dq[21] = r350[1];
-  dtau_dq[22] = r351[0];
-  dtau_dq[23] = r351[1];
-  dtau_dq[24] = r355[0];
-  dtau_dq[25] = r355[1];
-  dtau_dq[26] = r356[0];
-  dtau_dq[27] = r356[1];
-  dtau_dq[28] = r357[0];
-  dtau_dq[29] = r357[1];
-  dtau_dq[30] = r361[0];
-  dtau_dq[31] = r361[1];
-  dtau_dq[32] = r362[0];
-  dtau_dq[33] = r362[1];
-  dtau_dq[34] = r363[0];
-  dtau_dq[35] = r363[1];
-  dtau_dqd[0] = r334[0];
-  dtau_dqd[1] = r334[1];
-  dtau_dqd[2] = r335[0];
-  dtau_dqd[3] = r335[1];
-  dtau_dqd[4] = r336[0];
-  dtau_dqd[5] = r336[1];
-  dtau_dqd[6] = r340[0];
-  dtau_dqd[7] = r340[1];
-  dtau_dqd[8] = r341[0];
-  dtau_dqd[9] = r341[1];
-  dtau_dqd[10] = r342[0];
-  dtau_dqd[11] = r342[1];
-  dtau_dqd[12] = r346[0];
-  dtau_dqd[13] = r346[1];
-  dtau_dqd[14] = r347[0];
-  dtau_dqd[15] = r347[1];
-  dtau_dqd[16] = r348[0];
-  dtau_dqd[17] = r348[1];
-  dtau_dqd[18] = r352[0];
-  dtau_dqd[19] = r352[1];
-  dtau_dqd[20] = r353[0];
-  dtau_dqd[21] = r353[1];
-  dtau_dqd[22] = r354[0];
-  dtau_dqd[23] = r354[1];
-  dtau_dqd[24] = r358[0];
-  dtau_dqd[25] = r358[1];
-  dtau_dqd[26] = r359[0];
-  dtau_dqd[27] = r359[1];
-  dtau_dqd[28] = r360[0];
-  dtau_dqd[29] = r360[1];
-  dtau_dqd[30] = r364[0];
-  dtau_dqd[31] = r364[1];
-  dtau_dqd[32] = r365[0];
-  dtau_dqd[33] = r365[1];
-  dtau_dqd[34] = r366[0];
-  dtau_dqd[35] = r366[1];
-  #endif
+  const Vec r2 = Scalar(0.372123081) * r1;
+  const Vec r3 = Scalar(0.924226165) * r0;
+  const Vec r4 = -s2 * r3;
+  const Vec r5 = -r4 * Scalar(0.02569825536155428);
+  const Vec r6 = c2 * r3;
+  const Vec r7 = r6 * Scalar(0.7469110106831914);
+  const Vec r8 = Scalar(0.0070992) * r1;
+  const Vec r9 = -Scalar(0.004704) * r0;
+  const Vec r10 = r6 * Scalar(0.02569825536155428);
+  const Vec r11 = -(r7 + r8);
+  const Scalar t89 = t0 * Scalar(2);
+  const Vec r12 = -(r4 * Scalar(0.1582435182410141) + r6 * Scalar(0.015362473534819262));
+  const Vec r13 = -s23 * r9;
+  const Vec r14 = r13 * Scalar(79.10779783163265);
+  const Vec r15 = c23 * r9;
+  const Vec r16 = r2 - r4 * Scalar(0.13996079574310688);
+  const Vec r17 = -r6 * Scalar(0.13996079574310688);
+  const Vec r18 = Scalar(0.372123081) * r0;
+  const Vec r19 = -r2 * Scalar(0.012640978859357558);
+  const Vec r20 = -r18 * Scalar(0.012640978859357558);
+  const Vec r21 = r2 * Scalar(0.028683086443649003);
+  const Vec r22 = r18 * Scalar(0.028683086443649003);
+  const Vec r23 = r16 * c3 - r17 * s3;
+  const Vec r24 = r16 * s3 + r17 * c3;
+  const Vec r25 = r13 * Scalar(0.26516326530612244) + r15 * Scalar(0.012428571428571428) +
+                  r6 * Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r2 * Scalar(0.0033519232310129134));
+  const Vec r27 = -r18 * Scalar(0.0033519232310129134);
+  const Vec r28 = r15 * Scalar(0.06377551020408163);
+  const Vec r29 = -Scalar(0.0003) * r1;
+  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
+  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
+  const Vec r30 = r13 * s4 - c4 * r19;
+  const Vec r31 = -c4 * r20;
+  const Scalar t92 = t26 * Scalar(0.2763605442176871);
+  const Scalar t93 = t24 * Scalar(0.2763605442176871);
+  const Vec r32 = r14 * c4 - s4 * r2;
+  const Vec r33 = -s4 * r18;
+  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
+  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
+  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
+  const Vec r34 = r32 * Scalar(0.0008061848762345381);
+  const Vec r35 = r33 * Scalar(0.0008061848762345381);
+  const Vec r36 = r23 * Scalar(0.003341862043757506) - r2 * Scalar(0.0001571093086805868);
+  const Vec r37 = -r18 * Scalar(0.0001571093086805868);
+  const Vec r38 = r26 * c4 - r25 * s4;
+  const Vec r39 = c4 * r27;
+  const Vec r40 = -r30 * Scalar(0.051479591836734694);
+  const Vec r41 = -r31 * Scalar(0.051479591836734694);
+  const Vec r42 = -Scalar(0.00024216) * r0;
+  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
+  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
+  const Vec r43 = r34 * s5 + r28 * c5;
+  const Vec r44 = r35 * s5 + c5 * r29;
+  const Scalar t100 = t40 * Scalar(1.3333333333333333);
+  const Scalar t101 = t38 * Scalar(1.3333333333333333);
+  const Vec r45 = r32 * t97 + r28 * t91;
+  const Vec r46 = r33 * t97 + t91 * r29;
+  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
+  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
+  const Vec r47 = -r43 * Scalar(0.13333333333333333);
+  const Vec r48 = -r44 * Scalar(0.13333333333333333);
+  const Vec r49 = Scalar(4e-05) * r1;
+  const Vec r50 = r45 * t103 + t99 * r40;
+  const Vec r51 = t99 * r41 + t103 * r46;
+  const Vec r52 = t99 * r42;
+  const Vec r53 = -r40 * Scalar(0.24142715559960357);
+  const Vec r54 = -r41 * Scalar(0.24142715559960357);
+  const Vec r55 = -r42 * Scalar(0.24142715559960357);
+  const Vec r56 = r45 * Scalar(0.09104273078360534);
+  const Vec r57 = r46 * Scalar(0.09104273078360534);
+  const Vec r58 = r26 * s4 + r25 * c4;
+  const Vec r59 = s4 * r27;
+  const Vec r60 = r58 + r45;
+  const Vec r61 = r46 + r59;
+  const Vec r62 = r38 * s5 + r36 * c5;
+  const Vec r63 = r39 * s5 + c5 * r37;
+  const Scalar t104 = t38 * Scalar(2);
+  const Scalar t105 = t40 * Scalar(2);
+  const Vec r64 = r38 * c5 - r36 * s5;
+  const Vec r65 = r39 * c5 - s5 * r37;
+  const Vec r66 = r64 + r40;
+  const Vec r67 = r65 + r41;
+  const Vec r68 = r53 * c5;
+  const Vec r69 = r54 * c5;
+  const Vec r70 = c5 * r55;
+  const Vec r71 = r53 * s5;
+  const Vec r72 = r54 * s5;
+  const Vec r73 = s5 * r55;
+  const Vec r74 = -(r23 * Scalar(0.029444357416787054) + r71);
+  const Vec r75 = -r72;
+  const Vec r76 = -r73;
+  const Vec r77 = r71 * Scalar(21.334975369458128) + r23;
+  const Vec r78 = r72 * Scalar(21.334975369458128);
+  const Vec r79 = r73 * Scalar(21.334975369458128);
+  const Vec r80 = r77 - r21;
+  const Vec r81 = r78 - r22;
+  const Scalar t106 = t17 * Scalar(2);
+  const Vec r82 = -(r64 + r40 * Scalar(2.6518004625041294));
+  const Vec r83 = -(r41 * Scalar(2.6518004625041294) + r65);
+  const Vec r84 = -r42 * Scalar(2.6518004625041294);
+  const Vec r85 = r58 + r45 * Scalar(0.3771022798056559);
+  const Vec r86 = r46 * Scalar(0.3771022798056559) + r59;
+  const Vec r87 = r60 * t39 + (r43 * t101 + t102 * r45) + r62 * t105;
+  const Vec r88 = t101 * r44 + (t105 * r63 + t39 * r61) + t102 * r46;
+  const Vec r89 = r60 * t40 + r50 + r85 * qd[4] + r66 * t38;
+  const Vec r90 = r51 + (r86 * qd[4] + r61 * t40 + t38 * r67);
+  const Vec r91 = r52 + t38 * r42;
+  const Vec r92 = r62 * t104 + (r43 * t100 + t98 * r40 - r47 * qd[4]) + r66 * t39;
+  const Vec r93 = t100 * r44 - r48 * qd[4] + t39 * r67 + t104 * r63 + t98 * r41;
+  const Vec r94 = t98 * r42 + (t39 * r42 - r49 * qd[4]);
+  const Vec r95 = r56 * c4 + r68 * s4;
+  const Vec r96 = r57 * c4 + r69 * s4;
+  const Vec r97 = r70 * s4;
+  const Vec r98 = -(r95 + (r13 * Scalar(2.2690558035714288) + r6 * Scalar(0.011855242163588823)));
+  const Vec r99 = -r96;
+  const Vec r100 = -r97;
+  const Vec r101 = r95 * Scalar(21.334975369458128) +
+                   (r15 * Scalar(2.2690558035714288) + r6 * Scalar(0.40263205597517354));
+  const Vec r102 = r96 * Scalar(21.334975369458128);
+  const Vec r103 = r97 * Scalar(21.334975369458128);
+  const Vec r104 = r68 * c4 - r56 * s4;
+  const Vec r105 = r69 * c4 - r57 * s4;
+  const Vec r106 = r70 * c4;
+  const Vec r107 = r104 + r24 * Scalar(0.029444357416787054);
+  const Vec r108 = r107 + (r77 + r13);
+  const Vec r109 = r105 + r78;
+  const Vec r110 = r106 + r79;
+  const Scalar t107 = t2 * Scalar(2);
+  const Vec r111 = r107 + (r21 - r13);
+  const Vec r112 = r105 + r22;
+  const Scalar t108 = t18 * Scalar(2);
+  const Vec r113 = r104 * Scalar(21.334975369458128) + (r24 + r15);
+  const Vec r114 = r105 * Scalar(21.334975369458128);
+  const Vec r115 = r106 * Scalar(21.334975369458128);
+  const Vec r116 = r74 - r2 * Scalar(0.805042845487996) - r113;
+  const Vec r117 = r75 - r18 * Scalar(0.805042845487996) - r114;
+  const Vec r118 = r76 - r115;
+  const Vec r119 = r85 * s5 + (r47 * c5 - r28 * Scalar(5.333333333333333));
+  const Vec r120 = r48 * c5 - r29 * Scalar(5.333333333333333) + r86 * s5;
+  const Vec r121 = c5 * r49;
+  const Vec r122 = r85 * c5 + (r34 - r47 * s5);
+  const Vec r123 = r35 - r48 * s5 + r86 * c5;
+  const Vec r124 = -s5 * r49;
+  const Vec r125 = r89 * c5 + (r32 * t96 + t93 * r30) + r92 * s5;
+  const Vec r126 = r90 * c5 + (t93 * r31 + t96 * r33) + r93 * s5;
+  const Vec r127 = r94 * s5 + r91 * c5;
+  const Vec r128 = r32 * t95 - t24 * r28 - r122 * qd[3] + r87;
+  const Vec r129 = t95 * r33 - t24 * r29 - r123 * qd[3] + r88;
+  const Vec r130 = -r124 * qd[3];
+  const Vec r131 = r82 * qd[3] + (r30 * t92 - t25 * r28) - r89 * s5 + r92 * c5;
+  const Vec r132 = r83 * qd[3] + (t92 * r31 - t25 * r29) - r90 * s5 + r93 * c5;
+  const Vec r133 = r84 * qd[3] - r91 * s5 + r94 * c5;
+  const Vec r134 = r119 + r98;
+  const Vec r135 = r120 + r99;
+  const Vec r136 = r100 + r121;
+  const Vec r137 = r134 + r19;
+  const Vec r138 = r135 + r20;
+  const Vec r139 = r15 * Scalar(2.8763233418367347) - r98 - r134;
+  const Vec r140 = -(r135 + r99);
+  const Vec r141 = -(r136 + r100);
+  const Vec r142 = r122 * c4 + (r101 + r13 * Scalar(63.68516666666667)) + r82 * s4;
+  const Vec r143 = r123 * c4 + (r102 + r83 * s4);
+  const Vec r144 = r103 + (r124 * c4 + s4 * r84);
+  const Vec r145 = r142 + (r101 + r13 * Scalar(66.5614900085034));
+  const Vec r146 = r143 + r102;
+  const Vec r147 = r144 + r103;
+  const Vec r148 = r125 + (r116 * t17 + r111 * t108) + r145 * t2;
+  const Vec r149 = r126 + (r117 * t17 + r112 * t108) + r146 * t2;
+  const Vec r150 = r127 + (r118 * t17 + r106 * t108 + r147 * t2);
+  const Vec r151 = r131 * c4 + (r128 * s4 + (r139 * t2 + (r116 * t18 + r80 * t106)));
+  const Vec r152 = r129 * s4 + (r140 * t2 + (r117 * t18 + r81 * t106)) + r132 * c4;
+  const Vec r153 = r133 * c4 + (r118 * t18 + (r130 * s4 + r79 * t106) + r141 * t2);
+  const Vec r154 = r95 * Scalar(21.27093596059113) + (r14 + r15 * Scalar(2.329278273809524));
+  const Vec r155 = r96 * Scalar(21.27093596059113);
+  const Vec r156 = r97 * Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
+  const Vec r157 = r154 + r4 * Scalar(0.007681236767409631);
+  const Vec r158 = -(r157 * Scalar(2) + r6 * Scalar(3.624627099796509));
+  const Vec r159 = -r155 * Scalar(2);
+  const Vec r160 = -r156 * Scalar(2);
+  const Vec r161 = r71 * Scalar(21.27093596059113) - r2 * Scalar(0.029444357416787054);
+  const Vec r162 = r72 * Scalar(21.27093596059113) - r18 * Scalar(0.029444357416787054);
+  const Vec r163 = r73 * Scalar(21.27093596059113);
+  const Vec r164 = -(r104 * Scalar(21.27093596059113) + r2);
+  const Vec r165 = -(r105 * Scalar(21.27093596059113) + r18);
+  const Vec r166 = -r106 * Scalar(21.27093596059113);
+  const Vec r167 = r164 * c3 + r161 * s3;
+  const Vec r168 = r165 * c3 + r162 * s3;
+  const Vec r169 = r166 * c3 + r163 * s3;
+  const Vec r170 = r167 + (r7 - r5);
+  const Scalar t110 = Scalar(2) * qd[1];
+  const Vec r171 = r167 * Scalar(0.3476146364057434) + (r157 + Scalar(0.023751) * r1);
+  const Vec r172 = r168 * Scalar(0.3476146364057434) + r155;
+  const Vec r173 = r169 * Scalar(0.3476146364057434) + r156;
+  const Vec r174 = r167 + (r5 + r8);
+  const Scalar t111 = t1 * Scalar(2);
+  const Vec r175 = r161 * c3 - r164 * s3;
+  const Vec r176 = r162 * c3 - r165 * s3;
+  const Vec r177 = r163 * c3 - r166 * s3;
+  const Vec r178 = r175 - r4 * Scalar(0.7469110106831914);
+  const Vec r179 = r178 + (Scalar(1.601861202) * r1 - r10);
+  const Vec r180 = r175 * Scalar(0.3476146364057434) +
+                   (r4 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
+                    r6 * Scalar(0.007681236767409631));
+  const Vec r181 = r176 * Scalar(0.3476146364057434);
+  const Vec r182 = r177 * Scalar(0.3476146364057434);
+  const Vec r183 = r128 * c4 + (r139 * t17 + r108 * t107) + r145 * t18 - r131 * s4;
+  const Vec r184 = r129 * c4 + (r140 * t17 + r109 * t107) + r146 * t18 - r132 * s4;
+  const Vec r185 = r110 * t107 + r130 * c4 + r141 * t17 + r147 * t18 - r133 * s4;
+  const Vec r186 = r174 * t111 + r12 * qd[1] + r179 * t0;
+  const Vec r187 = r168 * t111 + r176 * t0;
+  const Vec r188 = r169 * t111 + r177 * t0;
+  const Vec r189 = r158 * qd[1] + r11 * t89 + r179 * t1;
+  const Vec r190 = r176 * t1 + r159 * qd[1];
+  const Vec r191 = r177 * t1 + r160 * qd[1];
+  const Vec r192 = r186 * qd[0] +
+                   (r171 * qdd[0] - (r175 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
+                   t84 * r3;
+  const Vec r193 = r172 * qdd[0] - r176 * Scalar(22.71885132005558) + r187 * qd[0];
+  const Vec r194 = r173 * qdd[0] - r177 * Scalar(22.71885132005558) + r188 * qd[0];
+  const Vec r195 = r148 * qd[0] + (t75 * r9 + r137 * qdd[0]);
+  const Vec r196 = r149 * qd[0] + r138 * qdd[0];
+  const Vec r197 = r150 * qd[0] + r136 * qdd[0];
+  const Vec r198 = r164 * t11 + r161 * t7 + t69 * r16 + t68 * r17;
+  const Vec r199 = r165 * t11 + r162 * t7;
+  const Vec r200 = t11 * r166 + t7 * r163;
+  const Vec r201 = r128 * t2 +
+                   (r122 * t20 + (t34 * r68 + r56 * t37 + t52 * r25 + t60 * r26) + r82 * t3) +
+                   t63 * r14 - t64 * r19 + r131 * t17;
+  const Vec r202 = r123 * t20 + t34 * r69 + (t37 * r57 + r83 * t3) + t60 * r27 + r129 * t2 +
+                   r132 * t17 - t64 * r20;
+  const Vec r203 = r133 * t17 + (t34 * r70 + (r130 * t2 + r84 * t3 + t20 * r124));
+  const Vec r204 =
+      r89 * t26 + r92 * t24 +
+      (t94 * r32 + (r38 * t49 + (r47 * t28 + r36 * t50) + r85 * t27 + (t47 * r53 + t58 * r28)));
+  const Vec r205 = t94 * r33 + (r90 * t26 + (t27 * r86 + r48 * t28 + t49 * r39 + t50 * r37) +
+                                r93 * t24 + (t47 * r54 + t58 * r29));
+  const Vec r206 = r91 * t26 + t28 * r49 + r94 * t24 + t47 * r55;
+  const Vec r207 = r148 * c23 + r151 * s23 + (r186 * c2 + r154 * t109 + r189 * s2);
+  const Vec r208 = r149 * c23 + r152 * s23 + (r187 * c2 + r155 * t109 + r190 * s2);
+  const Vec r209 = r150 * c23 + (r188 * c2 + r156 * t109 + r191 * s2) + r153 * s23;
+  const Vec r210 = r183 + (r158 * t0 + r12 * t1 + r170 * t110);
+  const Vec r211 = r184 + (r168 * t110 + r159 * t0);
+  const Vec r212 = r185 + (r169 * t110 + r160 * t0);
+  const Vec r213 = r125 + (r82 * t24 - r122 * t25);
+  const Vec r214 = r126 + (r83 * t24 - r123 * t25);
+  const Vec r215 = r127 + (t24 * r84 - t25 * r124);
+  const Vec r216 = r87 + (r85 * t39 - r47 * t38);
+  const Vec r217 = r88 + (r86 * t39 - r48 * t38);
+  const Vec r218 = -t38 * r49;
+  const Vec r219 = r189 * qd[0] +
+                   (r180 * qdd[0] + (r167 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
+                   t86 * r3;
+  const Vec r220 = r181 * qdd[0] + r168 * Scalar(22.71885132005558) + r190 * qd[0];
+  const Vec r221 = r182 * qdd[0] + r169 * Scalar(22.71885132005558) + r191 * qd[0];
+  const Vec r222 = r151 * qd[0] + r142 * qdd[0] - t77 * r9;
+  const Vec r223 = r152 * qd[0] + r143 * qdd[0];
+  const Vec r224 = r153 * qd[0] + r144 * qdd[0];
+  const Vec r225 = r161 * t11 - r164 * t7 - t69 * r17 + t68 * r16;
+  const Vec r226 = r162 * t11 - r165 * t7;
+  const Vec r227 = t11 * r163 - t7 * r166;
+  const Vec r228 = r128 * t17 +
+                   (t37 * r68 - t34 * r56 + t52 * r26 - t60 * r25 - r122 * t3 + r82 * t20) -
+                   t63 * r2 + t64 * r13 - r131 * t2;
+  const Vec r229 = r129 * t17 + (t37 * r69 + r83 * t20 - (r123 * t3 + t34 * r57) + t52 * r27) -
+                   r132 * t2 - t63 * r18;
+  const Vec r230 = t37 * r70 + (r130 * t17 - r124 * t3 + t20 * r84) - r133 * t2;
+  const Vec r231 =
+      r92 * t26 - r89 * t24 +
+      (t90 * r28 + (r38 * t50 + t46 * r53 - (r47 * t27 + r36 * t49) + (r85 * t28 + t58 * r34)));
+  const Vec r232 = t90 * r29 + (r86 * t28 - t27 * r48 - t49 * r37 + t50 * r39 + t46 * r54 -
+                                r90 * t24 + (r93 * t26 + t58 * r35));
+  const Vec r233 = t46 * r55 - (r91 * t24 + t27 * r49) + r94 * t26;
+  const Vec r234 = r222 * c23 - r195 * s23;
+  const Vec r235 = r223 * c23 - r196 * s23;
+  const Vec r236 = r224 * c23 - r197 * s23;
+  const Vec r237 = r234 + (r219 * c2 - r192 * s2);
+  const Vec r238 = r235 + (r220 * c2 - r193 * s2);
+  const Vec r239 = r236 + (r221 * c2 - r194 * s2);
+  const Vec r240 = r234 + (r225 * c3 - r198 * s3);
+  const Vec r241 = r235 + (r226 * c3 - r199 * s3);
+  const Vec r242 = r236 + (r227 * c3 - r200 * s3);
+  const Vec r243 = r228 * c4 - r201 * s4;
+  const Vec r244 = r229 * c4 - r202 * s4;
+  const Vec r245 = r230 * c4 - r203 * s4;
+  const Vec r246 = r231 * c5 - r204 * s5;
+  const Vec r247 = r232 * c5 - r205 * s5;
+  const Vec r248 = r233 * c5 - r206 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r237[0];
+  dtau_dq[2] = r240[0];
+  dtau_dq[3] = r243[0];
+  dtau_dq[4] = r246[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r237[1];
+  dtau_dq[8] = r240[1];
+  dtau_dq[9] = r243[1];
+  dtau_dq[10] = r246[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r238[0];
+  dtau_dq[14] = r241[0];
+  dtau_dq[15] = r244[0];
+  dtau_dq[16] = r247[0];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r238[1];
+  dtau_dq[20] = r241[1];
+  dtau_dq[21] = r244[1];
+  dtau_dq[22] = r247[1];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r239[0];
+  dtau_dq[26] = r242[0];
+  dtau_dq[27] = r245[0];
+  dtau_dq[28] = r248[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r239[1];
+  dtau_dq[32] = r242[1];
+  dtau_dq[33] = r245[1];
+  dtau_dq[34] = r248[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r207[0];
+  dtau_dqd[1] = r210[0];
+  dtau_dqd[2] = r183[0];
+  dtau_dqd[3] = r213[0];
+  dtau_dqd[4] = r216[0];
+  dtau_dqd[5] = r50[0];
+  dtau_dqd[6] = r207[1];
+  dtau_dqd[7] = r210[1];
+  dtau_dqd[8] = r183[1];
+  dtau_dqd[9] = r213[1];
+  dtau_dqd[10] = r216[1];
+  dtau_dqd[11] = r50[1];
+  dtau_dqd[12] = r208[0];
+  dtau_dqd[13] = r211[0];
+  dtau_dqd[14] = r184[0];
+  dtau_dqd[15] = r214[0];
+  dtau_dqd[16] = r217[0];
+  dtau_dqd[17] = r51[0];
+  dtau_dqd[18] = r208[1];
+  dtau_dqd[19] = r211[1];
+  dtau_dqd[20] = r184[1];
+  dtau_dqd[21] = r214[1];
+  dtau_dqd[22] = r217[1];
+  dtau_dqd[23] = r51[1];
+  dtau_dqd[24] = r209[0];
+  dtau_dqd[25] = r212[0];
+  dtau_dqd[26] = r185[0];
+  dtau_dqd[27] = r215[0];
+  dtau_dqd[28] = r218[0];
+  dtau_dqd[29] = r52[0];
+  dtau_dqd[30] = r209[1];
+  dtau_dqd[31] = r212[1];
+  dtau_dqd[32] = r185[1];
+  dtau_dqd[33] = r215[1];
+  dtau_dqd[34] = r218[1];
+  dtau_dqd[35] = r52[1];
+#endif
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 1658 mul, 1224 add, 12 div, 0 sqrt.
+// From a precomputed State (see make_state): 1498 mul, 1135 add, 12 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq,
@@ -6936,7 +6211,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 1658 mul, 1224 add, 12 div, 12 sin/cos, 0 sqrt.
+// 1498 mul, 1135 add, 12 div, 12 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq, Scalar* dqdd_dqd,

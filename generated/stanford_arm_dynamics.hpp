@@ -15,8 +15,8 @@
 //   craig_coriolis:                569 mul, 455 add, 0 div, 6 sin/cos, 0 sqrt
 //   craig_centrifugal:             159 mul, 85 add, 0 div, 6 sin/cos, 0 sqrt
 //   forward_dynamics:              332 mul, 183 add, 6 div, 6 sin/cos, 0 sqrt
-//   inverse_dynamics_derivatives:  456 mul, 311 add, 0 div, 6 sin/cos, 0 sqrt
-//   forward_dynamics_derivatives:  1425 mul, 1055 add, 12 div, 10 sin/cos, 0 sqrt
+//   inverse_dynamics_derivatives:  319 mul, 232 add, 0 div, 6 sin/cos, 0 sqrt
+//   forward_dynamics_derivatives:  1288 mul, 976 add, 12 div, 10 sin/cos, 0 sqrt
 //   gravity_derivatives:           57 mul, 24 add, 0 div, 6 sin/cos, 0 sqrt
 //
 // Verified when generated, in long double at 4 fixed pseudo-random states against symdyn's
@@ -129,9 +129,8 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
-
-// Lanes<Scalar, W>::type: W values of Scalar, one per direction d/dq_j or d/dqd_j, for the
-// derivative functions' forward mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
+// Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
+// functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
 // vector of W doubles (SSE2, AVX or AVX-512 instructions, as the target allows); otherwise, and
 // for every other scalar (float, autodiff, a SIMD scalar), an array.
@@ -2920,13 +2919,15 @@ void forward_dynamics(const Scalar* q, const Scalar* qd, const Scalar* tau, Scal
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 174
-// mul, 106 add, 0 div on scalars and 282 mul, 205 add on vectors; 4 lanes (defined(__AVX__)): 174
-// mul, 106 add, 0 div on scalars and 378 mul, 242 add on vectors; 2 lanes (otherwise): 174 mul, 106
-// add, 0 div on scalars and 539 mul, 333 add on vectors; the counts below are those of the first.
-// From a precomputed State (see make_state): 456 mul, 311 add, 0 div, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 8
+// lanes (defined(__AVX512F__)): 128 mul, 86 add, 0 div on scalars and 191 mul, 146 add on vectors;
+// 4 lanes (defined(__AVX__)): 128 mul, 86 add, 0 div on scalars and 278 mul, 201 add on vectors; 2
+// lanes (otherwise): 128 mul, 86 add, 0 div on scalars and 399 mul, 285 add on vectors; the counts
+// below are those of the first.
+// From a precomputed State (see make_state): 319 mul, 232 add, 0 div, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq,
@@ -2952,367 +2953,276 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t69 = c2*qd[0];
-  const Vec r8 = t69*r1;
-  const Vec r9 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t70 = -s2*qd[0];
-  const Vec r10 = t70*r1;
-  const Vec r11 = c2*r0;
-  const Scalar t2 = t1*qd[1];
-  const Vec r12 = r10*qd[1];
-  const Vec r13 = r11*qd[1] + t1*r1;
-  const Scalar t3 = s2*qdd[0];
-  const Scalar t71 = c2*qdd[0];
-  const Vec r14 = t71*r1;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
+  const Scalar t2 = t1 * qd[1];
+  const Scalar t3 = s2 * qdd[0];
   const Scalar t4 = t2 + t3;
-  const Vec r15 = r12 + r14;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Vec r16 = r15 + r12;
-  const Vec r17 = r13*Scalar(2);
-  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
-      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
-  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
-  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
-  const Scalar t74 = t5*Scalar(6.4935064935064934);
-  const Vec r18 = r16*t73 + r8*t72 + t74*r2;
-  const Scalar t75 = -Scalar(2)*qd[0];
-  const Scalar t76 = t0*Scalar(12.987012987012987);
-  const Vec r19 = r17*t73 + (r9*t72 + t75*r0 + t76*r2);
-  const Scalar t7 = c2*qdd[0];
-  const Scalar t77 = -s2*qdd[0];
-  const Vec r20 = t77*r1;
-  const Scalar t8 = t0*x.q[2];
-  const Vec r21 = r8*x.q[2] + t0*r2;
-  const Vec r22 = r9*x.q[2];
-  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
-  const Vec r23 = qdd[1]*r2 - r10*t8 - r21*t1;
-  const Vec r24 = -(r22*t1 + t8*r11);
-  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
-      - t9*Scalar(6.4935064935064934);
-  const Scalar t78 = c2*Scalar(63.701298701298704);
-  const Vec r25 = r20 + t78*r1 - r23*Scalar(6.4935064935064934);
-  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
-  const Vec r26 = t79*r1 + t80*r2 - r24*Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1]*qd[1]);
-  const Scalar t81 = Scalar(2)*qd[1];
-  const Vec r27 = t81*r1;
-  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
-  const Vec r28 = r21*t0 + (r8*t8 + t11*r2);
-  const Vec r29 = r22*t0 + r27*x.q[2] + t8*r9;
-  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
-  const Scalar t82 = s2*Scalar(63.701298701298704);
-  const Vec r30 = r28*Scalar(6.4935064935064934) + (r14 + t82*r1);
-  const Vec r31 = r29*Scalar(6.4935064935064934);
+  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
+                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
+  const Scalar t7 = c2 * qdd[0];
+  const Scalar t8 = t0 * x.q[2];
+  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
+  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
+                     t7 - t9 * Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1] * qd[1]);
+  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
+  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0*s4 + c4*qd[1];
-  const Scalar t83 = t0*c4 - s4*qd[1];
-  const Vec r32 = t83*r3 + r8*s4;
-  const Vec r33 = r9*s4 + c4*r1;
-  const Scalar t15 = t0*c4 - s4*qd[1];
-  const Scalar t84 = -(t0*s4 + c4*qd[1]);
-  const Vec r34 = t84*r3 + r8*c4;
-  const Vec r35 = r9*c4 - s4*r1;
+  const Scalar t14 = t0 * s4 + c4 * qd[1];
+  const Scalar t15 = t0 * c4 - s4 * qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Vec r36 = r11 + r3;
-  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
-  const Scalar t85 = t4*c4 - s4*qdd[1];
-  const Vec r37 = r34*qd[3] + r15*s4 + t85*r3;
-  const Vec r38 = r13*s4 + r35*qd[3] + t15*r3;
-  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
-  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
-  const Vec r39 = r15*c4 - r32*qd[3] + t86*r3;
-  const Vec r40 = r13*c4 - r33*qd[3] - t14*r3;
-  const Scalar t19 = t0*qd[1];
-  const Vec r41 = r8*qd[1];
-  const Vec r42 = r9*qd[1] + t0*r1;
+  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
+  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
+  const Scalar t19 = t0 * qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Vec r43 = r20 - r41;
-  const Vec r44 = -r42;
-  const Scalar t21 = t10*s4 + t6*c4;
-  const Scalar t87 = t10*c4 - t6*s4;
-  const Vec r45 = r18*c4 + r25*s4 + t87*r3;
-  const Vec r46 = r19*c4 + r26*s4;
+  const Scalar t21 = t10 * s4 + t6 * c4;
   // Link 5, outward
-  const Scalar t22 = t14*c5 + t16*s5;
-  const Scalar t88 = t16*c5 - t14*s5;
-  const Vec r47 = r32*c5 + r10*s5 + t88*r4;
-  const Vec r48 = r33*c5 + r36*s5;
-  const Scalar t23 = t16*c5 - t14*s5;
-  const Scalar t89 = -(t14*c5 + t16*s5);
-  const Vec r49 = r10*c5 - r32*s5 + t89*r4;
-  const Vec r50 = r36*c5 - r33*s5;
+  const Scalar t22 = t14 * c5 + t16 * s5;
+  const Scalar t23 = t16 * c5 - t14 * s5;
   const Scalar t24 = qd[4] - t15;
-  const Vec r51 = -r34;
-  const Vec r52 = r4 - r35;
-  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
-  const Scalar t90 = t20*c5 - t17*s5;
-  const Vec r53 = r37*c5 + r43*s5 + (r49*qd[4] + t90*r4);
-  const Vec r54 = r38*c5 + t23*r4 + (r50*qd[4] + r44*s5);
-  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
-  const Scalar t91 = -(t17*c5 + t20*s5);
-  const Vec r55 = r43*c5 - r37*s5 + (t91*r4 - r47*qd[4]);
-  const Vec r56 = r44*c5 - r48*qd[4] - (r38*s5 + t22*r4);
+  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
+  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
   const Scalar t27 = qdd[4] - t18;
-  const Vec r57 = -r39;
-  const Vec r58 = -r40;
-  const Scalar t28 = t22*t23;
-  const Vec r59 = r47*t23 + r49*t22;
-  const Vec r60 = r48*t23 + r50*t22;
+  const Scalar t28 = t22 * t23;
   const Scalar t29 = t28 - t27;
-  const Vec r61 = r59 - r57;
-  const Vec r62 = r60 - r58;
-  const Scalar t30 = (t24*t24);
-  const Scalar t92 = t24*Scalar(2);
-  const Vec r63 = r51*t92;
-  const Vec r64 = t92*r52;
-  const Scalar t31 = (t22*t22) + t30;
-  const Scalar t93 = t22*Scalar(2);
-  const Vec r65 = r47*t93 + r63;
-  const Vec r66 = t93*r48 + r64;
-  const Scalar t32 = t10*c4 - t6*s4;
-  const Scalar t94 = -(t10*s4 + t6*c4);
-  const Vec r67 = r25*c4 - r18*s4 + t94*r3;
-  const Vec r68 = r26*c4 - r19*s4;
+  const Scalar t30 = (t24 * t24);
+  const Scalar t31 = (t22 * t22) + t30;
+  const Scalar t32 = t10 * c4 - t6 * s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Vec r69 = r50 + r5;
-  const Scalar t34 = t33*Scalar(2.8044197655505076);
-  const Vec r70 = r49*Scalar(2.8044197655505076);
-  const Vec r71 = r69*Scalar(2.8044197655505076);
+  const Scalar t34 = t33 * Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23*t24;
-  const Vec r72 = r49*t24 + r51*t23;
-  const Vec r73 = r50*t24 + t23*r52;
-  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
-      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
-  const Scalar t95 = t23*Scalar(2);
-  const Vec r74 = r49*t95 + (t34*r51 - r63) + r70*t24 - r72*Scalar(984.2161235440387)
-      - r53*Scalar(980.4768971899714) + r67*Scalar(309.90891244601494);
-  const Vec r75 = t34*r52 + (t95*r50 - r64) - r54*Scalar(980.4768971899714)
-      + (r68*Scalar(309.90891244601494) + (r71*t24 - r73*Scalar(984.2161235440387)));
-  const Scalar t38 = t22*t24;
-  const Vec r76 = r47*t24 + r51*t22;
-  const Vec r77 = r48*t24 + t22*r52;
-  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Vec r78 = r55*Scalar(2.8044197655505076) + (r61 - r76*Scalar(3.7392263540673434));
-  const Vec r79 = r56*Scalar(2.8044197655505076) + (r62 - r77*Scalar(3.7392263540673434));
-  const Scalar t40 = t34*t22 - (t26 + t38);
-  const Vec r80 = r70*t22 + r47*t34 - (r55 + r76);
-  const Vec r81 = t34*r48 - r56 + (r71*t22 - r77);
-  const Scalar t41 = t21*c5 - t13*s5;
-  const Scalar t96 = -(t21*s5 + t13*c5);
-  const Vec r82 = r45*c5 + (t96*r4 - r30*s5);
-  const Vec r83 = r46*c5 - r31*s5;
-  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
-      + t41*Scalar(0.3160797702977073);
-  const Vec r84 = r59 - r57*Scalar(1.0038136812451002) - r80*Scalar(0.0010199118437833482)
-      + r82*Scalar(0.3160797702977073);
-  const Vec r85 = r83*Scalar(0.3160797702977073) + (r60 - r58*Scalar(1.0038136812451002))
-      - r81*Scalar(0.0010199118437833482);
+  const Scalar t36 = t23 * t24;
+  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
+                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
+  const Scalar t38 = t22 * t24;
+  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
+  const Scalar t40 = t34 * t22 - (t26 + t38);
+  const Scalar t41 = t21 * c5 - t13 * s5;
+  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
+                     t41 * Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29*c5 + t31*s5;
-  const Scalar t97 = t31*c5 - t29*s5;
-  const Vec r86 = r61*c5 + (r65*s5 + t97*r4);
-  const Vec r87 = r62*c5 + r66*s5;
-  const Scalar t44 = t20 - t14*t15;
-  const Vec r88 = r43 - r32*t15 - r34*t14;
-  const Vec r89 = r44 - r33*t15 - r35*t14;
-  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
-  const Vec r90 = r86*Scalar(9.499338099020386) - r88;
-  const Vec r91 = r87*Scalar(9.499338099020386) - r89;
-  const Scalar t46 = (t16*t16);
-  const Scalar t98 = t16*Scalar(2);
-  const Vec r92 = t98*r10;
-  const Vec r93 = t98*r36;
+  const Scalar t43 = t29 * c5 + t31 * s5;
+  const Scalar t44 = t20 - t14 * t15;
+  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16 * t16);
   const Scalar t47 = t25 + t36;
-  const Vec r94 = r53 + r72;
-  const Vec r95 = r54 + r73;
-  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
-  const Scalar t99 = t14*Scalar(2);
-  const Vec r96 = r94*Scalar(9.499338099020386) + (r32*t99 + r92);
-  const Vec r97 = r95*Scalar(9.499338099020386) + (t99*r33 + r93);
-  const Scalar t49 = t37*c5 + t39*s5;
-  const Scalar t100 = t39*c5 - t37*s5;
-  const Vec r98 = r74*c5 + (r78*s5 + t100*r4);
-  const Vec r99 = r75*c5 + r79*s5;
-  const Scalar t50 = t17 + t15*t16;
-  const Vec r100 = r37 + (r34*t16 + t15*r10);
-  const Vec r101 = r38 + (r35*t16 + t15*r36);
-  const Scalar t51 = t49*Scalar(0.019937600644122384)
-      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
-  const Scalar t101 = -t15*Scalar(2);
-  const Vec r102 = r98*Scalar(0.019937600644122384)
-      + (r30*Scalar(0.6504495437466452) + (r34*t101 + r92) - r100*Scalar(1.2240417934037098));
-  const Vec r103 = r99*Scalar(0.019937600644122384)
-      + (r31*Scalar(0.6504495437466452) + (t101*r35 + r93) - r101*Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
-  const Vec r104 = -(r84*Scalar(19.54835681696189) + r88);
-  const Vec r105 = -(r85*Scalar(19.54835681696189) + r89);
-  const Scalar t53 = t18 + t14*t16;
-  const Vec r106 = r39 + (r32*t16 + t14*r10);
-  const Vec r107 = r40 + (r33*t16 + t14*r36);
-  const Scalar t54 = t39*c5 - t37*s5;
-  const Scalar t102 = -(t37*c5 + t39*s5);
-  const Vec r108 = r78*c5 + t102*r4 - r74*s5;
-  const Vec r109 = r79*c5 - r75*s5;
-  const Scalar t55 = t54*Scalar(0.030652032637735575)
-      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
-  const Vec r110 = r108*Scalar(0.030652032637735575)
-      + (r106*Scalar(1.5373982649598217) + r88*Scalar(1.8818397294171718) - r45);
-  const Vec r111 = r109*Scalar(0.030652032637735575)
-      + (r107*Scalar(1.5373982649598217) + r89*Scalar(1.8818397294171718) - r46);
+  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
+  const Scalar t49 = t37 * c5 + t39 * s5;
+  const Scalar t50 = t17 + t15 * t16;
+  const Scalar t51 =
+      t49 * Scalar(0.019937600644122384) +
+      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14 * t16;
+  const Scalar t54 = t39 * c5 - t37 * s5;
+  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
+                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0*t1;
-  const Vec r112 = r10*t0 + r8*t1;
-  const Vec r113 = r11*t0 + r9*t1;
+  const Scalar t56 = t0 * t1;
   const Scalar t57 = qdd[1] - t56;
-  const Vec r114 = -r112;
-  const Vec r115 = -r113;
-  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
-      - t45*s4;
-  const Scalar t103 = -(t45*c4 + t48*s4);
-  const Vec r116 = t103*r3 - r90*s4
-      + (r96*c4 - (r25*Scalar(43.96699320448327) + r114*Scalar(125.2905745300503)));
-  const Vec r117 = r97*c4
-      - (r91*s4 + (r26*Scalar(43.96699320448327) + r115*Scalar(125.2905745300503)));
-  const Scalar t59 = t31*c5 - t29*s5;
-  const Scalar t104 = -(t29*c5 + t31*s5);
-  const Vec r118 = r65*c5 + t104*r4 - r61*s5;
-  const Vec r119 = r66*c5 - r62*s5;
-  const Scalar t60 = (t0*t0) + t11;
-  const Scalar t105 = t0*Scalar(2);
-  const Vec r120 = r8*t105;
-  const Vec r121 = t105*r9 + r27;
-  const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
-  const Vec r122 = r118*Scalar(9.499338099020386)
-      + (r30*Scalar(43.96699320448327) - (r100 + r120*Scalar(125.2905745300503)));
-  const Vec r123 = r119*Scalar(9.499338099020386)
-      + (r31*Scalar(43.96699320448327) - (r101 + r121*Scalar(125.2905745300503)));
-  const Scalar t62 = t45*c4 + t48*s4;
-  const Scalar t106 = t48*c4 - t45*s4;
-  const Vec r124 = r90*c4 + (r96*s4 + t106*r3);
-  const Vec r125 = r91*c4 + r97*s4;
-  const Scalar t63 = t62*Scalar(4.2236983360171765)
-      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
-  const Vec r126 = r124*Scalar(4.2236983360171765)
-      + (r18*Scalar(185.70331603745453) - r16*Scalar(529.1895911612095));
-  const Vec r127 = r125*Scalar(4.2236983360171765)
-      + (r19*Scalar(185.70331603745453) - r17*Scalar(529.1895911612095));
-  const Scalar t107 = -(t51*s4 + t52*c4);
-  const Vec r128 = r102*c4 - r104*s4 + (t107*r3 - r25*Scalar(81.49519703882626));
-  const Vec r129 = r103*c4 - (r105*s4 + r26*Scalar(81.49519703882626));
+  const Scalar t58 =
+      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
+  const Scalar t59 = t31 * c5 - t29 * s5;
+  const Scalar t60 = (t0 * t0) + t11;
+  const Scalar t61 = t59 * Scalar(9.499338099020386) +
+                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45 * c4 + t48 * s4;
+  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
+                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
-      + t52*c4 - t63*x.q[2];
-  const Scalar t108 = t51*c4 - t52*s4;
-  const Vec r130 = r102*s4 + r104*c4
-      + (r18*Scalar(81.49519703882626) - (r15*Scalar(799.301269327399) + r12*Scalar(802.283317398014)) - t63*r2 + t108*r3)
-      - r126*x.q[2];
-  const Vec r131 = r103*s4
-      + (r105*c4 + (r19*Scalar(81.49519703882626) - r13*Scalar(1601.584586725413))) - r127*x.q[2];
-  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
-  const Vec r132 = r41*Scalar(4.584595529790128) - r110 + r116;
-  const Vec r133 = r117 + r42*Scalar(4.584595529790128) - r111;
+  const Scalar t65 = t51 * s4 +
+                     (t6 * Scalar(81.49519703882626) -
+                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
+                     t52 * c4 - t63 * x.q[2];
+  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Vec r134 = r122 - r130*Scalar(1.5373982649598217);
-  const Vec r135 = r123 - r131*Scalar(1.5373982649598217);
-  const Scalar t109 = -(t67*c2 + t66*s2);
-  const Vec r136 = t109*r1 + r132*c2 - r134*s2;
-  const Vec r137 = r133*c2 - r135*s2;
-  const Vec r138 = -r136*Scalar(0.003489948);
-  const Vec r139 = -r137*Scalar(0.003489948);
-  const Scalar t110 = Scalar(0.022662)*x.q[2];
-  const Scalar t111 = t58*Scalar(0.022662);
-  const Vec r140 = r116*t110 + (t111*r2 - r112*Scalar(4.2886030025)) - r128*Scalar(0.00536544);
-  const Vec r141 = r117*t110 - r113*Scalar(4.2886030025) - r129*Scalar(0.00536544);
-  const Vec r142 = -r122*Scalar(0.022662);
-  const Vec r143 = -r123*Scalar(0.022662);
-  const Vec r144 = r110*Scalar(0.003489948);
-  const Vec r145 = r111*Scalar(0.003489948);
-  const Vec r146 = -r84*Scalar(0.1048855356);
-  const Vec r147 = -r85*Scalar(0.1048855356);
-  const Vec r148 = r55*Scalar(0.0003);
-  const Vec r149 = r56*Scalar(0.0003);
-  dtau_dq[0] = r138[0];
-  dtau_dq[1] = r138[1];
-  dtau_dq[2] = r138[2];
-  dtau_dq[3] = r138[3];
-  dtau_dq[4] = r138[4];
-  dtau_dq[5] = r138[5];
-  dtau_dq[6] = r140[0];
-  dtau_dq[7] = r140[1];
-  dtau_dq[8] = r140[2];
-  dtau_dq[9] = r140[3];
-  dtau_dq[10] = r140[4];
-  dtau_dq[11] = r140[5];
-  dtau_dq[12] = r142[0];
-  dtau_dq[13] = r142[1];
-  dtau_dq[14] = r142[2];
-  dtau_dq[15] = r142[3];
-  dtau_dq[16] = r142[4];
-  dtau_dq[17] = r142[5];
-  dtau_dq[18] = r144[0];
-  dtau_dq[19] = r144[1];
-  dtau_dq[20] = r144[2];
-  dtau_dq[21] = r144[3];
-  dtau_dq[22] = r144[4];
-  dtau_dq[23] = r144[5];
-  dtau_dq[24] = r146[0];
-  dtau_dq[25] = r146[1];
-  dtau_dq[26] = r146[2];
-  dtau_dq[27] = r146[3];
-  dtau_dq[28] = r146[4];
-  dtau_dq[29] = r146[5];
-  dtau_dq[30] = r148[0];
-  dtau_dq[31] = r148[1];
-  dtau_dq[32] = r148[2];
-  dtau_dq[33] = r148[3];
-  dtau_dq[34] = r148[4];
-  dtau_dq[35] = r148[5];
-  dtau_dqd[0] = r139[0];
-  dtau_dqd[1] = r139[1];
-  dtau_dqd[2] = r139[2];
-  dtau_dqd[3] = r139[3];
-  dtau_dqd[4] = r139[4];
-  dtau_dqd[5] = r139[5];
-  dtau_dqd[6] = r141[0];
-  dtau_dqd[7] = r141[1];
-  dtau_dqd[8] = r141[2];
-  dtau_dqd[9] = r141[3];
-  dtau_dqd[10] = r141[4];
-  dtau_dqd[11] = r141[5];
-  dtau_dqd[12] = r143[0];
-  dtau_dqd[13] = r143[1];
-  dtau_dqd[14] = r143[2];
-  dtau_dqd[15] = r143[3];
-  dtau_dqd[16] = r143[4];
-  dtau_dqd[17] = r143[5];
-  dtau_dqd[18] = r145[0];
-  dtau_dqd[19] = r145[1];
-  dtau_dqd[20] = r145[2];
-  dtau_dqd[21] = r145[3];
-  dtau_dqd[22] = r145[4];
-  dtau_dqd[23] = r145[5];
-  dtau_dqd[24] = r147[0];
-  dtau_dqd[25] = r147[1];
-  dtau_dqd[26] = r147[2];
-  dtau_dqd[27] = r147[3];
-  dtau_dqd[28] = r147[4];
-  dtau_dqd[29] = r147[5];
-  dtau_dqd[30] = r149[0];
-  dtau_dqd[31] = r149[1];
-  dtau_dqd[32] = r149[2];
-  dtau_dqd[33] = r149[3];
-  dtau_dqd[34] = r149[4];
-  dtau_dqd[35] = r149[5];
-  #elif defined(__AVX__)
+  const Scalar t69 = t58 * Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662) * x.q[2];
+  const Vec r8 = -Scalar(0.003489948) * r0;
+  const Vec r9 = -s2 * r8;
+  const Vec r10 = c2 * r8;
+  const Vec r11 = -r9 * Scalar(1.5373982649598217);
+  const Vec r12 = -Scalar(0.00536544) * r1;
+  const Vec r13 = -r11 * x.q[2];
+  const Vec r14 = r13 * Scalar(4.2236983360171765);
+  const Vec r15 = r9 - Scalar(0.022662) * r2;
+  const Vec r16 = -r15 * Scalar(125.2905745300503);
+  const Scalar t71 = t0 * Scalar(2);
+  const Vec r17 = r15 * Scalar(9.499338099020386);
+  const Vec r18 = r10 + t70 * r1;
+  const Vec r19 = -r18 * Scalar(125.2905745300503);
+  const Vec r20 = -(r19 + Scalar(4.2886030025) * r1);
+  const Vec r21 = Scalar(0.003489948) * r3 - r10;
+  const Vec r22 = r21 * Scalar(0.030652032637735575);
+  const Vec r23 = r21 * Scalar(1.5373982649598217);
+  const Vec r24 = r11 * c4 - s4 * r12;
+  const Vec r25 = r11 * s4 + c4 * r12;
+  const Scalar t72 = -t15 * Scalar(2);
+  const Vec r26 = -(r25 * Scalar(1.2240417934037098) + r15);
+  const Vec r27 = r25 * Scalar(0.019937600644122384);
+  const Vec r28 = r14 * s4 + r18 * c4;
+  const Scalar t73 = t14 * Scalar(2);
+  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Vec r30 = r28 + r25;
+  const Scalar t74 = t16 * Scalar(2);
+  const Vec r31 = r14 * c4 - r18 * s4;
+  const Vec r32 = r21 * Scalar(1.8818397294171718) - r24 - r31;
+  const Vec r33 = r31 * Scalar(9.499338099020386);
+  const Vec r34 = -(r24 * Scalar(19.54835681696189) + Scalar(0.1048855356) * r4);
+  const Vec r35 = r34 * Scalar(0.3160797702977073);
+  const Vec r36 = -r34 * Scalar(0.0010199118437833482);
+  const Vec r37 = r27 * s5 + r22 * c5;
+  const Vec r38 = -(r37 * Scalar(3.7392263540673434) + r36);
+  const Vec r39 = r27 * c5 - r22 * s5;
+  const Scalar t75 = t23 * Scalar(2);
+  const Vec r40 = r29 - r39 * Scalar(984.2161235440387);
+  const Vec r41 = r37 * Scalar(2.8044197655505076) + Scalar(0.0003) * r5;
+  const Vec r42 = r36 * t22 + r39 * t24;
+  const Vec r43 = r42 * Scalar(2.8044197655505076);
+  const Vec r44 = r39 * Scalar(309.90891244601494);
+  const Vec r45 = r33 * s5 + r17 * c5;
+  const Scalar t76 = t22 * Scalar(2);
+  const Vec r46 = r45 - r39;
+  const Scalar t77 = t24 * Scalar(2);
+  const Vec r47 = r33 * c5 + (r37 - r17 * s5);
+  const Vec r48 = r47 + r34;
+  const Vec r49 = -(r47 + r34 * Scalar(1.0038136812451002));
+  const Vec r50 = r41 - r36;
+  const Vec r51 = r29 - r39 * Scalar(980.4768971899714);
+  const Vec r52 = r38 * t22 + r39 * t34 + r40 * t23 + r46 * t77;
+  const Vec r53 = r40 * t24 + r39 * t75 + (r43 + r51 * qd[4]) + r48 * t22;
+  const Vec r54 = r38 * t24 + r36 * t34 + r45 * t76 + (r48 * t23 - r50 * qd[4]);
+  const Vec r55 = r35 * c5 - r21;
+  const Vec r56 = r50 * c5 + (r51 * s5 + r32);
+  const Vec r57 = r10 * Scalar(4.584595529790128) - r56;
+  const Vec r58 = r23 - r49;
+  const Vec r59 = r51 * c5 + r26 - r50 * s5;
+  const Vec r60 = r53 * c5 + (r26 * t15 + r23 * t14 + r30 * t74) + r54 * s5;
+  const Vec r61 = r26 * t16 + r25 * t72 - r32 * t14 - r52 + r59 * qd[3];
+  const Vec r62 = r28 * t73 + r23 * t16 - r32 * t15 - r58 * qd[3] - r53 * s5 + r54 * c5;
+  const Vec r63 = r25 * Scalar(0.6504495437466452) + r15 * Scalar(43.96699320448327) - r35 * s5;
+  const Vec r64 = r63 * Scalar(6.4935064935064934);
+  const Vec r65 = r64 * x.q[2] + r16;
+  const Scalar t78 = Scalar(2) * qd[1];
+  const Vec r66 =
+      r44 * c4 - (r18 * Scalar(43.96699320448327) + r12 * Scalar(81.49519703882626)) + r55 * s4;
+  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
+  const Vec r67 = -r66 * Scalar(6.4935064935064934);
+  const Vec r68 = r64 * t0 - r67 * t1;
+  const Vec r69 = r56 + r66;
+  const Vec r70 =
+      r13 * Scalar(185.70331603745453) + r11 * Scalar(81.49519703882626) - r44 * s4 + r55 * c4;
+  const Scalar t81 = t5 * Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2) * qd[0];
+  const Scalar t83 = t0 * Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
+  const Vec r71 = r70 * t85 - r13 * Scalar(529.1895911612095);
+  const Vec r72 = r58 * c4 - r11 * Scalar(799.301269327399) + r59 * s4 + r71;
+  const Vec r73 = r72 + r63;
+  const Vec r74 = r72 + (r71 - r11 * Scalar(802.283317398014));
+  const Vec r75 = r60 + (r20 * t0 - r67 * t8) + r74 * qd[1];
+  const Vec r76 = r57 * qd[1] + (r64 * t8 + (r20 * t1 + r16 * t71) + r70 * t84) + r68 * x.q[2] +
+                  r61 * c4 + r62 * s4;
+  const Vec r77 = r75 * qd[0] + (t66 * r8 + (r69 * qdd[0] - r63 * Scalar(63.701298701298704)));
+  const Vec r78 = r61 * t0 +
+                  (r58 * t4 + (r55 * t6 + r44 * t10) + t48 * r18 + (r59 * qdd[1] + t45 * r14)) +
+                  r62 * qd[1] + (t51 * r12 + t52 * r11);
+  const Vec r79 = r50 * t20 + (t21 * r35 + t31 * r17) + (r51 * t17 + t29 * r33) +
+                  (t37 * r27 + t39 * r22) + r53 * t16 + r54 * t14;
+  const Vec r80 = r68 * t0 + (r67 * qdd[1] + (r70 * t81 + r64 * t11)) + t69 * r1 - t63 * r11;
+  const Vec r81 = r75 * c2 + r70 * t82 + r76 * s2;
+  const Vec r82 = r57 * t0 + (r65 * t78 + r66 * t79) - r61 * s4 + r62 * c4 + r74 * t1;
+  const Vec r83 = r66 * t80 + r70 * t83;
+  const Vec r84 = r60 + (r59 * t15 - r58 * t14);
+  const Vec r85 = r52 + (r51 * t23 - r50 * t22);
+  const Vec r86 = r76 * qd[0] + (r73 * qdd[0] + r66 * Scalar(63.701298701298704)) - t67 * r8;
+  const Vec r87 = r55 * t10 - r44 * t6 - r58 * qdd[1] + t48 * r14 + (r59 * t4 - t45 * r18) -
+                  r61 * qd[1] + r62 * t0 + (t51 * r11 - t52 * r12);
+  const Vec r88 = r33 * t31 - r35 * t13 - t29 * r17 + r51 * t20 - r50 * t17 - t37 * r22 +
+                  t39 * r27 - r53 * t14 + r54 * t16;
+  const Vec r89 = r86 * c2 - r77 * s2;
+  const Vec r90 = r87 * c4 - r78 * s4;
+  const Vec r91 = r88 * c5 - r79 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r89[0];
+  dtau_dq[2] = r80[0];
+  dtau_dq[3] = r90[0];
+  dtau_dq[4] = r91[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r89[1];
+  dtau_dq[8] = r80[1];
+  dtau_dq[9] = r90[1];
+  dtau_dq[10] = r91[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r89[2];
+  dtau_dq[14] = r80[2];
+  dtau_dq[15] = r90[2];
+  dtau_dq[16] = r91[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r89[3];
+  dtau_dq[20] = r80[3];
+  dtau_dq[21] = r90[3];
+  dtau_dq[22] = r91[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r89[4];
+  dtau_dq[26] = r80[4];
+  dtau_dq[27] = r90[4];
+  dtau_dq[28] = r91[4];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r89[5];
+  dtau_dq[32] = r80[5];
+  dtau_dq[33] = r90[5];
+  dtau_dq[34] = r91[5];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r81[0];
+  dtau_dqd[1] = r82[0];
+  dtau_dqd[2] = r83[0];
+  dtau_dqd[3] = r84[0];
+  dtau_dqd[4] = r85[0];
+  dtau_dqd[5] = r43[0];
+  dtau_dqd[6] = r81[1];
+  dtau_dqd[7] = r82[1];
+  dtau_dqd[8] = r83[1];
+  dtau_dqd[9] = r84[1];
+  dtau_dqd[10] = r85[1];
+  dtau_dqd[11] = r43[1];
+  dtau_dqd[12] = r81[2];
+  dtau_dqd[13] = r82[2];
+  dtau_dqd[14] = r83[2];
+  dtau_dqd[15] = r84[2];
+  dtau_dqd[16] = r85[2];
+  dtau_dqd[17] = r43[2];
+  dtau_dqd[18] = r81[3];
+  dtau_dqd[19] = r82[3];
+  dtau_dqd[20] = r83[3];
+  dtau_dqd[21] = r84[3];
+  dtau_dqd[22] = r85[3];
+  dtau_dqd[23] = r43[3];
+  dtau_dqd[24] = r81[4];
+  dtau_dqd[25] = r82[4];
+  dtau_dqd[26] = r83[4];
+  dtau_dqd[27] = r84[4];
+  dtau_dqd[28] = r85[4];
+  dtau_dqd[29] = r43[4];
+  dtau_dqd[30] = r81[5];
+  dtau_dqd[31] = r82[5];
+  dtau_dqd[32] = r83[5];
+  dtau_dqd[33] = r84[5];
+  dtau_dqd[34] = r85[5];
+  dtau_dqd[35] = r43[5];
+#elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
@@ -3323,1012 +3233,729 @@ void inverse_dynamics_derivatives(
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t69 = c2*qd[0];
-  const Vec r4 = t69*r1;
-  const Vec r5 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t70 = -s2*qd[0];
-  const Vec r6 = t70*r1;
-  const Vec r7 = c2*r0;
-  const Scalar t2 = t1*qd[1];
-  const Vec r8 = r6*qd[1];
-  const Vec r9 = r7*qd[1] + t1*r1;
-  const Scalar t3 = s2*qdd[0];
-  const Scalar t71 = c2*qdd[0];
-  const Vec r10 = t71*r1;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
+  const Scalar t2 = t1 * qd[1];
+  const Scalar t3 = s2 * qdd[0];
   const Scalar t4 = t2 + t3;
-  const Vec r11 = r8 + r10;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Vec r12 = r11 + r8;
-  const Vec r13 = r9*Scalar(2);
-  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
-      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
-  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
-  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
-  const Scalar t74 = t5*Scalar(6.4935064935064934);
-  const Vec r14 = r12*t73 + r4*t72 + t74*r2;
-  const Scalar t75 = -Scalar(2)*qd[0];
-  const Scalar t76 = t0*Scalar(12.987012987012987);
-  const Vec r15 = r13*t73 + (r5*t72 + t75*r0 + t76*r2);
-  const Scalar t7 = c2*qdd[0];
-  const Scalar t77 = -s2*qdd[0];
-  const Vec r16 = t77*r1;
-  const Scalar t8 = t0*x.q[2];
-  const Vec r17 = r4*x.q[2] + t0*r2;
-  const Vec r18 = r5*x.q[2];
-  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
-  const Vec r19 = qdd[1]*r2 - r6*t8 - r17*t1;
-  const Vec r20 = -(r18*t1 + t8*r7);
-  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
-      - t9*Scalar(6.4935064935064934);
-  const Scalar t78 = c2*Scalar(63.701298701298704);
-  const Vec r21 = r16 + t78*r1 - r19*Scalar(6.4935064935064934);
-  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
-  const Vec r22 = t79*r1 + t80*r2 - r20*Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1]*qd[1]);
-  const Scalar t81 = Scalar(2)*qd[1];
-  const Vec r23 = t81*r1;
-  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
-  const Vec r24 = r17*t0 + (r4*t8 + t11*r2);
-  const Vec r25 = r18*t0 + r23*x.q[2] + t8*r5;
-  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
-  const Scalar t82 = s2*Scalar(63.701298701298704);
-  const Vec r26 = r24*Scalar(6.4935064935064934) + (r10 + t82*r1);
-  const Vec r27 = r25*Scalar(6.4935064935064934);
+  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
+                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
+  const Scalar t7 = c2 * qdd[0];
+  const Scalar t8 = t0 * x.q[2];
+  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
+  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
+                     t7 - t9 * Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1] * qd[1]);
+  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
+  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0*s4 + c4*qd[1];
-  const Scalar t83 = t0*c4 - s4*qd[1];
-  const Vec r28 = t83*r3 + r4*s4;
-  const Vec r29 = r5*s4 + c4*r1;
-  const Scalar t15 = t0*c4 - s4*qd[1];
-  const Scalar t84 = -(t0*s4 + c4*qd[1]);
-  const Vec r30 = t84*r3 + r4*c4;
-  const Vec r31 = r5*c4 - s4*r1;
+  const Scalar t14 = t0 * s4 + c4 * qd[1];
+  const Scalar t15 = t0 * c4 - s4 * qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Vec r32 = r7 + r3;
-  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
-  const Scalar t85 = t4*c4 - s4*qdd[1];
-  const Vec r33 = r30*qd[3] + r11*s4 + t85*r3;
-  const Vec r34 = r31*qd[3] + r9*s4 + t15*r3;
-  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
-  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
-  const Vec r35 = r11*c4 - r28*qd[3] + t86*r3;
-  const Vec r36 = r9*c4 - r29*qd[3] - t14*r3;
-  const Scalar t19 = t0*qd[1];
-  const Vec r37 = r4*qd[1];
-  const Vec r38 = r5*qd[1] + t0*r1;
+  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
+  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
+  const Scalar t19 = t0 * qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Vec r39 = r16 - r37;
-  const Vec r40 = -r38;
-  const Scalar t21 = t10*s4 + t6*c4;
-  const Scalar t87 = t10*c4 - t6*s4;
-  const Vec r41 = r14*c4 + r21*s4 + t87*r3;
-  const Vec r42 = r15*c4 + r22*s4;
+  const Scalar t21 = t10 * s4 + t6 * c4;
   // Link 5, outward
-  const Scalar t22 = t14*c5 + t16*s5;
-  const Vec r43 = r28*c5 + r6*s5;
-  const Scalar t88 = t16*c5 - t14*s5;
-  const Vec r44 = t88*r0;
-  const Vec r45 = r29*c5 + r32*s5;
-  const Scalar t23 = t16*c5 - t14*s5;
-  const Vec r46 = r6*c5 - r28*s5;
-  const Scalar t89 = -(t14*c5 + t16*s5);
-  const Vec r47 = t89*r0;
-  const Vec r48 = r32*c5 - r29*s5;
+  const Scalar t22 = t14 * c5 + t16 * s5;
+  const Scalar t23 = t16 * c5 - t14 * s5;
   const Scalar t24 = qd[4] - t15;
-  const Vec r49 = -r30;
-  const Vec r50 = -r31;
-  const Vec r51 = r0;
-  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
-  const Vec r52 = r33*c5 + (r46*qd[4] + r39*s5);
-  const Scalar t90 = t20*c5 - t17*s5;
-  const Vec r53 = t90*r0 + r47*qd[4];
-  const Vec r54 = r34*c5 + (r48*qd[4] + r40*s5);
-  const Vec r55 = t23*r0;
-  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
-  const Vec r56 = r39*c5 - r43*qd[4] - r33*s5;
-  const Scalar t91 = -(t17*c5 + t20*s5);
-  const Vec r57 = t91*r0 - r44*qd[4];
-  const Vec r58 = r40*c5 - r45*qd[4] - r34*s5;
-  const Vec r59 = -t22*r0;
+  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
+  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
   const Scalar t27 = qdd[4] - t18;
-  const Vec r60 = -r35;
-  const Vec r61 = -r36;
-  const Scalar t28 = t22*t23;
-  const Vec r62 = r43*t23 + r46*t22;
-  const Vec r63 = r44*t23 + r47*t22;
-  const Vec r64 = r45*t23 + r48*t22;
+  const Scalar t28 = t22 * t23;
   const Scalar t29 = t28 - t27;
-  const Vec r65 = r62 - r60;
-  const Vec r66 = r64 - r61;
-  const Scalar t30 = (t24*t24);
-  const Scalar t92 = t24*Scalar(2);
-  const Vec r67 = r49*t92;
-  const Vec r68 = t92*r50;
-  const Vec r69 = t92*r51;
-  const Scalar t31 = (t22*t22) + t30;
-  const Scalar t93 = t22*Scalar(2);
-  const Vec r70 = r43*t93 + r67;
-  const Vec r71 = r44*t93;
-  const Vec r72 = t93*r45 + r68;
-  const Scalar t32 = t10*c4 - t6*s4;
-  const Scalar t94 = -(t10*s4 + t6*c4);
-  const Vec r73 = r21*c4 - r14*s4 + t94*r3;
-  const Vec r74 = r22*c4 - r15*s4;
+  const Scalar t30 = (t24 * t24);
+  const Scalar t31 = (t22 * t22) + t30;
+  const Scalar t32 = t10 * c4 - t6 * s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Vec r75 = r1;
-  const Scalar t34 = t33*Scalar(2.8044197655505076);
-  const Vec r76 = r46*Scalar(2.8044197655505076);
-  const Vec r77 = r47*Scalar(2.8044197655505076);
-  const Vec r78 = r48*Scalar(2.8044197655505076);
-  const Vec r79 = Scalar(2.8044197655505076)*r75;
+  const Scalar t34 = t33 * Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23*t24;
-  const Vec r80 = r46*t24 + r49*t23;
-  const Vec r81 = r47*t24;
-  const Vec r82 = r48*t24 + t23*r50;
-  const Vec r83 = t23*r51;
-  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
-      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
-  const Scalar t95 = t23*Scalar(2);
-  const Vec r84 = r46*t95 - r67 + t34*r49 + r76*t24 - r80*Scalar(984.2161235440387)
-      - r52*Scalar(980.4768971899714) + r73*Scalar(309.90891244601494);
-  const Vec r85 = r77*t24 + r47*t95 - r81*Scalar(984.2161235440387) - r53*Scalar(980.4768971899714);
-  const Vec r86 = r74*Scalar(309.90891244601494) - r54*Scalar(980.4768971899714)
-      + (r78*t24 - r68 + t95*r48 + (t34*r50 - r82*Scalar(984.2161235440387)));
-  const Vec r87 = t24*r79 - r69 - (r55*Scalar(980.4768971899714) + r83*Scalar(984.2161235440387))
-      + t34*r51;
-  const Scalar t38 = t22*t24;
-  const Vec r88 = r43*t24 + r49*t22;
-  const Vec r89 = r44*t24;
-  const Vec r90 = r45*t24 + t22*r50;
-  const Vec r91 = t22*r51;
-  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Vec r92 = r56*Scalar(2.8044197655505076) + (r65 - r88*Scalar(3.7392263540673434));
-  const Vec r93 = r57*Scalar(2.8044197655505076) + (r63 - r89*Scalar(3.7392263540673434));
-  const Vec r94 = r58*Scalar(2.8044197655505076) + (r66 - r90*Scalar(3.7392263540673434));
-  const Vec r95 = r59*Scalar(2.8044197655505076) - r91*Scalar(3.7392263540673434);
-  const Scalar t40 = t34*t22 - (t26 + t38);
-  const Vec r96 = r76*t22 + r43*t34 - (r56 + r88);
-  const Vec r97 = r77*t22 - r89 + t34*r44 - r57;
-  const Vec r98 = r78*t22 - r90 - r58 + t34*r45;
-  const Vec r99 = t22*r79 - (r59 + r91);
-  const Scalar t41 = t21*c5 - t13*s5;
-  const Vec r100 = r41*c5 - r26*s5;
-  const Scalar t96 = -(t21*s5 + t13*c5);
-  const Vec r101 = t96*r0;
-  const Vec r102 = r42*c5 - r27*s5;
-  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
-      + t41*Scalar(0.3160797702977073);
-  const Vec r103 = r100*Scalar(0.3160797702977073)
-      + (r62 - r60*Scalar(1.0038136812451002) - r96*Scalar(0.0010199118437833482));
-  const Vec r104 = r101*Scalar(0.3160797702977073) + r63 - r97*Scalar(0.0010199118437833482);
-  const Vec r105 = r102*Scalar(0.3160797702977073) + (r64 - r61*Scalar(1.0038136812451002))
-      - r98*Scalar(0.0010199118437833482);
-  const Vec r106 = -r99*Scalar(0.0010199118437833482);
+  const Scalar t36 = t23 * t24;
+  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
+                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
+  const Scalar t38 = t22 * t24;
+  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
+  const Scalar t40 = t34 * t22 - (t26 + t38);
+  const Scalar t41 = t21 * c5 - t13 * s5;
+  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
+                     t41 * Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29*c5 + t31*s5;
-  const Vec r107 = r65*c5 + r70*s5;
-  const Scalar t97 = t31*c5 - t29*s5;
-  const Vec r108 = t97*r0 + (r63*c5 + r71*s5);
-  const Vec r109 = r66*c5 + r72*s5;
-  const Vec r110 = r69*s5;
-  const Scalar t44 = t20 - t14*t15;
-  const Vec r111 = r39 - r28*t15 - r30*t14;
-  const Vec r112 = r40 - r29*t15 - r31*t14;
-  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
-  const Vec r113 = r107*Scalar(9.499338099020386) - r111;
-  const Vec r114 = r108*Scalar(9.499338099020386);
-  const Vec r115 = r109*Scalar(9.499338099020386) - r112;
-  const Vec r116 = r110*Scalar(9.499338099020386);
-  const Scalar t46 = (t16*t16);
-  const Scalar t98 = t16*Scalar(2);
-  const Vec r117 = t98*r6;
-  const Vec r118 = t98*r32;
+  const Scalar t43 = t29 * c5 + t31 * s5;
+  const Scalar t44 = t20 - t14 * t15;
+  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16 * t16);
   const Scalar t47 = t25 + t36;
-  const Vec r119 = r52 + r80;
-  const Vec r120 = r53 + r81;
-  const Vec r121 = r54 + r82;
-  const Vec r122 = r55 + r83;
-  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
-  const Scalar t99 = t14*Scalar(2);
-  const Vec r123 = r119*Scalar(9.499338099020386) + (r28*t99 + r117);
-  const Vec r124 = r120*Scalar(9.499338099020386);
-  const Vec r125 = r121*Scalar(9.499338099020386) + (t99*r29 + r118);
-  const Vec r126 = r122*Scalar(9.499338099020386);
-  const Scalar t49 = t37*c5 + t39*s5;
-  const Vec r127 = r84*c5 + r92*s5;
-  const Scalar t100 = t39*c5 - t37*s5;
-  const Vec r128 = r85*c5 + r93*s5 + t100*r0;
-  const Vec r129 = r86*c5 + r94*s5;
-  const Vec r130 = r87*c5 + r95*s5;
-  const Scalar t50 = t17 + t15*t16;
-  const Vec r131 = r33 + (r30*t16 + t15*r6);
-  const Vec r132 = r34 + (r31*t16 + t15*r32);
-  const Scalar t51 = t49*Scalar(0.019937600644122384)
-      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
-  const Scalar t101 = -t15*Scalar(2);
-  const Vec r133 = r127*Scalar(0.019937600644122384)
-      + (r26*Scalar(0.6504495437466452) + (r30*t101 + r117) - r131*Scalar(1.2240417934037098));
-  const Vec r134 = r128*Scalar(0.019937600644122384);
-  const Vec r135 = r129*Scalar(0.019937600644122384)
-      + (r27*Scalar(0.6504495437466452) + (t101*r31 + r118) - r132*Scalar(1.2240417934037098));
-  const Vec r136 = r130*Scalar(0.019937600644122384);
-  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
-  const Vec r137 = -(r103*Scalar(19.54835681696189) + r111);
-  const Vec r138 = -r104*Scalar(19.54835681696189);
-  const Vec r139 = -(r105*Scalar(19.54835681696189) + r112);
-  const Vec r140 = -r106*Scalar(19.54835681696189);
-  const Scalar t53 = t18 + t14*t16;
-  const Vec r141 = r35 + (r28*t16 + t14*r6);
-  const Vec r142 = r36 + (r29*t16 + t14*r32);
-  const Scalar t54 = t39*c5 - t37*s5;
-  const Vec r143 = r92*c5 - r84*s5;
-  const Scalar t102 = -(t37*c5 + t39*s5);
-  const Vec r144 = r93*c5 - r85*s5 + t102*r0;
-  const Vec r145 = r94*c5 - r86*s5;
-  const Vec r146 = r95*c5 - r87*s5;
-  const Scalar t55 = t54*Scalar(0.030652032637735575)
-      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
-  const Vec r147 = r143*Scalar(0.030652032637735575)
-      + (r141*Scalar(1.5373982649598217) + r111*Scalar(1.8818397294171718) - r41);
-  const Vec r148 = r144*Scalar(0.030652032637735575);
-  const Vec r149 = r145*Scalar(0.030652032637735575)
-      + (r142*Scalar(1.5373982649598217) + r112*Scalar(1.8818397294171718) - r42);
-  const Vec r150 = r146*Scalar(0.030652032637735575);
+  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
+  const Scalar t49 = t37 * c5 + t39 * s5;
+  const Scalar t50 = t17 + t15 * t16;
+  const Scalar t51 =
+      t49 * Scalar(0.019937600644122384) +
+      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14 * t16;
+  const Scalar t54 = t39 * c5 - t37 * s5;
+  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
+                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0*t1;
-  const Vec r151 = r4*t1 + r6*t0;
-  const Vec r152 = r5*t1 + r7*t0;
+  const Scalar t56 = t0 * t1;
   const Scalar t57 = qdd[1] - t56;
-  const Vec r153 = -r151;
-  const Vec r154 = -r152;
-  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
-      - t45*s4;
-  const Scalar t103 = -(t45*c4 + t48*s4);
-  const Vec r155 = r123*c4 - (r21*Scalar(43.96699320448327) + r153*Scalar(125.2905745300503))
-      - r113*s4 + t103*r3;
-  const Vec r156 = r124*c4 - r114*s4;
-  const Vec r157 = r125*c4 - (r22*Scalar(43.96699320448327) + r154*Scalar(125.2905745300503))
-      - r115*s4;
-  const Vec r158 = r126*c4 - r116*s4;
-  const Scalar t59 = t31*c5 - t29*s5;
-  const Vec r159 = r70*c5 - r65*s5;
-  const Scalar t104 = -(t29*c5 + t31*s5);
-  const Vec r160 = t104*r0 + (r71*c5 - r63*s5);
-  const Vec r161 = r72*c5 - r66*s5;
-  const Vec r162 = r69*c5;
-  const Scalar t60 = (t0*t0) + t11;
-  const Scalar t105 = t0*Scalar(2);
-  const Vec r163 = r4*t105;
-  const Vec r164 = t105*r5 + r23;
-  const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
-  const Vec r165 = r159*Scalar(9.499338099020386)
-      + (r26*Scalar(43.96699320448327) - (r131 + r163*Scalar(125.2905745300503)));
-  const Vec r166 = r160*Scalar(9.499338099020386);
-  const Vec r167 = r161*Scalar(9.499338099020386)
-      + (r27*Scalar(43.96699320448327) - (r132 + r164*Scalar(125.2905745300503)));
-  const Vec r168 = r162*Scalar(9.499338099020386);
-  const Scalar t62 = t45*c4 + t48*s4;
-  const Scalar t106 = t48*c4 - t45*s4;
-  const Vec r169 = r113*c4 + r123*s4 + t106*r3;
-  const Vec r170 = r114*c4 + r124*s4;
-  const Vec r171 = r115*c4 + r125*s4;
-  const Vec r172 = r116*c4 + r126*s4;
-  const Scalar t63 = t62*Scalar(4.2236983360171765)
-      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
-  const Vec r173 = r169*Scalar(4.2236983360171765)
-      + (r14*Scalar(185.70331603745453) - r12*Scalar(529.1895911612095));
-  const Vec r174 = r170*Scalar(4.2236983360171765);
-  const Vec r175 = r171*Scalar(4.2236983360171765)
-      + (r15*Scalar(185.70331603745453) - r13*Scalar(529.1895911612095));
-  const Vec r176 = r172*Scalar(4.2236983360171765);
-  const Scalar t107 = -(t51*s4 + t52*c4);
-  const Vec r177 = r133*c4 + t107*r3 - (r137*s4 + r21*Scalar(81.49519703882626));
-  const Vec r178 = r134*c4 - r138*s4;
-  const Vec r179 = r135*c4 - r22*Scalar(81.49519703882626) - r139*s4;
-  const Vec r180 = r136*c4 - r140*s4;
+  const Scalar t58 =
+      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
+  const Scalar t59 = t31 * c5 - t29 * s5;
+  const Scalar t60 = (t0 * t0) + t11;
+  const Scalar t61 = t59 * Scalar(9.499338099020386) +
+                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45 * c4 + t48 * s4;
+  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
+                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
-      + t52*c4 - t63*x.q[2];
-  const Scalar t108 = t51*c4 - t52*s4;
-  const Vec r181 = r133*s4 + t108*r3
-      + (r137*c4 + (r14*Scalar(81.49519703882626) - (r11*Scalar(799.301269327399) + r8*Scalar(802.283317398014)) - t63*r2))
-      - r173*x.q[2];
-  const Vec r182 = r134*s4 + r138*c4 - r174*x.q[2];
-  const Vec r183 = r135*s4 + (r15*Scalar(81.49519703882626) - r9*Scalar(1601.584586725413))
-      + r139*c4 - r175*x.q[2];
-  const Vec r184 = r136*s4 + (r140*c4 - r176*x.q[2]);
-  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
-  const Vec r185 = r155 + r37*Scalar(4.584595529790128) - r147;
-  const Vec r186 = r156 - r148;
-  const Vec r187 = r157 + r38*Scalar(4.584595529790128) - r149;
-  const Vec r188 = r158 - r150;
+  const Scalar t65 = t51 * s4 +
+                     (t6 * Scalar(81.49519703882626) -
+                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
+                     t52 * c4 - t63 * x.q[2];
+  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Vec r189 = r165 - r181*Scalar(1.5373982649598217);
-  const Vec r190 = r166 - r182*Scalar(1.5373982649598217);
-  const Vec r191 = r167 - r183*Scalar(1.5373982649598217);
-  const Vec r192 = r168 - r184*Scalar(1.5373982649598217);
-  const Scalar t109 = -(t67*c2 + t66*s2);
-  const Vec r193 = t109*r1 + r185*c2 - r189*s2;
-  const Vec r194 = r186*c2 - r190*s2;
-  const Vec r195 = r187*c2 - r191*s2;
-  const Vec r196 = r188*c2 - r192*s2;
-  const Vec r197 = -r193*Scalar(0.003489948);
-  const Vec r198 = -r194*Scalar(0.003489948);
-  const Vec r199 = -r195*Scalar(0.003489948);
-  const Vec r200 = -r196*Scalar(0.003489948);
-  const Scalar t110 = Scalar(0.022662)*x.q[2];
-  const Scalar t111 = t58*Scalar(0.022662);
-  const Vec r201 = r155*t110 + (t111*r2 - r151*Scalar(4.2886030025)) - r177*Scalar(0.00536544);
-  const Vec r202 = r156*t110 - r178*Scalar(0.00536544);
-  const Vec r203 = r157*t110 - r152*Scalar(4.2886030025) - r179*Scalar(0.00536544);
-  const Vec r204 = r158*t110 - r180*Scalar(0.00536544);
-  const Vec r205 = -r165*Scalar(0.022662);
-  const Vec r206 = -r166*Scalar(0.022662);
-  const Vec r207 = -r167*Scalar(0.022662);
-  const Vec r208 = -r168*Scalar(0.022662);
-  const Vec r209 = r147*Scalar(0.003489948);
-  const Vec r210 = r148*Scalar(0.003489948);
-  const Vec r211 = r149*Scalar(0.003489948);
-  const Vec r212 = r150*Scalar(0.003489948);
-  const Vec r213 = -r103*Scalar(0.1048855356);
-  const Vec r214 = -r104*Scalar(0.1048855356);
-  const Vec r215 = -r105*Scalar(0.1048855356);
-  const Vec r216 = -r106*Scalar(0.1048855356);
-  const Vec r217 = r56*Scalar(0.0003);
-  const Vec r218 = r57*Scalar(0.0003);
-  const Vec r219 = r58*Scalar(0.0003);
-  const Vec r220 = r59*Scalar(0.0003);
-  dtau_dq[0] = r197[0];
-  dtau_dq[1] = r197[1];
-  dtau_dq[2] = r197[2];
-  dtau_dq[3] = r197[3];
-  dtau_dq[4] = r198[0];
-  dtau_dq[5] = r198[1];
-  dtau_dq[6] = r201[0];
-  dtau_dq[7] = r201[1];
-  dtau_dq[8] = r201[2];
-  dtau_dq[9] = r201[3];
-  dtau_dq[10] = r202[0];
-  dtau_dq[11] = r202[1];
-  dtau_dq[12] = r205[0];
-  dtau_dq[13] = r205[1];
-  dtau_dq[14] = r205[2];
-  dtau_dq[15] = r205[3];
-  dtau_dq[16] = r206[0];
-  dtau_dq[17] = r206[1];
-  dtau_dq[18] = r209[0];
-  dtau_dq[19] = r209[1];
-  dtau_dq[20] = r209[2];
-  dtau_dq[21] = r209[3];
-  dtau_dq[22] = r210[0];
-  dtau_dq[23] = r210[1];
-  dtau_dq[24] = r213[0];
-  dtau_dq[25] = r213[1];
-  dtau_dq[26] = r213[2];
-  dtau_dq[27] = r213[3];
-  dtau_dq[28] = r214[0];
-  dtau_dq[29] = r214[1];
-  dtau_dq[30] = r217[0];
-  dtau_dq[31] = r217[1];
-  dtau_dq[32] = r217[2];
-  dtau_dq[33] = r217[3];
-  dtau_dq[34] = r218[0];
-  dtau_dq[35] = r218[1];
-  dtau_dqd[0] = r199[0];
-  dtau_dqd[1] = r199[1];
-  dtau_dqd[2] = r199[2];
-  dtau_dqd[3] = r199[3];
-  dtau_dqd[4] = r200[0];
-  dtau_dqd[5] = r200[1];
-  dtau_dqd[6] = r203[0];
-  dtau_dqd[7] = r203[1];
-  dtau_dqd[8] = r203[2];
-  dtau_dqd[9] = r203[3];
-  dtau_dqd[10] = r204[0];
-  dtau_dqd[11] = r204[1];
-  dtau_dqd[12] = r207[0];
-  dtau_dqd[13] = r207[1];
-  dtau_dqd[14] = r207[2];
-  dtau_dqd[15] = r207[3];
-  dtau_dqd[16] = r208[0];
-  dtau_dqd[17] = r208[1];
-  dtau_dqd[18] = r211[0];
-  dtau_dqd[19] = r211[1];
-  dtau_dqd[20] = r211[2];
-  dtau_dqd[21] = r211[3];
-  dtau_dqd[22] = r212[0];
-  dtau_dqd[23] = r212[1];
-  dtau_dqd[24] = r215[0];
-  dtau_dqd[25] = r215[1];
-  dtau_dqd[26] = r215[2];
-  dtau_dqd[27] = r215[3];
-  dtau_dqd[28] = r216[0];
-  dtau_dqd[29] = r216[1];
-  dtau_dqd[30] = r219[0];
-  dtau_dqd[31] = r219[1];
-  dtau_dqd[32] = r219[2];
-  dtau_dqd[33] = r219[3];
-  dtau_dqd[34] = r220[0];
-  dtau_dqd[35] = r220[1];
-  #else
+  const Scalar t69 = t58 * Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662) * x.q[2];
+  const Vec r4 = -Scalar(0.003489948) * r0;
+  const Vec r5 = -s2 * r4;
+  const Vec r6 = c2 * r4;
+  const Vec r7 = -r5 * Scalar(1.5373982649598217);
+  const Vec r8 = -Scalar(0.00536544) * r1;
+  const Vec r9 = -r7 * x.q[2];
+  const Vec r10 = r9 * Scalar(4.2236983360171765);
+  const Vec r11 = r5 - Scalar(0.022662) * r2;
+  const Vec r12 = -r11 * Scalar(125.2905745300503);
+  const Scalar t71 = t0 * Scalar(2);
+  const Vec r13 = r11 * Scalar(9.499338099020386);
+  const Vec r14 = r6 + t70 * r1;
+  const Vec r15 = -r14 * Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
+  const Vec r17 = Scalar(0.003489948) * r3 - r6;
+  const Vec r18 = r17 * Scalar(0.030652032637735575);
+  const Vec r19 = r17 * Scalar(1.5373982649598217);
+  const Vec r20 = r7 * c4 - s4 * r8;
+  const Vec r21 = r7 * s4 + c4 * r8;
+  const Scalar t72 = -t15 * Scalar(2);
+  const Vec r22 = -(r21 * Scalar(1.2240417934037098) + r11);
+  const Vec r23 = r21 * Scalar(0.019937600644122384);
+  const Vec r24 = r10 * s4 + r14 * c4;
+  const Scalar t73 = t14 * Scalar(2);
+  const Vec r25 = r24 * Scalar(9.499338099020386);
+  const Vec r26 = r24 + r21;
+  const Scalar t74 = t16 * Scalar(2);
+  const Vec r27 = r10 * c4 - r14 * s4;
+  const Vec r28 = r17 * Scalar(1.8818397294171718) - r20 - r27;
+  const Vec r29 = r27 * Scalar(9.499338099020386);
+  const Vec r30 = -r20 * Scalar(19.54835681696189);
+  const Vec r31 = -Scalar(0.1048855356) * r0;
+  const Vec r32 = r30 * Scalar(0.3160797702977073);
+  const Vec r33 = r31 * Scalar(0.3160797702977073);
+  const Vec r34 = -r30 * Scalar(0.0010199118437833482);
+  const Vec r35 = -r31 * Scalar(0.0010199118437833482);
+  const Vec r36 = r23 * s5 + r18 * c5;
+  const Vec r37 = -(r36 * Scalar(3.7392263540673434) + r34);
+  const Vec r38 = -r35;
+  const Vec r39 = r23 * c5 - r18 * s5;
+  const Scalar t75 = t23 * Scalar(2);
+  const Vec r40 = r25 - r39 * Scalar(984.2161235440387);
+  const Vec r41 = r36 * Scalar(2.8044197655505076);
+  const Vec r42 = Scalar(0.0003) * r1;
+  const Vec r43 = r39 * t24 + r34 * t22;
+  const Vec r44 = t22 * r35;
+  const Vec r45 = r43 * Scalar(2.8044197655505076);
+  const Vec r46 = r44 * Scalar(2.8044197655505076);
+  const Vec r47 = r39 * Scalar(309.90891244601494);
+  const Vec r48 = r29 * s5 + r13 * c5;
+  const Scalar t76 = t22 * Scalar(2);
+  const Vec r49 = r48 - r39;
+  const Scalar t77 = t24 * Scalar(2);
+  const Vec r50 = r29 * c5 + (r36 - r13 * s5);
+  const Vec r51 = r50 + r30;
+  const Vec r52 = -(r50 + r30 * Scalar(1.0038136812451002));
+  const Vec r53 = -r31 * Scalar(1.0038136812451002);
+  const Vec r54 = r41 - r34;
+  const Vec r55 = r42 - r35;
+  const Vec r56 = r25 - r39 * Scalar(980.4768971899714);
+  const Vec r57 = r37 * t22 + r39 * t34 + r40 * t23 + r49 * t77;
+  const Vec r58 = t22 * r38;
+  const Vec r59 = r40 * t24 + r39 * t75 + (r45 + r56 * qd[4]) + r51 * t22;
+  const Vec r60 = r46 + t22 * r31;
+  const Vec r61 = r37 * t24 + t34 * r34 + (r48 * t76 - r54 * qd[4]) + r51 * t23;
+  const Vec r62 = t34 * r35 + (t23 * r31 + (t24 * r38 - r55 * qd[4]));
+  const Vec r63 = r32 * c5 - r17;
+  const Vec r64 = c5 * r33;
+  const Vec r65 = r54 * c5 + r28 + r56 * s5;
+  const Vec r66 = c5 * r55;
+  const Vec r67 = r6 * Scalar(4.584595529790128) - r65;
+  const Vec r68 = -r66;
+  const Vec r69 = r19 - r52;
+  const Vec r70 = -r53;
+  const Vec r71 = r22 - r54 * s5 + r56 * c5;
+  const Vec r72 = -s5 * r55;
+  const Vec r73 = r59 * c5 + (r22 * t15 + r19 * t14 + r26 * t74) + r61 * s5;
+  const Vec r74 = r62 * s5 + r60 * c5;
+  const Vec r75 = r22 * t16 + r21 * t72 - r28 * t14 - r57 + r71 * qd[3];
+  const Vec r76 = r72 * qd[3] - r58;
+  const Vec r77 = r24 * t73 + r19 * t16 - r28 * t15 - r69 * qd[3] - r59 * s5 + r61 * c5;
+  const Vec r78 = r62 * c5 - (r60 * s5 + r70 * qd[3]);
+  const Vec r79 = r21 * Scalar(0.6504495437466452) + r11 * Scalar(43.96699320448327) - r32 * s5;
+  const Vec r80 = -s5 * r33;
+  const Vec r81 = r79 * Scalar(6.4935064935064934);
+  const Vec r82 = r80 * Scalar(6.4935064935064934);
+  const Vec r83 = r81 * x.q[2] + r12;
+  const Vec r84 = r82 * x.q[2];
+  const Scalar t78 = Scalar(2) * qd[1];
+  const Vec r85 =
+      r47 * c4 - (r14 * Scalar(43.96699320448327) + r8 * Scalar(81.49519703882626)) + r63 * s4;
+  const Vec r86 = r64 * s4;
+  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
+  const Vec r87 = -r85 * Scalar(6.4935064935064934);
+  const Vec r88 = -r86 * Scalar(6.4935064935064934);
+  const Vec r89 = r81 * t0 - r87 * t1;
+  const Vec r90 = r82 * t0 - r88 * t1;
+  const Vec r91 = r65 + r85;
+  const Vec r92 = r86 + r66;
+  const Vec r93 =
+      r9 * Scalar(185.70331603745453) + r7 * Scalar(81.49519703882626) - r47 * s4 + r63 * c4;
+  const Vec r94 = r64 * c4;
+  const Scalar t81 = t5 * Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2) * qd[0];
+  const Scalar t83 = t0 * Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
+  const Vec r95 = r93 * t85 - r9 * Scalar(529.1895911612095);
+  const Vec r96 = r94 * t85;
+  const Vec r97 = r69 * c4 - r7 * Scalar(799.301269327399) + r71 * s4 + r95;
+  const Vec r98 = r72 * s4 + c4 * r70 + r96;
+  const Vec r99 = r97 + r79;
+  const Vec r100 = r98 + r80;
+  const Vec r101 = r97 + (r95 - r7 * Scalar(802.283317398014));
+  const Vec r102 = r98 + r96;
+  const Vec r103 = r101 * qd[1] + (r73 + (r16 * t0 - r87 * t8));
+  const Vec r104 = r74 + (r102 * qd[1] - r88 * t8);
+  const Vec r105 = r67 * qd[1] + (r93 * t84 + (r81 * t8 + (r16 * t1 + r12 * t71))) + r89 * x.q[2] +
+                   r75 * c4 + r77 * s4;
+  const Vec r106 = r78 * s4 + (r76 * c4 + (r90 * x.q[2] + (r82 * t8 + r68 * qd[1] + r94 * t84)));
+  const Vec r107 = r103 * qd[0] + (t66 * r4 + (r91 * qdd[0] - r79 * Scalar(63.701298701298704)));
+  const Vec r108 = r104 * qd[0] + (r92 * qdd[0] - r80 * Scalar(63.701298701298704));
+  const Vec r109 = r75 * t0 +
+                   (r69 * t4 + (r47 * t10 + r63 * t6) + t48 * r14 + (r71 * qdd[1] + t45 * r10)) +
+                   r77 * qd[1] + (t51 * r8 + t52 * r7);
+  const Vec r110 = r78 * qd[1] + (r76 * t0 + (t6 * r64 + (t4 * r70 + r72 * qdd[1])));
+  const Vec r111 = r54 * t20 + t29 * r29 + (r56 * t17 + (t21 * r32 + t31 * r13)) + t37 * r23 +
+                   t39 * r18 + r59 * t16 + r61 * t14;
+  const Vec r112 = r60 * t16 + t20 * r55 + t21 * r33 + r62 * t14;
+  const Vec r113 = r89 * t0 + (r87 * qdd[1] + (r93 * t81 + r81 * t11)) + t69 * r1 - t63 * r7;
+  const Vec r114 = r90 * t0 + (r88 * qdd[1] + r82 * t11) + t81 * r94;
+  const Vec r115 = r103 * c2 + r93 * t82 + r105 * s2;
+  const Vec r116 = r104 * c2 + r94 * t82 + r106 * s2;
+  const Vec r117 = r101 * t1 + (r67 * t0 + (r83 * t78 + r85 * t79) - r75 * s4) + r77 * c4;
+  const Vec r118 = r78 * c4 + (r102 * t1 + (r84 * t78 + (r86 * t79 + r68 * t0)) - r76 * s4);
+  const Vec r119 = r85 * t80 + r93 * t83;
+  const Vec r120 = r86 * t80 + r94 * t83;
+  const Vec r121 = r73 + (r71 * t15 - r69 * t14);
+  const Vec r122 = r74 + (t15 * r72 - t14 * r70);
+  const Vec r123 = r57 + (r56 * t23 - r54 * t22);
+  const Vec r124 = r58 - t22 * r55;
+  const Vec r125 = r105 * qd[0] + (r99 * qdd[0] + r85 * Scalar(63.701298701298704)) - t67 * r4;
+  const Vec r126 = r106 * qd[0] + (r100 * qdd[0] + r86 * Scalar(63.701298701298704));
+  const Vec r127 = r63 * t10 - r47 * t6 - r69 * qdd[1] + t48 * r10 + (r71 * t4 - t45 * r14) -
+                   r75 * qd[1] + r77 * t0 + (t51 * r7 - t52 * r8);
+  const Vec r128 = r78 * t0 + (t10 * r64 + (t4 * r72 - r70 * qdd[1]) - r76 * qd[1]);
+  const Vec r129 = r29 * t31 - r32 * t13 - t29 * r13 - r54 * t17 + r56 * t20 - t37 * r18 +
+                   t39 * r23 - r59 * t14 + r61 * t16;
+  const Vec r130 = r62 * t16 - (r60 * t14 + (t13 * r33 + t17 * r55));
+  const Vec r131 = r125 * c2 - r107 * s2;
+  const Vec r132 = r126 * c2 - r108 * s2;
+  const Vec r133 = r127 * c4 - r109 * s4;
+  const Vec r134 = r128 * c4 - r110 * s4;
+  const Vec r135 = r129 * c5 - r111 * s5;
+  const Vec r136 = r130 * c5 - r112 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r131[0];
+  dtau_dq[2] = r113[0];
+  dtau_dq[3] = r133[0];
+  dtau_dq[4] = r135[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r131[1];
+  dtau_dq[8] = r113[1];
+  dtau_dq[9] = r133[1];
+  dtau_dq[10] = r135[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r131[2];
+  dtau_dq[14] = r113[2];
+  dtau_dq[15] = r133[2];
+  dtau_dq[16] = r135[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r131[3];
+  dtau_dq[20] = r113[3];
+  dtau_dq[21] = r133[3];
+  dtau_dq[22] = r135[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r132[0];
+  dtau_dq[26] = r114[0];
+  dtau_dq[27] = r134[0];
+  dtau_dq[28] = r136[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r132[1];
+  dtau_dq[32] = r114[1];
+  dtau_dq[33] = r134[1];
+  dtau_dq[34] = r136[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r115[0];
+  dtau_dqd[1] = r117[0];
+  dtau_dqd[2] = r119[0];
+  dtau_dqd[3] = r121[0];
+  dtau_dqd[4] = r123[0];
+  dtau_dqd[5] = r45[0];
+  dtau_dqd[6] = r115[1];
+  dtau_dqd[7] = r117[1];
+  dtau_dqd[8] = r119[1];
+  dtau_dqd[9] = r121[1];
+  dtau_dqd[10] = r123[1];
+  dtau_dqd[11] = r45[1];
+  dtau_dqd[12] = r115[2];
+  dtau_dqd[13] = r117[2];
+  dtau_dqd[14] = r119[2];
+  dtau_dqd[15] = r121[2];
+  dtau_dqd[16] = r123[2];
+  dtau_dqd[17] = r45[2];
+  dtau_dqd[18] = r115[3];
+  dtau_dqd[19] = r117[3];
+  dtau_dqd[20] = r119[3];
+  dtau_dqd[21] = r121[3];
+  dtau_dqd[22] = r123[3];
+  dtau_dqd[23] = r45[3];
+  dtau_dqd[24] = r116[0];
+  dtau_dqd[25] = r118[0];
+  dtau_dqd[26] = r120[0];
+  dtau_dqd[27] = r122[0];
+  dtau_dqd[28] = r124[0];
+  dtau_dqd[29] = r46[0];
+  dtau_dqd[30] = r116[1];
+  dtau_dqd[31] = r118[1];
+  dtau_dqd[32] = r120[1];
+  dtau_dqd[33] = r122[1];
+  dtau_dqd[34] = r124[1];
+  dtau_dqd[35] = r46[1];
+#else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t69 = c2*qd[0];
-  const Vec r2 = t69*r1;
-  const Vec r3 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t70 = -s2*qd[0];
-  const Vec r4 = t70*r1;
-  const Vec r5 = c2*r0;
-  const Scalar t2 = t1*qd[1];
-  const Vec r6 = r4*qd[1];
-  const Vec r7 = r5*qd[1] + t1*r1;
-  const Scalar t3 = s2*qdd[0];
-  const Scalar t71 = c2*qdd[0];
-  const Vec r8 = t71*r1;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
+  const Scalar t2 = t1 * qd[1];
+  const Scalar t3 = s2 * qdd[0];
   const Scalar t4 = t2 + t3;
-  const Vec r9 = r6 + r8;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Vec r10 = r9 + r6;
-  const Vec r11 = r7*Scalar(2);
-  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
-      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
-  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
-  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
-  const Vec r12 = r10*t73 + r2*t72;
-  const Scalar t74 = t5*Scalar(6.4935064935064934);
-  const Vec r13 = t74*r0;
-  const Scalar t75 = -Scalar(2)*qd[0];
-  const Vec r14 = r11*t73 + (r3*t72 + t75*r0);
-  const Scalar t76 = t0*Scalar(12.987012987012987);
-  const Vec r15 = t76*r0;
-  const Scalar t7 = c2*qdd[0];
-  const Scalar t77 = -s2*qdd[0];
-  const Vec r16 = t77*r1;
-  const Scalar t8 = t0*x.q[2];
-  const Vec r17 = r2*x.q[2];
-  const Vec r18 = t0*r0;
-  const Vec r19 = r3*x.q[2];
-  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
-  const Vec r20 = -(r17*t1 + r4*t8);
-  const Vec r21 = qdd[1]*r0 - r18*t1;
-  const Vec r22 = -(r19*t1 + t8*r5);
-  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
-      - t9*Scalar(6.4935064935064934);
-  const Scalar t78 = c2*Scalar(63.701298701298704);
-  const Vec r23 = r16 + t78*r1 - r20*Scalar(6.4935064935064934);
-  const Vec r24 = -r21*Scalar(6.4935064935064934);
-  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
-  const Vec r25 = t79*r1 - r22*Scalar(6.4935064935064934);
-  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
-  const Vec r26 = t80*r0;
-  const Scalar t11 = (qd[1]*qd[1]);
-  const Scalar t81 = Scalar(2)*qd[1];
-  const Vec r27 = t81*r1;
-  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
-  const Vec r28 = r17*t0 + r2*t8;
-  const Vec r29 = r18*t0 + t11*r0;
-  const Vec r30 = r19*t0 + r27*x.q[2] + t8*r3;
-  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
-  const Scalar t82 = s2*Scalar(63.701298701298704);
-  const Vec r31 = r28*Scalar(6.4935064935064934) + (r8 + t82*r1);
-  const Vec r32 = r29*Scalar(6.4935064935064934);
-  const Vec r33 = r30*Scalar(6.4935064935064934);
+  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
+                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
+  const Scalar t7 = c2 * qdd[0];
+  const Scalar t8 = t0 * x.q[2];
+  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
+  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
+                     t7 - t9 * Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1] * qd[1]);
+  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
+  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0*s4 + c4*qd[1];
-  const Vec r34 = r2*s4;
-  const Scalar t83 = t0*c4 - s4*qd[1];
-  const Vec r35 = t83*r1;
-  const Vec r36 = r3*s4 + c4*r1;
-  const Scalar t15 = t0*c4 - s4*qd[1];
-  const Vec r37 = r2*c4;
-  const Scalar t84 = -(t0*s4 + c4*qd[1]);
-  const Vec r38 = t84*r1;
-  const Vec r39 = r3*c4 - s4*r1;
+  const Scalar t14 = t0 * s4 + c4 * qd[1];
+  const Scalar t15 = t0 * c4 - s4 * qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Vec r40 = r1;
-  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
-  const Vec r41 = r9*s4 + r37*qd[3];
-  const Scalar t85 = t4*c4 - s4*qdd[1];
-  const Vec r42 = t85*r1 + r38*qd[3];
-  const Vec r43 = r39*qd[3] + r7*s4;
-  const Vec r44 = t15*r1;
-  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
-  const Vec r45 = r9*c4 - r34*qd[3];
-  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
-  const Vec r46 = t86*r1 - r35*qd[3];
-  const Vec r47 = r7*c4 - r36*qd[3];
-  const Vec r48 = -t14*r1;
-  const Scalar t19 = t0*qd[1];
-  const Vec r49 = r2*qd[1];
-  const Vec r50 = r3*qd[1] + t0*r1;
+  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
+  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
+  const Scalar t19 = t0 * qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Vec r51 = r16 - r49;
-  const Vec r52 = -r50;
-  const Scalar t21 = t10*s4 + t6*c4;
-  const Vec r53 = r12*c4 + r23*s4;
-  const Scalar t87 = t10*c4 - t6*s4;
-  const Vec r54 = t87*r1 + (r13*c4 + r24*s4);
-  const Vec r55 = r14*c4 + r25*s4;
-  const Vec r56 = r15*c4 + s4*r26;
+  const Scalar t21 = t10 * s4 + t6 * c4;
   // Link 5, outward
-  const Scalar t22 = t14*c5 + t16*s5;
-  const Vec r57 = r34*c5 + r4*s5;
-  const Vec r58 = r35*c5;
-  const Scalar t88 = t16*c5 - t14*s5;
-  const Vec r59 = t88*r0;
-  const Vec r60 = r36*c5 + r5*s5;
-  const Vec r61 = s5*r40;
-  const Scalar t23 = t16*c5 - t14*s5;
-  const Vec r62 = r4*c5 - r34*s5;
-  const Vec r63 = -r35*s5;
-  const Scalar t89 = -(t14*c5 + t16*s5);
-  const Vec r64 = t89*r0;
-  const Vec r65 = r5*c5 - r36*s5;
-  const Vec r66 = c5*r40;
+  const Scalar t22 = t14 * c5 + t16 * s5;
+  const Scalar t23 = t16 * c5 - t14 * s5;
   const Scalar t24 = qd[4] - t15;
-  const Vec r67 = -r37;
-  const Vec r68 = -r38;
-  const Vec r69 = -r39;
-  const Vec r70 = r0;
-  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
-  const Vec r71 = r41*c5 + (r62*qd[4] + r51*s5);
-  const Vec r72 = r42*c5 + r63*qd[4];
-  const Scalar t90 = t20*c5 - t17*s5;
-  const Vec r73 = t90*r0 + r64*qd[4];
-  const Vec r74 = r43*c5 + r52*s5 + r65*qd[4];
-  const Vec r75 = r44*c5 + r66*qd[4];
-  const Vec r76 = t23*r0;
-  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
-  const Vec r77 = r51*c5 - r57*qd[4] - r41*s5;
-  const Vec r78 = -(r42*s5 + r58*qd[4]);
-  const Scalar t91 = -(t17*c5 + t20*s5);
-  const Vec r79 = t91*r0 - r59*qd[4];
-  const Vec r80 = r52*c5 - r43*s5 - r60*qd[4];
-  const Vec r81 = -(r44*s5 + r61*qd[4]);
-  const Vec r82 = -t22*r0;
+  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
+  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
   const Scalar t27 = qdd[4] - t18;
-  const Vec r83 = -r45;
-  const Vec r84 = -r46;
-  const Vec r85 = -r47;
-  const Vec r86 = -r48;
-  const Scalar t28 = t22*t23;
-  const Vec r87 = r57*t23 + r62*t22;
-  const Vec r88 = r58*t23 + r63*t22;
-  const Vec r89 = r59*t23 + r64*t22;
-  const Vec r90 = r60*t23 + r65*t22;
-  const Vec r91 = t22*r66 + t23*r61;
+  const Scalar t28 = t22 * t23;
   const Scalar t29 = t28 - t27;
-  const Vec r92 = r87 - r83;
-  const Vec r93 = r88 - r84;
-  const Vec r94 = r90 - r85;
-  const Vec r95 = r91 - r86;
-  const Scalar t30 = (t24*t24);
-  const Scalar t92 = t24*Scalar(2);
-  const Vec r96 = t92*r67;
-  const Vec r97 = t92*r68;
-  const Vec r98 = t92*r69;
-  const Vec r99 = t92*r70;
-  const Scalar t31 = (t22*t22) + t30;
-  const Scalar t93 = t22*Scalar(2);
-  const Vec r100 = t93*r57 + r96;
-  const Vec r101 = t93*r58 + r97;
-  const Vec r102 = r59*t93;
-  const Vec r103 = t93*r60 + r98;
-  const Vec r104 = t93*r61;
-  const Scalar t32 = t10*c4 - t6*s4;
-  const Vec r105 = r23*c4 - r12*s4;
-  const Scalar t94 = -(t10*s4 + t6*c4);
-  const Vec r106 = t94*r1 + (r24*c4 - r13*s4);
-  const Vec r107 = r25*c4 - r14*s4;
-  const Vec r108 = c4*r26 - r15*s4;
+  const Scalar t30 = (t24 * t24);
+  const Scalar t31 = (t22 * t22) + t30;
+  const Scalar t32 = t10 * c4 - t6 * s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Vec r109 = r1;
-  const Scalar t34 = t33*Scalar(2.8044197655505076);
-  const Vec r110 = r62*Scalar(2.8044197655505076);
-  const Vec r111 = r63*Scalar(2.8044197655505076);
-  const Vec r112 = r64*Scalar(2.8044197655505076);
-  const Vec r113 = r65*Scalar(2.8044197655505076);
-  const Vec r114 = r66*Scalar(2.8044197655505076);
-  const Vec r115 = Scalar(2.8044197655505076)*r109;
+  const Scalar t34 = t33 * Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23*t24;
-  const Vec r116 = r62*t24 + t23*r67;
-  const Vec r117 = r63*t24 + t23*r68;
-  const Vec r118 = r64*t24;
-  const Vec r119 = r65*t24 + t23*r69;
-  const Vec r120 = t24*r66;
-  const Vec r121 = t23*r70;
-  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
-      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
-  const Scalar t95 = t23*Scalar(2);
-  const Vec r122 = r105*Scalar(309.90891244601494) + (t34*r67 - r116*Scalar(984.2161235440387))
-      + (r110*t24 - r96 + t95*r62 - r71*Scalar(980.4768971899714));
-  const Vec r123 = r106*Scalar(309.90891244601494)
-      + (r111*t24 - r97 + t95*r63 + (t34*r68 - r117*Scalar(984.2161235440387)) - r72*Scalar(980.4768971899714));
-  const Vec r124 = r112*t24 + r64*t95 - r118*Scalar(984.2161235440387)
-      - r73*Scalar(980.4768971899714);
-  const Vec r125 = r107*Scalar(309.90891244601494) + (r113*t24 - r98 + t95*r65)
-      + (t34*r69 - r119*Scalar(984.2161235440387) - r74*Scalar(980.4768971899714));
-  const Vec r126 = r108*Scalar(309.90891244601494) + t24*r114 - r120*Scalar(984.2161235440387)
-      + (t95*r66 - r75*Scalar(980.4768971899714));
-  const Vec r127 = t24*r115 - r99 - (r121*Scalar(984.2161235440387) + r76*Scalar(980.4768971899714))
-      + t34*r70;
-  const Scalar t38 = t22*t24;
-  const Vec r128 = r57*t24 + t22*r67;
-  const Vec r129 = r58*t24 + t22*r68;
-  const Vec r130 = r59*t24;
-  const Vec r131 = r60*t24 + t22*r69;
-  const Vec r132 = t24*r61;
-  const Vec r133 = t22*r70;
-  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Vec r134 = r77*Scalar(2.8044197655505076) + (r92 - r128*Scalar(3.7392263540673434));
-  const Vec r135 = r78*Scalar(2.8044197655505076) + (r93 - r129*Scalar(3.7392263540673434));
-  const Vec r136 = r79*Scalar(2.8044197655505076) + (r89 - r130*Scalar(3.7392263540673434));
-  const Vec r137 = r80*Scalar(2.8044197655505076) + (r94 - r131*Scalar(3.7392263540673434));
-  const Vec r138 = r81*Scalar(2.8044197655505076) - r132*Scalar(3.7392263540673434) + r95;
-  const Vec r139 = r82*Scalar(2.8044197655505076) - r133*Scalar(3.7392263540673434);
-  const Scalar t40 = t34*t22 - (t26 + t38);
-  const Vec r140 = r110*t22 - r128 - r77 + t34*r57;
-  const Vec r141 = r111*t22 - r129 + t34*r58 - r78;
-  const Vec r142 = r112*t22 - r130 + t34*r59 - r79;
-  const Vec r143 = r113*t22 - r131 - r80 + t34*r60;
-  const Vec r144 = t22*r114 - (r81 + r132) + t34*r61;
-  const Vec r145 = t22*r115 - (r133 + r82);
-  const Scalar t41 = t21*c5 - t13*s5;
-  const Vec r146 = r53*c5 - r31*s5;
-  const Vec r147 = r54*c5 - r32*s5;
-  const Scalar t96 = -(t21*s5 + t13*c5);
-  const Vec r148 = t96*r0;
-  const Vec r149 = r55*c5 - r33*s5;
-  const Vec r150 = r56*c5;
-  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
-      + t41*Scalar(0.3160797702977073);
-  const Vec r151 = r146*Scalar(0.3160797702977073)
-      + (r87 - r83*Scalar(1.0038136812451002) - r140*Scalar(0.0010199118437833482));
-  const Vec r152 = r147*Scalar(0.3160797702977073)
-      + (r88 - r84*Scalar(1.0038136812451002) - r141*Scalar(0.0010199118437833482));
-  const Vec r153 = r89 - r142*Scalar(0.0010199118437833482) + r148*Scalar(0.3160797702977073);
-  const Vec r154 = r90 - r85*Scalar(1.0038136812451002) - r143*Scalar(0.0010199118437833482)
-      + r149*Scalar(0.3160797702977073);
-  const Vec r155 = r150*Scalar(0.3160797702977073) - r86*Scalar(1.0038136812451002) + r91
-      - r144*Scalar(0.0010199118437833482);
-  const Vec r156 = -r145*Scalar(0.0010199118437833482);
+  const Scalar t36 = t23 * t24;
+  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
+                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
+  const Scalar t38 = t22 * t24;
+  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
+  const Scalar t40 = t34 * t22 - (t26 + t38);
+  const Scalar t41 = t21 * c5 - t13 * s5;
+  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
+                     t41 * Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29*c5 + t31*s5;
-  const Vec r157 = r100*s5 + r92*c5;
-  const Vec r158 = r101*s5 + r93*c5;
-  const Scalar t97 = t31*c5 - t29*s5;
-  const Vec r159 = t97*r0 + (r89*c5 + r102*s5);
-  const Vec r160 = r103*s5 + r94*c5;
-  const Vec r161 = r95*c5 + r104*s5;
-  const Vec r162 = r99*s5;
-  const Scalar t44 = t20 - t14*t15;
-  const Vec r163 = r51 - (r34*t15 + r37*t14);
-  const Vec r164 = -(r35*t15 + r38*t14);
-  const Vec r165 = r52 - r36*t15 - r39*t14;
-  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
-  const Vec r166 = r157*Scalar(9.499338099020386) - r163;
-  const Vec r167 = r158*Scalar(9.499338099020386) - r164;
-  const Vec r168 = r159*Scalar(9.499338099020386);
-  const Vec r169 = r160*Scalar(9.499338099020386) - r165;
-  const Vec r170 = r161*Scalar(9.499338099020386);
-  const Vec r171 = r162*Scalar(9.499338099020386);
-  const Scalar t46 = (t16*t16);
-  const Scalar t98 = t16*Scalar(2);
-  const Vec r172 = t98*r4;
-  const Vec r173 = t98*r5;
-  const Vec r174 = t98*r40;
+  const Scalar t43 = t29 * c5 + t31 * s5;
+  const Scalar t44 = t20 - t14 * t15;
+  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16 * t16);
   const Scalar t47 = t25 + t36;
-  const Vec r175 = r71 + r116;
-  const Vec r176 = r72 + r117;
-  const Vec r177 = r73 + r118;
-  const Vec r178 = r74 + r119;
-  const Vec r179 = r75 + r120;
-  const Vec r180 = r121 + r76;
-  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
-  const Scalar t99 = t14*Scalar(2);
-  const Vec r181 = r175*Scalar(9.499338099020386) + (t99*r34 + r172);
-  const Vec r182 = r176*Scalar(9.499338099020386) + r35*t99;
-  const Vec r183 = r177*Scalar(9.499338099020386);
-  const Vec r184 = r178*Scalar(9.499338099020386) + (t99*r36 + r173);
-  const Vec r185 = r179*Scalar(9.499338099020386) + r174;
-  const Vec r186 = r180*Scalar(9.499338099020386);
-  const Scalar t49 = t37*c5 + t39*s5;
-  const Vec r187 = r122*c5 + r134*s5;
-  const Vec r188 = r123*c5 + r135*s5;
-  const Scalar t100 = t39*c5 - t37*s5;
-  const Vec r189 = r124*c5 + r136*s5 + t100*r0;
-  const Vec r190 = r125*c5 + r137*s5;
-  const Vec r191 = r126*c5 + r138*s5;
-  const Vec r192 = r127*c5 + r139*s5;
-  const Scalar t50 = t17 + t15*t16;
-  const Vec r193 = r41 + (r37*t16 + t15*r4);
-  const Vec r194 = r42 + r38*t16;
-  const Vec r195 = r39*t16 + t15*r5 + r43;
-  const Vec r196 = r44 + t15*r40;
-  const Scalar t51 = t49*Scalar(0.019937600644122384)
-      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
-  const Scalar t101 = -t15*Scalar(2);
-  const Vec r197 = r187*Scalar(0.019937600644122384)
-      + (t101*r37 + r172 - r193*Scalar(1.2240417934037098) + r31*Scalar(0.6504495437466452));
-  const Vec r198 = r188*Scalar(0.019937600644122384)
-      + (r32*Scalar(0.6504495437466452) + r38*t101 - r194*Scalar(1.2240417934037098));
-  const Vec r199 = r189*Scalar(0.019937600644122384);
-  const Vec r200 = r190*Scalar(0.019937600644122384)
-      + (t101*r39 + r173 - r195*Scalar(1.2240417934037098) + r33*Scalar(0.6504495437466452));
-  const Vec r201 = r191*Scalar(0.019937600644122384) + (r174 - r196*Scalar(1.2240417934037098));
-  const Vec r202 = r192*Scalar(0.019937600644122384);
-  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
-  const Vec r203 = -(r151*Scalar(19.54835681696189) + r163);
-  const Vec r204 = -(r152*Scalar(19.54835681696189) + r164);
-  const Vec r205 = -r153*Scalar(19.54835681696189);
-  const Vec r206 = -(r154*Scalar(19.54835681696189) + r165);
-  const Vec r207 = -r155*Scalar(19.54835681696189);
-  const Vec r208 = -r156*Scalar(19.54835681696189);
-  const Scalar t53 = t18 + t14*t16;
-  const Vec r209 = r45 + (r34*t16 + t14*r4);
-  const Vec r210 = r46 + r35*t16;
-  const Vec r211 = r36*t16 + t14*r5 + r47;
-  const Vec r212 = r48 + t14*r40;
-  const Scalar t54 = t39*c5 - t37*s5;
-  const Vec r213 = r134*c5 - r122*s5;
-  const Vec r214 = r135*c5 - r123*s5;
-  const Scalar t102 = -(t37*c5 + t39*s5);
-  const Vec r215 = r136*c5 - r124*s5 + t102*r0;
-  const Vec r216 = r137*c5 - r125*s5;
-  const Vec r217 = r138*c5 - r126*s5;
-  const Vec r218 = r139*c5 - r127*s5;
-  const Scalar t55 = t54*Scalar(0.030652032637735575)
-      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
-  const Vec r219 = r213*Scalar(0.030652032637735575)
-      + (r209*Scalar(1.5373982649598217) + r163*Scalar(1.8818397294171718) - r53);
-  const Vec r220 = r214*Scalar(0.030652032637735575)
-      + (r210*Scalar(1.5373982649598217) + r164*Scalar(1.8818397294171718) - r54);
-  const Vec r221 = r215*Scalar(0.030652032637735575);
-  const Vec r222 = r216*Scalar(0.030652032637735575)
-      + (r165*Scalar(1.8818397294171718) + r211*Scalar(1.5373982649598217) - r55);
-  const Vec r223 = r217*Scalar(0.030652032637735575) + (r212*Scalar(1.5373982649598217) - r56);
-  const Vec r224 = r218*Scalar(0.030652032637735575);
+  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
+  const Scalar t49 = t37 * c5 + t39 * s5;
+  const Scalar t50 = t17 + t15 * t16;
+  const Scalar t51 =
+      t49 * Scalar(0.019937600644122384) +
+      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14 * t16;
+  const Scalar t54 = t39 * c5 - t37 * s5;
+  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
+                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0*t1;
-  const Vec r225 = r2*t1 + r4*t0;
-  const Vec r226 = r3*t1 + r5*t0;
+  const Scalar t56 = t0 * t1;
   const Scalar t57 = qdd[1] - t56;
-  const Vec r227 = -r225;
-  const Vec r228 = -r226;
-  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
-      - t45*s4;
-  const Vec r229 = r181*c4 - (r23*Scalar(43.96699320448327) + r227*Scalar(125.2905745300503))
-      - r166*s4;
-  const Scalar t103 = -(t45*c4 + t48*s4);
-  const Vec r230 = r182*c4 - (r167*s4 + r24*Scalar(43.96699320448327)) + t103*r1;
-  const Vec r231 = r183*c4 - r168*s4;
-  const Vec r232 = r184*c4 - (r25*Scalar(43.96699320448327) + r228*Scalar(125.2905745300503))
-      - r169*s4;
-  const Vec r233 = r185*c4 - r26*Scalar(43.96699320448327) - r170*s4;
-  const Vec r234 = r186*c4 - r171*s4;
-  const Scalar t59 = t31*c5 - t29*s5;
-  const Vec r235 = r100*c5 - r92*s5;
-  const Vec r236 = r101*c5 - r93*s5;
-  const Scalar t104 = -(t29*c5 + t31*s5);
-  const Vec r237 = t104*r0 + (r102*c5 - r89*s5);
-  const Vec r238 = r103*c5 - r94*s5;
-  const Vec r239 = r104*c5 - r95*s5;
-  const Vec r240 = r99*c5;
-  const Scalar t60 = (t0*t0) + t11;
-  const Scalar t105 = t0*Scalar(2);
-  const Vec r241 = r2*t105;
-  const Vec r242 = t105*r3 + r27;
-  const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
-  const Vec r243 = r235*Scalar(9.499338099020386)
-      + (r31*Scalar(43.96699320448327) - (r193 + r241*Scalar(125.2905745300503)));
-  const Vec r244 = r236*Scalar(9.499338099020386) + (r32*Scalar(43.96699320448327) - r194);
-  const Vec r245 = r237*Scalar(9.499338099020386);
-  const Vec r246 = r238*Scalar(9.499338099020386)
-      + (r33*Scalar(43.96699320448327) - (r195 + r242*Scalar(125.2905745300503)));
-  const Vec r247 = r239*Scalar(9.499338099020386) - r196;
-  const Vec r248 = r240*Scalar(9.499338099020386);
-  const Scalar t62 = t45*c4 + t48*s4;
-  const Vec r249 = r166*c4 + r181*s4;
-  const Scalar t106 = t48*c4 - t45*s4;
-  const Vec r250 = t106*r1 + (r167*c4 + r182*s4);
-  const Vec r251 = r168*c4 + r183*s4;
-  const Vec r252 = r169*c4 + r184*s4;
-  const Vec r253 = r170*c4 + r185*s4;
-  const Vec r254 = r171*c4 + r186*s4;
-  const Scalar t63 = t62*Scalar(4.2236983360171765)
-      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
-  const Vec r255 = r249*Scalar(4.2236983360171765)
-      + (r12*Scalar(185.70331603745453) - r10*Scalar(529.1895911612095));
-  const Vec r256 = r250*Scalar(4.2236983360171765) + r13*Scalar(185.70331603745453);
-  const Vec r257 = r251*Scalar(4.2236983360171765);
-  const Vec r258 = r252*Scalar(4.2236983360171765)
-      + (r14*Scalar(185.70331603745453) - r11*Scalar(529.1895911612095));
-  const Vec r259 = r253*Scalar(4.2236983360171765) + r15*Scalar(185.70331603745453);
-  const Vec r260 = r254*Scalar(4.2236983360171765);
-  const Vec r261 = r197*c4 - (r203*s4 + r23*Scalar(81.49519703882626));
-  const Scalar t107 = -(t51*s4 + t52*c4);
-  const Vec r262 = r198*c4 - r24*Scalar(81.49519703882626) - r204*s4 + t107*r1;
-  const Vec r263 = r199*c4 - r205*s4;
-  const Vec r264 = r200*c4 - r25*Scalar(81.49519703882626) - r206*s4;
-  const Vec r265 = r201*c4 - (r207*s4 + r26*Scalar(81.49519703882626));
-  const Vec r266 = r202*c4 - r208*s4;
+  const Scalar t58 =
+      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
+  const Scalar t59 = t31 * c5 - t29 * s5;
+  const Scalar t60 = (t0 * t0) + t11;
+  const Scalar t61 = t59 * Scalar(9.499338099020386) +
+                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45 * c4 + t48 * s4;
+  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
+                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
-      + t52*c4 - t63*x.q[2];
-  const Vec r267 = r197*s4
-      + (r203*c4 + (r12*Scalar(81.49519703882626) - (r9*Scalar(799.301269327399) + r6*Scalar(802.283317398014))))
-      - r255*x.q[2];
-  const Scalar t108 = t51*c4 - t52*s4;
-  const Vec r268 = r198*s4 + r13*Scalar(81.49519703882626) + (r204*c4 - t63*r0) + t108*r1
-      - r256*x.q[2];
-  const Vec r269 = r199*s4 + r205*c4 - r257*x.q[2];
-  const Vec r270 = r200*s4 + (r14*Scalar(81.49519703882626) - r7*Scalar(1601.584586725413))
-      + r206*c4 - r258*x.q[2];
-  const Vec r271 = r201*s4 + (r207*c4 + r15*Scalar(81.49519703882626)) - r259*x.q[2];
-  const Vec r272 = r202*s4 + (r208*c4 - r260*x.q[2]);
-  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
-  const Vec r273 = r229 + r49*Scalar(4.584595529790128) - r219;
-  const Vec r274 = r230 - r220;
-  const Vec r275 = r231 - r221;
-  const Vec r276 = r232 + r50*Scalar(4.584595529790128) - r222;
-  const Vec r277 = r233 - r223;
-  const Vec r278 = r234 - r224;
+  const Scalar t65 = t51 * s4 +
+                     (t6 * Scalar(81.49519703882626) -
+                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
+                     t52 * c4 - t63 * x.q[2];
+  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Vec r279 = r243 - r267*Scalar(1.5373982649598217);
-  const Vec r280 = r244 - r268*Scalar(1.5373982649598217);
-  const Vec r281 = r245 - r269*Scalar(1.5373982649598217);
-  const Vec r282 = r246 - r270*Scalar(1.5373982649598217);
-  const Vec r283 = r247 - r271*Scalar(1.5373982649598217);
-  const Vec r284 = r248 - r272*Scalar(1.5373982649598217);
-  const Scalar t109 = -(t67*c2 + t66*s2);
-  const Vec r285 = t109*r1 + (r273*c2 - r279*s2);
-  const Vec r286 = r274*c2 - r280*s2;
-  const Vec r287 = r275*c2 - r281*s2;
-  const Vec r288 = r276*c2 - r282*s2;
-  const Vec r289 = r277*c2 - r283*s2;
-  const Vec r290 = r278*c2 - r284*s2;
-  const Vec r291 = -r285*Scalar(0.003489948);
-  const Vec r292 = -r286*Scalar(0.003489948);
-  const Vec r293 = -r287*Scalar(0.003489948);
-  const Vec r294 = -r288*Scalar(0.003489948);
-  const Vec r295 = -r289*Scalar(0.003489948);
-  const Vec r296 = -r290*Scalar(0.003489948);
-  const Scalar t110 = Scalar(0.022662)*x.q[2];
-  const Vec r297 = r229*t110 - r225*Scalar(4.2886030025) - r261*Scalar(0.00536544);
-  const Scalar t111 = t58*Scalar(0.022662);
-  const Vec r298 = r230*t110 + t111*r0 - r262*Scalar(0.00536544);
-  const Vec r299 = r231*t110 - r263*Scalar(0.00536544);
-  const Vec r300 = r232*t110 - r226*Scalar(4.2886030025) - r264*Scalar(0.00536544);
-  const Vec r301 = r233*t110 - r265*Scalar(0.00536544);
-  const Vec r302 = r234*t110 - r266*Scalar(0.00536544);
-  const Vec r303 = -r243*Scalar(0.022662);
-  const Vec r304 = -r244*Scalar(0.022662);
-  const Vec r305 = -r245*Scalar(0.022662);
-  const Vec r306 = -r246*Scalar(0.022662);
-  const Vec r307 = -r247*Scalar(0.022662);
-  const Vec r308 = -r248*Scalar(0.022662);
-  const Vec r309 = r219*Scalar(0.003489948);
-  const Vec r310 = r220*Scalar(0.003489948);
-  const Vec r311 = r221*Scalar(0.003489948);
-  const Vec r312 = r222*Scalar(0.003489948);
-  const Vec r313 = r223*Scalar(0.003489948);
-  const Vec r314 = r224*Scalar(0.003489948);
-  const Vec r315 = -r151*Scalar(0.1048855356);
-  const Vec r316 = -r152*Scalar(0.1048855356);
-  const Vec r317 = -r153*Scalar(0.1048855356);
-  const Vec r318 = -r154*Scalar(0.1048855356);
-  const Vec r319 = -r155*Scalar(0.1048855356);
-  const Vec r320 = -r156*Scalar(0.1048855356);
-  const Vec r321 = r77*Scalar(0.0003);
-  const Vec r322 = r78*Scalar(0.0003);
-  const Vec r323 = r79*Scalar(0.0003);
-  const Vec r324 = r80*Scalar(0.0003);
-  const Vec r325 = r81*Scalar(0.0003);
-  const Vec r326 = r82*Scalar(0.0003);
-  dtau_dq[0] = r291[0];
-  dtau_dq[1] = r291[1];
-  dtau_dq[2] = r292[0];
-  dtau_dq[3] = r292[1];
-  dtau_dq[4] = r293[0];
-  dtau_dq[5] = r293[1];
-  dtau_dq[6] = r297[0];
-  dtau_dq[7] = r297[1];
-  dtau_dq[8] = r298[0];
-  dtau_dq[9] = r298[1];
-  dtau_dq[10] = r299[0];
-  dtau_dq[11] = r299[1];
-  dtau_dq[12] = r303[0];
-  dtau_dq[13] = r303[1];
-  dtau_dq[14] = r304[0];
-  dtau_dq[15] = r304[1];
-  dtau_dq[16] = r305[0];
-  dtau_dq[17] = r305[1];
-  dtau_dq[18] = r309[0];
-  dtau_dq[19] = r309[1];
-  dtau_dq[20] = r310[0];
-  dtau_dq[21] = r310[1];
-  dtau_dq[22] = r311[0];
-  dtau_dq[23] = r311[1];
-  dtau_dq[24] = r315[0];
-  dtau_dq[25] = r315[1];
-  dtau_dq[26] = r316[0];
-  dtau_dq[27] = r316[1];
-  dtau_dq[28] = r317[0];
-  dtau_dq[29] = r317[1];
-  dtau_dq[30] = r321[0];
-  dtau_dq[31] = r321[1];
-  dtau_dq[32] = r322[0];
-  dtau_dq[33] = r322[1];
-  dtau_dq[34] = r323[0];
-  dtau_dq[35] = r323[1];
-  dtau_dqd[0] = r294[0];
-  dtau_dqd[1] = r294[1];
-  dtau_dqd[2] = r295[0];
-  dtau_dqd[3] = r295[1];
-  dtau_dqd[4] = r296[0];
-  dtau_dqd[5] = r296[1];
-  dtau_dqd[6] = r300[0];
-  dtau_dqd[7] = r300[1];
-  dtau_dqd[8] = r301[0];
-  dtau_dqd[9] = r301[1];
-  dtau_dqd[10] = r302[0];
-  dtau_dqd[11] = r302[1];
-  dtau_dqd[12] = r306[0];
-  dtau_dqd[13] = r306[1];
-  dtau_dqd[14] = r307[0];
-  dtau_dqd[15] = r307[1];
-  dtau_dqd[16] = r308[0];
-  dtau_dqd[17] = r308[1];
-  dtau_dqd[18] = r312[0];
-  dtau_dqd[19] = r312[1];
-  dtau_dqd[20] = r313[0];
-  dtau_dqd[21] = r313[1];
-  dtau_dqd[22] = r314[0];
-  dtau_dqd[23] = r314[1];
-  dtau_dqd[24] = r318[0];
-  dtau_dqd[25] = r318[1];
-  dtau_dqd[26] = r319[0];
-  dtau_dqd[27] = r319[1];
-  dtau_dqd[28] = r320[0];
-  dtau_dqd[29] = r320[1];
-  dtau_dqd[30] = r324[0];
-  dtau_dqd[31] = r324[1];
-  dtau_dqd[32] = r325[0];
-  dtau_dqd[33] = r325[1];
-  dtau_dqd[34] = r326[0];
-  dtau_dqd[35] = r326[1];
-  #endif
+  const Scalar t69 = t58 * Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662) * x.q[2];
+  const Vec r2 = -Scalar(0.003489948) * r0;
+  const Vec r3 = -s2 * r2;
+  const Vec r4 = c2 * r2;
+  const Vec r5 = -r3 * Scalar(1.5373982649598217);
+  const Vec r6 = -Scalar(0.00536544) * r1;
+  const Vec r7 = -r5 * x.q[2];
+  const Vec r8 = r7 * Scalar(4.2236983360171765);
+  const Vec r9 = -Scalar(0.022662) * r0;
+  const Vec r10 = -r3 * Scalar(125.2905745300503);
+  const Vec r11 = -r9 * Scalar(125.2905745300503);
+  const Scalar t71 = t0 * Scalar(2);
+  const Vec r12 = r3 * Scalar(9.499338099020386);
+  const Vec r13 = r9 * Scalar(9.499338099020386);
+  const Vec r14 = r4 + t70 * r1;
+  const Vec r15 = -r14 * Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
+  const Vec r17 = -r4;
+  const Vec r18 = Scalar(0.003489948) * r1;
+  const Vec r19 = r17 * Scalar(0.030652032637735575);
+  const Vec r20 = r18 * Scalar(0.030652032637735575);
+  const Vec r21 = r17 * Scalar(1.5373982649598217);
+  const Vec r22 = r18 * Scalar(1.5373982649598217);
+  const Vec r23 = r5 * c4 - s4 * r6;
+  const Vec r24 = r5 * s4 + c4 * r6;
+  const Scalar t72 = -t15 * Scalar(2);
+  const Vec r25 = -(r24 * Scalar(1.2240417934037098) + r3);
+  const Vec r26 = -r9;
+  const Vec r27 = r24 * Scalar(0.019937600644122384);
+  const Vec r28 = r8 * s4 + r14 * c4;
+  const Scalar t73 = t14 * Scalar(2);
+  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Vec r30 = r28 + r24;
+  const Scalar t74 = t16 * Scalar(2);
+  const Vec r31 = r8 * c4 - r14 * s4;
+  const Vec r32 = r17 * Scalar(1.8818397294171718) - r23 - r31;
+  const Vec r33 = r18 * Scalar(1.8818397294171718);
+  const Vec r34 = r31 * Scalar(9.499338099020386);
+  const Vec r35 = -r23 * Scalar(19.54835681696189);
+  const Vec r36 = -Scalar(0.1048855356) * r0;
+  const Vec r37 = r35 * Scalar(0.3160797702977073);
+  const Vec r38 = r36 * Scalar(0.3160797702977073);
+  const Vec r39 = -r35 * Scalar(0.0010199118437833482);
+  const Vec r40 = -r36 * Scalar(0.0010199118437833482);
+  const Vec r41 = r27 * s5 + r19 * c5;
+  const Vec r42 = c5 * r20;
+  const Vec r43 = -(r41 * Scalar(3.7392263540673434) + r39);
+  const Vec r44 = -r42 * Scalar(3.7392263540673434);
+  const Vec r45 = -r40;
+  const Vec r46 = r27 * c5 - r19 * s5;
+  const Vec r47 = -s5 * r20;
+  const Scalar t75 = t23 * Scalar(2);
+  const Vec r48 = r29 - r46 * Scalar(984.2161235440387);
+  const Vec r49 = -r47 * Scalar(984.2161235440387);
+  const Vec r50 = r41 * Scalar(2.8044197655505076);
+  const Vec r51 = r42 * Scalar(2.8044197655505076);
+  const Vec r52 = Scalar(0.0003) * r1;
+  const Vec r53 = r46 * t24 + r39 * t22;
+  const Vec r54 = t24 * r47;
+  const Vec r55 = t22 * r40;
+  const Vec r56 = r53 * Scalar(2.8044197655505076);
+  const Vec r57 = r54 * Scalar(2.8044197655505076);
+  const Vec r58 = r55 * Scalar(2.8044197655505076);
+  const Vec r59 = r46 * Scalar(309.90891244601494);
+  const Vec r60 = r47 * Scalar(309.90891244601494);
+  const Vec r61 = r34 * s5 + r12 * c5;
+  const Vec r62 = c5 * r13;
+  const Scalar t76 = t22 * Scalar(2);
+  const Vec r63 = r61 - r46;
+  const Vec r64 = r62 - r47;
+  const Scalar t77 = t24 * Scalar(2);
+  const Vec r65 = r34 * c5 + (r41 - r12 * s5);
+  const Vec r66 = r42 - s5 * r13;
+  const Vec r67 = r65 + r35;
+  const Vec r68 = -(r65 + r35 * Scalar(1.0038136812451002));
+  const Vec r69 = -r66;
+  const Vec r70 = -r36 * Scalar(1.0038136812451002);
+  const Vec r71 = r50 - r39;
+  const Vec r72 = r52 - r40;
+  const Vec r73 = r29 - r46 * Scalar(980.4768971899714);
+  const Vec r74 = -r47 * Scalar(980.4768971899714);
+  const Vec r75 = r43 * t22 + r46 * t34 + r48 * t23 + r63 * t77;
+  const Vec r76 = t22 * r44 + t23 * r49 + t77 * r64 + t34 * r47;
+  const Vec r77 = t22 * r45;
+  const Vec r78 = r48 * t24 + r46 * t75 + (r56 + r73 * qd[4]) + r67 * t22;
+  const Vec r79 = r57 + t22 * r66 + (t24 * r49 + r74 * qd[4]) + t75 * r47;
+  const Vec r80 = r58 + t22 * r36;
+  const Vec r81 = r43 * t24 + t34 * r39 + (r61 * t76 - r71 * qd[4]) + r67 * t23;
+  const Vec r82 = t23 * r66 + (t24 * r44 - r51 * qd[4]) + t76 * r62;
+  const Vec r83 = t34 * r40 + (t23 * r36 + (t24 * r45 - r72 * qd[4]));
+  const Vec r84 = r37 * c5 - r17;
+  const Vec r85 = -r18;
+  const Vec r86 = c5 * r38;
+  const Vec r87 = r71 * c5 + r32 + r73 * s5;
+  const Vec r88 = r51 * c5 + r33 + r74 * s5;
+  const Vec r89 = c5 * r72;
+  const Vec r90 = r4 * Scalar(4.584595529790128) - r87;
+  const Vec r91 = -r88;
+  const Vec r92 = -r89;
+  const Vec r93 = r21 - r68;
+  const Vec r94 = r22 - r69;
+  const Vec r95 = -r70;
+  const Vec r96 = r25 - r71 * s5 + r73 * c5;
+  const Vec r97 = r26 - r51 * s5 + r74 * c5;
+  const Vec r98 = -s5 * r72;
+  const Vec r99 = r78 * c5 + (r25 * t15 + t14 * r21 + r30 * t74) + r81 * s5;
+  const Vec r100 = r79 * c5 + (r82 * s5 + (t14 * r22 + t15 * r26));
+  const Vec r101 = r83 * s5 + r80 * c5;
+  const Vec r102 = r25 * t16 + r24 * t72 - r32 * t14 - r75 + r96 * qd[3];
+  const Vec r103 = r97 * qd[3] + (t16 * r26 - t14 * r33) - r76;
+  const Vec r104 = r98 * qd[3] - r77;
+  const Vec r105 = r28 * t73 + r21 * t16 - r32 * t15 - r93 * qd[3] - r78 * s5 + r81 * c5;
+  const Vec r106 = r82 * c5 + (t16 * r22 - r94 * qd[3] - t15 * r33) - r79 * s5;
+  const Vec r107 = r83 * c5 - (r80 * s5 + r95 * qd[3]);
+  const Vec r108 = r24 * Scalar(0.6504495437466452) + r3 * Scalar(43.96699320448327) - r37 * s5;
+  const Vec r109 = r9 * Scalar(43.96699320448327);
+  const Vec r110 = -s5 * r38;
+  const Vec r111 = r108 * Scalar(6.4935064935064934);
+  const Vec r112 = r109 * Scalar(6.4935064935064934);
+  const Vec r113 = r110 * Scalar(6.4935064935064934);
+  const Vec r114 = r111 * x.q[2] + r10;
+  const Vec r115 = r112 * x.q[2] + r11;
+  const Vec r116 = r113 * x.q[2];
+  const Scalar t78 = Scalar(2) * qd[1];
+  const Vec r117 =
+      r59 * c4 - (r14 * Scalar(43.96699320448327) + r6 * Scalar(81.49519703882626)) + r84 * s4;
+  const Vec r118 = r60 * c4 + s4 * r85;
+  const Vec r119 = r86 * s4;
+  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
+  const Vec r120 = -r117 * Scalar(6.4935064935064934);
+  const Vec r121 = -r118 * Scalar(6.4935064935064934);
+  const Vec r122 = -r119 * Scalar(6.4935064935064934);
+  const Vec r123 = r111 * t0 - r120 * t1;
+  const Vec r124 = t0 * r112 - r121 * t1;
+  const Vec r125 = r113 * t0 - r122 * t1;
+  const Vec r126 = r87 + r117;
+  const Vec r127 = r88 + r118;
+  const Vec r128 = r119 + r89;
+  const Vec r129 =
+      r7 * Scalar(185.70331603745453) + r5 * Scalar(81.49519703882626) - r59 * s4 + r84 * c4;
+  const Vec r130 = c4 * r85 - r60 * s4;
+  const Vec r131 = r86 * c4;
+  const Scalar t81 = t5 * Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2) * qd[0];
+  const Scalar t83 = t0 * Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
+  const Vec r132 = r129 * t85 - r7 * Scalar(529.1895911612095);
+  const Vec r133 = r130 * t85;
+  const Vec r134 = r131 * t85;
+  const Vec r135 = r132 + (r93 * c4 - r5 * Scalar(799.301269327399)) + r96 * s4;
+  const Vec r136 = r133 + r94 * c4 + r97 * s4;
+  const Vec r137 = r134 + (r98 * s4 + c4 * r95);
+  const Vec r138 = r135 + r108;
+  const Vec r139 = r136 + r109;
+  const Vec r140 = r137 + r110;
+  const Vec r141 = r135 + (r132 - r5 * Scalar(802.283317398014));
+  const Vec r142 = r136 + r133;
+  const Vec r143 = r137 + r134;
+  const Vec r144 = r141 * qd[1] + (r99 + (r16 * t0 - r120 * t8));
+  const Vec r145 = r100 + (r142 * qd[1] - r121 * t8);
+  const Vec r146 = r101 + (r143 * qd[1] - r122 * t8);
+  const Vec r147 =
+      r102 * c4 +
+      (r123 * x.q[2] + (r90 * qd[1] + (r129 * t84 + (r111 * t8 + (r16 * t1 + r10 * t71))))) +
+      r105 * s4;
+  const Vec r148 = r103 * c4 +
+                   (r124 * x.q[2] + (r130 * t84 + (t71 * r11 + t8 * r112) + r91 * qd[1])) +
+                   r106 * s4;
+  const Vec r149 =
+      r107 * s4 + (r104 * c4 + (r125 * x.q[2] + (r113 * t8 + r92 * qd[1] + r131 * t84)));
+  const Vec r150 = r144 * qd[0] + (t66 * r2 + (r126 * qdd[0] - r108 * Scalar(63.701298701298704)));
+  const Vec r151 = r145 * qd[0] + (r127 * qdd[0] - r109 * Scalar(63.701298701298704));
+  const Vec r152 = r146 * qd[0] + (r128 * qdd[0] - r110 * Scalar(63.701298701298704));
+  const Vec r153 = r102 * t0 +
+                   (r93 * t4 + (r59 * t10 + r84 * t6) + t48 * r14 + (r96 * qdd[1] + t45 * r8)) +
+                   r105 * qd[1] + (t51 * r6 + t52 * r5);
+  const Vec r154 = r103 * t0 + (r97 * qdd[1] + r94 * t4 + t10 * r60 + t6 * r85) + r106 * qd[1];
+  const Vec r155 = r107 * qd[1] + (r104 * t0 + (t6 * r86 + (t4 * r95 + r98 * qdd[1])));
+  const Vec r156 = r71 * t20 + t29 * r34 + (r73 * t17 + (t21 * r37 + t31 * r12)) + t37 * r27 +
+                   t39 * r19 + r78 * t16 + r81 * t14;
+  const Vec r157 = t39 * r20 + (r79 * t16 + (r82 * t14 + (t17 * r74 + t20 * r51 + t31 * r13)));
+  const Vec r158 = r80 * t16 + t20 * r72 + t21 * r38 + r83 * t14;
+  const Vec r159 = r123 * t0 + (r120 * qdd[1] + (r129 * t81 + r111 * t11)) + t69 * r1 - t63 * r5;
+  const Vec r160 = r121 * qdd[1] + r112 * t11 + t81 * r130 + r124 * t0;
+  const Vec r161 = r125 * t0 + (r122 * qdd[1] + r113 * t11) + t81 * r131;
+  const Vec r162 = r144 * c2 + r129 * t82 + r147 * s2;
+  const Vec r163 = r145 * c2 + r130 * t82 + r148 * s2;
+  const Vec r164 = r146 * c2 + r131 * t82 + r149 * s2;
+  const Vec r165 = r105 * c4 + r141 * t1 + (r90 * t0 + (r114 * t78 + r117 * t79) - r102 * s4);
+  const Vec r166 = r106 * c4 + (r142 * t1 + (r118 * t79 + r115 * t78 + r91 * t0) - r103 * s4);
+  const Vec r167 = r107 * c4 + (r143 * t1 + (r116 * t78 + (r119 * t79 + r92 * t0)) - r104 * s4);
+  const Vec r168 = r117 * t80 + r129 * t83;
+  const Vec r169 = r118 * t80 + r130 * t83;
+  const Vec r170 = r119 * t80 + r131 * t83;
+  const Vec r171 = r99 + (r96 * t15 - r93 * t14);
+  const Vec r172 = r100 + (r97 * t15 - r94 * t14);
+  const Vec r173 = r101 + (t15 * r98 - t14 * r95);
+  const Vec r174 = r75 + (r73 * t23 - r71 * t22);
+  const Vec r175 = r76 + (t23 * r74 - t22 * r51);
+  const Vec r176 = r77 - t22 * r72;
+  const Vec r177 = r147 * qd[0] + (r138 * qdd[0] + r117 * Scalar(63.701298701298704)) - t67 * r2;
+  const Vec r178 = r148 * qd[0] + (r139 * qdd[0] + r118 * Scalar(63.701298701298704));
+  const Vec r179 = r149 * qd[0] + (r140 * qdd[0] + r119 * Scalar(63.701298701298704));
+  const Vec r180 =
+      r105 * t0 +
+      (r84 * t10 - r59 * t6 - r93 * qdd[1] + t48 * r8 + (r96 * t4 - t45 * r14) - r102 * qd[1]) +
+      (t51 * r5 - t52 * r6);
+  const Vec r181 = r106 * t0 + (r97 * t4 - r94 * qdd[1] + t10 * r85 - t6 * r60 - r103 * qd[1]);
+  const Vec r182 = r107 * t0 + (t10 * r86 + (t4 * r98 - r95 * qdd[1]) - r104 * qd[1]);
+  const Vec r183 = r34 * t31 - r37 * t13 - t29 * r12 - r71 * t17 + r73 * t20 - t37 * r19 +
+                   t39 * r27 - r78 * t14 + r81 * t16;
+  const Vec r184 = r82 * t16 + (t20 * r74 - t17 * r51) - (r79 * t14 + t29 * r13) - t37 * r20;
+  const Vec r185 = r83 * t16 - (r80 * t14 + (t13 * r38 + t17 * r72));
+  const Vec r186 = r177 * c2 - r150 * s2;
+  const Vec r187 = r178 * c2 - r151 * s2;
+  const Vec r188 = r179 * c2 - r152 * s2;
+  const Vec r189 = r180 * c4 - r153 * s4;
+  const Vec r190 = r181 * c4 - r154 * s4;
+  const Vec r191 = r182 * c4 - r155 * s4;
+  const Vec r192 = r183 * c5 - r156 * s5;
+  const Vec r193 = r184 * c5 - r157 * s5;
+  const Vec r194 = r185 * c5 - r158 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r186[0];
+  dtau_dq[2] = r159[0];
+  dtau_dq[3] = r189[0];
+  dtau_dq[4] = r192[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r186[1];
+  dtau_dq[8] = r159[1];
+  dtau_dq[9] = r189[1];
+  dtau_dq[10] = r192[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r187[0];
+  dtau_dq[14] = r160[0];
+  dtau_dq[15] = r190[0];
+  dtau_dq[16] = r193[0];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r187[1];
+  dtau_dq[20] = r160[1];
+  dtau_dq[21] = r190[1];
+  dtau_dq[22] = r193[1];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r188[0];
+  dtau_dq[26] = r161[0];
+  dtau_dq[27] = r191[0];
+  dtau_dq[28] = r194[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r188[1];
+  dtau_dq[32] = r161[1];
+  dtau_dq[33] = r191[1];
+  dtau_dq[34] = r194[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r162[0];
+  dtau_dqd[1] = r165[0];
+  dtau_dqd[2] = r168[0];
+  dtau_dqd[3] = r171[0];
+  dtau_dqd[4] = r174[0];
+  dtau_dqd[5] = r56[0];
+  dtau_dqd[6] = r162[1];
+  dtau_dqd[7] = r165[1];
+  dtau_dqd[8] = r168[1];
+  dtau_dqd[9] = r171[1];
+  dtau_dqd[10] = r174[1];
+  dtau_dqd[11] = r56[1];
+  dtau_dqd[12] = r163[0];
+  dtau_dqd[13] = r166[0];
+  dtau_dqd[14] = r169[0];
+  dtau_dqd[15] = r172[0];
+  dtau_dqd[16] = r175[0];
+  dtau_dqd[17] = r57[0];
+  dtau_dqd[18] = r163[1];
+  dtau_dqd[19] = r166[1];
+  dtau_dqd[20] = r169[1];
+  dtau_dqd[21] = r172[1];
+  dtau_dqd[22] = r175[1];
+  dtau_dqd[23] = r57[1];
+  dtau_dqd[24] = r164[0];
+  dtau_dqd[25] = r167[0];
+  dtau_dqd[26] = r170[0];
+  dtau_dqd[27] = r173[0];
+  dtau_dqd[28] = r176[0];
+  dtau_dqd[29] = r58[0];
+  dtau_dqd[30] = r164[1];
+  dtau_dqd[31] = r167[1];
+  dtau_dqd[32] = r170[1];
+  dtau_dqd[33] = r173[1];
+  dtau_dqd[34] = r176[1];
+  dtau_dqd[35] = r58[1];
+#endif
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
-// tau/d qdd is M(q)), by forward-mode differentiation of its program on vectors of directions
-// (detail::Lanes): each statement is followed by its derivatives along d/dq_1..d/dq_n and
-// d/dqd_1..d/dqd_n, a few vector operations for all of them. 8 lanes (defined(__AVX512F__)): 174
-// mul, 106 add, 0 div on scalars and 282 mul, 205 add on vectors; 4 lanes (defined(__AVX__)): 174
-// mul, 106 add, 0 div on scalars and 378 mul, 242 add on vectors; 2 lanes (otherwise): 174 mul, 106
-// add, 0 div on scalars and 539 mul, 333 add on vectors; the counts below are those of the first.
-// 456 mul, 311 add, 0 div, 6 sin/cos, 0 sqrt.
+// tau/d qdd is M(q)), by reverse-mode differentiation of its program on vectors of outputs
+// (detail::Lanes): tau's statements, then their adjoints in reverse order, lane i of a statement's
+// adjoint being d tau_i / d (the statement), a few vector operations for all the joints at once;
+// column j of each Jacobian is then the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. 8
+// lanes (defined(__AVX512F__)): 128 mul, 86 add, 0 div on scalars and 191 mul, 146 add on vectors;
+// 4 lanes (defined(__AVX__)): 128 mul, 86 add, 0 div on scalars and 278 mul, 201 add on vectors; 2
+// lanes (otherwise): 128 mul, 86 add, 0 div on scalars and 399 mul, 285 add on vectors; the counts
+// below are those of the first.
+// 319 mul, 232 add, 0 div, 6 sin/cos, 0 sqrt.
 template <class Scalar>
 void inverse_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* qdd, Scalar* dtau_dq, Scalar* dtau_dqd) {
@@ -4361,367 +3988,276 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t69 = c2*qd[0];
-  const Vec r8 = t69*r1;
-  const Vec r9 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t70 = -s2*qd[0];
-  const Vec r10 = t70*r1;
-  const Vec r11 = c2*r0;
-  const Scalar t2 = t1*qd[1];
-  const Vec r12 = r10*qd[1];
-  const Vec r13 = r11*qd[1] + t1*r1;
-  const Scalar t3 = s2*qdd[0];
-  const Scalar t71 = c2*qdd[0];
-  const Vec r14 = t71*r1;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
+  const Scalar t2 = t1 * qd[1];
+  const Scalar t3 = s2 * qdd[0];
   const Scalar t4 = t2 + t3;
-  const Vec r15 = r12 + r14;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Vec r16 = r15 + r12;
-  const Vec r17 = r13*Scalar(2);
-  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
-      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
-  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
-  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
-  const Scalar t74 = t5*Scalar(6.4935064935064934);
-  const Vec r18 = r16*t73 + r8*t72 + t74*r2;
-  const Scalar t75 = -Scalar(2)*qd[0];
-  const Scalar t76 = t0*Scalar(12.987012987012987);
-  const Vec r19 = r17*t73 + (r9*t72 + t75*r0 + t76*r2);
-  const Scalar t7 = c2*qdd[0];
-  const Scalar t77 = -s2*qdd[0];
-  const Vec r20 = t77*r1;
-  const Scalar t8 = t0*x.q[2];
-  const Vec r21 = r8*x.q[2] + t0*r2;
-  const Vec r22 = r9*x.q[2];
-  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
-  const Vec r23 = qdd[1]*r2 - r10*t8 - r21*t1;
-  const Vec r24 = -(r22*t1 + t8*r11);
-  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
-      - t9*Scalar(6.4935064935064934);
-  const Scalar t78 = c2*Scalar(63.701298701298704);
-  const Vec r25 = r20 + t78*r1 - r23*Scalar(6.4935064935064934);
-  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
-  const Vec r26 = t79*r1 + t80*r2 - r24*Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1]*qd[1]);
-  const Scalar t81 = Scalar(2)*qd[1];
-  const Vec r27 = t81*r1;
-  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
-  const Vec r28 = r21*t0 + (r8*t8 + t11*r2);
-  const Vec r29 = r22*t0 + r27*x.q[2] + t8*r9;
-  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
-  const Scalar t82 = s2*Scalar(63.701298701298704);
-  const Vec r30 = r28*Scalar(6.4935064935064934) + (r14 + t82*r1);
-  const Vec r31 = r29*Scalar(6.4935064935064934);
+  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
+                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
+  const Scalar t7 = c2 * qdd[0];
+  const Scalar t8 = t0 * x.q[2];
+  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
+  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
+                     t7 - t9 * Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1] * qd[1]);
+  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
+  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0*s4 + c4*qd[1];
-  const Scalar t83 = t0*c4 - s4*qd[1];
-  const Vec r32 = t83*r3 + r8*s4;
-  const Vec r33 = r9*s4 + c4*r1;
-  const Scalar t15 = t0*c4 - s4*qd[1];
-  const Scalar t84 = -(t0*s4 + c4*qd[1]);
-  const Vec r34 = t84*r3 + r8*c4;
-  const Vec r35 = r9*c4 - s4*r1;
+  const Scalar t14 = t0 * s4 + c4 * qd[1];
+  const Scalar t15 = t0 * c4 - s4 * qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Vec r36 = r11 + r3;
-  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
-  const Scalar t85 = t4*c4 - s4*qdd[1];
-  const Vec r37 = r34*qd[3] + r15*s4 + t85*r3;
-  const Vec r38 = r13*s4 + r35*qd[3] + t15*r3;
-  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
-  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
-  const Vec r39 = r15*c4 - r32*qd[3] + t86*r3;
-  const Vec r40 = r13*c4 - r33*qd[3] - t14*r3;
-  const Scalar t19 = t0*qd[1];
-  const Vec r41 = r8*qd[1];
-  const Vec r42 = r9*qd[1] + t0*r1;
+  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
+  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
+  const Scalar t19 = t0 * qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Vec r43 = r20 - r41;
-  const Vec r44 = -r42;
-  const Scalar t21 = t10*s4 + t6*c4;
-  const Scalar t87 = t10*c4 - t6*s4;
-  const Vec r45 = r18*c4 + r25*s4 + t87*r3;
-  const Vec r46 = r19*c4 + r26*s4;
+  const Scalar t21 = t10 * s4 + t6 * c4;
   // Link 5, outward
-  const Scalar t22 = t14*c5 + t16*s5;
-  const Scalar t88 = t16*c5 - t14*s5;
-  const Vec r47 = r32*c5 + r10*s5 + t88*r4;
-  const Vec r48 = r33*c5 + r36*s5;
-  const Scalar t23 = t16*c5 - t14*s5;
-  const Scalar t89 = -(t14*c5 + t16*s5);
-  const Vec r49 = r10*c5 - r32*s5 + t89*r4;
-  const Vec r50 = r36*c5 - r33*s5;
+  const Scalar t22 = t14 * c5 + t16 * s5;
+  const Scalar t23 = t16 * c5 - t14 * s5;
   const Scalar t24 = qd[4] - t15;
-  const Vec r51 = -r34;
-  const Vec r52 = r4 - r35;
-  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
-  const Scalar t90 = t20*c5 - t17*s5;
-  const Vec r53 = r37*c5 + r43*s5 + (r49*qd[4] + t90*r4);
-  const Vec r54 = r38*c5 + t23*r4 + (r50*qd[4] + r44*s5);
-  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
-  const Scalar t91 = -(t17*c5 + t20*s5);
-  const Vec r55 = r43*c5 - r37*s5 + (t91*r4 - r47*qd[4]);
-  const Vec r56 = r44*c5 - r48*qd[4] - (r38*s5 + t22*r4);
+  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
+  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
   const Scalar t27 = qdd[4] - t18;
-  const Vec r57 = -r39;
-  const Vec r58 = -r40;
-  const Scalar t28 = t22*t23;
-  const Vec r59 = r47*t23 + r49*t22;
-  const Vec r60 = r48*t23 + r50*t22;
+  const Scalar t28 = t22 * t23;
   const Scalar t29 = t28 - t27;
-  const Vec r61 = r59 - r57;
-  const Vec r62 = r60 - r58;
-  const Scalar t30 = (t24*t24);
-  const Scalar t92 = t24*Scalar(2);
-  const Vec r63 = r51*t92;
-  const Vec r64 = t92*r52;
-  const Scalar t31 = (t22*t22) + t30;
-  const Scalar t93 = t22*Scalar(2);
-  const Vec r65 = r47*t93 + r63;
-  const Vec r66 = t93*r48 + r64;
-  const Scalar t32 = t10*c4 - t6*s4;
-  const Scalar t94 = -(t10*s4 + t6*c4);
-  const Vec r67 = r25*c4 - r18*s4 + t94*r3;
-  const Vec r68 = r26*c4 - r19*s4;
+  const Scalar t30 = (t24 * t24);
+  const Scalar t31 = (t22 * t22) + t30;
+  const Scalar t32 = t10 * c4 - t6 * s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Vec r69 = r50 + r5;
-  const Scalar t34 = t33*Scalar(2.8044197655505076);
-  const Vec r70 = r49*Scalar(2.8044197655505076);
-  const Vec r71 = r69*Scalar(2.8044197655505076);
+  const Scalar t34 = t33 * Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23*t24;
-  const Vec r72 = r49*t24 + r51*t23;
-  const Vec r73 = r50*t24 + t23*r52;
-  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
-      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
-  const Scalar t95 = t23*Scalar(2);
-  const Vec r74 = r49*t95 + (t34*r51 - r63) + r70*t24 - r72*Scalar(984.2161235440387)
-      - r53*Scalar(980.4768971899714) + r67*Scalar(309.90891244601494);
-  const Vec r75 = t34*r52 + (t95*r50 - r64) - r54*Scalar(980.4768971899714)
-      + (r68*Scalar(309.90891244601494) + (r71*t24 - r73*Scalar(984.2161235440387)));
-  const Scalar t38 = t22*t24;
-  const Vec r76 = r47*t24 + r51*t22;
-  const Vec r77 = r48*t24 + t22*r52;
-  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Vec r78 = r55*Scalar(2.8044197655505076) + (r61 - r76*Scalar(3.7392263540673434));
-  const Vec r79 = r56*Scalar(2.8044197655505076) + (r62 - r77*Scalar(3.7392263540673434));
-  const Scalar t40 = t34*t22 - (t26 + t38);
-  const Vec r80 = r70*t22 + r47*t34 - (r55 + r76);
-  const Vec r81 = t34*r48 - r56 + (r71*t22 - r77);
-  const Scalar t41 = t21*c5 - t13*s5;
-  const Scalar t96 = -(t21*s5 + t13*c5);
-  const Vec r82 = r45*c5 + (t96*r4 - r30*s5);
-  const Vec r83 = r46*c5 - r31*s5;
-  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
-      + t41*Scalar(0.3160797702977073);
-  const Vec r84 = r59 - r57*Scalar(1.0038136812451002) - r80*Scalar(0.0010199118437833482)
-      + r82*Scalar(0.3160797702977073);
-  const Vec r85 = r83*Scalar(0.3160797702977073) + (r60 - r58*Scalar(1.0038136812451002))
-      - r81*Scalar(0.0010199118437833482);
+  const Scalar t36 = t23 * t24;
+  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
+                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
+  const Scalar t38 = t22 * t24;
+  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
+  const Scalar t40 = t34 * t22 - (t26 + t38);
+  const Scalar t41 = t21 * c5 - t13 * s5;
+  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
+                     t41 * Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29*c5 + t31*s5;
-  const Scalar t97 = t31*c5 - t29*s5;
-  const Vec r86 = r61*c5 + (r65*s5 + t97*r4);
-  const Vec r87 = r62*c5 + r66*s5;
-  const Scalar t44 = t20 - t14*t15;
-  const Vec r88 = r43 - r32*t15 - r34*t14;
-  const Vec r89 = r44 - r33*t15 - r35*t14;
-  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
-  const Vec r90 = r86*Scalar(9.499338099020386) - r88;
-  const Vec r91 = r87*Scalar(9.499338099020386) - r89;
-  const Scalar t46 = (t16*t16);
-  const Scalar t98 = t16*Scalar(2);
-  const Vec r92 = t98*r10;
-  const Vec r93 = t98*r36;
+  const Scalar t43 = t29 * c5 + t31 * s5;
+  const Scalar t44 = t20 - t14 * t15;
+  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16 * t16);
   const Scalar t47 = t25 + t36;
-  const Vec r94 = r53 + r72;
-  const Vec r95 = r54 + r73;
-  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
-  const Scalar t99 = t14*Scalar(2);
-  const Vec r96 = r94*Scalar(9.499338099020386) + (r32*t99 + r92);
-  const Vec r97 = r95*Scalar(9.499338099020386) + (t99*r33 + r93);
-  const Scalar t49 = t37*c5 + t39*s5;
-  const Scalar t100 = t39*c5 - t37*s5;
-  const Vec r98 = r74*c5 + (r78*s5 + t100*r4);
-  const Vec r99 = r75*c5 + r79*s5;
-  const Scalar t50 = t17 + t15*t16;
-  const Vec r100 = r37 + (r34*t16 + t15*r10);
-  const Vec r101 = r38 + (r35*t16 + t15*r36);
-  const Scalar t51 = t49*Scalar(0.019937600644122384)
-      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
-  const Scalar t101 = -t15*Scalar(2);
-  const Vec r102 = r98*Scalar(0.019937600644122384)
-      + (r30*Scalar(0.6504495437466452) + (r34*t101 + r92) - r100*Scalar(1.2240417934037098));
-  const Vec r103 = r99*Scalar(0.019937600644122384)
-      + (r31*Scalar(0.6504495437466452) + (t101*r35 + r93) - r101*Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
-  const Vec r104 = -(r84*Scalar(19.54835681696189) + r88);
-  const Vec r105 = -(r85*Scalar(19.54835681696189) + r89);
-  const Scalar t53 = t18 + t14*t16;
-  const Vec r106 = r39 + (r32*t16 + t14*r10);
-  const Vec r107 = r40 + (r33*t16 + t14*r36);
-  const Scalar t54 = t39*c5 - t37*s5;
-  const Scalar t102 = -(t37*c5 + t39*s5);
-  const Vec r108 = r78*c5 + t102*r4 - r74*s5;
-  const Vec r109 = r79*c5 - r75*s5;
-  const Scalar t55 = t54*Scalar(0.030652032637735575)
-      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
-  const Vec r110 = r108*Scalar(0.030652032637735575)
-      + (r106*Scalar(1.5373982649598217) + r88*Scalar(1.8818397294171718) - r45);
-  const Vec r111 = r109*Scalar(0.030652032637735575)
-      + (r107*Scalar(1.5373982649598217) + r89*Scalar(1.8818397294171718) - r46);
+  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
+  const Scalar t49 = t37 * c5 + t39 * s5;
+  const Scalar t50 = t17 + t15 * t16;
+  const Scalar t51 =
+      t49 * Scalar(0.019937600644122384) +
+      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14 * t16;
+  const Scalar t54 = t39 * c5 - t37 * s5;
+  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
+                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0*t1;
-  const Vec r112 = r10*t0 + r8*t1;
-  const Vec r113 = r11*t0 + r9*t1;
+  const Scalar t56 = t0 * t1;
   const Scalar t57 = qdd[1] - t56;
-  const Vec r114 = -r112;
-  const Vec r115 = -r113;
-  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
-      - t45*s4;
-  const Scalar t103 = -(t45*c4 + t48*s4);
-  const Vec r116 = t103*r3 - r90*s4
-      + (r96*c4 - (r25*Scalar(43.96699320448327) + r114*Scalar(125.2905745300503)));
-  const Vec r117 = r97*c4
-      - (r91*s4 + (r26*Scalar(43.96699320448327) + r115*Scalar(125.2905745300503)));
-  const Scalar t59 = t31*c5 - t29*s5;
-  const Scalar t104 = -(t29*c5 + t31*s5);
-  const Vec r118 = r65*c5 + t104*r4 - r61*s5;
-  const Vec r119 = r66*c5 - r62*s5;
-  const Scalar t60 = (t0*t0) + t11;
-  const Scalar t105 = t0*Scalar(2);
-  const Vec r120 = r8*t105;
-  const Vec r121 = t105*r9 + r27;
-  const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
-  const Vec r122 = r118*Scalar(9.499338099020386)
-      + (r30*Scalar(43.96699320448327) - (r100 + r120*Scalar(125.2905745300503)));
-  const Vec r123 = r119*Scalar(9.499338099020386)
-      + (r31*Scalar(43.96699320448327) - (r101 + r121*Scalar(125.2905745300503)));
-  const Scalar t62 = t45*c4 + t48*s4;
-  const Scalar t106 = t48*c4 - t45*s4;
-  const Vec r124 = r90*c4 + (r96*s4 + t106*r3);
-  const Vec r125 = r91*c4 + r97*s4;
-  const Scalar t63 = t62*Scalar(4.2236983360171765)
-      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
-  const Vec r126 = r124*Scalar(4.2236983360171765)
-      + (r18*Scalar(185.70331603745453) - r16*Scalar(529.1895911612095));
-  const Vec r127 = r125*Scalar(4.2236983360171765)
-      + (r19*Scalar(185.70331603745453) - r17*Scalar(529.1895911612095));
-  const Scalar t107 = -(t51*s4 + t52*c4);
-  const Vec r128 = r102*c4 - r104*s4 + (t107*r3 - r25*Scalar(81.49519703882626));
-  const Vec r129 = r103*c4 - (r105*s4 + r26*Scalar(81.49519703882626));
+  const Scalar t58 =
+      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
+  const Scalar t59 = t31 * c5 - t29 * s5;
+  const Scalar t60 = (t0 * t0) + t11;
+  const Scalar t61 = t59 * Scalar(9.499338099020386) +
+                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45 * c4 + t48 * s4;
+  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
+                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
-      + t52*c4 - t63*x.q[2];
-  const Scalar t108 = t51*c4 - t52*s4;
-  const Vec r130 = r102*s4 + r104*c4
-      + (r18*Scalar(81.49519703882626) - (r15*Scalar(799.301269327399) + r12*Scalar(802.283317398014)) - t63*r2 + t108*r3)
-      - r126*x.q[2];
-  const Vec r131 = r103*s4
-      + (r105*c4 + (r19*Scalar(81.49519703882626) - r13*Scalar(1601.584586725413))) - r127*x.q[2];
-  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
-  const Vec r132 = r41*Scalar(4.584595529790128) - r110 + r116;
-  const Vec r133 = r117 + r42*Scalar(4.584595529790128) - r111;
+  const Scalar t65 = t51 * s4 +
+                     (t6 * Scalar(81.49519703882626) -
+                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
+                     t52 * c4 - t63 * x.q[2];
+  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Vec r134 = r122 - r130*Scalar(1.5373982649598217);
-  const Vec r135 = r123 - r131*Scalar(1.5373982649598217);
-  const Scalar t109 = -(t67*c2 + t66*s2);
-  const Vec r136 = t109*r1 + r132*c2 - r134*s2;
-  const Vec r137 = r133*c2 - r135*s2;
-  const Vec r138 = -r136*Scalar(0.003489948);
-  const Vec r139 = -r137*Scalar(0.003489948);
-  const Scalar t110 = Scalar(0.022662)*x.q[2];
-  const Scalar t111 = t58*Scalar(0.022662);
-  const Vec r140 = r116*t110 + (t111*r2 - r112*Scalar(4.2886030025)) - r128*Scalar(0.00536544);
-  const Vec r141 = r117*t110 - r113*Scalar(4.2886030025) - r129*Scalar(0.00536544);
-  const Vec r142 = -r122*Scalar(0.022662);
-  const Vec r143 = -r123*Scalar(0.022662);
-  const Vec r144 = r110*Scalar(0.003489948);
-  const Vec r145 = r111*Scalar(0.003489948);
-  const Vec r146 = -r84*Scalar(0.1048855356);
-  const Vec r147 = -r85*Scalar(0.1048855356);
-  const Vec r148 = r55*Scalar(0.0003);
-  const Vec r149 = r56*Scalar(0.0003);
-  dtau_dq[0] = r138[0];
-  dtau_dq[1] = r138[1];
-  dtau_dq[2] = r138[2];
-  dtau_dq[3] = r138[3];
-  dtau_dq[4] = r138[4];
-  dtau_dq[5] = r138[5];
-  dtau_dq[6] = r140[0];
-  dtau_dq[7] = r140[1];
-  dtau_dq[8] = r140[2];
-  dtau_dq[9] = r140[3];
-  dtau_dq[10] = r140[4];
-  dtau_dq[11] = r140[5];
-  dtau_dq[12] = r142[0];
-  dtau_dq[13] = r142[1];
-  dtau_dq[14] = r142[2];
-  dtau_dq[15] = r142[3];
-  dtau_dq[16] = r142[4];
-  dtau_dq[17] = r142[5];
-  dtau_dq[18] = r144[0];
-  dtau_dq[19] = r144[1];
-  dtau_dq[20] = r144[2];
-  dtau_dq[21] = r144[3];
-  dtau_dq[22] = r144[4];
-  dtau_dq[23] = r144[5];
-  dtau_dq[24] = r146[0];
-  dtau_dq[25] = r146[1];
-  dtau_dq[26] = r146[2];
-  dtau_dq[27] = r146[3];
-  dtau_dq[28] = r146[4];
-  dtau_dq[29] = r146[5];
-  dtau_dq[30] = r148[0];
-  dtau_dq[31] = r148[1];
-  dtau_dq[32] = r148[2];
-  dtau_dq[33] = r148[3];
-  dtau_dq[34] = r148[4];
-  dtau_dq[35] = r148[5];
-  dtau_dqd[0] = r139[0];
-  dtau_dqd[1] = r139[1];
-  dtau_dqd[2] = r139[2];
-  dtau_dqd[3] = r139[3];
-  dtau_dqd[4] = r139[4];
-  dtau_dqd[5] = r139[5];
-  dtau_dqd[6] = r141[0];
-  dtau_dqd[7] = r141[1];
-  dtau_dqd[8] = r141[2];
-  dtau_dqd[9] = r141[3];
-  dtau_dqd[10] = r141[4];
-  dtau_dqd[11] = r141[5];
-  dtau_dqd[12] = r143[0];
-  dtau_dqd[13] = r143[1];
-  dtau_dqd[14] = r143[2];
-  dtau_dqd[15] = r143[3];
-  dtau_dqd[16] = r143[4];
-  dtau_dqd[17] = r143[5];
-  dtau_dqd[18] = r145[0];
-  dtau_dqd[19] = r145[1];
-  dtau_dqd[20] = r145[2];
-  dtau_dqd[21] = r145[3];
-  dtau_dqd[22] = r145[4];
-  dtau_dqd[23] = r145[5];
-  dtau_dqd[24] = r147[0];
-  dtau_dqd[25] = r147[1];
-  dtau_dqd[26] = r147[2];
-  dtau_dqd[27] = r147[3];
-  dtau_dqd[28] = r147[4];
-  dtau_dqd[29] = r147[5];
-  dtau_dqd[30] = r149[0];
-  dtau_dqd[31] = r149[1];
-  dtau_dqd[32] = r149[2];
-  dtau_dqd[33] = r149[3];
-  dtau_dqd[34] = r149[4];
-  dtau_dqd[35] = r149[5];
-  #elif defined(__AVX__)
+  const Scalar t69 = t58 * Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662) * x.q[2];
+  const Vec r8 = -Scalar(0.003489948) * r0;
+  const Vec r9 = -s2 * r8;
+  const Vec r10 = c2 * r8;
+  const Vec r11 = -r9 * Scalar(1.5373982649598217);
+  const Vec r12 = -Scalar(0.00536544) * r1;
+  const Vec r13 = -r11 * x.q[2];
+  const Vec r14 = r13 * Scalar(4.2236983360171765);
+  const Vec r15 = r9 - Scalar(0.022662) * r2;
+  const Vec r16 = -r15 * Scalar(125.2905745300503);
+  const Scalar t71 = t0 * Scalar(2);
+  const Vec r17 = r15 * Scalar(9.499338099020386);
+  const Vec r18 = r10 + t70 * r1;
+  const Vec r19 = -r18 * Scalar(125.2905745300503);
+  const Vec r20 = -(r19 + Scalar(4.2886030025) * r1);
+  const Vec r21 = Scalar(0.003489948) * r3 - r10;
+  const Vec r22 = r21 * Scalar(0.030652032637735575);
+  const Vec r23 = r21 * Scalar(1.5373982649598217);
+  const Vec r24 = r11 * c4 - s4 * r12;
+  const Vec r25 = r11 * s4 + c4 * r12;
+  const Scalar t72 = -t15 * Scalar(2);
+  const Vec r26 = -(r25 * Scalar(1.2240417934037098) + r15);
+  const Vec r27 = r25 * Scalar(0.019937600644122384);
+  const Vec r28 = r14 * s4 + r18 * c4;
+  const Scalar t73 = t14 * Scalar(2);
+  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Vec r30 = r28 + r25;
+  const Scalar t74 = t16 * Scalar(2);
+  const Vec r31 = r14 * c4 - r18 * s4;
+  const Vec r32 = r21 * Scalar(1.8818397294171718) - r24 - r31;
+  const Vec r33 = r31 * Scalar(9.499338099020386);
+  const Vec r34 = -(r24 * Scalar(19.54835681696189) + Scalar(0.1048855356) * r4);
+  const Vec r35 = r34 * Scalar(0.3160797702977073);
+  const Vec r36 = -r34 * Scalar(0.0010199118437833482);
+  const Vec r37 = r27 * s5 + r22 * c5;
+  const Vec r38 = -(r37 * Scalar(3.7392263540673434) + r36);
+  const Vec r39 = r27 * c5 - r22 * s5;
+  const Scalar t75 = t23 * Scalar(2);
+  const Vec r40 = r29 - r39 * Scalar(984.2161235440387);
+  const Vec r41 = r37 * Scalar(2.8044197655505076) + Scalar(0.0003) * r5;
+  const Vec r42 = r36 * t22 + r39 * t24;
+  const Vec r43 = r42 * Scalar(2.8044197655505076);
+  const Vec r44 = r39 * Scalar(309.90891244601494);
+  const Vec r45 = r33 * s5 + r17 * c5;
+  const Scalar t76 = t22 * Scalar(2);
+  const Vec r46 = r45 - r39;
+  const Scalar t77 = t24 * Scalar(2);
+  const Vec r47 = r33 * c5 + (r37 - r17 * s5);
+  const Vec r48 = r47 + r34;
+  const Vec r49 = -(r47 + r34 * Scalar(1.0038136812451002));
+  const Vec r50 = r41 - r36;
+  const Vec r51 = r29 - r39 * Scalar(980.4768971899714);
+  const Vec r52 = r38 * t22 + r39 * t34 + r40 * t23 + r46 * t77;
+  const Vec r53 = r40 * t24 + r39 * t75 + (r43 + r51 * qd[4]) + r48 * t22;
+  const Vec r54 = r38 * t24 + r36 * t34 + r45 * t76 + (r48 * t23 - r50 * qd[4]);
+  const Vec r55 = r35 * c5 - r21;
+  const Vec r56 = r50 * c5 + (r51 * s5 + r32);
+  const Vec r57 = r10 * Scalar(4.584595529790128) - r56;
+  const Vec r58 = r23 - r49;
+  const Vec r59 = r51 * c5 + r26 - r50 * s5;
+  const Vec r60 = r53 * c5 + (r26 * t15 + r23 * t14 + r30 * t74) + r54 * s5;
+  const Vec r61 = r26 * t16 + r25 * t72 - r32 * t14 - r52 + r59 * qd[3];
+  const Vec r62 = r28 * t73 + r23 * t16 - r32 * t15 - r58 * qd[3] - r53 * s5 + r54 * c5;
+  const Vec r63 = r25 * Scalar(0.6504495437466452) + r15 * Scalar(43.96699320448327) - r35 * s5;
+  const Vec r64 = r63 * Scalar(6.4935064935064934);
+  const Vec r65 = r64 * x.q[2] + r16;
+  const Scalar t78 = Scalar(2) * qd[1];
+  const Vec r66 =
+      r44 * c4 - (r18 * Scalar(43.96699320448327) + r12 * Scalar(81.49519703882626)) + r55 * s4;
+  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
+  const Vec r67 = -r66 * Scalar(6.4935064935064934);
+  const Vec r68 = r64 * t0 - r67 * t1;
+  const Vec r69 = r56 + r66;
+  const Vec r70 =
+      r13 * Scalar(185.70331603745453) + r11 * Scalar(81.49519703882626) - r44 * s4 + r55 * c4;
+  const Scalar t81 = t5 * Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2) * qd[0];
+  const Scalar t83 = t0 * Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
+  const Vec r71 = r70 * t85 - r13 * Scalar(529.1895911612095);
+  const Vec r72 = r58 * c4 - r11 * Scalar(799.301269327399) + r59 * s4 + r71;
+  const Vec r73 = r72 + r63;
+  const Vec r74 = r72 + (r71 - r11 * Scalar(802.283317398014));
+  const Vec r75 = r60 + (r20 * t0 - r67 * t8) + r74 * qd[1];
+  const Vec r76 = r57 * qd[1] + (r64 * t8 + (r20 * t1 + r16 * t71) + r70 * t84) + r68 * x.q[2] +
+                  r61 * c4 + r62 * s4;
+  const Vec r77 = r75 * qd[0] + (t66 * r8 + (r69 * qdd[0] - r63 * Scalar(63.701298701298704)));
+  const Vec r78 = r61 * t0 +
+                  (r58 * t4 + (r55 * t6 + r44 * t10) + t48 * r18 + (r59 * qdd[1] + t45 * r14)) +
+                  r62 * qd[1] + (t51 * r12 + t52 * r11);
+  const Vec r79 = r50 * t20 + (t21 * r35 + t31 * r17) + (r51 * t17 + t29 * r33) +
+                  (t37 * r27 + t39 * r22) + r53 * t16 + r54 * t14;
+  const Vec r80 = r68 * t0 + (r67 * qdd[1] + (r70 * t81 + r64 * t11)) + t69 * r1 - t63 * r11;
+  const Vec r81 = r75 * c2 + r70 * t82 + r76 * s2;
+  const Vec r82 = r57 * t0 + (r65 * t78 + r66 * t79) - r61 * s4 + r62 * c4 + r74 * t1;
+  const Vec r83 = r66 * t80 + r70 * t83;
+  const Vec r84 = r60 + (r59 * t15 - r58 * t14);
+  const Vec r85 = r52 + (r51 * t23 - r50 * t22);
+  const Vec r86 = r76 * qd[0] + (r73 * qdd[0] + r66 * Scalar(63.701298701298704)) - t67 * r8;
+  const Vec r87 = r55 * t10 - r44 * t6 - r58 * qdd[1] + t48 * r14 + (r59 * t4 - t45 * r18) -
+                  r61 * qd[1] + r62 * t0 + (t51 * r11 - t52 * r12);
+  const Vec r88 = r33 * t31 - r35 * t13 - t29 * r17 + r51 * t20 - r50 * t17 - t37 * r22 +
+                  t39 * r27 - r53 * t14 + r54 * t16;
+  const Vec r89 = r86 * c2 - r77 * s2;
+  const Vec r90 = r87 * c4 - r78 * s4;
+  const Vec r91 = r88 * c5 - r79 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r89[0];
+  dtau_dq[2] = r80[0];
+  dtau_dq[3] = r90[0];
+  dtau_dq[4] = r91[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r89[1];
+  dtau_dq[8] = r80[1];
+  dtau_dq[9] = r90[1];
+  dtau_dq[10] = r91[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r89[2];
+  dtau_dq[14] = r80[2];
+  dtau_dq[15] = r90[2];
+  dtau_dq[16] = r91[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r89[3];
+  dtau_dq[20] = r80[3];
+  dtau_dq[21] = r90[3];
+  dtau_dq[22] = r91[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r89[4];
+  dtau_dq[26] = r80[4];
+  dtau_dq[27] = r90[4];
+  dtau_dq[28] = r91[4];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r89[5];
+  dtau_dq[32] = r80[5];
+  dtau_dq[33] = r90[5];
+  dtau_dq[34] = r91[5];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r81[0];
+  dtau_dqd[1] = r82[0];
+  dtau_dqd[2] = r83[0];
+  dtau_dqd[3] = r84[0];
+  dtau_dqd[4] = r85[0];
+  dtau_dqd[5] = r43[0];
+  dtau_dqd[6] = r81[1];
+  dtau_dqd[7] = r82[1];
+  dtau_dqd[8] = r83[1];
+  dtau_dqd[9] = r84[1];
+  dtau_dqd[10] = r85[1];
+  dtau_dqd[11] = r43[1];
+  dtau_dqd[12] = r81[2];
+  dtau_dqd[13] = r82[2];
+  dtau_dqd[14] = r83[2];
+  dtau_dqd[15] = r84[2];
+  dtau_dqd[16] = r85[2];
+  dtau_dqd[17] = r43[2];
+  dtau_dqd[18] = r81[3];
+  dtau_dqd[19] = r82[3];
+  dtau_dqd[20] = r83[3];
+  dtau_dqd[21] = r84[3];
+  dtau_dqd[22] = r85[3];
+  dtau_dqd[23] = r43[3];
+  dtau_dqd[24] = r81[4];
+  dtau_dqd[25] = r82[4];
+  dtau_dqd[26] = r83[4];
+  dtau_dqd[27] = r84[4];
+  dtau_dqd[28] = r85[4];
+  dtau_dqd[29] = r43[4];
+  dtau_dqd[30] = r81[5];
+  dtau_dqd[31] = r82[5];
+  dtau_dqd[32] = r83[5];
+  dtau_dqd[33] = r84[5];
+  dtau_dqd[34] = r85[5];
+  dtau_dqd[35] = r43[5];
+#elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
@@ -4732,1008 +4268,723 @@ void inverse_dynamics_derivatives(
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t69 = c2*qd[0];
-  const Vec r4 = t69*r1;
-  const Vec r5 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t70 = -s2*qd[0];
-  const Vec r6 = t70*r1;
-  const Vec r7 = c2*r0;
-  const Scalar t2 = t1*qd[1];
-  const Vec r8 = r6*qd[1];
-  const Vec r9 = r7*qd[1] + t1*r1;
-  const Scalar t3 = s2*qdd[0];
-  const Scalar t71 = c2*qdd[0];
-  const Vec r10 = t71*r1;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
+  const Scalar t2 = t1 * qd[1];
+  const Scalar t3 = s2 * qdd[0];
   const Scalar t4 = t2 + t3;
-  const Vec r11 = r8 + r10;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Vec r12 = r11 + r8;
-  const Vec r13 = r9*Scalar(2);
-  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
-      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
-  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
-  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
-  const Scalar t74 = t5*Scalar(6.4935064935064934);
-  const Vec r14 = r12*t73 + r4*t72 + t74*r2;
-  const Scalar t75 = -Scalar(2)*qd[0];
-  const Scalar t76 = t0*Scalar(12.987012987012987);
-  const Vec r15 = r13*t73 + (r5*t72 + t75*r0 + t76*r2);
-  const Scalar t7 = c2*qdd[0];
-  const Scalar t77 = -s2*qdd[0];
-  const Vec r16 = t77*r1;
-  const Scalar t8 = t0*x.q[2];
-  const Vec r17 = r4*x.q[2] + t0*r2;
-  const Vec r18 = r5*x.q[2];
-  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
-  const Vec r19 = qdd[1]*r2 - r6*t8 - r17*t1;
-  const Vec r20 = -(r18*t1 + t8*r7);
-  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
-      - t9*Scalar(6.4935064935064934);
-  const Scalar t78 = c2*Scalar(63.701298701298704);
-  const Vec r21 = r16 + t78*r1 - r19*Scalar(6.4935064935064934);
-  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
-  const Vec r22 = t79*r1 + t80*r2 - r20*Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1]*qd[1]);
-  const Scalar t81 = Scalar(2)*qd[1];
-  const Vec r23 = t81*r1;
-  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
-  const Vec r24 = r17*t0 + (r4*t8 + t11*r2);
-  const Vec r25 = r18*t0 + r23*x.q[2] + t8*r5;
-  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
-  const Scalar t82 = s2*Scalar(63.701298701298704);
-  const Vec r26 = r24*Scalar(6.4935064935064934) + (r10 + t82*r1);
-  const Vec r27 = r25*Scalar(6.4935064935064934);
+  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
+                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
+  const Scalar t7 = c2 * qdd[0];
+  const Scalar t8 = t0 * x.q[2];
+  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
+  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
+                     t7 - t9 * Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1] * qd[1]);
+  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
+  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0*s4 + c4*qd[1];
-  const Scalar t83 = t0*c4 - s4*qd[1];
-  const Vec r28 = t83*r3 + r4*s4;
-  const Vec r29 = r5*s4 + c4*r1;
-  const Scalar t15 = t0*c4 - s4*qd[1];
-  const Scalar t84 = -(t0*s4 + c4*qd[1]);
-  const Vec r30 = t84*r3 + r4*c4;
-  const Vec r31 = r5*c4 - s4*r1;
+  const Scalar t14 = t0 * s4 + c4 * qd[1];
+  const Scalar t15 = t0 * c4 - s4 * qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Vec r32 = r7 + r3;
-  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
-  const Scalar t85 = t4*c4 - s4*qdd[1];
-  const Vec r33 = r30*qd[3] + r11*s4 + t85*r3;
-  const Vec r34 = r31*qd[3] + r9*s4 + t15*r3;
-  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
-  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
-  const Vec r35 = r11*c4 - r28*qd[3] + t86*r3;
-  const Vec r36 = r9*c4 - r29*qd[3] - t14*r3;
-  const Scalar t19 = t0*qd[1];
-  const Vec r37 = r4*qd[1];
-  const Vec r38 = r5*qd[1] + t0*r1;
+  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
+  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
+  const Scalar t19 = t0 * qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Vec r39 = r16 - r37;
-  const Vec r40 = -r38;
-  const Scalar t21 = t10*s4 + t6*c4;
-  const Scalar t87 = t10*c4 - t6*s4;
-  const Vec r41 = r14*c4 + r21*s4 + t87*r3;
-  const Vec r42 = r15*c4 + r22*s4;
+  const Scalar t21 = t10 * s4 + t6 * c4;
   // Link 5, outward
-  const Scalar t22 = t14*c5 + t16*s5;
-  const Vec r43 = r28*c5 + r6*s5;
-  const Scalar t88 = t16*c5 - t14*s5;
-  const Vec r44 = t88*r0;
-  const Vec r45 = r29*c5 + r32*s5;
-  const Scalar t23 = t16*c5 - t14*s5;
-  const Vec r46 = r6*c5 - r28*s5;
-  const Scalar t89 = -(t14*c5 + t16*s5);
-  const Vec r47 = t89*r0;
-  const Vec r48 = r32*c5 - r29*s5;
+  const Scalar t22 = t14 * c5 + t16 * s5;
+  const Scalar t23 = t16 * c5 - t14 * s5;
   const Scalar t24 = qd[4] - t15;
-  const Vec r49 = -r30;
-  const Vec r50 = -r31;
-  const Vec r51 = r0;
-  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
-  const Vec r52 = r33*c5 + (r46*qd[4] + r39*s5);
-  const Scalar t90 = t20*c5 - t17*s5;
-  const Vec r53 = t90*r0 + r47*qd[4];
-  const Vec r54 = r34*c5 + (r48*qd[4] + r40*s5);
-  const Vec r55 = t23*r0;
-  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
-  const Vec r56 = r39*c5 - r43*qd[4] - r33*s5;
-  const Scalar t91 = -(t17*c5 + t20*s5);
-  const Vec r57 = t91*r0 - r44*qd[4];
-  const Vec r58 = r40*c5 - r45*qd[4] - r34*s5;
-  const Vec r59 = -t22*r0;
+  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
+  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
   const Scalar t27 = qdd[4] - t18;
-  const Vec r60 = -r35;
-  const Vec r61 = -r36;
-  const Scalar t28 = t22*t23;
-  const Vec r62 = r43*t23 + r46*t22;
-  const Vec r63 = r44*t23 + r47*t22;
-  const Vec r64 = r45*t23 + r48*t22;
+  const Scalar t28 = t22 * t23;
   const Scalar t29 = t28 - t27;
-  const Vec r65 = r62 - r60;
-  const Vec r66 = r64 - r61;
-  const Scalar t30 = (t24*t24);
-  const Scalar t92 = t24*Scalar(2);
-  const Vec r67 = r49*t92;
-  const Vec r68 = t92*r50;
-  const Vec r69 = t92*r51;
-  const Scalar t31 = (t22*t22) + t30;
-  const Scalar t93 = t22*Scalar(2);
-  const Vec r70 = r43*t93 + r67;
-  const Vec r71 = r44*t93;
-  const Vec r72 = t93*r45 + r68;
-  const Scalar t32 = t10*c4 - t6*s4;
-  const Scalar t94 = -(t10*s4 + t6*c4);
-  const Vec r73 = r21*c4 - r14*s4 + t94*r3;
-  const Vec r74 = r22*c4 - r15*s4;
+  const Scalar t30 = (t24 * t24);
+  const Scalar t31 = (t22 * t22) + t30;
+  const Scalar t32 = t10 * c4 - t6 * s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Vec r75 = r1;
-  const Scalar t34 = t33*Scalar(2.8044197655505076);
-  const Vec r76 = r46*Scalar(2.8044197655505076);
-  const Vec r77 = r47*Scalar(2.8044197655505076);
-  const Vec r78 = r48*Scalar(2.8044197655505076);
-  const Vec r79 = Scalar(2.8044197655505076)*r75;
+  const Scalar t34 = t33 * Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23*t24;
-  const Vec r80 = r46*t24 + r49*t23;
-  const Vec r81 = r47*t24;
-  const Vec r82 = r48*t24 + t23*r50;
-  const Vec r83 = t23*r51;
-  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
-      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
-  const Scalar t95 = t23*Scalar(2);
-  const Vec r84 = r46*t95 - r67 + t34*r49 + r76*t24 - r80*Scalar(984.2161235440387)
-      - r52*Scalar(980.4768971899714) + r73*Scalar(309.90891244601494);
-  const Vec r85 = r77*t24 + r47*t95 - r81*Scalar(984.2161235440387) - r53*Scalar(980.4768971899714);
-  const Vec r86 = r74*Scalar(309.90891244601494) - r54*Scalar(980.4768971899714)
-      + (r78*t24 - r68 + t95*r48 + (t34*r50 - r82*Scalar(984.2161235440387)));
-  const Vec r87 = t24*r79 - r69 - (r55*Scalar(980.4768971899714) + r83*Scalar(984.2161235440387))
-      + t34*r51;
-  const Scalar t38 = t22*t24;
-  const Vec r88 = r43*t24 + r49*t22;
-  const Vec r89 = r44*t24;
-  const Vec r90 = r45*t24 + t22*r50;
-  const Vec r91 = t22*r51;
-  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Vec r92 = r56*Scalar(2.8044197655505076) + (r65 - r88*Scalar(3.7392263540673434));
-  const Vec r93 = r57*Scalar(2.8044197655505076) + (r63 - r89*Scalar(3.7392263540673434));
-  const Vec r94 = r58*Scalar(2.8044197655505076) + (r66 - r90*Scalar(3.7392263540673434));
-  const Vec r95 = r59*Scalar(2.8044197655505076) - r91*Scalar(3.7392263540673434);
-  const Scalar t40 = t34*t22 - (t26 + t38);
-  const Vec r96 = r76*t22 + r43*t34 - (r56 + r88);
-  const Vec r97 = r77*t22 - r89 + t34*r44 - r57;
-  const Vec r98 = r78*t22 - r90 - r58 + t34*r45;
-  const Vec r99 = t22*r79 - (r59 + r91);
-  const Scalar t41 = t21*c5 - t13*s5;
-  const Vec r100 = r41*c5 - r26*s5;
-  const Scalar t96 = -(t21*s5 + t13*c5);
-  const Vec r101 = t96*r0;
-  const Vec r102 = r42*c5 - r27*s5;
-  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
-      + t41*Scalar(0.3160797702977073);
-  const Vec r103 = r100*Scalar(0.3160797702977073)
-      + (r62 - r60*Scalar(1.0038136812451002) - r96*Scalar(0.0010199118437833482));
-  const Vec r104 = r101*Scalar(0.3160797702977073) + r63 - r97*Scalar(0.0010199118437833482);
-  const Vec r105 = r102*Scalar(0.3160797702977073) + (r64 - r61*Scalar(1.0038136812451002))
-      - r98*Scalar(0.0010199118437833482);
-  const Vec r106 = -r99*Scalar(0.0010199118437833482);
+  const Scalar t36 = t23 * t24;
+  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
+                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
+  const Scalar t38 = t22 * t24;
+  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
+  const Scalar t40 = t34 * t22 - (t26 + t38);
+  const Scalar t41 = t21 * c5 - t13 * s5;
+  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
+                     t41 * Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29*c5 + t31*s5;
-  const Vec r107 = r65*c5 + r70*s5;
-  const Scalar t97 = t31*c5 - t29*s5;
-  const Vec r108 = t97*r0 + (r63*c5 + r71*s5);
-  const Vec r109 = r66*c5 + r72*s5;
-  const Vec r110 = r69*s5;
-  const Scalar t44 = t20 - t14*t15;
-  const Vec r111 = r39 - r28*t15 - r30*t14;
-  const Vec r112 = r40 - r29*t15 - r31*t14;
-  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
-  const Vec r113 = r107*Scalar(9.499338099020386) - r111;
-  const Vec r114 = r108*Scalar(9.499338099020386);
-  const Vec r115 = r109*Scalar(9.499338099020386) - r112;
-  const Vec r116 = r110*Scalar(9.499338099020386);
-  const Scalar t46 = (t16*t16);
-  const Scalar t98 = t16*Scalar(2);
-  const Vec r117 = t98*r6;
-  const Vec r118 = t98*r32;
+  const Scalar t43 = t29 * c5 + t31 * s5;
+  const Scalar t44 = t20 - t14 * t15;
+  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16 * t16);
   const Scalar t47 = t25 + t36;
-  const Vec r119 = r52 + r80;
-  const Vec r120 = r53 + r81;
-  const Vec r121 = r54 + r82;
-  const Vec r122 = r55 + r83;
-  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
-  const Scalar t99 = t14*Scalar(2);
-  const Vec r123 = r119*Scalar(9.499338099020386) + (r28*t99 + r117);
-  const Vec r124 = r120*Scalar(9.499338099020386);
-  const Vec r125 = r121*Scalar(9.499338099020386) + (t99*r29 + r118);
-  const Vec r126 = r122*Scalar(9.499338099020386);
-  const Scalar t49 = t37*c5 + t39*s5;
-  const Vec r127 = r84*c5 + r92*s5;
-  const Scalar t100 = t39*c5 - t37*s5;
-  const Vec r128 = r85*c5 + r93*s5 + t100*r0;
-  const Vec r129 = r86*c5 + r94*s5;
-  const Vec r130 = r87*c5 + r95*s5;
-  const Scalar t50 = t17 + t15*t16;
-  const Vec r131 = r33 + (r30*t16 + t15*r6);
-  const Vec r132 = r34 + (r31*t16 + t15*r32);
-  const Scalar t51 = t49*Scalar(0.019937600644122384)
-      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
-  const Scalar t101 = -t15*Scalar(2);
-  const Vec r133 = r127*Scalar(0.019937600644122384)
-      + (r26*Scalar(0.6504495437466452) + (r30*t101 + r117) - r131*Scalar(1.2240417934037098));
-  const Vec r134 = r128*Scalar(0.019937600644122384);
-  const Vec r135 = r129*Scalar(0.019937600644122384)
-      + (r27*Scalar(0.6504495437466452) + (t101*r31 + r118) - r132*Scalar(1.2240417934037098));
-  const Vec r136 = r130*Scalar(0.019937600644122384);
-  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
-  const Vec r137 = -(r103*Scalar(19.54835681696189) + r111);
-  const Vec r138 = -r104*Scalar(19.54835681696189);
-  const Vec r139 = -(r105*Scalar(19.54835681696189) + r112);
-  const Vec r140 = -r106*Scalar(19.54835681696189);
-  const Scalar t53 = t18 + t14*t16;
-  const Vec r141 = r35 + (r28*t16 + t14*r6);
-  const Vec r142 = r36 + (r29*t16 + t14*r32);
-  const Scalar t54 = t39*c5 - t37*s5;
-  const Vec r143 = r92*c5 - r84*s5;
-  const Scalar t102 = -(t37*c5 + t39*s5);
-  const Vec r144 = r93*c5 - r85*s5 + t102*r0;
-  const Vec r145 = r94*c5 - r86*s5;
-  const Vec r146 = r95*c5 - r87*s5;
-  const Scalar t55 = t54*Scalar(0.030652032637735575)
-      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
-  const Vec r147 = r143*Scalar(0.030652032637735575)
-      + (r141*Scalar(1.5373982649598217) + r111*Scalar(1.8818397294171718) - r41);
-  const Vec r148 = r144*Scalar(0.030652032637735575);
-  const Vec r149 = r145*Scalar(0.030652032637735575)
-      + (r142*Scalar(1.5373982649598217) + r112*Scalar(1.8818397294171718) - r42);
-  const Vec r150 = r146*Scalar(0.030652032637735575);
+  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
+  const Scalar t49 = t37 * c5 + t39 * s5;
+  const Scalar t50 = t17 + t15 * t16;
+  const Scalar t51 =
+      t49 * Scalar(0.019937600644122384) +
+      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14 * t16;
+  const Scalar t54 = t39 * c5 - t37 * s5;
+  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
+                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0*t1;
-  const Vec r151 = r4*t1 + r6*t0;
-  const Vec r152 = r5*t1 + r7*t0;
+  const Scalar t56 = t0 * t1;
   const Scalar t57 = qdd[1] - t56;
-  const Vec r153 = -r151;
-  const Vec r154 = -r152;
-  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
-      - t45*s4;
-  const Scalar t103 = -(t45*c4 + t48*s4);
-  const Vec r155 = r123*c4 - (r21*Scalar(43.96699320448327) + r153*Scalar(125.2905745300503))
-      - r113*s4 + t103*r3;
-  const Vec r156 = r124*c4 - r114*s4;
-  const Vec r157 = r125*c4 - (r22*Scalar(43.96699320448327) + r154*Scalar(125.2905745300503))
-      - r115*s4;
-  const Vec r158 = r126*c4 - r116*s4;
-  const Scalar t59 = t31*c5 - t29*s5;
-  const Vec r159 = r70*c5 - r65*s5;
-  const Scalar t104 = -(t29*c5 + t31*s5);
-  const Vec r160 = t104*r0 + (r71*c5 - r63*s5);
-  const Vec r161 = r72*c5 - r66*s5;
-  const Vec r162 = r69*c5;
-  const Scalar t60 = (t0*t0) + t11;
-  const Scalar t105 = t0*Scalar(2);
-  const Vec r163 = r4*t105;
-  const Vec r164 = t105*r5 + r23;
-  const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
-  const Vec r165 = r159*Scalar(9.499338099020386)
-      + (r26*Scalar(43.96699320448327) - (r131 + r163*Scalar(125.2905745300503)));
-  const Vec r166 = r160*Scalar(9.499338099020386);
-  const Vec r167 = r161*Scalar(9.499338099020386)
-      + (r27*Scalar(43.96699320448327) - (r132 + r164*Scalar(125.2905745300503)));
-  const Vec r168 = r162*Scalar(9.499338099020386);
-  const Scalar t62 = t45*c4 + t48*s4;
-  const Scalar t106 = t48*c4 - t45*s4;
-  const Vec r169 = r113*c4 + r123*s4 + t106*r3;
-  const Vec r170 = r114*c4 + r124*s4;
-  const Vec r171 = r115*c4 + r125*s4;
-  const Vec r172 = r116*c4 + r126*s4;
-  const Scalar t63 = t62*Scalar(4.2236983360171765)
-      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
-  const Vec r173 = r169*Scalar(4.2236983360171765)
-      + (r14*Scalar(185.70331603745453) - r12*Scalar(529.1895911612095));
-  const Vec r174 = r170*Scalar(4.2236983360171765);
-  const Vec r175 = r171*Scalar(4.2236983360171765)
-      + (r15*Scalar(185.70331603745453) - r13*Scalar(529.1895911612095));
-  const Vec r176 = r172*Scalar(4.2236983360171765);
-  const Scalar t107 = -(t51*s4 + t52*c4);
-  const Vec r177 = r133*c4 + t107*r3 - (r137*s4 + r21*Scalar(81.49519703882626));
-  const Vec r178 = r134*c4 - r138*s4;
-  const Vec r179 = r135*c4 - r22*Scalar(81.49519703882626) - r139*s4;
-  const Vec r180 = r136*c4 - r140*s4;
+  const Scalar t58 =
+      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
+  const Scalar t59 = t31 * c5 - t29 * s5;
+  const Scalar t60 = (t0 * t0) + t11;
+  const Scalar t61 = t59 * Scalar(9.499338099020386) +
+                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45 * c4 + t48 * s4;
+  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
+                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
-      + t52*c4 - t63*x.q[2];
-  const Scalar t108 = t51*c4 - t52*s4;
-  const Vec r181 = r133*s4 + t108*r3
-      + (r137*c4 + (r14*Scalar(81.49519703882626) - (r11*Scalar(799.301269327399) + r8*Scalar(802.283317398014)) - t63*r2))
-      - r173*x.q[2];
-  const Vec r182 = r134*s4 + r138*c4 - r174*x.q[2];
-  const Vec r183 = r135*s4 + (r15*Scalar(81.49519703882626) - r9*Scalar(1601.584586725413))
-      + r139*c4 - r175*x.q[2];
-  const Vec r184 = r136*s4 + (r140*c4 - r176*x.q[2]);
-  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
-  const Vec r185 = r155 + r37*Scalar(4.584595529790128) - r147;
-  const Vec r186 = r156 - r148;
-  const Vec r187 = r157 + r38*Scalar(4.584595529790128) - r149;
-  const Vec r188 = r158 - r150;
+  const Scalar t65 = t51 * s4 +
+                     (t6 * Scalar(81.49519703882626) -
+                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
+                     t52 * c4 - t63 * x.q[2];
+  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Vec r189 = r165 - r181*Scalar(1.5373982649598217);
-  const Vec r190 = r166 - r182*Scalar(1.5373982649598217);
-  const Vec r191 = r167 - r183*Scalar(1.5373982649598217);
-  const Vec r192 = r168 - r184*Scalar(1.5373982649598217);
-  const Scalar t109 = -(t67*c2 + t66*s2);
-  const Vec r193 = t109*r1 + r185*c2 - r189*s2;
-  const Vec r194 = r186*c2 - r190*s2;
-  const Vec r195 = r187*c2 - r191*s2;
-  const Vec r196 = r188*c2 - r192*s2;
-  const Vec r197 = -r193*Scalar(0.003489948);
-  const Vec r198 = -r194*Scalar(0.003489948);
-  const Vec r199 = -r195*Scalar(0.003489948);
-  const Vec r200 = -r196*Scalar(0.003489948);
-  const Scalar t110 = Scalar(0.022662)*x.q[2];
-  const Scalar t111 = t58*Scalar(0.022662);
-  const Vec r201 = r155*t110 + (t111*r2 - r151*Scalar(4.2886030025)) - r177*Scalar(0.00536544);
-  const Vec r202 = r156*t110 - r178*Scalar(0.00536544);
-  const Vec r203 = r157*t110 - r152*Scalar(4.2886030025) - r179*Scalar(0.00536544);
-  const Vec r204 = r158*t110 - r180*Scalar(0.00536544);
-  const Vec r205 = -r165*Scalar(0.022662);
-  const Vec r206 = -r166*Scalar(0.022662);
-  const Vec r207 = -r167*Scalar(0.022662);
-  const Vec r208 = -r168*Scalar(0.022662);
-  const Vec r209 = r147*Scalar(0.003489948);
-  const Vec r210 = r148*Scalar(0.003489948);
-  const Vec r211 = r149*Scalar(0.003489948);
-  const Vec r212 = r150*Scalar(0.003489948);
-  const Vec r213 = -r103*Scalar(0.1048855356);
-  const Vec r214 = -r104*Scalar(0.1048855356);
-  const Vec r215 = -r105*Scalar(0.1048855356);
-  const Vec r216 = -r106*Scalar(0.1048855356);
-  const Vec r217 = r56*Scalar(0.0003);
-  const Vec r218 = r57*Scalar(0.0003);
-  const Vec r219 = r58*Scalar(0.0003);
-  const Vec r220 = r59*Scalar(0.0003);
-  dtau_dq[0] = r197[0];
-  dtau_dq[1] = r197[1];
-  dtau_dq[2] = r197[2];
-  dtau_dq[3] = r197[3];
-  dtau_dq[4] = r198[0];
-  dtau_dq[5] = r198[1];
-  dtau_dq[6] = r201[0];
-  dtau_dq[7] = r201[1];
-  dtau_dq[8] = r201[2];
-  dtau_dq[9] = r201[3];
-  dtau_dq[10] = r202[0];
-  dtau_dq[11] = r202[1];
-  dtau_dq[12] = r205[0];
-  dtau_dq[13] = r205[1];
-  dtau_dq[14] = r205[2];
-  dtau_dq[15] = r205[3];
-  dtau_dq[16] = r206[0];
-  dtau_dq[17] = r206[1];
-  dtau_dq[18] = r209[0];
-  dtau_dq[19] = r209[1];
-  dtau_dq[20] = r209[2];
-  dtau_dq[21] = r209[3];
-  dtau_dq[22] = r210[0];
-  dtau_dq[23] = r210[1];
-  dtau_dq[24] = r213[0];
-  dtau_dq[25] = r213[1];
-  dtau_dq[26] = r213[2];
-  dtau_dq[27] = r213[3];
-  dtau_dq[28] = r214[0];
-  dtau_dq[29] = r214[1];
-  dtau_dq[30] = r217[0];
-  dtau_dq[31] = r217[1];
-  dtau_dq[32] = r217[2];
-  dtau_dq[33] = r217[3];
-  dtau_dq[34] = r218[0];
-  dtau_dq[35] = r218[1];
-  dtau_dqd[0] = r199[0];
-  dtau_dqd[1] = r199[1];
-  dtau_dqd[2] = r199[2];
-  dtau_dqd[3] = r199[3];
-  dtau_dqd[4] = r200[0];
-  dtau_dqd[5] = r200[1];
-  dtau_dqd[6] = r203[0];
-  dtau_dqd[7] = r203[1];
-  dtau_dqd[8] = r203[2];
-  dtau_dqd[9] = r203[3];
-  dtau_dqd[10] = r204[0];
-  dtau_dqd[11] = r204[1];
-  dtau_dqd[12] = r207[0];
-  dtau_dqd[13] = r207[1];
-  dtau_dqd[14] = r207[2];
-  dtau_dqd[15] = r207[3];
-  dtau_dqd[16] = r208[0];
-  dtau_dqd[17] = r208[1];
-  dtau_dqd[18] = r211[0];
-  dtau_dqd[19] = r211[1];
-  dtau_dqd[20] = r211[2];
-  dtau_dqd[21] = r211[3];
-  dtau_dqd[22] = r212[0];
-  dtau_dqd[23] = r212[1];
-  dtau_dqd[24] = r215[0];
-  dtau_dqd[25] = r215[1];
-  dtau_dqd[26] = r215[2];
-  dtau_dqd[27] = r215[3];
-  dtau_dqd[28] = r216[0];
-  dtau_dqd[29] = r216[1];
-  dtau_dqd[30] = r219[0];
-  dtau_dqd[31] = r219[1];
-  dtau_dqd[32] = r219[2];
-  dtau_dqd[33] = r219[3];
-  dtau_dqd[34] = r220[0];
-  dtau_dqd[35] = r220[1];
-  #else
+  const Scalar t69 = t58 * Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662) * x.q[2];
+  const Vec r4 = -Scalar(0.003489948) * r0;
+  const Vec r5 = -s2 * r4;
+  const Vec r6 = c2 * r4;
+  const Vec r7 = -r5 * Scalar(1.5373982649598217);
+  const Vec r8 = -Scalar(0.00536544) * r1;
+  const Vec r9 = -r7 * x.q[2];
+  const Vec r10 = r9 * Scalar(4.2236983360171765);
+  const Vec r11 = r5 - Scalar(0.022662) * r2;
+  const Vec r12 = -r11 * Scalar(125.2905745300503);
+  const Scalar t71 = t0 * Scalar(2);
+  const Vec r13 = r11 * Scalar(9.499338099020386);
+  const Vec r14 = r6 + t70 * r1;
+  const Vec r15 = -r14 * Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
+  const Vec r17 = Scalar(0.003489948) * r3 - r6;
+  const Vec r18 = r17 * Scalar(0.030652032637735575);
+  const Vec r19 = r17 * Scalar(1.5373982649598217);
+  const Vec r20 = r7 * c4 - s4 * r8;
+  const Vec r21 = r7 * s4 + c4 * r8;
+  const Scalar t72 = -t15 * Scalar(2);
+  const Vec r22 = -(r21 * Scalar(1.2240417934037098) + r11);
+  const Vec r23 = r21 * Scalar(0.019937600644122384);
+  const Vec r24 = r10 * s4 + r14 * c4;
+  const Scalar t73 = t14 * Scalar(2);
+  const Vec r25 = r24 * Scalar(9.499338099020386);
+  const Vec r26 = r24 + r21;
+  const Scalar t74 = t16 * Scalar(2);
+  const Vec r27 = r10 * c4 - r14 * s4;
+  const Vec r28 = r17 * Scalar(1.8818397294171718) - r20 - r27;
+  const Vec r29 = r27 * Scalar(9.499338099020386);
+  const Vec r30 = -r20 * Scalar(19.54835681696189);
+  const Vec r31 = -Scalar(0.1048855356) * r0;
+  const Vec r32 = r30 * Scalar(0.3160797702977073);
+  const Vec r33 = r31 * Scalar(0.3160797702977073);
+  const Vec r34 = -r30 * Scalar(0.0010199118437833482);
+  const Vec r35 = -r31 * Scalar(0.0010199118437833482);
+  const Vec r36 = r23 * s5 + r18 * c5;
+  const Vec r37 = -(r36 * Scalar(3.7392263540673434) + r34);
+  const Vec r38 = -r35;
+  const Vec r39 = r23 * c5 - r18 * s5;
+  const Scalar t75 = t23 * Scalar(2);
+  const Vec r40 = r25 - r39 * Scalar(984.2161235440387);
+  const Vec r41 = r36 * Scalar(2.8044197655505076);
+  const Vec r42 = Scalar(0.0003) * r1;
+  const Vec r43 = r39 * t24 + r34 * t22;
+  const Vec r44 = t22 * r35;
+  const Vec r45 = r43 * Scalar(2.8044197655505076);
+  const Vec r46 = r44 * Scalar(2.8044197655505076);
+  const Vec r47 = r39 * Scalar(309.90891244601494);
+  const Vec r48 = r29 * s5 + r13 * c5;
+  const Scalar t76 = t22 * Scalar(2);
+  const Vec r49 = r48 - r39;
+  const Scalar t77 = t24 * Scalar(2);
+  const Vec r50 = r29 * c5 + (r36 - r13 * s5);
+  const Vec r51 = r50 + r30;
+  const Vec r52 = -(r50 + r30 * Scalar(1.0038136812451002));
+  const Vec r53 = -r31 * Scalar(1.0038136812451002);
+  const Vec r54 = r41 - r34;
+  const Vec r55 = r42 - r35;
+  const Vec r56 = r25 - r39 * Scalar(980.4768971899714);
+  const Vec r57 = r37 * t22 + r39 * t34 + r40 * t23 + r49 * t77;
+  const Vec r58 = t22 * r38;
+  const Vec r59 = r40 * t24 + r39 * t75 + (r45 + r56 * qd[4]) + r51 * t22;
+  const Vec r60 = r46 + t22 * r31;
+  const Vec r61 = r37 * t24 + t34 * r34 + (r48 * t76 - r54 * qd[4]) + r51 * t23;
+  const Vec r62 = t34 * r35 + (t23 * r31 + (t24 * r38 - r55 * qd[4]));
+  const Vec r63 = r32 * c5 - r17;
+  const Vec r64 = c5 * r33;
+  const Vec r65 = r54 * c5 + r28 + r56 * s5;
+  const Vec r66 = c5 * r55;
+  const Vec r67 = r6 * Scalar(4.584595529790128) - r65;
+  const Vec r68 = -r66;
+  const Vec r69 = r19 - r52;
+  const Vec r70 = -r53;
+  const Vec r71 = r22 - r54 * s5 + r56 * c5;
+  const Vec r72 = -s5 * r55;
+  const Vec r73 = r59 * c5 + (r22 * t15 + r19 * t14 + r26 * t74) + r61 * s5;
+  const Vec r74 = r62 * s5 + r60 * c5;
+  const Vec r75 = r22 * t16 + r21 * t72 - r28 * t14 - r57 + r71 * qd[3];
+  const Vec r76 = r72 * qd[3] - r58;
+  const Vec r77 = r24 * t73 + r19 * t16 - r28 * t15 - r69 * qd[3] - r59 * s5 + r61 * c5;
+  const Vec r78 = r62 * c5 - (r60 * s5 + r70 * qd[3]);
+  const Vec r79 = r21 * Scalar(0.6504495437466452) + r11 * Scalar(43.96699320448327) - r32 * s5;
+  const Vec r80 = -s5 * r33;
+  const Vec r81 = r79 * Scalar(6.4935064935064934);
+  const Vec r82 = r80 * Scalar(6.4935064935064934);
+  const Vec r83 = r81 * x.q[2] + r12;
+  const Vec r84 = r82 * x.q[2];
+  const Scalar t78 = Scalar(2) * qd[1];
+  const Vec r85 =
+      r47 * c4 - (r14 * Scalar(43.96699320448327) + r8 * Scalar(81.49519703882626)) + r63 * s4;
+  const Vec r86 = r64 * s4;
+  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
+  const Vec r87 = -r85 * Scalar(6.4935064935064934);
+  const Vec r88 = -r86 * Scalar(6.4935064935064934);
+  const Vec r89 = r81 * t0 - r87 * t1;
+  const Vec r90 = r82 * t0 - r88 * t1;
+  const Vec r91 = r65 + r85;
+  const Vec r92 = r86 + r66;
+  const Vec r93 =
+      r9 * Scalar(185.70331603745453) + r7 * Scalar(81.49519703882626) - r47 * s4 + r63 * c4;
+  const Vec r94 = r64 * c4;
+  const Scalar t81 = t5 * Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2) * qd[0];
+  const Scalar t83 = t0 * Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
+  const Vec r95 = r93 * t85 - r9 * Scalar(529.1895911612095);
+  const Vec r96 = r94 * t85;
+  const Vec r97 = r69 * c4 - r7 * Scalar(799.301269327399) + r71 * s4 + r95;
+  const Vec r98 = r72 * s4 + c4 * r70 + r96;
+  const Vec r99 = r97 + r79;
+  const Vec r100 = r98 + r80;
+  const Vec r101 = r97 + (r95 - r7 * Scalar(802.283317398014));
+  const Vec r102 = r98 + r96;
+  const Vec r103 = r101 * qd[1] + (r73 + (r16 * t0 - r87 * t8));
+  const Vec r104 = r74 + (r102 * qd[1] - r88 * t8);
+  const Vec r105 = r67 * qd[1] + (r93 * t84 + (r81 * t8 + (r16 * t1 + r12 * t71))) + r89 * x.q[2] +
+                   r75 * c4 + r77 * s4;
+  const Vec r106 = r78 * s4 + (r76 * c4 + (r90 * x.q[2] + (r82 * t8 + r68 * qd[1] + r94 * t84)));
+  const Vec r107 = r103 * qd[0] + (t66 * r4 + (r91 * qdd[0] - r79 * Scalar(63.701298701298704)));
+  const Vec r108 = r104 * qd[0] + (r92 * qdd[0] - r80 * Scalar(63.701298701298704));
+  const Vec r109 = r75 * t0 +
+                   (r69 * t4 + (r47 * t10 + r63 * t6) + t48 * r14 + (r71 * qdd[1] + t45 * r10)) +
+                   r77 * qd[1] + (t51 * r8 + t52 * r7);
+  const Vec r110 = r78 * qd[1] + (r76 * t0 + (t6 * r64 + (t4 * r70 + r72 * qdd[1])));
+  const Vec r111 = r54 * t20 + t29 * r29 + (r56 * t17 + (t21 * r32 + t31 * r13)) + t37 * r23 +
+                   t39 * r18 + r59 * t16 + r61 * t14;
+  const Vec r112 = r60 * t16 + t20 * r55 + t21 * r33 + r62 * t14;
+  const Vec r113 = r89 * t0 + (r87 * qdd[1] + (r93 * t81 + r81 * t11)) + t69 * r1 - t63 * r7;
+  const Vec r114 = r90 * t0 + (r88 * qdd[1] + r82 * t11) + t81 * r94;
+  const Vec r115 = r103 * c2 + r93 * t82 + r105 * s2;
+  const Vec r116 = r104 * c2 + r94 * t82 + r106 * s2;
+  const Vec r117 = r101 * t1 + (r67 * t0 + (r83 * t78 + r85 * t79) - r75 * s4) + r77 * c4;
+  const Vec r118 = r78 * c4 + (r102 * t1 + (r84 * t78 + (r86 * t79 + r68 * t0)) - r76 * s4);
+  const Vec r119 = r85 * t80 + r93 * t83;
+  const Vec r120 = r86 * t80 + r94 * t83;
+  const Vec r121 = r73 + (r71 * t15 - r69 * t14);
+  const Vec r122 = r74 + (t15 * r72 - t14 * r70);
+  const Vec r123 = r57 + (r56 * t23 - r54 * t22);
+  const Vec r124 = r58 - t22 * r55;
+  const Vec r125 = r105 * qd[0] + (r99 * qdd[0] + r85 * Scalar(63.701298701298704)) - t67 * r4;
+  const Vec r126 = r106 * qd[0] + (r100 * qdd[0] + r86 * Scalar(63.701298701298704));
+  const Vec r127 = r63 * t10 - r47 * t6 - r69 * qdd[1] + t48 * r10 + (r71 * t4 - t45 * r14) -
+                   r75 * qd[1] + r77 * t0 + (t51 * r7 - t52 * r8);
+  const Vec r128 = r78 * t0 + (t10 * r64 + (t4 * r72 - r70 * qdd[1]) - r76 * qd[1]);
+  const Vec r129 = r29 * t31 - r32 * t13 - t29 * r13 - r54 * t17 + r56 * t20 - t37 * r18 +
+                   t39 * r23 - r59 * t14 + r61 * t16;
+  const Vec r130 = r62 * t16 - (r60 * t14 + (t13 * r33 + t17 * r55));
+  const Vec r131 = r125 * c2 - r107 * s2;
+  const Vec r132 = r126 * c2 - r108 * s2;
+  const Vec r133 = r127 * c4 - r109 * s4;
+  const Vec r134 = r128 * c4 - r110 * s4;
+  const Vec r135 = r129 * c5 - r111 * s5;
+  const Vec r136 = r130 * c5 - r112 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r131[0];
+  dtau_dq[2] = r113[0];
+  dtau_dq[3] = r133[0];
+  dtau_dq[4] = r135[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r131[1];
+  dtau_dq[8] = r113[1];
+  dtau_dq[9] = r133[1];
+  dtau_dq[10] = r135[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r131[2];
+  dtau_dq[14] = r113[2];
+  dtau_dq[15] = r133[2];
+  dtau_dq[16] = r135[2];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r131[3];
+  dtau_dq[20] = r113[3];
+  dtau_dq[21] = r133[3];
+  dtau_dq[22] = r135[3];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r132[0];
+  dtau_dq[26] = r114[0];
+  dtau_dq[27] = r134[0];
+  dtau_dq[28] = r136[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r132[1];
+  dtau_dq[32] = r114[1];
+  dtau_dq[33] = r134[1];
+  dtau_dq[34] = r136[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r115[0];
+  dtau_dqd[1] = r117[0];
+  dtau_dqd[2] = r119[0];
+  dtau_dqd[3] = r121[0];
+  dtau_dqd[4] = r123[0];
+  dtau_dqd[5] = r45[0];
+  dtau_dqd[6] = r115[1];
+  dtau_dqd[7] = r117[1];
+  dtau_dqd[8] = r119[1];
+  dtau_dqd[9] = r121[1];
+  dtau_dqd[10] = r123[1];
+  dtau_dqd[11] = r45[1];
+  dtau_dqd[12] = r115[2];
+  dtau_dqd[13] = r117[2];
+  dtau_dqd[14] = r119[2];
+  dtau_dqd[15] = r121[2];
+  dtau_dqd[16] = r123[2];
+  dtau_dqd[17] = r45[2];
+  dtau_dqd[18] = r115[3];
+  dtau_dqd[19] = r117[3];
+  dtau_dqd[20] = r119[3];
+  dtau_dqd[21] = r121[3];
+  dtau_dqd[22] = r123[3];
+  dtau_dqd[23] = r45[3];
+  dtau_dqd[24] = r116[0];
+  dtau_dqd[25] = r118[0];
+  dtau_dqd[26] = r120[0];
+  dtau_dqd[27] = r122[0];
+  dtau_dqd[28] = r124[0];
+  dtau_dqd[29] = r46[0];
+  dtau_dqd[30] = r116[1];
+  dtau_dqd[31] = r118[1];
+  dtau_dqd[32] = r120[1];
+  dtau_dqd[33] = r122[1];
+  dtau_dqd[34] = r124[1];
+  dtau_dqd[35] = r46[1];
+#else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2*qd[0];
-  const Scalar t69 = c2*qd[0];
-  const Vec r2 = t69*r1;
-  const Vec r3 = s2*r0;
-  const Scalar t1 = c2*qd[0];
-  const Scalar t70 = -s2*qd[0];
-  const Vec r4 = t70*r1;
-  const Vec r5 = c2*r0;
-  const Scalar t2 = t1*qd[1];
-  const Vec r6 = r4*qd[1];
-  const Vec r7 = r5*qd[1] + t1*r1;
-  const Scalar t3 = s2*qdd[0];
-  const Scalar t71 = c2*qdd[0];
-  const Vec r8 = t71*r1;
+  const Scalar t0 = s2 * qd[0];
+  const Scalar t1 = c2 * qd[0];
+  const Scalar t2 = t1 * qd[1];
+  const Scalar t3 = s2 * qdd[0];
   const Scalar t4 = t2 + t3;
-  const Vec r9 = r6 + r8;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Vec r10 = r9 + r6;
-  const Vec r11 = r7*Scalar(2);
-  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
-      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
-  const Scalar t72 = Scalar(12.987012987012987)*qd[2];
-  const Scalar t73 = Scalar(6.4935064935064934)*x.q[2];
-  const Vec r12 = r10*t73 + r2*t72;
-  const Scalar t74 = t5*Scalar(6.4935064935064934);
-  const Vec r13 = t74*r0;
-  const Scalar t75 = -Scalar(2)*qd[0];
-  const Vec r14 = r11*t73 + (r3*t72 + t75*r0);
-  const Scalar t76 = t0*Scalar(12.987012987012987);
-  const Vec r15 = t76*r0;
-  const Scalar t7 = c2*qdd[0];
-  const Scalar t77 = -s2*qdd[0];
-  const Vec r16 = t77*r1;
-  const Scalar t8 = t0*x.q[2];
-  const Vec r17 = r2*x.q[2];
-  const Vec r18 = t0*r0;
-  const Vec r19 = r3*x.q[2];
-  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
-  const Vec r20 = -(r17*t1 + r4*t8);
-  const Vec r21 = qdd[1]*r0 - r18*t1;
-  const Vec r22 = -(r19*t1 + t8*r5);
-  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
-      - t9*Scalar(6.4935064935064934);
-  const Scalar t78 = c2*Scalar(63.701298701298704);
-  const Vec r23 = r16 + t78*r1 - r20*Scalar(6.4935064935064934);
-  const Vec r24 = -r21*Scalar(6.4935064935064934);
-  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
-  const Vec r25 = t79*r1 - r22*Scalar(6.4935064935064934);
-  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
-  const Vec r26 = t80*r0;
-  const Scalar t11 = (qd[1]*qd[1]);
-  const Scalar t81 = Scalar(2)*qd[1];
-  const Vec r27 = t81*r1;
-  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
-  const Vec r28 = r17*t0 + r2*t8;
-  const Vec r29 = r18*t0 + t11*r0;
-  const Vec r30 = r19*t0 + r27*x.q[2] + t8*r3;
-  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
-  const Scalar t82 = s2*Scalar(63.701298701298704);
-  const Vec r31 = r28*Scalar(6.4935064935064934) + (r8 + t82*r1);
-  const Vec r32 = r29*Scalar(6.4935064935064934);
-  const Vec r33 = r30*Scalar(6.4935064935064934);
+  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
+                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
+  const Scalar t7 = c2 * qdd[0];
+  const Scalar t8 = t0 * x.q[2];
+  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
+  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
+                     t7 - t9 * Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1] * qd[1]);
+  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
+  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0*s4 + c4*qd[1];
-  const Vec r34 = r2*s4;
-  const Scalar t83 = t0*c4 - s4*qd[1];
-  const Vec r35 = t83*r1;
-  const Vec r36 = r3*s4 + c4*r1;
-  const Scalar t15 = t0*c4 - s4*qd[1];
-  const Vec r37 = r2*c4;
-  const Scalar t84 = -(t0*s4 + c4*qd[1]);
-  const Vec r38 = t84*r1;
-  const Vec r39 = r3*c4 - s4*r1;
+  const Scalar t14 = t0 * s4 + c4 * qd[1];
+  const Scalar t15 = t0 * c4 - s4 * qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Vec r40 = r1;
-  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
-  const Vec r41 = r9*s4 + r37*qd[3];
-  const Scalar t85 = t4*c4 - s4*qdd[1];
-  const Vec r42 = t85*r1 + r38*qd[3];
-  const Vec r43 = r39*qd[3] + r7*s4;
-  const Vec r44 = t15*r1;
-  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
-  const Vec r45 = r9*c4 - r34*qd[3];
-  const Scalar t86 = -(t4*s4 + c4*qdd[1]);
-  const Vec r46 = t86*r1 - r35*qd[3];
-  const Vec r47 = r7*c4 - r36*qd[3];
-  const Vec r48 = -t14*r1;
-  const Scalar t19 = t0*qd[1];
-  const Vec r49 = r2*qd[1];
-  const Vec r50 = r3*qd[1] + t0*r1;
+  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
+  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
+  const Scalar t19 = t0 * qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Vec r51 = r16 - r49;
-  const Vec r52 = -r50;
-  const Scalar t21 = t10*s4 + t6*c4;
-  const Vec r53 = r12*c4 + r23*s4;
-  const Scalar t87 = t10*c4 - t6*s4;
-  const Vec r54 = t87*r1 + (r13*c4 + r24*s4);
-  const Vec r55 = r14*c4 + r25*s4;
-  const Vec r56 = r15*c4 + s4*r26;
+  const Scalar t21 = t10 * s4 + t6 * c4;
   // Link 5, outward
-  const Scalar t22 = t14*c5 + t16*s5;
-  const Vec r57 = r34*c5 + r4*s5;
-  const Vec r58 = r35*c5;
-  const Scalar t88 = t16*c5 - t14*s5;
-  const Vec r59 = t88*r0;
-  const Vec r60 = r36*c5 + r5*s5;
-  const Vec r61 = s5*r40;
-  const Scalar t23 = t16*c5 - t14*s5;
-  const Vec r62 = r4*c5 - r34*s5;
-  const Vec r63 = -r35*s5;
-  const Scalar t89 = -(t14*c5 + t16*s5);
-  const Vec r64 = t89*r0;
-  const Vec r65 = r5*c5 - r36*s5;
-  const Vec r66 = c5*r40;
+  const Scalar t22 = t14 * c5 + t16 * s5;
+  const Scalar t23 = t16 * c5 - t14 * s5;
   const Scalar t24 = qd[4] - t15;
-  const Vec r67 = -r37;
-  const Vec r68 = -r38;
-  const Vec r69 = -r39;
-  const Vec r70 = r0;
-  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
-  const Vec r71 = r41*c5 + (r62*qd[4] + r51*s5);
-  const Vec r72 = r42*c5 + r63*qd[4];
-  const Scalar t90 = t20*c5 - t17*s5;
-  const Vec r73 = t90*r0 + r64*qd[4];
-  const Vec r74 = r43*c5 + r52*s5 + r65*qd[4];
-  const Vec r75 = r44*c5 + r66*qd[4];
-  const Vec r76 = t23*r0;
-  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
-  const Vec r77 = r51*c5 - r57*qd[4] - r41*s5;
-  const Vec r78 = -(r42*s5 + r58*qd[4]);
-  const Scalar t91 = -(t17*c5 + t20*s5);
-  const Vec r79 = t91*r0 - r59*qd[4];
-  const Vec r80 = r52*c5 - r43*s5 - r60*qd[4];
-  const Vec r81 = -(r44*s5 + r61*qd[4]);
-  const Vec r82 = -t22*r0;
+  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
+  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
   const Scalar t27 = qdd[4] - t18;
-  const Vec r83 = -r45;
-  const Vec r84 = -r46;
-  const Vec r85 = -r47;
-  const Vec r86 = -r48;
-  const Scalar t28 = t22*t23;
-  const Vec r87 = r57*t23 + r62*t22;
-  const Vec r88 = r58*t23 + r63*t22;
-  const Vec r89 = r59*t23 + r64*t22;
-  const Vec r90 = r60*t23 + r65*t22;
-  const Vec r91 = t22*r66 + t23*r61;
+  const Scalar t28 = t22 * t23;
   const Scalar t29 = t28 - t27;
-  const Vec r92 = r87 - r83;
-  const Vec r93 = r88 - r84;
-  const Vec r94 = r90 - r85;
-  const Vec r95 = r91 - r86;
-  const Scalar t30 = (t24*t24);
-  const Scalar t92 = t24*Scalar(2);
-  const Vec r96 = t92*r67;
-  const Vec r97 = t92*r68;
-  const Vec r98 = t92*r69;
-  const Vec r99 = t92*r70;
-  const Scalar t31 = (t22*t22) + t30;
-  const Scalar t93 = t22*Scalar(2);
-  const Vec r100 = t93*r57 + r96;
-  const Vec r101 = t93*r58 + r97;
-  const Vec r102 = r59*t93;
-  const Vec r103 = t93*r60 + r98;
-  const Vec r104 = t93*r61;
-  const Scalar t32 = t10*c4 - t6*s4;
-  const Vec r105 = r23*c4 - r12*s4;
-  const Scalar t94 = -(t10*s4 + t6*c4);
-  const Vec r106 = t94*r1 + (r24*c4 - r13*s4);
-  const Vec r107 = r25*c4 - r14*s4;
-  const Vec r108 = c4*r26 - r15*s4;
+  const Scalar t30 = (t24 * t24);
+  const Scalar t31 = (t22 * t22) + t30;
+  const Scalar t32 = t10 * c4 - t6 * s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Vec r109 = r1;
-  const Scalar t34 = t33*Scalar(2.8044197655505076);
-  const Vec r110 = r62*Scalar(2.8044197655505076);
-  const Vec r111 = r63*Scalar(2.8044197655505076);
-  const Vec r112 = r64*Scalar(2.8044197655505076);
-  const Vec r113 = r65*Scalar(2.8044197655505076);
-  const Vec r114 = r66*Scalar(2.8044197655505076);
-  const Vec r115 = Scalar(2.8044197655505076)*r109;
+  const Scalar t34 = t33 * Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23*t24;
-  const Vec r116 = r62*t24 + t23*r67;
-  const Vec r117 = r63*t24 + t23*r68;
-  const Vec r118 = r64*t24;
-  const Vec r119 = r65*t24 + t23*r69;
-  const Vec r120 = t24*r66;
-  const Vec r121 = t23*r70;
-  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
-      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
-  const Scalar t95 = t23*Scalar(2);
-  const Vec r122 = r105*Scalar(309.90891244601494) + (t34*r67 - r116*Scalar(984.2161235440387))
-      + (r110*t24 - r96 + t95*r62 - r71*Scalar(980.4768971899714));
-  const Vec r123 = r106*Scalar(309.90891244601494)
-      + (r111*t24 - r97 + t95*r63 + (t34*r68 - r117*Scalar(984.2161235440387)) - r72*Scalar(980.4768971899714));
-  const Vec r124 = r112*t24 + r64*t95 - r118*Scalar(984.2161235440387)
-      - r73*Scalar(980.4768971899714);
-  const Vec r125 = r107*Scalar(309.90891244601494) + (r113*t24 - r98 + t95*r65)
-      + (t34*r69 - r119*Scalar(984.2161235440387) - r74*Scalar(980.4768971899714));
-  const Vec r126 = r108*Scalar(309.90891244601494) + t24*r114 - r120*Scalar(984.2161235440387)
-      + (t95*r66 - r75*Scalar(980.4768971899714));
-  const Vec r127 = t24*r115 - r99 - (r121*Scalar(984.2161235440387) + r76*Scalar(980.4768971899714))
-      + t34*r70;
-  const Scalar t38 = t22*t24;
-  const Vec r128 = r57*t24 + t22*r67;
-  const Vec r129 = r58*t24 + t22*r68;
-  const Vec r130 = r59*t24;
-  const Vec r131 = r60*t24 + t22*r69;
-  const Vec r132 = t24*r61;
-  const Vec r133 = t22*r70;
-  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
-  const Vec r134 = r77*Scalar(2.8044197655505076) + (r92 - r128*Scalar(3.7392263540673434));
-  const Vec r135 = r78*Scalar(2.8044197655505076) + (r93 - r129*Scalar(3.7392263540673434));
-  const Vec r136 = r79*Scalar(2.8044197655505076) + (r89 - r130*Scalar(3.7392263540673434));
-  const Vec r137 = r80*Scalar(2.8044197655505076) + (r94 - r131*Scalar(3.7392263540673434));
-  const Vec r138 = r81*Scalar(2.8044197655505076) - r132*Scalar(3.7392263540673434) + r95;
-  const Vec r139 = r82*Scalar(2.8044197655505076) - r133*Scalar(3.7392263540673434);
-  const Scalar t40 = t34*t22 - (t26 + t38);
-  const Vec r140 = r110*t22 - r128 - r77 + t34*r57;
-  const Vec r141 = r111*t22 - r129 + t34*r58 - r78;
-  const Vec r142 = r112*t22 - r130 + t34*r59 - r79;
-  const Vec r143 = r113*t22 - r131 - r80 + t34*r60;
-  const Vec r144 = t22*r114 - (r81 + r132) + t34*r61;
-  const Vec r145 = t22*r115 - (r133 + r82);
-  const Scalar t41 = t21*c5 - t13*s5;
-  const Vec r146 = r53*c5 - r31*s5;
-  const Vec r147 = r54*c5 - r32*s5;
-  const Scalar t96 = -(t21*s5 + t13*c5);
-  const Vec r148 = t96*r0;
-  const Vec r149 = r55*c5 - r33*s5;
-  const Vec r150 = r56*c5;
-  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
-      + t41*Scalar(0.3160797702977073);
-  const Vec r151 = r146*Scalar(0.3160797702977073)
-      + (r87 - r83*Scalar(1.0038136812451002) - r140*Scalar(0.0010199118437833482));
-  const Vec r152 = r147*Scalar(0.3160797702977073)
-      + (r88 - r84*Scalar(1.0038136812451002) - r141*Scalar(0.0010199118437833482));
-  const Vec r153 = r89 - r142*Scalar(0.0010199118437833482) + r148*Scalar(0.3160797702977073);
-  const Vec r154 = r90 - r85*Scalar(1.0038136812451002) - r143*Scalar(0.0010199118437833482)
-      + r149*Scalar(0.3160797702977073);
-  const Vec r155 = r150*Scalar(0.3160797702977073) - r86*Scalar(1.0038136812451002) + r91
-      - r144*Scalar(0.0010199118437833482);
-  const Vec r156 = -r145*Scalar(0.0010199118437833482);
+  const Scalar t36 = t23 * t24;
+  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
+                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
+  const Scalar t38 = t22 * t24;
+  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
+  const Scalar t40 = t34 * t22 - (t26 + t38);
+  const Scalar t41 = t21 * c5 - t13 * s5;
+  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
+                     t41 * Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29*c5 + t31*s5;
-  const Vec r157 = r100*s5 + r92*c5;
-  const Vec r158 = r101*s5 + r93*c5;
-  const Scalar t97 = t31*c5 - t29*s5;
-  const Vec r159 = t97*r0 + (r89*c5 + r102*s5);
-  const Vec r160 = r103*s5 + r94*c5;
-  const Vec r161 = r95*c5 + r104*s5;
-  const Vec r162 = r99*s5;
-  const Scalar t44 = t20 - t14*t15;
-  const Vec r163 = r51 - (r34*t15 + r37*t14);
-  const Vec r164 = -(r35*t15 + r38*t14);
-  const Vec r165 = r52 - r36*t15 - r39*t14;
-  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
-  const Vec r166 = r157*Scalar(9.499338099020386) - r163;
-  const Vec r167 = r158*Scalar(9.499338099020386) - r164;
-  const Vec r168 = r159*Scalar(9.499338099020386);
-  const Vec r169 = r160*Scalar(9.499338099020386) - r165;
-  const Vec r170 = r161*Scalar(9.499338099020386);
-  const Vec r171 = r162*Scalar(9.499338099020386);
-  const Scalar t46 = (t16*t16);
-  const Scalar t98 = t16*Scalar(2);
-  const Vec r172 = t98*r4;
-  const Vec r173 = t98*r5;
-  const Vec r174 = t98*r40;
+  const Scalar t43 = t29 * c5 + t31 * s5;
+  const Scalar t44 = t20 - t14 * t15;
+  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16 * t16);
   const Scalar t47 = t25 + t36;
-  const Vec r175 = r71 + r116;
-  const Vec r176 = r72 + r117;
-  const Vec r177 = r73 + r118;
-  const Vec r178 = r74 + r119;
-  const Vec r179 = r75 + r120;
-  const Vec r180 = r121 + r76;
-  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
-  const Scalar t99 = t14*Scalar(2);
-  const Vec r181 = r175*Scalar(9.499338099020386) + (t99*r34 + r172);
-  const Vec r182 = r176*Scalar(9.499338099020386) + r35*t99;
-  const Vec r183 = r177*Scalar(9.499338099020386);
-  const Vec r184 = r178*Scalar(9.499338099020386) + (t99*r36 + r173);
-  const Vec r185 = r179*Scalar(9.499338099020386) + r174;
-  const Vec r186 = r180*Scalar(9.499338099020386);
-  const Scalar t49 = t37*c5 + t39*s5;
-  const Vec r187 = r122*c5 + r134*s5;
-  const Vec r188 = r123*c5 + r135*s5;
-  const Scalar t100 = t39*c5 - t37*s5;
-  const Vec r189 = r124*c5 + r136*s5 + t100*r0;
-  const Vec r190 = r125*c5 + r137*s5;
-  const Vec r191 = r126*c5 + r138*s5;
-  const Vec r192 = r127*c5 + r139*s5;
-  const Scalar t50 = t17 + t15*t16;
-  const Vec r193 = r41 + (r37*t16 + t15*r4);
-  const Vec r194 = r42 + r38*t16;
-  const Vec r195 = r39*t16 + t15*r5 + r43;
-  const Vec r196 = r44 + t15*r40;
-  const Scalar t51 = t49*Scalar(0.019937600644122384)
-      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
-  const Scalar t101 = -t15*Scalar(2);
-  const Vec r197 = r187*Scalar(0.019937600644122384)
-      + (t101*r37 + r172 - r193*Scalar(1.2240417934037098) + r31*Scalar(0.6504495437466452));
-  const Vec r198 = r188*Scalar(0.019937600644122384)
-      + (r32*Scalar(0.6504495437466452) + r38*t101 - r194*Scalar(1.2240417934037098));
-  const Vec r199 = r189*Scalar(0.019937600644122384);
-  const Vec r200 = r190*Scalar(0.019937600644122384)
-      + (t101*r39 + r173 - r195*Scalar(1.2240417934037098) + r33*Scalar(0.6504495437466452));
-  const Vec r201 = r191*Scalar(0.019937600644122384) + (r174 - r196*Scalar(1.2240417934037098));
-  const Vec r202 = r192*Scalar(0.019937600644122384);
-  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
-  const Vec r203 = -(r151*Scalar(19.54835681696189) + r163);
-  const Vec r204 = -(r152*Scalar(19.54835681696189) + r164);
-  const Vec r205 = -r153*Scalar(19.54835681696189);
-  const Vec r206 = -(r154*Scalar(19.54835681696189) + r165);
-  const Vec r207 = -r155*Scalar(19.54835681696189);
-  const Vec r208 = -r156*Scalar(19.54835681696189);
-  const Scalar t53 = t18 + t14*t16;
-  const Vec r209 = r45 + (r34*t16 + t14*r4);
-  const Vec r210 = r46 + r35*t16;
-  const Vec r211 = r36*t16 + t14*r5 + r47;
-  const Vec r212 = r48 + t14*r40;
-  const Scalar t54 = t39*c5 - t37*s5;
-  const Vec r213 = r134*c5 - r122*s5;
-  const Vec r214 = r135*c5 - r123*s5;
-  const Scalar t102 = -(t37*c5 + t39*s5);
-  const Vec r215 = r136*c5 - r124*s5 + t102*r0;
-  const Vec r216 = r137*c5 - r125*s5;
-  const Vec r217 = r138*c5 - r126*s5;
-  const Vec r218 = r139*c5 - r127*s5;
-  const Scalar t55 = t54*Scalar(0.030652032637735575)
-      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
-  const Vec r219 = r213*Scalar(0.030652032637735575)
-      + (r209*Scalar(1.5373982649598217) + r163*Scalar(1.8818397294171718) - r53);
-  const Vec r220 = r214*Scalar(0.030652032637735575)
-      + (r210*Scalar(1.5373982649598217) + r164*Scalar(1.8818397294171718) - r54);
-  const Vec r221 = r215*Scalar(0.030652032637735575);
-  const Vec r222 = r216*Scalar(0.030652032637735575)
-      + (r165*Scalar(1.8818397294171718) + r211*Scalar(1.5373982649598217) - r55);
-  const Vec r223 = r217*Scalar(0.030652032637735575) + (r212*Scalar(1.5373982649598217) - r56);
-  const Vec r224 = r218*Scalar(0.030652032637735575);
+  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
+  const Scalar t49 = t37 * c5 + t39 * s5;
+  const Scalar t50 = t17 + t15 * t16;
+  const Scalar t51 =
+      t49 * Scalar(0.019937600644122384) +
+      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14 * t16;
+  const Scalar t54 = t39 * c5 - t37 * s5;
+  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
+                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0*t1;
-  const Vec r225 = r2*t1 + r4*t0;
-  const Vec r226 = r3*t1 + r5*t0;
+  const Scalar t56 = t0 * t1;
   const Scalar t57 = qdd[1] - t56;
-  const Vec r227 = -r225;
-  const Vec r228 = -r226;
-  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
-      - t45*s4;
-  const Vec r229 = r181*c4 - (r23*Scalar(43.96699320448327) + r227*Scalar(125.2905745300503))
-      - r166*s4;
-  const Scalar t103 = -(t45*c4 + t48*s4);
-  const Vec r230 = r182*c4 - (r167*s4 + r24*Scalar(43.96699320448327)) + t103*r1;
-  const Vec r231 = r183*c4 - r168*s4;
-  const Vec r232 = r184*c4 - (r25*Scalar(43.96699320448327) + r228*Scalar(125.2905745300503))
-      - r169*s4;
-  const Vec r233 = r185*c4 - r26*Scalar(43.96699320448327) - r170*s4;
-  const Vec r234 = r186*c4 - r171*s4;
-  const Scalar t59 = t31*c5 - t29*s5;
-  const Vec r235 = r100*c5 - r92*s5;
-  const Vec r236 = r101*c5 - r93*s5;
-  const Scalar t104 = -(t29*c5 + t31*s5);
-  const Vec r237 = t104*r0 + (r102*c5 - r89*s5);
-  const Vec r238 = r103*c5 - r94*s5;
-  const Vec r239 = r104*c5 - r95*s5;
-  const Vec r240 = r99*c5;
-  const Scalar t60 = (t0*t0) + t11;
-  const Scalar t105 = t0*Scalar(2);
-  const Vec r241 = r2*t105;
-  const Vec r242 = t105*r3 + r27;
-  const Scalar t61 = t59*Scalar(9.499338099020386)
-      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
-  const Vec r243 = r235*Scalar(9.499338099020386)
-      + (r31*Scalar(43.96699320448327) - (r193 + r241*Scalar(125.2905745300503)));
-  const Vec r244 = r236*Scalar(9.499338099020386) + (r32*Scalar(43.96699320448327) - r194);
-  const Vec r245 = r237*Scalar(9.499338099020386);
-  const Vec r246 = r238*Scalar(9.499338099020386)
-      + (r33*Scalar(43.96699320448327) - (r195 + r242*Scalar(125.2905745300503)));
-  const Vec r247 = r239*Scalar(9.499338099020386) - r196;
-  const Vec r248 = r240*Scalar(9.499338099020386);
-  const Scalar t62 = t45*c4 + t48*s4;
-  const Vec r249 = r166*c4 + r181*s4;
-  const Scalar t106 = t48*c4 - t45*s4;
-  const Vec r250 = t106*r1 + (r167*c4 + r182*s4);
-  const Vec r251 = r168*c4 + r183*s4;
-  const Vec r252 = r169*c4 + r184*s4;
-  const Vec r253 = r170*c4 + r185*s4;
-  const Vec r254 = r171*c4 + r186*s4;
-  const Scalar t63 = t62*Scalar(4.2236983360171765)
-      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
-  const Vec r255 = r249*Scalar(4.2236983360171765)
-      + (r12*Scalar(185.70331603745453) - r10*Scalar(529.1895911612095));
-  const Vec r256 = r250*Scalar(4.2236983360171765) + r13*Scalar(185.70331603745453);
-  const Vec r257 = r251*Scalar(4.2236983360171765);
-  const Vec r258 = r252*Scalar(4.2236983360171765)
-      + (r14*Scalar(185.70331603745453) - r11*Scalar(529.1895911612095));
-  const Vec r259 = r253*Scalar(4.2236983360171765) + r15*Scalar(185.70331603745453);
-  const Vec r260 = r254*Scalar(4.2236983360171765);
-  const Vec r261 = r197*c4 - (r203*s4 + r23*Scalar(81.49519703882626));
-  const Scalar t107 = -(t51*s4 + t52*c4);
-  const Vec r262 = r198*c4 - r24*Scalar(81.49519703882626) - r204*s4 + t107*r1;
-  const Vec r263 = r199*c4 - r205*s4;
-  const Vec r264 = r200*c4 - r25*Scalar(81.49519703882626) - r206*s4;
-  const Vec r265 = r201*c4 - (r207*s4 + r26*Scalar(81.49519703882626));
-  const Vec r266 = r202*c4 - r208*s4;
+  const Scalar t58 =
+      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
+  const Scalar t59 = t31 * c5 - t29 * s5;
+  const Scalar t60 = (t0 * t0) + t11;
+  const Scalar t61 = t59 * Scalar(9.499338099020386) +
+                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45 * c4 + t48 * s4;
+  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
+                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51*s4
-      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
-      + t52*c4 - t63*x.q[2];
-  const Vec r267 = r197*s4
-      + (r203*c4 + (r12*Scalar(81.49519703882626) - (r9*Scalar(799.301269327399) + r6*Scalar(802.283317398014))))
-      - r255*x.q[2];
-  const Scalar t108 = t51*c4 - t52*s4;
-  const Vec r268 = r198*s4 + r13*Scalar(81.49519703882626) + (r204*c4 - t63*r0) + t108*r1
-      - r256*x.q[2];
-  const Vec r269 = r199*s4 + r205*c4 - r257*x.q[2];
-  const Vec r270 = r200*s4 + (r14*Scalar(81.49519703882626) - r7*Scalar(1601.584586725413))
-      + r206*c4 - r258*x.q[2];
-  const Vec r271 = r201*s4 + (r207*c4 + r15*Scalar(81.49519703882626)) - r259*x.q[2];
-  const Vec r272 = r202*s4 + (r208*c4 - r260*x.q[2]);
-  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
-  const Vec r273 = r229 + r49*Scalar(4.584595529790128) - r219;
-  const Vec r274 = r230 - r220;
-  const Vec r275 = r231 - r221;
-  const Vec r276 = r232 + r50*Scalar(4.584595529790128) - r222;
-  const Vec r277 = r233 - r223;
-  const Vec r278 = r234 - r224;
+  const Scalar t65 = t51 * s4 +
+                     (t6 * Scalar(81.49519703882626) -
+                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
+                     t52 * c4 - t63 * x.q[2];
+  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Vec r279 = r243 - r267*Scalar(1.5373982649598217);
-  const Vec r280 = r244 - r268*Scalar(1.5373982649598217);
-  const Vec r281 = r245 - r269*Scalar(1.5373982649598217);
-  const Vec r282 = r246 - r270*Scalar(1.5373982649598217);
-  const Vec r283 = r247 - r271*Scalar(1.5373982649598217);
-  const Vec r284 = r248 - r272*Scalar(1.5373982649598217);
-  const Scalar t109 = -(t67*c2 + t66*s2);
-  const Vec r285 = t109*r1 + (r273*c2 - r279*s2);
-  const Vec r286 = r274*c2 - r280*s2;
-  const Vec r287 = r275*c2 - r281*s2;
-  const Vec r288 = r276*c2 - r282*s2;
-  const Vec r289 = r277*c2 - r283*s2;
-  const Vec r290 = r278*c2 - r284*s2;
-  const Vec r291 = -r285*Scalar(0.003489948);
-  const Vec r292 = -r286*Scalar(0.003489948);
-  const Vec r293 = -r287*Scalar(0.003489948);
-  const Vec r294 = -r288*Scalar(0.003489948);
-  const Vec r295 = -r289*Scalar(0.003489948);
-  const Vec r296 = -r290*Scalar(0.003489948);
-  const Scalar t110 = Scalar(0.022662)*x.q[2];
-  const Vec r297 = r229*t110 - r225*Scalar(4.2886030025) - r261*Scalar(0.00536544);
-  const Scalar t111 = t58*Scalar(0.022662);
-  const Vec r298 = r230*t110 + t111*r0 - r262*Scalar(0.00536544);
-  const Vec r299 = r231*t110 - r263*Scalar(0.00536544);
-  const Vec r300 = r232*t110 - r226*Scalar(4.2886030025) - r264*Scalar(0.00536544);
-  const Vec r301 = r233*t110 - r265*Scalar(0.00536544);
-  const Vec r302 = r234*t110 - r266*Scalar(0.00536544);
-  const Vec r303 = -r243*Scalar(0.022662);
-  const Vec r304 = -r244*Scalar(0.022662);
-  const Vec r305 = -r245*Scalar(0.022662);
-  const Vec r306 = -r246*Scalar(0.022662);
-  const Vec r307 = -r247*Scalar(0.022662);
-  const Vec r308 = -r248*Scalar(0.022662);
-  const Vec r309 = r219*Scalar(0.003489948);
-  const Vec r310 = r220*Scalar(0.003489948);
-  const Vec r311 = r221*Scalar(0.003489948);
-  const Vec r312 = r222*Scalar(0.003489948);
-  const Vec r313 = r223*Scalar(0.003489948);
-  const Vec r314 = r224*Scalar(0.003489948);
-  const Vec r315 = -r151*Scalar(0.1048855356);
-  const Vec r316 = -r152*Scalar(0.1048855356);
-  const Vec r317 = -r153*Scalar(0.1048855356);
-  const Vec r318 = -r154*Scalar(0.1048855356);
-  const Vec r319 = -r155*Scalar(0.1048855356);
-  const Vec r320 = -r156*Scalar(0.1048855356);
-  const Vec r321 = r77*Scalar(0.0003);
-  const Vec r322 = r78*Scalar(0.0003);
-  const Vec r323 = r79*Scalar(0.0003);
-  const Vec r324 = r80*Scalar(0.0003);
-  const Vec r325 = r81*Scalar(0.0003);
-  const Vec r326 = r82*Scalar(0.0003);
-  dtau_dq[0] = r291[0];
-  dtau_dq[1] = r291[1];
-  dtau_dq[2] = r292[0];
-  dtau_dq[3] = r292[1];
-  dtau_dq[4] = r293[0];
-  dtau_dq[5] = r293[1];
-  dtau_dq[6] = r297[0];
-  dtau_dq[7] = r297[1];
-  dtau_dq[8] = r298[0];
-  dtau_dq[9] = r298[1];
-  dtau_dq[10] = r299[0];
-  dtau_dq[11] = r299[1];
-  dtau_dq[12] = r303[0];
-  dtau_dq[13] = r303[1];
-  dtau_dq[14] = r304[0];
-  dtau_dq[15] = r304[1];
-  dtau_dq[16] = r305[0];
-  dtau_dq[17] = r305[1];
-  dtau_dq[18] = r309[0];
-  dtau_dq[19] = r309[1];
-  dtau_dq[20] = r310[0];
-  dtau_dq[21] = r310[1];
-  dtau_dq[22] = r311[0];
-  dtau_dq[23] = r311[1];
-  dtau_dq[24] = r315[0];
-  dtau_dq[25] = r315[1];
-  dtau_dq[26] = r316[0];
-  dtau_dq[27] = r316[1];
-  dtau_dq[28] = r317[0];
-  dtau_dq[29] = r317[1];
-  dtau_dq[30] = r321[0];
-  dtau_dq[31] = r321[1];
-  dtau_dq[32] = r322[0];
-  dtau_dq[33] = r322[1];
-  dtau_dq[34] = r323[0];
-  dtau_dq[35] = r323[1];
-  dtau_dqd[0] = r294[0];
-  dtau_dqd[1] = r294[1];
-  dtau_dqd[2] = r295[0];
-  dtau_dqd[3] = r295[1];
-  dtau_dqd[4] = r296[0];
-  dtau_dqd[5] = r296[1];
-  dtau_dqd[6] = r300[0];
-  dtau_dqd[7] = r300[1];
-  dtau_dqd[8] = r301[0];
-  dtau_dqd[9] = r301[1];
-  dtau_dqd[10] = r302[0];
-  dtau_dqd[11] = r302[1];
-  dtau_dqd[12] = r306[0];
-  dtau_dqd[13] = r306[1];
-  dtau_dqd[14] = r307[0];
-  dtau_dqd[15] = r307[1];
-  dtau_dqd[16] = r308[0];
-  dtau_dqd[17] = r308[1];
-  dtau_dqd[18] = r312[0];
-  dtau_dqd[19] = r312[1];
-  dtau_dqd[20] = r313[0];
-  dtau_dqd[21] = r313[1];
-  dtau_dqd[22] = r314[0];
-  dtau_dqd[23] = r314[1];
-  dtau_dqd[24] = r318[0];
-  dtau_dqd[25] = r318[1];
-  dtau_dqd[26] = r319[0];
-  dtau_dqd[27] = r319[1];
-  dtau_dqd[28] = r320[0];
-  dtau_dqd[29] = r320[1];
-  dtau_dqd[30] = r324[0];
-  dtau_dqd[31] = r324[1];
-  dtau_dqd[32] = r325[0];
-  dtau_dqd[33] = r325[1];
-  dtau_dqd[34] = r326[0];
-  dtau_dqd[35] = r326[1];
-  #endif
+  const Scalar t69 = t58 * Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662) * x.q[2];
+  const Vec r2 = -Scalar(0.003489948) * r0;
+  const Vec r3 = -s2 * r2;
+  const Vec r4 = c2 * r2;
+  const Vec r5 = -r3 * Scalar(1.5373982649598217);
+  const Vec r6 = -Scalar(0.00536544) * r1;
+  const Vec r7 = -r5 * x.q[2];
+  const Vec r8 = r7 * Scalar(4.2236983360171765);
+  const Vec r9 = -Scalar(0.022662) * r0;
+  const Vec r10 = -r3 * Scalar(125.2905745300503);
+  const Vec r11 = -r9 * Scalar(125.2905745300503);
+  const Scalar t71 = t0 * Scalar(2);
+  const Vec r12 = r3 * Scalar(9.499338099020386);
+  const Vec r13 = r9 * Scalar(9.499338099020386);
+  const Vec r14 = r4 + t70 * r1;
+  const Vec r15 = -r14 * Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
+  const Vec r17 = -r4;
+  const Vec r18 = Scalar(0.003489948) * r1;
+  const Vec r19 = r17 * Scalar(0.030652032637735575);
+  const Vec r20 = r18 * Scalar(0.030652032637735575);
+  const Vec r21 = r17 * Scalar(1.5373982649598217);
+  const Vec r22 = r18 * Scalar(1.5373982649598217);
+  const Vec r23 = r5 * c4 - s4 * r6;
+  const Vec r24 = r5 * s4 + c4 * r6;
+  const Scalar t72 = -t15 * Scalar(2);
+  const Vec r25 = -(r24 * Scalar(1.2240417934037098) + r3);
+  const Vec r26 = -r9;
+  const Vec r27 = r24 * Scalar(0.019937600644122384);
+  const Vec r28 = r8 * s4 + r14 * c4;
+  const Scalar t73 = t14 * Scalar(2);
+  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Vec r30 = r28 + r24;
+  const Scalar t74 = t16 * Scalar(2);
+  const Vec r31 = r8 * c4 - r14 * s4;
+  const Vec r32 = r17 * Scalar(1.8818397294171718) - r23 - r31;
+  const Vec r33 = r18 * Scalar(1.8818397294171718);
+  const Vec r34 = r31 * Scalar(9.499338099020386);
+  const Vec r35 = -r23 * Scalar(19.54835681696189);
+  const Vec r36 = -Scalar(0.1048855356) * r0;
+  const Vec r37 = r35 * Scalar(0.3160797702977073);
+  const Vec r38 = r36 * Scalar(0.3160797702977073);
+  const Vec r39 = -r35 * Scalar(0.0010199118437833482);
+  const Vec r40 = -r36 * Scalar(0.0010199118437833482);
+  const Vec r41 = r27 * s5 + r19 * c5;
+  const Vec r42 = c5 * r20;
+  const Vec r43 = -(r41 * Scalar(3.7392263540673434) + r39);
+  const Vec r44 = -r42 * Scalar(3.7392263540673434);
+  const Vec r45 = -r40;
+  const Vec r46 = r27 * c5 - r19 * s5;
+  const Vec r47 = -s5 * r20;
+  const Scalar t75 = t23 * Scalar(2);
+  const Vec r48 = r29 - r46 * Scalar(984.2161235440387);
+  const Vec r49 = -r47 * Scalar(984.2161235440387);
+  const Vec r50 = r41 * Scalar(2.8044197655505076);
+  const Vec r51 = r42 * Scalar(2.8044197655505076);
+  const Vec r52 = Scalar(0.0003) * r1;
+  const Vec r53 = r46 * t24 + r39 * t22;
+  const Vec r54 = t24 * r47;
+  const Vec r55 = t22 * r40;
+  const Vec r56 = r53 * Scalar(2.8044197655505076);
+  const Vec r57 = r54 * Scalar(2.8044197655505076);
+  const Vec r58 = r55 * Scalar(2.8044197655505076);
+  const Vec r59 = r46 * Scalar(309.90891244601494);
+  const Vec r60 = r47 * Scalar(309.90891244601494);
+  const Vec r61 = r34 * s5 + r12 * c5;
+  const Vec r62 = c5 * r13;
+  const Scalar t76 = t22 * Scalar(2);
+  const Vec r63 = r61 - r46;
+  const Vec r64 = r62 - r47;
+  const Scalar t77 = t24 * Scalar(2);
+  const Vec r65 = r34 * c5 + (r41 - r12 * s5);
+  const Vec r66 = r42 - s5 * r13;
+  const Vec r67 = r65 + r35;
+  const Vec r68 = -(r65 + r35 * Scalar(1.0038136812451002));
+  const Vec r69 = -r66;
+  const Vec r70 = -r36 * Scalar(1.0038136812451002);
+  const Vec r71 = r50 - r39;
+  const Vec r72 = r52 - r40;
+  const Vec r73 = r29 - r46 * Scalar(980.4768971899714);
+  const Vec r74 = -r47 * Scalar(980.4768971899714);
+  const Vec r75 = r43 * t22 + r46 * t34 + r48 * t23 + r63 * t77;
+  const Vec r76 = t22 * r44 + t23 * r49 + t77 * r64 + t34 * r47;
+  const Vec r77 = t22 * r45;
+  const Vec r78 = r48 * t24 + r46 * t75 + (r56 + r73 * qd[4]) + r67 * t22;
+  const Vec r79 = r57 + t22 * r66 + (t24 * r49 + r74 * qd[4]) + t75 * r47;
+  const Vec r80 = r58 + t22 * r36;
+  const Vec r81 = r43 * t24 + t34 * r39 + (r61 * t76 - r71 * qd[4]) + r67 * t23;
+  const Vec r82 = t23 * r66 + (t24 * r44 - r51 * qd[4]) + t76 * r62;
+  const Vec r83 = t34 * r40 + (t23 * r36 + (t24 * r45 - r72 * qd[4]));
+  const Vec r84 = r37 * c5 - r17;
+  const Vec r85 = -r18;
+  const Vec r86 = c5 * r38;
+  const Vec r87 = r71 * c5 + r32 + r73 * s5;
+  const Vec r88 = r51 * c5 + r33 + r74 * s5;
+  const Vec r89 = c5 * r72;
+  const Vec r90 = r4 * Scalar(4.584595529790128) - r87;
+  const Vec r91 = -r88;
+  const Vec r92 = -r89;
+  const Vec r93 = r21 - r68;
+  const Vec r94 = r22 - r69;
+  const Vec r95 = -r70;
+  const Vec r96 = r25 - r71 * s5 + r73 * c5;
+  const Vec r97 = r26 - r51 * s5 + r74 * c5;
+  const Vec r98 = -s5 * r72;
+  const Vec r99 = r78 * c5 + (r25 * t15 + t14 * r21 + r30 * t74) + r81 * s5;
+  const Vec r100 = r79 * c5 + (r82 * s5 + (t14 * r22 + t15 * r26));
+  const Vec r101 = r83 * s5 + r80 * c5;
+  const Vec r102 = r25 * t16 + r24 * t72 - r32 * t14 - r75 + r96 * qd[3];
+  const Vec r103 = r97 * qd[3] + (t16 * r26 - t14 * r33) - r76;
+  const Vec r104 = r98 * qd[3] - r77;
+  const Vec r105 = r28 * t73 + r21 * t16 - r32 * t15 - r93 * qd[3] - r78 * s5 + r81 * c5;
+  const Vec r106 = r82 * c5 + (t16 * r22 - r94 * qd[3] - t15 * r33) - r79 * s5;
+  const Vec r107 = r83 * c5 - (r80 * s5 + r95 * qd[3]);
+  const Vec r108 = r24 * Scalar(0.6504495437466452) + r3 * Scalar(43.96699320448327) - r37 * s5;
+  const Vec r109 = r9 * Scalar(43.96699320448327);
+  const Vec r110 = -s5 * r38;
+  const Vec r111 = r108 * Scalar(6.4935064935064934);
+  const Vec r112 = r109 * Scalar(6.4935064935064934);
+  const Vec r113 = r110 * Scalar(6.4935064935064934);
+  const Vec r114 = r111 * x.q[2] + r10;
+  const Vec r115 = r112 * x.q[2] + r11;
+  const Vec r116 = r113 * x.q[2];
+  const Scalar t78 = Scalar(2) * qd[1];
+  const Vec r117 =
+      r59 * c4 - (r14 * Scalar(43.96699320448327) + r6 * Scalar(81.49519703882626)) + r84 * s4;
+  const Vec r118 = r60 * c4 + s4 * r85;
+  const Vec r119 = r86 * s4;
+  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
+  const Vec r120 = -r117 * Scalar(6.4935064935064934);
+  const Vec r121 = -r118 * Scalar(6.4935064935064934);
+  const Vec r122 = -r119 * Scalar(6.4935064935064934);
+  const Vec r123 = r111 * t0 - r120 * t1;
+  const Vec r124 = t0 * r112 - r121 * t1;
+  const Vec r125 = r113 * t0 - r122 * t1;
+  const Vec r126 = r87 + r117;
+  const Vec r127 = r88 + r118;
+  const Vec r128 = r119 + r89;
+  const Vec r129 =
+      r7 * Scalar(185.70331603745453) + r5 * Scalar(81.49519703882626) - r59 * s4 + r84 * c4;
+  const Vec r130 = c4 * r85 - r60 * s4;
+  const Vec r131 = r86 * c4;
+  const Scalar t81 = t5 * Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2) * qd[0];
+  const Scalar t83 = t0 * Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
+  const Vec r132 = r129 * t85 - r7 * Scalar(529.1895911612095);
+  const Vec r133 = r130 * t85;
+  const Vec r134 = r131 * t85;
+  const Vec r135 = r132 + (r93 * c4 - r5 * Scalar(799.301269327399)) + r96 * s4;
+  const Vec r136 = r133 + r94 * c4 + r97 * s4;
+  const Vec r137 = r134 + (r98 * s4 + c4 * r95);
+  const Vec r138 = r135 + r108;
+  const Vec r139 = r136 + r109;
+  const Vec r140 = r137 + r110;
+  const Vec r141 = r135 + (r132 - r5 * Scalar(802.283317398014));
+  const Vec r142 = r136 + r133;
+  const Vec r143 = r137 + r134;
+  const Vec r144 = r141 * qd[1] + (r99 + (r16 * t0 - r120 * t8));
+  const Vec r145 = r100 + (r142 * qd[1] - r121 * t8);
+  const Vec r146 = r101 + (r143 * qd[1] - r122 * t8);
+  const Vec r147 =
+      r102 * c4 +
+      (r123 * x.q[2] + (r90 * qd[1] + (r129 * t84 + (r111 * t8 + (r16 * t1 + r10 * t71))))) +
+      r105 * s4;
+  const Vec r148 = r103 * c4 +
+                   (r124 * x.q[2] + (r130 * t84 + (t71 * r11 + t8 * r112) + r91 * qd[1])) +
+                   r106 * s4;
+  const Vec r149 =
+      r107 * s4 + (r104 * c4 + (r125 * x.q[2] + (r113 * t8 + r92 * qd[1] + r131 * t84)));
+  const Vec r150 = r144 * qd[0] + (t66 * r2 + (r126 * qdd[0] - r108 * Scalar(63.701298701298704)));
+  const Vec r151 = r145 * qd[0] + (r127 * qdd[0] - r109 * Scalar(63.701298701298704));
+  const Vec r152 = r146 * qd[0] + (r128 * qdd[0] - r110 * Scalar(63.701298701298704));
+  const Vec r153 = r102 * t0 +
+                   (r93 * t4 + (r59 * t10 + r84 * t6) + t48 * r14 + (r96 * qdd[1] + t45 * r8)) +
+                   r105 * qd[1] + (t51 * r6 + t52 * r5);
+  const Vec r154 = r103 * t0 + (r97 * qdd[1] + r94 * t4 + t10 * r60 + t6 * r85) + r106 * qd[1];
+  const Vec r155 = r107 * qd[1] + (r104 * t0 + (t6 * r86 + (t4 * r95 + r98 * qdd[1])));
+  const Vec r156 = r71 * t20 + t29 * r34 + (r73 * t17 + (t21 * r37 + t31 * r12)) + t37 * r27 +
+                   t39 * r19 + r78 * t16 + r81 * t14;
+  const Vec r157 = t39 * r20 + (r79 * t16 + (r82 * t14 + (t17 * r74 + t20 * r51 + t31 * r13)));
+  const Vec r158 = r80 * t16 + t20 * r72 + t21 * r38 + r83 * t14;
+  const Vec r159 = r123 * t0 + (r120 * qdd[1] + (r129 * t81 + r111 * t11)) + t69 * r1 - t63 * r5;
+  const Vec r160 = r121 * qdd[1] + r112 * t11 + t81 * r130 + r124 * t0;
+  const Vec r161 = r125 * t0 + (r122 * qdd[1] + r113 * t11) + t81 * r131;
+  const Vec r162 = r144 * c2 + r129 * t82 + r147 * s2;
+  const Vec r163 = r145 * c2 + r130 * t82 + r148 * s2;
+  const Vec r164 = r146 * c2 + r131 * t82 + r149 * s2;
+  const Vec r165 = r105 * c4 + r141 * t1 + (r90 * t0 + (r114 * t78 + r117 * t79) - r102 * s4);
+  const Vec r166 = r106 * c4 + (r142 * t1 + (r118 * t79 + r115 * t78 + r91 * t0) - r103 * s4);
+  const Vec r167 = r107 * c4 + (r143 * t1 + (r116 * t78 + (r119 * t79 + r92 * t0)) - r104 * s4);
+  const Vec r168 = r117 * t80 + r129 * t83;
+  const Vec r169 = r118 * t80 + r130 * t83;
+  const Vec r170 = r119 * t80 + r131 * t83;
+  const Vec r171 = r99 + (r96 * t15 - r93 * t14);
+  const Vec r172 = r100 + (r97 * t15 - r94 * t14);
+  const Vec r173 = r101 + (t15 * r98 - t14 * r95);
+  const Vec r174 = r75 + (r73 * t23 - r71 * t22);
+  const Vec r175 = r76 + (t23 * r74 - t22 * r51);
+  const Vec r176 = r77 - t22 * r72;
+  const Vec r177 = r147 * qd[0] + (r138 * qdd[0] + r117 * Scalar(63.701298701298704)) - t67 * r2;
+  const Vec r178 = r148 * qd[0] + (r139 * qdd[0] + r118 * Scalar(63.701298701298704));
+  const Vec r179 = r149 * qd[0] + (r140 * qdd[0] + r119 * Scalar(63.701298701298704));
+  const Vec r180 =
+      r105 * t0 +
+      (r84 * t10 - r59 * t6 - r93 * qdd[1] + t48 * r8 + (r96 * t4 - t45 * r14) - r102 * qd[1]) +
+      (t51 * r5 - t52 * r6);
+  const Vec r181 = r106 * t0 + (r97 * t4 - r94 * qdd[1] + t10 * r85 - t6 * r60 - r103 * qd[1]);
+  const Vec r182 = r107 * t0 + (t10 * r86 + (t4 * r98 - r95 * qdd[1]) - r104 * qd[1]);
+  const Vec r183 = r34 * t31 - r37 * t13 - t29 * r12 - r71 * t17 + r73 * t20 - t37 * r19 +
+                   t39 * r27 - r78 * t14 + r81 * t16;
+  const Vec r184 = r82 * t16 + (t20 * r74 - t17 * r51) - (r79 * t14 + t29 * r13) - t37 * r20;
+  const Vec r185 = r83 * t16 - (r80 * t14 + (t13 * r38 + t17 * r72));
+  const Vec r186 = r177 * c2 - r150 * s2;
+  const Vec r187 = r178 * c2 - r151 * s2;
+  const Vec r188 = r179 * c2 - r152 * s2;
+  const Vec r189 = r180 * c4 - r153 * s4;
+  const Vec r190 = r181 * c4 - r154 * s4;
+  const Vec r191 = r182 * c4 - r155 * s4;
+  const Vec r192 = r183 * c5 - r156 * s5;
+  const Vec r193 = r184 * c5 - r157 * s5;
+  const Vec r194 = r185 * c5 - r158 * s5;
+  dtau_dq[0] = Scalar(0);
+  dtau_dq[1] = r186[0];
+  dtau_dq[2] = r159[0];
+  dtau_dq[3] = r189[0];
+  dtau_dq[4] = r192[0];
+  dtau_dq[5] = Scalar(0);
+  dtau_dq[6] = Scalar(0);
+  dtau_dq[7] = r186[1];
+  dtau_dq[8] = r159[1];
+  dtau_dq[9] = r189[1];
+  dtau_dq[10] = r192[1];
+  dtau_dq[11] = Scalar(0);
+  dtau_dq[12] = Scalar(0);
+  dtau_dq[13] = r187[0];
+  dtau_dq[14] = r160[0];
+  dtau_dq[15] = r190[0];
+  dtau_dq[16] = r193[0];
+  dtau_dq[17] = Scalar(0);
+  dtau_dq[18] = Scalar(0);
+  dtau_dq[19] = r187[1];
+  dtau_dq[20] = r160[1];
+  dtau_dq[21] = r190[1];
+  dtau_dq[22] = r193[1];
+  dtau_dq[23] = Scalar(0);
+  dtau_dq[24] = Scalar(0);
+  dtau_dq[25] = r188[0];
+  dtau_dq[26] = r161[0];
+  dtau_dq[27] = r191[0];
+  dtau_dq[28] = r194[0];
+  dtau_dq[29] = Scalar(0);
+  dtau_dq[30] = Scalar(0);
+  dtau_dq[31] = r188[1];
+  dtau_dq[32] = r161[1];
+  dtau_dq[33] = r191[1];
+  dtau_dq[34] = r194[1];
+  dtau_dq[35] = Scalar(0);
+  dtau_dqd[0] = r162[0];
+  dtau_dqd[1] = r165[0];
+  dtau_dqd[2] = r168[0];
+  dtau_dqd[3] = r171[0];
+  dtau_dqd[4] = r174[0];
+  dtau_dqd[5] = r56[0];
+  dtau_dqd[6] = r162[1];
+  dtau_dqd[7] = r165[1];
+  dtau_dqd[8] = r168[1];
+  dtau_dqd[9] = r171[1];
+  dtau_dqd[10] = r174[1];
+  dtau_dqd[11] = r56[1];
+  dtau_dqd[12] = r163[0];
+  dtau_dqd[13] = r166[0];
+  dtau_dqd[14] = r169[0];
+  dtau_dqd[15] = r172[0];
+  dtau_dqd[16] = r175[0];
+  dtau_dqd[17] = r57[0];
+  dtau_dqd[18] = r163[1];
+  dtau_dqd[19] = r166[1];
+  dtau_dqd[20] = r169[1];
+  dtau_dqd[21] = r172[1];
+  dtau_dqd[22] = r175[1];
+  dtau_dqd[23] = r57[1];
+  dtau_dqd[24] = r164[0];
+  dtau_dqd[25] = r167[0];
+  dtau_dqd[26] = r170[0];
+  dtau_dqd[27] = r173[0];
+  dtau_dqd[28] = r176[0];
+  dtau_dqd[29] = r58[0];
+  dtau_dqd[30] = r164[1];
+  dtau_dqd[31] = r167[1];
+  dtau_dqd[32] = r170[1];
+  dtau_dqd[33] = r173[1];
+  dtau_dqd[34] = r176[1];
+  dtau_dqd[35] = r58[1];
+#endif
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// From a precomputed State (see make_state): 1425 mul, 1055 add, 12 div, 0 sqrt.
+// From a precomputed State (see make_state): 1288 mul, 976 add, 12 div, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const State<Scalar>& x, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq,
@@ -5870,7 +5121,7 @@ void forward_dynamics_derivatives(
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
 // qdd_i / d q_j): qdd = forward_dynamics(q, qd, tau), then d qdd/dx = -Minv d tau/dx
 // (inverse_dynamics_derivatives at that qdd), Minv = M(q)^-1 by an unrolled LDL^T.
-// 1425 mul, 1055 add, 12 div, 10 sin/cos, 0 sqrt.
+// 1288 mul, 976 add, 12 div, 10 sin/cos, 0 sqrt.
 template <class Scalar>
 void forward_dynamics_derivatives(
     const Scalar* q, const Scalar* qd, const Scalar* tau, Scalar* dqdd_dq, Scalar* dqdd_dqd,

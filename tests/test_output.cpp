@@ -449,9 +449,9 @@ std::vector<std::string> statements_of(const std::string& body) {
 
 }  // namespace
 
-// inverse_dynamics_derivatives computes on vectors of directions (derivatives.hpp,
-// lane_jacobian): one body per vector width, chosen by the instruction set, each of them tau's
-// statements in tau's order, each followed by its vectors; every vector is defined before it is
+// inverse_dynamics_derivatives computes on vectors of outputs (derivatives.hpp, lane_jacobian,
+// reverse mode): one body per vector width, chosen by the instruction set, each of them tau's
+// statements in tau's order, then the adjoint vectors; every vector is defined before it is
 // read, and every entry of dtau_dq and dtau_dqd is written once, from a lane the vector has.
 TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's statements in order",
           "[output]") {
@@ -490,6 +490,9 @@ TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's sta
     std::set<std::string> vectors;
     std::vector<std::string> temps;
     std::map<std::string, int> written;
+    // Reverse mode: no statement of tau's comes after the first vector statement.
+    bool after_vectors = false;
+    int tau_after_vectors = 0;
     for (; k < body.size() && body[k][0] != '#'; ++k) {
       const std::string& st = body[k];
       if (std::regex_match(st, m, unit)) {
@@ -500,9 +503,13 @@ TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's sta
       if (std::regex_match(st, m, vec_def)) {
         rhs = m[2];
         vectors.insert(m[1]);
+        after_vectors = true;
       } else if (std::regex_match(st, m, scalar_def)) {
         rhs = m[2];
         temps.push_back(m[1]);
+        if (after_vectors &&
+            std::find(tau_temps.begin(), tau_temps.end(), m[1].str()) != tau_temps.end())
+          ++tau_after_vectors;
       } else if (std::regex_match(st, m, out)) {
         rhs = m[3];
         ++written[m[1].str() + "[" + m[2].str() + "]"];
@@ -518,6 +525,8 @@ TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's sta
         if ((*it)[3].matched) CHECK(std::stoi((*it)[3]) < width);
       }
     }
+    CHECK(after_vectors);
+    CHECK(tau_after_vectors == 0);
     // Every entry once.
     CHECK(written.size() == 2 * 36);
     for (const auto& [entry, times] : written) CHECK(times == 1);
@@ -533,7 +542,7 @@ TEST_CASE("inverse_dynamics_derivatives has one body per vector width, tau's sta
   }
   REQUIRE(k < body.size());
   CHECK(body[k] == directives[3]);
-  // Two joints: the narrowest vector holds each block's directions, so there is one body.
+  // Two joints: the narrowest vector holds both outputs, so there is one body.
   const std::string two = read_file(kSourceDir + "/generated/craig_2r_dynamics.hpp");
   const std::string two_body = definition_body(
       two, "inverse_dynamics_derivatives", "const Parameters<Scalar>& p, const State<Scalar>& x");

@@ -216,7 +216,8 @@ endif()
 # chosen by the instruction set; codegen_derivatives above, with the build type's flags, checks
 # the 2-lane one (SSE2) against KDL and the runtime RNEA. codegen_lanes compares with it the
 # 8-lane body (lanes_wide.cpp with -march=native: AVX-512 on a machine that has it) and the
-# 4-lane one (lanes_avx.cpp, -march=native -mno-avx512f: AVX), of the PUMA 560 and the Panda,
+# 4-lane one (lanes_avx.cpp, -march=native -mno-avx512f: AVX), of the PUMA 560 and the Panda
+# (and of a 10-joint chain, against its own 2-lane body),
 # each from its own copy of the headers (namespaces lanes8_*, lanes4_*: the same template
 # compiled with other flags would be another definition of one function). No Eigen there: its
 # alignment would differ between the translation units.
@@ -245,6 +246,21 @@ if(SYMDYN_TESTS_HAVE_MARCH_NATIVE AND SYMDYN_TESTS_HAVE_NO_AVX512)
               --namespace ${copy}_panda --functions inverse_dynamics,inverse_dynamics_derivatives
       DEPENDS symdyn ${PROJECT_SOURCE_DIR}/tests/data/urdf/panda.urdf ${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache
       COMMENT "Generating ${copy}/panda_dynamics.hpp"
+      VERBATIM)
+    list(APPEND lanes_headers ${header})
+  endforeach()
+  # Ten joints: two vectors of outputs with 8 lanes, three with 4 and five with 2 (lanes2, the
+  # build type's flags).
+  foreach(copy lanes8 lanes4 lanes2)
+    set(header ${LANES_GEN_DIR}/${copy}/chain10_dynamics.hpp)
+    add_custom_command(
+      OUTPUT ${header}
+      COMMAND $<TARGET_FILE:symdyn> generate ${PROJECT_SOURCE_DIR}/tests/data/urdf_synthetic/chain25.urdf
+              --tip l10 --name chain10 --quiet --out ${LANES_GEN_DIR}/${copy}
+              --namespace ${copy}_chain10 --functions inverse_dynamics,inverse_dynamics_derivatives
+      DEPENDS symdyn ${PROJECT_SOURCE_DIR}/tests/data/urdf_synthetic/chain25.urdf
+              ${PROJECT_SOURCE_DIR}/templates/dynamics.hpp.mustache
+      COMMENT "Generating ${copy}/chain10_dynamics.hpp"
       VERBATIM)
     list(APPEND lanes_headers ${header})
   endforeach()

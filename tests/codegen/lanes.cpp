@@ -1,8 +1,9 @@
 // The 8- and 4-lane bodies of inverse_dynamics_derivatives (lanes_wide.cpp, lanes_avx.cpp)
 // against the body of the build type's flags (2 lanes with SSE2; codegen_derivatives checks it
 // against KDL and the runtime RNEA) and against central differences of the generated tau, for
-// the PUMA 560 (friction, angle sums) and the Panda. Each build reports the width its flags
-// select, which must be the widest the CPU runs (-march=native).
+// the PUMA 560 (friction, angle sums), the Panda and a 10-joint chain (more joints than lanes:
+// two vectors of outputs with 8 lanes, three with 4, five with 2). Each build reports the width its
+// flags select, which must be the widest the CPU runs (-march=native).
 #include "lanes.hpp"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "lanes2/chain10_dynamics.hpp"
 #include "panda_dynamics.hpp"
 #include "puma560_dynamics.hpp"
 
@@ -63,6 +65,7 @@ void compare(int n, Derivatives wide, Derivatives reference, Tau tau) {
         fd[(j < n ? 0 : n * n) + i * n + j % n] = (tp[i] - tm[i]) / (2 * h);
     }
     CHECK(worst(a, fd) <= 1e-6);
+    CHECK(worst(b, fd) <= 1e-6);
   }
 }
 
@@ -80,5 +83,7 @@ TEST_CASE("the 8- and 4-lane derivatives equal the 2-lane ones and central diffe
             &puma560::inverse_dynamics<double>);
     compare(panda::dof, b.panda, &panda::inverse_dynamics_derivatives<double>,
             &panda::inverse_dynamics<double>);
+    compare(lanes2_chain10::dof, b.chain10, &lanes2_chain10::inverse_dynamics_derivatives<double>,
+            &lanes2_chain10::inverse_dynamics<double>);
   }
 }

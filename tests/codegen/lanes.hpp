@@ -9,7 +9,7 @@ using Derivatives = void (*)(const double* q, const double* qd, const double* qd
 
 struct Build {
   int width;  // the vector width its instruction set selects: 8 (AVX-512), 4 (AVX) or 2
-  Derivatives puma560, panda;
+  Derivatives puma560, panda, chain10;
 };
 
 Build wide_build();  // lanes_wide.cpp: -march=native

@@ -1,5 +1,6 @@
 // -march=native -mno-avx512f: the 4-lane body on a machine with AVX (lanes.hpp).
 #include "lanes.hpp"
+#include "lanes4/chain10_dynamics.hpp"
 #include "lanes4/panda_dynamics.hpp"
 #include "lanes4/puma560_dynamics.hpp"
 
@@ -14,7 +15,8 @@ Build avx_build() {
   const int width = 2;
 #endif
   return {width, &lanes4_puma560::inverse_dynamics_derivatives<double>,
-          &lanes4_panda::inverse_dynamics_derivatives<double>};
+          &lanes4_panda::inverse_dynamics_derivatives<double>,
+          &lanes4_chain10::inverse_dynamics_derivatives<double>};
 }
 
 }  // namespace lanes_test

@@ -1,5 +1,6 @@
 // -march=native: the 8-lane body on a machine with AVX-512 (lanes.hpp).
 #include "lanes.hpp"
+#include "lanes8/chain10_dynamics.hpp"
 #include "lanes8/panda_dynamics.hpp"
 #include "lanes8/puma560_dynamics.hpp"
 
@@ -14,7 +15,8 @@ Build wide_build() {
   const int width = 2;
 #endif
   return {width, &lanes8_puma560::inverse_dynamics_derivatives<double>,
-          &lanes8_panda::inverse_dynamics_derivatives<double>};
+          &lanes8_panda::inverse_dynamics_derivatives<double>,
+          &lanes8_chain10::inverse_dynamics_derivatives<double>};
 }
 
 }  // namespace lanes_test

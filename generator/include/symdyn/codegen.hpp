@@ -51,7 +51,7 @@ class CppPrinter;
 // joint of its run after that (2 where the q overload makes it by the addition formulas).
 void set_sin_cos_depths(CppPrinter& pr, int dof, const AngleSumSymbols& sums, int per_joint);
 
-// One form of a function that computes on vectors of `width` lanes (the forward-mode tangents
+// One form of a function that computes on vectors of `width` lanes (the reverse-mode adjoints
 // of inverse_dynamics_derivatives, derivatives.hpp): its State overload's body is chosen by the
 // preprocessor from the instruction set (`condition`, e.g. "defined(__AVX512F__)"; "" for the
 // last, every other target).

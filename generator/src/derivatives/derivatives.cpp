@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -115,22 +116,6 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
                           const std::vector<ex>& viscous) {
   LaneVariant v;
   v.width = width;
-  // (block, chunk): block 0 the directions d/dq, block 1 d/dqd; chunk c their lanes
-  // c*width .. c*width + width - 1.
-  using Key = std::pair<int, int>;
-  // The input atoms: name -> (block, chunk, lane in the chunk, d atom / d direction).
-  struct Seed {
-    Key key;
-    int lane;
-    ex d;
-  };
-  std::map<std::string, std::vector<Seed>> atoms;
-  for (const auto& [atom, list] : rules.atoms)
-    for (const auto& [j, d] : list) {
-      const int block = j / n, lane = j % n;
-      atoms[ex_to<GiNaC::symbol>(atom).get_name()].push_back(
-          {{block, lane / width}, lane % width, d});
-    }
   // Fresh names: scalar temporaries continue tau's t numbering; vectors are r0, r1, ..., of
   // which r0 .. r{width-1} are the unit vectors (a constant of several lanes is numbered as the
   // other vectors).
@@ -142,28 +127,29 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
       next_t = std::max(next_t, std::stoi(name.substr(1)) + 1);
   }
   int next_r = width;
+  // Each vector's lanes as scalars (symbols, or the 0 and 1 of a constant vector): `lanes`.
+  std::map<std::string, std::vector<ex>> lane_of;
   // The constant vectors: 1 in the given lanes, 0 in the others (r<k> for lane k alone).
   std::map<std::vector<int>, GiNaC::symbol> masks;
   auto mask = [&](const std::vector<int>& lanes) {
     auto it = masks.find(lanes);
-    if (it == masks.end())
+    if (it == masks.end()) {
       it =
           masks
               .emplace(lanes,
                        GiNaC::symbol("r" + std::to_string(lanes.size() == 1 ? lanes[0] : next_r++)))
               .first;
+      std::vector<ex> flat(static_cast<size_t>(width), ex(0));
+      for (int k : lanes) flat[static_cast<size_t>(k)] = 1;
+      lane_of.emplace(it->second.get_name(), flat);
+    }
     return it->second;
   };
-  // The tangent vectors of each statement, by (block, chunk); absent: zero.
-  std::map<std::string, std::map<Key, GiNaC::symbol>> tangents;
-  // The scalar symbol of lane k of vector r (for `lanes`).
-  std::map<std::string, std::vector<GiNaC::symbol>> lane_of;
   auto assign = [&](const GiNaC::symbol& lhs, const ex& rhs, const std::string& comment) {
     v.program.body.push_back({lhs, rhs, comment});
     v.lanes.body.push_back({lhs, rhs, comment});
   };
-  // A value named before (a statement of tau or a coefficient) is not named again: the
-  // coefficient of an angle sum's lanes is the same for each of its joints.
+  // A value named before (a statement of tau or a coefficient) is not named again.
   std::map<ex, ex, ExLess> named;
   auto scalar_temp = [&](const ex& e) -> ex {
     if (is_trivial(e)) return e;
@@ -174,84 +160,160 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
     named.emplace(e, t);
     return t;
   };
-  auto tangent = [&](const ex& rhs) {
+  // A sum of scalar * vector terms as one vector statement; a sum of a single vector is that
+  // vector, and an empty or zero sum is no vector at all.
+  struct Term {
+    ex c;
+    GiNaC::symbol r;
+  };
+  auto vector_of = [&](const std::vector<Term>& terms) -> std::optional<GiNaC::symbol> {
+    ex vec = 0;
+    std::vector<ex> lane(static_cast<size_t>(width), ex(0));
+    for (const auto& [c, r] : terms) {
+      vec += c * r;
+      const auto& l = lane_of.at(r.get_name());
+      for (int k = 0; k < width; ++k) lane[static_cast<size_t>(k)] += c * l[static_cast<size_t>(k)];
+    }
+    if (vec.is_zero()) return std::nullopt;
+    if (isa<GiNaC::symbol>(vec) && lane_of.count(ex_to<GiNaC::symbol>(vec).get_name()))
+      return ex_to<GiNaC::symbol>(vec);  // the same vector: no copy
+    const GiNaC::symbol r("r" + std::to_string(next_r++));
+    v.program.body.push_back({r, vec, ""});
+    v.vectors.insert(r.get_name());
+    std::vector<ex>& names = lane_of[r.get_name()];
+    for (int k = 0; k < width; ++k) {
+      const GiNaC::symbol s(r.get_name() + "_lane" + std::to_string(k));
+      names.push_back(s);
+      v.lanes.body.push_back({s, lane[static_cast<size_t>(k)], ""});
+    }
+    return r;
+  };
+  // The atoms and the statements that depend on q or qd.
+  std::set<std::string> active;
+  for (const auto& [atom, list] : rules.atoms) active.insert(ex_to<GiNaC::symbol>(atom).get_name());
+  auto active_symbols = [&](const ex& e) {
     std::map<std::string, ex> syms;
-    symbols_of(rhs, syms);
-    std::map<Key, std::vector<std::pair<ex, GiNaC::symbol>>> terms;
-    std::map<Key, std::map<int, ex>> seeds;
-    for (const auto& [name, u] : syms) {
-      const auto t = tangents.find(name);
-      const auto a = atoms.find(name);
-      if ((t == tangents.end() || t->second.empty()) && a == atoms.end()) continue;
-      ex partial = rhs.diff(ex_to<GiNaC::symbol>(u));
-      if (partial.is_zero()) continue;
-      if (t != tangents.end() && !t->second.empty()) {
-        partial = scalar_temp(partial);
-        for (const auto& [key, r] : t->second) terms[key].push_back({partial, r});
-      } else {
-        for (const Seed& s : a->second) seeds[s.key][s.lane] += partial * s.d;
-      }
-    }
-    std::set<Key> keys;
-    for (const auto& [key, list] : terms) keys.insert(key);
-    for (const auto& [key, list] : seeds) keys.insert(key);
-    std::map<Key, GiNaC::symbol> out;
-    for (const Key& key : keys) {
-      ex vec = 0;
-      std::vector<ex> lane(static_cast<size_t>(width), ex(0));
-      for (const auto& [c, r] : terms[key]) {
-        vec += c * r;
-        for (int k = 0; k < width; ++k)
-          lane[static_cast<size_t>(k)] += c * lane_of.at(r.get_name())[static_cast<size_t>(k)];
-      }
-      // Lanes with the same coefficient (the joints of an angle sum) share one product.
-      std::vector<std::pair<ex, std::vector<int>>> groups;
-      for (const auto& [k, c0] : seeds[key]) {
-        if (c0.is_zero()) continue;
-        const ex c = scalar_temp(c0);
-        auto g = std::find_if(groups.begin(), groups.end(),
-                              [&](const auto& x) { return x.first.is_equal(c); });
-        if (g == groups.end())
-          groups.push_back({c, {k}});
-        else
-          g->second.push_back(k);
-      }
-      for (const auto& [c, lanes] : groups) {
-        vec += c * mask(lanes);
-        for (int k : lanes) lane[static_cast<size_t>(k)] += c;
-      }
-      if (vec.is_zero()) continue;
-      if (isa<GiNaC::symbol>(vec) && lane_of.count(ex_to<GiNaC::symbol>(vec).get_name())) {
-        out.emplace(key, ex_to<GiNaC::symbol>(vec));  // the same vector: no copy
-        continue;
-      }
-      const GiNaC::symbol r("r" + std::to_string(next_r++));
-      v.program.body.push_back({r, vec, ""});
-      v.vectors.insert(r.get_name());
-      std::vector<GiNaC::symbol>& names = lane_of[r.get_name()];
-      for (int k = 0; k < width; ++k) {
-        names.emplace_back(r.get_name() + "_lane" + std::to_string(k));
-        v.lanes.body.push_back({names.back(), lane[static_cast<size_t>(k)], ""});
-      }
-      out.emplace(key, r);
-    }
+    symbols_of(e, syms);
+    std::vector<std::pair<std::string, GiNaC::symbol>> out;
+    for (const auto& [name, u] : syms)
+      if (active.count(name)) out.push_back({name, ex_to<GiNaC::symbol>(u)});
     return out;
   };
+  // The forward sweep: tau's statements.
   for (const auto& a : p.body) {
     assign(a.lhs, a.rhs, a.comment);
     named.emplace(a.rhs, a.lhs);
-    tangents[a.lhs.get_name()] = tangent(a.rhs);
+    if (!active_symbols(a.rhs).empty()) active.insert(a.lhs.get_name());
   }
-  std::vector<std::map<Key, GiNaC::symbol>> rows;
-  for (const ex& o : p.outputs) rows.push_back(tangent(o));
+  // The adjoint contributions not yet summed, by symbol and chunk (lanes c*width ..
+  // c*width + width - 1 are the outputs tau_{c*width} ...).
+  using Chunks = std::map<int, std::vector<Term>>;
+  std::map<std::string, Chunks> pending;
+  // The seeds: d tau_i / d u for the symbols u of output i, in lane i. Lanes of a chunk whose
+  // coefficient is the same share one constant vector.
+  {
+    std::map<std::string, std::map<int, std::vector<std::pair<ex, int>>>> seeds;
+    for (int i = 0; i < n; ++i) {
+      const ex& o = p.outputs[static_cast<size_t>(i)];
+      for (const auto& [name, u] : active_symbols(o)) {
+        const ex partial = o.diff(u);
+        if (partial.is_zero()) continue;
+        seeds[name][i / width].push_back({scalar_temp(partial), i % width});
+      }
+    }
+    for (const auto& [name, chunks] : seeds)
+      for (const auto& [chunk, list] : chunks) {
+        std::vector<std::pair<ex, std::vector<int>>> groups;
+        for (const auto& [c, k] : list) {
+          auto g = std::find_if(groups.begin(), groups.end(),
+                                [&](const auto& x) { return x.first.is_equal(c); });
+          if (g == groups.end())
+            groups.push_back({c, {k}});
+          else
+            g->second.push_back(k);
+        }
+        for (const auto& [c, lanes] : groups) pending[name][chunk].push_back({c, mask(lanes)});
+      }
+  }
+  // The reverse sweep: each active statement's adjoint is complete once every later statement
+  // has been visited; it then adds (df/du) * adjoint to each active operand u.
+  auto complete = [&](const std::string& name) {
+    std::map<int, GiNaC::symbol> out;
+    const auto it = pending.find(name);
+    if (it == pending.end()) return out;
+    for (const auto& [chunk, terms] : it->second)
+      if (const auto r = vector_of(terms)) out.emplace(chunk, *r);
+    pending.erase(it);
+    return out;
+  };
+  for (auto a = p.body.rbegin(); a != p.body.rend(); ++a) {
+    const std::string& name = a->lhs.get_name();
+    if (!active.count(name)) continue;
+    const auto adj = complete(name);
+    if (adj.empty()) continue;
+    for (const auto& [uname, u] : active_symbols(a->rhs)) {
+      ex partial = a->rhs.diff(u);
+      if (partial.is_zero()) continue;
+      partial = scalar_temp(partial);
+      for (const auto& [chunk, r] : adj) pending[uname][chunk].push_back({partial, r});
+    }
+  }
+  // The input atoms: d atom / d x_j. An atom with the same derivative for each of its variables
+  // (an angle sum's cos or sin, for every joint of its run) adds to one vector per set of
+  // variables, which each of them then reads.
+  std::map<std::vector<int>, Chunks> groups;
+  // By name (rules.atoms is in GiNaC's order, which differs from run to run).
+  std::map<std::string, const std::vector<std::pair<int, ex>>*> by_name;
+  for (const auto& [atom, list] : rules.atoms)
+    by_name.emplace(ex_to<GiNaC::symbol>(atom).get_name(), &list);
+  for (const auto& [name, rule] : by_name) {
+    const auto& list = *rule;
+    const auto adj = complete(name);
+    if (adj.empty()) continue;
+    bool same = true;
+    for (const auto& [j, d] : list) same = same && d.is_equal(list.front().second);
+    std::vector<int> vars;
+    for (const auto& [j, d] : list) vars.push_back(j);
+    std::sort(vars.begin(), vars.end());
+    for (size_t k = 0; k < list.size(); ++k) {
+      if (same && k > 0) break;
+      const ex c = scalar_temp(list[k].second);
+      const std::vector<int> key = same ? vars : std::vector<int>{list[k].first};
+      for (const auto& [chunk, r] : adj) groups[key][chunk].push_back({c, r});
+    }
+  }
+  std::vector<Chunks> by_var(static_cast<size_t>(2 * n));
+  for (const auto& [vars, chunks] : groups)
+    for (const auto& [chunk, terms] : chunks) {
+      std::optional<GiNaC::symbol> shared;
+      if (vars.size() > 1) {
+        shared = vector_of(terms);
+        if (!shared) continue;
+      }
+      for (int j : vars) {
+        auto& list = by_var[static_cast<size_t>(j)][chunk];
+        if (shared)
+          list.push_back({1, *shared});
+        else
+          list.insert(list.end(), terms.begin(), terms.end());
+      }
+    }
+  std::vector<std::map<int, GiNaC::symbol>> columns;
+  for (const Chunks& chunks : by_var) {
+    std::map<int, GiNaC::symbol> col;
+    for (const auto& [chunk, terms] : chunks)
+      if (const auto r = vector_of(terms)) col.emplace(chunk, *r);
+    columns.push_back(std::move(col));
+  }
+  // dtau_dq[i*n + j] (block 0) and dtau_dqd[i*n + j] (block 1): lane i of column j.
   for (int block = 0; block < 2; ++block)
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
-        const Key key{block, j / width};
-        const int k = j % width;
-        const auto it = rows[static_cast<size_t>(i)].find(key);
+        const auto& col = columns[static_cast<size_t>(block * n + j)];
+        const auto it = col.find(i / width);
+        const int k = i % width;
         ex entry = 0, flat = 0;
-        if (it != rows[static_cast<size_t>(i)].end()) {
+        if (it != col.end()) {
           entry = GiNaC::symbol(fmt::format("{}[{}]", it->second.get_name(), k));
           flat = lane_of.at(it->second.get_name())[static_cast<size_t>(k)];
         }
@@ -291,6 +353,12 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
   for (const auto& [lanes, r] : masks) {
     bool read = false;
     for (size_t k = 0; k < v.program.body.size() && !read; ++k) read = v.program.body[k].rhs.has(r);
+    const std::string lane = r.get_name() + "[";
+    for (size_t k = 0; k < v.program.outputs.size() && !read; ++k) {
+      std::map<std::string, ex> syms;
+      symbols_of(v.program.outputs[k], syms);
+      for (const auto& [name, u] : syms) read = read || name.rfind(lane, 0) == 0;
+    }
     if (read) v.masks.push_back({r.get_name(), lanes});
   }
   // Operations: the scalar statements, and the vector ones (a product of a scalar and a vector,
@@ -360,9 +428,9 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
   };
 
   timed("inverse_dynamics_derivatives", [&] {
-    // Forward mode on vectors (lane_jacobian): 8 lanes with AVX-512, 4 with AVX, 2 otherwise
-    // (SSE2, or any other target); a width is left out where the next smaller one already holds
-    // all n directions of a block in one vector.
+    // Reverse mode on vectors of outputs (lane_jacobian): 8 lanes with AVX-512, 4 with AVX, 2
+    // otherwise (SSE2, or any other target); a width is left out where the next smaller one
+    // already holds all n outputs in one vector.
     const GeneratedFunction tau = base("inverse_dynamics");
     const Rules rules = joint_rules(sym, g.sums, g.revolute, true);
     std::vector<GiNaC::ex> viscous;
@@ -398,10 +466,11 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
     f.ops.trig = trig;
     f.doc =
         "d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d "
-        "tau_i / d q_j (d tau/d qdd is M(q)), by forward-mode differentiation of its program "
-        "on vectors of directions (detail::Lanes): each statement is followed by its "
-        "derivatives along d/dq_1..d/dq_n and d/dqd_1..d/dqd_n, a few vector operations for "
-        "all of them. " +
+        "tau_i / d q_j (d tau/d qdd is M(q)), by reverse-mode differentiation of its program "
+        "on vectors of outputs (detail::Lanes): tau's statements, then their adjoints in "
+        "reverse order, lane i of a statement's adjoint being d tau_i / d (the statement), a "
+        "few vector operations for all the joints at once; column j of each Jacobian is then "
+        "the adjoint of q_j (through cos q_j and sin q_j) and of qd_j. " +
         counts + "; the counts below are those of the first." +
         std::string(g.has_friction ? " Friction: the viscous coefficients are on the diagonal "
                                      "of dtau_dqd; Coulomb friction is constant away from "

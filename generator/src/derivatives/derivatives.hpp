@@ -1,6 +1,7 @@
 #pragma once
-// Derivatives of a straight-line program, by forward-mode differentiation of its statements
-// (symbolic, exact; internal to the generator library).
+// Derivatives of a straight-line program (symbolic, exact; internal to the generator library):
+// inverse_dynamics_derivatives by reverse mode on vectors (lane_jacobian, below), the others by
+// forward-mode differentiation of the statements (jacobian):
 //
 // For every statement t = f(u_1, ..., u_m) in order, and every variable x_j:
 //     dt/dx_j = sum_k  df/du_k * du_k/dx_j
@@ -45,10 +46,10 @@ std::vector<std::vector<GiNaC::ex>> jacobian(ProgramBuilder& b, const Program& p
 
 // The derivative functions of the header, appended to g.functions where `want` says so:
 //   inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd)   the Jacobian of tau's program
-//       (from `base("inverse_dynamics")`) on vectors of 8, 4 and 2 lanes (lane_jacobian, one
-//       LaneVariant each), plus the viscous friction coefficients on the diagonal of dtau_dqd
-//       (Coulomb friction is constant away from qd = 0: derivative 0); `trig_use` sets the
-//       sines and cosines it reads (codegen.cpp);
+//       (from `base("inverse_dynamics")`) by reverse mode on vectors of 8, 4 and 2 lanes
+//       (lane_jacobian, one LaneVariant each), plus the viscous friction coefficients on the
+//       diagonal of dtau_dqd (Coulomb friction is constant away from qd = 0: derivative 0);
+//       `trig_use` sets the sines and cosines it reads (codegen.cpp);
 //   gravity_derivatives(q, dG_dq)                                  of G's program (jacobian);
 //   forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, Minv)   calls forward_dynamics,
 //       inverse_dynamics_derivatives at that qdd and mass_matrix, then Minv by an unrolled
@@ -70,17 +71,20 @@ void add_functions(GeneratedModel& g, const SymTree& tree, const SymbolTable& sy
                    const Finish& finish, const std::function<void(GeneratedFunction&)>& trig_use,
                    bool every_program = false);
 
-// inverse_dynamics_derivatives on vectors of `width` lanes: the statements of `p` (tau's
-// optimized program) in order, each followed by its tangents. The directions are split into
-// blocks of `width` lanes, d/dq_1..d/dq_n and then d/dqd_1..d/dqd_n, ceil(n / width) blocks
-// each; a statement t = f(u_1, ..., u_m) gets one vector per block where it depends on some
-// direction of the block:
-//     dt = sum_k (df/du_k) du_k  +  sum over input atoms a of (df/da) (da/dx_j) e_j
-// with df/du_k a scalar (GiNaC's diff, named as a temporary when it is not a symbol or a
-// number), du_k the vector of u_k (the same block) and e_j the unit vector of lane j. So every
-// statement costs a few vector multiply-adds whatever the number of directions in a block,
-// instead of one scalar derivative per direction. Outputs: dtau_dq[i*n + j] and
-// dtau_dqd[i*n + j] (plus `viscous[i]` on the diagonal of dtau_dqd), reading single lanes.
+// inverse_dynamics_derivatives on vectors of `width` lanes, by reverse mode: the lanes are the
+// outputs tau_0 .. tau_{n-1}, in ceil(n / width) chunks of `width`. The statements of `p` (tau's
+// optimized program) come first, in order; then, from the last statement to the first, the
+// adjoint of each statement t that depends on q or qd, a vector per chunk whose lane i is
+// d tau_i / dt:
+//     adj(t) = sum over the later statements s = f(..., t, ...) of (df/dt) adj(s)
+//              + sum over the outputs tau_i = o_i(..., t, ...) of (d o_i / dt) e_i
+// with df/dt a scalar (GiNaC's diff, named as a temporary when it is not a symbol or a number)
+// and e_i the unit vector of lane i. Each statement costs a few vector multiply-adds for all n
+// outputs, where forward mode would need vectors for 2n directions (twice as many, or more).
+// Last, the adjoints of the input atoms give the columns: d tau / dq_j = -s_j adj(c_j) + c_j
+// adj(s_j) + (the same for the angle sums of q_j's run), d tau / dqd_j = adj(qd_j). Outputs:
+// dtau_dq[i*n + j] and dtau_dqd[i*n + j] (plus `viscous[i]` on the diagonal of dtau_dqd), lane i
+// of column j.
 LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width,
                           const std::vector<GiNaC::ex>& viscous);
 
